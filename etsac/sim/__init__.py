@@ -1,0 +1,41 @@
+"""The torch-batched AUV simulator of the paper (Sec. 2-3). It knows nothing of the learner.
+
+Public entry points: ``derivatives`` (Eq. (1)-(3)), ``make_env``, ``load_layouts``, ``AUVEnv``,
+``ScenarioConfig`` and ``scenario_config``.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from etsac.sim.config import ScenarioConfig
+from etsac.sim.dynamics import derivatives
+from etsac.sim.env import AUVEnv
+from etsac.sim.layouts import Layout, LayoutError, Obstacle, load_layouts, save_layouts
+from etsac.sim.params import TABLE2, VehicleParams
+from etsac.sim.scenarios import SCENARIOS, scenario_config
+from etsac.sim.state import state_names
+from etsac.sim.terminal import Outcome
+
+
+def make_env(scenario, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, **overrides) -> AUVEnv:
+    """A batched environment of ``num_envs`` vehicles.
+
+    Args:
+        scenario: "static2d", "static3d", "dynamic2d", "dynamic3d", a ``ScenarioConfig`` or a
+            mapping of its fields.
+        num_envs: N, the number of vehicles stepped together.
+        device: "cpu", "cuda" or a ``torch.device``. seed: vehicle i uses the stream of seed + i.
+        dtype: floating dtype of every tensor (float32 by default).
+        overrides: scenario fields to change, e.g. ``max_steps=100``.
+
+    The environment is returned un-reset: call ``env.reset()`` first.
+    """
+    return AUVEnv(scenario_config(scenario, **overrides), num_envs, device=device, seed=seed, dtype=dtype)
+
+
+__all__ = [
+    "AUVEnv", "Layout", "LayoutError", "Obstacle", "Outcome", "SCENARIOS", "ScenarioConfig", "TABLE2",
+    "VehicleParams", "derivatives", "load_layouts", "make_env", "save_layouts", "scenario_config",
+    "state_names",
+]  # fmt: skip

@@ -1,0 +1,211 @@
+"""Typed configuration of a scenario: everything the simulator needs, nothing of the learner.
+
+These dataclasses are both the Python API (``ScenarioConfig(...)``) and the schema that Hydra
+validates ``conf/scenario/*.yaml`` against, so a misspelt key or a wrong type fails when the
+config is composed. Range checks that a type cannot express live in ``validate()``; each error
+names the field and says how to fix it.
+
+Units: metres, seconds, radians. The mission area is the box [0, x_max] x [0, y_max] (x [0, z_max]
+in 3D) in the earth-fixed frame (Eq. (14) divides positions by these maxima).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Tuple
+
+from etsac.sim.params import VehicleParams
+
+
+class Integrator(Enum):
+    rk4 = "rk4"
+    euler = "euler"
+
+
+class EventFlags(Enum):
+    """How E_d and E_r are computed (SPEC section 3, open point)."""
+
+    memoryless = "memoryless"  # Eq. (16), (26): from the current distance (default)
+    latched = "latched"  # Algorithm 1 lines 18-23: once 1 within an episode, stays 1
+
+
+class Placement(Enum):
+    """Where random obstacles are drawn."""
+
+    corridor = "corridor"  # near the start-target segment, so that they are in the way
+    uniform = "uniform"  # anywhere in the mission area
+
+
+@dataclass
+class IntegrationConfig:
+    """Time stepping of Eq. (1)-(3) (SPEC section 1, open points).
+
+    ``control_period`` is the time one ``env.step`` lasts (the action is held); it is split into
+    ``control_period / physics_dt`` integrator steps. Saturation and the pitch bound are applied
+    after every integrator step, outside the equations.
+    """
+
+    method: Integrator = Integrator.rk4
+    physics_dt: float = 0.1  # s
+    control_period: float = 0.2  # s
+    saturate_velocity: bool = True  # clamp |u|,|v|,|w| <= v_max, |q| <= q_max, |r| <= r_max
+    pitch_max: float = 1.2217304763960306  # rad (70 deg): |theta| <= pitch_max keeps 1/cos finite
+
+    def substeps(self) -> int:
+        n = self.control_period / self.physics_dt
+        return max(1, int(round(n)))
+
+
+@dataclass
+class AreaConfig:
+    """The mission area [0, x_max] x [0, y_max] (x [0, z_max]); Eq. (14) and (22) use the maxima."""
+
+    x_max: float = 50.0
+    y_max: float = 50.0
+    z_max: float = 50.0
+
+
+@dataclass
+class SensingConfig:
+    """Sonar and safety distances of Sec. 3.1-3.2 (Table 2)."""
+
+    rho_max: float = 7.0  # detection range beyond an obstacle's surface, Eq. (16)
+    rho_c: float = 1.0  # collision radius, Eq. (17)
+    rho_s: float = 3.0  # safe distance, Eq. (26)
+    event_flags: EventFlags = EventFlags.memoryless
+
+
+@dataclass
+class RewardConfig:
+    """Weights of Eq. (27)-(31) (Table 2) and the terminal rewards r_f of Eq. (31)."""
+
+    zeta_os: float = 0.02
+    zeta_ou: float = 0.01
+    zeta_b: float = 0.01
+    zeta_e: float = 0.01
+    r_running: float = 0.001  # A = [0, 0]
+    r_timeout: float = -1.0  # A = [0, 1]
+    r_failure: float = -1.0  # A = [1, 0]
+    r_success: float = 1.0  # A = [1, 1]
+
+
+@dataclass
+class LayoutConfig:
+    """How random layouts (start pose, target, obstacles) are drawn. The paper gives none."""
+
+    num_static: int = 6
+    num_moving: int = 0
+    static_radius: Tuple[float, float] = (2.0, 4.0)  # m, uniform
+    moving_radius: Tuple[float, float] = (2.0, 3.0)  # m, uniform
+    moving_speed: Tuple[float, float] = (0.3, 1.0)  # m/s, uniform; direction uniform
+    min_start_target_distance: float = 30.0  # m between start position and target centre
+    boundary_margin: float = 5.0  # m: start and target centres lie this far inside the area
+    start_clearance: float = 4.0  # m: obstacle surface to start >= this (rho_c + rho_s)
+    target_clearance: float = 1.0  # m: obstacle surface to target surface >= this
+    placement: Placement = Placement.corridor
+    corridor_halfwidth: float = 6.0  # m: obstacle centres within this of the start-target segment
+    corridor_span: Tuple[float, float] = (0.15, 0.85)  # fraction of the segment they are drawn on
+    max_attempts: int = 64  # rejection-sampling rounds of 16 candidates before giving up
+
+
+@dataclass
+class ScenarioConfig:
+    """A complete scenario: vehicle, time stepping, area, sensing, reward, layouts, step limit."""
+
+    name: str = "static2d"
+    dim: int = 2
+    max_steps: int = 300  # episode step limit (A = [0, 1] when reached)
+    target_radius: float = 2.0  # phi_b, Table 2
+    max_obstacles: int = 0  # obstacle slots per vehicle; 0 means num_static + num_moving
+    vehicle: VehicleParams = field(default_factory=VehicleParams)
+    integration: IntegrationConfig = field(default_factory=IntegrationConfig)
+    area: AreaConfig = field(default_factory=AreaConfig)
+    sensing: SensingConfig = field(default_factory=SensingConfig)
+    reward: RewardConfig = field(default_factory=RewardConfig)
+    layout: LayoutConfig = field(default_factory=LayoutConfig)
+
+    @property
+    def obstacle_slots(self) -> int:
+        total = self.layout.num_static + self.layout.num_moving
+        return self.max_obstacles if self.max_obstacles > 0 else total
+
+    @property
+    def state_dim(self) -> int:
+        return 26 if self.dim == 3 else 17
+
+    @property
+    def action_dim(self) -> int:
+        return 3 if self.dim == 3 else 2
+
+    @property
+    def area_max(self) -> tuple[float, ...]:
+        a = self.area
+        return (a.x_max, a.y_max, a.z_max) if self.dim == 3 else (a.x_max, a.y_max)
+
+    def validate(self) -> "ScenarioConfig":
+        """Check ranges; raise ``ValueError`` naming the field and the fix. Returns ``self``."""
+
+        def need(ok: bool, message: str) -> None:
+            if not ok:
+                raise ValueError(f"scenario '{self.name}': {message}")
+
+        need(self.dim in (2, 3), f"dim must be 2 or 3, got {self.dim}.")
+        need(self.max_steps >= 1, f"max_steps must be at least 1, got {self.max_steps}.")
+        need(self.target_radius > 0, f"target_radius must be positive, got {self.target_radius}.")
+        self.vehicle.validate()
+        i = self.integration
+        need(i.physics_dt > 0, f"integration.physics_dt must be positive, got {i.physics_dt}.")
+        need(
+            i.control_period >= i.physics_dt,
+            f"integration.control_period ({i.control_period}) must be >= physics_dt "
+            f"({i.physics_dt}).",
+        )
+        ratio = i.control_period / i.physics_dt
+        need(
+            abs(ratio - round(ratio)) < 1e-6,
+            f"integration.control_period ({i.control_period}) must be a whole multiple of "
+            f"physics_dt ({i.physics_dt}).",
+        )
+        need(
+            0 < i.pitch_max < math.pi / 2,
+            f"integration.pitch_max must be in (0, pi/2) rad, got {i.pitch_max}.",
+        )
+        for name in ("x_max", "y_max", "z_max"):
+            need(getattr(self.area, name) > 0, f"area.{name} must be positive.")
+        s = self.sensing
+        need(s.rho_c > 0, f"sensing.rho_c must be positive, got {s.rho_c}.")
+        need(
+            s.rho_max > s.rho_c,
+            f"sensing.rho_max ({s.rho_max}) is the detection range and must exceed the collision "
+            f"radius sensing.rho_c ({s.rho_c}).",
+        )
+        need(s.rho_s >= 0, f"sensing.rho_s must be non-negative, got {s.rho_s}.")
+        lay = self.layout
+        need(lay.num_static >= 0 and lay.num_moving >= 0, "layout.num_static/num_moving must be >= 0.")
+        for name in ("static_radius", "moving_radius", "moving_speed", "corridor_span"):
+            lo, hi = getattr(lay, name)
+            need(0 <= lo <= hi, f"layout.{name} must be [low, high] with 0 <= low <= high, got {[lo, hi]}.")
+        need(lay.static_radius[0] > 0 or lay.num_static == 0, "layout.static_radius must be > 0.")
+        need(lay.moving_radius[0] > 0 or lay.num_moving == 0, "layout.moving_radius must be > 0.")
+        need(lay.corridor_span[1] <= 1, "layout.corridor_span must lie within [0, 1].")
+        need(lay.max_attempts >= 1, "layout.max_attempts must be at least 1.")
+        half = min(self.area_max) / 2
+        need(
+            0 <= lay.boundary_margin < half,
+            f"layout.boundary_margin must be in [0, {half}) m, got {lay.boundary_margin}.",
+        )
+        span = math.dist([lay.boundary_margin] * self.dim, [m - lay.boundary_margin for m in self.area_max])
+        need(
+            lay.min_start_target_distance < span,
+            f"layout.min_start_target_distance ({lay.min_start_target_distance} m) cannot be met "
+            f"inside the area (at most {span:.1f} m); lower it or boundary_margin.",
+        )
+        total = lay.num_static + lay.num_moving
+        need(
+            self.max_obstacles == 0 or self.max_obstacles >= total,
+            f"max_obstacles ({self.max_obstacles}) must be 0 or at least num_static + num_moving ({total}).",
+        )
+        need(self.obstacle_slots >= 1, "a scenario needs at least one obstacle slot; set max_obstacles >= 1.")
+        return self

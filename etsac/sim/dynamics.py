@@ -1,0 +1,116 @@
+"""The AUV model of the paper's Sec. 2.1: kinematics Eq. (1)-(2) and dynamics Eq. (3).
+
+Pure, batched torch functions. Frames: ``eta`` is the pose in the earth-fixed frame O-XYZ
+(metres, radians); ``nu`` is the velocity in the body frame O'-X'Y'Z' (m/s, rad/s); ``tau`` is the
+control force and torques (N, N*m), *not* normalised. Disturbances d are zero (Sec. 2.1).
+
+3D (5 DOF): eta = [x, y, z, theta, psi], nu = [u, v, w, q, r], tau = [tau_u, tau_q, tau_r].
+2D (Sec. 4, "remove the items related to the z-axis"): eta = [x, y, psi], nu = [u, v, r],
+tau = [tau_u, tau_r]; this is the 3D model with z, theta, w and q held at 0.
+
+Nothing here saturates: velocity and pitch limits are applied by the integrator
+(``etsac.sim.integrators``), outside the equations.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from etsac.sim.params import TABLE2, VehicleParams
+
+
+def _damping(x: torch.Tensor, coeffs: tuple[float, float, float]) -> torch.Tensor:
+    """f(x) = a x + b x|x| + c x^3 (Table 2), elementwise."""
+    a, b, c = coeffs
+    return x * (a + x.abs() * b + x * x * c)
+
+
+def rotation_t1(theta: torch.Tensor, psi: torch.Tensor) -> torch.Tensor:
+    """T1(theta, psi), the upper-left 3x3 block of Eq. (2) (Eq. (4)): body -> earth frame.
+
+    Args:
+        theta: pitch, shape (...), rad.
+        psi: yaw, shape (...), rad.
+
+    Returns:
+        Tensor of shape (..., 3, 3) with ``T1 @ [u, v, w] = [x_dot, y_dot, z_dot]``.
+    """
+    ct, st = torch.cos(theta), torch.sin(theta)
+    cp, sp = torch.cos(psi), torch.sin(psi)
+    zero = torch.zeros_like(theta)
+    row0 = torch.stack((ct * cp, -sp, st * cp), dim=-1)
+    row1 = torch.stack((ct * sp, cp, st * sp), dim=-1)
+    row2 = torch.stack((-st, zero, ct), dim=-1)
+    return torch.stack((row0, row1, row2), dim=-2)  # Eq. (2), upper-left block
+
+
+def derivatives(
+    eta: torch.Tensor,
+    nu: torch.Tensor,
+    tau: torch.Tensor,
+    params: VehicleParams | None = None,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Time derivatives of pose and body velocity, exactly Eq. (1)-(3) with d = 0.
+
+    Args:
+        eta: pose, (N, 5) = [x, y, z, theta, psi] in 3D or (N, 3) = [x, y, psi] in 2D; m, rad.
+        nu: body velocity, (N, 5) = [u, v, w, q, r] or (N, 3) = [u, v, r]; m/s, rad/s.
+        tau: control, (N, 3) = [tau_u, tau_q, tau_r] or (N, 2) = [tau_u, tau_r]; N, N*m.
+        params: vehicle constants; ``None`` means the paper's Table 2.
+
+    Returns:
+        ``(eta_dot, nu_dot)`` with the shapes of ``eta`` and ``nu``.
+    """
+    p = TABLE2 if params is None else params
+    dim = eta.shape[-1]
+    if dim not in (3, 5) or nu.shape[-1] != dim or tau.shape[-1] != (dim + 1) // 2:
+        raise ValueError(
+            "derivatives expects eta, nu, tau of widths (5, 5, 3) in 3D or (3, 3, 2) in 2D, "
+            f"got ({eta.shape[-1]}, {nu.shape[-1]}, {tau.shape[-1]})."
+        )
+    if dim == 5:
+        return _derivatives_3d(eta, nu, tau, p)
+    return _derivatives_2d(eta, nu, tau, p)
+
+
+def _derivatives_3d(eta, nu, tau, p: VehicleParams):
+    theta, psi = eta[..., 3], eta[..., 4]
+    u, v, w, q, r = nu.unbind(-1)
+    tau_u, tau_q, tau_r = tau.unbind(-1)
+    ct, st = torch.cos(theta), torch.sin(theta)
+    cp, sp = torch.cos(psi), torch.sin(psi)
+    # Eq. (1)-(2): eta_dot = T(theta, psi) nu
+    x_dot = ct * cp * u - sp * v + st * cp * w
+    y_dot = ct * sp * u + cp * v + st * sp * w
+    z_dot = -st * u + ct * w
+    theta_dot = q
+    psi_dot = r / ct
+    # Eq. (3), d = 0
+    u_dot = (p.m22 * v * r - p.m33 * w * q - _damping(u, p.f_u) + tau_u) / p.m11
+    v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
+    w_dot = (p.m11 * u * q - _damping(w, p.f_w)) / p.m33
+    q_dot = (
+        (p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + tau_q
+    ) / p.m55
+    r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
+    eta_dot = torch.stack((x_dot, y_dot, z_dot, theta_dot, psi_dot), dim=-1)
+    nu_dot = torch.stack((u_dot, v_dot, w_dot, q_dot, r_dot), dim=-1)
+    return eta_dot, nu_dot
+
+
+def _derivatives_2d(eta, nu, tau, p: VehicleParams):
+    psi = eta[..., 2]
+    u, v, r = nu.unbind(-1)
+    tau_u, tau_r = tau.unbind(-1)
+    cp, sp = torch.cos(psi), torch.sin(psi)
+    # Eq. (1)-(2) with theta = 0, w = 0
+    x_dot = cp * u - sp * v
+    y_dot = sp * u + cp * v
+    psi_dot = r
+    # Eq. (3) with w = q = 0, d = 0
+    u_dot = (p.m22 * v * r - _damping(u, p.f_u) + tau_u) / p.m11
+    v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
+    r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
+    eta_dot = torch.stack((x_dot, y_dot, psi_dot), dim=-1)
+    nu_dot = torch.stack((u_dot, v_dot, r_dot), dim=-1)
+    return eta_dot, nu_dot

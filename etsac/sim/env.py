@@ -1,0 +1,272 @@
+"""The batched AUV collision-avoidance environment: N vehicles, each in its own layout, as tensors.
+
+``step`` runs in a fixed order (Algorithm 1, lines 13-25, for every vehicle at once):
+
+1. check the action (shape, finite, in [-1, 1]) and scale it to tau = a * tau_max;
+2. integrate Eq. (1)-(3) over the control period (``etsac.sim.integrators``);
+3. move the obstacles (``etsac.sim.obstacles``);
+4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
+   and the reward r (Eq. (32)) at the new positions;
+5. keep the true final state of every vehicle that finished (``info["final_state"]``);
+6. auto-reset the finished vehicles to fresh random layouts and return their first states.
+
+Terminated (A = [1, 0] or [1, 1]) and truncated (A = [0, 1], the step limit) are kept apart.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import torch
+
+from etsac.sim import rng
+from etsac.sim.config import EventFlags, ScenarioConfig
+from etsac.sim.generator import sample_scenes
+from etsac.sim.geometry import nearest_obstacle, relative_geometry
+from etsac.sim.integrators import integrate, velocity_limits
+from etsac.sim.layouts import Layout, check_layout
+from etsac.sim.obstacles import move_obstacles
+from etsac.sim.reward import reward_components
+from etsac.sim.scene import Scene, scene_from_layouts
+from etsac.sim.state import assemble_state, event_flags, obstacle_terms, state_names, target_distance_scale
+from etsac.sim.terminal import Outcome, terminal_flags
+
+
+class AUVEnv:
+    """N AUVs stepped together. Create with ``etsac.sim.make_env``.
+
+    Attributes:
+        num_envs: N. state_dim: 26 (3D) or 17 (2D). action_dim: 3 or 2.
+        eta: (N, 5|3) poses; nu: (N, 5|3) body velocities; scene: the obstacles and targets.
+        step_count: (N,) steps in the current episode; episode: (N,) episodes started per vehicle.
+
+    Vehicle i draws its random layouts from the stream of seed ``seed + i``: vehicle i of a batch
+    behaves like vehicle 0 of a single-vehicle environment created with that seed.
+    """
+
+    def __init__(self, cfg: ScenarioConfig, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32):
+        if not isinstance(num_envs, int) or num_envs < 1:
+            raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}.")
+        self.cfg = cfg.validate()
+        self.dim = cfg.dim
+        self.num_envs = num_envs
+        self.device = torch.device(device)
+        if self.device.type == "cuda" and not torch.cuda.is_available():
+            raise ValueError("device='cuda' was asked for but torch sees no CUDA device; use device='cpu'.")
+        self.dtype = dtype
+        self.seed = seed
+        self.state_dim = cfg.state_dim
+        self.action_dim = cfg.action_dim
+        self.state_names = state_names(self.dim)
+        self.slots = cfg.obstacle_slots
+        tau_max = cfg.vehicle.tau_max
+        tau = tau_max if self.dim == 3 else (tau_max[0], tau_max[2])  # 2D: tau_u, tau_r
+        self._tau_max = torch.tensor(tau, dtype=dtype, device=self.device)
+        self._nu_max = torch.tensor(velocity_limits(cfg.vehicle, self.dim), dtype=dtype, device=self.device)
+        self._area = torch.tensor(cfg.area_max, dtype=dtype, device=self.device)
+        self._keys = rng.stream_keys(seed + torch.arange(num_envs, device=self.device, dtype=torch.int64))
+        self.episode = torch.full((num_envs,), -1, dtype=torch.int64, device=self.device)
+        self.step_count = torch.zeros(num_envs, dtype=torch.int64, device=self.device)
+        self._latched = torch.zeros(num_envs, 2, dtype=dtype, device=self.device)
+        self._return = torch.zeros(num_envs, dtype=dtype, device=self.device)
+        pose_dim = 5 if self.dim == 3 else 3
+        self.eta = torch.zeros(num_envs, pose_dim, dtype=dtype, device=self.device)
+        self.nu = torch.zeros_like(self.eta)
+        self.scene: Scene | None = None
+        self.state: torch.Tensor | None = None
+
+    # ------------------------------------------------------------------ reset
+    def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
+        """Start new episodes for all vehicles, or for those in ``env_ids``.
+
+        Args:
+            layouts: ``None`` for random layouts, or explicit layouts: one per reset vehicle, or a
+                single one for all of them.
+            env_ids: indices of the vehicles to reset (sequence or (M,) tensor); ``None``: all.
+
+        Returns:
+            The state of every vehicle, (N, state_dim).
+        """
+        if env_ids is None:
+            ids = torch.arange(self.num_envs, device=self.device)
+        else:
+            ids = torch.as_tensor(env_ids, dtype=torch.int64, device=self.device).reshape(-1)
+            if ids.numel() and (int(ids.min()) < 0 or int(ids.max()) >= self.num_envs):
+                raise ValueError(f"env_ids must lie in [0, {self.num_envs - 1}], got {ids.tolist()}.")
+        if self.scene is None and ids.numel() != self.num_envs:
+            raise ValueError("the first reset must reset every vehicle (env_ids=None).")
+        if layouts is not None:
+            layouts = list(layouts)
+            if len(layouts) == 1 and ids.numel() > 1:
+                layouts = layouts * ids.numel()
+            if len(layouts) != ids.numel():
+                raise ValueError(
+                    f"reset got {len(layouts)} layouts for {ids.numel()} vehicles; give one per vehicle or one for all."
+                )
+            for lay in layouts:
+                check_layout(lay, self.dim, self.cfg.area_max, self.cfg.sensing.rho_c, self.slots)
+            scene = scene_from_layouts(layouts, self.slots, self.cfg.area_max, self.device, self.dtype)
+            self.episode[ids] += 1
+        else:
+            self.episode[ids] += 1
+            scene = sample_scenes(self.cfg, self._keys[ids], self.episode[ids], self.dtype)
+        self._start_episodes(ids, scene)
+        return self.state
+
+    def _start_episodes(self, ids: torch.Tensor, scene: Scene) -> None:
+        """Place vehicles ``ids`` in ``scene`` at rest and compute their first states."""
+        if self.scene is None:
+            self.scene = scene
+        else:
+            for name, value in vars(scene).items():
+                getattr(self.scene, name)[ids] = value
+        self.eta[ids] = scene.start_eta
+        self.nu[ids] = 0.0
+        self.step_count[ids] = 0
+        self._latched[ids] = 0.0
+        self._return[ids] = 0.0
+        obs = observe(self.cfg, self.eta[ids], self.nu[ids], self._sub_scene(ids), self.step_count[ids], None, initial=True)
+        if self.cfg.sensing.event_flags == EventFlags.latched:
+            self._latched[ids] = obs["flags"]
+        if self.state is None:
+            self.state = torch.zeros(self.num_envs, self.state_dim, dtype=self.dtype, device=self.device)
+        self.state[ids] = obs["state"]
+
+    def _sub_scene(self, ids: torch.Tensor | None) -> Scene:
+        if ids is None:
+            return self.scene
+        return Scene(**{name: value[ids] for name, value in vars(self.scene).items()})
+
+    # ------------------------------------------------------------------- step
+    def step(self, action: torch.Tensor):
+        """Advance every vehicle by one control period.
+
+        Args:
+            action: (N, action_dim) normalised action in [-1, 1]; tau = action * tau_max.
+
+        Returns:
+            ``(state, reward, terminated, truncated, info)``: (N, state_dim), (N,), (N,) bool,
+            (N,) bool, and a dict with, for every vehicle, ``final_state`` (N, state_dim): the state
+            reached in this step before any auto-reset (the true s' of a finished vehicle),
+            ``outcome`` (N,) int64 ``Outcome`` codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
+            the nearest obstacle's surface distance rho - phi_o in m, ``reward_components`` (dict
+            of (N,) r_o, r_b, r_e, r_f), and ``episode_return`` / ``episode_length`` (N,) of the
+            episode so far (complete where the vehicle finished).
+        """
+        if self.state is None:
+            raise RuntimeError("call env.reset() before env.step().")
+        self._check_action(action)
+        cfg, scene = self.cfg, self.scene
+        action = action.to(device=self.device, dtype=self.dtype)
+        tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
+        self.eta, self.nu = integrate(self.eta, self.nu, tau, cfg.vehicle, cfg.integration, self._nu_max)
+        scene.obstacle_center, scene.obstacle_velocity = move_obstacles(
+            scene.obstacle_center, scene.obstacle_velocity, scene.obstacle_radius, self._area,
+            cfg.integration.control_period,
+        )  # fmt: skip
+        self.step_count += 1
+        latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
+        obs = observe(cfg, self.eta, self.nu, scene, self.step_count, action, latched=latched)
+        if latched is not None:
+            self._latched = obs["flags"]
+        reward = obs["components"]["reward"]
+        self._return += reward
+        outcome = obs["outcome"]
+        truncated = outcome == int(Outcome.timeout)
+        terminated = (outcome != int(Outcome.running)) & ~truncated
+        final_state = obs["state"]
+        info = {
+            "final_state": final_state,
+            "outcome": outcome,
+            "E_d": obs["flags"][:, 0],
+            "E_r": obs["flags"][:, 1],
+            "clearance": obs["clearance"],
+            "reward_components": {k: obs["components"][k] for k in ("r_o", "r_b", "r_e", "r_f")},
+            "episode_return": self._return.clone(),
+            "episode_length": self.step_count.clone(),
+        }
+        self.state = final_state.clone()
+        done = terminated | truncated
+        done_ids = done.nonzero()[:, 0]
+        if done_ids.numel():
+            self.episode[done_ids] += 1
+            scene_new = sample_scenes(cfg, self._keys[done_ids], self.episode[done_ids], self.dtype)
+            self._start_episodes(done_ids, scene_new)
+        return self.state, reward, terminated, truncated, info
+
+    def _check_action(self, action) -> None:
+        if not isinstance(action, torch.Tensor):
+            raise TypeError(f"action must be a torch.Tensor of shape ({self.num_envs}, {self.action_dim}), got {type(action).__name__}.")
+        if action.shape != (self.num_envs, self.action_dim):
+            raise ValueError(f"action must have shape ({self.num_envs}, {self.action_dim}), got {tuple(action.shape)}.")
+        in_range = action.abs() <= 1.0 + 1e-6  # False for NaN as well
+        if not bool(in_range.all()):
+            if not bool(torch.isfinite(action).all()):
+                raise ValueError("action contains NaN or inf; the policy or controller produced invalid values.")
+            raise ValueError(
+                f"action must lie in [-1, 1] (it is scaled to +-tau_max); got values up to {float(action.abs().max()):.4g}."
+            )
+
+
+def observe(
+    cfg: ScenarioConfig,
+    eta: torch.Tensor,
+    nu: torch.Tensor,
+    scene: Scene,
+    step_count: torch.Tensor,
+    action: torch.Tensor | None,
+    latched: torch.Tensor | None = None,
+    initial: bool = False,
+) -> dict:
+    """Compose geometry, flags, terminal states, state and reward for M vehicles (pure function).
+
+    Args:
+        cfg: the scenario. eta, nu: (M, 5|3) pose and velocity. scene: the M vehicles' world.
+        step_count: (M,) steps taken. action: (M, action_dim) normalised action of this step
+            (``None`` at a reset: no reward). latched: (M, 2) flags so far in latched mode, else
+            ``None``. initial: a first state (A = [0, 0], no reward).
+
+    Returns:
+        dict with ``state`` (M, state_dim), ``flags`` (M, 2) = [E_d, E_r], ``clearance`` (M,),
+        ``outcome`` (M,), ``flags_a`` (M, 2) and ``components`` (dict of (M,) rewards, or None).
+    """
+    dim, sensing = cfg.dim, cfg.sensing
+    position = eta[:, :dim]
+    theta = eta[:, 3] if dim == 3 else None
+    psi = eta[:, -1]
+    near = nearest_obstacle(position, theta, psi, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active)
+    e_d, e_r = event_flags(near["surface_nearest"], sensing)  # Eq. (16), (26)
+    flags = torch.stack((e_d, e_r), dim=-1)
+    if latched is not None:
+        flags = torch.maximum(flags, latched)  # Algorithm 1, lines 18-23: flags only ever set to 1
+        e_d, e_r = flags[:, 0], flags[:, 1]
+    rho_bar_o, beta_o, alpha_o = obstacle_terms(e_d, near["surface_nearest"], near["beta"], near["alpha"], sensing)
+    rho_target, beta_b, alpha_b = relative_geometry(position, theta, psi, scene.target_center)  # Eq. (5)-(8)
+    rho_bar_b = rho_target / target_distance_scale(cfg.area_max, scene.target_radius)  # Eq. (22)
+    if initial:
+        flags_a = torch.zeros(eta.shape[0], 2, dtype=eta.dtype, device=eta.device)  # Algorithm 1, line 9
+        outcome = torch.zeros_like(step_count)
+    else:
+        area = torch.tensor(cfg.area_max, dtype=eta.dtype, device=eta.device)
+        flags_a, outcome = terminal_flags(
+            near["surface"], scene.obstacle_moving, position, area, rho_target, scene.target_radius,
+            step_count, cfg.max_steps, sensing.rho_c,
+        )  # fmt: skip
+    v = cfg.vehicle
+    state = assemble_state(
+        dim, eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, e_d, e_r, rho_bar_o, beta_o, alpha_o,
+        rho_bar_b, beta_b, alpha_b, flags_a,
+    )  # fmt: skip
+    components = None
+    if action is not None:
+        components = reward_components(
+            e_r, rho_bar_o, beta_o, alpha_o, rho_bar_b, beta_b, alpha_b, action, flags_a, cfg.reward
+        )
+    return {
+        "state": state,
+        "flags": flags,
+        "clearance": near["surface_nearest"],
+        "outcome": outcome,
+        "flags_a": flags_a,
+        "components": components,
+    }

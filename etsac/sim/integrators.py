@@ -1,0 +1,103 @@
+"""Time integration of Eq. (1)-(3) over one control period, with the limits the paper implies.
+
+The paper gives no integration scheme (SPEC section 1, open). etsac holds the action constant over
+the control period and takes ``control_period / physics_dt`` steps of classical RK4 (default) or
+explicit Euler. After every step it applies, outside the equations of motion:
+
+* velocity saturation (optional, on by default): |u|, |v|, |w| <= v_max, |q| <= q_max,
+  |r| <= r_max, the maxima that Eq. (12)-(13) normalise by;
+* the pitch bound |theta| <= pitch_max < pi/2, which keeps psi_dot = r / cos(theta) finite; at
+  the bound, a pitch rate q that would push further is set to 0;
+* yaw wrapped to [-pi, pi).
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from etsac.sim.config import IntegrationConfig, Integrator
+from etsac.sim.dynamics import derivatives
+from etsac.sim.params import VehicleParams
+
+
+def rk4_step(eta, nu, tau, params: VehicleParams, dt: float):
+    """One classical Runge-Kutta step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s."""
+    k1_eta, k1_nu = derivatives(eta, nu, tau, params)
+    k2_eta, k2_nu = derivatives(eta + 0.5 * dt * k1_eta, nu + 0.5 * dt * k1_nu, tau, params)
+    k3_eta, k3_nu = derivatives(eta + 0.5 * dt * k2_eta, nu + 0.5 * dt * k2_nu, tau, params)
+    k4_eta, k4_nu = derivatives(eta + dt * k3_eta, nu + dt * k3_nu, tau, params)
+    eta = eta + (dt / 6.0) * (k1_eta + 2.0 * (k2_eta + k3_eta) + k4_eta)
+    nu = nu + (dt / 6.0) * (k1_nu + 2.0 * (k2_nu + k3_nu) + k4_nu)
+    return eta, nu
+
+
+def euler_step(eta, nu, tau, params: VehicleParams, dt: float):
+    """One explicit Euler step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s."""
+    eta_dot, nu_dot = derivatives(eta, nu, tau, params)
+    return eta + dt * eta_dot, nu + dt * nu_dot
+
+
+def velocity_limits(params: VehicleParams, dim: int) -> tuple[float, ...]:
+    """Saturation bounds of nu: (v, v, v, q, r) maxima in 3D, (v, v, r) in 2D."""
+    if dim == 3:
+        return (params.v_max, params.v_max, params.v_max, params.q_max, params.r_max)
+    return (params.v_max, params.v_max, params.r_max)
+
+
+def apply_limits(eta, nu, params: VehicleParams, cfg: IntegrationConfig, nu_max: torch.Tensor | None):
+    """Velocity saturation, pitch bound and yaw wrap (see module docstring).
+
+    Args:
+        eta: (N, 5) or (N, 3) pose; nu: (N, 5) or (N, 3) body velocity.
+        nu_max: (5,) or (3,) saturation bounds on nu's device, or ``None`` for no saturation.
+    """
+    if nu_max is not None:
+        nu = torch.maximum(torch.minimum(nu, nu_max), -nu_max)
+    yaw_index = eta.shape[-1] - 1
+    psi = torch.remainder(eta[:, yaw_index] + math.pi, 2.0 * math.pi) - math.pi
+    if eta.shape[-1] == 5:
+        theta = eta[:, 3].clamp(-cfg.pitch_max, cfg.pitch_max)
+        q = nu[:, 3]
+        pushing_out = ((theta >= cfg.pitch_max) & (q > 0)) | ((theta <= -cfg.pitch_max) & (q < 0))
+        q = torch.where(pushing_out, torch.zeros_like(q), q)
+        eta = torch.cat((eta[:, :3], theta[:, None], psi[:, None]), dim=1)
+        nu = torch.cat((nu[:, :3], q[:, None], nu[:, 4:]), dim=1)
+    else:
+        eta = torch.cat((eta[:, :2], psi[:, None]), dim=1)
+    return eta, nu
+
+
+def integrate(
+    eta: torch.Tensor,
+    nu: torch.Tensor,
+    tau: torch.Tensor,
+    params: VehicleParams,
+    cfg: IntegrationConfig,
+    nu_max: torch.Tensor | None = None,
+    apply_bounds: bool = True,
+):
+    """Advance the vehicles over one control period with the action held.
+
+    Args:
+        eta: (N, 5) or (N, 3) pose, m and rad, earth frame.
+        nu: (N, 5) or (N, 3) body velocity, m/s and rad/s.
+        tau: (N, 3) or (N, 2) control force/torques, N and N*m (already scaled by tau_max).
+        params: vehicle constants; cfg: the scheme, steps and limits.
+        nu_max: saturation bounds (see ``velocity_limits``); required when
+            ``cfg.saturate_velocity`` and ``apply_bounds`` are set.
+        apply_bounds: ``False`` integrates the bare equations (used by the accuracy test).
+
+    Returns:
+        ``(eta, nu)`` after ``cfg.control_period`` seconds.
+    """
+    step = rk4_step if cfg.method == Integrator.rk4 else euler_step
+    saturation = nu_max if (apply_bounds and cfg.saturate_velocity) else None
+    if saturation is None and apply_bounds and cfg.saturate_velocity:
+        raise ValueError("integrate needs nu_max when cfg.saturate_velocity is set.")
+    for _ in range(cfg.substeps()):
+        eta, nu = step(eta, nu, tau, params, cfg.physics_dt)
+        if apply_bounds:
+            eta, nu = apply_limits(eta, nu, params, cfg, saturation)
+    return eta, nu

@@ -1,0 +1,58 @@
+"""The reward of Eq. (26)-(32), r = r_o + r_b + r_e + r_f, returned with its components.
+
+Pure function of (N,) tensors; angles in rad. In 2D the beta terms are dropped (SPEC section 5).
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from etsac.sim.config import RewardConfig
+
+
+def terminal_reward(flags_a: torch.Tensor, cfg: RewardConfig) -> torch.Tensor:
+    """r_f of Eq. (31) from the terminal flags A (N, 2) of Table 1 (float 0/1); shape (N,)."""
+    a0, a1 = flags_a[:, 0], flags_a[:, 1]
+    running = (1 - a0) * (1 - a1) * cfg.r_running  # A = [0, 0]
+    timeout = (1 - a0) * a1 * cfg.r_timeout  # A = [0, 1]
+    failure = a0 * (1 - a1) * cfg.r_failure  # A = [1, 0]
+    success = a0 * a1 * cfg.r_success  # A = [1, 1]
+    return running + timeout + failure + success  # Eq. (31)
+
+
+def reward_components(
+    e_r: torch.Tensor,
+    rho_bar_o: torch.Tensor,
+    beta_o: torch.Tensor | None,
+    alpha_o: torch.Tensor,
+    rho_bar_b: torch.Tensor,
+    beta_b: torch.Tensor | None,
+    alpha_b: torch.Tensor,
+    action: torch.Tensor,
+    flags_a: torch.Tensor,
+    cfg: RewardConfig,
+) -> dict[str, torch.Tensor]:
+    """All reward terms for one step.
+
+    Args:
+        e_r: (N,) unsafe-area flag of Eq. (26). rho_bar_o, beta_o, alpha_o: Eq. (18)-(20) terms of
+            the nearest obstacle (beta ``None`` in 2D). rho_bar_b, beta_b, alpha_b: Eq. (22)-(23)
+            terms of the target. action: (N, 3) or (N, 2) normalised action tau / tau_max in
+            [-1, 1]. flags_a: (N, 2) terminal flags A.
+
+    Returns:
+        dict of (N,) tensors ``r_o``, ``r_b``, ``r_e``, ``r_f`` and their sum ``reward``.
+    """
+    zeta_oe = cfg.zeta_os + e_r * cfg.zeta_ou  # Eq. (27)
+    obstacle_sum = (1 - rho_bar_o) + (1 - alpha_o.abs() / math.pi)
+    target_sum = rho_bar_b + alpha_b.abs() / math.pi
+    if beta_o is not None:
+        obstacle_sum = obstacle_sum + (1 - 2 * beta_o.abs() / math.pi)
+        target_sum = target_sum + 2 * beta_b.abs() / math.pi
+    r_o = -zeta_oe * obstacle_sum  # Eq. (28); 0 when nothing is detected
+    r_b = -cfg.zeta_b * target_sum  # Eq. (29)
+    r_e = -cfg.zeta_e * (action * action).sum(dim=-1)  # Eq. (30)
+    r_f = terminal_reward(flags_a, cfg)  # Eq. (31)
+    return {"r_o": r_o, "r_b": r_b, "r_e": r_e, "r_f": r_f, "reward": r_o + r_b + r_e + r_f}  # Eq. (32)

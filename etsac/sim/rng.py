@@ -1,0 +1,54 @@
+"""Counter-based random numbers: one independent stream per vehicle, batched, on any device.
+
+A layout drawn for vehicle i depends only on (its seed, its episode index, the draw index), never
+on how many other vehicles share the batch or which of them reset in the same step. That is what
+makes a batch of N reproduce N single runs with the matching seeds, and it needs no
+``torch.Generator`` per vehicle.
+
+The mixer is a 32-bit integer hash (xor-shift-multiply, in the style of Wang/lowbias32) computed in
+int64 with multipliers below 2**31, so every product stays below 2**63 and no overflow occurs.
+"""
+
+from __future__ import annotations
+
+import torch
+
+_MASK32 = 0xFFFFFFFF
+_MUL_A = 0x7FEB352D
+_MUL_B = 0x5BD1E995
+_GOLDEN = 0x9E3779B9
+
+
+def mix32(x: torch.Tensor) -> torch.Tensor:
+    """Hash int64 values in [0, 2**32) to int64 values in [0, 2**32), elementwise."""
+    x = x & _MASK32
+    x = x ^ (x >> 16)
+    x = (x * _MUL_A) & _MASK32
+    x = x ^ (x >> 15)
+    x = (x * _MUL_B) & _MASK32
+    x = x ^ (x >> 16)
+    return x
+
+
+def stream_keys(seeds: torch.Tensor) -> torch.Tensor:
+    """Per-vehicle stream keys from integer seeds, shape (N,) int64 -> (N,) int64."""
+    low = seeds & _MASK32
+    high = (seeds >> 32) & _MASK32
+    return mix32(low ^ mix32(high + _GOLDEN))
+
+
+def uniform(keys: torch.Tensor, episode: torch.Tensor, counters: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
+    """Uniform samples in [0, 1) for each vehicle's stream.
+
+    Args:
+        keys: (N,) int64 stream keys from ``stream_keys``.
+        episode: (N,) int64 episode index of each vehicle (its own reset count).
+        counters: (M,) int64 draw indices, the same for every vehicle.
+        dtype: floating dtype of the result.
+
+    Returns:
+        (N, M) tensor; entry (i, j) depends only on ``keys[i], episode[i], counters[j]``.
+    """
+    episode_key = mix32(keys ^ mix32(episode + _GOLDEN))  # (N,)
+    bits = mix32(episode_key[:, None] ^ mix32(counters[None, :] * 2 + 1))  # (N, M)
+    return (bits >> 8).to(dtype) * (1.0 / 16777216.0)  # 24 random bits -> [0, 1)

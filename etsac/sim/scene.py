@@ -1,0 +1,73 @@
+"""The world of a batch of vehicles as tensors, and its construction from explicit layouts."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+
+from etsac.sim.layouts import Layout
+
+
+@dataclass
+class Scene:
+    """World tensors of M vehicles (one layout each); d = 2 or 3, K obstacle slots.
+
+    Attributes:
+        start_eta: (M, 5) [x, y, z, theta, psi] or (M, 3) [x, y, psi], m and rad.
+        target_center: (M, d), m. target_radius: (M,), m.
+        obstacle_center: (M, K, d), m. obstacle_radius: (M, K), m (0 in empty slots).
+        obstacle_velocity: (M, K, d), m/s. obstacle_active, obstacle_moving: (M, K) bool.
+    """
+
+    start_eta: torch.Tensor
+    target_center: torch.Tensor
+    target_radius: torch.Tensor
+    obstacle_center: torch.Tensor
+    obstacle_radius: torch.Tensor
+    obstacle_velocity: torch.Tensor
+    obstacle_active: torch.Tensor
+    obstacle_moving: torch.Tensor
+
+
+def scene_from_layouts(
+    layouts: list[Layout], slots: int, area_max: tuple[float, ...], device, dtype=torch.float32
+) -> Scene:
+    """Stack explicit layouts into a ``Scene`` with ``slots`` obstacle slots (empty slots padded).
+
+    Layouts must already have passed ``etsac.sim.layouts.check_layout``.
+    """
+    m, dim = len(layouts), layouts[0].dim
+    centre_of_area = [a / 2 for a in area_max]
+    start, target, target_radius = [], [], []
+    center = [[centre_of_area] * slots for _ in range(m)]
+    radius = [[0.0] * slots for _ in range(m)]
+    velocity = [[[0.0] * dim] * slots for _ in range(m)]
+    active = [[False] * slots for _ in range(m)]
+    moving = [[False] * slots for _ in range(m)]
+    for i, lay in enumerate(layouts):
+        pose = list(lay.start_position)
+        pose += [lay.start_pitch, lay.start_heading] if dim == 3 else [lay.start_heading]
+        start.append(pose)
+        target.append(list(lay.target_center))
+        target_radius.append(lay.target_radius)
+        for k, o in enumerate(lay.obstacles):
+            center[i][k] = list(o.center)
+            radius[i][k] = o.radius
+            velocity[i][k] = list(o.velocity) if o.velocity is not None else [0.0] * dim
+            active[i][k] = True
+            moving[i][k] = o.moving
+
+    def as_tensor(values, kind=dtype):
+        return torch.tensor(values, dtype=kind, device=device)
+
+    return Scene(
+        start_eta=as_tensor(start),
+        target_center=as_tensor(target),
+        target_radius=as_tensor(target_radius),
+        obstacle_center=as_tensor(center),
+        obstacle_radius=as_tensor(radius),
+        obstacle_velocity=as_tensor(velocity),
+        obstacle_active=as_tensor(active, torch.bool),
+        obstacle_moving=as_tensor(moving, torch.bool),
+    )
