@@ -1,0 +1,70 @@
+"""Typed configuration of the SAC learner (paper Sec. 3.3, Table 2; SPEC section 6).
+
+Also the Hydra schema of the ``agent`` config group. The learner knows nothing of AUVs: state and
+action sizes come from the environment at construction time.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import List
+
+
+class Activation(Enum):
+    relu = "relu"
+    tanh = "tanh"
+    elu = "elu"
+
+
+@dataclass
+class SACConfig:
+    """Hyperparameters of ET-SAC. Defaults are the paper's 2D values (Table 2).
+
+    ``target_entropy`` is H0 of Eq. (45) (-0.5 in 2D, -3.0 in 3D). ``buffer_capacity`` is B and
+    ``batch_size`` is b_s. ``learning_starts`` = 0 means "when the buffer is full" (Algorithm 1,
+    line 26: |D| == B); a positive value starts updates once |D| reaches it.
+    """
+
+    actor_hidden: List[int] = field(default_factory=lambda: [320, 320, 160])
+    critic_hidden: List[int] = field(default_factory=lambda: [320, 320, 160, 80])
+    activation: Activation = Activation.relu
+    actor_lr: float = 3e-4  # lambda_omega
+    critic_lr: float = 3e-4  # lambda_theta
+    alpha_lr: float = 3e-4  # lambda_alpha
+    gamma: float = 0.99
+    tau: float = 0.005  # soft update weight rho of Eq. (39)
+    init_alpha: float = 1.0  # initial temperature alpha_0 (open point)
+    target_entropy: float = -0.5  # H0
+    log_std_min: float = -20.0  # bounds of ln(sigma) (open point)
+    log_std_max: float = 2.0
+    batch_size: int = 64  # b_s
+    buffer_capacity: int = 50_000  # B
+    learning_starts: int = 0  # 0: when |D| == B (the paper)
+    updates_per_step: int = 1  # U gradient updates per environment step
+    bootstrap_on_truncation: bool = False  # False: the paper's done on every terminal
+    fused_critic: bool = True  # the twin critics as one batched network (same maths)
+    fused_adam: bool = True  # torch's fused/foreach Adam where available (same maths)
+
+    def validate(self) -> "SACConfig":
+        def need(ok: bool, message: str) -> None:
+            if not ok:
+                raise ValueError(f"agent: {message}")
+
+        need(len(self.actor_hidden) >= 1 and all(h >= 1 for h in self.actor_hidden),
+             f"actor_hidden must be a non-empty list of positive sizes, got {self.actor_hidden}.")
+        need(len(self.critic_hidden) >= 1 and all(h >= 1 for h in self.critic_hidden),
+             f"critic_hidden must be a non-empty list of positive sizes, got {self.critic_hidden}.")
+        for name in ("actor_lr", "critic_lr", "alpha_lr", "init_alpha"):
+            need(getattr(self, name) > 0, f"{name} must be positive, got {getattr(self, name)}.")
+        need(0 < self.gamma <= 1, f"gamma must be in (0, 1], got {self.gamma}.")
+        need(0 < self.tau <= 1, f"tau must be in (0, 1], got {self.tau}.")
+        need(self.log_std_min < self.log_std_max,
+             f"log_std_min ({self.log_std_min}) must be below log_std_max ({self.log_std_max}).")
+        need(self.batch_size >= 1, f"batch_size must be at least 1, got {self.batch_size}.")
+        need(self.buffer_capacity >= self.batch_size,
+             f"buffer_capacity ({self.buffer_capacity}) must be at least batch_size ({self.batch_size}).")
+        need(0 <= self.learning_starts <= self.buffer_capacity,
+             f"learning_starts must be in [0, buffer_capacity], got {self.learning_starts}.")
+        need(self.updates_per_step >= 1, f"updates_per_step must be at least 1, got {self.updates_per_step}.")
+        return self
