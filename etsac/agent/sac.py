@@ -1,0 +1,246 @@
+"""Soft actor-critic (paper Sec. 3.3; Algorithm 1, lines 2-3 and 27-32).
+
+The maths lives in small pure functions (one per equation) that ``SAC.update`` calls in the order
+of Algorithm 1: critic step (Eq. (35)-(38)), actor step (Eq. (41)-(44)), temperature step
+(Eq. (45)-(47)), soft target update (Eq. (39)).
+
+Temperature: the learner optimises ``log_alpha`` with alpha = exp(log_alpha), which keeps alpha
+positive without clipping. The loss is Eq. (45) evaluated at that alpha, so its gradient with
+respect to log_alpha is alpha times Eq. (46): the same sign and the same fixed point (policy
+entropy equal to H0), a step size scaled by alpha.
+
+Done flag: ``done = terminated OR (truncated AND NOT bootstrap_on_truncation)``. The paper's
+Algorithm 1 (lines 15-17) ends bootstrapping at every terminal A != [0, 0], the step limit
+included (``bootstrap_on_truncation=False``, the default); True bootstraps through the step limit.
+
+Speed: ``update`` calls no ``.item()`` and makes no host synchronisation; the actor loss backward
+skips the critics' weight gradients; the temperature step reuses the actor step's log-probs;
+``fused_critic`` and ``fused_adam`` switch on faster kernels over the same maths.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import math
+from typing import Iterable, Iterator
+
+import torch
+from torch import nn
+
+from etsac.agent.config import SACConfig
+from etsac.agent.networks import FusedTwinCritic, SquashedGaussianActor, TwinCritic
+
+
+# --- The equations, as pure functions on (N,) tensors --------------------------------------------
+
+def done_mask(terminated: torch.Tensor, truncated: torch.Tensor, bootstrap_on_truncation: bool) -> torch.Tensor:
+    """(N,) bool: where the target of Eq. (35) must not bootstrap from s'.
+
+    Terminated transitions never bootstrap; truncated ones (step limit) only stop bootstrapping
+    when ``bootstrap_on_truncation`` is False (the paper: every terminal is done)."""
+    if bootstrap_on_truncation:
+        return terminated
+    return terminated | truncated
+
+
+def soft_q_target(reward: torch.Tensor, done: torch.Tensor, next_q1: torch.Tensor, next_q2: torch.Tensor,
+                  next_log_prob: torch.Tensor, alpha: torch.Tensor | float, gamma: float) -> torch.Tensor:
+    """y = r + gamma (1 - done) (min_k Q_target_k(s', a') - alpha log pi(a' | s')), Eq. (35).
+
+    All (N,) tensors (``done`` bool), a' ~ pi(. | s') from the current policy; returns y (N,)."""
+    soft_value = torch.minimum(next_q1, next_q2) - alpha * next_log_prob  # Eq. (34) with the twin min
+    return reward + gamma * (~done).to(reward.dtype) * soft_value  # Eq. (35)
+
+
+def critic_loss(q1: torch.Tensor, q2: torch.Tensor, target_q: torch.Tensor) -> torch.Tensor:
+    """J_Q(theta_1) + J_Q(theta_2), each the mean of 1/2 (Q_k(s, a) - y)^2 over the batch, Eq. (36)."""
+    return 0.5 * (q1 - target_q).square().mean() + 0.5 * (q2 - target_q).square().mean()  # Eq. (36)
+
+
+def actor_loss(log_prob: torch.Tensor, q1: torch.Tensor, q2: torch.Tensor, alpha: torch.Tensor | float) -> torch.Tensor:
+    """J_pi(omega) = mean(alpha log pi(a | s) - min_k Q_k(s, a)), a = f_omega(chi; s), Eq. (42)."""
+    return (alpha * log_prob - torch.minimum(q1, q2)).mean()  # Eq. (42)
+
+
+def alpha_loss(log_alpha: torch.Tensor, log_prob: torch.Tensor, target_entropy: float) -> torch.Tensor:
+    """J(alpha) = mean(-alpha log pi(a | s) - alpha H0) at alpha = exp(log_alpha), Eq. (45).
+
+    ``log_prob`` (N,) is treated as a constant (detached). d J / d log_alpha = alpha (-mean log pi
+    - H0) = alpha x Eq. (46): negative when the entropy -mean log pi is below H0, so a descent
+    step raises alpha."""
+    return -log_alpha.exp() * (log_prob.detach().mean() + target_entropy)  # Eq. (45)
+
+
+@torch.no_grad()
+def soft_update_(target: list[torch.Tensor], online: list[torch.Tensor], tau: float) -> None:
+    """theta_bar <- tau theta + (1 - tau) theta_bar in place, for every pair, Eq. (39)."""
+    torch._foreach_lerp_(target, online, tau)  # theta_bar + tau (theta - theta_bar), Eq. (39)
+
+
+# --- Helpers ----------------------------------------------------------------------------------
+
+@contextlib.contextmanager
+def frozen(parameters: Iterable[nn.Parameter]) -> Iterator[None]:
+    """Parameters record no autograd history inside the block; gradients still flow through them
+    to their inputs (the actor loss reaches the action through the critic, not the critic's weights)."""
+    parameters = list(parameters)
+    flags = [p.requires_grad for p in parameters]
+    for p in parameters:
+        p.requires_grad_(False)
+    try:
+        yield
+    finally:
+        for p, flag in zip(parameters, flags):
+            p.requires_grad_(flag)
+
+
+def make_adam(parameters: Iterable[nn.Parameter], lr: float, fused: bool) -> tuple[torch.optim.Adam, str]:
+    """Adam and the name of its implementation.
+
+    ``fused=True``: ``Adam(fused=True)`` where torch has a fused kernel for the parameters' device
+    and dtype, otherwise ``Adam(foreach=True)`` (the multi-tensor kernels); ``fused=False``: the
+    plain per-parameter loop. All three compute the same update."""
+    parameters = list(parameters)
+    if not fused:
+        return torch.optim.Adam(parameters, lr=lr, foreach=False, fused=False), "for-loop"
+    try:
+        return torch.optim.Adam(parameters, lr=lr, fused=True), "fused"
+    except RuntimeError:  # torch raises this when the device or dtype has no fused Adam kernel
+        return torch.optim.Adam(parameters, lr=lr, foreach=True), "foreach"
+
+
+# --- The agent --------------------------------------------------------------------------------
+
+class SAC:
+    """The SAC learner: policy pi_omega, twin critics Q_theta1/2, their targets, and alpha.
+
+    Args:
+        state_dim: S. action_dim: A (actions in [-1, 1]^A). cfg: the ``SACConfig`` (validated).
+        device: where every network and optimizer state lives. dtype: float32 (default) or float64.
+
+    Attributes:
+        actor: ``SquashedGaussianActor`` (``forward(state) -> (mean, log_std)``).
+        critic, critic_target: ``TwinCritic`` or ``FusedTwinCritic`` (``cfg.fused_critic``).
+        log_alpha: 0-dim tensor, alpha = exp(log_alpha).
+        optimizer_implementation: "fused", "foreach" or "for-loop" (see ``make_adam``).
+    """
+
+    def __init__(self, state_dim: int, action_dim: int, cfg: SACConfig, device="cpu", dtype=torch.float32):
+        self.cfg = cfg.validate()
+        self.state_dim = state_dim
+        self.action_dim = action_dim
+        self.device = torch.device(device)
+        self.dtype = dtype
+        # Algorithm 1, line 2: random theta_1, theta_2, omega (PyTorch's default layer init).
+        self.actor = SquashedGaussianActor(state_dim, action_dim, cfg.actor_hidden, cfg.activation,
+                                           cfg.log_std_min, cfg.log_std_max).to(self.device, dtype)
+        critic_class = FusedTwinCritic if cfg.fused_critic else TwinCritic
+        self.critic = critic_class(state_dim, action_dim, cfg.critic_hidden, cfg.activation).to(self.device, dtype)
+        # Algorithm 1, line 3: theta_bar_k <- theta_k.
+        self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
+        self.log_alpha = torch.tensor(math.log(cfg.init_alpha), device=self.device, dtype=dtype, requires_grad=True)
+        self.actor_optimizer, self.optimizer_implementation = make_adam(self.actor.parameters(), cfg.actor_lr,
+                                                                        cfg.fused_adam)
+        self.critic_optimizer, _ = make_adam(self.critic.parameters(), cfg.critic_lr, cfg.fused_adam)
+        self.alpha_optimizer, _ = make_adam([self.log_alpha], cfg.alpha_lr, cfg.fused_adam)
+        self._critic_parameters = list(self.critic.parameters())
+        self._target_parameters = list(self.critic_target.parameters())
+
+    @property
+    def alpha(self) -> torch.Tensor:
+        """The temperature alpha = exp(log_alpha), a detached 0-dim tensor."""
+        return self.log_alpha.detach().exp()
+
+    @torch.no_grad()
+    def act(self, state: torch.Tensor, deterministic: bool = False) -> torch.Tensor:
+        """Actions (N, A) in [-1, 1] for states (N, S) (Algorithm 1, lines 12-13): sampled with
+        torch's global RNG, or tanh(mean) when ``deterministic``."""
+        if deterministic:
+            return self.actor.deterministic(state)
+        return self.actor.sample(state)[0]
+
+    def update(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+        """One gradient update on a sampled minibatch (Algorithm 1, lines 28-32).
+
+        Args:
+            batch: ``ReplayBuffer.sample`` output: state, next_state (N, S); action (N, A);
+                reward, terminated, truncated (N,).
+        Returns:
+            metric name -> detached 0-dim tensor: loss/critic, loss/actor, loss/alpha, sac/alpha
+            (the alpha used in this update), sac/entropy (-mean log pi), sac/q1, sac/q2 (batch
+            means of the online critics), sac/target_q (batch mean of y).
+        """
+        cfg = self.cfg
+        state, action, reward, next_state = batch["state"], batch["action"], batch["reward"], batch["next_state"]
+        done = done_mask(batch["terminated"], batch["truncated"], cfg.bootstrap_on_truncation)
+        alpha = self.log_alpha.detach().exp()
+
+        # Algorithm 1, line 29: theta_k <- theta_k - lambda_theta grad J_Q(theta_k), Eq. (38).
+        with torch.no_grad():
+            next_action, next_log_prob = self.actor.sample(next_state)  # a' ~ pi_omega(. | s')
+            next_q1, next_q2 = self.critic_target(next_state, next_action)
+            target_q = soft_q_target(reward, done, next_q1, next_q2, next_log_prob, alpha, cfg.gamma)  # Eq. (35)
+        q1, q2 = self.critic(state, action)
+        loss_critic = critic_loss(q1, q2, target_q)  # Eq. (36)
+        self.critic_optimizer.zero_grad(set_to_none=True)
+        loss_critic.backward()  # Eq. (37)
+        self.critic_optimizer.step()  # Eq. (38)
+
+        # Algorithm 1, line 30: omega <- omega - lambda_omega grad J_pi(omega), Eq. (44).
+        new_action, log_prob = self.actor.sample(state)  # a = f_omega(chi; s), Eq. (41)
+        with frozen(self._critic_parameters):  # the actor loss moves omega only, not theta_k
+            new_q1, new_q2 = self.critic(state, new_action)
+        loss_actor = actor_loss(log_prob, new_q1, new_q2, alpha)  # Eq. (42)
+        self.actor_optimizer.zero_grad(set_to_none=True)
+        loss_actor.backward()  # Eq. (43)
+        self.actor_optimizer.step()  # Eq. (44)
+
+        # Algorithm 1, line 31: alpha <- alpha - lambda_alpha grad J(alpha), Eq. (47).
+        log_prob = log_prob.detach()  # the actor step's log-probs, reused
+        loss_alpha = alpha_loss(self.log_alpha, log_prob, cfg.target_entropy)  # Eq. (45)
+        self.alpha_optimizer.zero_grad(set_to_none=True)
+        loss_alpha.backward()  # Eq. (46), times alpha (log_alpha parameterisation)
+        self.alpha_optimizer.step()  # Eq. (47)
+
+        # Algorithm 1, line 32: theta_bar_k <- rho theta_k + (1 - rho) theta_bar_k, Eq. (39).
+        soft_update_(self._target_parameters, self._critic_parameters, cfg.tau)
+
+        return {
+            "loss/critic": loss_critic.detach(),
+            "loss/actor": loss_actor.detach(),
+            "loss/alpha": loss_alpha.detach(),
+            "sac/alpha": alpha,
+            "sac/entropy": -log_prob.mean(),
+            "sac/q1": q1.detach().mean(),
+            "sac/q2": q2.detach().mean(),
+            "sac/target_q": target_q.mean(),
+        }
+
+    def state_dict(self) -> dict:
+        """Every network, target network, optimizer state and log_alpha (tensors, not copies)."""
+        return {
+            "critic_layout": "fused" if self.cfg.fused_critic else "reference",
+            "actor": self.actor.state_dict(),
+            "critic": self.critic.state_dict(),
+            "critic_target": self.critic_target.state_dict(),
+            "log_alpha": self.log_alpha.detach(),
+            "actor_optimizer": self.actor_optimizer.state_dict(),
+            "critic_optimizer": self.critic_optimizer.state_dict(),
+            "alpha_optimizer": self.alpha_optimizer.state_dict(),
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        """Restore a ``state_dict``; the critic layout (cfg.fused_critic) must match the saved one."""
+        layout = "fused" if self.cfg.fused_critic else "reference"
+        if state["critic_layout"] != layout:
+            raise ValueError(f"The saved agent has a {state['critic_layout']} critic but this one is {layout}; "
+                             f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it.")
+        self.actor.load_state_dict(state["actor"])
+        self.critic.load_state_dict(state["critic"])
+        self.critic_target.load_state_dict(state["critic_target"])
+        with torch.no_grad():
+            self.log_alpha.copy_(state["log_alpha"])
+        self.actor_optimizer.load_state_dict(state["actor_optimizer"])
+        self.critic_optimizer.load_state_dict(state["critic_optimizer"])
+        self.alpha_optimizer.load_state_dict(state["alpha_optimizer"])
