@@ -1,0 +1,33 @@
+# Root config of `python -m etsac.train` (schema: etsac/config.py TrainConfig).
+# Per-dimension values follow the scenario: ${by_dim:${scenario.dim},<2D>,<3D>}.
+# Every field is documented in docs/configuration.md.
+defaults:
+  - train_schema
+  - _self_
+  - scenario: static2d
+  - agent: sac
+  - preset: paper
+
+seed: 0
+device: cpu
+num_envs: 1
+total_steps: ${by_dim:${scenario.dim},150000,300000}  # C_max: not in the paper (open point)
+eval_every: ${by_dim:${scenario.dim},1000,3000}  # Sec. 4: "10 evaluations every 1000 / 3000 time steps"
+eval_episodes: 10
+eval_seed_offset: 10000000
+log_every: 1000
+checkpoint_every: 10000
+save_buffer: false
+resume: null
+torch_threads: 1
+tensorboard: true
+figure_every: 10
+progress: true
+progress_interval_s: 30.0
+
+# A new run writes into outputs/<date>/<time>/; `resume=<run dir>` continues in that directory
+# (its Hydra files then go to .hydra_resume/<date_time>/ so the original .hydra/ is kept).
+hydra:
+  run:
+    dir: ${if_set:${resume},${resume},outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}}
+  output_subdir: ${if_set:${resume},.hydra_resume/${now:%Y-%m-%d_%H-%M-%S},.hydra}

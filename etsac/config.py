@@ -1,0 +1,194 @@
+"""The root configuration of a training run: the typed schema, its resolvers and its validation.
+
+``TrainConfig`` is the schema Hydra composes ``conf/config.yaml`` against: ``scenario`` is a
+``ScenarioConfig`` (etsac/sim/config.py), ``agent`` a ``SACConfig`` (etsac/agent/config.py), and the
+remaining fields describe the run (seed, steps, evaluation, logging, checkpoints). Importing this
+module registers the schema in Hydra's ConfigStore and the OmegaConf resolvers the YAML files use:
+
+- ``${by_dim:${scenario.dim},v2,v3}``: ``v2`` in a 2D scenario, ``v3`` in a 3D one (Table 2 gives
+  B, b_s and H0 per dimension), so ``scenario=static3d`` alone switches them while an explicit
+  override such as ``agent.batch_size=32`` still wins;
+- ``${if_set:value,then,otherwise}``: used for the run directory of ``resume=<run dir>``.
+
+Every check raises ``ConfigError`` with one sentence that names the field and the fix.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any, Optional
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from etsac.agent.config import SACConfig
+from etsac.sim.config import ScenarioConfig
+
+
+class ConfigError(ValueError):
+    """A configuration value is wrong; the message names the field and says how to fix it."""
+
+
+def by_dim(dim: Any, value_2d: Any, value_3d: Any) -> Any:
+    """Resolver ``by_dim``: pick the 2D or the 3D value of a per-dimension setting (Table 2)."""
+    if dim == 2:
+        return value_2d
+    if dim == 3:
+        return value_3d
+    raise ConfigError(f"scenario.dim must be 2 or 3 to pick a per-dimension value, got {dim!r}.")
+
+
+def if_set(value: Any, then: Any, otherwise: Any) -> Any:
+    """Resolver ``if_set``: ``then`` when ``value`` is set (not null or empty), else ``otherwise``.
+
+    conf/config.yaml uses it to put a resumed run's Hydra files into the resumed run directory.
+    """
+    return then if value not in (None, "") else otherwise
+
+
+OmegaConf.register_new_resolver("by_dim", by_dim, replace=True)
+OmegaConf.register_new_resolver("if_set", if_set, replace=True)
+
+
+@dataclass
+class TrainConfig:
+    """One training run (schema of ``conf/config.yaml``). Units: steps are vehicle-steps (C).
+
+    ``total_steps`` is C_max of Algorithm 1 (the paper does not give it: an open point).
+    ``num_envs`` vehicles are stepped together; each vector step adds ``num_envs`` to C.
+    ``eval_every``, ``log_every`` and ``checkpoint_every`` are in units of C.
+    """
+
+    scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
+    agent: SACConfig = field(default_factory=SACConfig)
+    preset: str = "paper"  # the name of the preset the run was composed with (for the record)
+    seed: int = 0
+    device: str = "cpu"  # "cpu", "cuda" or "cuda:<index>": env, buffer and agent all live there
+    num_envs: int = 1  # N vehicles stepped together (Algorithm 1 has N = 1)
+    total_steps: int = 150_000  # C_max, in vehicle-steps
+    eval_every: int = 1_000  # steps between evaluations (paper: 1,000 in 2D, 3,000 in 3D)
+    eval_episodes: int = 10  # episodes per evaluation (paper: 10), run as one batch
+    eval_seed_offset: int = 10_000_000  # evaluation layouts use the seed stream seed + this
+    log_every: int = 1_000  # steps between train/loss/sac/env/perf logs and the NaN check
+    checkpoint_every: int = 10_000  # steps between checkpoints/latest.pt writes
+    save_buffer: bool = False  # also put the replay buffer into latest.pt (exact resume)
+    resume: Optional[str] = None  # a run directory to continue from its checkpoints/latest.pt
+    torch_threads: int = 1  # torch intra-op threads of this job
+    tensorboard: bool = True  # write TensorBoard events under tb/
+    figure_every: int = 10  # a trajectory figure every k-th evaluation (0: never)
+    progress: bool = True  # print progress (an updating line on a terminal, else plain lines)
+    progress_interval_s: float = 30.0  # seconds between plain progress lines off a terminal
+
+    def validate(self) -> "TrainConfig":
+        """Range checks of the run fields, then of ``scenario`` and ``agent``; returns ``self``."""
+
+        def need(ok: bool, message: str) -> None:
+            if not ok:
+                raise ConfigError(message)
+
+        try:
+            self.scenario.validate()
+            self.agent.validate()
+        except ValueError as err:
+            raise ConfigError(str(err)) from None
+        need(self.seed >= 0, f"seed must be a non-negative integer, got {self.seed}.")
+        device = self.device
+        need(
+            device == "cpu" or device == "cuda" or (device.startswith("cuda:") and device[5:].isdigit()),
+            f"device must be 'cpu', 'cuda' or 'cuda:<index>', got '{device}'.",
+        )
+        for name in ("num_envs", "total_steps", "eval_every", "eval_episodes", "log_every", "checkpoint_every",
+                     "torch_threads"):  # fmt: skip
+            value = getattr(self, name)
+            need(value >= 1, f"{name} must be a positive integer, got {value}.")
+        need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
+        need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
+        need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
+        need(
+            self.num_envs <= self.agent.buffer_capacity,
+            f"num_envs ({self.num_envs}) must not exceed agent.buffer_capacity ({self.agent.buffer_capacity}).",
+        )
+        return self
+
+
+# Fields a resumed run may change (they do not alter what is learnt); anything else is refused.
+RESUMABLE_FIELDS = (
+    "total_steps", "checkpoint_every", "save_buffer", "torch_threads", "device", "tensorboard",
+    "figure_every", "progress", "progress_interval_s",
+)  # fmt: skip
+
+ConfigStore.instance().store(name="train_schema", node=TrainConfig)
+
+
+def train_config(cfg: DictConfig | dict) -> TrainConfig:
+    """Resolve and type-check a composed config and validate its ranges.
+
+    Raises ``ConfigError`` with one sentence (a bad value, an unknown key, a failed resolver).
+    """
+    if isinstance(cfg, dict):
+        cfg = OmegaConf.create(cfg)
+    _reject_unknown_keys(OmegaConf.to_container(cfg, resolve=False), TrainConfig, "")
+    try:
+        schema = OmegaConf.structured(TrainConfig)
+        merged = OmegaConf.merge(schema, cfg)
+        OmegaConf.resolve(merged)
+        typed = OmegaConf.to_object(merged)
+    except ConfigError:
+        raise
+    except OmegaConfBaseException as err:
+        raise ConfigError(_one_line(err)) from None
+    return typed.validate()
+
+
+def _reject_unknown_keys(values: dict, schema: type, prefix: str) -> None:
+    """Hydra's ``+key=value`` can add a key the schema lacks; refuse it instead of ignoring it."""
+    hints = typing.get_type_hints(schema)
+    for key, value in values.items():
+        name = f"{prefix}{key}"
+        if key not in hints:
+            raise ConfigError(
+                f"{name} is not a configuration field; check its spelling "
+                f"(the fields of {prefix.rstrip('.') or 'the root config'} are: {', '.join(hints)})."
+            )
+        if dataclasses.is_dataclass(hints[key]) and isinstance(value, dict):
+            _reject_unknown_keys(value, hints[key], f"{name}.")
+
+
+def _one_line(err: Exception) -> str:
+    """OmegaConf errors put the key on a ``full_key:`` line; fold that into one sentence."""
+    lines = [line.strip() for line in str(err).splitlines() if line.strip()]
+    key = next((line.split(":", 1)[1].strip() for line in lines if line.startswith("full_key:")), "")
+    cause = err.__cause__ or err.__context__
+    if isinstance(cause, ConfigError):
+        return str(cause)
+    message = lines[0] if lines else type(err).__name__
+    return f"{key}: {message}" if key and key not in message else message
+
+
+def config_to_dict(cfg: TrainConfig) -> dict:
+    """The resolved config as plain Python values (enums by their string value, tuples as lists)."""
+
+    def plain(value: Any) -> Any:
+        if dataclasses.is_dataclass(value):
+            return {f.name: plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+        if isinstance(value, Enum):
+            return value.value
+        if isinstance(value, (list, tuple)):
+            return [plain(v) for v in value]
+        return value
+
+    return plain(cfg)
+
+
+def config_from_dict(values: dict) -> TrainConfig:
+    """Rebuild a validated ``TrainConfig`` from ``config_to_dict`` output (e.g. from a checkpoint)."""
+    return train_config(OmegaConf.create(values))
+
+
+def config_yaml(cfg: TrainConfig) -> str:
+    """The resolved config as YAML text."""
+    return OmegaConf.to_yaml(OmegaConf.create(config_to_dict(cfg)))

@@ -1,0 +1,144 @@
+"""Where a run's numbers go: TensorBoard events under ``tb/`` and two CSV files beside them.
+
+Namespaces (every key is defined in docs/logging.md): ``train/`` (episodes of the training
+vehicles), ``eval/`` (the periodic evaluation), ``loss/`` and ``sac/`` (the agent's update
+metrics, interval means), ``env/`` (reward components, event-flag rates and outcomes of the
+training vehicles), ``perf/`` (throughput). ``eval.csv`` holds one row per evaluation with the
+columns of ``EVAL_COLUMNS``; ``train.csv`` one row per log interval with ``TRAIN_COLUMNS``.
+
+The logger only receives plain Python numbers; it never sees the agent or the environment.
+On resume, rows and events after the checkpoint's step are dropped (``purge_after``), so that a
+run killed between two checkpoints and resumed has each step once.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Mapping, Optional
+
+import numpy as np
+
+EVAL_COLUMNS = (
+    "step", "env_steps", "wall_time", "return_mean", "return_min", "return_max", "success_rate",
+    "collision_rate", "out_of_area_rate", "timeout_rate", "learning_started",
+)  # fmt: skip
+
+TRAIN_COLUMNS = (
+    "step", "env_steps", "updates", "wall_time",
+    "train/episode_return", "train/episode_length", "train/episodes", "train/buffer_size", "train/learning_started",
+    "loss/critic", "loss/actor", "loss/alpha",
+    "sac/alpha", "sac/entropy", "sac/q1", "sac/q2", "sac/target_q",
+    "env/reward", "env/r_o", "env/r_b", "env/r_e", "env/r_f", "env/E_d_rate", "env/E_r_rate", "env/clearance",
+    "env/episodes", "env/success_rate", "env/collision_rate", "env/collision_static_rate",
+    "env/collision_moving_rate", "env/out_of_area_rate", "env/timeout_rate",
+    "perf/steps_per_s", "perf/updates_per_s", "perf/env_steps_per_s",
+)  # fmt: skip
+
+
+class CsvTable:
+    """An append-only CSV file with a fixed header; missing values are written empty."""
+
+    def __init__(self, path: Path, columns: tuple[str, ...]):
+        self.path = Path(path)
+        self.columns = columns
+        if self.path.exists():
+            with open(self.path, newline="") as handle:
+                header = next(csv.reader(handle), None)
+            if header is not None and tuple(header) != columns:
+                raise ValueError(f"{self.path} has columns {header}, expected {list(columns)}.")
+        else:
+            with open(self.path, "w", newline="") as handle:
+                csv.writer(handle).writerow(columns)
+
+    def append(self, row: Mapping[str, float]) -> None:
+        with open(self.path, "a", newline="") as handle:
+            csv.writer(handle).writerow([_cell(row.get(name)) for name in self.columns])
+
+    def rows(self) -> list[dict[str, str]]:
+        with open(self.path, newline="") as handle:
+            return list(csv.DictReader(handle))
+
+    def purge_after(self, step: int) -> None:
+        """Drop rows whose ``step`` is beyond ``step`` (rewritten atomically)."""
+        kept = [row for row in self.rows() if int(row["step"]) <= step]
+        temporary = self.path.with_name(self.path.name + ".tmp")
+        with open(temporary, "w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=self.columns)
+            writer.writeheader()
+            writer.writerows(kept)
+        temporary.replace(self.path)
+
+
+def _cell(value: Optional[float]) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return str(int(value))
+    if isinstance(value, int):
+        return str(value)
+    return repr(float(value))
+
+
+class Logger:
+    """TensorBoard (``tb/``, optional) plus ``eval.csv`` and ``train.csv`` in ``run_dir``.
+
+    Args:
+        run_dir: the run directory. tensorboard: write events. purge_step: on resume, the
+            checkpoint's step: CSV rows after it are dropped and TensorBoard hides later events.
+    """
+
+    def __init__(self, run_dir: Path, tensorboard: bool = True, purge_step: Optional[int] = None):
+        self.run_dir = Path(run_dir)
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        self.eval_table = CsvTable(self.run_dir / "eval.csv", EVAL_COLUMNS)
+        self.train_table = CsvTable(self.run_dir / "train.csv", TRAIN_COLUMNS)
+        if purge_step is not None:
+            self.eval_table.purge_after(purge_step)
+            self.train_table.purge_after(purge_step)
+        self.writer = None
+        if tensorboard:
+            from torch.utils.tensorboard import SummaryWriter
+
+            purge = purge_step + 1 if purge_step is not None else None
+            self.writer = SummaryWriter(log_dir=str(self.run_dir / "tb"), purge_step=purge)
+
+    def log_train(self, step: int, row: Mapping[str, float]) -> None:
+        """One log interval: scalars with a namespace go to TensorBoard, everything to train.csv."""
+        if self.writer is not None:
+            for key, value in row.items():
+                if "/" in key and value is not None:
+                    self.writer.add_scalar(key, value, step)
+        self.train_table.append({**row, "step": step})
+
+    def log_eval(self, step: int, row: Mapping[str, float], eval_scalars: Mapping[str, float]) -> None:
+        """One evaluation: the ``eval.csv`` row and the ``eval/`` scalars; then flush."""
+        self.eval_table.append({**row, "step": step})
+        if self.writer is not None:
+            for key, value in eval_scalars.items():
+                self.writer.add_scalar(f"eval/{key}", value, step)
+        self.flush()
+
+    def log_image(self, tag: str, image: np.ndarray, step: int) -> None:
+        """An (H, W, 3) uint8 image, e.g. a trajectory figure."""
+        if self.writer is not None:
+            self.writer.add_image(tag, image, step, dataformats="HWC")
+
+    def log_text(self, tag: str, text: str, step: int = 0) -> None:
+        if self.writer is not None:
+            # TensorBoard renders text as markdown: indent by four spaces to keep YAML verbatim.
+            self.writer.add_text(tag, "\n".join("    " + line for line in text.splitlines()), step)
+
+    def log_hparams(self, hparams: Mapping[str, object], metrics: Mapping[str, float]) -> None:
+        """The run's hyperparameters with its final metrics (TensorBoard's HPARAMS tab)."""
+        if self.writer is not None:
+            self.writer.add_hparams(dict(hparams), dict(metrics), run_name=".")
+
+    def flush(self) -> None:
+        if self.writer is not None:
+            self.writer.flush()
+
+    def close(self) -> None:
+        if self.writer is not None:
+            self.writer.close()
+            self.writer = None

@@ -1,0 +1,107 @@
+"""Running sums of one log interval, kept as tensors on the device (no host sync per step).
+
+``IntervalStats.add_step`` folds in one vector step of the training environment (N vehicles),
+``add_update`` one agent update's metric dict; ``summary`` turns the sums into the interval means
+of docs/logging.md (one host sync) and starts a new interval. The sums are part of a checkpoint
+(``state_dict``), so a resumed run logs the same numbers as an uninterrupted one.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import torch
+import torch.nn.functional as F
+
+from etsac.sim import Outcome
+
+# Per vehicle-step sums, in this order.
+_STEP_KEYS = ("reward", "r_o", "r_b", "r_e", "r_f", "E_d", "E_r", "clearance")
+_NUM_OUTCOMES = len(Outcome)
+
+
+class IntervalStats:
+    """Sums over the current log interval. ``device``/``dtype``: those of the environment."""
+
+    def __init__(self, device, dtype=torch.float32):
+        self.device = torch.device(device)
+        self.dtype = dtype
+        self.update_keys: Optional[list[str]] = None
+        self.reset()
+
+    def reset(self) -> None:
+        zeros = lambda n: torch.zeros(n, dtype=torch.float64, device=self.device)  # noqa: E731
+        self.step_sums = zeros(len(_STEP_KEYS))
+        self.vehicle_steps = 0
+        self.episode_sums = zeros(2)  # return, length of finished episodes
+        self.outcome_counts = zeros(_NUM_OUTCOMES)
+        self.update_sums: Optional[torch.Tensor] = None
+        self.updates = 0
+
+    def add_step(self, reward: torch.Tensor, terminated: torch.Tensor, truncated: torch.Tensor, info: dict) -> None:
+        """One vector step: reward, terminated, truncated (N,) and the env's info dict."""
+        components = info["reward_components"]
+        values = torch.stack((reward, components["r_o"], components["r_b"], components["r_e"], components["r_f"],
+                              info["E_d"], info["E_r"], info["clearance"]))  # (8, N)  # fmt: skip
+        self.step_sums += values.sum(dim=1, dtype=torch.float64)
+        self.vehicle_steps += reward.shape[0]
+        done = (terminated | truncated).to(torch.float64)
+        finished = torch.stack((info["episode_return"].to(torch.float64), info["episode_length"].to(torch.float64)))
+        self.episode_sums += (finished * done).sum(dim=1)
+        self.outcome_counts += (F.one_hot(info["outcome"], _NUM_OUTCOMES).to(torch.float64) * done[:, None]).sum(0)
+
+    def add_update(self, metrics: dict[str, torch.Tensor]) -> None:
+        """One agent update's metrics (0-dim tensors)."""
+        if self.update_keys is None:
+            self.update_keys = list(metrics)
+        values = torch.stack([metrics[key].to(torch.float64) for key in self.update_keys])
+        self.update_sums = values if self.update_sums is None else self.update_sums + values
+        self.updates += 1
+
+    def summary(self) -> dict[str, Optional[float]]:
+        """Interval means (``None`` where the interval had nothing to average); then ``reset``."""
+        out: dict[str, Optional[float]] = {}
+        steps = max(self.vehicle_steps, 1)
+        step_means = (self.step_sums / steps).tolist()
+        names = {"reward": "env/reward", "E_d": "env/E_d_rate", "E_r": "env/E_r_rate", "clearance": "env/clearance"}
+        for key, value in zip(_STEP_KEYS, step_means):
+            out[names.get(key, f"env/{key}")] = value if self.vehicle_steps else None
+        counts = self.outcome_counts.tolist()
+        episodes = sum(counts)
+        out["env/episodes"] = episodes
+        ret_sum, len_sum = self.episode_sums.tolist()
+        out["train/episode_return"] = ret_sum / episodes if episodes else None
+        out["train/episode_length"] = len_sum / episodes if episodes else None
+
+        def rate(*codes: Outcome) -> Optional[float]:
+            return sum(counts[int(c)] for c in codes) / episodes if episodes else None
+
+        out["env/success_rate"] = rate(Outcome.success)
+        out["env/collision_rate"] = rate(Outcome.collision_static, Outcome.collision_moving)
+        out["env/collision_static_rate"] = rate(Outcome.collision_static)
+        out["env/collision_moving_rate"] = rate(Outcome.collision_moving)
+        out["env/out_of_area_rate"] = rate(Outcome.out_of_area)
+        out["env/timeout_rate"] = rate(Outcome.timeout)
+        if self.update_sums is not None and self.updates:
+            for key, value in zip(self.update_keys, (self.update_sums / self.updates).tolist()):
+                out[key] = value
+        self.reset()
+        return out
+
+    def state_dict(self) -> dict:
+        return {
+            "step_sums": self.step_sums.cpu(), "vehicle_steps": self.vehicle_steps,
+            "episode_sums": self.episode_sums.cpu(), "outcome_counts": self.outcome_counts.cpu(),
+            "update_keys": self.update_keys,
+            "update_sums": None if self.update_sums is None else self.update_sums.cpu(), "updates": self.updates,
+        }  # fmt: skip
+
+    def load_state_dict(self, state: dict) -> None:
+        place = lambda t: None if t is None else t.to(self.device)  # noqa: E731
+        self.step_sums = place(state["step_sums"])
+        self.vehicle_steps = state["vehicle_steps"]
+        self.episode_sums = place(state["episode_sums"])
+        self.outcome_counts = place(state["outcome_counts"])
+        self.update_keys = state["update_keys"]
+        self.update_sums = place(state["update_sums"])
+        self.updates = state["updates"]

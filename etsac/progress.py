@@ -1,0 +1,132 @@
+"""Progress of a training run, without a progress-bar dependency.
+
+On a terminal: one line, redrawn in place at most every ``redraw_s`` seconds, e.g.
+``step 12,000/150,000 (8.0%) | 310 env-steps/s | eval -1.23 @ 11,000 | ETA 7m25s``.
+Off a terminal (a log file, a cluster job): the same text as a plain line every ``interval_s``
+seconds, so logs stay readable. ``env-steps/s`` counts vehicle-steps (the step counter C) per
+second of this process; the ETA extrapolates that rate to ``total`` steps.
+
+Log records and the terminal line share stdout: ``Progress.clear_before_logging()`` installs a
+logging filter that wipes the line before each record is printed (the next update redraws it).
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+import time
+from contextlib import contextmanager
+from typing import Callable, Iterator, Optional, TextIO
+
+
+def format_duration(seconds: float) -> str:
+    """``3725`` -> ``"1h02m"``, ``445`` -> ``"7m25s"``, ``9`` -> ``"9s"``."""
+    seconds = max(0, int(round(seconds)))
+    hours, rest = divmod(seconds, 3600)
+    minutes, secs = divmod(rest, 60)
+    if hours:
+        return f"{hours}h{minutes:02d}m"
+    if minutes:
+        return f"{minutes}m{secs:02d}s"
+    return f"{secs}s"
+
+
+class Progress:
+    """Reports ``step`` out of ``total``; call ``update`` as often as you like (it is cheap).
+
+    Args:
+        total: the last step (C_max). start: the step this process starts at (non-zero on resume).
+        stream: where to write (stdout). terminal: force terminal or plain mode (default: ask the
+            stream). interval_s: seconds between plain lines. redraw_s: seconds between redraws
+            on a terminal. clock: a monotonic clock in seconds (injectable for tests).
+    """
+
+    def __init__(self, total: int, start: int = 0, stream: Optional[TextIO] = None, terminal: Optional[bool] = None,
+                 interval_s: float = 30.0, redraw_s: float = 0.2, clock: Callable[[], float] = time.monotonic):  # fmt: skip
+        self.total = total
+        self.start_step = start
+        self.stream = stream if stream is not None else sys.stdout
+        is_tty = getattr(self.stream, "isatty", None)
+        self.terminal = terminal if terminal is not None else bool(is_tty and is_tty())
+        self.period = redraw_s if self.terminal else interval_s
+        self.clock = clock
+        self.started = clock()
+        self.last_print = self.started
+        self.step = start
+        self.last_eval: Optional[tuple[int, float]] = None
+        self._drawn = 0  # length of the line now on the terminal
+        self._printed_step: Optional[int] = None
+
+    def line(self) -> str:
+        """The progress text for the current step."""
+        elapsed = self.clock() - self.started
+        done = self.step - self.start_step
+        rate = done / elapsed if elapsed > 0 else 0.0
+        share = 100.0 * self.step / self.total if self.total else 100.0
+        parts = [f"step {self.step:,}/{self.total:,} ({share:.1f}%)", f"{rate:,.0f} env-steps/s"]
+        if self.last_eval is not None:
+            parts.append(f"eval {self.last_eval[1]:.3f} @ {self.last_eval[0]:,}")
+        remaining = self.total - self.step
+        parts.append(f"ETA {format_duration(remaining / rate)}" if rate > 0 else "ETA ?")
+        return " | ".join(parts)
+
+    def update(self, step: int, eval_return: Optional[float] = None, force: bool = False) -> None:
+        """Record ``step`` (and, after an evaluation, its mean return); print when due.
+
+        On a terminal a new evaluation redraws the line at once; off a terminal only the clock
+        (or ``force``) decides, so plain lines come every ``interval_s`` seconds.
+        """
+        self.step = step
+        if eval_return is not None:
+            self.last_eval = (step, eval_return)
+            force = force or self.terminal
+        now = self.clock()
+        if not force and now - self.last_print < self.period:
+            return
+        self.last_print = now
+        self._printed_step = step
+        text = self.line()
+        if self.terminal:
+            self.stream.write("\r" + text + " " * max(0, self._drawn - len(text)))
+            self._drawn = len(text)
+        else:
+            self.stream.write(text + "\n")
+        self.stream.flush()
+
+    def clear(self) -> None:
+        """Wipe the terminal line (no-op off a terminal)."""
+        if self.terminal and self._drawn:
+            self.stream.write("\r" + " " * self._drawn + "\r")
+            self.stream.flush()
+            self._drawn = 0
+
+    def close(self) -> None:
+        """Print the final state (unless just printed) and end the terminal line."""
+        if self.terminal or self._printed_step != self.step:
+            self.update(self.step, force=True)
+        if self.terminal:
+            self.stream.write("\n")
+            self.stream.flush()
+            self._drawn = 0
+
+    @contextmanager
+    def clear_before_logging(self, logger: Optional[logging.Logger] = None) -> Iterator[None]:
+        """While active, wipe the terminal line before any handler of ``logger`` (root) prints."""
+        logger = logger if logger is not None else logging.getLogger()
+        progress = self
+
+        class _Clear(logging.Filter):
+            def filter(self, record: logging.LogRecord) -> bool:
+                progress.clear()
+                return True
+
+        handlers = [h for h in logger.handlers if isinstance(h, logging.StreamHandler)
+                    and not isinstance(h, logging.FileHandler)]  # fmt: skip
+        wiper = _Clear()
+        for handler in handlers:
+            handler.addFilter(wiper)
+        try:
+            yield
+        finally:
+            for handler in handlers:
+                handler.removeFilter(wiper)

@@ -1,0 +1,109 @@
+"""``python -m etsac.train [overrides]``: train ET-SAC on one scenario (Hydra application).
+
+Examples::
+
+    python -m etsac.train scenario=dynamic3d                 # the paper's setting (preset=paper)
+    python -m etsac.train scenario=static2d preset=fast      # many vehicles per step, for wall clock
+    python -m etsac.train -m scenario=static2d,dynamic2d seed=0,1   # a sweep (basic launcher)
+    python -m etsac.train resume=outputs/2025-01-01/12-00-00 total_steps=300000
+
+Configuration: conf/ (shipped as ``etsac.conf``), schema ``etsac.config.TrainConfig``; see
+docs/configuration.md. Outputs: the Hydra run directory (``hydra.runtime.output_dir``), see
+docs/logging.md. Exit codes: 0 done; 1 a configuration, resume or divergence error (one line on
+stderr); 130 after Ctrl-C (SIGINT) and 143 after SIGTERM, each once a checkpoint was written.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+from pathlib import Path
+from typing import Optional
+
+import hydra
+import torch
+from hydra.core.hydra_config import HydraConfig
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.errors import CompactHydraException
+from omegaconf import DictConfig
+
+from etsac.checkpoint import LATEST, CheckpointError, load_checkpoint
+from etsac.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
+from etsac.workspace import Interrupted, TrainingDiverged, Workspace
+
+log = logging.getLogger(__name__)
+
+
+class RunError(CompactHydraException):
+    """A user-facing error: Hydra prints only its one-line message and exits with status 1."""
+
+
+class ResumeError(ValueError):
+    """``resume=`` cannot continue the named run as asked."""
+
+
+def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run_dir: Path) -> TrainConfig:
+    """The config of a resumed run: the checkpoint's, with the allowed command-line overrides.
+
+    Args:
+        saved: the checkpoint's ``"config"``. composed: this invocation's validated config.
+        overrides: this invocation's command-line overrides (``hydra.overrides.task``).
+        run_dir: the run being resumed (for messages).
+    Raises ``ResumeError`` when an override would change what is learnt (scenario, agent, ...).
+    """
+    config = config_from_dict(saved)
+    for override in OverridesParser.create().parse_overrides(overrides):
+        key = override.key_or_group
+        if key == "resume" or key.startswith("hydra"):
+            continue
+        if key == "scenario":
+            asked = override.value()
+            if asked != config.scenario.name:
+                raise ResumeError(
+                    f"{run_dir} was trained on scenario '{config.scenario.name}' and cannot be resumed with "
+                    f"scenario={asked}; drop the scenario override or start a new run."
+                )
+            continue
+        if key not in RESUMABLE_FIELDS:
+            raise ResumeError(
+                f"{key} cannot be changed when resuming {run_dir} (it would change what is learnt); only "
+                f"{', '.join(RESUMABLE_FIELDS)} can. Start a new run to change it."
+            )
+        setattr(config, key, getattr(composed, key))
+    try:
+        return config.validate()
+    except ConfigError as err:
+        raise ResumeError(f"resuming {run_dir}: {err}") from None
+
+
+def run(cfg: DictConfig) -> dict:
+    """Validate, build the workspace (new or resumed) and train; returns the final evaluation."""
+    train_cfg = train_config(cfg)  # every range check, before anything is built
+    torch.set_num_threads(train_cfg.torch_threads)
+    hydra_cfg = HydraConfig.get()
+    checkpoint: Optional[dict] = None
+    if train_cfg.resume:
+        run_dir = Path(train_cfg.resume)
+        checkpoint = load_checkpoint(run_dir / "checkpoints" / LATEST)
+        train_cfg = resumed_config(checkpoint["config"], train_cfg, list(hydra_cfg.overrides.task), run_dir)
+        torch.set_num_threads(train_cfg.torch_threads)
+        log.info("resuming %s at C = %d", run_dir, checkpoint["counters"]["step"])
+    else:
+        run_dir = Path(hydra_cfg.runtime.output_dir)
+    return Workspace(train_cfg, run_dir, checkpoint).train()
+
+
+@hydra.main(config_path="pkg://etsac.conf", config_name="config", version_base="1.3")
+def main(cfg: DictConfig) -> float:
+    """Hydra entry point; returns the final mean evaluation return (for sweepers)."""
+    try:
+        return run(cfg)["return_mean"]
+    except (ConfigError, CheckpointError, ResumeError, TrainingDiverged) as err:
+        raise RunError(f"etsac.train: {err}") from None
+    except Interrupted as stop:
+        logging.shutdown()
+        sys.exit(128 + stop.signum)
+
+
+if __name__ == "__main__":
+    main()

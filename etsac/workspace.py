@@ -1,0 +1,365 @@
+"""The training loop of ET-SAC: Algorithm 1 of the paper, for N vehicles stepped together.
+
+``Workspace`` owns the environment, the agent, the replay buffer, the logger and the counters;
+``train`` is Algorithm 1. The step counter C counts vehicle-steps: with N vehicles one vector step
+(one ``env.step``) adds N to C, so C is the number of transitions collected; with the paper's
+N = 1 the two coincide. Evaluation, logging and checkpoints are scheduled in units of C.
+
+Per vector step: act with the stochastic policy, step the environment, store the N transitions
+(s, a, r, s', terminated, truncated), where s' is ``info["final_state"]`` (the true next state
+before any auto-reset), then, once learning has started (|D| == B in the paper, line 27), make U
+gradient updates (``agent.updates_per_step``). Finished vehicles are reset by the environment
+itself (lines 8-10 run per vehicle, inside ``env.step``).
+
+Host synchronisation happens only at log intervals (metric means, the NaN/inf check),
+evaluations and checkpoints; between them everything stays on the device.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import random
+import signal
+import threading
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import torch
+
+from etsac import checkpoint as ckpt
+from etsac.agent import SAC, ReplayBuffer
+from etsac.config import TrainConfig, config_to_dict, config_yaml
+from etsac.env_state import env_state_dict, load_env_state
+from etsac.evaluation_loop import EvalResult, evaluate
+from etsac.logger import Logger
+from etsac.metrics import IntervalStats
+from etsac.progress import Progress
+from etsac.sim import make_env
+from etsac.trajectory_figure import trajectory_image
+
+log = logging.getLogger(__name__)
+
+
+class TrainingDiverged(RuntimeError):
+    """A loss, a metric, a parameter or an action became NaN or infinite."""
+
+
+class Interrupted(Exception):
+    """SIGINT or SIGTERM arrived; a checkpoint was written. ``signum`` is the signal number."""
+
+    def __init__(self, signum: int):
+        super().__init__(f"stopped by {signal.Signals(signum).name}")
+        self.signum = signum
+
+
+def next_multiple(value: int, every: int) -> int:
+    """The smallest multiple of ``every`` strictly above ``value``."""
+    return (value // every + 1) * every
+
+
+class Workspace:
+    """One training run in ``run_dir``.
+
+    Args:
+        cfg: the validated ``TrainConfig``. run_dir: where everything is written.
+        checkpoint: a loaded checkpoint to continue from (``resume``), or ``None`` for a new run.
+    """
+
+    def __init__(self, cfg: TrainConfig, run_dir: Path, checkpoint: Optional[dict] = None):
+        self.cfg = cfg
+        self.run_dir = Path(run_dir)
+        self.checkpoint_dir = self.run_dir / "checkpoints"
+        self.device = torch.device(cfg.device)
+        torch.manual_seed(cfg.seed)
+        np.random.seed(cfg.seed % 2**32)
+        random.seed(cfg.seed)
+        # Algorithm 1, line 1: initialise the environment (N vehicles, vehicle i on stream seed + i).
+        self.env = make_env(cfg.scenario, num_envs=cfg.num_envs, device=self.device, seed=cfg.seed)
+        # Algorithm 1, lines 2-3: Q_theta1, Q_theta2, pi_omega at random; targets theta_bar_k <- theta_k.
+        self.agent = SAC(self.env.state_dim, self.env.action_dim, cfg.agent, device=self.device)
+        # Algorithm 1, line 4: replay buffer D of capacity B, empty.
+        self.buffer = ReplayBuffer(cfg.agent.buffer_capacity, self.env.state_dim, self.env.action_dim,
+                                   device=self.device)  # fmt: skip
+        # Algorithm 1, line 5: C <- 0. Line 6: C_max = total_steps (plus the other settings of cfg).
+        self.step = 0  # C, vehicle-steps
+        self.env_steps = 0  # calls of env.step (vector steps)
+        self.updates = 0
+        self.episodes_logged = 0  # finished training episodes in closed log intervals
+        self.next_eval = 0  # evaluate at C = 0, then every eval_every
+        self.next_log = cfg.log_every
+        self.next_checkpoint = cfg.checkpoint_every
+        self.evaluations = 0
+        self.best_return = -math.inf
+        self.last_eval: dict[str, float] = {}
+        self.last_eval_step: Optional[int] = None
+        self.last_checkpoint_step: Optional[int] = None
+        self.elapsed_before = 0.0  # wall time of earlier processes of this run (resume)
+        self.stats = IntervalStats(self.device)
+        self.stop_signal: Optional[int] = None
+        if checkpoint is None:
+            # Algorithm 1, lines 8-10: t <- 0, A <- [0, 0], E_d, E_r <- 0, s <- s_0 (every vehicle).
+            self.state = self.env.reset()
+        else:
+            self.state = self._restore(checkpoint)
+        self.start_step = self.step
+        self.logger = Logger(self.run_dir, tensorboard=cfg.tensorboard,
+                             purge_step=self.step if checkpoint is not None else None)  # fmt: skip
+        (self.run_dir / "config.yaml").write_text(config_yaml(cfg))
+        self.logger.log_text("config", config_yaml(cfg), self.step)
+        self._clock_start = time.monotonic()
+        self._last_log = (self._clock_start, self.step, self.updates, self.env_steps)
+
+    # ---------------------------------------------------------------- the loop
+    def learning_started(self) -> bool:
+        """Algorithm 1, line 27: |D| == B (``learning_starts`` = 0), else |D| >= learning_starts."""
+        starts = self.cfg.agent.learning_starts
+        return self.buffer.full if starts == 0 else len(self.buffer) >= starts
+
+    def train(self) -> dict[str, float]:
+        """Run Algorithm 1 until C reaches ``total_steps``; returns the last evaluation's summary.
+
+        Raises ``TrainingDiverged`` on NaN/inf (the last good checkpoint is kept) and
+        ``Interrupted`` after SIGINT/SIGTERM (a checkpoint has been written).
+        """
+        cfg = self.cfg
+        progress = Progress(cfg.total_steps, start=self.step, interval_s=cfg.progress_interval_s)
+        if self.last_eval:
+            progress.last_eval = (self.last_eval_step or 0, self.last_eval["return_mean"])
+        log.info("training %s (%s preset) in %s: C = %d -> %d, %d vehicle(s), device %s", cfg.scenario.name,
+                 cfg.preset, self.run_dir, self.step, cfg.total_steps, cfg.num_envs, self.device)  # fmt: skip
+        with _StopOnSignal(self), progress.clear_before_logging():
+            if self.step >= self.next_eval:
+                self.evaluate(progress)  # the evaluation at C = 0 (Figs. 6, 9, 10, 13 start there)
+            # Algorithm 1, line 7: for C in {0, ..., C_max} (C advances by N per vector step).
+            while self.step < cfg.total_steps:
+                if self.stop_signal is not None:
+                    self.save_checkpoint()
+                    progress.close()
+                    raise Interrupted(self.stop_signal)
+                self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
+                if self.step >= self.next_log:
+                    self.log_interval()  # interval means, then the NaN/inf check
+                if self.step >= self.next_eval:
+                    self.evaluate(progress)  # Sec. 4: 10 deterministic episodes every eval_every steps
+                if self.step >= self.next_checkpoint:
+                    self.save_checkpoint()  # after the evaluation of the same step: a resume skips it
+                if cfg.progress:
+                    progress.update(self.step)
+            if self.last_eval_step != self.step:
+                self.evaluate(progress)  # the final policy is always evaluated
+            if self.stats.vehicle_steps:
+                self.save_checkpoint()  # before the partial interval is logged: a resume continues it
+                self.log_interval()
+            if self.last_checkpoint_step != self.step:
+                self.save_checkpoint()
+            if cfg.progress:
+                progress.close()
+        self.logger.log_hparams(self._hparams(), {f"hparams/{k}": v for k, v in self.last_eval.items()})
+        self.logger.close()
+        log.info("finished at C = %d: eval return %.4f, success rate %.2f; checkpoints in %s", self.step,
+                 self.last_eval["return_mean"], self.last_eval["success_rate"], self.checkpoint_dir)  # fmt: skip
+        return dict(self.last_eval)
+
+    def collect_and_learn(self) -> None:
+        """One vector step of Algorithm 1 for all N vehicles, then U updates once learning started."""
+        state = self.state
+        # Algorithm 1, lines 12-13: mu, ln sigma <- pi_omega(s); a = tanh(mu + sigma chi), chi ~ N(0, 1)
+        # (the squashed Gaussian of Eq. (41); the environment scales a to +-tau_max).
+        action = self.agent.act(state)
+        # Algorithm 1, lines 14-25: partial states and rewards, A and done (lines 15-17), E_d
+        # (lines 18-20), E_r (lines 21-23), s' (Eq. (24)) and r (Eq. (32)), all inside env.step.
+        try:
+            next_state, reward, terminated, truncated, info = self.env.step(action)
+        except ValueError:
+            if not bool(torch.isfinite(action).all()):
+                raise TrainingDiverged(self._diverged_message("the policy produced NaN/inf actions")) from None
+            raise
+        # Algorithm 1, line 26: D <- D u {(s, a, s', r)} with s' the true next state (before any
+        # auto-reset) and the done flags kept apart: terminated (A = [1, x]) and truncated (A = [0, 1]).
+        self.buffer.add(state, action, reward, info["final_state"], terminated, truncated)
+        self.stats.add_step(reward, terminated, truncated, info)
+        self.step += self.env.num_envs  # C counts vehicle-steps
+        self.env_steps += 1
+        # Algorithm 1, line 27: if |D| == B then (or |D| >= learning_starts).
+        if self.learning_started():
+            for _ in range(self.cfg.agent.updates_per_step):
+                batch = self.buffer.sample(self.cfg.agent.batch_size)  # Algorithm 1, line 28
+                metrics = self.agent.update(batch)  # Algorithm 1, lines 29-32: Eq. (38), (44), (47), (39)
+                self.stats.add_update(metrics)
+                self.updates += 1
+        # Algorithm 1, line 35: t <- t + 1, s <- s'. Line 36 (until done) and lines 8-10 (reset)
+        # happen per vehicle inside env.step: a finished vehicle already starts its next episode.
+        self.state = next_state
+
+    # ------------------------------------------------------------ evaluation
+    def evaluate(self, progress: Optional[Progress] = None) -> dict[str, float]:
+        """Sec. 4: E deterministic episodes in a separate environment; logs, best.pt, figure."""
+        cfg = self.cfg
+        result = evaluate(self.agent, cfg.scenario, cfg.eval_episodes, seed=cfg.seed + cfg.eval_seed_offset,
+                          device=self.device)  # fmt: skip
+        summary = result.summary()
+        learning = self.learning_started()
+        row = {"step": self.step, "env_steps": self.env_steps, "wall_time": self.wall_time(),
+               "learning_started": int(learning), **summary}  # fmt: skip
+        self.logger.log_eval(self.step, row, {**summary, "learning_started": float(learning)})
+        if cfg.figure_every and self.evaluations % cfg.figure_every == 0:
+            self.logger.log_image("eval/trajectory", self._figure(result), self.step)
+        self.evaluations += 1
+        self.last_eval = summary
+        self.last_eval_step = self.step
+        self.next_eval = next_multiple(self.step, cfg.eval_every)
+        log.info("eval @ C = %d: return %.4f [%.4f, %.4f], success %.2f, collision %.2f, out of area %.2f, "
+                 "timeout %.2f", self.step, summary["return_mean"], summary["return_min"], summary["return_max"],
+                 summary["success_rate"], summary["collision_rate"], summary["out_of_area_rate"],
+                 summary["timeout_rate"])  # fmt: skip
+        if summary["return_mean"] > self.best_return:
+            self.best_return = summary["return_mean"]
+            self._check_parameters()
+            ckpt.atomic_save(self._checkpoint(with_buffer=False), self.checkpoint_dir / ckpt.BEST)
+        if progress is not None and cfg.progress:
+            progress.update(self.step, eval_return=summary["return_mean"])
+        return summary
+
+    def _figure(self, result: EvalResult) -> np.ndarray:
+        cfg = self.cfg
+        scene = result.scene
+        outcome = ("running", "success", "collision (static)", "collision (moving)", "out of area",
+                   "timeout")[int(result.outcomes[0])]  # fmt: skip
+        title = f"{cfg.scenario.name}, C = {self.step:,}: return {result.returns[0]:.3f}, {outcome}"
+        return trajectory_image(
+            result.path, result.obstacle_path[0], scene["obstacle_radius"], scene["obstacle_moving"],
+            scene["target_center"], scene["target_radius"], cfg.scenario.area_max, title=title,
+            obstacle_path=result.obstacle_path, detection_range=cfg.scenario.sensing.rho_max,
+        )  # fmt: skip
+
+    # --------------------------------------------------------------- logging
+    def log_interval(self) -> None:
+        """Interval means to TensorBoard and train.csv, then the NaN/inf check (one host sync)."""
+        row = self.stats.summary()
+        self.episodes_logged += int(row["env/episodes"])
+        now = time.monotonic()
+        then, step, updates, env_steps = self._last_log
+        seconds = max(now - then, 1e-9)
+        row.update({
+            "env_steps": self.env_steps, "updates": self.updates, "wall_time": self.wall_time(),
+            "train/episodes": self.episodes_logged, "train/buffer_size": len(self.buffer),
+            "train/learning_started": int(self.learning_started()),
+            "perf/steps_per_s": (self.step - step) / seconds, "perf/updates_per_s": (self.updates - updates) / seconds,
+            "perf/env_steps_per_s": (self.env_steps - env_steps) / seconds,
+        })  # fmt: skip
+        self._last_log = (now, self.step, self.updates, self.env_steps)
+        self.next_log = next_multiple(self.step, self.cfg.log_every)
+        bad = [key for key, value in row.items() if isinstance(value, float) and not math.isfinite(value)
+               and key.split("/")[0] in ("loss", "sac", "env")]  # fmt: skip
+        self.logger.log_train(self.step, row)
+        if bad:
+            raise TrainingDiverged(self._diverged_message(f"{bad[0]} is {row[bad[0]]}"))
+        self._check_parameters()
+
+    def _check_parameters(self) -> None:
+        tensors = [p for module in (self.agent.actor, self.agent.critic, self.agent.critic_target)
+                   for p in module.parameters()] + [self.agent.log_alpha]  # fmt: skip
+        if not bool(torch.stack([t.detach().isfinite().all() for t in tensors]).all()):
+            raise TrainingDiverged(self._diverged_message("a network parameter or log_alpha is NaN/inf"))
+
+    def _diverged_message(self, what: str) -> str:
+        if self.last_checkpoint_step is None:
+            kept = "no checkpoint had been written yet"
+        else:
+            kept = f"the last good checkpoint is {self.checkpoint_dir / ckpt.LATEST} (C = {self.last_checkpoint_step})"
+        return f"training diverged at C = {self.step}: {what}; stopped without saving, {kept}."
+
+    def wall_time(self) -> float:
+        """Seconds of training wall time of this run, across resumes."""
+        return self.elapsed_before + time.monotonic() - self._clock_start
+
+    def _hparams(self) -> dict:
+        cfg = self.cfg
+        values: dict = {"scenario": cfg.scenario.name, "preset": cfg.preset, "seed": cfg.seed,
+                        "num_envs": cfg.num_envs, "total_steps": cfg.total_steps, "device": cfg.device}  # fmt: skip
+        for key, value in config_to_dict(cfg.agent).items():
+            values[f"agent/{key}"] = str(value) if isinstance(value, list) else value
+        return values
+
+    # ----------------------------------------------------------- checkpoints
+    def save_checkpoint(self) -> None:
+        """Write checkpoints/latest.pt atomically (after checking that the parameters are finite)."""
+        self._check_parameters()
+        ckpt.atomic_save(self._checkpoint(with_buffer=self.cfg.save_buffer), self.checkpoint_dir / ckpt.LATEST)
+        self.last_checkpoint_step = self.step
+        self.next_checkpoint = next_multiple(self.step, self.cfg.checkpoint_every)
+
+    def _checkpoint(self, with_buffer: bool) -> dict:
+        cfg = self.cfg
+        state = {
+            "format": ckpt.FORMAT,
+            "agent": self.agent.state_dict(),
+            "counters": {"step": self.step, "env_steps": self.env_steps, "updates": self.updates,
+                         "episodes": self.episodes_logged + int(self.stats.outcome_counts.sum())},  # fmt: skip
+            "rng": ckpt.rng_state(self.device),
+            "config": config_to_dict(cfg),
+            "metrics": dict(self.last_eval),
+            "env": env_state_dict(self.env),
+            "workspace": {
+                "next_eval": self.next_eval, "next_log": self.next_log,
+                "next_checkpoint": next_multiple(self.step, cfg.checkpoint_every),
+                "evaluations": self.evaluations, "best_return": self.best_return,
+                "last_eval_step": self.last_eval_step, "episodes_logged": self.episodes_logged,
+                "elapsed": self.wall_time(), "stats": self.stats.state_dict(),
+                "buffer_saved": with_buffer,
+            },  # fmt: skip
+        }
+        if with_buffer:
+            state["buffer"] = self.buffer.state_dict()
+        return state
+
+    def _restore(self, saved: dict) -> torch.Tensor:
+        """Continue from a checkpoint: agent, buffer (if saved), env, counters, RNG."""
+        self.agent.load_state_dict(saved["agent"])
+        if "buffer" in saved:
+            self.buffer.load_state_dict(saved["buffer"])
+        else:
+            log.warning("the checkpoint holds no replay buffer (save_buffer=false): D starts empty and learning "
+                        "waits until it refills")  # fmt: skip
+        state = load_env_state(self.env, saved["env"])
+        counters, work = saved["counters"], saved["workspace"]
+        self.step, self.env_steps, self.updates = counters["step"], counters["env_steps"], counters["updates"]
+        self.next_eval, self.next_log = work["next_eval"], work["next_log"]
+        self.next_checkpoint = next_multiple(self.step, self.cfg.checkpoint_every)
+        self.evaluations, self.best_return = work["evaluations"], work["best_return"]
+        self.last_eval, self.last_eval_step = dict(saved["metrics"]), work["last_eval_step"]
+        self.episodes_logged, self.elapsed_before = work["episodes_logged"], work["elapsed"]
+        self.stats.load_state_dict(work["stats"])
+        self.last_checkpoint_step = self.step
+        ckpt.set_rng_state(saved["rng"], self.device)
+        return state
+
+
+class _StopOnSignal:
+    """While active, SIGINT/SIGTERM set ``workspace.stop_signal`` (the loop then checkpoints and
+    stops between two steps); a second SIGINT interrupts at once. Only in the main thread."""
+
+    def __init__(self, workspace: Workspace):
+        self.workspace = workspace
+        self.previous: dict[int, object] = {}
+
+    def _handle(self, signum, frame) -> None:
+        if self.workspace.stop_signal is not None and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.workspace.stop_signal = signum
+        log.warning("%s received: writing a checkpoint and stopping (press Ctrl-C again to abort at once)",
+                    signal.Signals(signum).name)  # fmt: skip
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                self.previous[signum] = signal.signal(signum, self._handle)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for signum, handler in self.previous.items():
+            signal.signal(signum, handler)
+        self.previous.clear()
