@@ -1,0 +1,146 @@
+"""Writing evaluation results: summary.json, summary.csv, episodes.csv, and a printed table.
+
+Files are written atomically (temp file in the same folder, fsync, ``os.replace``). Numbers that
+are not finite (a success-only mean with no success, a rate of zero episodes) are ``null`` in
+JSON and empty cells in CSV.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import torch
+
+from etsac.sim.terminal import Outcome
+
+EPISODE_COLUMNS = (
+    "return", "length", "min_clearance", "unsafe_step_fraction", "detected_step_fraction", "path_length",
+    "straight_distance", "path_ratio", "time", "energy",
+)  # fmt: skip
+
+
+def _plain(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, Path):
+        return str(value)
+    return value
+
+
+def _cell(value) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return ""
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    return str(value)
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", newline="") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def _csv_text(header: list[str], rows: list[list]) -> str:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    for row in rows:
+        writer.writerow([_cell(v) for v in row])
+    return buffer.getvalue()
+
+
+def write_results(out_dir: Path, meta: dict, results: list[dict], episodes: list[dict]) -> list[Path]:
+    """Write the three files into ``out_dir``; returns their paths.
+
+    Args:
+        meta: provenance (policy, scenario, seeds, ...), stored at the top of summary.json.
+        results: one ``{"set", "name", "metrics"}`` entry per evaluated scenario (``metrics``
+            from ``etsac.evaluation.metrics.summarize``).
+        episodes: one ``{"set", "name", "episode", "metrics"}`` entry per evaluated episode
+            (``metrics``: the per-episode values, including ``outcome``).
+    """
+    out_dir = Path(out_dir)
+    summary = {"format": "etsac-evaluation-v1", **meta, "results": results}
+    paths = [out_dir / "summary.json", out_dir / "summary.csv", out_dir / "episodes.csv"]
+    atomic_write_text(paths[0], json.dumps(_plain(summary), indent=2) + "\n")
+    keys = list(results[0]["metrics"]) if results else []
+    rows = [[r["set"], r["name"], meta.get("scenario"), meta.get("policy")] + [r["metrics"][k] for k in keys] for r in results]
+    atomic_write_text(paths[1], _csv_text(["set", "name", "scenario", "policy"] + keys, rows))
+    rows = [
+        [e["set"], e["name"], e["episode"], Outcome(e["metrics"]["outcome"]).name] + [e["metrics"][k] for k in EPISODE_COLUMNS]
+        for e in episodes
+    ]
+    atomic_write_text(paths[2], _csv_text(["set", "name", "episode", "outcome"] + list(EPISODE_COLUMNS), rows))
+    return paths
+
+
+def episode_rows(set_name: str, names: list[str], per_episode: dict[str, torch.Tensor], first_index: int = 0) -> list[dict]:
+    """Per-episode entries for ``write_results`` from ``episode_metrics`` output."""
+    columns = {k: per_episode[k].tolist() for k in EPISODE_COLUMNS + ("outcome",)}
+    return [
+        {"set": set_name, "name": names[i], "episode": first_index + i, "metrics": {k: columns[k][i] for k in columns}}
+        for i in range(len(names))
+    ]
+
+
+def _rate(m: dict, name: str) -> str:
+    rate, low, high = m[f"{name}_rate"], m[f"{name}_rate_ci_low"], m[f"{name}_rate_ci_high"]
+    if not math.isfinite(rate):
+        return "-"
+    return f"{100 * rate:5.1f}% [{100 * low:4.1f}, {100 * high:5.1f}]"
+
+
+def _num(value: float, fmt: str = "{:.3f}") -> str:
+    return fmt.format(value) if math.isfinite(value) else "-"
+
+
+def format_table(results: list[dict]) -> str:
+    """A human-readable block per evaluated scenario (rates with 95% Wilson intervals)."""
+    lines = []
+    for r in results:
+        m = r["metrics"]
+        lines.append(f"== {r['set']}: {r['name']} ({m['episodes']} episodes)")
+        lines.append(f"   success          {_rate(m, 'success')}")
+        lines.append(
+            f"   collision        {_rate(m, 'collision')}  (static {100 * m['collision_static_rate']:.1f}%, "
+            f"moving {100 * m['collision_moving_rate']:.1f}%)"
+        )
+        lines.append(f"   out of area      {_rate(m, 'out_of_area')}")
+        lines.append(f"   timeout          {_rate(m, 'timeout')}")
+        lines.append(
+            f"   E_d / E_r        episodes {_rate(m, 'detected_episode')} / {_rate(m, 'unsafe_episode')};"
+            f" steps {100 * m['detected_step_fraction_mean']:.1f}% / {100 * m['unsafe_step_fraction_mean']:.1f}%"
+        )
+        lines.append(
+            f"   min clearance    mean {_num(m['min_clearance_mean'])} m, min {_num(m['min_clearance_min'])} m"
+            " (to the collision boundary)"
+        )
+        lines.append(
+            f"   on successes     path ratio {_num(m['path_ratio_mean'])}, time to goal "
+            f"{_num(m['time_to_goal_mean'], '{:.1f}')} s"
+        )
+        lines.append(
+            f"   energy           {_num(m['energy_mean'], '{:.2f}')};  return mean {_num(m['return_mean'])}"
+            f" [min {_num(m['return_min'])}, max {_num(m['return_max'])}]"
+        )
+    return "\n".join(lines)

@@ -1,0 +1,181 @@
+"""Run a policy on a batch of vehicles, each through exactly its first episode, and record it.
+
+A *policy* here is any callable from states (N, state_dim) to normalised actions (N, action_dim)
+in [-1, 1] on the environment's device: ``etsac.load_policy(...)``, ``RandomPolicy``,
+``APFPolicy``. The rollout only steps and records; the metrics live in
+``etsac.evaluation.metrics``.
+
+Evaluation seeds: vehicle i of an evaluation batch draws its random layout from the simulator's
+stream of seed ``EVAL_SEED_OFFSET + seed + i``, episode 0. Training uses seeds below 2**32, whose
+streams differ from these (``etsac.sim.rng.stream_keys`` mixes the high 32 bits of the seed).
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Sequence
+
+import torch
+
+from etsac.evaluation.episodes import Episodes
+from etsac.sim import AUVEnv, Layout, make_env
+from etsac.sim.config import ScenarioConfig
+from etsac.sim.obstacles import move_obstacles
+
+EVAL_SEED_OFFSET = 1 << 32
+"""Evaluation vehicle i uses simulator seed EVAL_SEED_OFFSET + seed + i (distinct from training)."""
+
+Policy = Callable[[torch.Tensor], torch.Tensor]
+
+
+def evaluation_env(
+    scenario: ScenarioConfig, num_episodes: int, seed: int = 0, device="cpu", dtype=torch.float32
+) -> AUVEnv:
+    """An environment of ``num_episodes`` vehicles on the evaluation seed stream."""
+    return make_env(scenario, num_envs=num_episodes, device=device, seed=EVAL_SEED_OFFSET + seed, dtype=dtype)
+
+
+def pose_from_state(state: torch.Tensor, names: Sequence[str], area_max: Sequence[float]) -> torch.Tensor:
+    """Recover poses from states, Eq. (14)-(15) inverted: (M, S) -> (M, 3) or (M, 5).
+
+    Used for vehicles that finished in a step: ``env.eta`` already holds their next episode's
+    start, while ``info["final_state"]`` still holds the pose they ended in.
+    """
+    column = {name: i for i, name in enumerate(names)}
+    axes = ("x", "y", "z")[: len(area_max)]
+    position = [state[:, column[a]] * m for a, m in zip(axes, area_max)]
+    psi = torch.atan2(state[:, column["sin_psi"]], state[:, column["cos_psi"]])
+    if len(area_max) == 3:
+        theta = torch.atan2(state[:, column["sin_theta"]], state[:, column["cos_theta"]])
+        return torch.stack(position + [theta, psi], dim=-1)
+    return torch.stack(position + [psi], dim=-1)
+
+
+@torch.no_grad()
+def rollout(
+    env: AUVEnv,
+    policy: Policy,
+    layouts: Sequence[Layout] | None = None,
+    record_obstacles: bool = False,
+    names: Sequence[str] | None = None,
+) -> Episodes:
+    """Reset every vehicle of ``env`` once and step until each has finished that first episode.
+
+    Args:
+        env: an un-reset or reset environment of N vehicles (``evaluation_env``).
+        policy: states (N, S) -> actions (N, A) in [-1, 1].
+        layouts: ``None`` for the random layouts of the env's seed stream, or one layout per
+            vehicle (or one for all), passed to ``env.reset(layouts=...)``.
+        record_obstacles: also keep the obstacle centres at every step (for trajectory figures).
+        names: a label per vehicle; default the layout names or "random-<i>".
+
+    Returns:
+        ``Episodes`` of the N first episodes. Vehicles that finish early keep being stepped (the
+        batch moves together) but what they do afterwards is not recorded.
+    """
+    cfg = env.cfg
+    n = env.num_envs
+    state = env.reset(layouts=layouts)
+    scene = env.scene
+    area = torch.tensor(cfg.area_max, dtype=env.dtype, device=env.device)
+    dt = cfg.integration.control_period
+    target_center, target_radius = scene.target_center.clone(), scene.target_radius.clone()
+    obstacle_static = (
+        scene.obstacle_radius.clone(), scene.obstacle_active.clone(), scene.obstacle_moving.clone(),
+        scene.obstacle_velocity.clone(),
+    )  # fmt: skip
+    poses, obstacles = [env.eta.clone()], [scene.obstacle_center.clone()] if record_obstacles else None
+    actions, rewards, e_d, e_r, clearance, valid = [], [], [], [], [], []
+    running = torch.ones(n, dtype=torch.bool, device=env.device)
+    length = torch.zeros(n, dtype=torch.int64, device=env.device)
+    outcome = torch.zeros(n, dtype=torch.int64, device=env.device)
+    for _ in range(cfg.max_steps):  # every episode ends by the step limit at the latest
+        action = policy(state)
+        if record_obstacles:
+            before = (scene.obstacle_center.clone(), scene.obstacle_velocity.clone(), scene.obstacle_radius.clone())
+        state, reward, terminated, truncated, info = env.step(action)
+        done = terminated | truncated
+        pose = env.eta.clone()
+        if bool(done.any()):  # env.eta of a finished vehicle is already its next start
+            pose[done] = pose_from_state(info["final_state"][done], env.state_names, cfg.area_max)
+        if record_obstacles:
+            centre = scene.obstacle_center.clone()
+            if bool(done.any()):  # the finished vehicles' obstacles were re-drawn: move the old ones
+                moved, _ = move_obstacles(before[0][done], before[1][done], before[2][done], area, dt)
+                centre[done] = moved
+        # Pad finished episodes: repeat their last pose and obstacle positions.
+        previous = poses[-1]
+        poses.append(torch.where(running[:, None], pose, previous))
+        if record_obstacles:
+            obstacles.append(torch.where(running[:, None, None], centre, obstacles[-1]))
+        actions.append(action.to(env.dtype))
+        rewards.append(reward)
+        e_d.append(info["E_d"])
+        e_r.append(info["E_r"])
+        clearance.append(info["clearance"])
+        valid.append(running.clone())
+        finishing = running & done
+        length = torch.where(running, length + 1, length)
+        outcome = torch.where(finishing, info["outcome"], outcome)
+        running = running & ~done
+        if not bool(running.any()):
+            break
+    if bool(running.any()):
+        raise RuntimeError("rollout: some episodes did not end within max_steps; the step limit is broken.")
+    if names is None:
+        names = [lay.name for lay in layouts] if layouts is not None and len(layouts) == n else [
+            f"random-{i}" for i in range(n)
+        ]
+    radius, active, moving, velocity = obstacle_static
+    return Episodes(
+        dim=cfg.dim,
+        pose=torch.stack(poses),
+        action=torch.stack(actions),
+        reward=torch.stack(rewards),
+        e_d=torch.stack(e_d),
+        e_r=torch.stack(e_r),
+        clearance=torch.stack(clearance),
+        valid=torch.stack(valid),
+        length=length,
+        outcome=outcome,
+        target_center=target_center,
+        target_radius=target_radius,
+        obstacle_center=torch.stack(obstacles) if record_obstacles else None,
+        obstacle_radius=radius,
+        obstacle_active=active,
+        obstacle_moving=moving,
+        obstacle_velocity=velocity,
+        names=list(names),
+    )
+
+
+def run_episodes(
+    scenario: ScenarioConfig,
+    policy_factory: Callable[[AUVEnv], Policy],
+    num_episodes: int,
+    seed: int = 0,
+    layouts: Sequence[Layout] | None = None,
+    batch_size: int = 1000,
+    device="cpu",
+    record_obstacles: bool = False,
+) -> list[Episodes]:
+    """``num_episodes`` first episodes, in batches of at most ``batch_size`` vehicles.
+
+    With ``layouts`` the episodes cycle through the layouts (episode j uses layout j mod L);
+    otherwise episode j is the first random episode of evaluation seed ``seed + j``, whatever the
+    batching. ``policy_factory(env)`` builds the policy for each batch's environment.
+    """
+    if num_episodes < 1:
+        raise ValueError(f"the number of episodes must be at least 1, got {num_episodes}.")
+    if batch_size < 1:
+        raise ValueError(f"batch_size must be at least 1, got {batch_size}.")
+    batches = []
+    for first in range(0, num_episodes, batch_size):
+        count = min(batch_size, num_episodes - first)
+        env = evaluation_env(scenario, count, seed=seed + first, device=device)
+        batch_layouts = None
+        if layouts is not None:
+            batch_layouts = [layouts[(first + j) % len(layouts)] for j in range(count)]
+        names = None if layouts is not None else [f"random-{seed + first + j}" for j in range(count)]
+        batches.append(rollout(env, policy_factory(env), batch_layouts, record_obstacles, names))
+    return batches
+

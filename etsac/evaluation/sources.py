@@ -1,0 +1,103 @@
+"""Where a policy comes from on the command line: a run directory, a checkpoint, or a baseline.
+
+``policy_source(...)`` turns the ``run= / checkpoint= / policy= / scenario=`` arguments shared by
+``etsac.evaluate`` and ``etsac.plot trajectory`` into the scenario to run and a factory that
+builds the policy for an environment. Mistakes raise ``UsageError`` / ``PolicyError``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import Callable
+
+from etsac.baselines import APFGains, APFPolicy, RandomPolicy
+from etsac.evaluation.cli import UsageError
+from etsac.policy import Policy, load_policy
+from etsac.sim import AUVEnv, SCENARIOS, scenario_config
+from etsac.sim.config import ScenarioConfig
+
+POLICIES = ("sac", "random", "apf")
+
+
+@dataclass
+class PolicySource:
+    """What to evaluate: ``kind`` in POLICIES, the scenario, a policy factory and provenance."""
+
+    kind: str
+    scenario: ScenarioConfig
+    factory: Callable[[AUVEnv], Callable]
+    label: str
+    run_dir: Path | None = None
+    checkpoint: Path | None = None
+    details: dict | None = None
+
+
+def apf_gains(overrides: dict) -> APFGains:
+    known = {f.name for f in fields(APFGains)}
+    unknown = set(overrides) - known
+    if unknown:
+        raise UsageError(f"unknown APF gain(s) {sorted(unknown)}; known: {', '.join(sorted(known))}.")
+    try:
+        values = {k: float(v) for k, v in overrides.items()}
+    except (TypeError, ValueError):
+        raise UsageError(f"APF gains must be numbers, got {overrides}.") from None
+    return APFGains(**values).validate()
+
+
+def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_overrides: dict,
+                  device: str = "cpu") -> PolicySource:  # fmt: skip
+    """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments."""
+    run, checkpoint, kind = values.get("run"), values.get("checkpoint"), values.get("policy")
+    scenario_name = values.get("scenario")
+    if run and checkpoint:
+        raise UsageError("give either run=<run dir> or checkpoint=<file.pt>, not both.")
+    if kind is None:
+        kind = "sac" if (run or checkpoint) else None
+    if kind is None:
+        raise UsageError("say what to evaluate: run=<run dir>, checkpoint=<file.pt>, or policy=apf|random scenario=<name>.")
+    if kind not in POLICIES:
+        raise UsageError(f"policy must be one of {', '.join(POLICIES)}, got '{kind}'.")
+    if apf_overrides and kind != "apf":
+        raise UsageError("apf.<gain>=... overrides only apply to policy=apf.")
+    if scenario_name is not None and scenario_name not in SCENARIOS:
+        raise UsageError(f"unknown scenario '{scenario_name}'; choose one of {', '.join(SCENARIOS)}.")
+
+    if kind == "sac":
+        if not (run or checkpoint):
+            raise UsageError("policy=sac needs run=<run dir> or checkpoint=<file.pt>.")
+        if run and not Path(run).is_dir():
+            raise UsageError(f"run directory '{run}' does not exist.")
+        if checkpoint and not Path(checkpoint).is_file():
+            raise UsageError(f"checkpoint file '{checkpoint}' does not exist.")
+        policy: Policy = load_policy(run or checkpoint, device=device, which=values.get("which", "best"))
+        trained = policy.scenario
+        if scenario_name is not None and scenario_name != trained.name:
+            raise UsageError(
+                f"checkpoint '{policy.checkpoint}' was trained on scenario '{trained.name}' but scenario={scenario_name} "
+                "was asked for; drop scenario= or pick a checkpoint of that scenario."
+            )
+        scenario = scenario_config(trained, **scenario_overrides) if scenario_overrides else trained
+        if scenario.dim != trained.dim:
+            raise UsageError(f"scenario overrides change dim to {scenario.dim}; the policy was trained in {trained.dim}D.")
+        run_dir = Path(run) if run else _run_dir_of(Path(checkpoint))
+        return PolicySource("sac", scenario, lambda env: policy, f"sac:{policy.checkpoint}", run_dir, policy.checkpoint,
+                            {"counters": policy.counters})  # fmt: skip
+
+    if run or checkpoint:
+        raise UsageError(f"policy={kind} takes no run= or checkpoint=; give scenario=<name> instead.")
+    if scenario_name is None:
+        raise UsageError(f"policy={kind} needs scenario=<name> (one of {', '.join(SCENARIOS)}).")
+    scenario = scenario_config(scenario_name, **scenario_overrides)
+    if kind == "random":
+        return PolicySource("random", scenario, lambda env: RandomPolicy(env.action_dim, seed=env.seed, device=env.device),
+                            "random", details={"policy_seed": "the batch's simulator seed"})  # fmt: skip
+    gains = apf_gains(apf_overrides)
+    return PolicySource("apf", scenario, lambda env: APFPolicy(env.cfg, gains), "apf",
+                        details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}})  # fmt: skip
+
+
+def _run_dir_of(checkpoint: Path) -> Path | None:
+    """The run directory of ``<run>/checkpoints/<file>.pt``, or ``None`` for a loose checkpoint."""
+    parent = checkpoint.resolve().parent
+    return parent.parent if parent.name == "checkpoints" else None

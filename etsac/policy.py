@@ -1,0 +1,206 @@
+"""Trained policies outside the training app: ``load_policy`` and TorchScript export.
+
+``load_policy(run_dir_or_checkpoint)`` rebuilds the actor of a checkpoint (format
+``etsac-checkpoint-v1``, written by ``etsac.train``) from the checkpoint alone: its
+``config["agent"]`` (``SACConfig`` fields) and ``config["scenario"]`` (which fixes the state and
+action sizes). No Hydra, no run directory layout beyond ``checkpoints/<best|latest>.pt``.
+
+The returned ``Policy`` maps states to the deterministic action a = tanh(mu) in [-1, 1]:
+a torch tensor (N, S) gives a tensor (N, A), a 1-D tensor or numpy array (S,) gives (A,) of the
+same kind. ``export_torchscript`` writes a TorchScript file that needs only torch to run.
+
+Checkpoints are pickles (``torch.load(weights_only=False)``, as ``etsac.checkpoint`` reads them):
+load only files you trust.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import os
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+CHECKPOINT_FORMAT = "etsac-checkpoint-v1"
+
+
+class PolicyError(ValueError):
+    """A run directory or checkpoint that cannot give a policy; the message says why."""
+
+
+def resolve_checkpoint(run_dir_or_checkpoint: str | Path, which: str = "best") -> Path:
+    """The checkpoint file of a run directory (``checkpoints/<which>.pt``) or the file itself."""
+    path = Path(run_dir_or_checkpoint)
+    if which not in ("best", "latest"):
+        raise PolicyError(f"which must be 'best' or 'latest', got '{which}'.")
+    if path.is_dir():
+        file = path / "checkpoints" / f"{which}.pt"
+        if not file.is_file():
+            other = "latest" if which == "best" else "best"
+            raise PolicyError(
+                f"run directory '{path}' has no checkpoints/{which}.pt; pass which={other} or checkpoint=<file>."
+            )
+        return file
+    if path.is_file():
+        return path
+    raise PolicyError(f"'{path}' is neither a run directory nor a checkpoint file (it does not exist).")
+
+
+def read_checkpoint(path: str | Path, device="cpu") -> dict:
+    """``torch.load`` a checkpoint and check its format; raises ``PolicyError``."""
+    path = Path(path)
+    try:
+        checkpoint = torch.load(path, map_location=torch.device(device), weights_only=False)
+    except Exception as err:  # torch raises many kinds (pickle, zip, EOF)
+        raise PolicyError(f"checkpoint '{path}' cannot be read: {type(err).__name__}: {str(err).splitlines()[0]}") from None
+    if not isinstance(checkpoint, dict) or checkpoint.get("format") != CHECKPOINT_FORMAT:
+        found = checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__
+        raise PolicyError(f"'{path}' is not an {CHECKPOINT_FORMAT} checkpoint (format: {found!r}).")
+    for key in ("agent", "config"):
+        if key not in checkpoint:
+            raise PolicyError(f"checkpoint '{path}' has no '{key}' entry.")
+    config = checkpoint["config"]
+    if not isinstance(config, dict) or "scenario" not in config or "agent" not in config:
+        raise PolicyError(f"checkpoint '{path}': config must hold 'scenario' and 'agent' sections.")
+    return checkpoint
+
+
+def checkpoint_configs(checkpoint: dict):
+    """(ScenarioConfig, SACConfig) of a checkpoint's ``config`` (enums stored by value are fine)."""
+    from omegaconf import OmegaConf
+
+    from etsac.agent.config import SACConfig
+    from etsac.sim import scenario_config
+
+    scenario = scenario_config(checkpoint["config"]["scenario"])
+    try:
+        merged = OmegaConf.merge(OmegaConf.structured(SACConfig), OmegaConf.create(checkpoint["config"]["agent"]))
+        agent = OmegaConf.to_object(merged).validate()
+    except Exception as err:
+        raise PolicyError(f"checkpoint agent config is invalid: {str(err).splitlines()[0]}") from None
+    return scenario, agent
+
+
+class DeterministicActor(nn.Module):
+    """state (N, S) -> tanh(mu(state)) (N, A): the deterministic policy as a plain module."""
+
+    def __init__(self, actor: nn.Module):
+        super().__init__()
+        self.actor = actor
+
+    def forward(self, state: torch.Tensor) -> torch.Tensor:
+        mean, _ = self.actor(state)
+        return torch.tanh(mean)
+
+
+class Policy:
+    """The deterministic policy of a checkpoint (see module docstring).
+
+    Attributes:
+        module: ``DeterministicActor`` in eval mode. scenario: the checkpoint's ``ScenarioConfig``.
+        state_dim, action_dim: S and A. device: where it runs. checkpoint: the file path.
+        counters: the checkpoint's counters (step, env_steps, updates, episodes).
+    """
+
+    def __init__(self, module: DeterministicActor, scenario, device, checkpoint: Path | None = None,
+                 counters: dict | None = None):  # fmt: skip
+        self.module = module.eval()
+        self.scenario = scenario
+        self.state_dim = scenario.state_dim
+        self.action_dim = scenario.action_dim
+        self.device = torch.device(device)
+        self.dtype = next(module.parameters()).dtype
+        self.checkpoint = checkpoint
+        self.counters = dict(counters or {})
+
+    @torch.no_grad()
+    def __call__(self, state):
+        is_numpy = isinstance(state, np.ndarray)
+        x = torch.as_tensor(state)
+        single = x.dim() == 1
+        if x.shape[-1] != self.state_dim or x.dim() not in (1, 2):
+            raise ValueError(f"state must have shape (N, {self.state_dim}) or ({self.state_dim},), got {tuple(x.shape)}.")
+        out_dtype = x.dtype if x.is_floating_point() else self.dtype
+        action = self.module(x.to(self.device, self.dtype).reshape(-1, self.state_dim))
+        if single:
+            action = action[0]
+        if is_numpy:
+            return action.cpu().numpy().astype(state.dtype if state.dtype.kind == "f" else np.float32)
+        return action.to(dtype=out_dtype)
+
+
+def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = "best") -> Policy:
+    """The deterministic policy of a run directory (its ``checkpoints/<which>.pt``) or a checkpoint.
+
+    Args:
+        run_dir_or_checkpoint: a run directory written by ``etsac.train`` or a checkpoint file.
+        device: where the actor runs ("cpu", "cuda", ...). which: "best" or "latest" (run dirs).
+
+    Raises ``PolicyError`` with one sentence when the path or the file cannot be used.
+    """
+    from etsac.agent import SAC
+
+    path = resolve_checkpoint(run_dir_or_checkpoint, which)
+    checkpoint = read_checkpoint(path, device)
+    scenario, agent_cfg = checkpoint_configs(checkpoint)
+    agent_state = checkpoint["agent"]
+    dtype = agent_state["actor"][next(iter(agent_state["actor"]))].dtype if "actor" in agent_state else torch.float32
+    agent = SAC(scenario.state_dim, scenario.action_dim, agent_cfg, device=device, dtype=dtype)
+    try:
+        agent.load_state_dict(agent_state)
+    except (KeyError, RuntimeError, ValueError) as err:
+        raise PolicyError(f"checkpoint '{path}' does not match its own agent config: {str(err).splitlines()[0]}") from None
+    actor = agent.actor.requires_grad_(False)
+    return Policy(DeterministicActor(actor), scenario, device, path, checkpoint.get("counters"))
+
+
+def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Path:
+    """Write the deterministic policy as a TorchScript file that needs only torch to load.
+
+    Args:
+        policy_or_path: a ``Policy`` or a run directory / checkpoint for ``load_policy``.
+        out_path: the file to write (atomically: temp file, fsync, rename).
+
+    The module maps a float tensor (N, S) to actions (N, A) in [-1, 1]. The file carries
+    ``metadata.json`` (scenario name, dim, state and action sizes, state names) as an extra file:
+    ``torch.jit.load(path, _extra_files={"metadata.json": ""})``.
+    """
+    from etsac.sim import state_names
+
+    policy = policy_or_path if isinstance(policy_or_path, Policy) else load_policy(policy_or_path, device=device)
+    module = copy.deepcopy(policy.module).cpu().eval().requires_grad_(False)  # a CPU file, whatever the device
+    example = torch.zeros(2, policy.state_dim, dtype=policy.dtype)
+    with warnings.catch_warnings():  # torch >= 2.9 flags TorchScript as deprecated; it still works
+        warnings.simplefilter("ignore", DeprecationWarning)
+        # Tracing records the MLP's operations; they do not depend on the batch size N.
+        scripted = torch.jit.trace(module, example)
+    metadata = {
+        "format": "etsac-torchscript-v1",
+        "scenario": policy.scenario.name,
+        "dim": policy.scenario.dim,
+        "state_dim": policy.state_dim,
+        "action_dim": policy.action_dim,
+        "state_names": list(state_names(policy.scenario.dim)),
+        "checkpoint": str(policy.checkpoint) if policy.checkpoint else None,
+        "counters": policy.counters,
+    }
+    out_path = Path(out_path)
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    handle, tmp = tempfile.mkstemp(dir=out_path.parent, prefix=f".{out_path.name}.", suffix=".tmp")
+    os.close(handle)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)
+            torch.jit.save(scripted, tmp, _extra_files={"metadata.json": json.dumps(metadata)})
+        with open(tmp, "rb") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, out_path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    return out_path
