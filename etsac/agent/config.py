@@ -6,6 +6,7 @@ action sizes come from the environment at construction time.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import List
@@ -51,6 +52,12 @@ class SACConfig:
             if not ok:
                 raise ValueError(f"agent: {message}")
 
+        valid_activations = [a.value for a in Activation]
+        need(self.activation in list(Activation) or self.activation in valid_activations,
+             f"activation must be one of {valid_activations}, got {self.activation!r}.")
+        need(math.isfinite(self.target_entropy), f"target_entropy must be a finite number, got {self.target_entropy}.")
+        need(math.isfinite(self.log_std_min) and math.isfinite(self.log_std_max),
+             f"log_std_min and log_std_max must be finite, got {self.log_std_min} and {self.log_std_max}.")
         need(len(self.actor_hidden) >= 1 and all(h >= 1 for h in self.actor_hidden),
              f"actor_hidden must be a non-empty list of positive sizes, got {self.actor_hidden}.")
         need(len(self.critic_hidden) >= 1 and all(h >= 1 for h in self.critic_hidden),

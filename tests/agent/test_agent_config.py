@@ -1,0 +1,28 @@
+"""SACConfig: the paper's defaults (Table 2) and clear errors for bad values."""
+
+import pytest
+
+from etsac.agent import Activation, SACConfig
+
+
+def test_defaults_are_the_paper_2d_values():
+    cfg = SACConfig().validate()
+    assert cfg.actor_hidden == [320, 320, 160] and cfg.critic_hidden == [320, 320, 160, 80]
+    assert (cfg.actor_lr, cfg.critic_lr, cfg.alpha_lr) == (3e-4, 3e-4, 3e-4)
+    assert (cfg.gamma, cfg.tau, cfg.batch_size, cfg.buffer_capacity) == (0.99, 0.005, 64, 50_000)
+    assert cfg.target_entropy == -0.5 and cfg.activation is Activation.relu
+    assert cfg.bootstrap_on_truncation is False
+
+
+@pytest.mark.parametrize("field, value", [
+    ("activation", "gelu"), ("target_entropy", float("nan")), ("log_std_max", float("inf")),
+    ("gamma", 1.5), ("tau", 0.0), ("init_alpha", -1.0), ("actor_hidden", []), ("log_std_min", 5.0),
+    ("batch_size", 0), ("buffer_capacity", 10), ("learning_starts", -1), ("updates_per_step", 0),
+])
+def test_bad_values_are_rejected_naming_the_field(field, value):
+    with pytest.raises(ValueError, match=field):
+        SACConfig(**{field: value}).validate()
+
+
+def test_activation_may_be_given_by_its_string_value():
+    assert SACConfig(activation="elu").validate().activation == "elu"
