@@ -19,6 +19,16 @@ import torch
 from etsac.sim.params import TABLE2, VehicleParams
 
 
+def stack_columns(columns: tuple[torch.Tensor, ...]) -> torch.Tensor:
+    """Stack (N,) columns into an (N, C) tensor stored column-major (a transposed (C, N) block).
+
+    Every later elementwise operation on such tensors then runs over contiguous memory, which is
+    what makes the batched step fast; the values and the (N, C) shape are those of
+    ``torch.stack(columns, dim=-1)``.
+    """
+    return torch.stack(columns, dim=0).transpose(0, 1)
+
+
 def _damping(x: torch.Tensor, coeffs: tuple[float, float, float]) -> torch.Tensor:
     """f(x) = a x + b x|x| + c x^3 (Table 2), elementwise."""
     a, b, c = coeffs
@@ -59,7 +69,8 @@ def derivatives(
         params: vehicle constants; ``None`` means the paper's Table 2.
 
     Returns:
-        ``(eta_dot, nu_dot)`` with the shapes of ``eta`` and ``nu``.
+        ``(eta_dot, nu_dot)`` with the shapes of ``eta`` and ``nu`` (stored column-major, see
+        ``stack_columns``).
     """
     p = TABLE2 if params is None else params
     dim = eta.shape[-1]
@@ -93,8 +104,8 @@ def _derivatives_3d(eta, nu, tau, p: VehicleParams):
         (p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + tau_q
     ) / p.m55
     r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
-    eta_dot = torch.stack((x_dot, y_dot, z_dot, theta_dot, psi_dot), dim=-1)
-    nu_dot = torch.stack((u_dot, v_dot, w_dot, q_dot, r_dot), dim=-1)
+    eta_dot = stack_columns((x_dot, y_dot, z_dot, theta_dot, psi_dot))
+    nu_dot = stack_columns((u_dot, v_dot, w_dot, q_dot, r_dot))
     return eta_dot, nu_dot
 
 
@@ -111,6 +122,6 @@ def _derivatives_2d(eta, nu, tau, p: VehicleParams):
     u_dot = (p.m22 * v * r - _damping(u, p.f_u) + tau_u) / p.m11
     v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
     r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
-    eta_dot = torch.stack((x_dot, y_dot, psi_dot), dim=-1)
-    nu_dot = torch.stack((u_dot, v_dot, r_dot), dim=-1)
+    eta_dot = stack_columns((x_dot, y_dot, psi_dot))
+    nu_dot = stack_columns((u_dot, v_dot, r_dot))
     return eta_dot, nu_dot

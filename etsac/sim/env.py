@@ -62,7 +62,7 @@ class AUVEnv:
         tau_max = cfg.vehicle.tau_max
         tau = tau_max if self.dim == 3 else (tau_max[0], tau_max[2])  # 2D: tau_u, tau_r
         self._tau_max = torch.tensor(tau, dtype=dtype, device=self.device)
-        self._nu_max = torch.tensor(velocity_limits(cfg.vehicle, self.dim), dtype=dtype, device=self.device)
+        self._nu_max = velocity_limits(cfg.vehicle, self.dim)
         self._area = torch.tensor(cfg.area_max, dtype=dtype, device=self.device)
         self._keys = rng.stream_keys(seed + torch.arange(num_envs, device=self.device, dtype=torch.int64))
         self.episode = torch.full((num_envs,), -1, dtype=torch.int64, device=self.device)

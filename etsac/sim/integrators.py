@@ -18,25 +18,27 @@ import math
 import torch
 
 from etsac.sim.config import IntegrationConfig, Integrator
-from etsac.sim.dynamics import derivatives
+from etsac.sim.dynamics import derivatives, stack_columns
 from etsac.sim.params import VehicleParams
 
 
 def rk4_step(eta, nu, tau, params: VehicleParams, dt: float):
     """One classical Runge-Kutta step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s."""
+    add = torch.add  # add(x, k, alpha=h) is x + h * k in one pass
     k1_eta, k1_nu = derivatives(eta, nu, tau, params)
-    k2_eta, k2_nu = derivatives(eta + 0.5 * dt * k1_eta, nu + 0.5 * dt * k1_nu, tau, params)
-    k3_eta, k3_nu = derivatives(eta + 0.5 * dt * k2_eta, nu + 0.5 * dt * k2_nu, tau, params)
-    k4_eta, k4_nu = derivatives(eta + dt * k3_eta, nu + dt * k3_nu, tau, params)
-    eta = eta + (dt / 6.0) * (k1_eta + 2.0 * (k2_eta + k3_eta) + k4_eta)
-    nu = nu + (dt / 6.0) * (k1_nu + 2.0 * (k2_nu + k3_nu) + k4_nu)
+    k2_eta, k2_nu = derivatives(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt), tau, params)
+    k3_eta, k3_nu = derivatives(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt), tau, params)
+    k4_eta, k4_nu = derivatives(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt), tau, params)
+    # x + dt/6 (k1 + 2 k2 + 2 k3 + k4)
+    eta = add(add(eta, add(k1_eta, k4_eta), alpha=dt / 6.0), add(k2_eta, k3_eta), alpha=dt / 3.0)
+    nu = add(add(nu, add(k1_nu, k4_nu), alpha=dt / 6.0), add(k2_nu, k3_nu), alpha=dt / 3.0)
     return eta, nu
 
 
 def euler_step(eta, nu, tau, params: VehicleParams, dt: float):
     """One explicit Euler step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s."""
     eta_dot, nu_dot = derivatives(eta, nu, tau, params)
-    return eta + dt * eta_dot, nu + dt * nu_dot
+    return torch.add(eta, eta_dot, alpha=dt), torch.add(nu, nu_dot, alpha=dt)
 
 
 def velocity_limits(params: VehicleParams, dim: int) -> tuple[float, ...]:
@@ -46,27 +48,25 @@ def velocity_limits(params: VehicleParams, dim: int) -> tuple[float, ...]:
     return (params.v_max, params.v_max, params.r_max)
 
 
-def apply_limits(eta, nu, params: VehicleParams, cfg: IntegrationConfig, nu_max: torch.Tensor | None):
+def apply_limits(eta, nu, params: VehicleParams, cfg: IntegrationConfig, nu_max: tuple[float, ...] | None):
     """Velocity saturation, pitch bound and yaw wrap (see module docstring).
 
     Args:
         eta: (N, 5) or (N, 3) pose; nu: (N, 5) or (N, 3) body velocity.
-        nu_max: (5,) or (3,) saturation bounds on nu's device, or ``None`` for no saturation.
+        nu_max: (5,) or (3,) saturation bounds of nu (``velocity_limits``), or ``None``: none.
     """
+    pose = list(eta.unbind(-1))
+    velocity = list(nu.unbind(-1))
     if nu_max is not None:
-        nu = torch.maximum(torch.minimum(nu, nu_max), -nu_max)
-    yaw_index = eta.shape[-1] - 1
-    psi = torch.remainder(eta[:, yaw_index] + math.pi, 2.0 * math.pi) - math.pi
-    if eta.shape[-1] == 5:
-        theta = eta[:, 3].clamp(-cfg.pitch_max, cfg.pitch_max)
-        q = nu[:, 3]
+        velocity = [c.clamp(-bound, bound) for c, bound in zip(velocity, nu_max)]
+    pose[-1] = torch.remainder(pose[-1] + math.pi, 2.0 * math.pi) - math.pi  # yaw wrap
+    if len(pose) == 5:
+        theta = pose[3].clamp(-cfg.pitch_max, cfg.pitch_max)
+        q = velocity[3]
         pushing_out = ((theta >= cfg.pitch_max) & (q > 0)) | ((theta <= -cfg.pitch_max) & (q < 0))
-        q = torch.where(pushing_out, torch.zeros_like(q), q)
-        eta = torch.cat((eta[:, :3], theta[:, None], psi[:, None]), dim=1)
-        nu = torch.cat((nu[:, :3], q[:, None], nu[:, 4:]), dim=1)
-    else:
-        eta = torch.cat((eta[:, :2], psi[:, None]), dim=1)
-    return eta, nu
+        pose[3] = theta
+        velocity[3] = q.masked_fill(pushing_out, 0.0)
+    return stack_columns(tuple(pose)), stack_columns(tuple(velocity))
 
 
 def integrate(
@@ -75,7 +75,7 @@ def integrate(
     tau: torch.Tensor,
     params: VehicleParams,
     cfg: IntegrationConfig,
-    nu_max: torch.Tensor | None = None,
+    nu_max: tuple[float, ...] | None = None,
     apply_bounds: bool = True,
 ):
     """Advance the vehicles over one control period with the action held.
