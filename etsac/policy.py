@@ -199,6 +199,9 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
             torch.jit.save(scripted, tmp, _extra_files={"metadata.json": json.dumps(metadata)})
         with open(tmp, "rb") as f:
             os.fsync(f.fileno())
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600
         os.replace(tmp, out_path)
     finally:
         if os.path.exists(tmp):

@@ -45,6 +45,13 @@ def _cell(value) -> str:
     return str(value)
 
 
+def readable_mode(path: str) -> None:
+    """Give a ``mkstemp`` file (mode 0600) the usual permissions of a new file (0666 minus umask)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)
+
+
 def atomic_write_text(path: Path, text: str) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -54,6 +61,7 @@ def atomic_write_text(path: Path, text: str) -> None:
             f.write(text)
             f.flush()
             os.fsync(f.fileno())
+        readable_mode(tmp)
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):

@@ -1,0 +1,136 @@
+"""``python -m etsac.plot``: learning curves and trajectory figures (docs/evaluation.md).
+
+Examples::
+
+    python -m etsac.plot curves outputs/run_a outputs/run_b --out curves.png [--separate]
+    python -m etsac.plot trajectory run=outputs/run_a --out traj.png --gif traj.gif
+    python -m etsac.plot trajectory policy=apf scenario=dynamic2d seed=3 --out apf.png
+    python -m etsac.plot trajectory checkpoint=best.pt layouts=suite.yaml layout=crossing --out c.png
+
+``curves`` reads each run's eval.csv. ``trajectory`` runs one episode of the policy (the first
+episode of evaluation seed ``seed``, the same episode as ``seed-<seed>`` in
+``etsac.evaluate``'s episodes.csv, or a layout of a suite) and draws it; ``--gif`` also writes an
+animation. Arguments are key=value pairs or ``--key value``; user errors exit with status 2.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import torch
+
+from etsac.evaluation.cli import Option, UsageError, parse, run_cli, usage
+from etsac.evaluation.rollout import evaluation_env, rollout
+from etsac.evaluation.report import readable_mode
+from etsac.evaluation.sources import policy_source
+from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
+from etsac.sim import Outcome, load_layouts, scenario_config
+
+CURVE_OPTIONS = [
+    Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),
+    Option("separate", bool, False, "one curve per run instead of one across runs"),
+    Option("labels", str, None, "comma-separated legend labels, one per run"),
+    Option("title", str, None, "figure title"),
+    Option("dpi", int, 150, "resolution"),
+]
+TRAJECTORY_OPTIONS = [
+    Option("run", str, None, "run directory (uses checkpoints/<which>.pt)"),
+    Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
+    Option("which", str, "best", "checkpoint of a run directory: best or latest"),
+    Option("policy", str, None, "sac (default with run/checkpoint), apf or random"),
+    Option("scenario", str, None, "scenario name (required for apf/random)"),
+    Option("seed", int, 0, "evaluation seed of the random episode"),
+    Option("layouts", str, None, "layout-suite YAML file; draws one of its layouts instead"),
+    Option("layout", str, None, "name of the layout in the suite (default: the first)"),
+    Option("out", str, "trajectory.png", "figure file to write"),
+    Option("gif", str, None, "also write an animated GIF here"),
+    Option("frames", int, 40, "frames of the GIF"),
+    Option("markers", int, 6, "points along the path where the detection/unsafe circles are drawn"),
+    Option("device", str, "cpu", "torch device"),
+    Option("dpi", int, 130, "resolution"),
+]
+SUMMARY = "Figures: 'curves <run dir>...' (learning curves) or 'trajectory ...' (one episode)."
+
+
+def save_figure(fig, path: str | Path, dpi: int) -> Path:
+    """Save atomically (temp file in the same folder, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix or ".png")
+    os.close(handle)
+    try:
+        fig.savefig(tmp, dpi=dpi)
+        readable_mode(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    return path
+
+
+def curves(argv: list[str]) -> int:
+    values, _, _ = parse(argv, CURVE_OPTIONS, positional="runs")
+    runs = values["runs"]
+    if not runs:
+        raise UsageError("curves needs at least one run directory: python -m etsac.plot curves <run dir> ... --out fig.png")
+    for run in runs:
+        if not Path(run).exists():
+            raise UsageError(f"run directory '{run}' does not exist.")
+    labels = values["labels"].split(",") if values["labels"] else None
+    if labels is not None and len(labels) != len(runs) and values["separate"]:
+        raise UsageError(f"labels= has {len(labels)} names for {len(runs)} runs.")
+    try:
+        fig = learning_curves_figure(runs, labels, values["separate"], values["title"])
+    except CurveError as err:
+        raise UsageError(str(err)) from None
+    print(f"wrote {save_figure(fig, values['out'], values['dpi'])}")
+    return 0
+
+
+def trajectory(argv: list[str]) -> int:
+    values, given, nested = parse(argv, TRAJECTORY_OPTIONS, ("scenario", "apf"))
+    torch.set_num_threads(1)
+    source = policy_source(values, given, nested["scenario"], nested["apf"], device=values["device"])
+    scenario = source.scenario
+    layouts = None
+    if values["layouts"]:
+        suite = load_layouts(values["layouts"])
+        chosen = suite[0] if values["layout"] is None else next((l for l in suite if l.name == values["layout"]), None)
+        if chosen is None:
+            raise UsageError(f"layout '{values['layout']}' is not in '{values['layouts']}' ({', '.join(l.name for l in suite)}).")
+        if len(chosen.obstacles) > scenario.obstacle_slots:
+            scenario = scenario_config(scenario, max_obstacles=len(chosen.obstacles))
+        layouts = [chosen]
+    elif values["layout"] is not None:
+        raise UsageError("layout= names a layout of a layouts= file; give layouts=<file> too.")
+    env = evaluation_env(scenario, 1, seed=values["seed"], device=values["device"])
+    names = None if layouts else [f"seed-{values['seed']}"]
+    episodes = rollout(env, source.factory(env), layouts, record_obstacles=True, names=names)
+    fig = trajectory_figure(episodes, scenario, 0, markers=values["markers"])
+    written = [save_figure(fig, values["out"], values["dpi"])]
+    if values["gif"]:
+        written.append(save_episode_gif(episodes, scenario, values["gif"], 0, frames=values["frames"]))
+    outcome = episodes.outcome[0]
+    print(f"{source.label} on {scenario.name} / {episodes.names[0]}: {Outcome(int(outcome)).name} after "
+          f"{int(episodes.length[0])} steps; wrote {', '.join(str(p) for p in written)}")  # fmt: skip
+    return 0
+
+
+def main(argv: list[str]) -> int:
+    if not argv or argv[0] in ("-h", "--help", "help"):
+        print(SUMMARY + "\n\n" + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS) + "\n\n"
+              + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf")))  # fmt: skip
+        return 0 if argv else 2
+    command, rest = argv[0], argv[1:]
+    if command == "curves":
+        return curves(rest)
+    if command == "trajectory":
+        return trajectory(rest)
+    raise UsageError(f"unknown figure '{command}'; use 'curves' or 'trajectory'.")
+
+
+if __name__ == "__main__":
+    sys.exit(run_cli(main))

@@ -1,0 +1,127 @@
+"""Learning curves like the paper's Figs. 6, 9, 10 and 13, from runs' ``eval.csv`` files.
+
+Top panel: the evaluation return (mean of the evaluation episodes) against the Algorithm-1 step
+counter C, shaded between the minimum and the maximum episode return of each evaluation; a red
+vertical line where learning starts (the first row with ``learning_started`` = 1). Bottom panel:
+the success rate of the evaluation episodes.
+
+Several runs (e.g. seeds of one configuration) are drawn as one curve by default: at every step
+that all runs evaluated, the line is the mean over runs of ``return_mean`` and the band spans the
+minimum of ``return_min`` to the maximum of ``return_max`` over runs; the success band spans the
+runs' minimum to maximum. ``separate=True`` draws one curve per run instead.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+
+EVAL_COLUMNS = (
+    "step", "env_steps", "wall_time", "return_mean", "return_min", "return_max", "success_rate",
+    "collision_rate", "out_of_area_rate", "timeout_rate", "learning_started",
+)  # fmt: skip
+
+
+class CurveError(ValueError):
+    """An eval.csv that cannot be plotted; the message names the file and the problem."""
+
+
+def read_eval_csv(run_dir_or_file: str | Path) -> dict[str, np.ndarray]:
+    """The columns of a run's eval.csv (a run directory or the file itself) as float arrays."""
+    path = Path(run_dir_or_file)
+    if path.is_dir():
+        path = path / "eval.csv"
+    if not path.is_file():
+        raise CurveError(f"'{path}' does not exist; give run directories that hold an eval.csv.")
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in ("step", "return_mean", "return_min", "return_max", "success_rate", "learning_started")
+                   if c not in (reader.fieldnames or [])]  # fmt: skip
+        if missing:
+            raise CurveError(f"'{path}' lacks the column(s) {missing}.")
+        rows = list(reader)
+    if not rows:
+        raise CurveError(f"'{path}' has no evaluation rows yet.")
+    try:
+        data = {c: np.array([float(r[c]) for r in rows]) for c in reader.fieldnames if c in EVAL_COLUMNS}
+    except ValueError as err:
+        raise CurveError(f"'{path}' holds a value that is not a number: {err}.") from None
+    order = np.argsort(data["step"], kind="stable")
+    return {k: v[order] for k, v in data.items()}
+
+
+def learning_start(data: dict[str, np.ndarray]) -> float | None:
+    """The step of the first evaluation row with learning_started = 1 (``None`` if none)."""
+    started = np.nonzero(data["learning_started"] > 0.5)[0]
+    return float(data["step"][started[0]]) if started.size else None
+
+
+def aggregate(runs: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
+    """Across runs, at the steps every run evaluated (see module docstring)."""
+    common = runs[0]["step"]
+    for r in runs[1:]:
+        common = np.intersect1d(common, r["step"])
+    if common.size == 0:
+        raise CurveError("the runs share no evaluation step; plot them with --separate.")
+
+    def at(r, column):
+        return r[column][np.searchsorted(r["step"], common)]
+
+    stack = {c: np.stack([at(r, c) for r in runs]) for c in ("return_mean", "return_min", "return_max", "success_rate")}
+    return {
+        "step": common,
+        "return_mean": stack["return_mean"].mean(0),
+        "return_low": stack["return_min"].min(0),
+        "return_high": stack["return_max"].max(0),
+        "success_mean": stack["success_rate"].mean(0),
+        "success_low": stack["success_rate"].min(0),
+        "success_high": stack["success_rate"].max(0),
+    }
+
+
+def _single(r: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    return {
+        "step": r["step"], "return_mean": r["return_mean"], "return_low": r["return_min"],
+        "return_high": r["return_max"], "success_mean": r["success_rate"], "success_low": r["success_rate"],
+        "success_high": r["success_rate"],
+    }  # fmt: skip
+
+
+def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None = None, separate: bool = False,
+                           title: str | None = None) -> Figure:  # fmt: skip
+    """The figure for one or several runs (module docstring); returns a matplotlib ``Figure``."""
+    if not run_dirs:
+        raise CurveError("give at least one run directory.")
+    runs = [read_eval_csv(d) for d in run_dirs]
+    names = labels or [Path(d).name or str(d) for d in run_dirs]
+    curves = [(_single(r), name) for r, name in zip(runs, names)] if separate else [
+        (aggregate(runs) if len(runs) > 1 else _single(runs[0]), names[0] if len(runs) == 1 else f"{len(runs)} runs")
+    ]
+    fig = Figure(figsize=(7.0, 6.0), layout="constrained")
+    ax_return, ax_success = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
+    for i, (c, name) in enumerate(curves):
+        color = f"C{i}"
+        ax_return.plot(c["step"], c["return_mean"], color=color, lw=1.5, label=f"{name}: mean return")
+        ax_return.fill_between(c["step"], c["return_low"], c["return_high"], color=color, alpha=0.25, lw=0,
+                               label="min-max of the evaluation episodes" + ("" if separate or len(runs) == 1 else " and runs"))
+        ax_success.plot(c["step"], c["success_mean"], color=color, lw=1.5, label=name)
+        if not np.array_equal(c["success_low"], c["success_high"]):
+            ax_success.fill_between(c["step"], c["success_low"], c["success_high"], color=color, alpha=0.25, lw=0)
+    starts = sorted({s for s in (learning_start(r) for r in runs) if s is not None})
+    for j, s in enumerate(starts):
+        for ax in (ax_return, ax_success):
+            ax.axvline(s, color="red", lw=1.2, label="learning starts" if (j == 0 and ax is ax_return) else None)
+    ax_return.set_ylabel("evaluation return")
+    ax_return.legend(loc="lower right", fontsize=8)
+    ax_return.grid(alpha=0.3)
+    ax_success.set_ylabel("success rate")
+    ax_success.set_ylim(-0.03, 1.03)
+    ax_success.set_xlabel("step C (vehicle-steps)")
+    ax_success.grid(alpha=0.3)
+    if separate and len(curves) > 1:
+        ax_success.legend(loc="upper left", fontsize=8)
+    ax_return.set_title(title or "Evaluation return during training")
+    return fig
