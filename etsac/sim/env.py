@@ -22,14 +22,14 @@ import torch
 from etsac.sim import rng
 from etsac.sim.config import EventFlags, ScenarioConfig
 from etsac.sim.generator import sample_scenes
-from etsac.sim.geometry import nearest_obstacle, relative_geometry
+from etsac.sim.geometry import Attitude, nearest_obstacle, relative_geometry
 from etsac.sim.integrators import integrate, velocity_limits
 from etsac.sim.layouts import Layout, check_layout
 from etsac.sim.obstacles import move_obstacles
 from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
 from etsac.sim.state import assemble_state, event_flags, obstacle_terms, state_names, target_distance_scale
-from etsac.sim.terminal import Outcome, terminal_flags
+from etsac.sim.terminal import Outcome, left_area, terminal_flags
 
 
 class AUVEnv:
@@ -73,6 +73,7 @@ class AUVEnv:
         self.eta = torch.zeros(num_envs, pose_dim, dtype=dtype, device=self.device)
         self.nu = torch.zeros_like(self.eta)
         self.scene: Scene | None = None
+        self._moving_slots: list[int] = []
         self.state: torch.Tensor | None = None
 
     # ------------------------------------------------------------------ reset
@@ -120,6 +121,8 @@ class AUVEnv:
         else:
             for name, value in vars(scene).items():
                 getattr(self.scene, name)[ids] = value
+        moving_slots = scene.obstacle_moving.any(dim=0).nonzero()[:, 0].tolist()
+        self._moving_slots = sorted(set(self._moving_slots) | set(moving_slots))
         self.eta[ids] = scene.start_eta
         self.nu[ids] = 0.0
         self.step_count[ids] = 0
@@ -160,10 +163,11 @@ class AUVEnv:
         action = action.to(device=self.device, dtype=self.dtype)
         tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
         self.eta, self.nu = integrate(self.eta, self.nu, tau, cfg.vehicle, cfg.integration, self._nu_max)
-        scene.obstacle_center, scene.obstacle_velocity = move_obstacles(
-            scene.obstacle_center, scene.obstacle_velocity, scene.obstacle_radius, self._area,
-            cfg.integration.control_period,
-        )  # fmt: skip
+        for k in self._moving_slots:  # only slots that hold a moving obstacle in some vehicle
+            scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
+                scene.obstacle_center[:, k], scene.obstacle_velocity[:, k], scene.obstacle_radius[:, k],
+                self._area, cfg.integration.control_period,
+            )  # fmt: skip
         self.step_count += 1
         latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
         obs = observe(cfg, self.eta, self.nu, scene, self.step_count, action, latched=latched)
@@ -227,45 +231,46 @@ def observe(
             ``None``. initial: a first state (A = [0, 0], no reward).
 
     Returns:
-        dict with ``state`` (M, state_dim), ``flags`` (M, 2) = [E_d, E_r], ``clearance`` (M,),
-        ``outcome`` (M,), ``flags_a`` (M, 2) and ``components`` (dict of (M,) rewards, or None).
+        dict with ``state`` (M, state_dim), ``flags`` (M, 2) = [E_d, E_r], ``clearance`` (M,)
+        (nearest obstacle's rho - phi_o, m), ``outcome`` (M,), ``flags_a`` (M, 2) and
+        ``components`` (dict of (M,) reward terms, or ``None``).
     """
     dim, sensing = cfg.dim, cfg.sensing
-    position = eta[:, :dim]
-    theta = eta[:, 3] if dim == 3 else None
-    psi = eta[:, -1]
-    near = nearest_obstacle(position, theta, psi, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active)
-    e_d, e_r = event_flags(near["surface_nearest"], sensing)  # Eq. (16), (26)
+    pose = eta.unbind(-1)
+    position = pose[:dim]
+    attitude = Attitude.of(pose[3] if dim == 3 else None, pose[-1])
+    nearest = nearest_obstacle(
+        position, attitude, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active,
+        scene.obstacle_moving, sensing.rho_c,
+    )  # fmt: skip
+    e_d, e_r = event_flags(nearest.surface, sensing)  # Eq. (16), (26)
     flags = torch.stack((e_d, e_r), dim=-1)
     if latched is not None:
         flags = torch.maximum(flags, latched)  # Algorithm 1, lines 18-23: flags only ever set to 1
         e_d, e_r = flags[:, 0], flags[:, 1]
-    rho_bar_o, beta_o, alpha_o = obstacle_terms(e_d, near["surface_nearest"], near["beta"], near["alpha"], sensing)
-    rho_target, beta_b, alpha_b = relative_geometry(position, theta, psi, scene.target_center)  # Eq. (5)-(8)
-    rho_bar_b = rho_target / target_distance_scale(cfg.area_max, scene.target_radius)  # Eq. (22)
+    rho_bar_o, obstacle = obstacle_terms(e_d, nearest, sensing)  # Eq. (17)-(21)
+    target = relative_geometry(position, attitude, scene.target_center.unbind(-1))  # Eq. (5)-(8)
+    rho_bar_b = target.rho / target_distance_scale(cfg.area_max, scene.target_radius)  # Eq. (22)
     if initial:
         flags_a = torch.zeros(eta.shape[0], 2, dtype=eta.dtype, device=eta.device)  # Algorithm 1, line 9
         outcome = torch.zeros_like(step_count)
     else:
-        area = torch.tensor(cfg.area_max, dtype=eta.dtype, device=eta.device)
         flags_a, outcome = terminal_flags(
-            near["surface"], scene.obstacle_moving, position, area, rho_target, scene.target_radius,
-            step_count, cfg.max_steps, sensing.rho_c,
+            nearest.hit_static, nearest.hit_moving, left_area(position, cfg.area_max),
+            target.rho <= scene.target_radius, step_count >= cfg.max_steps, eta.dtype,
         )  # fmt: skip
     v = cfg.vehicle
     state = assemble_state(
-        dim, eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, e_d, e_r, rho_bar_o, beta_o, alpha_o,
-        rho_bar_b, beta_b, alpha_b, flags_a,
+        dim, eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, e_d, e_r, rho_bar_o, obstacle,
+        rho_bar_b, target, flags_a, attitude,
     )  # fmt: skip
     components = None
     if action is not None:
-        components = reward_components(
-            e_r, rho_bar_o, beta_o, alpha_o, rho_bar_b, beta_b, alpha_b, action, flags_a, cfg.reward
-        )
+        components = reward_components(e_r, rho_bar_o, obstacle, rho_bar_b, target, action, flags_a, cfg.reward)
     return {
         "state": state,
         "flags": flags,
-        "clearance": near["surface_nearest"],
+        "clearance": nearest.surface,
         "outcome": outcome,
         "flags_a": flags_a,
         "components": components,

@@ -23,7 +23,7 @@ import torch
 
 from etsac.sim import rng
 from etsac.sim.config import LayoutConfig, Placement, ScenarioConfig
-from etsac.sim.scene import Scene
+from etsac.sim.scene import Scene, column_major
 
 _CANDIDATES = 16
 _UNIFORMS_PER_CANDIDATE = 8
@@ -138,7 +138,8 @@ def sample_scenes(cfg: ScenarioConfig, keys: torch.Tensor, episode: torch.Tensor
         velocity[:, k] = drawn[:, dim + 1 :]
         active[:, k] = True
         moving[:, k] = is_moving
-    return Scene(start_eta, target, target_radius, center, radius, velocity, active, moving)
+    fields = (start_eta, target, target_radius, center, radius, velocity, active, moving)
+    return Scene(*(column_major(t) for t in fields))
 
 
 def _unit_vector(u1: torch.Tensor, u2: torch.Tensor, dim: int) -> torch.Tensor:

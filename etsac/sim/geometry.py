@@ -1,118 +1,175 @@
 """Relative geometry of the paper's Sec. 2.2, Eq. (4)-(8): distance, pitch and yaw of a point
 (an obstacle centre or the target centre) as seen from the vehicle's body frame.
 
-Pure, batched functions. Positions are in the earth-fixed frame, metres; angles in radians.
+Pure, batched functions on (N,) columns. Positions are in the earth-fixed frame, metres; angles
+in radians. The state only needs sin and cos of the bearings (Eq. (21), (23)), which follow from
+the body-frame offsets without any trigonometry; the reward needs |alpha| and |beta|.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import torch
 
 
-def to_body_frame(delta: torch.Tensor, theta: torch.Tensor | None, psi: torch.Tensor) -> torch.Tensor:
-    """Rotate earth-frame offsets into the body frame: Eq. (5), [x_r, y_r, z_r] = T1^T [dx, dy, dz].
+@dataclass
+class Attitude:
+    """Cosines and sines of the vehicle's pitch and yaw, each (N,); computed once per step.
+
+    In 2D ``cos_theta``/``sin_theta`` are ``None`` (theta = 0).
+    """
+
+    cos_psi: torch.Tensor
+    sin_psi: torch.Tensor
+    cos_theta: torch.Tensor | None = None
+    sin_theta: torch.Tensor | None = None
+
+    @classmethod
+    def of(cls, theta: torch.Tensor | None, psi: torch.Tensor) -> "Attitude":
+        """From pitch (N,) (``None`` in 2D) and yaw (N,), rad."""
+        if theta is None:
+            return cls(torch.cos(psi), torch.sin(psi))
+        return cls(torch.cos(psi), torch.sin(psi), torch.cos(theta), torch.sin(theta))
+
+
+@dataclass
+class Bearing:
+    """A point seen from the vehicle: Eq. (6)-(8) and the sines and cosines of Eq. (21)/(23).
+
+    Every field is an (N,) tensor. ``rho`` is the distance (m); ``alpha`` the relative yaw in
+    (-pi, pi]; ``beta`` the relative pitch in [-pi/2, pi/2] (``None`` in 2D, as are its sin/cos).
+    """
+
+    rho: torch.Tensor
+    alpha: torch.Tensor
+    sin_alpha: torch.Tensor
+    cos_alpha: torch.Tensor
+    beta: torch.Tensor | None = None
+    sin_beta: torch.Tensor | None = None
+    cos_beta: torch.Tensor | None = None
+
+
+def to_body_frame(delta: tuple[torch.Tensor, ...], attitude: Attitude):
+    """Eq. (5): [x_r, y_r, z_r] = T1(theta, psi)^T [dx, dy, dz].
 
     Args:
-        delta: (N, ..., 3) offsets p - [x, y, z] in 3D, or (N, ..., 2) offsets in 2D; m.
-        theta: (N,) pitch (rad), or ``None`` in 2D (theta = 0).
-        psi: (N,) yaw, rad.
+        delta: earth-frame offsets p - [x, y, z] as columns (dx, dy, dz) in 3D or (dx, dy) in 2D,
+            each (N,), m.
+        attitude: the vehicle's pitch and yaw (theta = 0 in 2D).
 
     Returns:
-        Offsets in the body frame, same shape as ``delta``.
+        The body-frame offsets as a tuple of (N,) columns, m.
     """
-    extra = delta.dim() - 2  # broadcast the (N,) angles over the middle dimensions
-    shape = (-1,) + (1,) * extra
-    cp, sp = torch.cos(psi).view(shape), torch.sin(psi).view(shape)
-    if theta is None:
-        dx, dy = delta.unbind(-1)
-        x_r = cp * dx + sp * dy  # Eq. (5) with theta = 0
-        y_r = -sp * dx + cp * dy
-        return torch.stack((x_r, y_r), dim=-1)
-    ct, st = torch.cos(theta).view(shape), torch.sin(theta).view(shape)
-    dx, dy, dz = delta.unbind(-1)
-    x_r = ct * cp * dx + ct * sp * dy - st * dz  # Eq. (5): first column of T1
-    y_r = -sp * dx + cp * dy  # second column of T1
-    z_r = st * cp * dx + st * sp * dy + ct * dz  # third column of T1
-    return torch.stack((x_r, y_r, z_r), dim=-1)
+    cp, sp = attitude.cos_psi, attitude.sin_psi
+    if len(delta) == 2:
+        dx, dy = delta
+        return (cp * dx + sp * dy, cp * dy - sp * dx)  # Eq. (5) with theta = 0
+    dx, dy, dz = delta
+    ct, st = attitude.cos_theta, attitude.sin_theta
+    horizontal = cp * dx + sp * dy
+    x_r = ct * horizontal - st * dz  # first column of T1
+    y_r = cp * dy - sp * dx  # second column of T1
+    z_r = st * horizontal + ct * dz  # third column of T1
+    return (x_r, y_r, z_r)
 
 
-def bearing_angles(body: torch.Tensor) -> tuple[torch.Tensor | None, torch.Tensor]:
-    """Relative pitch and yaw of body-frame offsets, Eq. (7)-(8).
+def bearing(body: tuple[torch.Tensor, ...], rho: torch.Tensor) -> Bearing:
+    """Eq. (6)-(8) from body-frame offsets (x_r, y_r(, z_r)), each (N,), and their norm rho (N,).
 
-    Args:
-        body: (..., 3) body-frame offsets [x_r, y_r, z_r], or (..., 2) in 2D; m.
-
-    Returns:
-        ``(beta, alpha)``, each of shape (...) in rad; ``beta`` is ``None`` in 2D.
-        alpha = atan2(y_r, x_r) lies in (-pi, pi], beta = atan2(z_r, sqrt(x_r^2 + y_r^2)) in
-        [-pi/2, pi/2].
+    alpha = atan2(y_r, x_r) (Eq. (8)); beta = atan2(z_r, sqrt(x_r^2 + y_r^2)) (Eq. (7)). Their
+    sines and cosines are the ratios of the offsets (with the paper's atan2(0, 0) = 0).
     """
-    x_r, y_r = body[..., 0], body[..., 1]
+    x_r, y_r = body[0], body[1]
+    horizontal = torch.sqrt(x_r * x_r + y_r * y_r)
+    safe_h = torch.where(horizontal > 0, horizontal, torch.ones_like(horizontal))
+    flat = horizontal > 0
+    sin_alpha = torch.where(flat, y_r / safe_h, torch.zeros_like(x_r))
+    cos_alpha = torch.where(flat, x_r / safe_h, torch.ones_like(x_r))
     alpha = torch.atan2(y_r, x_r)  # Eq. (8)
-    if body.shape[-1] == 2:
-        return None, alpha
-    beta = torch.atan2(body[..., 2], torch.sqrt(x_r * x_r + y_r * y_r))  # Eq. (7)
-    return beta, alpha
+    if len(body) == 2:
+        return Bearing(rho, alpha, sin_alpha, cos_alpha)
+    z_r = body[2]
+    beta = torch.atan2(z_r, horizontal)  # Eq. (7)
+    safe_rho = torch.where(rho > 0, rho, torch.ones_like(rho))
+    sin_beta = torch.where(rho > 0, z_r / safe_rho, torch.zeros_like(rho))
+    cos_beta = torch.where(rho > 0, horizontal / safe_rho, torch.ones_like(rho))
+    return Bearing(rho, alpha, sin_alpha, cos_alpha, beta, sin_beta, cos_beta)
 
 
-def relative_geometry(
-    position: torch.Tensor, theta: torch.Tensor | None, psi: torch.Tensor, point: torch.Tensor
-) -> tuple[torch.Tensor, torch.Tensor | None, torch.Tensor]:
-    """(rho, beta, alpha) of ``point`` seen from the vehicle, Eq. (5)-(8).
+def relative_geometry(position: tuple[torch.Tensor, ...], attitude: Attitude, point: tuple[torch.Tensor, ...]) -> Bearing:
+    """The ``Bearing`` of ``point`` seen from the vehicle, Eq. (5)-(8).
 
     Args:
-        position: (N, d) vehicle position [x, y(, z)], m (d = 3 in 3D, 2 in 2D).
-        theta: (N,) pitch or ``None`` in 2D; psi: (N,) yaw; rad.
-        point: (N, d) or (N, K, d) points, m.
-
-    Returns:
-        rho (distance, Eq. (6), m), beta (``None`` in 2D) and alpha, each of shape point.shape[:-1].
+        position: vehicle position columns (x, y(, z)), each (N,), m.
+        attitude: the vehicle's pitch and yaw.
+        point: point columns, each (N,), m.
     """
-    delta = point - (position if point.dim() == 2 else position[:, None, :])
-    rho = torch.linalg.vector_norm(delta, dim=-1)  # Eq. (6): rotation keeps the norm
-    beta, alpha = bearing_angles(to_body_frame(delta, theta, psi))
-    return rho, beta, alpha
+    delta = tuple(p - x for p, x in zip(point, position))
+    rho = torch.sqrt(sum(d * d for d in delta))  # Eq. (6): a rotation keeps the norm
+    return bearing(to_body_frame(delta, attitude), rho)
+
+
+@dataclass
+class NearestObstacle:
+    """The obstacle nearest by surface distance, and the collision tests against all of them.
+
+    Fields are (N,) tensors: ``surface`` = rho - phi_o of the nearest (+inf when a vehicle has no
+    obstacle), ``radius`` its phi_o, ``index`` its slot, ``bearing`` its Eq. (5)-(8), and
+    ``hit_static`` / ``hit_moving`` (bool) whether any static / moving obstacle is within the
+    collision radius, rho <= phi_o + rho_c.
+    """
+
+    surface: torch.Tensor
+    radius: torch.Tensor
+    index: torch.Tensor
+    bearing: Bearing
+    hit_static: torch.Tensor
+    hit_moving: torch.Tensor
 
 
 def nearest_obstacle(
-    position: torch.Tensor,
-    theta: torch.Tensor | None,
-    psi: torch.Tensor,
+    position: tuple[torch.Tensor, ...],
+    attitude: Attitude,
     center: torch.Tensor,
     radius: torch.Tensor,
     active: torch.Tensor,
-) -> dict[str, torch.Tensor | None]:
-    """The obstacle nearest to the vehicle by surface distance rho - phi_o, and its Eq. (5)-(8).
+    moving: torch.Tensor,
+    rho_c: float,
+) -> NearestObstacle:
+    """Find each vehicle's nearest obstacle by surface distance rho - phi_o and test collisions.
 
-    Only this obstacle enters the state (Sec. 3.1 (2)). Nearest by surface distance is etsac's
-    reading of "the nearest obstacle that can be detected" (SPEC section 3, open point): Eq. (16)
-    detects an obstacle when rho - phi_o <= rho_max, so the nearest by surface is detected first.
+    Only the nearest obstacle enters the state (Sec. 3.1 (2)). Nearest by surface distance is
+    etsac's reading of "the nearest obstacle that can be detected" (SPEC section 3, open point):
+    Eq. (16) detects an obstacle when rho - phi_o <= rho_max, so the nearest by surface is the
+    first to be detected.
 
     Args:
-        position: (N, d) vehicle position, m; theta: (N,) or ``None`` (2D); psi: (N,), rad.
-        center: (N, K, d) obstacle centres, m; radius: (N, K) radii phi_o, m.
-        active: (N, K) bool, which obstacle slots hold an obstacle.
-
-    Returns:
-        dict with ``surface`` (N, K) surface distances rho - phi_o (+inf for empty slots),
-        ``rho`` (N,), ``phi`` (N,), ``beta`` (N,) or ``None``, ``alpha`` (N,) of the nearest one,
-        and ``index`` (N,) its slot.
+        position: vehicle position columns, each (N,), m; attitude: pitch and yaw.
+        center: (N, K, d) obstacle centres, m. radius: (N, K) radii phi_o, m.
+        active: (N, K) bool, slots that hold an obstacle. moving: (N, K) bool.
+        rho_c: collision radius, m.
     """
-    delta = center - position[:, None, :]  # (N, K, d)
-    rho_all = torch.linalg.vector_norm(delta, dim=-1)  # Eq. (6) for every obstacle
-    surface = torch.where(active, rho_all - radius, torch.full_like(rho_all, float("inf")))
-    surface_nearest, index = surface.min(dim=1)
-    take = index[:, None]
-    phi = radius.gather(1, take)[:, 0]
-    rho = rho_all.gather(1, take)[:, 0]
-    delta_nearest = delta.gather(1, take[:, :, None].expand(-1, 1, delta.shape[-1]))[:, 0]
-    beta, alpha = bearing_angles(to_body_frame(delta_nearest, theta, psi))
-    return {
-        "surface": surface,
-        "surface_nearest": surface_nearest,
-        "rho": rho,
-        "phi": phi,
-        "beta": beta,
-        "alpha": alpha,
-        "index": index,
-    }
+    dim, ref = len(position), position[0]
+    inf = torch.full_like(ref, float("inf"))
+    best = inf
+    best_radius = torch.zeros_like(ref)
+    best_index = torch.zeros(ref.shape, dtype=torch.int64, device=ref.device)
+    best_delta = [torch.zeros_like(ref) for _ in range(dim)]
+    hit_static = torch.zeros(ref.shape, dtype=torch.bool, device=ref.device)
+    hit_moving = torch.zeros_like(hit_static)
+    for k in range(center.shape[1]):  # K is small (a handful of obstacles): loop over slots
+        delta = [center[:, k, i] - position[i] for i in range(dim)]
+        rho = torch.sqrt(sum(d * d for d in delta))  # Eq. (6)
+        surface = torch.where(active[:, k], rho - radius[:, k], inf)
+        colliding = surface <= rho_c  # rho <= phi_o + rho_c
+        hit_moving = hit_moving | (colliding & moving[:, k])
+        hit_static = hit_static | (colliding & ~moving[:, k])
+        closer = surface < best
+        best = torch.where(closer, surface, best)
+        best_radius = torch.where(closer, radius[:, k], best_radius)
+        best_index = torch.where(closer, k, best_index)
+        best_delta = [torch.where(closer, d, b) for d, b in zip(delta, best_delta)]
+    rho_nearest = best + best_radius
+    seen = bearing(to_body_frame(tuple(best_delta), attitude), rho_nearest)  # Eq. (5)-(8)
+    return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving)

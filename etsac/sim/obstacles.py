@@ -22,9 +22,9 @@ def move_obstacles(
     """Advance obstacles by ``dt`` seconds with reflection at the area's walls.
 
     Args:
-        center: (N, K, d) obstacle centres, m, earth frame (d = 2 or 3).
-        velocity: (N, K, d) velocities, m/s.
-        radius: (N, K) radii phi_o, m.
+        center: (..., d) obstacle centres, m, earth frame (d = 2 or 3), e.g. (N, K, d) or (N, d).
+        velocity: (..., d) velocities, m/s.
+        radius: (...) radii phi_o, m.
         area_max: (d,) upper corner of the area [x_max, y_max(, z_max)]; the lower corner is 0.
         dt: time step, s.
 

@@ -10,6 +10,7 @@ import math
 import torch
 
 from etsac.sim.config import RewardConfig
+from etsac.sim.geometry import Bearing
 
 
 def terminal_reward(flags_a: torch.Tensor, cfg: RewardConfig) -> torch.Tensor:
@@ -25,11 +26,9 @@ def terminal_reward(flags_a: torch.Tensor, cfg: RewardConfig) -> torch.Tensor:
 def reward_components(
     e_r: torch.Tensor,
     rho_bar_o: torch.Tensor,
-    beta_o: torch.Tensor | None,
-    alpha_o: torch.Tensor,
+    obstacle: Bearing,
     rho_bar_b: torch.Tensor,
-    beta_b: torch.Tensor | None,
-    alpha_b: torch.Tensor,
+    target: Bearing,
     action: torch.Tensor,
     flags_a: torch.Tensor,
     cfg: RewardConfig,
@@ -37,20 +36,20 @@ def reward_components(
     """All reward terms for one step.
 
     Args:
-        e_r: (N,) unsafe-area flag of Eq. (26). rho_bar_o, beta_o, alpha_o: Eq. (18)-(20) terms of
-            the nearest obstacle (beta ``None`` in 2D). rho_bar_b, beta_b, alpha_b: Eq. (22)-(23)
-            terms of the target. action: (N, 3) or (N, 2) normalised action tau / tau_max in
-            [-1, 1]. flags_a: (N, 2) terminal flags A.
+        e_r: (N,) unsafe-area flag of Eq. (26). rho_bar_o: (N,) Eq. (20); obstacle: the
+            event-triggered bearing (alpha_o, beta_o of Eq. (18)-(19)). rho_bar_b: (N,) Eq. (22);
+            target: the target's bearing (alpha_b, beta_b). action: (N, 3) or (N, 2) normalised
+            action tau / tau_max in [-1, 1]. flags_a: (N, 2) terminal flags A.
 
     Returns:
         dict of (N,) tensors ``r_o``, ``r_b``, ``r_e``, ``r_f`` and their sum ``reward``.
     """
     zeta_oe = cfg.zeta_os + e_r * cfg.zeta_ou  # Eq. (27)
-    obstacle_sum = (1 - rho_bar_o) + (1 - alpha_o.abs() / math.pi)
-    target_sum = rho_bar_b + alpha_b.abs() / math.pi
-    if beta_o is not None:
-        obstacle_sum = obstacle_sum + (1 - 2 * beta_o.abs() / math.pi)
-        target_sum = target_sum + 2 * beta_b.abs() / math.pi
+    obstacle_sum = (1 - rho_bar_o) + (1 - obstacle.alpha.abs() / math.pi)
+    target_sum = rho_bar_b + target.alpha.abs() / math.pi
+    if obstacle.beta is not None:
+        obstacle_sum = obstacle_sum + (1 - 2 * obstacle.beta.abs() / math.pi)
+        target_sum = target_sum + 2 * target.beta.abs() / math.pi
     r_o = -zeta_oe * obstacle_sum  # Eq. (28); 0 when nothing is detected
     r_b = -cfg.zeta_b * target_sum  # Eq. (29)
     r_e = -cfg.zeta_e * (action * action).sum(dim=-1)  # Eq. (30)

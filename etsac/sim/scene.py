@@ -30,6 +30,16 @@ class Scene:
     obstacle_moving: torch.Tensor
 
 
+def column_major(tensor: torch.Tensor) -> torch.Tensor:
+    """The same values with the vehicle dimension N innermost in memory (dimensions reversed).
+
+    A (N, K, d) tensor so stored makes ``t[:, k, i]`` a contiguous (N,) column, which keeps the
+    per-obstacle loops of the step fast; shapes and values are unchanged.
+    """
+    order = tuple(range(tensor.dim() - 1, -1, -1))
+    return tensor.permute(order).contiguous().permute(order)
+
+
 def scene_from_layouts(
     layouts: list[Layout], slots: int, area_max: tuple[float, ...], device, dtype=torch.float32
 ) -> Scene:
@@ -59,7 +69,7 @@ def scene_from_layouts(
             moving[i][k] = o.moving
 
     def as_tensor(values, kind=dtype):
-        return torch.tensor(values, dtype=kind, device=device)
+        return column_major(torch.tensor(values, dtype=kind, device=device))
 
     return Scene(
         start_eta=as_tensor(start),

@@ -15,6 +15,8 @@ import math
 import torch
 
 from etsac.sim.config import SensingConfig
+from etsac.sim.dynamics import stack_columns
+from etsac.sim.geometry import Attitude, Bearing, NearestObstacle
 
 STATE_NAMES_3D = (
     "v_x", "v_y", "v_z", "q", "r", "x", "y", "z", "sin_theta", "cos_theta", "sin_psi", "cos_psi",
@@ -42,33 +44,36 @@ def event_flags(surface_nearest: torch.Tensor, sensing: SensingConfig) -> tuple[
     return e_d, e_r
 
 
-def obstacle_terms(
-    e_d: torch.Tensor,
-    surface_nearest: torch.Tensor,
-    beta: torch.Tensor | None,
-    alpha: torch.Tensor,
-    sensing: SensingConfig,
-) -> tuple[torch.Tensor, torch.Tensor | None, torch.Tensor]:
-    """Event-triggered obstacle terms, Eq. (17)-(20).
+def obstacle_terms(e_d: torch.Tensor, nearest: NearestObstacle, sensing: SensingConfig) -> tuple[torch.Tensor, Bearing]:
+    """Event-triggered obstacle terms, Eq. (17)-(21).
 
     Args:
-        e_d: (N,) detection flag (0/1). surface_nearest: (N,) rho - phi_o of the nearest obstacle
-            (+inf when there is none); beta (or ``None`` in 2D), alpha: its bearings, rad.
+        e_d: (N,) detection flag (0/1), Eq. (16). nearest: the nearest obstacle (its surface
+            distance rho - phi_o is +inf when a vehicle has none).
 
     Returns:
-        ``(rho_bar_o, beta_o, alpha_o)``: Eq. (20) normalised distance and Eq. (18)-(19) angles.
+        ``(rho_bar_o, bearing_o)``: the normalised distance of Eq. (20), shape (N,), and a
+        ``Bearing`` holding rho_o of Eq. (17) (m) and the angles beta_o, alpha_o of Eq. (18)-(19)
+        with their sines and cosines (Eq. (21)).
     """
     undetected_distance = sensing.rho_max - sensing.rho_c
     detected = e_d > 0
-    # Eq. (17): rho_o = E_d (rho - phi_o - rho_c) + (1 - E_d)(rho_max - rho_c); where() keeps an
-    # undetected +inf distance out of the product.
-    rho_o = torch.where(detected, surface_nearest - sensing.rho_c, torch.full_like(e_d, undetected_distance))
+    seen = nearest.bearing
+
+    def pick(when_detected: torch.Tensor, otherwise: float) -> torch.Tensor:
+        # E_d * x + (1 - E_d) * c, written as a selection so that an undetected +inf never
+        # enters a product.
+        return torch.where(detected, when_detected, torch.full_like(e_d, otherwise))
+
+    rho_o = pick(nearest.surface - sensing.rho_c, undetected_distance)  # Eq. (17)
     rho_bar_o = rho_o / undetected_distance  # Eq. (20)
-    alpha_o = torch.where(detected, alpha, torch.full_like(alpha, math.pi))  # Eq. (19)
-    beta_o = None
-    if beta is not None:
-        beta_o = torch.where(detected, beta, torch.full_like(beta, math.pi / 2))  # Eq. (18)
-    return rho_bar_o, beta_o, alpha_o
+    alpha_o = pick(seen.alpha, math.pi)  # Eq. (19)
+    bearing_o = Bearing(rho_o, alpha_o, pick(seen.sin_alpha, 0.0), pick(seen.cos_alpha, -1.0))  # Eq. (21)
+    if seen.beta is not None:
+        bearing_o.beta = pick(seen.beta, math.pi / 2)  # Eq. (18)
+        bearing_o.sin_beta = pick(seen.sin_beta, 1.0)  # Eq. (21)
+        bearing_o.cos_beta = pick(seen.cos_beta, 0.0)
+    return rho_bar_o, bearing_o
 
 
 def target_distance_scale(area_max: tuple[float, ...], target_radius: torch.Tensor) -> torch.Tensor:
@@ -91,28 +96,30 @@ def assemble_state(
     e_d: torch.Tensor,
     e_r: torch.Tensor,
     rho_bar_o: torch.Tensor,
-    beta_o: torch.Tensor | None,
-    alpha_o: torch.Tensor,
+    obstacle: Bearing,
     rho_bar_b: torch.Tensor,
-    beta_b: torch.Tensor | None,
-    alpha_b: torch.Tensor,
+    target: Bearing,
     flags_a: torch.Tensor,
+    attitude: Attitude,
 ) -> torch.Tensor:
     """Eq. (24): the state vector, shape (N, 26) in 3D or (N, 17) in 2D.
 
     Args:
         eta: (N, 5) or (N, 3) pose; nu: (N, 5) or (N, 3) body velocity.
+        e_d, e_r, rho_bar_o, rho_bar_b: (N,). obstacle: the event-triggered bearing of Eq. (18)-(21)
+            (``obstacle_terms``); target: the target's bearing (Eq. (23)).
         flags_a: (N, 2) terminal flags A of Table 1 (float 0/1).
-        The other tensors are (N,) (``None`` for the beta terms in 2D).
+        attitude: cosines and sines of the vehicle's pitch and yaw.
     """
+    cp, sp = attitude.cos_psi, attitude.sin_psi
     if dim == 3:
-        x, y, z, theta, psi = eta.unbind(-1)
+        x, y, z = eta.unbind(-1)[:3]
         u, v, w, q, r = nu.unbind(-1)
-        ct, st, cp, sp = torch.cos(theta), torch.sin(theta), torch.cos(psi), torch.sin(psi)
+        ct, st = attitude.cos_theta, attitude.sin_theta
         columns = (
             (ct * cp * u - sp * v + st * cp * w) / v_max,  # Eq. (11)-(12)
             (ct * sp * u + cp * v + st * sp * w) / v_max,
-            (-st * u + ct * w) / v_max,
+            (ct * w - st * u) / v_max,
             q / q_max,  # Eq. (13)
             r / r_max,
             x / area_max[0],  # Eq. (14)
@@ -120,15 +127,14 @@ def assemble_state(
             z / area_max[2],
             st, ct, sp, cp,  # Eq. (15)
             e_d, e_r, rho_bar_o,  # Eq. (16), (26), (20)
-            torch.sin(beta_o), torch.cos(beta_o), torch.sin(alpha_o), torch.cos(alpha_o),  # Eq. (21)
+            obstacle.sin_beta, obstacle.cos_beta, obstacle.sin_alpha, obstacle.cos_alpha,  # Eq. (21)
             rho_bar_b,  # Eq. (22)
-            torch.sin(beta_b), torch.cos(beta_b), torch.sin(alpha_b), torch.cos(alpha_b),  # Eq. (23)
+            target.sin_beta, target.cos_beta, target.sin_alpha, target.cos_alpha,  # Eq. (23)
             flags_a[:, 0], flags_a[:, 1],  # Table 1
         )  # fmt: skip
     else:
-        x, y, psi = eta.unbind(-1)
+        x, y = eta.unbind(-1)[:2]
         u, v, r = nu.unbind(-1)
-        cp, sp = torch.cos(psi), torch.sin(psi)
         columns = (
             (cp * u - sp * v) / v_max,  # Eq. (11)-(12), theta = w = 0
             (sp * u + cp * v) / v_max,
@@ -137,9 +143,9 @@ def assemble_state(
             y / area_max[1],
             sp, cp,  # Eq. (15)
             e_d, e_r, rho_bar_o,  # Eq. (16), (26), (20)
-            torch.sin(alpha_o), torch.cos(alpha_o),  # Eq. (21)
+            obstacle.sin_alpha, obstacle.cos_alpha,  # Eq. (21)
             rho_bar_b,  # Eq. (22)
-            torch.sin(alpha_b), torch.cos(alpha_b),  # Eq. (23)
+            target.sin_alpha, target.cos_alpha,  # Eq. (23)
             flags_a[:, 0], flags_a[:, 1],  # Table 1
         )  # fmt: skip
-    return torch.stack(columns, dim=-1)  # Eq. (24)
+    return stack_columns(columns)  # Eq. (24)

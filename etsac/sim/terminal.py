@@ -26,48 +26,41 @@ class Outcome(IntEnum):
 
 
 def terminal_flags(
-    surface: torch.Tensor,
-    moving: torch.Tensor,
-    position: torch.Tensor,
-    area_max: torch.Tensor,
-    rho_target: torch.Tensor,
-    target_radius: torch.Tensor,
-    step_count: torch.Tensor,
-    max_steps: int,
-    rho_c: float,
+    hit_static: torch.Tensor,
+    hit_moving: torch.Tensor,
+    outside: torch.Tensor,
+    reached: torch.Tensor,
+    timed_out: torch.Tensor,
+    dtype=torch.float32,
 ) -> tuple[torch.Tensor, torch.Tensor]:
-    """Table 1's A and the outcome code of every vehicle.
+    """Table 1's A and the outcome code of every vehicle, with the precedence of the module doc.
 
     Args:
-        surface: (N, K) surface distances rho - phi_o to every obstacle (+inf for empty slots), m.
-        moving: (N, K) bool, which obstacles move.
-        position: (N, d) vehicle position, m; area_max: (d,) upper corner of the area, m.
-        rho_target: (N,) distance to the target centre, m; target_radius: (N,) phi_b, m.
-        step_count: (N,) steps taken in the current episode (after this step).
-        max_steps: the step limit; rho_c: collision radius, m.
+        hit_static, hit_moving: (N,) bool, within rho_c of a static / moving obstacle's surface.
+        outside: (N,) bool, left the mission area. reached: (N,) bool, rho_b <= phi_b.
+        timed_out: (N,) bool, the step limit is reached. dtype: floating dtype of A.
 
     Returns:
         ``(flags_a, outcome)``: (N, 2) float 0/1 and (N,) int64 ``Outcome`` codes.
     """
-    colliding = surface <= rho_c  # rho <= phi_o + rho_c
-    hit_static = (colliding & ~moving).any(dim=1)
-    hit_moving = (colliding & moving).any(dim=1)
-    outside = ((position < 0) | (position > area_max)).any(dim=1)
-    reached = rho_target <= target_radius
-    timed_out = step_count >= max_steps
-
-    outcome = torch.zeros_like(step_count)
+    outcome = torch.zeros(hit_static.shape, dtype=torch.int64, device=hit_static.device)
     # Written lowest precedence first, so that each later line overrides the earlier ones.
     outcome = torch.where(timed_out, int(Outcome.timeout), outcome)
     outcome = torch.where(reached, int(Outcome.success), outcome)
     outcome = torch.where(outside, int(Outcome.out_of_area), outcome)
     outcome = torch.where(hit_moving, int(Outcome.collision_moving), outcome)
     outcome = torch.where(hit_static, int(Outcome.collision_static), outcome)
-
-    failed = outcome >= int(Outcome.collision_static)
-    failed = failed & (outcome != int(Outcome.timeout))
     success = outcome == int(Outcome.success)
     timeout = outcome == int(Outcome.timeout)
-    a0 = (failed | success).to(position.dtype)
-    a1 = (success | timeout).to(position.dtype)
+    failed = (outcome >= int(Outcome.collision_static)) & ~timeout
+    a0 = (failed | success).to(dtype)
+    a1 = (success | timeout).to(dtype)
     return torch.stack((a0, a1), dim=-1), outcome
+
+
+def left_area(position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]) -> torch.Tensor:
+    """(N,) bool: the position (columns, m) lies outside the box [0, area_max]."""
+    outside = torch.zeros(position[0].shape, dtype=torch.bool, device=position[0].device)
+    for coordinate, upper in zip(position, area_max):
+        outside = outside | (coordinate < 0) | (coordinate > upper)
+    return outside
