@@ -1,3 +1,16 @@
 """etsac: event-triggered soft actor-critic for AUV collision avoidance (2D and 3D)."""
 
 __version__ = "0.1.0"
+
+
+def load_policy(run_dir_or_checkpoint, device="cpu", which: str = "best"):
+    """The deterministic policy of a run directory or checkpoint; see ``etsac.policy.load_policy``.
+
+    Defined here so that ``import etsac`` stays light: torch and the learner load on first call.
+    """
+    from etsac.policy import load_policy as _load_policy
+
+    return _load_policy(run_dir_or_checkpoint, device=device, which=which)
+
+
+__all__ = ["__version__", "load_policy"]
