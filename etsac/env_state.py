@@ -5,7 +5,10 @@ seed and episode index, etsac/sim/rng.py), so these tensors are everything a ste
 poses ``eta`` (N, 5|3), velocities ``nu`` (N, 5|3), every ``scene`` field (obstacle positions move
 with time), ``step_count`` (N,), ``episode`` (N,), the current ``state`` (N, S), and the private
 latched flags ``_latched`` (N, 2) and running returns ``_return`` (N,). The simulator is not ours to
-change, so this module reads and writes those attributes from outside.
+change, so this module reads and writes those attributes from outside. To stay exact if the
+simulator grows more per-vehicle state, every tensor attribute of the environment is saved (the
+constant ones, such as the stream keys and tau_max, cost a few bytes); the names above must be
+among them.
 """
 
 from __future__ import annotations
@@ -17,18 +20,22 @@ import torch
 from etsac.sim import AUVEnv
 from etsac.sim.scene import Scene
 
-_TENSORS = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
+_REQUIRED = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
 
 
 def env_state_dict(env: AUVEnv) -> dict:
     """Copies (on the CPU) of every tensor an ``env.step`` depends on, plus identity fields."""
     if env.scene is None:
         raise RuntimeError("env_state_dict needs a reset environment (env.scene is None).")
+    missing = [name for name in _REQUIRED if not isinstance(getattr(env, name, None), torch.Tensor)]
+    if missing:
+        raise RuntimeError(f"the environment no longer has the tensors {', '.join(missing)}; update etsac/env_state.py.")
     return {
         "scenario": env.cfg.name,
         "num_envs": env.num_envs,
         "seed": env.seed,
-        "tensors": {name: getattr(env, name).detach().cpu().clone() for name in _TENSORS},
+        "tensors": {name: value.detach().cpu().clone() for name, value in vars(env).items()
+                    if isinstance(value, torch.Tensor)},  # fmt: skip
         "scene": {f.name: getattr(env.scene, f.name).detach().cpu().clone() for f in dataclasses.fields(Scene)},
     }
 
@@ -48,7 +55,10 @@ def load_env_state(env: AUVEnv, saved: dict) -> torch.Tensor:
         kind = dtype if value.is_floating_point() else value.dtype
         return value.to(device=device, dtype=kind).clone()
 
-    for name in _TENSORS:
-        setattr(env, name, placed(saved["tensors"][name]))
+    missing = [name for name in _REQUIRED if name not in saved["tensors"]]
+    if missing:
+        raise ValueError(f"the saved environment state lacks {', '.join(missing)}.")
+    for name, value in saved["tensors"].items():
+        setattr(env, name, placed(value))
     env.scene = Scene(**{name: placed(value) for name, value in saved["scene"].items()})
     return env.state

@@ -23,6 +23,7 @@ from typing import Optional
 import hydra
 import torch
 from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import CompactHydraException
 from omegaconf import DictConfig
@@ -35,7 +36,7 @@ log = logging.getLogger(__name__)
 
 
 class RunError(CompactHydraException):
-    """A user-facing error: Hydra prints only its one-line message and exits with status 1."""
+    """A user-facing error in a sweep job: Hydra reports the message without a traceback."""
 
 
 class ResumeError(ValueError):
@@ -99,7 +100,11 @@ def main(cfg: DictConfig) -> float:
     try:
         return run(cfg)["return_mean"]
     except (ConfigError, CheckpointError, ResumeError, TrainingDiverged) as err:
-        raise RunError(f"etsac.train: {err}") from None
+        message = f"etsac.train: {err}"
+        if HydraConfig.get().mode == RunMode.RUN:
+            print(message, file=sys.stderr)  # one line, no traceback
+            sys.exit(1)
+        raise RunError(message) from None  # a sweep: mark this job failed, let the others run
     except Interrupted as stop:
         logging.shutdown()
         sys.exit(128 + stop.signum)

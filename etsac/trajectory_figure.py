@@ -11,9 +11,6 @@ from __future__ import annotations
 from typing import Optional
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
-from matplotlib.patches import Circle
 
 
 def trajectory_image(
@@ -41,6 +38,10 @@ def trajectory_image(
     Returns:
         (H, W, 3) uint8 RGB image.
     """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg  # imported here: matplotlib is slow to load
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Circle
+
     figure = Figure(figsize=(4.8, 4.8), dpi=80)
     canvas = FigureCanvasAgg(figure)
     axes = figure.add_subplot(1, 1, 1)

@@ -1,0 +1,123 @@
+"""Composition of conf/ against the typed schema: per-dimension values, presets, and errors."""
+
+from __future__ import annotations
+
+import pytest
+from hydra.errors import HydraException
+from omegaconf import OmegaConf
+
+from etsac.config import ConfigError, config_from_dict, config_to_dict, train_config
+from etsac.sim import SCENARIOS
+
+from .conftest import compose_config, run_train
+
+# Table 2 and Sec. 4: (B, b_s, H0, eval every, default total steps) per scenario.
+PAPER = {
+    "static2d": (50_000, 64, -0.5, 1_000, 150_000),
+    "dynamic2d": (50_000, 64, -0.5, 1_000, 150_000),
+    "static3d": (100_000, 128, -3.0, 3_000, 300_000),
+    "dynamic3d": (100_000, 128, -3.0, 3_000, 300_000),
+}
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_each_scenario_composes_with_the_paper_values(scenario):
+    cfg = train_config(compose_config([f"scenario={scenario}"]))
+    capacity, batch, entropy, eval_every, total = PAPER[scenario]
+    assert cfg.scenario.name == scenario
+    assert cfg.agent.buffer_capacity == capacity
+    assert cfg.agent.batch_size == batch
+    assert cfg.agent.target_entropy == entropy
+    assert cfg.eval_every == eval_every
+    assert cfg.total_steps == total
+    # preset=paper is the default: Algorithm 1 exactly.
+    assert cfg.preset == "paper"
+    assert cfg.num_envs == 1
+    assert cfg.agent.learning_starts == 0  # |D| == B
+    assert cfg.agent.updates_per_step == 1
+    assert cfg.agent.bootstrap_on_truncation is False
+    assert cfg.eval_episodes == 10
+    # Table 2's shared values.
+    assert cfg.agent.actor_hidden == [320, 320, 160]
+    assert cfg.agent.critic_hidden == [320, 320, 160, 80]
+    assert (cfg.agent.actor_lr, cfg.agent.critic_lr, cfg.agent.alpha_lr) == (3e-4, 3e-4, 3e-4)
+    assert (cfg.agent.gamma, cfg.agent.tau) == (0.99, 0.005)
+
+
+def test_explicit_override_beats_the_per_dimension_value():
+    cfg = train_config(compose_config(["scenario=static3d", "agent.batch_size=32", "eval_every=500"]))
+    assert cfg.agent.batch_size == 32
+    assert cfg.eval_every == 500
+    assert cfg.agent.buffer_capacity == 100_000  # still following the scenario
+
+
+@pytest.mark.parametrize("scenario", ["static2d", "dynamic3d"])
+def test_fast_preset(scenario):
+    cfg = train_config(compose_config([f"scenario={scenario}", "preset=fast"]))
+    assert cfg.preset == "fast"
+    assert cfg.num_envs == 16
+    assert cfg.agent.updates_per_step == 4
+    assert cfg.agent.bootstrap_on_truncation is True
+    assert 0 < cfg.agent.learning_starts < cfg.agent.buffer_capacity
+    assert cfg.agent.learning_starts == (5_000 if "2d" in scenario else 10_000)
+    # everything Table 2 fixes is unchanged
+    assert cfg.agent.batch_size == PAPER[scenario][1]
+    assert cfg.agent.buffer_capacity == PAPER[scenario][0]
+
+
+def test_config_round_trips_through_a_plain_dict():
+    cfg = train_config(compose_config(["scenario=dynamic3d", "seed=3"]))
+    plain = config_to_dict(cfg)
+    assert plain["agent"]["activation"] == "relu"  # enums by their string value
+    assert plain["scenario"]["sensing"]["event_flags"] == "memoryless"
+    OmegaConf.create(plain)  # only plain values
+    assert config_from_dict(plain) == cfg
+
+
+@pytest.mark.parametrize(
+    "overrides, field",
+    [
+        (["agent.gamma=1.5"], "gamma"),
+        (["agent.batch_size=0"], "batch_size"),
+        (["agent.learning_starts=60000"], "learning_starts"),
+        (["num_envs=0"], "num_envs"),
+        (["device=gpu"], "device"),
+        (["scenario.max_steps=0"], "max_steps"),
+        (["scenario.dim=4"], "scenario.dim"),
+        (["+foo=1"], "foo"),
+        (["+agent.batchsize=3"], "agent.batchsize"),
+    ],
+)
+def test_range_and_unknown_key_errors_name_the_field(overrides, field):
+    with pytest.raises(ConfigError) as info:
+        train_config(compose_config(overrides))
+    message = str(info.value)
+    assert field in message
+    assert "\n" not in message
+
+
+@pytest.mark.parametrize(
+    "overrides, field",
+    [(["scenario=foo"], "scenario/foo"), (["agent.batch_size=abc"], "agent.batch_size"),
+     (["agent.batchsize=3"], "agent.batchsize"), (["seed=abc"], "seed")],
+)  # fmt: skip
+def test_composition_errors_name_the_field(overrides, field):
+    with pytest.raises(HydraException) as info:
+        compose_config(overrides)
+    assert field in str(info.value) + str(info.value.__cause__)
+
+
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        (["agent.batch_size=abc"], "agent.batch_size"),  # Hydra's composition error
+        (["agent.gamma=1.5"], "gamma must be in (0, 1], got 1.5"),  # our range check
+    ],
+)
+def test_command_line_errors_exit_non_zero_without_traceback(tmp_path, args, needle):
+    done = run_train(args, tmp_path, timeout=60)
+    assert done.returncode == 1
+    assert needle in done.stderr
+    assert "Traceback" not in done.stderr
+    if args == ["agent.gamma=1.5"]:  # our own checks: exactly one line
+        assert done.stderr.strip().splitlines() == ["etsac.train: agent: gamma must be in (0, 1], got 1.5."]

@@ -1,0 +1,122 @@
+"""The Workspace loop: Algorithm 1's learning start, counters, evaluation schedule, outputs, NaN guard."""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import pytest
+import torch
+
+from etsac.checkpoint import load_checkpoint
+from etsac.logger import EVAL_COLUMNS, TRAIN_COLUMNS
+from etsac.sim import SCENARIOS
+from etsac.workspace import TrainingDiverged, Workspace
+
+from .conftest import tiny_config
+
+
+def read_csv(path):
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_every_scenario_trains_a_few_hundred_steps(tmp_path, scenario):
+    cfg = tiny_config(f"scenario={scenario}")
+    workspace = Workspace(cfg, tmp_path)
+    final = workspace.train()
+    assert workspace.step == 300 and workspace.env_steps == 300
+    # learning starts at |D| == B = 256, then one update per step: steps 256..300
+    assert workspace.updates == 300 - 256 + 1
+    assert len(workspace.buffer) == 256 and workspace.buffer.full
+    rows = read_csv(tmp_path / "eval.csv")
+    assert list(rows[0]) == list(EVAL_COLUMNS)
+    assert [int(r["step"]) for r in rows] == [0, 100, 200, 300]  # also at step 0
+    assert [r["learning_started"] for r in rows] == ["0", "0", "0", "1"]
+    for row in rows:
+        rates = sum(float(row[k]) for k in ("success_rate", "collision_rate", "out_of_area_rate", "timeout_rate"))
+        assert rates == pytest.approx(1.0)
+        assert float(row["return_min"]) <= float(row["return_mean"]) <= float(row["return_max"])
+    assert final["return_mean"] == pytest.approx(float(rows[-1]["return_mean"]))
+    train_rows = read_csv(tmp_path / "train.csv")
+    assert list(train_rows[0]) == list(TRAIN_COLUMNS)
+    assert [int(r["step"]) for r in train_rows] == [100, 200, 300]
+    assert train_rows[1]["loss/critic"] == "" and float(train_rows[2]["loss/critic"]) >= 0
+    assert (tmp_path / "config.yaml").read_text().startswith("scenario:")
+    assert list((tmp_path / "tb").glob("events.out.tfevents.*"))
+    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    assert latest["counters"] == {"step": 300, "env_steps": 300, "updates": 45, "episodes": latest["counters"]["episodes"]}
+    assert latest["config"]["scenario"]["name"] == scenario
+    assert "buffer" not in latest  # save_buffer=false
+    assert (tmp_path / "checkpoints" / "best.pt").is_file()
+
+
+def test_no_update_before_the_buffer_is_full(tmp_path):
+    """Algorithm 1, lines 26-27 under the paper preset: updates == 0 while |D| < B."""
+    cfg = tiny_config()
+    workspace = Workspace(cfg, tmp_path)
+    capacity = cfg.agent.buffer_capacity
+    for _ in range(capacity - 1):
+        workspace.collect_and_learn()
+        assert workspace.updates == 0
+        assert not workspace.learning_started()
+    workspace.collect_and_learn()  # the B-th transition: |D| == B, the first update follows at once
+    assert len(workspace.buffer) == capacity and workspace.updates == 1
+    for extra in range(1, 5):
+        workspace.collect_and_learn()
+        assert workspace.updates == 1 + extra  # then one update per environment step
+    assert workspace.step == capacity + 4
+
+
+def test_vector_steps_count_vehicle_steps_and_updates_per_step(tmp_path):
+    cfg = tiny_config("preset=fast", "agent.learning_starts=64", "num_envs=8", "agent.updates_per_step=3")
+    workspace = Workspace(cfg, tmp_path)
+    for vector_step in range(1, 13):
+        workspace.collect_and_learn()
+        assert workspace.step == 8 * vector_step  # C grows by N per vector step
+        assert workspace.env_steps == vector_step
+        assert workspace.updates == 3 * max(0, vector_step - 7)  # |D| reaches 64 at the 8th vector step
+    assert workspace.env.num_envs == 8
+
+
+def test_fast_preset_run_evaluates_on_crossing_multiples(tmp_path):
+    cfg = tiny_config("preset=fast", "agent.learning_starts=128", "num_envs=24", "total_steps=250")
+    workspace = Workspace(cfg, tmp_path)
+    workspace.train()
+    steps = [int(r["step"]) for r in read_csv(tmp_path / "eval.csv")]
+    assert steps == [0, 120, 216, 264]  # first C >= 100, >= 200, and the final C (>= 250)
+    assert workspace.step == 264
+
+
+def test_divergence_stops_with_a_message_and_keeps_the_last_good_checkpoint(tmp_path):
+    cfg = tiny_config("agent.critic_lr=1e30", "total_steps=800", "checkpoint_every=100")
+    workspace = Workspace(cfg, tmp_path)
+    with pytest.raises(TrainingDiverged) as info:
+        workspace.train()
+    message = str(info.value)
+    assert message.startswith("training diverged at C = ") and "NaN/inf" in message
+    assert f"the last good checkpoint is {tmp_path / 'checkpoints' / 'latest.pt'} (C = 200)" in message
+    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    assert latest["counters"]["step"] == 200
+    for network in ("actor", "critic", "critic_target"):
+        for tensor in latest["agent"][network].values():
+            assert torch.isfinite(tensor).all()
+
+
+def test_divergence_is_caught_at_a_log_interval(tmp_path):
+    """A NaN loss (with finite actions) is found at the next log interval, not later."""
+    cfg = tiny_config("total_steps=400")
+    workspace = Workspace(cfg, tmp_path)
+    update = workspace.agent.update
+
+    def poisoned(batch):
+        metrics = update(batch)
+        if workspace.step > 280:
+            metrics["loss/critic"] = torch.tensor(float("nan"))
+        return metrics
+
+    workspace.agent.update = poisoned
+    with pytest.raises(TrainingDiverged, match=r"at C = 300: loss/critic is nan"):
+        workspace.train()
+    assert load_checkpoint(tmp_path / "checkpoints" / "latest.pt")["counters"]["step"] == 200

@@ -1,0 +1,63 @@
+"""Progress reporting with an injected clock: plain lines off a terminal, one redrawn line on it."""
+
+from __future__ import annotations
+
+import io
+import logging
+
+from etsac.progress import Progress, format_duration
+
+
+class Clock:
+    def __init__(self):
+        self.now = 100.0
+
+    def __call__(self):
+        return self.now
+
+
+def test_format_duration():
+    assert format_duration(9) == "9s"
+    assert format_duration(445) == "7m25s"
+    assert format_duration(3725) == "1h02m"
+
+
+def test_plain_mode_prints_one_line_per_interval():
+    clock, stream = Clock(), io.StringIO()
+    progress = Progress(1000, stream=stream, terminal=False, interval_s=30, clock=clock)
+    for step in range(0, 500, 10):
+        clock.now += 1.0  # 10 steps per second
+        progress.update(step, eval_return=-1.5 if step == 200 else None)
+    lines = stream.getvalue().splitlines()
+    assert len(lines) == 1  # 50 s of updates at one line per 30 s
+    assert lines[0] == "step 290/1,000 (29.0%) | 10 env-steps/s | eval -1.500 @ 200 | ETA 1m13s"  # 290 steps in 30 s: 710 left at 9.67/s
+    progress.close()
+    lines = stream.getvalue().splitlines()
+    assert len(lines) == 2 and lines[1].startswith("step 490/1,000")
+    assert "\r" not in stream.getvalue()
+
+
+def test_terminal_mode_redraws_one_line_and_clears_it_for_log_records():
+    clock, stream = Clock(), io.StringIO()
+    progress = Progress(200, stream=stream, terminal=True, redraw_s=0.2, clock=clock)
+    handler = logging.StreamHandler(stream)
+    logger = logging.getLogger("etsac.test_progress")
+    logger.propagate = False
+    logger.addHandler(handler)
+    try:
+        with progress.clear_before_logging(logger):
+            for step in range(1, 101):
+                clock.now += 0.1
+                progress.update(step)
+            logger.warning("a log record")
+            progress.update(101, force=True)
+        progress.close()
+    finally:
+        logger.removeHandler(handler)
+    text = stream.getvalue()
+    assert "\n" not in text.split("a log record")[0]  # before the record: only \r redraws
+    assert text.count("\r") > 20  # redrawn every ~0.2 s of the 10 s
+    # the record starts on a wiped line, not after the progress text
+    before_record = text.split("a log record")[0]
+    assert before_record.endswith("\r")
+    assert text.endswith("\n") and "step 101/200" in text

@@ -1,0 +1,186 @@
+"""Checkpoints and resume: exact continuation, SIGKILL, SIGINT, refused changes, atomic writes."""
+
+from __future__ import annotations
+
+import csv
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import torch
+
+from etsac import checkpoint as ckpt
+from etsac.checkpoint import CheckpointError, atomic_save, load_checkpoint
+from etsac.config import config_to_dict
+from etsac.env_state import env_state_dict, load_env_state
+from etsac.sim import make_env
+from etsac.workspace import Workspace
+
+from .conftest import TINY, run_train, tiny_config, train_env
+
+LOSS_COLUMNS = ("loss/critic", "loss/actor", "loss/alpha", "sac/alpha", "sac/entropy", "sac/q1", "sac/q2",
+                "sac/target_q", "env/reward", "train/episode_return", "train/episodes", "updates")  # fmt: skip
+
+
+def read_csv(path):
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path):
+    """2,000 steps in one go vs 1,000 + resume to 2,000 with the buffer saved (4 vehicles)."""
+    schedule = ("num_envs=4", "save_buffer=true", "eval_every=1000", "eval_episodes=2", "log_every=200",
+                "checkpoint_every=1000")  # fmt: skip
+    whole = Workspace(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
+    whole.train()
+    first = Workspace(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")
+    first.train()
+    saved = load_checkpoint(tmp_path / "split" / "checkpoints" / "latest.pt")
+    assert saved["counters"]["step"] == 1000 and "buffer" in saved
+    resumed_cfg = tiny_config(*schedule, "total_steps=2000")
+    second = Workspace(resumed_cfg, tmp_path / "split", checkpoint=saved)
+    second.train()
+    rows_whole = read_csv(tmp_path / "whole" / "train.csv")
+    rows_split = read_csv(tmp_path / "split" / "train.csv")
+    assert [r["step"] for r in rows_split] == [r["step"] for r in rows_whole] == [str(s) for s in range(200, 2001, 200)]
+    assert float(rows_whole[-1]["loss/critic"]) > 0 and int(rows_whole[-1]["updates"]) > 0
+    for a, b in zip(rows_whole, rows_split):
+        assert {k: a[k] for k in LOSS_COLUMNS} == {k: b[k] for k in LOSS_COLUMNS}
+    evals_whole = [{k: r[k] for k in ("step", "return_mean", "success_rate")} for r in read_csv(tmp_path / "whole" / "eval.csv")]
+    evals_split = [{k: r[k] for k in ("step", "return_mean", "success_rate")} for r in read_csv(tmp_path / "split" / "eval.csv")]
+    assert evals_whole == evals_split
+    for name, tensor in whole.agent.actor.state_dict().items():
+        assert torch.equal(tensor, second.agent.actor.state_dict()[name]), name
+    assert torch.equal(whole.env.eta, second.env.eta) and torch.equal(whole.buffer.storage["state"], second.buffer.storage["state"])
+
+
+def test_env_state_round_trip_continues_mid_episode_exactly():
+    env = make_env("dynamic2d", num_envs=3, seed=5, max_steps=40)
+    env.reset()
+    generator = torch.Generator().manual_seed(0)
+    actions = [torch.rand(60, 3, 2, generator=generator)[i] * 2 - 1 for i in range(60)]
+    for a in actions[:25]:
+        env.step(a)
+    saved = env_state_dict(env)
+    expected = [env.step(a)[0].clone() for a in actions[25:]]  # crosses an auto-reset (max_steps 40)
+    fresh = make_env("dynamic2d", num_envs=3, seed=5, max_steps=40)
+    state = load_env_state(fresh, saved)
+    assert torch.equal(state, saved["tensors"]["state"])
+    for a, want in zip(actions[25:], expected):
+        assert torch.equal(fresh.step(a)[0], want)
+    with pytest.raises(ValueError, match="num_envs"):
+        load_env_state(make_env("dynamic2d", num_envs=2, seed=5), saved)
+
+
+def test_atomic_save_leaves_the_old_file_when_writing_fails(tmp_path, monkeypatch):
+    target = tmp_path / "checkpoints" / "latest.pt"
+    atomic_save({"format": ckpt.FORMAT, "value": 1}, target)
+
+    def broken_save(obj, handle):
+        handle.write(b"half a checkpoint")
+        raise OSError("disk full")
+
+    monkeypatch.setattr(ckpt.torch, "save", broken_save)
+    with pytest.raises(OSError, match="disk full"):
+        atomic_save({"format": ckpt.FORMAT, "value": 2}, target)
+    monkeypatch.undo()
+    assert load_checkpoint(target)["value"] == 1
+    assert [p.name for p in target.parent.iterdir()] == ["latest.pt"]  # no temporary left behind
+
+
+def test_load_checkpoint_rejects_missing_and_foreign_files(tmp_path):
+    with pytest.raises(CheckpointError, match="no checkpoint at"):
+        load_checkpoint(tmp_path / "nothing.pt")
+    torch.save({"format": "something-else"}, tmp_path / "foreign.pt")
+    with pytest.raises(CheckpointError, match="not an etsac-checkpoint-v1 checkpoint"):
+        load_checkpoint(tmp_path / "foreign.pt")
+
+
+def test_checkpoint_holds_the_contract_keys(tmp_path):
+    cfg = tiny_config("total_steps=100", "save_buffer=true")
+    Workspace(cfg, tmp_path).train()
+    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    assert latest["format"] == "etsac-checkpoint-v1"
+    assert set(latest["counters"]) == {"step", "env_steps", "updates", "episodes"}
+    assert {"torch", "numpy"} <= set(latest["rng"])
+    assert latest["config"] == config_to_dict(cfg)
+    assert set(latest["config"]) >= {"scenario", "agent", "seed", "total_steps"}
+    assert {"actor", "critic", "critic_target", "log_alpha", "actor_optimizer"} <= set(latest["agent"])
+    assert len(latest["buffer"]["state"]) == 100
+    assert set(latest["metrics"]) >= {"return_mean", "success_rate"}
+    best = load_checkpoint(tmp_path / "checkpoints" / "best.pt")
+    assert "buffer" not in best
+
+
+def _wait_for(predicate, timeout: float, process: subprocess.Popen) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return
+        if process.poll() is not None:
+            raise AssertionError(f"training exited early: {process.communicate()}")
+        time.sleep(0.2)
+    process.kill()
+    raise AssertionError("timed out waiting for the training subprocess")
+
+
+def _start(args: list[str], cwd: Path) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "etsac.train", *args], cwd=cwd, env=train_env(),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+
+
+def _checkpoint_step(path: Path) -> int:
+    try:
+        return load_checkpoint(path)["counters"]["step"]
+    except CheckpointError:
+        return -1
+
+
+def test_sigkill_then_resume_continues_from_the_last_checkpoint(tmp_path):
+    run_dir = tmp_path / "run"
+    latest = run_dir / "checkpoints" / "latest.pt"
+    process = _start(TINY + ["total_steps=100000", "save_buffer=true", f"hydra.run.dir={run_dir}"], tmp_path)
+    _wait_for(lambda: latest.is_file() and _checkpoint_step(latest) >= 200, 120, process)
+    process.send_signal(signal.SIGKILL)
+    process.communicate()
+    assert process.returncode == -signal.SIGKILL
+    step = _checkpoint_step(latest)
+    assert step >= 200 and step % 100 == 0
+
+    refused = run_train([f"resume={run_dir}", "scenario=static3d"], tmp_path)
+    assert refused.returncode == 1
+    assert refused.stderr.strip().splitlines() == [
+        f"etsac.train: {run_dir} was trained on scenario 'static2d' and cannot be resumed with scenario=static3d; "
+        "drop the scenario override or start a new run."
+    ]
+    refused = run_train([f"resume={run_dir}", "agent.gamma=0.5"], tmp_path)
+    assert refused.returncode == 1 and "agent.gamma cannot be changed when resuming" in refused.stderr
+
+    done = run_train([f"resume={run_dir}", f"total_steps={step + 200}"], tmp_path)
+    assert done.returncode == 0, done.stderr
+    final = load_checkpoint(latest)
+    assert final["counters"]["step"] == step + 200
+    assert final["config"]["total_steps"] == step + 200
+    eval_steps = [int(r["step"]) for r in read_csv(run_dir / "eval.csv")]
+    assert eval_steps == list(range(0, step + 201, 100))  # each step once: rows after the checkpoint dropped
+    train_steps = [int(r["step"]) for r in read_csv(run_dir / "train.csv")]
+    assert train_steps == sorted(set(train_steps)) and train_steps[-1] == step + 200
+    assert (run_dir / ".hydra" / "overrides.yaml").read_text().count("total_steps=100000") == 1  # original kept
+    assert list((run_dir / ".hydra_resume").glob("*/overrides.yaml"))  # the resume's Hydra files beside it
+
+
+def test_sigint_writes_a_checkpoint_and_exits_130(tmp_path):
+    run_dir = tmp_path / "run"
+    process = _start(TINY + ["total_steps=100000", "checkpoint_every=1000000", "log_every=50",
+                             f"hydra.run.dir={run_dir}"], tmp_path)  # fmt: skip
+    _wait_for(lambda: (run_dir / "train.csv").is_file() and len(read_csv(run_dir / "train.csv")) >= 2, 120, process)
+    assert not (run_dir / "checkpoints" / "latest.pt").exists()  # no periodic checkpoint so far
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err
+    assert "SIGINT received: writing a checkpoint and stopping" in out + err
+    assert "Traceback" not in err
+    assert _checkpoint_step(run_dir / "checkpoints" / "latest.pt") >= 100
