@@ -15,7 +15,7 @@ import torch
 import etsac
 from etsac.policy import PolicyError, export_torchscript, load_policy, resolve_checkpoint
 
-from conftest import write_checkpoint
+from eval_helpers import write_checkpoint
 
 
 def test_load_policy_gives_the_deterministic_actor(run_dir, tmp_path):

@@ -1,0 +1,160 @@
+"""``python -m etsac.evaluate``: every source of a policy, the output files, and each user error
+as one line with exit status 2. Runs in-process (run_cli) except one real subprocess."""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from etsac.evaluate import main
+from etsac.evaluation.cli import run_cli
+
+FAST = ["scenario.max_steps=120"]  # short episodes keep the tests quick
+
+
+def evaluate(argv, capsys):
+    code = run_cli(main, argv)
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def write_suite(path, layouts):
+    path.write_text(yaml.safe_dump({"layouts": layouts}, sort_keys=False))
+    return path
+
+
+SUITE = [
+    {"name": "open", "dim": 2, "start": {"position": [10.0, 10.0], "heading": 0.0},
+     "target": {"center": [40.0, 10.0], "radius": 2.0}},
+    {"name": "blocked", "dim": 2, "start": {"position": [10.0, 25.0], "heading": 0.0},
+     "target": {"center": [40.0, 25.0]}, "obstacles": [{"center": [25.0, 25.0], "radius": 3.0}]},
+]  # fmt: skip
+
+
+def test_apf_writes_json_and_csv(tmp_path, capsys):
+    out = tmp_path / "apf"
+    code, stdout, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=8", f"out={out}", *FAST], capsys)
+    assert code == 0
+    assert "success" in stdout and "collision" in stdout and "wrote" in stdout
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["format"] == "etsac-evaluation-v1" and summary["policy"] == "apf"
+    metrics = summary["results"][0]["metrics"]
+    assert summary["results"][0]["set"] == "random" and metrics["episodes"] == 8
+    episodes = read_csv(out / "episodes.csv")
+    assert len(episodes) == 8 and episodes[0]["name"] == "seed-0"
+    successes = sum(row["outcome"] == "success" for row in episodes)
+    assert metrics["success_count"] == successes and metrics["success_rate"] == pytest.approx(successes / 8)
+    rates = sum(metrics[f"{k}_rate"] for k in ("success", "collision", "out_of_area", "timeout"))
+    assert rates == pytest.approx(1.0)
+    assert metrics["success_rate_ci_low"] <= metrics["success_rate"] <= metrics["success_rate_ci_high"]
+    row = read_csv(out / "summary.csv")[0]
+    assert row["set"] == "random" and float(row["success_rate"]) == pytest.approx(metrics["success_rate"])
+    assert summary["gains"]["repulsion"] == 1.0
+
+
+def test_random_policy_and_apf_gain_override(tmp_path, capsys):
+    code, _, _ = evaluate(["policy=random", "scenario=dynamic3d", "episodes=4", "scenario.max_steps=30", "seed=9",
+                           f"--out={tmp_path / 'r'}"], capsys)  # fmt: skip
+    assert code == 0
+    episodes = read_csv(tmp_path / "r" / "episodes.csv")
+    assert [e["name"] for e in episodes] == ["seed-9", "seed-10", "seed-11", "seed-12"]
+    code, _, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=2", "apf.repulsion=2.5", "--out",
+                           str(tmp_path / "g"), *FAST], capsys)  # fmt: skip
+    assert code == 0
+    assert json.loads((tmp_path / "g" / "summary.json").read_text())["gains"]["repulsion"] == 2.5
+
+
+def test_run_dir_defaults_to_its_evaluation_folder(run_dir, capsys):
+    code, stdout, _ = evaluate([f"run={run_dir}", "episodes=3", *FAST], capsys)
+    assert code == 0 and "sac:" in stdout
+    summary = json.loads((run_dir / "evaluation" / "summary.json").read_text())
+    assert summary["policy_kind"] == "sac" and summary["checkpoint"].endswith("best.pt")
+    assert summary["deterministic_policy"] is True
+
+
+def test_checkpoint_on_a_layout_suite(run_dir, tmp_path, capsys):
+    suite = write_suite(tmp_path / "suite.yaml", SUITE)
+    out = tmp_path / "suite_out"
+    code, stdout, _ = evaluate([f"checkpoint={run_dir / 'checkpoints' / 'latest.pt'}", f"layouts={suite}",
+                                "episodes_per_layout=2", f"out={out}", *FAST], capsys)  # fmt: skip
+    assert code == 0
+    results = json.loads((out / "summary.json").read_text())["results"]
+    assert [(r["set"], r["name"], r["metrics"]["episodes"]) for r in results] == [
+        ("layout", "open", 2), ("layout", "blocked", 2), ("suite", "suite", 4)
+    ]  # no random episodes unless episodes= is given
+    assert [e["name"] for e in read_csv(out / "episodes.csv")] == ["open", "blocked", "open", "blocked"]
+
+
+def test_apf_solves_the_blocked_layout_through_the_cli(tmp_path, capsys):
+    suite = write_suite(tmp_path / "suite.yaml", SUITE)
+    code, _, _ = evaluate(["policy=apf", "scenario=static2d", f"layouts={suite}", f"out={tmp_path / 'o'}"], capsys)
+    assert code == 0
+    rows = {e["name"]: e for e in read_csv(tmp_path / "o" / "episodes.csv")}
+    assert rows["open"]["outcome"] == "success" and rows["blocked"]["outcome"] == "success"
+    assert float(rows["blocked"]["min_clearance"]) > 0
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["run=/no/such/run"], "run directory '/no/such/run' does not exist"),
+        (["checkpoint=/no/such.pt"], "checkpoint file '/no/such.pt' does not exist"),
+        (["policy=apf"], "policy=apf needs scenario="),
+        (["policy=apf", "scenario=static9d"], "unknown scenario 'static9d'"),
+        (["policy=fancy", "scenario=static2d"], "policy must be one of"),
+        (["policy=apf", "scenario=static2d", "episodes=lots"], "episodes must be an integer"),
+        (["policy=apf", "scenario=static2d", "colour=red"], "unknown argument 'colour'"),
+        (["policy=apf", "scenario=static2d", "apf.stiffness=3"], "unknown APF gain"),
+        (["policy=random", "scenario=static2d", "apf.repulsion=3"], "only apply to policy=apf"),
+        (["policy=apf", "scenario=static2d", "episodes=0"], "nothing to evaluate"),
+        (["policy=apf", "scenario=static2d", "scenario.max_steps=0"], "max_steps must be at least 1"),
+        ([], "say what to evaluate"),
+    ],
+)
+def test_user_errors_are_one_line_and_exit_2(argv, message, capsys):
+    code, _, err = evaluate(argv, capsys)
+    assert code == 2
+    assert err.startswith("error: ") and message in err and err.count("\n") == 1
+
+
+def test_checkpoint_errors(run_dir, tmp_path, capsys):
+    code, _, err = evaluate([f"run={run_dir}", "scenario=dynamic2d"], capsys)
+    assert code == 2 and "trained on scenario 'static2d' but scenario=dynamic2d" in err
+    code, _, err = evaluate([f"run={run_dir}", f"checkpoint={run_dir / 'checkpoints' / 'best.pt'}"], capsys)
+    assert code == 2 and "not both" in err
+    code, _, err = evaluate([f"run={run_dir}", "policy=apf"], capsys)
+    assert code == 2 and "takes no run=" in err
+    code, _, err = evaluate([f"run={tmp_path}"], capsys)
+    assert code == 2 and "no checkpoints/best.pt" in err
+
+
+def test_layout_file_errors(tmp_path, capsys):
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("layouts:\n  - name: a\n    dim: 2\n")
+    code, _, err = evaluate(["policy=apf", "scenario=static2d", f"layouts={broken}"], capsys)
+    assert code == 2 and "missing key(s) ['start', 'target']" in err and err.count("\n") == 1
+    (tmp_path / "bad.yaml").write_text("layouts: [unclosed")
+    code, _, err = evaluate(["policy=apf", "scenario=static2d", f"layouts={tmp_path / 'bad.yaml'}"], capsys)
+    assert code == 2 and "not valid YAML" in err and err.count("\n") == 1
+    code, _, err = evaluate(["policy=apf", "scenario=static3d", f"layouts={write_suite(tmp_path / 's.yaml', SUITE)}"], capsys)
+    assert code == 2 and "is 2D but the scenario is 3D" in err
+    code, _, err = evaluate(["policy=apf", "scenario=static2d", f"layouts={tmp_path / 'none.yaml'}"], capsys)
+    assert code == 2 and "does not exist" in err
+
+
+def test_real_process_exit_status_and_help(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "etsac.evaluate", "run=/no/such/run"], capture_output=True,
+                            text=True, timeout=120, cwd=tmp_path)  # fmt: skip
+    assert result.returncode == 2
+    assert result.stderr.strip() == "error: run directory '/no/such/run' does not exist."
+    assert run_cli(main, ["--help"]) == 0

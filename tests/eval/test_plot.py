@@ -1,0 +1,126 @@
+"""Figures render headless to real PNG/GIF files; the curve aggregation and the drawn elements
+are what docs/evaluation.md says."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from etsac.baselines import APFPolicy
+from etsac.evaluation.cli import run_cli
+from etsac.evaluation.rollout import evaluation_env, rollout
+from etsac.plot import main
+from etsac.plotting.curves import aggregate, learning_start, read_eval_csv
+from etsac.plotting.trajectory import trajectory_figure
+from etsac.sim import scenario_config
+
+from eval_helpers import write_eval_csv
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def assert_png(path, min_bytes=10_000):
+    data = path.read_bytes()
+    assert data[:8] == PNG_MAGIC and len(data) > min_bytes, (path, len(data))
+
+
+def plot(argv, capsys):
+    code = run_cli(main, argv)
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def test_curves_of_one_run(run_dir, tmp_path, capsys):
+    code, out, _ = plot(["curves", str(run_dir), "--out", str(tmp_path / "c.png")], capsys)
+    assert code == 0 and "wrote" in out
+    assert_png(tmp_path / "c.png")
+
+
+def test_curves_of_several_runs_aggregated_and_separate(tmp_path, capsys):
+    a, b = tmp_path / "a", tmp_path / "b"
+    a.mkdir(), b.mkdir()
+    write_eval_csv(a / "eval.csv", [0, 10, 20, 30], [-3.0, -2.0, -1.0, -0.5], spread=0.5, learning_from=10)
+    write_eval_csv(b / "eval.csv", [0, 10, 20], [-2.0, -2.5, -0.8], spread=1.0, learning_from=20)
+    agg = aggregate([read_eval_csv(a), read_eval_csv(b)])
+    assert agg["step"].tolist() == [0, 10, 20]  # the steps both runs evaluated
+    assert np.allclose(agg["return_mean"], [-2.5, -2.25, -0.9])
+    assert np.allclose(agg["return_low"], [-3.5, -3.5, -1.8])  # min over runs of return_min
+    assert np.allclose(agg["return_high"], [-1.0, -1.5, 0.2])  # max over runs of return_max
+    assert learning_start(read_eval_csv(a)) == 10 and learning_start(read_eval_csv(b)) == 20
+    for extra in ([], ["--separate", "labels=seed0,seed1"]):
+        out = tmp_path / f"agg{len(extra)}.png"
+        assert plot(["curves", str(a), str(b), f"out={out}", *extra], capsys)[0] == 0
+        assert_png(out)
+
+
+def test_curves_errors(tmp_path, capsys):
+    code, _, err = plot(["curves", str(tmp_path), "--out", str(tmp_path / "x.png")], capsys)
+    assert code == 2 and "eval.csv" in err and "does not exist" in err
+    code, _, err = plot(["curves", "--out", str(tmp_path / "x.png")], capsys)
+    assert code == 2 and "at least one run directory" in err
+    (tmp_path / "a").mkdir(), (tmp_path / "b").mkdir()
+    write_eval_csv(tmp_path / "a" / "eval.csv", [0, 10], [-1, -1])
+    write_eval_csv(tmp_path / "b" / "eval.csv", [5, 15], [-1, -1])
+    code, _, err = plot(["curves", str(tmp_path / "a"), str(tmp_path / "b")], capsys)
+    assert code == 2 and "share no evaluation step" in err
+    assert plot(["bars"], capsys)[0] == 2
+
+
+def test_trajectory_2d_with_gif(tmp_path, capsys):
+    png, gif = tmp_path / "t.png", tmp_path / "t.gif"
+    code, out, _ = plot(["trajectory", "policy=apf", "scenario=dynamic2d", "seed=1", "--out", str(png), "--gif", str(gif),
+                         "frames=6"], capsys)  # fmt: skip
+    assert code == 0 and "apf on dynamic2d / seed-1" in out
+    assert_png(png)
+    data = gif.read_bytes()
+    assert data[:6] == b"GIF89a" and len(data) > 5_000
+
+
+def test_trajectory_3d_of_a_run_and_of_a_layout(run_dir, tmp_path, capsys):
+    png = tmp_path / "t3.png"
+    assert plot(["trajectory", "policy=random", "scenario=static3d", "scenario.max_steps=40", f"out={png}"], capsys)[0] == 0
+    assert_png(png)
+    png = tmp_path / "run.png"
+    assert plot(["trajectory", f"run={run_dir}", "scenario.max_steps=40", f"out={png}"], capsys)[0] == 0
+    assert_png(png)
+    suite = tmp_path / "s.yaml"
+    suite.write_text("layouts:\n  - {name: one, dim: 2, start: {position: [10, 25], heading: 0}, target: {center: [40, 25]},"
+                     " obstacles: [{center: [25, 25], radius: 3}]}\n")  # fmt: skip
+    code, out, _ = plot(["trajectory", "policy=apf", "scenario=static2d", f"layouts={suite}", "layout=one",
+                         f"out={tmp_path / 'l.png'}"], capsys)  # fmt: skip
+    assert code == 0 and "static2d / one: success" in out
+    code, _, err = plot(["trajectory", "policy=apf", "scenario=static2d", f"layouts={suite}", "layout=two"], capsys)
+    assert code == 2 and "layout 'two' is not in" in err
+
+
+def test_trajectory_figure_draws_the_paper_elements():
+    cfg = scenario_config("dynamic2d")
+    episodes = rollout(evaluation_env(cfg, 1, seed=1), APFPolicy(cfg), record_obstacles=True)
+    fig = trajectory_figure(episodes, cfg, markers=5)
+    ax = fig.axes[0]
+    green = [p for p in ax.patches if p.get_edgecolor()[:3] == (0.0, 0.5019607843137255, 0.0) and not p.get_fill()]
+    assert len(green) == 5 and all(p.radius == cfg.sensing.rho_max for p in green)  # detection range
+    unsafe = [p for p in ax.patches if getattr(p, "radius", None) == cfg.sensing.rho_c + cfg.sensing.rho_s]
+    assert len(unsafe) == 5
+    arrows = [p for p in ax.patches if type(p).__name__ == "FancyArrowPatch"]
+    assert len(arrows) == cfg.layout.num_moving  # one direction arrow per moving obstacle
+    cfg3 = scenario_config("static3d", max_steps=20)
+    fig3 = trajectory_figure(rollout(evaluation_env(cfg3, 1), APFPolicy(cfg3), record_obstacles=True), cfg3)
+    assert [a.name for a in fig3.axes] == ["3d", "3d"]  # two viewpoints
+    assert fig3.axes[0].elev != fig3.axes[1].elev
+
+
+def test_plot_module_runs_as_a_program(run_dir, tmp_path):
+    result = subprocess.run([sys.executable, "-m", "etsac.plot", "curves", str(run_dir), "--out", "c.png"],
+                            capture_output=True, text=True, timeout=120, cwd=tmp_path)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    assert_png(tmp_path / "c.png")
+
+
+@pytest.mark.parametrize("argv", [["trajectory"], ["trajectory", "policy=apf", "scenario=static2d", "layout=x"]])
+def test_trajectory_usage_errors(argv, capsys):
+    code, _, err = plot(argv, capsys)
+    assert code == 2 and err.startswith("error: ")
