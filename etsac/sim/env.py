@@ -26,6 +26,7 @@ from etsac.sim.geometry import Attitude, nearest_obstacle, relative_geometry
 from etsac.sim.integrators import integrate, velocity_limits
 from etsac.sim.layouts import Layout, check_layout
 from etsac.sim.obstacles import move_obstacles
+from etsac.sim.prefetch import NextEpisodes
 from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
 from etsac.sim.state import assemble_state, event_flags, obstacle_terms, state_names, target_distance_scale
@@ -74,6 +75,7 @@ class AUVEnv:
         self.nu = torch.zeros_like(self.eta)
         self.scene: Scene | None = None
         self._moving_slots: list[int] = []
+        self._next = NextEpisodes(cfg, self._keys, self._first_observation, dtype, batch=max(1, num_envs // 8))
         self.state: torch.Tensor | None = None
 
     # ------------------------------------------------------------------ reset
@@ -108,14 +110,32 @@ class AUVEnv:
                 check_layout(lay, self.dim, self.cfg.area_max, self.cfg.sensing.rho_c, self.slots)
             scene = scene_from_layouts(layouts, self.slots, self.cfg.area_max, self.device, self.dtype)
             self.episode[ids] += 1
-        else:
+        elif self.scene is None:  # the very first reset: draw directly
             self.episode[ids] += 1
             scene = sample_scenes(self.cfg, self._keys[ids], self.episode[ids], self.dtype)
+        else:
+            self._start_random_episodes(ids)
+            return self.state
         self._start_episodes(ids, scene)
         return self.state
 
-    def _start_episodes(self, ids: torch.Tensor, scene: Scene) -> None:
-        """Place vehicles ``ids`` in ``scene`` at rest and compute their first states."""
+    def _start_random_episodes(self, ids: torch.Tensor) -> None:
+        """Start the next random episode of vehicles ``ids`` from the prefetched layouts."""
+        scene, state, flags = self._next.take(ids, self.episode)
+        self.episode[ids] += 1
+        self._start_episodes(ids, scene, (state, flags))
+        self._next.refresh_if_due(self.episode)
+
+    def _first_observation(self, ids: torch.Tensor, scene: Scene) -> tuple[torch.Tensor, torch.Tensor]:
+        """First state (M, S) and event flags (M, 2) of vehicles ``ids`` placed at rest in ``scene``."""
+        eta = scene.start_eta
+        nu = torch.zeros_like(eta)
+        steps = torch.zeros(eta.shape[0], dtype=torch.int64, device=self.device)
+        obs = observe(self.cfg, eta, nu, scene, steps, None, initial=True)
+        return obs["state"], obs["flags"]
+
+    def _start_episodes(self, ids: torch.Tensor, scene: Scene, first=None) -> None:
+        """Place vehicles ``ids`` in ``scene`` at rest; ``first`` is their (state, flags) if known."""
         if self.scene is None:
             self.scene = scene
         else:
@@ -128,17 +148,12 @@ class AUVEnv:
         self.step_count[ids] = 0
         self._latched[ids] = 0.0
         self._return[ids] = 0.0
-        obs = observe(self.cfg, self.eta[ids], self.nu[ids], self._sub_scene(ids), self.step_count[ids], None, initial=True)
+        state, flags = first if first is not None else self._first_observation(ids, scene)
         if self.cfg.sensing.event_flags == EventFlags.latched:
-            self._latched[ids] = obs["flags"]
+            self._latched[ids] = flags
         if self.state is None:
             self.state = torch.zeros(self.num_envs, self.state_dim, dtype=self.dtype, device=self.device)
-        self.state[ids] = obs["state"]
-
-    def _sub_scene(self, ids: torch.Tensor | None) -> Scene:
-        if ids is None:
-            return self.scene
-        return Scene(**{name: value[ids] for name, value in vars(self.scene).items()})
+        self.state[ids] = state
 
     # ------------------------------------------------------------------- step
     def step(self, action: torch.Tensor):
@@ -193,9 +208,7 @@ class AUVEnv:
         done = terminated | truncated
         done_ids = done.nonzero()[:, 0]
         if done_ids.numel():
-            self.episode[done_ids] += 1
-            scene_new = sample_scenes(cfg, self._keys[done_ids], self.episode[done_ids], self.dtype)
-            self._start_episodes(done_ids, scene_new)
+            self._start_random_episodes(done_ids)  # auto-reset
         return self.state, reward, terminated, truncated, info
 
     def _check_action(self, action) -> None:

@@ -99,19 +99,31 @@ def sample_scenes(cfg: ScenarioConfig, keys: torch.Tensor, episode: torch.Tensor
         start_eta = torch.cat((start, heading[:, None]), dim=1)
     target_radius = torch.full((m,), cfg.target_radius, dtype=dtype, device=device)
 
-    center = torch.full((m, slots, dim), 0.0, dtype=dtype, device=device) + area / 2
+    # Every (vehicle, obstacle) pair is one row with a stream of its own, so that all obstacles
+    # are drawn in one rejection loop.
+    drawn_count = lay.num_static + lay.num_moving
+    center = torch.zeros((m, slots, dim), dtype=dtype, device=device) + area / 2
     radius = torch.zeros((m, slots), dtype=dtype, device=device)
     velocity = torch.zeros((m, slots, dim), dtype=dtype, device=device)
     active = torch.zeros((m, slots), dtype=torch.bool, device=device)
     moving = torch.zeros((m, slots), dtype=torch.bool, device=device)
+    if drawn_count:
+        slot = torch.arange(drawn_count, device=device, dtype=torch.int64)
+        slot_moving = slot >= lay.num_static  # (K,)
+        row_keys = rng.mix32(keys[:, None] ^ rng.mix32(slot[None, :] * 2 + 1)).reshape(-1)  # (M*K,)
+        row_episode = episode[:, None].expand(m, drawn_count).reshape(-1)
+        row_moving = slot_moving[None, :].expand(m, drawn_count).reshape(-1)
+        row_start = start.repeat_interleave(drawn_count, dim=0)
+        row_target = target.repeat_interleave(drawn_count, dim=0)
+        s_lo, s_hi = lay.static_radius
+        m_lo, m_hi = lay.moving_radius
 
-    for k in range(lay.num_static + lay.num_moving):
-        is_moving = k >= lay.num_static
-        r_lo, r_hi = lay.moving_radius if is_moving else lay.static_radius
-
-        def obstacle(u, pending, is_moving=is_moving, r_lo=r_lo, r_hi=r_hi):
+        def obstacle(u, pending):
             u = u.to(dtype)
-            s, t = start[pending][:, None, :], target[pending][:, None, :]
+            s, t = row_start[pending][:, None, :], row_target[pending][:, None, :]
+            is_moving = row_moving[pending][:, None]  # (P, 1)
+            r_lo = torch.where(is_moving, m_lo, s_lo).to(dtype)
+            r_hi = torch.where(is_moving, m_hi, s_hi).to(dtype)
             rad = r_lo + u[..., 0] * (r_hi - r_lo)  # (P, C)
             if lay.placement == Placement.corridor:
                 lo, hi = lay.corridor_span
@@ -120,24 +132,22 @@ def sample_scenes(cfg: ScenarioConfig, keys: torch.Tensor, episode: torch.Tensor
                 c = s + frac * (t - s) + offset
             else:
                 c = u[..., 2 : 2 + dim] * area
-            low = rad[..., None] if is_moving else torch.zeros_like(rad)[..., None]
+            low = torch.where(is_moving, rad, torch.zeros_like(rad))[..., None]  # moving: wholly inside
             inside = ((c >= low) & (c <= area - low)).all(dim=-1)
             clear_start = torch.linalg.vector_norm(c - s, dim=-1) - rad >= lay.start_clearance
-            clear_target = (
-                torch.linalg.vector_norm(c - t, dim=-1) - rad - cfg.target_radius >= lay.target_clearance
-            )
+            clear_target = torch.linalg.vector_norm(c - t, dim=-1) - rad - cfg.target_radius >= lay.target_clearance
             speed = lay.moving_speed[0] + u[..., 5] * (lay.moving_speed[1] - lay.moving_speed[0])
-            direction = _unit_vector(u[..., 6], u[..., 7], dim)
-            vel = speed[..., None] * direction if is_moving else torch.zeros_like(c)
+            vel = (speed * is_moving)[..., None] * _unit_vector(u[..., 6], u[..., 7], dim)
             values = torch.cat((c, rad[..., None], vel), dim=-1)
             return values, inside & clear_start & clear_target
 
-        drawn = _draw(obstacle, keys, episode, _OBSTACLE, k, lay.max_attempts, f"obstacle {k}")
-        center[:, k] = drawn[:, :dim]
-        radius[:, k] = drawn[:, dim]
-        velocity[:, k] = drawn[:, dim + 1 :]
-        active[:, k] = True
-        moving[:, k] = is_moving
+        drawn = _draw(obstacle, row_keys, row_episode, _OBSTACLE, 0, lay.max_attempts, "obstacle")
+        drawn = drawn.view(m, drawn_count, -1)
+        center[:, :drawn_count] = drawn[..., :dim]
+        radius[:, :drawn_count] = drawn[..., dim]
+        velocity[:, :drawn_count] = drawn[..., dim + 1 :]
+        active[:, :drawn_count] = True
+        moving[:, :drawn_count] = slot_moving
     fields = (start_eta, target, target_radius, center, radius, velocity, active, moving)
     return Scene(*(column_major(t) for t in fields))
 

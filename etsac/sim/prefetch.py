@@ -1,0 +1,75 @@
+"""Every vehicle's next random layout and first state, drawn ahead in large batches.
+
+Drawing a layout costs a few hundred small tensor operations however many vehicles it is drawn
+for, so drawing it for the handful of vehicles that finish in one step is mostly overhead. The
+queue therefore holds, for every vehicle, the layout of its *next* episode together with that
+episode's first observation, and redraws the used entries in one batch once enough of them are
+used (or at once when a vehicle needs an entry that is not ready). Layouts depend only on a
+vehicle's seed and episode index (``etsac.sim.rng``), so drawing them early changes nothing: the
+results are identical to drawing each one when it is needed.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from etsac.sim.config import ScenarioConfig
+from etsac.sim.generator import sample_scenes
+from etsac.sim.scene import Scene
+
+
+class NextEpisodes:
+    """Prefetched next-episode layouts of N vehicles.
+
+    Args:
+        cfg: the scenario. keys: (N,) int64 stream keys of the vehicles.
+        first_observation: ``f(ids, scene) -> (state (M, S), flags (M, 2))``, the first state of
+            an episode of vehicles ``ids`` in ``scene``.
+        batch: redraw once at least this many entries are used.
+    """
+
+    def __init__(self, cfg: ScenarioConfig, keys: torch.Tensor, first_observation, dtype, batch: int):
+        self.cfg, self.keys, self.dtype = cfg, keys, dtype
+        self.first_observation = first_observation
+        self.batch = max(1, batch)
+        self.for_episode = torch.full_like(keys, -1)  # episode index each entry was drawn for
+        self.scene: Scene | None = None
+        self.state: torch.Tensor | None = None
+        self.flags: torch.Tensor | None = None
+
+    def take(self, ids: torch.Tensor, episode: torch.Tensor) -> tuple[Scene, torch.Tensor, torch.Tensor]:
+        """Layouts, first states (M, S) and flags (M, 2) of episode ``episode[ids] + 1`` of ``ids``.
+
+        ``episode`` is the (N,) episode index of every vehicle before the new episodes start.
+        """
+        if bool((self.for_episode[ids] != episode[ids] + 1).any()):
+            self._refresh(episode, extra=ids)
+        scene = Scene(**{name: value[ids] for name, value in vars(self.scene).items()})
+        state, flags = self.state[ids], self.flags[ids]
+        self.for_episode[ids] = -1  # used
+        return scene, state, flags
+
+    def refresh_if_due(self, episode: torch.Tensor) -> None:
+        """Redraw the used entries when at least ``batch`` of them are used."""
+        if int((self.for_episode != episode + 1).sum()) >= self.batch:
+            self._refresh(episode)
+
+    def _refresh(self, episode: torch.Tensor, extra: torch.Tensor | None = None) -> None:
+        stale = self.for_episode != episode + 1
+        if extra is not None:
+            stale[extra] = True
+        ids = stale.nonzero()[:, 0]
+        wanted = episode[ids] + 1
+        scene = sample_scenes(self.cfg, self.keys[ids], wanted, self.dtype)
+        state, flags = self.first_observation(ids, scene)
+        if self.scene is None:  # first use: allocate with the layout of a full draw
+            full = torch.arange(self.keys.shape[0], device=self.keys.device)
+            if ids.numel() != full.numel():
+                raise RuntimeError("the first refresh must cover every vehicle.")
+            self.scene, self.state, self.flags = scene, state.clone(), flags.clone()
+        else:
+            for name, value in vars(scene).items():
+                getattr(self.scene, name)[ids] = value
+            self.state[ids] = state
+            self.flags[ids] = flags
+        self.for_episode[ids] = wanted
