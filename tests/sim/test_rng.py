@@ -1,0 +1,31 @@
+"""Counter-based per-vehicle random streams (etsac/sim/rng.py)."""
+
+from __future__ import annotations
+
+import torch
+
+from etsac.sim import rng
+
+
+def test_uniforms_lie_in_unit_interval_and_look_uniform():
+    keys = rng.stream_keys(torch.arange(8))
+    u = rng.uniform(keys, torch.zeros(8, dtype=torch.int64), torch.arange(4096))
+    assert u.shape == (8, 4096) and u.dtype == torch.float32
+    assert bool(((u >= 0) & (u < 1)).all())
+    assert abs(u.mean().item() - 0.5) < 0.01 and abs(u.var().item() - 1 / 12) < 0.005
+    hist = torch.histc(u, bins=10, min=0, max=1) / u.numel()
+    assert bool(((hist - 0.1).abs() < 0.01).all())
+
+
+def test_each_entry_depends_only_on_key_episode_counter():
+    keys = rng.stream_keys(torch.tensor([3, 4, 5]))
+    episode = torch.tensor([0, 2, 1])
+    counters = torch.arange(10, 20)
+    full = rng.uniform(keys, episode, counters)
+    assert torch.equal(rng.uniform(keys[1:2], episode[1:2], counters[3:5]), full[1:2, 3:5])
+    assert torch.equal(rng.uniform(keys, episode, counters), full)  # deterministic
+    assert not torch.equal(rng.uniform(keys, episode + 1, counters), full)  # episodes differ
+    # distinct seeds give distinct keys, also for seeds that agree in their low 32 bits
+    seeds = torch.tensor([0, 1, 2, 2**32, -1])
+    assert len(set(rng.stream_keys(seeds).tolist())) == 5
+    assert bool((rng.mix32(torch.arange(1000)) < 2**32).all())
