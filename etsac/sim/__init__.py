@@ -18,7 +18,9 @@ from etsac.sim.state import state_names
 from etsac.sim.terminal import Outcome
 
 
-def make_env(scenario, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, **overrides) -> AUVEnv:
+def make_env(
+    scenario, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False, **overrides
+) -> AUVEnv:
     """A batched environment of ``num_envs`` vehicles.
 
     Args:
@@ -27,11 +29,13 @@ def make_env(scenario, num_envs: int, device="cpu", seed: int = 0, dtype=torch.f
         num_envs: N, the number of vehicles stepped together.
         device: "cpu", "cuda" or a ``torch.device``. seed: vehicle i uses the stream of seed + i.
         dtype: floating dtype of every tensor (float32 by default).
+        compile: fuse the step with ``torch.compile`` (faster, same maths; compiles on first step).
         overrides: scenario fields to change, e.g. ``max_steps=100``.
 
     The environment is returned un-reset: call ``env.reset()`` first.
     """
-    return AUVEnv(scenario_config(scenario, **overrides), num_envs, device=device, seed=seed, dtype=dtype)
+    cfg = scenario_config(scenario, **overrides)
+    return AUVEnv(cfg, num_envs, device=device, seed=seed, dtype=dtype, compile=compile)
 
 
 __all__ = [

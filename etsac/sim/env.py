@@ -41,11 +41,16 @@ class AUVEnv:
         eta: (N, 5|3) poses; nu: (N, 5|3) body velocities; scene: the obstacles and targets.
         step_count: (N,) steps in the current episode; episode: (N,) episodes started per vehicle.
 
+    ``compile=True`` runs the step's physics and observation through ``torch.compile`` (same
+    maths, tested equal to the eager path within float tolerance).
+
     Vehicle i draws its random layouts from the stream of seed ``seed + i``: vehicle i of a batch
     behaves like vehicle 0 of a single-vehicle environment created with that seed.
     """
 
-    def __init__(self, cfg: ScenarioConfig, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32):
+    def __init__(
+        self, cfg: ScenarioConfig, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False
+    ):
         if not isinstance(num_envs, int) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}.")
         self.cfg = cfg.validate()
@@ -77,6 +82,9 @@ class AUVEnv:
         self._moving_slots: list[int] = []
         self._next = NextEpisodes(cfg, self._keys, self._first_observation, dtype, batch=max(1, num_envs // 8))
         self.state: torch.Tensor | None = None
+        # The fast path: the same function fused by torch.compile (first step compiles, ~30-60 s
+        # on a CPU). Resets stay eager (their batch size varies).
+        self._advance = torch.compile(self._advance_vehicles, dynamic=False) if compile else self._advance_vehicles
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -176,8 +184,6 @@ class AUVEnv:
         self._check_action(action)
         cfg, scene = self.cfg, self.scene
         action = action.to(device=self.device, dtype=self.dtype)
-        tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
-        self.eta, self.nu = integrate(self.eta, self.nu, tau, cfg.vehicle, cfg.integration, self._nu_max)
         for k in self._moving_slots:  # only slots that hold a moving obstacle in some vehicle
             scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
                 scene.obstacle_center[:, k], scene.obstacle_velocity[:, k], scene.obstacle_radius[:, k],
@@ -185,7 +191,7 @@ class AUVEnv:
             )  # fmt: skip
         self.step_count += 1
         latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
-        obs = observe(cfg, self.eta, self.nu, scene, self.step_count, action, latched=latched)
+        self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, self.step_count, latched)
         if latched is not None:
             self._latched = obs["flags"]
         reward = obs["components"]["reward"]
@@ -210,6 +216,12 @@ class AUVEnv:
         if done_ids.numel():
             self._start_random_episodes(done_ids)  # auto-reset
         return self.state, reward, terminated, truncated, info
+
+    def _advance_vehicles(self, eta, nu, action, scene, step_count, latched):
+        """Integrate Eq. (1)-(3) over the control period and observe (pure; compiled if asked)."""
+        tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
+        eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
+        return eta, nu, observe(self.cfg, eta, nu, scene, step_count, action, latched=latched)
 
     def _check_action(self, action) -> None:
         if not isinstance(action, torch.Tensor):
