@@ -106,6 +106,8 @@ class AUVEnv:
                 raise ValueError(f"env_ids must lie in [0, {self.num_envs - 1}], got {ids.tolist()}.")
         if self.scene is None and ids.numel() != self.num_envs:
             raise ValueError("the first reset must reset every vehicle (env_ids=None).")
+        if self.state is not None:  # never write into a state tensor the caller already holds
+            self.state = self.state.clone()
         if layouts is not None:
             layouts = list(layouts)
             if len(layouts) == 1 and ids.numel() > 1:
@@ -193,7 +195,7 @@ class AUVEnv:
         latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
         self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, self.step_count, latched)
         if latched is not None:
-            self._latched = obs["flags"]
+            self._latched = obs["flags"].clone()  # auto-reset rewrites it; info keeps this step's
         reward = obs["components"]["reward"]
         self._return += reward
         outcome = obs["outcome"]

@@ -173,6 +173,19 @@ def check_layout(layout: Layout, dim: int, area_max: tuple[float, ...], rho_c: f
     where = f"layout '{layout.name}'"
     if layout.dim != dim:
         raise LayoutError(f"{where} is {layout.dim}D but the scenario is {dim}D.")
+    # A Layout built in Python has not been through layout_from_dict: check every field here.
+    _vector(layout.start_position, dim, f"{where}: start position")
+    _vector(layout.target_center, dim, f"{where}: target center")
+    _number(layout.start_heading, f"{where}: start heading")
+    _number(layout.start_pitch, f"{where}: start pitch")
+    if not _number(layout.target_radius, f"{where}: target radius") > 0:
+        raise LayoutError(f"{where}: target radius must be positive, got {layout.target_radius}.")
+    for k, o in enumerate(layout.obstacles):
+        _vector(o.center, dim, f"{where}: obstacle {k} center")
+        if not _number(o.radius, f"{where}: obstacle {k} radius") > 0:
+            raise LayoutError(f"{where}: obstacle {k} radius must be positive, got {o.radius}.")
+        if o.velocity is not None:
+            _vector(o.velocity, dim, f"{where}: obstacle {k} velocity")
     if len(layout.obstacles) > slots:
         raise LayoutError(
             f"{where} has {len(layout.obstacles)} obstacles but the environment holds at most {slots}; "

@@ -113,8 +113,6 @@ def test_reset_some_vehicles_to_explicit_layouts():
     assert torch.equal(env.eta, torch.tensor([[5.0, 5.0, 0.7]] * 3, dtype=torch.float64))
 
 
-@pytest.mark.xfail(strict=True, reason="bug: env.reset(env_ids=...) writes into the tensor that the previous "
-                   "step/reset returned (env.py _start_episodes: self.state[ids] = ...)")
 def test_returned_state_is_not_changed_by_a_later_partial_reset():
     env = make_env("static2d", 2, seed=0)
     env.reset()
@@ -147,9 +145,6 @@ def test_latched_event_flags_stay_set_within_an_episode():
     assert finals["latched"][7].item() == 1.0  # Algorithm 1, lines 18-20: stays 1
 
 
-@pytest.mark.xfail(strict=True, reason="bug: in latched mode info['E_d']/info['E_r'] of a finished vehicle "
-                   "show the new episode's first flags (env.py: self._latched aliases obs['flags'], which "
-                   "_start_episodes then overwrites in place)")
 def test_latched_info_flags_are_the_final_steps():
     env, _, steps = _latched_pair("latched")
     zero = torch.zeros(1, 2, dtype=torch.float64)

@@ -127,26 +127,15 @@ def test_bad_3d_start_pitch():
 
 
 # A Layout built in Python (not read from a file) skips the loader's checks; the environment's
-# check_layout must still reject it with a LayoutError. Those that it lets through are strict xfails.
-_bug = "bug: check_layout (etsac/sim/layouts.py) does not validate Layouts built in Python: "
+# check_layout must still reject it with a LayoutError.
 PYTHON_LAYOUTS = [
-    pytest.param(layout(2, [10, 25, 3]), r"start position", id="start with 3 numbers in 2D",
-                 marks=pytest.mark.xfail(strict=True, raises=ValueError,
-                                         reason=_bug + "math.dist's 'both points must have the same number of dimensions'")),
-    pytest.param(layout(2, [10, 25], obstacles=[([30, 25, 1], 1.0)]), r"obstacle 0", id="obstacle centre with 3 numbers",
-                 marks=pytest.mark.xfail(strict=True, raises=ValueError,
-                                         reason=_bug + "math.dist's 'both points must have the same number of dimensions'")),
-    pytest.param(layout(2, [10, 25], obstacles=[([30, 25], 1.0, [1.0, 0.0, 0.0])]), r"velocity", id="velocity with 3 numbers",
-                 marks=pytest.mark.xfail(strict=True, raises=ValueError,
-                                         reason=_bug + "torch's 'expected sequence of length 3 at dim 2 (got 2)'")),
-    pytest.param(layout(2, [10, 25], heading=float("nan")), r"heading", id="NaN heading",
-                 marks=pytest.mark.xfail(strict=True, reason=_bug + "accepted; every state entry becomes NaN")),
-    pytest.param(layout(2, [10, 25], obstacles=[([float("nan"), 25], 1.0)]), r"obstacle 0", id="NaN obstacle centre",
-                 marks=pytest.mark.xfail(strict=True, reason=_bug + "accepted")),
-    pytest.param(layout(2, [10, 25], obstacles=[([30, 25], -1.0)]), r"radius", id="negative obstacle radius",
-                 marks=pytest.mark.xfail(strict=True, reason=_bug + "accepted")),
-    pytest.param(layout(2, [10, 25], target_radius=0.0), r"target radius", id="zero target radius",
-                 marks=pytest.mark.xfail(strict=True, reason=_bug + "accepted")),
+    pytest.param(layout(2, [10, 25, 3]), r"start position", id="start with 3 numbers in 2D"),
+    pytest.param(layout(2, [10, 25], obstacles=[([30, 25, 1], 1.0)]), r"obstacle 0", id="obstacle centre with 3 numbers"),
+    pytest.param(layout(2, [10, 25], obstacles=[([30, 25], 1.0, [1.0, 0.0, 0.0])]), r"velocity", id="velocity with 3 numbers"),
+    pytest.param(layout(2, [10, 25], heading=float("nan")), r"heading", id="NaN heading"),
+    pytest.param(layout(2, [10, 25], obstacles=[([float("nan"), 25], 1.0)]), r"obstacle 0", id="NaN obstacle centre"),
+    pytest.param(layout(2, [10, 25], obstacles=[([30, 25], -1.0)]), r"radius", id="negative obstacle radius"),
+    pytest.param(layout(2, [10, 25], target_radius=0.0), r"target radius", id="zero target radius"),
 ]
 
 
