@@ -19,7 +19,8 @@ Proportional laws map F to the normalised action (then clipped to [-1, 1]):
     yaw:   a_r = k_psi * atan2(F_y, F_x) - k_r * r_bar
     pitch: a_q = -k_theta * atan2(F_z, sqrt(F_x^2 + F_y^2)) - k_q * q_bar     (3D; positive
            theta lowers the nose, Eq. (1))
-    surge: a_u = k_u (u_d - u) / v_max,  u_d = v_cruise * max(F_x / |F|, c_min)
+    surge: a_u = k_u (u_d - u) / v_max,  u_d = v_cruise * max(F_x / |F|, c_min) * s(d)
+           s(d) = min(1, d / d_slow) when an obstacle is detected, else 1 (slow down close to it)
 
 Gains are ``APFGains`` (documented in docs/evaluation.md).
 """
@@ -39,7 +40,7 @@ class APFGains:
     """Gains of the APF controller (units in brackets; a_* are normalised actions)."""
 
     attraction: float = 1.0  # k_att, magnitude of the attractive unit vector [-]
-    repulsion: float = 1.0  # k_rep: f(d) = k_rep (d0/d - 1) [-]
+    repulsion: float = 2.0  # k_rep: f(d) = k_rep (d0/d - 1) [-]
     influence: float = 0.0  # d0 [m]; 0 means the whole detection range, rho_max - rho_c
     tangential: float = 1.0  # k_tan: sideways force as a fraction of f(d) [-]
     min_distance: float = 0.05  # d is clamped to at least this [m], keeps f(d) finite
@@ -50,6 +51,7 @@ class APFGains:
     cruise_speed: float = 2.0  # v_cruise [m/s]
     surge_gain: float = 2.0  # k_u [-]
     min_speed_fraction: float = 0.25  # c_min: slowest commanded speed when F points sideways [-]
+    slow_distance: float = 2.0  # d_slow [m]: u_d scaled by min(1, d / d_slow) when detected; 0: off
 
     def validate(self) -> "APFGains":
         for name in ("attraction", "min_distance", "cruise_speed"):
@@ -59,8 +61,10 @@ class APFGains:
                      "pitch_rate_damping", "surge_gain"):  # fmt: skip
             if getattr(self, name) < 0:
                 raise ValueError(f"APFGains.{name} must be non-negative, got {getattr(self, name)}.")
-        if not 0 <= self.min_speed_fraction <= 1:
-            raise ValueError(f"APFGains.min_speed_fraction must be in [0, 1], got {self.min_speed_fraction}.")
+        if not -1 <= self.min_speed_fraction <= 1:
+            raise ValueError(f"APFGains.min_speed_fraction must be in [-1, 1], got {self.min_speed_fraction}.")
+        if self.slow_distance < 0:
+            raise ValueError(f"APFGains.slow_distance must be non-negative, got {self.slow_distance}.")
         return self
 
 
@@ -117,6 +121,9 @@ class APFPolicy:
         a_r = g.yaw_gain * heading_error - g.yaw_rate_damping * self._get(state, "r")
         alignment = force[:, 0] / torch.linalg.vector_norm(force, dim=-1).clamp_min(1e-12)
         u_desired = g.cruise_speed * alignment.clamp_min(g.min_speed_fraction)
+        if g.slow_distance > 0:
+            near = torch.where(detected, (d / g.slow_distance).clamp(max=1.0), torch.ones_like(d))
+            u_desired = u_desired * near
         a_u = g.surge_gain * (u_desired - self._surge_speed(state)) / self.v_max
         if three_d:
             pitch_error = torch.atan2(force[:, 2], torch.linalg.vector_norm(force[:, :2], dim=-1))

@@ -7,10 +7,12 @@ import csv
 import json
 import subprocess
 import sys
+from dataclasses import fields
 
 import pytest
 import yaml
 
+from etsac.baselines import APFGains
 from etsac.evaluate import main
 from etsac.evaluation.cli import run_cli
 
@@ -59,7 +61,7 @@ def test_apf_writes_json_and_csv(tmp_path, capsys):
     assert metrics["success_rate_ci_low"] <= metrics["success_rate"] <= metrics["success_rate_ci_high"]
     row = read_csv(out / "summary.csv")[0]
     assert row["set"] == "random" and float(row["success_rate"]) == pytest.approx(metrics["success_rate"])
-    assert summary["gains"]["repulsion"] == 1.0
+    assert summary["gains"] == {f.name: getattr(APFGains(), f.name) for f in fields(APFGains)}
 
 
 def test_random_policy_and_apf_gain_override(tmp_path, capsys):
