@@ -76,3 +76,18 @@ def test_each_episode_gets_a_new_layout():
     for i in range(len(starts)):
         for j in range(i):
             assert not torch.equal(starts[i], starts[j])
+
+
+def test_partial_random_reset_draws_the_vehicles_next_episode():
+    batch = make_env("dynamic3d", 4, seed=20)
+    batch.reset()
+    batch.reset(env_ids=[2])  # vehicle 2 starts its episode 1, the others stay in episode 0
+    batch.reset(env_ids=torch.tensor([2, 3]))  # vehicle 2: episode 2, vehicle 3: episode 1
+    for i, episodes in ((0, 1), (1, 1), (2, 3), (3, 2)):
+        single = AUVEnv(batch.cfg, 1, seed=20 + i)
+        for _ in range(episodes):
+            state = single.reset()
+        assert torch.equal(batch.state[i : i + 1], state), i
+        for key in SCENE_FIELDS:
+            assert torch.equal(getattr(batch.scene, key)[i : i + 1], getattr(single.scene, key)), (i, key)
+    assert batch.episode.tolist() == [0, 0, 2, 1]

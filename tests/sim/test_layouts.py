@@ -1,11 +1,14 @@
-"""Layout files: the YAML format with and without obstacle velocities, and save/load round trips."""
+"""Layout files: the YAML format with and without obstacle velocities, save/load round trips, and the
+suites shipped in etsac/sim/layouts_suite."""
 
 from __future__ import annotations
 
+import pytest
 import torch
 import yaml
 
 from etsac.sim import Layout, Obstacle, load_layouts, make_env, save_layouts
+from etsac.sim.layouts_suite import SUITES, suite_path
 
 from .conftest import assert_close_list, hand_state, layout
 
@@ -82,3 +85,25 @@ def test_zero_velocity_round_trips_as_static(tmp_path):
     save_layouts(path, [lay])
     (loaded,) = load_layouts(path)
     assert not loaded.obstacles[0].moving and loaded.obstacles[0].center == [20.0, 20.0]
+
+
+@pytest.mark.parametrize("scenario", SUITES)
+def test_shipped_suites_load_and_run(scenario):
+    lays = load_layouts(suite_path(scenario))
+    assert lays and len({lay.name for lay in lays}) == len(lays)
+    env = make_env(scenario, len(lays), seed=0, dtype=torch.float64)
+    assert all(lay.dim == env.dim for lay in lays)
+    state = env.reset(layouts=lays)
+    for i, lay in enumerate(lays):
+        start = lay.start_position + ([lay.start_pitch, lay.start_heading] if lay.dim == 3 else [lay.start_heading])
+        obstacles = [(o.center, o.radius) for o in lay.obstacles]
+        expected = hand_state(lay.dim, start, [0.0] * len(start), obstacles, lay.target_center, target_radius=lay.target_radius)
+        assert_close_list(state[i], expected, 1e-9)
+    # a dynamic suite has moving obstacles, a static one none
+    assert any(o.moving for lay in lays for o in lay.obstacles) == scenario.startswith("dynamic")
+    env.step(torch.zeros(len(lays), env.action_dim, dtype=torch.float64))
+
+
+def test_unknown_suite():
+    with pytest.raises(ValueError, match=r"no layout suite named 'static4d'"):
+        suite_path("static4d")
