@@ -4,6 +4,7 @@ Examples::
 
     python -m etsac.evaluate run=outputs/2026-01-01/12-00-00            # 1,000 random episodes
     python -m etsac.evaluate checkpoint=best.pt layouts=suite.yaml       # a layout suite only
+    python -m etsac.evaluate policy=apf scenario=dynamic2d layouts=suite:dynamic2d   # the shipped suite
     python -m etsac.evaluate policy=apf scenario=static2d episodes=200 apf.repulsion=2
     python -m etsac.evaluate policy=random scenario=dynamic3d out=results/random3d
 
@@ -25,7 +26,7 @@ from etsac.evaluation.cli import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
-from etsac.evaluation.sources import policy_source
+from etsac.evaluation.sources import layout_file, policy_source
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.layouts import check_layout
 
@@ -36,7 +37,7 @@ OPTIONS = [
     Option("policy", str, None, "sac (the default with run/checkpoint), apf or random"),
     Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
-    Option("layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts)"),
+    Option("layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts), or suite:<scenario> (shipped)"),
     Option("episodes_per_layout", int, 1, "episodes run on each layout of the suite"),
     Option("seed", int, 0, f"evaluation seed: episode j uses simulator seed {EVAL_SEED_OFFSET} + seed + j"),
     Option("batch", int, 1000, "vehicles stepped together (memory vs speed)"),
@@ -66,7 +67,8 @@ def main(argv: list[str]) -> int:
     for name in ("batch", "episodes_per_layout"):
         if values[name] < 1:
             raise UsageError(f"{name} must be at least 1, got {values[name]}.")
-    layouts = load_layouts(values["layouts"]) if values["layouts"] else None
+    layouts_path = layout_file(values["layouts"]) if values["layouts"] else None
+    layouts = load_layouts(layouts_path) if layouts_path else None
     episodes = values["episodes"] if (layouts is None or "episodes" in given) else 0
     if episodes < 0:
         raise UsageError(f"episodes must be non-negative, got {episodes}.")
@@ -95,7 +97,7 @@ def main(argv: list[str]) -> int:
         for lay in layouts:
             mine = torch.tensor([n == lay.name for n in names])
             results.append({"set": "layout", "name": lay.name, "metrics": summarize({k: v[mine] for k, v in per.items()})})
-        results.append({"set": "suite", "name": Path(values["layouts"]).stem, "metrics": summarize(per)})
+        results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
 
     out = Path(values["out"]) if values["out"] else _default_out(source)
@@ -110,7 +112,7 @@ def main(argv: list[str]) -> int:
         "seed": seed,
         "eval_seed_offset": EVAL_SEED_OFFSET,
         "random_episodes": episodes,
-        "layouts": values["layouts"],
+        "layouts": str(layouts_path) if layouts_path else None,
         "episodes_per_layout": values["episodes_per_layout"] if layouts else None,
         "confidence": 0.95,
         "deterministic_policy": source.kind == "sac",

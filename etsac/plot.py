@@ -25,7 +25,7 @@ import torch
 from etsac.evaluation.cli import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.report import readable_mode
-from etsac.evaluation.sources import policy_source
+from etsac.evaluation.sources import layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.sim import Outcome, load_layouts, scenario_config
 
@@ -43,7 +43,7 @@ TRAJECTORY_OPTIONS = [
     Option("policy", str, None, "sac (default with run/checkpoint), apf or random"),
     Option("scenario", str, None, "scenario name (required for apf/random)"),
     Option("seed", int, 0, "evaluation seed of the random episode"),
-    Option("layouts", str, None, "layout-suite YAML file; draws one of its layouts instead"),
+    Option("layouts", str, None, "layout-suite YAML file or suite:<scenario>; draws one of its layouts"),
     Option("layout", str, None, "name of the layout in the suite (default: the first)"),
     Option("out", str, "trajectory.png", "figure file to write"),
     Option("gif", str, None, "also write an animated GIF here"),
@@ -97,7 +97,7 @@ def trajectory(argv: list[str]) -> int:
     scenario = source.scenario
     layouts = None
     if values["layouts"]:
-        suite = load_layouts(values["layouts"])
+        suite = load_layouts(layout_file(values["layouts"]))
         chosen = suite[0] if values["layout"] is None else next((l for l in suite if l.name == values["layout"]), None)
         if chosen is None:
             raise UsageError(f"layout '{values['layout']}' is not in '{values['layouts']}' ({', '.join(l.name for l in suite)}).")

@@ -97,6 +97,19 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
                         details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}})  # fmt: skip
 
 
+def layout_file(value: str) -> Path:
+    """The layout file named on the command line: a path, or ``suite:<scenario>`` for the suite
+    shipped with etsac (``etsac.sim.layouts_suite``)."""
+    if value.startswith("suite:"):
+        from etsac.sim.layouts_suite import SUITES, suite_path
+
+        name = value[len("suite:") :]
+        if name not in SUITES:
+            raise UsageError(f"no shipped layout suite '{name}'; choose suite:<one of {', '.join(SUITES)}>.")
+        return suite_path(name)
+    return Path(value)
+
+
 def _run_dir_of(checkpoint: Path) -> Path | None:
     """The run directory of ``<run>/checkpoints/<file>.pt``, or ``None`` for a loose checkpoint."""
     parent = checkpoint.resolve().parent

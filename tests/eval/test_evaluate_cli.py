@@ -106,6 +106,20 @@ def test_apf_solves_the_blocked_layout_through_the_cli(tmp_path, capsys):
     assert float(rows["blocked"]["min_clearance"]) > 0
 
 
+def test_shipped_suite_by_name(tmp_path, capsys):
+    from etsac.sim import load_layouts
+    from etsac.sim.layouts_suite import suite_path
+
+    out = tmp_path / "shipped"
+    code, _, _ = evaluate(["policy=apf", "scenario=dynamic2d", "layouts=suite:dynamic2d", f"out={out}", *FAST], capsys)
+    assert code == 0
+    summary = json.loads((out / "summary.json").read_text())
+    names = [lay.name for lay in load_layouts(suite_path("dynamic2d"))]
+    assert [r["name"] for r in summary["results"]] == names + ["dynamic2d"]
+    code, _, err = evaluate(["policy=apf", "scenario=dynamic2d", "layouts=suite:moon"], capsys)
+    assert code == 2 and "no shipped layout suite 'moon'" in err
+
+
 @pytest.mark.parametrize(
     "argv, message",
     [
