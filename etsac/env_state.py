@@ -8,11 +8,14 @@ latched flags ``_latched`` (N, 2) and running returns ``_return`` (N,). The simu
 change, so this module reads and writes those attributes from outside. To stay exact if the
 simulator grows more per-vehicle state, every tensor attribute of the environment is saved (the
 constant ones, such as the stream keys and tau_max, cost a few bytes); the names above must be
-among them.
+among them. ``_moving_slots`` (the obstacle slots that move, a list) is carried as well; the
+prefetched next-episode layouts are not (they are a pure function of the stream keys and episode
+indices, so a restored environment draws them again identically).
 """
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 
 import torch
@@ -21,6 +24,8 @@ from etsac.sim import AUVEnv
 from etsac.sim.scene import Scene
 
 _REQUIRED = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
+# Plain Python state of the step, where the simulator has it: the obstacle slots that move.
+_PLAIN = ("_moving_slots",)
 
 
 def env_state_dict(env: AUVEnv) -> dict:
@@ -37,6 +42,7 @@ def env_state_dict(env: AUVEnv) -> dict:
         "tensors": {name: value.detach().cpu().clone() for name, value in vars(env).items()
                     if isinstance(value, torch.Tensor)},  # fmt: skip
         "scene": {f.name: getattr(env.scene, f.name).detach().cpu().clone() for f in dataclasses.fields(Scene)},
+        "plain": {name: copy.deepcopy(getattr(env, name)) for name in _PLAIN if hasattr(env, name)},
     }
 
 
@@ -61,4 +67,6 @@ def load_env_state(env: AUVEnv, saved: dict) -> torch.Tensor:
     for name, value in saved["tensors"].items():
         setattr(env, name, placed(value))
     env.scene = Scene(**{name: placed(value) for name, value in saved["scene"].items()})
+    for name, value in saved.get("plain", {}).items():
+        setattr(env, name, copy.deepcopy(value))
     return env.state

@@ -80,6 +80,8 @@ def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run
 def run(cfg: DictConfig) -> dict:
     """Validate, build the workspace (new or resumed) and train; returns the final evaluation."""
     train_cfg = train_config(cfg)  # every range check, before anything is built
+    if train_cfg.device.startswith("cuda") and not torch.cuda.is_available():
+        raise ConfigError(f"device={train_cfg.device} was asked for but torch sees no CUDA device; use device=cpu.")
     torch.set_num_threads(train_cfg.torch_threads)
     hydra_cfg = HydraConfig.get()
     checkpoint: Optional[dict] = None

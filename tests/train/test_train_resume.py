@@ -31,8 +31,9 @@ def read_csv(path):
 
 
 def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path):
-    """2,000 steps in one go vs 1,000 + resume to 2,000 with the buffer saved (4 vehicles)."""
-    schedule = ("num_envs=4", "save_buffer=true", "eval_every=1000", "eval_episodes=2", "log_every=200",
+    """2,000 steps in one go vs 1,000 + resume to 2,000 with the buffer saved (4 vehicles,
+    moving obstacles, episodes cut mid-way)."""
+    schedule = ("scenario=dynamic2d", "num_envs=4", "save_buffer=true", "eval_every=1000", "eval_episodes=2", "log_every=200",
                 "checkpoint_every=1000")  # fmt: skip
     whole = Workspace(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
     whole.train()
@@ -65,12 +66,18 @@ def test_env_state_round_trip_continues_mid_episode_exactly():
     for a in actions[:25]:
         env.step(a)
     saved = env_state_dict(env)
-    expected = [env.step(a)[0].clone() for a in actions[25:]]  # crosses an auto-reset (max_steps 40)
+
+    def trace(environment, action):
+        state, reward, _, _, info = environment.step(action)
+        return state.clone(), reward.clone(), info["final_state"].clone(), environment.scene.obstacle_center.clone()
+
+    expected = [trace(env, a) for a in actions[25:]]  # crosses an auto-reset (max_steps 40)
     fresh = make_env("dynamic2d", num_envs=3, seed=5, max_steps=40)
     state = load_env_state(fresh, saved)
     assert torch.equal(state, saved["tensors"]["state"])
     for a, want in zip(actions[25:], expected):
-        assert torch.equal(fresh.step(a)[0], want)
+        got = trace(fresh, a)
+        assert all(torch.equal(x, y) for x, y in zip(got, want))  # states, rewards and moving obstacles
     with pytest.raises(ValueError, match="num_envs"):
         load_env_state(make_env("dynamic2d", num_envs=2, seed=5), saved)
 
