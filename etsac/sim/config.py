@@ -182,6 +182,11 @@ class ScenarioConfig:
             f"radius sensing.rho_c ({s.rho_c}).",
         )
         need(s.rho_s >= 0, f"sensing.rho_s must be non-negative, got {s.rho_s}.")
+        need(
+            s.rho_c + s.rho_s <= s.rho_max,
+            f"the unsafe area (sensing.rho_c + sensing.rho_s = {s.rho_c + s.rho_s}) must lie within the "
+            f"detection range sensing.rho_max ({s.rho_max}); lower rho_s or raise rho_max.",
+        )
         lay = self.layout
         need(lay.num_static >= 0 and lay.num_moving >= 0, "layout.num_static/num_moving must be >= 0.")
         for name in ("static_radius", "moving_radius", "moving_speed", "corridor_span"):

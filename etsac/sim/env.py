@@ -51,7 +51,7 @@ class AUVEnv:
     def __init__(
         self, cfg: ScenarioConfig, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False
     ):
-        if not isinstance(num_envs, int) or num_envs < 1:
+        if isinstance(num_envs, bool) or not isinstance(num_envs, int) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}.")
         self.cfg = cfg.validate()
         self.dim = cfg.dim
@@ -201,7 +201,7 @@ class AUVEnv:
         outcome = obs["outcome"]
         truncated = outcome == int(Outcome.timeout)
         terminated = (outcome != int(Outcome.running)) & ~truncated
-        final_state = obs["state"]
+        final_state = obs["state"].contiguous()  # assembled column-major; hand out row-major
         info = {
             "final_state": final_state,
             "outcome": outcome,

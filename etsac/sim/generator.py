@@ -43,7 +43,7 @@ def _first_feasible(values: torch.Tensor, feasible: torch.Tensor):
     return values.gather(1, index)[:, 0], found
 
 
-def _draw(draw_candidates, keys, episode, block, item, max_attempts, what: str):
+def _draw(draw_candidates, keys, episode, block, item, max_attempts, what: str, rows_per_vehicle: int = 1):
     """Rejection loop: ``draw_candidates(uniforms (M, C, W)) -> (values (M, C, ...), feasible (M, C))``."""
     m = keys.shape[0]
     result, done = None, torch.zeros(m, dtype=torch.bool, device=keys.device)
@@ -61,7 +61,8 @@ def _draw(draw_candidates, keys, episode, block, item, max_attempts, what: str):
         if bool(done.all()):
             return result
     raise RuntimeError(
-        f"could not draw a feasible {what} in {max_attempts} rounds for {int((~done).sum())} vehicle(s); "
+        f"could not draw a feasible {what} in {max_attempts} rounds for "
+        f"{int((~done).view(-1, rows_per_vehicle).any(dim=1).sum())} vehicle(s); "
         "relax the scenario's layout constraints (min_start_target_distance, clearances, radii)."
     )
 
@@ -141,7 +142,7 @@ def sample_scenes(cfg: ScenarioConfig, keys: torch.Tensor, episode: torch.Tensor
             values = torch.cat((c, rad[..., None], vel), dim=-1)
             return values, inside & clear_start & clear_target
 
-        drawn = _draw(obstacle, row_keys, row_episode, _OBSTACLE, 0, lay.max_attempts, "obstacle")
+        drawn = _draw(obstacle, row_keys, row_episode, _OBSTACLE, 0, lay.max_attempts, "obstacle", drawn_count)
         drawn = drawn.view(m, drawn_count, -1)
         center[:, :drawn_count] = drawn[..., :dim]
         radius[:, :drawn_count] = drawn[..., dim]

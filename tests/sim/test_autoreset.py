@@ -154,3 +154,12 @@ def test_latched_info_flags_are_the_final_steps():
     assert info["final_state"][0, 7].item() == 1.0
     assert info["E_d"][0].item() == info["final_state"][0, 7].item()
     assert info["E_r"][0].item() == info["final_state"][0, 8].item()
+
+
+def test_returned_states_are_contiguous_rows():
+    env = make_env("dynamic3d", 4, seed=0)
+    first = env.reset()
+    state, _, _, _, info = env.step(torch.zeros(4, 3))
+    for tensor in (first, state, info["final_state"]):
+        assert tensor.is_contiguous()
+        assert tensor.view(-1).shape == (4 * 26,)

@@ -49,6 +49,7 @@ def test_step_before_reset():
     (dict(bogus=1), r"Key 'bogus' not in 'ScenarioConfig'"),
     (dict(layout={"bogus": 1}), r"Key 'bogus' not in 'LayoutConfig'"),
     (dict(sensing={"rho_max": 0.5}), r"sensing.rho_max \(0.5\) is the detection range and must exceed the collision radius"),
+    (dict(sensing={"rho_s": 6.5}), r"the unsafe area .* must lie within the detection range sensing.rho_max"),
     (dict(dim=4), r"dim must be 2 or 3"),
     (dict(max_steps=0), r"max_steps must be at least 1"),
     (dict(integration={"physics_dt": 0.04, "control_period": 0.1}), r"whole multiple of physics_dt"),
@@ -75,7 +76,7 @@ def test_unknown_scenario_name():
         make_env("nowhere", 1)
 
 
-@pytest.mark.parametrize("num_envs", [0, -3, 2.5])
+@pytest.mark.parametrize("num_envs", [0, -3, 2.5, True])
 def test_bad_num_envs(num_envs):
     with pytest.raises(ValueError, match=r"num_envs must be a positive integer"):
         make_env("static2d", num_envs)

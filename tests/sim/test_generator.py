@@ -95,5 +95,5 @@ def test_layout_depends_only_on_key_and_episode():
 
 def test_infeasible_constraints_raise_a_clear_error():
     env = make_env("static2d", 2, seed=0, layout={"start_clearance": 60.0})
-    with pytest.raises(RuntimeError, match=r"could not draw a feasible obstacle.*relax the scenario.s layout constraints"):
+    with pytest.raises(RuntimeError, match=r"could not draw a feasible obstacle.* for 2 vehicle\(s\).*relax the scenario.s layout constraints"):
         env.reset()

@@ -1,0 +1,25 @@
+"""The torch.compile fast path of the step gives the eager path's results (same maths)."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+
+from etsac.sim import make_env
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", ["dynamic2d", "dynamic3d"])
+def test_compiled_step_equals_eager(scenario):
+    eager = make_env(scenario, 16, seed=3)
+    fast = make_env(scenario, 16, seed=3, compile=True)
+    state_e, state_f = eager.reset(), fast.reset()
+    generator = torch.Generator().manual_seed(0)
+    for _ in range(60):
+        action = torch.rand(16, eager.action_dim, generator=generator) * 2 - 1
+        state_e, reward_e, term_e, trunc_e, info_e = eager.step(action)
+        state_f, reward_f, term_f, trunc_f, info_f = fast.step(action)
+        assert torch.equal(term_e, term_f) and torch.equal(trunc_e, trunc_f)
+        assert torch.equal(info_e["outcome"], info_f["outcome"])
+        torch.testing.assert_close(state_f, state_e, rtol=1e-5, atol=1e-5)
+        torch.testing.assert_close(reward_f, reward_e, rtol=1e-5, atol=1e-6)
