@@ -17,6 +17,7 @@ from etsac.checkpoint import CheckpointError, atomic_save, load_checkpoint
 from etsac.config import config_to_dict
 from etsac.env_state import env_state_dict, load_env_state
 from etsac.sim import make_env
+from etsac.train import ResumeError, resumed_config
 from etsac.workspace import Workspace
 
 from .conftest import TINY, run_train, tiny_config, train_env
@@ -157,15 +158,6 @@ def test_sigkill_then_resume_continues_from_the_last_checkpoint(tmp_path):
     step = _checkpoint_step(latest)
     assert step >= 200 and step % 100 == 0
 
-    refused = run_train([f"resume={run_dir}", "scenario=static3d"], tmp_path)
-    assert refused.returncode == 1
-    assert refused.stderr.strip().splitlines() == [
-        f"etsac.train: {run_dir} was trained on scenario 'static2d' and cannot be resumed with scenario=static3d; "
-        "drop the scenario override or start a new run."
-    ]
-    refused = run_train([f"resume={run_dir}", "agent.gamma=0.5"], tmp_path)
-    assert refused.returncode == 1 and "agent.gamma cannot be changed when resuming" in refused.stderr
-
     done = run_train([f"resume={run_dir}", f"total_steps={step + 200}"], tmp_path)
     assert done.returncode == 0, done.stderr
     final = load_checkpoint(latest)
@@ -191,3 +183,21 @@ def test_sigint_writes_a_checkpoint_and_exits_130(tmp_path):
     assert "SIGINT received: writing a checkpoint and stopping" in out + err
     assert "Traceback" not in err
     assert _checkpoint_step(run_dir / "checkpoints" / "latest.pt") >= 100
+
+
+def test_resume_refuses_changes_that_alter_learning(tmp_path):
+    saved = config_to_dict(tiny_config("scenario=dynamic2d"))
+    composed = tiny_config("total_steps=5000", "checkpoint_every=500")
+    with pytest.raises(ResumeError) as info:
+        resumed_config(saved, composed, [f"resume={tmp_path}", "scenario=static3d"], tmp_path)
+    assert str(info.value) == (f"{tmp_path} was trained on scenario 'dynamic2d' and cannot be resumed with "
+                               "scenario=static3d; drop the scenario override or start a new run.")  # fmt: skip
+    with pytest.raises(ResumeError, match="agent.gamma cannot be changed when resuming"):
+        resumed_config(saved, composed, ["agent.gamma=0.5"], tmp_path)
+    with pytest.raises(ResumeError, match="preset cannot be changed when resuming"):
+        resumed_config(saved, composed, ["preset=fast"], tmp_path)
+    # the scenario comes from the checkpoint, not from conf/config.yaml's default
+    kept = resumed_config(saved, composed, [f"resume={tmp_path}", "total_steps=5000", "scenario=dynamic2d",
+                                            "hydra.run.dir=x"], tmp_path)  # fmt: skip
+    assert kept.scenario.name == "dynamic2d" and kept.total_steps == 5000
+    assert kept.checkpoint_every == saved["checkpoint_every"]  # not given on the command line: unchanged
