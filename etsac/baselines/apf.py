@@ -10,9 +10,16 @@ Force, in the body frame (unit vectors from the bearings, Eq. (7)-(8) inverted):
     F = k_att e_b  +  E_d [ -f(d) e_o  +  k_tan f(d) t ]      f(d) = k_rep (d0 / d - 1) for d < d0
 
 e_b points at the target, e_o at the nearest obstacle, d = rho_bar_o (rho_max - rho_c) is the
-distance to its collision boundary (Eq. (17), (20)), d0 the influence distance. t is the unit
-vector perpendicular to e_o towards the target's side: it slides the vehicle round an obstacle
-that lies on the line to the target, where attraction and repulsion would otherwise cancel.
+distance to its collision boundary (Eq. (17), (20)), d0 the influence distance. t slides the
+vehicle round the obstacle, where attraction and repulsion would otherwise cancel (an obstacle on
+the line to the target):
+
+    t = normalise( e_b - (e_b . e_o) e_o  +  b * left(e_o) )
+
+the target's side of the obstacle plus a fixed preference b for the side to the left of it
+(e_o turned +90 deg about the body z axis; straight up for a vertical e_o in 3D). The fixed part
+keeps the choice from flipping back and forth when the target lies nearly behind the obstacle,
+and makes the vehicle work its way round obstacle clusters on one side.
 
 Proportional laws map F to the normalised action (then clipped to [-1, 1]):
 
@@ -43,6 +50,7 @@ class APFGains:
     repulsion: float = 2.0  # k_rep: f(d) = k_rep (d0/d - 1) [-]
     influence: float = 0.0  # d0 [m]; 0 means the whole detection range, rho_max - rho_c
     tangential: float = 1.0  # k_tan: sideways force as a fraction of f(d) [-]
+    side_bias: float = 0.6  # b: weight of the fixed side (e_o turned left) in t [-]
     min_distance: float = 0.05  # d is clamped to at least this [m], keeps f(d) finite
     yaw_gain: float = 2.0  # k_psi [1/rad]
     yaw_rate_damping: float = 0.5  # k_r, on r_bar = r / r_max [-]
@@ -57,7 +65,7 @@ class APFGains:
         for name in ("attraction", "min_distance", "cruise_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"APFGains.{name} must be positive, got {getattr(self, name)}.")
-        for name in ("repulsion", "influence", "tangential", "yaw_gain", "yaw_rate_damping", "pitch_gain",
+        for name in ("repulsion", "influence", "tangential", "side_bias", "yaw_gain", "yaw_rate_damping", "pitch_gain",
                      "pitch_rate_damping", "surge_gain"):  # fmt: skip
             if getattr(self, name) < 0:
                 raise ValueError(f"APFGains.{name} must be non-negative, got {getattr(self, name)}.")
@@ -111,10 +119,10 @@ class APFPolicy:
         e_b = _unit(beta_b, self._angle(state, "alpha_b"))
         # Repulsion within the influence distance, and the sideways slide towards the target.
         push = torch.where(detected & (d < self.influence), g.repulsion * (self.influence / d - 1.0), torch.zeros_like(d))
-        side = e_b - (e_b * e_o).sum(-1, keepdim=True) * e_o
-        fallback = self._perpendicular(e_o)  # target straight behind or ahead of the obstacle
-        norm = torch.linalg.vector_norm(side, dim=-1, keepdim=True)
-        side = torch.where(norm > 1e-3, side / norm.clamp_min(1e-12), fallback)
+        # The target's side of the obstacle, nudged towards a fixed side (e_o turned left) so that
+        # the choice does not flip back and forth when the target lies almost behind the obstacle.
+        side = e_b - (e_b * e_o).sum(-1, keepdim=True) * e_o + g.side_bias * self._perpendicular(e_o)
+        side = side / torch.linalg.vector_norm(side, dim=-1, keepdim=True).clamp_min(1e-12)
         force = g.attraction * e_b + push[:, None] * (g.tangential * side - e_o)
         # Proportional laws.
         heading_error = torch.atan2(force[:, 1], force[:, 0])
@@ -144,7 +152,7 @@ class APFPolicy:
         return (ct * cp * vx + ct * sp * vy - st * vz) * self.v_max  # first column of T1
 
     def _perpendicular(self, e_o: torch.Tensor) -> torch.Tensor:
-        """A fixed unit vector perpendicular to e_o: e_o turned +90 deg about the body z axis."""
+        """left(e_o): e_o turned +90 deg about the body z axis (unit; straight up if e_o is vertical)."""
         x, y = e_o[:, 0], e_o[:, 1]
         planar = torch.stack((-y, x), dim=-1)
         norm = torch.linalg.vector_norm(planar, dim=-1, keepdim=True)

@@ -93,3 +93,17 @@ def test_random_policy_is_uniform_and_seeded():
     before = torch.get_rng_state()
     RandomPolicy(2, seed=3)(state)
     assert torch.equal(before, torch.get_rng_state())  # the global RNG is left alone
+
+
+def test_apf_turns_left_round_an_obstacle_dead_ahead_of_the_target():
+    """Target and obstacle straight ahead: attraction and repulsion are collinear, so only the
+    fixed side preference (side_bias) makes the vehicle turn; without it the yaw command is 0."""
+    cfg = scenario_config("static2d")
+    names = {n: i for i, n in enumerate(state_names(2))}
+    state = torch.zeros(1, cfg.state_dim)
+    state[0, names["cos_psi"]] = 1.0
+    state[0, names["E_d"]] = 1.0
+    state[0, names["rho_o"]] = 2.0 / (cfg.sensing.rho_max - cfg.sensing.rho_c)  # 2 m from the boundary
+    state[0, names["cos_alpha_o"]] = state[0, names["cos_alpha_b"]] = 1.0  # both dead ahead
+    assert float(APFPolicy(cfg)(state)[0, 1]) > 0.1  # a_r > 0: turn left (positive yaw)
+    assert float(APFPolicy(cfg, APFGains(side_bias=0.0))(state)[0, 1]) == pytest.approx(0.0, abs=1e-6)
