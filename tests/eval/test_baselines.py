@@ -3,6 +3,8 @@ target (2D and 3D) from the state vector alone; the random policy is uniform and
 
 from __future__ import annotations
 
+import math
+
 import pytest
 import torch
 
@@ -95,15 +97,22 @@ def test_random_policy_is_uniform_and_seeded():
     assert torch.equal(before, torch.get_rng_state())  # the global RNG is left alone
 
 
-def test_apf_turns_left_round_an_obstacle_dead_ahead_of_the_target():
-    """Target and obstacle straight ahead: attraction and repulsion are collinear, so only the
-    fixed side preference (side_bias) makes the vehicle turn; without it the yaw command is 0."""
+def test_apf_side_preference_keeps_one_side_when_the_target_is_nearly_behind_the_obstacle():
+    """Obstacle dead ahead, target 3 degrees to the right behind it: the target's side alone would
+    turn right (and flip to left for a target 3 degrees to the left); the fixed preference
+    (side_bias) turns left in both cases, so the choice does not flip as the bearing jitters."""
     cfg = scenario_config("static2d")
     names = {n: i for i, n in enumerate(state_names(2))}
-    state = torch.zeros(1, cfg.state_dim)
-    state[0, names["cos_psi"]] = 1.0
-    state[0, names["E_d"]] = 1.0
-    state[0, names["rho_o"]] = 2.0 / (cfg.sensing.rho_max - cfg.sensing.rho_c)  # 2 m from the boundary
-    state[0, names["cos_alpha_o"]] = state[0, names["cos_alpha_b"]] = 1.0  # both dead ahead
-    assert float(APFPolicy(cfg)(state)[0, 1]) > 0.1  # a_r > 0: turn left (positive yaw)
-    assert float(APFPolicy(cfg, APFGains(side_bias=0.0))(state)[0, 1]) == pytest.approx(0.0, abs=1e-6)
+
+    def yaw_command(alpha_b: float, gains: APFGains) -> float:
+        state = torch.zeros(1, cfg.state_dim)
+        state[0, names["cos_psi"]] = 1.0
+        state[0, names["E_d"]] = 1.0
+        state[0, names["rho_o"]] = 2.0 / (cfg.sensing.rho_max - cfg.sensing.rho_c)  # 2 m from the boundary
+        state[0, names["cos_alpha_o"]] = 1.0  # obstacle dead ahead
+        state[0, names["sin_alpha_b"]], state[0, names["cos_alpha_b"]] = math.sin(alpha_b), math.cos(alpha_b)
+        return float(APFPolicy(cfg, gains)(state)[0, 1])
+
+    small = math.radians(3)
+    assert yaw_command(-small, APFGains(side_bias=0.0)) < 0 < yaw_command(small, APFGains(side_bias=0.0))
+    assert yaw_command(-small, APFGains()) > 0 and yaw_command(small, APFGains()) > 0  # left: positive yaw
