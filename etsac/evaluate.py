@@ -88,8 +88,8 @@ def main(argv: list[str]) -> int:
     seed, batch = values["seed"], values["batch"]
     if episodes:
         per = _summarize(run_episodes(scenario, source.factory, episodes, seed, None, batch, device), scenario)
-        results.append({"set": "random", "name": scenario.name, "metrics": summarize(per)})
-        rows += episode_rows("random", [f"seed-{seed + j}" for j in range(episodes)], per)
+        results.append({"set": "random_layouts", "name": scenario.name, "metrics": summarize(per)})
+        rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
     if layouts is not None:
         count = len(layouts) * values["episodes_per_layout"]
         per = _summarize(run_episodes(scenario, source.factory, count, seed, layouts, batch, device), scenario)

@@ -51,7 +51,7 @@ def test_apf_writes_json_and_csv(tmp_path, capsys):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["format"] == "etsac-evaluation-v1" and summary["policy"] == "apf"
     metrics = summary["results"][0]["metrics"]
-    assert summary["results"][0]["set"] == "random" and metrics["episodes"] == 8
+    assert summary["results"][0]["set"] == "random_layouts" and metrics["episodes"] == 8
     episodes = read_csv(out / "episodes.csv")
     assert len(episodes) == 8 and episodes[0]["name"] == "seed-0"
     successes = sum(row["outcome"] == "success" for row in episodes)
@@ -60,7 +60,7 @@ def test_apf_writes_json_and_csv(tmp_path, capsys):
     assert rates == pytest.approx(1.0)
     assert metrics["success_rate_ci_low"] <= metrics["success_rate"] <= metrics["success_rate_ci_high"]
     row = read_csv(out / "summary.csv")[0]
-    assert row["set"] == "random" and float(row["success_rate"]) == pytest.approx(metrics["success_rate"])
+    assert row["set"] == "random_layouts" and float(row["success_rate"]) == pytest.approx(metrics["success_rate"])
     assert summary["gains"] == {f.name: getattr(APFGains(), f.name) for f in fields(APFGains)}
 
 
