@@ -130,38 +130,44 @@ class Workspace:
             progress.last_eval = (self.last_eval_step or 0, self.last_eval["return_mean"])
         log.info("training %s (%s preset) in %s: C = %d -> %d, %d vehicle(s), device %s", cfg.scenario.name,
                  cfg.preset, self.run_dir, self.step, cfg.total_steps, cfg.num_envs, self.device)  # fmt: skip
-        with _StopOnSignal(self), progress.clear_before_logging():
-            if self.step >= self.next_eval:
-                self.evaluate(progress)  # the evaluation at C = 0 (Figs. 6, 9, 10, 13 start there)
-            # Algorithm 1, line 7: for C in {0, ..., C_max} (C advances by N per vector step).
-            while self.step < cfg.total_steps:
-                if self.stop_signal is not None:
-                    self.save_checkpoint()
-                    progress.close()
-                    raise Interrupted(self.stop_signal)
-                self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
-                if self.step >= self.next_log:
-                    self.log_interval()  # interval means, then the NaN/inf check
-                if self.step >= self.next_eval:
-                    self.evaluate(progress)  # Sec. 4: 10 deterministic episodes every eval_every steps
-                if self.step >= self.next_checkpoint:
-                    self.save_checkpoint()  # after the evaluation of the same step: a resume skips it
-                if cfg.progress:
-                    progress.update(self.step)
-            if self.last_eval_step != self.step:
-                self.evaluate(progress)  # the final policy is always evaluated
-            if self.stats.vehicle_steps:
-                self.save_checkpoint()  # before the partial interval is logged: a resume continues it
-                self.log_interval()
-            if self.last_checkpoint_step != self.step:
-                self.save_checkpoint()
+        try:
+            with _StopOnSignal(self), progress.clear_before_logging():
+                self._loop(progress)
+        finally:  # also after a divergence or a signal: end the progress line, flush the events
             if cfg.progress:
                 progress.close()
-        self.logger.log_hparams(self._hparams(), {f"hparams/{k}": v for k, v in self.last_eval.items()})
-        self.logger.close()
+            self.logger.close()
         log.info("finished at C = %d: eval return %.4f, success rate %.2f; checkpoints in %s", self.step,
                  self.last_eval["return_mean"], self.last_eval["success_rate"], self.checkpoint_dir)  # fmt: skip
         return dict(self.last_eval)
+
+    def _loop(self, progress: Progress) -> None:
+        cfg = self.cfg
+        if self.step >= self.next_eval:
+            self.evaluate(progress)  # the evaluation at C = 0 (Figs. 6, 9, 10, 13 start there)
+        # Algorithm 1, line 7: for C in {0, ..., C_max} (C advances by N per vector step).
+        while self.step < cfg.total_steps:
+            if self.stop_signal is not None:
+                self.save_checkpoint()
+                raise Interrupted(self.stop_signal)
+            self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
+            if self.step >= self.next_log:
+                self.log_interval()  # interval means, then the NaN/inf check
+            if self.step >= self.next_eval:
+                self.evaluate(progress)  # Sec. 4: 10 deterministic episodes every eval_every steps
+            if self.step >= self.next_checkpoint:
+                self.save_checkpoint()  # after the evaluation of the same step: a resume skips it
+            if cfg.progress:
+                progress.update(self.step)
+        # Algorithm 1, line 37: end for. The final policy is always evaluated and saved.
+        if self.last_eval_step != self.step:
+            self.evaluate(progress)
+        if self.stats.vehicle_steps:
+            self.save_checkpoint()  # before the partial interval is logged: a resume continues it
+            self.log_interval()
+        if self.last_checkpoint_step != self.step:
+            self.save_checkpoint()
+        self.logger.log_hparams(self._hparams(), {f"hparams/{k}": v for k, v in self.last_eval.items()})
 
     def collect_and_learn(self) -> None:
         """One vector step of Algorithm 1 for all N vehicles, then U updates once learning started."""

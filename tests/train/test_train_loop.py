@@ -120,3 +120,26 @@ def test_divergence_is_caught_at_a_log_interval(tmp_path):
     with pytest.raises(TrainingDiverged, match=r"at C = 300: loss/critic is nan"):
         workspace.train()
     assert load_checkpoint(tmp_path / "checkpoints" / "latest.pt")["counters"]["step"] == 200
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_cuda_device_threads_through_env_buffer_and_agent(tmp_path):
+    workspace = Workspace(tiny_config("device=cuda", "save_buffer=true"), tmp_path)
+    workspace.train()
+    assert workspace.env.eta.is_cuda and workspace.env.scene.obstacle_center.is_cuda
+    assert workspace.buffer.storage["state"].is_cuda
+    assert all(p.is_cuda for p in workspace.agent.actor.parameters())
+    assert workspace.updates == 45
+    # a CUDA checkpoint resumes on the CPU
+    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    resumed = Workspace(tiny_config("device=cpu", "total_steps=400"), tmp_path, checkpoint=latest)
+    resumed.train()
+    assert resumed.step == 400 and resumed.updates == 145
+
+
+def test_cpu_device_threads_through_env_buffer_and_agent(tmp_path):
+    workspace = Workspace(tiny_config("total_steps=10"), tmp_path)
+    assert workspace.env.eta.device.type == "cpu"
+    assert workspace.buffer.storage["state"].device.type == "cpu"
+    assert all(p.device.type == "cpu" for p in workspace.agent.critic.parameters())
