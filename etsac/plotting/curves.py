@@ -115,7 +115,7 @@ def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None 
         for ax in (ax_return, ax_success):
             ax.axvline(s, color="red", lw=1.2, label="learning starts" if (j == 0 and ax is ax_return) else None)
     ax_return.set_ylabel("evaluation return")
-    ax_return.legend(loc="lower right", fontsize=8)
+    ax_return.legend(loc="best", fontsize=8)
     ax_return.grid(alpha=0.3)
     ax_success.set_ylabel("success rate")
     ax_success.set_ylim(-0.03, 1.03)
