@@ -131,7 +131,7 @@ class Policy:
             action = action[0]
         if is_numpy:
             return action.cpu().numpy().astype(state.dtype if state.dtype.kind == "f" else np.float32)
-        return action.to(dtype=out_dtype)
+        return action.to(device=x.device, dtype=out_dtype)  # on the caller's device
 
 
 def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = "best") -> Policy:

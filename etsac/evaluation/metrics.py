@@ -58,7 +58,7 @@ def masked_min(values: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
 
 def step_fraction(flag: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
     """Fraction of an episode's steps where a 0/1 flag is 1; (T, M) -> (M,) in [0, 1]."""
-    on = torch.where(valid, flag.to(torch.float64), torch.zeros((), dtype=torch.float64)).sum(dim=0)
+    on = torch.where(valid, flag.to(torch.float64), 0.0).sum(dim=0)
     return on / valid.sum(dim=0).clamp_min(1)
 
 
