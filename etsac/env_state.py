@@ -34,7 +34,9 @@ def env_state_dict(env: AUVEnv) -> dict:
         raise RuntimeError("env_state_dict needs a reset environment (env.scene is None).")
     missing = [name for name in _REQUIRED if not isinstance(getattr(env, name, None), torch.Tensor)]
     if missing:
-        raise RuntimeError(f"the environment no longer has the tensors {', '.join(missing)}; update etsac/env_state.py.")
+        raise RuntimeError(
+            f"the environment no longer has the tensors {', '.join(missing)}; update etsac/env_state.py."
+        )
     return {
         "scenario": env.cfg.name,
         "num_envs": env.num_envs,

@@ -41,8 +41,16 @@ class Progress:
             on a terminal. clock: a monotonic clock in seconds (injectable for tests).
     """
 
-    def __init__(self, total: int, start: int = 0, stream: Optional[TextIO] = None, terminal: Optional[bool] = None,
-                 interval_s: float = 30.0, redraw_s: float = 0.2, clock: Callable[[], float] = time.monotonic):  # fmt: skip
+    def __init__(
+        self,
+        total: int,
+        start: int = 0,
+        stream: Optional[TextIO] = None,
+        terminal: Optional[bool] = None,
+        interval_s: float = 30.0,
+        redraw_s: float = 0.2,
+        clock: Callable[[], float] = time.monotonic,
+    ):
         self.total = total
         self.start_step = start
         self.stream = stream if stream is not None else sys.stdout

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import math
 
 import pytest
 import torch
@@ -46,7 +45,9 @@ def test_every_scenario_trains_a_few_hundred_steps(tmp_path, scenario):
     assert (tmp_path / "config.yaml").read_text().startswith("scenario:")
     assert list((tmp_path / "tb").glob("events.out.tfevents.*"))
     latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
-    assert latest["counters"] == {"step": 300, "env_steps": 300, "updates": 45, "episodes": latest["counters"]["episodes"]}
+    episodes = int(float(train_rows[-1]["train/episodes"]))  # 50-step limit: at least 5 episodes in 300 steps
+    assert episodes >= 5
+    assert latest["counters"] == {"step": 300, "env_steps": 300, "updates": 45, "episodes": episodes}
     assert latest["config"]["scenario"]["name"] == scenario
     assert "buffer" not in latest  # save_buffer=false
     assert (tmp_path / "checkpoints" / "best.pt").is_file()

@@ -30,7 +30,8 @@ def test_plain_mode_prints_one_line_per_interval():
         progress.update(step, eval_return=-1.5 if step == 200 else None)
     lines = stream.getvalue().splitlines()
     assert len(lines) == 1  # 50 s of updates at one line per 30 s
-    assert lines[0] == "step 290/1,000 (29.0%) | 10 env-steps/s | eval -1.500 @ 200 | ETA 1m13s"  # 290 steps in 30 s: 710 left at 9.67/s
+    # 290 steps in 30 s: 9.67 steps/s, 710 steps left
+    assert lines[0] == "step 290/1,000 (29.0%) | 10 env-steps/s | eval -1.500 @ 200 | ETA 1m13s"
     progress.close()
     lines = stream.getvalue().splitlines()
     assert len(lines) == 2 and lines[1].startswith("step 490/1,000")

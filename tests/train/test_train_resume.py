@@ -34,8 +34,8 @@ def read_csv(path):
 def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path):
     """2,000 steps in one go vs 1,000 + resume to 2,000 with the buffer saved (4 vehicles,
     moving obstacles, episodes cut mid-way)."""
-    schedule = ("scenario=dynamic2d", "num_envs=4", "save_buffer=true", "eval_every=1000", "eval_episodes=2", "log_every=200",
-                "checkpoint_every=1000")  # fmt: skip
+    schedule = ("scenario=dynamic2d", "num_envs=4", "save_buffer=true", "eval_every=1000", "eval_episodes=2",
+                "log_every=200", "checkpoint_every=1000")  # fmt: skip
     whole = Workspace(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
     whole.train()
     first = Workspace(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")
@@ -51,12 +51,14 @@ def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path):
     assert float(rows_whole[-1]["loss/critic"]) > 0 and int(rows_whole[-1]["updates"]) > 0
     for a, b in zip(rows_whole, rows_split):
         assert {k: a[k] for k in LOSS_COLUMNS} == {k: b[k] for k in LOSS_COLUMNS}
-    evals_whole = [{k: r[k] for k in ("step", "return_mean", "success_rate")} for r in read_csv(tmp_path / "whole" / "eval.csv")]
-    evals_split = [{k: r[k] for k in ("step", "return_mean", "success_rate")} for r in read_csv(tmp_path / "split" / "eval.csv")]
-    assert evals_whole == evals_split
+    def evals(run):
+        return [{k: r[k] for k in ("step", "return_mean", "success_rate")} for r in read_csv(tmp_path / run / "eval.csv")]
+
+    assert evals("whole") == evals("split")
     for name, tensor in whole.agent.actor.state_dict().items():
         assert torch.equal(tensor, second.agent.actor.state_dict()[name]), name
-    assert torch.equal(whole.env.eta, second.env.eta) and torch.equal(whole.buffer.storage["state"], second.buffer.storage["state"])
+    assert torch.equal(whole.env.eta, second.env.eta)
+    assert torch.equal(whole.buffer.storage["state"], second.buffer.storage["state"])
 
 
 def test_env_state_round_trip_continues_mid_episode_exactly():
