@@ -48,8 +48,8 @@ class IntegrationConfig:
     """
 
     method: Integrator = Integrator.rk4
-    physics_dt: float = 0.1  # s: one RK4 step per control period by default
-    control_period: float = 0.1  # s
+    physics_dt: float = 0.1  # s: two RK4 steps per control period by default
+    control_period: float = 0.2  # s
     saturate_velocity: bool = True  # clamp |u|,|v|,|w| <= v_max, |q| <= q_max, |r| <= r_max
     pitch_max: float = 1.2217304763960306  # rad (70 deg): |theta| <= pitch_max keeps 1/cos finite
 
@@ -116,7 +116,7 @@ class ScenarioConfig:
 
     name: str = "static2d"
     dim: int = 2
-    max_steps: int = 400  # episode step limit (A = [0, 1] when reached)
+    max_steps: int = 200  # episode step limit (A = [0, 1] when reached)
     target_radius: float = 2.0  # phi_b, Table 2
     max_obstacles: int = 0  # obstacle slots per vehicle; 0 means num_static + num_moving
     vehicle: VehicleParams = field(default_factory=VehicleParams)
