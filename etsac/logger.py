@@ -29,7 +29,7 @@ TRAIN_COLUMNS = (
     "train/episode_return", "train/episode_length", "train/episodes", "train/buffer_size", "train/learning_started",
     "loss/critic", "loss/actor", "loss/alpha",
     "sac/alpha", "sac/entropy", "sac/q1", "sac/q2", "sac/target_q",
-    "env/reward", "env/r_o", "env/r_b", "env/r_e", "env/r_f", "env/E_d_rate", "env/E_r_rate", "env/clearance",
+    "env/reward", "env/r_o", "env/r_b", "env/r_e", "env/r_f", "env/r_p", "env/E_d_rate", "env/E_r_rate", "env/clearance",
     "env/episodes", "env/success_rate", "env/collision_rate", "env/collision_static_rate",
     "env/collision_moving_rate", "env/out_of_area_rate", "env/timeout_rate",
     "perf/steps_per_s", "perf/updates_per_s", "perf/env_steps_per_s",

@@ -16,7 +16,7 @@ import torch.nn.functional as F
 from etsac.sim import Outcome
 
 # Per vehicle-step sums, in this order.
-_STEP_KEYS = ("reward", "r_o", "r_b", "r_e", "r_f", "E_d", "E_r", "clearance")
+_STEP_KEYS = ("reward", "r_o", "r_b", "r_e", "r_f", "r_p", "E_d", "E_r", "clearance")
 _NUM_OUTCOMES = len(Outcome)
 
 
@@ -42,7 +42,7 @@ class IntervalStats:
         """One vector step: reward, terminated, truncated (N,) and the env's info dict."""
         components = info["reward_components"]
         values = torch.stack((reward, components["r_o"], components["r_b"], components["r_e"], components["r_f"],
-                              info["E_d"], info["E_r"], info["clearance"]))  # (8, N)  # fmt: skip
+                              components["r_p"], info["E_d"], info["E_r"], info["clearance"]))  # (9, N)  # fmt: skip
         self.step_sums += values.sum(dim=1, dtype=torch.float64)
         self.vehicle_steps += reward.shape[0]
         done = (terminated | truncated).to(torch.float64)

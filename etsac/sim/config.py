@@ -89,6 +89,9 @@ class RewardConfig:
     r_timeout: float = -1.0  # A = [0, 1]
     r_failure: float = -1.0  # A = [1, 0]
     r_success: float = 1.0  # A = [1, 1]
+    # Not in the paper (0 keeps Eq. (32) exact): r_p = progress_weight * (rho_b before - rho_b after),
+    # a reward per metre of progress towards the target centre, added to r.
+    progress_weight: float = 0.0
 
 
 @dataclass

@@ -75,6 +75,7 @@ class AUVEnv:
         self.step_count = torch.zeros(num_envs, dtype=torch.int64, device=self.device)
         self._latched = torch.zeros(num_envs, 2, dtype=dtype, device=self.device)
         self._return = torch.zeros(num_envs, dtype=dtype, device=self.device)
+        self._rho_target = torch.zeros(num_envs, dtype=dtype, device=self.device)  # for r_p
         pose_dim = 5 if self.dim == 3 else 3
         self.eta = torch.zeros(num_envs, pose_dim, dtype=dtype, device=self.device)
         self.nu = torch.zeros_like(self.eta)
@@ -158,6 +159,7 @@ class AUVEnv:
         self.step_count[ids] = 0
         self._latched[ids] = 0.0
         self._return[ids] = 0.0
+        self._rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
         state, flags = first if first is not None else self._first_observation(ids, scene)
         if self.cfg.sensing.event_flags == EventFlags.latched:
             self._latched[ids] = flags
@@ -178,7 +180,7 @@ class AUVEnv:
             reached in this step before any auto-reset (the true s' of a finished vehicle),
             ``outcome`` (N,) int64 ``Outcome`` codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
             the nearest obstacle's surface distance rho - phi_o in m, ``reward_components`` (dict
-            of (N,) r_o, r_b, r_e, r_f), and ``episode_return`` / ``episode_length`` (N,) of the
+            of (N,) r_o, r_b, r_e, r_f and the optional r_p), and ``episode_return`` / ``episode_length`` (N,) of the
             episode so far (complete where the vehicle finished).
         """
         if self.state is None:
@@ -193,7 +195,8 @@ class AUVEnv:
             )  # fmt: skip
         self.step_count += 1
         latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
-        self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, self.step_count, latched)
+        self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, self.step_count, latched, self._rho_target)
+        self._rho_target = obs["rho_target"]
         if latched is not None:
             self._latched = obs["flags"].clone()  # auto-reset rewrites it; info keeps this step's
         reward = obs["components"]["reward"]
@@ -208,7 +211,7 @@ class AUVEnv:
             "E_d": obs["flags"][:, 0],
             "E_r": obs["flags"][:, 1],
             "clearance": obs["clearance"],
-            "reward_components": {k: obs["components"][k] for k in ("r_o", "r_b", "r_e", "r_f")},
+            "reward_components": {k: obs["components"][k] for k in ("r_o", "r_b", "r_e", "r_f", "r_p")},
             "episode_return": self._return.clone(),
             "episode_length": self.step_count.clone(),
         }
@@ -219,11 +222,12 @@ class AUVEnv:
             self._start_random_episodes(done_ids)  # auto-reset
         return self.state, reward, terminated, truncated, info
 
-    def _advance_vehicles(self, eta, nu, action, scene, step_count, latched):
+    def _advance_vehicles(self, eta, nu, action, scene, step_count, latched, rho_target):
         """Integrate Eq. (1)-(3) over the control period and observe (pure; compiled if asked)."""
         tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
         eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
-        return eta, nu, observe(self.cfg, eta, nu, scene, step_count, action, latched=latched)
+        obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target)
+        return eta, nu, obs
 
     def _check_action(self, action) -> None:
         if not isinstance(action, torch.Tensor):
@@ -248,6 +252,7 @@ def observe(
     action: torch.Tensor | None,
     latched: torch.Tensor | None = None,
     initial: bool = False,
+    previous_rho_target: torch.Tensor | None = None,
 ) -> dict:
     """Compose geometry, flags, terminal states, state and reward for M vehicles (pure function).
 
@@ -255,7 +260,8 @@ def observe(
         cfg: the scenario. eta, nu: (M, 5|3) pose and velocity. scene: the M vehicles' world.
         step_count: (M,) steps taken. action: (M, action_dim) normalised action of this step
             (``None`` at a reset: no reward). latched: (M, 2) flags so far in latched mode, else
-            ``None``. initial: a first state (A = [0, 0], no reward).
+            ``None``. initial: a first state (A = [0, 0], no reward). previous_rho_target: (M,)
+            distance to the target centre before this step, m (for the optional r_p).
 
     Returns:
         dict with ``state`` (M, state_dim), ``flags`` (M, 2) = [E_d, E_r], ``clearance`` (M,)
@@ -293,7 +299,10 @@ def observe(
     )  # fmt: skip
     components = None
     if action is not None:
-        components = reward_components(e_r, rho_bar_o, obstacle, rho_bar_b, target, action, flags_a, cfg.reward)
+        progress = None if previous_rho_target is None else previous_rho_target - target.rho
+        components = reward_components(
+            e_r, rho_bar_o, obstacle, rho_bar_b, target, action, flags_a, cfg.reward, progress
+        )
     return {
         "state": state,
         "flags": flags,
@@ -301,4 +310,5 @@ def observe(
         "outcome": outcome,
         "flags_a": flags_a,
         "components": components,
+        "rho_target": target.rho,
     }

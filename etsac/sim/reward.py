@@ -32,6 +32,7 @@ def reward_components(
     action: torch.Tensor,
     flags_a: torch.Tensor,
     cfg: RewardConfig,
+    progress: torch.Tensor | None = None,
 ) -> dict[str, torch.Tensor]:
     """All reward terms for one step.
 
@@ -40,9 +41,11 @@ def reward_components(
             event-triggered bearing (alpha_o, beta_o of Eq. (18)-(19)). rho_bar_b: (N,) Eq. (22);
             target: the target's bearing (alpha_b, beta_b). action: (N, 3) or (N, 2) normalised
             action tau / tau_max in [-1, 1]. flags_a: (N, 2) terminal flags A.
+        progress: (N,) metres moved towards the target centre in this step, for the optional
+            progress term r_p (``cfg.progress_weight``; not in the paper, 0 by default).
 
     Returns:
-        dict of (N,) tensors ``r_o``, ``r_b``, ``r_e``, ``r_f`` and their sum ``reward``.
+        dict of (N,) tensors ``r_o``, ``r_b``, ``r_e``, ``r_f``, ``r_p`` and their sum ``reward``.
     """
     zeta_oe = cfg.zeta_os + e_r * cfg.zeta_ou  # Eq. (27)
     obstacle_sum = (1 - rho_bar_o) + (1 - obstacle.alpha.abs() / math.pi)
@@ -54,4 +57,9 @@ def reward_components(
     r_b = -cfg.zeta_b * target_sum  # Eq. (29)
     r_e = -cfg.zeta_e * (action * action).sum(dim=-1)  # Eq. (30)
     r_f = terminal_reward(flags_a, cfg)  # Eq. (31)
-    return {"r_o": r_o, "r_b": r_b, "r_e": r_e, "r_f": r_f, "reward": r_o + r_b + r_e + r_f}  # Eq. (32)
+    reward = r_o + r_b + r_e + r_f  # Eq. (32)
+    r_p = torch.zeros_like(reward)
+    if cfg.progress_weight != 0.0 and progress is not None:
+        r_p = cfg.progress_weight * progress  # etsac's optional extension, not the paper's
+        reward = reward + r_p
+    return {"r_o": r_o, "r_b": r_b, "r_e": r_e, "r_f": r_f, "r_p": r_p, "reward": reward}
