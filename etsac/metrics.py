@@ -33,6 +33,7 @@ class IntervalStats:
         zeros = lambda n: torch.zeros(n, dtype=torch.float64, device=self.device)  # noqa: E731
         self.step_sums = zeros(len(_STEP_KEYS))
         self.vehicle_steps = 0
+        self.clearance_steps = zeros(())  # vehicle-steps with an obstacle (finite clearance)
         self.episode_sums = zeros(2)  # return, length of finished episodes
         self.outcome_counts = zeros(_NUM_OUTCOMES)
         self.update_sums: Optional[torch.Tensor] = None
@@ -41,8 +42,12 @@ class IntervalStats:
     def add_step(self, reward: torch.Tensor, terminated: torch.Tensor, truncated: torch.Tensor, info: dict) -> None:
         """One vector step: reward, terminated, truncated (N,) and the env's info dict."""
         components = info["reward_components"]
+        clearance = info["clearance"]  # +inf for a vehicle without obstacles: left out of the mean
+        finite = torch.isfinite(clearance)
+        self.clearance_steps += finite.sum(dtype=torch.float64)
+        clearance = torch.where(finite, clearance, torch.zeros_like(clearance))
         values = torch.stack((reward, components["r_o"], components["r_b"], components["r_e"], components["r_f"],
-                              components["r_p"], info["E_d"], info["E_r"], info["clearance"]))  # (9, N)  # fmt: skip
+                              components["r_p"], info["E_d"], info["E_r"], clearance))  # (9, N)  # fmt: skip
         self.step_sums += values.sum(dim=1, dtype=torch.float64)
         self.vehicle_steps += reward.shape[0]
         done = (terminated | truncated).to(torch.float64)
@@ -66,6 +71,8 @@ class IntervalStats:
         names = {"reward": "env/reward", "E_d": "env/E_d_rate", "E_r": "env/E_r_rate", "clearance": "env/clearance"}
         for key, value in zip(_STEP_KEYS, step_means):
             out[names.get(key, f"env/{key}")] = value if self.vehicle_steps else None
+        clearance_steps = float(self.clearance_steps)
+        out["env/clearance"] = float(self.step_sums[_STEP_KEYS.index("clearance")]) / clearance_steps if clearance_steps else None
         counts = self.outcome_counts.tolist()
         episodes = sum(counts)
         out["env/episodes"] = episodes
@@ -91,6 +98,7 @@ class IntervalStats:
     def state_dict(self) -> dict:
         return {
             "step_sums": self.step_sums.cpu(), "vehicle_steps": self.vehicle_steps,
+            "clearance_steps": self.clearance_steps.cpu(),
             "episode_sums": self.episode_sums.cpu(), "outcome_counts": self.outcome_counts.cpu(),
             "update_keys": self.update_keys,
             "update_sums": None if self.update_sums is None else self.update_sums.cpu(), "updates": self.updates,
@@ -100,6 +108,7 @@ class IntervalStats:
         place = lambda t: None if t is None else t.to(self.device)  # noqa: E731
         self.step_sums = place(state["step_sums"])
         self.vehicle_steps = state["vehicle_steps"]
+        self.clearance_steps = place(state.get("clearance_steps", torch.tensor(float(state["vehicle_steps"]), dtype=torch.float64)))
         self.episode_sums = place(state["episode_sums"])
         self.outcome_counts = place(state["outcome_counts"])
         self.update_keys = state["update_keys"]
