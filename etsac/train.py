@@ -112,5 +112,51 @@ def main(cfg: DictConfig) -> float:
         sys.exit(128 + stop.signum)
 
 
+def one_line(error: Exception) -> str:
+    """Hydra's and OmegaConf's multi-line composition errors as one sentence naming the key."""
+    texts, cause = [], error
+    while cause is not None:  # Hydra wraps OmegaConf's error, which names the key
+        texts.append(str(cause))
+        cause = cause.__cause__ or cause.__context__
+    text = "\n".join(texts)
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    full_key = next((line.split(":", 1)[1].strip() for line in lines if line.startswith("full_key:")), None)
+    options = []
+    if "Available options in" in text:
+        start = next(i for i, line in enumerate(lines) if line.startswith("Available options in"))
+        options = [line for line in lines[start + 1 :] if not line.startswith(("Config search path", "provider="))]
+    reason = next((line for line in lines if "not in '" in line or "could not be converted" in line), lines[0])
+    message = f"{full_key}: {reason}" if full_key else reason
+    if "To append to your config use" in text:
+        message += " (misspelt? a new key needs a leading '+')"
+    if options:
+        message += f" (choose one of {', '.join(options)})"
+    return message.rstrip(".")
+
+
+def check_overrides(argv: list[str]) -> Optional[str]:
+    """Compose the config of a single run once, before Hydra starts it; the error as one line.
+
+    Hydra reports composition errors (an unknown config group option, a value of the wrong type,
+    a misspelt key) over several lines; this gives one. Sweeps (``-m``) are left to Hydra, which
+    composes each job on its own.
+    """
+    if any(arg in ("-m", "--multirun") or arg.startswith("-") for arg in argv):
+        return None
+    overrides = [arg for arg in argv if not arg.startswith("hydra.") and not arg.startswith("hydra/")]
+    from hydra import compose, initialize_config_module
+
+    try:
+        with initialize_config_module("etsac.conf", version_base="1.3"):
+            compose("config", overrides=overrides)
+    except Exception as err:  # Hydra's ConfigCompositionException, OmegaConf's errors, ...
+        return f"etsac.train: {one_line(err)}"
+    return None
+
+
 if __name__ == "__main__":
+    problem = check_overrides(sys.argv[1:])
+    if problem:
+        print(problem, file=sys.stderr)
+        sys.exit(1)
     main()

@@ -121,3 +121,20 @@ def test_command_line_errors_exit_non_zero_without_traceback(tmp_path, args, nee
     assert "Traceback" not in done.stderr
     if args == ["agent.gamma=1.5"]:  # our own checks: exactly one line
         assert done.stderr.strip().splitlines() == ["etsac.train: agent: gamma must be in (0, 1], got 1.5."]
+
+
+@pytest.mark.parametrize(
+    "args, line",
+    [
+        (["scenario=foo"], "etsac.train: In 'config': Could not find 'scenario/foo' "
+                           "(choose one of dynamic2d, dynamic3d, static2d, static3d)"),
+        (["agent.batch_size=abc"], "etsac.train: agent.batch_size: Value 'abc' of type 'str' could not be "
+                                   "converted to Integer"),
+        (["agent.batchsize=3"], "etsac.train: agent.batchsize: Key 'batchsize' not in 'SACConfig' "
+                                "(misspelt? a new key needs a leading '+')"),
+    ],
+)  # fmt: skip
+def test_command_line_composition_errors_are_one_line(tmp_path, args, line):
+    done = run_train(args, tmp_path, timeout=60)
+    assert done.returncode == 1
+    assert done.stderr.strip().splitlines() == [line]
