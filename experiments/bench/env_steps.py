@@ -24,6 +24,8 @@ from etsac.sim import SCENARIOS, make_env
 
 def time_steps(scenario: str, num_envs: int, device: str, steps: int, repeats: int, compile: bool = False) -> float:
     """Median seconds per env.step over ``repeats`` blocks of ``steps`` steps."""
+    if compile:
+        torch._dynamo.reset()  # a fresh compilation for this configuration (thread count, N)
     env = make_env(scenario, num_envs, device=device, seed=0, compile=compile)
     env.reset()
     generator = torch.Generator(device=device).manual_seed(0)
