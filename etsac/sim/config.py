@@ -155,6 +155,18 @@ class ScenarioConfig:
                 raise ValueError(f"scenario '{self.name}': {message}")
 
         need(self.dim in (2, 3), f"dim must be 2 or 3, got {self.dim}.")
+        # A config built in Python may hold strings where the schema has enums: convert them, so
+        # that a misspelt value is an error rather than a silent fallback in a comparison.
+        for section, name, kind in (
+            (self.integration, "method", Integrator),
+            (self.sensing, "event_flags", EventFlags),
+            (self.layout, "placement", Placement),
+        ):
+            value = getattr(section, name)
+            if not isinstance(value, kind):
+                options = ", ".join(member.value for member in kind)
+                need(value in {member.value for member in kind}, f"{name} must be one of {options}, got {value!r}.")
+                setattr(section, name, kind(value))
         need(self.max_steps >= 1, f"max_steps must be at least 1, got {self.max_steps}.")
         need(self.target_radius > 0, f"target_radius must be positive, got {self.target_radius}.")
         self.vehicle.validate()

@@ -35,25 +35,6 @@ def _damping(x: torch.Tensor, coeffs: tuple[float, float, float]) -> torch.Tenso
     return x * (a + x.abs() * b + x * x * c)
 
 
-def rotation_t1(theta: torch.Tensor, psi: torch.Tensor) -> torch.Tensor:
-    """T1(theta, psi), the upper-left 3x3 block of Eq. (2) (Eq. (4)): body -> earth frame.
-
-    Args:
-        theta: pitch, shape (...), rad.
-        psi: yaw, shape (...), rad.
-
-    Returns:
-        Tensor of shape (..., 3, 3) with ``T1 @ [u, v, w] = [x_dot, y_dot, z_dot]``.
-    """
-    ct, st = torch.cos(theta), torch.sin(theta)
-    cp, sp = torch.cos(psi), torch.sin(psi)
-    zero = torch.zeros_like(theta)
-    row0 = torch.stack((ct * cp, -sp, st * cp), dim=-1)
-    row1 = torch.stack((ct * sp, cp, st * sp), dim=-1)
-    row2 = torch.stack((-st, zero, ct), dim=-1)
-    return torch.stack((row0, row1, row2), dim=-2)  # Eq. (2), upper-left block
-
-
 def derivatives(
     eta: torch.Tensor,
     nu: torch.Tensor,

@@ -189,3 +189,12 @@ def test_missing_layout_file(tmp_path):
 def test_layout_error_is_a_value_error():
     assert issubclass(LayoutError, ValueError)
     assert Obstacle([1.0, 2.0], 1.0).moving is False
+
+
+def test_enum_fields_of_a_python_built_config_are_checked_and_converted():
+    from etsac.sim.config import IntegrationConfig, Integrator, ScenarioConfig
+
+    with pytest.raises(ValueError, match=r"method must be one of rk4, euler, got 'midpoint'"):
+        ScenarioConfig(integration=IntegrationConfig(method="midpoint")).validate()
+    cfg = ScenarioConfig(integration=IntegrationConfig(method="euler")).validate()
+    assert cfg.integration.method is Integrator.euler
