@@ -7,6 +7,7 @@ Examples::
     python -m etsac.evaluate policy=apf scenario=dynamic2d layouts=suite:dynamic2d   # the shipped suite
     python -m etsac.evaluate policy=apf scenario=static2d episodes=200 apf.repulsion=2
     python -m etsac.evaluate policy=random scenario=dynamic3d out=results/random3d
+    python -m etsac.evaluate policy=sb3 model=runs/sb3/model.zip scenario=static2d   # pip install 'etsac[bench]'
 
 Each random episode is the first episode of one vehicle of a batch on the evaluation seed stream
 (``etsac.evaluation.rollout``); each layout of a suite runs ``episodes_per_layout`` times. The
@@ -34,7 +35,8 @@ OPTIONS = [
     Option("run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt)"),
     Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
     Option("which", str, "best", "checkpoint of a run directory: best or latest"),
-    Option("policy", str, None, "sac (the default with run/checkpoint), apf or random"),
+    Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
+    Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
     Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
     Option("layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts), or suite:<scenario> (shipped)"),

@@ -17,7 +17,7 @@ from etsac.policy import Policy, load_policy
 from etsac.sim import AUVEnv, SCENARIOS, scenario_config
 from etsac.sim.config import ScenarioConfig
 
-POLICIES = ("sac", "random", "apf")
+POLICIES = ("sac", "random", "apf", "sb3")
 
 
 @dataclass
@@ -84,6 +84,9 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
         return PolicySource("sac", scenario, lambda env: policy, f"sac:{policy.checkpoint}", run_dir, policy.checkpoint,
                             {"counters": policy.counters})  # fmt: skip
 
+    model = values.get("model")
+    if model is not None and kind != "sb3":
+        raise UsageError("model=<file.zip> only applies to policy=sb3.")
     if run or checkpoint:
         raise UsageError(f"policy={kind} takes no run= or checkpoint=; give scenario=<name> instead.")
     if scenario_name is None:
@@ -92,9 +95,29 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
     if kind == "random":
         return PolicySource("random", scenario, lambda env: RandomPolicy(env.action_dim, seed=env.seed, device=env.device),
                             "random", details={"policy_seed": "the batch's simulator seed"})  # fmt: skip
+    if kind == "sb3":
+        return _sb3_source(model, scenario, device)
     gains = apf_gains(apf_overrides)
     return PolicySource("apf", scenario, lambda env: APFPolicy(env.cfg, gains), "apf",
                         details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}})  # fmt: skip
+
+
+def _sb3_source(model: str | None, scenario: ScenarioConfig, device: str) -> PolicySource:
+    """A Stable-Baselines3 SAC model saved by ``experiments/compare_sb3.py`` (or any SB3 SAC
+    trained through ``etsac.gym_adapter`` on this scenario)."""
+    if model is None:
+        raise UsageError("policy=sb3 needs model=<file.zip> (a Stable-Baselines3 SAC model).")
+    if not Path(model).is_file():
+        raise UsageError(f"Stable-Baselines3 model file '{model}' does not exist.")
+    from etsac.baselines.sb3 import SB3Policy
+
+    try:
+        policy = SB3Policy(model, scenario.state_dim, device=device)
+    except ImportError as err:
+        raise UsageError(str(err)) from None
+    except ValueError as err:
+        raise UsageError(f"{model}: {err}") from None
+    return PolicySource("sb3", scenario, lambda env: policy, f"sb3:{model}", details={"model": str(model)})
 
 
 def layout_file(value: str) -> Path:
