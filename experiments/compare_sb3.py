@@ -3,7 +3,9 @@
 For every scenario and seed:
 
 1. an etsac run: ``python -m etsac.train scenario=<s> seed=<k> preset=<p>`` (or an existing run
-   directory given with ``--etsac-runs``; a finished run is not trained again);
+   directory given with ``--etsac-runs``, compared at the env steps of its last evaluation, so a
+   run stopped by ``experiments/learning_speed.py``'s time budget works too; a finished run is
+   not trained again);
 2. Stable-Baselines3 SAC with the hyperparameters read from that run's ``config.yaml`` (the same
    scenario with its overrides, Table 2 networks, batch, buffer capacity B, learning rates, gamma,
    tau, initial temperature and entropy target, learning start, updates per vector step, vehicles
@@ -58,13 +60,23 @@ def _eval_rows(path: Path) -> list[dict[str, float]]:
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
-def _finished(run_dir: Path) -> bool:
-    """An etsac run that reached its total_steps (its last evaluation row is at C_max)."""
+def _evaluated_steps(run_dir: Path) -> int:
+    """The env steps C of an etsac run's last evaluation (0 if it has none): SB3 runs as far.
+
+    A run stopped early (Ctrl-C, or ``experiments/learning_speed.py``'s time budget) is compared
+    at the steps it reached; its last checkpoint is from then too.
+    """
     config, evals = run_dir / "config.yaml", run_dir / "eval.csv"
     if not (config.is_file() and evals.is_file()):
-        return False
+        return 0
     rows = _eval_rows(evals)
-    return bool(rows) and rows[-1]["env_steps"] >= yaml.safe_load(config.read_text())["total_steps"]
+    return int(rows[-1]["env_steps"]) if rows else 0
+
+
+def _finished(run_dir: Path) -> bool:
+    """An etsac run that reached its total_steps (its last evaluation row is at C_max)."""
+    steps = _evaluated_steps(run_dir)
+    return steps > 0 and steps >= yaml.safe_load((run_dir / "config.yaml").read_text())["total_steps"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -99,10 +111,12 @@ def sb3_kwargs(config: dict) -> dict:
 
 
 def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
-    """Train SB3 SAC with the config of etsac run ``run_dir``; write eval.csv, model.zip, run.json."""
+    """Train SB3 SAC with the config of etsac run ``run_dir`` for as many env steps as that run's
+    last evaluation; write eval.csv, model.zip, run.json and SB3's own progress.csv."""
     import torch
     from stable_baselines3 import SAC
     from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.logger import configure
 
     from etsac.baselines.sb3 import SB3Policy
     from etsac.evaluation_loop import evaluate
@@ -131,7 +145,8 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     cls = PolicyWarmupSAC if warmup == "policy" else SAC
     kwargs = sb3_kwargs(config)
     model = cls("MlpPolicy", env, device="cpu", seed=config["seed"], verbose=0, **kwargs)
-    eval_every, total = int(config["eval_every"]), int(config["total_steps"])
+    model.set_logger(configure(str(out / "sb3_log"), ["csv"]))
+    eval_every, total = int(config["eval_every"]), _evaluated_steps(run_dir)
     eval_seed = config["seed"] + config["eval_seed_offset"]
     rows: list[dict] = []
     start = time.perf_counter()
@@ -249,9 +264,9 @@ def main() -> None:
     def work(job):
         scenario, seed = job
         etsac_dir, sb3_dir = etsac_dirs[job], out / scenario / f"seed{seed}" / "sb3"
-        if not _finished(etsac_dir):
-            if given:
-                raise SystemExit(f"etsac run '{etsac_dir}' has not reached its total_steps; finish it or drop it.")
+        if given and _evaluated_steps(etsac_dir) == 0:
+            raise SystemExit(f"etsac run '{etsac_dir}' has no config.yaml and evaluations to compare against.")
+        if not given and not _finished(etsac_dir):
             command = [sys.executable, "-m", "etsac.train", f"scenario={scenario}", f"seed={seed}",
                        f"preset={args.preset}", "progress=false", f"hydra.run.dir={etsac_dir}", *args.overrides]  # fmt: skip
             code = _run(command, out / f"etsac-{scenario}-seed{seed}.log")
@@ -276,7 +291,7 @@ def main() -> None:
         name = f"{scenario}/seed{seed}"
         held = out / "evaluation" / scenario / f"seed{seed}"
         report[name] = {
-            "env_steps": config["total_steps"],
+            "env_steps": int(ours[-1]["env_steps"]),
             "etsac": {"run": str(etsac_dir), "wall_time_s": ours[-1]["wall_time"], "final_eval": ours[-1],
                       "best_success": max(r["success_rate"] for r in ours),
                       "held_out": _held_out([f"run={etsac_dir}", "which=latest", *extra], held / "etsac", args.episodes)},

@@ -31,6 +31,8 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import yaml
+
 # Sec. 4 (SPEC section 7): average return of 10 evaluation episodes.
 PAPER_RETURNS = {
     "static2d": {"random": -2.3, "trained": -0.03},
@@ -56,6 +58,15 @@ def evaluations(run_dir: Path) -> list[dict[str, float]]:
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
+def finished(run_dir: Path) -> bool:
+    """The run's last evaluation is at its total_steps (C_max)."""
+    if not (run_dir / "eval.csv").is_file() or not (run_dir / "config.yaml").is_file():
+        return False
+    rows = evaluations(run_dir)
+    total = yaml.safe_load((run_dir / "config.yaml").read_text())["total_steps"]
+    return bool(rows) and rows[-1]["env_steps"] >= total
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), choices=SCENARIOS)
@@ -64,6 +75,8 @@ def main() -> None:
     parser.add_argument("--parallel", type=int, default=1)
     parser.add_argument("--episodes", type=int, default=1000, help="held-out episodes per evaluation")
     parser.add_argument("--out", default="runs/paper")
+    parser.add_argument("--skip-trained", action="store_true",
+                        help="do not train runs whose eval.csv already reached total_steps (re-make figures and tables)")
     parser.add_argument("overrides", nargs="*", help="etsac.train overrides (after --)")
     args = parser.parse_args()
     out = Path(args.out)
@@ -74,6 +87,8 @@ def main() -> None:
     def train(job):
         scenario, seed = job
         run_dir = out / scenario / f"seed{seed}"
+        if args.skip_trained and finished(run_dir):
+            return job, "skipped (finished)"
         command = etsac("train", f"scenario={scenario}", f"seed={seed}", f"preset={args.preset}",
                         "progress=false", f"hydra.run.dir={run_dir}", *args.overrides)  # fmt: skip
         return job, run(command, out / f"train-{scenario}-seed{seed}.log")
