@@ -61,7 +61,7 @@ def _eval_rows(path: Path) -> list[dict[str, float]]:
 
 
 def _evaluated_steps(run_dir: Path) -> int:
-    """The env steps C of an etsac run's last evaluation (0 if it has none): SB3 runs as far.
+    """The transitions C (``step``) of an etsac run's last evaluation (0 if none): SB3 runs as far.
 
     A run stopped early (Ctrl-C, or ``experiments/learning_speed.py``'s time budget) is compared
     at the steps it reached; its last checkpoint is from then too.
@@ -70,7 +70,7 @@ def _evaluated_steps(run_dir: Path) -> int:
     if not (config.is_file() and evals.is_file()):
         return 0
     rows = _eval_rows(evals)
-    return int(rows[-1]["env_steps"]) if rows else 0
+    return int(rows[-1]["step"]) if rows else 0
 
 
 def _finished(run_dir: Path) -> bool:
@@ -155,7 +155,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     def evaluation(steps: int) -> None:
         result = evaluate(SB3Policy(model, scenario.state_dim), scenario, config["eval_episodes"], seed=eval_seed)
         s = result.summary()
-        rows.append({"step": steps, "env_steps": steps, "wall_time": time.perf_counter() - start,
+        rows.append({"step": steps, "env_steps": steps // config["num_envs"], "wall_time": time.perf_counter() - start,
                      **{k: s[k] for k in EVAL_COLUMNS[3:10]},
                      "learning_started": int(steps > kwargs["learning_starts"])})  # fmt: skip
         with (out / "eval.csv").open("w", newline="") as f:
@@ -291,7 +291,7 @@ def main() -> None:
         name = f"{scenario}/seed{seed}"
         held = out / "evaluation" / scenario / f"seed{seed}"
         report[name] = {
-            "env_steps": int(ours[-1]["env_steps"]),
+            "env_steps": int(ours[-1]["step"]),
             "etsac": {"run": str(etsac_dir), "wall_time_s": ours[-1]["wall_time"], "final_eval": ours[-1],
                       "best_success": max(r["success_rate"] for r in ours),
                       "held_out": _held_out([f"run={etsac_dir}", "which=latest", *extra], held / "etsac", args.episodes)},
