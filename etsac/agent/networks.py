@@ -130,6 +130,11 @@ class FusedTwinCritic(nn.Module):
         self.weights = nn.ParameterList()
         self.biases = nn.ParameterList()
         self.copy_from_(TwinCritic(state_dim, action_dim, hidden, activation), create=True)
+        # The same Parameter objects in a plain list: iterating an nn.ParameterList costs ~10
+        # Python calls per item, three forwards per update. load_state_dict, .to() and deepcopy
+        # keep these objects (they change .data in place or copy the list with the module);
+        # forward re-reads it if they were replaced (load_state_dict(assign=True)).
+        self._layers = list(zip(self.weights, self.biases))
 
     @torch.no_grad()
     def copy_from_(self, reference: TwinCritic, create: bool = False) -> "FusedTwinCritic":
@@ -150,8 +155,10 @@ class FusedTwinCritic(nn.Module):
     def forward(self, state: torch.Tensor, action: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         state_action = torch.cat([state, action], dim=-1)
         hidden = state_action.unsqueeze(0).expand(2, *state_action.shape)  # (2, N, S + A), no copy
-        last = len(self.weights) - 1
-        for layer, (weight, bias) in enumerate(zip(self.weights, self.biases)):
+        if self._layers[0][0] is not self.weights._parameters["0"]:
+            self._layers = list(zip(self.weights, self.biases))
+        last = len(self._layers) - 1
+        for layer, (weight, bias) in enumerate(self._layers):
             hidden = torch.baddbmm(bias, hidden, weight)  # (2, N, out): both critics in one call
             if layer < last:
                 hidden = self.activation(hidden)

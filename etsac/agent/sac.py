@@ -30,6 +30,7 @@ from torch import nn
 
 from etsac.agent.config import SACConfig
 from etsac.agent.networks import FusedTwinCritic, SquashedGaussianActor, TwinCritic
+from etsac.agent.optim import DirectFusedAdam
 
 
 # --- The equations, as pure functions on (N,) tensors --------------------------------------------
@@ -98,14 +99,14 @@ def frozen(parameters: Iterable[nn.Parameter]) -> Iterator[None]:
 def make_adam(parameters: Iterable[nn.Parameter], lr: float, fused: bool) -> tuple[torch.optim.Adam, str]:
     """Adam and the name of its implementation.
 
-    ``fused=True``: ``Adam(fused=True)`` where torch has a fused kernel for the parameters' device
-    and dtype, otherwise ``Adam(foreach=True)`` (the multi-tensor kernels); ``fused=False``: the
-    plain per-parameter loop. All three compute the same update."""
+    ``fused=True``: torch's fused Adam kernel called directly (``DirectFusedAdam``) where torch has
+    one for the parameters' device and dtype, otherwise ``Adam(foreach=True)`` (the multi-tensor
+    kernels); ``fused=False``: the plain per-parameter loop. All three compute the same update."""
     parameters = list(parameters)
     if not fused:
         return torch.optim.Adam(parameters, lr=lr, foreach=False, fused=False), "for-loop"
     try:
-        return torch.optim.Adam(parameters, lr=lr, fused=True), "fused"
+        return DirectFusedAdam(parameters, lr=lr), "fused"
     except RuntimeError:  # torch raises this when the device or dtype has no fused Adam kernel
         return torch.optim.Adam(parameters, lr=lr, foreach=True), "foreach"
 

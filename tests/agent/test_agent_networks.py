@@ -97,3 +97,14 @@ def test_act_gives_actions_in_range_without_autograd():
     first = agent.act(state)
     torch.manual_seed(0)
     assert torch.equal(first, agent.act(state))  # global torch RNG
+
+
+def test_fused_critic_follows_replaced_parameters():
+    """load_state_dict(assign=True) swaps the Parameter objects; forward must use the new ones."""
+    torch.manual_seed(0)
+    critic = FusedTwinCritic(4, 2, [8, 8], "relu")
+    other = FusedTwinCritic(4, 2, [8, 8], "relu")
+    state, action = torch.randn(3, 4), torch.rand(3, 2)
+    critic.load_state_dict(other.state_dict(), assign=True)
+    for mine, theirs in zip(critic(state, action), other(state, action)):
+        assert torch.equal(mine, theirs)

@@ -1,0 +1,78 @@
+"""Adam with the fused kernel called directly: the same update as ``torch.optim.Adam(fused=True)``.
+
+``torch.optim.Adam.step`` spends most of its time at these network sizes in Python bookkeeping
+(grouping the tensors by device and dtype, hooks, profiler records) before it reaches the one
+fused kernel ``torch._fused_adam_``. ``DirectFusedAdam`` is a ``torch.optim.Adam(fused=True)``
+whose first ``step`` is torch's own (it creates the state), and whose later steps hand the same
+lists of parameters, gradients and state tensors to that kernel: the same arithmetic, bit for bit
+(``tests/agent/test_optim.py``), in about a fifth of the Python time. Its ``state_dict`` is an
+ordinary Adam state dict, so checkpoints do not depend on it.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable
+
+import torch
+from torch import nn
+
+
+class DirectFusedAdam(torch.optim.Adam):
+    """``torch.optim.Adam(params, lr, fused=True)`` with a lean ``step`` and ``zero_grad``.
+
+    Supported: the defaults torch's fused path supports without extras (no amsgrad, no
+    weight-decay variant other than plain L2, no ``maximize``, no grad scaler); ``lr``, ``betas``,
+    ``eps`` and ``weight_decay`` are read from the param groups at every step, so schedulers work.
+    Every parameter must have a gradient when ``step`` is called (SAC's updates guarantee it).
+    """
+
+    def __init__(self, params: Iterable[nn.Parameter], lr: float):
+        super().__init__(params, lr=lr, fused=True)
+        self._groups: list[tuple[dict, list, list, list, list]] | None = None
+
+    def _cache(self) -> None:
+        self._groups = []
+        for group in self.param_groups:
+            params = list(group["params"])
+            states = [self.state[p] for p in params]
+            self._groups.append((group, params, [s["exp_avg"] for s in states], [s["exp_avg_sq"] for s in states],
+                                 [s["step"] for s in states]))  # fmt: skip
+
+    @torch.no_grad()
+    def step(self, closure=None):
+        if closure is not None:
+            raise ValueError("DirectFusedAdam.step takes no closure; compute the loss before calling step().")
+        if self._groups is None:  # the first step: torch creates the state (exp_avg, exp_avg_sq, step)
+            super().step()
+            self._cache()
+            return None
+        for group, params, exp_avgs, exp_avg_sqs, steps in self._groups:
+            grads = [p.grad for p in params]
+            torch._foreach_add_(steps, 1)  # as torch.optim.adam._fused_adam does before the kernel
+            beta1, beta2 = group["betas"]
+            torch._fused_adam_(params, grads, exp_avgs, exp_avg_sqs, [], steps, lr=group["lr"], beta1=beta1,
+                               beta2=beta2, weight_decay=group["weight_decay"], eps=group["eps"], amsgrad=False,
+                               maximize=False)  # fmt: skip
+        return None
+
+    def zero_grad(self, set_to_none: bool = True) -> None:
+        if not set_to_none:
+            super().zero_grad(set_to_none=False)
+            return
+        for group in self.param_groups:
+            for p in group["params"]:
+                p.grad = None
+
+    def __setstate__(self, state: dict) -> None:  # copy.deepcopy and pickle keep only torch's fields
+        super().__setstate__(state)
+        self._groups = None
+        self._cache_if_ready()
+
+    def _cache_if_ready(self) -> None:
+        if all("step" in self.state[p] for group in self.param_groups for p in group["params"]):
+            self._cache()
+
+    def load_state_dict(self, state_dict: dict) -> None:
+        super().load_state_dict(state_dict)  # new state tensors: re-read them before the next step
+        self._groups = None
+        self._cache_if_ready()
