@@ -11,7 +11,7 @@ The paper publishes no layouts. etsac draws, for each vehicle (``LayoutConfig``)
 * nothing overlaps the start (obstacle surface at least ``start_clearance`` from it) or the target
   (surfaces at least ``target_clearance`` apart), and every obstacle lies inside the area.
 
-Rejection sampling: each round draws 16 candidates per item and keeps the first feasible one;
+Rejection sampling: each round offers 16 candidates per item and keeps the first feasible one;
 after ``max_attempts`` rounds without one, an error names the constraint to relax. All draws come
 from ``etsac.sim.rng``, so a vehicle's layout depends only on its seed and episode index.
 """
@@ -26,13 +26,15 @@ from etsac.sim.config import LayoutConfig, Placement, ScenarioConfig
 from etsac.sim.scene import Scene, column_major
 
 _CANDIDATES = 16
+_CHUNKS = (0, 1, 4, 16)  # each round's candidates are looked at in these chunks (see _draw)
 _UNIFORMS_PER_CANDIDATE = 8
 _HEADING, _START_TARGET, _OBSTACLE = 0, 1, 2  # draw blocks
 
 
-def _counters(block: int, item: int, attempt: int, width: int, device) -> torch.Tensor:
+def _counters(block: int, item: int, attempt: int, width: int, first: int, last: int, device) -> torch.Tensor:
+    """Draw indices of candidates ``first .. last - 1`` of one round, ``width`` uniforms each."""
     base = ((block * 4096 + item) * 4096 + attempt) * _CANDIDATES * width
-    return torch.arange(base, base + _CANDIDATES * width, device=device, dtype=torch.int64)
+    return torch.arange(base + first * width, base + last * width, device=device, dtype=torch.int64)
 
 
 def _first_feasible(values: torch.Tensor, feasible: torch.Tensor):
@@ -44,22 +46,29 @@ def _first_feasible(values: torch.Tensor, feasible: torch.Tensor):
 
 
 def _draw(draw_candidates, keys, episode, block, item, max_attempts, what: str, rows_per_vehicle: int = 1):
-    """Rejection loop: ``draw_candidates(uniforms (M, C, W)) -> (values (M, C, ...), feasible (M, C))``."""
+    """Rejection loop: ``draw_candidates(uniforms (M, C, W), pending) -> (values (M, C, ...), feasible (M, C))``.
+
+    Each round's 16 candidates are looked at in chunks (``_CHUNKS``), the first for every pending
+    row and each next one only for rows with no feasible candidate yet: the first feasible
+    candidate of the round is the same as with all 16 at once (its draws do not depend on the
+    chunking), at a fraction of the work when most first candidates are feasible.
+    """
     m = keys.shape[0]
     result, done = None, torch.zeros(m, dtype=torch.bool, device=keys.device)
     for attempt in range(max_attempts):
-        pending = ~done
-        counters = _counters(block, item, attempt, _UNIFORMS_PER_CANDIDATE, keys.device)
-        u = rng.uniform(keys[pending], episode[pending], counters).view(-1, _CANDIDATES, _UNIFORMS_PER_CANDIDATE)
-        values, feasible = draw_candidates(u, pending)
-        chosen, found = _first_feasible(values, feasible)
-        if result is None:
-            result = torch.zeros((m,) + chosen.shape[1:], dtype=chosen.dtype, device=keys.device)
-        idx = pending.nonzero()[:, 0][found]
-        result[idx] = chosen[found]
-        done[idx] = True
-        if bool(done.all()):
-            return result
+        for first, last in zip(_CHUNKS[:-1], _CHUNKS[1:]):
+            pending = ~done
+            counters = _counters(block, item, attempt, _UNIFORMS_PER_CANDIDATE, first, last, keys.device)
+            u = rng.uniform(keys[pending], episode[pending], counters).view(-1, last - first, _UNIFORMS_PER_CANDIDATE)
+            values, feasible = draw_candidates(u, pending)
+            chosen, found = _first_feasible(values, feasible)
+            if result is None:
+                result = torch.zeros((m,) + chosen.shape[1:], dtype=chosen.dtype, device=keys.device)
+            idx = pending.nonzero()[:, 0][found]
+            result[idx] = chosen[found]
+            done[idx] = True
+            if bool(done.all()):
+                return result
     raise RuntimeError(
         f"could not draw a feasible {what} in {max_attempts} rounds for "
         f"{int((~done).view(-1, rows_per_vehicle).any(dim=1).sum())} vehicle(s); "

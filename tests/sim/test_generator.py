@@ -97,3 +97,18 @@ def test_infeasible_constraints_raise_a_clear_error():
     env = make_env("static2d", 2, seed=0, layout={"start_clearance": 60.0})
     with pytest.raises(RuntimeError, match=r"could not draw a feasible obstacle.* for 2 vehicle\(s\).*relax the scenario.s layout constraints"):
         env.reset()
+
+
+@pytest.mark.parametrize("name", ["static2d", "dynamic3d"])
+def test_chunked_candidates_give_the_layouts_of_all_sixteen_at_once(name, monkeypatch):
+    """_draw looks at each round's candidates in chunks; the first feasible one must not change."""
+    from etsac.sim import generator, rng, scenario_config
+
+    cfg = scenario_config(name, layout={"min_start_target_distance": 38.0})  # many rejections
+    keys = rng.stream_keys(torch.arange(300, dtype=torch.int64))
+    episode = torch.arange(300, dtype=torch.int64) % 7
+    chunked = generator.sample_scenes(cfg, keys, episode)
+    monkeypatch.setattr(generator, "_CHUNKS", (0, generator._CANDIDATES))
+    whole = generator.sample_scenes(cfg, keys, episode)
+    for field, value in vars(whole).items():
+        assert torch.equal(getattr(chunked, field), value), field
