@@ -204,7 +204,7 @@ class AUVEnv:
         outcome = obs["outcome"]
         truncated = outcome == int(Outcome.timeout)
         terminated = (outcome != int(Outcome.running)) & ~truncated
-        final_state = obs["state"].contiguous()  # assembled column-major; hand out row-major
+        final_state = obs["state"]  # (N, S) row-major
         info = {
             "final_state": final_state,
             "outcome": outcome,
@@ -227,6 +227,9 @@ class AUVEnv:
         tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
         eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
         obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target)
+        # The state is assembled column-major; hand it out row-major. Inside the compiled
+        # function the transpose is fused into the kernel that writes the state.
+        obs["state"] = obs["state"].contiguous()
         return eta, nu, obs
 
     def _check_action(self, action) -> None:
