@@ -36,6 +36,7 @@ import argparse
 import csv
 import json
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -174,6 +175,14 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
 
     model.train = timed_train
 
+    stop = {"signal": None}
+
+    def request_stop(signum, frame):  # Ctrl-C / SIGTERM: stop after this step, keep what was learnt
+        stop["signal"] = signal.Signals(signum).name
+
+    signal.signal(signal.SIGINT, request_stop)
+    signal.signal(signal.SIGTERM, request_stop)
+
     class Evaluations(BaseCallback):
         def __init__(self):
             super().__init__()
@@ -186,6 +195,9 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
             while self.num_timesteps >= self.next_eval:
                 evaluation(self.next_eval)
                 self.next_eval += eval_every
+            if stop["signal"] is not None:
+                evaluation(self.num_timesteps)
+                return False
             return True
 
     model.learn(total_timesteps=total, callback=Evaluations())
@@ -196,6 +208,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
         "scenario": scenario.name, "seed": config["seed"], "etsac_run": str(run_dir), "env_steps": model.num_timesteps,
         "updates": updates, "wall_time_s": elapsed, "update_time_s": update_time[0],
         "update_ms": 1e3 * update_time[0] / max(updates, 1), "warmup": warmup,
+        "stopped_early_by": stop["signal"], "etsac_env_steps": total,
         "sb3_kwargs": {k: (str(v) if k == "policy_kwargs" else v) for k, v in kwargs.items()},
         "torch": torch.__version__, "stable_baselines3": __import__("stable_baselines3").__version__,
     }, indent=1))  # fmt: skip
