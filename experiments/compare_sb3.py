@@ -328,7 +328,8 @@ def main() -> None:
             side, m = r[library], r[library]["held_out"]
             held = (f"{m['success_rate']:.1%} [{m['success_rate_ci_low']:.1%}, {m['success_rate_ci_high']:.1%}] | "
                     f"{m['collision_rate']:.1%} | {m['out_of_area_rate']:.1%} | {m['timeout_rate']:.1%}") if m else "failed | | |"  # fmt: skip
-            lines.append(f"| {name} | {r['env_steps']:,} | {'etsac' if library == 'etsac' else 'Stable-Baselines3'} | "
+            steps = r["env_steps"] if library == "etsac" else side["env_steps"]  # SB3 may have been stopped early
+            lines.append(f"| {name} | {steps:,} | {'etsac' if library == 'etsac' else 'Stable-Baselines3'} | "
                          f"{side['wall_time_s'] / 60:.1f} min | {side['final_eval']['return_mean']:.3f} | {held} |")  # fmt: skip
     (out / "comparison.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'comparison.md'}, {out / 'comparison.json'} and figures in {out / 'figures'}")
