@@ -188,14 +188,10 @@ class AUVEnv:
         self._check_action(action)
         cfg, scene = self.cfg, self.scene
         action = action.to(device=self.device, dtype=self.dtype)
-        for k in self._moving_slots:  # only slots that hold a moving obstacle in some vehicle
-            scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
-                scene.obstacle_center[:, k], scene.obstacle_velocity[:, k], scene.obstacle_radius[:, k],
-                self._area, cfg.integration.control_period,
-            )  # fmt: skip
         self.step_count += 1
         latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
-        self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, self.step_count, latched, self._rho_target)
+        self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, tuple(self._moving_slots),
+                                               self.step_count, latched, self._rho_target)  # fmt: skip
         self._rho_target = obs["rho_target"]
         if latched is not None:
             self._latched = obs["flags"].clone()  # auto-reset rewrites it; info keeps this step's
@@ -222,8 +218,14 @@ class AUVEnv:
             self._start_random_episodes(done_ids)  # auto-reset
         return self.state, reward, terminated, truncated, info
 
-    def _advance_vehicles(self, eta, nu, action, scene, step_count, latched, rho_target):
-        """Integrate Eq. (1)-(3) over the control period and observe (pure; compiled if asked)."""
+    def _advance_vehicles(self, eta, nu, action, scene, moving_slots, step_count, latched, rho_target):
+        """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
+        the control period and observe (compiled if asked)."""
+        for k in moving_slots:  # only slots that hold a moving obstacle in some vehicle
+            scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
+                scene.obstacle_center[:, k], scene.obstacle_velocity[:, k], scene.obstacle_radius[:, k],
+                self._area, self.cfg.integration.control_period,
+            )  # fmt: skip
         tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
         eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
         obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target)
