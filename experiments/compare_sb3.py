@@ -234,14 +234,19 @@ def _held_out(selection: list[str], out: Path, episodes: int) -> dict | None:
     return json.loads(summary.read_text())["results"][0]["metrics"] if summary.is_file() else None
 
 
-def _etsac_timing(run_dir: Path) -> dict:
-    """Updates and their time from the run's train.csv (the learner's own timing), if logged."""
+def _etsac_updates(run_dir: Path) -> int | None:
+    """Gradient updates the etsac run made, from the last row of its train.csv."""
     path = run_dir / "train.csv"
     if not path.is_file():
-        return {}
+        return None
     with path.open() as f:
         rows = list(csv.DictReader(f))
-    return {"train_csv_last": rows[-1]} if rows else {}
+    return int(float(rows[-1]["updates"])) if rows else None
+
+
+def _sb3_done(sb3_dir: Path) -> bool:
+    """An SB3 run of this script that finished (or was stopped and saved)."""
+    return (sb3_dir / "run.json").is_file() and (sb3_dir / "model.zip").is_file()
 
 
 def main() -> None:
@@ -254,6 +259,7 @@ def main() -> None:
     parser.add_argument("--parallel", type=int, default=1, help="jobs at a time (one torch thread each)")
     parser.add_argument("--episodes", type=int, default=1000, help="held-out episodes per final evaluation")
     parser.add_argument("--sb3-warmup", choices=("policy", "uniform"), default="policy")
+    parser.add_argument("--retrain-sb3", action="store_true", help="train SB3 again even where a finished run exists")
     parser.add_argument("--out", default="runs/sb3")
     parser.add_argument("--train-sb3", nargs=2, metavar=("RUN_DIR", "OUT"), help=argparse.SUPPRESS)
     parser.add_argument("overrides", nargs="*", help="etsac.train overrides (after --)")
@@ -284,6 +290,9 @@ def main() -> None:
                        f"preset={args.preset}", "progress=false", f"hydra.run.dir={etsac_dir}", *args.overrides]  # fmt: skip
             code = _run(command, out / f"etsac-{scenario}-seed{seed}.log")
             print(f"etsac {scenario} seed {seed}: exit {code}", flush=True)
+        if _sb3_done(sb3_dir) and not args.retrain_sb3:
+            print(f"sb3 {scenario} seed {seed}: already trained in {sb3_dir} (--retrain-sb3 to redo)", flush=True)
+            return job
         command = [sys.executable, __file__, "--train-sb3", str(etsac_dir), str(sb3_dir), "--sb3-warmup", args.sb3_warmup]
         code = _run(command, out / f"sb3-{scenario}-seed{seed}.log")
         print(f"sb3 {scenario} seed {seed}: exit {code}", flush=True)
@@ -293,12 +302,14 @@ def main() -> None:
         list(pool.map(work, jobs))
 
     report: dict[str, dict] = {}
+    presets: set[str] = set()
     for scenario, seed in jobs:
         etsac_dir, sb3_dir = etsac_dirs[(scenario, seed)], out / scenario / f"seed{seed}" / "sb3"
         if not (sb3_dir / "run.json").is_file():
             print(f"{scenario} seed {seed}: SB3 did not finish; see its log in {out}", flush=True)
             continue
         config = yaml.safe_load((etsac_dir / "config.yaml").read_text())
+        presets.add(str(config.get("preset")))
         extra = _progress_override(config)
         ours, theirs = _eval_rows(etsac_dir / "eval.csv"), _eval_rows(sb3_dir / "eval.csv")
         name = f"{scenario}/seed{seed}"
@@ -306,6 +317,7 @@ def main() -> None:
         report[name] = {
             "env_steps": int(ours[-1]["step"]),
             "etsac": {"run": str(etsac_dir), "wall_time_s": ours[-1]["wall_time"], "final_eval": ours[-1],
+                      "updates": _etsac_updates(etsac_dir),
                       "best_success": max(r["success_rate"] for r in ours),
                       "held_out": _held_out([f"run={etsac_dir}", "which=latest", *extra], held / "etsac", args.episodes)},
             "sb3": {**json.loads((sb3_dir / "run.json").read_text()), "final_eval": theirs[-1],
@@ -320,16 +332,18 @@ def main() -> None:
              out / f"plot-{scenario}-seed{seed}.log")  # fmt: skip
     (out / "comparison.json").write_text(json.dumps(report, indent=1))
     lines = ["# etsac against Stable-Baselines3 SAC at equal environment steps", "",
-             f"Preset `{args.preset}`, seeds {args.seeds}, SB3 warm-up `{args.sb3_warmup}`, {args.episodes} held-out episodes.", "",
-             "| run | env steps | library | wall clock | final eval return (10 ep.) | held-out success [95% CI] | collision | out of area | timeout |",
-             "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+             f"Preset of the etsac runs: {', '.join(sorted(presets)) or '-'}; SB3 warm-up `{args.sb3_warmup}`; "
+             f"{args.episodes} held-out episodes.", "",
+             "| run | env steps | library | updates | wall clock | final in-training eval return | held-out success [95% CI] | collision | out of area | timeout |",
+             "|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
     for name, r in report.items():
         for library in ("etsac", "sb3"):
             side, m = r[library], r[library]["held_out"]
             held = (f"{m['success_rate']:.1%} [{m['success_rate_ci_low']:.1%}, {m['success_rate_ci_high']:.1%}] | "
                     f"{m['collision_rate']:.1%} | {m['out_of_area_rate']:.1%} | {m['timeout_rate']:.1%}") if m else "failed | | |"  # fmt: skip
             steps = r["env_steps"] if library == "etsac" else side["env_steps"]  # SB3 may have been stopped early
-            lines.append(f"| {name} | {steps:,} | {'etsac' if library == 'etsac' else 'Stable-Baselines3'} | "
+            updates = f"{side['updates']:,}" if side.get("updates") is not None else "?"
+            lines.append(f"| {name} | {steps:,} | {'etsac' if library == 'etsac' else 'Stable-Baselines3'} | {updates} | "
                          f"{side['wall_time_s'] / 60:.1f} min | {side['final_eval']['return_mean']:.3f} | {held} |")  # fmt: skip
     (out / "comparison.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'comparison.md'}, {out / 'comparison.json'} and figures in {out / 'figures'}")
