@@ -227,6 +227,13 @@ def _progress_override(config: dict) -> list[str]:
 
 
 def _held_out(selection: list[str], out: Path, episodes: int) -> dict | None:
+    """``etsac.evaluate`` of one policy into ``out`` (kept: an existing evaluation of as many
+    episodes is read, not run again)."""
+    summary = out / "summary.json"
+    if summary.is_file():
+        metrics = json.loads(summary.read_text())["results"][0]["metrics"]
+        if metrics["episodes"] == episodes:
+            return metrics
     out.parent.mkdir(parents=True, exist_ok=True)
     command = [sys.executable, "-m", "etsac.evaluate", *selection, f"episodes={episodes}", f"out={out}"]
     _run(command, out.with_suffix(".log"))
