@@ -53,5 +53,8 @@ class SB3Policy:
         return torch.as_tensor(np.asarray(action), dtype=state.dtype, device=self.device)
 
     def act(self, state: torch.Tensor, deterministic: bool = True) -> torch.Tensor:
-        """The interface of etsac's in-training evaluation (``etsac.evaluation_loop.evaluate``)."""
+        """The interface of etsac's in-training evaluation (``etsac.evaluation_loop.evaluate``);
+        only the deterministic action is offered."""
+        if not deterministic:
+            raise ValueError("SB3Policy gives the deterministic action only; call act(state, deterministic=True).")
         return self(state)

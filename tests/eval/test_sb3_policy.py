@@ -63,6 +63,9 @@ def test_sb3_policy_matches_the_live_model(sb3_model):
     assert action.shape == (7, 2) and action.dtype == state.dtype
     np.testing.assert_allclose(action.numpy(), expected, atol=1e-6)
     assert float(action.abs().max()) <= 1.0
+    assert torch.equal(policy.act(state), action)
+    with pytest.raises(ValueError, match="deterministic action only"):
+        policy.act(state, deterministic=False)
 
 
 def test_sb3_model_through_the_cli(sb3_model, tmp_path, capsys):
