@@ -88,14 +88,15 @@ def main() -> None:
         scenario, seed = job
         run_dir = out / scenario / f"seed{seed}"
         if args.skip_trained and finished(run_dir):
-            return job, "skipped (finished)"
+            return job, None
         command = etsac("train", f"scenario={scenario}", f"seed={seed}", f"preset={args.preset}",
                         "progress=false", f"hydra.run.dir={run_dir}", *args.overrides)  # fmt: skip
         return job, run(command, out / f"train-{scenario}-seed{seed}.log")
 
     with ThreadPoolExecutor(max_workers=args.parallel) as pool:
         for (scenario, seed), code in pool.map(train, jobs):
-            print(f"trained {scenario} seed {seed}: exit {code}", flush=True)
+            print(f"{scenario} seed {seed}: " + ("finished before, not trained again" if code is None else f"trained, exit {code}"),
+                  flush=True)  # fmt: skip
 
     summary: dict[str, dict] = {}
     for scenario in args.scenarios:
