@@ -28,14 +28,19 @@ _LOG_TWO = math.log(2.0)
 
 
 def activation_module(activation: Activation | str) -> nn.Module:
-    """The nn.Module of a config ``Activation`` (or its string value)."""
+    """The nn.Module of a config ``Activation`` (or its string value). ReLU and ELU work in place
+    (the layer before them keeps no copy of its output for its backward, so autograd allows it;
+    it saves one (N, width) tensor per hidden layer)."""
     activation = Activation(activation)
-    return {Activation.relu: nn.ReLU, Activation.tanh: nn.Tanh, Activation.elu: nn.ELU}[activation]()
+    if activation is Activation.tanh:
+        return nn.Tanh()
+    return {Activation.relu: nn.ReLU, Activation.elu: nn.ELU}[activation](inplace=True)
 
 
 def _activation_function(activation: Activation | str):
+    """The in-place function of a config ``Activation``, as ``activation_module``."""
     activation = Activation(activation)
-    return {Activation.relu: torch.relu, Activation.tanh: torch.tanh, Activation.elu: F.elu}[activation]
+    return {Activation.relu: torch.relu_, Activation.tanh: torch.tanh_, Activation.elu: F.elu_}[activation]
 
 
 def mlp(in_dim: int, hidden: Sequence[int], out_dim: int, activation: Activation | str) -> nn.Sequential:
@@ -61,9 +66,11 @@ def squashed_log_prob(pre_tanh: torch.Tensor, noise: torch.Tensor, log_std: torc
     Returns:
         (N,) log-densities of the squashed actions.
     """
-    gaussian = -0.5 * noise.square() - log_std - _HALF_LOG_TWO_PI
-    log_det_tanh = 2.0 * (_LOG_TWO - pre_tanh - F.softplus(-2.0 * pre_tanh))
-    return (gaussian - log_det_tanh).sum(-1)
+    # Summed over the A actions: sum_i (-chi_i^2 / 2 - ln sigma_i - 2 (log 2 - u_i - softplus(-2 u_i)))
+    # - A ln(2 pi) / 2, written with the constants pulled out of the sum (fewer tensor operations).
+    per_action = torch.addcmul(F.softplus(-2.0 * pre_tanh).add_(pre_tanh).mul_(2.0) - log_std, noise, noise,
+                               value=-0.5)
+    return per_action.sum(-1) - pre_tanh.shape[-1] * (_HALF_LOG_TWO_PI + 2.0 * _LOG_TWO)
 
 
 class SquashedGaussianActor(nn.Module):
@@ -91,7 +98,7 @@ class SquashedGaussianActor(nn.Module):
         global RNG (``torch.randn``) on the state's device."""
         mean, log_std = self(state)
         noise = torch.randn_like(mean)  # chi ~ N(0, I)
-        pre_tanh = mean + log_std.exp() * noise  # Eq. (41)
+        pre_tanh = torch.addcmul(mean, log_std.exp(), noise)  # u = mu + sigma * chi, Eq. (41)
         return torch.tanh(pre_tanh), squashed_log_prob(pre_tanh, noise, log_std)
 
     def deterministic(self, state: torch.Tensor) -> torch.Tensor:

@@ -28,15 +28,26 @@ class DirectFusedAdam(torch.optim.Adam):
 
     def __init__(self, params: Iterable[nn.Parameter], lr: float):
         super().__init__(params, lr=lr, fused=True)
-        self._groups: list[tuple[dict, list, list, list, list]] | None = None
+        self._groups: list[tuple[dict, list, list, list, list, list]] | None = None
 
     def _cache(self) -> None:
         self._groups = []
         for group in self.param_groups:
             params = list(group["params"])
             states = [self.state[p] for p in params]
+            steps = [s["step"] for s in states]
+            # Every parameter steps together (each has a gradient at every step), so their step
+            # counts are equal: one shared tensor, incremented once, stands for all of them (the
+            # kernel reads it per parameter). That saves one scalar operation per parameter.
+            if all(torch.equal(step, steps[0]) for step in steps):
+                for s in states:
+                    s["step"] = steps[0]
+                increments = [steps[0]]
+                steps = [steps[0]] * len(steps)
+            else:
+                increments = steps
             self._groups.append((group, params, [s["exp_avg"] for s in states], [s["exp_avg_sq"] for s in states],
-                                 [s["step"] for s in states]))  # fmt: skip
+                                 steps, increments))  # fmt: skip
 
     @torch.no_grad()
     def step(self, closure=None):
@@ -46,9 +57,9 @@ class DirectFusedAdam(torch.optim.Adam):
             super().step()
             self._cache()
             return None
-        for group, params, exp_avgs, exp_avg_sqs, steps in self._groups:
+        for group, params, exp_avgs, exp_avg_sqs, steps, increments in self._groups:
             grads = [p.grad for p in params]
-            torch._foreach_add_(steps, 1)  # as torch.optim.adam._fused_adam does before the kernel
+            torch._foreach_add_(increments, 1)  # as torch.optim.adam._fused_adam does before the kernel
             beta1, beta2 = group["betas"]
             torch._fused_adam_(params, grads, exp_avgs, exp_avg_sqs, [], steps, lr=group["lr"], beta1=beta1,
                                beta2=beta2, weight_decay=group["weight_decay"], eps=group["eps"], amsgrad=False,

@@ -14,7 +14,8 @@ Algorithm 1 (lines 15-17) ends bootstrapping at every terminal A != [0, 0], the 
 included (``bootstrap_on_truncation=False``, the default); True bootstraps through the step limit.
 
 Speed: ``update`` calls no ``.item()`` and makes no host synchronisation; the actor loss backward
-skips the critics' weight gradients; the temperature step reuses the actor step's log-probs;
+skips the critics' weight gradients; the temperature step reuses the actor step's log-probs and
+sets its one gradient in closed form;
 ``fused_critic`` and ``fused_adam`` switch on faster kernels over the same maths.
 """
 
@@ -199,9 +200,11 @@ class SAC:
 
         # Algorithm 1, line 31: alpha <- alpha - lambda_alpha grad J(alpha), Eq. (47).
         log_prob = log_prob.detach()  # the actor step's log-probs, reused
-        loss_alpha = alpha_loss(self.log_alpha, log_prob, cfg.target_entropy)  # Eq. (45)
-        self.alpha_optimizer.zero_grad(set_to_none=True)
-        loss_alpha.backward()  # Eq. (46), times alpha (log_alpha parameterisation)
+        loss_alpha = alpha_loss(self.log_alpha.detach(), log_prob, cfg.target_entropy)  # Eq. (45)
+        # Eq. (46), times alpha (log_alpha parameterisation): J = -exp(log_alpha) c is its own
+        # derivative in log_alpha, so the gradient is J itself, bit for bit what backward() gives,
+        # without an autograd pass for one scalar.
+        self.log_alpha.grad = loss_alpha
         self.alpha_optimizer.step()  # Eq. (47)
 
         # Algorithm 1, line 32: theta_bar_k <- rho theta_k + (1 - rho) theta_bar_k, Eq. (39).

@@ -40,6 +40,18 @@ class RandomBoxEnv(gym.Env):
         return self.observation_space.sample().clip(-3, 3), float(np.random.randn() * 0.01), False, False, {}
 
 
+def make_sb3_sac(dim: str) -> SB3SAC:
+    """Stable-Baselines3 SAC at the paper's sizes for ``dim`` ("2d" or "3d"), its buffer filled."""
+    state_dim, action_dim, batch, entropy = SIZES[dim]
+    env = RandomBoxEnv(state_dim, action_dim)
+    policy_kwargs = dict(net_arch=dict(pi=[320, 320, 160], qf=[320, 320, 160, 80]), activation_fn=torch.nn.ReLU)
+    sb3 = SB3SAC("MlpPolicy", env, learning_rate=3e-4, buffer_size=10_000, learning_starts=0, batch_size=batch,
+                 tau=0.005, gamma=0.99, ent_coef="auto", target_entropy=entropy, policy_kwargs=policy_kwargs,
+                 device="cpu", verbose=0)  # fmt: skip
+    sb3.learn(total_timesteps=1_000)  # fills the buffer (and makes a few updates)
+    return sb3
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=8)
@@ -48,12 +60,7 @@ def main() -> None:
     torch.set_num_threads(1)
     print(f"# torch {torch.__version__}, 1 thread")
     for dim, (state_dim, action_dim, batch, entropy) in SIZES.items():
-        env = RandomBoxEnv(state_dim, action_dim)
-        policy_kwargs = dict(net_arch=dict(pi=[320, 320, 160], qf=[320, 320, 160, 80]), activation_fn=torch.nn.ReLU)
-        sb3 = SB3SAC("MlpPolicy", env, learning_rate=3e-4, buffer_size=10_000, learning_starts=0, batch_size=batch,
-                     tau=0.005, gamma=0.99, ent_coef="auto", target_entropy=entropy, policy_kwargs=policy_kwargs,
-                     device="cpu", verbose=0)  # fmt: skip
-        sb3.learn(total_timesteps=1_000)  # fills the buffer (and makes a few updates)
+        sb3 = make_sb3_sac(dim)
         cfg = SACConfig(batch_size=batch, buffer_capacity=10_000, target_entropy=entropy)
         agent = SAC(state_dim, action_dim, cfg)
         buffer = ReplayBuffer(10_000, state_dim, action_dim)

@@ -86,3 +86,12 @@ def test_a_deep_copy_steps_its_own_tensors():
     _steps(net, opt, 3, seed=5)
     _assert_same(net, net_copy)
     assert all(a.data_ptr() != b.data_ptr() for a, b in zip(net.parameters(), net_copy.parameters()))
+
+
+def test_parameters_share_one_step_count_that_counts_every_step():
+    net = _net()
+    ours = DirectFusedAdam(net.parameters(), lr=1e-3)
+    _steps(net, ours, 4)
+    steps = [ours.state[p]["step"] for p in net.parameters()]
+    assert all(step is steps[0] for step in steps)  # one tensor, incremented once per step
+    assert steps[0].item() == 4.0
