@@ -96,25 +96,27 @@ def main() -> None:
         calls = recorder.calls
         products = [call for call in calls if call[0] in MATMULS]
         flops = sum(matmul_flops(func, call_args) for func, call_args, _ in products)
-        variants = {
-            "update": lambda: agent.update(buffer.sample(batch)),
-            "all ops replayed": lambda: replay(calls),
-            "matrix products replayed": lambda: replay(products),
-            "1024^3 product": lambda: torch.mm(big_a, big_b),
+        def repeat(function):
+            return lambda count: [function() for _ in range(count)]
+
+        variants = {  # name -> run(count): count updates (or replays) in a row
+            "update": repeat(lambda: agent.update(buffer.sample(batch))),
+            "all ops replayed": repeat(lambda: replay(calls)),
+            "matrix products replayed": repeat(lambda: replay(products)),
+            "1024^3 product": repeat(lambda: torch.mm(big_a, big_b)),
         }
         sb3 = None
         if args.sb3:
             from sb3_updates import make_sb3_sac  # this folder's helper
 
             sb3 = make_sb3_sac(dim)
-            variants["Stable-Baselines3 update"] = lambda: sb3.train(gradient_steps=1, batch_size=batch)
+            variants["Stable-Baselines3 update"] = lambda count: sb3.train(gradient_steps=count, batch_size=batch)
         times: dict[str, list[float]] = {name: [] for name in variants}
         for _ in range(args.rounds):
             for name, run in variants.items():
                 count = 3 if name == "1024^3 product" else args.updates
                 start = time.perf_counter()
-                for _ in range(count):
-                    run()
+                run(count)
                 times[name].append((time.perf_counter() - start) / count)
         median = {name: statistics.median(values) for name, values in times.items()}
         rate = 2 * 1024**3 / median["1024^3 product"]

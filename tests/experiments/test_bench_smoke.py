@@ -1,0 +1,47 @@
+"""Smoke runs of the benchmark scripts in experiments/bench/ with tiny sizes: they start, time
+what they say and print their table (the figures themselves belong in docs/performance.md)."""
+
+from __future__ import annotations
+
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).resolve().parents[2] / "experiments" / "bench"
+
+
+def run(script: str, *args: str) -> str:
+    result = subprocess.run([sys.executable, str(BENCH / script), *args], capture_output=True, text=True,
+                            timeout=300)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    return result.stdout
+
+
+def test_env_steps_prints_a_rate_per_scenario_and_size():
+    out = run("env_steps.py", "--scenarios", "static2d", "dynamic3d", "--sizes", "1", "8", "--steps", "2",
+              "--repeats", "1")  # fmt: skip
+    lines = [line for line in out.splitlines() if not line.startswith("#")]
+    assert sum("static2d" in line for line in lines) >= 2 and sum("dynamic3d" in line for line in lines) >= 2
+
+
+def test_updates_times_every_switch():
+    out = run("updates.py", "--rounds", "1", "--updates", "1")
+    for variant in ("reference", "fused critic", "fused adam", "fused both"):
+        assert f"2d  {variant}" in out and f"3d  {variant}" in out
+
+
+def test_update_floor_replays_the_update_and_its_matrix_products():
+    out = run("update_floor.py", "--rounds", "1", "--updates", "1")
+    assert out.count("44 matrix products") == 2  # 2D and 3D: the same 44 products per update
+    rows = [line.strip() for line in out.splitlines() if line.startswith("  ")]
+    for row in ("update ", "all ops replayed", "matrix products replayed", "FLOP floor"):
+        assert sum(line.startswith(row) for line in rows) == 2, row
+
+
+@pytest.mark.skipif(importlib.util.find_spec("stable_baselines3") is None, reason="needs stable-baselines3")
+def test_sb3_updates_compares_both_libraries():
+    out = run("sb3_updates.py", "--rounds", "1", "--updates", "1")
+    assert "2d batch 64" in out and "3d batch 128" in out and "of SB3's time" in out
