@@ -105,6 +105,9 @@ class TrainConfig:
                      "torch_threads"):  # fmt: skip
             value = getattr(self, name)
             need(value >= 1, f"{name} must be a positive integer, got {value}.")
+        need(not self.agent.cuda_graph or device.startswith("cuda"),
+             f"agent.cuda_graph=true needs device=cuda (got device={device}); set device=cuda or "
+             f"agent.cuda_graph=false.")
         need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")

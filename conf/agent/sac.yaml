@@ -19,3 +19,4 @@ updates_per_step: 1
 bootstrap_on_truncation: false
 fused_critic: true
 fused_adam: true
+cuda_graph: false  # CUDA only: capture the update once as a CUDA graph and replay it (same maths)

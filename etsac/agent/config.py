@@ -46,6 +46,7 @@ class SACConfig:
     bootstrap_on_truncation: bool = False  # False: the paper's done on every terminal
     fused_critic: bool = True  # the twin critics as one batched network (same maths)
     fused_adam: bool = True  # torch's fused/foreach Adam where available (same maths)
+    cuda_graph: bool = False  # CUDA only: the update captured once as a CUDA graph, then replayed
 
     def validate(self) -> "SACConfig":
         def need(ok: bool, message: str) -> None:
@@ -74,4 +75,7 @@ class SACConfig:
         need(0 <= self.learning_starts <= self.buffer_capacity,
              f"learning_starts must be in [0, buffer_capacity], got {self.learning_starts}.")
         need(self.updates_per_step >= 1, f"updates_per_step must be at least 1, got {self.updates_per_step}.")
+        need(not self.cuda_graph or self.fused_adam,
+             "cuda_graph=true needs fused_adam=true (the for-loop Adam keeps its step counts on the CPU, "
+             "which a CUDA graph cannot capture).")
         return self

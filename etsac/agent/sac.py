@@ -15,8 +15,8 @@ included (``bootstrap_on_truncation=False``, the default); True bootstraps throu
 
 Speed: ``update`` calls no ``.item()`` and makes no host synchronisation; the actor loss backward
 skips the critics' weight gradients; the temperature step reuses the actor step's log-probs and
-sets its one gradient in closed form;
-``fused_critic`` and ``fused_adam`` switch on faster kernels over the same maths.
+sets its one gradient in closed form; ``fused_critic`` and ``fused_adam`` switch on faster kernels
+over the same maths, and ``cuda_graph`` (CUDA only) replays the whole update as one CUDA graph.
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ import torch
 from torch import nn
 
 from etsac.agent.config import SACConfig
+from etsac.agent.cuda_graph import GraphedUpdate
 from etsac.agent.networks import FusedTwinCritic, SquashedGaussianActor, TwinCritic
 from etsac.agent.optim import DirectFusedAdam
 
@@ -148,6 +149,10 @@ class SAC:
         self.alpha_optimizer, _ = make_adam([self.log_alpha], cfg.alpha_lr, cfg.fused_adam)
         self._critic_parameters = list(self.critic.parameters())
         self._target_parameters = list(self.critic_target.parameters())
+        # agent.cuda_graph: the same update, captured once as a CUDA graph and replayed.
+        self.graphed_update = (GraphedUpdate(self.update, [self.critic_optimizer, self.actor_optimizer,
+                                                           self.alpha_optimizer], self.device)
+                               if cfg.cuda_graph else None)  # fmt: skip
 
     @property
     def alpha(self) -> torch.Tensor:
@@ -173,6 +178,8 @@ class SAC:
             (the alpha used in this update), sac/entropy (-mean log pi), sac/q1, sac/q2 (batch
             means of the online critics), sac/target_q (batch mean of y).
         """
+        if self.graphed_update is not None and not self.graphed_update.inside:
+            return self.graphed_update(batch)  # replays exactly the lines below (agent.cuda_graph)
         cfg = self.cfg
         state, action, reward, next_state = batch["state"], batch["action"], batch["reward"], batch["next_state"]
         done = done_mask(batch["terminated"], batch["truncated"], cfg.bootstrap_on_truncation)

@@ -6,7 +6,10 @@ reference (two separate critics, for-loop Adam) and the fast switches over the s
 critic, fused Adam).
 
     python experiments/bench/updates.py
-    python experiments/bench/updates.py --device cuda --rounds 20
+    python experiments/bench/updates.py --device cuda --rounds 20 --batch-sizes 64 128 256 1024
+
+On CUDA a fifth variant, ``cuda graph`` (``agent.cuda_graph=true``), replays the whole update as
+one CUDA graph.
 """
 
 from __future__ import annotations
@@ -29,8 +32,9 @@ VARIANTS = {
 }
 
 
-def make(dim: str, variant: dict, device: str):
-    state_dim, action_dim, batch, entropy = SIZES[dim]
+def make(dim: str, variant: dict, device: str, batch: int | None = None):
+    state_dim, action_dim, paper_batch, entropy = SIZES[dim]
+    batch = batch or paper_batch
     cfg = SACConfig(batch_size=batch, buffer_capacity=10_000, target_entropy=entropy, **variant)
     agent = SAC(state_dim, action_dim, cfg, device=device)
     buffer = ReplayBuffer(10_000, state_dim, action_dim, device=device)
@@ -47,11 +51,16 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--rounds", type=int, default=10, help="interleaved rounds")
     parser.add_argument("--updates", type=int, default=50, help="updates per variant per round")
+    parser.add_argument("--batch-sizes", nargs="+", type=int, default=None,
+                        help="minibatch sizes to time (default: the paper's, 64 in 2D and 128 in 3D)")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     print(f"# {platform.machine()}, torch {torch.__version__}, device {args.device}, {args.threads} thread(s)")
-    for dim in SIZES:
-        runs = {name: make(dim, variant, args.device) for name, variant in VARIANTS.items()}
+    variants = dict(VARIANTS)
+    if args.device.startswith("cuda"):  # the CUDA-graph switch exists only there
+        variants["cuda graph"] = dict(fused_critic=True, fused_adam=True, cuda_graph=True)
+    for dim, batch_size in [(dim, b) for dim in SIZES for b in (args.batch_sizes or [None])]:
+        runs = {name: make(dim, variant, args.device, batch_size) for name, variant in variants.items()}
         times: dict[str, list[float]] = {name: [] for name in runs}
         for agent, buffer, batch in runs.values():  # warm-up
             for _ in range(10):
@@ -67,11 +76,12 @@ def main() -> None:
                     torch.cuda.synchronize()
                 times[name].append((time.perf_counter() - start) / args.updates)
         reference = statistics.median(times["reference"])
+        batch = runs["reference"][2]
         for name, values in times.items():
             values = sorted(values)
             median = statistics.median(values)
             low, high = values[len(values) // 10], values[-1 - len(values) // 10]
-            print(f"{dim}  {name:<13} {median * 1e3:7.2f} ms  [{low * 1e3:.2f}-{high * 1e3:.2f}]  "
+            print(f"{dim} b{batch:<4} {name:<13} {median * 1e3:7.2f} ms  [{low * 1e3:.2f}-{high * 1e3:.2f}]  "
                   f"{1 / median:7.0f} updates/s  x{reference / median:.2f} vs reference", flush=True)  # fmt: skip
 
 

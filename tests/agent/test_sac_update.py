@@ -229,3 +229,40 @@ def test_update_runs_on_cuda_with_fused_adam():
     metrics = gpu.update({k: v.cuda() for k, v in batch.items()})
     assert all(v.device.type == "cuda" for v in metrics.values())
     assert torch.isfinite(torch.stack(list(metrics.values()))).all()
+
+
+def test_cuda_graph_is_refused_off_cuda_and_without_fused_adam():
+    with pytest.raises(ValueError, match="needs a CUDA device.*device=cuda or agent.cuda_graph=false"):
+        SAC(S, A, SACConfig(**SMALL, cuda_graph=True), device="cpu")
+    with pytest.raises(ValueError, match="cuda_graph=true needs fused_adam=true"):
+        SACConfig(cuda_graph=True, fused_adam=False).validate()
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_cuda_graph_replays_the_eager_update():
+    """Warm-up calls, the capture call and replays each make one update equal to the eager one
+    (the same CUDA random draws: the generator is re-seeded before every update in both)."""
+    torch.manual_seed(0)
+    eager = SAC(S, A, SACConfig(**SMALL), device="cuda")
+    torch.manual_seed(0)
+    graphed = SAC(S, A, SACConfig(**SMALL, cuda_graph=True), device="cuda")
+    batches = [{k: v.cuda() for k, v in make_batch(dtype=torch.float32, seed=seed).items()} for seed in range(7)]
+    for index, batch in enumerate(batches):  # 3 warm-up calls, the capture, 3 replays
+        torch.cuda.manual_seed(100 + index)
+        want = eager.update(batch)
+        torch.cuda.manual_seed(100 + index)
+        got = graphed.update(batch)
+        for name in METRICS:
+            torch.testing.assert_close(got[name], want[name], rtol=1e-5, atol=1e-6, msg=f"update {index}: {name}")
+    assert graphed.graphed_update.graph is not None
+    for module in ("actor", "critic", "critic_target"):
+        for got, want in zip(getattr(graphed, module).parameters(), getattr(eager, module).parameters()):
+            torch.testing.assert_close(got, want, rtol=1e-5, atol=1e-6, msg=module)
+    kept = graphed.update(batches[0])
+    kept_values = {name: value.clone() for name, value in kept.items()}
+    graphed.update(batches[1])  # a replay does not overwrite the metrics an earlier call returned
+    for name in METRICS:
+        assert torch.equal(kept[name], kept_values[name]), name
+    with pytest.raises(ValueError, match="captured for state of shape"):
+        graphed.update({k: v[:4] for k, v in batches[0].items()})

@@ -4,6 +4,8 @@ what they say and print their table (the figures themselves belong in docs/perfo
 from __future__ import annotations
 
 import importlib.util
+import itertools
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -27,10 +29,11 @@ def test_env_steps_prints_a_rate_per_scenario_and_size():
     assert sum("static2d" in line for line in lines) >= 2 and sum("dynamic3d" in line for line in lines) >= 2
 
 
-def test_updates_times_every_switch():
-    out = run("updates.py", "--rounds", "1", "--updates", "1")
+def test_updates_times_every_switch_at_each_batch_size():
+    out = run("updates.py", "--rounds", "1", "--updates", "1", "--batch-sizes", "16", "32")
     for variant in ("reference", "fused critic", "fused adam", "fused both"):
-        assert f"2d  {variant}" in out and f"3d  {variant}" in out
+        for dim, batch in itertools.product(("2d", "3d"), (16, 32)):
+            assert re.search(rf"^{dim} b{batch}\s+{variant}\s", out, re.MULTILINE), (dim, batch, variant)
 
 
 def test_update_floor_replays_the_update_and_its_matrix_products():

@@ -82,6 +82,8 @@ def test_config_round_trips_through_a_plain_dict():
         (["agent.learning_starts=60000"], "learning_starts"),
         (["num_envs=0"], "num_envs"),
         (["device=gpu"], "device"),
+        (["agent.cuda_graph=true"], "agent.cuda_graph=true needs device=cuda"),
+        (["agent.cuda_graph=true", "device=cuda", "agent.fused_adam=false"], "cuda_graph=true needs fused_adam"),
         (["scenario.max_steps=0"], "max_steps"),
         (["scenario.dim=4"], "scenario.dim"),
         (["+foo=1"], "foo"),
