@@ -15,6 +15,7 @@ from typing import Iterable
 
 import torch
 from torch import nn
+from torch.optim.optimizer import _global_optimizer_post_hooks, _global_optimizer_pre_hooks
 
 
 class DirectFusedAdam(torch.optim.Adam):
@@ -49,12 +50,26 @@ class DirectFusedAdam(torch.optim.Adam):
             self._groups.append((group, params, [s["exp_avg"] for s in states], [s["exp_avg_sq"] for s in states],
                                  steps, increments))  # fmt: skip
 
-    @torch.no_grad()
     def step(self, closure=None):
+        """One Adam step. torch wraps every optimizer's ``step`` in a profiler record and a walk over
+        the step hooks (~40 µs); this one takes that path only when a hook is registered or the
+        profiler is on, and otherwise goes straight to the kernel."""
         if closure is not None:
             raise ValueError("DirectFusedAdam.step takes no closure; compute the loss before calling step().")
+        if (self._optimizer_step_pre_hooks or self._optimizer_step_post_hooks or _global_optimizer_pre_hooks
+                or _global_optimizer_post_hooks or torch.autograd._profiler_enabled()):  # fmt: skip
+            return self._hooked_step()
+        return self._direct_step()
+
+    step.hooked = True  # tells torch.optim.Optimizer not to wrap it again
+
+    @torch.no_grad()
+    def _direct_step(self):
         if self._groups is None:  # the first step: torch creates the state (exp_avg, exp_avg_sq, step)
-            super().step()
+            adam_step = torch.optim.Adam.step  # once any Adam exists torch has wrapped it in its hook walk,
+            if getattr(adam_step, "hooked", False):  # which our own step has already done
+                adam_step = adam_step.__wrapped__
+            adam_step(self)
             self._cache()
             return None
         for group, params, exp_avgs, exp_avg_sqs, steps, increments in self._groups:
@@ -65,6 +80,8 @@ class DirectFusedAdam(torch.optim.Adam):
                                beta2=beta2, weight_decay=group["weight_decay"], eps=group["eps"], amsgrad=False,
                                maximize=False)  # fmt: skip
         return None
+
+    _hooked_step = torch.optim.Optimizer.profile_hook_step(_direct_step)  # torch's wrapper: hooks, profiler
 
     def zero_grad(self, set_to_none: bool = True) -> None:
         if not set_to_none:

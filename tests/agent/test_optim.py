@@ -95,3 +95,15 @@ def test_parameters_share_one_step_count_that_counts_every_step():
     steps = [ours.state[p]["step"] for p in net.parameters()]
     assert all(step is steps[0] for step in steps)  # one tensor, incremented once per step
     assert steps[0].item() == 4.0
+
+
+def test_step_hooks_still_run_and_give_the_same_step():
+    hooked_net, plain_net = _net(), _net()
+    hooked, plain = DirectFusedAdam(hooked_net.parameters(), lr=1e-3), DirectFusedAdam(plain_net.parameters(), lr=1e-3)
+    calls = []
+    hooked.register_step_pre_hook(lambda optimizer, args, kwargs: calls.append("pre"))
+    hooked.register_step_post_hook(lambda optimizer, args, kwargs: calls.append("post"))
+    _steps(hooked_net, hooked, 3)
+    _steps(plain_net, plain, 3)
+    assert calls == ["pre", "post"] * 3
+    _assert_same(hooked_net, plain_net)
