@@ -48,3 +48,14 @@ def test_update_floor_replays_the_update_and_its_matrix_products():
 def test_sb3_updates_compares_both_libraries():
     out = run("sb3_updates.py", "--rounds", "1", "--updates", "1")
     assert "2d batch 64" in out and "3d batch 128" in out and "of SB3's time" in out
+
+
+def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
+    out = run("time_to_success.py", "--scenarios", "static2d", "--minutes", "2", "--episodes", "4",
+              "--eval-every", "100", "--total-steps", "300", "--threshold", "0.95", "--out", str(tmp_path), "--",
+              "num_envs=4", "agent.learning_starts=100", "agent.batch_size=16", "checkpoint_every=1000",
+              "tensorboard=false", "figure_every=0")  # fmt: skip
+    table = (tmp_path / "time_to_success.md").read_text()
+    assert "| static2d | 2 min | 0 |" in table and table in out
+    (report,) = tmp_path.glob("static2d-fast-*/report.json")
+    assert (report.parent / "seed0" / "eval.csv").is_file()
