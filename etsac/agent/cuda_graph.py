@@ -60,6 +60,15 @@ class GraphedUpdate:
         self.inside = False  # True while the eager update runs (SAC.update then runs its own lines)
         self.side_stream = torch.cuda.Stream(device=device)
 
+    def reset(self) -> None:
+        """Forget the graph (it points at the tensors it was captured with): the next calls warm up
+        and capture again. ``SAC.load_state_dict`` calls it, since loading an optimizer's state
+        makes new moment tensors."""
+        self.calls = 0
+        self.graph = None
+        self.static_batch = None
+        self.static_metrics = None
+
     def _run_eager(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         self.inside = True
         try:

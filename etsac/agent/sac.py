@@ -255,3 +255,5 @@ class SAC:
         self.actor_optimizer.load_state_dict(state["actor_optimizer"])
         self.critic_optimizer.load_state_dict(state["critic_optimizer"])
         self.alpha_optimizer.load_state_dict(state["alpha_optimizer"])
+        if self.graphed_update is not None:
+            self.graphed_update.reset()  # new optimizer state tensors: capture again

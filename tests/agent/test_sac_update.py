@@ -266,3 +266,12 @@ def test_cuda_graph_replays_the_eager_update():
         assert torch.equal(kept[name], kept_values[name]), name
     with pytest.raises(ValueError, match="captured for state of shape"):
         graphed.update({k: v[:4] for k, v in batches[0].items()})
+    eager.load_state_dict(graphed.state_dict())  # loading makes new optimizer state: capture again
+    graphed.load_state_dict(graphed.state_dict())
+    assert graphed.graphed_update.graph is None
+    for index, batch in enumerate(batches):
+        torch.cuda.manual_seed(200 + index)
+        want = eager.update(batch)
+        torch.cuda.manual_seed(200 + index)
+        got = graphed.update(batch)
+        torch.testing.assert_close(got["loss/critic"], want["loss/critic"], rtol=1e-5, atol=1e-6)
