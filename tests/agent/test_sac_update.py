@@ -197,6 +197,25 @@ def test_state_dict_round_trip_reproduces_the_next_update_exactly(fused_critic, 
     assert torch.equal(restored.log_alpha, agent.log_alpha)
 
 
+@pytest.mark.parametrize("fused_adam", [False, True])
+def test_an_agent_loaded_from_another_in_memory_shares_no_state_with_it(fused_adam):
+    batch = make_batch(dtype=torch.float32)
+    source = make_agent(dtype=torch.float32, fused_adam=fused_adam)
+    run_updates(source, batch, 2)
+    copy_ = make_agent(seed=5, dtype=torch.float32, fused_adam=fused_adam)
+    copy_.load_state_dict(source.state_dict())
+    before = copy.deepcopy(source.state_dict())
+    run_updates(copy_, batch, 3)  # training the copy leaves the source as it was
+    after = source.state_dict()
+    for part in ("actor_optimizer", "critic_optimizer", "alpha_optimizer"):
+        for key, values in before[part]["state"].items():
+            for name, value in values.items():
+                assert torch.equal(after[part]["state"][key][name], value), (part, name)
+    for part in ("actor", "critic", "critic_target"):
+        for name, value in before[part].items():
+            assert torch.equal(after[part][name], value), (part, name)
+
+
 def test_loading_a_checkpoint_of_the_other_critic_layout_is_refused_with_the_fix():
     saved = make_agent(fused_critic=True).state_dict()
     with pytest.raises(ValueError, match="fused_critic=True"):
