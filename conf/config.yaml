@@ -20,6 +20,7 @@ checkpoint_every: 10000
 save_buffer: false
 resume: null
 torch_threads: 1
+compile_env: false  # torch.compile the simulator step (same maths; 30-60 s to compile, pays at large num_envs)
 tensorboard: true
 figure_every: 10
 progress: true

@@ -78,6 +78,7 @@ class TrainConfig:
     save_buffer: bool = False  # also put the replay buffer into latest.pt (exact resume)
     resume: Optional[str] = None  # a run directory to continue from its checkpoints/latest.pt
     torch_threads: int = 1  # torch intra-op threads of this job
+    compile_env: bool = False  # the simulator's step through torch.compile (same maths; pays at large num_envs)
     tensorboard: bool = True  # write TensorBoard events under tb/
     figure_every: int = 10  # a trajectory figure every k-th evaluation (0: never)
     progress: bool = True  # print progress (an updating line on a terminal, else plain lines)
@@ -120,7 +121,7 @@ class TrainConfig:
 
 # Fields a resumed run may change (they do not alter what is learnt); anything else is refused.
 RESUMABLE_FIELDS = (
-    "total_steps", "checkpoint_every", "save_buffer", "torch_threads", "device", "tensorboard",
+    "total_steps", "checkpoint_every", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
     "figure_every", "progress", "progress_interval_s",
 )  # fmt: skip
 

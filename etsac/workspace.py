@@ -77,7 +77,8 @@ class Workspace:
         np.random.seed(cfg.seed % 2**32)
         random.seed(cfg.seed)
         # Algorithm 1, line 1: initialise the environment (N vehicles, vehicle i on stream seed + i).
-        self.env = make_env(cfg.scenario, num_envs=cfg.num_envs, device=self.device, seed=cfg.seed)
+        self.env = make_env(cfg.scenario, num_envs=cfg.num_envs, device=self.device, seed=cfg.seed,
+                            compile=cfg.compile_env)  # fmt: skip
         # Algorithm 1, lines 2-3: Q_theta1, Q_theta2, pi_omega at random; targets theta_bar_k <- theta_k.
         self.agent = SAC(self.env.state_dim, self.env.action_dim, cfg.agent, device=self.device)
         # Algorithm 1, line 4: replay buffer D of capacity B, empty.

@@ -139,6 +139,26 @@ def test_cuda_device_threads_through_env_buffer_and_agent(tmp_path):
     assert resumed.step == 400 and resumed.updates == 145
 
 
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_cuda_graph_update_trains_and_resumes(tmp_path):
+    workspace = Workspace(tiny_config("device=cuda", "agent.cuda_graph=true"), tmp_path)
+    workspace.train()
+    assert workspace.updates == 45 and workspace.agent.graphed_update.graph is not None
+    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    resumed = Workspace(tiny_config("device=cuda", "agent.cuda_graph=true", "total_steps=400"), tmp_path,
+                        checkpoint=latest)  # fmt: skip
+    resumed.train()
+    assert resumed.step == 400 and resumed.updates == 145
+
+
+def test_compile_env_hands_the_step_to_torch_compile(tmp_path):
+    eager = Workspace(tiny_config("total_steps=10"), tmp_path / "eager")
+    compiled = Workspace(tiny_config("total_steps=10", "compile_env=true"), tmp_path / "compiled")
+    assert eager.env._advance == eager.env._advance_vehicles  # the readable path, as is
+    assert compiled.env._advance != compiled.env._advance_vehicles  # the torch.compile wrapper of it
+
+
 def test_cpu_device_threads_through_env_buffer_and_agent(tmp_path):
     workspace = Workspace(tiny_config("total_steps=10"), tmp_path)
     assert workspace.env.eta.device.type == "cpu"
