@@ -39,6 +39,12 @@ def test_updates_times_every_switch_at_each_batch_size():
 def test_update_floor_replays_the_update_and_its_matrix_products():
     out = run("update_floor.py", "--rounds", "1", "--updates", "1")
     assert out.count("44 matrix products") == 2  # 2D and 3D: the same 44 products per update
+    # By hand, multiply-adds per sample: twin critic C = 2 (in*320 + 320*320 + 320*160 + 160*80 + 80),
+    # actor P = S*320 + 320*320 + 320*160 + 160*2A; an update is 3P + 5C (forwards, weight and input
+    # gradients) plus the input gradients past the first layer: (C - 2*in*320) + (P - S*320).
+    # 2D (S=17, A=2, in=19, batch 64): 2,691,840 x 2 x 64 = 344.6 MFLOP; 3D (S=26, A=3, in=29,
+    # batch 128): 2,733,760 x 2 x 128 = 699.8 MFLOP.
+    assert "345 MFLOP" in out and "700 MFLOP" in out
     rows = [line.strip() for line in out.splitlines() if line.startswith("  ")]
     for row in ("update ", "all ops replayed", "matrix products replayed", "FLOP floor"):
         assert sum(line.startswith(row) for line in rows) == 2, row
