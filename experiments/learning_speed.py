@@ -12,7 +12,10 @@ success rate reached each threshold and the best and last success rates.
     python experiments/learning_speed.py --scenario static2d --preset fast --seeds 0 1 --minutes 20
     python experiments/learning_speed.py --scenario dynamic3d --minutes 30 -- agent.init_alpha=0.05
 
-Extra arguments after ``--`` are passed to ``etsac.train`` as overrides.
+Extra arguments after ``--`` are passed to ``etsac.train`` as overrides. ``--final-episodes N``
+also evaluates each run's latest and best checkpoints on N fresh random layouts at the end
+(``etsac.evaluate``): the first time a fixed set of 200 layouts crosses a threshold is a
+best-of-many figure, the fresh-layout rate of the checkpoint is not.
 """
 
 from __future__ import annotations
@@ -54,6 +57,21 @@ def launch(args, seed: int, run_dir: Path) -> subprocess.Popen:
     return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, env=env)
 
 
+def evaluate_checkpoint(run_dir: Path, which: str, episodes: int) -> dict | None:
+    """Success rate of a run's ``which`` checkpoint on ``episodes`` fresh random layouts (the
+    evaluation stream of ``etsac.evaluate``, disjoint from training and from the in-training
+    layouts), with its 95% interval; None if the run left no such checkpoint."""
+    if not (run_dir / "checkpoints" / f"{which}.pt").is_file():
+        return None
+    out = run_dir / f"final-{which}"
+    command = [sys.executable, "-m", "etsac.evaluate", f"run={run_dir}", f"which={which}", f"episodes={episodes}",
+               f"out={out}"]  # fmt: skip
+    env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, env=env)
+    metrics = json.loads((out / "summary.json").read_text())["results"][0]["metrics"]
+    return {key: metrics[key] for key in ("episodes", "success_rate", "success_rate_ci_low", "success_rate_ci_high")}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="static2d")
@@ -66,6 +84,8 @@ def main() -> None:
     parser.add_argument("--parallel", type=int, default=1, help="runs at a time (one thread each)")
     parser.add_argument("--thresholds", nargs="+", type=float, default=[0.5, 0.9, 0.95])
     parser.add_argument("--out", default="runs/learning_speed")
+    parser.add_argument("--final-episodes", type=int, default=0, help="after training, also evaluate each run's "
+                        "latest and best checkpoints on this many fresh layouts (0: skip)")  # fmt: skip
     parser.add_argument("overrides", nargs="*", help="etsac.train overrides (after --)")
     args = parser.parse_args()
 
@@ -91,16 +111,22 @@ def main() -> None:
               "episodes": args.episodes, "overrides": args.overrides, "runs": {}}  # fmt: skip
     print(f"# {args.scenario}, preset {args.preset}, {args.minutes:g} min per run, {args.episodes} held-out layouts")
     header = "seed  " + "  ".join(f"t({t:.0%})" for t in args.thresholds) + "  best   last   steps"
+    if args.final_episodes:
+        header += f"  latest/best on {args.final_episodes} fresh layouts"
     print(header)
     for seed, run_dir in run_dirs.items():
         rows = read_evaluations(run_dir)
+        final = {which: evaluate_checkpoint(run_dir, which, args.final_episodes) if args.final_episodes else None
+                 for which in ("latest", "best")}  # fmt: skip
         reached = {t: first_time_reaching(rows, t) for t in args.thresholds}
         best = max((r["success_rate"] for r in rows), default=float("nan"))
         last = rows[-1] if rows else {}
         report["runs"][seed] = {"run_dir": str(run_dir), "reached": {str(t): v for t, v in reached.items()},
-                                "best_success": best, "last": last}  # fmt: skip
+                                "best_success": best, "last": last, "final": final}  # fmt: skip
         times = "  ".join(f"{(v['wall_time_s'] / 60):6.1f}m" if v else "      -" for v in reached.values())
-        print(f"{seed:>4}  {times}  {best:.3f}  {last.get('success_rate', float('nan')):.3f}  {int(last.get('step', 0)):>7}")
+        fresh = "  ".join(f"{v['success_rate']:.3f}" if v else "-" for v in final.values()) if args.final_episodes else ""
+        print(f"{seed:>4}  {times}  {best:.3f}  {last.get('success_rate', float('nan')):.3f}  "
+              f"{int(last.get('step', 0)):>7}  {fresh}".rstrip())  # fmt: skip
     (out / "report.json").write_text(json.dumps(report, indent=1))
     print(f"report: {out / 'report.json'}")
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib.util
 import itertools
+import json
 import re
 import subprocess
 import sys
@@ -58,10 +59,14 @@ def test_sb3_updates_compares_both_libraries():
 
 def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
     out = run("time_to_success.py", "--scenarios", "static2d", "--minutes", "2", "--episodes", "4",
-              "--eval-every", "100", "--total-steps", "300", "--threshold", "0.95", "--out", str(tmp_path), "--",
+              "--eval-every", "100", "--total-steps", "300", "--threshold", "0.95", "--final-episodes", "3",
+              "--out", str(tmp_path), "--",
               "num_envs=4", "agent.learning_starts=100", "agent.batch_size=16", "checkpoint_every=1000",
               "tensorboard=false", "figure_every=0")  # fmt: skip
     table = (tmp_path / "time_to_success.md").read_text()
     assert "| static2d | 2 min | 0 |" in table and table in out
     (report,) = tmp_path.glob("static2d-fast-*/report.json")
     assert (report.parent / "seed0" / "eval.csv").is_file()
+    final = json.loads(report.read_text())["runs"]["0"]["final"]
+    for which in ("latest", "best"):  # each checkpoint re-evaluated on 3 fresh layouts
+        assert final[which]["episodes"] == 3 and 0.0 <= final[which]["success_rate"] <= 1.0
