@@ -64,7 +64,7 @@ def finished(run_dir: Path) -> bool:
         return False
     rows = evaluations(run_dir)
     total = yaml.safe_load((run_dir / "config.yaml").read_text())["total_steps"]
-    return bool(rows) and rows[-1]["env_steps"] >= total
+    return bool(rows) and rows[-1]["step"] >= total  # C counts vehicle-steps, as total_steps does
 
 
 def main() -> None:

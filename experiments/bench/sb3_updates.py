@@ -20,9 +20,7 @@ import numpy as np
 import torch
 from stable_baselines3 import SAC as SB3SAC
 
-from etsac.agent import SAC, ReplayBuffer, SACConfig
-
-SIZES = {"2d": (17, 2, 64, -0.5), "3d": (26, 3, 128, -3.0)}
+from updates import SIZES, make  # this folder's helper: a learner and a filled buffer at the paper's sizes
 
 
 class RandomBoxEnv(gym.Env):
@@ -59,14 +57,9 @@ def main() -> None:
     args = parser.parse_args()
     torch.set_num_threads(1)
     print(f"# torch {torch.__version__}, 1 thread")
-    for dim, (state_dim, action_dim, batch, entropy) in SIZES.items():
+    for dim in SIZES:
         sb3 = make_sb3_sac(dim)
-        cfg = SACConfig(batch_size=batch, buffer_capacity=10_000, target_entropy=entropy)
-        agent = SAC(state_dim, action_dim, cfg)
-        buffer = ReplayBuffer(10_000, state_dim, action_dim)
-        n = 10_000
-        buffer.add(torch.randn(n, state_dim), torch.rand(n, action_dim) * 2 - 1, torch.randn(n) * 0.01,
-                   torch.randn(n, state_dim), torch.rand(n) < 0.01, torch.zeros(n, dtype=torch.bool))  # fmt: skip
+        agent, buffer, batch = make(dim)
         times = {"etsac": [], "sb3": []}
         for _ in range(args.rounds):
             start = time.perf_counter()

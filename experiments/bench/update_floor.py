@@ -29,9 +29,8 @@ import time
 import torch
 from torch.utils._python_dispatch import TorchDispatchMode
 
-from etsac.agent import SAC, ReplayBuffer, SACConfig
+from updates import SIZES, make  # this folder's helper: a learner and a filled buffer at the paper's sizes
 
-SIZES = {"2d": (17, 2, 64, -0.5), "3d": (26, 3, 128, -3.0)}  # state, action, batch, H0 (Table 2)
 aten = torch.ops.aten
 MATMULS = {aten.mm.default, aten.addmm.default, aten.bmm.default, aten.baddbmm.default}
 
@@ -63,17 +62,6 @@ class Recorder(TorchDispatchMode):
 def replay(calls) -> None:
     for func, args, kwargs in calls:
         func(*args, **kwargs)
-
-
-def make(dim: str):
-    state_dim, action_dim, batch, entropy = SIZES[dim]
-    cfg = SACConfig(batch_size=batch, buffer_capacity=10_000, target_entropy=entropy)
-    agent = SAC(state_dim, action_dim, cfg)
-    buffer = ReplayBuffer(10_000, state_dim, action_dim)
-    n = 10_000
-    buffer.add(torch.randn(n, state_dim), torch.rand(n, action_dim) * 2 - 1, torch.randn(n) * 0.01,
-               torch.randn(n, state_dim), torch.rand(n) < 0.01, torch.zeros(n, dtype=torch.bool))  # fmt: skip
-    return agent, buffer, batch
 
 
 def main() -> None:

@@ -32,10 +32,12 @@ VARIANTS = {
 }
 
 
-def make(dim: str, variant: dict, device: str, batch: int | None = None):
+def make(dim: str, variant: dict | None = None, device: str = "cpu", batch: int | None = None):
+    """A SAC learner at the paper's sizes for ``dim`` with the ``variant`` switches, a buffer of
+    10,000 random transitions of those sizes, and the minibatch size (the paper's by default)."""
     state_dim, action_dim, paper_batch, entropy = SIZES[dim]
     batch = batch or paper_batch
-    cfg = SACConfig(batch_size=batch, buffer_capacity=10_000, target_entropy=entropy, **variant)
+    cfg = SACConfig(batch_size=batch, buffer_capacity=10_000, target_entropy=entropy, **(variant or {}))
     agent = SAC(state_dim, action_dim, cfg, device=device)
     buffer = ReplayBuffer(10_000, state_dim, action_dim, device=device)
     n = 10_000

@@ -57,6 +57,12 @@ def test_sb3_updates_compares_both_libraries():
     assert "2d batch 64" in out and "3d batch 128" in out and "of SB3's time" in out
 
 
+@pytest.mark.skipif(importlib.util.find_spec("stable_baselines3") is None, reason="needs stable-baselines3")
+def test_update_floor_with_sb3_reports_both_ratios():
+    out = run("update_floor.py", "--rounds", "1", "--updates", "1", "--sb3")
+    assert out.count("Stable-Baselines3 update") == 2 and out.count("matrix products alone / SB3") == 2
+
+
 def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
     out = run("time_to_success.py", "--scenarios", "static2d", "--minutes", "2", "--episodes", "4",
               "--eval-every", "100", "--total-steps", "300", "--threshold", "0.95", "--final-episodes", "3",
