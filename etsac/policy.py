@@ -185,7 +185,7 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
         "dim": policy.scenario.dim,
         "state_dim": policy.state_dim,
         "action_dim": policy.action_dim,
-        "state_names": list(state_names(policy.scenario.dim)),
+        "state_names": list(state_names(policy.scenario.dim, policy.scenario.sensing.sense_boundary)),
         "checkpoint": str(policy.checkpoint) if policy.checkpoint else None,
         "counters": policy.counters,
     }

@@ -94,6 +94,7 @@ def main() -> None:
     pending = list(args.seeds)
     running: dict[int, tuple[subprocess.Popen, float]] = {}
     run_dirs = {seed: out / f"seed{seed}" for seed in args.seeds}
+    failed: dict[int, int] = {}  # seed -> exit code of a run that stopped on its own with an error
     while pending or running:
         while pending and len(running) < args.parallel:
             seed = pending.pop(0)
@@ -102,6 +103,9 @@ def main() -> None:
         for seed, (process, started) in list(running.items()):
             if process.poll() is not None:
                 del running[seed]
+                if process.returncode != 0:
+                    failed[seed] = process.returncode
+                    print(f"seed {seed}: training failed with exit code {process.returncode}; see {run_dirs[seed].parent / (run_dirs[seed].name + '.log')}")
             elif time.monotonic() - started > args.minutes * 60:
                 process.send_signal(signal.SIGINT)  # the app saves a checkpoint and exits
                 process.wait()
@@ -115,6 +119,9 @@ def main() -> None:
         header += f"  latest/best on {args.final_episodes} fresh layouts"
     print(header)
     for seed, run_dir in run_dirs.items():
+        if seed in failed:
+            print(f"{seed:>4}  training failed (exit code {failed[seed]})")
+            continue
         rows = read_evaluations(run_dir)
         final = {which: evaluate_checkpoint(run_dir, which, args.final_episodes) if args.final_episodes else None
                  for which in ("latest", "best")}  # fmt: skip
@@ -127,8 +134,11 @@ def main() -> None:
         fresh = "  ".join(f"{v['success_rate']:.3f}" if v else "-" for v in final.values()) if args.final_episodes else ""
         print(f"{seed:>4}  {times}  {best:.3f}  {last.get('success_rate', float('nan')):.3f}  "
               f"{int(last.get('step', 0)):>7}  {fresh}".rstrip())  # fmt: skip
+    report["failed"] = {str(seed): code for seed, code in failed.items()}
     (out / "report.json").write_text(json.dumps(report, indent=1))
     print(f"report: {out / 'report.json'}")
+    if failed:
+        raise SystemExit(f"{len(failed)} of {len(run_dirs)} training runs failed (seeds {sorted(failed)}); their logs say why.")
 
 
 if __name__ == "__main__":

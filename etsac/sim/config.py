@@ -58,6 +58,11 @@ class IntegrationConfig:
         return max(1, int(round(n)))
 
 
+def boundary_state_size(dim: int) -> int:
+    """State entries that ``sensing.sense_boundary`` appends: rho_bar_w, sin/cos alpha_w (, sin/cos beta_w)."""
+    return 5 if dim == 3 else 3
+
+
 @dataclass
 class AreaConfig:
     """The mission area [0, x_max] x [0, y_max] (x [0, z_max]); Eq. (14) and (22) use the maxima."""
@@ -75,6 +80,10 @@ class SensingConfig:
     rho_c: float = 1.0  # collision radius, Eq. (17)
     rho_s: float = 3.0  # safe distance, Eq. (26)
     event_flags: EventFlags = EventFlags.memoryless
+    # Not in the paper (False keeps Eq. (24) exact): the sonar also reports the nearest point of the
+    # mission area's boundary within rho_max, appended to the state as rho_bar_w, sin/cos alpha_w
+    # (and sin/cos beta_w in 3D) -- see etsac.sim.state.boundary_terms.
+    sense_boundary: bool = False
 
 
 @dataclass
@@ -136,7 +145,8 @@ class ScenarioConfig:
 
     @property
     def state_dim(self) -> int:
-        return 26 if self.dim == 3 else 17
+        paper = 26 if self.dim == 3 else 17
+        return paper + (boundary_state_size(self.dim) if self.sensing.sense_boundary else 0)
 
     @property
     def action_dim(self) -> int:

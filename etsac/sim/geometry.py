@@ -173,3 +173,35 @@ def nearest_obstacle(
     rho_nearest = best + best_radius
     seen = bearing(to_body_frame(tuple(best_delta), attitude), rho_nearest)  # Eq. (5)-(8)
     return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving)
+
+
+def nearest_wall(position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]) -> tuple[torch.Tensor, tuple[torch.Tensor, ...]]:
+    """The nearest point of the mission area's boundary, for vehicles inside the box [0, area_max].
+
+    Not in the paper (``sensing.sense_boundary``). The nearest boundary point of a point inside a
+    box is its projection onto the nearest face, so the offset to it lies along one axis.
+
+    Args:
+        position: vehicle position columns (x, y(, z)), each (N,), m, earth frame.
+        area_max: the box's upper corner (x_max, y_max(, z_max)), m.
+
+    Returns:
+        ``(distance, delta)``: (N,) distance to the nearest face (m, 0 on or outside the boundary)
+        and the earth-frame offset columns from the vehicle to that face's nearest point, each (N,).
+    """
+    best = None
+    best_axis = best_sign = None
+    for axis, (coordinate, upper) in enumerate(zip(position, area_max)):
+        for sign, gap in ((-1.0, coordinate), (1.0, upper - coordinate)):  # the lower face, then the upper
+            gap = gap.clamp(min=0.0)
+            if best is None:
+                best = gap
+                best_axis = torch.zeros(gap.shape, dtype=torch.int64, device=gap.device)
+                best_sign = torch.full_like(gap, sign)
+                continue
+            closer = gap < best
+            best = torch.where(closer, gap, best)
+            best_axis = torch.where(closer, axis, best_axis)
+            best_sign = torch.where(closer, sign, best_sign)
+    delta = tuple(torch.where(best_axis == axis, best_sign * best, torch.zeros_like(best)) for axis in range(len(position)))
+    return best, delta

@@ -5,6 +5,9 @@ sin/cos beta_o, sin/cos alpha_o, rho_b, sin/cos beta_b, sin/cos alpha_b, A_0, A_
 2D order: v_x, v_y, r, x, y, sin/cos psi, E_d, E_r, rho_o, sin/cos alpha_o, rho_b,
 sin/cos alpha_b, A_0, A_1.
 
+With ``sensing.sense_boundary`` (etsac's extension, not the paper's) the nearest boundary point's
+terms follow: rho_w, sin/cos beta_w (3D only), sin/cos alpha_w -- 31 values in 3D, 20 in 2D.
+
 Pure functions of tensors of shape (N,) unless stated; distances in m, angles in rad.
 """
 
@@ -16,7 +19,7 @@ import torch
 
 from etsac.sim.config import SensingConfig
 from etsac.sim.dynamics import stack_columns
-from etsac.sim.geometry import Attitude, Bearing, NearestObstacle
+from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, bearing, to_body_frame
 
 STATE_NAMES_3D = (
     "v_x", "v_y", "v_z", "q", "r", "x", "y", "z", "sin_theta", "cos_theta", "sin_psi", "cos_psi",
@@ -29,9 +32,47 @@ STATE_NAMES_2D = (
 )  # fmt: skip
 
 
-def state_names(dim: int) -> tuple[str, ...]:
-    """Names of the state entries, in order, for ``dim`` = 2 or 3."""
-    return STATE_NAMES_3D if dim == 3 else STATE_NAMES_2D
+BOUNDARY_NAMES_3D = ("rho_w", "sin_beta_w", "cos_beta_w", "sin_alpha_w", "cos_alpha_w")
+BOUNDARY_NAMES_2D = ("rho_w", "sin_alpha_w", "cos_alpha_w")
+
+
+def state_names(dim: int, sense_boundary: bool = False) -> tuple[str, ...]:
+    """Names of the state entries, in order, for ``dim`` = 2 or 3 (and ``sensing.sense_boundary``)."""
+    names = STATE_NAMES_3D if dim == 3 else STATE_NAMES_2D
+    if sense_boundary:
+        names = names + (BOUNDARY_NAMES_3D if dim == 3 else BOUNDARY_NAMES_2D)
+    return names
+
+
+def boundary_terms(
+    distance: torch.Tensor, delta: tuple[torch.Tensor, ...], attitude: Attitude, sensing: SensingConfig
+) -> tuple[torch.Tensor, ...]:
+    """The boundary's state entries of ``sensing.sense_boundary`` (not in the paper), as (N,) columns.
+
+    The nearest boundary point (``geometry.nearest_wall``) is reported like an obstacle: within
+    the detection range rho_max its normalised distance rho_bar_w = distance / rho_max and its
+    bearing's sines and cosines (Eq. (5)-(8) applied to that point); beyond it the undetected
+    values of Eq. (17)-(21): rho_bar_w = 1, alpha_w = pi, beta_w = pi/2.
+
+    Args:
+        distance: (N,) distance to the nearest face, m. delta: earth-frame offset columns to it.
+        attitude: the vehicle's pitch and yaw.
+
+    Returns:
+        ``(rho_bar_w, sin_beta_w, cos_beta_w, sin_alpha_w, cos_alpha_w)`` in 3D, without the beta
+        pair in 2D.
+    """
+    detected = distance <= sensing.rho_max
+    seen = bearing(to_body_frame(delta, attitude), distance)
+
+    def pick(when_detected: torch.Tensor, otherwise: float) -> torch.Tensor:
+        return torch.where(detected, when_detected, torch.full_like(distance, otherwise))
+
+    rho_bar_w = torch.clamp(distance / sensing.rho_max, max=1.0)
+    columns = (rho_bar_w,)
+    if seen.beta is not None:
+        columns += (pick(seen.sin_beta, 1.0), pick(seen.cos_beta, 0.0))
+    return columns + (pick(seen.sin_alpha, 0.0), pick(seen.cos_alpha, -1.0))
 
 
 def event_flags(surface_nearest: torch.Tensor, sensing: SensingConfig) -> tuple[torch.Tensor, torch.Tensor]:
@@ -101,6 +142,7 @@ def assemble_state(
     target: Bearing,
     flags_a: torch.Tensor,
     attitude: Attitude,
+    boundary: tuple[torch.Tensor, ...] = (),
 ) -> torch.Tensor:
     """Eq. (24): the state vector, shape (N, 26) in 3D or (N, 17) in 2D.
 
@@ -110,6 +152,8 @@ def assemble_state(
             (``obstacle_terms``); target: the target's bearing (Eq. (23)).
         flags_a: (N, 2) terminal flags A of Table 1 (float 0/1).
         attitude: cosines and sines of the vehicle's pitch and yaw.
+        boundary: the (N,) columns of ``boundary_terms`` to append (``sensing.sense_boundary``),
+            or nothing for the paper's state.
     """
     cp, sp = attitude.cos_psi, attitude.sin_psi
     if dim == 3:
@@ -148,4 +192,4 @@ def assemble_state(
             target.sin_alpha, target.cos_alpha,  # Eq. (23)
             flags_a[:, 0], flags_a[:, 1],  # Table 1
         )  # fmt: skip
-    return stack_columns(columns)  # Eq. (24)
+    return stack_columns(columns + tuple(boundary))  # Eq. (24), then etsac's optional boundary terms
