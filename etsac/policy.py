@@ -155,7 +155,7 @@ def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = "b
         agent.load_state_dict(agent_state)
     except (KeyError, RuntimeError, ValueError) as err:
         raise PolicyError(f"checkpoint '{path}' does not match its own agent config: {str(err).splitlines()[0]}") from None
-    actor = agent.actor.requires_grad_(False)
+    actor = agent.policy_actor.requires_grad_(False)  # the averaged actor with agent.actor_average
     return Policy(DeterministicActor(actor), scenario, device, path, checkpoint.get("counters"))
 
 

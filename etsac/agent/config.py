@@ -47,6 +47,10 @@ class SACConfig:
     fused_critic: bool = True  # the twin critics as one batched network (same maths)
     fused_adam: bool = True  # torch's fused/foreach Adam where available (same maths)
     cuda_graph: bool = False  # CUDA only: the update captured once as a CUDA graph, then replayed
+    # Not in the paper (0 keeps it exact): after every actor step an average of the actor's weights
+    # moves towards them by this weight, omega_avg <- omega_avg + w (omega - omega_avg) (Eq. (39)'s
+    # form); the deterministic policy (evaluation, best.pt, exported policies) is the average.
+    actor_average: float = 0.0
 
     def validate(self) -> "SACConfig":
         def need(ok: bool, message: str) -> None:
@@ -67,6 +71,8 @@ class SACConfig:
             need(getattr(self, name) > 0, f"{name} must be positive, got {getattr(self, name)}.")
         need(0 < self.gamma <= 1, f"gamma must be in (0, 1], got {self.gamma}.")
         need(0 < self.tau <= 1, f"tau must be in (0, 1], got {self.tau}.")
+        need(0 <= self.actor_average <= 1,
+             f"actor_average must be in [0, 1] (0: off), got {self.actor_average}.")
         need(self.log_std_min < self.log_std_max,
              f"log_std_min ({self.log_std_min}) must be below log_std_max ({self.log_std_max}).")
         need(self.batch_size >= 1, f"batch_size must be at least 1, got {self.batch_size}.")

@@ -124,6 +124,8 @@ class SAC:
 
     Attributes:
         actor: ``SquashedGaussianActor`` (``forward(state) -> (mean, log_std)``).
+        actor_average: the averaged actor of ``cfg.actor_average``, or ``None`` when that is 0.
+        policy_actor: the actor of the deterministic policy (``actor_average`` if any, else ``actor``).
         critic, critic_target: ``TwinCritic`` or ``FusedTwinCritic`` (``cfg.fused_critic``).
         log_alpha: 0-dim tensor, alpha = exp(log_alpha).
         optimizer_implementation: "fused", "foreach" or "for-loop" (see ``make_adam``).
@@ -149,6 +151,10 @@ class SAC:
         self.alpha_optimizer, _ = make_adam([self.log_alpha], cfg.alpha_lr, cfg.fused_adam)
         self._critic_parameters = list(self.critic.parameters())
         self._target_parameters = list(self.critic_target.parameters())
+        # agent.actor_average (not in the paper): the averaged actor the deterministic policy uses.
+        self.actor_average = copy.deepcopy(self.actor).requires_grad_(False) if cfg.actor_average > 0 else None
+        self._actor_parameters = list(self.actor.parameters())
+        self._average_parameters = list(self.actor_average.parameters()) if self.actor_average is not None else []
         # agent.cuda_graph: the same update, captured once as a CUDA graph and replayed.
         self.graphed_update = (GraphedUpdate(self.update, [self.critic_optimizer, self.actor_optimizer,
                                                            self.alpha_optimizer], self.device)
@@ -159,12 +165,17 @@ class SAC:
         """The temperature alpha = exp(log_alpha), a detached 0-dim tensor."""
         return self.log_alpha.detach().exp()
 
+    @property
+    def policy_actor(self) -> SquashedGaussianActor:
+        """The actor whose tanh(mean) is the deterministic policy: the average when ``cfg.actor_average`` > 0."""
+        return self.actor_average if self.actor_average is not None else self.actor
+
     @torch.no_grad()
     def act(self, state: torch.Tensor, deterministic: bool = False) -> torch.Tensor:
-        """Actions (N, A) in [-1, 1] for states (N, S) (Algorithm 1, lines 12-13): sampled with
-        torch's global RNG, or tanh(mean) when ``deterministic``."""
+        """Actions (N, A) in [-1, 1] for states (N, S) (Algorithm 1, lines 12-13): sampled from the
+        current actor with torch's global RNG, or tanh(mean) of ``policy_actor`` when ``deterministic``."""
         if deterministic:
-            return self.actor.deterministic(state)
+            return self.policy_actor.deterministic(state)
         return self.actor.sample(state)[0]
 
     def update(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
@@ -204,6 +215,8 @@ class SAC:
         self.actor_optimizer.zero_grad(set_to_none=True)
         loss_actor.backward()  # Eq. (43)
         self.actor_optimizer.step()  # Eq. (44)
+        if self.actor_average is not None:  # agent.actor_average, not in the paper
+            soft_update_(self._average_parameters, self._actor_parameters, cfg.actor_average)
 
         # Algorithm 1, line 31: alpha <- alpha - lambda_alpha grad J(alpha), Eq. (47).
         log_prob = log_prob.detach()  # the actor step's log-probs, reused
@@ -239,6 +252,7 @@ class SAC:
             "actor_optimizer": self.actor_optimizer.state_dict(),
             "critic_optimizer": self.critic_optimizer.state_dict(),
             "alpha_optimizer": self.alpha_optimizer.state_dict(),
+            **({"actor_average": self.actor_average.state_dict()} if self.actor_average is not None else {}),
         }
 
     def load_state_dict(self, state: dict) -> None:
@@ -248,6 +262,8 @@ class SAC:
             raise ValueError(f"The saved agent has a {state['critic_layout']} critic but this one is {layout}; "
                              f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it.")
         self.actor.load_state_dict(state["actor"])
+        if self.actor_average is not None:  # a state saved without an average starts one from its actor
+            self.actor_average.load_state_dict(state.get("actor_average", state["actor"]))
         self.critic.load_state_dict(state["critic"])
         self.critic_target.load_state_dict(state["critic_target"])
         with torch.no_grad():
