@@ -170,7 +170,7 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
     ``metadata.json`` (scenario name, dim, state and action sizes, state names) as an extra file:
     ``torch.jit.load(path, _extra_files={"metadata.json": ""})``.
     """
-    from etsac.sim import state_names
+    from etsac.sim.state import scenario_state_names
 
     policy = policy_or_path if isinstance(policy_or_path, Policy) else load_policy(policy_or_path, device=device)
     module = copy.deepcopy(policy.module).cpu().eval().requires_grad_(False)  # a CPU file, whatever the device
@@ -185,7 +185,7 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
         "dim": policy.scenario.dim,
         "state_dim": policy.state_dim,
         "action_dim": policy.action_dim,
-        "state_names": list(state_names(policy.scenario.dim, policy.scenario.sensing.sense_boundary)),
+        "state_names": list(scenario_state_names(policy.scenario)),
         "checkpoint": str(policy.checkpoint) if policy.checkpoint else None,
         "counters": policy.counters,
     }

@@ -59,7 +59,8 @@ class IntegrationConfig:
 
 
 def boundary_state_size(dim: int) -> int:
-    """State entries that ``sensing.sense_boundary`` appends: rho_bar_w, sin/cos alpha_w (, sin/cos beta_w)."""
+    """State entries that ``sensing.sense_boundary`` appends (rho_bar_w, sin/cos alpha_w (, sin/cos beta_w)),
+    and as many for ``sensing.second_obstacle``."""
     return 5 if dim == 3 else 3
 
 
@@ -84,6 +85,11 @@ class SensingConfig:
     # mission area's boundary within rho_max, appended to the state as rho_bar_w, sin/cos alpha_w
     # (and sin/cos beta_w in 3D) -- see etsac.sim.state.boundary_terms.
     sense_boundary: bool = False
+    # Not in the paper (False keeps Eq. (24) exact): the second nearest obstacle (by surface distance)
+    # is also reported, appended as rho_bar_o2, (sin/cos beta_o2,) sin/cos alpha_o2 with Eq. (17)-(21)
+    # applied to it -- see etsac.sim.state.second_obstacle_terms. E_d, E_r and the reward still use
+    # the nearest one only.
+    second_obstacle: bool = False
 
 
 @dataclass
@@ -146,7 +152,8 @@ class ScenarioConfig:
     @property
     def state_dim(self) -> int:
         paper = 26 if self.dim == 3 else 17
-        return paper + (boundary_state_size(self.dim) if self.sensing.sense_boundary else 0)
+        extra = boundary_state_size(self.dim)  # the boundary block and the second obstacle's are the same size
+        return paper + extra * (int(self.sensing.sense_boundary) + int(self.sensing.second_obstacle))
 
     @property
     def action_dim(self) -> int:

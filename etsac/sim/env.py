@@ -29,7 +29,10 @@ from etsac.sim.obstacles import move_obstacles
 from etsac.sim.prefetch import NextEpisodes
 from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
-from etsac.sim.state import assemble_state, boundary_terms, event_flags, obstacle_terms, state_names, target_distance_scale
+from etsac.sim.state import (
+    assemble_state, boundary_terms, event_flags, obstacle_terms, scenario_state_names, second_obstacle_terms,
+    target_distance_scale,
+)
 from etsac.sim.terminal import Outcome, left_area, terminal_flags
 
 
@@ -37,7 +40,8 @@ class AUVEnv:
     """N AUVs stepped together. Create with ``etsac.sim.make_env``.
 
     Attributes:
-        num_envs: N. state_dim: 26 (3D) or 17 (2D), +5 / +3 with ``sensing.sense_boundary``. action_dim: 3 or 2.
+        num_envs: N. state_dim: 26 (3D) or 17 (2D), +5 / +3 for each of ``sensing.sense_boundary`` and
+            ``sensing.second_obstacle``. action_dim: 3 or 2.
         eta: (N, 5|3) poses; nu: (N, 5|3) body velocities; scene: the obstacles and targets.
         step_count: (N,) steps in the current episode; episode: (N,) episodes started per vehicle.
 
@@ -63,7 +67,7 @@ class AUVEnv:
         self.seed = seed
         self.state_dim = cfg.state_dim
         self.action_dim = cfg.action_dim
-        self.state_names = state_names(self.dim, cfg.sensing.sense_boundary)
+        self.state_names = scenario_state_names(cfg)
         self.slots = cfg.obstacle_slots
         tau_max = cfg.vehicle.tau_max
         tau = tau_max if self.dim == 3 else (tau_max[0], tau_max[2])  # 2D: tau_u, tau_r
@@ -279,7 +283,7 @@ def observe(
     attitude = Attitude.of(pose[3] if dim == 3 else None, pose[-1])
     nearest = nearest_obstacle(
         position, attitude, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active,
-        scene.obstacle_moving, sensing.rho_c,
+        scene.obstacle_moving, sensing.rho_c, second=sensing.second_obstacle,
     )  # fmt: skip
     e_d, e_r = event_flags(nearest.surface, sensing)  # Eq. (16), (26)
     flags = torch.stack((e_d, e_r), dim=-1)
@@ -297,13 +301,15 @@ def observe(
             nearest.hit_static, nearest.hit_moving, left_area(position, cfg.area_max),
             target.rho <= scene.target_radius, step_count >= cfg.max_steps, eta.dtype,
         )  # fmt: skip
-    boundary = ()
-    if sensing.sense_boundary:  # etsac's optional extension, not the paper's state
-        boundary = boundary_terms(*nearest_wall(position, cfg.area_max), attitude, sensing)
+    extra = ()  # etsac's optional sensing blocks, not the paper's state
+    if sensing.sense_boundary:
+        extra += boundary_terms(*nearest_wall(position, cfg.area_max), attitude, sensing)
+    if sensing.second_obstacle:
+        extra += second_obstacle_terms(nearest.second, sensing)
     v = cfg.vehicle
     state = assemble_state(
         dim, eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, e_d, e_r, rho_bar_o, obstacle,
-        rho_bar_b, target, flags_a, attitude, boundary,
+        rho_bar_b, target, flags_a, attitude, extra,
     )  # fmt: skip
     components = None
     if action is not None:

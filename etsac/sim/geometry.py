@@ -126,6 +126,7 @@ class NearestObstacle:
     bearing: Bearing
     hit_static: torch.Tensor
     hit_moving: torch.Tensor
+    second: "NearestObstacle | None" = None  # the second nearest (``second=True``), same fields
 
 
 def nearest_obstacle(
@@ -136,6 +137,7 @@ def nearest_obstacle(
     active: torch.Tensor,
     moving: torch.Tensor,
     rho_c: float,
+    second: bool = False,
 ) -> NearestObstacle:
     """Find each vehicle's nearest obstacle by surface distance rho - phi_o and test collisions.
 
@@ -149,6 +151,9 @@ def nearest_obstacle(
         center: (N, K, d) obstacle centres, m. radius: (N, K) radii phi_o, m.
         active: (N, K) bool, slots that hold an obstacle. moving: (N, K) bool.
         rho_c: collision radius, m.
+        second: also find the second nearest by surface distance (``sensing.second_obstacle``, not
+            in the paper); it is returned in the ``second`` field (its surface is +inf when a
+            vehicle has fewer than two obstacles; its collision fields repeat the nearest's).
     """
     dim, ref = len(position), position[0]
     inf = torch.full_like(ref, float("inf"))
@@ -158,6 +163,10 @@ def nearest_obstacle(
     best_delta = [torch.zeros_like(ref) for _ in range(dim)]
     hit_static = torch.zeros(ref.shape, dtype=torch.bool, device=ref.device)
     hit_moving = torch.zeros_like(hit_static)
+    if second:
+        second_best, second_radius = inf, torch.zeros_like(ref)
+        second_index = torch.zeros_like(best_index)
+        second_delta = [torch.zeros_like(ref) for _ in range(dim)]
     for k in range(center.shape[1]):  # K is small (a handful of obstacles): loop over slots
         delta = [center[:, k, i] - position[i] for i in range(dim)]
         rho = torch.sqrt(sum(d * d for d in delta))  # Eq. (6)
@@ -166,13 +175,24 @@ def nearest_obstacle(
         hit_moving = hit_moving | (colliding & moving[:, k])
         hit_static = hit_static | (colliding & ~moving[:, k])
         closer = surface < best
+        if second:  # the old nearest moves down to second, or slot k takes second place
+            runner_up = ~closer & (surface < second_best)
+            second_best = torch.where(closer, best, torch.where(runner_up, surface, second_best))
+            second_radius = torch.where(closer, best_radius, torch.where(runner_up, radius[:, k], second_radius))
+            second_index = torch.where(closer, best_index, torch.where(runner_up, k, second_index))
+            second_delta = [torch.where(closer, b, torch.where(runner_up, d, s2))
+                            for d, b, s2 in zip(delta, best_delta, second_delta)]  # fmt: skip
         best = torch.where(closer, surface, best)
         best_radius = torch.where(closer, radius[:, k], best_radius)
         best_index = torch.where(closer, k, best_index)
         best_delta = [torch.where(closer, d, b) for d, b in zip(delta, best_delta)]
     rho_nearest = best + best_radius
     seen = bearing(to_body_frame(tuple(best_delta), attitude), rho_nearest)  # Eq. (5)-(8)
-    return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving)
+    runner = None
+    if second:
+        seen_second = bearing(to_body_frame(tuple(second_delta), attitude), second_best + second_radius)
+        runner = NearestObstacle(second_best, second_radius, second_index, seen_second, hit_static, hit_moving)
+    return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving, runner)
 
 
 def nearest_wall(position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]) -> tuple[torch.Tensor, tuple[torch.Tensor, ...]]:

@@ -6,7 +6,9 @@ sin/cos beta_o, sin/cos alpha_o, rho_b, sin/cos beta_b, sin/cos alpha_b, A_0, A_
 sin/cos alpha_b, A_0, A_1.
 
 With ``sensing.sense_boundary`` (etsac's extension, not the paper's) the nearest boundary point's
-terms follow: rho_w, sin/cos beta_w (3D only), sin/cos alpha_w -- 31 values in 3D, 20 in 2D.
+terms follow: rho_w, sin/cos beta_w (3D only), sin/cos alpha_w (5 values in 3D, 3 in 2D); then,
+with ``sensing.second_obstacle`` (also not the paper's), the second nearest obstacle's rho_o2,
+sin/cos beta_o2 (3D only), sin/cos alpha_o2.
 
 Pure functions of tensors of shape (N,) unless stated; distances in m, angles in rad.
 """
@@ -34,14 +36,38 @@ STATE_NAMES_2D = (
 
 BOUNDARY_NAMES_3D = ("rho_w", "sin_beta_w", "cos_beta_w", "sin_alpha_w", "cos_alpha_w")
 BOUNDARY_NAMES_2D = ("rho_w", "sin_alpha_w", "cos_alpha_w")
+SECOND_NAMES_3D = ("rho_o2", "sin_beta_o2", "cos_beta_o2", "sin_alpha_o2", "cos_alpha_o2")
+SECOND_NAMES_2D = ("rho_o2", "sin_alpha_o2", "cos_alpha_o2")
 
 
-def state_names(dim: int, sense_boundary: bool = False) -> tuple[str, ...]:
-    """Names of the state entries, in order, for ``dim`` = 2 or 3 (and ``sensing.sense_boundary``)."""
+def state_names(dim: int, sense_boundary: bool = False, second_obstacle: bool = False) -> tuple[str, ...]:
+    """Names of the state entries, in order, for ``dim`` = 2 or 3 (and the optional sensing blocks)."""
     names = STATE_NAMES_3D if dim == 3 else STATE_NAMES_2D
     if sense_boundary:
         names = names + (BOUNDARY_NAMES_3D if dim == 3 else BOUNDARY_NAMES_2D)
+    if second_obstacle:
+        names = names + (SECOND_NAMES_3D if dim == 3 else SECOND_NAMES_2D)
     return names
+
+
+def scenario_state_names(cfg) -> tuple[str, ...]:
+    """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks)."""
+    return state_names(cfg.dim, cfg.sensing.sense_boundary, cfg.sensing.second_obstacle)
+
+
+def second_obstacle_terms(second: NearestObstacle, sensing: SensingConfig) -> tuple[torch.Tensor, ...]:
+    """The second nearest obstacle's state entries of ``sensing.second_obstacle`` (not in the paper).
+
+    Eq. (16)-(21) applied to the second nearest obstacle by surface distance, with its own
+    detection test: ``(rho_bar_o2, sin_beta_o2, cos_beta_o2, sin_alpha_o2, cos_alpha_o2)`` in 3D,
+    without the beta pair in 2D, each (N,); the undetected values beyond rho_max.
+    """
+    e_d2 = (second.surface <= sensing.rho_max).to(second.radius.dtype)  # Eq. (16) for this obstacle
+    rho_bar, seen = obstacle_terms(e_d2, second, sensing)
+    columns = (rho_bar,)
+    if seen.beta is not None:
+        columns += (seen.sin_beta, seen.cos_beta)
+    return columns + (seen.sin_alpha, seen.cos_alpha)
 
 
 def boundary_terms(
@@ -142,7 +168,7 @@ def assemble_state(
     target: Bearing,
     flags_a: torch.Tensor,
     attitude: Attitude,
-    boundary: tuple[torch.Tensor, ...] = (),
+    extra: tuple[torch.Tensor, ...] = (),
 ) -> torch.Tensor:
     """Eq. (24): the state vector, shape (N, 26) in 3D or (N, 17) in 2D.
 
@@ -152,8 +178,9 @@ def assemble_state(
             (``obstacle_terms``); target: the target's bearing (Eq. (23)).
         flags_a: (N, 2) terminal flags A of Table 1 (float 0/1).
         attitude: cosines and sines of the vehicle's pitch and yaw.
-        boundary: the (N,) columns of ``boundary_terms`` to append (``sensing.sense_boundary``),
-            or nothing for the paper's state.
+        extra: (N,) columns to append -- those of ``boundary_terms`` (``sensing.sense_boundary``)
+            and then ``second_obstacle_terms`` (``sensing.second_obstacle``) -- or nothing for the
+            paper's state.
     """
     cp, sp = attitude.cos_psi, attitude.sin_psi
     if dim == 3:
@@ -192,4 +219,4 @@ def assemble_state(
             target.sin_alpha, target.cos_alpha,  # Eq. (23)
             flags_a[:, 0], flags_a[:, 1],  # Table 1
         )  # fmt: skip
-    return stack_columns(columns + tuple(boundary))  # Eq. (24), then etsac's optional boundary terms
+    return stack_columns(columns + tuple(extra))  # Eq. (24), then etsac's optional sensing blocks

@@ -5,14 +5,21 @@ from __future__ import annotations
 import pytest
 import torch
 
-from etsac.sim import make_env
+from etsac.sim import make_env, scenario_config
+
+
+def _scenario(name: str, extended: bool):
+    """The scenario, with etsac's optional sensing blocks (boundary, second obstacle) when ``extended``."""
+    cfg = scenario_config(name)
+    cfg.sensing.sense_boundary = cfg.sensing.second_obstacle = extended
+    return cfg
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("scenario", ["dynamic2d", "dynamic3d"])
-def test_compiled_step_equals_eager(scenario):
-    eager = make_env(scenario, 16, seed=3)
-    fast = make_env(scenario, 16, seed=3, compile=True)
+@pytest.mark.parametrize("scenario, extended", [("dynamic2d", False), ("dynamic3d", False), ("dynamic3d", True)])
+def test_compiled_step_equals_eager(scenario, extended):
+    eager = make_env(_scenario(scenario, extended), 16, seed=3)
+    fast = make_env(_scenario(scenario, extended), 16, seed=3, compile=True)
     state_e, state_f = eager.reset(), fast.reset()
     generator = torch.Generator().manual_seed(0)
     for _ in range(60):
