@@ -111,6 +111,18 @@ def sb3_kwargs(config: dict) -> dict:
     )
 
 
+def refuse_incomparable(agent: dict) -> None:
+    """Stop with one sentence when an etsac run's agent config has no Stable-Baselines3 equivalent."""
+    rates = {agent["actor_lr"], agent["critic_lr"], agent["alpha_lr"]}
+    if len(rates) != 1:
+        raise SystemExit(f"SB3 SAC has one learning rate; the etsac run uses three different ones {sorted(rates)}.")
+    if (agent["log_std_min"], agent["log_std_max"]) != (-20.0, 2.0):
+        raise SystemExit("SB3 SAC clamps log sigma to [-20, 2]; the etsac run uses other bounds.")
+    if agent.get("actor_average", 0.0):
+        raise SystemExit(f"SB3 SAC has no averaged actor and the etsac run evaluates one (agent.actor_average="
+                         f"{agent['actor_average']}); compare a run trained with agent.actor_average=0.")
+
+
 def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     """Train SB3 SAC with the config of etsac run ``run_dir`` for as many env steps as that run's
     last evaluation; write eval.csv, model.zip, run.json and SB3's own progress.csv."""
@@ -125,12 +137,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     from etsac.sim import scenario_config
 
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
-    agent = config["agent"]
-    rates = {agent["actor_lr"], agent["critic_lr"], agent["alpha_lr"]}
-    if len(rates) != 1:
-        raise SystemExit(f"SB3 SAC has one learning rate; the etsac run uses three different ones {sorted(rates)}.")
-    if (agent["log_std_min"], agent["log_std_max"]) != (-20.0, 2.0):
-        raise SystemExit("SB3 SAC clamps log sigma to [-20, 2]; the etsac run uses other bounds.")
+    refuse_incomparable(config["agent"])
     torch.set_num_threads(int(config.get("torch_threads") or 1))
     torch.manual_seed(config["seed"])
     scenario = scenario_config(config["scenario"])

@@ -53,3 +53,14 @@ def test_compared_at_the_transitions_of_the_last_evaluation(tmp_path):
     (tmp_path / "eval.csv").write_text("step,env_steps,wall_time\n0,0,1.0\n10000,625,9.0\n")
     assert module._evaluated_steps(tmp_path) == 10_000  # the step column is C, not the vector steps
     assert not module._finished(tmp_path)
+
+
+def test_settings_sb3_lacks_are_refused_with_one_sentence():
+    import pytest
+
+    module = _module()
+    module.refuse_incomparable(_config()["agent"])  # the paper's agent is comparable
+    for agent, words in ((dict(actor_lr=1e-4), "one learning rate"), (dict(log_std_min=-5.0), "log sigma"),
+                         (dict(actor_average=0.001), "no averaged actor")):  # fmt: skip
+        with pytest.raises(SystemExit, match=words):
+            module.refuse_incomparable(_config(**agent)["agent"])
