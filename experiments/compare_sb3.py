@@ -22,8 +22,9 @@ For every scenario and seed:
     python experiments/compare_sb3.py --scenarios static2d --etsac-runs runs/paper/static2d/seed0 --out runs/sb3
     python experiments/compare_sb3.py --scenarios static2d --seeds 0 --preset fast -- total_steps=200000
 
-Arguments after ``--`` are passed to the etsac runs trained here; SB3 follows the run's resolved
-config whatever it is. Two differences stay, by construction of SB3 and written into the report:
+Arguments after ``--`` are passed to the etsac runs trained here, with ``agent.actor_average=0``
+added unless given (SB3 SAC has no averaged actor; a run that has one is refused); SB3 follows the
+run's resolved config otherwise. Two differences stay, by construction of SB3 and written into the report:
 SB3 updates the temperature first in each gradient step (Algorithm 1 updates Q, then pi, then
 alpha), and its temperature loss is written in log alpha; before learning starts SB3 would act
 uniformly at random, which ``--sb3-warmup policy`` (the default) replaces by its own policy's
@@ -109,6 +110,14 @@ def sb3_kwargs(config: dict) -> dict:
                            activation_fn={"relu": torch.nn.ReLU, "tanh": torch.nn.Tanh, "elu": torch.nn.ELU}[agent["activation"]],
                            n_critics=2),  # fmt: skip
     )
+
+
+def comparable_overrides(overrides: list[str]) -> list[str]:
+    """The etsac overrides for a run trained here: ``agent.actor_average=0`` is added (the `fast` preset
+    averages the actor, which SB3 SAC cannot) unless the user set it; a non-zero value is refused later."""
+    if any(o.split("=", 1)[0].lstrip("+") == "agent.actor_average" for o in overrides):
+        return list(overrides)
+    return [*overrides, "agent.actor_average=0"]
 
 
 def refuse_incomparable(agent: dict) -> None:
@@ -301,7 +310,8 @@ def main() -> None:
             raise SystemExit(f"etsac run '{etsac_dir}' has no config.yaml and evaluations to compare against.")
         if not given and not _finished(etsac_dir):
             command = [sys.executable, "-m", "etsac.train", f"scenario={scenario}", f"seed={seed}",
-                       f"preset={args.preset}", "progress=false", f"hydra.run.dir={etsac_dir}", *args.overrides]  # fmt: skip
+                       f"preset={args.preset}", "progress=false", f"hydra.run.dir={etsac_dir}",
+                       *comparable_overrides(args.overrides)]  # fmt: skip
             code = _run(command, out / f"etsac-{scenario}-seed{seed}.log")
             print(f"etsac {scenario} seed {seed}: exit {code}", flush=True)
         if _sb3_done(sb3_dir) and not args.retrain_sb3:

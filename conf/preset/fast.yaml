@@ -2,8 +2,11 @@
 # Wall clock on a small CPU (see docs/configuration.md, "Presets"): 16 vehicles per vector step,
 # 4 updates per vector step (1 update per 4 transitions), learning from 5,000 / 10,000
 # transitions instead of a full buffer, bootstrapping through the step limit, a lower initial
-# temperature, and the optional progress reward r_p (0.1 per metre towards the target; not in the
-# paper, which the `paper` preset keeps exact). Success is measured the same way under both.
+# temperature, and four things that are not in the paper, which the `paper` preset keeps exact:
+# the progress reward r_p (0.1 per metre towards the target), the nearest boundary point and the
+# second nearest obstacle in the state, an averaged actor as the deterministic policy, and two
+# hidden layers of 256 in the actor and the critics (Table 2: 320-320-160 and 320-320-160-80).
+# Success is measured the same way under both presets.
 preset: fast
 num_envs: 16
 agent:
@@ -11,6 +14,12 @@ agent:
   updates_per_step: 4
   bootstrap_on_truncation: true
   init_alpha: 0.1
+  actor_average: 0.0005
+  actor_hidden: [256, 256]
+  critic_hidden: [256, 256]
 scenario:
   reward:
     progress_weight: 0.1
+  sensing:
+    sense_boundary: true
+    second_obstacle: true

@@ -64,3 +64,9 @@ def test_settings_sb3_lacks_are_refused_with_one_sentence():
                          (dict(actor_average=0.001), "no averaged actor")):  # fmt: skip
         with pytest.raises(SystemExit, match=words):
             module.refuse_incomparable(_config(**agent)["agent"])
+
+
+def test_runs_trained_for_a_comparison_do_not_average_the_actor():
+    module = _module()
+    assert module.comparable_overrides(["total_steps=1000"]) == ["total_steps=1000", "agent.actor_average=0"]
+    assert module.comparable_overrides(["agent.actor_average=0.1"]) == ["agent.actor_average=0.1"]  # then refused

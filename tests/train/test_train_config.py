@@ -60,9 +60,21 @@ def test_fast_preset(scenario):
     assert cfg.agent.bootstrap_on_truncation is True
     assert 0 < cfg.agent.learning_starts < cfg.agent.buffer_capacity
     assert cfg.agent.learning_starts == (5_000 if "2d" in scenario else 10_000)
-    # everything Table 2 fixes is unchanged
+    # batch and buffer as Table 2 fixes them; the smaller networks and the extensions not in the paper
     assert cfg.agent.batch_size == PAPER[scenario][1]
     assert cfg.agent.buffer_capacity == PAPER[scenario][0]
+    assert cfg.agent.actor_hidden == cfg.agent.critic_hidden == [256, 256]
+    assert cfg.agent.actor_average == 0.0005
+    assert cfg.scenario.sensing.sense_boundary and cfg.scenario.sensing.second_obstacle
+    assert cfg.scenario.reward.progress_weight == 0.1
+    assert cfg.scenario.state_dim == (23 if "2d" in scenario else 36)
+
+
+def test_paper_preset_keeps_the_paper_state_and_policy():
+    cfg = train_config(compose_config(["scenario=dynamic3d"]))
+    assert not cfg.scenario.sensing.sense_boundary and not cfg.scenario.sensing.second_obstacle
+    assert cfg.agent.actor_average == 0.0 and cfg.scenario.state_dim == 26
+    assert cfg.agent.actor_hidden == [320, 320, 160] and cfg.agent.critic_hidden == [320, 320, 160, 80]
 
 
 def test_config_round_trips_through_a_plain_dict():
