@@ -90,6 +90,10 @@ class SensingConfig:
     # applied to it -- see etsac.sim.state.second_obstacle_terms. E_d, E_r and the reward still use
     # the nearest one only.
     second_obstacle: bool = False
+    # Not in the paper (False keeps Eq. (24) exact): the nearest obstacle's velocity in the body frame,
+    # over v_max, appended (2 entries in 2D, 3 in 3D; 0 when it is not detected) -- see
+    # etsac.sim.state.obstacle_velocity_terms.
+    obstacle_velocity: bool = False
 
 
 @dataclass
@@ -153,7 +157,8 @@ class ScenarioConfig:
     def state_dim(self) -> int:
         paper = 26 if self.dim == 3 else 17
         extra = boundary_state_size(self.dim)  # the boundary block and the second obstacle's are the same size
-        return paper + extra * (int(self.sensing.sense_boundary) + int(self.sensing.second_obstacle))
+        blocks = paper + extra * (int(self.sensing.sense_boundary) + int(self.sensing.second_obstacle))
+        return blocks + (self.dim if self.sensing.obstacle_velocity else 0)
 
     @property
     def action_dim(self) -> int:

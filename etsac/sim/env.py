@@ -30,8 +30,8 @@ from etsac.sim.prefetch import NextEpisodes
 from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
 from etsac.sim.state import (
-    assemble_state, boundary_terms, event_flags, obstacle_terms, scenario_state_names, second_obstacle_terms,
-    target_distance_scale,
+    assemble_state, boundary_terms, event_flags, obstacle_terms, obstacle_velocity_terms, scenario_state_names,
+    second_obstacle_terms, target_distance_scale,
 )
 from etsac.sim.terminal import Outcome, left_area, terminal_flags
 
@@ -307,6 +307,10 @@ def observe(
     if sensing.second_obstacle:
         extra += second_obstacle_terms(nearest.second, sensing)
     v = cfg.vehicle
+    if sensing.obstacle_velocity:
+        index = nearest.index[:, None, None].expand(-1, 1, dim)
+        velocity = scene.obstacle_velocity.gather(1, index)[:, 0]  # (M, d) of the nearest obstacle
+        extra += obstacle_velocity_terms(e_d, velocity, attitude, v.v_max)
     state = assemble_state(
         dim, eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, e_d, e_r, rho_bar_o, obstacle,
         rho_bar_b, target, flags_a, attitude, extra,

@@ -8,7 +8,8 @@ sin/cos alpha_b, A_0, A_1.
 With ``sensing.sense_boundary`` (etsac's extension, not the paper's) the nearest boundary point's
 terms follow: rho_w, sin/cos beta_w (3D only), sin/cos alpha_w (5 values in 3D, 3 in 2D); then,
 with ``sensing.second_obstacle`` (also not the paper's), the second nearest obstacle's rho_o2,
-sin/cos beta_o2 (3D only), sin/cos alpha_o2.
+sin/cos beta_o2 (3D only), sin/cos alpha_o2; then, with ``sensing.obstacle_velocity`` (not the
+paper's either), the nearest obstacle's body-frame velocity u_o, v_o (, w_o) over v_max.
 
 Pure functions of tensors of shape (N,) unless stated; distances in m, angles in rad.
 """
@@ -40,19 +41,40 @@ SECOND_NAMES_3D = ("rho_o2", "sin_beta_o2", "cos_beta_o2", "sin_alpha_o2", "cos_
 SECOND_NAMES_2D = ("rho_o2", "sin_alpha_o2", "cos_alpha_o2")
 
 
-def state_names(dim: int, sense_boundary: bool = False, second_obstacle: bool = False) -> tuple[str, ...]:
+def state_names(
+    dim: int, sense_boundary: bool = False, second_obstacle: bool = False, obstacle_velocity: bool = False
+) -> tuple[str, ...]:
     """Names of the state entries, in order, for ``dim`` = 2 or 3 (and the optional sensing blocks)."""
     names = STATE_NAMES_3D if dim == 3 else STATE_NAMES_2D
     if sense_boundary:
         names = names + (BOUNDARY_NAMES_3D if dim == 3 else BOUNDARY_NAMES_2D)
     if second_obstacle:
         names = names + (SECOND_NAMES_3D if dim == 3 else SECOND_NAMES_2D)
+    if obstacle_velocity:
+        names = names + ("u_o", "v_o", "w_o")[:dim]
     return names
 
 
 def scenario_state_names(cfg) -> tuple[str, ...]:
     """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks)."""
-    return state_names(cfg.dim, cfg.sensing.sense_boundary, cfg.sensing.second_obstacle)
+    s = cfg.sensing
+    return state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity)
+
+
+def obstacle_velocity_terms(
+    e_d: torch.Tensor, velocity: torch.Tensor, attitude: Attitude, v_max: float
+) -> tuple[torch.Tensor, ...]:
+    """The nearest obstacle's velocity for ``sensing.obstacle_velocity`` (not in the paper).
+
+    Args:
+        e_d: (N,) its detection flag, Eq. (16). velocity: (N, d) its earth-frame velocity, m/s
+            (0 for a static obstacle). attitude: the vehicle's pitch and yaw. v_max: m/s.
+
+    Returns:
+        The body-frame components (Eq. (5)'s rotation) over v_max, each (N,); 0 when not detected.
+    """
+    body = to_body_frame(tuple(velocity.unbind(-1)), attitude)
+    return tuple(torch.where(e_d > 0, b / v_max, torch.zeros_like(b)) for b in body)
 
 
 def second_obstacle_terms(second: NearestObstacle, sensing: SensingConfig) -> tuple[torch.Tensor, ...]:
