@@ -41,7 +41,7 @@ class AUVEnv:
 
     Attributes:
         num_envs: N. state_dim: 26 (3D) or 17 (2D), +5 / +3 for each of ``sensing.sense_boundary`` and
-            ``sensing.second_obstacle``. action_dim: 3 or 2.
+            ``sensing.second_obstacle``, +3 / +2 for ``sensing.obstacle_velocity``. action_dim: 3 or 2.
         eta: (N, 5|3) poses; nu: (N, 5|3) body velocities; scene: the obstacles and targets.
         step_count: (N,) steps in the current episode; episode: (N,) episodes started per vehicle.
 
