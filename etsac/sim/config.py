@@ -58,12 +58,6 @@ class IntegrationConfig:
         return max(1, int(round(n)))
 
 
-def boundary_state_size(dim: int) -> int:
-    """State entries that ``sensing.sense_boundary`` appends (rho_bar_w, sin/cos alpha_w (, sin/cos beta_w)),
-    and as many for ``sensing.second_obstacle``."""
-    return 5 if dim == 3 else 3
-
-
 @dataclass
 class AreaConfig:
     """The mission area [0, x_max] x [0, y_max] (x [0, z_max]); Eq. (14) and (22) use the maxima."""
@@ -155,10 +149,10 @@ class ScenarioConfig:
 
     @property
     def state_dim(self) -> int:
-        paper = 26 if self.dim == 3 else 17
-        extra = boundary_state_size(self.dim)  # the boundary block and the second obstacle's are the same size
-        blocks = paper + extra * (int(self.sensing.sense_boundary) + int(self.sensing.second_obstacle))
-        return blocks + (self.dim if self.sensing.obstacle_velocity else 0)
+        """26 (3D) or 17 (2D), plus etsac's optional sensing blocks: the length of the state's names."""
+        from etsac.sim.state import scenario_state_names  # the state module imports this one
+
+        return len(scenario_state_names(self))
 
     @property
     def action_dim(self) -> int:

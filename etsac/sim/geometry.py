@@ -209,17 +209,13 @@ def nearest_wall(position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]
         ``(distance, delta)``: (N,) distance to the nearest face (m, 0 on or outside the boundary)
         and the earth-frame offset columns from the vehicle to that face's nearest point, each (N,).
     """
-    best = None
-    best_axis = best_sign = None
+    best = torch.full_like(position[0], float("inf"))
+    best_axis = torch.zeros(best.shape, dtype=torch.int64, device=best.device)
+    best_sign = torch.zeros_like(best)
     for axis, (coordinate, upper) in enumerate(zip(position, area_max)):
         for sign, gap in ((-1.0, coordinate), (1.0, upper - coordinate)):  # the lower face, then the upper
             gap = gap.clamp(min=0.0)
-            if best is None:
-                best = gap
-                best_axis = torch.zeros(gap.shape, dtype=torch.int64, device=gap.device)
-                best_sign = torch.full_like(gap, sign)
-                continue
-            closer = gap < best
+            closer = gap < best  # ties keep the earlier face
             best = torch.where(closer, gap, best)
             best_axis = torch.where(closer, axis, best_axis)
             best_sign = torch.where(closer, sign, best_sign)

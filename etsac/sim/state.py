@@ -85,11 +85,14 @@ def second_obstacle_terms(second: NearestObstacle, sensing: SensingConfig) -> tu
     without the beta pair in 2D, each (N,); the undetected values beyond rho_max.
     """
     e_d2 = (second.surface <= sensing.rho_max).to(second.radius.dtype)  # Eq. (16) for this obstacle
-    rho_bar, seen = obstacle_terms(e_d2, second, sensing)
-    columns = (rho_bar,)
-    if seen.beta is not None:
-        columns += (seen.sin_beta, seen.cos_beta)
-    return columns + (seen.sin_alpha, seen.cos_alpha)
+    rho_bar, seen = obstacle_terms(e_d2, second, sensing)  # Eq. (17)-(21)
+    return _distance_and_bearing_columns(rho_bar, seen)
+
+
+def _distance_and_bearing_columns(rho_bar: torch.Tensor, seen: Bearing) -> tuple[torch.Tensor, ...]:
+    """(rho_bar, sin/cos beta, sin/cos alpha) in the order of Eq. (24)'s obstacle terms; no beta in 2D."""
+    beta = (seen.sin_beta, seen.cos_beta) if seen.beta is not None else ()
+    return (rho_bar, *beta, seen.sin_alpha, seen.cos_alpha)
 
 
 def boundary_terms(
@@ -111,16 +114,16 @@ def boundary_terms(
         pair in 2D.
     """
     detected = distance <= sensing.rho_max
-    seen = bearing(to_body_frame(delta, attitude), distance)
+    seen = bearing(to_body_frame(delta, attitude), distance)  # Eq. (5)-(8) of the boundary point
 
     def pick(when_detected: torch.Tensor, otherwise: float) -> torch.Tensor:
         return torch.where(detected, when_detected, torch.full_like(distance, otherwise))
 
-    rho_bar_w = torch.clamp(distance / sensing.rho_max, max=1.0)
-    columns = (rho_bar_w,)
+    rho_bar_w = torch.clamp(distance / sensing.rho_max, max=1.0)  # 1 beyond rho_max, as Eq. (20)
+    shown = Bearing(distance, seen.alpha, pick(seen.sin_alpha, 0.0), pick(seen.cos_alpha, -1.0))  # Eq. (21)
     if seen.beta is not None:
-        columns += (pick(seen.sin_beta, 1.0), pick(seen.cos_beta, 0.0))
-    return columns + (pick(seen.sin_alpha, 0.0), pick(seen.cos_alpha, -1.0))
+        shown.beta, shown.sin_beta, shown.cos_beta = seen.beta, pick(seen.sin_beta, 1.0), pick(seen.cos_beta, 0.0)
+    return _distance_and_bearing_columns(rho_bar_w, shown)
 
 
 def event_flags(surface_nearest: torch.Tensor, sensing: SensingConfig) -> tuple[torch.Tensor, torch.Tensor]:
@@ -192,7 +195,7 @@ def assemble_state(
     attitude: Attitude,
     extra: tuple[torch.Tensor, ...] = (),
 ) -> torch.Tensor:
-    """Eq. (24): the state vector, shape (N, 26) in 3D or (N, 17) in 2D.
+    """Eq. (24): the state vector, shape (N, 26) in 3D or (N, 17) in 2D, then ``extra``'s columns.
 
     Args:
         eta: (N, 5) or (N, 3) pose; nu: (N, 5) or (N, 3) body velocity.
@@ -200,9 +203,9 @@ def assemble_state(
             (``obstacle_terms``); target: the target's bearing (Eq. (23)).
         flags_a: (N, 2) terminal flags A of Table 1 (float 0/1).
         attitude: cosines and sines of the vehicle's pitch and yaw.
-        extra: (N,) columns to append -- those of ``boundary_terms`` (``sensing.sense_boundary``)
-            and then ``second_obstacle_terms`` (``sensing.second_obstacle``) -- or nothing for the
-            paper's state.
+        extra: (N,) columns to append -- those of ``boundary_terms`` (``sensing.sense_boundary``),
+            ``second_obstacle_terms`` (``sensing.second_obstacle``) and ``obstacle_velocity_terms``
+            (``sensing.obstacle_velocity``), in that order -- or nothing for the paper's state.
     """
     cp, sp = attitude.cos_psi, attitude.sin_psi
     if dim == 3:

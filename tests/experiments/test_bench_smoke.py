@@ -76,3 +76,15 @@ def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
     final = json.loads(report.read_text())["runs"]["0"]["final"]
     for which in ("latest", "best"):  # each checkpoint re-evaluated on 3 fresh layouts
         assert final[which]["episodes"] == 3 and 0.0 <= final[which]["success_rate"] <= 1.0
+
+
+def test_learning_speed_reports_a_training_run_that_failed(tmp_path):
+    script = BENCH.parent / "learning_speed.py"
+    result = subprocess.run([sys.executable, str(script), "--scenario", "static2d", "--minutes", "1", "--out",
+                             str(tmp_path), "--", "agent.batch_size=0"],  # refused at start-up
+                            capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert result.returncode != 0
+    assert "seed 0: training failed with exit code" in result.stdout and "training failed (exit code" in result.stdout
+    assert "1 of 1 training runs failed" in result.stderr
+    (report,) = tmp_path.glob("static2d-fast-*/report.json")
+    assert list(json.loads(report.read_text())["failed"]) == ["0"]
