@@ -1,0 +1,26 @@
+"""experiments/diagnose_collisions.py: a smoke run on an untrained policy, whose outcomes add up and
+whose per-collision lines match the collision counts."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose_collisions.py"
+
+
+def test_every_collision_gets_a_line_and_the_outcomes_add_up(run_dir):
+    result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--which", "latest", "--episodes", "64"],
+                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    counts = {name: int(n) for name, n in re.findall(r"(\w+) (\d+)", out.split("outcomes:")[1].splitlines()[0])}
+    assert sum(counts.values()) == 64
+    for kind in ("static", "moving"):
+        lines = re.findall(rf"^episode \d+: collision_{kind} at step (\d+); seen (\d+) steps", out, flags=re.M)
+        assert len(lines) == counts.get(f"collision_{kind}", 0)
+        assert all(1 <= int(step) <= 200 and int(seen) <= int(step) for step, seen in lines)
+        if lines:
+            assert f"{kind} collisions: {len(lines)};" in out
