@@ -88,3 +88,9 @@ def test_learning_speed_reports_a_training_run_that_failed(tmp_path):
     assert "1 of 1 training runs failed" in result.stderr
     (report,) = tmp_path.glob("static2d-fast-*/report.json")
     assert list(json.loads(report.read_text())["failed"]) == ["0"]
+
+
+@pytest.mark.slow
+def test_compiled_loss_checks_the_gradients_and_times_both_paths():
+    out = run("compiled_loss.py", "--dims", "2d", "--rounds", "1", "--steps", "2")
+    assert re.search(r"^2d b64: eager [\d.]+ ms, compiled [\d.]+ ms \(compiled / eager [\d.]+;", out, flags=re.M)
