@@ -71,7 +71,7 @@ def main() -> None:
     print(f"# {args.run} ({args.which}), {args.episodes} fresh layouts of {policy.scenario.name}")
     print("outcomes:", ", ".join(f"{Outcome(code).name} {count}" for code, count in sorted(Counter(outcome.tolist()).items())))
     rows = []
-    for i in (outcome == int(Outcome.collision_static)).logical_or(outcome == int(Outcome.collision_moving)).nonzero()[:, 0].tolist():
+    for i in torch.isin(outcome, torch.tensor(list(COLLISIONS))).nonzero()[:, 0].tolist():
         end = int(last_step[i])
         kind_moving = COLLISIONS[int(outcome[i])]
         candidates = torch.where(moving[end][i] == kind_moving, surfaces[end][i], torch.tensor(float("inf")))

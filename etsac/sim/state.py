@@ -84,7 +84,7 @@ def second_obstacle_terms(second: NearestObstacle, sensing: SensingConfig) -> tu
     detection test: ``(rho_bar_o2, sin_beta_o2, cos_beta_o2, sin_alpha_o2, cos_alpha_o2)`` in 3D,
     without the beta pair in 2D, each (N,); the undetected values beyond rho_max.
     """
-    e_d2 = (second.surface <= sensing.rho_max).to(second.radius.dtype)  # Eq. (16) for this obstacle
+    e_d2 = detection_flag(second.surface, sensing)  # Eq. (16) for this obstacle
     rho_bar, seen = obstacle_terms(e_d2, second, sensing)  # Eq. (17)-(21)
     return _distance_and_bearing_columns(rho_bar, seen)
 
@@ -120,10 +120,15 @@ def boundary_terms(
         return torch.where(detected, when_detected, torch.full_like(distance, otherwise))
 
     rho_bar_w = torch.clamp(distance / sensing.rho_max, max=1.0)  # 1 beyond rho_max, as Eq. (20)
-    shown = Bearing(distance, seen.alpha, pick(seen.sin_alpha, 0.0), pick(seen.cos_alpha, -1.0))  # Eq. (21)
-    if seen.beta is not None:
-        shown.beta, shown.sin_beta, shown.cos_beta = seen.beta, pick(seen.sin_beta, 1.0), pick(seen.cos_beta, 0.0)
+    beta = {} if seen.beta is None else dict(beta=seen.beta, sin_beta=pick(seen.sin_beta, 1.0),
+                                              cos_beta=pick(seen.cos_beta, 0.0))  # fmt: skip
+    shown = Bearing(distance, seen.alpha, pick(seen.sin_alpha, 0.0), pick(seen.cos_alpha, -1.0), **beta)  # Eq. (21)
     return _distance_and_bearing_columns(rho_bar_w, shown)
+
+
+def detection_flag(surface: torch.Tensor, sensing: SensingConfig) -> torch.Tensor:
+    """E_d of Eq. (16) for an obstacle at surface distance rho - phi_o (N,), m: float 0/1, (N,)."""
+    return (surface <= sensing.rho_max).to(surface.dtype)  # Eq. (16)
 
 
 def event_flags(surface_nearest: torch.Tensor, sensing: SensingConfig) -> tuple[torch.Tensor, torch.Tensor]:
@@ -131,7 +136,7 @@ def event_flags(surface_nearest: torch.Tensor, sensing: SensingConfig) -> tuple[
 
     Returns two float tensors of 0/1 values, shape (N,).
     """
-    e_d = (surface_nearest <= sensing.rho_max).to(surface_nearest.dtype)  # Eq. (16)
+    e_d = detection_flag(surface_nearest, sensing)  # Eq. (16)
     e_r = (surface_nearest - sensing.rho_c <= sensing.rho_s).to(surface_nearest.dtype)  # Eq. (26)
     return e_d, e_r
 

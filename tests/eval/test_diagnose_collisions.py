@@ -24,3 +24,16 @@ def test_every_collision_gets_a_line_and_the_outcomes_add_up(run_dir):
         assert all(1 <= int(step) <= 200 and int(seen) <= int(step) for step, seen in lines)
         if lines:
             assert f"{kind} collisions: {len(lines)};" in out
+
+
+def test_which_and_seed_pick_the_checkpoint_and_the_layouts(run_dir):
+    def outcomes(*args: str) -> tuple[str, str]:
+        result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--episodes", "8", *args],
+                                capture_output=True, text=True, timeout=300)  # fmt: skip
+        assert result.returncode == 0, result.stderr
+        header, counts = result.stdout.splitlines()[:2]
+        return header, counts
+
+    header, counts = outcomes("--which", "best", "--seed", "5")
+    assert "(best)" in header and sum(int(n) for n in re.findall(r" (\d+)", counts)) == 8
+    assert outcomes("--which", "best", "--seed", "5") == (header, counts)  # the same layouts again

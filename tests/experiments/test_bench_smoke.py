@@ -91,6 +91,7 @@ def test_learning_speed_reports_a_training_run_that_failed(tmp_path):
 
 
 @pytest.mark.slow
-def test_compiled_loss_checks_the_gradients_and_times_both_paths():
-    out = run("compiled_loss.py", "--dims", "2d", "--rounds", "1", "--steps", "2")
+@pytest.mark.parametrize("flags", [(), ("--cpp-wrapper",)])
+def test_compiled_loss_checks_the_gradients_and_times_both_paths(flags):
+    out = run("compiled_loss.py", "--dims", "2d", "--rounds", "1", "--steps", "2", *flags)
     assert re.search(r"^2d b64: eager [\d.]+ ms, compiled [\d.]+ ms \(compiled / eager [\d.]+;", out, flags=re.M)
