@@ -8,6 +8,7 @@ Examples::
     python -m etsac.evaluate policy=apf scenario=static2d episodes=200 apf.repulsion=2
     python -m etsac.evaluate policy=random scenario=dynamic3d out=results/random3d
     python -m etsac.evaluate policy=sb3 model=runs/sb3/model.zip scenario=static2d   # pip install 'etsac[bench]'
+    python -m etsac.evaluate sweep=multirun/2026-01-01/12-00-00   # every run of a sweep, across seeds
 
 Each random episode is the first episode of one vehicle of a batch on the evaluation seed stream
 (``etsac.evaluation.rollout``); each layout of a suite runs ``episodes_per_layout`` times. The
@@ -17,15 +18,19 @@ deterministic policy a = tanh(mu) is used for checkpoints. Results are printed a
 
 from __future__ import annotations
 
+import json
+import math
 import sys
 from pathlib import Path
 
 import torch
+import yaml
 
 import etsac
+from etsac.evaluation import aggregate
 from etsac.evaluation.cli import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.metrics import episode_metrics, summarize
-from etsac.evaluation.report import episode_rows, format_table, write_results
+from etsac.evaluation.report import atomic_write_text, episode_rows, format_table, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
 from etsac.evaluation.sources import layout_file, policy_source
 from etsac.sim import load_layouts, scenario_config
@@ -33,8 +38,10 @@ from etsac.sim.layouts import check_layout
 
 OPTIONS = [
     Option("run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt)"),
+    Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run, aggregate across seeds"),
+    Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
     Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
-    Option("which", str, "best", "checkpoint of a run directory: best or latest"),
+    Option("which", str, "best", "checkpoint of a run directory: best or latest (sweep=: latest unless given)"),
     Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
     Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
     Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
@@ -63,6 +70,8 @@ def main(argv: list[str]) -> int:
         return 0
     values, given, nested = parse(argv, OPTIONS, PREFIXES)
     torch.set_num_threads(max(1, values["threads"]))
+    if values["sweep"]:
+        return sweep_main(values, given, nested)
     device = values["device"]
     if values["which"] not in ("best", "latest"):
         raise UsageError(f"which must be best or latest, got '{values['which']}'.")
@@ -124,6 +133,54 @@ def main(argv: list[str]) -> int:
     print(format_table(results))
     paths = write_results(out, meta, results, rows)
     print("wrote " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def sweep_main(values: dict, given: set[str], nested: dict) -> int:
+    """``sweep=<dir>``: evaluate every run below it (or reuse), then aggregate the groups across seeds."""
+    clash = sorted(given & {"run", "checkpoint", "policy", "model", "layouts", "scenario"}) + sorted(k for k, v in nested.items() if v)
+    if clash:
+        raise UsageError(f"sweep= evaluates each run on its own scenario; drop {', '.join(clash)}.")
+    sweep = Path(values["sweep"])
+    if not sweep.is_dir():
+        raise UsageError(f"sweep '{sweep}' is not a directory.")
+    runs = aggregate.find_runs(sweep)
+    if not runs:
+        raise UsageError(f"no training run (a folder with config.yaml and checkpoints/) below '{sweep}'.")
+    which = values["which"] if "which" in given else "latest"
+    episodes, seed = values["episodes"], values["seed"]
+    found = []
+    for run in runs:
+        out = run / "evaluation" / f"{which}-{episodes}-seed{seed}"
+        summary_path = out / "summary.json"
+        if values["reevaluate"] or not summary_path.is_file():
+            print(f"evaluating {run} ({which}.pt, {episodes} episodes)")
+            main([f"run={run}", f"which={which}", f"episodes={episodes}", f"seed={seed}", f"out={out}",
+                  f"batch={values['batch']}", f"device={values['device']}", f"threads={values['threads']}"])  # fmt: skip
+        else:
+            print(f"reusing {summary_path}")
+        summary = json.loads(summary_path.read_text())
+        config = yaml.safe_load((run / "config.yaml").read_text())
+        overrides, run_seed = aggregate.run_overrides(run, config)
+        metrics = {k: math.nan if v is None else v for k, v in summary["results"][0]["metrics"].items()}  # JSON null = nan
+        metrics.update(aggregate.curve_metrics(run))
+        found.append((run, overrides, config["scenario"]["name"], run_seed, metrics))
+    labels = aggregate.group_labels([f[1] for f in found])
+    records = [aggregate.RunRecord(run, label, name, s, m) for (run, _, name, s, m), label in zip(found, labels)]
+    rows = aggregate.aggregate(records)
+    target = Path(values["out"]) if values["out"] else sweep / "aggregate"
+    meta = {"command": "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given)),
+            "which": which, "episodes": episodes, "seed": seed, "eval_seed_offset": EVAL_SEED_OFFSET,
+            "rliable": rows[0]["success_rate"].get("iqm") is not None}  # fmt: skip
+    table = aggregate.markdown_table(rows)
+    atomic_write_text(target / "aggregate.md", table)
+    atomic_write_text(target / "aggregate.csv", aggregate.csv_text(rows))
+    atomic_write_text(target / "aggregate.json", aggregate.json_text(rows, meta))
+    aggregate.figure(rows, records, target / "aggregate.png")
+    print(table)
+    if not meta["rliable"]:
+        print("(mean [min, max] across seeds; pip install 'etsac[stats]' adds rliable's IQM with 95% intervals)")
+    print(f"wrote {target}/aggregate.md, aggregate.csv, aggregate.json, aggregate.png")
     return 0
 
 

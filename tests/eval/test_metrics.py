@@ -78,6 +78,17 @@ def test_summary_on_constructed_episodes():
     assert s["unsafe_step_fraction_mean"] == pytest.approx(5 / 6)
     assert s["detected_step_fraction_mean"] == pytest.approx(0.75)
     assert s["unsafe_episode_rate"] == 1.0 and s["detected_episode_rate"] == 1.0
+    assert s["safe_success_count"] == 0 and s["safe_share_of_successes"] == 0.0  # A's success entered E_r
+
+
+def test_a_success_without_an_unsafe_step_is_a_safe_success():
+    ep = two_episodes()
+    ep.e_r[:, 0] = 0.0  # episode A never in an unsafe area
+    s = summarize(episode_metrics(ep, RHO_C, PERIOD))
+    assert s["safe_success_count"] == 1 and s["safe_success_rate"] == 0.5 and s["safe_share_of_successes"] == 1.0
+    ep.outcome = torch.tensor([int(Outcome.timeout), int(Outcome.collision_static)])  # no success at all
+    s = summarize(episode_metrics(ep, RHO_C, PERIOD))
+    assert s["safe_success_count"] == 0 and math.isnan(s["safe_share_of_successes"])
 
 
 def test_success_only_metrics_are_nan_without_success_and_clearance_skips_empty_layouts():

@@ -1,0 +1,224 @@
+"""Aggregate a sweep: every run of a Hydra multirun, evaluated on held-out episodes, across seeds.
+
+``python -m etsac.evaluate sweep=<multirun dir>`` (docs/evaluation.md) finds every training run
+below the directory, evaluates each run's checkpoint on the same held-out episodes (or reuses an
+earlier evaluation of the same size), groups the runs that differ only in their seed, and writes
+per group the mean, minimum and maximum across seeds of every headline metric and, with the
+optional ``rliable`` package (``pip install 'etsac[stats]'``), the interquartile mean with a
+stratified-bootstrap 95% interval. Files: ``aggregate.csv``, ``aggregate.md``, ``aggregate.json``
+and ``aggregate.png`` in the output folder.
+
+A *run* is a folder with ``config.yaml`` and ``checkpoints/``; its group is its scenario and those
+of its Hydra overrides (``.hydra/overrides.yaml``) that not every run shares, without ``seed=...``,
+so ``-m scenario=static2d,dynamic2d seed=0,1,2`` gives two groups of three seeds.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+# Headline metrics: (summary.json key, label, scale for display). Rates are shown in percent.
+METRICS = (
+    ("success_rate", "success", 100.0),
+    ("collision_rate", "collision", 100.0),
+    ("out_of_area_rate", "out of area", 100.0),
+    ("timeout_rate", "timeout", 100.0),
+    ("safe_share_of_successes", "safe successes (share of successes)", 100.0),
+    ("unsafe_step_fraction_mean", "steps in unsafe area", 100.0),
+    ("path_ratio_mean", "path ratio (successes)", 1.0),
+    ("return_mean", "return", 1.0),
+)
+CURVE_METRICS = (("return_at_start", "return at C = 0"), ("return_last_eval", "last in-training evaluation"))
+
+
+@dataclass
+class RunRecord:
+    """One training run of a sweep: where it is, its group, its seed and its metrics."""
+
+    path: Path
+    group: str
+    scenario: str
+    seed: int
+    metrics: dict = field(default_factory=dict)
+
+
+def find_runs(sweep_dir: Path) -> list[Path]:
+    """Every folder below ``sweep_dir`` (itself included) holding ``config.yaml`` and ``checkpoints/``, sorted."""
+    sweep_dir = Path(sweep_dir)
+    found = [p.parent for p in sweep_dir.rglob("config.yaml") if (p.parent / "checkpoints").is_dir()]
+    return sorted(set(found), key=lambda p: [int(s) if s.isdigit() else s for s in p.relative_to(sweep_dir).parts])
+
+
+def run_overrides(run_dir: Path, config: dict) -> tuple[list[str], int]:
+    """(Hydra overrides without ``seed=`` and ``hydra.*``, seed) of a run; ``scenario=<name>`` comes first."""
+    overrides_file = run_dir / ".hydra" / "overrides.yaml"
+    overrides = (yaml.safe_load(overrides_file.read_text()) if overrides_file.is_file() else None) or []
+    kept = [o for o in overrides if not o.lstrip("+~").startswith(("seed=", "hydra."))]
+    kept = [o for o in kept if not o.startswith("scenario=")]
+    return [f"scenario={config['scenario']['name']}"] + kept, int(config.get("seed", 0))
+
+
+def group_labels(overrides: list[list[str]]) -> list[str]:
+    """A label per run: its scenario and the overrides that not every run of the sweep shares.
+
+    Runs with the same label differ only in their seed and form one group.
+    """
+    common = set.intersection(*(set(o[1:]) for o in overrides)) if overrides else set()
+    return [" ".join([o[0]] + [x for x in o[1:] if x not in common]) for o in overrides]
+
+
+def curve_metrics(run_dir: Path) -> dict:
+    """The first and the last in-training evaluation return of ``eval.csv`` (nan when absent)."""
+    path = run_dir / "eval.csv"
+    if not path.is_file():
+        return {"return_at_start": math.nan, "return_last_eval": math.nan}
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return {"return_at_start": math.nan, "return_last_eval": math.nan}
+    return {"return_at_start": float(rows[0]["return_mean"]), "return_last_eval": float(rows[-1]["return_mean"])}
+
+
+def across_seeds(values: list[float]) -> dict:
+    """Mean, min, max and count of the finite values (nan when there is none)."""
+    finite = [v for v in values if v is not None and math.isfinite(v)]
+    if not finite:
+        return {"mean": math.nan, "min": math.nan, "max": math.nan, "n": 0}
+    return {"mean": sum(finite) / len(finite), "min": min(finite), "max": max(finite), "n": len(finite)}
+
+
+def iqm_intervals(groups: dict[str, list[float]], reps: int = 2000, seed: int = 0) -> dict[str, dict] | None:
+    """rliable's interquartile mean and stratified-bootstrap 95% interval per group, or None without rliable.
+
+    Args:
+        groups: group label -> one value per run (seed); each group is one "task" of rliable.
+    """
+    try:
+        import numpy as np
+        from rliable import library as rly
+        from rliable import metrics as rly_metrics
+    except ImportError:
+        return None
+    out = {}
+    for label, values in groups.items():
+        finite = [v for v in values if v is not None and math.isfinite(v)]
+        if not finite:
+            out[label] = {"iqm": math.nan, "low": math.nan, "high": math.nan}
+            continue
+        scores = {label: np.asarray(finite, dtype=float)[:, None]}  # (runs, 1 task)
+        np.random.seed(seed)  # rliable draws with numpy's global generator
+        point, interval = rly.get_interval_estimates(scores, lambda x: np.array([rly_metrics.aggregate_iqm(x)]), reps=reps)
+        out[label] = {"iqm": float(point[label][0]), "low": float(interval[label][0, 0]), "high": float(interval[label][1, 0])}
+    return out
+
+
+def aggregate(records: list[RunRecord], reps: int = 2000) -> list[dict]:
+    """One row per group: for each metric the across-seed mean/min/max (and rliable's IQM interval)."""
+    by_group: dict[str, list[RunRecord]] = {}
+    for r in records:
+        by_group.setdefault(r.group, []).append(r)
+    rows = []
+    keys = [m[0] for m in METRICS] + [c[0] for c in CURVE_METRICS]
+    intervals = {key: iqm_intervals({g: [r.metrics.get(key, math.nan) for r in rs] for g, rs in by_group.items()}, reps)
+                 for key in keys}  # fmt: skip
+    for group, runs in by_group.items():
+        row = {"group": group, "scenario": runs[0].scenario, "seeds": sorted(r.seed for r in runs),
+               "runs": [str(r.path) for r in runs]}  # fmt: skip
+        for key in keys:
+            row[key] = across_seeds([r.metrics.get(key, math.nan) for r in runs])
+            if intervals[key] is not None:
+                row[key].update(intervals[key][group])
+        rows.append(row)
+    return rows
+
+
+def _fmt(stat: dict, scale: float) -> str:
+    if not stat or not math.isfinite(stat.get("mean", math.nan)):
+        return "-"
+    digits = 1 if scale == 100.0 else 2
+    text = f"{scale * stat['mean']:.{digits}f} [{scale * stat['min']:.{digits}f}, {scale * stat['max']:.{digits}f}]"
+    if "iqm" in stat and math.isfinite(stat["iqm"]):
+        text += f"; IQM {scale * stat['iqm']:.{digits}f} [{scale * stat['low']:.{digits}f}, {scale * stat['high']:.{digits}f}]"
+    return text
+
+
+def markdown_table(rows: list[dict]) -> str:
+    """The per-group table: mean [min, max] across seeds, then the IQM [95% interval] where rliable ran."""
+    header = ["group", "seeds"] + [label for _, label, _ in METRICS] + [label for _, label in CURVE_METRICS]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows:
+        cells = [row["group"], ",".join(str(s) for s in row["seeds"])]
+        cells += [_fmt(row[key], scale) for key, _, scale in METRICS]
+        cells += [_fmt(row[key], 1.0) for key, _ in CURVE_METRICS]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def csv_text(rows: list[dict]) -> str:
+    keys = [m[0] for m in METRICS] + [c[0] for c in CURVE_METRICS]
+    stats = ("mean", "min", "max", "iqm", "low", "high")
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(["group", "scenario", "seeds"] + [f"{k}_{s}" for k in keys for s in stats])
+    for row in rows:
+        values = []
+        for k in keys:
+            values += [row[k].get(s, "") for s in stats]
+        writer.writerow([row["group"], row["scenario"], " ".join(str(s) for s in row["seeds"])] +
+                        ["" if isinstance(v, float) and not math.isfinite(v) else (f"{v:.6g}" if isinstance(v, float) else v)
+                         for v in values])  # fmt: skip
+    return buffer.getvalue()
+
+
+def json_text(rows: list[dict], meta: dict) -> str:
+    def plain(v):
+        if isinstance(v, float) and not math.isfinite(v):
+            return None
+        if isinstance(v, dict):
+            return {k: plain(x) for k, x in v.items()}
+        if isinstance(v, list):
+            return [plain(x) for x in v]
+        return v
+
+    return json.dumps(plain({"format": "etsac-aggregate-v1", **meta, "groups": rows}), indent=2) + "\n"
+
+
+def figure(rows: list[dict], records: list[RunRecord], path: Path) -> Path:
+    """Held-out success and safe share per group: each seed a dot, the mean a bar, rliable's IQM interval a line."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = (("success_rate", "held-out success (%)"), ("safe_share_of_successes", "safe successes (% of successes)"))
+    fig, axes = plt.subplots(1, len(panels), figsize=(5 + 1.2 * len(rows), 3.6), squeeze=False)
+    for ax, (key, title) in zip(axes[0], panels):
+        for i, row in enumerate(rows):
+            stat = row[key]
+            if math.isfinite(stat["mean"]):
+                ax.bar(i, 100 * stat["mean"], color="0.85", edgecolor="0.4")
+            seeds = [100 * r.metrics.get(key, math.nan) for r in records if r.group == row["group"]]
+            ax.plot([i] * len(seeds), seeds, "o", color="tab:blue", ms=4, label="one seed" if i == 0 else None)
+            if "iqm" in stat and math.isfinite(stat["iqm"]):
+                ax.errorbar(i, 100 * stat["iqm"], yerr=[[100 * (stat["iqm"] - stat["low"])], [100 * (stat["high"] - stat["iqm"])]],
+                            fmt="D", color="tab:red", ms=5, capsize=4, label="IQM, 95% CI" if i == 0 else None)  # fmt: skip
+        ax.set_xticks(range(len(rows)))
+        ax.set_xticklabels([row["group"].replace(" ", "\n") for row in rows], fontsize=7)
+        ax.set_ylim(0, 105)
+        ax.set_title(title, fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    fig.savefig(tmp, dpi=120)
+    plt.close(fig)
+    tmp.replace(path)
+    return path

@@ -1,0 +1,149 @@
+"""What the buffer sees before learning: the open points of the paper's task, measured without training.
+
+For each row (a scenario and a set of scenario overrides, i.e. one choice of the paper's open
+points) this script measures, on held-out evaluation layouts:
+
+* the return of the *untrained* deterministic actor (what an evaluation at C = 0 shows, the
+  paper's "random policy" left of the red line), averaged over ``--net-seeds`` initialisations
+  of Table 2's actor;
+* the outcome shares and mean return of the uniform random policy, which is how Algorithm 1
+  fills the buffer before |D| == B (the actor at initialisation is close to it);
+* the number of random-policy successes expected in a buffer of B transitions
+  (B / mean episode length x success share);
+* pure pursuit (APF with no repulsion) for the share of layouts whose straight line is free.
+
+Usage::
+
+    python experiments/diagnose_task.py --out docs/diagnosis-task.csv
+    python experiments/diagnose_task.py --rows paper-default uniform --episodes 500
+
+Rows are the ``ROWS`` table below; ``--rows`` picks some by name. Output: a Markdown table on
+stdout and a CSV (``--out``). The trained columns of docs/results.md's diagnosis come from
+training runs; the command of each is in that table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from pathlib import Path
+
+import torch
+
+from etsac.agent.config import SACConfig
+from etsac.agent.sac import SAC
+from etsac.baselines import APFGains, APFPolicy, RandomPolicy
+from etsac.evaluation.metrics import episode_metrics, summarize
+from etsac.evaluation.rollout import run_episodes
+from etsac.sim import scenario_config
+
+# The paper's random-policy returns (Sec. 4).
+PAPER_RANDOM = {"static2d": -2.3, "static3d": -7.5, "dynamic2d": -2.1, "dynamic3d": -3.1}
+BUFFER = {2: 50_000, 3: 100_000}  # Table 2's B
+
+# name -> (scenario, scenario overrides). The first of each scenario is the shipped default.
+ROWS: dict[str, tuple[str, dict]] = {
+    # etsac until 2026-12-16: corridor placement, 0.2 s control period, 200 / 250 steps
+    "corridor-0.2s": ("dynamic2d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 200}),
+    "uniform-0.2s": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.2}, "max_steps": 200}),
+    "uniform-0.2s-100": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.2}, "max_steps": 100}),
+    "corridor-0.5s-100": ("dynamic2d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.5}, "max_steps": 100}),
+    "uniform-0.5s-100": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 100}),
+    "uniform-0.5s-200": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 200}),
+    "uniform-1.0s-50": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 1.0}, "max_steps": 50}),
+    "uniform-0.5s-100-near": ("dynamic2d", {"layout": {"placement": "uniform", "min_start_target_distance": 15.0}, "integration": {"control_period": 0.5}, "max_steps": 100}),
+    "uniform-0.5s-100-latched": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 100, "sensing": {"event_flags": "latched"}}),
+    "s2-corridor-0.2s": ("static2d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 200}),
+    "s2-uniform-0.5s-100": ("static2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 100}),
+    "s3-corridor-0.2s": ("static3d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 250}),
+    "s3-uniform-0.5s-125": ("static3d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 125}),
+    "d3-corridor-0.2s": ("dynamic3d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 250}),
+    "d3-uniform-0.5s-125": ("dynamic3d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 125}),
+}
+
+
+def untrained_actor(state_dim: int, action_dim: int, seed: int):
+    """Table 2's learner at initialisation (torch's default init, seeded): states -> tanh(mu)."""
+    torch.manual_seed(seed)
+    agent = SAC(state_dim, action_dim, SACConfig())
+
+    @torch.no_grad()
+    def policy(state: torch.Tensor) -> torch.Tensor:
+        return agent.act(state, deterministic=True)
+
+    return policy
+
+
+def measure(scenario, factory, episodes: int, seed: int) -> dict:
+    batches = run_episodes(scenario, factory, episodes, seed=seed, batch_size=1000)
+    parts = [episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period) for b in batches]
+    per = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
+    return summarize(per)
+
+
+def rate(summary: dict, name: str) -> float:
+    """A number of ``summarize``'s flat mapping: outcome rates by name, else ``<name>_mean``."""
+    return float(summary[f"{name}_rate"] if f"{name}_rate" in summary else summary[f"{name}_mean"])
+
+
+def row(name: str, episodes: int, net_seeds: int) -> dict:
+    base, overrides = ROWS[name]
+    scenario = scenario_config(base, **overrides)
+    random_summary = measure(scenario, lambda env: RandomPolicy(scenario.action_dim, seed=1), episodes, seed=0)
+    pursuit = APFGains(repulsion=0.0, tangential=0.0)
+    pursuit_summary = measure(scenario, lambda env: APFPolicy(env.cfg, pursuit), episodes, seed=0)
+    per_net = episodes // max(1, net_seeds)
+    untrained = [
+        rate(measure(scenario, lambda env, s=s: untrained_actor(scenario.state_dim, scenario.action_dim, s), per_net, seed=0), "return")
+        for s in range(net_seeds)
+    ]
+    length = rate(random_summary, "length")
+    success = rate(random_summary, "success")
+    return {
+        "row": name,
+        "scenario": base,
+        "overrides": overrides,
+        "paper_random_return": PAPER_RANDOM[base],
+        "untrained_return": sum(untrained) / len(untrained),
+        "random_return": rate(random_summary, "return"),
+        "random_success": success,
+        "random_collision": rate(random_summary, "collision"),
+        "random_out_of_area": rate(random_summary, "out_of_area"),
+        "random_timeout": rate(random_summary, "timeout"),
+        "random_length": length,
+        "successes_in_B": BUFFER[scenario.dim] / max(length, 1.0) * success,
+        "pursuit_success": rate(pursuit_summary, "success"),
+    }
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rows", nargs="*", default=list(ROWS), choices=list(ROWS))
+    parser.add_argument("--episodes", type=int, default=1000)
+    parser.add_argument("--net-seeds", type=int, default=5)
+    parser.add_argument("--out", type=Path, default=None)
+    parser.add_argument("--threads", type=int, default=1)
+    args = parser.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    rows = [row(name, args.episodes, args.net_seeds) for name in args.rows]
+    header = ["row", "scenario", "paper_random_return", "untrained_return", "random_return", "random_success",
+              "random_collision", "random_out_of_area", "random_timeout", "random_length", "successes_in_B",
+              "pursuit_success"]  # fmt: skip
+    print("| " + " | ".join(header) + " |")
+    print("|" + "---|" * len(header))
+    for r in rows:
+        cells = [r[h] if isinstance(r[h], str) else f"{r[h]:.3g}" for h in header]
+        print("| " + " | ".join(str(c) for c in cells) + " |")
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        with args.out.open("w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=header + ["overrides"])
+            writer.writeheader()
+            for r in rows:
+                writer.writerow({**{h: r[h] for h in header}, "overrides": r["overrides"]})
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

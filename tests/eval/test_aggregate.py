@@ -1,0 +1,103 @@
+"""``python -m etsac.evaluate sweep=<multirun>``: runs found, grouped by what differs, evaluated
+once, aggregated across seeds (hand-checked means), and the files written; the pure helpers on
+hand-made inputs."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+
+import pytest
+import yaml
+
+from etsac.evaluate import main
+from etsac.evaluation import aggregate
+from etsac.evaluation.cli import run_cli
+
+from eval_helpers import write_checkpoint, write_eval_csv
+
+
+def fake_run(path, scenario, seed, overrides):
+    """A run folder as etsac.train writes it: config.yaml, checkpoints/, eval.csv, .hydra/overrides.yaml."""
+    write_checkpoint(path / "checkpoints" / "latest.pt", scenario, seed=seed)
+    (path / "config.yaml").write_text(yaml.safe_dump({"seed": seed, "scenario": {"name": scenario}}))
+    (path / ".hydra").mkdir(parents=True, exist_ok=True)
+    (path / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
+    write_eval_csv(path / "eval.csv", [0, 100, 200], [-2.0 - seed, -1.5, -0.5 + 0.1 * seed])
+
+
+@pytest.fixture()
+def sweep(tmp_path):
+    root = tmp_path / "multirun"
+    for job, (scenario, seed) in enumerate([("static2d", 0), ("static2d", 1), ("dynamic2d", 0), ("dynamic2d", 1)]):
+        fake_run(root / str(job), scenario, seed, [f"scenario={scenario}", f"seed={seed}", "total_steps=300"])
+    (root / "multirun.yaml").write_text("not a run\n")
+    return root
+
+
+def test_find_runs_in_job_order_and_group_labels_drop_shared_overrides(sweep):
+    runs = aggregate.find_runs(sweep)
+    assert [r.name for r in runs] == ["0", "1", "2", "3"]
+    overrides = [["scenario=static2d", "total_steps=300", "agent.tau=0.01"], ["scenario=static2d", "total_steps=300"]]
+    assert aggregate.group_labels(overrides) == ["scenario=static2d agent.tau=0.01", "scenario=static2d"]
+
+
+def test_across_seeds_ignores_nan_and_counts():
+    assert aggregate.across_seeds([0.5, math.nan, 1.0]) == {"mean": 0.75, "min": 0.5, "max": 1.0, "n": 2}
+    assert math.isnan(aggregate.across_seeds([math.nan])["mean"])
+
+
+def test_sweep_evaluates_each_run_once_and_aggregates_per_scenario(sweep, capsys):
+    code = run_cli(main, [f"sweep={sweep}", "episodes=6"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert out.count("evaluating") == 4
+    rows = json.loads((sweep / "aggregate" / "aggregate.json").read_text())
+    assert rows["format"] == "etsac-aggregate-v1" and rows["which"] == "latest" and rows["episodes"] == 6
+    groups = {g["group"]: g for g in rows["groups"]}
+    assert set(groups) == {"scenario=static2d", "scenario=dynamic2d"}  # total_steps=300 is shared: not a label
+    for name, group in groups.items():
+        assert group["seeds"] == [0, 1]
+        per_run = []
+        for run in group["runs"]:
+            summary = json.loads((sweep / run.split("/")[-1] / "evaluation" / "latest-6-seed0" / "summary.json").read_text())
+            per_run.append(summary["results"][0]["metrics"]["success_rate"])
+        assert group["success_rate"]["mean"] == pytest.approx(sum(per_run) / 2)
+        assert group["return_at_start"]["mean"] == pytest.approx(-2.5)  # eval.csv's first rows: -2, -3
+        assert group["return_last_eval"]["min"] == pytest.approx(-0.5)
+    for name in ("aggregate.md", "aggregate.csv", "aggregate.png"):
+        assert (sweep / "aggregate" / name).is_file()
+    with open(sweep / "aggregate" / "aggregate.csv", newline="") as f:
+        assert [r["group"] for r in csv.DictReader(f)] == ["scenario=static2d", "scenario=dynamic2d"]
+    # A second call reuses the evaluations.
+    assert run_cli(main, [f"sweep={sweep}", "episodes=6"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("reusing") == 4 and "evaluating" not in out
+
+
+def test_rliable_intervals_when_installed(sweep, capsys):
+    pytest.importorskip("rliable")
+    assert run_cli(main, [f"sweep={sweep}", "episodes=4"]) == 0
+    capsys.readouterr()
+    group = json.loads((sweep / "aggregate" / "aggregate.json").read_text())["groups"][0]
+    stat = group["return_at_start"]  # seeds 0, 1: -2, -3; the IQM of two values is their mean
+    assert stat["iqm"] == pytest.approx(-2.5) and stat["low"] <= stat["iqm"] <= stat["high"]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["sweep=/no/such/dir"], "is not a directory"),
+    (["policy=apf"], "drop policy"),
+])  # fmt: skip
+def test_sweep_errors_are_one_sentence(tmp_path, capsys, argv, message):
+    argv = [a if not a.startswith("policy") else a for a in argv]
+    if argv[0].startswith("policy"):
+        argv = [f"sweep={tmp_path}", *argv]
+    assert run_cli(main, argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+
+
+def test_a_folder_without_runs_is_refused(tmp_path, capsys):
+    assert run_cli(main, [f"sweep={tmp_path}"]) == 2
+    assert "no training run" in capsys.readouterr().err
