@@ -5,6 +5,7 @@ defaults:
   - train_schema
   - _self_
   - scenario: static2d
+  - task: paper
   - agent: sac
   - preset: paper
 

@@ -66,6 +66,7 @@ class TrainConfig:
     scenario: ScenarioConfig = field(default_factory=ScenarioConfig)
     agent: SACConfig = field(default_factory=SACConfig)
     preset: str = "paper"  # the name of the preset the run was composed with (for the record)
+    task: str = "paper"  # the name of the task variant (conf/task/): paper or corridor (for the record)
     seed: int = 0
     device: str = "cpu"  # "cpu", "cuda" or "cuda:<index>": env, buffer and agent all live there
     num_envs: int = 1  # N vehicles stepped together (Algorithm 1 has N = 1)

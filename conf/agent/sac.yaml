@@ -8,7 +8,7 @@ critic_lr: 3.0e-4  # lambda_theta
 alpha_lr: 3.0e-4  # lambda_alpha
 gamma: 0.99
 tau: 0.005  # rho of the soft target update
-init_alpha: 1.0
+init_alpha: 0.01  # open point: the rewards are of order 0.01 per step (docs/environment.md)
 target_entropy: ${by_dim:${scenario.dim},-0.5,-3.0}  # H0
 log_std_min: -20.0
 log_std_max: 2.0

@@ -35,7 +35,7 @@ class SACConfig:
     alpha_lr: float = 3e-4  # lambda_alpha
     gamma: float = 0.99
     tau: float = 0.005  # soft update weight rho of Eq. (39)
-    init_alpha: float = 1.0  # initial temperature alpha_0 (open point)
+    init_alpha: float = 0.01  # initial temperature alpha_0 (open point: docs/environment.md)
     target_entropy: float = -0.5  # H0
     log_std_min: float = -20.0  # bounds of ln(sigma) (open point)
     log_std_max: float = 2.0

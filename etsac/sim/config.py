@@ -48,8 +48,8 @@ class IntegrationConfig:
     """
 
     method: Integrator = Integrator.rk4
-    physics_dt: float = 0.1  # s: two RK4 steps per control period by default
-    control_period: float = 0.2  # s
+    physics_dt: float = 0.1  # s: five RK4 steps per control period by default
+    control_period: float = 0.5  # s (open point; docs/environment.md gives the measurements behind it)
     saturate_velocity: bool = True  # clamp |u|,|v|,|w| <= v_max, |q| <= q_max, |r| <= r_max
     pitch_max: float = 1.2217304763960306  # rad (70 deg): |theta| <= pitch_max keeps 1/cos finite
 
@@ -120,7 +120,7 @@ class LayoutConfig:
     boundary_margin: float = 5.0  # m: start and target centres lie this far inside the area
     start_clearance: float = 4.0  # m: obstacle surface to start >= this (rho_c + rho_s)
     target_clearance: float = 1.0  # m: obstacle surface to target surface >= this
-    placement: Placement = Placement.corridor
+    placement: Placement = Placement.uniform  # the paper's task; `corridor` is etsac's harder benchmark
     corridor_halfwidth: float = 6.0  # m: obstacle centres within this of the start-target segment
     corridor_span: Tuple[float, float] = (0.15, 0.85)  # fraction of the segment they are drawn on
     max_attempts: int = 64  # rejection-sampling rounds of 16 candidates before giving up
@@ -132,7 +132,7 @@ class ScenarioConfig:
 
     name: str = "static2d"
     dim: int = 2
-    max_steps: int = 200  # episode step limit (A = [0, 1] when reached)
+    max_steps: int = 100  # episode step limit (A = [0, 1] when reached); 125 in the 3D scenario files
     target_radius: float = 2.0  # phi_b, Table 2
     max_obstacles: int = 0  # obstacle slots per vehicle; 0 means num_static + num_moving
     vehicle: VehicleParams = field(default_factory=VehicleParams)

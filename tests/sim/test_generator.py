@@ -71,7 +71,7 @@ def test_uniform_placement_is_feasible_too():
 
 
 def test_corridor_places_obstacles_near_the_start_target_segment():
-    env = make_env("static2d", 32, seed=1)
+    env = make_env("static2d", 32, seed=1, layout={"placement": "corridor"})  # task=corridor's placement
     env.reset()
     sc, lay = env.scene, env.cfg.layout
     s, t = sc.start_eta[:, None, :2], sc.target_center[:, None]
@@ -81,6 +81,12 @@ def test_corridor_places_obstacles_near_the_start_target_segment():
     reach = lay.corridor_halfwidth * math.sqrt(2)
     dist_to_line = ((c - s) - frac[..., None] * (t - s)).norm(dim=-1)
     assert bool((dist_to_line <= reach + 1e-4).all())
+
+
+def test_the_default_placement_is_uniform_over_the_area():
+    cfg = scenario_config("static2d")
+    assert cfg.layout.placement.value == "uniform" and cfg.integration.control_period == 0.5 and cfg.max_steps == 100
+    assert scenario_config("dynamic3d").max_steps == 125
 
 
 def test_layout_depends_only_on_key_and_episode():

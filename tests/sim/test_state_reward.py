@@ -74,7 +74,7 @@ def _check_step(dim, cases):
     else:
         lays = [layout(3, [10, 25, 25], heading, obstacles=obs, pitch=pitch, name=n) for n, pitch, heading, obs, _, _ in cases]
         actions = [c[4] for c in cases]
-    env, state0 = env_with_layouts(dim, lays)
+    env, state0 = env_with_layouts(dim, lays, integration={"control_period": 0.2})  # the cases' "a little" turns
     names = state_names(dim)
     target = [40.0, 25.0] if dim == 2 else [40.0, 25.0, 25.0]
     # the first state: at rest at the start, A = [0, 0]

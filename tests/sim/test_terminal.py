@@ -99,11 +99,12 @@ A_OF = {Outcome.success: (1, 1), Outcome.out_of_area: (1, 0), Outcome.collision_
 @pytest.mark.parametrize("name,dim,lay,action,max_steps,outcome", EPISODES, ids=[e[0] for e in EPISODES])
 def test_episode_outcomes(name, dim, lay, action, max_steps, outcome):
     a = torch.tensor([action], dtype=torch.float64)
+    period = {"control_period": 0.2}  # the episodes were laid out for five steps a second
     if max_steps is None:
-        env, _ = env_with_layouts(dim, [lay])
+        env, _ = env_with_layouts(dim, [lay], integration=period)
         max_steps = next(t for t in range(1, 100) if env.step(a)[2].item())
         assert max_steps > 1
-    env, _ = env_with_layouts(dim, [lay], max_steps=max_steps)
+    env, _ = env_with_layouts(dim, [lay], max_steps=max_steps, integration=period)
     total = 0.0
     for t in range(1, 40):
         state, reward, terminated, truncated, info = env.step(a)

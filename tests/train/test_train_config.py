@@ -77,6 +77,27 @@ def test_paper_preset_keeps_the_paper_state_and_policy():
     assert cfg.agent.actor_hidden == [320, 320, 160] and cfg.agent.critic_hidden == [320, 320, 160, 80]
 
 
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_task_corridor_is_the_earlier_benchmark_and_paper_the_scenario_itself(scenario):
+    plain = train_config(compose_config([f"scenario={scenario}"]))
+    named = train_config(compose_config([f"scenario={scenario}", "task=paper"]))
+    assert plain.task == named.task == "paper" and config_to_dict(plain) == config_to_dict(named)
+    corridor = train_config(compose_config([f"scenario={scenario}", "task=corridor"]))
+    assert corridor.task == "corridor"
+    assert corridor.scenario.layout.placement.value == "corridor"
+    assert corridor.scenario.integration.control_period == 0.2
+    assert corridor.scenario.max_steps == (200 if "2d" in scenario else 250)
+    # only those three fields (and the label) differ from the paper task
+    a, b = config_to_dict(plain), config_to_dict(corridor)
+    for d in (a, b):
+        del d["task"], d["scenario"]["layout"]["placement"], d["scenario"]["integration"]["control_period"]
+        del d["scenario"]["max_steps"]
+    assert a == b
+    # an explicit override still wins over the task's value
+    mine = train_config(compose_config([f"scenario={scenario}", "task=corridor", "scenario.max_steps=77"]))
+    assert mine.scenario.max_steps == 77
+
+
 def test_config_round_trips_through_a_plain_dict():
     cfg = train_config(compose_config(["scenario=dynamic3d", "seed=3"]))
     plain = config_to_dict(cfg)
