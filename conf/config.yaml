@@ -1,4 +1,4 @@
-# Root config of `python -m etsac.train` (schema: etsac/config.py TrainConfig).
+# Root config of `python -m etsac.train` (schema: etsac/training/config.py TrainConfig).
 # Per-dimension values follow the scenario: ${by_dim:${scenario.dim},<2D>,<3D>}.
 # Every field is documented in docs/configuration.md.
 defaults:

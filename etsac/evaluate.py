@@ -28,23 +28,18 @@ import yaml
 
 import etsac
 from etsac.evaluation import aggregate
-from etsac.evaluation.cli import Option, UsageError, parse, run_cli, usage
+from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.metrics import episode_metrics, summarize
-from etsac.evaluation.report import atomic_write_text, episode_rows, format_table, write_results
+from etsac.evaluation.report import episode_rows, format_table, write_results
+from etsac.io import atomic_write_text
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
-from etsac.evaluation.sources import layout_file, policy_source
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.layouts import check_layout
 
-OPTIONS = [
-    Option("run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt)"),
-    Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run, aggregate across seeds"),
+OPTIONS = POLICY_OPTIONS + [
+    Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run (which=latest unless given), aggregate across seeds"),
     Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
-    Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
-    Option("which", str, "best", "checkpoint of a run directory: best or latest (sweep=: latest unless given)"),
-    Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
-    Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
-    Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
     Option("layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts), or suite:<scenario> (shipped)"),
     Option("episodes_per_layout", int, 1, "episodes run on each layout of the suite"),

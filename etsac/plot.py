@@ -15,18 +15,16 @@ animation. Arguments are key=value pairs or ``--key value``; user errors exit wi
 
 from __future__ import annotations
 
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 import torch
 
-from etsac.evaluation.cli import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.rollout import evaluation_env, rollout
-from etsac.evaluation.report import readable_mode
-from etsac.evaluation.sources import layout_file, policy_source
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
+from etsac.io import atomic_savefig
+from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.sim import Outcome, load_layouts, scenario_config
 
 CURVE_OPTIONS = [
@@ -36,13 +34,7 @@ CURVE_OPTIONS = [
     Option("title", str, None, "figure title"),
     Option("dpi", int, 150, "resolution"),
 ]
-TRAJECTORY_OPTIONS = [
-    Option("run", str, None, "run directory (uses checkpoints/<which>.pt)"),
-    Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
-    Option("which", str, "best", "checkpoint of a run directory: best or latest"),
-    Option("policy", str, None, "sac (default with run/checkpoint), apf, random or sb3"),
-    Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3"),
-    Option("scenario", str, None, "scenario name (required for apf/random)"),
+TRAJECTORY_OPTIONS = POLICY_OPTIONS + [
     Option("seed", int, 0, "evaluation seed of the random episode"),
     Option("layouts", str, None, "layout-suite YAML file or suite:<scenario>; draws one of its layouts"),
     Option("layout", str, None, "name of the layout in the suite (default: the first)"),
@@ -57,19 +49,8 @@ SUMMARY = "Figures: 'curves <run dir>...' (learning curves) or 'trajectory ...' 
 
 
 def save_figure(fig, path: str | Path, dpi: int) -> Path:
-    """Save atomically (temp file in the same folder, then rename)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix or ".png")
-    os.close(handle)
-    try:
-        fig.savefig(tmp, dpi=dpi)
-        readable_mode(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    return path
+    """Save a figure atomically (``etsac.io.atomic_savefig``)."""
+    return atomic_savefig(fig, path, dpi=dpi)
 
 
 def curves(argv: list[str]) -> int:

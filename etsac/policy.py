@@ -9,16 +9,14 @@ The returned ``Policy`` maps states to the deterministic action a = tanh(mu) in 
 a torch tensor (N, S) gives a tensor (N, A), a 1-D tensor or numpy array (S,) gives (A,) of the
 same kind. ``export_torchscript`` writes a TorchScript file that needs only torch to run.
 
-Checkpoints are pickles (``torch.load(weights_only=False)``, as ``etsac.checkpoint`` reads them):
-load only files you trust.
+Checkpoints are read by ``etsac.training.checkpoint.read_checkpoint`` (pickles,
+``torch.load(weights_only=False)``): load only files you trust.
 """
 
 from __future__ import annotations
 
 import copy
 import json
-import os
-import tempfile
 import warnings
 from pathlib import Path
 
@@ -26,11 +24,16 @@ import numpy as np
 import torch
 from torch import nn
 
-CHECKPOINT_FORMAT = "etsac-checkpoint-v1"
+from etsac.io import atomic_write
+from etsac.training.checkpoint import CheckpointError, read_checkpoint
 
 
-class PolicyError(ValueError):
-    """A run directory or checkpoint that cannot give a policy; the message says why."""
+class PolicyError(CheckpointError):
+    """A run directory or checkpoint that cannot give a policy; the message says why.
+
+    ``load_policy`` raises it, or its base class ``CheckpointError`` from the checkpoint reader
+    (a missing, unreadable or foreign file): catch ``CheckpointError`` for both.
+    """
 
 
 def resolve_checkpoint(run_dir_or_checkpoint: str | Path, which: str = "best") -> Path:
@@ -49,25 +52,6 @@ def resolve_checkpoint(run_dir_or_checkpoint: str | Path, which: str = "best") -
     if path.is_file():
         return path
     raise PolicyError(f"'{path}' is neither a run directory nor a checkpoint file (it does not exist).")
-
-
-def read_checkpoint(path: str | Path, device="cpu") -> dict:
-    """``torch.load`` a checkpoint and check its format; raises ``PolicyError``."""
-    path = Path(path)
-    try:
-        checkpoint = torch.load(path, map_location=torch.device(device), weights_only=False)
-    except Exception as err:  # torch raises many kinds (pickle, zip, EOF)
-        raise PolicyError(f"checkpoint '{path}' cannot be read: {type(err).__name__}: {str(err).splitlines()[0]}") from None
-    if not isinstance(checkpoint, dict) or checkpoint.get("format") != CHECKPOINT_FORMAT:
-        found = checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__
-        raise PolicyError(f"'{path}' is not an {CHECKPOINT_FORMAT} checkpoint (format: {found!r}).")
-    for key in ("agent", "config"):
-        if key not in checkpoint:
-            raise PolicyError(f"checkpoint '{path}' has no '{key}' entry.")
-    config = checkpoint["config"]
-    if not isinstance(config, dict) or "scenario" not in config or "agent" not in config:
-        raise PolicyError(f"checkpoint '{path}': config must hold 'scenario' and 'agent' sections.")
-    return checkpoint
 
 
 def checkpoint_configs(checkpoint: dict):
@@ -141,12 +125,13 @@ def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = "b
         run_dir_or_checkpoint: a run directory written by ``etsac.train`` or a checkpoint file.
         device: where the actor runs ("cpu", "cuda", ...). which: "best" or "latest" (run dirs).
 
-    Raises ``PolicyError`` with one sentence when the path or the file cannot be used.
+    Raises ``PolicyError`` (or the reader's ``CheckpointError``, its base class) with one sentence
+    when the path or the file cannot be used.
     """
     from etsac.agent import SAC
 
     path = resolve_checkpoint(run_dir_or_checkpoint, which)
-    checkpoint = read_checkpoint(path, device)
+    checkpoint = read_checkpoint(path, device, require=("agent", "config"))
     scenario, agent_cfg = checkpoint_configs(checkpoint)
     agent_state = checkpoint["agent"]
     dtype = agent_state["actor"][next(iter(agent_state["actor"]))].dtype if "actor" in agent_state else torch.float32
@@ -170,7 +155,7 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
     ``metadata.json`` (scenario name, dim, state and action sizes, state names) as an extra file:
     ``torch.jit.load(path, _extra_files={"metadata.json": ""})``.
     """
-    from etsac.sim.state import scenario_state_names
+    from etsac.sim.state_names import scenario_state_names
 
     policy = policy_or_path if isinstance(policy_or_path, Policy) else load_policy(policy_or_path, device=device)
     module = copy.deepcopy(policy.module).cpu().eval().requires_grad_(False)  # a CPU file, whatever the device
@@ -189,21 +174,10 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
         "checkpoint": str(policy.checkpoint) if policy.checkpoint else None,
         "counters": policy.counters,
     }
-    out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    handle, tmp = tempfile.mkstemp(dir=out_path.parent, prefix=f".{out_path.name}.", suffix=".tmp")
-    os.close(handle)
-    try:
+
+    def write(temporary: str) -> None:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", DeprecationWarning)
-            torch.jit.save(scripted, tmp, _extra_files={"metadata.json": json.dumps(metadata)})
-        with open(tmp, "rb") as f:
-            os.fsync(f.fileno())
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600
-        os.replace(tmp, out_path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    return out_path
+            torch.jit.save(scripted, temporary, _extra_files={"metadata.json": json.dumps(metadata)})
+
+    return atomic_write(out_path, write)

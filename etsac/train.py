@@ -7,7 +7,7 @@ Examples::
     python -m etsac.train -m scenario=static2d,dynamic2d seed=0,1   # a sweep (basic launcher)
     python -m etsac.train resume=outputs/2025-01-01/12-00-00 total_steps=300000
 
-Configuration: conf/ (shipped as ``etsac.conf``), schema ``etsac.config.TrainConfig``; see
+Configuration: conf/ (shipped as ``etsac.conf``), schema ``etsac.training.config.TrainConfig``; see
 docs/configuration.md. Outputs: the Hydra run directory (``hydra.runtime.output_dir``), see
 docs/logging.md. Exit codes: 0 done; 1 a configuration, resume or divergence error (one line on
 stderr); 130 after Ctrl-C (SIGINT) and 143 after SIGTERM, each once a checkpoint was written.
@@ -28,9 +28,9 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import CompactHydraException
 from omegaconf import DictConfig
 
-from etsac.checkpoint import LATEST, CheckpointError, load_checkpoint
-from etsac.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
-from etsac.workspace import Interrupted, TrainingDiverged, Workspace
+from etsac.training.checkpoint import LATEST, CheckpointError, read_checkpoint
+from etsac.training.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
+from etsac.training.workspace import Interrupted, TrainingDiverged, Workspace
 
 log = logging.getLogger(__name__)
 
@@ -87,7 +87,10 @@ def run(cfg: DictConfig) -> dict:
     checkpoint: Optional[dict] = None
     if train_cfg.resume:
         run_dir = Path(train_cfg.resume)
-        checkpoint = load_checkpoint(run_dir / "checkpoints" / LATEST)
+        latest = run_dir / "checkpoints" / LATEST
+        if not latest.is_file():
+            raise CheckpointError(f"no checkpoint at {latest}; resume needs a run directory with checkpoints/{LATEST}.")
+        checkpoint = read_checkpoint(latest)
         train_cfg = resumed_config(checkpoint["config"], train_cfg, list(hydra_cfg.overrides.task), run_dir)
         torch.set_num_threads(train_cfg.torch_threads)
         log.info("resuming %s at C = %d", run_dir, checkpoint["counters"]["step"])

@@ -10,7 +10,7 @@ For every scenario and seed:
    scenario with its overrides, Table 2 networks, batch, buffer capacity B, learning rates, gamma,
    tau, initial temperature and entropy target, learning start, updates per vector step, vehicles
    per step and the done flag at the step limit) on the same simulator through
-   ``etsac.gym_adapter.make_sb3_vec_env``, for the same number of environment steps C, one torch
+   ``etsac.integrations.gymnasium.make_sb3_vec_env``, for the same number of environment steps C, one torch
    thread, with the same in-training evaluation (the deterministic policy on the run's 10
    evaluation layouts every ``eval_every`` steps) written to an ``eval.csv`` of the same columns;
 3. ``python -m etsac.evaluate`` of both final policies on the same held-out episodes;
@@ -47,8 +47,6 @@ from pathlib import Path
 import yaml
 
 SCENARIOS = ("static2d", "static3d", "dynamic2d", "dynamic3d")
-EVAL_COLUMNS = ["step", "env_steps", "wall_time", "return_mean", "return_min", "return_max", "success_rate",
-                "collision_rate", "out_of_area_rate", "timeout_rate", "learning_started"]  # fmt: skip
 
 
 def _run(command: list[str], log: Path) -> int:
@@ -141,8 +139,8 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     from stable_baselines3.common.logger import configure
 
     from etsac.baselines.sb3 import SB3Policy
-    from etsac.evaluation_loop import evaluate
-    from etsac.gym_adapter import make_sb3_vec_env
+    from etsac.training.evaluation import EVAL_COLUMNS, evaluate_policy
+    from etsac.integrations.gymnasium import make_sb3_vec_env
     from etsac.sim import scenario_config
 
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
@@ -170,8 +168,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     update_time = [0.0]
 
     def evaluation(steps: int) -> None:
-        result = evaluate(SB3Policy(model, scenario.state_dim), scenario, config["eval_episodes"], seed=eval_seed)
-        s = result.summary()
+        s, _ = evaluate_policy(SB3Policy(model, scenario.state_dim), scenario, config["eval_episodes"], seed=eval_seed)
         rows.append({"step": steps, "env_steps": steps // config["num_envs"], "wall_time": time.perf_counter() - start,
                      **{k: s[k] for k in EVAL_COLUMNS[3:10]},
                      "learning_started": int(steps > kwargs["learning_starts"])})  # fmt: skip

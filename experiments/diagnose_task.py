@@ -76,7 +76,7 @@ def untrained_actor(state_dim: int, action_dim: int, seed: int):
 
 
 def measure(scenario, factory, episodes: int, seed: int) -> dict:
-    batches = run_episodes(scenario, factory, episodes, seed=seed, batch_size=1000)
+    batches = run_episodes(scenario, factory, episodes, seed=seed, vehicles_per_batch=1000)
     parts = [episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period) for b in batches]
     per = {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
     return summarize(per)

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import yaml
 
-# Sec. 4 (SPEC section 7): average return of 10 evaluation episodes.
+# Sec. 4: average return of 10 evaluation episodes.
 PAPER_RETURNS = {
     "static2d": {"random": -2.3, "trained": -0.03},
     "static3d": {"random": -7.5, "trained": -0.45},

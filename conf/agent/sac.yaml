@@ -14,7 +14,7 @@ log_std_min: -20.0
 log_std_max: 2.0
 batch_size: ${by_dim:${scenario.dim},64,128}  # b_s
 buffer_capacity: ${by_dim:${scenario.dim},50000,100000}  # B
-learning_starts: 0  # 0: when |D| == B (Algorithm 1, line 26)
+learning_starts: 0  # 0: when |D| == B (Algorithm 1, line 27)
 updates_per_step: 1
 bootstrap_on_truncation: false
 fused_critic: true

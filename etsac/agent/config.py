@@ -1,4 +1,4 @@
-"""Typed configuration of the SAC learner (paper Sec. 3.3, Table 2; SPEC section 6).
+"""Typed configuration of the SAC learner (paper Sec. 3.3, Table 2; its open points: docs/environment.md).
 
 Also the Hydra schema of the ``agent`` config group. The learner knows nothing of AUVs: state and
 action sizes come from the environment at construction time.
@@ -24,7 +24,7 @@ class SACConfig:
 
     ``target_entropy`` is H0 of Eq. (45) (-0.5 in 2D, -3.0 in 3D). ``buffer_capacity`` is B and
     ``batch_size`` is b_s. ``learning_starts`` = 0 means "when the buffer is full" (Algorithm 1,
-    line 26: |D| == B); a positive value starts updates once |D| reaches it.
+    line 27: |D| == B); a positive value starts updates once |D| reaches it.
     """
 
     actor_hidden: List[int] = field(default_factory=lambda: [320, 320, 160])

@@ -18,7 +18,7 @@ class ReplayBuffer:
 
     Storage: state, next_state (B, S); action (B, A); reward (B,) in ``dtype``; terminated,
     truncated (B,) bool. ``len(buffer)`` is the number held (saturates at B); ``full`` is
-    ``len(buffer) == capacity`` (Algorithm 1, line 26: |D| == B).
+    ``len(buffer) == capacity`` (Algorithm 1, line 27: |D| == B).
     """
 
     def __init__(self, capacity: int, state_dim: int, action_dim: int, device="cpu", dtype=torch.float32):

@@ -1,5 +1,9 @@
 """Soft actor-critic (paper Sec. 3.3; Algorithm 1, lines 2-3 and 27-32).
 
+SAC maximises the maximum-entropy objective of Eq. (10), sum_t E[r + alpha_t H(pi(.|s))], which
+is the standard objective of Eq. (9) in the limit alpha_t -> 0; the soft Q and V of Eq. (33)-(34)
+are what the critic step's target (Eq. (35)) estimates.
+
 The maths lives in small pure functions (one per equation) that ``SAC.update`` calls in the order
 of Algorithm 1: critic step (Eq. (35)-(38)), actor step (Eq. (41)-(44)), temperature step
 (Eq. (45)-(47)), soft target update (Eq. (39)).
@@ -62,7 +66,8 @@ def critic_loss(q1: torch.Tensor, q2: torch.Tensor, target_q: torch.Tensor) -> t
 
 
 def actor_loss(log_prob: torch.Tensor, q1: torch.Tensor, q2: torch.Tensor, alpha: torch.Tensor | float) -> torch.Tensor:
-    """J_pi(omega) = mean(alpha log pi(a | s) - min_k Q_k(s, a)), a = f_omega(chi; s), Eq. (42)."""
+    """J_pi(omega) = mean(alpha log pi(a | s) - min_k Q_k(s, a)), a = f_omega(chi; s), Eq. (42)
+    (Eq. (40) with the reparameterised action of Eq. (41))."""
     return (alpha * log_prob - torch.minimum(q1, q2)).mean()  # Eq. (42)
 
 

@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import torch
 
 from etsac.sim.config import ScenarioConfig
-from etsac.sim.state import state_names
+from etsac.sim.state_names import state_names
 
 
 @dataclass

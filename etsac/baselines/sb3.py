@@ -1,6 +1,6 @@
 """A Stable-Baselines3 SAC model as a policy of etsac's evaluator (optional; needs stable-baselines3).
 
-Used to evaluate SB3 models trained on the same task through ``etsac.gym_adapter`` with the same
+Used to evaluate SB3 models trained on the same task through ``etsac.integrations.gymnasium`` with the same
 episodes and metrics as etsac's own policies (``python -m etsac.evaluate policy=sb3 model=<zip>
 scenario=<name>``; ``experiments/compare_sb3.py``). Nothing else in etsac imports this module.
 """
@@ -43,7 +43,7 @@ class SB3Policy:
         low, high = model.action_space.low, model.action_space.high
         if not (np.all(low == -1.0) and np.all(high == 1.0)):
             raise ValueError("the Stable-Baselines3 model's action space is not [-1, 1]; it was not trained through "
-                             "etsac.gym_adapter.")  # fmt: skip
+                             "etsac.integrations.gymnasium.")  # fmt: skip
         self.model = model
         self.device = torch.device(device)
 
@@ -53,8 +53,8 @@ class SB3Policy:
         return torch.as_tensor(np.asarray(action), dtype=state.dtype, device=self.device)
 
     def act(self, state: torch.Tensor, deterministic: bool = True) -> torch.Tensor:
-        """The interface of etsac's in-training evaluation (``etsac.evaluation_loop.evaluate``);
-        only the deterministic action is offered."""
+        """The agent-style interface (``act(state, deterministic=True)``); only the deterministic action
+        is offered (the policy itself is the callable that ``etsac.training.evaluation.evaluate_policy`` takes)."""
         if not deterministic:
             raise ValueError("SB3Policy gives the deterministic action only; call act(state, deterministic=True).")
         return self(state)

@@ -24,6 +24,8 @@ from pathlib import Path
 
 import yaml
 
+from etsac.io import atomic_savefig
+
 # Headline metrics: (summary.json key, label, scale for display). Rates are shown in percent.
 METRICS = (
     ("success_rate", "success", 100.0),
@@ -216,9 +218,6 @@ def figure(rows: list[dict], records: list[RunRecord], path: Path) -> Path:
         ax.grid(axis="y", alpha=0.3)
     axes[0][0].legend(fontsize=7, loc="lower left")
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=120)
+    atomic_savefig(fig, path, dpi=120)
     plt.close(fig)
-    tmp.replace(path)
     return path

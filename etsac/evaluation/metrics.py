@@ -155,8 +155,8 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     Rates (``<name>_rate`` with ``_ci_low`` / ``_ci_high``, Wilson interval at ``confidence``)
     for every entry of ``RATE_OUTCOMES`` and for ``detected_episode`` / ``unsafe_episode`` (an
     episode with E_d resp. E_r = 1 at some step) and ``safe_success`` (a success with E_r = 0 at every
-    step), with ``safe_share_of_successes`` = safe successes / successes. Means over all episodes: return (with min and
-    max), length, energy, the E_d / E_r step fractions. ``min_clearance_mean`` / ``_min`` over
+    step), with ``safe_share_of_successes`` = safe successes / successes. Means over all episodes: return (with min,
+    max and the population standard deviation), length, energy, the E_d / E_r step fractions. ``min_clearance_mean`` / ``_min`` over
     episodes with at least one obstacle. ``path_ratio_mean`` and ``time_to_goal_mean`` (s) over
     successful episodes only (nan when there is none).
     """
@@ -188,6 +188,7 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     summary["return_mean"] = _mean(returns)
     summary["return_min"] = _min(returns)
     summary["return_max"] = _max(returns)
+    summary["return_std"] = float(returns.to(torch.float64).std(unbiased=False)) if returns.numel() else math.nan
     summary["length_mean"] = _mean(per_episode["length"])
     summary["unsafe_step_fraction_mean"] = _mean(per_episode["unsafe_step_fraction"])
     summary["detected_step_fraction_mean"] = _mean(per_episode["detected_step_fraction"])

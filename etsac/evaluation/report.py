@@ -1,6 +1,6 @@
 """Writing evaluation results: summary.json, summary.csv, episodes.csv, and a printed table.
 
-Files are written atomically (temp file in the same folder, fsync, ``os.replace``). Numbers that
+Files are written atomically (``etsac.io.atomic_write_text``). Numbers that
 are not finite (a success-only mean with no success, a rate of zero episodes) are ``null`` in
 JSON and empty cells in CSV.
 """
@@ -11,12 +11,11 @@ import csv
 import io
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import torch
 
+from etsac.io import atomic_write_text
 from etsac.sim.terminal import Outcome
 
 EPISODE_COLUMNS = (
@@ -43,29 +42,6 @@ def _cell(value) -> str:
     if isinstance(value, float):
         return f"{value:.6g}"
     return str(value)
-
-
-def readable_mode(path: str) -> None:
-    """Give a ``mkstemp`` file (mode 0600) the usual permissions of a new file (0666 minus umask)."""
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(path, 0o666 & ~umask)
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", newline="") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        readable_mode(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 def _csv_text(header: list[str], rows: list[list]) -> str:

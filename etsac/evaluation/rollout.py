@@ -24,7 +24,8 @@ from etsac.sim.obstacles import move_obstacles
 EVAL_SEED_OFFSET = 1 << 32
 """Evaluation vehicle i uses simulator seed EVAL_SEED_OFFSET + seed + i (distinct from training)."""
 
-Policy = Callable[[torch.Tensor], torch.Tensor]
+PolicyFn = Callable[[torch.Tensor], torch.Tensor]
+"""What a rollout calls: states (N, S) -> normalised actions (N, A) in [-1, 1] (``etsac.policy.Policy`` is one)."""
 
 
 def evaluation_env(
@@ -53,7 +54,7 @@ def pose_from_state(state: torch.Tensor, names: Sequence[str], area_max: Sequenc
 @torch.no_grad()
 def rollout(
     env: AUVEnv,
-    policy: Policy,
+    policy: PolicyFn,
     layouts: Sequence[Layout] | None = None,
     record_obstacles: bool = False,
     names: Sequence[str] | None = None,
@@ -150,15 +151,15 @@ def rollout(
 
 def run_episodes(
     scenario: ScenarioConfig,
-    policy_factory: Callable[[AUVEnv], Policy],
+    policy_factory: Callable[[AUVEnv], PolicyFn],
     num_episodes: int,
     seed: int = 0,
     layouts: Sequence[Layout] | None = None,
-    batch_size: int = 1000,
+    vehicles_per_batch: int = 1000,
     device="cpu",
     record_obstacles: bool = False,
 ) -> list[Episodes]:
-    """``num_episodes`` first episodes, in batches of at most ``batch_size`` vehicles.
+    """``num_episodes`` first episodes, in batches of at most ``vehicles_per_batch`` vehicles.
 
     With ``layouts`` the episodes cycle through the layouts (episode j uses layout j mod L);
     otherwise episode j is the first random episode of evaluation seed ``seed + j``, whatever the
@@ -166,11 +167,11 @@ def run_episodes(
     """
     if num_episodes < 1:
         raise ValueError(f"the number of episodes must be at least 1, got {num_episodes}.")
-    if batch_size < 1:
-        raise ValueError(f"batch_size must be at least 1, got {batch_size}.")
+    if vehicles_per_batch < 1:
+        raise ValueError(f"vehicles_per_batch must be at least 1, got {vehicles_per_batch}.")
     batches = []
-    for first in range(0, num_episodes, batch_size):
-        count = min(batch_size, num_episodes - first)
+    for first in range(0, num_episodes, vehicles_per_batch):
+        count = min(vehicles_per_batch, num_episodes - first)
         env = evaluation_env(scenario, count, seed=seed + first, device=device)
         batch_layouts = None
         if layouts is not None:

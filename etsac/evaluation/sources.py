@@ -12,12 +12,22 @@ from pathlib import Path
 from typing import Callable
 
 from etsac.baselines import APFGains, APFPolicy, RandomPolicy
-from etsac.evaluation.cli import UsageError
+from etsac.io.arguments import Option, UsageError
 from etsac.policy import Policy, load_policy
 from etsac.sim import AUVEnv, SCENARIOS, scenario_config
 from etsac.sim.config import ScenarioConfig
 
 POLICIES = ("sac", "random", "apf", "sb3")
+
+# The arguments that say where a policy comes from; ``etsac.evaluate`` and ``etsac.plot trajectory`` share them.
+POLICY_OPTIONS = [
+    Option("run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt)"),
+    Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
+    Option("which", str, "best", "checkpoint of a run directory: best or latest"),
+    Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
+    Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
+    Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
+]
 
 
 @dataclass
@@ -104,7 +114,7 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
 
 def _sb3_source(model: str | None, scenario: ScenarioConfig, device: str) -> PolicySource:
     """A Stable-Baselines3 SAC model saved by ``experiments/compare_sb3.py`` (or any SB3 SAC
-    trained through ``etsac.gym_adapter`` on this scenario)."""
+    trained through ``etsac.integrations.gymnasium`` on this scenario)."""
     if model is None:
         raise UsageError("policy=sb3 needs model=<file.zip> (a Stable-Baselines3 SAC model).")
     if not Path(model).is_file():

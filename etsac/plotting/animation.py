@@ -14,6 +14,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 
 from etsac.evaluation.episodes import Episodes
+from etsac.io import atomic_write
 from etsac.plotting.trajectory import episode_arrays, marker_steps
 from etsac.sim.config import ScenarioConfig
 
@@ -50,19 +51,19 @@ def save_episode_gif(episodes: Episodes, scenario: ScenarioConfig, path: str | P
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(f"{scenario.name} / {ep['name']}: {ep['outcome'].name}", fontsize=9)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    writer = PillowWriter(fps=fps)
-    with writer.saving(fig, str(path), dpi):
-        for t in marker_steps(ep["length"], frames):
-            for k, patch in enumerate(obstacles):
-                patch.set_center(track[t, k])
-            unsafe.set_center(xy[t])
-            detection.set_center(xy[t])
-            trail.set_data(xy[: t + 1, 0], xy[: t + 1, 1])
-            vehicle.set_data([xy[t, 0]], [xy[t, 1]])
-            flags = "E_r = 1" if t > 0 and ep["e_r"][t - 1] else ("E_d = 1" if t > 0 and ep["e_d"][t - 1] else "")
-            clock.set_text(f"t = {t * scenario.integration.control_period:5.1f} s  {flags}")
-            writer.grab_frame()
-    return path
+    def write(temporary: str) -> None:
+        writer = PillowWriter(fps=fps)
+        with writer.saving(fig, temporary, dpi):
+            for t in marker_steps(ep["length"], frames):
+                for k, patch in enumerate(obstacles):
+                    patch.set_center(track[t, k])
+                unsafe.set_center(xy[t])
+                detection.set_center(xy[t])
+                trail.set_data(xy[: t + 1, 0], xy[: t + 1, 1])
+                vehicle.set_data([xy[t, 0]], [xy[t, 1]])
+                flags = "E_r = 1" if t > 0 and ep["e_r"][t - 1] else ("E_d = 1" if t > 0 and ep["e_d"][t - 1] else "")
+                clock.set_text(f"t = {t * scenario.integration.control_period:5.1f} s  {flags}")
+                writer.grab_frame()
+
+    return atomic_write(path, write)
 

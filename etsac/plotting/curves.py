@@ -19,10 +19,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-EVAL_COLUMNS = (
-    "step", "env_steps", "wall_time", "return_mean", "return_min", "return_max", "success_rate",
-    "collision_rate", "out_of_area_rate", "timeout_rate", "learning_started",
-)  # fmt: skip
+from etsac.training.evaluation import EVAL_COLUMNS
 
 
 class CurveError(ValueError):

@@ -167,8 +167,9 @@ def draw_3d_view(ax, ep: dict, scenario: ScenarioConfig, markers: int = 6, obsta
     ax.set_zlabel("z (m)")
 
 
-def trajectory_figure(episodes: Episodes, scenario: ScenarioConfig, index: int = 0, markers: int = 6) -> Figure:
-    """The figure of episode ``index`` (2D top view, or 3D from the two ``VIEWS_3D``)."""
+def trajectory_figure(episodes: Episodes, scenario: ScenarioConfig, index: int = 0, markers: int = 6,
+                      title_prefix: str = "") -> Figure:  # fmt: skip
+    """The figure of episode ``index`` (2D top view, or 3D from the two ``VIEWS_3D``); the title starts with ``title_prefix``."""
     ep = episode_arrays(episodes, index)
     has_moving = bool(ep.get("moving") is not None and ep["moving"].any())
     if scenario.dim == 2:
@@ -183,5 +184,15 @@ def trajectory_figure(episodes: Episodes, scenario: ScenarioConfig, index: int =
             draw_3d_view(ax, ep, scenario, markers)
             ax.view_init(elev=elev, azim=azim)
         fig.legend(handles=_legend_handles(has_moving), loc="outside lower center", ncol=4, fontsize=8)
-    fig.suptitle(_title(ep, scenario), fontsize=10)
+    fig.suptitle(title_prefix + _title(ep, scenario), fontsize=10)
     return fig
+
+
+def figure_image(figure: Figure, dpi: int = 60) -> np.ndarray:
+    """Render a figure on an Agg canvas: an (H, W, 3) uint8 RGB array (for TensorBoard images)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    figure.set_dpi(dpi)
+    canvas = FigureCanvasAgg(figure)
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[:, :, :3].copy()

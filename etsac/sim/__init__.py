@@ -14,7 +14,7 @@ from etsac.sim.env import AUVEnv
 from etsac.sim.layouts import Layout, LayoutError, Obstacle, load_layouts, save_layouts
 from etsac.sim.params import TABLE2, VehicleParams
 from etsac.sim.scenarios import SCENARIOS, scenario_config
-from etsac.sim.state import state_names
+from etsac.sim.state_names import state_names
 from etsac.sim.terminal import Outcome
 
 

@@ -17,6 +17,7 @@ from enum import Enum
 from typing import Tuple
 
 from etsac.sim.params import VehicleParams
+from etsac.sim.state_names import scenario_state_names
 
 
 class Integrator(Enum):
@@ -25,7 +26,7 @@ class Integrator(Enum):
 
 
 class EventFlags(Enum):
-    """How E_d and E_r are computed (SPEC section 3, open point)."""
+    """How E_d and E_r are computed (an open point: docs/environment.md)."""
 
     memoryless = "memoryless"  # Eq. (16), (26): from the current distance (default)
     latched = "latched"  # Algorithm 1 lines 18-23: once 1 within an episode, stays 1
@@ -40,7 +41,7 @@ class Placement(Enum):
 
 @dataclass
 class IntegrationConfig:
-    """Time stepping of Eq. (1)-(3) (SPEC section 1, open points).
+    """Time stepping of Eq. (1)-(3) (open points: docs/environment.md).
 
     ``control_period`` is the time one ``env.step`` lasts (the action is held); it is split into
     ``control_period / physics_dt`` integrator steps. Saturation and the pitch bound are applied
@@ -150,8 +151,6 @@ class ScenarioConfig:
     @property
     def state_dim(self) -> int:
         """26 (3D) or 17 (2D), plus etsac's optional sensing blocks: the length of the state's names."""
-        from etsac.sim.state import scenario_state_names  # the state module imports this one
-
         return len(scenario_state_names(self))
 
     @property

@@ -17,16 +17,7 @@ from __future__ import annotations
 import torch
 
 from etsac.sim.params import TABLE2, VehicleParams
-
-
-def stack_columns(columns: tuple[torch.Tensor, ...]) -> torch.Tensor:
-    """Stack (N,) columns into an (N, C) tensor stored column-major (a transposed (C, N) block).
-
-    Every later elementwise operation on such tensors then runs over contiguous memory, which is
-    what makes the batched step fast; the values and the (N, C) shape are those of
-    ``torch.stack(columns, dim=-1)``.
-    """
-    return torch.stack(columns, dim=0).transpose(0, 1)
+from etsac.sim.tensors import stack_columns
 
 
 def _damping(x: torch.Tensor, coeffs: tuple[float, float, float]) -> torch.Tensor:

@@ -15,6 +15,7 @@ Terminated (A = [1, 0] or [1, 1]) and truncated (A = [0, 1], the step limit) are
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Sequence
 
 import torch
@@ -30,10 +31,15 @@ from etsac.sim.prefetch import NextEpisodes
 from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
 from etsac.sim.state import (
-    assemble_state, boundary_terms, event_flags, obstacle_terms, obstacle_velocity_terms, scenario_state_names,
-    second_obstacle_terms, target_distance_scale,
+    assemble_state, boundary_terms, event_flags, obstacle_terms, obstacle_velocity_terms, second_obstacle_terms,
+    target_distance_scale,
 )
+from etsac.sim.state_names import scenario_state_names
 from etsac.sim.terminal import Outcome, left_area, terminal_flags
+
+
+# Tensors every saved environment state must hold (older checkpoints have them all).
+_SAVED_TENSORS = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
 
 
 class AUVEnv:
@@ -230,13 +236,62 @@ class AUVEnv:
                 scene.obstacle_center[:, k], scene.obstacle_velocity[:, k], scene.obstacle_radius[:, k],
                 self._area, self.cfg.integration.control_period,
             )  # fmt: skip
-        tau = action * self._tau_max  # Algorithm 1, line 13: a scaled to +-tau_max
+        tau = action * self._tau_max  # Eq. (25): a = tau; Algorithm 1, line 13: a scaled to +-tau_max
         eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
         obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target)
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
         obs["state"] = obs["state"].contiguous()
         return eta, nu, obs
+
+    # ------------------------------------------------------------- save / load
+    def state_dict(self) -> dict:
+        """Everything a step depends on, as CPU copies: resume a run mid-episode exactly.
+
+        The simulator keeps no hidden random state (its layouts come from counter-based streams
+        keyed by seed and episode index, ``etsac.sim.rng``), so its tensors are the whole state:
+        every tensor attribute (poses ``eta`` and velocities ``nu`` (N, 5|3), ``step_count`` and
+        ``episode`` (N,), the current ``state`` (N, S), the latched flags (N, 2), the running
+        returns (N,), and the constants such as the stream keys), every ``scene`` field, and the
+        list of moving obstacle slots. The prefetched next-episode layouts are not saved: they are
+        a pure function of the stream keys and episode indices and are drawn again identically.
+        The format (``scenario``, ``num_envs``, ``seed``, ``tensors``, ``scene``, ``plain``) is the one
+        checkpoints have carried since etsac-checkpoint-v1.
+        """
+        if self.scene is None:
+            raise RuntimeError("state_dict needs a reset environment (env.scene is None).")
+        return {
+            "scenario": self.cfg.name,
+            "num_envs": self.num_envs,
+            "seed": self.seed,
+            "tensors": {name: value.detach().cpu().clone() for name, value in vars(self).items()
+                        if isinstance(value, torch.Tensor)},  # fmt: skip
+            "scene": {f.name: getattr(self.scene, f.name).detach().cpu().clone() for f in dataclasses.fields(Scene)},
+            "plain": {"_moving_slots": list(self._moving_slots)},
+        }
+
+    def load_state_dict(self, saved: dict) -> torch.Tensor:
+        """Put this environment (same scenario, num_envs and seed) into a ``state_dict``'s state.
+
+        Returns the current state (N, S), the ``s`` the next action is computed from.
+        """
+        for key in ("scenario", "num_envs", "seed"):
+            have = self.cfg.name if key == "scenario" else getattr(self, key)
+            if saved[key] != have:
+                raise ValueError(f"the saved environment has {key}={saved[key]!r} but this one has {have!r}.")
+        missing = [name for name in _SAVED_TENSORS if name not in saved["tensors"]]
+        if missing:
+            raise ValueError(f"the saved environment state lacks {', '.join(missing)}.")
+
+        def placed(value: torch.Tensor) -> torch.Tensor:
+            kind = self.dtype if value.is_floating_point() else value.dtype
+            return value.to(device=self.device, dtype=kind).clone()
+
+        for name, value in saved["tensors"].items():
+            setattr(self, name, placed(value))
+        self.scene = Scene(**{name: placed(value) for name, value in saved["scene"].items()})
+        self._moving_slots = list(saved.get("plain", {}).get("_moving_slots", self._moving_slots))
+        return self.state
 
     def _check_action(self, action) -> None:
         if not isinstance(action, torch.Tensor):

@@ -142,7 +142,7 @@ def nearest_obstacle(
     """Find each vehicle's nearest obstacle by surface distance rho - phi_o and test collisions.
 
     Only the nearest obstacle enters the state (Sec. 3.1 (2)). Nearest by surface distance is
-    etsac's reading of "the nearest obstacle that can be detected" (SPEC section 3, open point):
+    etsac's reading of "the nearest obstacle that can be detected" (an open point: docs/environment.md):
     Eq. (16) detects an obstacle when rho - phi_o <= rho_max, so the nearest by surface is the
     first to be detected.
 

@@ -1,6 +1,6 @@
 """Time integration of Eq. (1)-(3) over one control period, with the limits the paper implies.
 
-The paper gives no integration scheme (SPEC section 1, open). etsac holds the action constant over
+The paper gives no integration scheme (an open point: docs/environment.md). etsac holds the action constant over
 the control period and takes ``control_period / physics_dt`` steps of classical RK4 (default) or
 explicit Euler. After every step it applies, outside the equations of motion:
 
@@ -18,7 +18,8 @@ import math
 import torch
 
 from etsac.sim.config import IntegrationConfig, Integrator
-from etsac.sim.dynamics import derivatives, stack_columns
+from etsac.sim.dynamics import derivatives
+from etsac.sim.tensors import stack_columns
 from etsac.sim.params import VehicleParams
 
 

@@ -1,4 +1,4 @@
-"""The state of Eq. (11)-(24): 26 values in 3D, 17 in 2D, in exactly the order of SPEC section 3.
+"""The state of Eq. (11)-(24): 26 values in 3D, 17 in 2D, in the order of Eq. (24) (docs/environment.md).
 
 3D order: v_x, v_y, v_z, q, r, x, y, z (normalised), sin/cos theta, sin/cos psi, E_d, E_r, rho_o,
 sin/cos beta_o, sin/cos alpha_o, rho_b, sin/cos beta_b, sin/cos alpha_b, A_0, A_1.
@@ -21,45 +21,8 @@ import math
 import torch
 
 from etsac.sim.config import SensingConfig
-from etsac.sim.dynamics import stack_columns
 from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, bearing, to_body_frame
-
-STATE_NAMES_3D = (
-    "v_x", "v_y", "v_z", "q", "r", "x", "y", "z", "sin_theta", "cos_theta", "sin_psi", "cos_psi",
-    "E_d", "E_r", "rho_o", "sin_beta_o", "cos_beta_o", "sin_alpha_o", "cos_alpha_o",
-    "rho_b", "sin_beta_b", "cos_beta_b", "sin_alpha_b", "cos_alpha_b", "A_0", "A_1",
-)  # fmt: skip
-STATE_NAMES_2D = (
-    "v_x", "v_y", "r", "x", "y", "sin_psi", "cos_psi", "E_d", "E_r", "rho_o",
-    "sin_alpha_o", "cos_alpha_o", "rho_b", "sin_alpha_b", "cos_alpha_b", "A_0", "A_1",
-)  # fmt: skip
-
-
-BOUNDARY_NAMES_3D = ("rho_w", "sin_beta_w", "cos_beta_w", "sin_alpha_w", "cos_alpha_w")
-BOUNDARY_NAMES_2D = ("rho_w", "sin_alpha_w", "cos_alpha_w")
-SECOND_NAMES_3D = ("rho_o2", "sin_beta_o2", "cos_beta_o2", "sin_alpha_o2", "cos_alpha_o2")
-SECOND_NAMES_2D = ("rho_o2", "sin_alpha_o2", "cos_alpha_o2")
-
-
-def state_names(
-    dim: int, sense_boundary: bool = False, second_obstacle: bool = False, obstacle_velocity: bool = False
-) -> tuple[str, ...]:
-    """Names of the state entries, in order, for ``dim`` = 2 or 3 (and the optional sensing blocks)."""
-    names = STATE_NAMES_3D if dim == 3 else STATE_NAMES_2D
-    if sense_boundary:
-        names = names + (BOUNDARY_NAMES_3D if dim == 3 else BOUNDARY_NAMES_2D)
-    if second_obstacle:
-        names = names + (SECOND_NAMES_3D if dim == 3 else SECOND_NAMES_2D)
-    if obstacle_velocity:
-        names = names + ("u_o", "v_o", "w_o")[:dim]
-    return names
-
-
-def scenario_state_names(cfg) -> tuple[str, ...]:
-    """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks)."""
-    s = cfg.sensing
-    return state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity)
-
+from etsac.sim.tensors import stack_columns
 
 def obstacle_velocity_terms(
     e_d: torch.Tensor, velocity: torch.Tensor, attitude: Attitude, v_max: float
@@ -176,7 +139,7 @@ def obstacle_terms(e_d: torch.Tensor, nearest: NearestObstacle, sensing: Sensing
 def target_distance_scale(area_max: tuple[float, ...], target_radius: torch.Tensor) -> torch.Tensor:
     """Denominator of Eq. (22): sqrt(x_max^2 + y_max^2 (+ z_max^2)) - phi_b, shape (N,), m.
 
-    The typesetting of Eq. (22) puts phi_b under the root; etsac reads it outside (SPEC section 3).
+    The typesetting of Eq. (22) puts phi_b under the root; etsac reads it outside (docs/environment.md).
     """
     diagonal = math.sqrt(sum(m * m for m in area_max))
     return diagonal - target_radius

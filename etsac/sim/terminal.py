@@ -4,7 +4,7 @@ A = [0, 0] running; [0, 1] step limit reached; [1, 0] left the mission area or c
 (rho <= phi_o + rho_c for any obstacle); [1, 1] reached the target (rho_b <= phi_b) without
 collision. When several happen in one step the order is: collision (a static obstacle before a
 moving one), out of area, success, step limit -- failure before success is the safe reading
-(SPEC section 4, open point), and a terminal state always wins over the step limit.
+(an open point: docs/environment.md), and a terminal state always wins over the step limit.
 """
 
 from __future__ import annotations

@@ -13,7 +13,7 @@ import yaml
 
 from etsac.evaluate import main
 from etsac.evaluation import aggregate
-from etsac.evaluation.cli import run_cli
+from etsac.io.arguments import run_cli
 
 from eval_helpers import write_checkpoint, write_eval_csv
 

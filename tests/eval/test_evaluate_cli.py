@@ -14,7 +14,7 @@ import yaml
 
 from etsac.baselines import APFGains
 from etsac.evaluate import main
-from etsac.evaluation.cli import run_cli
+from etsac.io.arguments import run_cli
 
 FAST = ["scenario.max_steps=120"]  # short episodes keep the tests quick
 

@@ -9,7 +9,7 @@ import torch
 
 gymnasium = pytest.importorskip("gymnasium")
 
-from etsac.gym_adapter import AUVGymEnv, AUVVectorEnv, make_sb3_vec_env  # noqa: E402
+from etsac.integrations.gymnasium import AUVGymEnv, AUVVectorEnv, make_sb3_vec_env  # noqa: E402
 from etsac.sim import Layout, Outcome, make_env  # noqa: E402
 
 

@@ -1,5 +1,5 @@
 """gymnasium stays optional: with it hidden, the core and the evaluation tools import, and
-etsac.gym_adapter fails with an install hint."""
+etsac.integrations.gymnasium fails with an install hint."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ CHILD = textwrap.dedent(
     sys.meta_path.insert(0, HideGymnasium())
     import etsac, etsac.evaluate, etsac.plot, etsac.policy, etsac.sim, etsac.agent  # noqa: F401
     try:
-        import etsac.gym_adapter  # noqa: F401
+        import etsac.integrations.gymnasium  # noqa: F401
     except ImportError as err:
         print("adapter:", err)
     """
@@ -30,4 +30,4 @@ CHILD = textwrap.dedent(
 def test_core_imports_without_gymnasium():
     result = subprocess.run([sys.executable, "-c", CHILD], capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-2000:]
-    assert "adapter: etsac.gym_adapter needs gymnasium >= 1.0: pip install 'etsac[gym]'." in result.stdout
+    assert "adapter: etsac.integrations.gymnasium needs gymnasium >= 1.0: pip install 'etsac[gym]'." in result.stdout

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from etsac.baselines import APFPolicy
-from etsac.evaluation.cli import run_cli
+from etsac.io.arguments import run_cli
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.plot import main
 from etsac.plotting.curves import aggregate, learning_start, read_eval_csv

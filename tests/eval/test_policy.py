@@ -14,6 +14,7 @@ import torch
 
 import etsac
 from etsac.policy import PolicyError, export_torchscript, load_policy, resolve_checkpoint
+from etsac.training.checkpoint import CheckpointError
 
 from eval_helpers import write_checkpoint
 
@@ -54,10 +55,10 @@ def test_load_policy_errors(tmp_path):
     with pytest.raises(PolicyError, match="no checkpoints/best.pt"):
         load_policy(tmp_path / "empty_run")
     torch.save({"format": "something-else"}, tmp_path / "other.pt")
-    with pytest.raises(PolicyError, match="not an etsac-checkpoint-v1"):
+    with pytest.raises(CheckpointError, match="not an etsac-checkpoint-v1"):  # the one reader's error
         load_policy(tmp_path / "other.pt")
     (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
-    with pytest.raises(PolicyError, match="cannot be read"):
+    with pytest.raises(CheckpointError, match="cannot be read"):
         load_policy(tmp_path / "junk.pt")
 
 

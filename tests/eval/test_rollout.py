@@ -20,8 +20,8 @@ def apf(env):
 
 def test_episode_j_does_not_depend_on_batching():
     cfg = scenario_config("dynamic2d", max_steps=80)
-    whole = run_episodes(cfg, apf, 6, seed=3, batch_size=6)
-    split = run_episodes(cfg, apf, 6, seed=3, batch_size=4)
+    whole = run_episodes(cfg, apf, 6, seed=3, vehicles_per_batch=6)
+    split = run_episodes(cfg, apf, 6, seed=3, vehicles_per_batch=4)
     assert len(whole) == 1 and len(split) == 2
     a = episode_metrics(whole[0], 1.0, 0.2)
     b = [episode_metrics(s, 1.0, 0.2) for s in split]

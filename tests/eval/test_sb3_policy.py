@@ -14,7 +14,7 @@ import pytest
 import torch
 
 from etsac.evaluate import main
-from etsac.evaluation.cli import run_cli
+from etsac.io.arguments import run_cli
 
 
 def evaluate(argv, capsys):
@@ -41,7 +41,7 @@ def test_sb3_argument_errors_are_one_line(argv, message, capsys):
 @pytest.fixture(scope="module")
 def sb3_model(tmp_path_factory):
     sb3 = pytest.importorskip("stable_baselines3")
-    from etsac.gym_adapter import make_sb3_vec_env
+    from etsac.integrations.gymnasium import make_sb3_vec_env
 
     env = make_sb3_vec_env("static2d", num_envs=2, seed=0, max_steps=20)
     model = sb3.SAC("MlpPolicy", env, learning_starts=40, batch_size=16, buffer_size=200, seed=0, device="cpu",

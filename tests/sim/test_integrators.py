@@ -91,7 +91,8 @@ def test_euler_is_available_and_less_accurate(dim):
 def test_euler_selectable_from_the_scenario():
     cfg = scenario_config("static2d", integration={"method": "euler"})
     assert cfg.integration.method == Integrator.euler
-    envs = [make_env("static2d", 2, seed=3, dtype=torch.float64, integration={"method": m}) for m in ("rk4", "euler")]
+    envs = [make_env("static2d", 2, seed=3, dtype=torch.float64, integration={"method": m, "control_period": 0.2})
+            for m in ("rk4", "euler")]  # two steps of 0.2 s: Euler stays within 0.2 m of RK4
     for env in envs:
         env.reset()
         env.step(torch.full((2, 2), 0.8, dtype=torch.float64))

@@ -15,7 +15,7 @@ import pytest
 import torch
 from hydra import compose, initialize_config_module
 
-from etsac.config import TrainConfig, train_config
+from etsac.training.config import TrainConfig, train_config
 
 torch.set_num_threads(1)
 

@@ -6,8 +6,8 @@ import csv
 
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from etsac.checkpoint import load_checkpoint
-from etsac.logger import EVAL_COLUMNS
+from etsac.training.checkpoint import read_checkpoint
+from etsac.training.logger import EVAL_COLUMNS
 
 from .conftest import TINY, only_run_dir, run_train
 
@@ -25,7 +25,7 @@ def test_single_run_writes_everything_into_its_run_directory(tmp_path):
         rows = list(csv.DictReader(handle))
     assert tuple(rows[0]) == EVAL_COLUMNS
     assert [int(r["step"]) for r in rows] == [0, 104, 200, 304, 400]  # C advances by 8 per vector step
-    assert load_checkpoint(run_dir / "checkpoints" / "latest.pt")["config"]["preset"] == "fast"
+    assert read_checkpoint(run_dir / "checkpoints" / "latest.pt")["config"]["preset"] == "fast"
 
     events = EventAccumulator(str(run_dir / "tb"), size_guidance={"scalars": 0, "images": 0}).Reload()
     tags = events.Tags()
@@ -50,7 +50,7 @@ def test_multirun_with_the_basic_launcher(tmp_path):
     assert done.returncode == 0, done.stderr
     jobs = sorted(tmp_path.glob("multirun/*/*/[0-9]"))
     assert [j.name for j in jobs] == ["0", "1"]
-    scenarios = [load_checkpoint(j / "checkpoints" / "latest.pt")["config"]["scenario"]["name"] for j in jobs]
+    scenarios = [read_checkpoint(j / "checkpoints" / "latest.pt")["config"]["scenario"]["name"] for j in jobs]
     assert scenarios == ["static2d", "dynamic2d"]
     for job in jobs:
         assert (job / "eval.csv").is_file() and (job / ".hydra" / "overrides.yaml").is_file()

@@ -6,7 +6,7 @@ import pytest
 from hydra.errors import HydraException
 from omegaconf import OmegaConf
 
-from etsac.config import ConfigError, config_from_dict, config_to_dict, train_config
+from etsac.training.config import ConfigError, config_from_dict, config_to_dict, train_config
 from etsac.sim import SCENARIOS
 
 from .conftest import compose_config, run_train

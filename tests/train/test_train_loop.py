@@ -7,10 +7,10 @@ import csv
 import pytest
 import torch
 
-from etsac.checkpoint import load_checkpoint
-from etsac.logger import EVAL_COLUMNS, TRAIN_COLUMNS
+from etsac.training.checkpoint import read_checkpoint
+from etsac.training.logger import EVAL_COLUMNS, TRAIN_COLUMNS
 from etsac.sim import SCENARIOS
-from etsac.workspace import TrainingDiverged, Workspace
+from etsac.training.workspace import TrainingDiverged, Workspace
 
 from .conftest import tiny_config
 
@@ -44,7 +44,7 @@ def test_every_scenario_trains_a_few_hundred_steps(tmp_path, scenario):
     assert train_rows[1]["loss/critic"] == "" and float(train_rows[2]["loss/critic"]) >= 0
     assert (tmp_path / "config.yaml").read_text().startswith("scenario:")
     assert list((tmp_path / "tb").glob("events.out.tfevents.*"))
-    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     episodes = int(float(train_rows[-1]["train/episodes"]))  # 50-step limit: at least 5 episodes in 300 steps
     assert episodes >= 5
     assert latest["counters"] == {"step": 300, "env_steps": 300, "updates": 45, "episodes": episodes}
@@ -98,7 +98,7 @@ def test_divergence_stops_with_a_message_and_keeps_the_last_good_checkpoint(tmp_
     message = str(info.value)
     assert message.startswith("training diverged at C = ") and "NaN/inf" in message
     assert f"the last good checkpoint is {tmp_path / 'checkpoints' / 'latest.pt'} (C = 200)" in message
-    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     assert latest["counters"]["step"] == 200
     for network in ("actor", "critic", "critic_target"):
         for tensor in latest["agent"][network].values():
@@ -120,7 +120,7 @@ def test_divergence_is_caught_at_a_log_interval(tmp_path):
     workspace.agent.update = poisoned
     with pytest.raises(TrainingDiverged, match=r"at C = 300: loss/critic is nan"):
         workspace.train()
-    assert load_checkpoint(tmp_path / "checkpoints" / "latest.pt")["counters"]["step"] == 200
+    assert read_checkpoint(tmp_path / "checkpoints" / "latest.pt")["counters"]["step"] == 200
 
 
 @pytest.mark.gpu
@@ -133,7 +133,7 @@ def test_cuda_device_threads_through_env_buffer_and_agent(tmp_path):
     assert all(p.is_cuda for p in workspace.agent.actor.parameters())
     assert workspace.updates == 45
     # a CUDA checkpoint resumes on the CPU
-    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     resumed = Workspace(tiny_config("device=cpu", "total_steps=400"), tmp_path, checkpoint=latest)
     resumed.train()
     assert resumed.step == 400 and resumed.updates == 145
@@ -145,7 +145,7 @@ def test_cuda_graph_update_trains_and_resumes(tmp_path):
     workspace = Workspace(tiny_config("device=cuda", "agent.cuda_graph=true"), tmp_path)
     workspace.train()
     assert workspace.updates == 45 and workspace.agent.graphed_update.graph is not None
-    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     resumed = Workspace(tiny_config("device=cuda", "agent.cuda_graph=true", "total_steps=400"), tmp_path,
                         checkpoint=latest)  # fmt: skip
     resumed.train()

@@ -5,7 +5,7 @@ from __future__ import annotations
 import io
 import logging
 
-from etsac.progress import Progress, format_duration
+from etsac.training.progress import Progress, format_duration
 
 
 class Clock:

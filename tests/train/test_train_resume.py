@@ -12,13 +12,13 @@ from pathlib import Path
 import pytest
 import torch
 
-from etsac import checkpoint as ckpt
-from etsac.checkpoint import CheckpointError, atomic_save, load_checkpoint
-from etsac.config import config_to_dict
-from etsac.env_state import env_state_dict, load_env_state
+from etsac.training import checkpoint as ckpt
+import etsac.io.atomic
+from etsac.training.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
+from etsac.training.config import config_to_dict
 from etsac.sim import make_env
 from etsac.train import ResumeError, resumed_config
-from etsac.workspace import Workspace
+from etsac.training.workspace import Workspace
 
 from .conftest import TINY, run_train, tiny_config, train_env
 
@@ -40,7 +40,7 @@ def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path):
     whole.train()
     first = Workspace(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")
     first.train()
-    saved = load_checkpoint(tmp_path / "split" / "checkpoints" / "latest.pt")
+    saved = read_checkpoint(tmp_path / "split" / "checkpoints" / "latest.pt")
     assert saved["counters"]["step"] == 1000 and "buffer" in saved
     resumed_cfg = tiny_config(*schedule, "total_steps=2000")
     second = Workspace(resumed_cfg, tmp_path / "split", checkpoint=saved)
@@ -68,7 +68,7 @@ def test_env_state_round_trip_continues_mid_episode_exactly():
     actions = [torch.rand(60, 3, 2, generator=generator)[i] * 2 - 1 for i in range(60)]
     for a in actions[:25]:
         env.step(a)
-    saved = env_state_dict(env)
+    saved = env.state_dict()
 
     def trace(environment, action):
         state, reward, _, _, info = environment.step(action)
@@ -76,43 +76,43 @@ def test_env_state_round_trip_continues_mid_episode_exactly():
 
     expected = [trace(env, a) for a in actions[25:]]  # crosses an auto-reset (max_steps 40)
     fresh = make_env("dynamic2d", num_envs=3, seed=5, max_steps=40)
-    state = load_env_state(fresh, saved)
+    state = fresh.load_state_dict(saved)
     assert torch.equal(state, saved["tensors"]["state"])
     for a, want in zip(actions[25:], expected):
         got = trace(fresh, a)
         assert all(torch.equal(x, y) for x, y in zip(got, want))  # states, rewards and moving obstacles
     with pytest.raises(ValueError, match="num_envs"):
-        load_env_state(make_env("dynamic2d", num_envs=2, seed=5), saved)
+        make_env("dynamic2d", num_envs=2, seed=5).load_state_dict(saved)
 
 
-def test_atomic_save_leaves_the_old_file_when_writing_fails(tmp_path, monkeypatch):
+def test_save_checkpoint_leaves_the_old_file_when_writing_fails(tmp_path, monkeypatch):
     target = tmp_path / "checkpoints" / "latest.pt"
-    atomic_save({"format": ckpt.FORMAT, "value": 1}, target)
+    save_checkpoint({"format": ckpt.FORMAT, "value": 1}, target)
 
-    def broken_save(obj, handle):
-        handle.write(b"half a checkpoint")
+    def broken_save(obj, path):
+        Path(path).write_bytes(b"half a checkpoint")
         raise OSError("disk full")
 
-    monkeypatch.setattr(ckpt.torch, "save", broken_save)
+    monkeypatch.setattr(etsac.io.atomic.torch, "save", broken_save)
     with pytest.raises(OSError, match="disk full"):
-        atomic_save({"format": ckpt.FORMAT, "value": 2}, target)
+        save_checkpoint({"format": ckpt.FORMAT, "value": 2}, target)
     monkeypatch.undo()
-    assert load_checkpoint(target)["value"] == 1
+    assert read_checkpoint(target)["value"] == 1
     assert [p.name for p in target.parent.iterdir()] == ["latest.pt"]  # no temporary left behind
 
 
-def test_load_checkpoint_rejects_missing_and_foreign_files(tmp_path):
+def test_read_checkpoint_rejects_missing_and_foreign_files(tmp_path):
     with pytest.raises(CheckpointError, match="no checkpoint at"):
-        load_checkpoint(tmp_path / "nothing.pt")
+        read_checkpoint(tmp_path / "nothing.pt")
     torch.save({"format": "something-else"}, tmp_path / "foreign.pt")
     with pytest.raises(CheckpointError, match="not an etsac-checkpoint-v1 checkpoint"):
-        load_checkpoint(tmp_path / "foreign.pt")
+        read_checkpoint(tmp_path / "foreign.pt")
 
 
 def test_checkpoint_holds_the_contract_keys(tmp_path):
     cfg = tiny_config("total_steps=100", "save_buffer=true")
     Workspace(cfg, tmp_path).train()
-    latest = load_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     assert latest["format"] == "etsac-checkpoint-v1"
     assert set(latest["counters"]) == {"step", "env_steps", "updates", "episodes"}
     assert {"torch", "numpy"} <= set(latest["rng"])
@@ -121,7 +121,7 @@ def test_checkpoint_holds_the_contract_keys(tmp_path):
     assert {"actor", "critic", "critic_target", "log_alpha", "actor_optimizer"} <= set(latest["agent"])
     assert len(latest["buffer"]["state"]) == 100
     assert set(latest["metrics"]) >= {"return_mean", "success_rate"}
-    best = load_checkpoint(tmp_path / "checkpoints" / "best.pt")
+    best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
     assert "buffer" not in best
 
 
@@ -144,7 +144,7 @@ def _start(args: list[str], cwd: Path) -> subprocess.Popen:
 
 def _checkpoint_step(path: Path) -> int:
     try:
-        return load_checkpoint(path)["counters"]["step"]
+        return read_checkpoint(path)["counters"]["step"]
     except CheckpointError:
         return -1
 
@@ -162,7 +162,7 @@ def test_sigkill_then_resume_continues_from_the_last_checkpoint(tmp_path):
 
     done = run_train([f"resume={run_dir}", f"total_steps={step + 200}"], tmp_path)
     assert done.returncode == 0, done.stderr
-    final = load_checkpoint(latest)
+    final = read_checkpoint(latest)
     assert final["counters"]["step"] == step + 200
     assert final["config"]["total_steps"] == step + 200
     eval_steps = [int(r["step"]) for r in read_csv(run_dir / "eval.csv")]

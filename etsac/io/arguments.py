@@ -1,6 +1,6 @@
 """A small Hydra-like command-line parser: ``key=value`` pairs (``--key value`` also works).
 
-Used by ``python -m etsac.evaluate`` and ``python -m etsac.plot``. Values are parsed by type;
+Used by ``python -m etsac.evaluate`` and ``python -m etsac.plot`` (not by ``etsac.train``, which is Hydra's). Values are parsed by type;
 keys with a registered prefix (``scenario.max_steps=100``, ``apf.repulsion=2``) are collected as
 nested overrides whose values are read as YAML scalars. Every mistake raises ``UsageError`` with
 one sentence; ``run_cli`` prints it as ``error: ...`` and exits with status 2.
@@ -126,12 +126,12 @@ def usage(program: str, summary: str, options: Sequence[Option], prefixes: Seque
 
 def run_cli(main: Callable[[list[str]], int], argv: Sequence[str] | None = None) -> int:
     """Call ``main(argv)``; print a one-line ``error: ...`` and return 2 for the known user errors."""
-    from etsac.policy import PolicyError
     from etsac.sim import LayoutError
+    from etsac.training.checkpoint import CheckpointError  # load_policy's PolicyError is one
 
     try:
         return main(list(sys.argv[1:] if argv is None else argv))
-    except (UsageError, PolicyError, LayoutError, ValueError) as err:
+    except (UsageError, CheckpointError, LayoutError, ValueError) as err:
         message = " ".join(str(err).split())  # one line
         print(f"error: {message}", file=sys.stderr)
         return 2

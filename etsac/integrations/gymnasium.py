@@ -36,7 +36,7 @@ try:
     from gymnasium.vector import AutoresetMode, VectorEnv
     from gymnasium.vector.utils import batch_space
 except ImportError as err:  # pragma: no cover - exercised only without gymnasium
-    raise ImportError("etsac.gym_adapter needs gymnasium >= 1.0: pip install 'etsac[gym]'.") from err
+    raise ImportError("etsac.integrations.gymnasium needs gymnasium >= 1.0: pip install 'etsac[gym]'.") from err
 
 from etsac.sim import AUVEnv, make_env, scenario_config
 from etsac.sim.config import ScenarioConfig

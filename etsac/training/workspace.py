@@ -29,16 +29,15 @@ from typing import Optional
 import numpy as np
 import torch
 
-from etsac import checkpoint as ckpt
 from etsac.agent import SAC, ReplayBuffer
-from etsac.config import TrainConfig, config_to_dict, config_yaml
-from etsac.env_state import env_state_dict, load_env_state
-from etsac.evaluation_loop import EvalResult, evaluate
-from etsac.logger import Logger
-from etsac.metrics import IntervalStats
-from etsac.progress import Progress
+from etsac.plotting.trajectory import figure_image, trajectory_figure
 from etsac.sim import make_env
-from etsac.trajectory_figure import trajectory_image
+from etsac.training import checkpoint as ckpt
+from etsac.training.config import TrainConfig, config_to_dict, config_yaml
+from etsac.training.evaluation import evaluate_policy
+from etsac.training.interval_stats import IntervalStats
+from etsac.training.logger import Logger
+from etsac.training.progress import Progress
 
 log = logging.getLogger(__name__)
 
@@ -203,17 +202,20 @@ class Workspace:
 
     # ------------------------------------------------------------ evaluation
     def evaluate(self, progress: Optional[Progress] = None) -> dict[str, float]:
-        """Sec. 4: E deterministic episodes in a separate environment; logs, best.pt, figure."""
+        """Sec. 4: E deterministic episodes (``etsac.training.evaluation``); logs, best.pt, figure."""
         cfg = self.cfg
-        result = evaluate(self.agent, cfg.scenario, cfg.eval_episodes, seed=cfg.seed + cfg.eval_seed_offset,
-                          device=self.device)  # fmt: skip
-        summary = result.summary()
+        figure_due = bool(cfg.figure_every) and self.evaluations % cfg.figure_every == 0
+        agent = self.agent
+        summary, episodes = evaluate_policy(lambda state: agent.act(state, deterministic=True), cfg.scenario,
+                                            cfg.eval_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device,
+                                            record_obstacles=figure_due)  # fmt: skip
         learning = self.learning_started()
         row = {"step": self.step, "env_steps": self.env_steps, "wall_time": self.wall_time(),
                "learning_started": int(learning), **summary}  # fmt: skip
         self.logger.log_eval(self.step, row, {**summary, "learning_started": float(learning)})
-        if cfg.figure_every and self.evaluations % cfg.figure_every == 0:
-            self.logger.log_image("eval/trajectory", self._figure(result), self.step)
+        if figure_due:
+            figure = trajectory_figure(episodes, cfg.scenario, index=0, title_prefix=f"C = {self.step:,}, ")
+            self.logger.log_image("eval/trajectory", figure_image(figure, dpi=60), self.step)
         self.evaluations += 1
         self.last_eval = summary
         self.last_eval_step = self.step
@@ -225,22 +227,10 @@ class Workspace:
         if summary["return_mean"] > self.best_return:
             self.best_return = summary["return_mean"]
             self._check_parameters()
-            ckpt.atomic_save(self._checkpoint(with_buffer=False), self.checkpoint_dir / ckpt.BEST)
+            ckpt.save_checkpoint(self._checkpoint(with_buffer=False), self.checkpoint_dir / ckpt.BEST)
         if progress is not None and cfg.progress:
             progress.update(self.step, eval_return=summary["return_mean"])
         return summary
-
-    def _figure(self, result: EvalResult) -> np.ndarray:
-        cfg = self.cfg
-        scene = result.scene
-        outcome = ("running", "success", "collision (static)", "collision (moving)", "out of area",
-                   "timeout")[int(result.outcomes[0])]  # fmt: skip
-        title = f"{cfg.scenario.name}, C = {self.step:,}: return {result.returns[0]:.3f}, {outcome}"
-        return trajectory_image(
-            result.path, result.obstacle_path[0], scene["obstacle_radius"], scene["obstacle_moving"],
-            scene["target_center"], scene["target_radius"], cfg.scenario.area_max, title=title,
-            obstacle_path=result.obstacle_path, detection_range=cfg.scenario.sensing.rho_max,
-        )  # fmt: skip
 
     # --------------------------------------------------------------- logging
     def log_interval(self) -> None:
@@ -295,7 +285,7 @@ class Workspace:
     def save_checkpoint(self) -> None:
         """Write checkpoints/latest.pt atomically (after checking that the parameters are finite)."""
         self._check_parameters()
-        ckpt.atomic_save(self._checkpoint(with_buffer=self.cfg.save_buffer), self.checkpoint_dir / ckpt.LATEST)
+        ckpt.save_checkpoint(self._checkpoint(with_buffer=self.cfg.save_buffer), self.checkpoint_dir / ckpt.LATEST)
         self.last_checkpoint_step = self.step
         self.next_checkpoint = next_multiple(self.step, self.cfg.checkpoint_every)
 
@@ -309,7 +299,7 @@ class Workspace:
             "rng": ckpt.rng_state(self.device),
             "config": config_to_dict(cfg),
             "metrics": dict(self.last_eval),
-            "env": env_state_dict(self.env),
+            "env": self.env.state_dict(),
             "workspace": {
                 "next_eval": self.next_eval, "next_log": self.next_log,
                 "next_checkpoint": next_multiple(self.step, cfg.checkpoint_every),
@@ -331,7 +321,7 @@ class Workspace:
         else:
             log.warning("the checkpoint holds no replay buffer (save_buffer=false): D starts empty and learning "
                         "waits until it refills")  # fmt: skip
-        state = load_env_state(self.env, saved["env"])
+        state = self.env.load_state_dict(saved["env"])
         counters, work = saved["counters"], saved["workspace"]
         self.step, self.env_steps, self.updates = counters["step"], counters["env_steps"], counters["updates"]
         self.next_eval, self.next_log = work["next_eval"], work["next_log"]

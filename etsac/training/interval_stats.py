@@ -13,6 +13,7 @@ from typing import Optional
 import torch
 import torch.nn.functional as F
 
+from etsac.evaluation.metrics import RATE_OUTCOMES
 from etsac.sim import Outcome
 
 # Per vehicle-step sums, in this order.
@@ -80,15 +81,8 @@ class IntervalStats:
         out["train/episode_return"] = ret_sum / episodes if episodes else None
         out["train/episode_length"] = len_sum / episodes if episodes else None
 
-        def rate(*codes: Outcome) -> Optional[float]:
-            return sum(counts[int(c)] for c in codes) / episodes if episodes else None
-
-        out["env/success_rate"] = rate(Outcome.success)
-        out["env/collision_rate"] = rate(Outcome.collision_static, Outcome.collision_moving)
-        out["env/collision_static_rate"] = rate(Outcome.collision_static)
-        out["env/collision_moving_rate"] = rate(Outcome.collision_moving)
-        out["env/out_of_area_rate"] = rate(Outcome.out_of_area)
-        out["env/timeout_rate"] = rate(Outcome.timeout)
+        for name, codes in RATE_OUTCOMES.items():  # the outcome table of etsac.evaluate
+            out[f"env/{name}_rate"] = sum(counts[int(c)] for c in codes) / episodes if episodes else None
         if self.update_sums is not None and self.updates:
             for key, value in zip(self.update_keys, (self.update_sums / self.updates).tolist()):
                 out[key] = value

@@ -19,10 +19,7 @@ from typing import Mapping, Optional
 
 import numpy as np
 
-EVAL_COLUMNS = (
-    "step", "env_steps", "wall_time", "return_mean", "return_min", "return_max", "success_rate",
-    "collision_rate", "out_of_area_rate", "timeout_rate", "learning_started",
-)  # fmt: skip
+from etsac.training.evaluation import EVAL_COLUMNS
 
 TRAIN_COLUMNS = (
     "step", "env_steps", "updates", "wall_time",

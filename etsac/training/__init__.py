@@ -1,0 +1,13 @@
+"""The training app behind ``python -m etsac.train``: Algorithm 1 as a ``Workspace``, and its parts.
+
+- ``config``: ``TrainConfig``, the typed schema of ``conf/config.yaml``, its resolvers and checks;
+- ``workspace``: ``Workspace``, whose ``_loop`` is Algorithm 1 (docs/algorithm.md);
+- ``evaluation``: the in-training evaluation of Sec. 4 (the rollout and metrics of ``etsac.evaluate``);
+- ``interval_stats``: running sums of one log interval, on the device;
+- ``logger``: eval.csv, train.csv and TensorBoard;
+- ``progress``: the progress line;
+- ``checkpoint``: the checkpoint format, its atomic write and its one reader.
+
+Nothing is imported here, so ``from etsac.training.checkpoint import ...`` (``load_policy`` does)
+stays light.
+"""
