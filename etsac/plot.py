@@ -23,6 +23,7 @@ import torch
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
+from etsac.plotting.training import training_signals_figure
 from etsac.io import atomic_savefig
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.sim import Outcome, load_layouts, scenario_config
@@ -30,6 +31,12 @@ from etsac.sim import Outcome, load_layouts, scenario_config
 CURVE_OPTIONS = [
     Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),
     Option("separate", bool, False, "one curve per run instead of one across runs"),
+    Option("labels", str, None, "comma-separated legend labels, one per run"),
+    Option("title", str, None, "figure title"),
+    Option("dpi", int, 150, "resolution"),
+]
+TRAINING_OPTIONS = [
+    Option("out", str, "training_signals.png", "PNG (or PDF/SVG) file to write"),
     Option("labels", str, None, "comma-separated legend labels, one per run"),
     Option("title", str, None, "figure title"),
     Option("dpi", int, 150, "resolution"),
@@ -45,7 +52,7 @@ TRAJECTORY_OPTIONS = POLICY_OPTIONS + [
     Option("device", str, "cpu", "torch device"),
     Option("dpi", int, 130, "resolution"),
 ]
-SUMMARY = "Figures: 'curves <run dir>...' (learning curves) or 'trajectory ...' (one episode)."
+SUMMARY = "Figures: 'curves <run dir>...' (learning curves), 'training <run dir>...' (train.csv) or 'trajectory ...' (one episode)."
 
 
 def save_figure(fig, path: str | Path, dpi: int) -> Path:
@@ -66,6 +73,23 @@ def curves(argv: list[str]) -> int:
         raise UsageError(f"labels= has {len(labels)} names for {len(runs)} runs.")
     try:
         fig = learning_curves_figure(runs, labels, values["separate"], values["title"])
+    except CurveError as err:
+        raise UsageError(str(err)) from None
+    print(f"wrote {save_figure(fig, values['out'], values['dpi'])}")
+    return 0
+
+
+def training(argv: list[str]) -> int:
+    values, _, _ = parse(argv, TRAINING_OPTIONS, positional="runs")
+    runs = values["runs"]
+    if not runs:
+        raise UsageError("training needs at least one run directory: python -m etsac.plot training <run dir> ... --out fig.png")
+    for run in runs:
+        if not Path(run).is_dir():
+            raise UsageError(f"run directory '{run}' does not exist.")
+    labels = values["labels"].split(",") if values["labels"] else None
+    try:
+        fig = training_signals_figure(runs, labels, values["title"])
     except CurveError as err:
         raise UsageError(str(err)) from None
     print(f"wrote {save_figure(fig, values['out'], values['dpi'])}")
@@ -104,6 +128,8 @@ def trajectory(argv: list[str]) -> int:
 def main(argv: list[str]) -> int:
     if not argv or argv[0] in ("-h", "--help", "help"):
         print(SUMMARY + "\n\n" + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS) + "\n\n"
+              + usage("etsac.plot training <run dir> ...", "Training episodes, alpha, entropy, Q (train.csv).",
+                      TRAINING_OPTIONS) + "\n\n"
               + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf")))  # fmt: skip
         return 0 if argv else 2
     command, rest = argv[0], argv[1:]
@@ -111,7 +137,9 @@ def main(argv: list[str]) -> int:
         return curves(rest)
     if command == "trajectory":
         return trajectory(rest)
-    raise UsageError(f"unknown figure '{command}'; use 'curves' or 'trajectory'.")
+    if command == "training":
+        return training(rest)
+    raise UsageError(f"unknown figure '{command}'; use 'curves', 'training' or 'trajectory'.")
 
 
 if __name__ == "__main__":

@@ -124,3 +124,39 @@ def test_plot_module_runs_as_a_program(run_dir, tmp_path):
 def test_trajectory_usage_errors(argv, capsys):
     code, _, err = plot(argv, capsys)
     assert code == 2 and err.startswith("error: ")
+
+
+def _train_csv(run, rows):
+    """A train.csv with the columns ``plot training`` reads (others left out) and a config.yaml."""
+    from etsac.plotting.training import COLUMNS
+
+    run.mkdir(parents=True, exist_ok=True)
+    lines = [",".join(COLUMNS)]
+    for step, started, success, alpha, entropy, q in rows:
+        values = [step, started, success, 1 - success, 0.0, 0.0, alpha, entropy, q]
+        lines.append(",".join("" if v is None else str(v) for v in values))
+    (run / "train.csv").write_text("\n".join(lines) + "\n")
+    (run / "config.yaml").write_text("agent:\n  target_entropy: -0.5\n")
+
+
+def test_training_signals_of_two_runs(tmp_path, capsys):
+    from etsac.plotting.training import read_train_csv
+
+    a, b = tmp_path / "a", tmp_path / "b"
+    _train_csv(a, [(100, 0, 0.0, None, None, None), (200, 1, 0.2, 0.01, 1.2, -0.1), (300, 1, 0.8, 0.005, -0.5, 0.3)])
+    _train_csv(b, [(100, 0, 0.0, None, None, None), (200, 1, 0.5, 0.02, 0.9, 0.0)])
+    data = read_train_csv(a)
+    assert np.isnan(data["sac/alpha"][0]) and data["sac/alpha"][2] == 0.005  # no update yet: empty cells
+    out = tmp_path / "signals.png"
+    assert run_cli(main, ["training", str(a), str(b), "labels=x,y", f"--out={out}"]) == 0
+    assert out.stat().st_size > 10_000 and "wrote" in capsys.readouterr().out
+
+
+def test_training_signals_errors(tmp_path, capsys):
+    a = tmp_path / "a"
+    _train_csv(a, [(100, 1, 0.5, 0.01, 0.1, 0.0)])
+    for argv, needle in ((["training"], "at least one run"), (["training", str(tmp_path / "none")], "does not exist"),
+                         (["training", str(a), "labels=x,y"], "2 names for 1 runs"),
+                         (["training", str(tmp_path)], "train.csv")):  # fmt: skip
+        assert run_cli(main, argv) == 2
+        assert needle in capsys.readouterr().err
