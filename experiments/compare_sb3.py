@@ -139,7 +139,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     from stable_baselines3.common.logger import configure
 
     from etsac.baselines.sb3 import SB3Policy
-    from etsac.training.evaluation import EVAL_COLUMNS, evaluate_policy
+    from etsac.training.periodic_eval import EVAL_COLUMNS, periodic_evaluation
     from etsac.integrations.gymnasium import make_sb3_vec_env
     from etsac.sim import scenario_config
 
@@ -168,7 +168,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     update_time = [0.0]
 
     def evaluation(steps: int) -> None:
-        s, _ = evaluate_policy(SB3Policy(model, scenario.state_dim), scenario, config["eval_episodes"], seed=eval_seed)
+        s, _ = periodic_evaluation(SB3Policy(model, scenario.state_dim), scenario, config["eval_episodes"], seed=eval_seed)
         rows.append({"step": steps, "env_steps": steps // config["num_envs"], "wall_time": time.perf_counter() - start,
                      **{k: s[k] for k in EVAL_COLUMNS[3:10]},
                      "learning_started": int(steps > kwargs["learning_starts"])})  # fmt: skip

@@ -54,7 +54,7 @@ class SB3Policy:
 
     def act(self, state: torch.Tensor, deterministic: bool = True) -> torch.Tensor:
         """The agent-style interface (``act(state, deterministic=True)``); only the deterministic action
-        is offered (the policy itself is the callable that ``etsac.training.evaluation.evaluate_policy`` takes)."""
+        is offered (the policy itself is the callable that ``etsac.training.periodic_eval.periodic_evaluation`` takes)."""
         if not deterministic:
             raise ValueError("SB3Policy gives the deterministic action only; call act(state, deterministic=True).")
         return self(state)

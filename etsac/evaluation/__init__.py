@@ -9,5 +9,5 @@
 - ``aggregate``: a sweep's runs across seeds (``python -m etsac.evaluate sweep=``).
 
 The command is ``python -m etsac.evaluate`` (docs/evaluation.md); the training app's evaluations
-use the same rollout and metrics (``etsac.training.evaluation``).
+use the same rollout and metrics (``etsac.training.periodic_eval``).
 """

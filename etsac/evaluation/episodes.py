@@ -48,6 +48,8 @@ class Episodes:
     outcome: torch.Tensor
     target_center: torch.Tensor
     target_radius: torch.Tensor
+    # The optional scene of the episodes (trajectory figures); a field list like sim.geometry.Bearing's,
+    # which the duplicates tool pairs by shape: different records, kept apart on purpose.
     obstacle_center: torch.Tensor | None = None
     obstacle_radius: torch.Tensor | None = None
     obstacle_active: torch.Tensor | None = None

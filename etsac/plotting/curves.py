@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from etsac.training.evaluation import EVAL_COLUMNS
+from etsac.training.periodic_eval import EVAL_COLUMNS
 
 
 class CurveError(ValueError):

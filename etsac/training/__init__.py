@@ -2,7 +2,7 @@
 
 - ``config``: ``TrainConfig``, the typed schema of ``conf/config.yaml``, its resolvers and checks;
 - ``workspace``: ``Workspace``, whose ``_loop`` is Algorithm 1 (docs/algorithm.md);
-- ``evaluation``: the in-training evaluation of Sec. 4 (the rollout and metrics of ``etsac.evaluate``);
+- ``periodic_eval``: the in-training evaluation of Sec. 4 (the rollout and metrics of ``etsac.evaluate``);
 - ``interval_stats``: running sums of one log interval, on the device;
 - ``logger``: eval.csv, train.csv and TensorBoard;
 - ``progress``: the progress line;

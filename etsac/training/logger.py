@@ -19,7 +19,7 @@ from typing import Mapping, Optional
 
 import numpy as np
 
-from etsac.training.evaluation import EVAL_COLUMNS
+from etsac.training.periodic_eval import EVAL_COLUMNS
 
 TRAIN_COLUMNS = (
     "step", "env_steps", "updates", "wall_time",

@@ -34,7 +34,7 @@ from etsac.plotting.trajectory import figure_image, trajectory_figure
 from etsac.sim import make_env
 from etsac.training import checkpoint as ckpt
 from etsac.training.config import TrainConfig, config_to_dict, config_yaml
-from etsac.training.evaluation import evaluate_policy
+from etsac.training.periodic_eval import periodic_evaluation
 from etsac.training.interval_stats import IntervalStats
 from etsac.training.logger import Logger
 from etsac.training.progress import Progress
@@ -144,7 +144,7 @@ class Workspace:
     def _loop(self, progress: Progress) -> None:
         cfg = self.cfg
         if self.step >= self.next_eval:
-            self.evaluate(progress)  # the evaluation at C = 0 (Figs. 6, 9, 10, 13 start there)
+            self.evaluate_now(progress)  # the evaluation at C = 0 (Figs. 6, 9, 10, 13 start there)
         # Algorithm 1, line 7: for C in {0, ..., C_max} (C advances by N per vector step).
         while self.step < cfg.total_steps:
             if self.stop_signal is not None:
@@ -154,14 +154,14 @@ class Workspace:
             if self.step >= self.next_log:
                 self.log_interval()  # interval means, then the NaN/inf check
             if self.step >= self.next_eval:
-                self.evaluate(progress)  # Sec. 4: 10 deterministic episodes every eval_every steps
+                self.evaluate_now(progress)  # Sec. 4: 10 deterministic episodes every eval_every steps
             if self.step >= self.next_checkpoint:
                 self.save_checkpoint()  # after the evaluation of the same step: a resume skips it
             if cfg.progress:
                 progress.update(self.step)
         # Algorithm 1, line 37: end for. The final policy is always evaluated and saved.
         if self.last_eval_step != self.step:
-            self.evaluate(progress)
+            self.evaluate_now(progress)
         if self.stats.vehicle_steps:
             self.save_checkpoint()  # before the partial interval is logged: a resume continues it
             self.log_interval()
@@ -201,12 +201,12 @@ class Workspace:
         self.state = next_state
 
     # ------------------------------------------------------------ evaluation
-    def evaluate(self, progress: Optional[Progress] = None) -> dict[str, float]:
-        """Sec. 4: E deterministic episodes (``etsac.training.evaluation``); logs, best.pt, figure."""
+    def evaluate_now(self, progress: Optional[Progress] = None) -> dict[str, float]:
+        """Sec. 4: E deterministic episodes (``etsac.training.periodic_eval``); logs, best.pt, figure."""
         cfg = self.cfg
         figure_due = bool(cfg.figure_every) and self.evaluations % cfg.figure_every == 0
         agent = self.agent
-        summary, episodes = evaluate_policy(lambda state: agent.act(state, deterministic=True), cfg.scenario,
+        summary, episodes = periodic_evaluation(lambda state: agent.act(state, deterministic=True), cfg.scenario,
                                             cfg.eval_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device,
                                             record_obstacles=figure_due)  # fmt: skip
         learning = self.learning_started()

@@ -1,6 +1,6 @@
 """The in-training evaluation of Sec. 4, through the same rollout and metrics as ``etsac.evaluate``.
 
-``evaluate_policy`` runs E first episodes of a deterministic policy on evaluation seed ``seed``
+``periodic_evaluation`` runs E first episodes of a deterministic policy on evaluation seed ``seed``
 (episode j: simulator seed 2**32 + seed + j, ``etsac.evaluation.rollout``) and returns the numbers
 the training app logs: the keys of ``IN_TRAINING_METRICS`` from
 ``etsac.evaluation.metrics.summarize``, plus ``episode_length`` (its ``length_mean``). The training
@@ -29,7 +29,7 @@ IN_TRAINING_METRICS = (
 )  # fmt: skip
 
 
-def evaluate_policy(policy: PolicyFn, scenario: ScenarioConfig, num_episodes: int, seed: int, device="cpu",
+def periodic_evaluation(policy: PolicyFn, scenario: ScenarioConfig, num_episodes: int, seed: int, device="cpu",
                     record_obstacles: bool = False) -> tuple[dict[str, float], Episodes]:  # fmt: skip
     """E = ``num_episodes`` deterministic episodes as one batch; (summary, their record).
 
