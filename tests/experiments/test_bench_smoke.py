@@ -95,3 +95,8 @@ def test_learning_speed_reports_a_training_run_that_failed(tmp_path):
 def test_compiled_loss_checks_the_gradients_and_times_both_paths(flags):
     out = run("compiled_loss.py", "--dims", "2d", "--rounds", "1", "--steps", "2", *flags)
     assert re.search(r"^2d b64: eager [\d.]+ ms, compiled [\d.]+ ms \(compiled / eager [\d.]+;", out, flags=re.M)
+
+
+def test_evaluation_cost_prints_a_time_per_scenario():
+    out = run("evaluation_cost.py", "--scenarios", "static2d", "--episodes", "2", "--repeats", "1")
+    assert re.search(r"^static2d\s+2\s+[\d.]+\s+[\d.]+$", out, re.MULTILINE), out
