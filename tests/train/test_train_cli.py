@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import csv
+import json
+import subprocess
+import sys
 
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from etsac.training.checkpoint import read_checkpoint
 from etsac.training.logger import EVAL_COLUMNS
 
-from .conftest import TINY, only_run_dir, run_train
+from .conftest import TINY, only_run_dir, run_train, train_env
 
 
 def test_single_run_writes_everything_into_its_run_directory(tmp_path):
@@ -54,3 +57,16 @@ def test_multirun_with_the_basic_launcher(tmp_path):
     assert scenarios == ["static2d", "dynamic2d"]
     for job in jobs:
         assert (job / "eval.csv").is_file() and (job / ".hydra" / "overrides.yaml").is_file()
+
+
+def test_a_tiny_multirun_aggregates_across_seeds(tmp_path):
+    done = run_train(["-m", *TINY, "total_steps=100", "eval_every=50", "scenario=static2d", "seed=0,1"], tmp_path)
+    assert done.returncode == 0, done.stderr
+    (sweep,) = tmp_path.glob("multirun/*/*")
+    result = subprocess.run([sys.executable, "-m", "etsac.evaluate", f"sweep={sweep}", "episodes=4"], cwd=tmp_path,
+                            capture_output=True, text=True, timeout=300, env=train_env())  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((sweep / "aggregate" / "aggregate.json").read_text())
+    (group,) = summary["groups"]
+    assert group["group"] == "scenario=static2d" and group["seeds"] == [0, 1]
+    assert 0.0 <= group["success_rate"]["mean"] <= 1.0 and (sweep / "aggregate" / "aggregate.png").is_file()
