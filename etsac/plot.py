@@ -60,40 +60,38 @@ def save_figure(fig, path: str | Path, dpi: int) -> Path:
     return atomic_savefig(fig, path, dpi=dpi)
 
 
-def curves(argv: list[str]) -> int:
-    values, _, _ = parse(argv, CURVE_OPTIONS, positional="runs")
+def _runs_and_labels(values: dict, command: str) -> tuple[list[str], list[str] | None]:
+    """The run directories of ``curves`` / ``training`` (each must exist) and the ``labels=`` list."""
     runs = values["runs"]
     if not runs:
-        raise UsageError("curves needs at least one run directory: python -m etsac.plot curves <run dir> ... --out fig.png")
+        raise UsageError(f"{command} needs at least one run directory: python -m etsac.plot {command} <run dir> ... --out fig.png")
     for run in runs:
-        if not Path(run).exists():
+        if not Path(run).is_dir():
             raise UsageError(f"run directory '{run}' does not exist.")
-    labels = values["labels"].split(",") if values["labels"] else None
-    if labels is not None and len(labels) != len(runs) and values["separate"]:
-        raise UsageError(f"labels= has {len(labels)} names for {len(runs)} runs.")
+    return runs, values["labels"].split(",") if values["labels"] else None
+
+
+def _draw(make_figure, values: dict) -> int:
     try:
-        fig = learning_curves_figure(runs, labels, values["separate"], values["title"])
+        fig = make_figure()
     except CurveError as err:
         raise UsageError(str(err)) from None
     print(f"wrote {save_figure(fig, values['out'], values['dpi'])}")
     return 0
+
+
+def curves(argv: list[str]) -> int:
+    values, _, _ = parse(argv, CURVE_OPTIONS, positional="runs")
+    runs, labels = _runs_and_labels(values, "curves")
+    if labels is not None and len(labels) != len(runs) and values["separate"]:
+        raise UsageError(f"labels= has {len(labels)} names for {len(runs)} runs.")
+    return _draw(lambda: learning_curves_figure(runs, labels, values["separate"], values["title"]), values)
 
 
 def training(argv: list[str]) -> int:
     values, _, _ = parse(argv, TRAINING_OPTIONS, positional="runs")
-    runs = values["runs"]
-    if not runs:
-        raise UsageError("training needs at least one run directory: python -m etsac.plot training <run dir> ... --out fig.png")
-    for run in runs:
-        if not Path(run).is_dir():
-            raise UsageError(f"run directory '{run}' does not exist.")
-    labels = values["labels"].split(",") if values["labels"] else None
-    try:
-        fig = training_signals_figure(runs, labels, values["title"])
-    except CurveError as err:
-        raise UsageError(str(err)) from None
-    print(f"wrote {save_figure(fig, values['out'], values['dpi'])}")
-    return 0
+    runs, labels = _runs_and_labels(values, "training")
+    return _draw(lambda: training_signals_figure(runs, labels, values["title"]), values)
 
 
 def trajectory(argv: list[str]) -> int:

@@ -42,24 +42,31 @@ from etsac.sim import scenario_config
 PAPER_RANDOM = {"static2d": -2.3, "static3d": -7.5, "dynamic2d": -2.1, "dynamic3d": -3.1}
 BUFFER = {2: 50_000, 3: 100_000}  # Table 2's B
 
-# name -> (scenario, scenario overrides). The first of each scenario is the shipped default.
+
+def task(placement: str, control_period: float, max_steps: int, **extra) -> dict:
+    """Scenario overrides of one choice of the task's open points (``extra``: more fields, nested)."""
+    layout = {"placement": placement, **extra.pop("layout", {})}
+    return {"layout": layout, "integration": {"control_period": control_period}, "max_steps": max_steps, **extra}
+
+
+# name -> (scenario, scenario overrides). "corridor-0.2s" (200 / 250 steps) is task=corridor, etsac's
+# default until 2026-12-16; "uniform-0.5s-100" / "-125" is the default since.
 ROWS: dict[str, tuple[str, dict]] = {
-    # etsac until 2026-12-16: corridor placement, 0.2 s control period, 200 / 250 steps
-    "corridor-0.2s": ("dynamic2d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 200}),
-    "uniform-0.2s": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.2}, "max_steps": 200}),
-    "uniform-0.2s-100": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.2}, "max_steps": 100}),
-    "corridor-0.5s-100": ("dynamic2d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.5}, "max_steps": 100}),
-    "uniform-0.5s-100": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 100}),
-    "uniform-0.5s-200": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 200}),
-    "uniform-1.0s-50": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 1.0}, "max_steps": 50}),
-    "uniform-0.5s-100-near": ("dynamic2d", {"layout": {"placement": "uniform", "min_start_target_distance": 15.0}, "integration": {"control_period": 0.5}, "max_steps": 100}),
-    "uniform-0.5s-100-latched": ("dynamic2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 100, "sensing": {"event_flags": "latched"}}),
-    "s2-corridor-0.2s": ("static2d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 200}),
-    "s2-uniform-0.5s-100": ("static2d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 100}),
-    "s3-corridor-0.2s": ("static3d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 250}),
-    "s3-uniform-0.5s-125": ("static3d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 125}),
-    "d3-corridor-0.2s": ("dynamic3d", {"layout": {"placement": "corridor"}, "integration": {"control_period": 0.2}, "max_steps": 250}),
-    "d3-uniform-0.5s-125": ("dynamic3d", {"layout": {"placement": "uniform"}, "integration": {"control_period": 0.5}, "max_steps": 125}),
+    "corridor-0.2s": ("dynamic2d", task("corridor", 0.2, 200)),
+    "uniform-0.2s": ("dynamic2d", task("uniform", 0.2, 200)),
+    "uniform-0.2s-100": ("dynamic2d", task("uniform", 0.2, 100)),
+    "corridor-0.5s-100": ("dynamic2d", task("corridor", 0.5, 100)),
+    "uniform-0.5s-100": ("dynamic2d", task("uniform", 0.5, 100)),
+    "uniform-0.5s-200": ("dynamic2d", task("uniform", 0.5, 200)),
+    "uniform-1.0s-50": ("dynamic2d", task("uniform", 1.0, 50)),
+    "uniform-0.5s-100-near": ("dynamic2d", task("uniform", 0.5, 100, layout={"min_start_target_distance": 15.0})),
+    "uniform-0.5s-100-latched": ("dynamic2d", task("uniform", 0.5, 100, sensing={"event_flags": "latched"})),
+    "s2-corridor-0.2s": ("static2d", task("corridor", 0.2, 200)),
+    "s2-uniform-0.5s-100": ("static2d", task("uniform", 0.5, 100)),
+    "s3-corridor-0.2s": ("static3d", task("corridor", 0.2, 250)),
+    "s3-uniform-0.5s-125": ("static3d", task("uniform", 0.5, 125)),
+    "d3-corridor-0.2s": ("dynamic3d", task("corridor", 0.2, 250)),
+    "d3-uniform-0.5s-125": ("dynamic3d", task("uniform", 0.5, 125)),
 }
 
 
