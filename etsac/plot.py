@@ -83,8 +83,6 @@ def _draw(make_figure, values: dict) -> int:
 def curves(argv: list[str]) -> int:
     values, _, _ = parse(argv, CURVE_OPTIONS, positional="runs")
     runs, labels = _runs_and_labels(values, "curves")
-    if labels is not None and len(labels) != len(runs) and values["separate"]:
-        raise UsageError(f"labels= has {len(labels)} names for {len(runs)} runs.")
     return _draw(lambda: learning_curves_figure(runs, labels, values["separate"], values["title"]), values)
 
 

@@ -141,7 +141,8 @@ def check_overrides(argv: list[str]) -> Optional[str]:
     """Compose the config of a single run once, before Hydra starts it; the error as one line.
 
     Hydra reports composition errors (an unknown config group option, a value of the wrong type,
-    a misspelt key) over several lines; this gives one. Sweeps (``-m``) are left to Hydra, which
+    a misspelt key) over several lines; this gives one. A ``resume=`` without a checkpoint is
+    refused here too, before Hydra creates the run directory. Sweeps (``-m``) are left to Hydra, which
     composes each job on its own.
     """
     if any(arg in ("-m", "--multirun") or arg.startswith("-") for arg in argv):
@@ -151,9 +152,14 @@ def check_overrides(argv: list[str]) -> Optional[str]:
 
     try:
         with initialize_config_module("etsac.conf", version_base="1.3"):
-            compose("config", overrides=overrides)
+            cfg = compose("config", overrides=overrides)
     except Exception as err:  # Hydra's ConfigCompositionException, OmegaConf's errors, ...
         return f"etsac.train: {one_line(err)}"
+    resume = cfg.get("resume")
+    if resume:  # checked before Hydra makes the run directory, so that a wrong path creates nothing
+        latest = Path(resume) / "checkpoints" / LATEST
+        if not latest.is_file():
+            return f"etsac.train: resume={resume}: no checkpoint at {latest}; resume needs a run directory written by etsac.train."
     return None
 
 

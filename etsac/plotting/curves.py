@@ -17,6 +17,7 @@ import csv
 from pathlib import Path
 
 import numpy as np
+import yaml
 from matplotlib.figure import Figure
 
 from etsac.training.periodic_eval import EVAL_COLUMNS
@@ -48,6 +49,16 @@ def read_eval_csv(run_dir_or_file: str | Path) -> dict[str, np.ndarray]:
         raise CurveError(f"'{path}' holds a value that is not a number: {err}.") from None
     order = np.argsort(data["step"], kind="stable")
     return {k: v[order] for k, v in data.items()}
+
+
+def run_scenario(run_dir_or_file: str | Path) -> str | None:
+    """The scenario name in a run's config.yaml (``None`` when there is none to read)."""
+    path = Path(run_dir_or_file)
+    config = (path if path.is_dir() else path.parent) / "config.yaml"
+    if not config.is_file():
+        return None
+    scenario = (yaml.safe_load(config.read_text()) or {}).get("scenario") or {}
+    return scenario.get("name") if isinstance(scenario, dict) else None
 
 
 def learning_start(data: dict[str, np.ndarray]) -> float | None:
@@ -92,6 +103,15 @@ def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None 
     """The figure for one or several runs (module docstring); returns a matplotlib ``Figure``."""
     if not run_dirs:
         raise CurveError("give at least one run directory.")
+    expected = len(run_dirs) if separate else 1
+    if labels is not None and len(labels) != expected:
+        what = "one per run with --separate" if separate else "one for the curve across runs (or --separate)"
+        raise CurveError(f"labels has {len(labels)} names for {expected} curve(s): give {what}.")
+    scenarios = {str(d): run_scenario(d) for d in run_dirs}
+    named = sorted({name for name in scenarios.values() if name is not None})
+    if not separate and len(named) > 1:
+        raise CurveError(f"the runs are of different scenarios ({', '.join(named)}); one curve averages one "
+                         "scenario's seeds: plot each scenario on its own or pass --separate.")  # fmt: skip
     runs = [read_eval_csv(d) for d in run_dirs]
     names = labels or [Path(d).name or str(d) for d in run_dirs]
     curves = [(_single(r), name) for r, name in zip(runs, names)] if separate else [

@@ -302,8 +302,9 @@ class AUVEnv:
         if not bool(in_range.all()):
             if not bool(torch.isfinite(action).all()):
                 raise ValueError("action contains NaN or inf; the policy or controller produced invalid values.")
+            worst = action.flatten()[action.abs().flatten().argmax()]
             raise ValueError(
-                f"action must lie in [-1, 1] (it is scaled to +-tau_max); got values up to {float(action.abs().max()):.4g}."
+                f"action must lie in [-1, 1] (it is scaled to +-tau_max); got {float(worst):.8g}."
             )
 
 

@@ -69,6 +69,21 @@ def test_curves_errors(tmp_path, capsys):
     assert plot(["bars"], capsys)[0] == 2
 
 
+def test_curves_refuse_mixed_scenarios_and_mismatched_labels(tmp_path, capsys):
+    for name, scenario in (("s", "static2d"), ("d", "dynamic2d")):
+        (tmp_path / name).mkdir()
+        write_eval_csv(tmp_path / name / "eval.csv", [0, 10], [-1, -1])
+        (tmp_path / name / "config.yaml").write_text(f"scenario:\n  name: {scenario}\n")
+    s, d, out = str(tmp_path / "s"), str(tmp_path / "d"), f"out={tmp_path / 'x.png'}"
+    code, _, err = plot(["curves", s, d, out], capsys)
+    assert code == 2 and "different scenarios (dynamic2d, static2d)" in err and err.count("\n") == 1
+    assert plot(["curves", s, d, out, "--separate"], capsys)[0] == 0  # one curve each: allowed
+    code, _, err = plot(["curves", s, out, "labels=a,b"], capsys)
+    assert code == 2 and "labels has 2 names for 1 curve(s)" in err
+    code, _, err = plot(["curves", s, d, out, "--separate", "labels=a"], capsys)
+    assert code == 2 and "1 names for 2 curve(s)" in err
+
+
 def test_trajectory_2d_with_gif(tmp_path, capsys):
     png, gif = tmp_path / "t.png", tmp_path / "t.gif"
     code, out, _ = plot(["trajectory", "policy=apf", "scenario=dynamic2d", "seed=1", "--out", str(png), "--gif", str(gif),

@@ -28,6 +28,7 @@ def env2d():
     (torch.tensor([[0.0, float("inf")], [0.0, 0.0]]), ValueError, r"NaN or inf"),
     (torch.tensor([[0.0, 1.5], [0.0, 0.0]]), ValueError, r"must lie in \[-1, 1\].*1\.5"),
     (torch.tensor([[-1.01, 0.0], [0.0, 0.0]]), ValueError, r"must lie in \[-1, 1\]"),
+    (torch.tensor([[-1.0001, 0.0], [0.5, 0.0]], dtype=torch.float64), ValueError, r"; got -1\.0001\.$"),  # sign, digits
     ([[0.0, 0.0], [0.0, 0.0]], TypeError, r"action must be a torch.Tensor"),
 ])
 def test_bad_actions(env2d, action, error, match):

@@ -203,3 +203,14 @@ def test_resume_refuses_changes_that_alter_learning(tmp_path):
                                             "hydra.run.dir=x"], tmp_path)  # fmt: skip
     assert kept.scenario.name == "dynamic2d" and kept.total_steps == 5000
     assert kept.checkpoint_every == saved["checkpoint_every"]  # not given on the command line: unchanged
+
+
+def test_resume_of_a_missing_directory_is_refused_and_creates_nothing(tmp_path):
+    target = tmp_path / "no-such-run"
+    done = run_train([f"resume={target}"], tmp_path)
+    assert done.returncode == 1
+    assert done.stderr.strip().splitlines() == [
+        f"etsac.train: resume={target}: no checkpoint at {target}/checkpoints/latest.pt; resume needs a run "
+        "directory written by etsac.train."
+    ]
+    assert not target.exists() and sorted(p.name for p in tmp_path.iterdir()) == []
