@@ -1,10 +1,15 @@
 """Progress of a training run, without a progress-bar dependency.
 
 On a terminal: one line, redrawn in place at most every ``redraw_s`` seconds, e.g.
-``step 12,000/150,000 (8.0%) | 310 env-steps/s | eval -1.23 @ 11,000 | ETA 7m25s``.
+``filling the buffer 12,000/50,000 | step 12,000/150,000 (8.0%) | 310 env-steps/s | ETA > 7m25s
+(learning, slower, is timed once it starts)`` and later
+``learning | step 80,000/150,000 (53.3%) | 52 env-steps/s | eval -1.23 @ 79,000 | ETA 22m26s``.
 Off a terminal (a log file, a cluster job): the same text as a plain line every ``interval_s``
 seconds, so logs stay readable. ``env-steps/s`` counts vehicle-steps (the step counter C) per
-second of this process; the ETA extrapolates that rate to ``total`` steps.
+second of this process in the current phase: before learning starts only the environment and the
+actor run, afterwards every step also pays for the gradient updates (several times slower in the
+paper preset), so the ETA of the learning phase extrapolates the learning phase's own rate, and
+while the buffer fills only the filling is timed and the ETA is a lower bound.
 
 Log records and the terminal line share stdout: ``Progress.clear_before_logging()`` installs a
 logging filter that wipes the line before each record is printed (the next update redraws it).
@@ -50,8 +55,12 @@ class Progress:
         interval_s: float = 30.0,
         redraw_s: float = 0.2,
         clock: Callable[[], float] = time.monotonic,
+        learning_from: Optional[int] = None,
     ):
         self.total = total
+        self.learning_from = learning_from  # the step C at which learning is expected to start
+        self.learning: Optional[bool] = None if learning_from is None else start >= learning_from
+        self._phase_start: Optional[tuple[float, int]] = None  # (clock, step) when the phase began
         self.start_step = start
         self.stream = stream if stream is not None else sys.stdout
         is_tty = getattr(self.stream, "isatty", None)
@@ -66,25 +75,40 @@ class Progress:
         self._printed_step: Optional[int] = None
 
     def line(self) -> str:
-        """The progress text for the current step."""
-        elapsed = self.clock() - self.started
-        done = self.step - self.start_step
+        """The progress text for the current step (module docstring)."""
+        since_clock, since_step = self._phase_start or (self.started, self.start_step)
+        elapsed = self.clock() - since_clock
+        done = self.step - since_step
         rate = done / elapsed if elapsed > 0 else 0.0
         share = 100.0 * self.step / self.total if self.total else 100.0
         parts = [f"step {self.step:,}/{self.total:,} ({share:.1f}%)", f"{rate:,.0f} env-steps/s"]
+        filling = self.learning is False and self.learning_from is not None and self.learning_from < self.total
+        if self.learning is not None:
+            parts.insert(0, "learning" if self.learning else f"filling the buffer {self.step:,}/{self.learning_from:,}")
         if self.last_eval is not None:
             parts.append(f"eval {self.last_eval[1]:.3f} @ {self.last_eval[0]:,}")
-        remaining = self.total - self.step
-        parts.append(f"ETA {format_duration(remaining / rate)}" if rate > 0 else "ETA ?")
+        if rate <= 0:
+            parts.append("ETA ?")
+        elif filling:  # every remaining step at the filling speed: a lower bound
+            parts.append(f"ETA > {format_duration((self.total - self.step) / rate)} (learning, slower, is timed once it starts)")
+        else:
+            parts.append(f"ETA {format_duration((self.total - self.step) / rate)}")
         return " | ".join(parts)
 
-    def update(self, step: int, eval_return: Optional[float] = None, force: bool = False) -> None:
+    def update(self, step: int, eval_return: Optional[float] = None, force: bool = False,
+               learning: Optional[bool] = None) -> None:  # fmt: skip
         """Record ``step`` (and, after an evaluation, its mean return); print when due.
 
+        ``learning``: whether learning has started (with ``learning_from`` set); the first call with
+        True starts the learning phase's clock, and the line says so at once.
         On a terminal a new evaluation redraws the line at once; off a terminal only the clock
         (or ``force``) decides, so plain lines come every ``interval_s`` seconds.
         """
         self.step = step
+        if learning and self.learning is False:
+            self.learning = True
+            self._phase_start = (self.clock(), step)
+            force = True
         if eval_return is not None:
             self.last_eval = (step, eval_return)
             force = force or self.terminal

@@ -125,7 +125,10 @@ class Workspace:
         ``Interrupted`` after SIGINT/SIGTERM (a checkpoint has been written).
         """
         cfg = self.cfg
-        progress = Progress(cfg.total_steps, start=self.step, interval_s=cfg.progress_interval_s)
+        threshold = cfg.agent.learning_starts or cfg.agent.buffer_capacity  # |D| at which learning starts
+        learning_from = self.step + max(0, threshold - len(self.buffer))  # one transition per vehicle-step
+        progress = Progress(cfg.total_steps, start=self.step, interval_s=cfg.progress_interval_s,
+                            learning_from=learning_from)  # fmt: skip
         if self.last_eval:
             progress.last_eval = (self.last_eval_step or 0, self.last_eval["return_mean"])
         log.info("training %s (%s preset) in %s: C = %d -> %d, %d vehicle(s), device %s", cfg.scenario.name,
@@ -158,7 +161,7 @@ class Workspace:
             if self.step >= self.next_checkpoint:
                 self.save_checkpoint()  # after the evaluation of the same step: a resume skips it
             if cfg.progress:
-                progress.update(self.step)
+                progress.update(self.step, learning=self.learning_started())
         # Algorithm 1, line 37: end for. The final policy is always evaluated and saved.
         if self.last_eval_step != self.step:
             self.evaluate_now(progress)

@@ -62,3 +62,31 @@ def test_terminal_mode_redraws_one_line_and_clears_it_for_log_records():
     before_record = text.split("a log record")[0]
     assert before_record.endswith("\r")
     assert text.endswith("\n") and "step 101/200" in text
+
+
+def test_the_phase_is_shown_and_the_eta_follows_the_learning_phase_speed():
+    clock, stream = Clock(), io.StringIO()
+    progress = Progress(1000, stream=stream, terminal=False, interval_s=10, clock=clock, learning_from=200)
+    for step in range(10, 201, 10):  # filling: 100 steps per second
+        clock.now += 0.1
+        progress.update(step, learning=False)
+    progress.update(200, force=True, learning=False)
+    filling = stream.getvalue().splitlines()[-1]
+    # 200 steps in 2 s = 100/s; 800 steps left at that speed is a lower bound of 8 s
+    assert filling == ("filling the buffer 200/200 | step 200/1,000 (20.0%) | 100 env-steps/s | "
+                       "ETA > 8s (learning, slower, is timed once it starts)")
+    progress.update(200, learning=True)  # learning starts: a line at once, a new clock
+    assert stream.getvalue().splitlines()[-1].startswith("learning | step 200/1,000")
+    for step in range(210, 501, 10):  # learning: 10 steps per second
+        clock.now += 1.0
+        progress.update(step, learning=True)
+    learning = stream.getvalue().splitlines()[-1]
+    # the learning phase's own rate (300 steps in 30 s; overall it would be 500 in 32 s), 500 left
+    assert learning == "learning | step 500/1,000 (50.0%) | 10 env-steps/s | ETA 50s"
+
+
+def test_a_run_that_resumes_after_learning_started_is_learning_at_once():
+    stream = io.StringIO()
+    progress = Progress(1000, start=500, stream=stream, terminal=False, learning_from=200, clock=Clock())
+    progress.update(500, force=True, learning=True)
+    assert stream.getvalue().startswith("learning | step 500/1,000")
