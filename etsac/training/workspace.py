@@ -133,6 +133,9 @@ class Workspace:
             progress.last_eval = (self.last_eval_step or 0, self.last_eval["return_mean"])
         log.info("training %s (%s preset) in %s: C = %d -> %d, %d vehicle(s), device %s", cfg.scenario.name,
                  cfg.preset, self.run_dir, self.step, cfg.total_steps, cfg.num_envs, self.device)  # fmt: skip
+        if not cfg.save_buffer:
+            log.info("checkpoints keep the networks, not the replay buffer (save_buffer=false): a run resumed after "
+                     "a stop refills D before it learns again; save_buffer=true makes the resume exact")  # fmt: skip
         try:
             with _StopOnSignal(self), progress.clear_before_logging():
                 self._loop(progress)
@@ -152,6 +155,11 @@ class Workspace:
         while self.step < cfg.total_steps:
             if self.stop_signal is not None:
                 self.save_checkpoint()
+                self.logger.log_hparams(self._hparams(), {f"hparams/{k}": v for k, v in self.last_eval.items()})
+                buffer = "with the replay buffer" if self.cfg.save_buffer else "without the replay buffer (save_buffer=false)"
+                log.warning("stopped by %s at C = %d: checkpoint %s written %s; continue with: python -m etsac.train "
+                            "resume=%s", signal.Signals(self.stop_signal).name, self.step,
+                            self.checkpoint_dir / ckpt.LATEST, buffer, self.run_dir)  # fmt: skip
                 raise Interrupted(self.stop_signal)
             self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
             if self.step >= self.next_log:

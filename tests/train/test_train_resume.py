@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 import torch
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from etsac.training import checkpoint as ckpt
 import etsac.io.atomic
@@ -184,7 +185,12 @@ def test_sigint_writes_a_checkpoint_and_exits_130(tmp_path):
     assert process.returncode == 130, err
     assert "SIGINT received: writing a checkpoint and stopping" in out + err
     assert "Traceback" not in err
-    assert _checkpoint_step(run_dir / "checkpoints" / "latest.pt") >= 100
+    step = _checkpoint_step(run_dir / "checkpoints" / "latest.pt")
+    assert step >= 100
+    assert (f"stopped by SIGINT at C = {step}: checkpoint {run_dir / 'checkpoints' / 'latest.pt'} written without "
+            f"the replay buffer (save_buffer=false); continue with: python -m etsac.train resume={run_dir}") in out + err
+    hparams = EventAccumulator(str(run_dir / "tb")).Reload()
+    assert "hparams/return_mean" in hparams.Tags()["scalars"]  # written at the stop as well
 
 
 def test_resume_refuses_changes_that_alter_learning(tmp_path):
