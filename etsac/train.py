@@ -7,6 +7,8 @@ Examples::
     python -m etsac.train -m scenario=static2d,dynamic2d seed=0,1   # a sweep (basic launcher)
     python -m etsac.train resume=outputs/2025-01-01/12-00-00 total_steps=300000
 
+From Python: ``run_training(["scenario=dynamic2d", "total_steps=20000"], run_dir="runs/a")``.
+
 Configuration: conf/ (shipped as ``etsac.conf``), schema ``etsac.training.config.TrainConfig``; see
 docs/configuration.md. Outputs: the Hydra run directory (``hydra.runtime.output_dir``), see
 docs/logging.md. Exit codes: 0 done; 1 a configuration, resume or divergence error (one line on
@@ -17,6 +19,8 @@ from __future__ import annotations
 
 import logging
 import sys
+import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
@@ -97,6 +101,45 @@ def run(cfg: DictConfig) -> dict:
     else:
         run_dir = Path(hydra_cfg.runtime.output_dir)
     return Workspace(train_cfg, run_dir, checkpoint).train()
+
+
+@dataclass
+class TrainingResult:
+    """What ``run_training`` returns: the run directory and the last in-training evaluation."""
+
+    run_dir: Path
+    metrics: dict[str, float]
+
+
+def run_training(overrides: list[str] | None = None, run_dir: str | Path | None = None) -> TrainingResult:
+    """Train from Python (a notebook, a script): the same configuration as the command line.
+
+    Args:
+        overrides: command-line style overrides, composed with Hydra's compose API over conf/
+            exactly as ``python -m etsac.train <overrides>`` would (``["scenario=dynamic2d",
+            "total_steps=20000"]``); ``resume=`` and sweeps are for the command line.
+        run_dir: where the run writes; default ``outputs/<date>/<time>`` under the current
+            directory, as the command does. An existing directory that holds a run is refused.
+
+    Returns ``TrainingResult(run_dir, metrics)``, ``metrics`` the last evaluation's summary
+    (``return_mean``, ``success_rate``, ...). Raises ``ConfigError`` for a bad override.
+    """
+    from hydra import compose, initialize_config_module
+
+    overrides = list(overrides or [])
+    if any(o.split("=", 1)[0].lstrip("+~") in ("resume",) for o in overrides):
+        raise ConfigError("run_training starts new runs; resume one with python -m etsac.train resume=<run dir>.")
+    try:
+        with initialize_config_module("etsac.conf", version_base="1.3"):
+            composed = compose("config", overrides=overrides)
+    except Exception as err:  # Hydra's composition errors: one sentence, as on the command line
+        raise ConfigError(one_line(err)) from None
+    cfg = train_config(composed)
+    target = Path(run_dir) if run_dir is not None else Path("outputs") / time.strftime("%Y-%m-%d/%H-%M-%S")
+    if (target / "checkpoints").exists() or (target / "eval.csv").exists():
+        raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
+    torch.set_num_threads(cfg.torch_threads)
+    return TrainingResult(target, Workspace(cfg, target).train())
 
 
 @hydra.main(config_path="pkg://etsac.conf", config_name="config", version_base="1.3")
