@@ -40,16 +40,35 @@ except ImportError as err:  # pragma: no cover - exercised only without gymnasiu
 
 from etsac.sim import AUVEnv, make_env, scenario_config
 from etsac.sim.config import ScenarioConfig
+from etsac.sim.state import state_bounds
 
 INFO_KEYS = ("E_d", "E_r", "clearance", "outcome", "episode_return", "episode_length")
 
 
 def _spaces(cfg: ScenarioConfig):
-    # The state is unbounded in principle (rho_bar_b, positions just outside the area), so the
-    # observation Box is open; every action entry is a normalised force or torque in [-1, 1].
-    observation = spaces.Box(-np.inf, np.inf, shape=(cfg.state_dim,), dtype=np.float32)
+    # The state's bounds (etsac.sim.state.state_bounds: final states included); every action entry
+    # is a normalised force or torque in [-1, 1].
+    low, high = state_bounds(cfg)
+    observation = spaces.Box(np.array(low, dtype=np.float32), np.array(high, dtype=np.float32), dtype=np.float32)
     action = spaces.Box(-1.0, 1.0, shape=(cfg.action_dim,), dtype=np.float32)
     return observation, action
+
+
+ENV_IDS = {"static2d": "etsac/Static2d-v0", "dynamic2d": "etsac/Dynamic2d-v0",
+           "static3d": "etsac/Static3d-v0", "dynamic3d": "etsac/Dynamic3d-v0"}  # fmt: skip
+"""Gymnasium ids of the four scenarios, registered when this module is imported."""
+
+
+def register_envs() -> None:
+    """Register ``ENV_IDS`` (idempotent): ``gym.make(id, **scenario_overrides)`` gives an
+    ``AUVGymEnv`` and ``gym.make_vec(id, num_envs, vectorization_mode="vector_entry_point")`` an
+    ``AUVVectorEnv``; keyword arguments are scenario fields (``max_steps=150``,
+    ``layout={"num_static": 3}``), ``seed`` and ``device``."""
+    for scenario, env_id in ENV_IDS.items():
+        if env_id in gymnasium.registry:
+            continue
+        gymnasium.register(id=env_id, entry_point=f"{__name__}:AUVGymEnv",
+                           vector_entry_point=f"{__name__}:AUVVectorEnv", kwargs={"scenario": scenario})  # fmt: skip
 
 
 def _info_arrays(info: dict) -> dict[str, np.ndarray]:
@@ -100,6 +119,9 @@ class AUVGymEnv(gymnasium.Env):
     def step(self, action):
         if self._env is None:
             raise RuntimeError("call reset() before step().")
+        shape = np.shape(action)
+        if shape != (self.cfg.action_dim,):
+            raise ValueError(f"action must have shape ({self.cfg.action_dim},) for one vehicle, got {shape}.")
         a = torch.as_tensor(np.asarray(action, dtype=np.float32), device=self.device).reshape(1, -1)
         state, reward, terminated, truncated, info = self._env.step(a.to(self._env.dtype))
         done = bool(terminated[0] | truncated[0])
@@ -240,3 +262,6 @@ def make_sb3_vec_env(scenario="static2d", num_envs: int = 1, seed: int = 0, devi
 
         _SB3_CLASS = AUVSB3VecEnv
     return _SB3_CLASS(AUVVectorEnv(scenario, num_envs, seed, device, **overrides))
+
+
+register_envs()

@@ -213,3 +213,44 @@ def assemble_state(
             flags_a[:, 0], flags_a[:, 1],  # Table 1
         )  # fmt: skip
     return stack_columns(columns + tuple(extra))  # Eq. (24), then etsac's optional sensing blocks
+
+
+def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """Finite (low, high) of every state entry of a ``ScenarioConfig``, in the order of its names.
+
+    What the state can hold, final states included (docs/environment.md, "State layout"): a
+    velocity component of Eq. (12) is at most sqrt(dim) with the velocity saturated (|u|, |v|,
+    |w| <= v_max), q_bar and r_bar at most 1; a final state may lie up to one control period's
+    travel outside the area (x_bar, rho_bar_b, rho_bar_w) and, when it collides, inside an
+    obstacle (rho_bar_o down to -(phi_o + rho_c) / (rho_max - rho_c)); the obstacle velocity block
+    is at most the fastest obstacle's speed over v_max. Without velocity saturation the velocity
+    entries are unbounded (+-inf). Used for Gymnasium's observation space and checked by
+    tests/sim/test_state_bounds.py on random and APF rollouts.
+    """
+    from etsac.sim.state_names import scenario_state_names
+
+    s, v = cfg.sensing, cfg.vehicle
+    saturated = cfg.integration.saturate_velocity
+    travel = math.sqrt(3.0) * v.v_max * cfg.integration.control_period  # m in one control period, at most
+    margin = travel / min(cfg.area_max)
+    largest = max(cfg.layout.static_radius[1] if cfg.layout.num_static else 0.0,
+                  cfg.layout.moving_radius[1] if cfg.layout.num_moving else 0.0, 0.0)  # fmt: skip
+    inside = -(largest + s.rho_c) / (s.rho_max - s.rho_c)
+    diagonal = math.sqrt(sum(m * m for m in cfg.area_max))
+    velocity = math.sqrt(cfg.dim) if saturated else math.inf
+    rate = 1.0 if saturated else math.inf
+    obstacle_speed = cfg.layout.moving_speed[1] / v.v_max if cfg.layout.num_moving else 0.0
+    rules = {
+        "v_x": (-velocity, velocity), "v_y": (-velocity, velocity), "v_z": (-velocity, velocity),
+        "q": (-rate, rate), "r": (-rate, rate),
+        "x": (-margin, 1 + margin), "y": (-margin, 1 + margin), "z": (-margin, 1 + margin),
+        "E_d": (0.0, 1.0), "E_r": (0.0, 1.0), "A_0": (0.0, 1.0), "A_1": (0.0, 1.0),
+        "rho_o": (inside, 1.0), "rho_o2": (inside, 1.0),
+        "rho_b": (0.0, (diagonal + travel) / (diagonal - cfg.target_radius)),
+        "rho_w": (-travel / s.rho_max, 1.0),
+        "u_o": (-obstacle_speed, obstacle_speed), "v_o": (-obstacle_speed, obstacle_speed),
+        "w_o": (-obstacle_speed, obstacle_speed),
+    }  # fmt: skip
+    names = scenario_state_names(cfg)
+    bounds = [rules.get(name, (-1.0, 1.0)) for name in names]  # every sin and cos: [-1, 1]
+    return tuple(b[0] for b in bounds), tuple(b[1] for b in bounds)

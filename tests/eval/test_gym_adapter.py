@@ -3,6 +3,8 @@ observation, agreement with the simulator, and the SB3 VecEnv (each skipped with
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import torch
@@ -99,3 +101,47 @@ def test_sb3_vec_env():
     assert all(info["TimeLimit.truncated"] for info in infos)
     assert all(info["terminal_observation"].shape == (17,) for info in infos)
     assert infos[0]["episode"]["l"] == 3
+
+
+DOC = __import__("pathlib").Path(__file__).resolve().parents[2] / "docs" / "evaluation.md"
+
+
+def test_registered_ids_give_specs_bounded_spaces_and_pass_both_checkers_without_warnings():
+    import warnings
+
+    from gymnasium.utils.env_checker import check_env
+
+    from etsac.integrations.gymnasium import ENV_IDS
+
+    sb3 = pytest.importorskip("stable_baselines3.common.env_checker")
+    for scenario, env_id in ENV_IDS.items():
+        env = gymnasium.make(env_id, max_steps=30)
+        assert env.spec.id == env_id and env.unwrapped.cfg.name == scenario and env.unwrapped.cfg.max_steps == 30
+        space = env.observation_space
+        assert np.isfinite(space.low).all() and np.isfinite(space.high).all()
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            check_env(env.unwrapped)
+            sb3.check_env(env.unwrapped, warn=True)
+        assert [str(w.message) for w in caught] == []
+
+
+def test_the_documented_sb3_snippet_runs():
+    pytest.importorskip("stable_baselines3")
+    import re
+
+    section = DOC.read_text().split("## 8. Gymnasium and Stable-Baselines3", 1)[1]
+    code = re.search(r"```python\n(.*?)```", section, re.DOTALL).group(1)
+    namespace: dict = {}
+    exec(code, namespace)  # noqa: S102 - our own documentation
+    assert namespace["model"].num_timesteps == 300 and namespace["vector"].num_envs == 16
+
+
+def test_single_env_refuses_an_action_of_another_shape():
+    from etsac.integrations.gymnasium import AUVGymEnv
+
+    env = AUVGymEnv("static2d")
+    env.reset(seed=0)
+    for action in (np.zeros((1, 2), dtype=np.float32), np.zeros(3, dtype=np.float32)):
+        with pytest.raises(ValueError, match=rf"action must have shape \(2,\) for one vehicle, got {re.escape(str(action.shape))}"):
+            env.step(action)
