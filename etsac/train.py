@@ -172,6 +172,11 @@ def one_line(error: Exception) -> str:
         start = next(i for i, line in enumerate(lines) if line.startswith("Available options in"))
         options = [line for line in lines[start + 1 :] if not line.startswith(("Config search path", "provider="))]
     reason = next((line for line in lines if "not in '" in line or "could not be converted" in line), lines[0])
+    if reason.startswith("Error merging override") and len(texts) > 1:  # Hydra's wrapper: the cause says why
+        given = reason.split("=", 1)[1] if "=" in reason else None
+        reason = texts[1].strip().splitlines()[0]
+        if "is not a ListConfig" in reason and full_key and given is not None:
+            reason = f"expected a list, got {given} (write a list, e.g. {full_key}=[{given},{given}])"
     message = f"{full_key}: {reason}" if full_key else reason
     if "To append to your config use" in text:
         message += " (misspelt? a new key needs a leading '+')"

@@ -167,6 +167,10 @@ def test_command_line_errors_exit_non_zero_without_traceback(tmp_path, args, nee
                                    "converted to Integer"),
         (["agent.batchsize=3"], "etsac.train: agent.batchsize: Key 'batchsize' not in 'SACConfig' "
                                 "(misspelt? a new key needs a leading '+')"),
+        (["scenario.sensing.sense_boundary=maybe"], "etsac.train: scenario.sensing.sense_boundary: Value 'maybe' "
+                                                    "is not a valid bool (type str)"),
+        (["agent.actor_hidden=256"], "etsac.train: agent.actor_hidden: expected a list, got 256 (write a list, "
+                                     "e.g. agent.actor_hidden=[256,256])"),
     ],
 )  # fmt: skip
 def test_command_line_composition_errors_are_one_line(tmp_path, args, line):
