@@ -18,6 +18,7 @@ deterministic policy a = tanh(mu) is used for checkpoints. Results are printed a
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import sys
@@ -106,7 +107,7 @@ def main(argv: list[str]) -> int:
         results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
 
-    out = Path(values["out"]) if values["out"] else _default_out(source)
+    out = Path(values["out"]) if values["out"] else default_out(source, values, nested, episodes, layouts_path)
     meta = {
         "etsac_version": etsac.__version__,
         "command": "python -m etsac.evaluate " + " ".join(argv),
@@ -146,7 +147,7 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     episodes, seed = values["episodes"], values["seed"]
     found = []
     for run in runs:
-        out = run / "evaluation" / f"{which}-{episodes}-seed{seed}"
+        out = run / "evaluation" / f"{which}-{episodes}ep-seed{seed}"  # evaluation_name of run=, which=, ...
         summary_path = out / "summary.json"
         if values["reevaluate"] or not summary_path.is_file():
             print(f"evaluating {run} ({which}.pt, {episodes} episodes)")
@@ -179,12 +180,45 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     return 0
 
 
-def _default_out(source) -> Path:
+def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: Path | None = None,
+                    nested: dict | None = None) -> str:  # fmt: skip
+    """The folder name of an evaluation: what was evaluated, on how many episodes, seed, suite, overrides.
+
+    ``latest-1000ep-seed0`` for a run's latest.pt on 1,000 random episodes; a layout suite adds
+    ``-<suite file stem>``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``).
+    """
+    parts = []
+    if source.kind == "sac":
+        parts.append(which if source.run_dir is not None else Path(source.checkpoint).stem)
+    parts += [f"{episodes}ep", f"seed{seed}"]
+    if layouts_path is not None:
+        parts.append(layouts_path.stem)
+    overrides = {k: v for k, v in (nested or {}).items() if v}
+    if overrides:
+        digest = hashlib.sha1(json.dumps(overrides, sort_keys=True, default=str).encode()).hexdigest()[:8]
+        parts.append(f"o{digest}")
+    return "-".join(parts)
+
+
+def default_out(source, values: dict, nested: dict, episodes: int, layouts_path: Path | None) -> Path:
+    """Where an evaluation goes without ``out=``: never over an earlier evaluation.
+
+    Under ``<run dir>/evaluation/`` (``run=``), the checkpoint's folder + ``evaluation/``
+    (``checkpoint=``) or ``evaluation/<policy>-<scenario>/`` (baselines), a folder named by
+    ``evaluation_name``; if it already holds a summary.json, the first free ``-2``, ``-3``, ...
+    """
     if source.run_dir is not None:
-        return source.run_dir / "evaluation"
-    if source.checkpoint is not None:
-        return source.checkpoint.resolve().parent / "evaluation"
-    return Path("evaluation") / f"{source.kind}-{source.scenario.name}"
+        base = source.run_dir / "evaluation"
+    elif source.checkpoint is not None:
+        base = source.checkpoint.resolve().parent / "evaluation"
+    else:
+        base = Path("evaluation") / f"{source.kind}-{source.scenario.name}"
+    name = evaluation_name(source, values["which"], episodes, values["seed"], layouts_path, nested)
+    target, n = base / name, 1
+    while (target / "summary.json").exists():
+        n += 1
+        target = base / f"{name}-{n}"
+    return target
 
 
 if __name__ == "__main__":

@@ -61,7 +61,7 @@ def test_sweep_evaluates_each_run_once_and_aggregates_per_scenario(sweep, capsys
         assert group["seeds"] == [0, 1]
         per_run = []
         for run in group["runs"]:
-            summary = json.loads((sweep / run.split("/")[-1] / "evaluation" / "latest-6-seed0" / "summary.json").read_text())
+            summary = json.loads((sweep / run.split("/")[-1] / "evaluation" / "latest-6ep-seed0" / "summary.json").read_text())
             per_run.append(summary["results"][0]["metrics"]["success_rate"])
         assert group["success_rate"]["mean"] == pytest.approx(sum(per_run) / 2)
         assert group["return_at_start"]["mean"] == pytest.approx(-2.5)  # eval.csv's first rows: -2, -3

@@ -77,11 +77,27 @@ def test_random_policy_and_apf_gain_override(tmp_path, capsys):
 
 
 def test_run_dir_defaults_to_its_evaluation_folder(run_dir, capsys):
-    code, stdout, _ = evaluate([f"run={run_dir}", "episodes=3", *FAST], capsys)
+    code, stdout, _ = evaluate([f"run={run_dir}", "episodes=3"], capsys)
     assert code == 0 and "sac:" in stdout
-    summary = json.loads((run_dir / "evaluation" / "summary.json").read_text())
+    summary = json.loads((run_dir / "evaluation" / "best-3ep-seed0" / "summary.json").read_text())
     assert summary["policy_kind"] == "sac" and summary["checkpoint"].endswith("best.pt")
     assert summary["deterministic_policy"] is True
+
+
+def test_evaluations_never_overwrite_each_other(tmp_path, capsys):
+    from eval_helpers import write_checkpoint
+
+    run = tmp_path / "run"
+    write_checkpoint(run / "checkpoints" / "best.pt", "static2d")
+    folder = run / "evaluation"
+    for argv in (["episodes=2"], ["episodes=2"], ["episodes=2", "seed=5"], ["episodes=2", *FAST]):
+        assert evaluate([f"run={run}", *argv], capsys)[0] == 0
+    names = {p.name for p in folder.iterdir()}
+    digest = {n for n in names if n.startswith("best-2ep-seed0-o")}  # scenario overrides: a digest of them
+    assert names - digest == {"best-2ep-seed0", "best-2ep-seed0-2", "best-2ep-seed5"} and len(digest) == 1
+    suite = write_suite(tmp_path / "suite.yaml", SUITE)
+    assert evaluate([f"run={run}", f"layouts={suite}"], capsys)[0] == 0
+    assert (folder / "best-0ep-seed0-suite" / "summary.json").is_file()  # a suite has a folder of its own
 
 
 def test_checkpoint_on_a_layout_suite(run_dir, tmp_path, capsys):
