@@ -13,6 +13,7 @@ seed: 0
 device: cpu
 num_envs: 1
 total_steps: ${by_dim:${scenario.dim},150000,300000}  # C_max: not in the paper (open point)
+max_minutes: 0  # wall-clock budget in minutes (0: none); the run stops at C_max or when it is spent
 eval_every: ${by_dim:${scenario.dim},1000,3000}  # Sec. 4: "10 evaluations every 1000 / 3000 time steps"
 eval_episodes: 10
 eval_seed_offset: 10000000

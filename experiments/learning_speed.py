@@ -50,7 +50,8 @@ def launch(args, seed: int, run_dir: Path) -> subprocess.Popen:
     command = [
         sys.executable, "-m", "etsac.train", f"scenario={args.scenario}", f"preset={args.preset}",
         f"seed={seed}", f"eval_episodes={args.episodes}", f"eval_every={args.eval_every}",
-        f"total_steps={args.total_steps}", "progress=false", f"hydra.run.dir={run_dir}", *args.overrides,
+        f"total_steps={args.total_steps}", "max_minutes=0", "progress=false", f"hydra.run.dir={run_dir}",
+        *args.overrides,  # max_minutes=0: this script's own budget (--minutes) stops the run
     ]  # fmt: skip
     env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
     log = (run_dir.parent / f"{run_dir.name}.log").open("w")

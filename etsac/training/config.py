@@ -71,6 +71,7 @@ class TrainConfig:
     device: str = "cpu"  # "cpu", "cuda" or "cuda:<index>": env, buffer and agent all live there
     num_envs: int = 1  # N vehicles stepped together (Algorithm 1 has N = 1)
     total_steps: int = 150_000  # C_max, in vehicle-steps
+    max_minutes: float = 0.0  # wall-clock budget of the run (across resumes), minutes; 0: none
     eval_every: int = 1_000  # steps between evaluations (paper: 1,000 in 2D, 3,000 in 3D)
     eval_episodes: int = 10  # episodes per evaluation (paper: 10), run as one batch
     eval_seed_offset: int = 10_000_000  # evaluation layouts use the seed stream seed + this
@@ -110,6 +111,7 @@ class TrainConfig:
         need(not self.agent.cuda_graph or device.startswith("cuda"),
              f"agent.cuda_graph=true needs device=cuda (got device={device}); set device=cuda or "
              f"agent.cuda_graph=false.")
+        need(self.max_minutes >= 0, f"max_minutes must be 0 (no budget) or a positive number of minutes, got {self.max_minutes}.")
         need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
@@ -122,7 +124,7 @@ class TrainConfig:
 
 # Fields a resumed run may change (they do not alter what is learnt); anything else is refused.
 RESUMABLE_FIELDS = (
-    "total_steps", "checkpoint_every", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
+    "total_steps", "max_minutes", "checkpoint_every", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
     "figure_every", "progress", "progress_interval_s",
 )  # fmt: skip
 

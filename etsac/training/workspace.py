@@ -170,6 +170,9 @@ class Workspace:
                 self.save_checkpoint()  # after the evaluation of the same step: a resume skips it
             if cfg.progress:
                 progress.update(self.step, learning=self.learning_started())
+            if cfg.max_minutes and self.wall_time() >= 60.0 * cfg.max_minutes:
+                log.info("the wall-clock budget max_minutes=%g is spent at C = %d; stopping", cfg.max_minutes, self.step)
+                break
         # Algorithm 1, line 37: end for. The final policy is always evaluated and saved.
         if self.last_eval_step != self.step:
             self.evaluate_now(progress)

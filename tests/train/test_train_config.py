@@ -36,7 +36,7 @@ def test_each_scenario_composes_with_the_paper_values(scenario):
     assert cfg.agent.learning_starts == 0  # |D| == B
     assert cfg.agent.updates_per_step == 1
     assert cfg.agent.bootstrap_on_truncation is False
-    assert cfg.eval_episodes == 10
+    assert cfg.eval_episodes == 10 and cfg.max_minutes == 0  # no wall-clock budget: C_max ends the run
     # Table 2's shared values.
     assert cfg.agent.actor_hidden == [320, 320, 160]
     assert cfg.agent.critic_hidden == [320, 320, 160, 80]
@@ -68,6 +68,9 @@ def test_fast_preset(scenario):
     assert cfg.scenario.sensing.sense_boundary and cfg.scenario.sensing.second_obstacle
     assert cfg.scenario.reward.progress_weight == 0.1
     assert cfg.scenario.state_dim == (23 if "2d" in scenario else 36)
+    # its own run length: a wall-clock budget, C_max as a bound, an evaluation every 10,000 transitions
+    assert (cfg.max_minutes, cfg.total_steps, cfg.eval_every) == ((15, 1_000_000, 10_000) if "2d" in scenario
+                                                                  else (30, 3_000_000, 10_000))  # fmt: skip
 
 
 def test_paper_preset_keeps_the_paper_state_and_policy():

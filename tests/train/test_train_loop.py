@@ -164,3 +164,16 @@ def test_cpu_device_threads_through_env_buffer_and_agent(tmp_path):
     assert workspace.env.eta.device.type == "cpu"
     assert workspace.buffer.storage["state"].device.type == "cpu"
     assert all(p.device.type == "cpu" for p in workspace.agent.critic.parameters())
+
+
+def test_the_wall_clock_budget_stops_the_run_with_a_final_evaluation_and_checkpoint(tmp_path, monkeypatch):
+    import etsac.training.workspace as workspace_module
+
+    clock = iter(range(0, 10_000_000, 7))  # every call of the monotonic clock: 7 s later
+    monkeypatch.setattr(workspace_module.time, "monotonic", lambda: float(next(clock)))
+    cfg = tiny_config("total_steps=100000", "max_minutes=1", "eval_every=50", "log_every=50", "checkpoint_every=100000")
+    ws = Workspace(cfg, tmp_path)
+    ws.train()
+    assert 0 < ws.step < 100_000  # stopped by the budget, long before C_max
+    latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    assert latest["counters"]["step"] == ws.step and ws.last_eval_step == ws.step
