@@ -41,6 +41,7 @@ from etsac.sim.layouts import check_layout
 OPTIONS = POLICY_OPTIONS + [
     Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run (which=latest unless given), aggregate across seeds"),
     Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
+    Option("unfinished", bool, False, "with sweep=: include runs still training or stopped early (default: skip them)"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
     Option("layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts), or suite:<scenario> (shipped)"),
     Option("episodes_per_layout", int, 1, "episodes run on each layout of the suite"),
@@ -147,6 +148,10 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     episodes, seed = values["episodes"], values["seed"]
     found = []
     for run in runs:
+        state = aggregate.run_state(run)
+        if state != "finished" and not values["unfinished"]:
+            print(f"skipping {run}: {state} (unfinished=true includes it)")
+            continue
         out = run / "evaluation" / f"{which}-{episodes}ep-seed{seed}"  # evaluation_name of run=, which=, ...
         summary_path = out / "summary.json"
         if values["reevaluate"] or not summary_path.is_file():
@@ -161,6 +166,8 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
         metrics = {k: math.nan if v is None else v for k, v in summary["results"][0]["metrics"].items()}  # JSON null = nan
         metrics.update(aggregate.curve_metrics(run))
         found.append((run, overrides, config["scenario"]["name"], run_seed, metrics))
+    if not found:
+        raise UsageError(f"no finished run below '{sweep}' (unfinished=true includes runs still training).")
     labels = aggregate.group_labels([f[1] for f in found])
     records = [aggregate.RunRecord(run, label, name, s, m) for (run, _, name, s, m), label in zip(found, labels)]
     rows = aggregate.aggregate(records)

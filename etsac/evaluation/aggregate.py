@@ -58,6 +58,22 @@ def find_runs(sweep_dir: Path) -> list[Path]:
     return sorted(set(found), key=lambda p: [int(s) if s.isdigit() else s for s in p.relative_to(sweep_dir).parts])
 
 
+def run_state(run_dir: Path) -> str:
+    """``"finished"``, or why not: a run is finished when its latest.pt says so (a checkpoint written
+    when the loop ended) or, for checkpoints older than that record, when it reached total_steps."""
+    import torch
+
+    latest = Path(run_dir) / "checkpoints" / "latest.pt"
+    if not latest.is_file():
+        return "no checkpoints/latest.pt yet"
+    saved = torch.load(latest, map_location="cpu", weights_only=False)
+    step, total = saved["counters"]["step"], saved["config"]["total_steps"]
+    finished = saved.get("workspace", {}).get("finished")
+    if finished is None:  # written before checkpoints recorded it
+        finished = step >= total
+    return "finished" if finished else f"still training or stopped at C = {step:,} of {total:,}"
+
+
 def run_overrides(run_dir: Path, config: dict) -> tuple[list[str], int]:
     """(Hydra overrides without ``seed=`` and ``hydra.*``, seed) of a run; ``scenario=<name>`` comes first."""
     overrides_file = run_dir / ".hydra" / "overrides.yaml"

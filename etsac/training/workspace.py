@@ -99,6 +99,7 @@ class Workspace:
         self.elapsed_before = 0.0  # wall time of earlier processes of this run (resume)
         self.stats = IntervalStats(self.device)
         self.stop_signal: Optional[int] = None
+        self.finished = False  # set when the loop ends (not by a stop); recorded in the checkpoints
         if checkpoint is None:
             # Algorithm 1, lines 8-10: t <- 0, A <- [0, 0], E_d, E_r <- 0, s <- s_0 (every vehicle).
             self.state = self.env.reset()
@@ -174,13 +175,12 @@ class Workspace:
                 log.info("the wall-clock budget max_minutes=%g is spent at C = %d; stopping", cfg.max_minutes, self.step)
                 break
         # Algorithm 1, line 37: end for. The final policy is always evaluated and saved.
+        self.finished = True  # C_max reached or the budget spent: the final checkpoint says so
         if self.last_eval_step != self.step:
             self.evaluate_now(progress)
+        self.save_checkpoint()  # before the partial interval is logged: a resume continues it
         if self.stats.vehicle_steps:
-            self.save_checkpoint()  # before the partial interval is logged: a resume continues it
             self.log_interval()
-        if self.last_checkpoint_step != self.step:
-            self.save_checkpoint()
         self.logger.log_hparams(self._hparams(), {f"hparams/{k}": v for k, v in self.last_eval.items()})
 
     def collect_and_learn(self) -> None:
@@ -320,7 +320,7 @@ class Workspace:
                 "evaluations": self.evaluations, "best_return": self.best_return,
                 "last_eval_step": self.last_eval_step, "episodes_logged": self.episodes_logged,
                 "elapsed": self.wall_time(), "stats": self.stats.state_dict(),
-                "buffer_saved": with_buffer,
+                "buffer_saved": with_buffer, "finished": self.finished,
             },  # fmt: skip
         }
         if with_buffer:

@@ -9,6 +9,7 @@ import json
 import math
 
 import pytest
+import torch
 import yaml
 
 from etsac.evaluate import main
@@ -21,6 +22,9 @@ from eval_helpers import write_checkpoint, write_eval_csv
 def fake_run(path, scenario, seed, overrides):
     """A run folder as etsac.train writes it: config.yaml, checkpoints/, eval.csv, .hydra/overrides.yaml."""
     write_checkpoint(path / "checkpoints" / "latest.pt", scenario, seed=seed)
+    checkpoint = torch.load(path / "checkpoints" / "latest.pt", weights_only=False)
+    checkpoint["config"]["total_steps"] = checkpoint["counters"]["step"]  # a run that reached its C_max
+    torch.save(checkpoint, path / "checkpoints" / "latest.pt")
     (path / "config.yaml").write_text(yaml.safe_dump({"seed": seed, "scenario": {"name": scenario}}))
     (path / ".hydra").mkdir(parents=True, exist_ok=True)
     (path / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
@@ -96,6 +100,21 @@ def test_sweep_errors_are_one_sentence(tmp_path, capsys, argv, message):
     assert run_cli(main, argv) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+def test_unfinished_runs_are_skipped_unless_asked_for(sweep, capsys):
+    checkpoint = torch.load(sweep / "0" / "checkpoints" / "latest.pt", weights_only=False)
+    checkpoint["config"]["total_steps"] = 10**6  # still training
+    checkpoint["workspace"] = {"finished": False}
+    torch.save(checkpoint, sweep / "0" / "checkpoints" / "latest.pt")
+    assert run_cli(main, [f"sweep={sweep}", "episodes=2"]) == 0
+    out = capsys.readouterr().out
+    assert f"skipping {sweep / '0'}: still training or stopped at C = 1,000 of 1,000,000" in out
+    group = json.loads((sweep / "aggregate" / "aggregate.json").read_text())["groups"][0]
+    assert group["group"] == "scenario=static2d" and group["seeds"] == [1]
+    assert run_cli(main, [f"sweep={sweep}", "episodes=2", "unfinished=true"]) == 0
+    group = json.loads((sweep / "aggregate" / "aggregate.json").read_text())["groups"][0]
+    assert group["seeds"] == [0, 1]
 
 
 def test_a_folder_without_runs_is_refused(tmp_path, capsys):
