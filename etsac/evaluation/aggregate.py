@@ -115,6 +115,8 @@ def across_seeds(values: list[float]) -> dict:
 def iqm_intervals(groups: dict[str, list[float]], reps: int = 2000, seed: int = 0) -> dict[str, dict] | None:
     """rliable's interquartile mean and stratified-bootstrap 95% interval per group, or None without rliable.
 
+    Groups of fewer than three runs get nan (no interval is drawn or printed for them).
+
     Args:
         groups: group label -> one value per run (seed); each group is one "task" of rliable.
     """
@@ -127,7 +129,7 @@ def iqm_intervals(groups: dict[str, list[float]], reps: int = 2000, seed: int = 
     out = {}
     for label, values in groups.items():
         finite = [v for v in values if v is not None and math.isfinite(v)]
-        if not finite:
+        if len(finite) < 3:  # an interquartile mean of fewer than three runs says nothing the mean does not
             out[label] = {"iqm": math.nan, "low": math.nan, "high": math.nan}
             continue
         scores = {label: np.asarray(finite, dtype=float)[:, None]}  # (runs, 1 task)

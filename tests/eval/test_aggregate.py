@@ -82,11 +82,13 @@ def test_sweep_evaluates_each_run_once_and_aggregates_per_scenario(sweep, capsys
 
 def test_rliable_intervals_when_installed(sweep, capsys):
     pytest.importorskip("rliable")
+    fake_run(sweep / "4", "static2d", 2, ["scenario=static2d", "seed=2", "total_steps=300"])
     assert run_cli(main, [f"sweep={sweep}", "episodes=4"]) == 0
     capsys.readouterr()
-    group = json.loads((sweep / "aggregate" / "aggregate.json").read_text())["groups"][0]
-    stat = group["return_at_start"]  # seeds 0, 1: -2, -3; the IQM of two values is their mean
-    assert stat["iqm"] == pytest.approx(-2.5) and stat["low"] <= stat["iqm"] <= stat["high"]
+    groups = {g["group"]: g for g in json.loads((sweep / "aggregate" / "aggregate.json").read_text())["groups"]}
+    stat = groups["scenario=static2d"]["return_at_start"]  # seeds 0, 1, 2: -2, -3, -4
+    assert stat["iqm"] == pytest.approx(-3.0) and stat["low"] <= stat["iqm"] <= stat["high"]
+    assert groups["scenario=dynamic2d"]["return_at_start"]["iqm"] is None  # two seeds: no IQM
 
 
 @pytest.mark.parametrize("argv, message", [
