@@ -127,7 +127,7 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
     from hydra import compose, initialize_config_module
 
     overrides = list(overrides or [])
-    if any(o.split("=", 1)[0].lstrip("+~") in ("resume",) for o in overrides):
+    if any(o.split("=", 1)[0].lstrip("+~") == "resume" for o in overrides):
         raise ConfigError("run_training starts new runs; resume one with python -m etsac.train resume=<run dir>.")
     try:
         with initialize_config_module("etsac.conf", version_base="1.3"):

@@ -22,6 +22,7 @@ import torch
 
 from etsac.sim.config import SensingConfig
 from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, bearing, to_body_frame
+from etsac.sim.state_names import scenario_state_names
 from etsac.sim.tensors import stack_columns
 
 def obstacle_velocity_terms(
@@ -227,8 +228,6 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     entries are unbounded (+-inf). Used for Gymnasium's observation space and checked by
     tests/sim/test_state_bounds.py on random and APF rollouts.
     """
-    from etsac.sim.state_names import scenario_state_names
-
     s, v = cfg.sensing, cfg.vehicle
     saturated = cfg.integration.saturate_velocity
     travel = math.sqrt(3.0) * v.v_max * cfg.integration.control_period  # m in one control period, at most
