@@ -7,8 +7,11 @@ training vehicles), ``perf/`` (throughput). ``eval.csv`` holds one row per evalu
 columns of ``EVAL_COLUMNS``; ``train.csv`` one row per log interval with ``TRAIN_COLUMNS``.
 
 The logger only receives plain Python numbers; it never sees the agent or the environment.
-On resume, rows and events after the checkpoint's step are dropped (``purge_after``), so that a
-run killed between two checkpoints and resumed has each step once.
+On resume, rows and events after the checkpoint's step are dropped (``CsvTable.purge_after`` and
+``trim_events_after``), so that a run killed between two checkpoints and resumed has each step
+once. The events are trimmed in the files themselves rather than with SummaryWriter's
+``purge_step``: that one writes a restart marker which every TensorBoard reader reports with a
+"Detected out of order event.step" warning.
 """
 
 from __future__ import annotations
@@ -77,12 +80,44 @@ def _cell(value: Optional[float]) -> str:
     return repr(float(value))
 
 
+def trim_events_after(tb_dir: Path, step: int) -> int:
+    """Drop the TensorBoard events whose step is beyond ``step`` from every events file in ``tb_dir``.
+
+    Each file that holds such events is rewritten atomically with the other records kept byte for
+    byte (a record cut short by a kill is dropped too). Returns the number of events dropped.
+    """
+    from tensorboard.backend.event_processing.event_file_loader import RawEventFileLoader
+    from tensorboard.compat.proto.event_pb2 import Event
+    from tensorboard.summary.writer.record_writer import RecordWriter
+
+    dropped = 0
+    for path in sorted(Path(tb_dir).glob("events.out.tfevents.*")):
+        records = list(RawEventFileLoader(str(path)).Load())
+        kept = [record for record in records if Event.FromString(record).step <= step]
+        if len(kept) == len(records) and path.stat().st_size == _framed_size(records):
+            continue
+        dropped += len(records) - len(kept)
+        temporary = path.with_name(path.name + ".tmp")
+        with open(temporary, "wb") as handle:
+            writer = RecordWriter(handle)
+            for record in kept:
+                writer.write(record)
+            writer.flush()
+        temporary.replace(path)
+    return dropped
+
+
+def _framed_size(records: list[bytes]) -> int:
+    """Bytes a TFRecord file of these records takes (8-byte length, 4+4 bytes of CRC per record)."""
+    return sum(len(record) + 16 for record in records)
+
+
 class Logger:
     """TensorBoard (``tb/``, optional) plus ``eval.csv`` and ``train.csv`` in ``run_dir``.
 
     Args:
         run_dir: the run directory. tensorboard: write events. purge_step: on resume, the
-            checkpoint's step: CSV rows after it are dropped and TensorBoard hides later events.
+            checkpoint's step: CSV rows and TensorBoard events after it are dropped.
     """
 
     def __init__(self, run_dir: Path, tensorboard: bool = True, purge_step: Optional[int] = None):
@@ -97,8 +132,9 @@ class Logger:
         if tensorboard:
             from torch.utils.tensorboard import SummaryWriter
 
-            purge = purge_step + 1 if purge_step is not None else None
-            self.writer = SummaryWriter(log_dir=str(self.run_dir / "tb"), purge_step=purge)
+            if purge_step is not None:
+                trim_events_after(self.run_dir / "tb", purge_step)
+            self.writer = SummaryWriter(log_dir=str(self.run_dir / "tb"))
 
     def log_train(self, step: int, row: Mapping[str, float]) -> None:
         """One log interval: scalars with a namespace go to TensorBoard, everything to train.csv."""

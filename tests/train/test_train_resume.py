@@ -220,3 +220,30 @@ def test_resume_of_a_missing_directory_is_refused_and_creates_nothing(tmp_path):
         "directory written by etsac.train."
     ]
     assert not target.exists() and sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_resumed_logger_trims_later_events_and_tensorboard_reads_them_without_warning(tmp_path, caplog):
+    from torch.utils.tensorboard import SummaryWriter
+
+    from etsac.training.logger import Logger, trim_events_after
+
+    writer = SummaryWriter(log_dir=str(tmp_path / "tb"))  # the killed process: steps 0..10
+    for step in range(11):
+        writer.add_scalar("train/episode_return", float(step), step)
+    writer.close()
+    (events_file,) = (tmp_path / "tb").glob("events.out.tfevents.*")
+    with open(events_file, "ab") as handle:
+        handle.write(b"\x12\x00\x00")  # a record cut short by SIGKILL
+    logger = Logger(tmp_path, purge_step=5)  # resumed from the checkpoint at C = 5
+    for step in (6, 7, 8):
+        logger.log_train(step, {"train/episode_return": 100.0 + step})
+    logger.close()
+
+    caplog.set_level("WARNING", logger="tensorboard")
+    accumulator = EventAccumulator(str(tmp_path / "tb"))
+    accumulator.Reload()
+    scalars = accumulator.Scalars("train/episode_return")
+    assert [event.step for event in scalars] == [0, 1, 2, 3, 4, 5, 6, 7, 8]
+    assert [event.value for event in scalars][5:] == [5.0, 106.0, 107.0, 108.0]
+    assert not [record for record in caplog.records if "out of order" in record.getMessage()]
+    assert trim_events_after(tmp_path / "tb", 8) == 0  # nothing left to trim: files untouched
