@@ -17,6 +17,7 @@ max_minutes: 0  # wall-clock budget in minutes (0: none); the run stops at C_max
 eval_every: ${by_dim:${scenario.dim},1000,3000}  # Sec. 4: "10 evaluations every 1000 / 3000 time steps"
 eval_episodes: 10
 eval_seed_offset: 10000000
+select_episodes: 200  # episodes of the evaluation that chooses best.pt at every checkpoint (0: the best periodic return)
 log_every: 1000
 checkpoint_every: 10000
 save_buffer: false

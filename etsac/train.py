@@ -57,6 +57,8 @@ def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run
     Raises ``ResumeError`` when an override would change what is learnt (scenario, agent, ...).
     """
     config = config_from_dict(saved)
+    if "select_episodes" not in saved:  # a run started before best.pt had its own selection keeps its rule
+        config.select_episodes = 0
     for override in OverridesParser.create().parse_overrides(overrides):
         key = override.key_or_group
         if key == "resume" or key.startswith("hydra"):

@@ -75,6 +75,7 @@ class TrainConfig:
     eval_every: int = 1_000  # steps between evaluations (paper: 1,000 in 2D, 3,000 in 3D)
     eval_episodes: int = 10  # episodes per evaluation (paper: 10), run as one batch
     eval_seed_offset: int = 10_000_000  # evaluation layouts use the seed stream seed + this
+    select_episodes: int = 200  # episodes that choose best.pt at every checkpoint; 0: best periodic return
     log_every: int = 1_000  # steps between train/loss/sac/env/perf logs and the NaN check
     checkpoint_every: int = 10_000  # steps between checkpoints/latest.pt writes
     save_buffer: bool = False  # also put the replay buffer into latest.pt (exact resume)
@@ -112,6 +113,8 @@ class TrainConfig:
              f"agent.cuda_graph=true needs device=cuda (got device={device}); set device=cuda or "
              f"agent.cuda_graph=false.")
         need(self.max_minutes >= 0, f"max_minutes must be 0 (no budget) or a positive number of minutes, got {self.max_minutes}.")
+        need(self.select_episodes >= 0, f"select_episodes must be 0 (choose best.pt on the periodic evaluation's "
+             f"return) or a positive number of episodes, got {self.select_episodes}.")
         need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
@@ -124,7 +127,7 @@ class TrainConfig:
 
 # Fields a resumed run may change (they do not alter what is learnt); anything else is refused.
 RESUMABLE_FIELDS = (
-    "total_steps", "max_minutes", "checkpoint_every", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
+    "total_steps", "max_minutes", "checkpoint_every", "select_episodes", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
     "figure_every", "progress", "progress_interval_s",
 )  # fmt: skip
 

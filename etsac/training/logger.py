@@ -36,6 +36,12 @@ TRAIN_COLUMNS = (
 )  # fmt: skip
 
 
+# The columns of a run's selection.csv: one row per selection evaluation of best.pt (docs/logging.md).
+SELECTION_COLUMNS = (
+    "step", "episodes", "success_rate", "return_mean", "collision_rate", "out_of_area_rate", "timeout_rate", "best",
+)  # fmt: skip
+
+
 class CsvTable:
     """An append-only CSV file with a fixed header; missing values are written empty."""
 
@@ -125,9 +131,10 @@ class Logger:
         self.run_dir.mkdir(parents=True, exist_ok=True)
         self.eval_table = CsvTable(self.run_dir / "eval.csv", EVAL_COLUMNS)
         self.train_table = CsvTable(self.run_dir / "train.csv", TRAIN_COLUMNS)
+        self.selection_table = CsvTable(self.run_dir / "selection.csv", SELECTION_COLUMNS)
         if purge_step is not None:
-            self.eval_table.purge_after(purge_step)
-            self.train_table.purge_after(purge_step)
+            for table in (self.eval_table, self.train_table, self.selection_table):
+                table.purge_after(purge_step)
         self.writer = None
         if tensorboard:
             from torch.utils.tensorboard import SummaryWriter
@@ -151,6 +158,13 @@ class Logger:
             for key, value in eval_scalars.items():
                 self.writer.add_scalar(f"eval/{key}", value, step)
         self.flush()
+
+    def log_selection(self, step: int, row: Mapping[str, float]) -> None:
+        """One selection evaluation of best.pt: the ``selection.csv`` row and ``select/`` scalars."""
+        self.selection_table.append({**row, "step": step})
+        if self.writer is not None:
+            for key in ("success_rate", "return_mean"):
+                self.writer.add_scalar(f"select/{key}", row[key], step)
 
     def log_image(self, tag: str, image: np.ndarray, step: int) -> None:
         """An (H, W, 3) uint8 image, e.g. a trajectory figure."""

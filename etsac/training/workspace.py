@@ -92,7 +92,9 @@ class Workspace:
         self.next_log = cfg.log_every
         self.next_checkpoint = cfg.checkpoint_every
         self.evaluations = 0
-        self.best_return = -math.inf
+        self.best_return = -math.inf  # the rule of select_episodes = 0: best periodic-evaluation return
+        self.best_selection = (-math.inf, -math.inf)  # (success rate, mean return) of best.pt's selection
+        self.last_selection: dict[str, float] = {}
         self.last_eval: dict[str, float] = {}
         self.last_eval_step: Optional[int] = None
         self.last_checkpoint_step: Optional[int] = None
@@ -168,6 +170,7 @@ class Workspace:
             if self.step >= self.next_eval:
                 self.evaluate_now(progress)  # Sec. 4: 10 deterministic episodes every eval_every steps
             if self.step >= self.next_checkpoint:
+                self.select_best()  # best.pt: the selection evaluation at every checkpoint
                 self.save_checkpoint()  # after the evaluation of the same step: a resume skips it
             if cfg.progress:
                 progress.update(self.step, learning=self.learning_started())
@@ -178,6 +181,8 @@ class Workspace:
         self.finished = True  # C_max reached or the budget spent: the final checkpoint says so
         if self.last_eval_step != self.step:
             self.evaluate_now(progress)
+        if self.last_selection.get("step") != self.step:
+            self.select_best()
         self.save_checkpoint()  # before the partial interval is logged: a resume continues it
         if self.stats.vehicle_steps:
             self.log_interval()
@@ -216,7 +221,8 @@ class Workspace:
 
     # ------------------------------------------------------------ evaluation
     def evaluate_now(self, progress: Optional[Progress] = None) -> dict[str, float]:
-        """Sec. 4: E deterministic episodes (``etsac.training.periodic_eval``); logs, best.pt, figure."""
+        """Sec. 4: E deterministic episodes (``etsac.training.periodic_eval``); logs and the figure (and
+        best.pt under ``select_episodes=0``)."""
         cfg = self.cfg
         figure_due = bool(cfg.figure_every) and self.evaluations % cfg.figure_every == 0
         agent = self.agent
@@ -238,13 +244,41 @@ class Workspace:
                  "timeout %.2f", self.step, summary["return_mean"], summary["return_min"], summary["return_max"],
                  summary["success_rate"], summary["collision_rate"], summary["out_of_area_rate"],
                  summary["timeout_rate"])  # fmt: skip
-        if summary["return_mean"] > self.best_return:
+        if cfg.select_episodes == 0 and summary["return_mean"] > self.best_return:
             self.best_return = summary["return_mean"]
-            self._check_parameters()
-            ckpt.save_checkpoint(self._checkpoint(with_buffer=False), self.checkpoint_dir / ckpt.BEST)
+            self._save_best()
         if progress is not None and cfg.progress:
             progress.update(self.step, eval_return=summary["return_mean"])
         return summary
+
+    def select_best(self) -> None:
+        """Choose best.pt on ``select_episodes`` deterministic episodes (not on the 10 of Sec. 4).
+
+        The episodes are the first ``select_episodes`` of the in-training evaluation seed (the 10
+        periodic layouts among them, none of ``etsac.evaluate``'s held-out ones). The policy that
+        reaches the target most often wins, ties broken by the mean return. Nothing here draws from
+        the training generators, so training is the same with any ``select_episodes``.
+        """
+        cfg = self.cfg
+        if cfg.select_episodes == 0:
+            return  # best.pt follows the periodic evaluation (evaluate_now)
+        agent = self.agent
+        summary, _ = periodic_evaluation(lambda state: agent.act(state, deterministic=True), cfg.scenario,
+                                         cfg.select_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device)  # fmt: skip
+        score = (summary["success_rate"], summary["return_mean"])
+        improved = score > self.best_selection
+        row = {"step": self.step, "episodes": cfg.select_episodes, **summary, "best": int(improved)}
+        self.logger.log_selection(self.step, row)
+        self.last_selection = row
+        log.info("selection @ C = %d (%d episodes): success %.3f, return %.4f%s", self.step, cfg.select_episodes,
+                 summary["success_rate"], summary["return_mean"], " -> best.pt" if improved else "")  # fmt: skip
+        if improved:
+            self.best_selection = score
+            self._save_best()
+
+    def _save_best(self) -> None:
+        self._check_parameters()
+        ckpt.save_checkpoint(self._checkpoint(with_buffer=False), self.checkpoint_dir / ckpt.BEST)
 
     # --------------------------------------------------------------- logging
     def log_interval(self) -> None:
@@ -313,11 +347,13 @@ class Workspace:
             "rng": ckpt.rng_state(self.device),
             "config": config_to_dict(cfg),
             "metrics": dict(self.last_eval),
+            "selection": dict(self.last_selection),  # the last selection evaluation (best.pt: the one that chose it)
             "env": self.env.state_dict(),
             "workspace": {
                 "next_eval": self.next_eval, "next_log": self.next_log,
                 "next_checkpoint": next_multiple(self.step, cfg.checkpoint_every),
                 "evaluations": self.evaluations, "best_return": self.best_return,
+                "best_selection": list(self.best_selection),
                 "last_eval_step": self.last_eval_step, "episodes_logged": self.episodes_logged,
                 "elapsed": self.wall_time(), "stats": self.stats.state_dict(),
                 "buffer_saved": with_buffer, "finished": self.finished,
@@ -341,6 +377,9 @@ class Workspace:
         self.next_eval, self.next_log = work["next_eval"], work["next_log"]
         self.next_checkpoint = next_multiple(self.step, self.cfg.checkpoint_every)
         self.evaluations, self.best_return = work["evaluations"], work["best_return"]
+        # Checkpoints written before best.pt had its own selection lack these: the next selection wins.
+        self.best_selection = tuple(work.get("best_selection", (-math.inf, -math.inf)))
+        self.last_selection = dict(saved.get("selection", {}))
         self.last_eval, self.last_eval_step = dict(saved["metrics"]), work["last_eval_step"]
         self.episodes_logged, self.elapsed_before = work["episodes_logged"], work["elapsed"]
         self.stats.load_state_dict(work["stats"])

@@ -23,7 +23,7 @@ def test_single_run_writes_everything_into_its_run_directory(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["outputs"]  # nothing outside the run directory
     names = {str(p.relative_to(run_dir)) for p in run_dir.rglob("*") if p.is_file() and "tb" not in p.parts}
     assert names == {".hydra/config.yaml", ".hydra/hydra.yaml", ".hydra/overrides.yaml", "config.yaml",
-                     "train.log", "eval.csv", "train.csv", "checkpoints/latest.pt", "checkpoints/best.pt"}  # fmt: skip
+                     "train.log", "eval.csv", "train.csv", "selection.csv", "checkpoints/latest.pt", "checkpoints/best.pt"}  # fmt: skip
     with open(run_dir / "eval.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
     assert tuple(rows[0]) == EVAL_COLUMNS

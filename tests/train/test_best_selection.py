@@ -1,0 +1,72 @@
+"""best.pt is chosen on a selection evaluation of ``select_episodes`` episodes, not on Sec. 4's 10."""
+
+from __future__ import annotations
+
+import csv
+
+import pytest
+
+from etsac.training.checkpoint import read_checkpoint
+from etsac.training.config import ConfigError, config_to_dict
+from etsac.training.logger import SELECTION_COLUMNS
+from etsac.training.workspace import Workspace
+from etsac.train import resumed_config
+
+from .conftest import tiny_config
+
+
+def read_csv(path):
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_best_checkpoint_is_the_best_selection_by_success_then_return(tmp_path):
+    cfg = tiny_config("select_episodes=12", "total_steps=500")
+    Workspace(cfg, tmp_path).train()
+    rows = read_csv(tmp_path / "selection.csv")
+    assert list(rows[0]) == list(SELECTION_COLUMNS)
+    assert [int(r["step"]) for r in rows] == [100, 200, 300, 400, 500]  # every checkpoint, the last one once
+    assert {r["episodes"] for r in rows} == {"12"}
+    best_so_far, winners = (-float("inf"), -float("inf")), []
+    for row in rows:
+        score = (float(row["success_rate"]), float(row["return_mean"]))
+        assert row["best"] == str(int(score > best_so_far))
+        if score > best_so_far:
+            best_so_far, winners = score, winners + [int(row["step"])]
+    best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
+    assert best["counters"]["step"] == winners[-1]
+    assert best["selection"]["step"] == winners[-1]
+    assert (best["selection"]["success_rate"], best["selection"]["return_mean"]) == pytest.approx(best_so_far)
+
+
+def test_selection_does_not_change_training(tmp_path):
+    """The selection draws nothing from the training generators: same losses with and without it."""
+    losses = []
+    for select in (0, 12):
+        run_dir = tmp_path / f"select{select}"
+        Workspace(tiny_config(f"select_episodes={select}", "total_steps=400"), run_dir).train()
+        losses.append([(r["loss/critic"], r["loss/actor"], r["sac/alpha"]) for r in read_csv(run_dir / "train.csv")])
+        latest = read_checkpoint(run_dir / "checkpoints" / "latest.pt")
+        losses[-1].append(tuple(float(v.sum()) for v in latest["agent"]["actor"].values()))
+    assert losses[0] == losses[1]
+    assert not (tmp_path / "select0" / "selection.csv").read_text().strip().splitlines()[1:]  # header only
+
+
+def test_select_episodes_zero_keeps_the_best_periodic_return(tmp_path):
+    Workspace(tiny_config("select_episodes=0"), tmp_path).train()
+    evals = read_csv(tmp_path / "eval.csv")
+    best_row = max(evals, key=lambda r: float(r["return_mean"]))  # the first of equal maxima wins
+    best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
+    assert best["counters"]["step"] == int(best_row["step"])
+
+
+def test_a_run_started_before_the_selection_resumes_with_the_old_rule(tmp_path):
+    saved = config_to_dict(tiny_config())
+    del saved["select_episodes"]  # a checkpoint of the earlier code
+    assert resumed_config(saved, tiny_config(), [], tmp_path).select_episodes == 0
+    assert resumed_config(saved, tiny_config("select_episodes=50"), ["select_episodes=50"], tmp_path).select_episodes == 50
+
+
+def test_negative_select_episodes_is_refused_with_the_fix():
+    with pytest.raises(ConfigError, match="select_episodes must be 0"):
+        tiny_config("select_episodes=-1")
