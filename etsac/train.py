@@ -144,11 +144,18 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
     return TrainingResult(target, Workspace(cfg, target).train())
 
 
+def objective(metrics: dict[str, float]) -> float:
+    """What a sweeper maximises: the final policy's success rate on the ``select_episodes`` (200)
+    selection layouts, held out from training (not ``etsac.evaluate``'s test layouts, which stay
+    unseen by any choice); with ``select_episodes=0``, on the last periodic evaluation's 10."""
+    return float(metrics.get("selection_success_rate", metrics["success_rate"]))
+
+
 @hydra.main(config_path="pkg://etsac.conf", config_name="config", version_base="1.3")
 def main(cfg: DictConfig) -> float:
-    """Hydra entry point; returns the final mean evaluation return (for sweepers)."""
+    """Hydra entry point; returns ``objective`` of the finished run (for sweepers such as Optuna)."""
     try:
-        return run(cfg)["return_mean"]
+        return objective(run(cfg))
     except (ConfigError, CheckpointError, ResumeError, TrainingDiverged) as err:
         message = f"etsac.train: {err}"
         if HydraConfig.get().mode == RunMode.RUN:

@@ -124,6 +124,9 @@ class Workspace:
     def train(self) -> dict[str, float]:
         """Run Algorithm 1 until C reaches ``total_steps``; returns the last evaluation's summary.
 
+        With ``select_episodes`` > 0 the summary also holds ``selection_success_rate`` and
+        ``selection_return_mean``: the final policy on the ``select_episodes`` selection episodes.
+
         Raises ``TrainingDiverged`` on NaN/inf (the last good checkpoint is kept) and
         ``Interrupted`` after SIGINT/SIGTERM (a checkpoint has been written).
         """
@@ -148,7 +151,11 @@ class Workspace:
             self.logger.close()
         log.info("finished at C = %d: eval return %.4f, success rate %.2f; checkpoints in %s", self.step,
                  self.last_eval["return_mean"], self.last_eval["success_rate"], self.checkpoint_dir)  # fmt: skip
-        return dict(self.last_eval)
+        final = dict(self.last_eval)
+        if self.last_selection:
+            final["selection_success_rate"] = self.last_selection["success_rate"]
+            final["selection_return_mean"] = self.last_selection["return_mean"]
+        return final
 
     def _loop(self, progress: Progress) -> None:
         cfg = self.cfg
