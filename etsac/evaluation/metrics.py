@@ -137,6 +137,25 @@ def wilson_interval(successes: int, trials: int, confidence: float = 0.95) -> tu
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def mean_interval(values: torch.Tensor, confidence: float = 0.95) -> tuple[float, float]:
+    """Normal-approximation interval for the mean of n values (M,) -> (low, high).
+
+    With m the mean, s the sample standard deviation (n - 1 in the denominator) and z the
+    two-sided normal quantile of ``confidence``: ``(m - z s / sqrt(n), m + z s / sqrt(n))``.
+    ``(nan, nan)`` for fewer than two values. Below about 30 values it is narrower than the
+    Student-t interval it approximates (z = 1.96 against t = 2.36 at n = 8).
+    """
+    if not 0 < confidence < 1:
+        raise ValueError(f"confidence must be in (0, 1), got {confidence}.")
+    n = int(values.numel())
+    if n < 2:
+        return math.nan, math.nan
+    x = values.to(torch.float64)
+    z = NormalDist().inv_cdf(0.5 + confidence / 2)
+    mean, half = float(x.mean()), z * float(x.std(unbiased=True)) / math.sqrt(n)
+    return mean - half, mean + half
+
+
 def _mean(x: torch.Tensor) -> float:
     return float(x.to(torch.float64).mean()) if x.numel() else math.nan
 

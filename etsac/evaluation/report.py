@@ -24,13 +24,14 @@ EPISODE_COLUMNS = (
 )  # fmt: skip
 
 
-def _plain(value):
+def plain_json(value):
+    """``value`` ready for ``json.dumps``: non-finite floats as ``None``, tuples as lists, paths as text."""
     if isinstance(value, float) and not math.isfinite(value):
         return None
     if isinstance(value, dict):
-        return {k: _plain(v) for k, v in value.items()}
+        return {k: plain_json(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
+        return [plain_json(v) for v in value]
     if isinstance(value, Path):
         return str(value)
     return value
@@ -44,7 +45,8 @@ def _cell(value) -> str:
     return str(value)
 
 
-def _csv_text(header: list[str], rows: list[list]) -> str:
+def csv_text(header: list[str], rows: list[list]) -> str:
+    """CSV text of a header and rows; floats to 6 significant digits, empty cells for non-finite numbers."""
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(header)
@@ -66,15 +68,15 @@ def write_results(out_dir: Path, meta: dict, results: list[dict], episodes: list
     out_dir = Path(out_dir)
     summary = {"format": "etsac-evaluation-v1", **meta, "results": results}
     paths = [out_dir / "summary.json", out_dir / "summary.csv", out_dir / "episodes.csv"]
-    atomic_write_text(paths[0], json.dumps(_plain(summary), indent=2) + "\n")
+    atomic_write_text(paths[0], json.dumps(plain_json(summary), indent=2) + "\n")
     keys = list(results[0]["metrics"]) if results else []
     rows = [[r["set"], r["name"], meta.get("scenario"), meta.get("policy")] + [r["metrics"][k] for k in keys] for r in results]
-    atomic_write_text(paths[1], _csv_text(["set", "name", "scenario", "policy"] + keys, rows))
+    atomic_write_text(paths[1], csv_text(["set", "name", "scenario", "policy"] + keys, rows))
     rows = [
         [e["set"], e["name"], e["episode"], Outcome(e["metrics"]["outcome"]).name] + [e["metrics"][k] for k in EPISODE_COLUMNS]
         for e in episodes
     ]
-    atomic_write_text(paths[2], _csv_text(["set", "name", "episode", "outcome"] + list(EPISODE_COLUMNS), rows))
+    atomic_write_text(paths[2], csv_text(["set", "name", "episode", "outcome"] + list(EPISODE_COLUMNS), rows))
     return paths
 
 

@@ -2,8 +2,10 @@
 
 Used by ``python -m etsac.evaluate`` and ``python -m etsac.plot`` (not by ``etsac.train``, which is Hydra's). Values are parsed by type;
 keys with a registered prefix (``scenario.max_steps=100``, ``apf.repulsion=2``) are collected as
-nested overrides whose values are read as YAML scalars. Every mistake raises ``UsageError`` with
-one sentence; ``run_cli`` prints it as ``error: ...`` and exits with status 2.
+nested overrides whose values are read as YAML scalars; keys with a *verbatim* prefix
+(``grid.scenario.sensing.rho_max=3,5,7``) are collected as flat dotted keys with their text as
+given, for the caller to read. Every mistake raises ``UsageError`` with one sentence; ``run_cli``
+prints it as ``error: ...`` and exits with status 2.
 """
 
 from __future__ import annotations
@@ -41,7 +43,8 @@ def _convert(option: Option, text: str) -> Any:
         raise UsageError(f"{option.name} must be {'an integer' if option.kind is int else 'a number'}, got '{text}'.") from None
 
 
-def _scalar(text: str) -> Any:
+def yaml_scalar(text: str) -> Any:
+    """``text`` read as YAML (``3`` -> 3, ``[1, 2]`` -> [1, 2]); text that is not valid YAML stays text."""
     try:
         return yaml.safe_load(text)
     except yaml.YAMLError:
@@ -55,7 +58,8 @@ def _nest(target: dict, dotted: str, value: Any) -> None:
     target[leaf] = value
 
 
-def parse(argv: Sequence[str], options: Sequence[Option], prefixes: Sequence[str] = (), positional: str | None = None):
+def parse(argv: Sequence[str], options: Sequence[Option], prefixes: Sequence[str] = (), positional: str | None = None,
+          verbatim: Sequence[str] = ()):  # fmt: skip
     """Parse ``argv`` into (values, given, nested).
 
     Args:
@@ -64,15 +68,18 @@ def parse(argv: Sequence[str], options: Sequence[Option], prefixes: Sequence[str
         prefixes: prefixes of nested overrides (``"scenario"`` accepts ``scenario.a.b=v``).
         positional: the name under which bare arguments (no ``=``) are collected as a list, or
             ``None`` to reject them.
+        verbatim: prefixes whose keys are kept flat and whose values are kept as text
+            (``"grid"`` turns ``grid.scenario.a.b=1,2`` into ``{"scenario.a.b": "1,2"}``), in
+            the order given; a key given twice is an error.
 
     Returns:
         ``values`` (every option, defaults filled in), ``given`` (names set on the command line)
-        and ``nested`` (prefix -> nested dict of overrides).
+        and ``nested`` (prefix -> nested dict of overrides; verbatim prefix -> flat dict of text).
     """
     by_name = {o.name: o for o in options}
     values = {o.name: o.default for o in options}
     given: set[str] = set()
-    nested: dict[str, dict] = {p: {} for p in prefixes}
+    nested: dict[str, dict] = {p: {} for p in (*prefixes, *verbatim)}
     bare: list[str] = []
     args = list(argv)
     i = 0
@@ -99,11 +106,17 @@ def parse(argv: Sequence[str], options: Sequence[Option], prefixes: Sequence[str
         else:
             raise UsageError(f"unexpected argument '{arg}'; arguments are key=value pairs (see --help).")
         head = key.split(".")[0]
+        if "." in key and head in verbatim:
+            rest = key[len(head) + 1 :]
+            if rest in nested[head]:
+                raise UsageError(f"{key} is given twice.")
+            nested[head][rest] = text
+            continue
         if "." in key and head in nested:
-            _nest(nested[head], key[len(head) + 1 :], _scalar(text))
+            _nest(nested[head], key[len(head) + 1 :], yaml_scalar(text))
             continue
         if key not in by_name:
-            known = ", ".join(sorted(by_name) + [f"{p}.<field>" for p in prefixes])
+            known = ", ".join(sorted(by_name) + [f"{p}.<field>" for p in (*prefixes, *verbatim)])
             raise UsageError(f"unknown argument '{key}'; known: {known}.")
         if key in given:
             raise UsageError(f"{key} is given twice.")
