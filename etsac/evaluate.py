@@ -9,11 +9,14 @@ Examples::
     python -m etsac.evaluate policy=random scenario=dynamic3d out=results/random3d
     python -m etsac.evaluate policy=sb3 model=runs/sb3/model.zip scenario=static2d   # pip install 'etsac[bench]'
     python -m etsac.evaluate sweep=multirun/2026-01-01/12-00-00   # every run of a sweep, across seeds
+    python -m etsac.evaluate run=outputs/... grid.scenario.sensing.rho_max=3,5,7   # a robustness grid
 
 Each random episode is the first episode of one vehicle of a batch on the evaluation seed stream
 (``etsac.evaluation.rollout``); each layout of a suite runs ``episodes_per_layout`` times. The
 deterministic policy a = tanh(mu) is used for checkpoints. Results are printed and written to
-``out`` as summary.json, summary.csv and episodes.csv. User errors exit with status 2.
+``out`` as summary.json, summary.csv and episodes.csv; a grid (one or two ``grid.scenario.<field>=``
+keys, ``etsac.evaluation.robustness``) writes robustness.csv and robustness.json instead. User
+errors exit with status 2.
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ import torch
 import yaml
 
 import etsac
-from etsac.evaluation import aggregate
+from etsac.evaluation import aggregate, robustness
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, write_results
@@ -52,6 +55,7 @@ OPTIONS = POLICY_OPTIONS + [
     Option("threads", int, 1, "torch intra-op threads"),
 ]
 PREFIXES = ("scenario", "apf")
+GRID = "grid"  # grid.scenario.<field>=v1,v2,...: kept as text (etsac.evaluation.robustness reads it)
 SUMMARY = "Evaluate a policy (run dir / checkpoint) or a baseline (policy=apf|random) on seeded episodes."
 
 
@@ -63,18 +67,17 @@ def _summarize(batches, scenario) -> dict:
 
 def main(argv: list[str]) -> int:
     if any(a in ("-h", "--help", "help") for a in argv):
-        print(usage("etsac.evaluate", SUMMARY, OPTIONS, PREFIXES))
+        print(usage("etsac.evaluate", SUMMARY, OPTIONS, PREFIXES)
+              + f"\n  {GRID}.scenario.<field>=<v1,v2,...>  evaluate at every value (one or two keys: robustness.csv)")  # fmt: skip
         return 0
-    values, given, nested = parse(argv, OPTIONS, PREFIXES)
+    values, given, nested = parse(argv, OPTIONS, PREFIXES, verbatim=(GRID,))
     torch.set_num_threads(max(1, values["threads"]))
+    if nested[GRID]:
+        return grid_main(values, given, nested, argv)
     if values["sweep"]:
         return sweep_main(values, given, nested)
     device = values["device"]
-    if values["which"] not in ("best", "latest"):
-        raise UsageError(f"which must be best or latest, got '{values['which']}'.")
-    for name in ("batch", "episodes_per_layout"):
-        if values[name] < 1:
-            raise UsageError(f"{name} must be at least 1, got {values[name]}.")
+    _check_counts(values)
     layouts_path = layout_file(values["layouts"]) if values["layouts"] else None
     layouts = load_layouts(layouts_path) if layouts_path else None
     episodes = values["episodes"] if (layouts is None or "episodes" in given) else 0
@@ -108,7 +111,7 @@ def main(argv: list[str]) -> int:
         results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
 
-    out = Path(values["out"]) if values["out"] else default_out(source, values, nested, episodes, layouts_path)
+    out = Path(values["out"]) if values["out"] else default_out(source, values, _fixed(nested), episodes, layouts_path)
     meta = {
         "etsac_version": etsac.__version__,
         "command": "python -m etsac.evaluate " + " ".join(argv),
@@ -129,6 +132,80 @@ def main(argv: list[str]) -> int:
     print(f"policy: {source.label}   scenario: {scenario.name}   seed: {seed}")
     print(format_table(results))
     paths = write_results(out, meta, results, rows)
+    print("wrote " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def _check_counts(values: dict) -> None:
+    """``which``, ``batch`` and ``episodes_per_layout`` of a single evaluation or a grid."""
+    if values["which"] not in ("best", "latest"):
+        raise UsageError(f"which must be best or latest, got '{values['which']}'.")
+    for name in ("batch", "episodes_per_layout"):
+        if values[name] < 1:
+            raise UsageError(f"{name} must be at least 1, got {values[name]}.")
+
+
+def _fixed(nested: dict) -> dict:
+    """The ``scenario.*`` / ``apf.*`` overrides (what a folder name's digest covers), without the grid."""
+    return {k: nested[k] for k in PREFIXES}
+
+
+def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> int:
+    """``grid.scenario.<field>=v1,v2,...``: evaluate one policy at every grid point; robustness.csv / .json.
+
+    Every point is the policy source of a plain evaluation with ``scenario.<field>=<value>`` added
+    to the command line's own overrides (``policy_source``), run by ``run_episodes`` on the same
+    ``episodes`` evaluation episodes of ``seed``. All points are built (and so validated) before
+    any of them runs.
+    """
+    first = next(iter(nested[GRID]))
+    clash = sorted(given & {"sweep", "layouts"})
+    if clash:
+        raise UsageError(f"{GRID}.{first}= evaluates one policy on random episodes and cannot be combined with "
+                         f"{' or '.join(c + '=' for c in clash)}.")  # fmt: skip
+    _check_counts(values)
+    episodes, seed, batch, device = values["episodes"], values["seed"], values["batch"], values["device"]
+    if episodes < 1:
+        raise UsageError(f"a grid needs episodes of at least 1, got {episodes}.")
+    base = policy_source(values, given, nested["scenario"], nested["apf"], device=device)
+    axes = robustness.parse_grid(nested[GRID], base.scenario, nested["scenario"])
+    points = robustness.grid_points(axes)
+    sources = []
+    for point in points:
+        overrides = robustness.merge_overrides(nested["scenario"], point.overrides)
+        try:
+            sources.append(policy_source(values, given, overrides, nested["apf"], device=device))
+        except ValueError as err:  # scenario_config's validation, or the policy's dimension check
+            raise UsageError(f"grid point {point.describe(axes)}: {' '.join(str(err).split())}") from None
+
+    out = Path(values["out"]) if values["out"] else default_out(base, values, _fixed(nested), episodes, None, axes)
+    print(f"policy: {base.label}   scenario: {base.scenario.name}   seed: {seed}   {len(points)} grid points x {episodes} episodes")
+    rows = []
+    for i, (point, source) in enumerate(zip(points, sources)):
+        per = _summarize(run_episodes(source.scenario, source.factory, episodes, seed, None, batch, device), source.scenario)
+        rows.append(robustness.table_row(axes, point, source.label, source.scenario.name, robustness.point_metrics(per)))
+        print(f"[{i + 1}/{len(points)}] {robustness.format_row(axes, rows[-1])}")
+    meta = {
+        "etsac_version": etsac.__version__,
+        "command": "python -m etsac.evaluate " + " ".join(argv),
+        "arguments": {"given": {k: values[k] for k in sorted(given)}, "scenario": nested["scenario"],
+                      "apf": nested["apf"], GRID: nested[GRID]},  # fmt: skip
+        "policy": base.label,
+        "policy_kind": base.kind,
+        "scenario": base.scenario.name,
+        "dim": base.scenario.dim,
+        "checkpoint": str(base.checkpoint) if base.checkpoint else None,
+        "seed": seed,
+        "eval_seed_offset": EVAL_SEED_OFFSET,
+        "episodes": episodes,
+        "confidence": 0.95,
+        "rate_interval": "wilson",
+        "mean_interval": "normal approximation",
+        "deterministic_policy": base.kind == "sac",
+        **(base.details or {}),
+    }
+    paths = [atomic_write_text(out / "robustness.csv", robustness.csv_table(axes, rows)),
+             atomic_write_text(out / "robustness.json", robustness.json_table(axes, points, rows, meta))]  # fmt: skip
     print("wrote " + ", ".join(str(p) for p in paths))
     return 0
 
@@ -188,11 +265,13 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
 
 
 def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: Path | None = None,
-                    nested: dict | None = None) -> str:  # fmt: skip
+                    nested: dict | None = None, grid: list | None = None) -> str:  # fmt: skip
     """The folder name of an evaluation: what was evaluated, on how many episodes, seed, suite, overrides.
 
     ``latest-1000ep-seed0`` for a run's latest.pt on 1,000 random episodes; a layout suite adds
-    ``-<suite file stem>``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``).
+    ``-<suite file stem>``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``), a
+    robustness grid (``robustness.GridAxis`` list) ``-grid-<last part of each field>-g<digest of
+    its keys and values>`` (``-grid-rho_max-g1a2b3c4d``).
     """
     parts = []
     if source.kind == "sac":
@@ -204,15 +283,20 @@ def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: 
     if overrides:
         digest = hashlib.sha1(json.dumps(overrides, sort_keys=True, default=str).encode()).hexdigest()[:8]
         parts.append(f"o{digest}")
+    if grid:
+        digest = hashlib.sha1(json.dumps([[a.field, list(a.texts)] for a in grid]).encode()).hexdigest()[:8]
+        parts += ["grid"] + [a.field.split(".")[-1] for a in grid] + [f"g{digest}"]
     return "-".join(parts)
 
 
-def default_out(source, values: dict, nested: dict, episodes: int, layouts_path: Path | None) -> Path:
+def default_out(source, values: dict, nested: dict, episodes: int, layouts_path: Path | None,
+                grid: list | None = None) -> Path:  # fmt: skip
     """Where an evaluation goes without ``out=``: never over an earlier evaluation.
 
     Under ``<run dir>/evaluation/`` (``run=``), the checkpoint's folder + ``evaluation/``
     (``checkpoint=``) or ``evaluation/<policy>-<scenario>/`` (baselines), a folder named by
-    ``evaluation_name``; if it already holds a summary.json, the first free ``-2``, ``-3``, ...
+    ``evaluation_name``; if it already holds a summary.json or a robustness.csv, the first free
+    ``-2``, ``-3``, ...
     """
     if source.run_dir is not None:
         base = source.run_dir / "evaluation"
@@ -220,9 +304,9 @@ def default_out(source, values: dict, nested: dict, episodes: int, layouts_path:
         base = source.checkpoint.resolve().parent / "evaluation"
     else:
         base = Path("evaluation") / f"{source.kind}-{source.scenario.name}"
-    name = evaluation_name(source, values["which"], episodes, values["seed"], layouts_path, nested)
+    name = evaluation_name(source, values["which"], episodes, values["seed"], layouts_path, nested, grid)
     target, n = base / name, 1
-    while (target / "summary.json").exists():
+    while (target / "summary.json").exists() or (target / "robustness.csv").exists():
         n += 1
         target = base / f"{name}-{n}"
     return target
