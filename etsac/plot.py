@@ -1,4 +1,4 @@
-"""``python -m etsac.plot``: learning curves and trajectory figures (docs/evaluation.md).
+"""``python -m etsac.plot``: learning curves, trajectory and robustness figures (docs/evaluation.md).
 
 Examples::
 
@@ -6,11 +6,13 @@ Examples::
     python -m etsac.plot trajectory run=outputs/run_a --out traj.png --gif traj.gif
     python -m etsac.plot trajectory policy=apf scenario=dynamic2d seed=3 --out apf.png
     python -m etsac.plot trajectory checkpoint=best.pt layouts=suite.yaml layout=crossing --out c.png
+    python -m etsac.plot robustness eval_a/robustness.csv eval_b --labels sac,apf --metric success_rate --out r.png
 
 ``curves`` reads each run's eval.csv. ``trajectory`` runs one episode of the policy (the first
 episode of evaluation seed ``seed``, the same episode as ``seed-<seed>`` in
 ``etsac.evaluate``'s episodes.csv, or a layout of a suite) and draws it; ``--gif`` also writes an
-animation. Arguments are key=value pairs or ``--key value``; user errors exit with status 2.
+animation. ``robustness`` draws a metric of ``etsac.evaluate``'s robustness.csv files against the
+grid value. Arguments are key=value pairs or ``--key value``; user errors exit with status 2.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ import torch
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
+from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
 from etsac.io import atomic_savefig
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
@@ -41,6 +44,13 @@ TRAINING_OPTIONS = [
     Option("title", str, None, "figure title"),
     Option("dpi", int, 150, "resolution"),
 ]
+ROBUSTNESS_OPTIONS = [
+    Option("out", str, "robustness.png", "PNG (or PDF/SVG) file to write"),
+    Option("labels", str, None, "comma-separated legend labels, one per file"),
+    Option("metric", str, "success_rate", "the column drawn (with its _ci_low/_ci_high band)"),
+    Option("title", str, None, "figure title"),
+    Option("dpi", int, 150, "resolution"),
+]
 TRAJECTORY_OPTIONS = POLICY_OPTIONS + [
     Option("seed", int, 0, "evaluation seed of the random episode"),
     Option("layouts", str, None, "layout-suite YAML file or suite:<scenario>; draws one of its layouts"),
@@ -52,7 +62,8 @@ TRAJECTORY_OPTIONS = POLICY_OPTIONS + [
     Option("device", str, "cpu", "torch device"),
     Option("dpi", int, 130, "resolution"),
 ]
-SUMMARY = "Figures: 'curves <run dir>...' (learning curves), 'training <run dir>...' (train.csv) or 'trajectory ...' (one episode)."
+SUMMARY = ("Figures: 'curves <run dir>...' (learning curves), 'training <run dir>...' (train.csv), 'trajectory ...' "
+           "(one episode) or 'robustness <robustness.csv>...' (a metric against a grid value).")
 
 
 def save_figure(fig, path: str | Path, dpi: int) -> Path:
@@ -74,7 +85,7 @@ def _runs_and_labels(values: dict, command: str) -> tuple[list[str], list[str] |
 def _draw(make_figure, values: dict) -> int:
     try:
         fig = make_figure()
-    except CurveError as err:
+    except (CurveError, RobustnessError) as err:
         raise UsageError(str(err)) from None
     print(f"wrote {save_figure(fig, values['out'], values['dpi'])}")
     return 0
@@ -90,6 +101,20 @@ def training(argv: list[str]) -> int:
     values, _, _ = parse(argv, TRAINING_OPTIONS, positional="runs")
     runs, labels = _runs_and_labels(values, "training")
     return _draw(lambda: training_signals_figure(runs, labels, values["title"]), values)
+
+
+def robustness(argv: list[str]) -> int:
+    values, _, _ = parse(argv, ROBUSTNESS_OPTIONS, positional="files")
+    if not values["files"]:
+        raise UsageError("robustness needs at least one robustness.csv (or its folder): "
+                         "python -m etsac.plot robustness <file> ... --out fig.png")  # fmt: skip
+    labels = values["labels"].split(",") if values["labels"] else None
+
+    def figure():
+        tables = [read_robustness_csv(f) for f in values["files"]]
+        return robustness_figure(tables, labels, values["metric"], values["title"])
+
+    return _draw(figure, values)
 
 
 def trajectory(argv: list[str]) -> int:
@@ -126,7 +151,9 @@ def main(argv: list[str]) -> int:
         print(SUMMARY + "\n\n" + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS) + "\n\n"
               + usage("etsac.plot training <run dir> ...", "Training episodes, alpha, entropy, Q (train.csv).",
                       TRAINING_OPTIONS) + "\n\n"
-              + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf")))  # fmt: skip
+              + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf")) + "\n\n"
+              + usage("etsac.plot robustness <robustness.csv or folder> ...", "A metric against the grid value.",
+                      ROBUSTNESS_OPTIONS))  # fmt: skip
         return 0 if argv else 2
     command, rest = argv[0], argv[1:]
     if command == "curves":
@@ -135,7 +162,9 @@ def main(argv: list[str]) -> int:
         return trajectory(rest)
     if command == "training":
         return training(rest)
-    raise UsageError(f"unknown figure '{command}'; use 'curves', 'training' or 'trajectory'.")
+    if command == "robustness":
+        return robustness(rest)
+    raise UsageError(f"unknown figure '{command}'; use 'curves', 'training', 'trajectory' or 'robustness'.")
 
 
 if __name__ == "__main__":
