@@ -13,8 +13,9 @@ Rules:
   ``scenario.<field>=`` overrides; at most ``MAX_AXES`` keys;
 * its value is a comma-separated list; each item is read as YAML (``3``, ``0.5``, ``true``,
   ``[0.3, 1.0]``: commas inside brackets do not split);
-* on a field that holds a two-element range ``[low, high]`` a number v means the fixed range
-  ``[v, v]``;
+* on a field declared as a two-element range ``[low, high]`` (``Tuple[float, float]`` or
+  ``Tuple[int, int]`` in ``ScenarioConfig``, e.g. ``layout.moving_speed``) a number v means the
+  fixed range ``[v, v]``; a list field (a vector such as per-input factors) has no such rule;
 * a field that is also fixed by ``scenario.<field>=`` cannot be on the grid.
 """
 
@@ -24,6 +25,7 @@ import dataclasses
 import itertools
 import json
 import math
+import typing
 from dataclasses import dataclass
 from typing import Any
 
@@ -67,7 +69,7 @@ class GridAxis:
     field: str
     texts: tuple[str, ...]
     values: tuple[Any, ...]
-    is_range: bool
+    is_range: bool  # declared as a two-element tuple of numbers (``is_range_field``)
 
     @property
     def column(self) -> str:
@@ -101,8 +103,20 @@ def _is_number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
-def _is_range(value: Any) -> bool:
-    return isinstance(value, (list, tuple)) and len(value) == 2 and all(_is_number(v) for v in value)
+def is_range_field(section: Any, name: str) -> bool:
+    """Whether field ``name`` of the dataclass instance ``section`` is a range [low, high].
+
+    A range is declared as a two-element tuple of numbers (``Tuple[float, float]``,
+    ``Tuple[int, int]``); a list (``List[float]``, a vector) is not one, whatever it holds. When the
+    annotations cannot be resolved, a value of two numbers counts as a range.
+    """
+    try:
+        hint = typing.get_type_hints(type(section))[name]
+    except Exception:  # unresolvable annotations: judge by the value
+        value = getattr(section, name)
+        return isinstance(value, (list, tuple)) and len(value) == 2 and all(_is_number(v) for v in value)
+    args = typing.get_args(hint)
+    return typing.get_origin(hint) is tuple and len(args) == 2 and all(a in (int, float) for a in args)
 
 
 def split_values(key: str, text: str) -> list[str]:
@@ -131,13 +145,15 @@ def split_values(key: str, text: str) -> list[str]:
     return items
 
 
-def field_value(scenario: ScenarioConfig, field: str) -> Any:
-    """The current value of the dotted ``field`` of ``scenario``; ``UsageError`` unless it names a field.
+def field_range(scenario: ScenarioConfig, field: str) -> bool:
+    """Whether the dotted ``field`` of ``scenario`` is a range (``is_range_field``); ``UsageError``
+    unless it names a field.
 
     Works on whatever fields ``ScenarioConfig`` has (nested dataclasses are its sections).
     """
-    node, path = scenario, []
+    node, section, path = scenario, scenario, []
     for part in field.split("."):
+        section = node
         names = [f.name for f in dataclasses.fields(node)] if dataclasses.is_dataclass(node) else []
         if part not in names:
             where = FIELD_PREFIX + ".".join(path) if path else "the scenario"
@@ -148,7 +164,7 @@ def field_value(scenario: ScenarioConfig, field: str) -> Any:
     if dataclasses.is_dataclass(node):
         names = ", ".join(f.name for f in dataclasses.fields(node))
         raise UsageError(f"grid.{FIELD_PREFIX}{field} is a section of the scenario, not a field; name one of its fields ({names}).")
-    return node
+    return is_range_field(section, path[-1])
 
 
 def _fixed(overrides: dict, field: str) -> bool:
@@ -185,14 +201,14 @@ def parse_grid(raw: dict[str, str], scenario: ScenarioConfig, fixed: dict | None
         if not key.startswith(FIELD_PREFIX) or key == FIELD_PREFIX:
             raise UsageError(f"grid.{key} is not a scenario field; grid keys are grid.scenario.<field>=v1,v2,...")
         field = key[len(FIELD_PREFIX) :]
-        current = field_value(scenario, field)
+        is_range = field_range(scenario, field)
         if fixed and _fixed(fixed, field):
             raise UsageError(f"{key} is both fixed (scenario.{field}=) and on the grid (grid.{key}=); drop one of them.")
         texts = split_values(key, text)
         repeated = sorted({t for t in texts if texts.count(t) > 1})
         if repeated:
             raise UsageError(f"grid.{key} lists {', '.join(repeated)} more than once.")
-        axes.append(GridAxis(field, tuple(texts), tuple(yaml_scalar(t) for t in texts), _is_range(current)))
+        axes.append(GridAxis(field, tuple(texts), tuple(yaml_scalar(t) for t in texts), is_range))
     return axes
 
 

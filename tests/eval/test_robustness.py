@@ -8,13 +8,15 @@ from __future__ import annotations
 import csv
 import json
 import math
+from dataclasses import dataclass, field
+from typing import List, Tuple
 
 import pytest
 import torch
 
 from etsac.evaluate import main
 from etsac.evaluation.metrics import mean_interval
-from etsac.evaluation.robustness import METRICS, grid_points, parse_grid
+from etsac.evaluation.robustness import METRICS, grid_points, is_range_field, parse_grid
 from etsac.io.arguments import UsageError, run_cli
 from etsac.plot import main as plot_main
 from etsac.sim import scenario_config
@@ -126,6 +128,22 @@ def test_the_range_rule_and_the_field_check_follow_the_scenario():
         assert merged.layout.moving_speed[0] == merged.layout.moving_speed[1]
     with pytest.raises(UsageError, match="vehicle has no 'mass'"):
         parse_grid({"scenario.vehicle.mass": "1,2"}, scenario)
+    assert [a.is_range for a in parse_grid({"scenario.vehicle.f_u": "[1,2,3]"}, scenario)] == [False]  # a 3-tuple
+
+
+def test_a_range_is_a_declared_pair_not_any_two_numbers():
+    @dataclass
+    class Section:
+        pair: Tuple[float, float] = (0.0, 1.0)
+        steps: Tuple[int, int] = (0, 2)
+        vector: List[float] = field(default_factory=lambda: [1.0, 0.5])  # per-input factors: not a range
+        triple: Tuple[float, float, float] = (1.0, 2.0, 3.0)
+        speed: float = 1.0
+
+    section = Section()
+    assert [is_range_field(section, n) for n in ("pair", "steps", "vector", "triple", "speed")] == [
+        True, True, False, False, False
+    ]  # fmt: skip
 
 
 def test_default_folder_names_the_grid_and_never_overwrites(tmp_path, capsys, monkeypatch):
