@@ -6,6 +6,7 @@ defaults:
   - _self_
   - scenario: static2d
   - task: paper
+  - disturbance: none   # beyond the paper: current, forces, actuator faults (conf/disturbance/)
   - agent: sac
   - preset: paper
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Tuple
 
+from etsac.sim.disturbance_config import DisturbanceConfig
 from etsac.sim.params import VehicleParams
 from etsac.sim.state_names import scenario_state_names
 
@@ -142,6 +143,9 @@ class ScenarioConfig:
     sensing: SensingConfig = field(default_factory=SensingConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
     layout: LayoutConfig = field(default_factory=LayoutConfig)
+    # Not in the paper (all off by default: the paper's simulator): current, d of Eq. (3), actuator
+    # faults and delay, turning obstacles -- etsac/sim/disturbance_config.py.
+    disturbance: DisturbanceConfig = field(default_factory=DisturbanceConfig)
 
     @property
     def obstacle_slots(self) -> int:
@@ -243,4 +247,8 @@ class ScenarioConfig:
             f"max_obstacles ({self.max_obstacles}) must be 0 or at least num_static + num_moving ({total}).",
         )
         need(self.obstacle_slots >= 1, "a scenario needs at least one obstacle slot; set max_obstacles >= 1.")
+        try:
+            self.disturbance.validate(self.dim)
+        except ValueError as err:
+            need(False, str(err))
         return self

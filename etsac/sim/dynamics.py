@@ -2,7 +2,10 @@
 
 Pure, batched torch functions. Frames: ``eta`` is the pose in the earth-fixed frame O-XYZ
 (metres, radians); ``nu`` is the velocity in the body frame O'-X'Y'Z' (m/s, rad/s); ``tau`` is the
-control force and torques (N, N*m), *not* normalised. Disturbances d are zero (Sec. 2.1).
+control force and torques (N, N*m), *not* normalised. Disturbances d are zero (Sec. 2.1) unless
+``force`` is given; with an ocean current ``nu`` is the velocity relative to the water, nu_r, on
+which Eq. (3) acts, and Eq. (1)-(2) add the current V_c (earth frame) to the motion over ground
+(``etsac.sim.current`` says why). Without either, the functions compute exactly Eq. (1)-(3).
 
 3D (5 DOF): eta = [x, y, z, theta, psi], nu = [u, v, w, q, r], tau = [tau_u, tau_q, tau_r].
 2D (Sec. 4, "remove the items related to the z-axis"): eta = [x, y, psi], nu = [u, v, r],
@@ -31,14 +34,20 @@ def derivatives(
     nu: torch.Tensor,
     tau: torch.Tensor,
     params: VehicleParams | None = None,
+    current: torch.Tensor | None = None,
+    force: torch.Tensor | None = None,
 ) -> tuple[torch.Tensor, torch.Tensor]:
-    """Time derivatives of pose and body velocity, exactly Eq. (1)-(3) with d = 0.
+    """Time derivatives of pose and body velocity, exactly Eq. (1)-(3) with d = 0 by default.
 
     Args:
         eta: pose, (N, 5) = [x, y, z, theta, psi] in 3D or (N, 3) = [x, y, psi] in 2D; m, rad.
         nu: body velocity, (N, 5) = [u, v, w, q, r] or (N, 3) = [u, v, r]; m/s, rad/s.
         tau: control, (N, 3) = [tau_u, tau_q, tau_r] or (N, 2) = [tau_u, tau_r]; N, N*m.
         params: vehicle constants; ``None`` means the paper's Table 2.
+        current: (N, 3) [V_x, V_y, V_z] or (N, 2) ocean current at the vehicle, m/s, earth frame;
+            ``nu`` is then nu_r. ``None``: still water.
+        force: (N, 5) [d_u, d_v, d_w, d_q, d_r] or (N, 3) [d_u, d_v, d_r], the d of Eq. (3), N and
+            N*m. ``None``: d = 0.
 
     Returns:
         ``(eta_dot, nu_dot)`` with the shapes of ``eta`` and ``nu`` (stored column-major, see
@@ -52,36 +61,47 @@ def derivatives(
             f"got ({eta.shape[-1]}, {nu.shape[-1]}, {tau.shape[-1]})."
         )
     if dim == 5:
-        return _derivatives_3d(eta, nu, tau, p)
-    return _derivatives_2d(eta, nu, tau, p)
+        return _derivatives_3d(eta, nu, tau, p, current, force)
+    return _derivatives_2d(eta, nu, tau, p, current, force)
 
 
-def _derivatives_3d(eta, nu, tau, p: VehicleParams):
+def _derivatives_3d(eta, nu, tau, p: VehicleParams, current=None, force=None):
     theta, psi = eta[..., 3], eta[..., 4]
     u, v, w, q, r = nu.unbind(-1)
     tau_u, tau_q, tau_r = tau.unbind(-1)
+    if force is not None:  # Eq. (3)'s d terms
+        d_u, d_v, d_w, d_q, d_r = force.unbind(-1)
     ct, st = torch.cos(theta), torch.sin(theta)
     cp, sp = torch.cos(psi), torch.sin(psi)
     # Eq. (1)-(2): eta_dot = T(theta, psi) nu
     x_dot = ct * cp * u - sp * v + st * cp * w
     y_dot = ct * sp * u + cp * v + st * sp * w
     z_dot = -st * u + ct * w
+    if current is not None:  # motion over ground: eta_dot = J(eta) nu_r + [V_c; 0]
+        x_dot, y_dot, z_dot = x_dot + current[..., 0], y_dot + current[..., 1], z_dot + current[..., 2]
     theta_dot = q
     psi_dot = r / ct
-    # Eq. (3), d = 0
-    u_dot = (p.m22 * v * r - p.m33 * w * q - _damping(u, p.f_u) + tau_u) / p.m11
-    v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
-    w_dot = (p.m11 * u * q - _damping(w, p.f_w)) / p.m33
-    q_dot = (
-        (p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + tau_q
-    ) / p.m55
-    r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
+    # Eq. (3), d = 0 unless a force is given
+    if force is None:
+        u_dot = (p.m22 * v * r - p.m33 * w * q - _damping(u, p.f_u) + tau_u) / p.m11
+        v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
+        w_dot = (p.m11 * u * q - _damping(w, p.f_w)) / p.m33
+        q_dot = (
+            (p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + tau_q
+        ) / p.m55
+        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
+    else:
+        u_dot = (p.m22 * v * r - p.m33 * w * q - _damping(u, p.f_u) + tau_u + d_u) / p.m11
+        v_dot = (-p.m11 * u * r - _damping(v, p.f_v) + d_v) / p.m22
+        w_dot = (p.m11 * u * q - _damping(w, p.f_w) + d_w) / p.m33
+        q_dot = ((p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + tau_q + d_q) / p.m55
+        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r + d_r) / p.m66
     eta_dot = stack_columns((x_dot, y_dot, z_dot, theta_dot, psi_dot))
     nu_dot = stack_columns((u_dot, v_dot, w_dot, q_dot, r_dot))
     return eta_dot, nu_dot
 
 
-def _derivatives_2d(eta, nu, tau, p: VehicleParams):
+def _derivatives_2d(eta, nu, tau, p: VehicleParams, current=None, force=None):
     psi = eta[..., 2]
     u, v, r = nu.unbind(-1)
     tau_u, tau_r = tau.unbind(-1)
@@ -89,11 +109,19 @@ def _derivatives_2d(eta, nu, tau, p: VehicleParams):
     # Eq. (1)-(2) with theta = 0, w = 0
     x_dot = cp * u - sp * v
     y_dot = sp * u + cp * v
+    if current is not None:  # motion over ground: eta_dot = J(psi) nu_r + [V_c; 0]
+        x_dot, y_dot = x_dot + current[..., 0], y_dot + current[..., 1]
     psi_dot = r
-    # Eq. (3) with w = q = 0, d = 0
-    u_dot = (p.m22 * v * r - _damping(u, p.f_u) + tau_u) / p.m11
-    v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
-    r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
+    # Eq. (3) with w = q = 0, d = 0 unless a force is given
+    if force is None:
+        u_dot = (p.m22 * v * r - _damping(u, p.f_u) + tau_u) / p.m11
+        v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
+        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
+    else:
+        d_u, d_v, d_r = force.unbind(-1)
+        u_dot = (p.m22 * v * r - _damping(u, p.f_u) + tau_u + d_u) / p.m11
+        v_dot = (-p.m11 * u * r - _damping(v, p.f_v) + d_v) / p.m22
+        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r + d_r) / p.m66
     eta_dot = stack_columns((x_dot, y_dot, psi_dot))
     nu_dot = stack_columns((u_dot, v_dot, r_dot))
     return eta_dot, nu_dot

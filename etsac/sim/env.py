@@ -2,9 +2,11 @@
 
 ``step`` runs in a fixed order (Algorithm 1, lines 13-25, for every vehicle at once):
 
-1. check the action (shape, finite, in [-1, 1]) and scale it to tau = a * tau_max;
-2. integrate Eq. (1)-(3) over the control period (``etsac.sim.integrators``);
-3. move the obstacles (``etsac.sim.obstacles``);
+1. check the action (shape, finite, in [-1, 1]) and scale it to tau = a * tau_max (through the
+   actuator chain of ``etsac.sim.actuators`` when ``disturbance.actuator`` is on);
+2. move the obstacles (``etsac.sim.obstacles``; turning ones first turn);
+3. integrate Eq. (1)-(3) over the control period (``etsac.sim.integrators``), in the current and
+   with the d of Eq. (3) when ``disturbance`` has them;
 4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
    and the reward r (Eq. (32)) at the new positions;
 5. keep the true final state of every vehicle that finished (``info["final_state"]``);
@@ -21,12 +23,16 @@ from typing import Sequence
 import torch
 
 from etsac.sim import rng
+from etsac.sim.actuators import delay_line, faulty_input, lagged
+from etsac.sim.conditions import DISTURBANCE_SALT, Conditions, draw_conditions, gauss_markov, step_normals, step_width
+from etsac.sim.current import field_current, uniform_current
+from etsac.sim.disturbance_forces import disturbance_force
 from etsac.sim.config import EventFlags, ScenarioConfig
 from etsac.sim.generator import sample_scenes
 from etsac.sim.geometry import Attitude, nearest_obstacle, nearest_wall, relative_geometry
 from etsac.sim.integrators import integrate, velocity_limits
 from etsac.sim.layouts import Layout, check_layout
-from etsac.sim.obstacles import move_obstacles
+from etsac.sim.obstacles import move_obstacles, turn
 from etsac.sim.prefetch import NextEpisodes
 from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
@@ -96,6 +102,19 @@ class AUVEnv:
         # The fast path: the same function fused by torch.compile (first step compiles, ~30-60 s
         # on a CPU). Resets stay eager (their batch size varies).
         self._advance = torch.compile(self._advance_vehicles, dynamic=False) if compile else self._advance_vehicles
+        # Beyond the paper (etsac/sim/disturbance_config.py): off, none of this exists and the step
+        # is the paper's. On, each vehicle's conditions are drawn at its episode start.
+        disturbance = cfg.disturbance
+        self.conditions: Conditions | None = None
+        if disturbance.active:
+            self._disturbance_keys = rng.salted_keys(self._keys, DISTURBANCE_SALT)
+            self._step_width = step_width(self.slots)
+            self.conditions = draw_conditions(disturbance, self.dim, self._disturbance_keys,
+                                              torch.zeros_like(self.episode), dtype)  # fmt: skip
+            dofs = 5 if self.dim == 3 else 3
+            force = disturbance.force
+            self._force_amplitude = torch.tensor(list(force.amplitude) or [0.0] * dofs, dtype=dtype, device=self.device)
+            self._force_noise_std = torch.tensor(list(force.noise_std) or [0.0] * dofs, dtype=dtype, device=self.device)
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -170,6 +189,9 @@ class AUVEnv:
         self._latched[ids] = 0.0
         self._return[ids] = 0.0
         self._rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
+        if self.conditions is not None:  # this episode's current, forces, actuator faults
+            rows = draw_conditions(self.cfg.disturbance, self.dim, self._disturbance_keys[ids], self.episode[ids], self.dtype)
+            self.conditions.assign(ids, rows)
         state, flags = first if first is not None else self._first_observation(ids, scene)
         if self.cfg.sensing.event_flags == EventFlags.latched:
             self._latched[ids] = flags
@@ -190,8 +212,10 @@ class AUVEnv:
             reached in this step before any auto-reset (the true s' of a finished vehicle),
             ``outcome`` (N,) int64 ``Outcome`` codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
             the nearest obstacle's surface distance rho - phi_o in m, ``reward_components`` (dict
-            of (N,) r_o, r_b, r_e, r_f and the optional r_p), and ``episode_return`` / ``episode_length`` (N,) of the
-            episode so far (complete where the vehicle finished).
+            of (N,) r_o, r_b, r_e, r_f and the optional r_p), ``tau`` (N, action_dim) the force and
+            torques that acted in this step, N and N*m (a * tau_max, or what the actuator chain of
+            ``disturbance.actuator`` delivered), and ``episode_return`` / ``episode_length`` (N,) of
+            the episode so far (complete where the vehicle finished).
         """
         if self.state is None:
             raise RuntimeError("call env.reset() before env.step().")
@@ -218,6 +242,7 @@ class AUVEnv:
             "E_r": obs["flags"][:, 1],
             "clearance": obs["clearance"],
             "reward_components": {k: obs["components"][k] for k in ("r_o", "r_b", "r_e", "r_f", "r_p")},
+            "tau": obs["tau"],
             "episode_return": self._return.clone(),
             "episode_length": self.step_count.clone(),
         }
@@ -231,18 +256,80 @@ class AUVEnv:
     def _advance_vehicles(self, eta, nu, action, scene, moving_slots, step_count, latched, rho_target):
         """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
         the control period and observe (compiled if asked)."""
+        disturbance, dt = self.cfg.disturbance, self.cfg.integration.control_period
         for k in moving_slots:  # only slots that hold a moving obstacle in some vehicle
+            velocity = scene.obstacle_velocity[:, k]
+            if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step
+                normal = self._step_normals(step_count, 16 + 2 * k, 1)[:, 0]
+                velocity = turn(velocity, normal * (disturbance.obstacles.turn_rate_std * dt**0.5))
             scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
-                scene.obstacle_center[:, k], scene.obstacle_velocity[:, k], scene.obstacle_radius[:, k],
-                self._area, self.cfg.integration.control_period,
+                scene.obstacle_center[:, k], velocity, scene.obstacle_radius[:, k], self._area, dt,
             )  # fmt: skip
-        tau = action * self._tau_max  # Eq. (25): a = tau; Algorithm 1, line 13: a scaled to +-tau_max
-        eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
+        if self.conditions is None or not disturbance.actuator_on:
+            tau = action * self._tau_max  # Eq. (25): a = tau; Algorithm 1, line 13: a scaled to +-tau_max
+        else:
+            tau = self._actuate(action)
+        if self.conditions is None or not (disturbance.current_on or disturbance.force_on):
+            eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
+        else:
+            current_at, force = self._water(step_count)
+            eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max,
+                                current_at=current_at, force=force)  # fmt: skip
         obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target)
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
         obs["state"] = obs["state"].contiguous()
+        obs["tau"] = tau
         return eta, nu, obs
+
+    # ------------------------------------------------------------ disturbances
+    def _step_normals(self, step_count: torch.Tensor, first: int, count: int) -> torch.Tensor:
+        """(N, count) standard normals of this step from the vehicles' disturbance streams."""
+        return step_normals(self._disturbance_keys, self.episode, step_count, self._step_width, first, count, self.dtype)
+
+    def _actuate(self, action: torch.Tensor) -> torch.Tensor:
+        """The force and torques (N, A) the actuators deliver for the commanded ``action`` (N, A)."""
+        c = self.conditions
+        c.delay_line, delayed = delay_line(c.delay_line, action, c.delay)  # the action of k periods ago
+        command = faulty_input(delayed, c.stuck, c.stuck_value, c.effectiveness, c.tau_scale) * self._tau_max
+        if self.cfg.disturbance.actuator.lag_time[1] > 0:
+            command = lagged(c.tau_applied, command, c.lag_time, self.cfg.integration.control_period)
+        c.tau_applied = command.clone()  # a reset rewrites its rows in place; info["tau"] keeps this step's
+        return command
+
+    def _water(self, step_count: torch.Tensor):
+        """This control period's current (a function of the pose, or ``None``) and d of Eq. (3) (or ``None``)."""
+        disturbance, c, dt = self.cfg.disturbance, self.conditions, self.cfg.integration.control_period
+        current_at = force = None
+        if disturbance.current_on:
+            current_cfg = disturbance.current
+            if disturbance.current_varies:  # first-order Gauss-Markov speed and direction
+                normal = self._step_normals(step_count, 0, 2)
+                c.current_speed_dev = gauss_markov(c.current_speed_dev, current_cfg.speed_std,
+                                                   current_cfg.gauss_markov_time, dt, normal[:, 0])  # fmt: skip
+                c.current_direction_dev = gauss_markov(c.current_direction_dev, current_cfg.direction_std,
+                                                       current_cfg.gauss_markov_time, dt, normal[:, 1])  # fmt: skip
+            speed = (c.current_speed + c.current_speed_dev).clamp(min=0.0)
+            uniform = uniform_current(speed, c.current_direction + c.current_direction_dev,
+                                      c.current_vertical if self.dim == 3 else None)  # fmt: skip
+            if disturbance.current_field_on:
+                def current_at(pose, uniform=uniform):
+                    vx, vy = field_current(pose[:, 0], pose[:, 1], current_cfg.field, c.shear_rate,
+                                           c.vortex_circulation, current_cfg.vortex_core_radius, self.cfg.area_max)  # fmt: skip
+                    spatial = torch.stack((vx, vy) + ((torch.zeros_like(vx),) if self.dim == 3 else ()), dim=-1)
+                    return uniform + spatial
+            else:
+                def current_at(pose, uniform=uniform):
+                    return uniform
+        if disturbance.force_on:
+            force_cfg = disturbance.force
+            if any(s > 0 for s in force_cfg.noise_std):
+                normal = self._step_normals(step_count, 4, self._force_amplitude.shape[0])
+                c.force_noise = gauss_markov(c.force_noise, self._force_noise_std, force_cfg.noise_time, dt, normal)
+            start = (step_count - 1).to(self.dtype) * dt  # d is evaluated at the period's start and held
+            force = disturbance_force(start, self._force_amplitude, c.force_scale, c.force_frequency, c.force_phase,
+                                      c.force_noise, self._force_noise_std)  # fmt: skip
+        return current_at, force
 
     # ------------------------------------------------------------- save / load
     def state_dict(self) -> dict:
@@ -268,6 +355,7 @@ class AUVEnv:
                         if isinstance(value, torch.Tensor)},  # fmt: skip
             "scene": {f.name: getattr(self.scene, f.name).detach().cpu().clone() for f in dataclasses.fields(Scene)},
             "plain": {"_moving_slots": list(self._moving_slots)},
+            **({"conditions": self.conditions.state_dict()} if self.conditions is not None else {}),
         }
 
     def load_state_dict(self, saved: dict) -> torch.Tensor:
@@ -291,6 +379,10 @@ class AUVEnv:
             setattr(self, name, placed(value))
         self.scene = Scene(**{name: placed(value) for name, value in saved["scene"].items()})
         self._moving_slots = list(saved.get("plain", {}).get("_moving_slots", self._moving_slots))
+        if self.conditions is not None:
+            if "conditions" not in saved:
+                raise ValueError("the saved environment has no disturbance conditions, but this scenario has disturbances on.")
+            self.conditions = Conditions.from_state_dict(saved["conditions"], self.device, self.dtype)
         return self.state
 
     def _check_action(self, action) -> None:

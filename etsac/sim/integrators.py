@@ -23,22 +23,36 @@ from etsac.sim.tensors import stack_columns
 from etsac.sim.params import VehicleParams
 
 
-def rk4_step(eta, nu, tau, params: VehicleParams, dt: float):
-    """One classical Runge-Kutta step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s."""
+def rk4_step(eta, nu, tau, params: VehicleParams, dt: float, current_at=None, force=None):
+    """One classical Runge-Kutta step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s.
+
+    ``current_at``: ``None`` (still water) or a function of the pose (N, 5|3) giving the current
+    (N, 3|2) m/s there, evaluated at every stage; ``force``: the d of Eq. (3), held over the step.
+    """
     add = torch.add  # add(x, k, alpha=h) is x + h * k in one pass
-    k1_eta, k1_nu = derivatives(eta, nu, tau, params)
-    k2_eta, k2_nu = derivatives(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt), tau, params)
-    k3_eta, k3_nu = derivatives(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt), tau, params)
-    k4_eta, k4_nu = derivatives(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt), tau, params)
+    if current_at is None and force is None:  # the paper's model
+        k1_eta, k1_nu = derivatives(eta, nu, tau, params)
+        k2_eta, k2_nu = derivatives(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt), tau, params)
+        k3_eta, k3_nu = derivatives(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt), tau, params)
+        k4_eta, k4_nu = derivatives(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt), tau, params)
+    else:
+        def f(pose, velocity):
+            return derivatives(pose, velocity, tau, params, None if current_at is None else current_at(pose), force)
+
+        k1_eta, k1_nu = f(eta, nu)
+        k2_eta, k2_nu = f(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt))
+        k3_eta, k3_nu = f(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt))
+        k4_eta, k4_nu = f(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt))
     # x + dt/6 (k1 + 2 k2 + 2 k3 + k4)
     eta = add(add(eta, add(k1_eta, k4_eta), alpha=dt / 6.0), add(k2_eta, k3_eta), alpha=dt / 3.0)
     nu = add(add(nu, add(k1_nu, k4_nu), alpha=dt / 6.0), add(k2_nu, k3_nu), alpha=dt / 3.0)
     return eta, nu
 
 
-def euler_step(eta, nu, tau, params: VehicleParams, dt: float):
-    """One explicit Euler step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s."""
-    eta_dot, nu_dot = derivatives(eta, nu, tau, params)
+def euler_step(eta, nu, tau, params: VehicleParams, dt: float, current_at=None, force=None):
+    """One explicit Euler step of Eq. (1)-(3); shapes and the optional arguments as in ``rk4_step``."""
+    current = None if current_at is None else current_at(eta)
+    eta_dot, nu_dot = derivatives(eta, nu, tau, params, current, force)
     return torch.add(eta, eta_dot, alpha=dt), torch.add(nu, nu_dot, alpha=dt)
 
 
@@ -78,6 +92,8 @@ def integrate(
     cfg: IntegrationConfig,
     nu_max: tuple[float, ...] | None = None,
     apply_bounds: bool = True,
+    current_at=None,
+    force: torch.Tensor | None = None,
 ):
     """Advance the vehicles over one control period with the action held.
 
@@ -89,6 +105,9 @@ def integrate(
         nu_max: saturation bounds (see ``velocity_limits``); required when
             ``cfg.saturate_velocity`` and ``apply_bounds`` are set.
         apply_bounds: ``False`` integrates the bare equations (used by the accuracy test).
+        current_at: ``None``, or the ocean current as a function of the pose (see ``rk4_step``);
+            ``nu`` is then the velocity relative to the water, and saturation bounds it.
+        force: (N, 5|3) the d of Eq. (3), held over the control period; ``None``: d = 0.
 
     Returns:
         ``(eta, nu)`` after ``cfg.control_period`` seconds.
@@ -98,7 +117,10 @@ def integrate(
     if saturation is None and apply_bounds and cfg.saturate_velocity:
         raise ValueError("integrate needs nu_max when cfg.saturate_velocity is set.")
     for _ in range(cfg.substeps()):
-        eta, nu = step(eta, nu, tau, params, cfg.physics_dt)
+        if current_at is None and force is None:
+            eta, nu = step(eta, nu, tau, params, cfg.physics_dt)
+        else:
+            eta, nu = step(eta, nu, tau, params, cfg.physics_dt, current_at, force)
         if apply_bounds:
             eta, nu = apply_limits(eta, nu, params, cfg, saturation)
     return eta, nu

@@ -1,7 +1,8 @@
 """Obstacle motion: constant velocity, reflected at the walls of the mission area.
 
 The paper's moving obstacles keep a constant velocity (Sec. 4.2, Figs. 11-12) but it does not say
-what happens at the edge of the area. etsac reflects them specularly: when a sphere (circle in
+what happens at the edge of the area. With ``disturbance.obstacles.turn_rate_std`` > 0 (not in the
+paper) their heading also follows a random walk (``turn``), at constant speed. etsac reflects them specularly: when a sphere (circle in
 2D) would cross a wall, its centre is mirrored about the plane ``radius`` inside that wall and the
 velocity component normal to it flips sign. Speed is conserved and every obstacle stays entirely
 inside the area. Static obstacles have zero velocity and never move.
@@ -41,3 +42,14 @@ def move_obstacles(
     moved = torch.where(above, 2.0 * high - moved, moved)
     velocity = torch.where(below | above, -velocity, velocity)
     return moved, velocity
+
+
+def turn(velocity: torch.Tensor, angle: torch.Tensor) -> torch.Tensor:
+    """Rotate obstacle velocities (M, d) about the vertical axis by ``angle`` (M,) rad; speed and the
+    vertical component are kept. Used for the random walk of heading of turning obstacles."""
+    c, s = torch.cos(angle), torch.sin(angle)
+    vx, vy = velocity[:, 0], velocity[:, 1]
+    turned = [c * vx - s * vy, s * vx + c * vy]
+    if velocity.shape[-1] == 3:
+        turned.append(velocity[:, 2])
+    return torch.stack(turned, dim=-1)

@@ -52,3 +52,28 @@ def uniform(keys: torch.Tensor, episode: torch.Tensor, counters: torch.Tensor, d
     episode_key = mix32(keys ^ mix32(episode + _GOLDEN))  # (N,)
     bits = mix32(episode_key[:, None] ^ mix32(counters[None, :] * 2 + 1))  # (N, M)
     return (bits >> 8).to(dtype) * (1.0 / 16777216.0)  # 24 random bits -> [0, 1)
+
+
+def salted_keys(keys: torch.Tensor, salt: int) -> torch.Tensor:
+    """Keys of another family of streams of the same vehicles, (N,) int64 -> (N,) int64.
+
+    The disturbances draw from ``salted_keys(keys, salt)`` so that turning them on never changes
+    the layouts a vehicle sees (those use ``keys`` itself).
+    """
+    return mix32(keys ^ mix32(torch.full_like(keys, salt & _MASK32)))
+
+
+def uniform_at(keys: torch.Tensor, episode: torch.Tensor, counters: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
+    """Like ``uniform`` with draw indices per vehicle: counters (N, M) int64 -> (N, M) in [0, 1).
+
+    Used for draws within an episode (step t of vehicle i: counters built from its own t).
+    """
+    episode_key = mix32(keys ^ mix32(episode + _GOLDEN))  # (N,)
+    bits = mix32(episode_key[:, None] ^ mix32(counters * 2 + 1))
+    return (bits >> 8).to(dtype) * (1.0 / 16777216.0)
+
+
+def normal_from_uniform(u1: torch.Tensor, u2: torch.Tensor) -> torch.Tensor:
+    """Standard normal samples from two uniform tensors in [0, 1) (Box-Muller), same shape."""
+    radius = torch.sqrt(-2.0 * torch.log1p(-u1))  # 1 - u1 in (0, 1]: finite
+    return radius * torch.cos(2.0 * torch.pi * u2)

@@ -33,8 +33,11 @@ def scenario_config(scenario: str | ScenarioConfig | dict | Any, **overrides: An
         values = OmegaConf.create(scenario) if isinstance(scenario, dict) else scenario
     try:
         merged = OmegaConf.merge(schema, values, OmegaConf.create(overrides))
-    except Exception as err:  # omegaconf's messages name the key; keep them to one sentence
-        message = str(err).splitlines()[0]
-        raise ValueError(f"invalid scenario configuration: {message}") from None
+    except Exception as err:  # one sentence that names the key (omegaconf puts it on a full_key: line)
+        lines = [line.strip() for line in str(err).splitlines() if line.strip()]
+        key = next((line.split(":", 1)[1].strip() for line in lines if line.startswith("full_key:")), "")
+        message = lines[0] if lines else type(err).__name__
+        where = f" ({key})" if key and key not in message else ""
+        raise ValueError(f"invalid scenario configuration{where}: {message}") from None
     cfg = OmegaConf.to_object(merged)
     return cfg.validate()

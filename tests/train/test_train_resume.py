@@ -32,11 +32,13 @@ def read_csv(path):
         return list(csv.DictReader(handle))
 
 
-def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path):
+@pytest.mark.parametrize("disturbance", ["none", "randomised"])
+def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path, disturbance):
     """2,000 steps in one go vs 1,000 + resume to 2,000 with the buffer saved (4 vehicles,
-    moving obstacles, episodes cut mid-way)."""
+    moving obstacles, episodes cut mid-way); also under randomised disturbances (their per-vehicle
+    conditions, Gauss-Markov states and delay lines travel in the checkpoint)."""
     schedule = ("scenario=dynamic2d", "num_envs=4", "save_buffer=true", "eval_every=1000", "eval_episodes=2",
-                "log_every=200", "checkpoint_every=1000")  # fmt: skip
+                "log_every=200", "checkpoint_every=1000", f"disturbance={disturbance}")  # fmt: skip
     whole = Workspace(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
     whole.train()
     first = Workspace(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")

@@ -1,0 +1,19 @@
+# @package scenario.disturbance
+# Everything at once and strong: a 1 m/s drifting current with a vortex, forces, a two-step delay,
+# a 30% input, a lag, turning obstacles. Beyond what `randomised` trains on.
+current:
+  speed: [1.0, 1.0]
+  gauss_markov_time: 30.0
+  speed_std: 0.1
+  direction_std: 0.3
+  field: vortex
+  vortex_circulation: [50.0, 50.0]   # m^2/s: about 0.8 m/s at the 10 m core radius
+force:
+  amplitude: ${by_dim:${scenario.dim},[10.0,10.0,4.0],[10.0,10.0,10.0,4.0,4.0]}
+  noise_std: ${by_dim:${scenario.dim},[2.0,2.0,1.0],[2.0,2.0,2.0,1.0,1.0]}
+actuator:
+  delay_steps: [2, 2]
+  weak_input: [0.3, 0.3]
+  lag_time: [0.5, 0.5]
+obstacles:
+  turn_rate_std: 0.1

@@ -1,0 +1,47 @@
+"""The ocean current V_c in the earth-fixed frame, m/s: a uniform part and a spatial part.
+
+The vehicle model takes the standard form for marine craft in a current (Fossen, *Handbook of
+Marine Craft Hydrodynamics and Motion Control*, 2011, Sec. 10.3): the hydrodynamic terms of
+Eq. (3) act on the velocity relative to the water, nu_r = nu - nu_c, and Eq. (1)-(2) move the
+vehicle with its velocity over ground, eta_dot = J(eta) nu_r + [V_c; 0]. For a current that is
+constant and irrotational in the earth frame this is exact (the rigid-body inertia and Coriolis
+terms in nu equal those in nu_r, Fossen's Property 10.1); for the slowly varying and the spatial
+currents here it neglects the current's own acceleration. ``etsac.sim.dynamics`` integrates nu_r.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from etsac.sim.disturbance_config import CurrentField
+
+
+def uniform_current(speed: torch.Tensor, direction: torch.Tensor, vertical: torch.Tensor | None) -> torch.Tensor:
+    """The uniform current, (M, 2) [V_x, V_y] or (M, 3) with ``vertical`` V_z; speed m/s, direction rad (M,)."""
+    columns = [speed * torch.cos(direction), speed * torch.sin(direction)]
+    if vertical is not None:
+        columns.append(vertical)
+    return torch.stack(columns, dim=-1)
+
+
+def field_current(x: torch.Tensor, y: torch.Tensor, kind: CurrentField, shear_rate: torch.Tensor,
+                  circulation: torch.Tensor, core_radius: float, area_max: tuple[float, ...]) -> tuple[torch.Tensor, torch.Tensor]:  # fmt: skip
+    """The spatial part (horizontal) at positions x, y (M,) m: (V_x, V_y), each (M,) m/s.
+
+    Shear: V_x = shear_rate * (y - y_max / 2). Vortex (Lamb-Oseen, centred in the area): the
+    tangential speed Gamma / (2 pi r) (1 - exp(-r^2 / r_c^2)), counter-clockwise for Gamma > 0,
+    finite (zero) at the centre.
+    """
+    if kind == CurrentField.shear:
+        return shear_rate * (y - 0.5 * area_max[1]), torch.zeros_like(x)
+    dx, dy = x - 0.5 * area_max[0], y - 0.5 * area_max[1]
+    r2 = dx * dx + dy * dy
+    # Gamma / (2 pi r^2) (1 - exp(-r^2 / r_c^2)) times (-dy, dx); its limit at r = 0 is Gamma / (2 pi r_c^2).
+    small = r2 < 1e-12
+    safe = torch.where(small, torch.ones_like(r2), r2)
+    factor = torch.where(small, torch.full_like(r2, 1.0 / core_radius**2),
+                         -torch.expm1(-safe / core_radius**2) / safe)  # fmt: skip
+    factor = factor * circulation / (2.0 * math.pi)
+    return -dy * factor, dx * factor

@@ -1,0 +1,42 @@
+"""The named disturbance sets of conf/disturbance/ compose with every scenario and validate."""
+
+from __future__ import annotations
+
+from importlib import resources
+
+import pytest
+
+from etsac.sim import SCENARIOS, scenario_config
+
+from .conftest import tiny_config
+
+SETS = sorted(p.name[: -len(".yaml")] for p in resources.files("etsac.conf").joinpath("disturbance").iterdir()
+              if p.name.endswith(".yaml"))  # fmt: skip
+
+
+def test_the_documented_sets_exist():
+    assert {"none", "current", "delay", "weak_thruster", "randomised", "harsh"} <= set(SETS)
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+@pytest.mark.parametrize("name", SETS)
+def test_every_set_composes_with_every_scenario(scenario, name):
+    cfg = tiny_config(f"scenario={scenario}", f"disturbance={name}")
+    assert cfg.scenario.disturbance.active == (name != "none")
+    cfg.scenario.validate()
+
+
+def test_none_is_the_paper_simulator_and_fields_override_a_set():
+    assert tiny_config("disturbance=none").scenario == tiny_config().scenario == scenario_config(
+        tiny_config().scenario)  # fmt: skip
+    cfg = tiny_config("scenario=static2d", "disturbance=current", "scenario.disturbance.current.speed=[1.0,1.0]",
+                      "scenario.disturbance.current.velocity=[0.0,0.2]")  # fmt: skip
+    assert tuple(cfg.scenario.disturbance.current.speed) == (1.0, 1.0)
+    assert list(cfg.scenario.disturbance.current.velocity) == [0.0, 0.2]
+
+
+def test_a_bad_override_of_a_set_fails_at_start_up_naming_the_field():
+    from etsac.training.config import ConfigError
+
+    with pytest.raises(ConfigError, match="disturbance.actuator.weak_input"):
+        tiny_config("disturbance=weak_thruster", "scenario.disturbance.actuator.weak_input=[0.5,1.5]")
