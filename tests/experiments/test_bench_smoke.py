@@ -30,6 +30,14 @@ def test_env_steps_prints_a_rate_per_scenario_and_size():
     assert sum("static2d" in line for line in lines) >= 2 and sum("dynamic3d" in line for line in lines) >= 2
 
 
+def test_env_steps_times_disturbance_sets_side_by_side_with_a_ratio():
+    out = run("env_steps.py", "--scenarios", "static2d", "--sizes", "8", "--steps", "2", "--repeats", "1",
+              "--disturbances", "none", "harsh")  # fmt: skip
+    rows = [line.split() for line in out.splitlines() if line.startswith("static2d")]
+    assert [row[1] for row in rows] == ["none", "harsh"]
+    assert rows[0][-1] == "1.00" and float(rows[1][-1]) > 0
+
+
 def test_updates_times_every_switch_at_each_batch_size():
     out = run("updates.py", "--rounds", "1", "--updates", "1", "--batch-sizes", "16", "32")
     for variant in ("reference", "fused critic", "fused adam", "fused both"):
