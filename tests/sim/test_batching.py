@@ -40,10 +40,15 @@ def test_batch_equals_single_vehicle_runs(scenario):
     batched = _rollout(batch, actions)
     resets = sum(int((r["terminated"] | r["truncated"]).sum()) for r in batched[1:])
     assert resets >= n, "the rollout must exercise auto-resets"
+    assert_batch_equals_singles(batched, batch.cfg, seed, actions)
+
+
+def assert_batch_equals_singles(batched, cfg, seed, actions):
+    """Vehicle i of the batch rollout ``batched`` equals a one-vehicle run of seed ``seed + i``."""
     stacked = _stack(batched)
-    for i in range(n):
+    for i in range(actions.shape[1]):
         # AUVEnv(cfg, ...) is what make_env builds; reusing the batch's validated cfg skips re-composing it
-        single = _stack(_rollout(AUVEnv(batch.cfg, 1, seed=seed + i), actions[:, i : i + 1]))
+        single = _stack(_rollout(AUVEnv(cfg, 1, seed=seed + i), actions[:, i : i + 1]))
         for key, value in single.items():
             mine = stacked[key][:, i : i + 1]
             if value.dtype.is_floating_point:

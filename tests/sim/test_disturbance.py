@@ -12,13 +12,13 @@ import math
 import pytest
 import torch
 
-from etsac.sim import AUVEnv, SCENARIOS, TABLE2, derivatives, make_env, scenario_config
+from etsac.sim import SCENARIOS, TABLE2, derivatives, make_env, scenario_config
 from etsac.sim.config import IntegrationConfig
 from etsac.sim.current import field_current
 from etsac.sim.disturbance_config import CurrentField
 from etsac.sim.integrators import integrate, velocity_limits
 
-from .test_batching import _rollout, _stack
+from .test_batching import _rollout, _stack, assert_batch_equals_singles
 
 
 def _f(x, coeffs):
@@ -241,15 +241,7 @@ def test_with_every_disturbance_on_a_batch_equals_single_vehicle_runs(scenario):
     n, seed = 6, 21
     batch = make_env(scenario, n, seed=seed, max_steps=10, disturbance=disturbance)
     actions = 2 * torch.rand(25, n, batch.action_dim, generator=torch.Generator().manual_seed(8)) - 1
-    stacked = _stack(_rollout(batch, actions))
-    for i in range(n):
-        single = _stack(_rollout(AUVEnv(batch.cfg, 1, seed=seed + i), actions[:, i : i + 1]))
-        for key, value in single.items():
-            mine = stacked[key][:, i : i + 1]
-            if value.dtype.is_floating_point:
-                torch.testing.assert_close(mine, value, rtol=1e-5, atol=1e-5, msg=lambda m: f"vehicle {i}, {key}: {m}")
-            else:
-                assert torch.equal(mine, value), f"vehicle {i}, {key}"
+    assert_batch_equals_singles(_rollout(batch, actions), batch.cfg, seed, actions)
 
 
 def test_a_disturbed_env_resumes_mid_episode_exactly():
