@@ -65,15 +65,8 @@ class Conditions:
             getattr(self, f.name)[ids] = getattr(rows, f.name)
 
     def state_dict(self) -> dict:
+        """CPU copies of every tensor, by field name (``Conditions(**...)`` rebuilds it)."""
         return {f.name: getattr(self, f.name).detach().cpu().clone() for f in dataclasses.fields(self)}
-
-    @classmethod
-    def from_state_dict(cls, saved: dict, device, dtype) -> "Conditions":
-        def placed(value: torch.Tensor) -> torch.Tensor:
-            kind = dtype if value.is_floating_point() else value.dtype
-            return value.to(device=device, dtype=kind).clone()
-
-        return cls(**{f.name: placed(saved[f.name]) for f in dataclasses.fields(cls)})
 
 
 def step_width(slots: int) -> int:

@@ -382,7 +382,7 @@ class AUVEnv:
         if self.conditions is not None:
             if "conditions" not in saved:
                 raise ValueError("the saved environment has no disturbance conditions, but this scenario has disturbances on.")
-            self.conditions = Conditions.from_state_dict(saved["conditions"], self.device, self.dtype)
+            self.conditions = Conditions(**{name: placed(value) for name, value in saved["conditions"].items()})
         return self.state
 
     def _check_action(self, action) -> None:

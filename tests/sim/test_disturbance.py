@@ -118,6 +118,19 @@ def test_current_moves_the_vehicle_inside_the_env():
     torch.testing.assert_close(drift, torch.tensor([1.0, 0.0]).expand_as(drift), rtol=0, atol=1e-4)
 
 
+def test_a_shear_current_moves_each_vehicle_at_the_speed_of_its_own_depth_of_the_field():
+    """static2d, zero action, V_x = rate (y - y_max / 2): one step of 0.5 s moves x by 0.5 V_x(y)
+    (y does not change, so the field is the same at every RK4 stage)."""
+    env = make_env("static2d", 64, seed=7, disturbance={"current": {"field": "shear", "shear_rate": [0.04, 0.04]}})
+    env.reset()
+    start = env.eta[:, :2].clone()
+    env.step(torch.zeros(64, 2))
+    running = env.step_count == 1
+    expected_dx = 0.5 * 0.04 * (start[running, 1] - 25.0)
+    torch.testing.assert_close(env.eta[running, 0] - start[running, 0], expected_dx, rtol=0, atol=1e-4)
+    torch.testing.assert_close(env.eta[running, 1], start[running, 1], rtol=0, atol=1e-5)
+
+
 def test_per_episode_current_draws_lie_in_their_ranges_and_spread_over_them():
     env = make_env("static2d", 4000, seed=2,
                    disturbance={"current": {"speed": [0.2, 0.8], "direction": [0.0, 1.0]}})  # fmt: skip
