@@ -1,6 +1,6 @@
 # @package scenario.disturbance
 # Everything at once and strong: a 1 m/s drifting current with a vortex, forces, a two-step delay,
-# a 30% input, a lag, turning obstacles. Beyond what `randomised` trains on.
+# a 30% input, a lag, a poor sonar and navigation, turning obstacles. Beyond what `randomised` trains on.
 current:
   speed: [1.0, 1.0]
   gauss_markov_time: 30.0
@@ -15,5 +15,13 @@ actuator:
   delay_steps: [2, 2]
   weak_input: [0.3, 0.3]
   lag_time: [0.5, 0.5]
+sensors:
+  range_noise_std: [0.5, 0.5]
+  bearing_noise_std: [0.1, 0.1]
+  miss_probability: [0.1, 0.1]
+  false_probability: [0.02, 0.02]
+  range_scale: [0.6, 0.6]
+  position_noise_std: [0.5, 0.5]
+  heading_noise_std: [0.05, 0.05]
 obstacles:
   turn_rate_std: 0.1

@@ -14,5 +14,13 @@ actuator:
   weak_input: [0.4, 1.0]
   tau_max_scale: [0.8, 1.0]
   lag_time: [0.0, 0.3]          # s
+sensors:
+  range_noise_std: [0.0, 0.5]   # m, per episode
+  bearing_noise_std: [0.0, 0.05]  # rad
+  miss_probability: [0.0, 0.1]  # per step
+  false_probability: [0.0, 0.02]
+  range_scale: [0.7, 1.0]       # factor on rho_max
+  position_noise_std: [0.0, 0.3]  # m
+  heading_noise_std: [0.0, 0.03]  # rad
 obstacles:
   turn_rate_std: 0.05           # rad/sqrt(s)

@@ -251,4 +251,7 @@ class ScenarioConfig:
             self.disturbance.validate(self.dim)
         except ValueError as err:
             need(False, str(err))
+        need(not (self.disturbance.sensors_on and s.event_flags == EventFlags.latched),
+             "disturbance.sensors cannot be combined with sensing.event_flags=latched (the latched flags would "
+             "mix the sonar's reports with the truth); use event_flags=memoryless.")  # fmt: skip
         return self

@@ -1,12 +1,13 @@
 """Typed configuration of what the paper leaves out (Sec. 5): ocean current, disturbance forces,
-actuator faults and delay, turning obstacles. Everything is off by default, and off is exactly the
-paper's simulator (the step takes the same code path, tested bit for bit).
+actuator faults and delay, imperfect sonar and navigation, turning obstacles. Everything is off by
+default, and off is exactly the paper's simulator (the step takes the same code path, tested bit for bit).
 
 A magnitude written as a pair ``[low, high]`` is drawn per episode and per vehicle, uniformly
 (domain randomisation); ``low == high`` fixes it. Draws come from the vehicle's own counter-based
 stream (``etsac.sim.rng``), so a batch of N vehicles reproduces N single runs and a resumed run
 continues exactly. The physics of each part is in ``etsac.sim.current``,
-``etsac.sim.disturbance_forces``, ``etsac.sim.actuators`` and ``etsac.sim.obstacles``; the
+``etsac.sim.disturbance_forces``, ``etsac.sim.actuators``, ``etsac.sim.sensors`` and
+``etsac.sim.obstacles``; the
 per-episode draws in ``etsac.sim.conditions``. Units: m, s, rad, N, N*m.
 """
 
@@ -93,6 +94,42 @@ class ActuatorConfig:
 
 
 @dataclass
+class SensorConfig:
+    """What the sonar and the navigation report when they err (``etsac.sim.sensors``).
+
+    Only the state changes (what the vehicle knows); the reward, the terminal rules and ``info``
+    keep the true geometry (what happened). Sonar, for the nearest obstacle (and the second one of
+    ``sensing.second_obstacle``): the measured surface distance rho - phi_o gets a noise of
+    ``range_noise_std`` (m), the bearings alpha (and beta in 3D) one of ``bearing_noise_std`` (rad);
+    an obstacle is detected when the measured distance is within the detection range, which is
+    rho_max times a factor drawn per episode from ``range_scale`` (turbid water); a detected
+    obstacle is missed with ``miss_probability`` per step, and when none is detected a phantom is
+    reported with ``false_probability`` per step (distance and bearings uniform within the range).
+    Navigation: the reported position gets a noise of ``position_noise_std`` (m, per axis) and the
+    reported yaw one of ``heading_noise_std`` (rad); the target's bearing and distance, the
+    position entries and the attitude of the state come from the reported pose. Every noise is
+    Gaussian, independent per step, clipped to 3 standard deviations. Every magnitude is a range
+    [low, high] drawn per episode and vehicle (``low == high`` fixes it).
+    """
+
+    range_noise_std: Tuple[float, float] = (0.0, 0.0)  # m, drawn per episode
+    bearing_noise_std: Tuple[float, float] = (0.0, 0.0)  # rad, per episode
+    miss_probability: Tuple[float, float] = (0.0, 0.0)  # per step; the probability drawn per episode
+    false_probability: Tuple[float, float] = (0.0, 0.0)  # per step; per episode
+    range_scale: Tuple[float, float] = (1.0, 1.0)  # factor on rho_max, per episode, in (0, 1]
+    position_noise_std: Tuple[float, float] = (0.0, 0.0)  # m, per axis, per episode
+    heading_noise_std: Tuple[float, float] = (0.0, 0.0)  # rad, per episode
+
+    MAGNITUDES = ("range_noise_std", "bearing_noise_std", "miss_probability", "false_probability", "range_scale",
+                  "position_noise_std", "heading_noise_std")  # fmt: skip
+    """The per-episode magnitudes, in the order of their draws (``etsac.sim.sensors.magnitudes``)."""
+
+    def on(self, name: str) -> bool:
+        """Whether the error ``name`` (one of ``MAGNITUDES``) can be other than none in an episode."""
+        return tuple(getattr(self, name)) != (1.0, 1.0) if name == "range_scale" else getattr(self, name)[1] > 0
+
+
+@dataclass
 class ObstacleMotionConfig:
     """Moving obstacles that turn: a random walk of heading (``etsac.sim.obstacles``)."""
 
@@ -106,6 +143,7 @@ class DisturbanceConfig:
     current: CurrentConfig = field(default_factory=CurrentConfig)
     force: ForceConfig = field(default_factory=ForceConfig)
     actuator: ActuatorConfig = field(default_factory=ActuatorConfig)
+    sensors: SensorConfig = field(default_factory=SensorConfig)
     obstacles: ObstacleMotionConfig = field(default_factory=ObstacleMotionConfig)
 
     # ------------------------------------------------------------ which parts are on
@@ -145,12 +183,16 @@ class DisturbanceConfig:
         )  # fmt: skip
 
     @property
+    def sensors_on(self) -> bool:
+        return any(self.sensors.on(name) for name in SensorConfig.MAGNITUDES)
+
+    @property
     def turning_on(self) -> bool:
         return self.obstacles.turn_rate_std > 0
 
     @property
     def active(self) -> bool:
-        return self.current_on or self.force_on or self.actuator_on or self.turning_on
+        return self.current_on or self.force_on or self.actuator_on or self.sensors_on or self.turning_on
 
     # ------------------------------------------------------------------ checks
     def validate(self, dim: int) -> None:
@@ -208,5 +250,13 @@ class DisturbanceConfig:
         need(len(a.tau_max_scale) == 2 and 0 < a.tau_max_scale[0] <= a.tau_max_scale[1] <= 1,
              f"actuator.tau_max_scale must be [low, high] with 0 < low <= high <= 1, got {list(a.tau_max_scale)}.")  # fmt: skip
         pair("actuator", "lag_time", a.lag_time)
+        s = self.sensors
+        for name in ("range_noise_std", "bearing_noise_std", "position_noise_std", "heading_noise_std"):
+            pair("sensors", name, getattr(s, name))
+        for name in ("miss_probability", "false_probability"):
+            pair("sensors", name, getattr(s, name), 0.0, 1.0)
+        need(len(s.range_scale) == 2 and 0 < s.range_scale[0] <= s.range_scale[1] <= 1,
+             f"sensors.range_scale must be [low, high] with 0 < low <= high <= 1 (a factor on rho_max), "
+             f"got {list(s.range_scale)}.")  # fmt: skip
         need(self.obstacles.turn_rate_std >= 0,
              f"obstacles.turn_rate_std must be non-negative, got {self.obstacles.turn_rate_std}.")  # fmt: skip

@@ -8,7 +8,8 @@
 3. integrate Eq. (1)-(3) over the control period (``etsac.sim.integrators``), in the current and
    with the d of Eq. (3) when ``disturbance`` has them;
 4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
-   and the reward r (Eq. (32)) at the new positions;
+   and the reward r (Eq. (32)) at the new positions (with ``disturbance.sensors`` the state is
+   built from the sensed view, ``etsac.sim.sensors``; the reward and A keep the truth);
 5. keep the true final state of every vehicle that finished (``info["final_state"]``);
 6. auto-reset the finished vehicles to fresh random layouts and return their first states.
 
@@ -36,6 +37,8 @@ from etsac.sim.obstacles import move_obstacles, turn
 from etsac.sim.prefetch import NextEpisodes
 from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
+from etsac.sim.sensors import SENSOR_SALT, SensedPose, SensedView, sensed_view
+from etsac.sim.sensors import errors as sensor_errors
 from etsac.sim.state import (
     assemble_state, boundary_terms, event_flags, obstacle_terms, obstacle_velocity_terms, second_obstacle_terms,
     target_distance_scale,
@@ -106,6 +109,7 @@ class AUVEnv:
         # is the paper's. On, each vehicle's conditions are drawn at its episode start.
         disturbance = cfg.disturbance
         self.conditions: Conditions | None = None
+        self._sensor_keys: torch.Tensor | None = None
         if disturbance.active:
             self._disturbance_keys = rng.salted_keys(self._keys, DISTURBANCE_SALT)
             self._step_width = step_width(self.slots)
@@ -115,6 +119,8 @@ class AUVEnv:
             force = disturbance.force
             self._force_amplitude = torch.tensor(list(force.amplitude) or [0.0] * dofs, dtype=dtype, device=self.device)
             self._force_noise_std = torch.tensor(list(force.noise_std) or [0.0] * dofs, dtype=dtype, device=self.device)
+        # Imperfect sonar and navigation draw from streams of their own (etsac/sim/sensors.py).
+        self._sensor_keys = rng.salted_keys(self._keys, SENSOR_SALT) if disturbance.sensors_on else None
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -166,12 +172,14 @@ class AUVEnv:
         self._start_episodes(ids, scene, (state, flags))
         self._next.refresh_if_due(self.episode)
 
-    def _first_observation(self, ids: torch.Tensor, scene: Scene) -> tuple[torch.Tensor, torch.Tensor]:
-        """First state (M, S) and event flags (M, 2) of vehicles ``ids`` placed at rest in ``scene``."""
+    def _first_observation(self, ids: torch.Tensor, scene: Scene, episode: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """First state (M, S) and event flags (M, 2) of vehicles ``ids`` placed at rest in ``scene``
+        at the start of their episodes ``episode`` (M,)."""
         eta = scene.start_eta
         nu = torch.zeros_like(eta)
         steps = torch.zeros(eta.shape[0], dtype=torch.int64, device=self.device)
-        obs = observe(self.cfg, eta, nu, scene, steps, None, initial=True)
+        error = self._sensor_error(ids, episode, steps)
+        obs = observe(self.cfg, eta, nu, scene, steps, None, initial=True, sensor_error=error)
         return obs["state"], obs["flags"]
 
     def _start_episodes(self, ids: torch.Tensor, scene: Scene, first=None) -> None:
@@ -192,7 +200,7 @@ class AUVEnv:
         if self.conditions is not None:  # this episode's current, forces, actuator faults
             rows = draw_conditions(self.cfg.disturbance, self.dim, self._disturbance_keys[ids], self.episode[ids], self.dtype)
             self.conditions.assign(ids, rows)
-        state, flags = first if first is not None else self._first_observation(ids, scene)
+        state, flags = first if first is not None else self._first_observation(ids, scene, self.episode[ids])
         if self.cfg.sensing.event_flags == EventFlags.latched:
             self._latched[ids] = flags
         if self.state is None:
@@ -275,7 +283,9 @@ class AUVEnv:
             current_at, force = self._water(step_count)
             eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max,
                                 current_at=current_at, force=force)  # fmt: skip
-        obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target)
+        error = self._sensor_error(None, self.episode, step_count)  # imperfect sonar and navigation, or None
+        obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target,
+                      sensor_error=error)  # fmt: skip
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
         obs["state"] = obs["state"].contiguous()
@@ -286,6 +296,15 @@ class AUVEnv:
     def _step_normals(self, step_count: torch.Tensor, first: int, count: int) -> torch.Tensor:
         """(N, count) standard normals of this step from the vehicles' disturbance streams."""
         return step_normals(self._disturbance_keys, self.episode, step_count, self._step_width, first, count, self.dtype)
+
+    def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor) -> dict | None:
+        """The sensor errors (``etsac.sim.sensors.errors``) of vehicles ``ids`` (``None``: all) at
+        ``step`` (M,) of ``episode`` (M,), or ``None`` when ``disturbance.sensors`` is off."""
+        if self._sensor_keys is None:
+            return None
+        keys = self._sensor_keys if ids is None else self._sensor_keys[ids]
+        second = self.cfg.sensing.second_obstacle
+        return sensor_errors(self.cfg.disturbance.sensors, self.dim, second, keys, episode, step, self.dtype)
 
     def _actuate(self, action: torch.Tensor) -> torch.Tensor:
         """The force and torques (N, A) the actuators deliver for the commanded ``action`` (N, A)."""
@@ -410,6 +429,7 @@ def observe(
     latched: torch.Tensor | None = None,
     initial: bool = False,
     previous_rho_target: torch.Tensor | None = None,
+    sensor_error: dict | None = None,
 ) -> dict:
     """Compose geometry, flags, terminal states, state and reward for M vehicles (pure function).
 
@@ -419,6 +439,9 @@ def observe(
             (``None`` at a reset: no reward). latched: (M, 2) flags so far in latched mode, else
             ``None``. initial: a first state (A = [0, 0], no reward). previous_rho_target: (M,)
             distance to the target centre before this step, m (for the optional r_p).
+            sensor_error: this step's sensor errors (``etsac.sim.sensors.errors``) when
+            ``disturbance.sensors`` is on: the state is then the sensed view, while the reward,
+            the terminal flags and every other output keep the true geometry.
 
     Returns:
         dict with ``state`` (M, state_dim), ``flags`` (M, 2) = [E_d, E_r], ``clearance`` (M,)
@@ -449,19 +472,25 @@ def observe(
             nearest.hit_static, nearest.hit_moving, left_area(position, cfg.area_max),
             target.rho <= scene.target_radius, step_count >= cfg.max_steps, eta.dtype,
         )  # fmt: skip
+    # The state: what the vehicle knows. The truth, or with sensor errors the sensed view.
+    if sensor_error is None:
+        seen = SensedView(SensedPose(eta, position, attitude), e_d, e_r, rho_bar_o, obstacle, e_d, target,
+                          rho_bar_b, nearest.second)  # fmt: skip
+    else:
+        seen = sensed_view(cfg, eta, nearest, scene.target_center, scene.target_radius, sensor_error)
     extra = ()  # etsac's optional sensing blocks, not the paper's state
     if sensing.sense_boundary:
-        extra += boundary_terms(*nearest_wall(position, cfg.area_max), attitude, sensing)
+        extra += boundary_terms(*nearest_wall(seen.pose.position, cfg.area_max), seen.pose.attitude, sensing)
     if sensing.second_obstacle:
-        extra += second_obstacle_terms(nearest.second, sensing)
+        extra += second_obstacle_terms(seen.second, sensing, seen.e_d2)
     v = cfg.vehicle
     if sensing.obstacle_velocity:
         index = nearest.index[:, None, None].expand(-1, 1, dim)
         velocity = scene.obstacle_velocity.gather(1, index)[:, 0]  # (M, d) of the nearest obstacle
-        extra += obstacle_velocity_terms(e_d, velocity, attitude, v.v_max)
+        extra += obstacle_velocity_terms(seen.real, velocity, attitude, v.v_max)  # the sonar's body frame
     state = assemble_state(
-        dim, eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, e_d, e_r, rho_bar_o, obstacle,
-        rho_bar_b, target, flags_a, attitude, extra,
+        dim, seen.pose.eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, seen.e_d, seen.e_r, seen.rho_bar_o,
+        seen.obstacle, seen.rho_bar_b, seen.target, flags_a, seen.pose.attitude, extra,
     )  # fmt: skip
     components = None
     if action is not None:

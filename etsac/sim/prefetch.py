@@ -23,8 +23,8 @@ class NextEpisodes:
 
     Args:
         cfg: the scenario. keys: (N,) int64 stream keys of the vehicles.
-        first_observation: ``f(ids, scene) -> (state (M, S), flags (M, 2))``, the first state of
-            an episode of vehicles ``ids`` in ``scene``.
+        first_observation: ``f(ids, scene, episode) -> (state (M, S), flags (M, 2))``, the first
+            state of episode ``episode`` (M,) of vehicles ``ids`` in ``scene``.
         batch: redraw once at least this many entries are used.
     """
 
@@ -61,7 +61,7 @@ class NextEpisodes:
         ids = stale.nonzero()[:, 0]
         wanted = episode[ids] + 1
         scene = sample_scenes(self.cfg, self.keys[ids], wanted, self.dtype)
-        state, flags = self.first_observation(ids, scene)
+        state, flags = self.first_observation(ids, scene, wanted)
         if self.scene is None:  # first use: allocate with the layout of a full draw
             full = torch.arange(self.keys.shape[0], device=self.keys.device)
             if ids.numel() != full.numel():

@@ -41,14 +41,18 @@ def obstacle_velocity_terms(
     return tuple(torch.where(e_d > 0, b / v_max, torch.zeros_like(b)) for b in body)
 
 
-def second_obstacle_terms(second: NearestObstacle, sensing: SensingConfig) -> tuple[torch.Tensor, ...]:
+def second_obstacle_terms(
+    second: NearestObstacle, sensing: SensingConfig, e_d2: torch.Tensor | None = None
+) -> tuple[torch.Tensor, ...]:
     """The second nearest obstacle's state entries of ``sensing.second_obstacle`` (not in the paper).
 
     Eq. (16)-(21) applied to the second nearest obstacle by surface distance, with its own
-    detection test: ``(rho_bar_o2, sin_beta_o2, cos_beta_o2, sin_alpha_o2, cos_alpha_o2)`` in 3D,
-    without the beta pair in 2D, each (N,); the undetected values beyond rho_max.
+    detection test (or the sonar's, ``e_d2`` (N,) 0/1, with sensor errors on):
+    ``(rho_bar_o2, sin_beta_o2, cos_beta_o2, sin_alpha_o2, cos_alpha_o2)`` in 3D, without the beta
+    pair in 2D, each (N,); the undetected values beyond rho_max.
     """
-    e_d2 = detection_flag(second.surface, sensing)  # Eq. (16) for this obstacle
+    if e_d2 is None:
+        e_d2 = detection_flag(second.surface, sensing)  # Eq. (16) for this obstacle
     rho_bar, seen = obstacle_terms(e_d2, second, sensing)  # Eq. (17)-(21)
     return _distance_and_bearing_columns(rho_bar, seen)
 
@@ -224,13 +228,16 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     |w| <= v_max), q_bar and r_bar at most 1; a final state may lie up to one control period's
     travel outside the area (x_bar, rho_bar_b, rho_bar_w) and, when it collides, inside an
     obstacle (rho_bar_o down to -(phi_o + rho_c) / (rho_max - rho_c)); the obstacle velocity block
-    is at most the fastest obstacle's speed over v_max. Without velocity saturation the velocity
-    entries are unbounded (+-inf). Used for Gymnasium's observation space and checked by
+    is at most the fastest obstacle's speed over v_max; with ``disturbance.sensors`` the reported
+    position may lie a further 3 standard deviations of its noise off per axis. Without velocity
+    saturation the velocity entries are unbounded (+-inf). Used for Gymnasium's observation space and checked by
     tests/sim/test_state_bounds.py on random and APF rollouts.
     """
     s, v = cfg.sensing, cfg.vehicle
     saturated = cfg.integration.saturate_velocity
     travel = math.sqrt(3.0) * v.v_max * cfg.integration.control_period  # m in one control period, at most
+    # With disturbance.sensors the reported position may be off by up to CLIP (3) standard deviations per axis.
+    travel += 3.0 * math.sqrt(cfg.dim) * cfg.disturbance.sensors.position_noise_std[1]
     margin = travel / min(cfg.area_max)
     largest = max(cfg.layout.static_radius[1] if cfg.layout.num_static else 0.0,
                   cfg.layout.moving_radius[1] if cfg.layout.num_moving else 0.0, 0.0)  # fmt: skip

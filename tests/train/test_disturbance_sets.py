@@ -15,7 +15,7 @@ SETS = sorted(p.name[: -len(".yaml")] for p in resources.files("etsac.conf").joi
 
 
 def test_the_documented_sets_exist():
-    assert {"none", "current", "delay", "weak_thruster", "randomised", "harsh"} <= set(SETS)
+    assert {"none", "current", "delay", "weak_thruster", "sonar", "randomised", "harsh"} <= set(SETS)
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS)
