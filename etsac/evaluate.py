@@ -119,6 +119,7 @@ def main(argv: list[str]) -> int:
         "policy_kind": source.kind,
         "scenario": scenario.name,
         "dim": scenario.dim,
+        "disturbance": scenario.disturbance.changed(),
         "checkpoint": str(source.checkpoint) if source.checkpoint else None,
         "seed": seed,
         "eval_seed_offset": EVAL_SEED_OFFSET,
@@ -130,6 +131,7 @@ def main(argv: list[str]) -> int:
         **(source.details or {}),
     }
     print(f"policy: {source.label}   scenario: {scenario.name}   seed: {seed}")
+    print(f"disturbance: {scenario.disturbance.describe()}")
     print(format_table(results))
     paths = write_results(out, meta, results, rows)
     print("wrote " + ", ".join(str(p) for p in paths))
@@ -194,6 +196,7 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
         "policy_kind": base.kind,
         "scenario": base.scenario.name,
         "dim": base.scenario.dim,
+        "disturbance": base.scenario.disturbance.changed(),  # besides the grid's fields
         "checkpoint": str(base.checkpoint) if base.checkpoint else None,
         "seed": seed,
         "eval_seed_offset": EVAL_SEED_OFFSET,

@@ -13,6 +13,7 @@ per-episode draws in ``etsac.sim.conditions``. Units: m, s, rad, N, N*m.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from enum import Enum
@@ -136,6 +137,13 @@ class ObstacleMotionConfig:
     turn_rate_std: float = 0.0  # rad/sqrt(s): the heading changes by N(0, turn_rate_std^2 dt) per step
 
 
+def _plain(value):
+    """A field's value as plain Python: an enum's name, a list for a tuple or list."""
+    if isinstance(value, Enum):
+        return value.value
+    return [float(v) if isinstance(v, float) else v for v in value] if isinstance(value, (list, tuple)) else value
+
+
 @dataclass
 class DisturbanceConfig:
     """Everything beyond the paper; all off by default (``active`` is False)."""
@@ -193,6 +201,26 @@ class DisturbanceConfig:
     @property
     def active(self) -> bool:
         return self.current_on or self.force_on or self.actuator_on or self.sensors_on or self.turning_on
+
+    # ------------------------------------------------------------- description
+    def changed(self) -> dict[str, object]:
+        """The fields that differ from the defaults, dotted (``current.speed``), values as plain
+        Python (lists for pairs, strings for enums): the conditions, written down for logs."""
+        out: dict[str, object] = {}
+        for section in dataclasses.fields(self):
+            mine, default = getattr(self, section.name), section.default_factory()
+            for f in dataclasses.fields(mine):
+                value, neutral = _plain(getattr(mine, f.name)), _plain(getattr(default, f.name))
+                if value != neutral:
+                    out[f"{section.name}.{f.name}"] = value
+        return out
+
+    def describe(self) -> str:
+        """One line: ``none (the paper's simulator)`` or ``current.speed=[0.5, 0.5], ...``."""
+        changed = self.changed()
+        if not changed:
+            return "none (the paper's simulator)"
+        return ", ".join(f"{key}={value}" for key, value in changed.items())
 
     # ------------------------------------------------------------------ checks
     def validate(self, dim: int) -> None:

@@ -112,6 +112,9 @@ class Workspace:
                              purge_step=self.step if checkpoint is not None else None)  # fmt: skip
         (self.run_dir / "config.yaml").write_text(config_yaml(cfg))
         self.logger.log_text("config", config_yaml(cfg), self.step)
+        # The conditions every evaluation of this run meets (the training scenario's disturbances).
+        self.logger.log_text("eval/conditions", f"{cfg.scenario.name}, disturbance: {cfg.scenario.disturbance.describe()}",
+                             self.step)  # fmt: skip
         self._clock_start = time.monotonic()
         self._last_log = (self._clock_start, self.step, self.updates, self.env_steps)
 
@@ -334,6 +337,9 @@ class Workspace:
                         "num_envs": cfg.num_envs, "total_steps": cfg.total_steps, "device": cfg.device}  # fmt: skip
         for key, value in config_to_dict(cfg.agent).items():
             values[f"agent/{key}"] = str(value) if isinstance(value, list) else value
+        values["disturbance"] = cfg.scenario.disturbance.describe()  # the conditions of the evaluations
+        for key, value in cfg.scenario.disturbance.changed().items():
+            values[f"disturbance/{key}"] = str(value) if isinstance(value, list) else value
         return values
 
     # ----------------------------------------------------------- checkpoints

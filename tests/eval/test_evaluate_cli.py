@@ -62,6 +62,18 @@ def test_apf_writes_json_and_csv(tmp_path, capsys):
     row = read_csv(out / "summary.csv")[0]
     assert row["set"] == "random_layouts" and float(row["success_rate"]) == pytest.approx(metrics["success_rate"])
     assert summary["gains"] == {f.name: getattr(APFGains(), f.name) for f in fields(APFGains)}
+    assert summary["disturbance"] == {} and "disturbance: none (the paper's simulator)" in stdout
+
+
+def test_the_summary_records_the_conditions_of_the_evaluation(tmp_path, capsys):
+    out = tmp_path / "noisy"
+    code, stdout, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=4", f"out={out}",
+                                "scenario.disturbance.sensors.range_noise_std=[0.3,0.3]",
+                                "scenario.disturbance.actuator.delay_steps=[1,1]", *FAST], capsys)  # fmt: skip
+    assert code == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["disturbance"] == {"actuator.delay_steps": [1, 1], "sensors.range_noise_std": [0.3, 0.3]}
+    assert "disturbance: actuator.delay_steps=[1, 1], sensors.range_noise_std=[0.3, 0.3]" in stdout
 
 
 def test_random_policy_and_apf_gain_override(tmp_path, capsys):

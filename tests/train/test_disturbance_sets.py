@@ -40,3 +40,24 @@ def test_a_bad_override_of_a_set_fails_at_start_up_naming_the_field():
 
     with pytest.raises(ConfigError, match="disturbance.actuator.weak_input"):
         tiny_config("disturbance=weak_thruster", "scenario.disturbance.actuator.weak_input=[0.5,1.5]")
+
+
+def test_a_run_logs_the_conditions_of_its_evaluations(tmp_path):
+    """TensorBoard holds the conditions the evaluations meet: a text and the HPARAMS entries."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+    from tensorboard.plugins.hparams import plugin_data_pb2
+
+    from etsac.training.workspace import Workspace
+
+    cfg = tiny_config("scenario=static2d", "disturbance=sonar", "total_steps=200", "select_episodes=0")
+    Workspace(cfg, tmp_path).train()
+    events = EventAccumulator(str(tmp_path / "tb"), size_guidance={"tensors": 0}).Reload()
+    text = events.Tensors("eval/conditions/text_summary")[0].tensor_proto.string_val[0].decode()
+    assert "static2d, disturbance: " in text and "sensors.range_noise_std=[0.3, 0.3]" in text
+    hparams = {}
+    for tag, content in events.PluginTagToContent("hparams").items():
+        data = plugin_data_pb2.HParamsPluginData.FromString(content)
+        if data.HasField("session_start_info"):
+            hparams.update({k: v for k, v in data.session_start_info.hparams.items()})
+    assert "sensors.range_noise_std=[0.3, 0.3]" in hparams["disturbance"].string_value
+    assert hparams["disturbance/sensors.range_scale"].string_value == "[0.7, 1.0]"
