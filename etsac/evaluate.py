@@ -268,11 +268,11 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
 
 
 def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: Path | None = None,
-                    nested: dict | None = None, grid: list | None = None) -> str:  # fmt: skip
+                    nested: dict | None = None, grid: list | None = None, disturbance: str | None = None) -> str:  # fmt: skip
     """The folder name of an evaluation: what was evaluated, on how many episodes, seed, suite, overrides.
 
     ``latest-1000ep-seed0`` for a run's latest.pt on 1,000 random episodes; a layout suite adds
-    ``-<suite file stem>``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``), a
+    ``-<suite file stem>``, ``disturbance=<set>`` ``-dist-<set>``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``), a
     robustness grid (``robustness.GridAxis`` list) ``-grid-<last part of each field>-g<digest of
     its keys and values>`` (``-grid-rho_max-g1a2b3c4d``).
     """
@@ -282,6 +282,8 @@ def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: 
     parts += [f"{episodes}ep", f"seed{seed}"]
     if layouts_path is not None:
         parts.append(layouts_path.stem)
+    if disturbance is not None:
+        parts.append(f"dist-{disturbance}")
     overrides = {k: v for k, v in (nested or {}).items() if v}
     if overrides:
         digest = hashlib.sha1(json.dumps(overrides, sort_keys=True, default=str).encode()).hexdigest()[:8]
@@ -307,7 +309,8 @@ def default_out(source, values: dict, nested: dict, episodes: int, layouts_path:
         base = source.checkpoint.resolve().parent / "evaluation"
     else:
         base = Path("evaluation") / f"{source.kind}-{source.scenario.name}"
-    name = evaluation_name(source, values["which"], episodes, values["seed"], layouts_path, nested, grid)
+    name = evaluation_name(source, values["which"], episodes, values["seed"], layouts_path, nested, grid,
+                           values.get("disturbance"))  # fmt: skip
     target, n = base / name, 1
     while (target / "summary.json").exists() or (target / "robustness.csv").exists():
         n += 1

@@ -7,6 +7,7 @@ builds the policy for an environment. Mistakes raise ``UsageError`` / ``PolicyEr
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Callable
@@ -16,6 +17,7 @@ from etsac.io.arguments import Option, UsageError
 from etsac.policy import Policy, load_policy
 from etsac.sim import AUVEnv, SCENARIOS, scenario_config
 from etsac.sim.config import ScenarioConfig
+from etsac.sim.disturbance_config import DisturbanceConfig
 
 POLICIES = ("sac", "random", "apf", "sb3")
 
@@ -27,6 +29,8 @@ POLICY_OPTIONS = [
     Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
     Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
     Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
+    Option("disturbance", str, None, "conditions of the episodes: a set of conf/disturbance/ (none: the paper's "
+           "simulator); default: the run's own, none for a baseline"),
 ]
 
 
@@ -87,7 +91,9 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
                 f"checkpoint '{policy.checkpoint}' was trained on scenario '{trained.name}' but scenario={scenario_name} "
                 "was asked for; drop scenario= or pick a checkpoint of that scenario."
             )
-        scenario = scenario_config(trained, **scenario_overrides) if scenario_overrides else trained
+        if values.get("disturbance") is not None:  # other conditions than the run trained in
+            trained = dataclasses.replace(trained, disturbance=disturbance_set(values["disturbance"], trained.dim))
+        scenario = scenario_config(trained, **scenario_overrides) if scenario_overrides else trained.validate()
         if scenario.dim != trained.dim:
             raise UsageError(f"scenario overrides change dim to {scenario.dim}; the policy was trained in {trained.dim}D.")
         run_dir = Path(run) if run else _run_dir_of(Path(checkpoint))
@@ -101,7 +107,10 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
         raise UsageError(f"policy={kind} takes no run= or checkpoint=; give scenario=<name> instead.")
     if scenario_name is None:
         raise UsageError(f"policy={kind} needs scenario=<name> (one of {', '.join(SCENARIOS)}).")
-    scenario = scenario_config(scenario_name, **scenario_overrides)
+    scenario = scenario_config(scenario_name)
+    if values.get("disturbance") is not None:
+        scenario = dataclasses.replace(scenario, disturbance=disturbance_set(values["disturbance"], scenario.dim))
+    scenario = scenario_config(scenario, **scenario_overrides)
     if kind == "random":
         return PolicySource("random", scenario, lambda env: RandomPolicy(env.action_dim, seed=env.seed, device=env.device),
                             "random", details={"policy_seed": "the batch's simulator seed"})  # fmt: skip
@@ -110,6 +119,31 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
     gains = apf_gains(apf_overrides)
     return PolicySource("apf", scenario, lambda env: APFPolicy(env.cfg, gains), "apf",
                         details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}})  # fmt: skip
+
+
+def disturbance_sets() -> list[str]:
+    """The names of the disturbance sets shipped in conf/disturbance/."""
+    from importlib import resources
+
+    folder = resources.files("etsac.conf").joinpath("disturbance")
+    return sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def disturbance_set(name: str, dim: int) -> DisturbanceConfig:
+    """The set ``name`` of conf/disturbance/ for a ``dim``-D scenario (``none``: the paper's simulator),
+    composed as ``python -m etsac.train disturbance=<name>`` composes it."""
+    if name == "none":
+        return DisturbanceConfig()
+    sets = disturbance_sets()
+    if name not in sets:
+        raise UsageError(f"unknown disturbance set '{name}'; choose one of {', '.join(sets)}.")
+    from hydra import compose, initialize_config_module
+
+    from etsac.training.config import train_config
+
+    with initialize_config_module("etsac.conf", version_base="1.3"):
+        composed = compose("config", overrides=[f"scenario={'static3d' if dim == 3 else 'static2d'}", f"disturbance={name}"])
+    return train_config(composed).scenario.disturbance
 
 
 def _sb3_source(model: str | None, scenario: ScenarioConfig, device: str) -> PolicySource:

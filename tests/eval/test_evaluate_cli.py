@@ -76,6 +76,19 @@ def test_the_summary_records_the_conditions_of_the_evaluation(tmp_path, capsys):
     assert "disturbance: actuator.delay_steps=[1, 1], sensors.range_noise_std=[0.3, 0.3]" in stdout
 
 
+def test_disturbance_picks_the_conditions_of_the_episodes(run_dir, tmp_path, capsys):
+    code, stdout, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=3", "disturbance=current",
+                                f"out={tmp_path / 'apf'}", *FAST], capsys)  # fmt: skip
+    assert code == 0 and "disturbance: current.speed=[0.5, 0.5]" in stdout
+    code, _, _ = evaluate([f"run={run_dir}", "episodes=3", "disturbance=sonar"], capsys)
+    assert code == 0
+    folder = next((run_dir / "evaluation").glob("best-3ep-seed0-dist-sonar*"))
+    changed = json.loads((folder / "summary.json").read_text())["disturbance"]
+    assert changed["sensors.range_noise_std"] == [0.3, 0.3] and all(k.startswith("sensors.") for k in changed)
+    code, _, stderr = evaluate(["policy=apf", "scenario=static2d", "disturbance=storm"], capsys)
+    assert code == 2 and "unknown disturbance set 'storm'; choose one of" in stderr
+
+
 def test_random_policy_and_apf_gain_override(tmp_path, capsys):
     code, _, _ = evaluate(["policy=random", "scenario=dynamic3d", "episodes=4", "scenario.max_steps=30", "seed=9",
                            f"--out={tmp_path / 'r'}"], capsys)  # fmt: skip
