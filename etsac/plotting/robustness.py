@@ -92,6 +92,14 @@ def robustness_figure(tables: list[RobustnessTable], labels: list[str] | None = 
         metric: a column with ``_ci_low`` / ``_ci_high`` columns, one of ``METRICS``.
         title: the figure title.
     """
+    fig = Figure(figsize=(6.5, 4.2), layout="constrained")
+    draw_robustness(fig.subplots(), tables, labels, metric, title)
+    return fig
+
+
+def draw_robustness(ax, tables: list[RobustnessTable], labels: list[str] | None = None, metric: str = "success_rate",
+                    title: str | None = None) -> None:  # fmt: skip
+    """Draw ``robustness_figure``'s plot on the matplotlib axes ``ax`` (a panel of a larger figure)."""
     if not tables:
         raise RobustnessError("give at least one robustness.csv.")
     if metric not in METRICS:
@@ -125,8 +133,6 @@ def robustness_figure(tables: list[RobustnessTable], labels: list[str] | None = 
         for value in dict.fromkeys(row[second] for row in table.rows):
             lines.append((f"{name}, {second.removeprefix(FIELD_PREFIX)}={value}", [r for r in table.rows if r[second] == value]))
 
-    fig = Figure(figsize=(6.5, 4.2), layout="constrained")
-    ax = fig.subplots()
     for i, (name, rows) in enumerate(lines):
         x = np.array([_number(r[x_column]) if numeric else order.index(r[x_column]) for r in rows], dtype=float)
         y, low, high = (np.array([_number(r[c]) for r in rows]) for c in (metric, f"{metric}_ci_low", f"{metric}_ci_high"))
@@ -144,4 +150,3 @@ def robustness_figure(tables: list[RobustnessTable], labels: list[str] | None = 
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     ax.set_title(title or f"{metric} against {x_column.removeprefix(FIELD_PREFIX)}")
-    return fig
