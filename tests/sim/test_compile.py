@@ -32,3 +32,27 @@ def test_compiled_step_equals_eager(scenario, extended):
         # largest drift seen was 2.1e-5 (sin alpha_b, dynamic3d)
         torch.testing.assert_close(state_f, state_e, rtol=1e-4, atol=5e-5)
         torch.testing.assert_close(reward_f, reward_e, rtol=1e-5, atol=1e-6)
+
+
+@pytest.mark.slow
+def test_compiled_step_equals_eager_with_every_disturbance_on():
+    """The disturbed step (current, forces, actuators, sensor errors, turning obstacles) compiled."""
+    disturbance = {
+        "current": {"speed": [0.5, 0.5], "gauss_markov_time": 30.0, "speed_std": 0.1, "direction_std": 0.2},
+        "force": {"amplitude": [5.0, 5.0, 2.0], "noise_std": [1.0, 1.0, 0.5]},
+        "actuator": {"delay_steps": [1, 1], "weak_input": [0.5, 0.5], "lag_time": [0.3, 0.3]},
+        "sensors": {"range_noise_std": [0.3, 0.3], "bearing_noise_std": [0.05, 0.05], "miss_probability": [0.05, 0.05],
+                    "false_probability": [0.02, 0.02], "position_noise_std": [0.3, 0.3], "heading_noise_std": [0.03, 0.03]},
+        "obstacles": {"turn_rate_std": 0.1},
+    }  # fmt: skip
+    eager = make_env("dynamic2d", 16, seed=3, disturbance=disturbance)
+    fast = make_env("dynamic2d", 16, seed=3, disturbance=disturbance, compile=True)
+    eager.reset(), fast.reset()
+    generator = torch.Generator().manual_seed(0)
+    for _ in range(40):
+        action = torch.rand(16, eager.action_dim, generator=generator) * 2 - 1
+        state_e, reward_e, term_e, trunc_e, info_e = eager.step(action)
+        state_f, reward_f, term_f, trunc_f, info_f = fast.step(action)
+        assert torch.equal(info_e["outcome"], info_f["outcome"])
+        torch.testing.assert_close(state_f, state_e, rtol=1e-4, atol=5e-5)
+        torch.testing.assert_close(reward_f, reward_e, rtol=1e-5, atol=1e-6)
