@@ -39,6 +39,7 @@ from etsac.sim.reward import reward_components
 from etsac.sim.scene import Scene, scene_from_layouts
 from etsac.sim.sensors import SENSOR_SALT, SensedPose, SensedView, sensed_view
 from etsac.sim.sensors import errors as sensor_errors
+from etsac.sim.sensors import magnitudes as sensor_magnitudes
 from etsac.sim.state import (
     assemble_state, boundary_terms, event_flags, obstacle_terms, obstacle_velocity_terms, second_obstacle_terms,
     target_distance_scale,
@@ -120,7 +121,9 @@ class AUVEnv:
             self._force_amplitude = torch.tensor(list(force.amplitude) or [0.0] * dofs, dtype=dtype, device=self.device)
             self._force_noise_std = torch.tensor(list(force.noise_std) or [0.0] * dofs, dtype=dtype, device=self.device)
         # Imperfect sonar and navigation draw from streams of their own (etsac/sim/sensors.py).
-        self._sensor_keys = rng.salted_keys(self._keys, SENSOR_SALT) if disturbance.sensors_on else None
+        if disturbance.sensors_on:
+            self._sensor_keys = rng.salted_keys(self._keys, SENSOR_SALT)
+            self._sensor_magnitudes = sensor_magnitudes(disturbance.sensors, self._sensor_keys, self.episode, dtype)
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -200,6 +203,9 @@ class AUVEnv:
         if self.conditions is not None:  # this episode's current, forces, actuator faults
             rows = draw_conditions(self.cfg.disturbance, self.dim, self._disturbance_keys[ids], self.episode[ids], self.dtype)
             self.conditions.assign(ids, rows)
+        if self._sensor_keys is not None:  # this episode's sensor error magnitudes
+            self._sensor_magnitudes[ids] = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys[ids],
+                                                             self.episode[ids], self.dtype)  # fmt: skip
         state, flags = first if first is not None else self._first_observation(ids, scene, self.episode[ids])
         if self.cfg.sensing.event_flags == EventFlags.latched:
             self._latched[ids] = flags
@@ -302,9 +308,13 @@ class AUVEnv:
         ``step`` (M,) of ``episode`` (M,), or ``None`` when ``disturbance.sensors`` is off."""
         if self._sensor_keys is None:
             return None
-        keys = self._sensor_keys if ids is None else self._sensor_keys[ids]
-        second = self.cfg.sensing.second_obstacle
-        return sensor_errors(self.cfg.disturbance.sensors, self.dim, second, keys, episode, step, self.dtype)
+        errors = self.cfg.disturbance.sensors
+        if ids is None:  # a step: the magnitudes of the running episodes
+            keys, size = self._sensor_keys, self._sensor_magnitudes
+        else:  # a first state, possibly of an episode drawn ahead (etsac.sim.prefetch)
+            keys = self._sensor_keys[ids]
+            size = sensor_magnitudes(errors, keys, episode, self.dtype)
+        return sensor_errors(errors, self.dim, self.cfg.sensing.second_obstacle, keys, episode, step, size, self.dtype)
 
     def _actuate(self, action: torch.Tensor) -> torch.Tensor:
         """The force and torques (N, A) the actuators deliver for the commanded ``action`` (N, A)."""

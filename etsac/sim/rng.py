@@ -77,3 +77,24 @@ def normal_from_uniform(u1: torch.Tensor, u2: torch.Tensor) -> torch.Tensor:
     """Standard normal samples from two uniform tensors in [0, 1) (Box-Muller), same shape."""
     radius = torch.sqrt(-2.0 * torch.log1p(-u1))  # 1 - u1 in (0, 1]: finite
     return radius * torch.cos(2.0 * torch.pi * u2)
+
+
+def step_uniform(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, columns: torch.Tensor,
+                 dtype=torch.float32) -> torch.Tensor:  # fmt: skip
+    """Uniforms in [0, 1) for draws within an episode, one hash per draw: (N, M).
+
+    Entry (i, j) depends only on ``keys[i], episode[i], step[i]`` (int64, (N,)) and the draw index
+    ``columns[j]`` (int64, (M,)): a key per vehicle and step is hashed once, and each draw mixes it
+    with its index's own hash (a constant of the M columns). Half the work of ``uniform_at``,
+    whose inner hash is per draw.
+    """
+    step_key = mix32(mix32(keys ^ mix32(episode + _GOLDEN)) ^ mix32(step * 2 + 1))  # (N,)
+    bits = mix32(step_key[:, None] ^ mix32(columns * 2 + 1)[None, :])
+    return (bits >> 8).to(dtype) * (1.0 / 16777216.0)
+
+
+def normal_pair(u1: torch.Tensor, u2: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Two independent standard normals from two uniforms in [0, 1) (both halves of Box-Muller)."""
+    radius = torch.sqrt(-2.0 * torch.log1p(-u1))
+    angle = 2.0 * torch.pi * u2
+    return radius * torch.cos(angle), radius * torch.sin(angle)

@@ -16,7 +16,8 @@ computes the truth as before -- for the reward (Eq. (27)-(32)), the terminal fla
   distance and bearing (Eq. (22)-(23)) and the optional boundary block come from the reported pose.
 
 Every random number is a pure function of the vehicle's sensor stream key, its episode index and
-the step within the episode (``etsac.sim.rng``; step 0 is the episode's first state), so a batch of
+the step within the episode (``etsac.sim.rng``; step 0 is the episode's first state; the
+magnitudes of an episode are drawn at its start), so a batch of
 N reproduces N single runs, a resumed run continues exactly, and turning the sensor errors on
 never changes the layouts or the physics' disturbance draws (they use other streams).
 
@@ -39,17 +40,12 @@ from etsac.sim.state import obstacle_terms, target_distance_scale
 SENSOR_SALT = 0x5E45  # the sensor streams: rng.salted_keys(layout keys, SENSOR_SALT)
 CLIP = 3.0  # every Gaussian error is clipped to this many standard deviations
 
-# Counters of one vehicle's episode: the per-episode magnitudes, then _WIDTH counters per step t >= 0.
-_STEP_BASE = 16
-_WIDTH = 32
-# Offsets within a step (fixed, so that turning one error on never changes another's draws).
-# A normal takes two uniforms: offsets o and o + 1.
-_OFFSETS = {
-    "range": 0, "alpha": 2, "beta": 4, "miss": 6, "false": 7, "false_range": 8, "false_alpha": 9, "false_beta": 10,
-    "position": 11,  # three normals: 11..16
-    "heading": 17,
-    "range2": 19, "alpha2": 21, "beta2": 23, "miss2": 25,
-}  # fmt: skip
+# The draws of one step (``rng.step_uniform`` columns). Normals come in pairs from two uniforms (both
+# halves of Box-Muller); every draw has a fixed column, so turning one error on never changes
+# another's draws.
+_NORMAL_PAIRS = (("range", "range2"), ("alpha", "beta"), ("alpha2", "beta2"), ("position_x", "position_y"),
+                 ("position_z", "heading"))  # columns 0-1, 2-3, 4-5, 6-7, 8-9  # fmt: skip
+_UNIFORMS = ("miss", "miss2", "false", "false_range", "false_alpha", "false_beta")  # columns 10-15
 
 
 @dataclass
@@ -73,26 +69,25 @@ class SensedPose:
     attitude: Attitude
 
 
-def magnitudes(cfg: SensorConfig, keys: torch.Tensor, episode: torch.Tensor, dtype=torch.float32) -> dict[str, torch.Tensor]:
-    """Each vehicle's error magnitudes in its episode, (M,) per name of ``SensorConfig.MAGNITUDES``,
+def magnitudes(cfg: SensorConfig, keys: torch.Tensor, episode: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
+    """Each vehicle's error magnitudes in its episode, (M, 7) in the order of ``SensorConfig.MAGNITUDES``,
     drawn uniformly from their ranges (``keys`` (M,) sensor stream keys, ``episode`` (M,))."""
     names = SensorConfig.MAGNITUDES
     u = rng.uniform(keys, episode, torch.arange(len(names), device=keys.device), dtype)
-    out = {}
-    for j, name in enumerate(names):
-        low, high = (float(v) for v in getattr(cfg, name))
-        out[name] = low + (high - low) * u[:, j]
-    return out
+    low = torch.tensor([float(getattr(cfg, n)[0]) for n in names], dtype=dtype, device=keys.device)
+    high = torch.tensor([float(getattr(cfg, n)[1]) for n in names], dtype=dtype, device=keys.device)
+    return low + (high - low) * u
 
 
 def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor,
-           dtype=torch.float32) -> dict[str, torch.Tensor]:  # fmt: skip
+           size: torch.Tensor, dtype=torch.float32) -> dict[str, torch.Tensor]:  # fmt: skip
     """What the sensors of M vehicles get wrong at this step, by name (only the errors that are on).
 
     Args:
         keys: (M,) int64 sensor stream keys (``rng.salted_keys(keys, SENSOR_SALT)``). episode: (M,)
             int64 episode index. step: (M,) int64 step within the episode (0: the first state).
         second: the second obstacle is reported (``sensing.second_obstacle``).
+        size: (M, 7) the episode's ``magnitudes``.
 
     Returns:
         ``reach`` (M,) the detection range factor of the episode (times rho_max), and where on:
@@ -103,48 +98,44 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
         ``false_beta`` (M,) its bearings, rad; ``position`` (M, dim) m and ``heading`` (M,) rad the
         navigation's errors. Gaussian errors are clipped to +-CLIP standard deviations.
     """
-    device = keys.device
-    size = magnitudes(cfg, keys, episode, dtype)
-    normals, uniforms = [], []  # (name, its standard deviation's magnitude)
+    index = {name: j for j, name in enumerate(SensorConfig.MAGNITUDES)}
+    normals = {}  # name -> the magnitude that scales it
     if cfg.on("range_noise_std"):
-        normals += [("range", "range_noise_std")] + ([("range2", "range_noise_std")] if second else [])
+        normals.update({"range": "range_noise_std", **({"range2": "range_noise_std"} if second else {})})
     if cfg.on("bearing_noise_std"):
         for k in ("", "2") if second else ("",):
-            normals += [("alpha" + k, "bearing_noise_std")] + ([("beta" + k, "bearing_noise_std")] if dim == 3 else [])
+            normals.update({"alpha" + k: "bearing_noise_std", **({"beta" + k: "bearing_noise_std"} if dim == 3 else {})})
+    if cfg.on("position_noise_std"):
+        normals.update({f"position_{axis}": "position_noise_std" for axis in "xyz"[:dim]})
     if cfg.on("heading_noise_std"):
-        normals.append(("heading", "heading_noise_std"))
+        normals["heading"] = "heading_noise_std"
+    uniforms = []
     if cfg.on("miss_probability"):
         uniforms += ["miss"] + (["miss2"] if second else [])
     if cfg.on("false_probability"):
         uniforms += ["false", "false_range", "false_alpha"] + (["false_beta"] if dim == 3 else [])
-    position = cfg.on("position_noise_std")
-    offsets = [o for name, _ in normals for o in (_OFFSETS[name], _OFFSETS[name] + 1)]
-    offsets += [_OFFSETS[name] for name in uniforms]
-    offsets += list(range(_OFFSETS["position"], _OFFSETS["position"] + 2 * dim)) if position else []
-    out = {"reach": size["range_scale"]}
-    if not offsets:
+    pairs = [j for j, pair in enumerate(_NORMAL_PAIRS) if any(name in normals for name in pair)]
+    columns = [c for j in pairs for c in (2 * j, 2 * j + 1)] + [10 + _UNIFORMS.index(name) for name in uniforms]
+    out = {"reach": size[:, index["range_scale"]]}
+    if not columns:
         return out
-    counters = _STEP_BASE + step[:, None] * _WIDTH + torch.tensor(offsets, device=device)[None, :]
-    u = rng.uniform_at(keys, episode, counters, dtype)
-    column = 0
-    for name, std in normals:
-        out[name] = size[std] * rng.normal_from_uniform(u[:, column], u[:, column + 1]).clamp(-CLIP, CLIP)
-        column += 2
-    for name in uniforms:
-        out[name] = u[:, column]
-        column += 1
+    u = rng.step_uniform(keys, episode, step, torch.tensor(columns, device=keys.device), dtype)
+    for k, j in enumerate(pairs):
+        for name, normal in zip(_NORMAL_PAIRS[j], rng.normal_pair(u[:, 2 * k], u[:, 2 * k + 1])):
+            if name in normals:
+                out[name] = size[:, index[normals[name]]] * normal.clamp(-CLIP, CLIP)
+    for k, name in enumerate(uniforms):
+        out[name] = u[:, 2 * len(pairs) + k]
     for name in ("miss", "miss2"):
         if name in out:
-            out[name] = out[name] < size["miss_probability"]
+            out[name] = out[name] < size[:, index["miss_probability"]]
     if "false" in out:
-        out["false"] = out["false"] < size["false_probability"]
+        out["false"] = out["false"] < size[:, index["false_probability"]]
         out["false_alpha"] = (2.0 * out["false_alpha"] - 1.0) * math.pi  # uniform in [-pi, pi)
         if dim == 3:
             out["false_beta"] = (out["false_beta"] - 0.5) * math.pi  # uniform in [-pi/2, pi/2)
-    if position:
-        pairs = u[:, column : column + 2 * dim]
-        normal = rng.normal_from_uniform(pairs[:, 0::2], pairs[:, 1::2]).clamp(-CLIP, CLIP)
-        out["position"] = size["position_noise_std"][:, None] * normal
+    if "position_x" in out:
+        out["position"] = torch.stack([out.pop(f"position_{axis}") for axis in "xyz"[:dim]], dim=-1)
     return out
 
 

@@ -29,3 +29,28 @@ def test_each_entry_depends_only_on_key_episode_counter():
     seeds = torch.tensor([0, 1, 2, 2**32, -1])
     assert len(set(rng.stream_keys(seeds).tolist())) == 5
     assert bool((rng.mix32(torch.arange(1000)) < 2**32).all())
+
+
+def test_step_uniforms_depend_only_on_key_episode_step_column_and_look_uniform():
+    keys = rng.stream_keys(torch.arange(4000))
+    episode, step = torch.arange(4000) % 3, torch.arange(4000) % 7
+    columns = torch.arange(16)
+    full = rng.step_uniform(keys, episode, step, columns)
+    assert full.shape == (4000, 16) and bool(((full >= 0) & (full < 1)).all())
+    assert torch.equal(rng.step_uniform(keys[5:9], episode[5:9], step[5:9], columns[[3, 11]]), full[5:9][:, [3, 11]])
+    assert not torch.equal(rng.step_uniform(keys, episode, step + 1, columns), full)  # steps differ
+    assert not torch.equal(rng.step_uniform(keys, episode + 1, step, columns), full)  # episodes differ
+    hist = torch.histc(full, bins=10, min=0, max=1) / full.numel()
+    assert bool(((hist - 0.1).abs() < 0.005).all())
+    correlation = torch.corrcoef(full.T)  # the columns of one step are independent
+    assert float((correlation - torch.eye(16)).abs().max()) < 0.06
+
+
+def test_a_normal_pair_is_two_independent_standard_normals():
+    u = rng.step_uniform(rng.stream_keys(torch.arange(50000)), torch.zeros(50000, dtype=torch.int64),
+                         torch.zeros(50000, dtype=torch.int64), torch.arange(2), torch.float64)  # fmt: skip
+    a, b = rng.normal_pair(u[:, 0], u[:, 1])
+    for x in (a, b):
+        assert abs(float(x.mean())) < 0.02 and abs(float(x.std()) - 1) < 0.02
+    assert abs(float(torch.corrcoef(torch.stack((a, b)))[0, 1])) < 0.02
+    assert abs(float((a * a * b * b).mean()) - 1) < 0.05  # E[a^2 b^2] = 1 for independent normals

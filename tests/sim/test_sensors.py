@@ -166,14 +166,29 @@ def test_magnitudes_are_drawn_per_episode_within_their_ranges():
     cfg = SensorConfig(range_noise_std=(0.1, 0.5), miss_probability=(0.0, 0.2), range_scale=(0.5, 1.0))
     keys = torch.arange(20000, dtype=torch.int64) * 7919
     drawn = magnitudes(cfg, keys, torch.zeros_like(keys), torch.float64)
+    column = {name: j for j, name in enumerate(SensorConfig.MAGNITUDES)}
     for name, (low, high) in (("range_noise_std", (0.1, 0.5)), ("miss_probability", (0.0, 0.2)),
                               ("range_scale", (0.5, 1.0))):  # fmt: skip
-        values = drawn[name]
+        values = drawn[:, column[name]]
         assert float(values.min()) >= low and float(values.max()) <= high, name
         assert float(values.mean()) == pytest.approx((low + high) / 2, abs=0.01 * (high - low) + 1e-12), name
     again = magnitudes(cfg, keys, torch.ones_like(keys), torch.float64)
-    assert not torch.equal(again["range_noise_std"], drawn["range_noise_std"])  # a new episode, new draws
-    assert torch.equal(drawn["bearing_noise_std"], torch.zeros_like(keys, dtype=torch.float64))
+    assert not torch.equal(again[:, column["range_noise_std"]], drawn[:, column["range_noise_std"]])  # new episode
+    assert torch.equal(drawn[:, column["bearing_noise_std"]], torch.zeros(20000, dtype=torch.float64))
+
+
+def test_a_drawn_noise_magnitude_holds_for_the_whole_episode():
+    """range_noise_std drawn from [0, 1] per episode: within an episode the errors of a vehicle have
+    the spread of its own magnitude, which differs between vehicles."""
+    env = _sensed_env(2, 400, {"range_noise_std": [0.0, 1.0]}, obstacles=[([15.0, 25.0], 2.0)])
+    states = _held_states(env, 29).view(30, 400, -1)
+    error = states[:, :, env.state_names.index("rho_o")] * (RHO_MAX - RHO_C) + RHO_C - 3.0
+    spread = error.std(dim=0)  # per vehicle, over its 30 steps
+    own = env._sensor_magnitudes[:, SensorConfig.MAGNITUDES.index("range_noise_std")]
+    ratio = (spread / (own * CLIPPED_STD))[own > 0.1]  # 30 samples: a relative spread of about 13%
+    assert float(ratio.median()) == pytest.approx(1.0, abs=0.05)
+    assert float((ratio - 1).abs().max()) < 0.6
+    assert float(own.min()) < 0.2 and float(own.max()) > 0.8
 
 
 def test_the_first_state_of_every_episode_is_sensed_auto_resets_included():
