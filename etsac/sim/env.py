@@ -487,7 +487,8 @@ def observe(
         seen = SensedView(SensedPose(eta, position, attitude), e_d, e_r, rho_bar_o, obstacle, e_d, target,
                           rho_bar_b, nearest.second)  # fmt: skip
     else:
-        seen = sensed_view(cfg, eta, nearest, scene.target_center, scene.target_radius, sensor_error)
+        seen = sensed_view(cfg, eta, nearest, scene.target_center, scene.target_radius, sensor_error,
+                           (target, rho_bar_b))  # fmt: skip
     extra = ()  # etsac's optional sensing blocks, not the paper's state
     if sensing.sense_boundary:
         extra += boundary_terms(*nearest_wall(seen.pose.position, cfg.area_max), seen.pose.attitude, sensing)

@@ -227,13 +227,14 @@ class SensedView:
 
 
 def sensed_view(scenario, eta: torch.Tensor, nearest: NearestObstacle, target_center: torch.Tensor,
-                target_radius: torch.Tensor, error: dict) -> SensedView:  # fmt: skip
+                target_radius: torch.Tensor, error: dict, true_target: tuple[Bearing, torch.Tensor]) -> SensedView:  # fmt: skip
     """The sensed view of M vehicles (``scenario``: a ``ScenarioConfig`` with sensor errors on).
 
     Args:
         eta: (M, 5|3) the true pose. nearest: the true nearest obstacle (``geometry.nearest_obstacle``,
             body-frame bearings from the true attitude: the sonar turns with the vehicle).
         target_center: (M, d) m. target_radius: (M,) m. error: this step's ``errors``.
+        true_target: the true target bearing and rho_bar_b (Eq. (22)-(23)), kept without navigation errors.
     """
 
     dim, sensing = scenario.dim, scenario.sensing
@@ -243,8 +244,11 @@ def sensed_view(scenario, eta: torch.Tensor, nearest: NearestObstacle, target_ce
     e_r = (sonar.detected & (sonar.surface - sensing.rho_c <= sensing.rho_s)).to(eta.dtype)  # Eq. (26) on it
     rho_bar_o, obstacle = obstacle_terms(e_d, as_nearest(nearest, sonar), sensing)  # Eq. (17)-(21)
     real = (sonar.detected & ~sonar.phantom).to(eta.dtype)
-    target = relative_geometry(pose.position, pose.attitude, target_center.unbind(-1))  # Eq. (5)-(8)
-    rho_bar_b = target.rho / target_distance_scale(scenario.area_max, target_radius)  # Eq. (22)
+    if pose.eta is eta:  # no navigation errors: the target as it is
+        target, rho_bar_b = true_target
+    else:
+        target = relative_geometry(pose.position, pose.attitude, target_center.unbind(-1))  # Eq. (5)-(8)
+        rho_bar_b = target.rho / target_distance_scale(scenario.area_max, target_radius)  # Eq. (22)
     view = SensedView(pose, e_d, e_r, rho_bar_o, obstacle, real, target, rho_bar_b)
     if nearest.second is not None:
         sonar2 = sense_obstacle(nearest.second, error, sensing.rho_max, dim, suffix="2", phantoms=False)
