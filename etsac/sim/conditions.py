@@ -21,8 +21,10 @@ DISTURBANCE_SALT = 0x5EA  # the disturbance streams: rng.salted_keys(layout keys
 
 # Per-episode draws: counter blocks of the episode's stream (one uniform per counter).
 _CURRENT, _FORCE, _ACTUATOR = 0, 1024, 2048
-# Per-step draws: counter = _STEP_BASE + t * width + j (width from ``step_width``).
-_STEP_BASE = 4096
+# Per-step draws (``rng.step_uniform``, keyed by the step): the columns of one step.
+CURRENT_COLUMNS = 0  # 0-1: the Gauss-Markov speed and direction of the current
+FORCE_COLUMNS = 2  # 2-7: the Gauss-Markov noise of d, one per degree of freedom (up to 5)
+TURN_COLUMNS = 8  # 8, 9, ...: the heading random walk of each obstacle slot
 
 
 @dataclass
@@ -67,11 +69,6 @@ class Conditions:
     def state_dict(self) -> dict:
         """CPU copies of every tensor, by field name (``Conditions(**...)`` rebuilds it)."""
         return {f.name: getattr(self, f.name).detach().cpu().clone() for f in dataclasses.fields(self)}
-
-
-def step_width(slots: int) -> int:
-    """Counters one step of one vehicle uses: 16 for the current and the forces, 2 per obstacle slot."""
-    return 16 + 2 * slots
 
 
 def _between(u: torch.Tensor, pair) -> torch.Tensor:
@@ -147,14 +144,14 @@ def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episod
     )  # fmt: skip
 
 
-def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, width: int, first: int, count: int,
+def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, first: int, count: int,
                  dtype=torch.float32) -> torch.Tensor:  # fmt: skip
-    """Standard normals (M, count) for step ``step`` (M,) of each vehicle's episode, from draws
-    ``first .. first + 2 count - 1`` of that step's ``width`` counters."""
-    j = torch.arange(first, first + 2 * count, device=keys.device)
-    counters = _STEP_BASE + step[:, None] * width + j[None, :]
-    u = rng.uniform_at(keys, episode, counters, dtype)
-    return rng.normal_from_uniform(u[:, :count], u[:, count:])
+    """Standard normals (M, count) for step ``step`` (M,) of each vehicle's episode: columns
+    ``first .. first + count - 1`` of that step's draws (pairs of uniforms, both Box-Muller halves)."""
+    pairs = (count + 1) // 2
+    u = rng.step_uniform(keys, episode, step, torch.arange(first, first + 2 * pairs, device=keys.device), dtype)
+    normals = rng.normal_pair(u[:, 0::2], u[:, 1::2])
+    return torch.stack(normals, dim=-1).reshape(u.shape[0], 2 * pairs)[:, :count]
 
 
 def gauss_markov(deviation: torch.Tensor, std, time_constant: float, dt: float, normal: torch.Tensor) -> torch.Tensor:

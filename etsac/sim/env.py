@@ -25,7 +25,8 @@ import torch
 
 from etsac.sim import rng
 from etsac.sim.actuators import delay_line, faulty_input, lagged
-from etsac.sim.conditions import DISTURBANCE_SALT, Conditions, draw_conditions, gauss_markov, step_normals, step_width
+from etsac.sim.conditions import CURRENT_COLUMNS, DISTURBANCE_SALT, FORCE_COLUMNS, TURN_COLUMNS, Conditions
+from etsac.sim.conditions import draw_conditions, gauss_markov, step_normals
 from etsac.sim.current import field_current, uniform_current
 from etsac.sim.disturbance_forces import disturbance_force
 from etsac.sim.config import EventFlags, ScenarioConfig
@@ -113,7 +114,6 @@ class AUVEnv:
         self._sensor_keys: torch.Tensor | None = None
         if disturbance.active:
             self._disturbance_keys = rng.salted_keys(self._keys, DISTURBANCE_SALT)
-            self._step_width = step_width(self.slots)
             self.conditions = draw_conditions(disturbance, self.dim, self._disturbance_keys,
                                               torch.zeros_like(self.episode), dtype)  # fmt: skip
             dofs = 5 if self.dim == 3 else 3
@@ -271,11 +271,12 @@ class AUVEnv:
         """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
         the control period and observe (compiled if asked)."""
         disturbance, dt = self.cfg.disturbance, self.cfg.integration.control_period
+        if disturbance.turning_on and moving_slots:  # one normal per slot up to the last moving one
+            turning = self._step_normals(step_count, TURN_COLUMNS, max(moving_slots) + 1)
         for k in moving_slots:  # only slots that hold a moving obstacle in some vehicle
             velocity = scene.obstacle_velocity[:, k]
             if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step
-                normal = self._step_normals(step_count, 16 + 2 * k, 1)[:, 0]
-                velocity = turn(velocity, normal * (disturbance.obstacles.turn_rate_std * dt**0.5))
+                velocity = turn(velocity, turning[:, k] * (disturbance.obstacles.turn_rate_std * dt**0.5))
             scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
                 scene.obstacle_center[:, k], velocity, scene.obstacle_radius[:, k], self._area, dt,
             )  # fmt: skip
@@ -301,7 +302,7 @@ class AUVEnv:
     # ------------------------------------------------------------ disturbances
     def _step_normals(self, step_count: torch.Tensor, first: int, count: int) -> torch.Tensor:
         """(N, count) standard normals of this step from the vehicles' disturbance streams."""
-        return step_normals(self._disturbance_keys, self.episode, step_count, self._step_width, first, count, self.dtype)
+        return step_normals(self._disturbance_keys, self.episode, step_count, first, count, self.dtype)
 
     def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor) -> dict | None:
         """The sensor errors (``etsac.sim.sensors.errors``) of vehicles ``ids`` (``None``: all) at
@@ -333,7 +334,7 @@ class AUVEnv:
         if disturbance.current_on:
             current_cfg = disturbance.current
             if disturbance.current_varies:  # first-order Gauss-Markov speed and direction
-                normal = self._step_normals(step_count, 0, 2)
+                normal = self._step_normals(step_count, CURRENT_COLUMNS, 2)
                 c.current_speed_dev = gauss_markov(c.current_speed_dev, current_cfg.speed_std,
                                                    current_cfg.gauss_markov_time, dt, normal[:, 0])  # fmt: skip
                 c.current_direction_dev = gauss_markov(c.current_direction_dev, current_cfg.direction_std,
@@ -353,7 +354,7 @@ class AUVEnv:
         if disturbance.force_on:
             force_cfg = disturbance.force
             if any(s > 0 for s in force_cfg.noise_std):
-                normal = self._step_normals(step_count, 4, self._force_amplitude.shape[0])
+                normal = self._step_normals(step_count, FORCE_COLUMNS, self._force_amplitude.shape[0])
                 c.force_noise = gauss_markov(c.force_noise, self._force_noise_std, force_cfg.noise_time, dt, normal)
             start = (step_count - 1).to(self.dtype) * dt  # d is evaluated at the period's start and held
             force = disturbance_force(start, self._force_amplitude, c.force_scale, c.force_frequency, c.force_phase,

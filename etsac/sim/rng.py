@@ -63,16 +63,6 @@ def salted_keys(keys: torch.Tensor, salt: int) -> torch.Tensor:
     return mix32(keys ^ mix32(torch.full_like(keys, salt & _MASK32)))
 
 
-def uniform_at(keys: torch.Tensor, episode: torch.Tensor, counters: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
-    """Like ``uniform`` with draw indices per vehicle: counters (N, M) int64 -> (N, M) in [0, 1).
-
-    Used for draws within an episode (step t of vehicle i: counters built from its own t).
-    """
-    episode_key = mix32(keys ^ mix32(episode + _GOLDEN))  # (N,)
-    bits = mix32(episode_key[:, None] ^ mix32(counters * 2 + 1))
-    return (bits >> 8).to(dtype) * (1.0 / 16777216.0)
-
-
 def normal_from_uniform(u1: torch.Tensor, u2: torch.Tensor) -> torch.Tensor:
     """Standard normal samples from two uniform tensors in [0, 1) (Box-Muller), same shape."""
     radius = torch.sqrt(-2.0 * torch.log1p(-u1))  # 1 - u1 in (0, 1]: finite
@@ -85,8 +75,7 @@ def step_uniform(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, 
 
     Entry (i, j) depends only on ``keys[i], episode[i], step[i]`` (int64, (N,)) and the draw index
     ``columns[j]`` (int64, (M,)): a key per vehicle and step is hashed once, and each draw mixes it
-    with its index's own hash (a constant of the M columns). Half the work of ``uniform_at``,
-    whose inner hash is per draw.
+    with its index's own hash (a constant of the M columns).
     """
     step_key = mix32(mix32(keys ^ mix32(episode + _GOLDEN)) ^ mix32(step * 2 + 1))  # (N,)
     bits = mix32(step_key[:, None] ^ mix32(columns * 2 + 1)[None, :])

@@ -229,11 +229,14 @@ def test_turning_obstacles_keep_their_speed_and_turn_with_the_set_spread():
                    layout={"num_static": 0, "num_moving": 1}, max_obstacles=1)  # fmt: skip
     env.reset()
     velocity = env.scene.obstacle_velocity[:, 0].clone()
+    center, radius = env.scene.obstacle_center[:, 0].clone(), env.scene.obstacle_radius[:, 0]
     env.step(torch.zeros(n, 2))
     after = env.scene.obstacle_velocity[:, 0]
-    kept = env.step_count == 1  # no reflection at a wall or reset in this step
-    reflected = (torch.sign(after) != torch.sign(velocity)).any(dim=1)
-    keep = kept & ~reflected
+    kept = env.step_count == 1  # no reset in this step
+    # No reflection: the obstacle is farther from every wall than it can move in a step (1 m/s * 0.5 s).
+    # (Selecting by unchanged velocity signs instead would drop turns across an axis: a bias.)
+    clear = ((center - radius[:, None] > 1.0) & (center + radius[:, None] < 49.0)).all(dim=1)
+    keep = kept & clear
     torch.testing.assert_close(after[keep].norm(dim=1), velocity[keep].norm(dim=1))
     angle = torch.atan2(after[keep, 1], after[keep, 0]) - torch.atan2(velocity[keep, 1], velocity[keep, 0])
     angle = torch.remainder(angle + math.pi, 2 * math.pi) - math.pi
