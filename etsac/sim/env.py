@@ -10,7 +10,7 @@
 4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
    and the reward r (Eq. (32)) at the new positions (with ``disturbance.sensors`` the state is
    built from the sensed view, ``etsac.sim.sensors``; the reward and A keep the truth);
-5. keep the true final state of every vehicle that finished (``info["final_state"]``);
+5. keep the final state of every vehicle that finished, before its reset (``info["final_state"]``);
 6. auto-reset the finished vehicles to fresh random layouts and return their first states.
 
 Terminated (A = [1, 0] or [1, 1]) and truncated (A = [0, 1], the step limit) are kept apart.
@@ -223,8 +223,8 @@ class AUVEnv:
         Returns:
             ``(state, reward, terminated, truncated, info)``: (N, state_dim), (N,), (N,) bool,
             (N,) bool, and a dict with, for every vehicle, ``final_state`` (N, state_dim): the state
-            reached in this step before any auto-reset (the true s' of a finished vehicle),
-            ``outcome`` (N,) int64 ``Outcome`` codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
+            reached in this step before any auto-reset (the true s' of a finished vehicle; sensed,
+            like every state, with ``disturbance.sensors``), ``outcome`` (N,) int64 ``Outcome`` codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
             the nearest obstacle's surface distance rho - phi_o in m, ``reward_components`` (dict
             of (N,) r_o, r_b, r_e, r_f and the optional r_p), ``tau`` (N, action_dim) the force and
             torques that acted in this step, N and N*m (a * tau_max, or what the actuator chain of
@@ -405,14 +405,19 @@ class AUVEnv:
             kind = self.dtype if value.is_floating_point() else value.dtype
             return value.to(device=self.device, dtype=kind).clone()
 
+        own = ("_sensor_keys", "_sensor_magnitudes")  # follow this environment's config, not the saved one
         for name, value in saved["tensors"].items():
-            setattr(self, name, placed(value))
+            if name not in own:
+                setattr(self, name, placed(value))
         self.scene = Scene(**{name: placed(value) for name, value in saved["scene"].items()})
         self._moving_slots = list(saved.get("plain", {}).get("_moving_slots", self._moving_slots))
         if self.conditions is not None:
             if "conditions" not in saved:
                 raise ValueError("the saved environment has no disturbance conditions, but this scenario has disturbances on.")
             self.conditions = Conditions(**{name: placed(value) for name, value in saved["conditions"].items()})
+        if self._sensor_keys is not None:  # a pure function of the keys and the episodes now running
+            self._sensor_magnitudes = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys, self.episode,
+                                                        self.dtype)  # fmt: skip
         return self.state
 
     def _check_action(self, action) -> None:

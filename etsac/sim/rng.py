@@ -17,6 +17,7 @@ _MASK32 = 0xFFFFFFFF
 _MUL_A = 0x7FEB352D
 _MUL_B = 0x5BD1E995
 _GOLDEN = 0x9E3779B9
+_STEP_BIT = 1 << 31
 
 
 def mix32(x: torch.Tensor) -> torch.Tensor:
@@ -77,7 +78,9 @@ def step_uniform(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, 
     ``columns[j]`` (int64, (M,)): a key per vehicle and step is hashed once, and each draw mixes it
     with its index's own hash (a constant of the M columns).
     """
-    step_key = mix32(mix32(keys ^ mix32(episode + _GOLDEN)) ^ mix32(step * 2 + 1))  # (N,)
+    # The step's input has bit 31 set, which no counter of ``uniform`` has (counters < 2**30): the
+    # hashes of steps and of per-episode counters never coincide (mix32 is a bijection on 32 bits).
+    step_key = mix32(mix32(keys ^ mix32(episode + _GOLDEN)) ^ mix32((step * 2 + 1) | _STEP_BIT))  # (N,)
     bits = mix32(step_key[:, None] ^ mix32(columns * 2 + 1)[None, :])
     return (bits >> 8).to(dtype) * (1.0 / 16777216.0)
 

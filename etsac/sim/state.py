@@ -228,8 +228,8 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     |w| <= v_max), q_bar and r_bar at most 1; a final state may lie up to one control period's
     travel outside the area (x_bar, rho_bar_b, rho_bar_w) and, when it collides, inside an
     obstacle (rho_bar_o down to -(phi_o + rho_c) / (rho_max - rho_c)); the obstacle velocity block
-    is at most the fastest obstacle's speed over v_max; with ``disturbance.sensors`` the reported
-    position may lie a further 3 standard deviations of its noise off per axis. Without velocity
+    is at most the fastest obstacle's speed over v_max; with ``disturbance.sensors`` the position
+    and distance bounds widen by 3 sqrt(dim) standard deviations of the position noise (m). Without velocity
     saturation the velocity entries are unbounded (+-inf). Used for Gymnasium's observation space and checked by
     tests/sim/test_state_bounds.py on random and APF rollouts.
     """

@@ -63,16 +63,18 @@ def test_sensor_errors_change_the_state_and_nothing_else(scenario):
     for errors in ({}, ALL_ON):
         env = make_env(scenario, 12, seed=9, max_steps=25, sensing=extended, disturbance={"sensors": errors})
         env.reset()
-        record = {"state": [], "reward": [], "outcome": [], "E_r": [], "clearance": [], "eta": [], "center": []}
+        record = {}
         for a in actions:
             state, reward, _, _, info = env.step(a)
-            for key, value in (("state", state), ("reward", reward), ("outcome", info["outcome"]), ("E_r", info["E_r"]),
-                               ("clearance", info["clearance"]), ("eta", env.eta),
-                               ("center", env.scene.obstacle_center)):  # fmt: skip
-                record[key].append(value.clone())
+            for key, value in (("state", state), ("reward", reward), ("outcome", info["outcome"]), ("E_d", info["E_d"]),
+                               ("E_r", info["E_r"]), ("clearance", info["clearance"]), ("eta", env.eta),
+                               ("center", env.scene.obstacle_center),
+                               *(("r_" + k, v) for k, v in info["reward_components"].items() if v is not None)):  # fmt: skip
+                record.setdefault(key, []).append(value.clone())
         runs.append({k: torch.stack(v) for k, v in record.items()})
     truth, sensed = runs
-    for key in ("reward", "outcome", "E_r", "clearance", "eta", "center"):
+    assert truth.keys() == sensed.keys() and {"r_r_o", "r_r_b", "r_r_e", "r_r_f"} <= set(truth)
+    for key in set(truth) - {"state"}:
         assert torch.equal(truth[key], sensed[key]), key
     assert not torch.equal(truth["state"], sensed["state"])
 
@@ -124,17 +126,30 @@ def test_false_detections_appear_with_the_set_probability_within_the_range(dim):
     measured = _column(env, states, "rho_o")[phantom] * (RHO_MAX - RHO_C) + RHO_C
     assert float(measured.min()) >= 0.0 and float(measured.max()) <= RHO_MAX
     assert float(measured.mean()) == pytest.approx(RHO_MAX / 2, abs=0.25)  # uniform in [0, rho_max]
-    e_r = _column(env, states, "E_r")
-    assert bool((e_r[~phantom] == 0).all())  # no phantom, no E_r
+
+def test_the_state_flags_follow_the_sonar_and_info_keeps_the_truth():
+    """An obstacle 2 m away (inside rho_c + rho_s = 4 m) missed half the time: the state's E_d and E_r
+    are 0 together when it is missed, 1 together when seen; info's flags are 1 throughout."""
+    env = _sensed_env(2, 1000, {"miss_probability": [0.5, 0.5]}, obstacles=[([14.0, 25.0], 2.0)])
+    zero = torch.zeros(1000, 2, dtype=env.dtype)
+    for _ in range(5):
+        state, _, _, _, info = env.step(zero)
+        e_d, e_r = _column(env, state, "E_d"), _column(env, state, "E_r")
+        assert torch.equal(e_d, e_r) and 0.4 < float(e_d.mean()) < 0.6
+        assert bool((info["E_d"] == 1).all() and (info["E_r"] == 1).all())
 
 
-def test_a_phantom_has_no_velocity():
-    far = [45.0, 45.0]
-    env = _sensed_env(2, 500, {"false_probability": [0.5, 0.5]}, obstacles=[(far, 2.0)],
-                      sensing={"obstacle_velocity": True})  # fmt: skip
-    states = _held_states(env, 3)
-    assert bool((_column(env, states, "E_d") == 1).any())
-    assert bool((_column(env, states, "u_o") == 0).all() and (_column(env, states, "v_o") == 0).all())
+def test_a_phantom_has_no_velocity_and_a_real_obstacle_has_its_own():
+    far = _sensed_env(2, 500, {"false_probability": [0.5, 0.5]}, obstacles=[([45.0, 45.0], 2.0, [0.0, -0.8])],
+                      sensing={"obstacle_velocity": True})  # fmt: skip  # a moving obstacle out of range
+    state = far.state
+    assert 0.3 < float(_column(far, state, "E_d").mean()) < 0.7  # phantoms half the time
+    assert bool((_column(far, state, "u_o") == 0).all() and (_column(far, state, "v_o") == 0).all())
+    near = _sensed_env(2, 500, {"false_probability": [0.5, 0.5], "range_noise_std": [0.3, 0.3]},
+                       obstacles=[([15.0, 25.0], 2.0, [0.0, -0.8])], sensing={"obstacle_velocity": True})  # fmt: skip
+    state = near.state  # heading 0: the body frame is the earth frame, v_o = -0.8 / v_max
+    assert bool((_column(near, state, "E_d") == 1).all())
+    torch.testing.assert_close(_column(near, state, "v_o"), torch.full((500,), -0.8 / 3.0, dtype=near.dtype))
 
 
 def test_a_shorter_detection_range_detects_only_within_it():
@@ -158,8 +173,26 @@ def test_navigation_noise_has_the_set_standard_deviation(dim):
         assert abs(float(error.mean())) < 4 * 0.5 / math.sqrt(error.numel()), name
     psi = torch.atan2(_column(env, states, "sin_psi"), _column(env, states, "cos_psi"))
     assert float(psi.std()) == pytest.approx(0.05 * CLIPPED_STD, rel=0.03)
-    # The target's bearing follows the reported pose: it is no longer exact.
-    assert float(_column(env, states, "sin_alpha_b").std()) > 0
+
+
+def test_navigation_errors_move_the_target_terms_and_leave_the_sonar_alone():
+    """The target's distance and bearing are those seen from the reported pose (rebuilt from the
+    state's x, y, psi); the obstacle straight ahead keeps its exact range and bearing."""
+    env = _sensed_env(2, 300, {"position_noise_std": [0.5, 0.5], "heading_noise_std": [0.05, 0.05]},
+                      obstacles=[([15.0, 25.0], 2.0)])  # fmt: skip
+    state = env.state.to(torch.float64)
+    x, y = _column(env, state, "x") * AREA, _column(env, state, "y") * AREA
+    psi = torch.atan2(_column(env, state, "sin_psi"), _column(env, state, "cos_psi"))
+    dx, dy = 40.0 - x, 25.0 - y  # the layout's target centre
+    alpha = torch.atan2(-torch.sin(psi) * dx + torch.cos(psi) * dy, torch.cos(psi) * dx + torch.sin(psi) * dy)
+    torch.testing.assert_close(_column(env, state, "sin_alpha_b"), torch.sin(alpha))
+    torch.testing.assert_close(_column(env, state, "cos_alpha_b"), torch.cos(alpha))
+    scale = math.sqrt(2) * AREA - 2.0  # Eq. (22)'s denominator
+    torch.testing.assert_close(_column(env, state, "rho_b"), torch.sqrt(dx * dx + dy * dy) / scale)
+    assert float((x - 10.0).abs().max()) > 0.3  # the reported pose is off ...
+    rho = _column(env, state, "rho_o") * (RHO_MAX - RHO_C) + RHO_C
+    torch.testing.assert_close(rho, torch.full_like(rho, 3.0))  # ... the sonar is not
+    torch.testing.assert_close(_column(env, state, "sin_alpha_o"), torch.zeros_like(rho))
 
 
 def test_magnitudes_are_drawn_per_episode_within_their_ranges():
@@ -205,6 +238,26 @@ def test_the_first_state_of_every_episode_is_sensed_auto_resets_included():
     assert float(error.abs().max()) > 0.1 and float(error.abs().max()) <= CLIP * 0.5 + 1e-9
 
 
+def test_every_episode_uses_its_own_magnitudes_auto_resets_included():
+    """range_scale drawn in [0.3, 1.0] per episode and an obstacle 4 m away: whether the first state
+    of an episode (after auto-resets too) detects it is decided by that episode's range."""
+    errors = {"range_scale": [0.3, 1.0]}
+    layouts = [layout(2, [10.0, 25.0], obstacles=[([16.0, 25.0], 2.0)])]
+    env = make_env("static2d", 200, seed=4, max_steps=2, dtype=torch.float64, disturbance={"sensors": errors})
+    env.reset(layouts=layouts * 200)
+    zero = torch.zeros(200, 2, dtype=torch.float64)
+    for episode in range(3):
+        reach = env._sensor_magnitudes[:, SensorConfig.MAGNITUDES.index("range_scale")] * RHO_MAX
+        torch.testing.assert_close(env._sensor_magnitudes,
+                                   magnitudes(env.cfg.disturbance.sensors, env._sensor_keys, env.episode, torch.float64))  # fmt: skip
+        seen = _column(env, env.state, "E_d") == 1
+        if episode == 0:  # the explicit layout: the obstacle's surface is 4 m away
+            assert torch.equal(seen, reach >= 4.0) and 0 < int(seen.sum()) < 200
+        for _ in range(2):
+            env.step(zero)  # the step limit: every vehicle starts its next (random) episode
+        assert bool((env.episode == episode + 1).all())
+
+
 @pytest.mark.parametrize("scenario", ["dynamic2d", "static3d"])
 def test_batched_sensor_errors_equal_single_vehicle_runs(scenario):
     n, seed = 6, 21
@@ -228,6 +281,25 @@ def test_an_env_with_sensor_errors_resumes_mid_episode_exactly():
     again = _stack(_rollout_from(second, actions[13:]))
     for key, value in rest.items():
         assert torch.equal(again[key], value), key
+
+
+def test_loading_a_state_without_sensor_magnitudes_draws_those_of_the_running_episodes():
+    plain = make_env("static2d", 8, seed=2, max_steps=5, disturbance={"current": {"speed": [0.3, 0.3]}})
+    plain.reset()
+    for _ in range(12):  # past two auto-resets
+        plain.step(torch.zeros(8, 2))
+    saved = plain.state_dict()
+    assert "_sensor_magnitudes" not in saved["tensors"]
+    sensed = make_env("static2d", 8, seed=2, max_steps=5,
+                      disturbance={"current": {"speed": [0.3, 0.3]}, "sensors": {"range_scale": [0.5, 1.0]}})  # fmt: skip
+    sensed.reset()
+    sensed.load_state_dict(saved)
+    expected = magnitudes(sensed.cfg.disturbance.sensors, sensed._sensor_keys, sensed.episode)
+    assert bool((sensed.episode >= 2).all()) and torch.equal(sensed._sensor_magnitudes, expected)
+    back = make_env("static2d", 8, seed=2, max_steps=5, disturbance={"current": {"speed": [0.3, 0.3]}})
+    back.reset()
+    back.load_state_dict(sensed.state_dict())  # saved with sensors, loaded without: they stay off
+    assert back._sensor_keys is None
 
 
 def _rollout_from(env, actions):
