@@ -19,6 +19,7 @@ import csv
 import io
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -52,9 +53,17 @@ class RunRecord:
 
 
 def find_runs(sweep_dir: Path) -> list[Path]:
-    """Every folder below ``sweep_dir`` (itself included) holding ``config.yaml`` and ``checkpoints/``, sorted."""
+    """Every folder below ``sweep_dir`` (itself included) holding ``config.yaml`` and ``checkpoints/``, sorted.
+
+    Symbolic links to folders are followed, so a folder of links gathers the runs of several sweeps
+    (each run is listed under its path through the link); a run's own evaluations are not searched.
+    """
     sweep_dir = Path(sweep_dir)
-    found = [p.parent for p in sweep_dir.rglob("config.yaml") if (p.parent / "checkpoints").is_dir()]
+    found = []
+    for folder, subfolders, files in os.walk(sweep_dir, followlinks=True):
+        if "config.yaml" in files and "checkpoints" in subfolders:
+            found.append(Path(folder))
+            subfolders[:] = [d for d in subfolders if d not in ("checkpoints", "evaluation", "tb")]
     return sorted(set(found), key=lambda p: [int(s) if s.isdigit() else s for s in p.relative_to(sweep_dir).parts])
 
 

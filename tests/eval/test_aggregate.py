@@ -47,6 +47,14 @@ def test_find_runs_in_job_order_and_group_labels_drop_shared_overrides(sweep):
     assert aggregate.group_labels(overrides) == ["scenario=static2d agent.tau=0.01", "scenario=static2d"]
 
 
+def test_find_runs_follows_links_so_a_folder_of_links_gathers_several_sweeps(sweep, tmp_path):
+    gathered = tmp_path / "gathered"
+    gathered.mkdir()
+    for name, job in (("a", "0"), ("b", "3")):
+        (gathered / name).symlink_to(sweep / job, target_is_directory=True)
+    assert [r.name for r in aggregate.find_runs(gathered)] == ["a", "b"]
+
+
 def test_across_seeds_ignores_nan_and_counts():
     assert aggregate.across_seeds([0.5, math.nan, 1.0]) == {"mean": 0.75, "min": 0.5, "max": 1.0, "n": 2}
     assert math.isnan(aggregate.across_seeds([math.nan])["mean"])
