@@ -224,7 +224,8 @@ class AUVEnv:
             ``(state, reward, terminated, truncated, info)``: (N, state_dim), (N,), (N,) bool,
             (N,) bool, and a dict with, for every vehicle, ``final_state`` (N, state_dim): the state
             reached in this step before any auto-reset (the true s' of a finished vehicle; sensed,
-            like every state, with ``disturbance.sensors``), ``outcome`` (N,) int64 ``Outcome`` codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
+            like every state, with ``disturbance.sensors``), ``outcome`` (N,) int64 ``Outcome``
+            codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
             the nearest obstacle's surface distance rho - phi_o in m, ``reward_components`` (dict
             of (N,) r_o, r_b, r_e, r_f and the optional r_p), ``tau`` (N, action_dim) the force and
             torques that acted in this step, N and N*m (a * tau_max, or what the actuator chain of

@@ -27,6 +27,7 @@ Tensors are (M,) columns unless stated; distances in m, angles in rad.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 
@@ -119,7 +120,7 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     out = {"reach": size[:, index["range_scale"]]}
     if not columns:
         return out
-    u = rng.step_uniform(keys, episode, step, torch.tensor(columns, device=keys.device), dtype)
+    u = rng.step_uniform(keys, episode, step, _column_tensor(tuple(columns), keys.device), dtype)
     for k, j in enumerate(pairs):
         for name, normal in zip(_NORMAL_PAIRS[j], rng.normal_pair(u[:, 2 * k], u[:, 2 * k + 1])):
             if name in normals:
@@ -137,6 +138,12 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     if "position_x" in out:
         out["position"] = torch.stack([out.pop(f"position_{axis}") for axis in "xyz"[:dim]], dim=-1)
     return out
+
+
+@functools.lru_cache(maxsize=64)
+def _column_tensor(columns: tuple[int, ...], device: torch.device) -> torch.Tensor:
+    """The draw columns as an int64 tensor on ``device``, built once (no host copy per step)."""
+    return torch.tensor(columns, dtype=torch.int64, device=device)
 
 
 def _wrap(angle: torch.Tensor) -> torch.Tensor:
