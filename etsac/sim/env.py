@@ -102,7 +102,6 @@ class AUVEnv:
         self.nu = torch.zeros_like(self.eta)
         self.scene: Scene | None = None
         self._moving_slots: list[int] = []
-        self._next = NextEpisodes(cfg, self._keys, self._first_observation, dtype, batch=max(1, num_envs // 8))
         self.state: torch.Tensor | None = None
         # The fast path: the same function fused by torch.compile (first step compiles, ~30-60 s
         # on a CPU). Resets stay eager (their batch size varies).
@@ -124,6 +123,8 @@ class AUVEnv:
         if disturbance.sensors_on:
             self._sensor_keys = rng.salted_keys(self._keys, SENSOR_SALT)
             self._sensor_magnitudes = sensor_magnitudes(disturbance.sensors, self._sensor_keys, self.episode, dtype)
+        self._next = NextEpisodes(cfg, self._keys, self._first_observation, dtype, batch=max(1, num_envs // 8),
+                                  episode_draws=self._episode_draws)  # fmt: skip
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -170,23 +171,37 @@ class AUVEnv:
 
     def _start_random_episodes(self, ids: torch.Tensor) -> None:
         """Start the next random episode of vehicles ``ids`` from the prefetched layouts."""
-        scene, state, flags = self._next.take(ids, self.episode)
+        scene, state, flags, draws = self._next.take(ids, self.episode)
         self.episode[ids] += 1
-        self._start_episodes(ids, scene, (state, flags))
+        self._start_episodes(ids, scene, (state, flags), draws)
         self._next.refresh_if_due(self.episode)
 
-    def _first_observation(self, ids: torch.Tensor, scene: Scene, episode: torch.Tensor) -> tuple[torch.Tensor, ...]:
+    def _episode_draws(self, ids: torch.Tensor, episode: torch.Tensor) -> dict:
+        """What episode ``episode`` (M,) of vehicles ``ids`` draws at its start besides its layout:
+        ``conditions`` (its current, forces, actuator faults) and ``sensor_magnitudes`` (M, 7), where on."""
+        draws = {}
+        if self.conditions is not None:
+            draws["conditions"] = draw_conditions(self.cfg.disturbance, self.dim, self._disturbance_keys[ids], episode,
+                                                  self.dtype)  # fmt: skip
+        if self._sensor_keys is not None:
+            draws["sensor_magnitudes"] = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys[ids],
+                                                           episode, self.dtype)  # fmt: skip
+        return draws
+
+    def _first_observation(self, ids: torch.Tensor, scene: Scene, episode: torch.Tensor,
+                           draws: dict) -> tuple[torch.Tensor, ...]:  # fmt: skip
         """First state (M, S) and event flags (M, 2) of vehicles ``ids`` placed at rest in ``scene``
-        at the start of their episodes ``episode`` (M,)."""
+        at the start of their episodes ``episode`` (M,), with that episode's ``_episode_draws``."""
         eta = scene.start_eta
         nu = torch.zeros_like(eta)
         steps = torch.zeros(eta.shape[0], dtype=torch.int64, device=self.device)
-        error = self._sensor_error(ids, episode, steps)
+        error = self._sensor_error(ids, episode, steps, draws.get("sensor_magnitudes"))
         obs = observe(self.cfg, eta, nu, scene, steps, None, initial=True, sensor_error=error)
         return obs["state"], obs["flags"]
 
-    def _start_episodes(self, ids: torch.Tensor, scene: Scene, first=None) -> None:
-        """Place vehicles ``ids`` in ``scene`` at rest; ``first`` is their (state, flags) if known."""
+    def _start_episodes(self, ids: torch.Tensor, scene: Scene, first=None, draws: dict | None = None) -> None:
+        """Place vehicles ``ids`` in ``scene`` at rest; ``first`` is their (state, flags) and
+        ``draws`` their ``_episode_draws``, if known."""
         if self.scene is None:
             self.scene = scene
         else:
@@ -200,13 +215,13 @@ class AUVEnv:
         self._latched[ids] = 0.0
         self._return[ids] = 0.0
         self._rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
+        if draws is None:
+            draws = self._episode_draws(ids, self.episode[ids])
         if self.conditions is not None:  # this episode's current, forces, actuator faults
-            rows = draw_conditions(self.cfg.disturbance, self.dim, self._disturbance_keys[ids], self.episode[ids], self.dtype)
-            self.conditions.assign(ids, rows)
+            self.conditions.assign(ids, draws["conditions"])
         if self._sensor_keys is not None:  # this episode's sensor error magnitudes
-            self._sensor_magnitudes[ids] = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys[ids],
-                                                             self.episode[ids], self.dtype)  # fmt: skip
-        state, flags = first if first is not None else self._first_observation(ids, scene, self.episode[ids])
+            self._sensor_magnitudes[ids] = draws["sensor_magnitudes"]
+        state, flags = first if first is not None else self._first_observation(ids, scene, self.episode[ids], draws)
         if self.cfg.sensing.event_flags == EventFlags.latched:
             self._latched[ids] = flags
         if self.state is None:
@@ -288,9 +303,9 @@ class AUVEnv:
         if self.conditions is None or not (disturbance.current_on or disturbance.force_on):
             eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
         else:
-            current_at, force = self._water(step_count)
+            current, current_field, force = self._water(step_count)
             eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max,
-                                current_at=current_at, force=force)  # fmt: skip
+                                current=current, current_field=current_field, force=force)  # fmt: skip
         error = self._sensor_error(None, self.episode, step_count)  # imperfect sonar and navigation, or None
         obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target,
                       sensor_error=error)  # fmt: skip
@@ -305,9 +320,11 @@ class AUVEnv:
         """(N, count) standard normals of this step from the vehicles' disturbance streams."""
         return step_normals(self._disturbance_keys, self.episode, step_count, first, count, self.dtype)
 
-    def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor) -> dict | None:
+    def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor,
+                      size: torch.Tensor | None = None) -> dict | None:  # fmt: skip
         """The sensor errors (``etsac.sim.sensors.errors``) of vehicles ``ids`` (``None``: all) at
-        ``step`` (M,) of ``episode`` (M,), or ``None`` when ``disturbance.sensors`` is off."""
+        ``step`` (M,) of ``episode`` (M,), or ``None`` when ``disturbance.sensors`` is off; ``size``:
+        that episode's magnitudes (M, 7) where known."""
         if self._sensor_keys is None:
             return None
         errors = self.cfg.disturbance.sensors
@@ -315,7 +332,7 @@ class AUVEnv:
             keys, size = self._sensor_keys, self._sensor_magnitudes
         else:  # a first state, possibly of an episode drawn ahead (etsac.sim.prefetch)
             keys = self._sensor_keys[ids]
-            size = sensor_magnitudes(errors, keys, episode, self.dtype)
+            size = sensor_magnitudes(errors, keys, episode, self.dtype) if size is None else size
         return sensor_errors(errors, self.dim, self.cfg.sensing.second_obstacle, keys, episode, step, size, self.dtype)
 
     def _actuate(self, action: torch.Tensor) -> torch.Tensor:
@@ -329,9 +346,10 @@ class AUVEnv:
         return command
 
     def _water(self, step_count: torch.Tensor):
-        """This control period's current (a function of the pose, or ``None``) and d of Eq. (3) (or ``None``)."""
+        """This control period's current: its uniform part (N, 3|2) m/s and its spatial part (a
+        function of x, y), each ``None`` where off, and the d of Eq. (3) (N, 5|3) (or ``None``)."""
         disturbance, c, dt = self.cfg.disturbance, self.conditions, self.cfg.integration.control_period
-        current_at = force = None
+        current = current_field = force = None
         if disturbance.current_on:
             current_cfg = disturbance.current
             if disturbance.current_varies:  # first-order Gauss-Markov speed and direction
@@ -341,17 +359,12 @@ class AUVEnv:
                 c.current_direction_dev = gauss_markov(c.current_direction_dev, current_cfg.direction_std,
                                                        current_cfg.gauss_markov_time, dt, normal[:, 1])  # fmt: skip
             speed = (c.current_speed + c.current_speed_dev).clamp(min=0.0)
-            uniform = uniform_current(speed, c.current_direction + c.current_direction_dev,
+            current = uniform_current(speed, c.current_direction + c.current_direction_dev,
                                       c.current_vertical if self.dim == 3 else None)  # fmt: skip
             if disturbance.current_field_on:
-                def current_at(pose, uniform=uniform):
-                    vx, vy = field_current(pose[:, 0], pose[:, 1], current_cfg.field, c.shear_rate,
-                                           c.vortex_circulation, current_cfg.vortex_core_radius, self.cfg.area_max)  # fmt: skip
-                    spatial = torch.stack((vx, vy) + ((torch.zeros_like(vx),) if self.dim == 3 else ()), dim=-1)
-                    return uniform + spatial
-            else:
-                def current_at(pose, uniform=uniform):
-                    return uniform
+                def current_field(x, y):
+                    return field_current(x, y, current_cfg.field, c.shear_rate, c.vortex_circulation,
+                                         current_cfg.vortex_core_radius, self.cfg.area_max)  # fmt: skip
         if disturbance.force_on:
             force_cfg = disturbance.force
             if any(s > 0 for s in force_cfg.noise_std):
@@ -360,7 +373,7 @@ class AUVEnv:
             start = (step_count - 1).to(self.dtype) * dt  # d is evaluated at the period's start and held
             force = disturbance_force(start, self._force_amplitude, c.force_scale, c.force_frequency, c.force_phase,
                                       c.force_noise, self._force_noise_std)  # fmt: skip
-        return current_at, force
+        return current, current_field, force
 
     # ------------------------------------------------------------- save / load
     def state_dict(self) -> dict:

@@ -9,6 +9,10 @@ explicit Euler. After every step it applies, outside the equations of motion:
 * the pitch bound |theta| <= pitch_max < pi/2, which keeps psi_dot = r / cos(theta) finite; at
   the bound, a pitch rate q that would push further is set to 0;
 * yaw wrapped to [-pi, pi).
+
+With an ocean current (``disturbance.current``, not in the paper) the current's drift is added to
+the still-water motion (``current_drift``): the velocity relative to the water and the attitude
+do not depend on the position, so the current only displaces the vehicle.
 """
 
 from __future__ import annotations
@@ -23,37 +27,58 @@ from etsac.sim.tensors import stack_columns
 from etsac.sim.params import VehicleParams
 
 
-def rk4_step(eta, nu, tau, params: VehicleParams, dt: float, current_at=None, force=None):
+def rk4_step(eta, nu, tau, params: VehicleParams, dt: float, force=None):
     """One classical Runge-Kutta step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s.
 
-    ``current_at``: ``None`` (still water) or a function of the pose (N, 5|3) giving the current
-    (N, 3|2) m/s there, evaluated at every stage; ``force``: the d of Eq. (3), held over the step.
+    ``force``: ``None`` (the paper's d = 0) or the d of Eq. (3), held over the step.
     """
     add = torch.add  # add(x, k, alpha=h) is x + h * k in one pass
-    if current_at is None and force is None:  # the paper's model
-        k1_eta, k1_nu = derivatives(eta, nu, tau, params)
-        k2_eta, k2_nu = derivatives(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt), tau, params)
-        k3_eta, k3_nu = derivatives(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt), tau, params)
-        k4_eta, k4_nu = derivatives(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt), tau, params)
-    else:
-        def f(pose, velocity):
-            return derivatives(pose, velocity, tau, params, None if current_at is None else current_at(pose), force)
-
-        k1_eta, k1_nu = f(eta, nu)
-        k2_eta, k2_nu = f(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt))
-        k3_eta, k3_nu = f(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt))
-        k4_eta, k4_nu = f(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt))
+    k1_eta, k1_nu = derivatives(eta, nu, tau, params, force=force)
+    k2_eta, k2_nu = derivatives(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt), tau, params, force=force)
+    k3_eta, k3_nu = derivatives(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt), tau, params, force=force)
+    k4_eta, k4_nu = derivatives(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt), tau, params, force=force)
     # x + dt/6 (k1 + 2 k2 + 2 k3 + k4)
     eta = add(add(eta, add(k1_eta, k4_eta), alpha=dt / 6.0), add(k2_eta, k3_eta), alpha=dt / 3.0)
     nu = add(add(nu, add(k1_nu, k4_nu), alpha=dt / 6.0), add(k2_nu, k3_nu), alpha=dt / 3.0)
     return eta, nu
 
 
-def euler_step(eta, nu, tau, params: VehicleParams, dt: float, current_at=None, force=None):
-    """One explicit Euler step of Eq. (1)-(3); shapes and the optional arguments as in ``rk4_step``."""
-    current = None if current_at is None else current_at(eta)
-    eta_dot, nu_dot = derivatives(eta, nu, tau, params, current, force)
+def euler_step(eta, nu, tau, params: VehicleParams, dt: float, force=None):
+    """One explicit Euler step of Eq. (1)-(3); shapes and ``force`` as in ``rk4_step``."""
+    eta_dot, nu_dot = derivatives(eta, nu, tau, params, force=force)
     return torch.add(eta, eta_dot, alpha=dt), torch.add(nu, nu_dot, alpha=dt)
+
+
+def current_drift(start: torch.Tensor, still_end: torch.Tensor, period: float, uniform: torch.Tensor,
+                  field=None) -> torch.Tensor:  # fmt: skip
+    """The displacement D (N, 3|2) m, earth frame, that an ocean current adds over one period.
+
+    With a current, Eq. (1)-(2) read eta_dot = J(eta) nu_r + [V_c(p); 0], and Eq. (3) acts on
+    nu_r, which (like the attitude) never depends on the position p. So nu_r and the attitude
+    evolve exactly as in still water, and p(t) = p_still(t) + D(t) with D' = V_c(p_still + D),
+    D(0) = 0. A current uniform over the period gives D = V_c T exactly. A spatial part is
+    integrated with Heun's rule over the period (second order; a vehicle moves about 1 m in a
+    period against field scales of 10 m: at most 1.0e-3 m a period at the strength of
+    ``disturbance=harsh``, against RK4 with the current at every stage, in
+    ``tests/sim/test_disturbance.py``):
+    D = T/2 [V_c(p_0) + V_c(p_still(T) + T V_c(p_0))].
+
+    Args:
+        start, still_end: (N, 5|3) the pose at the period's start and the still-water pose at its end.
+        uniform: (N, 3|2) the current's uniform part over the period, m/s (3D: with V_z).
+        field: ``None``, or the spatial part: a function of (x, y), each (N,) m, to (V_x, V_y) m/s.
+    """
+    if field is None:
+        return uniform * period
+    dim = uniform.shape[-1]
+
+    def current(position: torch.Tensor) -> torch.Tensor:
+        vx, vy = field(position[:, 0], position[:, 1])
+        return uniform + torch.stack((vx, vy) + ((torch.zeros_like(vx),) if dim == 3 else ()), dim=-1)
+
+    first = current(start[:, :dim])
+    second = current(torch.add(still_end[:, :dim], first, alpha=period))
+    return (first + second) * (0.5 * period)
 
 
 def velocity_limits(params: VehicleParams, dim: int) -> tuple[float, ...]:
@@ -92,7 +117,8 @@ def integrate(
     cfg: IntegrationConfig,
     nu_max: tuple[float, ...] | None = None,
     apply_bounds: bool = True,
-    current_at=None,
+    current: torch.Tensor | None = None,
+    current_field=None,
     force: torch.Tensor | None = None,
 ):
     """Advance the vehicles over one control period with the action held.
@@ -105,8 +131,10 @@ def integrate(
         nu_max: saturation bounds (see ``velocity_limits``); required when
             ``cfg.saturate_velocity`` and ``apply_bounds`` are set.
         apply_bounds: ``False`` integrates the bare equations (used by the accuracy test).
-        current_at: ``None``, or the ocean current as a function of the pose (see ``rk4_step``);
-            ``nu`` is then the velocity relative to the water, and saturation bounds it.
+        current: ``None`` (still water), or the ocean current's uniform part over the period,
+            (N, 3|2) m/s, earth frame; ``nu`` is then the velocity relative to the water, and
+            saturation bounds it. current_field: ``None``, or its spatial part (see
+            ``current_drift``). The current's displacement is added to the still-water motion.
         force: (N, 5|3) the d of Eq. (3), held over the control period; ``None``: d = 0.
 
     Returns:
@@ -116,11 +144,13 @@ def integrate(
     saturation = nu_max if (apply_bounds and cfg.saturate_velocity) else None
     if saturation is None and apply_bounds and cfg.saturate_velocity:
         raise ValueError("integrate needs nu_max when cfg.saturate_velocity is set.")
+    start = eta
     for _ in range(cfg.substeps()):
-        if current_at is None and force is None:
-            eta, nu = step(eta, nu, tau, params, cfg.physics_dt)
-        else:
-            eta, nu = step(eta, nu, tau, params, cfg.physics_dt, current_at, force)
+        eta, nu = step(eta, nu, tau, params, cfg.physics_dt, force)
         if apply_bounds:
             eta, nu = apply_limits(eta, nu, params, cfg, saturation)
+    if current is not None:  # the limits act on nu_r and the attitude only: the drift is added after them
+        drift = current_drift(start, eta, cfg.control_period, current, current_field).unbind(-1)
+        pose = eta.unbind(-1)
+        eta = stack_columns(tuple(p + d for p, d in zip(pose, drift)) + pose[len(drift):])
     return eta, nu

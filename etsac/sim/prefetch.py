@@ -6,10 +6,14 @@ queue therefore holds, for every vehicle, the layout of its *next* episode toget
 episode's first observation, and redraws the used entries in one batch once enough of them are
 used (or at once when a vehicle needs an entry that is not ready). Layouts depend only on a
 vehicle's seed and episode index (``etsac.sim.rng``), so drawing them early changes nothing: the
-results are identical to drawing each one when it is needed.
+results are identical to drawing each one when it is needed. The same holds for everything else
+drawn once per episode (``episode_draws``: the disturbance conditions and the sensor error
+magnitudes, when they are on), which the queue draws in the same batches.
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import torch
 
@@ -23,31 +27,39 @@ class NextEpisodes:
 
     Args:
         cfg: the scenario. keys: (N,) int64 stream keys of the vehicles.
-        first_observation: ``f(ids, scene, episode) -> (state (M, S), flags (M, 2))``, the first
-            state of episode ``episode`` (M,) of vehicles ``ids`` in ``scene``.
+        first_observation: ``f(ids, scene, episode, draws) -> (state (M, S), flags (M, 2))``, the
+            first state of episode ``episode`` (M,) of vehicles ``ids`` in ``scene``.
         batch: redraw once at least this many entries are used.
+        episode_draws: ``g(ids, episode) -> dict`` of what else episode ``episode`` (M,) of
+            vehicles ``ids`` draws at its start: each value an (M, ...) tensor or a dataclass of
+            them (``None``: nothing).
     """
 
-    def __init__(self, cfg: ScenarioConfig, keys: torch.Tensor, first_observation, dtype, batch: int):
+    def __init__(self, cfg: ScenarioConfig, keys: torch.Tensor, first_observation, dtype, batch: int,
+                 episode_draws=None):  # fmt: skip
         self.cfg, self.keys, self.dtype = cfg, keys, dtype
         self.first_observation = first_observation
+        self.episode_draws = episode_draws or (lambda ids, episode: {})
         self.batch = max(1, batch)
         self.for_episode = torch.full_like(keys, -1)  # episode index each entry was drawn for
         self.scene: Scene | None = None
         self.state: torch.Tensor | None = None
         self.flags: torch.Tensor | None = None
+        self.draws: dict = {}
 
-    def take(self, ids: torch.Tensor, episode: torch.Tensor) -> tuple[Scene, torch.Tensor, torch.Tensor]:
-        """Layouts, first states (M, S) and flags (M, 2) of episode ``episode[ids] + 1`` of ``ids``.
+    def take(self, ids: torch.Tensor, episode: torch.Tensor) -> tuple[Scene, torch.Tensor, torch.Tensor, dict]:
+        """Layouts, first states (M, S), flags (M, 2) and ``episode_draws`` of episode
+        ``episode[ids] + 1`` of ``ids``.
 
         ``episode`` is the (N,) episode index of every vehicle before the new episodes start.
         """
         if bool((self.for_episode[ids] != episode[ids] + 1).any()):
             self._refresh(episode, extra=ids)
-        scene = Scene(**{name: value[ids] for name, value in vars(self.scene).items()})
+        scene = rows(self.scene, ids)
         state, flags = self.state[ids], self.flags[ids]
+        draws = {name: rows(value, ids) for name, value in self.draws.items()}
         self.for_episode[ids] = -1  # used
-        return scene, state, flags
+        return scene, state, flags, draws
 
     def refresh_if_due(self, episode: torch.Tensor) -> None:
         """Redraw the used entries when at least ``batch`` of them are used."""
@@ -61,15 +73,33 @@ class NextEpisodes:
         ids = stale.nonzero()[:, 0]
         wanted = episode[ids] + 1
         scene = sample_scenes(self.cfg, self.keys[ids], wanted, self.dtype)
-        state, flags = self.first_observation(ids, scene, wanted)
+        draws = self.episode_draws(ids, wanted)
+        state, flags = self.first_observation(ids, scene, wanted, draws)
         if self.scene is None:  # first use: allocate with the layout of a full draw
             full = torch.arange(self.keys.shape[0], device=self.keys.device)
             if ids.numel() != full.numel():
                 raise RuntimeError("the first refresh must cover every vehicle.")
-            self.scene, self.state, self.flags = scene, state.clone(), flags.clone()
+            self.scene, self.state, self.flags, self.draws = scene, state.clone(), flags.clone(), draws
         else:
-            for name, value in vars(scene).items():
-                getattr(self.scene, name)[ids] = value
+            assign_rows(self.scene, ids, scene)
             self.state[ids] = state
             self.flags[ids] = flags
+            for name, value in draws.items():
+                assign_rows(self.draws[name], ids, value)
         self.for_episode[ids] = wanted
+
+
+def rows(value, ids: torch.Tensor):
+    """Rows ``ids`` of a tensor, or of every tensor of a dataclass (a new one of the same type)."""
+    if isinstance(value, torch.Tensor):
+        return value[ids]
+    return type(value)(**{f.name: getattr(value, f.name)[ids] for f in dataclasses.fields(value)})
+
+
+def assign_rows(target, ids: torch.Tensor, value) -> None:
+    """Write ``value`` into rows ``ids`` of ``target`` (a tensor, or a dataclass of them), in place."""
+    if isinstance(target, torch.Tensor):
+        target[ids] = value
+        return
+    for f in dataclasses.fields(target):
+        getattr(target, f.name)[ids] = getattr(value, f.name)

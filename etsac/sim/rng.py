@@ -6,7 +6,14 @@ makes a batch of N reproduce N single runs with the matching seeds, and it needs
 ``torch.Generator`` per vehicle.
 
 The mixer is a 32-bit integer hash (xor-shift-multiply, in the style of Wang/lowbias32) computed in
-int64 with multipliers below 2**31, so every product stays below 2**63 and no overflow occurs.
+int64 with multipliers below 2**31, so every product stays below 2**63 and no overflow occurs
+(``_mix64``, the reference). On the CPU, outside ``torch.compile``, the same bits are computed on
+int32 lanes that hold the 32 bits in two's complement (``_mix_lanes``): ATen's int32 multiply
+keeps the low 32 bits of the product (vector ``mullo`` instructions) and masking makes each right
+shift a logical one. On int64 the hash needs emulated 64-bit vector multiplies and twice the
+memory traffic; the lanes are about 10x faster on an (N, 12) block, and ``tests/sim/test_rng.py``
+checks them bit for bit against the reference. Compiled graphs and CUDA use the reference: code
+generated from int32 products may rely on signed overflow never happening, and then differs.
 """
 
 from __future__ import annotations
@@ -18,17 +25,59 @@ _MUL_A = 0x7FEB352D
 _MUL_B = 0x5BD1E995
 _GOLDEN = 0x9E3779B9
 _STEP_BIT = 1 << 31
+_SIGN = 1 << 31
 
 
-def mix32(x: torch.Tensor) -> torch.Tensor:
-    """Hash int64 values in [0, 2**32) to int64 values in [0, 2**32), elementwise."""
+def _mix64(x: torch.Tensor) -> torch.Tensor:
+    """The hash on int64 (the reference): x ^= x >> 16; x *= A; x ^= x >> 15; x *= B; x ^= x >> 16, mod 2**32."""
     x = x & _MASK32
     x = x ^ (x >> 16)
     x = (x * _MUL_A) & _MASK32
     x = x ^ (x >> 15)
     x = (x * _MUL_B) & _MASK32
-    x = x ^ (x >> 16)
-    return x
+    return x ^ (x >> 16)
+
+
+def _lanes(x: torch.Tensor) -> torch.Tensor:
+    """The low 32 bits of int64 values as int32 lanes (values >= 2**31 become negative)."""
+    return (((x + _SIGN) & _MASK32) - _SIGN).to(torch.int32)
+
+
+def _mix_lanes(x: torch.Tensor) -> torch.Tensor:
+    """``_mix64`` on int32 lanes (the CPU fast path, bit-identical)."""
+    x = x ^ ((x >> 16) & 0xFFFF)  # the mask makes the arithmetic shift a logical one
+    x = x * _MUL_A  # the low 32 bits of the product
+    x = x ^ ((x >> 15) & 0x1FFFF)
+    x = x * _MUL_B
+    return x ^ ((x >> 16) & 0xFFFF)
+
+
+def _on_lanes(x: torch.Tensor) -> bool:
+    """Whether the int32 lanes compute the hash here: eager, on the CPU."""
+    return x.device.type == "cpu" and not torch.compiler.is_compiling()
+
+
+def mix32(x: torch.Tensor) -> torch.Tensor:
+    """Hash int64 values in [0, 2**32) to int64 values in [0, 2**32), elementwise."""
+    if _on_lanes(x):
+        return _mix_lanes(_lanes(x)).to(torch.int64) & _MASK32
+    return _mix64(x)
+
+
+def _block(row_keys: torch.Tensor, column_keys: torch.Tensor, dtype, by_column: bool) -> torch.Tensor:
+    """Uniforms in [0, 1), (N, M): the top 24 bits of mix32(row_keys[i] ^ column_keys[j]) over
+    2**24 (both int64 in [0, 2**32)); ``by_column``: stored column by column (a transposed (M, N)
+    block, each draw ``u[:, j]`` a contiguous (N,) column), else row by row."""
+    if by_column:
+        rows, columns = row_keys[None, :], column_keys[:, None]
+    else:
+        rows, columns = row_keys[:, None], column_keys[None, :]
+    if _on_lanes(row_keys):
+        bits = _mix_lanes(_lanes(rows) ^ _lanes(columns))
+        u = ((bits >> 8) & 0xFFFFFF).to(dtype) * (1.0 / 16777216.0)
+    else:
+        u = (_mix64(rows ^ columns) >> 8).to(dtype) * (1.0 / 16777216.0)
+    return u.T if by_column else u
 
 
 def stream_keys(seeds: torch.Tensor) -> torch.Tensor:
@@ -51,8 +100,7 @@ def uniform(keys: torch.Tensor, episode: torch.Tensor, counters: torch.Tensor, d
         (N, M) tensor; entry (i, j) depends only on ``keys[i], episode[i], counters[j]``.
     """
     episode_key = mix32(keys ^ mix32(episode + _GOLDEN))  # (N,)
-    bits = mix32(episode_key[:, None] ^ mix32(counters[None, :] * 2 + 1))  # (N, M)
-    return (bits >> 8).to(dtype) * (1.0 / 16777216.0)  # 24 random bits -> [0, 1)
+    return _block(episode_key, mix32(counters * 2 + 1), dtype, by_column=False)  # 24 random bits -> [0, 1)
 
 
 def salted_keys(keys: torch.Tensor, salt: int) -> torch.Tensor:
@@ -76,13 +124,13 @@ def step_uniform(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, 
 
     Entry (i, j) depends only on ``keys[i], episode[i], step[i]`` (int64, (N,)) and the draw index
     ``columns[j]`` (int64, (M,)): a key per vehicle and step is hashed once, and each draw mixes it
-    with its index's own hash (a constant of the M columns).
+    with its index's own hash (a constant of the M columns). The result is stored column by column
+    (a transposed (M, N) block), so each draw ``u[:, j]`` is a contiguous (N,) column.
     """
     # The step's input has bit 31 set, which no counter of ``uniform`` has (counters < 2**30): the
     # hashes of steps and of per-episode counters never coincide (mix32 is a bijection on 32 bits).
     step_key = mix32(mix32(keys ^ mix32(episode + _GOLDEN)) ^ mix32((step * 2 + 1) | _STEP_BIT))  # (N,)
-    bits = mix32(step_key[:, None] ^ mix32(columns * 2 + 1)[None, :])
-    return (bits >> 8).to(dtype) * (1.0 / 16777216.0)
+    return _block(step_key, mix32(columns * 2 + 1), dtype, by_column=True)
 
 
 def normal_pair(u1: torch.Tensor, u2: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

@@ -120,13 +120,15 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     out = {"reach": size[:, index["range_scale"]]}
     if not columns:
         return out
-    u = rng.step_uniform(keys, episode, step, _column_tensor(tuple(columns), keys.device), dtype)
-    for k, j in enumerate(pairs):
-        for name, normal in zip(_NORMAL_PAIRS[j], rng.normal_pair(u[:, 2 * k], u[:, 2 * k + 1])):
-            if name in normals:
-                out[name] = size[:, index[normals[name]]] * normal.clamp(-CLIP, CLIP)
+    u = rng.step_uniform(keys, episode, step, _columns(tuple(columns), keys.device), dtype).T  # (C, M) rows
+    if pairs:  # every pair at once: (P, M) blocks of the first and the second halves
+        halves = rng.normal_pair(u[0 : 2 * len(pairs) : 2], u[1 : 2 * len(pairs) : 2])
+        for half, names in zip(halves, zip(*(_NORMAL_PAIRS[j] for j in pairs))):
+            scale = size.T[_columns(tuple(index[normals.get(name, "range_noise_std")] for name in names), keys.device)]
+            scaled = scale * half.clamp(-CLIP, CLIP)  # (P, M)
+            out.update((name, row) for name, row in zip(names, scaled) if name in normals)
     for k, name in enumerate(uniforms):
-        out[name] = u[:, 2 * len(pairs) + k]
+        out[name] = u[2 * len(pairs) + k]
     for name in ("miss", "miss2"):
         if name in out:
             out[name] = out[name] < size[:, index["miss_probability"]]
@@ -140,9 +142,16 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     return out
 
 
+def _columns(columns: tuple[int, ...], device: torch.device) -> torch.Tensor:
+    """Indices as an int64 tensor on ``device``: built once per set when eager (no host copy per
+    step), in the graph when compiled (``torch.compile`` does not trace through a cache)."""
+    if torch.compiler.is_compiling():
+        return torch.tensor(columns, dtype=torch.int64, device=device)
+    return _cached_columns(columns, device)
+
+
 @functools.lru_cache(maxsize=64)
-def _column_tensor(columns: tuple[int, ...], device: torch.device) -> torch.Tensor:
-    """The draw columns as an int64 tensor on ``device``, built once (no host copy per step)."""
+def _cached_columns(columns: tuple[int, ...], device: torch.device) -> torch.Tensor:
     return torch.tensor(columns, dtype=torch.int64, device=device)
 
 

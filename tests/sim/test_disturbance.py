@@ -55,10 +55,74 @@ def test_a_passive_vehicle_at_rest_in_the_water_drifts_with_the_current(dim):
     tau = torch.zeros(1, 3 if dim == 3 else 2, dtype=torch.float64)
     cfg = IntegrationConfig(control_period=2.0, physics_dt=0.1)
     eta_after, nu_after = integrate(eta, nu, tau, TABLE2, cfg, velocity_limits(TABLE2, 3 if dim == 3 else 2),
-                                    current_at=lambda pose: current)  # fmt: skip
+                                    current=current)  # fmt: skip
     torch.testing.assert_close(eta_after[:, :dim], eta[:, :dim] + 2.0 * current, rtol=0, atol=1e-12)
     torch.testing.assert_close(eta_after[:, dim:], eta[:, dim:])  # attitude unchanged
     assert torch.equal(nu_after, torch.zeros_like(nu))  # at rest relative to the water
+
+
+def _stagewise_reference(eta, nu, tau, current_at, period, steps):
+    """Eq. (1)-(3) with the current felt at every stage: classical RK4 of ``derivatives(current=...)``
+    with ``steps`` steps over the period, float64, no limits (the reference for the drift)."""
+    h = period / steps
+    for _ in range(steps):
+        def f(pose, velocity):
+            return derivatives(pose, velocity, tau, TABLE2, current=current_at(pose))
+
+        k1 = f(eta, nu)
+        k2 = f(eta + 0.5 * h * k1[0], nu + 0.5 * h * k1[1])
+        k3 = f(eta + 0.5 * h * k2[0], nu + 0.5 * h * k2[1])
+        k4 = f(eta + h * k3[0], nu + h * k3[1])
+        eta = eta + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        nu = nu + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+    return eta, nu
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("field", [None, CurrentField.shear, CurrentField.vortex])
+def test_the_current_drift_matches_eq1_3_with_the_current_at_every_stage(dim, field):
+    """The integrator adds the current's displacement to the still-water motion (exact for a
+    uniform current, Heun's rule for a spatial field). Against RK4 of the full equations with the
+    current at every stage and 100 steps a period: float rounding for a uniform current, under
+    2e-3 m a period (5e-4 to 1.0e-3 m measured) for the fields at harsh strength (1 m/s plus a 50 m^2/s vortex or a 0.04 1/s
+    shear), for 500 vehicles at random poses, velocities and forces all over the area."""
+    g = torch.Generator().manual_seed(4)
+    n, period = 500, 0.5
+    dofs = 5 if dim == 3 else 3
+    area = (50.0, 50.0, 30.0) if dim == 3 else (50.0, 50.0)
+    eta = torch.rand(n, dofs, generator=g, dtype=torch.float64)
+    eta[:, :dim] *= torch.tensor(area, dtype=torch.float64)
+    eta[:, dim:] = (eta[:, dim:] - 0.5) * (torch.tensor([1.0, 6.0] if dim == 3 else [6.0], dtype=torch.float64))
+    nu = (torch.rand(n, dofs, generator=g, dtype=torch.float64) - 0.5) * 2.0
+    tau = (torch.rand(n, (dofs + 1) // 2, generator=g, dtype=torch.float64) * 2 - 1) * 10.0
+    uniform = torch.tensor([0.6, -0.8, 0.1][:dim], dtype=torch.float64).expand(n, dim)
+    rate, gamma = torch.full((n,), 0.04, dtype=torch.float64), torch.full((n,), 50.0, dtype=torch.float64)
+
+    def spatial(x, y):
+        return field_current(x, y, field, rate, gamma, 10.0, area[:2])
+
+    def current_at(pose):
+        if field is None:
+            return uniform
+        vx, vy = spatial(pose[:, 0], pose[:, 1])
+        return uniform + torch.stack((vx, vy) + ((torch.zeros_like(vx),) if dim == 3 else ()), dim=-1)
+
+    cfg = IntegrationConfig(control_period=period, physics_dt=0.1)
+    eta_after, nu_after = integrate(eta, nu, tau, TABLE2, cfg, apply_bounds=False, current=uniform,
+                                    current_field=None if field is None else spatial)  # fmt: skip
+    still, nu_still = integrate(eta, nu, tau, TABLE2, cfg, apply_bounds=False)
+    assert torch.equal(eta_after[:, dim:], still[:, dim:]) and torch.equal(nu_after, nu_still)  # attitude, nu_r
+    # the drift (what the current adds to the position), against the reference's
+    eta_ref, nu_ref = _stagewise_reference(eta, nu, tau, current_at, period, 100)
+    still_ref, nu_still_ref = _stagewise_reference(eta, nu, tau, lambda pose: torch.zeros_like(uniform), period, 100)
+    assert torch.equal(nu_ref, nu_still_ref)  # in the full equations too, the current does not enter nu_r
+    drift, drift_ref = eta_after[:, :dim] - still[:, :dim], eta_ref[:, :dim] - still_ref[:, :dim]
+    error = float((drift - drift_ref).norm(dim=-1).max())
+    if field is None:
+        torch.testing.assert_close(drift, period * uniform, rtol=0, atol=1e-12)  # exact
+        assert error < 1e-9
+    else:
+        assert 1e-9 < error < 2e-3, error  # Heun's rule: small (5e-4 to 1.0e-3 m measured), not exact
 
 
 def test_holding_position_over_ground_the_drag_is_eq3_on_the_relative_velocity():
@@ -171,7 +235,7 @@ def test_disturbance_force_is_bounded_by_amplitude_and_three_sigma():
     env.reset()
     for step in range(1, 6):
         env.step_count.fill_(step)
-        _, force = env._water(env.step_count)
+        _, _, force = env._water(env.step_count)
         bound = torch.tensor([5.0, 4.0, 3.0, 2.0, 1.0]) + 3.0
         assert bool((force.abs() <= bound + 1e-5).all())
     assert float(force.abs().max()) > 1.0  # not all zero

@@ -7,6 +7,33 @@ import torch
 from etsac.sim import rng
 
 
+def _mix32_int64(x: torch.Tensor) -> torch.Tensor:
+    """The hash as first written, on int64 with explicit masks: the reference for the int32 lanes."""
+    x = x & 0xFFFFFFFF
+    x = x ^ (x >> 16)
+    x = (x * 0x7FEB352D) & 0xFFFFFFFF
+    x = x ^ (x >> 15)
+    x = (x * 0x5BD1E995) & 0xFFFFFFFF
+    return x ^ (x >> 16)
+
+
+def test_the_int32_lane_hash_is_bit_identical_to_the_int64_formula():
+    edges = torch.tensor([0, 1, 2**15, 2**16 - 1, 2**31 - 1, 2**31, 2**31 + 1, 2**32 - 2, 2**32 - 1])
+    values = torch.cat((edges, torch.randint(0, 2**32, (100_003,), generator=torch.Generator().manual_seed(0))))
+    for size in (values.numel(), 7, 1):  # odd sizes run the kernels' scalar tails
+        assert torch.equal(rng.mix32(values[:size]), _mix32_int64(values[:size]))
+    assert torch.equal(rng.mix32(values.view(-1, 1)[:12].expand(12, 5)), _mix32_int64(values[:12]).view(-1, 1).expand(12, 5))
+    # the draws built on it, against the formula of their docstrings
+    keys, episode, step = rng.stream_keys(torch.arange(37)), torch.arange(37) % 4, torch.arange(37) % 9
+    counters = torch.arange(13)
+    episode_key = _mix32_int64(keys ^ _mix32_int64(episode + 0x9E3779B9))
+    bits = _mix32_int64(episode_key[:, None] ^ _mix32_int64(counters * 2 + 1)[None, :])
+    assert torch.equal(rng.uniform(keys, episode, counters), (bits >> 8).to(torch.float32) / 16777216.0)
+    step_key = _mix32_int64(episode_key ^ _mix32_int64((step * 2 + 1) | (1 << 31)))
+    bits = _mix32_int64(step_key[:, None] ^ _mix32_int64(counters * 2 + 1)[None, :])
+    assert torch.equal(rng.step_uniform(keys, episode, step, counters), (bits >> 8).to(torch.float32) / 16777216.0)
+
+
 def test_uniforms_lie_in_unit_interval_and_look_uniform():
     keys = rng.stream_keys(torch.arange(8))
     u = rng.uniform(keys, torch.zeros(8, dtype=torch.int64), torch.arange(4096))
