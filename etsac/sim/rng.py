@@ -8,7 +8,7 @@ makes a batch of N reproduce N single runs with the matching seeds, and it needs
 The mixer is a 32-bit integer hash (xor-shift-multiply, in the style of Wang/lowbias32) computed in
 int64 with multipliers below 2**31, so every product stays below 2**63 and no overflow occurs
 (``_mix64``, the reference). On the CPU, outside ``torch.compile``, the same bits are computed on
-int32 lanes that hold the 32 bits in two's complement (``_mix_lanes``): ATen's int32 multiply
+int32 lanes that hold the 32 bits in two's complement (``_mix_lanes_``): ATen's int32 multiply
 keeps the low 32 bits of the product (vector ``mullo`` instructions) and masking makes each right
 shift a logical one. On int64 the hash needs emulated 64-bit vector multiplies and twice the
 memory traffic; the lanes are about 10x faster on an (N, 12) block, and ``tests/sim/test_rng.py``
@@ -43,13 +43,18 @@ def _lanes(x: torch.Tensor) -> torch.Tensor:
     return (((x + _SIGN) & _MASK32) - _SIGN).to(torch.int32)
 
 
-def _mix_lanes(x: torch.Tensor) -> torch.Tensor:
-    """``_mix64`` on int32 lanes (the CPU fast path, bit-identical)."""
-    x = x ^ ((x >> 16) & 0xFFFF)  # the mask makes the arithmetic shift a logical one
-    x = x * _MUL_A  # the low 32 bits of the product
-    x = x ^ ((x >> 15) & 0x1FFFF)
-    x = x * _MUL_B
-    return x ^ ((x >> 16) & 0xFFFF)
+def _mix_lanes_(x: torch.Tensor) -> torch.Tensor:
+    """``_mix64`` on int32 lanes, in place on ``x`` (the CPU fast path, bit-identical; in place
+    because large eager temporaries cost more than the arithmetic)."""
+    t = x >> 16
+    x ^= t.bitwise_and_(0xFFFF)  # the mask makes the arithmetic shift a logical one
+    x *= _MUL_A  # the low 32 bits of the product
+    t = x >> 15
+    x ^= t.bitwise_and_(0x1FFFF)
+    x *= _MUL_B
+    t = x >> 16
+    x ^= t.bitwise_and_(0xFFFF)
+    return x
 
 
 def _on_lanes(x: torch.Tensor) -> bool:
@@ -60,7 +65,7 @@ def _on_lanes(x: torch.Tensor) -> bool:
 def mix32(x: torch.Tensor) -> torch.Tensor:
     """Hash int64 values in [0, 2**32) to int64 values in [0, 2**32), elementwise."""
     if _on_lanes(x):
-        return _mix_lanes(_lanes(x)).to(torch.int64) & _MASK32
+        return _mix_lanes_(_lanes(x)).to(torch.int64) & _MASK32
     return _mix64(x)
 
 
@@ -73,8 +78,8 @@ def _block(row_keys: torch.Tensor, column_keys: torch.Tensor, dtype, by_column: 
     else:
         rows, columns = row_keys[:, None], column_keys[None, :]
     if _on_lanes(row_keys):
-        bits = _mix_lanes(_lanes(rows) ^ _lanes(columns))
-        u = ((bits >> 8) & 0xFFFFFF).to(dtype) * (1.0 / 16777216.0)
+        bits = _mix_lanes_(_lanes(rows) ^ _lanes(columns))
+        u = (bits >> 8).bitwise_and_(0xFFFFFF).to(dtype).mul_(1.0 / 16777216.0)
     else:
         u = (_mix64(rows ^ columns) >> 8).to(dtype) * (1.0 / 16777216.0)
     return u.T if by_column else u
