@@ -147,11 +147,12 @@ def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episod
 def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, first: int, count: int,
                  dtype=torch.float32) -> torch.Tensor:  # fmt: skip
     """Standard normals (M, count) for step ``step`` (M,) of each vehicle's episode: columns
-    ``first .. first + count - 1`` of that step's draws (pairs of uniforms, both Box-Muller halves)."""
+    ``first .. first + count - 1`` of that step's draws (pairs of uniforms, both Box-Muller halves),
+    stored column by column (each normal ``[:, j]`` a contiguous (M,) column)."""
     pairs = (count + 1) // 2
-    u = rng.step_uniform(keys, episode, step, torch.arange(first, first + 2 * pairs, device=keys.device), dtype)
-    normals = rng.normal_pair(u[:, 0::2], u[:, 1::2])
-    return torch.stack(normals, dim=-1).reshape(u.shape[0], 2 * pairs)[:, :count]
+    u = rng.step_uniform(keys, episode, step, torch.arange(first, first + 2 * pairs, device=keys.device), dtype).T
+    halves = rng.normal_pair(u[0::2], u[1::2])  # (pairs, M) each: draws first, first + 2, ... and their partners
+    return torch.stack(halves, dim=1).reshape(2 * pairs, -1)[:count].T
 
 
 def gauss_markov(deviation: torch.Tensor, std, time_constant: float, dt: float, normal: torch.Tensor) -> torch.Tensor:

@@ -72,12 +72,13 @@ class SensedPose:
 
 def magnitudes(cfg: SensorConfig, keys: torch.Tensor, episode: torch.Tensor, dtype=torch.float32) -> torch.Tensor:
     """Each vehicle's error magnitudes in its episode, (M, 7) in the order of ``SensorConfig.MAGNITUDES``,
-    drawn uniformly from their ranges (``keys`` (M,) sensor stream keys, ``episode`` (M,))."""
+    drawn uniformly from their ranges (``keys`` (M,) sensor stream keys, ``episode`` (M,)); stored
+    column by column, so that each magnitude ``[:, j]`` is a contiguous (M,) column."""
     names = SensorConfig.MAGNITUDES
     u = rng.uniform(keys, episode, torch.arange(len(names), device=keys.device), dtype)
     low = torch.tensor([float(getattr(cfg, n)[0]) for n in names], dtype=dtype, device=keys.device)
     high = torch.tensor([float(getattr(cfg, n)[1]) for n in names], dtype=dtype, device=keys.device)
-    return low + (high - low) * u
+    return (low[:, None] + (high - low)[:, None] * u.T).T  # stored column by column: each magnitude contiguous
 
 
 def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor,
