@@ -10,9 +10,10 @@ int64 with multipliers below 2**31, so every product stays below 2**63 and no ov
 (``_mix64``, the reference). On the CPU, outside ``torch.compile``, the same bits are computed on
 int32 lanes that hold the 32 bits in two's complement (``_mix_lanes_``): ATen's int32 multiply
 keeps the low 32 bits of the product (vector ``mullo`` instructions) and masking makes each right
-shift a logical one. On int64 the hash needs emulated 64-bit vector multiplies and twice the
-memory traffic; the lanes are about 10x faster on an (N, 12) block, and ``tests/sim/test_rng.py``
-checks them bit for bit against the reference. Compiled graphs and CUDA use the reference: code
+shift a logical one. The lanes compute the (N, M) blocks of draws (``_block``), where the int64
+hash needs emulated 64-bit vector multiplies and twice the memory traffic: about 10x faster on an
+(N, 12) block; ``tests/sim/test_rng.py`` checks them bit for bit against the reference. The
+per-key hashes (N,) stay on int64, where the conversions would cost more than they save. Compiled graphs and CUDA use the reference: code
 generated from int32 products may rely on signed overflow never happening, and then differs.
 """
 
@@ -25,7 +26,6 @@ _MUL_A = 0x7FEB352D
 _MUL_B = 0x5BD1E995
 _GOLDEN = 0x9E3779B9
 _STEP_BIT = 1 << 31
-_SIGN = 1 << 31
 
 
 def _mix64(x: torch.Tensor) -> torch.Tensor:
@@ -39,8 +39,9 @@ def _mix64(x: torch.Tensor) -> torch.Tensor:
 
 
 def _lanes(x: torch.Tensor) -> torch.Tensor:
-    """The low 32 bits of int64 values as int32 lanes (values >= 2**31 become negative)."""
-    return (((x + _SIGN) & _MASK32) - _SIGN).to(torch.int32)
+    """The low 32 bits of int64 values as int32 lanes (values >= 2**31 become negative): ATen's
+    int64 -> int32 conversion truncates (checked bit for bit in ``tests/sim/test_rng.py``)."""
+    return x.to(torch.int32)
 
 
 def _mix_lanes_(x: torch.Tensor) -> torch.Tensor:
@@ -63,9 +64,8 @@ def _on_lanes(x: torch.Tensor) -> bool:
 
 
 def mix32(x: torch.Tensor) -> torch.Tensor:
-    """Hash int64 values in [0, 2**32) to int64 values in [0, 2**32), elementwise."""
-    if _on_lanes(x):
-        return _mix_lanes_(_lanes(x)).to(torch.int64) & _MASK32
+    """Hash int64 values in [0, 2**32) to int64 values in [0, 2**32), elementwise (the keys' and
+    counters' hashes; the (N, M) blocks of draws go through ``_block``)."""
     return _mix64(x)
 
 

@@ -20,9 +20,13 @@ def _mix32_int64(x: torch.Tensor) -> torch.Tensor:
 def test_the_int32_lane_hash_is_bit_identical_to_the_int64_formula():
     edges = torch.tensor([0, 1, 2**15, 2**16 - 1, 2**31 - 1, 2**31, 2**31 + 1, 2**32 - 2, 2**32 - 1])
     values = torch.cat((edges, torch.randint(0, 2**32, (100_003,), generator=torch.Generator().manual_seed(0))))
+    def on_lanes(x):
+        return rng._mix_lanes_(rng._lanes(x)).to(torch.int64) & 0xFFFFFFFF
+
     for size in (values.numel(), 7, 1):  # odd sizes run the kernels' scalar tails
         assert torch.equal(rng.mix32(values[:size]), _mix32_int64(values[:size]))
-    assert torch.equal(rng.mix32(values.view(-1, 1)[:12].expand(12, 5)), _mix32_int64(values[:12]).view(-1, 1).expand(12, 5))
+        assert torch.equal(on_lanes(values[:size]), _mix32_int64(values[:size]))
+    assert torch.equal(on_lanes(values.view(-1, 1)[:12].expand(12, 5)), _mix32_int64(values[:12]).view(-1, 1).expand(12, 5))
     # the draws built on it, against the formula of their docstrings
     keys, episode, step = rng.stream_keys(torch.arange(37)), torch.arange(37) % 4, torch.arange(37) % 9
     counters = torch.arange(13)
