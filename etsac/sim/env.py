@@ -287,8 +287,9 @@ class AUVEnv:
         """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
         the control period and observe (compiled if asked)."""
         disturbance, dt = self.cfg.disturbance, self.cfg.integration.control_period
+        normals = self._step_normals(step_count, moving_slots) if self.conditions is not None else {}
         if disturbance.turning_on and moving_slots:  # one normal per slot up to the last moving one
-            turning = self._step_normals(step_count, TURN_COLUMNS, max(moving_slots) + 1)
+            turning = normals["turn"]
         for k in moving_slots:  # only slots that hold a moving obstacle in some vehicle
             velocity = scene.obstacle_velocity[:, k]
             if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step
@@ -303,7 +304,7 @@ class AUVEnv:
         if self.conditions is None or not (disturbance.current_on or disturbance.force_on):
             eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
         else:
-            current, current_field, force = self._water(step_count)
+            current, current_field, force = self._water(step_count, normals)
             eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max,
                                 current=current, current_field=current_field, force=force)  # fmt: skip
         error = self._sensor_error(None, self.episode, step_count)  # imperfect sonar and navigation, or None
@@ -316,9 +317,26 @@ class AUVEnv:
         return eta, nu, obs
 
     # ------------------------------------------------------------ disturbances
-    def _step_normals(self, step_count: torch.Tensor, first: int, count: int) -> torch.Tensor:
-        """(N, count) standard normals of this step from the vehicles' disturbance streams."""
-        return step_normals(self._disturbance_keys, self.episode, step_count, first, count, self.dtype)
+    def _step_normals(self, step_count: torch.Tensor, moving_slots) -> dict[str, torch.Tensor]:
+        """This step's standard normals from the vehicles' disturbance streams, by part: ``current``
+        (N, 2), ``force`` (N, D), ``turn`` (N, last moving slot + 1), only the parts that draw.
+
+        One draw covers every part's columns (``etsac.sim.conditions``: CURRENT_COLUMNS, ...): each
+        part starts at an even column, so its normals are the ones a draw of its own would give.
+        """
+        disturbance, parts = self.cfg.disturbance, {}
+        if disturbance.current_on and disturbance.current_varies:
+            parts["current"] = (CURRENT_COLUMNS, 2)
+        if disturbance.force_on and any(s > 0 for s in disturbance.force.noise_std):
+            parts["force"] = (FORCE_COLUMNS, self._force_amplitude.shape[0])
+        if disturbance.turning_on and moving_slots:
+            parts["turn"] = (TURN_COLUMNS, max(moving_slots) + 1)
+        if not parts:
+            return {}
+        first = min(start for start, _ in parts.values())
+        last = max(start + count for start, count in parts.values())
+        normals = step_normals(self._disturbance_keys, self.episode, step_count, first, last - first, self.dtype)
+        return {name: normals[:, start - first : start - first + count] for name, (start, count) in parts.items()}
 
     def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor,
                       size: torch.Tensor | None = None) -> dict | None:  # fmt: skip
@@ -345,15 +363,16 @@ class AUVEnv:
         c.tau_applied = command.clone()  # a reset rewrites its rows in place; info["tau"] keeps this step's
         return command
 
-    def _water(self, step_count: torch.Tensor):
+    def _water(self, step_count: torch.Tensor, normals: dict):
         """This control period's current: its uniform part (N, 3|2) m/s and its spatial part (a
-        function of x, y), each ``None`` where off, and the d of Eq. (3) (N, 5|3) (or ``None``)."""
+        function of x, y), each ``None`` where off, and the d of Eq. (3) (N, 5|3) (or ``None``);
+        ``normals``: this step's ``_step_normals``."""
         disturbance, c, dt = self.cfg.disturbance, self.conditions, self.cfg.integration.control_period
         current = current_field = force = None
         if disturbance.current_on:
             current_cfg = disturbance.current
             if disturbance.current_varies:  # first-order Gauss-Markov speed and direction
-                normal = self._step_normals(step_count, CURRENT_COLUMNS, 2)
+                normal = normals["current"]
                 c.current_speed_dev = gauss_markov(c.current_speed_dev, current_cfg.speed_std,
                                                    current_cfg.gauss_markov_time, dt, normal[:, 0])  # fmt: skip
                 c.current_direction_dev = gauss_markov(c.current_direction_dev, current_cfg.direction_std,
@@ -368,7 +387,7 @@ class AUVEnv:
         if disturbance.force_on:
             force_cfg = disturbance.force
             if any(s > 0 for s in force_cfg.noise_std):
-                normal = self._step_normals(step_count, FORCE_COLUMNS, self._force_amplitude.shape[0])
+                normal = normals["force"]
                 c.force_noise = gauss_markov(c.force_noise, self._force_noise_std, force_cfg.noise_time, dt, normal)
             start = (step_count - 1).to(self.dtype) * dt  # d is evaluated at the period's start and held
             force = disturbance_force(start, self._force_amplitude, c.force_scale, c.force_frequency, c.force_phase,

@@ -235,7 +235,7 @@ def test_disturbance_force_is_bounded_by_amplitude_and_three_sigma():
     env.reset()
     for step in range(1, 6):
         env.step_count.fill_(step)
-        _, _, force = env._water(env.step_count)
+        _, _, force = env._water(env.step_count, env._step_normals(env.step_count, env._moving_slots))
         bound = torch.tensor([5.0, 4.0, 3.0, 2.0, 1.0]) + 3.0
         assert bool((force.abs() <= bound + 1e-5).all())
     assert float(force.abs().max()) > 1.0  # not all zero
