@@ -61,11 +61,6 @@ class Conditions:
     lag_time: torch.Tensor
     tau_applied: torch.Tensor
 
-    def assign(self, ids: torch.Tensor, rows: "Conditions") -> None:
-        """Write ``rows`` (the conditions of vehicles ``ids``) into this batch, in place."""
-        for f in dataclasses.fields(self):
-            getattr(self, f.name)[ids] = getattr(rows, f.name)
-
     def state_dict(self) -> dict:
         """CPU copies of every tensor, by field name (``Conditions(**...)`` rebuilds it)."""
         return {f.name: getattr(self, f.name).detach().cpu().clone() for f in dataclasses.fields(self)}

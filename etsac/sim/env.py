@@ -46,6 +46,7 @@ from etsac.sim.state import (
     target_distance_scale,
 )
 from etsac.sim.state_names import scenario_state_names
+from etsac.sim.tensors import assign_rows
 from etsac.sim.terminal import Outcome, left_area, terminal_flags
 
 
@@ -205,8 +206,7 @@ class AUVEnv:
         if self.scene is None:
             self.scene = scene
         else:
-            for name, value in vars(scene).items():
-                getattr(self.scene, name)[ids] = value
+            assign_rows(self.scene, ids, scene)
         moving_slots = scene.obstacle_moving.any(dim=0).nonzero()[:, 0].tolist()
         self._moving_slots = sorted(set(self._moving_slots) | set(moving_slots))
         self.eta[ids] = scene.start_eta
@@ -218,7 +218,7 @@ class AUVEnv:
         if draws is None:
             draws = self._episode_draws(ids, self.episode[ids])
         if self.conditions is not None:  # this episode's current, forces, actuator faults
-            self.conditions.assign(ids, draws["conditions"])
+            assign_rows(self.conditions, ids, draws["conditions"])
         if self._sensor_keys is not None:  # this episode's sensor error magnitudes
             self._sensor_magnitudes[ids] = draws["sensor_magnitudes"]
         state, flags = first if first is not None else self._first_observation(ids, scene, self.episode[ids], draws)

@@ -13,13 +13,12 @@ magnitudes, when they are on), which the queue draws in the same batches.
 
 from __future__ import annotations
 
-import dataclasses
-
 import torch
 
 from etsac.sim.config import ScenarioConfig
 from etsac.sim.generator import sample_scenes
 from etsac.sim.scene import Scene
+from etsac.sim.tensors import assign_rows, rows
 
 
 class NextEpisodes:
@@ -88,18 +87,3 @@ class NextEpisodes:
                 assign_rows(self.draws[name], ids, value)
         self.for_episode[ids] = wanted
 
-
-def rows(value, ids: torch.Tensor):
-    """Rows ``ids`` of a tensor, or of every tensor of a dataclass (a new one of the same type)."""
-    if isinstance(value, torch.Tensor):
-        return value[ids]
-    return type(value)(**{f.name: getattr(value, f.name)[ids] for f in dataclasses.fields(value)})
-
-
-def assign_rows(target, ids: torch.Tensor, value) -> None:
-    """Write ``value`` into rows ``ids`` of ``target`` (a tensor, or a dataclass of them), in place."""
-    if isinstance(target, torch.Tensor):
-        target[ids] = value
-        return
-    for f in dataclasses.fields(target):
-        getattr(target, f.name)[ids] = getattr(value, f.name)
