@@ -13,8 +13,9 @@ keeps the low 32 bits of the product (vector ``mullo`` instructions) and masking
 shift a logical one. The lanes compute the (N, M) blocks of draws (``_block``), where the int64
 hash needs emulated 64-bit vector multiplies and twice the memory traffic: about 10x faster on an
 (N, 12) block; ``tests/sim/test_rng.py`` checks them bit for bit against the reference. The
-per-key hashes (N,) stay on int64, where the conversions would cost more than they save. Compiled graphs and CUDA use the reference: code
-generated from int32 products may rely on signed overflow never happening, and then differs.
+per-key hashes (N,) stay on int64, where the conversions would cost more than they save.
+Compiled graphs and CUDA use the reference: code generated from int32 products may rely on signed
+overflow never happening, and then differs.
 """
 
 from __future__ import annotations
