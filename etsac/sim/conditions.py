@@ -4,7 +4,8 @@ disturbance states that evolve during it (Gauss-Markov deviations, the delay lin
 ``draw_conditions`` is a pure function of the vehicles' disturbance stream keys and episode
 indices (``etsac.sim.rng``): vehicle i of a batch gets the conditions it would get alone, and a
 resumed run draws the same. The environment keeps one ``Conditions`` for its N vehicles and
-rewrites the rows of the vehicles that start an episode.
+rewrites the rows of the vehicles that start an episode (one write per dtype: the fields are views
+of packed blocks, ``etsac.sim.tensors.packed``, and the step updates the evolving ones in place).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import torch
 
 from etsac.sim import rng
 from etsac.sim.disturbance_config import CurrentField, DisturbanceConfig
+from etsac.sim.tensors import packed
 
 DISTURBANCE_SALT = 0x5EA  # the disturbance streams: rng.salted_keys(layout keys, DISTURBANCE_SALT)
 
@@ -129,14 +131,14 @@ def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episod
     effectiveness = torch.where(weak_which, effectiveness * _between(u[:, 5], a.weak_input)[:, None], effectiveness)
     tau_scale = _between(u[:, 6], a.tau_max_scale)
     lag_time = _between(u[:, 7], a.lag_time)
-    return Conditions(
+    return packed(Conditions(
         current_speed=speed, current_direction=direction, current_vertical=vertical, shear_rate=shear,
         vortex_circulation=circulation, current_speed_dev=speed_dev, current_direction_dev=direction_dev,
         force_scale=force_scale, force_frequency=frequency, force_phase=phase, force_noise=force_noise,
         delay=delay, delay_line=torch.zeros(m, high + 1, inputs, dtype=dtype, device=device),
         stuck=stuck, stuck_value=stuck_value, effectiveness=effectiveness.contiguous(), tau_scale=tau_scale,
         lag_time=lag_time, tau_applied=torch.zeros(m, inputs, dtype=dtype, device=device),
-    )  # fmt: skip
+    ))  # fmt: skip
 
 
 def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, first: int, count: int,

@@ -60,17 +60,41 @@ def derivatives(
             "derivatives expects eta, nu, tau of widths (5, 5, 3) in 3D or (3, 3, 2) in 2D, "
             f"got ({eta.shape[-1]}, {nu.shape[-1]}, {tau.shape[-1]})."
         )
-    if dim == 5:
-        return _derivatives_3d(eta, nu, tau, p, current, force)
-    return _derivatives_2d(eta, nu, tau, p, current, force)
+    return derivatives_of(eta, nu, forcing(tau, force), p, current)
 
 
-def _derivatives_3d(eta, nu, tau, p: VehicleParams, current=None, force=None):
+def forcing(tau: torch.Tensor, force: torch.Tensor | None = None) -> tuple[torch.Tensor | None, ...]:
+    """The generalised forces on the right-hand side of Eq. (3), one (N,) column per degree of
+    freedom: tau + d, N and N*m, ``None`` where both are 0 (the paper's v, w). Order (u, v, w, q, r)
+    in 3D, (u, v, r) in 2D; ``tau`` (N, 3|2), ``force`` the d of Eq. (3) (N, 5|3) or ``None``.
+
+    It is constant over a control period (the action and d are held), so the integrator computes it
+    once per period instead of at every stage.
+    """
+    inputs = tau.unbind(-1)
+    columns = (inputs[0], None, None, inputs[1], inputs[2]) if len(inputs) == 3 else (inputs[0], None, inputs[1])
+    if force is None:
+        return columns
+    return tuple(d if t is None else t + d for t, d in zip(columns, force.unbind(-1)))
+
+
+def _plus(x: torch.Tensor, f: torch.Tensor | None) -> torch.Tensor:
+    return x if f is None else x + f
+
+
+def derivatives_of(eta: torch.Tensor, nu: torch.Tensor, generalised: tuple, params: VehicleParams | None = None,
+                   current: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:  # fmt: skip
+    """``derivatives`` with the generalised forces already formed (``forcing(tau, force)``)."""
+    p = TABLE2 if params is None else params
+    if eta.shape[-1] == 5:
+        return _derivatives_3d(eta, nu, generalised, p, current)
+    return _derivatives_2d(eta, nu, generalised, p, current)
+
+
+def _derivatives_3d(eta, nu, generalised, p: VehicleParams, current=None):
     theta, psi = eta[..., 3], eta[..., 4]
     u, v, w, q, r = nu.unbind(-1)
-    tau_u, tau_q, tau_r = tau.unbind(-1)
-    if force is not None:  # Eq. (3)'s d terms
-        d_u, d_v, d_w, d_q, d_r = force.unbind(-1)
+    f_u, f_v, f_w, f_q, f_r = generalised  # tau + d per degree of freedom (None: 0)
     ct, st = torch.cos(theta), torch.sin(theta)
     cp, sp = torch.cos(psi), torch.sin(psi)
     # Eq. (1)-(2): eta_dot = T(theta, psi) nu
@@ -81,30 +105,21 @@ def _derivatives_3d(eta, nu, tau, p: VehicleParams, current=None, force=None):
         x_dot, y_dot, z_dot = x_dot + current[..., 0], y_dot + current[..., 1], z_dot + current[..., 2]
     theta_dot = q
     psi_dot = r / ct
-    # Eq. (3), d = 0 unless a force is given
-    if force is None:
-        u_dot = (p.m22 * v * r - p.m33 * w * q - _damping(u, p.f_u) + tau_u) / p.m11
-        v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
-        w_dot = (p.m11 * u * q - _damping(w, p.f_w)) / p.m33
-        q_dot = (
-            (p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + tau_q
-        ) / p.m55
-        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
-    else:
-        u_dot = (p.m22 * v * r - p.m33 * w * q - _damping(u, p.f_u) + tau_u + d_u) / p.m11
-        v_dot = (-p.m11 * u * r - _damping(v, p.f_v) + d_v) / p.m22
-        w_dot = (p.m11 * u * q - _damping(w, p.f_w) + d_w) / p.m33
-        q_dot = ((p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + tau_q + d_q) / p.m55
-        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r + d_r) / p.m66
+    # Eq. (3): M nu_dot = -C(nu) nu - D(nu) nu - g(eta) + tau + d
+    u_dot = (p.m22 * v * r - p.m33 * w * q - _damping(u, p.f_u) + f_u) / p.m11
+    v_dot = _plus(-p.m11 * u * r - _damping(v, p.f_v), f_v) / p.m22
+    w_dot = _plus(p.m11 * u * q - _damping(w, p.f_w), f_w) / p.m33
+    q_dot = ((p.m33 - p.m11) * u * w - _damping(q, p.f_q) - p.rho_g_nabla_gml * st + f_q) / p.m55
+    r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + f_r) / p.m66
     eta_dot = stack_columns((x_dot, y_dot, z_dot, theta_dot, psi_dot))
     nu_dot = stack_columns((u_dot, v_dot, w_dot, q_dot, r_dot))
     return eta_dot, nu_dot
 
 
-def _derivatives_2d(eta, nu, tau, p: VehicleParams, current=None, force=None):
+def _derivatives_2d(eta, nu, generalised, p: VehicleParams, current=None):
     psi = eta[..., 2]
     u, v, r = nu.unbind(-1)
-    tau_u, tau_r = tau.unbind(-1)
+    f_u, f_v, f_r = generalised  # tau + d per degree of freedom (None: 0)
     cp, sp = torch.cos(psi), torch.sin(psi)
     # Eq. (1)-(2) with theta = 0, w = 0
     x_dot = cp * u - sp * v
@@ -112,16 +127,10 @@ def _derivatives_2d(eta, nu, tau, p: VehicleParams, current=None, force=None):
     if current is not None:  # motion over ground: eta_dot = J(psi) nu_r + [V_c; 0]
         x_dot, y_dot = x_dot + current[..., 0], y_dot + current[..., 1]
     psi_dot = r
-    # Eq. (3) with w = q = 0, d = 0 unless a force is given
-    if force is None:
-        u_dot = (p.m22 * v * r - _damping(u, p.f_u) + tau_u) / p.m11
-        v_dot = (-p.m11 * u * r - _damping(v, p.f_v)) / p.m22
-        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r) / p.m66
-    else:
-        d_u, d_v, d_r = force.unbind(-1)
-        u_dot = (p.m22 * v * r - _damping(u, p.f_u) + tau_u + d_u) / p.m11
-        v_dot = (-p.m11 * u * r - _damping(v, p.f_v) + d_v) / p.m22
-        r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + tau_r + d_r) / p.m66
+    # Eq. (3) with w = q = 0: M nu_dot = -C(nu) nu - D(nu) nu + tau + d
+    u_dot = (p.m22 * v * r - _damping(u, p.f_u) + f_u) / p.m11
+    v_dot = _plus(-p.m11 * u * r - _damping(v, p.f_v), f_v) / p.m22
+    r_dot = ((p.m11 - p.m22) * u * v - _damping(r, p.f_r) + f_r) / p.m66
     eta_dot = stack_columns((x_dot, y_dot, psi_dot))
     nu_dot = stack_columns((u_dot, v_dot, r_dot))
     return eta_dot, nu_dot

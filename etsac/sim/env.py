@@ -46,7 +46,7 @@ from etsac.sim.state import (
     target_distance_scale,
 )
 from etsac.sim.state_names import scenario_state_names
-from etsac.sim.tensors import assign_rows
+from etsac.sim.tensors import assign_rows, packed
 from etsac.sim.terminal import Outcome, left_area, terminal_flags
 
 
@@ -356,11 +356,12 @@ class AUVEnv:
     def _actuate(self, action: torch.Tensor) -> torch.Tensor:
         """The force and torques (N, A) the actuators deliver for the commanded ``action`` (N, A)."""
         c = self.conditions
-        c.delay_line, delayed = delay_line(c.delay_line, action, c.delay)  # the action of k periods ago
+        line, delayed = delay_line(c.delay_line, action, c.delay)  # the action of k periods ago
+        c.delay_line.copy_(line)  # the conditions are packed (etsac.sim.tensors.packed): written in place
         command = faulty_input(delayed, c.stuck, c.stuck_value, c.effectiveness, c.tau_scale) * self._tau_max
         if self.cfg.disturbance.actuator.lag_time[1] > 0:
             command = lagged(c.tau_applied, command, c.lag_time, self.cfg.integration.control_period)
-        c.tau_applied = command.clone()  # a reset rewrites its rows in place; info["tau"] keeps this step's
+        c.tau_applied.copy_(command)  # a reset rewrites its rows in place; info["tau"] keeps this step's
         return command
 
     def _water(self, step_count: torch.Tensor, normals: dict):
@@ -373,10 +374,10 @@ class AUVEnv:
             current_cfg = disturbance.current
             if disturbance.current_varies:  # first-order Gauss-Markov speed and direction
                 normal = normals["current"]
-                c.current_speed_dev = gauss_markov(c.current_speed_dev, current_cfg.speed_std,
-                                                   current_cfg.gauss_markov_time, dt, normal[:, 0])  # fmt: skip
-                c.current_direction_dev = gauss_markov(c.current_direction_dev, current_cfg.direction_std,
-                                                       current_cfg.gauss_markov_time, dt, normal[:, 1])  # fmt: skip
+                c.current_speed_dev.copy_(gauss_markov(c.current_speed_dev, current_cfg.speed_std,
+                                                       current_cfg.gauss_markov_time, dt, normal[:, 0]))  # fmt: skip
+                c.current_direction_dev.copy_(gauss_markov(c.current_direction_dev, current_cfg.direction_std,
+                                                           current_cfg.gauss_markov_time, dt, normal[:, 1]))  # fmt: skip
             speed = (c.current_speed + c.current_speed_dev).clamp(min=0.0)
             current = uniform_current(speed, c.current_direction + c.current_direction_dev,
                                       c.current_vertical if self.dim == 3 else None)  # fmt: skip
@@ -388,7 +389,7 @@ class AUVEnv:
             force_cfg = disturbance.force
             if any(s > 0 for s in force_cfg.noise_std):
                 normal = normals["force"]
-                c.force_noise = gauss_markov(c.force_noise, self._force_noise_std, force_cfg.noise_time, dt, normal)
+                c.force_noise.copy_(gauss_markov(c.force_noise, self._force_noise_std, force_cfg.noise_time, dt, normal))
             start = (step_count - 1).to(self.dtype) * dt  # d is evaluated at the period's start and held
             force = disturbance_force(start, self._force_amplitude, c.force_scale, c.force_frequency, c.force_phase,
                                       c.force_noise, self._force_noise_std)  # fmt: skip
@@ -447,7 +448,7 @@ class AUVEnv:
         if self.conditions is not None:
             if "conditions" not in saved:
                 raise ValueError("the saved environment has no disturbance conditions, but this scenario has disturbances on.")
-            self.conditions = Conditions(**{name: placed(value) for name, value in saved["conditions"].items()})
+            self.conditions = packed(Conditions(**{name: placed(value) for name, value in saved["conditions"].items()}))
         if self._sensor_keys is not None:  # a pure function of the keys and the episodes now running
             self._sensor_magnitudes = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys, self.episode,
                                                         self.dtype)  # fmt: skip

@@ -22,30 +22,31 @@ import math
 import torch
 
 from etsac.sim.config import IntegrationConfig, Integrator
-from etsac.sim.dynamics import derivatives
+from etsac.sim.dynamics import derivatives_of, forcing
 from etsac.sim.tensors import stack_columns
 from etsac.sim.params import VehicleParams
 
 
-def rk4_step(eta, nu, tau, params: VehicleParams, dt: float, force=None):
-    """One classical Runge-Kutta step of Eq. (1)-(3); shapes as in ``derivatives``; dt in s.
+def rk4_step(eta, nu, generalised, params: VehicleParams, dt: float):
+    """One classical Runge-Kutta step of Eq. (1)-(3); eta, nu as in ``derivatives``; dt in s.
 
-    ``force``: ``None`` (the paper's d = 0) or the d of Eq. (3), held over the step.
+    ``generalised``: the (N,) columns of tau + d (``etsac.sim.dynamics.forcing``), held over the step.
     """
     add = torch.add  # add(x, k, alpha=h) is x + h * k in one pass
-    k1_eta, k1_nu = derivatives(eta, nu, tau, params, force=force)
-    k2_eta, k2_nu = derivatives(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt), tau, params, force=force)
-    k3_eta, k3_nu = derivatives(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt), tau, params, force=force)
-    k4_eta, k4_nu = derivatives(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt), tau, params, force=force)
+    f = generalised
+    k1_eta, k1_nu = derivatives_of(eta, nu, f, params)
+    k2_eta, k2_nu = derivatives_of(add(eta, k1_eta, alpha=0.5 * dt), add(nu, k1_nu, alpha=0.5 * dt), f, params)
+    k3_eta, k3_nu = derivatives_of(add(eta, k2_eta, alpha=0.5 * dt), add(nu, k2_nu, alpha=0.5 * dt), f, params)
+    k4_eta, k4_nu = derivatives_of(add(eta, k3_eta, alpha=dt), add(nu, k3_nu, alpha=dt), f, params)
     # x + dt/6 (k1 + 2 k2 + 2 k3 + k4)
     eta = add(add(eta, add(k1_eta, k4_eta), alpha=dt / 6.0), add(k2_eta, k3_eta), alpha=dt / 3.0)
     nu = add(add(nu, add(k1_nu, k4_nu), alpha=dt / 6.0), add(k2_nu, k3_nu), alpha=dt / 3.0)
     return eta, nu
 
 
-def euler_step(eta, nu, tau, params: VehicleParams, dt: float, force=None):
-    """One explicit Euler step of Eq. (1)-(3); shapes and ``force`` as in ``rk4_step``."""
-    eta_dot, nu_dot = derivatives(eta, nu, tau, params, force=force)
+def euler_step(eta, nu, generalised, params: VehicleParams, dt: float):
+    """One explicit Euler step of Eq. (1)-(3); arguments as in ``rk4_step``."""
+    eta_dot, nu_dot = derivatives_of(eta, nu, generalised, params)
     return torch.add(eta, eta_dot, alpha=dt), torch.add(nu, nu_dot, alpha=dt)
 
 
@@ -145,8 +146,9 @@ def integrate(
     if saturation is None and apply_bounds and cfg.saturate_velocity:
         raise ValueError("integrate needs nu_max when cfg.saturate_velocity is set.")
     start = eta
+    generalised = forcing(tau, force)  # tau + d, held over the period: formed once, not at every stage
     for _ in range(cfg.substeps()):
-        eta, nu = step(eta, nu, tau, params, cfg.physics_dt, force)
+        eta, nu = step(eta, nu, generalised, params, cfg.physics_dt)
         if apply_bounds:
             eta, nu = apply_limits(eta, nu, params, cfg, saturation)
     if current is not None:  # the limits act on nu_r and the attitude only: the drift is added after them
