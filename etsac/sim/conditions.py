@@ -142,12 +142,15 @@ def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episod
 
 
 def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, first: int, count: int,
-                 dtype=torch.float32) -> torch.Tensor:  # fmt: skip
+                 dtype=torch.float32, episode_key: torch.Tensor | None = None,
+                 step_hash: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
     """Standard normals (M, count) for step ``step`` (M,) of each vehicle's episode: columns
     ``first .. first + count - 1`` of that step's draws (pairs of uniforms, both Box-Muller halves),
-    stored column by column (each normal ``[:, j]`` a contiguous (M,) column)."""
+    stored column by column (each normal ``[:, j]`` a contiguous (M,) column). ``episode_key``,
+    ``step_hash``: as in ``rng.step_uniform``."""
     pairs = (count + 1) // 2
-    u = rng.step_uniform(keys, episode, step, torch.arange(first, first + 2 * pairs, device=keys.device), dtype).T
+    columns = torch.arange(first, first + 2 * pairs, device=keys.device)
+    u = rng.step_uniform(keys, episode, step, columns, dtype, episode_key, step_hash).T
     halves = rng.normal_pair(u[0::2], u[1::2])  # (pairs, M) each: draws first, first + 2, ... and their partners
     return torch.stack(halves, dim=1).reshape(2 * pairs, -1)[:count].T
 

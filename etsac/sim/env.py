@@ -113,6 +113,9 @@ class AUVEnv:
         self.conditions: Conditions | None = None
         self._sensor_keys: torch.Tensor | None = None
         if disturbance.active:
+            # What a step's draws hash first: each stream's episode key (renewed at an episode's
+            # start, ``_renew_episode_keys``) and the step's hash, looked up in a table.
+            self._step_hashes = rng.step_hashes(cfg.max_steps + 1, self.device)
             self._disturbance_keys = rng.salted_keys(self._keys, DISTURBANCE_SALT)
             self.conditions = draw_conditions(disturbance, self.dim, self._disturbance_keys,
                                               torch.zeros_like(self.episode), dtype)  # fmt: skip
@@ -124,6 +127,7 @@ class AUVEnv:
         if disturbance.sensors_on:
             self._sensor_keys = rng.salted_keys(self._keys, SENSOR_SALT)
             self._sensor_magnitudes = sensor_magnitudes(disturbance.sensors, self._sensor_keys, self.episode, dtype)
+        self._renew_episode_keys(None)
         self._next = NextEpisodes(cfg, self._keys, self._first_observation, dtype, batch=max(1, num_envs // 8),
                                   episode_draws=self._episode_draws)  # fmt: skip
 
@@ -177,6 +181,18 @@ class AUVEnv:
         self._start_episodes(ids, scene, (state, flags), draws)
         self._next.refresh_if_due(self.episode)
 
+    def _renew_episode_keys(self, ids: torch.Tensor | None) -> None:
+        """The disturbance and sensor streams' keys of the episodes of vehicles ``ids`` (``None``:
+        all) now running (``rng.episode_keys``), kept so that a step does not hash them again."""
+        for stream in ("_disturbance", "_sensor"):
+            keys = getattr(self, stream + "_keys", None)
+            if keys is None:
+                continue
+            if ids is None:
+                setattr(self, stream + "_episode_keys", rng.episode_keys(keys, self.episode))
+            else:
+                getattr(self, stream + "_episode_keys")[ids] = rng.episode_keys(keys[ids], self.episode[ids])
+
     def _episode_draws(self, ids: torch.Tensor, episode: torch.Tensor) -> dict:
         """What episode ``episode`` (M,) of vehicles ``ids`` draws at its start besides its layout:
         ``conditions`` (its current, forces, actuator faults) and ``sensor_magnitudes`` (M, 7), where on."""
@@ -219,6 +235,7 @@ class AUVEnv:
             draws = self._episode_draws(ids, self.episode[ids])
         if self.conditions is not None:  # this episode's current, forces, actuator faults
             assign_rows(self.conditions, ids, draws["conditions"])
+            self._renew_episode_keys(ids)
         if self._sensor_keys is not None:  # this episode's sensor error magnitudes
             self._sensor_magnitudes[ids] = draws["sensor_magnitudes"]
         state, flags = first if first is not None else self._first_observation(ids, scene, self.episode[ids], draws)
@@ -335,7 +352,8 @@ class AUVEnv:
             return {}
         first = min(start for start, _ in parts.values())
         last = max(start + count for start, count in parts.values())
-        normals = step_normals(self._disturbance_keys, self.episode, step_count, first, last - first, self.dtype)
+        normals = step_normals(self._disturbance_keys, self.episode, step_count, first, last - first, self.dtype,
+                               self._disturbance_episode_keys, self._step_hashes[step_count])  # fmt: skip
         return {name: normals[:, start - first : start - first + count] for name, (start, count) in parts.items()}
 
     def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor,
@@ -346,12 +364,13 @@ class AUVEnv:
         if self._sensor_keys is None:
             return None
         errors = self.cfg.disturbance.sensors
-        if ids is None:  # a step: the magnitudes of the running episodes
-            keys, size = self._sensor_keys, self._sensor_magnitudes
+        if ids is None:  # a step: the magnitudes and episode keys of the running episodes
+            keys, size, episode_key = self._sensor_keys, self._sensor_magnitudes, self._sensor_episode_keys
         else:  # a first state, possibly of an episode drawn ahead (etsac.sim.prefetch)
-            keys = self._sensor_keys[ids]
+            keys, episode_key = self._sensor_keys[ids], None
             size = sensor_magnitudes(errors, keys, episode, self.dtype) if size is None else size
-        return sensor_errors(errors, self.dim, self.cfg.sensing.second_obstacle, keys, episode, step, size, self.dtype)
+        return sensor_errors(errors, self.dim, self.cfg.sensing.second_obstacle, keys, episode, step, size, self.dtype,
+                             episode_key, self._step_hashes[step])  # fmt: skip
 
     def _actuate(self, action: torch.Tensor) -> torch.Tensor:
         """The force and torques (N, A) the actuators deliver for the commanded ``action`` (N, A)."""
@@ -452,6 +471,7 @@ class AUVEnv:
         if self._sensor_keys is not None:  # a pure function of the keys and the episodes now running
             self._sensor_magnitudes = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys, self.episode,
                                                         self.dtype)  # fmt: skip
+        self._renew_episode_keys(None)  # the same
         return self.state
 
     def _check_action(self, action) -> None:

@@ -105,8 +105,7 @@ def uniform(keys: torch.Tensor, episode: torch.Tensor, counters: torch.Tensor, d
     Returns:
         (N, M) tensor; entry (i, j) depends only on ``keys[i], episode[i], counters[j]``.
     """
-    episode_key = mix32(keys ^ mix32(episode + _GOLDEN))  # (N,)
-    return _block(episode_key, mix32(counters * 2 + 1), dtype, by_column=False)  # 24 random bits -> [0, 1)
+    return _block(episode_keys(keys, episode), mix32(counters * 2 + 1), dtype, by_column=False)  # 24 random bits -> [0, 1)
 
 
 def salted_keys(keys: torch.Tensor, salt: int) -> torch.Tensor:
@@ -124,18 +123,38 @@ def normal_from_uniform(u1: torch.Tensor, u2: torch.Tensor) -> torch.Tensor:
     return radius * torch.cos(2.0 * torch.pi * u2)
 
 
+def episode_keys(keys: torch.Tensor, episode: torch.Tensor) -> torch.Tensor:
+    """The key of each vehicle's episode ``episode`` (N,) in its stream ``keys`` (N,), int64 (N,):
+    what ``uniform`` and ``step_uniform`` hash first (constant over an episode)."""
+    return mix32(keys ^ mix32(episode + _GOLDEN))
+
+
+def step_hashes(count: int, device=None) -> torch.Tensor:
+    """The hash of each step index 0 .. count - 1 that ``step_uniform`` mixes into the episode key,
+    (count,) int64: a table, so that a step looks it up instead of hashing its step counters."""
+    return mix32((torch.arange(count, device=device) * 2 + 1) | _STEP_BIT)
+
+
 def step_uniform(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, columns: torch.Tensor,
-                 dtype=torch.float32) -> torch.Tensor:  # fmt: skip
+                 dtype=torch.float32, episode_key: torch.Tensor | None = None,
+                 step_hash: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
     """Uniforms in [0, 1) for draws within an episode, one hash per draw: (N, M).
 
     Entry (i, j) depends only on ``keys[i], episode[i], step[i]`` (int64, (N,)) and the draw index
     ``columns[j]`` (int64, (M,)): a key per vehicle and step is hashed once, and each draw mixes it
     with its index's own hash (a constant of the M columns). The result is stored column by column
     (a transposed (M, N) block), so each draw ``u[:, j]`` is a contiguous (N,) column.
+
+    ``episode_key`` (``episode_keys(keys, episode)``) and ``step_hash`` (``step_hashes(...)[step]``),
+    where the caller keeps them, replace their computation (the same values).
     """
-    # The step's input has bit 31 set, which no counter of ``uniform`` has (counters < 2**30): the
-    # hashes of steps and of per-episode counters never coincide (mix32 is a bijection on 32 bits).
-    step_key = mix32(mix32(keys ^ mix32(episode + _GOLDEN)) ^ mix32((step * 2 + 1) | _STEP_BIT))  # (N,)
+    if episode_key is None:
+        episode_key = episode_keys(keys, episode)
+    if step_hash is None:
+        # The step's input has bit 31 set, which no counter of ``uniform`` has (counters < 2**30): the
+        # hashes of steps and of per-episode counters never coincide (mix32 is a bijection on 32 bits).
+        step_hash = mix32((step * 2 + 1) | _STEP_BIT)
+    step_key = mix32(episode_key ^ step_hash)  # (N,)
     return _block(step_key, mix32(columns * 2 + 1), dtype, by_column=True)
 
 

@@ -82,14 +82,15 @@ def magnitudes(cfg: SensorConfig, keys: torch.Tensor, episode: torch.Tensor, dty
 
 
 def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor,
-           size: torch.Tensor, dtype=torch.float32) -> dict[str, torch.Tensor]:  # fmt: skip
+           size: torch.Tensor, dtype=torch.float32, episode_key: torch.Tensor | None = None,
+           step_hash: torch.Tensor | None = None) -> dict[str, torch.Tensor]:  # fmt: skip
     """What the sensors of M vehicles get wrong at this step, by name (only the errors that are on).
 
     Args:
         keys: (M,) int64 sensor stream keys (``rng.salted_keys(keys, SENSOR_SALT)``). episode: (M,)
             int64 episode index. step: (M,) int64 step within the episode (0: the first state).
         second: the second obstacle is reported (``sensing.second_obstacle``).
-        size: (M, 7) the episode's ``magnitudes``.
+        size: (M, 7) the episode's ``magnitudes``. episode_key, step_hash: as in ``rng.step_uniform``.
 
     Returns:
         ``reach`` (M,) the detection range factor of the episode (times rho_max), and where on:
@@ -121,7 +122,8 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     out = {"reach": size[:, index["range_scale"]]}
     if not columns:
         return out
-    u = rng.step_uniform(keys, episode, step, _columns(tuple(columns), keys.device), dtype).T  # (C, M) rows
+    u = rng.step_uniform(keys, episode, step, _columns(tuple(columns), keys.device), dtype, episode_key,
+                         step_hash).T  # (C, M) rows; fmt: skip
     if pairs:  # every pair at once: (P, M) blocks of the first and the second halves
         halves = rng.normal_pair(u[0 : 2 * len(pairs) : 2], u[1 : 2 * len(pairs) : 2])
         for half, names in zip(halves, zip(*(_NORMAL_PAIRS[j] for j in pairs))):

@@ -85,3 +85,11 @@ def test_a_normal_pair_is_two_independent_standard_normals():
         assert abs(float(x.mean())) < 0.02 and abs(float(x.std()) - 1) < 0.02
     assert abs(float(torch.corrcoef(torch.stack((a, b)))[0, 1])) < 0.02
     assert abs(float((a * a * b * b).mean()) - 1) < 0.05  # E[a^2 b^2] = 1 for independent normals
+
+
+def test_step_uniforms_from_kept_episode_keys_and_the_step_table_are_the_same_draws():
+    keys, episode, step = rng.stream_keys(torch.arange(300)), torch.arange(300) % 5, torch.arange(300) % 41
+    columns = torch.arange(7)
+    kept = rng.step_uniform(keys, episode, step, columns, episode_key=rng.episode_keys(keys, episode),
+                            step_hash=rng.step_hashes(41)[step])  # fmt: skip
+    assert torch.equal(kept, rng.step_uniform(keys, episode, step, columns))
