@@ -1,0 +1,95 @@
+"""ATen calls per env.step, by part of the step: where the eager CPU path spends its kernel launches.
+
+On the eager CPU path at large N every ATen call costs about the same (a pass over N values plus
+its dispatch), so the call count of a step is a good first measure of what a change saves, and it
+does not depend on the machine's load. A ``TorchDispatchMode`` counts the calls that reach ATen;
+each call is charged to the innermost part of the step it runs in.
+
+    python experiments/bench/env_ops.py --scenarios static2d dynamic3d --disturbances none harsh
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+
+import torch
+from torch.utils._python_dispatch import TorchDispatchMode
+
+import etsac.sim.env as env_module
+from etsac.sim import SCENARIOS, make_env
+
+# The parts of a step (functions of etsac.sim.env and methods of AUVEnv) the calls are charged to.
+FUNCTIONS = ("integrate", "observe", "move_obstacles", "turn", "sensed_view")
+METHODS = ("_check_action", "_step_normals", "_actuate", "_water", "_sensor_error", "_start_random_episodes")
+
+
+class _Counter(TorchDispatchMode):
+    def __init__(self):
+        super().__init__()
+        self.calls = collections.Counter()
+        self.parts = ["other"]
+
+    def __torch_dispatch__(self, func, types, args=(), kwargs=None):
+        self.calls[self.parts[-1]] += 1
+        return func(*args, **(kwargs or {}))
+
+    def charged(self, function, part: str):
+        def wrapper(*args, **kwargs):
+            self.parts.append(part)
+            try:
+                return function(*args, **kwargs)
+            finally:
+                self.parts.pop()
+
+        return wrapper
+
+
+def count(scenario: str, disturbance: str, num_envs: int, steps: int) -> collections.Counter:
+    """ATen calls per step (averaged over ``steps`` steps of random actions), by part."""
+    from env_steps import scenario_with  # the same composition of conf/disturbance/ as the timing benchmark
+
+    counter = _Counter()
+    saved = {}
+    for name in FUNCTIONS:
+        saved[(env_module, name)] = getattr(env_module, name)
+        setattr(env_module, name, counter.charged(getattr(env_module, name), name))
+    for name in METHODS:
+        saved[(env_module.AUVEnv, name)] = getattr(env_module.AUVEnv, name)
+        setattr(env_module.AUVEnv, name, counter.charged(getattr(env_module.AUVEnv, name), name))
+    try:
+        env = make_env(scenario_with(scenario, disturbance), num_envs, device="cpu", seed=0)
+        generator = torch.Generator().manual_seed(0)
+        actions = torch.rand(5 + steps, num_envs, env.action_dim, generator=generator) * 2 - 1
+        env.reset()
+        for t in range(5):  # warm-up: the prefetch queue and the caches filled
+            env.step(actions[t])
+        with counter:
+            for t in range(5, 5 + steps):
+                env.step(actions[t])
+    finally:
+        for (owner, name), value in saved.items():
+            setattr(owner, name, value)
+    return collections.Counter({part: calls / steps for part, calls in counter.calls.items()})
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenarios", nargs="+", default=["static2d", "dynamic3d"], choices=SCENARIOS)
+    parser.add_argument("--disturbances", nargs="+", default=["none", "harsh"],
+                        help="named sets of conf/disturbance/ (the first is the reference)")
+    parser.add_argument("--num-envs", type=int, default=1024)
+    parser.add_argument("--steps", type=int, default=10)
+    args = parser.parse_args()
+    for scenario in args.scenarios:
+        reference = None
+        for disturbance in args.disturbances:
+            calls = count(scenario, disturbance, args.num_envs, args.steps)
+            total = sum(calls.values())
+            reference = reference or total
+            parts = ", ".join(f"{part} {value:.0f}" for part, value in calls.most_common())
+            print(f"{scenario:<10} {disturbance:<12} {total:7.0f} calls/step ({total / reference:.2f}x): {parts}")
+
+
+if __name__ == "__main__":
+    main()
