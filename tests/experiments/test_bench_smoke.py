@@ -38,6 +38,15 @@ def test_env_steps_times_disturbance_sets_side_by_side_with_a_ratio():
     assert rows[0][-1] == "1.00" and float(rows[1][-1]) > 0
 
 
+def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
+    out = run("env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "harsh", "--num-envs", "16",
+              "--steps", "2")  # fmt: skip
+    lines = [line for line in out.splitlines() if line.startswith("static2d")]
+    assert len(lines) == 2 and "(1.00x)" in lines[0] and "integrate" in lines[0]
+    assert "_sensor_error" in lines[1] and "_step_normals" in lines[1]
+    assert float(lines[1].split("calls/step (")[1].split("x)")[0]) > 1.0
+
+
 def test_updates_times_every_switch_at_each_batch_size():
     out = run("updates.py", "--rounds", "1", "--updates", "1", "--batch-sizes", "16", "32")
     for variant in ("reference", "fused critic", "fused adam", "fused both"):
