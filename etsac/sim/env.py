@@ -111,7 +111,9 @@ class AUVEnv:
         # is the paper's. On, each vehicle's conditions are drawn at its episode start.
         disturbance = cfg.disturbance
         self.conditions: Conditions | None = None
+        self._disturbance_keys: torch.Tensor | None = None
         self._sensor_keys: torch.Tensor | None = None
+        self._episode_keys: dict[str, torch.Tensor] = {}  # by stream, (N,) int64: _renew_episode_keys
         if disturbance.active:
             # What a step's draws hash first: each stream's episode key (renewed at an episode's
             # start, ``_renew_episode_keys``) and the step's hash, looked up in a table.
@@ -182,16 +184,16 @@ class AUVEnv:
         self._next.refresh_if_due(self.episode)
 
     def _renew_episode_keys(self, ids: torch.Tensor | None) -> None:
-        """The disturbance and sensor streams' keys of the episodes of vehicles ``ids`` (``None``:
-        all) now running (``rng.episode_keys``), kept so that a step does not hash them again."""
-        for stream in ("_disturbance", "_sensor"):
-            keys = getattr(self, stream + "_keys", None)
+        """The disturbance and sensor streams' keys of the episodes now running of vehicles ``ids``
+        (``None``: all), ``rng.episode_keys``: kept, so that a step does not hash them again."""
+        streams = {"disturbance": self._disturbance_keys, "sensor": self._sensor_keys}
+        for name, keys in streams.items():
             if keys is None:
                 continue
             if ids is None:
-                setattr(self, stream + "_episode_keys", rng.episode_keys(keys, self.episode))
+                self._episode_keys[name] = rng.episode_keys(keys, self.episode)
             else:
-                getattr(self, stream + "_episode_keys")[ids] = rng.episode_keys(keys[ids], self.episode[ids])
+                self._episode_keys[name][ids] = rng.episode_keys(keys[ids], self.episode[ids])
 
     def _episode_draws(self, ids: torch.Tensor, episode: torch.Tensor) -> dict:
         """What episode ``episode`` (M,) of vehicles ``ids`` draws at its start besides its layout:
@@ -353,7 +355,7 @@ class AUVEnv:
         first = min(start for start, _ in parts.values())
         last = max(start + count for start, count in parts.values())
         normals = step_normals(self._disturbance_keys, self.episode, step_count, first, last - first, self.dtype,
-                               self._disturbance_episode_keys, self._step_hashes[step_count])  # fmt: skip
+                               self._episode_keys["disturbance"], self._step_hashes[step_count])  # fmt: skip
         return {name: normals[:, start - first : start - first + count] for name, (start, count) in parts.items()}
 
     def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor,
@@ -365,7 +367,7 @@ class AUVEnv:
             return None
         errors = self.cfg.disturbance.sensors
         if ids is None:  # a step: the magnitudes and episode keys of the running episodes
-            keys, size, episode_key = self._sensor_keys, self._sensor_magnitudes, self._sensor_episode_keys
+            keys, size, episode_key = self._sensor_keys, self._sensor_magnitudes, self._episode_keys["sensor"]
         else:  # a first state, possibly of an episode drawn ahead (etsac.sim.prefetch)
             keys, episode_key = self._sensor_keys[ids], None
             size = sensor_magnitudes(errors, keys, episode, self.dtype) if size is None else size
@@ -458,7 +460,7 @@ class AUVEnv:
             kind = self.dtype if value.is_floating_point() else value.dtype
             return value.to(device=self.device, dtype=kind).clone()
 
-        own = ("_sensor_keys", "_sensor_magnitudes")  # follow this environment's config, not the saved one
+        own = ("_sensor_keys", "_sensor_magnitudes", "_step_hashes")  # follow this environment's config, not the saved one
         for name, value in saved["tensors"].items():
             if name not in own:
                 setattr(self, name, placed(value))
