@@ -84,7 +84,8 @@ def _plus(x: torch.Tensor, f: torch.Tensor | None) -> torch.Tensor:
 
 def derivatives_of(eta: torch.Tensor, nu: torch.Tensor, generalised: tuple, params: VehicleParams | None = None,
                    current: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:  # fmt: skip
-    """``derivatives`` with the generalised forces already formed (``forcing(tau, force)``)."""
+    """``derivatives`` with the generalised forces already formed: ``eta``, ``nu`` (N, 5|3) and
+    ``current`` as there, ``generalised`` the 5|3 (N,) columns of ``forcing(tau, force)``, N and N*m."""
     p = TABLE2 if params is None else params
     if eta.shape[-1] == 5:
         return _derivatives_3d(eta, nu, generalised, p, current)
