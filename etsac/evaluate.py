@@ -53,15 +53,17 @@ OPTIONS = POLICY_OPTIONS + [
     Option("device", str, "cpu", "torch device for the environment and the policy"),
     Option("out", str, None, "output folder (default <run dir>/evaluation/, else evaluation/<policy>-<scenario>/)"),
     Option("threads", int, 1, "torch intra-op threads"),
+    Option("safe_distance", float, None, "count unsafe steps and safe successes by this rho_s (m) of Eq. (26) on the recorded "
+           "clearances instead of the scenario's E_r, e.g. 3 (the paper's) for a policy trained with another scenario.sensing.rho_s"),
 ]
 PREFIXES = ("scenario", "apf")
 GRID = "grid"  # grid.scenario.<field>=v1,v2,...: kept as text (etsac.evaluation.robustness reads it)
 SUMMARY = "Evaluate a policy (run dir / checkpoint) or a baseline (policy=apf|random) on seeded episodes."
 
 
-def _summarize(batches, scenario) -> dict:
-    """Concatenate the per-episode metrics of several rollout batches."""
-    parts = [episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period) for b in batches]
+def _summarize(batches, scenario, safe_distance: float | None = None) -> dict:
+    """Concatenate the per-episode metrics of several rollout batches (``safe_distance``: ``episode_metrics``)."""
+    parts = [episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period, safe_distance) for b in batches]
     return {k: torch.cat([p[k].cpu() for p in parts]) for k in parts[0]}
 
 
@@ -96,14 +98,14 @@ def main(argv: list[str]) -> int:
             check_layout(lay, scenario.dim, scenario.area_max, scenario.sensing.rho_c, scenario.obstacle_slots)
 
     results, rows = [], []
-    seed, batch = values["seed"], values["batch"]
+    seed, batch, safe = values["seed"], values["batch"], values["safe_distance"]
     if episodes:
-        per = _summarize(run_episodes(scenario, source.factory, episodes, seed, None, batch, device), scenario)
+        per = _summarize(run_episodes(scenario, source.factory, episodes, seed, None, batch, device), scenario, safe)
         results.append({"set": "random_layouts", "name": scenario.name, "metrics": summarize(per)})
         rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
     if layouts is not None:
         count = len(layouts) * values["episodes_per_layout"]
-        per = _summarize(run_episodes(scenario, source.factory, count, seed, layouts, batch, device), scenario)
+        per = _summarize(run_episodes(scenario, source.factory, count, seed, layouts, batch, device), scenario, safe)
         names = [layouts[j % len(layouts)].name for j in range(count)]
         for lay in layouts:
             mine = torch.tensor([n == lay.name for n in names])
@@ -127,11 +129,14 @@ def main(argv: list[str]) -> int:
         "layouts": str(layouts_path) if layouts_path else None,
         "episodes_per_layout": values["episodes_per_layout"] if layouts else None,
         "confidence": 0.95,
+        "safe_distance": safe,  # None: unsafe steps are the scenario's E_r
         "deterministic_policy": source.kind == "sac",
         **(source.details or {}),
     }
     print(f"policy: {source.label}   scenario: {scenario.name}   seed: {seed}")
     print(f"disturbance: {scenario.disturbance.describe()}")
+    if safe is not None:
+        print(f"unsafe steps: clearance - rho_c <= {safe:g} m (safe_distance), not the scenario's E_r (rho_s = {scenario.sensing.rho_s:g} m)")
     print(format_table(results))
     paths = write_results(out, meta, results, rows)
     print("wrote " + ", ".join(str(p) for p in paths))
@@ -145,6 +150,9 @@ def _check_counts(values: dict) -> None:
     for name in ("batch", "episodes_per_layout"):
         if values[name] < 1:
             raise UsageError(f"{name} must be at least 1, got {values[name]}.")
+    safe = values.get("safe_distance")
+    if safe is not None and not (safe >= 0 and math.isfinite(safe)):
+        raise UsageError(f"safe_distance must be a distance of at least 0 m, got {safe}.")
 
 
 def _fixed(nested: dict) -> dict:
@@ -184,7 +192,8 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
     print(f"policy: {base.label}   scenario: {base.scenario.name}   seed: {seed}   {len(points)} grid points x {episodes} episodes")
     rows = []
     for i, (point, source) in enumerate(zip(points, sources)):
-        per = _summarize(run_episodes(source.scenario, source.factory, episodes, seed, None, batch, device), source.scenario)
+        per = _summarize(run_episodes(source.scenario, source.factory, episodes, seed, None, batch, device), source.scenario,
+                         values["safe_distance"])  # fmt: skip
         rows.append(robustness.table_row(axes, point, source.label, source.scenario.name, robustness.point_metrics(per)))
         print(f"[{i + 1}/{len(points)}] {robustness.format_row(axes, rows[-1])}")
     meta = {
@@ -202,6 +211,7 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
         "eval_seed_offset": EVAL_SEED_OFFSET,
         "episodes": episodes,
         "confidence": 0.95,
+        "safe_distance": values["safe_distance"],
         "rate_interval": "wilson",
         "mean_interval": "normal approximation",
         "deterministic_policy": base.kind == "sac",
@@ -225,19 +235,22 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     if not runs:
         raise UsageError(f"no training run (a folder with config.yaml and checkpoints/) below '{sweep}'.")
     which = values["which"] if "which" in given else "latest"
-    episodes, seed = values["episodes"], values["seed"]
+    episodes, seed, safe = values["episodes"], values["seed"], values["safe_distance"]
+    _check_counts(values)
     found = []
     for run in runs:
         state = aggregate.run_state(run)
         if state != "finished" and not values["unfinished"]:
             print(f"skipping {run}: {state} (unfinished=true includes it)")
             continue
-        out = run / "evaluation" / f"{which}-{episodes}ep-seed{seed}"  # evaluation_name of run=, which=, ...
+        name = f"{which}-{episodes}ep-seed{seed}" + ("" if safe is None else f"-safe{safe:g}")  # evaluation_name's
+        out = run / "evaluation" / name
         summary_path = out / "summary.json"
         if values["reevaluate"] or not summary_path.is_file():
             print(f"evaluating {run} ({which}.pt, {episodes} episodes)")
             main([f"run={run}", f"which={which}", f"episodes={episodes}", f"seed={seed}", f"out={out}",
-                  f"batch={values['batch']}", f"device={values['device']}", f"threads={values['threads']}"])  # fmt: skip
+                  f"batch={values['batch']}", f"device={values['device']}", f"threads={values['threads']}"]
+                 + ([] if safe is None else [f"safe_distance={safe:g}"]))  # fmt: skip
         else:
             print(f"reusing {summary_path}")
         summary = json.loads(summary_path.read_text())
@@ -253,7 +266,7 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     rows = aggregate.aggregate(records)
     target = Path(values["out"]) if values["out"] else sweep / "aggregate"
     meta = {"command": "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given)),
-            "which": which, "episodes": episodes, "seed": seed, "eval_seed_offset": EVAL_SEED_OFFSET,
+            "which": which, "episodes": episodes, "seed": seed, "eval_seed_offset": EVAL_SEED_OFFSET, "safe_distance": safe,
             "rliable": rows[0]["success_rate"].get("iqm") is not None}  # fmt: skip
     table = aggregate.markdown_table(rows)
     atomic_write_text(target / "aggregate.md", table)
@@ -268,11 +281,12 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
 
 
 def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: Path | None = None,
-                    nested: dict | None = None, grid: list | None = None, disturbance: str | None = None) -> str:  # fmt: skip
+                    nested: dict | None = None, grid: list | None = None, disturbance: str | None = None,
+                    safe_distance: float | None = None) -> str:  # fmt: skip
     """The folder name of an evaluation: what was evaluated, on how many episodes, seed, suite, overrides.
 
     ``latest-1000ep-seed0`` for a run's latest.pt on 1,000 random episodes; a layout suite adds
-    ``-<suite file stem>``, ``disturbance=<set>`` ``-dist-<set>``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``), a
+    ``-<suite file stem>``, ``disturbance=<set>`` ``-dist-<set>``, ``safe_distance=3`` ``-safe3``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``), a
     robustness grid (``robustness.GridAxis`` list) ``-grid-<last part of each field>-g<digest of
     its keys and values>`` (``-grid-rho_max-g1a2b3c4d``).
     """
@@ -284,6 +298,8 @@ def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: 
         parts.append(layouts_path.stem)
     if disturbance is not None:
         parts.append(f"dist-{disturbance}")
+    if safe_distance is not None:
+        parts.append(f"safe{safe_distance:g}")
     overrides = {k: v for k, v in (nested or {}).items() if v}
     if overrides:
         digest = hashlib.sha1(json.dumps(overrides, sort_keys=True, default=str).encode()).hexdigest()[:8]
@@ -310,7 +326,7 @@ def default_out(source, values: dict, nested: dict, episodes: int, layouts_path:
     else:
         base = Path("evaluation") / f"{source.kind}-{source.scenario.name}"
     name = evaluation_name(source, values["which"], episodes, values["seed"], layouts_path, nested, grid,
-                           values.get("disturbance"))  # fmt: skip
+                           values.get("disturbance"), values.get("safe_distance"))  # fmt: skip
     target, n = base / name, 1
     while (target / "summary.json").exists() or (target / "robustness.csv").exists():
         n += 1

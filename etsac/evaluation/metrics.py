@@ -77,13 +77,27 @@ def control_energy(action: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
     return torch.where(valid, per_step, torch.zeros_like(per_step)).sum(dim=0)
 
 
-def episode_metrics(episodes: Episodes, rho_c: float, control_period: float) -> dict[str, torch.Tensor]:
+def unsafe_steps(clearance: torch.Tensor, rho_c: float, rho_s: float) -> torch.Tensor:
+    """Eq. (26)'s unsafe test on recorded clearances: rho - phi_o - rho_c <= rho_s; (T, M) -> (T, M) 0/1.
+
+    ``clearance`` is the nearest obstacle's surface distance rho - phi_o (m) after each step.
+    """
+    return (clearance - rho_c <= rho_s).to(torch.int64)
+
+
+def episode_metrics(
+    episodes: Episodes, rho_c: float, control_period: float, safe_distance: float | None = None
+) -> dict[str, torch.Tensor]:
     """Every per-episode metric of docs/evaluation.md, each an (M,) tensor.
 
     Args:
         episodes: the record of M finished episodes.
         rho_c: collision radius, m (Eq. (17)); clearance is reported to the collision boundary.
         control_period: seconds per environment step.
+        safe_distance: ``None`` to count the unsafe steps by the environment's E_r (the scenario's
+            own rho_s and flag rule); a distance rho_s in m to count them by Eq. (26) on the
+            recorded clearances instead, e.g. the paper's 3 m for a policy trained with another
+            ``sensing.rho_s``.
 
     Returns:
         dict with ``return``, ``length`` (steps), ``outcome``, ``min_clearance`` (m, min over the
@@ -93,6 +107,7 @@ def episode_metrics(episodes: Episodes, rho_c: float, control_period: float) -> 
     """
     valid, length = episodes.valid, episodes.length
     position = episodes.position
+    e_r = episodes.e_r if safe_distance is None else unsafe_steps(episodes.clearance, rho_c, safe_distance)
     travelled = path_length(position, length)
     straight = straight_line_distance(position[0], episodes.target_center)
     return {
@@ -100,9 +115,9 @@ def episode_metrics(episodes: Episodes, rho_c: float, control_period: float) -> 
         "length": length,
         "outcome": episodes.outcome,
         "min_clearance": masked_min(episodes.clearance, valid) - rho_c,
-        "unsafe_step_fraction": step_fraction(episodes.e_r, valid),
+        "unsafe_step_fraction": step_fraction(e_r, valid),
         "detected_step_fraction": step_fraction(episodes.e_d, valid),
-        "ever_unsafe": ever(episodes.e_r, valid),
+        "ever_unsafe": ever(e_r, valid),
         "ever_detected": ever(episodes.e_d, valid),
         "path_length": travelled,
         "straight_distance": straight,

@@ -86,6 +86,12 @@ def test_sweep_evaluates_each_run_once_and_aggregates_per_scenario(sweep, capsys
     assert run_cli(main, [f"sweep={sweep}", "episodes=6"]) == 0
     out = capsys.readouterr().out
     assert out.count("reusing") == 4 and "evaluating" not in out
+    # Another safe_distance is another evaluation, in a folder of its own.
+    assert run_cli(main, [f"sweep={sweep}", "episodes=6", "safe_distance=5"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("evaluating") == 4 and "reusing" not in out
+    assert len(list(sweep.glob("*/evaluation/latest-6ep-seed0-safe5/summary.json"))) == 4
+    assert json.loads((sweep / "aggregate" / "aggregate.json").read_text())["safe_distance"] == 5.0
 
 
 def test_rliable_intervals_when_installed(sweep, capsys):

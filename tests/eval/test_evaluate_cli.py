@@ -89,6 +89,23 @@ def test_disturbance_picks_the_conditions_of_the_episodes(run_dir, tmp_path, cap
     assert code == 2 and "unknown disturbance set 'storm'; choose one of" in stderr
 
 
+def test_safe_distance_judges_safety_by_the_clearances(tmp_path, capsys):
+    base = ["policy=apf", "scenario=static2d", "episodes=6", *FAST]
+    code, _, _ = evaluate(base + [f"out={tmp_path / 'own'}"], capsys)
+    assert code == 0
+    code, stdout, _ = evaluate(base + [f"out={tmp_path / 'same'}", "safe_distance=3"], capsys)
+    assert code == 0 and "clearance - rho_c <= 3 m (safe_distance)" in stdout
+    own, same = (json.loads((tmp_path / d / "summary.json").read_text()) for d in ("own", "same"))
+    assert same["safe_distance"] == 3.0 and own["safe_distance"] is None
+    assert same["results"][0]["metrics"] == own["results"][0]["metrics"]  # rho_s = 3 is the scenario's: as E_r
+    code, _, _ = evaluate(base + [f"out={tmp_path / 'wide'}", "safe_distance=6"], capsys)
+    wide = json.loads((tmp_path / "wide" / "summary.json").read_text())["results"][0]["metrics"]
+    rows = read_csv(tmp_path / "wide" / "episodes.csv")
+    expected = sum(r["outcome"] == "success" and float(r["min_clearance"]) > 6 for r in rows)
+    assert code == 0 and wide["safe_success_count"] == expected
+    assert wide["unsafe_step_fraction_mean"] >= own["results"][0]["metrics"]["unsafe_step_fraction_mean"]
+
+
 def test_random_policy_and_apf_gain_override(tmp_path, capsys):
     code, _, _ = evaluate(["policy=random", "scenario=dynamic3d", "episodes=4", "scenario.max_steps=30", "seed=9",
                            f"--out={tmp_path / 'r'}"], capsys)  # fmt: skip
@@ -175,6 +192,7 @@ def test_shipped_suite_by_name(tmp_path, capsys):
         (["policy=random", "scenario=static2d", "apf.repulsion=3"], "only apply to policy=apf"),
         (["policy=apf", "scenario=static2d", "episodes=0"], "nothing to evaluate"),
         (["policy=apf", "scenario=static2d", "scenario.max_steps=0"], "max_steps must be at least 1"),
+        (["policy=apf", "scenario=static2d", "safe_distance=-1"], "safe_distance must be a distance of at least 0 m"),
         ([], "say what to evaluate"),
     ],
 )

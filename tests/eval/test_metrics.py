@@ -16,6 +16,7 @@ from etsac.evaluation.metrics import (
     path_length,
     step_fraction,
     summarize,
+    unsafe_steps,
     wilson_interval,
 )
 from etsac.sim import Outcome
@@ -89,6 +90,20 @@ def test_a_success_without_an_unsafe_step_is_a_safe_success():
     ep.outcome = torch.tensor([int(Outcome.timeout), int(Outcome.collision_static)])  # no success at all
     s = summarize(episode_metrics(ep, RHO_C, PERIOD))
     assert s["safe_success_count"] == 0 and math.isnan(s["safe_share_of_successes"])
+
+
+def test_a_safe_distance_counts_unsafe_steps_from_the_clearances():
+    ep = two_episodes()  # clearances A: 5.0, 2.5, 3.0; B: 0.5, 0.8 (then padding)
+    assert unsafe_steps(ep.clearance, RHO_C, 3.0)[:, 0].tolist() == [0, 1, 1]  # 5 - 1 > 3; 2.5 - 1, 3 - 1 <= 3
+    m = episode_metrics(ep, RHO_C, PERIOD, safe_distance=1.5)  # unsafe when clearance <= 2.5 m
+    assert m["unsafe_step_fraction"].tolist() == pytest.approx([1 / 3, 1.0])
+    assert m["ever_unsafe"].tolist() == [True, True]
+    m = episode_metrics(ep, RHO_C, PERIOD, safe_distance=1.0)  # clearance <= 2 m: A never, B always
+    assert m["unsafe_step_fraction"].tolist() == pytest.approx([0.0, 1.0])
+    s = summarize(m)
+    assert s["safe_success_count"] == 1 and s["safe_share_of_successes"] == 1.0  # though A's E_r was 1
+    ep.clearance[:, 0] = math.inf  # no obstacle: never unsafe
+    assert not episode_metrics(ep, RHO_C, PERIOD, safe_distance=100.0)["ever_unsafe"][0]
 
 
 def test_success_only_metrics_are_nan_without_success_and_clearance_skips_empty_layouts():
