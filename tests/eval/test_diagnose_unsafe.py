@@ -1,0 +1,52 @@
+"""experiments/diagnose_unsafe.py: the safe-path test on hand-built layouts, and a smoke run on an
+untrained policy whose outcomes add up."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose_unsafe.py"
+pytest.importorskip("scipy")
+
+
+def load_script():
+    spec = importlib.util.spec_from_file_location("diagnose_unsafe", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_a_safe_path_exists_unless_unsafe_areas_wall_the_target_off():
+    safe_path_exists = load_script().safe_path_exists
+    start, target = torch.tensor([[5.0, 25.0]] * 3), torch.tensor([[45.0, 25.0]] * 3)
+    # Layout 0: one obstacle on the line, room around it. Layout 1: a wall of touching unsafe
+    # discs across the whole area at x = 25. Layout 2: the same wall with one obstacle missing.
+    wall_y = torch.arange(2.5, 50.0, 5.0)  # ten centres, 5 m apart: unsafe discs of radius 2 + 4 overlap
+    centres = torch.zeros(3, 10, 2)
+    centres[:, :, 0], centres[:, :, 1] = 25.0, wall_y
+    radii = torch.full((3, 10), 2.0)
+    active = torch.ones(3, 10, dtype=torch.bool)
+    active[0, :] = False
+    active[0, 5] = True  # the obstacle at y = 27.5
+    active[2, 5] = False
+    active[2, 4] = False  # a 15 m gap between the centres at 17.5 and 32.5: 3 m outside both unsafe discs
+    found = safe_path_exists(start, target, torch.full((3,), 2.0), centres, radii, active, 4.0, (50.0, 50.0), 0.25)
+    assert found.tolist() == [True, False, True]
+
+
+def test_smoke_run_outcomes_add_up(run_dir):
+    result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--episodes", "16", "--safe-distance", "2"],
+                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    assert "unsafe: clearance - rho_c <= 2 m" in out
+    counts = [int(n) for n in re.findall(r" (\d+)", out.split("outcomes:")[1].splitlines()[0])]
+    assert sum(counts) == 16
+    assert re.search(r"layouts with a safe path \(point vehicle, 0.25 m grid\): \d+\.\d%", out)
