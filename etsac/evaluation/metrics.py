@@ -82,7 +82,7 @@ def unsafe_steps(clearance: torch.Tensor, rho_c: float, rho_s: float) -> torch.T
 
     ``clearance`` is the nearest obstacle's surface distance rho - phi_o (m) after each step.
     """
-    return (clearance - rho_c <= rho_s).to(torch.int64)
+    return (clearance - rho_c <= rho_s).to(torch.int64)  # Eq. (26)
 
 
 def episode_metrics(
