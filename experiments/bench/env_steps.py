@@ -11,7 +11,13 @@ what is measured, as they are in training.
 
 With ``--disturbances`` the named sets of conf/disturbance/ are timed side by side: the timed blocks
 of the sets alternate, so a load that comes and goes hits them alike; the ratio to the first set
-is printed.
+is printed. ``--split`` also prints where a step's time goes: the vehicles' advance (obstacles,
+actuators, integration, sensing, reward: the part ``--compile`` compiles) and the auto-resets
+(taking the prefetched next episodes, and redrawing them in batches), with the number of
+episodes that end per step. A disturbed set ends random-action episodes sooner, so part of its
+extra cost is more resets, not more work per step.
+
+    python experiments/bench/env_steps.py --scenarios static2d --sizes 16384 --disturbances none harsh --split
 """
 
 from __future__ import annotations
@@ -39,10 +45,43 @@ def scenario_with(scenario: str, disturbance: str):
         return train_config(compose("config", overrides=[f"scenario={scenario}", f"disturbance={disturbance}"])).scenario
 
 
+class PartTimer:
+    """Seconds spent in an environment's ``_advance`` and ``_start_random_episodes`` (the auto-resets),
+    and the number of episodes that ended, accumulated while ``on``."""
+
+    def __init__(self, env, device: str):
+        self.on, self.device = False, device
+        self.seconds = {"advance": 0.0, "resets": 0.0}
+        self.ended = 0
+        env._advance = self._timed(env._advance, "advance")
+        reset = self._timed(env._start_random_episodes, "resets")
+
+        def counted(ids):
+            if self.on:
+                self.ended += int(ids.numel())
+            return reset(ids)
+
+        env._start_random_episodes = counted
+
+    def _timed(self, function, part: str):
+        def timed(*args, **kwargs):
+            if not self.on:
+                return function(*args, **kwargs)
+            start = time.perf_counter()
+            result = function(*args, **kwargs)
+            if self.device.startswith("cuda"):
+                torch.cuda.synchronize()
+            self.seconds[part] += time.perf_counter() - start
+            return result
+
+        return timed
+
+
 def time_steps(scenario, num_envs: int, device: str, steps: int, repeats: int, compile: bool = False,
-               disturbances=("none",)) -> list[float]:  # fmt: skip
+               disturbances=("none",), split: bool = False):  # fmt: skip
     """Median seconds per env.step over ``repeats`` blocks of ``steps`` steps, one per disturbance set
-    (their blocks alternate)."""
+    (their blocks alternate). With ``split``, also one dict per set: seconds per step in the advance
+    and in the resets, and episodes ended per step (means over the timed blocks)."""
     if compile:
         torch._dynamo.reset()  # a fresh compilation for this configuration (thread count, N)
     envs = [make_env(scenario_with(scenario, d), num_envs, device=device, seed=0, compile=compile) for d in disturbances]
@@ -52,9 +91,12 @@ def time_steps(scenario, num_envs: int, device: str, steps: int, repeats: int, c
         env.reset()
         for t in range(min(steps, 5)):  # warm-up
             env.step(actions[t])
+    timers = [PartTimer(env, device) for env in envs] if split else [None] * len(envs)
     blocks = [[] for _ in envs]
     for _ in range(repeats):
-        for env, times in zip(envs, blocks):
+        for env, times, timer in zip(envs, blocks, timers):
+            if timer is not None:
+                timer.on = True
             if device.startswith("cuda"):
                 torch.cuda.synchronize()
             start = time.perf_counter()
@@ -63,7 +105,15 @@ def time_steps(scenario, num_envs: int, device: str, steps: int, repeats: int, c
             if device.startswith("cuda"):
                 torch.cuda.synchronize()
             times.append((time.perf_counter() - start) / steps)
-    return [statistics.median(times) for times in blocks]
+            if timer is not None:
+                timer.on = False
+    medians = [statistics.median(times) for times in blocks]
+    if not split:
+        return medians
+    timed = steps * repeats
+    parts = [{"advance": t.seconds["advance"] / timed, "resets": t.seconds["resets"] / timed,
+              "ended_per_step": t.ended / timed} for t in timers]  # fmt: skip
+    return medians, parts
 
 
 def main() -> None:
@@ -77,27 +127,38 @@ def main() -> None:
     parser.add_argument("--compile", action="store_true", help="also time the torch.compile fast path")
     parser.add_argument("--disturbances", nargs="+", default=["none"],
                         help="named sets of conf/disturbance/ timed side by side (the first is the reference)")
+    parser.add_argument("--split", action="store_true",
+                        help="also print each set's time in the advance and in the auto-resets, and episodes ended per step")
     parser.add_argument("--json", help="also write the results to this JSON file")
     args = parser.parse_args()
 
     print(f"# {platform.processor() or platform.machine()}, torch {torch.__version__}, device {args.device}")
+    split_header = f" {'advance':>8} {'resets':>7} {'ended/step':>10}" if args.split else ""
     print(f"{'scenario':<10} {'disturbance':<12} {'path':<8} {'threads':>7} {'N':>7} {'ms/step':>9} "
-          f"{'env-steps/s':>13} {'ratio':>6}")
+          f"{'env-steps/s':>13} {'ratio':>6}{split_header}")
     rows = []
     for threads in args.threads:
         torch.set_num_threads(threads)
         for scenario in args.scenarios:
             for n in args.sizes:
                 for compiled in ([False, True] if args.compile else [False]):
-                    medians = time_steps(scenario, n, args.device, args.steps, args.repeats, compiled, args.disturbances)
+                    result = time_steps(scenario, n, args.device, args.steps, args.repeats, compiled, args.disturbances,
+                                        args.split)  # fmt: skip
+                    medians, parts = result if args.split else (result, [None] * len(args.disturbances))
                     path = "compiled" if compiled else "eager"
-                    for disturbance, seconds in zip(args.disturbances, medians):
+                    for disturbance, seconds, part in zip(args.disturbances, medians, parts):
                         rate, ratio = n / seconds, seconds / medians[0]
-                        rows.append({"scenario": scenario, "disturbance": disturbance, "path": path, "threads": threads,
-                                     "num_envs": n, "ms_per_step": seconds * 1e3, "env_steps_per_s": rate,
-                                     "ratio_to_first": ratio, "device": args.device})  # fmt: skip
-                        print(f"{scenario:<10} {disturbance:<12} {path:<8} {threads:>7} {n:>7} {seconds * 1e3:>9.3f} "
-                              f"{rate:>13,.0f} {ratio:>6.2f}", flush=True)
+                        row = {"scenario": scenario, "disturbance": disturbance, "path": path, "threads": threads,
+                               "num_envs": n, "ms_per_step": seconds * 1e3, "env_steps_per_s": rate,
+                               "ratio_to_first": ratio, "device": args.device}  # fmt: skip
+                        line = (f"{scenario:<10} {disturbance:<12} {path:<8} {threads:>7} {n:>7} {seconds * 1e3:>9.3f} "
+                                f"{rate:>13,.0f} {ratio:>6.2f}")  # fmt: skip
+                        if part is not None:
+                            row.update(advance_ms=part["advance"] * 1e3, resets_ms=part["resets"] * 1e3,
+                                       ended_per_step=part["ended_per_step"])  # fmt: skip
+                            line += f" {part['advance'] * 1e3:>8.3f} {part['resets'] * 1e3:>7.3f} {part['ended_per_step']:>10.1f}"
+                        rows.append(row)
+                        print(line, flush=True)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=1)

@@ -38,6 +38,19 @@ def test_env_steps_times_disturbance_sets_side_by_side_with_a_ratio():
     assert rows[0][-1] == "1.00" and float(rows[1][-1]) > 0
 
 
+def test_env_steps_split_parts_add_up_to_at_most_the_step():
+    out = run("env_steps.py", "--scenarios", "static2d", "--sizes", "32", "--steps", "4", "--repeats", "2",
+              "--disturbances", "none", "harsh", "--split")  # fmt: skip
+    header = next(line for line in out.splitlines() if line.startswith("scenario"))
+    assert header.split()[-3:] == ["advance", "resets", "ended/step"]
+    rows = [line.split() for line in out.splitlines() if line.startswith("static2d")]
+    assert [row[1] for row in rows] == ["none", "harsh"]
+    for row in rows:
+        step, advance, resets, ended = (float(row[i]) for i in (5, 8, 9, 10))
+        assert advance > 0 and resets >= 0 and ended >= 0
+        assert advance + resets <= 1.5 * step  # the parts are means, the step a median: near, not equal
+
+
 def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
     out = run("env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "harsh", "--num-envs", "16",
               "--steps", "2")  # fmt: skip
