@@ -11,6 +11,7 @@ of packed blocks, ``etsac.sim.tensors.packed``, and the step updates the evolvin
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 import torch
@@ -26,7 +27,7 @@ _CURRENT, _FORCE, _ACTUATOR = 0, 1024, 2048
 # Per-step draws (``rng.step_uniform``, keyed by the step): the columns of one step.
 CURRENT_COLUMNS = 0  # 0-1: the Gauss-Markov speed and direction of the current
 FORCE_COLUMNS = 2  # 2-7: the Gauss-Markov noise of d, one per degree of freedom (up to 5)
-TURN_COLUMNS = 8  # 8, 9, ...: the heading random walk of each obstacle slot
+TURN_COLUMNS = 8  # 8, 9, ...: the heading random walk of each obstacle slot (drawn for the moving slots' pairs only)
 
 
 @dataclass
@@ -141,18 +142,31 @@ def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episod
     ))  # fmt: skip
 
 
-def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, first: int, count: int,
+def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, pairs: tuple[int, ...],
                  dtype=torch.float32, episode_key: torch.Tensor | None = None,
                  step_hash: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
-    """Standard normals (M, count) for step ``step`` (M,) of each vehicle's episode: columns
-    ``first .. first + count - 1`` of that step's draws (pairs of uniforms, both Box-Muller halves),
-    stored column by column (each normal ``[:, j]`` a contiguous (M,) column). ``episode_key``,
-    ``step_hash``: as in ``rng.step_uniform``."""
-    pairs = (count + 1) // 2
-    columns = torch.arange(first, first + 2 * pairs, device=keys.device)
+    """Standard normals (M, 2 P) for step ``step`` (M,) of each vehicle's episode: for each pair p of
+    ``pairs`` (P of them, increasing), the draws of columns 2p and 2p + 1 of that step (both
+    Box-Muller halves of the uniforms of those columns), stored column by column (each normal
+    ``[:, j]`` a contiguous (M,) column). A column's normal depends only on its pair, so drawing a
+    subset of the pairs gives the same values as drawing them all. ``episode_key``, ``step_hash``:
+    as in ``rng.step_uniform``."""
+    columns = _pair_columns(tuple(pairs), keys.device)
     u = rng.step_uniform(keys, episode, step, columns, dtype, episode_key, step_hash).T
-    halves = rng.normal_pair(u[0::2], u[1::2])  # (pairs, M) each: draws first, first + 2, ... and their partners
-    return torch.stack(halves, dim=1).reshape(2 * pairs, -1)[:count].T
+    halves = rng.normal_pair(u[0::2], u[1::2])  # (P, M) each: columns 2p and 2p + 1
+    return torch.stack(halves, dim=1).reshape(2 * len(pairs), -1).T
+
+
+def _pair_columns(pairs: tuple[int, ...], device) -> torch.Tensor:
+    """The draw columns 2p, 2p + 1 of each pair p, int64 on ``device`` (built once per set when eager)."""
+    if torch.compiler.is_compiling():
+        return torch.tensor([c for p in pairs for c in (2 * p, 2 * p + 1)], dtype=torch.int64, device=device)
+    return _cached_pair_columns(pairs, device)
+
+
+@functools.lru_cache(maxsize=64)
+def _cached_pair_columns(pairs: tuple[int, ...], device) -> torch.Tensor:
+    return torch.tensor([c for p in pairs for c in (2 * p, 2 * p + 1)], dtype=torch.int64, device=device)
 
 
 def gauss_markov(deviation: torch.Tensor, std, time_constant: float, dt: float, normal: torch.Tensor) -> torch.Tensor:

@@ -8,6 +8,8 @@ action.
 
 from __future__ import annotations
 
+import functools
+
 import torch
 
 
@@ -19,6 +21,9 @@ def disturbance_force(time_s: torch.Tensor, amplitude: torch.Tensor, scale: torc
         amplitude: (D,) A_j. scale: (M,) s. frequency, phase: (M, D, F) rad/s and rad.
         noise: (M, D) the Gauss-Markov state g. noise_std: (D,) sigma_j (the clip is 3 sigma_j).
     """
-    waves = torch.sin(frequency * time_s[:, None, None] + phase).mean(dim=-1)  # (M, D)
+    waves = torch.sin(frequency * time_s[:, None, None] + phase)  # (M, D, F)
+    # The mean over the F sinusoids as a sum of F (M, D) slices: a reduction over the last,
+    # strided dimension of the packed (vehicles innermost) layout costs several times more.
+    waves = functools.reduce(torch.add, waves.unbind(-1)) / waves.shape[-1]  # (M, D)
     bound = 3.0 * noise_std
     return scale[:, None] * amplitude * waves + torch.maximum(torch.minimum(noise, bound), -bound)

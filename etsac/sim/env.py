@@ -307,12 +307,12 @@ class AUVEnv:
         the control period and observe (compiled if asked)."""
         disturbance, dt = self.cfg.disturbance, self.cfg.integration.control_period
         normals = self._step_normals(step_count, moving_slots) if self.conditions is not None else {}
-        if disturbance.turning_on and moving_slots:  # one normal per slot up to the last moving one
+        if disturbance.turning_on and moving_slots:  # one normal per moving slot
             turning = normals["turn"]
-        for k in moving_slots:  # only slots that hold a moving obstacle in some vehicle
+        for j, k in enumerate(moving_slots):  # only slots that hold a moving obstacle in some vehicle
             velocity = scene.obstacle_velocity[:, k]
             if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step
-                velocity = turn(velocity, turning[:, k] * (disturbance.obstacles.turn_rate_std * dt**0.5))
+                velocity = turn(velocity, turning[:, j] * (disturbance.obstacles.turn_rate_std * dt**0.5))
             scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
                 scene.obstacle_center[:, k], velocity, scene.obstacle_radius[:, k], self._area, dt,
             )  # fmt: skip
@@ -338,25 +338,35 @@ class AUVEnv:
     # ------------------------------------------------------------ disturbances
     def _step_normals(self, step_count: torch.Tensor, moving_slots) -> dict[str, torch.Tensor]:
         """This step's standard normals from the vehicles' disturbance streams, by part: ``current``
-        (N, 2), ``force`` (N, D), ``turn`` (N, last moving slot + 1), only the parts that draw.
+        (N, 2), ``force`` (N, D), ``turn`` (N, len(moving_slots)) one column per moving slot, only the
+        parts that draw.
 
-        One draw covers every part's columns (``etsac.sim.conditions``: CURRENT_COLUMNS, ...): each
-        part starts at an even column, so its normals are the ones a draw of its own would give.
+        Every part's draws have fixed columns (``etsac.sim.conditions``: CURRENT_COLUMNS, ...), and a
+        column's normal comes from its pair of columns (Box-Muller): one draw covers the pairs that
+        hold a wanted column, and skips the rest (the static slots' turning columns), without
+        changing any value.
         """
         disturbance, parts = self.cfg.disturbance, {}
         if disturbance.current_on and disturbance.current_varies:
-            parts["current"] = (CURRENT_COLUMNS, 2)
+            parts["current"] = [CURRENT_COLUMNS + j for j in range(2)]
         if disturbance.force_on and any(s > 0 for s in disturbance.force.noise_std):
-            parts["force"] = (FORCE_COLUMNS, self._force_amplitude.shape[0])
+            parts["force"] = [FORCE_COLUMNS + j for j in range(self._force_amplitude.shape[0])]
         if disturbance.turning_on and moving_slots:
-            parts["turn"] = (TURN_COLUMNS, max(moving_slots) + 1)
+            parts["turn"] = [TURN_COLUMNS + k for k in moving_slots]
         if not parts:
             return {}
-        first = min(start for start, _ in parts.values())
-        last = max(start + count for start, count in parts.values())
-        normals = step_normals(self._disturbance_keys, self.episode, step_count, first, last - first, self.dtype,
+        pairs = tuple(sorted({column // 2 for columns in parts.values() for column in columns}))
+        normals = step_normals(self._disturbance_keys, self.episode, step_count, pairs, self.dtype,
                                self._episode_keys["disturbance"], self._step_hashes[step_count])  # fmt: skip
-        return {name: normals[:, start - first : start - first + count] for name, (start, count) in parts.items()}
+        row = {2 * p + j: 2 * i + j for i, p in enumerate(pairs) for j in range(2)}  # draw column -> normals column
+        out = {}
+        for name, columns in parts.items():
+            first, count = row[columns[0]], len(columns)
+            if [row[c] for c in columns] == list(range(first, first + count)):
+                out[name] = normals[:, first : first + count]  # a contiguous run: a view
+            else:
+                out[name] = normals[:, [row[c] for c in columns]]
+        return out
 
     def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor,
                       size: torch.Tensor | None = None) -> dict | None:  # fmt: skip

@@ -307,6 +307,35 @@ def test_turning_obstacles_keep_their_speed_and_turn_with_the_set_spread():
     assert abs(float(angle.std()) - sigma * math.sqrt(0.5)) < 0.03
 
 
+def test_step_normals_of_some_pairs_are_those_columns_of_the_full_draw():
+    """The step only draws the pairs of columns it needs (e.g. not the static slots' turning
+    columns): each column's normal must be the one a draw of every pair gives, bit for bit."""
+    from etsac.sim import rng
+    from etsac.sim.conditions import step_normals
+
+    keys = rng.stream_keys(torch.arange(64))
+    episode, step = torch.arange(64) % 5, torch.arange(64) % 7 + 1
+    full = step_normals(keys, episode, step, tuple(range(8)))  # columns 0-15
+    some = step_normals(keys, episode, step, (0, 3, 6))  # columns 0, 1, 6, 7, 12, 13
+    assert full.shape == (64, 16) and some.shape == (64, 6)
+    assert torch.equal(some, full[:, [0, 1, 6, 7, 12, 13]])
+    assert some[:, 2].is_contiguous()  # column by column
+    assert abs(float(full.mean())) < 0.2 and abs(float(full.std()) - 1.0) < 0.1
+
+
+def test_turning_normals_are_drawn_for_the_moving_slots_only():
+    env = make_env("dynamic3d", 8, seed=2, disturbance={"obstacles": {"turn_rate_std": 0.2}})
+    env.reset()
+    slots = tuple(env._moving_slots)
+    assert slots and min(slots) > 0  # the moving obstacles follow the static ones
+    normals = env._step_normals(env.step_count + 1, slots)
+    assert normals["turn"].shape == (8, len(slots))
+    from etsac.sim.conditions import TURN_COLUMNS, step_normals
+
+    every = step_normals(env._disturbance_keys, env.episode, env.step_count + 1, tuple(range((TURN_COLUMNS + max(slots)) // 2 + 1)))
+    assert torch.equal(normals["turn"], every[:, [TURN_COLUMNS + k for k in slots]])
+
+
 @pytest.mark.parametrize("scenario", ["dynamic2d", "static3d"])
 def test_with_every_disturbance_on_a_batch_equals_single_vehicle_runs(scenario):
     dim = 3 if scenario.endswith("3d") else 2
