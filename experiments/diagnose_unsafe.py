@@ -8,6 +8,10 @@ within rho_c + rho_s), looks at its first entry:
 * ``detected before``: the steps in a row just before the entry in which an obstacle was detected
   (E_d = 1, Eq. (16)): 0 means the entry came with the first sight, >= 2 that the policy had
   seen the obstacle for a second (at 0.5 s) and went on;
+* ``entered obstacle in the state before``: the same count for the obstacle whose unsafe area is
+  entered: the steps in a row just before the entry in which it was the nearest obstacle and
+  detected, i.e. the one the paper's state describes (only the nearest is in it). Fewer steps than
+  ``detected before`` mean the policy had been looking at another obstacle;
 * ``speed``: the vehicle's speed over ground over the entering step, m/s;
 * ``depth``: the episode's smallest clearance (surface distance - rho_c), against rho_s: a shallow
   clip lies just below rho_s;
@@ -41,6 +45,19 @@ from etsac.evaluation.metrics import unsafe_steps
 from etsac.evaluation.rollout import run_episodes
 from etsac.policy import load_policy
 from etsac.sim.terminal import Outcome
+
+
+def sightings_before(detected: list[bool], nearest: list[int], first: int) -> tuple[int, int]:
+    """Steps in a row just before step ``first`` (the entry) in which an obstacle was detected, and
+    in which the entered obstacle (``nearest[first]``) was the nearest and detected, from one
+    episode's per-step ``detected`` (E_d) and ``nearest`` obstacle slot."""
+    k = 0
+    while first - 1 - k >= 0 and detected[first - 1 - k]:
+        k += 1
+    j = 0
+    while j < k and nearest[first - 1 - j] == nearest[first]:
+        j += 1
+    return k, j
 
 
 def safe_path_exists(start, target, target_radius, centres, radii, active, unsafe_radius_extra, area, cell):
@@ -95,7 +112,7 @@ def main() -> None:
     print(f"{args.run} ({args.which}.pt), {cfg.name}, {args.episodes} held-out episodes, unsafe: clearance - rho_c <= {rho_s:g} m")
     print("outcomes: " + ", ".join(f"{o.name} {int((outcomes == int(o)).sum())}" for o in Outcome if o != Outcome.running))
 
-    detected_before, speeds, depths, steps_inside, near_target = [], [], [], [], []
+    detected_before, entered_seen, speeds, depths, steps_inside, near_target = [], [], [], [], [], []
     successes = unsafe_successes = 0
     feasible, target_meets, unsafe_flags, success_flags = [], [], [], []
     for ep in batches:
@@ -106,12 +123,15 @@ def main() -> None:
         successes += int(success.sum())
         unsafe_successes += int((success & ever).sum())
         position = ep.position
+        # The nearest obstacle after every step t (surface distance, the true geometry), (T, M): the
+        # one whose terms the paper's state carries when it is detected.
+        surface = (position[1:, :, None, :] - ep.obstacle_center[1:]).norm(dim=-1) - ep.obstacle_radius
+        nearest = surface.masked_fill(~ep.obstacle_active, float("inf")).argmin(dim=-1)
         for m in torch.nonzero(success & ever).flatten().tolist():
             first = int(torch.nonzero(unsafe[:, m])[0])
-            k = 0
-            while first - 1 - k >= 0 and bool(detected[first - 1 - k, m]):
-                k += 1
+            k, j = sightings_before(detected[:, m].tolist(), nearest[:, m].tolist(), first)
             detected_before.append(k)
+            entered_seen.append(j)
             step = position[first + 1, m] - position[first, m]
             speeds.append(float(step.norm()) / cfg.integration.control_period)
             depths.append(float(ep.clearance[: int(ep.length[m]), m].min()) - rho_c)
@@ -135,6 +155,10 @@ def main() -> None:
         print(f"first entry: detected before 0 steps {share(k == 0 for k in detected_before):.1%}, "
               f"1 step {share(k == 1 for k in detected_before):.1%}, 2 steps {share(k == 2 for k in detected_before):.1%}, "
               f">= 3 steps {share(k >= 3 for k in detected_before):.1%} (median {statistics.median(detected_before):g})")  # fmt: skip
+        print(f"first entry: the entered obstacle in the state before 0 steps {share(k == 0 for k in entered_seen):.1%}, "
+              f"1 step {share(k == 1 for k in entered_seen):.1%}, 2 steps {share(k == 2 for k in entered_seen):.1%}, "
+              f">= 3 steps {share(k >= 3 for k in entered_seen):.1%} (median {statistics.median(entered_seen):g}); "
+              f"fewer steps than any obstacle was detected {share(j < k for j, k in zip(entered_seen, detected_before)):.1%}")  # fmt: skip
         q = statistics.quantiles(speeds, n=10)
         print(f"speed over the entering step: median {statistics.median(speeds):.2f} m/s (10%-90%: {q[0]:.2f}-{q[-1]:.2f})")
         q = statistics.quantiles(depths, n=10)

@@ -41,6 +41,17 @@ def test_a_safe_path_exists_unless_unsafe_areas_wall_the_target_off():
     assert found.tolist() == [True, False, True]
 
 
+def test_sightings_count_the_steps_the_entered_obstacle_was_the_one_in_the_state():
+    sightings_before = load_script().sightings_before
+    detected = [False, True, True, True, True, True]
+    # Obstacle 0 was the nearest for steps 1-2, then obstacle 2 (entered at step 5) for steps 3-4.
+    assert sightings_before(detected, [0, 0, 0, 2, 2, 2], 5) == (4, 2)
+    assert sightings_before(detected, [2, 2, 2, 2, 2, 2], 5) == (4, 4)
+    assert sightings_before(detected, [0, 0, 0, 0, 0, 2], 5) == (4, 0)  # it appeared with the entry
+    assert sightings_before([True, False, True, True], [1, 1, 1, 1], 3) == (1, 1)  # a gap ends the run
+    assert sightings_before(detected, [2] * 6, 0) == (0, 0)
+
+
 def test_smoke_run_outcomes_add_up(run_dir):
     result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--episodes", "16", "--safe-distance", "2"],
                             capture_output=True, text=True, timeout=300)  # fmt: skip
@@ -49,4 +60,6 @@ def test_smoke_run_outcomes_add_up(run_dir):
     assert "unsafe: clearance - rho_c <= 2 m" in out
     counts = [int(n) for n in re.findall(r" (\d+)", out.split("outcomes:")[1].splitlines()[0])]
     assert sum(counts) == 16
+    if "first entry:" in out:
+        assert re.search(r"the entered obstacle in the state before 0 steps \d+\.\d%", out)
     assert re.search(r"layouts with a safe path \(point vehicle, 0.25 m grid\): \d+\.\d%", out)
