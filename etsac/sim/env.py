@@ -54,6 +54,15 @@ from etsac.sim.terminal import Outcome, left_area, terminal_flags
 _SAVED_TENSORS = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
 
 
+TURNING_COMPILE_OPTIONS = {"realize_opcount_threshold": 8}  # inductor: store pointwise chains longer than this
+
+
+def compile_options(cfg: ScenarioConfig) -> dict:
+    """Inductor's options for the compiled advance of scenario ``cfg``: ``TURNING_COMPILE_OPTIONS``
+    when moving obstacles turn (``disturbance.obstacles.turn_rate_std`` > 0), else the defaults."""
+    return dict(TURNING_COMPILE_OPTIONS) if cfg.disturbance.turning_on and cfg.layout.num_moving else {}
+
+
 class AUVEnv:
     """N AUVs stepped together. Create with ``etsac.sim.make_env``.
 
@@ -105,8 +114,13 @@ class AUVEnv:
         self._moving_slots: list[int] = []
         self.state: torch.Tensor | None = None
         # The fast path: the same function fused by torch.compile (first step compiles, ~30-60 s
-        # on a CPU). Resets stay eager (their batch size varies).
-        self._advance = torch.compile(self._advance_vehicles, dynamic=False) if compile else self._advance_vehicles
+        # on a CPU). Resets stay eager (their batch size varies). Inductor inlines a pointwise
+        # producer into each of its consumers unless told to store it: with turning obstacles the
+        # turned velocities feed every obstacle slot's geometry, and recomputing them there made the
+        # compiled dynamic3d step 2.4x the one without turning (docs/performance.md), so then chains
+        # of more than 8 operations are stored; without turning that costs 5-20%, so not there.
+        self._advance = (torch.compile(self._advance_vehicles, dynamic=False, options=compile_options(cfg)) if compile
+                         else self._advance_vehicles)  # fmt: skip
         # Beyond the paper (etsac/sim/disturbance_config.py): off, none of this exists and the step
         # is the paper's. On, each vehicle's conditions are drawn at its episode start.
         disturbance = cfg.disturbance

@@ -84,6 +84,10 @@ def time_steps(scenario, num_envs: int, device: str, steps: int, repeats: int, c
     and in the resets, and episodes ended per step (means over the timed blocks)."""
     if compile:
         torch._dynamo.reset()  # a fresh compilation for this configuration (thread count, N)
+        # Each set's environment compiles the same advance function for its own instance (and
+        # once more when its velocities turn column-major): past dynamo's recompile limit it would
+        # silently run the later sets eagerly.
+        torch._dynamo.config.recompile_limit = max(torch._dynamo.config.recompile_limit, 4 * len(disturbances))
     envs = [make_env(scenario_with(scenario, d), num_envs, device=device, seed=0, compile=compile) for d in disturbances]
     generator = torch.Generator(device=device).manual_seed(0)
     actions = torch.rand(steps, num_envs, envs[0].action_dim, generator=generator, device=device) * 2 - 1

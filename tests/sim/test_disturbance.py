@@ -323,6 +323,15 @@ def test_step_normals_of_some_pairs_are_those_columns_of_the_full_draw():
     assert abs(float(full.mean())) < 0.2 and abs(float(full.std()) - 1.0) < 0.1
 
 
+def test_compiled_advance_stores_long_chains_only_where_obstacles_turn():
+    from etsac.sim.env import TURNING_COMPILE_OPTIONS, compile_options
+
+    turning = {"obstacles": {"turn_rate_std": 0.1}}
+    assert compile_options(scenario_config("dynamic3d", disturbance=turning)) == TURNING_COMPILE_OPTIONS
+    assert compile_options(scenario_config("dynamic3d")) == {}
+    assert compile_options(scenario_config("static2d", disturbance=turning)) == {}  # nothing moves
+
+
 def test_turning_normals_are_drawn_for_the_moving_slots_only():
     env = make_env("dynamic3d", 8, seed=2, disturbance={"obstacles": {"turn_rate_std": 0.2}})
     env.reset()
