@@ -117,8 +117,8 @@ class AUVEnv:
         # on a CPU). Resets stay eager (their batch size varies). Inductor inlines a pointwise
         # producer into each of its consumers unless told to store it: with turning obstacles the
         # turned velocities feed every obstacle slot's geometry, and recomputing them there made the
-        # compiled dynamic3d step 2.4x the one without turning (docs/performance.md), so then chains
-        # of more than 8 operations are stored; without turning that costs 5-20%, so not there.
+        # compiled dynamic3d step much slower (docs/performance.md), so then chains of more than 8
+        # operations are stored; without turning that slows the step, so not there.
         self._advance = (torch.compile(self._advance_vehicles, dynamic=False, options=compile_options(cfg)) if compile
                          else self._advance_vehicles)  # fmt: skip
         # Beyond the paper (etsac/sim/disturbance_config.py): off, none of this exists and the step
