@@ -11,14 +11,13 @@ of packed blocks, ``etsac.sim.tensors.packed``, and the step updates the evolvin
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 from dataclasses import dataclass
 import torch
 
 from etsac.sim import rng
 from etsac.sim.disturbance_config import CurrentField, DisturbanceConfig
-from etsac.sim.tensors import packed
+from etsac.sim.tensors import index_tensor, packed
 
 DISTURBANCE_SALT = 0x5EA  # the disturbance streams: rng.salted_keys(layout keys, DISTURBANCE_SALT)
 
@@ -151,22 +150,10 @@ def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, 
     ``[:, j]`` a contiguous (M,) column). A column's normal depends only on its pair, so drawing a
     subset of the pairs gives the same values as drawing them all. ``episode_key``, ``step_hash``:
     as in ``rng.step_uniform``."""
-    columns = _pair_columns(tuple(pairs), keys.device)
+    columns = index_tensor(tuple(c for p in pairs for c in (2 * p, 2 * p + 1)), keys.device)
     u = rng.step_uniform(keys, episode, step, columns, dtype, episode_key, step_hash).T
     halves = rng.normal_pair(u[0::2], u[1::2])  # (P, M) each: columns 2p and 2p + 1
     return torch.stack(halves, dim=1).reshape(2 * len(pairs), -1).T
-
-
-def _pair_columns(pairs: tuple[int, ...], device) -> torch.Tensor:
-    """The draw columns 2p, 2p + 1 of each pair p, int64 on ``device`` (built once per set when eager)."""
-    if torch.compiler.is_compiling():
-        return torch.tensor([c for p in pairs for c in (2 * p, 2 * p + 1)], dtype=torch.int64, device=device)
-    return _cached_pair_columns(pairs, device)
-
-
-@functools.lru_cache(maxsize=64)
-def _cached_pair_columns(pairs: tuple[int, ...], device) -> torch.Tensor:
-    return torch.tensor([c for p in pairs for c in (2 * p, 2 * p + 1)], dtype=torch.int64, device=device)
 
 
 def gauss_markov(deviation: torch.Tensor, std, time_constant: float, dt: float, normal: torch.Tensor) -> torch.Tensor:

@@ -27,7 +27,6 @@ Tensors are (M,) columns unless stated; distances in m, angles in rad.
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 from dataclasses import dataclass
 
@@ -37,6 +36,7 @@ from etsac.sim import rng
 from etsac.sim.disturbance_config import SensorConfig
 from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, relative_geometry
 from etsac.sim.state import obstacle_terms, target_distance_scale
+from etsac.sim.tensors import index_tensor
 
 SENSOR_SALT = 0x5E45  # the sensor streams: rng.salted_keys(layout keys, SENSOR_SALT)
 CLIP = 3.0  # every Gaussian error is clipped to this many standard deviations
@@ -122,12 +122,12 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     out = {"reach": size[:, index["range_scale"]]}
     if not columns:
         return out
-    u = rng.step_uniform(keys, episode, step, _columns(tuple(columns), keys.device), dtype, episode_key,
+    u = rng.step_uniform(keys, episode, step, index_tensor(tuple(columns), keys.device), dtype, episode_key,
                          step_hash).T  # (C, M) rows; fmt: skip
     if pairs:  # every pair at once: (P, M) blocks of the first and the second halves
         halves = rng.normal_pair(u[0 : 2 * len(pairs) : 2], u[1 : 2 * len(pairs) : 2])
         for half, names in zip(halves, zip(*(_NORMAL_PAIRS[j] for j in pairs))):
-            scale = size.T[_columns(tuple(index[normals.get(name, "range_noise_std")] for name in names), keys.device)]
+            scale = size.T[index_tensor(tuple(index[normals.get(name, "range_noise_std")] for name in names), keys.device)]
             scaled = scale * half.clamp(-CLIP, CLIP)  # (P, M)
             out.update((name, row) for name, row in zip(names, scaled) if name in normals)
     for k, name in enumerate(uniforms):
@@ -143,19 +143,6 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     if "position_x" in out:
         out["position"] = torch.stack([out.pop(f"position_{axis}") for axis in "xyz"[:dim]], dim=-1)
     return out
-
-
-def _columns(columns: tuple[int, ...], device: torch.device) -> torch.Tensor:
-    """Indices as an int64 tensor on ``device``: built once per set when eager (no host copy per
-    step), in the graph when compiled (``torch.compile`` does not trace through a cache)."""
-    if torch.compiler.is_compiling():
-        return torch.tensor(columns, dtype=torch.int64, device=device)
-    return _cached_columns(columns, device)
-
-
-@functools.lru_cache(maxsize=64)
-def _cached_columns(columns: tuple[int, ...], device: torch.device) -> torch.Tensor:
-    return torch.tensor(columns, dtype=torch.int64, device=device)
 
 
 def _wrap(angle: torch.Tensor) -> torch.Tensor:

@@ -13,6 +13,7 @@ a call on the CPU, whatever the size).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 
 import torch
@@ -26,6 +27,19 @@ def stack_columns(columns: tuple[torch.Tensor, ...]) -> torch.Tensor:
     ``torch.stack(columns, dim=-1)``.
     """
     return torch.stack(columns, dim=0).transpose(0, 1)
+
+
+def index_tensor(indices: tuple[int, ...], device) -> torch.Tensor:
+    """``indices`` as an int64 tensor on ``device``: built once per tuple when eager (no host copy per
+    step), in the graph when compiled (``torch.compile`` does not trace through a cache)."""
+    if torch.compiler.is_compiling():
+        return torch.tensor(indices, dtype=torch.int64, device=device)
+    return _cached_index_tensor(indices, device)
+
+
+@functools.lru_cache(maxsize=128)
+def _cached_index_tensor(indices: tuple[int, ...], device) -> torch.Tensor:
+    return torch.tensor(indices, dtype=torch.int64, device=device)
 
 
 def packed(value):
