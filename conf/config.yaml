@@ -23,6 +23,7 @@ log_every: 1000
 checkpoint_every: 10000
 save_buffer: false
 resume: null
+init_from: null  # a checkpoint (or run directory) whose networks and temperature start this new run (fine-tuning)
 torch_threads: 1
 compile_env: false  # torch.compile the simulator step (same maths; 30-60 s to compile, pays at large num_envs)
 tensorboard: true

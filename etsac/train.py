@@ -6,6 +6,7 @@ Examples::
     python -m etsac.train scenario=static2d preset=fast      # many vehicles per step, for wall clock
     python -m etsac.train -m scenario=static2d,dynamic2d seed=0,1   # a sweep (basic launcher)
     python -m etsac.train resume=outputs/2025-01-01/12-00-00 total_steps=300000
+    python -m etsac.train scenario=static2d init_from=runs/a scenario.reward.zeta_ou=0.1   # fine-tune runs/a's policy
 
 From Python: ``run_training(["scenario=dynamic2d", "total_steps=20000"], run_dir="runs/a")``.
 
@@ -32,7 +33,7 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import CompactHydraException
 from omegaconf import DictConfig
 
-from etsac.training.checkpoint import LATEST, CheckpointError, read_checkpoint
+from etsac.training.checkpoint import LATEST, CheckpointError, checkpoint_file, read_checkpoint
 from etsac.training.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
 from etsac.training.workspace import Interrupted, TrainingDiverged, Workspace
 
@@ -102,7 +103,22 @@ def run(cfg: DictConfig) -> dict:
         log.info("resuming %s at C = %d", run_dir, checkpoint["counters"]["step"])
     else:
         run_dir = Path(hydra_cfg.runtime.output_dir)
-    return Workspace(train_cfg, run_dir, checkpoint).train()
+    initial_agent = initial_agent_of(train_cfg) if checkpoint is None else None
+    return Workspace(train_cfg, run_dir, checkpoint, initial_agent=initial_agent).train()
+
+
+def initial_agent_of(cfg: TrainConfig) -> Optional[dict]:
+    """The agent ``state_dict`` that ``init_from`` names (a checkpoint file, or a run directory's
+    ``checkpoints/latest.pt``), or ``None``; raises ``CheckpointError`` when it cannot be read."""
+    if not cfg.init_from:
+        return None
+    source = checkpoint_file(cfg.init_from)
+    try:
+        agent = read_checkpoint(source, require=("agent",))["agent"]
+    except CheckpointError as err:
+        raise CheckpointError(f"init_from={cfg.init_from}: {err}") from None
+    log.info("starting from the networks and temperature of %s", source)
+    return agent
 
 
 @dataclass
@@ -141,7 +157,7 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
     if (target / "checkpoints").exists() or (target / "eval.csv").exists():
         raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
     torch.set_num_threads(cfg.torch_threads)
-    return TrainingResult(target, Workspace(cfg, target).train())
+    return TrainingResult(target, Workspace(cfg, target, initial_agent=initial_agent_of(cfg)).train())
 
 
 def objective(metrics: dict[str, float]) -> float:
@@ -199,7 +215,7 @@ def check_overrides(argv: list[str]) -> Optional[str]:
 
     Hydra reports composition errors (an unknown config group option, a value of the wrong type,
     a misspelt key) over several lines; this gives one. A ``resume=`` without a checkpoint is
-    refused here too, before Hydra creates the run directory. Sweeps (``-m``) are left to Hydra, which
+    refused here too, before Hydra creates the run directory, and so is an ``init_from=`` without one. Sweeps (``-m``) are left to Hydra, which
     composes each job on its own.
     """
     if any(arg in ("-m", "--multirun") or arg.startswith("-") for arg in argv):
@@ -217,6 +233,10 @@ def check_overrides(argv: list[str]) -> Optional[str]:
         latest = Path(resume) / "checkpoints" / LATEST
         if not latest.is_file():
             return f"etsac.train: resume={resume}: no checkpoint at {latest}; resume needs a run directory written by etsac.train."
+    init_from = cfg.get("init_from")
+    if init_from and not checkpoint_file(init_from).is_file():  # the same, for the networks a new run starts from
+        return (f"etsac.train: init_from={init_from}: no checkpoint at {checkpoint_file(init_from)}; give a checkpoint "
+                f"file or a run directory written by etsac.train.")
     return None
 
 

@@ -260,6 +260,34 @@ class SAC:
             **({"actor_average": self.actor_average.state_dict()} if self.actor_average is not None else {}),
         }
 
+    def load_networks(self, state: dict) -> None:
+        """Start from another agent's ``state_dict``: its actor (and averaged actor), critics, target
+        critics and log_alpha; the optimizers start afresh (fine-tuning, ``init_from``).
+
+        Raises ``ValueError`` when the saved networks do not have this agent's shapes or critic layout.
+        """
+        layout = "fused" if self.cfg.fused_critic else "reference"
+        if state["critic_layout"] != layout:
+            raise ValueError(f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
+                             f"set agent.fused_critic={state['critic_layout'] == 'fused'}")  # fmt: skip
+        modules = [(self.actor, state["actor"]), (self.critic, state["critic"]),
+                   (self.critic_target, state["critic_target"])]  # fmt: skip
+        if self.actor_average is not None:
+            modules.append((self.actor_average, state.get("actor_average", state["actor"])))
+        for module, saved in modules:
+            mine = {name: tuple(t.shape) for name, t in module.state_dict().items()}
+            theirs = {name: tuple(t.shape) for name, t in saved.items()}
+            if mine != theirs:
+                raise ValueError(f"the saved networks have other shapes than this agent's (state_dim "
+                                 f"{self.state_dim}, action_dim {self.action_dim}, actor_hidden "
+                                 f"{list(self.cfg.actor_hidden)}, critic_hidden {list(self.cfg.critic_hidden)})")  # fmt: skip
+        for module, saved in modules:
+            module.load_state_dict(saved)
+        with torch.no_grad():
+            self.log_alpha.copy_(state["log_alpha"])
+        if self.graphed_update is not None:
+            self.graphed_update.reset()
+
     def load_state_dict(self, state: dict) -> None:
         """Restore a ``state_dict``; the critic layout (cfg.fused_critic) must match the saved one."""
         layout = "fused" if self.cfg.fused_critic else "reference"

@@ -87,3 +87,9 @@ def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = (
         if not isinstance(config, dict) or "scenario" not in config or "agent" not in config:
             raise CheckpointError(f"checkpoint '{path}': config must hold 'scenario' and 'agent' sections.")
     return checkpoint
+
+
+def checkpoint_file(path: str | Path) -> Path:
+    """``path`` itself if it is a file, else the run directory's ``checkpoints/latest.pt``."""
+    path = Path(path)
+    return path / "checkpoints" / LATEST if path.is_dir() else path

@@ -80,6 +80,7 @@ class TrainConfig:
     checkpoint_every: int = 10_000  # steps between checkpoints/latest.pt writes
     save_buffer: bool = False  # also put the replay buffer into latest.pt (exact resume)
     resume: Optional[str] = None  # a run directory to continue from its checkpoints/latest.pt
+    init_from: Optional[str] = None  # a checkpoint file or run directory: its networks and temperature start this run
     torch_threads: int = 1  # torch intra-op threads of this job
     compile_env: bool = False  # the simulator's step through torch.compile (same maths; pays at large num_envs)
     tensorboard: bool = True  # write TensorBoard events under tb/
@@ -112,6 +113,8 @@ class TrainConfig:
         need(not self.agent.cuda_graph or device.startswith("cuda"),
              f"agent.cuda_graph=true needs device=cuda (got device={device}); set device=cuda or "
              f"agent.cuda_graph=false.")
+        need(not (self.resume and self.init_from), f"resume and init_from cannot be combined: resume continues a run "
+             f"as it was, init_from starts a new run from another run's networks; drop one of them.")
         need(self.max_minutes >= 0, f"max_minutes must be 0 (no budget) or a positive number of minutes, got {self.max_minutes}.")
         need(self.select_episodes >= 0, f"select_episodes must be 0 (choose best.pt on the periodic evaluation's "
              f"return) or a positive number of episodes, got {self.select_episodes}.")

@@ -65,9 +65,12 @@ class Workspace:
     Args:
         cfg: the validated ``TrainConfig``. run_dir: where everything is written.
         checkpoint: a loaded checkpoint to continue from (``resume``), or ``None`` for a new run.
+        initial_agent: for a new run, an agent's ``state_dict`` whose networks and temperature
+            replace the random ones of Algorithm 1, lines 2-3 (``init_from``: fine-tuning).
     """
 
-    def __init__(self, cfg: TrainConfig, run_dir: Path, checkpoint: Optional[dict] = None):
+    def __init__(self, cfg: TrainConfig, run_dir: Path, checkpoint: Optional[dict] = None,
+                 initial_agent: Optional[dict] = None):  # fmt: skip
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.checkpoint_dir = self.run_dir / "checkpoints"
@@ -80,6 +83,11 @@ class Workspace:
                             compile=cfg.compile_env)  # fmt: skip
         # Algorithm 1, lines 2-3: Q_theta1, Q_theta2, pi_omega at random; targets theta_bar_k <- theta_k.
         self.agent = SAC(self.env.state_dim, self.env.action_dim, cfg.agent, device=self.device)
+        if initial_agent is not None and checkpoint is None:  # init_from: another run's networks instead
+            try:
+                self.agent.load_networks(initial_agent)
+            except ValueError as err:
+                raise ckpt.CheckpointError(f"init_from={cfg.init_from} cannot start this run: {err}.") from None
         # Algorithm 1, line 4: replay buffer D of capacity B, empty.
         self.buffer = ReplayBuffer(cfg.agent.buffer_capacity, self.env.state_dim, self.env.action_dim,
                                    device=self.device)  # fmt: skip
