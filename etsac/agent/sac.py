@@ -260,16 +260,19 @@ class SAC:
             **({"actor_average": self.actor_average.state_dict()} if self.actor_average is not None else {}),
         }
 
+    def _check_critic_layout(self, state: dict) -> None:
+        layout = "fused" if self.cfg.fused_critic else "reference"
+        if state["critic_layout"] != layout:
+            raise ValueError(f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
+                             f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it")  # fmt: skip
+
     def load_networks(self, state: dict) -> None:
         """Start from another agent's ``state_dict``: its actor (and averaged actor), critics, target
         critics and log_alpha; the optimizers start afresh (fine-tuning, ``init_from``).
 
         Raises ``ValueError`` when the saved networks do not have this agent's shapes or critic layout.
         """
-        layout = "fused" if self.cfg.fused_critic else "reference"
-        if state["critic_layout"] != layout:
-            raise ValueError(f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
-                             f"set agent.fused_critic={state['critic_layout'] == 'fused'}")  # fmt: skip
+        self._check_critic_layout(state)
         modules = [(self.actor, state["actor"]), (self.critic, state["critic"]),
                    (self.critic_target, state["critic_target"])]  # fmt: skip
         if self.actor_average is not None:
@@ -290,10 +293,7 @@ class SAC:
 
     def load_state_dict(self, state: dict) -> None:
         """Restore a ``state_dict``; the critic layout (cfg.fused_critic) must match the saved one."""
-        layout = "fused" if self.cfg.fused_critic else "reference"
-        if state["critic_layout"] != layout:
-            raise ValueError(f"The saved agent has a {state['critic_layout']} critic but this one is {layout}; "
-                             f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it.")
+        self._check_critic_layout(state)
         self.actor.load_state_dict(state["actor"])
         if self.actor_average is not None:  # a state saved without an average starts one from its actor
             self.actor_average.load_state_dict(state.get("actor_average", state["actor"]))
