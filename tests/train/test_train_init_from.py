@@ -77,3 +77,12 @@ def test_the_command_starts_from_a_run_directory_and_refuses_a_missing_one(tmp_p
         "file or a run directory written by etsac.train."
     ]
     assert not (tmp_path / "other").exists()
+
+
+def test_load_networks_starts_an_averaged_actor_from_the_saved_actor():
+    small = dict(actor_hidden=[8], critic_hidden=[8])
+    source = SAC(5, 2, SACConfig(**small))  # the paper's agent: no averaged actor
+    averaged = SAC(5, 2, SACConfig(actor_average=0.01, **small))
+    averaged.load_networks(source.state_dict())
+    for name, tensor in source.actor.state_dict().items():
+        assert torch.equal(averaged.actor_average.state_dict()[name], tensor), name
