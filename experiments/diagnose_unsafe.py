@@ -23,7 +23,13 @@ Two properties of the layouts bound what any policy can do (2D only):
   (a point on a grid of ``--grid`` m; the vehicle's dynamics are ignored, so this is an upper
   bound; moving obstacles are taken at their start positions, so for dynamic scenes it is only
   indicative);
-* ``target meets unsafe``: part of the target disc lies inside an unsafe area.
+* ``target meets unsafe``: part of the target disc lies inside an unsafe area;
+* ``detour``: the shortest path from the start to the target disc that stays outside every
+  unsafe area, over the shortest one that only avoids collisions (outside rho_c), both on the
+  grid (16 neighbours per cell: at most 2.75% longer than the straight line): 1 when safety costs no
+  extra way, large when the only safe way goes round a group of obstacles. The outcomes are
+  printed per band of it, which shows whether a policy's unsafe successes and timeouts are the
+  layouts where being safe needs a detour.
 
 ``--safe-distance`` judges the unsafe area by that rho_s (m) instead of the run's own
 ``sensing.rho_s``, as ``python -m etsac.evaluate safe_distance=`` does.
@@ -92,6 +98,69 @@ def safe_path_exists(start, target, target_radius, centres, radii, active, unsaf
     return result
 
 
+# Grid moves of ``shortest_paths``: 4 straight, 4 diagonal and 8 knight moves (half of each set;
+# the graph is undirected). A knight move also needs the two cells it passes between free.
+_MOVES = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 1), (1, 2), (2, -1), (1, -2))
+
+
+def shortest_paths(start, target, target_radius, centres, radii, active, clearances, area, cell):
+    """(M, len(clearances)) float: for each clearance c, the shortest grid path (m) from the start to
+    the target disc through cells whose centre is farther than c from every obstacle's surface
+    (``inf`` where none exists). Args as ``safe_path_exists``; ``clearances`` a tuple of m.
+
+    The start cell is the free cell among the start's 3x3 nearest to it (the start lies on or just
+    outside an unsafe boundary); moves are those of ``_MOVES``, weighted by their length.
+    """
+    try:
+        import numpy as np
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import dijkstra
+    except ImportError:
+        raise SystemExit("diagnose_unsafe.py needs scipy: pip install -e '.[stats]'") from None
+    nx, ny = int(area[0] / cell), int(area[1] / cell)
+    xs = (np.arange(nx) + 0.5) * cell
+    ys = (np.arange(ny) + 0.5) * cell
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")  # (nx, ny)
+    index = np.arange(nx * ny).reshape(nx, ny)
+    result = np.full((start.shape[0], len(clearances)), np.inf)
+    for m in range(start.shape[0]):
+        surface = np.full((nx, ny), np.inf)
+        for k in torch.nonzero(active[m]).flatten().tolist():
+            cx, cy = float(centres[m, k, 0]), float(centres[m, k, 1])
+            surface = np.minimum(surface, np.hypot(gx - cx, gy - cy) - float(radii[m, k]))
+        tx, ty = float(target[m, 0]), float(target[m, 1])
+        goal = np.hypot(gx - tx, gy - ty) <= float(target_radius[m])
+        sx, sy = float(start[m, 0]), float(start[m, 1])
+        i0, j0 = int(sx / cell), int(sy / cell)
+        for c, clearance in enumerate(clearances):
+            free = surface > clearance
+            rows, cols, weights = [], [], []
+            for di, dj in _MOVES:
+                lo_i, hi_i, lo_j, hi_j = max(0, -di), nx - max(0, di), max(0, -dj), ny - max(0, dj)
+
+                def shifted(array, oi, oj):  # array[i + oi, j + oj] over the move's source cells (i, j)
+                    return array[lo_i + oi : hi_i + oi, lo_j + oj : hi_j + oj]
+
+                ok = shifted(free, 0, 0) & shifted(free, di, dj)
+                if abs(di) == 2:  # a knight move: the two cells its line passes between
+                    ok &= shifted(free, di // 2, 0) & shifted(free, di // 2, dj)
+                elif abs(dj) == 2:
+                    ok &= shifted(free, 0, dj // 2) & shifted(free, di, dj // 2)
+                rows.append(shifted(index, 0, 0)[ok])
+                cols.append(shifted(index, di, dj)[ok])
+                weights.append(np.full(int(ok.sum()), cell * (di * di + dj * dj) ** 0.5))
+            graph = coo_matrix((np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))),
+                               shape=(nx * ny, nx * ny)).tocsr()  # fmt: skip
+            near = [(i, j) for i in range(max(i0 - 1, 0), min(i0 + 2, nx)) for j in range(max(j0 - 1, 0), min(j0 + 2, ny))
+                    if free[i, j]]  # fmt: skip
+            if not near or not (goal & free).any():
+                continue
+            i, j = min(near, key=lambda ij: (xs[ij[0]] - sx) ** 2 + (ys[ij[1]] - sy) ** 2)
+            distance = dijkstra(graph, directed=False, indices=int(index[i, j]))
+            result[m, c] = float(distance[index[goal & free]].min())
+    return torch.from_numpy(result)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("run", help="a run directory written by etsac.train")
@@ -100,6 +169,8 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0, help="evaluation seed, as etsac.evaluate's seed=")
     parser.add_argument("--safe-distance", type=float, default=None, help="rho_s (m) of the unsafe area; default the run's")
     parser.add_argument("--grid", type=float, default=0.25, help="grid spacing (m) of the safe-path test")
+    parser.add_argument("--detour", action="store_true",
+                        help="also the shortest safe and collision-free paths, and the outcomes per band of their ratio")  # fmt: skip
     args = parser.parse_args()
     torch.set_num_threads(1)
 
@@ -114,7 +185,7 @@ def main() -> None:
 
     detected_before, entered_seen, speeds, depths, steps_inside, near_target = [], [], [], [], [], []
     successes = unsafe_successes = 0
-    feasible, target_meets, unsafe_flags, success_flags = [], [], [], []
+    feasible, target_meets, unsafe_flags, success_flags, paths, outcome_codes = [], [], [], [], [], []
     for ep in batches:
         unsafe = unsafe_steps(ep.clearance, rho_c, rho_s).bool() & ep.valid  # (T, M)
         detected = (ep.e_d > 0) & ep.valid
@@ -146,6 +217,10 @@ def main() -> None:
             target_meets.append(((gap <= rho_c + rho_s) & ep.obstacle_active).any(dim=1))
             unsafe_flags.append(ever)
             success_flags.append(success)
+            outcome_codes.append(ep.outcome)
+            if args.detour:
+                paths.append(shortest_paths(position[0], ep.target_center, ep.target_radius, centres, ep.obstacle_radius,
+                                            ep.obstacle_active, (rho_c, rho_c + rho_s), cfg.area_max, args.grid))  # fmt: skip
 
     n = len(detected_before)
     print(f"successes {successes}, of which entered an unsafe area {unsafe_successes} "
@@ -175,6 +250,31 @@ def main() -> None:
             s = success_flags & sel
             if int(s.sum()):
                 print(f"  safe share of successes, {label}: {1 - float(unsafe_flags[s].float().mean()):.1%} of {int(s.sum())}")
+    if paths:
+        print_detour_bands(torch.cat(paths), torch.cat(outcome_codes), unsafe_flags)
+
+
+DETOUR_BANDS = ((1.0, 1.02), (1.02, 1.05), (1.05, 1.1), (1.1, 1.2), (1.2, float("inf")))
+
+
+def print_detour_bands(paths: torch.Tensor, outcome: torch.Tensor, unsafe: torch.Tensor) -> None:
+    """The outcomes per band of the detour (shortest safe path / shortest collision-free path, from
+    ``shortest_paths`` (M, 2)), with the layouts that have no safe path as a band of their own."""
+    detour = paths[:, 1] / paths[:, 0]
+    success = outcome == int(Outcome.success)
+    timeout = outcome == int(Outcome.timeout)
+    bands = [(f"[{lo:g}, {hi:g})", (detour >= lo) & (detour < hi)) for lo, hi in DETOUR_BANDS]
+    bands.append(("no safe path", ~torch.isfinite(paths[:, 1]) & torch.isfinite(paths[:, 0])))
+    print(f"detour = shortest safe path / shortest collision-free path (grid, point vehicle): median "
+          f"{float(detour[torch.isfinite(detour)].median()):.3f}")  # fmt: skip
+    print("  detour band     layouts  safe success  unsafe success  timeout  other failure")
+    for label, sel in bands:
+        n = int(sel.sum())
+        if not n:
+            continue
+        share = lambda flag: float((flag & sel).sum()) / n  # noqa: E731
+        print(f"  {label:<14} {n:>8}  {share(success & ~unsafe):>12.1%}  {share(success & unsafe):>14.1%}  "
+              f"{share(timeout):>7.1%}  {share(~success & ~timeout):>13.1%}")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@ untrained policy whose outcomes add up."""
 from __future__ import annotations
 
 import importlib.util
+import math
 import re
 import subprocess
 import sys
@@ -41,6 +42,38 @@ def test_a_safe_path_exists_unless_unsafe_areas_wall_the_target_off():
     assert found.tolist() == [True, False, True]
 
 
+def test_shortest_paths_go_round_an_obstacle_as_the_tangents_and_arc_do():
+    shortest_paths = load_script().shortest_paths
+    # One obstacle of radius 2 centred on the line from the start to a small target disc, 20 m from
+    # each: around a circle of radius R the shortest way is two tangents and an arc,
+    # 2 sqrt(D^2 - R^2) + R (pi - 2 acos(R / D)), less the target disc's radius 0.5.
+    start, target = torch.tensor([[5.0, 25.0], [5.0, 25.0]]), torch.tensor([[45.0, 25.0], [45.0, 25.0]])
+    centres = torch.tensor([[[25.0, 25.0]], [[25.0, 25.0]]])
+    radii = torch.tensor([[2.0], [2.0]])
+    active = torch.tensor([[True], [False]])
+    paths = shortest_paths(start, target, torch.full((2,), 0.5), centres, radii, active, (1.0, 4.0), (50.0, 50.0), 0.25)
+
+    def around(radius, distance=20.0):
+        return 2 * math.sqrt(distance**2 - radius**2) + radius * (math.pi - 2 * math.acos(radius / distance)) - 0.5
+
+    # The grid metric is up to 2.75% longer than the Euclidean (16 neighbours), the start and the cells
+    # along the boundary add a little: within 4%, and never shorter.
+    assert around(3.0) <= paths[0, 0] <= 1.04 * around(3.0)  # clearance 1 m: R = 2 + 1
+    assert around(6.0) <= paths[0, 1] <= 1.04 * around(6.0)  # clearance 4 m: R = 2 + 4
+    assert paths[0, 1] > paths[0, 0]
+    assert paths[1, 0] == paths[1, 1] == pytest.approx(39.5, rel=0.01)  # no obstacle: the straight line
+
+
+def test_shortest_paths_are_infinite_where_a_wall_of_unsafe_areas_blocks_the_way():
+    shortest_paths = load_script().shortest_paths
+    wall_y = torch.arange(2.5, 50.0, 5.0)  # unsafe discs of radius 2 + 4 overlap, surfaces 1 m apart
+    centres = torch.stack([torch.full((10,), 25.0), wall_y], dim=-1)[None]
+    paths = shortest_paths(torch.tensor([[5.0, 25.0]]), torch.tensor([[45.0, 25.0]]), torch.tensor([2.0]), centres,
+                           torch.full((1, 10), 2.0), torch.ones(1, 10, dtype=torch.bool), (0.2, 4.0), (50.0, 50.0), 0.25)  # fmt: skip
+    assert math.isfinite(float(paths[0, 0]))  # 0.2 m from each surface fits in the 1 m gaps
+    assert paths[0, 1] == float("inf")
+
+
 def test_sightings_count_the_steps_the_entered_obstacle_was_the_one_in_the_state():
     sightings_before = load_script().sightings_before
     detected = [False, True, True, True, True, True]
@@ -53,7 +86,7 @@ def test_sightings_count_the_steps_the_entered_obstacle_was_the_one_in_the_state
 
 
 def test_smoke_run_outcomes_add_up(run_dir):
-    result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--episodes", "16", "--safe-distance", "2"],
+    result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--episodes", "16", "--safe-distance", "2", "--detour"],
                             capture_output=True, text=True, timeout=300)  # fmt: skip
     assert result.returncode == 0, result.stderr
     out = result.stdout
@@ -63,3 +96,5 @@ def test_smoke_run_outcomes_add_up(run_dir):
     if "first entry:" in out:
         assert re.search(r"the entered obstacle in the state before 0 steps \d+\.\d%", out)
     assert re.search(r"layouts with a safe path \(point vehicle, 0.25 m grid\): \d+\.\d%", out)
+    bands = re.findall(r"^  (\[[\d.]+, [\w.]+\)|no safe path) +(\d+) ", out, flags=re.MULTILINE)
+    assert bands and sum(int(n) for _, n in bands) <= 16
