@@ -36,6 +36,7 @@ Two properties of the layouts bound what any policy can do (2D only):
 
     pip install -e '.[stats]'     # scipy, for the safe-path test
     python experiments/diagnose_unsafe.py runs/paper2d/3 --which latest --episodes 1000
+    python experiments/diagnose_unsafe.py apf:static2d --episodes 1000 --detour   # APF with its default gains
 
 Prints the outcomes, then the summary of the unsafe successes.
 """
@@ -47,9 +48,11 @@ import statistics
 
 import torch
 
+from etsac.baselines.apf import APFPolicy
 from etsac.evaluation.metrics import unsafe_steps
 from etsac.evaluation.rollout import run_episodes
 from etsac.policy import load_policy
+from etsac.sim import scenario_config
 from etsac.sim.terminal import Outcome
 
 
@@ -163,7 +166,7 @@ def shortest_paths(start, target, target_radius, centres, radii, active, clearan
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("run", help="a run directory written by etsac.train")
+    parser.add_argument("run", help="a run directory written by etsac.train, or apf:<scenario> for APF's default gains")
     parser.add_argument("--which", default="latest", choices=("best", "latest"))
     parser.add_argument("--episodes", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=0, help="evaluation seed, as etsac.evaluate's seed=")
@@ -174,13 +177,18 @@ def main() -> None:
     args = parser.parse_args()
     torch.set_num_threads(1)
 
-    policy = load_policy(args.run, which=args.which)
-    cfg = policy.scenario
+    if args.run.startswith("apf:"):
+        cfg = scenario_config(args.run.removeprefix("apf:"))
+        policy = APFPolicy(cfg)
+    else:
+        policy = load_policy(args.run, which=args.which)
+        cfg = policy.scenario
     rho_c = cfg.sensing.rho_c
     rho_s = cfg.sensing.rho_s if args.safe_distance is None else args.safe_distance
     batches = run_episodes(cfg, lambda env: policy, args.episodes, args.seed, record_obstacles=True)
     outcomes = torch.cat([b.outcome for b in batches])
-    print(f"{args.run} ({args.which}.pt), {cfg.name}, {args.episodes} held-out episodes, unsafe: clearance - rho_c <= {rho_s:g} m")
+    name = args.run if args.run.startswith("apf:") else f"{args.run} ({args.which}.pt)"
+    print(f"{name}, {cfg.name}, {args.episodes} held-out episodes, unsafe: clearance - rho_c <= {rho_s:g} m")
     print("outcomes: " + ", ".join(f"{o.name} {int((outcomes == int(o)).sum())}" for o in Outcome if o != Outcome.running))
 
     detected_before, entered_seen, speeds, depths, steps_inside, near_target = [], [], [], [], [], []

@@ -98,3 +98,15 @@ def test_smoke_run_outcomes_add_up(run_dir):
     assert re.search(r"layouts with a safe path \(point vehicle, 0.25 m grid\): \d+\.\d%", out)
     bands = re.findall(r"^  (\[[\d.]+, [\w.]+\)|no safe path) +(\d+) ", out, flags=re.MULTILINE)
     assert bands and sum(int(n) for _, n in bands) <= 16
+
+
+def test_smoke_run_of_apf_with_detour_bands():
+    result = subprocess.run([sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "8", "--detour"],
+                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    assert out.startswith("apf:static2d, static2d, 8 held-out episodes")
+    counts = [int(n) for n in re.findall(r" (\d+)", out.split("outcomes:")[1].splitlines()[0])]
+    assert sum(counts) == 8
+    bands = re.findall(r"^  (\[[\d.]+, [\w.]+\)|no safe path) +(\d+) ", out, flags=re.MULTILINE)
+    assert sum(int(n) for _, n in bands) == 8  # the first 8 layouts each have a collision-free path
