@@ -17,7 +17,7 @@ within rho_c + rho_s), looks at its first entry:
   clip lies just below rho_s;
 * ``near target``: the entry happens within 6 m of the target's surface.
 
-Two properties of the layouts bound what any policy can do (2D only):
+Three properties of the layouts bound what any policy can do (2D only):
 
 * ``safe path``: a path from the start to the target disc that never enters an unsafe area exists
   (a point on a grid of ``--grid`` m; the vehicle's dynamics are ignored, so this is an upper
@@ -178,11 +178,16 @@ def main() -> None:
     torch.set_num_threads(1)
 
     if args.run.startswith("apf:"):
-        cfg = scenario_config(args.run.removeprefix("apf:"))
+        try:
+            cfg = scenario_config(args.run.removeprefix("apf:"))
+        except ValueError as err:
+            parser.error(str(err))
         policy = APFPolicy(cfg)
     else:
         policy = load_policy(args.run, which=args.which)
         cfg = policy.scenario
+    if args.detour and cfg.dim != 2:
+        parser.error(f"--detour measures 2D layouts only; {cfg.name} is {cfg.dim}D.")
     rho_c = cfg.sensing.rho_c
     rho_s = cfg.sensing.rho_s if args.safe_distance is None else args.safe_distance
     batches = run_episodes(cfg, lambda env: policy, args.episodes, args.seed, record_obstacles=True)

@@ -110,3 +110,14 @@ def test_smoke_run_of_apf_with_detour_bands():
     assert sum(counts) == 8
     bands = re.findall(r"^  (\[[\d.]+, [\w.]+\)|no safe path) +(\d+) ", out, flags=re.MULTILINE)
     assert sum(int(n) for _, n in bands) == 8  # the first 8 layouts each have a collision-free path
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["apf:static3d", "--detour"], "--detour measures 2D layouts only; static3d is 3D."),
+    (["apf:nope"], "unknown scenario 'nope'"),
+])  # fmt: skip
+def test_refuses_a_3d_detour_and_an_unknown_scenario_in_one_sentence(argv, message):
+    result = subprocess.run([sys.executable, str(SCRIPT), *argv, "--episodes", "2"], capture_output=True, text=True,
+                            timeout=120)  # fmt: skip
+    assert result.returncode == 2
+    assert message in result.stderr
