@@ -19,6 +19,7 @@ eval_every: ${by_dim:${scenario.dim},1000,3000}  # Sec. 4: "10 evaluations every
 eval_episodes: 10
 eval_seed_offset: 10000000
 select_episodes: 200  # episodes of the evaluation that chooses best.pt at every checkpoint (0: the best periodic return)
+select_metric: success  # what ranks best.pt on them: success, or safe_success (reached without entering an unsafe area)
 log_every: 1000
 checkpoint_every: 10000
 save_buffer: false

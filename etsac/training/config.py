@@ -54,6 +54,11 @@ OmegaConf.register_new_resolver("by_dim", by_dim, replace=True)
 OmegaConf.register_new_resolver("if_set", if_set, replace=True)
 
 
+# What ranks best.pt in the selection evaluations (``select_metric``): the share of episodes that
+# reach the target, or that reach it without a step inside an unsafe area (the paper's "safe").
+SELECT_METRICS = ("success", "safe_success")
+
+
 @dataclass
 class TrainConfig:
     """One training run (schema of ``conf/config.yaml``). Units: steps are vehicle-steps (C).
@@ -76,6 +81,7 @@ class TrainConfig:
     eval_episodes: int = 10  # episodes per evaluation (paper: 10), run as one batch
     eval_seed_offset: int = 10_000_000  # evaluation layouts use the seed stream seed + this
     select_episodes: int = 200  # episodes that choose best.pt at every checkpoint; 0: best periodic return
+    select_metric: str = "success"  # what ranks best.pt on them: "success" or "safe_success" (ties: mean return)
     log_every: int = 1_000  # steps between train/loss/sac/env/perf logs and the NaN check
     checkpoint_every: int = 10_000  # steps between checkpoints/latest.pt writes
     save_buffer: bool = False  # also put the replay buffer into latest.pt (exact resume)
@@ -118,6 +124,11 @@ class TrainConfig:
         need(self.max_minutes >= 0, f"max_minutes must be 0 (no budget) or a positive number of minutes, got {self.max_minutes}.")
         need(self.select_episodes >= 0, f"select_episodes must be 0 (choose best.pt on the periodic evaluation's "
              f"return) or a positive number of episodes, got {self.select_episodes}.")
+        need(self.select_metric in SELECT_METRICS, f"select_metric must be one of {', '.join(SELECT_METRICS)} "
+             f"(the share of selection episodes that reach the target, or reach it without entering an unsafe "
+             f"area), got '{self.select_metric}'.")
+        need(self.select_episodes > 0 or self.select_metric == "success", f"select_metric={self.select_metric} ranks "
+             f"the selection evaluations, which select_episodes=0 turns off; set select_episodes to a positive number.")
         need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
@@ -130,7 +141,7 @@ class TrainConfig:
 
 # Fields a resumed run may change (they do not alter what is learnt); anything else is refused.
 RESUMABLE_FIELDS = (
-    "total_steps", "max_minutes", "checkpoint_every", "select_episodes", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
+    "total_steps", "max_minutes", "checkpoint_every", "select_episodes", "select_metric", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
     "figure_every", "progress", "progress_interval_s",
 )  # fmt: skip
 

@@ -39,6 +39,7 @@ TRAIN_COLUMNS = (
 # The columns of a run's selection.csv: one row per selection evaluation of best.pt (docs/logging.md).
 SELECTION_COLUMNS = (
     "step", "episodes", "success_rate", "return_mean", "collision_rate", "out_of_area_rate", "timeout_rate", "best",
+    "safe_success_rate",
 )  # fmt: skip
 
 
@@ -52,10 +53,24 @@ class CsvTable:
             with open(self.path, newline="") as handle:
                 header = next(csv.reader(handle), None)
             if header is not None and tuple(header) != columns:
-                raise ValueError(f"{self.path} has columns {header}, expected {list(columns)}.")
+                if not set(header) < set(columns):
+                    raise ValueError(f"{self.path} has columns {header}, expected {list(columns)}.")
+                self._add_columns()  # a table of an older version: the new columns, empty in its rows
         else:
             with open(self.path, "w", newline="") as handle:
                 csv.writer(handle).writerow(columns)
+
+    def _add_columns(self) -> None:
+        """Rewrite the file (atomically) with this table's header; the columns it lacked stay empty."""
+        self._rewrite(self.rows())
+
+    def _rewrite(self, rows: list[dict[str, str]]) -> None:
+        temporary = self.path.with_name(self.path.name + ".tmp")
+        with open(temporary, "w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=self.columns)
+            writer.writeheader()
+            writer.writerows(rows)
+        temporary.replace(self.path)
 
     def append(self, row: Mapping[str, float]) -> None:
         with open(self.path, "a", newline="") as handle:
@@ -67,13 +82,7 @@ class CsvTable:
 
     def purge_after(self, step: int) -> None:
         """Drop rows whose ``step`` is beyond ``step`` (rewritten atomically)."""
-        kept = [row for row in self.rows() if int(row["step"]) <= step]
-        temporary = self.path.with_name(self.path.name + ".tmp")
-        with open(temporary, "w", newline="") as handle:
-            writer = csv.DictWriter(handle, fieldnames=self.columns)
-            writer.writeheader()
-            writer.writerows(kept)
-        temporary.replace(self.path)
+        self._rewrite([row for row in self.rows() if int(row["step"]) <= step])
 
 
 def _cell(value: Optional[float]) -> str:
@@ -163,7 +172,7 @@ class Logger:
         """One selection evaluation of best.pt: the ``selection.csv`` row and ``select/`` scalars."""
         self.selection_table.append({**row, "step": step})
         if self.writer is not None:
-            for key in ("success_rate", "return_mean"):
+            for key in ("success_rate", "safe_success_rate", "return_mean"):
                 self.writer.add_scalar(f"select/{key}", row[key], step)
 
     def log_image(self, tag: str, image: np.ndarray, step: int) -> None:

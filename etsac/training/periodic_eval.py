@@ -3,7 +3,8 @@
 ``periodic_evaluation`` runs E first episodes of a deterministic policy on evaluation seed ``seed``
 (episode j: simulator seed 2**32 + seed + j, ``etsac.evaluation.rollout``) and returns the numbers
 the training app logs: the keys of ``IN_TRAINING_METRICS`` from
-``etsac.evaluation.metrics.summarize``, plus ``episode_length`` (its ``length_mean``). The training
+``etsac.evaluation.metrics.summarize``, plus ``episode_length`` (its ``length_mean``) and
+``safe_success_rate`` (the share that reached the target without a step in an unsafe area). The training
 app passes ``seed = eval_seed_offset + training seed``, so every evaluation of a run faces the same
 E layouts, and none of them is among the held-out episodes ``etsac.evaluate`` runs by default.
 """
@@ -43,4 +44,5 @@ def periodic_evaluation(policy: PolicyFn, scenario: ScenarioConfig, num_episodes
     metrics = summarize(episode_metrics(episodes, scenario.sensing.rho_c, scenario.integration.control_period))
     summary = {key: float(metrics[key]) for key in IN_TRAINING_METRICS}
     summary["episode_length"] = float(metrics["length_mean"])
+    summary["safe_success_rate"] = float(metrics["safe_success_rate"])  # reached the target, E_r = 0 throughout
     return summary, episodes

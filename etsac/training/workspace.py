@@ -101,7 +101,7 @@ class Workspace:
         self.next_checkpoint = cfg.checkpoint_every
         self.evaluations = 0
         self.best_return = -math.inf  # the rule of select_episodes = 0: best periodic-evaluation return
-        self.best_selection = (-math.inf, -math.inf)  # (success rate, mean return) of best.pt's selection
+        self.best_selection = (-math.inf, -math.inf)  # (select_metric's rate, mean return) of best.pt's selection
         self.last_selection: dict[str, float] = {}
         self.last_eval: dict[str, float] = {}
         self.last_eval_step: Optional[int] = None
@@ -273,9 +273,10 @@ class Workspace:
         """Choose best.pt on ``select_episodes`` deterministic episodes (not on the 10 of Sec. 4).
 
         The episodes are the first ``select_episodes`` of the in-training evaluation seed (the 10
-        periodic layouts among them, none of ``etsac.evaluate``'s held-out ones). The policy that
-        reaches the target most often wins, ties broken by the mean return. Nothing here draws from
-        the training generators, so training is the same with any ``select_episodes``.
+        periodic layouts among them, none of ``etsac.evaluate``'s held-out ones). The policy with the
+        highest rate of ``select_metric`` wins (reaching the target, or reaching it without a step in an
+        unsafe area), ties broken by the mean return. Nothing here draws from the training
+        generators, so training is the same with any ``select_episodes`` and ``select_metric``.
         """
         cfg = self.cfg
         if cfg.select_episodes == 0:
@@ -283,13 +284,14 @@ class Workspace:
         agent = self.agent
         summary, _ = periodic_evaluation(lambda state: agent.act(state, deterministic=True), cfg.scenario,
                                          cfg.select_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device)  # fmt: skip
-        score = (summary["success_rate"], summary["return_mean"])
+        score = (summary[f"{cfg.select_metric}_rate"], summary["return_mean"])
         improved = score > self.best_selection
         row = {"step": self.step, "episodes": cfg.select_episodes, **summary, "best": int(improved)}
         self.logger.log_selection(self.step, row)
         self.last_selection = row
-        log.info("selection @ C = %d (%d episodes): success %.3f, return %.4f%s", self.step, cfg.select_episodes,
-                 summary["success_rate"], summary["return_mean"], " -> best.pt" if improved else "")  # fmt: skip
+        log.info("selection @ C = %d (%d episodes): success %.3f, safe success %.3f, return %.4f%s", self.step,
+                 cfg.select_episodes, summary["success_rate"], summary["safe_success_rate"], summary["return_mean"],
+                 " -> best.pt" if improved else "")  # fmt: skip
         if improved:
             self.best_selection = score
             self._save_best()
@@ -374,7 +376,7 @@ class Workspace:
                 "next_eval": self.next_eval, "next_log": self.next_log,
                 "next_checkpoint": next_multiple(self.step, cfg.checkpoint_every),
                 "evaluations": self.evaluations, "best_return": self.best_return,
-                "best_selection": list(self.best_selection),
+                "best_selection": list(self.best_selection), "best_selection_metric": cfg.select_metric,
                 "last_eval_step": self.last_eval_step, "episodes_logged": self.episodes_logged,
                 "elapsed": self.wall_time(), "stats": self.stats.state_dict(),
                 "buffer_saved": with_buffer, "finished": self.finished,
@@ -400,6 +402,10 @@ class Workspace:
         self.evaluations, self.best_return = work["evaluations"], work["best_return"]
         # Checkpoints written before best.pt had its own selection lack these: the next selection wins.
         self.best_selection = tuple(work.get("best_selection", (-math.inf, -math.inf)))
+        if work.get("best_selection_metric", "success") != self.cfg.select_metric:  # ranked by another metric
+            log.info("select_metric is now %s: the next selection evaluation chooses best.pt afresh",
+                     self.cfg.select_metric)  # fmt: skip
+            self.best_selection = (-math.inf, -math.inf)
         self.last_selection = dict(saved.get("selection", {}))
         self.last_eval, self.last_eval_step = dict(saved["metrics"]), work["last_eval_step"]
         self.episodes_logged, self.elapsed_before = work["episodes_logged"], work["elapsed"]

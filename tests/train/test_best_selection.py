@@ -70,3 +70,59 @@ def test_a_run_started_before_the_selection_resumes_with_the_old_rule(tmp_path):
 def test_negative_select_episodes_is_refused_with_the_fix():
     with pytest.raises(ConfigError, match="select_episodes must be 0"):
         tiny_config("select_episodes=-1")
+
+
+def test_select_metric_safe_success_ranks_by_safe_successes_then_return(tmp_path):
+    cfg = tiny_config("select_episodes=12", "total_steps=500", "select_metric=safe_success")
+    Workspace(cfg, tmp_path).train()
+    rows = read_csv(tmp_path / "selection.csv")
+    assert len(rows) == 5
+    best_so_far, winners = (-float("inf"), -float("inf")), []
+    for row in rows:
+        assert 0.0 <= float(row["safe_success_rate"]) <= float(row["success_rate"])
+        score = (float(row["safe_success_rate"]), float(row["return_mean"]))
+        assert row["best"] == str(int(score > best_so_far))
+        if score > best_so_far:
+            best_so_far, winners = score, winners + [int(row["step"])]
+    best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
+    assert best["counters"]["step"] == winners[-1]
+    assert best["workspace"]["best_selection_metric"] == "safe_success"
+
+
+@pytest.mark.parametrize("overrides, message", [
+    (["select_metric=safest"], "select_metric must be one of success, safe_success"),
+    (["select_metric=safe_success", "select_episodes=0"], "select_metric=safe_success ranks the selection evaluations"),
+])  # fmt: skip
+def test_a_bad_select_metric_is_refused_naming_the_field(overrides, message):
+    with pytest.raises(ConfigError, match=message):
+        tiny_config(*overrides)
+
+
+def test_resuming_with_another_select_metric_chooses_best_afresh(tmp_path):
+    Workspace(tiny_config("select_episodes=12", "total_steps=300"), tmp_path).train()
+    saved = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
+    overrides = ["total_steps=400", "select_metric=safe_success"]
+    resumed = resumed_config(saved["config"], tiny_config("select_episodes=12", *overrides), overrides, tmp_path)
+    assert resumed.select_metric == "safe_success"
+    Workspace(resumed, tmp_path, checkpoint=saved).train()
+    rows = read_csv(tmp_path / "selection.csv")
+    assert [int(r["step"]) for r in rows] == [100, 200, 300, 400]
+    assert rows[-1]["best"] == "1"  # the first selection under the new metric replaces best.pt
+    best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
+    assert best["counters"]["step"] == 400 and best["workspace"]["best_selection_metric"] == "safe_success"
+
+
+def test_a_selection_table_of_an_older_version_gains_the_new_column(tmp_path):
+    from etsac.training.logger import CsvTable
+
+    path = tmp_path / "selection.csv"
+    old = [c for c in SELECTION_COLUMNS if c != "safe_success_rate"]
+    path.write_text(",".join(old) + "\n" + ",".join(["100", "12", "0.5", "-1.0", "0", "0", "0.5", "1"]) + "\n")
+    table = CsvTable(path, SELECTION_COLUMNS)
+    table.append({"step": 200, "episodes": 12, "success_rate": 0.75, "safe_success_rate": 0.5, "best": 1})
+    rows = read_csv(path)
+    assert list(rows[0]) == list(SELECTION_COLUMNS)
+    assert rows[0]["success_rate"] == "0.5" and rows[0]["safe_success_rate"] == ""
+    assert rows[1]["safe_success_rate"] == "0.5"
+    with pytest.raises(ValueError, match="has columns"):
+        CsvTable(path, ("step", "other"))  # not an older version of this table: refused
