@@ -20,6 +20,18 @@ def read_csv(path):
         return list(csv.DictReader(handle))
 
 
+def running_best(rows, rate: str):
+    """(the best (rate, return) score, the steps that set a new best) of selection.csv's rows; checks
+    that each row's ``best`` flag is 1 exactly where its score beats every earlier one."""
+    best_so_far, winners = (-float("inf"), -float("inf")), []
+    for row in rows:
+        score = (float(row[rate]), float(row["return_mean"]))
+        assert row["best"] == str(int(score > best_so_far))
+        if score > best_so_far:
+            best_so_far, winners = score, winners + [int(row["step"])]
+    return best_so_far, winners
+
+
 def test_best_checkpoint_is_the_best_selection_by_success_then_return(tmp_path):
     cfg = tiny_config("select_episodes=12", "total_steps=500")
     Workspace(cfg, tmp_path).train()
@@ -27,12 +39,7 @@ def test_best_checkpoint_is_the_best_selection_by_success_then_return(tmp_path):
     assert list(rows[0]) == list(SELECTION_COLUMNS)
     assert [int(r["step"]) for r in rows] == [100, 200, 300, 400, 500]  # every checkpoint, the last one once
     assert {r["episodes"] for r in rows} == {"12"}
-    best_so_far, winners = (-float("inf"), -float("inf")), []
-    for row in rows:
-        score = (float(row["success_rate"]), float(row["return_mean"]))
-        assert row["best"] == str(int(score > best_so_far))
-        if score > best_so_far:
-            best_so_far, winners = score, winners + [int(row["step"])]
+    best_so_far, winners = running_best(rows, "success_rate")
     best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
     assert best["counters"]["step"] == winners[-1]
     assert best["selection"]["step"] == winners[-1]
@@ -77,13 +84,8 @@ def test_select_metric_safe_success_ranks_by_safe_successes_then_return(tmp_path
     Workspace(cfg, tmp_path).train()
     rows = read_csv(tmp_path / "selection.csv")
     assert len(rows) == 5
-    best_so_far, winners = (-float("inf"), -float("inf")), []
-    for row in rows:
-        assert 0.0 <= float(row["safe_success_rate"]) <= float(row["success_rate"])
-        score = (float(row["safe_success_rate"]), float(row["return_mean"]))
-        assert row["best"] == str(int(score > best_so_far))
-        if score > best_so_far:
-            best_so_far, winners = score, winners + [int(row["step"])]
+    assert all(0.0 <= float(row["safe_success_rate"]) <= float(row["success_rate"]) for row in rows)
+    _, winners = running_best(rows, "safe_success_rate")
     best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
     assert best["counters"]["step"] == winners[-1]
     assert best["workspace"]["best_selection_metric"] == "safe_success"
