@@ -86,6 +86,11 @@ class SensingConfig:
     # applied to it -- see etsac.sim.state.second_obstacle_terms. E_d, E_r and the reward still use
     # the nearest one only.
     second_obstacle: bool = False
+    # Not in the paper (False keeps the second block memoryless): with ``second_obstacle``, a static
+    # obstacle once detected (Eq. (16)) stays known for the rest of the episode, and the second block
+    # reports the nearest obstacle, detected now or known, that the first block does not show, at any
+    # distance (rho_bar_o2 clipped at 3) -- see etsac.sim.geometry.nearest_obstacle.
+    obstacle_memory: bool = False
     # Not in the paper (False keeps Eq. (24) exact): the nearest obstacle's velocity in the body frame,
     # over v_max, appended (2 entries in 2D, 3 in 3D; 0 when it is not detected) -- see
     # etsac.sim.state.obstacle_velocity_terms.
@@ -251,6 +256,12 @@ class ScenarioConfig:
             self.disturbance.validate(self.dim)
         except ValueError as err:
             need(False, str(err))
+        need(not s.obstacle_memory or s.second_obstacle,
+             "sensing.obstacle_memory reports the known obstacles in the second obstacle's block; set "
+             "sensing.second_obstacle=true as well.")  # fmt: skip
+        need(not (s.obstacle_memory and self.disturbance.sensors_on),
+             "sensing.obstacle_memory cannot be combined with disturbance.sensors (the memory holds the true "
+             "positions of what was detected); turn one of them off.")  # fmt: skip
         need(not (self.disturbance.sensors_on and s.event_flags == EventFlags.latched),
              "disturbance.sensors cannot be combined with sensing.event_flags=latched (the latched flags would "
              "mix the sonar's reports with the truth); use event_flags=memoryless.")  # fmt: skip

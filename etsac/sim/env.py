@@ -31,7 +31,7 @@ from etsac.sim.current import field_current, uniform_current
 from etsac.sim.disturbance_forces import disturbance_force
 from etsac.sim.config import EventFlags, ScenarioConfig
 from etsac.sim.generator import sample_scenes
-from etsac.sim.geometry import Attitude, nearest_obstacle, nearest_wall, relative_geometry
+from etsac.sim.geometry import Attitude, detected_static_slots, nearest_obstacle, nearest_wall, relative_geometry
 from etsac.sim.integrators import integrate, velocity_limits
 from etsac.sim.layouts import Layout, check_layout
 from etsac.sim.obstacles import move_obstacles, turn
@@ -42,8 +42,8 @@ from etsac.sim.sensors import SENSOR_SALT, SensedPose, SensedView, sensed_view
 from etsac.sim.sensors import errors as sensor_errors
 from etsac.sim.sensors import magnitudes as sensor_magnitudes
 from etsac.sim.state import (
-    assemble_state, boundary_terms, event_flags, obstacle_terms, obstacle_velocity_terms, second_obstacle_terms,
-    target_distance_scale,
+    MEMORY_RHO_BAR_MAX, assemble_state, boundary_terms, detection_flag, event_flags, obstacle_terms,
+    obstacle_velocity_terms, second_obstacle_terms, target_distance_scale,
 )
 from etsac.sim.state_names import scenario_state_names
 from etsac.sim.tensors import assign_rows, packed
@@ -105,6 +105,8 @@ class AUVEnv:
         self.episode = torch.full((num_envs,), -1, dtype=torch.int64, device=self.device)
         self.step_count = torch.zeros(num_envs, dtype=torch.int64, device=self.device)
         self._latched = torch.zeros(num_envs, 2, dtype=dtype, device=self.device)
+        # sensing.obstacle_memory: the static obstacle slots each vehicle has detected in its episode
+        self._known = torch.zeros(num_envs, self.slots, dtype=torch.bool, device=self.device)
         self._return = torch.zeros(num_envs, dtype=dtype, device=self.device)
         self._rho_target = torch.zeros(num_envs, dtype=dtype, device=self.device)  # for r_p
         pose_dim = 5 if self.dim == 3 else 3
@@ -245,6 +247,10 @@ class AUVEnv:
         self.nu[ids] = 0.0
         self.step_count[ids] = 0
         self._latched[ids] = 0.0
+        if self.cfg.sensing.obstacle_memory:  # what the first state's sonar detects
+            self._known[ids] = detected_static_slots(
+                tuple(scene.start_eta[:, : self.dim].unbind(-1)), scene.obstacle_center, scene.obstacle_radius,
+                scene.obstacle_active, scene.obstacle_moving, self.cfg.sensing.rho_max)  # fmt: skip
         self._return[ids] = 0.0
         self._rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
         if draws is None:
@@ -287,9 +293,12 @@ class AUVEnv:
         action = action.to(device=self.device, dtype=self.dtype)
         self.step_count += 1
         latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
+        known = self._known if cfg.sensing.obstacle_memory else None
         self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, tuple(self._moving_slots),
-                                               self.step_count, latched, self._rho_target)  # fmt: skip
+                                               self.step_count, latched, self._rho_target, known)  # fmt: skip
         self._rho_target = obs["rho_target"]
+        if known is not None:
+            self._known = obs["known"]  # a new tensor: the auto-reset below rewrites its rows
         if latched is not None:
             self._latched = obs["flags"].clone()  # auto-reset rewrites it; info keeps this step's
         reward = obs["components"]["reward"]
@@ -316,7 +325,7 @@ class AUVEnv:
             self._start_random_episodes(done_ids)  # auto-reset
         return self.state, reward, terminated, truncated, info
 
-    def _advance_vehicles(self, eta, nu, action, scene, moving_slots, step_count, latched, rho_target):
+    def _advance_vehicles(self, eta, nu, action, scene, moving_slots, step_count, latched, rho_target, known=None):
         """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
         the control period and observe (compiled if asked)."""
         disturbance, dt = self.cfg.disturbance, self.cfg.integration.control_period
@@ -342,7 +351,7 @@ class AUVEnv:
                                 current=current, current_field=current_field, force=force)  # fmt: skip
         error = self._sensor_error(None, self.episode, step_count)  # imperfect sonar and navigation, or None
         obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target,
-                      sensor_error=error)  # fmt: skip
+                      sensor_error=error, known=known)  # fmt: skip
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
         obs["state"] = obs["state"].contiguous()
@@ -526,6 +535,7 @@ def observe(
     initial: bool = False,
     previous_rho_target: torch.Tensor | None = None,
     sensor_error: dict | None = None,
+    known: torch.Tensor | None = None,
 ) -> dict:
     """Compose geometry, flags, terminal states, state and reward for M vehicles (pure function).
 
@@ -538,19 +548,26 @@ def observe(
             sensor_error: this step's sensor errors (``etsac.sim.sensors.errors``) when
             ``disturbance.sensors`` is on: the state is then the sensed view, while the reward,
             the terminal flags and every other output keep the true geometry.
+            known: (M, K) bool, the static obstacles detected earlier in the episode
+            (``sensing.obstacle_memory``; ``None`` at a first state: nothing known yet).
 
     Returns:
         dict with ``state`` (M, state_dim), ``flags`` (M, 2) = [E_d, E_r], ``clearance`` (M,)
         (nearest obstacle's rho - phi_o, m), ``outcome`` (M,), ``flags_a`` (M, 2) and
-        ``components`` (dict of (M,) reward terms, or ``None``).
+        ``components`` (dict of (M,) reward terms, or ``None``); with ``sensing.obstacle_memory``
+        also ``known`` (M, K) bool, what is known after this step.
     """
     dim, sensing = cfg.dim, cfg.sensing
+    memory = sensing.obstacle_memory
+    if memory and known is None:
+        known = torch.zeros_like(scene.obstacle_active)
     pose = eta.unbind(-1)
     position = pose[:dim]
     attitude = Attitude.of(pose[3] if dim == 3 else None, pose[-1])
     nearest = nearest_obstacle(
         position, attitude, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active,
         scene.obstacle_moving, sensing.rho_c, second=sensing.second_obstacle,
+        known=known if memory else None, rho_max=sensing.rho_max,
     )  # fmt: skip
     e_d, e_r = event_flags(nearest.surface, sensing)  # Eq. (16), (26)
     flags = torch.stack((e_d, e_r), dim=-1)
@@ -578,7 +595,12 @@ def observe(
     extra = ()  # etsac's optional sensing blocks, not the paper's state
     if sensing.sense_boundary:
         extra += boundary_terms(*nearest_wall(seen.pose.position, cfg.area_max), seen.pose.attitude, sensing)
-    if sensing.second_obstacle:
+    if sensing.second_obstacle and memory:  # detected now, or a static obstacle detected before
+        recalled = known | nearest.detected_static
+        e_d2 = torch.maximum(detection_flag(seen.second.surface, sensing),
+                             recalled.gather(1, seen.second.index[:, None])[:, 0].to(eta.dtype))  # fmt: skip
+        extra += second_obstacle_terms(seen.second, sensing, e_d2, rho_bar_max=MEMORY_RHO_BAR_MAX)
+    elif sensing.second_obstacle:
         extra += second_obstacle_terms(seen.second, sensing, seen.e_d2)
     v = cfg.vehicle
     if sensing.obstacle_velocity:
@@ -595,7 +617,9 @@ def observe(
         components = reward_components(
             e_r, rho_bar_o, obstacle, rho_bar_b, target, action, flags_a, cfg.reward, progress
         )
+    out = {} if not memory else {"known": known | nearest.detected_static}
     return {
+        **out,
         "state": state,
         "flags": flags,
         "clearance": nearest.surface,

@@ -127,6 +127,7 @@ class NearestObstacle:
     hit_static: torch.Tensor
     hit_moving: torch.Tensor
     second: "NearestObstacle | None" = None  # the second nearest (``second=True``), same fields
+    detected_static: torch.Tensor | None = None  # (N, K) bool with ``known``: static slots detected now
 
 
 def nearest_obstacle(
@@ -138,6 +139,8 @@ def nearest_obstacle(
     moving: torch.Tensor,
     rho_c: float,
     second: bool = False,
+    known: torch.Tensor | None = None,
+    rho_max: float = float("inf"),
 ) -> NearestObstacle:
     """Find each vehicle's nearest obstacle by surface distance rho - phi_o and test collisions.
 
@@ -154,6 +157,11 @@ def nearest_obstacle(
         second: also find the second nearest by surface distance (``sensing.second_obstacle``, not
             in the paper); it is returned in the ``second`` field (its surface is +inf when a
             vehicle has fewer than two obstacles; its collision fields repeat the nearest's).
+        known: (N, K) bool, the slots the vehicle remembers (``sensing.obstacle_memory``, not in the
+            paper; with ``second``): the second is then the nearest obstacle that is within
+            ``rho_max`` of its surface (detected, Eq. (16)) or known, other than the nearest where
+            that one is detected (it fills the first block), and the plain second nearest where there
+            is none; ``detected_static`` (N, K), the static slots detected now, is returned with it.
     """
     dim, ref = len(position), position[0]
     inf = torch.full_like(ref, float("inf"))
@@ -167,10 +175,14 @@ def nearest_obstacle(
         second_best, second_radius = inf, torch.zeros_like(ref)
         second_index = torch.zeros_like(best_index)
         second_delta = [torch.zeros_like(ref) for _ in range(dim)]
+    surfaces, deltas = [], []  # per slot, kept for the memory's second pass
     for k in range(center.shape[1]):  # K is small (a handful of obstacles): loop over slots
         delta = [center[:, k, i] - position[i] for i in range(dim)]
         rho = torch.sqrt(sum(d * d for d in delta))  # Eq. (6)
         surface = torch.where(active[:, k], rho - radius[:, k], inf)
+        if known is not None:
+            surfaces.append(surface)
+            deltas.append(delta)
         colliding = surface <= rho_c  # rho <= phi_o + rho_c
         hit_moving = hit_moving | (colliding & moving[:, k])
         hit_static = hit_static | (colliding & ~moving[:, k])
@@ -188,11 +200,33 @@ def nearest_obstacle(
         best_delta = [torch.where(closer, d, b) for d, b in zip(delta, best_delta)]
     rho_nearest = best + best_radius
     seen = bearing(to_body_frame(tuple(best_delta), attitude), rho_nearest)  # Eq. (5)-(8)
-    runner = None
+    runner, detected_static = None, None
+    if second and known is not None:  # the memory's second: detected now or known, other than the nearest
+        detected_static = torch.stack([(sk <= rho_max) & ~moving[:, k] for k, sk in enumerate(surfaces)], dim=1)
+        recalled = known | detected_static
+        memory_best = inf
+        for k, (surface, delta) in enumerate(zip(surfaces, deltas)):
+            eligible = (recalled[:, k] | (surface <= rho_max)) & ((best_index != k) | (best > rho_max))
+            closer = eligible & (surface < memory_best)
+            memory_best = torch.where(closer, surface, memory_best)
+            second_radius = torch.where(closer, radius[:, k], second_radius)
+            second_index = torch.where(closer, k, second_index)
+            second_delta = [torch.where(closer, d, s2) for d, s2 in zip(delta, second_delta)]
+        second_best = torch.where(memory_best < inf, memory_best, second_best)
     if second:
         seen_second = bearing(to_body_frame(tuple(second_delta), attitude), second_best + second_radius)
         runner = NearestObstacle(second_best, second_radius, second_index, seen_second, hit_static, hit_moving)
-    return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving, runner)
+    return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving, runner, detected_static)
+
+
+def detected_static_slots(position: tuple[torch.Tensor, ...], center: torch.Tensor, radius: torch.Tensor,
+                          active: torch.Tensor, moving: torch.Tensor, rho_max: float) -> torch.Tensor:  # fmt: skip
+    """(N, K) bool: the static obstacles within ``rho_max`` of their surface (detected, Eq. (16)) from
+    ``position`` (columns, each (N,), m); ``center`` (N, K, d) m, ``radius``, ``active``, ``moving`` (N, K).
+    What ``sensing.obstacle_memory`` knows at an episode's first state."""
+    delta = center - torch.stack(position, dim=-1)[:, None, :]
+    surface = torch.linalg.vector_norm(delta, dim=-1) - radius  # Eq. (6), rho - phi_o
+    return (surface <= rho_max) & active & ~moving
 
 
 def nearest_wall(position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]) -> tuple[torch.Tensor, tuple[torch.Tensor, ...]]:

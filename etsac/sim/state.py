@@ -41,19 +41,26 @@ def obstacle_velocity_terms(
     return tuple(torch.where(e_d > 0, b / v_max, torch.zeros_like(b)) for b in body)
 
 
+MEMORY_RHO_BAR_MAX = 3.0  # sensing.obstacle_memory: a known obstacle's rho_bar_o2 is clipped here (a surface 19 m away)
+
+
 def second_obstacle_terms(
-    second: NearestObstacle, sensing: SensingConfig, e_d2: torch.Tensor | None = None
+    second: NearestObstacle, sensing: SensingConfig, e_d2: torch.Tensor | None = None,
+    rho_bar_max: float | None = None,
 ) -> tuple[torch.Tensor, ...]:
     """The second nearest obstacle's state entries of ``sensing.second_obstacle`` (not in the paper).
 
     Eq. (16)-(21) applied to the second nearest obstacle by surface distance, with its own
     detection test (or the sonar's, ``e_d2`` (N,) 0/1, with sensor errors on):
     ``(rho_bar_o2, sin_beta_o2, cos_beta_o2, sin_alpha_o2, cos_alpha_o2)`` in 3D, without the beta
-    pair in 2D, each (N,); the undetected values beyond rho_max.
+    pair in 2D, each (N,); the undetected values beyond rho_max. With ``sensing.obstacle_memory``
+    ``e_d2`` is 1 for a known obstacle beyond rho_max too, and ``rho_bar_max`` clips its rho_bar_o2.
     """
     if e_d2 is None:
         e_d2 = detection_flag(second.surface, sensing)  # Eq. (16) for this obstacle
     rho_bar, seen = obstacle_terms(e_d2, second, sensing)  # Eq. (17)-(21)
+    if rho_bar_max is not None:
+        rho_bar = rho_bar.clamp(max=rho_bar_max)
     return _distance_and_bearing_columns(rho_bar, seen)
 
 
@@ -228,7 +235,8 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     |w| <= v_max), q_bar and r_bar at most 1; a final state may lie up to one control period's
     travel outside the area (x_bar, rho_bar_b, rho_bar_w) and, when it collides, inside an
     obstacle (rho_bar_o down to -(phi_o + rho_c) / (rho_max - rho_c)); the obstacle velocity block
-    is at most the fastest obstacle's speed over v_max; with ``disturbance.sensors`` the position
+    is at most the fastest obstacle's speed over v_max; with ``sensing.obstacle_memory`` rho_bar_o2
+    reaches MEMORY_RHO_BAR_MAX (a known obstacle beyond rho_max); with ``disturbance.sensors`` the position
     and distance bounds widen by 3 sqrt(dim) standard deviations of the position noise (m). Without velocity
     saturation the velocity entries are unbounded (+-inf). Used for Gymnasium's observation space and checked by
     tests/sim/test_state_bounds.py on random and APF rollouts.
@@ -251,7 +259,7 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
         "q": (-rate, rate), "r": (-rate, rate),
         "x": (-margin, 1 + margin), "y": (-margin, 1 + margin), "z": (-margin, 1 + margin),
         "E_d": (0.0, 1.0), "E_r": (0.0, 1.0), "A_0": (0.0, 1.0), "A_1": (0.0, 1.0),
-        "rho_o": (inside, 1.0), "rho_o2": (inside, 1.0),
+        "rho_o": (inside, 1.0), "rho_o2": (inside, MEMORY_RHO_BAR_MAX if s.obstacle_memory else 1.0),
         "rho_b": (0.0, (diagonal + travel) / (diagonal - cfg.target_radius)),
         "rho_w": (-travel / s.rho_max, 1.0),
         "u_o": (-obstacle_speed, obstacle_speed), "v_o": (-obstacle_speed, obstacle_speed),

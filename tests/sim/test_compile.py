@@ -9,9 +9,10 @@ from etsac.sim import make_env, scenario_config
 
 
 def _scenario(name: str, extended: bool):
-    """The scenario, with etsac's optional sensing blocks (boundary, second obstacle, velocity) when ``extended``."""
+    """The scenario, with etsac's optional sensing blocks (boundary, second obstacle with memory, velocity) when ``extended``."""
     cfg = scenario_config(name)
     cfg.sensing.sense_boundary = cfg.sensing.second_obstacle = cfg.sensing.obstacle_velocity = extended
+    cfg.sensing.obstacle_memory = extended
     return cfg
 
 

@@ -16,7 +16,8 @@ from etsac.sim.state import state_bounds
 @pytest.mark.parametrize("name", ["static2d", "dynamic2d", "static3d", "dynamic3d"])
 @pytest.mark.parametrize("extended", [False, True])
 def test_every_emitted_state_lies_within_the_bounds(name, extended):
-    sensing = {"sense_boundary": extended, "second_obstacle": extended, "obstacle_velocity": extended}
+    sensing = {"sense_boundary": extended, "second_obstacle": extended, "obstacle_velocity": extended,
+               "obstacle_memory": extended}
     cfg = scenario_config(name, sensing=sensing)
     low, high = (torch.tensor(b, dtype=torch.float64) for b in state_bounds(cfg))
     assert len(low) == cfg.state_dim and bool(torch.isfinite(low).all() and torch.isfinite(high).all())
