@@ -456,7 +456,8 @@ class AUVEnv:
         The simulator keeps no hidden random state (its layouts come from counter-based streams
         keyed by seed and episode index, ``etsac.sim.rng``), so its tensors are the whole state:
         every tensor attribute (poses ``eta`` and velocities ``nu`` (N, 5|3), ``step_count`` and
-        ``episode`` (N,), the current ``state`` (N, S), the latched flags (N, 2), the running
+        ``episode`` (N,), the current ``state`` (N, S), the latched flags (N, 2), the known obstacle
+        slots of ``sensing.obstacle_memory`` (N, K), the running
         returns (N,), and the constants such as the stream keys), every ``scene`` field, and the
         list of moving obstacle slots. The prefetched next-episode layouts are not saved: they are
         a pure function of the stream keys and episode indices and are drawn again identically.
@@ -561,14 +562,17 @@ def observe(
     memory = sensing.obstacle_memory
     if memory and known is None:
         known = torch.zeros_like(scene.obstacle_active)
+    elif not memory:
+        known = None
     pose = eta.unbind(-1)
     position = pose[:dim]
     attitude = Attitude.of(pose[3] if dim == 3 else None, pose[-1])
     nearest = nearest_obstacle(
         position, attitude, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active,
         scene.obstacle_moving, sensing.rho_c, second=sensing.second_obstacle,
-        known=known if memory else None, rho_max=sensing.rho_max,
+        known=known, rho_max=sensing.rho_max,
     )  # fmt: skip
+    recalled = known | nearest.detected_static if memory else None  # (M, K) known after this step
     e_d, e_r = event_flags(nearest.surface, sensing)  # Eq. (16), (26)
     flags = torch.stack((e_d, e_r), dim=-1)
     if latched is not None:
@@ -595,8 +599,7 @@ def observe(
     extra = ()  # etsac's optional sensing blocks, not the paper's state
     if sensing.sense_boundary:
         extra += boundary_terms(*nearest_wall(seen.pose.position, cfg.area_max), seen.pose.attitude, sensing)
-    if sensing.second_obstacle and memory:  # detected now, or a static obstacle detected before
-        recalled = known | nearest.detected_static
+    if memory:  # the second block: detected now, or a static obstacle detected before
         e_d2 = torch.maximum(detection_flag(seen.second.surface, sensing),
                              recalled.gather(1, seen.second.index[:, None])[:, 0].to(eta.dtype))  # fmt: skip
         extra += second_obstacle_terms(seen.second, sensing, e_d2, rho_bar_max=MEMORY_RHO_BAR_MAX)
@@ -617,9 +620,8 @@ def observe(
         components = reward_components(
             e_r, rho_bar_o, obstacle, rho_bar_b, target, action, flags_a, cfg.reward, progress
         )
-    out = {} if not memory else {"known": known | nearest.detected_static}
     return {
-        **out,
+        **({"known": recalled} if memory else {}),
         "state": state,
         "flags": flags,
         "clearance": nearest.surface,
