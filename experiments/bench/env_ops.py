@@ -6,6 +6,7 @@ does not depend on the machine's load. A ``TorchDispatchMode`` counts the calls 
 each call is charged to the innermost part of the step it runs in.
 
     python experiments/bench/env_ops.py --scenarios static2d dynamic3d --disturbances none harsh
+    python experiments/bench/env_ops.py --scenarios static2d --disturbances none --sensing second_obstacle=true obstacle_memory=true
 """
 
 from __future__ import annotations
@@ -45,9 +46,24 @@ class _Counter(TorchDispatchMode):
         return wrapper
 
 
-def count(scenario: str, disturbance: str, num_envs: int, steps: int) -> collections.Counter:
-    """ATen calls per step (averaged over ``steps`` steps of random actions), by part."""
+def sensing_overrides(items: list[str]) -> dict:
+    """``["second_obstacle=true", ...]`` -> ``{"second_obstacle": True, ...}`` (booleans, numbers or words)."""
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise SystemExit(f"--sensing takes FIELD=VALUE pairs of scenario.sensing, got {item!r}.")
+        lowered = value.lower()
+        out[key] = lowered == "true" if lowered in ("true", "false") else (float(value) if value[:1].isdigit() else value)
+    return out
+
+
+def count(scenario: str, disturbance: str, num_envs: int, steps: int, sensing: dict | None = None) -> collections.Counter:
+    """ATen calls per step (averaged over ``steps`` steps of random actions), by part; ``sensing``:
+    fields of ``scenario.sensing`` to set."""
     from env_steps import scenario_with  # the same composition of conf/disturbance/ as the timing benchmark
+
+    from etsac.sim import scenario_config
 
     counter = _Counter()
     saved = {}
@@ -58,7 +74,13 @@ def count(scenario: str, disturbance: str, num_envs: int, steps: int) -> collect
         saved[(env_module.AUVEnv, name)] = getattr(env_module.AUVEnv, name)
         setattr(env_module.AUVEnv, name, counter.charged(getattr(env_module.AUVEnv, name), name))
     try:
-        env = make_env(scenario_with(scenario, disturbance), num_envs, device="cpu", seed=0)
+        cfg = scenario_with(scenario, disturbance)
+        cfg = scenario_config(cfg) if isinstance(cfg, str) else cfg
+        for key, value in (sensing or {}).items():
+            if not hasattr(cfg.sensing, key):
+                raise SystemExit(f"--sensing: scenario.sensing has no field {key!r}.")
+            setattr(cfg.sensing, key, value)
+        env = make_env(cfg, num_envs, device="cpu", seed=0)
         generator = torch.Generator().manual_seed(0)
         actions = torch.rand(5 + steps, num_envs, env.action_dim, generator=generator) * 2 - 1
         env.reset()
@@ -80,11 +102,14 @@ def main() -> None:
                         help="named sets of conf/disturbance/ (the first is the reference)")
     parser.add_argument("--num-envs", type=int, default=1024)
     parser.add_argument("--steps", type=int, default=10)
+    parser.add_argument("--sensing", nargs="*", default=[], metavar="FIELD=VALUE",
+                        help="scenario.sensing fields for every count, e.g. second_obstacle=true obstacle_memory=true")
     args = parser.parse_args()
+    sensing = sensing_overrides(args.sensing)
     for scenario in args.scenarios:
         reference = None
         for disturbance in args.disturbances:
-            calls = count(scenario, disturbance, args.num_envs, args.steps)
+            calls = count(scenario, disturbance, args.num_envs, args.steps, sensing)
             total = sum(calls.values())
             reference = reference or total
             parts = ", ".join(f"{part} {value:.0f}" for part, value in calls.most_common())

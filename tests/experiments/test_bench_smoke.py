@@ -60,6 +60,21 @@ def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
     assert float(lines[1].split("calls/step (")[1].split("x)")[0]) > 1.0
 
 
+def test_env_ops_takes_sensing_fields_and_refuses_unknown_ones():
+    plain = run("env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "--num-envs", "16", "--steps", "2",
+                "--sensing", "second_obstacle=true")  # fmt: skip
+    memory = run("env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "--num-envs", "16", "--steps", "2",
+                 "--sensing", "second_obstacle=true", "obstacle_memory=true")  # fmt: skip
+
+    def calls(out: str) -> float:
+        return float(next(line for line in out.splitlines() if line.startswith("static2d")).split()[2])
+
+    assert calls(memory) > calls(plain)  # the memory's second pass over the obstacle slots
+    bad = subprocess.run([sys.executable, str(BENCH / "env_ops.py"), "--scenarios", "static2d", "--num-envs", "4",
+                          "--steps", "1", "--sensing", "no_such_field=1"], capture_output=True, text=True)  # fmt: skip
+    assert bad.returncode != 0 and "scenario.sensing has no field 'no_such_field'" in bad.stderr
+
+
 def test_updates_times_every_switch_at_each_batch_size():
     out = run("updates.py", "--rounds", "1", "--updates", "1", "--batch-sizes", "16", "32")
     for variant in ("reference", "fused critic", "fused adam", "fused both"):
