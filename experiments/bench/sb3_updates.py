@@ -43,10 +43,10 @@ def make_sb3_sac(dim: str) -> SB3SAC:
     state_dim, action_dim, batch, entropy = SIZES[dim]
     env = RandomBoxEnv(state_dim, action_dim)
     policy_kwargs = dict(net_arch=dict(pi=[320, 320, 160], qf=[320, 320, 160, 80]), activation_fn=torch.nn.ReLU)
-    sb3 = SB3SAC("MlpPolicy", env, learning_rate=3e-4, buffer_size=10_000, learning_starts=0, batch_size=batch,
+    sb3 = SB3SAC("MlpPolicy", env, learning_rate=3e-4, buffer_size=10_000, learning_starts=990, batch_size=batch,
                  tau=0.005, gamma=0.99, ent_coef="auto", target_entropy=entropy, policy_kwargs=policy_kwargs,
                  device="cpu", verbose=0)  # fmt: skip
-    sb3.learn(total_timesteps=1_000)  # fills the buffer (and makes a few updates)
+    sb3.learn(total_timesteps=1_000)  # fills the buffer with 1,000 transitions; ten updates past learning_starts
     return sb3
 
 

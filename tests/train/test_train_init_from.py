@@ -64,7 +64,7 @@ def test_resume_and_init_from_together_are_refused():
 
 def test_the_command_starts_from_a_run_directory_and_refuses_a_missing_one(tmp_path):
     source = tmp_path / "source"
-    assert run_train([*TINY, "scenario=static2d", f"hydra.run.dir={source}"], tmp_path).returncode == 0
+    _source_run(tmp_path)  # in-process: the command is what is under test here
     done = run_train([*TINY, "scenario=static2d", f"init_from={source}", f"hydra.run.dir={tmp_path / 'tuned'}"],
                      tmp_path)  # fmt: skip
     assert done.returncode == 0, done.stderr
