@@ -28,7 +28,7 @@ def test_wheel_contains_every_config_file(tmp_path):
     assert len(wheels) == 1
     names = set(zipfile.ZipFile(wheels[0]).namelist())
     configs = sorted(p.relative_to(REPO / "conf") for p in (REPO / "conf").rglob("*.yaml"))
-    assert {"agent/sac.yaml", "preset/paper.yaml", "preset/fast.yaml", "config.yaml"} <= {str(p) for p in configs}
+    assert {"agent/sac.yaml", "preset/paper.yaml", "preset/fast.yaml", "preset/safe.yaml", "config.yaml"} <= {str(p) for p in configs}
     missing = [str(p) for p in configs if f"etsac/conf/{p.as_posix()}" not in names]
     assert not missing, f"not in the wheel: {missing}"
     assert "etsac/conf/__init__.py" in names and "etsac/train.py" in names
