@@ -12,6 +12,8 @@ within rho_c + rho_s), looks at its first entry:
   entered: the steps in a row just before the entry in which it was the nearest obstacle and
   detected, i.e. the one the paper's state describes (only the nearest is in it). Fewer steps than
   ``detected before`` mean the policy had been looking at another obstacle;
+* ``moving``: in dynamic scenes, the share of first entries into a moving obstacle's unsafe area
+  (the entered obstacle is the nearest one at the entry);
 * ``speed``: the vehicle's speed over ground over the entering step, m/s;
 * ``depth``: the episode's smallest clearance (surface distance - rho_c), against rho_s: a shallow
   clip lies just below rho_s;
@@ -197,6 +199,7 @@ def main() -> None:
     print("outcomes: " + ", ".join(f"{o.name} {int((outcomes == int(o)).sum())}" for o in Outcome if o != Outcome.running))
 
     detected_before, entered_seen, speeds, depths, steps_inside, near_target = [], [], [], [], [], []
+    entered_moving = []  # the first entered unsafe area is a moving obstacle's
     successes = unsafe_successes = 0
     feasible, target_meets, unsafe_flags, success_flags, paths, outcome_codes = [], [], [], [], [], []
     for ep in batches:
@@ -216,6 +219,7 @@ def main() -> None:
             k, j = sightings_before(detected[:, m].tolist(), nearest[:, m].tolist(), first)
             detected_before.append(k)
             entered_seen.append(j)
+            entered_moving.append(bool(ep.obstacle_moving[m, nearest[first, m]]))
             step = position[first + 1, m] - position[first, m]
             speeds.append(float(step.norm()) / cfg.integration.control_period)
             depths.append(float(ep.clearance[: int(ep.length[m]), m].min()) - rho_c)
@@ -247,6 +251,8 @@ def main() -> None:
               f"1 step {share(k == 1 for k in entered_seen):.1%}, 2 steps {share(k == 2 for k in entered_seen):.1%}, "
               f">= 3 steps {share(k >= 3 for k in entered_seen):.1%} (median {statistics.median(entered_seen):g}); "
               f"fewer steps than any obstacle was detected {share(j < k for j, k in zip(entered_seen, detected_before)):.1%}")  # fmt: skip
+        if bool(batches[0].obstacle_moving.any()):
+            print(f"first entry: the entered obstacle moving {share(entered_moving):.1%}, static {1 - share(entered_moving):.1%}")
         q = statistics.quantiles(speeds, n=10)
         print(f"speed over the entering step: median {statistics.median(speeds):.2f} m/s (10%-90%: {q[0]:.2f}-{q[-1]:.2f})")
         q = statistics.quantiles(depths, n=10)

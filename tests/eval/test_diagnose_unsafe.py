@@ -112,6 +112,18 @@ def test_smoke_run_of_apf_with_detour_bands():
     assert sum(int(n) for _, n in bands) == 8  # the first 8 layouts each have a collision-free path
 
 
+def test_dynamic_scenes_split_the_first_entries_into_moving_and_static_obstacles():
+    result = subprocess.run([sys.executable, str(SCRIPT), "apf:dynamic2d", "--episodes", "24"],
+                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    found = re.search(r"the entered obstacle moving (\d+\.\d)%, static (\d+\.\d)%", result.stdout)
+    assert found and float(found[1]) + float(found[2]) == pytest.approx(100.0, abs=0.11)
+    static = subprocess.run([sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "24"],
+                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert "first entry: detected before" in static.stdout  # unsafe successes are summarised ...
+    assert "the entered obstacle moving" not in static.stdout  # ... without a split: nothing moves
+
+
 @pytest.mark.parametrize("argv, message", [
     (["apf:static3d", "--detour"], "--detour measures 2D layouts only; static3d is 3D."),
     (["apf:nope"], "unknown scenario 'nope'"),
