@@ -1,4 +1,4 @@
-"""``preset=safe``: the paper's procedure with the departures that meet the 2D safety goal (not the paper's)."""
+"""``preset=safe``: the paper's procedure with the departures that met both 2D goals on static2d (not the paper's)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import pytest
 
 from etsac.sim import SCENARIOS
 from etsac.training.checkpoint import read_checkpoint
-from etsac.training.config import config_to_dict, train_config
+from etsac.training.config import ConfigError, config_to_dict, train_config
 
 from .conftest import TINY, compose_config, only_run_dir, run_train
 
@@ -48,7 +48,7 @@ def test_an_override_beats_the_safe_preset():
 
 
 def test_safe_preset_refuses_a_noisy_sonar_with_a_message_naming_the_fields():
-    with pytest.raises(Exception, match="sensing.obstacle_memory cannot be combined with disturbance.sensors"):
+    with pytest.raises(ConfigError, match="sensing.obstacle_memory cannot be combined with disturbance.sensors"):
         train_config(compose_config(["scenario=static2d", "preset=safe", "disturbance=sonar"]))
 
 
