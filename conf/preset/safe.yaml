@@ -1,8 +1,10 @@
 # @package _global_
 # The paper's procedure (preset=paper: Algorithm 1 and Table 2, one vehicle, |D| == B, one update
 # per step, every terminal state done) with the set of departures that met both 2D goals (90%
-# success, 90% of the successes safe) on static2d; dynamic2d: 88.7% safe (docs/configuration.md,
-# "Presets"; docs/results.md, "`preset=safe`: the recipe as one setting").
+# success, 90% of the successes safe) on static2d; dynamic2d: 88.7% safe, both goals met with
+# scenario.sensing.obstacle_velocity=true scenario.reward.zeta_ou=0.6 added (six seeds), a pair that
+# costs static2d its success goal (docs/configuration.md, "Presets"; docs/results.md, "`preset=safe`:
+# the recipe as one setting").
 # NOT THE PAPER'S. Four changes of the method and one of the layouts:
 #   - the second obstacle in the state and a memory of the static obstacles seen in the episode
 #     (3 / 5 more state entries, Eq. (24) extended);
