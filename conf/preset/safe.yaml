@@ -1,18 +1,21 @@
 # @package _global_
 # The paper's procedure (preset=paper: Algorithm 1 and Table 2, one vehicle, |D| == B, one update
 # per step, every terminal state done) with the set of departures that met both 2D goals (90%
-# success, 90% of the successes safe) on static2d; dynamic2d: 88.7% safe, both goals met with
-# scenario.sensing.obstacle_velocity=true scenario.reward.zeta_ou=0.6 added (six seeds), a pair that
-# costs static2d its success goal (docs/configuration.md, "Presets"; docs/results.md, "`preset=safe`:
-# the recipe as one setting").
-# NOT THE PAPER'S. Four changes of the method and one of the layouts:
+# success, 90% of the successes safe): five on every scenario (static2d, three seeds: 90.4% success,
+# 92.9% safe), two more where obstacles move (dynamic2d, six seeds: 93.7% success, 90.8% safe; with
+# the five alone 88.7% safe, and the two more cost static2d its success goal, 88.5%).
+# docs/configuration.md, "Presets"; docs/results.md, "`preset=safe`: the recipe as one setting".
+# NOT THE PAPER'S. Changes of the method and one of the layouts:
 #   - the second obstacle in the state and a memory of the static obstacles seen in the episode
 #     (3 / 5 more state entries, Eq. (24) extended);
 #   - Eq. (27)'s weights: no cost for a detected obstacle (zeta_os = 0) and thirty times the
 #     paper's cost for a step in an unsafe area (zeta_ou = 0.3 instead of 0.01);
 #   - every layout's target disc outside every unsafe area (target_clearance = rho_c + rho_s = 4 m,
-#     the task's open point; the default 1 m lets part of the disc lie in one).
-# `preset=paper` (the default) is the paper's method exactly.
+#     the task's open point; the default 1 m lets part of the disc lie in one);
+#   - with moving obstacles (scenario.layout.num_moving > 0: dynamic2d, dynamic3d) also the nearest
+#     obstacle's velocity in the state (2 / 3 more entries) and sixty times the paper's
+#     unsafe-area cost (zeta_ou = 0.6).
+# `preset=paper` (the default) is the paper's method exactly. An override still wins over the preset.
 defaults:
   - paper
   - _self_
@@ -22,8 +25,9 @@ scenario:
   sensing:
     second_obstacle: true
     obstacle_memory: true
+    obstacle_velocity: ${by_motion:${scenario.layout.num_moving},false,true}
   reward:
     zeta_os: 0.0
-    zeta_ou: 0.3
+    zeta_ou: ${by_motion:${scenario.layout.num_moving},0.3,0.6}
   layout:
     target_clearance: 4.0

@@ -8,6 +8,9 @@ module registers the schema in Hydra's ConfigStore and the OmegaConf resolvers t
 - ``${by_dim:${scenario.dim},v2,v3}``: ``v2`` in a 2D scenario, ``v3`` in a 3D one (Table 2 gives
   B, b_s and H0 per dimension), so ``scenario=static3d`` alone switches them while an explicit
   override such as ``agent.batch_size=32`` still wins;
+- ``${by_motion:${scenario.layout.num_moving},v_static,v_moving}``: ``v_static`` when the layouts
+  have no moving obstacle, ``v_moving`` when they have one or more (``preset=safe`` uses it for the
+  two settings it adds on dynamic scenarios only);
 - ``${if_set:value,then,otherwise}``: used for the run directory of ``resume=<run dir>``.
 
 Every check raises ``ConfigError`` with one sentence that names the field and the fix.
@@ -42,6 +45,15 @@ def by_dim(dim: Any, value_2d: Any, value_3d: Any) -> Any:
     raise ConfigError(f"scenario.dim must be 2 or 3 to pick a per-dimension value, got {dim!r}.")
 
 
+def by_motion(num_moving: Any, value_static: Any, value_moving: Any) -> Any:
+    """Resolver ``by_motion``: pick the value for layouts without moving obstacles or with them."""
+    if isinstance(num_moving, bool) or not isinstance(num_moving, int) or num_moving < 0:
+        raise ConfigError(
+            f"scenario.layout.num_moving must be a whole number >= 0 to pick a per-motion value, got {num_moving!r}."
+        )
+    return value_static if num_moving == 0 else value_moving
+
+
 def if_set(value: Any, then: Any, otherwise: Any) -> Any:
     """Resolver ``if_set``: ``then`` when ``value`` is set (not null or empty), else ``otherwise``.
 
@@ -51,6 +63,7 @@ def if_set(value: Any, then: Any, otherwise: Any) -> Any:
 
 
 OmegaConf.register_new_resolver("by_dim", by_dim, replace=True)
+OmegaConf.register_new_resolver("by_motion", by_motion, replace=True)
 OmegaConf.register_new_resolver("if_set", if_set, replace=True)
 
 
