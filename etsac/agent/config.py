@@ -6,10 +6,11 @@ action sizes come from the environment at construction time.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import List
+
+from etsac.finite import non_finite
 
 
 class Activation(Enum):
@@ -24,7 +25,8 @@ class SACConfig:
 
     ``target_entropy`` is H0 of Eq. (45) (-0.5 in 2D, -3.0 in 3D). ``buffer_capacity`` is B and
     ``batch_size`` is b_s. ``learning_starts`` = 0 means "when the buffer is full" (Algorithm 1,
-    line 27: |D| == B); a positive value starts updates once |D| reaches it.
+    line 27: |D| == B); a positive value starts updates once |D| reaches it. ``validate`` refuses
+    NaN and +-inf in every float setting (no setting gives inf a meaning).
     """
 
     actor_hidden: List[int] = field(default_factory=lambda: [320, 320, 160])
@@ -57,12 +59,12 @@ class SACConfig:
             if not ok:
                 raise ValueError(f"agent: {message}")
 
+        bad = non_finite(self)  # every float setting: NaN and +-inf are refused
+        if bad is not None:
+            need(False, f"{bad[0]} must be a finite number, got {bad[1]}.")
         valid_activations = [a.value for a in Activation]
         need(self.activation in list(Activation) or self.activation in valid_activations,
              f"activation must be one of {valid_activations}, got {self.activation!r}.")
-        need(math.isfinite(self.target_entropy), f"target_entropy must be a finite number, got {self.target_entropy}.")
-        need(math.isfinite(self.log_std_min) and math.isfinite(self.log_std_max),
-             f"log_std_min and log_std_max must be finite, got {self.log_std_min} and {self.log_std_max}.")
         need(len(self.actor_hidden) >= 1 and all(h >= 1 for h in self.actor_hidden),
              f"actor_hidden must be a non-empty list of positive sizes, got {self.actor_hidden}.")
         need(len(self.critic_hidden) >= 1 and all(h >= 1 for h in self.critic_hidden),

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Tuple
 
+from etsac.finite import non_finite
 from etsac.sim.disturbance_config import DisturbanceConfig
 from etsac.sim.params import VehicleParams
 from etsac.sim.state_names import scenario_state_names
@@ -172,13 +173,22 @@ class ScenarioConfig:
         return (a.x_max, a.y_max, a.z_max) if self.dim == 3 else (a.x_max, a.y_max)
 
     def validate(self) -> "ScenarioConfig":
-        """Check ranges; raise ``ValueError`` naming the field and the fix. Returns ``self``."""
+        """Check ranges; raise ``ValueError`` naming the field and the fix. Returns ``self``.
+
+        Every float setting (``etsac.finite.non_finite``: the nested configs and each element of a
+        list included) must be finite: NaN and +-inf are refused everywhere."""
 
         def need(ok: bool, message: str) -> None:
             if not ok:
                 raise ValueError(f"scenario '{self.name}': {message}")
 
         need(self.dim in (2, 3), f"dim must be 2 or 3, got {self.dim}.")
+        # Every float setting, nested ones and list elements included, before the range checks
+        # (a comparison with NaN is false, so NaN slips through checks written as need(not ...),
+        # and inf passes every lower bound).
+        bad = non_finite(self)
+        if bad is not None:
+            need(False, f"{bad[0]} must be a finite number, got {bad[1]}.")
         # A config built in Python may hold strings where the schema has enums: convert them, so
         # that a misspelt value is an error rather than a silent fallback in a comparison.
         for section, name, kind in (

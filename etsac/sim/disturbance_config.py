@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import List, Tuple
 
+from etsac.finite import non_finite
+
 
 class CurrentField(Enum):
     """A spatially varying part of the current, added to the uniform one."""
@@ -224,7 +226,8 @@ class DisturbanceConfig:
 
     # ------------------------------------------------------------------ checks
     def validate(self, dim: int) -> None:
-        """Raise ``ValueError`` naming the field (``disturbance.<...>``) and the fix."""
+        """Raise ``ValueError`` naming the field (``disturbance.<...>``) and the fix. Every float
+        setting (list elements included) must be finite (``etsac.finite.non_finite``)."""
 
         def need(ok: bool, message: str) -> None:
             if not ok:
@@ -234,6 +237,9 @@ class DisturbanceConfig:
             need(len(value) == 2 and low <= value[0] <= value[1] <= high,
                  f"{section}.{name} must be [low, high] with {low:g} <= low <= high <= {high:g}, got {list(value)}.")  # fmt: skip
 
+        bad = non_finite(self)  # every float setting and list element: NaN and +-inf are refused
+        if bad is not None:
+            need(False, f"{bad[0]} must be a finite number, got {bad[1]}.")
         c, f, a = self.current, self.force, self.actuator
         if not isinstance(c.field, CurrentField):
             options = ", ".join(m.value for m in CurrentField)

@@ -9,6 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 from typing import Tuple
 
+from etsac.finite import non_finite
+
 
 @dataclass
 class VehicleParams:
@@ -39,7 +41,10 @@ class VehicleParams:
         self.validate()
 
     def validate(self) -> None:
-        """Raise ``ValueError`` naming the field when a value is out of its range."""
+        """Raise ``ValueError`` naming the field when a value is out of its range (NaN and +-inf included)."""
+        bad = non_finite(self)
+        if bad is not None:
+            raise ValueError(f"VehicleParams.{bad[0]} must be a finite number, got {bad[1]}.")
         for name in ("m11", "m22", "m33", "m55", "m66", "v_max", "q_max", "r_max"):
             value = getattr(self, name)
             if not value > 0:

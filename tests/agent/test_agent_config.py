@@ -1,5 +1,10 @@
 """SACConfig: the paper's defaults (Table 2) and clear errors for bad values."""
 
+import dataclasses
+import math
+import re
+import typing
+
 import pytest
 
 from etsac.agent import Activation, SACConfig
@@ -26,3 +31,23 @@ def test_bad_values_are_rejected_naming_the_field(field, value):
 
 def test_activation_may_be_given_by_its_string_value():
     assert SACConfig(activation="elu").validate().activation == "elu"
+
+
+FLOAT_FIELDS = [f.name for f in dataclasses.fields(SACConfig) if typing.get_type_hints(SACConfig)[f.name] is float]
+
+
+def test_the_float_fields_are_found():
+    assert {"actor_lr", "gamma", "tau", "target_entropy", "log_std_min", "actor_average"} <= set(FLOAT_FIELDS)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf], ids=["nan", "inf", "-inf"])
+@pytest.mark.parametrize("name", FLOAT_FIELDS)
+def test_every_float_field_refuses_nan_and_inf_naming_it(name, bad):
+    with pytest.raises(ValueError, match=re.escape(f"agent: {name} must be a finite number, got {bad}.")):
+        SACConfig(**{name: bad}).validate()
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf])
+def test_a_non_finite_value_in_an_int_field_is_refused_too(bad):
+    with pytest.raises(ValueError, match=re.escape(f"agent: batch_size must be a finite number, got {bad}.")):
+        SACConfig(batch_size=bad).validate()
