@@ -61,14 +61,16 @@ def soft_q_target(reward: torch.Tensor, done: torch.Tensor, next_q1: torch.Tenso
 
 
 def critic_loss(q1: torch.Tensor, q2: torch.Tensor, target_q: torch.Tensor) -> torch.Tensor:
-    """J_Q(theta_1) + J_Q(theta_2), each the mean of 1/2 (Q_k(s, a) - y)^2 over the batch, Eq. (36)."""
-    return 0.5 * (q1 - target_q).square().mean() + 0.5 * (q2 - target_q).square().mean()  # Eq. (36)
+    """J_Q(theta_1) + J_Q(theta_2), each the mean of 1/2 (Q_k(s, a) - y)^2 over the batch, Eq. (36).
+
+    The batch is the last dimension: (N,) tensors give a 0-dim loss, (S, N) the S learners' losses (S,)."""
+    return 0.5 * (q1 - target_q).square().mean(-1) + 0.5 * (q2 - target_q).square().mean(-1)  # Eq. (36)
 
 
 def actor_loss(log_prob: torch.Tensor, q1: torch.Tensor, q2: torch.Tensor, alpha: torch.Tensor | float) -> torch.Tensor:
     """J_pi(omega) = mean(alpha log pi(a | s) - min_k Q_k(s, a)), a = f_omega(chi; s), Eq. (42)
-    (Eq. (40) with the reparameterised action of Eq. (41))."""
-    return (alpha * log_prob - torch.minimum(q1, q2)).mean()  # Eq. (42)
+    (Eq. (40) with the reparameterised action of Eq. (41)); the mean is over the last (batch) dimension."""
+    return (alpha * log_prob - torch.minimum(q1, q2)).mean(-1)  # Eq. (42)
 
 
 def alpha_loss(log_alpha: torch.Tensor, log_prob: torch.Tensor, target_entropy: float) -> torch.Tensor:
@@ -76,8 +78,9 @@ def alpha_loss(log_alpha: torch.Tensor, log_prob: torch.Tensor, target_entropy: 
 
     ``log_prob`` (N,) is treated as a constant (detached). d J / d log_alpha = alpha (-mean log pi
     - H0) = alpha x Eq. (46): negative when the entropy -mean log pi is below H0, so a descent
-    step raises alpha."""
-    return -log_alpha.exp() * (log_prob.detach().mean() + target_entropy)  # Eq. (45)
+    step raises alpha. The mean is over the last (batch) dimension: ``log_alpha`` (S,) with
+    ``log_prob`` (S, N) gives the S learners' losses."""
+    return -log_alpha.exp() * (log_prob.detach().mean(-1) + target_entropy)  # Eq. (45)
 
 
 @torch.no_grad()

@@ -1,0 +1,129 @@
+"""StackedSAC and StackedReplayBuffer: learner k of a stack is the single SAC of seed k."""
+
+import pytest
+import torch
+
+from etsac.agent import SAC, ReplayBuffer, SACConfig
+from etsac.agent.stacked_buffer import StackedReplayBuffer
+from etsac.agent.stacked_sac import StackedSAC
+
+S_DIM, A_DIM = 6, 2
+SMALL = dict(actor_hidden=[32, 16], critic_hidden=[32, 16, 8], batch_size=8, buffer_capacity=40)
+SEEDS = [3, 0, 7]
+
+
+def config(**overrides):
+    return SACConfig(**{**SMALL, **overrides})
+
+
+def single(seed, cfg):
+    """What a single run of ``seed`` builds: its SAC, with torch's global generator where it then stands."""
+    torch.manual_seed(seed)
+    return SAC(S_DIM, A_DIM, cfg)
+
+
+def transitions(count, seed):
+    g = torch.Generator().manual_seed(seed)
+    return dict(state=torch.randn(count, S_DIM, generator=g), action=torch.rand(count, A_DIM, generator=g) * 2 - 1,
+                reward=torch.randn(count, generator=g), next_state=torch.randn(count, S_DIM, generator=g),
+                terminated=torch.rand(count, generator=g) < 0.2, truncated=torch.rand(count, generator=g) < 0.2)
+
+
+def close(a, b, tol=1e-5):
+    return torch.allclose(a, b, rtol=tol, atol=tol)
+
+
+def drive_single(agent, cfg, data, steps=4):
+    """A single run's order: act, sample, update; more data after the second step (the ring wraps)."""
+    ring = ReplayBuffer(cfg.buffer_capacity, S_DIM, A_DIM)
+    ring.add(**{name: value[:30] for name, value in data.items()})
+    for step in range(steps):
+        action = agent.act(data["state"][:2])
+        metrics = agent.update(ring.sample(cfg.batch_size))
+        if step == 1:
+            ring.add(**{name: value[30:] for name, value in data.items()})
+    return action, metrics
+
+
+def drive_stacked(stacked, cfg, data, steps=4):
+    buffer = StackedReplayBuffer(stacked.num_learners, cfg.buffer_capacity, S_DIM, A_DIM, stacked.streams)
+    buffer.add(**{name: value[:, :30] for name, value in data.items()})
+    for step in range(steps):
+        actions = stacked.act(data["state"][:, :2])
+        batch = buffer.sample(cfg.batch_size)
+        batch.update(stacked.update_noise(cfg.batch_size))
+        metrics = stacked.update(batch)
+        if step == 1:
+            buffer.add(**{name: value[:, 30:] for name, value in data.items()})
+    return actions, metrics
+
+
+@pytest.mark.parametrize("overrides", [{}, {"fused_critic": False}, {"actor_average": 0.01},
+                                       {"fused_adam": False, "bootstrap_on_truncation": True}])
+def test_learner_k_acts_samples_and_updates_as_the_single_run_of_seed_k(overrides):
+    cfg = config(**overrides)
+    data = [transitions(60, 100 + k) for k in range(len(SEEDS))]  # 60 > B = 40: the ring wraps
+    stacked = StackedSAC(S_DIM, A_DIM, cfg, SEEDS)
+    actions, metrics = drive_stacked(stacked, cfg, {name: torch.stack([d[name] for d in data]) for name in data[0]})
+    for k, seed in enumerate(SEEDS):
+        agent = single(seed, cfg)
+        single_action, single_metrics = drive_single(agent, cfg, data[k])
+        assert close(actions[k], single_action)
+        for name, value in single_metrics.items():
+            assert close(metrics[name][k], value), name
+        mine, theirs = stacked.learner_state_dict(k), agent.state_dict()
+        assert mine.keys() == theirs.keys()
+        for key in ("actor", "critic", "critic_target") + (("actor_average",) if cfg.actor_average else ()):
+            assert list(mine[key]) == list(theirs[key])
+            for name in theirs[key]:
+                assert close(mine[key][name], theirs[key][name]), (key, name)
+        assert close(mine["log_alpha"], theirs["log_alpha"])
+        for key in ("actor_optimizer", "critic_optimizer", "alpha_optimizer"):
+            assert mine[key]["state"].keys() == theirs[key]["state"].keys()
+            for i, saved in theirs[key]["state"].items():
+                assert float(mine[key]["state"][i]["step"]) == float(saved["step"])
+                assert close(mine[key]["state"][i]["exp_avg"], saved["exp_avg"]), (key, i)
+                assert close(mine[key]["state"][i]["exp_avg_sq"], saved["exp_avg_sq"], 1e-4), (key, i)
+        # the learner's generator stands where the single run's global one does
+        assert torch.equal(stacked.streams.get_state(k), torch.get_rng_state())
+
+
+def test_a_learner_state_loads_into_a_single_sac_and_back():
+    cfg = config()
+    stacked = StackedSAC(S_DIM, A_DIM, cfg, SEEDS)
+    buffer = StackedReplayBuffer(len(SEEDS), cfg.buffer_capacity, S_DIM, A_DIM, stacked.streams)
+    data = {name: torch.stack([transitions(20, k)[name] for k in range(3)]) for name in transitions(1, 0)}
+    buffer.add(**data)
+    for _ in range(2):
+        batch = buffer.sample(cfg.batch_size)
+        batch.update(stacked.update_noise(cfg.batch_size))
+        stacked.update(batch)
+    states = [stacked.learner_state_dict(k) for k in range(3)]
+    agent = single(0, cfg)
+    agent.load_state_dict(states[1])  # a study's learner checkpoint is a single run's
+    assert agent.state_dict().keys() == states[1].keys()
+    other = StackedSAC(S_DIM, A_DIM, cfg, [5, 6, 8])
+    other.load_learner_states(states)
+    for k in range(3):
+        again = other.learner_state_dict(k)
+        for key in ("actor", "critic", "critic_target"):
+            for name, value in states[k][key].items():
+                assert torch.equal(again[key][name], value)
+        assert torch.equal(again["critic_optimizer"]["state"][0]["exp_avg"], states[k]["critic_optimizer"]["state"][0]["exp_avg"])
+    buffers = [buffer.learner_state_dict(k) for k in range(3)]
+    ring = ReplayBuffer(cfg.buffer_capacity, S_DIM, A_DIM)
+    ring.load_state_dict(buffers[2])
+    assert torch.equal(ring.storage["state"][:20], data["state"][2])
+    other_buffer = StackedReplayBuffer(3, cfg.buffer_capacity, S_DIM, A_DIM, other.streams)
+    other_buffer.load_learner_states(buffers)
+    assert torch.equal(other_buffer.storage["reward"], buffer.storage["reward"])
+
+
+def test_loading_refuses_other_shapes_and_layouts():
+    stacked = StackedSAC(S_DIM, A_DIM, config(), [0, 1])
+    wrong = StackedSAC(S_DIM, A_DIM, config(actor_hidden=[8]), [0, 1])
+    with pytest.raises(ValueError, match="other shapes"):
+        stacked.load_learner_states([wrong.learner_state_dict(0)] * 2)
+    reference = StackedSAC(S_DIM, A_DIM, config(fused_critic=False), [0, 1])
+    with pytest.raises(ValueError, match="fused_critic"):
+        stacked.load_learner_states([reference.learner_state_dict(0)] * 2)
