@@ -2,7 +2,8 @@
 
 Examples::
 
-    python -m etsac.evaluate run=outputs/2026-01-01/12-00-00            # 1,000 random episodes
+    python -m etsac.evaluate run=outputs/2026-01-01/12-00-00            # 1,000 random episodes of latest.pt
+    python -m etsac.evaluate run=outputs/2026-01-01/12-00-00 which=best # the checkpoint chosen during training
     python -m etsac.evaluate checkpoint=best.pt layouts=suite.yaml       # a layout suite only
     python -m etsac.evaluate policy=apf scenario=dynamic2d layouts=suite:dynamic2d   # the shipped suite
     python -m etsac.evaluate policy=apf scenario=static2d episodes=200 apf.repulsion=2
@@ -13,10 +14,11 @@ Examples::
 
 Each random episode is the first episode of one vehicle of a batch on the evaluation seed stream
 (``etsac.evaluation.rollout``); each layout of a suite runs ``episodes_per_layout`` times. The
-deterministic policy a = tanh(mu) is used for checkpoints. Results are printed and written to
-``out`` as summary.json, summary.csv and episodes.csv; a grid (one or two ``grid.scenario.<field>=``
-keys, ``etsac.evaluation.robustness``) writes robustness.csv and robustness.json instead. User
-errors exit with status 2.
+deterministic policy a = tanh(mu) is used for checkpoints; of a run directory, ``run=`` and
+``sweep=`` both take ``checkpoints/latest.pt`` (the final policy) unless ``which=best`` is given.
+Results are printed and written to ``out`` as summary.json, summary.csv and episodes.csv; a grid
+(one or two ``grid.scenario.<field>=`` keys, ``etsac.evaluation.robustness``) writes
+robustness.csv and robustness.json instead. User errors exit with status 2.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ import etsac
 from etsac.evaluation import aggregate, robustness
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.metrics import episode_metrics, summarize
-from etsac.evaluation.report import episode_rows, format_table, write_results
+from etsac.evaluation.report import episode_rows, format_table, plural, write_results
 from etsac.io import atomic_write_text
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
@@ -42,7 +44,7 @@ from etsac.sim import load_layouts, scenario_config
 from etsac.sim.layouts import check_layout
 
 OPTIONS = POLICY_OPTIONS + [
-    Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run (which=latest unless given), aggregate across seeds"),
+    Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run's <which>.pt, aggregate across seeds"),
     Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
     Option("unfinished", bool, False, "with sweep=: include runs still training or stopped early (default: skip them)"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
@@ -189,7 +191,8 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
             raise UsageError(f"grid point {point.describe(axes)}: {' '.join(str(err).split())}") from None
 
     out = Path(values["out"]) if values["out"] else default_out(base, values, _fixed(nested), episodes, None, axes)
-    print(f"policy: {base.label}   scenario: {base.scenario.name}   seed: {seed}   {len(points)} grid points x {episodes} episodes")
+    print(f"policy: {base.label}   scenario: {base.scenario.name}   seed: {seed}   "
+          f"{plural(len(points), 'grid point')} x {plural(episodes, 'episode')}")
     rows = []
     for i, (point, source) in enumerate(zip(points, sources)):
         per = _summarize(run_episodes(source.scenario, source.factory, episodes, seed, None, batch, device), source.scenario,
@@ -234,7 +237,7 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     runs = aggregate.find_runs(sweep)
     if not runs:
         raise UsageError(f"no training run (a folder with config.yaml and checkpoints/) below '{sweep}'.")
-    which = values["which"] if "which" in given else "latest"
+    which = values["which"]  # latest unless given, as for run=
     episodes, seed, safe = values["episodes"], values["seed"], values["safe_distance"]
     _check_counts(values)
     found = []
@@ -247,7 +250,7 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
         out = run / "evaluation" / name
         summary_path = out / "summary.json"
         if values["reevaluate"] or not summary_path.is_file():
-            print(f"evaluating {run} ({which}.pt, {episodes} episodes)")
+            print(f"evaluating {run} ({which}.pt, {plural(episodes, 'episode')})")
             main([f"run={run}", f"which={which}", f"episodes={episodes}", f"seed={seed}", f"out={out}",
                   f"batch={values['batch']}", f"device={values['device']}", f"threads={values['threads']}"]
                  + ([] if safe is None else [f"safe_distance={safe:g}"]))  # fmt: skip

@@ -96,6 +96,11 @@ def _rate(m: dict, name: str) -> str:
     return f"{100 * rate:5.1f}% [{100 * low:4.1f}, {100 * high:5.1f}]"
 
 
+def plural(count: int, noun: str) -> str:
+    """``count`` and ``noun``, with an ``s`` unless the count is 1: ``1 episode``, ``1000 episodes``."""
+    return f"{count} {noun}{'' if count == 1 else 's'}"
+
+
 def _num(value: float, fmt: str = "{:.3f}") -> str:
     return fmt.format(value) if math.isfinite(value) else "-"
 
@@ -105,7 +110,7 @@ def format_table(results: list[dict]) -> str:
     lines = []
     for r in results:
         m = r["metrics"]
-        lines.append(f"== {r['set']}: {r['name']} ({m['episodes']} episodes)")
+        lines.append(f"== {r['set']}: {r['name']} ({plural(m['episodes'], 'episode')})")
         lines.append(f"   success          {_rate(m, 'success')}")
         lines.append(
             f"   collision        {_rate(m, 'collision')}  (static {100 * m['collision_static_rate']:.1f}%, "

@@ -23,9 +23,10 @@ POLICIES = ("sac", "random", "apf", "sb3")
 
 # The arguments that say where a policy comes from; ``etsac.evaluate`` and ``etsac.plot trajectory`` share them.
 POLICY_OPTIONS = [
-    Option("run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt)"),
+    Option("run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt; a folder of runs: sweep=)"),
     Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
-    Option("which", str, "best", "checkpoint of a run directory: best or latest"),
+    Option("which", str, "latest", "checkpoint of a run directory: latest (the final policy, as sweep= and the "
+           "published figures) or best (chosen during training)"),
     Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
     Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
     Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
@@ -60,8 +61,13 @@ def apf_gains(overrides: dict) -> APFGains:
 
 
 def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_overrides: dict,
-                  device: str = "cpu") -> PolicySource:  # fmt: skip
-    """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments."""
+                  device: str = "cpu", sweep_key: bool = True) -> PolicySource:  # fmt: skip
+    """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments.
+
+    ``which`` defaults to ``latest`` (``checkpoints/latest.pt``, the final policy). A ``run=``
+    that is a folder of runs (a Hydra multirun) is refused with a pointer to one of its runs and,
+    where the command has it (``sweep_key``), to ``sweep=<dir>``.
+    """
     run, checkpoint, kind = values.get("run"), values.get("checkpoint"), values.get("policy")
     scenario_name = values.get("scenario")
     if run and checkpoint:
@@ -82,9 +88,11 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
             raise UsageError("policy=sac needs run=<run dir> or checkpoint=<file.pt>.")
         if run and not Path(run).is_dir():
             raise UsageError(f"run directory '{run}' does not exist.")
+        if run:
+            _refuse_folder_of_runs(Path(run), sweep_key)
         if checkpoint and not Path(checkpoint).is_file():
             raise UsageError(f"checkpoint file '{checkpoint}' does not exist.")
-        policy: Policy = load_policy(run or checkpoint, device=device, which=values.get("which", "best"))
+        policy: Policy = load_policy(run or checkpoint, device=device, which=values.get("which", "latest"))
         trained = policy.scenario
         if scenario_name is not None and scenario_name != trained.name:
             raise UsageError(
@@ -175,6 +183,23 @@ def layout_file(value: str) -> Path:
             raise UsageError(f"no shipped layout suite '{name}'; choose suite:<one of {', '.join(SUITES)}>.")
         return suite_path(name)
     return Path(value)
+
+
+def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:
+    """Refuse ``run=<dir>`` when ``dir`` has no ``checkpoints/``: runs below it make it a sweep
+    directory (say so, and what to give instead); with none, say that no checkpoint was written.
+    """
+    if (run / "checkpoints").is_dir():
+        return
+    from etsac.evaluation.aggregate import find_runs
+
+    runs = find_runs(run)
+    if not runs:
+        raise UsageError(f"run directory '{run}' has no checkpoints/ folder (etsac.train writes it at the first "
+                         "checkpoint); give a run directory that has one, or checkpoint=<file.pt>.")  # fmt: skip
+    what = f"{len(runs)} run{'s' if len(runs) != 1 else ''} below it"
+    fix = f"evaluate every run with sweep={run}, or one with run={runs[0]}" if sweep_key else f"pick one with run={runs[0]}"
+    raise UsageError(f"'{run}' is a sweep directory ({what}), not a run directory: {fix}.")
 
 
 def _run_dir_of(checkpoint: Path) -> Path | None:

@@ -82,7 +82,7 @@ def test_disturbance_picks_the_conditions_of_the_episodes(run_dir, tmp_path, cap
     assert code == 0 and "disturbance: current.speed=[0.5, 0.5]" in stdout
     code, _, _ = evaluate([f"run={run_dir}", "episodes=3", "disturbance=sonar"], capsys)
     assert code == 0
-    folder = next((run_dir / "evaluation").glob("best-3ep-seed0-dist-sonar*"))
+    folder = next((run_dir / "evaluation").glob("latest-3ep-seed0-dist-sonar*"))
     changed = json.loads((folder / "summary.json").read_text())["disturbance"]
     assert changed["sensors.range_noise_std"] == [0.3, 0.3] and all(k.startswith("sensors.") for k in changed)
     code, _, stderr = evaluate(["policy=apf", "scenario=static2d", "disturbance=storm"], capsys)
@@ -118,28 +118,52 @@ def test_random_policy_and_apf_gain_override(tmp_path, capsys):
     assert json.loads((tmp_path / "g" / "summary.json").read_text())["gains"]["repulsion"] == 2.5
 
 
-def test_run_dir_defaults_to_its_evaluation_folder(run_dir, capsys):
+def test_run_dir_defaults_to_latest_in_its_evaluation_folder(run_dir, capsys):
     code, stdout, _ = evaluate([f"run={run_dir}", "episodes=3"], capsys)
     assert code == 0 and "sac:" in stdout
-    summary = json.loads((run_dir / "evaluation" / "best-3ep-seed0" / "summary.json").read_text())
-    assert summary["policy_kind"] == "sac" and summary["checkpoint"].endswith("best.pt")
+    summary = json.loads((run_dir / "evaluation" / "latest-3ep-seed0" / "summary.json").read_text())
+    assert summary["policy_kind"] == "sac" and summary["checkpoint"].endswith("latest.pt")  # as sweep= takes
     assert summary["deterministic_policy"] is True
+    code, _, _ = evaluate([f"run={run_dir}", "episodes=3", "which=best"], capsys)
+    summary = json.loads((run_dir / "evaluation" / "best-3ep-seed0" / "summary.json").read_text())
+    assert code == 0 and summary["checkpoint"].endswith("best.pt")
+
+
+def test_one_episode_is_not_episodes(tmp_path, capsys):
+    code, stdout, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=1", f"out={tmp_path / 'one'}", *FAST], capsys)
+    assert code == 0 and "(1 episode)" in stdout and "episodes)" not in stdout
+
+
+def test_a_sweep_directory_as_run_points_to_sweep(tmp_path, capsys):
+    from eval_helpers import write_checkpoint
+
+    sweep = tmp_path / "multirun"
+    for job in ("0", "1"):
+        write_checkpoint(sweep / job / "checkpoints" / "latest.pt", "static2d")
+        (sweep / job / "config.yaml").write_text("seed: 0\nscenario:\n  name: static2d\n")
+    for which in ([], ["which=best"]):
+        code, _, err = evaluate([f"run={sweep}", *which], capsys)
+        assert code == 2 and err.count("\n") == 1 and "which=" not in err  # no advice to try the other checkpoint
+        assert f"'{sweep}' is a sweep directory (2 runs below it)" in err and f"sweep={sweep}" in err
+        assert f"run={sweep / '0'}" in err
+    code, _, err = evaluate([f"run={tmp_path / 'multirun' / '0' / 'checkpoints'}"], capsys)
+    assert code == 2 and "has no checkpoints/ folder" in err and "which=" not in err
 
 
 def test_evaluations_never_overwrite_each_other(tmp_path, capsys):
     from eval_helpers import write_checkpoint
 
     run = tmp_path / "run"
-    write_checkpoint(run / "checkpoints" / "best.pt", "static2d")
+    write_checkpoint(run / "checkpoints" / "latest.pt", "static2d")
     folder = run / "evaluation"
     for argv in (["episodes=2"], ["episodes=2"], ["episodes=2", "seed=5"], ["episodes=2", *FAST]):
         assert evaluate([f"run={run}", *argv], capsys)[0] == 0
     names = {p.name for p in folder.iterdir()}
-    digest = {n for n in names if n.startswith("best-2ep-seed0-o")}  # scenario overrides: a digest of them
-    assert names - digest == {"best-2ep-seed0", "best-2ep-seed0-2", "best-2ep-seed5"} and len(digest) == 1
+    digest = {n for n in names if n.startswith("latest-2ep-seed0-o")}  # scenario overrides: a digest of them
+    assert names - digest == {"latest-2ep-seed0", "latest-2ep-seed0-2", "latest-2ep-seed5"} and len(digest) == 1
     suite = write_suite(tmp_path / "suite.yaml", SUITE)
     assert evaluate([f"run={run}", f"layouts={suite}"], capsys)[0] == 0
-    assert (folder / "best-0ep-seed0-suite" / "summary.json").is_file()  # a suite has a folder of its own
+    assert (folder / "latest-0ep-seed0-suite" / "summary.json").is_file()  # a suite has a folder of its own
 
 
 def test_checkpoint_on_a_layout_suite(run_dir, tmp_path, capsys):
@@ -209,8 +233,9 @@ def test_checkpoint_errors(run_dir, tmp_path, capsys):
     assert code == 2 and "not both" in err
     code, _, err = evaluate([f"run={run_dir}", "policy=apf"], capsys)
     assert code == 2 and "takes no run=" in err
+    (tmp_path / "checkpoints").mkdir()
     code, _, err = evaluate([f"run={tmp_path}"], capsys)
-    assert code == 2 and "no checkpoints/best.pt" in err
+    assert code == 2 and "no checkpoints/latest.pt; pass which=best" in err
 
 
 def test_layout_file_errors(tmp_path, capsys):

@@ -198,7 +198,7 @@ def test_grid_on_a_checkpoint_keeps_its_dimension(run_dir, tmp_path, capsys):
                              f"out={out}"], capsys)  # fmt: skip
     assert code == 0, err
     rows = json.loads((out / "robustness.json").read_text())["rows"]
-    assert [r["policy"].startswith("sac:") and r["policy"].endswith("best.pt") for r in rows] == [True, True]
+    assert [r["policy"].startswith("sac:") and r["policy"].endswith("latest.pt") for r in rows] == [True, True]
     code, _, err = evaluate([f"run={run_dir}", "episodes=3", "grid.scenario.dim=2,3"], capsys)
     assert code == 2 and "grid point scenario.dim=3: scenario overrides change dim to 3" in err
 
