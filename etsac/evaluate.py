@@ -278,7 +278,7 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     aggregate.figure(rows, records, target / "aggregate.png")
     print(table)
     if not meta["rliable"]:
-        print("(mean [min, max] across seeds; pip install 'etsac[stats]' adds rliable's IQM with 95% intervals)")
+        print("(pip install 'etsac[stats]' adds rliable's IQM with 95% intervals)")
     print(f"wrote {target}/aggregate.md, aggregate.csv, aggregate.json, aggregate.png")
     return 0
 

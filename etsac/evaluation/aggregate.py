@@ -5,8 +5,10 @@ below the directory, evaluates each run's checkpoint on the same held-out episod
 earlier evaluation of the same size), groups the runs that differ only in their seed, and writes
 per group the mean, minimum and maximum across seeds of every headline metric and, with the
 optional ``rliable`` package (``pip install 'etsac[stats]'``), the interquartile mean with a
-stratified-bootstrap 95% interval. Files: ``aggregate.csv``, ``aggregate.md``, ``aggregate.json``
-and ``aggregate.png`` in the output folder.
+stratified-bootstrap 95% interval; beside a share, the counts it rests on summed over the seeds
+(``COUNTS``: successes of episodes, safe successes of successes, ...). Files: ``aggregate.csv``
+(fractions), ``aggregate.md`` (percentages with their counts), ``aggregate.json`` (fractions and
+counts) and ``aggregate.png`` in the output folder.
 
 A *run* is a folder with ``config.yaml`` and ``checkpoints/``; its group is its scenario and those
 of its Hydra overrides (``.hydra/overrides.yaml``) that not every run shares, without ``seed=...``,
@@ -39,6 +41,14 @@ METRICS = (
     ("return_mean", "return", 1.0),
 )
 CURVE_METRICS = (("return_at_start", "return at C = 0"), ("return_last_eval", "last in-training evaluation"))
+# The counts a share rests on: metric -> (summary.json key of the hits, of the trials); summed over a group's runs.
+COUNTS = {
+    "success_rate": ("success_count", "episodes"),
+    "collision_rate": ("collision_count", "episodes"),
+    "out_of_area_rate": ("out_of_area_count", "episodes"),
+    "timeout_rate": ("timeout_count", "episodes"),
+    "safe_share_of_successes": ("safe_success_count", "success_count"),
+}
 
 
 @dataclass
@@ -148,8 +158,21 @@ def iqm_intervals(groups: dict[str, list[float]], reps: int = 2000, seed: int = 
     return out
 
 
+def pooled_counts(runs: list[RunRecord], key: str) -> dict:
+    """``{"count": k, "of": n}``: the hits and trials behind the share ``key`` (``COUNTS``), summed over
+    the runs, e.g. 35 safe successes of 36 successes; ``{}`` when a run's summary lacks them."""
+    if key not in COUNTS:
+        return {}
+    hits, trials = COUNTS[key]
+    try:
+        return {"count": sum(int(r.metrics[hits]) for r in runs), "of": sum(int(r.metrics[trials]) for r in runs)}
+    except (KeyError, TypeError, ValueError):  # an older summary.json, or a count that is not a number
+        return {}
+
+
 def aggregate(records: list[RunRecord], reps: int = 2000) -> list[dict]:
-    """One row per group: for each metric the across-seed mean/min/max (and rliable's IQM interval)."""
+    """One row per group: for each metric the across-seed mean/min/max (and rliable's IQM interval);
+    for a share, also the counts it rests on summed over the group's runs (``pooled_counts``)."""
     by_group: dict[str, list[RunRecord]] = {}
     for r in records:
         by_group.setdefault(r.group, []).append(r)
@@ -161,7 +184,7 @@ def aggregate(records: list[RunRecord], reps: int = 2000) -> list[dict]:
         row = {"group": group, "scenario": runs[0].scenario, "seeds": sorted(r.seed for r in runs),
                "runs": [str(r.path) for r in runs]}  # fmt: skip
         for key in keys:
-            row[key] = across_seeds([r.metrics.get(key, math.nan) for r in runs])
+            row[key] = across_seeds([r.metrics.get(key, math.nan) for r in runs]) | pooled_counts(runs, key)
             if intervals[key] is not None:
                 row[key].update(intervals[key][group])
         rows.append(row)
@@ -169,17 +192,33 @@ def aggregate(records: list[RunRecord], reps: int = 2000) -> list[dict]:
 
 
 def _fmt(stat: dict, scale: float) -> str:
+    """One cell: ``mean [min, max]`` across seeds, then ``(k/n)`` where ``stat`` holds counts and
+    ``; IQM x [low, high]`` where rliable ran; a share (``scale`` 100) is in percent with its sign,
+    e.g. ``97.2% [94.4%, 100.0%] (35/36)``."""
     if not stat or not math.isfinite(stat.get("mean", math.nan)):
+        if "of" in stat:  # no value to average, e.g. a safe share of runs without a success
+            return f"- ({stat['count']}/{stat['of']})"
         return "-"
-    digits = 1 if scale == 100.0 else 2
-    text = f"{scale * stat['mean']:.{digits}f} [{scale * stat['min']:.{digits}f}, {scale * stat['max']:.{digits}f}]"
+    digits, unit = (1, "%") if scale == 100.0 else (2, "")
+
+    def num(value: float) -> str:
+        return f"{scale * value:.{digits}f}{unit}"
+
+    text = f"{num(stat['mean'])} [{num(stat['min'])}, {num(stat['max'])}]"
+    if "of" in stat:
+        text += f" ({stat['count']}/{stat['of']})"
     if "iqm" in stat and math.isfinite(stat["iqm"]):
-        text += f"; IQM {scale * stat['iqm']:.{digits}f} [{scale * stat['low']:.{digits}f}, {scale * stat['high']:.{digits}f}]"
+        text += f"; IQM {num(stat['iqm'])} [{num(stat['low'])}, {num(stat['high'])}]"
     return text
 
 
+TABLE_NOTE = ("Mean [min, max] across seeds; a share in percent is followed by its counts summed over the seeds "
+              "(k/n: successes of episodes, safe successes of successes, ...).")
+
+
 def markdown_table(rows: list[dict]) -> str:
-    """The per-group table: mean [min, max] across seeds, then the IQM [95% interval] where rliable ran."""
+    """The per-group table: mean [min, max] across seeds, the counts (k/n) a share rests on summed
+    over the seeds, then the IQM [95% interval] where rliable ran; ``TABLE_NOTE`` below it."""
     header = ["group", "seeds"] + [label for _, label, _ in METRICS] + [label for _, label in CURVE_METRICS]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for row in rows:
@@ -187,7 +226,7 @@ def markdown_table(rows: list[dict]) -> str:
         cells += [_fmt(row[key], scale) for key, _, scale in METRICS]
         cells += [_fmt(row[key], 1.0) for key, _ in CURVE_METRICS]
         lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n\n" + TABLE_NOTE + "\n"
 
 
 def csv_text(rows: list[dict]) -> str:

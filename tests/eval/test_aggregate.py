@@ -80,6 +80,9 @@ def test_sweep_evaluates_each_run_once_and_aggregates_per_scenario(sweep, capsys
         assert group["return_last_eval"]["min"] == pytest.approx(-0.5)
     for name in ("aggregate.md", "aggregate.csv", "aggregate.png"):
         assert (sweep / "aggregate" / name).is_file()
+    md = (sweep / "aggregate" / "aggregate.md").read_text()
+    successes = groups["scenario=static2d"]["success_rate"]["count"]
+    assert groups["scenario=static2d"]["success_rate"]["of"] == 12 and "% [" in md and f"({successes}/12)" in md
     with open(sweep / "aggregate" / "aggregate.csv", newline="") as f:
         assert [r["group"] for r in csv.DictReader(f)] == ["scenario=static2d", "scenario=dynamic2d"]
     # A second call reuses the evaluations.
@@ -136,3 +139,25 @@ def test_unfinished_runs_are_skipped_unless_asked_for(sweep, capsys):
 def test_a_folder_without_runs_is_refused(tmp_path, capsys):
     assert run_cli(main, [f"sweep={tmp_path}"]) == 2
     assert "no training run" in capsys.readouterr().err
+
+
+def test_markdown_table_shows_percentages_with_the_counts_they_rest_on():
+    def record(seed, successes, safe, episodes=18):
+        metrics = {"episodes": episodes, "success_count": successes, "success_rate": successes / episodes,
+                   "safe_success_count": safe, "safe_share_of_successes": safe / successes if successes else math.nan,
+                   "collision_count": episodes - successes, "collision_rate": 1 - successes / episodes,
+                   "out_of_area_count": 0, "out_of_area_rate": 0.0, "timeout_count": 0, "timeout_rate": 0.0}  # fmt: skip
+        return aggregate.RunRecord(f"run{seed}", "scenario=static2d", "static2d", seed, metrics)
+
+    rows = aggregate.aggregate([record(0, 1, 1), record(1, 0, 0)])
+    success, safe = rows[0]["success_rate"], rows[0]["safe_share_of_successes"]
+    assert success["mean"] == pytest.approx(1 / 36) and (success["count"], success["of"]) == (1, 36)
+    assert (safe["count"], safe["of"]) == (1, 1) and "count" not in rows[0]["return_mean"]  # a mean has no counts
+    table = aggregate.markdown_table(rows)
+    line = table.splitlines()[2]
+    assert "| 2.8% [0.0%, 5.6%] (1/36) |" in line  # success: 1 of the 36 episodes of both seeds
+    assert "| 100.0% [100.0%, 100.0%] (1/1) |" in line  # safe share: one seed had a success, and it was safe
+    assert "| 97.2% [94.4%, 100.0%] (35/36) |" in line  # collision
+    assert "counts summed over the seeds" in table
+    old = aggregate.RunRecord("old", "g", "static2d", 0, {"success_rate": 0.5})  # a summary without counts
+    assert "| 50.0% [50.0%, 50.0%] |" in aggregate.markdown_table(aggregate.aggregate([old]))
