@@ -25,6 +25,7 @@ import torch
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
+from etsac.plotting.curves import run_config
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
 from etsac.io import atomic_savefig
@@ -117,10 +118,33 @@ def robustness(argv: list[str]) -> int:
     return _draw(figure, values)
 
 
+def policy_name(source, apf_overrides: dict | None = None) -> str:
+    """The policy as a figure title names it: ``SAC 2026-01-01/12-00-00 latest.pt (seed 0, preset=paper)``
+    (the run directory's last two path parts, the checkpoint file, the run's seed and preset), ``SAC
+    <folder>/<file>.pt`` for a checkpoint outside a run, ``APF`` (with its changed gains), ``random
+    policy`` or ``SB3 SAC <model file>``."""
+    if source.kind == "sac":
+        checkpoint = Path(source.checkpoint)
+        if source.run_dir is None:
+            return "SAC " + "/".join(checkpoint.resolve().parts[-2:])
+        run = Path(source.run_dir)
+        name = f"SAC {'/'.join((run if run.name else run.resolve()).parts[-2:])} {checkpoint.name}"
+        config = run_config(run)
+        extra = [f"seed {config['seed']}"] if "seed" in config else []
+        extra += [f"preset={config['preset']}"] if "preset" in config else []
+        return name + (f" ({', '.join(extra)})" if extra else "")
+    if source.kind == "apf":
+        gains = ", ".join(f"{k}={v}" for k, v in sorted((apf_overrides or {}).items()))
+        return "APF" + (f" ({gains})" if gains else "")
+    if source.kind == "sb3":
+        return f"SB3 SAC {Path(source.details['model']).name}"
+    return "random policy"
+
+
 def trajectory(argv: list[str]) -> int:
     values, given, nested = parse(argv, TRAJECTORY_OPTIONS, ("scenario", "apf"))
     torch.set_num_threads(1)
-    source = policy_source(values, given, nested["scenario"], nested["apf"], device=values["device"])
+    source = policy_source(values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False)
     scenario = source.scenario
     layouts = None
     if values["layouts"]:
@@ -136,7 +160,7 @@ def trajectory(argv: list[str]) -> int:
     env = evaluation_env(scenario, 1, seed=values["seed"], device=values["device"])
     names = None if layouts else [f"seed-{values['seed']}"]
     episodes = rollout(env, source.factory(env), layouts, record_obstacles=True, names=names)
-    fig = trajectory_figure(episodes, scenario, 0, markers=values["markers"])
+    fig = trajectory_figure(episodes, scenario, 0, markers=values["markers"], policy=policy_name(source, nested["apf"]))
     written = [save_figure(fig, values["out"], values["dpi"])]
     if values["gif"]:
         written.append(save_episode_gif(episodes, scenario, values["gif"], 0, frames=values["frames"]))

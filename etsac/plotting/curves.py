@@ -9,6 +9,9 @@ Several runs (e.g. seeds of one configuration) are drawn as one curve by default
 that all runs evaluated, the line is the mean over runs of ``return_mean`` and the band spans the
 minimum of ``return_min`` to the maximum of ``return_max`` over runs; the success band spans the
 runs' minimum to maximum. ``separate=True`` draws one curve per run instead.
+
+A curve is labelled by its runs' scenario, seed(s) and preset (their config.yaml, ``run_label``),
+or by the directory name where a run has no config.yaml; the title names the scenario(s).
 """
 
 from __future__ import annotations
@@ -51,14 +54,52 @@ def read_eval_csv(run_dir_or_file: str | Path) -> dict[str, np.ndarray]:
     return {k: v[order] for k, v in data.items()}
 
 
-def run_scenario(run_dir_or_file: str | Path) -> str | None:
-    """The scenario name in a run's config.yaml (``None`` when there is none to read)."""
+def run_config(run_dir_or_file: str | Path) -> dict:
+    """A run's config.yaml (of the directory, or beside the file) as a dict; ``{}`` when there is none to read."""
     path = Path(run_dir_or_file)
     config = (path if path.is_dir() else path.parent) / "config.yaml"
     if not config.is_file():
-        return None
-    scenario = (yaml.safe_load(config.read_text()) or {}).get("scenario") or {}
+        return {}
+    try:
+        loaded = yaml.safe_load(config.read_text())
+    except yaml.YAMLError:
+        return {}
+    return loaded if isinstance(loaded, dict) else {}
+
+
+def run_scenario(run_dir_or_file: str | Path) -> str | None:
+    """The scenario name in a run's config.yaml (``None`` when there is none to read)."""
+    scenario = run_config(run_dir_or_file).get("scenario") or {}
     return scenario.get("name") if isinstance(scenario, dict) else None
+
+
+def _folder_name(run_dir_or_file: str | Path) -> str:
+    path = Path(run_dir_or_file)
+    path = path if path.is_dir() else path.parent
+    return path.name or path.resolve().name or str(run_dir_or_file)
+
+
+def run_label(run_dirs: list[str | Path]) -> str:
+    """A legend label for the curve of ``run_dirs`` (one run, or the seeds of one configuration).
+
+    From the runs' config.yaml: the scenario, the seed (``seeds 0, 1, 2`` for several) and the
+    preset, each where every run states it and, but for the seed, all agree, e.g.
+    ``static2d, seed 0, preset=safe``; the directory name (``<n> runs`` for several) where none is stated.
+    """
+    configs = [run_config(d) for d in run_dirs]
+    scenarios = {run_scenario(d) for d in run_dirs}
+    presets = {c.get("preset") for c in configs}
+    seeds = [c.get("seed") for c in configs]
+    parts = []
+    if len(scenarios) == 1 and None not in scenarios:
+        parts.append(str(next(iter(scenarios))))
+    if None not in seeds:
+        parts.append(f"seed {seeds[0]}" if len(seeds) == 1 else "seeds " + ", ".join(str(s) for s in sorted(seeds)))
+    if len(presets) == 1 and None not in presets:
+        parts.append(f"preset={next(iter(presets))}")
+    if parts:
+        return ", ".join(parts)
+    return _folder_name(run_dirs[0]) if len(run_dirs) == 1 else f"{len(run_dirs)} runs"
 
 
 def learning_start(data: dict[str, np.ndarray]) -> float | None:
@@ -113,9 +154,12 @@ def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None 
         raise CurveError(f"the runs are of different scenarios ({', '.join(named)}); one curve averages one "
                          "scenario's seeds: plot each scenario on its own or pass --separate.")  # fmt: skip
     runs = [read_eval_csv(d) for d in run_dirs]
-    names = labels or [Path(d).name or str(d) for d in run_dirs]
-    curves = [(_single(r), name) for r, name in zip(runs, names)] if separate else [
-        (aggregate(runs) if len(runs) > 1 else _single(runs[0]), names[0] if len(runs) == 1 else f"{len(runs)} runs")
+    if labels is None:
+        labels = [run_label([d]) for d in run_dirs] if separate else [run_label(run_dirs)]
+        if len(set(labels)) < len(labels):  # runs the config does not tell apart: add their folder names
+            labels = [f"{label} ({_folder_name(d)})" for label, d in zip(labels, run_dirs)]
+    curves = [(_single(r), name) for r, name in zip(runs, labels)] if separate else [
+        (aggregate(runs) if len(runs) > 1 else _single(runs[0]), labels[0])
     ]
     fig = Figure(figsize=(7.0, 6.0), layout="constrained")
     ax_return, ax_success = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
@@ -140,5 +184,5 @@ def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None 
     ax_success.grid(alpha=0.3)
     if separate and len(curves) > 1:
         ax_success.legend(loc="upper left", fontsize=8)
-    ax_return.set_title(title or "Evaluation return during training")
+    ax_return.set_title(title or (f"{', '.join(named)}: evaluation" if named else "Evaluation") + " return during training")
     return fig

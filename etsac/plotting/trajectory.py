@@ -8,7 +8,8 @@ the steps in the unsafe area (E_r = 1) in orange; and at a few points along the 
 detection range (green circle, radius rho_max around the vehicle: an obstacle surface inside it
 is detected, Eq. (16)) and the unsafe area (yellow disc, radius rho_c + rho_s: an obstacle surface
 inside it sets E_r = 1, Eq. (26)). In 3D these circles are drawn horizontally at the vehicle's
-depth. Built with matplotlib's object API (no pyplot), so it renders headless.
+depth. The legend sits below the axes, off the path; the title names the policy (when given), the
+scenario, the episode and its outcome. Built with matplotlib's object API (no pyplot), so it renders headless.
 """
 
 from __future__ import annotations
@@ -56,9 +57,10 @@ def marker_steps(length: int, count: int) -> np.ndarray:
     return np.unique(np.linspace(0, length, max(2, count)).round().astype(int))
 
 
-def _title(ep: dict, scenario: ScenarioConfig) -> str:
+def _title(ep: dict, scenario: ScenarioConfig, policy: str | None = None) -> str:
     seconds = ep["length"] * scenario.integration.control_period
-    return f"{scenario.name} / {ep['name']}: {ep['outcome'].name}, {ep['length']} steps ({seconds:.1f} s), return {ep['return']:.3f}"
+    where = f"{scenario.name} / {ep['name']}" if policy is None else f"{policy} on {scenario.name} / {ep['name']}:\n"
+    return f"{where}{'' if policy else ': '}{ep['outcome'].name}, {ep['length']} steps ({seconds:.1f} s), return {ep['return']:.3f}"
 
 
 def _path_segments(ax, xy_or_xyz: np.ndarray, unsafe: np.ndarray) -> None:
@@ -75,10 +77,10 @@ def _path_segments(ax, xy_or_xyz: np.ndarray, unsafe: np.ndarray) -> None:
 def _legend_handles(has_moving: bool) -> list:
     handles = [
         Line2D([], [], color="tab:blue", lw=1.8, label="path"),
-        Line2D([], [], color="tab:orange", lw=2.6, label="path with E_r = 1"),
+        Line2D([], [], color="tab:orange", lw=2.6, label=r"path with $E_r = 1$"),
         Patch(facecolor="0.55", label="static obstacle"),
-        Patch(facecolor="none", edgecolor="green", label="detection range rho_max"),
-        Patch(facecolor="gold", alpha=0.35, label="unsafe area rho_c + rho_s"),
+        Patch(facecolor="none", edgecolor="green", label=r"detection range $\rho_{\max}$"),
+        Patch(facecolor="gold", alpha=0.35, label=r"unsafe area $\rho_c + \rho_s$"),
         Patch(facecolor="tab:green", alpha=0.5, label="target"),
         Line2D([], [], marker="o", color="tab:blue", ls="none", label="start"),
     ]
@@ -168,15 +170,20 @@ def draw_3d_view(ax, ep: dict, scenario: ScenarioConfig, markers: int = 6, obsta
 
 
 def trajectory_figure(episodes: Episodes, scenario: ScenarioConfig, index: int = 0, markers: int = 6,
-                      title_prefix: str = "") -> Figure:  # fmt: skip
-    """The figure of episode ``index`` (2D top view, or 3D from the two ``VIEWS_3D``); the title starts with ``title_prefix``."""
+                      title_prefix: str = "", policy: str | None = None) -> Figure:  # fmt: skip
+    """The figure of episode ``index`` (2D top view, or 3D from the two ``VIEWS_3D``), the legend below.
+
+    The title starts with ``title_prefix`` and names ``policy`` when given (e.g.
+    ``SAC 2026-01-01/12-00-00 latest.pt``, ``APF``): ``<policy> on <scenario> / <episode>:``, then on a
+    second line ``<outcome>, <steps> steps (<s> s), return <R>``.
+    """
     ep = episode_arrays(episodes, index)
     has_moving = bool(ep.get("moving") is not None and ep["moving"].any())
     if scenario.dim == 2:
-        fig = Figure(figsize=(7.5, 6.5), layout="constrained")
+        fig = Figure(figsize=(7.5, 7.3), layout="constrained")
         ax = fig.add_subplot()
         draw_top_view(ax, ep, scenario, markers)
-        ax.legend(handles=_legend_handles(has_moving), loc="upper left", fontsize=7, framealpha=0.85)
+        fig.legend(handles=_legend_handles(has_moving), loc="outside lower center", ncol=3, fontsize=8)
     else:
         fig = Figure(figsize=(13.0, 6.2), layout="constrained")
         for i, (elev, azim) in enumerate(VIEWS_3D):
@@ -184,7 +191,7 @@ def trajectory_figure(episodes: Episodes, scenario: ScenarioConfig, index: int =
             draw_3d_view(ax, ep, scenario, markers)
             ax.view_init(elev=elev, azim=azim)
         fig.legend(handles=_legend_handles(has_moving), loc="outside lower center", ncol=4, fontsize=8)
-    fig.suptitle(title_prefix + _title(ep, scenario), fontsize=10)
+    fig.suptitle(title_prefix + _title(ep, scenario, policy), fontsize=10)
     return fig
 
 

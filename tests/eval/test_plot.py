@@ -84,6 +84,80 @@ def test_curves_refuse_mixed_scenarios_and_mismatched_labels(tmp_path, capsys):
     assert code == 2 and "1 names for 2 curve(s)" in err
 
 
+def _legend_texts(ax):
+    return [t.get_text() for t in ax.get_legend().get_texts()]
+
+
+def test_curves_are_labelled_by_scenario_seed_and_preset(tmp_path):
+    from etsac.plotting.curves import learning_curves_figure
+
+    runs = []
+    for seed in (0, 1):
+        run = tmp_path / "12-53-15" / str(seed)  # a time folder says nothing; the config does
+        run.mkdir(parents=True)
+        write_eval_csv(run / "eval.csv", [0, 10], [-1.0, -0.5])
+        (run / "config.yaml").write_text(f"seed: {seed}\npreset: safe\nscenario:\n  name: dynamic2d\n")
+        runs.append(run)
+    fig = learning_curves_figure(runs)
+    ax = fig.axes[0]
+    assert ax.get_title() == "dynamic2d: evaluation return during training"
+    assert _legend_texts(ax)[0] == "dynamic2d, seeds 0, 1, preset=safe: mean return"
+    fig = learning_curves_figure(runs, separate=True)
+    assert [t for t in _legend_texts(fig.axes[0]) if t.endswith("mean return")] == [
+        "dynamic2d, seed 0, preset=safe: mean return", "dynamic2d, seed 1, preset=safe: mean return"]
+    bare = tmp_path / "run_a"
+    bare.mkdir()
+    write_eval_csv(bare / "eval.csv", [0, 10], [-1.0, -0.5])
+    fig = learning_curves_figure([bare])  # no config.yaml: the directory name, a plain title
+    assert _legend_texts(fig.axes[0])[0] == "run_a: mean return"
+    assert fig.axes[0].get_title() == "Evaluation return during training"
+    twins = [tmp_path / "x" / "a", tmp_path / "x" / "b"]
+    for run in twins:  # the same scenario, seed and preset: the folder names tell them apart
+        run.mkdir(parents=True)
+        write_eval_csv(run / "eval.csv", [0, 10], [-1.0, -0.5])
+        (run / "config.yaml").write_text("seed: 0\nscenario:\n  name: static2d\n")
+    texts = _legend_texts(learning_curves_figure(twins, separate=True).axes[0])
+    assert "static2d, seed 0 (a): mean return" in texts and "static2d, seed 0 (b): mean return" in texts
+
+
+def test_trajectory_legend_below_the_axes_title_names_the_policy(run_dir):
+    from etsac.evaluation.sources import policy_source
+    from etsac.plot import policy_name
+
+    cfg = scenario_config("dynamic2d", max_steps=30)
+    episodes = rollout(evaluation_env(cfg, 1, seed=1), APFPolicy(cfg), record_obstacles=True)
+    fig = trajectory_figure(episodes, cfg, policy="APF")
+    assert fig.axes[0].get_legend() is None and len(fig.legends) == 1  # outside the axes, off the path
+    texts = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert r"detection range $\rho_{\max}$" in texts and r"unsafe area $\rho_c + \rho_s$" in texts
+    assert not any("rho_max" in t for t in texts)
+    assert fig.get_suptitle().startswith("APF on dynamic2d / random-0:\n")
+    assert trajectory_figure(episodes, cfg).get_suptitle().startswith("dynamic2d / random-0: ")  # no policy: one line
+
+    def name(*argv, apf=None):
+        values = {"run": None, "checkpoint": None, "which": "latest", "policy": None, "model": None, "scenario": None,
+                  "disturbance": None}  # fmt: skip
+        values.update(a.split("=", 1) for a in argv)
+        return policy_name(policy_source(values, set(), {}, apf or {}), apf)
+
+    assert name("policy=apf", "scenario=static2d") == "APF"
+    assert name("policy=apf", "scenario=static2d", apf={"repulsion": 2}) == "APF (repulsion=2)"
+    assert name("policy=random", "scenario=static2d") == "random policy"
+    assert name(f"run={run_dir}") == f"SAC {run_dir.parent.name}/{run_dir.name} latest.pt"
+    assert name(f"run={run_dir}", "which=best").endswith(" best.pt")
+
+
+def test_trajectory_of_a_sweep_directory_points_to_one_of_its_runs(tmp_path, capsys):
+    from eval_helpers import write_checkpoint
+
+    sweep = tmp_path / "multirun"
+    write_checkpoint(sweep / "0" / "checkpoints" / "latest.pt", "static2d")
+    (sweep / "0" / "config.yaml").write_text("seed: 0\n")
+    code, _, err = plot(["trajectory", f"run={sweep}"], capsys)
+    assert code == 2 and f"'{sweep}' is a sweep directory (1 run below it)" in err and f"run={sweep / '0'}" in err
+    assert "sweep=" not in err  # etsac.plot has no sweep=
+
+
 def test_trajectory_2d_with_gif(tmp_path, capsys):
     png, gif = tmp_path / "t.png", tmp_path / "t.gif"
     code, out, _ = plot(["trajectory", "policy=apf", "scenario=dynamic2d", "seed=1", "--out", str(png), "--gif", str(gif),
