@@ -19,7 +19,8 @@ from etsac.sim.terminal import Outcome
 
 
 def make_env(
-    scenario, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False, **overrides
+    scenario, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False,
+    seeds=None, **overrides
 ) -> AUVEnv:
     """A batched environment of ``num_envs`` vehicles.
 
@@ -30,12 +31,13 @@ def make_env(
         device: "cpu", "cuda" or a ``torch.device``. seed: vehicle i uses the stream of seed + i.
         dtype: floating dtype of every tensor (float32 by default).
         compile: fuse the step with ``torch.compile`` (faster, same maths; compiles on first step).
+        seeds: ``num_envs`` stream seeds, one per vehicle, instead of ``seed + i``.
         overrides: scenario fields to change, e.g. ``max_steps=100``.
 
     The environment is returned un-reset: call ``env.reset()`` first.
     """
     cfg = scenario_config(scenario, **overrides)
-    return AUVEnv(cfg, num_envs, device=device, seed=seed, dtype=dtype, compile=compile)
+    return AUVEnv(cfg, num_envs, device=device, seed=seed, dtype=dtype, compile=compile, seeds=seeds)
 
 
 __all__ = [

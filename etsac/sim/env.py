@@ -52,6 +52,12 @@ from etsac.sim.terminal import Outcome, left_area, terminal_flags
 
 # Tensors every saved environment state must hold (older checkpoints have them all).
 _SAVED_TENSORS = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
+# The tensor attributes with one row per vehicle (every other tensor attribute is a constant of the
+# scenario): what ``state_dict(vehicles=...)`` slices and ``load_vehicle_states`` joins.
+_PER_VEHICLE_TENSORS = (
+    "_keys", "episode", "step_count", "_latched", "_known", "_return", "_rho_target", "eta", "nu", "state",
+    "_disturbance_keys", "_sensor_keys", "_sensor_magnitudes",
+)
 
 
 TURNING_COMPILE_OPTIONS = {"realize_opcount_threshold": 8}  # inductor: store pointwise chains longer than this
@@ -76,11 +82,14 @@ class AUVEnv:
     maths, tested equal to the eager path within float tolerance).
 
     Vehicle i draws its random layouts from the stream of seed ``seed + i``: vehicle i of a batch
-    behaves like vehicle 0 of a single-vehicle environment created with that seed.
+    behaves like vehicle 0 of a single-vehicle environment created with that seed. ``seeds`` (N
+    integers) gives each vehicle its stream seed instead: a study of S learners steps its learners'
+    vehicles in one environment, learner k's n vehicles on seeds ``seeds_k + i`` as its own run would.
     """
 
     def __init__(
-        self, cfg: ScenarioConfig, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False
+        self, cfg: ScenarioConfig, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False,
+        seeds: Sequence[int] | None = None,
     ):
         if isinstance(num_envs, bool) or not isinstance(num_envs, int) or num_envs < 1:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}.")
@@ -101,7 +110,13 @@ class AUVEnv:
         self._tau_max = torch.tensor(tau, dtype=dtype, device=self.device)
         self._nu_max = velocity_limits(cfg.vehicle, self.dim)
         self._area = torch.tensor(cfg.area_max, dtype=dtype, device=self.device)
-        self._keys = rng.stream_keys(seed + torch.arange(num_envs, device=self.device, dtype=torch.int64))
+        if seeds is None:
+            self.vehicle_seeds = seed + torch.arange(num_envs, device=self.device, dtype=torch.int64)
+        else:
+            if len(seeds) != num_envs or any(isinstance(v, bool) or int(v) != v or v < 0 for v in seeds):
+                raise ValueError(f"seeds must be {num_envs} non-negative integers (one per vehicle), got {list(seeds)!r}.")
+            self.vehicle_seeds = torch.tensor([int(v) for v in seeds], device=self.device, dtype=torch.int64)
+        self._keys = rng.stream_keys(self.vehicle_seeds)
         self.episode = torch.full((num_envs,), -1, dtype=torch.int64, device=self.device)
         self.step_count = torch.zeros(num_envs, dtype=torch.int64, device=self.device)
         self._latched = torch.zeros(num_envs, 2, dtype=dtype, device=self.device)
@@ -450,8 +465,12 @@ class AUVEnv:
         return current, current_field, force
 
     # ------------------------------------------------------------- save / load
-    def state_dict(self) -> dict:
+    def state_dict(self, vehicles: slice | None = None) -> dict:
         """Everything a step depends on, as CPU copies: resume a run mid-episode exactly.
+
+        ``vehicles``: a slice of consecutive vehicles whose stream seeds are consecutive too (one
+        learner's vehicles in a study): their state alone, exactly the ``state_dict`` of an
+        environment of that many vehicles created with the first one's seed.
 
         The simulator keeps no hidden random state (its layouts come from counter-based streams
         keyed by seed and episode index, ``etsac.sim.rng``), so its tensors are the whole state:
@@ -466,16 +485,61 @@ class AUVEnv:
         """
         if self.scene is None:
             raise RuntimeError("state_dict needs a reset environment (env.scene is None).")
+        rows, count, seed = slice(None), self.num_envs, self.seed
+        if vehicles is not None:
+            rows = vehicles
+            chosen = self.vehicle_seeds[rows]
+            count = chosen.numel()
+            if count == 0 or not torch.equal(chosen, chosen[0] + torch.arange(count, device=self.device)):
+                raise ValueError(f"state_dict(vehicles=...) needs a non-empty slice of vehicles with consecutive seeds, "
+                                 f"got seeds {chosen.tolist()}.")
+            seed = int(chosen[0])
+
+        def saved(name: str, value: torch.Tensor) -> torch.Tensor:
+            value = value[rows] if name in _PER_VEHICLE_TENSORS else value
+            return value.detach().cpu().clone()
+
+        conditions = None
+        if self.conditions is not None:
+            conditions = {name: value[rows].clone() for name, value in self.conditions.state_dict().items()}
         return {
             "scenario": self.cfg.name,
-            "num_envs": self.num_envs,
-            "seed": self.seed,
-            "tensors": {name: value.detach().cpu().clone() for name, value in vars(self).items()
-                        if isinstance(value, torch.Tensor)},  # fmt: skip
-            "scene": {f.name: getattr(self.scene, f.name).detach().cpu().clone() for f in dataclasses.fields(Scene)},
+            "num_envs": count,
+            "seed": seed,
+            "tensors": {name: saved(name, value) for name, value in vars(self).items()
+                        if isinstance(value, torch.Tensor) and name != "vehicle_seeds"},
+            "scene": {f.name: getattr(self.scene, f.name)[rows].detach().cpu().clone() for f in dataclasses.fields(Scene)},
             "plain": {"_moving_slots": list(self._moving_slots)},
-            **({"conditions": self.conditions.state_dict()} if self.conditions is not None else {}),
+            **({"conditions": conditions} if conditions is not None else {}),
         }
+
+    def load_vehicle_states(self, states: Sequence[dict]) -> torch.Tensor:
+        """Put this environment into the states of several smaller ones (``state_dict`` of each):
+        their vehicles, in order, are this one's, with the same stream seeds. Returns the state (N, S)."""
+        joined, start = None, 0
+        for saved in states:
+            expected = self.vehicle_seeds[start : start + saved["num_envs"]]
+            if saved["scenario"] != self.cfg.name or not torch.equal(
+                    expected.cpu(), saved["seed"] + torch.arange(saved["num_envs"])):
+                raise ValueError(f"the saved environment (scenario {saved['scenario']}, seed {saved['seed']}, "
+                                 f"{saved['num_envs']} vehicles) is not vehicles {start}.. of this one.")
+            start += saved["num_envs"]
+            if joined is None:
+                joined = {"scenario": saved["scenario"], "num_envs": 0, "seed": self.seed, "tensors": {},
+                          "scene": {}, "plain": {"_moving_slots": []}}
+                if "conditions" in saved:
+                    joined["conditions"] = {}
+            joined["num_envs"] += saved["num_envs"]
+            for group in ("tensors", "scene", "conditions"):
+                for name, value in saved.get(group, {}).items():
+                    per_vehicle = group != "tensors" or name in _PER_VEHICLE_TENSORS
+                    have = joined[group].get(name)
+                    joined[group][name] = torch.cat([have, value]) if per_vehicle and have is not None else value
+            moving = set(joined["plain"]["_moving_slots"]) | set(saved.get("plain", {}).get("_moving_slots", []))
+            joined["plain"]["_moving_slots"] = sorted(moving)
+        if start != self.num_envs:
+            raise ValueError(f"the saved environments hold {start} vehicles, this one {self.num_envs}.")
+        return self.load_state_dict(joined)
 
     def load_state_dict(self, saved: dict) -> torch.Tensor:
         """Put this environment (same scenario, num_envs and seed) into a ``state_dict``'s state.

@@ -1,0 +1,52 @@
+"""One environment of several learners' vehicles (explicit per-vehicle seeds) against their own environments."""
+
+import pytest
+import torch
+
+from etsac.sim import make_env
+
+
+def rollout(env, actions):
+    env.reset()
+    for action in actions:
+        env.step(action)
+
+
+@pytest.mark.parametrize("scenario, disturbance", [("dynamic2d", None), ("static3d", None),
+                                                   ("static2d", {"current": {"speed": [0.1, 0.3]}})])
+def test_a_slice_of_vehicles_is_the_environment_of_its_seeds(scenario, disturbance):
+    extra = {"disturbance": disturbance} if disturbance else {}
+    seeds, n = [5, 0, 9], 2  # learner k's vehicles: seeds[k], seeds[k] + 1
+    joint = make_env(scenario, len(seeds) * n, seeds=[s + i for s in seeds for i in range(n)], seed=seeds[0], **extra)
+    g = torch.Generator().manual_seed(0)
+    actions = [torch.rand(len(seeds) * n, joint.action_dim, generator=g) * 2 - 1 for _ in range(150)]
+    rollout(joint, actions)  # 150 steps: every vehicle has been reset at least once
+    for k, seed in enumerate(seeds):
+        own = make_env(scenario, n, seed=seed, **extra)
+        rollout(own, [a[k * n : (k + 1) * n] for a in actions])
+        mine, theirs = joint.state_dict(vehicles=slice(k * n, (k + 1) * n)), own.state_dict()
+        assert (mine["num_envs"], mine["seed"]) == (theirs["num_envs"], theirs["seed"])
+        for group in ("tensors", "scene", "conditions"):
+            assert mine.get(group, {}).keys() == theirs.get(group, {}).keys(), group
+            for name, value in theirs.get(group, {}).items():
+                assert torch.allclose(mine[group][name].double(), value.double(), atol=1e-4), (group, name)
+    restored = make_env(scenario, len(seeds) * n, seeds=[s + i for s in seeds for i in range(n)], seed=seeds[0],
+                        **extra)
+    restored.load_vehicle_states([joint.state_dict(vehicles=slice(k * n, (k + 1) * n)) for k in range(len(seeds))])
+    step = [torch.rand(len(seeds) * n, joint.action_dim, generator=g) * 2 - 1 for _ in range(5)]
+    for action in step:
+        a = joint.step(action)
+        b = restored.step(action)
+        assert torch.equal(a[0], b[0]) and torch.equal(a[1], b[1])
+
+
+def test_vehicle_states_are_refused_where_they_do_not_fit():
+    joint = make_env("static2d", 4, seeds=[0, 1, 7, 8])
+    joint.reset()
+    with pytest.raises(ValueError, match="consecutive seeds"):
+        joint.state_dict(vehicles=slice(1, 3))
+    other = make_env("static2d", 4, seeds=[0, 1, 2, 3])
+    with pytest.raises(ValueError, match="not vehicles 2"):
+        other.load_vehicle_states([joint.state_dict(vehicles=slice(0, 2)), joint.state_dict(vehicles=slice(2, 4))])
+    with pytest.raises(ValueError, match="one per vehicle"):
+        make_env("static2d", 2, seeds=[0])
