@@ -27,7 +27,7 @@ from etsac.sim import rng
 from etsac.sim.actuators import delay_line, faulty_input, lagged
 from etsac.sim.conditions import CURRENT_COLUMNS, DISTURBANCE_SALT, FORCE_COLUMNS, TURN_COLUMNS, Conditions
 from etsac.sim.conditions import draw_conditions, gauss_markov, step_normals
-from etsac.sim.current import field_current, uniform_current
+from etsac.sim.current import SPEED_DEVIATION_CLIP, field_current, uniform_current
 from etsac.sim.disturbance_forces import disturbance_force
 from etsac.sim.config import EventFlags, ScenarioConfig
 from etsac.sim.generator import sample_scenes
@@ -441,13 +441,18 @@ class AUVEnv:
         current = current_field = force = None
         if disturbance.current_on:
             current_cfg = disturbance.current
+            deviation = c.current_speed_dev
             if disturbance.current_varies:  # first-order Gauss-Markov speed and direction
                 normal = normals["current"]
                 c.current_speed_dev.copy_(gauss_markov(c.current_speed_dev, current_cfg.speed_std,
                                                        current_cfg.gauss_markov_time, dt, normal[:, 0]))  # fmt: skip
                 c.current_direction_dev.copy_(gauss_markov(c.current_direction_dev, current_cfg.direction_std,
                                                            current_cfg.gauss_markov_time, dt, normal[:, 1]))  # fmt: skip
-            speed = (c.current_speed + c.current_speed_dev).clamp(min=0.0)
+                # The speed's deviation acts clipped (the process itself is not), so the current stays bounded
+                # (etsac.sim.current.uniform_speed_bound, state_bounds).
+                bound = SPEED_DEVIATION_CLIP * current_cfg.speed_std
+                deviation = c.current_speed_dev.clamp(-bound, bound)
+            speed = (c.current_speed + deviation).clamp(min=0.0)
             current = uniform_current(speed, c.current_direction + c.current_direction_dev,
                                       c.current_vertical if self.dim == 3 else None)  # fmt: skip
             if disturbance.current_field_on:

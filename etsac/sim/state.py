@@ -21,6 +21,7 @@ import math
 import torch
 
 from etsac.sim.config import SensingConfig
+from etsac.sim.current import drift_bound
 from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, bearing, to_body_frame
 from etsac.sim.state_names import scenario_state_names
 from etsac.sim.tensors import stack_columns
@@ -233,8 +234,13 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     What the state can hold, final states included (docs/environment.md, "State layout"): a
     velocity component of Eq. (12) is at most sqrt(dim) with the velocity saturated (|u|, |v|,
     |w| <= v_max), q_bar and r_bar at most 1; a final state may lie up to one control period's
-    travel outside the area (x_bar, rho_bar_b, rho_bar_w) and, when it collides, inside an
-    obstacle (rho_bar_o down to -(phi_o + rho_c) / (rho_max - rho_c)); the obstacle velocity block
+    travel outside the area (x_bar, rho_bar_b, rho_bar_w): sqrt(3) v_max T through the water plus,
+    with ``disturbance.current``, the most the current carries the vehicle in T
+    (``etsac.sim.current.drift_bound``: the uniform current's largest speed, its Gauss-Markov
+    deviation clipped at 3 speed_std, and the shear's or the vortex's); rho_bar_o goes down to
+    -(phi_o + rho_c) / (rho_max - rho_c) (inside an obstacle when it collides; with
+    ``disturbance.sensors`` a range reading clamped at 0 or a phantom within rho_c gives
+    -rho_c / (rho_max - rho_c) without a collision); the obstacle velocity block
     is at most the fastest obstacle's speed over v_max; with ``sensing.obstacle_memory`` rho_bar_o2
     reaches MEMORY_RHO_BAR_MAX (a known obstacle beyond rho_max); with ``disturbance.sensors`` the position
     and distance bounds widen by 3 sqrt(dim) standard deviations of the position noise (m). Without velocity
@@ -243,7 +249,10 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """
     s, v = cfg.sensing, cfg.vehicle
     saturated = cfg.integration.saturate_velocity
-    travel = math.sqrt(3.0) * v.v_max * cfg.integration.control_period  # m in one control period, at most
+    period = cfg.integration.control_period
+    travel = math.sqrt(3.0) * v.v_max * period  # m in one control period through the water, at most
+    # With disturbance.current the current carries the vehicle further: its largest drift in one period.
+    travel += drift_bound(cfg.disturbance, cfg.dim, cfg.area_max, period, travel)
     # With disturbance.sensors the reported position may be off by up to CLIP (3) standard deviations per axis.
     travel += 3.0 * math.sqrt(cfg.dim) * cfg.disturbance.sensors.position_noise_std[1]
     margin = travel / min(cfg.area_max)
