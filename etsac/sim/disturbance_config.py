@@ -37,8 +37,11 @@ class CurrentConfig:
     ``velocity`` is a constant current ([V_x, V_y] in 2D, [V_x, V_y, V_z] in 3D; empty: none).
     ``speed`` / ``direction`` add a horizontal current of a speed and a direction (the way it flows,
     from the x axis, counter-clockwise) drawn per episode. ``gauss_markov_time`` > 0 lets the
-    horizontal current's speed and direction vary as first-order Gauss-Markov processes with
-    stationary standard deviations ``speed_std`` and ``direction_std``. ``field`` adds a spatial part.
+    horizontal uniform current's speed and direction vary as first-order Gauss-Markov processes
+    with stationary standard deviations ``speed_std`` and ``direction_std``; the speed's deviation
+    acts clipped to 3 ``speed_std`` (``etsac.sim.current.SPEED_DEVIATION_CLIP``), so the current
+    stays bounded. They need a horizontal uniform current (``speed`` above 0 or a horizontal
+    ``velocity``): without one ``validate`` refuses them. ``field`` adds a spatial part.
     """
 
     velocity: List[float] = field(default_factory=list)
@@ -163,6 +166,12 @@ class DisturbanceConfig:
         return any(v != 0 for v in c.velocity) or c.speed[1] > 0 or self.current_field_on
 
     @property
+    def horizontal_current_on(self) -> bool:
+        """The uniform current has a horizontal part in some episode (what ``current_varies`` varies)."""
+        c = self.current
+        return any(v != 0 for v in list(c.velocity)[:2]) or c.speed[1] > 0
+
+    @property
     def current_field_on(self) -> bool:
         """The current varies in space (a shear or a vortex of non-zero strength)."""
         c = self.current
@@ -252,6 +261,13 @@ class DisturbanceConfig:
              f"current.direction must be [low, high] rad with low <= high, got {list(c.direction)}.")  # fmt: skip
         for name in ("gauss_markov_time", "speed_std", "direction_std"):
             need(getattr(c, name) >= 0, f"current.{name} must be non-negative, got {getattr(c, name)}.")
+        varying = [name for name in ("gauss_markov_time", "speed_std", "direction_std") if getattr(c, name) > 0]
+        fields = " and ".join(f"current.{name}" for name in varying)
+        need(not varying or self.horizontal_current_on,
+             f"{fields} {'act' if len(varying) > 1 else 'acts'} only on the horizontal uniform current (its speed and "
+             f"direction vary in time), which is zero here (current.speed is [0, 0] and current.velocity has no "
+             f"horizontal part); "
+             f"give it a speed (current.speed or current.velocity) or set {fields} to 0.")  # fmt: skip
         need(c.shear_rate[0] <= c.shear_rate[1], f"current.shear_rate must be [low, high], got {list(c.shear_rate)}.")
         need(c.vortex_circulation[0] <= c.vortex_circulation[1],
              f"current.vortex_circulation must be [low, high], got {list(c.vortex_circulation)}.")  # fmt: skip

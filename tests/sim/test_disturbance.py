@@ -391,9 +391,24 @@ def test_a_disturbed_env_resumes_mid_episode_exactly():
     ({"current": {"velocity": [0.5, 0.0, 0.0]}}, "disturbance.current.velocity must have 2 entries"),
     ({"current": {"speed_std": -0.1}}, "disturbance.current.speed_std must be non-negative"),
     ({"current": {"field": "whirlpool"}}, "current.field"),
+    ({"current": {"speed": [0.0, 0.0], "gauss_markov_time": 30.0, "speed_std": 0.1}},
+     "disturbance.current.gauss_markov_time and current.speed_std act only on the horizontal uniform current"),
+    ({"current": {"direction_std": 0.2, "field": "vortex", "vortex_circulation": [10.0, 10.0]}},
+     "disturbance.current.direction_std acts only on the horizontal uniform current"),
     ({"actuator": {"tau_max_scale": [0.0, 1.0]}}, "disturbance.actuator.tau_max_scale must be [low, high] with 0 < low"),
 ])  # fmt: skip
 def test_bad_disturbance_values_are_refused_naming_the_field(override, message):
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("(", r"\(").replace(")", r"\)")
                        .replace(".", r"\.")):  # fmt: skip
         scenario_config("static2d", disturbance=override)
+
+
+def test_a_varying_current_needs_a_horizontal_uniform_current():
+    # a vertical current alone (3D) has nothing for the Gauss-Markov speed and direction to vary
+    with pytest.raises(ValueError, match=r"set current\.gauss_markov_time and current\.speed_std to 0\."):
+        scenario_config("static3d", disturbance={"current": {"velocity": [0.0, 0.0, 0.3], "gauss_markov_time": 5.0,
+                                                             "speed_std": 0.1}})  # fmt: skip
+    # a horizontal velocity or a speed that can be drawn above 0 is enough
+    for current in ({"velocity": [0.0, 0.2], "gauss_markov_time": 5.0, "speed_std": 0.1},
+                    {"speed": [0.0, 0.5], "gauss_markov_time": 5.0, "direction_std": 0.1}):
+        assert scenario_config("static2d", disturbance={"current": current}).disturbance.current_varies
