@@ -7,7 +7,7 @@ current:
   speed_std: 0.1
   direction_std: 0.3
   field: vortex
-  vortex_circulation: [50.0, 50.0]   # m^2/s: about 0.8 m/s at the 10 m core radius
+  vortex_circulation: [50.0, 50.0]   # m^2/s: 0.50 m/s at the 10 m core radius (Lamb-Oseen; at most 0.51 m/s, 11.2 m out)
 force:
   amplitude: ${by_dim:${scenario.dim},[10.0,10.0,4.0],[10.0,10.0,10.0,4.0,4.0]}
   noise_std: ${by_dim:${scenario.dim},[2.0,2.0,1.0],[2.0,2.0,2.0,1.0,1.0]}
