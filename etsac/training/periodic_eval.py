@@ -11,9 +11,12 @@ E layouts, and none of them is among the held-out episodes ``etsac.evaluate`` ru
 
 from __future__ import annotations
 
+from typing import Sequence
+
 from etsac.evaluation.episodes import Episodes
 from etsac.evaluation.metrics import episode_metrics, summarize
-from etsac.evaluation.rollout import PolicyFn, run_episodes
+from etsac.evaluation.rollout import EVAL_SEED_OFFSET, PolicyFn, rollout, run_episodes
+from etsac.sim import make_env
 from etsac.sim.config import ScenarioConfig
 
 # The columns of a run's eval.csv, one row per evaluation (docs/logging.md); read by etsac.plot and
@@ -41,8 +44,35 @@ def periodic_evaluation(policy: PolicyFn, scenario: ScenarioConfig, num_episodes
     """
     (episodes,) = run_episodes(scenario, lambda env: policy, num_episodes, seed=seed, vehicles_per_batch=num_episodes,
                                device=device, record_obstacles=record_obstacles)  # fmt: skip
+    return evaluation_summary(episodes, scenario), episodes
+
+
+def evaluation_summary(episodes: Episodes, scenario: ScenarioConfig) -> dict[str, float]:
+    """The numbers the training app logs of an evaluation's ``episodes`` (see the module docstring)."""
     metrics = summarize(episode_metrics(episodes, scenario.sensing.rho_c, scenario.integration.control_period))
     summary = {key: float(metrics[key]) for key in IN_TRAINING_METRICS}
     summary["episode_length"] = float(metrics["length_mean"])
     summary["safe_success_rate"] = float(metrics["safe_success_rate"])  # reached the target, E_r = 0 throughout
-    return summary, episodes
+    return summary
+
+
+def periodic_evaluations(policy: PolicyFn, scenario: ScenarioConfig, num_episodes: int, seeds: Sequence[int],
+                         device="cpu", record_obstacles: bool = False) -> list[tuple[dict[str, float], Episodes]]:
+    """``periodic_evaluation`` of S learners at once: learner k's E episodes on evaluation seed
+    ``seeds[k]``, all S x E in one batch; (summary, episodes) per learner, each equal to what
+    ``periodic_evaluation(policy_k, scenario, E, seeds[k])`` gives.
+
+    Args:
+        policy: states (S * E, S_dim) -> actions (S * E, A), rows k * E .. (k + 1) * E - 1 being
+            learner k's vehicles.
+    """
+    count = len(seeds) * num_episodes
+    vehicle_seeds = [EVAL_SEED_OFFSET + seed + j for seed in seeds for j in range(num_episodes)]
+    env = make_env(scenario, count, device=device, seed=vehicle_seeds[0], seeds=vehicle_seeds)
+    names = [f"random-{seed + j}" for seed in seeds for j in range(num_episodes)]
+    everything = rollout(env, policy, record_obstacles=record_obstacles, names=names)
+    out = []
+    for k in range(len(seeds)):
+        episodes = everything.select(list(range(k * num_episodes, (k + 1) * num_episodes)))
+        out.append((evaluation_summary(episodes, scenario), episodes))
+    return out

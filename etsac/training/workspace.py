@@ -75,22 +75,7 @@ class Workspace:
         self.run_dir = Path(run_dir)
         self.checkpoint_dir = self.run_dir / "checkpoints"
         self.device = torch.device(cfg.device)
-        torch.manual_seed(cfg.seed)
-        np.random.seed(cfg.seed % 2**32)
-        random.seed(cfg.seed)
-        # Algorithm 1, line 1: initialise the environment (N vehicles, vehicle i on stream seed + i).
-        self.env = make_env(cfg.scenario, num_envs=cfg.num_envs, device=self.device, seed=cfg.seed,
-                            compile=cfg.compile_env)  # fmt: skip
-        # Algorithm 1, lines 2-3: Q_theta1, Q_theta2, pi_omega at random; targets theta_bar_k <- theta_k.
-        self.agent = SAC(self.env.state_dim, self.env.action_dim, cfg.agent, device=self.device)
-        if initial_agent is not None and checkpoint is None:  # init_from: another run's networks instead
-            try:
-                self.agent.load_networks(initial_agent)
-            except ValueError as err:
-                raise ckpt.CheckpointError(f"init_from={cfg.init_from} cannot start this run: {err}.") from None
-        # Algorithm 1, line 4: replay buffer D of capacity B, empty.
-        self.buffer = ReplayBuffer(cfg.agent.buffer_capacity, self.env.state_dim, self.env.action_dim,
-                                   device=self.device)  # fmt: skip
+        self._build(initial_agent if checkpoint is None else None)  # Algorithm 1, lines 1-4
         # Algorithm 1, line 5: C <- 0. Line 6: C_max = total_steps (plus the other settings of cfg).
         self.step = 0  # C, vehicle-steps
         self.env_steps = 0  # calls of env.step (vector steps)
@@ -112,7 +97,7 @@ class Workspace:
         self.finished = False  # set when the loop ends (not by a stop); recorded in the checkpoints
         if checkpoint is None:
             # Algorithm 1, lines 8-10: t <- 0, A <- [0, 0], E_d, E_r <- 0, s <- s_0 (every vehicle).
-            self.state = self.env.reset()
+            self.state = self._first_state()
         else:
             self.state = self._restore(checkpoint)
         self.start_step = self.step
@@ -125,6 +110,29 @@ class Workspace:
                              self.step)  # fmt: skip
         self._clock_start = time.monotonic()
         self._last_log = (self._clock_start, self.step, self.updates, self.env_steps)
+
+    def _build(self, initial_agent: Optional[dict]) -> None:
+        """Algorithm 1, lines 1-4: the environment, the agent (or ``initial_agent``'s networks), D."""
+        cfg = self.cfg
+        torch.manual_seed(cfg.seed)
+        np.random.seed(cfg.seed % 2**32)
+        random.seed(cfg.seed)
+        # Algorithm 1, line 1: initialise the environment (N vehicles, vehicle i on stream seed + i).
+        self.env = make_env(cfg.scenario, num_envs=cfg.num_envs, device=self.device, seed=cfg.seed,
+                            compile=cfg.compile_env)  # fmt: skip
+        # Algorithm 1, lines 2-3: Q_theta1, Q_theta2, pi_omega at random; targets theta_bar_k <- theta_k.
+        self.agent = SAC(self.env.state_dim, self.env.action_dim, cfg.agent, device=self.device)
+        if initial_agent is not None:  # init_from: another run's networks instead
+            try:
+                self.agent.load_networks(initial_agent)
+            except ValueError as err:
+                raise ckpt.CheckpointError(f"init_from={cfg.init_from} cannot start this run: {err}.") from None
+        # Algorithm 1, line 4: replay buffer D of capacity B, empty.
+        self.buffer = ReplayBuffer(cfg.agent.buffer_capacity, self.env.state_dim, self.env.action_dim,
+                                   device=self.device)  # fmt: skip
+
+    def _first_state(self) -> Optional[torch.Tensor]:
+        return self.env.reset()
 
     # ---------------------------------------------------------------- the loop
     def learning_started(self) -> bool:
@@ -159,7 +167,7 @@ class Workspace:
         finally:  # also after a divergence or a signal: end the progress line, flush the events
             if cfg.progress:
                 progress.close()
-            self.logger.close()
+            self.close_logs()
         log.info("finished at C = %d: eval return %.4f, success rate %.2f; checkpoints in %s", self.step,
                  self.last_eval["return_mean"], self.last_eval["success_rate"], self.checkpoint_dir)  # fmt: skip
         final = dict(self.last_eval)
@@ -176,7 +184,7 @@ class Workspace:
         while self.step < cfg.total_steps:
             if self.stop_signal is not None:
                 self.save_checkpoint()
-                self.logger.log_hparams(self._hparams(), {f"hparams/{k}": v for k, v in self.last_eval.items()})
+                self.log_hparams()
                 buffer = "with the replay buffer" if self.cfg.save_buffer else "without the replay buffer (save_buffer=false)"
                 log.warning("stopped by %s at C = %d: checkpoint %s written %s; continue with: python -m etsac.train "
                             "resume=%s", signal.Signals(self.stop_signal).name, self.step,
@@ -204,7 +212,13 @@ class Workspace:
         self.save_checkpoint()  # before the partial interval is logged: a resume continues it
         if self.stats.vehicle_steps:
             self.log_interval()
+        self.log_hparams()
+
+    def log_hparams(self) -> None:
         self.logger.log_hparams(self._hparams(), {f"hparams/{k}": v for k, v in self.last_eval.items()})
+
+    def close_logs(self) -> None:
+        self.logger.close()
 
     def collect_and_learn(self) -> None:
         """One vector step of Algorithm 1 for all N vehicles, then U updates once learning started."""
@@ -242,11 +256,24 @@ class Workspace:
         """Sec. 4: E deterministic episodes (``etsac.training.periodic_eval``); logs and the figure (and
         best.pt under ``select_episodes=0``)."""
         cfg = self.cfg
-        figure_due = bool(cfg.figure_every) and self.evaluations % cfg.figure_every == 0
+        figure_due = self.figure_due()
         agent = self.agent
         summary, episodes = periodic_evaluation(lambda state: agent.act(state, deterministic=True), cfg.scenario,
                                             cfg.eval_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device,
                                             record_obstacles=figure_due)  # fmt: skip
+        self.record_evaluation(summary, episodes, figure_due)
+        if progress is not None and cfg.progress:
+            progress.update(self.step, eval_return=summary["return_mean"])
+        return summary
+
+    def figure_due(self) -> bool:
+        """Whether this evaluation draws the trajectory figure (every ``figure_every``-th)."""
+        return bool(self.cfg.figure_every) and self.evaluations % self.cfg.figure_every == 0
+
+    def record_evaluation(self, summary: dict[str, float], episodes, figure_due: bool) -> None:
+        """Log an evaluation's summary (eval.csv, TensorBoard, train.log), its figure, and keep
+        best.pt under ``select_episodes=0``."""
+        cfg = self.cfg
         learning = self.learning_started()
         row = {"step": self.step, "env_steps": self.env_steps, "wall_time": self.wall_time(),
                "learning_started": int(learning), **summary}  # fmt: skip
@@ -265,9 +292,6 @@ class Workspace:
         if cfg.select_episodes == 0 and summary["return_mean"] > self.best_return:
             self.best_return = summary["return_mean"]
             self._save_best()
-        if progress is not None and cfg.progress:
-            progress.update(self.step, eval_return=summary["return_mean"])
-        return summary
 
     def select_best(self) -> None:
         """Choose best.pt on ``select_episodes`` deterministic episodes (not on the 10 of Sec. 4).
@@ -284,6 +308,11 @@ class Workspace:
         agent = self.agent
         summary, _ = periodic_evaluation(lambda state: agent.act(state, deterministic=True), cfg.scenario,
                                          cfg.select_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device)  # fmt: skip
+        self.record_selection(summary)
+
+    def record_selection(self, summary: dict[str, float]) -> None:
+        """Log a selection evaluation (selection.csv, train.log) and write best.pt if it ranks first."""
+        cfg = self.cfg
         score = (summary[f"{cfg.select_metric}_rate"], summary["return_mean"])
         improved = score > self.best_selection
         row = {"step": self.step, "episodes": cfg.select_episodes, **summary, "best": int(improved)}
@@ -324,9 +353,13 @@ class Workspace:
             raise TrainingDiverged(self._diverged_message(f"{bad[0]} is {row[bad[0]]}"))
         self._check_parameters()
 
+    def _parameter_tensors(self) -> list[torch.Tensor]:
+        """Every tensor of the networks and the temperature (for the NaN/inf check)."""
+        return [p for module in (self.agent.actor, self.agent.critic, self.agent.critic_target)
+                for p in module.parameters()] + [self.agent.log_alpha]  # fmt: skip
+
     def _check_parameters(self) -> None:
-        tensors = [p for module in (self.agent.actor, self.agent.critic, self.agent.critic_target)
-                   for p in module.parameters()] + [self.agent.log_alpha]  # fmt: skip
+        tensors = self._parameter_tensors()
         if not bool(torch.stack([t.detach().isfinite().all() for t in tensors]).all()):
             raise TrainingDiverged(self._diverged_message("a network parameter or log_alpha is NaN/inf"))
 
@@ -367,7 +400,7 @@ class Workspace:
             "agent": self.agent.state_dict(),
             "counters": {"step": self.step, "env_steps": self.env_steps, "updates": self.updates,
                          "episodes": self.episodes_logged + int(self.stats.outcome_counts.sum())},  # fmt: skip
-            "rng": ckpt.rng_state(self.device),
+            "rng": self._rng_state(),
             "config": config_to_dict(cfg),
             "metrics": dict(self.last_eval),
             "selection": dict(self.last_selection),  # the last selection evaluation (best.pt: the one that chose it)
@@ -411,8 +444,14 @@ class Workspace:
         self.episodes_logged, self.elapsed_before = work["episodes_logged"], work["elapsed"]
         self.stats.load_state_dict(work["stats"])
         self.last_checkpoint_step = self.step
-        ckpt.set_rng_state(saved["rng"], self.device)
+        self._set_rng_state(saved["rng"])
         return state
+
+    def _rng_state(self) -> dict:
+        return ckpt.rng_state(self.device)
+
+    def _set_rng_state(self, state: dict) -> None:
+        ckpt.set_rng_state(state, self.device)
 
 
 class _StopOnSignal:
