@@ -5,6 +5,7 @@ Examples::
     python -m etsac.train scenario=dynamic3d                 # the paper's setting (preset=paper)
     python -m etsac.train scenario=static2d preset=fast      # many vehicles per step, for wall clock
     python -m etsac.train -m scenario=static2d,dynamic2d seed=0,1   # a sweep (basic launcher)
+    python -m etsac.train scenario=static2d "seeds=[0,1,2]"  # a study: three learners in one process
     python -m etsac.train resume=outputs/2025-01-01/12-00-00 total_steps=300000
     python -m etsac.train scenario=static2d init_from=runs/a scenario.reward.zeta_ou=0.1   # fine-tune runs/a's policy
 
@@ -35,6 +36,7 @@ from omegaconf import DictConfig
 
 from etsac.training.checkpoint import LATEST, CheckpointError, checkpoint_file, read_checkpoint
 from etsac.training.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
+from etsac.training.study import StudyWorkspace, is_study, read_study_checkpoint
 from etsac.training.workspace import Interrupted, TrainingDiverged, Workspace
 
 log = logging.getLogger(__name__)
@@ -48,21 +50,27 @@ class ResumeError(ValueError):
     """``resume=`` cannot continue the named run as asked."""
 
 
-def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run_dir: Path) -> TrainConfig:
+def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run_dir: Path,
+                   seeds: Optional[list[int]] = None) -> TrainConfig:
     """The config of a resumed run: the checkpoint's, with the allowed command-line overrides.
 
     Args:
         saved: the checkpoint's ``"config"``. composed: this invocation's validated config.
         overrides: this invocation's command-line overrides (``hydra.overrides.task``).
-        run_dir: the run being resumed (for messages).
+        run_dir: the run being resumed (for messages). seeds: a study's seeds (its learners'
+            checkpoints hold single-run configs).
     Raises ``ResumeError`` when an override would change what is learnt (scenario, agent, ...).
     """
     config = config_from_dict(saved)
+    if seeds is not None:  # a study: the learners' config, for all of them
+        config.seeds = list(seeds)
     if "select_episodes" not in saved:  # a run started before best.pt had its own selection keeps its rule
         config.select_episodes = 0
     for override in OverridesParser.create().parse_overrides(overrides):
         key = override.key_or_group
         if key == "resume" or key.startswith("hydra"):
+            continue
+        if key == "seeds" and seeds is not None and list(composed.seeds or []) == list(seeds):
             continue
         if key == "scenario":
             asked = override.value()
@@ -91,7 +99,17 @@ def run(cfg: DictConfig) -> dict:
         raise ConfigError(f"device={train_cfg.device} was asked for but torch sees no CUDA device; use device=cpu.")
     torch.set_num_threads(train_cfg.torch_threads)
     hydra_cfg = HydraConfig.get()
+    overrides = list(hydra_cfg.overrides.task)
+    check_seed_overrides(overrides)
     checkpoint: Optional[dict] = None
+    if train_cfg.resume and is_study(Path(train_cfg.resume)):
+        run_dir = Path(train_cfg.resume)
+        study = read_study_checkpoint(run_dir)
+        train_cfg = resumed_config(study["learners"][0]["config"], train_cfg, overrides, run_dir, seeds=study["seeds"])
+        torch.set_num_threads(train_cfg.torch_threads)
+        log.info("resuming the study %s (seeds %s) at C = %d", run_dir, study["seeds"],
+                 study["learners"][0]["counters"]["step"])
+        return StudyWorkspace(train_cfg, run_dir, study["learners"], overrides=overrides).train()
     if train_cfg.resume:
         run_dir = Path(train_cfg.resume)
         latest = run_dir / "checkpoints" / LATEST
@@ -104,7 +122,17 @@ def run(cfg: DictConfig) -> dict:
     else:
         run_dir = Path(hydra_cfg.runtime.output_dir)
     initial_agent = initial_agent_of(train_cfg) if checkpoint is None else None
+    if train_cfg.seeds is not None:
+        return StudyWorkspace(train_cfg, run_dir, initial_agent=initial_agent, overrides=overrides).train()
     return Workspace(train_cfg, run_dir, checkpoint, initial_agent=initial_agent).train()
+
+
+def check_seed_overrides(overrides: list[str]) -> None:
+    """``seed=`` and ``seeds=`` name the seeds two ways: refuse the pair with one sentence."""
+    keys = {o.split("=", 1)[0].lstrip("+~") for o in overrides}
+    if {"seed", "seeds"} <= keys:
+        raise ConfigError("seed and seeds cannot be combined: seed=<n> trains one learner, seeds=[...] one learner "
+                          "per seed in one process; drop one of them.")
 
 
 def initial_agent_of(cfg: TrainConfig) -> Optional[dict]:
@@ -152,12 +180,17 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
             composed = compose("config", overrides=overrides)
     except Exception as err:  # Hydra's composition errors: one sentence, as on the command line
         raise ConfigError(one_line(err)) from None
+    check_seed_overrides(overrides)
     cfg = train_config(composed)
     target = Path(run_dir) if run_dir is not None else Path("outputs") / time.strftime("%Y-%m-%d/%H-%M-%S")
-    if (target / "checkpoints").exists() or (target / "eval.csv").exists():
+    if (target / "checkpoints").exists() or (target / "eval.csv").exists() or is_study(target):
         raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
     torch.set_num_threads(cfg.torch_threads)
-    return TrainingResult(target, Workspace(cfg, target, initial_agent=initial_agent_of(cfg)).train())
+    if cfg.seeds is not None:
+        workspace = StudyWorkspace(cfg, target, initial_agent=initial_agent_of(cfg), overrides=overrides)
+    else:
+        workspace = Workspace(cfg, target, initial_agent=initial_agent_of(cfg))
+    return TrainingResult(target, workspace.train())
 
 
 def objective(metrics: dict[str, float]) -> float:
@@ -231,6 +264,8 @@ def check_overrides(argv: list[str]) -> Optional[str]:
     resume = cfg.get("resume")
     if resume:  # checked before Hydra makes the run directory, so that a wrong path creates nothing
         latest = Path(resume) / "checkpoints" / LATEST
+        if is_study(Path(resume)):
+            latest = Path(resume) / "checkpoints" / "study.pt"
         if not latest.is_file():
             return f"etsac.train: resume={resume}: no checkpoint at {latest}; resume needs a run directory written by etsac.train."
     init_from = cfg.get("init_from")

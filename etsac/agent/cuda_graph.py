@@ -26,9 +26,6 @@ from typing import Callable
 
 import torch
 
-_BATCH_KEYS = ("state", "action", "reward", "next_state", "terminated", "truncated")
-
-
 class GraphedUpdate:
     """Callable ``batch -> metrics`` with the contract of ``SAC.update``, replaying a CUDA graph.
 
@@ -87,7 +84,7 @@ class GraphedUpdate:
         return metrics
 
     def _capture(self, batch: dict[str, torch.Tensor]) -> None:
-        self.static_batch = {key: batch[key].clone() for key in _BATCH_KEYS}
+        self.static_batch = {key: value.clone() for key, value in batch.items()}  # every input, noise included
         torch.cuda.synchronize(self.device)
         self.graph = torch.cuda.CUDAGraph()
         with torch.cuda.graph(self.graph):
@@ -105,7 +102,10 @@ class GraphedUpdate:
         elif self._learning_rates() != self.captured_lrs:
             raise RuntimeError("A learning rate changed after the CUDA graph of the update was captured; "
                                "set agent.cuda_graph=false to change learning rates during training.")
-        for key in _BATCH_KEYS:
+        if batch.keys() != self.static_batch.keys():
+            raise ValueError(f"The CUDA graph of the update was captured for a batch of {sorted(self.static_batch)}, "
+                             f"got {sorted(batch)}.")
+        for key in self.static_batch:
             if batch[key].shape != self.static_batch[key].shape:
                 raise ValueError(f"The CUDA graph of the update was captured for {key} of shape "
                                  f"{tuple(self.static_batch[key].shape)}, got {tuple(batch[key].shape)}; keep "

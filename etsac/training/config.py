@@ -22,7 +22,7 @@ import dataclasses
 import typing
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Any, Optional
+from typing import Any, List, Optional
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import DictConfig, OmegaConf
@@ -86,6 +86,7 @@ class TrainConfig:
     preset: str = "paper"  # the name of the preset the run was composed with (for the record)
     task: str = "paper"  # the name of the task variant (conf/task/): paper or corridor (for the record)
     seed: int = 0
+    seeds: Optional[List[int]] = None  # a study: one independent learner per seed, in one process (etsac.training.study)
     device: str = "cpu"  # "cpu", "cuda" or "cuda:<index>": env, buffer and agent all live there
     num_envs: int = 1  # N vehicles stepped together (Algorithm 1 has N = 1)
     total_steps: int = 150_000  # C_max, in vehicle-steps
@@ -120,6 +121,13 @@ class TrainConfig:
         except ValueError as err:
             raise ConfigError(str(err)) from None
         need(self.seed >= 0, f"seed must be a non-negative integer, got {self.seed}.")
+        if self.seeds is not None:
+            seeds = list(self.seeds)
+            need(len(seeds) >= 1, "seeds must list at least one seed, e.g. seeds=[0,1,2] (or drop it for a single run).")
+            need(all(s >= 0 for s in seeds), f"seeds must be non-negative integers, got {seeds}.")
+            repeated = sorted({s for s in seeds if seeds.count(s) > 1})
+            need(not repeated, f"seeds lists {', '.join(map(str, repeated))} more than once; each learner needs a seed "
+                 f"of its own, e.g. seeds=[0,1,2].")
         device = self.device
         need(
             device == "cpu" or device == "cuda" or (device.startswith("cuda:") and device[5:].isdigit()),

@@ -75,6 +75,7 @@ class Workspace:
         self.run_dir = Path(run_dir)
         self.checkpoint_dir = self.run_dir / "checkpoints"
         self.device = torch.device(cfg.device)
+        self.name = ""  # what this run's log lines start with (a study names its learners)
         self._build(initial_agent if checkpoint is None else None)  # Algorithm 1, lines 1-4
         # Algorithm 1, line 5: C <- 0. Line 6: C_max = total_steps (plus the other settings of cfg).
         self.step = 0  # C, vehicle-steps
@@ -188,7 +189,7 @@ class Workspace:
                 buffer = "with the replay buffer" if self.cfg.save_buffer else "without the replay buffer (save_buffer=false)"
                 log.warning("stopped by %s at C = %d: checkpoint %s written %s; continue with: python -m etsac.train "
                             "resume=%s", signal.Signals(self.stop_signal).name, self.step,
-                            self.checkpoint_dir / ckpt.LATEST, buffer, self.run_dir)  # fmt: skip
+                            self.checkpoint_path(), buffer, self.run_dir)  # fmt: skip
                 raise Interrupted(self.stop_signal)
             self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
             if self.step >= self.next_log:
@@ -285,8 +286,8 @@ class Workspace:
         self.last_eval = summary
         self.last_eval_step = self.step
         self.next_eval = next_multiple(self.step, cfg.eval_every)
-        log.info("eval @ C = %d: return %.4f [%.4f, %.4f], success %.2f, collision %.2f, out of area %.2f, "
-                 "timeout %.2f", self.step, summary["return_mean"], summary["return_min"], summary["return_max"],
+        log.info("%seval @ C = %d: return %.4f [%.4f, %.4f], success %.2f, collision %.2f, out of area %.2f, "
+                 "timeout %.2f", self.name, self.step, summary["return_mean"], summary["return_min"], summary["return_max"],
                  summary["success_rate"], summary["collision_rate"], summary["out_of_area_rate"],
                  summary["timeout_rate"])  # fmt: skip
         if cfg.select_episodes == 0 and summary["return_mean"] > self.best_return:
@@ -318,7 +319,7 @@ class Workspace:
         row = {"step": self.step, "episodes": cfg.select_episodes, **summary, "best": int(improved)}
         self.logger.log_selection(self.step, row)
         self.last_selection = row
-        log.info("selection @ C = %d (%d episodes): success %.3f, safe success %.3f, return %.4f%s", self.step,
+        log.info("%sselection @ C = %d (%d episodes): success %.3f, safe success %.3f, return %.4f%s", self.name, self.step,
                  cfg.select_episodes, summary["success_rate"], summary["safe_success_rate"], summary["return_mean"],
                  " -> best.pt" if improved else "")  # fmt: skip
         if improved:
@@ -363,12 +364,16 @@ class Workspace:
         if not bool(torch.stack([t.detach().isfinite().all() for t in tensors]).all()):
             raise TrainingDiverged(self._diverged_message("a network parameter or log_alpha is NaN/inf"))
 
+    def checkpoint_path(self) -> Path:
+        """The checkpoint a ``resume=`` of this run continues from."""
+        return self.checkpoint_dir / ckpt.LATEST
+
     def _diverged_message(self, what: str) -> str:
         if self.last_checkpoint_step is None:
             kept = "no checkpoint had been written yet"
         else:
-            kept = f"the last good checkpoint is {self.checkpoint_dir / ckpt.LATEST} (C = {self.last_checkpoint_step})"
-        return f"training diverged at C = {self.step}: {what}; stopped without saving, {kept}."
+            kept = f"the last good checkpoint is {self.checkpoint_path()} (C = {self.last_checkpoint_step})"
+        return f"training diverged at C = {self.step}: {self.name}{what}; stopped without saving, {kept}."
 
     def wall_time(self) -> float:
         """Seconds of training wall time of this run, across resumes."""
@@ -386,12 +391,15 @@ class Workspace:
         return values
 
     # ----------------------------------------------------------- checkpoints
-    def save_checkpoint(self) -> None:
-        """Write checkpoints/latest.pt atomically (after checking that the parameters are finite)."""
+    def save_checkpoint(self) -> dict:
+        """Write checkpoints/latest.pt atomically (after checking that the parameters are finite);
+        returns what was written."""
         self._check_parameters()
-        ckpt.save_checkpoint(self._checkpoint(with_buffer=self.cfg.save_buffer), self.checkpoint_dir / ckpt.LATEST)
+        checkpoint = self._checkpoint(with_buffer=self.cfg.save_buffer)
+        ckpt.save_checkpoint(checkpoint, self.checkpoint_dir / ckpt.LATEST)
         self.last_checkpoint_step = self.step
         self.next_checkpoint = next_multiple(self.step, self.cfg.checkpoint_every)
+        return checkpoint
 
     def _checkpoint(self, with_buffer: bool) -> dict:
         cfg = self.cfg

@@ -1,0 +1,155 @@
+"""A study (seeds=[...]): S learners in one process, each the single run of its seed."""
+
+from __future__ import annotations
+
+import csv
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import torch
+
+from etsac.train import run_training
+from etsac.training.checkpoint import read_checkpoint
+from etsac.training.study import STUDY_FILE, StudyWorkspace, read_study_checkpoint
+from etsac.training.workspace import Workspace
+
+from .conftest import TINY, run_train, tiny_config, train_env
+
+# 150 filling steps, then 100 updates; two moving obstacles; evaluations and a selection.
+EARLY = ("scenario=dynamic2d", "agent.learning_starts=150", "total_steps=250", "eval_every=125",
+         "checkpoint_every=125", "select_episodes=6", "log_every=50", "tensorboard=false")
+COMPARED = ("loss/critic", "loss/actor", "loss/alpha", "sac/alpha", "sac/entropy", "sac/q1", "sac/q2",
+            "sac/target_q", "env/reward", "train/episode_return", "train/episodes", "updates", "env/E_r_rate")
+
+
+def rows(path):
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def assert_close_rows(a, b, tol=1e-4):
+    assert [r["step"] for r in a] == [r["step"] for r in b]
+    for x, y in zip(a, b):
+        for key in x:
+            if key == "wall_time" or key.startswith("perf/") or x[key] == y[key]:
+                continue
+            assert float(x[key]) == pytest.approx(float(y[key]), rel=tol, abs=tol), (x["step"], key)
+
+
+@pytest.mark.parametrize("seeds, extra", [([0, 3], ()), ([2], ()), ([1, 0], ("num_envs=2", "agent.updates_per_step=2")),
+                                          ([0, 1], ("agent.actor_average=0.01", "agent.fused_critic=false"))])
+def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra):
+    """The first 100 updates: losses, alpha, entropy, Q, rewards, episodes, evaluations, selections
+    and the networks of every learner agree with its own run to float tolerance."""
+    study = StudyWorkspace(tiny_config(*EARLY, *extra, f"seeds=[{','.join(map(str, seeds))}]"), tmp_path / "study")
+    study.train()
+    assert (tmp_path / "study" / STUDY_FILE).is_file()
+    for k, seed in enumerate(seeds):
+        single = Workspace(tiny_config(*EARLY, *extra, f"seed={seed}"), tmp_path / f"single{seed}")
+        single.train()
+        mine, theirs = tmp_path / "study" / f"seed{seed}", tmp_path / f"single{seed}"
+        for table in ("train.csv", "eval.csv", "selection.csv"):
+            assert_close_rows(rows(mine / table), rows(theirs / table))
+        assert float(rows(theirs / "train.csv")[-1]["updates"]) >= 50  # the comparison covers updates
+        a, b = read_checkpoint(mine / "checkpoints" / "latest.pt"), read_checkpoint(theirs / "checkpoints" / "latest.pt")
+        assert a["config"] == b["config"]  # its config is the single run's, seed and all
+        assert a["counters"] == b["counters"]
+        for key in ("actor", "critic", "critic_target"):
+            for name, value in b["agent"][key].items():
+                assert torch.allclose(a["agent"][key][name], value, atol=1e-4), (key, name)
+        assert torch.allclose(a["agent"]["log_alpha"], b["agent"]["log_alpha"], atol=1e-6)
+        assert torch.allclose(a["env"]["tensors"]["eta"], b["env"]["tensors"]["eta"], atol=1e-3)
+        assert torch.equal(a["env"]["tensors"]["episode"], b["env"]["tensors"]["episode"])
+
+
+def test_a_study_resumed_after_sigkill_equals_the_uninterrupted_study(tmp_path):
+    common = TINY + ["scenario=dynamic2d", "seeds=[0,1]", "save_buffer=true", "eval_episodes=2", "tensorboard=false"]
+    whole = tmp_path / "whole"
+    done = run_train(common + ["total_steps=600", f"hydra.run.dir={whole}"], tmp_path, timeout=300)
+    assert done.returncode == 0, done.stderr
+    split = tmp_path / "split"
+    study_file = split / "checkpoints" / "study.pt"
+    process = subprocess.Popen([sys.executable, "-m", "etsac.train", *common, "total_steps=600",
+                                f"hydra.run.dir={split}"], cwd=tmp_path, env=train_env(), stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 300
+
+    def step() -> int:
+        try:
+            return read_study_checkpoint(split)["learners"][0]["counters"]["step"]
+        except Exception:
+            return -1
+
+    while step() < 300 and time.monotonic() < deadline and process.poll() is None:
+        time.sleep(0.2)
+    process.send_signal(signal.SIGKILL)
+    process.communicate()
+    assert process.returncode == -signal.SIGKILL, "the study ended before it could be killed"
+    stopped = step()
+    assert 300 <= stopped < 600
+    resumed = run_train([f"resume={split}"], tmp_path, timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    assert read_study_checkpoint(split)["learners"][0]["counters"]["step"] == 600
+    for seed in (0, 1):
+        a = read_checkpoint(whole / f"seed{seed}" / "checkpoints" / "latest.pt")
+        b = read_checkpoint(split / f"seed{seed}" / "checkpoints" / "latest.pt")
+        for key in ("actor", "critic", "critic_target"):
+            for name, value in a["agent"][key].items():
+                assert torch.equal(value, b["agent"][key][name]), (seed, key, name)
+        assert torch.equal(a["buffer"]["state"], b["buffer"]["state"])
+        keep = ("step", "loss/critic", "loss/actor", "sac/alpha", "env/reward", "train/episodes")
+        steps = [r["step"] for r in rows(split / f"seed{seed}" / "train.csv")]
+        assert steps == sorted(set(steps), key=int)  # each step once: the rows after the checkpoint were dropped
+        assert [{k: r[k] for k in keep} for r in rows(whole / f"seed{seed}" / "train.csv")] == [
+            {k: r[k] for k in keep} for r in rows(split / f"seed{seed}" / "train.csv") if int(r["step"]) % 100 == 0
+        ]
+        assert [r["return_mean"] for r in rows(whole / f"seed{seed}" / "eval.csv")] == [
+            r["return_mean"] for r in rows(split / f"seed{seed}" / "eval.csv")]
+
+
+@pytest.mark.parametrize("seeds, message", [
+    ("seeds=[]", "seeds must list at least one seed"),
+    ("seeds=[1,2,1]", "seeds lists 1 more than once"),
+    ("seeds=[a,b]", "seeds"),
+    ("seeds=[-1,2]", "seeds must be non-negative integers"),
+])
+def test_a_bad_seeds_value_is_one_clear_error(tmp_path, seeds, message):
+    done = run_train(TINY + [seeds], tmp_path)
+    assert done.returncode == 1
+    assert message in done.stderr and len(done.stderr.strip().splitlines()) == 1, done.stderr
+    assert "Traceback" not in done.stderr
+
+
+def test_seed_and_seeds_together_are_refused(tmp_path):
+    done = run_train(TINY + ["seeds=[0,1]", "seed=3"], tmp_path)
+    assert done.returncode == 1 and "seed and seeds cannot be combined" in done.stderr, done.stderr
+    with pytest.raises(ValueError, match="seed and seeds cannot be combined"):
+        run_training(TINY + ["seeds=[0,1]", "seed=3"], run_dir=tmp_path / "api")
+
+
+def test_a_learner_directory_is_a_run_for_every_command(tmp_path):
+    """load_policy, evaluate sweep=, plot curves, resume= and init_from= on a study's learners."""
+    import etsac
+
+    study = tmp_path / "study"
+    done = run_train(TINY + ["seeds=[4,5]", f"hydra.run.dir={study}"], tmp_path, timeout=300)
+    assert done.returncode == 0, done.stderr
+    policy = etsac.load_policy(study / "seed5")
+    assert policy(torch.zeros(3, policy.state_dim)).shape == (3, policy.action_dim)
+    evaluated = subprocess.run([sys.executable, "-m", "etsac.evaluate", f"sweep={study}", "episodes=4"], cwd=tmp_path,
+                               capture_output=True, text=True, env=train_env(), timeout=300)
+    assert evaluated.returncode == 0, evaluated.stderr
+    aggregated = list(csv.DictReader(open(study / "aggregate" / "aggregate.csv", newline="")))
+    assert len(aggregated) == 1 and "static2d" in str(aggregated[0])  # the two learners: one group of two seeds
+    plotted = subprocess.run([sys.executable, "-m", "etsac.plot", "curves", f"{study}/seed4", f"{study}/seed5",
+                              f"out={tmp_path}/curves.png"], cwd=tmp_path, capture_output=True, text=True,
+                             env=train_env(), timeout=120)
+    assert plotted.returncode == 0 and (tmp_path / "curves.png").is_file(), plotted.stderr
+    resumed = run_train([f"resume={study}/seed4", "total_steps=400"], tmp_path, timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    assert read_checkpoint(study / "seed4" / "checkpoints" / "latest.pt")["counters"]["step"] == 400
+    tuned = run_train(TINY + [f"init_from={study}/seed5", f"hydra.run.dir={tmp_path}/tuned"], tmp_path, timeout=300)
+    assert tuned.returncode == 0, tuned.stderr
