@@ -26,7 +26,7 @@ save_buffer: false
 resume: null
 init_from: null  # a checkpoint (or run directory) whose networks and temperature start this new run (fine-tuning)
 torch_threads: 1
-compile_env: false  # torch.compile the simulator step (same maths; 30-60 s to compile, pays at large num_envs)
+compile_env: true  # torch.compile the simulator step (same maths, tested equal; compiles once, 5-70 s, pays from N = 1 on)
 tensorboard: true
 figure_every: 10
 progress: true

@@ -125,7 +125,9 @@ class AUVEnv:
         self._return = torch.zeros(num_envs, dtype=dtype, device=self.device)
         self._rho_target = torch.zeros(num_envs, dtype=dtype, device=self.device)  # for r_p
         pose_dim = 5 if self.dim == 3 else 3
-        self.eta = torch.zeros(num_envs, pose_dim, dtype=dtype, device=self.device)
+        # Stored column-major, the layout every step returns (``stack_columns``): the compiled step
+        # then sees the same strides at every call and compiles once.
+        self.eta = torch.zeros(pose_dim, num_envs, dtype=dtype, device=self.device).T
         self.nu = torch.zeros_like(self.eta)
         self.scene: Scene | None = None
         self._moving_slots: list[int] = []

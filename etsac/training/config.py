@@ -102,7 +102,7 @@ class TrainConfig:
     resume: Optional[str] = None  # a run directory to continue from its checkpoints/latest.pt
     init_from: Optional[str] = None  # a checkpoint file or run directory: its networks and temperature start this run
     torch_threads: int = 1  # torch intra-op threads of this job
-    compile_env: bool = False  # the simulator's step through torch.compile (same maths; pays at large num_envs)
+    compile_env: bool = True  # the simulator's step through torch.compile (same maths, tested equal; pays from N = 1 on)
     tensorboard: bool = True  # write TensorBoard events under tb/
     figure_every: int = 10  # a trajectory figure every k-th evaluation (0: never)
     progress: bool = True  # print progress (an updating line on a terminal, else plain lines)

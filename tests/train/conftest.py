@@ -1,7 +1,8 @@
 """Shared helpers of the training-app tests: tiny configs, Hydra composition, subprocess runs.
 
 Tiny overrides keep every run to seconds on two cores: a 256-transition buffer, small networks,
-50-step episodes (so evaluations are short), and a log/eval/checkpoint schedule in hundreds.
+50-step episodes (so evaluations are short), a log/eval/checkpoint schedule in hundreds, and the
+eager simulator step (the default compiled one is tested equal to it in tests/sim/test_compile.py).
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ TINY = [
     "total_steps=300",
     "progress=false",
     "figure_every=2",
+    "compile_env=false",  # the eager step: no compile time per test (test_compiled_run_* compiles)
 ]
 
 
