@@ -127,3 +127,41 @@ def test_loading_refuses_other_shapes_and_layouts():
     reference = StackedSAC(S_DIM, A_DIM, config(fused_critic=False), [0, 1])
     with pytest.raises(ValueError, match="fused_critic"):
         stacked.load_learner_states([reference.learner_state_dict(0)] * 2)
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_on_cuda_learner_k_is_the_single_run_and_the_graph_replays_the_eager_stack():
+    """On CUDA learner k draws from a CUDA generator standing where a single run's stands; the
+    CUDA-graph update (agent.cuda_graph) replays the eager stacked update (noise in the batch)."""
+    cfg = config()
+    data = [{name: value.cuda() for name, value in transitions(60, 100 + k).items()} for k in range(len(SEEDS))]
+    stacked_data = {name: torch.stack([d[name] for d in data]) for name in data[0]}
+    stacked = StackedSAC(S_DIM, A_DIM, cfg, SEEDS, device="cuda")
+    graphed = StackedSAC(S_DIM, A_DIM, config(cuda_graph=True), SEEDS, device="cuda")
+    buffers = [StackedReplayBuffer(3, cfg.buffer_capacity, S_DIM, A_DIM, a.streams, device="cuda")
+               for a in (stacked, graphed)]
+    for buffer in buffers:
+        buffer.add(**stacked_data)
+    for step in range(7):  # 3 warm-up calls, the capture, 3 replays
+        results = []
+        for agent, buffer in zip((stacked, graphed), buffers):
+            batch = buffer.sample(cfg.batch_size)
+            batch.update(agent.update_noise(cfg.batch_size))
+            results.append(agent.update(batch))
+        for name in results[0]:
+            torch.testing.assert_close(results[1][name], results[0][name], rtol=1e-5, atol=1e-6, msg=f"{step} {name}")
+    assert graphed.graphed_update.graph is not None
+    torch.manual_seed(SEEDS[1])
+    single = SAC(S_DIM, A_DIM, cfg, device="cuda")
+    fresh = StackedSAC(S_DIM, A_DIM, cfg, SEEDS, device="cuda")
+    ring = ReplayBuffer(cfg.buffer_capacity, S_DIM, A_DIM, device="cuda")
+    ring.add(**data[1])
+    fresh_buffer = StackedReplayBuffer(3, cfg.buffer_capacity, S_DIM, A_DIM, fresh.streams, device="cuda")
+    fresh_buffer.add(**stacked_data)
+    want = single.update(ring.sample(cfg.batch_size))
+    batch = fresh_buffer.sample(cfg.batch_size)
+    batch.update(fresh.update_noise(cfg.batch_size))
+    got = fresh.update(batch)
+    for name, value in want.items():
+        torch.testing.assert_close(got[name][1], value, rtol=1e-4, atol=1e-5, msg=name)
