@@ -32,9 +32,16 @@ figure_every: 10
 progress: true
 progress_interval_s: 30.0
 
-# A new run writes into outputs/<date>/<time>/; `resume=<run dir>` continues in that directory
-# (its Hydra files then go to .hydra_resume/<date_time>/ so the original .hydra/ is kept).
+# A new run writes into outputs/<date>/<time>-<microseconds>/ (a sweep into multirun/...), so two
+# launches never share a directory; a directory that already holds a run is refused. `resume=<run dir>`
+# continues in that directory (its Hydra files then go to .hydra_resume/<date_time>/ so the original
+# .hydra/ is kept).
 hydra:
   run:
-    dir: ${if_set:${resume},${resume},outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}}
+    dir: ${if_set:${resume},${resume},outputs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}
+  callbacks:
+    sweep_summary:  # at the end of a multirun: where its runs are, and the command that aggregates them
+      _target_: etsac.train.SweepSummary
   output_subdir: ${if_set:${resume},.hydra_resume/${now:%Y-%m-%d_%H-%M-%S},.hydra}

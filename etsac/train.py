@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import logging
 import sys
-import time
+from datetime import datetime
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
@@ -29,6 +29,7 @@ from typing import Optional
 import hydra
 import torch
 from hydra.core.hydra_config import HydraConfig
+from hydra.experimental.callback import Callback
 from hydra.types import RunMode
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import CompactHydraException
@@ -121,10 +122,23 @@ def run(cfg: DictConfig) -> dict:
         log.info("resuming %s at C = %d", run_dir, checkpoint["counters"]["step"])
     else:
         run_dir = Path(hydra_cfg.runtime.output_dir)
+        if holds_run(run_dir):
+            raise ConfigError(already_holds_run(run_dir))
     initial_agent = initial_agent_of(train_cfg) if checkpoint is None else None
     if train_cfg.seeds is not None:
         return StudyWorkspace(train_cfg, run_dir, initial_agent=initial_agent, overrides=overrides).train()
     return Workspace(train_cfg, run_dir, checkpoint, initial_agent=initial_agent).train()
+
+
+def holds_run(run_dir: Path) -> bool:
+    """Whether ``run_dir`` already holds a training run (or a study) of etsac.train."""
+    run_dir = Path(run_dir)
+    return (run_dir / "checkpoints").exists() or (run_dir / "eval.csv").exists() or is_study(run_dir)
+
+
+def already_holds_run(run_dir: Path) -> str:
+    return (f"{run_dir} already holds a run; continue it with resume={run_dir}, or give the new run another "
+            f"directory (hydra.run.dir=...).")
 
 
 def check_seed_overrides(overrides: list[str]) -> None:
@@ -182,8 +196,8 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
         raise ConfigError(one_line(err)) from None
     check_seed_overrides(overrides)
     cfg = train_config(composed)
-    target = Path(run_dir) if run_dir is not None else Path("outputs") / time.strftime("%Y-%m-%d/%H-%M-%S")
-    if (target / "checkpoints").exists() or (target / "eval.csv").exists() or is_study(target):
+    target = Path(run_dir) if run_dir is not None else Path("outputs") / datetime.now().strftime("%Y-%m-%d/%H-%M-%S-%f")
+    if holds_run(target):
         raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
     torch.set_num_threads(cfg.torch_threads)
     if cfg.seeds is not None:
@@ -198,6 +212,16 @@ def objective(metrics: dict[str, float]) -> float:
     selection layouts, held out from training (not ``etsac.evaluate``'s test layouts, which stay
     unseen by any choice); with ``select_episodes=0``, on the last periodic evaluation's 10."""
     return float(metrics.get("selection_success_rate", metrics["success_rate"]))
+
+
+class SweepSummary(Callback):
+    """Hydra callback (conf/config.yaml, ``hydra.callbacks``): at the end of a multirun, say where its
+    runs are and the command that evaluates and aggregates them across seeds."""
+
+    def on_multirun_end(self, config: DictConfig, **kwargs) -> None:
+        sweep_dir = config.hydra.sweep.dir
+        print(f"etsac.train: the sweep's runs are in {sweep_dir}; evaluate and aggregate them across seeds with: "
+              f"python -m etsac.evaluate sweep={sweep_dir}", file=sys.stderr)
 
 
 @hydra.main(config_path="pkg://etsac.conf", config_name="config", version_base="1.3")
@@ -243,6 +267,14 @@ def one_line(error: Exception) -> str:
     return message.rstrip(".")
 
 
+# Hydra's own command-line flags (``python -m etsac.train --hydra-help``); any other ``-x`` is a mistake.
+HYDRA_FLAGS = frozenset({
+    "--help", "-h", "--hydra-help", "--version", "--cfg", "-c", "--resolve", "--package", "-p", "--run", "-r",
+    "--multirun", "-m", "--shell-completion", "-sc", "--config-path", "-cp", "--config-name", "-cn", "--config-dir",
+    "-cd", "--experimental-rerun", "--info", "-i",
+})
+
+
 def check_overrides(argv: list[str]) -> Optional[str]:
     """Compose the config of a single run once, before Hydra starts it; the error as one line.
 
@@ -251,6 +283,12 @@ def check_overrides(argv: list[str]) -> Optional[str]:
     refused here too, before Hydra creates the run directory, and so is an ``init_from=`` without one. Sweeps (``-m``) are left to Hydra, which
     composes each job on its own.
     """
+    for index, arg in enumerate(argv):
+        name = arg.split("=", 1)[0]
+        if arg.startswith("-") and name not in HYDRA_FLAGS:
+            value = arg.split("=", 1)[1] if "=" in arg else (argv[index + 1] if index + 1 < len(argv) else "<value>")
+            return (f"etsac.train: {name} is not an option; settings are key=value overrides, e.g. "
+                    f"{name.lstrip('-').replace('-', '_')}={value} (python -m etsac.train --help lists them).")
     if any(arg in ("-m", "--multirun") or arg.startswith("-") for arg in argv):
         return None
     overrides = [arg for arg in argv if not arg.startswith("hydra.") and not arg.startswith("hydra/")]
@@ -268,6 +306,9 @@ def check_overrides(argv: list[str]) -> Optional[str]:
             latest = Path(resume) / "checkpoints" / "study.pt"
         if not latest.is_file():
             return f"etsac.train: resume={resume}: no checkpoint at {latest}; resume needs a run directory written by etsac.train."
+    run_dirs = [arg.split("=", 1)[1] for arg in argv if arg.startswith("hydra.run.dir=")]
+    if run_dirs and not resume and holds_run(Path(run_dirs[-1])):  # before Hydra writes its files into it
+        return f"etsac.train: {already_holds_run(Path(run_dirs[-1]))}"
     init_from = cfg.get("init_from")
     if init_from and not checkpoint_file(init_from).is_file():  # the same, for the networks a new run starts from
         return (f"etsac.train: init_from={init_from}: no checkpoint at {checkpoint_file(init_from)}; give a checkpoint "

@@ -153,6 +153,14 @@ class TrainConfig:
         need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
+        starts = self.agent.learning_starts or self.agent.buffer_capacity
+        need(self.total_steps >= starts, (
+            f"total_steps={self.total_steps} ends before the first update: learning starts once the replay buffer "
+            f"holds {starts} transitions (" + (f"agent.learning_starts={self.agent.learning_starts}" if
+                                              self.agent.learning_starts else
+                                              f"agent.buffer_capacity={self.agent.buffer_capacity}, the paper's |D| == B")
+            + f"); raise total_steps to at least {starts}, or let a short run learn sooner with "
+            f"agent.learning_starts=<n> (e.g. agent.learning_starts={max(1, min(1000, self.total_steps // 2))})."))
         need(
             self.num_envs <= self.agent.buffer_capacity,
             f"num_envs ({self.num_envs}) must not exceed agent.buffer_capacity ({self.agent.buffer_capacity}).",

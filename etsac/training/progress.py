@@ -74,21 +74,27 @@ class Progress:
         self._drawn = 0  # length of the line now on the terminal
         self._printed_step: Optional[int] = None
 
-    def line(self) -> str:
-        """The progress text for the current step (module docstring)."""
+    def line(self, final: Optional[str] = None) -> str:
+        """The progress text for the current step (module docstring); ``final`` (e.g. "done",
+        "stopped by SIGINT") ends the line instead of the rate and the ETA."""
         since_clock, since_step = self._phase_start or (self.started, self.start_step)
         elapsed = self.clock() - since_clock
         done = self.step - since_step
         rate = done / elapsed if elapsed > 0 else 0.0
         share = 100.0 * self.step / self.total if self.total else 100.0
-        parts = [f"step {self.step:,}/{self.total:,} ({share:.1f}%)", f"{rate:,.0f} env-steps/s"]
+        parts = [f"step {self.step:,}/{self.total:,} ({share:.1f}%)"]
+        if final is None:
+            parts.append(f"{rate:,.0f} env-steps/s" if done > 0 else "timing the rate")
         filling = self.learning is False and self.learning_from is not None and self.learning_from < self.total
         if self.learning is not None:
-            parts.insert(0, "learning" if self.learning else f"filling the buffer {self.step:,}/{self.learning_from:,}")
+            started = "learning" if done > 0 or self._phase_start is None else f"learning started at {since_step:,}"
+            parts.insert(0, started if self.learning else f"filling the buffer {self.step:,}/{self.learning_from:,}")
         if self.last_eval is not None:
             parts.append(f"eval {self.last_eval[1]:.3f} @ {self.last_eval[0]:,}")
-        if rate <= 0:
-            parts.append("ETA ?")
+        if final is not None:
+            parts.append(final)
+        elif rate <= 0:
+            parts.append("ETA after the first steps")
         elif filling:  # every remaining step at the filling speed: a lower bound
             parts.append(f"ETA > {format_duration((self.total - self.step) / rate)} (learning, slower, is timed once it starts)")
         else:
@@ -96,7 +102,7 @@ class Progress:
         return " | ".join(parts)
 
     def update(self, step: int, eval_return: Optional[float] = None, force: bool = False,
-               learning: Optional[bool] = None) -> None:  # fmt: skip
+               learning: Optional[bool] = None, final: Optional[str] = None) -> None:
         """Record ``step`` (and, after an evaluation, its mean return); print when due.
 
         ``learning``: whether learning has started (with ``learning_from`` set); the first call with
@@ -117,7 +123,7 @@ class Progress:
             return
         self.last_print = now
         self._printed_step = step
-        text = self.line()
+        text = self.line(final)
         if self.terminal:
             self.stream.write("\r" + text + " " * max(0, self._drawn - len(text)))
             self._drawn = len(text)
@@ -132,10 +138,10 @@ class Progress:
             self.stream.flush()
             self._drawn = 0
 
-    def close(self) -> None:
-        """Print the final state (unless just printed) and end the terminal line."""
-        if self.terminal or self._printed_step != self.step:
-            self.update(self.step, force=True)
+    def close(self, final: str = "done") -> None:
+        """Print the final state with ``final`` in place of the rate and ETA, and end the terminal line."""
+        if self.terminal or self._printed_step != self.step or final != "done":
+            self.update(self.step, force=True, final=final)
         if self.terminal:
             self.stream.write("\n")
             self.stream.flush()

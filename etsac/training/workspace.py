@@ -162,12 +162,20 @@ class Workspace:
         if not cfg.save_buffer:
             log.info("checkpoints keep the networks, not the replay buffer (save_buffer=false): a run resumed after "
                      "a stop refills D before it learns again; save_buffer=true makes the resume exact")  # fmt: skip
+        if cfg.scenario.disturbance.active:
+            log.info("disturbances on (training and every evaluation): %s", cfg.scenario.disturbance.describe())
+        if not self.learning_started():
+            log.info("learning starts once D holds %d transitions, at C = %d", threshold, learning_from)
+        final = "stopped"
         try:
             with _StopOnSignal(self), progress.clear_before_logging():
                 self._loop(progress)
+            final = "done"
         finally:  # also after a divergence or a signal: end the progress line, flush the events
             if cfg.progress:
-                progress.close()
+                if self.stop_signal is not None:
+                    final = f"stopped by {signal.Signals(self.stop_signal).name}"
+                progress.close(final)
             self.close_logs()
         log.info("finished at C = %d: eval return %.4f, success rate %.2f; checkpoints in %s", self.step,
                  self.last_eval["return_mean"], self.last_eval["success_rate"], self.checkpoint_dir)  # fmt: skip
@@ -191,7 +199,11 @@ class Workspace:
                             "resume=%s", signal.Signals(self.stop_signal).name, self.step,
                             self.checkpoint_path(), buffer, self.run_dir)  # fmt: skip
                 raise Interrupted(self.stop_signal)
+            learning = self.learning_started()
             self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
+            if not learning and self.learning_started():
+                log.info("learning started at C = %d (|D| = %d): one gradient update per step from here",
+                         self.step, len(self.buffer))
             if self.step >= self.next_log:
                 self.log_interval()  # interval means, then the NaN/inf check
             if self.step >= self.next_eval:

@@ -75,14 +75,17 @@ def test_the_phase_is_shown_and_the_eta_follows_the_learning_phase_speed():
     # 200 steps in 2 s = 100/s; 800 steps left at that speed is a lower bound of 8 s
     assert filling == ("filling the buffer 200/200 | step 200/1,000 (20.0%) | 100 env-steps/s | "
                        "ETA > 8s (learning, slower, is timed once it starts)")
-    progress.update(200, learning=True)  # learning starts: a line at once, a new clock
-    assert stream.getvalue().splitlines()[-1].startswith("learning | step 200/1,000")
+    progress.update(200, learning=True)  # learning starts: a line at once, a new clock, no rate yet
+    assert stream.getvalue().splitlines()[-1] == ("learning started at 200 | step 200/1,000 (20.0%) | timing the rate | "
+                                                  "ETA after the first steps")
     for step in range(210, 501, 10):  # learning: 10 steps per second
         clock.now += 1.0
         progress.update(step, learning=True)
     learning = stream.getvalue().splitlines()[-1]
     # the learning phase's own rate (300 steps in 30 s; overall it would be 500 in 32 s), 500 left
     assert learning == "learning | step 500/1,000 (50.0%) | 10 env-steps/s | ETA 50s"
+    progress.close("stopped by SIGINT")  # the last line: no ETA after a stop
+    assert stream.getvalue().splitlines()[-1] == "learning | step 500/1,000 (50.0%) | stopped by SIGINT"
 
 
 def test_a_run_that_resumes_after_learning_started_is_learning_at_once():

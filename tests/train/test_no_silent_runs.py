@@ -1,0 +1,59 @@
+"""Runs that would do nothing, or mix with another, are refused at start-up with one sentence."""
+
+from __future__ import annotations
+
+import pytest
+
+from etsac.train import run_training
+from etsac.training.config import ConfigError
+
+from .conftest import TINY, run_train, tiny_config
+
+
+def test_a_run_that_ends_before_its_first_update_is_refused(tmp_path):
+    done = run_train(["scenario=static2d", "total_steps=3000"], tmp_path)
+    assert done.returncode == 1
+    message = done.stderr.strip()
+    assert len(message.splitlines()) == 1 and "Traceback" not in message
+    assert "total_steps=3000 ends before the first update" in message
+    assert "agent.buffer_capacity=50000" in message and "agent.learning_starts=" in message
+    assert not list(tmp_path.glob("outputs/*/*/eval.csv"))  # nothing was trained
+    with pytest.raises(ConfigError, match="agent.learning_starts=5000"):
+        tiny_config("total_steps=200", "agent.buffer_capacity=6000", "agent.learning_starts=5000")
+    tiny_config("total_steps=256")  # learning at |D| == B = 256: one update, accepted
+
+
+def test_a_new_run_into_a_directory_that_holds_a_run_is_refused(tmp_path):
+    run_dir = tmp_path / "run"
+    first = run_train(TINY + [f"hydra.run.dir={run_dir}"], tmp_path)
+    assert first.returncode == 0, first.stderr
+    before = (run_dir / "eval.csv").read_text(), (run_dir / ".hydra" / "overrides.yaml").read_text()
+    second = run_train(TINY + ["total_steps=400", f"hydra.run.dir={run_dir}"], tmp_path)
+    assert second.returncode == 1
+    assert f"{run_dir} already holds a run; continue it with resume={run_dir}" in second.stderr, second.stderr
+    assert ((run_dir / "eval.csv").read_text(), (run_dir / ".hydra" / "overrides.yaml").read_text()) == before
+    with pytest.raises(ConfigError, match="already holds a run"):
+        run_training(TINY, run_dir=run_dir)
+
+
+def test_default_run_directories_of_two_launches_differ(tmp_path):
+    a = run_train(TINY + ["total_steps=256"], tmp_path)
+    b = run_train(TINY + ["total_steps=256"], tmp_path)
+    assert a.returncode == b.returncode == 0, (a.stderr, b.stderr)
+    runs = sorted(p.parent for p in tmp_path.glob("outputs/*/*/eval.csv"))
+    assert len(runs) == 2
+
+
+@pytest.mark.parametrize("args, hint", [(["--scenario", "dynamic2d"], "scenario=dynamic2d"),
+                                        (["--total-steps=5"], "total_steps=5")])
+def test_a_double_dash_option_names_the_key_value_form(tmp_path, args, hint):
+    done = run_train(args, tmp_path)
+    assert done.returncode == 1
+    assert "is not an option; settings are key=value overrides" in done.stderr and hint in done.stderr, done.stderr
+
+
+def test_a_multirun_says_where_its_runs_are_and_how_to_aggregate_them(tmp_path):
+    sweep = tmp_path / "sweep"
+    done = run_train(["-m", *TINY, "total_steps=256", "seed=0,1", f"hydra.sweep.dir={sweep}"], tmp_path, timeout=240)
+    assert done.returncode == 0, done.stderr
+    assert f"python -m etsac.evaluate sweep={sweep}" in done.stderr
