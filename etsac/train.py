@@ -195,10 +195,10 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
     except Exception as err:  # Hydra's composition errors: one sentence, as on the command line
         raise ConfigError(one_line(err)) from None
     check_seed_overrides(overrides)
-    cfg = train_config(composed)
     target = Path(run_dir) if run_dir is not None else Path("outputs") / datetime.now().strftime("%Y-%m-%d/%H-%M-%S-%f")
     if holds_run(target):
         raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
+    cfg = train_config(composed)
     torch.set_num_threads(cfg.torch_threads)
     if cfg.seeds is not None:
         workspace = StudyWorkspace(cfg, target, initial_agent=initial_agent_of(cfg), overrides=overrides)

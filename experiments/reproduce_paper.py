@@ -1,8 +1,10 @@
 """Reproduce the paper's Sec. 4 for a seed list: train (paper preset), figures, table of returns.
 
-For every scenario and seed it runs ``python -m etsac.train scenario=<s> seed=<k>`` (the paper
-preset: Algorithm 1 and Table 2, evaluation every 1,000 / 3,000 steps), ``--parallel`` jobs at a
-time with one torch thread each, then:
+For every scenario it trains one study of the seed list, ``python -m etsac.train scenario=<s>
+"seeds=[k1,k2,...]"`` (the paper preset: Algorithm 1 and Table 2, evaluation every 1,000 / 3,000
+steps; one independent learner per seed, in one process, each the single run of its seed, in
+``<out>/<scenario>/seed<k>/``), ``--parallel`` studies at a time with one torch thread each
+(``--one-run-per-seed`` trains each seed in a process of its own instead), then:
 
 * learning curves like Figs. 6, 9, 10 and 13 (``etsac.plot curves`` over the seeds);
 * trajectories like Figs. 7, 8, 11 and 12 (``etsac.plot trajectory`` on the shipped layout
@@ -12,7 +14,7 @@ time with one torch thread each, then:
 * ``results.md``: the paper's average returns (random policy before learning, trained policy)
   beside ours, and success, collision, out-of-area and timeout rates for every policy.
 
-    python experiments/reproduce_paper.py --seeds 0 1 2 --parallel 2 --out runs/paper
+    python experiments/reproduce_paper.py --scenarios static2d dynamic2d --seeds 0 1 2 --parallel 2 --out runs/paper
     python experiments/reproduce_paper.py --scenarios static2d --seeds 0 -- total_steps=60000
 
 Arguments after ``--`` are passed to every ``etsac.train`` run (e.g. a shorter ``total_steps``).
@@ -75,6 +77,8 @@ def main() -> None:
     parser.add_argument("--parallel", type=int, default=1)
     parser.add_argument("--episodes", type=int, default=1000, help="held-out episodes per evaluation")
     parser.add_argument("--out", default="runs/paper")
+    parser.add_argument("--one-run-per-seed", action="store_true",
+                        help="train each seed in a process of its own (seed=<k>) instead of one study per scenario")
     parser.add_argument("--skip-trained", action="store_true",
                         help="do not train runs whose eval.csv already reached total_steps (re-make figures and tables)")
     parser.add_argument("overrides", nargs="*", help="etsac.train overrides (after --)")
@@ -82,21 +86,26 @@ def main() -> None:
     out = Path(args.out)
     (out / "figures").mkdir(parents=True, exist_ok=True)
 
-    jobs = [(s, k) for s in args.scenarios for k in args.seeds]
+    if args.one_run_per_seed:
+        jobs = [(s, [k]) for s in args.scenarios for k in args.seeds]
+    else:
+        jobs = [(s, list(args.seeds)) for s in args.scenarios]
 
     def train(job):
-        scenario, seed = job
-        run_dir = out / scenario / f"seed{seed}"
-        if args.skip_trained and finished(run_dir):
+        scenario, seeds = job
+        if args.skip_trained and all(finished(out / scenario / f"seed{k}") for k in seeds):
             return job, None
-        command = etsac("train", f"scenario={scenario}", f"seed={seed}", f"preset={args.preset}",
-                        "progress=false", f"hydra.run.dir={run_dir}", *args.overrides)  # fmt: skip
-        return job, run(command, out / f"train-{scenario}-seed{seed}.log")
+        common = [f"scenario={scenario}", f"preset={args.preset}", "progress=false", *args.overrides]
+        if args.one_run_per_seed:
+            command = etsac("train", *common, f"seed={seeds[0]}", f"hydra.run.dir={out / scenario / f'seed{seeds[0]}'}")
+            return job, run(command, out / f"train-{scenario}-seed{seeds[0]}.log")
+        command = etsac("train", *common, "seeds=[" + ",".join(map(str, seeds)) + "]", f"hydra.run.dir={out / scenario}")
+        return job, run(command, out / f"train-{scenario}.log")
 
     with ThreadPoolExecutor(max_workers=args.parallel) as pool:
-        for (scenario, seed), code in pool.map(train, jobs):
-            print(f"{scenario} seed {seed}: " + ("finished before, not trained again" if code is None else f"trained, exit {code}"),
-                  flush=True)  # fmt: skip
+        for (scenario, seeds), code in pool.map(train, jobs):
+            print(f"{scenario} seeds {seeds}: "
+                  + ("finished before, not trained again" if code is None else f"trained, exit {code}"), flush=True)
 
     summary: dict[str, dict] = {}
     for scenario in args.scenarios:

@@ -154,7 +154,7 @@ class TrainConfig:
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
         starts = self.agent.learning_starts or self.agent.buffer_capacity
-        need(self.total_steps >= starts, (
+        need(bool(self.resume) or self.total_steps >= starts, (  # a resume is checked against the run's own config
             f"total_steps={self.total_steps} ends before the first update: learning starts once the replay buffer "
             f"holds {starts} transitions (" + (f"agent.learning_starts={self.agent.learning_starts}" if
                                               self.agent.learning_starts else

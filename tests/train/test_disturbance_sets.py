@@ -49,7 +49,7 @@ def test_a_run_logs_the_conditions_of_its_evaluations(tmp_path):
 
     from etsac.training.workspace import Workspace
 
-    cfg = tiny_config("scenario=static2d", "disturbance=sonar", "total_steps=200", "select_episodes=0")
+    cfg = tiny_config("scenario=static2d", "disturbance=sonar", "total_steps=200", "agent.learning_starts=100", "select_episodes=0")
     Workspace(cfg, tmp_path).train()
     events = EventAccumulator(str(tmp_path / "tb"), size_guidance={"tensors": 0}).Reload()
     text = events.Tensors("eval/conditions/text_summary")[0].tensor_proto.string_val[0].decode()

@@ -49,7 +49,7 @@ def test_single_run_writes_everything_into_its_run_directory(tmp_path):
 
 
 def test_multirun_with_the_basic_launcher(tmp_path):
-    done = run_train(["-m", *TINY, "total_steps=100", "eval_every=50", "scenario=static2d,dynamic2d"], tmp_path)
+    done = run_train(["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50", "scenario=static2d,dynamic2d"], tmp_path)
     assert done.returncode == 0, done.stderr
     jobs = sorted(tmp_path.glob("multirun/*/*/[0-9]"))
     assert [j.name for j in jobs] == ["0", "1"]
@@ -60,7 +60,7 @@ def test_multirun_with_the_basic_launcher(tmp_path):
 
 
 def test_a_tiny_multirun_aggregates_across_seeds(tmp_path):
-    done = run_train(["-m", *TINY, "total_steps=100", "eval_every=50", "scenario=static2d", "seed=0,1"], tmp_path)
+    done = run_train(["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50", "scenario=static2d", "seed=0,1"], tmp_path)
     assert done.returncode == 0, done.stderr
     (sweep,) = tmp_path.glob("multirun/*/*")
     result = subprocess.run([sys.executable, "-m", "etsac.evaluate", f"sweep={sweep}", "episodes=4"], cwd=tmp_path,

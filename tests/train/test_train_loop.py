@@ -153,14 +153,14 @@ def test_cuda_graph_update_trains_and_resumes(tmp_path):
 
 
 def test_compile_env_hands_the_step_to_torch_compile(tmp_path):
-    eager = Workspace(tiny_config("total_steps=10"), tmp_path / "eager")
-    compiled = Workspace(tiny_config("total_steps=10", "compile_env=true"), tmp_path / "compiled")
+    eager = Workspace(tiny_config("total_steps=10", "agent.learning_starts=5"), tmp_path / "eager")
+    compiled = Workspace(tiny_config("total_steps=10", "agent.learning_starts=5", "compile_env=true"), tmp_path / "compiled")
     assert eager.env._advance == eager.env._advance_vehicles  # the readable path, as is
     assert compiled.env._advance != compiled.env._advance_vehicles  # the torch.compile wrapper of it
 
 
 def test_cpu_device_threads_through_env_buffer_and_agent(tmp_path):
-    workspace = Workspace(tiny_config("total_steps=10"), tmp_path)
+    workspace = Workspace(tiny_config("total_steps=10", "agent.learning_starts=5"), tmp_path)
     assert workspace.env.eta.device.type == "cpu"
     assert workspace.buffer.storage["state"].device.type == "cpu"
     assert all(p.device.type == "cpu" for p in workspace.agent.critic.parameters())

@@ -113,7 +113,7 @@ def test_read_checkpoint_rejects_missing_and_foreign_files(tmp_path):
 
 
 def test_checkpoint_holds_the_contract_keys(tmp_path):
-    cfg = tiny_config("total_steps=100", "save_buffer=true")
+    cfg = tiny_config("total_steps=100", "agent.learning_starts=100", "save_buffer=true")
     Workspace(cfg, tmp_path).train()
     latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     assert latest["format"] == "etsac-checkpoint-v1"
