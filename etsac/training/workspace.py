@@ -331,8 +331,9 @@ class Workspace:
         row = {"step": self.step, "episodes": cfg.select_episodes, **summary, "best": int(improved)}
         self.logger.log_selection(self.step, row)
         self.last_selection = row
-        log.info("%sselection @ C = %d (%d episodes): success %.3f, safe success %.3f, return %.4f%s", self.name, self.step,
-                 cfg.select_episodes, summary["success_rate"], summary["safe_success_rate"], summary["return_mean"],
+        episodes = f"{cfg.select_episodes} episode{'s' if cfg.select_episodes != 1 else ''}"
+        log.info("%sselection @ C = %d (%s): success %.3f, safe success %.3f, return %.4f%s", self.name, self.step,
+                 episodes, summary["success_rate"], summary["safe_success_rate"], summary["return_mean"],
                  " -> best.pt" if improved else "")  # fmt: skip
         if improved:
             self.best_selection = score
