@@ -14,7 +14,8 @@ From Python: ``run_training(["scenario=dynamic2d", "total_steps=20000"], run_dir
 Configuration: conf/ (shipped as ``etsac.conf``), schema ``etsac.training.config.TrainConfig``; see
 docs/configuration.md. Outputs: the Hydra run directory (``hydra.runtime.output_dir``), see
 docs/logging.md. Exit codes: 0 done; 1 a configuration, resume or divergence error (one line on
-stderr); 130 after Ctrl-C (SIGINT) and 143 after SIGTERM, each once a checkpoint was written.
+stderr); 130 after Ctrl-C (SIGINT), 143 after SIGTERM and 140 after SIGUSR2 (submitit's signal before a
+Slurm time limit or a preemption), each once a checkpoint was written.
 """
 
 from __future__ import annotations
@@ -81,6 +82,8 @@ def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run
                     f"scenario={asked}; drop the scenario override or start a new run."
                 )
             continue
+        if key not in RESUMABLE_FIELDS and _field(composed, key) == _field(config, key):
+            continue  # the run's own value, given again (a requeued job's overrides, resume=auto)
         if key not in RESUMABLE_FIELDS:
             raise ResumeError(
                 f"{key} cannot be changed when resuming {run_dir} (it would change what is learnt); only "
@@ -93,9 +96,27 @@ def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run
         raise ResumeError(f"resuming {run_dir}: {err}") from None
 
 
+def _field(config, key: str):
+    """The value of a dotted config key (``agent.tau``), or a marker when there is none."""
+    value = config
+    for part in key.split("."):
+        if not hasattr(value, part):
+            return _MISSING
+        value = getattr(value, part)
+    return value
+
+
+_MISSING = object()
+
+
 def run(cfg: DictConfig) -> dict:
     """Validate, build the workspace (new or resumed) and train; returns the final evaluation."""
     train_cfg = train_config(cfg)  # every range check, before anything is built
+    if train_cfg.resume == AUTO:  # continue the run in this directory if there is one, else start it
+        own = Path(HydraConfig.get().runtime.output_dir)
+        train_cfg.resume = str(own) if holds_run(own) else None
+        if train_cfg.resume:
+            log.info("resume=auto: %s holds a run; continuing it", own)
     if train_cfg.device.startswith("cuda") and not torch.cuda.is_available():
         raise ConfigError(f"device={train_cfg.device} was asked for but torch sees no CUDA device; use device=cpu.")
     torch.set_num_threads(train_cfg.torch_threads)
@@ -128,6 +149,9 @@ def run(cfg: DictConfig) -> dict:
     if train_cfg.seeds is not None:
         return StudyWorkspace(train_cfg, run_dir, initial_agent=initial_agent, overrides=overrides).train()
     return Workspace(train_cfg, run_dir, checkpoint, initial_agent=initial_agent).train()
+
+
+AUTO = "auto"  # resume=auto: continue the run in the job's own directory if it holds one (a requeued job)
 
 
 def holds_run(run_dir: Path) -> bool:
@@ -300,6 +324,8 @@ def check_overrides(argv: list[str]) -> Optional[str]:
     except Exception as err:  # Hydra's ConfigCompositionException, OmegaConf's errors, ...
         return f"etsac.train: {one_line(err)}"
     resume = cfg.get("resume")
+    if resume == AUTO:
+        return None  # the job's own directory decides, once Hydra has made it (run())
     if resume:  # checked before Hydra makes the run directory, so that a wrong path creates nothing
         latest = Path(resume) / "checkpoints" / LATEST
         if is_study(Path(resume)):

@@ -55,11 +55,12 @@ def by_motion(num_moving: Any, value_static: Any, value_moving: Any) -> Any:
 
 
 def if_set(value: Any, then: Any, otherwise: Any) -> Any:
-    """Resolver ``if_set``: ``then`` when ``value`` is set (not null or empty), else ``otherwise``.
+    """Resolver ``if_set``: ``then`` when ``value`` is set (not null, empty or ``auto``), else ``otherwise``.
 
-    conf/config.yaml uses it to put a resumed run's Hydra files into the resumed run directory.
+    conf/config.yaml uses it to put a resumed run's Hydra files into the resumed run directory
+    (``resume=auto`` names no directory: the job's own one is continued, if it holds a run).
     """
-    return then if value not in (None, "") else otherwise
+    return then if value not in (None, "", "auto") else otherwise
 
 
 OmegaConf.register_new_resolver("by_dim", by_dim, replace=True)
@@ -99,7 +100,7 @@ class TrainConfig:
     log_every: int = 1_000  # steps between train/loss/sac/env/perf logs and the NaN check
     checkpoint_every: int = 10_000  # steps between checkpoints/latest.pt writes
     save_buffer: bool = False  # also put the replay buffer into latest.pt (exact resume)
-    resume: Optional[str] = None  # a run directory to continue from its checkpoints/latest.pt
+    resume: Optional[str] = None  # a run directory to continue from its checkpoints/latest.pt; "auto": this job's own, if it holds a run
     init_from: Optional[str] = None  # a checkpoint file or run directory: its networks and temperature start this run
     torch_threads: int = 1  # torch intra-op threads of this job
     compile_env: bool = True  # the simulator's step through torch.compile (same maths, tested equal; pays from N = 1 on)

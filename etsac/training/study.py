@@ -223,6 +223,7 @@ class StudyWorkspace(Workspace):
         self.stats = first.stats  # every learner's interval has as many vehicle-steps
         self.start_step = self.step
         self.stop_signal = None
+        self._signals = None
         self.finished = False
         self._write_study_file(overrides)
 

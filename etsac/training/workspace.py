@@ -95,6 +95,7 @@ class Workspace:
         self.elapsed_before = 0.0  # wall time of earlier processes of this run (resume)
         self.stats = IntervalStats(self.device)
         self.stop_signal: Optional[int] = None
+        self._signals: Optional[_StopOnSignal] = None
         self.finished = False  # set when the loop ends (not by a stop); recorded in the checkpoints
         if checkpoint is None:
             # Algorithm 1, lines 8-10: t <- 0, A <- [0, 0], E_d, E_r <- 0, s <- s_0 (every vehicle).
@@ -168,7 +169,7 @@ class Workspace:
             log.info("learning starts once D holds %d transitions, at C = %d", threshold, learning_from)
         final = "stopped"
         try:
-            with _StopOnSignal(self), progress.clear_before_logging():
+            with _StopOnSignal(self) as self._signals, progress.clear_before_logging():
                 self._loop(progress)
             final = "done"
         finally:  # also after a divergence or a signal: end the progress line, flush the events
@@ -198,6 +199,8 @@ class Workspace:
                 log.warning("stopped by %s at C = %d: checkpoint %s written %s; continue with: python -m etsac.train "
                             "resume=%s", signal.Signals(self.stop_signal).name, self.step,
                             self.checkpoint_path(), buffer, self.run_dir)  # fmt: skip
+                if self._signals is not None:
+                    self._signals.chain(self.stop_signal)  # e.g. submitit's requeue, now that the checkpoint is written
                 raise Interrupted(self.stop_signal)
             learning = self.learning_started()
             self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
@@ -476,12 +479,24 @@ class Workspace:
 
 
 class _StopOnSignal:
-    """While active, SIGINT/SIGTERM set ``workspace.stop_signal`` (the loop then checkpoints and
-    stops between two steps); a second SIGINT interrupts at once. Only in the main thread."""
+    """While active, SIGINT, SIGTERM and SIGUSR2 set ``workspace.stop_signal`` (the loop then
+    checkpoints and stops between two steps); a second SIGINT interrupts at once. Only in the main
+    thread. SIGUSR2 is what submitit (Hydra's submitit launcher) sends a Slurm job before its time
+    limit or at preemption: once the checkpoint is written, ``chain`` hands the signal to the handler
+    that was there before (submitit's, which requeues the job; the requeued job continues with
+    ``resume=auto``)."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGUSR2)
 
     def __init__(self, workspace: Workspace):
         self.workspace = workspace
         self.previous: dict[int, object] = {}
+
+    def chain(self, signum: int) -> None:
+        """Call the handler that was installed for ``signum`` before this one, if it is a function."""
+        previous = self.previous.get(signum)
+        if signum != signal.SIGINT and callable(previous):
+            previous(signum, None)
 
     def _handle(self, signum, frame) -> None:
         if self.workspace.stop_signal is not None and signum == signal.SIGINT:
@@ -492,7 +507,7 @@ class _StopOnSignal:
 
     def __enter__(self):
         if threading.current_thread() is threading.main_thread():
-            for signum in (signal.SIGINT, signal.SIGTERM):
+            for signum in self.SIGNALS:
                 self.previous[signum] = signal.signal(signum, self._handle)
         return self
 
