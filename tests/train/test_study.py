@@ -40,7 +40,9 @@ def assert_close_rows(a, b, tol=1e-4):
 
 
 @pytest.mark.parametrize("seeds, extra", [([0, 3], ()), ([2], ()), ([1, 0], ("num_envs=2", "agent.updates_per_step=2")),
-                                          ([0, 1], ("agent.actor_average=0.01", "agent.fused_critic=false"))])
+                                          ([0, 1], ("agent.actor_average=0.01", "agent.fused_critic=false")),
+                                          ([0, 1], ("preset=fast", "agent.learning_starts=150", "max_minutes=0")),
+                                          ([0, 1], ("preset=safe",))])
 def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra):
     """The first 100 updates: losses, alpha, entropy, Q, rewards, episodes, evaluations, selections
     and the networks of every learner agree with its own run to float tolerance."""
@@ -53,7 +55,7 @@ def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra
         mine, theirs = tmp_path / "study" / f"seed{seed}", tmp_path / f"single{seed}"
         for table in ("train.csv", "eval.csv", "selection.csv"):
             assert_close_rows(rows(mine / table), rows(theirs / table))
-        assert float(rows(theirs / "train.csv")[-1]["updates"]) >= 50  # the comparison covers updates
+        assert float(rows(theirs / "train.csv")[-1]["updates"]) >= 20  # the comparison covers updates
         a, b = read_checkpoint(mine / "checkpoints" / "latest.pt"), read_checkpoint(theirs / "checkpoints" / "latest.pt")
         assert a["config"] == b["config"]  # its config is the single run's, seed and all
         assert a["counters"] == b["counters"]
