@@ -39,7 +39,7 @@ from etsac.sim import make_env
 from etsac.training import checkpoint as ckpt
 from etsac.training.config import TrainConfig
 from etsac.training.periodic_eval import periodic_evaluations
-from etsac.training.workspace import TrainingDiverged, Workspace
+from etsac.training.workspace import Workspace
 
 log = logging.getLogger(__name__)
 
@@ -269,12 +269,7 @@ class StudyWorkspace(Workspace):
         # Algorithm 1, lines 12-13, every learner with its own actor and its own noise.
         action = self.agent.act(state.view(learners, n, -1)).reshape(learners * n, -1)
         # Algorithm 1, lines 14-25, all learners' vehicles in one batch.
-        try:
-            next_state, reward, terminated, truncated, info = self.env.step(action)
-        except ValueError:
-            if not bool(torch.isfinite(action).all()):
-                raise TrainingDiverged(self._diverged_message("the policy produced NaN/inf actions")) from None
-            raise
+        next_state, reward, terminated, truncated, info = self.step_env(action)
         # Algorithm 1, line 26: each learner's transitions into its own D.
         self.buffer.add(state.view(learners, n, -1), action.view(learners, n, -1), reward.view(learners, n),
                         info["final_state"].view(learners, n, -1), terminated.view(learners, n),

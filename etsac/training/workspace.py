@@ -244,12 +244,7 @@ class Workspace:
         action = self.agent.act(state)
         # Algorithm 1, lines 14-25: partial states and rewards, A and done (lines 15-17), E_d
         # (lines 18-20), E_r (lines 21-23), s' (Eq. (24)) and r (Eq. (32)), all inside env.step.
-        try:
-            next_state, reward, terminated, truncated, info = self.env.step(action)
-        except ValueError:
-            if not bool(torch.isfinite(action).all()):
-                raise TrainingDiverged(self._diverged_message("the policy produced NaN/inf actions")) from None
-            raise
+        next_state, reward, terminated, truncated, info = self.step_env(action)
         # Algorithm 1, line 26: D <- D u {(s, a, s', r)} with s' the true next state (before any
         # auto-reset) and the done flags kept apart: terminated (A = [1, x]) and truncated (A = [0, 1]).
         self.buffer.add(state, action, reward, info["final_state"], terminated, truncated)
@@ -266,6 +261,15 @@ class Workspace:
         # Algorithm 1, line 35: t <- t + 1, s <- s'. Line 36 (until done) and lines 8-10 (reset)
         # happen per vehicle inside env.step: a finished vehicle already starts its next episode.
         self.state = next_state
+
+    def step_env(self, action: torch.Tensor):
+        """``env.step(action)``; an action that is NaN or inf stops the run as diverged."""
+        try:
+            return self.env.step(action)
+        except ValueError:
+            if not bool(torch.isfinite(action).all()):
+                raise TrainingDiverged(self._diverged_message("the policy produced NaN/inf actions")) from None
+            raise
 
     # ------------------------------------------------------------ evaluation
     def evaluate_now(self, progress: Optional[Progress] = None) -> dict[str, float]:
