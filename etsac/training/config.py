@@ -29,6 +29,7 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from etsac.agent.config import SACConfig
+from etsac.finite import non_finite
 from etsac.sim.config import ScenarioConfig
 
 
@@ -121,6 +122,9 @@ class TrainConfig:
             self.agent.validate()
         except ValueError as err:
             raise ConfigError(str(err)) from None
+        run_fields = dataclasses.replace(self, scenario=None, agent=None)  # the run's own settings (the others: above)
+        bad = non_finite(run_fields)  # NaN and +-inf are refused in every float setting
+        need(bad is None, f"{bad[0]} must be a finite number, got {bad[1]}." if bad else "")
         need(self.seed >= 0, f"seed must be a non-negative integer, got {self.seed}.")
         if self.seeds is not None:
             seeds = list(self.seeds)

@@ -205,8 +205,8 @@ class Workspace:
             learning = self.learning_started()
             self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
             if not learning and self.learning_started():
-                log.info("learning started at C = %d (|D| = %d): one gradient update per step from here",
-                         self.step, len(self.buffer))
+                log.info("learning started at C = %d (|D| = %d): %d gradient update(s) per vector step from here",
+                         self.step, len(self.buffer), self.cfg.agent.updates_per_step)
             if self.step >= self.next_log:
                 self.log_interval()  # interval means, then the NaN/inf check
             if self.step >= self.next_eval:

@@ -180,3 +180,27 @@ def test_command_line_composition_errors_are_one_line(tmp_path, args, line):
     done = run_train(args, tmp_path, timeout=60)
     assert done.returncode == 1
     assert done.stderr.strip().splitlines() == [line]
+
+
+def _run_float_fields():
+    import dataclasses
+    import typing
+
+    from etsac.training.config import TrainConfig
+
+    hints = typing.get_type_hints(TrainConfig)
+    return [f.name for f in dataclasses.fields(TrainConfig) if hints[f.name] is float]
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf"])
+@pytest.mark.parametrize("field", _run_float_fields() + ["agent.actor_lr", "scenario.reward.zeta_ou",
+                                                         "scenario.disturbance.current.gauss_markov_time"])
+def test_every_float_setting_refuses_nan_and_inf_naming_the_field(field, value):
+    """The run's own float fields (found from the schema's type hints) and, through the same front,
+    the scenario's and the agent's (their own walks are tests/sim/test_config_finite.py and
+    tests/agent/test_agent_config.py)."""
+    from etsac.training.config import ConfigError, train_config
+
+    assert {"max_minutes", "progress_interval_s"} <= set(_run_float_fields())
+    with pytest.raises(ConfigError, match=field.split(".")[-1] + ".*finite"):
+        train_config(compose_config([f"{field}={value}"]))

@@ -203,9 +203,12 @@ def test_resume_refuses_changes_that_alter_learning(tmp_path):
     assert str(info.value) == (f"{tmp_path} was trained on scenario 'dynamic2d' and cannot be resumed with "
                                "scenario=static3d; drop the scenario override or start a new run.")  # fmt: skip
     with pytest.raises(ResumeError, match="agent.gamma cannot be changed when resuming"):
-        resumed_config(saved, composed, ["agent.gamma=0.5"], tmp_path)
+        resumed_config(saved, tiny_config("agent.gamma=0.5"), ["agent.gamma=0.5"], tmp_path)
     with pytest.raises(ResumeError, match="preset cannot be changed when resuming"):
-        resumed_config(saved, composed, ["preset=fast"], tmp_path)
+        resumed_config(saved, tiny_config("preset=fast", "agent.learning_starts=100"), ["preset=fast"], tmp_path)
+    # the run's own value given again (a requeued job repeats its overrides): accepted
+    again = resumed_config(saved, tiny_config("scenario=dynamic2d", "agent.gamma=0.99"), ["agent.gamma=0.99"], tmp_path)
+    assert again.agent.gamma == 0.99
     # the scenario comes from the checkpoint, not from conf/config.yaml's default
     kept = resumed_config(saved, composed, [f"resume={tmp_path}", "total_steps=5000", "scenario=dynamic2d",
                                             "hydra.run.dir=x"], tmp_path)  # fmt: skip
