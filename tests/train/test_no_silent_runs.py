@@ -57,3 +57,13 @@ def test_a_multirun_says_where_its_runs_are_and_how_to_aggregate_them(tmp_path):
     done = run_train(["-m", *TINY, "total_steps=256", "seed=0,1", f"hydra.sweep.dir={sweep}"], tmp_path, timeout=240)
     assert done.returncode == 0, done.stderr
     assert f"python -m etsac.evaluate sweep={sweep}" in done.stderr
+
+
+def test_train_log_says_which_disturbances_are_on_and_when_learning_starts(tmp_path):
+    run_dir = tmp_path / "run"
+    done = run_train(TINY + ["disturbance=current", f"hydra.run.dir={run_dir}"], tmp_path)
+    assert done.returncode == 0, done.stderr
+    log = (run_dir / "train.log").read_text()
+    assert "disturbances on (training and every evaluation): current" in log
+    assert "learning starts once D holds 256 transitions, at C = 256" in log
+    assert "learning started at C = 256 (|D| = 256): 1 gradient update(s) per vector step from here" in log
