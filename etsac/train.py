@@ -15,7 +15,7 @@ Configuration: conf/ (shipped as ``etsac.conf``), schema ``etsac.training.config
 docs/configuration.md. Outputs: the Hydra run directory (``hydra.runtime.output_dir``), see
 docs/logging.md. Exit codes: 0 done; 1 a configuration, resume or divergence error (one line on
 stderr); 130 after Ctrl-C (SIGINT), 143 after SIGTERM and 140 after SIGUSR2 (submitit's signal before a
-Slurm time limit or a preemption), each once a checkpoint was written.
+Slurm time limit), each once a checkpoint was written.
 """
 
 from __future__ import annotations

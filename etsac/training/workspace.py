@@ -485,8 +485,8 @@ class Workspace:
 class _StopOnSignal:
     """While active, SIGINT, SIGTERM and SIGUSR2 set ``workspace.stop_signal`` (the loop then
     checkpoints and stops between two steps); a second SIGINT interrupts at once. Only in the main
-    thread. SIGUSR2 is what submitit (Hydra's submitit launcher) sends a Slurm job before its time
-    limit or at preemption: once the checkpoint is written, ``chain`` hands the signal to the handler
+    thread. SIGUSR2 is what submitit (Hydra's submitit launcher) has Slurm send a job before its time
+    limit: once the checkpoint is written, ``chain`` hands the signal to the handler
     that was there before (submitit's, which requeues the job; the requeued job continues with
     ``resume=auto``)."""
 

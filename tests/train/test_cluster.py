@@ -1,6 +1,6 @@
 """Studies on a cluster: Hydra's submitit launcher, and a job stopped by submitit's signal that is requeued.
 
-On Slurm, submitit sends SIGUSR2 before a job's time limit or at a preemption and requeues the job,
+On Slurm, submitit has SIGUSR2 sent before a job's time limit and can requeue the job,
 which then runs again with the same overrides in the same directory. ``resume=auto`` makes that
 second start continue the run; the signal makes the first one write a checkpoint before it stops.
 """
