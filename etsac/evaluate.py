@@ -34,17 +34,22 @@ import yaml
 
 import etsac
 from etsac.evaluation import aggregate, robustness
-from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, plural, write_results
-from etsac.io import atomic_write_text
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
+from etsac.io import atomic_write_text
+from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.layouts import check_layout
 
 OPTIONS = POLICY_OPTIONS + [
-    Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run's <which>.pt, aggregate across seeds"),
+    Option(
+        "sweep",
+        str,
+        None,
+        "a Hydra multirun (or any folder of runs): evaluate every run's <which>.pt, aggregate across seeds",
+    ),
     Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
     Option("unfinished", bool, False, "with sweep=: include runs still training or stopped early (default: skip them)"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
@@ -55,8 +60,14 @@ OPTIONS = POLICY_OPTIONS + [
     Option("device", str, "cpu", "torch device for the environment and the policy"),
     Option("out", str, None, "output folder (default <run dir>/evaluation/, else evaluation/<policy>-<scenario>/)"),
     Option("threads", int, 1, "torch intra-op threads"),
-    Option("safe_distance", float, None, "count unsafe steps and safe successes by this rho_s (m) of Eq. (26) on the recorded "
-           "clearances instead of the scenario's E_r, e.g. 3 (the paper's) for a policy trained with another scenario.sensing.rho_s"),
+    Option(
+        "safe_distance",
+        float,
+        None,
+        "count unsafe steps and safe successes by this rho_s (m) of Eq. (26) on the recorded "
+        "clearances instead of the scenario's E_r, e.g. 3 (the paper's) for a policy trained with another "
+        "scenario.sensing.rho_s",
+    ),
 ]
 PREFIXES = ("scenario", "apf")
 GRID = "grid"  # grid.scenario.<field>=v1,v2,...: kept as text (etsac.evaluation.robustness reads it)
@@ -65,14 +76,18 @@ SUMMARY = "Evaluate a policy (run dir / checkpoint) or a baseline (policy=apf|ra
 
 def _summarize(batches, scenario, safe_distance: float | None = None) -> dict:
     """Concatenate the per-episode metrics of several rollout batches (``safe_distance``: ``episode_metrics``)."""
-    parts = [episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period, safe_distance) for b in batches]
+    parts = [
+        episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period, safe_distance) for b in batches
+    ]
     return {k: torch.cat([p[k].cpu() for p in parts]) for k in parts[0]}
 
 
 def main(argv: list[str]) -> int:
     if any(a in ("-h", "--help", "help") for a in argv):
-        print(usage("etsac.evaluate", SUMMARY, OPTIONS, PREFIXES)
-              + f"\n  {GRID}.scenario.<field>=<v1,v2,...>  evaluate at every value (one or two keys: robustness.csv)")  # fmt: skip
+        print(
+            usage("etsac.evaluate", SUMMARY, OPTIONS, PREFIXES)
+            + f"\n  {GRID}.scenario.<field>=<v1,v2,...>  evaluate at every value (one or two keys: robustness.csv)"
+        )
         return 0
     values, given, nested = parse(argv, OPTIONS, PREFIXES, verbatim=(GRID,))
     torch.set_num_threads(max(1, values["threads"]))
@@ -111,7 +126,9 @@ def main(argv: list[str]) -> int:
         names = [layouts[j % len(layouts)].name for j in range(count)]
         for lay in layouts:
             mine = torch.tensor([n == lay.name for n in names])
-            results.append({"set": "layout", "name": lay.name, "metrics": summarize({k: v[mine] for k, v in per.items()})})
+            results.append(
+                {"set": "layout", "name": lay.name, "metrics": summarize({k: v[mine] for k, v in per.items()})}
+            )
         results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
 
@@ -138,7 +155,10 @@ def main(argv: list[str]) -> int:
     print(f"policy: {source.label}   scenario: {scenario.name}   seed: {seed}")
     print(f"disturbance: {scenario.disturbance.describe()}")
     if safe is not None:
-        print(f"unsafe steps: clearance - rho_c <= {safe:g} m (safe_distance), not the scenario's E_r (rho_s = {scenario.sensing.rho_s:g} m)")
+        print(
+            f"unsafe steps: clearance - rho_c <= {safe:g} m (safe_distance), not the scenario's E_r "
+            f"(rho_s = {scenario.sensing.rho_s:g} m)"
+        )
     print(format_table(results))
     paths = write_results(out, meta, results, rows)
     print("wrote " + ", ".join(str(p) for p in paths))
@@ -173,8 +193,10 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
     first = next(iter(nested[GRID]))
     clash = sorted(given & {"sweep", "layouts"})
     if clash:
-        raise UsageError(f"{GRID}.{first}= evaluates one policy on random episodes and cannot be combined with "
-                         f"{' or '.join(c + '=' for c in clash)}.")  # fmt: skip
+        raise UsageError(
+            f"{GRID}.{first}= evaluates one policy on random episodes and cannot be combined with "
+            f"{' or '.join(c + '=' for c in clash)}."
+        )
     _check_counts(values)
     episodes, seed, batch, device = values["episodes"], values["seed"], values["batch"], values["device"]
     if episodes < 1:
@@ -191,19 +213,30 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
             raise UsageError(f"grid point {point.describe(axes)}: {' '.join(str(err).split())}") from None
 
     out = Path(values["out"]) if values["out"] else default_out(base, values, _fixed(nested), episodes, None, axes)
-    print(f"policy: {base.label}   scenario: {base.scenario.name}   seed: {seed}   "
-          f"{plural(len(points), 'grid point')} x {plural(episodes, 'episode')}")
+    print(
+        f"policy: {base.label}   scenario: {base.scenario.name}   seed: {seed}   "
+        f"{plural(len(points), 'grid point')} x {plural(episodes, 'episode')}"
+    )
     rows = []
     for i, (point, source) in enumerate(zip(points, sources)):
-        per = _summarize(run_episodes(source.scenario, source.factory, episodes, seed, None, batch, device), source.scenario,
-                         values["safe_distance"])  # fmt: skip
-        rows.append(robustness.table_row(axes, point, source.label, source.scenario.name, robustness.point_metrics(per)))
+        per = _summarize(
+            run_episodes(source.scenario, source.factory, episodes, seed, None, batch, device),
+            source.scenario,
+            values["safe_distance"],
+        )
+        rows.append(
+            robustness.table_row(axes, point, source.label, source.scenario.name, robustness.point_metrics(per))
+        )
         print(f"[{i + 1}/{len(points)}] {robustness.format_row(axes, rows[-1])}")
     meta = {
         "etsac_version": etsac.__version__,
         "command": "python -m etsac.evaluate " + " ".join(argv),
-        "arguments": {"given": {k: values[k] for k in sorted(given)}, "scenario": nested["scenario"],
-                      "apf": nested["apf"], GRID: nested[GRID]},  # fmt: skip
+        "arguments": {
+            "given": {k: values[k] for k in sorted(given)},
+            "scenario": nested["scenario"],
+            "apf": nested["apf"],
+            GRID: nested[GRID],
+        },
         "policy": base.label,
         "policy_kind": base.kind,
         "scenario": base.scenario.name,
@@ -220,15 +253,19 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
         "deterministic_policy": base.kind == "sac",
         **(base.details or {}),
     }
-    paths = [atomic_write_text(out / "robustness.csv", robustness.csv_table(axes, rows)),
-             atomic_write_text(out / "robustness.json", robustness.json_table(axes, points, rows, meta))]  # fmt: skip
+    paths = [
+        atomic_write_text(out / "robustness.csv", robustness.csv_table(axes, rows)),
+        atomic_write_text(out / "robustness.json", robustness.json_table(axes, points, rows, meta)),
+    ]
     print("wrote " + ", ".join(str(p) for p in paths))
     return 0
 
 
 def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     """``sweep=<dir>``: evaluate every run below it (or reuse), then aggregate the groups across seeds."""
-    clash = sorted(given & {"run", "checkpoint", "policy", "model", "layouts", "scenario"}) + sorted(k for k, v in nested.items() if v)
+    clash = sorted(given & {"run", "checkpoint", "policy", "model", "layouts", "scenario"}) + sorted(
+        k for k, v in nested.items() if v
+    )
     if clash:
         raise UsageError(f"sweep= evaluates each run on its own scenario; drop {', '.join(clash)}.")
     sweep = Path(values["sweep"])
@@ -251,15 +288,27 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
         summary_path = out / "summary.json"
         if values["reevaluate"] or not summary_path.is_file():
             print(f"evaluating {run} ({which}.pt, {plural(episodes, 'episode')})")
-            main([f"run={run}", f"which={which}", f"episodes={episodes}", f"seed={seed}", f"out={out}",
-                  f"batch={values['batch']}", f"device={values['device']}", f"threads={values['threads']}"]
-                 + ([] if safe is None else [f"safe_distance={safe:g}"]))  # fmt: skip
+            main(
+                [
+                    f"run={run}",
+                    f"which={which}",
+                    f"episodes={episodes}",
+                    f"seed={seed}",
+                    f"out={out}",
+                    f"batch={values['batch']}",
+                    f"device={values['device']}",
+                    f"threads={values['threads']}",
+                ]
+                + ([] if safe is None else [f"safe_distance={safe:g}"])
+            )
         else:
             print(f"reusing {summary_path}")
         summary = json.loads(summary_path.read_text())
         config = yaml.safe_load((run / "config.yaml").read_text())
         overrides, run_seed = aggregate.run_overrides(run, config)
-        metrics = {k: math.nan if v is None else v for k, v in summary["results"][0]["metrics"].items()}  # JSON null = nan
+        metrics = {
+            k: math.nan if v is None else v for k, v in summary["results"][0]["metrics"].items()
+        }  # JSON null = nan
         metrics.update(aggregate.curve_metrics(run))
         found.append((run, overrides, config["scenario"]["name"], run_seed, metrics))
     if not found:
@@ -268,9 +317,15 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     records = [aggregate.RunRecord(run, label, name, s, m) for (run, _, name, s, m), label in zip(found, labels)]
     rows = aggregate.aggregate(records)
     target = Path(values["out"]) if values["out"] else sweep / "aggregate"
-    meta = {"command": "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given)),
-            "which": which, "episodes": episodes, "seed": seed, "eval_seed_offset": EVAL_SEED_OFFSET, "safe_distance": safe,
-            "rliable": rows[0]["success_rate"].get("iqm") is not None}  # fmt: skip
+    meta = {
+        "command": "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given)),
+        "which": which,
+        "episodes": episodes,
+        "seed": seed,
+        "eval_seed_offset": EVAL_SEED_OFFSET,
+        "safe_distance": safe,
+        "rliable": rows[0]["success_rate"].get("iqm") is not None,
+    }
     table = aggregate.markdown_table(rows)
     atomic_write_text(target / "aggregate.md", table)
     atomic_write_text(target / "aggregate.csv", aggregate.csv_text(rows))
@@ -283,13 +338,22 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
     return 0
 
 
-def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: Path | None = None,
-                    nested: dict | None = None, grid: list | None = None, disturbance: str | None = None,
-                    safe_distance: float | None = None) -> str:  # fmt: skip
+def evaluation_name(
+    source,
+    which: str,
+    episodes: int,
+    seed: int,
+    layouts_path: Path | None = None,
+    nested: dict | None = None,
+    grid: list | None = None,
+    disturbance: str | None = None,
+    safe_distance: float | None = None,
+) -> str:
     """The folder name of an evaluation: what was evaluated, on how many episodes, seed, suite, overrides.
 
     ``latest-1000ep-seed0`` for a run's latest.pt on 1,000 random episodes; a layout suite adds
-    ``-<suite file stem>``, ``disturbance=<set>`` ``-dist-<set>``, ``safe_distance=3`` ``-safe3``, scenario or APF overrides a short digest of them (``-o1a2b3c4d``), a
+    ``-<suite file stem>``, ``disturbance=<set>`` ``-dist-<set>``, ``safe_distance=3`` ``-safe3``, scenario or
+    APF overrides a short digest of them (``-o1a2b3c4d``), a
     robustness grid (``robustness.GridAxis`` list) ``-grid-<last part of each field>-g<digest of
     its keys and values>`` (``-grid-rho_max-g1a2b3c4d``).
     """
@@ -313,8 +377,9 @@ def evaluation_name(source, which: str, episodes: int, seed: int, layouts_path: 
     return "-".join(parts)
 
 
-def default_out(source, values: dict, nested: dict, episodes: int, layouts_path: Path | None,
-                grid: list | None = None) -> Path:  # fmt: skip
+def default_out(
+    source, values: dict, nested: dict, episodes: int, layouts_path: Path | None, grid: list | None = None
+) -> Path:
     """Where an evaluation goes without ``out=``: never over an earlier evaluation.
 
     Under ``<run dir>/evaluation/`` (``run=``), the checkpoint's folder + ``evaluation/``
@@ -328,8 +393,17 @@ def default_out(source, values: dict, nested: dict, episodes: int, layouts_path:
         base = source.checkpoint.resolve().parent / "evaluation"
     else:
         base = Path("evaluation") / f"{source.kind}-{source.scenario.name}"
-    name = evaluation_name(source, values["which"], episodes, values["seed"], layouts_path, nested, grid,
-                           values.get("disturbance"), values.get("safe_distance"))  # fmt: skip
+    name = evaluation_name(
+        source,
+        values["which"],
+        episodes,
+        values["seed"],
+        layouts_path,
+        nested,
+        grid,
+        values.get("disturbance"),
+        values.get("safe_distance"),
+    )
     target, n = base / name, 1
     while (target / "summary.json").exists() or (target / "robustness.csv").exists():
         n += 1

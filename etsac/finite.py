@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Iterator
+from collections.abc import Iterator
 
 
 def float_fields(config, prefix: str = "") -> Iterator[tuple[str, float]]:

@@ -24,12 +24,12 @@ import torch
 
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
+from etsac.io import atomic_savefig
+from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
-from etsac.io import atomic_savefig
-from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.sim import Outcome, load_layouts, scenario_config
 
 CURVE_OPTIONS = [
@@ -63,8 +63,10 @@ TRAJECTORY_OPTIONS = POLICY_OPTIONS + [
     Option("device", str, "cpu", "torch device"),
     Option("dpi", int, 130, "resolution"),
 ]
-SUMMARY = ("Figures: 'curves <run dir>...' (learning curves), 'training <run dir>...' (train.csv), 'trajectory ...' "
-           "(one episode) or 'robustness <robustness.csv>...' (a metric against a grid value).")
+SUMMARY = (
+    "Figures: 'curves <run dir>...' (learning curves), 'training <run dir>...' (train.csv), 'trajectory ...' "
+    "(one episode) or 'robustness <robustness.csv>...' (a metric against a grid value)."
+)
 
 
 def save_figure(fig, path: str | Path, dpi: int) -> Path:
@@ -76,7 +78,9 @@ def _runs_and_labels(values: dict, command: str) -> tuple[list[str], list[str] |
     """The run directories of ``curves`` / ``training`` (each must exist) and the ``labels=`` list."""
     runs = values["runs"]
     if not runs:
-        raise UsageError(f"{command} needs at least one run directory: python -m etsac.plot {command} <run dir> ... --out fig.png")
+        raise UsageError(
+            f"{command} needs at least one run directory: python -m etsac.plot {command} <run dir> ... --out fig.png"
+        )
     for run in runs:
         if not Path(run).is_dir():
             raise UsageError(f"run directory '{run}' does not exist.")
@@ -107,8 +111,10 @@ def training(argv: list[str]) -> int:
 def robustness(argv: list[str]) -> int:
     values, _, _ = parse(argv, ROBUSTNESS_OPTIONS, positional="files")
     if not values["files"]:
-        raise UsageError("robustness needs at least one robustness.csv (or its folder): "
-                         "python -m etsac.plot robustness <file> ... --out fig.png")  # fmt: skip
+        raise UsageError(
+            "robustness needs at least one robustness.csv (or its folder): "
+            "python -m etsac.plot robustness <file> ... --out fig.png"
+        )
     labels = values["labels"].split(",") if values["labels"] else None
 
     def figure():
@@ -149,9 +155,13 @@ def trajectory(argv: list[str]) -> int:
     layouts = None
     if values["layouts"]:
         suite = load_layouts(layout_file(values["layouts"]))
-        chosen = suite[0] if values["layout"] is None else next((l for l in suite if l.name == values["layout"]), None)
+        named = [entry for entry in suite if entry.name == values["layout"]]
+        chosen = suite[0] if values["layout"] is None else (named[0] if named else None)
         if chosen is None:
-            raise UsageError(f"layout '{values['layout']}' is not in '{values['layouts']}' ({', '.join(l.name for l in suite)}).")
+            raise UsageError(
+                f"layout '{values['layout']}' is not in '{values['layouts']}' "
+                f"({', '.join(entry.name for entry in suite)})."
+            )
         if len(chosen.obstacles) > scenario.obstacle_slots:
             scenario = scenario_config(scenario, max_obstacles=len(chosen.obstacles))
         layouts = [chosen]
@@ -165,19 +175,34 @@ def trajectory(argv: list[str]) -> int:
     if values["gif"]:
         written.append(save_episode_gif(episodes, scenario, values["gif"], 0, frames=values["frames"]))
     outcome = episodes.outcome[0]
-    print(f"{source.label} on {scenario.name} / {episodes.names[0]}: {Outcome(int(outcome)).name} after "
-          f"{int(episodes.length[0])} steps; wrote {', '.join(str(p) for p in written)}")  # fmt: skip
+    print(
+        f"{source.label} on {scenario.name} / {episodes.names[0]}: {Outcome(int(outcome)).name} after "
+        f"{int(episodes.length[0])} steps; wrote {', '.join(str(p) for p in written)}"
+    )
     return 0
 
 
 def main(argv: list[str]) -> int:
     if not argv or argv[0] in ("-h", "--help", "help"):
-        print(SUMMARY + "\n\n" + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS) + "\n\n"
-              + usage("etsac.plot training <run dir> ...", "Training episodes, alpha, entropy, Q (train.csv).",
-                      TRAINING_OPTIONS) + "\n\n"
-              + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf")) + "\n\n"
-              + usage("etsac.plot robustness <robustness.csv or folder> ...", "A metric against the grid value.",
-                      ROBUSTNESS_OPTIONS))  # fmt: skip
+        print(
+            SUMMARY
+            + "\n\n"
+            + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS)
+            + "\n\n"
+            + usage(
+                "etsac.plot training <run dir> ...",
+                "Training episodes, alpha, entropy, Q (train.csv).",
+                TRAINING_OPTIONS,
+            )
+            + "\n\n"
+            + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf"))
+            + "\n\n"
+            + usage(
+                "etsac.plot robustness <robustness.csv or folder> ...",
+                "A metric against the grid value.",
+                ROBUSTNESS_OPTIONS,
+            )
+        )
         return 0 if argv else 2
     command, rest = argv[0], argv[1:]
     if command == "curves":

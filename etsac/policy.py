@@ -91,8 +91,9 @@ class Policy:
         counters: the checkpoint's counters (step, env_steps, updates, episodes).
     """
 
-    def __init__(self, module: DeterministicActor, scenario, device, checkpoint: Path | None = None,
-                 counters: dict | None = None):  # fmt: skip
+    def __init__(
+        self, module: DeterministicActor, scenario, device, checkpoint: Path | None = None, counters: dict | None = None
+    ):
         self.module = module.eval()
         self.scenario = scenario
         self.state_dim = scenario.state_dim
@@ -108,7 +109,9 @@ class Policy:
         x = torch.as_tensor(state)
         single = x.dim() == 1
         if x.shape[-1] != self.state_dim or x.dim() not in (1, 2):
-            raise ValueError(f"state must have shape (N, {self.state_dim}) or ({self.state_dim},), got {tuple(x.shape)}.")
+            raise ValueError(
+                f"state must have shape (N, {self.state_dim}) or ({self.state_dim},), got {tuple(x.shape)}."
+            )
         out_dtype = x.dtype if x.is_floating_point() else self.dtype
         action = self.module(x.to(self.device, self.dtype).reshape(-1, self.state_dim))
         if single:
@@ -139,7 +142,9 @@ def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = "b
     try:
         agent.load_state_dict(agent_state)
     except (KeyError, RuntimeError, ValueError) as err:
-        raise PolicyError(f"checkpoint '{path}' does not match its own agent config: {str(err).splitlines()[0]}") from None
+        raise PolicyError(
+            f"checkpoint '{path}' does not match its own agent config: {str(err).splitlines()[0]}"
+        ) from None
     actor = agent.policy_actor.requires_grad_(False)  # the averaged actor with agent.actor_average
     return Policy(DeterministicActor(actor), scenario, device, path, checkpoint.get("counters"))
 

@@ -22,18 +22,17 @@ from __future__ import annotations
 
 import logging
 import sys
-from datetime import datetime
 from dataclasses import dataclass
+from datetime import datetime
 from pathlib import Path
-from typing import Optional
 
 import hydra
 import torch
 from hydra.core.hydra_config import HydraConfig
-from hydra.experimental.callback import Callback
-from hydra.types import RunMode
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import CompactHydraException
+from hydra.experimental.callback import Callback
+from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from etsac.training.checkpoint import LATEST, CheckpointError, checkpoint_file, read_checkpoint
@@ -52,8 +51,9 @@ class ResumeError(ValueError):
     """``resume=`` cannot continue the named run as asked."""
 
 
-def resumed_config(saved: dict, composed: TrainConfig, overrides: list[str], run_dir: Path,
-                   seeds: Optional[list[int]] = None) -> TrainConfig:
+def resumed_config(
+    saved: dict, composed: TrainConfig, overrides: list[str], run_dir: Path, seeds: list[int] | None = None
+) -> TrainConfig:
     """The config of a resumed run: the checkpoint's, with the allowed command-line overrides.
 
     Args:
@@ -123,14 +123,18 @@ def run(cfg: DictConfig) -> dict:
     hydra_cfg = HydraConfig.get()
     overrides = list(hydra_cfg.overrides.task)
     check_seed_overrides(overrides)
-    checkpoint: Optional[dict] = None
+    checkpoint: dict | None = None
     if train_cfg.resume and is_study(Path(train_cfg.resume)):
         run_dir = Path(train_cfg.resume)
         study = read_study_checkpoint(run_dir)
         train_cfg = resumed_config(study["learners"][0]["config"], train_cfg, overrides, run_dir, seeds=study["seeds"])
         torch.set_num_threads(train_cfg.torch_threads)
-        log.info("resuming the study %s (seeds %s) at C = %d", run_dir, study["seeds"],
-                 study["learners"][0]["counters"]["step"])
+        log.info(
+            "resuming the study %s (seeds %s) at C = %d",
+            run_dir,
+            study["seeds"],
+            study["learners"][0]["counters"]["step"],
+        )
         return StudyWorkspace(train_cfg, run_dir, study["learners"], overrides=overrides).train()
     if train_cfg.resume:
         run_dir = Path(train_cfg.resume)
@@ -161,19 +165,23 @@ def holds_run(run_dir: Path) -> bool:
 
 
 def already_holds_run(run_dir: Path) -> str:
-    return (f"{run_dir} already holds a run; continue it with resume={run_dir}, or give the new run another "
-            f"directory (hydra.run.dir=...).")
+    return (
+        f"{run_dir} already holds a run; continue it with resume={run_dir}, or give the new run another "
+        f"directory (hydra.run.dir=...)."
+    )
 
 
 def check_seed_overrides(overrides: list[str]) -> None:
     """``seed=`` and ``seeds=`` name the seeds two ways: refuse the pair with one sentence."""
     keys = {o.split("=", 1)[0].lstrip("+~") for o in overrides}
     if {"seed", "seeds"} <= keys:
-        raise ConfigError("seed and seeds cannot be combined: seed=<n> trains one learner, seeds=[...] one learner "
-                          "per seed in one process; drop one of them.")
+        raise ConfigError(
+            "seed and seeds cannot be combined: seed=<n> trains one learner, seeds=[...] one learner "
+            "per seed in one process; drop one of them."
+        )
 
 
-def initial_agent_of(cfg: TrainConfig) -> Optional[dict]:
+def initial_agent_of(cfg: TrainConfig) -> dict | None:
     """The agent ``state_dict`` that ``init_from`` names (a checkpoint file, or a run directory's
     ``checkpoints/latest.pt``), or ``None``; raises ``CheckpointError`` when it cannot be read."""
     if not cfg.init_from:
@@ -244,8 +252,11 @@ class SweepSummary(Callback):
 
     def on_multirun_end(self, config: DictConfig, **kwargs) -> None:
         sweep_dir = config.hydra.sweep.dir
-        print(f"etsac.train: the sweep's runs are in {sweep_dir}; evaluate and aggregate them across seeds with: "
-              f"python -m etsac.evaluate sweep={sweep_dir}", file=sys.stderr)
+        print(
+            f"etsac.train: the sweep's runs are in {sweep_dir}; evaluate and aggregate them across seeds with: "
+            f"python -m etsac.evaluate sweep={sweep_dir}",
+            file=sys.stderr,
+        )
 
 
 @hydra.main(config_path="pkg://etsac.conf", config_name="config", version_base="1.3")
@@ -292,27 +303,53 @@ def one_line(error: Exception) -> str:
 
 
 # Hydra's own command-line flags (``python -m etsac.train --hydra-help``); any other ``-x`` is a mistake.
-HYDRA_FLAGS = frozenset({
-    "--help", "-h", "--hydra-help", "--version", "--cfg", "-c", "--resolve", "--package", "-p", "--run", "-r",
-    "--multirun", "-m", "--shell-completion", "-sc", "--config-path", "-cp", "--config-name", "-cn", "--config-dir",
-    "-cd", "--experimental-rerun", "--info", "-i",
-})
+HYDRA_FLAGS = frozenset(
+    {
+        "--help",
+        "-h",
+        "--hydra-help",
+        "--version",
+        "--cfg",
+        "-c",
+        "--resolve",
+        "--package",
+        "-p",
+        "--run",
+        "-r",
+        "--multirun",
+        "-m",
+        "--shell-completion",
+        "-sc",
+        "--config-path",
+        "-cp",
+        "--config-name",
+        "-cn",
+        "--config-dir",
+        "-cd",
+        "--experimental-rerun",
+        "--info",
+        "-i",
+    }
+)
 
 
-def check_overrides(argv: list[str]) -> Optional[str]:
+def check_overrides(argv: list[str]) -> str | None:
     """Compose the config of a single run once, before Hydra starts it; the error as one line.
 
     Hydra reports composition errors (an unknown config group option, a value of the wrong type,
     a misspelt key) over several lines; this gives one. A ``resume=`` without a checkpoint is
-    refused here too, before Hydra creates the run directory, and so is an ``init_from=`` without one. Sweeps (``-m``) are left to Hydra, which
+    refused here too, before Hydra creates the run directory, and so is an ``init_from=`` without one. Sweeps
+    (``-m``) are left to Hydra, which
     composes each job on its own.
     """
     for index, arg in enumerate(argv):
         name = arg.split("=", 1)[0]
         if arg.startswith("-") and name not in HYDRA_FLAGS:
             value = arg.split("=", 1)[1] if "=" in arg else (argv[index + 1] if index + 1 < len(argv) else "<value>")
-            return (f"etsac.train: {name} is not an option; settings are key=value overrides, e.g. "
-                    f"{name.lstrip('-').replace('-', '_')}={value} (python -m etsac.train --help lists them).")
+            return (
+                f"etsac.train: {name} is not an option; settings are key=value overrides, e.g. "
+                f"{name.lstrip('-').replace('-', '_')}={value} (python -m etsac.train --help lists them)."
+            )
     if any(arg in ("-m", "--multirun") or arg.startswith("-") for arg in argv):
         return None
     overrides = [arg for arg in argv if not arg.startswith("hydra.") and not arg.startswith("hydra/")]
@@ -331,14 +368,19 @@ def check_overrides(argv: list[str]) -> Optional[str]:
         if is_study(Path(resume)):
             latest = Path(resume) / "checkpoints" / "study.pt"
         if not latest.is_file():
-            return f"etsac.train: resume={resume}: no checkpoint at {latest}; resume needs a run directory written by etsac.train."
+            return (
+                f"etsac.train: resume={resume}: no checkpoint at {latest}; "
+                "resume needs a run directory written by etsac.train."
+            )
     run_dirs = [arg.split("=", 1)[1] for arg in argv if arg.startswith("hydra.run.dir=")]
     if run_dirs and not resume and holds_run(Path(run_dirs[-1])):  # before Hydra writes its files into it
         return f"etsac.train: {already_holds_run(Path(run_dirs[-1]))}"
     init_from = cfg.get("init_from")
     if init_from and not checkpoint_file(init_from).is_file():  # the same, for the networks a new run starts from
-        return (f"etsac.train: init_from={init_from}: no checkpoint at {checkpoint_file(init_from)}; give a checkpoint "
-                f"file or a run directory written by etsac.train.")
+        return (
+            f"etsac.train: init_from={init_from}: no checkpoint at {checkpoint_file(init_from)}; give a checkpoint "
+            f"file or a run directory written by etsac.train."
+        )
     return None
 
 

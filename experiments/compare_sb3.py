@@ -104,9 +104,11 @@ def sb3_kwargs(config: dict) -> dict:
         target_update_interval=1,
         # bootstrap_on_truncation=false: a step-limit end is "done" (the paper); true: SB3's timeout handling.
         replay_buffer_kwargs=dict(handle_timeout_termination=bool(agent["bootstrap_on_truncation"])),
-        policy_kwargs=dict(net_arch=dict(pi=list(agent["actor_hidden"]), qf=list(agent["critic_hidden"])),
-                           activation_fn={"relu": torch.nn.ReLU, "tanh": torch.nn.Tanh, "elu": torch.nn.ELU}[agent["activation"]],
-                           n_critics=2),  # fmt: skip
+        policy_kwargs=dict(
+            net_arch=dict(pi=list(agent["actor_hidden"]), qf=list(agent["critic_hidden"])),
+            activation_fn={"relu": torch.nn.ReLU, "tanh": torch.nn.Tanh, "elu": torch.nn.ELU}[agent["activation"]],
+            n_critics=2,
+        ),
     )
 
 
@@ -126,8 +128,10 @@ def refuse_incomparable(agent: dict) -> None:
     if (agent["log_std_min"], agent["log_std_max"]) != (-20.0, 2.0):
         raise SystemExit("SB3 SAC clamps log sigma to [-20, 2]; the etsac run uses other bounds.")
     if agent.get("actor_average", 0.0):
-        raise SystemExit(f"SB3 SAC has no averaged actor and the etsac run evaluates one (agent.actor_average="
-                         f"{agent['actor_average']}); compare a run trained with agent.actor_average=0.")
+        raise SystemExit(
+            f"SB3 SAC has no averaged actor and the etsac run evaluates one (agent.actor_average="
+            f"{agent['actor_average']}); compare a run trained with agent.actor_average=0."
+        )
 
 
 def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
@@ -139,9 +143,9 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     from stable_baselines3.common.logger import configure
 
     from etsac.baselines.sb3 import SB3Policy
-    from etsac.training.periodic_eval import EVAL_COLUMNS, periodic_evaluation
     from etsac.integrations.gymnasium import make_sb3_vec_env
     from etsac.sim import scenario_config
+    from etsac.training.periodic_eval import EVAL_COLUMNS, periodic_evaluation
 
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
     refuse_incomparable(config["agent"])
@@ -168,16 +172,27 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     update_time = [0.0]
 
     def evaluation(steps: int) -> None:
-        s, _ = periodic_evaluation(SB3Policy(model, scenario.state_dim), scenario, config["eval_episodes"], seed=eval_seed)
-        rows.append({"step": steps, "env_steps": steps // config["num_envs"], "wall_time": time.perf_counter() - start,
-                     **{k: s[k] for k in EVAL_COLUMNS[3:10]},
-                     "learning_started": int(steps > kwargs["learning_starts"])})  # fmt: skip
+        s, _ = periodic_evaluation(
+            SB3Policy(model, scenario.state_dim), scenario, config["eval_episodes"], seed=eval_seed
+        )
+        rows.append(
+            {
+                "step": steps,
+                "env_steps": steps // config["num_envs"],
+                "wall_time": time.perf_counter() - start,
+                **{k: s[k] for k in EVAL_COLUMNS[3:10]},
+                "learning_started": int(steps > kwargs["learning_starts"]),
+            }
+        )
         with (out / "eval.csv").open("w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=EVAL_COLUMNS)
             writer.writeheader()
             writer.writerows(rows)
-        print(f"C={steps} return {s['return_mean']:.3f} success {s['success_rate']:.0%} "
-              f"({time.perf_counter() - start:.0f} s)", flush=True)  # fmt: skip
+        print(
+            f"C={steps} return {s['return_mean']:.3f} success {s['success_rate']:.0%} "
+            f"({time.perf_counter() - start:.0f} s)",
+            flush=True,
+        )
 
     train = model.train
 
@@ -217,14 +232,27 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     elapsed = time.perf_counter() - start
     model.save(str(out / "model.zip"))
     updates = model._n_updates
-    (out / "run.json").write_text(json.dumps({
-        "scenario": scenario.name, "seed": config["seed"], "etsac_run": str(run_dir), "env_steps": model.num_timesteps,
-        "updates": updates, "wall_time_s": elapsed, "update_time_s": update_time[0],
-        "update_ms": 1e3 * update_time[0] / max(updates, 1), "warmup": warmup,
-        "stopped_early_by": stop["signal"], "etsac_env_steps": total,
-        "sb3_kwargs": {k: (str(v) if k == "policy_kwargs" else v) for k, v in kwargs.items()},
-        "torch": torch.__version__, "stable_baselines3": __import__("stable_baselines3").__version__,
-    }, indent=1))  # fmt: skip
+    (out / "run.json").write_text(
+        json.dumps(
+            {
+                "scenario": scenario.name,
+                "seed": config["seed"],
+                "etsac_run": str(run_dir),
+                "env_steps": model.num_timesteps,
+                "updates": updates,
+                "wall_time_s": elapsed,
+                "update_time_s": update_time[0],
+                "update_ms": 1e3 * update_time[0] / max(updates, 1),
+                "warmup": warmup,
+                "stopped_early_by": stop["signal"],
+                "etsac_env_steps": total,
+                "sb3_kwargs": {k: (str(v) if k == "policy_kwargs" else v) for k, v in kwargs.items()},
+                "torch": torch.__version__,
+                "stable_baselines3": __import__("stable_baselines3").__version__,
+            },
+            indent=1,
+        )
+    )
     print(f"SB3 done: {model.num_timesteps} steps, {updates} updates in {elapsed:.0f} s", flush=True)
 
 
@@ -274,8 +302,12 @@ def main() -> None:
     parser.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), choices=SCENARIOS)
     parser.add_argument("--seeds", nargs="+", type=int, default=[0])
     parser.add_argument("--preset", default="paper")
-    parser.add_argument("--etsac-runs", nargs="*", default=None,
-                        help="existing etsac run directories, one per scenario x seed in order (not retrained)")
+    parser.add_argument(
+        "--etsac-runs",
+        nargs="*",
+        default=None,
+        help="existing etsac run directories, one per scenario x seed in order (not retrained)",
+    )
     parser.add_argument("--parallel", type=int, default=1, help="jobs at a time (one torch thread each)")
     parser.add_argument("--episodes", type=int, default=1000, help="held-out episodes per final evaluation")
     parser.add_argument("--sb3-warmup", choices=("policy", "uniform"), default="policy")
@@ -306,15 +338,31 @@ def main() -> None:
         if given and _evaluated_steps(etsac_dir) == 0:
             raise SystemExit(f"etsac run '{etsac_dir}' has no config.yaml and evaluations to compare against.")
         if not given and not _finished(etsac_dir):
-            command = [sys.executable, "-m", "etsac.train", f"scenario={scenario}", f"seed={seed}",
-                       f"preset={args.preset}", "progress=false", f"hydra.run.dir={etsac_dir}",
-                       *comparable_overrides(args.overrides)]  # fmt: skip
+            command = [
+                sys.executable,
+                "-m",
+                "etsac.train",
+                f"scenario={scenario}",
+                f"seed={seed}",
+                f"preset={args.preset}",
+                "progress=false",
+                f"hydra.run.dir={etsac_dir}",
+                *comparable_overrides(args.overrides),
+            ]
             code = _run(command, out / f"etsac-{scenario}-seed{seed}.log")
             print(f"etsac {scenario} seed {seed}: exit {code}", flush=True)
         if _sb3_done(sb3_dir) and not args.retrain_sb3:
             print(f"sb3 {scenario} seed {seed}: already trained in {sb3_dir} (--retrain-sb3 to redo)", flush=True)
             return job
-        command = [sys.executable, __file__, "--train-sb3", str(etsac_dir), str(sb3_dir), "--sb3-warmup", args.sb3_warmup]
+        command = [
+            sys.executable,
+            __file__,
+            "--train-sb3",
+            str(etsac_dir),
+            str(sb3_dir),
+            "--sb3-warmup",
+            args.sb3_warmup,
+        ]
         code = _run(command, out / f"sb3-{scenario}-seed{seed}.log")
         print(f"sb3 {scenario} seed {seed}: exit {code}", flush=True)
         return job
@@ -337,35 +385,71 @@ def main() -> None:
         held = out / "evaluation" / scenario / f"seed{seed}"
         report[name] = {
             "env_steps": int(ours[-1]["step"]),
-            "etsac": {"run": str(etsac_dir), "wall_time_s": ours[-1]["wall_time"], "final_eval": ours[-1],
-                      "updates": _etsac_updates(etsac_dir),
-                      "best_success": max(r["success_rate"] for r in ours),
-                      "held_out": _held_out([f"run={etsac_dir}", "which=latest", *extra], held / "etsac", args.episodes)},
-            "sb3": {**json.loads((sb3_dir / "run.json").read_text()), "final_eval": theirs[-1],
-                    "best_success": max(r["success_rate"] for r in theirs),
-                    "held_out": _held_out(["policy=sb3", f"model={sb3_dir / 'model.zip'}", f"scenario={scenario}", *extra],
-                                          held / "sb3", args.episodes)},
-        }  # fmt: skip
+            "etsac": {
+                "run": str(etsac_dir),
+                "wall_time_s": ours[-1]["wall_time"],
+                "final_eval": ours[-1],
+                "updates": _etsac_updates(etsac_dir),
+                "best_success": max(r["success_rate"] for r in ours),
+                "held_out": _held_out([f"run={etsac_dir}", "which=latest", *extra], held / "etsac", args.episodes),
+            },
+            "sb3": {
+                **json.loads((sb3_dir / "run.json").read_text()),
+                "final_eval": theirs[-1],
+                "best_success": max(r["success_rate"] for r in theirs),
+                "held_out": _held_out(
+                    ["policy=sb3", f"model={sb3_dir / 'model.zip'}", f"scenario={scenario}", *extra],
+                    held / "sb3",
+                    args.episodes,
+                ),
+            },
+        }
         figure = out / "figures" / f"curves-{scenario}-seed{seed}.png"
         figure.parent.mkdir(parents=True, exist_ok=True)
-        _run([sys.executable, "-m", "etsac.plot", "curves", str(etsac_dir), str(sb3_dir), "--separate",
-              "labels=etsac,Stable-Baselines3", f"title={scenario} seed {seed}", "--out", str(figure)],
-             out / f"plot-{scenario}-seed{seed}.log")  # fmt: skip
+        _run(
+            [
+                sys.executable,
+                "-m",
+                "etsac.plot",
+                "curves",
+                str(etsac_dir),
+                str(sb3_dir),
+                "--separate",
+                "labels=etsac,Stable-Baselines3",
+                f"title={scenario} seed {seed}",
+                "--out",
+                str(figure),
+            ],
+            out / f"plot-{scenario}-seed{seed}.log",
+        )
     (out / "comparison.json").write_text(json.dumps(report, indent=1))
-    lines = ["# etsac against Stable-Baselines3 SAC at equal environment steps", "",
-             f"Preset of the etsac runs: {', '.join(sorted(presets)) or '-'}; SB3 warm-up `{args.sb3_warmup}`; "
-             f"{args.episodes} held-out episodes.", "",
-             "| run | env steps | library | updates | wall clock | final in-training eval return | held-out success [95% CI] | collision | out of area | timeout |",
-             "|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        "# etsac against Stable-Baselines3 SAC at equal environment steps",
+        "",
+        f"Preset of the etsac runs: {', '.join(sorted(presets)) or '-'}; SB3 warm-up `{args.sb3_warmup}`; "
+        f"{args.episodes} held-out episodes.",
+        "",
+        "| run | env steps | library | updates | wall clock | final in-training eval return "
+        "| held-out success [95% CI] | collision | out of area | timeout |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for name, r in report.items():
         for library in ("etsac", "sb3"):
             side, m = r[library], r[library]["held_out"]
-            held = (f"{m['success_rate']:.1%} [{m['success_rate_ci_low']:.1%}, {m['success_rate_ci_high']:.1%}] | "
-                    f"{m['collision_rate']:.1%} | {m['out_of_area_rate']:.1%} | {m['timeout_rate']:.1%}") if m else "failed | | |"  # fmt: skip
+            held = (
+                (
+                    f"{m['success_rate']:.1%} [{m['success_rate_ci_low']:.1%}, {m['success_rate_ci_high']:.1%}] | "
+                    f"{m['collision_rate']:.1%} | {m['out_of_area_rate']:.1%} | {m['timeout_rate']:.1%}"
+                )
+                if m
+                else "failed | | |"
+            )
             steps = r["env_steps"] if library == "etsac" else side["env_steps"]  # SB3 may have been stopped early
             updates = f"{side['updates']:,}" if side.get("updates") is not None else "?"
-            lines.append(f"| {name} | {steps:,} | {'etsac' if library == 'etsac' else 'Stable-Baselines3'} | {updates} | "
-                         f"{side['wall_time_s'] / 60:.1f} min | {side['final_eval']['return_mean']:.3f} | {held} |")  # fmt: skip
+            lines.append(
+                f"| {name} | {steps:,} | {'etsac' if library == 'etsac' else 'Stable-Baselines3'} | {updates} | "
+                f"{side['wall_time_s'] / 60:.1f} min | {side['final_eval']['return_mean']:.3f} | {held} |"
+            )
     (out / "comparison.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'comparison.md'}, {out / 'comparison.json'} and figures in {out / 'figures'}")
 

@@ -69,7 +69,10 @@ def main() -> None:
         if not running.any():
             break
     print(f"# {args.run} ({args.which}), {args.episodes} fresh layouts of {policy.scenario.name}")
-    print("outcomes:", ", ".join(f"{Outcome(code).name} {count}" for code, count in sorted(Counter(outcome.tolist()).items())))
+    print(
+        "outcomes:",
+        ", ".join(f"{Outcome(code).name} {count}" for code, count in sorted(Counter(outcome.tolist()).items())),
+    )
     rows = []
     for i in torch.isin(outcome, torch.tensor(list(COLLISIONS))).nonzero()[:, 0].tolist():
         end = int(last_step[i])
@@ -87,16 +90,20 @@ def main() -> None:
         closing = float(history[end - back, k] - history[end, k]) / (back * period) if back else float("nan")
         rank_at = [int(ranks[end - b]) if end - b >= 0 else 0 for b in (10, 5, 1)]
         rows.append((int(outcome[i]), seen, nearest_run, rank_at, closing))
-        print(f"episode {i}: {Outcome(int(outcome[i])).name} at step {end + 1}; seen {seen} steps, "
-              f"as nearest the last {nearest_run}; rank 10/5/1 steps before {rank_at}; closing {closing:.2f} m/s")  # fmt: skip
+        print(
+            f"episode {i}: {Outcome(int(outcome[i])).name} at step {end + 1}; seen {seen} steps, "
+            f"as nearest the last {nearest_run}; rank 10/5/1 steps before {rank_at}; closing {closing:.2f} m/s"
+        )
     for code, name in ((int(Outcome.collision_moving), "moving"), (int(Outcome.collision_static), "static")):
         group = [r for r in rows if r[0] == code]
         if not group:
             continue
-        print(f"{name} collisions: {len(group)}; median seen {statistics.median(r[1] for r in group) * period:.1f} s, "
-              f"median as nearest {statistics.median(r[2] for r in group) * period:.1f} s; "
-              f"not the nearest 10 steps before: {sum(r[3][0] > 1 for r in group)}; "
-              f"median closing speed {statistics.median(r[4] for r in group):.2f} m/s")  # fmt: skip
+        print(
+            f"{name} collisions: {len(group)}; median seen {statistics.median(r[1] for r in group) * period:.1f} s, "
+            f"median as nearest {statistics.median(r[2] for r in group) * period:.1f} s; "
+            f"not the nearest 10 steps before: {sum(r[3][0] > 1 for r in group)}; "
+            f"median closing speed {statistics.median(r[4] for r in group):.2f} m/s"
+        )
 
 
 if __name__ == "__main__":

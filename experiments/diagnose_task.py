@@ -102,7 +102,12 @@ def row(name: str, episodes: int, net_seeds: int) -> dict:
     pursuit_summary = measure(scenario, lambda env: APFPolicy(env.cfg, pursuit), episodes, seed=0)
     per_net = episodes // max(1, net_seeds)
     untrained = [
-        rate(measure(scenario, lambda env, s=s: untrained_actor(scenario.state_dim, scenario.action_dim, s), per_net, seed=0), "return")
+        rate(
+            measure(
+                scenario, lambda env, s=s: untrained_actor(scenario.state_dim, scenario.action_dim, s), per_net, seed=0
+            ),
+            "return",
+        )
         for s in range(net_seeds)
     ]
     length = rate(random_summary, "length")
@@ -134,9 +139,20 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     torch.set_num_threads(args.threads)
     rows = [row(name, args.episodes, args.net_seeds) for name in args.rows]
-    header = ["row", "scenario", "paper_random_return", "untrained_return", "random_return", "random_success",
-              "random_collision", "random_out_of_area", "random_timeout", "random_length", "successes_in_B",
-              "pursuit_success"]  # fmt: skip
+    header = [
+        "row",
+        "scenario",
+        "paper_random_return",
+        "untrained_return",
+        "random_return",
+        "random_success",
+        "random_collision",
+        "random_out_of_area",
+        "random_timeout",
+        "random_length",
+        "successes_in_B",
+        "pursuit_success",
+    ]
     print("| " + " | ".join(header) + " |")
     print("|" + "---|" * len(header))
     for r in rows:

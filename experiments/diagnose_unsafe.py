@@ -154,10 +154,15 @@ def shortest_paths(start, target, target_radius, centres, radii, active, clearan
                 rows.append(shifted(index, 0, 0)[ok])
                 cols.append(shifted(index, di, dj)[ok])
                 weights.append(np.full(int(ok.sum()), cell * (di * di + dj * dj) ** 0.5))
-            graph = coo_matrix((np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))),
-                               shape=(nx * ny, nx * ny)).tocsr()  # fmt: skip
-            near = [(i, j) for i in range(max(i0 - 1, 0), min(i0 + 2, nx)) for j in range(max(j0 - 1, 0), min(j0 + 2, ny))
-                    if free[i, j]]  # fmt: skip
+            graph = coo_matrix(
+                (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))), shape=(nx * ny, nx * ny)
+            ).tocsr()
+            near = [
+                (i, j)
+                for i in range(max(i0 - 1, 0), min(i0 + 2, nx))
+                for j in range(max(j0 - 1, 0), min(j0 + 2, ny))
+                if free[i, j]
+            ]
             if not near or not (goal & free).any():
                 continue
             i, j = min(near, key=lambda ij: (xs[ij[0]] - sx) ** 2 + (ys[ij[1]] - sy) ** 2)
@@ -172,10 +177,15 @@ def main() -> None:
     parser.add_argument("--which", default="latest", choices=("best", "latest"))
     parser.add_argument("--episodes", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=0, help="evaluation seed, as etsac.evaluate's seed=")
-    parser.add_argument("--safe-distance", type=float, default=None, help="rho_s (m) of the unsafe area; default the run's")
+    parser.add_argument(
+        "--safe-distance", type=float, default=None, help="rho_s (m) of the unsafe area; default the run's"
+    )
     parser.add_argument("--grid", type=float, default=0.25, help="grid spacing (m) of the safe-path test")
-    parser.add_argument("--detour", action="store_true",
-                        help="also the shortest safe and collision-free paths, and the outcomes per band of their ratio")  # fmt: skip
+    parser.add_argument(
+        "--detour",
+        action="store_true",
+        help="also the shortest safe and collision-free paths, and the outcomes per band of their ratio",
+    )
     args = parser.parse_args()
     torch.set_num_threads(1)
 
@@ -196,7 +206,9 @@ def main() -> None:
     outcomes = torch.cat([b.outcome for b in batches])
     name = args.run if args.run.startswith("apf:") else f"{args.run} ({args.which}.pt)"
     print(f"{name}, {cfg.name}, {args.episodes} held-out episodes, unsafe: clearance - rho_c <= {rho_s:g} m")
-    print("outcomes: " + ", ".join(f"{o.name} {int((outcomes == int(o)).sum())}" for o in Outcome if o != Outcome.running))
+    print(
+        "outcomes: " + ", ".join(f"{o.name} {int((outcomes == int(o)).sum())}" for o in Outcome if o != Outcome.running)
+    )
 
     detected_before, entered_seen, speeds, depths, steps_inside, near_target = [], [], [], [], [], []
     entered_moving = []  # the first entered unsafe area is a moving obstacle's
@@ -228,47 +240,93 @@ def main() -> None:
             near_target.append(gap < 6.0)
         if cfg.dim == 2:
             centres = ep.obstacle_center[0]
-            feasible.append(safe_path_exists(position[0], ep.target_center, ep.target_radius, centres, ep.obstacle_radius,
-                                             ep.obstacle_active, rho_c + rho_s, cfg.area_max, args.grid))  # fmt: skip
+            feasible.append(
+                safe_path_exists(
+                    position[0],
+                    ep.target_center,
+                    ep.target_radius,
+                    centres,
+                    ep.obstacle_radius,
+                    ep.obstacle_active,
+                    rho_c + rho_s,
+                    cfg.area_max,
+                    args.grid,
+                )
+            )
             gap = (ep.target_center[:, None] - centres).norm(dim=-1) - ep.obstacle_radius - ep.target_radius[:, None]
             target_meets.append(((gap <= rho_c + rho_s) & ep.obstacle_active).any(dim=1))
             unsafe_flags.append(ever)
             success_flags.append(success)
             outcome_codes.append(ep.outcome)
             if args.detour:
-                paths.append(shortest_paths(position[0], ep.target_center, ep.target_radius, centres, ep.obstacle_radius,
-                                            ep.obstacle_active, (rho_c, rho_c + rho_s), cfg.area_max, args.grid))  # fmt: skip
+                paths.append(
+                    shortest_paths(
+                        position[0],
+                        ep.target_center,
+                        ep.target_radius,
+                        centres,
+                        ep.obstacle_radius,
+                        ep.obstacle_active,
+                        (rho_c, rho_c + rho_s),
+                        cfg.area_max,
+                        args.grid,
+                    )
+                )
 
     n = len(detected_before)
-    print(f"successes {successes}, of which entered an unsafe area {unsafe_successes} "
-          f"(safe share of successes {1 - unsafe_successes / max(successes, 1):.1%})")  # fmt: skip
+    print(
+        f"successes {successes}, of which entered an unsafe area {unsafe_successes} "
+        f"(safe share of successes {1 - unsafe_successes / max(successes, 1):.1%})"
+    )
     if n:
         share = lambda cond: sum(cond) / n  # noqa: E731
-        print(f"first entry: detected before 0 steps {share(k == 0 for k in detected_before):.1%}, "
-              f"1 step {share(k == 1 for k in detected_before):.1%}, 2 steps {share(k == 2 for k in detected_before):.1%}, "
-              f">= 3 steps {share(k >= 3 for k in detected_before):.1%} (median {statistics.median(detected_before):g})")  # fmt: skip
-        print(f"first entry: the entered obstacle in the state before 0 steps {share(k == 0 for k in entered_seen):.1%}, "
-              f"1 step {share(k == 1 for k in entered_seen):.1%}, 2 steps {share(k == 2 for k in entered_seen):.1%}, "
-              f">= 3 steps {share(k >= 3 for k in entered_seen):.1%} (median {statistics.median(entered_seen):g}); "
-              f"fewer steps than any obstacle was detected {share(j < k for j, k in zip(entered_seen, detected_before)):.1%}")  # fmt: skip
+        print(
+            f"first entry: detected before 0 steps {share(k == 0 for k in detected_before):.1%}, "
+            f"1 step {share(k == 1 for k in detected_before):.1%}, 2 steps "
+            f"{share(k == 2 for k in detected_before):.1%}, "
+            f">= 3 steps {share(k >= 3 for k in detected_before):.1%} (median {statistics.median(detected_before):g})"
+        )
+        print(
+            f"first entry: the entered obstacle in the state before 0 steps {share(k == 0 for k in entered_seen):.1%}, "
+            f"1 step {share(k == 1 for k in entered_seen):.1%}, 2 steps {share(k == 2 for k in entered_seen):.1%}, "
+            f">= 3 steps {share(k >= 3 for k in entered_seen):.1%} (median {statistics.median(entered_seen):g}); "
+            f"fewer steps than any obstacle was detected "
+            f"{share(j < k for j, k in zip(entered_seen, detected_before)):.1%}"
+        )
         if bool(batches[0].obstacle_moving.any()):
-            print(f"first entry: the entered obstacle moving {share(entered_moving):.1%}, static {1 - share(entered_moving):.1%}")
+            print(
+                f"first entry: the entered obstacle moving {share(entered_moving):.1%}, static "
+                f"{1 - share(entered_moving):.1%}"
+            )
         q = statistics.quantiles(speeds, n=10)
-        print(f"speed over the entering step: median {statistics.median(speeds):.2f} m/s (10%-90%: {q[0]:.2f}-{q[-1]:.2f})")
+        print(
+            f"speed over the entering step: median {statistics.median(speeds):.2f} m/s (10%-90%: "
+            f"{q[0]:.2f}-{q[-1]:.2f})"
+        )
         q = statistics.quantiles(depths, n=10)
-        print(f"smallest clearance - rho_c: median {statistics.median(depths):.2f} m (10%-90%: {q[0]:.2f}-{q[-1]:.2f}; "
-              f"unsafe below {rho_s:g}), within 1 m of the boundary {share(d > rho_s - 1 for d in depths):.1%}")  # fmt: skip
-        print(f"unsafe steps per unsafe success: median {statistics.median(steps_inside):g}, mean {statistics.mean(steps_inside):.2f}; "
-              f"first entry within 6 m of the target {share(near_target):.1%}")  # fmt: skip
+        print(
+            f"smallest clearance - rho_c: median {statistics.median(depths):.2f} m (10%-90%: {q[0]:.2f}-{q[-1]:.2f}; "
+            f"unsafe below {rho_s:g}), within 1 m of the boundary {share(d > rho_s - 1 for d in depths):.1%}"
+        )
+        print(
+            f"unsafe steps per unsafe success: median {statistics.median(steps_inside):g}, mean "
+            f"{statistics.mean(steps_inside):.2f}; "
+            f"first entry within 6 m of the target {share(near_target):.1%}"
+        )
     if feasible:
         feasible, target_meets = torch.cat(feasible), torch.cat(target_meets)
         unsafe_flags, success_flags = torch.cat(unsafe_flags), torch.cat(success_flags)
-        print(f"layouts with a safe path (point vehicle, {args.grid:g} m grid): {float(feasible.float().mean()):.1%}; "
-              f"target disc meets an unsafe area: {float(target_meets.float().mean()):.1%}")  # fmt: skip
+        print(
+            f"layouts with a safe path (point vehicle, {args.grid:g} m grid): {float(feasible.float().mean()):.1%}; "
+            f"target disc meets an unsafe area: {float(target_meets.float().mean()):.1%}"
+        )
         for label, sel in (("target disc clear", ~target_meets), ("target disc meets", target_meets)):
             s = success_flags & sel
             if int(s.sum()):
-                print(f"  safe share of successes, {label}: {1 - float(unsafe_flags[s].float().mean()):.1%} of {int(s.sum())}")
+                print(
+                    f"  safe share of successes, {label}: "
+                    f"{1 - float(unsafe_flags[s].float().mean()):.1%} of {int(s.sum())}"
+                )
     if paths:
         print_detour_bands(torch.cat(paths), torch.cat(outcome_codes), unsafe_flags)
 
@@ -284,16 +342,20 @@ def print_detour_bands(paths: torch.Tensor, outcome: torch.Tensor, unsafe: torch
     timeout = outcome == int(Outcome.timeout)
     bands = [(f"[{lo:g}, {hi:g})", (detour >= lo) & (detour < hi)) for lo, hi in DETOUR_BANDS]
     bands.append(("no safe path", ~torch.isfinite(paths[:, 1]) & torch.isfinite(paths[:, 0])))
-    print(f"detour = shortest safe path / shortest collision-free path (grid, point vehicle): median "
-          f"{float(detour[torch.isfinite(detour)].median()):.3f}")  # fmt: skip
+    print(
+        f"detour = shortest safe path / shortest collision-free path (grid, point vehicle): median "
+        f"{float(detour[torch.isfinite(detour)].median()):.3f}"
+    )
     print("  detour band     layouts  safe success  unsafe success  timeout  other failure")
     for label, sel in bands:
         n = int(sel.sum())
         if not n:
             continue
         share = lambda flag: float((flag & sel).sum()) / n  # noqa: E731
-        print(f"  {label:<14} {n:>8}  {share(success & ~unsafe):>12.1%}  {share(success & unsafe):>14.1%}  "
-              f"{share(timeout):>7.1%}  {share(~success & ~timeout):>13.1%}")  # fmt: skip
+        print(
+            f"  {label:<14} {n:>8}  {share(success & ~unsafe):>12.1%}  {share(success & unsafe):>14.1%}  "
+            f"{share(timeout):>7.1%}  {share(~success & ~timeout):>13.1%}"
+        )
 
 
 if __name__ == "__main__":

@@ -48,11 +48,20 @@ def first_time_reaching(rows: list[dict[str, float]], threshold: float) -> dict 
 
 def launch(args, seed: int, run_dir: Path) -> subprocess.Popen:
     command = [
-        sys.executable, "-m", "etsac.train", f"scenario={args.scenario}", f"preset={args.preset}",
-        f"seed={seed}", f"eval_episodes={args.episodes}", f"eval_every={args.eval_every}",
-        f"total_steps={args.total_steps}", "max_minutes=0", "progress=false", f"hydra.run.dir={run_dir}",
+        sys.executable,
+        "-m",
+        "etsac.train",
+        f"scenario={args.scenario}",
+        f"preset={args.preset}",
+        f"seed={seed}",
+        f"eval_episodes={args.episodes}",
+        f"eval_every={args.eval_every}",
+        f"total_steps={args.total_steps}",
+        "max_minutes=0",
+        "progress=false",
+        f"hydra.run.dir={run_dir}",
         *args.overrides,  # max_minutes=0: this script's own budget (--minutes) stops the run
-    ]  # fmt: skip
+    ]
     env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
     log = (run_dir.parent / f"{run_dir.name}.log").open("w")
     return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, env=env)
@@ -65,8 +74,15 @@ def evaluate_checkpoint(run_dir: Path, which: str, episodes: int) -> dict | None
     if not (run_dir / "checkpoints" / f"{which}.pt").is_file():
         return None
     out = run_dir / f"final-{which}"
-    command = [sys.executable, "-m", "etsac.evaluate", f"run={run_dir}", f"which={which}", f"episodes={episodes}",
-               f"out={out}"]  # fmt: skip
+    command = [
+        sys.executable,
+        "-m",
+        "etsac.evaluate",
+        f"run={run_dir}",
+        f"which={which}",
+        f"episodes={episodes}",
+        f"out={out}",
+    ]
     env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL, env=env)
     metrics = json.loads((out / "summary.json").read_text())["results"][0]["metrics"]
@@ -85,8 +101,13 @@ def main() -> None:
     parser.add_argument("--parallel", type=int, default=1, help="runs at a time (one thread each)")
     parser.add_argument("--thresholds", nargs="+", type=float, default=[0.5, 0.9, 0.95])
     parser.add_argument("--out", default="runs/learning_speed")
-    parser.add_argument("--final-episodes", type=int, default=0, help="after training, also evaluate each run's "
-                        "latest and best checkpoints on this many fresh layouts (0: skip)")  # fmt: skip
+    parser.add_argument(
+        "--final-episodes",
+        type=int,
+        default=0,
+        help="after training, also evaluate each run's "
+        "latest and best checkpoints on this many fresh layouts (0: skip)",
+    )
     parser.add_argument("overrides", nargs="*", help="etsac.train overrides (after --)")
     args = parser.parse_args()
 
@@ -106,14 +127,23 @@ def main() -> None:
                 del running[seed]
                 if process.returncode != 0:
                     failed[seed] = process.returncode
-                    print(f"seed {seed}: training failed with exit code {process.returncode}; see {run_dirs[seed].parent / (run_dirs[seed].name + '.log')}")
+                    print(
+                        f"seed {seed}: training failed with exit code {process.returncode}; "
+                        f"see {run_dirs[seed].parent / (run_dirs[seed].name + '.log')}"
+                    )
             elif time.monotonic() - started > args.minutes * 60:
                 process.send_signal(signal.SIGINT)  # the app saves a checkpoint and exits
                 process.wait()
                 del running[seed]
 
-    report = {"scenario": args.scenario, "preset": args.preset, "minutes": args.minutes,
-              "episodes": args.episodes, "overrides": args.overrides, "runs": {}}  # fmt: skip
+    report = {
+        "scenario": args.scenario,
+        "preset": args.preset,
+        "minutes": args.minutes,
+        "episodes": args.episodes,
+        "overrides": args.overrides,
+        "runs": {},
+    }
     print(f"# {args.scenario}, preset {args.preset}, {args.minutes:g} min per run, {args.episodes} held-out layouts")
     header = "seed  " + "  ".join(f"t({t:.0%})" for t in args.thresholds) + "  best   last   steps"
     if args.final_episodes:
@@ -124,22 +154,35 @@ def main() -> None:
             print(f"{seed:>4}  training failed (exit code {failed[seed]})")
             continue
         rows = read_evaluations(run_dir)
-        final = {which: evaluate_checkpoint(run_dir, which, args.final_episodes) if args.final_episodes else None
-                 for which in ("latest", "best")}  # fmt: skip
+        final = {
+            which: evaluate_checkpoint(run_dir, which, args.final_episodes) if args.final_episodes else None
+            for which in ("latest", "best")
+        }
         reached = {t: first_time_reaching(rows, t) for t in args.thresholds}
         best = max((r["success_rate"] for r in rows), default=float("nan"))
         last = rows[-1] if rows else {}
-        report["runs"][seed] = {"run_dir": str(run_dir), "reached": {str(t): v for t, v in reached.items()},
-                                "best_success": best, "last": last, "final": final}  # fmt: skip
+        report["runs"][seed] = {
+            "run_dir": str(run_dir),
+            "reached": {str(t): v for t, v in reached.items()},
+            "best_success": best,
+            "last": last,
+            "final": final,
+        }
         times = "  ".join(f"{(v['wall_time_s'] / 60):6.1f}m" if v else "      -" for v in reached.values())
-        fresh = "  ".join(f"{v['success_rate']:.3f}" if v else "-" for v in final.values()) if args.final_episodes else ""
-        print(f"{seed:>4}  {times}  {best:.3f}  {last.get('success_rate', float('nan')):.3f}  "
-              f"{int(last.get('step', 0)):>7}  {fresh}".rstrip())  # fmt: skip
+        fresh = (
+            "  ".join(f"{v['success_rate']:.3f}" if v else "-" for v in final.values()) if args.final_episodes else ""
+        )
+        print(
+            f"{seed:>4}  {times}  {best:.3f}  {last.get('success_rate', float('nan')):.3f}  "
+            f"{int(last.get('step', 0)):>7}  {fresh}".rstrip()
+        )
     report["failed"] = {str(seed): code for seed, code in failed.items()}
     (out / "report.json").write_text(json.dumps(report, indent=1))
     print(f"report: {out / 'report.json'}")
     if failed:
-        raise SystemExit(f"{len(failed)} of {len(run_dirs)} training runs failed (seeds {sorted(failed)}); their logs say why.")
+        raise SystemExit(
+            f"{len(failed)} of {len(run_dirs)} training runs failed (seeds {sorted(failed)}); their logs say why."
+        )
 
 
 if __name__ == "__main__":

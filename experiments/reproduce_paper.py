@@ -77,10 +77,16 @@ def main() -> None:
     parser.add_argument("--parallel", type=int, default=1)
     parser.add_argument("--episodes", type=int, default=1000, help="held-out episodes per evaluation")
     parser.add_argument("--out", default="runs/paper")
-    parser.add_argument("--one-run-per-seed", action="store_true",
-                        help="train each seed in a process of its own (seed=<k>) instead of one study per scenario")
-    parser.add_argument("--skip-trained", action="store_true",
-                        help="do not train runs whose eval.csv already reached total_steps (re-make figures and tables)")
+    parser.add_argument(
+        "--one-run-per-seed",
+        action="store_true",
+        help="train each seed in a process of its own (seed=<k>) instead of one study per scenario",
+    )
+    parser.add_argument(
+        "--skip-trained",
+        action="store_true",
+        help="do not train runs whose eval.csv already reached total_steps (re-make figures and tables)",
+    )
     parser.add_argument("overrides", nargs="*", help="etsac.train overrides (after --)")
     args = parser.parse_args()
     out = Path(args.out)
@@ -99,13 +105,18 @@ def main() -> None:
         if args.one_run_per_seed:
             command = etsac("train", *common, f"seed={seeds[0]}", f"hydra.run.dir={out / scenario / f'seed{seeds[0]}'}")
             return job, run(command, out / f"train-{scenario}-seed{seeds[0]}.log")
-        command = etsac("train", *common, "seeds=[" + ",".join(map(str, seeds)) + "]", f"hydra.run.dir={out / scenario}")
+        command = etsac(
+            "train", *common, "seeds=[" + ",".join(map(str, seeds)) + "]", f"hydra.run.dir={out / scenario}"
+        )
         return job, run(command, out / f"train-{scenario}.log")
 
     with ThreadPoolExecutor(max_workers=args.parallel) as pool:
         for (scenario, seeds), code in pool.map(train, jobs):
-            print(f"{scenario} seeds {seeds}: "
-                  + ("finished before, not trained again" if code is None else f"trained, exit {code}"), flush=True)
+            print(
+                f"{scenario} seeds {seeds}: "
+                + ("finished before, not trained again" if code is None else f"trained, exit {code}"),
+                flush=True,
+            )
 
     summary: dict[str, dict] = {}
     for scenario in args.scenarios:
@@ -113,15 +124,26 @@ def main() -> None:
         if not runs:
             continue
         figures = out / "figures"
-        run(etsac("plot", "curves", *map(str, runs), "--out", str(figures / f"curves-{scenario}.png"),
-                  f"title={scenario}"), out / f"plot-{scenario}.log")  # fmt: skip
-        trajectory = ["trajectory", f"run={runs[0]}", f"layouts=suite:{scenario}", "--out",
-                      str(figures / f"trajectory-{scenario}.png")]  # fmt: skip
+        run(
+            etsac(
+                "plot", "curves", *map(str, runs), "--out", str(figures / f"curves-{scenario}.png"), f"title={scenario}"
+            ),
+            out / f"plot-{scenario}.log",
+        )
+        trajectory = [
+            "trajectory",
+            f"run={runs[0]}",
+            f"layouts=suite:{scenario}",
+            "--out",
+            str(figures / f"trajectory-{scenario}.png"),
+        ]
         if scenario.startswith("dynamic"):
             trajectory += ["--gif", str(figures / f"trajectory-{scenario}.gif")]
         run(etsac("plot", *trajectory), out / f"trajectory-{scenario}.log")
         policies = {f"etsac seed {k}": ["which=latest", f"run={r}"] for k, r in zip(args.seeds, runs)}
-        policies.update({"APF": ["policy=apf", f"scenario={scenario}"], "random": ["policy=random", f"scenario={scenario}"]})
+        policies.update(
+            {"APF": ["policy=apf", f"scenario={scenario}"], "random": ["policy=random", f"scenario={scenario}"]}
+        )
         rows = {}
         for name, selection in policies.items():
             target = out / "evaluation" / scenario / name.replace(" ", "-")
@@ -131,20 +153,35 @@ def main() -> None:
             rows[name] = json.loads(result.read_text()) if result.is_file() else None
         first = [evaluations(r)[0]["return_mean"] for r in runs]  # before learning: the random initial policy
         last = [evaluations(r)[-1]["return_mean"] for r in runs]
-        summary[scenario] = {"paper": PAPER_RETURNS[scenario], "initial_return": first, "final_return": last,
-                             "evaluations": rows}  # fmt: skip
+        summary[scenario] = {
+            "paper": PAPER_RETURNS[scenario],
+            "initial_return": first,
+            "final_return": last,
+            "evaluations": rows,
+        }
 
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
-    lines = ["# Reproduction of the paper's Sec. 4", "",
-             f"Preset `{args.preset}`, seeds {args.seeds}, overrides {args.overrides or 'none'}.", "",
-             "| scenario | paper: random | ours: before learning | paper: trained | ours: final (mean over seeds) |",
-             "|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        "# Reproduction of the paper's Sec. 4",
+        "",
+        f"Preset `{args.preset}`, seeds {args.seeds}, overrides {args.overrides or 'none'}.",
+        "",
+        "| scenario | paper: random | ours: before learning | paper: trained | ours: final (mean over seeds) |",
+        "|---|---|---|---|---|",
+    ]
     for scenario, s in summary.items():
         mean = lambda v: sum(v) / len(v)  # noqa: E731
-        lines.append(f"| {scenario} | {s['paper']['random']} | {mean(s['initial_return']):.3f} | "
-                     f"{s['paper']['trained']} | {mean(s['final_return']):.3f} |")  # fmt: skip
-    lines += ["", f"Held-out evaluation, {args.episodes} episodes each (95% Wilson intervals in brackets):", "",
-              "| scenario | policy | success | collision | out of area | timeout |", "|---|---|---|---|---|---|"]
+        lines.append(
+            f"| {scenario} | {s['paper']['random']} | {mean(s['initial_return']):.3f} | "
+            f"{s['paper']['trained']} | {mean(s['final_return']):.3f} |"
+        )
+    lines += [
+        "",
+        f"Held-out evaluation, {args.episodes} episodes each (95% Wilson intervals in brackets):",
+        "",
+        "| scenario | policy | success | collision | out of area | timeout |",
+        "|---|---|---|---|---|---|",
+    ]
     for scenario, s in summary.items():
         for name, row in s["evaluations"].items():
             if not row:
@@ -155,8 +192,10 @@ def main() -> None:
             def rate(key: str) -> str:
                 return f"{m[key + '_rate']:.1%} [{m[key + '_rate_ci_low']:.1%}, {m[key + '_rate_ci_high']:.1%}]"
 
-            lines.append(f"| {scenario} | {name} | {rate('success')} | {rate('collision')} | "
-                         f"{rate('out_of_area')} | {rate('timeout')} |")  # fmt: skip
+            lines.append(
+                f"| {scenario} | {name} | {rate('success')} | {rate('collision')} | "
+                f"{rate('out_of_area')} | {rate('timeout')} |"
+            )
     (out / "results.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'results.md'} and figures in {out / 'figures'}")
 

@@ -41,8 +41,16 @@ def evaluate(label: str, source: list[str], field: str, values: str, out: Path, 
     csv_path = out / "robustness.csv"
     if csv_path.is_file() and not again:
         return csv_path
-    command = [sys.executable, "-m", "etsac.evaluate", *source, "disturbance=none", f"episodes={episodes}",
-               f"grid.scenario.{field}={values}", f"out={out}"]  # fmt: skip
+    command = [
+        sys.executable,
+        "-m",
+        "etsac.evaluate",
+        *source,
+        "disturbance=none",
+        f"episodes={episodes}",
+        f"grid.scenario.{field}={values}",
+        f"out={out}",
+    ]
     print("$ " + " ".join(command[1:]), flush=True)
     subprocess.run(command, check=True)
     return csv_path
@@ -51,8 +59,13 @@ def evaluate(label: str, source: list[str], field: str, values: str, out: Path, 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--scenario", required=True, help="the scenario of the runs (and of APF)")
-    parser.add_argument("--policy", action="append", default=[], metavar="LABEL=RUN_DIR",
-                        help="a trained run (its latest.pt unless --which best); repeat for several")  # fmt: skip
+    parser.add_argument(
+        "--policy",
+        action="append",
+        default=[],
+        metavar="LABEL=RUN_DIR",
+        help="a trained run (its latest.pt unless --which best); repeat for several",
+    )
     parser.add_argument("--which", default="latest", choices=("latest", "best"))
     parser.add_argument("--apf", action="store_true", help="also evaluate the APF baseline")
     parser.add_argument("--episodes", type=int, default=1000)
@@ -76,8 +89,12 @@ def main() -> int:
     axes = [a for a in AXES if a[0] in args.axes]
     tables: dict[str, list] = {}
     for name, field, values, _ in axes:
-        tables[name] = [read_robustness_csv(evaluate(label, source, field, values, args.out / name / label,
-                                                     args.episodes, args.again)) for label, source in sources]  # fmt: skip
+        tables[name] = [
+            read_robustness_csv(
+                evaluate(label, source, field, values, args.out / name / label, args.episodes, args.again)
+            )
+            for label, source in sources
+        ]
 
     labels = [label for label, _ in sources]
     print(f"\nsuccess rate, {args.scenario}, {args.episodes} episodes per point ({args.which}.pt for the runs)")
@@ -96,7 +113,7 @@ def main() -> int:
     for ax, (name, _, _, axis_label) in zip(panels, axes):
         draw_robustness(ax, tables[name], labels, title=f"{args.scenario}: {axis_label}")
         ax.set_xlabel(axis_label)
-    for ax in panels[len(axes):]:
+    for ax in panels[len(axes) :]:
         ax.set_visible(False)
     figure = args.figure or args.out / "robustness.png"
     figure.parent.mkdir(parents=True, exist_ok=True)

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import List
 
 from etsac.finite import non_finite
 
@@ -29,8 +28,8 @@ class SACConfig:
     NaN and +-inf in every float setting (no setting gives inf a meaning).
     """
 
-    actor_hidden: List[int] = field(default_factory=lambda: [320, 320, 160])
-    critic_hidden: List[int] = field(default_factory=lambda: [320, 320, 160, 80])
+    actor_hidden: list[int] = field(default_factory=lambda: [320, 320, 160])
+    critic_hidden: list[int] = field(default_factory=lambda: [320, 320, 160, 80])
     activation: Activation = Activation.relu
     actor_lr: float = 3e-4  # lambda_omega
     critic_lr: float = 3e-4  # lambda_theta
@@ -54,7 +53,7 @@ class SACConfig:
     # form); the deterministic policy (evaluation, best.pt, exported policies) is the average.
     actor_average: float = 0.0
 
-    def validate(self) -> "SACConfig":
+    def validate(self) -> SACConfig:
         def need(ok: bool, message: str) -> None:
             if not ok:
                 raise ValueError(f"agent: {message}")
@@ -63,27 +62,40 @@ class SACConfig:
         if bad is not None:
             need(False, f"{bad[0]} must be a finite number, got {bad[1]}.")
         valid_activations = [a.value for a in Activation]
-        need(self.activation in list(Activation) or self.activation in valid_activations,
-             f"activation must be one of {valid_activations}, got {self.activation!r}.")
-        need(len(self.actor_hidden) >= 1 and all(h >= 1 for h in self.actor_hidden),
-             f"actor_hidden must be a non-empty list of positive sizes, got {self.actor_hidden}.")
-        need(len(self.critic_hidden) >= 1 and all(h >= 1 for h in self.critic_hidden),
-             f"critic_hidden must be a non-empty list of positive sizes, got {self.critic_hidden}.")
+        need(
+            self.activation in list(Activation) or self.activation in valid_activations,
+            f"activation must be one of {valid_activations}, got {self.activation!r}.",
+        )
+        need(
+            len(self.actor_hidden) >= 1 and all(h >= 1 for h in self.actor_hidden),
+            f"actor_hidden must be a non-empty list of positive sizes, got {self.actor_hidden}.",
+        )
+        need(
+            len(self.critic_hidden) >= 1 and all(h >= 1 for h in self.critic_hidden),
+            f"critic_hidden must be a non-empty list of positive sizes, got {self.critic_hidden}.",
+        )
         for name in ("actor_lr", "critic_lr", "alpha_lr", "init_alpha"):
             need(getattr(self, name) > 0, f"{name} must be positive, got {getattr(self, name)}.")
         need(0 < self.gamma <= 1, f"gamma must be in (0, 1], got {self.gamma}.")
         need(0 < self.tau <= 1, f"tau must be in (0, 1], got {self.tau}.")
-        need(0 <= self.actor_average <= 1,
-             f"actor_average must be in [0, 1] (0: off), got {self.actor_average}.")
-        need(self.log_std_min < self.log_std_max,
-             f"log_std_min ({self.log_std_min}) must be below log_std_max ({self.log_std_max}).")
+        need(0 <= self.actor_average <= 1, f"actor_average must be in [0, 1] (0: off), got {self.actor_average}.")
+        need(
+            self.log_std_min < self.log_std_max,
+            f"log_std_min ({self.log_std_min}) must be below log_std_max ({self.log_std_max}).",
+        )
         need(self.batch_size >= 1, f"batch_size must be at least 1, got {self.batch_size}.")
-        need(self.buffer_capacity >= self.batch_size,
-             f"buffer_capacity ({self.buffer_capacity}) must be at least batch_size ({self.batch_size}).")
-        need(0 <= self.learning_starts <= self.buffer_capacity,
-             f"learning_starts must be in [0, buffer_capacity], got {self.learning_starts}.")
+        need(
+            self.buffer_capacity >= self.batch_size,
+            f"buffer_capacity ({self.buffer_capacity}) must be at least batch_size ({self.batch_size}).",
+        )
+        need(
+            0 <= self.learning_starts <= self.buffer_capacity,
+            f"learning_starts must be in [0, buffer_capacity], got {self.learning_starts}.",
+        )
         need(self.updates_per_step >= 1, f"updates_per_step must be at least 1, got {self.updates_per_step}.")
-        need(not self.cuda_graph or self.fused_adam,
-             "cuda_graph=true needs fused_adam=true (the for-loop Adam keeps its step counts on the CPU, "
-             "which a CUDA graph cannot capture).")
+        need(
+            not self.cuda_graph or self.fused_adam,
+            "cuda_graph=true needs fused_adam=true (the for-loop Adam keeps its step counts on the CPU, "
+            "which a CUDA graph cannot capture).",
+        )
         return self

@@ -22,9 +22,10 @@ copy), so a caller may keep them across updates.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import torch
+
 
 class GraphedUpdate:
     """Callable ``batch -> metrics`` with the contract of ``SAC.update``, replaying a CUDA graph.
@@ -37,11 +38,18 @@ class GraphedUpdate:
         warmup: eager updates (on a side stream) before the capture; at least 1.
     """
 
-    def __init__(self, update: Callable[[dict], dict], optimizers: list[torch.optim.Optimizer],
-                 device: torch.device, warmup: int = 3):
+    def __init__(
+        self,
+        update: Callable[[dict], dict],
+        optimizers: list[torch.optim.Optimizer],
+        device: torch.device,
+        warmup: int = 3,
+    ):
         if device.type != "cuda":
-            raise ValueError(f"agent.cuda_graph=true needs a CUDA device, but the agent is on {device}; "
-                             f"set device=cuda or agent.cuda_graph=false.")
+            raise ValueError(
+                f"agent.cuda_graph=true needs a CUDA device, but the agent is on {device}; "
+                f"set device=cuda or agent.cuda_graph=false."
+            )
         if warmup < 1:
             raise ValueError(f"GraphedUpdate: warmup must be at least 1, got {warmup}.")
         self.update = update
@@ -100,16 +108,22 @@ class GraphedUpdate:
         if self.graph is None:
             self._capture(batch)
         elif self._learning_rates() != self.captured_lrs:
-            raise RuntimeError("A learning rate changed after the CUDA graph of the update was captured; "
-                               "set agent.cuda_graph=false to change learning rates during training.")
+            raise RuntimeError(
+                "A learning rate changed after the CUDA graph of the update was captured; "
+                "set agent.cuda_graph=false to change learning rates during training."
+            )
         if batch.keys() != self.static_batch.keys():
-            raise ValueError(f"The CUDA graph of the update was captured for a batch of {sorted(self.static_batch)}, "
-                             f"got {sorted(batch)}.")
+            raise ValueError(
+                f"The CUDA graph of the update was captured for a batch of {sorted(self.static_batch)}, "
+                f"got {sorted(batch)}."
+            )
         for key in self.static_batch:
             if batch[key].shape != self.static_batch[key].shape:
-                raise ValueError(f"The CUDA graph of the update was captured for {key} of shape "
-                                 f"{tuple(self.static_batch[key].shape)}, got {tuple(batch[key].shape)}; keep "
-                                 f"the batch size fixed or set agent.cuda_graph=false.")
+                raise ValueError(
+                    f"The CUDA graph of the update was captured for {key} of shape "
+                    f"{tuple(self.static_batch[key].shape)}, got {tuple(batch[key].shape)}; keep "
+                    f"the batch size fixed or set agent.cuda_graph=false."
+                )
             self.static_batch[key].copy_(batch[key], non_blocking=True)
         self.graph.replay()
         values = self.static_metrics.clone()

@@ -15,7 +15,7 @@ Both critics return ``(q1, q2)``, each (N,). The learner knows nothing of what t
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 import torch.nn.functional as F
@@ -68,8 +68,7 @@ def squashed_log_prob(pre_tanh: torch.Tensor, noise: torch.Tensor, log_std: torc
     """
     # Summed over the A actions: sum_i (-chi_i^2 / 2 - ln sigma_i - 2 (log 2 - u_i - softplus(-2 u_i)))
     # - A ln(2 pi) / 2, written with the constants pulled out of the sum (fewer tensor operations).
-    per_action = torch.addcmul(F.softplus(-2.0 * pre_tanh).add_(pre_tanh).mul_(2.0) - log_std, noise, noise,
-                               value=-0.5)
+    per_action = torch.addcmul(F.softplus(-2.0 * pre_tanh).add_(pre_tanh).mul_(2.0) - log_std, noise, noise, value=-0.5)
     return per_action.sum(-1) - pre_tanh.shape[-1] * (_HALF_LOG_TWO_PI + 2.0 * _LOG_TWO)
 
 
@@ -80,8 +79,15 @@ class SquashedGaussianActor(nn.Module):
     a = tanh(mu + sigma * chi) (Eq. (41)) with its log-probability; ``deterministic`` is tanh(mu).
     """
 
-    def __init__(self, state_dim: int, action_dim: int, hidden: Sequence[int], activation: Activation | str,
-                 log_std_min: float, log_std_max: float):
+    def __init__(
+        self,
+        state_dim: int,
+        action_dim: int,
+        hidden: Sequence[int],
+        activation: Activation | str,
+        log_std_min: float,
+        log_std_max: float,
+    ):
         super().__init__()
         self.action_dim = action_dim
         self.log_std_min = float(log_std_min)
@@ -144,7 +150,7 @@ class FusedTwinCritic(nn.Module):
         self._layers = list(zip(self.weights, self.biases))
 
     @torch.no_grad()
-    def copy_from_(self, reference: TwinCritic, create: bool = False) -> "FusedTwinCritic":
+    def copy_from_(self, reference: TwinCritic, create: bool = False) -> FusedTwinCritic:
         """Set (or with ``create`` first make) the stacked parameters from a ``TwinCritic``."""
         linears1 = [m for m in reference.q1 if isinstance(m, nn.Linear)]
         linears2 = [m for m in reference.q2 if isinstance(m, nn.Linear)]

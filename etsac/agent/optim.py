@@ -11,7 +11,7 @@ ordinary Adam state dict, so checkpoints do not depend on it.
 
 from __future__ import annotations
 
-from typing import Iterable
+from collections.abc import Iterable
 
 import torch
 from torch import nn
@@ -47,8 +47,9 @@ class DirectFusedAdam(torch.optim.Adam):
                 steps = [steps[0]] * len(steps)
             else:
                 increments = steps
-            self._groups.append((group, params, [s["exp_avg"] for s in states], [s["exp_avg_sq"] for s in states],
-                                 steps, increments))  # fmt: skip
+            self._groups.append(
+                (group, params, [s["exp_avg"] for s in states], [s["exp_avg_sq"] for s in states], steps, increments)
+            )
 
     def step(self, closure=None):
         """One Adam step. torch wraps every optimizer's ``step`` in a profiler record and a walk over
@@ -56,8 +57,13 @@ class DirectFusedAdam(torch.optim.Adam):
         profiler is on, and otherwise goes straight to the kernel."""
         if closure is not None:
             raise ValueError("DirectFusedAdam.step takes no closure; compute the loss before calling step().")
-        if (self._optimizer_step_pre_hooks or self._optimizer_step_post_hooks or _global_optimizer_pre_hooks
-                or _global_optimizer_post_hooks or torch.autograd._profiler_enabled()):  # fmt: skip
+        if (
+            self._optimizer_step_pre_hooks
+            or self._optimizer_step_post_hooks
+            or _global_optimizer_pre_hooks
+            or _global_optimizer_post_hooks
+            or torch.autograd._profiler_enabled()
+        ):
             return self._hooked_step()
         return self._direct_step()
 
@@ -76,9 +82,21 @@ class DirectFusedAdam(torch.optim.Adam):
             grads = [p.grad for p in params]
             torch._foreach_add_(increments, 1)  # as torch.optim.adam._fused_adam does before the kernel
             beta1, beta2 = group["betas"]
-            torch._fused_adam_(params, grads, exp_avgs, exp_avg_sqs, [], steps, lr=group["lr"], beta1=beta1,
-                               beta2=beta2, weight_decay=group["weight_decay"], eps=group["eps"], amsgrad=False,
-                               maximize=False)  # fmt: skip
+            torch._fused_adam_(
+                params,
+                grads,
+                exp_avgs,
+                exp_avg_sqs,
+                [],
+                steps,
+                lr=group["lr"],
+                beta1=beta1,
+                beta2=beta2,
+                weight_decay=group["weight_decay"],
+                eps=group["eps"],
+                amsgrad=False,
+                maximize=False,
+            )
         return None
 
     _hooked_step = torch.optim.Optimizer.profile_hook_step(_direct_step)  # torch's wrapper: hooks, profiler

@@ -51,30 +51,41 @@ class ReplayBuffer:
         trailing = {"state": (self.state_dim,), "next_state": (self.state_dim,), "action": (self.action_dim,)}
         return (count, *trailing.get(name, ()))
 
-    def add(self, state: torch.Tensor, action: torch.Tensor, reward: torch.Tensor, next_state: torch.Tensor,
-            terminated: torch.Tensor, truncated: torch.Tensor) -> None:
+    def add(
+        self,
+        state: torch.Tensor,
+        action: torch.Tensor,
+        reward: torch.Tensor,
+        next_state: torch.Tensor,
+        terminated: torch.Tensor,
+        truncated: torch.Tensor,
+    ) -> None:
         """Append M transitions (Algorithm 1, line 26): state, next_state (M, S); action (M, A);
         reward, terminated, truncated (M,). M may exceed the free space or even the capacity: the
         result is as if the M transitions were added one by one (only the newest B are kept)."""
-        values = dict(state=state, action=action, reward=reward, next_state=next_state,
-                      terminated=terminated, truncated=truncated)
+        values = dict(
+            state=state, action=action, reward=reward, next_state=next_state, terminated=terminated, truncated=truncated
+        )
         count = state.shape[0] if state.dim() > 0 else 0
         if count < 1:
-            raise ValueError(f"ReplayBuffer.add needs a batch of at least one transition, got state of shape "
-                             f"{tuple(state.shape)}.")
+            raise ValueError(
+                f"ReplayBuffer.add needs a batch of at least one transition, got state of shape {tuple(state.shape)}."
+            )
         for name, value in values.items():
             if tuple(value.shape) != self._expected_shape(name, count):
-                raise ValueError(f"ReplayBuffer.add: {name} has shape {tuple(value.shape)}, expected "
-                                 f"{self._expected_shape(name, count)}.")
+                raise ValueError(
+                    f"ReplayBuffer.add: {name} has shape {tuple(value.shape)}, expected "
+                    f"{self._expected_shape(name, count)}."
+                )
         kept = min(count, self.capacity)  # only the newest B of a larger batch survive
         start = (self.position + count - kept) % self.capacity
         first = min(kept, self.capacity - start)  # how many fit before the end of the ring
         for name, value in values.items():
-            value = value[count - kept:]
+            value = value[count - kept :]
             target = self.storage[name]
-            target[start:start + first] = value[:first]
+            target[start : start + first] = value[:first]
             if kept > first:
-                target[:kept - first] = value[first:]  # wrap around to the front
+                target[: kept - first] = value[first:]  # wrap around to the front
         self.position = (self.position + count) % self.capacity
         self.size = min(self.size + count, self.capacity)
 
@@ -92,20 +103,24 @@ class ReplayBuffer:
             "capacity": self.capacity,
             "position": self.position,
             "size": self.size,
-            **{name: tensor[:self.size].clone() for name, tensor in self.storage.items()},
+            **{name: tensor[: self.size].clone() for name, tensor in self.storage.items()},
         }
 
     def load_state_dict(self, state: dict) -> None:
         """Restore a ``state_dict``; the capacity and sizes must match this buffer's."""
         if state["capacity"] != self.capacity:
-            raise ValueError(f"ReplayBuffer.load_state_dict: the saved buffer has capacity {state['capacity']}, "
-                             f"this one {self.capacity}; create the buffer with the saved capacity.")
+            raise ValueError(
+                f"ReplayBuffer.load_state_dict: the saved buffer has capacity {state['capacity']}, "
+                f"this one {self.capacity}; create the buffer with the saved capacity."
+            )
         size = int(state["size"])
         for name in _FIELDS:
             if tuple(state[name].shape) != self._expected_shape(name, size):
-                raise ValueError(f"ReplayBuffer.load_state_dict: saved {name} has shape {tuple(state[name].shape)}, "
-                                 f"expected {self._expected_shape(name, size)} (state_dim {self.state_dim}, "
-                                 f"action_dim {self.action_dim}).")
+                raise ValueError(
+                    f"ReplayBuffer.load_state_dict: saved {name} has shape {tuple(state[name].shape)}, "
+                    f"expected {self._expected_shape(name, size)} (state_dim {self.state_dim}, "
+                    f"action_dim {self.action_dim})."
+                )
         for name in _FIELDS:
             self.storage[name].zero_()
             self.storage[name][:size] = state[name].to(self.device)

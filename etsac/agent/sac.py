@@ -28,7 +28,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import math
-from typing import Iterable, Iterator
+from collections.abc import Iterable, Iterator
 
 import torch
 from torch import nn
@@ -38,8 +38,8 @@ from etsac.agent.cuda_graph import GraphedUpdate
 from etsac.agent.networks import FusedTwinCritic, SquashedGaussianActor, TwinCritic
 from etsac.agent.optim import DirectFusedAdam
 
-
 # --- The equations, as pure functions on (N,) tensors --------------------------------------------
+
 
 def done_mask(terminated: torch.Tensor, truncated: torch.Tensor, bootstrap_on_truncation: bool) -> torch.Tensor:
     """(N,) bool: where the target of Eq. (35) must not bootstrap from s'.
@@ -51,8 +51,15 @@ def done_mask(terminated: torch.Tensor, truncated: torch.Tensor, bootstrap_on_tr
     return terminated | truncated
 
 
-def soft_q_target(reward: torch.Tensor, done: torch.Tensor, next_q1: torch.Tensor, next_q2: torch.Tensor,
-                  next_log_prob: torch.Tensor, alpha: torch.Tensor | float, gamma: float) -> torch.Tensor:
+def soft_q_target(
+    reward: torch.Tensor,
+    done: torch.Tensor,
+    next_q1: torch.Tensor,
+    next_q2: torch.Tensor,
+    next_log_prob: torch.Tensor,
+    alpha: torch.Tensor | float,
+    gamma: float,
+) -> torch.Tensor:
     """y = r + gamma (1 - done) (min_k Q_target_k(s', a') - alpha log pi(a' | s')), Eq. (35).
 
     All (N,) tensors (``done`` bool), a' ~ pi(. | s') from the current policy; returns y (N,)."""
@@ -91,6 +98,7 @@ def soft_update_(target: list[torch.Tensor], online: list[torch.Tensor], tau: fl
 
 # --- Helpers ----------------------------------------------------------------------------------
 
+
 @contextlib.contextmanager
 def frozen(parameters: Iterable[nn.Parameter]) -> Iterator[None]:
     """Parameters record no autograd history inside the block; gradients still flow through them
@@ -123,6 +131,7 @@ def make_adam(parameters: Iterable[nn.Parameter], lr: float, fused: bool) -> tup
 
 # --- The agent --------------------------------------------------------------------------------
 
+
 class SAC:
     """The SAC learner: policy pi_omega, twin critics Q_theta1/2, their targets, and alpha.
 
@@ -146,15 +155,17 @@ class SAC:
         self.device = torch.device(device)
         self.dtype = dtype
         # Algorithm 1, line 2: random theta_1, theta_2, omega (PyTorch's default layer init).
-        self.actor = SquashedGaussianActor(state_dim, action_dim, cfg.actor_hidden, cfg.activation,
-                                           cfg.log_std_min, cfg.log_std_max).to(self.device, dtype)
+        self.actor = SquashedGaussianActor(
+            state_dim, action_dim, cfg.actor_hidden, cfg.activation, cfg.log_std_min, cfg.log_std_max
+        ).to(self.device, dtype)
         critic_class = FusedTwinCritic if cfg.fused_critic else TwinCritic
         self.critic = critic_class(state_dim, action_dim, cfg.critic_hidden, cfg.activation).to(self.device, dtype)
         # Algorithm 1, line 3: theta_bar_k <- theta_k.
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.tensor(math.log(cfg.init_alpha), device=self.device, dtype=dtype, requires_grad=True)
-        self.actor_optimizer, self.optimizer_implementation = make_adam(self.actor.parameters(), cfg.actor_lr,
-                                                                        cfg.fused_adam)
+        self.actor_optimizer, self.optimizer_implementation = make_adam(
+            self.actor.parameters(), cfg.actor_lr, cfg.fused_adam
+        )
         self.critic_optimizer, _ = make_adam(self.critic.parameters(), cfg.critic_lr, cfg.fused_adam)
         self.alpha_optimizer, _ = make_adam([self.log_alpha], cfg.alpha_lr, cfg.fused_adam)
         self._critic_parameters = list(self.critic.parameters())
@@ -164,9 +175,11 @@ class SAC:
         self._actor_parameters = list(self.actor.parameters())
         self._average_parameters = list(self.actor_average.parameters()) if self.actor_average is not None else []
         # agent.cuda_graph: the same update, captured once as a CUDA graph and replayed.
-        self.graphed_update = (GraphedUpdate(self.update, [self.critic_optimizer, self.actor_optimizer,
-                                                           self.alpha_optimizer], self.device)
-                               if cfg.cuda_graph else None)  # fmt: skip
+        self.graphed_update = (
+            GraphedUpdate(self.update, [self.critic_optimizer, self.actor_optimizer, self.alpha_optimizer], self.device)
+            if cfg.cuda_graph
+            else None
+        )
 
     @property
     def alpha(self) -> torch.Tensor:
@@ -266,8 +279,10 @@ class SAC:
     def _check_critic_layout(self, state: dict) -> None:
         layout = "fused" if self.cfg.fused_critic else "reference"
         if state["critic_layout"] != layout:
-            raise ValueError(f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
-                             f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it")  # fmt: skip
+            raise ValueError(
+                f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
+                f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it"
+            )
 
     def load_networks(self, state: dict) -> None:
         """Start from another agent's ``state_dict``: its actor (and averaged actor), critics, target
@@ -276,17 +291,22 @@ class SAC:
         Raises ``ValueError`` when the saved networks do not have this agent's shapes or critic layout.
         """
         self._check_critic_layout(state)
-        modules = [(self.actor, state["actor"]), (self.critic, state["critic"]),
-                   (self.critic_target, state["critic_target"])]  # fmt: skip
+        modules = [
+            (self.actor, state["actor"]),
+            (self.critic, state["critic"]),
+            (self.critic_target, state["critic_target"]),
+        ]
         if self.actor_average is not None:
             modules.append((self.actor_average, state.get("actor_average", state["actor"])))
         for module, saved in modules:
             mine = {name: tuple(t.shape) for name, t in module.state_dict().items()}
             theirs = {name: tuple(t.shape) for name, t in saved.items()}
             if mine != theirs:
-                raise ValueError(f"the saved networks have other shapes than this agent's (state_dim "
-                                 f"{self.state_dim}, action_dim {self.action_dim}, actor_hidden "
-                                 f"{list(self.cfg.actor_hidden)}, critic_hidden {list(self.cfg.critic_hidden)})")  # fmt: skip
+                raise ValueError(
+                    f"the saved networks have other shapes than this agent's (state_dim "
+                    f"{self.state_dim}, action_dim {self.action_dim}, actor_hidden "
+                    f"{list(self.cfg.actor_hidden)}, critic_hidden {list(self.cfg.critic_hidden)})"
+                )
         for module, saved in modules:
             module.load_state_dict(saved)
         with torch.no_grad():

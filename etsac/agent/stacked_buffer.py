@@ -11,7 +11,7 @@ draws them from torch's global one, and gathers every learner's minibatch in one
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 
@@ -23,8 +23,16 @@ class StackedReplayBuffer:
     """S rings of ``capacity`` transitions: state, next_state (S, B, state_dim); action (S, B, A);
     reward (S, B); terminated, truncated (S, B) bool. ``len`` and ``full`` are per learner (all equal)."""
 
-    def __init__(self, num_learners: int, capacity: int, state_dim: int, action_dim: int, streams: LearnerStreams,
-                 device="cpu", dtype=torch.float32):
+    def __init__(
+        self,
+        num_learners: int,
+        capacity: int,
+        state_dim: int,
+        action_dim: int,
+        streams: LearnerStreams,
+        device="cpu",
+        dtype=torch.float32,
+    ):
         if not isinstance(capacity, int) or capacity < 1:
             raise ValueError(f"StackedReplayBuffer capacity must be a positive integer, got {capacity!r}.")
         self.num_learners, self.capacity = num_learners, capacity
@@ -33,8 +41,12 @@ class StackedReplayBuffer:
         self.device, self.dtype = torch.device(device), dtype
         trailing = {"state": (state_dim,), "next_state": (state_dim,), "action": (action_dim,)}
         self.storage = {
-            name: torch.zeros(num_learners * capacity, *trailing.get(name, ()), device=self.device,
-                              dtype=torch.bool if name in ("terminated", "truncated") else dtype)
+            name: torch.zeros(
+                num_learners * capacity,
+                *trailing.get(name, ()),
+                device=self.device,
+                dtype=torch.bool if name in ("terminated", "truncated") else dtype,
+            )
             for name in _FIELDS
         }  # learner k's ring is rows k * B .. (k + 1) * B - 1
         self._offsets = (torch.arange(num_learners, device=self.device) * capacity)[:, None]  # (S, 1)
@@ -48,13 +60,21 @@ class StackedReplayBuffer:
     def full(self) -> bool:
         return self.size == self.capacity
 
-    def add(self, state: torch.Tensor, action: torch.Tensor, reward: torch.Tensor, next_state: torch.Tensor,
-            terminated: torch.Tensor, truncated: torch.Tensor) -> None:
+    def add(
+        self,
+        state: torch.Tensor,
+        action: torch.Tensor,
+        reward: torch.Tensor,
+        next_state: torch.Tensor,
+        terminated: torch.Tensor,
+        truncated: torch.Tensor,
+    ) -> None:
         """Append M transitions to every learner's ring (Algorithm 1, line 26): state, next_state
         (S, M, state_dim); action (S, M, A); reward, terminated, truncated (S, M); as
         ``ReplayBuffer.add`` on each learner's own ring."""
-        values = dict(state=state, action=action, reward=reward, next_state=next_state, terminated=terminated,
-                      truncated=truncated)
+        values = dict(
+            state=state, action=action, reward=reward, next_state=next_state, terminated=terminated, truncated=truncated
+        )
         count = state.shape[1]
         kept = min(count, self.capacity)
         start = (self.position + count - kept) % self.capacity
@@ -72,16 +92,22 @@ class StackedReplayBuffer:
         if self.size == 0:
             raise RuntimeError("StackedReplayBuffer.sample was called on an empty buffer; add transitions first.")
         index = (self.streams.randint(self.size, batch_size) + self._offsets).reshape(-1)  # (S * b_s,)
-        return {name: tensor[index].view(self.num_learners, batch_size, *tensor.shape[1:])
-                for name, tensor in self.storage.items()}
+        return {
+            name: tensor[index].view(self.num_learners, batch_size, *tensor.shape[1:])
+            for name, tensor in self.storage.items()
+        }
 
     def _ring(self, name: str, k: int) -> torch.Tensor:
         return self.storage[name][k * self.capacity : (k + 1) * self.capacity]
 
     def learner_state_dict(self, k: int) -> dict:
         """Learner k's ring as ``ReplayBuffer.state_dict()`` (the held rows, cloned)."""
-        return {"capacity": self.capacity, "position": self.position, "size": self.size,
-                **{name: self._ring(name, k)[: self.size].clone() for name in _FIELDS}}
+        return {
+            "capacity": self.capacity,
+            "position": self.position,
+            "size": self.size,
+            **{name: self._ring(name, k)[: self.size].clone() for name in _FIELDS},
+        }
 
     def load_learner_states(self, states: Sequence[dict]) -> None:
         """Restore every learner's ring from its ``ReplayBuffer.state_dict()``; they must agree in

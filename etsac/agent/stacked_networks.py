@@ -1,9 +1,9 @@
 """The networks of S independent SAC learners, stacked along a leading learner dimension.
 
 ``StackedActor`` holds S copies of ``SquashedGaussianActor`` (one per learner, each with its own
-weights): layer l's weights are one (S, in_l, out_l) tensor and its biases (S, 1, out_l), so the S
+weights): layer i's weights are one (S, in_i, out_i) tensor and its biases (S, 1, out_i), so the S
 actors run as one ``torch.baddbmm`` per layer on states (S, N, state_dim). ``StackedTwinCritic``
-does the same for S ``TwinCritic`` pairs: layer l is (2S, in_l, out_l), row 2k + j holding
+does the same for S ``TwinCritic`` pairs: layer i is (2S, in_i, out_i), row 2k + j holding
 learner k's Q_theta(j+1), the layout ``FusedTwinCritic`` uses for its two critics. The maths of
 each learner is that of its own networks (``tests/agent/test_stacked_sac.py``).
 
@@ -14,7 +14,7 @@ checkpoints a single run writes.
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import torch
 from torch import nn
@@ -72,7 +72,7 @@ def _put_pair(stacked: torch.Tensor, k: int, value: torch.Tensor) -> None:
 class StackedActor(nn.Module):
     """S squashed-Gaussian policies: states (S, N, state_dim) -> mean, log_std (S, N, A) each.
 
-    ``weights[l]`` is (S, in_l, out_l), ``biases[l]`` (S, 1, out_l); learner k's layer l is row k.
+    ``weights[i]`` is (S, in_i, out_i), ``biases[i]`` (S, 1, out_i); learner k's layer i is row k.
     """
 
     def __init__(self, actors: Sequence[SquashedGaussianActor], activation):
@@ -84,12 +84,12 @@ class StackedActor(nn.Module):
         self.single_keys = list(first.state_dict())
         per_learner = [_linears(actor) for actor in actors]
         self.weights = nn.ParameterList(
-            nn.Parameter(torch.stack([layers[l].weight.detach().T for layers in per_learner]).contiguous())
-            for l in range(len(per_learner[0]))
+            nn.Parameter(torch.stack([layers[i].weight.detach().T for layers in per_learner]).contiguous())
+            for i in range(len(per_learner[0]))
         )
         self.biases = nn.ParameterList(
-            nn.Parameter(torch.stack([layers[l].bias.detach()[None] for layers in per_learner]).contiguous())
-            for l in range(len(per_learner[0]))
+            nn.Parameter(torch.stack([layers[i].bias.detach()[None] for layers in per_learner]).contiguous())
+            for i in range(len(per_learner[0]))
         )
         self._layers = list(zip(self.weights, self.biases))
 
@@ -122,9 +122,9 @@ class StackedActor(nn.Module):
         """Where each parameter of one learner's ``SquashedGaussianActor`` sits, in its
         ``parameters()`` order (net.0.weight, net.0.bias, net.2.weight, ...)."""
         out: list[Slot] = []
-        for l in range(len(self.weights)):
-            out.append((2 * l, *_transposed(lambda k: k)))
-            out.append((2 * l + 1, *_bias(lambda k: k)))
+        for i in range(len(self.weights)):
+            out.append((2 * i, *_transposed(lambda k: k)))
+            out.append((2 * i + 1, *_bias(lambda k: k)))
         return out
 
     def stacked_parameters(self) -> list[nn.Parameter]:
@@ -135,7 +135,7 @@ class StackedActor(nn.Module):
 class StackedTwinCritic(nn.Module):
     """S pairs of Q critics: (state (S, N, state_dim), action (S, N, A)) -> (q1, q2), each (S, N).
 
-    ``weights[l]`` is (2S, in_l, out_l) and ``biases[l]`` (2S, 1, out_l); row 2k + j is learner
+    ``weights[i]`` is (2S, in_i, out_i) and ``biases[i]`` (2S, 1, out_i); row 2k + j is learner
     k's Q_theta(j+1).
     """
 
@@ -146,10 +146,10 @@ class StackedTwinCritic(nn.Module):
         self.single_keys = list(critics[0].state_dict())
         pairs = [_critic_pairs(critic) for critic in critics]  # per learner: [(weight (2, in, out), bias (2, 1, out))]
         self.weights = nn.ParameterList(
-            nn.Parameter(torch.cat([p[l][0] for p in pairs]).contiguous()) for l in range(len(pairs[0]))
+            nn.Parameter(torch.cat([p[i][0] for p in pairs]).contiguous()) for i in range(len(pairs[0]))
         )
         self.biases = nn.ParameterList(
-            nn.Parameter(torch.cat([p[l][1] for p in pairs]).contiguous()) for l in range(len(pairs[0]))
+            nn.Parameter(torch.cat([p[i][1] for p in pairs]).contiguous()) for i in range(len(pairs[0]))
         )
         self._layers = list(zip(self.weights, self.biases))
 
@@ -172,14 +172,14 @@ class StackedTwinCritic(nn.Module):
         (q1.0.weight, q1.0.bias, q1.2.weight, ..., q2.0.weight, ...)."""
         layers = len(self.weights)
         if self.fused_layout:
-            return [(l, _pair, _put_pair) for l in range(layers)] + [
-                (layers + l, _pair, _put_pair) for l in range(layers)
+            return [(i, _pair, _put_pair) for i in range(layers)] + [
+                (layers + i, _pair, _put_pair) for i in range(layers)
             ]
         out: list[Slot] = []
         for j in range(2):
-            for l in range(layers):
-                out.append((l, *_transposed(lambda k, j=j: 2 * k + j)))
-                out.append((layers + l, *_bias(lambda k, j=j: 2 * k + j)))
+            for i in range(layers):
+                out.append((i, *_transposed(lambda k, j=j: 2 * k + j)))
+                out.append((layers + i, *_bias(lambda k, j=j: 2 * k + j)))
         return out
 
     def stacked_parameters(self) -> list[nn.Parameter]:
@@ -193,6 +193,9 @@ def _critic_pairs(critic: TwinCritic | FusedTwinCritic) -> list[tuple[torch.Tens
     if isinstance(critic, FusedTwinCritic):
         return [(w.detach(), b.detach()) for w, b in zip(critic.weights, critic.biases)]
     return [
-        (torch.stack([q1.weight.detach().T, q2.weight.detach().T]), torch.stack([q1.bias.detach(), q2.bias.detach()])[:, None])
+        (
+            torch.stack([q1.weight.detach().T, q2.weight.detach().T]),
+            torch.stack([q1.bias.detach(), q2.bias.detach()])[:, None],
+        )
         for q1, q2 in zip(_linears(critic.q1), _linears(critic.q2))
     ]

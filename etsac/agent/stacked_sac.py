@@ -22,14 +22,23 @@ single runs.
 from __future__ import annotations
 
 import copy
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 
 from etsac.agent.config import SACConfig
 from etsac.agent.cuda_graph import GraphedUpdate
-from etsac.agent.sac import SAC, actor_loss, alpha_loss, critic_loss, done_mask, frozen, make_adam, soft_q_target
-from etsac.agent.sac import soft_update_
+from etsac.agent.sac import (
+    SAC,
+    actor_loss,
+    alpha_loss,
+    critic_loss,
+    done_mask,
+    frozen,
+    make_adam,
+    soft_q_target,
+    soft_update_,
+)
 from etsac.agent.stacked_networks import StackedActor, StackedTwinCritic
 from etsac.agent.streams import LearnerStreams
 
@@ -48,8 +57,9 @@ class StackedSAC:
     num_learners. Torch's global generator is left as ``torch.manual_seed(seeds[-1])`` left it.
     """
 
-    def __init__(self, state_dim: int, action_dim: int, cfg: SACConfig, seeds: Sequence[int], device="cpu",
-                 dtype=torch.float32):
+    def __init__(
+        self, state_dim: int, action_dim: int, cfg: SACConfig, seeds: Sequence[int], device="cpu", dtype=torch.float32
+    ):
         self.cfg = cfg.validate()
         self.state_dim, self.action_dim = state_dim, action_dim
         self.device, self.dtype = torch.device(device), dtype
@@ -69,17 +79,20 @@ class StackedSAC:
         self.actor_average = None
         if cfg.actor_average > 0:
             self.actor_average = StackedActor([a.actor_average for a in learners], activation).requires_grad_(False)
-        self.actor_optimizer, self.optimizer_implementation = make_adam(self.actor.stacked_parameters(), cfg.actor_lr,
-                                                                        cfg.fused_adam)
+        self.actor_optimizer, self.optimizer_implementation = make_adam(
+            self.actor.stacked_parameters(), cfg.actor_lr, cfg.fused_adam
+        )
         self.critic_optimizer, _ = make_adam(self.critic.stacked_parameters(), cfg.critic_lr, cfg.fused_adam)
         self.alpha_optimizer, _ = make_adam([self.log_alpha], cfg.alpha_lr, cfg.fused_adam)
         self._critic_parameters = self.critic.stacked_parameters()
         self._target_parameters = self.critic_target.stacked_parameters()
         self._actor_parameters = self.actor.stacked_parameters()
         self._average_parameters = self.actor_average.stacked_parameters() if self.actor_average is not None else []
-        self.graphed_update = (GraphedUpdate(self.update, [self.critic_optimizer, self.actor_optimizer,
-                                                           self.alpha_optimizer], self.device)
-                               if cfg.cuda_graph else None)
+        self.graphed_update = (
+            GraphedUpdate(self.update, [self.critic_optimizer, self.actor_optimizer, self.alpha_optimizer], self.device)
+            if cfg.cuda_graph
+            else None
+        )
 
     @property
     def alpha(self) -> torch.Tensor:
@@ -102,9 +115,13 @@ class StackedSAC:
     def update_noise(self, batch_size: int) -> dict[str, torch.Tensor]:
         """chi of a' ~ pi(. | s') and of a = f_omega(chi; s), (S, b_s, A) each, from each learner's
         generator in a single update's order (after the minibatch indices)."""
-        draws = [(torch.randn(batch_size, self.action_dim, generator=g, device=self.device, dtype=self.dtype),
-                  torch.randn(batch_size, self.action_dim, generator=g, device=self.device, dtype=self.dtype))
-                 for g in self.streams.generators]
+        draws = [
+            (
+                torch.randn(batch_size, self.action_dim, generator=g, device=self.device, dtype=self.dtype),
+                torch.randn(batch_size, self.action_dim, generator=g, device=self.device, dtype=self.dtype),
+            )
+            for g in self.streams.generators
+        ]
         return {"next_noise": torch.stack([d[0] for d in draws]), "noise": torch.stack([d[1] for d in draws])}
 
     def update(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
@@ -169,8 +186,11 @@ class StackedSAC:
     # ---------------------------------------------------------- one learner's view
     def _modules(self) -> list[tuple[str, object, str | None]]:
         """(state_dict key, stacked module, optimizer key) of every network a learner saves."""
-        modules = [("actor", self.actor, "actor_optimizer"), ("critic", self.critic, "critic_optimizer"),
-                   ("critic_target", self.critic_target, None)]
+        modules = [
+            ("actor", self.actor, "actor_optimizer"),
+            ("critic", self.critic, "critic_optimizer"),
+            ("critic_target", self.critic_target, None),
+        ]
         if self.actor_average is not None:
             modules.append(("actor_average", self.actor_average, None))
         return modules
@@ -192,8 +212,10 @@ class StackedSAC:
         """Every tensor of learner k's networks and its log_alpha (views), for finiteness checks."""
         out = [self.log_alpha.detach()[k]]
         for _, module, _ in self._modules():
-            out += [p.detach()[k] if isinstance(module, StackedActor) else p.detach()[2 * k : 2 * k + 2]
-                    for p in module.stacked_parameters()]
+            out += [
+                p.detach()[k] if isinstance(module, StackedActor) else p.detach()[2 * k : 2 * k + 2]
+                for p in module.stacked_parameters()
+            ]
         return out
 
     @torch.no_grad()
@@ -209,28 +231,38 @@ class StackedSAC:
         layout = "fused" if self.critic.fused_layout else "reference"
         for state in states:
             if state["critic_layout"] != layout:
-                raise ValueError(f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
-                                 f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it")
+                raise ValueError(
+                    f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
+                    f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it"
+                )
         for key, module, optimizer_key in self._modules():
             stacked = module.stacked_parameters()
             for k, state in enumerate(states):
                 saved = state.get(key, state["actor"]) if key == "actor_average" else state[key]
                 if list(saved) != module.single_keys or any(
-                        tuple(saved[name].shape) != tuple(get(stacked[j], k).shape)
-                        for name, (j, get, _) in zip(module.single_keys, module.slots())):
-                    raise ValueError(f"the saved networks have other shapes than this agent's (state_dim "
-                                     f"{self.state_dim}, action_dim {self.action_dim}, actor_hidden "
-                                     f"{list(self.cfg.actor_hidden)}, critic_hidden {list(self.cfg.critic_hidden)})")
+                    tuple(saved[name].shape) != tuple(get(stacked[j], k).shape)
+                    for name, (j, get, _) in zip(module.single_keys, module.slots())
+                ):
+                    raise ValueError(
+                        f"the saved networks have other shapes than this agent's (state_dim "
+                        f"{self.state_dim}, action_dim {self.action_dim}, actor_hidden "
+                        f"{list(self.cfg.actor_hidden)}, critic_hidden {list(self.cfg.critic_hidden)})"
+                    )
                 for name, (j, _, put) in zip(module.single_keys, module.slots()):
                     put(stacked[j], k, saved[name].to(self.device, self.dtype))
             if optimizer_key is not None and not networks_only:
-                _load_stacked_optimizer(getattr(self, optimizer_key), stacked, module.slots(),
-                                        [state[optimizer_key] for state in states])
+                _load_stacked_optimizer(
+                    getattr(self, optimizer_key), stacked, module.slots(), [state[optimizer_key] for state in states]
+                )
         for k, state in enumerate(states):
             self.log_alpha[k] = state["log_alpha"].to(self.device, self.dtype)
         if not networks_only:
-            _load_stacked_optimizer(self.alpha_optimizer, [self.log_alpha], [(0, _row, _put_row)],
-                                    [state["alpha_optimizer"] for state in states])
+            _load_stacked_optimizer(
+                self.alpha_optimizer,
+                [self.log_alpha],
+                [(0, _row, _put_row)],
+                [state["alpha_optimizer"] for state in states],
+            )
         if self.graphed_update is not None:
             self.graphed_update.reset()
 
@@ -254,31 +286,40 @@ def _learner_optimizer_state(optimizer: torch.optim.Optimizer, slots, k: int) ->
         saved = full["state"].get(j)
         if saved is None:
             continue
-        state[i] = {"step": saved["step"].clone(), "exp_avg": get(saved["exp_avg"], k),
-                    "exp_avg_sq": get(saved["exp_avg_sq"], k)}
+        state[i] = {
+            "step": saved["step"].clone(),
+            "exp_avg": get(saved["exp_avg"], k),
+            "exp_avg_sq": get(saved["exp_avg_sq"], k),
+        }
     return {"state": state, "param_groups": [group]}
 
 
-def _load_stacked_optimizer(optimizer: torch.optim.Optimizer, stacked: list[torch.Tensor], slots,
-                            states: Sequence[dict]) -> None:
+def _load_stacked_optimizer(
+    optimizer: torch.optim.Optimizer, stacked: list[torch.Tensor], slots, states: Sequence[dict]
+) -> None:
     """Load S learners' own Adam state dicts into the Adam over the stacked tensors."""
     started = [bool(s["state"]) for s in states]
     if not any(started):
         return  # no learner has stepped yet: the stacked Adam starts afresh, as each single one would
     if not all(started):
-        raise ValueError("the learners' optimizers are at different points (some never stepped); they cannot be stacked.")
+        raise ValueError(
+            "the learners' optimizers are at different points (some never stepped); they cannot be stacked."
+        )
     steps = {float(s["state"][0]["step"]) for s in states}
     if len(steps) != 1:
-        raise ValueError(f"the learners' optimizers have made different numbers of steps ({sorted(steps)}); "
-                         f"a study's learners update together.")
+        raise ValueError(
+            f"the learners' optimizers have made different numbers of steps ({sorted(steps)}); "
+            f"a study's learners update together."
+        )
     full = {"state": {}, "param_groups": copy.deepcopy(optimizer.state_dict()["param_groups"])}
     for j, tensor in enumerate(stacked):
-        full["state"][j] = {"step": states[0]["state"][0]["step"].clone(),
-                            "exp_avg": torch.zeros_like(tensor), "exp_avg_sq": torch.zeros_like(tensor)}
+        full["state"][j] = {
+            "step": states[0]["state"][0]["step"].clone(),
+            "exp_avg": torch.zeros_like(tensor),
+            "exp_avg_sq": torch.zeros_like(tensor),
+        }
     for i, (j, _, put) in enumerate(slots):
         for k, s in enumerate(states):
             for moment in ("exp_avg", "exp_avg_sq"):
                 put(full["state"][j][moment], k, s["state"][i][moment].to(stacked[j].device, stacked[j].dtype))
     optimizer.load_state_dict(full)
-
-

@@ -10,7 +10,7 @@ the numbers that single run draws (``tests/train/test_study.py``).
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 
@@ -41,8 +41,7 @@ class LearnerStreams:
 
     def randint(self, high: int, count: int) -> torch.Tensor:
         """Integers uniform in [0, high), (S, count) int64: learner k's from its own generator."""
-        return torch.stack([torch.randint(0, high, (count,), generator=g, device=self.device)
-                            for g in self.generators])
+        return torch.stack([torch.randint(0, high, (count,), generator=g, device=self.device) for g in self.generators])
 
     def get_state(self, learner: int) -> torch.Tensor:
         return self.generators[learner].get_state()

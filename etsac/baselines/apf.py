@@ -61,12 +61,21 @@ class APFGains:
     min_speed_fraction: float = 0.25  # c_min: slowest commanded speed when F points sideways [-]
     slow_distance: float = 2.0  # d_slow [m]: u_d scaled by min(1, d / d_slow) when detected; 0: off
 
-    def validate(self) -> "APFGains":
+    def validate(self) -> APFGains:
         for name in ("attraction", "min_distance", "cruise_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"APFGains.{name} must be positive, got {getattr(self, name)}.")
-        for name in ("repulsion", "influence", "tangential", "side_bias", "yaw_gain", "yaw_rate_damping", "pitch_gain",
-                     "pitch_rate_damping", "surge_gain"):  # fmt: skip
+        for name in (
+            "repulsion",
+            "influence",
+            "tangential",
+            "side_bias",
+            "yaw_gain",
+            "yaw_rate_damping",
+            "pitch_gain",
+            "pitch_rate_damping",
+            "surge_gain",
+        ):
             if getattr(self, name) < 0:
                 raise ValueError(f"APFGains.{name} must be non-negative, got {getattr(self, name)}.")
         if not -1 <= self.min_speed_fraction <= 1:
@@ -118,7 +127,9 @@ class APFPolicy:
         e_o = _unit(beta_o, self._angle(state, "alpha_o"))
         e_b = _unit(beta_b, self._angle(state, "alpha_b"))
         # Repulsion within the influence distance, and the sideways slide towards the target.
-        push = torch.where(detected & (d < self.influence), g.repulsion * (self.influence / d - 1.0), torch.zeros_like(d))
+        push = torch.where(
+            detected & (d < self.influence), g.repulsion * (self.influence / d - 1.0), torch.zeros_like(d)
+        )
         # The target's side of the obstacle, nudged towards a fixed side (e_o turned left) so that
         # the choice does not flip back and forth when the target lies almost behind the obstacle.
         side = e_b - (e_b * e_o).sum(-1, keepdim=True) * e_o + g.side_bias * self._perpendicular(e_o)
@@ -162,4 +173,3 @@ class APFPolicy:
         up[:, 2] = 1.0
         turned = torch.cat((planar, torch.zeros_like(x)[:, None]), dim=-1)
         return torch.where(norm > 1e-3, turned / norm.clamp_min(1e-12), up)  # e_o vertical: go over
-

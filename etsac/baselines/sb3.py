@@ -38,12 +38,16 @@ class SB3Policy:
             model = SAC.load(str(path), device="cpu")
         shape = tuple(model.observation_space.shape)
         if shape != (state_dim,):
-            raise ValueError(f"the Stable-Baselines3 model observes {shape} but the scenario's state has shape "
-                             f"({state_dim},); pick the scenario it was trained on.")  # fmt: skip
+            raise ValueError(
+                f"the Stable-Baselines3 model observes {shape} but the scenario's state has shape "
+                f"({state_dim},); pick the scenario it was trained on."
+            )
         low, high = model.action_space.low, model.action_space.high
         if not (np.all(low == -1.0) and np.all(high == 1.0)):
-            raise ValueError("the Stable-Baselines3 model's action space is not [-1, 1]; it was not trained through "
-                             "etsac.integrations.gymnasium.")  # fmt: skip
+            raise ValueError(
+                "the Stable-Baselines3 model's action space is not [-1, 1]; it was not trained through "
+                "etsac.integrations.gymnasium."
+            )
         self.model = model
         self.device = torch.device(device)
 
@@ -54,7 +58,8 @@ class SB3Policy:
 
     def act(self, state: torch.Tensor, deterministic: bool = True) -> torch.Tensor:
         """The agent-style interface (``act(state, deterministic=True)``); only the deterministic action
-        is offered (the policy itself is the callable that ``etsac.training.periodic_eval.periodic_evaluation`` takes)."""
+        is offered (the policy itself is the callable that ``etsac.training.periodic_eval.periodic_evaluation``
+        takes)."""
         if not deterministic:
             raise ValueError("SB3Policy gives the deterministic action only; call act(state, deterministic=True).")
         return self(state)

@@ -153,8 +153,14 @@ def iqm_intervals(groups: dict[str, list[float]], reps: int = 2000, seed: int = 
             continue
         scores = {label: np.asarray(finite, dtype=float)[:, None]}  # (runs, 1 task)
         np.random.seed(seed)  # rliable draws with numpy's global generator
-        point, interval = rly.get_interval_estimates(scores, lambda x: np.array([rly_metrics.aggregate_iqm(x)]), reps=reps)
-        out[label] = {"iqm": float(point[label][0]), "low": float(interval[label][0, 0]), "high": float(interval[label][1, 0])}
+        point, interval = rly.get_interval_estimates(
+            scores, lambda x: np.array([rly_metrics.aggregate_iqm(x)]), reps=reps
+        )
+        out[label] = {
+            "iqm": float(point[label][0]),
+            "low": float(interval[label][0, 0]),
+            "high": float(interval[label][1, 0]),
+        }
     return out
 
 
@@ -178,11 +184,17 @@ def aggregate(records: list[RunRecord], reps: int = 2000) -> list[dict]:
         by_group.setdefault(r.group, []).append(r)
     rows = []
     keys = [m[0] for m in METRICS] + [c[0] for c in CURVE_METRICS]
-    intervals = {key: iqm_intervals({g: [r.metrics.get(key, math.nan) for r in rs] for g, rs in by_group.items()}, reps)
-                 for key in keys}  # fmt: skip
+    intervals = {
+        key: iqm_intervals({g: [r.metrics.get(key, math.nan) for r in rs] for g, rs in by_group.items()}, reps)
+        for key in keys
+    }
     for group, runs in by_group.items():
-        row = {"group": group, "scenario": runs[0].scenario, "seeds": sorted(r.seed for r in runs),
-               "runs": [str(r.path) for r in runs]}  # fmt: skip
+        row = {
+            "group": group,
+            "scenario": runs[0].scenario,
+            "seeds": sorted(r.seed for r in runs),
+            "runs": [str(r.path) for r in runs],
+        }
         for key in keys:
             row[key] = across_seeds([r.metrics.get(key, math.nan) for r in runs]) | pooled_counts(runs, key)
             if intervals[key] is not None:
@@ -212,8 +224,10 @@ def _fmt(stat: dict, scale: float) -> str:
     return text
 
 
-TABLE_NOTE = ("Mean [min, max] across seeds; a share in percent is followed by its counts summed over the seeds "
-              "(k/n: successes of episodes, safe successes of successes, ...).")
+TABLE_NOTE = (
+    "Mean [min, max] across seeds; a share in percent is followed by its counts summed over the seeds "
+    "(k/n: successes of episodes, safe successes of successes, ...)."
+)
 
 
 def markdown_table(rows: list[dict]) -> str:
@@ -239,9 +253,13 @@ def csv_text(rows: list[dict]) -> str:
         values = []
         for k in keys:
             values += [row[k].get(s, "") for s in stats]
-        writer.writerow([row["group"], row["scenario"], " ".join(str(s) for s in row["seeds"])] +
-                        ["" if isinstance(v, float) and not math.isfinite(v) else (f"{v:.6g}" if isinstance(v, float) else v)
-                         for v in values])  # fmt: skip
+        writer.writerow(
+            [row["group"], row["scenario"], " ".join(str(s) for s in row["seeds"])]
+            + [
+                "" if isinstance(v, float) and not math.isfinite(v) else (f"{v:.6g}" if isinstance(v, float) else v)
+                for v in values
+            ]
+        )
     return buffer.getvalue()
 
 
@@ -275,8 +293,16 @@ def figure(rows: list[dict], records: list[RunRecord], path: Path) -> Path:
             seeds = [100 * r.metrics.get(key, math.nan) for r in records if r.group == row["group"]]
             ax.plot([i] * len(seeds), seeds, "o", color="tab:blue", ms=4, label="one seed" if i == 0 else None)
             if "iqm" in stat and math.isfinite(stat["iqm"]):
-                ax.errorbar(i, 100 * stat["iqm"], yerr=[[100 * (stat["iqm"] - stat["low"])], [100 * (stat["high"] - stat["iqm"])]],
-                            fmt="D", color="tab:red", ms=5, capsize=4, label="IQM, 95% CI" if i == 0 else None)  # fmt: skip
+                ax.errorbar(
+                    i,
+                    100 * stat["iqm"],
+                    yerr=[[100 * (stat["iqm"] - stat["low"])], [100 * (stat["high"] - stat["iqm"])]],
+                    fmt="D",
+                    color="tab:red",
+                    ms=5,
+                    capsize=4,
+                    label="IQM, 95% CI" if i == 0 else None,
+                )
         ax.set_xticks(range(len(rows)))
         ax.set_xticklabels([row["group"].replace(" ", "\n") for row in rows], fontsize=7)
         ax.set_ylim(0, 105)

@@ -66,7 +66,7 @@ class Episodes:
         """(T+1, M, d) vehicle positions, m."""
         return self.pose[..., : self.dim]
 
-    def select(self, index) -> "Episodes":
+    def select(self, index) -> Episodes:
         """The episodes at ``index`` (a list / tensor of episode indices), trimmed to their length."""
         index = torch.as_tensor(index, dtype=torch.int64)
         t = int(self.length[index].max()) if index.numel() else 0

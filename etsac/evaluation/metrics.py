@@ -190,7 +190,8 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     for every entry of ``RATE_OUTCOMES`` and for ``detected_episode`` / ``unsafe_episode`` (an
     episode with E_d resp. E_r = 1 at some step) and ``safe_success`` (a success with E_r = 0 at every
     step), with ``safe_share_of_successes`` = safe successes / successes. Means over all episodes: return (with min,
-    max and the population standard deviation), length, energy, the E_d / E_r step fractions. ``min_clearance_mean`` / ``_min`` over
+    max and the population standard deviation), length, energy, the E_d / E_r step fractions.
+    ``min_clearance_mean`` / ``_min`` over
     episodes with at least one obstacle. ``path_ratio_mean`` and ``time_to_goal_mean`` (s) over
     successful episodes only (nan when there is none).
     """
@@ -216,7 +217,9 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     # The paper's "safe" (Sec. 4.1): the target reached without a step inside any unsafe area.
     success = outcome == int(Outcome.success)
     rate("safe_success", success & ~per_episode["ever_unsafe"])
-    summary["safe_share_of_successes"] = summary["safe_success_count"] / summary["success_count"] if summary["success_count"] else math.nan
+    summary["safe_share_of_successes"] = (
+        summary["safe_success_count"] / summary["success_count"] if summary["success_count"] else math.nan
+    )
 
     returns = per_episode["return"]
     summary["return_mean"] = _mean(returns)

@@ -19,9 +19,17 @@ from etsac.io import atomic_write_text
 from etsac.sim.terminal import Outcome
 
 EPISODE_COLUMNS = (
-    "return", "length", "min_clearance", "unsafe_step_fraction", "detected_step_fraction", "path_length",
-    "straight_distance", "path_ratio", "time", "energy",
-)  # fmt: skip
+    "return",
+    "length",
+    "min_clearance",
+    "unsafe_step_fraction",
+    "detected_step_fraction",
+    "path_length",
+    "straight_distance",
+    "path_ratio",
+    "time",
+    "energy",
+)
 
 
 def plain_json(value):
@@ -70,17 +78,23 @@ def write_results(out_dir: Path, meta: dict, results: list[dict], episodes: list
     paths = [out_dir / "summary.json", out_dir / "summary.csv", out_dir / "episodes.csv"]
     atomic_write_text(paths[0], json.dumps(plain_json(summary), indent=2) + "\n")
     keys = list(results[0]["metrics"]) if results else []
-    rows = [[r["set"], r["name"], meta.get("scenario"), meta.get("policy")] + [r["metrics"][k] for k in keys] for r in results]
+    rows = [
+        [r["set"], r["name"], meta.get("scenario"), meta.get("policy")] + [r["metrics"][k] for k in keys]
+        for r in results
+    ]
     atomic_write_text(paths[1], csv_text(["set", "name", "scenario", "policy"] + keys, rows))
     rows = [
-        [e["set"], e["name"], e["episode"], Outcome(e["metrics"]["outcome"]).name] + [e["metrics"][k] for k in EPISODE_COLUMNS]
+        [e["set"], e["name"], e["episode"], Outcome(e["metrics"]["outcome"]).name]
+        + [e["metrics"][k] for k in EPISODE_COLUMNS]
         for e in episodes
     ]
     atomic_write_text(paths[2], csv_text(["set", "name", "episode", "outcome"] + list(EPISODE_COLUMNS), rows))
     return paths
 
 
-def episode_rows(set_name: str, names: list[str], per_episode: dict[str, torch.Tensor], first_index: int = 0) -> list[dict]:
+def episode_rows(
+    set_name: str, names: list[str], per_episode: dict[str, torch.Tensor], first_index: int = 0
+) -> list[dict]:
     """Per-episode entries for ``write_results`` from ``episode_metrics`` output."""
     columns = {k: per_episode[k].tolist() for k in EPISODE_COLUMNS + ("outcome",)}
     return [

@@ -41,14 +41,22 @@ MAX_AXES = 2
 """A grid has one or two keys (two: the full cartesian grid)."""
 
 FIELD_PREFIX = "scenario."
-"""Every grid key names a scenario field: ``grid.scenario.<field>``; the CSV's grid columns are named ``scenario.<field>``."""
+"""Every grid key names a scenario field: ``grid.scenario.<field>``; the CSV's grid columns are named
+``scenario.<field>``."""
 
-RATE_METRICS = ("success_rate", "collision_rate", "out_of_area_rate", "timeout_rate", "unsafe_episode_rate",
-                "safe_success_rate")  # fmt: skip
+RATE_METRICS = (
+    "success_rate",
+    "collision_rate",
+    "out_of_area_rate",
+    "timeout_rate",
+    "unsafe_episode_rate",
+    "safe_success_rate",
+)
 """Episode shares with a 95% Wilson interval (``etsac.evaluation.metrics.summarize``'s keys)."""
 
 MEAN_METRICS = ("path_ratio_mean", "return_mean")
-"""Means with a 95% normal-approximation interval (``mean_interval``): path ratio on successes, return on all episodes."""
+"""Means with a 95% normal-approximation interval (``mean_interval``): path ratio on successes, return on all
+episodes."""
 
 METRICS = RATE_METRICS + MEAN_METRICS
 """Every metric of a row; each has ``<metric>``, ``<metric>_ci_low`` and ``<metric>_ci_high`` columns."""
@@ -163,7 +171,9 @@ def field_range(scenario: ScenarioConfig, field: str) -> bool:
         path.append(part)
     if dataclasses.is_dataclass(node):
         names = ", ".join(f.name for f in dataclasses.fields(node))
-        raise UsageError(f"grid.{FIELD_PREFIX}{field} is a section of the scenario, not a field; name one of its fields ({names}).")
+        raise UsageError(
+            f"grid.{FIELD_PREFIX}{field} is a section of the scenario, not a field; name one of its fields ({names})."
+        )
     return is_range_field(section, path[-1])
 
 
@@ -195,7 +205,9 @@ def parse_grid(raw: dict[str, str], scenario: ScenarioConfig, fixed: dict | None
         raise UsageError("a grid needs at least one key: grid.scenario.<field>=v1,v2,...")
     if len(raw) > MAX_AXES:
         keys = ", ".join(f"grid.{k}" for k in raw)
-        raise UsageError(f"a grid has at most {MAX_AXES} keys (one line per value of the second), got {len(raw)}: {keys}.")
+        raise UsageError(
+            f"a grid has at most {MAX_AXES} keys (one line per value of the second), got {len(raw)}: {keys}."
+        )
     axes = []
     for key, text in raw.items():
         if not key.startswith(FIELD_PREFIX) or key == FIELD_PREFIX:
@@ -203,7 +215,9 @@ def parse_grid(raw: dict[str, str], scenario: ScenarioConfig, fixed: dict | None
         field = key[len(FIELD_PREFIX) :]
         is_range = field_range(scenario, field)
         if fixed and _fixed(fixed, field):
-            raise UsageError(f"{key} is both fixed (scenario.{field}=) and on the grid (grid.{key}=); drop one of them.")
+            raise UsageError(
+                f"{key} is both fixed (scenario.{field}=) and on the grid (grid.{key}=); drop one of them."
+            )
         texts = split_values(key, text)
         repeated = sorted({t for t in texts if texts.count(t) > 1})
         if repeated:
@@ -255,7 +269,10 @@ def point_metrics(per_episode: dict[str, torch.Tensor], confidence: float = 0.95
         for suffix in ("", "_ci_low", "_ci_high"):
             row[name + suffix] = summary[name + suffix]
     success = per_episode["outcome"] == int(Outcome.success)
-    for name, values in (("path_ratio_mean", per_episode["path_ratio"][success]), ("return_mean", per_episode["return"])):
+    for name, values in (
+        ("path_ratio_mean", per_episode["path_ratio"][success]),
+        ("return_mean", per_episode["return"]),
+    ):
         row[name] = summary[name]
         row[f"{name}_ci_low"], row[f"{name}_ci_high"] = mean_interval(values, confidence)
     return row
@@ -303,6 +320,8 @@ def _mean(row: dict, name: str) -> str:
 def format_row(axes: list[GridAxis], row: dict) -> str:
     """A printed line per point: the grid values, success, collision, unsafe episodes, path ratio, return."""
     where = ", ".join(f"{axis.field}={row[axis.column]}" for axis in axes)
-    return (f"{where}: success {_rate(row, 'success_rate')}  collision {_rate(row, 'collision_rate')}  "
-            f"unsafe {_rate(row, 'unsafe_episode_rate')}  path ratio {_mean(row, 'path_ratio_mean')}  "
-            f"return {_mean(row, 'return_mean')}")  # fmt: skip
+    return (
+        f"{where}: success {_rate(row, 'success_rate')}  collision {_rate(row, 'collision_rate')}  "
+        f"unsafe {_rate(row, 'unsafe_episode_rate')}  path ratio {_mean(row, 'path_ratio_mean')}  "
+        f"return {_mean(row, 'return_mean')}"
+    )

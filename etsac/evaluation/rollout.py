@@ -12,7 +12,7 @@ streams differ from these (``etsac.sim.rng.stream_keys`` mixes the high 32 bits 
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 import torch
 
@@ -81,9 +81,11 @@ def rollout(
     dt = cfg.integration.control_period
     target_center, target_radius = scene.target_center.clone(), scene.target_radius.clone()
     obstacle_static = (
-        scene.obstacle_radius.clone(), scene.obstacle_active.clone(), scene.obstacle_moving.clone(),
+        scene.obstacle_radius.clone(),
+        scene.obstacle_active.clone(),
+        scene.obstacle_moving.clone(),
         scene.obstacle_velocity.clone(),
-    )  # fmt: skip
+    )
     poses, obstacles = [env.eta.clone()], [scene.obstacle_center.clone()] if record_obstacles else None
     actions, rewards, e_d, e_r, clearance, valid = [], [], [], [], [], []
     running = torch.ones(n, dtype=torch.bool, device=env.device)
@@ -123,9 +125,11 @@ def rollout(
     if bool(running.any()):
         raise RuntimeError("rollout: some episodes did not end within max_steps; the step limit is broken.")
     if names is None:
-        names = [lay.name for lay in layouts] if layouts is not None and len(layouts) == n else [
-            f"random-{i}" for i in range(n)
-        ]
+        names = (
+            [lay.name for lay in layouts]
+            if layouts is not None and len(layouts) == n
+            else [f"random-{i}" for i in range(n)]
+        )
     radius, active, moving, velocity = obstacle_static
     return Episodes(
         dim=cfg.dim,
@@ -179,4 +183,3 @@ def run_episodes(
         names = None if layouts is not None else [f"random-{seed + first + j}" for j in range(count)]
         batches.append(rollout(env, policy_factory(env), batch_layouts, record_obstacles, names))
     return batches
-

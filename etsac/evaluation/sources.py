@@ -8,14 +8,14 @@ builds the policy for an environment. Mistakes raise ``UsageError`` / ``PolicyEr
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Callable
 
 from etsac.baselines import APFGains, APFPolicy, RandomPolicy
 from etsac.io.arguments import Option, UsageError
 from etsac.policy import Policy, load_policy
-from etsac.sim import AUVEnv, SCENARIOS, scenario_config
+from etsac.sim import SCENARIOS, AUVEnv, scenario_config
 from etsac.sim.config import ScenarioConfig
 from etsac.sim.disturbance_config import DisturbanceConfig
 
@@ -23,15 +23,27 @@ POLICIES = ("sac", "random", "apf", "sb3")
 
 # The arguments that say where a policy comes from; ``etsac.evaluate`` and ``etsac.plot trajectory`` share them.
 POLICY_OPTIONS = [
-    Option("run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt; a folder of runs: sweep=)"),
+    Option(
+        "run", str, None, "run directory written by etsac.train (uses checkpoints/<which>.pt; a folder of runs: sweep=)"
+    ),
     Option("checkpoint", str, None, "a checkpoint file instead of a run directory"),
-    Option("which", str, "latest", "checkpoint of a run directory: latest (the final policy, as sweep= and the "
-           "published figures) or best (chosen during training)"),
+    Option(
+        "which",
+        str,
+        "latest",
+        "checkpoint of a run directory: latest (the final policy, as sweep= and the "
+        "published figures) or best (chosen during training)",
+    ),
     Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
     Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
     Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
-    Option("disturbance", str, None, "conditions of the episodes: a set of conf/disturbance/ (none: the paper's "
-           "simulator); default: the run's own, none for a baseline"),
+    Option(
+        "disturbance",
+        str,
+        None,
+        "conditions of the episodes: a set of conf/disturbance/ (none: the paper's "
+        "simulator); default: the run's own, none for a baseline",
+    ),
 ]
 
 
@@ -60,8 +72,14 @@ def apf_gains(overrides: dict) -> APFGains:
     return APFGains(**values).validate()
 
 
-def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_overrides: dict,
-                  device: str = "cpu", sweep_key: bool = True) -> PolicySource:  # fmt: skip
+def policy_source(
+    values: dict,
+    given: set[str],
+    scenario_overrides: dict,
+    apf_overrides: dict,
+    device: str = "cpu",
+    sweep_key: bool = True,
+) -> PolicySource:
     """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments.
 
     ``which`` defaults to ``latest`` (``checkpoints/latest.pt``, the final policy). A ``run=``
@@ -75,7 +93,9 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
     if kind is None:
         kind = "sac" if (run or checkpoint) else None
     if kind is None:
-        raise UsageError("say what to evaluate: run=<run dir>, checkpoint=<file.pt>, or policy=apf|random scenario=<name>.")
+        raise UsageError(
+            "say what to evaluate: run=<run dir>, checkpoint=<file.pt>, or policy=apf|random scenario=<name>."
+        )
     if kind not in POLICIES:
         raise UsageError(f"policy must be one of {', '.join(POLICIES)}, got '{kind}'.")
     if apf_overrides and kind != "apf":
@@ -96,17 +116,26 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
         trained = policy.scenario
         if scenario_name is not None and scenario_name != trained.name:
             raise UsageError(
-                f"checkpoint '{policy.checkpoint}' was trained on scenario '{trained.name}' but scenario={scenario_name} "
-                "was asked for; drop scenario= or pick a checkpoint of that scenario."
+                f"checkpoint '{policy.checkpoint}' was trained on scenario '{trained.name}' "
+                f"but scenario={scenario_name} was asked for; drop scenario= or pick a checkpoint of that scenario."
             )
         if values.get("disturbance") is not None:  # other conditions than the run trained in
             trained = dataclasses.replace(trained, disturbance=disturbance_set(values["disturbance"], trained.dim))
         scenario = scenario_config(trained, **scenario_overrides) if scenario_overrides else trained.validate()
         if scenario.dim != trained.dim:
-            raise UsageError(f"scenario overrides change dim to {scenario.dim}; the policy was trained in {trained.dim}D.")
+            raise UsageError(
+                f"scenario overrides change dim to {scenario.dim}; the policy was trained in {trained.dim}D."
+            )
         run_dir = Path(run) if run else _run_dir_of(Path(checkpoint))
-        return PolicySource("sac", scenario, lambda env: policy, f"sac:{policy.checkpoint}", run_dir, policy.checkpoint,
-                            {"counters": policy.counters})  # fmt: skip
+        return PolicySource(
+            "sac",
+            scenario,
+            lambda env: policy,
+            f"sac:{policy.checkpoint}",
+            run_dir,
+            policy.checkpoint,
+            {"counters": policy.counters},
+        )
 
     model = values.get("model")
     if model is not None and kind != "sb3":
@@ -120,13 +149,23 @@ def policy_source(values: dict, given: set[str], scenario_overrides: dict, apf_o
         scenario = dataclasses.replace(scenario, disturbance=disturbance_set(values["disturbance"], scenario.dim))
     scenario = scenario_config(scenario, **scenario_overrides)
     if kind == "random":
-        return PolicySource("random", scenario, lambda env: RandomPolicy(env.action_dim, seed=env.seed, device=env.device),
-                            "random", details={"policy_seed": "the batch's simulator seed"})  # fmt: skip
+        return PolicySource(
+            "random",
+            scenario,
+            lambda env: RandomPolicy(env.action_dim, seed=env.seed, device=env.device),
+            "random",
+            details={"policy_seed": "the batch's simulator seed"},
+        )
     if kind == "sb3":
         return _sb3_source(model, scenario, device)
     gains = apf_gains(apf_overrides)
-    return PolicySource("apf", scenario, lambda env: APFPolicy(env.cfg, gains), "apf",
-                        details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}})  # fmt: skip
+    return PolicySource(
+        "apf",
+        scenario,
+        lambda env: APFPolicy(env.cfg, gains),
+        "apf",
+        details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}},
+    )
 
 
 def disturbance_sets() -> list[str]:
@@ -150,7 +189,9 @@ def disturbance_set(name: str, dim: int) -> DisturbanceConfig:
     from etsac.training.config import train_config
 
     with initialize_config_module("etsac.conf", version_base="1.3"):
-        composed = compose("config", overrides=[f"scenario={'static3d' if dim == 3 else 'static2d'}", f"disturbance={name}"])
+        composed = compose(
+            "config", overrides=[f"scenario={'static3d' if dim == 3 else 'static2d'}", f"disturbance={name}"]
+        )
     return train_config(composed).scenario.disturbance
 
 
@@ -195,10 +236,16 @@ def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:
 
     runs = find_runs(run)
     if not runs:
-        raise UsageError(f"run directory '{run}' has no checkpoints/ folder (etsac.train writes it at the first "
-                         "checkpoint); give a run directory that has one, or checkpoint=<file.pt>.")  # fmt: skip
+        raise UsageError(
+            f"run directory '{run}' has no checkpoints/ folder (etsac.train writes it at the first "
+            "checkpoint); give a run directory that has one, or checkpoint=<file.pt>."
+        )
     what = f"{len(runs)} run{'s' if len(runs) != 1 else ''} below it"
-    fix = f"evaluate every run with sweep={run}, or one with run={runs[0]}" if sweep_key else f"pick one with run={runs[0]}"
+    fix = (
+        f"evaluate every run with sweep={run}, or one with run={runs[0]}"
+        if sweep_key
+        else f"pick one with run={runs[0]}"
+    )
     raise UsageError(f"'{run}' is a sweep directory ({what}), not a run directory: {fix}.")
 
 

@@ -54,8 +54,12 @@ def _spaces(cfg: ScenarioConfig):
     return observation, action
 
 
-ENV_IDS = {"static2d": "etsac/Static2d-v0", "dynamic2d": "etsac/Dynamic2d-v0",
-           "static3d": "etsac/Static3d-v0", "dynamic3d": "etsac/Dynamic3d-v0"}  # fmt: skip
+ENV_IDS = {
+    "static2d": "etsac/Static2d-v0",
+    "dynamic2d": "etsac/Dynamic2d-v0",
+    "static3d": "etsac/Static3d-v0",
+    "dynamic3d": "etsac/Dynamic3d-v0",
+}
 """Gymnasium ids of the four scenarios, registered when this module is imported."""
 
 
@@ -67,8 +71,12 @@ def register_envs() -> None:
     for scenario, env_id in ENV_IDS.items():
         if env_id in gymnasium.registry:
             continue
-        gymnasium.register(id=env_id, entry_point=f"{__name__}:AUVGymEnv",
-                           vector_entry_point=f"{__name__}:AUVVectorEnv", kwargs={"scenario": scenario})  # fmt: skip
+        gymnasium.register(
+            id=env_id,
+            entry_point=f"{__name__}:AUVGymEnv",
+            vector_entry_point=f"{__name__}:AUVVectorEnv",
+            kwargs={"scenario": scenario},
+        )
 
 
 def _info_arrays(info: dict) -> dict[str, np.ndarray]:
@@ -191,8 +199,14 @@ class AUVVectorEnv(VectorEnv):
             for key, value in arrays.items():
                 final_info[key] = np.where(done, value, np.zeros_like(value))
                 final_info[f"_{key}"] = done.copy()
-            infos.update({"final_obs": final_obs, "_final_obs": done.copy(), "final_info": final_info,
-                          "_final_info": done.copy()})  # fmt: skip
+            infos.update(
+                {
+                    "final_obs": final_obs,
+                    "_final_obs": done.copy(),
+                    "final_info": final_info,
+                    "_final_info": done.copy(),
+                }
+            )
         obs = state.cpu().numpy().astype(np.float32)
         return obs, reward.cpu().numpy().astype(np.float32), term, trunc, infos
 
@@ -215,8 +229,9 @@ def make_sb3_vec_env(scenario="static2d", num_envs: int = 1, seed: int = 0, devi
             def __init__(self, vector_env: AUVVectorEnv):
                 self.vector_env = vector_env
                 self.render_mode = None
-                super().__init__(vector_env.num_envs, vector_env.single_observation_space,
-                                 vector_env.single_action_space)  # fmt: skip
+                super().__init__(
+                    vector_env.num_envs, vector_env.single_observation_space, vector_env.single_action_space
+                )
                 self._actions = None
 
             def reset(self):
@@ -236,8 +251,10 @@ def make_sb3_vec_env(scenario="static2d", num_envs: int = 1, seed: int = 0, devi
                     infos[i]["terminal_observation"] = info["final_obs"][i]
                     infos[i]["TimeLimit.truncated"] = bool(trunc[i] and not term[i])
                     infos[i]["outcome"] = int(info["final_info"]["outcome"][i])
-                    infos[i]["episode"] = {"r": float(info["final_info"]["episode_return"][i]),
-                                           "l": int(info["final_info"]["episode_length"][i])}  # fmt: skip
+                    infos[i]["episode"] = {
+                        "r": float(info["final_info"]["episode_return"][i]),
+                        "l": int(info["final_info"]["episode_length"][i]),
+                    }
                 return obs, rewards, term | trunc, infos
 
             def close(self):

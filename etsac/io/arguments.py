@@ -1,6 +1,7 @@
 """A small Hydra-like command-line parser: ``key=value`` pairs (``--key value`` also works).
 
-Used by ``python -m etsac.evaluate`` and ``python -m etsac.plot`` (not by ``etsac.train``, which is Hydra's). Values are parsed by type;
+Used by ``python -m etsac.evaluate`` and ``python -m etsac.plot`` (not by ``etsac.train``, which is Hydra's).
+Values are parsed by type;
 keys with a registered prefix (``scenario.max_steps=100``, ``apf.repulsion=2``) are collected as
 nested overrides whose values are read as YAML scalars; keys with a *verbatim* prefix
 (``grid.scenario.sensing.rho_max=3,5,7``) are collected as flat dotted keys with their text as
@@ -11,8 +12,9 @@ prints it as ``error: ...`` and exits with status 2.
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import yaml
 
@@ -40,7 +42,9 @@ def _convert(option: Option, text: str) -> Any:
     try:
         return option.kind(text)
     except ValueError:
-        raise UsageError(f"{option.name} must be {'an integer' if option.kind is int else 'a number'}, got '{text}'.") from None
+        raise UsageError(
+            f"{option.name} must be {'an integer' if option.kind is int else 'a number'}, got '{text}'."
+        ) from None
 
 
 def yaml_scalar(text: str) -> Any:
@@ -58,8 +62,13 @@ def _nest(target: dict, dotted: str, value: Any) -> None:
     target[leaf] = value
 
 
-def parse(argv: Sequence[str], options: Sequence[Option], prefixes: Sequence[str] = (), positional: str | None = None,
-          verbatim: Sequence[str] = ()):  # fmt: skip
+def parse(
+    argv: Sequence[str],
+    options: Sequence[Option],
+    prefixes: Sequence[str] = (),
+    positional: str | None = None,
+    verbatim: Sequence[str] = (),
+):
     """Parse ``argv`` into (values, given, nested).
 
     Args:

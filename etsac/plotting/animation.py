@@ -19,8 +19,15 @@ from etsac.plotting.trajectory import episode_arrays, marker_steps
 from etsac.sim.config import ScenarioConfig
 
 
-def save_episode_gif(episodes: Episodes, scenario: ScenarioConfig, path: str | Path, index: int = 0,
-                     frames: int = 40, fps: int = 8, dpi: int = 80) -> Path:  # fmt: skip
+def save_episode_gif(
+    episodes: Episodes,
+    scenario: ScenarioConfig,
+    path: str | Path,
+    index: int = 0,
+    frames: int = 40,
+    fps: int = 8,
+    dpi: int = 80,
+) -> Path:
     """Write episode ``index`` as a GIF of about ``frames`` frames (poses spread evenly in time)."""
     if frames < 2:
         raise ValueError(f"a GIF needs at least 2 frames, got {frames}.")
@@ -51,6 +58,7 @@ def save_episode_gif(episodes: Episodes, scenario: ScenarioConfig, path: str | P
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(f"{scenario.name} / {ep['name']}: {ep['outcome'].name}", fontsize=9)
+
     def write(temporary: str) -> None:
         writer = PillowWriter(fps=fps)
         with writer.saving(fig, temporary, dpi):
@@ -66,4 +74,3 @@ def save_episode_gif(episodes: Episodes, scenario: ScenarioConfig, path: str | P
                 writer.grab_frame()
 
     return atomic_write(path, write)
-

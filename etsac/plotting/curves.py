@@ -39,8 +39,11 @@ def read_eval_csv(run_dir_or_file: str | Path) -> dict[str, np.ndarray]:
         raise CurveError(f"'{path}' does not exist; give run directories that hold an eval.csv.")
     with open(path, newline="") as f:
         reader = csv.DictReader(f)
-        missing = [c for c in ("step", "return_mean", "return_min", "return_max", "success_rate", "learning_started")
-                   if c not in (reader.fieldnames or [])]  # fmt: skip
+        missing = [
+            c
+            for c in ("step", "return_mean", "return_min", "return_max", "success_rate", "learning_started")
+            if c not in (reader.fieldnames or [])
+        ]
         if missing:
             raise CurveError(f"'{path}' lacks the column(s) {missing}.")
         rows = list(reader)
@@ -133,14 +136,19 @@ def aggregate(runs: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
 
 def _single(r: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     return {
-        "step": r["step"], "return_mean": r["return_mean"], "return_low": r["return_min"],
-        "return_high": r["return_max"], "success_mean": r["success_rate"], "success_low": r["success_rate"],
+        "step": r["step"],
+        "return_mean": r["return_mean"],
+        "return_low": r["return_min"],
+        "return_high": r["return_max"],
+        "success_mean": r["success_rate"],
+        "success_low": r["success_rate"],
         "success_high": r["success_rate"],
-    }  # fmt: skip
+    }
 
 
-def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None = None, separate: bool = False,
-                           title: str | None = None) -> Figure:  # fmt: skip
+def learning_curves_figure(
+    run_dirs: list[str | Path], labels: list[str] | None = None, separate: bool = False, title: str | None = None
+) -> Figure:
     """The figure for one or several runs (module docstring); returns a matplotlib ``Figure``."""
     if not run_dirs:
         raise CurveError("give at least one run directory.")
@@ -151,23 +159,34 @@ def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None 
     scenarios = {str(d): run_scenario(d) for d in run_dirs}
     named = sorted({name for name in scenarios.values() if name is not None})
     if not separate and len(named) > 1:
-        raise CurveError(f"the runs are of different scenarios ({', '.join(named)}); one curve averages one "
-                         "scenario's seeds: plot each scenario on its own or pass --separate.")  # fmt: skip
+        raise CurveError(
+            f"the runs are of different scenarios ({', '.join(named)}); one curve averages one "
+            "scenario's seeds: plot each scenario on its own or pass --separate."
+        )
     runs = [read_eval_csv(d) for d in run_dirs]
     if labels is None:
         labels = [run_label([d]) for d in run_dirs] if separate else [run_label(run_dirs)]
         if len(set(labels)) < len(labels):  # runs the config does not tell apart: add their folder names
             labels = [f"{label} ({_folder_name(d)})" for label, d in zip(labels, run_dirs)]
-    curves = [(_single(r), name) for r, name in zip(runs, labels)] if separate else [
-        (aggregate(runs) if len(runs) > 1 else _single(runs[0]), labels[0])
-    ]
+    curves = (
+        [(_single(r), name) for r, name in zip(runs, labels)]
+        if separate
+        else [(aggregate(runs) if len(runs) > 1 else _single(runs[0]), labels[0])]
+    )
     fig = Figure(figsize=(7.0, 6.0), layout="constrained")
     ax_return, ax_success = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
     for i, (c, name) in enumerate(curves):
         color = f"C{i}"
         ax_return.plot(c["step"], c["return_mean"], color=color, lw=1.5, label=f"{name}: mean return")
-        ax_return.fill_between(c["step"], c["return_low"], c["return_high"], color=color, alpha=0.25, lw=0,
-                               label="min-max of the evaluation episodes" + ("" if separate or len(runs) == 1 else " and runs"))
+        ax_return.fill_between(
+            c["step"],
+            c["return_low"],
+            c["return_high"],
+            color=color,
+            alpha=0.25,
+            lw=0,
+            label="min-max of the evaluation episodes" + ("" if separate or len(runs) == 1 else " and runs"),
+        )
         ax_success.plot(c["step"], c["success_mean"], color=color, lw=1.5, label=name)
         if not np.array_equal(c["success_low"], c["success_high"]):
             ax_success.fill_between(c["step"], c["success_low"], c["success_high"], color=color, alpha=0.25, lw=0)
@@ -184,5 +203,7 @@ def learning_curves_figure(run_dirs: list[str | Path], labels: list[str] | None 
     ax_success.grid(alpha=0.3)
     if separate and len(curves) > 1:
         ax_success.legend(loc="upper left", fontsize=8)
-    ax_return.set_title(title or (f"{', '.join(named)}: evaluation" if named else "Evaluation") + " return during training")
+    ax_return.set_title(
+        title or (f"{', '.join(named)}: evaluation" if named else "Evaluation") + " return during training"
+    )
     return fig

@@ -56,7 +56,9 @@ def read_robustness_csv(path_or_folder: str | Path) -> RobustnessTable:
         rows = list(reader)
     grid = [c for c in header if c.startswith(FIELD_PREFIX)]
     if not grid:
-        raise RobustnessError(f"'{path}' has no grid column (scenario.<field>); is it a robustness.csv of etsac.evaluate?")
+        raise RobustnessError(
+            f"'{path}' has no grid column (scenario.<field>); is it a robustness.csv of etsac.evaluate?"
+        )
     if not rows:
         raise RobustnessError(f"'{path}' has no rows.")
     return RobustnessTable(path, grid, header, rows)
@@ -82,8 +84,12 @@ def _label(table: RobustnessTable, others: list[RobustnessTable]) -> str:
     return policy
 
 
-def robustness_figure(tables: list[RobustnessTable], labels: list[str] | None = None, metric: str = "success_rate",
-                      title: str | None = None) -> Figure:  # fmt: skip
+def robustness_figure(
+    tables: list[RobustnessTable],
+    labels: list[str] | None = None,
+    metric: str = "success_rate",
+    title: str | None = None,
+) -> Figure:
     """The figure of one or several robustness tables (module docstring); returns a matplotlib ``Figure``.
 
     Args:
@@ -97,8 +103,13 @@ def robustness_figure(tables: list[RobustnessTable], labels: list[str] | None = 
     return fig
 
 
-def draw_robustness(ax, tables: list[RobustnessTable], labels: list[str] | None = None, metric: str = "success_rate",
-                    title: str | None = None) -> None:  # fmt: skip
+def draw_robustness(
+    ax,
+    tables: list[RobustnessTable],
+    labels: list[str] | None = None,
+    metric: str = "success_rate",
+    title: str | None = None,
+) -> None:
     """Draw ``robustness_figure``'s plot on the matplotlib axes ``ax`` (a panel of a larger figure)."""
     if not tables:
         raise RobustnessError("give at least one robustness.csv.")
@@ -107,15 +118,19 @@ def draw_robustness(ax, tables: list[RobustnessTable], labels: list[str] | None 
     first = tables[0]
     for table in tables[1:]:
         if table.grid != first.grid:
-            raise RobustnessError(f"'{table.path}' has the grid column(s) {', '.join(table.grid)} but '{first.path}' has "
-                                  f"{', '.join(first.grid)}; plot files of the same grid together.")  # fmt: skip
+            raise RobustnessError(
+                f"'{table.path}' has the grid column(s) {', '.join(table.grid)} but '{first.path}' has "
+                f"{', '.join(first.grid)}; plot files of the same grid together."
+            )
     for table in tables:
         missing = [c for c in (metric, f"{metric}_ci_low", f"{metric}_ci_high") if c not in table.header]
         if missing:
             raise RobustnessError(f"'{table.path}' lacks the column(s) {', '.join(missing)}.")
     if len(first.grid) > 1 and len(tables) > 1:
-        raise RobustnessError(f"{len(tables)} files of a two-key grid would need a line per file and value of "
-                              f"{first.grid[1]}; plot one two-key file at a time.")  # fmt: skip
+        raise RobustnessError(
+            f"{len(tables)} files of a two-key grid would need a line per file and value of "
+            f"{first.grid[1]}; plot one two-key file at a time."
+        )
     if labels is not None and len(labels) != len(tables):
         raise RobustnessError(f"labels has {len(labels)} names for {len(tables)} file(s): give one per file.")
     names = labels or [_label(t, tables) for t in tables]
@@ -131,11 +146,15 @@ def draw_robustness(ax, tables: list[RobustnessTable], labels: list[str] | None 
             continue
         second = table.grid[1]
         for value in dict.fromkeys(row[second] for row in table.rows):
-            lines.append((f"{name}, {second.removeprefix(FIELD_PREFIX)}={value}", [r for r in table.rows if r[second] == value]))
+            lines.append(
+                (f"{name}, {second.removeprefix(FIELD_PREFIX)}={value}", [r for r in table.rows if r[second] == value])
+            )
 
     for i, (name, rows) in enumerate(lines):
         x = np.array([_number(r[x_column]) if numeric else order.index(r[x_column]) for r in rows], dtype=float)
-        y, low, high = (np.array([_number(r[c]) for r in rows]) for c in (metric, f"{metric}_ci_low", f"{metric}_ci_high"))
+        y, low, high = (
+            np.array([_number(r[c]) for r in rows]) for c in (metric, f"{metric}_ci_low", f"{metric}_ci_high")
+        )
         sort = np.argsort(x, kind="stable")
         color = f"C{i}"
         ax.plot(x[sort], y[sort], color=color, lw=1.6, marker="o", ms=4, label=name)

@@ -20,8 +20,17 @@ from matplotlib.figure import Figure
 
 from etsac.plotting.curves import CurveError
 
-COLUMNS = ("step", "train/learning_started", "env/success_rate", "env/timeout_rate", "env/collision_rate",
-           "env/out_of_area_rate", "sac/alpha", "sac/entropy", "sac/q1")  # fmt: skip
+COLUMNS = (
+    "step",
+    "train/learning_started",
+    "env/success_rate",
+    "env/timeout_rate",
+    "env/collision_rate",
+    "env/out_of_area_rate",
+    "sac/alpha",
+    "sac/entropy",
+    "sac/q1",
+)
 
 
 def read_train_csv(run_dir: str | Path) -> dict[str, np.ndarray]:
@@ -48,8 +57,9 @@ def _target_entropy(run_dir: str | Path) -> float | None:
     return float(value) if value is not None else None
 
 
-def training_signals_figure(run_dirs: list[str | Path], labels: list[str] | None = None,
-                            title: str | None = None) -> Figure:  # fmt: skip
+def training_signals_figure(
+    run_dirs: list[str | Path], labels: list[str] | None = None, title: str | None = None
+) -> Figure:
     """The four panels (module docstring) for one or several runs."""
     if not run_dirs:
         raise CurveError("give at least one run directory.")

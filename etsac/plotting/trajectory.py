@@ -60,7 +60,8 @@ def marker_steps(length: int, count: int) -> np.ndarray:
 def _title(ep: dict, scenario: ScenarioConfig, policy: str | None = None) -> str:
     seconds = ep["length"] * scenario.integration.control_period
     where = f"{scenario.name} / {ep['name']}" if policy is None else f"{policy} on {scenario.name} / {ep['name']}:\n"
-    return f"{where}{'' if policy else ': '}{ep['outcome'].name}, {ep['length']} steps ({seconds:.1f} s), return {ep['return']:.3f}"
+    outcome = f"{ep['outcome'].name}, {ep['length']} steps ({seconds:.1f} s), return {ep['return']:.3f}"
+    return f"{where}{'' if policy else ': '}{outcome}"
 
 
 def _path_segments(ax, xy_or_xyz: np.ndarray, unsafe: np.ndarray) -> None:
@@ -107,7 +108,9 @@ def draw_top_view(ax, ep: dict, scenario: ScenarioConfig, markers: int = 6) -> N
                 ax.add_patch(Circle(end, radius, fc="tab:purple", alpha=0.75, zorder=4))
                 ax.plot(track[:, k, 0], track[:, k, 1], ls="--", color="tab:purple", lw=1.0, zorder=4)
                 tip = start + ep["velocity"][k, :2] * ARROW_SECONDS
-                ax.add_patch(FancyArrowPatch(start, tip, arrowstyle="-|>", mutation_scale=14, color="black", lw=1.4, zorder=7))
+                ax.add_patch(
+                    FancyArrowPatch(start, tip, arrowstyle="-|>", mutation_scale=14, color="black", lw=1.4, zorder=7)
+                )
             else:
                 ax.add_patch(Circle(end, radius, fc="0.55", ec="0.3", zorder=4))
             ax.add_patch(Circle(end, radius + s.rho_c, fill=False, ec="0.3", ls=":", lw=0.8, zorder=4))
@@ -127,8 +130,14 @@ def draw_top_view(ax, ep: dict, scenario: ScenarioConfig, markers: int = 6) -> N
 
 def _sphere(ax, center, radius, **style) -> None:
     u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 18), np.linspace(0, np.pi, 10))
-    ax.plot_surface(center[0] + radius * np.cos(u) * np.sin(v), center[1] + radius * np.sin(u) * np.sin(v),
-                    center[2] + radius * np.cos(v), linewidth=0, shade=True, **style)  # fmt: skip
+    ax.plot_surface(
+        center[0] + radius * np.cos(u) * np.sin(v),
+        center[1] + radius * np.sin(u) * np.sin(v),
+        center[2] + radius * np.cos(v),
+        linewidth=0,
+        shade=True,
+        **style,
+    )
 
 
 def _ring(ax, center, radius, **style) -> None:
@@ -169,8 +178,14 @@ def draw_3d_view(ax, ep: dict, scenario: ScenarioConfig, markers: int = 6, obsta
     ax.set_zlabel("z (m)")
 
 
-def trajectory_figure(episodes: Episodes, scenario: ScenarioConfig, index: int = 0, markers: int = 6,
-                      title_prefix: str = "", policy: str | None = None) -> Figure:  # fmt: skip
+def trajectory_figure(
+    episodes: Episodes,
+    scenario: ScenarioConfig,
+    index: int = 0,
+    markers: int = 6,
+    title_prefix: str = "",
+    policy: str | None = None,
+) -> Figure:
     """The figure of episode ``index`` (2D top view, or 3D from the two ``VIEWS_3D``), the legend below.
 
     The title starts with ``title_prefix`` and names ``policy`` when given (e.g.

@@ -19,8 +19,14 @@ from etsac.sim.terminal import Outcome
 
 
 def make_env(
-    scenario, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False,
-    seeds=None, **overrides
+    scenario,
+    num_envs: int,
+    device="cpu",
+    seed: int = 0,
+    dtype=torch.float32,
+    compile: bool = False,
+    seeds=None,
+    **overrides,
 ) -> AUVEnv:
     """A batched environment of ``num_envs`` vehicles.
 
@@ -41,7 +47,19 @@ def make_env(
 
 
 __all__ = [
-    "AUVEnv", "Layout", "LayoutError", "Obstacle", "Outcome", "SCENARIOS", "ScenarioConfig", "TABLE2",
-    "VehicleParams", "derivatives", "load_layouts", "make_env", "save_layouts", "scenario_config",
+    "AUVEnv",
+    "Layout",
+    "LayoutError",
+    "Obstacle",
+    "Outcome",
+    "SCENARIOS",
+    "ScenarioConfig",
+    "TABLE2",
+    "VehicleParams",
+    "derivatives",
+    "load_layouts",
+    "make_env",
+    "save_layouts",
+    "scenario_config",
     "state_names",
-]  # fmt: skip
+]

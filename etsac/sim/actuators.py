@@ -8,7 +8,6 @@ tau = a * tau_max, Eq. (25).
 
 from __future__ import annotations
 
-
 import torch
 
 
@@ -21,8 +20,13 @@ def delay_line(line: torch.Tensor, action: torch.Tensor, delay: torch.Tensor) ->
     return line, line.gather(1, index)[:, 0]
 
 
-def faulty_input(action: torch.Tensor, stuck: torch.Tensor, stuck_value: torch.Tensor, effectiveness: torch.Tensor,
-                 tau_scale: torch.Tensor) -> torch.Tensor:  # fmt: skip
+def faulty_input(
+    action: torch.Tensor,
+    stuck: torch.Tensor,
+    stuck_value: torch.Tensor,
+    effectiveness: torch.Tensor,
+    tau_scale: torch.Tensor,
+) -> torch.Tensor:
     """The normalised input the actuators deliver, (M, A): stuck inputs (M, A) bool held at
     ``stuck_value``, then each input times its ``effectiveness`` (M, A) and ``tau_scale`` (M,)."""
     held = torch.where(stuck, stuck_value, action)

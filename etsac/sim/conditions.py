@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+
 import torch
 
 from etsac.sim import rng
@@ -73,8 +74,9 @@ def _between(u: torch.Tensor, pair) -> torch.Tensor:
     return low + (high - low) * u
 
 
-def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episode: torch.Tensor,
-                    dtype=torch.float32) -> Conditions:  # fmt: skip
+def draw_conditions(
+    cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episode: torch.Tensor, dtype=torch.float32
+) -> Conditions:
     """The conditions of M vehicles starting episode ``episode`` (M,), keys (M,) from the salted stream.
 
     Every entry is drawn even when its part is off (the counters are fixed, so turning one part on
@@ -94,7 +96,9 @@ def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episod
     drawn_speed = _between(u[:, 0], c.speed)
     drawn_direction = _between(u[:, 1], c.direction)
     # The uniform horizontal current: the constant velocity plus the drawn one, as speed and direction.
-    horizontal = fixed + torch.stack((drawn_speed * torch.cos(drawn_direction), drawn_speed * torch.sin(drawn_direction)), -1)
+    horizontal = fixed + torch.stack(
+        (drawn_speed * torch.cos(drawn_direction), drawn_speed * torch.sin(drawn_direction)), -1
+    )
     speed = torch.linalg.vector_norm(horizontal, dim=-1)
     direction = torch.atan2(horizontal[:, 1], horizontal[:, 0])
     vertical = torch.full((m,), float(velocity[2]) if dim == 3 else 0.0, dtype=dtype, device=device)
@@ -126,24 +130,46 @@ def draw_conditions(cfg: DisturbanceConfig, dim: int, keys: torch.Tensor, episod
     stuck_value = torch.where(randomly_stuck, (2.0 * u[:, 3] - 1.0)[:, None].to(dtype), stuck_value)
     stuck = stuck | randomly_stuck
     effectiveness = torch.tensor(list(a.effectiveness) or [1.0] * inputs, dtype=dtype, device=device).expand(m, -1)
-    weak_which = torch.nn.functional.one_hot(torch.floor(u[:, 4] * inputs).to(torch.int64).clamp(max=inputs - 1),
-                                             inputs).to(torch.bool)  # fmt: skip
+    weak_which = torch.nn.functional.one_hot(
+        torch.floor(u[:, 4] * inputs).to(torch.int64).clamp(max=inputs - 1), inputs
+    ).to(torch.bool)
     effectiveness = torch.where(weak_which, effectiveness * _between(u[:, 5], a.weak_input)[:, None], effectiveness)
     tau_scale = _between(u[:, 6], a.tau_max_scale)
     lag_time = _between(u[:, 7], a.lag_time)
-    return packed(Conditions(
-        current_speed=speed, current_direction=direction, current_vertical=vertical, shear_rate=shear,
-        vortex_circulation=circulation, current_speed_dev=speed_dev, current_direction_dev=direction_dev,
-        force_scale=force_scale, force_frequency=frequency, force_phase=phase, force_noise=force_noise,
-        delay=delay, delay_line=torch.zeros(m, high + 1, inputs, dtype=dtype, device=device),
-        stuck=stuck, stuck_value=stuck_value, effectiveness=effectiveness.contiguous(), tau_scale=tau_scale,
-        lag_time=lag_time, tau_applied=torch.zeros(m, inputs, dtype=dtype, device=device),
-    ))  # fmt: skip
+    return packed(
+        Conditions(
+            current_speed=speed,
+            current_direction=direction,
+            current_vertical=vertical,
+            shear_rate=shear,
+            vortex_circulation=circulation,
+            current_speed_dev=speed_dev,
+            current_direction_dev=direction_dev,
+            force_scale=force_scale,
+            force_frequency=frequency,
+            force_phase=phase,
+            force_noise=force_noise,
+            delay=delay,
+            delay_line=torch.zeros(m, high + 1, inputs, dtype=dtype, device=device),
+            stuck=stuck,
+            stuck_value=stuck_value,
+            effectiveness=effectiveness.contiguous(),
+            tau_scale=tau_scale,
+            lag_time=lag_time,
+            tau_applied=torch.zeros(m, inputs, dtype=dtype, device=device),
+        )
+    )
 
 
-def step_normals(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, pairs: tuple[int, ...],
-                 dtype=torch.float32, episode_key: torch.Tensor | None = None,
-                 step_hash: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
+def step_normals(
+    keys: torch.Tensor,
+    episode: torch.Tensor,
+    step: torch.Tensor,
+    pairs: tuple[int, ...],
+    dtype=torch.float32,
+    episode_key: torch.Tensor | None = None,
+    step_hash: torch.Tensor | None = None,
+) -> torch.Tensor:
     """Standard normals (M, 2 P) for step ``step`` (M,) of each vehicle's episode: for each pair p of
     ``pairs`` (P of them, increasing), the draws of columns 2p and 2p + 1 of that step (both
     Box-Muller halves of the uniforms of those columns), stored column by column (each normal

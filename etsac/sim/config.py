@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Tuple
 
 from etsac.finite import non_finite
 from etsac.sim.disturbance_config import DisturbanceConfig
@@ -121,16 +120,16 @@ class LayoutConfig:
 
     num_static: int = 6
     num_moving: int = 0
-    static_radius: Tuple[float, float] = (2.0, 4.0)  # m, uniform
-    moving_radius: Tuple[float, float] = (2.0, 3.0)  # m, uniform
-    moving_speed: Tuple[float, float] = (0.3, 1.0)  # m/s, uniform; direction uniform
+    static_radius: tuple[float, float] = (2.0, 4.0)  # m, uniform
+    moving_radius: tuple[float, float] = (2.0, 3.0)  # m, uniform
+    moving_speed: tuple[float, float] = (0.3, 1.0)  # m/s, uniform; direction uniform
     min_start_target_distance: float = 30.0  # m between start position and target centre
     boundary_margin: float = 5.0  # m: start and target centres lie this far inside the area
     start_clearance: float = 4.0  # m: obstacle surface to start >= this (rho_c + rho_s)
     target_clearance: float = 1.0  # m: obstacle surface to target surface >= this
     placement: Placement = Placement.uniform  # the paper's task; `corridor` is etsac's harder benchmark
     corridor_halfwidth: float = 6.0  # m: obstacle centres within this of the start-target segment
-    corridor_span: Tuple[float, float] = (0.15, 0.85)  # fraction of the segment they are drawn on
+    corridor_span: tuple[float, float] = (0.15, 0.85)  # fraction of the segment they are drawn on
     max_attempts: int = 64  # rejection-sampling rounds of 16 candidates before giving up
 
 
@@ -172,7 +171,7 @@ class ScenarioConfig:
         a = self.area
         return (a.x_max, a.y_max, a.z_max) if self.dim == 3 else (a.x_max, a.y_max)
 
-    def validate(self) -> "ScenarioConfig":
+    def validate(self) -> ScenarioConfig:
         """Check ranges; raise ``ValueError`` naming the field and the fix. Returns ``self``.
 
         Every float setting (``etsac.finite.non_finite``: the nested configs and each element of a
@@ -208,14 +207,12 @@ class ScenarioConfig:
         need(i.physics_dt > 0, f"integration.physics_dt must be positive, got {i.physics_dt}.")
         need(
             i.control_period >= i.physics_dt,
-            f"integration.control_period ({i.control_period}) must be >= physics_dt "
-            f"({i.physics_dt}).",
+            f"integration.control_period ({i.control_period}) must be >= physics_dt ({i.physics_dt}).",
         )
         ratio = i.control_period / i.physics_dt
         need(
             abs(ratio - round(ratio)) < 1e-6,
-            f"integration.control_period ({i.control_period}) must be a whole multiple of "
-            f"physics_dt ({i.physics_dt}).",
+            f"integration.control_period ({i.control_period}) must be a whole multiple of physics_dt ({i.physics_dt}).",
         )
         need(
             0 < i.pitch_max < math.pi / 2,
@@ -266,13 +263,19 @@ class ScenarioConfig:
             self.disturbance.validate(self.dim)
         except ValueError as err:
             need(False, str(err))
-        need(not s.obstacle_memory or s.second_obstacle,
-             "sensing.obstacle_memory reports the known obstacles in the second obstacle's block; set "
-             "sensing.second_obstacle=true as well.")  # fmt: skip
-        need(not (s.obstacle_memory and self.disturbance.sensors_on),
-             "sensing.obstacle_memory cannot be combined with disturbance.sensors (the memory holds the true "
-             "positions of what was detected); turn one of them off.")  # fmt: skip
-        need(not (self.disturbance.sensors_on and s.event_flags == EventFlags.latched),
-             "disturbance.sensors cannot be combined with sensing.event_flags=latched (the latched flags would "
-             "mix the sonar's reports with the truth); use event_flags=memoryless.")  # fmt: skip
+        need(
+            not s.obstacle_memory or s.second_obstacle,
+            "sensing.obstacle_memory reports the known obstacles in the second obstacle's block; set "
+            "sensing.second_obstacle=true as well.",
+        )
+        need(
+            not (s.obstacle_memory and self.disturbance.sensors_on),
+            "sensing.obstacle_memory cannot be combined with disturbance.sensors (the memory holds the true "
+            "positions of what was detected); turn one of them off.",
+        )
+        need(
+            not (self.disturbance.sensors_on and s.event_flags == EventFlags.latched),
+            "disturbance.sensors cannot be combined with sensing.event_flags=latched (the latched flags would "
+            "mix the sonar's reports with the truth); use event_flags=memoryless.",
+        )
         return self

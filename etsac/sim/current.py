@@ -29,8 +29,15 @@ def uniform_current(speed: torch.Tensor, direction: torch.Tensor, vertical: torc
     return torch.stack(columns, dim=-1)
 
 
-def field_current(x: torch.Tensor, y: torch.Tensor, kind: CurrentField, shear_rate: torch.Tensor,
-                  circulation: torch.Tensor, core_radius: float, area_max: tuple[float, ...]) -> tuple[torch.Tensor, torch.Tensor]:  # fmt: skip
+def field_current(
+    x: torch.Tensor,
+    y: torch.Tensor,
+    kind: CurrentField,
+    shear_rate: torch.Tensor,
+    circulation: torch.Tensor,
+    core_radius: float,
+    area_max: tuple[float, ...],
+) -> tuple[torch.Tensor, torch.Tensor]:
     """The spatial part (horizontal) at positions x, y (M,) m: (V_x, V_y), each (M,) m/s.
 
     Shear: V_x = shear_rate * (y - y_max / 2). Vortex (Lamb-Oseen, centred in the area): the
@@ -44,8 +51,7 @@ def field_current(x: torch.Tensor, y: torch.Tensor, kind: CurrentField, shear_ra
     # Gamma / (2 pi r^2) (1 - exp(-r^2 / r_c^2)) times (-dy, dx); its limit at r = 0 is Gamma / (2 pi r_c^2).
     small = r2 < 1e-12
     safe = torch.where(small, torch.ones_like(r2), r2)
-    factor = torch.where(small, torch.full_like(r2, 1.0 / core_radius**2),
-                         -torch.expm1(-safe / core_radius**2) / safe)  # fmt: skip
+    factor = torch.where(small, torch.full_like(r2, 1.0 / core_radius**2), -torch.expm1(-safe / core_radius**2) / safe)
     factor = factor * circulation / (2.0 * math.pi)
     return -dy * factor, dx * factor
 
@@ -66,8 +72,9 @@ def uniform_speed_bound(cfg: DisturbanceConfig, dim: int) -> float:
     return math.hypot(horizontal, vertical)
 
 
-def drift_bound(cfg: DisturbanceConfig, dim: int, area_max: tuple[float, ...], period: float,
-                still_travel: float) -> float:  # fmt: skip
+def drift_bound(
+    cfg: DisturbanceConfig, dim: int, area_max: tuple[float, ...], period: float, still_travel: float
+) -> float:
     """The largest displacement the current adds in one control period, m (``integrators.current_drift``).
 
     Args:

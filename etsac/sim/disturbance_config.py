@@ -17,7 +17,6 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import List, Tuple
 
 from etsac.finite import non_finite
 
@@ -44,15 +43,15 @@ class CurrentConfig:
     ``velocity``): without one ``validate`` refuses them. ``field`` adds a spatial part.
     """
 
-    velocity: List[float] = field(default_factory=list)
-    speed: Tuple[float, float] = (0.0, 0.0)  # m/s, drawn per episode
-    direction: Tuple[float, float] = (-math.pi, math.pi)  # rad, drawn per episode
+    velocity: list[float] = field(default_factory=list)
+    speed: tuple[float, float] = (0.0, 0.0)  # m/s, drawn per episode
+    direction: tuple[float, float] = (-math.pi, math.pi)  # rad, drawn per episode
     gauss_markov_time: float = 0.0  # s, correlation time T of the variation; 0: constant in time
     speed_std: float = 0.0  # m/s
     direction_std: float = 0.0  # rad
     field: CurrentField = CurrentField.none
-    shear_rate: Tuple[float, float] = (0.0, 0.0)  # 1/s, drawn per episode
-    vortex_circulation: Tuple[float, float] = (0.0, 0.0)  # m^2/s (positive: counter-clockwise), per episode
+    shear_rate: tuple[float, float] = (0.0, 0.0)  # 1/s, drawn per episode
+    vortex_circulation: tuple[float, float] = (0.0, 0.0)  # m^2/s (positive: counter-clockwise), per episode
     vortex_core_radius: float = 10.0  # m
 
 
@@ -68,11 +67,11 @@ class ForceConfig:
     [d_u, d_v, d_w, d_q, d_r] in 3D, N (u, v, w) and N*m (q, r); empty: none.
     """
 
-    amplitude: List[float] = field(default_factory=list)
-    amplitude_scale: Tuple[float, float] = (1.0, 1.0)
-    frequency: Tuple[float, float] = (0.05, 0.5)  # rad/s
+    amplitude: list[float] = field(default_factory=list)
+    amplitude_scale: tuple[float, float] = (1.0, 1.0)
+    frequency: tuple[float, float] = (0.05, 0.5)  # rad/s
     sinusoids: int = 2
-    noise_std: List[float] = field(default_factory=list)
+    noise_std: list[float] = field(default_factory=list)
     noise_time: float = 5.0  # s
 
 
@@ -89,14 +88,14 @@ class ActuatorConfig:
     2D, [tau_u, tau_q, tau_r] in 3D. The reward's action terms use the commanded action.
     """
 
-    delay_steps: Tuple[int, int] = (0, 0)  # control periods, drawn per episode
+    delay_steps: tuple[int, int] = (0, 0)  # control periods, drawn per episode
     stuck_input: int = -1  # index of an input held at stuck_value; -1: none
     stuck_value: float = 0.0  # normalised action in [-1, 1]
     stuck_probability: float = 0.0  # per episode: one random input stuck at a random value
-    effectiveness: List[float] = field(default_factory=list)  # per input, in [0, 1]; empty: all 1
-    weak_input: Tuple[float, float] = (1.0, 1.0)  # factor of one random input per episode
-    tau_max_scale: Tuple[float, float] = (1.0, 1.0)  # factor on tau_max, per episode, in (0, 1]
-    lag_time: Tuple[float, float] = (0.0, 0.0)  # s, per episode; 0: no lag
+    effectiveness: list[float] = field(default_factory=list)  # per input, in [0, 1]; empty: all 1
+    weak_input: tuple[float, float] = (1.0, 1.0)  # factor of one random input per episode
+    tau_max_scale: tuple[float, float] = (1.0, 1.0)  # factor on tau_max, per episode, in (0, 1]
+    lag_time: tuple[float, float] = (0.0, 0.0)  # s, per episode; 0: no lag
 
 
 @dataclass
@@ -118,16 +117,23 @@ class SensorConfig:
     [low, high] drawn per episode and vehicle (``low == high`` fixes it).
     """
 
-    range_noise_std: Tuple[float, float] = (0.0, 0.0)  # m, drawn per episode
-    bearing_noise_std: Tuple[float, float] = (0.0, 0.0)  # rad, per episode
-    miss_probability: Tuple[float, float] = (0.0, 0.0)  # per step; the probability drawn per episode
-    false_probability: Tuple[float, float] = (0.0, 0.0)  # per step; per episode
-    range_scale: Tuple[float, float] = (1.0, 1.0)  # factor on rho_max, per episode, in (0, 1]
-    position_noise_std: Tuple[float, float] = (0.0, 0.0)  # m, per axis, per episode
-    heading_noise_std: Tuple[float, float] = (0.0, 0.0)  # rad, per episode
+    range_noise_std: tuple[float, float] = (0.0, 0.0)  # m, drawn per episode
+    bearing_noise_std: tuple[float, float] = (0.0, 0.0)  # rad, per episode
+    miss_probability: tuple[float, float] = (0.0, 0.0)  # per step; the probability drawn per episode
+    false_probability: tuple[float, float] = (0.0, 0.0)  # per step; per episode
+    range_scale: tuple[float, float] = (1.0, 1.0)  # factor on rho_max, per episode, in (0, 1]
+    position_noise_std: tuple[float, float] = (0.0, 0.0)  # m, per axis, per episode
+    heading_noise_std: tuple[float, float] = (0.0, 0.0)  # rad, per episode
 
-    MAGNITUDES = ("range_noise_std", "bearing_noise_std", "miss_probability", "false_probability", "range_scale",
-                  "position_noise_std", "heading_noise_std")  # fmt: skip
+    MAGNITUDES = (
+        "range_noise_std",
+        "bearing_noise_std",
+        "miss_probability",
+        "false_probability",
+        "range_scale",
+        "position_noise_std",
+        "heading_noise_std",
+    )
     """The per-episode magnitudes, in the order of their draws (``etsac.sim.sensors.magnitudes``)."""
 
     def on(self, name: str) -> bool:
@@ -196,10 +202,14 @@ class DisturbanceConfig:
     def actuator_on(self) -> bool:
         a = self.actuator
         return (
-            a.delay_steps[1] > 0 or a.stuck_input >= 0 or a.stuck_probability > 0
-            or any(e != 1 for e in a.effectiveness) or tuple(a.weak_input) != (1.0, 1.0)
-            or tuple(a.tau_max_scale) != (1.0, 1.0) or a.lag_time[1] > 0
-        )  # fmt: skip
+            a.delay_steps[1] > 0
+            or a.stuck_input >= 0
+            or a.stuck_probability > 0
+            or any(e != 1 for e in a.effectiveness)
+            or tuple(a.weak_input) != (1.0, 1.0)
+            or tuple(a.tau_max_scale) != (1.0, 1.0)
+            or a.lag_time[1] > 0
+        )
 
     @property
     def sensors_on(self) -> bool:
@@ -243,8 +253,10 @@ class DisturbanceConfig:
                 raise ValueError(f"disturbance.{message}")
 
         def pair(section: str, name: str, value, low: float = 0.0, high: float = math.inf) -> None:
-            need(len(value) == 2 and low <= value[0] <= value[1] <= high,
-                 f"{section}.{name} must be [low, high] with {low:g} <= low <= high <= {high:g}, got {list(value)}.")  # fmt: skip
+            need(
+                len(value) == 2 and low <= value[0] <= value[1] <= high,
+                f"{section}.{name} must be [low, high] with {low:g} <= low <= high <= {high:g}, got {list(value)}.",
+            )
 
         bad = non_finite(self)  # every float setting and list element: NaN and +-inf are refused
         if bad is not None:
@@ -252,31 +264,43 @@ class DisturbanceConfig:
         c, f, a = self.current, self.force, self.actuator
         if not isinstance(c.field, CurrentField):
             options = ", ".join(m.value for m in CurrentField)
-            need(c.field in {m.value for m in CurrentField}, f"current.field must be one of {options}, got {c.field!r}.")
+            need(
+                c.field in {m.value for m in CurrentField}, f"current.field must be one of {options}, got {c.field!r}."
+            )
             c.field = CurrentField(c.field)
-        need(len(c.velocity) in (0, dim), f"current.velocity must have {dim} entries (earth frame, m/s) or none, "
-             f"got {list(c.velocity)}.")  # fmt: skip
+        need(
+            len(c.velocity) in (0, dim),
+            f"current.velocity must have {dim} entries (earth frame, m/s) or none, got {list(c.velocity)}.",
+        )
         pair("current", "speed", c.speed)
-        need(len(c.direction) == 2 and c.direction[0] <= c.direction[1],
-             f"current.direction must be [low, high] rad with low <= high, got {list(c.direction)}.")  # fmt: skip
+        need(
+            len(c.direction) == 2 and c.direction[0] <= c.direction[1],
+            f"current.direction must be [low, high] rad with low <= high, got {list(c.direction)}.",
+        )
         for name in ("gauss_markov_time", "speed_std", "direction_std"):
             need(getattr(c, name) >= 0, f"current.{name} must be non-negative, got {getattr(c, name)}.")
         varying = [name for name in ("gauss_markov_time", "speed_std", "direction_std") if getattr(c, name) > 0]
         fields = " and ".join(f"current.{name}" for name in varying)
-        need(not varying or self.horizontal_current_on,
-             f"{fields} {'act' if len(varying) > 1 else 'acts'} only on the horizontal uniform current (its speed and "
-             f"direction vary in time), which is zero here (current.speed is [0, 0] and current.velocity has no "
-             f"horizontal part); "
-             f"give it a speed (current.speed or current.velocity) or set {fields} to 0.")  # fmt: skip
+        need(
+            not varying or self.horizontal_current_on,
+            f"{fields} {'act' if len(varying) > 1 else 'acts'} only on the horizontal uniform current (its speed and "
+            f"direction vary in time), which is zero here (current.speed is [0, 0] and current.velocity has no "
+            f"horizontal part); "
+            f"give it a speed (current.speed or current.velocity) or set {fields} to 0.",
+        )
         need(c.shear_rate[0] <= c.shear_rate[1], f"current.shear_rate must be [low, high], got {list(c.shear_rate)}.")
-        need(c.vortex_circulation[0] <= c.vortex_circulation[1],
-             f"current.vortex_circulation must be [low, high], got {list(c.vortex_circulation)}.")  # fmt: skip
+        need(
+            c.vortex_circulation[0] <= c.vortex_circulation[1],
+            f"current.vortex_circulation must be [low, high], got {list(c.vortex_circulation)}.",
+        )
         need(c.vortex_core_radius > 0, f"current.vortex_core_radius must be positive, got {c.vortex_core_radius}.")
         dofs = 5 if dim == 3 else 3
         for name in ("amplitude", "noise_std"):
             values = list(getattr(f, name))
-            need(len(values) in (0, dofs), f"force.{name} must have {dofs} entries (one per degree of freedom of "
-                 f"Eq. (3)) or none, got {values}.")  # fmt: skip
+            need(
+                len(values) in (0, dofs),
+                f"force.{name} must have {dofs} entries (one per degree of freedom of Eq. (3)) or none, got {values}.",
+            )
             need(all(v >= 0 for v in values), f"force.{name} must be non-negative, got {values}.")
         pair("force", "amplitude_scale", f.amplitude_scale)
         pair("force", "frequency", f.frequency)
@@ -284,29 +308,45 @@ class DisturbanceConfig:
         need(f.noise_time > 0, f"force.noise_time must be positive, got {f.noise_time}.")
         inputs = 3 if dim == 3 else 2
         delay = a.delay_steps
-        need(len(delay) == 2 and all(isinstance(k, int) and not isinstance(k, bool) for k in delay)
-             and 0 <= delay[0] <= delay[1],
-             f"actuator.delay_steps must be [low, high] whole numbers of control periods with 0 <= low <= high, "
-             f"got {list(delay)}.")  # fmt: skip
-        need(-1 <= a.stuck_input < inputs, f"actuator.stuck_input must be -1 (none) or an input index 0..{inputs - 1}, "
-             f"got {a.stuck_input}.")  # fmt: skip
-        need(-1 <= a.stuck_value <= 1, f"actuator.stuck_value must be a normalised action in [-1, 1], got {a.stuck_value}.")
+        need(
+            len(delay) == 2
+            and all(isinstance(k, int) and not isinstance(k, bool) for k in delay)
+            and 0 <= delay[0] <= delay[1],
+            f"actuator.delay_steps must be [low, high] whole numbers of control periods with 0 <= low <= high, "
+            f"got {list(delay)}.",
+        )
+        need(
+            -1 <= a.stuck_input < inputs,
+            f"actuator.stuck_input must be -1 (none) or an input index 0..{inputs - 1}, got {a.stuck_input}.",
+        )
+        need(
+            -1 <= a.stuck_value <= 1,
+            f"actuator.stuck_value must be a normalised action in [-1, 1], got {a.stuck_value}.",
+        )
         need(0 <= a.stuck_probability <= 1, f"actuator.stuck_probability must be in [0, 1], got {a.stuck_probability}.")
         values = list(a.effectiveness)
-        need(len(values) in (0, inputs), f"actuator.effectiveness must have {inputs} entries (one per input) or none, "
-             f"got {values}.")  # fmt: skip
+        need(
+            len(values) in (0, inputs),
+            f"actuator.effectiveness must have {inputs} entries (one per input) or none, got {values}.",
+        )
         need(all(0 <= v <= 1 for v in values), f"actuator.effectiveness must lie in [0, 1], got {values}.")
         pair("actuator", "weak_input", a.weak_input, 0.0, 1.0)
-        need(len(a.tau_max_scale) == 2 and 0 < a.tau_max_scale[0] <= a.tau_max_scale[1] <= 1,
-             f"actuator.tau_max_scale must be [low, high] with 0 < low <= high <= 1, got {list(a.tau_max_scale)}.")  # fmt: skip
+        need(
+            len(a.tau_max_scale) == 2 and 0 < a.tau_max_scale[0] <= a.tau_max_scale[1] <= 1,
+            f"actuator.tau_max_scale must be [low, high] with 0 < low <= high <= 1, got {list(a.tau_max_scale)}.",
+        )
         pair("actuator", "lag_time", a.lag_time)
         s = self.sensors
         for name in ("range_noise_std", "bearing_noise_std", "position_noise_std", "heading_noise_std"):
             pair("sensors", name, getattr(s, name))
         for name in ("miss_probability", "false_probability"):
             pair("sensors", name, getattr(s, name), 0.0, 1.0)
-        need(len(s.range_scale) == 2 and 0 < s.range_scale[0] <= s.range_scale[1] <= 1,
-             f"sensors.range_scale must be [low, high] with 0 < low <= high <= 1 (a factor on rho_max), "
-             f"got {list(s.range_scale)}.")  # fmt: skip
-        need(self.obstacles.turn_rate_std >= 0,
-             f"obstacles.turn_rate_std must be non-negative, got {self.obstacles.turn_rate_std}.")  # fmt: skip
+        need(
+            len(s.range_scale) == 2 and 0 < s.range_scale[0] <= s.range_scale[1] <= 1,
+            f"sensors.range_scale must be [low, high] with 0 < low <= high <= 1 (a factor on rho_max), "
+            f"got {list(s.range_scale)}.",
+        )
+        need(
+            self.obstacles.turn_rate_std >= 0,
+            f"obstacles.turn_rate_std must be non-negative, got {self.obstacles.turn_rate_std}.",
+        )

@@ -13,8 +13,15 @@ import functools
 import torch
 
 
-def disturbance_force(time_s: torch.Tensor, amplitude: torch.Tensor, scale: torch.Tensor, frequency: torch.Tensor,
-                      phase: torch.Tensor, noise: torch.Tensor, noise_std: torch.Tensor) -> torch.Tensor:  # fmt: skip
+def disturbance_force(
+    time_s: torch.Tensor,
+    amplitude: torch.Tensor,
+    scale: torch.Tensor,
+    frequency: torch.Tensor,
+    phase: torch.Tensor,
+    noise: torch.Tensor,
+    noise_std: torch.Tensor,
+) -> torch.Tensor:
     """d at time ``time_s`` (M,) s: (M, D) in N (u, v, w) and N*m (q, r).
 
     Args:

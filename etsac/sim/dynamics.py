@@ -82,8 +82,13 @@ def _plus(x: torch.Tensor, f: torch.Tensor | None) -> torch.Tensor:
     return x if f is None else x + f
 
 
-def derivatives_of(eta: torch.Tensor, nu: torch.Tensor, generalised: tuple, params: VehicleParams | None = None,
-                   current: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:  # fmt: skip
+def derivatives_of(
+    eta: torch.Tensor,
+    nu: torch.Tensor,
+    generalised: tuple,
+    params: VehicleParams | None = None,
+    current: torch.Tensor | None = None,
+) -> tuple[torch.Tensor, torch.Tensor]:
     """``derivatives`` with the generalised forces already formed: ``eta``, ``nu`` (N, 5|3) and
     ``current`` as there, ``generalised`` the 5|3 (N,) columns of ``forcing(tau, force)``, N and N*m."""
     p = TABLE2 if params is None else params

@@ -19,17 +19,25 @@ Terminated (A = [1, 0] or [1, 1]) and truncated (A = [0, 1], the step limit) are
 from __future__ import annotations
 
 import dataclasses
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 
 from etsac.sim import rng
 from etsac.sim.actuators import delay_line, faulty_input, lagged
-from etsac.sim.conditions import CURRENT_COLUMNS, DISTURBANCE_SALT, FORCE_COLUMNS, TURN_COLUMNS, Conditions
-from etsac.sim.conditions import draw_conditions, gauss_markov, step_normals
+from etsac.sim.conditions import (
+    CURRENT_COLUMNS,
+    DISTURBANCE_SALT,
+    FORCE_COLUMNS,
+    TURN_COLUMNS,
+    Conditions,
+    draw_conditions,
+    gauss_markov,
+    step_normals,
+)
+from etsac.sim.config import EventFlags, ScenarioConfig
 from etsac.sim.current import SPEED_DEVIATION_CLIP, field_current, uniform_current
 from etsac.sim.disturbance_forces import disturbance_force
-from etsac.sim.config import EventFlags, ScenarioConfig
 from etsac.sim.generator import sample_scenes
 from etsac.sim.geometry import Attitude, detected_static_slots, nearest_obstacle, nearest_wall, relative_geometry
 from etsac.sim.integrators import integrate, velocity_limits
@@ -42,21 +50,38 @@ from etsac.sim.sensors import SENSOR_SALT, SensedPose, SensedView, sensed_view
 from etsac.sim.sensors import errors as sensor_errors
 from etsac.sim.sensors import magnitudes as sensor_magnitudes
 from etsac.sim.state import (
-    MEMORY_RHO_BAR_MAX, assemble_state, boundary_terms, detection_flag, event_flags, obstacle_terms,
-    obstacle_velocity_terms, second_obstacle_terms, target_distance_scale,
+    MEMORY_RHO_BAR_MAX,
+    assemble_state,
+    boundary_terms,
+    detection_flag,
+    event_flags,
+    obstacle_terms,
+    obstacle_velocity_terms,
+    second_obstacle_terms,
+    target_distance_scale,
 )
 from etsac.sim.state_names import scenario_state_names
 from etsac.sim.tensors import assign_rows, packed
 from etsac.sim.terminal import Outcome, left_area, terminal_flags
-
 
 # Tensors every saved environment state must hold (older checkpoints have them all).
 _SAVED_TENSORS = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
 # The tensor attributes with one row per vehicle (every other tensor attribute is a constant of the
 # scenario): what ``state_dict(vehicles=...)`` slices and ``load_vehicle_states`` joins.
 _PER_VEHICLE_TENSORS = (
-    "_keys", "episode", "step_count", "_latched", "_known", "_return", "_rho_target", "eta", "nu", "state",
-    "_disturbance_keys", "_sensor_keys", "_sensor_magnitudes",
+    "_keys",
+    "episode",
+    "step_count",
+    "_latched",
+    "_known",
+    "_return",
+    "_rho_target",
+    "eta",
+    "nu",
+    "state",
+    "_disturbance_keys",
+    "_sensor_keys",
+    "_sensor_magnitudes",
 )
 
 
@@ -88,7 +113,13 @@ class AUVEnv:
     """
 
     def __init__(
-        self, cfg: ScenarioConfig, num_envs: int, device="cpu", seed: int = 0, dtype=torch.float32, compile: bool = False,
+        self,
+        cfg: ScenarioConfig,
+        num_envs: int,
+        device="cpu",
+        seed: int = 0,
+        dtype=torch.float32,
+        compile: bool = False,
         seeds: Sequence[int] | None = None,
     ):
         if isinstance(num_envs, bool) or not isinstance(num_envs, int) or num_envs < 1:
@@ -114,7 +145,9 @@ class AUVEnv:
             self.vehicle_seeds = seed + torch.arange(num_envs, device=self.device, dtype=torch.int64)
         else:
             if len(seeds) != num_envs or any(isinstance(v, bool) or int(v) != v or v < 0 for v in seeds):
-                raise ValueError(f"seeds must be {num_envs} non-negative integers (one per vehicle), got {list(seeds)!r}.")
+                raise ValueError(
+                    f"seeds must be {num_envs} non-negative integers (one per vehicle), got {list(seeds)!r}."
+                )
             self.vehicle_seeds = torch.tensor([int(v) for v in seeds], device=self.device, dtype=torch.int64)
         self._keys = rng.stream_keys(self.vehicle_seeds)
         self.episode = torch.full((num_envs,), -1, dtype=torch.int64, device=self.device)
@@ -138,8 +171,11 @@ class AUVEnv:
         # turned velocities feed every obstacle slot's geometry, and recomputing them there made the
         # compiled dynamic3d step much slower (docs/performance.md), so then chains of more than 8
         # operations are stored; without turning that slows the step, so not there.
-        self._advance = (torch.compile(self._advance_vehicles, dynamic=False, options=compile_options(cfg)) if compile
-                         else self._advance_vehicles)  # fmt: skip
+        self._advance = (
+            torch.compile(self._advance_vehicles, dynamic=False, options=compile_options(cfg))
+            if compile
+            else self._advance_vehicles
+        )
         # Beyond the paper (etsac/sim/disturbance_config.py): off, none of this exists and the step
         # is the paper's. On, each vehicle's conditions are drawn at its episode start.
         disturbance = cfg.disturbance
@@ -152,8 +188,9 @@ class AUVEnv:
             # start, ``_renew_episode_keys``) and the step's hash, looked up in a table.
             self._step_hashes = rng.step_hashes(cfg.max_steps + 1, self.device)
             self._disturbance_keys = rng.salted_keys(self._keys, DISTURBANCE_SALT)
-            self.conditions = draw_conditions(disturbance, self.dim, self._disturbance_keys,
-                                              torch.zeros_like(self.episode), dtype)  # fmt: skip
+            self.conditions = draw_conditions(
+                disturbance, self.dim, self._disturbance_keys, torch.zeros_like(self.episode), dtype
+            )
             dofs = 5 if self.dim == 3 else 3
             force = disturbance.force
             self._force_amplitude = torch.tensor(list(force.amplitude) or [0.0] * dofs, dtype=dtype, device=self.device)
@@ -163,8 +200,14 @@ class AUVEnv:
             self._sensor_keys = rng.salted_keys(self._keys, SENSOR_SALT)
             self._sensor_magnitudes = sensor_magnitudes(disturbance.sensors, self._sensor_keys, self.episode, dtype)
         self._renew_episode_keys(None)
-        self._next = NextEpisodes(cfg, self._keys, self._first_observation, dtype, batch=max(1, num_envs // 8),
-                                  episode_draws=self._episode_draws)  # fmt: skip
+        self._next = NextEpisodes(
+            cfg,
+            self._keys,
+            self._first_observation,
+            dtype,
+            batch=max(1, num_envs // 8),
+            episode_draws=self._episode_draws,
+        )
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -233,15 +276,18 @@ class AUVEnv:
         ``conditions`` (its current, forces, actuator faults) and ``sensor_magnitudes`` (M, 7), where on."""
         draws = {}
         if self.conditions is not None:
-            draws["conditions"] = draw_conditions(self.cfg.disturbance, self.dim, self._disturbance_keys[ids], episode,
-                                                  self.dtype)  # fmt: skip
+            draws["conditions"] = draw_conditions(
+                self.cfg.disturbance, self.dim, self._disturbance_keys[ids], episode, self.dtype
+            )
         if self._sensor_keys is not None:
-            draws["sensor_magnitudes"] = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys[ids],
-                                                           episode, self.dtype)  # fmt: skip
+            draws["sensor_magnitudes"] = sensor_magnitudes(
+                self.cfg.disturbance.sensors, self._sensor_keys[ids], episode, self.dtype
+            )
         return draws
 
-    def _first_observation(self, ids: torch.Tensor, scene: Scene, episode: torch.Tensor,
-                           draws: dict) -> tuple[torch.Tensor, ...]:  # fmt: skip
+    def _first_observation(
+        self, ids: torch.Tensor, scene: Scene, episode: torch.Tensor, draws: dict
+    ) -> tuple[torch.Tensor, ...]:
         """First state (M, S) and event flags (M, 2) of vehicles ``ids`` placed at rest in ``scene``
         at the start of their episodes ``episode`` (M,), with that episode's ``_episode_draws``."""
         eta = scene.start_eta
@@ -266,8 +312,13 @@ class AUVEnv:
         self._latched[ids] = 0.0
         if self.cfg.sensing.obstacle_memory:  # what the first state's sonar detects
             self._known[ids] = detected_static_slots(
-                tuple(scene.start_eta[:, : self.dim].unbind(-1)), scene.obstacle_center, scene.obstacle_radius,
-                scene.obstacle_active, scene.obstacle_moving, self.cfg.sensing.rho_max)  # fmt: skip
+                tuple(scene.start_eta[:, : self.dim].unbind(-1)),
+                scene.obstacle_center,
+                scene.obstacle_radius,
+                scene.obstacle_active,
+                scene.obstacle_moving,
+                self.cfg.sensing.rho_max,
+            )
         self._return[ids] = 0.0
         self._rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
         if draws is None:
@@ -311,8 +362,17 @@ class AUVEnv:
         self.step_count += 1
         latched = self._latched if cfg.sensing.event_flags == EventFlags.latched else None
         known = self._known if cfg.sensing.obstacle_memory else None
-        self.eta, self.nu, obs = self._advance(self.eta, self.nu, action, scene, tuple(self._moving_slots),
-                                               self.step_count, latched, self._rho_target, known)  # fmt: skip
+        self.eta, self.nu, obs = self._advance(
+            self.eta,
+            self.nu,
+            action,
+            scene,
+            tuple(self._moving_slots),
+            self.step_count,
+            latched,
+            self._rho_target,
+            known,
+        )
         self._rho_target = obs["rho_target"]
         if known is not None:
             self._known = obs["known"]  # a new tensor: the auto-reset below rewrites its rows
@@ -354,8 +414,12 @@ class AUVEnv:
             if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step
                 velocity = turn(velocity, turning[:, j] * (disturbance.obstacles.turn_rate_std * dt**0.5))
             scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
-                scene.obstacle_center[:, k], velocity, scene.obstacle_radius[:, k], self._area, dt,
-            )  # fmt: skip
+                scene.obstacle_center[:, k],
+                velocity,
+                scene.obstacle_radius[:, k],
+                self._area,
+                dt,
+            )
         if self.conditions is None or not disturbance.actuator_on:
             tau = action * self._tau_max  # Eq. (25): a = tau; Algorithm 1, line 13: a scaled to +-tau_max
         else:
@@ -364,11 +428,30 @@ class AUVEnv:
             eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max)
         else:
             current, current_field, force = self._water(step_count, normals)
-            eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max,
-                                current=current, current_field=current_field, force=force)  # fmt: skip
+            eta, nu = integrate(
+                eta,
+                nu,
+                tau,
+                self.cfg.vehicle,
+                self.cfg.integration,
+                self._nu_max,
+                current=current,
+                current_field=current_field,
+                force=force,
+            )
         error = self._sensor_error(None, self.episode, step_count)  # imperfect sonar and navigation, or None
-        obs = observe(self.cfg, eta, nu, scene, step_count, action, latched=latched, previous_rho_target=rho_target,
-                      sensor_error=error, known=known)  # fmt: skip
+        obs = observe(
+            self.cfg,
+            eta,
+            nu,
+            scene,
+            step_count,
+            action,
+            latched=latched,
+            previous_rho_target=rho_target,
+            sensor_error=error,
+            known=known,
+        )
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
         obs["state"] = obs["state"].contiguous()
@@ -396,8 +479,15 @@ class AUVEnv:
         if not parts:
             return {}
         pairs = tuple(sorted({column // 2 for columns in parts.values() for column in columns}))
-        normals = step_normals(self._disturbance_keys, self.episode, step_count, pairs, self.dtype,
-                               self._episode_keys["disturbance"], self._step_hashes[step_count])  # fmt: skip
+        normals = step_normals(
+            self._disturbance_keys,
+            self.episode,
+            step_count,
+            pairs,
+            self.dtype,
+            self._episode_keys["disturbance"],
+            self._step_hashes[step_count],
+        )
         row = {2 * p + j: 2 * i + j for i, p in enumerate(pairs) for j in range(2)}  # draw column -> normals column
         out = {}
         for name, columns in parts.items():
@@ -408,8 +498,9 @@ class AUVEnv:
                 out[name] = normals[:, [row[c] for c in columns]]
         return out
 
-    def _sensor_error(self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor,
-                      size: torch.Tensor | None = None) -> dict | None:  # fmt: skip
+    def _sensor_error(
+        self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor, size: torch.Tensor | None = None
+    ) -> dict | None:
         """The sensor errors (``etsac.sim.sensors.errors``) of vehicles ``ids`` (``None``: all) at
         ``step`` (M,) of ``episode`` (M,), or ``None`` when ``disturbance.sensors`` is off; ``size``:
         that episode's magnitudes (M, 7) where known."""
@@ -421,8 +512,18 @@ class AUVEnv:
         else:  # a first state, possibly of an episode drawn ahead (etsac.sim.prefetch)
             keys, episode_key = self._sensor_keys[ids], None
             size = sensor_magnitudes(errors, keys, episode, self.dtype) if size is None else size
-        return sensor_errors(errors, self.dim, self.cfg.sensing.second_obstacle, keys, episode, step, size, self.dtype,
-                             episode_key, self._step_hashes[step])  # fmt: skip
+        return sensor_errors(
+            errors,
+            self.dim,
+            self.cfg.sensing.second_obstacle,
+            keys,
+            episode,
+            step,
+            size,
+            self.dtype,
+            episode_key,
+            self._step_hashes[step],
+        )
 
     def _actuate(self, action: torch.Tensor) -> torch.Tensor:
         """The force and torques (N, A) the actuators deliver for the commanded ``action`` (N, A)."""
@@ -446,29 +547,58 @@ class AUVEnv:
             deviation = c.current_speed_dev
             if disturbance.current_varies:  # first-order Gauss-Markov speed and direction
                 normal = normals["current"]
-                c.current_speed_dev.copy_(gauss_markov(c.current_speed_dev, current_cfg.speed_std,
-                                                       current_cfg.gauss_markov_time, dt, normal[:, 0]))  # fmt: skip
-                c.current_direction_dev.copy_(gauss_markov(c.current_direction_dev, current_cfg.direction_std,
-                                                           current_cfg.gauss_markov_time, dt, normal[:, 1]))  # fmt: skip
+                c.current_speed_dev.copy_(
+                    gauss_markov(
+                        c.current_speed_dev, current_cfg.speed_std, current_cfg.gauss_markov_time, dt, normal[:, 0]
+                    )
+                )
+                c.current_direction_dev.copy_(
+                    gauss_markov(
+                        c.current_direction_dev,
+                        current_cfg.direction_std,
+                        current_cfg.gauss_markov_time,
+                        dt,
+                        normal[:, 1],
+                    )
+                )
                 # The speed's deviation acts clipped (the process itself is not), so the current stays bounded
                 # (etsac.sim.current.uniform_speed_bound, state_bounds).
                 bound = SPEED_DEVIATION_CLIP * current_cfg.speed_std
                 deviation = c.current_speed_dev.clamp(-bound, bound)
             speed = (c.current_speed + deviation).clamp(min=0.0)
-            current = uniform_current(speed, c.current_direction + c.current_direction_dev,
-                                      c.current_vertical if self.dim == 3 else None)  # fmt: skip
+            current = uniform_current(
+                speed, c.current_direction + c.current_direction_dev, c.current_vertical if self.dim == 3 else None
+            )
             if disturbance.current_field_on:
+
                 def current_field(x, y):
-                    return field_current(x, y, current_cfg.field, c.shear_rate, c.vortex_circulation,
-                                         current_cfg.vortex_core_radius, self.cfg.area_max)  # fmt: skip
+                    return field_current(
+                        x,
+                        y,
+                        current_cfg.field,
+                        c.shear_rate,
+                        c.vortex_circulation,
+                        current_cfg.vortex_core_radius,
+                        self.cfg.area_max,
+                    )
+
         if disturbance.force_on:
             force_cfg = disturbance.force
             if any(s > 0 for s in force_cfg.noise_std):
                 normal = normals["force"]
-                c.force_noise.copy_(gauss_markov(c.force_noise, self._force_noise_std, force_cfg.noise_time, dt, normal))
+                c.force_noise.copy_(
+                    gauss_markov(c.force_noise, self._force_noise_std, force_cfg.noise_time, dt, normal)
+                )
             start = (step_count - 1).to(self.dtype) * dt  # d is evaluated at the period's start and held
-            force = disturbance_force(start, self._force_amplitude, c.force_scale, c.force_frequency, c.force_phase,
-                                      c.force_noise, self._force_noise_std)  # fmt: skip
+            force = disturbance_force(
+                start,
+                self._force_amplitude,
+                c.force_scale,
+                c.force_frequency,
+                c.force_phase,
+                c.force_noise,
+                self._force_noise_std,
+            )
         return current, current_field, force
 
     # ------------------------------------------------------------- save / load
@@ -498,8 +628,10 @@ class AUVEnv:
             chosen = self.vehicle_seeds[rows]
             count = chosen.numel()
             if count == 0 or not torch.equal(chosen, chosen[0] + torch.arange(count, device=self.device)):
-                raise ValueError(f"state_dict(vehicles=...) needs a non-empty slice of vehicles with consecutive seeds, "
-                                 f"got seeds {chosen.tolist()}.")
+                raise ValueError(
+                    f"state_dict(vehicles=...) needs a non-empty slice of vehicles with consecutive seeds, "
+                    f"got seeds {chosen.tolist()}."
+                )
             seed = int(chosen[0])
 
         def saved(name: str, value: torch.Tensor) -> torch.Tensor:
@@ -513,9 +645,14 @@ class AUVEnv:
             "scenario": self.cfg.name,
             "num_envs": count,
             "seed": seed,
-            "tensors": {name: saved(name, value) for name, value in vars(self).items()
-                        if isinstance(value, torch.Tensor) and name != "vehicle_seeds"},
-            "scene": {f.name: getattr(self.scene, f.name)[rows].detach().cpu().clone() for f in dataclasses.fields(Scene)},
+            "tensors": {
+                name: saved(name, value)
+                for name, value in vars(self).items()
+                if isinstance(value, torch.Tensor) and name != "vehicle_seeds"
+            },
+            "scene": {
+                f.name: getattr(self.scene, f.name)[rows].detach().cpu().clone() for f in dataclasses.fields(Scene)
+            },
             "plain": {"_moving_slots": list(self._moving_slots)},
             **({"conditions": conditions} if conditions is not None else {}),
         }
@@ -527,13 +664,22 @@ class AUVEnv:
         for saved in states:
             expected = self.vehicle_seeds[start : start + saved["num_envs"]]
             if saved["scenario"] != self.cfg.name or not torch.equal(
-                    expected.cpu(), saved["seed"] + torch.arange(saved["num_envs"])):
-                raise ValueError(f"the saved environment (scenario {saved['scenario']}, seed {saved['seed']}, "
-                                 f"{saved['num_envs']} vehicles) is not vehicles {start}.. of this one.")
+                expected.cpu(), saved["seed"] + torch.arange(saved["num_envs"])
+            ):
+                raise ValueError(
+                    f"the saved environment (scenario {saved['scenario']}, seed {saved['seed']}, "
+                    f"{saved['num_envs']} vehicles) is not vehicles {start}.. of this one."
+                )
             start += saved["num_envs"]
             if joined is None:
-                joined = {"scenario": saved["scenario"], "num_envs": 0, "seed": self.seed, "tensors": {},
-                          "scene": {}, "plain": {"_moving_slots": []}}
+                joined = {
+                    "scenario": saved["scenario"],
+                    "num_envs": 0,
+                    "seed": self.seed,
+                    "tensors": {},
+                    "scene": {},
+                    "plain": {"_moving_slots": []},
+                }
                 if "conditions" in saved:
                     joined["conditions"] = {}
             joined["num_envs"] += saved["num_envs"]
@@ -565,7 +711,11 @@ class AUVEnv:
             kind = self.dtype if value.is_floating_point() else value.dtype
             return value.to(device=self.device, dtype=kind).clone()
 
-        own = ("_sensor_keys", "_sensor_magnitudes", "_step_hashes")  # follow this environment's config, not the saved one
+        own = (
+            "_sensor_keys",
+            "_sensor_magnitudes",
+            "_step_hashes",
+        )  # follow this environment's config, not the saved one
         for name, value in saved["tensors"].items():
             if name not in own:
                 setattr(self, name, placed(value))
@@ -573,17 +723,23 @@ class AUVEnv:
         self._moving_slots = list(saved.get("plain", {}).get("_moving_slots", self._moving_slots))
         if self.conditions is not None:
             if "conditions" not in saved:
-                raise ValueError("the saved environment has no disturbance conditions, but this scenario has disturbances on.")
+                raise ValueError(
+                    "the saved environment has no disturbance conditions, but this scenario has disturbances on."
+                )
             self.conditions = packed(Conditions(**{name: placed(value) for name, value in saved["conditions"].items()}))
         if self._sensor_keys is not None:  # a pure function of the keys and the episodes now running
-            self._sensor_magnitudes = sensor_magnitudes(self.cfg.disturbance.sensors, self._sensor_keys, self.episode,
-                                                        self.dtype)  # fmt: skip
+            self._sensor_magnitudes = sensor_magnitudes(
+                self.cfg.disturbance.sensors, self._sensor_keys, self.episode, self.dtype
+            )
         self._renew_episode_keys(None)  # the same
         return self.state
 
     def _check_action(self, action) -> None:
         if not isinstance(action, torch.Tensor):
-            raise TypeError(f"action must be a torch.Tensor of shape ({self.num_envs}, {self.action_dim}), got {type(action).__name__}.")
+            raise TypeError(
+                f"action must be a torch.Tensor of shape ({self.num_envs}, {self.action_dim}), "
+                f"got {type(action).__name__}."
+            )
         if action.shape != (self.num_envs, self.action_dim):
             raise ValueError(f"action must have shape ({self.num_envs}, {self.action_dim}), got {tuple(action.shape)}.")
         in_range = action.abs() <= 1.0 + 1e-6  # False for NaN as well
@@ -591,9 +747,7 @@ class AUVEnv:
             if not bool(torch.isfinite(action).all()):
                 raise ValueError("action contains NaN or inf; the policy or controller produced invalid values.")
             worst = action.flatten()[action.abs().flatten().argmax()]
-            raise ValueError(
-                f"action must lie in [-1, 1] (it is scaled to +-tau_max); got {float(worst):.8g}."
-            )
+            raise ValueError(f"action must lie in [-1, 1] (it is scaled to +-tau_max); got {float(worst):.8g}.")
 
 
 def observe(
@@ -639,10 +793,17 @@ def observe(
     position = pose[:dim]
     attitude = Attitude.of(pose[3] if dim == 3 else None, pose[-1])
     nearest = nearest_obstacle(
-        position, attitude, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active,
-        scene.obstacle_moving, sensing.rho_c, second=sensing.second_obstacle,
-        known=known, rho_max=sensing.rho_max,
-    )  # fmt: skip
+        position,
+        attitude,
+        scene.obstacle_center,
+        scene.obstacle_radius,
+        scene.obstacle_active,
+        scene.obstacle_moving,
+        sensing.rho_c,
+        second=sensing.second_obstacle,
+        known=known,
+        rho_max=sensing.rho_max,
+    )
     recalled = known | nearest.detected_static if memory else None  # (M, K) known after this step
     e_d, e_r = event_flags(nearest.surface, sensing)  # Eq. (16), (26)
     flags = torch.stack((e_d, e_r), dim=-1)
@@ -657,22 +818,30 @@ def observe(
         outcome = torch.zeros_like(step_count)
     else:
         flags_a, outcome = terminal_flags(
-            nearest.hit_static, nearest.hit_moving, left_area(position, cfg.area_max),
-            target.rho <= scene.target_radius, step_count >= cfg.max_steps, eta.dtype,
-        )  # fmt: skip
+            nearest.hit_static,
+            nearest.hit_moving,
+            left_area(position, cfg.area_max),
+            target.rho <= scene.target_radius,
+            step_count >= cfg.max_steps,
+            eta.dtype,
+        )
     # The state: what the vehicle knows. The truth, or with sensor errors the sensed view.
     if sensor_error is None:
-        seen = SensedView(SensedPose(eta, position, attitude), e_d, e_r, rho_bar_o, obstacle, e_d, target,
-                          rho_bar_b, nearest.second)  # fmt: skip
+        seen = SensedView(
+            SensedPose(eta, position, attitude), e_d, e_r, rho_bar_o, obstacle, e_d, target, rho_bar_b, nearest.second
+        )
     else:
-        seen = sensed_view(cfg, eta, nearest, scene.target_center, scene.target_radius, sensor_error,
-                           (target, rho_bar_b))  # fmt: skip
+        seen = sensed_view(
+            cfg, eta, nearest, scene.target_center, scene.target_radius, sensor_error, (target, rho_bar_b)
+        )
     extra = ()  # etsac's optional sensing blocks, not the paper's state
     if sensing.sense_boundary:
         extra += boundary_terms(*nearest_wall(seen.pose.position, cfg.area_max), seen.pose.attitude, sensing)
     if memory:  # the second block: detected now, or a static obstacle detected before
-        e_d2 = torch.maximum(detection_flag(seen.second.surface, sensing),
-                             recalled.gather(1, seen.second.index[:, None])[:, 0].to(eta.dtype))  # fmt: skip
+        e_d2 = torch.maximum(
+            detection_flag(seen.second.surface, sensing),
+            recalled.gather(1, seen.second.index[:, None])[:, 0].to(eta.dtype),
+        )
         extra += second_obstacle_terms(seen.second, sensing, e_d2, rho_bar_max=MEMORY_RHO_BAR_MAX)
     elif sensing.second_obstacle:
         extra += second_obstacle_terms(seen.second, sensing, seen.e_d2)
@@ -682,9 +851,23 @@ def observe(
         velocity = scene.obstacle_velocity.gather(1, index)[:, 0]  # (M, d) of the nearest obstacle
         extra += obstacle_velocity_terms(seen.real, velocity, attitude, v.v_max)  # the sonar's body frame
     state = assemble_state(
-        dim, seen.pose.eta, nu, v.v_max, v.q_max, v.r_max, cfg.area_max, seen.e_d, seen.e_r, seen.rho_bar_o,
-        seen.obstacle, seen.rho_bar_b, seen.target, flags_a, seen.pose.attitude, extra,
-    )  # fmt: skip
+        dim,
+        seen.pose.eta,
+        nu,
+        v.v_max,
+        v.q_max,
+        v.r_max,
+        cfg.area_max,
+        seen.e_d,
+        seen.e_r,
+        seen.rho_bar_o,
+        seen.obstacle,
+        seen.rho_bar_b,
+        seen.target,
+        flags_a,
+        seen.pose.attitude,
+        extra,
+    )
     components = None
     if action is not None:
         progress = None if previous_rho_target is None else previous_rho_target - target.rho

@@ -19,6 +19,7 @@ from ``etsac.sim.rng``, so a vehicle's layout depends only on its seed and episo
 from __future__ import annotations
 
 import math
+
 import torch
 
 from etsac.sim import rng

@@ -26,7 +26,7 @@ class Attitude:
     sin_theta: torch.Tensor | None = None
 
     @classmethod
-    def of(cls, theta: torch.Tensor | None, psi: torch.Tensor) -> "Attitude":
+    def of(cls, theta: torch.Tensor | None, psi: torch.Tensor) -> Attitude:
         """From pitch (N,) (``None`` in 2D) and yaw (N,), rad."""
         if theta is None:
             return cls(torch.cos(psi), torch.sin(psi))
@@ -97,7 +97,9 @@ def bearing(body: tuple[torch.Tensor, ...], rho: torch.Tensor) -> Bearing:
     return Bearing(rho, alpha, sin_alpha, cos_alpha, beta, sin_beta, cos_beta)
 
 
-def relative_geometry(position: tuple[torch.Tensor, ...], attitude: Attitude, point: tuple[torch.Tensor, ...]) -> Bearing:
+def relative_geometry(
+    position: tuple[torch.Tensor, ...], attitude: Attitude, point: tuple[torch.Tensor, ...]
+) -> Bearing:
     """The ``Bearing`` of ``point`` seen from the vehicle, Eq. (5)-(8).
 
     Args:
@@ -126,7 +128,7 @@ class NearestObstacle:
     bearing: Bearing
     hit_static: torch.Tensor
     hit_moving: torch.Tensor
-    second: "NearestObstacle | None" = None  # the second nearest (``second=True``), same fields
+    second: NearestObstacle | None = None  # the second nearest (``second=True``), same fields
     detected_static: torch.Tensor | None = None  # (N, K) bool with ``known``: static slots detected now
 
 
@@ -192,8 +194,10 @@ def nearest_obstacle(
             second_best = torch.where(closer, best, torch.where(runner_up, surface, second_best))
             second_radius = torch.where(closer, best_radius, torch.where(runner_up, radius[:, k], second_radius))
             second_index = torch.where(closer, best_index, torch.where(runner_up, k, second_index))
-            second_delta = [torch.where(closer, b, torch.where(runner_up, d, s2))
-                            for d, b, s2 in zip(delta, best_delta, second_delta)]  # fmt: skip
+            second_delta = [
+                torch.where(closer, b, torch.where(runner_up, d, s2))
+                for d, b, s2 in zip(delta, best_delta, second_delta)
+            ]
         best = torch.where(closer, surface, best)
         best_radius = torch.where(closer, radius[:, k], best_radius)
         best_index = torch.where(closer, k, best_index)
@@ -219,8 +223,14 @@ def nearest_obstacle(
     return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving, runner, detected_static)
 
 
-def detected_static_slots(position: tuple[torch.Tensor, ...], center: torch.Tensor, radius: torch.Tensor,
-                          active: torch.Tensor, moving: torch.Tensor, rho_max: float) -> torch.Tensor:  # fmt: skip
+def detected_static_slots(
+    position: tuple[torch.Tensor, ...],
+    center: torch.Tensor,
+    radius: torch.Tensor,
+    active: torch.Tensor,
+    moving: torch.Tensor,
+    rho_max: float,
+) -> torch.Tensor:
     """(N, K) bool: the static obstacles within ``rho_max`` of their surface (detected, Eq. (16)) from
     ``position`` (columns, each (N,), m); ``center`` (N, K, d) m, ``radius``, ``active``, ``moving`` (N, K).
     What ``sensing.obstacle_memory`` knows at an episode's first state."""
@@ -229,7 +239,9 @@ def detected_static_slots(position: tuple[torch.Tensor, ...], center: torch.Tens
     return (surface <= rho_max) & active & ~moving
 
 
-def nearest_wall(position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]) -> tuple[torch.Tensor, tuple[torch.Tensor, ...]]:
+def nearest_wall(
+    position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]
+) -> tuple[torch.Tensor, tuple[torch.Tensor, ...]]:
     """The nearest point of the mission area's boundary, for vehicles inside the box [0, area_max].
 
     Not in the paper (``sensing.sense_boundary``). The nearest boundary point of a point inside a
@@ -253,5 +265,7 @@ def nearest_wall(position: tuple[torch.Tensor, ...], area_max: tuple[float, ...]
             best = torch.where(closer, gap, best)
             best_axis = torch.where(closer, axis, best_axis)
             best_sign = torch.where(closer, sign, best_sign)
-    delta = tuple(torch.where(best_axis == axis, best_sign * best, torch.zeros_like(best)) for axis in range(len(position)))
+    delta = tuple(
+        torch.where(best_axis == axis, best_sign * best, torch.zeros_like(best)) for axis in range(len(position))
+    )
     return best, delta

@@ -23,8 +23,8 @@ import torch
 
 from etsac.sim.config import IntegrationConfig, Integrator
 from etsac.sim.dynamics import derivatives_of, forcing
-from etsac.sim.tensors import stack_columns
 from etsac.sim.params import VehicleParams
+from etsac.sim.tensors import stack_columns
 
 
 def rk4_step(eta, nu, generalised, params: VehicleParams, dt: float):
@@ -50,8 +50,9 @@ def euler_step(eta, nu, generalised, params: VehicleParams, dt: float):
     return torch.add(eta, eta_dot, alpha=dt), torch.add(nu, nu_dot, alpha=dt)
 
 
-def current_drift(start: torch.Tensor, still_end: torch.Tensor, period: float, uniform: torch.Tensor,
-                  field=None) -> torch.Tensor:  # fmt: skip
+def current_drift(
+    start: torch.Tensor, still_end: torch.Tensor, period: float, uniform: torch.Tensor, field=None
+) -> torch.Tensor:
     """The displacement D (N, 3|2) m, earth frame, that an ocean current adds over one period.
 
     With a current, Eq. (1)-(2) read eta_dot = J(eta) nu_r + [V_c(p); 0], and Eq. (3) acts on
@@ -154,5 +155,5 @@ def integrate(
     if current is not None:  # the limits act on nu_r and the attitude only: the drift is added after them
         drift = current_drift(start, eta, cfg.control_period, current, current_field).unbind(-1)
         pose = eta.unbind(-1)
-        eta = stack_columns(tuple(p + d for p, d in zip(pose, drift)) + pose[len(drift):])
+        eta = stack_columns(tuple(p + d for p, d in zip(pose, drift)) + pose[len(drift) :])
     return eta, nu

@@ -18,9 +18,9 @@ angles radians, velocities m/s. ``pitch`` is only allowed in 3D.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable
 
 import yaml
 

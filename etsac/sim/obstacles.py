@@ -2,7 +2,8 @@
 
 The paper's moving obstacles keep a constant velocity (Sec. 4.2, Figs. 11-12) but it does not say
 what happens at the edge of the area. With ``disturbance.obstacles.turn_rate_std`` > 0 (not in the
-paper) their heading also follows a random walk (``turn``), at constant speed. etsac reflects them specularly: when a sphere (circle in
+paper) their heading also follows a random walk (``turn``), at constant speed. etsac reflects them specularly:
+when a sphere (circle in
 2D) would cross a wall, its centre is mirrored about the plane ``radius`` inside that wall and the
 velocity component normal to it flips sign. Speed is conserved and every obstacle stays entirely
 inside the area. Static obstacles have zero velocity and never move.

@@ -34,8 +34,9 @@ class NextEpisodes:
             them (``None``: nothing).
     """
 
-    def __init__(self, cfg: ScenarioConfig, keys: torch.Tensor, first_observation, dtype, batch: int,
-                 episode_draws=None):  # fmt: skip
+    def __init__(
+        self, cfg: ScenarioConfig, keys: torch.Tensor, first_observation, dtype, batch: int, episode_draws=None
+    ):
         self.cfg, self.keys, self.dtype = cfg, keys, dtype
         self.first_observation = first_observation
         self.episode_draws = episode_draws or (lambda ids, episode: {})
@@ -86,4 +87,3 @@ class NextEpisodes:
             for name, value in draws.items():
                 assign_rows(self.draws[name], ids, value)
         self.for_episode[ids] = wanted
-

@@ -1,6 +1,7 @@
 """The reward of Eq. (26)-(32), r = r_o + r_b + r_e + r_f, returned with its components.
 
-Pure function of (N,) tensors; angles in rad. In 2D the beta terms are dropped (Sec. 4: "remove the items related to the z-axis").
+Pure function of (N,) tensors; angles in rad. In 2D the beta terms are dropped (Sec. 4: "remove the items
+related to the z-axis").
 """
 
 from __future__ import annotations

@@ -105,7 +105,9 @@ def uniform(keys: torch.Tensor, episode: torch.Tensor, counters: torch.Tensor, d
     Returns:
         (N, M) tensor; entry (i, j) depends only on ``keys[i], episode[i], counters[j]``.
     """
-    return _block(episode_keys(keys, episode), mix32(counters * 2 + 1), dtype, by_column=False)  # 24 random bits -> [0, 1)
+    return _block(
+        episode_keys(keys, episode), mix32(counters * 2 + 1), dtype, by_column=False
+    )  # 24 random bits -> [0, 1)
 
 
 def salted_keys(keys: torch.Tensor, salt: int) -> torch.Tensor:
@@ -135,9 +137,15 @@ def step_hashes(count: int, device=None) -> torch.Tensor:
     return mix32((torch.arange(count, device=device) * 2 + 1) | _STEP_BIT)
 
 
-def step_uniform(keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor, columns: torch.Tensor,
-                 dtype=torch.float32, episode_key: torch.Tensor | None = None,
-                 step_hash: torch.Tensor | None = None) -> torch.Tensor:  # fmt: skip
+def step_uniform(
+    keys: torch.Tensor,
+    episode: torch.Tensor,
+    step: torch.Tensor,
+    columns: torch.Tensor,
+    dtype=torch.float32,
+    episode_key: torch.Tensor | None = None,
+    step_hash: torch.Tensor | None = None,
+) -> torch.Tensor:
     """Uniforms in [0, 1) for draws within an episode, one hash per draw: (N, M).
 
     Entry (i, j) depends only on ``keys[i], episode[i], step[i]`` (int64, (N,)) and the draw index

@@ -44,8 +44,13 @@ CLIP = 3.0  # every Gaussian error is clipped to this many standard deviations
 # The draws of one step (``rng.step_uniform`` columns). Normals come in pairs from two uniforms (both
 # halves of Box-Muller); every draw has a fixed column, so turning one error on never changes
 # another's draws.
-_NORMAL_PAIRS = (("range", "range2"), ("alpha", "beta"), ("alpha2", "beta2"), ("position_x", "position_y"),
-                 ("position_z", "heading"))  # columns 0-1, 2-3, 4-5, 6-7, 8-9  # fmt: skip
+_NORMAL_PAIRS = (
+    ("range", "range2"),
+    ("alpha", "beta"),
+    ("alpha2", "beta2"),
+    ("position_x", "position_y"),
+    ("position_z", "heading"),
+)  # columns 0-1, 2-3, 4-5, 6-7, 8-9
 _UNIFORMS = ("miss", "miss2", "false", "false_range", "false_alpha", "false_beta")  # columns 10-15
 
 
@@ -81,9 +86,18 @@ def magnitudes(cfg: SensorConfig, keys: torch.Tensor, episode: torch.Tensor, dty
     return (low[:, None] + (high - low)[:, None] * u.T).T  # stored column by column: each magnitude contiguous
 
 
-def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episode: torch.Tensor, step: torch.Tensor,
-           size: torch.Tensor, dtype=torch.float32, episode_key: torch.Tensor | None = None,
-           step_hash: torch.Tensor | None = None) -> dict[str, torch.Tensor]:  # fmt: skip
+def errors(
+    cfg: SensorConfig,
+    dim: int,
+    second: bool,
+    keys: torch.Tensor,
+    episode: torch.Tensor,
+    step: torch.Tensor,
+    size: torch.Tensor,
+    dtype=torch.float32,
+    episode_key: torch.Tensor | None = None,
+    step_hash: torch.Tensor | None = None,
+) -> dict[str, torch.Tensor]:
     """What the sensors of M vehicles get wrong at this step, by name (only the errors that are on).
 
     Args:
@@ -107,7 +121,9 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
         normals.update({"range": "range_noise_std", **({"range2": "range_noise_std"} if second else {})})
     if cfg.on("bearing_noise_std"):
         for k in ("", "2") if second else ("",):
-            normals.update({"alpha" + k: "bearing_noise_std", **({"beta" + k: "bearing_noise_std"} if dim == 3 else {})})
+            normals.update(
+                {"alpha" + k: "bearing_noise_std", **({"beta" + k: "bearing_noise_std"} if dim == 3 else {})}
+            )
     if cfg.on("position_noise_std"):
         normals.update({f"position_{axis}": "position_noise_std" for axis in "xyz"[:dim]})
     if cfg.on("heading_noise_std"):
@@ -122,12 +138,15 @@ def errors(cfg: SensorConfig, dim: int, second: bool, keys: torch.Tensor, episod
     out = {"reach": size[:, index["range_scale"]]}
     if not columns:
         return out
-    u = rng.step_uniform(keys, episode, step, index_tensor(tuple(columns), keys.device), dtype, episode_key,
-                         step_hash).T  # (C, M) rows; fmt: skip
+    u = rng.step_uniform(
+        keys, episode, step, index_tensor(tuple(columns), keys.device), dtype, episode_key, step_hash
+    ).T  # (C, M) rows
     if pairs:  # every pair at once: (P, M) blocks of the first and the second halves
         halves = rng.normal_pair(u[0 : 2 * len(pairs) : 2], u[1 : 2 * len(pairs) : 2])
         for half, names in zip(halves, zip(*(_NORMAL_PAIRS[j] for j in pairs))):
-            scale = size.T[index_tensor(tuple(index[normals.get(name, "range_noise_std")] for name in names), keys.device)]
+            scale = size.T[
+                index_tensor(tuple(index[normals.get(name, "range_noise_std")] for name in names), keys.device)
+            ]
             scaled = scale * half.clamp(-CLIP, CLIP)  # (P, M)
             out.update((name, row) for name, row in zip(names, scaled) if name in normals)
     for k, name in enumerate(uniforms):
@@ -150,8 +169,9 @@ def _wrap(angle: torch.Tensor) -> torch.Tensor:
     return torch.remainder(angle + math.pi, 2.0 * math.pi) - math.pi
 
 
-def sense_obstacle(obstacle: NearestObstacle, error: dict, rho_max: float, dim: int, suffix: str = "",
-                   phantoms: bool = True) -> SensedObstacle:  # fmt: skip
+def sense_obstacle(
+    obstacle: NearestObstacle, error: dict, rho_max: float, dim: int, suffix: str = "", phantoms: bool = True
+) -> SensedObstacle:
     """The sonar's report of one obstacle (the nearest, or the second with ``suffix="2"``).
 
     The measured surface distance is the true one plus its error, at least 0 (a sonar reports no
@@ -232,8 +252,15 @@ class SensedView:
     e_d2: torch.Tensor | None = None
 
 
-def sensed_view(scenario, eta: torch.Tensor, nearest: NearestObstacle, target_center: torch.Tensor,
-                target_radius: torch.Tensor, error: dict, true_target: tuple[Bearing, torch.Tensor]) -> SensedView:  # fmt: skip
+def sensed_view(
+    scenario,
+    eta: torch.Tensor,
+    nearest: NearestObstacle,
+    target_center: torch.Tensor,
+    target_radius: torch.Tensor,
+    error: dict,
+    true_target: tuple[Bearing, torch.Tensor],
+) -> SensedView:
     """The sensed view of M vehicles (``scenario``: a ``ScenarioConfig`` with sensor errors on).
 
     Args:

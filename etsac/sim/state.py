@@ -26,6 +26,7 @@ from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, bearing, to_b
 from etsac.sim.state_names import scenario_state_names
 from etsac.sim.tensors import stack_columns
 
+
 def obstacle_velocity_terms(
     e_d: torch.Tensor, velocity: torch.Tensor, attitude: Attitude, v_max: float
 ) -> tuple[torch.Tensor, ...]:
@@ -46,7 +47,9 @@ MEMORY_RHO_BAR_MAX = 3.0  # sensing.obstacle_memory: a known obstacle's rho_bar_
 
 
 def second_obstacle_terms(
-    second: NearestObstacle, sensing: SensingConfig, e_d2: torch.Tensor | None = None,
+    second: NearestObstacle,
+    sensing: SensingConfig,
+    e_d2: torch.Tensor | None = None,
     rho_bar_max: float | None = None,
 ) -> tuple[torch.Tensor, ...]:
     """The second nearest obstacle's state entries of ``sensing.second_obstacle`` (not in the paper).
@@ -96,8 +99,11 @@ def boundary_terms(
         return torch.where(detected, when_detected, torch.full_like(distance, otherwise))
 
     rho_bar_w = torch.clamp(distance / sensing.rho_max, max=1.0)  # 1 beyond rho_max, as Eq. (20)
-    beta = {} if seen.beta is None else dict(beta=seen.beta, sin_beta=pick(seen.sin_beta, 1.0),
-                                              cos_beta=pick(seen.cos_beta, 0.0))  # fmt: skip
+    beta = (
+        {}
+        if seen.beta is None
+        else dict(beta=seen.beta, sin_beta=pick(seen.sin_beta, 1.0), cos_beta=pick(seen.cos_beta, 0.0))
+    )
     shown = Bearing(distance, seen.alpha, pick(seen.sin_alpha, 0.0), pick(seen.cos_alpha, -1.0), **beta)  # Eq. (21)
     return _distance_and_bearing_columns(rho_bar_w, shown)
 
@@ -202,13 +208,25 @@ def assemble_state(
             x / area_max[0],  # Eq. (14)
             y / area_max[1],
             z / area_max[2],
-            st, ct, sp, cp,  # Eq. (15)
-            e_d, e_r, rho_bar_o,  # Eq. (16), (26), (20)
-            obstacle.sin_beta, obstacle.cos_beta, obstacle.sin_alpha, obstacle.cos_alpha,  # Eq. (21)
+            st,
+            ct,
+            sp,
+            cp,  # Eq. (15)
+            e_d,
+            e_r,
+            rho_bar_o,  # Eq. (16), (26), (20)
+            obstacle.sin_beta,
+            obstacle.cos_beta,
+            obstacle.sin_alpha,
+            obstacle.cos_alpha,  # Eq. (21)
             rho_bar_b,  # Eq. (22)
-            target.sin_beta, target.cos_beta, target.sin_alpha, target.cos_alpha,  # Eq. (23)
-            flags_a[:, 0], flags_a[:, 1],  # Table 1
-        )  # fmt: skip
+            target.sin_beta,
+            target.cos_beta,
+            target.sin_alpha,
+            target.cos_alpha,  # Eq. (23)
+            flags_a[:, 0],
+            flags_a[:, 1],  # Table 1
+        )
     else:
         x, y = eta.unbind(-1)[:2]
         u, v, r = nu.unbind(-1)
@@ -218,13 +236,19 @@ def assemble_state(
             r / r_max,  # Eq. (13)
             x / area_max[0],  # Eq. (14)
             y / area_max[1],
-            sp, cp,  # Eq. (15)
-            e_d, e_r, rho_bar_o,  # Eq. (16), (26), (20)
-            obstacle.sin_alpha, obstacle.cos_alpha,  # Eq. (21)
+            sp,
+            cp,  # Eq. (15)
+            e_d,
+            e_r,
+            rho_bar_o,  # Eq. (16), (26), (20)
+            obstacle.sin_alpha,
+            obstacle.cos_alpha,  # Eq. (21)
             rho_bar_b,  # Eq. (22)
-            target.sin_alpha, target.cos_alpha,  # Eq. (23)
-            flags_a[:, 0], flags_a[:, 1],  # Table 1
-        )  # fmt: skip
+            target.sin_alpha,
+            target.cos_alpha,  # Eq. (23)
+            flags_a[:, 0],
+            flags_a[:, 1],  # Table 1
+        )
     return stack_columns(columns + tuple(extra))  # Eq. (24), then etsac's optional sensing blocks
 
 
@@ -256,24 +280,37 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     # With disturbance.sensors the reported position may be off by up to CLIP (3) standard deviations per axis.
     travel += 3.0 * math.sqrt(cfg.dim) * cfg.disturbance.sensors.position_noise_std[1]
     margin = travel / min(cfg.area_max)
-    largest = max(cfg.layout.static_radius[1] if cfg.layout.num_static else 0.0,
-                  cfg.layout.moving_radius[1] if cfg.layout.num_moving else 0.0, 0.0)  # fmt: skip
+    largest = max(
+        cfg.layout.static_radius[1] if cfg.layout.num_static else 0.0,
+        cfg.layout.moving_radius[1] if cfg.layout.num_moving else 0.0,
+        0.0,
+    )
     inside = -(largest + s.rho_c) / (s.rho_max - s.rho_c)
     diagonal = math.sqrt(sum(m * m for m in cfg.area_max))
     velocity = math.sqrt(cfg.dim) if saturated else math.inf
     rate = 1.0 if saturated else math.inf
     obstacle_speed = cfg.layout.moving_speed[1] / v.v_max if cfg.layout.num_moving else 0.0
     rules = {
-        "v_x": (-velocity, velocity), "v_y": (-velocity, velocity), "v_z": (-velocity, velocity),
-        "q": (-rate, rate), "r": (-rate, rate),
-        "x": (-margin, 1 + margin), "y": (-margin, 1 + margin), "z": (-margin, 1 + margin),
-        "E_d": (0.0, 1.0), "E_r": (0.0, 1.0), "A_0": (0.0, 1.0), "A_1": (0.0, 1.0),
-        "rho_o": (inside, 1.0), "rho_o2": (inside, MEMORY_RHO_BAR_MAX if s.obstacle_memory else 1.0),
+        "v_x": (-velocity, velocity),
+        "v_y": (-velocity, velocity),
+        "v_z": (-velocity, velocity),
+        "q": (-rate, rate),
+        "r": (-rate, rate),
+        "x": (-margin, 1 + margin),
+        "y": (-margin, 1 + margin),
+        "z": (-margin, 1 + margin),
+        "E_d": (0.0, 1.0),
+        "E_r": (0.0, 1.0),
+        "A_0": (0.0, 1.0),
+        "A_1": (0.0, 1.0),
+        "rho_o": (inside, 1.0),
+        "rho_o2": (inside, MEMORY_RHO_BAR_MAX if s.obstacle_memory else 1.0),
         "rho_b": (0.0, (diagonal + travel) / (diagonal - cfg.target_radius)),
         "rho_w": (-travel / s.rho_max, 1.0),
-        "u_o": (-obstacle_speed, obstacle_speed), "v_o": (-obstacle_speed, obstacle_speed),
+        "u_o": (-obstacle_speed, obstacle_speed),
+        "v_o": (-obstacle_speed, obstacle_speed),
         "w_o": (-obstacle_speed, obstacle_speed),
-    }  # fmt: skip
+    }
     names = scenario_state_names(cfg)
     bounds = [rules.get(name, (-1.0, 1.0)) for name in names]  # every sin and cos: [-1, 1]
     return tuple(b[0] for b in bounds), tuple(b[1] for b in bounds)

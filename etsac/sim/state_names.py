@@ -8,14 +8,52 @@ exported policies read one record of the layout. docs/environment.md, "State lay
 from __future__ import annotations
 
 STATE_NAMES_3D = (
-    "v_x", "v_y", "v_z", "q", "r", "x", "y", "z", "sin_theta", "cos_theta", "sin_psi", "cos_psi",
-    "E_d", "E_r", "rho_o", "sin_beta_o", "cos_beta_o", "sin_alpha_o", "cos_alpha_o",
-    "rho_b", "sin_beta_b", "cos_beta_b", "sin_alpha_b", "cos_alpha_b", "A_0", "A_1",
-)  # fmt: skip
+    "v_x",
+    "v_y",
+    "v_z",
+    "q",
+    "r",
+    "x",
+    "y",
+    "z",
+    "sin_theta",
+    "cos_theta",
+    "sin_psi",
+    "cos_psi",
+    "E_d",
+    "E_r",
+    "rho_o",
+    "sin_beta_o",
+    "cos_beta_o",
+    "sin_alpha_o",
+    "cos_alpha_o",
+    "rho_b",
+    "sin_beta_b",
+    "cos_beta_b",
+    "sin_alpha_b",
+    "cos_alpha_b",
+    "A_0",
+    "A_1",
+)
 STATE_NAMES_2D = (
-    "v_x", "v_y", "r", "x", "y", "sin_psi", "cos_psi", "E_d", "E_r", "rho_o",
-    "sin_alpha_o", "cos_alpha_o", "rho_b", "sin_alpha_b", "cos_alpha_b", "A_0", "A_1",
-)  # fmt: skip
+    "v_x",
+    "v_y",
+    "r",
+    "x",
+    "y",
+    "sin_psi",
+    "cos_psi",
+    "E_d",
+    "E_r",
+    "rho_o",
+    "sin_alpha_o",
+    "cos_alpha_o",
+    "rho_b",
+    "sin_alpha_b",
+    "cos_alpha_b",
+    "A_0",
+    "A_1",
+)
 
 
 BOUNDARY_NAMES_3D = ("rho_w", "sin_beta_w", "cos_beta_w", "sin_alpha_w", "cos_alpha_w")

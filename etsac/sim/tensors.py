@@ -80,8 +80,10 @@ def _packing(value):
     if packing is not None:
         for name, view in packing[2].items():
             if getattr(value, name) is not view:
-                raise RuntimeError(f"{type(value).__name__}.{name} was replaced by another tensor; a packed "
-                                   f"dataclass must be written in place ({name}.copy_(...)).")  # fmt: skip
+                raise RuntimeError(
+                    f"{type(value).__name__}.{name} was replaced by another tensor; a packed "
+                    f"dataclass must be written in place ({name}.copy_(...))."
+                )
     return packing
 
 

@@ -75,7 +75,9 @@ def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = (
     try:
         checkpoint = torch.load(path, map_location=torch.device(device), weights_only=False)
     except Exception as err:  # torch raises many kinds (pickle, zip, EOF) for a torn or foreign file
-        raise CheckpointError(f"checkpoint '{path}' cannot be read: {type(err).__name__}: {str(err).splitlines()[0]}") from None
+        raise CheckpointError(
+            f"checkpoint '{path}' cannot be read: {type(err).__name__}: {str(err).splitlines()[0]}"
+        ) from None
     if not isinstance(checkpoint, dict) or checkpoint.get("format") != FORMAT:
         found = checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__
         raise CheckpointError(f"'{path}' is not an {FORMAT} checkpoint (format: {found!r}).")

@@ -22,7 +22,7 @@ import dataclasses
 import typing
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Any, List, Optional
+from typing import Any
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import DictConfig, OmegaConf
@@ -88,7 +88,7 @@ class TrainConfig:
     preset: str = "paper"  # the name of the preset the run was composed with (for the record)
     task: str = "paper"  # the name of the task variant (conf/task/): paper or corridor (for the record)
     seed: int = 0
-    seeds: Optional[List[int]] = None  # a study: one independent learner per seed, in one process (etsac.training.study)
+    seeds: list[int] | None = None  # a study: one independent learner per seed, in one process (etsac.training.study)
     device: str = "cpu"  # "cpu", "cuda" or "cuda:<index>": env, buffer and agent all live there
     num_envs: int = 1  # N vehicles stepped together (Algorithm 1 has N = 1)
     total_steps: int = 150_000  # C_max, in vehicle-steps
@@ -101,16 +101,20 @@ class TrainConfig:
     log_every: int = 1_000  # steps between train/loss/sac/env/perf logs and the NaN check
     checkpoint_every: int = 10_000  # steps between checkpoints/latest.pt writes
     save_buffer: bool = False  # also put the replay buffer into latest.pt (exact resume)
-    resume: Optional[str] = None  # a run directory to continue from its checkpoints/latest.pt; "auto": this job's own, if it holds a run
-    init_from: Optional[str] = None  # a checkpoint file or run directory: its networks and temperature start this run
+    resume: str | None = (
+        None  # a run directory to continue from its checkpoints/latest.pt; "auto": this job's own, if it holds a run
+    )
+    init_from: str | None = None  # a checkpoint file or run directory: its networks and temperature start this run
     torch_threads: int = 1  # torch intra-op threads of this job
-    compile_env: bool = True  # the simulator's step through torch.compile (same maths, tested equal; pays from N = 1 on)
+    compile_env: bool = (
+        True  # the simulator's step through torch.compile (same maths, tested equal; pays from N = 1 on)
+    )
     tensorboard: bool = True  # write TensorBoard events under tb/
     figure_every: int = 10  # a trajectory figure every k-th evaluation (0: never)
     progress: bool = True  # print progress (an updating line on a terminal, else plain lines)
     progress_interval_s: float = 30.0  # seconds between plain progress lines off a terminal
 
-    def validate(self) -> "TrainConfig":
+    def validate(self) -> TrainConfig:
         """Range checks of the run fields, then of ``scenario`` and ``agent``; returns ``self``."""
 
         def need(ok: bool, message: str) -> None:
@@ -128,44 +132,80 @@ class TrainConfig:
         need(self.seed >= 0, f"seed must be a non-negative integer, got {self.seed}.")
         if self.seeds is not None:
             seeds = list(self.seeds)
-            need(len(seeds) >= 1, "seeds must list at least one seed, e.g. seeds=[0,1,2] (or drop it for a single run).")
+            need(
+                len(seeds) >= 1, "seeds must list at least one seed, e.g. seeds=[0,1,2] (or drop it for a single run)."
+            )
             need(all(s >= 0 for s in seeds), f"seeds must be non-negative integers, got {seeds}.")
             repeated = sorted({s for s in seeds if seeds.count(s) > 1})
-            need(not repeated, f"seeds lists {', '.join(map(str, repeated))} more than once; each learner needs a seed "
-                 f"of its own, e.g. seeds=[0,1,2].")
+            need(
+                not repeated,
+                f"seeds lists {', '.join(map(str, repeated))} more than once; each learner needs a seed "
+                f"of its own, e.g. seeds=[0,1,2].",
+            )
         device = self.device
         need(
             device == "cpu" or device == "cuda" or (device.startswith("cuda:") and device[5:].isdigit()),
             f"device must be 'cpu', 'cuda' or 'cuda:<index>', got '{device}'.",
         )
-        for name in ("num_envs", "total_steps", "eval_every", "eval_episodes", "log_every", "checkpoint_every",
-                     "torch_threads"):  # fmt: skip
+        for name in (
+            "num_envs",
+            "total_steps",
+            "eval_every",
+            "eval_episodes",
+            "log_every",
+            "checkpoint_every",
+            "torch_threads",
+        ):
             value = getattr(self, name)
             need(value >= 1, f"{name} must be a positive integer, got {value}.")
-        need(not self.agent.cuda_graph or device.startswith("cuda"),
-             f"agent.cuda_graph=true needs device=cuda (got device={device}); set device=cuda or "
-             f"agent.cuda_graph=false.")
-        need(not (self.resume and self.init_from), f"resume and init_from cannot be combined: resume continues a run "
-             f"as it was, init_from starts a new run from another run's networks; drop one of them.")
-        need(self.max_minutes >= 0, f"max_minutes must be 0 (no budget) or a positive number of minutes, got {self.max_minutes}.")
-        need(self.select_episodes >= 0, f"select_episodes must be 0 (choose best.pt on the periodic evaluation's "
-             f"return) or a positive number of episodes, got {self.select_episodes}.")
-        need(self.select_metric in SELECT_METRICS, f"select_metric must be one of {', '.join(SELECT_METRICS)} "
-             f"(the share of selection episodes that reach the target, or reach it without entering an unsafe "
-             f"area), got '{self.select_metric}'.")
-        need(self.select_episodes > 0 or self.select_metric == "success", f"select_metric={self.select_metric} ranks "
-             f"the selection evaluations, which select_episodes=0 turns off; set select_episodes to a positive number.")
+        need(
+            not self.agent.cuda_graph or device.startswith("cuda"),
+            f"agent.cuda_graph=true needs device=cuda (got device={device}); set device=cuda or "
+            f"agent.cuda_graph=false.",
+        )
+        need(
+            not (self.resume and self.init_from),
+            "resume and init_from cannot be combined: resume continues a run "
+            "as it was, init_from starts a new run from another run's networks; drop one of them.",
+        )
+        need(
+            self.max_minutes >= 0,
+            f"max_minutes must be 0 (no budget) or a positive number of minutes, got {self.max_minutes}.",
+        )
+        need(
+            self.select_episodes >= 0,
+            f"select_episodes must be 0 (choose best.pt on the periodic evaluation's "
+            f"return) or a positive number of episodes, got {self.select_episodes}.",
+        )
+        need(
+            self.select_metric in SELECT_METRICS,
+            f"select_metric must be one of {', '.join(SELECT_METRICS)} "
+            f"(the share of selection episodes that reach the target, or reach it without entering an unsafe "
+            f"area), got '{self.select_metric}'.",
+        )
+        need(
+            self.select_episodes > 0 or self.select_metric == "success",
+            f"select_metric={self.select_metric} ranks "
+            f"the selection evaluations, which select_episodes=0 turns off; set select_episodes to a positive number.",
+        )
         need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
         starts = self.agent.learning_starts or self.agent.buffer_capacity
-        need(bool(self.resume) or self.total_steps >= starts, (  # a resume is checked against the run's own config
-            f"total_steps={self.total_steps} ends before the first update: learning starts once the replay buffer "
-            f"holds {starts} transitions (" + (f"agent.learning_starts={self.agent.learning_starts}" if
-                                              self.agent.learning_starts else
-                                              f"agent.buffer_capacity={self.agent.buffer_capacity}, the paper's |D| == B")
-            + f"); raise total_steps to at least {starts}, or let a short run learn sooner with "
-            f"agent.learning_starts=<n> (e.g. agent.learning_starts={max(1, min(1000, self.total_steps // 2))})."))
+        need(
+            bool(self.resume) or self.total_steps >= starts,
+            (  # a resume is checked against the run's own config
+                f"total_steps={self.total_steps} ends before the first update: learning starts once the replay buffer "
+                f"holds {starts} transitions ("
+                + (
+                    f"agent.learning_starts={self.agent.learning_starts}"
+                    if self.agent.learning_starts
+                    else f"agent.buffer_capacity={self.agent.buffer_capacity}, the paper's |D| == B"
+                )
+                + f"); raise total_steps to at least {starts}, or let a short run learn sooner with "
+                f"agent.learning_starts=<n> (e.g. agent.learning_starts={max(1, min(1000, self.total_steps // 2))})."
+            ),
+        )
         need(
             self.num_envs <= self.agent.buffer_capacity,
             f"num_envs ({self.num_envs}) must not exceed agent.buffer_capacity ({self.agent.buffer_capacity}).",
@@ -175,9 +215,20 @@ class TrainConfig:
 
 # Fields a resumed run may change (they do not alter what is learnt); anything else is refused.
 RESUMABLE_FIELDS = (
-    "total_steps", "max_minutes", "checkpoint_every", "select_episodes", "select_metric", "save_buffer", "torch_threads", "compile_env", "device", "tensorboard",
-    "figure_every", "progress", "progress_interval_s",
-)  # fmt: skip
+    "total_steps",
+    "max_minutes",
+    "checkpoint_every",
+    "select_episodes",
+    "select_metric",
+    "save_buffer",
+    "torch_threads",
+    "compile_env",
+    "device",
+    "tensorboard",
+    "figure_every",
+    "progress",
+    "progress_interval_s",
+)
 
 ConfigStore.instance().store(name="train_schema", node=TrainConfig)
 

@@ -8,8 +8,6 @@ of docs/logging.md (one host sync) and starts a new interval. The sums are part 
 
 from __future__ import annotations
 
-from typing import Optional
-
 import torch
 import torch.nn.functional as F
 
@@ -27,7 +25,7 @@ class IntervalStats:
     def __init__(self, device, dtype=torch.float32):
         self.device = torch.device(device)
         self.dtype = dtype
-        self.update_keys: Optional[list[str]] = None
+        self.update_keys: list[str] | None = None
         self.reset()
 
     def reset(self) -> None:
@@ -37,7 +35,7 @@ class IntervalStats:
         self.clearance_steps = zeros(())  # vehicle-steps with an obstacle (finite clearance)
         self.episode_sums = zeros(2)  # return, length of finished episodes
         self.outcome_counts = zeros(_NUM_OUTCOMES)
-        self.update_sums: Optional[torch.Tensor] = None
+        self.update_sums: torch.Tensor | None = None
         self.updates = 0
 
     def add_step(self, reward: torch.Tensor, terminated: torch.Tensor, truncated: torch.Tensor, info: dict) -> None:
@@ -47,8 +45,19 @@ class IntervalStats:
         finite = torch.isfinite(clearance)
         self.clearance_steps += finite.sum(dtype=torch.float64)
         clearance = torch.where(finite, clearance, torch.zeros_like(clearance))
-        values = torch.stack((reward, components["r_o"], components["r_b"], components["r_e"], components["r_f"],
-                              components["r_p"], info["E_d"], info["E_r"], clearance))  # (9, N)  # fmt: skip
+        values = torch.stack(
+            (
+                reward,
+                components["r_o"],
+                components["r_b"],
+                components["r_e"],
+                components["r_f"],
+                components["r_p"],
+                info["E_d"],
+                info["E_r"],
+                clearance,
+            )
+        )  # (9, N)
         self.step_sums += values.sum(dim=1, dtype=torch.float64)
         self.vehicle_steps += reward.shape[0]
         done = (terminated | truncated).to(torch.float64)
@@ -64,16 +73,18 @@ class IntervalStats:
         self.update_sums = values if self.update_sums is None else self.update_sums + values
         self.updates += 1
 
-    def summary(self) -> dict[str, Optional[float]]:
+    def summary(self) -> dict[str, float | None]:
         """Interval means (``None`` where the interval had nothing to average); then ``reset``."""
-        out: dict[str, Optional[float]] = {}
+        out: dict[str, float | None] = {}
         steps = max(self.vehicle_steps, 1)
         step_means = (self.step_sums / steps).tolist()
         names = {"reward": "env/reward", "E_d": "env/E_d_rate", "E_r": "env/E_r_rate", "clearance": "env/clearance"}
         for key, value in zip(_STEP_KEYS, step_means):
             out[names.get(key, f"env/{key}")] = value if self.vehicle_steps else None
         clearance_steps = float(self.clearance_steps)
-        out["env/clearance"] = float(self.step_sums[_STEP_KEYS.index("clearance")]) / clearance_steps if clearance_steps else None
+        out["env/clearance"] = (
+            float(self.step_sums[_STEP_KEYS.index("clearance")]) / clearance_steps if clearance_steps else None
+        )
         counts = self.outcome_counts.tolist()
         episodes = sum(counts)
         out["env/episodes"] = episodes
@@ -91,18 +102,23 @@ class IntervalStats:
 
     def state_dict(self) -> dict:
         return {
-            "step_sums": self.step_sums.cpu(), "vehicle_steps": self.vehicle_steps,
+            "step_sums": self.step_sums.cpu(),
+            "vehicle_steps": self.vehicle_steps,
             "clearance_steps": self.clearance_steps.cpu(),
-            "episode_sums": self.episode_sums.cpu(), "outcome_counts": self.outcome_counts.cpu(),
+            "episode_sums": self.episode_sums.cpu(),
+            "outcome_counts": self.outcome_counts.cpu(),
             "update_keys": self.update_keys,
-            "update_sums": None if self.update_sums is None else self.update_sums.cpu(), "updates": self.updates,
-        }  # fmt: skip
+            "update_sums": None if self.update_sums is None else self.update_sums.cpu(),
+            "updates": self.updates,
+        }
 
     def load_state_dict(self, state: dict) -> None:
         place = lambda t: None if t is None else t.to(self.device)  # noqa: E731
         self.step_sums = place(state["step_sums"])
         self.vehicle_steps = state["vehicle_steps"]
-        self.clearance_steps = place(state.get("clearance_steps", torch.tensor(float(state["vehicle_steps"]), dtype=torch.float64)))
+        self.clearance_steps = place(
+            state.get("clearance_steps", torch.tensor(float(state["vehicle_steps"]), dtype=torch.float64))
+        )
         self.episode_sums = place(state["episode_sums"])
         self.outcome_counts = place(state["outcome_counts"])
         self.update_keys = state["update_keys"]

@@ -17,30 +17,65 @@ once. The events are trimmed in the files themselves rather than with SummaryWri
 from __future__ import annotations
 
 import csv
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Mapping, Optional
 
 import numpy as np
 
 from etsac.training.periodic_eval import EVAL_COLUMNS
 
 TRAIN_COLUMNS = (
-    "step", "env_steps", "updates", "wall_time",
-    "train/episode_return", "train/episode_length", "train/episodes", "train/buffer_size", "train/learning_started",
-    "loss/critic", "loss/actor", "loss/alpha",
-    "sac/alpha", "sac/entropy", "sac/q1", "sac/q2", "sac/target_q",
-    "env/reward", "env/r_o", "env/r_b", "env/r_e", "env/r_f", "env/r_p", "env/E_d_rate", "env/E_r_rate", "env/clearance",
-    "env/episodes", "env/success_rate", "env/collision_rate", "env/collision_static_rate",
-    "env/collision_moving_rate", "env/out_of_area_rate", "env/timeout_rate",
-    "perf/steps_per_s", "perf/updates_per_s", "perf/env_steps_per_s",
-)  # fmt: skip
+    "step",
+    "env_steps",
+    "updates",
+    "wall_time",
+    "train/episode_return",
+    "train/episode_length",
+    "train/episodes",
+    "train/buffer_size",
+    "train/learning_started",
+    "loss/critic",
+    "loss/actor",
+    "loss/alpha",
+    "sac/alpha",
+    "sac/entropy",
+    "sac/q1",
+    "sac/q2",
+    "sac/target_q",
+    "env/reward",
+    "env/r_o",
+    "env/r_b",
+    "env/r_e",
+    "env/r_f",
+    "env/r_p",
+    "env/E_d_rate",
+    "env/E_r_rate",
+    "env/clearance",
+    "env/episodes",
+    "env/success_rate",
+    "env/collision_rate",
+    "env/collision_static_rate",
+    "env/collision_moving_rate",
+    "env/out_of_area_rate",
+    "env/timeout_rate",
+    "perf/steps_per_s",
+    "perf/updates_per_s",
+    "perf/env_steps_per_s",
+)
 
 
 # The columns of a run's selection.csv: one row per selection evaluation of best.pt (docs/logging.md).
 SELECTION_COLUMNS = (
-    "step", "episodes", "success_rate", "return_mean", "collision_rate", "out_of_area_rate", "timeout_rate", "best",
+    "step",
+    "episodes",
+    "success_rate",
+    "return_mean",
+    "collision_rate",
+    "out_of_area_rate",
+    "timeout_rate",
+    "best",
     "safe_success_rate",
-)  # fmt: skip
+)
 
 
 class CsvTable:
@@ -85,7 +120,7 @@ class CsvTable:
         self._rewrite([row for row in self.rows() if int(row["step"]) <= step])
 
 
-def _cell(value: Optional[float]) -> str:
+def _cell(value: float | None) -> str:
     if value is None:
         return ""
     if isinstance(value, bool):
@@ -135,7 +170,7 @@ class Logger:
             checkpoint's step: CSV rows and TensorBoard events after it are dropped.
     """
 
-    def __init__(self, run_dir: Path, tensorboard: bool = True, purge_step: Optional[int] = None):
+    def __init__(self, run_dir: Path, tensorboard: bool = True, purge_step: int | None = None):
         self.run_dir = Path(run_dir)
         self.run_dir.mkdir(parents=True, exist_ok=True)
         self.eval_table = CsvTable(self.run_dir / "eval.csv", EVAL_COLUMNS)

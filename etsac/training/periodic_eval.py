@@ -11,7 +11,7 @@ E layouts, and none of them is among the held-out episodes ``etsac.evaluate`` ru
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 from etsac.evaluation.episodes import Episodes
 from etsac.evaluation.metrics import episode_metrics, summarize
@@ -22,19 +22,42 @@ from etsac.sim.config import ScenarioConfig
 # The columns of a run's eval.csv, one row per evaluation (docs/logging.md); read by etsac.plot and
 # etsac.evaluate sweep=, written by the training app and by experiments/compare_sb3.py.
 EVAL_COLUMNS = (
-    "step", "env_steps", "wall_time", "return_mean", "return_min", "return_max", "success_rate",
-    "collision_rate", "out_of_area_rate", "timeout_rate", "learning_started",
-)  # fmt: skip
+    "step",
+    "env_steps",
+    "wall_time",
+    "return_mean",
+    "return_min",
+    "return_max",
+    "success_rate",
+    "collision_rate",
+    "out_of_area_rate",
+    "timeout_rate",
+    "learning_started",
+)
 
 # What TensorBoard's eval/ and a checkpoint's "metrics" hold, eval.csv's returns and rates among them.
 IN_TRAINING_METRICS = (
-    "return_mean", "return_min", "return_max", "return_std", "success_rate", "collision_rate",
-    "collision_static_rate", "collision_moving_rate", "out_of_area_rate", "timeout_rate",
-)  # fmt: skip
+    "return_mean",
+    "return_min",
+    "return_max",
+    "return_std",
+    "success_rate",
+    "collision_rate",
+    "collision_static_rate",
+    "collision_moving_rate",
+    "out_of_area_rate",
+    "timeout_rate",
+)
 
 
-def periodic_evaluation(policy: PolicyFn, scenario: ScenarioConfig, num_episodes: int, seed: int, device="cpu",
-                    record_obstacles: bool = False) -> tuple[dict[str, float], Episodes]:  # fmt: skip
+def periodic_evaluation(
+    policy: PolicyFn,
+    scenario: ScenarioConfig,
+    num_episodes: int,
+    seed: int,
+    device="cpu",
+    record_obstacles: bool = False,
+) -> tuple[dict[str, float], Episodes]:
     """E = ``num_episodes`` deterministic episodes as one batch; (summary, their record).
 
     Args:
@@ -42,8 +65,15 @@ def periodic_evaluation(policy: PolicyFn, scenario: ScenarioConfig, num_episodes
         scenario: the training scenario. seed: the evaluation seed (see the module docstring).
         record_obstacles: keep the obstacle centres at every step (for a trajectory figure).
     """
-    (episodes,) = run_episodes(scenario, lambda env: policy, num_episodes, seed=seed, vehicles_per_batch=num_episodes,
-                               device=device, record_obstacles=record_obstacles)  # fmt: skip
+    (episodes,) = run_episodes(
+        scenario,
+        lambda env: policy,
+        num_episodes,
+        seed=seed,
+        vehicles_per_batch=num_episodes,
+        device=device,
+        record_obstacles=record_obstacles,
+    )
     return evaluation_summary(episodes, scenario), episodes
 
 
@@ -56,8 +86,14 @@ def evaluation_summary(episodes: Episodes, scenario: ScenarioConfig) -> dict[str
     return summary
 
 
-def periodic_evaluations(policy: PolicyFn, scenario: ScenarioConfig, num_episodes: int, seeds: Sequence[int],
-                         device="cpu", record_obstacles: bool = False) -> list[tuple[dict[str, float], Episodes]]:
+def periodic_evaluations(
+    policy: PolicyFn,
+    scenario: ScenarioConfig,
+    num_episodes: int,
+    seeds: Sequence[int],
+    device="cpu",
+    record_obstacles: bool = False,
+) -> list[tuple[dict[str, float], Episodes]]:
     """``periodic_evaluation`` of S learners at once: learner k's E episodes on evaluation seed
     ``seeds[k]``, all S x E in one batch; (summary, episodes) per learner, each equal to what
     ``periodic_evaluation(policy_k, scenario, E, seeds[k])`` gives.

@@ -20,8 +20,9 @@ from __future__ import annotations
 import logging
 import sys
 import time
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import Callable, Iterator, Optional, TextIO
+from typing import TextIO
 
 
 def format_duration(seconds: float) -> str:
@@ -50,17 +51,17 @@ class Progress:
         self,
         total: int,
         start: int = 0,
-        stream: Optional[TextIO] = None,
-        terminal: Optional[bool] = None,
+        stream: TextIO | None = None,
+        terminal: bool | None = None,
         interval_s: float = 30.0,
         redraw_s: float = 0.2,
         clock: Callable[[], float] = time.monotonic,
-        learning_from: Optional[int] = None,
+        learning_from: int | None = None,
     ):
         self.total = total
         self.learning_from = learning_from  # the step C at which learning is expected to start
-        self.learning: Optional[bool] = None if learning_from is None else start >= learning_from
-        self._phase_start: Optional[tuple[float, int]] = None  # (clock, step) when the phase began
+        self.learning: bool | None = None if learning_from is None else start >= learning_from
+        self._phase_start: tuple[float, int] | None = None  # (clock, step) when the phase began
         self.start_step = start
         self.stream = stream if stream is not None else sys.stdout
         is_tty = getattr(self.stream, "isatty", None)
@@ -70,11 +71,11 @@ class Progress:
         self.started = clock()
         self.last_print = self.started
         self.step = start
-        self.last_eval: Optional[tuple[int, float]] = None
+        self.last_eval: tuple[int, float] | None = None
         self._drawn = 0  # length of the line now on the terminal
-        self._printed_step: Optional[int] = None
+        self._printed_step: int | None = None
 
-    def line(self, final: Optional[str] = None) -> str:
+    def line(self, final: str | None = None) -> str:
         """The progress text for the current step (module docstring); ``final`` (e.g. "done",
         "stopped by SIGINT") ends the line instead of the rate and the ETA."""
         since_clock, since_step = self._phase_start or (self.started, self.start_step)
@@ -96,13 +97,21 @@ class Progress:
         elif rate <= 0:
             parts.append("ETA after the first steps")
         elif filling:  # every remaining step at the filling speed: a lower bound
-            parts.append(f"ETA > {format_duration((self.total - self.step) / rate)} (learning, slower, is timed once it starts)")
+            parts.append(
+                f"ETA > {format_duration((self.total - self.step) / rate)} (learning, slower, is timed once it starts)"
+            )
         else:
             parts.append(f"ETA {format_duration((self.total - self.step) / rate)}")
         return " | ".join(parts)
 
-    def update(self, step: int, eval_return: Optional[float] = None, force: bool = False,
-               learning: Optional[bool] = None, final: Optional[str] = None) -> None:
+    def update(
+        self,
+        step: int,
+        eval_return: float | None = None,
+        force: bool = False,
+        learning: bool | None = None,
+        final: str | None = None,
+    ) -> None:
         """Record ``step`` (and, after an evaluation, its mean return); print when due.
 
         ``learning``: whether learning has started (with ``learning_from`` set); the first call with
@@ -148,7 +157,7 @@ class Progress:
             self._drawn = 0
 
     @contextmanager
-    def clear_before_logging(self, logger: Optional[logging.Logger] = None) -> Iterator[None]:
+    def clear_before_logging(self, logger: logging.Logger | None = None) -> Iterator[None]:
         """While active, wipe the terminal line before any handler of ``logger`` (root) prints."""
         logger = logger if logger is not None else logging.getLogger()
         progress = self
@@ -158,8 +167,11 @@ class Progress:
                 progress.clear()
                 return True
 
-        handlers = [h for h in logger.handlers if isinstance(h, logging.StreamHandler)
-                    and not isinstance(h, logging.FileHandler)]  # fmt: skip
+        handlers = [
+            h
+            for h in logger.handlers
+            if isinstance(h, logging.StreamHandler) and not isinstance(h, logging.FileHandler)
+        ]
         wiper = _Clear()
         for handler in handlers:
             handler.addFilter(wiper)

@@ -26,8 +26,8 @@ from __future__ import annotations
 
 import dataclasses
 import logging
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Optional, Sequence
 
 import torch
 import yaml
@@ -68,8 +68,9 @@ def read_study_checkpoint(study_dir: Path, device="cpu") -> dict:
     """The study checkpoint of ``study_dir``; raises ``CheckpointError`` with one sentence."""
     path = Path(study_dir) / "checkpoints" / STUDY_CHECKPOINT
     if not path.is_file():
-        raise ckpt.CheckpointError(f"no study checkpoint at {path}; resume needs a study directory written by "
-                                   f"etsac.train seeds=[...].")
+        raise ckpt.CheckpointError(
+            f"no study checkpoint at {path}; resume needs a study directory written by etsac.train seeds=[...]."
+        )
     try:
         saved = torch.load(path, map_location=torch.device(device), weights_only=False)
     except Exception as err:
@@ -87,7 +88,7 @@ def is_study(run_dir: Path) -> bool:
 
 
 class _AgentView:
-    def __init__(self, study: "StudyWorkspace", k: int):
+    def __init__(self, study: StudyWorkspace, k: int):
         self.study, self.k = study, k
 
     def state_dict(self) -> dict:
@@ -98,7 +99,7 @@ class _AgentView:
 
 
 class _EnvView:
-    def __init__(self, study: "StudyWorkspace", k: int):
+    def __init__(self, study: StudyWorkspace, k: int):
         self.study, self.k = study, k
         n = study.cfg.num_envs
         self.rows = slice(k * n, (k + 1) * n)
@@ -111,7 +112,7 @@ class _EnvView:
 
 
 class _BufferView:
-    def __init__(self, study: "StudyWorkspace", k: int):
+    def __init__(self, study: StudyWorkspace, k: int):
         self.study, self.k = study, k
 
     def __len__(self) -> int:
@@ -132,13 +133,12 @@ class LearnerRecord(Workspace):
     """The bookkeeping of learner k of a study: a ``Workspace`` on views of its part of the
     study's environment, agent and buffer, writing ``run_dir`` as a single run would."""
 
-    def __init__(self, study: "StudyWorkspace", k: int, cfg: TrainConfig, run_dir: Path,
-                 checkpoint: Optional[dict]):
+    def __init__(self, study: StudyWorkspace, k: int, cfg: TrainConfig, run_dir: Path, checkpoint: dict | None):
         self.study, self.k = study, k
         super().__init__(cfg, run_dir, checkpoint)
         self.name = f"seed {cfg.seed}: "
 
-    def _build(self, initial_agent: Optional[dict]) -> None:
+    def _build(self, initial_agent: dict | None) -> None:
         self.env = _EnvView(self.study, self.k)
         self.agent = _AgentView(self.study, self.k)
         self.buffer = _BufferView(self.study, self.k)
@@ -179,8 +179,14 @@ class StudyWorkspace(Workspace):
             with ``seed=<its seed>`` for ``seeds=``, so that ``etsac.evaluate sweep=`` groups them).
     """
 
-    def __init__(self, cfg: TrainConfig, run_dir: Path, checkpoints: Optional[Sequence[dict]] = None,
-                 initial_agent: Optional[dict] = None, overrides: Sequence[str] = ()):
+    def __init__(
+        self,
+        cfg: TrainConfig,
+        run_dir: Path,
+        checkpoints: Sequence[dict] | None = None,
+        initial_agent: dict | None = None,
+        overrides: Sequence[str] = (),
+    ):
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.checkpoint_dir = self.run_dir / "checkpoints"
@@ -198,15 +204,27 @@ class StudyWorkspace(Workspace):
             except ValueError as err:
                 raise ckpt.CheckpointError(f"init_from={cfg.init_from} cannot start this run: {err}.") from None
         vehicle_seeds = [seed + i for seed in self.seeds for i in range(n)]
-        self.env = make_env(scenario, learners * n, device=self.device, seed=self.seeds[0], seeds=vehicle_seeds,
-                            compile=cfg.compile_env)
+        self.env = make_env(
+            scenario, learners * n, device=self.device, seed=self.seeds[0], seeds=vehicle_seeds, compile=cfg.compile_env
+        )
         # Algorithm 1, line 4: each learner's D, empty.
-        self.buffer = StackedReplayBuffer(learners, cfg.agent.buffer_capacity, self.env.state_dim, self.env.action_dim,
-                                          self.agent.streams, device=self.device)
+        self.buffer = StackedReplayBuffer(
+            learners,
+            cfg.agent.buffer_capacity,
+            self.env.state_dim,
+            self.env.action_dim,
+            self.agent.streams,
+            device=self.device,
+        )
         self.pending: dict[str, list] = {part: [None] * learners for part in ("agent", "env", "buffer", "rng")}
         self.records = [
-            LearnerRecord(self, k, learner_config(cfg, seed), self.run_dir / learner_folder(seed),
-                          checkpoints[k] if checkpoints is not None else None)
+            LearnerRecord(
+                self,
+                k,
+                learner_config(cfg, seed),
+                self.run_dir / learner_folder(seed),
+                checkpoints[k] if checkpoints is not None else None,
+            )
             for k, seed in enumerate(self.seeds)
         ]
         if checkpoints is None:
@@ -228,21 +246,22 @@ class StudyWorkspace(Workspace):
         self._write_study_file(overrides)
 
     def _write_study_file(self, overrides: Sequence[str]) -> None:
-        study = {"format": STUDY_FORMAT, "seeds": self.seeds,
-                 "learners": [learner_folder(seed) for seed in self.seeds]}
+        study = {"format": STUDY_FORMAT, "seeds": self.seeds, "learners": [learner_folder(seed) for seed in self.seeds]}
         atomic_write_text(self.run_dir / STUDY_FILE, yaml.safe_dump(study, sort_keys=False))
         for record in self.records:
             hydra_dir = record.run_dir / ".hydra"
             hydra_dir.mkdir(parents=True, exist_ok=True)
-            atomic_write_text(hydra_dir / "overrides.yaml",
-                              yaml.safe_dump(learner_overrides(overrides, record.cfg.seed)))
+            atomic_write_text(
+                hydra_dir / "overrides.yaml", yaml.safe_dump(learner_overrides(overrides, record.cfg.seed))
+            )
 
     def _restore_learners(self) -> torch.Tensor:
         """Apply the learners' checkpoints, which their records' ``_restore`` handed over."""
         steps = {(r.step, r.env_steps, r.updates) for r in self.records}
         if len(steps) != 1:
-            raise ckpt.CheckpointError(f"the learners' checkpoints are at different steps {sorted(steps)}; they "
-                                       f"cannot continue as one study.")
+            raise ckpt.CheckpointError(
+                f"the learners' checkpoints are at different steps {sorted(steps)}; they cannot continue as one study."
+            )
         self.agent.load_learner_states(self.pending["agent"])
         buffers = [b is not None for b in self.pending["buffer"]]
         if all(buffers):
@@ -271,9 +290,14 @@ class StudyWorkspace(Workspace):
         # Algorithm 1, lines 14-25, all learners' vehicles in one batch.
         next_state, reward, terminated, truncated, info = self.step_env(action)
         # Algorithm 1, line 26: each learner's transitions into its own D.
-        self.buffer.add(state.view(learners, n, -1), action.view(learners, n, -1), reward.view(learners, n),
-                        info["final_state"].view(learners, n, -1), terminated.view(learners, n),
-                        truncated.view(learners, n))
+        self.buffer.add(
+            state.view(learners, n, -1),
+            action.view(learners, n, -1),
+            reward.view(learners, n),
+            info["final_state"].view(learners, n, -1),
+            terminated.view(learners, n),
+            truncated.view(learners, n),
+        )
         for k, record in enumerate(self.records):
             rows = slice(k * n, (k + 1) * n)
             record.stats.add_step(reward[rows], terminated[rows], truncated[rows], _rows_of(info, rows))
@@ -304,9 +328,14 @@ class StudyWorkspace(Workspace):
         """Every learner's periodic evaluation (Sec. 4) as one batch; each logged in its own run."""
         cfg = self.cfg
         figure_due = self.records[0].figure_due()
-        results = periodic_evaluations(self._policy(cfg.eval_episodes), cfg.scenario, cfg.eval_episodes,
-                                       [cfg.eval_seed_offset + seed for seed in self.seeds], device=self.device,
-                                       record_obstacles=figure_due)
+        results = periodic_evaluations(
+            self._policy(cfg.eval_episodes),
+            cfg.scenario,
+            cfg.eval_episodes,
+            [cfg.eval_seed_offset + seed for seed in self.seeds],
+            device=self.device,
+            record_obstacles=figure_due,
+        )
         self._sync()
         for record, (summary, episodes) in zip(self.records, results):
             record.record_evaluation(summary, episodes, figure_due)
@@ -322,8 +351,13 @@ class StudyWorkspace(Workspace):
         cfg = self.cfg
         if cfg.select_episodes == 0:
             return
-        results = periodic_evaluations(self._policy(cfg.select_episodes), cfg.scenario, cfg.select_episodes,
-                                       [cfg.eval_seed_offset + seed for seed in self.seeds], device=self.device)
+        results = periodic_evaluations(
+            self._policy(cfg.select_episodes),
+            cfg.scenario,
+            cfg.select_episodes,
+            [cfg.eval_seed_offset + seed for seed in self.seeds],
+            device=self.device,
+        )
         self._sync()
         for record, (summary, _) in zip(self.records, results):
             record.record_selection(summary)

@@ -24,7 +24,6 @@ import signal
 import threading
 import time
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 import torch
@@ -34,9 +33,9 @@ from etsac.plotting.trajectory import figure_image, trajectory_figure
 from etsac.sim import make_env
 from etsac.training import checkpoint as ckpt
 from etsac.training.config import TrainConfig, config_to_dict, config_yaml
-from etsac.training.periodic_eval import periodic_evaluation
 from etsac.training.interval_stats import IntervalStats
 from etsac.training.logger import Logger
+from etsac.training.periodic_eval import periodic_evaluation
 from etsac.training.progress import Progress
 
 log = logging.getLogger(__name__)
@@ -69,8 +68,9 @@ class Workspace:
             replace the random ones of Algorithm 1, lines 2-3 (``init_from``: fine-tuning).
     """
 
-    def __init__(self, cfg: TrainConfig, run_dir: Path, checkpoint: Optional[dict] = None,
-                 initial_agent: Optional[dict] = None):  # fmt: skip
+    def __init__(
+        self, cfg: TrainConfig, run_dir: Path, checkpoint: dict | None = None, initial_agent: dict | None = None
+    ):
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.checkpoint_dir = self.run_dir / "checkpoints"
@@ -90,12 +90,12 @@ class Workspace:
         self.best_selection = (-math.inf, -math.inf)  # (select_metric's rate, mean return) of best.pt's selection
         self.last_selection: dict[str, float] = {}
         self.last_eval: dict[str, float] = {}
-        self.last_eval_step: Optional[int] = None
-        self.last_checkpoint_step: Optional[int] = None
+        self.last_eval_step: int | None = None
+        self.last_checkpoint_step: int | None = None
         self.elapsed_before = 0.0  # wall time of earlier processes of this run (resume)
         self.stats = IntervalStats(self.device)
-        self.stop_signal: Optional[int] = None
-        self._signals: Optional[_StopOnSignal] = None
+        self.stop_signal: int | None = None
+        self._signals: _StopOnSignal | None = None
         self.finished = False  # set when the loop ends (not by a stop); recorded in the checkpoints
         if checkpoint is None:
             # Algorithm 1, lines 8-10: t <- 0, A <- [0, 0], E_d, E_r <- 0, s <- s_0 (every vehicle).
@@ -103,25 +103,28 @@ class Workspace:
         else:
             self.state = self._restore(checkpoint)
         self.start_step = self.step
-        self.logger = Logger(self.run_dir, tensorboard=cfg.tensorboard,
-                             purge_step=self.step if checkpoint is not None else None)  # fmt: skip
+        self.logger = Logger(
+            self.run_dir, tensorboard=cfg.tensorboard, purge_step=self.step if checkpoint is not None else None
+        )
         (self.run_dir / "config.yaml").write_text(config_yaml(cfg))
         self.logger.log_text("config", config_yaml(cfg), self.step)
         # The conditions every evaluation of this run meets (the training scenario's disturbances).
-        self.logger.log_text("eval/conditions", f"{cfg.scenario.name}, disturbance: {cfg.scenario.disturbance.describe()}",
-                             self.step)  # fmt: skip
+        self.logger.log_text(
+            "eval/conditions", f"{cfg.scenario.name}, disturbance: {cfg.scenario.disturbance.describe()}", self.step
+        )
         self._clock_start = time.monotonic()
         self._last_log = (self._clock_start, self.step, self.updates, self.env_steps)
 
-    def _build(self, initial_agent: Optional[dict]) -> None:
+    def _build(self, initial_agent: dict | None) -> None:
         """Algorithm 1, lines 1-4: the environment, the agent (or ``initial_agent``'s networks), D."""
         cfg = self.cfg
         torch.manual_seed(cfg.seed)
         np.random.seed(cfg.seed % 2**32)
         random.seed(cfg.seed)
         # Algorithm 1, line 1: initialise the environment (N vehicles, vehicle i on stream seed + i).
-        self.env = make_env(cfg.scenario, num_envs=cfg.num_envs, device=self.device, seed=cfg.seed,
-                            compile=cfg.compile_env)  # fmt: skip
+        self.env = make_env(
+            cfg.scenario, num_envs=cfg.num_envs, device=self.device, seed=cfg.seed, compile=cfg.compile_env
+        )
         # Algorithm 1, lines 2-3: Q_theta1, Q_theta2, pi_omega at random; targets theta_bar_k <- theta_k.
         self.agent = SAC(self.env.state_dim, self.env.action_dim, cfg.agent, device=self.device)
         if initial_agent is not None:  # init_from: another run's networks instead
@@ -130,10 +133,11 @@ class Workspace:
             except ValueError as err:
                 raise ckpt.CheckpointError(f"init_from={cfg.init_from} cannot start this run: {err}.") from None
         # Algorithm 1, line 4: replay buffer D of capacity B, empty.
-        self.buffer = ReplayBuffer(cfg.agent.buffer_capacity, self.env.state_dim, self.env.action_dim,
-                                   device=self.device)  # fmt: skip
+        self.buffer = ReplayBuffer(
+            cfg.agent.buffer_capacity, self.env.state_dim, self.env.action_dim, device=self.device
+        )
 
-    def _first_state(self) -> Optional[torch.Tensor]:
+    def _first_state(self) -> torch.Tensor | None:
         return self.env.reset()
 
     # ---------------------------------------------------------------- the loop
@@ -154,15 +158,26 @@ class Workspace:
         cfg = self.cfg
         threshold = cfg.agent.learning_starts or cfg.agent.buffer_capacity  # |D| at which learning starts
         learning_from = self.step + max(0, threshold - len(self.buffer))  # one transition per vehicle-step
-        progress = Progress(cfg.total_steps, start=self.step, interval_s=cfg.progress_interval_s,
-                            learning_from=learning_from)  # fmt: skip
+        progress = Progress(
+            cfg.total_steps, start=self.step, interval_s=cfg.progress_interval_s, learning_from=learning_from
+        )
         if self.last_eval:
             progress.last_eval = (self.last_eval_step or 0, self.last_eval["return_mean"])
-        log.info("training %s (%s preset) in %s: C = %d -> %d, %d vehicle(s), device %s", cfg.scenario.name,
-                 cfg.preset, self.run_dir, self.step, cfg.total_steps, cfg.num_envs, self.device)  # fmt: skip
+        log.info(
+            "training %s (%s preset) in %s: C = %d -> %d, %d vehicle(s), device %s",
+            cfg.scenario.name,
+            cfg.preset,
+            self.run_dir,
+            self.step,
+            cfg.total_steps,
+            cfg.num_envs,
+            self.device,
+        )
         if not cfg.save_buffer:
-            log.info("checkpoints keep the networks, not the replay buffer (save_buffer=false): a run resumed after "
-                     "a stop refills D before it learns again; save_buffer=true makes the resume exact")  # fmt: skip
+            log.info(
+                "checkpoints keep the networks, not the replay buffer (save_buffer=false): a run resumed after "
+                "a stop refills D before it learns again; save_buffer=true makes the resume exact"
+            )
         if cfg.scenario.disturbance.active:
             log.info("disturbances on (training and every evaluation): %s", cfg.scenario.disturbance.describe())
         if not self.learning_started():
@@ -178,8 +193,13 @@ class Workspace:
                     final = f"stopped by {signal.Signals(self.stop_signal).name}"
                 progress.close(final)
             self.close_logs()
-        log.info("finished at C = %d: eval return %.4f, success rate %.2f; checkpoints in %s", self.step,
-                 self.last_eval["return_mean"], self.last_eval["success_rate"], self.checkpoint_dir)  # fmt: skip
+        log.info(
+            "finished at C = %d: eval return %.4f, success rate %.2f; checkpoints in %s",
+            self.step,
+            self.last_eval["return_mean"],
+            self.last_eval["success_rate"],
+            self.checkpoint_dir,
+        )
         final = dict(self.last_eval)
         if self.last_selection:
             final["selection_success_rate"] = self.last_selection["success_rate"]
@@ -195,18 +215,31 @@ class Workspace:
             if self.stop_signal is not None:
                 self.save_checkpoint()
                 self.log_hparams()
-                buffer = "with the replay buffer" if self.cfg.save_buffer else "without the replay buffer (save_buffer=false)"
-                log.warning("stopped by %s at C = %d: checkpoint %s written %s; continue with: python -m etsac.train "
-                            "resume=%s", signal.Signals(self.stop_signal).name, self.step,
-                            self.checkpoint_path(), buffer, self.run_dir)  # fmt: skip
+                buffer = (
+                    "with the replay buffer"
+                    if self.cfg.save_buffer
+                    else "without the replay buffer (save_buffer=false)"
+                )
+                log.warning(
+                    "stopped by %s at C = %d: checkpoint %s written %s; continue with: python -m etsac.train resume=%s",
+                    signal.Signals(self.stop_signal).name,
+                    self.step,
+                    self.checkpoint_path(),
+                    buffer,
+                    self.run_dir,
+                )
                 if self._signals is not None:
                     self._signals.chain(self.stop_signal)  # e.g. submitit's requeue, now that the checkpoint is written
                 raise Interrupted(self.stop_signal)
             learning = self.learning_started()
             self.collect_and_learn()  # Algorithm 1, lines 11-35, one vector step
             if not learning and self.learning_started():
-                log.info("learning started at C = %d (|D| = %d): %d gradient update(s) per vector step from here",
-                         self.step, len(self.buffer), self.cfg.agent.updates_per_step)
+                log.info(
+                    "learning started at C = %d (|D| = %d): %d gradient update(s) per vector step from here",
+                    self.step,
+                    len(self.buffer),
+                    self.cfg.agent.updates_per_step,
+                )
             if self.step >= self.next_log:
                 self.log_interval()  # interval means, then the NaN/inf check
             if self.step >= self.next_eval:
@@ -217,7 +250,9 @@ class Workspace:
             if cfg.progress:
                 progress.update(self.step, learning=self.learning_started())
             if cfg.max_minutes and self.wall_time() >= 60.0 * cfg.max_minutes:
-                log.info("the wall-clock budget max_minutes=%g is spent at C = %d; stopping", cfg.max_minutes, self.step)
+                log.info(
+                    "the wall-clock budget max_minutes=%g is spent at C = %d; stopping", cfg.max_minutes, self.step
+                )
                 break
         # Algorithm 1, line 37: end for. The final policy is always evaluated and saved.
         self.finished = True  # C_max reached or the budget spent: the final checkpoint says so
@@ -272,15 +307,20 @@ class Workspace:
             raise
 
     # ------------------------------------------------------------ evaluation
-    def evaluate_now(self, progress: Optional[Progress] = None) -> dict[str, float]:
+    def evaluate_now(self, progress: Progress | None = None) -> dict[str, float]:
         """Sec. 4: E deterministic episodes (``etsac.training.periodic_eval``); logs and the figure (and
         best.pt under ``select_episodes=0``)."""
         cfg = self.cfg
         figure_due = self.figure_due()
         agent = self.agent
-        summary, episodes = periodic_evaluation(lambda state: agent.act(state, deterministic=True), cfg.scenario,
-                                            cfg.eval_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device,
-                                            record_obstacles=figure_due)  # fmt: skip
+        summary, episodes = periodic_evaluation(
+            lambda state: agent.act(state, deterministic=True),
+            cfg.scenario,
+            cfg.eval_episodes,
+            seed=cfg.eval_seed_offset + cfg.seed,
+            device=self.device,
+            record_obstacles=figure_due,
+        )
         self.record_evaluation(summary, episodes, figure_due)
         if progress is not None and cfg.progress:
             progress.update(self.step, eval_return=summary["return_mean"])
@@ -295,8 +335,13 @@ class Workspace:
         best.pt under ``select_episodes=0``."""
         cfg = self.cfg
         learning = self.learning_started()
-        row = {"step": self.step, "env_steps": self.env_steps, "wall_time": self.wall_time(),
-               "learning_started": int(learning), **summary}  # fmt: skip
+        row = {
+            "step": self.step,
+            "env_steps": self.env_steps,
+            "wall_time": self.wall_time(),
+            "learning_started": int(learning),
+            **summary,
+        }
         self.logger.log_eval(self.step, row, {**summary, "learning_started": float(learning)})
         if figure_due:
             figure = trajectory_figure(episodes, cfg.scenario, index=0, title_prefix=f"C = {self.step:,}, ")
@@ -305,10 +350,18 @@ class Workspace:
         self.last_eval = summary
         self.last_eval_step = self.step
         self.next_eval = next_multiple(self.step, cfg.eval_every)
-        log.info("%seval @ C = %d: return %.4f [%.4f, %.4f], success %.2f, collision %.2f, out of area %.2f, "
-                 "timeout %.2f", self.name, self.step, summary["return_mean"], summary["return_min"], summary["return_max"],
-                 summary["success_rate"], summary["collision_rate"], summary["out_of_area_rate"],
-                 summary["timeout_rate"])  # fmt: skip
+        log.info(
+            "%seval @ C = %d: return %.4f [%.4f, %.4f], success %.2f, collision %.2f, out of area %.2f, timeout %.2f",
+            self.name,
+            self.step,
+            summary["return_mean"],
+            summary["return_min"],
+            summary["return_max"],
+            summary["success_rate"],
+            summary["collision_rate"],
+            summary["out_of_area_rate"],
+            summary["timeout_rate"],
+        )
         if cfg.select_episodes == 0 and summary["return_mean"] > self.best_return:
             self.best_return = summary["return_mean"]
             self._save_best()
@@ -326,8 +379,13 @@ class Workspace:
         if cfg.select_episodes == 0:
             return  # best.pt follows the periodic evaluation (evaluate_now)
         agent = self.agent
-        summary, _ = periodic_evaluation(lambda state: agent.act(state, deterministic=True), cfg.scenario,
-                                         cfg.select_episodes, seed=cfg.eval_seed_offset + cfg.seed, device=self.device)  # fmt: skip
+        summary, _ = periodic_evaluation(
+            lambda state: agent.act(state, deterministic=True),
+            cfg.scenario,
+            cfg.select_episodes,
+            seed=cfg.eval_seed_offset + cfg.seed,
+            device=self.device,
+        )
         self.record_selection(summary)
 
     def record_selection(self, summary: dict[str, float]) -> None:
@@ -339,9 +397,16 @@ class Workspace:
         self.logger.log_selection(self.step, row)
         self.last_selection = row
         episodes = f"{cfg.select_episodes} episode{'s' if cfg.select_episodes != 1 else ''}"
-        log.info("%sselection @ C = %d (%s): success %.3f, safe success %.3f, return %.4f%s", self.name, self.step,
-                 episodes, summary["success_rate"], summary["safe_success_rate"], summary["return_mean"],
-                 " -> best.pt" if improved else "")  # fmt: skip
+        log.info(
+            "%sselection @ C = %d (%s): success %.3f, safe success %.3f, return %.4f%s",
+            self.name,
+            self.step,
+            episodes,
+            summary["success_rate"],
+            summary["safe_success_rate"],
+            summary["return_mean"],
+            " -> best.pt" if improved else "",
+        )
         if improved:
             self.best_selection = score
             self._save_best()
@@ -358,17 +423,26 @@ class Workspace:
         now = time.monotonic()
         then, step, updates, env_steps = self._last_log
         seconds = max(now - then, 1e-9)
-        row.update({
-            "env_steps": self.env_steps, "updates": self.updates, "wall_time": self.wall_time(),
-            "train/episodes": self.episodes_logged, "train/buffer_size": len(self.buffer),
-            "train/learning_started": int(self.learning_started()),
-            "perf/steps_per_s": (self.step - step) / seconds, "perf/updates_per_s": (self.updates - updates) / seconds,
-            "perf/env_steps_per_s": (self.env_steps - env_steps) / seconds,
-        })  # fmt: skip
+        row.update(
+            {
+                "env_steps": self.env_steps,
+                "updates": self.updates,
+                "wall_time": self.wall_time(),
+                "train/episodes": self.episodes_logged,
+                "train/buffer_size": len(self.buffer),
+                "train/learning_started": int(self.learning_started()),
+                "perf/steps_per_s": (self.step - step) / seconds,
+                "perf/updates_per_s": (self.updates - updates) / seconds,
+                "perf/env_steps_per_s": (self.env_steps - env_steps) / seconds,
+            }
+        )
         self._last_log = (now, self.step, self.updates, self.env_steps)
         self.next_log = next_multiple(self.step, self.cfg.log_every)
-        bad = [key for key, value in row.items() if isinstance(value, float) and not math.isfinite(value)
-               and key.split("/")[0] in ("loss", "sac", "env")]  # fmt: skip
+        bad = [
+            key
+            for key, value in row.items()
+            if isinstance(value, float) and not math.isfinite(value) and key.split("/")[0] in ("loss", "sac", "env")
+        ]
         self.logger.log_train(self.step, row)
         if bad:
             raise TrainingDiverged(self._diverged_message(f"{bad[0]} is {row[bad[0]]}"))
@@ -376,8 +450,9 @@ class Workspace:
 
     def _parameter_tensors(self) -> list[torch.Tensor]:
         """Every tensor of the networks and the temperature (for the NaN/inf check)."""
-        return [p for module in (self.agent.actor, self.agent.critic, self.agent.critic_target)
-                for p in module.parameters()] + [self.agent.log_alpha]  # fmt: skip
+        return [
+            p for module in (self.agent.actor, self.agent.critic, self.agent.critic_target) for p in module.parameters()
+        ] + [self.agent.log_alpha]
 
     def _check_parameters(self) -> None:
         tensors = self._parameter_tensors()
@@ -401,8 +476,14 @@ class Workspace:
 
     def _hparams(self) -> dict:
         cfg = self.cfg
-        values: dict = {"scenario": cfg.scenario.name, "preset": cfg.preset, "seed": cfg.seed,
-                        "num_envs": cfg.num_envs, "total_steps": cfg.total_steps, "device": cfg.device}  # fmt: skip
+        values: dict = {
+            "scenario": cfg.scenario.name,
+            "preset": cfg.preset,
+            "seed": cfg.seed,
+            "num_envs": cfg.num_envs,
+            "total_steps": cfg.total_steps,
+            "device": cfg.device,
+        }
         for key, value in config_to_dict(cfg.agent).items():
             values[f"agent/{key}"] = str(value) if isinstance(value, list) else value
         values["disturbance"] = cfg.scenario.disturbance.describe()  # the conditions of the evaluations
@@ -426,22 +507,32 @@ class Workspace:
         state = {
             "format": ckpt.FORMAT,
             "agent": self.agent.state_dict(),
-            "counters": {"step": self.step, "env_steps": self.env_steps, "updates": self.updates,
-                         "episodes": self.episodes_logged + int(self.stats.outcome_counts.sum())},  # fmt: skip
+            "counters": {
+                "step": self.step,
+                "env_steps": self.env_steps,
+                "updates": self.updates,
+                "episodes": self.episodes_logged + int(self.stats.outcome_counts.sum()),
+            },
             "rng": self._rng_state(),
             "config": config_to_dict(cfg),
             "metrics": dict(self.last_eval),
             "selection": dict(self.last_selection),  # the last selection evaluation (best.pt: the one that chose it)
             "env": self.env.state_dict(),
             "workspace": {
-                "next_eval": self.next_eval, "next_log": self.next_log,
+                "next_eval": self.next_eval,
+                "next_log": self.next_log,
                 "next_checkpoint": next_multiple(self.step, cfg.checkpoint_every),
-                "evaluations": self.evaluations, "best_return": self.best_return,
-                "best_selection": list(self.best_selection), "best_selection_metric": cfg.select_metric,
-                "last_eval_step": self.last_eval_step, "episodes_logged": self.episodes_logged,
-                "elapsed": self.wall_time(), "stats": self.stats.state_dict(),
-                "buffer_saved": with_buffer, "finished": self.finished,
-            },  # fmt: skip
+                "evaluations": self.evaluations,
+                "best_return": self.best_return,
+                "best_selection": list(self.best_selection),
+                "best_selection_metric": cfg.select_metric,
+                "last_eval_step": self.last_eval_step,
+                "episodes_logged": self.episodes_logged,
+                "elapsed": self.wall_time(),
+                "stats": self.stats.state_dict(),
+                "buffer_saved": with_buffer,
+                "finished": self.finished,
+            },
         }
         if with_buffer:
             state["buffer"] = self.buffer.state_dict()
@@ -453,8 +544,10 @@ class Workspace:
         if "buffer" in saved:
             self.buffer.load_state_dict(saved["buffer"])
         else:
-            log.warning("the checkpoint holds no replay buffer (save_buffer=false): D starts empty and learning "
-                        "waits until it refills")  # fmt: skip
+            log.warning(
+                "the checkpoint holds no replay buffer (save_buffer=false): D starts empty and learning "
+                "waits until it refills"
+            )
         state = self.env.load_state_dict(saved["env"])
         counters, work = saved["counters"], saved["workspace"]
         self.step, self.env_steps, self.updates = counters["step"], counters["env_steps"], counters["updates"]
@@ -464,8 +557,9 @@ class Workspace:
         # Checkpoints written before best.pt had its own selection lack these: the next selection wins.
         self.best_selection = tuple(work.get("best_selection", (-math.inf, -math.inf)))
         if work.get("best_selection_metric", "success") != self.cfg.select_metric:  # ranked by another metric
-            log.info("select_metric is now %s: the next selection evaluation chooses best.pt afresh",
-                     self.cfg.select_metric)  # fmt: skip
+            log.info(
+                "select_metric is now %s: the next selection evaluation chooses best.pt afresh", self.cfg.select_metric
+            )
             self.best_selection = (-math.inf, -math.inf)
         self.last_selection = dict(saved.get("selection", {}))
         self.last_eval, self.last_eval_step = dict(saved["metrics"]), work["last_eval_step"]
@@ -506,8 +600,10 @@ class _StopOnSignal:
         if self.workspace.stop_signal is not None and signum == signal.SIGINT:
             raise KeyboardInterrupt
         self.workspace.stop_signal = signum
-        log.warning("%s received: writing a checkpoint and stopping (press Ctrl-C again to abort at once)",
-                    signal.Signals(signum).name)  # fmt: skip
+        log.warning(
+            "%s received: writing a checkpoint and stopping (press Ctrl-C again to abort at once)",
+            signal.Signals(signum).name,
+        )
 
     def __enter__(self):
         if threading.current_thread() is threading.main_thread():

@@ -83,7 +83,9 @@ def main() -> None:
         difference = max((a - b).abs().max().item() for a, b in zip(compiled_grads, eager_grads))
         scale = max(g.abs().max().item() for g in eager_grads)
         if difference > 1e-4 * scale:
-            raise SystemExit(f"{dim}: the compiled gradients differ from eager by {difference:.3g} (scale {scale:.3g}).")
+            raise SystemExit(
+                f"{dim}: the compiled gradients differ from eager by {difference:.3g} (scale {scale:.3g})."
+            )
         times: dict[str, list[float]] = {"eager": [], "compiled": []}
         for _ in range(args.rounds):
             for name, function in (("eager", eager), ("compiled", compiled)):
@@ -92,9 +94,12 @@ def main() -> None:
                     backward(agent, function, buffer.sample(batch_size))
                 times[name].append((time.perf_counter() - start) / args.steps)
         eager_ms, compiled_ms = (statistics.median(times[name]) * 1e3 for name in ("eager", "compiled"))
-        print(f"{dim} b{batch_size}: eager {eager_ms:.3f} ms, compiled {compiled_ms:.3f} ms "
-              f"(compiled / eager {compiled_ms / eager_ms:.2f}; compile {compile_s:.0f} s; "
-              f"max |gradient difference| {difference:.2g} of {scale:.2g})", flush=True)  # fmt: skip
+        print(
+            f"{dim} b{batch_size}: eager {eager_ms:.3f} ms, compiled {compiled_ms:.3f} ms "
+            f"(compiled / eager {compiled_ms / eager_ms:.2f}; compile {compile_s:.0f} s; "
+            f"max |gradient difference| {difference:.2g} of {scale:.2g})",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -6,7 +6,8 @@ does not depend on the machine's load. A ``TorchDispatchMode`` counts the calls 
 each call is charged to the innermost part of the step it runs in.
 
     python experiments/bench/env_ops.py --scenarios static2d dynamic3d --disturbances none harsh
-    python experiments/bench/env_ops.py --scenarios static2d --disturbances none --sensing second_obstacle=true obstacle_memory=true
+    python experiments/bench/env_ops.py --scenarios static2d --disturbances none --sensing second_obstacle=true
+    obstacle_memory=true
 """
 
 from __future__ import annotations
@@ -54,11 +55,15 @@ def sensing_overrides(items: list[str]) -> dict:
         if not sep:
             raise SystemExit(f"--sensing takes FIELD=VALUE pairs of scenario.sensing, got {item!r}.")
         lowered = value.lower()
-        out[key] = lowered == "true" if lowered in ("true", "false") else (float(value) if value[:1].isdigit() else value)
+        out[key] = (
+            lowered == "true" if lowered in ("true", "false") else (float(value) if value[:1].isdigit() else value)
+        )
     return out
 
 
-def count(scenario: str, disturbance: str, num_envs: int, steps: int, sensing: dict | None = None) -> collections.Counter:
+def count(
+    scenario: str, disturbance: str, num_envs: int, steps: int, sensing: dict | None = None
+) -> collections.Counter:
     """ATen calls per step (averaged over ``steps`` steps of random actions), by part; ``sensing``:
     fields of ``scenario.sensing`` to set."""
     from env_steps import scenario_with  # the same composition of conf/disturbance/ as the timing benchmark
@@ -98,12 +103,21 @@ def count(scenario: str, disturbance: str, num_envs: int, steps: int, sensing: d
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenarios", nargs="+", default=["static2d", "dynamic3d"], choices=SCENARIOS)
-    parser.add_argument("--disturbances", nargs="+", default=["none", "harsh"],
-                        help="named sets of conf/disturbance/ (the first is the reference)")
+    parser.add_argument(
+        "--disturbances",
+        nargs="+",
+        default=["none", "harsh"],
+        help="named sets of conf/disturbance/ (the first is the reference)",
+    )
     parser.add_argument("--num-envs", type=int, default=1024)
     parser.add_argument("--steps", type=int, default=10)
-    parser.add_argument("--sensing", nargs="*", default=[], metavar="FIELD=VALUE",
-                        help="scenario.sensing fields for every count, e.g. second_obstacle=true obstacle_memory=true")
+    parser.add_argument(
+        "--sensing",
+        nargs="*",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="scenario.sensing fields for every count, e.g. second_obstacle=true obstacle_memory=true",
+    )
     args = parser.parse_args()
     sensing = sensing_overrides(args.sensing)
     for scenario in args.scenarios:

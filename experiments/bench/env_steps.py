@@ -42,7 +42,9 @@ def scenario_with(scenario: str, disturbance: str):
     from etsac.training.config import train_config
 
     with initialize_config_module("etsac.conf", version_base="1.3"):
-        return train_config(compose("config", overrides=[f"scenario={scenario}", f"disturbance={disturbance}"])).scenario
+        return train_config(
+            compose("config", overrides=[f"scenario={scenario}", f"disturbance={disturbance}"])
+        ).scenario
 
 
 class PartTimer:
@@ -77,8 +79,16 @@ class PartTimer:
         return timed
 
 
-def time_steps(scenario, num_envs: int, device: str, steps: int, repeats: int, compile: bool = False,
-               disturbances=("none",), split: bool = False):  # fmt: skip
+def time_steps(
+    scenario,
+    num_envs: int,
+    device: str,
+    steps: int,
+    repeats: int,
+    compile: bool = False,
+    disturbances=("none",),
+    split: bool = False,
+):
     """Median seconds per env.step over ``repeats`` blocks of ``steps`` steps, one per disturbance set
     (their blocks alternate). With ``split``, also one dict per set: seconds per step in the advance
     and in the resets, and episodes ended per step (means over the timed blocks)."""
@@ -88,7 +98,9 @@ def time_steps(scenario, num_envs: int, device: str, steps: int, repeats: int, c
         # once more when its velocities turn column-major): past dynamo's recompile limit it would
         # silently run the later sets eagerly.
         torch._dynamo.config.recompile_limit = max(torch._dynamo.config.recompile_limit, 4 * len(disturbances))
-    envs = [make_env(scenario_with(scenario, d), num_envs, device=device, seed=0, compile=compile) for d in disturbances]
+    envs = [
+        make_env(scenario_with(scenario, d), num_envs, device=device, seed=0, compile=compile) for d in disturbances
+    ]
     generator = torch.Generator(device=device).manual_seed(0)
     actions = torch.rand(steps, num_envs, envs[0].action_dim, generator=generator, device=device) * 2 - 1
     for env in envs:
@@ -115,8 +127,14 @@ def time_steps(scenario, num_envs: int, device: str, steps: int, repeats: int, c
     if not split:
         return medians
     timed = steps * repeats
-    parts = [{"advance": t.seconds["advance"] / timed, "resets": t.seconds["resets"] / timed,
-              "ended_per_step": t.ended / timed} for t in timers]  # fmt: skip
+    parts = [
+        {
+            "advance": t.seconds["advance"] / timed,
+            "resets": t.seconds["resets"] / timed,
+            "ended_per_step": t.ended / timed,
+        }
+        for t in timers
+    ]
     return medians, parts
 
 
@@ -129,38 +147,62 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=20, help="steps per timed block")
     parser.add_argument("--repeats", type=int, default=5, help="timed blocks; the median is reported")
     parser.add_argument("--compile", action="store_true", help="also time the torch.compile fast path")
-    parser.add_argument("--disturbances", nargs="+", default=["none"],
-                        help="named sets of conf/disturbance/ timed side by side (the first is the reference)")
-    parser.add_argument("--split", action="store_true",
-                        help="also print each set's time in the advance and in the auto-resets, and episodes ended per step")
+    parser.add_argument(
+        "--disturbances",
+        nargs="+",
+        default=["none"],
+        help="named sets of conf/disturbance/ timed side by side (the first is the reference)",
+    )
+    parser.add_argument(
+        "--split",
+        action="store_true",
+        help="also print each set's time in the advance and in the auto-resets, and episodes ended per step",
+    )
     parser.add_argument("--json", help="also write the results to this JSON file")
     args = parser.parse_args()
 
     print(f"# {platform.processor() or platform.machine()}, torch {torch.__version__}, device {args.device}")
     split_header = f" {'advance':>8} {'resets':>7} {'ended/step':>10}" if args.split else ""
-    print(f"{'scenario':<10} {'disturbance':<12} {'path':<8} {'threads':>7} {'N':>7} {'ms/step':>9} "
-          f"{'env-steps/s':>13} {'ratio':>6}{split_header}")
+    print(
+        f"{'scenario':<10} {'disturbance':<12} {'path':<8} {'threads':>7} {'N':>7} {'ms/step':>9} "
+        f"{'env-steps/s':>13} {'ratio':>6}{split_header}"
+    )
     rows = []
     for threads in args.threads:
         torch.set_num_threads(threads)
         for scenario in args.scenarios:
             for n in args.sizes:
-                for compiled in ([False, True] if args.compile else [False]):
-                    result = time_steps(scenario, n, args.device, args.steps, args.repeats, compiled, args.disturbances,
-                                        args.split)  # fmt: skip
+                for compiled in [False, True] if args.compile else [False]:
+                    result = time_steps(
+                        scenario, n, args.device, args.steps, args.repeats, compiled, args.disturbances, args.split
+                    )
                     medians, parts = result if args.split else (result, [None] * len(args.disturbances))
                     path = "compiled" if compiled else "eager"
                     for disturbance, seconds, part in zip(args.disturbances, medians, parts):
                         rate, ratio = n / seconds, seconds / medians[0]
-                        row = {"scenario": scenario, "disturbance": disturbance, "path": path, "threads": threads,
-                               "num_envs": n, "ms_per_step": seconds * 1e3, "env_steps_per_s": rate,
-                               "ratio_to_first": ratio, "device": args.device}  # fmt: skip
-                        line = (f"{scenario:<10} {disturbance:<12} {path:<8} {threads:>7} {n:>7} {seconds * 1e3:>9.3f} "
-                                f"{rate:>13,.0f} {ratio:>6.2f}")  # fmt: skip
+                        row = {
+                            "scenario": scenario,
+                            "disturbance": disturbance,
+                            "path": path,
+                            "threads": threads,
+                            "num_envs": n,
+                            "ms_per_step": seconds * 1e3,
+                            "env_steps_per_s": rate,
+                            "ratio_to_first": ratio,
+                            "device": args.device,
+                        }
+                        line = (
+                            f"{scenario:<10} {disturbance:<12} {path:<8} {threads:>7} {n:>7} {seconds * 1e3:>9.3f} "
+                            f"{rate:>13,.0f} {ratio:>6.2f}"
+                        )
                         if part is not None:
-                            row.update(advance_ms=part["advance"] * 1e3, resets_ms=part["resets"] * 1e3,
-                                       ended_per_step=part["ended_per_step"])  # fmt: skip
-                            line += f" {part['advance'] * 1e3:>8.3f} {part['resets'] * 1e3:>7.3f} {part['ended_per_step']:>10.1f}"
+                            row.update(
+                                advance_ms=part["advance"] * 1e3,
+                                resets_ms=part["resets"] * 1e3,
+                                ended_per_step=part["ended_per_step"],
+                            )
+                            line += f" {part['advance'] * 1e3:>8.3f} {part['resets'] * 1e3:>7.3f}"
+                            line += f" {part['ended_per_step']:>10.1f}"
                         rows.append(row)
                         print(line, flush=True)
     if args.json:

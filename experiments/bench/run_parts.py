@@ -38,8 +38,18 @@ from pathlib import Path
 
 import torch
 
-PARTS = ("first step", "simulator", "action", "buffer", "update", "evaluations", "selection", "checkpoints",
-         "logging", "loop")  # fmt: skip
+PARTS = (
+    "first step",
+    "simulator",
+    "action",
+    "buffer",
+    "update",
+    "evaluations",
+    "selection",
+    "checkpoints",
+    "logging",
+    "loop",
+)
 
 
 class PartClock:
@@ -79,15 +89,23 @@ def build_workspace(args, run_dir: Path):
 
     from etsac.training.config import train_config
 
-    overrides = [f"scenario={args.scenario}", f"preset={args.preset}", "progress=false", "tensorboard=false",
-                 *args.overrides]  # fmt: skip
+    overrides = [
+        f"scenario={args.scenario}",
+        f"preset={args.preset}",
+        "progress=false",
+        "tensorboard=false",
+        *args.overrides,
+    ]
     with initialize_config_module("etsac.conf", version_base="1.3"):
         full = train_config(compose("config", overrides=overrides))
         if args.seeds:
             overrides.append("seeds=[" + ",".join(str(s) for s in args.seeds) + "]")
         if not args.whole:
-            overrides += [f"total_steps={args.fill + args.learn}", f"agent.learning_starts={args.fill}",
-                          f"checkpoint_every={args.checkpoint_every}"]  # fmt: skip
+            overrides += [
+                f"total_steps={args.fill + args.learn}",
+                f"agent.learning_starts={args.fill}",
+                f"checkpoint_every={args.checkpoint_every}",
+            ]
         cfg = train_config(compose("config", overrides=overrides))
     torch.set_num_threads(cfg.torch_threads)
     if args.seeds:
@@ -108,8 +126,12 @@ def instrument(workspace) -> PartClock:
     clock.wrap(workspace.stats, "add_step", "buffer")
     clock.wrap(workspace.buffer, "sample", "update")
     clock.wrap(workspace.agent, "update", "update")
-    for name, part in (("evaluate_now", "evaluations"), ("select_best", "selection"),
-                       ("save_checkpoint", "checkpoints"), ("log_interval", "logging")):  # fmt: skip
+    for name, part in (
+        ("evaluate_now", "evaluations"),
+        ("select_best", "selection"),
+        ("save_checkpoint", "checkpoints"),
+        ("log_interval", "logging"),
+    ):
         clock.wrap(workspace, name, part)
     return clock
 
@@ -149,7 +171,9 @@ def main() -> None:
     measured = sum(clock.seconds.values())
     clock.seconds["learning" if workspace.learning_started() else "filling", "loop"] += wall - measured
     cfg = workspace.cfg
-    steps = {phase: sum(clock.calls[phase, p] for p in ("simulator", "first step")) for phase in ("filling", "learning")}
+    steps = {
+        phase: sum(clock.calls[phase, p] for p in ("simulator", "first step")) for phase in ("filling", "learning")
+    }
     counts = event_counts(full, args.fill, args.learn)
     rows = []
     for phase in ("filling", "learning", "once"):
@@ -173,19 +197,26 @@ def main() -> None:
                 projected = seconds / max(calls, 1) * counts[part]
             rows.append({"phase": phase, "part": part, "measured_s": seconds, "calls": calls, "whole_run_s": projected})
     total = sum(r["whole_run_s"] for r in rows)
-    print(f"# {args.scenario}, preset={args.preset}, {' '.join(args.overrides) or 'no overrides'}"
-          f"{', seeds ' + str(args.seeds) if args.seeds else ''}; short run {cfg.total_steps:,} steps in {wall:.1f} s; "
-          f"{platform.processor() or platform.machine()}, torch {torch.__version__}, {cfg.torch_threads} thread(s)")  # fmt: skip
+    print(
+        f"# {args.scenario}, preset={args.preset}, {' '.join(args.overrides) or 'no overrides'}"
+        f"{', seeds ' + str(args.seeds) if args.seeds else ''}; short run {cfg.total_steps:,} steps in {wall:.1f} s; "
+        f"{platform.processor() or platform.machine()}, torch {torch.__version__}, {cfg.torch_threads} thread(s)"
+    )
     label = "s (this run)" if args.whole else "s (whole run)"
     print(f"| phase | part | calls | measured s | {label} | share |")
     print("|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['phase']} | {r['part']} | {r['calls']:,} | {r['measured_s']:.2f} | {r['whole_run_s']:.0f} | "
-              f"{100 * r['whole_run_s'] / total:.1f}% |")  # fmt: skip
+        print(
+            f"| {r['phase']} | {r['part']} | {r['calls']:,} | {r['measured_s']:.2f} | {r['whole_run_s']:.0f} | "
+            f"{100 * r['whole_run_s'] / total:.1f}% |"
+        )
     print(f"| total | | | {wall:.1f} | {total:.0f} ({total / 60:.1f} min) | 100% |")
     if args.json:
-        args.json.write_text(json.dumps({"args": vars(args) | {"json": str(args.json)}, "rows": rows,
-                                         "total_s": total}, indent=1, default=str))  # fmt: skip
+        args.json.write_text(
+            json.dumps(
+                {"args": vars(args) | {"json": str(args.json)}, "rows": rows, "total_s": total}, indent=1, default=str
+            )
+        )
 
 
 if __name__ == "__main__":

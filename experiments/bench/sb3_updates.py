@@ -19,7 +19,6 @@ import gymnasium as gym
 import numpy as np
 import torch
 from stable_baselines3 import SAC as SB3SAC
-
 from updates import SIZES, make  # this folder's helper: a learner and a filled buffer at the paper's sizes
 
 
@@ -43,9 +42,21 @@ def make_sb3_sac(dim: str) -> SB3SAC:
     state_dim, action_dim, batch, entropy = SIZES[dim]
     env = RandomBoxEnv(state_dim, action_dim)
     policy_kwargs = dict(net_arch=dict(pi=[320, 320, 160], qf=[320, 320, 160, 80]), activation_fn=torch.nn.ReLU)
-    sb3 = SB3SAC("MlpPolicy", env, learning_rate=3e-4, buffer_size=10_000, learning_starts=990, batch_size=batch,
-                 tau=0.005, gamma=0.99, ent_coef="auto", target_entropy=entropy, policy_kwargs=policy_kwargs,
-                 device="cpu", verbose=0)  # fmt: skip
+    sb3 = SB3SAC(
+        "MlpPolicy",
+        env,
+        learning_rate=3e-4,
+        buffer_size=10_000,
+        learning_starts=990,
+        batch_size=batch,
+        tau=0.005,
+        gamma=0.99,
+        ent_coef="auto",
+        target_entropy=entropy,
+        policy_kwargs=policy_kwargs,
+        device="cpu",
+        verbose=0,
+    )
     sb3.learn(total_timesteps=1_000)  # fills the buffer with 1,000 transitions; ten updates past learning_starts
     return sb3
 
@@ -70,8 +81,11 @@ def main() -> None:
             sb3.train(gradient_steps=args.updates, batch_size=batch)
             times["sb3"].append((time.perf_counter() - start) / args.updates)
         ours, theirs = statistics.median(times["etsac"]), statistics.median(times["sb3"])
-        print(f"{dim} batch {batch}: etsac {ours * 1e3:.2f} ms/update, Stable-Baselines3 {theirs * 1e3:.2f} ms/update, "
-              f"etsac takes {ours / theirs:.2f} of SB3's time", flush=True)  # fmt: skip
+        print(
+            f"{dim} batch {batch}: etsac {ours * 1e3:.2f} ms/update, Stable-Baselines3 {theirs * 1e3:.2f} ms/update, "
+            f"etsac takes {ours / theirs:.2f} of SB3's time",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

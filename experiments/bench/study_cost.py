@@ -54,7 +54,13 @@ def main() -> None:
     from etsac.training.study import StudyWorkspace
     from etsac.training.workspace import Workspace
 
-    base = [f"scenario={args.scenario}", f"preset={args.preset}", "progress=false", "tensorboard=false", *args.overrides]
+    base = [
+        f"scenario={args.scenario}",
+        f"preset={args.preset}",
+        "progress=false",
+        "tensorboard=false",
+        *args.overrides,
+    ]
     full = compose(base)
     short = base + [f"agent.learning_starts={args.fill}", "total_steps=100000000"]
     single_cfg = compose(short + ["seed=0"])
@@ -62,8 +68,10 @@ def main() -> None:
     torch.set_num_threads(single_cfg.torch_threads)
     costs = {"single": {}, "study": {}}
     with tempfile.TemporaryDirectory() as tmp:
-        runs = {"single": Workspace(single_cfg, Path(tmp) / "single"),
-                "study": StudyWorkspace(study_cfg, Path(tmp) / "study")}
+        runs = {
+            "single": Workspace(single_cfg, Path(tmp) / "single"),
+            "study": StudyWorkspace(study_cfg, Path(tmp) / "study"),
+        }
         for name, run in runs.items():
             costs[name]["first step"] = timed(run.collect_and_learn)  # the compile, where compile_env=true
         for phase, blocks in (("filling", max(1, (args.fill - 2) // args.block)), ("learning", args.rounds)):
@@ -87,15 +95,22 @@ def main() -> None:
             for name in runs:
                 costs[name][part] = statistics.median(samples[name])
     start = full.agent.learning_starts or full.agent.buffer_capacity
-    counts = {"first step": 1, "filling": min(start, full.total_steps) // full.num_envs,
-              "learning": max(0, full.total_steps - start) // full.num_envs,
-              "evaluations": full.total_steps // full.eval_every + 1,
-              "selection": full.total_steps // full.checkpoint_every if full.select_episodes else 0}
-    print(f"# {args.scenario}, preset={args.preset}, {' '.join(args.overrides) or 'no overrides'}; one run against a "
-          f"study of {args.learners}; {platform.processor() or platform.machine()}, torch {torch.__version__}, "
-          f"{single_cfg.torch_threads} thread(s)")
-    print("| part | count in a whole run | single run, s per call | study, s per call | single run, whole-run s | "
-          "study, whole-run s | study per learner / single |")
+    counts = {
+        "first step": 1,
+        "filling": min(start, full.total_steps) // full.num_envs,
+        "learning": max(0, full.total_steps - start) // full.num_envs,
+        "evaluations": full.total_steps // full.eval_every + 1,
+        "selection": full.total_steps // full.checkpoint_every if full.select_episodes else 0,
+    }
+    print(
+        f"# {args.scenario}, preset={args.preset}, {' '.join(args.overrides) or 'no overrides'}; one run against a "
+        f"study of {args.learners}; {platform.processor() or platform.machine()}, torch {torch.__version__}, "
+        f"{single_cfg.torch_threads} thread(s)"
+    )
+    print(
+        "| part | count in a whole run | single run, s per call | study, s per call | single run, whole-run s | "
+        "study, whole-run s | study per learner / single |"
+    )
     print("|---|---|---|---|---|---|---|")
     totals = {"single": 0.0, "study": 0.0}
     for part, count in counts.items():
@@ -103,11 +118,15 @@ def main() -> None:
         for name in totals:
             totals[name] += whole[name]
         ratio = whole["study"] / args.learners / whole["single"] if whole["single"] else float("nan")
-        print(f"| {part} | {count:,} | {costs['single'][part]:.4f} | {costs['study'][part]:.4f} | {whole['single']:.0f} "
-              f"| {whole['study']:.0f} | {ratio:.2f} |")
+        print(
+            f"| {part} | {count:,} | {costs['single'][part]:.4f} | {costs['study'][part]:.4f} | {whole['single']:.0f} "
+            f"| {whole['study']:.0f} | {ratio:.2f} |"
+        )
     ratio = totals["study"] / args.learners / totals["single"]
-    print(f"| **whole run** | | | | {totals['single']:.0f} ({totals['single'] / 60:.1f} min) | {totals['study']:.0f} "
-          f"({totals['study'] / 60:.1f} min) | **{ratio:.2f}** |")
+    print(
+        f"| **whole run** | | | | {totals['single']:.0f} ({totals['single'] / 60:.1f} min) | {totals['study']:.0f} "
+        f"({totals['study'] / 60:.1f} min) | **{ratio:.2f}** |"
+    )
 
 
 if __name__ == "__main__":

@@ -28,12 +28,14 @@ FILL = 4096
 
 
 def random_transitions(shape: tuple[int, ...], state_dim: int, action_dim: int, device) -> dict:
-    return dict(state=torch.randn(*shape, state_dim, device=device),
-                action=torch.rand(*shape, action_dim, device=device) * 2 - 1,
-                reward=torch.randn(*shape, device=device) * 0.01,
-                next_state=torch.randn(*shape, state_dim, device=device),
-                terminated=torch.rand(*shape, device=device) < 0.01,
-                truncated=torch.zeros(*shape, dtype=torch.bool, device=device))
+    return dict(
+        state=torch.randn(*shape, state_dim, device=device),
+        action=torch.rand(*shape, action_dim, device=device) * 2 - 1,
+        reward=torch.randn(*shape, device=device) * 0.01,
+        next_state=torch.randn(*shape, state_dim, device=device),
+        terminated=torch.rand(*shape, device=device) < 0.01,
+        truncated=torch.zeros(*shape, dtype=torch.bool, device=device),
+    )
 
 
 def single_update(dim: str, device: str):
@@ -74,8 +76,10 @@ def main() -> None:
     torch.set_num_threads(args.threads)
     cuda = args.device.startswith("cuda")
     name = torch.cuda.get_device_name(args.device) if cuda else platform.processor() or platform.machine()
-    print(f"# {name}, torch {torch.__version__}, {args.threads} thread(s); median of {args.rounds} interleaved rounds "
-          f"of {args.updates} calls")
+    print(
+        f"# {name}, torch {torch.__version__}, {args.threads} thread(s); median of {args.rounds} interleaved rounds "
+        f"of {args.updates} calls"
+    )
     for dim in args.dims:
         variants = {"SAC": (1, single_update(dim, args.device))}
         for learners in args.learners:
@@ -100,8 +104,11 @@ def main() -> None:
         print("|---|---|---|---|---|---|")
         for key, (learners, _) in variants.items():
             median = statistics.median(times[key])
-            print(f"| {key} | {learners} | {1000 * median:.2f} | {learners / median:,.0f} | {1000 * median / learners:.2f} "
-                  f"| {median / learners / single:.2f} |")
+            print(
+                f"| {key} | {learners} | {1000 * median:.2f} | {learners / median:,.0f} "
+                f"| {1000 * median / learners:.2f} "
+                f"| {median / learners / single:.2f} |"
+            )
 
 
 if __name__ == "__main__":

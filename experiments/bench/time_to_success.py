@@ -42,14 +42,23 @@ def main() -> None:
     parser.add_argument("--preset", default="fast")
     parser.add_argument("--seeds", nargs="+", type=int, default=[0])
     parser.add_argument("--threshold", type=float, default=0.95)
-    parser.add_argument("--minutes", type=float, default=None, help="one budget for every scenario "
-                        "(default: 10 / 15 / 30 / 30 min, the speed issue's goals)")  # fmt: skip
+    parser.add_argument(
+        "--minutes",
+        type=float,
+        default=None,
+        help="one budget for every scenario (default: 10 / 15 / 30 / 30 min, the speed issue's goals)",
+    )
     parser.add_argument("--episodes", type=int, default=200, help="held-out layouts per evaluation")
-    parser.add_argument("--eval-every", type=int, default=None, help="evaluation period in C "
-                        "(default: 10,000 in 2D, 20,000 in 3D)")  # fmt: skip
+    parser.add_argument(
+        "--eval-every", type=int, default=None, help="evaluation period in C (default: 10,000 in 2D, 20,000 in 3D)"
+    )
     parser.add_argument("--total-steps", type=int, default=10_000_000, help="stop a run at this C if its budget lasts")
-    parser.add_argument("--final-episodes", type=int, default=1000, help="fresh layouts on which each run's "
-                        "latest and best checkpoints are evaluated at the end (0: skip)")  # fmt: skip
+    parser.add_argument(
+        "--final-episodes",
+        type=int,
+        default=1000,
+        help="fresh layouts on which each run's latest and best checkpoints are evaluated at the end (0: skip)",
+    )
     parser.add_argument("--parallel", type=int, default=1)
     parser.add_argument("--out", default="runs/time_to_success")
     parser.add_argument("overrides", nargs="*", help="etsac.train overrides (after --)")
@@ -58,25 +67,52 @@ def main() -> None:
     rows = []
     for scenario in args.scenarios:
         minutes = args.minutes or BUDGET_MINUTES[scenario]
-        command = [sys.executable, str(LEARNING_SPEED), "--scenario", scenario, "--preset", args.preset,
-                   "--seeds", *map(str, args.seeds), "--minutes", str(minutes), "--episodes", str(args.episodes),
-                   "--eval-every", str(args.eval_every or EVAL_EVERY[scenario]), "--total-steps", str(args.total_steps),
-                   "--parallel", str(args.parallel), "--final-episodes", str(args.final_episodes),
-                   "--thresholds", str(args.threshold), "--out", str(out), "--", *args.overrides]  # fmt: skip
+        command = [
+            sys.executable,
+            str(LEARNING_SPEED),
+            "--scenario",
+            scenario,
+            "--preset",
+            args.preset,
+            "--seeds",
+            *map(str, args.seeds),
+            "--minutes",
+            str(minutes),
+            "--episodes",
+            str(args.episodes),
+            "--eval-every",
+            str(args.eval_every or EVAL_EVERY[scenario]),
+            "--total-steps",
+            str(args.total_steps),
+            "--parallel",
+            str(args.parallel),
+            "--final-episodes",
+            str(args.final_episodes),
+            "--thresholds",
+            str(args.threshold),
+            "--out",
+            str(out),
+            "--",
+            *args.overrides,
+        ]
         print("$", " ".join(command[1:]), flush=True)
         subprocess.run(command, check=True)
         report = newest_report(out, scenario, args.preset)
         for seed, run in report["runs"].items():
             reached = run["reached"][str(args.threshold)]
             rows.append((scenario, minutes, seed, reached, run["best_success"], run["last"], run.get("final") or {}))
-    lines = [f"| scenario | budget | seed | first ≥ {args.threshold:.0%} | best | last | transitions | "
-             f"latest.pt / best.pt on {args.final_episodes} fresh layouts |",
-             "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        f"| scenario | budget | seed | first ≥ {args.threshold:.0%} | best | last | transitions | "
+        f"latest.pt / best.pt on {args.final_episodes} fresh layouts |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for scenario, minutes, seed, reached, best, last, final in rows:
         when = f"{reached['wall_time_s'] / 60:.1f} min (C = {reached['step']:,})" if reached else "not reached"
         fresh = " / ".join(f"{final[w]['success_rate']:.1%}" if final.get(w) else "-" for w in ("latest", "best"))
-        lines.append(f"| {scenario} | {minutes:g} min | {seed} | {when} | {best:.1%} | "
-                     f"{last.get('success_rate', float('nan')):.1%} | {int(last.get('step', 0)):,} | {fresh} |")  # fmt: skip
+        lines.append(
+            f"| {scenario} | {minutes:g} min | {seed} | {when} | {best:.1%} | "
+            f"{last.get('success_rate', float('nan')):.1%} | {int(last.get('step', 0)):,} | {fresh} |"
+        )
     table = "\n".join(lines)
     out.mkdir(parents=True, exist_ok=True)
     (out / "time_to_success.md").write_text(table + "\n")

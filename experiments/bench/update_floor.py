@@ -28,7 +28,6 @@ import time
 
 import torch
 from torch.utils._python_dispatch import TorchDispatchMode
-
 from updates import SIZES, make  # this folder's helper: a learner and a filled buffer at the paper's sizes
 
 aten = torch.ops.aten
@@ -84,6 +83,7 @@ def main() -> None:
         calls = recorder.calls
         products = [call for call in calls if call[0] in MATMULS]
         flops = sum(matmul_flops(func, call_args) for func, call_args, _ in products)
+
         def repeat(function):
             return lambda count: [function() for _ in range(count)]
 
@@ -108,16 +108,21 @@ def main() -> None:
                 times[name].append((time.perf_counter() - start) / count)
         median = {name: statistics.median(values) for name, values in times.items()}
         rate = 2 * 1024**3 / median["1024^3 product"]
-        print(f"{dim}, batch {batch}: {len(calls)} ATen calls per update, {len(products)} matrix products, "
-              f"{flops / 1e6:.0f} MFLOP; large-product rate {rate / 1e9:.1f} GFLOP/s")  # fmt: skip
+        print(
+            f"{dim}, batch {batch}: {len(calls)} ATen calls per update, {len(products)} matrix products, "
+            f"{flops / 1e6:.0f} MFLOP; large-product rate {rate / 1e9:.1f} GFLOP/s"
+        )
         floor = flops / rate
         for name in ("update", "all ops replayed", "matrix products replayed", "Stable-Baselines3 update"):
             if name in median:
                 print(f"  {name:<26} {median[name] * 1e3:7.2f} ms  ({median[name] / floor:.2f} x FLOP floor)")
         print(f"  {'FLOP floor':<26} {floor * 1e3:7.2f} ms")
         if sb3 is not None:
-            print(f"  etsac / SB3 {median['update'] / median['Stable-Baselines3 update']:.2f}; matrix products alone "
-                  f"/ SB3 {median['matrix products replayed'] / median['Stable-Baselines3 update']:.2f}", flush=True)
+            print(
+                f"  etsac / SB3 {median['update'] / median['Stable-Baselines3 update']:.2f}; matrix products alone "
+                f"/ SB3 {median['matrix products replayed'] / median['Stable-Baselines3 update']:.2f}",
+                flush=True,
+            )
 
 
 if __name__ == "__main__":

@@ -41,9 +41,14 @@ def make(dim: str, variant: dict | None = None, device: str = "cpu", batch: int 
     agent = SAC(state_dim, action_dim, cfg, device=device)
     buffer = ReplayBuffer(10_000, state_dim, action_dim, device=device)
     n = 10_000
-    buffer.add(torch.randn(n, state_dim, device=device), torch.rand(n, action_dim, device=device) * 2 - 1,
-               torch.randn(n, device=device) * 0.01, torch.randn(n, state_dim, device=device),
-               torch.rand(n, device=device) < 0.01, torch.zeros(n, dtype=torch.bool, device=device))  # fmt: skip
+    buffer.add(
+        torch.randn(n, state_dim, device=device),
+        torch.rand(n, action_dim, device=device) * 2 - 1,
+        torch.randn(n, device=device) * 0.01,
+        torch.randn(n, state_dim, device=device),
+        torch.rand(n, device=device) < 0.01,
+        torch.zeros(n, dtype=torch.bool, device=device),
+    )
     return agent, buffer, batch
 
 
@@ -53,8 +58,13 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--rounds", type=int, default=10, help="interleaved rounds")
     parser.add_argument("--updates", type=int, default=50, help="updates per variant per round")
-    parser.add_argument("--batch-sizes", nargs="+", type=int, default=None,
-                        help="minibatch sizes to time (default: the paper's, 64 in 2D and 128 in 3D)")
+    parser.add_argument(
+        "--batch-sizes",
+        nargs="+",
+        type=int,
+        default=None,
+        help="minibatch sizes to time (default: the paper's, 64 in 2D and 128 in 3D)",
+    )
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     print(f"# {platform.machine()}, torch {torch.__version__}, device {args.device}, {args.threads} thread(s)")
@@ -83,8 +93,11 @@ def main() -> None:
             values = sorted(values)
             median = statistics.median(values)
             low, high = values[len(values) // 10], values[-1 - len(values) // 10]
-            print(f"{dim} b{batch:<4} {name:<13} {median * 1e3:7.2f} ms  [{low * 1e3:.2f}-{high * 1e3:.2f}]  "
-                  f"{1 / median:7.0f} updates/s  x{reference / median:.2f} vs reference", flush=True)  # fmt: skip
+            print(
+                f"{dim} b{batch:<4} {name:<13} {median * 1e3:7.2f} ms  [{low * 1e3:.2f}-{high * 1e3:.2f}]  "
+                f"{1 / median:7.0f} updates/s  x{reference / median:.2f} vs reference",
+                flush=True,
+            )
 
 
 if __name__ == "__main__":

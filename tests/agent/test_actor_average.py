@@ -7,7 +7,7 @@ import torch
 
 from etsac.agent import SAC, SACConfig
 
-from .test_sac_update import SMALL, S, A, make_batch, run_updates
+from .test_sac_update import SMALL, A, S, make_batch, run_updates
 
 
 def make_agent(seed=0, **overrides):
@@ -81,19 +81,36 @@ def test_load_policy_gives_the_averaged_actor(tmp_path):
     torch.manual_seed(3)
     agent = SAC(scenario.state_dim, scenario.action_dim, agent_cfg)
     g = torch.Generator().manual_seed(1)
-    batch = dict(state=torch.randn(32, scenario.state_dim, generator=g), action=torch.rand(32, 2, generator=g) * 2 - 1,
-                 reward=torch.randn(32, generator=g), next_state=torch.randn(32, scenario.state_dim, generator=g),
-                 terminated=torch.zeros(32, dtype=torch.bool), truncated=torch.zeros(32, dtype=torch.bool))  # fmt: skip
+    batch = dict(
+        state=torch.randn(32, scenario.state_dim, generator=g),
+        action=torch.rand(32, 2, generator=g) * 2 - 1,
+        reward=torch.randn(32, generator=g),
+        next_state=torch.randn(32, scenario.state_dim, generator=g),
+        terminated=torch.zeros(32, dtype=torch.bool),
+        truncated=torch.zeros(32, dtype=torch.bool),
+    )
     for _ in range(3):
         agent.update(batch)
 
     from tests.eval.eval_helpers import plain as plain_config
 
     path = tmp_path / "averaged.pt"
-    torch.save({"format": "etsac-checkpoint-v1", "agent": agent.state_dict(),
-                "counters": {"step": 96, "env_steps": 96, "updates": 3, "episodes": 0}, "rng": {},
-                "config": {"scenario": plain_config(scenario), "agent": plain_config(agent_cfg), "seed": 0, "device": "cpu"},
-                "metrics": {}}, path)  # fmt: skip
+    torch.save(
+        {
+            "format": "etsac-checkpoint-v1",
+            "agent": agent.state_dict(),
+            "counters": {"step": 96, "env_steps": 96, "updates": 3, "episodes": 0},
+            "rng": {},
+            "config": {
+                "scenario": plain_config(scenario),
+                "agent": plain_config(agent_cfg),
+                "seed": 0,
+                "device": "cpu",
+            },
+            "metrics": {},
+        },
+        path,
+    )
     policy = load_policy(path)
     state = torch.randn(4, scenario.state_dim)
     torch.testing.assert_close(policy(state), agent.actor_average.deterministic(state))

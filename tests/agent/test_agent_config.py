@@ -19,11 +19,23 @@ def test_defaults_are_the_paper_2d_values():
     assert cfg.bootstrap_on_truncation is False
 
 
-@pytest.mark.parametrize("field, value", [
-    ("activation", "gelu"), ("target_entropy", float("nan")), ("log_std_max", float("inf")),
-    ("gamma", 1.5), ("tau", 0.0), ("init_alpha", -1.0), ("actor_hidden", []), ("log_std_min", 5.0),
-    ("batch_size", 0), ("buffer_capacity", 10), ("learning_starts", -1), ("updates_per_step", 0),
-])
+@pytest.mark.parametrize(
+    "field, value",
+    [
+        ("activation", "gelu"),
+        ("target_entropy", float("nan")),
+        ("log_std_max", float("inf")),
+        ("gamma", 1.5),
+        ("tau", 0.0),
+        ("init_alpha", -1.0),
+        ("actor_hidden", []),
+        ("log_std_min", 5.0),
+        ("batch_size", 0),
+        ("buffer_capacity", 10),
+        ("learning_starts", -1),
+        ("updates_per_step", 0),
+    ],
+)
 def test_bad_values_are_rejected_naming_the_field(field, value):
     with pytest.raises(ValueError, match=field):
         SACConfig(**{field: value}).validate()

@@ -22,9 +22,11 @@ def test_soft_q_target_uses_the_smaller_target_value_and_the_entropy_term():
     next_q1, next_q2 = t(2.0, 3.0, -1.0), t(1.5, 4.0, 0.5)
     next_log_prob = t(-1.0, 2.0, 0.25)
     y = soft_q_target(reward, done, next_q1, next_q2, next_log_prob, alpha=0.2, gamma=0.9)
-    expected = [1.0 + 0.9 * (1.5 - 0.2 * -1.0),  # min is Q2' = 1.5
-                0.5,  # done: no bootstrap
-                -2.0 + 0.9 * (-1.0 - 0.2 * 0.25)]  # min is Q1' = -1.0
+    expected = [
+        1.0 + 0.9 * (1.5 - 0.2 * -1.0),  # min is Q2' = 1.5
+        0.5,  # done: no bootstrap
+        -2.0 + 0.9 * (-1.0 - 0.2 * 0.25),
+    ]  # min is Q1' = -1.0
     torch.testing.assert_close(y, t(*expected), rtol=0, atol=1e-12)
     # the min does not care which critic holds the smaller value
     torch.testing.assert_close(soft_q_target(reward, done, next_q2, next_q1, next_log_prob, 0.2, 0.9), y)
@@ -35,10 +37,13 @@ def test_soft_q_target_accepts_alpha_as_a_tensor():
     torch.testing.assert_close(y, t(0.5 * (1.0 + 1.0)))
 
 
-@pytest.mark.parametrize("bootstrap_on_truncation, expected", [
-    (False, [False, True, True, True]),  # the paper: every terminal is done, the step limit included
-    (True, [False, False, True, True]),  # bootstrap through the step limit only
-])
+@pytest.mark.parametrize(
+    "bootstrap_on_truncation, expected",
+    [
+        (False, [False, True, True, True]),  # the paper: every terminal is done, the step limit included
+        (True, [False, False, True, True]),  # bootstrap through the step limit only
+    ],
+)
 def test_done_mask_for_terminated_and_truncated(bootstrap_on_truncation, expected):
     terminated = torch.tensor([False, False, True, True])
     truncated = torch.tensor([False, True, False, True])
@@ -74,8 +79,7 @@ def test_alpha_loss_value_and_gradient_sign():
 
 
 @pytest.mark.parametrize("entropy, target_entropy, alpha_should", [(0.2, 1.0, "rise"), (1.0, -0.5, "fall")])
-def test_a_descent_step_on_the_alpha_loss_moves_alpha_towards_the_entropy_target(entropy, target_entropy,
-                                                                                   alpha_should):
+def test_a_descent_step_on_the_alpha_loss_moves_alpha_towards_the_entropy_target(entropy, target_entropy, alpha_should):
     log_alpha = torch.tensor(0.0, dtype=F64, requires_grad=True)
     log_prob = torch.full((8,), -entropy, dtype=F64)
     alpha_loss(log_alpha, log_prob, target_entropy).backward()
@@ -91,7 +95,7 @@ def test_soft_update_is_a_convex_blend_with_weight_tau():
     torch.testing.assert_close(target[1], torch.full((4,), 0.25 * 3.0 + 0.75 * -1.0, dtype=F64))
     for _ in range(9):
         soft_update_(target, online, tau=0.25)
-    torch.testing.assert_close(target[0], torch.full((3, 2), 1.0 - 0.75 ** 10, dtype=F64))
+    torch.testing.assert_close(target[0], torch.full((3, 2), 1.0 - 0.75**10, dtype=F64))
     torch.testing.assert_close(online[0], torch.ones(3, 2, dtype=F64))  # the online side is untouched
 
 
@@ -107,13 +111,19 @@ def test_squashed_log_prob_matches_torch_tanh_transformed_normal():
     mean, log_std, noise, pre_tanh = _random_gaussian()
     reference = TransformedDistribution(Normal(mean, log_std.exp()), [TanhTransform()])
     # at u itself (TanhTransform's own Jacobian term): atanh(tanh(u)) loses precision for large |u|
-    expected = (Normal(mean, log_std.exp()).log_prob(pre_tanh)
-                - TanhTransform().log_abs_det_jacobian(pre_tanh, torch.tanh(pre_tanh))).sum(-1)
+    expected = (
+        Normal(mean, log_std.exp()).log_prob(pre_tanh)
+        - TanhTransform().log_abs_det_jacobian(pre_tanh, torch.tanh(pre_tanh))
+    ).sum(-1)
     torch.testing.assert_close(squashed_log_prob(pre_tanh, noise, log_std), expected, rtol=1e-10, atol=1e-10)
     moderate = pre_tanh.abs().max(-1).values < 3  # where tanh(u) round-trips well, the distribution agrees
     assert moderate.sum() >= 10
-    torch.testing.assert_close(squashed_log_prob(pre_tanh, noise, log_std)[moderate],
-                               reference.log_prob(torch.tanh(pre_tanh)).sum(-1)[moderate], rtol=1e-7, atol=1e-7)
+    torch.testing.assert_close(
+        squashed_log_prob(pre_tanh, noise, log_std)[moderate],
+        reference.log_prob(torch.tanh(pre_tanh)).sum(-1)[moderate],
+        rtol=1e-7,
+        atol=1e-7,
+    )
 
 
 def test_squashed_log_prob_matches_a_finite_difference_change_of_variables():

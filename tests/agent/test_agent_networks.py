@@ -17,8 +17,13 @@ def test_paper_sizes_of_table_2():
     critic_sizes = [(19, 320), (320, 320), (320, 160), (160, 80), (80, 1)]
     assert linear_sizes(agent.critic.q1) == critic_sizes and linear_sizes(agent.critic.q2) == critic_sizes
     fused = SAC(26, 3, SACConfig(fused_critic=True)).critic
-    assert [tuple(w.shape) for w in fused.weights] == [(2, 29, 320), (2, 320, 320), (2, 320, 160), (2, 160, 80),
-                                                       (2, 80, 1)]
+    assert [tuple(w.shape) for w in fused.weights] == [
+        (2, 29, 320),
+        (2, 320, 320),
+        (2, 320, 160),
+        (2, 160, 80),
+        (2, 80, 1),
+    ]
     assert [tuple(b.shape) for b in fused.biases] == [(2, 1, 320), (2, 1, 320), (2, 1, 160), (2, 1, 80), (2, 1, 1)]
 
 

@@ -13,8 +13,14 @@ S, A = 3, 2
 def transitions(first: int, count: int):
     """Transitions numbered first .. first + count - 1; every field encodes its number."""
     k = torch.arange(first, first + count, dtype=torch.float32)
-    return dict(state=k[:, None].repeat(1, S), action=-k[:, None].repeat(1, A), reward=k * 10,
-                next_state=k[:, None].repeat(1, S) + 0.5, terminated=(k % 3 == 0), truncated=(k % 5 == 0))
+    return dict(
+        state=k[:, None].repeat(1, S),
+        action=-k[:, None].repeat(1, A),
+        reward=k * 10,
+        next_state=k[:, None].repeat(1, S) + 0.5,
+        terminated=(k % 3 == 0),
+        truncated=(k % 5 == 0),
+    )
 
 
 def numbers_in_slots(buffer: ReplayBuffer) -> list[int]:
@@ -59,8 +65,9 @@ def test_a_batch_larger_than_the_capacity_keeps_the_newest_in_one_by_one_order()
     assert buffer.storage["next_state"][:, 0].tolist() == [8.5, 9.5, 10.5, 7.5]
 
 
-@pytest.mark.parametrize("capacity, sizes", [(7, [1, 2, 3, 4, 5, 6, 7, 8, 1, 1, 20, 3]), (1, [1, 3, 1]),
-                                              (16, [16, 5, 11, 17, 2])])
+@pytest.mark.parametrize(
+    "capacity, sizes", [(7, [1, 2, 3, 4, 5, 6, 7, 8, 1, 1, 20, 3]), (1, [1, 3, 1]), (16, [16, 5, 11, 17, 2])]
+)
 def test_batched_adds_match_a_one_by_one_fifo(capacity, sizes):
     buffer = ReplayBuffer(capacity, S, A)
     slots = [None] * capacity  # the one-by-one reference ring
@@ -73,11 +80,11 @@ def test_batched_adds_match_a_one_by_one_fifo(capacity, sizes):
             order.append(j)
         number += count
         assert len(buffer) == len(order)
-        held = numbers_in_slots(buffer)[:len(order)] if len(order) < capacity else numbers_in_slots(buffer)
+        held = numbers_in_slots(buffer)[: len(order)] if len(order) < capacity else numbers_in_slots(buffer)
         assert held == [s for s in slots if s is not None]
     # reading from the position onwards gives the oldest-to-newest order
     ring = numbers_in_slots(buffer)
-    assert ring[buffer.position:] + ring[:buffer.position] == list(order)
+    assert ring[buffer.position :] + ring[: buffer.position] == list(order)
 
 
 def test_sample_draws_only_held_transitions_with_the_right_shapes():

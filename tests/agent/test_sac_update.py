@@ -17,12 +17,14 @@ METRICS = {"loss/critic", "loss/actor", "loss/alpha", "sac/alpha", "sac/entropy"
 
 def make_batch(n=N, dtype=torch.float64, seed=7):
     g = torch.Generator().manual_seed(seed)
-    return dict(state=torch.randn(n, S, generator=g, dtype=dtype),
-                action=torch.rand(n, A, generator=g, dtype=dtype) * 2 - 1,
-                reward=torch.randn(n, generator=g, dtype=dtype),
-                next_state=torch.randn(n, S, generator=g, dtype=dtype),
-                terminated=torch.rand(n, generator=g) < 0.2,
-                truncated=torch.rand(n, generator=g) < 0.2)
+    return dict(
+        state=torch.randn(n, S, generator=g, dtype=dtype),
+        action=torch.rand(n, A, generator=g, dtype=dtype) * 2 - 1,
+        reward=torch.randn(n, generator=g, dtype=dtype),
+        next_state=torch.randn(n, S, generator=g, dtype=dtype),
+        terminated=torch.rand(n, generator=g) < 0.2,
+        truncated=torch.rand(n, generator=g) < 0.2,
+    )
 
 
 def make_agent(seed=0, dtype=torch.float64, **overrides):
@@ -101,8 +103,9 @@ def test_update_follows_algorithm_1_step_by_step(fused_critic):
     done = done_mask(batch["terminated"], batch["truncated"], False)
     with torch.no_grad():  # line 29: critic step, next actions from the current policy, target critics
         next_action, next_log_prob = manual.actor.sample(batch["next_state"])
-        y = soft_q_target(batch["reward"], done, *manual.critic_target(batch["next_state"], next_action),
-                          next_log_prob, alpha, 0.9)
+        y = soft_q_target(
+            batch["reward"], done, *manual.critic_target(batch["next_state"], next_action), next_log_prob, alpha, 0.9
+        )
     loss_q = critic_loss(*manual.critic(batch["state"], batch["action"]), y)
     manual.critic_optimizer.zero_grad()
     loss_q.backward()
@@ -120,8 +123,14 @@ def test_update_follows_algorithm_1_step_by_step(fused_critic):
         for p_bar, p in zip(manual.critic_target.parameters(), manual.critic.parameters()):
             p_bar.copy_(0.1 * p + 0.9 * p_bar)
 
-    for name, value in [("loss/critic", loss_q), ("loss/actor", loss_pi), ("loss/alpha", loss_alpha),
-                        ("sac/alpha", alpha), ("sac/entropy", -log_prob.mean()), ("sac/target_q", y.mean())]:
+    for name, value in [
+        ("loss/critic", loss_q),
+        ("loss/actor", loss_pi),
+        ("loss/alpha", loss_alpha),
+        ("sac/alpha", alpha),
+        ("sac/entropy", -log_prob.mean()),
+        ("sac/target_q", y.mean()),
+    ]:
         torch.testing.assert_close(metrics[name], value.detach(), rtol=1e-10, atol=1e-12, msg=name)
     for module in ("actor", "critic", "critic_target"):
         for got, want in zip(getattr(agent, module).parameters(), getattr(manual, module).parameters()):
@@ -152,8 +161,9 @@ def test_update_moves_every_part_and_the_targets_by_tau():
     log_alpha = agent.log_alpha.detach().clone()
     metrics = agent.update(make_batch())
     assert all(not torch.equal(p, q) for p, q in zip(agent.actor.parameters(), before_actor))
-    for p_bar, p_bar_0, p in zip(critic_in_fused_layout(agent, target=True), before_target,
-                                 critic_in_fused_layout(agent)):
+    for p_bar, p_bar_0, p in zip(
+        critic_in_fused_layout(agent, target=True), before_target, critic_in_fused_layout(agent)
+    ):
         torch.testing.assert_close(p_bar, 0.25 * p + 0.75 * p_bar_0)  # Eq. (39)
     # Eq. (47): alpha rises when the entropy is below H0 and falls when above
     moved = agent.log_alpha.detach() - log_alpha

@@ -24,9 +24,14 @@ def single(seed, cfg):
 
 def transitions(count, seed):
     g = torch.Generator().manual_seed(seed)
-    return dict(state=torch.randn(count, S_DIM, generator=g), action=torch.rand(count, A_DIM, generator=g) * 2 - 1,
-                reward=torch.randn(count, generator=g), next_state=torch.randn(count, S_DIM, generator=g),
-                terminated=torch.rand(count, generator=g) < 0.2, truncated=torch.rand(count, generator=g) < 0.2)
+    return dict(
+        state=torch.randn(count, S_DIM, generator=g),
+        action=torch.rand(count, A_DIM, generator=g) * 2 - 1,
+        reward=torch.randn(count, generator=g),
+        next_state=torch.randn(count, S_DIM, generator=g),
+        terminated=torch.rand(count, generator=g) < 0.2,
+        truncated=torch.rand(count, generator=g) < 0.2,
+    )
 
 
 def close(a, b, tol=1e-5):
@@ -58,8 +63,10 @@ def drive_stacked(stacked, cfg, data, steps=4):
     return actions, metrics
 
 
-@pytest.mark.parametrize("overrides", [{}, {"fused_critic": False}, {"actor_average": 0.01},
-                                       {"fused_adam": False, "bootstrap_on_truncation": True}])
+@pytest.mark.parametrize(
+    "overrides",
+    [{}, {"fused_critic": False}, {"actor_average": 0.01}, {"fused_adam": False, "bootstrap_on_truncation": True}],
+)
 def test_learner_k_acts_samples_and_updates_as_the_single_run_of_seed_k(overrides):
     cfg = config(**overrides)
     data = [transitions(60, 100 + k) for k in range(len(SEEDS))]  # 60 > B = 40: the ring wraps
@@ -109,7 +116,9 @@ def test_a_learner_state_loads_into_a_single_sac_and_back():
         for key in ("actor", "critic", "critic_target"):
             for name, value in states[k][key].items():
                 assert torch.equal(again[key][name], value)
-        assert torch.equal(again["critic_optimizer"]["state"][0]["exp_avg"], states[k]["critic_optimizer"]["state"][0]["exp_avg"])
+        assert torch.equal(
+            again["critic_optimizer"]["state"][0]["exp_avg"], states[k]["critic_optimizer"]["state"][0]["exp_avg"]
+        )
     buffers = [buffer.learner_state_dict(k) for k in range(3)]
     ring = ReplayBuffer(cfg.buffer_capacity, S_DIM, A_DIM)
     ring.load_state_dict(buffers[2])
@@ -139,8 +148,9 @@ def test_on_cuda_learner_k_is_the_single_run_and_the_graph_replays_the_eager_sta
     stacked_data = {name: torch.stack([d[name] for d in data]) for name in data[0]}
     stacked = StackedSAC(S_DIM, A_DIM, cfg, SEEDS, device="cuda")
     graphed = StackedSAC(S_DIM, A_DIM, config(cuda_graph=True), SEEDS, device="cuda")
-    buffers = [StackedReplayBuffer(3, cfg.buffer_capacity, S_DIM, A_DIM, a.streams, device="cuda")
-               for a in (stacked, graphed)]
+    buffers = [
+        StackedReplayBuffer(3, cfg.buffer_capacity, S_DIM, A_DIM, a.streams, device="cuda") for a in (stacked, graphed)
+    ]
     for buffer in buffers:
         buffer.add(**stacked_data)
     for step in range(7):  # 3 warm-up calls, the capture, 3 replays

@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
 from eval_helpers import write_checkpoint, write_eval_csv
 
 
@@ -15,6 +14,11 @@ def run_dir(tmp_path_factory) -> Path:
     root = tmp_path_factory.mktemp("run_static2d")
     write_checkpoint(root / "checkpoints" / "best.pt", "static2d", seed=1)
     write_checkpoint(root / "checkpoints" / "latest.pt", "static2d", seed=2)
-    write_eval_csv(root / "eval.csv", [0, 1000, 2000, 3000, 4000], [-2.3, -2.1, -1.0, -0.4, -0.05],
-                   learning_from=2000, success=[0.0, 0.0, 0.3, 0.7, 0.9])  # fmt: skip
+    write_eval_csv(
+        root / "eval.csv",
+        [0, 1000, 2000, 3000, 4000],
+        [-2.3, -2.1, -1.0, -0.4, -0.05],
+        learning_from=2000,
+        success=[0.0, 0.0, 0.3, 0.7, 0.9],
+    )
     return root

@@ -13,8 +13,19 @@ from omegaconf import OmegaConf
 from etsac.agent import SAC, SACConfig
 from etsac.sim import scenario_config
 
-EVAL_HEADER = ["step", "env_steps", "wall_time", "return_mean", "return_min", "return_max", "success_rate",
-               "collision_rate", "out_of_area_rate", "timeout_rate", "learning_started"]  # fmt: skip
+EVAL_HEADER = [
+    "step",
+    "env_steps",
+    "wall_time",
+    "return_mean",
+    "return_min",
+    "return_max",
+    "success_rate",
+    "collision_rate",
+    "out_of_area_rate",
+    "timeout_rate",
+    "learning_started",
+]
 
 
 def plain(dataclass_value) -> dict:

@@ -11,12 +11,11 @@ import math
 import pytest
 import torch
 import yaml
+from eval_helpers import write_checkpoint, write_eval_csv
 
 from etsac.evaluate import main
 from etsac.evaluation import aggregate
 from etsac.io.arguments import run_cli
-
-from eval_helpers import write_checkpoint, write_eval_csv
 
 
 def fake_run(path, scenario, seed, overrides):
@@ -69,11 +68,13 @@ def test_sweep_evaluates_each_run_once_and_aggregates_per_scenario(sweep, capsys
     assert rows["format"] == "etsac-aggregate-v1" and rows["which"] == "latest" and rows["episodes"] == 6
     groups = {g["group"]: g for g in rows["groups"]}
     assert set(groups) == {"scenario=static2d", "scenario=dynamic2d"}  # total_steps=300 is shared: not a label
-    for name, group in groups.items():
+    for group in groups.values():
         assert group["seeds"] == [0, 1]
         per_run = []
         for run in group["runs"]:
-            summary = json.loads((sweep / run.split("/")[-1] / "evaluation" / "latest-6ep-seed0" / "summary.json").read_text())
+            summary = json.loads(
+                (sweep / run.split("/")[-1] / "evaluation" / "latest-6ep-seed0" / "summary.json").read_text()
+            )
             per_run.append(summary["results"][0]["metrics"]["success_rate"])
         assert group["success_rate"]["mean"] == pytest.approx(sum(per_run) / 2)
         assert group["return_at_start"]["mean"] == pytest.approx(-2.5)  # eval.csv's first rows: -2, -3
@@ -108,10 +109,13 @@ def test_rliable_intervals_when_installed(sweep, capsys):
     assert groups["scenario=dynamic2d"]["return_at_start"]["iqm"] is None  # two seeds: no IQM
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["sweep=/no/such/dir"], "is not a directory"),
-    (["policy=apf"], "drop policy"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["sweep=/no/such/dir"], "is not a directory"),
+        (["policy=apf"], "drop policy"),
+    ],
+)
 def test_sweep_errors_are_one_sentence(tmp_path, capsys, argv, message):
     argv = [a if not a.startswith("policy") else a for a in argv]
     if argv[0].startswith("policy"):
@@ -143,10 +147,19 @@ def test_a_folder_without_runs_is_refused(tmp_path, capsys):
 
 def test_markdown_table_shows_percentages_with_the_counts_they_rest_on():
     def record(seed, successes, safe, episodes=18):
-        metrics = {"episodes": episodes, "success_count": successes, "success_rate": successes / episodes,
-                   "safe_success_count": safe, "safe_share_of_successes": safe / successes if successes else math.nan,
-                   "collision_count": episodes - successes, "collision_rate": 1 - successes / episodes,
-                   "out_of_area_count": 0, "out_of_area_rate": 0.0, "timeout_count": 0, "timeout_rate": 0.0}  # fmt: skip
+        metrics = {
+            "episodes": episodes,
+            "success_count": successes,
+            "success_rate": successes / episodes,
+            "safe_success_count": safe,
+            "safe_share_of_successes": safe / successes if successes else math.nan,
+            "collision_count": episodes - successes,
+            "collision_rate": 1 - successes / episodes,
+            "out_of_area_count": 0,
+            "out_of_area_rate": 0.0,
+            "timeout_count": 0,
+            "timeout_rate": 0.0,
+        }
         return aggregate.RunRecord(f"run{seed}", "scenario=static2d", "static2d", seed, metrics)
 
     rows = aggregate.aggregate([record(0, 1, 1), record(1, 0, 0)])

@@ -25,13 +25,19 @@ def run_layout(scenario: str, layout: Layout, gains: APFGains | None = None):
     [
         ("static2d", Layout("line2d", 2, [10.0, 25.0], 0.0, [40.0, 25.0], obstacles=[Obstacle([25.0, 25.0], 3.0)])),
         ("static2d", Layout("diagonal", 2, [8.0, 8.0], 2.0, [40.0, 40.0], obstacles=[Obstacle([24.0, 24.0], 4.0)])),
-        ("static3d", Layout("line3d", 3, [10.0, 20.0, 15.0], 0.0, [40.0, 30.0, 35.0],
-                            obstacles=[Obstacle([25.0, 25.0, 25.0], 3.5)])),
+        (
+            "static3d",
+            Layout(
+                "line3d", 3, [10.0, 20.0, 15.0], 0.0, [40.0, 30.0, 35.0], obstacles=[Obstacle([25.0, 25.0, 25.0], 3.5)]
+            ),
+        ),
     ],
-)  # fmt: skip
+)
 def test_apf_goes_round_an_obstacle_on_the_straight_line(scenario, layout):
     # The obstacle centre lies on the start-target segment (the midpoint), so the straight path collides.
-    start, target, centre = (torch.tensor(v) for v in (layout.start_position, layout.target_center, layout.obstacles[0].center))
+    start, target, centre = (
+        torch.tensor(v) for v in (layout.start_position, layout.target_center, layout.obstacles[0].center)
+    )
     assert torch.allclose((start + target) / 2, centre)
     episodes, m = run_layout(scenario, layout)
     assert Outcome(int(episodes.outcome[0])) == Outcome.success

@@ -19,10 +19,25 @@ def _module():
 
 
 def _config(**agent):
-    base = dict(actor_hidden=[320, 320, 160], critic_hidden=[320, 320, 160, 80], activation="relu", actor_lr=3e-4,
-                critic_lr=3e-4, alpha_lr=3e-4, gamma=0.99, tau=0.005, init_alpha=1.0, target_entropy=-0.5,
-                log_std_min=-20.0, log_std_max=2.0, batch_size=64, buffer_capacity=50_000, learning_starts=0,
-                updates_per_step=1, bootstrap_on_truncation=False)  # fmt: skip
+    base = dict(
+        actor_hidden=[320, 320, 160],
+        critic_hidden=[320, 320, 160, 80],
+        activation="relu",
+        actor_lr=3e-4,
+        critic_lr=3e-4,
+        alpha_lr=3e-4,
+        gamma=0.99,
+        tau=0.005,
+        init_alpha=1.0,
+        target_entropy=-0.5,
+        log_std_min=-20.0,
+        log_std_max=2.0,
+        batch_size=64,
+        buffer_capacity=50_000,
+        learning_starts=0,
+        updates_per_step=1,
+        bootstrap_on_truncation=False,
+    )
     base.update(agent)
     return {"agent": base, "total_steps": 150_000, "num_envs": 1}
 
@@ -39,8 +54,9 @@ def test_paper_preset_maps_to_learning_at_a_full_buffer_and_done_at_the_step_lim
 
 
 def test_fast_preset_maps_replay_ratio_temperature_and_timeout_bootstrap():
-    kwargs = _module().sb3_kwargs(_config(learning_starts=5000, updates_per_step=4, init_alpha=0.1,
-                                          bootstrap_on_truncation=True))  # fmt: skip
+    kwargs = _module().sb3_kwargs(
+        _config(learning_starts=5000, updates_per_step=4, init_alpha=0.1, bootstrap_on_truncation=True)
+    )
     assert kwargs["learning_starts"] == 5000 and kwargs["gradient_steps"] == 4
     assert kwargs["ent_coef"] == "auto_0.1"
     assert kwargs["replay_buffer_kwargs"] == {"handle_timeout_termination": True}
@@ -60,8 +76,11 @@ def test_settings_sb3_lacks_are_refused_with_one_sentence():
 
     module = _module()
     module.refuse_incomparable(_config()["agent"])  # the paper's agent is comparable
-    for agent, words in ((dict(actor_lr=1e-4), "one learning rate"), (dict(log_std_min=-5.0), "log sigma"),
-                         (dict(actor_average=0.001), "no averaged actor")):  # fmt: skip
+    for agent, words in (
+        (dict(actor_lr=1e-4), "one learning rate"),
+        (dict(log_std_min=-5.0), "log sigma"),
+        (dict(actor_average=0.001), "no averaged actor"),
+    ):
         with pytest.raises(SystemExit, match=words):
             module.refuse_incomparable(_config(**agent)["agent"])
 

@@ -12,8 +12,12 @@ SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose_collisi
 
 
 def test_every_collision_gets_a_line_and_the_outcomes_add_up(run_dir):
-    result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--which", "latest", "--episodes", "64"],
-                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, str(SCRIPT), str(run_dir), "--which", "latest", "--episodes", "64"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert result.returncode == 0, result.stderr
     out = result.stdout
     counts = {name: int(n) for name, n in re.findall(r"(\w+) (\d+)", out.split("outcomes:")[1].splitlines()[0])}
@@ -28,8 +32,12 @@ def test_every_collision_gets_a_line_and_the_outcomes_add_up(run_dir):
 
 def test_which_and_seed_pick_the_checkpoint_and_the_layouts(run_dir):
     def outcomes(*args: str) -> tuple[str, str]:
-        result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--episodes", "8", *args],
-                                capture_output=True, text=True, timeout=300)  # fmt: skip
+        result = subprocess.run(
+            [sys.executable, str(SCRIPT), str(run_dir), "--episodes", "8", *args],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
         assert result.returncode == 0, result.stderr
         header, counts = result.stdout.splitlines()[:2]
         return header, counts

@@ -68,8 +68,17 @@ def test_shortest_paths_are_infinite_where_a_wall_of_unsafe_areas_blocks_the_way
     shortest_paths = load_script().shortest_paths
     wall_y = torch.arange(2.5, 50.0, 5.0)  # unsafe discs of radius 2 + 4 overlap, surfaces 1 m apart
     centres = torch.stack([torch.full((10,), 25.0), wall_y], dim=-1)[None]
-    paths = shortest_paths(torch.tensor([[5.0, 25.0]]), torch.tensor([[45.0, 25.0]]), torch.tensor([2.0]), centres,
-                           torch.full((1, 10), 2.0), torch.ones(1, 10, dtype=torch.bool), (0.2, 4.0), (50.0, 50.0), 0.25)  # fmt: skip
+    paths = shortest_paths(
+        torch.tensor([[5.0, 25.0]]),
+        torch.tensor([[45.0, 25.0]]),
+        torch.tensor([2.0]),
+        centres,
+        torch.full((1, 10), 2.0),
+        torch.ones(1, 10, dtype=torch.bool),
+        (0.2, 4.0),
+        (50.0, 50.0),
+        0.25,
+    )
     assert math.isfinite(float(paths[0, 0]))  # 0.2 m from each surface fits in the 1 m gaps
     assert paths[0, 1] == float("inf")
 
@@ -86,8 +95,12 @@ def test_sightings_count_the_steps_the_entered_obstacle_was_the_one_in_the_state
 
 
 def test_smoke_run_outcomes_add_up(run_dir):
-    result = subprocess.run([sys.executable, str(SCRIPT), str(run_dir), "--episodes", "16", "--safe-distance", "2", "--detour"],
-                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, str(SCRIPT), str(run_dir), "--episodes", "16", "--safe-distance", "2", "--detour"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert result.returncode == 0, result.stderr
     out = result.stdout
     assert "unsafe: clearance - rho_c <= 2 m" in out
@@ -101,8 +114,12 @@ def test_smoke_run_outcomes_add_up(run_dir):
 
 
 def test_smoke_run_of_apf_with_detour_bands():
-    result = subprocess.run([sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "8", "--detour"],
-                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "8", "--detour"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert result.returncode == 0, result.stderr
     out = result.stdout
     assert out.startswith("apf:static2d, static2d, 8 held-out episodes")
@@ -113,23 +130,29 @@ def test_smoke_run_of_apf_with_detour_bands():
 
 
 def test_dynamic_scenes_split_the_first_entries_into_moving_and_static_obstacles():
-    result = subprocess.run([sys.executable, str(SCRIPT), "apf:dynamic2d", "--episodes", "24"],
-                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, str(SCRIPT), "apf:dynamic2d", "--episodes", "24"], capture_output=True, text=True, timeout=300
+    )
     assert result.returncode == 0, result.stderr
     found = re.search(r"the entered obstacle moving (\d+\.\d)%, static (\d+\.\d)%", result.stdout)
     assert found and float(found[1]) + float(found[2]) == pytest.approx(100.0, abs=0.11)
-    static = subprocess.run([sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "24"],
-                            capture_output=True, text=True, timeout=300)  # fmt: skip
+    static = subprocess.run(
+        [sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "24"], capture_output=True, text=True, timeout=300
+    )
     assert "first entry: detected before" in static.stdout  # unsafe successes are summarised ...
     assert "the entered obstacle moving" not in static.stdout  # ... without a split: nothing moves
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["apf:static3d", "--detour"], "--detour measures 2D layouts only; static3d is 3D."),
-    (["apf:nope"], "unknown scenario 'nope'"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["apf:static3d", "--detour"], "--detour measures 2D layouts only; static3d is 3D."),
+        (["apf:nope"], "unknown scenario 'nope'"),
+    ],
+)
 def test_refuses_a_3d_detour_and_an_unknown_scenario_in_one_sentence(argv, message):
-    result = subprocess.run([sys.executable, str(SCRIPT), *argv, "--episodes", "2"], capture_output=True, text=True,
-                            timeout=120)  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, str(SCRIPT), *argv, "--episodes", "2"], capture_output=True, text=True, timeout=120
+    )
     assert result.returncode == 2
     assert message in result.stderr

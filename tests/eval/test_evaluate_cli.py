@@ -36,11 +36,20 @@ def write_suite(path, layouts):
 
 
 SUITE = [
-    {"name": "open", "dim": 2, "start": {"position": [10.0, 10.0], "heading": 0.0},
-     "target": {"center": [40.0, 10.0], "radius": 2.0}},
-    {"name": "blocked", "dim": 2, "start": {"position": [10.0, 25.0], "heading": 0.0},
-     "target": {"center": [40.0, 25.0]}, "obstacles": [{"center": [25.0, 25.0], "radius": 3.0}]},
-]  # fmt: skip
+    {
+        "name": "open",
+        "dim": 2,
+        "start": {"position": [10.0, 10.0], "heading": 0.0},
+        "target": {"center": [40.0, 10.0], "radius": 2.0},
+    },
+    {
+        "name": "blocked",
+        "dim": 2,
+        "start": {"position": [10.0, 25.0], "heading": 0.0},
+        "target": {"center": [40.0, 25.0]},
+        "obstacles": [{"center": [25.0, 25.0], "radius": 3.0}],
+    },
+]
 
 
 def test_apf_writes_json_and_csv(tmp_path, capsys):
@@ -67,9 +76,18 @@ def test_apf_writes_json_and_csv(tmp_path, capsys):
 
 def test_the_summary_records_the_conditions_of_the_evaluation(tmp_path, capsys):
     out = tmp_path / "noisy"
-    code, stdout, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=4", f"out={out}",
-                                "scenario.disturbance.sensors.range_noise_std=[0.3,0.3]",
-                                "scenario.disturbance.actuator.delay_steps=[1,1]", *FAST], capsys)  # fmt: skip
+    code, stdout, _ = evaluate(
+        [
+            "policy=apf",
+            "scenario=static2d",
+            "episodes=4",
+            f"out={out}",
+            "scenario.disturbance.sensors.range_noise_std=[0.3,0.3]",
+            "scenario.disturbance.actuator.delay_steps=[1,1]",
+            *FAST,
+        ],
+        capsys,
+    )
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["disturbance"] == {"actuator.delay_steps": [1, 1], "sensors.range_noise_std": [0.3, 0.3]}
@@ -77,8 +95,10 @@ def test_the_summary_records_the_conditions_of_the_evaluation(tmp_path, capsys):
 
 
 def test_disturbance_picks_the_conditions_of_the_episodes(run_dir, tmp_path, capsys):
-    code, stdout, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=3", "disturbance=current",
-                                f"out={tmp_path / 'apf'}", *FAST], capsys)  # fmt: skip
+    code, stdout, _ = evaluate(
+        ["policy=apf", "scenario=static2d", "episodes=3", "disturbance=current", f"out={tmp_path / 'apf'}", *FAST],
+        capsys,
+    )
     assert code == 0 and "disturbance: current.speed=[0.5, 0.5]" in stdout
     code, _, _ = evaluate([f"run={run_dir}", "episodes=3", "disturbance=sonar"], capsys)
     assert code == 0
@@ -107,13 +127,24 @@ def test_safe_distance_judges_safety_by_the_clearances(tmp_path, capsys):
 
 
 def test_random_policy_and_apf_gain_override(tmp_path, capsys):
-    code, _, _ = evaluate(["policy=random", "scenario=dynamic3d", "episodes=4", "scenario.max_steps=30", "seed=9",
-                           f"--out={tmp_path / 'r'}"], capsys)  # fmt: skip
+    code, _, _ = evaluate(
+        [
+            "policy=random",
+            "scenario=dynamic3d",
+            "episodes=4",
+            "scenario.max_steps=30",
+            "seed=9",
+            f"--out={tmp_path / 'r'}",
+        ],
+        capsys,
+    )
     assert code == 0
     episodes = read_csv(tmp_path / "r" / "episodes.csv")
     assert [e["name"] for e in episodes] == ["seed-9", "seed-10", "seed-11", "seed-12"]
-    code, _, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=2", "apf.repulsion=2.5", "--out",
-                           str(tmp_path / "g"), *FAST], capsys)  # fmt: skip
+    code, _, _ = evaluate(
+        ["policy=apf", "scenario=static2d", "episodes=2", "apf.repulsion=2.5", "--out", str(tmp_path / "g"), *FAST],
+        capsys,
+    )
     assert code == 0
     assert json.loads((tmp_path / "g" / "summary.json").read_text())["gains"]["repulsion"] == 2.5
 
@@ -130,7 +161,9 @@ def test_run_dir_defaults_to_latest_in_its_evaluation_folder(run_dir, capsys):
 
 
 def test_one_episode_is_not_episodes(tmp_path, capsys):
-    code, stdout, _ = evaluate(["policy=apf", "scenario=static2d", "episodes=1", f"out={tmp_path / 'one'}", *FAST], capsys)
+    code, stdout, _ = evaluate(
+        ["policy=apf", "scenario=static2d", "episodes=1", f"out={tmp_path / 'one'}", *FAST], capsys
+    )
     assert code == 0 and "(1 episode)" in stdout and "episodes)" not in stdout
 
 
@@ -169,12 +202,22 @@ def test_evaluations_never_overwrite_each_other(tmp_path, capsys):
 def test_checkpoint_on_a_layout_suite(run_dir, tmp_path, capsys):
     suite = write_suite(tmp_path / "suite.yaml", SUITE)
     out = tmp_path / "suite_out"
-    code, stdout, _ = evaluate([f"checkpoint={run_dir / 'checkpoints' / 'latest.pt'}", f"layouts={suite}",
-                                "episodes_per_layout=2", f"out={out}", *FAST], capsys)  # fmt: skip
+    code, stdout, _ = evaluate(
+        [
+            f"checkpoint={run_dir / 'checkpoints' / 'latest.pt'}",
+            f"layouts={suite}",
+            "episodes_per_layout=2",
+            f"out={out}",
+            *FAST,
+        ],
+        capsys,
+    )
     assert code == 0
     results = json.loads((out / "summary.json").read_text())["results"]
     assert [(r["set"], r["name"], r["metrics"]["episodes"]) for r in results] == [
-        ("layout", "open", 2), ("layout", "blocked", 2), ("suite", "suite", 4)
+        ("layout", "open", 2),
+        ("layout", "blocked", 2),
+        ("suite", "suite", 4),
     ]  # no random episodes unless episodes= is given
     assert [e["name"] for e in read_csv(out / "episodes.csv")] == ["open", "blocked", "open", "blocked"]
 
@@ -246,15 +289,22 @@ def test_layout_file_errors(tmp_path, capsys):
     (tmp_path / "bad.yaml").write_text("layouts: [unclosed")
     code, _, err = evaluate(["policy=apf", "scenario=static2d", f"layouts={tmp_path / 'bad.yaml'}"], capsys)
     assert code == 2 and "not valid YAML" in err and err.count("\n") == 1
-    code, _, err = evaluate(["policy=apf", "scenario=static3d", f"layouts={write_suite(tmp_path / 's.yaml', SUITE)}"], capsys)
+    code, _, err = evaluate(
+        ["policy=apf", "scenario=static3d", f"layouts={write_suite(tmp_path / 's.yaml', SUITE)}"], capsys
+    )
     assert code == 2 and "is 2D but the scenario is 3D" in err
     code, _, err = evaluate(["policy=apf", "scenario=static2d", f"layouts={tmp_path / 'none.yaml'}"], capsys)
     assert code == 2 and "does not exist" in err
 
 
 def test_real_process_exit_status_and_help(tmp_path):
-    result = subprocess.run([sys.executable, "-m", "etsac.evaluate", "run=/no/such/run"], capture_output=True,
-                            text=True, timeout=120, cwd=tmp_path)  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, "-m", "etsac.evaluate", "run=/no/such/run"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
     assert result.returncode == 2
     assert result.stderr.strip() == "error: run directory '/no/such/run' does not exist."
     assert run_cli(main, ["--help"]) == 0

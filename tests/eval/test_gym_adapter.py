@@ -32,7 +32,7 @@ def test_single_env_returns_the_final_state_and_then_the_next_episode():
     first, _ = env.reset(seed=11)
     sim = make_env("static2d", num_envs=1, seed=11, max_steps=5)
     assert np.allclose(first, sim.reset()[0].numpy())
-    for t in range(5):
+    for _t in range(5):
         obs, reward, terminated, truncated, info = env.step(np.zeros(2, dtype=np.float32))
         s, r, _, _, sim_info = sim.step(torch.zeros(1, 2))
         assert reward == pytest.approx(float(r[0]))
@@ -61,7 +61,7 @@ def test_vector_env_same_step_autoreset_keeps_the_final_observation():
     assert venv.observation_space.shape == (3, 17) and venv.action_space.shape == (3, 2)
     sim = make_env("dynamic2d", num_envs=3, seed=2, max_steps=4)
     assert np.allclose(obs, sim.reset().numpy())
-    for t in range(4):
+    for _t in range(4):
         action = np.full((3, 2), 0.5, dtype=np.float32)
         obs, rewards, term, trunc, infos = venv.step(action)
         s, r, _, _, sim_info = sim.step(torch.full((3, 2), 0.5))
@@ -143,5 +143,7 @@ def test_single_env_refuses_an_action_of_another_shape():
     env = AUVGymEnv("static2d")
     env.reset(seed=0)
     for action in (np.zeros((1, 2), dtype=np.float32), np.zeros(3, dtype=np.float32)):
-        with pytest.raises(ValueError, match=rf"action must have shape \(2,\) for one vehicle, got {re.escape(str(action.shape))}"):
+        with pytest.raises(
+            ValueError, match=rf"action must have shape \(2,\) for one vehicle, got {re.escape(str(action.shape))}"
+        ):
             env.step(action)

@@ -38,10 +38,19 @@ def two_episodes() -> Episodes:
     clearance = torch.tensor([[5.0, 0.5], [2.5, 0.8], [3.0, -100.0]])
     valid = torch.tensor([[True, True], [True, True], [True, False]])
     return Episodes(
-        dim=2, pose=pose, action=action, reward=reward, e_d=e_d, e_r=e_r, clearance=clearance, valid=valid,
-        length=torch.tensor([3, 2]), outcome=torch.tensor([int(Outcome.success), int(Outcome.collision_static)]),
-        target_center=torch.tensor([[6.0, 8.0], [0.0, 5.0]]), target_radius=torch.tensor([2.0, 2.0]),
-    )  # fmt: skip
+        dim=2,
+        pose=pose,
+        action=action,
+        reward=reward,
+        e_d=e_d,
+        e_r=e_r,
+        clearance=clearance,
+        valid=valid,
+        length=torch.tensor([3, 2]),
+        outcome=torch.tensor([int(Outcome.success), int(Outcome.collision_static)]),
+        target_center=torch.tensor([[6.0, 8.0], [0.0, 5.0]]),
+        target_radius=torch.tensor([2.0, 2.0]),
+    )
 
 
 def test_per_episode_metrics_on_constructed_episodes():

@@ -8,16 +8,15 @@ import sys
 
 import numpy as np
 import pytest
+from eval_helpers import write_eval_csv
 
 from etsac.baselines import APFPolicy
-from etsac.io.arguments import run_cli
 from etsac.evaluation.rollout import evaluation_env, rollout
+from etsac.io.arguments import run_cli
 from etsac.plot import main
 from etsac.plotting.curves import aggregate, learning_start, read_eval_csv
 from etsac.plotting.trajectory import trajectory_figure
 from etsac.sim import scenario_config
-
-from eval_helpers import write_eval_csv
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
@@ -104,7 +103,9 @@ def test_curves_are_labelled_by_scenario_seed_and_preset(tmp_path):
     assert _legend_texts(ax)[0] == "dynamic2d, seeds 0, 1, preset=safe: mean return"
     fig = learning_curves_figure(runs, separate=True)
     assert [t for t in _legend_texts(fig.axes[0]) if t.endswith("mean return")] == [
-        "dynamic2d, seed 0, preset=safe: mean return", "dynamic2d, seed 1, preset=safe: mean return"]
+        "dynamic2d, seed 0, preset=safe: mean return",
+        "dynamic2d, seed 1, preset=safe: mean return",
+    ]
     bare = tmp_path / "run_a"
     bare.mkdir()
     write_eval_csv(bare / "eval.csv", [0, 10], [-1.0, -0.5])
@@ -135,8 +136,15 @@ def test_trajectory_legend_below_the_axes_title_names_the_policy(run_dir):
     assert trajectory_figure(episodes, cfg).get_suptitle().startswith("dynamic2d / random-0: ")  # no policy: one line
 
     def name(*argv, apf=None):
-        values = {"run": None, "checkpoint": None, "which": "latest", "policy": None, "model": None, "scenario": None,
-                  "disturbance": None}  # fmt: skip
+        values = {
+            "run": None,
+            "checkpoint": None,
+            "which": "latest",
+            "policy": None,
+            "model": None,
+            "scenario": None,
+            "disturbance": None,
+        }
         values.update(a.split("=", 1) for a in argv)
         return policy_name(policy_source(values, set(), {}, apf or {}), apf)
 
@@ -160,8 +168,10 @@ def test_trajectory_of_a_sweep_directory_points_to_one_of_its_runs(tmp_path, cap
 
 def test_trajectory_2d_with_gif(tmp_path, capsys):
     png, gif = tmp_path / "t.png", tmp_path / "t.gif"
-    code, out, _ = plot(["trajectory", "policy=apf", "scenario=dynamic2d", "seed=1", "--out", str(png), "--gif", str(gif),
-                         "frames=6"], capsys)  # fmt: skip
+    code, out, _ = plot(
+        ["trajectory", "policy=apf", "scenario=dynamic2d", "seed=1", "--out", str(png), "--gif", str(gif), "frames=6"],
+        capsys,
+    )
     assert code == 0 and "apf on dynamic2d / seed-1" in out
     assert_png(png)
     data = gif.read_bytes()
@@ -170,16 +180,30 @@ def test_trajectory_2d_with_gif(tmp_path, capsys):
 
 def test_trajectory_3d_of_a_run_and_of_a_layout(run_dir, tmp_path, capsys):
     png = tmp_path / "t3.png"
-    assert plot(["trajectory", "policy=random", "scenario=static3d", "scenario.max_steps=40", f"out={png}"], capsys)[0] == 0
+    assert (
+        plot(["trajectory", "policy=random", "scenario=static3d", "scenario.max_steps=40", f"out={png}"], capsys)[0]
+        == 0
+    )
     assert_png(png)
     png = tmp_path / "run.png"
     assert plot(["trajectory", f"run={run_dir}", "scenario.max_steps=40", f"out={png}"], capsys)[0] == 0
     assert_png(png)
     suite = tmp_path / "s.yaml"
-    suite.write_text("layouts:\n  - {name: one, dim: 2, start: {position: [10, 25], heading: 0}, target: {center: [40, 25]},"
-                     " obstacles: [{center: [25, 25], radius: 3}]}\n")  # fmt: skip
-    code, out, _ = plot(["trajectory", "policy=apf", "scenario=static2d", f"layouts={suite}", "layout=one",
-                         f"out={tmp_path / 'l.png'}"], capsys)  # fmt: skip
+    suite.write_text(
+        "layouts:\n  - {name: one, dim: 2, start: {position: [10, 25], heading: 0}, target: {center: [40, 25]},"
+        " obstacles: [{center: [25, 25], radius: 3}]}\n"
+    )
+    code, out, _ = plot(
+        [
+            "trajectory",
+            "policy=apf",
+            "scenario=static2d",
+            f"layouts={suite}",
+            "layout=one",
+            f"out={tmp_path / 'l.png'}",
+        ],
+        capsys,
+    )
     assert code == 0 and "static2d / one: success" in out
     code, _, err = plot(["trajectory", "policy=apf", "scenario=static2d", f"layouts={suite}", "layout=two"], capsys)
     assert code == 2 and "layout 'two' is not in" in err
@@ -203,8 +227,13 @@ def test_trajectory_figure_draws_the_paper_elements():
 
 
 def test_plot_module_runs_as_a_program(run_dir, tmp_path):
-    result = subprocess.run([sys.executable, "-m", "etsac.plot", "curves", str(run_dir), "--out", "c.png"],
-                            capture_output=True, text=True, timeout=120, cwd=tmp_path)  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, "-m", "etsac.plot", "curves", str(run_dir), "--out", "c.png"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
     assert result.returncode == 0, result.stderr
     assert_png(tmp_path / "c.png")
 
@@ -244,8 +273,11 @@ def test_training_signals_of_two_runs(tmp_path, capsys):
 def test_training_signals_errors(tmp_path, capsys):
     a = tmp_path / "a"
     _train_csv(a, [(100, 1, 0.5, 0.01, 0.1, 0.0)])
-    for argv, needle in ((["training"], "at least one run"), (["training", str(tmp_path / "none")], "does not exist"),
-                         (["training", str(a), "labels=x,y"], "2 names for 1 runs"),
-                         (["training", str(tmp_path)], "train.csv")):  # fmt: skip
+    for argv, needle in (
+        (["training"], "at least one run"),
+        (["training", str(tmp_path / "none")], "does not exist"),
+        (["training", str(a), "labels=x,y"], "2 names for 1 runs"),
+        (["training", str(tmp_path)], "train.csv"),
+    ):
         assert run_cli(main, argv) == 2
         assert needle in capsys.readouterr().err

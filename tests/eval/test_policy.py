@@ -11,12 +11,11 @@ import textwrap
 import numpy as np
 import pytest
 import torch
+from eval_helpers import write_checkpoint
 
 import etsac
 from etsac.policy import PolicyError, export_torchscript, load_policy, resolve_checkpoint
 from etsac.training.checkpoint import CheckpointError
-
-from eval_helpers import write_checkpoint
 
 
 def test_load_policy_gives_the_deterministic_actor(run_dir, tmp_path):
@@ -92,8 +91,12 @@ def test_torchscript_export_runs_without_etsac(run_dir, tmp_path):
     code = CHILD.replace("REPO", repr(repo))
     result = subprocess.run(
         [sys.executable, "-I", "-c", code, str(out), json.dumps(states.tolist())],
-        cwd=tmp_path, env={"PYTHONPATH": "", "PATH": "/usr/bin:/bin"}, capture_output=True, text=True, timeout=120,
-    )  # fmt: skip
+        cwd=tmp_path,
+        env={"PYTHONPATH": "", "PATH": "/usr/bin:/bin"},
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert result.returncode == 0, result.stderr[-2000:]
     reply = json.loads(result.stdout.strip().splitlines()[-1])
     assert torch.allclose(torch.tensor(reply["actions"]), policy(states), atol=1e-6)
@@ -103,7 +106,10 @@ def test_torchscript_export_runs_without_etsac(run_dir, tmp_path):
 
 def test_import_etsac_stays_light():
     """`import etsac` must not pull in the learner, Hydra or matplotlib (load_policy is lazy)."""
-    code = "import sys, etsac; assert callable(etsac.load_policy); print(sorted(m for m in ('etsac.agent', 'hydra', 'matplotlib', 'etsac.policy') if m in sys.modules))"
+    code = (
+        "import sys, etsac; assert callable(etsac.load_policy); "
+        "print(sorted(m for m in ('etsac.agent', 'hydra', 'matplotlib', 'etsac.policy') if m in sys.modules))"
+    )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr[-2000:]
     assert result.stdout.strip() == "[]"

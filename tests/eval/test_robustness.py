@@ -9,7 +9,6 @@ import csv
 import json
 import math
 from dataclasses import dataclass, field
-from typing import List, Tuple
 
 import pytest
 import torch
@@ -58,8 +57,16 @@ def test_one_key_grid_matches_plain_evaluations(tmp_path, capsys):
     table = read_csv(out / "robustness.csv")
     header, rows = table[0], table[1:]
     expected = ["scenario.sensing.rho_max", "policy", "scenario", "episodes"]
-    for metric in ("success_rate", "collision_rate", "out_of_area_rate", "timeout_rate", "unsafe_episode_rate",
-                   "safe_success_rate", "path_ratio_mean", "return_mean"):  # fmt: skip
+    for metric in (
+        "success_rate",
+        "collision_rate",
+        "out_of_area_rate",
+        "timeout_rate",
+        "unsafe_episode_rate",
+        "safe_success_rate",
+        "path_ratio_mean",
+        "return_mean",
+    ):
         expected += [metric, f"{metric}_ci_low", f"{metric}_ci_high"]
     assert header == expected
     assert [r[:4] for r in rows] == [["4.5", "apf", "static2d", "8"], ["7", "apf", "static2d", "8"]]
@@ -70,8 +77,16 @@ def test_one_key_grid_matches_plain_evaluations(tmp_path, capsys):
     for value, entry in zip(("4.5", "7"), document["rows"]):
         plain = plain_metrics([*APF, FAST, f"scenario.sensing.rho_max={value}"], tmp_path / f"plain{value}", capsys)
         assert entry["overrides"] == {"sensing": {"rho_max": float(value)}}
-        for key in ("success_rate", "collision_rate", "timeout_rate", "unsafe_episode_rate", "return_mean",
-                    "path_ratio_mean", "success_rate_ci_low", "success_rate_ci_high"):  # fmt: skip
+        for key in (
+            "success_rate",
+            "collision_rate",
+            "timeout_rate",
+            "unsafe_episode_rate",
+            "return_mean",
+            "path_ratio_mean",
+            "success_rate_ci_low",
+            "success_rate_ci_high",
+        ):
             assert entry[key] == plain[key], key  # the same episodes: exactly the same numbers
         rates = sum(entry[f"{k}_rate"] for k in ("success", "collision", "out_of_area", "timeout"))
         assert rates == pytest.approx(1.0)
@@ -90,11 +105,16 @@ def test_two_key_grid_is_the_cartesian_product_and_each_point_applies(tmp_path, 
     header, rows = table[0], [dict(zip(table[0], r)) for r in table[1:]]
     assert header[:2] == ["scenario.max_steps", "scenario.layout.num_static"]
     assert [(r["scenario.max_steps"], r["scenario.layout.num_static"]) for r in rows] == [
-        ("5", "0"), ("5", "6"), ("120", "0"), ("120", "6")
+        ("5", "0"),
+        ("5", "6"),
+        ("120", "0"),
+        ("120", "6"),
     ]  # the first key outermost
     assert all(float(r["timeout_rate"]) == 1.0 for r in rows[:2])  # 5 steps (2.5 s) cannot reach a target 30 m away
     assert float(rows[2]["unsafe_episode_rate"]) == 0.0  # no obstacle, never unsafe
-    plain = plain_metrics([*APF, slots, "scenario.max_steps=120", "scenario.layout.num_static=6"], tmp_path / "p", capsys)
+    plain = plain_metrics(
+        [*APF, slots, "scenario.max_steps=120", "scenario.layout.num_static=6"], tmp_path / "p", capsys
+    )
     last = json.loads((out / "robustness.json").read_text())["rows"][3]
     assert last["success_rate"] == plain["success_rate"] and last["return_mean"] == plain["return_mean"]
     assert last["unsafe_episode_rate"] == plain["unsafe_episode_rate"]
@@ -106,8 +126,10 @@ def test_a_scalar_on_a_range_field_means_the_fixed_range(tmp_path, capsys):
     code, _, err = evaluate([*base, "grid.scenario.layout.moving_speed=0.5,[0.3, 1.0]", f"out={out}"], capsys)
     assert code == 0, err
     document = json.loads((out / "robustness.json").read_text())
-    assert [r["overrides"] for r in document["rows"]] == [{"layout": {"moving_speed": [0.5, 0.5]}},
-                                                          {"layout": {"moving_speed": [0.3, 1.0]}}]  # fmt: skip
+    assert [r["overrides"] for r in document["rows"]] == [
+        {"layout": {"moving_speed": [0.5, 0.5]}},
+        {"layout": {"moving_speed": [0.3, 1.0]}},
+    ]
     assert [r["scenario.layout.moving_speed"] for r in document["rows"]] == ["0.5", "[0.3, 1.0]"]
     assert document["grid"][0]["is_range"] is True
     fixed = plain_metrics([*base, "scenario.layout.moving_speed=[0.5,0.5]"], tmp_path / "fixed", capsys)
@@ -134,22 +156,30 @@ def test_the_range_rule_and_the_field_check_follow_the_scenario():
 def test_a_range_is_a_declared_pair_not_any_two_numbers():
     @dataclass
     class Section:
-        pair: Tuple[float, float] = (0.0, 1.0)
-        steps: Tuple[int, int] = (0, 2)
-        vector: List[float] = field(default_factory=lambda: [1.0, 0.5])  # per-input factors: not a range
-        triple: Tuple[float, float, float] = (1.0, 2.0, 3.0)
+        pair: tuple[float, float] = (0.0, 1.0)
+        steps: tuple[int, int] = (0, 2)
+        vector: list[float] = field(default_factory=lambda: [1.0, 0.5])  # per-input factors: not a range
+        triple: tuple[float, float, float] = (1.0, 2.0, 3.0)
         speed: float = 1.0
 
     section = Section()
     assert [is_range_field(section, n) for n in ("pair", "steps", "vector", "triple", "speed")] == [
-        True, True, False, False, False
-    ]  # fmt: skip
+        True,
+        True,
+        False,
+        False,
+        False,
+    ]
 
 
 def test_default_folder_names_the_grid_and_never_overwrites(tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    for argv in ([FAST, "grid.scenario.sensing.rho_max=5,7"], [FAST, "grid.scenario.sensing.rho_max=5,7"],
-                 [FAST, "grid.scenario.sensing.rho_max=4,7"], [FAST]):  # fmt: skip
+    for argv in (
+        [FAST, "grid.scenario.sensing.rho_max=5,7"],
+        [FAST, "grid.scenario.sensing.rho_max=5,7"],
+        [FAST, "grid.scenario.sensing.rho_max=4,7"],
+        [FAST],
+    ):
         assert evaluate([*APF[:3], "episodes=2", *argv], capsys)[0] == 0  # APF without its episodes=
     names = sorted(p.name for p in (tmp_path / "evaluation" / "apf-static2d").iterdir())
     grids = [n for n in names if "-grid-rho_max-g" in n]
@@ -163,17 +193,28 @@ def test_default_folder_names_the_grid_and_never_overwrites(tmp_path, capsys, mo
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["grid.scenario.sensing.rho_mx=3,5"], "grid.scenario.sensing.rho_mx is not a scenario field (scenario.sensing has no 'rho_mx'"),
+        (
+            ["grid.scenario.sensing.rho_mx=3,5"],
+            "grid.scenario.sensing.rho_mx is not a scenario field (scenario.sensing has no 'rho_mx'",
+        ),
         (["grid.scenario.sensing=3,5"], "grid.scenario.sensing is a section of the scenario, not a field"),
         (["grid.scenario.max_steps.limit=3"], "scenario.max_steps is a value, not a section"),
         (["grid.apf.repulsion=1,2"], "grid.apf.repulsion is not a scenario field"),
-        (["grid.scenario.sensing.rho_max=0.5,5"], "grid point scenario.sensing.rho_max=0.5: scenario 'static2d': sensing.rho_max (0.5)"),
-        (["grid.scenario.layout.num_static=2,lots"], "grid point scenario.layout.num_static=lots: invalid scenario configuration"),
+        (
+            ["grid.scenario.sensing.rho_max=0.5,5"],
+            "grid point scenario.sensing.rho_max=0.5: scenario 'static2d': sensing.rho_max (0.5)",
+        ),
+        (
+            ["grid.scenario.layout.num_static=2,lots"],
+            "grid point scenario.layout.num_static=lots: invalid scenario configuration",
+        ),
         (["grid.scenario.layout.num_static=2,,3"], "has an empty value"),
         (["grid.scenario.layout.moving_speed=[0.3,1.0"], "unbalanced brackets"),
         (["grid.scenario.max_steps=5,5"], "grid.scenario.max_steps lists 5 more than once"),
-        (["grid.scenario.max_steps=5", "grid.scenario.layout.num_static=1", "grid.scenario.sensing.rho_s=1"],
-         "a grid has at most 2 keys"),
+        (
+            ["grid.scenario.max_steps=5", "grid.scenario.layout.num_static=1", "grid.scenario.sensing.rho_s=1"],
+            "a grid has at most 2 keys",
+        ),
         (["grid.scenario.max_steps=5", "grid.scenario.max_steps=6"], "grid.scenario.max_steps is given twice"),
         (["scenario.max_steps=50", "grid.scenario.max_steps=5,6"], "scenario.max_steps is both fixed"),
         (["grid.scenario.max_steps=5,6", "layouts=suite:static2d"], "cannot be combined with layouts="),
@@ -194,8 +235,10 @@ def test_grid_with_sweep_is_refused(tmp_path, capsys):
 
 def test_grid_on_a_checkpoint_keeps_its_dimension(run_dir, tmp_path, capsys):
     out = tmp_path / "sac"
-    code, _, err = evaluate([f"run={run_dir}", "episodes=3", "scenario.max_steps=20", "grid.scenario.layout.num_static=1,3",
-                             f"out={out}"], capsys)  # fmt: skip
+    code, _, err = evaluate(
+        [f"run={run_dir}", "episodes=3", "scenario.max_steps=20", "grid.scenario.layout.num_static=1,3", f"out={out}"],
+        capsys,
+    )
     assert code == 0, err
     rows = json.loads((out / "robustness.json").read_text())["rows"]
     assert [r["policy"].startswith("sac:") and r["policy"].endswith("latest.pt") for r in rows] == [True, True]
@@ -217,24 +260,72 @@ def two_tables(tmp_path_factory):
     """robustness.csv of APF and of the random policy on the same one-key grid, and a two-key grid."""
     root = tmp_path_factory.mktemp("robustness")
     for policy in ("apf", "random"):
-        assert run_cli(main, [f"policy={policy}", "scenario=static2d", "episodes=4", FAST,
-                              "grid.scenario.sensing.rho_max=4,7", f"out={root / policy}"]) == 0  # fmt: skip
-    assert run_cli(main, ["policy=apf", "scenario=static2d", "episodes=4", FAST, "grid.scenario.sensing.rho_max=4,7",
-                          "grid.scenario.layout.num_static=1,6", f"out={root / 'two'}"]) == 0  # fmt: skip
+        assert (
+            run_cli(
+                main,
+                [
+                    f"policy={policy}",
+                    "scenario=static2d",
+                    "episodes=4",
+                    FAST,
+                    "grid.scenario.sensing.rho_max=4,7",
+                    f"out={root / policy}",
+                ],
+            )
+            == 0
+        )
+    assert (
+        run_cli(
+            main,
+            [
+                "policy=apf",
+                "scenario=static2d",
+                "episodes=4",
+                FAST,
+                "grid.scenario.sensing.rho_max=4,7",
+                "grid.scenario.layout.num_static=1,6",
+                f"out={root / 'two'}",
+            ],
+        )
+        == 0
+    )
     return root
 
 
 def test_plot_two_files_writes_a_png(two_tables, tmp_path, capsys):
     out = tmp_path / "r.png"
-    code, stdout, err = plot(["robustness", str(two_tables / "apf" / "robustness.csv"), str(two_tables / "random"),
-                              "--labels", "apf,random", "--metric", "success_rate", "--out", str(out)], capsys)  # fmt: skip
+    code, stdout, err = plot(
+        [
+            "robustness",
+            str(two_tables / "apf" / "robustness.csv"),
+            str(two_tables / "random"),
+            "--labels",
+            "apf,random",
+            "--metric",
+            "success_rate",
+            "--out",
+            str(out),
+        ],
+        capsys,
+    )
     assert code == 0, err
     assert "wrote" in stdout
     data = out.read_bytes()
     assert data[:8] == PNG_MAGIC and len(data) > 10_000
     for metric in ("path_ratio_mean", "return_mean"):  # the random policy's path ratio is empty: a gap, no error
-        assert plot(["robustness", str(two_tables / "apf"), str(two_tables / "random"), f"metric={metric}",
-                     f"out={tmp_path / (metric + '.png')}"], capsys)[0] == 0  # fmt: skip
+        assert (
+            plot(
+                [
+                    "robustness",
+                    str(two_tables / "apf"),
+                    str(two_tables / "random"),
+                    f"metric={metric}",
+                    f"out={tmp_path / (metric + '.png')}",
+                ],
+                capsys,
+            )[0]
+            == 0
+        )
 
 
 def test_plot_a_two_key_file_draws_one_line_per_second_value(two_tables, tmp_path, capsys):
@@ -259,6 +350,8 @@ def test_plot_a_two_key_file_draws_one_line_per_second_value(two_tables, tmp_pat
     ],
 )
 def test_plot_refusals(files, extra, message, two_tables, tmp_path, capsys):
-    code, _, err = plot(["robustness", *[str(two_tables / f) for f in files], *extra, f"out={tmp_path / 'x.png'}"], capsys)
+    code, _, err = plot(
+        ["robustness", *[str(two_tables / f) for f in files], *extra, f"out={tmp_path / 'x.png'}"], capsys
+    )
     assert code == 2 and message in err and err.count("\n") == 1, err
     assert not (tmp_path / "x.png").exists()

@@ -38,7 +38,11 @@ def test_rollout_matches_a_hand_loop_over_one_vehicle_first_episode():
         state, reward, terminated, truncated, info = env.step(APFPolicy(cfg)(state))
         total += float(reward[0])
         done = bool(terminated[0] | truncated[0])
-        positions.append(pose_from_state(info["final_state"], env.state_names, cfg.area_max)[0, :2] if done else env.eta[0, :2].clone())
+        positions.append(
+            pose_from_state(info["final_state"], env.state_names, cfg.area_max)[0, :2]
+            if done
+            else env.eta[0, :2].clone()
+        )
         if done:
             break
     n = int(batch.length[2])

@@ -44,8 +44,17 @@ def sb3_model(tmp_path_factory):
     from etsac.integrations.gymnasium import make_sb3_vec_env
 
     env = make_sb3_vec_env("static2d", num_envs=2, seed=0, max_steps=20)
-    model = sb3.SAC("MlpPolicy", env, learning_starts=40, batch_size=16, buffer_size=200, seed=0, device="cpu",
-                    policy_kwargs=dict(net_arch=[16, 16]), verbose=0)  # fmt: skip
+    model = sb3.SAC(
+        "MlpPolicy",
+        env,
+        learning_starts=40,
+        batch_size=16,
+        buffer_size=200,
+        seed=0,
+        device="cpu",
+        policy_kwargs=dict(net_arch=[16, 16]),
+        verbose=0,
+    )
     model.learn(total_timesteps=60)
     path = tmp_path_factory.mktemp("sb3") / "model.zip"
     model.save(str(path))
@@ -71,8 +80,10 @@ def test_sb3_policy_matches_the_live_model(sb3_model):
 def test_sb3_model_through_the_cli(sb3_model, tmp_path, capsys):
     _, path = sb3_model
     out = tmp_path / "eval"
-    code, stdout, err = evaluate(["policy=sb3", f"model={path}", "scenario=static2d", "episodes=4",
-                                  "scenario.max_steps=20", f"out={out}"], capsys)  # fmt: skip
+    code, stdout, err = evaluate(
+        ["policy=sb3", f"model={path}", "scenario=static2d", "episodes=4", "scenario.max_steps=20", f"out={out}"],
+        capsys,
+    )
     assert code == 0, err
     summary = json.loads((out / "summary.json").read_text())
     assert summary["policy"] == f"sb3:{path}" and summary["results"][0]["metrics"]["episodes"] == 4

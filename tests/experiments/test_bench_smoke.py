@@ -17,30 +17,55 @@ BENCH = Path(__file__).resolve().parents[2] / "experiments" / "bench"
 
 
 def run(script: str, *args: str) -> str:
-    result = subprocess.run([sys.executable, str(BENCH / script), *args], capture_output=True, text=True,
-                            timeout=300)  # fmt: skip
+    result = subprocess.run([sys.executable, str(BENCH / script), *args], capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     return result.stdout
 
 
 def test_env_steps_prints_a_rate_per_scenario_and_size():
-    out = run("env_steps.py", "--scenarios", "static2d", "dynamic3d", "--sizes", "1", "8", "--steps", "2",
-              "--repeats", "1")  # fmt: skip
+    out = run(
+        "env_steps.py", "--scenarios", "static2d", "dynamic3d", "--sizes", "1", "8", "--steps", "2", "--repeats", "1"
+    )
     lines = [line for line in out.splitlines() if not line.startswith("#")]
     assert sum("static2d" in line for line in lines) >= 2 and sum("dynamic3d" in line for line in lines) >= 2
 
 
 def test_env_steps_times_disturbance_sets_side_by_side_with_a_ratio():
-    out = run("env_steps.py", "--scenarios", "static2d", "--sizes", "8", "--steps", "2", "--repeats", "1",
-              "--disturbances", "none", "harsh")  # fmt: skip
+    out = run(
+        "env_steps.py",
+        "--scenarios",
+        "static2d",
+        "--sizes",
+        "8",
+        "--steps",
+        "2",
+        "--repeats",
+        "1",
+        "--disturbances",
+        "none",
+        "harsh",
+    )
     rows = [line.split() for line in out.splitlines() if line.startswith("static2d")]
     assert [row[1] for row in rows] == ["none", "harsh"]
     assert rows[0][-1] == "1.00" and float(rows[1][-1]) > 0
 
 
 def test_env_steps_split_parts_add_up_to_at_most_the_step():
-    out = run("env_steps.py", "--scenarios", "static2d", "--sizes", "32", "--steps", "4", "--repeats", "2",
-              "--disturbances", "none", "harsh", "--split")  # fmt: skip
+    out = run(
+        "env_steps.py",
+        "--scenarios",
+        "static2d",
+        "--sizes",
+        "32",
+        "--steps",
+        "4",
+        "--repeats",
+        "2",
+        "--disturbances",
+        "none",
+        "harsh",
+        "--split",
+    )
     header = next(line for line in out.splitlines() if line.startswith("scenario"))
     assert header.split()[-3:] == ["advance", "resets", "ended/step"]
     rows = [line.split() for line in out.splitlines() if line.startswith("static2d")]
@@ -52,8 +77,9 @@ def test_env_steps_split_parts_add_up_to_at_most_the_step():
 
 
 def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
-    out = run("env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "harsh", "--num-envs", "16",
-              "--steps", "2")  # fmt: skip
+    out = run(
+        "env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "harsh", "--num-envs", "16", "--steps", "2"
+    )
     lines = [line for line in out.splitlines() if line.startswith("static2d")]
     assert len(lines) == 2 and "(1.00x)" in lines[0] and "integrate" in lines[0]
     assert "_sensor_error" in lines[1] and "_step_normals" in lines[1]
@@ -61,17 +87,54 @@ def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
 
 
 def test_env_ops_takes_sensing_fields_and_refuses_unknown_ones():
-    plain = run("env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "--num-envs", "16", "--steps", "2",
-                "--sensing", "second_obstacle=true")  # fmt: skip
-    memory = run("env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "--num-envs", "16", "--steps", "2",
-                 "--sensing", "second_obstacle=true", "obstacle_memory=true")  # fmt: skip
+    plain = run(
+        "env_ops.py",
+        "--scenarios",
+        "static2d",
+        "--disturbances",
+        "none",
+        "--num-envs",
+        "16",
+        "--steps",
+        "2",
+        "--sensing",
+        "second_obstacle=true",
+    )
+    memory = run(
+        "env_ops.py",
+        "--scenarios",
+        "static2d",
+        "--disturbances",
+        "none",
+        "--num-envs",
+        "16",
+        "--steps",
+        "2",
+        "--sensing",
+        "second_obstacle=true",
+        "obstacle_memory=true",
+    )
 
     def calls(out: str) -> float:
         return float(next(line for line in out.splitlines() if line.startswith("static2d")).split()[2])
 
     assert calls(memory) > calls(plain)  # the memory's second pass over the obstacle slots
-    bad = subprocess.run([sys.executable, str(BENCH / "env_ops.py"), "--scenarios", "static2d", "--num-envs", "4",
-                          "--steps", "1", "--sensing", "no_such_field=1"], capture_output=True, text=True)  # fmt: skip
+    bad = subprocess.run(
+        [
+            sys.executable,
+            str(BENCH / "env_ops.py"),
+            "--scenarios",
+            "static2d",
+            "--num-envs",
+            "4",
+            "--steps",
+            "1",
+            "--sensing",
+            "no_such_field=1",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert bad.returncode != 0 and "scenario.sensing has no field 'no_such_field'" in bad.stderr
 
 
@@ -109,11 +172,32 @@ def test_update_floor_with_sb3_reports_both_ratios():
 
 
 def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
-    out = run("time_to_success.py", "--scenarios", "static2d", "--minutes", "2", "--episodes", "4",
-              "--eval-every", "100", "--total-steps", "300", "--threshold", "0.95", "--final-episodes", "3",
-              "--out", str(tmp_path), "--",
-              "num_envs=4", "agent.learning_starts=100", "agent.batch_size=16", "checkpoint_every=1000",
-              "tensorboard=false", "figure_every=0")  # fmt: skip
+    out = run(
+        "time_to_success.py",
+        "--scenarios",
+        "static2d",
+        "--minutes",
+        "2",
+        "--episodes",
+        "4",
+        "--eval-every",
+        "100",
+        "--total-steps",
+        "300",
+        "--threshold",
+        "0.95",
+        "--final-episodes",
+        "3",
+        "--out",
+        str(tmp_path),
+        "--",
+        "num_envs=4",
+        "agent.learning_starts=100",
+        "agent.batch_size=16",
+        "checkpoint_every=1000",
+        "tensorboard=false",
+        "figure_every=0",
+    )
     table = (tmp_path / "time_to_success.md").read_text()
     assert "| static2d | 2 min | 0 |" in table and table in out
     (report,) = tmp_path.glob("static2d-fast-*/report.json")
@@ -125,9 +209,23 @@ def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
 
 def test_learning_speed_reports_a_training_run_that_failed(tmp_path):
     script = BENCH.parent / "learning_speed.py"
-    result = subprocess.run([sys.executable, str(script), "--scenario", "static2d", "--minutes", "1", "--out",
-                             str(tmp_path), "--", "agent.batch_size=0"],  # refused at start-up
-                            capture_output=True, text=True, timeout=120)  # fmt: skip
+    result = subprocess.run(
+        [
+            sys.executable,
+            str(script),
+            "--scenario",
+            "static2d",
+            "--minutes",
+            "1",
+            "--out",
+            str(tmp_path),
+            "--",
+            "agent.batch_size=0",
+        ],  # refused at start-up
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert result.returncode != 0
     assert "seed 0: training failed with exit code" in result.stdout and "training failed (exit code" in result.stdout
     assert "1 of 1 training runs failed" in result.stderr

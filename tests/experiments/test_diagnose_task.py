@@ -15,9 +15,24 @@ SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose_task.py
 
 def test_two_rows_add_up(tmp_path):
     out = tmp_path / "diag.csv"
-    done = subprocess.run([sys.executable, str(SCRIPT), "--rows", "corridor-0.2s", "s3-uniform-0.5s-125",
-                           "--episodes", "20", "--net-seeds", "2", "--out", str(out)],
-                          capture_output=True, text=True, timeout=300)  # fmt: skip
+    done = subprocess.run(
+        [
+            sys.executable,
+            str(SCRIPT),
+            "--rows",
+            "corridor-0.2s",
+            "s3-uniform-0.5s-125",
+            "--episodes",
+            "20",
+            "--net-seeds",
+            "2",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert done.returncode == 0, done.stderr
     assert done.stdout.count("\n| ") >= 2 and "corridor-0.2s" in done.stdout
     rows = list(csv.DictReader(out.open(newline="")))

@@ -22,8 +22,7 @@ def _run_dir(tmp_path: Path, total_steps: int, last_step: int, last_env_steps: i
     run_dir = tmp_path / "run"
     run_dir.mkdir(parents=True)
     (run_dir / "config.yaml").write_text(yaml.safe_dump({"total_steps": total_steps, "num_envs": 4}))
-    (run_dir / "eval.csv").write_text("step,env_steps,return_mean\n0,0,-3.0\n"
-                                      f"{last_step},{last_env_steps},-1.0\n")  # fmt: skip
+    (run_dir / "eval.csv").write_text(f"step,env_steps,return_mean\n0,0,-3.0\n{last_step},{last_env_steps},-1.0\n")
     return run_dir
 
 

@@ -13,9 +13,25 @@ SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "robustness.py"
 
 def test_apf_over_two_axes_writes_tables_and_the_figure(tmp_path):
     out = tmp_path / "rob"
-    done = subprocess.run([sys.executable, str(SCRIPT), "--scenario", "static2d", "--apf", "--episodes", "3",
-                           "--axes", "delay", "effectiveness", "--out", str(out)],
-                          capture_output=True, text=True, timeout=300)  # fmt: skip
+    done = subprocess.run(
+        [
+            sys.executable,
+            str(SCRIPT),
+            "--scenario",
+            "static2d",
+            "--apf",
+            "--episodes",
+            "3",
+            "--axes",
+            "delay",
+            "effectiveness",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert done.returncode == 0, done.stderr
     assert "actuator delay (control periods)" in done.stdout and "| 3 |" in done.stdout
     for axis in ("delay", "effectiveness"):
@@ -25,12 +41,41 @@ def test_apf_over_two_axes_writes_tables_and_the_figure(tmp_path):
         rows = list(csv.DictReader(handle))
     assert [r["axis"] for r in rows] == ["delay"] * 4 + ["effectiveness"] * 4
     assert all(0.0 <= float(r["APF"]) <= 1.0 for r in rows)
-    again = subprocess.run([sys.executable, str(SCRIPT), "--scenario", "static2d", "--apf", "--episodes", "3",
-                            "--axes", "delay", "--out", str(out)], capture_output=True, text=True, timeout=300)  # fmt: skip
+    again = subprocess.run(
+        [
+            sys.executable,
+            str(SCRIPT),
+            "--scenario",
+            "static2d",
+            "--apf",
+            "--episodes",
+            "3",
+            "--axes",
+            "delay",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert again.returncode == 0 and "$ " not in again.stdout  # nothing evaluated again
 
 
 def test_a_policy_needs_an_existing_run(tmp_path):
-    done = subprocess.run([sys.executable, str(SCRIPT), "--scenario", "static2d", "--policy", f"x={tmp_path / 'no'}",
-                           "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)  # fmt: skip
+    done = subprocess.run(
+        [
+            sys.executable,
+            str(SCRIPT),
+            "--scenario",
+            "static2d",
+            "--policy",
+            f"x={tmp_path / 'no'}",
+            "--out",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == 2 and "--policy must be LABEL=RUN_DIR with an existing run directory" in done.stderr

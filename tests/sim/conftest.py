@@ -29,8 +29,16 @@ SCENARIO_OF_DIM = {2: "static2d", 3: "static3d"}
 
 
 # ----------------------------------------------------------------------------------- layouts
-def layout(dim: int, start, heading: float = 0.0, target=None, obstacles=(), pitch: float = 0.0,
-           target_radius: float = PHI_B, name: str = "test") -> Layout:
+def layout(
+    dim: int,
+    start,
+    heading: float = 0.0,
+    target=None,
+    obstacles=(),
+    pitch: float = 0.0,
+    target_radius: float = PHI_B,
+    name: str = "test",
+) -> Layout:
     """A Layout from short arguments; ``obstacles`` holds (center, radius) or (center, radius, velocity)."""
     if target is None:
         target = [40.0, 25.0] if dim == 2 else [40.0, 25.0, 25.0]
@@ -39,9 +47,16 @@ def layout(dim: int, start, heading: float = 0.0, target=None, obstacles=(), pit
         center, radius = entry[0], entry[1]
         velocity = list(entry[2]) if len(entry) > 2 and entry[2] is not None else None
         obs.append(Obstacle(list(map(float, center)), float(radius), velocity))
-    return Layout(name=name, dim=dim, start_position=list(map(float, start)), start_heading=heading,
-                  target_center=list(map(float, target)), target_radius=target_radius, start_pitch=pitch,
-                  obstacles=obs)
+    return Layout(
+        name=name,
+        dim=dim,
+        start_position=list(map(float, start)),
+        start_heading=heading,
+        target_center=list(map(float, target)),
+        target_radius=target_radius,
+        start_pitch=pitch,
+        obstacles=obs,
+    )
 
 
 def env_with_layouts(dim: int, layouts, dtype=torch.float64, scenario=None, **overrides):
@@ -55,9 +70,7 @@ def env_with_layouts(dim: int, layouts, dtype=torch.float64, scenario=None, **ov
 def t1_matrix(theta: float, psi: float):
     """T1(theta, psi), the upper-left block of Eq. (2), as nested lists (row-major)."""
     ct, st, cp, sp = math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
-    return [[ct * cp, -sp, st * cp],
-            [ct * sp, cp, st * sp],
-            [-st, 0.0, ct]]
+    return [[ct * cp, -sp, st * cp], [ct * sp, cp, st * sp], [-st, 0.0, ct]]
 
 
 def hand_geometry(position, theta: float, psi: float, point):
@@ -71,8 +84,8 @@ def hand_geometry(position, theta: float, psi: float, point):
     t1 = t1_matrix(theta, psi)
     body = [sum(t1[row][col] * delta[row] for row in range(3)) for col in range(3)]  # Eq. (5): T1^T delta
     x_r, y_r, z_r = body
-    rho = math.sqrt(x_r ** 2 + y_r ** 2 + z_r ** 2)  # Eq. (6)
-    beta = math.atan2(z_r, math.sqrt(x_r ** 2 + y_r ** 2))  # Eq. (7)
+    rho = math.sqrt(x_r**2 + y_r**2 + z_r**2)  # Eq. (6)
+    beta = math.atan2(z_r, math.sqrt(x_r**2 + y_r**2))  # Eq. (7)
     alpha = math.atan2(y_r, x_r)  # Eq. (8)
     return rho, (None if two_d else beta), alpha
 
@@ -110,11 +123,19 @@ def hand_terms(dim: int, eta, obstacles, target_center, target_radius=PHI_B):
         beta_o, alpha_o = math.pi / 2, math.pi
     rho_bar_o = rho_o / (RHO_MAX - RHO_C)  # Eq. (20)
     rho_b, beta_b, alpha_b = hand_geometry(position, theta, psi, target_center)
-    diagonal = math.sqrt(dim * AREA ** 2)  # sqrt(x_max^2 + y_max^2 (+ z_max^2))
+    diagonal = math.sqrt(dim * AREA**2)  # sqrt(x_max^2 + y_max^2 (+ z_max^2))
     rho_bar_b = rho_b / (diagonal - target_radius)  # Eq. (22), phi_b outside the root
-    return {"E_d": e_d, "E_r": e_r, "rho_bar_o": rho_bar_o, "beta_o": beta_o if dim == 3 else None,
-            "alpha_o": alpha_o, "rho_bar_b": rho_bar_b, "beta_b": beta_b, "alpha_b": alpha_b,
-            "rho_b": rho_b}
+    return {
+        "E_d": e_d,
+        "E_r": e_r,
+        "rho_bar_o": rho_bar_o,
+        "beta_o": beta_o if dim == 3 else None,
+        "alpha_o": alpha_o,
+        "rho_bar_b": rho_bar_b,
+        "beta_b": beta_b,
+        "alpha_b": alpha_b,
+        "rho_b": rho_b,
+    }
 
 
 def hand_state(dim: int, eta, nu, obstacles, target_center, flags_a=(0, 0), target_radius=PHI_B):
@@ -126,21 +147,56 @@ def hand_state(dim: int, eta, nu, obstacles, target_center, flags_a=(0, 0), targ
         u, v, w, q, r = nu
         t1 = t1_matrix(theta, psi)
         vx, vy, vz = (sum(t1[row][col] * (u, v, w)[col] for col in range(3)) / V_MAX for row in range(3))
-        return [vx, vy, vz, q / Q_MAX, r / R_MAX,
-                position[0] / AREA, position[1] / AREA, position[2] / AREA,
-                math.sin(theta), math.cos(theta), math.sin(psi), math.cos(psi),
-                k["E_d"], k["E_r"], k["rho_bar_o"],
-                math.sin(k["beta_o"]), math.cos(k["beta_o"]), math.sin(k["alpha_o"]), math.cos(k["alpha_o"]),
-                k["rho_bar_b"],
-                math.sin(k["beta_b"]), math.cos(k["beta_b"]), math.sin(k["alpha_b"]), math.cos(k["alpha_b"]),
-                float(flags_a[0]), float(flags_a[1])]
+        return [
+            vx,
+            vy,
+            vz,
+            q / Q_MAX,
+            r / R_MAX,
+            position[0] / AREA,
+            position[1] / AREA,
+            position[2] / AREA,
+            math.sin(theta),
+            math.cos(theta),
+            math.sin(psi),
+            math.cos(psi),
+            k["E_d"],
+            k["E_r"],
+            k["rho_bar_o"],
+            math.sin(k["beta_o"]),
+            math.cos(k["beta_o"]),
+            math.sin(k["alpha_o"]),
+            math.cos(k["alpha_o"]),
+            k["rho_bar_b"],
+            math.sin(k["beta_b"]),
+            math.cos(k["beta_b"]),
+            math.sin(k["alpha_b"]),
+            math.cos(k["alpha_b"]),
+            float(flags_a[0]),
+            float(flags_a[1]),
+        ]
     u, v, r = nu
     vx = (math.cos(psi) * u - math.sin(psi) * v) / V_MAX  # Eq. (11)-(12), theta = w = 0
     vy = (math.sin(psi) * u + math.cos(psi) * v) / V_MAX
-    return [vx, vy, r / R_MAX, position[0] / AREA, position[1] / AREA, math.sin(psi), math.cos(psi),
-            k["E_d"], k["E_r"], k["rho_bar_o"], math.sin(k["alpha_o"]), math.cos(k["alpha_o"]),
-            k["rho_bar_b"], math.sin(k["alpha_b"]), math.cos(k["alpha_b"]),
-            float(flags_a[0]), float(flags_a[1])]
+    return [
+        vx,
+        vy,
+        r / R_MAX,
+        position[0] / AREA,
+        position[1] / AREA,
+        math.sin(psi),
+        math.cos(psi),
+        k["E_d"],
+        k["E_r"],
+        k["rho_bar_o"],
+        math.sin(k["alpha_o"]),
+        math.cos(k["alpha_o"]),
+        k["rho_bar_b"],
+        math.sin(k["alpha_b"]),
+        math.cos(k["alpha_b"]),
+        float(flags_a[0]),
+        float(flags_a[1]),
+    ]
 
 
 def hand_reward(dim: int, terms: dict, action, flags_a=(0, 0)):

@@ -50,8 +50,11 @@ def test_final_state_is_pre_reset_and_returned_state_is_fresh():
 
 
 def test_only_finished_vehicles_reset():
-    lays = [layout(2, [10, 25], 0.0, obstacles=[([13.05, 25], 2.0)]),  # collides within a few steps
-            layout(2, [10, 25], 0.0), layout(2, [30, 10], 1.0)]
+    lays = [
+        layout(2, [10, 25], 0.0, obstacles=[([13.05, 25], 2.0)]),  # collides within a few steps
+        layout(2, [10, 25], 0.0),
+        layout(2, [30, 10], 1.0),
+    ]
     env, _ = env_with_layouts(2, lays)
     before = _scene_copy(env)
     action = torch.tensor([[1.0, 0.0], [0.5, 0.5], [0.0, 0.0]], dtype=torch.float64)

@@ -8,8 +8,16 @@ import torch
 
 from etsac.sim import AUVEnv, make_env
 
-SCENE_FIELDS = ("start_eta", "target_center", "target_radius", "obstacle_center", "obstacle_radius",
-                "obstacle_velocity", "obstacle_active", "obstacle_moving")
+SCENE_FIELDS = (
+    "start_eta",
+    "target_center",
+    "target_radius",
+    "obstacle_center",
+    "obstacle_radius",
+    "obstacle_velocity",
+    "obstacle_active",
+    "obstacle_moving",
+)
 
 
 def _rollout(env, actions):
@@ -17,9 +25,17 @@ def _rollout(env, actions):
     records = [{"state": env.reset().clone(), **{k: getattr(env.scene, k).clone() for k in SCENE_FIELDS}}]
     for a in actions:
         state, reward, terminated, truncated, info = env.step(a)
-        records.append({"state": state.clone(), "reward": reward.clone(), "terminated": terminated.clone(),
-                        "truncated": truncated.clone(), "final_state": info["final_state"].clone(),
-                        "outcome": info["outcome"].clone(), **{k: getattr(env.scene, k).clone() for k in SCENE_FIELDS}})
+        records.append(
+            {
+                "state": state.clone(),
+                "reward": reward.clone(),
+                "terminated": terminated.clone(),
+                "truncated": truncated.clone(),
+                "final_state": info["final_state"].clone(),
+                "outcome": info["outcome"].clone(),
+                **{k: getattr(env.scene, k).clone() for k in SCENE_FIELDS},
+            }
+        )
     return records
 
 

@@ -69,18 +69,27 @@ def test_nearest_wall_by_hand():
     [([3.0, 25.0], 0.0), ([3.0, 25.0], math.pi / 2), ([25.0, 46.0], -2.5), ([44.5, 6.0], 0.7), ([25.0, 25.0], 1.0)],
 )
 def test_2d_boundary_terms_by_hand(start, heading):
-    env, state = env_with_layouts(2, [layout(2, start, heading, target=[25.0, 40.0] if start[1] < 30 else [25.0, 10.0])],
-                                  scenario=_boundary_scenario("static2d"))  # fmt: skip
+    env, state = env_with_layouts(
+        2,
+        [layout(2, start, heading, target=[25.0, 40.0] if start[1] < 30 else [25.0, 10.0])],
+        scenario=_boundary_scenario("static2d"),
+    )
     assert state[0, -3:].tolist() == pytest.approx(_hand_boundary(start, 0.0, heading), abs=1e-9)
 
 
 @pytest.mark.parametrize(
     "start, pitch, heading",
-    [([25.0, 25.0, 2.0], 0.0, 0.0), ([25.0, 25.0, 2.0], 0.4, 1.0), ([48.0, 25.0, 25.0], -0.3, 2.5), ([25.0, 25.0, 25.0], 0.0, 0.0)],
+    [
+        ([25.0, 25.0, 2.0], 0.0, 0.0),
+        ([25.0, 25.0, 2.0], 0.4, 1.0),
+        ([48.0, 25.0, 25.0], -0.3, 2.5),
+        ([25.0, 25.0, 25.0], 0.0, 0.0),
+    ],
 )
 def test_3d_boundary_terms_by_hand(start, pitch, heading):
-    env, state = env_with_layouts(3, [layout(3, start, heading, pitch=pitch, target=[10.0, 10.0, 25.0])],
-                                  scenario=_boundary_scenario("static3d"))  # fmt: skip
+    env, state = env_with_layouts(
+        3, [layout(3, start, heading, pitch=pitch, target=[10.0, 10.0, 25.0])], scenario=_boundary_scenario("static3d")
+    )
     assert state[0, -5:].tolist() == pytest.approx(_hand_boundary(start, pitch, heading), abs=1e-9)
 
 

@@ -9,7 +9,8 @@ from etsac.sim import make_env, scenario_config
 
 
 def _scenario(name: str, extended: bool):
-    """The scenario, with etsac's optional sensing blocks (boundary, second obstacle with memory, velocity) when ``extended``."""
+    """The scenario, with etsac's optional sensing blocks (boundary, second obstacle with memory, velocity)
+    when ``extended``."""
     cfg = scenario_config(name)
     cfg.sensing.sense_boundary = cfg.sensing.second_obstacle = cfg.sensing.obstacle_velocity = extended
     cfg.sensing.obstacle_memory = extended
@@ -42,10 +43,16 @@ def test_compiled_step_equals_eager_with_every_disturbance_on():
         "current": {"speed": [0.5, 0.5], "gauss_markov_time": 30.0, "speed_std": 0.1, "direction_std": 0.2},
         "force": {"amplitude": [5.0, 5.0, 2.0], "noise_std": [1.0, 1.0, 0.5]},
         "actuator": {"delay_steps": [1, 1], "weak_input": [0.5, 0.5], "lag_time": [0.3, 0.3]},
-        "sensors": {"range_noise_std": [0.3, 0.3], "bearing_noise_std": [0.05, 0.05], "miss_probability": [0.05, 0.05],
-                    "false_probability": [0.02, 0.02], "position_noise_std": [0.3, 0.3], "heading_noise_std": [0.03, 0.03]},
+        "sensors": {
+            "range_noise_std": [0.3, 0.3],
+            "bearing_noise_std": [0.05, 0.05],
+            "miss_probability": [0.05, 0.05],
+            "false_probability": [0.02, 0.02],
+            "position_noise_std": [0.3, 0.3],
+            "heading_noise_std": [0.03, 0.03],
+        },
         "obstacles": {"turn_rate_std": 0.1},
-    }  # fmt: skip
+    }
     eager = make_env("dynamic2d", 16, seed=3, disturbance=disturbance)
     fast = make_env("dynamic2d", 16, seed=3, disturbance=disturbance, compile=True)
     eager.reset(), fast.reset()

@@ -24,11 +24,14 @@ BAD = (math.nan, math.inf, -math.inf)
 
 def _base() -> ScenarioConfig:
     """static2d with every list of floats non-empty, so that their elements are walked too."""
-    return scenario_config("static2d", disturbance={
-        "current": {"velocity": [0.1, 0.2]},
-        "force": {"amplitude": [1.0, 1.0, 1.0], "noise_std": [0.1, 0.1, 0.1]},
-        "actuator": {"effectiveness": [1.0, 0.9]},
-    })  # fmt: skip
+    return scenario_config(
+        "static2d",
+        disturbance={
+            "current": {"velocity": [0.1, 0.2]},
+            "force": {"amplitude": [1.0, 1.0, 1.0], "noise_std": [0.1, 0.1, 0.1]},
+            "actuator": {"effectiveness": [1.0, 0.9]},
+        },
+    )
 
 
 def declared_float_paths(config, prefix: str = "") -> list[tuple[str, ...]]:
@@ -68,9 +71,20 @@ PATHS = declared_float_paths(BASE)
 
 def test_the_walk_reaches_every_part():
     sections = {path[0].split(".")[0] for path in PATHS} | {".".join(path[0].split(".")[:2]) for path in PATHS}
-    for part in ("target_radius", "vehicle", "integration", "area", "sensing", "reward", "layout",
-                 "disturbance.current", "disturbance.force", "disturbance.actuator", "disturbance.sensors",
-                 "disturbance.obstacles"):  # fmt: skip
+    for part in (
+        "target_radius",
+        "vehicle",
+        "integration",
+        "area",
+        "sensing",
+        "reward",
+        "layout",
+        "disturbance.current",
+        "disturbance.force",
+        "disturbance.actuator",
+        "disturbance.sensors",
+        "disturbance.obstacles",
+    ):
         assert part in sections, part
     assert len(PATHS) > 90
 
@@ -86,11 +100,18 @@ def test_a_non_finite_float_is_refused_naming_the_field(path, bad):
 
 
 @pytest.mark.parametrize("bad", BAD, ids=["nan", "inf", "-inf"])
-@pytest.mark.parametrize("override", [
-    {"current": {"velocity": [None, 0.0]}}, {"current": {"speed": [0.0, None]}}, {"current": {"direction": [0.0, None]}},
-    {"current": {"speed": [0.5, 0.5], "gauss_markov_time": None}}, {"sensors": {"range_noise_std": [0.0, None]}},
-    {"actuator": {"lag_time": [0.0, None]}}, {"force": {"noise_std": [0.1, 0.1, 0.1], "noise_time": None}},
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "override",
+    [
+        {"current": {"velocity": [None, 0.0]}},
+        {"current": {"speed": [0.0, None]}},
+        {"current": {"direction": [0.0, None]}},
+        {"current": {"speed": [0.5, 0.5], "gauss_markov_time": None}},
+        {"sensors": {"range_noise_std": [0.0, None]}},
+        {"actuator": {"lag_time": [0.0, None]}},
+        {"force": {"noise_std": [0.1, 0.1, 0.1], "noise_time": None}},
+    ],
+)
 def test_make_env_refuses_a_non_finite_disturbance(override, bad):
     def fill(tree):
         if isinstance(tree, dict):

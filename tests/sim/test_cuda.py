@@ -22,8 +22,13 @@ def test_cuda_rollout_matches_cpu(scenario):
         for a in actions:
             state, reward, terminated, truncated, info = env.step(a.to(device))
             assert state.device.type == device and reward.device.type == device
-            records += [state.cpu(), reward.cpu()[:, None], info["final_state"].cpu(),
-                        (terminated | truncated).cpu()[:, None].double(), env.scene.obstacle_center.cpu().flatten(1)]
+            records += [
+                state.cpu(),
+                reward.cpu()[:, None],
+                info["final_state"].cpu(),
+                (terminated | truncated).cpu()[:, None].double(),
+                env.scene.obstacle_center.cpu().flatten(1),
+            ]
         out[device] = torch.cat(records, dim=1)
     assert out["cpu"][:, -1].numel() and bool((out["cpu"] != 0).any())
     torch.testing.assert_close(out["cuda"], out["cpu"], rtol=1e-6, atol=1e-6)

@@ -39,8 +39,13 @@ def test_a_disturbance_that_changes_nothing_gives_exactly_the_paper_simulator():
     layouts included (the disturbances draw from streams of their own)."""
     actions = 2 * torch.rand(40, 6, 2, generator=torch.Generator().manual_seed(3)) - 1
     plain = _stack(_rollout(make_env("static2d", 6, seed=11, max_steps=15), actions))
-    env = make_env("static2d", 6, seed=11, max_steps=15,
-                   disturbance={"actuator": {"lag_time": [0.0, 1e-9]}, "obstacles": {"turn_rate_std": 0.3}})  # fmt: skip
+    env = make_env(
+        "static2d",
+        6,
+        seed=11,
+        max_steps=15,
+        disturbance={"actuator": {"lag_time": [0.0, 1e-9]}, "obstacles": {"turn_rate_std": 0.3}},
+    )
     assert env.conditions is not None
     neutral = _stack(_rollout(env, actions))
     for key, value in plain.items():
@@ -54,8 +59,9 @@ def test_a_passive_vehicle_at_rest_in_the_water_drifts_with_the_current(dim):
     nu = torch.zeros_like(eta)
     tau = torch.zeros(1, 3 if dim == 3 else 2, dtype=torch.float64)
     cfg = IntegrationConfig(control_period=2.0, physics_dt=0.1)
-    eta_after, nu_after = integrate(eta, nu, tau, TABLE2, cfg, velocity_limits(TABLE2, 3 if dim == 3 else 2),
-                                    current=current)  # fmt: skip
+    eta_after, nu_after = integrate(
+        eta, nu, tau, TABLE2, cfg, velocity_limits(TABLE2, 3 if dim == 3 else 2), current=current
+    )
     torch.testing.assert_close(eta_after[:, :dim], eta[:, :dim] + 2.0 * current, rtol=0, atol=1e-12)
     torch.testing.assert_close(eta_after[:, dim:], eta[:, dim:])  # attitude unchanged
     assert torch.equal(nu_after, torch.zeros_like(nu))  # at rest relative to the water
@@ -66,6 +72,7 @@ def _stagewise_reference(eta, nu, tau, current_at, period, steps):
     with ``steps`` steps over the period, float64, no limits (the reference for the drift)."""
     h = period / steps
     for _ in range(steps):
+
         def f(pose, velocity):
             return derivatives(pose, velocity, tau, TABLE2, current=current_at(pose))
 
@@ -84,7 +91,8 @@ def test_the_current_drift_matches_eq1_3_with_the_current_at_every_stage(dim, fi
     """The integrator adds the current's displacement to the still-water motion (exact for a
     uniform current, Heun's rule for a spatial field). Against RK4 of the full equations with the
     current at every stage and 100 steps a period: float rounding for a uniform current, under
-    2e-3 m a period (5e-4 to 1.0e-3 m measured) for the fields at harsh strength (1 m/s plus a 50 m^2/s vortex or a 0.04 1/s
+    2e-3 m a period (5e-4 to 1.0e-3 m measured) for the fields at harsh strength (1 m/s plus a 50 m^2/s vortex
+    or a 0.04 1/s
     shear), for 500 vehicles at random poses, velocities and forces all over the area."""
     g = torch.Generator().manual_seed(4)
     n, period = 500, 0.5
@@ -108,8 +116,9 @@ def test_the_current_drift_matches_eq1_3_with_the_current_at_every_stage(dim, fi
         return uniform + torch.stack((vx, vy) + ((torch.zeros_like(vx),) if dim == 3 else ()), dim=-1)
 
     cfg = IntegrationConfig(control_period=period, physics_dt=0.1)
-    eta_after, nu_after = integrate(eta, nu, tau, TABLE2, cfg, apply_bounds=False, current=uniform,
-                                    current_field=None if field is None else spatial)  # fmt: skip
+    eta_after, nu_after = integrate(
+        eta, nu, tau, TABLE2, cfg, apply_bounds=False, current=uniform, current_field=None if field is None else spatial
+    )
     still, nu_still = integrate(eta, nu, tau, TABLE2, cfg, apply_bounds=False)
     assert torch.equal(eta_after[:, dim:], still[:, dim:]) and torch.equal(nu_after, nu_still)  # attitude, nu_r
     # the drift (what the current adds to the position), against the reference's
@@ -133,10 +142,19 @@ def test_holding_position_over_ground_the_drag_is_eq3_on_the_relative_velocity()
     v_r = -(-math.sin(psi) * vx + math.cos(psi) * vy)
     eta = torch.tensor([[5.0, 5.0, psi]], dtype=torch.float64)
     nu_r = torch.tensor([[u_r, v_r, 0.0]], dtype=torch.float64)
-    eta_dot, nu_dot = derivatives(eta, nu_r, torch.tensor([[tau_u, tau_r]], dtype=torch.float64), p,
-                                  current=torch.tensor([[vx, vy]], dtype=torch.float64))  # fmt: skip
+    eta_dot, nu_dot = derivatives(
+        eta,
+        nu_r,
+        torch.tensor([[tau_u, tau_r]], dtype=torch.float64),
+        p,
+        current=torch.tensor([[vx, vy]], dtype=torch.float64),
+    )
     torch.testing.assert_close(eta_dot, torch.zeros_like(eta_dot), rtol=0, atol=1e-12)  # fixed over ground
-    expected = [(-_f(u_r, p.f_u) + tau_u) / p.m11, -_f(v_r, p.f_v) / p.m22, ((p.m11 - p.m22) * u_r * v_r + tau_r) / p.m66]
+    expected = [
+        (-_f(u_r, p.f_u) + tau_u) / p.m11,
+        -_f(v_r, p.f_v) / p.m22,
+        ((p.m11 - p.m22) * u_r * v_r + tau_r) / p.m66,
+    ]
     torch.testing.assert_close(nu_dot[0], torch.tensor(expected, dtype=torch.float64), rtol=1e-12, atol=1e-12)
 
 
@@ -196,8 +214,7 @@ def test_a_shear_current_moves_each_vehicle_at_the_speed_of_its_own_depth_of_the
 
 
 def test_per_episode_current_draws_lie_in_their_ranges_and_spread_over_them():
-    env = make_env("static2d", 4000, seed=2,
-                   disturbance={"current": {"speed": [0.2, 0.8], "direction": [0.0, 1.0]}})  # fmt: skip
+    env = make_env("static2d", 4000, seed=2, disturbance={"current": {"speed": [0.2, 0.8], "direction": [0.0, 1.0]}})
     env.reset()
     speed, direction = env.conditions.current_speed, env.conditions.current_direction
     assert float(speed.min()) >= 0.2 - 1e-6 and float(speed.max()) <= 0.8 + 1e-6
@@ -207,10 +224,16 @@ def test_per_episode_current_draws_lie_in_their_ranges_and_spread_over_them():
 
 def test_gauss_markov_current_and_force_noise_have_their_stationary_statistics():
     n = 8000
-    env = make_env("static2d", n, seed=3, max_steps=500, disturbance={
-        "current": {"speed": [0.5, 0.5], "gauss_markov_time": 5.0, "speed_std": 0.1, "direction_std": 0.2},
-        "force": {"noise_std": [2.0, 1.0, 0.5], "noise_time": 2.0},
-    })  # fmt: skip
+    env = make_env(
+        "static2d",
+        n,
+        seed=3,
+        max_steps=500,
+        disturbance={
+            "current": {"speed": [0.5, 0.5], "gauss_markov_time": 5.0, "speed_std": 0.1, "direction_std": 0.2},
+            "force": {"noise_std": [2.0, 1.0, 0.5], "noise_time": 2.0},
+        },
+    )
     env.reset()
     for _ in range(10):
         env.step(torch.zeros(n, 2))
@@ -229,9 +252,14 @@ def test_gauss_markov_current_and_force_noise_have_their_stationary_statistics()
 
 
 def test_disturbance_force_is_bounded_by_amplitude_and_three_sigma():
-    env = make_env("dynamic3d", 2000, seed=4, disturbance={
-        "force": {"amplitude": [5.0, 4.0, 3.0, 2.0, 1.0], "amplitude_scale": [0.5, 1.0], "noise_std": [1.0] * 5},
-    })  # fmt: skip
+    env = make_env(
+        "dynamic3d",
+        2000,
+        seed=4,
+        disturbance={
+            "force": {"amplitude": [5.0, 4.0, 3.0, 2.0, 1.0], "amplitude_scale": [0.5, 1.0], "noise_std": [1.0] * 5},
+        },
+    )
     env.reset()
     for step in range(1, 6):
         env.step_count.fill_(step)
@@ -270,11 +298,15 @@ def test_delay_shifts_the_actions_by_exactly_k_steps_also_across_an_auto_reset()
 
 def test_stuck_weakened_lower_tau_max_and_lag_do_what_they_say():
     actions = torch.full((6, 4, 2), 0.8)
-    stuck = _applied(make_env("static2d", 4, disturbance={"actuator": {"stuck_input": 1, "stuck_value": -0.5}}), actions)
+    stuck = _applied(
+        make_env("static2d", 4, disturbance={"actuator": {"stuck_input": 1, "stuck_value": -0.5}}), actions
+    )
     assert torch.equal(stuck[..., 1], torch.full((6, 4), -50.0))
     torch.testing.assert_close(stuck[..., 0], torch.full((6, 4), 80.0))
-    weak = _applied(make_env("static2d", 4, disturbance={"actuator": {"effectiveness": [0.5, 1.0],
-                                                                        "tau_max_scale": [0.8, 0.8]}}), actions)  # fmt: skip
+    weak = _applied(
+        make_env("static2d", 4, disturbance={"actuator": {"effectiveness": [0.5, 1.0], "tau_max_scale": [0.8, 0.8]}}),
+        actions,
+    )
     torch.testing.assert_close(weak[..., 0], torch.full((6, 4), 0.8 * 0.5 * 0.8 * 100.0))
     torch.testing.assert_close(weak[..., 1], torch.full((6, 4), 0.8 * 0.8 * 100.0))
     one_weak = make_env("static2d", 400, disturbance={"actuator": {"weak_input": [0.3, 0.3]}})
@@ -289,8 +321,14 @@ def test_stuck_weakened_lower_tau_max_and_lag_do_what_they_say():
 
 def test_turning_obstacles_keep_their_speed_and_turn_with_the_set_spread():
     n, sigma = 3000, 0.4
-    env = make_env("dynamic2d", n, seed=6, disturbance={"obstacles": {"turn_rate_std": sigma}},
-                   layout={"num_static": 0, "num_moving": 1}, max_obstacles=1)  # fmt: skip
+    env = make_env(
+        "dynamic2d",
+        n,
+        seed=6,
+        disturbance={"obstacles": {"turn_rate_std": sigma}},
+        layout={"num_static": 0, "num_moving": 1},
+        max_obstacles=1,
+    )
     env.reset()
     velocity = env.scene.obstacle_velocity[:, 0].clone()
     center, radius = env.scene.obstacle_center[:, 0].clone(), env.scene.obstacle_radius[:, 0]
@@ -341,7 +379,9 @@ def test_turning_normals_are_drawn_for_the_moving_slots_only():
     assert normals["turn"].shape == (8, len(slots))
     from etsac.sim.conditions import TURN_COLUMNS, step_normals
 
-    every = step_normals(env._disturbance_keys, env.episode, env.step_count + 1, tuple(range((TURN_COLUMNS + max(slots)) // 2 + 1)))
+    every = step_normals(
+        env._disturbance_keys, env.episode, env.step_count + 1, tuple(range((TURN_COLUMNS + max(slots)) // 2 + 1))
+    )
     assert torch.equal(normals["turn"], every[:, [TURN_COLUMNS + k for k in slots]])
 
 
@@ -349,13 +389,24 @@ def test_turning_normals_are_drawn_for_the_moving_slots_only():
 def test_with_every_disturbance_on_a_batch_equals_single_vehicle_runs(scenario):
     dim = 3 if scenario.endswith("3d") else 2
     disturbance = {
-        "current": {"speed": [0.1, 0.6], "gauss_markov_time": 10.0, "speed_std": 0.05, "direction_std": 0.1,
-                    "field": "vortex", "vortex_circulation": [10.0, 40.0]},
+        "current": {
+            "speed": [0.1, 0.6],
+            "gauss_markov_time": 10.0,
+            "speed_std": 0.05,
+            "direction_std": 0.1,
+            "field": "vortex",
+            "vortex_circulation": [10.0, 40.0],
+        },
         "force": {"amplitude": [3.0] * (5 if dim == 3 else 3), "noise_std": [0.5] * (5 if dim == 3 else 3)},
-        "actuator": {"delay_steps": [0, 2], "weak_input": [0.3, 1.0], "stuck_probability": 0.3, "lag_time": [0.0, 0.5],
-                     "tau_max_scale": [0.7, 1.0]},
+        "actuator": {
+            "delay_steps": [0, 2],
+            "weak_input": [0.3, 1.0],
+            "stuck_probability": 0.3,
+            "lag_time": [0.0, 0.5],
+            "tau_max_scale": [0.7, 1.0],
+        },
         "obstacles": {"turn_rate_std": 0.2},
-    }  # fmt: skip
+    }
     n, seed = 6, 21
     batch = make_env(scenario, n, seed=seed, max_steps=10, disturbance=disturbance)
     actions = 2 * torch.rand(25, n, batch.action_dim, generator=torch.Generator().manual_seed(8)) - 1
@@ -363,9 +414,12 @@ def test_with_every_disturbance_on_a_batch_equals_single_vehicle_runs(scenario):
 
 
 def test_a_disturbed_env_resumes_mid_episode_exactly():
-    disturbance = {"current": {"speed": [0.3, 0.6], "gauss_markov_time": 10.0, "speed_std": 0.05},
-                   "force": {"noise_std": [0.5, 0.5, 0.2]}, "actuator": {"delay_steps": [1, 2], "lag_time": [0.2, 0.4]},
-                   "obstacles": {"turn_rate_std": 0.2}}  # fmt: skip
+    disturbance = {
+        "current": {"speed": [0.3, 0.6], "gauss_markov_time": 10.0, "speed_std": 0.05},
+        "force": {"noise_std": [0.5, 0.5, 0.2]},
+        "actuator": {"delay_steps": [1, 2], "lag_time": [0.2, 0.4]},
+        "obstacles": {"turn_rate_std": 0.2},
+    }
     actions = 2 * torch.rand(16, 4, 2, generator=torch.Generator().manual_seed(2)) - 1
     first = make_env("dynamic2d", 4, seed=9, max_steps=12, disturbance=disturbance)
     first.reset()
@@ -381,34 +435,49 @@ def test_a_disturbed_env_resumes_mid_episode_exactly():
         assert torch.equal(s1, s2) and torch.equal(r1, r2)
 
 
-@pytest.mark.parametrize(("override", "message"), [
-    ({"actuator": {"effectiveness": [1.2, 1.0]}}, "disturbance.actuator.effectiveness must lie in [0, 1]"),
-    ({"actuator": {"delay_steps": [2, 1]}}, "disturbance.actuator.delay_steps must be [low, high]"),
-    ({"actuator": {"delay_steps": [0, 1.5]}}, "delay_steps"),
-    ({"actuator": {"stuck_input": 2}}, "disturbance.actuator.stuck_input must be -1 (none) or an input index 0..1"),
-    ({"force": {"noise_std": [-1.0, 0.0, 0.0]}}, "disturbance.force.noise_std must be non-negative"),
-    ({"force": {"amplitude": [1.0, 1.0]}}, "disturbance.force.amplitude must have 3 entries"),
-    ({"current": {"velocity": [0.5, 0.0, 0.0]}}, "disturbance.current.velocity must have 2 entries"),
-    ({"current": {"speed_std": -0.1}}, "disturbance.current.speed_std must be non-negative"),
-    ({"current": {"field": "whirlpool"}}, "current.field"),
-    ({"current": {"speed": [0.0, 0.0], "gauss_markov_time": 30.0, "speed_std": 0.1}},
-     "disturbance.current.gauss_markov_time and current.speed_std act only on the horizontal uniform current"),
-    ({"current": {"direction_std": 0.2, "field": "vortex", "vortex_circulation": [10.0, 10.0]}},
-     "disturbance.current.direction_std acts only on the horizontal uniform current"),
-    ({"actuator": {"tau_max_scale": [0.0, 1.0]}}, "disturbance.actuator.tau_max_scale must be [low, high] with 0 < low"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    ("override", "message"),
+    [
+        ({"actuator": {"effectiveness": [1.2, 1.0]}}, "disturbance.actuator.effectiveness must lie in [0, 1]"),
+        ({"actuator": {"delay_steps": [2, 1]}}, "disturbance.actuator.delay_steps must be [low, high]"),
+        ({"actuator": {"delay_steps": [0, 1.5]}}, "delay_steps"),
+        ({"actuator": {"stuck_input": 2}}, "disturbance.actuator.stuck_input must be -1 (none) or an input index 0..1"),
+        ({"force": {"noise_std": [-1.0, 0.0, 0.0]}}, "disturbance.force.noise_std must be non-negative"),
+        ({"force": {"amplitude": [1.0, 1.0]}}, "disturbance.force.amplitude must have 3 entries"),
+        ({"current": {"velocity": [0.5, 0.0, 0.0]}}, "disturbance.current.velocity must have 2 entries"),
+        ({"current": {"speed_std": -0.1}}, "disturbance.current.speed_std must be non-negative"),
+        ({"current": {"field": "whirlpool"}}, "current.field"),
+        (
+            {"current": {"speed": [0.0, 0.0], "gauss_markov_time": 30.0, "speed_std": 0.1}},
+            "disturbance.current.gauss_markov_time and current.speed_std act only on the horizontal uniform current",
+        ),
+        (
+            {"current": {"direction_std": 0.2, "field": "vortex", "vortex_circulation": [10.0, 10.0]}},
+            "disturbance.current.direction_std acts only on the horizontal uniform current",
+        ),
+        (
+            {"actuator": {"tau_max_scale": [0.0, 1.0]}},
+            "disturbance.actuator.tau_max_scale must be [low, high] with 0 < low",
+        ),
+    ],
+)
 def test_bad_disturbance_values_are_refused_naming_the_field(override, message):
-    with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("(", r"\(").replace(")", r"\)")
-                       .replace(".", r"\.")):  # fmt: skip
+    with pytest.raises(
+        ValueError, match=message.replace("[", r"\[").replace("(", r"\(").replace(")", r"\)").replace(".", r"\.")
+    ):
         scenario_config("static2d", disturbance=override)
 
 
 def test_a_varying_current_needs_a_horizontal_uniform_current():
     # a vertical current alone (3D) has nothing for the Gauss-Markov speed and direction to vary
     with pytest.raises(ValueError, match=r"set current\.gauss_markov_time and current\.speed_std to 0\."):
-        scenario_config("static3d", disturbance={"current": {"velocity": [0.0, 0.0, 0.3], "gauss_markov_time": 5.0,
-                                                             "speed_std": 0.1}})  # fmt: skip
+        scenario_config(
+            "static3d",
+            disturbance={"current": {"velocity": [0.0, 0.0, 0.3], "gauss_markov_time": 5.0, "speed_std": 0.1}},
+        )
     # a horizontal velocity or a speed that can be drawn above 0 is enough
-    for current in ({"velocity": [0.0, 0.2], "gauss_markov_time": 5.0, "speed_std": 0.1},
-                    {"speed": [0.0, 0.5], "gauss_markov_time": 5.0, "direction_std": 0.1}):
+    for current in (
+        {"velocity": [0.0, 0.2], "gauss_markov_time": 5.0, "speed_std": 0.1},
+        {"speed": [0.0, 0.5], "gauss_markov_time": 5.0, "direction_std": 0.1},
+    ):
         assert scenario_config("static2d", disturbance={"current": current}).disturbance.current_varies

@@ -19,11 +19,24 @@ M11, M22, M33, M55, M66 = 25.0, 17.5, 30.0, 22.5, 15.0
 BUOYANCY = 9.7
 
 
-def f_u(u): return 0.31 * u + 0.11 * u * abs(u) + 0.08 * u ** 3  # noqa: E704  Table 2
-def f_v(v): return 20.23 * v + 15.56 * v * abs(v) + 12.17 * v ** 3  # noqa: E704
-def f_w(w): return 10.51 * w + 9.29 * w * abs(w) + 7.16 * w ** 3  # noqa: E704
-def f_q(q): return 11.13 * q + 10.69 * q * abs(q) + 9.48 * q ** 3  # noqa: E704
-def f_r(r): return 3.11 * r + 2.31 * r * abs(r) + 0.91 * r ** 3  # noqa: E704
+def f_u(u):
+    return 0.31 * u + 0.11 * u * abs(u) + 0.08 * u**3  # noqa: E704  Table 2
+
+
+def f_v(v):
+    return 20.23 * v + 15.56 * v * abs(v) + 12.17 * v**3  # noqa: E704
+
+
+def f_w(w):
+    return 10.51 * w + 9.29 * w * abs(w) + 7.16 * w**3  # noqa: E704
+
+
+def f_q(q):
+    return 11.13 * q + 10.69 * q * abs(q) + 9.48 * q**3  # noqa: E704
+
+
+def f_r(r):
+    return 3.11 * r + 2.31 * r * abs(r) + 0.91 * r**3  # noqa: E704
 
 
 def _eval(eta, nu, tau, params=None):
@@ -111,8 +124,14 @@ def test_2d_general_point_term_by_term():
     cp, sp = math.cos(psi), math.sin(psi)
     eta_dot, nu_dot = _eval([30.0, 12.0, psi], [u, v, r], [tau_u, tau_r])
     _close(eta_dot, [cp * u - sp * v, sp * u + cp * v, r])
-    _close(nu_dot, [(M22 * v * r - f_u(u) + tau_u) / M11, (-M11 * u * r - f_v(v)) / M22,
-                    ((M11 - M22) * u * v - f_r(r) + tau_r) / M66])
+    _close(
+        nu_dot,
+        [
+            (M22 * v * r - f_u(u) + tau_u) / M11,
+            (-M11 * u * r - f_v(v)) / M22,
+            ((M11 - M22) * u * v - f_r(r) + tau_r) / M66,
+        ],
+    )
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -149,14 +168,19 @@ def test_wrong_widths_raise(widths):
 
 def test_2d_equals_3d_with_vertical_motion_held_at_zero(rng):
     n = 16
-    x, y = 50 * torch.rand(n, generator=rng, dtype=torch.float64), 50 * torch.rand(n, generator=rng, dtype=torch.float64)
+    x, y = (
+        50 * torch.rand(n, generator=rng, dtype=torch.float64),
+        50 * torch.rand(n, generator=rng, dtype=torch.float64),
+    )
     psi = (2 * torch.rand(n, generator=rng, dtype=torch.float64) - 1) * math.pi
     u, v, r = (torch.randn(n, generator=rng, dtype=torch.float64) for _ in range(3))
     tau_u, tau_r = (100 * torch.randn(n, generator=rng, dtype=torch.float64) for _ in range(2))
     zero = torch.zeros(n, dtype=torch.float64)
     d2_eta, d2_nu = derivatives(torch.stack((x, y, psi), 1), torch.stack((u, v, r), 1), torch.stack((tau_u, tau_r), 1))
     d3_eta, d3_nu = derivatives(
-        torch.stack((x, y, zero, zero, psi), 1), torch.stack((u, v, zero, zero, r), 1), torch.stack((tau_u, zero, tau_r), 1)
+        torch.stack((x, y, zero, zero, psi), 1),
+        torch.stack((u, v, zero, zero, r), 1),
+        torch.stack((tau_u, zero, tau_r), 1),
     )
     torch.testing.assert_close(d2_eta, d3_eta[:, [0, 1, 4]], rtol=0, atol=1e-12)
     torch.testing.assert_close(d2_nu, d3_nu[:, [0, 1, 4]], rtol=0, atol=1e-12)

@@ -20,17 +20,24 @@ def env2d():
 
 
 # ------------------------------------------------------------------------------- actions
-@pytest.mark.parametrize("action,error,match", [
-    (torch.zeros(2, 3), ValueError, r"action must have shape \(2, 2\), got \(2, 3\)"),
-    (torch.zeros(3, 2), ValueError, r"action must have shape \(2, 2\), got \(3, 2\)"),
-    (torch.zeros(2), ValueError, r"action must have shape \(2, 2\)"),
-    (torch.tensor([[0.0, float("nan")], [0.0, 0.0]]), ValueError, r"NaN or inf"),
-    (torch.tensor([[0.0, float("inf")], [0.0, 0.0]]), ValueError, r"NaN or inf"),
-    (torch.tensor([[0.0, 1.5], [0.0, 0.0]]), ValueError, r"must lie in \[-1, 1\].*1\.5"),
-    (torch.tensor([[-1.01, 0.0], [0.0, 0.0]]), ValueError, r"must lie in \[-1, 1\]"),
-    (torch.tensor([[-1.0001, 0.0], [0.5, 0.0]], dtype=torch.float64), ValueError, r"; got -1\.0001\.$"),  # sign, digits
-    ([[0.0, 0.0], [0.0, 0.0]], TypeError, r"action must be a torch.Tensor"),
-])
+@pytest.mark.parametrize(
+    "action,error,match",
+    [
+        (torch.zeros(2, 3), ValueError, r"action must have shape \(2, 2\), got \(2, 3\)"),
+        (torch.zeros(3, 2), ValueError, r"action must have shape \(2, 2\), got \(3, 2\)"),
+        (torch.zeros(2), ValueError, r"action must have shape \(2, 2\)"),
+        (torch.tensor([[0.0, float("nan")], [0.0, 0.0]]), ValueError, r"NaN or inf"),
+        (torch.tensor([[0.0, float("inf")], [0.0, 0.0]]), ValueError, r"NaN or inf"),
+        (torch.tensor([[0.0, 1.5], [0.0, 0.0]]), ValueError, r"must lie in \[-1, 1\].*1\.5"),
+        (torch.tensor([[-1.01, 0.0], [0.0, 0.0]]), ValueError, r"must lie in \[-1, 1\]"),
+        (
+            torch.tensor([[-1.0001, 0.0], [0.5, 0.0]], dtype=torch.float64),
+            ValueError,
+            r"; got -1\.0001\.$",
+        ),  # sign, digits
+        ([[0.0, 0.0], [0.0, 0.0]], TypeError, r"action must be a torch.Tensor"),
+    ],
+)
 def test_bad_actions(env2d, action, error, match):
     with pytest.raises(error, match=match):
         env2d.step(action)
@@ -46,20 +53,26 @@ def test_step_before_reset():
 
 
 # -------------------------------------------------------------------------- configuration
-@pytest.mark.parametrize("overrides,match", [
-    (dict(bogus=1), r"Key 'bogus' not in 'ScenarioConfig'"),
-    (dict(layout={"bogus": 1}), r"Key 'bogus' not in 'LayoutConfig'"),
-    (dict(sensing={"rho_max": 0.5}), r"sensing.rho_max \(0.5\) is the detection range and must exceed the collision radius"),
-    (dict(sensing={"rho_s": 6.5}), r"the unsafe area .* must lie within the detection range sensing.rho_max"),
-    (dict(dim=4), r"dim must be 2 or 3"),
-    (dict(max_steps=0), r"max_steps must be at least 1"),
-    (dict(integration={"physics_dt": 0.04, "control_period": 0.1}), r"whole multiple of physics_dt"),
-    (dict(integration={"physics_dt": 0.2, "control_period": 0.1}), r"must be >= physics_dt"),
-    (dict(integration={"method": "midpoint"}), r"invalid scenario configuration"),
-    (dict(max_steps="many"), r"invalid scenario configuration"),
-    (dict(layout={"min_start_target_distance": 100.0}), r"min_start_target_distance .* cannot be met"),
-    (dict(vehicle={"m11": -1.0}), r"m11 must be positive"),
-])
+@pytest.mark.parametrize(
+    "overrides,match",
+    [
+        (dict(bogus=1), r"Key 'bogus' not in 'ScenarioConfig'"),
+        (dict(layout={"bogus": 1}), r"Key 'bogus' not in 'LayoutConfig'"),
+        (
+            dict(sensing={"rho_max": 0.5}),
+            r"sensing.rho_max \(0.5\) is the detection range and must exceed the collision radius",
+        ),
+        (dict(sensing={"rho_s": 6.5}), r"the unsafe area .* must lie within the detection range sensing.rho_max"),
+        (dict(dim=4), r"dim must be 2 or 3"),
+        (dict(max_steps=0), r"max_steps must be at least 1"),
+        (dict(integration={"physics_dt": 0.04, "control_period": 0.1}), r"whole multiple of physics_dt"),
+        (dict(integration={"physics_dt": 0.2, "control_period": 0.1}), r"must be >= physics_dt"),
+        (dict(integration={"method": "midpoint"}), r"invalid scenario configuration"),
+        (dict(max_steps="many"), r"invalid scenario configuration"),
+        (dict(layout={"min_start_target_distance": 100.0}), r"min_start_target_distance .* cannot be met"),
+        (dict(vehicle={"m11": -1.0}), r"m11 must be positive"),
+    ],
+)
 def test_bad_configuration(overrides, match):
     with pytest.raises(ValueError, match=match):
         scenario_config("static2d", **overrides)
@@ -71,7 +84,9 @@ def test_bad_configuration_through_make_env():
 
 
 def test_unknown_scenario_name():
-    with pytest.raises(ValueError, match=r"unknown scenario 'static4d'; choose one of static2d, static3d, dynamic2d, dynamic3d"):
+    with pytest.raises(
+        ValueError, match=r"unknown scenario 'static4d'; choose one of static2d, static3d, dynamic2d, dynamic3d"
+    ):
         scenario_config("static4d")
     with pytest.raises(ValueError, match=r"unknown scenario"):
         make_env("nowhere", 1)
@@ -107,16 +122,30 @@ def test_wrong_number_of_layouts(env2d):
         env2d.reset(layouts=lays)
 
 
-@pytest.mark.parametrize("lay,match", [
-    (layout(2, [10, 25], obstacles=[([12.5, 25], 2.0)]), r"obstacle 0 overlaps the start"),
-    (layout(2, [10, 25], obstacles=[([40, 27], 1.0)]), r"obstacle 0 overlaps the target"),
-    (layout(2, [10, 25], target=[55, 25]), r"target center \[55.0, 25.0\] lies outside the mission area"),
-    (layout(2, [-1, 25]), r"start position \[-1.0, 25.0\] lies outside the mission area"),
-    (layout(2, [39, 25]), r"the start lies inside the target"),
-    (layout(3, [10, 25, 25]), r"is 3D but the scenario is 2D"),
-    (layout(2, [10, 25], obstacles=[([30, 10 + 5 * k], 1.0) for k in range(7)]), r"has 7 obstacles but the environment holds at most 6"),
-], ids=["overlaps start", "overlaps target", "target outside", "start outside", "start in target", "wrong dim",
-        "too many obstacles"])
+@pytest.mark.parametrize(
+    "lay,match",
+    [
+        (layout(2, [10, 25], obstacles=[([12.5, 25], 2.0)]), r"obstacle 0 overlaps the start"),
+        (layout(2, [10, 25], obstacles=[([40, 27], 1.0)]), r"obstacle 0 overlaps the target"),
+        (layout(2, [10, 25], target=[55, 25]), r"target center \[55.0, 25.0\] lies outside the mission area"),
+        (layout(2, [-1, 25]), r"start position \[-1.0, 25.0\] lies outside the mission area"),
+        (layout(2, [39, 25]), r"the start lies inside the target"),
+        (layout(3, [10, 25, 25]), r"is 3D but the scenario is 2D"),
+        (
+            layout(2, [10, 25], obstacles=[([30, 10 + 5 * k], 1.0) for k in range(7)]),
+            r"has 7 obstacles but the environment holds at most 6",
+        ),
+    ],
+    ids=[
+        "overlaps start",
+        "overlaps target",
+        "target outside",
+        "start outside",
+        "start in target",
+        "wrong dim",
+        "too many obstacles",
+    ],
+)
 def test_bad_layouts(env2d, lay, match):
     with pytest.raises(LayoutError, match=match):
         env2d.reset(layouts=[lay, layout(2, [10, 25])])
@@ -132,8 +161,12 @@ def test_bad_3d_start_pitch():
 # check_layout must still reject it with a LayoutError.
 PYTHON_LAYOUTS = [
     pytest.param(layout(2, [10, 25, 3]), r"start position", id="start with 3 numbers in 2D"),
-    pytest.param(layout(2, [10, 25], obstacles=[([30, 25, 1], 1.0)]), r"obstacle 0", id="obstacle centre with 3 numbers"),
-    pytest.param(layout(2, [10, 25], obstacles=[([30, 25], 1.0, [1.0, 0.0, 0.0])]), r"velocity", id="velocity with 3 numbers"),
+    pytest.param(
+        layout(2, [10, 25], obstacles=[([30, 25, 1], 1.0)]), r"obstacle 0", id="obstacle centre with 3 numbers"
+    ),
+    pytest.param(
+        layout(2, [10, 25], obstacles=[([30, 25], 1.0, [1.0, 0.0, 0.0])]), r"velocity", id="velocity with 3 numbers"
+    ),
     pytest.param(layout(2, [10, 25], heading=float("nan")), r"heading", id="NaN heading"),
     pytest.param(layout(2, [10, 25], obstacles=[([float("nan"), 25], 1.0)]), r"obstacle 0", id="NaN obstacle centre"),
     pytest.param(layout(2, [10, 25], obstacles=[([30, 25], -1.0)]), r"radius", id="negative obstacle radius"),
@@ -159,22 +192,43 @@ GOOD = """layouts:
 """
 
 
-@pytest.mark.parametrize("text,match", [
-    (GOOD.replace("    target: {center: [45.0, 45.0], radius: 2.0}\n", ""), r"is missing key\(s\) \['target'\]"),
-    (GOOD.replace("heading: 0.5", "heading: 0.5, speed: 1"), r"unknown key\(s\) \['speed'\]"),
-    (GOOD.replace("dim: 2", "dim: 4"), r"dim must be 2 or 3, got 4"),
-    (GOOD.replace("[25.0, 25.0], radius", "[25.0, 25.0, 1.0], radius"), r"obstacle 0 center must be a list of 2 numbers"),
-    (GOOD.replace("radius: 3.0", "radius: -3.0"), r"radius must be positive"),
-    (GOOD.replace("heading: 0.5", "heading: north"), r"start heading must be a number"),
-    (GOOD.replace("[45.0, 45.0]", "[45.0, .nan]"), r"target center must be finite"),
-    (GOOD.replace("{position: [5.0, 5.0], heading: 0.5}", "{position: [5.0, 5.0], heading: 0.5, pitch: 0.1}"),
-     r"unknown key\(s\) \['pitch'\]"),
-    ("layouts: [unclosed\n", r"is not valid YAML"),
-    ("layouts: []\n", r"must hold a non-empty list under the key 'layouts'"),
-    ("something: else\n", r"must hold a non-empty list under the key 'layouts'"),
-    (GOOD + GOOD[len("layouts:\n"):], r"repeats a layout name"),
-], ids=["missing key", "unknown key", "wrong dim", "wrong width", "negative radius", "not a number", "NaN",
-        "pitch in 2D", "bad YAML", "empty list", "no layouts key", "repeated name"])
+@pytest.mark.parametrize(
+    "text,match",
+    [
+        (GOOD.replace("    target: {center: [45.0, 45.0], radius: 2.0}\n", ""), r"is missing key\(s\) \['target'\]"),
+        (GOOD.replace("heading: 0.5", "heading: 0.5, speed: 1"), r"unknown key\(s\) \['speed'\]"),
+        (GOOD.replace("dim: 2", "dim: 4"), r"dim must be 2 or 3, got 4"),
+        (
+            GOOD.replace("[25.0, 25.0], radius", "[25.0, 25.0, 1.0], radius"),
+            r"obstacle 0 center must be a list of 2 numbers",
+        ),
+        (GOOD.replace("radius: 3.0", "radius: -3.0"), r"radius must be positive"),
+        (GOOD.replace("heading: 0.5", "heading: north"), r"start heading must be a number"),
+        (GOOD.replace("[45.0, 45.0]", "[45.0, .nan]"), r"target center must be finite"),
+        (
+            GOOD.replace("{position: [5.0, 5.0], heading: 0.5}", "{position: [5.0, 5.0], heading: 0.5, pitch: 0.1}"),
+            r"unknown key\(s\) \['pitch'\]",
+        ),
+        ("layouts: [unclosed\n", r"is not valid YAML"),
+        ("layouts: []\n", r"must hold a non-empty list under the key 'layouts'"),
+        ("something: else\n", r"must hold a non-empty list under the key 'layouts'"),
+        (GOOD + GOOD[len("layouts:\n") :], r"repeats a layout name"),
+    ],
+    ids=[
+        "missing key",
+        "unknown key",
+        "wrong dim",
+        "wrong width",
+        "negative radius",
+        "not a number",
+        "NaN",
+        "pitch in 2D",
+        "bad YAML",
+        "empty list",
+        "no layouts key",
+        "repeated name",
+    ],
+)
 def test_malformed_layout_files(tmp_path, text, match):
     path = tmp_path / "layouts.yaml"
     path.write_text(text)

@@ -8,8 +8,7 @@ import math
 import pytest
 import torch
 
-from etsac.sim import SCENARIOS, make_env, scenario_config
-from etsac.sim import rng
+from etsac.sim import SCENARIOS, make_env, rng, scenario_config
 from etsac.sim.generator import sample_scenes
 
 TOL = 1e-4  # m; layouts are drawn in float32
@@ -49,7 +48,9 @@ def _check_feasible(env):
         assert bool(inside[moving].all()), "a moving obstacle sticks out of the area"
         speed = sc.obstacle_velocity.double().norm(dim=-1)[moving]
         assert bool(((speed >= lay.moving_speed[0] - TOL) & (speed <= lay.moving_speed[1] + TOL)).all())
-        assert bool(((radius[moving] >= lay.moving_radius[0] - TOL) & (radius[moving] <= lay.moving_radius[1] + TOL)).all())
+        assert bool(
+            ((radius[moving] >= lay.moving_radius[0] - TOL) & (radius[moving] <= lay.moving_radius[1] + TOL)).all()
+        )
     assert bool((sc.obstacle_velocity[static] == 0).all())
     assert bool(((radius[static] >= lay.static_radius[0] - TOL) & (radius[static] <= lay.static_radius[1] + TOL)).all())
 
@@ -101,7 +102,10 @@ def test_layout_depends_only_on_key_and_episode():
 
 def test_infeasible_constraints_raise_a_clear_error():
     env = make_env("static2d", 2, seed=0, layout={"start_clearance": 60.0})
-    with pytest.raises(RuntimeError, match=r"could not draw a feasible obstacle.* for 2 vehicle\(s\).*relax the scenario.s layout constraints"):
+    with pytest.raises(
+        RuntimeError,
+        match=r"could not draw a feasible obstacle.* for 2 vehicle\(s\).*relax the scenario.s layout constraints",
+    ):
         env.reset()
 
 

@@ -137,14 +137,19 @@ def test_body_frame_rotation_is_t1_transpose_and_keeps_norm(rng):
         assert beta == pytest.approx(expected[1], abs=1e-12) and alpha == pytest.approx(expected[2], abs=1e-12)
     # 2D is 3D with theta = 0 and no z
     body2 = to_body_frame(delta[:, :2].unbind(-1), Attitude.of(None, psi))
-    flat = to_body_frame((delta[:, 0], delta[:, 1], torch.zeros(n, dtype=torch.float64)),
-                         Attitude.of(torch.zeros(n, dtype=torch.float64), psi))
+    flat = to_body_frame(
+        (delta[:, 0], delta[:, 1], torch.zeros(n, dtype=torch.float64)),
+        Attitude.of(torch.zeros(n, dtype=torch.float64), psi),
+    )
     torch.testing.assert_close(torch.stack(body2, -1), torch.stack(flat[:2], -1))
     torch.testing.assert_close(flat[2], torch.zeros(n, dtype=torch.float64))
 
 
 def test_relative_geometry_is_batched():
-    position = (torch.tensor([10.0, 0.0, 7.0], dtype=torch.float64), torch.tensor([10.0, 0.0, 7.0], dtype=torch.float64))
+    position = (
+        torch.tensor([10.0, 0.0, 7.0], dtype=torch.float64),
+        torch.tensor([10.0, 0.0, 7.0], dtype=torch.float64),
+    )
     psi = torch.tensor([0.0, PI / 2, -PI / 2], dtype=torch.float64)
     point = (torch.tensor([13.0, 5.0, 7.0], dtype=torch.float64), torch.tensor([10.0, 0.0, 9.0], dtype=torch.float64))
     b = relative_geometry(position, Attitude.of(None, psi), point)
@@ -162,9 +167,15 @@ def _nearest(position, theta, psi, center, radius, active, moving, rho_c=1.0):
     """nearest_obstacle for one vehicle (theta None in 2D); center (K, d), the rest (K,) lists."""
     (psi_column,) = _columns([psi])
     attitude = Attitude.of(None if theta is None else _columns([theta])[0], psi_column)
-    return nearest_obstacle(_columns(position), attitude, torch.tensor([center], dtype=torch.float64),
-                            torch.tensor([radius], dtype=torch.float64), torch.tensor([active]),
-                            torch.tensor([moving]), rho_c)
+    return nearest_obstacle(
+        _columns(position),
+        attitude,
+        torch.tensor([center], dtype=torch.float64),
+        torch.tensor([radius], dtype=torch.float64),
+        torch.tensor([active]),
+        torch.tensor([moving]),
+        rho_c,
+    )
 
 
 def test_nearest_obstacle_is_nearest_by_surface_and_skips_empty_slots():
@@ -183,13 +194,16 @@ def test_nearest_obstacle_is_nearest_by_surface_and_skips_empty_slots():
     assert none.surface.item() == math.inf and not none.hit_static.item()
 
 
-@pytest.mark.parametrize("surfaces,moving,hit_static,hit_moving", [
-    ([1.0, 5.0], [False, True], True, False),  # rho = phi_o + rho_c exactly: a collision (<=)
-    ([1.0 + 1e-9, 5.0], [False, True], False, False),
-    ([5.0, 0.5], [False, True], False, True),
-    ([0.5, 0.2], [False, True], True, True),  # both reported; the terminal precedence picks static
-    ([0.5, 0.2], [True, False], True, True),
-])
+@pytest.mark.parametrize(
+    "surfaces,moving,hit_static,hit_moving",
+    [
+        ([1.0, 5.0], [False, True], True, False),  # rho = phi_o + rho_c exactly: a collision (<=)
+        ([1.0 + 1e-9, 5.0], [False, True], False, False),
+        ([5.0, 0.5], [False, True], False, True),
+        ([0.5, 0.2], [False, True], True, True),  # both reported; the terminal precedence picks static
+        ([0.5, 0.2], [True, False], True, True),
+    ],
+)
 def test_collision_tests_of_every_obstacle(surfaces, moving, hit_static, hit_moving):
     # 2D, vehicle at (20, 20); obstacle k of radius 2 on the x axis at distance 2 + surfaces[k]
     center = [[20.0 + 2.0 + surfaces[0], 20.0], [20.0 - 2.0 - surfaces[1], 20.0]]

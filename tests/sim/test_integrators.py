@@ -51,7 +51,7 @@ def _trajectory(dim, actions, cfg: IntegrationConfig, dtype):
     return torch.stack(positions).double(), pitch
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _reference(dim: int, seed: int, n: int = 4):
     """Random actions and the fine-step float64 RK4 reference positions (computed once per dim)."""
     default = ScenarioConfig().integration
@@ -91,8 +91,10 @@ def test_euler_is_available_and_less_accurate(dim):
 def test_euler_selectable_from_the_scenario():
     cfg = scenario_config("static2d", integration={"method": "euler"})
     assert cfg.integration.method == Integrator.euler
-    envs = [make_env("static2d", 2, seed=3, dtype=torch.float64, integration={"method": m, "control_period": 0.2})
-            for m in ("rk4", "euler")]  # two steps of 0.2 s: Euler stays within 0.2 m of RK4
+    envs = [
+        make_env("static2d", 2, seed=3, dtype=torch.float64, integration={"method": m, "control_period": 0.2})
+        for m in ("rk4", "euler")
+    ]  # two steps of 0.2 s: Euler stays within 0.2 m of RK4
     for env in envs:
         env.reset()
         env.step(torch.full((2, 2), 0.8, dtype=torch.float64))
@@ -160,7 +162,7 @@ def test_bounds_hold_along_full_thrust_rollout(scenario):
             assert bool((eta[:, 3].abs() <= cfg.integration.pitch_max + 1e-12).all())
         seen_max = torch.maximum(seen_max, nu.abs().max(dim=0).values)
     # the limits are reached (the clamp is active), not merely never approached
-    assert bool((seen_max[0] >= 0.99 * limits[0])), seen_max
+    assert bool(seen_max[0] >= 0.99 * limits[0]), seen_max
     if dim == 3:
         assert bool(seen_max[3] >= 0.99 * limits[3]), seen_max
 
@@ -169,8 +171,9 @@ def test_pitch_bound_stops_pitch_rate_that_pushes_out():
     cfg = ScenarioConfig().integration
     nu_max = velocity_limits(TABLE2, 3)
     pitch_max = cfg.pitch_max
-    eta = torch.tensor([[25.0, 25.0, 25.0, pitch_max - 1e-3, 0.3],
-                        [25.0, 25.0, 25.0, -pitch_max + 1e-3, 0.3]], dtype=torch.float64)
+    eta = torch.tensor(
+        [[25.0, 25.0, 25.0, pitch_max - 1e-3, 0.3], [25.0, 25.0, 25.0, -pitch_max + 1e-3, 0.3]], dtype=torch.float64
+    )
     nu = torch.tensor([[1.0, 0.0, 0.0, 0.3, 0.5], [1.0, 0.0, 0.0, -0.3, 0.5]], dtype=torch.float64)
     tau = torch.tensor([[0.0, 100.0, 0.0], [0.0, -100.0, 0.0]], dtype=torch.float64)
     eta1, nu1 = integrate(eta, nu, tau, TABLE2, cfg, nu_max)
@@ -193,10 +196,22 @@ def test_2d_trajectory_equals_3d_with_vertical_motion_held_at_zero(rng):
     cfg = ScenarioConfig().integration
     n = 6
     a2 = 2 * torch.rand(25, n, 2, generator=rng, dtype=torch.float64) - 1
-    eta2 = torch.cat((20 + 10 * torch.rand(n, 2, generator=rng, dtype=torch.float64),
-                      torch.linspace(-3, 3, n, dtype=torch.float64)[:, None]), dim=1)
-    eta3 = torch.cat((eta2[:, :2], torch.full((n, 1), 25.0, dtype=torch.float64),
-                      torch.zeros(n, 1, dtype=torch.float64), eta2[:, 2:]), dim=1)
+    eta2 = torch.cat(
+        (
+            20 + 10 * torch.rand(n, 2, generator=rng, dtype=torch.float64),
+            torch.linspace(-3, 3, n, dtype=torch.float64)[:, None],
+        ),
+        dim=1,
+    )
+    eta3 = torch.cat(
+        (
+            eta2[:, :2],
+            torch.full((n, 1), 25.0, dtype=torch.float64),
+            torch.zeros(n, 1, dtype=torch.float64),
+            eta2[:, 2:],
+        ),
+        dim=1,
+    )
     nu2, nu3 = torch.zeros(n, 3, dtype=torch.float64), torch.zeros(n, 5, dtype=torch.float64)
     max2, max3 = velocity_limits(TABLE2, 2), velocity_limits(TABLE2, 3)
     for a in a2:

@@ -38,10 +38,18 @@ def test_format_with_and_without_velocities(tmp_path):
     path.write_text(TEXT)
     crossing, open_water, empty = load_layouts(path)
     assert crossing == Layout(
-        name="crossing", dim=2, start_position=[5.0, 5.0], start_heading=0.78, target_center=[45.0, 45.0],
-        target_radius=2.5, start_pitch=0.0,
-        obstacles=[Obstacle([25.0, 25.0], 3.0, None), Obstacle([30.0, 10.0], 2.0, [0.0, 0.8]),
-                   Obstacle([12.0, 30.0], 1.5, [0.0, 0.0])],
+        name="crossing",
+        dim=2,
+        start_position=[5.0, 5.0],
+        start_heading=0.78,
+        target_center=[45.0, 45.0],
+        target_radius=2.5,
+        start_pitch=0.0,
+        obstacles=[
+            Obstacle([25.0, 25.0], 3.0, None),
+            Obstacle([30.0, 10.0], 2.0, [0.0, 0.8]),
+            Obstacle([12.0, 30.0], 1.5, [0.0, 0.0]),
+        ],
     )
     assert [o.moving for o in crossing.obstacles] == [False, True, False]  # zero velocity is static
     assert open_water.dim == 3 and open_water.start_pitch == 0.1 and open_water.target_radius == 2.0  # default
@@ -59,9 +67,19 @@ def test_format_with_and_without_velocities(tmp_path):
 
 def test_save_load_round_trip(tmp_path):
     lays = [
-        layout(2, [5, 6], 0.25, target=[44, 43], obstacles=[([20, 20], 2.0), ([30, 12], 2.5, [0.3, -0.7])], name="two-d"),
-        layout(3, [5, 6, 7], -1.5, target=[44, 43, 42], pitch=-0.2, target_radius=3.0,
-               obstacles=[([20, 20, 20], 2.0), ([30, 12, 9], 2.5, [0.3, -0.7, 0.1])], name="three-d"),
+        layout(
+            2, [5, 6], 0.25, target=[44, 43], obstacles=[([20, 20], 2.0), ([30, 12], 2.5, [0.3, -0.7])], name="two-d"
+        ),
+        layout(
+            3,
+            [5, 6, 7],
+            -1.5,
+            target=[44, 43, 42],
+            pitch=-0.2,
+            target_radius=3.0,
+            obstacles=[([20, 20, 20], 2.0), ([30, 12, 9], 2.5, [0.3, -0.7, 0.1])],
+            name="three-d",
+        ),
         layout(2, [1, 1], 0.0, name="empty"),
     ]
     path = tmp_path / "out.yaml"
@@ -97,7 +115,9 @@ def test_shipped_suites_load_and_run(scenario):
     for i, lay in enumerate(lays):
         start = lay.start_position + ([lay.start_pitch, lay.start_heading] if lay.dim == 3 else [lay.start_heading])
         obstacles = [(o.center, o.radius) for o in lay.obstacles]
-        expected = hand_state(lay.dim, start, [0.0] * len(start), obstacles, lay.target_center, target_radius=lay.target_radius)
+        expected = hand_state(
+            lay.dim, start, [0.0] * len(start), obstacles, lay.target_center, target_radius=lay.target_radius
+        )
         assert_close_list(state[i], expected, 1e-9)
     # a dynamic suite has moving obstacles, a static one none
     assert any(o.moving for lay in lays for o in lay.obstacles) == scenario.startswith("dynamic")

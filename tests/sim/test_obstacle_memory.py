@@ -65,10 +65,10 @@ def test_a_passed_static_obstacle_stays_in_the_second_block(heading, obstacles):
     action = torch.tensor([[1.0, 0.0]], dtype=torch.float64)
     known: set[int] = set()
     beyond_range = 0
-    for state in _drive(env, state, 12, action):
+    for observed in _drive(env, state, 12, action):
         eta = env.eta[0].tolist()
         expected, known = _hand_memory_block(eta, [(c, r, False) for c, r in obstacles], known)
-        assert state[0, -3:].tolist() == pytest.approx(expected, abs=1e-9)
+        assert observed[0, -3:].tolist() == pytest.approx(expected, abs=1e-9)
         beyond_range += expected[0] > 1.0
         assert env._known[0, :3].tolist() == [k in known for k in range(3)]
     assert beyond_range >= 3  # the test passes A and keeps it in view beyond rho_max
@@ -80,13 +80,16 @@ def test_moving_obstacles_are_not_remembered():
     env, state = env_with_layouts(2, [lay], scenario=_scenario("dynamic2d"))
     action = torch.tensor([[0.0, 0.0]], dtype=torch.float64)
     known: set[int] = set()
-    for state in _drive(env, state, 8, action):
+    for observed in _drive(env, state, 8, action):
         eta = env.eta[0].tolist()
-        now = [(c.tolist(), float(r), bool(m)) for c, r, m in zip(env.scene.obstacle_center[0, :2],
-                                                                   env.scene.obstacle_radius[0, :2],
-                                                                   env.scene.obstacle_moving[0, :2])]  # fmt: skip
+        now = [
+            (c.tolist(), float(r), bool(m))
+            for c, r, m in zip(
+                env.scene.obstacle_center[0, :2], env.scene.obstacle_radius[0, :2], env.scene.obstacle_moving[0, :2]
+            )
+        ]
         expected, known = _hand_memory_block(eta, now, known)
-        assert state[0, -3:].tolist() == pytest.approx(expected, abs=1e-9)
+        assert observed[0, -3:].tolist() == pytest.approx(expected, abs=1e-9)
     assert 0 not in known and not bool(env._known[0, 0])
 
 
@@ -156,5 +159,8 @@ def test_bad_combinations_fail_at_start_up_naming_the_field():
     with pytest.raises(ValueError, match="sensing.obstacle_memory .* set sensing.second_obstacle=true"):
         scenario_config("static2d", sensing={"obstacle_memory": True}).validate()
     with pytest.raises(ValueError, match="sensing.obstacle_memory cannot be combined with disturbance.sensors"):
-        scenario_config("static2d", sensing={"second_obstacle": True, "obstacle_memory": True},
-                        disturbance={"sensors": {"range_noise_std": [0.1, 0.1]}}).validate()  # fmt: skip
+        scenario_config(
+            "static2d",
+            sensing={"second_obstacle": True, "obstacle_memory": True},
+            disturbance={"sensors": {"range_noise_std": [0.1, 0.1]}},
+        ).validate()

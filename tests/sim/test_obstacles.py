@@ -22,8 +22,13 @@ def test_reflection_by_hand():
     torch.testing.assert_close(c, expected_c)
     torch.testing.assert_close(v, expected_v)
     # free flight: plain constant velocity
-    c, v = move_obstacles(torch.tensor([[[20.0, 30.0]]]), torch.tensor([[[0.5, -0.25]]]), torch.ones(1, 1),
-                          torch.tensor([50.0, 50.0]), 0.2)
+    c, v = move_obstacles(
+        torch.tensor([[[20.0, 30.0]]]),
+        torch.tensor([[[0.5, -0.25]]]),
+        torch.ones(1, 1),
+        torch.tensor([50.0, 50.0]),
+        0.2,
+    )
     torch.testing.assert_close(c, torch.tensor([[[20.1, 29.95]]]))
     torch.testing.assert_close(v, torch.tensor([[[0.5, -0.25]]]))
 
@@ -33,9 +38,15 @@ def test_long_run_keeps_speed_and_stays_inside(dim, rng):
     n, k, steps, dt = 4, 5, 2000, 0.2  # 400 s: many wall hits at up to 1 m/s
     area = torch.full((dim,), 50.0, dtype=torch.float64)
     radius = 2 + torch.rand(n, k, generator=rng, dtype=torch.float64)
-    center = radius[..., None] + torch.rand(n, k, dim, generator=rng, dtype=torch.float64) * (area - 2 * radius[..., None])
+    center = radius[..., None] + torch.rand(n, k, dim, generator=rng, dtype=torch.float64) * (
+        area - 2 * radius[..., None]
+    )
     velocity = torch.randn(n, k, dim, generator=rng, dtype=torch.float64)
-    velocity = velocity / velocity.norm(dim=-1, keepdim=True) * (0.3 + 0.7 * torch.rand(n, k, 1, generator=rng, dtype=torch.float64))
+    velocity = (
+        velocity
+        / velocity.norm(dim=-1, keepdim=True)
+        * (0.3 + 0.7 * torch.rand(n, k, 1, generator=rng, dtype=torch.float64))
+    )
     velocity[:, 0] = 0.0  # slot 0 static
     static_center = center[:, 0].clone()
     speed0 = velocity.norm(dim=-1)

@@ -17,10 +17,30 @@ EPS = 1e-5
 
 def _index(dim):
     if dim == 3:
-        return dict(v=[0, 1, 2], rates=[3, 4], pos=[5, 6, 7], pairs=[(8, 9), (10, 11), (15, 16), (17, 18), (20, 21), (22, 23)],
-                    flags=[12, 13, 24, 25], e_d=12, e_r=13, rho_o=14, rho_b=19, angles_o=[15, 16, 17, 18])
-    return dict(v=[0, 1], rates=[2], pos=[3, 4], pairs=[(5, 6), (10, 11), (13, 14)],
-                flags=[7, 8, 15, 16], e_d=7, e_r=8, rho_o=9, rho_b=12, angles_o=[10, 11])
+        return dict(
+            v=[0, 1, 2],
+            rates=[3, 4],
+            pos=[5, 6, 7],
+            pairs=[(8, 9), (10, 11), (15, 16), (17, 18), (20, 21), (22, 23)],
+            flags=[12, 13, 24, 25],
+            e_d=12,
+            e_r=13,
+            rho_o=14,
+            rho_b=19,
+            angles_o=[15, 16, 17, 18],
+        )
+    return dict(
+        v=[0, 1],
+        rates=[2],
+        pos=[3, 4],
+        pairs=[(5, 6), (10, 11), (13, 14)],
+        flags=[7, 8, 15, 16],
+        e_d=7,
+        e_r=8,
+        rho_o=9,
+        rho_b=12,
+        angles_o=[10, 11],
+    )
 
 
 def check_state_ranges(state: torch.Tensor, dim: int, final: bool = False):
@@ -69,8 +89,12 @@ def _rollout(scenario, n, seed, steps, max_steps, action_seed):
 
 
 @settings(max_examples=8, deadline=None, database=None, suppress_health_check=[HealthCheck.too_slow])
-@given(scenario=st.sampled_from(SCENARIOS), seed=st.integers(0, 2**40), action_seed=st.integers(0, 1000),
-       n=st.integers(1, 4))
+@given(
+    scenario=st.sampled_from(SCENARIOS),
+    seed=st.integers(0, 2**40),
+    action_seed=st.integers(0, 1000),
+    n=st.integers(1, 4),
+)
 def test_property_random_rollouts_stay_in_range(scenario, seed, action_seed, n):
     _rollout(scenario, n, seed, steps=20, max_steps=8, action_seed=action_seed)
 

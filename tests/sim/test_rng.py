@@ -20,13 +20,16 @@ def _mix32_int64(x: torch.Tensor) -> torch.Tensor:
 def test_the_int32_lane_hash_is_bit_identical_to_the_int64_formula():
     edges = torch.tensor([0, 1, 2**15, 2**16 - 1, 2**31 - 1, 2**31, 2**31 + 1, 2**32 - 2, 2**32 - 1])
     values = torch.cat((edges, torch.randint(0, 2**32, (100_003,), generator=torch.Generator().manual_seed(0))))
+
     def on_lanes(x):
         return rng._mix_lanes_(rng._lanes(x)).to(torch.int64) & 0xFFFFFFFF
 
     for size in (values.numel(), 7, 1):  # odd sizes run the kernels' scalar tails
         assert torch.equal(rng.mix32(values[:size]), _mix32_int64(values[:size]))
         assert torch.equal(on_lanes(values[:size]), _mix32_int64(values[:size]))
-    assert torch.equal(on_lanes(values.view(-1, 1)[:12].expand(12, 5)), _mix32_int64(values[:12]).view(-1, 1).expand(12, 5))
+    assert torch.equal(
+        on_lanes(values.view(-1, 1)[:12].expand(12, 5)), _mix32_int64(values[:12]).view(-1, 1).expand(12, 5)
+    )
     # the draws built on it, against the formula of their docstrings
     keys, episode, step = rng.stream_keys(torch.arange(37)), torch.arange(37) % 4, torch.arange(37) % 9
     counters = torch.arange(13)
@@ -78,8 +81,13 @@ def test_step_uniforms_depend_only_on_key_episode_step_column_and_look_uniform()
 
 
 def test_a_normal_pair_is_two_independent_standard_normals():
-    u = rng.step_uniform(rng.stream_keys(torch.arange(50000)), torch.zeros(50000, dtype=torch.int64),
-                         torch.zeros(50000, dtype=torch.int64), torch.arange(2), torch.float64)  # fmt: skip
+    u = rng.step_uniform(
+        rng.stream_keys(torch.arange(50000)),
+        torch.zeros(50000, dtype=torch.int64),
+        torch.zeros(50000, dtype=torch.int64),
+        torch.arange(2),
+        torch.float64,
+    )
     a, b = rng.normal_pair(u[:, 0], u[:, 1])
     for x in (a, b):
         assert abs(float(x.mean())) < 0.02 and abs(float(x.std()) - 1) < 0.02
@@ -90,6 +98,7 @@ def test_a_normal_pair_is_two_independent_standard_normals():
 def test_step_uniforms_from_kept_episode_keys_and_the_step_table_are_the_same_draws():
     keys, episode, step = rng.stream_keys(torch.arange(300)), torch.arange(300) % 5, torch.arange(300) % 41
     columns = torch.arange(7)
-    kept = rng.step_uniform(keys, episode, step, columns, episode_key=rng.episode_keys(keys, episode),
-                            step_hash=rng.step_hashes(41)[step])  # fmt: skip
+    kept = rng.step_uniform(
+        keys, episode, step, columns, episode_key=rng.episode_keys(keys, episode), step_hash=rng.step_hashes(41)[step]
+    )
     assert torch.equal(kept, rng.step_uniform(keys, episode, step, columns))

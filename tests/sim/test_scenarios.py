@@ -12,8 +12,9 @@ from etsac.sim import SCENARIOS, ScenarioConfig, make_env, scenario_config
 from etsac.sim.config import EventFlags, Integrator
 
 
-@pytest.mark.parametrize("name,dim,moving", [("static2d", 2, 0), ("static3d", 3, 0), ("dynamic2d", 2, 2),
-                                             ("dynamic3d", 3, 2)])
+@pytest.mark.parametrize(
+    "name,dim,moving", [("static2d", 2, 0), ("static3d", 3, 0), ("dynamic2d", 2, 2), ("dynamic3d", 3, 2)]
+)
 def test_scenarios_compose(name, dim, moving):
     cfg = scenario_config(name)
     assert isinstance(cfg, ScenarioConfig) and cfg.name == name and cfg.dim == dim

@@ -62,7 +62,9 @@ def test_second_obstacle_terms_by_hand(dim, cases):
     if dim == 2:
         lays = [layout(2, [10, 25], heading, obstacles=obs, name=n) for n, heading, obs in cases]
     else:
-        lays = [layout(3, [10, 25, 25], heading, obstacles=obs, pitch=pitch, name=n) for n, pitch, heading, obs in cases]
+        lays = [
+            layout(3, [10, 25, 25], heading, obstacles=obs, pitch=pitch, name=n) for n, pitch, heading, obs in cases
+        ]
     cfg = _scenario("static2d" if dim == 2 else "static3d")
     if any(len(lay.obstacles) > cfg.obstacle_slots for lay in lays):
         cfg.max_obstacles = max(len(lay.obstacles) for lay in lays)

@@ -19,21 +19,31 @@ from .conftest import AREA, RHO_C, RHO_MAX, layout
 from .test_batching import _rollout, _stack, assert_batch_equals_singles
 
 # The standard deviation of a standard normal clipped to +-CLIP (3): sqrt(1 - 2 c phi(c) / (2 Phi(c) - 1)).
-_PHI = math.exp(-CLIP**2 / 2) / math.sqrt(2 * math.pi)
+_PHI = math.exp(-(CLIP**2) / 2) / math.sqrt(2 * math.pi)
 CLIPPED_STD = math.sqrt(1 - 2 * CLIP * _PHI / math.erf(CLIP / math.sqrt(2)))
 
 ALL_ON = {
-    "range_noise_std": [0.3, 0.3], "bearing_noise_std": [0.05, 0.1], "miss_probability": [0.1, 0.1],
-    "false_probability": [0.05, 0.05], "range_scale": [0.6, 1.0], "position_noise_std": [0.5, 0.5],
+    "range_noise_std": [0.3, 0.3],
+    "bearing_noise_std": [0.05, 0.1],
+    "miss_probability": [0.1, 0.1],
+    "false_probability": [0.05, 0.05],
+    "range_scale": [0.6, 1.0],
+    "position_noise_std": [0.5, 0.5],
     "heading_noise_std": [0.05, 0.05],
-}  # fmt: skip
+}
 
 
 def _sensed_env(dim, n, errors, start=None, obstacles=(), **overrides):
     """n vehicles reset to one explicit layout (at rest), with the sensor errors ``errors``."""
     start = start or ([10.0, 25.0] if dim == 2 else [10.0, 25.0, 25.0])
-    env = make_env("static2d" if dim == 2 else "static3d", n, seed=5, dtype=torch.float64,
-                   disturbance={"sensors": errors}, **overrides)  # fmt: skip
+    env = make_env(
+        "static2d" if dim == 2 else "static3d",
+        n,
+        seed=5,
+        dtype=torch.float64,
+        disturbance={"sensors": errors},
+        **overrides,
+    )
     env.reset(layouts=[layout(dim, start, obstacles=obstacles)])
     return env
 
@@ -66,10 +76,17 @@ def test_sensor_errors_change_the_state_and_nothing_else(scenario):
         record = {}
         for a in actions:
             state, reward, _, _, info = env.step(a)
-            for key, value in (("state", state), ("reward", reward), ("outcome", info["outcome"]), ("E_d", info["E_d"]),
-                               ("E_r", info["E_r"]), ("clearance", info["clearance"]), ("eta", env.eta),
-                               ("center", env.scene.obstacle_center),
-                               *(("r_" + k, v) for k, v in info["reward_components"].items() if v is not None)):  # fmt: skip
+            for key, value in (
+                ("state", state),
+                ("reward", reward),
+                ("outcome", info["outcome"]),
+                ("E_d", info["E_d"]),
+                ("E_r", info["E_r"]),
+                ("clearance", info["clearance"]),
+                ("eta", env.eta),
+                ("center", env.scene.obstacle_center),
+                *(("r_" + k, v) for k, v in info["reward_components"].items() if v is not None),
+            ):
                 record.setdefault(key, []).append(value.clone())
         runs.append({k: torch.stack(v) for k, v in record.items()})
     truth, sensed = runs
@@ -81,8 +98,9 @@ def test_sensor_errors_change_the_state_and_nothing_else(scenario):
 
 @pytest.mark.parametrize("dim", [2, 3])
 def test_range_noise_has_the_set_standard_deviation(dim):
-    env = _sensed_env(dim, 2000, {"range_noise_std": [0.3, 0.3]},
-                      obstacles=[([15.0, 25.0] + [25.0] * (dim - 2), 2.0)])  # fmt: skip  # surface distance 3 m
+    env = _sensed_env(
+        dim, 2000, {"range_noise_std": [0.3, 0.3]}, obstacles=[([15.0, 25.0] + [25.0] * (dim - 2), 2.0)]
+    )  # surface distance 3 m
     states = _held_states(env, 9)
     measured = _column(env, states, "rho_o") * (RHO_MAX - RHO_C) + RHO_C  # Eq. (17), (20) inverted
     error = measured - 3.0
@@ -94,8 +112,9 @@ def test_range_noise_has_the_set_standard_deviation(dim):
 
 @pytest.mark.parametrize("dim", [2, 3])
 def test_bearing_noise_has_the_set_standard_deviation(dim):
-    env = _sensed_env(dim, 2000, {"bearing_noise_std": [0.1, 0.1]},
-                      obstacles=[([15.0, 25.0] + [25.0] * (dim - 2), 2.0)])  # fmt: skip  # straight ahead
+    env = _sensed_env(
+        dim, 2000, {"bearing_noise_std": [0.1, 0.1]}, obstacles=[([15.0, 25.0] + [25.0] * (dim - 2), 2.0)]
+    )  # straight ahead
     states = _held_states(env, 9)
     alpha = torch.atan2(_column(env, states, "sin_alpha_o"), _column(env, states, "cos_alpha_o"))
     assert float(alpha.mean()) == pytest.approx(0.0, abs=4 * 0.1 / math.sqrt(alpha.numel()))
@@ -127,6 +146,7 @@ def test_false_detections_appear_with_the_set_probability_within_the_range(dim):
     assert float(measured.min()) >= 0.0 and float(measured.max()) <= RHO_MAX
     assert float(measured.mean()) == pytest.approx(RHO_MAX / 2, abs=0.25)  # uniform in [0, rho_max]
 
+
 def test_the_state_flags_follow_the_sonar_and_info_keeps_the_truth():
     """An obstacle 2 m away (inside rho_c + rho_s = 4 m) missed half the time: the state's E_d and E_r
     are 0 together when it is missed, 1 together when seen; info's flags are 1 throughout."""
@@ -140,13 +160,23 @@ def test_the_state_flags_follow_the_sonar_and_info_keeps_the_truth():
 
 
 def test_a_phantom_has_no_velocity_and_a_real_obstacle_has_its_own():
-    far = _sensed_env(2, 500, {"false_probability": [0.5, 0.5]}, obstacles=[([45.0, 45.0], 2.0, [0.0, -0.8])],
-                      sensing={"obstacle_velocity": True})  # fmt: skip  # a moving obstacle out of range
+    far = _sensed_env(
+        2,
+        500,
+        {"false_probability": [0.5, 0.5]},
+        obstacles=[([45.0, 45.0], 2.0, [0.0, -0.8])],
+        sensing={"obstacle_velocity": True},
+    )  # a moving obstacle out of range
     state = far.state
     assert 0.3 < float(_column(far, state, "E_d").mean()) < 0.7  # phantoms half the time
     assert bool((_column(far, state, "u_o") == 0).all() and (_column(far, state, "v_o") == 0).all())
-    near = _sensed_env(2, 500, {"false_probability": [0.5, 0.5], "range_noise_std": [0.3, 0.3]},
-                       obstacles=[([15.0, 25.0], 2.0, [0.0, -0.8])], sensing={"obstacle_velocity": True})  # fmt: skip
+    near = _sensed_env(
+        2,
+        500,
+        {"false_probability": [0.5, 0.5], "range_noise_std": [0.3, 0.3]},
+        obstacles=[([15.0, 25.0], 2.0, [0.0, -0.8])],
+        sensing={"obstacle_velocity": True},
+    )
     state = near.state  # heading 0: the body frame is the earth frame, v_o = -0.8 / v_max
     assert bool((_column(near, state, "E_d") == 1).all())
     torch.testing.assert_close(_column(near, state, "v_o"), torch.full((500,), -0.8 / 3.0, dtype=near.dtype))
@@ -178,8 +208,9 @@ def test_navigation_noise_has_the_set_standard_deviation(dim):
 def test_navigation_errors_move_the_target_terms_and_leave_the_sonar_alone():
     """The target's distance and bearing are those seen from the reported pose (rebuilt from the
     state's x, y, psi); the obstacle straight ahead keeps its exact range and bearing."""
-    env = _sensed_env(2, 300, {"position_noise_std": [0.5, 0.5], "heading_noise_std": [0.05, 0.05]},
-                      obstacles=[([15.0, 25.0], 2.0)])  # fmt: skip
+    env = _sensed_env(
+        2, 300, {"position_noise_std": [0.5, 0.5], "heading_noise_std": [0.05, 0.05]}, obstacles=[([15.0, 25.0], 2.0)]
+    )
     state = env.state.to(torch.float64)
     x, y = _column(env, state, "x") * AREA, _column(env, state, "y") * AREA
     psi = torch.atan2(_column(env, state, "sin_psi"), _column(env, state, "cos_psi"))
@@ -200,8 +231,11 @@ def test_magnitudes_are_drawn_per_episode_within_their_ranges():
     keys = torch.arange(20000, dtype=torch.int64) * 7919
     drawn = magnitudes(cfg, keys, torch.zeros_like(keys), torch.float64)
     column = {name: j for j, name in enumerate(SensorConfig.MAGNITUDES)}
-    for name, (low, high) in (("range_noise_std", (0.1, 0.5)), ("miss_probability", (0.0, 0.2)),
-                              ("range_scale", (0.5, 1.0))):  # fmt: skip
+    for name, (low, high) in (
+        ("range_noise_std", (0.1, 0.5)),
+        ("miss_probability", (0.0, 0.2)),
+        ("range_scale", (0.5, 1.0)),
+    ):
         values = drawn[:, column[name]]
         assert float(values.min()) >= low and float(values.max()) <= high, name
         assert float(values.mean()) == pytest.approx((low + high) / 2, abs=0.01 * (high - low) + 1e-12), name
@@ -225,8 +259,14 @@ def test_a_drawn_noise_magnitude_holds_for_the_whole_episode():
 
 
 def test_the_first_state_of_every_episode_is_sensed_auto_resets_included():
-    env = make_env("static2d", 64, seed=3, max_steps=4, dtype=torch.float64,
-                   disturbance={"sensors": {"position_noise_std": [0.5, 0.5]}})  # fmt: skip
+    env = make_env(
+        "static2d",
+        64,
+        seed=3,
+        max_steps=4,
+        dtype=torch.float64,
+        disturbance={"sensors": {"position_noise_std": [0.5, 0.5]}},
+    )
     x = env.state_names.index("x")
     state = env.reset()
     assert float((state[:, x] * AREA - env.eta[:, 0]).abs().max()) > 0.1
@@ -248,8 +288,10 @@ def test_every_episode_uses_its_own_magnitudes_auto_resets_included():
     zero = torch.zeros(200, 2, dtype=torch.float64)
     for episode in range(3):
         reach = env._sensor_magnitudes[:, SensorConfig.MAGNITUDES.index("range_scale")] * RHO_MAX
-        torch.testing.assert_close(env._sensor_magnitudes,
-                                   magnitudes(env.cfg.disturbance.sensors, env._sensor_keys, env.episode, torch.float64))  # fmt: skip
+        torch.testing.assert_close(
+            env._sensor_magnitudes,
+            magnitudes(env.cfg.disturbance.sensors, env._sensor_keys, env.episode, torch.float64),
+        )
         seen = _column(env, env.state, "E_d") == 1
         if episode == 0:  # the explicit layout: the obstacle's surface is 4 m away
             assert torch.equal(seen, reach >= 4.0) and 0 < int(seen.sum()) < 200
@@ -261,8 +303,9 @@ def test_every_episode_uses_its_own_magnitudes_auto_resets_included():
 @pytest.mark.parametrize("scenario", ["dynamic2d", "static3d"])
 def test_batched_sensor_errors_equal_single_vehicle_runs(scenario):
     n, seed = 6, 21
-    batch = make_env(scenario, n, seed=seed, max_steps=10, sensing={"second_obstacle": True},
-                     disturbance={"sensors": ALL_ON})  # fmt: skip
+    batch = make_env(
+        scenario, n, seed=seed, max_steps=10, sensing={"second_obstacle": True}, disturbance={"sensors": ALL_ON}
+    )
     actions = 2 * torch.rand(25, n, batch.action_dim, generator=torch.Generator().manual_seed(4)) - 1
     assert_batch_equals_singles(_rollout(batch, actions), batch.cfg, seed, actions)
 
@@ -290,8 +333,13 @@ def test_loading_a_state_without_sensor_magnitudes_draws_those_of_the_running_ep
         plain.step(torch.zeros(8, 2))
     saved = plain.state_dict()
     assert "_sensor_magnitudes" not in saved["tensors"]
-    sensed = make_env("static2d", 8, seed=2, max_steps=5,
-                      disturbance={"current": {"speed": [0.3, 0.3]}, "sensors": {"range_scale": [0.5, 1.0]}})  # fmt: skip
+    sensed = make_env(
+        "static2d",
+        8,
+        seed=2,
+        max_steps=5,
+        disturbance={"current": {"speed": [0.3, 0.3]}, "sensors": {"range_scale": [0.5, 1.0]}},
+    )
     sensed.reset()
     sensed.load_state_dict(saved)
     expected = magnitudes(sensed.cfg.disturbance.sensors, sensed._sensor_keys, sensed.episode)
@@ -311,8 +359,11 @@ def _rollout_from(env, actions):
 
 
 def test_emitted_states_stay_within_the_state_bounds():
-    cfg = scenario_config("dynamic3d", disturbance={"sensors": ALL_ON},
-                          sensing={"sense_boundary": True, "second_obstacle": True, "obstacle_velocity": True})  # fmt: skip
+    cfg = scenario_config(
+        "dynamic3d",
+        disturbance={"sensors": ALL_ON},
+        sensing={"sense_boundary": True, "second_obstacle": True, "obstacle_velocity": True},
+    )
     low, high = (torch.tensor(b, dtype=torch.float64) for b in state_bounds(cfg))
     env = make_env(cfg, 256, seed=1)
     env.reset()
@@ -326,7 +377,9 @@ def test_emitted_states_stay_within_the_state_bounds():
 
 
 def test_zero_errors_are_off():
-    cfg = scenario_config("static2d", disturbance={"sensors": {"range_noise_std": [0.0, 0.0], "range_scale": [1.0, 1.0]}})
+    cfg = scenario_config(
+        "static2d", disturbance={"sensors": {"range_noise_std": [0.0, 0.0], "range_scale": [1.0, 1.0]}}
+    )
     assert not cfg.disturbance.sensors_on and not cfg.disturbance.active
     assert make_env(cfg, 2)._sensor_keys is None
 

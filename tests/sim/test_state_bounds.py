@@ -17,8 +17,12 @@ from etsac.sim.state import state_bounds
 @pytest.mark.parametrize("name", ["static2d", "dynamic2d", "static3d", "dynamic3d"])
 @pytest.mark.parametrize("extended", [False, True])
 def test_every_emitted_state_lies_within_the_bounds(name, extended):
-    sensing = {"sense_boundary": extended, "second_obstacle": extended, "obstacle_velocity": extended,
-               "obstacle_memory": extended}
+    sensing = {
+        "sense_boundary": extended,
+        "second_obstacle": extended,
+        "obstacle_velocity": extended,
+        "obstacle_memory": extended,
+    }
     cfg = scenario_config(name, sensing=sensing)
     low, high = (torch.tensor(b, dtype=torch.float64) for b in state_bounds(cfg))
     assert len(low) == cfg.state_dim and bool(torch.isfinite(low).all() and torch.isfinite(high).all())
@@ -79,8 +83,12 @@ def test_the_bounds_hold_in_a_strong_current(case, policy_kind):
 def test_the_current_speed_never_exceeds_its_bound():
     from etsac.sim.current import uniform_speed_bound
 
-    cfg = scenario_config("static2d", disturbance={"current": {"speed": [0.5, 0.5], "gauss_markov_time": 1.0,
-                                                               "speed_std": 0.4, "direction_std": 0.3}})  # fmt: skip
+    cfg = scenario_config(
+        "static2d",
+        disturbance={
+            "current": {"speed": [0.5, 0.5], "gauss_markov_time": 1.0, "speed_std": 0.4, "direction_std": 0.3}
+        },
+    )
     bound = uniform_speed_bound(cfg.disturbance, cfg.dim)
     assert bound == pytest.approx(0.5 + 3 * 0.4)
     env = make_env(cfg, num_envs=4000, seed=5)

@@ -15,19 +15,67 @@ import torch
 from etsac.sim import make_env, state_names
 
 from .conftest import (
-    AREA, PHI_B, RHO_C, RHO_MAX, ZETA_OS, ZETA_OU, assert_close_list, env_with_layouts, hand_reward,
-    hand_state, hand_terms, layout,
+    AREA,
+    PHI_B,
+    RHO_C,
+    RHO_MAX,
+    ZETA_OS,
+    ZETA_OU,
+    assert_close_list,
+    env_with_layouts,
+    hand_reward,
+    hand_state,
+    hand_terms,
+    layout,
 )
 
 SPEC_ORDER_3D = (
-    "v_x", "v_y", "v_z", "q", "r", "x", "y", "z", "sin_theta", "cos_theta", "sin_psi", "cos_psi",
-    "E_d", "E_r", "rho_o", "sin_beta_o", "cos_beta_o", "sin_alpha_o", "cos_alpha_o",
-    "rho_b", "sin_beta_b", "cos_beta_b", "sin_alpha_b", "cos_alpha_b", "A_0", "A_1",
-)  # fmt: skip
+    "v_x",
+    "v_y",
+    "v_z",
+    "q",
+    "r",
+    "x",
+    "y",
+    "z",
+    "sin_theta",
+    "cos_theta",
+    "sin_psi",
+    "cos_psi",
+    "E_d",
+    "E_r",
+    "rho_o",
+    "sin_beta_o",
+    "cos_beta_o",
+    "sin_alpha_o",
+    "cos_alpha_o",
+    "rho_b",
+    "sin_beta_b",
+    "cos_beta_b",
+    "sin_alpha_b",
+    "cos_alpha_b",
+    "A_0",
+    "A_1",
+)
 SPEC_ORDER_2D = (
-    "v_x", "v_y", "r", "x", "y", "sin_psi", "cos_psi", "E_d", "E_r", "rho_o",
-    "sin_alpha_o", "cos_alpha_o", "rho_b", "sin_alpha_b", "cos_alpha_b", "A_0", "A_1",
-)  # fmt: skip
+    "v_x",
+    "v_y",
+    "r",
+    "x",
+    "y",
+    "sin_psi",
+    "cos_psi",
+    "E_d",
+    "E_r",
+    "rho_o",
+    "sin_alpha_o",
+    "cos_alpha_o",
+    "rho_b",
+    "sin_alpha_b",
+    "cos_alpha_b",
+    "A_0",
+    "A_1",
+)
 
 
 def test_state_names_and_lengths_follow_spec_section_3():
@@ -72,7 +120,10 @@ def _check_step(dim, cases):
         lays = [layout(2, [10, 25], heading, obstacles=obs, name=n) for n, heading, obs, _, _ in cases]
         actions = [c[3] for c in cases]
     else:
-        lays = [layout(3, [10, 25, 25], heading, obstacles=obs, pitch=pitch, name=n) for n, pitch, heading, obs, _, _ in cases]
+        lays = [
+            layout(3, [10, 25, 25], heading, obstacles=obs, pitch=pitch, name=n)
+            for n, pitch, heading, obs, _, _ in cases
+        ]
         actions = [c[4] for c in cases]
     env, state0 = env_with_layouts(dim, lays, integration={"control_period": 0.2})  # the cases' "a little" turns
     names = state_names(dim)
@@ -134,7 +185,9 @@ def test_2d_state_and_reward_by_hand():
     assert state[i, 12].item() == pytest.approx(rho_b / (math.sqrt(2) * AREA - PHI_B), abs=1e-12)
     # the "nearest of several" case picks the big obstacle on the +y side (surface 5 vs 7)
     i = by_name["nearest of several by surface"]
-    assert state[i, 9].item() == pytest.approx((math.dist(env.eta[i, :2].tolist(), [10, 34]) - 4 - RHO_C) / (RHO_MAX - RHO_C), abs=1e-9)
+    assert state[i, 9].item() == pytest.approx(
+        (math.dist(env.eta[i, :2].tolist(), [10, 34]) - 4 - RHO_C) / (RHO_MAX - RHO_C), abs=1e-9
+    )
 
 
 def test_3d_state_and_reward_by_hand():
@@ -157,7 +210,7 @@ def test_float32_default_dtype_matches_hand_formulas():
     lays = [layout(2, [10, 25], 0.5, obstacles=[([15, 27], 1.0)]), layout(2, [20, 20], -2.0)]
     env = make_env("static2d", 2, seed=0)
     assert env.reset(layouts=lays).dtype == torch.float32
-    state, reward, *_ , info = env.step(torch.tensor([[0.4, -0.2], [1.0, 0.0]]))
+    state, reward, *_, info = env.step(torch.tensor([[0.4, -0.2], [1.0, 0.0]]))
     for i, lay in enumerate(lays):
         obstacles = [(o.center, o.radius) for o in lay.obstacles]
         expected = hand_state(2, env.eta[i].tolist(), env.nu[i].tolist(), obstacles, [40.0, 25.0])

@@ -20,8 +20,12 @@ class _Rows:
 
 def _example(n: int, seed: int) -> _Rows:
     g = torch.Generator().manual_seed(seed)
-    return _Rows(torch.rand(n, generator=g), torch.randn(n, 2, 3, generator=g), torch.randint(0, 9, (n,), generator=g),
-                 torch.rand(n, 2, generator=g) > 0.5)  # fmt: skip
+    return _Rows(
+        torch.rand(n, generator=g),
+        torch.randn(n, 2, 3, generator=g),
+        torch.randint(0, 9, (n,), generator=g),
+        torch.rand(n, 2, generator=g) > 0.5,
+    )
 
 
 def _fields(value: _Rows) -> dict:
@@ -60,8 +64,9 @@ def test_a_packed_dataclass_refuses_a_field_replaced_by_another_tensor():
 
 
 def test_the_disturbance_conditions_are_packed_and_their_rows_match_a_draw_of_those_vehicles():
-    cfg = DisturbanceConfig(actuator=ActuatorConfig(delay_steps=(0, 3), lag_time=(0.1, 1.0)),
-                            force=ForceConfig(amplitude=(1.0, 2.0, 3.0)))  # fmt: skip
+    cfg = DisturbanceConfig(
+        actuator=ActuatorConfig(delay_steps=(0, 3), lag_time=(0.1, 1.0)), force=ForceConfig(amplitude=(1.0, 2.0, 3.0))
+    )
     keys, episode = torch.arange(10) * 7919, torch.arange(10) % 3
     conditions = draw_conditions(cfg, 2, keys, episode)
     ids = torch.tensor([8, 2, 5])

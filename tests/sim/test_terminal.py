@@ -13,14 +13,22 @@ from etsac.sim import Outcome
 from etsac.sim.terminal import left_area, terminal_flags
 
 from .conftest import (
-    assert_close_list, env_with_layouts, hand_reward, hand_state, hand_terms, layout, pose_from_state,
+    assert_close_list,
+    env_with_layouts,
+    hand_reward,
+    hand_state,
+    hand_terms,
+    layout,
+    pose_from_state,
 )
 
 
 def _flags(rows):
     """rows: dicts of the bool events hit_static, hit_moving, outside, reached, timed_out (default False)."""
-    events = {name: torch.tensor([r.get(name, False) for r in rows])
-              for name in ("hit_static", "hit_moving", "outside", "reached", "timed_out")}
+    events = {
+        name: torch.tensor([r.get(name, False) for r in rows])
+        for name in ("hit_static", "hit_moving", "outside", "reached", "timed_out")
+    }
     flags, outcome = terminal_flags(**events, dtype=torch.float64)
     assert flags.dtype == torch.float64 and outcome.dtype == torch.int64
     return flags.tolist(), outcome.tolist()
@@ -57,15 +65,30 @@ def test_terminal_precedence():
 
 def test_outcome_codes():
     assert [int(o) for o in Outcome] == [0, 1, 2, 3, 4, 5]
-    assert [o.name for o in Outcome] == ["running", "success", "collision_static", "collision_moving",
-                                         "out_of_area", "timeout"]
+    assert [o.name for o in Outcome] == [
+        "running",
+        "success",
+        "collision_static",
+        "collision_moving",
+        "out_of_area",
+        "timeout",
+    ]
 
 
-@pytest.mark.parametrize("position,outside", [
-    ([25.0, 25.0], False), ([0.0, 50.0], False), ([-0.01, 25.0], True), ([25.0, 50.01], True),
-    ([50.5, 25.0], True), ([25.0, 25.0, 25.0], False), ([25.0, 25.0, -0.1], True), ([25.0, 25.0, 50.1], True),
-    ([0.0, 0.0, 50.0], False),
-])
+@pytest.mark.parametrize(
+    "position,outside",
+    [
+        ([25.0, 25.0], False),
+        ([0.0, 50.0], False),
+        ([-0.01, 25.0], True),
+        ([25.0, 50.01], True),
+        ([50.5, 25.0], True),
+        ([25.0, 25.0, 25.0], False),
+        ([25.0, 25.0, -0.1], True),
+        ([25.0, 25.0, 50.1], True),
+        ([0.0, 0.0, 50.0], False),
+    ],
+)
 def test_left_area(position, outside):
     columns = tuple(torch.tensor([p], dtype=torch.float64) for p in position)
     assert left_area(columns, (50.0,) * len(position)).tolist() == [outside]
@@ -77,23 +100,58 @@ EPISODES = [
     ("success 3d", 3, layout(3, [20, 25, 25], 0.0, target=[22.4, 25, 25]), [1.0, 0.0, 0.0], 400, Outcome.success),
     ("out of area 2d", 2, layout(2, [0.05, 25], 3.14159), [1.0, 0.0], 300, Outcome.out_of_area),
     ("out of area 3d", 3, layout(3, [25, 49.95, 25], 1.5708), [1.0, 0.0, 0.0], 400, Outcome.out_of_area),
-    ("static collision 2d", 2, layout(2, [10, 25], 0.0, obstacles=[([13.2, 25], 2.0)]), [1.0, 0.0], 300,
-     Outcome.collision_static),
-    ("static collision 3d", 3, layout(3, [10, 25, 25], 0.0, obstacles=[([13.2, 25, 25], 2.0)]), [1.0, 0.0, 0.0], 400,
-     Outcome.collision_static),
-    ("moving collision 2d", 2, layout(2, [10, 25], 0.0, obstacles=[([13.5, 25], 2.0, [-1.0, 0.0])]), [0.0, 0.0], 300,
-     Outcome.collision_moving),
-    ("moving collision 3d", 3, layout(3, [10, 25, 25], 0.0, obstacles=[([10, 25, 28.5], 2.0, [0.0, 0.0, -1.0])]),
-     [0.0, 0.0, 0.0], 400, Outcome.collision_moving),
+    (
+        "static collision 2d",
+        2,
+        layout(2, [10, 25], 0.0, obstacles=[([13.2, 25], 2.0)]),
+        [1.0, 0.0],
+        300,
+        Outcome.collision_static,
+    ),
+    (
+        "static collision 3d",
+        3,
+        layout(3, [10, 25, 25], 0.0, obstacles=[([13.2, 25, 25], 2.0)]),
+        [1.0, 0.0, 0.0],
+        400,
+        Outcome.collision_static,
+    ),
+    (
+        "moving collision 2d",
+        2,
+        layout(2, [10, 25], 0.0, obstacles=[([13.5, 25], 2.0, [-1.0, 0.0])]),
+        [0.0, 0.0],
+        300,
+        Outcome.collision_moving,
+    ),
+    (
+        "moving collision 3d",
+        3,
+        layout(3, [10, 25, 25], 0.0, obstacles=[([10, 25, 28.5], 2.0, [0.0, 0.0, -1.0])]),
+        [0.0, 0.0, 0.0],
+        400,
+        Outcome.collision_moving,
+    ),
     # max_steps None: the step limit is set to the step at which the collision happens
-    ("moving collision at the step limit", 2, layout(2, [10, 25], 0.0, obstacles=[([13.5, 25], 2.0, [-1.0, 0.0])]),
-     [0.0, 0.0], None, Outcome.collision_moving),
+    (
+        "moving collision at the step limit",
+        2,
+        layout(2, [10, 25], 0.0, obstacles=[([13.5, 25], 2.0, [-1.0, 0.0])]),
+        [0.0, 0.0],
+        None,
+        Outcome.collision_moving,
+    ),
     ("timeout 2d", 2, layout(2, [10, 25], 0.0), [0.0, 0.0], 3, Outcome.timeout),
     ("timeout 3d", 3, layout(3, [10, 25, 25], 0.0), [0.0, 0.0, 0.0], 4, Outcome.timeout),
 ]
 
-A_OF = {Outcome.success: (1, 1), Outcome.out_of_area: (1, 0), Outcome.collision_static: (1, 0),
-        Outcome.collision_moving: (1, 0), Outcome.timeout: (0, 1)}
+A_OF = {
+    Outcome.success: (1, 1),
+    Outcome.out_of_area: (1, 0),
+    Outcome.collision_static: (1, 0),
+    Outcome.collision_moving: (1, 0),
+    Outcome.timeout: (0, 1),
+}
 
 
 @pytest.mark.parametrize("name,dim,lay,action,max_steps,outcome", EPISODES, ids=[e[0] for e in EPISODES])

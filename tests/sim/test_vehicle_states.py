@@ -12,8 +12,9 @@ def rollout(env, actions):
         env.step(action)
 
 
-@pytest.mark.parametrize("scenario, disturbance", [("dynamic2d", None), ("static3d", None),
-                                                   ("static2d", {"current": {"speed": [0.1, 0.3]}})])
+@pytest.mark.parametrize(
+    "scenario, disturbance", [("dynamic2d", None), ("static3d", None), ("static2d", {"current": {"speed": [0.1, 0.3]}})]
+)
 def test_a_slice_of_vehicles_is_the_environment_of_its_seeds(scenario, disturbance):
     extra = {"disturbance": disturbance} if disturbance else {}
     seeds, n = [5, 0, 9], 2  # learner k's vehicles: seeds[k], seeds[k] + 1
@@ -30,8 +31,9 @@ def test_a_slice_of_vehicles_is_the_environment_of_its_seeds(scenario, disturban
             assert mine.get(group, {}).keys() == theirs.get(group, {}).keys(), group
             for name, value in theirs.get(group, {}).items():
                 assert torch.allclose(mine[group][name].double(), value.double(), atol=1e-4), (group, name)
-    restored = make_env(scenario, len(seeds) * n, seeds=[s + i for s in seeds for i in range(n)], seed=seeds[0],
-                        **extra)
+    restored = make_env(
+        scenario, len(seeds) * n, seeds=[s + i for s in seeds for i in range(n)], seed=seeds[0], **extra
+    )
     restored.load_vehicle_states([joint.state_dict(vehicles=slice(k * n, (k + 1) * n)) for k in range(len(seeds))])
     step = [torch.rand(len(seeds) * n, joint.action_dim, generator=g) * 2 - 1 for _ in range(5)]
     for action in step:

@@ -50,8 +50,15 @@ def tiny_config(*overrides: str) -> TrainConfig:
 
 def run_train(args: list[str], cwd: Path, timeout: float = 120.0, **popen) -> subprocess.CompletedProcess:
     """``python -m etsac.train <args>`` in ``cwd``; returns the finished process (text output)."""
-    return subprocess.run([sys.executable, "-m", "etsac.train", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=timeout, env=train_env(), **popen)  # fmt: skip
+    return subprocess.run(
+        [sys.executable, "-m", "etsac.train", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=train_env(),
+        **popen,
+    )
 
 
 def train_env() -> dict:

@@ -6,11 +6,11 @@ import csv
 
 import pytest
 
+from etsac.train import resumed_config
 from etsac.training.checkpoint import read_checkpoint
 from etsac.training.config import ConfigError, config_to_dict
 from etsac.training.logger import SELECTION_COLUMNS
 from etsac.training.workspace import Workspace
-from etsac.train import resumed_config
 
 from .conftest import tiny_config
 
@@ -71,7 +71,9 @@ def test_a_run_started_before_the_selection_resumes_with_the_old_rule(tmp_path):
     saved = config_to_dict(tiny_config())
     del saved["select_episodes"]  # a checkpoint of the earlier code
     assert resumed_config(saved, tiny_config(), [], tmp_path).select_episodes == 0
-    assert resumed_config(saved, tiny_config("select_episodes=50"), ["select_episodes=50"], tmp_path).select_episodes == 50
+    assert (
+        resumed_config(saved, tiny_config("select_episodes=50"), ["select_episodes=50"], tmp_path).select_episodes == 50
+    )
 
 
 def test_negative_select_episodes_is_refused_with_the_fix():
@@ -91,10 +93,16 @@ def test_select_metric_safe_success_ranks_by_safe_successes_then_return(tmp_path
     assert best["workspace"]["best_selection_metric"] == "safe_success"
 
 
-@pytest.mark.parametrize("overrides, message", [
-    (["select_metric=safest"], "select_metric must be one of success, safe_success"),
-    (["select_metric=safe_success", "select_episodes=0"], "select_metric=safe_success ranks the selection evaluations"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        (["select_metric=safest"], "select_metric must be one of success, safe_success"),
+        (
+            ["select_metric=safe_success", "select_episodes=0"],
+            "select_metric=safe_success ranks the selection evaluations",
+        ),
+    ],
+)
 def test_a_bad_select_metric_is_refused_naming_the_field(overrides, message):
     with pytest.raises(ConfigError, match=message):
         tiny_config(*overrides)

@@ -31,7 +31,9 @@ def _wait_for_checkpoint(read, process, timeout=240) -> int:
         except Exception:
             pass
         time.sleep(0.2)
-    raise AssertionError(f"no checkpoint in time: {process.communicate()[1][-2000:] if process.poll() is not None else ''}")
+    raise AssertionError(
+        f"no checkpoint in time: {process.communicate()[1][-2000:] if process.poll() is not None else ''}"
+    )
 
 
 @pytest.mark.parametrize("study", [False, True])
@@ -40,14 +42,22 @@ def test_sigusr2_writes_a_checkpoint_and_the_requeued_job_continues_with_resume_
     base = TINY + (["seeds=[0,1]"] if study else []) + ["resume=auto", f"hydra.run.dir={run_dir}"]
     args = base + ["total_steps=100000"]
     if study:
+
         def step():
             return read_study_checkpoint(run_dir)["learners"][0]["counters"]["step"]
     else:
+
         def step():
             return read_checkpoint(run_dir / "checkpoints" / "latest.pt")["counters"]["step"]
 
-    process = subprocess.Popen([sys.executable, "-m", "etsac.train", *args], cwd=tmp_path, env=train_env(),
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "etsac.train", *args],
+        cwd=tmp_path,
+        env=train_env(),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     _wait_for_checkpoint(step, process)
     process.send_signal(signal.SIGUSR2)
     out, err = process.communicate(timeout=120)
@@ -76,10 +86,17 @@ def test_the_signal_is_handed_on_to_the_handler_that_was_there_before(tmp_path):
         sys.argv = ["etsac.train", *{TINY + ["total_steps=100000", f"hydra.run.dir={run_dir}"]!r}]
         runpy.run_module("etsac.train", run_name="__main__")
     """)
-    process = subprocess.Popen([sys.executable, "-c", wrapper], cwd=tmp_path, env=train_env(),
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    stopped = _wait_for_checkpoint(lambda: read_checkpoint(run_dir / "checkpoints" / "latest.pt")["counters"]["step"],
-                                   process)
+    process = subprocess.Popen(
+        [sys.executable, "-c", wrapper],
+        cwd=tmp_path,
+        env=train_env(),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    stopped = _wait_for_checkpoint(
+        lambda: read_checkpoint(run_dir / "checkpoints" / "latest.pt")["counters"]["step"], process
+    )
     process.send_signal(signal.SIGUSR2)
     _, err = process.communicate(timeout=120)
     assert process.returncode == 128 + signal.SIGUSR2, err[-2000:]
@@ -90,8 +107,20 @@ def test_the_signal_is_handed_on_to_the_handler_that_was_there_before(tmp_path):
 def test_a_two_job_study_sweep_runs_through_the_submitit_launcher(tmp_path):
     pytest.importorskip("hydra_plugins.hydra_submitit_launcher")
     sweep = tmp_path / "sweep"
-    done = run_train(["-m", "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10", *TINY, "seeds=[0,1]",
-                      "scenario=static2d,dynamic2d", "resume=auto", f"hydra.sweep.dir={sweep}"], tmp_path, timeout=600)
+    done = run_train(
+        [
+            "-m",
+            "hydra/launcher=submitit_local",
+            "hydra.launcher.timeout_min=10",
+            *TINY,
+            "seeds=[0,1]",
+            "scenario=static2d,dynamic2d",
+            "resume=auto",
+            f"hydra.sweep.dir={sweep}",
+        ],
+        tmp_path,
+        timeout=600,
+    )
     assert done.returncode == 0, done.stderr[-3000:]
     for job in ("0", "1"):
         for seed in (0, 1):

@@ -10,8 +10,11 @@ from etsac.sim import SCENARIOS, scenario_config
 
 from .conftest import tiny_config
 
-SETS = sorted(p.name[: -len(".yaml")] for p in resources.files("etsac.conf").joinpath("disturbance").iterdir()
-              if p.name.endswith(".yaml"))  # fmt: skip
+SETS = sorted(
+    p.name[: -len(".yaml")]
+    for p in resources.files("etsac.conf").joinpath("disturbance").iterdir()
+    if p.name.endswith(".yaml")
+)
 
 
 def test_the_documented_sets_exist():
@@ -27,10 +30,13 @@ def test_every_set_composes_with_every_scenario(scenario, name):
 
 
 def test_none_is_the_paper_simulator_and_fields_override_a_set():
-    assert tiny_config("disturbance=none").scenario == tiny_config().scenario == scenario_config(
-        tiny_config().scenario)  # fmt: skip
-    cfg = tiny_config("scenario=static2d", "disturbance=current", "scenario.disturbance.current.speed=[1.0,1.0]",
-                      "scenario.disturbance.current.velocity=[0.0,0.2]")  # fmt: skip
+    assert tiny_config("disturbance=none").scenario == tiny_config().scenario == scenario_config(tiny_config().scenario)
+    cfg = tiny_config(
+        "scenario=static2d",
+        "disturbance=current",
+        "scenario.disturbance.current.speed=[1.0,1.0]",
+        "scenario.disturbance.current.velocity=[0.0,0.2]",
+    )
     assert tuple(cfg.scenario.disturbance.current.speed) == (1.0, 1.0)
     assert list(cfg.scenario.disturbance.current.velocity) == [0.0, 0.2]
 
@@ -49,13 +55,15 @@ def test_a_run_logs_the_conditions_of_its_evaluations(tmp_path):
 
     from etsac.training.workspace import Workspace
 
-    cfg = tiny_config("scenario=static2d", "disturbance=sonar", "total_steps=200", "agent.learning_starts=100", "select_episodes=0")
+    cfg = tiny_config(
+        "scenario=static2d", "disturbance=sonar", "total_steps=200", "agent.learning_starts=100", "select_episodes=0"
+    )
     Workspace(cfg, tmp_path).train()
     events = EventAccumulator(str(tmp_path / "tb"), size_guidance={"tensors": 0}).Reload()
     text = events.Tensors("eval/conditions/text_summary")[0].tensor_proto.string_val[0].decode()
     assert "static2d, disturbance: " in text and "sensors.range_noise_std=[0.3, 0.3]" in text
     hparams = {}
-    for tag, content in events.PluginTagToContent("hparams").items():
+    for _tag, content in events.PluginTagToContent("hparams").items():
         data = plugin_data_pb2.HParamsPluginData.FromString(content)
         if data.HasField("session_start_info"):
             hparams.update({k: v for k, v in data.session_start_info.hparams.items()})

@@ -44,8 +44,9 @@ def test_default_run_directories_of_two_launches_differ(tmp_path):
     assert len(runs) == 2
 
 
-@pytest.mark.parametrize("args, hint", [(["--scenario", "dynamic2d"], "scenario=dynamic2d"),
-                                        (["--total-steps=5"], "total_steps=5")])
+@pytest.mark.parametrize(
+    "args, hint", [(["--scenario", "dynamic2d"], "scenario=dynamic2d"), (["--total-steps=5"], "total_steps=5")]
+)
 def test_a_double_dash_option_names_the_key_value_form(tmp_path, args, hint):
     done = run_train(args, tmp_path)
     assert done.returncode == 1

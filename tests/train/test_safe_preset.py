@@ -37,9 +37,10 @@ def test_safe_preset_is_the_paper_preset_with_the_measured_overrides(scenario):
     assert safe == spelled
 
 
-@pytest.mark.parametrize(("scenario", "velocity", "zeta_ou"),
-                         [("static2d", False, 0.3), ("static3d", False, 0.3),
-                          ("dynamic2d", True, 0.6), ("dynamic3d", True, 0.6)])  # fmt: skip
+@pytest.mark.parametrize(
+    ("scenario", "velocity", "zeta_ou"),
+    [("static2d", False, 0.3), ("static3d", False, 0.3), ("dynamic2d", True, 0.6), ("dynamic3d", True, 0.6)],
+)
 def test_safe_preset_adds_velocity_and_a_higher_unsafe_cost_only_where_obstacles_move(scenario, velocity, zeta_ou):
     cfg = train_config(compose_config([f"scenario={scenario}", "preset=safe"]))
     assert cfg.scenario.sensing.obstacle_velocity is velocity and cfg.scenario.reward.zeta_ou == zeta_ou
@@ -52,18 +53,34 @@ def test_safe_preset_follows_the_moving_obstacle_count_not_the_scenario_name():
     assert (moving.scenario.sensing.obstacle_velocity, moving.scenario.reward.zeta_ou) == (True, 0.6)
 
 
-@pytest.mark.parametrize(("scenario", "moving"), [("static2d", set()),
-                                                  ("dynamic2d", {("sensing", "obstacle_velocity")})])  # fmt: skip
+@pytest.mark.parametrize(
+    ("scenario", "moving"), [("static2d", set()), ("dynamic2d", {("sensing", "obstacle_velocity")})]
+)
 def test_safe_preset_keeps_algorithm_1_and_differs_from_paper_only_where_it_says(scenario, moving):
     paper = config_to_dict(train_config(compose_config([f"scenario={scenario}"])))
     safe = config_to_dict(train_config(compose_config([f"scenario={scenario}", "preset=safe"])))
     assert (safe["num_envs"], safe["agent"]["learning_starts"], safe["agent"]["updates_per_step"]) == (1, 0, 1)
     assert safe["agent"]["bootstrap_on_truncation"] is False and safe["agent"] == paper["agent"]
-    changed = {(group, key) for group in ("sensing", "reward", "layout")
-               for key in paper["scenario"][group] if paper["scenario"][group][key] != safe["scenario"][group][key]}
-    assert changed == {("sensing", "second_obstacle"), ("sensing", "obstacle_memory"), ("reward", "zeta_os"),
-                       ("reward", "zeta_ou"), ("layout", "target_clearance")} | moving  # fmt: skip
-    assert paper["scenario"]["layout"]["target_clearance"] == 1.0 and safe["scenario"]["layout"]["target_clearance"] == 4.0
+    changed = {
+        (group, key)
+        for group in ("sensing", "reward", "layout")
+        for key in paper["scenario"][group]
+        if paper["scenario"][group][key] != safe["scenario"][group][key]
+    }
+    assert (
+        changed
+        == {
+            ("sensing", "second_obstacle"),
+            ("sensing", "obstacle_memory"),
+            ("reward", "zeta_os"),
+            ("reward", "zeta_ou"),
+            ("layout", "target_clearance"),
+        }
+        | moving
+    )
+    assert (
+        paper["scenario"]["layout"]["target_clearance"] == 1.0 and safe["scenario"]["layout"]["target_clearance"] == 4.0
+    )
 
 
 def test_by_motion_picks_by_the_moving_obstacle_count_and_refuses_a_non_count():
@@ -76,8 +93,16 @@ def test_by_motion_picks_by_the_moving_obstacle_count_and_refuses_a_non_count():
 def test_an_override_beats_the_safe_preset():
     cfg = train_config(compose_config(["scenario=static2d", "preset=safe", "scenario.layout.target_clearance=1"]))
     assert cfg.scenario.layout.target_clearance == 1.0 and cfg.scenario.sensing.obstacle_memory
-    cfg = train_config(compose_config(["scenario=dynamic2d", "preset=safe", "scenario.reward.zeta_ou=0.3",
-                                       "scenario.sensing.obstacle_velocity=false"]))  # fmt: skip
+    cfg = train_config(
+        compose_config(
+            [
+                "scenario=dynamic2d",
+                "preset=safe",
+                "scenario.reward.zeta_ou=0.3",
+                "scenario.sensing.obstacle_velocity=false",
+            ]
+        )
+    )
     assert (cfg.scenario.reward.zeta_ou, cfg.scenario.sensing.obstacle_velocity) == (0.3, False)
 
 

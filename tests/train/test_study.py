@@ -19,10 +19,31 @@ from etsac.training.workspace import Workspace
 from .conftest import TINY, run_train, tiny_config, train_env
 
 # 150 filling steps, then 100 updates; two moving obstacles; evaluations and a selection.
-EARLY = ("scenario=dynamic2d", "agent.learning_starts=150", "total_steps=250", "eval_every=125",
-         "checkpoint_every=125", "select_episodes=6", "log_every=50", "tensorboard=false")
-COMPARED = ("loss/critic", "loss/actor", "loss/alpha", "sac/alpha", "sac/entropy", "sac/q1", "sac/q2",
-            "sac/target_q", "env/reward", "train/episode_return", "train/episodes", "updates", "env/E_r_rate")
+EARLY = (
+    "scenario=dynamic2d",
+    "agent.learning_starts=150",
+    "total_steps=250",
+    "eval_every=125",
+    "checkpoint_every=125",
+    "select_episodes=6",
+    "log_every=50",
+    "tensorboard=false",
+)
+COMPARED = (
+    "loss/critic",
+    "loss/actor",
+    "loss/alpha",
+    "sac/alpha",
+    "sac/entropy",
+    "sac/q1",
+    "sac/q2",
+    "sac/target_q",
+    "env/reward",
+    "train/episode_return",
+    "train/episodes",
+    "updates",
+    "env/E_r_rate",
+)
 
 
 def rows(path):
@@ -39,24 +60,34 @@ def assert_close_rows(a, b, tol=1e-4):
             assert float(x[key]) == pytest.approx(float(y[key]), rel=tol, abs=tol), (x["step"], key)
 
 
-@pytest.mark.parametrize("seeds, extra", [([0, 3], ()), ([2], ()), ([1, 0], ("num_envs=2", "agent.updates_per_step=2")),
-                                          ([0, 1], ("agent.actor_average=0.01", "agent.fused_critic=false")),
-                                          ([0, 1], ("preset=fast", "agent.learning_starts=150", "max_minutes=0")),
-                                          ([0, 1], ("preset=safe",))])
+@pytest.mark.parametrize(
+    "seeds, extra",
+    [
+        ([0, 3], ()),
+        ([2], ()),
+        ([1, 0], ("num_envs=2", "agent.updates_per_step=2")),
+        ([0, 1], ("agent.actor_average=0.01", "agent.fused_critic=false")),
+        ([0, 1], ("preset=fast", "agent.learning_starts=150", "max_minutes=0")),
+        ([0, 1], ("preset=safe",)),
+    ],
+)
 def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra):
     """The first 100 updates: losses, alpha, entropy, Q, rewards, episodes, evaluations, selections
     and the networks of every learner agree with its own run to float tolerance."""
     study = StudyWorkspace(tiny_config(*EARLY, *extra, f"seeds=[{','.join(map(str, seeds))}]"), tmp_path / "study")
     study.train()
     assert (tmp_path / "study" / STUDY_FILE).is_file()
-    for k, seed in enumerate(seeds):
+    for _k, seed in enumerate(seeds):
         single = Workspace(tiny_config(*EARLY, *extra, f"seed={seed}"), tmp_path / f"single{seed}")
         single.train()
         mine, theirs = tmp_path / "study" / f"seed{seed}", tmp_path / f"single{seed}"
         for table in ("train.csv", "eval.csv", "selection.csv"):
             assert_close_rows(rows(mine / table), rows(theirs / table))
         assert float(rows(theirs / "train.csv")[-1]["updates"]) >= 20  # the comparison covers updates
-        a, b = read_checkpoint(mine / "checkpoints" / "latest.pt"), read_checkpoint(theirs / "checkpoints" / "latest.pt")
+        a, b = (
+            read_checkpoint(mine / "checkpoints" / "latest.pt"),
+            read_checkpoint(theirs / "checkpoints" / "latest.pt"),
+        )
         assert a["config"] == b["config"]  # its config is the single run's, seed and all
         assert a["counters"] == b["counters"]
         for key in ("actor", "critic", "critic_target"):
@@ -73,10 +104,14 @@ def test_a_study_resumed_after_sigkill_equals_the_uninterrupted_study(tmp_path):
     done = run_train(common + ["total_steps=600", f"hydra.run.dir={whole}"], tmp_path, timeout=300)
     assert done.returncode == 0, done.stderr
     split = tmp_path / "split"
-    study_file = split / "checkpoints" / "study.pt"
-    process = subprocess.Popen([sys.executable, "-m", "etsac.train", *common, "total_steps=600",
-                                f"hydra.run.dir={split}"], cwd=tmp_path, env=train_env(), stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "etsac.train", *common, "total_steps=600", f"hydra.run.dir={split}"],
+        cwd=tmp_path,
+        env=train_env(),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.monotonic() + 300
 
     def step() -> int:
@@ -109,15 +144,19 @@ def test_a_study_resumed_after_sigkill_equals_the_uninterrupted_study(tmp_path):
             {k: r[k] for k in keep} for r in rows(split / f"seed{seed}" / "train.csv") if int(r["step"]) % 100 == 0
         ]
         assert [r["return_mean"] for r in rows(whole / f"seed{seed}" / "eval.csv")] == [
-            r["return_mean"] for r in rows(split / f"seed{seed}" / "eval.csv")]
+            r["return_mean"] for r in rows(split / f"seed{seed}" / "eval.csv")
+        ]
 
 
-@pytest.mark.parametrize("seeds, message", [
-    ("seeds=[]", "seeds must list at least one seed"),
-    ("seeds=[1,2,1]", "seeds lists 1 more than once"),
-    ("seeds=[a,b]", "seeds"),
-    ("seeds=[-1,2]", "seeds must be non-negative integers"),
-])
+@pytest.mark.parametrize(
+    "seeds, message",
+    [
+        ("seeds=[]", "seeds must list at least one seed"),
+        ("seeds=[1,2,1]", "seeds lists 1 more than once"),
+        ("seeds=[a,b]", "seeds"),
+        ("seeds=[-1,2]", "seeds must be non-negative integers"),
+    ],
+)
 def test_a_bad_seeds_value_is_one_clear_error(tmp_path, seeds, message):
     done = run_train(TINY + [seeds], tmp_path)
     assert done.returncode == 1
@@ -141,14 +180,33 @@ def test_a_learner_directory_is_a_run_for_every_command(tmp_path):
     assert done.returncode == 0, done.stderr
     policy = etsac.load_policy(study / "seed5")
     assert policy(torch.zeros(3, policy.state_dim)).shape == (3, policy.action_dim)
-    evaluated = subprocess.run([sys.executable, "-m", "etsac.evaluate", f"sweep={study}", "episodes=4"], cwd=tmp_path,
-                               capture_output=True, text=True, env=train_env(), timeout=300)
+    evaluated = subprocess.run(
+        [sys.executable, "-m", "etsac.evaluate", f"sweep={study}", "episodes=4"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env=train_env(),
+        timeout=300,
+    )
     assert evaluated.returncode == 0, evaluated.stderr
     aggregated = list(csv.DictReader(open(study / "aggregate" / "aggregate.csv", newline="")))
     assert len(aggregated) == 1 and "static2d" in str(aggregated[0])  # the two learners: one group of two seeds
-    plotted = subprocess.run([sys.executable, "-m", "etsac.plot", "curves", f"{study}/seed4", f"{study}/seed5",
-                              f"out={tmp_path}/curves.png"], cwd=tmp_path, capture_output=True, text=True,
-                             env=train_env(), timeout=120)
+    plotted = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "etsac.plot",
+            "curves",
+            f"{study}/seed4",
+            f"{study}/seed5",
+            f"out={tmp_path}/curves.png",
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env=train_env(),
+        timeout=120,
+    )
     assert plotted.returncode == 0 and (tmp_path / "curves.png").is_file(), plotted.stderr
     resumed = run_train([f"resume={study}/seed4", "total_steps=400"], tmp_path, timeout=300)
     assert resumed.returncode == 0, resumed.stderr

@@ -6,8 +6,8 @@ import pytest
 from hydra.errors import HydraException
 from omegaconf import OmegaConf
 
-from etsac.training.config import ConfigError, config_from_dict, config_to_dict, train_config
 from etsac.sim import SCENARIOS
+from etsac.training.config import ConfigError, config_from_dict, config_to_dict, train_config
 
 from .conftest import compose_config, run_train
 
@@ -69,8 +69,9 @@ def test_fast_preset(scenario):
     assert cfg.scenario.reward.progress_weight == 0.1
     assert cfg.scenario.state_dim == (23 if "2d" in scenario else 36)
     # its own run length: a wall-clock budget, C_max as a bound, an evaluation every 10,000 transitions
-    assert (cfg.max_minutes, cfg.total_steps, cfg.eval_every) == ((15, 1_000_000, 10_000) if "2d" in scenario
-                                                                  else (30, 3_000_000, 10_000))  # fmt: skip
+    assert (cfg.max_minutes, cfg.total_steps, cfg.eval_every) == (
+        (15, 1_000_000, 10_000) if "2d" in scenario else (30, 3_000_000, 10_000)
+    )
 
 
 def test_paper_preset_keeps_the_paper_state_and_policy():
@@ -136,9 +137,13 @@ def test_range_and_unknown_key_errors_name_the_field(overrides, field):
 
 @pytest.mark.parametrize(
     "overrides, field",
-    [(["scenario=foo"], "scenario/foo"), (["agent.batch_size=abc"], "agent.batch_size"),
-     (["agent.batchsize=3"], "agent.batchsize"), (["seed=abc"], "seed")],
-)  # fmt: skip
+    [
+        (["scenario=foo"], "scenario/foo"),
+        (["agent.batch_size=abc"], "agent.batch_size"),
+        (["agent.batchsize=3"], "agent.batchsize"),
+        (["seed=abc"], "seed"),
+    ],
+)
 def test_composition_errors_name_the_field(overrides, field):
     with pytest.raises(HydraException) as info:
         compose_config(overrides)
@@ -164,18 +169,31 @@ def test_command_line_errors_exit_non_zero_without_traceback(tmp_path, args, nee
 @pytest.mark.parametrize(
     "args, line",
     [
-        (["scenario=foo"], "etsac.train: In 'config': Could not find 'scenario/foo' "
-                           "(choose one of dynamic2d, dynamic3d, static2d, static3d)"),
-        (["agent.batch_size=abc"], "etsac.train: agent.batch_size: Value 'abc' of type 'str' could not be "
-                                   "converted to Integer"),
-        (["agent.batchsize=3"], "etsac.train: agent.batchsize: Key 'batchsize' not in 'SACConfig' "
-                                "(misspelt? a new key needs a leading '+')"),
-        (["scenario.sensing.sense_boundary=maybe"], "etsac.train: scenario.sensing.sense_boundary: Value 'maybe' "
-                                                    "is not a valid bool (type str)"),
-        (["agent.actor_hidden=256"], "etsac.train: agent.actor_hidden: expected a list, got 256 (write a list, "
-                                     "e.g. agent.actor_hidden=[256,256])"),
+        (
+            ["scenario=foo"],
+            "etsac.train: In 'config': Could not find 'scenario/foo' "
+            "(choose one of dynamic2d, dynamic3d, static2d, static3d)",
+        ),
+        (
+            ["agent.batch_size=abc"],
+            "etsac.train: agent.batch_size: Value 'abc' of type 'str' could not be converted to Integer",
+        ),
+        (
+            ["agent.batchsize=3"],
+            "etsac.train: agent.batchsize: Key 'batchsize' not in 'SACConfig' "
+            "(misspelt? a new key needs a leading '+')",
+        ),
+        (
+            ["scenario.sensing.sense_boundary=maybe"],
+            "etsac.train: scenario.sensing.sense_boundary: Value 'maybe' is not a valid bool (type str)",
+        ),
+        (
+            ["agent.actor_hidden=256"],
+            "etsac.train: agent.actor_hidden: expected a list, got 256 (write a list, "
+            "e.g. agent.actor_hidden=[256,256])",
+        ),
     ],
-)  # fmt: skip
+)
 def test_command_line_composition_errors_are_one_line(tmp_path, args, line):
     done = run_train(args, tmp_path, timeout=60)
     assert done.returncode == 1
@@ -193,8 +211,11 @@ def _run_float_fields():
 
 
 @pytest.mark.parametrize("value", ["nan", "inf", "-inf"])
-@pytest.mark.parametrize("field", _run_float_fields() + ["agent.actor_lr", "scenario.reward.zeta_ou",
-                                                         "scenario.disturbance.current.gauss_markov_time"])
+@pytest.mark.parametrize(
+    "field",
+    _run_float_fields()
+    + ["agent.actor_lr", "scenario.reward.zeta_ou", "scenario.disturbance.current.gauss_markov_time"],
+)
 def test_every_float_setting_refuses_nan_and_inf_naming_the_field(field, value):
     """The run's own float fields (found from the schema's type hints) and, through the same front,
     the scenario's and the agent's (their own walks are tests/sim/test_config_finite.py and

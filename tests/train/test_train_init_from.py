@@ -22,8 +22,9 @@ def _source_run(tmp_path, *overrides):
 
 def test_a_run_started_from_a_checkpoint_has_its_networks_and_temperature_and_fresh_optimizers(tmp_path):
     source, saved = _source_run(tmp_path)
-    cfg = tiny_config("scenario=static2d", "scenario.reward.zeta_ou=0.1", "agent.init_alpha=0.5",
-                      f"init_from={tmp_path / 'source'}")  # fmt: skip
+    cfg = tiny_config(
+        "scenario=static2d", "scenario.reward.zeta_ou=0.1", "agent.init_alpha=0.5", f"init_from={tmp_path / 'source'}"
+    )
     tuned = Workspace(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
     for name in ("actor", "critic", "critic_target"):
         mine, theirs = getattr(tuned.agent, name).state_dict(), getattr(source.agent, name).state_dict()
@@ -44,9 +45,11 @@ def test_networks_of_another_shape_are_refused_in_one_sentence(tmp_path):
     cfg = tiny_config("scenario=static3d", f"init_from={tmp_path / 'source'}")
     with pytest.raises(CheckpointError) as info:
         Workspace(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
-    assert str(info.value) == (f"init_from={tmp_path / 'source'} cannot start this run: the saved networks have "
-                               "other shapes than this agent's (state_dim 26, action_dim 3, actor_hidden [32, 32], "
-                               "critic_hidden [32, 32]).")  # fmt: skip
+    assert str(info.value) == (
+        f"init_from={tmp_path / 'source'} cannot start this run: the saved networks have "
+        "other shapes than this agent's (state_dim 26, action_dim 3, actor_hidden [32, 32], "
+        "critic_hidden [32, 32])."
+    )
 
 
 def test_load_networks_refuses_another_critic_layout():
@@ -65,8 +68,9 @@ def test_resume_and_init_from_together_are_refused():
 def test_the_command_starts_from_a_run_directory_and_refuses_a_missing_one(tmp_path):
     source = tmp_path / "source"
     _source_run(tmp_path)  # in-process: the command is what is under test here
-    done = run_train([*TINY, "scenario=static2d", f"init_from={source}", f"hydra.run.dir={tmp_path / 'tuned'}"],
-                     tmp_path)  # fmt: skip
+    done = run_train(
+        [*TINY, "scenario=static2d", f"init_from={source}", f"hydra.run.dir={tmp_path / 'tuned'}"], tmp_path
+    )
     assert done.returncode == 0, done.stderr
     assert f"starting from the networks and temperature of {source}/checkpoints/latest.pt" in done.stderr + done.stdout
     missing = tmp_path / "no-such-run"

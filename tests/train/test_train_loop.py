@@ -7,9 +7,9 @@ import csv
 import pytest
 import torch
 
+from etsac.sim import SCENARIOS
 from etsac.training.checkpoint import read_checkpoint
 from etsac.training.logger import EVAL_COLUMNS, TRAIN_COLUMNS
-from etsac.sim import SCENARIOS
 from etsac.training.workspace import TrainingDiverged, Workspace
 
 from .conftest import tiny_config
@@ -146,15 +146,18 @@ def test_cuda_graph_update_trains_and_resumes(tmp_path):
     workspace.train()
     assert workspace.updates == 45 and workspace.agent.graphed_update.graph is not None
     latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
-    resumed = Workspace(tiny_config("device=cuda", "agent.cuda_graph=true", "total_steps=400"), tmp_path,
-                        checkpoint=latest)  # fmt: skip
+    resumed = Workspace(
+        tiny_config("device=cuda", "agent.cuda_graph=true", "total_steps=400"), tmp_path, checkpoint=latest
+    )
     resumed.train()
     assert resumed.step == 400 and resumed.updates == 145
 
 
 def test_compile_env_hands_the_step_to_torch_compile(tmp_path):
     eager = Workspace(tiny_config("total_steps=10", "agent.learning_starts=5"), tmp_path / "eager")
-    compiled = Workspace(tiny_config("total_steps=10", "agent.learning_starts=5", "compile_env=true"), tmp_path / "compiled")
+    compiled = Workspace(
+        tiny_config("total_steps=10", "agent.learning_starts=5", "compile_env=true"), tmp_path / "compiled"
+    )
     assert eager.env._advance == eager.env._advance_vehicles  # the readable path, as is
     assert compiled.env._advance != compiled.env._advance_vehicles  # the torch.compile wrapper of it
 

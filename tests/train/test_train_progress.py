@@ -73,11 +73,14 @@ def test_the_phase_is_shown_and_the_eta_follows_the_learning_phase_speed():
     progress.update(200, force=True, learning=False)
     filling = stream.getvalue().splitlines()[-1]
     # 200 steps in 2 s = 100/s; 800 steps left at that speed is a lower bound of 8 s
-    assert filling == ("filling the buffer 200/200 | step 200/1,000 (20.0%) | 100 env-steps/s | "
-                       "ETA > 8s (learning, slower, is timed once it starts)")
+    assert filling == (
+        "filling the buffer 200/200 | step 200/1,000 (20.0%) | 100 env-steps/s | "
+        "ETA > 8s (learning, slower, is timed once it starts)"
+    )
     progress.update(200, learning=True)  # learning starts: a line at once, a new clock, no rate yet
-    assert stream.getvalue().splitlines()[-1] == ("learning started at 200 | step 200/1,000 (20.0%) | timing the rate | "
-                                                  "ETA after the first steps")
+    assert stream.getvalue().splitlines()[-1] == (
+        "learning started at 200 | step 200/1,000 (20.0%) | timing the rate | ETA after the first steps"
+    )
     for step in range(210, 501, 10):  # learning: 10 steps per second
         clock.now += 1.0
         progress.update(step, learning=True)

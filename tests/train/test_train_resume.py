@@ -13,18 +13,30 @@ import pytest
 import torch
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from etsac.training import checkpoint as ckpt
 import etsac.io.atomic
-from etsac.training.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
-from etsac.training.config import config_to_dict
 from etsac.sim import make_env
 from etsac.train import ResumeError, resumed_config
+from etsac.training import checkpoint as ckpt
+from etsac.training.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
+from etsac.training.config import config_to_dict
 from etsac.training.workspace import Workspace
 
 from .conftest import TINY, run_train, tiny_config, train_env
 
-LOSS_COLUMNS = ("loss/critic", "loss/actor", "loss/alpha", "sac/alpha", "sac/entropy", "sac/q1", "sac/q2",
-                "sac/target_q", "env/reward", "train/episode_return", "train/episodes", "updates")  # fmt: skip
+LOSS_COLUMNS = (
+    "loss/critic",
+    "loss/actor",
+    "loss/alpha",
+    "sac/alpha",
+    "sac/entropy",
+    "sac/q1",
+    "sac/q2",
+    "sac/target_q",
+    "env/reward",
+    "train/episode_return",
+    "train/episodes",
+    "updates",
+)
 
 
 def read_csv(path):
@@ -37,8 +49,16 @@ def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path, distu
     """2,000 steps in one go vs 1,000 + resume to 2,000 with the buffer saved (4 vehicles,
     moving obstacles, episodes cut mid-way); also under randomised disturbances (their per-vehicle
     conditions, Gauss-Markov states and delay lines travel in the checkpoint)."""
-    schedule = ("scenario=dynamic2d", "num_envs=4", "save_buffer=true", "eval_every=1000", "eval_episodes=2",
-                "log_every=200", "checkpoint_every=1000", f"disturbance={disturbance}")  # fmt: skip
+    schedule = (
+        "scenario=dynamic2d",
+        "num_envs=4",
+        "save_buffer=true",
+        "eval_every=1000",
+        "eval_episodes=2",
+        "log_every=200",
+        "checkpoint_every=1000",
+        f"disturbance={disturbance}",
+    )
     whole = Workspace(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
     whole.train()
     first = Workspace(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")
@@ -54,8 +74,11 @@ def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path, distu
     assert float(rows_whole[-1]["loss/critic"]) > 0 and int(rows_whole[-1]["updates"]) > 0
     for a, b in zip(rows_whole, rows_split):
         assert {k: a[k] for k in LOSS_COLUMNS} == {k: b[k] for k in LOSS_COLUMNS}
+
     def evals(run):
-        return [{k: r[k] for k in ("step", "return_mean", "success_rate")} for r in read_csv(tmp_path / run / "eval.csv")]
+        return [
+            {k: r[k] for k in ("step", "return_mean", "success_rate")} for r in read_csv(tmp_path / run / "eval.csv")
+        ]
 
     assert evals("whole") == evals("split")
     for name, tensor in whole.agent.actor.state_dict().items():
@@ -141,8 +164,14 @@ def _wait_for(predicate, timeout: float, process: subprocess.Popen) -> None:
 
 
 def _start(args: list[str], cwd: Path) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "etsac.train", *args], cwd=cwd, env=train_env(),
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+    return subprocess.Popen(
+        [sys.executable, "-m", "etsac.train", *args],
+        cwd=cwd,
+        env=train_env(),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
 
 
 def _checkpoint_step(path: Path) -> int:
@@ -178,8 +207,9 @@ def test_sigkill_then_resume_continues_from_the_last_checkpoint(tmp_path):
 
 def test_sigint_writes_a_checkpoint_and_exits_130(tmp_path):
     run_dir = tmp_path / "run"
-    process = _start(TINY + ["total_steps=100000", "checkpoint_every=1000000", "log_every=50",
-                             f"hydra.run.dir={run_dir}"], tmp_path)  # fmt: skip
+    process = _start(
+        TINY + ["total_steps=100000", "checkpoint_every=1000000", "log_every=50", f"hydra.run.dir={run_dir}"], tmp_path
+    )
     _wait_for(lambda: (run_dir / "train.csv").is_file() and len(read_csv(run_dir / "train.csv")) >= 2, 120, process)
     assert not (run_dir / "checkpoints" / "latest.pt").exists()  # no periodic checkpoint so far
     process.send_signal(signal.SIGINT)
@@ -189,8 +219,10 @@ def test_sigint_writes_a_checkpoint_and_exits_130(tmp_path):
     assert "Traceback" not in err
     step = _checkpoint_step(run_dir / "checkpoints" / "latest.pt")
     assert step >= 100
-    assert (f"stopped by SIGINT at C = {step}: checkpoint {run_dir / 'checkpoints' / 'latest.pt'} written without "
-            f"the replay buffer (save_buffer=false); continue with: python -m etsac.train resume={run_dir}") in out + err
+    assert (
+        f"stopped by SIGINT at C = {step}: checkpoint {run_dir / 'checkpoints' / 'latest.pt'} written without "
+        f"the replay buffer (save_buffer=false); continue with: python -m etsac.train resume={run_dir}"
+    ) in out + err
     hparams = EventAccumulator(str(run_dir / "tb")).Reload()
     assert "hparams/return_mean" in hparams.Tags()["scalars"]  # written at the stop as well
 
@@ -200,8 +232,10 @@ def test_resume_refuses_changes_that_alter_learning(tmp_path):
     composed = tiny_config("total_steps=5000", "checkpoint_every=500")
     with pytest.raises(ResumeError) as info:
         resumed_config(saved, composed, [f"resume={tmp_path}", "scenario=static3d"], tmp_path)
-    assert str(info.value) == (f"{tmp_path} was trained on scenario 'dynamic2d' and cannot be resumed with "
-                               "scenario=static3d; drop the scenario override or start a new run.")  # fmt: skip
+    assert str(info.value) == (
+        f"{tmp_path} was trained on scenario 'dynamic2d' and cannot be resumed with "
+        "scenario=static3d; drop the scenario override or start a new run."
+    )
     with pytest.raises(ResumeError, match="agent.gamma cannot be changed when resuming"):
         resumed_config(saved, tiny_config("agent.gamma=0.5"), ["agent.gamma=0.5"], tmp_path)
     with pytest.raises(ResumeError, match="preset cannot be changed when resuming"):
@@ -210,8 +244,9 @@ def test_resume_refuses_changes_that_alter_learning(tmp_path):
     again = resumed_config(saved, tiny_config("scenario=dynamic2d", "agent.gamma=0.99"), ["agent.gamma=0.99"], tmp_path)
     assert again.agent.gamma == 0.99
     # the scenario comes from the checkpoint, not from conf/config.yaml's default
-    kept = resumed_config(saved, composed, [f"resume={tmp_path}", "total_steps=5000", "scenario=dynamic2d",
-                                            "hydra.run.dir=x"], tmp_path)  # fmt: skip
+    kept = resumed_config(
+        saved, composed, [f"resume={tmp_path}", "total_steps=5000", "scenario=dynamic2d", "hydra.run.dir=x"], tmp_path
+    )
     assert kept.scenario.name == "dynamic2d" and kept.total_steps == 5000
     assert kept.checkpoint_every == saved["checkpoint_every"]  # not given on the command line: unchanged
 

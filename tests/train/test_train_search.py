@@ -20,9 +20,24 @@ def test_objective_is_the_final_selection_success_else_the_last_evaluation():
 def test_optuna_search_over_the_fast_space_maximises_what_main_returns(tmp_path):
     pytest.importorskip("hydra_plugins.hydra_optuna_sweeper")
     sweep = tmp_path / "sweep"
-    done = run_train(["-m", "preset=fast", "+search=fast", "hydra.sweeper.n_trials=2", "hydra.sweeper.n_jobs=1",
-                      *TINY, "max_minutes=0", "num_envs=4", "agent.learning_starts=256", "total_steps=400",
-                      "select_episodes=8", f"hydra.sweep.dir={sweep}"], tmp_path, timeout=300)  # fmt: skip
+    done = run_train(
+        [
+            "-m",
+            "preset=fast",
+            "+search=fast",
+            "hydra.sweeper.n_trials=2",
+            "hydra.sweeper.n_jobs=1",
+            *TINY,
+            "max_minutes=0",
+            "num_envs=4",
+            "agent.learning_starts=256",
+            "total_steps=400",
+            "select_episodes=8",
+            f"hydra.sweep.dir={sweep}",
+        ],
+        tmp_path,
+        timeout=300,
+    )
     assert done.returncode == 0, done.stderr[-2000:]
     finals = []
     for trial in ("0", "1"):
@@ -34,5 +49,10 @@ def test_optuna_search_over_the_fast_space_maximises_what_main_returns(tmp_path)
         assert any(o.startswith("agent.tau=") for o in overrides)  # the search space was sampled
     results = yaml.safe_load((sweep / "optimization_results.yaml").read_text())
     assert results["best_value"] == pytest.approx(max(finals))
-    assert set(results["best_params"]) == {"agent.actor_lr", "agent.critic_lr", "agent.tau",
-                                           "agent.updates_per_step", "agent.init_alpha"}  # fmt: skip
+    assert set(results["best_params"]) == {
+        "agent.actor_lr",
+        "agent.critic_lr",
+        "agent.tau",
+        "agent.updates_per_step",
+        "agent.init_alpha",
+    }
