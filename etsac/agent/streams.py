@@ -5,7 +5,7 @@ minibatch indices, the noise of the two reparameterised actions of an update) fr
 generator, seeded with the run's seed. A study of S learners in one process gives learner k a
 generator of its own, in the state the global one has in a single run of seed k at the same point,
 and makes each of learner k's draws from it in the single run's order; so learner k draws exactly
-the numbers that single run draws (``tests/train/test_study.py``).
+the numbers that single run draws (``tests/training/test_study.py``).
 """
 
 from __future__ import annotations

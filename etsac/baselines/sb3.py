@@ -2,7 +2,7 @@
 
 Used to evaluate SB3 models trained on the same task through ``etsac.integrations.gymnasium`` with the same
 episodes and metrics as etsac's own policies (``python -m etsac.evaluate policy=sb3 model=<zip>
-scenario=<name>``; ``experiments/compare_sb3.py``). Nothing else in etsac imports this module.
+scenario=<name>``; ``experiments/reproduce/sb3_control.py``). Nothing else in etsac imports this module.
 """
 
 from __future__ import annotations

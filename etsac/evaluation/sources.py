@@ -196,7 +196,7 @@ def disturbance_set(name: str, dim: int) -> DisturbanceConfig:
 
 
 def _sb3_source(model: str | None, scenario: ScenarioConfig, device: str) -> PolicySource:
-    """A Stable-Baselines3 SAC model saved by ``experiments/compare_sb3.py`` (or any SB3 SAC
+    """A Stable-Baselines3 SAC model saved by ``experiments/reproduce/sb3_control.py`` (or any SB3 SAC
     trained through ``etsac.integrations.gymnasium`` on this scenario)."""
     if model is None:
         raise UsageError("policy=sb3 needs model=<file.zip> (a Stable-Baselines3 SAC model).")

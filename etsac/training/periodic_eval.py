@@ -20,7 +20,7 @@ from etsac.sim import make_env
 from etsac.sim.config import ScenarioConfig
 
 # The columns of a run's eval.csv, one row per evaluation (docs/logging.md); read by etsac.plot and
-# etsac.evaluate sweep=, written by the training app and by experiments/compare_sb3.py.
+# etsac.evaluate sweep=, written by the training app and by experiments/reproduce/sb3_control.py.
 EVAL_COLUMNS = (
     "step",
     "env_steps",

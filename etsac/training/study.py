@@ -6,7 +6,7 @@ temperature and random generator, learning from its own |D| == B with U updates 
 study shares is the work: the S learners' vehicles are one batch of the simulator, their networks
 are stacked along a leading learner dimension (``etsac.agent.StackedSAC``), so one call acts, and
 one update updates, all S; their evaluations run as one batch. Learner k draws exactly what the
-single run of seed s_k draws, in the same order (``tests/train/test_study.py``).
+single run of seed s_k draws, in the same order (``tests/training/test_study.py``).
 
 The loop is ``Workspace``'s (Algorithm 1, lines 7-37); this class supplies its steps for S
 learners. Each learner's bookkeeping is a ``LearnerRecord``, a ``Workspace`` whose environment,

@@ -1,6 +1,6 @@
 """Wall-clock time until a preset reaches a held-out success rate, for each scenario.
 
-For every scenario, runs ``experiments/learning_speed.py`` (training with periodic evaluations on
+For every scenario, runs ``experiments/bench/learning_speed.py`` (training with periodic evaluations on
 the same 200 held-out random layouts) for that scenario's time budget and reports the first
 wall-clock time at which the success rate reached the threshold, with the best and last rates.
 The default budgets are the speed issue's goals for ``preset=fast`` at 95%: 10 minutes for
@@ -26,7 +26,7 @@ from pathlib import Path
 
 BUDGET_MINUTES = {"static2d": 10.0, "dynamic2d": 15.0, "static3d": 30.0, "dynamic3d": 30.0}
 EVAL_EVERY = {"static2d": 10_000, "dynamic2d": 10_000, "static3d": 20_000, "dynamic3d": 20_000}
-LEARNING_SPEED = Path(__file__).resolve().parents[1] / "learning_speed.py"
+LEARNING_SPEED = Path(__file__).resolve().parent / "learning_speed.py"
 
 
 def newest_report(directory: Path, scenario: str, preset: str) -> dict:

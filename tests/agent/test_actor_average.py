@@ -92,7 +92,7 @@ def test_load_policy_gives_the_averaged_actor(tmp_path):
     for _ in range(3):
         agent.update(batch)
 
-    from tests.eval.eval_helpers import plain as plain_config
+    from tests.run_files import plain as plain_config
 
     path = tmp_path / "averaged.pt"
     torch.save(

@@ -208,7 +208,7 @@ def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
 
 
 def test_learning_speed_reports_a_training_run_that_failed(tmp_path):
-    script = BENCH.parent / "learning_speed.py"
+    script = BENCH / "learning_speed.py"
     result = subprocess.run(
         [
             sys.executable,

@@ -1,4 +1,4 @@
-"""experiments/diagnose_task.py: a tiny run of two rows whose outcome shares add up, whose CSV has
+"""experiments/diagnose/task.py: a tiny run of two rows whose outcome shares add up, whose CSV has
 every column, and whose random-policy success count in B follows from its own columns."""
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose_task.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose" / "task.py"
 
 
 def test_two_rows_add_up(tmp_path):

@@ -1,4 +1,4 @@
-"""The checks by which experiments/reproduce_paper.py (--skip-trained) and experiments/compare_sb3.py
+"""The checks by which experiments/reproduce/paper.py (--skip-trained) and experiments/reproduce/sb3_control.py
 (without --retrain-sb3) decide that a run is finished and need not be trained again."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments"
 
 
 def _module(name: str):
-    spec = importlib.util.spec_from_file_location(name, EXPERIMENTS / f"{name}.py")
+    spec = importlib.util.spec_from_file_location(name.replace("/", "_"), EXPERIMENTS / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -27,14 +27,14 @@ def _run_dir(tmp_path: Path, total_steps: int, last_step: int, last_env_steps: i
 
 
 def test_a_run_is_finished_when_its_last_evaluation_is_at_total_steps_in_vehicle_steps(tmp_path):
-    finished = _module("reproduce_paper").finished
+    finished = _module("reproduce/paper").finished
     assert finished(_run_dir(tmp_path / "done", total_steps=400, last_step=400, last_env_steps=100))
     assert not finished(_run_dir(tmp_path / "stopped", total_steps=400, last_step=200, last_env_steps=50))
     assert not finished(tmp_path)  # no eval.csv, no config.yaml
 
 
 def test_an_sb3_run_counts_as_trained_only_with_its_record_and_model(tmp_path):
-    sb3_done = _module("compare_sb3")._sb3_done
+    sb3_done = _module("reproduce/sb3_control")._sb3_done
     assert not sb3_done(tmp_path)
     (tmp_path / "run.json").write_text("{}")
     assert not sb3_done(tmp_path)  # started, no model saved

@@ -1,4 +1,4 @@
-"""Smoke run of experiments/robustness.py: it evaluates each policy over each axis on the paper's
+"""Smoke run of experiments/reproduce/robustness.py: it evaluates each policy over each axis on the paper's
 simulator plus one magnitude, prints the success table, writes the CSVs and the panels."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""experiments/diagnose_collisions.py: a smoke run on an untrained policy, whose outcomes add up and
+"""experiments/diagnose/collisions.py: a smoke run on an untrained policy, whose outcomes add up and
 whose per-collision lines match the collision counts."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose_collisions.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose" / "collisions.py"
 
 
 def test_every_collision_gets_a_line_and_the_outcomes_add_up(run_dir):

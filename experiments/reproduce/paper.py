@@ -14,8 +14,8 @@ steps; one independent learner per seed, in one process, each the single run of 
 * ``results.md``: the paper's average returns (random policy before learning, trained policy)
   beside ours, and success, collision, out-of-area and timeout rates for every policy.
 
-    python experiments/reproduce_paper.py --scenarios static2d dynamic2d --seeds 0 1 2 --parallel 2 --out runs/paper
-    python experiments/reproduce_paper.py --scenarios static2d --seeds 0 -- total_steps=60000
+    python experiments/reproduce/paper.py --scenarios static2d dynamic2d --seeds 0 1 2 --parallel 2 --out runs/paper
+    python experiments/reproduce/paper.py --scenarios static2d --seeds 0 -- total_steps=60000
 
 Arguments after ``--`` are passed to every ``etsac.train`` run (e.g. a shorter ``total_steps``).
 The paper preset is slow by design (one vehicle, one update per step): expect hours per run on a

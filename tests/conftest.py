@@ -1,11 +1,12 @@
-"""The run_dir fixture shared by tests/eval."""
+"""Fixtures shared by every test folder: run_dir, a run directory with checkpoints and an eval.csv."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-from eval_helpers import write_checkpoint, write_eval_csv
+
+from tests.run_files import write_checkpoint, write_eval_csv
 
 
 @pytest.fixture(scope="session")

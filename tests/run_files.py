@@ -1,4 +1,4 @@
-"""Helpers for tests/eval: a real (untrained, small) SAC checkpoint in the ``etsac-checkpoint-v1``
+"""Helpers for the tests: a real (untrained, small) SAC checkpoint in the ``etsac-checkpoint-v1``
 format and eval.csv files in the contract's columns, so that no test needs a training run.
 (A module with a unique name: every test folder may have its own conftest.py.)"""
 

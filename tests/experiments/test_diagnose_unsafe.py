@@ -1,4 +1,4 @@
-"""experiments/diagnose_unsafe.py: the safe-path test on hand-built layouts, and a smoke run on an
+"""experiments/diagnose/unsafe.py: the safe-path test on hand-built layouts, and a smoke run on an
 untrained policy whose outcomes add up."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 import torch
 
-SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose_unsafe.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose" / "unsafe.py"
 pytest.importorskip("scipy")
 
 

@@ -11,11 +11,11 @@ import textwrap
 import numpy as np
 import pytest
 import torch
-from eval_helpers import write_checkpoint
 
 import etsac
 from etsac.policy import PolicyError, export_torchscript, load_policy, resolve_checkpoint
 from etsac.training.checkpoint import CheckpointError
+from tests.run_files import write_checkpoint
 
 
 def test_load_policy_gives_the_deterministic_actor(run_dir, tmp_path):

@@ -37,8 +37,8 @@ Three properties of the layouts bound what any policy can do (2D only):
 ``sensing.rho_s``, as ``python -m etsac.evaluate safe_distance=`` does.
 
     pip install -e '.[stats]'     # scipy, for the safe-path test
-    python experiments/diagnose_unsafe.py runs/paper2d/3 --which latest --episodes 1000
-    python experiments/diagnose_unsafe.py apf:static2d --episodes 1000 --detour   # APF with its default gains
+    python experiments/diagnose/unsafe.py runs/paper2d/3 --which latest --episodes 1000
+    python experiments/diagnose/unsafe.py apf:static2d --episodes 1000 --detour   # APF with its default gains
 
 Prints the outcomes, then the summary of the unsafe successes.
 """

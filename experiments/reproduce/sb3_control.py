@@ -4,7 +4,7 @@ For every scenario and seed:
 
 1. an etsac run: ``python -m etsac.train scenario=<s> seed=<k> preset=<p>`` (or an existing run
    directory given with ``--etsac-runs``, compared at the env steps of its last evaluation, so a
-   run stopped by ``experiments/learning_speed.py``'s time budget works too; a finished run is
+   run stopped by ``experiments/bench/learning_speed.py``'s time budget works too; a finished run is
    not trained again);
 2. Stable-Baselines3 SAC with the hyperparameters read from that run's ``config.yaml`` (the same
    scenario with its overrides, Table 2 networks, batch, buffer capacity B, learning rates, gamma,
@@ -18,9 +18,10 @@ For every scenario and seed:
    and a figure of both learning curves.
 
     pip install -e ".[bench]"
-    python experiments/compare_sb3.py --scenarios static2d dynamic2d --seeds 0 --parallel 2 --out runs/sb3
-    python experiments/compare_sb3.py --scenarios static2d --etsac-runs runs/paper/static2d/seed0 --out runs/sb3
-    python experiments/compare_sb3.py --scenarios static2d --seeds 0 --preset fast -- total_steps=200000
+    python experiments/reproduce/sb3_control.py --scenarios static2d dynamic2d --seeds 0 --parallel 2 --out runs/sb3
+    python experiments/reproduce/sb3_control.py --scenarios static2d --etsac-runs runs/paper/static2d/seed0 \
+        --out runs/sb3
+    python experiments/reproduce/sb3_control.py --scenarios static2d --seeds 0 --preset fast -- total_steps=200000
 
 Arguments after ``--`` are passed to the etsac runs trained here, with ``agent.actor_average=0``
 added unless given (SB3 SAC has no averaged actor; a run that has one is refused); SB3 follows the
@@ -63,7 +64,7 @@ def _eval_rows(path: Path) -> list[dict[str, float]]:
 def _evaluated_steps(run_dir: Path) -> int:
     """The transitions C (``step``) of an etsac run's last evaluation (0 if none): SB3 runs as far.
 
-    A run stopped early (Ctrl-C, or ``experiments/learning_speed.py``'s time budget) is compared
+    A run stopped early (Ctrl-C, or ``experiments/bench/learning_speed.py``'s time budget) is compared
     at the steps it reached; its last checkpoint is from then too.
     """
     config, evals = run_dir / "config.yaml", run_dir / "eval.csv"

@@ -8,7 +8,6 @@ import sys
 
 import numpy as np
 import pytest
-from eval_helpers import write_eval_csv
 
 from etsac.baselines import APFPolicy
 from etsac.evaluation.rollout import evaluation_env, rollout
@@ -17,6 +16,7 @@ from etsac.plot import main
 from etsac.plotting.curves import aggregate, learning_start, read_eval_csv
 from etsac.plotting.trajectory import trajectory_figure
 from etsac.sim import scenario_config
+from tests.run_files import write_eval_csv
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
@@ -156,7 +156,7 @@ def test_trajectory_legend_below_the_axes_title_names_the_policy(run_dir):
 
 
 def test_trajectory_of_a_sweep_directory_points_to_one_of_its_runs(tmp_path, capsys):
-    from eval_helpers import write_checkpoint
+    from tests.run_files import write_checkpoint
 
     sweep = tmp_path / "multirun"
     write_checkpoint(sweep / "0" / "checkpoints" / "latest.pt", "static2d")

@@ -14,8 +14,8 @@ points) this script measures, on held-out evaluation layouts:
 
 Usage::
 
-    python experiments/diagnose_task.py --out docs/diagnosis-task.csv
-    python experiments/diagnose_task.py --rows paper-default uniform --episodes 500
+    python experiments/diagnose/task.py --out docs/diagnosis-task.csv
+    python experiments/diagnose/task.py --rows paper-default uniform --episodes 500
 
 Rows are the ``ROWS`` table below; ``--rows`` picks some by name. Output: a Markdown table on
 stdout and a CSV (``--out``). The trained columns of docs/results.md's diagnosis come from

@@ -9,8 +9,8 @@ receives SIGINT, saves a checkpoint and exits) or when it reaches ``total_steps`
 then reads each run's ``eval.csv`` and prints, per seed, the first wall-clock time at which the
 success rate reached each threshold and the best and last success rates.
 
-    python experiments/learning_speed.py --scenario static2d --preset fast --seeds 0 1 --minutes 20
-    python experiments/learning_speed.py --scenario dynamic3d --minutes 30 -- agent.init_alpha=0.05
+    python experiments/bench/learning_speed.py --scenario static2d --preset fast --seeds 0 1 --minutes 20
+    python experiments/bench/learning_speed.py --scenario dynamic3d --minutes 30 -- agent.init_alpha=0.05
 
 Extra arguments after ``--`` are passed to ``etsac.train`` as overrides. ``--final-episodes N``
 also evaluates each run's latest and best checkpoints on N fresh random layouts at the end

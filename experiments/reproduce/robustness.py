@@ -6,7 +6,7 @@ the ocean current's speed (direction drawn per episode), the sonar's range noise
 delay, and the effectiveness of one input (drawn per episode). A run trained with
 ``disturbance=randomised`` is thus evaluated on exactly the conditions of a run trained without.
 
-    python experiments/robustness.py --scenario static2d \\
+    python experiments/reproduce/robustness.py --scenario static2d \\
         --policy plain=runs/robust/static2d-none --policy randomised=runs/robust/static2d-randomised \\
         --apf --out runs/robust/eval-static2d --figure docs/figures/robustness-static2d.png
 

@@ -168,7 +168,7 @@ def test_one_episode_is_not_episodes(tmp_path, capsys):
 
 
 def test_a_sweep_directory_as_run_points_to_sweep(tmp_path, capsys):
-    from eval_helpers import write_checkpoint
+    from tests.run_files import write_checkpoint
 
     sweep = tmp_path / "multirun"
     for job in ("0", "1"):
@@ -184,7 +184,7 @@ def test_a_sweep_directory_as_run_points_to_sweep(tmp_path, capsys):
 
 
 def test_evaluations_never_overwrite_each_other(tmp_path, capsys):
-    from eval_helpers import write_checkpoint
+    from tests.run_files import write_checkpoint
 
     run = tmp_path / "run"
     write_checkpoint(run / "checkpoints" / "latest.pt", "static2d")

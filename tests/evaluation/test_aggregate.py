@@ -11,11 +11,11 @@ import math
 import pytest
 import torch
 import yaml
-from eval_helpers import write_checkpoint, write_eval_csv
 
 from etsac.evaluate import main
 from etsac.evaluation import aggregate
 from etsac.io.arguments import run_cli
+from tests.run_files import write_checkpoint, write_eval_csv
 
 
 def fake_run(path, scenario, seed, overrides):

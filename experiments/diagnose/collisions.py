@@ -12,7 +12,7 @@ surface distance at the step before) over the steps before it:
 * ``rank``: its rank by surface distance at 10, 5 and 1 steps before the collision (1 = nearest);
 * ``closing``: how fast its surface distance shrank over the last 5 steps, m/s.
 
-    python experiments/diagnose_collisions.py runs/dynamic2d --which latest --episodes 1000
+    python experiments/diagnose/collisions.py runs/dynamic2d --which latest --episodes 1000
 
 Prints the outcomes, one line per collision and a summary. Works in 2D and 3D.
 """

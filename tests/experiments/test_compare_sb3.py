@@ -1,4 +1,4 @@
-"""experiments/compare_sb3.py: the etsac config -> Stable-Baselines3 SAC arguments, and the steps it
+"""experiments/reproduce/sb3_control.py: the etsac config -> Stable-Baselines3 SAC arguments, and the steps it
 compares at (no Stable-Baselines3 needed)."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from pathlib import Path
 
 import yaml
 
-SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "compare_sb3.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "reproduce" / "sb3_control.py"
 
 
 def _module():
