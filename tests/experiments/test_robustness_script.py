@@ -8,7 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "robustness.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "reproduce" / "robustness.py"
 
 
 def test_apf_over_two_axes_writes_tables_and_the_figure(tmp_path):
