@@ -9,6 +9,7 @@ defaults:
   - disturbance: none   # beyond the paper: current, forces, actuator faults (conf/disturbance/)
   - agent: sac
   - preset: paper
+  - override hydra/help: etsac   # the text of --help: conf/hydra/help/etsac.yaml
 
 seed: 0
 device: cpu
