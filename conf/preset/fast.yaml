@@ -9,8 +9,8 @@
 # Success is measured the same way under both presets.
 preset: fast
 num_envs: 16
-# Its own run length: a wall-clock budget (15 min in 2D, 30 in 3D, the budgets its measured figures
-# in docs/results.md were taken within), C_max only as an upper bound, and an evaluation every
+# Its own run length: a wall-clock budget (15 min in 2D, 30 in 3D; what it reaches in them:
+# docs/results.md, "`preset=fast`"), C_max only as an upper bound, and an evaluation every
 # 10,000 transitions (one every ~10 s, instead of the paper's every 1,000).
 max_minutes: ${by_dim:${scenario.dim},15,30}
 total_steps: ${by_dim:${scenario.dim},1000000,3000000}

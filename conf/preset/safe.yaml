@@ -1,10 +1,8 @@
 # @package _global_
 # The paper's procedure (preset=paper: Algorithm 1 and Table 2, one vehicle, |D| == B, one update
-# per step, every terminal state done) with the set of departures that met both 2D goals (90%
-# success, 90% of the successes safe): five on every scenario (static2d, three seeds: 90.4% success,
-# 92.9% safe), two more where obstacles move (dynamic2d, six seeds: 93.7% success, 90.8% safe; with
-# the five alone 88.7% safe, and the two more cost static2d its success goal, 88.5%).
-# docs/configuration.md, "Presets"; docs/results.md, "`preset=safe`: the recipe as one setting".
+# per step, every terminal state done) with the set of departures measured to meet both 2D goals
+# (90% success, 90% of the successes safe): five on every scenario, two more where obstacles move.
+# What it reaches: docs/results.md, "`preset=safe`"; each setting: docs/configuration.md, "Presets".
 # NOT THE PAPER'S. Changes of the method and one of the layouts:
 #   - the second obstacle in the state and a memory of the static obstacles seen in the episode
 #     (3 / 5 more state entries, Eq. (24) extended);

@@ -1,7 +1,7 @@
 # @package _global_
-# etsac's harder benchmark (the default task before 2026-12-16): every obstacle is drawn near the
-# start-target segment, so the straight line to the target is always blocked; a 0.2 s control
-# period and 200 (2D) / 250 (3D) steps. The `fast` preset's published results are on this task.
+# etsac's harder benchmark: every obstacle is drawn near the start-target segment, so the straight
+# line to the target is always blocked; a 0.2 s control period and 200 (2D) / 250 (3D) steps.
+# What each preset reaches on it: docs/results.md, "The corridor benchmark".
 task: corridor
 scenario:
   layout:
