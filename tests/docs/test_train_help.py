@@ -82,3 +82,22 @@ def test_help_lists_every_config_group_and_its_choices(help_text):
 )
 def test_help_shows_the_examples(help_text, example):
     assert example in help_text
+
+
+def test_the_installed_command_prints_the_same(help_text):
+    """Where this checkout is the one installed (CI), the plain command prints exactly this text."""
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+    where = subprocess.run(
+        [sys.executable, "-c", "import etsac.conf; print(etsac.conf.__file__)"],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        env=env,
+    )
+    if Path(where.stdout.strip()).resolve().parent != (REPO / "conf").resolve():
+        pytest.skip("etsac.conf is another checkout's conf/ (an editable install elsewhere)")
+    done = subprocess.run(
+        [sys.executable, "-m", "etsac.train", "--help"], capture_output=True, text=True, timeout=120, cwd=REPO, env=env
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert done.stdout == help_text
