@@ -41,7 +41,7 @@ from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.io import atomic_write_text
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.sim import load_layouts, scenario_config
-from etsac.sim.layouts import check_layout
+from etsac.sim.layouts.layout import check_layout
 
 OPTIONS = POLICY_OPTIONS + [
     Option(
@@ -53,7 +53,9 @@ OPTIONS = POLICY_OPTIONS + [
     Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
     Option("unfinished", bool, False, "with sweep=: include runs still training or stopped early (default: skip them)"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
-    Option("layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts), or suite:<scenario> (shipped)"),
+    Option(
+        "layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts.layout), or suite:<scenario> (shipped)"
+    ),
     Option("episodes_per_layout", int, 1, "episodes run on each layout of the suite"),
     Option("seed", int, 0, f"evaluation seed: episode j uses simulator seed {EVAL_SEED_OFFSET} + seed + j"),
     Option("batch", int, 1000, "vehicles stepped together (memory vs speed)"),

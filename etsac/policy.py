@@ -160,7 +160,7 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
     ``metadata.json`` (scenario name, dim, state and action sizes, state names) as an extra file:
     ``torch.jit.load(path, _extra_files={"metadata.json": ""})``.
     """
-    from etsac.sim.state_names import scenario_state_names
+    from etsac.sim.sensing.state_names import scenario_state_names
 
     policy = policy_or_path if isinstance(policy_or_path, Policy) else load_policy(policy_or_path, device=device)
     module = copy.deepcopy(policy.module).cpu().eval().requires_grad_(False)  # a CPU file, whatever the device

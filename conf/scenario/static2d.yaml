@@ -1,4 +1,4 @@
-# 2D, unknown static obstacles (paper Sec. 4.1, Figs. 6-7). Fields: etsac/sim/config.py.
+# 2D, unknown static obstacles (paper Sec. 4.1, Figs. 6-7). Fields: etsac/sim/config/scenario.py.
 name: static2d
 dim: 2
 max_steps: 100

@@ -38,8 +38,8 @@ from dataclasses import dataclass
 
 import torch
 
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.state_names import state_names
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.sensing.state_names import state_names
 
 
 @dataclass

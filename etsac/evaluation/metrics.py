@@ -13,7 +13,7 @@ from statistics import NormalDist
 import torch
 
 from etsac.evaluation.episodes import Episodes
-from etsac.sim.terminal import Outcome
+from etsac.sim.task.terminal import Outcome
 
 RATE_OUTCOMES = {
     "success": (Outcome.success,),

@@ -16,7 +16,7 @@ from pathlib import Path
 import torch
 
 from etsac.io import atomic_write_text
-from etsac.sim.terminal import Outcome
+from etsac.sim.task.terminal import Outcome
 
 EPISODE_COLUMNS = (
     "return",

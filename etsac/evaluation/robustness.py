@@ -34,8 +34,8 @@ import torch
 from etsac.evaluation.metrics import mean_interval, summarize
 from etsac.evaluation.report import csv_text, plain_json
 from etsac.io.arguments import UsageError, yaml_scalar
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.terminal import Outcome
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.task.terminal import Outcome
 
 MAX_AXES = 2
 """A grid has one or two keys (two: the full cartesian grid)."""

@@ -18,8 +18,8 @@ import torch
 
 from etsac.evaluation.episodes import Episodes
 from etsac.sim import AUVEnv, Layout, make_env
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.obstacles import move_obstacles
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.task.obstacle_motion import move_obstacles
 
 EVAL_SEED_OFFSET = 1 << 32
 """Evaluation vehicle i uses simulator seed EVAL_SEED_OFFSET + seed + i (distinct from training)."""

@@ -16,8 +16,8 @@ from etsac.baselines import APFGains, APFPolicy, RandomPolicy
 from etsac.io.arguments import Option, UsageError
 from etsac.policy import Policy, load_policy
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.disturbance_config import DisturbanceConfig
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.disturbances.config import DisturbanceConfig
 
 POLICIES = ("sac", "random", "apf", "sb3")
 
@@ -217,7 +217,7 @@ def layout_file(value: str) -> Path:
     """The layout file named on the command line: a path, or ``suite:<scenario>`` for the suite
     shipped with etsac (``etsac.sim.layouts_suite``)."""
     if value.startswith("suite:"):
-        from etsac.sim.layouts_suite import SUITES, suite_path
+        from etsac.sim.layouts.suite import SUITES, suite_path
 
         name = value[len("suite:") :]
         if name not in SUITES:

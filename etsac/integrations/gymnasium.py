@@ -39,14 +39,14 @@ except ImportError as err:  # pragma: no cover - exercised only without gymnasiu
     raise ImportError("etsac.integrations.gymnasium needs gymnasium >= 1.0: pip install 'etsac[gym]'.") from err
 
 from etsac.sim import AUVEnv, make_env, scenario_config
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.state import state_bounds
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.sensing.state_vector import state_bounds
 
 INFO_KEYS = ("E_d", "E_r", "clearance", "outcome", "episode_return", "episode_length")
 
 
 def _spaces(cfg: ScenarioConfig):
-    # The state's bounds (etsac.sim.state.state_bounds: final states included); every action entry
+    # The state's bounds (etsac.sim.sensing.state_vector.state_bounds: final states included); every action entry
     # is a normalised force or torque in [-1, 1].
     low, high = state_bounds(cfg)
     observation = spaces.Box(np.array(low, dtype=np.float32), np.array(high, dtype=np.float32), dtype=np.float32)

@@ -16,7 +16,7 @@ from matplotlib.patches import Circle, Rectangle
 from etsac.evaluation.episodes import Episodes
 from etsac.io import atomic_write
 from etsac.plotting.trajectory import episode_arrays, marker_steps
-from etsac.sim.config import ScenarioConfig
+from etsac.sim.config.scenario import ScenarioConfig
 
 
 def save_episode_gif(

@@ -20,8 +20,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, FancyArrowPatch, Patch, Rectangle
 
 from etsac.evaluation.episodes import Episodes
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.terminal import Outcome
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.task.terminal import Outcome
 
 VIEWS_3D = ((28.0, -60.0), (12.0, 35.0))  # (elevation, azimuth) of the two 3D subplots, degrees
 ARROW_SECONDS = 8.0  # an obstacle's velocity arrow is this many seconds of its motion long

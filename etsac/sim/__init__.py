@@ -8,14 +8,14 @@ from __future__ import annotations
 
 import torch
 
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.dynamics import derivatives
-from etsac.sim.env import AUVEnv
-from etsac.sim.layouts import Layout, LayoutError, Obstacle, load_layouts, save_layouts
-from etsac.sim.params import TABLE2, VehicleParams
-from etsac.sim.scenarios import SCENARIOS, scenario_config
-from etsac.sim.state_names import state_names
-from etsac.sim.terminal import Outcome
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.config.scenarios import SCENARIOS, scenario_config
+from etsac.sim.environment import AUVEnv
+from etsac.sim.layouts.layout import Layout, LayoutError, Obstacle, load_layouts, save_layouts
+from etsac.sim.physics.dynamics import derivatives
+from etsac.sim.physics.params import TABLE2, VehicleParams
+from etsac.sim.sensing.state_names import state_names
+from etsac.sim.task.terminal import Outcome
 
 
 def make_env(

@@ -1,7 +1,7 @@
 """The root configuration of a training run: the typed schema, its resolvers and its validation.
 
 ``TrainConfig`` is the schema Hydra composes ``conf/config.yaml`` against: ``scenario`` is a
-``ScenarioConfig`` (etsac/sim/config.py), ``agent`` a ``SACConfig`` (etsac/agent/config.py), and the
+``ScenarioConfig`` (etsac/sim/config/scenario.py), ``agent`` a ``SACConfig`` (etsac/agent/config.py), and the
 remaining fields describe the run (seed, steps, evaluation, logging, checkpoints). Importing this
 module registers the schema in Hydra's ConfigStore and the OmegaConf resolvers the YAML files use:
 
@@ -30,7 +30,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from etsac.agent.config import SACConfig
 from etsac.finite import non_finite
-from etsac.sim.config import ScenarioConfig
+from etsac.sim.config.scenario import ScenarioConfig
 
 
 class ConfigError(ValueError):

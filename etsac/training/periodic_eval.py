@@ -17,7 +17,7 @@ from etsac.evaluation.episodes import Episodes
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, PolicyFn, rollout, run_episodes
 from etsac.sim import make_env
-from etsac.sim.config import ScenarioConfig
+from etsac.sim.config.scenario import ScenarioConfig
 
 # The columns of a run's eval.csv, one row per evaluation (docs/logging.md); read by etsac.plot and
 # etsac.evaluate sweep=, written by the training app and by experiments/reproduce/sb3_control.py.

@@ -18,10 +18,10 @@ import collections
 import torch
 from torch.utils._python_dispatch import TorchDispatchMode
 
-import etsac.sim.env as env_module
+import etsac.sim.environment as env_module
 from etsac.sim import SCENARIOS, make_env
 
-# The parts of a step (functions of etsac.sim.env and methods of AUVEnv) the calls are charged to.
+# The parts of a step (functions of etsac.sim.environment and methods of AUVEnv) the calls are charged to.
 FUNCTIONS = ("integrate", "observe", "move_obstacles", "turn", "sensed_view")
 METHODS = ("_check_action", "_step_normals", "_actuate", "_water", "_sensor_error", "_start_random_episodes")
 

@@ -27,7 +27,7 @@ import torch
 
 from etsac.policy import load_policy
 from etsac.sim import make_env
-from etsac.sim.terminal import Outcome
+from etsac.sim.task.terminal import Outcome
 
 COLLISIONS = {int(Outcome.collision_static): False, int(Outcome.collision_moving): True}  # code -> moving?
 

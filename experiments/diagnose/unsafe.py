@@ -55,7 +55,7 @@ from etsac.evaluation.metrics import unsafe_steps
 from etsac.evaluation.rollout import run_episodes
 from etsac.policy import load_policy
 from etsac.sim import scenario_config
-from etsac.sim.terminal import Outcome
+from etsac.sim.task.terminal import Outcome
 
 
 def sightings_before(detected: list[bool], nearest: list[int], first: int) -> tuple[int, int]:

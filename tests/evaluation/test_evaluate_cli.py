@@ -233,7 +233,7 @@ def test_apf_solves_the_blocked_layout_through_the_cli(tmp_path, capsys):
 
 def test_shipped_suite_by_name(tmp_path, capsys):
     from etsac.sim import load_layouts
-    from etsac.sim.layouts_suite import suite_path
+    from etsac.sim.layouts.suite import suite_path
 
     out = tmp_path / "shipped"
     code, _, _ = evaluate(["policy=apf", "scenario=dynamic2d", "layouts=suite:dynamic2d", f"out={out}", *FAST], capsys)

@@ -12,7 +12,7 @@ import pytest
 import torch
 
 from etsac.sim import make_env, scenario_config, state_names
-from etsac.sim.geometry import nearest_wall
+from etsac.sim.sensing.geometry import nearest_wall
 
 from .conftest import RHO_MAX, env_with_layouts, hand_geometry, layout
 

@@ -17,7 +17,7 @@ import typing
 import pytest
 
 from etsac.sim import make_env, scenario_config
-from etsac.sim.config import ScenarioConfig
+from etsac.sim.config.scenario import ScenarioConfig
 
 BAD = (math.nan, math.inf, -math.inf)
 

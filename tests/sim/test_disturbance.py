@@ -13,10 +13,10 @@ import pytest
 import torch
 
 from etsac.sim import SCENARIOS, TABLE2, derivatives, make_env, scenario_config
-from etsac.sim.config import IntegrationConfig
-from etsac.sim.current import field_current
-from etsac.sim.disturbance_config import CurrentField
-from etsac.sim.integrators import integrate, velocity_limits
+from etsac.sim.config.scenario import IntegrationConfig
+from etsac.sim.disturbances.config import CurrentField
+from etsac.sim.disturbances.current import field_current
+from etsac.sim.physics.integrators import integrate, velocity_limits
 
 from .test_batching import _rollout, _stack, assert_batch_equals_singles
 
@@ -349,7 +349,7 @@ def test_step_normals_of_some_pairs_are_those_columns_of_the_full_draw():
     """The step only draws the pairs of columns it needs (e.g. not the static slots' turning
     columns): each column's normal must be the one a draw of every pair gives, bit for bit."""
     from etsac.sim import rng
-    from etsac.sim.conditions import step_normals
+    from etsac.sim.disturbances.episode_draws import step_normals
 
     keys = rng.stream_keys(torch.arange(64))
     episode, step = torch.arange(64) % 5, torch.arange(64) % 7 + 1
@@ -362,7 +362,7 @@ def test_step_normals_of_some_pairs_are_those_columns_of_the_full_draw():
 
 
 def test_compiled_advance_stores_long_chains_only_where_obstacles_turn():
-    from etsac.sim.env import TURNING_COMPILE_OPTIONS, compile_options
+    from etsac.sim.environment import TURNING_COMPILE_OPTIONS, compile_options
 
     turning = {"obstacles": {"turn_rate_std": 0.1}}
     assert compile_options(scenario_config("dynamic3d", disturbance=turning)) == TURNING_COMPILE_OPTIONS
@@ -377,7 +377,7 @@ def test_turning_normals_are_drawn_for_the_moving_slots_only():
     assert slots and min(slots) > 0  # the moving obstacles follow the static ones
     normals = env._step_normals(env.step_count + 1, slots)
     assert normals["turn"].shape == (8, len(slots))
-    from etsac.sim.conditions import TURN_COLUMNS, step_normals
+    from etsac.sim.disturbances.episode_draws import TURN_COLUMNS, step_normals
 
     every = step_normals(
         env._disturbance_keys, env.episode, env.step_count + 1, tuple(range((TURN_COLUMNS + max(slots)) // 2 + 1))

@@ -247,7 +247,7 @@ def test_layout_error_is_a_value_error():
 
 
 def test_enum_fields_of_a_python_built_config_are_checked_and_converted():
-    from etsac.sim.config import IntegrationConfig, Integrator, ScenarioConfig
+    from etsac.sim.config.scenario import IntegrationConfig, Integrator, ScenarioConfig
 
     with pytest.raises(ValueError, match=r"method must be one of rk4, euler, got 'midpoint'"):
         ScenarioConfig(integration=IntegrationConfig(method="midpoint")).validate()

@@ -1,4 +1,4 @@
-"""Random layouts (etsac/sim/generator.py) are feasible: clear of the start and the target, far
+"""Random layouts (etsac/sim/layouts/random_layouts.py) are feasible: clear of the start and the target, far
 enough apart, inside the area, with moving obstacles exactly in the dynamic scenarios."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from etsac.sim import SCENARIOS, make_env, rng, scenario_config
-from etsac.sim.generator import sample_scenes
+from etsac.sim.layouts.random_layouts import sample_scenes
 
 TOL = 1e-4  # m; layouts are drawn in float32
 
@@ -112,7 +112,8 @@ def test_infeasible_constraints_raise_a_clear_error():
 @pytest.mark.parametrize("name", ["static2d", "dynamic3d"])
 def test_chunked_candidates_give_the_layouts_of_all_sixteen_at_once(name, monkeypatch):
     """_draw looks at each round's candidates in chunks; the first feasible one must not change."""
-    from etsac.sim import generator, rng, scenario_config
+    from etsac.sim import rng, scenario_config
+    from etsac.sim.layouts import random_layouts as generator
 
     cfg = scenario_config(name, layout={"min_start_target_distance": 38.0})  # many rejections
     keys = rng.stream_keys(torch.arange(300, dtype=torch.int64))

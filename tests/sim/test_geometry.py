@@ -13,7 +13,7 @@ import math
 import pytest
 import torch
 
-from etsac.sim.geometry import Attitude, nearest_obstacle, relative_geometry, to_body_frame
+from etsac.sim.sensing.geometry import Attitude, nearest_obstacle, relative_geometry, to_body_frame
 
 from .conftest import hand_geometry
 

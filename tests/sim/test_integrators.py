@@ -17,8 +17,8 @@ import pytest
 import torch
 
 from etsac.sim import TABLE2, make_env, scenario_config
-from etsac.sim.config import IntegrationConfig, Integrator, ScenarioConfig
-from etsac.sim.integrators import integrate, velocity_limits
+from etsac.sim.config.scenario import IntegrationConfig, Integrator, ScenarioConfig
+from etsac.sim.physics.integrators import integrate, velocity_limits
 
 DURATION = 10.0  # s
 REFERENCE_DT = 0.01  # s

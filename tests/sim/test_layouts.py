@@ -8,7 +8,7 @@ import torch
 import yaml
 
 from etsac.sim import Layout, Obstacle, load_layouts, make_env, save_layouts
-from etsac.sim.layouts_suite import SUITES, suite_path
+from etsac.sim.layouts.suite import SUITES, suite_path
 
 from .conftest import assert_close_list, hand_state, layout
 

@@ -15,7 +15,7 @@ import pytest
 import torch
 
 from etsac.sim import make_env, scenario_config
-from etsac.sim.state import MEMORY_RHO_BAR_MAX
+from etsac.sim.sensing.state_vector import MEMORY_RHO_BAR_MAX
 
 from .conftest import RHO_C, RHO_MAX, env_with_layouts, hand_geometry, layout, split_pose
 

@@ -6,7 +6,7 @@ import pytest
 import torch
 
 from etsac.sim import make_env
-from etsac.sim.obstacles import move_obstacles
+from etsac.sim.task.obstacle_motion import move_obstacles
 
 
 def test_reflection_by_hand():

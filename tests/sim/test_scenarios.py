@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from etsac.sim import SCENARIOS, ScenarioConfig, make_env, scenario_config
-from etsac.sim.config import EventFlags, Integrator
+from etsac.sim.config.scenario import EventFlags, Integrator
 
 
 @pytest.mark.parametrize(

@@ -11,9 +11,9 @@ import pytest
 import torch
 
 from etsac.sim import make_env, scenario_config
-from etsac.sim.disturbance_config import SensorConfig
-from etsac.sim.sensors import CLIP, magnitudes
-from etsac.sim.state import state_bounds
+from etsac.sim.disturbances.config import SensorConfig
+from etsac.sim.sensing.sensor_errors import CLIP, magnitudes
+from etsac.sim.sensing.state_vector import state_bounds
 
 from .conftest import AREA, RHO_C, RHO_MAX, layout
 from .test_batching import _rollout, _stack, assert_batch_equals_singles

@@ -11,7 +11,7 @@ import torch
 
 from etsac.baselines import APFPolicy, RandomPolicy
 from etsac.sim import make_env, scenario_config
-from etsac.sim.state import state_bounds
+from etsac.sim.sensing.state_vector import state_bounds
 
 
 @pytest.mark.parametrize("name", ["static2d", "dynamic2d", "static3d", "dynamic3d"])
@@ -81,7 +81,7 @@ def test_the_bounds_hold_in_a_strong_current(case, policy_kind):
 
 
 def test_the_current_speed_never_exceeds_its_bound():
-    from etsac.sim.current import uniform_speed_bound
+    from etsac.sim.disturbances.current import uniform_speed_bound
 
     cfg = scenario_config(
         "static2d",

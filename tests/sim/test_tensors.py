@@ -5,9 +5,9 @@ from dataclasses import dataclass
 import pytest
 import torch
 
-from etsac.sim.conditions import draw_conditions
-from etsac.sim.disturbance_config import ActuatorConfig, DisturbanceConfig, ForceConfig
-from etsac.sim.tensors import assign_rows, packed, rows, stack_columns
+from etsac.sim.config.memory_layout import assign_rows, packed, rows, stack_columns
+from etsac.sim.disturbances.config import ActuatorConfig, DisturbanceConfig, ForceConfig
+from etsac.sim.disturbances.episode_draws import draw_conditions
 
 
 @dataclass

@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from etsac.sim import Outcome
-from etsac.sim.terminal import left_area, terminal_flags
+from etsac.sim.task.terminal import left_area, terminal_flags
 
 from .conftest import (
     assert_close_list,

@@ -21,16 +21,16 @@ import math
 
 import torch
 
-from etsac.sim.config import IntegrationConfig, Integrator
-from etsac.sim.dynamics import derivatives_of, forcing
-from etsac.sim.params import VehicleParams
-from etsac.sim.tensors import stack_columns
+from etsac.sim.config.memory_layout import stack_columns
+from etsac.sim.config.scenario import IntegrationConfig, Integrator
+from etsac.sim.physics.dynamics import derivatives_of, forcing
+from etsac.sim.physics.params import VehicleParams
 
 
 def rk4_step(eta, nu, generalised, params: VehicleParams, dt: float):
     """One classical Runge-Kutta step of Eq. (1)-(3); eta, nu as in ``derivatives``; dt in s.
 
-    ``generalised``: the (N,) columns of tau + d (``etsac.sim.dynamics.forcing``), held over the step.
+    ``generalised``: the (N,) columns of tau + d (``etsac.sim.physics.dynamics.forcing``), held over the step.
     """
     add = torch.add  # add(x, k, alpha=h) is x + h * k in one pass
     f = generalised

@@ -15,10 +15,10 @@ from __future__ import annotations
 
 import torch
 
-from etsac.sim.config import ScenarioConfig
-from etsac.sim.generator import sample_scenes
-from etsac.sim.scene import Scene
-from etsac.sim.tensors import assign_rows, rows
+from etsac.sim.config.memory_layout import assign_rows, rows
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.layouts.random_layouts import sample_scenes
+from etsac.sim.layouts.scene import Scene
 
 
 class NextEpisodes:

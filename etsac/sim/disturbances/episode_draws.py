@@ -5,7 +5,7 @@ disturbance states that evolve during it (Gauss-Markov deviations, the delay lin
 indices (``etsac.sim.rng``): vehicle i of a batch gets the conditions it would get alone, and a
 resumed run draws the same. The environment keeps one ``Conditions`` for its N vehicles and
 rewrites the rows of the vehicles that start an episode (one write per dtype: the fields are views
-of packed blocks, ``etsac.sim.tensors.packed``, and the step updates the evolving ones in place).
+of packed blocks, ``etsac.sim.config.memory_layout.packed``, and the step updates the evolving ones in place).
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ from dataclasses import dataclass
 import torch
 
 from etsac.sim import rng
-from etsac.sim.disturbance_config import CurrentField, DisturbanceConfig
-from etsac.sim.tensors import index_tensor, packed
+from etsac.sim.config.memory_layout import index_tensor, packed
+from etsac.sim.disturbances.config import CurrentField, DisturbanceConfig
 
 DISTURBANCE_SALT = 0x5EA  # the disturbance streams: rng.salted_keys(layout keys, DISTURBANCE_SALT)
 

@@ -23,8 +23,8 @@ import math
 import torch
 
 from etsac.sim import rng
-from etsac.sim.config import LayoutConfig, Placement, ScenarioConfig
-from etsac.sim.scene import Scene, column_major
+from etsac.sim.config.scenario import LayoutConfig, Placement, ScenarioConfig
+from etsac.sim.layouts.scene import Scene, column_major
 
 _CANDIDATES = 16
 _CHUNKS = (0, 1, 4, 16)  # each round's candidates are looked at in these chunks (see _draw)

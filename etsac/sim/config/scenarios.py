@@ -7,7 +7,7 @@ from typing import Any
 
 from omegaconf import OmegaConf
 
-from etsac.sim.config import ScenarioConfig
+from etsac.sim.config.scenario import ScenarioConfig
 
 SCENARIOS = ("static2d", "static3d", "dynamic2d", "dynamic3d")
 

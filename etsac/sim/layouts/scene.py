@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import torch
 
-from etsac.sim.layouts import Layout
+from etsac.sim.layouts.layout import Layout
 
 
 @dataclass
@@ -45,7 +45,7 @@ def scene_from_layouts(
 ) -> Scene:
     """Stack explicit layouts into a ``Scene`` with ``slots`` obstacle slots (empty slots padded).
 
-    Layouts must already have passed ``etsac.sim.layouts.check_layout``.
+    Layouts must already have passed ``etsac.sim.layouts.layout.check_layout``.
     """
     m, dim = len(layouts), layouts[0].dim
     centre_of_area = [a / 2 for a in area_max]

@@ -1,7 +1,7 @@
 """The names of the state's entries, in order (Eq. (24), then etsac's optional sensing blocks).
 
 A module of plain tuples that imports nothing of etsac, so that the scenario's config
-(``ScenarioConfig.state_dim``), the state assembly (``etsac.sim.state``), the baselines and the
+(``ScenarioConfig.state_dim``), the state assembly (``etsac.sim.sensing.state_vector``), the baselines and the
 exported policies read one record of the layout. docs/environment.md, "State layout", shows it.
 """
 

@@ -10,8 +10,8 @@ import math
 
 import torch
 
-from etsac.sim.config import RewardConfig
-from etsac.sim.geometry import Bearing
+from etsac.sim.config.scenario import RewardConfig
+from etsac.sim.sensing.geometry import Bearing
 
 
 def terminal_reward(flags_a: torch.Tensor, cfg: RewardConfig) -> torch.Tensor:

@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 from etsac.finite import non_finite
-from etsac.sim.disturbance_config import DisturbanceConfig
-from etsac.sim.params import VehicleParams
-from etsac.sim.state_names import scenario_state_names
+from etsac.sim.disturbances.config import DisturbanceConfig
+from etsac.sim.physics.params import VehicleParams
+from etsac.sim.sensing.state_names import scenario_state_names
 
 
 class Integrator(Enum):
@@ -79,21 +79,21 @@ class SensingConfig:
     event_flags: EventFlags = EventFlags.memoryless
     # Not in the paper (False keeps Eq. (24) exact): the sonar also reports the nearest point of the
     # mission area's boundary within rho_max, appended to the state as rho_bar_w, sin/cos alpha_w
-    # (and sin/cos beta_w in 3D) -- see etsac.sim.state.boundary_terms.
+    # (and sin/cos beta_w in 3D) -- see etsac.sim.sensing.state_vector.boundary_terms.
     sense_boundary: bool = False
     # Not in the paper (False keeps Eq. (24) exact): the second nearest obstacle (by surface distance)
     # is also reported, appended as rho_bar_o2, (sin/cos beta_o2,) sin/cos alpha_o2 with Eq. (17)-(21)
-    # applied to it -- see etsac.sim.state.second_obstacle_terms. E_d, E_r and the reward still use
+    # applied to it -- see etsac.sim.sensing.state_vector.second_obstacle_terms. E_d, E_r and the reward still use
     # the nearest one only.
     second_obstacle: bool = False
     # Not in the paper (False keeps the second block memoryless): with ``second_obstacle``, a static
     # obstacle once detected (Eq. (16)) stays known for the rest of the episode, and the second block
     # reports the nearest obstacle, detected now or known, that the first block does not show, at any
-    # distance (rho_bar_o2 clipped at 3) -- see etsac.sim.geometry.nearest_obstacle.
+    # distance (rho_bar_o2 clipped at 3) -- see etsac.sim.sensing.geometry.nearest_obstacle.
     obstacle_memory: bool = False
     # Not in the paper (False keeps Eq. (24) exact): the nearest obstacle's velocity in the body frame,
     # over v_max, appended (2 entries in 2D, 3 in 3D; 0 when it is not detected) -- see
-    # etsac.sim.state.obstacle_velocity_terms.
+    # etsac.sim.sensing.state_vector.obstacle_velocity_terms.
     obstacle_velocity: bool = False
 
 
@@ -149,7 +149,7 @@ class ScenarioConfig:
     reward: RewardConfig = field(default_factory=RewardConfig)
     layout: LayoutConfig = field(default_factory=LayoutConfig)
     # Not in the paper (all off by default: the paper's simulator): current, d of Eq. (3), actuator
-    # faults and delay, turning obstacles -- etsac/sim/disturbance_config.py.
+    # faults and delay, turning obstacles -- etsac/sim/disturbances/config.py.
     disturbance: DisturbanceConfig = field(default_factory=DisturbanceConfig)
 
     @property

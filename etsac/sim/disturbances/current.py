@@ -6,7 +6,7 @@ Eq. (3) act on the velocity relative to the water, nu_r = nu - nu_c, and Eq. (1)
 vehicle with its velocity over ground, eta_dot = J(eta) nu_r + [V_c; 0]. For a current that is
 constant and irrotational in the earth frame this is exact (the rigid-body inertia and Coriolis
 terms in nu equal those in nu_r, Fossen's Property 10.1); for the slowly varying and the spatial
-currents here it neglects the current's own acceleration. ``etsac.sim.dynamics`` integrates nu_r.
+currents here it neglects the current's own acceleration. ``etsac.sim.physics.dynamics`` integrates nu_r.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import math
 
 import torch
 
-from etsac.sim.disturbance_config import CurrentField, DisturbanceConfig
+from etsac.sim.disturbances.config import CurrentField, DisturbanceConfig
 
 SPEED_DEVIATION_CLIP = 3.0  # the Gauss-Markov speed deviation acts clipped to this many speed_std
 LAMB_OSEEN_PEAK = 0.6382  # max over r of (r_c / r) (1 - exp(-r^2 / r_c^2)): 0.63817 at r = 1.1209 r_c, rounded up
@@ -60,7 +60,7 @@ def uniform_speed_bound(cfg: DisturbanceConfig, dim: int) -> float:
     """The largest speed of the uniform current any episode and step can have, m/s.
 
     The horizontal part is at most |velocity[:2]| + speed's high end + SPEED_DEVIATION_CLIP
-    speed_std (the deviation acts clipped, ``etsac.sim.env``); 3D adds |velocity[2]| at right angles.
+    speed_std (the deviation acts clipped, ``etsac.sim.environment``); 3D adds |velocity[2]| at right angles.
     """
     c = cfg.current
     if not cfg.current_on:

@@ -1,7 +1,7 @@
 """The disturbance terms d of Eq. (3) (the paper sets them to zero): bounded and time-varying.
 
 d_j(t) = s * A_j * mean_k sin(omega_jk t + phi_jk) + clip(g_j(t), -3 sigma_j, 3 sigma_j), with g_j a
-first-order Gauss-Markov noise (``etsac.sim.conditions.gauss_markov``); j runs over u, v, r (2D) or
+first-order Gauss-Markov noise (``etsac.sim.disturbances.episode_draws.gauss_markov``); j runs over u, v, r (2D) or
 u, v, w, q, r (3D). d is evaluated at the start of each control period and held over it, like the
 action.
 """

@@ -5,22 +5,22 @@ Pure, batched torch functions. Frames: ``eta`` is the pose in the earth-fixed fr
 control force and torques (N, N*m), *not* normalised. Disturbances d are zero (Sec. 2.1) unless
 ``force`` is given; with an ocean current ``nu`` is the velocity relative to the water, nu_r, on
 which Eq. (3) acts, and Eq. (1)-(2) add the current V_c (earth frame) to the motion over ground
-(``etsac.sim.current`` says why). Without either, the functions compute exactly Eq. (1)-(3).
+(``etsac.sim.disturbances.current`` says why). Without either, the functions compute exactly Eq. (1)-(3).
 
 3D (5 DOF): eta = [x, y, z, theta, psi], nu = [u, v, w, q, r], tau = [tau_u, tau_q, tau_r].
 2D (Sec. 4, "remove the items related to the z-axis"): eta = [x, y, psi], nu = [u, v, r],
 tau = [tau_u, tau_r]; this is the 3D model with z, theta, w and q held at 0.
 
 Nothing here saturates: velocity and pitch limits are applied by the integrator
-(``etsac.sim.integrators``), outside the equations.
+(``etsac.sim.physics.integrators``), outside the equations.
 """
 
 from __future__ import annotations
 
 import torch
 
-from etsac.sim.params import TABLE2, VehicleParams
-from etsac.sim.tensors import stack_columns
+from etsac.sim.config.memory_layout import stack_columns
+from etsac.sim.physics.params import TABLE2, VehicleParams
 
 
 def _damping(x: torch.Tensor, coeffs: tuple[float, float, float]) -> torch.Tensor:

@@ -20,11 +20,11 @@ import math
 
 import torch
 
-from etsac.sim.config import SensingConfig
-from etsac.sim.current import drift_bound
-from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, bearing, to_body_frame
-from etsac.sim.state_names import scenario_state_names
-from etsac.sim.tensors import stack_columns
+from etsac.sim.config.memory_layout import stack_columns
+from etsac.sim.config.scenario import SensingConfig
+from etsac.sim.disturbances.current import drift_bound
+from etsac.sim.sensing.geometry import Attitude, Bearing, NearestObstacle, bearing, to_body_frame
+from etsac.sim.sensing.state_names import scenario_state_names
 
 
 def obstacle_velocity_terms(
@@ -260,7 +260,7 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     |w| <= v_max), q_bar and r_bar at most 1; a final state may lie up to one control period's
     travel outside the area (x_bar, rho_bar_b, rho_bar_w): sqrt(3) v_max T through the water plus,
     with ``disturbance.current``, the most the current carries the vehicle in T
-    (``etsac.sim.current.drift_bound``: the uniform current's largest speed, its Gauss-Markov
+    (``etsac.sim.disturbances.current.drift_bound``: the uniform current's largest speed, its Gauss-Markov
     deviation clipped at 3 speed_std, and the shear's or the vortex's); rho_bar_o goes down to
     -(phi_o + rho_c) / (rho_max - rho_c) (inside an obstacle when it collides; with
     ``disturbance.sensors`` a range reading clamped at 0 or a phantom within rho_c gives

@@ -5,10 +5,10 @@ default, and off is exactly the paper's simulator (the step takes the same code 
 A magnitude written as a pair ``[low, high]`` is drawn per episode and per vehicle, uniformly
 (domain randomisation); ``low == high`` fixes it. Draws come from the vehicle's own counter-based
 stream (``etsac.sim.rng``), so a batch of N vehicles reproduces N single runs and a resumed run
-continues exactly. The physics of each part is in ``etsac.sim.current``,
-``etsac.sim.disturbance_forces``, ``etsac.sim.actuators``, ``etsac.sim.sensors`` and
-``etsac.sim.obstacles``; the
-per-episode draws in ``etsac.sim.conditions``. Units: m, s, rad, N, N*m.
+continues exactly. The physics of each part is in ``etsac.sim.disturbances.current``,
+``etsac.sim.disturbances.forces``, ``etsac.sim.disturbances.actuators``, ``etsac.sim.sensing.sensor_errors`` and
+``etsac.sim.task.obstacle_motion``; the
+per-episode draws in ``etsac.sim.disturbances.episode_draws``. Units: m, s, rad, N, N*m.
 """
 
 from __future__ import annotations
@@ -31,14 +31,14 @@ class CurrentField(Enum):
 
 @dataclass
 class CurrentConfig:
-    """An ocean current V_c in the earth-fixed frame, m/s (``etsac.sim.current``).
+    """An ocean current V_c in the earth-fixed frame, m/s (``etsac.sim.disturbances.current``).
 
     ``velocity`` is a constant current ([V_x, V_y] in 2D, [V_x, V_y, V_z] in 3D; empty: none).
     ``speed`` / ``direction`` add a horizontal current of a speed and a direction (the way it flows,
     from the x axis, counter-clockwise) drawn per episode. ``gauss_markov_time`` > 0 lets the
     horizontal uniform current's speed and direction vary as first-order Gauss-Markov processes
     with stationary standard deviations ``speed_std`` and ``direction_std``; the speed's deviation
-    acts clipped to 3 ``speed_std`` (``etsac.sim.current.SPEED_DEVIATION_CLIP``), so the current
+    acts clipped to 3 ``speed_std`` (``etsac.sim.disturbances.current.SPEED_DEVIATION_CLIP``), so the current
     stays bounded. They need a horizontal uniform current (``speed`` above 0 or a horizontal
     ``velocity``): without one ``validate`` refuses them. ``field`` adds a spatial part.
     """
@@ -57,7 +57,7 @@ class CurrentConfig:
 
 @dataclass
 class ForceConfig:
-    """The disturbance terms d of Eq. (3), per degree of freedom (``etsac.sim.disturbance_forces``).
+    """The disturbance terms d of Eq. (3), per degree of freedom (``etsac.sim.disturbances.forces``).
 
     d_j(t) = s * amplitude_j * mean_k sin(omega_jk t + phi_jk) + g_j(t): ``sinusoids`` sinusoids of
     frequencies drawn per episode from ``frequency`` and phases from [0, 2 pi), scaled by
@@ -77,7 +77,7 @@ class ForceConfig:
 
 @dataclass
 class ActuatorConfig:
-    """What happens between the policy's action and the force of Eq. (3) (``etsac.sim.actuators``).
+    """What happens between the policy's action and the force of Eq. (3) (``etsac.sim.disturbances.actuators``).
 
     In order: a delay of k control periods (``delay_steps``, k drawn per episode; the delay line
     starts each episode at rest, zero action); a stuck input (``stuck_input`` held at
@@ -100,7 +100,7 @@ class ActuatorConfig:
 
 @dataclass
 class SensorConfig:
-    """What the sonar and the navigation report when they err (``etsac.sim.sensors``).
+    """What the sonar and the navigation report when they err (``etsac.sim.sensing.sensor_errors``).
 
     Only the state changes (what the vehicle knows); the reward, the terminal rules and ``info``
     keep the true geometry (what happened). Sonar, for the nearest obstacle (and the second one of
@@ -134,7 +134,7 @@ class SensorConfig:
         "position_noise_std",
         "heading_noise_std",
     )
-    """The per-episode magnitudes, in the order of their draws (``etsac.sim.sensors.magnitudes``)."""
+    """The per-episode magnitudes, in the order of their draws (``etsac.sim.sensing.sensor_errors.magnitudes``)."""
 
     def on(self, name: str) -> bool:
         """Whether the error ``name`` (one of ``MAGNITUDES``) can be other than none in an episode."""
@@ -143,7 +143,7 @@ class SensorConfig:
 
 @dataclass
 class ObstacleMotionConfig:
-    """Moving obstacles that turn: a random walk of heading (``etsac.sim.obstacles``)."""
+    """Moving obstacles that turn: a random walk of heading (``etsac.sim.task.obstacle_motion``)."""
 
     turn_rate_std: float = 0.0  # rad/sqrt(s): the heading changes by N(0, turn_rate_std^2 dt) per step
 

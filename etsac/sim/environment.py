@@ -3,13 +3,13 @@
 ``step`` runs in a fixed order (Algorithm 1, lines 13-25, for every vehicle at once):
 
 1. check the action (shape, finite, in [-1, 1]) and scale it to tau = a * tau_max (through the
-   actuator chain of ``etsac.sim.actuators`` when ``disturbance.actuator`` is on);
-2. move the obstacles (``etsac.sim.obstacles``; turning ones first turn);
-3. integrate Eq. (1)-(3) over the control period (``etsac.sim.integrators``), in the current and
+   actuator chain of ``etsac.sim.disturbances.actuators`` when ``disturbance.actuator`` is on);
+2. move the obstacles (``etsac.sim.task.obstacle_motion``; turning ones first turn);
+3. integrate Eq. (1)-(3) over the control period (``etsac.sim.physics.integrators``), in the current and
    with the d of Eq. (3) when ``disturbance`` has them;
 4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
    and the reward r (Eq. (32)) at the new positions (with ``disturbance.sensors`` the state is
-   built from the sensed view, ``etsac.sim.sensors``; the reward and A keep the truth);
+   built from the sensed view, ``etsac.sim.sensing.sensor_errors``; the reward and A keep the truth);
 5. keep the final state of every vehicle that finished, before its reset (``info["final_state"]``);
 6. auto-reset the finished vehicles to fresh random layouts and return their first states.
 
@@ -24,8 +24,11 @@ from collections.abc import Sequence
 import torch
 
 from etsac.sim import rng
-from etsac.sim.actuators import delay_line, faulty_input, lagged
-from etsac.sim.conditions import (
+from etsac.sim.config.memory_layout import assign_rows, packed
+from etsac.sim.config.scenario import EventFlags, ScenarioConfig
+from etsac.sim.disturbances.actuators import delay_line, faulty_input, lagged
+from etsac.sim.disturbances.current import SPEED_DEVIATION_CLIP, field_current, uniform_current
+from etsac.sim.disturbances.episode_draws import (
     CURRENT_COLUMNS,
     DISTURBANCE_SALT,
     FORCE_COLUMNS,
@@ -35,21 +38,24 @@ from etsac.sim.conditions import (
     gauss_markov,
     step_normals,
 )
-from etsac.sim.config import EventFlags, ScenarioConfig
-from etsac.sim.current import SPEED_DEVIATION_CLIP, field_current, uniform_current
-from etsac.sim.disturbance_forces import disturbance_force
-from etsac.sim.generator import sample_scenes
-from etsac.sim.geometry import Attitude, detected_static_slots, nearest_obstacle, nearest_wall, relative_geometry
-from etsac.sim.integrators import integrate, velocity_limits
-from etsac.sim.layouts import Layout, check_layout
-from etsac.sim.obstacles import move_obstacles, turn
-from etsac.sim.prefetch import NextEpisodes
-from etsac.sim.reward import reward_components
-from etsac.sim.scene import Scene, scene_from_layouts
-from etsac.sim.sensors import SENSOR_SALT, SensedPose, SensedView, sensed_view
-from etsac.sim.sensors import errors as sensor_errors
-from etsac.sim.sensors import magnitudes as sensor_magnitudes
-from etsac.sim.state import (
+from etsac.sim.disturbances.forces import disturbance_force
+from etsac.sim.layouts.layout import Layout, check_layout
+from etsac.sim.layouts.next_episodes import NextEpisodes
+from etsac.sim.layouts.random_layouts import sample_scenes
+from etsac.sim.layouts.scene import Scene, scene_from_layouts
+from etsac.sim.physics.integrators import integrate, velocity_limits
+from etsac.sim.sensing.geometry import (
+    Attitude,
+    detected_static_slots,
+    nearest_obstacle,
+    nearest_wall,
+    relative_geometry,
+)
+from etsac.sim.sensing.sensor_errors import SENSOR_SALT, SensedPose, SensedView, sensed_view
+from etsac.sim.sensing.sensor_errors import errors as sensor_errors
+from etsac.sim.sensing.sensor_errors import magnitudes as sensor_magnitudes
+from etsac.sim.sensing.state_names import scenario_state_names
+from etsac.sim.sensing.state_vector import (
     MEMORY_RHO_BAR_MAX,
     assemble_state,
     boundary_terms,
@@ -60,9 +66,9 @@ from etsac.sim.state import (
     second_obstacle_terms,
     target_distance_scale,
 )
-from etsac.sim.state_names import scenario_state_names
-from etsac.sim.tensors import assign_rows, packed
-from etsac.sim.terminal import Outcome, left_area, terminal_flags
+from etsac.sim.task.obstacle_motion import move_obstacles, turn
+from etsac.sim.task.reward import reward_components
+from etsac.sim.task.terminal import Outcome, left_area, terminal_flags
 
 # Tensors every saved environment state must hold (older checkpoints have them all).
 _SAVED_TENSORS = ("eta", "nu", "step_count", "episode", "state", "_latched", "_return")
@@ -176,7 +182,7 @@ class AUVEnv:
             if compile
             else self._advance_vehicles
         )
-        # Beyond the paper (etsac/sim/disturbance_config.py): off, none of this exists and the step
+        # Beyond the paper (etsac/sim/disturbances/config.py): off, none of this exists and the step
         # is the paper's. On, each vehicle's conditions are drawn at its episode start.
         disturbance = cfg.disturbance
         self.conditions: Conditions | None = None
@@ -195,7 +201,7 @@ class AUVEnv:
             force = disturbance.force
             self._force_amplitude = torch.tensor(list(force.amplitude) or [0.0] * dofs, dtype=dtype, device=self.device)
             self._force_noise_std = torch.tensor(list(force.noise_std) or [0.0] * dofs, dtype=dtype, device=self.device)
-        # Imperfect sonar and navigation draw from streams of their own (etsac/sim/sensors.py).
+        # Imperfect sonar and navigation draw from streams of their own (etsac/sim/sensing/sensor_errors.py).
         if disturbance.sensors_on:
             self._sensor_keys = rng.salted_keys(self._keys, SENSOR_SALT)
             self._sensor_magnitudes = sensor_magnitudes(disturbance.sensors, self._sensor_keys, self.episode, dtype)
@@ -464,7 +470,7 @@ class AUVEnv:
         (N, 2), ``force`` (N, D), ``turn`` (N, len(moving_slots)) one column per moving slot, only the
         parts that draw.
 
-        Every part's draws have fixed columns (``etsac.sim.conditions``: CURRENT_COLUMNS, ...), and a
+        Every part's draws have fixed columns (``etsac.sim.disturbances.episode_draws``: CURRENT_COLUMNS, ...), and a
         column's normal comes from its pair of columns (Box-Muller): one draw covers the pairs that
         hold a wanted column, and skips the rest (the static slots' turning columns), without
         changing any value.
@@ -501,7 +507,7 @@ class AUVEnv:
     def _sensor_error(
         self, ids: torch.Tensor | None, episode: torch.Tensor, step: torch.Tensor, size: torch.Tensor | None = None
     ) -> dict | None:
-        """The sensor errors (``etsac.sim.sensors.errors``) of vehicles ``ids`` (``None``: all) at
+        """The sensor errors (``etsac.sim.sensing.sensor_errors.errors``) of vehicles ``ids`` (``None``: all) at
         ``step`` (M,) of ``episode`` (M,), or ``None`` when ``disturbance.sensors`` is off; ``size``:
         that episode's magnitudes (M, 7) where known."""
         if self._sensor_keys is None:
@@ -509,7 +515,7 @@ class AUVEnv:
         errors = self.cfg.disturbance.sensors
         if ids is None:  # a step: the magnitudes and episode keys of the running episodes
             keys, size, episode_key = self._sensor_keys, self._sensor_magnitudes, self._episode_keys["sensor"]
-        else:  # a first state, possibly of an episode drawn ahead (etsac.sim.prefetch)
+        else:  # a first state, possibly of an episode drawn ahead (etsac.sim.layouts.next_episodes)
             keys, episode_key = self._sensor_keys[ids], None
             size = sensor_magnitudes(errors, keys, episode, self.dtype) if size is None else size
         return sensor_errors(
@@ -529,7 +535,7 @@ class AUVEnv:
         """The force and torques (N, A) the actuators deliver for the commanded ``action`` (N, A)."""
         c = self.conditions
         line, delayed = delay_line(c.delay_line, action, c.delay)  # the action of k periods ago
-        c.delay_line.copy_(line)  # the conditions are packed (etsac.sim.tensors.packed): written in place
+        c.delay_line.copy_(line)  # the conditions are packed (etsac.sim.config.memory_layout.packed): written in place
         command = faulty_input(delayed, c.stuck, c.stuck_value, c.effectiveness, c.tau_scale) * self._tau_max
         if self.cfg.disturbance.actuator.lag_time[1] > 0:
             command = lagged(c.tau_applied, command, c.lag_time, self.cfg.integration.control_period)
@@ -562,7 +568,7 @@ class AUVEnv:
                     )
                 )
                 # The speed's deviation acts clipped (the process itself is not), so the current stays bounded
-                # (etsac.sim.current.uniform_speed_bound, state_bounds).
+                # (etsac.sim.disturbances.current.uniform_speed_bound, state_bounds).
                 bound = SPEED_DEVIATION_CLIP * current_cfg.speed_std
                 deviation = c.current_speed_dev.clamp(-bound, bound)
             speed = (c.current_speed + deviation).clamp(min=0.0)
@@ -771,7 +777,7 @@ def observe(
             (``None`` at a reset: no reward). latched: (M, 2) flags so far in latched mode, else
             ``None``. initial: a first state (A = [0, 0], no reward). previous_rho_target: (M,)
             distance to the target centre before this step, m (for the optional r_p).
-            sensor_error: this step's sensor errors (``etsac.sim.sensors.errors``) when
+            sensor_error: this step's sensor errors (``etsac.sim.sensing.sensor_errors.errors``) when
             ``disturbance.sensors`` is on: the state is then the sensed view, while the reward,
             the terminal flags and every other output keep the true geometry.
             known: (M, K) bool, the static obstacles detected earlier in the episode

@@ -1,4 +1,4 @@
-"""Named layout suites shipped with etsac, one YAML file per scenario (format: etsac.sim.layouts)."""
+"""Named layout suites shipped with etsac, one YAML file per scenario (format: etsac.sim.layouts.layout)."""
 
 from __future__ import annotations
 

@@ -33,10 +33,10 @@ from dataclasses import dataclass
 import torch
 
 from etsac.sim import rng
-from etsac.sim.disturbance_config import SensorConfig
-from etsac.sim.geometry import Attitude, Bearing, NearestObstacle, relative_geometry
-from etsac.sim.state import obstacle_terms, target_distance_scale
-from etsac.sim.tensors import index_tensor
+from etsac.sim.config.memory_layout import index_tensor
+from etsac.sim.disturbances.config import SensorConfig
+from etsac.sim.sensing.geometry import Attitude, Bearing, NearestObstacle, relative_geometry
+from etsac.sim.sensing.state_vector import obstacle_terms, target_distance_scale
 
 SENSOR_SALT = 0x5E45  # the sensor streams: rng.salted_keys(layout keys, SENSOR_SALT)
 CLIP = 3.0  # every Gaussian error is clipped to this many standard deviations

@@ -1,0 +1,1 @@
+"""The scenario configuration, the named scenarios and the memory layout of batched tensors."""
