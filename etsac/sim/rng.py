@@ -171,3 +171,13 @@ def normal_pair(u1: torch.Tensor, u2: torch.Tensor) -> tuple[torch.Tensor, torch
     radius = torch.sqrt(-2.0 * torch.log1p(-u1))
     angle = 2.0 * torch.pi * u2
     return radius * torch.cos(angle), radius * torch.sin(angle)
+
+
+def vehicle_seeds(seed: int, seeds, num_envs: int, device) -> torch.Tensor:
+    """The (N,) int64 stream seeds of an environment's N vehicles: ``seeds`` (N non-negative integers,
+    one per vehicle), or ``seed + i`` for vehicle i when ``seeds`` is ``None``."""
+    if seeds is None:
+        return seed + torch.arange(num_envs, device=device, dtype=torch.int64)
+    if len(seeds) != num_envs or any(isinstance(v, bool) or int(v) != v or v < 0 for v in seeds):
+        raise ValueError(f"seeds must be {num_envs} non-negative integers (one per vehicle), got {list(seeds)!r}.")
+    return torch.tensor([int(v) for v in seeds], device=device, dtype=torch.int64)

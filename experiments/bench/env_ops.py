@@ -19,11 +19,20 @@ import torch
 from torch.utils._python_dispatch import TorchDispatchMode
 
 import etsac.sim.environment as env_module
+import etsac.sim.observation as observation_module
 from etsac.sim import SCENARIOS, make_env
+from etsac.sim.disturbances.process import DisturbanceProcess
 
-# The parts of a step (functions of etsac.sim.environment and methods of AUVEnv) the calls are charged to.
-FUNCTIONS = ("integrate", "observe", "move_obstacles", "turn", "sensed_view")
-METHODS = ("_check_action", "_step_normals", "_actuate", "_water", "_sensor_error", "_start_random_episodes")
+# The parts of a step the calls are charged to: public functions, by the module that calls them,
+# and public methods of the environment and of its disturbance process.
+FUNCTIONS = {
+    env_module: ("check_action", "integrate", "observe", "move_obstacles", "turn"),
+    observation_module: ("sensed_view",),
+}
+METHODS = {
+    DisturbanceProcess: ("step_normals", "actuate", "water", "sensor_error"),
+    env_module.AUVEnv: ("start_random_episodes",),
+}
 
 
 class _Counter(TorchDispatchMode):
@@ -72,12 +81,10 @@ def count(
 
     counter = _Counter()
     saved = {}
-    for name in FUNCTIONS:
-        saved[(env_module, name)] = getattr(env_module, name)
-        setattr(env_module, name, counter.charged(getattr(env_module, name), name))
-    for name in METHODS:
-        saved[(env_module.AUVEnv, name)] = getattr(env_module.AUVEnv, name)
-        setattr(env_module.AUVEnv, name, counter.charged(getattr(env_module.AUVEnv, name), name))
+    for owner, names in (*FUNCTIONS.items(), *METHODS.items()):
+        for name in names:
+            saved[(owner, name)] = getattr(owner, name)
+            setattr(owner, name, counter.charged(getattr(owner, name), name))
     try:
         cfg = scenario_with(scenario, disturbance)
         cfg = scenario_config(cfg) if isinstance(cfg, str) else cfg

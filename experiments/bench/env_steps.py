@@ -48,22 +48,22 @@ def scenario_with(scenario: str, disturbance: str):
 
 
 class PartTimer:
-    """Seconds spent in an environment's ``_advance`` and ``_start_random_episodes`` (the auto-resets),
+    """Seconds spent in an environment's ``advance`` and ``start_random_episodes`` (the auto-resets),
     and the number of episodes that ended, accumulated while ``on``."""
 
     def __init__(self, env, device: str):
         self.on, self.device = False, device
         self.seconds = {"advance": 0.0, "resets": 0.0}
         self.ended = 0
-        env._advance = self._timed(env._advance, "advance")
-        reset = self._timed(env._start_random_episodes, "resets")
+        env.advance = self._timed(env.advance, "advance")
+        reset = self._timed(env.start_random_episodes, "resets")
 
         def counted(ids):
             if self.on:
                 self.ended += int(ids.numel())
             return reset(ids)
 
-        env._start_random_episodes = counted
+        env.start_random_episodes = counted
 
     def _timed(self, function, part: str):
         def timed(*args, **kwargs):

@@ -82,7 +82,7 @@ def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
     )
     lines = [line for line in out.splitlines() if line.startswith("static2d")]
     assert len(lines) == 2 and "(1.00x)" in lines[0] and "integrate" in lines[0]
-    assert "_sensor_error" in lines[1] and "_step_normals" in lines[1]
+    assert "sensor_error" in lines[1] and "step_normals" in lines[1]
     assert float(lines[1].split("calls/step (")[1].split("x)")[0]) > 1.0
 
 

@@ -263,7 +263,9 @@ def test_disturbance_force_is_bounded_by_amplitude_and_three_sigma():
     env.reset()
     for step in range(1, 6):
         env.step_count.fill_(step)
-        _, _, force = env._water(env.step_count, env._step_normals(env.step_count, env._moving_slots))
+        _, _, force = env.disturbances.water(
+            env.step_count, env.disturbances.step_normals(env.episode, env.step_count, env.episode_state.moving_slots)
+        )
         bound = torch.tensor([5.0, 4.0, 3.0, 2.0, 1.0]) + 3.0
         assert bool((force.abs() <= bound + 1e-5).all())
     assert float(force.abs().max()) > 1.0  # not all zero
@@ -373,14 +375,17 @@ def test_compiled_advance_stores_long_chains_only_where_obstacles_turn():
 def test_turning_normals_are_drawn_for_the_moving_slots_only():
     env = make_env("dynamic3d", 8, seed=2, disturbance={"obstacles": {"turn_rate_std": 0.2}})
     env.reset()
-    slots = tuple(env._moving_slots)
+    slots = tuple(env.episode_state.moving_slots)
     assert slots and min(slots) > 0  # the moving obstacles follow the static ones
-    normals = env._step_normals(env.step_count + 1, slots)
+    normals = env.disturbances.step_normals(env.episode, env.step_count + 1, slots)
     assert normals["turn"].shape == (8, len(slots))
     from etsac.sim.disturbances.episode_draws import TURN_COLUMNS, step_normals
 
     every = step_normals(
-        env._disturbance_keys, env.episode, env.step_count + 1, tuple(range((TURN_COLUMNS + max(slots)) // 2 + 1))
+        env.disturbances.disturbance_keys,
+        env.episode,
+        env.step_count + 1,
+        tuple(range((TURN_COLUMNS + max(slots)) // 2 + 1)),
     )
     assert torch.equal(normals["turn"], every[:, [TURN_COLUMNS + k for k in slots]])
 

@@ -70,7 +70,7 @@ def test_a_passed_static_obstacle_stays_in_the_second_block(heading, obstacles):
         expected, known = _hand_memory_block(eta, [(c, r, False) for c, r in obstacles], known)
         assert observed[0, -3:].tolist() == pytest.approx(expected, abs=1e-9)
         beyond_range += expected[0] > 1.0
-        assert env._known[0, :3].tolist() == [k in known for k in range(3)]
+        assert env.episode_state.known[0, :3].tolist() == [k in known for k in range(3)]
     assert beyond_range >= 3  # the test passes A and keeps it in view beyond rho_max
 
 
@@ -90,7 +90,7 @@ def test_moving_obstacles_are_not_remembered():
         ]
         expected, known = _hand_memory_block(eta, now, known)
         assert observed[0, -3:].tolist() == pytest.approx(expected, abs=1e-9)
-    assert 0 not in known and not bool(env._known[0, 0])
+    assert 0 not in known and not bool(env.episode_state.known[0, 0])
 
 
 def test_the_paper_entries_and_the_reward_do_not_change():
@@ -124,7 +124,7 @@ def test_an_auto_reset_starts_with_what_the_first_state_detects():
             surface = torch.linalg.vector_norm(env.scene.obstacle_center[ids] - position[:, None], dim=-1)
             surface = surface - env.scene.obstacle_radius[ids]
             detected = (surface <= RHO_MAX) & env.scene.obstacle_active[ids] & ~env.scene.obstacle_moving[ids]
-            assert torch.equal(env._known[ids], detected)
+            assert torch.equal(env.episode_state.known[ids], detected)
             assert bool((env.step_count[ids] == 0).all())
     assert resets > 0
 
@@ -151,7 +151,7 @@ def test_a_batch_equals_single_vehicles_and_resume_continues_exactly():
     replay.load_state_dict(saved)
     for action in actions[31:]:
         assert torch.equal(resumed.step(action)[0], replay.step(action)[0])
-    assert torch.equal(resumed._known, replay._known)
+    assert torch.equal(resumed.episode_state.known, replay.episode_state.known)
     assert torch.equal(resumed.step(actions[0])[0], batch.step(actions[0])[0])
 
 

@@ -251,7 +251,7 @@ def test_a_drawn_noise_magnitude_holds_for_the_whole_episode():
     states = _held_states(env, 29).view(30, 400, -1)
     error = states[:, :, env.state_names.index("rho_o")] * (RHO_MAX - RHO_C) + RHO_C - 3.0
     spread = error.std(dim=0)  # per vehicle, over its 30 steps
-    own = env._sensor_magnitudes[:, SensorConfig.MAGNITUDES.index("range_noise_std")]
+    own = env.disturbances.sensor_magnitudes[:, SensorConfig.MAGNITUDES.index("range_noise_std")]
     ratio = (spread / (own * CLIPPED_STD))[own > 0.1]  # 30 samples: a relative spread of about 13%
     assert float(ratio.median()) == pytest.approx(1.0, abs=0.05)
     assert float((ratio - 1).abs().max()) < 0.6
@@ -287,10 +287,10 @@ def test_every_episode_uses_its_own_magnitudes_auto_resets_included():
     env.reset(layouts=layouts * 200)
     zero = torch.zeros(200, 2, dtype=torch.float64)
     for episode in range(3):
-        reach = env._sensor_magnitudes[:, SensorConfig.MAGNITUDES.index("range_scale")] * RHO_MAX
+        reach = env.disturbances.sensor_magnitudes[:, SensorConfig.MAGNITUDES.index("range_scale")] * RHO_MAX
         torch.testing.assert_close(
-            env._sensor_magnitudes,
-            magnitudes(env.cfg.disturbance.sensors, env._sensor_keys, env.episode, torch.float64),
+            env.disturbances.sensor_magnitudes,
+            magnitudes(env.cfg.disturbance.sensors, env.disturbances.sensor_keys, env.episode, torch.float64),
         )
         seen = _column(env, env.state, "E_d") == 1
         if episode == 0:  # the explicit layout: the obstacle's surface is 4 m away
@@ -332,7 +332,7 @@ def test_loading_a_state_without_sensor_magnitudes_draws_those_of_the_running_ep
     for _ in range(12):  # past two auto-resets
         plain.step(torch.zeros(8, 2))
     saved = plain.state_dict()
-    assert "_sensor_magnitudes" not in saved["tensors"]
+    assert "sensor_magnitudes" not in saved["tensors"] and "sensor_magnitudes" not in saved["plain"]
     sensed = make_env(
         "static2d",
         8,
@@ -342,12 +342,12 @@ def test_loading_a_state_without_sensor_magnitudes_draws_those_of_the_running_ep
     )
     sensed.reset()
     sensed.load_state_dict(saved)
-    expected = magnitudes(sensed.cfg.disturbance.sensors, sensed._sensor_keys, sensed.episode)
-    assert bool((sensed.episode >= 2).all()) and torch.equal(sensed._sensor_magnitudes, expected)
+    expected = magnitudes(sensed.cfg.disturbance.sensors, sensed.disturbances.sensor_keys, sensed.episode)
+    assert bool((sensed.episode >= 2).all()) and torch.equal(sensed.disturbances.sensor_magnitudes, expected)
     back = make_env("static2d", 8, seed=2, max_steps=5, disturbance={"current": {"speed": [0.3, 0.3]}})
     back.reset()
     back.load_state_dict(sensed.state_dict())  # saved with sensors, loaded without: they stay off
-    assert back._sensor_keys is None
+    assert back.disturbances.sensor_keys is None
 
 
 def _rollout_from(env, actions):
@@ -381,7 +381,7 @@ def test_zero_errors_are_off():
         "static2d", disturbance={"sensors": {"range_noise_std": [0.0, 0.0], "range_scale": [1.0, 1.0]}}
     )
     assert not cfg.disturbance.sensors_on and not cfg.disturbance.active
-    assert make_env(cfg, 2)._sensor_keys is None
+    assert make_env(cfg, 2).disturbances.sensor_keys is None
 
 
 @pytest.mark.parametrize(

@@ -96,7 +96,9 @@ def test_the_current_speed_never_exceeds_its_bound():
     fastest = 0.0
     for step in range(1, 11):
         env.step_count.fill_(step)
-        current, _, _ = env._water(env.step_count, env._step_normals(env.step_count, env._moving_slots))
+        current, _, _ = env.disturbances.water(
+            env.step_count, env.disturbances.step_normals(env.episode, env.step_count, env.episode_state.moving_slots)
+        )
         fastest = max(fastest, float(torch.linalg.vector_norm(current, dim=-1).max()))
     assert fastest <= bound + 1e-5
     assert fastest > bound - 1e-4  # some deviations pass 3 speed_std: the clip acts

@@ -52,3 +52,33 @@ def test_vehicle_states_are_refused_where_they_do_not_fit():
         other.load_vehicle_states([joint.state_dict(vehicles=slice(0, 2)), joint.state_dict(vehicles=slice(2, 4))])
     with pytest.raises(ValueError, match="one per vehicle"):
         make_env("static2d", 2, seeds=[0])
+
+
+def test_a_state_saved_before_episode_state_loads_under_its_old_names():
+    # Before EpisodeState the env saved its tensor attributes by attribute name, constants included.
+    extra = {"disturbance": {"current": {"speed": [0.1, 0.3]}}}
+    env = make_env("dynamic2d", 3, seed=4, max_steps=20, **extra)
+    g = torch.Generator().manual_seed(1)
+    rollout(env, [torch.rand(3, 2, generator=g) * 2 - 1 for _ in range(30)])
+    saved = env.state_dict()
+    renamed = {"latched": "_latched", "known": "_known", "episode_return": "_return", "rho_target": "_rho_target"}
+    old = {
+        **saved,
+        "tensors": {
+            **{renamed.get(name, name): value for name, value in saved["tensors"].items()},
+            "_keys": torch.zeros(3, 2, dtype=torch.int64),  # constants: not read back
+            "_tau_max": torch.zeros(2),
+        },
+        "plain": {"_moving_slots": saved["plain"]["moving_slots"]},
+    }
+    new, again = (
+        make_env("dynamic2d", 3, seed=4, max_steps=20, **extra),
+        make_env("dynamic2d", 3, seed=4, max_steps=20, **extra),
+    )
+    new.reset()
+    again.reset()
+    assert torch.equal(new.load_state_dict(saved), again.load_state_dict(old))
+    for _ in range(25):
+        action = torch.rand(3, 2, generator=g) * 2 - 1
+        a, b, c = env.step(action), new.step(action), again.step(action)
+        assert torch.equal(a[0], b[0]) and torch.equal(b[0], c[0]) and torch.equal(b[1], c[1])

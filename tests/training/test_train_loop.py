@@ -158,8 +158,8 @@ def test_compile_env_hands_the_step_to_torch_compile(tmp_path):
     compiled = Workspace(
         tiny_config("total_steps=10", "agent.learning_starts=5", "compile_env=true"), tmp_path / "compiled"
     )
-    assert eager.env._advance == eager.env._advance_vehicles  # the readable path, as is
-    assert compiled.env._advance != compiled.env._advance_vehicles  # the torch.compile wrapper of it
+    assert eager.env.advance == eager.env.advance_vehicles  # the readable path, as is
+    assert compiled.env.advance != compiled.env.advance_vehicles  # the torch.compile wrapper of it
 
 
 def test_cpu_device_threads_through_env_buffer_and_agent(tmp_path):
