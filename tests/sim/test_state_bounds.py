@@ -11,7 +11,7 @@ import torch
 
 from etsac.baselines import APFPolicy, RandomPolicy
 from etsac.sim import make_env, scenario_config
-from etsac.sim.state import state_bounds
+from etsac.sim.sensing.state_vector import state_bounds
 
 
 @pytest.mark.parametrize("name", ["static2d", "dynamic2d", "static3d", "dynamic3d"])
@@ -81,7 +81,7 @@ def test_the_bounds_hold_in_a_strong_current(case, policy_kind):
 
 
 def test_the_current_speed_never_exceeds_its_bound():
-    from etsac.sim.current import uniform_speed_bound
+    from etsac.sim.disturbances.current import uniform_speed_bound
 
     cfg = scenario_config(
         "static2d",
@@ -96,7 +96,9 @@ def test_the_current_speed_never_exceeds_its_bound():
     fastest = 0.0
     for step in range(1, 11):
         env.step_count.fill_(step)
-        current, _, _ = env._water(env.step_count, env._step_normals(env.step_count, env._moving_slots))
+        current, _, _ = env.disturbances.water(
+            env.step_count, env.disturbances.step_normals(env.episode, env.step_count, env.episode_state.moving_slots)
+        )
         fastest = max(fastest, float(torch.linalg.vector_norm(current, dim=-1).max()))
     assert fastest <= bound + 1e-5
     assert fastest > bound - 1e-4  # some deviations pass 3 speed_std: the clip acts

@@ -1,0 +1,394 @@
+"""The batched AUV collision-avoidance environment: N vehicles, each in its own layout, as tensors.
+
+``step`` runs in a fixed order (Algorithm 1, lines 13-25, for every vehicle at once):
+
+1. check the action (shape, finite, in [-1, 1]) and scale it to tau = a * tau_max (through the
+   actuator chain of ``etsac.sim.disturbances.actuators`` when ``disturbance.actuator`` is on);
+2. move the obstacles (``etsac.sim.task.obstacle_motion``; turning ones first turn);
+3. integrate Eq. (1)-(3) over the control period (``etsac.sim.physics.integrators``), in the current and
+   with the d of Eq. (3) when ``disturbance`` has them;
+4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
+   and the reward r (Eq. (32)) at the new positions (with ``disturbance.sensors`` the state is
+   built from the sensed view, ``etsac.sim.sensing.sensor_errors``; the reward and A keep the truth);
+5. keep the final state of every vehicle that finished, before its reset (``info["final_state"]``);
+6. auto-reset the finished vehicles to fresh random layouts and return their first states.
+
+Terminated (A = [1, 0] or [1, 1]) and truncated (A = [0, 1], the step limit) are kept apart.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import torch
+
+from etsac.sim import rng
+from etsac.sim.config.memory_layout import assign_rows
+from etsac.sim.config.scenario import EventFlags, ScenarioConfig
+from etsac.sim.disturbances.process import DisturbanceProcess
+from etsac.sim.episode_state import (
+    EpisodeState,
+    check_vehicle_states,
+    joined_states,
+    load_into,
+    saved_state,
+    upgraded,
+    vehicle_rows,
+)
+from etsac.sim.layouts.layout import Layout, check_layout
+from etsac.sim.layouts.next_episodes import NextEpisodes
+from etsac.sim.layouts.random_layouts import sample_scenes
+from etsac.sim.layouts.scene import Scene, scene_from_layouts
+from etsac.sim.observation import Observation, observe
+from etsac.sim.physics.integrators import integrate, velocity_limits
+from etsac.sim.sensing.geometry import detected_static_slots
+from etsac.sim.sensing.state_names import scenario_state_names
+from etsac.sim.task.actions import check_action
+from etsac.sim.task.obstacle_motion import move_obstacles, turn
+from etsac.sim.task.terminal import Outcome
+
+TURNING_COMPILE_OPTIONS = {"realize_opcount_threshold": 8}  # inductor: store pointwise chains longer than this
+
+
+def compile_options(cfg: ScenarioConfig) -> dict:
+    """Inductor's options for the compiled advance of scenario ``cfg``: ``TURNING_COMPILE_OPTIONS``
+    when moving obstacles turn (``disturbance.obstacles.turn_rate_std`` > 0), else the defaults."""
+    return dict(TURNING_COMPILE_OPTIONS) if cfg.disturbance.turning_on and cfg.layout.num_moving else {}
+
+
+class AUVEnv:
+    """N AUVs stepped together. Create with ``etsac.sim.make_env``.
+
+    Attributes:
+        num_envs: N. state_dim: 26 (3D) or 17 (2D), +5 / +3 for each of ``sensing.sense_boundary`` and
+            ``sensing.second_obstacle``, +3 / +2 for ``sensing.obstacle_velocity``. action_dim: 3 or 2.
+        episode_state: the running episodes (``EpisodeState``); ``eta``, ``nu``, ``step_count``,
+            ``episode``, ``state`` and ``scene`` read its fields.
+        disturbances: the disturbance process (``DisturbanceProcess``); ``conditions`` reads its own.
+
+    ``compile=True`` runs the step's physics and observation through ``torch.compile`` (same
+    maths, tested equal to the eager path within float tolerance).
+
+    Vehicle i draws its random layouts from the stream of seed ``seed + i``: vehicle i of a batch
+    behaves like vehicle 0 of a single-vehicle environment created with that seed. ``seeds`` (N
+    integers) gives each vehicle its stream seed instead: a study of S learners steps its learners'
+    vehicles in one environment, learner k's n vehicles on seeds ``seeds_k + i`` as its own run would.
+    """
+
+    def __init__(
+        self,
+        cfg: ScenarioConfig,
+        num_envs: int,
+        device="cpu",
+        seed: int = 0,
+        dtype=torch.float32,
+        compile: bool = False,
+        seeds: Sequence[int] | None = None,
+    ):
+        if isinstance(num_envs, bool) or not isinstance(num_envs, int) or num_envs < 1:
+            raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}.")
+        self.cfg = cfg.validate()
+        self.dim = cfg.dim
+        self.num_envs = num_envs
+        self.device = torch.device(device)
+        if self.device.type == "cuda" and not torch.cuda.is_available():
+            raise ValueError("device='cuda' was asked for but torch sees no CUDA device; use device='cpu'.")
+        self.dtype = dtype
+        self.seed = seed
+        self.state_dim = cfg.state_dim
+        self.action_dim = cfg.action_dim
+        self.state_names = scenario_state_names(cfg)
+        self.slots = cfg.obstacle_slots
+        tau_max = cfg.vehicle.tau_max
+        tau = tau_max if self.dim == 3 else (tau_max[0], tau_max[2])  # 2D: tau_u, tau_r
+        self._tau_max = torch.tensor(tau, dtype=dtype, device=self.device)
+        self._nu_max = velocity_limits(cfg.vehicle, self.dim)
+        self._area = torch.tensor(cfg.area_max, dtype=dtype, device=self.device)
+        self.vehicle_seeds = rng.vehicle_seeds(seed, seeds, num_envs, self.device)
+        self._keys = rng.stream_keys(self.vehicle_seeds)
+        self.episode_state = EpisodeState.empty(num_envs, 5 if self.dim == 3 else 3, self.slots, dtype, self.device)
+        # The fast path: the same function fused by torch.compile (first step compiles, ~30-60 s
+        # on a CPU). Resets stay eager (their batch size varies). Inductor inlines a pointwise
+        # producer into each of its consumers unless told to store it: with turning obstacles the
+        # turned velocities feed every obstacle slot's geometry, and recomputing them there made the
+        # compiled dynamic3d step much slower (docs/performance.md), so then chains of more than 8
+        # operations are stored; without turning that slows the step, so not there.
+        self.advance = (
+            torch.compile(self.advance_vehicles, dynamic=False, options=compile_options(cfg))
+            if compile
+            else self.advance_vehicles
+        )
+        # Beyond the paper (etsac/sim/disturbances/): off, none of it exists and the step is the
+        # paper's. On, each vehicle's conditions are drawn at its episode start.
+        self.disturbances = DisturbanceProcess(cfg, self._keys, self.episode_state.episode, dtype, self._tau_max)
+        self._next = NextEpisodes(
+            cfg,
+            self._keys,
+            self._first_observation,
+            dtype,
+            batch=max(1, num_envs // 8),
+            episode_draws=self.disturbances.episode_draws,
+        )
+
+    # The running episodes' fields, read-only (``episode_state`` holds them).
+    eta = property(lambda self: self.episode_state.eta, doc="(N, 5|3) poses.")
+    nu = property(lambda self: self.episode_state.nu, doc="(N, 5|3) body velocities.")
+    step_count = property(lambda self: self.episode_state.step_count, doc="(N,) steps in the current episode.")
+    episode = property(lambda self: self.episode_state.episode, doc="(N,) episodes started per vehicle.")
+    state = property(lambda self: self.episode_state.state, doc="(N, S) the current state, None before a reset.")
+    scene = property(lambda self: self.episode_state.scene, doc="the obstacles and targets, None before a reset.")
+    conditions = property(lambda self: self.disturbances.conditions, doc="the disturbance conditions, or None.")
+
+    # ------------------------------------------------------------------ reset
+    def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
+        """Start new episodes for all vehicles, or for those in ``env_ids``.
+
+        Args:
+            layouts: ``None`` for random layouts, or explicit layouts: one per reset vehicle, or a
+                single one for all of them.
+            env_ids: indices of the vehicles to reset (sequence or (M,) tensor); ``None``: all.
+
+        Returns:
+            The state of every vehicle, (N, state_dim).
+        """
+        if env_ids is None:
+            ids = torch.arange(self.num_envs, device=self.device)
+        else:
+            ids = torch.as_tensor(env_ids, dtype=torch.int64, device=self.device).reshape(-1)
+            if ids.numel() and (int(ids.min()) < 0 or int(ids.max()) >= self.num_envs):
+                raise ValueError(f"env_ids must lie in [0, {self.num_envs - 1}], got {ids.tolist()}.")
+        if self.scene is None and ids.numel() != self.num_envs:
+            raise ValueError("the first reset must reset every vehicle (env_ids=None).")
+        s = self.episode_state
+        if s.state is not None:  # never write into a state tensor the caller already holds
+            s.state = s.state.clone()
+        if layouts is not None:
+            layouts = list(layouts)
+            if len(layouts) == 1 and ids.numel() > 1:
+                layouts = layouts * ids.numel()
+            if len(layouts) != ids.numel():
+                raise ValueError(
+                    f"reset got {len(layouts)} layouts for {ids.numel()} vehicles; give one per vehicle or one for all."
+                )
+            for lay in layouts:
+                check_layout(lay, self.dim, self.cfg.area_max, self.cfg.sensing.rho_c, self.slots)
+            scene = scene_from_layouts(layouts, self.slots, self.cfg.area_max, self.device, self.dtype)
+            s.episode[ids] += 1
+        elif self.scene is None:  # the very first reset: draw directly
+            s.episode[ids] += 1
+            scene = sample_scenes(self.cfg, self._keys[ids], s.episode[ids], self.dtype)
+        else:
+            self.start_random_episodes(ids)
+            return s.state
+        self._start_episodes(ids, scene)
+        return s.state
+
+    def start_random_episodes(self, ids: torch.Tensor) -> None:
+        """Start the next random episode of vehicles ``ids`` from the prefetched layouts (the auto-reset)."""
+        s = self.episode_state
+        scene, state, flags, draws = self._next.take(ids, s.episode)
+        s.episode[ids] += 1
+        self._start_episodes(ids, scene, (state, flags), draws)
+        self._next.refresh_if_due(s.episode)
+
+    def _first_observation(
+        self, ids: torch.Tensor, scene: Scene, episode: torch.Tensor, draws: dict
+    ) -> tuple[torch.Tensor, ...]:
+        """First state (M, S) and event flags (M, 2) of vehicles ``ids`` placed at rest in ``scene``
+        at the start of their episodes ``episode`` (M,), with that episode's ``episode_draws``."""
+        eta = scene.start_eta
+        nu = torch.zeros_like(eta)
+        steps = torch.zeros(eta.shape[0], dtype=torch.int64, device=self.device)
+        error = self.disturbances.sensor_error(ids, episode, steps, draws.get("sensor_magnitudes"))
+        obs = observe(self.cfg, eta, nu, scene, steps, None, initial=True, sensor_error=error)
+        return obs.state, obs.flags
+
+    def _start_episodes(self, ids: torch.Tensor, scene: Scene, first=None, draws: dict | None = None) -> None:
+        """Place vehicles ``ids`` in ``scene`` at rest; ``first`` is their (state, flags) and
+        ``draws`` their ``episode_draws``, if known."""
+        s = self.episode_state
+        if s.scene is None:
+            s.scene = scene
+        else:
+            assign_rows(s.scene, ids, scene)
+        moving_slots = scene.obstacle_moving.any(dim=0).nonzero()[:, 0].tolist()
+        s.moving_slots = sorted(set(s.moving_slots) | set(moving_slots))
+        s.eta[ids] = scene.start_eta
+        s.nu[ids] = 0.0
+        s.step_count[ids] = 0
+        s.latched[ids] = 0.0
+        if self.cfg.sensing.obstacle_memory:  # what the first state's sonar detects
+            s.known[ids] = detected_static_slots(
+                tuple(scene.start_eta[:, : self.dim].unbind(-1)),
+                scene.obstacle_center,
+                scene.obstacle_radius,
+                scene.obstacle_active,
+                scene.obstacle_moving,
+                self.cfg.sensing.rho_max,
+            )
+        s.episode_return[ids] = 0.0
+        s.rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
+        if draws is None:
+            draws = self.disturbances.episode_draws(ids, s.episode[ids])
+        self.disturbances.start_episodes(ids, s.episode, draws)  # current, forces, faults, sensor errors
+        state, flags = first if first is not None else self._first_observation(ids, scene, s.episode[ids], draws)
+        if self.cfg.sensing.event_flags == EventFlags.latched:
+            s.latched[ids] = flags
+        if s.state is None:
+            s.state = torch.zeros(self.num_envs, self.state_dim, dtype=self.dtype, device=self.device)
+        s.state[ids] = state
+
+    # ------------------------------------------------------------------- step
+    def step(self, action: torch.Tensor):
+        """Advance every vehicle by one control period.
+
+        Args:
+            action: (N, action_dim) normalised action in [-1, 1]; tau = action * tau_max.
+
+        Returns:
+            ``(state, reward, terminated, truncated, info)``: (N, state_dim), (N,), (N,) bool,
+            (N,) bool, and a dict with, for every vehicle, ``final_state`` (N, state_dim): the state
+            reached in this step before any auto-reset (the true s' of a finished vehicle; sensed,
+            like every state, with ``disturbance.sensors``), ``outcome`` (N,) int64 ``Outcome``
+            codes, ``E_d`` and ``E_r`` (N,), ``clearance`` (N,)
+            the nearest obstacle's surface distance rho - phi_o in m, ``reward_components`` (dict
+            of (N,) r_o, r_b, r_e, r_f and the optional r_p), ``tau`` (N, action_dim) the force and
+            torques that acted in this step, N and N*m (a * tau_max, or what the actuator chain of
+            ``disturbance.actuator`` delivered), and ``episode_return`` / ``episode_length`` (N,) of
+            the episode so far (complete where the vehicle finished).
+        """
+        s = self.episode_state
+        if s.state is None:
+            raise RuntimeError("call env.reset() before env.step().")
+        check_action(action, self.num_envs, self.action_dim)
+        cfg = self.cfg
+        action = action.to(device=self.device, dtype=self.dtype)
+        s.step_count += 1
+        latched = s.latched if cfg.sensing.event_flags == EventFlags.latched else None
+        known = s.known if cfg.sensing.obstacle_memory else None
+        s.eta, s.nu, obs = self.advance(
+            s.eta, s.nu, action, s.scene, tuple(s.moving_slots), s.step_count, s.episode, latched, s.rho_target, known
+        )
+        s.rho_target = obs.rho_target
+        if known is not None:
+            s.known = obs.known  # a new tensor: the auto-reset below rewrites its rows
+        if latched is not None:
+            s.latched = obs.flags.clone()  # auto-reset rewrites it; info keeps this step's
+        reward = obs.components["reward"]
+        s.episode_return += reward
+        truncated = obs.outcome == int(Outcome.timeout)
+        terminated = (obs.outcome != int(Outcome.running)) & ~truncated
+        info = {
+            "final_state": obs.state,  # (N, S) row-major
+            "outcome": obs.outcome,
+            "E_d": obs.flags[:, 0],
+            "E_r": obs.flags[:, 1],
+            "clearance": obs.clearance,
+            "reward_components": {k: obs.components[k] for k in ("r_o", "r_b", "r_e", "r_f", "r_p")},
+            "tau": obs.tau,
+            "episode_return": s.episode_return.clone(),
+            "episode_length": s.step_count.clone(),
+        }
+        s.state = obs.state.clone()
+        done_ids = (terminated | truncated).nonzero()[:, 0]
+        if done_ids.numel():
+            self.start_random_episodes(done_ids)  # auto-reset
+        return s.state, reward, terminated, truncated, info
+
+    def advance_vehicles(
+        self, eta, nu, action, scene, moving_slots, step_count, episode, latched, rho_target, known=None
+    ) -> tuple[torch.Tensor, torch.Tensor, Observation]:
+        """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
+        the control period and observe (``advance``: compiled if asked)."""
+        disturbance, dt, d = self.cfg.disturbance, self.cfg.integration.control_period, self.disturbances
+        normals = d.step_normals(episode, step_count, moving_slots) if d.conditions is not None else {}
+        if disturbance.turning_on and moving_slots:  # one normal per moving slot
+            turning = normals["turn"]
+        for j, k in enumerate(moving_slots):  # only slots that hold a moving obstacle in some vehicle
+            velocity = scene.obstacle_velocity[:, k]
+            if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step
+                velocity = turn(velocity, turning[:, j] * (disturbance.obstacles.turn_rate_std * dt**0.5))
+            scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
+                scene.obstacle_center[:, k], velocity, scene.obstacle_radius[:, k], self._area, dt
+            )
+        if d.conditions is None or not disturbance.actuator_on:
+            tau = action * self._tau_max  # Eq. (25): a = tau; Algorithm 1, line 13: a scaled to +-tau_max
+        else:
+            tau = d.actuate(action)
+        current = current_field = force = None  # still water, no d of Eq. (3)
+        if d.conditions is not None and (disturbance.current_on or disturbance.force_on):
+            current, current_field, force = d.water(step_count, normals)
+        water = {"current": current, "current_field": current_field, "force": force}
+        eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max, **water)
+        error = d.sensor_error(None, episode, step_count)  # imperfect sonar and navigation, or None
+        obs = observe(
+            self.cfg,
+            eta,
+            nu,
+            scene,
+            step_count,
+            action,
+            latched=latched,
+            previous_rho_target=rho_target,
+            sensor_error=error,
+            known=known,
+        )
+        # The state is assembled column-major; hand it out row-major. Inside the compiled
+        # function the transpose is fused into the kernel that writes the state.
+        return eta, nu, obs._replace(state=obs.state.contiguous(), tau=tau)
+
+    # ------------------------------------------------------------- save / load
+    def state_dict(self, vehicles: slice | None = None) -> dict:
+        """Everything a step depends on, as CPU copies: resume a run mid-episode exactly.
+
+        ``vehicles``: a slice of consecutive vehicles whose stream seeds are consecutive too (one
+        learner's vehicles in a study): their state alone, exactly the ``state_dict`` of an
+        environment of that many vehicles created with the first one's seed.
+
+        The simulator keeps no hidden random state (its layouts come from counter-based streams
+        keyed by seed and episode index, ``etsac.sim.rng``), so its episode state is the whole state:
+        ``tensors``, the ``EpisodeState`` tensors by name (``etsac.sim.episode_state.TENSORS``),
+        ``scene``, its fields, ``plain``, the moving obstacle slots, and ``conditions``, the disturbance
+        conditions by name where disturbances are on. The stream keys and the scenario's constants
+        are not saved (functions of the seeds and the config), nor the sensor error magnitudes and
+        the prefetched next-episode layouts: pure functions of the stream keys and episode indices,
+        drawn again identically. States saved before ``EpisodeState`` load too (``upgraded``).
+        """
+        if self.scene is None:
+            raise RuntimeError("state_dict needs a reset environment (env.scene is None).")
+        rows, count, seed = vehicle_rows(self.vehicle_seeds, vehicles, self.seed)
+        conditions = self.disturbances.state_dict(rows)
+        return {
+            "scenario": self.cfg.name,
+            "num_envs": count,
+            "seed": seed,
+            **saved_state(self.episode_state, rows),
+            **({"conditions": conditions} if conditions is not None else {}),
+        }
+
+    def load_vehicle_states(self, states: Sequence[dict]) -> torch.Tensor:
+        """Put this environment into the states of several smaller ones (``state_dict`` of each):
+        their vehicles, in order, are this one's, with the same stream seeds. Returns the state (N, S)."""
+        states = [upgraded(saved) for saved in states]
+        check_vehicle_states(states, self.cfg.name, self.vehicle_seeds)
+        return self.load_state_dict(joined_states(states, self.seed))
+
+    def load_state_dict(self, saved: dict) -> torch.Tensor:
+        """Put this environment (same scenario, num_envs and seed) into a ``state_dict``'s state (or
+        one saved before ``EpisodeState``: ``etsac.sim.episode_state.upgraded``).
+
+        Returns the current state (N, S), the ``s`` the next action is computed from.
+        """
+        for key in ("scenario", "num_envs", "seed"):
+            have = self.cfg.name if key == "scenario" else getattr(self, key)
+            if saved[key] != have:
+                raise ValueError(f"the saved environment has {key}={saved[key]!r} but this one has {have!r}.")
+
+        def placed(value: torch.Tensor) -> torch.Tensor:
+            kind = self.dtype if value.is_floating_point() else value.dtype
+            return value.to(device=self.device, dtype=kind).clone()
+
+        saved = upgraded(saved)
+        load_into(self.episode_state, saved, placed)
+        self.disturbances.load(saved.get("conditions"), self.episode, placed)
+        return self.state
