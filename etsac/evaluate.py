@@ -33,15 +33,18 @@ import torch
 import yaml
 
 import etsac
+from etsac.atomic import atomic_write_text
 from etsac.evaluation import aggregate, robustness
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, plural, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
-from etsac.io import atomic_write_text
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source, use_policy_loader
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
+from etsac.policy import load_policy
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.layouts import check_layout
+
+use_policy_loader(load_policy)  # evaluation, below the inference API, is given its loader
 
 OPTIONS = POLICY_OPTIONS + [
     Option(
@@ -105,7 +108,7 @@ def main(argv: list[str]) -> int:
     if episodes == 0 and layouts is None:
         raise UsageError("nothing to evaluate: episodes=0 and no layouts= file.")
 
-    source = policy_source(values, given, nested["scenario"], nested["apf"], device=device)
+    source = policy_source(values, given, nested["scenario"], nested["apf"], device=device, load=load_policy)
     scenario = source.scenario
     if layouts is not None:  # room for the suite's largest layout (empty slots change nothing)
         most = max(len(lay.obstacles) for lay in layouts)
@@ -201,14 +204,14 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
     episodes, seed, batch, device = values["episodes"], values["seed"], values["batch"], values["device"]
     if episodes < 1:
         raise UsageError(f"a grid needs episodes of at least 1, got {episodes}.")
-    base = policy_source(values, given, nested["scenario"], nested["apf"], device=device)
+    base = policy_source(values, given, nested["scenario"], nested["apf"], device=device, load=load_policy)
     axes = robustness.parse_grid(nested[GRID], base.scenario, nested["scenario"])
     points = robustness.grid_points(axes)
     sources = []
     for point in points:
         overrides = robustness.merge_overrides(nested["scenario"], point.overrides)
         try:
-            sources.append(policy_source(values, given, overrides, nested["apf"], device=device))
+            sources.append(policy_source(values, given, overrides, nested["apf"], device=device, load=load_policy))
         except ValueError as err:  # scenario_config's validation, or the policy's dimension check
             raise UsageError(f"grid point {point.describe(axes)}: {' '.join(str(err).split())}") from None
 

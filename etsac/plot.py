@@ -22,15 +22,18 @@ from pathlib import Path
 
 import torch
 
+from etsac.atomic import atomic_savefig
 from etsac.evaluation.rollout import evaluation_env, rollout
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
-from etsac.io import atomic_savefig
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source, use_policy_loader
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
+from etsac.policy import load_policy
 from etsac.sim import Outcome, load_layouts, scenario_config
+
+use_policy_loader(load_policy)  # evaluation, below the inference API, is given its loader
 
 CURVE_OPTIONS = [
     Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),
@@ -70,7 +73,7 @@ SUMMARY = (
 
 
 def save_figure(fig, path: str | Path, dpi: int) -> Path:
-    """Save a figure atomically (``etsac.io.atomic_savefig``)."""
+    """Save a figure atomically (``etsac.atomic.atomic_savefig``)."""
     return atomic_savefig(fig, path, dpi=dpi)
 
 
@@ -150,7 +153,9 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
 def trajectory(argv: list[str]) -> int:
     values, given, nested = parse(argv, TRAJECTORY_OPTIONS, ("scenario", "apf"))
     torch.set_num_threads(1)
-    source = policy_source(values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False)
+    source = policy_source(
+        values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False, load=load_policy
+    )
     scenario = source.scenario
     layouts = None
     if values["layouts"]:

@@ -9,7 +9,7 @@ The returned ``Policy`` maps states to the deterministic action a = tanh(mu) in 
 a torch tensor (N, S) gives a tensor (N, A), a 1-D tensor or numpy array (S,) gives (A,) of the
 same kind. ``export_torchscript`` writes a TorchScript file that needs only torch to run.
 
-Checkpoints are read by ``etsac.training.checkpoint.read_checkpoint`` (pickles,
+Checkpoints are read by ``etsac.checkpoint.read_checkpoint`` (pickles,
 ``torch.load(weights_only=False)``): load only files you trust.
 """
 
@@ -24,8 +24,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from etsac.io import atomic_write
-from etsac.training.checkpoint import CheckpointError, read_checkpoint
+from etsac.atomic import atomic_write
+from etsac.checkpoint import CheckpointError, read_checkpoint
 
 
 class PolicyError(CheckpointError):

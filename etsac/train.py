@@ -35,7 +35,7 @@ from hydra.experimental.callback import Callback
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from etsac.training.checkpoint import LATEST, CheckpointError, checkpoint_file, read_checkpoint
+from etsac.checkpoint import LATEST, CheckpointError, checkpoint_file, read_checkpoint
 from etsac.training.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
 from etsac.training.study import StudyWorkspace, is_study, read_study_checkpoint
 from etsac.training.workspace import Interrupted, TrainingDiverged, Workspace

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import yaml
 
-from etsac.io import atomic_savefig
+from etsac.atomic import atomic_savefig
 
 # Headline metrics: (summary.json key, label, scale for display). Rates are shown in percent.
 METRICS = (

@@ -1,6 +1,9 @@
 """Writing evaluation results: summary.json, summary.csv, episodes.csv, and a printed table.
 
-Files are written atomically (``etsac.io.atomic_write_text``). Numbers that
+Also the columns of a run's eval.csv and selection.csv (``EVAL_COLUMNS``, ``SELECTION_COLUMNS``):
+the training app writes them (``etsac.training.logger``), ``etsac.plot`` and ``etsac.evaluate sweep=`` read them.
+
+Files are written atomically (``etsac.atomic.atomic_write_text``). Numbers that
 are not finite (a success-only mean with no success, a rate of zero episodes) are ``null`` in
 JSON and empty cells in CSV.
 """
@@ -15,9 +18,40 @@ from pathlib import Path
 
 import torch
 
-from etsac.io import atomic_write_text
+from etsac.atomic import atomic_write_text
 from etsac.sim.terminal import Outcome
 
+# The columns of a run's eval.csv, one row per evaluation (docs/logging.md); read by etsac.plot and
+# etsac.evaluate sweep=, written by the training app (etsac.training.logger) and by
+# experiments/reproduce/sb3_control.py.
+EVAL_COLUMNS = (
+    "step",
+    "env_steps",
+    "wall_time",
+    "return_mean",
+    "return_min",
+    "return_max",
+    "success_rate",
+    "collision_rate",
+    "out_of_area_rate",
+    "timeout_rate",
+    "learning_started",
+)
+
+# The columns of a run's selection.csv: one row per selection evaluation of best.pt (docs/logging.md).
+SELECTION_COLUMNS = (
+    "step",
+    "episodes",
+    "success_rate",
+    "return_mean",
+    "collision_rate",
+    "out_of_area_rate",
+    "timeout_rate",
+    "best",
+    "safe_success_rate",
+)
+
+# The columns of episodes.csv (and of each episode's metrics), after set, name, episode and outcome.
 EPISODE_COLUMNS = (
     "return",
     "length",

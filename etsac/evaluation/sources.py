@@ -3,6 +3,10 @@
 ``policy_source(...)`` turns the ``run= / checkpoint= / policy= / scenario=`` arguments shared by
 ``etsac.evaluate`` and ``etsac.plot trajectory`` into the scenario to run and a factory that
 builds the policy for an environment. Mistakes raise ``UsageError`` / ``PolicyError``.
+
+A trained policy is loaded by a loader given from above: evaluation sits below the inference API
+(``etsac.policy``) and does not import it. The commands pass theirs (``load=etsac.policy.load_policy``)
+and install it as the default of ``policy_source`` for callers that pass none (``use_policy_loader``).
 """
 
 from __future__ import annotations
@@ -10,16 +14,30 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, fields
+from importlib import resources
 from pathlib import Path
 
+from omegaconf import OmegaConf
+
 from etsac.baselines import APFGains, APFPolicy, RandomPolicy
+from etsac.configuration import ConfigError  # importing it registers by_dim, which the YAML files use
 from etsac.io.arguments import Option, UsageError
-from etsac.policy import Policy, load_policy
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
 from etsac.sim.config import ScenarioConfig
 from etsac.sim.disturbance_config import DisturbanceConfig
 
 POLICIES = ("sac", "random", "apf", "sb3")
+
+# The default loader of trained policies (path, device=, which=) -> policy; ``etsac.evaluate`` and
+# ``etsac.plot`` install ``etsac.policy.load_policy`` when they are imported.
+_policy_loader: Callable | None = None
+
+
+def use_policy_loader(load: Callable) -> None:
+    """Make ``load`` (``etsac.policy.load_policy``) the loader ``policy_source`` uses when given none."""
+    global _policy_loader
+    _policy_loader = load
+
 
 # The arguments that say where a policy comes from; ``etsac.evaluate`` and ``etsac.plot trajectory`` share them.
 POLICY_OPTIONS = [
@@ -79,8 +97,12 @@ def policy_source(
     apf_overrides: dict,
     device: str = "cpu",
     sweep_key: bool = True,
+    load: Callable | None = None,
 ) -> PolicySource:
     """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments.
+
+    ``load`` loads a trained policy (``etsac.policy.load_policy``: path, device=, which=); only
+    ``policy=sac`` needs it; without it, the one installed by ``use_policy_loader``.
 
     ``which`` defaults to ``latest`` (``checkpoints/latest.pt``, the final policy). A ``run=``
     that is a folder of runs (a Hydra multirun) is refused with a pointer to one of its runs and,
@@ -112,7 +134,10 @@ def policy_source(
             _refuse_folder_of_runs(Path(run), sweep_key)
         if checkpoint and not Path(checkpoint).is_file():
             raise UsageError(f"checkpoint file '{checkpoint}' does not exist.")
-        policy: Policy = load_policy(run or checkpoint, device=device, which=values.get("which", "latest"))
+        load = load or _policy_loader
+        if load is None:
+            raise TypeError("policy_source needs load=etsac.policy.load_policy (or use_policy_loader) for policy=sac.")
+        policy = load(run or checkpoint, device=device, which=values.get("which", "latest"))
         trained = policy.scenario
         if scenario_name is not None and scenario_name != trained.name:
             raise UsageError(
@@ -170,29 +195,30 @@ def policy_source(
 
 def disturbance_sets() -> list[str]:
     """The names of the disturbance sets shipped in conf/disturbance/."""
-    from importlib import resources
-
     folder = resources.files("etsac.conf").joinpath("disturbance")
     return sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))
 
 
 def disturbance_set(name: str, dim: int) -> DisturbanceConfig:
     """The set ``name`` of conf/disturbance/ for a ``dim``-D scenario (``none``: the paper's simulator),
-    composed as ``python -m etsac.train disturbance=<name>`` composes it."""
+    with the values ``python -m etsac.train disturbance=<name>`` gives: the file (``# @package
+    scenario.disturbance``) over the ``DisturbanceConfig`` schema, its ``${by_dim:${scenario.dim},..}``
+    resolved for ``dim``."""
     if name == "none":
         return DisturbanceConfig()
     sets = disturbance_sets()
     if name not in sets:
         raise UsageError(f"unknown disturbance set '{name}'; choose one of {', '.join(sets)}.")
-    from hydra import compose, initialize_config_module
-
-    from etsac.training.config import train_config
-
-    with initialize_config_module("etsac.conf", version_base="1.3"):
-        composed = compose(
-            "config", overrides=[f"scenario={'static3d' if dim == 3 else 'static2d'}", f"disturbance={name}"]
-        )
-    return train_config(composed).scenario.disturbance
+    text = resources.files("etsac.conf").joinpath("disturbance", f"{name}.yaml").read_text()
+    schema = OmegaConf.create({"scenario": {"dim": dim, "disturbance": OmegaConf.structured(DisturbanceConfig)}})
+    try:
+        merged = OmegaConf.merge(schema, {"scenario": {"disturbance": OmegaConf.create(text)}})
+        OmegaConf.resolve(merged)  # as train_config does: in the typed node, so lists stay lists
+        disturbance = OmegaConf.to_object(merged.scenario.disturbance)
+        disturbance.validate(dim)
+    except (ConfigError, ValueError) as err:  # omegaconf's errors are ValueErrors too
+        raise UsageError(f"disturbance set '{name}' cannot be used: {str(err).splitlines()[0]}") from None
+    return disturbance
 
 
 def _sb3_source(model: str | None, scenario: ScenarioConfig, device: str) -> PolicySource:

@@ -147,13 +147,14 @@ def usage(program: str, summary: str, options: Sequence[Option], prefixes: Seque
 
 
 def run_cli(main: Callable[[list[str]], int], argv: Sequence[str] | None = None) -> int:
-    """Call ``main(argv)``; print a one-line ``error: ...`` and return 2 for the known user errors."""
-    from etsac.sim import LayoutError
-    from etsac.training.checkpoint import CheckpointError  # load_policy's PolicyError is one
+    """Call ``main(argv)``; print a one-line ``error: ...`` and return 2 for the known user errors.
 
+    They are all ``ValueError``: ``UsageError``, the checkpoint reader's ``CheckpointError`` (and
+    ``load_policy``'s ``PolicyError``), the layout reader's ``LayoutError``, the configs' checks.
+    """
     try:
         return main(list(sys.argv[1:] if argv is None else argv))
-    except (UsageError, CheckpointError, LayoutError, ValueError) as err:
+    except ValueError as err:
         message = " ".join(str(err).split())  # one line
         print(f"error: {message}", file=sys.stderr)
         return 2

@@ -13,8 +13,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 
+from etsac.atomic import atomic_write
 from etsac.evaluation.episodes import Episodes
-from etsac.io import atomic_write
 from etsac.plotting.trajectory import episode_arrays, marker_steps
 from etsac.sim.config import ScenarioConfig
 

@@ -23,7 +23,7 @@ import numpy as np
 import yaml
 from matplotlib.figure import Figure
 
-from etsac.training.periodic_eval import EVAL_COLUMNS
+from etsac.evaluation.report import EVAL_COLUMNS
 
 
 class CurveError(ValueError):

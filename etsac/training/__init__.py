@@ -5,9 +5,8 @@
 - ``periodic_eval``: the in-training evaluation of Sec. 4 (the rollout and metrics of ``etsac.evaluate``);
 - ``interval_stats``: running sums of one log interval, on the device;
 - ``logger``: eval.csv, train.csv and TensorBoard;
-- ``progress``: the progress line;
-- ``checkpoint``: the checkpoint format, its atomic write and its one reader.
+- ``progress``: the progress line.
 
-Nothing is imported here, so ``from etsac.training.checkpoint import ...`` (``load_policy`` does)
-stays light.
+The checkpoint format, its atomic write and its one reader are ``etsac.checkpoint``, below both
+this package and ``etsac.policy``. Nothing is imported here.
 """

@@ -3,7 +3,8 @@
 ``TrainConfig`` is the schema Hydra composes ``conf/config.yaml`` against: ``scenario`` is a
 ``ScenarioConfig`` (etsac/sim/config.py), ``agent`` a ``SACConfig`` (etsac/agent/config.py), and the
 remaining fields describe the run (seed, steps, evaluation, logging, checkpoints). Importing this
-module registers the schema in Hydra's ConfigStore and the OmegaConf resolvers the YAML files use:
+module registers the schema in Hydra's ConfigStore; the OmegaConf resolvers the YAML files use are
+``etsac.configuration``'s (re-exported here):
 
 - ``${by_dim:${scenario.dim},v2,v3}``: ``v2`` in a 2D scenario, ``v3`` in a 3D one (Table 2 gives
   B, b_s and H0 per dimension), so ``scenario=static3d`` alone switches them while an explicit
@@ -29,45 +30,12 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from etsac.agent.config import SACConfig
+from etsac.configuration import ConfigError  # importing it registers the resolvers of the YAML files
+from etsac.configuration import by_dim as by_dim
+from etsac.configuration import by_motion as by_motion
+from etsac.configuration import if_set as if_set
 from etsac.finite import non_finite
 from etsac.sim.config import ScenarioConfig
-
-
-class ConfigError(ValueError):
-    """A configuration value is wrong; the message names the field and says how to fix it."""
-
-
-def by_dim(dim: Any, value_2d: Any, value_3d: Any) -> Any:
-    """Resolver ``by_dim``: pick the 2D or the 3D value of a per-dimension setting (Table 2)."""
-    if dim == 2:
-        return value_2d
-    if dim == 3:
-        return value_3d
-    raise ConfigError(f"scenario.dim must be 2 or 3 to pick a per-dimension value, got {dim!r}.")
-
-
-def by_motion(num_moving: Any, value_static: Any, value_moving: Any) -> Any:
-    """Resolver ``by_motion``: pick the value for layouts without moving obstacles or with them."""
-    if isinstance(num_moving, bool) or not isinstance(num_moving, int) or num_moving < 0:
-        raise ConfigError(
-            f"scenario.layout.num_moving must be a whole number >= 0 to pick a per-motion value, got {num_moving!r}."
-        )
-    return value_static if num_moving == 0 else value_moving
-
-
-def if_set(value: Any, then: Any, otherwise: Any) -> Any:
-    """Resolver ``if_set``: ``then`` when ``value`` is set (not null, empty or ``auto``), else ``otherwise``.
-
-    conf/config.yaml uses it to put a resumed run's Hydra files into the resumed run directory
-    (``resume=auto`` names no directory: the job's own one is continued, if it holds a run).
-    """
-    return then if value not in (None, "", "auto") else otherwise
-
-
-OmegaConf.register_new_resolver("by_dim", by_dim, replace=True)
-OmegaConf.register_new_resolver("by_motion", by_motion, replace=True)
-OmegaConf.register_new_resolver("if_set", if_set, replace=True)
-
 
 # What ranks best.pt in the selection evaluations (``select_metric``): the share of episodes that
 # reach the target, or that reach it without a step inside an unsafe area (the paper's "safe").

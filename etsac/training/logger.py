@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from etsac.training.periodic_eval import EVAL_COLUMNS
+from etsac.evaluation.report import EVAL_COLUMNS, SELECTION_COLUMNS
 
 TRAIN_COLUMNS = (
     "step",
@@ -61,20 +61,6 @@ TRAIN_COLUMNS = (
     "perf/steps_per_s",
     "perf/updates_per_s",
     "perf/env_steps_per_s",
-)
-
-
-# The columns of a run's selection.csv: one row per selection evaluation of best.pt (docs/logging.md).
-SELECTION_COLUMNS = (
-    "step",
-    "episodes",
-    "success_rate",
-    "return_mean",
-    "collision_rate",
-    "out_of_area_rate",
-    "timeout_rate",
-    "best",
-    "safe_success_rate",
 )
 
 

@@ -19,22 +19,6 @@ from etsac.evaluation.rollout import EVAL_SEED_OFFSET, PolicyFn, rollout, run_ep
 from etsac.sim import make_env
 from etsac.sim.config import ScenarioConfig
 
-# The columns of a run's eval.csv, one row per evaluation (docs/logging.md); read by etsac.plot and
-# etsac.evaluate sweep=, written by the training app and by experiments/reproduce/sb3_control.py.
-EVAL_COLUMNS = (
-    "step",
-    "env_steps",
-    "wall_time",
-    "return_mean",
-    "return_min",
-    "return_max",
-    "success_rate",
-    "collision_rate",
-    "out_of_area_rate",
-    "timeout_rate",
-    "learning_started",
-)
-
 # What TensorBoard's eval/ and a checkpoint's "metrics" hold, eval.csv's returns and rates among them.
 IN_TRAINING_METRICS = (
     "return_mean",

@@ -32,11 +32,11 @@ from pathlib import Path
 import torch
 import yaml
 
+from etsac import checkpoint as ckpt
 from etsac.agent.stacked_buffer import StackedReplayBuffer
 from etsac.agent.stacked_sac import StackedSAC
-from etsac.io import atomic_torch_save, atomic_write_text
+from etsac.atomic import atomic_torch_save, atomic_write_text
 from etsac.sim import make_env
-from etsac.training import checkpoint as ckpt
 from etsac.training.config import TrainConfig
 from etsac.training.periodic_eval import periodic_evaluations
 from etsac.training.workspace import Workspace

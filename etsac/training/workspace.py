@@ -28,10 +28,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from etsac import checkpoint as ckpt
 from etsac.agent import SAC, ReplayBuffer
 from etsac.plotting.trajectory import figure_image, trajectory_figure
 from etsac.sim import make_env
-from etsac.training import checkpoint as ckpt
 from etsac.training.config import TrainConfig, config_to_dict, config_yaml
 from etsac.training.interval_stats import IntervalStats
 from etsac.training.logger import Logger

@@ -144,9 +144,10 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     from stable_baselines3.common.logger import configure
 
     from etsac.baselines.sb3 import SB3Policy
+    from etsac.evaluation.report import EVAL_COLUMNS
     from etsac.integrations.gymnasium import make_sb3_vec_env
     from etsac.sim import scenario_config
-    from etsac.training.periodic_eval import EVAL_COLUMNS, periodic_evaluation
+    from etsac.training.periodic_eval import periodic_evaluation
 
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
     refuse_incomparable(config["agent"])

@@ -13,8 +13,8 @@ import pytest
 import torch
 
 import etsac
+from etsac.checkpoint import CheckpointError
 from etsac.policy import PolicyError, export_torchscript, load_policy, resolve_checkpoint
-from etsac.training.checkpoint import CheckpointError
 from tests.run_files import write_checkpoint
 
 

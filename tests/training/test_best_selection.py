@@ -6,8 +6,8 @@ import csv
 
 import pytest
 
+from etsac.checkpoint import read_checkpoint
 from etsac.train import resumed_config
-from etsac.training.checkpoint import read_checkpoint
 from etsac.training.config import ConfigError, config_to_dict
 from etsac.training.logger import SELECTION_COLUMNS
 from etsac.training.workspace import Workspace

@@ -15,7 +15,7 @@ import time
 
 import pytest
 
-from etsac.training.checkpoint import read_checkpoint
+from etsac.checkpoint import read_checkpoint
 from etsac.training.study import read_study_checkpoint
 
 from .conftest import TINY, run_train, train_env
@@ -78,7 +78,7 @@ def test_the_signal_is_handed_on_to_the_handler_that_was_there_before(tmp_path):
     wrapper = textwrap.dedent(f"""
         import runpy, signal, sys
         from pathlib import Path
-        from etsac.training.checkpoint import read_checkpoint
+        from etsac.checkpoint import read_checkpoint
         def requeue(signum, frame):
             step = read_checkpoint(Path({str(run_dir)!r}) / "checkpoints" / "latest.pt")["counters"]["step"]
             Path({str(marker)!r}).write_text(f"requeued at C = {{step}}")

@@ -6,8 +6,8 @@ import csv
 
 import pytest
 
+from etsac.checkpoint import read_checkpoint
 from etsac.sim import SCENARIOS
-from etsac.training.checkpoint import read_checkpoint
 from etsac.training.config import ConfigError, by_motion, config_to_dict, train_config
 
 from .conftest import TINY, compose_config, only_run_dir, run_train

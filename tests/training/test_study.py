@@ -11,8 +11,8 @@ import time
 import pytest
 import torch
 
+from etsac.checkpoint import read_checkpoint
 from etsac.train import run_training
-from etsac.training.checkpoint import read_checkpoint
 from etsac.training.study import STUDY_FILE, StudyWorkspace, read_study_checkpoint
 from etsac.training.workspace import Workspace
 

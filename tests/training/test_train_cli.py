@@ -9,7 +9,7 @@ import sys
 
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from etsac.training.checkpoint import read_checkpoint
+from etsac.checkpoint import read_checkpoint
 from etsac.training.logger import EVAL_COLUMNS
 
 from .conftest import TINY, only_run_dir, run_train, train_env

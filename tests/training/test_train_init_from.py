@@ -7,7 +7,7 @@ import torch
 
 from etsac.agent import SAC
 from etsac.agent.config import SACConfig
-from etsac.training.checkpoint import CheckpointError, read_checkpoint
+from etsac.checkpoint import CheckpointError, read_checkpoint
 from etsac.training.config import ConfigError, config_yaml
 from etsac.training.workspace import Workspace
 

@@ -7,8 +7,8 @@ import csv
 import pytest
 import torch
 
+from etsac.checkpoint import read_checkpoint
 from etsac.sim import SCENARIOS
-from etsac.training.checkpoint import read_checkpoint
 from etsac.training.logger import EVAL_COLUMNS, TRAIN_COLUMNS
 from etsac.training.workspace import TrainingDiverged, Workspace
 

@@ -13,11 +13,11 @@ import pytest
 import torch
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-import etsac.io.atomic
+import etsac.atomic
+from etsac import checkpoint as ckpt
+from etsac.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
 from etsac.sim import make_env
 from etsac.train import ResumeError, resumed_config
-from etsac.training import checkpoint as ckpt
-from etsac.training.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
 from etsac.training.config import config_to_dict
 from etsac.training.workspace import Workspace
 
@@ -119,7 +119,7 @@ def test_save_checkpoint_leaves_the_old_file_when_writing_fails(tmp_path, monkey
         Path(path).write_bytes(b"half a checkpoint")
         raise OSError("disk full")
 
-    monkeypatch.setattr(etsac.io.atomic.torch, "save", broken_save)
+    monkeypatch.setattr(etsac.atomic.torch, "save", broken_save)
     with pytest.raises(OSError, match="disk full"):
         save_checkpoint({"format": ckpt.FORMAT, "value": 2}, target)
     monkeypatch.undo()

@@ -1,5 +1,8 @@
 """Checkpoint files: the format, the atomic write, and the one reader (resume and ``load_policy``).
 
+Below both the training app (``etsac.training``, which writes them) and ``etsac.policy`` (which
+reads them): it imports only ``etsac.atomic``.
+
 A checkpoint is ``torch.save`` of a dict (format ``"etsac-checkpoint-v1"``):
 
 - ``"format"``: ``"etsac-checkpoint-v1"``;
@@ -15,7 +18,7 @@ A checkpoint is ``torch.save`` of a dict (format ``"etsac-checkpoint-v1"``):
 - ``"workspace"``: the training loop's own bookkeeping (next evaluation/log/checkpoint steps,
   best return, metric sums of the open log interval, elapsed wall time).
 
-Files are written with ``etsac.io.atomic_write`` (temporary file, fsync, ``os.replace``, folder
+Files are written with ``etsac.atomic.atomic_write`` (temporary file, fsync, ``os.replace``, folder
 fsync), so a crash or SIGKILL at any moment leaves either the old or the new checkpoint.
 """
 
@@ -27,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from etsac.io import atomic_torch_save
+from etsac.atomic import atomic_torch_save
 
 FORMAT = "etsac-checkpoint-v1"
 LATEST = "latest.pt"
@@ -39,7 +42,7 @@ class CheckpointError(ValueError):
 
 
 def save_checkpoint(checkpoint: dict, path: Path) -> Path:
-    """Write a checkpoint dict to ``path`` atomically (``etsac.io.atomic_torch_save``)."""
+    """Write a checkpoint dict to ``path`` atomically (``etsac.atomic.atomic_torch_save``)."""
     return atomic_torch_save(checkpoint, path)
 
 
