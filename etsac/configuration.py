@@ -1,7 +1,11 @@
-"""Reading etsac's configs (conf/, shipped as ``etsac.conf``) outside Hydra's apps.
+"""Reading etsac's configs (conf/, shipped as ``etsac.conf``): one front for every command.
 
-Low in the package: it imports nothing of etsac, so every layer (``etsac.sim`` included) may use it.
-Importing it registers the OmegaConf resolvers the YAML files use:
+- ``compose``: Hydra's compose API over ``etsac.conf`` (the one place it is called outside the simulator);
+- ``one_sentence``: an OmegaConf or Hydra error as one sentence naming the key;
+- ``ConfigError``: a configuration value is wrong (the message names the field and the fix).
+
+Low in the package: it imports nothing of etsac, so every layer (``etsac.sim`` included) may use it;
+Hydra is imported by ``compose`` only. Importing it registers the OmegaConf resolvers the YAML files use:
 
 - ``${by_dim:${scenario.dim},v2,v3}``: ``v2`` in a 2D scenario, ``v3`` in a 3D one;
 - ``${by_motion:${scenario.layout.num_moving},v_static,v_moving}``: by whether layouts have moving obstacles;
@@ -12,6 +16,8 @@ A resolver's mistake raises ``ConfigError`` with one sentence that names the fie
 
 from __future__ import annotations
 
+import re
+from collections.abc import Sequence
 from typing import Any
 
 from omegaconf import OmegaConf
@@ -51,3 +57,57 @@ def if_set(value: Any, then: Any, otherwise: Any) -> Any:
 OmegaConf.register_new_resolver("by_dim", by_dim, replace=True)
 OmegaConf.register_new_resolver("by_motion", by_motion, replace=True)
 OmegaConf.register_new_resolver("if_set", if_set, replace=True)
+
+
+def one_sentence(error: BaseException) -> str:
+    """An OmegaConf or Hydra error (multi-line, often wrapped) as one sentence naming the key.
+
+    OmegaConf puts the key on a ``full_key:`` line and Hydra wraps OmegaConf's error in its own; this
+    reads the whole chain of causes and gives ``<key>: <reason>``, with the options of a config group
+    (``choose one of ...``) or a hint for a misspelt key where Hydra gives them. A ``ConfigError``
+    among the causes (a resolver's, an interpolation's check) is already one sentence: it is returned.
+    """
+    texts, cause = [], error
+    while cause is not None:  # Hydra wraps OmegaConf's error, which names the key
+        if isinstance(cause, ConfigError) and cause is not error:
+            return str(cause)
+        texts.append(str(cause))
+        cause = cause.__cause__ or cause.__context__
+    text = "\n".join(texts)
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    if not lines:
+        return type(error).__name__
+    full_key = next((line.split(":", 1)[1].strip() for line in lines if line.startswith("full_key:")), None)
+    options = []
+    if "Available options in" in text:
+        start = next(i for i, line in enumerate(lines) if line.startswith("Available options in"))
+        options = [line for line in lines[start + 1 :] if not line.startswith(("Config search path", "provider="))]
+    reason = next((line for line in lines if "not in '" in line or "could not be converted" in line), lines[0])
+    given = None
+    if reason.startswith("Error merging override") and len(texts) > 1:  # Hydra's wrapper: the cause says why
+        given = reason.split("=", 1)[1] if "=" in reason else None
+        reason = texts[1].strip().splitlines()[0]
+    # The key goes first, unless the reason names it already (bare, not quoted: "Missing mandatory value: a.b").
+    named = bool(full_key) and re.search(rf"(?<![\w.']){re.escape(full_key)}(?![\w.'])", reason) is not None
+    if "is not a ListConfig" in reason and full_key and given is not None:
+        reason = f"expected a list, got {given} (write a list, e.g. {full_key}=[{given},{given}])"
+    message = f"{full_key}: {reason}" if full_key and not named else reason
+    if "To append to your config use" in text:
+        message += " (misspelt? a new key needs a leading '+')"
+    if options:
+        message += f" (choose one of {', '.join(options)})"
+    return message.rstrip(".")
+
+
+def compose(config_name: str = "config", overrides: Sequence[str] = (), conf: bool = True):
+    """Hydra's compose of ``conf/<config_name>.yaml`` (package ``etsac.conf``) with command-line style
+    ``overrides``, as the app of that config composes it; Hydra's own errors are raised as they are
+    (``one_sentence`` turns them into one sentence). ``conf=False``: a config of Hydra's ConfigStore
+    only, without conf/ on the search path (whose config groups, such as ``scenario``, would take
+    over ``scenario=<name>``)."""
+    from hydra import compose as hydra_compose
+    from hydra import initialize, initialize_config_module
+
+    context = initialize_config_module("etsac.conf", version_base="1.3") if conf else initialize(version_base="1.3")
+    with context:
+        return hydra_compose(config_name, overrides=list(overrides))

@@ -36,6 +36,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from etsac.checkpoint import LATEST, CheckpointError, checkpoint_file, read_checkpoint
+from etsac.configuration import compose, one_sentence
 from etsac.training.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
 from etsac.training.study import StudyWorkspace, is_study, read_study_checkpoint
 from etsac.training.workspace import Interrupted, TrainingDiverged, Workspace
@@ -216,16 +217,13 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
     Returns ``TrainingResult(run_dir, metrics)``, ``metrics`` the last evaluation's summary
     (``return_mean``, ``success_rate``, ...). Raises ``ConfigError`` for a bad override.
     """
-    from hydra import compose, initialize_config_module
-
     overrides = list(overrides or [])
     if any(o.split("=", 1)[0].lstrip("+~") == "resume" for o in overrides):
         raise ConfigError("run_training starts new runs; resume one with python -m etsac.train resume=<run dir>.")
     try:
-        with initialize_config_module("etsac.conf", version_base="1.3"):
-            composed = compose("config", overrides=overrides)
+        composed = compose("config", overrides)
     except Exception as err:  # Hydra's composition errors: one sentence, as on the command line
-        raise ConfigError(one_line(err)) from None
+        raise ConfigError(one_sentence(err)) from None
     check_seed_overrides(overrides)
     target = Path(run_dir) if run_dir is not None else Path("outputs") / datetime.now().strftime("%Y-%m-%d/%H-%M-%S-%f")
     if holds_run(target):
@@ -273,33 +271,6 @@ def main(cfg: DictConfig) -> float:
     except Interrupted as stop:
         logging.shutdown()
         sys.exit(128 + stop.signum)
-
-
-def one_line(error: Exception) -> str:
-    """Hydra's and OmegaConf's multi-line composition errors as one sentence naming the key."""
-    texts, cause = [], error
-    while cause is not None:  # Hydra wraps OmegaConf's error, which names the key
-        texts.append(str(cause))
-        cause = cause.__cause__ or cause.__context__
-    text = "\n".join(texts)
-    lines = [line.strip() for line in text.splitlines() if line.strip()]
-    full_key = next((line.split(":", 1)[1].strip() for line in lines if line.startswith("full_key:")), None)
-    options = []
-    if "Available options in" in text:
-        start = next(i for i, line in enumerate(lines) if line.startswith("Available options in"))
-        options = [line for line in lines[start + 1 :] if not line.startswith(("Config search path", "provider="))]
-    reason = next((line for line in lines if "not in '" in line or "could not be converted" in line), lines[0])
-    if reason.startswith("Error merging override") and len(texts) > 1:  # Hydra's wrapper: the cause says why
-        given = reason.split("=", 1)[1] if "=" in reason else None
-        reason = texts[1].strip().splitlines()[0]
-        if "is not a ListConfig" in reason and full_key and given is not None:
-            reason = f"expected a list, got {given} (write a list, e.g. {full_key}=[{given},{given}])"
-    message = f"{full_key}: {reason}" if full_key else reason
-    if "To append to your config use" in text:
-        message += " (misspelt? a new key needs a leading '+')"
-    if options:
-        message += f" (choose one of {', '.join(options)})"
-    return message.rstrip(".")
 
 
 # Hydra's own command-line flags (``python -m etsac.train --hydra-help``); any other ``-x`` is a mistake.
@@ -353,13 +324,10 @@ def check_overrides(argv: list[str]) -> str | None:
     if any(arg in ("-m", "--multirun") or arg.startswith("-") for arg in argv):
         return None
     overrides = [arg for arg in argv if not arg.startswith("hydra.") and not arg.startswith("hydra/")]
-    from hydra import compose, initialize_config_module
-
     try:
-        with initialize_config_module("etsac.conf", version_base="1.3"):
-            cfg = compose("config", overrides=overrides)
+        cfg = compose("config", overrides)
     except Exception as err:  # Hydra's ConfigCompositionException, OmegaConf's errors, ...
-        return f"etsac.train: {one_line(err)}"
+        return f"etsac.train: {one_sentence(err)}"
     resume = cfg.get("resume")
     if resume == AUTO:
         return None  # the job's own directory decides, once Hydra has made it (run())

@@ -30,7 +30,7 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from etsac.agent.config import SACConfig
-from etsac.configuration import ConfigError  # importing it registers the resolvers of the YAML files
+from etsac.configuration import ConfigError, one_sentence  # importing it registers the YAML files' resolvers
 from etsac.configuration import by_dim as by_dim
 from etsac.configuration import by_motion as by_motion
 from etsac.configuration import if_set as if_set
@@ -217,7 +217,7 @@ def train_config(cfg: DictConfig | dict) -> TrainConfig:
     except ConfigError:
         raise
     except OmegaConfBaseException as err:
-        raise ConfigError(_one_line(err)) from None
+        raise ConfigError(one_sentence(err)) from None
     return typed.validate()
 
 
@@ -233,17 +233,6 @@ def _reject_unknown_keys(values: dict, schema: type, prefix: str) -> None:
             )
         if dataclasses.is_dataclass(hints[key]) and isinstance(value, dict):
             _reject_unknown_keys(value, hints[key], f"{name}.")
-
-
-def _one_line(err: Exception) -> str:
-    """OmegaConf errors put the key on a ``full_key:`` line; fold that into one sentence."""
-    lines = [line.strip() for line in str(err).splitlines() if line.strip()]
-    key = next((line.split(":", 1)[1].strip() for line in lines if line.startswith("full_key:")), "")
-    cause = err.__cause__ or err.__context__
-    if isinstance(cause, ConfigError):
-        return str(cause)
-    message = lines[0] if lines else type(err).__name__
-    return f"{key}: {message}" if key and key not in message else message
 
 
 def config_to_dict(cfg: TrainConfig) -> dict:

@@ -37,14 +37,10 @@ def scenario_with(scenario: str, disturbance: str):
     """The scenario's config with a named disturbance set of conf/disturbance/ (composed by Hydra)."""
     if disturbance == "none":
         return scenario
-    from hydra import compose, initialize_config_module
-
+    from etsac.configuration import compose
     from etsac.training.config import train_config
 
-    with initialize_config_module("etsac.conf", version_base="1.3"):
-        return train_config(
-            compose("config", overrides=[f"scenario={scenario}", f"disturbance={disturbance}"])
-        ).scenario
+    return train_config(compose("config", [f"scenario={scenario}", f"disturbance={disturbance}"])).scenario
 
 
 class PartTimer:

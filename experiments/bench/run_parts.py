@@ -85,8 +85,7 @@ class PartClock:
 
 
 def build_workspace(args, run_dir: Path):
-    from hydra import compose, initialize_config_module
-
+    from etsac.configuration import compose
     from etsac.training.config import train_config
 
     overrides = [
@@ -96,17 +95,16 @@ def build_workspace(args, run_dir: Path):
         "tensorboard=false",
         *args.overrides,
     ]
-    with initialize_config_module("etsac.conf", version_base="1.3"):
-        full = train_config(compose("config", overrides=overrides))
-        if args.seeds:
-            overrides.append("seeds=[" + ",".join(str(s) for s in args.seeds) + "]")
-        if not args.whole:
-            overrides += [
-                f"total_steps={args.fill + args.learn}",
-                f"agent.learning_starts={args.fill}",
-                f"checkpoint_every={args.checkpoint_every}",
-            ]
-        cfg = train_config(compose("config", overrides=overrides))
+    full = train_config(compose("config", overrides))
+    if args.seeds:
+        overrides.append("seeds=[" + ",".join(str(s) for s in args.seeds) + "]")
+    if not args.whole:
+        overrides += [
+            f"total_steps={args.fill + args.learn}",
+            f"agent.learning_starts={args.fill}",
+            f"checkpoint_every={args.checkpoint_every}",
+        ]
+    cfg = train_config(compose("config", overrides))
     torch.set_num_threads(cfg.torch_threads)
     if args.seeds:
         from etsac.training.study import StudyWorkspace

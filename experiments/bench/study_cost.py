@@ -26,13 +26,10 @@ import torch
 
 
 def compose(overrides: list[str]):
-    from hydra import compose as hydra_compose
-    from hydra import initialize_config_module
-
+    from etsac.configuration import compose as compose_config
     from etsac.training.config import train_config
 
-    with initialize_config_module("etsac.conf", version_base="1.3"):
-        return train_config(hydra_compose("config", overrides=overrides))
+    return train_config(compose_config("config", overrides))
 
 
 def timed(call) -> float:

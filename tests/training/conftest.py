@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 import torch
-from hydra import compose, initialize_config_module
 
+from etsac.configuration import compose
 from etsac.training.config import TrainConfig, train_config
 
 torch.set_num_threads(1)
@@ -39,8 +39,7 @@ TINY = [
 
 def compose_config(overrides: list[str]):
     """The composed (unresolved) DictConfig of ``conf/config.yaml`` with ``overrides``."""
-    with initialize_config_module("etsac.conf", version_base="1.3"):
-        return compose("config", overrides=overrides)
+    return compose("config", overrides)
 
 
 def tiny_config(*overrides: str) -> TrainConfig:
