@@ -46,6 +46,7 @@ from etsac.sim.layouts import check_layout
 
 use_policy_loader(load_policy)  # evaluation, below the inference API, is given its loader
 
+CONFIG = "evaluate"  # the config Hydra composes: cli/evaluate, OPTIONS with their defaults
 OPTIONS = POLICY_OPTIONS + [
     Option(
         "sweep",
@@ -88,11 +89,11 @@ def _summarize(batches, scenario, safe_distance: float | None = None) -> dict:
 def main(argv: list[str]) -> int:
     if any(a in ("-h", "--help", "help") for a in argv):
         print(
-            usage("etsac.evaluate", SUMMARY, OPTIONS, PREFIXES)
+            usage("etsac.evaluate", SUMMARY, CONFIG, OPTIONS, PREFIXES)
             + f"\n  {GRID}.scenario.<field>=<v1,v2,...>  evaluate at every value (one or two keys: robustness.csv)"
         )
         return 0
-    values, given, nested = parse(argv, OPTIONS, PREFIXES, verbatim=(GRID,))
+    values, given, nested = parse(argv, CONFIG, OPTIONS, PREFIXES, verbatim=(GRID,))
     torch.set_num_threads(max(1, values["threads"]))
     if nested[GRID]:
         return grid_main(values, given, nested, argv)

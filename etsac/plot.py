@@ -100,19 +100,19 @@ def _draw(make_figure, values: dict) -> int:
 
 
 def curves(argv: list[str]) -> int:
-    values, _, _ = parse(argv, CURVE_OPTIONS, positional="runs")
+    values, _, _ = parse(argv, "plot_curves", CURVE_OPTIONS, positional="runs")
     runs, labels = _runs_and_labels(values, "curves")
     return _draw(lambda: learning_curves_figure(runs, labels, values["separate"], values["title"]), values)
 
 
 def training(argv: list[str]) -> int:
-    values, _, _ = parse(argv, TRAINING_OPTIONS, positional="runs")
+    values, _, _ = parse(argv, "plot_training", TRAINING_OPTIONS, positional="runs")
     runs, labels = _runs_and_labels(values, "training")
     return _draw(lambda: training_signals_figure(runs, labels, values["title"]), values)
 
 
 def robustness(argv: list[str]) -> int:
-    values, _, _ = parse(argv, ROBUSTNESS_OPTIONS, positional="files")
+    values, _, _ = parse(argv, "plot_robustness", ROBUSTNESS_OPTIONS, positional="files")
     if not values["files"]:
         raise UsageError(
             "robustness needs at least one robustness.csv (or its folder): "
@@ -151,7 +151,7 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
 
 
 def trajectory(argv: list[str]) -> int:
-    values, given, nested = parse(argv, TRAJECTORY_OPTIONS, ("scenario", "apf"))
+    values, given, nested = parse(argv, "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
     torch.set_num_threads(1)
     source = policy_source(
         values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False, load=load_policy
@@ -192,19 +192,21 @@ def main(argv: list[str]) -> int:
         print(
             SUMMARY
             + "\n\n"
-            + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS)
+            + usage("etsac.plot curves <run dir> ...", "Learning curves.", "plot_curves", CURVE_OPTIONS)
             + "\n\n"
             + usage(
                 "etsac.plot training <run dir> ...",
                 "Training episodes, alpha, entropy, Q (train.csv).",
+                "plot_training",
                 TRAINING_OPTIONS,
             )
             + "\n\n"
-            + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf"))
+            + usage("etsac.plot trajectory", "One episode.", "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
             + "\n\n"
             + usage(
                 "etsac.plot robustness <robustness.csv or folder> ...",
                 "A metric against the grid value.",
+                "plot_robustness",
                 ROBUSTNESS_OPTIONS,
             )
         )

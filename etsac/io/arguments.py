@@ -1,22 +1,33 @@
-"""A small Hydra-like command-line parser: ``key=value`` pairs (``--key value`` also works).
+"""The command lines of ``python -m etsac.evaluate`` and ``python -m etsac.plot``: key=value, composed by Hydra.
 
-Used by ``python -m etsac.evaluate`` and ``python -m etsac.plot`` (not by ``etsac.train``, which is Hydra's).
-Values are parsed by type;
+``etsac.train`` is a Hydra app; these two commands compose their configs with Hydra's compose API
+too (``etsac.configuration.compose``), each a structured config of its own in Hydra's ConfigStore
+(``cli/evaluate``, ``cli/plot_<figure>``) built from the command's ``Option`` list: each key's type,
+default and help. Hydra checks the types (``episodes=lots`` is refused) and fills in the defaults.
+What Hydra's override syntax lacks is done here first:
+``--key value`` (and a bare ``--flag`` for a boolean), bare arguments (the run directories of
+``etsac.plot curves``), a key given twice, an unknown key, and the overrides of another config:
 keys with a registered prefix (``scenario.max_steps=100``, ``apf.repulsion=2``) are collected as
-nested overrides whose values are read as YAML scalars; keys with a *verbatim* prefix
-(``grid.scenario.sensing.rho_max=3,5,7``) are collected as flat dotted keys with their text as
-given, for the caller to read. Every mistake raises ``UsageError`` with one sentence; ``run_cli``
-prints it as ``error: ...`` and exits with status 2.
+nested overrides whose values are read as YAML scalars (for ``scenario_config`` and the APF gains);
+keys with a *verbatim* prefix (``grid.scenario.sensing.rho_max=3,5,7``) are collected as flat
+dotted keys with their text as given, for the caller to read. Every mistake raises ``UsageError``
+with one sentence; ``run_cli`` prints it as ``error: ...`` and exits with status 2.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import re
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Optional
 
 import yaml
+from hydra.core.config_store import ConfigStore
+from omegaconf import OmegaConf
+
+from etsac.configuration import compose, one_sentence
 
 
 class UsageError(ValueError):
@@ -29,22 +40,6 @@ class Option:
     kind: type  # str, int, float or bool
     default: Any
     help: str
-
-
-def _convert(option: Option, text: str) -> Any:
-    if option.kind is bool:
-        lowered = text.lower()
-        if lowered in ("true", "1", "yes", "on"):
-            return True
-        if lowered in ("false", "0", "no", "off"):
-            return False
-        raise UsageError(f"{option.name} must be true or false, got '{text}'.")
-    try:
-        return option.kind(text)
-    except ValueError:
-        raise UsageError(
-            f"{option.name} must be {'an integer' if option.kind is int else 'a number'}, got '{text}'."
-        ) from None
 
 
 def yaml_scalar(text: str) -> Any:
@@ -62,18 +57,56 @@ def _nest(target: dict, dotted: str, value: Any) -> None:
     target[leaf] = value
 
 
+def _store(config: str, options: Sequence[Option]) -> None:
+    """Store ``cli/<config>`` in Hydra's ConfigStore: a dataclass of ``options`` (types and defaults)."""
+    fields = [(o.name, Optional[o.kind], dataclasses.field(default=o.default)) for o in options]  # noqa: UP045
+    node = dataclasses.make_dataclass(config, fields)
+    ConfigStore.instance().store(group="cli", name=config, node=node, package="_global_")
+
+
+def _quoted(text: str) -> str:
+    """``text`` as a quoted value of Hydra's override grammar (commas, spaces and quotes kept as given)."""
+    text = re.sub(r"(\\*)'", lambda m: m.group(1) * 2 + "\\'", text)  # backslashes before a quote are escapes
+    text = re.sub(r"(\\+)$", lambda m: m.group(1) * 2, text)  # and so are those before the closing quote
+    return "'" + text.replace("${", "\\${") + "'"  # no interpolation of the user's text
+
+
+_KIND_WORDS = {
+    "could not be converted to Integer": "an integer",
+    "could not be converted to Float": "a number",
+    "is not a valid bool": "true or false",
+}
+
+
+def compose_options(config: str, options: Sequence[Option], texts: dict[str, str]) -> dict:
+    """Compose ``cli/<config>`` with ``key=text`` overrides (each text as given); the values, typed."""
+    _store(config, options)
+    try:
+        cfg = compose(f"cli/{config}", [f"{key}={_quoted(text)}" for key, text in texts.items()], conf=False)
+        return OmegaConf.to_container(cfg, resolve=True)
+    except Exception as err:  # Hydra's composition errors, OmegaConf's type checks
+        message = one_sentence(err)
+        key = message.split(":", 1)[0]
+        for needle, kind in _KIND_WORDS.items():
+            if needle in message and key in texts:
+                raise UsageError(f"{key} must be {kind}, got '{texts[key]}'.") from None
+        raise UsageError(f"{message}.") from None
+
+
 def parse(
     argv: Sequence[str],
+    config: str,
     options: Sequence[Option],
     prefixes: Sequence[str] = (),
     positional: str | None = None,
     verbatim: Sequence[str] = (),
 ):
-    """Parse ``argv`` into (values, given, nested).
+    """Parse ``argv`` into (values, given, nested), the values composed by Hydra (``cli/<config>``).
 
     Args:
         argv: the arguments (without the program name).
-        options: the accepted keys with their types and defaults.
+        config: the name of the command's config (``cli/<config>`` in Hydra's ConfigStore).
+        options: the accepted keys with their types, defaults and help.
         prefixes: prefixes of nested overrides (``"scenario"`` accepts ``scenario.a.b=v``).
         positional: the name under which bare arguments (no ``=``) are collected as a list, or
             ``None`` to reject them.
@@ -86,8 +119,7 @@ def parse(
         and ``nested`` (prefix -> nested dict of overrides; verbatim prefix -> flat dict of text).
     """
     by_name = {o.name: o for o in options}
-    values = {o.name: o.default for o in options}
-    given: set[str] = set()
+    texts: dict[str, str] = {}
     nested: dict[str, dict] = {p: {} for p in (*prefixes, *verbatim)}
     bare: list[str] = []
     args = list(argv)
@@ -127,16 +159,16 @@ def parse(
         if key not in by_name:
             known = ", ".join(sorted(by_name) + [f"{p}.<field>" for p in (*prefixes, *verbatim)])
             raise UsageError(f"unknown argument '{key}'; known: {known}.")
-        if key in given:
+        if key in texts:
             raise UsageError(f"{key} is given twice.")
-        values[key] = _convert(by_name[key], text)
-        given.add(key)
+        texts[key] = text
+    values = compose_options(config, options, texts)
     if positional is not None:
         values[positional] = bare
-    return values, given, nested
+    return values, set(texts), nested
 
 
-def usage(program: str, summary: str, options: Sequence[Option], prefixes: Sequence[str] = ()) -> str:
+def usage(program: str, summary: str, config: str, options: Sequence[Option], prefixes: Sequence[str] = ()) -> str:
     lines = [f"usage: python -m {program} key=value ...", "", summary, "", "arguments:"]
     for o in options:
         default = "" if o.default is None else f" (default: {o.default})"
