@@ -22,15 +22,18 @@ from pathlib import Path
 
 import torch
 
+from etsac.atomic import atomic_savefig
 from etsac.evaluation.rollout import evaluation_env, rollout
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
-from etsac.io import atomic_savefig
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source, use_policy_loader
 from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
+from etsac.policy import load_policy
 from etsac.sim import Outcome, load_layouts, scenario_config
+
+use_policy_loader(load_policy)  # evaluation, below the inference API, is given its loader
 
 CURVE_OPTIONS = [
     Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),
@@ -70,7 +73,7 @@ SUMMARY = (
 
 
 def save_figure(fig, path: str | Path, dpi: int) -> Path:
-    """Save a figure atomically (``etsac.io.atomic_savefig``)."""
+    """Save a figure atomically (``etsac.atomic.atomic_savefig``)."""
     return atomic_savefig(fig, path, dpi=dpi)
 
 
@@ -97,19 +100,19 @@ def _draw(make_figure, values: dict) -> int:
 
 
 def curves(argv: list[str]) -> int:
-    values, _, _ = parse(argv, CURVE_OPTIONS, positional="runs")
+    values, _, _ = parse(argv, "plot_curves", CURVE_OPTIONS, positional="runs")
     runs, labels = _runs_and_labels(values, "curves")
     return _draw(lambda: learning_curves_figure(runs, labels, values["separate"], values["title"]), values)
 
 
 def training(argv: list[str]) -> int:
-    values, _, _ = parse(argv, TRAINING_OPTIONS, positional="runs")
+    values, _, _ = parse(argv, "plot_training", TRAINING_OPTIONS, positional="runs")
     runs, labels = _runs_and_labels(values, "training")
     return _draw(lambda: training_signals_figure(runs, labels, values["title"]), values)
 
 
 def robustness(argv: list[str]) -> int:
-    values, _, _ = parse(argv, ROBUSTNESS_OPTIONS, positional="files")
+    values, _, _ = parse(argv, "plot_robustness", ROBUSTNESS_OPTIONS, positional="files")
     if not values["files"]:
         raise UsageError(
             "robustness needs at least one robustness.csv (or its folder): "
@@ -148,9 +151,11 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
 
 
 def trajectory(argv: list[str]) -> int:
-    values, given, nested = parse(argv, TRAJECTORY_OPTIONS, ("scenario", "apf"))
+    values, given, nested = parse(argv, "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
     torch.set_num_threads(1)
-    source = policy_source(values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False)
+    source = policy_source(
+        values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False, load=load_policy
+    )
     scenario = source.scenario
     layouts = None
     if values["layouts"]:
@@ -187,19 +192,21 @@ def main(argv: list[str]) -> int:
         print(
             SUMMARY
             + "\n\n"
-            + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS)
+            + usage("etsac.plot curves <run dir> ...", "Learning curves.", "plot_curves", CURVE_OPTIONS)
             + "\n\n"
             + usage(
                 "etsac.plot training <run dir> ...",
                 "Training episodes, alpha, entropy, Q (train.csv).",
+                "plot_training",
                 TRAINING_OPTIONS,
             )
             + "\n\n"
-            + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf"))
+            + usage("etsac.plot trajectory", "One episode.", "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
             + "\n\n"
             + usage(
                 "etsac.plot robustness <robustness.csv or folder> ...",
                 "A metric against the grid value.",
+                "plot_robustness",
                 ROBUSTNESS_OPTIONS,
             )
         )

@@ -1,5 +1,5 @@
 """Layout files: the YAML format with and without obstacle velocities, save/load round trips, and the
-suites shipped in etsac/sim/layouts_suite."""
+suites shipped in etsac/sim/layouts/suite."""
 
 from __future__ import annotations
 
