@@ -3,7 +3,7 @@
 For every scenario, runs ``experiments/bench/learning_speed.py`` (training with periodic evaluations on
 the same 200 held-out random layouts) for that scenario's time budget and reports the first
 wall-clock time at which the success rate reached the threshold, with the best and last rates.
-The default budgets are the speed issue's goals for ``preset=fast`` at 95%: 10 minutes for
+The default budgets are the targets set for ``preset=fast`` at 95%: 10 minutes for
 static2d, 15 for dynamic2d, 30 for static3d and dynamic3d. Scenarios run one after another
 (``--parallel`` runs the seeds of one scenario side by side; timings are then shared-machine
 timings, say so when you quote them).
@@ -46,7 +46,7 @@ def main() -> None:
         "--minutes",
         type=float,
         default=None,
-        help="one budget for every scenario (default: 10 / 15 / 30 / 30 min, the speed issue's goals)",
+        help="one budget for every scenario (default: 10 / 15 / 30 / 30 min, the fast preset's targets)",
     )
     parser.add_argument("--episodes", type=int, default=200, help="held-out layouts per evaluation")
     parser.add_argument(
