@@ -34,12 +34,12 @@ import yaml
 
 import etsac
 from etsac.atomic import atomic_write_text
+from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation import aggregate, robustness
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, plural, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source, use_policy_loader
-from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.policy import load_policy
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.layouts.layout import check_layout

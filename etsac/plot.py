@@ -23,9 +23,9 @@ from pathlib import Path
 import torch
 
 from etsac.atomic import atomic_savefig
+from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source, use_policy_loader
-from etsac.io.arguments import Option, UsageError, parse, run_cli, usage
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure

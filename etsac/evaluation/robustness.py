@@ -31,9 +31,9 @@ from typing import Any
 
 import torch
 
+from etsac.command_line import UsageError, yaml_scalar
 from etsac.evaluation.metrics import mean_interval, summarize
 from etsac.evaluation.report import csv_text, plain_json
-from etsac.io.arguments import UsageError, yaml_scalar
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.task.terminal import Outcome
 

@@ -20,8 +20,8 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from etsac.baselines import APFGains, APFPolicy, RandomPolicy
+from etsac.command_line import Option, UsageError
 from etsac.configuration import ConfigError  # importing it registers by_dim, which the YAML files use
-from etsac.io.arguments import Option, UsageError
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.disturbances.config import DisturbanceConfig

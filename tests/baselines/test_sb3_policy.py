@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 import torch
 
+from etsac.command_line import run_cli
 from etsac.evaluate import main
-from etsac.io.arguments import run_cli
 
 
 def evaluate(argv, capsys):

@@ -12,9 +12,9 @@ import pytest
 import torch
 import yaml
 
+from etsac.command_line import run_cli
 from etsac.evaluate import main
 from etsac.evaluation import aggregate
-from etsac.io.arguments import run_cli
 from tests.run_files import write_checkpoint, write_eval_csv
 
 

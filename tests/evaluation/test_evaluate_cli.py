@@ -13,8 +13,8 @@ import pytest
 import yaml
 
 from etsac.baselines import APFGains
+from etsac.command_line import run_cli
 from etsac.evaluate import main
-from etsac.io.arguments import run_cli
 
 FAST = ["scenario.max_steps=120"]  # short episodes keep the tests quick
 

@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 import pytest
 import torch
 
+from etsac.command_line import UsageError, run_cli
 from etsac.evaluate import main
 from etsac.evaluation.metrics import mean_interval
 from etsac.evaluation.robustness import METRICS, grid_points, is_range_field, parse_grid
-from etsac.io.arguments import UsageError, run_cli
 from etsac.plot import main as plot_main
 from etsac.sim import scenario_config
 

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from etsac.baselines import APFPolicy
+from etsac.command_line import run_cli
 from etsac.evaluation.rollout import evaluation_env, rollout
-from etsac.io.arguments import run_cli
 from etsac.plot import main
 from etsac.plotting.curves import aggregate, learning_start, read_eval_csv
 from etsac.plotting.trajectory import trajectory_figure
