@@ -39,12 +39,10 @@ from etsac.evaluation import aggregate, robustness
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, plural, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source, use_policy_loader
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.policy import load_policy
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.layouts.layout import check_layout
-
-use_policy_loader(load_policy)  # evaluation, below the inference API, is given its loader
 
 CONFIG = "evaluate"  # the config Hydra composes: cli/evaluate, OPTIONS with their defaults
 OPTIONS = POLICY_OPTIONS + [

@@ -25,15 +25,13 @@ import torch
 from etsac.atomic import atomic_savefig
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.rollout import evaluation_env, rollout
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source, use_policy_loader
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
 from etsac.policy import load_policy
 from etsac.sim import Outcome, load_layouts, scenario_config
-
-use_policy_loader(load_policy)  # evaluation, below the inference API, is given its loader
 
 CURVE_OPTIONS = [
     Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),

@@ -5,8 +5,7 @@
 builds the policy for an environment. Mistakes raise ``UsageError`` / ``PolicyError``.
 
 A trained policy is loaded by a loader given from above: evaluation sits below the inference API
-(``etsac.policy``) and does not import it. The commands pass theirs (``load=etsac.policy.load_policy``)
-and install it as the default of ``policy_source`` for callers that pass none (``use_policy_loader``).
+(``etsac.policy``) and does not import it: the commands pass theirs (``load=etsac.policy.load_policy``).
 """
 
 from __future__ import annotations
@@ -27,17 +26,6 @@ from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.disturbances.config import DisturbanceConfig
 
 POLICIES = ("sac", "random", "apf", "sb3")
-
-# The default loader of trained policies (path, device=, which=) -> policy; ``etsac.evaluate`` and
-# ``etsac.plot`` install ``etsac.policy.load_policy`` when they are imported.
-_policy_loader: Callable | None = None
-
-
-def use_policy_loader(load: Callable) -> None:
-    """Make ``load`` (``etsac.policy.load_policy``) the loader ``policy_source`` uses when given none."""
-    global _policy_loader
-    _policy_loader = load
-
 
 # The arguments that say where a policy comes from; ``etsac.evaluate`` and ``etsac.plot trajectory`` share them.
 POLICY_OPTIONS = [
@@ -102,7 +90,7 @@ def policy_source(
     """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments.
 
     ``load`` loads a trained policy (``etsac.policy.load_policy``: path, device=, which=); only
-    ``policy=sac`` needs it; without it, the one installed by ``use_policy_loader``.
+    ``policy=sac`` needs it.
 
     ``which`` defaults to ``latest`` (``checkpoints/latest.pt``, the final policy). A ``run=``
     that is a folder of runs (a Hydra multirun) is refused with a pointer to one of its runs and,
@@ -134,9 +122,8 @@ def policy_source(
             _refuse_folder_of_runs(Path(run), sweep_key)
         if checkpoint and not Path(checkpoint).is_file():
             raise UsageError(f"checkpoint file '{checkpoint}' does not exist.")
-        load = load or _policy_loader
         if load is None:
-            raise TypeError("policy_source needs load=etsac.policy.load_policy (or use_policy_loader) for policy=sac.")
+            raise TypeError("policy_source needs load=etsac.policy.load_policy for policy=sac.")
         policy = load(run or checkpoint, device=device, which=values.get("which", "latest"))
         trained = policy.scenario
         if scenario_name is not None and scenario_name != trained.name:

@@ -299,7 +299,12 @@ class AUVEnv:
         self, eta, nu, action, scene, moving_slots, step_count, episode, latched, rho_target, known=None
     ) -> tuple[torch.Tensor, torch.Tensor, Observation]:
         """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
-        the control period and observe (``advance``: compiled if asked)."""
+        the control period and observe (``advance``: compiled if asked).
+
+        eta, nu: (N, 5|3) poses (m, rad) and body velocities (m/s, rad/s); action: (N, action_dim) in
+        [-1, 1]; step_count, episode: (N,) int64; latched: (N, 2) or ``None``; rho_target: (N,) the
+        target-centre distance before the step, m; known: (N, K) bool or ``None``. Returns the new eta,
+        nu and the ``Observation`` (its state row-major, its ``tau`` (N, action_dim) in N and N*m)."""
         disturbance, dt, d = self.cfg.disturbance, self.cfg.integration.control_period, self.disturbances
         normals = d.step_normals(episode, step_count, moving_slots) if d.conditions is not None else {}
         if disturbance.turning_on and moving_slots:  # one normal per moving slot

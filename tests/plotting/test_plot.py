@@ -124,6 +124,7 @@ def test_curves_are_labelled_by_scenario_seed_and_preset(tmp_path):
 def test_trajectory_legend_below_the_axes_title_names_the_policy(run_dir):
     from etsac.evaluation.sources import policy_source
     from etsac.plot import policy_name
+    from etsac.policy import load_policy
 
     cfg = scenario_config("dynamic2d", max_steps=30)
     episodes = rollout(evaluation_env(cfg, 1, seed=1), APFPolicy(cfg), record_obstacles=True)
@@ -146,7 +147,7 @@ def test_trajectory_legend_below_the_axes_title_names_the_policy(run_dir):
             "disturbance": None,
         }
         values.update(a.split("=", 1) for a in argv)
-        return policy_name(policy_source(values, set(), {}, apf or {}), apf)
+        return policy_name(policy_source(values, set(), {}, apf or {}, load=load_policy), apf)
 
     assert name("policy=apf", "scenario=static2d") == "APF"
     assert name("policy=apf", "scenario=static2d", apf={"repulsion": 2}) == "APF (repulsion=2)"
