@@ -168,7 +168,7 @@ def parse(
     return values, set(texts), nested
 
 
-def usage(program: str, summary: str, config: str, options: Sequence[Option], prefixes: Sequence[str] = ()) -> str:
+def usage(program: str, summary: str, options: Sequence[Option], prefixes: Sequence[str] = ()) -> str:
     lines = [f"usage: python -m {program} key=value ...", "", summary, "", "arguments:"]
     for o in options:
         default = "" if o.default is None else f" (default: {o.default})"

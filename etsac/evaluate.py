@@ -89,7 +89,7 @@ def _summarize(batches, scenario, safe_distance: float | None = None) -> dict:
 def main(argv: list[str]) -> int:
     if any(a in ("-h", "--help", "help") for a in argv):
         print(
-            usage("etsac.evaluate", SUMMARY, CONFIG, OPTIONS, PREFIXES)
+            usage("etsac.evaluate", SUMMARY, OPTIONS, PREFIXES)
             + f"\n  {GRID}.scenario.<field>=<v1,v2,...>  evaluate at every value (one or two keys: robustness.csv)"
         )
         return 0

@@ -190,21 +190,19 @@ def main(argv: list[str]) -> int:
         print(
             SUMMARY
             + "\n\n"
-            + usage("etsac.plot curves <run dir> ...", "Learning curves.", "plot_curves", CURVE_OPTIONS)
+            + usage("etsac.plot curves <run dir> ...", "Learning curves.", CURVE_OPTIONS)
             + "\n\n"
             + usage(
                 "etsac.plot training <run dir> ...",
                 "Training episodes, alpha, entropy, Q (train.csv).",
-                "plot_training",
                 TRAINING_OPTIONS,
             )
             + "\n\n"
-            + usage("etsac.plot trajectory", "One episode.", "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
+            + usage("etsac.plot trajectory", "One episode.", TRAJECTORY_OPTIONS, ("scenario", "apf"))
             + "\n\n"
             + usage(
                 "etsac.plot robustness <robustness.csv or folder> ...",
                 "A metric against the grid value.",
-                "plot_robustness",
                 ROBUSTNESS_OPTIONS,
             )
         )
