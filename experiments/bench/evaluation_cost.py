@@ -3,7 +3,13 @@
 10 episodes of an untrained Table 2 actor (they run to the step limit, the most expensive case),
 one torch thread; the median of ``--repeats`` timed calls after one warm-up, per scenario.
 
+With ``--compile`` the same episodes are also rolled out through the compiled simulator step
+(``make_env(..., compile=True)``, what ``compile_env=true`` gives the training environment), timed
+in the same rounds; the first compiled call, which compiles the step for this batch size, is
+printed apart, and so is the largest difference in the vehicles' poses between the two.
+
     python experiments/bench/evaluation_cost.py --scenarios dynamic2d dynamic3d --repeats 7
+    python experiments/bench/evaluation_cost.py --scenarios static2d static3d --compile
 """
 
 from __future__ import annotations
@@ -15,8 +21,17 @@ import time
 import torch
 
 from etsac.agent import SAC, SACConfig
-from etsac.sim import SCENARIOS, scenario_config
+from etsac.evaluation.rollout import EVAL_SEED_OFFSET, rollout
+from etsac.sim import SCENARIOS, make_env, scenario_config
 from etsac.training.periodic_eval import periodic_evaluation
+
+SEED = 10_000_000  # the training app's eval_seed_offset + seed 0
+
+
+def timed(call) -> tuple[float, object]:
+    start = time.perf_counter()
+    out = call()
+    return time.perf_counter() - start, out
 
 
 def main() -> None:
@@ -24,24 +39,39 @@ def main() -> None:
     parser.add_argument("--scenarios", nargs="+", default=["dynamic2d", "dynamic3d"], choices=SCENARIOS)
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--compile", action="store_true", help="also the compiled simulator step")
     args = parser.parse_args()
     torch.set_num_threads(1)
-    print("scenario    episodes   median ms   min ms")
+    print(
+        "scenario    episodes   median ms   min ms"
+        + ("   compiled: median ms   first call s   max pose diff m" * args.compile)
+    )
     for name in args.scenarios:
         cfg = scenario_config(name)
         torch.manual_seed(0)
         agent = SAC(cfg.state_dim, cfg.action_dim, SACConfig())
+        policy = lambda s: agent.act(s, deterministic=True)  # noqa: E731
 
-        def run() -> None:
-            periodic_evaluation(lambda s: agent.act(s, deterministic=True), cfg, args.episodes, seed=10_000_000)
+        def eager() -> None:
+            periodic_evaluation(policy, cfg, args.episodes, seed=SEED)
 
-        run()
-        times = []
+        def compiled():  # the rollout periodic_evaluation makes, on a compiled environment
+            env = make_env(cfg, args.episodes, seed=EVAL_SEED_OFFSET + SEED, compile=True)
+            return rollout(env, policy)
+
+        eager()
+        first = timed(compiled)[0] if args.compile else 0.0
+        times, compiled_times = [], []
         for _ in range(args.repeats):
-            start = time.perf_counter()
-            run()
-            times.append(time.perf_counter() - start)
-        print(f"{name:<11} {args.episodes:>8} {1000 * statistics.median(times):>11.1f} {1000 * min(times):>8.1f}")
+            times.append(timed(eager)[0])
+            if args.compile:
+                compiled_times.append(timed(compiled)[0])
+        line = f"{name:<11} {args.episodes:>8} {1000 * statistics.median(times):>11.1f} {1000 * min(times):>8.1f}"
+        if args.compile:
+            reference = rollout(make_env(cfg, args.episodes, seed=EVAL_SEED_OFFSET + SEED), policy)
+            difference = (compiled().pose - reference.pose).abs().max().item()
+            line += f" {1000 * statistics.median(compiled_times):>22.1f} {first:>14.1f} {difference:>17.2e}"
+        print(line, flush=True)
 
 
 if __name__ == "__main__":

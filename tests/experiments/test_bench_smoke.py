@@ -243,3 +243,11 @@ def test_compiled_loss_checks_the_gradients_and_times_both_paths(flags):
 def test_evaluation_cost_prints_a_time_per_scenario():
     out = run("evaluation_cost.py", "--scenarios", "static2d", "--episodes", "2", "--repeats", "1")
     assert re.search(r"^static2d\s+2\s+[\d.]+\s+[\d.]+$", out, re.MULTILINE), out
+
+
+@pytest.mark.slow
+def test_evaluation_cost_compile_times_the_compiled_rollout_beside_the_eager_one():
+    out = run("evaluation_cost.py", "--scenarios", "static2d", "--episodes", "2", "--repeats", "1", "--compile")
+    row = re.search(r"^static2d\s+2\s+[\d.]+\s+[\d.]+\s+([\d.]+)\s+([\d.]+)\s+(\S+)$", out, re.MULTILINE)
+    assert row, out
+    assert float(row.group(3)) < 1e-3  # the compiled rollout's poses are the eager one's, to float tolerance
