@@ -23,7 +23,7 @@ import torch
 from etsac.agent import SAC, SACConfig
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, rollout
 from etsac.sim import SCENARIOS, make_env, scenario_config
-from etsac.training.periodic_eval import periodic_evaluation
+from etsac.training.periodic_eval import evaluation_summary, periodic_evaluation
 
 SEED = 10_000_000  # the training app's eval_seed_offset + seed 0
 
@@ -55,9 +55,11 @@ def main() -> None:
         def eager() -> None:
             periodic_evaluation(policy, cfg, args.episodes, seed=SEED)
 
-        def compiled():  # the rollout periodic_evaluation makes, on a compiled environment
+        def compiled():  # what periodic_evaluation does, on a compiled environment
             env = make_env(cfg, args.episodes, seed=EVAL_SEED_OFFSET + SEED, compile=True)
-            return rollout(env, policy)
+            episodes = rollout(env, policy)
+            evaluation_summary(episodes, cfg)
+            return episodes
 
         eager()
         first = timed(compiled)[0] if args.compile else 0.0
