@@ -28,10 +28,10 @@ from etsac.training.periodic_eval import evaluation_summary, periodic_evaluation
 SEED = 10_000_000  # the training app's eval_seed_offset + seed 0
 
 
-def timed(call) -> tuple[float, object]:
+def seconds(call) -> float:
     start = time.perf_counter()
-    out = call()
-    return time.perf_counter() - start, out
+    call()
+    return time.perf_counter() - start
 
 
 def main() -> None:
@@ -52,8 +52,8 @@ def main() -> None:
         agent = SAC(cfg.state_dim, cfg.action_dim, SACConfig())
         policy = lambda s: agent.act(s, deterministic=True)  # noqa: E731
 
-        def eager() -> None:
-            periodic_evaluation(policy, cfg, args.episodes, seed=SEED)
+        def eager():
+            return periodic_evaluation(policy, cfg, args.episodes, seed=SEED)[1]
 
         def compiled():  # what periodic_evaluation does, on a compiled environment
             env = make_env(cfg, args.episodes, seed=EVAL_SEED_OFFSET + SEED, compile=True)
@@ -62,16 +62,15 @@ def main() -> None:
             return episodes
 
         eager()
-        first = timed(compiled)[0] if args.compile else 0.0
+        first = seconds(compiled) if args.compile else 0.0
         times, compiled_times = [], []
         for _ in range(args.repeats):
-            times.append(timed(eager)[0])
+            times.append(seconds(eager))
             if args.compile:
-                compiled_times.append(timed(compiled)[0])
+                compiled_times.append(seconds(compiled))
         line = f"{name:<11} {args.episodes:>8} {1000 * statistics.median(times):>11.1f} {1000 * min(times):>8.1f}"
         if args.compile:
-            reference = rollout(make_env(cfg, args.episodes, seed=EVAL_SEED_OFFSET + SEED), policy)
-            difference = (compiled().pose - reference.pose).abs().max().item()
+            difference = (compiled().pose - eager().pose).abs().max().item()
             line += f" {1000 * statistics.median(compiled_times):>22.1f} {first:>14.1f} {difference:>17.2e}"
         print(line, flush=True)
 
