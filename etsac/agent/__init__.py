@@ -8,6 +8,7 @@ from etsac.agent.networks import FusedTwinCritic, SquashedGaussianActor, TwinCri
 from etsac.agent.replay_buffer import ReplayBuffer
 from etsac.agent.sac import (
     SAC,
+    UPDATE_METRICS,
     actor_loss,
     alpha_loss,
     critic_loss,
@@ -20,6 +21,7 @@ __all__ = [
     "Activation",
     "SACConfig",
     "SAC",
+    "UPDATE_METRICS",
     "ReplayBuffer",
     "SquashedGaussianActor",
     "TwinCritic",

@@ -1,9 +1,10 @@
-"""``SAC.update`` captured as one CUDA graph and replayed (``agent.cuda_graph=true``, CUDA only).
+"""The update captured as one CUDA graph and replayed (``agent.cuda_graph=true``, CUDA only).
 
 On a GPU an update at the paper's sizes is ~100 small kernels whose launch cost, not their
 arithmetic, sets the speed. A CUDA graph records them once and replays them with one launch. The
-maths is ``SAC.update``'s, unchanged: the graph records exactly the kernels that the eager update
-runs, reading the minibatch from fixed ("static") input tensors.
+maths is ``SACUpdate.update``'s (``etsac.agent.sac``; one learner or S stacked), unchanged: the
+graph records exactly the kernels that the eager update runs, reading the minibatch from fixed
+("static") input tensors.
 
 How one call works (every call is exactly one update):
 
@@ -11,10 +12,11 @@ How one call works (every call is exactly one update):
   lets Adam create its state and autograd its buffers);
 * call ``warmup + 1``: the batch is copied into the static inputs, the eager update is captured
   into a graph (capture runs nothing), then the graph is replayed once;
-* later calls: copy the batch in (six device-to-device copies) and replay.
+* later calls: copy the batch in (one device-to-device copy per field) and replay.
 
-Random draws (the policy's noise chi) come from torch's CUDA generator, which CUDA graphs support:
-each replay advances the generator as the eager kernels would. Learning rates are read when the
+Random draws (the policy's noise chi) come in the batch (a study's learners) or from torch's CUDA
+generator (one learner), which CUDA graphs support: each replay advances the generator as the
+eager kernels would. Learning rates are read when the
 graph is captured; change them (a scheduler) and the graph keeps the old ones, so this class
 refuses to be used with a changed learning rate. The metrics are returned as fresh tensors (one
 copy), so a caller may keep them across updates.
@@ -28,11 +30,11 @@ import torch
 
 
 class GraphedUpdate:
-    """Callable ``batch -> metrics`` with the contract of ``SAC.update``, replaying a CUDA graph.
+    """Callable ``batch -> metrics`` with the contract of ``SACUpdate.update``, replaying a CUDA graph.
 
     Args:
-        update: the eager update (the bound ``SAC.update``, which runs its own lines while
-            ``inside`` is True); it must only use ``batch`` and state that lives on the GPU.
+        update: the eager update (the bound ``SACUpdate._eager_update``); it must only use
+            ``batch`` and state that lives on the GPU.
         optimizers: the optimizers the update steps, to check their learning rates at replay.
         device: the CUDA device everything lives on.
         warmup: eager updates (on a side stream) before the capture; at least 1.
@@ -62,24 +64,16 @@ class GraphedUpdate:
         self.static_metrics: torch.Tensor | None = None  # (M,) the metrics, packed
         self.metric_names: list[str] = []
         self.captured_lrs: list[float] = []
-        self.inside = False  # True while the eager update runs (SAC.update then runs its own lines)
         self.side_stream = torch.cuda.Stream(device=device)
 
     def reset(self) -> None:
         """Forget the graph (it points at the tensors it was captured with): the next calls warm up
-        and capture again. ``SAC.load_state_dict`` calls it, since loading an optimizer's state
-        makes new moment tensors."""
+        and capture again. Loading an agent's state calls it (``SACUpdate._reset_graph``), since
+        loading an optimizer's state makes new moment tensors."""
         self.calls = 0
         self.graph = None
         self.static_batch = None
         self.static_metrics = None
-
-    def _run_eager(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
-        self.inside = True
-        try:
-            return self.update(batch)
-        finally:
-            self.inside = False
 
     def _learning_rates(self) -> list[float]:
         return [group["lr"] for optimizer in self.optimizers for group in optimizer.param_groups]
@@ -87,7 +81,7 @@ class GraphedUpdate:
     def _eager_on_side_stream(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         self.side_stream.wait_stream(torch.cuda.current_stream(self.device))
         with torch.cuda.stream(self.side_stream):
-            metrics = self._run_eager(batch)
+            metrics = self.update(batch)
         torch.cuda.current_stream(self.device).wait_stream(self.side_stream)
         return metrics
 
@@ -96,7 +90,7 @@ class GraphedUpdate:
         torch.cuda.synchronize(self.device)
         self.graph = torch.cuda.CUDAGraph()
         with torch.cuda.graph(self.graph):
-            metrics = self._run_eager(self.static_batch)
+            metrics = self.update(self.static_batch)
             self.metric_names = list(metrics)
             self.static_metrics = torch.stack([metrics[name] for name in self.metric_names])
         self.captured_lrs = self._learning_rates()

@@ -99,11 +99,12 @@ class SquashedGaussianActor(nn.Module):
         mean, log_std = self.net(state).chunk(2, dim=-1)
         return mean, log_std.clamp(self.log_std_min, self.log_std_max)
 
-    def sample(self, state: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Reparameterised action (N, A) in (-1, 1) and its log-probability (N,). Uses torch's
-        global RNG (``torch.randn``) on the state's device."""
+    def sample(self, state: torch.Tensor, noise: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+        """Reparameterised action (N, A) in (-1, 1) and its log-probability (N,), with the given
+        chi (N, A), or chi drawn from torch's global RNG (``torch.randn``) on the state's device."""
         mean, log_std = self(state)
-        noise = torch.randn_like(mean)  # chi ~ N(0, I)
+        if noise is None:
+            noise = torch.randn_like(mean)  # chi ~ N(0, I)
         pre_tanh = torch.addcmul(mean, log_std.exp(), noise)  # u = mu + sigma * chi, Eq. (41)
         return torch.tanh(pre_tanh), squashed_log_prob(pre_tanh, noise, log_std)
 

@@ -1,4 +1,6 @@
-"""Adam with the fused kernel called directly: the same update as ``torch.optim.Adam(fused=True)``.
+"""The learners' Adam: ``make_adam`` (the one place it is made) and ``DirectFusedAdam``.
+
+``DirectFusedAdam`` calls the fused kernel directly: the same update as ``torch.optim.Adam(fused=True)``.
 
 ``torch.optim.Adam.step`` spends most of its time at these network sizes in Python bookkeeping
 (grouping the tensors by device and dtype, hooks, profiler records) before it reaches the one
@@ -122,3 +124,18 @@ class DirectFusedAdam(torch.optim.Adam):
         super().load_state_dict(state_dict)  # new state tensors: re-read them before the next step
         self._groups = None
         self._cache_if_ready()
+
+
+def make_adam(parameters: Iterable[nn.Parameter], lr: float, fused: bool) -> tuple[torch.optim.Adam, str]:
+    """Adam over ``parameters`` (in that order) and the name of its implementation.
+
+    ``fused=True``: torch's fused Adam kernel called directly (``DirectFusedAdam``) where torch has
+    one for the parameters' device and dtype, otherwise ``Adam(foreach=True)`` (the multi-tensor
+    kernels); ``fused=False``: the plain per-parameter loop. All three compute the same update."""
+    parameters = list(parameters)
+    if not fused:
+        return torch.optim.Adam(parameters, lr=lr, foreach=False, fused=False), "for-loop"
+    try:
+        return DirectFusedAdam(parameters, lr=lr), "fused"
+    except RuntimeError:  # torch raises this when the device or dtype has no fused Adam kernel
+        return torch.optim.Adam(parameters, lr=lr, foreach=True), "foreach"

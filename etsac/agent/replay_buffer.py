@@ -13,6 +13,32 @@ import torch
 _FIELDS = ("state", "action", "reward", "next_state", "terminated", "truncated")
 
 
+def transition_shape(name: str, leading: tuple[int, ...], state_dim: int, action_dim: int) -> tuple[int, ...]:
+    """The shape of field ``name`` for ``leading`` transitions: (*leading, state_dim) for state and
+    next_state, (*leading, action_dim) for action, ``leading`` for reward and the flags."""
+    trailing = {"state": (state_dim,), "next_state": (state_dim,), "action": (action_dim,)}
+    return (*leading, *trailing.get(name, ()))
+
+
+def check_transitions(
+    where: str, values: dict[str, torch.Tensor], learners: tuple[int, ...], state_dim: int, action_dim: int
+) -> int:
+    """M, the number of transitions in ``values`` (the fields of ``ReplayBuffer.add``), each of
+    shape ``transition_shape(name, (*learners, M))``: ``learners`` is () for one buffer, (S,) for S.
+
+    Raises ``ValueError``, one sentence beginning with ``where``, for an empty batch or a field of
+    another shape."""
+    state = values["state"]
+    count = state.shape[len(learners)] if state.dim() > len(learners) else 0
+    if count < 1:
+        raise ValueError(f"{where} needs a batch of at least one transition, got state of shape {tuple(state.shape)}.")
+    for name, value in values.items():
+        expected = transition_shape(name, (*learners, count), state_dim, action_dim)
+        if tuple(value.shape) != expected:
+            raise ValueError(f"{where}: {name} has shape {tuple(value.shape)}, expected {expected}.")
+    return count
+
+
 class ReplayBuffer:
     """FIFO ring of ``capacity`` transitions, stored as preallocated tensors on ``device``.
 
@@ -48,8 +74,7 @@ class ReplayBuffer:
         return self.size == self.capacity
 
     def _expected_shape(self, name: str, count: int) -> tuple[int, ...]:
-        trailing = {"state": (self.state_dim,), "next_state": (self.state_dim,), "action": (self.action_dim,)}
-        return (count, *trailing.get(name, ()))
+        return transition_shape(name, (count,), self.state_dim, self.action_dim)
 
     def add(
         self,
@@ -66,17 +91,7 @@ class ReplayBuffer:
         values = dict(
             state=state, action=action, reward=reward, next_state=next_state, terminated=terminated, truncated=truncated
         )
-        count = state.shape[0] if state.dim() > 0 else 0
-        if count < 1:
-            raise ValueError(
-                f"ReplayBuffer.add needs a batch of at least one transition, got state of shape {tuple(state.shape)}."
-            )
-        for name, value in values.items():
-            if tuple(value.shape) != self._expected_shape(name, count):
-                raise ValueError(
-                    f"ReplayBuffer.add: {name} has shape {tuple(value.shape)}, expected "
-                    f"{self._expected_shape(name, count)}."
-                )
+        count = check_transitions("ReplayBuffer.add", values, (), self.state_dim, self.action_dim)
         kept = min(count, self.capacity)  # only the newest B of a larger batch survive
         start = (self.position + count - kept) % self.capacity
         first = min(kept, self.capacity - start)  # how many fit before the end of the ring

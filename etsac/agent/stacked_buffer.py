@@ -15,7 +15,7 @@ from collections.abc import Sequence
 
 import torch
 
-from etsac.agent.replay_buffer import _FIELDS, ReplayBuffer
+from etsac.agent.replay_buffer import _FIELDS, ReplayBuffer, check_transitions, transition_shape
 from etsac.agent.streams import LearnerStreams
 
 
@@ -39,11 +39,9 @@ class StackedReplayBuffer:
         self.state_dim, self.action_dim = state_dim, action_dim
         self.streams = streams
         self.device, self.dtype = torch.device(device), dtype
-        trailing = {"state": (state_dim,), "next_state": (state_dim,), "action": (action_dim,)}
         self.storage = {
             name: torch.zeros(
-                num_learners * capacity,
-                *trailing.get(name, ()),
+                transition_shape(name, (num_learners * capacity,), state_dim, action_dim),
                 device=self.device,
                 dtype=torch.bool if name in ("terminated", "truncated") else dtype,
             )
@@ -71,11 +69,13 @@ class StackedReplayBuffer:
     ) -> None:
         """Append M transitions to every learner's ring (Algorithm 1, line 26): state, next_state
         (S, M, state_dim); action (S, M, A); reward, terminated, truncated (S, M); as
-        ``ReplayBuffer.add`` on each learner's own ring."""
+        ``ReplayBuffer.add`` on each learner's own ring, with its checks (``check_transitions``)."""
         values = dict(
             state=state, action=action, reward=reward, next_state=next_state, terminated=terminated, truncated=truncated
         )
-        count = state.shape[1]
+        count = check_transitions(
+            "StackedReplayBuffer.add", values, (self.num_learners,), self.state_dim, self.action_dim
+        )
         kept = min(count, self.capacity)
         start = (self.position + count - kept) % self.capacity
         rows = (start + torch.arange(kept, device=self.device)) % self.capacity  # ring slots, oldest first

@@ -3,10 +3,11 @@
 Learner k is a ``SAC`` of its own (its networks, target networks, temperature, optimizer state):
 ``StackedSAC`` builds S ``SAC`` learners, learner k after ``torch.manual_seed(seeds[k])`` exactly as a
 single run of seed k builds its one, and stacks their tensors along a leading learner dimension
-(``etsac.agent.stacked_networks``). One update then runs the equations of ``etsac.agent.sac`` (the
-same pure functions) on (S, b_s) tensors: each loss is the learner's own batch mean, and the
-backward pass of their sum gives every learner exactly the gradient of its own loss, since no
-learner's loss depends on another's parameters. Adam and the soft target update act elementwise,
+(``etsac.agent.stacked_networks``). One update is a single learner's update,
+``etsac.agent.sac.SACUpdate.update`` (the same lines, the same pure functions), on (S, b_s)
+tensors: each loss is the learner's own batch mean, and the backward pass of their sum gives every
+learner exactly the gradient of its own loss, since no learner's loss depends on another's
+parameters. Adam and the soft target update act elementwise,
 so one fused call over the stacked tensors is S learners' calls.
 
 The update draws nothing: the minibatch and the noise chi of its two reparameterised actions come
@@ -27,23 +28,12 @@ from collections.abc import Sequence
 import torch
 
 from etsac.agent.config import SACConfig
-from etsac.agent.cuda_graph import GraphedUpdate
-from etsac.agent.sac import (
-    SAC,
-    actor_loss,
-    alpha_loss,
-    critic_loss,
-    done_mask,
-    frozen,
-    make_adam,
-    soft_q_target,
-    soft_update_,
-)
+from etsac.agent.sac import SAC, SACUpdate
 from etsac.agent.stacked_networks import StackedActor, StackedTwinCritic
 from etsac.agent.streams import LearnerStreams
 
 
-class StackedSAC:
+class StackedSAC(SACUpdate):
     """S SAC learners with stacked networks. Shapes: states (S, N, state_dim), actions (S, N, A).
 
     Args:
@@ -55,6 +45,10 @@ class StackedSAC:
     Attributes: actor (``StackedActor``), critic, critic_target (``StackedTwinCritic``), log_alpha
     (S,), actor_average (or ``None``), streams (``LearnerStreams``), optimizer_implementation,
     num_learners. Torch's global generator is left as ``torch.manual_seed(seeds[-1])`` left it.
+
+    ``update`` (``SACUpdate.update``, the lines of a single learner's update on (S, b_s, ...)
+    tensors) takes ``StackedReplayBuffer.sample`` and ``update_noise`` together and returns (S,)
+    metrics, learner k's at k.
     """
 
     def __init__(
@@ -79,29 +73,12 @@ class StackedSAC:
         self.actor_average = None
         if cfg.actor_average > 0:
             self.actor_average = StackedActor([a.actor_average for a in learners], activation).requires_grad_(False)
-        self.actor_optimizer, self.optimizer_implementation = make_adam(
-            self.actor.stacked_parameters(), cfg.actor_lr, cfg.fused_adam
+        self._set_up_update(  # the stacked tensors in ``slots`` order: learner k's optimizer state maps onto them
+            self.actor.stacked_parameters(),
+            self.critic.stacked_parameters(),
+            self.critic_target.stacked_parameters(),
+            self.actor_average.stacked_parameters() if self.actor_average is not None else [],
         )
-        self.critic_optimizer, _ = make_adam(self.critic.stacked_parameters(), cfg.critic_lr, cfg.fused_adam)
-        self.alpha_optimizer, _ = make_adam([self.log_alpha], cfg.alpha_lr, cfg.fused_adam)
-        self._critic_parameters = self.critic.stacked_parameters()
-        self._target_parameters = self.critic_target.stacked_parameters()
-        self._actor_parameters = self.actor.stacked_parameters()
-        self._average_parameters = self.actor_average.stacked_parameters() if self.actor_average is not None else []
-        self.graphed_update = (
-            GraphedUpdate(self.update, [self.critic_optimizer, self.actor_optimizer, self.alpha_optimizer], self.device)
-            if cfg.cuda_graph
-            else None
-        )
-
-    @property
-    def alpha(self) -> torch.Tensor:
-        """The learners' temperatures (S,), detached."""
-        return self.log_alpha.detach().exp()
-
-    @property
-    def policy_actor(self) -> StackedActor:
-        return self.actor_average if self.actor_average is not None else self.actor
 
     @torch.no_grad()
     def act(self, state: torch.Tensor, deterministic: bool = False) -> torch.Tensor:
@@ -124,65 +101,6 @@ class StackedSAC:
         ]
         return {"next_noise": torch.stack([d[0] for d in draws]), "noise": torch.stack([d[1] for d in draws])}
 
-    def update(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
-        """One update of every learner on its own minibatch (Algorithm 1, lines 28-32).
-
-        Args:
-            batch: ``StackedReplayBuffer.sample`` and ``update_noise`` together: state, next_state
-                (S, b, state_dim); action (S, b, A); reward, terminated, truncated (S, b);
-                next_noise, noise (S, b, A).
-        Returns:
-            the metrics of ``SAC.update``, each an (S,) tensor (learner k's value at k).
-        """
-        if self.graphed_update is not None and not self.graphed_update.inside:
-            return self.graphed_update(batch)
-        cfg = self.cfg
-        state, action, reward, next_state = batch["state"], batch["action"], batch["reward"], batch["next_state"]
-        done = done_mask(batch["terminated"], batch["truncated"], cfg.bootstrap_on_truncation)
-        alpha = self.log_alpha.detach().exp()[:, None]  # (S, 1): learner k's alpha for its batch
-
-        # Algorithm 1, line 29: theta_k <- theta_k - lambda_theta grad J_Q(theta_k), Eq. (38).
-        with torch.no_grad():
-            next_action, next_log_prob = self.actor.sample(next_state, batch["next_noise"])  # a' ~ pi_omega(. | s')
-            next_q1, next_q2 = self.critic_target(next_state, next_action)
-            target_q = soft_q_target(reward, done, next_q1, next_q2, next_log_prob, alpha, cfg.gamma)  # Eq. (35)
-        q1, q2 = self.critic(state, action)
-        loss_critic = critic_loss(q1, q2, target_q)  # Eq. (36), (S,)
-        self.critic_optimizer.zero_grad(set_to_none=True)
-        loss_critic.sum().backward()  # Eq. (37): learner k's gradient is that of its own loss
-        self.critic_optimizer.step()  # Eq. (38)
-
-        # Algorithm 1, line 30: omega <- omega - lambda_omega grad J_pi(omega), Eq. (44).
-        new_action, log_prob = self.actor.sample(state, batch["noise"])  # a = f_omega(chi; s), Eq. (41)
-        with frozen(self._critic_parameters):
-            new_q1, new_q2 = self.critic(state, new_action)
-        loss_actor = actor_loss(log_prob, new_q1, new_q2, alpha)  # Eq. (42), (S,)
-        self.actor_optimizer.zero_grad(set_to_none=True)
-        loss_actor.sum().backward()  # Eq. (43)
-        self.actor_optimizer.step()  # Eq. (44)
-        if self.actor_average is not None:  # agent.actor_average, not in the paper
-            soft_update_(self._average_parameters, self._actor_parameters, cfg.actor_average)
-
-        # Algorithm 1, line 31: alpha <- alpha - lambda_alpha grad J(alpha), Eq. (47).
-        log_prob = log_prob.detach()
-        loss_alpha = alpha_loss(self.log_alpha.detach(), log_prob, cfg.target_entropy)  # Eq. (45), (S,)
-        self.log_alpha.grad = loss_alpha  # Eq. (46) times alpha, in closed form (as SAC.update)
-        self.alpha_optimizer.step()  # Eq. (47)
-
-        # Algorithm 1, line 32: theta_bar_k <- rho theta_k + (1 - rho) theta_bar_k, Eq. (39).
-        soft_update_(self._target_parameters, self._critic_parameters, cfg.tau)
-
-        return {
-            "loss/critic": loss_critic.detach(),
-            "loss/actor": loss_actor.detach(),
-            "loss/alpha": loss_alpha.detach(),
-            "sac/alpha": alpha[:, 0],
-            "sac/entropy": -log_prob.mean(-1),
-            "sac/q1": q1.detach().mean(-1),
-            "sac/q2": q2.detach().mean(-1),
-            "sac/target_q": target_q.mean(-1),
-        }
-
     # ---------------------------------------------------------- one learner's view
     def _modules(self) -> list[tuple[str, object, str | None]]:
         """(state_dict key, stacked module, optimizer key) of every network a learner saves."""
@@ -198,7 +116,7 @@ class StackedSAC:
     @torch.no_grad()
     def learner_state_dict(self, k: int) -> dict:
         """Learner k as ``SAC.state_dict()`` of a single run (copies): networks, optimizers, log_alpha."""
-        state = {"critic_layout": "fused" if self.critic.fused_layout else "reference"}
+        state = {"critic_layout": self.critic_layout}
         for key, module, optimizer_key in self._modules():
             stacked = module.stacked_parameters()
             state[key] = dict(zip(module.single_keys, [get(stacked[j], k) for j, get, _ in module.slots()]))
@@ -228,13 +146,8 @@ class StackedSAC:
         """
         if len(states) != self.num_learners:
             raise ValueError(f"load_learner_states needs {self.num_learners} states, got {len(states)}.")
-        layout = "fused" if self.critic.fused_layout else "reference"
         for state in states:
-            if state["critic_layout"] != layout:
-                raise ValueError(
-                    f"the saved agent has a {state['critic_layout']} critic but this one is {layout}; "
-                    f"set agent.fused_critic={state['critic_layout'] == 'fused'} to load it"
-                )
+            self._check_critic_layout(state)
         for key, module, optimizer_key in self._modules():
             stacked = module.stacked_parameters()
             for k, state in enumerate(states):
@@ -243,11 +156,7 @@ class StackedSAC:
                     tuple(saved[name].shape) != tuple(get(stacked[j], k).shape)
                     for name, (j, get, _) in zip(module.single_keys, module.slots())
                 ):
-                    raise ValueError(
-                        f"the saved networks have other shapes than this agent's (state_dim "
-                        f"{self.state_dim}, action_dim {self.action_dim}, actor_hidden "
-                        f"{list(self.cfg.actor_hidden)}, critic_hidden {list(self.cfg.critic_hidden)})"
-                    )
+                    raise self._shape_error()
                 for name, (j, _, put) in zip(module.single_keys, module.slots()):
                     put(stacked[j], k, saved[name].to(self.device, self.dtype))
             if optimizer_key is not None and not networks_only:
@@ -263,8 +172,7 @@ class StackedSAC:
                 [(0, _row, _put_row)],
                 [state["alpha_optimizer"] for state in states],
             )
-        if self.graphed_update is not None:
-            self.graphed_update.reset()
+        self._reset_graph()
 
 
 def _row(stacked: torch.Tensor, k: int) -> torch.Tensor:

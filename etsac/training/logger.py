@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from etsac.agent import UPDATE_METRICS
 from etsac.evaluation.report import EVAL_COLUMNS, SELECTION_COLUMNS
 
 TRAIN_COLUMNS = (
@@ -34,14 +35,7 @@ TRAIN_COLUMNS = (
     "train/episodes",
     "train/buffer_size",
     "train/learning_started",
-    "loss/critic",
-    "loss/actor",
-    "loss/alpha",
-    "sac/alpha",
-    "sac/entropy",
-    "sac/q1",
-    "sac/q2",
-    "sac/target_q",
+    *UPDATE_METRICS,
     "env/reward",
     "env/r_o",
     "env/r_b",

@@ -8,11 +8,21 @@ import math
 import pytest
 import torch
 
-from etsac.agent import SAC, FusedTwinCritic, SACConfig, actor_loss, alpha_loss, critic_loss, done_mask, soft_q_target
+from etsac.agent import (
+    SAC,
+    UPDATE_METRICS,
+    FusedTwinCritic,
+    SACConfig,
+    actor_loss,
+    alpha_loss,
+    critic_loss,
+    done_mask,
+    soft_q_target,
+)
 
 S, A, N = 6, 2, 16
 SMALL = dict(actor_hidden=[32, 16], critic_hidden=[32, 16, 8])
-METRICS = {"loss/critic", "loss/actor", "loss/alpha", "sac/alpha", "sac/entropy", "sac/q1", "sac/q2", "sac/target_q"}
+METRICS = UPDATE_METRICS
 
 
 def make_batch(n=N, dtype=torch.float64, seed=7):
@@ -48,7 +58,8 @@ def run_updates(agent, batch, count, seed=11):
 def test_metrics_are_detached_0_dim_tensors_with_the_contract_keys():
     agent = make_agent(dtype=torch.float32)
     metrics = agent.update(make_batch(dtype=torch.float32))
-    assert set(metrics) == METRICS
+    assert tuple(metrics) == METRICS  # the names of the contract, in its order
+    assert len(set(METRICS)) == 8 and {"loss/critic", "sac/alpha", "sac/target_q"} <= set(METRICS)
     for name, value in metrics.items():
         assert isinstance(value, torch.Tensor) and value.dim() == 0 and not value.requires_grad, name
         assert torch.isfinite(value), name
@@ -136,6 +147,24 @@ def test_update_follows_algorithm_1_step_by_step(fused_critic):
         for got, want in zip(getattr(agent, module).parameters(), getattr(manual, module).parameters()):
             torch.testing.assert_close(got, want, rtol=1e-10, atol=1e-12, msg=module)
     torch.testing.assert_close(agent.log_alpha, manual.log_alpha, rtol=1e-12, atol=1e-12)
+
+
+def test_noise_given_in_the_batch_gives_the_update_that_draws_it():
+    """chi of a' and of a in the batch (next_noise, noise: a study's learners) or drawn from torch's
+    global generator in that order (a single run): the same update, bit for bit."""
+    batch = make_batch()
+    drawing, given = make_agent(), make_agent()
+    torch.manual_seed(3)
+    want = drawing.update(batch)
+    torch.manual_seed(3)
+    noise = {"next_noise": torch.randn(N, A, dtype=torch.float64), "noise": torch.randn(N, A, dtype=torch.float64)}
+    torch.manual_seed(4)  # the update must not draw: another generator state changes nothing
+    got = given.update({**batch, **noise})
+    for name in METRICS:
+        assert torch.equal(got[name], want[name]), name
+    for module in ("actor", "critic", "critic_target"):
+        for p, q in zip(getattr(given, module).parameters(), getattr(drawing, module).parameters()):
+            assert torch.equal(p, q), module
 
 
 @pytest.mark.parametrize("fused_critic", [False, True])

@@ -3,9 +3,10 @@
 import pytest
 import torch
 
-from etsac.agent import SAC, ReplayBuffer, SACConfig
+from etsac.agent import SAC, UPDATE_METRICS, ReplayBuffer, SACConfig
 from etsac.agent.stacked_buffer import StackedReplayBuffer
 from etsac.agent.stacked_sac import StackedSAC
+from etsac.agent.streams import LearnerStreams
 
 S_DIM, A_DIM = 6, 2
 SMALL = dict(actor_hidden=[32, 16], critic_hidden=[32, 16, 8], batch_size=8, buffer_capacity=40)
@@ -93,6 +94,48 @@ def test_learner_k_acts_samples_and_updates_as_the_single_run_of_seed_k(override
                 assert close(mine[key]["state"][i]["exp_avg_sq"], saved["exp_avg_sq"], 1e-4), (key, i)
         # the learner's generator stands where the single run's global one does
         assert torch.equal(stacked.streams.get_state(k), torch.get_rng_state())
+
+
+def test_one_learner_stacked_is_the_single_run_and_the_metrics_carry_the_learner_dimension():
+    """S = 1 is the identity: the stack of one learner updates as the single SAC of its seed; with
+    S learners every metric of ``UPDATE_METRICS`` is an (S,) tensor, in the contract's order."""
+    cfg = config()
+    data = transitions(60, 5)
+    stacked = StackedSAC(S_DIM, A_DIM, cfg, [4])
+    _, metrics = drive_stacked(stacked, cfg, {name: value[None] for name, value in data.items()}, steps=3)
+    _, single_metrics = drive_single(single(4, cfg), cfg, data, steps=3)
+    assert tuple(metrics) == tuple(single_metrics) == UPDATE_METRICS
+    for name in UPDATE_METRICS:
+        assert metrics[name].shape == (1,) and single_metrics[name].shape == (), name
+        assert close(metrics[name][0], single_metrics[name]), name
+    three = StackedSAC(S_DIM, A_DIM, cfg, SEEDS)
+    _, metrics = drive_stacked(three, cfg, {name: torch.stack([value] * 3) for name, value in data.items()}, steps=1)
+    assert all(metrics[name].shape == (3,) and not metrics[name].requires_grad for name in UPDATE_METRICS)
+
+
+@pytest.mark.parametrize(
+    "field, single_shape, expected",
+    [("action", (5, 3), (5, 2)), ("reward", (5, 1), (5,)), ("next_state", (5, 7), (5, 6)), ("terminated", (4,), (5,))],
+)
+def test_the_stacked_buffer_refuses_what_the_single_one_refuses_with_the_same_message(field, single_shape, expected):
+    good = transitions(5, 0)
+    bad = {**good, field: torch.zeros(single_shape, dtype=good[field].dtype)}
+    with pytest.raises(ValueError) as refused:
+        ReplayBuffer(40, S_DIM, A_DIM).add(**bad)
+    assert str(refused.value) == f"ReplayBuffer.add: {field} has shape {single_shape}, expected {expected}."
+    buffer = StackedReplayBuffer(3, 40, S_DIM, A_DIM, LearnerStreams([torch.get_rng_state()] * 3, "cpu"))
+    with pytest.raises(ValueError) as refused:
+        buffer.add(**{name: torch.stack([value] * 3) for name, value in bad.items()})
+    assert str(refused.value) == (
+        f"StackedReplayBuffer.add: {field} has shape {(3, *single_shape)}, expected {(3, *expected)}."
+    )
+    assert len(buffer) == 0  # nothing was written
+    two_learners = {name: torch.stack([value] * 2) for name, value in good.items()}
+    with pytest.raises(ValueError, match=r"StackedReplayBuffer.add: state has shape \(2, 5, 6\), expected \(3, 5, 6\)"):
+        buffer.add(**two_learners)
+    empty = {name: value[:, :0] for name, value in two_learners.items()}
+    with pytest.raises(ValueError, match="StackedReplayBuffer.add needs a batch of at least one transition"):
+        buffer.add(**empty)
 
 
 def test_a_learner_state_loads_into_a_single_sac_and_back():
