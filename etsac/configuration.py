@@ -2,7 +2,9 @@
 
 - ``compose``: Hydra's compose API over ``etsac.conf`` (the one place it is called outside the simulator);
 - ``one_sentence``: an OmegaConf or Hydra error as one sentence naming the key;
-- ``ConfigError``: a configuration value is wrong (the message names the field and the fix).
+- ``ConfigError``: a configuration value is wrong (the message names the field and the fix);
+- ``yaml_defaults``: a config dataclass whose Python defaults are read from its YAML file, the one
+  place each value is written.
 
 Low in the package: it imports nothing of etsac, so every layer (``etsac.sim`` included) may use it;
 Hydra is imported by ``compose`` only. Importing it registers the OmegaConf resolvers the YAML files use:
@@ -16,8 +18,14 @@ A resolver's mistake raises ``ConfigError`` with one sentence that names the fie
 
 from __future__ import annotations
 
+import copy
+import dataclasses
+import functools
 import re
+import typing
 from collections.abc import Sequence
+from enum import Enum
+from importlib import resources
 from typing import Any
 
 from omegaconf import OmegaConf
@@ -111,3 +119,45 @@ def compose(config_name: str = "config", overrides: Sequence[str] = (), conf: bo
     context = initialize_config_module("etsac.conf", version_base="1.3") if conf else initialize(version_base="1.3")
     with context:
         return hydra_compose(config_name, overrides=list(overrides))
+
+
+def yaml_defaults(path: str, section: str | None = None, dim: int = 2):
+    """Class decorator (under ``@dataclass``): every annotated field's default is its value in
+    ``conf/<path>`` (under the key ``section``, when given), resolved for a ``dim``-D scenario
+    (``by_dim``), so that the YAML file is the one place each value is written and ``Config()``
+    in Python equals what Hydra composes. Enum fields take their member, float fields a float,
+    list fields a fresh copy per instance.
+
+    Raises ``TypeError`` at import when the file and the class differ: a field without a value in
+    the file, a key of the file without a field, or a default written in the class as well.
+    """
+
+    def decorate(cls: type) -> type:
+        where = f"conf/{path}" + (f" ({section})" if section else "")
+        node = OmegaConf.create(resources.files("etsac.conf").joinpath(path).read_text())
+        root = OmegaConf.create({"scenario": {"dim": dim}, "node": node[section] if section else node})
+        values = OmegaConf.to_container(root["node"], resolve=True)  # ${scenario.dim} is dim here
+        names = list(cls.__dict__.get("__annotations__", {}))
+        hints = typing.get_type_hints(cls)
+        written = [name for name in names if name in cls.__dict__]
+        if written or set(names) != set(values):
+            raise TypeError(
+                f"{where} and {cls.__name__} must name the same fields, each value written in the file only "
+                f"(missing in the file: {sorted(set(names) - set(values))}; not fields: "
+                f"{sorted(set(values) - set(names))}; written in the class too: {written})."
+            )
+        for name in names:
+            value, kind = values[name], hints[name]
+            if isinstance(kind, type) and issubclass(kind, Enum):
+                value = kind(value)
+            elif kind is float:
+                value = float(value)
+            elif typing.get_origin(kind) is tuple:
+                value = tuple(value)
+            if isinstance(value, (list, dict)):
+                setattr(cls, name, dataclasses.field(default_factory=functools.partial(copy.deepcopy, value)))
+            else:
+                setattr(cls, name, value)
+        return cls
+
+    return decorate

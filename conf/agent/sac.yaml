@@ -1,4 +1,5 @@
-# ET-SAC learner, Table 2 (schema: etsac/agent/config.py SACConfig).
+# ET-SAC learner, Table 2 (schema: etsac/agent/config.py SACConfig, whose Python defaults are
+# these values, resolved for 2D: each value is written here only).
 # B, b_s and H0 depend on the dimension (Table 2); an explicit override still wins.
 actor_hidden: [320, 320, 160]
 critic_hidden: [320, 320, 160, 80]
@@ -20,3 +21,4 @@ bootstrap_on_truncation: false
 fused_critic: true
 fused_adam: true
 cuda_graph: false  # CUDA only: capture the update once as a CUDA graph and replay it (same maths)
+actor_average: 0.0  # not in the paper (0: off): the deterministic policy is an average of the actor's weights

@@ -2,6 +2,19 @@
 name: dynamic2d
 dim: 2
 max_steps: 100
+# The reward r of Eq. (32): the weights of Eq. (27)-(30) and the terminal rewards r_f of Eq. (31)
+# (Table 2; the same in every scenario file). etsac/sim/config/scenario.py:RewardConfig takes its
+# Python defaults from static2d.yaml's block.
+reward:
+  zeta_os: 0.02  # Eq. (27)-(28): the weight of r_o while an obstacle is detected
+  zeta_ou: 0.01  # Eq. (27): added to it in an unsafe area (E_r = 1)
+  zeta_b: 0.01  # Eq. (29): the weight of r_b, the target's distance and bearing
+  zeta_e: 0.01  # Eq. (30): the weight of r_e, the cost of the thrust
+  r_running: 0.001  # Eq. (31), A = [0, 0]
+  r_timeout: -1.0  # Eq. (31), A = [0, 1]: the step limit
+  r_failure: -1.0  # Eq. (31), A = [1, 0]: a collision or leaving the area
+  r_success: 1.0  # Eq. (31), A = [1, 1]: the target reached
+  progress_weight: 0.0  # not in the paper (0 keeps Eq. (32) exact): r_p per metre of progress towards the target
 layout:
   num_static: 3
   num_moving: 2

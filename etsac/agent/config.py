@@ -6,9 +6,10 @@ action sizes come from the environment at construction time.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from enum import Enum
 
+from etsac.configuration import yaml_defaults
 from etsac.finite import non_finite
 
 
@@ -19,8 +20,11 @@ class Activation(Enum):
 
 
 @dataclass
+@yaml_defaults("agent/sac.yaml")
 class SACConfig:
-    """Hyperparameters of ET-SAC. Defaults are the paper's 2D values (Table 2).
+    """Hyperparameters of ET-SAC. Every value is written once, in ``conf/agent/sac.yaml``; the
+    defaults of ``SACConfig()`` are read from it (``etsac.configuration.yaml_defaults``), resolved
+    for a 2D scenario: the paper's 2D values (Table 2).
 
     ``target_entropy`` is H0 of Eq. (45) (-0.5 in 2D, -3.0 in 3D). ``buffer_capacity`` is B and
     ``batch_size`` is b_s. ``learning_starts`` = 0 means "when the buffer is full" (Algorithm 1,
@@ -28,30 +32,30 @@ class SACConfig:
     NaN and +-inf in every float setting (no setting gives inf a meaning).
     """
 
-    actor_hidden: list[int] = field(default_factory=lambda: [320, 320, 160])
-    critic_hidden: list[int] = field(default_factory=lambda: [320, 320, 160, 80])
-    activation: Activation = Activation.relu
-    actor_lr: float = 3e-4  # lambda_omega
-    critic_lr: float = 3e-4  # lambda_theta
-    alpha_lr: float = 3e-4  # lambda_alpha
-    gamma: float = 0.99
-    tau: float = 0.005  # soft update weight rho of Eq. (39)
-    init_alpha: float = 0.01  # initial temperature alpha_0 (open point: docs/environment.md)
-    target_entropy: float = -0.5  # H0
-    log_std_min: float = -20.0  # bounds of ln(sigma) (open point)
-    log_std_max: float = 2.0
-    batch_size: int = 64  # b_s
-    buffer_capacity: int = 50_000  # B
-    learning_starts: int = 0  # 0: when |D| == B (the paper)
-    updates_per_step: int = 1  # U gradient updates per environment step
-    bootstrap_on_truncation: bool = False  # False: the paper's done on every terminal
-    fused_critic: bool = True  # the twin critics as one batched network (same maths)
-    fused_adam: bool = True  # torch's fused/foreach Adam where available (same maths)
-    cuda_graph: bool = False  # CUDA only: the update captured once as a CUDA graph, then replayed
+    actor_hidden: list[int]  # hidden sizes of pi_omega
+    critic_hidden: list[int]  # hidden sizes of each Q_theta
+    activation: Activation
+    actor_lr: float  # lambda_omega
+    critic_lr: float  # lambda_theta
+    alpha_lr: float  # lambda_alpha
+    gamma: float
+    tau: float  # soft update weight rho of Eq. (39)
+    init_alpha: float  # initial temperature alpha_0 (open point: docs/environment.md)
+    target_entropy: float  # H0, per dimension
+    log_std_min: float  # bounds of ln(sigma) (open point)
+    log_std_max: float
+    batch_size: int  # b_s, per dimension
+    buffer_capacity: int  # B, per dimension
+    learning_starts: int  # 0: when |D| == B (the paper)
+    updates_per_step: int  # U gradient updates per environment step
+    bootstrap_on_truncation: bool  # False: the paper's done on every terminal
+    fused_critic: bool  # the twin critics as one batched network (same maths)
+    fused_adam: bool  # torch's fused/foreach Adam where available (same maths)
+    cuda_graph: bool  # CUDA only: the update captured once as a CUDA graph, then replayed
     # Not in the paper (0 keeps it exact): after every actor step an average of the actor's weights
     # moves towards them by this weight, omega_avg <- omega_avg + w (omega - omega_avg) (Eq. (39)'s
     # form); the deterministic policy (evaluation, best.pt, exported policies) is the average.
-    actor_average: float = 0.0
+    actor_average: float
 
     def validate(self) -> SACConfig:
         def need(ok: bool, message: str) -> None:

@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass, field
 from enum import Enum
 
+from etsac.configuration import yaml_defaults
 from etsac.finite import non_finite
 from etsac.sim.disturbances.config import DisturbanceConfig
 from etsac.sim.physics.params import VehicleParams
@@ -98,20 +99,24 @@ class SensingConfig:
 
 
 @dataclass
+@yaml_defaults("scenario/static2d.yaml", section="reward")
 class RewardConfig:
-    """Weights of Eq. (27)-(31) (Table 2) and the terminal rewards r_f of Eq. (31)."""
+    """Weights of Eq. (27)-(31) (Table 2) and the terminal rewards r_f of Eq. (31).
 
-    zeta_os: float = 0.02
-    zeta_ou: float = 0.01
-    zeta_b: float = 0.01
-    zeta_e: float = 0.01
-    r_running: float = 0.001  # A = [0, 0]
-    r_timeout: float = -1.0  # A = [0, 1]
-    r_failure: float = -1.0  # A = [1, 0]
-    r_success: float = 1.0  # A = [1, 1]
+    Each scenario file writes its values (``conf/scenario/<name>.yaml``, ``reward:``); the Python
+    defaults of ``RewardConfig()`` are static2d's, read from that file (``yaml_defaults``)."""
+
+    zeta_os: float
+    zeta_ou: float
+    zeta_b: float
+    zeta_e: float
+    r_running: float  # A = [0, 0]
+    r_timeout: float  # A = [0, 1]
+    r_failure: float  # A = [1, 0]
+    r_success: float  # A = [1, 1]
     # Not in the paper (0 keeps Eq. (32) exact): r_p = progress_weight * (rho_b before - rho_b after),
     # a reward per metre of progress towards the target centre, added to r.
-    progress_weight: float = 0.0
+    progress_weight: float
 
 
 @dataclass
