@@ -17,6 +17,18 @@ def test_defaults_are_the_paper_2d_values():
     assert (cfg.gamma, cfg.tau, cfg.batch_size, cfg.buffer_capacity) == (0.99, 0.005, 64, 50_000)
     assert cfg.target_entropy == -0.5 and cfg.activation is Activation.relu
     assert cfg.bootstrap_on_truncation is False
+    assert (cfg.learning_starts, cfg.updates_per_step, cfg.actor_average, cfg.cuda_graph) == (0, 1, 0.0, False)
+
+
+def test_defaults_read_from_the_yaml_are_typed_and_never_shared_between_configs():
+    """SACConfig() takes conf/agent/sac.yaml's values (etsac.configuration.yaml_defaults): floats
+    as floats, the activation as its enum, and a fresh list for every config."""
+    first, second = SACConfig(), SACConfig()
+    first.actor_hidden.append(8)
+    first.critic_hidden[0] = 1
+    assert second.actor_hidden == [320, 320, 160] and second.critic_hidden == [320, 320, 160, 80]
+    assert type(second.log_std_max) is float and type(second.batch_size) is int
+    assert SACConfig(actor_lr=1e-3).actor_lr == 1e-3  # a keyword still wins over the file
 
 
 @pytest.mark.parametrize(
