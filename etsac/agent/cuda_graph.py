@@ -16,9 +16,9 @@ How one call works (every call is exactly one update):
 
 Random draws (the policy's noise chi) come in the batch (a study's learners) or from torch's CUDA
 generator (one learner), which CUDA graphs support: each replay advances the generator as the
-eager kernels would. Learning rates are read when the
-graph is captured; change them (a scheduler) and the graph keeps the old ones, so this class
-refuses to be used with a changed learning rate. The metrics are returned as fresh tensors (one
+eager kernels would. Learning rates are read when the graph is captured; change them (a
+scheduler) and the graph keeps the old ones, so this class refuses to be used with a changed
+learning rate. The metrics are returned as fresh tensors (one
 copy), so a caller may keep them across updates.
 """
 
@@ -61,7 +61,7 @@ class GraphedUpdate:
         self.calls = 0
         self.graph: torch.cuda.CUDAGraph | None = None
         self.static_batch: dict[str, torch.Tensor] | None = None
-        self.static_metrics: torch.Tensor | None = None  # (M,) the metrics, packed
+        self.static_metrics: torch.Tensor | None = None  # (M, *L) the M metrics, packed
         self.metric_names: list[str] = []
         self.captured_lrs: list[float] = []
         self.side_stream = torch.cuda.Stream(device=device)
