@@ -107,9 +107,14 @@ class StackedActor(nn.Module):
         mean, log_std = hidden.chunk(2, dim=-1)
         return mean, log_std.clamp(self.log_std_min, self.log_std_max)
 
-    def sample(self, state: torch.Tensor, noise: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    def sample(self, state: torch.Tensor, noise: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor]:
         """Reparameterised actions (S, N, A) a = tanh(mu + sigma chi) with the given chi (S, N, A)
-        (Eq. (41)), and their log-probabilities (S, N)."""
+        (Eq. (41)), and their log-probabilities (S, N). Raises ``ValueError`` without ``noise``."""
+        if noise is None:
+            raise ValueError(
+                "StackedActor.sample needs the noise chi (S, N, A): each learner draws its own "
+                "(StackedSAC.act, StackedSAC.update_noise for an update's batch)."
+            )
         mean, log_std = self(state)
         pre_tanh = torch.addcmul(mean, log_std.exp(), noise)  # u = mu + sigma * chi, Eq. (41)
         return torch.tanh(pre_tanh), squashed_log_prob(pre_tanh, noise, log_std)

@@ -138,6 +138,15 @@ def test_the_stacked_buffer_refuses_what_the_single_one_refuses_with_the_same_me
         buffer.add(**empty)
 
 
+def test_a_stacked_update_without_the_learners_noise_is_refused_with_the_fix():
+    cfg = config()
+    stacked = StackedSAC(S_DIM, A_DIM, cfg, SEEDS)
+    buffer = StackedReplayBuffer(3, cfg.buffer_capacity, S_DIM, A_DIM, stacked.streams)
+    buffer.add(**{name: torch.stack([value] * 3) for name, value in transitions(20, 1).items()})
+    with pytest.raises(ValueError, match=r"needs the noise chi \(S, N, A\).*StackedSAC.update_noise"):
+        stacked.update(buffer.sample(cfg.batch_size))
+
+
 def test_a_learner_state_loads_into_a_single_sac_and_back():
     cfg = config()
     stacked = StackedSAC(S_DIM, A_DIM, cfg, SEEDS)
