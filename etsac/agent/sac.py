@@ -185,7 +185,7 @@ class SACUpdate:
 
     @property
     def critic_layout(self) -> str:
-        """ "fused" or "reference": the layout a saved agent's critic has (``cfg.fused_critic``)."""
+        """The layout a saved agent's critic has, "fused" or "reference" (``cfg.fused_critic``)."""
         return "fused" if self.cfg.fused_critic else "reference"
 
     def update(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
