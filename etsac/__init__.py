@@ -3,8 +3,9 @@
 __version__ = "0.1.0"
 
 
-def load_policy(run_dir_or_checkpoint, device="cpu", which: str = "best"):
-    """The deterministic policy of a run directory or checkpoint; see ``etsac.policy.load_policy``.
+def load_policy(run_dir_or_checkpoint, device="cpu", which: str = "latest"):
+    """The deterministic policy of a run directory (its latest.pt, the final policy, unless
+    ``which="best"``) or checkpoint; see ``etsac.policy.load_policy``.
 
     Defined here so that ``import etsac`` stays light: torch and the learner load on first call.
     """

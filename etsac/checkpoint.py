@@ -1,7 +1,8 @@
 """Checkpoint files: the format, the atomic write, and the one reader (resume and ``load_policy``).
 
 Below both the training app (``etsac.training``, which writes them) and ``etsac.policy`` (which
-reads them): it imports only ``etsac.atomic``.
+reads them): it imports only ``etsac.atomic``. Where the files lie in a run directory, and which
+one a run's name stands for: ``etsac.run_directory``.
 
 A checkpoint is ``torch.save`` of a dict (format ``"etsac-checkpoint-v1"``):
 
@@ -33,8 +34,6 @@ import torch
 from etsac.atomic import atomic_torch_save
 
 FORMAT = "etsac-checkpoint-v1"
-LATEST = "latest.pt"
-BEST = "best.pt"
 
 
 class CheckpointError(ValueError):
@@ -62,12 +61,14 @@ def set_rng_state(state: dict, device: torch.device) -> None:
         torch.cuda.set_rng_state_all(state["cuda"])
 
 
-def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = ()) -> dict:
+def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = (), format: str = FORMAT) -> dict:
     """Load a checkpoint onto ``device`` and check its format: the one reader of checkpoint files.
 
     Args:
         path: the file. device: where its tensors are put. require: top-level entries it must have
             (``load_policy`` needs ``agent`` and a ``config`` with ``scenario`` and ``agent``).
+        format: the ``"format"`` entry it must carry (a study checkpoint's is
+            ``etsac.run_directory.STUDY_FORMAT``).
 
     Raises ``CheckpointError`` with one sentence (missing, unreadable, foreign, incomplete).
     Checkpoints are pickles (``weights_only=False``): load only files you trust.
@@ -81,9 +82,9 @@ def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = (
         raise CheckpointError(
             f"checkpoint '{path}' cannot be read: {type(err).__name__}: {str(err).splitlines()[0]}"
         ) from None
-    if not isinstance(checkpoint, dict) or checkpoint.get("format") != FORMAT:
+    if not isinstance(checkpoint, dict) or checkpoint.get("format") != format:
         found = checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__
-        raise CheckpointError(f"'{path}' is not an {FORMAT} checkpoint (format: {found!r}).")
+        raise CheckpointError(f"'{path}' is not an {format} checkpoint (format: {found!r}).")
     for key in require:
         if key not in checkpoint:
             raise CheckpointError(f"checkpoint '{path}' has no '{key}' entry.")
@@ -92,9 +93,3 @@ def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = (
         if not isinstance(config, dict) or "scenario" not in config or "agent" not in config:
             raise CheckpointError(f"checkpoint '{path}': config must hold 'scenario' and 'agent' sections.")
     return checkpoint
-
-
-def checkpoint_file(path: str | Path) -> Path:
-    """``path`` itself if it is a file, else the run directory's ``checkpoints/latest.pt``."""
-    path = Path(path)
-    return path / "checkpoints" / LATEST if path.is_dir() else path

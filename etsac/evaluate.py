@@ -33,6 +33,7 @@ import torch
 import yaml
 
 import etsac
+from etsac import run_directory as files
 from etsac.atomic import atomic_write_text
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation import aggregate, robustness
@@ -288,7 +289,7 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
             print(f"skipping {run}: {state} (unfinished=true includes it)")
             continue
         name = f"{which}-{episodes}ep-seed{seed}" + ("" if safe is None else f"-safe{safe:g}")  # evaluation_name's
-        out = run / "evaluation" / name
+        out = run / files.EVALUATION / name
         summary_path = out / "summary.json"
         if values["reevaluate"] or not summary_path.is_file():
             print(f"evaluating {run} ({which}.pt, {plural(episodes, 'episode')})")
@@ -308,7 +309,7 @@ def sweep_main(values: dict, given: set[str], nested: dict) -> int:
         else:
             print(f"reusing {summary_path}")
         summary = json.loads(summary_path.read_text())
-        config = yaml.safe_load((run / "config.yaml").read_text())
+        config = yaml.safe_load((run / files.CONFIG).read_text())
         overrides, run_seed = aggregate.run_overrides(run, config)
         metrics = {
             k: math.nan if v is None else v for k, v in summary["results"][0]["metrics"].items()
@@ -392,11 +393,11 @@ def default_out(
     ``-2``, ``-3``, ...
     """
     if source.run_dir is not None:
-        base = source.run_dir / "evaluation"
+        base = source.run_dir / files.EVALUATION
     elif source.checkpoint is not None:
-        base = source.checkpoint.resolve().parent / "evaluation"
+        base = source.checkpoint.resolve().parent / files.EVALUATION
     else:
-        base = Path("evaluation") / f"{source.kind}-{source.scenario.name}"
+        base = Path(files.EVALUATION) / f"{source.kind}-{source.scenario.name}"
     name = evaluation_name(
         source,
         values["which"],

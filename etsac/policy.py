@@ -3,7 +3,8 @@
 ``load_policy(run_dir_or_checkpoint)`` rebuilds the actor of a checkpoint (format
 ``etsac-checkpoint-v1``, written by ``etsac.train``) from the checkpoint alone: its
 ``config["agent"]`` (``SACConfig`` fields) and ``config["scenario"]`` (which fixes the state and
-action sizes). No Hydra, no run directory layout beyond ``checkpoints/<best|latest>.pt``.
+action sizes). No Hydra, no run directory layout beyond ``checkpoints/<latest|best>.pt``
+(``etsac.run_directory``; a run directory stands for its ``latest.pt``, the final policy).
 
 The returned ``Policy`` maps states to the deterministic action a = tanh(mu) in [-1, 1]:
 a torch tensor (N, S) gives a tensor (N, A), a 1-D tensor or numpy array (S,) gives (A,) of the
@@ -26,6 +27,7 @@ from torch import nn
 
 from etsac.atomic import atomic_write
 from etsac.checkpoint import CheckpointError, read_checkpoint
+from etsac.run_directory import DEFAULT_WHICH, checkpoint_of
 
 
 class PolicyError(CheckpointError):
@@ -36,17 +38,19 @@ class PolicyError(CheckpointError):
     """
 
 
-def resolve_checkpoint(run_dir_or_checkpoint: str | Path, which: str = "best") -> Path:
-    """The checkpoint file of a run directory (``checkpoints/<which>.pt``) or the file itself."""
+def resolve_checkpoint(run_dir_or_checkpoint: str | Path, which: str = DEFAULT_WHICH) -> Path:
+    """The checkpoint file of a run directory (``checkpoints/<which>.pt``, ``latest`` by default:
+    the final policy) or the file itself (``etsac.run_directory.checkpoint_of``)."""
     path = Path(run_dir_or_checkpoint)
-    if which not in ("best", "latest"):
-        raise PolicyError(f"which must be 'best' or 'latest', got '{which}'.")
+    try:
+        file = checkpoint_of(path, which)
+    except ValueError as err:
+        raise PolicyError(str(err)) from None
     if path.is_dir():
-        file = path / "checkpoints" / f"{which}.pt"
         if not file.is_file():
             other = "latest" if which == "best" else "best"
             raise PolicyError(
-                f"run directory '{path}' has no checkpoints/{which}.pt; pass which={other} or checkpoint=<file>."
+                f"run directory '{path}' has no {file.relative_to(path)}; pass which={other} or checkpoint=<file>."
             )
         return file
     if path.is_file():
@@ -121,12 +125,14 @@ class Policy:
         return action.to(device=x.device, dtype=out_dtype)  # on the caller's device
 
 
-def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = "best") -> Policy:
+def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = DEFAULT_WHICH) -> Policy:
     """The deterministic policy of a run directory (its ``checkpoints/<which>.pt``) or a checkpoint.
 
     Args:
         run_dir_or_checkpoint: a run directory written by ``etsac.train`` or a checkpoint file.
-        device: where the actor runs ("cpu", "cuda", ...). which: "best" or "latest" (run dirs).
+        device: where the actor runs ("cpu", "cuda", ...). which: for a run directory, "latest"
+            (the default: the final policy, the one ``etsac.evaluate`` and the published figures
+            use) or "best" (the policy best.pt's selection chose).
 
     Raises ``PolicyError`` (or the reader's ``CheckpointError``, its base class) with one sentence
     when the path or the file cannot be used.

@@ -35,10 +35,12 @@ from hydra.experimental.callback import Callback
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from etsac.checkpoint import LATEST, CheckpointError, checkpoint_file, read_checkpoint
+from etsac import run_directory as files
+from etsac.checkpoint import CheckpointError, read_checkpoint
 from etsac.configuration import compose, one_sentence
+from etsac.run_directory import holds_run, is_study, read_study_checkpoint
 from etsac.training.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
-from etsac.training.study import StudyWorkspace, is_study, read_study_checkpoint
+from etsac.training.study import StudyWorkspace
 from etsac.training.workspace import Interrupted, TrainingDiverged, Workspace
 
 log = logging.getLogger(__name__)
@@ -139,9 +141,11 @@ def run(cfg: DictConfig) -> dict:
         return StudyWorkspace(train_cfg, run_dir, study["learners"], overrides=overrides).train()
     if train_cfg.resume:
         run_dir = Path(train_cfg.resume)
-        latest = run_dir / "checkpoints" / LATEST
+        latest = files.resume_checkpoint(run_dir)
         if not latest.is_file():
-            raise CheckpointError(f"no checkpoint at {latest}; resume needs a run directory with checkpoints/{LATEST}.")
+            raise CheckpointError(
+                f"no checkpoint at {latest}; resume needs a run directory with {files.CHECKPOINTS}/{files.LATEST}."
+            )
         checkpoint = read_checkpoint(latest)
         train_cfg = resumed_config(checkpoint["config"], train_cfg, list(hydra_cfg.overrides.task), run_dir)
         torch.set_num_threads(train_cfg.torch_threads)
@@ -157,12 +161,6 @@ def run(cfg: DictConfig) -> dict:
 
 
 AUTO = "auto"  # resume=auto: continue the run in the job's own directory if it holds one (a requeued job)
-
-
-def holds_run(run_dir: Path) -> bool:
-    """Whether ``run_dir`` already holds a training run (or a study) of etsac.train."""
-    run_dir = Path(run_dir)
-    return (run_dir / "checkpoints").exists() or (run_dir / "eval.csv").exists() or is_study(run_dir)
 
 
 def already_holds_run(run_dir: Path) -> str:
@@ -187,7 +185,7 @@ def initial_agent_of(cfg: TrainConfig) -> dict | None:
     ``checkpoints/latest.pt``), or ``None``; raises ``CheckpointError`` when it cannot be read."""
     if not cfg.init_from:
         return None
-    source = checkpoint_file(cfg.init_from)
+    source = files.checkpoint_of(cfg.init_from)
     try:
         agent = read_checkpoint(source, require=("agent",))["agent"]
     except CheckpointError as err:
@@ -332,9 +330,7 @@ def check_overrides(argv: list[str]) -> str | None:
     if resume == AUTO:
         return None  # the job's own directory decides, once Hydra has made it (run())
     if resume:  # checked before Hydra makes the run directory, so that a wrong path creates nothing
-        latest = Path(resume) / "checkpoints" / LATEST
-        if is_study(Path(resume)):
-            latest = Path(resume) / "checkpoints" / "study.pt"
+        latest = files.resume_checkpoint(resume)
         if not latest.is_file():
             return (
                 f"etsac.train: resume={resume}: no checkpoint at {latest}; "
@@ -344,9 +340,9 @@ def check_overrides(argv: list[str]) -> str | None:
     if run_dirs and not resume and holds_run(Path(run_dirs[-1])):  # before Hydra writes its files into it
         return f"etsac.train: {already_holds_run(Path(run_dirs[-1]))}"
     init_from = cfg.get("init_from")
-    if init_from and not checkpoint_file(init_from).is_file():  # the same, for the networks a new run starts from
+    if init_from and not files.checkpoint_of(init_from).is_file():  # the same, for the networks a new run starts from
         return (
-            f"etsac.train: init_from={init_from}: no checkpoint at {checkpoint_file(init_from)}; give a checkpoint "
+            f"etsac.train: init_from={init_from}: no checkpoint at {files.checkpoint_of(init_from)}; give a checkpoint "
             f"file or a run directory written by etsac.train."
         )
     return None

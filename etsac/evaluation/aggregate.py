@@ -10,9 +10,10 @@ stratified-bootstrap 95% interval; beside a share, the counts it rests on summed
 (fractions), ``aggregate.md`` (percentages with their counts), ``aggregate.json`` (fractions and
 counts) and ``aggregate.png`` in the output folder.
 
-A *run* is a folder with ``config.yaml`` and ``checkpoints/``; its group is its scenario and those
-of its Hydra overrides (``.hydra/overrides.yaml``) that not every run shares, without ``seed=...``,
-so ``-m scenario=static2d,dynamic2d seed=0,1,2`` gives two groups of three seeds.
+A *run* is a folder with ``config.yaml`` and ``checkpoints/`` (``etsac.run_directory.is_run``);
+its group is its scenario and those of its Hydra overrides (``.hydra/overrides.yaml``) that not
+every run shares, without ``seed=...``, so ``-m scenario=static2d,dynamic2d seed=0,1,2`` gives two
+groups of three seeds.
 """
 
 from __future__ import annotations
@@ -27,7 +28,9 @@ from pathlib import Path
 
 import yaml
 
+from etsac import run_directory as files
 from etsac.atomic import atomic_savefig
+from etsac.run_directory import run_state  # noqa: F401 (the one definition of a finished run, for sweep=)
 
 # Headline metrics: (summary.json key, label, scale for display). Rates are shown in percent.
 METRICS = (
@@ -63,39 +66,23 @@ class RunRecord:
 
 
 def find_runs(sweep_dir: Path) -> list[Path]:
-    """Every folder below ``sweep_dir`` (itself included) holding ``config.yaml`` and ``checkpoints/``, sorted.
+    """Every run directory below ``sweep_dir`` (itself included; ``etsac.run_directory.is_run``), sorted.
 
     Symbolic links to folders are followed, so a folder of links gathers the runs of several sweeps
     (each run is listed under its path through the link); a run's own evaluations are not searched.
     """
     sweep_dir = Path(sweep_dir)
     found = []
-    for folder, subfolders, files in os.walk(sweep_dir, followlinks=True):
-        if "config.yaml" in files and "checkpoints" in subfolders:
+    for folder, subfolders, _ in os.walk(sweep_dir, followlinks=True):
+        if files.is_run(folder):
             found.append(Path(folder))
-            subfolders[:] = [d for d in subfolders if d not in ("checkpoints", "evaluation", "tb")]
+            subfolders[:] = [d for d in subfolders if d not in (files.CHECKPOINTS, files.EVALUATION, files.TENSORBOARD)]
     return sorted(set(found), key=lambda p: [int(s) if s.isdigit() else s for s in p.relative_to(sweep_dir).parts])
-
-
-def run_state(run_dir: Path) -> str:
-    """``"finished"``, or why not: a run is finished when its latest.pt says so (a checkpoint written
-    when the loop ended) or, for checkpoints older than that record, when it reached total_steps."""
-    import torch
-
-    latest = Path(run_dir) / "checkpoints" / "latest.pt"
-    if not latest.is_file():
-        return "no checkpoints/latest.pt yet"
-    saved = torch.load(latest, map_location="cpu", weights_only=False)
-    step, total = saved["counters"]["step"], saved["config"]["total_steps"]
-    finished = saved.get("workspace", {}).get("finished")
-    if finished is None:  # written before checkpoints recorded it
-        finished = step >= total
-    return "finished" if finished else f"still training or stopped at C = {step:,} of {total:,}"
 
 
 def run_overrides(run_dir: Path, config: dict) -> tuple[list[str], int]:
     """(Hydra overrides without ``seed=`` and ``hydra.*``, seed) of a run; ``scenario=<name>`` comes first."""
-    overrides_file = run_dir / ".hydra" / "overrides.yaml"
+    overrides_file = run_dir / files.HYDRA / files.OVERRIDES
     overrides = (yaml.safe_load(overrides_file.read_text()) if overrides_file.is_file() else None) or []
     kept = [o for o in overrides if not o.lstrip("+~").startswith(("seed=", "hydra."))]
     kept = [o for o in kept if not o.startswith("scenario=")]
@@ -113,7 +100,7 @@ def group_labels(overrides: list[list[str]]) -> list[str]:
 
 def curve_metrics(run_dir: Path) -> dict:
     """The first and the last in-training evaluation return of ``eval.csv`` (nan when absent)."""
-    path = run_dir / "eval.csv"
+    path = run_dir / files.EVAL_CSV
     if not path.is_file():
         return {"return_at_start": math.nan, "return_last_eval": math.nan}
     with path.open(newline="") as f:

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
+from etsac import run_directory as files
 from etsac.baselines import APFGains, APFPolicy, RandomPolicy
 from etsac.command_line import Option, UsageError
 from etsac.configuration import ConfigError  # importing it registers by_dim, which the YAML files use
@@ -36,7 +37,7 @@ POLICY_OPTIONS = [
     Option(
         "which",
         str,
-        "latest",
+        files.DEFAULT_WHICH,
         "checkpoint of a run directory: latest (the final policy, as sweep= and the "
         "published figures) or best (chosen during training)",
     ),
@@ -124,7 +125,7 @@ def policy_source(
             raise UsageError(f"checkpoint file '{checkpoint}' does not exist.")
         if load is None:
             raise TypeError("policy_source needs load=etsac.policy.load_policy for policy=sac.")
-        policy = load(run or checkpoint, device=device, which=values.get("which", "latest"))
+        policy = load(run or checkpoint, device=device, which=values.get("which", files.DEFAULT_WHICH))
         trained = policy.scenario
         if scenario_name is not None and scenario_name != trained.name:
             raise UsageError(
@@ -138,7 +139,7 @@ def policy_source(
             raise UsageError(
                 f"scenario overrides change dim to {scenario.dim}; the policy was trained in {trained.dim}D."
             )
-        run_dir = Path(run) if run else _run_dir_of(Path(checkpoint))
+        run_dir = Path(run) if run else files.run_of_checkpoint(checkpoint)
         return PolicySource(
             "sac",
             scenario,
@@ -243,7 +244,7 @@ def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:
     """Refuse ``run=<dir>`` when ``dir`` has no ``checkpoints/``: runs below it make it a sweep
     directory (say so, and what to give instead); with none, say that no checkpoint was written.
     """
-    if (run / "checkpoints").is_dir():
+    if files.checkpoints_dir(run).is_dir():
         return
     from etsac.evaluation.aggregate import find_runs
 
@@ -260,9 +261,3 @@ def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:
         else f"pick one with run={runs[0]}"
     )
     raise UsageError(f"'{run}' is a sweep directory ({what}), not a run directory: {fix}.")
-
-
-def _run_dir_of(checkpoint: Path) -> Path | None:
-    """The run directory of ``<run>/checkpoints/<file>.pt``, or ``None`` for a loose checkpoint."""
-    parent = checkpoint.resolve().parent
-    return parent.parent if parent.name == "checkpoints" else None

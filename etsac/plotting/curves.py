@@ -23,6 +23,7 @@ import numpy as np
 import yaml
 from matplotlib.figure import Figure
 
+from etsac import run_directory as files
 from etsac.evaluation.report import EVAL_COLUMNS
 
 
@@ -34,7 +35,7 @@ def read_eval_csv(run_dir_or_file: str | Path) -> dict[str, np.ndarray]:
     """The columns of a run's eval.csv (a run directory or the file itself) as float arrays."""
     path = Path(run_dir_or_file)
     if path.is_dir():
-        path = path / "eval.csv"
+        path = path / files.EVAL_CSV
     if not path.is_file():
         raise CurveError(f"'{path}' does not exist; give run directories that hold an eval.csv.")
     with open(path, newline="") as f:
@@ -60,7 +61,7 @@ def read_eval_csv(run_dir_or_file: str | Path) -> dict[str, np.ndarray]:
 def run_config(run_dir_or_file: str | Path) -> dict:
     """A run's config.yaml (of the directory, or beside the file) as a dict; ``{}`` when there is none to read."""
     path = Path(run_dir_or_file)
-    config = (path if path.is_dir() else path.parent) / "config.yaml"
+    config = (path if path.is_dir() else path.parent) / files.CONFIG
     if not config.is_file():
         return {}
     try:

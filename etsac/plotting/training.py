@@ -18,6 +18,7 @@ import numpy as np
 import yaml
 from matplotlib.figure import Figure
 
+from etsac import run_directory as files
 from etsac.plotting.curves import CurveError
 
 COLUMNS = (
@@ -35,7 +36,7 @@ COLUMNS = (
 
 def read_train_csv(run_dir: str | Path) -> dict[str, np.ndarray]:
     """The columns of ``COLUMNS`` of a run's train.csv as float arrays (empty cells are nan)."""
-    path = Path(run_dir) / "train.csv"
+    path = Path(run_dir) / files.TRAIN_CSV
     if not path.is_file():
         raise CurveError(f"'{path}' does not exist; give run directories that hold a train.csv.")
     with open(path, newline="") as f:
@@ -50,7 +51,7 @@ def read_train_csv(run_dir: str | Path) -> dict[str, np.ndarray]:
 
 
 def _target_entropy(run_dir: str | Path) -> float | None:
-    path = Path(run_dir) / "config.yaml"
+    path = Path(run_dir) / files.CONFIG
     if not path.is_file():
         return None
     value = (yaml.safe_load(path.read_text()) or {}).get("agent", {}).get("target_entropy")

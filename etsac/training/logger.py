@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from etsac import run_directory as files
 from etsac.evaluation.report import EVAL_COLUMNS, SELECTION_COLUMNS
 
 TRAIN_COLUMNS = (
@@ -159,9 +160,9 @@ class Logger:
     def __init__(self, run_dir: Path, tensorboard: bool = True, purge_step: int | None = None):
         self.run_dir = Path(run_dir)
         self.run_dir.mkdir(parents=True, exist_ok=True)
-        self.eval_table = CsvTable(self.run_dir / "eval.csv", EVAL_COLUMNS)
-        self.train_table = CsvTable(self.run_dir / "train.csv", TRAIN_COLUMNS)
-        self.selection_table = CsvTable(self.run_dir / "selection.csv", SELECTION_COLUMNS)
+        self.eval_table = CsvTable(self.run_dir / files.EVAL_CSV, EVAL_COLUMNS)
+        self.train_table = CsvTable(self.run_dir / files.TRAIN_CSV, TRAIN_COLUMNS)
+        self.selection_table = CsvTable(self.run_dir / files.SELECTION_CSV, SELECTION_COLUMNS)
         if purge_step is not None:
             for table in (self.eval_table, self.train_table, self.selection_table):
                 table.purge_after(purge_step)
@@ -170,8 +171,8 @@ class Logger:
             from torch.utils.tensorboard import SummaryWriter
 
             if purge_step is not None:
-                trim_events_after(self.run_dir / "tb", purge_step)
-            self.writer = SummaryWriter(log_dir=str(self.run_dir / "tb"))
+                trim_events_after(self.run_dir / files.TENSORBOARD, purge_step)
+            self.writer = SummaryWriter(log_dir=str(self.run_dir / files.TENSORBOARD))
 
     def log_train(self, step: int, row: Mapping[str, float]) -> None:
         """One log interval: scalars with a namespace go to TensorBoard, everything to train.csv."""

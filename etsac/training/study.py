@@ -33,24 +33,17 @@ import torch
 import yaml
 
 from etsac import checkpoint as ckpt
+from etsac import run_directory as files
 from etsac.agent.stacked_buffer import StackedReplayBuffer
 from etsac.agent.stacked_sac import StackedSAC
 from etsac.atomic import atomic_torch_save, atomic_write_text
+from etsac.run_directory import STUDY_FORMAT, learner_folder
 from etsac.sim import make_env
 from etsac.training.config import TrainConfig
 from etsac.training.periodic_eval import periodic_evaluations
 from etsac.training.workspace import Workspace
 
 log = logging.getLogger(__name__)
-
-STUDY_FILE = "study.yaml"
-STUDY_CHECKPOINT = "study.pt"
-STUDY_FORMAT = "etsac-study-v1"
-
-
-def learner_folder(seed: int) -> str:
-    """The folder of the learner of ``seed`` inside a study directory."""
-    return f"seed{seed}"
 
 
 def learner_config(cfg: TrainConfig, seed: int) -> TrainConfig:
@@ -62,26 +55,6 @@ def learner_overrides(overrides: Sequence[str], seed: int) -> list[str]:
     """A study's command-line overrides as a single run of ``seed`` would have had them."""
     kept = [o for o in overrides if not o.lstrip("+~").startswith(("seeds=", "seed="))]
     return kept + [f"seed={seed}"]
-
-
-def read_study_checkpoint(study_dir: Path, device="cpu") -> dict:
-    """The study checkpoint of ``study_dir``; raises ``CheckpointError`` with one sentence."""
-    path = Path(study_dir) / "checkpoints" / STUDY_CHECKPOINT
-    if not path.is_file():
-        raise ckpt.CheckpointError(
-            f"no study checkpoint at {path}; resume needs a study directory written by etsac.train seeds=[...]."
-        )
-    try:
-        saved = torch.load(path, map_location=torch.device(device), weights_only=False)
-    except Exception as err:
-        raise ckpt.CheckpointError(f"study checkpoint '{path}' cannot be read: {type(err).__name__}.") from None
-    if not isinstance(saved, dict) or saved.get("format") != STUDY_FORMAT:
-        raise ckpt.CheckpointError(f"'{path}' is not an {STUDY_FORMAT} checkpoint.")
-    return saved
-
-
-def is_study(run_dir: Path) -> bool:
-    return (Path(run_dir) / STUDY_FILE).is_file()
 
 
 # --- learner k's part of the shared environment, agent and buffer --------------------------------
@@ -189,7 +162,7 @@ class StudyWorkspace(Workspace):
     ):
         self.cfg = cfg
         self.run_dir = Path(run_dir)
-        self.checkpoint_dir = self.run_dir / "checkpoints"
+        self.checkpoint_dir = files.checkpoints_dir(self.run_dir)
         self.device = torch.device(cfg.device)
         self.name = ""
         self.seeds = list(cfg.seeds)
@@ -247,12 +220,12 @@ class StudyWorkspace(Workspace):
 
     def _write_study_file(self, overrides: Sequence[str]) -> None:
         study = {"format": STUDY_FORMAT, "seeds": self.seeds, "learners": [learner_folder(seed) for seed in self.seeds]}
-        atomic_write_text(self.run_dir / STUDY_FILE, yaml.safe_dump(study, sort_keys=False))
+        atomic_write_text(self.run_dir / files.STUDY_FILE, yaml.safe_dump(study, sort_keys=False))
         for record in self.records:
-            hydra_dir = record.run_dir / ".hydra"
+            hydra_dir = record.run_dir / files.HYDRA
             hydra_dir.mkdir(parents=True, exist_ok=True)
             atomic_write_text(
-                hydra_dir / "overrides.yaml", yaml.safe_dump(learner_overrides(overrides, record.cfg.seed))
+                hydra_dir / files.OVERRIDES, yaml.safe_dump(learner_overrides(overrides, record.cfg.seed))
             )
 
     def _restore_learners(self) -> torch.Tensor:
@@ -383,7 +356,7 @@ class StudyWorkspace(Workspace):
         return study
 
     def checkpoint_path(self) -> Path:
-        return self.checkpoint_dir / STUDY_CHECKPOINT
+        return files.study_checkpoint(self.run_dir)
 
     def log_hparams(self) -> None:
         for record in self.records:

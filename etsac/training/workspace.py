@@ -29,6 +29,7 @@ import numpy as np
 import torch
 
 from etsac import checkpoint as ckpt
+from etsac import run_directory as files
 from etsac.agent import SAC, ReplayBuffer
 from etsac.plotting.trajectory import figure_image, trajectory_figure
 from etsac.sim import make_env
@@ -73,7 +74,7 @@ class Workspace:
     ):
         self.cfg = cfg
         self.run_dir = Path(run_dir)
-        self.checkpoint_dir = self.run_dir / "checkpoints"
+        self.checkpoint_dir = files.checkpoints_dir(self.run_dir)
         self.device = torch.device(cfg.device)
         self.name = ""  # what this run's log lines start with (a study names its learners)
         self._build(initial_agent if checkpoint is None else None)  # Algorithm 1, lines 1-4
@@ -106,7 +107,7 @@ class Workspace:
         self.logger = Logger(
             self.run_dir, tensorboard=cfg.tensorboard, purge_step=self.step if checkpoint is not None else None
         )
-        (self.run_dir / "config.yaml").write_text(config_yaml(cfg))
+        (self.run_dir / files.CONFIG).write_text(config_yaml(cfg))
         self.logger.log_text("config", config_yaml(cfg), self.step)
         # The conditions every evaluation of this run meets (the training scenario's disturbances).
         self.logger.log_text(
@@ -413,7 +414,7 @@ class Workspace:
 
     def _save_best(self) -> None:
         self._check_parameters()
-        ckpt.save_checkpoint(self._checkpoint(with_buffer=False), self.checkpoint_dir / ckpt.BEST)
+        ckpt.save_checkpoint(self._checkpoint(with_buffer=False), self.checkpoint_dir / files.BEST)
 
     # --------------------------------------------------------------- logging
     def log_interval(self) -> None:
@@ -461,7 +462,7 @@ class Workspace:
 
     def checkpoint_path(self) -> Path:
         """The checkpoint a ``resume=`` of this run continues from."""
-        return self.checkpoint_dir / ckpt.LATEST
+        return self.checkpoint_dir / files.LATEST
 
     def _diverged_message(self, what: str) -> str:
         if self.last_checkpoint_step is None:
@@ -497,7 +498,7 @@ class Workspace:
         returns what was written."""
         self._check_parameters()
         checkpoint = self._checkpoint(with_buffer=self.cfg.save_buffer)
-        ckpt.save_checkpoint(checkpoint, self.checkpoint_dir / ckpt.LATEST)
+        ckpt.save_checkpoint(checkpoint, self.checkpoint_dir / files.LATEST)
         self.last_checkpoint_step = self.step
         self.next_checkpoint = next_multiple(self.step, self.cfg.checkpoint_every)
         return checkpoint

@@ -30,9 +30,11 @@ import sys
 import time
 from pathlib import Path
 
+from etsac import run_directory as files
+
 
 def read_evaluations(run_dir: Path) -> list[dict[str, float]]:
-    path = run_dir / "eval.csv"
+    path = run_dir / files.EVAL_CSV
     if not path.is_file():
         return []
     with path.open() as f:
@@ -71,7 +73,7 @@ def evaluate_checkpoint(run_dir: Path, which: str, episodes: int) -> dict | None
     """Success rate of a run's ``which`` checkpoint on ``episodes`` fresh random layouts (the
     evaluation stream of ``etsac.evaluate``, disjoint from training and from the in-training
     layouts), with its 95% interval; None if the run left no such checkpoint."""
-    if not (run_dir / "checkpoints" / f"{which}.pt").is_file():
+    if not files.checkpoint_of(run_dir, which).is_file():
         return None
     out = run_dir / f"final-{which}"
     command = [
@@ -115,7 +117,7 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     pending = list(args.seeds)
     running: dict[int, tuple[subprocess.Popen, float]] = {}
-    run_dirs = {seed: out / f"seed{seed}" for seed in args.seeds}
+    run_dirs = {seed: out / files.learner_folder(seed) for seed in args.seeds}
     failed: dict[int, int] = {}  # seed -> exit code of a run that stopped on its own with an error
     while pending or running:
         while pending and len(running) < args.parallel:

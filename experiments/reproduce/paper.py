@@ -33,7 +33,8 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-import yaml
+from etsac import run_directory as files
+from etsac.run_directory import finished, learner_folder
 
 # Sec. 4: average return of 10 evaluation episodes.
 PAPER_RETURNS = {
@@ -56,17 +57,8 @@ def etsac(module: str, *args: str) -> list[str]:
 
 
 def evaluations(run_dir: Path) -> list[dict[str, float]]:
-    with (run_dir / "eval.csv").open() as f:
+    with (run_dir / files.EVAL_CSV).open() as f:
         return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
-
-
-def finished(run_dir: Path) -> bool:
-    """The run's last evaluation is at its total_steps (C_max)."""
-    if not (run_dir / "eval.csv").is_file() or not (run_dir / "config.yaml").is_file():
-        return False
-    rows = evaluations(run_dir)
-    total = yaml.safe_load((run_dir / "config.yaml").read_text())["total_steps"]
-    return bool(rows) and rows[-1]["step"] >= total  # C counts vehicle-steps, as total_steps does
 
 
 def main() -> None:
@@ -99,11 +91,12 @@ def main() -> None:
 
     def train(job):
         scenario, seeds = job
-        if args.skip_trained and all(finished(out / scenario / f"seed{k}") for k in seeds):
+        if args.skip_trained and all(finished(out / scenario / learner_folder(k)) for k in seeds):
             return job, None
         common = [f"scenario={scenario}", f"preset={args.preset}", "progress=false", *args.overrides]
         if args.one_run_per_seed:
-            command = etsac("train", *common, f"seed={seeds[0]}", f"hydra.run.dir={out / scenario / f'seed{seeds[0]}'}")
+            run_dir = out / scenario / learner_folder(seeds[0])
+            command = etsac("train", *common, f"seed={seeds[0]}", f"hydra.run.dir={run_dir}")
             return job, run(command, out / f"train-{scenario}-seed{seeds[0]}.log")
         command = etsac(
             "train", *common, "seeds=[" + ",".join(map(str, seeds)) + "]", f"hydra.run.dir={out / scenario}"
@@ -120,7 +113,8 @@ def main() -> None:
 
     summary: dict[str, dict] = {}
     for scenario in args.scenarios:
-        runs = [out / scenario / f"seed{k}" for k in args.seeds if (out / scenario / f"seed{k}" / "eval.csv").is_file()]
+        runs = [out / scenario / learner_folder(k) for k in args.seeds]
+        runs = [run for run in runs if (run / files.EVAL_CSV).is_file()]
         if not runs:
             continue
         figures = out / "figures"

@@ -47,6 +47,8 @@ from pathlib import Path
 
 import yaml
 
+from etsac import run_directory as files
+
 SCENARIOS = ("static2d", "static3d", "dynamic2d", "dynamic3d")
 
 
@@ -67,17 +69,11 @@ def _evaluated_steps(run_dir: Path) -> int:
     A run stopped early (Ctrl-C, or ``experiments/bench/learning_speed.py``'s time budget) is compared
     at the steps it reached; its last checkpoint is from then too.
     """
-    config, evals = run_dir / "config.yaml", run_dir / "eval.csv"
+    config, evals = run_dir / files.CONFIG, run_dir / files.EVAL_CSV
     if not (config.is_file() and evals.is_file()):
         return 0
     rows = _eval_rows(evals)
     return int(rows[-1]["step"]) if rows else 0
-
-
-def _finished(run_dir: Path) -> bool:
-    """An etsac run that reached its total_steps (its last evaluation row is at C_max)."""
-    steps = _evaluated_steps(run_dir)
-    return steps > 0 and steps >= yaml.safe_load((run_dir / "config.yaml").read_text())["total_steps"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -149,7 +145,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
     from etsac.sim import scenario_config
     from etsac.training.periodic_eval import periodic_evaluation
 
-    config = yaml.safe_load((run_dir / "config.yaml").read_text())
+    config = yaml.safe_load((run_dir / files.CONFIG).read_text())
     refuse_incomparable(config["agent"])
     torch.set_num_threads(int(config.get("torch_threads") or 1))
     torch.manual_seed(config["seed"])
@@ -186,7 +182,7 @@ def train_sb3(run_dir: Path, out: Path, warmup: str) -> None:
                 "learning_started": int(steps > kwargs["learning_starts"]),
             }
         )
-        with (out / "eval.csv").open("w", newline="") as f:
+        with (out / files.EVAL_CSV).open("w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=EVAL_COLUMNS)
             writer.writeheader()
             writer.writerows(rows)
@@ -286,7 +282,7 @@ def _held_out(selection: list[str], out: Path, episodes: int) -> dict | None:
 
 def _etsac_updates(run_dir: Path) -> int | None:
     """Gradient updates the etsac run made, from the last row of its train.csv."""
-    path = run_dir / "train.csv"
+    path = run_dir / files.TRAIN_CSV
     if not path.is_file():
         return None
     with path.open() as f:
@@ -339,7 +335,7 @@ def main() -> None:
         etsac_dir, sb3_dir = etsac_dirs[job], out / scenario / f"seed{seed}" / "sb3"
         if given and _evaluated_steps(etsac_dir) == 0:
             raise SystemExit(f"etsac run '{etsac_dir}' has no config.yaml and evaluations to compare against.")
-        if not given and not _finished(etsac_dir):
+        if not given and not files.finished(etsac_dir):
             command = [
                 sys.executable,
                 "-m",
@@ -379,10 +375,10 @@ def main() -> None:
         if not (sb3_dir / "run.json").is_file():
             print(f"{scenario} seed {seed}: SB3 did not finish; see its log in {out}", flush=True)
             continue
-        config = yaml.safe_load((etsac_dir / "config.yaml").read_text())
+        config = yaml.safe_load((etsac_dir / files.CONFIG).read_text())
         presets.add(str(config.get("preset")))
         extra = _progress_override(config)
-        ours, theirs = _eval_rows(etsac_dir / "eval.csv"), _eval_rows(sb3_dir / "eval.csv")
+        ours, theirs = _eval_rows(etsac_dir / files.EVAL_CSV), _eval_rows(sb3_dir / files.EVAL_CSV)
         name = f"{scenario}/seed{seed}"
         held = out / "evaluation" / scenario / f"seed{seed}"
         report[name] = {

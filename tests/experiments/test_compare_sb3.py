@@ -68,7 +68,6 @@ def test_compared_at_the_transitions_of_the_last_evaluation(tmp_path):
     assert module._evaluated_steps(tmp_path) == 0
     (tmp_path / "eval.csv").write_text("step,env_steps,wall_time\n0,0,1.0\n10000,625,9.0\n")
     assert module._evaluated_steps(tmp_path) == 10_000  # the step column is C, not the vector steps
-    assert not module._finished(tmp_path)
 
 
 def test_settings_sb3_lacks_are_refused_with_one_sentence():

@@ -30,7 +30,7 @@ def test_load_policy_gives_the_deterministic_actor(run_dir, tmp_path):
 
 
 def test_load_policy_accepts_numpy_and_one_state(run_dir):
-    policy = load_policy(run_dir)  # checkpoints/best.pt
+    policy = load_policy(run_dir)  # checkpoints/latest.pt
     state = np.random.default_rng(0).standard_normal(17).astype(np.float32)
     action = policy(state)
     assert isinstance(action, np.ndarray) and action.shape == (2,) and action.dtype == np.float32
@@ -45,14 +45,19 @@ def test_which_selects_best_or_latest(run_dir):
     state = torch.randn(3, 17)
     assert not torch.allclose(best(state), latest(state))  # seeds 1 and 2 in conftest
     assert resolve_checkpoint(run_dir, "latest").name == "latest.pt"
+    assert load_policy(run_dir).checkpoint == resolve_checkpoint(run_dir) == run_dir / "checkpoints" / "latest.pt"
+    with pytest.raises(PolicyError, match="which must be 'best' or 'latest'"):
+        load_policy(run_dir, which="last")
 
 
 def test_load_policy_errors(tmp_path):
     with pytest.raises(PolicyError, match="does not exist"):
         load_policy(tmp_path / "missing")
     (tmp_path / "empty_run").mkdir()
-    with pytest.raises(PolicyError, match="no checkpoints/best.pt"):
+    with pytest.raises(PolicyError, match="no checkpoints/latest.pt; pass which=best"):
         load_policy(tmp_path / "empty_run")
+    with pytest.raises(PolicyError, match="no checkpoints/best.pt; pass which=latest"):
+        load_policy(tmp_path / "empty_run", which="best")
     torch.save({"format": "something-else"}, tmp_path / "other.pt")
     with pytest.raises(CheckpointError, match="not an etsac-checkpoint-v1"):  # the one reader's error
         load_policy(tmp_path / "other.pt")

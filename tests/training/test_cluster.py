@@ -16,7 +16,7 @@ import time
 import pytest
 
 from etsac.checkpoint import read_checkpoint
-from etsac.training.study import read_study_checkpoint
+from etsac.run_directory import read_study_checkpoint
 
 from .conftest import TINY, run_train, train_env
 

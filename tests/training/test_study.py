@@ -12,8 +12,9 @@ import pytest
 import torch
 
 from etsac.checkpoint import read_checkpoint
+from etsac.run_directory import STUDY_FILE, read_study_checkpoint
 from etsac.train import run_training
-from etsac.training.study import STUDY_FILE, StudyWorkspace, read_study_checkpoint
+from etsac.training.study import StudyWorkspace
 from etsac.training.workspace import Workspace
 
 from .conftest import TINY, run_train, tiny_config, train_env
