@@ -29,19 +29,21 @@ from pathlib import Path
 import hydra
 import torch
 from hydra.core.hydra_config import HydraConfig
-from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import CompactHydraException
 from hydra.experimental.callback import Callback
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from etsac import run_directory as files
-from etsac.checkpoint import CheckpointError, read_checkpoint
+from etsac.checkpoint import CheckpointError
 from etsac.configuration import compose, one_sentence
-from etsac.run_directory import holds_run, is_study, read_study_checkpoint
-from etsac.training.config import RESUMABLE_FIELDS, ConfigError, TrainConfig, config_from_dict, train_config
-from etsac.training.study import StudyWorkspace
-from etsac.training.workspace import Interrupted, TrainingDiverged, Workspace
+from etsac.run_directory import holds_run
+from etsac.training.config import ConfigError, train_config
+from etsac.training.diverged import TrainingDiverged
+from etsac.training.loop import Interrupted
+from etsac.training.start import ResumeError, resume, resumed_config, start
+
+__all__ = ["ResumeError", "resumed_config", "run_training", "main"]
 
 log = logging.getLogger(__name__)
 
@@ -50,70 +52,8 @@ class RunError(CompactHydraException):
     """A user-facing error in a sweep job: Hydra reports the message without a traceback."""
 
 
-class ResumeError(ValueError):
-    """``resume=`` cannot continue the named run as asked."""
-
-
-def resumed_config(
-    saved: dict, composed: TrainConfig, overrides: list[str], run_dir: Path, seeds: list[int] | None = None
-) -> TrainConfig:
-    """The config of a resumed run: the checkpoint's, with the allowed command-line overrides.
-
-    Args:
-        saved: the checkpoint's ``"config"``. composed: this invocation's validated config.
-        overrides: this invocation's command-line overrides (``hydra.overrides.task``).
-        run_dir: the run being resumed (for messages). seeds: a study's seeds (its learners'
-            checkpoints hold single-run configs).
-    Raises ``ResumeError`` when an override would change what is learnt (scenario, agent, ...).
-    """
-    config = config_from_dict(saved)
-    if seeds is not None:  # a study: the learners' config, for all of them
-        config.seeds = list(seeds)
-    if "select_episodes" not in saved:  # a run started before best.pt had its own selection keeps its rule
-        config.select_episodes = 0
-    for override in OverridesParser.create().parse_overrides(overrides):
-        key = override.key_or_group
-        if key == "resume" or key.startswith("hydra"):
-            continue
-        if key == "seeds" and seeds is not None and list(composed.seeds or []) == list(seeds):
-            continue
-        if key == "scenario":
-            asked = override.value()
-            if asked != config.scenario.name:
-                raise ResumeError(
-                    f"{run_dir} was trained on scenario '{config.scenario.name}' and cannot be resumed with "
-                    f"scenario={asked}; drop the scenario override or start a new run."
-                )
-            continue
-        if key not in RESUMABLE_FIELDS and _field(composed, key) == _field(config, key):
-            continue  # the run's own value, given again (a requeued job's overrides, resume=auto)
-        if key not in RESUMABLE_FIELDS:
-            raise ResumeError(
-                f"{key} cannot be changed when resuming {run_dir} (it would change what is learnt); only "
-                f"{', '.join(RESUMABLE_FIELDS)} can. Start a new run to change it."
-            )
-        setattr(config, key, getattr(composed, key))
-    try:
-        return config.validate()
-    except ConfigError as err:
-        raise ResumeError(f"resuming {run_dir}: {err}") from None
-
-
-def _field(config, key: str):
-    """The value of a dotted config key (``agent.tau``), or a marker when there is none."""
-    value = config
-    for part in key.split("."):
-        if not hasattr(value, part):
-            return _MISSING
-        value = getattr(value, part)
-    return value
-
-
-_MISSING = object()
-
-
 def run(cfg: DictConfig) -> dict:
-    """Validate, build the workspace (new or resumed) and train; returns the final evaluation."""
+    """Validate, build the run (new or resumed: ``etsac.training.start``) and train; returns the final evaluation."""
     train_cfg = train_config(cfg)  # every range check, before anything is built
     if train_cfg.resume == AUTO:  # continue the run in this directory if there is one, else start it
         own = Path(HydraConfig.get().runtime.output_dir)
@@ -122,42 +62,15 @@ def run(cfg: DictConfig) -> dict:
             log.info("resume=auto: %s holds a run; continuing it", own)
     if train_cfg.device.startswith("cuda") and not torch.cuda.is_available():
         raise ConfigError(f"device={train_cfg.device} was asked for but torch sees no CUDA device; use device=cpu.")
-    torch.set_num_threads(train_cfg.torch_threads)
     hydra_cfg = HydraConfig.get()
     overrides = list(hydra_cfg.overrides.task)
     check_seed_overrides(overrides)
-    checkpoint: dict | None = None
-    if train_cfg.resume and is_study(Path(train_cfg.resume)):
-        run_dir = Path(train_cfg.resume)
-        study = read_study_checkpoint(run_dir)
-        train_cfg = resumed_config(study["learners"][0]["config"], train_cfg, overrides, run_dir, seeds=study["seeds"])
-        torch.set_num_threads(train_cfg.torch_threads)
-        log.info(
-            "resuming the study %s (seeds %s) at C = %d",
-            run_dir,
-            study["seeds"],
-            study["learners"][0]["counters"]["step"],
-        )
-        return StudyWorkspace(train_cfg, run_dir, study["learners"], overrides=overrides).train()
     if train_cfg.resume:
-        run_dir = Path(train_cfg.resume)
-        latest = files.resume_checkpoint(run_dir)
-        if not latest.is_file():
-            raise CheckpointError(
-                f"no checkpoint at {latest}; resume needs a run directory with {files.CHECKPOINTS}/{files.LATEST}."
-            )
-        checkpoint = read_checkpoint(latest)
-        train_cfg = resumed_config(checkpoint["config"], train_cfg, list(hydra_cfg.overrides.task), run_dir)
-        torch.set_num_threads(train_cfg.torch_threads)
-        log.info("resuming %s at C = %d", run_dir, checkpoint["counters"]["step"])
-    else:
-        run_dir = Path(hydra_cfg.runtime.output_dir)
-        if holds_run(run_dir):
-            raise ConfigError(already_holds_run(run_dir))
-    initial_agent = initial_agent_of(train_cfg) if checkpoint is None else None
-    if train_cfg.seeds is not None:
-        return StudyWorkspace(train_cfg, run_dir, initial_agent=initial_agent, overrides=overrides).train()
-    return Workspace(train_cfg, run_dir, checkpoint, initial_agent=initial_agent).train()
+        return resume(Path(train_cfg.resume), train_cfg, overrides).train()
+    run_dir = Path(hydra_cfg.runtime.output_dir)
+    if holds_run(run_dir):
+        raise ConfigError(already_holds_run(run_dir))
+    return start(train_cfg, run_dir, overrides).train()
 
 
 AUTO = "auto"  # resume=auto: continue the run in the job's own directory if it holds one (a requeued job)
@@ -178,20 +91,6 @@ def check_seed_overrides(overrides: list[str]) -> None:
             "seed and seeds cannot be combined: seed=<n> trains one learner, seeds=[...] one learner "
             "per seed in one process; drop one of them."
         )
-
-
-def initial_agent_of(cfg: TrainConfig) -> dict | None:
-    """The agent ``state_dict`` that ``init_from`` names (a checkpoint file, or a run directory's
-    ``checkpoints/latest.pt``), or ``None``; raises ``CheckpointError`` when it cannot be read."""
-    if not cfg.init_from:
-        return None
-    source = files.checkpoint_of(cfg.init_from)
-    try:
-        agent = read_checkpoint(source, require=("agent",))["agent"]
-    except CheckpointError as err:
-        raise CheckpointError(f"init_from={cfg.init_from}: {err}") from None
-    log.info("starting from the networks and temperature of %s", source)
-    return agent
 
 
 @dataclass
@@ -226,13 +125,7 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
     target = Path(run_dir) if run_dir is not None else Path("outputs") / datetime.now().strftime("%Y-%m-%d/%H-%M-%S-%f")
     if holds_run(target):
         raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
-    cfg = train_config(composed)
-    torch.set_num_threads(cfg.torch_threads)
-    if cfg.seeds is not None:
-        workspace = StudyWorkspace(cfg, target, initial_agent=initial_agent_of(cfg), overrides=overrides)
-    else:
-        workspace = Workspace(cfg, target, initial_agent=initial_agent_of(cfg))
-    return TrainingResult(target, workspace.train())
+    return TrainingResult(target, start(train_config(composed), target, overrides).train())
 
 
 def objective(metrics: dict[str, float]) -> float:

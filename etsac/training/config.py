@@ -159,7 +159,7 @@ class TrainConfig:
         need(self.eval_seed_offset >= 0, f"eval_seed_offset must be non-negative, got {self.eval_seed_offset}.")
         need(self.figure_every >= 0, f"figure_every must be 0 (never) or positive, got {self.figure_every}.")
         need(self.progress_interval_s > 0, f"progress_interval_s must be positive, got {self.progress_interval_s}.")
-        starts = self.agent.learning_starts or self.agent.buffer_capacity
+        starts = learning_threshold(self.agent)
         need(
             bool(self.resume) or self.total_steps >= starts,
             (  # a resume is checked against the run's own config
@@ -179,6 +179,13 @@ class TrainConfig:
             f"num_envs ({self.num_envs}) must not exceed agent.buffer_capacity ({self.agent.buffer_capacity}).",
         )
         return self
+
+
+def learning_threshold(agent) -> int:
+    """|D| at which learning starts (Algorithm 1, line 27): B when ``agent.learning_starts`` = 0
+    (the paper's |D| == B), else ``learning_starts``; ``agent`` is a ``SACConfig`` or anything with
+    its ``learning_starts`` and ``buffer_capacity``. The one place this rule is written."""
+    return agent.learning_starts or agent.buffer_capacity
 
 
 # Fields a resumed run may change (they do not alter what is learnt); anything else is refused.

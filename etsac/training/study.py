@@ -8,24 +8,20 @@ are stacked along a leading learner dimension (``etsac.agent.StackedSAC``), so o
 one update updates, all S; their evaluations run as one batch. Learner k draws exactly what the
 single run of seed s_k draws, in the same order (``tests/training/test_study.py``).
 
-The loop is ``Workspace``'s (Algorithm 1, lines 7-37); this class supplies its steps for S
-learners. Each learner's bookkeeping is a ``LearnerRecord``, a ``Workspace`` whose environment,
-agent and buffer are views of learner k's part of the shared ones: it writes learner k's run
-directory ``<study dir>/seed<s_k>/`` exactly as a single run writes its own (config.yaml with its
-seed, eval.csv, train.csv, selection.csv, tb/, checkpoints/latest.pt and best.pt in the single-run
-format), so ``load_policy``, ``resume=``, ``init_from=``, ``etsac.evaluate sweep=`` and
-``etsac.plot curves`` take them as they take a multirun's jobs.
-
-The study directory holds ``study.yaml`` (the seeds and their folders) and
+The loop is the single run's (``etsac.training.loop.train``). Each learner's bookkeeping is a
+``LearnerRecord`` writing learner k's run directory ``<study dir>/seed<s_k>/`` exactly as a single
+run writes its own (config.yaml with its seed, eval.csv, train.csv, selection.csv, tb/,
+checkpoints/latest.pt and best.pt in the single-run format), so ``load_policy``, ``resume=``,
+``init_from=``, ``etsac.evaluate sweep=`` and ``etsac.plot curves`` take them as they take a
+multirun's jobs. The study directory holds ``study.yaml`` (the seeds and their folders) and
 ``checkpoints/study.pt``, all learners' checkpoints in one atomically written file, from which
-``resume=<study dir>`` continues every learner (the per-learner files may be one checkpoint
-ahead after a kill between two writes; the study file never is).
+``resume=<study dir>`` continues every learner (the per-learner files may be one checkpoint ahead
+after a kill between two writes; the study file never is). File names: ``etsac.run_directory``.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import logging
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -37,13 +33,12 @@ from etsac import run_directory as files
 from etsac.agent.stacked_buffer import StackedReplayBuffer
 from etsac.agent.stacked_sac import StackedSAC
 from etsac.atomic import atomic_torch_save, atomic_write_text
-from etsac.run_directory import STUDY_FORMAT, learner_folder
 from etsac.sim import make_env
-from etsac.training.config import TrainConfig
+from etsac.training.config import TrainConfig, learning_threshold
+from etsac.training.counters import Counters
+from etsac.training.diverged import diverged
 from etsac.training.periodic_eval import periodic_evaluations
-from etsac.training.workspace import Workspace
-
-log = logging.getLogger(__name__)
+from etsac.training.record import LearnerParts, LearnerRecord, learner_parts
 
 
 def learner_config(cfg: TrainConfig, seed: int) -> TrainConfig:
@@ -57,91 +52,8 @@ def learner_overrides(overrides: Sequence[str], seed: int) -> list[str]:
     return kept + [f"seed={seed}"]
 
 
-# --- learner k's part of the shared environment, agent and buffer --------------------------------
-
-
-class _AgentView:
-    def __init__(self, study: StudyWorkspace, k: int):
-        self.study, self.k = study, k
-
-    def state_dict(self) -> dict:
-        return self.study.agent.learner_state_dict(self.k)
-
-    def load_state_dict(self, state: dict) -> None:
-        self.study.pending["agent"][self.k] = state
-
-
-class _EnvView:
-    def __init__(self, study: StudyWorkspace, k: int):
-        self.study, self.k = study, k
-        n = study.cfg.num_envs
-        self.rows = slice(k * n, (k + 1) * n)
-
-    def state_dict(self) -> dict:
-        return self.study.env.state_dict(vehicles=self.rows)
-
-    def load_state_dict(self, saved: dict) -> None:
-        self.study.pending["env"][self.k] = saved
-
-
-class _BufferView:
-    def __init__(self, study: StudyWorkspace, k: int):
-        self.study, self.k = study, k
-
-    def __len__(self) -> int:
-        return len(self.study.buffer)
-
-    @property
-    def full(self) -> bool:
-        return self.study.buffer.full
-
-    def state_dict(self) -> dict:
-        return self.study.buffer.learner_state_dict(self.k)
-
-    def load_state_dict(self, state: dict) -> None:
-        self.study.pending["buffer"][self.k] = state
-
-
-class LearnerRecord(Workspace):
-    """The bookkeeping of learner k of a study: a ``Workspace`` on views of its part of the
-    study's environment, agent and buffer, writing ``run_dir`` as a single run would."""
-
-    def __init__(self, study: StudyWorkspace, k: int, cfg: TrainConfig, run_dir: Path, checkpoint: dict | None):
-        self.study, self.k = study, k
-        super().__init__(cfg, run_dir, checkpoint)
-        self.name = f"seed {cfg.seed}: "
-
-    def _build(self, initial_agent: dict | None) -> None:
-        self.env = _EnvView(self.study, self.k)
-        self.agent = _AgentView(self.study, self.k)
-        self.buffer = _BufferView(self.study, self.k)
-
-    def _first_state(self) -> None:
-        return None
-
-    def _parameter_tensors(self) -> list[torch.Tensor]:
-        return self.study.agent.learner_parameters(self.k)
-
-    def _rng_state(self) -> dict:
-        """A single run's RNG record, its torch generator (CPU, or the CUDA device's) being learner k's."""
-        state = ckpt.rng_state(self.device)
-        own = self.study.agent.streams.get_state(self.k)
-        if self.device.type == "cuda":
-            state["cuda"][self.device.index or 0] = own
-        else:
-            state["torch"] = own
-        return state
-
-    def _set_rng_state(self, state: dict) -> None:
-        own = state["cuda"][self.device.index or 0] if self.device.type == "cuda" else state["torch"]
-        self.study.pending["rng"][self.k] = own
-
-
-# --- the study ---------------------------------------------------------------------------------
-
-
-class StudyWorkspace(Workspace):
-    """S learners (``cfg.seeds``) in ``run_dir``; ``Workspace.train`` runs them.
+class Study:
+    """S learners (``cfg.seeds``) in ``run_dir``; ``study.train()`` runs them.
 
     Args:
         cfg: the validated config, ``cfg.seeds`` set. run_dir: the study directory.
@@ -160,11 +72,7 @@ class StudyWorkspace(Workspace):
         initial_agent: dict | None = None,
         overrides: Sequence[str] = (),
     ):
-        self.cfg = cfg
-        self.run_dir = Path(run_dir)
-        self.checkpoint_dir = files.checkpoints_dir(self.run_dir)
-        self.device = torch.device(cfg.device)
-        self.name = ""
+        self.cfg, self.run_dir, self.device = cfg, Path(run_dir), torch.device(cfg.device)
         self.seeds = list(cfg.seeds)
         learners, n = len(self.seeds), cfg.num_envs
         scenario = cfg.scenario
@@ -187,39 +95,58 @@ class StudyWorkspace(Workspace):
             self.env.state_dim,
             self.env.action_dim,
             self.agent.streams,
-            device=self.device,
+            self.device,
         )
-        self.pending: dict[str, list] = {part: [None] * learners for part in ("agent", "env", "buffer", "rng")}
+        self.learning_threshold = learning_threshold(cfg.agent)  # every learner's D fills alike
+        self.learning = False
+        self.rows = [slice(k * n, (k + 1) * n) for k in range(learners)]  # learner k's vehicles
+        if checkpoints is None:
+            self.counters = Counters.new(cfg)  # Algorithm 1, line 5
+            self.state = self.env.reset()  # Algorithm 1, lines 8-10, every vehicle
+        else:
+            self.counters = self._restored_counters(checkpoints)
+            self.state = self._load([learner_parts(saved) for saved in checkpoints])
         self.records = [
             LearnerRecord(
-                self,
-                k,
                 learner_config(cfg, seed),
-                self.run_dir / learner_folder(seed),
+                self.run_dir / files.learner_folder(seed),
+                self.counters,
                 checkpoints[k] if checkpoints is not None else None,
+                name=f"seed {seed}: ",
             )
             for k, seed in enumerate(self.seeds)
         ]
-        if checkpoints is None:
-            self.state = self.env.reset()  # Algorithm 1, lines 8-10, every vehicle
-        else:
-            self.state = self._restore_learners()
-        first = self.records[0]
-        self.step, self.env_steps, self.updates = first.step, first.env_steps, first.updates
-        self.next_eval, self.next_log, self.next_checkpoint = first.next_eval, first.next_log, first.next_checkpoint
-        self.evaluations, self.last_eval_step = first.evaluations, first.last_eval_step
-        self.last_eval = _mean([r.last_eval for r in self.records]) if first.last_eval else {}
-        self.last_selection = dict(first.last_selection)
-        self.last_checkpoint_step = first.last_checkpoint_step
-        self.stats = first.stats  # every learner's interval has as many vehicle-steps
-        self.start_step = self.step
-        self.stop_signal = None
-        self._signals = None
-        self.finished = False
         self._write_study_file(overrides)
+        self.learning_started()
+
+    def _restored_counters(self, checkpoints: Sequence[dict]) -> Counters:
+        counters = [Counters.restored(saved, self.cfg) for saved in checkpoints]
+        places = {c.same_place() for c in counters}
+        if len(places) != 1:
+            raise ckpt.CheckpointError(
+                f"the learners' checkpoints are at different steps {sorted(places)}; they cannot continue as one study."
+            )
+        return counters[0]
+
+    def _load(self, parts: list[LearnerParts]) -> torch.Tensor:
+        """Put every learner into its checkpoint's states; returns the state (S * N, S_dim)."""
+        self.agent.load_learner_states([p.agent for p in parts])
+        buffers = [p.buffer is not None for p in parts]
+        if all(buffers):
+            self.buffer.load_learner_states([p.buffer for p in parts])
+        elif any(buffers):
+            raise ckpt.CheckpointError("some learners' checkpoints hold their replay buffer and others do not.")
+        for k, p in enumerate(parts):
+            self.agent.streams.set_state(k, p.rng["cuda"][self.device.index or 0] if self._cuda else p.rng["torch"])
+        return self.env.load_vehicle_states([p.env for p in parts])
+
+    @property
+    def _cuda(self) -> bool:
+        return self.device.type == "cuda"
 
     def _write_study_file(self, overrides: Sequence[str]) -> None:
-        study = {"format": STUDY_FORMAT, "seeds": self.seeds, "learners": [learner_folder(seed) for seed in self.seeds]}
+        folders = [files.learner_folder(seed) for seed in self.seeds]
+        study = {"format": files.STUDY_FORMAT, "seeds": self.seeds, "learners": folders}
         atomic_write_text(self.run_dir / files.STUDY_FILE, yaml.safe_dump(study, sort_keys=False))
         for record in self.records:
             hydra_dir = record.run_dir / files.HYDRA
@@ -228,35 +155,22 @@ class StudyWorkspace(Workspace):
                 hydra_dir / files.OVERRIDES, yaml.safe_dump(learner_overrides(overrides, record.cfg.seed))
             )
 
-    def _restore_learners(self) -> torch.Tensor:
-        """Apply the learners' checkpoints, which their records' ``_restore`` handed over."""
-        steps = {(r.step, r.env_steps, r.updates) for r in self.records}
-        if len(steps) != 1:
-            raise ckpt.CheckpointError(
-                f"the learners' checkpoints are at different steps {sorted(steps)}; they cannot continue as one study."
-            )
-        self.agent.load_learner_states(self.pending["agent"])
-        buffers = [b is not None for b in self.pending["buffer"]]
-        if all(buffers):
-            self.buffer.load_learner_states(self.pending["buffer"])
-        elif any(buffers):
-            raise ckpt.CheckpointError("some learners' checkpoints hold their replay buffer and others do not.")
-        for k, state in enumerate(self.pending["rng"]):
-            self.agent.streams.set_state(k, state)
-        return self.env.load_vehicle_states(self.pending["env"])
+    def train(self) -> dict[str, float]:
+        """Algorithm 1 for every learner until C reaches ``total_steps`` (``etsac.training.loop.train``)."""
+        from etsac.training.loop import train
+
+        return train(self)
 
     # ------------------------------------------------------------------ the loop's steps
-    def _sync(self) -> None:
-        """The shared counters into every learner's record."""
-        for record in self.records:
-            record.step, record.env_steps, record.updates = self.step, self.env_steps, self.updates
-
-    def wall_time(self) -> float:
-        return self.records[0].wall_time()
+    def learning_started(self) -> bool:
+        """Algorithm 1, line 27, for every learner at once (their D fill alike)."""
+        if not self.learning:
+            self.learning = len(self.buffer) >= self.learning_threshold
+        return self.learning
 
     def collect_and_learn(self) -> None:
         """One vector step of Algorithm 1 for every learner's vehicles, then U updates of every learner."""
-        learners, n = len(self.seeds), self.cfg.num_envs
+        learners, n, counters = len(self.seeds), self.cfg.num_envs, self.counters
         state = self.state
         # Algorithm 1, lines 12-13, every learner with its own actor and its own noise.
         action = self.agent.act(state.view(learners, n, -1)).reshape(learners * n, -1)
@@ -271,13 +185,12 @@ class StudyWorkspace(Workspace):
             terminated.view(learners, n),
             truncated.view(learners, n),
         )
-        for k, record in enumerate(self.records):
-            rows = slice(k * n, (k + 1) * n)
+        for record, rows in zip(self.records, self.rows):
             record.stats.add_step(reward[rows], terminated[rows], truncated[rows], _rows_of(info, rows))
-        self.step += n  # C counts each learner's vehicle-steps
-        self.env_steps += 1
+        counters.step += n  # C counts each learner's vehicle-steps
+        counters.env_steps += 1
         # Algorithm 1, line 27: if |D| == B (every learner's D fills alike).
-        if self.learning_started():
+        if self.learning or self.learning_started():
             batch_size = self.cfg.agent.batch_size
             for _ in range(self.cfg.agent.updates_per_step):
                 batch = self.buffer.sample(batch_size)  # Algorithm 1, line 28, each learner its own
@@ -286,88 +199,61 @@ class StudyWorkspace(Workspace):
                 names, values = list(metrics), torch.stack(list(metrics.values()))  # (M, S)
                 for k, record in enumerate(self.records):
                     record.stats.add_update(dict(zip(names, values[:, k].unbind())))
-                self.updates += 1
+                counters.updates += 1
         self.state = next_state  # Algorithm 1, line 35
 
-    def _policy(self, episodes: int):
-        learners, agent = len(self.seeds), self.agent
+    def step_env(self, action: torch.Tensor):
+        """``env.step(action)``; an action that is NaN or inf stops the study as diverged."""
+        try:
+            return self.env.step(action)
+        except ValueError:
+            if not bool(torch.isfinite(action).all()):
+                raise diverged(self.counters, "the policy produced NaN/inf actions", self.checkpoint_path()) from None
+            raise
+
+    def evaluate(self, episodes: int, record_obstacles: bool = False) -> list[tuple[dict, object]]:
+        """Every learner's ``episodes`` deterministic episodes of its evaluation seed, as one batch."""
+        learners, agent, cfg = len(self.seeds), self.agent, self.cfg
 
         def policy(states: torch.Tensor) -> torch.Tensor:
             return agent.act(states.view(learners, episodes, -1), deterministic=True).reshape(learners * episodes, -1)
 
-        return policy
-
-    def evaluate_now(self, progress=None) -> dict[str, float]:
-        """Every learner's periodic evaluation (Sec. 4) as one batch; each logged in its own run."""
-        cfg = self.cfg
-        figure_due = self.records[0].figure_due()
-        results = periodic_evaluations(
-            self._policy(cfg.eval_episodes),
-            cfg.scenario,
-            cfg.eval_episodes,
-            [cfg.eval_seed_offset + seed for seed in self.seeds],
-            device=self.device,
-            record_obstacles=figure_due,
+        seeds = [cfg.eval_seed_offset + seed for seed in self.seeds]
+        return periodic_evaluations(
+            policy, cfg.scenario, episodes, seeds, device=self.device, record_obstacles=record_obstacles
         )
-        self._sync()
-        for record, (summary, episodes) in zip(self.records, results):
-            record.record_evaluation(summary, episodes, figure_due)
-        first = self.records[0]
-        self.evaluations, self.next_eval, self.last_eval_step = first.evaluations, first.next_eval, self.step
-        self.last_eval = _mean([summary for summary, _ in results])
-        if progress is not None and cfg.progress:
-            progress.update(self.step, eval_return=self.last_eval["return_mean"])
-        return self.last_eval
 
-    def select_best(self) -> None:
-        """Every learner's selection evaluation of best.pt, as one batch."""
-        cfg = self.cfg
-        if cfg.select_episodes == 0:
-            return
-        results = periodic_evaluations(
-            self._policy(cfg.select_episodes),
-            cfg.scenario,
-            cfg.select_episodes,
-            [cfg.eval_seed_offset + seed for seed in self.seeds],
-            device=self.device,
-        )
-        self._sync()
-        for record, (summary, _) in zip(self.records, results):
-            record.record_selection(summary)
-        self.last_selection = dict(self.records[0].last_selection)
-        self.last_selection.update(_mean([r.last_selection for r in self.records]))
+    # ------------------------------------------------------------------ checkpoints
+    def parameters(self, k: int) -> list[torch.Tensor]:
+        """Learner k's networks and temperature (for the NaN/inf check)."""
+        return self.agent.learner_parameters(k)
 
-    def log_interval(self) -> None:
-        self._sync()
-        for record in self.records:
-            record.log_interval()
-        self.next_log = self.records[0].next_log
+    def parts(self, k: int, with_buffer: bool = False) -> LearnerParts:
+        """Learner k's states, as its single run would checkpoint them: its RNG record is a single
+        run's, its torch generator (CPU, or the CUDA device's) being learner k's own stream."""
+        rng = ckpt.rng_state(self.device)
+        own = self.agent.streams.get_state(k)
+        if self._cuda:
+            rng["cuda"][self.device.index or 0] = own
+        else:
+            rng["torch"] = own
+        buffer = self.buffer.learner_state_dict(k) if with_buffer else None
+        agent = self.agent.learner_state_dict(k)
+        return LearnerParts(agent, self.env.state_dict(vehicles=self.rows[k]), buffer, rng)
+
+    def checkpoint_path(self) -> Path:
+        """The checkpoint a ``resume=`` of this study continues from."""
+        return files.study_checkpoint(self.run_dir)
 
     def save_checkpoint(self) -> dict:
         """Every learner's checkpoints/latest.pt, then all of them in one atomic study.pt."""
-        self._sync()
-        for record in self.records:
-            record.finished = self.finished
-        learners = [record.save_checkpoint() for record in self.records]
-        study = {"format": STUDY_FORMAT, "seeds": self.seeds, "learners": learners}
+        with_buffer = self.cfg.save_buffer
+        learners = [
+            record.save_latest(self.parts(k, with_buffer), self.parameters(k)) for k, record in enumerate(self.records)
+        ]
+        study = {"format": files.STUDY_FORMAT, "seeds": self.seeds, "learners": learners}
         atomic_torch_save(study, self.checkpoint_path())
-        self.last_checkpoint_step = self.step
-        self.next_checkpoint = self.records[0].next_checkpoint
         return study
-
-    def checkpoint_path(self) -> Path:
-        return files.study_checkpoint(self.run_dir)
-
-    def log_hparams(self) -> None:
-        for record in self.records:
-            record.log_hparams()
-
-    def close_logs(self) -> None:
-        for record in self.records:
-            record.logger.close()
-
-    def _parameter_tensors(self) -> list[torch.Tensor]:
-        return [t for k in range(len(self.seeds)) for t in self.agent.learner_parameters(k)]
 
 
 def _rows_of(info: dict, rows: slice) -> dict:
@@ -375,9 +261,3 @@ def _rows_of(info: dict, rows: slice) -> dict:
     out = {key: info[key][rows] for key in ("clearance", "E_d", "E_r", "episode_return", "episode_length", "outcome")}
     out["reward_components"] = {key: value[rows] for key, value in info["reward_components"].items()}
     return out
-
-
-def _mean(summaries: Sequence[dict]) -> dict[str, float]:
-    """The mean over learners of each numeric entry their summaries share (what a sweeper sees)."""
-    keys = [key for key in summaries[0] if all(isinstance(s.get(key), (int, float)) for s in summaries)]
-    return {key: sum(float(s[key]) for s in summaries) / len(summaries) for key in keys}

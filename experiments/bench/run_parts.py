@@ -1,14 +1,15 @@
 """Where a training run's wall time goes, by part, projected onto a whole run of the chosen preset.
 
-A short run of ``etsac.train``'s ``Workspace`` (the real loop, the real config) is timed by part
-through the public methods it calls: in the filling phase (|D| < B) and the learning phase, the
-simulator step (``env.step``), the action (``agent.act``) and the buffer (``buffer.add``, the
-interval sums); in the learning phase also the update (``buffer.sample`` + ``agent.update``); the
-periodic evaluations (``evaluate_now``), the selection evaluations of best.pt (``select_best``),
-the checkpoints (``save_checkpoint``) and the logging (``log_interval``). Whatever the loop spends
-between them is "loop". Time spent inside an outer part (the actions of an evaluation) is charged
-to the outer part only. The first simulator step is counted apart ("first step": the
-``torch.compile`` time with ``compile_env=true``).
+A short run of ``etsac.train``'s loop (``etsac.training.loop.train`` on a ``SingleRun`` or a
+``Study``: the real loop, the real config) is timed by part through the public functions it
+calls: in the filling phase (|D| < B) and the learning phase, the simulator step (``env.step``),
+the action (``agent.act``) and the buffer (``buffer.add``, the interval sums); in the learning
+phase also the update (``buffer.sample`` + ``agent.update``); the periodic evaluations
+(``evaluate``), the selection evaluations of best.pt (``select_best``), the checkpoints
+(``save_checkpoint``) and the logging (``log_interval``). Whatever the loop spends between them is
+"loop". Time spent inside an outer part (the actions of an evaluation) is charged to the outer
+part only. The first simulator step is counted apart ("first step": the ``torch.compile`` time
+with ``compile_env=true``).
 
 The short run fills ``--fill`` transitions, then learns for ``--learn`` steps
 (``agent.learning_starts=--fill``; the buffer's capacity stays B), evaluating every ``eval_every``
@@ -107,36 +108,41 @@ def build_workspace(args, run_dir: Path):
     cfg = train_config(compose("config", overrides))
     torch.set_num_threads(cfg.torch_threads)
     if args.seeds:
-        from etsac.training.study import StudyWorkspace
+        from etsac.training.study import Study
 
-        return full, StudyWorkspace(cfg, run_dir)
-    from etsac.training.workspace import Workspace
+        return full, Study(cfg, run_dir)
+    from etsac.training.single_run import SingleRun
 
-    return full, Workspace(cfg, run_dir)
+    return full, SingleRun(cfg, run_dir)
 
 
 def instrument(workspace) -> PartClock:
+    from etsac.training import loop
+
     learning = workspace.learning_started
     clock = PartClock(lambda: "learning" if learning() else "filling")
     clock.wrap(workspace.env, "step", "simulator")
     clock.wrap(workspace.agent, "act", "action")
     clock.wrap(workspace.buffer, "add", "buffer")
-    clock.wrap(workspace.stats, "add_step", "buffer")
+    for record in workspace.records:
+        clock.wrap(record.stats, "add_step", "buffer")
     clock.wrap(workspace.buffer, "sample", "update")
     clock.wrap(workspace.agent, "update", "update")
     for name, part in (
-        ("evaluate_now", "evaluations"),
+        ("evaluate", "evaluations"),
         ("select_best", "selection"),
         ("save_checkpoint", "checkpoints"),
         ("log_interval", "logging"),
     ):
-        clock.wrap(workspace, name, part)
+        clock.wrap(loop, name, part)  # the loop calls them by their module-level names
     return clock
 
 
 def event_counts(cfg, fill: int, learn: int) -> dict:
     """How often each event happens in a whole run of ``cfg`` (C_max = total_steps, learning at |D| == B)."""
-    total, start = cfg.total_steps, cfg.agent.learning_starts or cfg.agent.buffer_capacity
+    from etsac.training.config import learning_threshold
+
+    total, start = cfg.total_steps, learning_threshold(cfg.agent)
     per_step = cfg.num_envs
     return {
         ("filling", "steps"): min(start, total) // per_step,

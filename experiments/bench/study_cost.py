@@ -48,8 +48,10 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=6, help="alternating learning blocks (and evaluations)")
     parser.add_argument("overrides", nargs="*", help="extra overrides, after --")
     args = parser.parse_args()
-    from etsac.training.study import StudyWorkspace
-    from etsac.training.workspace import Workspace
+    from etsac.training import loop
+    from etsac.training.config import learning_threshold
+    from etsac.training.single_run import SingleRun
+    from etsac.training.study import Study
 
     base = [
         f"scenario={args.scenario}",
@@ -66,8 +68,8 @@ def main() -> None:
     costs = {"single": {}, "study": {}}
     with tempfile.TemporaryDirectory() as tmp:
         runs = {
-            "single": Workspace(single_cfg, Path(tmp) / "single"),
-            "study": StudyWorkspace(study_cfg, Path(tmp) / "study"),
+            "single": SingleRun(single_cfg, Path(tmp) / "single"),
+            "study": Study(study_cfg, Path(tmp) / "study"),
         }
         for name, run in runs.items():
             costs[name]["first step"] = timed(run.collect_and_learn)  # the compile, where compile_env=true
@@ -84,14 +86,14 @@ def main() -> None:
                     run.collect_and_learn()
             for name in runs:
                 costs[name][phase] = statistics.median(samples[name])
-        for part, method in (("evaluations", "evaluate_now"), ("selection", "select_best")):
+        for part, function in (("evaluations", loop.evaluate), ("selection", loop.select_best)):
             samples = {name: [] for name in runs}
             for _ in range(args.rounds if part == "evaluations" else 2):
                 for name, run in runs.items():
-                    samples[name].append(timed(getattr(run, method)))
+                    samples[name].append(timed(lambda run=run, function=function: function(run)))
             for name in runs:
                 costs[name][part] = statistics.median(samples[name])
-    start = full.agent.learning_starts or full.agent.buffer_capacity
+    start = learning_threshold(full.agent)
     counts = {
         "first step": 1,
         "filling": min(start, full.total_steps) // full.num_envs,

@@ -44,6 +44,7 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+from types import SimpleNamespace
 
 import yaml
 
@@ -85,8 +86,10 @@ def sb3_kwargs(config: dict) -> dict:
     """SB3 ``SAC(...)`` arguments equal to an etsac run's resolved config (its config.yaml)."""
     import torch
 
+    from etsac.training.config import learning_threshold
+
     agent = config["agent"]
-    learning_starts = agent["learning_starts"] or agent["buffer_capacity"]  # 0: when |D| == B (line 26)
+    learning_starts = learning_threshold(SimpleNamespace(**agent))  # 0: when |D| == B (line 26)
     return dict(
         learning_rate=agent["critic_lr"],  # SB3 has one rate; etsac's three are equal in every preset (checked)
         buffer_size=agent["buffer_capacity"],

@@ -10,7 +10,7 @@ from etsac.checkpoint import read_checkpoint
 from etsac.train import resumed_config
 from etsac.training.config import ConfigError, config_to_dict
 from etsac.training.logger import SELECTION_COLUMNS
-from etsac.training.workspace import Workspace
+from etsac.training.single_run import SingleRun
 
 from .conftest import tiny_config
 
@@ -34,7 +34,7 @@ def running_best(rows, rate: str):
 
 def test_best_checkpoint_is_the_best_selection_by_success_then_return(tmp_path):
     cfg = tiny_config("select_episodes=12", "total_steps=500")
-    Workspace(cfg, tmp_path).train()
+    SingleRun(cfg, tmp_path).train()
     rows = read_csv(tmp_path / "selection.csv")
     assert list(rows[0]) == list(SELECTION_COLUMNS)
     assert [int(r["step"]) for r in rows] == [100, 200, 300, 400, 500]  # every checkpoint, the last one once
@@ -51,7 +51,7 @@ def test_selection_does_not_change_training(tmp_path):
     losses = []
     for select in (0, 12):
         run_dir = tmp_path / f"select{select}"
-        Workspace(tiny_config(f"select_episodes={select}", "total_steps=400"), run_dir).train()
+        SingleRun(tiny_config(f"select_episodes={select}", "total_steps=400"), run_dir).train()
         losses.append([(r["loss/critic"], r["loss/actor"], r["sac/alpha"]) for r in read_csv(run_dir / "train.csv")])
         latest = read_checkpoint(run_dir / "checkpoints" / "latest.pt")
         losses[-1].append(tuple(float(v.sum()) for v in latest["agent"]["actor"].values()))
@@ -60,7 +60,7 @@ def test_selection_does_not_change_training(tmp_path):
 
 
 def test_select_episodes_zero_keeps_the_best_periodic_return(tmp_path):
-    Workspace(tiny_config("select_episodes=0"), tmp_path).train()
+    SingleRun(tiny_config("select_episodes=0"), tmp_path).train()
     evals = read_csv(tmp_path / "eval.csv")
     best_row = max(evals, key=lambda r: float(r["return_mean"]))  # the first of equal maxima wins
     best = read_checkpoint(tmp_path / "checkpoints" / "best.pt")
@@ -83,7 +83,7 @@ def test_negative_select_episodes_is_refused_with_the_fix():
 
 def test_select_metric_safe_success_ranks_by_safe_successes_then_return(tmp_path):
     cfg = tiny_config("select_episodes=12", "total_steps=500", "select_metric=safe_success")
-    Workspace(cfg, tmp_path).train()
+    SingleRun(cfg, tmp_path).train()
     rows = read_csv(tmp_path / "selection.csv")
     assert len(rows) == 5
     assert all(0.0 <= float(row["safe_success_rate"]) <= float(row["success_rate"]) for row in rows)
@@ -109,12 +109,12 @@ def test_a_bad_select_metric_is_refused_naming_the_field(overrides, message):
 
 
 def test_resuming_with_another_select_metric_chooses_best_afresh(tmp_path):
-    Workspace(tiny_config("select_episodes=12", "total_steps=300"), tmp_path).train()
+    SingleRun(tiny_config("select_episodes=12", "total_steps=300"), tmp_path).train()
     saved = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     overrides = ["total_steps=400", "select_metric=safe_success"]
     resumed = resumed_config(saved["config"], tiny_config("select_episodes=12", *overrides), overrides, tmp_path)
     assert resumed.select_metric == "safe_success"
-    Workspace(resumed, tmp_path, checkpoint=saved).train()
+    SingleRun(resumed, tmp_path, checkpoint=saved).train()
     rows = read_csv(tmp_path / "selection.csv")
     assert [int(r["step"]) for r in rows] == [100, 200, 300, 400]
     assert rows[-1]["best"] == "1"  # the first selection under the new metric replaces best.pt

@@ -53,12 +53,12 @@ def test_a_run_logs_the_conditions_of_its_evaluations(tmp_path):
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
     from tensorboard.plugins.hparams import plugin_data_pb2
 
-    from etsac.training.workspace import Workspace
+    from etsac.training.single_run import SingleRun
 
     cfg = tiny_config(
         "scenario=static2d", "disturbance=sonar", "total_steps=200", "agent.learning_starts=100", "select_episodes=0"
     )
-    Workspace(cfg, tmp_path).train()
+    SingleRun(cfg, tmp_path).train()
     events = EventAccumulator(str(tmp_path / "tb"), size_guidance={"tensors": 0}).Reload()
     text = events.Tensors("eval/conditions/text_summary")[0].tensor_proto.string_val[0].decode()
     assert "static2d, disturbance: " in text and "sensors.range_noise_std=[0.3, 0.3]" in text

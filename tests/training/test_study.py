@@ -14,8 +14,8 @@ import torch
 from etsac.checkpoint import read_checkpoint
 from etsac.run_directory import STUDY_FILE, read_study_checkpoint
 from etsac.train import run_training
-from etsac.training.study import StudyWorkspace
-from etsac.training.workspace import Workspace
+from etsac.training.single_run import SingleRun
+from etsac.training.study import Study
 
 from .conftest import TINY, run_train, tiny_config, train_env
 
@@ -75,11 +75,11 @@ def assert_close_rows(a, b, tol=1e-4):
 def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra):
     """The first 100 updates: losses, alpha, entropy, Q, rewards, episodes, evaluations, selections
     and the networks of every learner agree with its own run to float tolerance."""
-    study = StudyWorkspace(tiny_config(*EARLY, *extra, f"seeds=[{','.join(map(str, seeds))}]"), tmp_path / "study")
+    study = Study(tiny_config(*EARLY, *extra, f"seeds=[{','.join(map(str, seeds))}]"), tmp_path / "study")
     study.train()
     assert (tmp_path / "study" / STUDY_FILE).is_file()
     for _k, seed in enumerate(seeds):
-        single = Workspace(tiny_config(*EARLY, *extra, f"seed={seed}"), tmp_path / f"single{seed}")
+        single = SingleRun(tiny_config(*EARLY, *extra, f"seed={seed}"), tmp_path / f"single{seed}")
         single.train()
         mine, theirs = tmp_path / "study" / f"seed{seed}", tmp_path / f"single{seed}"
         for table in ("train.csv", "eval.csv", "selection.csv"):

@@ -9,13 +9,13 @@ from etsac.agent import SAC
 from etsac.agent.config import SACConfig
 from etsac.checkpoint import CheckpointError, read_checkpoint
 from etsac.training.config import ConfigError, config_yaml
-from etsac.training.workspace import Workspace
+from etsac.training.single_run import SingleRun
 
 from .conftest import TINY, run_train, tiny_config
 
 
 def _source_run(tmp_path, *overrides):
-    run = Workspace(tiny_config("scenario=static2d", *overrides), tmp_path / "source")
+    run = SingleRun(tiny_config("scenario=static2d", *overrides), tmp_path / "source")
     run.train()
     return run, read_checkpoint(tmp_path / "source" / "checkpoints" / "latest.pt")
 
@@ -25,26 +25,26 @@ def test_a_run_started_from_a_checkpoint_has_its_networks_and_temperature_and_fr
     cfg = tiny_config(
         "scenario=static2d", "scenario.reward.zeta_ou=0.1", "agent.init_alpha=0.5", f"init_from={tmp_path / 'source'}"
     )
-    tuned = Workspace(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
+    tuned = SingleRun(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
     for name in ("actor", "critic", "critic_target"):
         mine, theirs = getattr(tuned.agent, name).state_dict(), getattr(source.agent, name).state_dict()
         assert all(torch.equal(mine[k], theirs[k]) for k in theirs), name
     assert torch.equal(tuned.agent.log_alpha, source.agent.log_alpha)  # the loaded temperature, not init_alpha
     assert float(tuned.agent.alpha) != pytest.approx(0.5)
     assert tuned.agent.actor_optimizer.state_dict()["state"] == {}  # the optimizers start afresh
-    assert tuned.step == 0 and len(tuned.buffer) == 0  # a new run: C = 0, an empty D
+    assert tuned.counters.step == 0 and len(tuned.buffer) == 0  # a new run: C = 0, an empty D
     state = tuned.env.reset()
     assert torch.equal(tuned.agent.act(state, deterministic=True), source.agent.act(state, deterministic=True))
     assert "init_from: " in config_yaml(cfg)  # recorded with the run's config
     tuned.train()
-    assert tuned.step == cfg.total_steps
+    assert tuned.counters.step == cfg.total_steps
 
 
 def test_networks_of_another_shape_are_refused_in_one_sentence(tmp_path):
     _, saved = _source_run(tmp_path)
     cfg = tiny_config("scenario=static3d", f"init_from={tmp_path / 'source'}")
     with pytest.raises(CheckpointError) as info:
-        Workspace(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
+        SingleRun(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
     assert str(info.value) == (
         f"init_from={tmp_path / 'source'} cannot start this run: the saved networks have "
         "other shapes than this agent's (state_dim 26, action_dim 3, actor_hidden [32, 32], "

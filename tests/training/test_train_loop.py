@@ -1,4 +1,5 @@
-"""The Workspace loop: Algorithm 1's learning start, counters, evaluation schedule, outputs, NaN guard."""
+"""The training loop (etsac.training.loop on a SingleRun): Algorithm 1's learning start, counters,
+evaluation schedule, outputs, NaN guard."""
 
 from __future__ import annotations
 
@@ -9,8 +10,9 @@ import torch
 
 from etsac.checkpoint import read_checkpoint
 from etsac.sim import SCENARIOS
+from etsac.training.diverged import TrainingDiverged
 from etsac.training.logger import EVAL_COLUMNS, TRAIN_COLUMNS
-from etsac.training.workspace import TrainingDiverged, Workspace
+from etsac.training.single_run import SingleRun
 
 from .conftest import tiny_config
 
@@ -23,11 +25,11 @@ def read_csv(path):
 @pytest.mark.parametrize("scenario", SCENARIOS)
 def test_every_scenario_trains_a_few_hundred_steps(tmp_path, scenario):
     cfg = tiny_config(f"scenario={scenario}")
-    workspace = Workspace(cfg, tmp_path)
+    workspace = SingleRun(cfg, tmp_path)
     final = workspace.train()
-    assert workspace.step == 300 and workspace.env_steps == 300
+    assert workspace.counters.step == 300 and workspace.counters.env_steps == 300
     # learning starts at |D| == B = 256, then one update per step: steps 256..300
-    assert workspace.updates == 300 - 256 + 1
+    assert workspace.counters.updates == 300 - 256 + 1
     assert len(workspace.buffer) == 256 and workspace.buffer.full
     rows = read_csv(tmp_path / "eval.csv")
     assert list(rows[0]) == list(EVAL_COLUMNS)
@@ -56,43 +58,43 @@ def test_every_scenario_trains_a_few_hundred_steps(tmp_path, scenario):
 def test_no_update_before_the_buffer_is_full(tmp_path):
     """Algorithm 1, lines 26-27 under the paper preset: updates == 0 while |D| < B."""
     cfg = tiny_config()
-    workspace = Workspace(cfg, tmp_path)
+    workspace = SingleRun(cfg, tmp_path)
     capacity = cfg.agent.buffer_capacity
     for _ in range(capacity - 1):
         workspace.collect_and_learn()
-        assert workspace.updates == 0
+        assert workspace.counters.updates == 0
         assert not workspace.learning_started()
     workspace.collect_and_learn()  # the B-th transition: |D| == B, the first update follows at once
-    assert len(workspace.buffer) == capacity and workspace.updates == 1
+    assert len(workspace.buffer) == capacity and workspace.counters.updates == 1
     for extra in range(1, 5):
         workspace.collect_and_learn()
-        assert workspace.updates == 1 + extra  # then one update per environment step
-    assert workspace.step == capacity + 4
+        assert workspace.counters.updates == 1 + extra  # then one update per environment step
+    assert workspace.counters.step == capacity + 4
 
 
 def test_vector_steps_count_vehicle_steps_and_updates_per_step(tmp_path):
     cfg = tiny_config("preset=fast", "agent.learning_starts=64", "num_envs=8", "agent.updates_per_step=3")
-    workspace = Workspace(cfg, tmp_path)
+    workspace = SingleRun(cfg, tmp_path)
     for vector_step in range(1, 13):
         workspace.collect_and_learn()
-        assert workspace.step == 8 * vector_step  # C grows by N per vector step
-        assert workspace.env_steps == vector_step
-        assert workspace.updates == 3 * max(0, vector_step - 7)  # |D| reaches 64 at the 8th vector step
+        assert workspace.counters.step == 8 * vector_step  # C grows by N per vector step
+        assert workspace.counters.env_steps == vector_step
+        assert workspace.counters.updates == 3 * max(0, vector_step - 7)  # |D| reaches 64 at the 8th vector step
     assert workspace.env.num_envs == 8
 
 
 def test_fast_preset_run_evaluates_on_crossing_multiples(tmp_path):
     cfg = tiny_config("preset=fast", "agent.learning_starts=128", "num_envs=24", "total_steps=250")
-    workspace = Workspace(cfg, tmp_path)
+    workspace = SingleRun(cfg, tmp_path)
     workspace.train()
     steps = [int(r["step"]) for r in read_csv(tmp_path / "eval.csv")]
     assert steps == [0, 120, 216, 264]  # first C >= 100, >= 200, and the final C (>= 250)
-    assert workspace.step == 264
+    assert workspace.counters.step == 264
 
 
 def test_divergence_stops_with_a_message_and_keeps_the_last_good_checkpoint(tmp_path):
     cfg = tiny_config("agent.critic_lr=1e30", "total_steps=800", "checkpoint_every=100")
-    workspace = Workspace(cfg, tmp_path)
+    workspace = SingleRun(cfg, tmp_path)
     with pytest.raises(TrainingDiverged) as info:
         workspace.train()
     message = str(info.value)
@@ -108,12 +110,12 @@ def test_divergence_stops_with_a_message_and_keeps_the_last_good_checkpoint(tmp_
 def test_divergence_is_caught_at_a_log_interval(tmp_path):
     """A NaN loss (with finite actions) is found at the next log interval, not later."""
     cfg = tiny_config("total_steps=400")
-    workspace = Workspace(cfg, tmp_path)
+    workspace = SingleRun(cfg, tmp_path)
     update = workspace.agent.update
 
     def poisoned(batch):
         metrics = update(batch)
-        if workspace.step > 280:
+        if workspace.counters.step > 280:
             metrics["loss/critic"] = torch.tensor(float("nan"))
         return metrics
 
@@ -126,36 +128,36 @@ def test_divergence_is_caught_at_a_log_interval(tmp_path):
 @pytest.mark.gpu
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
 def test_cuda_device_threads_through_env_buffer_and_agent(tmp_path):
-    workspace = Workspace(tiny_config("device=cuda", "save_buffer=true"), tmp_path)
+    workspace = SingleRun(tiny_config("device=cuda", "save_buffer=true"), tmp_path)
     workspace.train()
     assert workspace.env.eta.is_cuda and workspace.env.scene.obstacle_center.is_cuda
     assert workspace.buffer.storage["state"].is_cuda
     assert all(p.is_cuda for p in workspace.agent.actor.parameters())
-    assert workspace.updates == 45
+    assert workspace.counters.updates == 45
     # a CUDA checkpoint resumes on the CPU
     latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
-    resumed = Workspace(tiny_config("device=cpu", "total_steps=400"), tmp_path, checkpoint=latest)
+    resumed = SingleRun(tiny_config("device=cpu", "total_steps=400"), tmp_path, checkpoint=latest)
     resumed.train()
-    assert resumed.step == 400 and resumed.updates == 145
+    assert resumed.counters.step == 400 and resumed.counters.updates == 145
 
 
 @pytest.mark.gpu
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
 def test_cuda_graph_update_trains_and_resumes(tmp_path):
-    workspace = Workspace(tiny_config("device=cuda", "agent.cuda_graph=true"), tmp_path)
+    workspace = SingleRun(tiny_config("device=cuda", "agent.cuda_graph=true"), tmp_path)
     workspace.train()
-    assert workspace.updates == 45 and workspace.agent.graphed_update.graph is not None
+    assert workspace.counters.updates == 45 and workspace.agent.graphed_update.graph is not None
     latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
-    resumed = Workspace(
+    resumed = SingleRun(
         tiny_config("device=cuda", "agent.cuda_graph=true", "total_steps=400"), tmp_path, checkpoint=latest
     )
     resumed.train()
-    assert resumed.step == 400 and resumed.updates == 145
+    assert resumed.counters.step == 400 and resumed.counters.updates == 145
 
 
 def test_compile_env_hands_the_step_to_torch_compile(tmp_path):
-    eager = Workspace(tiny_config("total_steps=10", "agent.learning_starts=5"), tmp_path / "eager")
-    compiled = Workspace(
+    eager = SingleRun(tiny_config("total_steps=10", "agent.learning_starts=5"), tmp_path / "eager")
+    compiled = SingleRun(
         tiny_config("total_steps=10", "agent.learning_starts=5", "compile_env=true"), tmp_path / "compiled"
     )
     assert eager.env.advance == eager.env.advance_vehicles  # the readable path, as is
@@ -163,20 +165,20 @@ def test_compile_env_hands_the_step_to_torch_compile(tmp_path):
 
 
 def test_cpu_device_threads_through_env_buffer_and_agent(tmp_path):
-    workspace = Workspace(tiny_config("total_steps=10", "agent.learning_starts=5"), tmp_path)
+    workspace = SingleRun(tiny_config("total_steps=10", "agent.learning_starts=5"), tmp_path)
     assert workspace.env.eta.device.type == "cpu"
     assert workspace.buffer.storage["state"].device.type == "cpu"
     assert all(p.device.type == "cpu" for p in workspace.agent.critic.parameters())
 
 
 def test_the_wall_clock_budget_stops_the_run_with_a_final_evaluation_and_checkpoint(tmp_path, monkeypatch):
-    import etsac.training.workspace as workspace_module
+    import etsac.training.counters as counters_module
 
     clock = iter(range(0, 10_000_000, 7))  # every call of the monotonic clock: 7 s later
-    monkeypatch.setattr(workspace_module.time, "monotonic", lambda: float(next(clock)))
+    monkeypatch.setattr(counters_module.time, "monotonic", lambda: float(next(clock)))
     cfg = tiny_config("total_steps=100000", "max_minutes=1", "eval_every=50", "log_every=50", "checkpoint_every=100000")
-    ws = Workspace(cfg, tmp_path)
+    ws = SingleRun(cfg, tmp_path)
     ws.train()
-    assert 0 < ws.step < 100_000  # stopped by the budget, long before C_max
+    assert 0 < ws.counters.step < 100_000  # stopped by the budget, long before C_max
     latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
-    assert latest["counters"]["step"] == ws.step and ws.last_eval_step == ws.step
+    assert latest["counters"]["step"] == ws.counters.step and ws.counters.last_eval_step == ws.counters.step

@@ -19,7 +19,7 @@ from etsac.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
 from etsac.sim import make_env
 from etsac.train import ResumeError, resumed_config
 from etsac.training.config import config_to_dict
-from etsac.training.workspace import Workspace
+from etsac.training.single_run import SingleRun
 
 from .conftest import TINY, run_train, tiny_config, train_env
 
@@ -59,14 +59,14 @@ def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path, distu
         "checkpoint_every=1000",
         f"disturbance={disturbance}",
     )
-    whole = Workspace(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
+    whole = SingleRun(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
     whole.train()
-    first = Workspace(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")
+    first = SingleRun(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")
     first.train()
     saved = read_checkpoint(tmp_path / "split" / "checkpoints" / "latest.pt")
     assert saved["counters"]["step"] == 1000 and "buffer" in saved
     resumed_cfg = tiny_config(*schedule, "total_steps=2000")
-    second = Workspace(resumed_cfg, tmp_path / "split", checkpoint=saved)
+    second = SingleRun(resumed_cfg, tmp_path / "split", checkpoint=saved)
     second.train()
     rows_whole = read_csv(tmp_path / "whole" / "train.csv")
     rows_split = read_csv(tmp_path / "split" / "train.csv")
@@ -137,7 +137,7 @@ def test_read_checkpoint_rejects_missing_and_foreign_files(tmp_path):
 
 def test_checkpoint_holds_the_contract_keys(tmp_path):
     cfg = tiny_config("total_steps=100", "agent.learning_starts=100", "save_buffer=true")
-    Workspace(cfg, tmp_path).train()
+    SingleRun(cfg, tmp_path).train()
     latest = read_checkpoint(tmp_path / "checkpoints" / "latest.pt")
     assert latest["format"] == "etsac-checkpoint-v1"
     assert set(latest["counters"]) == {"step", "env_steps", "updates", "episodes"}
