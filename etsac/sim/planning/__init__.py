@@ -1,0 +1,35 @@
+"""The oracle: A* on the true map, a path follower on the vehicle model, and difficulty metrics.
+
+Pure functions over ``etsac.sim.layouts.layout.Layout`` (docs/environment.md, "The oracle"):
+``plan_path`` (occupancy grid, A*, string pulling), ``follow_paths`` (pure pursuit driving Eq. (1)-(3)
+batched over vehicles), ``oracle_check`` (plan, drive, accept, ``OracleRecord``), ``step_limit`` and
+``difficulty_metrics``.
+"""
+
+from etsac.sim.planning.astar import astar, octile_distance
+from etsac.sim.planning.config import OracleConfig, step_limit
+from etsac.sim.planning.follower import FollowResult, follow_paths
+from etsac.sim.planning.metrics import DifficultyMetrics, difficulty_metrics, difficulty_score
+from etsac.sim.planning.occupancy import OccupancyGrid, occupancy_grid
+from etsac.sim.planning.oracle import OracleCheck, oracle_check
+from etsac.sim.planning.planner import PlannedPath, plan_path
+from etsac.sim.planning.record import OracleRecord
+
+__all__ = [
+    "DifficultyMetrics",
+    "FollowResult",
+    "OccupancyGrid",
+    "OracleCheck",
+    "OracleConfig",
+    "OracleRecord",
+    "PlannedPath",
+    "astar",
+    "difficulty_metrics",
+    "difficulty_score",
+    "follow_paths",
+    "occupancy_grid",
+    "octile_distance",
+    "oracle_check",
+    "plan_path",
+    "step_limit",
+]
