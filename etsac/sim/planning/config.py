@@ -25,7 +25,7 @@ class OracleConfig:
     heading_gain: float = 2.0  # 1/s: desired turn rate per rad of heading error
     speed_cosine_power: float = 3.0  # surge set point ~ cos(heading error) ** this (slow in turns)
     pitch_gain: float = 1.0  # 1/s: desired pitch rate per rad of pitch error (3D)
-    pitch_limit: float = 0.8  # rad, the largest pitch the follower asks for (3D)
+    pitch_limit: float = 1.0  # rad, the largest pitch the follower asks for (3D; paths are at most 45 deg steep)
     speed_fractions: tuple[float, ...] = (1.0, 0.6, 0.3, 0.0)  # of cruise_speed, the speeds tried near movers
     horizon: float = 4.0  # s over which movers' known motion is predicted
     mover_buffer: float = 0.5  # m kept beyond the required clearance in the movers' prediction

@@ -10,7 +10,9 @@ and velocity (m, rad; m/s, rad/s):
    the course over ground, with the sideslip of a turn, made the vehicle weave);
 3. speed: ``cruise_speed`` times the cosine, to the power ``speed_cosine_power``, of the angle between
    the body x-axis and the look-ahead direction (0 beyond 90 deg: the vehicle first turns on the
-   spot), times a factor for moving obstacles: of ``speed_fractions``, the
+   spot); in 3D at most 0.9 q_max L / (2 |sin(theta_d - theta)|), the speed at which the pitch rate
+   limit flies the arc to the look-ahead point at distance L (pure pursuit's curvature); times a
+   factor for moving obstacles: of ``speed_fractions``, the
    largest whose predicted clearance (the movers' known motion, ``move_obstacles``, over
    ``horizon`` s, the vehicle advancing along the path at that speed) stays at least the required
    clearance plus ``mover_buffer``; if none does, the one with the largest predicted clearance;
@@ -220,7 +222,11 @@ def follow_paths(
                 required + oracle.mover_buffer,
             )
             waited += (running & (factor < 1)).to(torch.int64)
-        u_d = oracle.cruise_speed * cos_error.clamp(0.0, 1.0) ** oracle.speed_cosine_power * factor
+        u_d = oracle.cruise_speed * cos_error.clamp(0.0, 1.0) ** oracle.speed_cosine_power
+        if dim == 3:  # the pitch rate flies the arc to the look-ahead point: u <= q_max L / (2 |sin e|)
+            arc = 2.0 * torch.sin((theta_d - theta).abs().clamp(max=math.pi / 2)).clamp_min(1e-6)
+            u_d = torch.minimum(u_d, 0.9 * p.q_max * lookahead / arc)
+        u_d = u_d * factor
         # Eq. (3) inverted over one period: m x_dot = tau - f(x) + coupling.
         tau_u = p.m11 * (u_d - u) / period + _damping(u_d, p.f_u) - p.m22 * v * r
         tau_r = p.m66 * (r_d - r) / period + _damping(r_d, p.f_r) - (p.m11 - p.m22) * u * v

@@ -3,7 +3,10 @@
 ``plan_path`` plans from the start position to the target centre around the static obstacles at a
 clearance of ``rho_c + margin + buffer`` (``OracleConfig``); moving obstacles are left to the
 follower's time-aware speed choice. The path's first waypoint is the exact start, its last the
-target centre.
+target centre. In 3D the path climbs or dives at most 45 deg (``MAX_SLOPE``): A* leaves out the
+straight up and down moves and string pulling takes no steeper shortcut, because the vehicle can
+change its depth only by pitching (Eq. (1), no heave thrust) and the follower pitches to at most
+``pitch_limit``.
 """
 
 from __future__ import annotations
@@ -18,6 +21,8 @@ from etsac.sim.planning.astar import astar
 from etsac.sim.planning.config import OracleConfig
 from etsac.sim.planning.occupancy import occupancy_grid, static_obstacles
 from etsac.sim.planning.shortening import path_length, shorten_path
+
+MAX_SLOPE = 1.0  # 3D: paths climb or dive at most 45 deg (rise over horizontal run), within the follower's pitch
 
 
 @dataclass
@@ -48,11 +53,12 @@ def plan_path(
     grid = occupancy_grid(layout, cfg.area_max, inflation, oracle.resolution(layout.dim))
     start = np.asarray(layout.start_position, dtype=np.float64)
     target = np.asarray(layout.target_center, dtype=np.float64)
-    cells = astar(grid.blocked, grid.cell_of(start), grid.cell_of(target))
+    three_d = layout.dim == 3
+    cells = astar(grid.blocked, grid.cell_of(start), grid.cell_of(target), vertical_moves=not three_d)
     if cells is None:
         return None
     points = grid.centre_of(np.array(cells))
     points = np.concatenate((start[None], points[1:-1], target[None])) if len(points) > 1 else np.stack((start, target))
     centres, radii = static_obstacles(layout)
-    waypoints = shorten_path(points, centres, radii, inflation)
+    waypoints = shorten_path(points, centres, radii, inflation, max_slope=MAX_SLOPE if three_d else None)
     return PlannedPath(waypoints, path_length(waypoints), inflation)

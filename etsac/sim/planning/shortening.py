@@ -41,10 +41,13 @@ def segments_clear(
     return (segment_point_distance(a, b, centres) - radii[None, :] >= inflation).all(axis=1)
 
 
-def shorten_path(points: np.ndarray, centres: np.ndarray, radii: np.ndarray, inflation: float) -> np.ndarray:
+def shorten_path(
+    points: np.ndarray, centres: np.ndarray, radii: np.ndarray, inflation: float, max_slope: float | None = None
+) -> np.ndarray:
     """The waypoints (W, d) of a path of points (P, d): its first and last point and, between them,
     the farthest points reachable in straight lines (see the module docstring). Where no further point
-    is in sight (a grid path can graze an inflated surface) the next point is taken."""
+    is in sight (a grid path can graze an inflated surface) the next point is taken. ``max_slope``
+    (3D): a shortcut may rise or fall at most this many metres per horizontal metre."""
     waypoints = [0]
     current, last = 0, len(points) - 1
     while current < last:
@@ -52,6 +55,9 @@ def shorten_path(points: np.ndarray, centres: np.ndarray, radii: np.ndarray, inf
         clear = segments_clear(
             np.repeat(points[current][None, :], len(candidates), axis=0), points[candidates], centres, radii, inflation
         )
+        if max_slope is not None:
+            delta = points[candidates] - points[current]
+            clear &= np.abs(delta[:, -1]) <= max_slope * np.linalg.norm(delta[:, :-1], axis=1) + 1e-9
         visible = candidates[clear]
         current = int(visible.max()) if len(visible) else current + 1
         waypoints.append(current)
