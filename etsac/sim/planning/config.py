@@ -19,11 +19,17 @@ class OracleConfig:
     resolution_2d: float = 0.25  # m, grid cell side in 2D
     resolution_3d: float = 0.5  # m, grid cell side in 3D (10^6 cells over 50^3 m)
     buffers: tuple[float, ...] = (1.0, 0.5, 0.25, 0.0)  # m, extra inflation of the planner, tried in order
+    # m: corners move up to this far to where their clearance is largest (etsac.sim.planning.shortening).
+    # Off in 3D: there it made the slowly pitching follower fail more often (1 of 20 random corridor
+    # layouts against none) and passed no more layouts.
+    centring_2d: float = 1.0
+    centring_3d: float = 0.0
     cruise_speed: float = 2.0  # m/s, the follower's surge set point on straight segments
     lookahead: float = 2.5  # m, the least look-ahead distance of pure pursuit
     lookahead_time: float = 1.25  # s: the look-ahead grows to speed * lookahead_time
     heading_gain: float = 2.0  # 1/s: desired turn rate per rad of heading error
-    speed_cosine_power: float = 3.0  # surge set point ~ cos(heading error) ** this (slow in turns)
+    speed_cosine_power: float = 3.0  # surge set point ~ cos(heading error or bend ahead) ** this (slow in turns)
+    corner_preview: float = 4.0  # m: the bend ahead is the path's turn between 0.5 m and this far ahead
     pitch_gain: float = 1.0  # 1/s: desired pitch rate per rad of pitch error (3D)
     pitch_limit: float = 1.0  # rad, the largest pitch the follower asks for (3D; paths are at most 45 deg steep)
     speed_fractions: tuple[float, ...] = (1.0, 0.6, 0.3, 0.0)  # of cruise_speed, the speeds tried near movers
@@ -38,7 +44,7 @@ class OracleConfig:
             if not ok:
                 raise ValueError(f"oracle: {message}")
 
-        for name in ("margin", "mover_buffer"):
+        for name in ("margin", "mover_buffer", "centring_2d", "centring_3d"):
             value = getattr(self, name)
             need(math.isfinite(value) and value >= 0, f"{name} must be a finite number >= 0 m, got {value}.")
         for name in (
@@ -47,6 +53,7 @@ class OracleConfig:
             "cruise_speed",
             "lookahead",
             "lookahead_time",
+            "corner_preview",
             "heading_gain",
             "speed_cosine_power",
             "pitch_gain",
@@ -71,7 +78,12 @@ class OracleConfig:
         return self
 
     def resolution(self, dim: int) -> float:
+        """The grid's cell side in ``dim`` dimensions, m."""
         return self.resolution_3d if dim == 3 else self.resolution_2d
+
+    def centring(self, dim: int) -> float:
+        """How far corners move towards more clearance in ``dim`` dimensions, m."""
+        return self.centring_3d if dim == 3 else self.centring_2d
 
 
 def step_limit(driven_length: float, v_max: float, control_period: float, factor: float = 3.0) -> int:

@@ -42,6 +42,7 @@ from etsac.sim.physics.integrators import integrate, velocity_limits
 from etsac.sim.planning.config import OracleConfig
 from etsac.sim.task.obstacle_motion import move_obstacles
 
+BEND_SPEED_FLOOR = 0.25  # of cruise_speed: a bend ahead slows the follower to no less (it never stalls)
 REACHED, TOO_CLOSE, LEFT_AREA, TIMED_OUT = "reached", "too close", "left the area", "timed out"
 
 
@@ -222,7 +223,19 @@ def follow_paths(
                 required + oracle.mover_buffer,
             )
             waited += (running & (factor < 1)).to(torch.int64)
-        u_d = oracle.cruise_speed * cos_error.clamp(0.0, 1.0) ** oracle.speed_cosine_power
+        # Slow before a bend: the angle between the path's direction here and corner_preview m ahead.
+        ahead = paths.point_at(torch.stack((progress + 0.5, progress + oracle.corner_preview), dim=1))
+        tangent_here = paths.point_at((progress + 0.01)[:, None])[:, 0] - here
+        tangent_ahead = ahead[:, 1] - ahead[:, 0]
+        cos_bend = (tangent_here * tangent_ahead).sum(-1) / (
+            torch.linalg.vector_norm(tangent_here, dim=-1) * torch.linalg.vector_norm(tangent_ahead, dim=-1)
+        ).clamp_min(1e-12)
+        cos_bend = torch.where(
+            torch.linalg.vector_norm(tangent_ahead, dim=-1) > 1e-6, cos_bend, torch.ones_like(cos_bend)
+        )
+        power = oracle.speed_cosine_power
+        bend = cos_bend.clamp(0.0, 1.0) ** power
+        u_d = oracle.cruise_speed * cos_error.clamp(0.0, 1.0) ** power * bend.clamp_min(BEND_SPEED_FLOOR)
         if dim == 3:  # the pitch rate flies the arc to the look-ahead point: u <= q_max L / (2 |sin e|)
             arc = 2.0 * torch.sin((theta_d - theta).abs().clamp(max=math.pi / 2)).clamp_min(1e-6)
             u_d = torch.minimum(u_d, 0.9 * p.q_max * lookahead / arc)

@@ -20,7 +20,7 @@ from etsac.sim.layouts.layout import Layout
 from etsac.sim.planning.astar import astar
 from etsac.sim.planning.config import OracleConfig
 from etsac.sim.planning.occupancy import occupancy_grid, static_obstacles
-from etsac.sim.planning.shortening import path_length, shorten_path
+from etsac.sim.planning.shortening import centre_waypoints, path_length, shorten_path
 
 MAX_SLOPE = 1.0  # 3D: paths climb or dive at most 45 deg (rise over horizontal run), within the follower's pitch
 
@@ -60,5 +60,10 @@ def plan_path(
     points = grid.centre_of(np.array(cells))
     points = np.concatenate((start[None], points[1:-1], target[None])) if len(points) > 1 else np.stack((start, target))
     centres, radii = static_obstacles(layout)
-    waypoints = shorten_path(points, centres, radii, inflation, max_slope=MAX_SLOPE if three_d else None)
+    slope = MAX_SLOPE if three_d else None
+    waypoints = shorten_path(points, centres, radii, inflation, max_slope=slope)
+    resolution = oracle.resolution(layout.dim)
+    reach = oracle.centring(layout.dim)
+    if reach > 0:
+        waypoints = centre_waypoints(waypoints, centres, radii, inflation, reach, resolution / 2, slope)
     return PlannedPath(waypoints, path_length(waypoints), inflation)

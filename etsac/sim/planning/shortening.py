@@ -67,3 +67,44 @@ def shorten_path(
 def path_length(waypoints: np.ndarray) -> float:
     """Length of the polyline through waypoints (W, d), m."""
     return float(np.linalg.norm(np.diff(waypoints, axis=0), axis=1).sum())
+
+
+def centre_waypoints(
+    waypoints: np.ndarray,
+    centres: np.ndarray,
+    radii: np.ndarray,
+    inflation: float,
+    reach: float,
+    step: float,
+    max_slope: float | None = None,
+) -> np.ndarray:
+    """Move each interior waypoint, in order, up to ``reach`` m to where its clearance is largest.
+
+    A shortened path touches the inflated surfaces at its corners; a follower cutting a corner then
+    comes closer than the inflation. Each interior waypoint is moved to the candidate of a grid of
+    spacing ``step`` m within ``reach`` m whose distance to the nearest obstacle surface is largest
+    (counted up to ``inflation + reach``; ties go to the candidate nearest the original point), keeping
+    both of its segments clear at ``inflation`` (and no steeper than ``max_slope`` in 3D). In a narrow
+    gap this puts the corner in the middle of the gap. waypoints: (W, d) m; centres (K, d), radii (K,).
+    """
+    if len(radii) == 0 or len(waypoints) < 3:
+        return waypoints
+    dim = waypoints.shape[1]
+    ticks = np.arange(-reach, reach + 1e-9, step)
+    offsets = np.stack(np.meshgrid(*([ticks] * dim), indexing="ij"), axis=-1).reshape(-1, dim)
+    offsets = offsets[np.linalg.norm(offsets, axis=1) <= reach + 1e-9]
+    moved = waypoints.copy()
+    for w in range(1, len(moved) - 1):
+        candidates = moved[w] + offsets
+        gap = (np.linalg.norm(candidates[:, None] - centres[None], axis=-1) - radii).min(axis=1)
+        ok = segments_clear(np.repeat(moved[w - 1 : w], len(candidates), 0), candidates, centres, radii, inflation)
+        ok &= segments_clear(candidates, np.repeat(moved[w + 1 : w + 2], len(candidates), 0), centres, radii, inflation)
+        if max_slope is not None:
+            for end in (moved[w - 1], moved[w + 1]):
+                delta = candidates - end
+                ok &= np.abs(delta[:, -1]) <= max_slope * np.linalg.norm(delta[:, :-1], axis=1) + 1e-9
+        if not ok.any():
+            continue
+        worth = np.minimum(gap, inflation + reach) - 1e-6 * np.linalg.norm(offsets, axis=1)
+        moved[w] = candidates[np.where(ok, worth, -np.inf).argmax()]
+    return moved
