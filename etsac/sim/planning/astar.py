@@ -90,7 +90,7 @@ def astar(
     Args:
         blocked: (n_x, n_y) or (n_x, n_y, n_z) bool grid. start, goal: cell indices.
         vertical_moves: in 3D, ``False`` leaves out the two moves along the last axis alone (straight up
-            and down), so that no move, and no path, climbs or dives at more than 45 deg.
+            and down): no single move climbs or dives at more than 45 deg.
 
     Returns:
         The cells of the path in order (a list of index tuples), or ``None`` when the start or the

@@ -31,7 +31,7 @@ class OracleConfig:
     speed_cosine_power: float = 3.0  # surge set point ~ cos(heading error or bend ahead) ** this (slow in turns)
     corner_preview: float = 4.0  # m: the bend ahead is the path's turn between 0.5 m and this far ahead
     pitch_gain: float = 1.0  # 1/s: desired pitch rate per rad of pitch error (3D)
-    pitch_limit: float = 1.0  # rad, the largest pitch the follower asks for (3D; paths are at most 45 deg steep)
+    pitch_limit: float = 1.0  # rad, the largest pitch the follower asks for (3D; paths are at most 54.7 deg steep)
     speed_fractions: tuple[float, ...] = (1.0, 0.6, 0.3, 0.0)  # of cruise_speed, the speeds tried near movers
     horizon: float = 4.0  # s over which movers' known motion is predicted
     mover_buffer: float = 0.5  # m kept beyond the required clearance in the movers' prediction

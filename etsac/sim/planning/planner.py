@@ -3,14 +3,16 @@
 ``plan_path`` plans from the start position to the target centre around the static obstacles at a
 clearance of ``rho_c + margin + buffer`` (``OracleConfig``); moving obstacles are left to the
 follower's time-aware speed choice. The path's first waypoint is the exact start, its last the
-target centre. In 3D the path climbs or dives at most 45 deg (``MAX_SLOPE``): A* leaves out the
-straight up and down moves and string pulling takes no steeper shortcut, because the vehicle can
-change its depth only by pitching (Eq. (1), no heave thrust) and the follower pitches to at most
-``pitch_limit``.
+target centre. In 3D the vehicle changes depth only by pitching (Eq. (1), no heave thrust) and the
+follower pitches to at most ``pitch_limit`` (1.0 rad, 57 deg): A* leaves out the straight up and
+down moves, and string pulling takes no shortcut steeper than ``MAX_SLOPE`` (rise / run = sqrt 2,
+54.7 deg: the slope of two alternating 45 deg moves, (1, 0, 1) then (0, 1, 1)). A 45 deg limit
+left staircases of 0.5 m steps that no shortcut could straighten.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,7 +24,7 @@ from etsac.sim.planning.config import OracleConfig
 from etsac.sim.planning.occupancy import occupancy_grid, static_obstacles
 from etsac.sim.planning.shortening import centre_waypoints, path_length, shorten_path
 
-MAX_SLOPE = 1.0  # 3D: paths climb or dive at most 45 deg (rise over horizontal run), within the follower's pitch
+MAX_SLOPE = math.sqrt(2.0)  # 3D: rise over horizontal run of a path segment at most (54.7 deg)
 
 
 @dataclass
