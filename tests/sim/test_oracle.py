@@ -20,7 +20,8 @@ from etsac.sim.planning import (
     step_limit,
 )
 from etsac.sim.planning.metrics import free_ranges, ring_directions, sample_path, score_terms
-from etsac.sim.planning.oracle import NO_PATH
+from etsac.sim.planning.oracle import NO_PATH, OVER_LIMIT
+from etsac.sim.planning.sweeps import swept_layout
 
 from .test_planner import REQUIRED, small_scenario, wall_with_gap
 
@@ -51,7 +52,7 @@ def test_oracle_check_passes_a_gap_layout_and_its_record_round_trips():
     text = yaml.safe_dump(record.to_dict(), sort_keys=False)
     again = OracleRecord.from_dict(yaml.safe_load(text))
     assert again.to_dict() == record.to_dict() and again.score == pytest.approx(record.score, abs=1e-4)
-    assert not failed.passed and failed.reason == NO_PATH and failed.record is None and failed.plan is None
+    assert not failed.passed and failed.failure == NO_PATH and failed.record is None and failed.plan is None
 
 
 def test_the_step_limit_factor_is_a_parameter():
@@ -61,7 +62,7 @@ def test_the_step_limit_factor_is_a_parameter():
     (tight,) = oracle_check([lay], cfg, OracleConfig(step_limit_factor=1.0))
     assert three.record.step_limit == step_limit(three.record.driven_length, 3.0, 0.5, 3.0)
     # at factor 1 the limit is the time at v_max; the follower cruises at 2 m/s, so it cannot make it
-    assert not tight.passed and "over the step limit" in tight.reason
+    assert not tight.passed and tight.failure == OVER_LIMIT and "over the step limit" in tight.reason
 
 
 def test_record_from_dict_names_what_is_wrong():
@@ -164,3 +165,29 @@ def test_score_terms_at_their_ends_and_the_score_orders_layouts():
         cfg,
     )
     assert empty.record.score < gap.record.score
+
+
+def test_swept_layout_by_hand():
+    mover = Obstacle([30.0, 25.0], 2.0, [-1.0, 0.0])
+    lay = Layout("m", 2, [5.0, 25.0], 0.0, [45.0, 25.0], obstacles=[Obstacle([10.0, 10.0], 1.0), mover])
+    swept = swept_layout(lay, (50.0, 50.0), duration=10.0, keep_clear=REQUIRED)
+    assert swept.obstacles[0] == Obstacle([10.0, 10.0], 1.0)  # static obstacles kept as they are
+    # a circle every half radius (1 m at 1 m/s: every second) over 10 s, all static
+    centres = [o.center for o in swept.obstacles[1:]]
+    np.testing.assert_allclose(centres, [[30.0 - k, 25.0] for k in range(11)], atol=1e-12)
+    assert all(not o.moving and o.radius == 2.0 for o in swept.obstacles[1:])
+    # at a wall the sweep reflects like the mover; circles holding the start are left out
+    bouncing = Layout("b", 2, [5.0, 25.0], 0.0, [45.0, 25.0], obstacles=[Obstacle([4.0, 40.0], 2.0, [-1.0, 0.0])])
+    xs = [o.center[0] for o in swept_layout(bouncing, (50.0, 50.0), 6.0, REQUIRED).obstacles]
+    assert xs == pytest.approx([4.0, 3.0, 2.0, 3.0, 4.0, 5.0, 6.0])
+    near_start = Layout("s", 2, [5.0, 25.0], 0.0, [45.0, 25.0], obstacles=[Obstacle([12.0, 25.0], 2.0, [-1.0, 0.0])])
+    xs = [o.center[0] for o in swept_layout(near_start, (50.0, 50.0), 6.0, REQUIRED).obstacles]
+    assert xs == pytest.approx([12.0, 11.0, 10.0, 9.0])  # 8.0 and 7.0 lie within 2 + 1.5 m of the start
+
+
+def test_a_head_on_mover_is_passed_round_its_sweep():
+    cfg = scenario_config("dynamic2d")
+    head_on = Layout("h", 2, [5.0, 25.0], 0.0, [45.0, 25.0], obstacles=[Obstacle([30.0, 25.0], 2.0, [-1.0, 0.0])])
+    (check,) = oracle_check([head_on], cfg, OracleConfig(buffers=(1.0,)))  # one static try, one round the sweep
+    assert check.passed and check.record.swept and check.record.min_clearance >= REQUIRED
+    assert check.record.planned_length > 40.0  # a detour to the side

@@ -5,6 +5,11 @@ of the ``buffers`` (tried in order), reaches the target disc at no less than rho
 every obstacle surface and within the benchmark's step limit ceil(step_limit_factor * OT /
 control period), OT = driven path length / v_max. Layouts are planned one by one (numpy) and
 driven together (one batch per buffer).
+
+Moving obstacles are first left to the follower's speed choice (it slows or waits). A layout with
+movers that still fails at every buffer is planned again around the regions its movers sweep while
+the vehicle would drive the static plan at ``cruise_speed`` (``etsac.sim.planning.sweeps``), buffer
+by buffer: a mover coming head-on along the path is then passed at the side.
 """
 
 from __future__ import annotations
@@ -21,32 +26,39 @@ from etsac.sim.planning.follower import FollowResult, follow_paths
 from etsac.sim.planning.metrics import difficulty_metrics
 from etsac.sim.planning.planner import PlannedPath, plan_path
 from etsac.sim.planning.record import OracleRecord
+from etsac.sim.planning.sweeps import swept_layout
 
-NO_PATH = "no path at the required clearance"
+NO_PATH, TOO_CLOSE, LEFT_AREA, BUDGET, OVER_LIMIT = "no path", "too close", "left the area", "budget", "step limit"
 
 
 @dataclass
 class OracleCheck:
-    """The verdict on one layout: ``passed``, a one-line ``reason`` when not, the ``record`` when it
-    passed, and the last plan and drive tried (``None`` if no path was found)."""
+    """The verdict on one layout: ``passed``; when not, ``failure`` (one of ``NO_PATH``, ``TOO_CLOSE``,
+    ``LEFT_AREA``, ``BUDGET``, ``OVER_LIMIT``) and a one-line ``reason``; the ``record`` when it passed;
+    and the last plan and drive tried (``None`` if no path was found)."""
 
     passed: bool
+    failure: str
     reason: str
     record: OracleRecord | None
     plan: PlannedPath | None
     follow: FollowResult | None
 
 
-def _verdict(follow: FollowResult, limit: int, required: float) -> str:
+def _verdict(follow: FollowResult, limit: int, required: float) -> tuple[str, str]:
+    """(failure code, reason) of a drive, or ("", "") when it passes."""
     if follow.outcome == "too close":
-        return f"the follower came within {follow.min_clearance:.2f} m of an obstacle (needs {required:.2f} m)"
+        return (
+            TOO_CLOSE,
+            f"the follower came within {follow.min_clearance:.2f} m of an obstacle (needs {required:.2f} m)",
+        )
     if follow.outcome == "left the area":
-        return "the follower left the mission area"
+        return LEFT_AREA, "the follower left the mission area"
     if not follow.reached:
-        return f"the follower did not reach the target within its budget of {follow.steps} steps"
+        return BUDGET, f"the follower did not reach the target within its budget of {follow.steps} steps"
     if follow.steps > limit:
-        return f"the follower took {follow.steps} steps, over the step limit of {limit}"
-    return ""
+        return OVER_LIMIT, f"the follower took {follow.steps} steps, over the step limit of {limit}"
+    return "", ""
 
 
 def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfig | None = None) -> list[OracleCheck]:
@@ -61,13 +73,25 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
     required = cfg.sensing.rho_c + oracle.margin
     v_max, period = cfg.vehicle.v_max, cfg.integration.control_period
     checks: list[OracleCheck | None] = [None] * len(layouts)
-    last: dict[int, tuple[str, PlannedPath | None, FollowResult | None]] = {}
-    pending = list(range(len(layouts)))
-    for buffer in oracle.buffers:
-        plans = {i: plan_path(layouts[i], cfg, oracle, buffer) for i in pending}
-        for i, plan in plans.items():
-            if plan is None and i not in last:
-                last[i] = (NO_PATH, None, None)
+    last: dict[int, tuple[str, str, PlannedPath | None, FollowResult | None]] = {}
+    with_movers = {i for i, lay in enumerate(layouts) if any(o.moving for o in lay.obstacles)}
+    # First around the static obstacles (movers met by the speed choice), then, for layouts with
+    # movers still failing, around the movers' sweeps as well.
+    attempts = [(False, b) for b in oracle.buffers] + [(True, b) for b in oracle.buffers]
+    for swept, buffer in attempts:
+        pending = [i for i in range(len(layouts)) if checks[i] is None and (not swept or i in with_movers)]
+        if not pending:
+            continue
+        plans = {}
+        for i in pending:
+            planning = layouts[i]
+            if swept:
+                duration = plan_path(layouts[i], cfg, oracle, 0.0)
+                duration = duration.length if duration else math.dist(planning.start_position, planning.target_center)
+                planning = swept_layout(planning, cfg.area_max, duration / oracle.cruise_speed, required + buffer)
+            plans[i] = plan_path(planning, cfg, oracle, buffer)
+            if plans[i] is None and i not in last:
+                last[i] = (NO_PATH, "no path at the required clearance", None, None)
         planned = [i for i in pending if plans[i] is not None]
         if not planned:
             continue
@@ -77,22 +101,20 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
         )
         for i, follow in zip(planned, follows):
             limit = step_limit(follow.driven_length, v_max, period, oracle.step_limit_factor)
-            reason = _verdict(follow, limit, required)
-            if reason:
-                last[i] = (reason, plans[i], follow)
+            failure, reason = _verdict(follow, limit, required)
+            if failure:
+                last[i] = (failure, reason, plans[i], follow)
                 continue
-            record = _record(layouts[i], cfg, oracle, plans[i], follow, limit, buffer, required)
-            checks[i] = OracleCheck(True, "", record, plans[i], follow)
-        pending = [i for i in pending if checks[i] is None]
-        if not pending:
-            break
-    for i in pending:
-        reason, plan, follow = last[i]
-        checks[i] = OracleCheck(False, reason, None, plan, follow)
+            record = _record(layouts[i], cfg, oracle, plans[i], follow, limit, buffer, required, swept)
+            checks[i] = OracleCheck(True, "", "", record, plans[i], follow)
+    for i, check in enumerate(checks):
+        if check is None:
+            failure, reason, plan, follow = last[i]
+            checks[i] = OracleCheck(False, failure, reason, None, plan, follow)
     return checks
 
 
-def _record(layout, cfg, oracle, plan, follow, limit, buffer, required) -> OracleRecord:
+def _record(layout, cfg, oracle, plan, follow, limit, buffer, required, swept) -> OracleRecord:
     centres = np.array([o.center for o in layout.obstacles], dtype=np.float64).reshape(-1, layout.dim)
     radii = np.array([o.radius for o in layout.obstacles], dtype=np.float64)
     track = (follow.positions, follow.obstacle_centres) if follow.obstacle_centres is not None else None
@@ -108,5 +130,6 @@ def _record(layout, cfg, oracle, plan, follow, limit, buffer, required) -> Oracl
         oracle_steps=follow.steps,
         min_clearance=follow.min_clearance,
         buffer=buffer,
+        swept=swept,
         metrics=metrics,
     )

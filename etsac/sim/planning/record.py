@@ -18,7 +18,8 @@ class OracleRecord:
         planned_length: its length, m. driven_length: the follower's driven path length, m.
         optimal_time: OT = driven_length / v_max, s. step_limit: ceil(factor * OT / control period).
         oracle_steps: control periods the follower took. min_clearance: its least distance to an
-            obstacle surface, m. buffer: the planner's extra inflation that passed, m.
+            obstacle surface, m. buffer: the planner's extra inflation that passed, m. swept: whether the
+        plan went round the movers' sweeps (``etsac.sim.planning.sweeps``) rather than the static map.
         metrics: the difficulty metrics and score along the planned path.
     """
 
@@ -30,6 +31,7 @@ class OracleRecord:
     oracle_steps: int
     min_clearance: float
     buffer: float
+    swept: bool
     metrics: DifficultyMetrics
 
     @property
@@ -47,6 +49,7 @@ class OracleRecord:
             "oracle_steps": int(self.oracle_steps),
             "min_clearance": round(float(self.min_clearance), _DECIMALS),
             "buffer": round(float(self.buffer), _DECIMALS),
+            "swept": bool(self.swept),
             "metrics": self.metrics.to_dict(),
         }
 
@@ -62,6 +65,7 @@ class OracleRecord:
             "oracle_steps",
             "min_clearance",
             "buffer",
+            "swept",
             "metrics",
         }
         if not isinstance(values, dict):
@@ -87,7 +91,9 @@ class OracleRecord:
             raise ValueError(
                 f"{where}: lengths, times, clearance and buffer must be numbers, steps integers."
             ) from None
+        if not isinstance(values["swept"], bool):
+            raise ValueError(f"{where}: swept must be true or false, got {values['swept']!r}.")
         if ints["step_limit"] < 1:
             raise ValueError(f"{where}: step_limit must be at least 1, got {ints['step_limit']}.")
         metrics = DifficultyMetrics.from_dict(values["metrics"], f"{where}: metrics")
-        return cls(waypoints=waypoints, metrics=metrics, **floats, **ints)
+        return cls(waypoints=waypoints, metrics=metrics, swept=values["swept"], **floats, **ints)
