@@ -10,6 +10,7 @@
 4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
    and the reward r (Eq. (32)) at the new positions (with ``disturbance.sensors`` the state is
    built from the sensed view, ``etsac.sim.sensing.sensor_errors``; the reward and A keep the truth);
+   with ``sensing.beams`` also the sonar's beam readings (``etsac.sim.sensing.beam_sensor``);
 5. keep the final state of every vehicle that finished, before its reset (``info["final_state"]``);
 6. auto-reset the finished vehicles to fresh random layouts and return their first states.
 
@@ -41,6 +42,7 @@ from etsac.sim.layouts.random_layouts import sample_scenes
 from etsac.sim.layouts.scene import Scene, scene_from_layouts
 from etsac.sim.observation import Observation, observe
 from etsac.sim.physics.integrators import integrate, velocity_limits
+from etsac.sim.sensing.beam_sensor import BeamSensor
 from etsac.sim.sensing.geometry import detected_static_slots
 from etsac.sim.sensing.state_names import scenario_state_names
 from etsac.sim.task.actions import check_action
@@ -65,6 +67,8 @@ class AUVEnv:
         episode_state: the running episodes (``EpisodeState``); ``eta``, ``nu``, ``step_count``,
             ``episode``, ``state`` and ``scene`` read its fields.
         disturbances: the disturbance process (``DisturbanceProcess``); ``conditions`` reads its own.
+        beam_sensor: the sonar's beams (``BeamSensor``, ``sensing.beams``), ``None`` until enabled;
+            ``beams`` reads the current readings.
 
     ``compile=True`` runs the step's physics and observation through ``torch.compile`` (same
     maths, tested equal to the eager path within float tolerance).
@@ -121,6 +125,11 @@ class AUVEnv:
         # Beyond the paper (etsac/sim/disturbances/): off, none of it exists and the step is the
         # paper's. On, each vehicle's conditions are drawn at its episode start.
         self.disturbances = DisturbanceProcess(cfg, self._keys, self.episode_state.episode, dtype, self._tau_max)
+        # Beyond the paper: the sonar's beam readings beside the state, computed only when asked.
+        self.beam_sensor: BeamSensor | None = None
+        self._beams: torch.Tensor | None = None
+        if cfg.sensing.beams.enabled:
+            self.enable_beams()
         self._next = NextEpisodes(
             cfg,
             self._keys,
@@ -138,6 +147,24 @@ class AUVEnv:
     state = property(lambda self: self.episode_state.state, doc="(N, S) the current state, None before a reset.")
     scene = property(lambda self: self.episode_state.scene, doc="the obstacles and targets, None before a reset.")
     conditions = property(lambda self: self.disturbances.conditions, doc="the disturbance conditions, or None.")
+    beams = property(
+        lambda self: self._beams,
+        doc="(N, K) the beam readings of the current state, m (``sensing.beams``), or None where off.",
+    )
+
+    def enable_beams(self) -> None:
+        """Compute the sonar's beam readings (``sensing.beams``: its geometry, whatever ``enabled`` says)
+        from now on: ``beams`` and ``info["beams"]``; a reset environment reads them at once."""
+        if self.beam_sensor is not None:
+            return
+        self.beam_sensor = BeamSensor(self.cfg, self._keys, self.dtype, self.device)
+        if self.scene is not None:
+            self._beams = self._read_beams()
+
+    def _read_beams(self) -> torch.Tensor:
+        """The beam readings (N, K) of every vehicle's current state."""
+        s = self.episode_state
+        return self.beam_sensor.read(s.eta, s.scene, s.episode, s.step_count, self.disturbances.sensor_magnitudes)
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -162,6 +189,8 @@ class AUVEnv:
         s = self.episode_state
         if s.state is not None:  # never write into a state tensor the caller already holds
             s.state = s.state.clone()
+        if self._beams is not None:
+            self._beams = self._beams.clone()
         if layouts is not None:
             layouts = list(layouts)
             if len(layouts) == 1 and ids.numel() > 1:
@@ -237,6 +266,16 @@ class AUVEnv:
         if s.state is None:
             s.state = torch.zeros(self.num_envs, self.state_dim, dtype=self.dtype, device=self.device)
         s.state[ids] = state
+        if self.beam_sensor is not None:  # the new episodes' first readings
+            magnitudes = self.disturbances.sensor_magnitudes
+            first_beams = self.beam_sensor.read(
+                scene.start_eta, scene, s.episode[ids], s.step_count[ids], magnitudes, ids
+            )
+            if self._beams is None:
+                self._beams = torch.zeros(
+                    self.num_envs, self.beam_sensor.num_beams, dtype=self.dtype, device=self.device
+                )
+            self._beams[ids] = first_beams
 
     # ------------------------------------------------------------------- step
     def step(self, action: torch.Tensor):
@@ -255,7 +294,10 @@ class AUVEnv:
             of (N,) r_o, r_b, r_e, r_f and the optional r_p), ``tau`` (N, action_dim) the force and
             torques that acted in this step, N and N*m (a * tau_max, or what the actuator chain of
             ``disturbance.actuator`` delivered), and ``episode_return`` / ``episode_length`` (N,) of
-            the episode so far (complete where the vehicle finished).
+            the episode so far (complete where the vehicle finished). With the beams on
+            (``sensing.beams``, ``enable_beams``): ``beams`` (N, K) the readings of the returned state
+            (a new episode's first where a vehicle was reset) and ``final_beams`` (N, K) those of
+            ``final_state``, m.
         """
         s = self.episode_state
         if s.state is None:
@@ -290,9 +332,14 @@ class AUVEnv:
             "episode_length": s.step_count.clone(),
         }
         s.state = obs.state.clone()
+        if obs.beams is not None:
+            info["final_beams"] = obs.beams
+            self._beams = obs.beams.clone()  # the auto-reset below rewrites its rows
         done_ids = (terminated | truncated).nonzero()[:, 0]
         if done_ids.numel():
             self.start_random_episodes(done_ids)  # auto-reset
+        if obs.beams is not None:
+            info["beams"] = self._beams
         return s.state, reward, terminated, truncated, info
 
     def advance_vehicles(
@@ -338,9 +385,12 @@ class AUVEnv:
             sensor_error=error,
             known=known,
         )
+        beams = None
+        if self.beam_sensor is not None:  # the sonar's beams, beside the state
+            beams = self.beam_sensor.read(eta, scene, episode, step_count, d.sensor_magnitudes)
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
-        return eta, nu, obs._replace(state=obs.state.contiguous(), tau=tau)
+        return eta, nu, obs._replace(state=obs.state.contiguous(), tau=tau, beams=beams)
 
     # ------------------------------------------------------------- save / load
     def state_dict(self, vehicles: slice | None = None) -> dict:
@@ -396,4 +446,6 @@ class AUVEnv:
         saved = upgraded(saved)
         load_into(self.episode_state, saved, placed)
         self.disturbances.load(saved.get("conditions"), self.episode, placed)
+        if self.beam_sensor is not None:  # a function of the loaded state: read again
+            self._beams = self._read_beams()
         return self.state

@@ -41,6 +41,8 @@ class Observation(NamedTuple):
             else ``None``.
         tau: (M, action_dim) the force and torques that acted in the step (set by the environment's
             step; ``None`` from ``observe``).
+        beams: (M, K) the beam range readings, m, with ``sensing.beams.enabled`` (set by the
+            environment's step, ``etsac.sim.sensing.beam_sensor``; ``None`` from ``observe``).
     """
 
     state: torch.Tensor
@@ -52,6 +54,7 @@ class Observation(NamedTuple):
     rho_target: torch.Tensor
     known: torch.Tensor | None = None
     tau: torch.Tensor | None = None
+    beams: torch.Tensor | None = None
 
 
 def observe(

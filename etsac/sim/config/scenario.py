@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 from etsac.finite import non_finite
+from etsac.sim.config.beams import BeamConfig
 from etsac.sim.disturbances.config import DisturbanceConfig
 from etsac.sim.physics.params import VehicleParams
 from etsac.sim.sensing.state_names import scenario_state_names
@@ -95,6 +96,9 @@ class SensingConfig:
     # over v_max, appended (2 entries in 2D, 3 in 3D; 0 when it is not detected) -- see
     # etsac.sim.sensing.state_vector.obstacle_velocity_terms.
     obstacle_velocity: bool = False
+    # Not in the paper (off by default; never in the state): the sonar's beam range readings, offered
+    # to policies beside the state -- etsac/sim/config/beams.py, etsac.sim.sensing.beams.
+    beams: BeamConfig = field(default_factory=BeamConfig)
 
 
 @dataclass
@@ -233,6 +237,10 @@ class ScenarioConfig:
             f"the unsafe area (sensing.rho_c + sensing.rho_s = {s.rho_c + s.rho_s}) must lie within the "
             f"detection range sensing.rho_max ({s.rho_max}); lower rho_s or raise rho_max.",
         )
+        try:
+            s.beams.validate(self.dim)
+        except ValueError as err:
+            need(False, str(err))
         lay = self.layout
         need(lay.num_static >= 0 and lay.num_moving >= 0, "layout.num_static/num_moving must be >= 0.")
         for name in ("static_radius", "moving_radius", "moving_speed", "corridor_span"):

@@ -1,0 +1,146 @@
+"""The sonar's beam range sensor (not in the paper): K rays from the vehicle, the range to the first
+surface along each, batched over N vehicles, K beams and M obstacle slots in one tensor expression.
+
+Beams are fixed in the body frame. Beam k = e * count + a points at the body-frame azimuth alpha_a
+and elevation beta_e (the conventions of Eq. (7)-(8): a point at bearing (alpha, beta) lies on the
+beam of that bearing), so its body-frame direction is (cos beta cos alpha, cos beta sin alpha,
+sin beta), (cos alpha, sin alpha) in 2D, and its earth-frame direction follows from Eq. (5)
+inverted: T1(theta, psi) times the body direction.
+
+Along a unit direction D from the vehicle's position p, a circle or sphere of centre c and radius r
+is first met at t = b - sqrt(b^2 - e), with b = D . (c - p) and e = |c - p|^2 - r^2, where
+b^2 >= e and b > 0; it is computed as t = e / (b + sqrt(b^2 - e)), the same number without the
+cancellation of a nearly tangent ray. A tangent ray (b^2 = e) hits at t = b; a vehicle inside an
+obstacle (e <= 0) reads 0. The mission area's walls, where seen, are the faces of the box
+[0, area_max]; from inside, a ray leaves it at min over the axes of the distance to the face it
+points at. A reading is the nearest of them, clipped at rho_max: no hit within rho_max reads rho_max.
+
+Distances in m, angles in rad, positions in the earth-fixed frame.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from etsac.sim.config.beams import BeamConfig
+from etsac.sim.sensing.geometry import Attitude
+
+
+def _spread(count: int, fov_deg: float, full_turn: bool) -> list[float]:
+    """``count`` angles (rad) over a field of view of ``fov_deg``: 360 / count apart from -180 deg
+    for a full turn, else edge to edge (one angle: 0)."""
+    if full_turn:
+        return [math.radians(-180.0 + 360.0 * j / count) for j in range(count)]
+    if count == 1:
+        return [0.0]
+    return [math.radians(-fov_deg / 2 + fov_deg * j / (count - 1)) for j in range(count)]
+
+
+def beam_angles(beams: BeamConfig) -> tuple[list[float], list[float]]:
+    """Each beam's body-frame azimuth alpha and elevation beta (rad), K = ``beams.num_beams`` each,
+    beam k = e * count + a (elevations from the lowest row up, azimuths from -fov/2 up)."""
+    azimuths = _spread(beams.count, beams.fov_deg, beams.fov_deg == 360)
+    elevations = _spread(beams.elevation_count, beams.elevation_fov_deg, False)
+    alpha = [a for _ in elevations for a in azimuths]
+    beta = [e for e in elevations for _ in azimuths]
+    return alpha, beta
+
+
+def body_directions(alpha: torch.Tensor, beta: torch.Tensor | None) -> torch.Tensor:
+    """Body-frame unit directions (..., d) of beams at azimuth ``alpha`` and elevation ``beta`` (...)
+    (rad; ``beta`` ``None`` in 2D): Eq. (7)-(8) inverted."""
+    if beta is None:
+        return torch.stack((torch.cos(alpha), torch.sin(alpha)), dim=-1)
+    cos_beta = torch.cos(beta)
+    return torch.stack((cos_beta * torch.cos(alpha), cos_beta * torch.sin(alpha), torch.sin(beta)), dim=-1)
+
+
+def earth_directions(body: torch.Tensor, attitude: Attitude) -> torch.Tensor:
+    """Earth-frame directions (N, K, d) of body-frame directions ``body`` ((K, d), or (N, K, d) when
+    they differ per vehicle) for vehicles of ``attitude`` (columns (N,)): Eq. (5) inverted, T1 body."""
+    cp, sp = attitude.cos_psi[:, None], attitude.sin_psi[:, None]
+    if body.shape[-1] == 2:
+        bx, by = body[..., 0], body[..., 1]
+        return torch.stack((cp * bx - sp * by, sp * bx + cp * by), dim=-1)
+    ct, st = attitude.cos_theta[:, None], attitude.sin_theta[:, None]
+    bx, by, bz = body[..., 0], body[..., 1], body[..., 2]
+    horizontal = ct * bx + st * bz  # along the heading, in the horizontal plane
+    return torch.stack((cp * horizontal - sp * by, sp * horizontal + cp * by, ct * bz - st * bx), dim=-1)
+
+
+def obstacle_ranges(
+    position: torch.Tensor,
+    directions: torch.Tensor,
+    center: torch.Tensor,
+    radius: torch.Tensor,
+    active: torch.Tensor,
+) -> torch.Tensor:
+    """Range along each beam to the first circle / sphere it meets, (N, K), m (+inf: none).
+
+    Args:
+        position: (N, d) the vehicles' positions, m. directions: (N, K, d) earth-frame unit directions.
+        center: (N, M, d) obstacle centres, m. radius: (N, M) radii, m. active: (N, M) bool, slots that
+            hold an obstacle (the others are never hit).
+    """
+    offset = center - position[:, None, :]  # (N, M, d): c - p
+    along = directions @ offset.transpose(1, 2)  # (N, K, M): b = D . (c - p)
+    excess = ((offset * offset).sum(-1) - radius * radius)[:, None, :]  # (N, 1, M): |c - p|^2 - r^2
+    discriminant = along * along - excess
+    ahead = (discriminant >= 0) & (along > 0)
+    root = torch.sqrt(discriminant.clamp(min=0.0))
+    first = excess / torch.where(ahead, along + root, torch.ones_like(along))  # b - sqrt(b^2 - e), stably
+    inside = excess <= 0
+    inf = torch.full_like(first, float("inf"))
+    hit = torch.where(inside, torch.zeros_like(first), torch.where(ahead, first, inf))
+    return torch.where(active[:, None, :], hit, inf).amin(dim=-1)
+
+
+def wall_ranges(position: torch.Tensor, directions: torch.Tensor, area_max: tuple[float, ...]) -> torch.Tensor:
+    """Range along each beam to the boundary of the box [0, area_max], (N, K), m (0 on or outside a
+    face the beam points out of). ``position`` (N, d), ``directions`` (N, K, d) earth-frame units."""
+    best = None
+    for axis, upper in enumerate(area_max):  # d = 2 or 3 faces' pairs, not a loop over beams
+        step = directions[..., axis]
+        coordinate = position[:, axis, None]
+        gap = torch.where(step > 0, upper - coordinate, -coordinate)  # to the face it points at, signed
+        safe = torch.where(step != 0, step, torch.ones_like(step))
+        exit_distance = torch.where(step != 0, gap / safe, torch.full_like(step, float("inf"))).clamp(min=0.0)
+        best = exit_distance if best is None else torch.minimum(best, exit_distance)
+    return best
+
+
+def true_ranges(
+    position: torch.Tensor,
+    directions: torch.Tensor,
+    center: torch.Tensor,
+    radius: torch.Tensor,
+    active: torch.Tensor,
+    area_max: tuple[float, ...] | None,
+) -> torch.Tensor:
+    """Range to the first surface along each beam, obstacles and (unless ``area_max`` is ``None``) the
+    mission area's walls, (N, K), m, unclipped (+inf: nothing). Arguments as in ``obstacle_ranges``."""
+    ranges = obstacle_ranges(position, directions, center, radius, active)
+    if area_max is not None:
+        ranges = torch.minimum(ranges, wall_ranges(position, directions, area_max))
+    return ranges
+
+
+def beam_ranges(
+    position: torch.Tensor,
+    attitude: Attitude,
+    body: torch.Tensor,
+    center: torch.Tensor,
+    radius: torch.Tensor,
+    active: torch.Tensor,
+    rho_max: float,
+    area_max: tuple[float, ...] | None = None,
+) -> torch.Tensor:
+    """The readings of error-free beams, (N, K), m in [0, rho_max] (rho_max: no hit within range).
+
+    ``body``: (K, d) body-frame beam directions (``body_directions``); ``attitude``: the vehicles'
+    pitch and yaw; the rest as in ``true_ranges``.
+    """
+    directions = earth_directions(body, attitude)
+    return true_ranges(position, directions, center, radius, active, area_max).clamp(max=rho_max)
