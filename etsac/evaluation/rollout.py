@@ -2,8 +2,9 @@
 
 A *policy* here is any callable from states (N, state_dim) to normalised actions (N, action_dim)
 in [-1, 1] on the environment's device: ``etsac.load_policy(...)``, ``RandomPolicy``,
-``APFPolicy``. The rollout only steps and records; the metrics live in
-``etsac.evaluation.metrics``.
+``APFPolicy``; one that ``needs`` readings beside the state (the sonar's beams) or keeps memory
+within an episode (``reset``) follows ``etsac.evaluation.policy_protocol``. The rollout only steps
+and records; the metrics live in ``etsac.evaluation.metrics``.
 
 Evaluation seeds: vehicle i of an evaluation batch draws its random layout from the simulator's
 stream of seed ``EVAL_SEED_OFFSET + seed + i``, episode 0. Training uses seeds below 2**32, whose
@@ -17,6 +18,7 @@ from collections.abc import Callable, Sequence
 import torch
 
 from etsac.evaluation.episodes import Episodes
+from etsac.evaluation.policy_protocol import act, policy_needs, prepare, start_episodes
 from etsac.sim import AUVEnv, Layout, make_env
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.task.obstacle_motion import move_obstacles
@@ -63,7 +65,8 @@ def rollout(
 
     Args:
         env: an un-reset or reset environment of N vehicles (``evaluation_env``).
-        policy: states (N, S) -> actions (N, A) in [-1, 1].
+        policy: states (N, S) -> actions (N, A) in [-1, 1] (with the optional ``needs`` and ``reset``
+            of ``etsac.evaluation.policy_protocol``).
         layouts: ``None`` for the random layouts of the env's seed stream, or one layout per
             vehicle (or one for all), passed to ``env.reset(layouts=...)``.
         record_obstacles: also keep the obstacle centres at every step (for trajectory figures).
@@ -75,7 +78,10 @@ def rollout(
     """
     cfg = env.cfg
     n = env.num_envs
+    needs = policy_needs(policy)
+    prepare(env, needs)
     state = env.reset(layouts=layouts)
+    start_episodes(policy, torch.ones(n, dtype=torch.bool, device=env.device))
     scene = env.scene
     area = torch.tensor(cfg.area_max, dtype=env.dtype, device=env.device)
     dt = cfg.integration.control_period
@@ -92,11 +98,13 @@ def rollout(
     length = torch.zeros(n, dtype=torch.int64, device=env.device)
     outcome = torch.zeros(n, dtype=torch.int64, device=env.device)
     for _ in range(cfg.max_steps):  # every episode ends by the step limit at the latest
-        action = policy(state)
+        action = act(policy, env, state, needs)
         if record_obstacles:
             before = (scene.obstacle_center.clone(), scene.obstacle_velocity.clone(), scene.obstacle_radius.clone())
         state, reward, terminated, truncated, info = env.step(action)
         done = terminated | truncated
+        if bool(done.any()):  # the auto-reset started new episodes there
+            start_episodes(policy, done)
         pose = env.eta.clone()
         if bool(done.any()):  # env.eta of a finished vehicle is already its next start
             pose[done] = pose_from_state(info["final_state"][done], env.state_names, cfg.area_max)

@@ -10,7 +10,7 @@ from etsac.sim import rng
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.layouts.scene import Scene
 from etsac.sim.sensing.beam_errors import BEAM_SALT, beam_errors, sensed_ranges
-from etsac.sim.sensing.beams import beam_angles, body_directions, earth_directions, true_ranges
+from etsac.sim.sensing.beams import beam_angles, beam_basis, earth_directions, true_ranges
 from etsac.sim.sensing.geometry import Attitude
 
 
@@ -19,7 +19,8 @@ class BeamSensor:
 
     Attributes:
         num_beams: K. alpha, beta: (K,) each beam's body-frame azimuth and elevation, rad (``beta``
-            ``None`` in 2D). body: (K, d) the beams' body-frame unit directions.
+            ``None`` in 2D). body: (1, K, d, d) the beams' body-frame bases (``beams.beam_basis``; row 0
+            their unit directions).
     """
 
     def __init__(self, cfg: ScenarioConfig, keys: torch.Tensor, dtype, device):
@@ -29,7 +30,7 @@ class BeamSensor:
         alpha, beta = beam_angles(beams)
         self.alpha = torch.tensor(alpha, dtype=dtype, device=device)
         self.beta = torch.tensor(beta, dtype=dtype, device=device) if self.dim == 3 else None
-        self.body = body_directions(self.alpha, self.beta)
+        self.body = beam_basis(self.alpha, self.beta)[None]
         self.walls = cfg.area_max if beams.walls else None
         self.errors_on = cfg.disturbance.sensors_on
         self.keys = rng.salted_keys(keys, BEAM_SALT) if self.errors_on else None
@@ -60,10 +61,10 @@ class BeamSensor:
             if "alpha" in error:  # each beam reads along the direction it really points at
                 alpha = self.alpha + error["alpha"]
                 beta = None if dim == 2 else (self.beta + error["beta"]).clamp(-torch.pi / 2, torch.pi / 2)
-                body = body_directions(alpha, beta)  # (M, K, d)
-        directions = earth_directions(body, attitude)
+                body = beam_basis(alpha, beta)  # (M, K, d, d)
+        basis = earth_directions(body, attitude)
         ranges = true_ranges(
-            eta[:, :dim], directions, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active, self.walls
+            eta[:, :dim], basis, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active, self.walls
         )
         if error is None:
             return ranges.clamp(max=rho_max)

@@ -9,8 +9,9 @@ inverted: T1(theta, psi) times the body direction.
 
 Along a unit direction D from the vehicle's position p, a circle or sphere of centre c and radius r
 is first met at t = b - sqrt(b^2 - e), with b = D . (c - p) and e = |c - p|^2 - r^2, where
-b^2 >= e and b > 0; it is computed as t = e / (b + sqrt(b^2 - e)), the same number without the
-cancellation of a nearly tangent ray. A tangent ray (b^2 = e) hits at t = b; a vehicle inside an
+b^2 >= e and b > 0. Both parts are computed without cancellation: b^2 - e = r^2 - h^2, h the
+distance of c from the beam's line, measured along the beam basis' other axes, and
+t = e / (b + sqrt(b^2 - e)). A tangent ray (b^2 = e) hits at t = b; a vehicle inside an
 obstacle (e <= 0) reads 0. The mission area's walls, where seen, are the faces of the box
 [0, area_max]; from inside, a ray leaves it at min over the axes of the distance to the face it
 points at. A reading is the nearest of them, clipped at rho_max: no hit within rho_max reads rho_max.
@@ -48,23 +49,33 @@ def beam_angles(beams: BeamConfig) -> tuple[list[float], list[float]]:
     return alpha, beta
 
 
-def body_directions(alpha: torch.Tensor, beta: torch.Tensor | None) -> torch.Tensor:
-    """Body-frame unit directions (..., d) of beams at azimuth ``alpha`` and elevation ``beta`` (...)
-    (rad; ``beta`` ``None`` in 2D): Eq. (7)-(8) inverted."""
+def beam_basis(alpha: torch.Tensor, beta: torch.Tensor | None) -> torch.Tensor:
+    """Body-frame orthonormal bases (..., d, d) of beams at azimuth ``alpha`` and elevation ``beta``
+    (...) (rad; ``beta`` ``None`` in 2D): row 0 the beam's direction (Eq. (7)-(8) inverted), row 1 the
+    direction of growing azimuth, row 2 (3D) that of growing elevation. The rows beyond the first
+    measure an obstacle's distance from the beam's line without cancellation."""
+    cos_alpha, sin_alpha = torch.cos(alpha), torch.sin(alpha)
     if beta is None:
-        return torch.stack((torch.cos(alpha), torch.sin(alpha)), dim=-1)
-    cos_beta = torch.cos(beta)
-    return torch.stack((cos_beta * torch.cos(alpha), cos_beta * torch.sin(alpha), torch.sin(beta)), dim=-1)
+        return torch.stack(
+            (torch.stack((cos_alpha, sin_alpha), dim=-1), torch.stack((-sin_alpha, cos_alpha), dim=-1)), dim=-2
+        )
+    cos_beta, sin_beta = torch.cos(beta), torch.sin(beta)
+    direction = torch.stack((cos_beta * cos_alpha, cos_beta * sin_alpha, sin_beta), dim=-1)
+    across = torch.stack((-sin_alpha, cos_alpha, torch.zeros_like(alpha)), dim=-1)
+    up = torch.stack((-sin_beta * cos_alpha, -sin_beta * sin_alpha, cos_beta), dim=-1)
+    return torch.stack((direction, across, up), dim=-2)
 
 
 def earth_directions(body: torch.Tensor, attitude: Attitude) -> torch.Tensor:
-    """Earth-frame directions (N, K, d) of body-frame directions ``body`` ((K, d), or (N, K, d) when
-    they differ per vehicle) for vehicles of ``attitude`` (columns (N,)): Eq. (5) inverted, T1 body."""
-    cp, sp = attitude.cos_psi[:, None], attitude.sin_psi[:, None]
+    """Earth-frame vectors (N, ..., d) of body-frame vectors ``body`` (1 | N, ..., d) (shared by every
+    vehicle, or one set per vehicle) for vehicles of ``attitude`` (columns (N,)): Eq. (5) inverted,
+    T1(theta, psi) times the body vector."""
+    ones = (1,) * (body.dim() - 2)
+    cp, sp = attitude.cos_psi.view(-1, *ones), attitude.sin_psi.view(-1, *ones)
     if body.shape[-1] == 2:
         bx, by = body[..., 0], body[..., 1]
         return torch.stack((cp * bx - sp * by, sp * bx + cp * by), dim=-1)
-    ct, st = attitude.cos_theta[:, None], attitude.sin_theta[:, None]
+    ct, st = attitude.cos_theta.view(-1, *ones), attitude.sin_theta.view(-1, *ones)
     bx, by, bz = body[..., 0], body[..., 1], body[..., 2]
     horizontal = ct * bx + st * bz  # along the heading, in the horizontal plane
     return torch.stack((cp * horizontal - sp * by, sp * horizontal + cp * by, ct * bz - st * bx), dim=-1)
@@ -72,7 +83,7 @@ def earth_directions(body: torch.Tensor, attitude: Attitude) -> torch.Tensor:
 
 def obstacle_ranges(
     position: torch.Tensor,
-    directions: torch.Tensor,
+    basis: torch.Tensor,
     center: torch.Tensor,
     radius: torch.Tensor,
     active: torch.Tensor,
@@ -80,20 +91,24 @@ def obstacle_ranges(
     """Range along each beam to the first circle / sphere it meets, (N, K), m (+inf: none).
 
     Args:
-        position: (N, d) the vehicles' positions, m. directions: (N, K, d) earth-frame unit directions.
-        center: (N, M, d) obstacle centres, m. radius: (N, M) radii, m. active: (N, M) bool, slots that
-            hold an obstacle (the others are never hit).
+        position: (N, d) the vehicles' positions, m. basis: (N, K, d, d) the beams' earth-frame bases
+            (``earth_directions`` of ``beam_basis``). center: (N, M, d) obstacle centres, m. radius:
+            (N, M) radii, m. active: (N, M) bool, slots that hold an obstacle (the others are never hit).
     """
+    n, k, dim = basis.shape[0], basis.shape[1], basis.shape[-1]
+    if center.shape[1] == 0:  # no obstacle slots: nothing to hit
+        return torch.full((n, k), float("inf"), dtype=basis.dtype, device=basis.device)
     offset = center - position[:, None, :]  # (N, M, d): c - p
-    along = directions @ offset.transpose(1, 2)  # (N, K, M): b = D . (c - p)
-    excess = ((offset * offset).sum(-1) - radius * radius)[:, None, :]  # (N, 1, M): |c - p|^2 - r^2
-    discriminant = along * along - excess
+    projected = (basis.reshape(n, k * dim, dim) @ offset.transpose(1, 2)).reshape(n, k, dim, -1)  # (N, K, d, M)
+    along = projected[:, :, 0]  # b = D . (c - p)
+    off_line = (projected[:, :, 1:] ** 2).sum(dim=2)  # squared distance of the centre from the beam's line
+    discriminant = radius[:, None, :] ** 2 - off_line  # b^2 - e
+    excess = along * along - discriminant  # e = |c - p|^2 - r^2
     ahead = (discriminant >= 0) & (along > 0)
     root = torch.sqrt(discriminant.clamp(min=0.0))
     first = excess / torch.where(ahead, along + root, torch.ones_like(along))  # b - sqrt(b^2 - e), stably
-    inside = excess <= 0
     inf = torch.full_like(first, float("inf"))
-    hit = torch.where(inside, torch.zeros_like(first), torch.where(ahead, first, inf))
+    hit = torch.where(excess <= 0, torch.zeros_like(first), torch.where(ahead, first, inf))  # inside: 0
     return torch.where(active[:, None, :], hit, inf).amin(dim=-1)
 
 
@@ -113,7 +128,7 @@ def wall_ranges(position: torch.Tensor, directions: torch.Tensor, area_max: tupl
 
 def true_ranges(
     position: torch.Tensor,
-    directions: torch.Tensor,
+    basis: torch.Tensor,
     center: torch.Tensor,
     radius: torch.Tensor,
     active: torch.Tensor,
@@ -121,9 +136,9 @@ def true_ranges(
 ) -> torch.Tensor:
     """Range to the first surface along each beam, obstacles and (unless ``area_max`` is ``None``) the
     mission area's walls, (N, K), m, unclipped (+inf: nothing). Arguments as in ``obstacle_ranges``."""
-    ranges = obstacle_ranges(position, directions, center, radius, active)
+    ranges = obstacle_ranges(position, basis, center, radius, active)
     if area_max is not None:
-        ranges = torch.minimum(ranges, wall_ranges(position, directions, area_max))
+        ranges = torch.minimum(ranges, wall_ranges(position, basis[:, :, 0], area_max))
     return ranges
 
 
@@ -139,8 +154,8 @@ def beam_ranges(
 ) -> torch.Tensor:
     """The readings of error-free beams, (N, K), m in [0, rho_max] (rho_max: no hit within range).
 
-    ``body``: (K, d) body-frame beam directions (``body_directions``); ``attitude``: the vehicles'
+    ``body``: (1 | N, K, d, d) the beams' body-frame bases (``beam_basis``); ``attitude``: the vehicles'
     pitch and yaw; the rest as in ``true_ranges``.
     """
-    directions = earth_directions(body, attitude)
-    return true_ranges(position, directions, center, radius, active, area_max).clamp(max=rho_max)
+    basis = earth_directions(body, attitude)
+    return true_ranges(position, basis, center, radius, active, area_max).clamp(max=rho_max)
