@@ -6,7 +6,7 @@ layout:
   num_static: 3
   num_moving: 2
 sensing:
-  beams:  # offered beside the state, never in it (docs/environment.md, "The beam range sensor")
+  beams:  # offered beside the state, never in it (docs/environment.md, "the sonar's beam range sensor")
     enabled: false  # true: computed at every step and reset (policies that need them turn them on)
     count: 32  # a fan all round, 11.25 deg apart, straight ahead included
     fov_deg: 360.0
