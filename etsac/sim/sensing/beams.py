@@ -99,9 +99,15 @@ def obstacle_ranges(
     if center.shape[1] == 0:  # no obstacle slots: nothing to hit
         return torch.full((n, k), float("inf"), dtype=basis.dtype, device=basis.device)
     offset = center - position[:, None, :]  # (N, M, d): c - p
-    projected = (basis.reshape(n, k * dim, dim) @ offset.transpose(1, 2)).reshape(n, k, dim, -1)  # (N, K, d, M)
-    along = projected[:, :, 0]  # b = D . (c - p)
-    off_line = (projected[:, :, 1:] ** 2).sum(dim=2)  # squared distance of the centre from the beam's line
+    offset = [offset[:, None, :, i] for i in range(dim)]  # its d components, each (N, 1, M)
+
+    def projected(axis: int) -> torch.Tensor:  # (N, K, M): (c - p) along the basis' row ``axis``
+        # d products summed: elementwise over (N, K, M), which torch.compile fuses with the rest into
+        # one loop (a batched matrix product of such small matrices was 2-5x slower there)
+        return sum(basis[:, :, axis, i, None] * offset[i] for i in range(dim))
+
+    along = projected(0)  # b = D . (c - p)
+    off_line = sum(projected(axis) ** 2 for axis in range(1, dim))  # squared distance of c from the beam's line
     discriminant = radius[:, None, :] ** 2 - off_line  # b^2 - e
     excess = along * along - discriminant  # e = |c - p|^2 - r^2
     ahead = (discriminant >= 0) & (along > 0)
