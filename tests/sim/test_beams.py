@@ -178,13 +178,11 @@ def test_batched_equals_one_by_one():
 
 
 def test_obstacle_ranges_have_no_loop_over_slots_in_their_shape():
-    """(N, K, d) directions and (N, M, d) obstacles give (N, K) for any K and M, 80 slots included."""
+    """d columns (N, M) of offsets and (1, K, d, d) bases give (N, K) for any K and M, 80 slots included."""
     n, k, m = 3, 5, 80
-    basis = beam_basis(torch.randn(n, k, dtype=F64), None)
     got = obstacle_ranges(
-        torch.zeros(n, 2, dtype=F64),
-        basis,
-        torch.randn(n, m, 2, dtype=F64) * 10,
+        tuple(torch.randn(n, m, dtype=F64) * 10 for _ in range(2)),
+        beam_basis(torch.randn(k, dtype=F64), None)[None],
         torch.ones(n, m, dtype=F64),
         torch.ones(n, m, dtype=torch.bool),
     )

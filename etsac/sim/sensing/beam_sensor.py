@@ -10,7 +10,7 @@ from etsac.sim import rng
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.layouts.scene import Scene
 from etsac.sim.sensing.beam_errors import BEAM_SALT, beam_errors, sensed_ranges
-from etsac.sim.sensing.beams import beam_angles, beam_basis, earth_directions, true_ranges
+from etsac.sim.sensing.beams import beam_angles, beam_basis, true_ranges
 from etsac.sim.sensing.geometry import Attitude
 
 
@@ -62,9 +62,14 @@ class BeamSensor:
                 alpha = self.alpha + error["alpha"]
                 beta = None if dim == 2 else (self.beta + error["beta"]).clamp(-torch.pi / 2, torch.pi / 2)
                 body = beam_basis(alpha, beta)  # (M, K, d, d)
-        basis = earth_directions(body, attitude)
         ranges = true_ranges(
-            eta[:, :dim], basis, scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active, self.walls
+            eta[:, :dim],
+            attitude,
+            body,
+            scene.obstacle_center,
+            scene.obstacle_radius,
+            scene.obstacle_active,
+            self.walls,
         )
         if error is None:
             return ranges.clamp(max=rho_max)

@@ -4,8 +4,9 @@ surface along each, batched over N vehicles, K beams and M obstacle slots in one
 Beams are fixed in the body frame. Beam k = e * count + a points at the body-frame azimuth alpha_a
 and elevation beta_e (the conventions of Eq. (7)-(8): a point at bearing (alpha, beta) lies on the
 beam of that bearing), so its body-frame direction is (cos beta cos alpha, cos beta sin alpha,
-sin beta), (cos alpha, sin alpha) in 2D, and its earth-frame direction follows from Eq. (5)
-inverted: T1(theta, psi) times the body direction.
+sin beta), (cos alpha, sin alpha) in 2D. The obstacles' offsets are turned into the body frame
+(Eq. (5)); for the walls the beams are turned into the earth frame, T1(theta, psi) times the body
+direction.
 
 Along a unit direction D from the vehicle's position p, a circle or sphere of centre c and radius r
 is first met at t = b - sqrt(b^2 - e), with b = D . (c - p) and e = |c - p|^2 - r^2, where
@@ -26,7 +27,7 @@ import math
 import torch
 
 from etsac.sim.config.beams import BeamConfig
-from etsac.sim.sensing.geometry import Attitude
+from etsac.sim.sensing.geometry import Attitude, to_body_frame
 
 
 def _spread(count: int, fov_deg: float, full_turn: bool) -> list[float]:
@@ -81,29 +82,37 @@ def earth_directions(body: torch.Tensor, attitude: Attitude) -> torch.Tensor:
     return torch.stack((cp * horizontal - sp * by, sp * horizontal + cp * by, ct * bz - st * bx), dim=-1)
 
 
+def body_offsets(position: torch.Tensor, attitude: Attitude, center: torch.Tensor) -> tuple[torch.Tensor, ...]:
+    """The offsets c - p of every obstacle slot in the body frame, Eq. (5): d columns, each (N, M), m.
+
+    ``position`` (N, d) m, ``attitude`` the vehicles' (columns (N,)), ``center`` (N, M, d) m. Turning
+    the M offsets into the body frame, rather than the K beams into the earth frame, keeps the beams
+    constants of the step."""
+    delta = tuple(center[..., i] - position[:, i, None] for i in range(position.shape[1]))
+    fields = (attitude.cos_psi, attitude.sin_psi, attitude.cos_theta, attitude.sin_theta)
+    rotation = Attitude(*(None if f is None else f[:, None] for f in fields))  # (N, 1): broadcast over M
+    return to_body_frame(delta, rotation)
+
+
 def obstacle_ranges(
-    position: torch.Tensor,
-    basis: torch.Tensor,
-    center: torch.Tensor,
-    radius: torch.Tensor,
-    active: torch.Tensor,
+    offset: tuple[torch.Tensor, ...], basis: torch.Tensor, radius: torch.Tensor, active: torch.Tensor
 ) -> torch.Tensor:
     """Range along each beam to the first circle / sphere it meets, (N, K), m (+inf: none).
 
     Args:
-        position: (N, d) the vehicles' positions, m. basis: (N, K, d, d) the beams' earth-frame bases
-            (``earth_directions`` of ``beam_basis``). center: (N, M, d) obstacle centres, m. radius:
-            (N, M) radii, m. active: (N, M) bool, slots that hold an obstacle (the others are never hit).
+        offset: the obstacles' body-frame offsets from the vehicle (``body_offsets``), d columns (N, M), m.
+        basis: (1 | N, K, d, d) the beams' body-frame bases (``beam_basis``), shared or per vehicle.
+        radius: (N, M) radii, m. active: (N, M) bool, slots that hold an obstacle (the others are never hit).
     """
-    n, k, dim = basis.shape[0], basis.shape[1], basis.shape[-1]
-    if center.shape[1] == 0:  # no obstacle slots: nothing to hit
-        return torch.full((n, k), float("inf"), dtype=basis.dtype, device=basis.device)
-    offset = center - position[:, None, :]  # (N, M, d): c - p
-    offset = [offset[:, None, :, i] for i in range(dim)]  # its d components, each (N, 1, M)
+    dim, k = len(offset), basis.shape[1]
+    n, slots = offset[0].shape
+    if slots == 0:  # no obstacle slots: nothing to hit
+        return torch.full((n, k), float("inf"), dtype=offset[0].dtype, device=offset[0].device)
+    offset = [column[:, None, :] for column in offset]  # each (N, 1, M)
 
-    def projected(axis: int) -> torch.Tensor:  # (N, K, M): (c - p) along the basis' row ``axis``
-        # d products summed: elementwise over (N, K, M), which torch.compile fuses with the rest into
-        # one loop (a batched matrix product of such small matrices was 2-5x slower there)
+    def projected(axis: int) -> torch.Tensor:  # (N, K, M): c - p along the basis' row ``axis``
+        # d products summed, elementwise over (N, K, M): torch.compile fuses them with the rest into one
+        # loop (a batched matrix product of such small matrices was 2-5x slower there)
         return sum(basis[:, :, axis, i, None] * offset[i] for i in range(dim))
 
     along = projected(0)  # b = D . (c - p)
@@ -134,17 +143,24 @@ def wall_ranges(position: torch.Tensor, directions: torch.Tensor, area_max: tupl
 
 def true_ranges(
     position: torch.Tensor,
-    basis: torch.Tensor,
+    attitude: Attitude,
+    body: torch.Tensor,
     center: torch.Tensor,
     radius: torch.Tensor,
     active: torch.Tensor,
     area_max: tuple[float, ...] | None,
 ) -> torch.Tensor:
     """Range to the first surface along each beam, obstacles and (unless ``area_max`` is ``None``) the
-    mission area's walls, (N, K), m, unclipped (+inf: nothing). Arguments as in ``obstacle_ranges``."""
-    ranges = obstacle_ranges(position, basis, center, radius, active)
+    mission area's walls, (N, K), m, unclipped (+inf: nothing).
+
+    Args:
+        position: (N, d) m. attitude: the vehicles' pitch and yaw. body: (1 | N, K, d, d) the beams'
+            body-frame bases (``beam_basis``). center: (N, M, d) m, radius: (N, M) m, active: (N, M)
+            bool, the obstacle slots.
+    """
+    ranges = obstacle_ranges(body_offsets(position, attitude, center), body, radius, active)
     if area_max is not None:
-        ranges = torch.minimum(ranges, wall_ranges(position, basis[:, :, 0], area_max))
+        ranges = torch.minimum(ranges, wall_ranges(position, earth_directions(body[:, :, 0], attitude), area_max))
     return ranges
 
 
@@ -158,10 +174,6 @@ def beam_ranges(
     rho_max: float,
     area_max: tuple[float, ...] | None = None,
 ) -> torch.Tensor:
-    """The readings of error-free beams, (N, K), m in [0, rho_max] (rho_max: no hit within range).
-
-    ``body``: (1 | N, K, d, d) the beams' body-frame bases (``beam_basis``); ``attitude``: the vehicles'
-    pitch and yaw; the rest as in ``true_ranges``.
-    """
-    basis = earth_directions(body, attitude)
-    return true_ranges(position, basis, center, radius, active, area_max).clamp(max=rho_max)
+    """The readings of error-free beams, (N, K), m in [0, rho_max] (rho_max: no hit within range);
+    arguments as in ``true_ranges``."""
+    return true_ranges(position, attitude, body, center, radius, active, area_max).clamp(max=rho_max)
