@@ -1,0 +1,118 @@
+"""One evaluation of one policy: random held-out episodes and/or a layout suite, summarised and written.
+
+``evaluate_policy(source, out, ...)`` is what ``python -m etsac.evaluate run=... / checkpoint=... /
+policy=...`` runs once its arguments are read (``etsac.evaluate``), callable from Python with a
+``PolicySource`` (``etsac.evaluation.sources.policy_source``). Each random episode is the first
+episode of one vehicle of a batch on the evaluation seed stream (``etsac.evaluation.rollout``);
+each layout of a suite runs ``episodes_per_layout`` times. Results: summary.json, summary.csv and
+episodes.csv in ``out`` (``etsac.evaluation.report.write_results``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import torch
+
+from etsac.evaluation.metadata import evaluation_metadata
+from etsac.evaluation.metrics import episode_metrics, summarize
+from etsac.evaluation.report import episode_rows, format_table, write_results
+from etsac.evaluation.rollout import run_episodes
+from etsac.evaluation.sources import PolicySource
+from etsac.sim import load_layouts, scenario_config
+from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.layouts.layout import check_layout
+
+
+@dataclass
+class Evaluation:
+    """What ``evaluate_policy`` measured: one ``{"set", "name", "metrics"}`` entry per evaluated set
+    (``results``), one entry per episode (``episodes``), the provenance (``meta``) and the files written."""
+
+    results: list[dict]
+    episodes: list[dict]
+    meta: dict
+    paths: list[Path] = field(default_factory=list)
+
+
+def summarize_batches(batches, scenario: ScenarioConfig, safe_distance: float | None = None) -> dict:
+    """The per-episode metrics (name -> (E,) CPU tensor) of several rollout batches, concatenated
+    (``safe_distance``: rho_s in m judging unsafe steps, ``episode_metrics``)."""
+    parts = [
+        episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period, safe_distance) for b in batches
+    ]
+    return {k: torch.cat([p[k].cpu() for p in parts]) for k in parts[0]}
+
+
+def evaluate_policy(
+    source: PolicySource,
+    out: Path | None,
+    episodes: int = 1000,
+    layouts_path: Path | None = None,
+    episodes_per_layout: int = 1,
+    seed: int = 0,
+    batch: int = 1000,
+    device: str = "cpu",
+    safe_distance: float | None = None,
+    command: str = "etsac.evaluation.evaluate_policy",
+    log: Callable[[str], None] = print,
+) -> Evaluation:
+    """Evaluate ``source`` on ``episodes`` random episodes of ``seed`` and the suite at ``layouts_path``.
+
+    Args:
+        out: the folder of summary.json, summary.csv and episodes.csv; ``None`` writes nothing.
+        episodes: random evaluation episodes (0 with a suite: the suite only).
+        layouts_path: a layout-suite YAML file (``etsac.sim.layouts.layout``), or ``None``.
+        batch: vehicles stepped together. device: where the environment runs.
+        safe_distance: rho_s (m) of Eq. (26) on the recorded clearances; ``None``: the scenario's E_r.
+        command: recorded in the metadata. log: where the printed lines go (``print``).
+    """
+    layouts = load_layouts(layouts_path) if layouts_path else None
+    scenario = source.scenario
+    if layouts is not None:  # room for the suite's largest layout (empty slots change nothing)
+        most = max(len(lay.obstacles) for lay in layouts)
+        if most > scenario.obstacle_slots:
+            scenario = scenario_config(scenario, max_obstacles=most)
+        for lay in layouts:
+            check_layout(lay, scenario.dim, scenario.area_max, scenario.sensing.rho_c, scenario.obstacle_slots)
+
+    results, rows = [], []
+    if episodes:
+        batches = run_episodes(scenario, source.factory, episodes, seed, None, batch, device)
+        per = summarize_batches(batches, scenario, safe_distance)
+        results.append({"set": "random_layouts", "name": scenario.name, "metrics": summarize(per)})
+        rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
+    if layouts is not None:
+        count = len(layouts) * episodes_per_layout
+        batches = run_episodes(scenario, source.factory, count, seed, layouts, batch, device)
+        per = summarize_batches(batches, scenario, safe_distance)
+        names = [layouts[j % len(layouts)].name for j in range(count)]
+        for lay in layouts:
+            mine = torch.tensor([n == lay.name for n in names])
+            results.append(
+                {"set": "layout", "name": lay.name, "metrics": summarize({k: v[mine] for k, v in per.items()})}
+            )
+        results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
+        rows += episode_rows("layout", names, per)
+
+    counts = {
+        "random_episodes": episodes,
+        "layouts": str(layouts_path) if layouts_path else None,
+        "episodes_per_layout": episodes_per_layout if layouts else None,
+    }
+    meta = evaluation_metadata(source, command, seed, counts, safe_distance)
+    log(f"policy: {source.label}   scenario: {scenario.name}   seed: {seed}")
+    log(f"disturbance: {scenario.disturbance.describe()}")
+    if safe_distance is not None:
+        log(
+            f"unsafe steps: clearance - rho_c <= {safe_distance:g} m (safe_distance), not the scenario's E_r "
+            f"(rho_s = {scenario.sensing.rho_s:g} m)"
+        )
+    log(format_table(results))
+    evaluation = Evaluation(results, rows, meta)
+    if out is not None:
+        evaluation.paths = write_results(Path(out), meta, results, rows)
+        log("wrote " + ", ".join(str(p) for p in evaluation.paths))
+    return evaluation
