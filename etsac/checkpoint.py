@@ -25,6 +25,7 @@ fsync), so a crash or SIGKILL at any moment leaves either the old or the new che
 from __future__ import annotations
 
 import random
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -62,6 +63,50 @@ def set_rng_state(state: dict, device: torch.device) -> None:
         torch.cuda.set_rng_state_all(state["cuda"])
 
 
+def device_problem(device) -> str | None:
+    """Why ``device`` cannot hold tensors on this machine, as a clause; ``None`` when it can.
+
+    ``cpu`` always can; ``cuda`` / ``cuda:<k>`` needs a CUDA GPU (the k-th one), ``mps`` Apple's
+    Metal back end; anything torch does not know as a device is named as such.
+    """
+    try:
+        where = torch.device(device)
+    except (RuntimeError, TypeError, ValueError):
+        return f"'{device}' is not a torch device (cpu, cuda, cuda:<k>, mps)"
+    if where.type == "cuda":
+        if not torch.cuda.is_available():
+            return "no CUDA GPU is available here (torch.cuda.is_available() is False); use device=cpu"
+        count = torch.cuda.device_count()
+        if where.index is not None and where.index >= count:
+            return f"this machine has {count} CUDA GPU{'s' if count != 1 else ''} (cuda:0 to cuda:{count - 1})"
+    if where.type == "mps" and not torch.backends.mps.is_available():
+        return "the mps back end is not available here; use device=cpu"
+    return None
+
+
+def _damage(path: Path) -> str | None:
+    """What is wrong with a file that cannot be a ``torch.save`` archive, as a clause; ``None`` if it may be one.
+
+    ``torch.save`` writes a zip archive (or, in torch's legacy format, a pickle: first byte 0x80).
+    """
+    size = path.stat().st_size
+    if size == 0:
+        return "is empty (0 bytes)"
+    with open(path, "rb") as f:
+        head = f.read(4096)
+    if head.startswith(b"PK"):
+        return (
+            None if zipfile.is_zipfile(path) else f"is truncated or damaged (an incomplete zip archive of {size} bytes)"
+        )
+    if head.startswith(b"\x80"):
+        return None  # a legacy-format pickle: torch.load tells
+    try:
+        head.decode("utf-8")
+    except UnicodeDecodeError:
+        return f"is not a checkpoint ({size} bytes that are neither a zip archive nor a pickle, as torch.save writes)"
+    return "is a text file, not a checkpoint (torch.save writes a zip archive)"
+
+
 def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = ()) -> dict:
     """Load a checkpoint onto ``device`` and check its format: the one reader of checkpoint files.
 
@@ -69,17 +114,29 @@ def read_checkpoint(path: str | Path, device="cpu", require: tuple[str, ...] = (
         path: the file. device: where its tensors are put. require: top-level entries it must have
             (``load_policy`` needs ``agent`` and a ``config`` with ``scenario`` and ``agent``).
 
-    Raises ``CheckpointError`` with one sentence (missing, unreadable, foreign, incomplete).
-    Checkpoints are pickles (``weights_only=False``): load only files you trust.
+    Raises ``CheckpointError`` with one sentence naming the file and what to do (missing, empty,
+    truncated, not a checkpoint, a device this machine lacks, foreign, incomplete), each found
+    before the file is unpickled where it can be. Checkpoints are pickles (``weights_only=False``):
+    load only files you trust.
     """
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"no checkpoint at {path}.")
+    problem = device_problem(device)
+    if problem is not None:
+        raise CheckpointError(f"cannot load checkpoint '{path}' onto device={device}: {problem}.")
+    damage = _damage(path)
+    if damage is not None:
+        raise CheckpointError(
+            f"checkpoint '{path}' {damage}: copy it again from where it was written, or use another checkpoint "
+            "of the run (which=best or which=latest)."
+        )
     try:
         checkpoint = torch.load(path, map_location=torch.device(device), weights_only=False)
     except Exception as err:  # torch raises many kinds (pickle, zip, EOF) for a torn or foreign file
         raise CheckpointError(
-            f"checkpoint '{path}' cannot be read: {type(err).__name__}: {str(err).splitlines()[0]}"
+            f"checkpoint '{path}' is damaged and cannot be read ({type(err).__name__}: {str(err).splitlines()[0]}): "
+            "copy it again from where it was written, or use another checkpoint of the run."
         ) from None
     if not isinstance(checkpoint, dict) or checkpoint.get("format") != FORMAT:
         found = checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import torch
 
+from etsac.checkpoint import device_problem
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.grid_evaluation import evaluate_grid, grid_plan
 from etsac.evaluation.output_folder import default_out
@@ -70,6 +71,9 @@ def main(argv: list[str]) -> int:
         )
         return 0
     values, given, nested = parse(argv, CONFIG, OPTIONS, PREFIXES, verbatim=(GRID,))
+    problem = device_problem(values["device"])
+    if problem is not None:
+        raise UsageError(f"device={values['device']} cannot be used: {problem}.")
     torch.set_num_threads(max(1, values["threads"]))
     fixed = {k: nested[k] for k in PREFIXES}  # the scenario.* / apf.* overrides a folder name's digest covers
     command = "python -m etsac.evaluate " + " ".join(argv)

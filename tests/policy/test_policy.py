@@ -57,7 +57,7 @@ def test_load_policy_errors(tmp_path):
     with pytest.raises(CheckpointError, match="not an etsac-checkpoint-v1"):  # the one reader's error
         load_policy(tmp_path / "other.pt")
     (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
-    with pytest.raises(CheckpointError, match="cannot be read"):
+    with pytest.raises(CheckpointError, match="is a text file, not a checkpoint"):
         load_policy(tmp_path / "junk.pt")
 
 
