@@ -30,7 +30,7 @@ import torch
 from etsac.checkpoint import device_problem
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.grid_evaluation import evaluate_grid, grid_plan
-from etsac.evaluation.output_folder import default_out
+from etsac.evaluation.output_folder import default_out, writable_folder
 from etsac.evaluation.policy_evaluation import evaluate_policy
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
@@ -101,7 +101,7 @@ def main(argv: list[str]) -> int:
         _check_counts(values)
         keys = ("which", "episodes", "threads", "reevaluate", "unfinished")
         command = "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given))
-        out = Path(values["out"]) if values["out"] else None
+        out = writable_folder(Path(values["out"])) if values["out"] else None
         evaluate_sweep(
             Path(values["sweep"]), load_policy, out=out, command=command, **run, **{k: values[k] for k in keys}
         )
@@ -126,10 +126,12 @@ def _source(values: dict, given: set[str], scenario_overrides: dict, apf_overrid
 def _out(values: dict, source, fixed: dict, episodes: int, layouts_path: Path | None, grid: list | None = None) -> Path:
     """``out=`` as given, else the evaluation's own folder (``etsac.evaluation.output_folder.default_out``)."""
     if values["out"]:
-        return Path(values["out"])
+        return writable_folder(Path(values["out"]))
     keys = ("which", "seed", "disturbance", "safe_distance")
     which, seed, disturbance, safe = (values.get(k) for k in keys)
-    return default_out(source, which, episodes, seed, layouts_path, fixed, grid, disturbance, safe)
+    return writable_folder(
+        default_out(source, which, episodes, seed, layouts_path, fixed, grid, disturbance, safe), False
+    )
 
 
 def _check_counts(values: dict) -> None:

@@ -22,12 +22,13 @@ from pathlib import Path
 
 import torch
 
-from etsac.atomic import atomic_savefig
+from etsac.atomic import atomic_savefig, output_problem
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
+from etsac.plotting.figure_limits import dpi_problem, format_problem
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
 from etsac.policy import load_policy
@@ -75,6 +76,20 @@ def save_figure(fig, path: str | Path, dpi: int) -> Path:
     return atomic_savefig(fig, path, dpi=dpi)
 
 
+def check_outputs(values: dict, files: tuple[str, ...] = ("out",)) -> None:
+    """Refuse, before any work, an ``out=`` (and ``gif=``) that cannot be written or drawn, and a ``dpi=`` that
+    does not fit (``etsac.plotting.figure_limits``)."""
+    for key in files:
+        if values.get(key) is None:
+            continue
+        problem = output_problem(values[key])
+        if problem is not None:
+            raise UsageError(f"{key}={values[key]} cannot be written: {problem}; give another {key}=<file>.")
+    problem = format_problem(values["out"]) or dpi_problem(values["dpi"])
+    if problem is not None:
+        raise UsageError(problem)
+
+
 def _runs_and_labels(values: dict, command: str) -> tuple[list[str], list[str] | None]:
     """The run directories of ``curves`` / ``training`` (each must exist) and the ``labels=`` list."""
     runs = values["runs"]
@@ -99,18 +114,21 @@ def _draw(make_figure, values: dict) -> int:
 
 def curves(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_curves", CURVE_OPTIONS, positional="runs")
+    check_outputs(values)
     runs, labels = _runs_and_labels(values, "curves")
     return _draw(lambda: learning_curves_figure(runs, labels, values["separate"], values["title"]), values)
 
 
 def training(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_training", TRAINING_OPTIONS, positional="runs")
+    check_outputs(values)
     runs, labels = _runs_and_labels(values, "training")
     return _draw(lambda: training_signals_figure(runs, labels, values["title"]), values)
 
 
 def robustness(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_robustness", ROBUSTNESS_OPTIONS, positional="files")
+    check_outputs(values)
     if not values["files"]:
         raise UsageError(
             "robustness needs at least one robustness.csv (or its folder): "
@@ -150,6 +168,7 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
 
 def trajectory(argv: list[str]) -> int:
     values, given, nested = parse(argv, "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
+    check_outputs(values, ("out", "gif"))
     torch.set_num_threads(1)
     source = policy_source(
         values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False, load=load_policy

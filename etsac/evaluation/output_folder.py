@@ -2,7 +2,8 @@
 
 ``evaluation_name`` names the folder (``latest-1000ep-seed0``); ``default_out`` places it under the
 run directory, the checkpoint's folder or ``evaluation/<policy>-<scenario>/`` for a baseline, and
-picks the first free ``-2``, ``-3``, ... where an evaluation is already there.
+picks the first free ``-2``, ``-3``, ... where an evaluation is already there; ``writable_folder``
+refuses a folder where no file can be created before any work is done.
 """
 
 from __future__ import annotations
@@ -11,6 +12,8 @@ import hashlib
 import json
 from pathlib import Path
 
+from etsac.atomic import output_problem
+from etsac.command_line import UsageError
 from etsac.evaluation.sources import PolicySource
 
 
@@ -83,3 +86,13 @@ def default_out(
         n += 1
         target = base / f"{name}-{n}"
     return target
+
+
+def writable_folder(out: Path, given: bool = True) -> Path:
+    """``out`` if files can be written into it (checked before any episode runs); else ``UsageError`` with
+    one sentence naming it (``given``: it came from ``out=``, else it is the default folder)."""
+    problem = output_problem(out, folder=True)
+    if problem is not None:
+        fix = "give another out=<folder>" if given else "give out=<folder> where files can be written"
+        raise UsageError(f"{'out=' if given else 'the evaluation folder '}{out} cannot be written: {problem}; {fix}.")
+    return out
