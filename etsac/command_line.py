@@ -29,6 +29,8 @@ from omegaconf import OmegaConf
 
 from etsac.configuration import compose, one_sentence
 
+INTERRUPTED = "interrupted (Ctrl-C): stopped; the files written before are complete, nothing else was written."
+
 
 class UsageError(ValueError):
     """A command line that cannot be run; the message says what to change."""
@@ -181,7 +183,8 @@ def usage(program: str, summary: str, options: Sequence[Option], prefixes: Seque
 def run_cli(main: Callable[[list[str]], int], argv: Sequence[str] | None = None) -> int:
     """Call ``main(argv)``; print a one-line ``error: ...`` and return 2 for the known user errors.
 
-    They are all ``ValueError``: ``UsageError``, the checkpoint reader's ``CheckpointError`` (and
+    Ctrl-C (``KeyboardInterrupt``) prints ``INTERRUPTED`` and returns 130, the shell's status for SIGINT.
+    The known user errors are all ``ValueError``: ``UsageError``, the checkpoint reader's ``CheckpointError`` (and
     ``load_policy``'s ``PolicyError``), the layout reader's ``LayoutError``, the configs' checks.
     """
     try:
@@ -190,3 +193,6 @@ def run_cli(main: Callable[[list[str]], int], argv: Sequence[str] | None = None)
         message = " ".join(str(err).split())  # one line
         print(f"error: {message}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # Ctrl-C: every file etsac writes is atomic, so what exists is whole
+        print(INTERRUPTED, file=sys.stderr)
+        return 130

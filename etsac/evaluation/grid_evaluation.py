@@ -15,10 +15,11 @@ from pathlib import Path
 from etsac.atomic import atomic_write_text
 from etsac.command_line import UsageError
 from etsac.evaluation import robustness
+from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.metadata import evaluation_metadata
 from etsac.evaluation.policy_evaluation import summarize_batches
 from etsac.evaluation.report import plural
-from etsac.evaluation.rollout import run_episodes
+from etsac.evaluation.rollout import iter_episodes
 from etsac.evaluation.sources import PolicySource
 
 
@@ -71,13 +72,15 @@ def evaluate_grid(
     ``evaluate_policy``'s.
     """
     base, axes, points = plan.base, plan.axes, plan.points
+    for source in plan.sources:  # before any point runs
+        check_size(episodes, batch, source.scenario)
     log(
         f"policy: {base.label}   scenario: {base.scenario.name}   seed: {seed}   "
         f"{plural(len(points), 'grid point')} x {plural(episodes, 'episode')}"
     )
     rows = []
     for i, (point, source) in enumerate(zip(points, plan.sources)):
-        batches = run_episodes(source.scenario, source.factory, episodes, seed, None, batch, device)
+        batches = iter_episodes(source.scenario, source.factory, episodes, seed, None, batch, device)
         per = summarize_batches(batches, source.scenario, safe_distance)
         rows.append(
             robustness.table_row(axes, point, source.label, source.scenario.name, robustness.point_metrics(per))

@@ -16,10 +16,11 @@ from pathlib import Path
 
 import torch
 
+from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.metadata import evaluation_metadata
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, write_results
-from etsac.evaluation.rollout import run_episodes
+from etsac.evaluation.rollout import iter_episodes
 from etsac.evaluation.sources import PolicySource
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.config.scenario import ScenarioConfig
@@ -40,10 +41,11 @@ class Evaluation:
 def summarize_batches(batches, scenario: ScenarioConfig, safe_distance: float | None = None) -> dict:
     """The per-episode metrics (name -> (E,) CPU tensor) of several rollout batches, concatenated
     (``safe_distance``: rho_s in m judging unsafe steps, ``episode_metrics``)."""
-    parts = [
-        episode_metrics(b, scenario.sensing.rho_c, scenario.integration.control_period, safe_distance) for b in batches
-    ]
-    return {k: torch.cat([p[k].cpu() for p in parts]) for k in parts[0]}
+    parts = []
+    for batch in batches:  # each batch's records are dropped once measured (a clone holds no view of them)
+        metrics = episode_metrics(batch, scenario.sensing.rho_c, scenario.integration.control_period, safe_distance)
+        parts.append({k: v.cpu().clone() for k, v in metrics.items()})
+    return {k: torch.cat([p[k] for p in parts]) for k in parts[0]}
 
 
 def evaluate_policy(
@@ -61,6 +63,9 @@ def evaluate_policy(
 ) -> Evaluation:
     """Evaluate ``source`` on ``episodes`` random episodes of ``seed`` and the suite at ``layouts_path``.
 
+    Raises ``UsageError`` before any episode runs when the episodes' records would not fit in memory
+    (``etsac.evaluation.evaluation_size``).
+
     Args:
         out: the folder of summary.json, summary.csv and episodes.csv; ``None`` writes nothing.
         episodes: random evaluation episodes (0 with a suite: the suite only).
@@ -77,16 +82,19 @@ def evaluate_policy(
             scenario = scenario_config(scenario, max_obstacles=most)
         for lay in layouts:
             check_layout(lay, scenario.dim, scenario.area_max, scenario.sensing.rho_c, scenario.obstacle_slots)
+    suite_episodes = len(layouts) * episodes_per_layout if layouts is not None else 0
+    what = "episodes" if not suite_episodes else "episodes_per_layout x layouts" + (" + episodes" if episodes else "")
+    check_size(episodes + suite_episodes, batch, scenario, what)
 
     results, rows = [], []
     if episodes:
-        batches = run_episodes(scenario, source.factory, episodes, seed, None, batch, device)
+        batches = iter_episodes(scenario, source.factory, episodes, seed, None, batch, device)
         per = summarize_batches(batches, scenario, safe_distance)
         results.append({"set": "random_layouts", "name": scenario.name, "metrics": summarize(per)})
         rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
     if layouts is not None:
-        count = len(layouts) * episodes_per_layout
-        batches = run_episodes(scenario, source.factory, count, seed, layouts, batch, device)
+        count = suite_episodes
+        batches = iter_episodes(scenario, source.factory, count, seed, layouts, batch, device)
         per = summarize_batches(batches, scenario, safe_distance)
         names = [layouts[j % len(layouts)].name for j in range(count)]
         for lay in layouts:

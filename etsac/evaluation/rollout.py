@@ -12,7 +12,7 @@ streams differ from these (``etsac.sim.rng.stream_keys`` mixes the high 32 bits 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 import torch
 
@@ -153,6 +153,32 @@ def rollout(
     )
 
 
+def iter_episodes(
+    scenario: ScenarioConfig,
+    policy_factory: Callable[[AUVEnv], PolicyFn],
+    num_episodes: int,
+    seed: int = 0,
+    layouts: Sequence[Layout] | None = None,
+    vehicles_per_batch: int = 1000,
+    device="cpu",
+    record_obstacles: bool = False,
+) -> Iterator[Episodes]:
+    """``run_episodes``' batches one at a time, each rolled out when asked for: a caller that
+    summarises each batch before the next holds the records of one batch only."""
+    if num_episodes < 1:
+        raise ValueError(f"the number of episodes must be at least 1, got {num_episodes}.")
+    if vehicles_per_batch < 1:
+        raise ValueError(f"vehicles_per_batch must be at least 1, got {vehicles_per_batch}.")
+    for first in range(0, num_episodes, vehicles_per_batch):
+        count = min(vehicles_per_batch, num_episodes - first)
+        env = evaluation_env(scenario, count, seed=seed + first, device=device)
+        batch_layouts = None
+        if layouts is not None:
+            batch_layouts = [layouts[(first + j) % len(layouts)] for j in range(count)]
+        names = None if layouts is not None else [f"random-{seed + first + j}" for j in range(count)]
+        yield rollout(env, policy_factory(env), batch_layouts, record_obstacles, names)
+
+
 def run_episodes(
     scenario: ScenarioConfig,
     policy_factory: Callable[[AUVEnv], PolicyFn],
@@ -169,17 +195,8 @@ def run_episodes(
     otherwise episode j is the first random episode of evaluation seed ``seed + j``, whatever the
     batching. ``policy_factory(env)`` builds the policy for each batch's environment.
     """
-    if num_episodes < 1:
-        raise ValueError(f"the number of episodes must be at least 1, got {num_episodes}.")
-    if vehicles_per_batch < 1:
-        raise ValueError(f"vehicles_per_batch must be at least 1, got {vehicles_per_batch}.")
-    batches = []
-    for first in range(0, num_episodes, vehicles_per_batch):
-        count = min(vehicles_per_batch, num_episodes - first)
-        env = evaluation_env(scenario, count, seed=seed + first, device=device)
-        batch_layouts = None
-        if layouts is not None:
-            batch_layouts = [layouts[(first + j) % len(layouts)] for j in range(count)]
-        names = None if layouts is not None else [f"random-{seed + first + j}" for j in range(count)]
-        batches.append(rollout(env, policy_factory(env), batch_layouts, record_obstacles, names))
-    return batches
+    return list(
+        iter_episodes(
+            scenario, policy_factory, num_episodes, seed, layouts, vehicles_per_batch, device, record_obstacles
+        )
+    )

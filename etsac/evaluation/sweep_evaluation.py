@@ -19,6 +19,7 @@ import yaml
 from etsac.atomic import atomic_write_text
 from etsac.command_line import UsageError
 from etsac.evaluation import aggregate
+from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.policy_evaluation import evaluate_policy
 from etsac.evaluation.report import plural
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET
@@ -63,6 +64,7 @@ def evaluate_sweep(
     runs = aggregate.find_runs(sweep)
     if not runs:
         raise UsageError(f"no training run (a folder with config.yaml and checkpoints/) below '{sweep}'.")
+    check_size(episodes)  # each run's batch is checked before its episodes run
     safe = safe_distance
     found = []
     for run in runs:

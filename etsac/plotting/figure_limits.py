@@ -9,22 +9,13 @@ available now and in Agg's limit of 2^23 pixels a side; ``dpi_problem`` refuses 
 from __future__ import annotations
 
 import math
-import os
 from pathlib import Path
+
+from etsac.memory import available_memory, gib
 
 LARGEST_FIGURE_INCHES = (13.0, 8.5)  # the 3D trajectory's width, the training figure's height (in)
 RGBA_BYTES = 4
 AGG_SIDE_PIXELS = 2**23  # matplotlib's Agg renderer refuses an image this many pixels a side
-
-
-def available_memory() -> int:
-    """Bytes of memory free now (Linux: available physical pages; else all physical memory)."""
-    for pages in ("SC_AVPHYS_PAGES", "SC_PHYS_PAGES"):
-        try:
-            return os.sysconf(pages) * os.sysconf("SC_PAGE_SIZE")
-        except (ValueError, OSError, AttributeError):
-            continue
-    return 8 * 2**30  # no sysconf (Windows): assume 8 GiB
 
 
 def max_dpi(memory: int | None = None, inches: tuple[float, float] = LARGEST_FIGURE_INCHES) -> int:
@@ -46,8 +37,8 @@ def dpi_problem(dpi: int, memory: int | None = None) -> str | None:
         need = RGBA_BYTES * width * height * dpi**2
         return (
             f"dpi={dpi} is more than fits: a {width:g} x {height:g} in figure would be a raster of "
-            f"{need / 2**30:,.1f} GiB; at most dpi={most} fits in the "
-            f"{(memory if memory is not None else available_memory()) / 2**30:.1f} GiB of memory available "
+            f"{gib(need)}; at most dpi={most} fits in the "
+            f"{gib(memory if memory is not None else available_memory())} of memory available "
             "(150 is the default, 300-600 is print quality)."
         )
     return None
