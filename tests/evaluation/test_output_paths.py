@@ -34,8 +34,8 @@ def no_episodes(monkeypatch):
     def refuse(*args, **kwargs):
         raise AssertionError("episodes ran before the output was checked")
 
-    monkeypatch.setattr("etsac.evaluation.policy_evaluation.run_episodes", refuse)
-    monkeypatch.setattr("etsac.evaluation.grid_evaluation.run_episodes", refuse)
+    monkeypatch.setattr("etsac.evaluation.policy_evaluation.iter_episodes", refuse)
+    monkeypatch.setattr("etsac.evaluation.grid_evaluation.iter_episodes", refuse)
 
 
 def test_evaluate_refuses_an_unusable_out_before_the_episodes(tmp_path, capsys, no_episodes):
