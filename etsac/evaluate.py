@@ -21,7 +21,6 @@ This module reads the command line and dispatches to the evaluation functions of
 
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
@@ -29,6 +28,7 @@ import torch
 
 from etsac.checkpoint import device_problem
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
+from etsac.evaluation.argument_rules import check_evaluation_arguments
 from etsac.evaluation.grid_evaluation import evaluate_grid, grid_plan
 from etsac.evaluation.output_folder import default_out, writable_folder
 from etsac.evaluation.policy_evaluation import evaluate_policy
@@ -71,10 +71,11 @@ def main(argv: list[str]) -> int:
         )
         return 0
     values, given, nested = parse(argv, CONFIG, OPTIONS, PREFIXES, verbatim=(GRID,))
+    check_evaluation_arguments(values)
     problem = device_problem(values["device"])
     if problem is not None:
         raise UsageError(f"device={values['device']} cannot be used: {problem}.")
-    torch.set_num_threads(max(1, values["threads"]))
+    torch.set_num_threads(values["threads"])
     fixed = {k: nested[k] for k in PREFIXES}  # the scenario.* / apf.* overrides a folder name's digest covers
     command = "python -m etsac.evaluate " + " ".join(argv)
     run = {k: values[k] for k in ("seed", "batch", "device", "safe_distance")}
@@ -85,7 +86,6 @@ def main(argv: list[str]) -> int:
                 f"{GRID}.{next(iter(nested[GRID]))}= evaluates one policy on random episodes and cannot be combined "
                 f"with {' or '.join(c + '=' for c in clash)}."
             )
-        _check_counts(values)
         if values["episodes"] < 1:
             raise UsageError(f"a grid needs episodes of at least 1, got {values['episodes']}.")
         plan = grid_plan(lambda o: _source(values, given, o, nested["apf"]), nested[GRID], nested["scenario"])
@@ -98,7 +98,6 @@ def main(argv: list[str]) -> int:
         clash += sorted(k for k, v in nested.items() if v)
         if clash:
             raise UsageError(f"sweep= evaluates each run on its own scenario; drop {', '.join(clash)}.")
-        _check_counts(values)
         keys = ("which", "episodes", "threads", "reevaluate", "unfinished")
         command = "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given))
         out = writable_folder(Path(values["out"])) if values["out"] else None
@@ -106,7 +105,6 @@ def main(argv: list[str]) -> int:
             Path(values["sweep"]), load_policy, out=out, command=command, **run, **{k: values[k] for k in keys}
         )
         return 0
-    _check_counts(values)
     layouts_path = layout_file(values["layouts"]) if values["layouts"] else None
     episodes = values["episodes"] if (layouts_path is None or "episodes" in given) else 0
     if episodes < 0:
@@ -132,18 +130,6 @@ def _out(values: dict, source, fixed: dict, episodes: int, layouts_path: Path | 
     return writable_folder(
         default_out(source, which, episodes, seed, layouts_path, fixed, grid, disturbance, safe), False
     )
-
-
-def _check_counts(values: dict) -> None:
-    """``which``, ``batch``, ``episodes_per_layout`` and ``safe_distance`` of any evaluation."""
-    if values["which"] not in ("best", "latest"):
-        raise UsageError(f"which must be best or latest, got '{values['which']}'.")
-    for name in ("batch", "episodes_per_layout"):
-        if values[name] < 1:
-            raise UsageError(f"{name} must be at least 1, got {values[name]}.")
-    safe = values.get("safe_distance")
-    if safe is not None and not (safe >= 0 and math.isfinite(safe)):
-        raise UsageError(f"safe_distance must be a distance of at least 0 m, got {safe}.")
 
 
 if __name__ == "__main__":

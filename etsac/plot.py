@@ -23,7 +23,9 @@ from pathlib import Path
 import torch
 
 from etsac.atomic import atomic_savefig, output_problem
+from etsac.checkpoint import device_problem
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
+from etsac.evaluation.argument_rules import check_count, check_seed
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
@@ -169,11 +171,22 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
 def trajectory(argv: list[str]) -> int:
     values, given, nested = parse(argv, "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
     check_outputs(values, ("out", "gif"))
+    check_seed(values["seed"]), check_count(values["markers"], "markers"), check_count(values["frames"], "frames", 2)
+    problem = device_problem(values["device"])
+    if problem is not None:
+        raise UsageError(f"device={values['device']} cannot be used: {problem}.")
     torch.set_num_threads(1)
     source = policy_source(
         values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False, load=load_policy
     )
     scenario = source.scenario
+    poses = scenario.max_steps + 1  # an episode has at most this many poses to mark or to animate
+    for name in ("markers", "frames"):
+        if values[name] > poses:
+            raise UsageError(
+                f"{name}={values[name]} is more than the {poses} poses of a {scenario.name} episode "
+                f"(max_steps {scenario.max_steps} + 1); give at most {name}={poses}."
+            )
     layouts = None
     if values["layouts"]:
         suite = load_layouts(layout_file(values["layouts"]))

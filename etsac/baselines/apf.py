@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 import torch
 
+from etsac.finite import non_finite
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.sensing.state_names import state_names
 
@@ -62,6 +63,8 @@ class APFGains:
     slow_distance: float = 2.0  # d_slow [m]: u_d scaled by min(1, d / d_slow) when detected; 0: off
 
     def validate(self) -> APFGains:
+        if (bad := non_finite(self)) is not None:
+            raise ValueError(f"APFGains.{bad[0]} must be a finite number, got {bad[1]}.")
         for name in ("attraction", "min_distance", "cruise_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"APFGains.{name} must be positive, got {getattr(self, name)}.")

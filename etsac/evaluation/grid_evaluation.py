@@ -15,6 +15,7 @@ from pathlib import Path
 from etsac.atomic import atomic_write_text
 from etsac.command_line import UsageError
 from etsac.evaluation import robustness
+from etsac.evaluation.argument_rules import check_count, check_distance, check_seed
 from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.metadata import evaluation_metadata
 from etsac.evaluation.policy_evaluation import summarize_batches
@@ -71,6 +72,8 @@ def evaluate_grid(
     ``arguments``: the command's arguments, recorded in robustness.json. Other arguments as
     ``evaluate_policy``'s.
     """
+    check_count(episodes, "episodes"), check_seed(seed), check_count(batch, "batch")
+    check_distance(safe_distance, "safe_distance")
     base, axes, points = plan.base, plan.axes, plan.points
     for source in plan.sources:  # before any point runs
         check_size(episodes, batch, source.scenario)

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import torch
 
+from etsac.evaluation.argument_rules import check_count, check_distance, check_seed
 from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.metadata import evaluation_metadata
 from etsac.evaluation.metrics import episode_metrics, summarize
@@ -74,6 +75,8 @@ def evaluate_policy(
         safe_distance: rho_s (m) of Eq. (26) on the recorded clearances; ``None``: the scenario's E_r.
         command: recorded in the metadata. log: where the printed lines go (``print``).
     """
+    check_count(episodes, "episodes", 0), check_count(episodes_per_layout, "episodes_per_layout")
+    check_seed(seed), check_count(batch, "batch"), check_distance(safe_distance, "safe_distance")
     layouts = load_layouts(layouts_path) if layouts_path else None
     scenario = source.scenario
     if layouts is not None:  # room for the suite's largest layout (empty slots change nothing)

@@ -11,6 +11,7 @@ A trained policy is loaded by a loader given from above: evaluation sits below t
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, fields
 from importlib import resources
@@ -75,7 +76,13 @@ def apf_gains(overrides: dict) -> APFGains:
         values = {k: float(v) for k, v in overrides.items()}
     except (TypeError, ValueError):
         raise UsageError(f"APF gains must be numbers, got {overrides}.") from None
-    return APFGains(**values).validate()
+    for name, value in values.items():
+        if not math.isfinite(value):
+            raise UsageError(f"apf.{name} must be a finite number, got {overrides[name]}.")
+    try:
+        return APFGains(**values).validate()
+    except ValueError as err:  # APFGains.<gain> must ...: named as on the command line
+        raise UsageError(str(err).replace("APFGains.", "apf.", 1)) from None
 
 
 def policy_source(

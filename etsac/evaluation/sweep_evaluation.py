@@ -19,6 +19,7 @@ import yaml
 from etsac.atomic import atomic_write_text
 from etsac.command_line import UsageError
 from etsac.evaluation import aggregate
+from etsac.evaluation.argument_rules import check_count, check_distance, check_seed, check_threads
 from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.policy_evaluation import evaluate_policy
 from etsac.evaluation.report import plural
@@ -58,6 +59,8 @@ def evaluate_sweep(
 
     Raises ``UsageError`` when ``sweep`` is no folder, or holds no (finished) run.
     """
+    check_count(episodes, "episodes"), check_seed(seed), check_count(batch, "batch"), check_threads(threads)
+    check_distance(safe_distance, "safe_distance")
     sweep = Path(sweep)
     if not sweep.is_dir():
         raise UsageError(f"sweep '{sweep}' is not a directory.")

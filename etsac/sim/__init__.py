@@ -6,6 +6,8 @@ Public entry points: ``derivatives`` (Eq. (1)-(3)), ``make_env``, ``load_layouts
 
 from __future__ import annotations
 
+import numbers
+
 import torch
 
 from etsac.sim.config.scenario import ScenarioConfig
@@ -42,6 +44,8 @@ def make_env(
 
     The environment is returned un-reset: call ``env.reset()`` first.
     """
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:  # as etsac.train's seed=
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}.")
     cfg = scenario_config(scenario, **overrides)
     return AUVEnv(cfg, num_envs, device=device, seed=seed, dtype=dtype, compile=compile, seeds=seeds)
 
