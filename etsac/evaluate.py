@@ -48,7 +48,9 @@ OPTIONS = POLICY_OPTIONS + [
     Option("seed", int, 0, f"evaluation seed: episode j uses simulator seed {EVAL_SEED_OFFSET} + seed + j"),
     Option("batch", int, 1000, "vehicles stepped together (memory vs speed)"),
     Option("device", str, "cpu", "torch device for the environment and the policy"),
-    Option("out", str, None, "output folder (default <run dir>/evaluation/, else evaluation/<policy>-<scenario>/)"),
+    Option(
+        "out", str, None, "output folder (default <run dir>/evaluation/, else outputs/evaluation/<policy>-<scenario>/)"
+    ),
     Option("threads", int, 1, "torch intra-op threads"),
     Option(
         "safe_distance",

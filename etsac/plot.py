@@ -37,20 +37,24 @@ from etsac.policy import load_policy
 from etsac.sim import Outcome, load_layouts, scenario_config
 
 CURVE_OPTIONS = [
-    Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),
+    Option(
+        "out", str, None, "PNG (or PDF/SVG) file (default: <run>/figures/learning_curves.png, else outputs/figures/)"
+    ),
     Option("separate", bool, False, "one curve per run instead of one across runs"),
     Option("labels", str, None, "comma-separated legend labels, one per run"),
     Option("title", str, None, "figure title"),
     Option("dpi", int, 150, "resolution"),
 ]
 TRAINING_OPTIONS = [
-    Option("out", str, "training_signals.png", "PNG (or PDF/SVG) file to write"),
+    Option(
+        "out", str, None, "PNG (or PDF/SVG) file (default: <run>/figures/training_signals.png, else outputs/figures/)"
+    ),
     Option("labels", str, None, "comma-separated legend labels, one per run"),
     Option("title", str, None, "figure title"),
     Option("dpi", int, 150, "resolution"),
 ]
 ROBUSTNESS_OPTIONS = [
-    Option("out", str, "robustness.png", "PNG (or PDF/SVG) file to write"),
+    Option("out", str, None, "PNG (or PDF/SVG) file to write (default: outputs/figures/robustness.png)"),
     Option("labels", str, None, "comma-separated legend labels, one per file"),
     Option("metric", str, "success_rate", "the column drawn (with its _ci_low/_ci_high band)"),
     Option("title", str, None, "figure title"),
@@ -60,7 +64,7 @@ TRAJECTORY_OPTIONS = POLICY_OPTIONS + [
     Option("seed", int, 0, "evaluation seed of the random episode"),
     Option("layouts", str, None, "layout-suite YAML file or suite:<scenario>; draws one of its layouts"),
     Option("layout", str, None, "name of the layout in the suite (default: the first)"),
-    Option("out", str, "trajectory.png", "figure file to write"),
+    Option("out", str, None, "figure file (default: <run dir>/figures/trajectory.png, else outputs/figures/)"),
     Option("gif", str, None, "also write an animated GIF here"),
     Option("frames", int, 40, "frames of the GIF"),
     Option("markers", int, 6, "points along the path where the detection/unsafe circles are drawn"),
@@ -76,6 +80,16 @@ SUMMARY = (
 def save_figure(fig, path: str | Path, dpi: int) -> Path:
     """Save a figure atomically (``etsac.atomic.atomic_savefig``)."""
     return atomic_savefig(fig, path, dpi=dpi)
+
+
+FIGURES = Path("outputs") / "figures"  # figures of no single run: below the current directory, git-ignored
+
+
+def default_figure(values: dict, name: str, run: str | None) -> None:
+    """Fill in ``out=`` when it is not given: ``<run>/figures/<name>`` for a figure of one run, else
+    ``outputs/figures/<name>`` (never the current directory itself)."""
+    if values["out"] is None:
+        values["out"] = str((Path(run) / "figures" if run else FIGURES) / name)
 
 
 def check_outputs(values: dict, files: tuple[str, ...] = ("out",)) -> None:
@@ -116,6 +130,7 @@ def _draw(make_figure, values: dict) -> int:
 
 def curves(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_curves", CURVE_OPTIONS, positional="runs")
+    default_figure(values, "learning_curves.png", values["runs"][0] if len(values["runs"]) == 1 else None)
     check_outputs(values)
     runs, labels = _runs_and_labels(values, "curves")
     return _draw(lambda: learning_curves_figure(runs, labels, values["separate"], values["title"]), values)
@@ -123,6 +138,7 @@ def curves(argv: list[str]) -> int:
 
 def training(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_training", TRAINING_OPTIONS, positional="runs")
+    default_figure(values, "training_signals.png", values["runs"][0] if len(values["runs"]) == 1 else None)
     check_outputs(values)
     runs, labels = _runs_and_labels(values, "training")
     return _draw(lambda: training_signals_figure(runs, labels, values["title"]), values)
@@ -130,6 +146,7 @@ def training(argv: list[str]) -> int:
 
 def robustness(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_robustness", ROBUSTNESS_OPTIONS, positional="files")
+    default_figure(values, "robustness.png", None)
     check_outputs(values)
     if not values["files"]:
         raise UsageError(
@@ -170,6 +187,7 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
 
 def trajectory(argv: list[str]) -> int:
     values, given, nested = parse(argv, "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
+    default_figure(values, "trajectory.png", values["run"])
     check_outputs(values, ("out", "gif"))
     check_seed(values["seed"]), check_count(values["markers"], "markers"), check_count(values["frames"], "frames", 2)
     problem = device_problem(values["device"])

@@ -1,7 +1,8 @@
 """Where an evaluation is written without ``out=``: a folder named by what was evaluated, never over another.
 
 ``evaluation_name`` names the folder (``latest-1000ep-seed0``); ``default_out`` places it under the
-run directory, the checkpoint's folder or ``evaluation/<policy>-<scenario>/`` for a baseline, and
+run directory, the checkpoint's folder or, for a baseline, ``outputs/evaluation/<policy>-<scenario>/``
+(``OUTPUTS``: the one git-ignored folder of what has no run, never the current directory itself), and
 picks the first free ``-2``, ``-3``, ... where an evaluation is already there; ``writable_folder``
 refuses a folder where no file can be created before any work is done.
 """
@@ -15,6 +16,8 @@ from pathlib import Path
 from etsac.atomic import output_problem
 from etsac.command_line import UsageError
 from etsac.evaluation.sources import PolicySource
+
+OUTPUTS = Path("outputs")  # below the current directory: where results with no run directory go (git-ignored)
 
 
 def evaluation_name(
@@ -70,7 +73,7 @@ def default_out(
     """Where an evaluation goes without ``out=`` (arguments: ``evaluation_name``'s): never over an earlier one.
 
     Under ``<run dir>/evaluation/`` (``run=``), the checkpoint's folder + ``evaluation/``
-    (``checkpoint=``) or ``evaluation/<policy>-<scenario>/`` (baselines), a folder named by
+    (``checkpoint=``) or ``outputs/evaluation/<policy>-<scenario>/`` (baselines), a folder named by
     ``evaluation_name``; if it already holds a summary.json or a robustness.csv, the first free
     ``-2``, ``-3``, ...
     """
@@ -79,7 +82,7 @@ def default_out(
     elif source.checkpoint is not None:
         base = source.checkpoint.resolve().parent / "evaluation"
     else:
-        base = Path("evaluation") / f"{source.kind}-{source.scenario.name}"
+        base = OUTPUTS / "evaluation" / f"{source.kind}-{source.scenario.name}"
     name = evaluation_name(source, which, episodes, seed, layouts_path, nested, grid, disturbance, safe_distance)
     target, n = base / name, 1
     while (target / "summary.json").exists() or (target / "robustness.csv").exists():

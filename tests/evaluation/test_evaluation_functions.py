@@ -89,4 +89,4 @@ def test_the_default_folder_is_named_by_the_evaluation(run_dir):
     source = policy_source({"run": str(run_dir), "which": "best"}, set(), {}, {}, load=load_policy)
     assert evaluation_name(source, "best", 10, 2, safe_distance=3.0) == "best-10ep-seed2-safe3"
     assert default_out(source, "best", 10, 2) == run_dir / "evaluation" / "best-10ep-seed2"
-    assert default_out(apf(), "latest", 10, 2).parts[:2] == ("evaluation", "apf-static2d")
+    assert default_out(apf(), "latest", 10, 2).parts[:3] == ("outputs", "evaluation", "apf-static2d")

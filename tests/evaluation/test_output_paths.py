@@ -79,3 +79,23 @@ def test_the_dpi_bound_is_what_fits_in_memory():
     assert max_dpi(memory) == int((memory / (4 * width * height)) ** 0.5) == 3117
     assert dpi_problem(3117, memory) is None and "at most dpi=3117 fits in the 4.0 GiB" in dpi_problem(3118, memory)
     assert max_dpi(2**60) == int((2**23 - 1) / width)  # Agg's side limit where memory is no bound
+
+
+def test_outputs_with_no_run_go_under_the_ignored_outputs_folder(run_dir, tmp_path, capsys, monkeypatch):
+    from pathlib import Path
+
+    ignored = (Path(__file__).resolve().parents[2] / ".gitignore").read_text().split()
+    assert "outputs/" in ignored
+    monkeypatch.chdir(tmp_path)
+    assert run_cli(evaluate_main, ["policy=apf", "scenario=static2d", "episodes=2", "scenario.max_steps=40"]) == 0
+    summary = tmp_path / "outputs" / "evaluation" / "apf-static2d"
+    assert [p.name for p in summary.iterdir()][0].startswith("2ep-seed0-o")  # the override's digest
+    other = tmp_path / "other_run"
+    other.mkdir()
+    (other / "eval.csv").write_text((run_dir / "eval.csv").read_text())
+    assert run_cli(plot_main, ["curves", str(run_dir), str(other)]) == 0
+    assert (tmp_path / "outputs" / "figures" / "learning_curves.png").is_file()
+    assert run_cli(plot_main, ["curves", str(other)]) == 0  # one run: its own figures/ folder
+    assert (other / "figures" / "learning_curves.png").is_file()
+    capsys.readouterr()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["other_run", "outputs"]  # nothing in the current folder
