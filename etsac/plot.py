@@ -2,15 +2,15 @@
 
 Examples::
 
-    python -m etsac.plot curves outputs/run_a outputs/run_b --out curves.png [--separate]
-    python -m etsac.plot trajectory run=outputs/run_a --out traj.png --gif traj.gif
-    python -m etsac.plot trajectory policy=apf scenario=dynamic2d seed=3 --out apf.png
-    python -m etsac.plot trajectory checkpoint=best.pt layouts=suite.yaml layout=crossing --out c.png
-    python -m etsac.plot robustness eval_a/robustness.csv eval_b --labels sac,apf --metric success_rate --out r.png
+    python -m etsac.plot curves outputs/run_a outputs/run_b out=curves.png [separate=true]
+    python -m etsac.plot trajectory run=outputs/run_a out=traj.png gif=traj.gif
+    python -m etsac.plot trajectory policy=apf scenario=dynamic2d seed=3 out=apf.png
+    python -m etsac.plot trajectory checkpoint=best.pt layouts=suite.yaml layout=crossing out=c.png
+    python -m etsac.plot robustness eval_a/robustness.csv eval_b labels=sac,apf metric=success_rate out=r.png
 
 ``curves`` reads each run's eval.csv. ``trajectory`` runs one episode of the policy (the first
 episode of evaluation seed ``seed``, the same episode as ``seed-<seed>`` in
-``etsac.evaluate``'s episodes.csv, or a layout of a suite) and draws it; ``--gif`` also writes an
+``etsac.evaluate``'s episodes.csv, or a layout of a suite) and draws it; ``gif=`` also writes an
 animation. ``robustness`` draws a metric of ``etsac.evaluate``'s robustness.csv files against the
 grid value. Arguments are key=value pairs or ``--key value``; user errors exit with status 2.
 """

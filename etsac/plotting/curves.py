@@ -2,8 +2,10 @@
 
 Top panel: the evaluation return (mean of the evaluation episodes) against the Algorithm-1 step
 counter C, shaded between the minimum and the maximum episode return of each evaluation; a red
-vertical line where learning starts (the first row with ``learning_started`` = 1). Bottom panel:
-the success rate of the evaluation episodes.
+vertical line where learning starts, at the step train.log names (``etsac.plotting.run_log``; else
+the first row with ``learning_started`` = 1), and a dashed grey one at each resume. Bottom panel:
+the success rate of the evaluation episodes, with its n (config.yaml's ``eval_episodes``) and, for
+one run's curve, each evaluation's 95% Wilson interval.
 
 Several runs (e.g. seeds of one configuration) are drawn as one curve by default: at every step
 that all runs evaluated, the line is the mean over runs of ``return_mean`` and the band spans the
@@ -23,7 +25,9 @@ import numpy as np
 import yaml
 from matplotlib.figure import Figure
 
+from etsac.evaluation.metrics import wilson_interval
 from etsac.evaluation.report import EVAL_COLUMNS
+from etsac.plotting.run_log import evaluation_episodes, learning_start_step, resume_steps
 
 
 class CurveError(ValueError):
@@ -190,18 +194,34 @@ def learning_curves_figure(
         ax_success.plot(c["step"], c["success_mean"], color=color, lw=1.5, label=name)
         if not np.array_equal(c["success_low"], c["success_high"]):
             ax_success.fill_between(c["step"], c["success_low"], c["success_high"], color=color, alpha=0.25, lw=0)
-    starts = sorted({s for s in (learning_start(r) for r in runs) if s is not None})
-    for j, s in enumerate(starts):
+    counts = {evaluation_episodes(d) for d in run_dirs}
+    n = next(iter(counts)) if len(counts) == 1 else None  # episodes of every evaluation, when the runs agree
+    if n is not None and (separate or len(runs) == 1):  # each evaluation's 95% Wilson interval
+        for i, (c, _) in enumerate(curves):
+            band = np.array([wilson_interval(round(rate * n), n) for rate in c["success_mean"]]).reshape(-1, 2)
+            label = "95% Wilson interval" if i == 0 else None
+            ax_success.fill_between(c["step"], band[:, 0], band[:, 1], color=f"C{i}", alpha=0.2, lw=0, label=label)
+    elif len(runs) > 1 and not separate:
+        ax_success.fill_between([], [], [], color="C0", alpha=0.25, lw=0, label="min-max over runs")
+    logged = [learning_start_step(d) for d in run_dirs]  # the step train.log names, else eval.csv's first row
+    found = [step if step is not None else learning_start(r) for step, r in zip(logged, runs)]
+    for start in sorted({step for step in found if step is not None}):
         for ax in (ax_return, ax_success):
-            ax.axvline(s, color="red", lw=1.2, label="learning starts" if (j == 0 and ax is ax_return) else None)
+            label = f"learning starts (C = {start:,})" if ax is ax_return else None
+            ax.axvline(start, color="red", lw=1.2, label=label)
+    resumes = sorted({step for d in run_dirs for step in resume_steps(d)})
+    for j, step in enumerate(resumes):
+        for ax in (ax_return, ax_success):
+            label = "resumed" if (j == 0 and ax is ax_return) else None
+            ax.axvline(step, color="0.35", lw=1.0, ls="--", label=label)
     ax_return.set_ylabel("evaluation return")
     ax_return.legend(loc="best", fontsize=8)
     ax_return.grid(alpha=0.3)
-    ax_success.set_ylabel("success rate")
+    ax_success.set_ylabel("success rate" + (f"\n(n = {n} episodes each)" if n else ""))
     ax_success.set_ylim(-0.03, 1.03)
     ax_success.set_xlabel("step C (vehicle-steps)")
     ax_success.grid(alpha=0.3)
-    if separate and len(curves) > 1:
+    if (separate and len(curves) > 1) or ax_success.get_legend_handles_labels()[0]:
         ax_success.legend(loc="upper left", fontsize=8)
     ax_return.set_title(
         title or (f"{', '.join(named)}: evaluation" if named else "Evaluation") + " return during training"
