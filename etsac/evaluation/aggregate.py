@@ -276,20 +276,23 @@ def json_text(rows: list[dict], meta: dict) -> str:
     return json.dumps(plain({"format": "etsac-aggregate-v1", **meta, "groups": rows}), indent=2) + "\n"
 
 
-def figure(rows: list[dict], records: list[RunRecord], path: Path) -> Path:
-    """Held-out success and safe share per group: each seed a dot, the mean a bar, rliable's IQM interval a line."""
-    import matplotlib
+def aggregate_figure(rows: list[dict], records: list[RunRecord], meta: dict | None = None):
+    """Held-out success and safe share per group: each seed a dot, the mean over seeds a bar, rliable's
+    IQM interval a line; the title says what was evaluated on how many episodes (``meta``: the
+    aggregate's ``which``, ``episodes``, ``seed``), each group's label its seeds and pooled episodes."""
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    meta = meta or {}
     panels = (("success_rate", "held-out success (%)"), ("safe_share_of_successes", "safe successes (% of successes)"))
-    fig, axes = plt.subplots(1, len(panels), figsize=(5 + 1.2 * len(rows), 3.6), squeeze=False)
+    fig = Figure(figsize=(5 + 1.2 * len(rows), 4.0), layout="constrained")
+    axes = fig.subplots(1, len(panels), squeeze=False)
     for ax, (key, title) in zip(axes[0], panels):
         for i, row in enumerate(rows):
             stat = row[key]
             if math.isfinite(stat["mean"]):
-                ax.bar(i, 100 * stat["mean"], color="0.85", edgecolor="0.4")
+                ax.bar(
+                    i, 100 * stat["mean"], color="0.85", edgecolor="0.4", label="mean over seeds" if i == 0 else None
+                )
             seeds = [100 * r.metrics.get(key, math.nan) for r in records if r.group == row["group"]]
             ax.plot([i] * len(seeds), seeds, "o", color="tab:blue", ms=4, label="one seed" if i == 0 else None)
             if "iqm" in stat and math.isfinite(stat["iqm"]):
@@ -304,12 +307,32 @@ def figure(rows: list[dict], records: list[RunRecord], path: Path) -> Path:
                     label="IQM, 95% CI" if i == 0 else None,
                 )
         ax.set_xticks(range(len(rows)))
-        ax.set_xticklabels([row["group"].replace(" ", "\n") for row in rows], fontsize=7)
+        ax.set_xticklabels([_group_label(row) for row in rows], fontsize=7)
         ax.set_ylim(0, 105)
         ax.set_title(title, fontsize=9)
         ax.grid(axis="y", alpha=0.3)
     axes[0][0].legend(fontsize=7, loc="lower left")
-    fig.tight_layout()
-    atomic_savefig(fig, path, dpi=120)
-    plt.close(fig)
-    return path
+    fig.suptitle(figure_title(rows, records, meta), fontsize=9)
+    return fig
+
+
+def figure_title(rows: list[dict], records: list[RunRecord], meta: dict) -> str:
+    """``12 runs in 4 groups: latest.pt of each on 1000 held-out episodes (evaluation seed 0)``."""
+    title = f"{len(records)} run{'s' if len(records) != 1 else ''} in {len(rows)} group{'s' if len(rows) != 1 else ''}"
+    if "episodes" in meta:
+        title += f": {meta.get('which', 'latest')}.pt of each on {meta['episodes']} held-out episodes"
+        title += f" (evaluation seed {meta.get('seed', 0)})"
+    return title
+
+
+def _group_label(row: dict) -> str:
+    """A group's tick label: its overrides, one a line, then its seeds and the episodes pooled over them."""
+    seeds = row.get("seeds", [])
+    episodes = row["success_rate"].get("of")
+    counts = f"{len(seeds)} seed{'s' if len(seeds) != 1 else ''}" + (f", {episodes} ep" if episodes else "")
+    return row["group"].replace(" ", "\n") + "\n" + counts
+
+
+def figure(rows: list[dict], records: list[RunRecord], path: Path, meta: dict | None = None) -> Path:
+    """``aggregate_figure`` written to ``path`` (atomically)."""
+    return atomic_savefig(aggregate_figure(rows, records, meta), path, dpi=120)

@@ -123,7 +123,7 @@ def evaluate_sweep(
     atomic_write_text(target / "aggregate.md", table)
     atomic_write_text(target / "aggregate.csv", aggregate.csv_text(rows))
     atomic_write_text(target / "aggregate.json", aggregate.json_text(rows, meta))
-    aggregate.figure(rows, records, target / "aggregate.png")
+    aggregate.figure(rows, records, target / "aggregate.png", meta)
     log(table)
     if not meta["rliable"]:
         log("(pip install 'etsac[stats]' adds rliable's IQM with 95% intervals)")

@@ -174,3 +174,22 @@ def test_markdown_table_shows_percentages_with_the_counts_they_rest_on():
     assert "counts summed over the seeds" in table
     old = aggregate.RunRecord("old", "g", "static2d", 0, {"success_rate": 0.5})  # a summary without counts
     assert "| 50.0% [50.0%, 50.0%] |" in aggregate.markdown_table(aggregate.aggregate([old]))
+
+
+def test_the_aggregate_figure_says_what_it_shows():
+    def record(seed, success):
+        metrics = {key: 0.5 for key, _, _ in aggregate.METRICS}
+        metrics.update(success_rate=success, success_count=int(100 * success), episodes=100)
+        metrics.update(safe_success_count=int(50 * success), collision_count=0, out_of_area_count=0, timeout_count=0)
+        return aggregate.RunRecord(f"runs/{seed}", "scenario=static2d", "static2d", seed, metrics)
+
+    records = [record(0, 0.9), record(1, 0.7)]
+    rows = aggregate.aggregate(records, reps=10)
+    fig = aggregate.aggregate_figure(rows, records, {"which": "latest", "episodes": 100, "seed": 0})
+    assert fig.get_suptitle() == "2 runs in 1 group: latest.pt of each on 100 held-out episodes (evaluation seed 0)"
+    ax = fig.axes[0]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["scenario=static2d\n2 seeds, 200 ep"]
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert set(legend[:2]) == {"mean over seeds", "one seed"}
+    (bar,) = ax.patches
+    assert bar.get_height() == pytest.approx(80.0)  # the bar is the mean of the seeds' 90% and 70%
