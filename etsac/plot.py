@@ -223,10 +223,11 @@ def trajectory(argv: list[str]) -> int:
     env = evaluation_env(scenario, 1, seed=values["seed"], device=values["device"])
     names = None if layouts else [f"seed-{values['seed']}"]
     episodes = rollout(env, source.factory(env), layouts, record_obstacles=True, names=names)
-    fig = trajectory_figure(episodes, scenario, 0, markers=values["markers"], policy=policy_name(source, nested["apf"]))
+    name = policy_name(source, nested["apf"])
+    fig = trajectory_figure(episodes, scenario, 0, markers=values["markers"], policy=name)
     written = [save_figure(fig, values["out"], values["dpi"])]
     if values["gif"]:
-        written.append(save_episode_gif(episodes, scenario, values["gif"], 0, frames=values["frames"]))
+        written.append(save_episode_gif(episodes, scenario, values["gif"], 0, frames=values["frames"], policy=name))
     outcome = episodes.outcome[0]
     print(
         f"{source.label} on {scenario.name} / {episodes.names[0]}: {Outcome(int(outcome)).name} after "

@@ -68,3 +68,23 @@ def test_across_runs_the_band_is_said_to_be_the_runs_spread(tmp_path):
     labels = [t.get_text() for t in fig.axes[1].get_legend().get_texts()]
     assert labels[-1] == "min-max over runs" and "n = 10" in fig.axes[1].get_ylabel()
     assert np.isclose(sorted(vertical_lines(fig.axes[0]))[0][0], 5024)
+
+
+def test_the_gif_has_a_legend_and_names_the_policy(tmp_path):
+    from etsac.baselines import APFGains, APFPolicy
+    from etsac.evaluation.rollout import evaluation_env, rollout
+    from etsac.plotting.animation import gif_frames, save_episode_gif
+    from etsac.sim import scenario_config
+
+    scenario = scenario_config("dynamic2d", max_steps=30)
+    env = evaluation_env(scenario, 1, seed=2)
+    episodes = rollout(env, APFPolicy(env.cfg, APFGains()), record_obstacles=True, names=["seed-2"])
+    fig, animate = gif_frames(episodes, scenario, 0, policy="APF")
+    ax = fig.axes[0]
+    assert ax.get_title().startswith("APF on dynamic2d / seed-2: ")
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels[:2] == ["path so far", "vehicle"] and "target" in labels and "static obstacle" in labels
+    assert any(label.startswith("moving obstacle") for label in labels)  # dynamic2d has moving obstacles
+    animate(int(episodes.length[0]))
+    path = save_episode_gif(episodes, scenario, tmp_path / "e.gif", frames=3, policy="APF")
+    assert path.read_bytes()[:6] in (b"GIF87a", b"GIF89a")
