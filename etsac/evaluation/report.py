@@ -160,6 +160,11 @@ def format_table(results: list[dict]) -> str:
         m = r["metrics"]
         lines.append(f"== {r['set']}: {r['name']} ({plural(m['episodes'], 'episode')})")
         lines.append(f"   success          {_rate(m, 'success')}")
+        share = m["safe_share_of_successes"]
+        lines.append(
+            f"   safe success     {_rate(m, 'safe_success')}  ({m['safe_success_count']} of the "
+            f"{m['success_count']} successes, {_num(100 * share, '{:.1f}%')}, never entered an unsafe area)"
+        )
         lines.append(
             f"   collision        {_rate(m, 'collision')}  (static {100 * m['collision_static_rate']:.1f}%, "
             f"moving {100 * m['collision_moving_rate']:.1f}%)"

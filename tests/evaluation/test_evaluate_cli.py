@@ -308,3 +308,13 @@ def test_real_process_exit_status_and_help(tmp_path):
     assert result.returncode == 2
     assert result.stderr.strip() == "error: run directory '/no/such/run' does not exist."
     assert run_cli(main, ["--help"]) == 0
+
+
+def test_the_printed_table_has_the_safe_success_share(run_dir, capsys):
+    code, stdout, _ = evaluate([f"run={run_dir}", "episodes=4", *FAST, "safe_distance=1"], capsys)
+    assert code == 0
+    folder = next((run_dir / "evaluation").glob("latest-4ep-seed0-safe1-o*"))
+    m = json.loads((folder / "summary.json").read_text())["results"][0]["metrics"]
+    (line,) = [x for x in stdout.splitlines() if x.strip().startswith("safe success")]
+    assert f"({m['safe_success_count']} of the {m['success_count']} successes, " in line
+    assert line.endswith("never entered an unsafe area)") and f"{100 * m['safe_success_rate']:5.1f}%" in line
