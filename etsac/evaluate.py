@@ -42,6 +42,7 @@ OPTIONS = POLICY_OPTIONS + [
     Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run's <which>.pt, aggregate"),
     Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
     Option("unfinished", bool, False, "with sweep=: include runs still training or stopped early (default: skip them)"),
+    Option("baselines", str, None, "with sweep=: apf and/or random (comma-separated) on each scenario's same episodes"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
     Option("layouts", str, None, "layout-suite YAML file (format: etsac.sim.layouts.layout), or suite:<scenario>"),
     Option("episodes_per_layout", int, 1, "episodes run on each layout of the suite"),
@@ -95,16 +96,25 @@ def main(argv: list[str]) -> int:
         arguments = {"given": {k: values[k] for k in sorted(given)}, **fixed, GRID: nested[GRID]}
         evaluate_grid(plan, out, values["episodes"], command=command, arguments=arguments, **run)
         return 0
+    if values["baselines"] and not values["sweep"]:
+        raise UsageError("baselines= puts baselines beside the runs of a sweep: give sweep=<dir> too.")
     if values["sweep"]:
         clash = sorted(given & {"run", "checkpoint", "policy", "model", "layouts", "scenario"})
         clash += sorted(k for k, v in nested.items() if v)
         if clash:
             raise UsageError(f"sweep= evaluates each run on its own scenario; drop {', '.join(clash)}.")
         keys = ("which", "episodes", "threads", "reevaluate", "unfinished")
+        baselines = tuple(b.strip() for b in (values["baselines"] or "").split(",") if b.strip())
         command = "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given))
         out = writable_folder(Path(values["out"])) if values["out"] else None
         evaluate_sweep(
-            Path(values["sweep"]), load_policy, out=out, command=command, **run, **{k: values[k] for k in keys}
+            Path(values["sweep"]),
+            load_policy,
+            out=out,
+            baselines=baselines,
+            command=command,
+            **run,
+            **{k: values[k] for k in keys},
         )
         return 0
     layouts_path = layout_file(values["layouts"]) if values["layouts"] else None

@@ -289,12 +289,14 @@ def aggregate_figure(rows: list[dict], records: list[RunRecord], meta: dict | No
     for ax, (key, title) in zip(axes[0], panels):
         for i, row in enumerate(rows):
             stat = row[key]
+            baseline = is_baseline(row)
             if math.isfinite(stat["mean"]):
-                ax.bar(
-                    i, 100 * stat["mean"], color="0.85", edgecolor="0.4", label="mean over seeds" if i == 0 else None
-                )
+                label = "a baseline, same episodes" if baseline else "mean over seeds"
+                style = {"color": "white", "hatch": "//"} if baseline else {"color": "0.85"}
+                ax.bar(i, 100 * stat["mean"], edgecolor="0.4", label=label, **style)
             seeds = [100 * r.metrics.get(key, math.nan) for r in records if r.group == row["group"]]
-            ax.plot([i] * len(seeds), seeds, "o", color="tab:blue", ms=4, label="one seed" if i == 0 else None)
+            if not baseline:
+                ax.plot([i] * len(seeds), seeds, "o", color="tab:blue", ms=4, label="one seed")
             if "iqm" in stat and math.isfinite(stat["iqm"]):
                 ax.errorbar(
                     i,
@@ -311,7 +313,9 @@ def aggregate_figure(rows: list[dict], records: list[RunRecord], meta: dict | No
         ax.set_ylim(0, 105)
         ax.set_title(title, fontsize=9)
         ax.grid(axis="y", alpha=0.3)
-    axes[0][0].legend(fontsize=7, loc="lower left")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    unique = dict(zip(labels, handles))  # each mark once
+    axes[0][0].legend(unique.values(), unique.keys(), fontsize=7, loc="lower left")
     fig.suptitle(figure_title(rows, records, meta), fontsize=9)
     return fig
 
@@ -325,11 +329,19 @@ def figure_title(rows: list[dict], records: list[RunRecord], meta: dict) -> str:
     return title
 
 
+BASELINE = " baseline: "  # in a group's name: a baseline evaluated beside the runs (sweep_evaluation.with_baselines)
+
+
+def is_baseline(row: dict) -> bool:
+    return BASELINE in row["group"]
+
+
 def _group_label(row: dict) -> str:
     """A group's tick label: its overrides, one a line, then its seeds and the episodes pooled over them."""
     seeds = row.get("seeds", [])
     episodes = row["success_rate"].get("of")
-    counts = f"{len(seeds)} seed{'s' if len(seeds) != 1 else ''}" + (f", {episodes} ep" if episodes else "")
+    counts = "baseline" if is_baseline(row) else f"{len(seeds)} seed{'s' if len(seeds) != 1 else ''}"
+    counts += f", {episodes} ep" if episodes else ""
     return row["group"].replace(" ", "\n") + "\n" + counts
 
 

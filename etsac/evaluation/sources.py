@@ -167,6 +167,18 @@ def policy_source(
     if values.get("disturbance") is not None:
         scenario = dataclasses.replace(scenario, disturbance=disturbance_set(values["disturbance"], scenario.dim))
     scenario = scenario_config(scenario, **scenario_overrides)
+    if kind == "sb3":
+        return _sb3_source(model, scenario, device)
+    return baseline_source(kind, scenario, apf_overrides)
+
+
+BASELINES = ("apf", "random")
+
+
+def baseline_source(kind: str, scenario: ScenarioConfig, apf_overrides: dict | None = None) -> PolicySource:
+    """The baseline ``kind`` (``apf`` with ``apf_overrides`` of its gains, or ``random``) on ``scenario``."""
+    if kind not in BASELINES:
+        raise UsageError(f"baseline must be one of {', '.join(BASELINES)}, got '{kind}'.")
     if kind == "random":
         return PolicySource(
             "random",
@@ -175,9 +187,7 @@ def policy_source(
             "random",
             details={"policy_seed": "the batch's simulator seed"},
         )
-    if kind == "sb3":
-        return _sb3_source(model, scenario, device)
-    gains = apf_gains(apf_overrides)
+    gains = apf_gains(apf_overrides or {})
     return PolicySource(
         "apf",
         scenario,

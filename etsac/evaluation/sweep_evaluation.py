@@ -24,7 +24,7 @@ from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.policy_evaluation import evaluate_policy
 from etsac.evaluation.report import plural
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET
-from etsac.evaluation.sources import policy_source
+from etsac.evaluation.sources import BASELINES, baseline_source, policy_source
 
 
 def run_evaluation_name(which: str, episodes: int, seed: int, safe_distance: float | None) -> str:
@@ -45,6 +45,7 @@ def evaluate_sweep(
     reevaluate: bool = False,
     unfinished: bool = False,
     out: Path | None = None,
+    baselines: tuple[str, ...] = (),
     command: str = "etsac.evaluation.evaluate_sweep",
     log: Callable[[str], None] = print,
 ) -> list[dict]:
@@ -55,11 +56,16 @@ def evaluate_sweep(
         threads: recorded in each run's evaluation command. reevaluate: evaluate even where an
             evaluation of the same size exists. unfinished: include runs still training or stopped.
         out: the aggregate's folder (default ``<sweep>/aggregate``).
+        baselines: ``apf`` and / or ``random``: each also evaluated on the same episodes of every
+            scenario the runs were trained on, its row beside theirs (``with_baselines``).
         Other arguments as ``evaluate_policy``'s.
 
     Raises ``UsageError`` when ``sweep`` is no folder, or holds no (finished) run.
     """
     check_count(episodes, "episodes"), check_seed(seed), check_count(batch, "batch"), check_threads(threads)
+    for kind in baselines:
+        if kind not in BASELINES:
+            raise UsageError(f"baselines must name {' and / or '.join(BASELINES)}, got '{kind}'.")
     check_distance(safe_distance, "safe_distance")
     sweep = Path(sweep)
     if not sweep.is_dir():
@@ -108,8 +114,12 @@ def evaluate_sweep(
         raise UsageError(f"no finished run below '{sweep}' (unfinished=true includes runs still training).")
     labels = aggregate.group_labels([f[1] for f in found])
     records = [aggregate.RunRecord(run, label, name, s, m) for (run, _, name, s, m), label in zip(found, labels)]
-    rows = aggregate.aggregate(records)
     target = Path(out) if out is not None else sweep / "aggregate"
+    if baselines:
+        records = with_baselines(
+            records, baselines, load, which, target, episodes, seed, batch, device, safe, reevaluate, log
+        )
+    rows = aggregate.aggregate(records)
     meta = {
         "command": command,
         "which": which,
@@ -118,6 +128,7 @@ def evaluate_sweep(
         "eval_seed_offset": EVAL_SEED_OFFSET,
         "safe_distance": safe,
         "rliable": rows[0]["success_rate"].get("iqm") is not None,
+        "baselines": list(baselines),
     }
     table = aggregate.markdown_table(rows)
     atomic_write_text(target / "aggregate.md", table)
@@ -129,3 +140,55 @@ def evaluate_sweep(
         log("(pip install 'etsac[stats]' adds rliable's IQM with 95% intervals)")
     log(f"wrote {target}/aggregate.md, aggregate.csv, aggregate.json, aggregate.png")
     return rows
+
+
+def with_baselines(
+    records: list[aggregate.RunRecord],
+    baselines: tuple[str, ...],
+    load: Callable,
+    which: str,
+    target: Path,
+    episodes: int,
+    seed: int,
+    batch: int,
+    device: str,
+    safe_distance: float | None,
+    reevaluate: bool,
+    log: Callable[[str], None],
+) -> list[aggregate.RunRecord]:
+    """``records`` with, after the last group of each scenario, one record per baseline evaluated on that
+    scenario's episodes: the scenario the runs' checkpoints were trained on (conditions included),
+    the same ``episodes`` evaluation episodes of ``seed`` (the same layouts, starts and targets as
+    the runs met). Each evaluation is written under ``<target>/baselines/<kind>-<scenario>-<k>/`` and
+    reused unless ``reevaluate``; its group is ``<kind> baseline: <the first group of the scenario>``.
+    """
+    scenarios: dict[str, tuple] = {}  # the scenario's text -> (ScenarioConfig, first group, its records)
+    for record in records:
+        scenario = load(record.path, device=device, which=which).scenario
+        scenarios.setdefault(repr(scenario), (scenario, record.group, []))[2].append(record)
+    ordered = []
+    for k, (scenario, group, trained) in enumerate(scenarios.values()):
+        ordered += trained
+        for kind in baselines:
+            name = f"{episodes}ep-seed{seed}" + ("" if safe_distance is None else f"-safe{safe_distance:g}")
+            folder = target / "baselines" / f"{kind}-{scenario.name}-{k}" / name
+            if reevaluate or not (folder / "summary.json").is_file():
+                log(f"evaluating the {kind} baseline on {scenario.name} ({plural(episodes, 'episode')})")
+                evaluate_policy(
+                    baseline_source(kind, scenario),
+                    folder,
+                    episodes,
+                    seed=seed,
+                    batch=batch,
+                    device=device,
+                    safe_distance=safe_distance,
+                    command=f"etsac.evaluation.sweep_evaluation.with_baselines ({kind} beside {group})",
+                    log=log,
+                )
+            else:
+                log(f"reusing {folder / 'summary.json'}")
+            summary = json.loads((folder / "summary.json").read_text())
+            metrics = {key: math.nan if v is None else v for key, v in summary["results"][0]["metrics"].items()}
+            metrics.update(return_at_start=math.nan, return_last_eval=math.nan)  # a baseline does not train
+            ordered.append(aggregate.RunRecord(folder, f"{kind} baseline: {group}", scenario.name, seed, metrics))
+    return ordered

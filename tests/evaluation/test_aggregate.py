@@ -193,3 +193,37 @@ def test_the_aggregate_figure_says_what_it_shows():
     assert set(legend[:2]) == {"mean over seeds", "one seed"}
     (bar,) = ax.patches
     assert bar.get_height() == pytest.approx(80.0)  # the bar is the mean of the seeds' 90% and 70%
+
+
+def test_baselines_beside_the_trained_runs_on_the_same_episodes(sweep, capsys):
+    assert run_cli(main, [f"sweep={sweep}", "episodes=6", "baselines=apf"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("evaluating the apf baseline") == 2
+    result = json.loads((sweep / "aggregate" / "aggregate.json").read_text())
+    assert result["baselines"] == ["apf"]
+    assert [g["group"] for g in result["groups"]] == [
+        "scenario=static2d",
+        "apf baseline: scenario=static2d",
+        "scenario=dynamic2d",
+        "apf baseline: scenario=dynamic2d",
+    ]
+    folder = next((sweep / "aggregate" / "baselines").glob("apf-static2d-*")) / "6ep-seed0"
+    baseline = read_rows(folder / "episodes.csv")
+    trained = read_rows(sweep / "0" / "evaluation" / "latest-6ep-seed0" / "episodes.csv")
+    assert [r["name"] for r in baseline] == [r["name"] for r in trained]
+    assert [r["straight_distance"] for r in baseline] == [r["straight_distance"] for r in trained]  # same layouts
+    plain = json.loads((folder / "summary.json").read_text())["results"][0]["metrics"]
+    apf_group = result["groups"][1]
+    assert apf_group["success_rate"]["mean"] == pytest.approx(plain["success_rate"])
+    assert "apf baseline: scenario=static2d" in (sweep / "aggregate" / "aggregate.md").read_text()
+    assert run_cli(main, [f"sweep={sweep}", "episodes=6", "baselines=apf"]) == 0
+    assert capsys.readouterr().out.count("reusing") == 6  # four runs, two baselines
+    assert run_cli(main, [f"sweep={sweep}", "baselines=sac"]) == 2
+    assert "baselines must name apf and / or random, got 'sac'" in capsys.readouterr().err
+    assert run_cli(main, ["policy=apf", "scenario=static2d", "baselines=apf"]) == 2
+    assert "give sweep=<dir> too" in capsys.readouterr().err
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
