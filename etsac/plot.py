@@ -28,6 +28,7 @@ from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.argument_rules import check_count, check_seed
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
+from etsac.evaluation.study_learners import study_learners
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.figure_limits import dpi_problem, format_problem
@@ -107,8 +108,14 @@ def check_outputs(values: dict, files: tuple[str, ...] = ("out",)) -> None:
 
 
 def _runs_and_labels(values: dict, command: str) -> tuple[list[str], list[str] | None]:
-    """The run directories of ``curves`` / ``training`` (each must exist) and the ``labels=`` list."""
-    runs = values["runs"]
+    """The run directories of ``curves`` / ``training`` (each must exist; a study's are its learners) and
+    the ``labels=`` list."""
+    runs = []
+    for run in values["runs"]:  # a study directory stands for its learners
+        learners = study_learners(run)
+        if learners == []:
+            raise UsageError(f"study directory '{run}' has no learner folder yet (study.yaml lists them).")
+        runs += [str(p) for p in learners] if learners else [run]
     if not runs:
         raise UsageError(
             f"{command} needs at least one run directory: python -m etsac.plot {command} <run dir> ... --out fig.png"

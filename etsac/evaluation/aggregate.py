@@ -28,6 +28,7 @@ from pathlib import Path
 import yaml
 
 from etsac.atomic import atomic_savefig
+from etsac.evaluation.study_learners import study_learners
 
 # Headline metrics: (summary.json key, label, scale for display). Rates are shown in percent.
 METRICS = (
@@ -67,10 +68,13 @@ def find_runs(sweep_dir: Path) -> list[Path]:
 
     Symbolic links to folders are followed, so a folder of links gathers the runs of several sweeps
     (each run is listed under its path through the link); a run's own evaluations are not searched.
+    A study directory is not a run (``study_learners``): its learners, below it, are.
     """
     sweep_dir = Path(sweep_dir)
     found = []
     for folder, subfolders, files in os.walk(sweep_dir, followlinks=True):
+        if study_learners(folder) is not None:  # a study: its learners are the runs, below it
+            continue
         if "config.yaml" in files and "checkpoints" in subfolders:
             found.append(Path(folder))
             subfolders[:] = [d for d in subfolders if d not in ("checkpoints", "evaluation", "tb")]

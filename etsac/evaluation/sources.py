@@ -22,6 +22,7 @@ from omegaconf import OmegaConf
 from etsac.baselines import APFGains, APFPolicy, RandomPolicy
 from etsac.command_line import Option, UsageError
 from etsac.configuration import ConfigError  # importing it registers by_dim, which the YAML files use
+from etsac.evaluation.study_learners import study_learners
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.disturbances.config import DisturbanceConfig
@@ -257,9 +258,21 @@ def layout_file(value: str) -> Path:
 
 
 def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:
-    """Refuse ``run=<dir>`` when ``dir`` has no ``checkpoints/``: runs below it make it a sweep
-    directory (say so, and what to give instead); with none, say that no checkpoint was written.
+    """Refuse ``run=<dir>`` when ``dir`` is a study directory (its learners are the runs: say so, and
+    what to give instead) or has no ``checkpoints/``: runs below it make it a sweep directory (say
+    so, and what to give instead); with none, say that no checkpoint was written.
     """
+    learners = study_learners(run)
+    if learners is not None:  # a study directory holds checkpoints/study.pt, not a policy
+        names = ", ".join(p.name for p in learners) or "none written yet"
+        one = learners[0] if learners else run / "seed<s>"
+        fix = (
+            f"evaluate every learner with sweep={run}, or one with run={one}"
+            if sweep_key
+            else f"pick one with run={one}"
+        )
+        what = f"{len(learners)} learner{'s' if len(learners) != 1 else ''}: {names}"
+        raise UsageError(f"'{run}' is a study directory ({what}), not a run directory: {fix}.")
     if (run / "checkpoints").is_dir():
         return
     from etsac.evaluation.aggregate import find_runs
