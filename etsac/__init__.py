@@ -13,4 +13,14 @@ def load_policy(run_dir_or_checkpoint, device="cpu", which: str = "best"):
     return _load_policy(run_dir_or_checkpoint, device=device, which=which)
 
 
-__all__ = ["__version__", "load_policy"]
+def export_onnx(run_dir_or_checkpoint, path, which: str = "latest"):
+    """Write the deterministic actor as an ONNX file; see ``etsac.policy.export_onnx``.
+
+    Needs ``pip install 'etsac[onnx]'``. Defined here so that ``import etsac`` stays light.
+    """
+    from etsac.policy import export_onnx as _export_onnx
+
+    return _export_onnx(run_dir_or_checkpoint, path, which=which)
+
+
+__all__ = ["__version__", "export_onnx", "load_policy"]

@@ -7,7 +7,8 @@ action sizes). No Hydra, no run directory layout beyond ``checkpoints/<best|late
 
 The returned ``Policy`` maps states to the deterministic action a = tanh(mu) in [-1, 1]:
 a torch tensor (N, S) gives a tensor (N, A), a 1-D tensor or numpy array (S,) gives (A,) of the
-same kind. ``export_torchscript`` writes a TorchScript file that needs only torch to run.
+same kind. ``export_torchscript`` writes a TorchScript file that needs only torch to run;
+``export_onnx`` an ONNX file that needs only an ONNX runtime (``pip install 'etsac[onnx]'``).
 
 Checkpoints are read by ``etsac.checkpoint.read_checkpoint`` (pickles,
 ``torch.load(weights_only=False)``): load only files you trust.
@@ -149,6 +150,75 @@ def load_policy(run_dir_or_checkpoint: str | Path, device="cpu", which: str = "b
     return Policy(DeterministicActor(actor), scenario, device, path, checkpoint.get("counters"))
 
 
+def policy_metadata(policy: Policy, format: str) -> dict:
+    """What an exported file says of its policy: scenario name, dim, state and action sizes, state names."""
+    from etsac.sim.sensing.state_names import scenario_state_names
+
+    return {
+        "format": format,
+        "scenario": policy.scenario.name,
+        "dim": policy.scenario.dim,
+        "state_dim": policy.state_dim,
+        "action_dim": policy.action_dim,
+        "state_names": list(scenario_state_names(policy.scenario)),
+        "checkpoint": str(policy.checkpoint) if policy.checkpoint else None,
+        "counters": policy.counters,
+    }
+
+
+ONNX_PACKAGES = ("onnx", "onnxruntime", "onnxscript")
+ONNX_INPUT, ONNX_OUTPUT = "state", "action"
+
+
+def export_onnx(policy_or_path, out_path: str | Path, which: str = "latest", opset: int | None = None) -> Path:
+    """Write the deterministic policy a = tanh(mu(state)) as an ONNX file (torch's default exporter).
+
+    Args:
+        policy_or_path: a ``Policy``, or a run directory / checkpoint for ``load_policy``
+            (``which``: ``latest``, the final policy as the commands take it, or ``best``).
+        out_path: the file to write (atomically). opset: the ONNX opset (default: the exporter's).
+
+    The graph maps the float32 input ``state`` (N, S), N free, to the output ``action`` (N, A) in
+    [-1, 1]. The model's metadata (``metadata_props``) holds ``etsac`` = the JSON of
+    ``policy_metadata`` (scenario, dim, sizes, state names). Needs onnx, onnxruntime and onnxscript
+    (``pip install 'etsac[onnx]'``); without them ``PolicyError`` says so before anything is done.
+    """
+    import importlib.util
+
+    missing = [name for name in ONNX_PACKAGES if importlib.util.find_spec(name) is None]
+    if missing:
+        raise PolicyError(f"ONNX export needs {', '.join(missing)} (not installed): pip install 'etsac[onnx]'.")
+    import logging
+
+    import onnx
+
+    policy = policy_or_path if isinstance(policy_or_path, Policy) else load_policy(policy_or_path, which=which)
+    module = copy.deepcopy(policy.module).cpu().float().eval().requires_grad_(False)
+    example = torch.zeros(2, policy.state_dim)
+    quiet = logging.getLogger("torch.onnx")
+    level = quiet.level
+    quiet.setLevel(logging.ERROR)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the exporter's notes (torchvision absent, deprecations)
+            program = torch.onnx.export(
+                module,
+                (example,),
+                dynamo=True,
+                input_names=[ONNX_INPUT],
+                output_names=[ONNX_OUTPUT],
+                dynamic_shapes={"state": {0: torch.export.Dim("batch")}},
+                opset_version=opset,
+                verbose=False,
+            )
+    finally:
+        quiet.setLevel(level)
+    model = program.model_proto
+    entry = model.metadata_props.add()
+    entry.key, entry.value = "etsac", json.dumps(policy_metadata(policy, "etsac-onnx-v1"))
+    return atomic_write(out_path, lambda temporary: onnx.save(model, temporary))
+
+
 def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Path:
     """Write the deterministic policy as a TorchScript file that needs only torch to load.
 
@@ -160,8 +230,6 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
     ``metadata.json`` (scenario name, dim, state and action sizes, state names) as an extra file:
     ``torch.jit.load(path, _extra_files={"metadata.json": ""})``.
     """
-    from etsac.sim.sensing.state_names import scenario_state_names
-
     policy = policy_or_path if isinstance(policy_or_path, Policy) else load_policy(policy_or_path, device=device)
     module = copy.deepcopy(policy.module).cpu().eval().requires_grad_(False)  # a CPU file, whatever the device
     example = torch.zeros(2, policy.state_dim, dtype=policy.dtype)
@@ -169,16 +237,7 @@ def export_torchscript(policy_or_path, out_path: str | Path, device="cpu") -> Pa
         warnings.simplefilter("ignore", DeprecationWarning)
         # Tracing records the MLP's operations; they do not depend on the batch size N.
         scripted = torch.jit.trace(module, example)
-    metadata = {
-        "format": "etsac-torchscript-v1",
-        "scenario": policy.scenario.name,
-        "dim": policy.scenario.dim,
-        "state_dim": policy.state_dim,
-        "action_dim": policy.action_dim,
-        "state_names": list(scenario_state_names(policy.scenario)),
-        "checkpoint": str(policy.checkpoint) if policy.checkpoint else None,
-        "counters": policy.counters,
-    }
+    metadata = policy_metadata(policy, "etsac-torchscript-v1")
 
     def write(temporary: str) -> None:
         with warnings.catch_warnings():
