@@ -1,6 +1,8 @@
 """What the learner did between evaluations: a run's ``train.csv`` (one row per log interval).
 
-Four panels against the step counter C, one line per run, a red line where learning starts:
+Four panels against the step counter C, one line per run, a red line where learning starts (the
+step train.log names, as on the learning curves; ``etsac.plotting.run_log``), a dashed grey one at
+each resume:
 the outcomes of the training episodes that ended in each interval (success, timeout, and
 collision or leaving the area, as shares), the temperature alpha (log scale), the policy's
 entropy -log pi with the target H0 when the run's config.yaml gives it, and the critics' mean
@@ -19,6 +21,7 @@ import yaml
 from matplotlib.figure import Figure
 
 from etsac.plotting.curves import CurveError
+from etsac.plotting.run_log import learning_start_step, resume_steps
 
 COLUMNS = (
     "step",
@@ -79,9 +82,14 @@ def training_signals_figure(
         ax_entropy.plot(r["step"], r["sac/entropy"], color=color, lw=1.2)
         ax_q.plot(r["step"], r["sac/q1"], color=color, lw=1.2, label=name)
         started = np.nonzero(r["train/learning_started"] > 0.5)[0]
-        if started.size:
-            for ax in (ax_outcome, ax_alpha, ax_entropy, ax_q):
-                ax.axvline(r["step"][started[0]], color="red", lw=1.0)
+        start = learning_start_step(run_dirs[i])  # the step train.log names, as the learning curves' line
+        if start is None and started.size:
+            start = r["step"][started[0]]
+        for ax in (ax_outcome, ax_alpha, ax_entropy, ax_q):
+            if start is not None:
+                ax.axvline(start, color="red", lw=1.0)
+            for step in resume_steps(run_dirs[i]):
+                ax.axvline(step, color="0.35", lw=0.8, ls="--")
     targets = {t for t in (_target_entropy(d) for d in run_dirs) if t is not None}
     for t in targets:
         ax_entropy.axhline(t, color="0.3", lw=0.8, ls="--", label=f"target entropy H0 = {t:g}")
@@ -95,7 +103,7 @@ def training_signals_figure(
     if targets:
         ax_entropy.legend(fontsize=7, loc="best")
     ax_q.set_ylabel("mean Q(s, a)")
-    ax_q.set_xlabel("step C (vehicle-steps); red: learning starts")
+    ax_q.set_xlabel("step C (vehicle-steps); red: learning starts, dashed grey: resumed")
     if len(runs) > 1:
         ax_q.legend(fontsize=7, loc="best")
     for ax in (ax_outcome, ax_alpha, ax_entropy, ax_q):

@@ -88,3 +88,17 @@ def test_the_gif_has_a_legend_and_names_the_policy(tmp_path):
     animate(int(episodes.length[0]))
     path = save_episode_gif(episodes, scenario, tmp_path / "e.gif", frames=3, policy="APF")
     assert path.read_bytes()[:6] in (b"GIF87a", b"GIF89a")
+
+
+def test_the_training_figure_puts_its_lines_where_the_curves_do(tmp_path):
+    from etsac.plotting.training import training_signals_figure
+    from tests.plotting.test_plot import _train_csv
+
+    run = tmp_path / "run"
+    _train_csv(run, [(100, 0, 0.0, None, None, None), (200, 1, 0.2, 0.01, 1.2, -0.1), (300, 1, 0.8, 0.005, -0.5, 0.3)])
+    (run / "train.log").write_text("learning started at C = 160 (|D| = 160)\nresuming outputs/run at C = 250\n")
+    fig = training_signals_figure([run])
+    lines = {(line.get_xdata()[0], line.get_color(), line.get_linestyle()) for line in fig.axes[0].lines[3:]}
+    assert lines == {(160, "red", "-"), (250, "0.35", "--")}
+    (run / "train.log").unlink()  # no log: the first train.csv row with learning_started = 1
+    assert {line.get_xdata()[0] for line in training_signals_figure([run]).axes[0].lines[3:]} == {200}
