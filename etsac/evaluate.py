@@ -106,7 +106,7 @@ def main(argv: list[str]) -> int:
         keys = ("which", "episodes", "threads", "reevaluate", "unfinished")
         baselines = tuple(b.strip() for b in (values["baselines"] or "").split(",") if b.strip())
         command = "python -m etsac.evaluate " + " ".join(f"{k}={values[k]}" for k in sorted(given))
-        out = writable_folder(Path(values["out"])) if values["out"] else None
+        out = writable_folder(Path(values["out"] or Path(values["sweep"]) / "aggregate"), bool(values["out"]))
         evaluate_sweep(
             Path(values["sweep"]),
             load_policy,

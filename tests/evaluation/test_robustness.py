@@ -181,13 +181,15 @@ def test_default_folder_names_the_grid_and_never_overwrites(tmp_path, capsys, mo
         [FAST],
     ):
         assert evaluate([*APF[:3], "episodes=2", *argv], capsys)[0] == 0  # APF without its episodes=
-    names = sorted(p.name for p in (tmp_path / "evaluation" / "apf-static2d").iterdir())
+    names = sorted(p.name for p in (tmp_path / "outputs" / "evaluation" / "apf-static2d").iterdir())
     grids = [n for n in names if "-grid-rho_max-g" in n]
     assert len(grids) == 3 and len({n.split("-g")[-1].split("-")[0] for n in grids}) == 2  # two grids, one taken twice
     assert sum(n.endswith("-2") for n in grids) == 1
-    assert all((tmp_path / "evaluation" / "apf-static2d" / n / "robustness.csv").is_file() for n in grids)
+    assert all((tmp_path / "outputs" / "evaluation" / "apf-static2d" / n / "robustness.csv").is_file() for n in grids)
     plain = [n for n in names if n not in grids]
-    assert len(plain) == 1 and (tmp_path / "evaluation" / "apf-static2d" / plain[0] / "summary.json").is_file()
+    assert (
+        len(plain) == 1 and (tmp_path / "outputs" / "evaluation" / "apf-static2d" / plain[0] / "summary.json").is_file()
+    )
 
 
 @pytest.mark.parametrize(
