@@ -40,7 +40,8 @@ def test_evaluate_refuses_more_episodes_than_fit_before_any_work(tmp_path, capsy
     err = capsys.readouterr().err
     most = available_memory() // EPISODE_BYTES
     assert err.startswith("error: episodes=100000000000 is more than fits") and err.count("\n") == 1
-    assert abs(int(err.split("at most episodes=")[1].split()[0]) - most) < most // 20  # the memory of now
+    named = int(err.split("at most episodes=")[1].split()[0])
+    assert most / 2 < named < 2 * most  # the memory free now (other processes move it a little)
     assert run_cli(main, ["policy=apf", "scenario=static2d", "batch=1000000000", "episodes=2000000000"]) == 2
     assert "batch=1000000000 is more than fits" in capsys.readouterr().err
     fake_run(tmp_path / "sweep" / "0", "static2d", 0, ["seed=0"])

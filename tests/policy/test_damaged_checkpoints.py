@@ -93,3 +93,14 @@ def test_devices_torch_does_not_know_or_this_machine_lacks():
     assert device_problem("tpu") == "'tpu' is not a torch device (cpu, cuda, cuda:<k>, mps)"
     if torch.cuda.is_available():
         assert "CUDA GPU" in device_problem(f"cuda:{torch.cuda.device_count()}")
+
+
+def test_plot_trajectory_says_a_missing_gpu_before_the_episode(tmp_path, capsys, monkeypatch):
+    from etsac.plot import main as plot_main
+
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    out = tmp_path / "t.png"
+    assert run_cli(plot_main, ["trajectory", "policy=apf", "scenario=static2d", "device=cuda", f"out={out}"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: device=cuda cannot be used: no CUDA GPU is available here") and err.count("\n") == 1
+    assert not out.exists()
