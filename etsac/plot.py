@@ -2,15 +2,15 @@
 
 Examples::
 
-    python -m etsac.plot curves outputs/run_a outputs/run_b --out curves.png [--separate]
-    python -m etsac.plot trajectory run=outputs/run_a --out traj.png --gif traj.gif
-    python -m etsac.plot trajectory policy=apf scenario=dynamic2d seed=3 --out apf.png
-    python -m etsac.plot trajectory checkpoint=best.pt layouts=suite.yaml layout=crossing --out c.png
-    python -m etsac.plot robustness eval_a/robustness.csv eval_b --labels sac,apf --metric success_rate --out r.png
+    python -m etsac.plot curves outputs/run_a outputs/run_b out=curves.png [separate=true]
+    python -m etsac.plot trajectory run=outputs/run_a out=traj.png gif=traj.gif
+    python -m etsac.plot trajectory policy=apf scenario=dynamic2d seed=3 out=apf.png
+    python -m etsac.plot trajectory checkpoint=best.pt layouts=suite.yaml layout=crossing out=c.png
+    python -m etsac.plot robustness eval_a/robustness.csv eval_b labels=sac,apf metric=success_rate out=r.png
 
 ``curves`` reads each run's eval.csv. ``trajectory`` runs one episode of the policy (the first
 episode of evaluation seed ``seed``, the same episode as ``seed-<seed>`` in
-``etsac.evaluate``'s episodes.csv, or a layout of a suite) and draws it; ``--gif`` also writes an
+``etsac.evaluate``'s episodes.csv, or a layout of a suite) and draws it; ``gif=`` also writes an
 animation. ``robustness`` draws a metric of ``etsac.evaluate``'s robustness.csv files against the
 grid value. Arguments are key=value pairs or ``--key value``; user errors exit with status 2.
 """
@@ -22,32 +22,40 @@ from pathlib import Path
 
 import torch
 
-from etsac.atomic import atomic_savefig
+from etsac import run_directory as files
+from etsac.atomic import atomic_savefig, output_problem
+from etsac.checkpoint import device_problem
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
+from etsac.evaluation.argument_rules import check_count, check_seed
 from etsac.evaluation.rollout import evaluation_env, rollout
 from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
+from etsac.plotting.figure_limits import dpi_problem, format_problem
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
 from etsac.policy import load_policy
 from etsac.sim import Outcome, load_layouts, scenario_config
 
 CURVE_OPTIONS = [
-    Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),
+    Option(
+        "out", str, None, "PNG (or PDF/SVG) file (default: <run>/figures/learning_curves.png, else outputs/figures/)"
+    ),
     Option("separate", bool, False, "one curve per run instead of one across runs"),
     Option("labels", str, None, "comma-separated legend labels, one per run"),
     Option("title", str, None, "figure title"),
     Option("dpi", int, 150, "resolution"),
 ]
 TRAINING_OPTIONS = [
-    Option("out", str, "training_signals.png", "PNG (or PDF/SVG) file to write"),
+    Option(
+        "out", str, None, "PNG (or PDF/SVG) file (default: <run>/figures/training_signals.png, else outputs/figures/)"
+    ),
     Option("labels", str, None, "comma-separated legend labels, one per run"),
     Option("title", str, None, "figure title"),
     Option("dpi", int, 150, "resolution"),
 ]
 ROBUSTNESS_OPTIONS = [
-    Option("out", str, "robustness.png", "PNG (or PDF/SVG) file to write"),
+    Option("out", str, None, "PNG (or PDF/SVG) file to write (default: outputs/figures/robustness.png)"),
     Option("labels", str, None, "comma-separated legend labels, one per file"),
     Option("metric", str, "success_rate", "the column drawn (with its _ci_low/_ci_high band)"),
     Option("title", str, None, "figure title"),
@@ -57,7 +65,7 @@ TRAJECTORY_OPTIONS = POLICY_OPTIONS + [
     Option("seed", int, 0, "evaluation seed of the random episode"),
     Option("layouts", str, None, "layout-suite YAML file or suite:<scenario>; draws one of its layouts"),
     Option("layout", str, None, "name of the layout in the suite (default: the first)"),
-    Option("out", str, "trajectory.png", "figure file to write"),
+    Option("out", str, None, "figure file (default: <run dir>/figures/trajectory.png, else outputs/figures/)"),
     Option("gif", str, None, "also write an animated GIF here"),
     Option("frames", int, 40, "frames of the GIF"),
     Option("markers", int, 6, "points along the path where the detection/unsafe circles are drawn"),
@@ -75,9 +83,39 @@ def save_figure(fig, path: str | Path, dpi: int) -> Path:
     return atomic_savefig(fig, path, dpi=dpi)
 
 
+FIGURES = Path("outputs") / files.FIGURES  # figures of no single run: below the current directory, git-ignored
+
+
+def default_figure(values: dict, name: str, run: str | None) -> None:
+    """Fill in ``out=`` when it is not given: ``<run>/figures/<name>`` for a figure of one run, else
+    ``outputs/figures/<name>`` (never the current directory itself)."""
+    if values["out"] is None:
+        values["out"] = str((Path(run) / files.FIGURES if run else FIGURES) / name)
+
+
+def check_outputs(values: dict, keys: tuple[str, ...] = ("out",)) -> None:
+    """Refuse, before any work, an ``out=`` (and ``gif=``) that cannot be written or drawn, and a ``dpi=`` that
+    does not fit (``etsac.plotting.figure_limits``)."""
+    for key in keys:
+        if values.get(key) is None:
+            continue
+        problem = output_problem(values[key])
+        if problem is not None:
+            raise UsageError(f"{key}={values[key]} cannot be written: {problem}; give another {key}=<file>.")
+    problem = format_problem(values["out"]) or dpi_problem(values["dpi"])
+    if problem is not None:
+        raise UsageError(problem)
+
+
 def _runs_and_labels(values: dict, command: str) -> tuple[list[str], list[str] | None]:
-    """The run directories of ``curves`` / ``training`` (each must exist) and the ``labels=`` list."""
-    runs = values["runs"]
+    """The run directories of ``curves`` / ``training`` (each must exist; a study's are its learners) and
+    the ``labels=`` list."""
+    runs = []
+    for run in values["runs"]:  # a study directory stands for its learners
+        learners = files.study_learners(run)
+        if learners == []:
+            raise UsageError(f"study directory '{run}' has no learner folder yet (study.yaml lists them).")
+        runs += [str(p) for p in learners] if learners else [run]
     if not runs:
         raise UsageError(
             f"{command} needs at least one run directory: python -m etsac.plot {command} <run dir> ... --out fig.png"
@@ -99,18 +137,24 @@ def _draw(make_figure, values: dict) -> int:
 
 def curves(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_curves", CURVE_OPTIONS, positional="runs")
+    default_figure(values, "learning_curves.png", values["runs"][0] if len(values["runs"]) == 1 else None)
+    check_outputs(values)
     runs, labels = _runs_and_labels(values, "curves")
     return _draw(lambda: learning_curves_figure(runs, labels, values["separate"], values["title"]), values)
 
 
 def training(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_training", TRAINING_OPTIONS, positional="runs")
+    default_figure(values, "training_signals.png", values["runs"][0] if len(values["runs"]) == 1 else None)
+    check_outputs(values)
     runs, labels = _runs_and_labels(values, "training")
     return _draw(lambda: training_signals_figure(runs, labels, values["title"]), values)
 
 
 def robustness(argv: list[str]) -> int:
     values, _, _ = parse(argv, "plot_robustness", ROBUSTNESS_OPTIONS, positional="files")
+    default_figure(values, "robustness.png", None)
+    check_outputs(values)
     if not values["files"]:
         raise UsageError(
             "robustness needs at least one robustness.csv (or its folder): "
@@ -150,11 +194,24 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
 
 def trajectory(argv: list[str]) -> int:
     values, given, nested = parse(argv, "plot_trajectory", TRAJECTORY_OPTIONS, ("scenario", "apf"))
+    default_figure(values, "trajectory.png", values["run"])
+    check_outputs(values, ("out", "gif"))
+    check_seed(values["seed"]), check_count(values["markers"], "markers"), check_count(values["frames"], "frames", 2)
+    problem = device_problem(values["device"])
+    if problem is not None:
+        raise UsageError(f"device={values['device']} cannot be used: {problem}.")
     torch.set_num_threads(1)
     source = policy_source(
         values, given, nested["scenario"], nested["apf"], device=values["device"], sweep_key=False, load=load_policy
     )
     scenario = source.scenario
+    poses = scenario.max_steps + 1  # an episode has at most this many poses to mark or to animate
+    for name in ("markers", "frames"):
+        if values[name] > poses:
+            raise UsageError(
+                f"{name}={values[name]} is more than the {poses} poses of a {scenario.name} episode "
+                f"(max_steps {scenario.max_steps} + 1); give at most {name}={poses}."
+            )
     layouts = None
     if values["layouts"]:
         suite = load_layouts(layout_file(values["layouts"]))
@@ -173,10 +230,11 @@ def trajectory(argv: list[str]) -> int:
     env = evaluation_env(scenario, 1, seed=values["seed"], device=values["device"])
     names = None if layouts else [f"seed-{values['seed']}"]
     episodes = rollout(env, source.factory(env), layouts, record_obstacles=True, names=names)
-    fig = trajectory_figure(episodes, scenario, 0, markers=values["markers"], policy=policy_name(source, nested["apf"]))
+    name = policy_name(source, nested["apf"])
+    fig = trajectory_figure(episodes, scenario, 0, markers=values["markers"], policy=name)
     written = [save_figure(fig, values["out"], values["dpi"])]
     if values["gif"]:
-        written.append(save_episode_gif(episodes, scenario, values["gif"], 0, frames=values["frames"]))
+        written.append(save_episode_gif(episodes, scenario, values["gif"], 0, frames=values["frames"], policy=name))
     outcome = episodes.outcome[0]
     print(
         f"{source.label} on {scenario.name} / {episodes.names[0]}: {Outcome(int(outcome)).name} after "

@@ -13,6 +13,7 @@ A run directory (one learner, ``seed=<n>``)::
     checkpoints/latest.pt  the last checkpoint: the final policy once the run finished
     checkpoints/best.pt    the selected policy
     evaluation/<name>/     what ``etsac.evaluate`` wrote for this run
+    figures/               what ``etsac.plot`` drew of this run alone
 
 A study directory (``seeds=[s_1, ..., s_S]``) holds ``study.yaml`` (its seeds and learner folders),
 ``checkpoints/study.pt`` (every learner's checkpoint in one file, format ``etsac-study-v1``) and
@@ -40,6 +41,8 @@ TENSORBOARD = "tb"
 HYDRA = ".hydra"
 OVERRIDES = "overrides.yaml"
 EVALUATION = "evaluation"
+FIGURES = "figures"
+TRAIN_LOG = "train.log"
 STUDY_FILE = "study.yaml"
 STUDY_CHECKPOINT = "study.pt"
 STUDY_FORMAT = "etsac-study-v1"
@@ -110,6 +113,18 @@ def learner_dirs(study: str | Path) -> list[Path]:
     study = Path(study)
     record = yaml.safe_load((study / STUDY_FILE).read_text())
     return [study / folder for folder in record["learners"]]
+
+
+def study_learners(folder: str | Path) -> list[Path] | None:
+    """The learners' run directories of the study at ``folder`` that exist, in its seeds' order;
+    ``None`` when ``folder`` is no study directory (no ``study.yaml``), ``[]`` when its record is unreadable."""
+    if not is_study(folder):
+        return None
+    try:
+        dirs = learner_dirs(folder)
+    except (yaml.YAMLError, KeyError, TypeError):
+        return []
+    return [d for d in dirs if d.is_dir()]
 
 
 def run_state(run: str | Path) -> str:

@@ -11,6 +11,7 @@ A trained policy is loaded by a loader given from above: evaluation sits below t
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, fields
 from importlib import resources
@@ -76,7 +77,13 @@ def apf_gains(overrides: dict) -> APFGains:
         values = {k: float(v) for k, v in overrides.items()}
     except (TypeError, ValueError):
         raise UsageError(f"APF gains must be numbers, got {overrides}.") from None
-    return APFGains(**values).validate()
+    for name, value in values.items():
+        if not math.isfinite(value):
+            raise UsageError(f"apf.{name} must be a finite number, got {overrides[name]}.")
+    try:
+        return APFGains(**values).validate()
+    except ValueError as err:  # APFGains.<gain> must ...: named as on the command line
+        raise UsageError(str(err).replace("APFGains.", "apf.", 1)) from None
 
 
 def policy_source(
@@ -161,6 +168,18 @@ def policy_source(
     if values.get("disturbance") is not None:
         scenario = dataclasses.replace(scenario, disturbance=disturbance_set(values["disturbance"], scenario.dim))
     scenario = scenario_config(scenario, **scenario_overrides)
+    if kind == "sb3":
+        return _sb3_source(model, scenario, device)
+    return baseline_source(kind, scenario, apf_overrides)
+
+
+BASELINES = ("apf", "random")
+
+
+def baseline_source(kind: str, scenario: ScenarioConfig, apf_overrides: dict | None = None) -> PolicySource:
+    """The baseline ``kind`` (``apf`` with ``apf_overrides`` of its gains, or ``random``) on ``scenario``."""
+    if kind not in BASELINES:
+        raise UsageError(f"baseline must be one of {', '.join(BASELINES)}, got '{kind}'.")
     if kind == "random":
         return PolicySource(
             "random",
@@ -169,9 +188,7 @@ def policy_source(
             "random",
             details={"policy_seed": "the batch's simulator seed"},
         )
-    if kind == "sb3":
-        return _sb3_source(model, scenario, device)
-    gains = apf_gains(apf_overrides)
+    gains = apf_gains(apf_overrides or {})
     return PolicySource(
         "apf",
         scenario,
@@ -241,9 +258,21 @@ def layout_file(value: str) -> Path:
 
 
 def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:
-    """Refuse ``run=<dir>`` when ``dir`` has no ``checkpoints/``: runs below it make it a sweep
-    directory (say so, and what to give instead); with none, say that no checkpoint was written.
+    """Refuse ``run=<dir>`` when ``dir`` is a study directory (its learners are the runs: say so, and
+    what to give instead) or has no ``checkpoints/``: runs below it make it a sweep directory (say
+    so, and what to give instead); with none, say that no checkpoint was written.
     """
+    learners = files.study_learners(run)
+    if learners is not None:  # a study directory holds checkpoints/study.pt, not a policy
+        names = ", ".join(p.name for p in learners) or "none written yet"
+        one = learners[0] if learners else run / "seed<s>"
+        fix = (
+            f"evaluate every learner with sweep={run}, or one with run={one}"
+            if sweep_key
+            else f"pick one with run={one}"
+        )
+        what = f"{len(learners)} learner{'s' if len(learners) != 1 else ''}: {names}"
+        raise UsageError(f"'{run}' is a study directory ({what}), not a run directory: {fix}.")
     if files.checkpoints_dir(run).is_dir():
         return
     from etsac.evaluation.aggregate import find_runs
