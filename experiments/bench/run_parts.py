@@ -85,7 +85,7 @@ class PartClock:
         setattr(owner, name, timed)
 
 
-def build_workspace(args, run_dir: Path):
+def build_run(args, run_dir: Path):
     from etsac.configuration import compose
     from etsac.training.config import train_config
 
@@ -116,18 +116,18 @@ def build_workspace(args, run_dir: Path):
     return full, SingleRun(cfg, run_dir)
 
 
-def instrument(workspace) -> PartClock:
+def instrument(run) -> PartClock:
     from etsac.training import loop
 
-    learning = workspace.learning_started
+    learning = run.learning_started
     clock = PartClock(lambda: "learning" if learning() else "filling")
-    clock.wrap(workspace.env, "step", "simulator")
-    clock.wrap(workspace.agent, "act", "action")
-    clock.wrap(workspace.buffer, "add", "buffer")
-    for record in workspace.records:
+    clock.wrap(run.env, "step", "simulator")
+    clock.wrap(run.agent, "act", "action")
+    clock.wrap(run.buffer, "add", "buffer")
+    for record in run.records:
         clock.wrap(record.stats, "add_step", "buffer")
-    clock.wrap(workspace.buffer, "sample", "update")
-    clock.wrap(workspace.agent, "update", "update")
+    clock.wrap(run.buffer, "sample", "update")
+    clock.wrap(run.agent, "update", "update")
     for name, part in (
         ("evaluate", "evaluations"),
         ("select_best", "selection"),
@@ -167,14 +167,14 @@ def main() -> None:
     parser.add_argument("overrides", nargs="*", help="extra overrides, after --")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
-        full, workspace = build_workspace(args, Path(tmp) / "run")
-        clock = instrument(workspace)
+        full, run = build_run(args, Path(tmp) / "run")
+        clock = instrument(run)
         start = time.perf_counter()
-        workspace.train()
+        run.train()
         wall = time.perf_counter() - start
     measured = sum(clock.seconds.values())
-    clock.seconds["learning" if workspace.learning_started() else "filling", "loop"] += wall - measured
-    cfg = workspace.cfg
+    clock.seconds["learning" if run.learning_started() else "filling", "loop"] += wall - measured
+    cfg = run.cfg
     steps = {
         phase: sum(clock.calls[phase, p] for p in ("simulator", "first step")) for phase in ("filling", "learning")
     }
