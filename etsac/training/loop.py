@@ -8,9 +8,11 @@ its ``LearnerRecord``'s; the counters are one ``Counters`` object that the colle
 and this loop share.
 
 A collector offers: ``cfg``, ``run_dir``, ``device``, ``counters``, ``records`` (one per learner),
-``buffer``, ``learning_started()``, ``collect_and_learn()``, ``evaluate(episodes,
-record_obstacles)`` (a (summary, episodes) per learner), ``parameters(k)``, ``parts(k,
-with_buffer)``, ``save_checkpoint()`` and ``checkpoint_path()``.
+``buffer``, ``learning`` (whether learning has started, kept by ``learning_started()`` and by each
+``collect_and_learn()``), ``evaluate(episodes, record_obstacles)`` (a (summary, episodes) per
+learner), ``parameters(k)``, ``parts(k, with_buffer)``, ``save_checkpoint()`` and
+``checkpoint_path()``. Per vector step the loop adds no work of its own beyond comparing C with
+the next scheduled steps.
 """
 
 from __future__ import annotations
