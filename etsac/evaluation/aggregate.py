@@ -30,7 +30,6 @@ import yaml
 
 from etsac import run_directory as files
 from etsac.atomic import atomic_savefig
-from etsac.run_directory import run_state  # noqa: F401 (the one definition of a finished run, for sweep=)
 
 # Headline metrics: (summary.json key, label, scale for display). Rates are shown in percent.
 METRICS = (

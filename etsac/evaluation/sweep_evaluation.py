@@ -78,7 +78,7 @@ def evaluate_sweep(
     safe = safe_distance
     found = []
     for run in runs:
-        state = aggregate.run_state(run)
+        state = files.run_state(run)
         if state != "finished" and not unfinished:
             log(f"skipping {run}: {state} (unfinished=true includes it)")
             continue
