@@ -1,9 +1,7 @@
 # @package _global_
 # The paper's procedure (Algorithm 1, Table 2): one vehicle, learning only once the buffer is
-# full (|D| == B), then one update per environment step; every terminal state is "done".
+# full (|D| == B), then one update per environment step; every terminal state is "done". These are
+# the defaults themselves (num_envs in config.yaml, the learner's values in agent/sac.yaml, each
+# written there only), so this option changes nothing and records its name; the other presets
+# (fast, safe) change them.
 preset: paper
-num_envs: 1
-agent:
-  learning_starts: 0
-  updates_per_step: 1
-  bootstrap_on_truncation: false
