@@ -27,7 +27,7 @@ import math
 import torch
 
 from etsac.sim.config.beams import BeamConfig
-from etsac.sim.sensing.geometry import Attitude, to_body_frame
+from etsac.sim.sensing.geometry import Attitude
 
 
 def _spread(count: int, fov_deg: float, full_turn: bool) -> list[float]:
@@ -87,11 +87,25 @@ def body_offsets(position: torch.Tensor, attitude: Attitude, center: torch.Tenso
 
     ``position`` (N, d) m, ``attitude`` the vehicles' (columns (N,)), ``center`` (N, M, d) m. Turning
     the M offsets into the body frame, rather than the K beams into the earth frame, keeps the beams
-    constants of the step."""
-    delta = tuple(center[..., i] - position[:, i, None] for i in range(position.shape[1]))
-    fields = (attitude.cos_psi, attitude.sin_psi, attitude.cos_theta, attitude.sin_theta)
-    rotation = Attitude(*(None if f is None else f[:, None] for f in fields))  # (N, 1): broadcast over M
-    return to_body_frame(delta, rotation)
+    constants of the step. The rotation is one batched product, (c - p)^T T1(theta, psi): a product's
+    result is stored, where torch.compile would otherwise recompute the rotation for every beam of
+    every slot (4x slower there)."""
+    cp, sp = attitude.cos_psi, attitude.sin_psi
+    if position.shape[1] == 2:
+        t1 = torch.stack((torch.stack((cp, -sp), dim=-1), torch.stack((sp, cp), dim=-1)), dim=-2)  # Eq. (5), theta = 0
+    else:
+        ct, st = attitude.cos_theta, attitude.sin_theta
+        zero = torch.zeros_like(cp)
+        t1 = torch.stack(
+            (
+                torch.stack((ct * cp, -sp, st * cp), dim=-1),
+                torch.stack((ct * sp, cp, st * sp), dim=-1),
+                torch.stack((-st, zero, ct), dim=-1),
+            ),
+            dim=-2,
+        )  # T1(theta, psi), the upper-left block of Eq. (2)
+    body = (center - position[:, None, :]) @ t1  # (N, M, d): row i of it is T1^T (c_i - p), Eq. (5)
+    return body.unbind(-1)
 
 
 def obstacle_ranges(
