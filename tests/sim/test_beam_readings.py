@@ -31,7 +31,7 @@ def _hand_readings(env, i: int, eta) -> list[float]:
     pure function with the env's beam angles, as floats."""
     dim = env.dim
     obstacles = obstacles_of(env, i)
-    body = beam_basis(env.beam_sensor.alpha.double(), None if dim == 2 else env.beam_sensor.beta.double())[None]
+    body = beam_basis(env.beam_sensor.alpha.double(), None if dim == 2 else env.beam_sensor.beta.double())
     attitude = Attitude.of(
         torch.tensor([eta[3]], dtype=torch.float64) if dim == 3 else None, torch.tensor([eta[-1]], dtype=torch.float64)
     )
@@ -259,3 +259,17 @@ def test_compiled_step_reads_the_eager_beams(scenario):
         action = torch.full((4, eager.action_dim), 0.5)
         a, b = eager.step(action), compiled.step(action)
         torch.testing.assert_close(a[4]["beams"], b[4]["beams"], rtol=1e-4, atol=1e-4)
+
+
+@pytest.mark.parametrize("scenario", ["static2d", "static3d"])
+def test_a_tiny_pointing_error_reads_the_true_ranges(scenario):
+    """The per-vehicle beam directions of ``bearing_noise_std`` go through the same geometry."""
+    dim = 2 if scenario.endswith("2d") else 3
+    start = [20.0, 25.0] if dim == 2 else [20.0, 25.0, 25.0]
+    centre = [23.0, 25.5] if dim == 2 else [23.0, 25.5, 24.5]
+    sensors = {"bearing_noise_std": [1e-9, 1e-9]}
+    env = make_env(scenario, 3, seed=2, dtype=torch.float64, sensing=ON, disturbance={"sensors": sensors})
+    env.reset(layouts=[layout(dim, start, 0.3, obstacles=[(centre, 2.0)])])
+    truth = torch.tensor(_hand_readings(env, 0, env.eta[0].tolist()), dtype=torch.float64)
+    assert bool((truth < RHO_MAX).sum() >= 3)
+    torch.testing.assert_close(env.beams, truth.expand(3, -1), rtol=0, atol=1e-6)

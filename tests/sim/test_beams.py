@@ -36,7 +36,7 @@ def _read(position, obstacles, angles, heading=0.0, pitch=None, rho_max=50.0, wa
     active = torch.tensor([[bool(o[2]) if len(o) > 2 else True for o in obstacles]]).reshape(1, len(obstacles))
     theta = torch.tensor([pitch], dtype=F64) if dim == 3 else None
     attitude = Attitude.of(theta, torch.tensor([heading], dtype=F64))
-    body = beam_basis(alpha, beta)[None]
+    body = beam_basis(alpha, beta)
     p = torch.tensor([list(map(float, position))], dtype=F64)
     return beam_ranges(p, attitude, body, center, radius, active, rho_max, walls)[0]
 
@@ -159,7 +159,7 @@ def test_batched_equals_one_by_one():
     radius = 1.0 + 2.0 * torch.rand(n, m, generator=generator, dtype=F64)
     active = torch.rand(n, m, generator=generator) > 0.2
     attitude_angles = torch.randn(n, 2, generator=generator, dtype=F64)
-    body = beam_basis(torch.linspace(-3.0, 3.0, k, dtype=F64), torch.linspace(-1.2, 1.2, k, dtype=F64))[None]
+    body = beam_basis(torch.linspace(-3.0, 3.0, k, dtype=F64), torch.linspace(-1.2, 1.2, k, dtype=F64))
     attitude = Attitude.of(attitude_angles[:, 0], attitude_angles[:, 1])
     batch = beam_ranges(position, attitude, body, center, radius, active, RHO_MAX, (AREA,) * 3)
     assert bool((batch < RHO_MAX).any()) and bool((batch == RHO_MAX).any())  # some hits, some none
@@ -178,11 +178,11 @@ def test_batched_equals_one_by_one():
 
 
 def test_obstacle_ranges_have_no_loop_over_slots_in_their_shape():
-    """d columns (N, M) of offsets and (1, K, d, d) bases give (N, K) for any K and M, 80 slots included."""
+    """d columns (N, M) of offsets and (K, d, d) bases give (N, K) for any K and M, 80 slots included."""
     n, k, m = 3, 5, 80
     got = obstacle_ranges(
         tuple(torch.randn(n, m, dtype=F64) * 10 for _ in range(2)),
-        beam_basis(torch.randn(k, dtype=F64), None)[None],
+        beam_basis(torch.randn(k, dtype=F64), None),
         torch.ones(n, m, dtype=F64),
         torch.ones(n, m, dtype=torch.bool),
     )
@@ -221,7 +221,7 @@ def test_compiled_beams_equal_eager():
     radius = 1.0 + torch.rand(n, m, generator=generator)
     active = torch.rand(n, m, generator=generator) > 0.3
     attitude = Attitude.of(None, torch.randn(n, generator=generator))
-    body = beam_basis(torch.linspace(-3.0, 3.0, k), None)[None]
+    body = beam_basis(torch.linspace(-3.0, 3.0, k), None)
     eager = beam_ranges(position, attitude, body, center, radius, active, RHO_MAX, (AREA, AREA))
     torch.testing.assert_close(
         compiled(position, attitude, body, center, radius, active, RHO_MAX, (AREA, AREA)), eager, rtol=1e-5, atol=1e-5

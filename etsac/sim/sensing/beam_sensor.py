@@ -19,7 +19,7 @@ class BeamSensor:
 
     Attributes:
         num_beams: K. alpha, beta: (K,) each beam's body-frame azimuth and elevation, rad (``beta``
-            ``None`` in 2D). body: (1, K, d, d) the beams' body-frame bases (``beams.beam_basis``; row 0
+            ``None`` in 2D). body: (K, d, d) the beams' body-frame bases (``beams.beam_basis``; row 0
             their unit directions).
     """
 
@@ -30,7 +30,7 @@ class BeamSensor:
         alpha, beta = beam_angles(beams)
         self.alpha = torch.tensor(alpha, dtype=dtype, device=device)
         self.beta = torch.tensor(beta, dtype=dtype, device=device) if self.dim == 3 else None
-        self.body = beam_basis(self.alpha, self.beta)[None]
+        self.body = beam_basis(self.alpha, self.beta)
         self.walls = cfg.area_max if beams.walls else None
         self.errors_on = cfg.disturbance.sensors_on
         self.keys = rng.salted_keys(keys, BEAM_SALT) if self.errors_on else None

@@ -27,7 +27,7 @@ import math
 import torch
 
 from etsac.sim.config.beams import BeamConfig
-from etsac.sim.sensing.geometry import Attitude
+from etsac.sim.sensing.geometry import Attitude, to_body_frame
 
 
 def _spread(count: int, fov_deg: float, full_turn: bool) -> list[float]:
@@ -87,25 +87,10 @@ def body_offsets(position: torch.Tensor, attitude: Attitude, center: torch.Tenso
 
     ``position`` (N, d) m, ``attitude`` the vehicles' (columns (N,)), ``center`` (N, M, d) m. Turning
     the M offsets into the body frame, rather than the K beams into the earth frame, keeps the beams
-    constants of the step. The rotation is one batched product, (c - p)^T T1(theta, psi): a product's
-    result is stored, where torch.compile would otherwise recompute the rotation for every beam of
-    every slot (4x slower there)."""
-    cp, sp = attitude.cos_psi, attitude.sin_psi
-    if position.shape[1] == 2:
-        t1 = torch.stack((torch.stack((cp, -sp), dim=-1), torch.stack((sp, cp), dim=-1)), dim=-2)  # Eq. (5), theta = 0
-    else:
-        ct, st = attitude.cos_theta, attitude.sin_theta
-        zero = torch.zeros_like(cp)
-        t1 = torch.stack(
-            (
-                torch.stack((ct * cp, -sp, st * cp), dim=-1),
-                torch.stack((ct * sp, cp, st * sp), dim=-1),
-                torch.stack((-st, zero, ct), dim=-1),
-            ),
-            dim=-2,
-        )  # T1(theta, psi), the upper-left block of Eq. (2)
-    body = (center - position[:, None, :]) @ t1  # (N, M, d): row i of it is T1^T (c_i - p), Eq. (5)
-    return body.unbind(-1)
+    constants of the step."""
+    delta = tuple(center[..., i] - position[:, i, None] for i in range(position.shape[1]))
+    fields = (attitude.cos_psi, attitude.sin_psi, attitude.cos_theta, attitude.sin_theta)
+    return to_body_frame(delta, Attitude(*(None if f is None else f[:, None] for f in fields)))  # (N, 1): over M
 
 
 def obstacle_ranges(
@@ -115,30 +100,37 @@ def obstacle_ranges(
 
     Args:
         offset: the obstacles' body-frame offsets from the vehicle (``body_offsets``), d columns (N, M), m.
-        basis: (1 | N, K, d, d) the beams' body-frame bases (``beam_basis``), shared or per vehicle.
+        basis: the beams' body-frame bases (``beam_basis``): (K, d, d) shared by every vehicle, or
+            (N, K, d, d) one set per vehicle.
         radius: (N, M) radii, m. active: (N, M) bool, slots that hold an obstacle (the others are never hit).
+
+    The work is laid out (K, M, N), the vehicles innermost, as every batched tensor of the step
+    (``etsac.sim.config.memory_layout``): torch.compile then vectorises it over the vehicles (3x faster
+    than an (N, K, M) layout on column-major scenes); the result is an (N, K) view of a (K, N) block.
     """
-    dim, k = len(offset), basis.shape[1]
+    dim, k = len(offset), basis.shape[-3]
     n, slots = offset[0].shape
     if slots == 0:  # no obstacle slots: nothing to hit
-        return torch.full((n, k), float("inf"), dtype=offset[0].dtype, device=offset[0].device)
-    offset = [column[:, None, :] for column in offset]  # each (N, 1, M)
+        return torch.full((k, n), float("inf"), dtype=offset[0].dtype, device=offset[0].device).T
+    offset = [column.T[None] for column in offset]  # each (1, M, N)
+    shared = basis.dim() == 3
 
-    def projected(axis: int) -> torch.Tensor:  # (N, K, M): c - p along the basis' row ``axis``
-        # d products summed, elementwise over (N, K, M): torch.compile fuses them with the rest into one
-        # loop (a batched matrix product of such small matrices was 2-5x slower there)
-        return sum(basis[:, :, axis, i, None] * offset[i] for i in range(dim))
+    def projected(axis: int) -> torch.Tensor:  # (K, M, N): c - p along the basis' row ``axis``
+        def entry(i: int) -> torch.Tensor:  # (K, 1, 1) or (K, 1, N)
+            return basis[:, axis, i, None, None] if shared else basis[:, :, axis, i].T[:, None, :]
+
+        return sum(entry(i) * offset[i] for i in range(dim))  # d products summed, elementwise
 
     along = projected(0)  # b = D . (c - p)
     off_line = sum(projected(axis) ** 2 for axis in range(1, dim))  # squared distance of c from the beam's line
-    discriminant = radius[:, None, :] ** 2 - off_line  # b^2 - e
+    discriminant = radius.T[None] ** 2 - off_line  # b^2 - e
     excess = along * along - discriminant  # e = |c - p|^2 - r^2
     ahead = (discriminant >= 0) & (along > 0)
     root = torch.sqrt(discriminant.clamp(min=0.0))
     first = excess / torch.where(ahead, along + root, torch.ones_like(along))  # b - sqrt(b^2 - e), stably
     inf = torch.full_like(first, float("inf"))
     hit = torch.where(excess <= 0, torch.zeros_like(first), torch.where(ahead, first, inf))  # inside: 0
-    return torch.where(active[:, None, :], hit, inf).amin(dim=-1)
+    return torch.where(active.T[None], hit, inf).amin(dim=1).T  # (N, K)
 
 
 def wall_ranges(position: torch.Tensor, directions: torch.Tensor, area_max: tuple[float, ...]) -> torch.Tensor:
@@ -168,13 +160,14 @@ def true_ranges(
     mission area's walls, (N, K), m, unclipped (+inf: nothing).
 
     Args:
-        position: (N, d) m. attitude: the vehicles' pitch and yaw. body: (1 | N, K, d, d) the beams'
-            body-frame bases (``beam_basis``). center: (N, M, d) m, radius: (N, M) m, active: (N, M)
-            bool, the obstacle slots.
+        position: (N, d) m. attitude: the vehicles' pitch and yaw. body: the beams' body-frame bases
+            (``beam_basis``), (K, d, d) shared or (N, K, d, d) per vehicle. center: (N, M, d) m, radius:
+            (N, M) m, active: (N, M) bool, the obstacle slots.
     """
     ranges = obstacle_ranges(body_offsets(position, attitude, center), body, radius, active)
     if area_max is not None:
-        ranges = torch.minimum(ranges, wall_ranges(position, earth_directions(body[:, :, 0], attitude), area_max))
+        directions = earth_directions(body[..., 0, :] if body.dim() == 4 else body[None, :, 0], attitude)
+        ranges = torch.minimum(ranges, wall_ranges(position, directions, area_max))
     return ranges
 
 
