@@ -4,6 +4,9 @@ For each scenario and number of vehicles N, two environments of the same seed st
 actions (auto-resets included), one with the beams off (the paper's step) and one with them on; their
 timed blocks alternate, so a load that comes and goes hits both alike. The medians over the blocks and
 their ratio are printed. ``--compile`` times the compiled step (each environment compiles its own).
+``--split`` also prints, for each, the milliseconds per step in the vehicles' advance (what
+``--compile`` compiles: with the beams on, their intersections) and in the auto-resets (eager: with the
+beams on, each reset vehicle's first reading), as ``env_steps.py --split`` does.
 
     python experiments/bench/beam_cost.py --compile                          # static2d, static3d; N = 1, 1024
     python experiments/bench/beam_cost.py --scenarios dynamic2d --sizes 64 --disturbance sonar
@@ -17,6 +20,7 @@ import statistics
 import time
 
 import torch
+from env_steps import PartTimer  # this folder's helper: seconds in the advance and in the auto-resets
 
 from etsac.sim import SCENARIOS, make_env, scenario_config
 
@@ -33,8 +37,11 @@ def scenario_with(scenario: str, disturbance: str, beams: bool):
     return scenario_config(cfg, sensing={"beams": {"enabled": beams}})
 
 
-def time_pair(scenario: str, n: int, steps: int, repeats: int, compile: bool, disturbance: str) -> list[float]:
-    """Median seconds per ``env.step`` with the beams off and on, over ``repeats`` alternating blocks."""
+def time_pair(
+    scenario: str, n: int, steps: int, repeats: int, compile: bool, disturbance: str
+) -> tuple[list[float], list[dict]]:
+    """Median seconds per ``env.step`` with the beams off and on, over ``repeats`` alternating blocks,
+    and for each the mean seconds per step in the advance and in the auto-resets."""
     if compile:
         torch._dynamo.reset()
         torch._dynamo.config.recompile_limit = max(torch._dynamo.config.recompile_limit, 8)
@@ -45,14 +52,18 @@ def time_pair(scenario: str, n: int, steps: int, repeats: int, compile: bool, di
         env.reset()
         for t in range(min(steps, 5)):  # warm-up (and the compilation)
             env.step(actions[t])
+    timers = [PartTimer(env, "cpu") for env in envs]
     blocks = [[], []]
     for _ in range(repeats):
-        for env, times in zip(envs, blocks):
+        for env, times, timer in zip(envs, blocks, timers):
+            timer.on = True
             start = time.perf_counter()
             for t in range(steps):
                 env.step(actions[t])
             times.append((time.perf_counter() - start) / steps)
-    return [statistics.median(times) for times in blocks]
+            timer.on = False
+    parts = [{part: seconds / (steps * repeats) for part, seconds in timer.seconds.items()} for timer in timers]
+    return [statistics.median(times) for times in blocks], parts
 
 
 def main() -> None:
@@ -64,22 +75,25 @@ def main() -> None:
     parser.add_argument("--compile", action="store_true", help="time the torch.compile step (else eager)")
     parser.add_argument("--disturbance", default="none", help="a set of conf/disturbance/ (sonar: errors per beam)")
     parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--split", action="store_true", help="also print the advance and the resets, ms per step")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     path = "compiled" if args.compile else "eager"
     print(
         f"# {platform.processor() or platform.machine()}, torch {torch.__version__}, {args.threads} thread(s), {path}"
     )
-    print(f"{'scenario':<10} {'disturbance':<11} {'beams':>5} {'N':>6} {'off ms':>8} {'on ms':>8} {'ratio':>6}")
+    split = f" {'off: advance':>12} {'resets':>7} {'on: advance':>11} {'resets':>7}" if args.split else ""
+    print(f"{'scenario':<10} {'disturbance':<11} {'beams':>5} {'N':>6} {'off ms':>8} {'on ms':>8} {'ratio':>6}{split}")
     for scenario in args.scenarios:
         beams = scenario_config(scenario).sensing.beams.num_beams
         for n in args.sizes:
-            off, on = time_pair(scenario, n, args.steps, args.repeats, args.compile, args.disturbance)
-            print(
-                f"{scenario:<10} {args.disturbance:<11} {beams:>5} {n:>6} {off * 1e3:>8.3f} {on * 1e3:>8.3f} "
-                f"{on / off:>6.2f}",
-                flush=True,
-            )
+            (off, on), parts = time_pair(scenario, n, args.steps, args.repeats, args.compile, args.disturbance)
+            line = f"{scenario:<10} {args.disturbance:<11} {beams:>5} {n:>6} {off * 1e3:>8.3f} {on * 1e3:>8.3f}"
+            line += f" {on / off:>6.2f}"
+            if args.split:
+                line += f" {parts[0]['advance'] * 1e3:>12.3f} {parts[0]['resets'] * 1e3:>7.3f}"
+                line += f" {parts[1]['advance'] * 1e3:>11.3f} {parts[1]['resets'] * 1e3:>7.3f}"
+            print(line, flush=True)
 
 
 if __name__ == "__main__":
