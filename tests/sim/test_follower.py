@@ -122,3 +122,13 @@ def test_a_head_on_mover_fails_the_check_as_designed():
 def test_oracle_config_rejects_bad_values_naming_the_field(field, value):
     with pytest.raises(ValueError, match=f"oracle: {field}"):
         OracleConfig(**{field: value}).validate()
+
+
+def test_oracle_config_is_a_structured_config_schema():
+    from omegaconf import OmegaConf
+
+    merged = OmegaConf.merge(OmegaConf.structured(OracleConfig), {"buffers": [0.5, 0.0], "cruise_speed": 1.5})
+    oracle = OmegaConf.to_object(merged).validate()
+    assert isinstance(oracle, OracleConfig) and list(oracle.buffers) == [0.5, 0.0] and oracle.cruise_speed == 1.5
+    with pytest.raises(Exception, match="bufers"):
+        OmegaConf.merge(OmegaConf.structured(OracleConfig), {"bufers": [0.5]})

@@ -15,7 +15,7 @@ from etsac.sim import Layout, Obstacle, scenario_config
 from etsac.sim.planning import OracleConfig, astar, difficulty_metrics, occupancy_grid, octile_distance, plan_path
 from etsac.sim.planning.astar import connected
 from etsac.sim.planning.planner import MAX_SLOPE
-from etsac.sim.planning.shortening import segments_clear
+from etsac.sim.planning.shortening import segment_point_distance, segments_clear
 
 REQUIRED = 1.5  # rho_c + margin = 1.0 + 0.5 m
 
@@ -183,3 +183,48 @@ def test_3d_wall_with_a_hole_path_goes_through_it_no_steeper_than_max_slope():
         a + (8.0 - a[0]) / (b[0] - a[0]) * (b - a) for a, b in zip(points[:-1], points[1:]) if a[0] < 8.0 <= b[0]
     ]
     assert len(crossings) == 1 and math.hypot(crossings[0][1] - 11.0, crossings[0][2] - 11.0) < 3.2 - 1.0
+
+
+def test_the_torch_clearance_field_agrees_with_the_occupancy_grid():
+    import torch
+
+    from etsac.sim.layouts.scene import scene_from_layouts
+    from etsac.sim.planning import clearance_field, wall_distance
+
+    rng = np.random.default_rng(5)
+    for dim, resolution in ((2, 0.25), (3, 0.5)):
+        area = (20.0,) * dim
+        layouts = []
+        for n in (0, 3, 7):  # a layout without obstacles among them
+            obstacles = [Obstacle(list(rng.uniform(0, 20, dim)), float(rng.uniform(0.5, 3))) for _ in range(n)]
+            layouts.append(Layout(f"l{n}", dim, [1.0] * dim, 0.0, [19.0] * dim, obstacles=obstacles))
+        scene = scene_from_layouts(layouts, 7, area, "cpu", torch.float64)
+        field = clearance_field(scene.obstacle_center, scene.obstacle_radius, scene.obstacle_active, area, resolution)
+        walls = wall_distance(area, resolution, dtype=torch.float64)
+        assert field.shape == (3,) + (int(20 / resolution),) * dim and torch.isinf(field[0]).all()
+        for lay, one in zip(layouts, field):
+            grid = occupancy_grid(lay, area, inflation=1.5, resolution=resolution, wall_margin=0.75)
+            np.testing.assert_array_equal(grid.blocked, ((one < 1.5) | (walls < 0.75)).numpy())
+    # by hand: the cell centred at (0.125, 0.125) lies 0.125 m from two walls and sqrt(2) 4.875 - 1 from (5, 5)
+    one = clearance_field(
+        torch.tensor([[[5.0, 5.0]]]), torch.tensor([[1.0]]), torch.tensor([[True]]), (10.0, 10.0), 0.25
+    )
+    assert float(one[0, 0, 0]) == pytest.approx(math.sqrt(2) * 4.875 - 1.0)
+    assert float(wall_distance((10.0, 10.0), 0.25)[0, 0]) == pytest.approx(0.125)
+
+
+def test_centring_moves_a_corner_to_the_middle_of_a_gap():
+    from etsac.sim.planning.shortening import centre_waypoints
+
+    centres, radii = np.array([[10.0, -2.5], [10.0, 2.5]]), np.array([1.0, 1.0])  # surfaces at y = -1.5, 1.5
+    waypoints = np.array([[0.0, 0.0], [10.0, 0.5], [20.0, 0.0]])  # the corner 1 m from the upper surface
+    moved = centre_waypoints(waypoints, centres, radii, inflation=1.0, reach=1.0, step=0.05)
+    np.testing.assert_allclose(moved[[0, 2]], waypoints[[0, 2]])  # the ends stay
+    # the path now crosses the gap in its middle, 1.5 m from both surfaces (it grazed one at 1 m)
+    a, b = moved[0], moved[1] if moved[1, 0] >= 10.0 else moved[2]
+    assert abs(a[1] + (10.0 - a[0]) / (b[0] - a[0]) * (b[1] - a[1])) <= 0.05
+    clearance = (segment_point_distance(moved[:-1], moved[1:], centres) - radii).min()
+    assert (
+        clearance == pytest.approx(1.5, abs=0.05)
+        and clearance > (segment_point_distance(waypoints[:-1], waypoints[1:], centres) - radii).min() + 0.4
+    )

@@ -2,12 +2,13 @@
 
 Pure functions over ``etsac.sim.layouts.layout.Layout`` (docs/environment.md, "The oracle"):
 ``plan_path`` (occupancy grid, A*, string pulling), ``follow_paths`` (pure pursuit driving Eq. (1)-(3)
-batched over vehicles), ``oracle_check`` (plan, drive, accept, ``OracleRecord``), ``step_limit`` and
-``difficulty_metrics``.
+batched over vehicles), ``oracle_check`` (plan, drive, accept, ``OracleRecord``), ``step_limit``,
+``difficulty_metrics`` and ``clearance_field`` (the torch distance field of many layouts).
 """
 
 from etsac.sim.planning.astar import astar, octile_distance
 from etsac.sim.planning.config import OracleConfig, step_limit
+from etsac.sim.planning.distance_field import clearance_field, wall_distance
 from etsac.sim.planning.follower import FollowResult, follow_paths
 from etsac.sim.planning.metrics import DifficultyMetrics, difficulty_metrics, difficulty_score
 from etsac.sim.planning.occupancy import OccupancyGrid, occupancy_grid
@@ -24,6 +25,7 @@ __all__ = [
     "OracleRecord",
     "PlannedPath",
     "astar",
+    "clearance_field",
     "difficulty_metrics",
     "difficulty_score",
     "follow_paths",
@@ -32,4 +34,5 @@ __all__ = [
     "oracle_check",
     "plan_path",
     "step_limit",
+    "wall_distance",
 ]

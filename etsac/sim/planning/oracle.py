@@ -78,6 +78,7 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
     # First around the static obstacles (movers met by the speed choice), then, for layouts with
     # movers still failing, around the movers' sweeps as well.
     attempts = [(False, b) for b in oracle.buffers] + [(True, b) for b in oracle.buffers]
+    sweep_time: dict[int, float] = {}
     for swept, buffer in attempts:
         pending = [i for i in range(len(layouts)) if checks[i] is None and (not swept or i in with_movers)]
         if not pending:
@@ -86,9 +87,11 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
         for i in pending:
             planning = layouts[i]
             if swept:
-                duration = plan_path(layouts[i], cfg, oracle, 0.0)
-                duration = duration.length if duration else math.dist(planning.start_position, planning.target_center)
-                planning = swept_layout(planning, cfg.area_max, duration / oracle.cruise_speed, required + buffer)
+                if i not in sweep_time:  # the time to drive the static plan (or the straight line)
+                    static_plan = plan_path(planning, cfg, oracle, 0.0)
+                    straight = math.dist(planning.start_position, planning.target_center)
+                    sweep_time[i] = (static_plan.length if static_plan else straight) / oracle.cruise_speed
+                planning = swept_layout(planning, cfg.area_max, sweep_time[i], required + buffer)
             plans[i] = plan_path(planning, cfg, oracle, buffer)
             if plans[i] is None and i not in last:
                 last[i] = (NO_PATH, "no path at the required clearance", None, None)
