@@ -132,3 +132,26 @@ def test_oracle_config_is_a_structured_config_schema():
     assert isinstance(oracle, OracleConfig) and list(oracle.buffers) == [0.5, 0.0] and oracle.cruise_speed == 1.5
     with pytest.raises(Exception, match="bufers"):
         OmegaConf.merge(OmegaConf.structured(OracleConfig), {"bufers": [0.5]})
+
+
+def test_the_pursuit_controller_drives_an_environment_as_a_policy():
+    from etsac.sim.planning.pursuit import PursuitController
+
+    cfg = scenario_config("dynamic2d")
+    lay = crossing_layout([0.0, 1.0])
+    plan = plan_path(lay, cfg, buffer=0.5)
+    env = make_env(cfg, 1, dtype=torch.float64, max_steps=300)
+    env.reset(layouts=[lay])
+    controller = PursuitController(cfg, [plan.waypoints])
+    slowed_steps = 0
+    for _ in range(300):
+        scene = env.scene
+        action, slowed = controller.act(
+            env.eta, env.nu, scene.obstacle_center, scene.obstacle_velocity, scene.obstacle_radius, [0]
+        )
+        slowed_steps += int(slowed[0])
+        _, _, terminated, truncated, info = env.step(action)
+        assert float(info["clearance"][0]) >= REQUIRED
+        if bool(terminated[0] | truncated[0]):
+            break
+    assert int(info["outcome"][0]) == int(Outcome.success) and slowed_steps > 0

@@ -1,9 +1,10 @@
 """The oracle: A* on the true map, a path follower on the vehicle model, and difficulty metrics.
 
 Pure functions over ``etsac.sim.layouts.layout.Layout`` (docs/environment.md, "The oracle"):
-``plan_path`` (occupancy grid, A*, string pulling), ``follow_paths`` (pure pursuit driving Eq. (1)-(3)
-batched over vehicles), ``oracle_check`` (plan, drive, accept, ``OracleRecord``), ``step_limit``,
-``difficulty_metrics`` and ``clearance_field`` (the torch distance field of many layouts).
+``plan_path`` (occupancy grid, A*, string pulling); ``PursuitController`` (the control law, usable
+as a policy) and ``follow_paths`` (it driving Eq. (1)-(3), batched over vehicles); ``oracle_check``
+(plan, drive, accept: ``OracleRecord``); ``step_limit``; ``difficulty_metrics``; and
+``clearance_field`` (the torch distance field of many layouts).
 """
 
 from etsac.sim.planning.astar import astar, octile_distance
@@ -14,6 +15,7 @@ from etsac.sim.planning.metrics import DifficultyMetrics, difficulty_metrics, di
 from etsac.sim.planning.occupancy import OccupancyGrid, occupancy_grid
 from etsac.sim.planning.oracle import OracleCheck, oracle_check
 from etsac.sim.planning.planner import PlannedPath, plan_path
+from etsac.sim.planning.pursuit import PursuitController
 from etsac.sim.planning.record import OracleRecord
 
 __all__ = [
@@ -24,6 +26,7 @@ __all__ = [
     "OracleConfig",
     "OracleRecord",
     "PlannedPath",
+    "PursuitController",
     "astar",
     "clearance_field",
     "difficulty_metrics",
