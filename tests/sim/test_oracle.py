@@ -191,3 +191,18 @@ def test_a_head_on_mover_is_passed_round_its_sweep():
     (check,) = oracle_check([head_on], cfg, OracleConfig(buffers=(1.0,)))  # one static try, one round the sweep
     assert check.passed and check.record.swept and check.record.min_clearance >= REQUIRED
     assert check.record.planned_length > 40.0  # a detour to the side
+
+
+def test_3d_metrics_use_three_rings():
+    rings = ring_directions(3)
+    assert rings.shape == (3, 16, 3)
+    np.testing.assert_allclose(np.linalg.norm(rings, axis=-1), 1.0)
+    assert np.allclose(rings[0, :, 2], 0) and np.allclose(rings[1, :, 1], 0) and np.allclose(rings[2, :, 0], 0)
+    # a sphere 3 m above a straight path: closest 3 - 1 = 2 m; the x-z and y-z rings' +z rays hit it
+    waypoints = np.array([[20.0, 25.0, 25.0], [30.0, 25.0, 25.0]])
+    metrics = difficulty_metrics(
+        waypoints, np.array([[25.0, 25.0, 28.0]]), np.array([1.0]), (50.0,) * 3, RHO_MAX, REQUIRED
+    )
+    assert metrics.closest_obstacle == pytest.approx(2.0) and metrics.tortuosity == 1.0
+    assert metrics.characteristic_dimension == pytest.approx(2.0 + RHO_MAX)  # the vertical axis at x = 25
+    assert 0 < metrics.dispersion < 2

@@ -127,7 +127,7 @@ def follow_paths(
         reached = torch.linalg.vector_norm(new_position - target, dim=-1) <= target_radius
         outside = ((new_position < 0) | (new_position > area)).any(dim=-1)
         too_close = clearance < required
-        for i in running.nonzero()[:, 0].tolist():
+        for i in (running & (too_close | outside | reached)).nonzero()[:, 0].tolist():
             if too_close[i]:
                 outcome[i] = TOO_CLOSE
             elif outside[i]:

@@ -31,6 +31,12 @@ from etsac.sim.planning.sweeps import swept_layout
 NO_PATH, TOO_CLOSE, LEFT_AREA, BUDGET, OVER_LIMIT = "no path", "too close", "left the area", "budget", "step limit"
 
 
+NO_PATH_REASON = (
+    "no path at the required clearance: the start or the target centre lies within it of an obstacle or a wall, "
+    "or no passage is wide enough"
+)
+
+
 @dataclass
 class OracleCheck:
     """The verdict on one layout: ``passed``; when not, ``failure`` (one of ``NO_PATH``, ``TOO_CLOSE``,
@@ -94,7 +100,7 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
                 planning = swept_layout(planning, cfg.area_max, sweep_time[i], required + buffer)
             plans[i] = plan_path(planning, cfg, oracle, buffer)
             if plans[i] is None and i not in last:
-                last[i] = (NO_PATH, "no path at the required clearance", None, None)
+                last[i] = (NO_PATH, NO_PATH_REASON, None, None)
         planned = [i for i in pending if plans[i] is not None]
         if not planned:
             continue
