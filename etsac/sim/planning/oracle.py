@@ -22,15 +22,13 @@ import numpy as np
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.layouts.layout import Layout, check_layout
 from etsac.sim.planning.config import OracleConfig, step_limit
-from etsac.sim.planning.follower import FollowResult, follow_paths
+from etsac.sim.planning.follower import LEFT_AREA, TOO_CLOSE, FollowResult, follow_paths
 from etsac.sim.planning.metrics import difficulty_metrics
 from etsac.sim.planning.planner import PlannedPath, plan_path
 from etsac.sim.planning.record import OracleRecord
 from etsac.sim.planning.sweeps import swept_layout
 
-NO_PATH, TOO_CLOSE, LEFT_AREA, BUDGET, OVER_LIMIT = "no path", "too close", "left the area", "budget", "step limit"
-
-
+NO_PATH, BUDGET, OVER_LIMIT = "no path", "budget", "step limit"  # besides the follower's TOO_CLOSE, LEFT_AREA
 NO_PATH_REASON = (
     "no path at the required clearance: the start or the target centre lies within it of an obstacle or a wall, "
     "or no passage is wide enough"
@@ -53,12 +51,12 @@ class OracleCheck:
 
 def _verdict(follow: FollowResult, limit: int, required: float) -> tuple[str, str]:
     """(failure code, reason) of a drive, or ("", "") when it passes."""
-    if follow.outcome == "too close":
+    if follow.outcome == TOO_CLOSE:
         return (
             TOO_CLOSE,
             f"the follower came within {follow.min_clearance:.2f} m of an obstacle (needs {required:.2f} m)",
         )
-    if follow.outcome == "left the area":
+    if follow.outcome == LEFT_AREA:
         return LEFT_AREA, "the follower left the mission area"
     if not follow.reached:
         return BUDGET, f"the follower did not reach the target within its budget of {follow.steps} steps"
