@@ -232,14 +232,14 @@ def _mover_factor(
 ):
     """(N,) speed factor: the largest of ``fractions`` (C,) whose predicted least clearance to the
     moving slots over ``horizon_steps`` periods is at least ``keep`` m, else the safest one."""
-    slots = torch.tensor(moving_slots, dtype=torch.int64)
+    slots = torch.tensor(moving_slots, dtype=torch.int64, device=position.device)
     c, vel, rad = centre[:, slots].clone(), velocity[:, slots].clone(), radius[:, slots]
     future = []
     for _ in range(horizon_steps):
         c, vel = move_obstacles(c, vel, rad, area, period)
         future.append(c)
     future = torch.stack(future, dim=1)  # (N, H, Km, d)
-    times = torch.arange(1, horizon_steps + 1, dtype=position.dtype) * period  # (H,)
+    times = torch.arange(1, horizon_steps + 1, dtype=position.dtype, device=position.device) * period  # (H,)
     ahead = progress[:, None, None] + fractions[None, :, None] * cruise * times[None, None, :]  # (N, C, H)
     n, count = ahead.shape[0], fractions.shape[0]
     along = paths.point_at(ahead.reshape(n, -1)).reshape(n, count, horizon_steps, -1)
