@@ -133,8 +133,7 @@ class PursuitController:
         if running is None:
             running = torch.ones(n, dtype=torch.bool, device=eta.device)
         progress = self.progress
-        u, v = nu[:, 0], nu[:, 1]
-        speed_now = u.abs()
+        speed_now = nu[:, 0].abs()
         lookahead = torch.clamp(speed_now * oracle.lookahead_time, min=oracle.lookahead)
         progress = torch.where(running, paths.progress(position, progress, 2.0 * oracle.lookahead + 2.0), progress)
         self.progress = progress
@@ -143,13 +142,12 @@ class PursuitController:
         direction = look - position
         direction = direction / torch.linalg.vector_norm(direction, dim=-1, keepdim=True).clamp_min(1e-9)
         psi = eta[:, -1]
+        q_d = None  # 2D: no pitch
         if dim == 2:
-            r = nu[:, 2]
             heading_error = _wrap(torch.atan2(direction[:, 1], direction[:, 0]) - psi)
             cos_error = torch.cos(heading_error)
             r_d = (oracle.heading_gain * heading_error).clamp(-0.9 * p.r_max, 0.9 * p.r_max)
         else:
-            w, q, r = nu[:, 2], nu[:, 3], nu[:, 4]
             theta = eta[:, 3]
             heading_error = _wrap(torch.atan2(direction[:, 1], direction[:, 0]) - psi)
             climb = torch.atan2(direction[:, 2], torch.linalg.vector_norm(direction[:, :2], dim=-1))
@@ -196,22 +194,34 @@ class PursuitController:
             arc = 2.0 * torch.sin((theta_d - theta).abs().clamp(max=math.pi / 2)).clamp_min(1e-6)
             u_d = torch.minimum(u_d, 0.9 * p.q_max * lookahead / arc)
         u_d = u_d * factor
-        # Eq. (3) inverted over one period: m x_dot = tau - f(x) + coupling.
-        tau_u = p.m11 * (u_d - u) / period + _damping(u_d, p.f_u) - p.m22 * v * r
-        tau_r = p.m66 * (r_d - r) / period + _damping(r_d, p.f_r) - (p.m11 - p.m22) * u * v
-        if dim == 2:
-            tau = torch.stack((tau_u, tau_r), dim=-1)
-        else:
-            tau_u = tau_u + p.m33 * w * q
-            tau_q = (
-                p.m55 * (q_d - q) / period
-                + _damping(q_d, p.f_q)
-                + p.rho_g_nabla_gml * torch.sin(theta)
-                - (p.m33 - p.m11) * u * w
-            )
-            tau = torch.stack((tau_u, tau_q, tau_r), dim=-1)
+        tau = invert_dynamics(p, dim, eta, nu, u_d, r_d, q_d, period)
         action = (tau / self.tau_max).clamp(-1.0, 1.0)
         return action, factor < 1
+
+
+def invert_dynamics(vehicle, dim: int, eta, nu, u_d, r_d, q_d, period: float) -> torch.Tensor:
+    """Eq. (3) inverted over one control period: the force and torques (N, 2|3) [tau_u, (tau_q,)
+    tau_r] (N, N m, unclipped) that take the surge u, yaw rate r (and pitch rate q) to the set points
+    u_d (m/s), r_d (rad/s) and q_d (rad/s, 3D; ``None`` in 2D), each (N,), in one period (s):
+    m x_dot = tau - f(x) + coupling, the coupling terms at the present velocities.
+
+    vehicle: ``VehicleParams``; eta, nu: (N, 5|3) pose and body velocities [u, v, (w, q,) r].
+    """
+    p = vehicle
+    u, v, r = nu[:, 0], nu[:, 1], nu[:, -1]
+    tau_u = p.m11 * (u_d - u) / period + _damping(u_d, p.f_u) - p.m22 * v * r
+    tau_r = p.m66 * (r_d - r) / period + _damping(r_d, p.f_r) - (p.m11 - p.m22) * u * v
+    if dim == 2:
+        return torch.stack((tau_u, tau_r), dim=-1)
+    w, q, theta = nu[:, 2], nu[:, 3], eta[:, 3]
+    tau_u = tau_u + p.m33 * w * q
+    tau_q = (
+        p.m55 * (q_d - q) / period
+        + _damping(q_d, p.f_q)
+        + p.rho_g_nabla_gml * torch.sin(theta)
+        - (p.m33 - p.m11) * u * w
+    )
+    return torch.stack((tau_u, tau_q, tau_r), dim=-1)
 
 
 def _mover_factor(
