@@ -7,6 +7,9 @@ Examples::
     python -m etsac.evaluate checkpoint=best.pt layouts=suite.yaml       # a layout suite only
     python -m etsac.evaluate policy=apf scenario=dynamic2d layouts=suite:dynamic2d   # the shipped suite
     python -m etsac.evaluate policy=apf scenario=static2d episodes=200 apf.repulsion=2
+    python -m etsac.evaluate policy=dwa scenario=static2d episodes=200 dwa.safety_margin=1.2
+    python -m etsac.evaluate policy=bug scenario=static2d layouts=suite:static2d
+    python -m etsac.evaluate policy=oracle scenario=dynamic2d   # A* on the true map: a reference
     python -m etsac.evaluate policy=random scenario=dynamic3d out=results/random3d
     python -m etsac.evaluate policy=sb3 model=runs/sb3/model.zip scenario=static2d   # pip install 'etsac[bench]'
     python -m etsac.evaluate sweep=multirun/2026-01-01/12-00-00   # every run of a sweep, across seeds
@@ -73,7 +76,7 @@ OPTIONS = POLICY_OPTIONS + [
         "scenario.sensing.rho_s",
     ),
 ]
-PREFIXES = ("scenario", "apf")
+PREFIXES = ("scenario", "apf", "dwa", "bug")
 GRID = "grid"  # grid.scenario.<field>=v1,v2,...: kept as text (etsac.evaluation.robustness reads it)
 SUMMARY = "Evaluate a policy (run dir / checkpoint) or a baseline (policy=apf|random) on seeded episodes."
 
@@ -109,7 +112,15 @@ def main(argv: list[str]) -> int:
     if episodes == 0 and layouts is None:
         raise UsageError("nothing to evaluate: episodes=0 and no layouts= file.")
 
-    source = policy_source(values, given, nested["scenario"], nested["apf"], device=device, load=load_policy)
+    source = policy_source(
+        values,
+        given,
+        nested["scenario"],
+        nested["apf"],
+        device=device,
+        load=load_policy,
+        planner_overrides=_planner(nested),
+    )
     scenario = source.scenario
     if layouts is not None:  # room for the suite's largest layout (empty slots change nothing)
         most = max(len(lay.obstacles) for lay in layouts)
@@ -181,6 +192,11 @@ def _check_counts(values: dict) -> None:
         raise UsageError(f"safe_distance must be a distance of at least 0 m, got {safe}.")
 
 
+def _planner(nested: dict) -> dict:
+    """The ``dwa.*`` / ``bug.*`` overrides of the planners' YAML gains."""
+    return {k: nested[k] for k in ("dwa", "bug")}
+
+
 def _fixed(nested: dict) -> dict:
     """The ``scenario.*`` / ``apf.*`` overrides (what a folder name's digest covers), without the grid."""
     return {k: nested[k] for k in PREFIXES}
@@ -205,14 +221,32 @@ def grid_main(values: dict, given: set[str], nested: dict, argv: list[str]) -> i
     episodes, seed, batch, device = values["episodes"], values["seed"], values["batch"], values["device"]
     if episodes < 1:
         raise UsageError(f"a grid needs episodes of at least 1, got {episodes}.")
-    base = policy_source(values, given, nested["scenario"], nested["apf"], device=device, load=load_policy)
+    base = policy_source(
+        values,
+        given,
+        nested["scenario"],
+        nested["apf"],
+        device=device,
+        load=load_policy,
+        planner_overrides=_planner(nested),
+    )
     axes = robustness.parse_grid(nested[GRID], base.scenario, nested["scenario"])
     points = robustness.grid_points(axes)
     sources = []
     for point in points:
         overrides = robustness.merge_overrides(nested["scenario"], point.overrides)
         try:
-            sources.append(policy_source(values, given, overrides, nested["apf"], device=device, load=load_policy))
+            sources.append(
+                policy_source(
+                    values,
+                    given,
+                    overrides,
+                    nested["apf"],
+                    device=device,
+                    load=load_policy,
+                    planner_overrides=_planner(nested),
+                )
+            )
         except ValueError as err:  # scenario_config's validation, or the policy's dimension check
             raise UsageError(f"grid point {point.describe(axes)}: {' '.join(str(err).split())}") from None
 

@@ -134,7 +134,9 @@ class BugPolicy:
         blocked = (hit & towards & (beams < g.block_distance)).any(dim=1)
         # the m-line and the leaving rule (Bug2)
         line = target - self.line_start
-        across = line[:, 0] * (position[:, 1] - self.line_start[:, 1]) - line[:, 1] * (position[:, 0] - self.line_start[:, 0])
+        across = line[:, 0] * (position[:, 1] - self.line_start[:, 1]) - line[:, 1] * (
+            position[:, 0] - self.line_start[:, 0]
+        )
         off_line = across.abs() / torch.linalg.vector_norm(line, dim=-1).clamp_min(1e-9)
         leave = (
             self.following

@@ -22,8 +22,8 @@ Each control period T, for N vehicles at once:
    ``clearance_cap``, c the least distance of its points to a hit point less rho_c; and
    ``speed_weight`` u / max_speed; ``progress_weight`` (1 + (d_0 - d_M) / (max_speed horizon)) / 2,
    d_0 and d_M the distances to the target now and at the horizon's end (a vehicle that stops in
-   front of an obstacle while facing the target gains nothing by it). Candidates with c below ``safety_margin`` are left out; if
-   none is left, the one with the largest c is taken;
+   front of an obstacle while facing the target gains nothing by it). Candidates with c below
+   ``safety_margin`` are left out; if none is left, the one with the largest c is taken;
 5. the chosen (u, r(, q)) turned into force and torques by Eq. (3) inverted over one period (the
    oracle follower's ``invert_dynamics``), divided by tau_max and clipped to [-1, 1].
 
@@ -223,7 +223,9 @@ class DWAPolicy:
         matched = previous.gather(1, nearest[..., None].expand_as(points))
         velocity = (points - matched) / self.period
         speed = torch.linalg.vector_norm(velocity, dim=-1)
-        keep = valid & before.any(dim=1, keepdim=True) & (speed >= g.min_obstacle_speed) & (speed <= g.max_obstacle_speed)
+        keep = (
+            valid & before.any(dim=1, keepdim=True) & (speed >= g.min_obstacle_speed) & (speed <= g.max_obstacle_speed)
+        )
         return torch.where(keep[..., None], velocity, torch.zeros_like(velocity))
 
     def scores(self, state, readings) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -280,4 +282,3 @@ class DWAPolicy:
         q_d = chosen[:, 2] if self.dim == 3 else None
         tau = invert_dynamics(self.cfg.vehicle, self.dim, pose, velocity, chosen[:, 0], chosen[:, 1], q_d, self.period)
         return (tau / self.tau_max).clamp(-1.0, 1.0).to(state.dtype)
-

@@ -18,14 +18,17 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from etsac.baselines import APFGains, APFPolicy, RandomPolicy
+from etsac.baselines import APFGains, APFPolicy, BugGains, BugPolicy, DWAGains, DWAPolicy, OraclePolicy, RandomPolicy
+from etsac.baselines.gains import load_gains
 from etsac.command_line import Option, UsageError
 from etsac.configuration import ConfigError  # importing it registers by_dim, which the YAML files use
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.disturbances.config import DisturbanceConfig
 
-POLICIES = ("sac", "random", "apf", "sb3")
+POLICIES = ("sac", "random", "apf", "dwa", "bug", "oracle", "sb3")
+PLANNERS = ("dwa", "bug")
+"""Baselines whose gains ship in conf/baseline/<name>.yaml and take ``<name>.<gain>=`` overrides."""
 
 # The arguments that say where a policy comes from; ``etsac.evaluate`` and ``etsac.plot trajectory`` share them.
 POLICY_OPTIONS = [
@@ -40,9 +43,11 @@ POLICY_OPTIONS = [
         "checkpoint of a run directory: latest (the final policy, as sweep= and the "
         "published figures) or best (chosen during training)",
     ),
-    Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
+    Option(
+        "policy", str, None, "sac (the default with run/checkpoint), apf, dwa, bug, oracle (true map), random or sb3"
+    ),
     Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
-    Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
+    Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for a baseline)"),
     Option(
         "disturbance",
         str,
@@ -86,11 +91,14 @@ def policy_source(
     device: str = "cpu",
     sweep_key: bool = True,
     load: Callable | None = None,
+    planner_overrides: dict | None = None,
 ) -> PolicySource:
     """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments.
 
     ``load`` loads a trained policy (``etsac.policy.load_policy``: path, device=, which=); only
     ``policy=sac`` needs it.
+
+    ``planner_overrides``: ``{"dwa": {gain: value}, "bug": {...}}``, put over conf/baseline/<name>.yaml.
 
     ``which`` defaults to ``latest`` (``checkpoints/latest.pt``, the final policy). A ``run=``
     that is a folder of runs (a Hydra multirun) is refused with a pointer to one of its runs and,
@@ -110,6 +118,9 @@ def policy_source(
         raise UsageError(f"policy must be one of {', '.join(POLICIES)}, got '{kind}'.")
     if apf_overrides and kind != "apf":
         raise UsageError("apf.<gain>=... overrides only apply to policy=apf.")
+    for planner, overrides in (planner_overrides or {}).items():
+        if overrides and kind != planner:
+            raise UsageError(f"{planner}.<gain>=... overrides only apply to policy={planner}.")
     if scenario_name is not None and scenario_name not in SCENARIOS:
         raise UsageError(f"unknown scenario '{scenario_name}'; choose one of {', '.join(SCENARIOS)}.")
 
@@ -170,6 +181,8 @@ def policy_source(
         )
     if kind == "sb3":
         return _sb3_source(model, scenario, device)
+    if kind in PLANNERS or kind == "oracle":
+        return planner_source(kind, scenario, (planner_overrides or {}).get(kind) or {})
     gains = apf_gains(apf_overrides)
     return PolicySource(
         "apf",
@@ -177,6 +190,27 @@ def policy_source(
         lambda env: APFPolicy(env.cfg, gains),
         "apf",
         details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}},
+    )
+
+
+def planner_source(kind: str, scenario: ScenarioConfig, overrides: dict) -> PolicySource:
+    """``policy=dwa`` / ``policy=bug`` with the gains of conf/baseline/<kind>.yaml and ``overrides``
+    over them, or ``policy=oracle`` (the true map, ``OracleConfig``'s defaults)."""
+    if kind == "oracle":
+        return PolicySource("oracle", scenario, OraclePolicy, "oracle", details={"map": "true (a reference)"})
+    schema, policy = {"dwa": (DWAGains, DWAPolicy), "bug": (BugGains, BugPolicy)}[kind]
+    try:
+        gains = load_gains(schema, kind, overrides)
+        if kind == "bug" and scenario.dim != 2:
+            BugPolicy(scenario, gains)  # refuses a 3D scenario in one sentence
+    except ValueError as err:
+        raise UsageError(str(err)) from None
+    return PolicySource(
+        kind,
+        scenario,
+        lambda env: policy(env.cfg, gains, env.dtype, env.device),
+        kind,
+        details={"gains": gains.as_dict()},
     )
 
 
