@@ -172,7 +172,9 @@ class AUVEnv:
                 )
             for lay in layouts:
                 check_layout(lay, self.dim, self.cfg.area_max, self.cfg.sensing.rho_c, self.slots)
-            scene = scene_from_layouts(layouts, self.slots, self.cfg.area_max, self.device, self.dtype)
+            scene = scene_from_layouts(
+                layouts, self.slots, self.cfg.area_max, self.device, self.dtype, self.cfg.max_steps
+            )
             s.episode[ids] += 1
         elif self.scene is None:  # the very first reset: draw directly
             s.episode[ids] += 1
@@ -394,6 +396,6 @@ class AUVEnv:
             return value.to(device=self.device, dtype=kind).clone()
 
         saved = upgraded(saved)
-        load_into(self.episode_state, saved, placed)
+        load_into(self.episode_state, saved, placed, self.cfg.max_steps)
         self.disturbances.load(saved.get("conditions"), self.episode, placed)
         return self.state

@@ -141,13 +141,16 @@ def joined_states(states: list[dict], seed: int) -> dict:
     return joined
 
 
-def load_into(state: EpisodeState, saved: dict, placed) -> None:
+def load_into(state: EpisodeState, saved: dict, placed, max_steps: int = 0) -> None:
     """Put ``state`` into the ``saved`` one (``upgraded``); ``placed`` puts a saved tensor on the
-    environment's device and dtype."""
+    environment's device and dtype. A scene saved before scenes held a step limit gets ``max_steps``."""
     missing = [name for name in REQUIRED if name not in saved["tensors"]]
     if missing:
         raise ValueError(f"the saved environment state lacks {', '.join(missing)}.")
     for name, value in saved["tensors"].items():
         setattr(state, name, placed(value))
-    state.scene = Scene(**{name: placed(value) for name, value in saved["scene"].items()})
+    scene = dict(saved["scene"])
+    if "step_limit" not in scene:
+        scene["step_limit"] = torch.full((scene["start_eta"].shape[0],), max_steps, dtype=torch.int64)
+    state.scene = Scene(**{name: placed(value) for name, value in scene.items()})
     state.moving_slots = list(saved["plain"].get("moving_slots", state.moving_slots))

@@ -123,7 +123,7 @@ def observe(
             nearest.hit_moving,
             left_area(position, cfg.area_max),
             target.rho <= scene.target_radius,
-            step_count >= cfg.max_steps,
+            step_count >= scene.step_limit,  # the scenario's max_steps, or the layout's own limit
             eta.dtype,
         )
     # The state: what the vehicle knows. The truth, or with sensor errors the sensed view.

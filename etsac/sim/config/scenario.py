@@ -131,6 +131,11 @@ class LayoutConfig:
     corridor_halfwidth: float = 6.0  # m: obstacle centres within this of the start-target segment
     corridor_span: tuple[float, float] = (0.15, 0.85)  # fraction of the segment they are drawn on
     max_attempts: int = 64  # rejection-sampling rounds of 16 candidates before giving up
+    # Not in the paper (empty keeps the paper's random layouts): layout families of the benchmark
+    # (etsac.sim.layouts.families; docs/benchmark.md), drawn uniformly per episode (a repeated name
+    # weighs more); "bench" stands for the scenario's benchmark families.
+    families: list[str] = field(default_factory=list)
+    tier: str = "mixed"  # the families' tier: easy, medium, hard, or mixed (uniform over the three)
 
 
 @dataclass
@@ -154,8 +159,15 @@ class ScenarioConfig:
 
     @property
     def obstacle_slots(self) -> int:
+        """K: ``max_obstacles``, else num_static + num_moving; with ``layout.families`` at least the
+        largest family's."""
         total = self.layout.num_static + self.layout.num_moving
-        return self.max_obstacles if self.max_obstacles > 0 else total
+        slots = self.max_obstacles if self.max_obstacles > 0 else total
+        if self.layout.families:
+            from etsac.sim.layouts.families.registry import family_slots
+
+            slots = max(slots, family_slots(self.layout.families, self.dim, self.layout.num_moving > 0))
+        return slots
 
     @property
     def state_dim(self) -> int:
@@ -258,6 +270,18 @@ class ScenarioConfig:
             self.max_obstacles == 0 or self.max_obstacles >= total,
             f"max_obstacles ({self.max_obstacles}) must be 0 or at least num_static + num_moving ({total}).",
         )
+        if lay.families:
+            from etsac.sim.layouts.families.registry import family_problem
+
+            problem = family_problem(lay.families, self.dim, lay.num_moving > 0, lay.tier)
+            need(problem is None, problem or "")
+            need(
+                min(self.area_max) >= 50.0,
+                f"layout.families are built for a mission area of at least 50 m a side, got {list(self.area_max)}; "
+                "enlarge the area or drop layout.families.",
+            )
+        elif lay.tier != "mixed":
+            need(False, f"layout.tier ({lay.tier!r}) applies to layout.families only; set layout.families too.")
         need(self.obstacle_slots >= 1, "a scenario needs at least one obstacle slot; set max_obstacles >= 1.")
         try:
             self.disturbance.validate(self.dim)

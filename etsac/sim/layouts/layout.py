@@ -11,6 +11,11 @@ File format (``docs/environment.md`` has a worked example)::
           - {center: [25.0, 25.0], radius: 3.0}            # static: velocity omitted or zeros
           - {center: [30.0, 10.0], radius: 2.0, velocity: [0.0, 0.8]}   # m/s
 
+Optional fields (the benchmark's splits carry them): ``step_limit`` (the episode's step limit, at
+most the scenario's ``max_steps``), ``family`` and ``tier`` (the layout family and tier it was drawn
+from), ``oracle`` and ``metrics`` (mappings: the oracle's path and the difficulty metrics, kept as
+they are).
+
 Positions are metres in the mission-area frame (the box [0, x_max] x [0, y_max] (x [0, z_max])),
 angles radians, velocities m/s. ``pitch`` is only allowed in 3D.
 """
@@ -50,6 +55,11 @@ class Layout:
     target_radius: float = 2.0
     start_pitch: float = 0.0
     obstacles: list[Obstacle] = field(default_factory=list)
+    step_limit: int | None = None  # the episode's own step limit (None: the scenario's max_steps)
+    family: str | None = None  # the layout family it was drawn from (etsac.sim.layouts.families)
+    tier: str | None = None  # easy, medium or hard
+    oracle: dict | None = None  # the oracle's record (path, driven length, ...), kept as it is
+    metrics: dict | None = None  # difficulty metrics along the oracle's path, kept as they are
 
     def to_dict(self) -> dict:
         start = {"position": list(self.start_position), "heading": self.start_heading}
@@ -61,13 +71,20 @@ class Layout:
             if o.moving:
                 entry["velocity"] = list(o.velocity)
             obstacles.append(entry)
-        return {
+        out = {
             "name": self.name,
             "dim": self.dim,
             "start": start,
             "target": {"center": list(self.target_center), "radius": self.target_radius},
             "obstacles": obstacles,
         }
+        for key in OPTIONAL:
+            if getattr(self, key) is not None:
+                out[key] = getattr(self, key)
+        return out
+
+
+OPTIONAL = ("step_limit", "family", "tier", "oracle", "metrics")
 
 
 def _vector(value, dim: int, where: str) -> list[float]:
@@ -105,7 +122,9 @@ def _check_keys(entry: dict, allowed: set[str], required: set[str], where: str) 
 
 def layout_from_dict(entry: dict, where: str = "layout") -> Layout:
     """Parse one layout mapping (the format above); raises ``LayoutError`` on malformed input."""
-    _check_keys(entry, {"name", "dim", "start", "target", "obstacles"}, {"name", "dim", "start", "target"}, where)
+    _check_keys(
+        entry, {"name", "dim", "start", "target", "obstacles", *OPTIONAL}, {"name", "dim", "start", "target"}, where
+    )
     name = str(entry["name"])
     where = f"{where} '{name}'"
     dim = entry["dim"]
@@ -124,6 +143,15 @@ def layout_from_dict(entry: dict, where: str = "layout") -> Layout:
             raise LayoutError(f"{ow}: radius must be positive, got {radius}.")
         velocity = _vector(o["velocity"], dim, f"{ow} velocity") if o.get("velocity") is not None else None
         obstacles.append(Obstacle(_vector(o["center"], dim, f"{ow} center"), radius, velocity))
+    step_limit = entry.get("step_limit")
+    if step_limit is not None and (isinstance(step_limit, bool) or not isinstance(step_limit, int) or step_limit < 1):
+        raise LayoutError(f"{where}: step_limit must be a positive integer, got {step_limit!r}.")
+    for key in ("family", "tier"):
+        if entry.get(key) is not None and not isinstance(entry[key], str):
+            raise LayoutError(f"{where}: {key} must be a string, got {entry[key]!r}.")
+    for key in ("oracle", "metrics"):
+        if entry.get(key) is not None and not isinstance(entry[key], dict):
+            raise LayoutError(f"{where}: {key} must be a mapping, got {entry[key]!r}.")
     target_radius = _number(target.get("radius", 2.0), f"{where}: target radius")
     if target_radius <= 0:
         raise LayoutError(f"{where}: target radius must be positive, got {target_radius}.")
@@ -136,6 +164,7 @@ def layout_from_dict(entry: dict, where: str = "layout") -> Layout:
         target_center=_vector(target["center"], dim, f"{where}: target center"),
         target_radius=target_radius,
         obstacles=obstacles,
+        **{key: entry.get(key) for key in OPTIONAL},
     )
 
 
@@ -186,6 +215,8 @@ def check_layout(layout: Layout, dim: int, area_max: tuple[float, ...], rho_c: f
             raise LayoutError(f"{where}: obstacle {k} radius must be positive, got {o.radius}.")
         if o.velocity is not None:
             _vector(o.velocity, dim, f"{where}: obstacle {k} velocity")
+    if layout.step_limit is not None and not (isinstance(layout.step_limit, int) and layout.step_limit >= 1):
+        raise LayoutError(f"{where}: step_limit must be a positive integer, got {layout.step_limit!r}.")
     if len(layout.obstacles) > slots:
         raise LayoutError(
             f"{where} has {len(layout.obstacles)} obstacles but the environment holds at most {slots}; "

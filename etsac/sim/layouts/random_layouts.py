@@ -24,6 +24,7 @@ import torch
 
 from etsac.sim import rng
 from etsac.sim.config.scenario import LayoutConfig, Placement, ScenarioConfig
+from etsac.sim.layouts.families.draw import sample_family_scenes
 from etsac.sim.layouts.scene import Scene, column_major
 
 _CANDIDATES = 16
@@ -88,6 +89,8 @@ def sample_scenes(cfg: ScenarioConfig, keys: torch.Tensor, episode: torch.Tensor
         A ``Scene`` of M layouts on ``keys.device``.
     """
     lay: LayoutConfig = cfg.layout
+    if lay.families:  # the benchmark's layout families (etsac.sim.layouts.families)
+        return sample_family_scenes(cfg, keys, episode, dtype)
     dim, device = cfg.dim, keys.device
     m, slots = keys.shape[0], cfg.obstacle_slots
     area = torch.tensor(cfg.area_max, dtype=dtype, device=device)
@@ -159,7 +162,8 @@ def sample_scenes(cfg: ScenarioConfig, keys: torch.Tensor, episode: torch.Tensor
         velocity[:, :drawn_count] = drawn[..., dim + 1 :]
         active[:, :drawn_count] = True
         moving[:, :drawn_count] = slot_moving
-    fields = (start_eta, target, target_radius, center, radius, velocity, active, moving)
+    step_limit = torch.full((m,), cfg.max_steps, dtype=torch.int64, device=device)
+    fields = (start_eta, target, target_radius, center, radius, velocity, active, moving, step_limit)
     return Scene(*(column_major(t) for t in fields))
 
 

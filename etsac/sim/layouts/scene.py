@@ -18,6 +18,8 @@ class Scene:
         target_center: (M, d), m. target_radius: (M,), m.
         obstacle_center: (M, K, d), m. obstacle_radius: (M, K), m (0 in empty slots).
         obstacle_velocity: (M, K, d), m/s. obstacle_active, obstacle_moving: (M, K) bool.
+        step_limit: (M,) int64, the episode's step limit (the scenario's ``max_steps``, or a layout's
+            own ``step_limit``: the benchmark's families and splits).
     """
 
     start_eta: torch.Tensor
@@ -28,6 +30,7 @@ class Scene:
     obstacle_velocity: torch.Tensor
     obstacle_active: torch.Tensor
     obstacle_moving: torch.Tensor
+    step_limit: torch.Tensor
 
 
 def column_major(tensor: torch.Tensor) -> torch.Tensor:
@@ -41,15 +44,16 @@ def column_major(tensor: torch.Tensor) -> torch.Tensor:
 
 
 def scene_from_layouts(
-    layouts: list[Layout], slots: int, area_max: tuple[float, ...], device, dtype=torch.float32
+    layouts: list[Layout], slots: int, area_max: tuple[float, ...], device, dtype=torch.float32, max_steps: int = 0
 ) -> Scene:
     """Stack explicit layouts into a ``Scene`` with ``slots`` obstacle slots (empty slots padded).
 
-    Layouts must already have passed ``etsac.sim.layouts.layout.check_layout``.
+    Layouts must already have passed ``etsac.sim.layouts.layout.check_layout``. A layout's step limit
+    is its own ``step_limit`` where it has one, at most ``max_steps`` (the scenario's), else ``max_steps``.
     """
     m, dim = len(layouts), layouts[0].dim
     centre_of_area = [a / 2 for a in area_max]
-    start, target, target_radius = [], [], []
+    start, target, target_radius, limits = [], [], [], []
     center = [[centre_of_area] * slots for _ in range(m)]
     radius = [[0.0] * slots for _ in range(m)]
     velocity = [[[0.0] * dim] * slots for _ in range(m)]
@@ -59,6 +63,8 @@ def scene_from_layouts(
         pose = list(lay.start_position)
         pose += [lay.start_pitch, lay.start_heading] if dim == 3 else [lay.start_heading]
         start.append(pose)
+        own = lay.step_limit if lay.step_limit is not None else max_steps
+        limits.append(min(own, max_steps) if max_steps > 0 else own)
         target.append(list(lay.target_center))
         target_radius.append(lay.target_radius)
         for k, o in enumerate(lay.obstacles):
@@ -80,4 +86,5 @@ def scene_from_layouts(
         obstacle_velocity=as_tensor(velocity),
         obstacle_active=as_tensor(active, torch.bool),
         obstacle_moving=as_tensor(moving, torch.bool),
+        step_limit=torch.tensor(limits, dtype=torch.int64, device=device),
     )
