@@ -23,7 +23,7 @@ from collections.abc import Sequence
 import torch
 
 from etsac.sim import rng
-from etsac.sim.config.memory_layout import assign_rows
+from etsac.sim.config.memory_layout import assign_rows, index_tensor
 from etsac.sim.config.scenario import EventFlags, ScenarioConfig
 from etsac.sim.disturbances.process import DisturbanceProcess
 from etsac.sim.episode_state import (
@@ -309,15 +309,22 @@ class AUVEnv:
         nu and the ``Observation`` (its state row-major, its ``tau`` (N, action_dim) in N and N*m)."""
         disturbance, dt, d = self.cfg.disturbance, self.cfg.integration.control_period, self.disturbances
         normals = d.step_normals(episode, step_count, moving_slots) if d.conditions is not None else {}
-        if disturbance.turning_on and moving_slots:  # one normal per moving slot
-            turning = normals["turn"]
-        for j, k in enumerate(moving_slots):  # only slots that hold a moving obstacle in some vehicle
-            velocity = scene.obstacle_velocity[:, k]
-            if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step
-                velocity = turn(velocity, turning[:, j] * (disturbance.obstacles.turn_rate_std * dt**0.5))
-            scene.obstacle_center[:, k], scene.obstacle_velocity[:, k] = move_obstacles(
-                scene.obstacle_center[:, k], velocity, scene.obstacle_radius[:, k], self._area, dt
+        if moving_slots:  # only slots that hold a moving obstacle in some vehicle, all at once
+            first, last = moving_slots[0], moving_slots[-1]  # sorted; a contiguous run is a view
+            index = (
+                slice(first, last + 1)
+                if last - first + 1 == len(moving_slots)
+                else index_tensor(moving_slots, self.device)
             )
+            velocity = scene.obstacle_velocity[:, index]  # (N, J, d)
+            if disturbance.turning_on:  # a random walk of heading, N(0, sigma^2 dt) per step, one normal per slot
+                angle = normals["turn"] * (disturbance.obstacles.turn_rate_std * dt**0.5)
+                velocity = turn(velocity.reshape(-1, self.dim), angle.reshape(-1)).view(velocity.shape)
+            center, velocity = move_obstacles(
+                scene.obstacle_center[:, index], velocity, scene.obstacle_radius[:, index], self._area, dt
+            )
+            scene.obstacle_center[:, index] = center
+            scene.obstacle_velocity[:, index] = velocity
         if d.conditions is None or not disturbance.actuator_on:
             tau = action * self._tau_max  # Eq. (25): a = tau; Algorithm 1, line 13: a scaled to +-tau_max
         else:

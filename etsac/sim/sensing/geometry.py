@@ -165,62 +165,58 @@ def nearest_obstacle(
             that one is detected (it fills the first block), and the plain second nearest where there
             is none; ``detected_static`` (N, K), the static slots detected now, is returned with it.
     """
-    dim, ref = len(position), position[0]
-    inf = torch.full_like(ref, float("inf"))
-    best = inf
-    best_radius = torch.zeros_like(ref)
-    best_index = torch.zeros(ref.shape, dtype=torch.int64, device=ref.device)
-    best_delta = [torch.zeros_like(ref) for _ in range(dim)]
-    hit_static = torch.zeros(ref.shape, dtype=torch.bool, device=ref.device)
-    hit_moving = torch.zeros_like(hit_static)
-    if second:
-        second_best, second_radius = inf, torch.zeros_like(ref)
-        second_index = torch.zeros_like(best_index)
-        second_delta = [torch.zeros_like(ref) for _ in range(dim)]
-    surfaces, deltas = [], []  # per slot, kept for the memory's second pass
-    for k in range(center.shape[1]):  # K is small (a handful of obstacles): loop over slots
-        delta = [center[:, k, i] - position[i] for i in range(dim)]
-        rho = torch.sqrt(sum(d * d for d in delta))  # Eq. (6)
-        surface = torch.where(active[:, k], rho - radius[:, k], inf)
-        if known is not None:
-            surfaces.append(surface)
-            deltas.append(delta)
-        colliding = surface <= rho_c  # rho <= phi_o + rho_c
-        hit_moving = hit_moving | (colliding & moving[:, k])
-        hit_static = hit_static | (colliding & ~moving[:, k])
-        closer = surface < best
-        if second:  # the old nearest moves down to second, or slot k takes second place
-            runner_up = ~closer & (surface < second_best)
-            second_best = torch.where(closer, best, torch.where(runner_up, surface, second_best))
-            second_radius = torch.where(closer, best_radius, torch.where(runner_up, radius[:, k], second_radius))
-            second_index = torch.where(closer, best_index, torch.where(runner_up, k, second_index))
-            second_delta = [
-                torch.where(closer, b, torch.where(runner_up, d, s2))
-                for d, b, s2 in zip(delta, best_delta, second_delta)
-            ]
-        best = torch.where(closer, surface, best)
-        best_radius = torch.where(closer, radius[:, k], best_radius)
-        best_index = torch.where(closer, k, best_index)
-        best_delta = [torch.where(closer, d, b) for d, b in zip(delta, best_delta)]
-    rho_nearest = best + best_radius
-    seen = bearing(to_body_frame(tuple(best_delta), attitude), rho_nearest)  # Eq. (5)-(8)
+    dim = len(position)
+    slots = center.shape[1]
+    inf = torch.tensor(float("inf"), dtype=center.dtype, device=center.device)
+    # Every slot at once (K may be ~100 for the benchmark's walls): (N, K) surfaces, (N, K, d) offsets.
+    delta = center - torch.stack(position, dim=-1)[:, None, :]
+    rho = torch.sqrt((delta * delta).sum(dim=-1))  # Eq. (6)
+    surface = torch.where(active, rho - radius, inf)
+    colliding = surface <= rho_c  # rho <= phi_o + rho_c
+    hit_moving = (colliding & moving).any(dim=1)
+    hit_static = (colliding & ~moving).any(dim=1)
+    best, best_index = _first_minimum(surface)
+    seen, best_radius = _slot_bearing(best, best_index, radius, delta, attitude)
     runner, detected_static = None, None
-    if second and known is not None:  # the memory's second: detected now or known, other than the nearest
-        detected_static = torch.stack([(sk <= rho_max) & ~moving[:, k] for k, sk in enumerate(surfaces)], dim=1)
-        recalled = known | detected_static
-        memory_best = inf
-        for k, (surface, delta) in enumerate(zip(surfaces, deltas)):
-            eligible = (recalled[:, k] | (surface <= rho_max)) & ((best_index != k) | (best > rho_max))
-            closer = eligible & (surface < memory_best)
-            memory_best = torch.where(closer, surface, memory_best)
-            second_radius = torch.where(closer, radius[:, k], second_radius)
-            second_index = torch.where(closer, k, second_index)
-            second_delta = [torch.where(closer, d, s2) for d, s2 in zip(delta, second_delta)]
-        second_best = torch.where(memory_best < inf, memory_best, second_best)
     if second:
-        seen_second = bearing(to_body_frame(tuple(second_delta), attitude), second_best + second_radius)
+        others = torch.where(_slot_is(best_index, slots), inf, surface)
+        if known is not None:  # the memory's second: detected now or known, other than the nearest
+            detected_static = (surface <= rho_max) & ~moving
+            recalled = known | detected_static
+            eligible = (recalled | (surface <= rho_max)) & (~_slot_is(best_index, slots) | (best > rho_max)[:, None])
+            memory = torch.where(eligible, surface, inf)
+            memory_best, memory_index = _first_minimum(memory)
+            plain_best, plain_index = _first_minimum(others)
+            found = memory_best < inf
+            second_best = torch.where(found, memory_best, plain_best)
+            second_index = torch.where(found, memory_index, plain_index)
+        else:
+            second_best, second_index = _first_minimum(others)
+        seen_second, second_radius = _slot_bearing(second_best, second_index, radius, delta, attitude)
         runner = NearestObstacle(second_best, second_radius, second_index, seen_second, hit_static, hit_moving)
     return NearestObstacle(best, best_radius, best_index, seen, hit_static, hit_moving, runner, detected_static)
+
+
+def _slot_is(index: torch.Tensor, slots: int) -> torch.Tensor:
+    """(N, K) bool: slot k is ``index`` (N,)."""
+    return torch.arange(slots, device=index.device)[None, :] == index[:, None]
+
+
+def _first_minimum(surface: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """The smallest of each row of ``surface`` (N, K) and its first slot; slot 0 where every entry is
+    +inf (no obstacle), as a scan over the slots with a strict ``<`` would give."""
+    value, index = surface.min(dim=1)  # the first of equal minima
+    return value, torch.where(value < float("inf"), index, torch.zeros_like(index))
+
+
+def _slot_bearing(surface, index, radius, delta, attitude) -> tuple[Bearing, torch.Tensor]:
+    """Eq. (5)-(8) of slot ``index`` (N,) whose surface distance is ``surface`` (N,), and its radius
+    phi_o; offset and radius 0 where ``surface`` is +inf (no such obstacle)."""
+    found = surface < float("inf")
+    chosen_radius = torch.where(found, radius.gather(1, index[:, None])[:, 0], torch.zeros_like(surface))
+    chosen = delta.gather(1, index[:, None, None].expand(-1, 1, delta.shape[2]))[:, 0]  # (N, d)
+    chosen = torch.where(found[:, None], chosen, torch.zeros_like(chosen))
+    return bearing(to_body_frame(tuple(chosen.unbind(-1)), attitude), surface + chosen_radius), chosen_radius
 
 
 def detected_static_slots(
