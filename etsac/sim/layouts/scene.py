@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import torch
 
-from etsac.sim.layouts.layout import Layout
+from etsac.sim.layouts.layout import Layout, Obstacle
 
 
 @dataclass
@@ -88,3 +88,34 @@ def scene_from_layouts(
         obstacle_moving=as_tensor(moving, torch.bool),
         step_limit=torch.tensor(limits, dtype=torch.int64, device=device),
     )
+
+
+def layouts_from_scene(scene: Scene, names: list[str]) -> list[Layout]:
+    """The explicit ``Layout`` of each of the M rows of ``scene`` (its active obstacles, its step
+    limit), named ``names`` (M strings): the inverse of ``scene_from_layouts``."""
+    dim = scene.target_center.shape[1]
+    out = []
+    for i, name in enumerate(names):
+        pose = scene.start_eta[i].tolist()
+        obstacles = [
+            Obstacle(
+                scene.obstacle_center[i, k].tolist(),
+                float(scene.obstacle_radius[i, k]),
+                scene.obstacle_velocity[i, k].tolist() if bool(scene.obstacle_moving[i, k]) else None,
+            )
+            for k in scene.obstacle_active[i].nonzero()[:, 0].tolist()
+        ]
+        out.append(
+            Layout(
+                name=name,
+                dim=dim,
+                start_position=pose[:dim],
+                start_heading=pose[-1],
+                start_pitch=pose[3] if dim == 3 else 0.0,
+                target_center=scene.target_center[i].tolist(),
+                target_radius=float(scene.target_radius[i]),
+                obstacles=obstacles,
+                step_limit=int(scene.step_limit[i]),
+            )
+        )
+    return out

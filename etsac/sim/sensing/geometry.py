@@ -165,7 +165,6 @@ def nearest_obstacle(
             that one is detected (it fills the first block), and the plain second nearest where there
             is none; ``detected_static`` (N, K), the static slots detected now, is returned with it.
     """
-    dim = len(position)
     slots = center.shape[1]
     inf = torch.tensor(float("inf"), dtype=center.dtype, device=center.device)
     # Every slot at once (K may be ~100 for the benchmark's walls): (N, K) surfaces, (N, K, d) offsets.

@@ -41,7 +41,7 @@ _FAMILIES = (
         _tiers(
             {"gap_width": 8.0, "gap_position": (0.0, 0.15)},
             {"gap_width": 5.0, "gap_position": (0.4, 0.6)},
-            {"gap_width": 3.5, "gap_position": (0.85, 1.0)},
+            {"gap_width": 4.5, "gap_position": (0.85, 1.0)},
         ),
         {"gap_width": -1, "gap_position": +1},
         "a wall across the area with one gap, at its far end on the hard tier",
@@ -54,9 +54,9 @@ _FAMILIES = (
         static2d.offset_walls,
         4 * static2d.WALL_RAY,
         _tiers(
-            {"gap_offset": 6.0, "gap_width": 7.0, "wall_distance": 13.0},
-            {"gap_offset": 14.0, "gap_width": 5.0, "wall_distance": 11.0},
-            {"gap_offset": 24.0, "gap_width": 4.0, "wall_distance": 10.0},
+            {"gap_offset": 6.0, "gap_width": 7.0, "wall_distance": 15.0},
+            {"gap_offset": 14.0, "gap_width": 5.5, "wall_distance": 13.5},
+            {"gap_offset": 24.0, "gap_width": 4.5, "wall_distance": 12.0},
         ),
         {"gap_offset": +1, "gap_width": -1, "wall_distance": -1},
         "two walls with their gaps apart",
@@ -142,7 +142,7 @@ _FAMILIES = (
         _tiers(
             {"pairs": 1, "gap": 9.0, "speed": 0.5, "radius": 2.0},
             {"pairs": 2, "gap": 6.0, "speed": 0.75, "radius": 2.0},
-            {"pairs": 3, "gap": 4.0, "speed": 1.0, "radius": 2.0},
+            {"pairs": 3, "gap": 5.0, "speed": 1.0, "radius": 2.0},
         ),
         {"pairs": +1, "gap": -1, "speed": +1},
         "pairs of movers side by side coming head-on",
@@ -156,8 +156,8 @@ _FAMILIES = (
         2 * moving2d.CONVOY_SIDE,
         _tiers(
             {"gap_width": 10.0, "gap_position": (0.0, 0.15), "speed": 0.4},
-            {"gap_width": 7.0, "gap_position": (0.3, 0.5), "speed": 0.7},
-            {"gap_width": 5.0, "gap_position": (0.6, 0.8), "speed": 1.0},
+            {"gap_width": 9.0, "gap_position": (0.3, 0.5), "speed": 0.55},
+            {"gap_width": 8.0, "gap_position": (0.6, 0.8), "speed": 0.7},
         ),
         {"gap_width": -1, "gap_position": +1, "speed": +1},
         "a moving wall across the area with one gap, its members turning together at the walls",
@@ -172,8 +172,8 @@ _FAMILIES = (
         36,
         _tiers(
             {"depth": 5.0, "mouth": 14.0, "speed": 0.4},
-            {"depth": 9.0, "mouth": 10.0, "speed": 0.7},
-            {"depth": 13.0, "mouth": 7.0, "speed": 1.0},
+            {"depth": 9.0, "mouth": 10.0, "speed": 0.6},
+            {"depth": 13.0, "mouth": 7.0, "speed": 0.7},
         ),
         {"depth": +1, "mouth": -1, "speed": +1},
         "a cup facing the start with a mover patrolling across its mouth",

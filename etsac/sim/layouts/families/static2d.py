@@ -20,6 +20,10 @@ WALL_RADIUS = 3.0  # m
 WALL_RAY = 22  # circles per half-wall: 66 m, more than any wall inside a 50 m area needs
 ARM_RADIUS = 1.5  # m
 ROUND = 2.5  # m kept between a reference path and the surfaces it passes
+# Forests and corridors have no path known from their construction: their reference length is the
+# straight line times these (at or above the oracle's driven length in most layouts: docs/benchmark.md).
+FOREST_DETOUR = 1.8
+CORRIDOR_DETOUR = 1.4
 
 
 def _local(center, active, radius, path_length, velocity=None) -> LocalLayout:
@@ -27,6 +31,14 @@ def _local(center, active, radius, path_length, velocity=None) -> LocalLayout:
         radius = torch.full(active.shape, float(radius), dtype=center.dtype, device=center.device)
     velocity = torch.zeros_like(center) if velocity is None else velocity
     return LocalLayout(center, radius, velocity, active, path_length)
+
+
+def _without_first(part):
+    """A ``(center, active)`` row without its first circle (shared with the row it joins)."""
+    center, active = part
+    active = active.clone()
+    active[:, 0] = False
+    return center, active
 
 
 def polyline(*points: torch.Tensor) -> torch.Tensor:
@@ -88,7 +100,7 @@ def forest(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     center, radius, active = shapes.scatter(
         u, low, high, int(p["count"]), p["radius"], p["narrowest_gap"], _clear_of_ends(ctx, 2)
     )
-    return _local(center, active, radius, 2 * h * 1.25)
+    return _local(center, active, radius, 2 * h * FOREST_DETOUR)
 
 
 def wall_gap(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
@@ -134,7 +146,7 @@ def cup_shape(u: Uniforms, ctx: Context, depth: float, mouth: float):
     left = shapes.segment(xy(bottom, y_c - arm_y), xy(bottom - depth, y_c - arm_y), spacing, arm_slots)
     right = shapes.segment(xy(bottom, y_c + arm_y), xy(bottom - depth, y_c + arm_y), spacing, arm_slots)
     base = shapes.segment(xy(bottom, y_c - arm_y), xy(bottom, y_c + arm_y), spacing, base_slots)
-    center, active = shapes.stack(left, right, base)
+    center, active = shapes.stack(_without_first(left), _without_first(right), base)  # corners once
     start, target = ends(ctx)
     side = u.sign()
     out = y_c + side * (arm_y + ARM_RADIUS + ROUND)
@@ -157,7 +169,8 @@ def v_pocket(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     length = p["arm_length"]
     slots = math.ceil(length / ARM_RADIUS) + 1
     tips = [apex + length * torch.tensor([-math.cos(half), s * math.sin(half)], dtype=h.dtype) for s in (-1, 1)]
-    center, active = shapes.stack(*(shapes.segment(apex, tip, ARM_RADIUS, slots) for tip in tips))
+    arms = [shapes.segment(apex, tip, ARM_RADIUS, slots) for tip in tips]
+    center, active = shapes.stack(arms[0], _without_first(arms[1]))  # the apex once
     start, target = ends(ctx)
     side = u.sign()
     out = apex[:, 1] + side * (length * math.sin(half) + ARM_RADIUS + ROUND)
@@ -180,7 +193,7 @@ def bay(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     left = shapes.segment(xy(front, zero - arm_y), xy(front + depth, zero - arm_y), spacing, arm_slots)
     right = shapes.segment(xy(front, zero + arm_y), xy(front + depth, zero + arm_y), spacing, arm_slots)
     base = shapes.segment(xy(front, zero - arm_y), xy(front, zero + arm_y), spacing, base_slots)
-    center, active = shapes.stack(left, right, base)
+    center, active = shapes.stack(_without_first(left), _without_first(right), base)  # corners once
     start, target = ends(ctx)
     out = u.sign() * (arm_y + ARM_RADIUS + ROUND)
     back = front + depth + ARM_RADIUS + ROUND
@@ -198,4 +211,4 @@ def corridor(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     center, radius, active = shapes.scatter(
         u, low, high, int(p["count"]), p["radius"], p["narrowest_gap"], _clear_of_ends(ctx, 2)
     )
-    return _local(center, active, radius, 2 * h * 1.3)
+    return _local(center, active, radius, 2 * h * CORRIDOR_DETOUR)

@@ -16,7 +16,7 @@ import torch
 from etsac.sim.layouts.families import shapes
 from etsac.sim.layouts.families.family import Context, LocalLayout, Uniforms
 from etsac.sim.layouts.families.moving2d import MEET_SPEED
-from etsac.sim.layouts.families.static2d import _clear_of_ends
+from etsac.sim.layouts.families.static2d import FOREST_DETOUR, _clear_of_ends
 
 ROUND = 3.0  # m kept between a reference path and the surfaces it passes
 
@@ -80,7 +80,7 @@ def offset_walls3d(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     center, active = shapes.stack(*parts)
     start, target = ends3(ctx)
     radius = torch.full(active.shape, p["sphere_radius"], dtype=h.dtype, device=h.device)
-    path = polyline(start, holes[0], holes[1], target)
+    path = polyline(start, holes[0], holes[1], target) * 1.35  # climbs of at most 45 deg between the holes
     return LocalLayout(center, radius, torch.zeros_like(center), active, path)
 
 
@@ -126,7 +126,7 @@ def forest3d(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     center, radius, active = shapes.scatter(
         u, low, high, int(p["count"]), p["radius"], p["narrowest_gap"], _clear_of_ends(ctx, 3)
     )
-    return LocalLayout(center, radius, torch.zeros_like(center), active, 2 * h * 1.25)
+    return LocalLayout(center, radius, torch.zeros_like(center), active, 2 * h * FOREST_DETOUR)
 
 
 def crossing3d(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
