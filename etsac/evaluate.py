@@ -36,12 +36,13 @@ import etsac
 from etsac.atomic import atomic_write_text
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation import aggregate, robustness
+from etsac.evaluation.families import family_cells, family_table, random_family_cells
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, plural, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_source, policy_source
 from etsac.policy import load_policy
-from etsac.sim import load_layouts, scenario_config
+from etsac.sim import scenario_config
 from etsac.sim.layouts.layout import check_layout
 
 CONFIG = "evaluate"  # the config Hydra composes: cli/evaluate, OPTIONS with their defaults
@@ -101,8 +102,7 @@ def main(argv: list[str]) -> int:
         return sweep_main(values, given, nested)
     device = values["device"]
     _check_counts(values)
-    layouts_path = layout_file(values["layouts"]) if values["layouts"] else None
-    layouts = load_layouts(layouts_path) if layouts_path else None
+    layouts_path, layouts = layout_source(values["layouts"]) if values["layouts"] else (None, None)
     episodes = values["episodes"] if (layouts is None or "episodes" in given) else 0
     if episodes < 0:
         raise UsageError(f"episodes must be non-negative, got {episodes}.")
@@ -115,6 +115,9 @@ def main(argv: list[str]) -> int:
         most = max(len(lay.obstacles) for lay in layouts)
         if most > scenario.obstacle_slots:
             scenario = scenario_config(scenario, max_obstacles=most)
+        longest = max(lay.step_limit or 0 for lay in layouts)  # a layout's own step limit (the benchmark's)
+        if longest > scenario.max_steps:
+            scenario = scenario_config(scenario, max_steps=longest)
         for lay in layouts:
             check_layout(lay, scenario.dim, scenario.area_max, scenario.sensing.rho_c, scenario.obstacle_slots)
 
@@ -124,6 +127,12 @@ def main(argv: list[str]) -> int:
         per = _summarize(run_episodes(scenario, source.factory, episodes, seed, None, batch, device), scenario, safe)
         results.append({"set": "random_layouts", "name": scenario.name, "metrics": summarize(per)})
         rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
+        if scenario.layout.families:  # the benchmark's families: per family and tier too
+            cells = random_family_cells(scenario, EVAL_SEED_OFFSET + seed, episodes)
+            results += [
+                {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
+                for cell, mine in cells.items()
+            ]
     if layouts is not None:
         count = len(layouts) * values["episodes_per_layout"]
         per = _summarize(run_episodes(scenario, source.factory, count, seed, layouts, batch, device), scenario, safe)
@@ -135,6 +144,11 @@ def main(argv: list[str]) -> int:
             )
         results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
+        cells = family_cells([layouts[j % len(layouts)] for j in range(count)])
+        results += [
+            {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
+            for cell, mine in cells.items()
+        ]
 
     out = Path(values["out"]) if values["out"] else default_out(source, values, _fixed(nested), episodes, layouts_path)
     meta = {
@@ -163,7 +177,9 @@ def main(argv: list[str]) -> int:
             f"unsafe steps: clearance - rho_c <= {safe:g} m (safe_distance), not the scenario's E_r "
             f"(rho_s = {scenario.sensing.rho_s:g} m)"
         )
-    print(format_table(results))
+    print(format_table([r for r in results if r["set"] != "family"]))
+    if any(r["set"] == "family" for r in results):
+        print(family_table([r for r in results if r["set"] == "family"]))
     paths = write_results(out, meta, results, rows)
     print("wrote " + ", ".join(str(p) for p in paths))
     return 0

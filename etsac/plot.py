@@ -25,13 +25,13 @@ import torch
 from etsac.atomic import atomic_savefig
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.rollout import evaluation_env, rollout
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_source, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
 from etsac.policy import load_policy
-from etsac.sim import Outcome, load_layouts, scenario_config
+from etsac.sim import Outcome, scenario_config
 
 CURVE_OPTIONS = [
     Option("out", str, "learning_curves.png", "PNG (or PDF/SVG) file to write"),
@@ -157,7 +157,7 @@ def trajectory(argv: list[str]) -> int:
     scenario = source.scenario
     layouts = None
     if values["layouts"]:
-        suite = load_layouts(layout_file(values["layouts"]))
+        suite = layout_source(values["layouts"])[1]
         named = [entry for entry in suite if entry.name == values["layout"]]
         chosen = suite[0] if values["layout"] is None else (named[0] if named else None)
         if chosen is None:
@@ -167,6 +167,8 @@ def trajectory(argv: list[str]) -> int:
             )
         if len(chosen.obstacles) > scenario.obstacle_slots:
             scenario = scenario_config(scenario, max_obstacles=len(chosen.obstacles))
+        if (chosen.step_limit or 0) > scenario.max_steps:  # the benchmark's own step limit
+            scenario = scenario_config(scenario, max_steps=chosen.step_limit)
         layouts = [chosen]
     elif values["layout"] is not None:
         raise UsageError("layout= names a layout of a layouts= file; give layouts=<file> too.")

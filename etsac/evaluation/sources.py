@@ -228,7 +228,7 @@ def _sb3_source(model: str | None, scenario: ScenarioConfig, device: str) -> Pol
 
 def layout_file(value: str) -> Path:
     """The layout file named on the command line: a path, or ``suite:<scenario>`` for the suite
-    shipped with etsac (``etsac.sim.layouts.suite``)."""
+    shipped with etsac (``etsac.sim.layouts.suite``). (``bench:`` splits: ``layout_source``.)"""
     if value.startswith("suite:"):
         from etsac.sim.layouts.suite import SUITES, suite_path
 
@@ -237,6 +237,24 @@ def layout_file(value: str) -> Path:
             raise UsageError(f"no shipped layout suite '{name}'; choose suite:<one of {', '.join(SUITES)}>.")
         return suite_path(name)
     return Path(value)
+
+
+def layout_source(value: str) -> tuple[Path, list]:
+    """The layouts named on the command line and a path that names them: a file, ``suite:<scenario>``,
+    or ``bench:<scenario>[/<family>[/<tier>]]`` (the benchmark's frozen splits,
+    ``etsac.sim.layouts.families.splits``; its path is ``bench-<scenario>[-<family>[-<tier>]]``)."""
+    from etsac.sim.layouts.layout import LayoutError, load_layouts
+
+    if value.startswith("bench:"):
+        from etsac.sim.layouts.families.splits import split_layouts
+
+        try:
+            layouts = split_layouts(value[len("bench:") :])
+        except LayoutError as err:
+            raise UsageError(str(err)) from None
+        return Path("bench-" + value[len("bench:") :].replace("/", "-")), layouts
+    path = layout_file(value)
+    return path, load_layouts(path)
 
 
 def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:

@@ -180,24 +180,27 @@ def v_pocket(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
 
 
 def bay(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
-    """The target inside a bay whose mouth faces away from the start: a wall in front of the target
-    and two arms ``depth`` m long past it, ``mouth`` m apart (surfaces)."""
+    """The target inside a bay whose mouth faces away from the start: a wall in front of the target,
+    reaching ``shield`` m beyond the arms on either side, and two arms ``depth`` m long past it,
+    ``mouth`` m apart (surfaces)."""
     h = ctx.half_length
     front = h - (2.0 + 1.5 + ARM_RADIUS + 1.0)  # target radius 2 m, 1.5 m water, the arm, 1 m more
     arm_y = p["mouth"] / 2 + ARM_RADIUS
     depth = p["depth"]
     spacing = ARM_RADIUS
     arm_slots = math.ceil(depth / spacing) + 1
-    base_slots = math.ceil(2 * arm_y / spacing) + 1
+    shield = p["shield"]
+    base_slots = math.ceil(2 * (arm_y + shield) / spacing) + 1
     zero = torch.zeros_like(h)
     left = shapes.segment(xy(front, zero - arm_y), xy(front + depth, zero - arm_y), spacing, arm_slots)
     right = shapes.segment(xy(front, zero + arm_y), xy(front + depth, zero + arm_y), spacing, arm_slots)
-    base = shapes.segment(xy(front, zero - arm_y), xy(front, zero + arm_y), spacing, base_slots)
-    center, active = shapes.stack(_without_first(left), _without_first(right), base)  # corners once
+    base = shapes.segment(xy(front, zero - arm_y - shield), xy(front, zero + arm_y + shield), spacing, base_slots)
+    center, active = shapes.stack(left, right, base)
     start, target = ends(ctx)
-    out = u.sign() * (arm_y + ARM_RADIUS + ROUND)
+    out = u.sign() * (arm_y + shield + ARM_RADIUS + ROUND)
     back = front + depth + ARM_RADIUS + ROUND
     path = polyline(start, xy(front - ROUND, out), xy(back, out), xy(back, zero), target)
+    path = path + 2 * shield  # round the shield and back
     return _local(center, active, ARM_RADIUS, path)
 
 
