@@ -30,6 +30,9 @@ from pathlib import Path
 import yaml
 
 
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's where present: the splits are large
+
+
 class LayoutError(ValueError):
     """A layout file or layout that cannot be used; the message says which and why."""
 
@@ -174,7 +177,7 @@ def load_layouts(path: str | Path) -> list[Layout]:
     if not path.is_file():
         raise LayoutError(f"layout file '{path}' does not exist.")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.load(path.read_text(), Loader=_SAFE_LOADER)
     except yaml.YAMLError as err:
         raise LayoutError(f"layout file '{path}' is not valid YAML: {err}.") from None
     if not isinstance(data, dict) or not isinstance(data.get("layouts"), list) or not data["layouts"]:

@@ -1,0 +1,109 @@
+"""The benchmark's frozen test splits: what they hold, that their layouts pass the oracle check
+(a sample here, every one under ``slow``), that regenerating reproduces them, and the one-sentence
+errors of a wrong split name."""
+
+from __future__ import annotations
+
+import pytest
+
+from etsac.sim.layouts.families.family import TIERS
+from etsac.sim.layouts.families.registry import FAMILIES, bench_families
+from etsac.sim.layouts.families.splits import (
+    SPLIT_SIZE,
+    make_split,
+    parse_spec,
+    split_layouts,
+    split_path,
+    split_scenario,
+    split_text,
+)
+from etsac.sim.layouts.layout import LayoutError, load_layouts
+from etsac.sim.planning import OracleRecord, oracle_check
+
+SHIPPED = [(f, t) for f in FAMILIES for t in TIERS if split_path(f, t).is_file()]
+
+
+def test_the_static2d_splits_are_shipped():
+    assert {(f, t) for f in bench_families(2, moving=False) for t in TIERS} <= set(SHIPPED)
+
+
+SAMPLE = [(f, t) for f, t in SHIPPED if t == TIERS[list(FAMILIES).index(f) % 3]]  # one tier per family
+
+
+@pytest.mark.parametrize("family, tier", SAMPLE)
+def test_a_split_holds_its_layouts_with_step_limits_oracle_paths_and_metrics(family, tier):
+    check_split(family, tier)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("family, tier", SHIPPED)
+def test_every_split_holds_its_layouts_with_step_limits_oracle_paths_and_metrics(family, tier):
+    check_split(family, tier)
+
+
+def check_split(family, tier):
+    layouts = load_layouts(split_path(family, tier))
+    assert len(layouts) == SPLIT_SIZE
+    assert [lay.name for lay in layouts] == [f"{family}-{tier}-{j:03d}" for j in range(SPLIT_SIZE)]
+    cfg = split_scenario(family)
+    for lay in layouts:
+        assert (lay.family, lay.tier, lay.dim) == (family, tier, FAMILIES[family].dim)
+        record = OracleRecord.from_dict({**lay.oracle, "metrics": lay.metrics})
+        assert lay.step_limit == record.step_limit <= cfg.max_steps
+        assert record.waypoints[0] == pytest.approx(lay.start_position, abs=1e-3)
+        assert record.min_clearance >= cfg.sensing.rho_c + 0.5 - 1e-6
+        assert record.metrics.tortuosity >= 1 - 1e-6
+
+
+def _passes(layouts, family):
+    cfg = split_scenario(family)
+    for lay, check in zip(layouts, oracle_check(layouts, cfg)):
+        assert check.passed, f"{lay.name}: {check.reason}"
+        assert check.record.step_limit == lay.step_limit, lay.name
+
+
+@pytest.mark.parametrize("family, tier", [("forest", "hard"), ("cup", "easy"), ("wall_gap", "medium")])
+def test_a_sample_of_the_splits_passes_the_oracle_check(family, tier):
+    _passes(load_layouts(split_path(family, tier))[:1], family)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("family, tier", SHIPPED)
+def test_every_split_layout_passes_the_oracle_check(family, tier):
+    _passes(load_layouts(split_path(family, tier)), family)
+
+
+def test_regenerating_a_split_reproduces_the_shipped_one():
+    """The splits are a pure function of the generators: a generator that changed without its
+    splits being remade (python -m etsac.sim.layouts.make_splits) fails here."""
+    shipped = load_layouts(split_path("cup", "hard"))[:3]
+    made = make_split("cup", "hard", 3, log=lambda line: None)
+    assert [lay.to_dict() for lay in made] == [lay.to_dict() for lay in shipped]
+
+
+def test_split_text_reads_back(tmp_path):
+    layouts = load_layouts(split_path("wall_gap", "easy"))[:4]
+    path = tmp_path / "split.yaml"
+    path.write_text(split_text(layouts))
+    assert [lay.to_dict() for lay in load_layouts(path)] == [lay.to_dict() for lay in layouts]
+
+
+def test_split_names_on_the_command_line():
+    assert parse_spec("static2d/cup/hard") == [("cup", "hard")]
+    assert parse_spec("static2d/cup") == [("cup", t) for t in TIERS]
+    assert {f for f, _ in parse_spec("dynamic2d")} == set(bench_families(2, moving=True))
+    assert len(split_layouts("static2d/forest/easy")) == SPLIT_SIZE
+
+
+@pytest.mark.parametrize(
+    "spec, needle",
+    [
+        ("moon", "use bench:<scenario>[/<family>[/<tier>]] with a scenario among"),
+        ("static2d/convoy", "static2d's benchmark has no family 'convoy'"),
+        ("static2d/cup/brutal", "no tier 'brutal'"),
+    ],
+)
+def test_a_wrong_split_name_is_one_sentence(spec, needle):
+    with pytest.raises(LayoutError) as err:
+        parse_spec(spec)
+    assert needle in str(err.value) and "\n" not in str(err.value)
