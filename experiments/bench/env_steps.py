@@ -18,6 +18,12 @@ episodes that end per step. A disturbed set ends random-action episodes sooner, 
 extra cost is more resets, not more work per step.
 
     python experiments/bench/env_steps.py --scenarios static2d --sizes 16384 --disturbances none harsh --split
+
+With ``--families`` every episode is a layout of those benchmark families (``scenario.layout.families``,
+docs/benchmark.md) of ``--tier``, with K the largest family's obstacle slots: e.g. a 3D wall of 81
+spheres with a hole,
+
+    python experiments/bench/env_steps.py --scenarios static3d --sizes 1 1024 --families wall_hole --tier hard --compile
 """
 
 from __future__ import annotations
@@ -32,8 +38,21 @@ import torch
 
 from etsac.sim import SCENARIOS, make_env
 
+FAMILIES: dict = {}  # --families / --tier: the scenario's layout.families and tier (empty: the paper's layouts)
+
 
 def scenario_with(scenario: str, disturbance: str):
+    """The scenario's config with a named disturbance set of conf/disturbance/ (composed by Hydra), and
+    the layout families of ``--families`` where given."""
+    if FAMILIES:
+        from etsac.sim import scenario_config
+
+        base = scenario if disturbance == "none" else scenario_with_disturbance(scenario, disturbance)
+        return scenario_config(base, max_steps=500, layout=FAMILIES)
+    return scenario_with_disturbance(scenario, disturbance)
+
+
+def scenario_with_disturbance(scenario: str, disturbance: str):
     """The scenario's config with a named disturbance set of conf/disturbance/ (composed by Hydra)."""
     if disturbance == "none":
         return scenario
@@ -154,10 +173,17 @@ def main() -> None:
         action="store_true",
         help="also print each set's time in the advance and in the auto-resets, and episodes ended per step",
     )
+    parser.add_argument("--families", nargs="+", help="benchmark layout families of every episode (default: none)")
+    parser.add_argument("--tier", default="mixed", help="their tier: easy, medium, hard or mixed")
     parser.add_argument("--json", help="also write the results to this JSON file")
     args = parser.parse_args()
+    if args.families:
+        FAMILIES.update(families=args.families, tier=args.tier)
 
     print(f"# {platform.processor() or platform.machine()}, torch {torch.__version__}, device {args.device}")
+    if args.families:
+        slots = {name: scenario_with(name, args.disturbances[0]).obstacle_slots for name in args.scenarios}
+        print(f"# layout families {', '.join(args.families)} ({args.tier}); obstacle slots K: {slots}")
     split_header = f" {'advance':>8} {'resets':>7} {'ended/step':>10}" if args.split else ""
     print(
         f"{'scenario':<10} {'disturbance':<12} {'path':<8} {'threads':>7} {'N':>7} {'ms/step':>9} "

@@ -29,7 +29,6 @@ from pathlib import Path
 
 import yaml
 
-
 _SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's where present: the splits are large
 
 
