@@ -3,14 +3,16 @@
 ``plan_path`` plans from the start position to the target centre around the static obstacles at a
 clearance of ``rho_c + margin + buffer`` (``OracleConfig``); moving obstacles are left to the
 follower's time-aware speed choice. The path's first waypoint is the exact start, its last the
-target centre. In 3D the path climbs or dives at most 45 deg (``MAX_SLOPE``): A* leaves out the
-straight up and down moves and string pulling takes no steeper shortcut, because the vehicle can
-change its depth only by pitching (Eq. (1), no heave thrust) and the follower pitches to at most
-``pitch_limit``.
+target centre. In 3D the vehicle changes depth only by pitching (Eq. (1), no heave thrust) and the
+follower pitches to at most ``pitch_limit`` (1.0 rad, 57 deg): A* leaves out the straight up and
+down moves, and string pulling takes no shortcut steeper than ``MAX_SLOPE`` (rise / run = sqrt 2,
+54.7 deg: the slope of two alternating 45 deg moves, (1, 0, 1) then (0, 1, 1)). A 45 deg limit
+left staircases of 0.5 m steps that no shortcut could straighten.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,9 +22,9 @@ from etsac.sim.layouts.layout import Layout
 from etsac.sim.planning.astar import astar
 from etsac.sim.planning.config import OracleConfig
 from etsac.sim.planning.occupancy import occupancy_grid, static_obstacles
-from etsac.sim.planning.shortening import path_length, shorten_path
+from etsac.sim.planning.shortening import centre_waypoints, path_length, shorten_path
 
-MAX_SLOPE = 1.0  # 3D: paths climb or dive at most 45 deg (rise over horizontal run), within the follower's pitch
+MAX_SLOPE = math.sqrt(2.0)  # 3D: rise over horizontal run of a path segment at most (54.7 deg)
 
 
 @dataclass
@@ -60,5 +62,10 @@ def plan_path(
     points = grid.centre_of(np.array(cells))
     points = np.concatenate((start[None], points[1:-1], target[None])) if len(points) > 1 else np.stack((start, target))
     centres, radii = static_obstacles(layout)
-    waypoints = shorten_path(points, centres, radii, inflation, max_slope=MAX_SLOPE if three_d else None)
+    slope = MAX_SLOPE if three_d else None
+    waypoints = shorten_path(points, centres, radii, inflation, max_slope=slope)
+    resolution = oracle.resolution(layout.dim)
+    reach = oracle.centring(layout.dim)
+    if reach > 0:
+        waypoints = centre_waypoints(waypoints, centres, radii, inflation, reach, resolution / 2, slope)
     return PlannedPath(waypoints, path_length(waypoints), inflation)
