@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import pytest
 
+import torch
+
+from etsac.sim.layouts.families.draw import family_of
 from etsac.sim.layouts.families.family import TIERS
 from etsac.sim.layouts.families.registry import FAMILIES, bench_families
 from etsac.sim.layouts.families.splits import (
@@ -15,10 +18,12 @@ from etsac.sim.layouts.families.splits import (
     split_layouts,
     split_path,
     split_scenario,
+    split_seed,
     split_text,
 )
 from etsac.sim.layouts.layout import LayoutError, load_layouts
 from etsac.sim.planning import OracleRecord, oracle_check
+from etsac.sim.rng import stream_keys
 
 SHIPPED = [(f, t) for f in FAMILIES for t in TIERS if split_path(f, t).is_file()]
 
@@ -45,7 +50,13 @@ def check_split(family, tier):
     layouts = load_layouts(split_path(family, tier))
     assert len(layouts) == SPLIT_SIZE
     assert [lay.name for lay in layouts] == [f"{family}-{tier}-{j:03d}" for j in range(SPLIT_SIZE)]
-    cfg = split_scenario(family)
+    cfg = split_scenario(family, tier)
+    drawn = family_of(
+        cfg,
+        stream_keys(torch.arange(SPLIT_SIZE) + split_seed(family, tier)),
+        torch.zeros(SPLIT_SIZE, dtype=torch.int64),
+    )
+    assert set(drawn) == {(family, tier)}, "a split draws its own tier only"
     for lay in layouts:
         assert (lay.family, lay.tier, lay.dim) == (family, tier, FAMILIES[family].dim)
         record = OracleRecord.from_dict({**lay.oracle, "metrics": lay.metrics})
@@ -55,8 +66,8 @@ def check_split(family, tier):
         assert record.metrics.tortuosity >= 1 - 1e-6
 
 
-def _passes(layouts, family):
-    cfg = split_scenario(family)
+def _passes(layouts, family, tier):
+    cfg = split_scenario(family, tier)
     for lay, check in zip(layouts, oracle_check(layouts, cfg)):
         assert check.passed, f"{lay.name}: {check.reason}"
         assert check.record.step_limit == lay.step_limit, lay.name
@@ -64,13 +75,13 @@ def _passes(layouts, family):
 
 @pytest.mark.parametrize("family, tier", [("forest", "hard"), ("cup", "easy"), ("wall_gap", "medium")])
 def test_a_sample_of_the_splits_passes_the_oracle_check(family, tier):
-    _passes(load_layouts(split_path(family, tier))[:1], family)
+    _passes(load_layouts(split_path(family, tier))[:1], family, tier)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("family, tier", SHIPPED)
 def test_every_split_layout_passes_the_oracle_check(family, tier):
-    _passes(load_layouts(split_path(family, tier)), family)
+    _passes(load_layouts(split_path(family, tier)), family, tier)
 
 
 def test_regenerating_a_split_reproduces_the_shipped_one():

@@ -3,79 +3,107 @@ layouts:
     dim: 2
     family: bay
     tier: hard
-    step_limit: 84
+    step_limit: 128
     start: {position: [20.012, 8.995], heading: 1.599}
     target: {center: [27.52, 30.471], radius: 2.0}
     obstacles:
-      - {center: [32.62, 22.332], radius: 1.5}
-      - {center: [33.115, 23.748], radius: 1.5}
-      - {center: [33.61, 25.164], radius: 1.5}
-      - {center: [34.105, 26.58], radius: 1.5}
-      - {center: [34.6, 27.996], radius: 1.5}
-      - {center: [18.46, 27.282], radius: 1.5}
-      - {center: [18.955, 28.698], radius: 1.5}
-      - {center: [19.45, 30.114], radius: 1.5}
-      - {center: [19.945, 31.53], radius: 1.5}
-      - {center: [20.44, 32.946], radius: 1.5}
-      - {center: [32.62, 22.332], radius: 1.5}
-      - {center: [31.204, 22.827], radius: 1.5}
-      - {center: [29.788, 23.322], radius: 1.5}
-      - {center: [28.372, 23.817], radius: 1.5}
-      - {center: [26.956, 24.312], radius: 1.5}
-      - {center: [25.54, 24.807], radius: 1.5}
-      - {center: [24.124, 25.302], radius: 1.5}
-      - {center: [22.708, 25.797], radius: 1.5}
-      - {center: [21.292, 26.292], radius: 1.5}
-      - {center: [19.876, 26.787], radius: 1.5}
-      - {center: [18.46, 27.282], radius: 1.5}
-    oracle: {waypoints: [[20.012, 8.995], [35.125, 19.125], [36.125, 20.125], [38.625, 27.375], [38.625, 29.125], [37.375, 31.125], [35.375, 32.125], [33.125, 31.875], [27.52, 30.471]], planned_length: 41.6637, driven_length: 41.9463, optimal_time: 13.9821, step_limit: 84, oracle_steps: 45, min_clearance: 2.1172, buffer: 1.0}
-    metrics: {closest_obstacle: 2.509, average_visibility: 6.5341, dispersion: 1.5833, characteristic_dimension: 9.5129, tortuosity: 1.8313, score: 0.3886}
+      - {center: [30.732, 22.992], radius: 1.5}
+      - {center: [31.227, 24.408], radius: 1.5}
+      - {center: [31.722, 25.824], radius: 1.5}
+      - {center: [32.217, 27.24], radius: 1.5}
+      - {center: [32.712, 28.656], radius: 1.5}
+      - {center: [33.207, 30.072], radius: 1.5}
+      - {center: [33.702, 31.488], radius: 1.5}
+      - {center: [34.197, 32.904], radius: 1.5}
+      - {center: [34.692, 34.32], radius: 1.5}
+      - {center: [20.348, 26.622], radius: 1.5}
+      - {center: [20.843, 28.038], radius: 1.5}
+      - {center: [21.338, 29.454], radius: 1.5}
+      - {center: [21.833, 30.87], radius: 1.5}
+      - {center: [22.328, 32.286], radius: 1.5}
+      - {center: [22.823, 33.702], radius: 1.5}
+      - {center: [23.318, 35.118], radius: 1.5}
+      - {center: [23.813, 36.534], radius: 1.5}
+      - {center: [24.308, 37.95], radius: 1.5}
+      - {center: [40.172, 19.692], radius: 1.5}
+      - {center: [38.778, 20.179], radius: 1.5}
+      - {center: [37.385, 20.666], radius: 1.5}
+      - {center: [35.991, 21.153], radius: 1.5}
+      - {center: [34.598, 21.64], radius: 1.5}
+      - {center: [33.204, 22.127], radius: 1.5}
+      - {center: [31.811, 22.615], radius: 1.5}
+      - {center: [30.417, 23.102], radius: 1.5}
+      - {center: [29.024, 23.589], radius: 1.5}
+      - {center: [27.63, 24.076], radius: 1.5}
+      - {center: [26.237, 24.563], radius: 1.5}
+      - {center: [24.843, 25.05], radius: 1.5}
+      - {center: [23.45, 25.537], radius: 1.5}
+      - {center: [22.056, 26.025], radius: 1.5}
+      - {center: [20.663, 26.512], radius: 1.5}
+      - {center: [19.269, 26.999], radius: 1.5}
+      - {center: [17.876, 27.486], radius: 1.5}
+      - {center: [16.482, 27.973], radius: 1.5}
+      - {center: [15.089, 28.46], radius: 1.5}
+      - {center: [13.695, 28.947], radius: 1.5}
+      - {center: [12.302, 29.435], radius: 1.5}
+      - {center: [10.908, 29.922], radius: 1.5}
+    oracle: {waypoints: [[20.012, 8.995], [6.125, 28.375], [6.125, 31.5], [7.125, 33.25], [18.875, 41.375], [25.25, 42.875], [27.25, 42.0], [28.625, 40.5], [29.25, 38.75], [27.625, 30.625], [27.52, 30.471]], planned_length: 64.3655, driven_length: 63.9642, optimal_time: 21.3214, step_limit: 128, oracle_steps: 73, min_clearance: 3.1502, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0799, average_visibility: 6.6719, dispersion: 1.9459, characteristic_dimension: 8.0475, tortuosity: 2.8292, score: 0.4381}
   - name: bay-hard-001
     dim: 2
     family: bay
     tier: hard
-    step_limit: 107
+    step_limit: 133
     start: {position: [15.17, 10.737], heading: 1.262}
     target: {center: [29.974, 31.89], radius: 2.0}
     obstacles:
-      - {center: [31.859, 23.247], radius: 1.5}
-      - {center: [32.719, 24.476], radius: 1.5}
-      - {center: [33.579, 25.705], radius: 1.5}
-      - {center: [34.439, 26.934], radius: 1.5}
-      - {center: [35.3, 28.163], radius: 1.5}
-      - {center: [36.16, 29.392], radius: 1.5}
-      - {center: [37.02, 30.621], radius: 1.5}
-      - {center: [21.208, 30.701], radius: 1.5}
-      - {center: [22.069, 31.93], radius: 1.5}
-      - {center: [22.929, 33.159], radius: 1.5}
-      - {center: [23.789, 34.388], radius: 1.5}
-      - {center: [24.649, 35.617], radius: 1.5}
-      - {center: [25.509, 36.846], radius: 1.5}
-      - {center: [26.369, 38.075], radius: 1.5}
-      - {center: [35.956, 20.38], radius: 1.5}
-      - {center: [34.778, 21.204], radius: 1.5}
-      - {center: [33.6, 22.029], radius: 1.5}
-      - {center: [32.423, 22.853], radius: 1.5}
-      - {center: [31.245, 23.677], radius: 1.5}
-      - {center: [30.067, 24.501], radius: 1.5}
-      - {center: [28.889, 25.326], radius: 1.5}
-      - {center: [27.712, 26.15], radius: 1.5}
-      - {center: [26.534, 26.974], radius: 1.5}
-      - {center: [25.356, 27.798], radius: 1.5}
-      - {center: [24.178, 28.623], radius: 1.5}
-      - {center: [23.001, 29.447], radius: 1.5}
-      - {center: [21.823, 30.271], radius: 1.5}
-      - {center: [20.645, 31.095], radius: 1.5}
-      - {center: [19.467, 31.919], radius: 1.5}
-      - {center: [18.29, 32.744], radius: 1.5}
-      - {center: [17.112, 33.568], radius: 1.5}
-    oracle: {waypoints: [[15.17, 10.737], [12.875, 33.875], [13.625, 35.875], [21.125, 42.125], [27.375, 42.125], [29.125, 41.125], [30.375, 39.375], [30.375, 36.875], [29.974, 31.89]], planned_length: 53.0676, driven_length: 53.1146, optimal_time: 17.7049, step_limit: 107, oracle_steps: 55, min_clearance: 2.4391, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5052, average_visibility: 6.667, dispersion: 1.6355, characteristic_dimension: 9.5063, tortuosity: 2.0554, score: 0.3982}
+      - {center: [31.04, 23.82], radius: 1.5}
+      - {center: [31.9, 25.049], radius: 1.5}
+      - {center: [32.76, 26.278], radius: 1.5}
+      - {center: [33.62, 27.507], radius: 1.5}
+      - {center: [34.48, 28.736], radius: 1.5}
+      - {center: [35.34, 29.965], radius: 1.5}
+      - {center: [36.2, 31.194], radius: 1.5}
+      - {center: [37.06, 32.423], radius: 1.5}
+      - {center: [37.921, 33.652], radius: 1.5}
+      - {center: [22.028, 30.128], radius: 1.5}
+      - {center: [22.888, 31.357], radius: 1.5}
+      - {center: [23.748, 32.586], radius: 1.5}
+      - {center: [24.608, 33.814], radius: 1.5}
+      - {center: [25.468, 35.043], radius: 1.5}
+      - {center: [26.328, 36.272], radius: 1.5}
+      - {center: [27.188, 37.501], radius: 1.5}
+      - {center: [28.048, 38.73], radius: 1.5}
+      - {center: [28.908, 39.959], radius: 1.5}
+      - {center: [39.233, 18.087], radius: 1.5}
+      - {center: [38.023, 18.933], radius: 1.5}
+      - {center: [36.814, 19.78], radius: 1.5}
+      - {center: [35.605, 20.626], radius: 1.5}
+      - {center: [34.395, 21.472], radius: 1.5}
+      - {center: [33.186, 22.319], radius: 1.5}
+      - {center: [31.976, 23.165], radius: 1.5}
+      - {center: [30.767, 24.012], radius: 1.5}
+      - {center: [29.557, 24.858], radius: 1.5}
+      - {center: [28.348, 25.704], radius: 1.5}
+      - {center: [27.139, 26.551], radius: 1.5}
+      - {center: [25.929, 27.397], radius: 1.5}
+      - {center: [24.72, 28.244], radius: 1.5}
+      - {center: [23.51, 29.09], radius: 1.5}
+      - {center: [22.301, 29.937], radius: 1.5}
+      - {center: [21.091, 30.783], radius: 1.5}
+      - {center: [19.882, 31.629], radius: 1.5}
+      - {center: [18.673, 32.476], radius: 1.5}
+      - {center: [17.463, 33.322], radius: 1.5}
+      - {center: [16.254, 34.169], radius: 1.5}
+      - {center: [15.044, 35.015], radius: 1.5}
+      - {center: [13.835, 35.861], radius: 1.5}
+    oracle: {waypoints: [[15.17, 10.737], [41.0, 13.375], [43.375, 15.25], [44.25, 17.625], [42.625, 35.375], [41.625, 37.0], [40.25, 38.125], [37.375, 38.625], [35.0, 37.75], [29.974, 31.89]], planned_length: 66.1995, driven_length: 66.1199, optimal_time: 22.04, step_limit: 133, oracle_steps: 76, min_clearance: 3.3553, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2933, average_visibility: 6.6672, dispersion: 2.1579, characteristic_dimension: 8.1249, tortuosity: 2.564, score: 0.4271}
   - name: bay-hard-002
     dim: 2
     family: bay
     tier: hard
-    step_limit: 124
+    step_limit: 128
     start: {position: [38.941, 27.634], heading: -2.738}
     target: {center: [17.308, 20.618], radius: 2.0}
     obstacles:
@@ -119,13 +147,13 @@ layouts:
       - {center: [26.886, 10.533], radius: 1.5}
       - {center: [27.342, 9.129], radius: 1.5}
       - {center: [27.797, 7.725], radius: 1.5}
-    oracle: {waypoints: [[38.941, 27.634], [19.625, 41.125], [17.625, 41.375], [15.875, 40.625], [6.875, 30.125], [5.875, 24.375], [5.875, 22.875], [7.125, 20.875], [9.125, 19.875], [17.308, 20.618]], planned_length: 61.4572, driven_length: 61.8232, optimal_time: 20.6077, step_limit: 124, oracle_steps: 65, min_clearance: 2.3374, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.5847, dispersion: 2.0162, characteristic_dimension: 8.0941, tortuosity: 2.7023, score: 0.4591}
+    oracle: {waypoints: [[38.941, 27.634], [19.75, 42.0], [17.25, 42.125], [15.25, 41.25], [6.875, 30.125], [4.875, 24.375], [5.125, 22.5], [6.5, 20.25], [8.75, 19.125], [17.308, 20.618]], planned_length: 64.4028, driven_length: 63.8926, optimal_time: 21.2975, step_limit: 128, oracle_steps: 75, min_clearance: 3.3688, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1022, average_visibility: 6.6476, dispersion: 2.0849, characteristic_dimension: 8.0948, tortuosity: 2.8319, score: 0.4407}
   - name: bay-hard-003
     dim: 2
     family: bay
     tier: hard
-    step_limit: 125
+    step_limit: 131
     start: {position: [37.666, 35.906], heading: -1.949}
     target: {center: [19.154, 19.967], radius: 2.0}
     obstacles:
@@ -169,54 +197,63 @@ layouts:
       - {center: [31.888, 14.373], radius: 1.5}
       - {center: [32.851, 13.254], radius: 1.5}
       - {center: [33.814, 12.136], radius: 1.5}
-    oracle: {waypoints: [[37.666, 35.906], [37.875, 11.125], [36.875, 9.375], [35.125, 8.125], [17.625, 7.875], [16.375, 8.125], [14.875, 9.375], [14.125, 11.125], [14.125, 12.875], [15.125, 14.625], [19.154, 19.967]], planned_length: 62.0377, driven_length: 62.4821, optimal_time: 20.8274, step_limit: 125, oracle_steps: 64, min_clearance: 2.5643, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5005, average_visibility: 6.5729, dispersion: 1.768, characteristic_dimension: 8.0836, tortuosity: 2.5396, score: 0.4488}
+    oracle: {waypoints: [[37.666, 35.906], [38.625, 10.75], [37.5, 8.75], [35.375, 7.375], [17.625, 6.875], [16.0, 7.375], [14.25, 8.75], [13.25, 11.125], [13.375, 13.25], [14.375, 15.125], [19.154, 19.967]], planned_length: 65.3166, driven_length: 65.3629, optimal_time: 21.7876, step_limit: 131, oracle_steps: 73, min_clearance: 3.3605, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2553, average_visibility: 6.6729, dispersion: 1.8783, characteristic_dimension: 8.0831, tortuosity: 2.6738, score: 0.4253}
   - name: bay-hard-004
     dim: 2
     family: bay
     tier: hard
-    step_limit: 103
+    step_limit: 130
     start: {position: [13.108, 36.04], heading: -0.614}
     target: {center: [30.297, 20.079], radius: 2.0}
     obstacles:
-      - {center: [21.477, 19.398], radius: 1.5}
-      - {center: [22.576, 18.378], radius: 1.5}
-      - {center: [23.675, 17.357], radius: 1.5}
-      - {center: [24.775, 16.336], radius: 1.5}
-      - {center: [25.874, 15.316], radius: 1.5}
-      - {center: [26.973, 14.295], radius: 1.5}
-      - {center: [28.072, 13.274], radius: 1.5}
-      - {center: [30.323, 28.924], radius: 1.5}
-      - {center: [31.422, 27.904], radius: 1.5}
-      - {center: [32.521, 26.883], radius: 1.5}
-      - {center: [33.621, 25.862], radius: 1.5}
-      - {center: [34.72, 24.842], radius: 1.5}
-      - {center: [35.819, 23.821], radius: 1.5}
-      - {center: [36.918, 22.8], radius: 1.5}
-      - {center: [18.075, 15.734], radius: 1.5}
-      - {center: [19.053, 16.788], radius: 1.5}
-      - {center: [20.031, 17.841], radius: 1.5}
-      - {center: [21.009, 18.895], radius: 1.5}
-      - {center: [21.987, 19.948], radius: 1.5}
-      - {center: [22.966, 21.001], radius: 1.5}
-      - {center: [23.944, 22.055], radius: 1.5}
-      - {center: [24.922, 23.108], radius: 1.5}
-      - {center: [25.9, 24.161], radius: 1.5}
-      - {center: [26.878, 25.215], radius: 1.5}
-      - {center: [27.856, 26.268], radius: 1.5}
-      - {center: [28.835, 27.322], radius: 1.5}
-      - {center: [29.813, 28.375], radius: 1.5}
-      - {center: [30.791, 29.428], radius: 1.5}
-      - {center: [31.769, 30.482], radius: 1.5}
-      - {center: [32.747, 31.535], radius: 1.5}
-      - {center: [33.725, 32.588], radius: 1.5}
-    oracle: {waypoints: [[13.108, 36.04], [34.875, 36.625], [36.125, 35.875], [37.375, 34.625], [41.125, 22.875], [40.625, 20.875], [39.625, 19.625], [37.375, 18.625], [34.875, 19.125], [30.297, 20.079]], planned_length: 50.6847, driven_length: 51.0231, optimal_time: 17.0077, step_limit: 103, oracle_steps: 53, min_clearance: 2.5316, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.5835, dispersion: 1.6863, characteristic_dimension: 9.5024, tortuosity: 2.1608, score: 0.4069}
+      - {center: [22.157, 20.131], radius: 1.5}
+      - {center: [23.257, 19.11], radius: 1.5}
+      - {center: [24.356, 18.09], radius: 1.5}
+      - {center: [25.455, 17.069], radius: 1.5}
+      - {center: [26.554, 16.048], radius: 1.5}
+      - {center: [27.653, 15.028], radius: 1.5}
+      - {center: [28.753, 14.007], radius: 1.5}
+      - {center: [29.852, 12.986], radius: 1.5}
+      - {center: [30.951, 11.966], radius: 1.5}
+      - {center: [29.643, 28.192], radius: 1.5}
+      - {center: [30.742, 27.171], radius: 1.5}
+      - {center: [31.841, 26.15], radius: 1.5}
+      - {center: [32.94, 25.13], radius: 1.5}
+      - {center: [34.039, 24.109], radius: 1.5}
+      - {center: [35.138, 23.088], radius: 1.5}
+      - {center: [36.238, 22.068], radius: 1.5}
+      - {center: [37.337, 21.047], radius: 1.5}
+      - {center: [38.436, 20.026], radius: 1.5}
+      - {center: [15.353, 12.803], radius: 1.5}
+      - {center: [16.357, 13.885], radius: 1.5}
+      - {center: [17.362, 14.967], radius: 1.5}
+      - {center: [18.366, 16.048], radius: 1.5}
+      - {center: [19.371, 17.13], radius: 1.5}
+      - {center: [20.375, 18.212], radius: 1.5}
+      - {center: [21.38, 19.294], radius: 1.5}
+      - {center: [22.384, 20.375], radius: 1.5}
+      - {center: [23.389, 21.457], radius: 1.5}
+      - {center: [24.393, 22.539], radius: 1.5}
+      - {center: [25.398, 23.621], radius: 1.5}
+      - {center: [26.402, 24.702], radius: 1.5}
+      - {center: [27.407, 25.784], radius: 1.5}
+      - {center: [28.411, 26.866], radius: 1.5}
+      - {center: [29.416, 27.947], radius: 1.5}
+      - {center: [30.42, 29.029], radius: 1.5}
+      - {center: [31.425, 30.111], radius: 1.5}
+      - {center: [32.429, 31.193], radius: 1.5}
+      - {center: [33.434, 32.274], radius: 1.5}
+      - {center: [34.438, 33.356], radius: 1.5}
+      - {center: [35.443, 34.438], radius: 1.5}
+      - {center: [36.447, 35.52], radius: 1.5}
+    oracle: {waypoints: [[13.108, 36.04], [10.375, 12.25], [11.125, 10.125], [11.625, 9.5], [12.0, 9.125], [13.0, 8.375], [15.625, 7.75], [32.25, 7.125], [34.0, 8.0], [35.375, 9.625], [36.0, 12.125], [35.125, 14.75], [30.297, 20.079]], planned_length: 64.7358, driven_length: 64.5016, optimal_time: 21.5005, step_limit: 130, oracle_steps: 74, min_clearance: 3.4276, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2899, average_visibility: 6.6731, dispersion: 1.7385, characteristic_dimension: 8.0197, tortuosity: 2.7598, score: 0.424}
   - name: bay-hard-005
     dim: 2
     family: bay
     tier: hard
-    step_limit: 125
+    step_limit: 129
     start: {position: [8.345, 24.457], heading: -0.193}
     target: {center: [31.14, 20.719], radius: 2.0}
     obstacles:
@@ -260,106 +297,163 @@ layouts:
       - {center: [27.249, 34.072], radius: 1.5}
       - {center: [27.488, 35.529], radius: 1.5}
       - {center: [27.727, 36.986], radius: 1.5}
-    oracle: {waypoints: [[8.345, 24.457], [25.625, 40.625], [27.875, 41.125], [29.625, 40.625], [31.125, 39.375], [41.625, 27.125], [42.125, 24.875], [41.375, 22.875], [38.875, 20.625], [31.14, 20.719]], planned_length: 61.4159, driven_length: 62.2704, optimal_time: 20.7568, step_limit: 125, oracle_steps: 65, min_clearance: 2.6747, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5023, average_visibility: 6.5698, dispersion: 1.7895, characteristic_dimension: 8.1131, tortuosity: 2.6588, score: 0.4524}
+    oracle: {waypoints: [[8.345, 24.457], [25.25, 41.375], [27.875, 42.0], [30.125, 41.375], [31.75, 40.0], [42.25, 27.75], [43.0, 24.875], [42.125, 22.375], [38.875, 20.25], [31.14, 20.719]], planned_length: 64.4651, driven_length: 64.3225, optimal_time: 21.4408, step_limit: 129, oracle_steps: 73, min_clearance: 3.44, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1291, average_visibility: 6.6712, dispersion: 1.722, characteristic_dimension: 8.1131, tortuosity: 2.7908, score: 0.4286}
   - name: bay-hard-006
     dim: 2
     family: bay
     tier: hard
-    step_limit: 88
+    step_limit: 132
     start: {position: [27.204, 41.025], heading: -1.306}
     target: {center: [26.261, 15.252], radius: 2.0}
     obstacles:
-      - {center: [18.985, 21.522], radius: 1.5}
-      - {center: [18.93, 20.023], radius: 1.5}
-      - {center: [18.876, 18.524], radius: 1.5}
-      - {center: [18.821, 17.025], radius: 1.5}
-      - {center: [18.766, 15.526], radius: 1.5}
-      - {center: [33.975, 20.974], radius: 1.5}
-      - {center: [33.92, 19.475], radius: 1.5}
-      - {center: [33.865, 17.976], radius: 1.5}
-      - {center: [33.811, 16.477], radius: 1.5}
-      - {center: [33.756, 14.978], radius: 1.5}
-      - {center: [18.985, 21.522], radius: 1.5}
-      - {center: [20.484, 21.468], radius: 1.5}
-      - {center: [21.983, 21.413], radius: 1.5}
-      - {center: [23.482, 21.358], radius: 1.5}
-      - {center: [24.981, 21.303], radius: 1.5}
-      - {center: [26.48, 21.248], radius: 1.5}
-      - {center: [27.979, 21.193], radius: 1.5}
-      - {center: [29.478, 21.139], radius: 1.5}
-      - {center: [30.977, 21.084], radius: 1.5}
-      - {center: [32.476, 21.029], radius: 1.5}
-      - {center: [33.975, 20.974], radius: 1.5}
-    oracle: {waypoints: [[27.204, 41.025], [37.875, 22.375], [38.125, 19.375], [37.875, 14.125], [37.125, 12.625], [35.875, 11.375], [33.875, 10.875], [32.125, 11.125], [26.261, 15.252]], planned_length: 44.1982, driven_length: 43.7836, optimal_time: 14.5945, step_limit: 88, oracle_steps: 45, min_clearance: 2.4132, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.5787, dispersion: 1.4607, characteristic_dimension: 9.5122, tortuosity: 1.7138, score: 0.3769}
+      - {center: [20.984, 21.449], radius: 1.5}
+      - {center: [20.929, 19.95], radius: 1.5}
+      - {center: [20.874, 18.451], radius: 1.5}
+      - {center: [20.819, 16.952], radius: 1.5}
+      - {center: [20.765, 15.453], radius: 1.5}
+      - {center: [20.71, 13.954], radius: 1.5}
+      - {center: [20.655, 12.455], radius: 1.5}
+      - {center: [20.6, 10.956], radius: 1.5}
+      - {center: [20.545, 9.457], radius: 1.5}
+      - {center: [31.976, 21.047], radius: 1.5}
+      - {center: [31.922, 19.548], radius: 1.5}
+      - {center: [31.867, 18.049], radius: 1.5}
+      - {center: [31.812, 16.55], radius: 1.5}
+      - {center: [31.757, 15.051], radius: 1.5}
+      - {center: [31.702, 13.552], radius: 1.5}
+      - {center: [31.648, 12.053], radius: 1.5}
+      - {center: [31.593, 10.554], radius: 1.5}
+      - {center: [31.538, 9.055], radius: 1.5}
+      - {center: [10.991, 21.815], radius: 1.5}
+      - {center: [12.466, 21.761], radius: 1.5}
+      - {center: [13.941, 21.707], radius: 1.5}
+      - {center: [15.416, 21.653], radius: 1.5}
+      - {center: [16.891, 21.599], radius: 1.5}
+      - {center: [18.367, 21.545], radius: 1.5}
+      - {center: [19.842, 21.491], radius: 1.5}
+      - {center: [21.317, 21.437], radius: 1.5}
+      - {center: [22.792, 21.383], radius: 1.5}
+      - {center: [24.267, 21.329], radius: 1.5}
+      - {center: [25.743, 21.275], radius: 1.5}
+      - {center: [27.218, 21.221], radius: 1.5}
+      - {center: [28.693, 21.167], radius: 1.5}
+      - {center: [30.168, 21.113], radius: 1.5}
+      - {center: [31.643, 21.059], radius: 1.5}
+      - {center: [33.119, 21.005], radius: 1.5}
+      - {center: [34.594, 20.951], radius: 1.5}
+      - {center: [36.069, 20.898], radius: 1.5}
+      - {center: [37.544, 20.844], radius: 1.5}
+      - {center: [39.019, 20.79], radius: 1.5}
+      - {center: [40.495, 20.736], radius: 1.5}
+      - {center: [41.97, 20.682], radius: 1.5}
+    oracle: {waypoints: [[27.204, 41.025], [46.125, 23.5], [47.0, 20.875], [46.375, 18.25], [34.5, 5.0], [31.875, 4.0], [29.125, 4.625], [26.375, 8.375], [26.261, 15.252]], planned_length: 66.2055, driven_length: 65.5373, optimal_time: 21.8458, step_limit: 132, oracle_steps: 75, min_clearance: 3.239, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0669, average_visibility: 6.5044, dispersion: 2.4586, characteristic_dimension: 6.5302, tortuosity: 2.5671, score: 0.4766}
   - name: bay-hard-007
     dim: 2
     family: bay
     tier: hard
-    step_limit: 83
+    step_limit: 130
     start: {position: [18.86, 11.148], heading: 1.188}
     target: {center: [21.87, 33.773], radius: 2.0}
     obstacles:
-      - {center: [28.513, 26.836], radius: 1.5}
-      - {center: [28.711, 28.323], radius: 1.5}
-      - {center: [28.909, 29.81], radius: 1.5}
-      - {center: [29.107, 31.297], radius: 1.5}
-      - {center: [29.304, 32.784], radius: 1.5}
-      - {center: [13.644, 28.814], radius: 1.5}
-      - {center: [13.842, 30.301], radius: 1.5}
-      - {center: [14.04, 31.788], radius: 1.5}
-      - {center: [14.238, 33.275], radius: 1.5}
-      - {center: [14.435, 34.762], radius: 1.5}
-      - {center: [28.513, 26.836], radius: 1.5}
-      - {center: [27.026, 27.034], radius: 1.5}
-      - {center: [25.54, 27.232], radius: 1.5}
-      - {center: [24.053, 27.43], radius: 1.5}
-      - {center: [22.566, 27.628], radius: 1.5}
-      - {center: [21.079, 27.825], radius: 1.5}
-      - {center: [19.592, 28.023], radius: 1.5}
-      - {center: [18.105, 28.221], radius: 1.5}
-      - {center: [16.618, 28.419], radius: 1.5}
-      - {center: [15.131, 28.617], radius: 1.5}
-      - {center: [13.644, 28.814], radius: 1.5}
-    oracle: {waypoints: [[18.86, 11.148], [31.875, 24.375], [32.625, 26.375], [33.375, 33.125], [32.875, 34.875], [31.375, 36.375], [29.625, 36.875], [27.625, 36.625], [21.87, 33.773]], planned_length: 41.6839, driven_length: 41.4693, optimal_time: 13.8231, step_limit: 83, oracle_steps: 43, min_clearance: 2.1577, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5049, average_visibility: 6.5458, dispersion: 1.5952, characteristic_dimension: 9.5071, tortuosity: 1.8263, score: 0.3885}
+      - {center: [26.531, 27.1], radius: 1.5}
+      - {center: [26.729, 28.587], radius: 1.5}
+      - {center: [26.926, 30.074], radius: 1.5}
+      - {center: [27.124, 31.561], radius: 1.5}
+      - {center: [27.322, 33.048], radius: 1.5}
+      - {center: [27.52, 34.535], radius: 1.5}
+      - {center: [27.718, 36.022], radius: 1.5}
+      - {center: [27.915, 37.508], radius: 1.5}
+      - {center: [28.113, 38.995], radius: 1.5}
+      - {center: [15.627, 28.551], radius: 1.5}
+      - {center: [15.825, 30.038], radius: 1.5}
+      - {center: [16.022, 31.524], radius: 1.5}
+      - {center: [16.22, 33.011], radius: 1.5}
+      - {center: [16.418, 34.498], radius: 1.5}
+      - {center: [16.616, 35.985], radius: 1.5}
+      - {center: [16.814, 37.472], radius: 1.5}
+      - {center: [17.011, 38.959], radius: 1.5}
+      - {center: [17.209, 40.446], radius: 1.5}
+      - {center: [36.443, 25.781], radius: 1.5}
+      - {center: [34.98, 25.976], radius: 1.5}
+      - {center: [33.517, 26.171], radius: 1.5}
+      - {center: [32.054, 26.365], radius: 1.5}
+      - {center: [30.59, 26.56], radius: 1.5}
+      - {center: [29.127, 26.755], radius: 1.5}
+      - {center: [27.664, 26.949], radius: 1.5}
+      - {center: [26.2, 27.144], radius: 1.5}
+      - {center: [24.737, 27.339], radius: 1.5}
+      - {center: [23.274, 27.533], radius: 1.5}
+      - {center: [21.81, 27.728], radius: 1.5}
+      - {center: [20.347, 27.923], radius: 1.5}
+      - {center: [18.884, 28.117], radius: 1.5}
+      - {center: [17.421, 28.312], radius: 1.5}
+      - {center: [15.957, 28.507], radius: 1.5}
+      - {center: [14.494, 28.701], radius: 1.5}
+      - {center: [13.031, 28.896], radius: 1.5}
+      - {center: [11.567, 29.091], radius: 1.5}
+      - {center: [10.104, 29.285], radius: 1.5}
+      - {center: [8.641, 29.48], radius: 1.5}
+      - {center: [7.177, 29.675], radius: 1.5}
+      - {center: [5.714, 29.869], radius: 1.5}
+    oracle: {waypoints: [[18.86, 11.148], [39.75, 22.0], [41.125, 24.0], [41.375, 26.625], [40.375, 28.875], [31.5, 42.75], [29.25, 43.875], [26.5, 43.75], [24.25, 42.25], [21.875, 34.625], [21.87, 33.773]], planned_length: 64.3482, driven_length: 64.5215, optimal_time: 21.5072, step_limit: 130, oracle_steps: 74, min_clearance: 3.4147, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1574, average_visibility: 6.6666, dispersion: 1.9459, characteristic_dimension: 8.1022, tortuosity: 2.8193, score: 0.4342}
   - name: bay-hard-008
     dim: 2
     family: bay
     tier: hard
-    step_limit: 83
+    step_limit: 129
     start: {position: [31.7, 10.574], heading: 1.676}
     target: {center: [22.203, 31.5], radius: 2.0}
     obstacles:
-      - {center: [31.512, 29.136], radius: 1.5}
-      - {center: [30.892, 30.502], radius: 1.5}
-      - {center: [30.272, 31.868], radius: 1.5}
-      - {center: [29.653, 33.234], radius: 1.5}
-      - {center: [29.033, 34.6], radius: 1.5}
-      - {center: [17.853, 22.937], radius: 1.5}
-      - {center: [17.233, 24.303], radius: 1.5}
-      - {center: [16.613, 25.669], radius: 1.5}
-      - {center: [15.993, 27.035], radius: 1.5}
-      - {center: [15.373, 28.401], radius: 1.5}
-      - {center: [31.512, 29.136], radius: 1.5}
-      - {center: [30.146, 28.516], radius: 1.5}
-      - {center: [28.78, 27.896], radius: 1.5}
-      - {center: [27.414, 27.277], radius: 1.5}
-      - {center: [26.049, 26.657], radius: 1.5}
-      - {center: [24.683, 26.037], radius: 1.5}
-      - {center: [23.317, 25.417], radius: 1.5}
-      - {center: [21.951, 24.797], radius: 1.5}
-      - {center: [20.585, 24.177], radius: 1.5}
-      - {center: [19.219, 23.557], radius: 1.5}
-      - {center: [17.853, 22.937], radius: 1.5}
-    oracle: {waypoints: [[31.7, 10.574], [35.625, 29.125], [35.375, 30.625], [32.375, 37.125], [30.875, 38.375], [29.375, 38.625], [27.875, 38.625], [26.625, 37.875], [22.125, 33.125], [22.203, 31.5]], planned_length: 42.2423, driven_length: 41.4538, optimal_time: 13.8179, step_limit: 83, oracle_steps: 43, min_clearance: 2.2349, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.5646, dispersion: 1.6824, characteristic_dimension: 9.5015, tortuosity: 1.8382, score: 0.3911}
+      - {center: [29.691, 28.31], radius: 1.5}
+      - {center: [29.071, 29.676], radius: 1.5}
+      - {center: [28.451, 31.041], radius: 1.5}
+      - {center: [27.831, 32.407], radius: 1.5}
+      - {center: [27.211, 33.773], radius: 1.5}
+      - {center: [26.592, 35.139], radius: 1.5}
+      - {center: [25.972, 36.505], radius: 1.5}
+      - {center: [25.352, 37.871], radius: 1.5}
+      - {center: [24.732, 39.237], radius: 1.5}
+      - {center: [19.674, 23.764], radius: 1.5}
+      - {center: [19.054, 25.13], radius: 1.5}
+      - {center: [18.434, 26.496], radius: 1.5}
+      - {center: [17.815, 27.862], radius: 1.5}
+      - {center: [17.195, 29.228], radius: 1.5}
+      - {center: [16.575, 30.593], radius: 1.5}
+      - {center: [15.955, 31.959], radius: 1.5}
+      - {center: [15.335, 33.325], radius: 1.5}
+      - {center: [14.715, 34.691], radius: 1.5}
+      - {center: [38.797, 32.442], radius: 1.5}
+      - {center: [37.453, 31.832], radius: 1.5}
+      - {center: [36.109, 31.222], radius: 1.5}
+      - {center: [34.764, 30.612], radius: 1.5}
+      - {center: [33.42, 30.002], radius: 1.5}
+      - {center: [32.076, 29.392], radius: 1.5}
+      - {center: [30.732, 28.782], radius: 1.5}
+      - {center: [29.387, 28.172], radius: 1.5}
+      - {center: [28.043, 27.562], radius: 1.5}
+      - {center: [26.699, 26.952], radius: 1.5}
+      - {center: [25.355, 26.342], radius: 1.5}
+      - {center: [24.01, 25.732], radius: 1.5}
+      - {center: [22.666, 25.122], radius: 1.5}
+      - {center: [21.322, 24.512], radius: 1.5}
+      - {center: [19.978, 23.902], radius: 1.5}
+      - {center: [18.634, 23.292], radius: 1.5}
+      - {center: [17.289, 22.681], radius: 1.5}
+      - {center: [15.945, 22.071], radius: 1.5}
+      - {center: [14.601, 21.461], radius: 1.5}
+      - {center: [13.257, 20.851], radius: 1.5}
+      - {center: [11.912, 20.241], radius: 1.5}
+      - {center: [10.568, 19.631], radius: 1.5}
+    oracle: {waypoints: [[31.7, 10.574], [8.375, 15.125], [7.125, 16.0], [6.125, 17.25], [5.625, 20.5], [10.375, 37.25], [11.75, 38.75], [14.375, 39.75], [17.125, 39.125], [19.875, 35.5], [22.203, 31.5]], planned_length: 64.4324, driven_length: 64.4923, optimal_time: 21.4974, step_limit: 129, oracle_steps: 75, min_clearance: 3.2925, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1012, average_visibility: 6.6564, dispersion: 2.0541, characteristic_dimension: 8.0153, tortuosity: 2.8038, score: 0.4404}
   - name: bay-hard-009
     dim: 2
     family: bay
     tier: hard
-    step_limit: 127
+    step_limit: 131
     start: {position: [7.154, 18.982], heading: 0.196}
     target: {center: [31.458, 21.685], radius: 2.0}
     obstacles:
@@ -403,54 +497,63 @@ layouts:
       - {center: [24.108, 33.492], radius: 1.5}
       - {center: [23.945, 34.96], radius: 1.5}
       - {center: [23.782, 36.427], radius: 1.5}
-    oracle: {waypoints: [[7.154, 18.982], [20.875, 39.375], [22.625, 40.375], [24.375, 40.625], [26.375, 39.625], [39.875, 30.625], [40.875, 28.875], [40.875, 26.625], [39.875, 25.125], [35.375, 21.625], [31.458, 21.685]], planned_length: 62.5103, driven_length: 63.4802, optimal_time: 21.1601, step_limit: 127, oracle_steps: 66, min_clearance: 2.6043, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.576, dispersion: 1.746, characteristic_dimension: 8.1108, tortuosity: 2.5563, score: 0.4482}
+    oracle: {waypoints: [[7.154, 18.982], [20.25, 40.0], [22.375, 41.25], [24.625, 41.375], [26.875, 40.375], [40.5, 31.25], [41.625, 29.25], [41.625, 26.375], [40.5, 24.375], [35.375, 21.625], [31.458, 21.685]], planned_length: 65.5416, driven_length: 65.4625, optimal_time: 21.8208, step_limit: 131, oracle_steps: 74, min_clearance: 3.4561, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2749, average_visibility: 6.6779, dispersion: 1.7273, characteristic_dimension: 8.1108, tortuosity: 2.6802, score: 0.4203}
   - name: bay-hard-010
     dim: 2
     family: bay
     tier: hard
-    step_limit: 103
+    step_limit: 130
     start: {position: [31.86, 42.671], heading: -1.485}
     target: {center: [29.685, 18.583], radius: 2.0}
     obstacles:
-      - {center: [23.751, 25.143], radius: 1.5}
-      - {center: [23.616, 23.649], radius: 1.5}
-      - {center: [23.481, 22.155], radius: 1.5}
-      - {center: [23.346, 20.661], radius: 1.5}
-      - {center: [23.211, 19.167], radius: 1.5}
-      - {center: [23.076, 17.673], radius: 1.5}
-      - {center: [22.941, 16.179], radius: 1.5}
-      - {center: [36.698, 23.974], radius: 1.5}
-      - {center: [36.563, 22.48], radius: 1.5}
-      - {center: [36.428, 20.986], radius: 1.5}
-      - {center: [36.293, 19.492], radius: 1.5}
-      - {center: [36.159, 17.998], radius: 1.5}
-      - {center: [36.024, 16.504], radius: 1.5}
-      - {center: [35.889, 15.01], radius: 1.5}
-      - {center: [18.771, 25.593], radius: 1.5}
-      - {center: [20.203, 25.463], radius: 1.5}
-      - {center: [21.634, 25.334], radius: 1.5}
-      - {center: [23.066, 25.205], radius: 1.5}
-      - {center: [24.498, 25.076], radius: 1.5}
-      - {center: [25.929, 24.946], radius: 1.5}
-      - {center: [27.361, 24.817], radius: 1.5}
-      - {center: [28.793, 24.688], radius: 1.5}
-      - {center: [30.225, 24.558], radius: 1.5}
-      - {center: [31.656, 24.429], radius: 1.5}
-      - {center: [33.088, 24.3], radius: 1.5}
-      - {center: [34.52, 24.171], radius: 1.5}
-      - {center: [35.951, 24.041], radius: 1.5}
-      - {center: [37.383, 23.912], radius: 1.5}
-      - {center: [38.815, 23.783], radius: 1.5}
-      - {center: [40.246, 23.654], radius: 1.5}
-      - {center: [41.678, 23.524], radius: 1.5}
-    oracle: {waypoints: [[31.86, 42.671], [15.875, 28.375], [15.125, 27.625], [14.625, 25.625], [15.125, 23.625], [19.625, 13.625], [21.375, 12.375], [22.875, 12.125], [24.625, 12.375], [26.125, 13.625], [29.685, 18.583]], planned_length: 51.0901, driven_length: 51.3456, optimal_time: 17.1152, step_limit: 103, oracle_steps: 54, min_clearance: 2.5667, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5009, average_visibility: 6.5941, dispersion: 1.6311, characteristic_dimension: 9.5113, tortuosity: 2.1124, score: 0.4029}
+      - {center: [24.747, 25.053], radius: 1.5}
+      - {center: [24.612, 23.559], radius: 1.5}
+      - {center: [24.477, 22.065], radius: 1.5}
+      - {center: [24.342, 20.571], radius: 1.5}
+      - {center: [24.207, 19.077], radius: 1.5}
+      - {center: [24.072, 17.583], radius: 1.5}
+      - {center: [23.937, 16.09], radius: 1.5}
+      - {center: [23.803, 14.596], radius: 1.5}
+      - {center: [23.668, 13.102], radius: 1.5}
+      - {center: [35.702, 24.064], radius: 1.5}
+      - {center: [35.567, 22.57], radius: 1.5}
+      - {center: [35.432, 21.076], radius: 1.5}
+      - {center: [35.298, 19.582], radius: 1.5}
+      - {center: [35.163, 18.088], radius: 1.5}
+      - {center: [35.028, 16.594], radius: 1.5}
+      - {center: [34.893, 15.1], radius: 1.5}
+      - {center: [34.758, 13.606], radius: 1.5}
+      - {center: [34.623, 12.112], radius: 1.5}
+      - {center: [14.787, 25.952], radius: 1.5}
+      - {center: [16.258, 25.82], radius: 1.5}
+      - {center: [17.728, 25.687], radius: 1.5}
+      - {center: [19.198, 25.554], radius: 1.5}
+      - {center: [20.668, 25.421], radius: 1.5}
+      - {center: [22.138, 25.289], radius: 1.5}
+      - {center: [23.609, 25.156], radius: 1.5}
+      - {center: [25.079, 25.023], radius: 1.5}
+      - {center: [26.549, 24.89], radius: 1.5}
+      - {center: [28.019, 24.758], radius: 1.5}
+      - {center: [29.489, 24.625], radius: 1.5}
+      - {center: [30.96, 24.492], radius: 1.5}
+      - {center: [32.43, 24.359], radius: 1.5}
+      - {center: [33.9, 24.227], radius: 1.5}
+      - {center: [35.37, 24.094], radius: 1.5}
+      - {center: [36.84, 23.961], radius: 1.5}
+      - {center: [38.311, 23.828], radius: 1.5}
+      - {center: [39.781, 23.696], radius: 1.5}
+      - {center: [41.251, 23.563], radius: 1.5}
+      - {center: [42.721, 23.43], radius: 1.5}
+      - {center: [44.191, 23.297], radius: 1.5}
+      - {center: [45.662, 23.165], radius: 1.5}
+    oracle: {waypoints: [[31.86, 42.671], [11.25, 29.5], [10.0, 27.5], [9.875, 25.0], [10.75, 23.0], [19.875, 9.75], [21.375, 8.625], [24.25, 8.125], [26.375, 8.875], [29.625, 13.375], [29.685, 18.583]], planned_length: 65.3978, driven_length: 64.7721, optimal_time: 21.5907, step_limit: 130, oracle_steps: 75, min_clearance: 3.4558, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1699, average_visibility: 6.6796, dispersion: 1.7338, characteristic_dimension: 8.1231, tortuosity: 2.704, score: 0.4247}
   - name: bay-hard-011
     dim: 2
     family: bay
     tier: hard
-    step_limit: 126
+    step_limit: 130
     start: {position: [20.873, 8.815], heading: 1.563}
     target: {center: [23.575, 32.143], radius: 2.0}
     obstacles:
@@ -494,13 +597,13 @@ layouts:
       - {center: [10.421, 27.627], radius: 1.5}
       - {center: [8.954, 27.797], radius: 1.5}
       - {center: [7.488, 27.967], radius: 1.5}
-    oracle: {waypoints: [[20.873, 8.815], [3.875, 25.875], [3.375, 27.875], [3.625, 29.625], [5.125, 31.375], [16.375, 42.125], [18.375, 42.875], [20.375, 42.625], [21.625, 41.625], [23.625, 39.125], [23.575, 32.143]], planned_length: 61.7133, driven_length: 62.6908, optimal_time: 20.8969, step_limit: 126, oracle_steps: 65, min_clearance: 2.6443, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5087, average_visibility: 6.4781, dispersion: 2.2177, characteristic_dimension: 5.988, tortuosity: 2.6279, score: 0.5032}
+    oracle: {waypoints: [[20.873, 8.815], [3.125, 25.5], [2.5, 27.5], [2.875, 30.0], [4.5, 32.0], [15.75, 42.75], [18.375, 43.75], [20.75, 43.375], [22.25, 42.375], [23.875, 39.125], [23.575, 32.143]], planned_length: 64.7583, driven_length: 64.9793, optimal_time: 21.6598, step_limit: 130, oracle_steps: 74, min_clearance: 3.4007, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2109, average_visibility: 6.512, dispersion: 2.3678, characteristic_dimension: 5.9882, tortuosity: 2.7576, score: 0.4841}
   - name: bay-hard-012
     dim: 2
     family: bay
     tier: hard
-    step_limit: 127
+    step_limit: 131
     start: {position: [17.421, 40.276], heading: -1.137}
     target: {center: [29.23, 17.699], radius: 2.0}
     obstacles:
@@ -544,137 +647,213 @@ layouts:
       - {center: [37.568, 28.831], radius: 1.5}
       - {center: [38.876, 29.515], radius: 1.5}
       - {center: [40.184, 30.199], radius: 1.5}
-    oracle: {waypoints: [[17.421, 40.276], [42.125, 33.875], [43.375, 32.875], [44.375, 30.625], [40.625, 13.125], [39.125, 11.375], [37.375, 10.875], [35.875, 10.875], [34.125, 11.875], [29.23, 17.699]], planned_length: 62.7284, driven_length: 63.3246, optimal_time: 21.1082, step_limit: 127, oracle_steps: 66, min_clearance: 2.5443, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.5668, dispersion: 2.0317, characteristic_dimension: 8.1205, tortuosity: 2.462, score: 0.4524}
+    oracle: {waypoints: [[17.421, 40.276], [42.75, 34.5], [44.0, 33.5], [45.125, 31.0], [41.5, 13.0], [39.5, 10.625], [37.75, 10.0], [35.5, 10.125], [33.5, 11.25], [29.23, 17.699]], planned_length: 65.9287, driven_length: 65.383, optimal_time: 21.7943, step_limit: 131, oracle_steps: 75, min_clearance: 3.2643, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1871, average_visibility: 6.6439, dispersion: 2.1509, characteristic_dimension: 8.1205, tortuosity: 2.5876, score: 0.4322}
   - name: bay-hard-013
     dim: 2
     family: bay
     tier: hard
-    step_limit: 85
+    step_limit: 130
     start: {position: [18.278, 40.843], heading: -1.299}
     target: {center: [24.937, 18.563], radius: 2.0}
     obstacles:
-      - {center: [16.033, 22.164], radius: 1.5}
-      - {center: [16.463, 20.727], radius: 1.5}
-      - {center: [16.892, 19.29], radius: 1.5}
-      - {center: [17.322, 17.853], radius: 1.5}
-      - {center: [17.751, 16.415], radius: 1.5}
-      - {center: [30.405, 26.459], radius: 1.5}
-      - {center: [30.834, 25.022], radius: 1.5}
-      - {center: [31.264, 23.585], radius: 1.5}
-      - {center: [31.693, 22.148], radius: 1.5}
-      - {center: [32.123, 20.711], radius: 1.5}
-      - {center: [16.033, 22.164], radius: 1.5}
-      - {center: [17.47, 22.594], radius: 1.5}
-      - {center: [18.907, 23.023], radius: 1.5}
-      - {center: [20.345, 23.453], radius: 1.5}
-      - {center: [21.782, 23.882], radius: 1.5}
-      - {center: [23.219, 24.312], radius: 1.5}
-      - {center: [24.656, 24.741], radius: 1.5}
-      - {center: [26.093, 25.171], radius: 1.5}
-      - {center: [27.531, 25.6], radius: 1.5}
-      - {center: [28.968, 26.03], radius: 1.5}
-      - {center: [30.405, 26.459], radius: 1.5}
-    oracle: {waypoints: [[18.278, 40.843], [33.625, 29.125], [34.625, 26.875], [36.125, 21.375], [36.125, 19.375], [34.625, 17.375], [32.625, 16.625], [30.375, 16.875], [24.937, 18.563]], planned_length: 42.066, driven_length: 42.0115, optimal_time: 14.0038, step_limit: 85, oracle_steps: 44, min_clearance: 2.2124, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.5473, dispersion: 1.5765, characteristic_dimension: 9.502, tortuosity: 1.809, score: 0.3871}
+      - {center: [17.949, 22.737], radius: 1.5}
+      - {center: [18.379, 21.3], radius: 1.5}
+      - {center: [18.808, 19.862], radius: 1.5}
+      - {center: [19.238, 18.425], radius: 1.5}
+      - {center: [19.667, 16.988], radius: 1.5}
+      - {center: [20.097, 15.551], radius: 1.5}
+      - {center: [20.526, 14.114], radius: 1.5}
+      - {center: [20.956, 12.676], radius: 1.5}
+      - {center: [21.385, 11.239], radius: 1.5}
+      - {center: [28.489, 25.887], radius: 1.5}
+      - {center: [28.918, 24.449], radius: 1.5}
+      - {center: [29.348, 23.012], radius: 1.5}
+      - {center: [29.777, 21.575], radius: 1.5}
+      - {center: [30.207, 20.138], radius: 1.5}
+      - {center: [30.636, 18.701], radius: 1.5}
+      - {center: [31.066, 17.264], radius: 1.5}
+      - {center: [31.495, 15.826], radius: 1.5}
+      - {center: [31.925, 14.389], radius: 1.5}
+      - {center: [8.368, 19.873], radius: 1.5}
+      - {center: [9.782, 20.296], radius: 1.5}
+      - {center: [11.197, 20.719], radius: 1.5}
+      - {center: [12.611, 21.141], radius: 1.5}
+      - {center: [14.026, 21.564], radius: 1.5}
+      - {center: [15.44, 21.987], radius: 1.5}
+      - {center: [16.854, 22.41], radius: 1.5}
+      - {center: [18.269, 22.832], radius: 1.5}
+      - {center: [19.683, 23.255], radius: 1.5}
+      - {center: [21.097, 23.678], radius: 1.5}
+      - {center: [22.512, 24.1], radius: 1.5}
+      - {center: [23.926, 24.523], radius: 1.5}
+      - {center: [25.341, 24.946], radius: 1.5}
+      - {center: [26.755, 25.368], radius: 1.5}
+      - {center: [28.169, 25.791], radius: 1.5}
+      - {center: [29.584, 26.214], radius: 1.5}
+      - {center: [30.998, 26.637], radius: 1.5}
+      - {center: [32.412, 27.059], radius: 1.5}
+      - {center: [33.827, 27.482], radius: 1.5}
+      - {center: [35.241, 27.905], radius: 1.5}
+      - {center: [36.656, 28.327], radius: 1.5}
+      - {center: [38.07, 28.75], radius: 1.5}
+    oracle: {waypoints: [[18.278, 40.843], [3.875, 22.125], [3.375, 19.5], [4.25, 17.0], [15.375, 8.125], [21.75, 6.25], [23.875, 6.875], [25.5, 8.375], [26.375, 11.625], [24.937, 18.563]], planned_length: 64.6929, driven_length: 64.5806, optimal_time: 21.5269, step_limit: 130, oracle_steps: 74, min_clearance: 3.161, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1843, average_visibility: 6.5845, dispersion: 2.2846, characteristic_dimension: 6.8694, tortuosity: 2.782, score: 0.4655}
   - name: bay-hard-014
     dim: 2
     family: bay
     tier: hard
-    step_limit: 84
+    step_limit: 128
     start: {position: [13.317, 14.629], heading: 0.769}
     target: {center: [30.295, 28.788], radius: 2.0}
     obstacles:
-      - {center: [30.491, 19.185], radius: 1.5}
-      - {center: [31.643, 20.146], radius: 1.5}
-      - {center: [32.795, 21.106], radius: 1.5}
-      - {center: [33.947, 22.067], radius: 1.5}
-      - {center: [35.099, 23.028], radius: 1.5}
-      - {center: [20.884, 30.705], radius: 1.5}
-      - {center: [22.036, 31.665], radius: 1.5}
-      - {center: [23.188, 32.626], radius: 1.5}
-      - {center: [24.34, 33.587], radius: 1.5}
-      - {center: [25.492, 34.547], radius: 1.5}
-      - {center: [30.491, 19.185], radius: 1.5}
-      - {center: [29.53, 20.337], radius: 1.5}
-      - {center: [28.57, 21.489], radius: 1.5}
-      - {center: [27.609, 22.641], radius: 1.5}
-      - {center: [26.648, 23.793], radius: 1.5}
-      - {center: [25.687, 24.945], radius: 1.5}
-      - {center: [24.727, 26.097], radius: 1.5}
-      - {center: [23.766, 27.249], radius: 1.5}
-      - {center: [22.805, 28.401], radius: 1.5}
-      - {center: [21.845, 29.553], radius: 1.5}
-      - {center: [20.884, 30.705], radius: 1.5}
-    oracle: {waypoints: [[13.317, 14.629], [31.625, 15.125], [33.875, 16.625], [37.875, 20.125], [38.625, 20.875], [39.125, 22.375], [39.125, 24.125], [38.125, 25.875], [33.375, 28.875], [30.295, 28.788]], planned_length: 41.4406, driven_length: 41.6222, optimal_time: 13.8741, step_limit: 84, oracle_steps: 44, min_clearance: 2.1848, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5084, average_visibility: 6.5543, dispersion: 1.6766, characteristic_dimension: 9.5161, tortuosity: 1.8745, score: 0.3928}
+      - {center: [29.21, 20.721], radius: 1.5}
+      - {center: [30.362, 21.682], radius: 1.5}
+      - {center: [31.514, 22.642], radius: 1.5}
+      - {center: [32.666, 23.603], radius: 1.5}
+      - {center: [33.818, 24.564], radius: 1.5}
+      - {center: [34.97, 25.524], radius: 1.5}
+      - {center: [36.122, 26.485], radius: 1.5}
+      - {center: [37.274, 27.446], radius: 1.5}
+      - {center: [38.426, 28.406], radius: 1.5}
+      - {center: [22.165, 29.169], radius: 1.5}
+      - {center: [23.317, 30.129], radius: 1.5}
+      - {center: [24.469, 31.09], radius: 1.5}
+      - {center: [25.621, 32.051], radius: 1.5}
+      - {center: [26.773, 33.012], radius: 1.5}
+      - {center: [27.925, 33.972], radius: 1.5}
+      - {center: [29.077, 34.933], radius: 1.5}
+      - {center: [30.229, 35.894], radius: 1.5}
+      - {center: [31.381, 36.854], radius: 1.5}
+      - {center: [35.615, 13.041], radius: 1.5}
+      - {center: [34.669, 14.175], radius: 1.5}
+      - {center: [33.724, 15.308], radius: 1.5}
+      - {center: [32.778, 16.442], radius: 1.5}
+      - {center: [31.833, 17.576], radius: 1.5}
+      - {center: [30.887, 18.709], radius: 1.5}
+      - {center: [29.942, 19.843], radius: 1.5}
+      - {center: [28.996, 20.977], radius: 1.5}
+      - {center: [28.051, 22.111], radius: 1.5}
+      - {center: [27.106, 23.244], radius: 1.5}
+      - {center: [26.16, 24.378], radius: 1.5}
+      - {center: [25.215, 25.512], radius: 1.5}
+      - {center: [24.269, 26.645], radius: 1.5}
+      - {center: [23.324, 27.779], radius: 1.5}
+      - {center: [22.378, 28.913], radius: 1.5}
+      - {center: [21.433, 30.046], radius: 1.5}
+      - {center: [20.487, 31.18], radius: 1.5}
+      - {center: [19.542, 32.314], radius: 1.5}
+      - {center: [18.597, 33.448], radius: 1.5}
+      - {center: [17.651, 34.581], radius: 1.5}
+      - {center: [16.706, 35.715], radius: 1.5}
+      - {center: [15.76, 36.849], radius: 1.5}
+    oracle: {waypoints: [[13.317, 14.629], [10.875, 38.0], [11.5, 39.5], [13.625, 41.375], [15.625, 41.875], [33.0, 41.625], [34.75, 40.625], [35.875, 39.125], [36.375, 37.125], [35.5, 34.0], [30.295, 28.788]], planned_length: 63.9588, driven_length: 63.8305, optimal_time: 21.2768, step_limit: 128, oracle_steps: 74, min_clearance: 3.4008, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.236, average_visibility: 6.6609, dispersion: 1.7821, characteristic_dimension: 8.124, tortuosity: 2.8931, score: 0.4288}
   - name: bay-hard-015
     dim: 2
     family: bay
     tier: hard
-    step_limit: 85
+    step_limit: 130
     start: {position: [38.938, 34.559], heading: -2.238}
     target: {center: [18.96, 23.058], radius: 2.0}
     obstacles:
-      - {center: [20.418, 32.551], radius: 1.5}
-      - {center: [19.118, 31.803], radius: 1.5}
-      - {center: [17.818, 31.054], radius: 1.5}
-      - {center: [16.518, 30.306], radius: 1.5}
-      - {center: [15.218, 29.558], radius: 1.5}
-      - {center: [27.901, 19.552], radius: 1.5}
-      - {center: [26.601, 18.803], radius: 1.5}
-      - {center: [25.301, 18.055], radius: 1.5}
-      - {center: [24.002, 17.306], radius: 1.5}
-      - {center: [22.702, 16.558], radius: 1.5}
-      - {center: [20.418, 32.551], radius: 1.5}
-      - {center: [21.166, 31.251], radius: 1.5}
-      - {center: [21.914, 29.951], radius: 1.5}
-      - {center: [22.663, 28.651], radius: 1.5}
-      - {center: [23.411, 27.351], radius: 1.5}
-      - {center: [24.159, 26.051], radius: 1.5}
-      - {center: [24.908, 24.751], radius: 1.5}
-      - {center: [25.656, 23.451], radius: 1.5}
-      - {center: [26.405, 22.151], radius: 1.5}
-      - {center: [27.153, 20.851], radius: 1.5}
-      - {center: [27.901, 19.552], radius: 1.5}
-    oracle: {waypoints: [[38.938, 34.559], [20.125, 36.625], [18.625, 36.375], [12.875, 32.875], [11.625, 31.625], [11.125, 29.875], [11.375, 27.875], [13.125, 25.875], [18.96, 23.058]], planned_length: 41.9186, driven_length: 42.0547, optimal_time: 14.0182, step_limit: 85, oracle_steps: 45, min_clearance: 2.1799, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.5462, dispersion: 1.574, characteristic_dimension: 9.5043, tortuosity: 1.8184, score: 0.3876}
+      - {center: [21.415, 30.818], radius: 1.5}
+      - {center: [20.115, 30.07], radius: 1.5}
+      - {center: [18.815, 29.321], radius: 1.5}
+      - {center: [17.515, 28.573], radius: 1.5}
+      - {center: [16.215, 27.824], radius: 1.5}
+      - {center: [14.916, 27.076], radius: 1.5}
+      - {center: [13.616, 26.328], radius: 1.5}
+      - {center: [12.316, 25.579], radius: 1.5}
+      - {center: [11.016, 24.831], radius: 1.5}
+      - {center: [26.904, 21.285], radius: 1.5}
+      - {center: [25.604, 20.536], radius: 1.5}
+      - {center: [24.304, 19.788], radius: 1.5}
+      - {center: [23.004, 19.04], radius: 1.5}
+      - {center: [21.704, 18.291], radius: 1.5}
+      - {center: [20.404, 17.543], radius: 1.5}
+      - {center: [19.104, 16.794], radius: 1.5}
+      - {center: [17.804, 16.046], radius: 1.5}
+      - {center: [16.504, 15.298], radius: 1.5}
+      - {center: [16.426, 39.484], radius: 1.5}
+      - {center: [17.163, 38.205], radius: 1.5}
+      - {center: [17.899, 36.926], radius: 1.5}
+      - {center: [18.636, 35.646], radius: 1.5}
+      - {center: [19.372, 34.367], radius: 1.5}
+      - {center: [20.109, 33.088], radius: 1.5}
+      - {center: [20.845, 31.808], radius: 1.5}
+      - {center: [21.582, 30.529], radius: 1.5}
+      - {center: [22.318, 29.25], radius: 1.5}
+      - {center: [23.055, 27.97], radius: 1.5}
+      - {center: [23.791, 26.691], radius: 1.5}
+      - {center: [24.528, 25.412], radius: 1.5}
+      - {center: [25.264, 24.132], radius: 1.5}
+      - {center: [26.001, 22.853], radius: 1.5}
+      - {center: [26.737, 21.574], radius: 1.5}
+      - {center: [27.474, 20.294], radius: 1.5}
+      - {center: [28.21, 19.015], radius: 1.5}
+      - {center: [28.947, 17.736], radius: 1.5}
+      - {center: [29.683, 16.456], radius: 1.5}
+      - {center: [30.42, 15.177], radius: 1.5}
+      - {center: [31.156, 13.898], radius: 1.5}
+      - {center: [31.893, 12.618], radius: 1.5}
+    oracle: {waypoints: [[38.938, 34.559], [36.625, 11.0], [35.5, 9.125], [34.125, 8.125], [31.625, 7.625], [15.0, 10.5], [13.25, 11.5], [11.875, 13.375], [11.625, 16.5], [12.375, 18.125], [18.96, 23.058]], planned_length: 64.4735, driven_length: 64.8717, optimal_time: 21.6239, step_limit: 130, oracle_steps: 73, min_clearance: 3.5111, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2396, average_visibility: 6.6774, dispersion: 1.7683, characteristic_dimension: 8.1024, tortuosity: 2.7969, score: 0.4259}
   - name: bay-hard-016
     dim: 2
     family: bay
     tier: hard
-    step_limit: 86
+    step_limit: 130
     start: {position: [37.268, 13.992], heading: 2.358}
     target: {center: [19.424, 30.036], radius: 2.0}
     obstacles:
-      - {center: [28.901, 31.601], radius: 1.5}
-      - {center: [27.785, 32.604], radius: 1.5}
-      - {center: [26.67, 33.607], radius: 1.5}
-      - {center: [25.554, 34.61], radius: 1.5}
-      - {center: [24.439, 35.613], radius: 1.5}
-      - {center: [18.871, 20.447], radius: 1.5}
-      - {center: [17.756, 21.45], radius: 1.5}
-      - {center: [16.641, 22.453], radius: 1.5}
-      - {center: [15.525, 23.456], radius: 1.5}
-      - {center: [14.41, 24.459], radius: 1.5}
-      - {center: [28.901, 31.601], radius: 1.5}
-      - {center: [27.898, 30.486], radius: 1.5}
-      - {center: [26.895, 29.37], radius: 1.5}
-      - {center: [25.892, 28.255], radius: 1.5}
-      - {center: [24.889, 27.139], radius: 1.5}
-      - {center: [23.886, 26.024], radius: 1.5}
-      - {center: [22.883, 24.908], radius: 1.5}
-      - {center: [21.88, 23.793], radius: 1.5}
-      - {center: [20.877, 22.678], radius: 1.5}
-      - {center: [19.874, 21.562], radius: 1.5}
-      - {center: [18.871, 20.447], radius: 1.5}
-    oracle: {waypoints: [[37.268, 13.992], [17.125, 16.625], [11.125, 21.875], [10.375, 23.625], [10.375, 25.625], [11.375, 27.125], [14.625, 30.125], [19.424, 30.036]], planned_length: 43.2165, driven_length: 42.8078, optimal_time: 14.2693, step_limit: 86, oracle_steps: 45, min_clearance: 2.2262, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5041, average_visibility: 6.5822, dispersion: 1.5977, characteristic_dimension: 9.5224, tortuosity: 1.801, score: 0.3857}
+      - {center: [27.563, 30.114], radius: 1.5}
+      - {center: [26.448, 31.117], radius: 1.5}
+      - {center: [25.333, 32.12], radius: 1.5}
+      - {center: [24.217, 33.123], radius: 1.5}
+      - {center: [23.102, 34.125], radius: 1.5}
+      - {center: [21.986, 35.128], radius: 1.5}
+      - {center: [20.871, 36.131], radius: 1.5}
+      - {center: [19.756, 37.134], radius: 1.5}
+      - {center: [18.64, 38.137], radius: 1.5}
+      - {center: [20.209, 21.934], radius: 1.5}
+      - {center: [19.093, 22.937], radius: 1.5}
+      - {center: [17.978, 23.94], radius: 1.5}
+      - {center: [16.862, 24.943], radius: 1.5}
+      - {center: [15.747, 25.946], radius: 1.5}
+      - {center: [14.632, 26.949], radius: 1.5}
+      - {center: [13.516, 27.952], radius: 1.5}
+      - {center: [12.401, 28.954], radius: 1.5}
+      - {center: [11.285, 29.957], radius: 1.5}
+      - {center: [34.25, 37.55], radius: 1.5}
+      - {center: [33.263, 36.452], radius: 1.5}
+      - {center: [32.276, 35.354], radius: 1.5}
+      - {center: [31.289, 34.257], radius: 1.5}
+      - {center: [30.302, 33.159], radius: 1.5}
+      - {center: [29.315, 32.061], radius: 1.5}
+      - {center: [28.328, 30.964], radius: 1.5}
+      - {center: [27.341, 29.866], radius: 1.5}
+      - {center: [26.354, 28.768], radius: 1.5}
+      - {center: [25.367, 27.67], radius: 1.5}
+      - {center: [24.38, 26.573], radius: 1.5}
+      - {center: [23.393, 25.475], radius: 1.5}
+      - {center: [22.406, 24.377], radius: 1.5}
+      - {center: [21.419, 23.28], radius: 1.5}
+      - {center: [20.432, 22.182], radius: 1.5}
+      - {center: [19.445, 21.084], radius: 1.5}
+      - {center: [18.458, 19.986], radius: 1.5}
+      - {center: [17.471, 18.889], radius: 1.5}
+      - {center: [16.484, 17.791], radius: 1.5}
+      - {center: [15.497, 16.693], radius: 1.5}
+      - {center: [14.51, 15.596], radius: 1.5}
+      - {center: [13.523, 14.498], radius: 1.5}
+    oracle: {waypoints: [[37.268, 13.992], [39.125, 38.75], [38.5, 40.25], [37.0, 41.75], [35.0, 42.5], [18.25, 43.125], [15.75, 42.25], [14.375, 40.75], [13.75, 39.25], [13.875, 36.5], [19.424, 30.036]], planned_length: 65.052, driven_length: 64.5669, optimal_time: 21.5223, step_limit: 130, oracle_steps: 74, min_clearance: 3.3577, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1824, average_visibility: 6.6755, dispersion: 1.8321, characteristic_dimension: 8.0408, tortuosity: 2.7109, score: 0.4285}
   - name: bay-hard-017
     dim: 2
     family: bay
     tier: hard
-    step_limit: 125
+    step_limit: 130
     start: {position: [36.866, 36.797], heading: -1.843}
     target: {center: [19.517, 19.548], radius: 2.0}
     obstacles:
@@ -718,13 +897,13 @@ layouts:
       - {center: [32.618, 14.881], radius: 1.5}
       - {center: [33.659, 13.834], radius: 1.5}
       - {center: [34.7, 12.787], radius: 1.5}
-    oracle: {waypoints: [[36.866, 36.797], [11.875, 38.875], [10.125, 37.875], [8.875, 36.125], [7.375, 19.375], [7.375, 17.875], [8.875, 15.875], [10.875, 15.125], [13.125, 15.375], [19.517, 19.548]], planned_length: 62.0939, driven_length: 62.2055, optimal_time: 20.7352, step_limit: 125, oracle_steps: 66, min_clearance: 2.5782, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5071, average_visibility: 6.5737, dispersion: 1.744, characteristic_dimension: 7.9999, tortuosity: 2.5381, score: 0.4495}
+    oracle: {waypoints: [[36.866, 36.797], [11.625, 39.625], [9.5, 38.5], [8.125, 36.5], [6.375, 19.375], [6.625, 17.625], [8.5, 15.125], [10.75, 14.25], [13.375, 14.625], [19.517, 19.548]], planned_length: 65.2746, driven_length: 64.8894, optimal_time: 21.6298, step_limit: 130, oracle_steps: 76, min_clearance: 3.2602, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1892, average_visibility: 6.6724, dispersion: 1.9924, characteristic_dimension: 7.9999, tortuosity: 2.6681, score: 0.4319}
   - name: bay-hard-018
     dim: 2
     family: bay
     tier: hard
-    step_limit: 125
+    step_limit: 130
     start: {position: [10.988, 15.274], heading: 0.908}
     target: {center: [31.323, 27.645], radius: 2.0}
     obstacles:
@@ -768,54 +947,63 @@ layouts:
       - {center: [19.676, 35.246], radius: 1.5}
       - {center: [18.909, 36.507], radius: 1.5}
       - {center: [18.141, 37.769], radius: 1.5}
-    oracle: {waypoints: [[10.988, 15.274], [14.125, 38.875], [15.125, 40.625], [17.125, 41.875], [19.125, 41.875], [35.125, 39.375], [36.375, 38.375], [37.125, 37.625], [37.625, 36.125], [37.625, 34.375], [36.625, 32.625], [31.323, 27.645]], planned_length: 61.6589, driven_length: 62.3824, optimal_time: 20.7941, step_limit: 125, oracle_steps: 64, min_clearance: 2.7143, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5142, average_visibility: 6.5765, dispersion: 1.7823, characteristic_dimension: 8.1079, tortuosity: 2.5905, score: 0.4497}
+    oracle: {waypoints: [[10.988, 15.274], [13.25, 38.875], [14.5, 41.25], [16.875, 42.625], [19.375, 42.625], [35.5, 40.125], [37.0, 39.125], [37.75, 38.25], [38.5, 36.5], [38.375, 34.0], [37.25, 32.0], [31.323, 27.645]], planned_length: 64.9669, driven_length: 64.8007, optimal_time: 21.6002, step_limit: 130, oracle_steps: 73, min_clearance: 3.5337, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3372, average_visibility: 6.6803, dispersion: 1.7471, characteristic_dimension: 8.107, tortuosity: 2.7294, score: 0.4199}
   - name: bay-hard-019
     dim: 2
     family: bay
     tier: hard
-    step_limit: 103
+    step_limit: 130
     start: {position: [39.58, 27.719], heading: 2.936}
     target: {center: [15.339, 28.076], radius: 2.0}
     obstacles:
-      - {center: [21.434, 34.487], radius: 1.5}
-      - {center: [19.934, 34.509], radius: 1.5}
-      - {center: [18.434, 34.531], radius: 1.5}
-      - {center: [16.934, 34.553], radius: 1.5}
-      - {center: [15.435, 34.575], radius: 1.5}
-      - {center: [13.935, 34.597], radius: 1.5}
-      - {center: [12.435, 34.619], radius: 1.5}
-      - {center: [21.243, 21.488], radius: 1.5}
-      - {center: [19.743, 21.51], radius: 1.5}
-      - {center: [18.243, 21.532], radius: 1.5}
-      - {center: [16.743, 21.554], radius: 1.5}
-      - {center: [15.243, 21.576], radius: 1.5}
-      - {center: [13.744, 21.598], radius: 1.5}
-      - {center: [12.244, 21.621], radius: 1.5}
-      - {center: [21.507, 39.486], radius: 1.5}
-      - {center: [21.486, 38.049], radius: 1.5}
-      - {center: [21.465, 36.612], radius: 1.5}
-      - {center: [21.444, 35.174], radius: 1.5}
-      - {center: [21.423, 33.737], radius: 1.5}
-      - {center: [21.402, 32.299], radius: 1.5}
-      - {center: [21.381, 30.862], radius: 1.5}
-      - {center: [21.359, 29.425], radius: 1.5}
-      - {center: [21.338, 27.987], radius: 1.5}
-      - {center: [21.317, 26.55], radius: 1.5}
-      - {center: [21.296, 25.113], radius: 1.5}
-      - {center: [21.275, 23.675], radius: 1.5}
-      - {center: [21.254, 22.238], radius: 1.5}
-      - {center: [21.233, 20.801], radius: 1.5}
-      - {center: [21.211, 19.363], radius: 1.5}
-      - {center: [21.19, 17.926], radius: 1.5}
-      - {center: [21.169, 16.489], radius: 1.5}
-    oracle: {waypoints: [[39.58, 27.719], [23.625, 43.125], [21.375, 43.625], [19.625, 43.125], [9.875, 37.875], [8.625, 36.375], [8.375, 34.625], [8.625, 32.875], [10.625, 30.625], [15.339, 28.076]], planned_length: 51.235, driven_length: 51.3102, optimal_time: 17.1034, step_limit: 103, oracle_steps: 53, min_clearance: 2.5803, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5077, average_visibility: 6.5982, dispersion: 1.8447, characteristic_dimension: 9.0176, tortuosity: 2.1133, score: 0.4169}
+      - {center: [21.419, 33.487], radius: 1.5}
+      - {center: [19.919, 33.509], radius: 1.5}
+      - {center: [18.42, 33.531], radius: 1.5}
+      - {center: [16.92, 33.553], radius: 1.5}
+      - {center: [15.42, 33.575], radius: 1.5}
+      - {center: [13.92, 33.597], radius: 1.5}
+      - {center: [12.42, 33.619], radius: 1.5}
+      - {center: [10.92, 33.641], radius: 1.5}
+      - {center: [9.421, 33.663], radius: 1.5}
+      - {center: [21.257, 22.488], radius: 1.5}
+      - {center: [19.758, 22.51], radius: 1.5}
+      - {center: [18.258, 22.532], radius: 1.5}
+      - {center: [16.758, 22.554], radius: 1.5}
+      - {center: [15.258, 22.576], radius: 1.5}
+      - {center: [13.758, 22.598], radius: 1.5}
+      - {center: [12.258, 22.62], radius: 1.5}
+      - {center: [10.759, 22.643], radius: 1.5}
+      - {center: [9.259, 22.665], radius: 1.5}
+      - {center: [21.566, 43.486], radius: 1.5}
+      - {center: [21.545, 42.01], radius: 1.5}
+      - {center: [21.523, 40.534], radius: 1.5}
+      - {center: [21.501, 39.058], radius: 1.5}
+      - {center: [21.479, 37.582], radius: 1.5}
+      - {center: [21.458, 36.106], radius: 1.5}
+      - {center: [21.436, 34.63], radius: 1.5}
+      - {center: [21.414, 33.154], radius: 1.5}
+      - {center: [21.393, 31.678], radius: 1.5}
+      - {center: [21.371, 30.201], radius: 1.5}
+      - {center: [21.349, 28.725], radius: 1.5}
+      - {center: [21.327, 27.249], radius: 1.5}
+      - {center: [21.306, 25.773], radius: 1.5}
+      - {center: [21.284, 24.297], radius: 1.5}
+      - {center: [21.262, 22.821], radius: 1.5}
+      - {center: [21.241, 21.345], radius: 1.5}
+      - {center: [21.219, 19.869], radius: 1.5}
+      - {center: [21.197, 18.393], radius: 1.5}
+      - {center: [21.175, 16.917], radius: 1.5}
+      - {center: [21.154, 15.441], radius: 1.5}
+      - {center: [21.132, 13.965], radius: 1.5}
+      - {center: [21.11, 12.489], radius: 1.5}
+    oracle: {waypoints: [[39.58, 27.719], [24.5, 8.75], [21.875, 7.5], [19.5, 7.75], [17.25, 9.25], [6.0, 18.875], [4.875, 20.25], [4.25, 22.625], [4.875, 25.125], [8.375, 27.625], [15.339, 28.076]], planned_length: 65.1272, driven_length: 64.7334, optimal_time: 21.5778, step_limit: 130, oracle_steps: 74, min_clearance: 3.288, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0508, average_visibility: 6.6287, dispersion: 2.0305, characteristic_dimension: 7.7616, tortuosity: 2.6864, score: 0.444}
   - name: bay-hard-020
     dim: 2
     family: bay
     tier: hard
-    step_limit: 124
+    step_limit: 129
     start: {position: [10.559, 33.319], heading: -0.607}
     target: {center: [31.398, 22.437], radius: 2.0}
     obstacles:
@@ -859,270 +1047,363 @@ layouts:
       - {center: [31.888, 36.336], radius: 1.5}
       - {center: [32.571, 37.645], radius: 1.5}
       - {center: [33.254, 38.953], radius: 1.5}
-    oracle: {waypoints: [[10.559, 33.319], [15.125, 9.625], [16.125, 8.375], [18.125, 7.375], [20.625, 7.625], [35.625, 10.875], [37.375, 12.125], [38.375, 14.375], [37.875, 16.625], [36.375, 18.375], [31.398, 22.437]], planned_length: 61.4741, driven_length: 61.7924, optimal_time: 20.5975, step_limit: 124, oracle_steps: 64, min_clearance: 2.6685, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.5714, dispersion: 1.7733, characteristic_dimension: 8.1188, tortuosity: 2.6149, score: 0.4506}
+    oracle: {waypoints: [[10.559, 33.319], [14.375, 9.25], [15.5, 7.75], [18.125, 6.5], [20.875, 6.875], [36.0, 10.125], [38.0, 11.5], [39.125, 14.0], [38.625, 17.125], [36.875, 19.0], [31.398, 22.437]], planned_length: 64.7619, driven_length: 64.4906, optimal_time: 21.4969, step_limit: 129, oracle_steps: 74, min_clearance: 3.4368, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2685, average_visibility: 6.6744, dispersion: 1.8851, characteristic_dimension: 8.1188, tortuosity: 2.7547, score: 0.4265}
   - name: bay-hard-021
     dim: 2
     family: bay
     tier: hard
-    step_limit: 105
+    step_limit: 131
     start: {position: [13.327, 13.119], heading: 1.064}
     target: {center: [30.365, 30.461], radius: 2.0}
     obstacles:
-      - {center: [30.797, 21.626], radius: 1.5}
-      - {center: [31.848, 22.696], radius: 1.5}
-      - {center: [32.9, 23.766], radius: 1.5}
-      - {center: [33.951, 24.836], radius: 1.5}
-      - {center: [35.002, 25.906], radius: 1.5}
-      - {center: [36.053, 26.976], radius: 1.5}
-      - {center: [37.105, 28.046], radius: 1.5}
-      - {center: [21.524, 30.737], radius: 1.5}
-      - {center: [22.575, 31.807], radius: 1.5}
-      - {center: [23.626, 32.877], radius: 1.5}
-      - {center: [24.677, 33.947], radius: 1.5}
-      - {center: [25.729, 35.017], radius: 1.5}
-      - {center: [26.78, 36.087], radius: 1.5}
-      - {center: [27.831, 37.157], radius: 1.5}
-      - {center: [34.364, 18.122], radius: 1.5}
-      - {center: [33.338, 19.129], radius: 1.5}
-      - {center: [32.313, 20.137], radius: 1.5}
-      - {center: [31.288, 21.144], radius: 1.5}
-      - {center: [30.262, 22.151], radius: 1.5}
-      - {center: [29.237, 23.159], radius: 1.5}
-      - {center: [28.211, 24.166], radius: 1.5}
-      - {center: [27.186, 25.174], radius: 1.5}
-      - {center: [26.16, 26.181], radius: 1.5}
-      - {center: [25.135, 27.189], radius: 1.5}
-      - {center: [24.11, 28.196], radius: 1.5}
-      - {center: [23.084, 29.203], radius: 1.5}
-      - {center: [22.059, 30.211], radius: 1.5}
-      - {center: [21.033, 31.218], radius: 1.5}
-      - {center: [20.008, 32.226], radius: 1.5}
-      - {center: [18.983, 33.233], radius: 1.5}
-      - {center: [17.957, 34.241], radius: 1.5}
-    oracle: {waypoints: [[13.327, 13.119], [35.625, 14.125], [37.125, 15.125], [38.125, 16.375], [41.125, 27.375], [41.125, 29.375], [39.625, 31.375], [37.625, 32.125], [36.125, 32.125], [30.365, 30.461]], planned_length: 51.2575, driven_length: 52.1289, optimal_time: 17.3763, step_limit: 105, oracle_steps: 55, min_clearance: 2.5795, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.5958, dispersion: 1.6618, characteristic_dimension: 9.5048, tortuosity: 2.1084, score: 0.4035}
+      - {center: [30.084, 22.327], radius: 1.5}
+      - {center: [31.135, 23.397], radius: 1.5}
+      - {center: [32.186, 24.467], radius: 1.5}
+      - {center: [33.238, 25.537], radius: 1.5}
+      - {center: [34.289, 26.607], radius: 1.5}
+      - {center: [35.34, 27.677], radius: 1.5}
+      - {center: [36.391, 28.747], radius: 1.5}
+      - {center: [37.442, 29.817], radius: 1.5}
+      - {center: [38.494, 30.887], radius: 1.5}
+      - {center: [22.237, 30.036], radius: 1.5}
+      - {center: [23.288, 31.106], radius: 1.5}
+      - {center: [24.34, 32.176], radius: 1.5}
+      - {center: [25.391, 33.246], radius: 1.5}
+      - {center: [26.442, 34.316], radius: 1.5}
+      - {center: [27.493, 35.386], radius: 1.5}
+      - {center: [28.544, 36.456], radius: 1.5}
+      - {center: [29.596, 37.526], radius: 1.5}
+      - {center: [30.647, 38.596], radius: 1.5}
+      - {center: [37.217, 15.318], radius: 1.5}
+      - {center: [36.164, 16.353], radius: 1.5}
+      - {center: [35.111, 17.388], radius: 1.5}
+      - {center: [34.058, 18.422], radius: 1.5}
+      - {center: [33.005, 19.457], radius: 1.5}
+      - {center: [31.952, 20.491], radius: 1.5}
+      - {center: [30.899, 21.526], radius: 1.5}
+      - {center: [29.846, 22.56], radius: 1.5}
+      - {center: [28.793, 23.595], radius: 1.5}
+      - {center: [27.74, 24.629], radius: 1.5}
+      - {center: [26.687, 25.664], radius: 1.5}
+      - {center: [25.634, 26.698], radius: 1.5}
+      - {center: [24.581, 27.733], radius: 1.5}
+      - {center: [23.528, 28.768], radius: 1.5}
+      - {center: [22.475, 29.802], radius: 1.5}
+      - {center: [21.422, 30.837], radius: 1.5}
+      - {center: [20.369, 31.871], radius: 1.5}
+      - {center: [19.316, 32.906], radius: 1.5}
+      - {center: [18.263, 33.94], radius: 1.5}
+      - {center: [17.21, 34.975], radius: 1.5}
+      - {center: [16.157, 36.009], radius: 1.5}
+      - {center: [15.104, 37.044], radius: 1.5}
+    oracle: {waypoints: [[13.327, 13.119], [38.0, 10.375], [40.5, 11.5], [41.875, 13.5], [43.375, 32.0], [42.25, 34.25], [40.125, 35.625], [38.125, 35.875], [36.0, 35.25], [30.365, 30.461]], planned_length: 65.2267, driven_length: 65.3965, optimal_time: 21.7988, step_limit: 131, oracle_steps: 76, min_clearance: 3.3675, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2756, average_visibility: 6.6715, dispersion: 1.9084, characteristic_dimension: 8.0008, tortuosity: 2.683, score: 0.4271}
   - name: bay-hard-022
     dim: 2
     family: bay
     tier: hard
-    step_limit: 102
+    step_limit: 129
     start: {position: [12.783, 35.324], heading: -0.361}
     target: {center: [30.429, 19.963], radius: 2.0}
     obstacles:
-      - {center: [21.635, 19.0], radius: 1.5}
-      - {center: [22.767, 18.015], radius: 1.5}
-      - {center: [23.898, 17.03], radius: 1.5}
-      - {center: [25.029, 16.045], radius: 1.5}
-      - {center: [26.161, 15.06], radius: 1.5}
-      - {center: [27.292, 14.075], radius: 1.5}
-      - {center: [28.424, 13.09], radius: 1.5}
-      - {center: [30.171, 28.805], radius: 1.5}
-      - {center: [31.302, 27.82], radius: 1.5}
-      - {center: [32.434, 26.835], radius: 1.5}
-      - {center: [33.565, 25.85], radius: 1.5}
-      - {center: [34.696, 24.865], radius: 1.5}
-      - {center: [35.828, 23.881], radius: 1.5}
-      - {center: [36.959, 22.896], radius: 1.5}
-      - {center: [18.352, 15.228], radius: 1.5}
-      - {center: [19.296, 16.313], radius: 1.5}
-      - {center: [20.24, 17.397], radius: 1.5}
-      - {center: [21.184, 18.481], radius: 1.5}
-      - {center: [22.128, 19.565], radius: 1.5}
-      - {center: [23.072, 20.65], radius: 1.5}
-      - {center: [24.015, 21.734], radius: 1.5}
-      - {center: [24.959, 22.818], radius: 1.5}
-      - {center: [25.903, 23.902], radius: 1.5}
-      - {center: [26.847, 24.987], radius: 1.5}
-      - {center: [27.791, 26.071], radius: 1.5}
-      - {center: [28.735, 27.155], radius: 1.5}
-      - {center: [29.679, 28.239], radius: 1.5}
-      - {center: [30.622, 29.323], radius: 1.5}
-      - {center: [31.566, 30.408], radius: 1.5}
-      - {center: [32.51, 31.492], radius: 1.5}
-      - {center: [33.454, 32.576], radius: 1.5}
-    oracle: {waypoints: [[12.783, 35.324], [34.125, 36.625], [35.625, 36.125], [37.125, 34.625], [41.125, 23.125], [40.625, 20.875], [39.125, 19.375], [37.625, 18.875], [35.625, 18.875], [30.429, 19.963]], planned_length: 50.5759, driven_length: 50.5298, optimal_time: 16.8433, step_limit: 102, oracle_steps: 52, min_clearance: 2.5131, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.5884, dispersion: 1.6765, characteristic_dimension: 9.5065, tortuosity: 2.1618, score: 0.4065}
+      - {center: [22.292, 19.754], radius: 1.5}
+      - {center: [23.423, 18.769], radius: 1.5}
+      - {center: [24.555, 17.784], radius: 1.5}
+      - {center: [25.686, 16.799], radius: 1.5}
+      - {center: [26.817, 15.814], radius: 1.5}
+      - {center: [27.949, 14.83], radius: 1.5}
+      - {center: [29.08, 13.845], radius: 1.5}
+      - {center: [30.211, 12.86], radius: 1.5}
+      - {center: [31.343, 11.875], radius: 1.5}
+      - {center: [29.514, 28.051], radius: 1.5}
+      - {center: [30.646, 27.066], radius: 1.5}
+      - {center: [31.777, 26.081], radius: 1.5}
+      - {center: [32.909, 25.096], radius: 1.5}
+      - {center: [34.04, 24.111], radius: 1.5}
+      - {center: [35.171, 23.126], radius: 1.5}
+      - {center: [36.303, 22.141], radius: 1.5}
+      - {center: [37.434, 21.156], radius: 1.5}
+      - {center: [38.565, 20.172], radius: 1.5}
+      - {center: [15.726, 12.212], radius: 1.5}
+      - {center: [16.695, 13.325], radius: 1.5}
+      - {center: [17.664, 14.438], radius: 1.5}
+      - {center: [18.634, 15.552], radius: 1.5}
+      - {center: [19.603, 16.665], radius: 1.5}
+      - {center: [20.572, 17.779], radius: 1.5}
+      - {center: [21.542, 18.892], radius: 1.5}
+      - {center: [22.511, 20.005], radius: 1.5}
+      - {center: [23.48, 21.119], radius: 1.5}
+      - {center: [24.449, 22.232], radius: 1.5}
+      - {center: [25.419, 23.346], radius: 1.5}
+      - {center: [26.388, 24.459], radius: 1.5}
+      - {center: [27.357, 25.572], radius: 1.5}
+      - {center: [28.326, 26.686], radius: 1.5}
+      - {center: [29.296, 27.799], radius: 1.5}
+      - {center: [30.265, 28.913], radius: 1.5}
+      - {center: [31.234, 30.026], radius: 1.5}
+      - {center: [32.203, 31.14], radius: 1.5}
+      - {center: [33.173, 32.253], radius: 1.5}
+      - {center: [34.142, 33.366], radius: 1.5}
+      - {center: [35.111, 34.48], radius: 1.5}
+      - {center: [36.08, 35.593], radius: 1.5}
+    oracle: {waypoints: [[12.783, 35.324], [10.875, 11.0], [11.5, 9.5], [13.0, 8.0], [15.0, 7.25], [31.125, 6.875], [33.0, 7.125], [35.25, 8.75], [36.125, 10.375], [36.125, 13.375], [34.75, 15.625], [30.429, 19.963]], planned_length: 64.6828, driven_length: 64.0375, optimal_time: 21.3458, step_limit: 129, oracle_steps: 74, min_clearance: 3.358, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2421, average_visibility: 6.672, dispersion: 1.9385, characteristic_dimension: 8.0706, tortuosity: 2.7648, score: 0.43}
   - name: bay-hard-023
     dim: 2
     family: bay
     tier: hard
-    step_limit: 85
+    step_limit: 129
     start: {position: [17.529, 10.27], heading: 1.156}
     target: {center: [22.249, 33.357], radius: 2.0}
     obstacles:
-      - {center: [28.395, 25.976], radius: 1.5}
-      - {center: [28.696, 27.446], radius: 1.5}
-      - {center: [28.996, 28.915], radius: 1.5}
-      - {center: [29.296, 30.385], radius: 1.5}
-      - {center: [29.597, 31.854], radius: 1.5}
-      - {center: [13.699, 28.98], radius: 1.5}
-      - {center: [14.0, 30.45], radius: 1.5}
-      - {center: [14.3, 31.919], radius: 1.5}
-      - {center: [14.6, 33.389], radius: 1.5}
-      - {center: [14.901, 34.859], radius: 1.5}
-      - {center: [28.395, 25.976], radius: 1.5}
-      - {center: [26.926, 26.276], radius: 1.5}
-      - {center: [25.456, 26.577], radius: 1.5}
-      - {center: [23.986, 26.877], radius: 1.5}
-      - {center: [22.517, 27.178], radius: 1.5}
-      - {center: [21.047, 27.478], radius: 1.5}
-      - {center: [19.578, 27.779], radius: 1.5}
-      - {center: [18.108, 28.079], radius: 1.5}
-      - {center: [16.638, 28.379], radius: 1.5}
-      - {center: [15.169, 28.68], radius: 1.5}
-      - {center: [13.699, 28.98], radius: 1.5}
-    oracle: {waypoints: [[17.529, 10.27], [31.875, 23.625], [32.875, 26.875], [33.625, 31.625], [33.625, 33.125], [32.375, 34.875], [30.625, 35.875], [28.375, 35.875], [22.249, 33.357]], planned_length: 42.3488, driven_length: 42.4777, optimal_time: 14.1592, step_limit: 85, oracle_steps: 44, min_clearance: 2.2594, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.5552, dispersion: 1.5439, characteristic_dimension: 9.5225, tortuosity: 1.7971, score: 0.385}
+      - {center: [26.436, 26.377], radius: 1.5}
+      - {center: [26.736, 27.846], radius: 1.5}
+      - {center: [27.037, 29.316], radius: 1.5}
+      - {center: [27.337, 30.785], radius: 1.5}
+      - {center: [27.637, 32.255], radius: 1.5}
+      - {center: [27.938, 33.725], radius: 1.5}
+      - {center: [28.238, 35.194], radius: 1.5}
+      - {center: [28.539, 36.664], radius: 1.5}
+      - {center: [28.839, 38.133], radius: 1.5}
+      - {center: [15.659, 28.58], radius: 1.5}
+      - {center: [15.959, 30.049], radius: 1.5}
+      - {center: [16.259, 31.519], radius: 1.5}
+      - {center: [16.56, 32.988], radius: 1.5}
+      - {center: [16.86, 34.458], radius: 1.5}
+      - {center: [17.161, 35.928], radius: 1.5}
+      - {center: [17.461, 37.397], radius: 1.5}
+      - {center: [17.762, 38.867], radius: 1.5}
+      - {center: [18.062, 40.337], radius: 1.5}
+      - {center: [36.233, 24.374], radius: 1.5}
+      - {center: [34.787, 24.669], radius: 1.5}
+      - {center: [33.341, 24.965], radius: 1.5}
+      - {center: [31.894, 25.261], radius: 1.5}
+      - {center: [30.448, 25.556], radius: 1.5}
+      - {center: [29.002, 25.852], radius: 1.5}
+      - {center: [27.555, 26.148], radius: 1.5}
+      - {center: [26.109, 26.443], radius: 1.5}
+      - {center: [24.663, 26.739], radius: 1.5}
+      - {center: [23.217, 27.035], radius: 1.5}
+      - {center: [21.77, 27.33], radius: 1.5}
+      - {center: [20.324, 27.626], radius: 1.5}
+      - {center: [18.878, 27.922], radius: 1.5}
+      - {center: [17.431, 28.217], radius: 1.5}
+      - {center: [15.985, 28.513], radius: 1.5}
+      - {center: [14.539, 28.809], radius: 1.5}
+      - {center: [13.093, 29.104], radius: 1.5}
+      - {center: [11.646, 29.4], radius: 1.5}
+      - {center: [10.2, 29.696], radius: 1.5}
+      - {center: [8.754, 29.991], radius: 1.5}
+      - {center: [7.308, 30.287], radius: 1.5}
+      - {center: [5.861, 30.582], radius: 1.5}
+    oracle: {waypoints: [[17.529, 10.27], [39.25, 20.375], [40.875, 22.5], [41.125, 25.5], [32.75, 41.25], [31.125, 42.625], [28.5, 43.125], [26.0, 42.25], [22.5, 36.875], [22.249, 33.357]], planned_length: 64.8709, driven_length: 64.3827, optimal_time: 21.4609, step_limit: 129, oracle_steps: 74, min_clearance: 3.3992, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.126, average_visibility: 6.6718, dispersion: 1.7548, characteristic_dimension: 8.1485, tortuosity: 2.7529, score: 0.4279}
   - name: bay-hard-024
     dim: 2
     family: bay
     tier: hard
-    step_limit: 86
+    step_limit: 131
     start: {position: [40.017, 20.89], heading: -3.129}
     target: {center: [18.061, 30.053], radius: 2.0}
     obstacles:
-      - {center: [26.487, 34.664], radius: 1.5}
-      - {center: [25.103, 35.241], radius: 1.5}
-      - {center: [23.718, 35.819], radius: 1.5}
-      - {center: [22.334, 36.397], radius: 1.5}
-      - {center: [20.95, 36.974], radius: 1.5}
-      - {center: [20.71, 20.821], radius: 1.5}
-      - {center: [19.326, 21.398], radius: 1.5}
-      - {center: [17.942, 21.976], radius: 1.5}
-      - {center: [16.557, 22.554], radius: 1.5}
-      - {center: [15.173, 23.131], radius: 1.5}
-      - {center: [26.487, 34.664], radius: 1.5}
-      - {center: [25.909, 33.279], radius: 1.5}
-      - {center: [25.332, 31.895], radius: 1.5}
-      - {center: [24.754, 30.511], radius: 1.5}
-      - {center: [24.176, 29.126], radius: 1.5}
-      - {center: [23.599, 27.742], radius: 1.5}
-      - {center: [23.021, 26.358], radius: 1.5}
-      - {center: [22.443, 24.973], radius: 1.5}
-      - {center: [21.866, 23.589], radius: 1.5}
-      - {center: [21.288, 22.205], radius: 1.5}
-      - {center: [20.71, 20.821], radius: 1.5}
-    oracle: {waypoints: [[40.017, 20.89], [29.375, 37.625], [27.625, 38.625], [21.375, 41.125], [19.375, 40.875], [17.875, 39.625], [16.875, 38.125], [16.875, 35.875], [18.061, 30.053]], planned_length: 42.5416, driven_length: 42.9059, optimal_time: 14.302, step_limit: 86, oracle_steps: 46, min_clearance: 2.1703, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.5531, dispersion: 1.5581, characteristic_dimension: 9.5126, tortuosity: 1.7881, score: 0.385}
+      - {center: [25.717, 32.818], radius: 1.5}
+      - {center: [24.333, 33.395], radius: 1.5}
+      - {center: [22.948, 33.973], radius: 1.5}
+      - {center: [21.564, 34.551], radius: 1.5}
+      - {center: [20.18, 35.128], radius: 1.5}
+      - {center: [18.795, 35.706], radius: 1.5}
+      - {center: [17.411, 36.284], radius: 1.5}
+      - {center: [16.027, 36.862], radius: 1.5}
+      - {center: [14.642, 37.439], radius: 1.5}
+      - {center: [21.481, 22.666], radius: 1.5}
+      - {center: [20.096, 23.244], radius: 1.5}
+      - {center: [18.712, 23.822], radius: 1.5}
+      - {center: [17.328, 24.399], radius: 1.5}
+      - {center: [15.943, 24.977], radius: 1.5}
+      - {center: [14.559, 25.555], radius: 1.5}
+      - {center: [13.175, 26.132], radius: 1.5}
+      - {center: [11.79, 26.71], radius: 1.5}
+      - {center: [10.406, 27.288], radius: 1.5}
+      - {center: [29.568, 42.046], radius: 1.5}
+      - {center: [29.0, 40.684], radius: 1.5}
+      - {center: [28.431, 39.322], radius: 1.5}
+      - {center: [27.863, 37.959], radius: 1.5}
+      - {center: [27.294, 36.597], radius: 1.5}
+      - {center: [26.725, 35.235], radius: 1.5}
+      - {center: [26.157, 33.872], radius: 1.5}
+      - {center: [25.588, 32.51], radius: 1.5}
+      - {center: [25.02, 31.148], radius: 1.5}
+      - {center: [24.451, 29.785], radius: 1.5}
+      - {center: [23.883, 28.423], radius: 1.5}
+      - {center: [23.314, 27.061], radius: 1.5}
+      - {center: [22.746, 25.699], radius: 1.5}
+      - {center: [22.177, 24.336], radius: 1.5}
+      - {center: [21.609, 22.974], radius: 1.5}
+      - {center: [21.04, 21.612], radius: 1.5}
+      - {center: [20.472, 20.249], radius: 1.5}
+      - {center: [19.903, 18.887], radius: 1.5}
+      - {center: [19.335, 17.525], radius: 1.5}
+      - {center: [18.766, 16.162], radius: 1.5}
+      - {center: [18.198, 14.8], radius: 1.5}
+      - {center: [17.629, 13.438], radius: 1.5}
+    oracle: {waypoints: [[40.017, 20.89], [33.875, 44.625], [33.0, 45.75], [30.375, 47.0], [28.25, 46.875], [12.25, 41.875], [10.5, 40.25], [9.75, 38.5], [9.875, 35.875], [11.5, 33.5], [18.061, 30.053]], planned_length: 64.9503, driven_length: 65.0975, optimal_time: 21.6992, step_limit: 131, oracle_steps: 75, min_clearance: 3.4201, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3172, average_visibility: 6.5148, dispersion: 2.3831, characteristic_dimension: 6.4556, tortuosity: 2.73, score: 0.4713}
   - name: bay-hard-025
     dim: 2
     family: bay
     tier: hard
-    step_limit: 105
+    step_limit: 131
     start: {position: [41.574, 29.172], heading: -2.898}
     target: {center: [16.709, 25.96], radius: 2.0}
     obstacles:
-      - {center: [21.827, 33.175], radius: 1.5}
-      - {center: [20.339, 32.983], radius: 1.5}
-      - {center: [18.851, 32.791], radius: 1.5}
-      - {center: [17.364, 32.598], radius: 1.5}
-      - {center: [15.876, 32.406], radius: 1.5}
-      - {center: [14.388, 32.214], radius: 1.5}
-      - {center: [12.901, 32.022], radius: 1.5}
-      - {center: [23.492, 20.282], radius: 1.5}
-      - {center: [22.005, 20.09], radius: 1.5}
-      - {center: [20.517, 19.898], radius: 1.5}
-      - {center: [19.029, 19.705], radius: 1.5}
-      - {center: [17.542, 19.513], radius: 1.5}
-      - {center: [16.054, 19.321], radius: 1.5}
-      - {center: [14.566, 19.129], radius: 1.5}
-      - {center: [21.186, 38.134], radius: 1.5}
-      - {center: [21.37, 36.708], radius: 1.5}
-      - {center: [21.554, 35.282], radius: 1.5}
-      - {center: [21.739, 33.857], radius: 1.5}
-      - {center: [21.923, 32.431], radius: 1.5}
-      - {center: [22.107, 31.005], radius: 1.5}
-      - {center: [22.291, 29.58], radius: 1.5}
-      - {center: [22.475, 28.154], radius: 1.5}
-      - {center: [22.659, 26.728], radius: 1.5}
-      - {center: [22.844, 25.303], radius: 1.5}
-      - {center: [23.028, 23.877], radius: 1.5}
-      - {center: [23.212, 22.452], radius: 1.5}
-      - {center: [23.396, 21.026], radius: 1.5}
-      - {center: [23.58, 19.6], radius: 1.5}
-      - {center: [23.765, 18.175], radius: 1.5}
-      - {center: [23.949, 16.749], radius: 1.5}
-      - {center: [24.133, 15.323], radius: 1.5}
-    oracle: {waypoints: [[41.574, 29.172], [26.875, 12.375], [25.625, 11.375], [23.625, 11.125], [12.375, 15.625], [10.875, 17.125], [10.375, 19.625], [11.125, 21.375], [15.625, 25.875], [16.709, 25.96]], planned_length: 52.0794, driven_length: 52.1179, optimal_time: 17.3726, step_limit: 105, oracle_steps: 54, min_clearance: 2.6435, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5049, average_visibility: 6.6069, dispersion: 1.619, characteristic_dimension: 9.5139, tortuosity: 2.0772, score: 0.4004}
+      - {center: [21.955, 32.183], radius: 1.5}
+      - {center: [20.467, 31.991], radius: 1.5}
+      - {center: [18.98, 31.799], radius: 1.5}
+      - {center: [17.492, 31.607], radius: 1.5}
+      - {center: [16.004, 31.414], radius: 1.5}
+      - {center: [14.517, 31.222], radius: 1.5}
+      - {center: [13.029, 31.03], radius: 1.5}
+      - {center: [11.541, 30.838], radius: 1.5}
+      - {center: [10.054, 30.646], radius: 1.5}
+      - {center: [23.364, 21.274], radius: 1.5}
+      - {center: [21.877, 21.082], radius: 1.5}
+      - {center: [20.389, 20.889], radius: 1.5}
+      - {center: [18.901, 20.697], radius: 1.5}
+      - {center: [17.414, 20.505], radius: 1.5}
+      - {center: [15.926, 20.313], radius: 1.5}
+      - {center: [14.438, 20.121], radius: 1.5}
+      - {center: [12.951, 19.929], radius: 1.5}
+      - {center: [11.463, 19.736], radius: 1.5}
+      - {center: [20.674, 42.101], radius: 1.5}
+      - {center: [20.863, 40.637], radius: 1.5}
+      - {center: [21.052, 39.173], radius: 1.5}
+      - {center: [21.241, 37.709], radius: 1.5}
+      - {center: [21.43, 36.245], radius: 1.5}
+      - {center: [21.619, 34.781], radius: 1.5}
+      - {center: [21.808, 33.317], radius: 1.5}
+      - {center: [21.998, 31.853], radius: 1.5}
+      - {center: [22.187, 30.389], radius: 1.5}
+      - {center: [22.376, 28.925], radius: 1.5}
+      - {center: [22.565, 27.46], radius: 1.5}
+      - {center: [22.754, 25.996], radius: 1.5}
+      - {center: [22.943, 24.532], radius: 1.5}
+      - {center: [23.132, 23.068], radius: 1.5}
+      - {center: [23.321, 21.604], radius: 1.5}
+      - {center: [23.511, 20.14], radius: 1.5}
+      - {center: [23.7, 18.676], radius: 1.5}
+      - {center: [23.889, 17.212], radius: 1.5}
+      - {center: [24.078, 15.748], radius: 1.5}
+      - {center: [24.267, 14.284], radius: 1.5}
+      - {center: [24.456, 12.82], radius: 1.5}
+      - {center: [24.645, 11.356], radius: 1.5}
+    oracle: {waypoints: [[41.574, 29.172], [23.5, 46.25], [21.75, 47.0], [19.125, 46.875], [17.0, 45.5], [5.625, 33.0], [5.0, 30.375], [5.875, 27.875], [9.0, 25.75], [16.709, 25.96]], planned_length: 65.6681, driven_length: 65.1111, optimal_time: 21.7037, step_limit: 131, oracle_steps: 75, min_clearance: 3.4424, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1425, average_visibility: 6.5278, dispersion: 2.4091, characteristic_dimension: 6.4036, tortuosity: 2.6192, score: 0.4757}
   - name: bay-hard-026
     dim: 2
     family: bay
     tier: hard
-    step_limit: 86
+    step_limit: 130
     start: {position: [15.532, 10.557], heading: 1.458}
     target: {center: [28.057, 31.699], radius: 2.0}
     obstacles:
-      - {center: [31.451, 22.715], radius: 1.5}
-      - {center: [32.216, 24.005], radius: 1.5}
-      - {center: [32.98, 25.296], radius: 1.5}
-      - {center: [33.745, 26.586], radius: 1.5}
-      - {center: [34.509, 27.877], radius: 1.5}
-      - {center: [18.546, 30.36], radius: 1.5}
-      - {center: [19.31, 31.651], radius: 1.5}
-      - {center: [20.075, 32.941], radius: 1.5}
-      - {center: [20.839, 34.232], radius: 1.5}
-      - {center: [21.604, 35.522], radius: 1.5}
-      - {center: [31.451, 22.715], radius: 1.5}
-      - {center: [30.161, 23.479], radius: 1.5}
-      - {center: [28.87, 24.244], radius: 1.5}
-      - {center: [27.58, 25.008], radius: 1.5}
-      - {center: [26.289, 25.773], radius: 1.5}
-      - {center: [24.999, 26.537], radius: 1.5}
-      - {center: [23.708, 27.302], radius: 1.5}
-      - {center: [22.417, 28.066], radius: 1.5}
-      - {center: [21.127, 28.831], radius: 1.5}
-      - {center: [19.836, 29.595], radius: 1.5}
-      - {center: [18.546, 30.36], radius: 1.5}
-    oracle: {waypoints: [[15.532, 10.557], [14.375, 31.125], [18.375, 38.125], [19.875, 39.375], [22.375, 39.625], [24.375, 38.625], [28.125, 32.875], [28.057, 31.699]], planned_length: 43.4066, driven_length: 42.5967, optimal_time: 14.1989, step_limit: 86, oracle_steps: 44, min_clearance: 2.2224, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.5723, dispersion: 1.5886, characteristic_dimension: 9.5186, tortuosity: 1.7664, score: 0.3838}
+      - {center: [29.731, 23.734], radius: 1.5}
+      - {center: [30.495, 25.024], radius: 1.5}
+      - {center: [31.26, 26.315], radius: 1.5}
+      - {center: [32.024, 27.606], radius: 1.5}
+      - {center: [32.789, 28.896], radius: 1.5}
+      - {center: [33.553, 30.187], radius: 1.5}
+      - {center: [34.318, 31.477], radius: 1.5}
+      - {center: [35.082, 32.768], radius: 1.5}
+      - {center: [35.847, 34.058], radius: 1.5}
+      - {center: [20.267, 29.341], radius: 1.5}
+      - {center: [21.031, 30.631], radius: 1.5}
+      - {center: [21.796, 31.922], radius: 1.5}
+      - {center: [22.56, 33.212], radius: 1.5}
+      - {center: [23.325, 34.503], radius: 1.5}
+      - {center: [24.089, 35.793], radius: 1.5}
+      - {center: [24.854, 37.084], radius: 1.5}
+      - {center: [25.618, 38.374], radius: 1.5}
+      - {center: [26.383, 39.665], radius: 1.5}
+      - {center: [38.334, 18.637], radius: 1.5}
+      - {center: [37.064, 19.389], radius: 1.5}
+      - {center: [35.794, 20.142], radius: 1.5}
+      - {center: [34.524, 20.894], radius: 1.5}
+      - {center: [33.254, 21.647], radius: 1.5}
+      - {center: [31.984, 22.399], radius: 1.5}
+      - {center: [30.714, 23.151], radius: 1.5}
+      - {center: [29.444, 23.904], radius: 1.5}
+      - {center: [28.174, 24.656], radius: 1.5}
+      - {center: [26.904, 25.409], radius: 1.5}
+      - {center: [25.634, 26.161], radius: 1.5}
+      - {center: [24.364, 26.913], radius: 1.5}
+      - {center: [23.093, 27.666], radius: 1.5}
+      - {center: [21.823, 28.418], radius: 1.5}
+      - {center: [20.553, 29.171], radius: 1.5}
+      - {center: [19.283, 29.923], radius: 1.5}
+      - {center: [18.013, 30.675], radius: 1.5}
+      - {center: [16.743, 31.428], radius: 1.5}
+      - {center: [15.473, 32.18], radius: 1.5}
+      - {center: [14.203, 32.933], radius: 1.5}
+      - {center: [12.933, 33.685], radius: 1.5}
+      - {center: [11.663, 34.438], radius: 1.5}
+    oracle: {waypoints: [[15.532, 10.557], [40.5, 14.125], [42.625, 16.0], [43.375, 18.125], [43.125, 20.125], [40.375, 36.25], [39.0, 38.0], [36.625, 39.0], [34.5, 38.875], [32.75, 38.0], [28.057, 31.699]], planned_length: 65.4268, driven_length: 64.8876, optimal_time: 21.6292, step_limit: 130, oracle_steps: 75, min_clearance: 3.3426, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.273, average_visibility: 6.6794, dispersion: 1.8479, characteristic_dimension: 8.1022, tortuosity: 2.6625, score: 0.423}
   - name: bay-hard-027
     dim: 2
     family: bay
     tier: hard
-    step_limit: 102
+    step_limit: 128
     start: {position: [13.048, 35.057], heading: -1.063}
     target: {center: [29.967, 20.951], radius: 2.0}
     obstacles:
-      - {center: [21.197, 19.801], radius: 1.5}
-      - {center: [22.349, 18.84], radius: 1.5}
-      - {center: [23.501, 17.88], radius: 1.5}
-      - {center: [24.653, 16.919], radius: 1.5}
-      - {center: [25.805, 15.959], radius: 1.5}
-      - {center: [26.957, 14.998], radius: 1.5}
-      - {center: [28.109, 14.038], radius: 1.5}
-      - {center: [29.521, 29.786], radius: 1.5}
-      - {center: [30.673, 28.825], radius: 1.5}
-      - {center: [31.826, 27.865], radius: 1.5}
-      - {center: [32.978, 26.904], radius: 1.5}
-      - {center: [34.13, 25.944], radius: 1.5}
-      - {center: [35.282, 24.983], radius: 1.5}
-      - {center: [36.434, 24.022], radius: 1.5}
-      - {center: [17.995, 15.961], radius: 1.5}
-      - {center: [18.915, 17.065], radius: 1.5}
-      - {center: [19.836, 18.169], radius: 1.5}
-      - {center: [20.756, 19.273], radius: 1.5}
-      - {center: [21.677, 20.377], radius: 1.5}
-      - {center: [22.597, 21.481], radius: 1.5}
-      - {center: [23.518, 22.585], radius: 1.5}
-      - {center: [24.438, 23.689], radius: 1.5}
-      - {center: [25.359, 24.793], radius: 1.5}
-      - {center: [26.279, 25.897], radius: 1.5}
-      - {center: [27.2, 27.002], radius: 1.5}
-      - {center: [28.121, 28.106], radius: 1.5}
-      - {center: [29.041, 29.21], radius: 1.5}
-      - {center: [29.962, 30.314], radius: 1.5}
-      - {center: [30.882, 31.418], radius: 1.5}
-      - {center: [31.803, 32.522], radius: 1.5}
-      - {center: [32.723, 33.626], radius: 1.5}
-    oracle: {waypoints: [[13.048, 35.057], [13.875, 15.125], [14.625, 13.625], [15.875, 12.375], [23.625, 10.375], [28.875, 9.875], [30.375, 10.625], [31.625, 11.875], [32.125, 13.375], [32.125, 15.375], [29.967, 20.951]], planned_length: 49.6766, driven_length: 50.5375, optimal_time: 16.8458, step_limit: 102, oracle_steps: 52, min_clearance: 2.7112, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.587, dispersion: 1.72, characteristic_dimension: 9.516, tortuosity: 2.2552, score: 0.4112}
+      - {center: [21.837, 20.569], radius: 1.5}
+      - {center: [22.989, 19.608], radius: 1.5}
+      - {center: [24.141, 18.648], radius: 1.5}
+      - {center: [25.293, 17.687], radius: 1.5}
+      - {center: [26.445, 16.727], radius: 1.5}
+      - {center: [27.597, 15.766], radius: 1.5}
+      - {center: [28.75, 14.806], radius: 1.5}
+      - {center: [29.902, 13.845], radius: 1.5}
+      - {center: [31.054, 12.885], radius: 1.5}
+      - {center: [28.881, 29.018], radius: 1.5}
+      - {center: [30.033, 28.057], radius: 1.5}
+      - {center: [31.185, 27.097], radius: 1.5}
+      - {center: [32.337, 26.136], radius: 1.5}
+      - {center: [33.489, 25.176], radius: 1.5}
+      - {center: [34.641, 24.215], radius: 1.5}
+      - {center: [35.794, 23.254], radius: 1.5}
+      - {center: [36.946, 22.294], radius: 1.5}
+      - {center: [38.098, 21.333], radius: 1.5}
+      - {center: [15.433, 12.888], radius: 1.5}
+      - {center: [16.379, 14.022], radius: 1.5}
+      - {center: [17.324, 15.156], radius: 1.5}
+      - {center: [18.269, 16.29], radius: 1.5}
+      - {center: [19.214, 17.424], radius: 1.5}
+      - {center: [20.16, 18.557], radius: 1.5}
+      - {center: [21.105, 19.691], radius: 1.5}
+      - {center: [22.05, 20.825], radius: 1.5}
+      - {center: [22.996, 21.959], radius: 1.5}
+      - {center: [23.941, 23.093], radius: 1.5}
+      - {center: [24.886, 24.226], radius: 1.5}
+      - {center: [25.832, 25.36], radius: 1.5}
+      - {center: [26.777, 26.494], radius: 1.5}
+      - {center: [27.722, 27.628], radius: 1.5}
+      - {center: [28.668, 28.762], radius: 1.5}
+      - {center: [29.613, 29.896], radius: 1.5}
+      - {center: [30.558, 31.029], radius: 1.5}
+      - {center: [31.503, 32.163], radius: 1.5}
+      - {center: [32.449, 33.297], radius: 1.5}
+      - {center: [33.394, 34.431], radius: 1.5}
+      - {center: [34.339, 35.565], radius: 1.5}
+      - {center: [35.285, 36.698], radius: 1.5}
+    oracle: {waypoints: [[13.048, 35.057], [10.5, 12.0], [11.0, 10.5], [12.625, 8.75], [14.875, 7.875], [32.625, 8.125], [35.0, 9.75], [36.0, 12.125], [35.875, 14.25], [34.875, 16.125], [29.967, 20.951]], planned_length: 63.9241, driven_length: 63.9721, optimal_time: 21.324, step_limit: 128, oracle_steps: 72, min_clearance: 3.4145, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2831, average_visibility: 6.6618, dispersion: 1.7821, characteristic_dimension: 8.1236, tortuosity: 2.9019, score: 0.4273}
   - name: bay-hard-028
     dim: 2
     family: bay
     tier: hard
-    step_limit: 124
+    step_limit: 129
     start: {position: [12.922, 13.951], heading: 0.508}
     target: {center: [30.378, 29.609], radius: 2.0}
     obstacles:
@@ -1166,126 +1447,163 @@ layouts:
       - {center: [17.533, 34.943], radius: 1.5}
       - {center: [16.548, 36.042], radius: 1.5}
       - {center: [15.562, 37.141], radius: 1.5}
-    oracle: {waypoints: [[12.922, 13.951], [11.375, 37.625], [12.125, 39.375], [13.625, 40.875], [16.625, 41.375], [31.875, 41.875], [33.875, 40.875], [35.125, 39.125], [35.375, 37.125], [34.375, 35.125], [30.378, 29.609]], planned_length: 61.4995, driven_length: 61.9055, optimal_time: 20.6352, step_limit: 124, oracle_steps: 65, min_clearance: 2.7399, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.576, dispersion: 1.7814, characteristic_dimension: 8.0435, tortuosity: 2.6226, score: 0.4523}
+    oracle: {waypoints: [[12.922, 13.951], [10.625, 38.0], [11.375, 39.875], [13.25, 41.625], [16.75, 42.0], [32.125, 42.625], [34.5, 41.5], [35.875, 39.5], [36.125, 37.0], [35.125, 34.625], [30.378, 29.609]], planned_length: 64.7009, driven_length: 64.1617, optimal_time: 21.3872, step_limit: 129, oracle_steps: 74, min_clearance: 3.4123, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2056, average_visibility: 6.6677, dispersion: 1.7462, characteristic_dimension: 8.0433, tortuosity: 2.7591, score: 0.4269}
   - name: bay-hard-029
     dim: 2
     family: bay
     tier: hard
-    step_limit: 85
+    step_limit: 129
     start: {position: [23.41, 41.091], heading: -1.753}
     target: {center: [27.862, 18.673], radius: 2.0}
     obstacles:
-      - {center: [19.337, 23.097], radius: 1.5}
-      - {center: [19.629, 21.626], radius: 1.5}
-      - {center: [19.921, 20.155], radius: 1.5}
-      - {center: [20.214, 18.683], radius: 1.5}
-      - {center: [20.506, 17.212], radius: 1.5}
-      - {center: [34.05, 26.019], radius: 1.5}
-      - {center: [34.342, 24.547], radius: 1.5}
-      - {center: [34.634, 23.076], radius: 1.5}
-      - {center: [34.926, 21.605], radius: 1.5}
-      - {center: [35.218, 20.134], radius: 1.5}
-      - {center: [19.337, 23.097], radius: 1.5}
-      - {center: [20.808, 23.389], radius: 1.5}
-      - {center: [22.28, 23.681], radius: 1.5}
-      - {center: [23.751, 23.974], radius: 1.5}
-      - {center: [25.222, 24.266], radius: 1.5}
-      - {center: [26.693, 24.558], radius: 1.5}
-      - {center: [28.165, 24.85], radius: 1.5}
-      - {center: [29.636, 25.142], radius: 1.5}
-      - {center: [31.107, 25.434], radius: 1.5}
-      - {center: [32.579, 25.727], radius: 1.5}
-      - {center: [34.05, 26.019], radius: 1.5}
-    oracle: {waypoints: [[23.41, 41.091], [36.875, 28.875], [37.625, 28.125], [38.375, 25.375], [39.375, 19.625], [38.625, 17.875], [37.125, 16.375], [35.625, 16.125], [33.875, 16.125], [27.862, 18.673]], planned_length: 41.7546, driven_length: 42.0335, optimal_time: 14.0112, step_limit: 85, oracle_steps: 45, min_clearance: 2.1845, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5034, average_visibility: 6.5386, dispersion: 1.574, characteristic_dimension: 9.5083, tortuosity: 1.8269, score: 0.3882}
+      - {center: [21.299, 23.487], radius: 1.5}
+      - {center: [21.591, 22.015], radius: 1.5}
+      - {center: [21.883, 20.544], radius: 1.5}
+      - {center: [22.175, 19.073], radius: 1.5}
+      - {center: [22.467, 17.602], radius: 1.5}
+      - {center: [22.76, 16.13], radius: 1.5}
+      - {center: [23.052, 14.659], radius: 1.5}
+      - {center: [23.344, 13.188], radius: 1.5}
+      - {center: [23.636, 11.716], radius: 1.5}
+      - {center: [32.088, 25.629], radius: 1.5}
+      - {center: [32.38, 24.158], radius: 1.5}
+      - {center: [32.672, 22.687], radius: 1.5}
+      - {center: [32.965, 21.215], radius: 1.5}
+      - {center: [33.257, 19.744], radius: 1.5}
+      - {center: [33.549, 18.273], radius: 1.5}
+      - {center: [33.841, 16.802], radius: 1.5}
+      - {center: [34.133, 15.33], radius: 1.5}
+      - {center: [34.425, 13.859], radius: 1.5}
+      - {center: [11.49, 21.539], radius: 1.5}
+      - {center: [12.938, 21.826], radius: 1.5}
+      - {center: [14.386, 22.114], radius: 1.5}
+      - {center: [15.834, 22.401], radius: 1.5}
+      - {center: [17.282, 22.689], radius: 1.5}
+      - {center: [18.73, 22.977], radius: 1.5}
+      - {center: [20.178, 23.264], radius: 1.5}
+      - {center: [21.626, 23.552], radius: 1.5}
+      - {center: [23.074, 23.839], radius: 1.5}
+      - {center: [24.522, 24.127], radius: 1.5}
+      - {center: [25.969, 24.414], radius: 1.5}
+      - {center: [27.417, 24.702], radius: 1.5}
+      - {center: [28.865, 24.989], radius: 1.5}
+      - {center: [30.313, 25.277], radius: 1.5}
+      - {center: [31.761, 25.564], radius: 1.5}
+      - {center: [33.209, 25.852], radius: 1.5}
+      - {center: [34.657, 26.139], radius: 1.5}
+      - {center: [36.105, 26.427], radius: 1.5}
+      - {center: [37.553, 26.714], radius: 1.5}
+      - {center: [39.001, 27.002], radius: 1.5}
+      - {center: [40.449, 27.289], radius: 1.5}
+      - {center: [41.897, 27.577], radius: 1.5}
+    oracle: {waypoints: [[23.41, 41.091], [7.125, 24.0], [6.5, 21.875], [6.875, 19.5], [9.125, 17.125], [21.625, 7.125], [24.25, 6.75], [26.75, 7.75], [28.5, 10.5], [27.862, 18.673]], planned_length: 64.3078, driven_length: 64.4139, optimal_time: 21.4713, step_limit: 129, oracle_steps: 73, min_clearance: 3.4106, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2526, average_visibility: 6.6632, dispersion: 1.9305, characteristic_dimension: 8.1579, tortuosity: 2.8136, score: 0.4293}
   - name: bay-hard-030
     dim: 2
     family: bay
     tier: hard
-    step_limit: 103
+    step_limit: 130
     start: {position: [40.549, 28.365], heading: 3.106}
     target: {center: [17.932, 23.173], radius: 2.0}
     obstacles:
-      - {center: [22.326, 30.851], radius: 1.5}
-      - {center: [20.864, 30.515], radius: 1.5}
-      - {center: [19.402, 30.179], radius: 1.5}
-      - {center: [17.94, 29.844], radius: 1.5}
-      - {center: [16.478, 29.508], radius: 1.5}
-      - {center: [15.016, 29.173], radius: 1.5}
-      - {center: [13.554, 28.837], radius: 1.5}
-      - {center: [25.235, 18.18], radius: 1.5}
-      - {center: [23.773, 17.845], radius: 1.5}
-      - {center: [22.311, 17.509], radius: 1.5}
-      - {center: [20.849, 17.173], radius: 1.5}
-      - {center: [19.387, 16.838], radius: 1.5}
-      - {center: [17.925, 16.502], radius: 1.5}
-      - {center: [16.463, 16.166], radius: 1.5}
-      - {center: [21.207, 35.724], radius: 1.5}
-      - {center: [21.529, 34.323], radius: 1.5}
-      - {center: [21.851, 32.922], radius: 1.5}
-      - {center: [22.172, 31.521], radius: 1.5}
-      - {center: [22.494, 30.12], radius: 1.5}
-      - {center: [22.815, 28.719], radius: 1.5}
-      - {center: [23.137, 27.317], radius: 1.5}
-      - {center: [23.459, 25.916], radius: 1.5}
-      - {center: [23.78, 24.515], radius: 1.5}
-      - {center: [24.102, 23.114], radius: 1.5}
-      - {center: [24.424, 21.713], radius: 1.5}
-      - {center: [24.745, 20.312], radius: 1.5}
-      - {center: [25.067, 18.911], radius: 1.5}
-      - {center: [25.388, 17.51], radius: 1.5}
-      - {center: [25.71, 16.109], radius: 1.5}
-      - {center: [26.032, 14.708], radius: 1.5}
-      - {center: [26.353, 13.307], radius: 1.5}
-    oracle: {waypoints: [[40.549, 28.365], [22.625, 39.625], [20.375, 39.875], [18.625, 38.875], [10.125, 31.125], [9.375, 29.125], [9.875, 26.875], [13.375, 23.125], [17.932, 23.173]], planned_length: 51.0772, driven_length: 51.1503, optimal_time: 17.0501, step_limit: 103, oracle_steps: 53, min_clearance: 2.5361, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5018, average_visibility: 6.6008, dispersion: 1.7184, characteristic_dimension: 9.5047, tortuosity: 2.2011, score: 0.4088}
+      - {center: [22.55, 29.876], radius: 1.5}
+      - {center: [21.088, 29.54], radius: 1.5}
+      - {center: [19.626, 29.205], radius: 1.5}
+      - {center: [18.164, 28.869], radius: 1.5}
+      - {center: [16.702, 28.533], radius: 1.5}
+      - {center: [15.24, 28.198], radius: 1.5}
+      - {center: [13.778, 27.862], radius: 1.5}
+      - {center: [12.316, 27.527], radius: 1.5}
+      - {center: [10.854, 27.191], radius: 1.5}
+      - {center: [25.011, 19.155], radius: 1.5}
+      - {center: [23.549, 18.819], radius: 1.5}
+      - {center: [22.087, 18.484], radius: 1.5}
+      - {center: [20.625, 18.148], radius: 1.5}
+      - {center: [19.163, 17.812], radius: 1.5}
+      - {center: [17.701, 17.477], radius: 1.5}
+      - {center: [16.239, 17.141], radius: 1.5}
+      - {center: [14.777, 16.806], radius: 1.5}
+      - {center: [13.315, 16.47], radius: 1.5}
+      - {center: [20.312, 39.622], radius: 1.5}
+      - {center: [20.643, 38.184], radius: 1.5}
+      - {center: [20.973, 36.745], radius: 1.5}
+      - {center: [21.303, 35.306], radius: 1.5}
+      - {center: [21.633, 33.867], radius: 1.5}
+      - {center: [21.964, 32.429], radius: 1.5}
+      - {center: [22.294, 30.99], radius: 1.5}
+      - {center: [22.624, 29.551], radius: 1.5}
+      - {center: [22.955, 28.112], radius: 1.5}
+      - {center: [23.285, 26.674], radius: 1.5}
+      - {center: [23.615, 25.235], radius: 1.5}
+      - {center: [23.945, 23.796], radius: 1.5}
+      - {center: [24.276, 22.357], radius: 1.5}
+      - {center: [24.606, 20.918], radius: 1.5}
+      - {center: [24.936, 19.48], radius: 1.5}
+      - {center: [25.267, 18.041], radius: 1.5}
+      - {center: [25.597, 16.602], radius: 1.5}
+      - {center: [25.927, 15.163], radius: 1.5}
+      - {center: [26.257, 13.725], radius: 1.5}
+      - {center: [26.588, 12.286], radius: 1.5}
+      - {center: [26.918, 10.847], radius: 1.5}
+      - {center: [27.248, 9.408], radius: 1.5}
+    oracle: {waypoints: [[40.549, 28.365], [22.5, 44.125], [20.875, 44.625], [18.75, 44.375], [17.125, 43.5], [15.875, 42.0], [6.125, 28.875], [5.875, 26.625], [6.625, 24.5], [9.0, 22.5], [17.932, 23.173]], planned_length: 64.529, driven_length: 64.6653, optimal_time: 21.5551, step_limit: 130, oracle_steps: 74, min_clearance: 3.171, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0385, average_visibility: 6.6428, dispersion: 2.2154, characteristic_dimension: 8.1169, tortuosity: 2.7808, score: 0.4447}
   - name: bay-hard-031
     dim: 2
     family: bay
     tier: hard
-    step_limit: 106
+    step_limit: 130
     start: {position: [9.422, 17.23], heading: 0.7}
     target: {center: [32.462, 25.027], radius: 2.0}
     obstacles:
-      - {center: [28.862, 16.947], radius: 1.5}
-      - {center: [30.283, 17.427], radius: 1.5}
-      - {center: [31.704, 17.908], radius: 1.5}
-      - {center: [33.125, 18.389], radius: 1.5}
-      - {center: [34.545, 18.87], radius: 1.5}
-      - {center: [35.966, 19.351], radius: 1.5}
-      - {center: [37.387, 19.831], radius: 1.5}
-      - {center: [24.695, 29.261], radius: 1.5}
-      - {center: [26.116, 29.741], radius: 1.5}
-      - {center: [27.537, 30.222], radius: 1.5}
-      - {center: [28.958, 30.703], radius: 1.5}
-      - {center: [30.379, 31.184], radius: 1.5}
-      - {center: [31.799, 31.665], radius: 1.5}
-      - {center: [33.22, 32.145], radius: 1.5}
-      - {center: [30.465, 12.21], radius: 1.5}
-      - {center: [30.004, 13.572], radius: 1.5}
-      - {center: [29.543, 14.934], radius: 1.5}
-      - {center: [29.082, 16.295], radius: 1.5}
-      - {center: [28.622, 17.657], radius: 1.5}
-      - {center: [28.161, 19.019], radius: 1.5}
-      - {center: [27.7, 20.38], radius: 1.5}
-      - {center: [27.239, 21.742], radius: 1.5}
-      - {center: [26.779, 23.104], radius: 1.5}
-      - {center: [26.318, 24.465], radius: 1.5}
-      - {center: [25.857, 25.827], radius: 1.5}
-      - {center: [25.396, 27.189], radius: 1.5}
-      - {center: [24.936, 28.55], radius: 1.5}
-      - {center: [24.475, 29.912], radius: 1.5}
-      - {center: [24.014, 31.274], radius: 1.5}
-      - {center: [23.553, 32.635], radius: 1.5}
-      - {center: [23.092, 33.997], radius: 1.5}
-    oracle: {waypoints: [[9.422, 17.23], [29.625, 8.125], [31.375, 8.125], [32.875, 8.875], [41.125, 17.875], [41.625, 20.125], [40.875, 22.125], [37.375, 25.125], [32.462, 25.027]], planned_length: 51.7607, driven_length: 52.7943, optimal_time: 17.5981, step_limit: 106, oracle_steps: 56, min_clearance: 2.6368, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5128, average_visibility: 6.6109, dispersion: 1.6842, characteristic_dimension: 9.5225, tortuosity: 2.128, score: 0.4038}
+      - {center: [28.542, 17.894], radius: 1.5}
+      - {center: [29.962, 18.375], radius: 1.5}
+      - {center: [31.383, 18.855], radius: 1.5}
+      - {center: [32.804, 19.336], radius: 1.5}
+      - {center: [34.225, 19.817], radius: 1.5}
+      - {center: [35.646, 20.298], radius: 1.5}
+      - {center: [37.067, 20.779], radius: 1.5}
+      - {center: [38.488, 21.259], radius: 1.5}
+      - {center: [39.908, 21.74], radius: 1.5}
+      - {center: [25.016, 28.313], radius: 1.5}
+      - {center: [26.437, 28.794], radius: 1.5}
+      - {center: [27.857, 29.275], radius: 1.5}
+      - {center: [29.278, 29.756], radius: 1.5}
+      - {center: [30.699, 30.237], radius: 1.5}
+      - {center: [32.12, 30.717], radius: 1.5}
+      - {center: [33.541, 31.198], radius: 1.5}
+      - {center: [34.962, 31.679], radius: 1.5}
+      - {center: [36.382, 32.16], radius: 1.5}
+      - {center: [31.747, 8.421], radius: 1.5}
+      - {center: [31.274, 9.82], radius: 1.5}
+      - {center: [30.801, 11.218], radius: 1.5}
+      - {center: [30.327, 12.616], radius: 1.5}
+      - {center: [29.854, 14.015], radius: 1.5}
+      - {center: [29.381, 15.413], radius: 1.5}
+      - {center: [28.908, 16.811], radius: 1.5}
+      - {center: [28.435, 18.21], radius: 1.5}
+      - {center: [27.962, 19.608], radius: 1.5}
+      - {center: [27.488, 21.006], radius: 1.5}
+      - {center: [27.015, 22.404], radius: 1.5}
+      - {center: [26.542, 23.803], radius: 1.5}
+      - {center: [26.069, 25.201], radius: 1.5}
+      - {center: [25.596, 26.599], radius: 1.5}
+      - {center: [25.122, 27.998], radius: 1.5}
+      - {center: [24.649, 29.396], radius: 1.5}
+      - {center: [24.176, 30.794], radius: 1.5}
+      - {center: [23.703, 32.193], radius: 1.5}
+      - {center: [23.23, 33.591], radius: 1.5}
+      - {center: [22.757, 34.989], radius: 1.5}
+      - {center: [22.283, 36.388], radius: 1.5}
+      - {center: [21.81, 37.786], radius: 1.5}
+    oracle: {waypoints: [[9.422, 17.23], [30.25, 3.625], [33.25, 3.625], [34.75, 4.375], [36.125, 6.0], [44.625, 20.0], [44.875, 22.375], [43.75, 25.0], [41.5, 26.5], [38.75, 26.625], [32.462, 25.027]], planned_length: 65.2507, driven_length: 64.9771, optimal_time: 21.659, step_limit: 130, oracle_steps: 74, min_clearance: 3.4153, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2961, average_visibility: 6.5617, dispersion: 2.4411, characteristic_dimension: 6.9212, tortuosity: 2.6826, score: 0.4624}
   - name: bay-hard-032
     dim: 2
     family: bay
     tier: hard
-    step_limit: 128
+    step_limit: 131
     start: {position: [41.266, 27.193], heading: -3.053}
     target: {center: [16.007, 28.088], radius: 2.0}
     obstacles:
@@ -1329,13 +1647,13 @@ layouts:
       - {center: [21.559, 15.336], radius: 1.5}
       - {center: [21.507, 13.86], radius: 1.5}
       - {center: [21.454, 12.385], radius: 1.5}
-    oracle: {waypoints: [[41.266, 27.193], [23.875, 9.125], [22.625, 8.375], [20.125, 8.375], [18.125, 9.875], [6.625, 20.125], [5.625, 22.375], [5.875, 24.125], [6.875, 25.625], [10.375, 28.125], [16.007, 28.088]], planned_length: 62.9066, driven_length: 63.8501, optimal_time: 21.2834, step_limit: 128, oracle_steps: 66, min_clearance: 2.5189, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5049, average_visibility: 6.5762, dispersion: 1.9605, characteristic_dimension: 8.0183, tortuosity: 2.4889, score: 0.453}
+    oracle: {waypoints: [[41.266, 27.193], [24.5, 8.375], [23.0, 7.625], [19.875, 7.625], [17.5, 9.25], [6.0, 19.5], [4.875, 22.0], [5.0, 24.25], [6.125, 26.25], [10.375, 28.125], [16.007, 28.088]], planned_length: 65.8552, driven_length: 65.4232, optimal_time: 21.8077, step_limit: 131, oracle_steps: 74, min_clearance: 3.4116, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.143, average_visibility: 6.6543, dispersion: 1.9774, characteristic_dimension: 8.0183, tortuosity: 2.6056, score: 0.4316}
   - name: bay-hard-033
     dim: 2
     family: bay
     tier: hard
-    step_limit: 127
+    step_limit: 132
     start: {position: [9.63, 32.077], heading: 0.091}
     target: {center: [32.191, 21.719], radius: 2.0}
     obstacles:
@@ -1379,178 +1697,263 @@ layouts:
       - {center: [31.973, 35.626], radius: 1.5}
       - {center: [32.589, 36.968], radius: 1.5}
       - {center: [33.205, 38.309], radius: 1.5}
-    oracle: {waypoints: [[9.63, 32.077], [16.625, 8.125], [18.375, 6.375], [19.875, 6.125], [21.625, 6.125], [37.375, 10.625], [38.625, 11.625], [39.375, 13.375], [39.375, 15.375], [38.625, 16.625], [33.375, 21.625], [32.191, 21.719]], planned_length: 62.4785, driven_length: 63.2188, optimal_time: 21.0729, step_limit: 127, oracle_steps: 67, min_clearance: 2.6171, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5018, average_visibility: 6.5706, dispersion: 1.9602, characteristic_dimension: 8.0214, tortuosity: 2.5167, score: 0.4541}
+    oracle: {waypoints: [[9.63, 32.077], [15.875, 7.75], [18.0, 5.625], [19.875, 5.125], [21.875, 5.375], [37.875, 9.875], [39.375, 11.25], [40.25, 13.125], [40.125, 15.75], [39.25, 17.375], [33.375, 21.625], [32.191, 21.719]], planned_length: 65.7142, driven_length: 65.706, optimal_time: 21.902, step_limit: 132, oracle_steps: 76, min_clearance: 3.4115, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2959, average_visibility: 6.6522, dispersion: 2.0833, characteristic_dimension: 8.0214, tortuosity: 2.6471, score: 0.4299}
   - name: bay-hard-034
     dim: 2
     family: bay
     tier: hard
-    step_limit: 103
+    step_limit: 132
     start: {position: [21.878, 10.168], heading: 1.662}
     target: {center: [22.917, 34.556], radius: 2.0}
     obstacles:
-      - {center: [29.155, 28.285], radius: 1.5}
-      - {center: [29.219, 29.784], radius: 1.5}
-      - {center: [29.283, 31.282], radius: 1.5}
-      - {center: [29.347, 32.781], radius: 1.5}
-      - {center: [29.411, 34.28], radius: 1.5}
-      - {center: [29.475, 35.778], radius: 1.5}
-      - {center: [29.538, 37.277], radius: 1.5}
-      - {center: [16.167, 28.838], radius: 1.5}
-      - {center: [16.231, 30.337], radius: 1.5}
-      - {center: [16.295, 31.836], radius: 1.5}
-      - {center: [16.359, 33.334], radius: 1.5}
-      - {center: [16.422, 34.833], radius: 1.5}
-      - {center: [16.486, 36.332], radius: 1.5}
-      - {center: [16.55, 37.83], radius: 1.5}
-      - {center: [34.151, 28.072], radius: 1.5}
-      - {center: [32.715, 28.134], radius: 1.5}
-      - {center: [31.278, 28.195], radius: 1.5}
-      - {center: [29.842, 28.256], radius: 1.5}
-      - {center: [28.406, 28.317], radius: 1.5}
-      - {center: [26.97, 28.378], radius: 1.5}
-      - {center: [25.534, 28.439], radius: 1.5}
-      - {center: [24.097, 28.501], radius: 1.5}
-      - {center: [22.661, 28.562], radius: 1.5}
-      - {center: [21.225, 28.623], radius: 1.5}
-      - {center: [19.789, 28.684], radius: 1.5}
-      - {center: [18.353, 28.745], radius: 1.5}
-      - {center: [16.916, 28.807], radius: 1.5}
-      - {center: [15.48, 28.868], radius: 1.5}
-      - {center: [14.044, 28.929], radius: 1.5}
-      - {center: [12.608, 28.99], radius: 1.5}
-      - {center: [11.172, 29.051], radius: 1.5}
-    oracle: {waypoints: [[21.878, 10.168], [37.875, 26.125], [38.375, 28.375], [37.625, 30.375], [32.875, 39.625], [31.625, 40.875], [29.875, 41.375], [27.875, 41.125], [26.125, 39.625], [22.917, 34.556]], planned_length: 51.3412, driven_length: 51.4832, optimal_time: 17.1611, step_limit: 103, oracle_steps: 54, min_clearance: 2.5788, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5048, average_visibility: 6.5951, dispersion: 1.6425, characteristic_dimension: 9.5116, tortuosity: 2.1033, score: 0.4026}
+      - {center: [28.156, 28.328], radius: 1.5}
+      - {center: [28.22, 29.826], radius: 1.5}
+      - {center: [28.284, 31.325], radius: 1.5}
+      - {center: [28.348, 32.824], radius: 1.5}
+      - {center: [28.412, 34.322], radius: 1.5}
+      - {center: [28.475, 35.821], radius: 1.5}
+      - {center: [28.539, 37.32], radius: 1.5}
+      - {center: [28.603, 38.818], radius: 1.5}
+      - {center: [28.667, 40.317], radius: 1.5}
+      - {center: [17.166, 28.796], radius: 1.5}
+      - {center: [17.23, 30.295], radius: 1.5}
+      - {center: [17.294, 31.793], radius: 1.5}
+      - {center: [17.358, 33.292], radius: 1.5}
+      - {center: [17.422, 34.79], radius: 1.5}
+      - {center: [17.485, 36.289], radius: 1.5}
+      - {center: [17.549, 37.788], radius: 1.5}
+      - {center: [17.613, 39.286], radius: 1.5}
+      - {center: [17.677, 40.785], radius: 1.5}
+      - {center: [38.147, 27.902], radius: 1.5}
+      - {center: [36.672, 27.965], radius: 1.5}
+      - {center: [35.197, 28.028], radius: 1.5}
+      - {center: [33.723, 28.091], radius: 1.5}
+      - {center: [32.248, 28.153], radius: 1.5}
+      - {center: [30.773, 28.216], radius: 1.5}
+      - {center: [29.298, 28.279], radius: 1.5}
+      - {center: [27.823, 28.342], radius: 1.5}
+      - {center: [26.348, 28.405], radius: 1.5}
+      - {center: [24.873, 28.468], radius: 1.5}
+      - {center: [23.399, 28.53], radius: 1.5}
+      - {center: [21.924, 28.593], radius: 1.5}
+      - {center: [20.449, 28.656], radius: 1.5}
+      - {center: [18.974, 28.719], radius: 1.5}
+      - {center: [17.499, 28.782], radius: 1.5}
+      - {center: [16.024, 28.845], radius: 1.5}
+      - {center: [14.55, 28.907], radius: 1.5}
+      - {center: [13.075, 28.97], radius: 1.5}
+      - {center: [11.6, 29.033], radius: 1.5}
+      - {center: [10.125, 29.096], radius: 1.5}
+      - {center: [8.65, 29.159], radius: 1.5}
+      - {center: [7.175, 29.221], radius: 1.5}
+    oracle: {waypoints: [[21.878, 10.168], [3.5, 25.75], [2.25, 28.25], [2.375, 30.625], [3.375, 32.5], [14.25, 44.5], [16.875, 45.75], [19.0, 45.625], [20.75, 44.75], [22.875, 40.625], [22.917, 34.556]], planned_length: 65.2896, driven_length: 65.6248, optimal_time: 21.8749, step_limit: 132, oracle_steps: 74, min_clearance: 3.2947, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0492, average_visibility: 6.4395, dispersion: 2.5551, characteristic_dimension: 5.6758, tortuosity: 2.6747, score: 0.5001}
   - name: bay-hard-035
     dim: 2
     family: bay
     tier: hard
-    step_limit: 88
+    step_limit: 132
     start: {position: [17.598, 8.635], heading: 1.524}
     target: {center: [25.021, 32.658], radius: 2.0}
     obstacles:
-      - {center: [30.415, 24.711], radius: 1.5}
-      - {center: [30.858, 26.144], radius: 1.5}
-      - {center: [31.301, 27.578], radius: 1.5}
-      - {center: [31.744, 29.011], radius: 1.5}
-      - {center: [32.187, 30.444], radius: 1.5}
-      - {center: [16.084, 29.139], radius: 1.5}
-      - {center: [16.527, 30.572], radius: 1.5}
-      - {center: [16.969, 32.006], radius: 1.5}
-      - {center: [17.412, 33.439], radius: 1.5}
-      - {center: [17.855, 34.872], radius: 1.5}
-      - {center: [30.415, 24.711], radius: 1.5}
-      - {center: [28.982, 25.154], radius: 1.5}
-      - {center: [27.549, 25.597], radius: 1.5}
-      - {center: [26.116, 26.04], radius: 1.5}
-      - {center: [24.683, 26.482], radius: 1.5}
-      - {center: [23.25, 26.925], radius: 1.5}
-      - {center: [21.816, 27.368], radius: 1.5}
-      - {center: [20.383, 27.811], radius: 1.5}
-      - {center: [18.95, 28.254], radius: 1.5}
-      - {center: [17.517, 28.696], radius: 1.5}
-      - {center: [16.084, 29.139], radius: 1.5}
-    oracle: {waypoints: [[17.598, 8.635], [33.875, 22.375], [36.375, 30.125], [35.875, 32.375], [34.875, 33.625], [32.875, 34.625], [30.625, 34.375], [25.021, 32.658]], planned_length: 43.7109, driven_length: 43.5784, optimal_time: 14.5261, step_limit: 88, oracle_steps: 46, min_clearance: 2.2153, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5101, average_visibility: 6.5667, dispersion: 1.5114, characteristic_dimension: 9.5185, tortuosity: 1.7384, score: 0.3799}
+      - {center: [28.504, 25.302], radius: 1.5}
+      - {center: [28.947, 26.735], radius: 1.5}
+      - {center: [29.39, 28.168], radius: 1.5}
+      - {center: [29.833, 29.601], radius: 1.5}
+      - {center: [30.276, 31.034], radius: 1.5}
+      - {center: [30.719, 32.467], radius: 1.5}
+      - {center: [31.161, 33.901], radius: 1.5}
+      - {center: [31.604, 35.334], radius: 1.5}
+      - {center: [32.047, 36.767], radius: 1.5}
+      - {center: [17.995, 28.549], radius: 1.5}
+      - {center: [18.438, 29.982], radius: 1.5}
+      - {center: [18.88, 31.415], radius: 1.5}
+      - {center: [19.323, 32.848], radius: 1.5}
+      - {center: [19.766, 34.281], radius: 1.5}
+      - {center: [20.209, 35.715], radius: 1.5}
+      - {center: [20.652, 37.148], radius: 1.5}
+      - {center: [21.094, 38.581], radius: 1.5}
+      - {center: [21.537, 40.014], radius: 1.5}
+      - {center: [38.059, 22.35], radius: 1.5}
+      - {center: [36.648, 22.785], radius: 1.5}
+      - {center: [35.238, 23.221], radius: 1.5}
+      - {center: [33.828, 23.657], radius: 1.5}
+      - {center: [32.417, 24.093], radius: 1.5}
+      - {center: [31.007, 24.529], radius: 1.5}
+      - {center: [29.596, 24.964], radius: 1.5}
+      - {center: [28.186, 25.4], radius: 1.5}
+      - {center: [26.776, 25.836], radius: 1.5}
+      - {center: [25.365, 26.272], radius: 1.5}
+      - {center: [23.955, 26.707], radius: 1.5}
+      - {center: [22.544, 27.143], radius: 1.5}
+      - {center: [21.134, 27.579], radius: 1.5}
+      - {center: [19.724, 28.015], radius: 1.5}
+      - {center: [18.313, 28.45], radius: 1.5}
+      - {center: [16.903, 28.886], radius: 1.5}
+      - {center: [15.492, 29.322], radius: 1.5}
+      - {center: [14.082, 29.758], radius: 1.5}
+      - {center: [12.672, 30.194], radius: 1.5}
+      - {center: [11.261, 30.629], radius: 1.5}
+      - {center: [9.851, 31.065], radius: 1.5}
+      - {center: [8.44, 31.501], radius: 1.5}
+    oracle: {waypoints: [[17.598, 8.635], [3.625, 30.125], [3.625, 32.875], [4.625, 34.75], [6.0, 35.875], [19.875, 44.75], [22.125, 45.0], [24.25, 44.25], [25.75, 42.75], [26.5, 40.625], [25.021, 32.658]], planned_length: 65.7507, driven_length: 65.5249, optimal_time: 21.8416, step_limit: 132, oracle_steps: 73, min_clearance: 3.3137, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2696, average_visibility: 6.5657, dispersion: 2.4151, characteristic_dimension: 6.9441, tortuosity: 2.615, score: 0.4602}
   - name: bay-hard-036
     dim: 2
     family: bay
     tier: hard
-    step_limit: 88
+    step_limit: 131
     start: {position: [14.851, 11.273], heading: 0.85}
     target: {center: [29.192, 31.398], radius: 2.0}
     obstacles:
-      - {center: [31.818, 22.159], radius: 1.5}
-      - {center: [32.688, 23.381], radius: 1.5}
-      - {center: [33.559, 24.602], radius: 1.5}
-      - {center: [34.429, 25.824], radius: 1.5}
-      - {center: [35.3, 27.046], radius: 1.5}
-      - {center: [19.602, 30.864], radius: 1.5}
-      - {center: [20.472, 32.086], radius: 1.5}
-      - {center: [21.343, 33.307], radius: 1.5}
-      - {center: [22.213, 34.529], radius: 1.5}
-      - {center: [23.084, 35.75], radius: 1.5}
-      - {center: [31.818, 22.159], radius: 1.5}
-      - {center: [30.596, 23.03], radius: 1.5}
-      - {center: [29.375, 23.9], radius: 1.5}
-      - {center: [28.153, 24.771], radius: 1.5}
-      - {center: [26.931, 25.641], radius: 1.5}
-      - {center: [25.71, 26.512], radius: 1.5}
-      - {center: [24.488, 27.382], radius: 1.5}
-      - {center: [23.267, 28.253], radius: 1.5}
-      - {center: [22.045, 29.123], radius: 1.5}
-      - {center: [20.824, 29.994], radius: 1.5}
-      - {center: [19.602, 30.864], radius: 1.5}
-    oracle: {waypoints: [[14.851, 11.273], [15.625, 32.125], [19.625, 38.125], [21.125, 39.375], [22.875, 39.875], [24.625, 39.625], [25.625, 38.875], [29.125, 35.375], [29.192, 31.398]], planned_length: 43.7951, driven_length: 43.7616, optimal_time: 14.5872, step_limit: 88, oracle_steps: 46, min_clearance: 2.311, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5068, average_visibility: 6.59, dispersion: 1.6045, characteristic_dimension: 9.5074, tortuosity: 1.7722, score: 0.384}
+      - {center: [30.189, 23.32], radius: 1.5}
+      - {center: [31.059, 24.541], radius: 1.5}
+      - {center: [31.93, 25.763], radius: 1.5}
+      - {center: [32.8, 26.985], radius: 1.5}
+      - {center: [33.671, 28.206], radius: 1.5}
+      - {center: [34.541, 29.428], radius: 1.5}
+      - {center: [35.412, 30.649], radius: 1.5}
+      - {center: [36.282, 31.871], radius: 1.5}
+      - {center: [37.153, 33.092], radius: 1.5}
+      - {center: [21.231, 29.703], radius: 1.5}
+      - {center: [22.101, 30.925], radius: 1.5}
+      - {center: [22.972, 32.147], radius: 1.5}
+      - {center: [23.842, 33.368], radius: 1.5}
+      - {center: [24.713, 34.59], radius: 1.5}
+      - {center: [25.583, 35.811], radius: 1.5}
+      - {center: [26.454, 37.033], radius: 1.5}
+      - {center: [27.324, 38.254], radius: 1.5}
+      - {center: [28.195, 39.476], radius: 1.5}
+      - {center: [38.333, 17.517], radius: 1.5}
+      - {center: [37.131, 18.373], radius: 1.5}
+      - {center: [35.928, 19.23], radius: 1.5}
+      - {center: [34.726, 20.087], radius: 1.5}
+      - {center: [33.524, 20.943], radius: 1.5}
+      - {center: [32.322, 21.8], radius: 1.5}
+      - {center: [31.12, 22.657], radius: 1.5}
+      - {center: [29.917, 23.513], radius: 1.5}
+      - {center: [28.715, 24.37], radius: 1.5}
+      - {center: [27.513, 25.227], radius: 1.5}
+      - {center: [26.311, 26.083], radius: 1.5}
+      - {center: [25.109, 26.94], radius: 1.5}
+      - {center: [23.907, 27.797], radius: 1.5}
+      - {center: [22.704, 28.653], radius: 1.5}
+      - {center: [21.502, 29.51], radius: 1.5}
+      - {center: [20.3, 30.367], radius: 1.5}
+      - {center: [19.098, 31.223], radius: 1.5}
+      - {center: [17.896, 32.08], radius: 1.5}
+      - {center: [16.693, 32.937], radius: 1.5}
+      - {center: [15.491, 33.793], radius: 1.5}
+      - {center: [14.289, 34.65], radius: 1.5}
+      - {center: [13.087, 35.507], radius: 1.5}
+    oracle: {waypoints: [[14.851, 11.273], [40.25, 12.875], [41.75, 13.875], [42.5, 14.75], [43.25, 16.5], [43.125, 19.0], [41.875, 34.75], [40.75, 36.625], [39.0, 37.75], [37.375, 38.125], [35.625, 37.875], [33.375, 36.375], [29.192, 31.398]], planned_length: 65.5193, driven_length: 65.2541, optimal_time: 21.7514, step_limit: 131, oracle_steps: 74, min_clearance: 3.3031, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2543, average_visibility: 6.6756, dispersion: 1.8409, characteristic_dimension: 8.1155, tortuosity: 2.6513, score: 0.4231}
   - name: bay-hard-037
     dim: 2
     family: bay
     tier: hard
-    step_limit: 83
+    step_limit: 128
     start: {position: [15.222, 12.582], heading: 1.067}
     target: {center: [29.432, 30.067], radius: 2.0}
     obstacles:
-      - {center: [31.468, 20.68], radius: 1.5}
-      - {center: [32.414, 21.844], radius: 1.5}
-      - {center: [33.36, 23.008], radius: 1.5}
-      - {center: [34.306, 24.172], radius: 1.5}
-      - {center: [35.252, 25.336], radius: 1.5}
-      - {center: [19.827, 30.141], radius: 1.5}
-      - {center: [20.773, 31.305], radius: 1.5}
-      - {center: [21.719, 32.469], radius: 1.5}
-      - {center: [22.665, 33.633], radius: 1.5}
-      - {center: [23.611, 34.797], radius: 1.5}
-      - {center: [31.468, 20.68], radius: 1.5}
-      - {center: [30.304, 21.626], radius: 1.5}
-      - {center: [29.139, 22.572], radius: 1.5}
-      - {center: [27.975, 23.518], radius: 1.5}
-      - {center: [26.811, 24.464], radius: 1.5}
-      - {center: [25.647, 25.41], radius: 1.5}
-      - {center: [24.483, 26.356], radius: 1.5}
-      - {center: [23.319, 27.302], radius: 1.5}
-      - {center: [22.155, 28.249], radius: 1.5}
-      - {center: [20.991, 29.195], radius: 1.5}
-      - {center: [19.827, 30.141], radius: 1.5}
-    oracle: {waypoints: [[15.222, 12.582], [15.875, 31.625], [21.125, 38.125], [22.875, 38.875], [24.625, 38.875], [26.375, 37.875], [29.375, 33.375], [29.432, 30.067]], planned_length: 41.7959, driven_length: 41.1663, optimal_time: 13.7221, step_limit: 83, oracle_steps: 43, min_clearance: 2.1339, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.5523, dispersion: 1.6686, characteristic_dimension: 9.5026, tortuosity: 1.855, score: 0.3921}
+      - {center: [29.916, 21.942], radius: 1.5}
+      - {center: [30.862, 23.106], radius: 1.5}
+      - {center: [31.808, 24.27], radius: 1.5}
+      - {center: [32.754, 25.434], radius: 1.5}
+      - {center: [33.7, 26.598], radius: 1.5}
+      - {center: [34.646, 27.762], radius: 1.5}
+      - {center: [35.592, 28.926], radius: 1.5}
+      - {center: [36.538, 30.09], radius: 1.5}
+      - {center: [37.484, 31.254], radius: 1.5}
+      - {center: [21.379, 28.879], radius: 1.5}
+      - {center: [22.325, 30.043], radius: 1.5}
+      - {center: [23.271, 31.207], radius: 1.5}
+      - {center: [24.217, 32.371], radius: 1.5}
+      - {center: [25.163, 33.535], radius: 1.5}
+      - {center: [26.109, 34.699], radius: 1.5}
+      - {center: [27.055, 35.863], radius: 1.5}
+      - {center: [28.001, 37.028], radius: 1.5}
+      - {center: [28.948, 38.192], radius: 1.5}
+      - {center: [37.676, 15.635], radius: 1.5}
+      - {center: [36.53, 16.566], radius: 1.5}
+      - {center: [35.385, 17.497], radius: 1.5}
+      - {center: [34.239, 18.428], radius: 1.5}
+      - {center: [33.094, 19.359], radius: 1.5}
+      - {center: [31.948, 20.29], radius: 1.5}
+      - {center: [30.802, 21.221], radius: 1.5}
+      - {center: [29.657, 22.152], radius: 1.5}
+      - {center: [28.511, 23.083], radius: 1.5}
+      - {center: [27.366, 24.014], radius: 1.5}
+      - {center: [26.22, 24.945], radius: 1.5}
+      - {center: [25.075, 25.876], radius: 1.5}
+      - {center: [23.929, 26.807], radius: 1.5}
+      - {center: [22.783, 27.738], radius: 1.5}
+      - {center: [21.638, 28.669], radius: 1.5}
+      - {center: [20.492, 29.6], radius: 1.5}
+      - {center: [19.347, 30.531], radius: 1.5}
+      - {center: [18.201, 31.462], radius: 1.5}
+      - {center: [17.056, 32.393], radius: 1.5}
+      - {center: [15.91, 33.324], radius: 1.5}
+      - {center: [14.764, 34.255], radius: 1.5}
+      - {center: [13.619, 35.186], radius: 1.5}
+    oracle: {waypoints: [[15.222, 12.582], [37.625, 10.625], [39.25, 10.875], [41.0, 11.875], [42.375, 13.875], [42.625, 16.375], [42.375, 32.375], [41.5, 34.25], [39.5, 35.875], [36.25, 36.125], [34.125, 35.0], [29.432, 30.067]], planned_length: 64.2083, driven_length: 63.78, optimal_time: 21.26, step_limit: 128, oracle_steps: 73, min_clearance: 3.5454, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2626, average_visibility: 6.67, dispersion: 1.7674, characteristic_dimension: 8.1177, tortuosity: 2.8498, score: 0.4263}
   - name: bay-hard-038
     dim: 2
     family: bay
     tier: hard
-    step_limit: 85
+    step_limit: 130
     start: {position: [13.216, 36.448], heading: -0.627}
     target: {center: [30.329, 19.823], radius: 2.0}
     obstacles:
-      - {center: [20.799, 18.625], radius: 1.5}
-      - {center: [21.875, 17.579], radius: 1.5}
-      - {center: [22.951, 16.534], radius: 1.5}
-      - {center: [24.027, 15.489], radius: 1.5}
-      - {center: [25.103, 14.444], radius: 1.5}
-      - {center: [31.251, 29.383], radius: 1.5}
-      - {center: [32.327, 28.338], radius: 1.5}
-      - {center: [33.403, 27.293], radius: 1.5}
-      - {center: [34.479, 26.248], radius: 1.5}
-      - {center: [35.555, 25.203], radius: 1.5}
-      - {center: [20.799, 18.625], radius: 1.5}
-      - {center: [21.844, 19.701], radius: 1.5}
-      - {center: [22.89, 20.776], radius: 1.5}
-      - {center: [23.935, 21.852], radius: 1.5}
-      - {center: [24.98, 22.928], radius: 1.5}
-      - {center: [26.025, 24.004], radius: 1.5}
-      - {center: [27.07, 25.08], radius: 1.5}
-      - {center: [28.116, 26.156], radius: 1.5}
-      - {center: [29.161, 27.232], radius: 1.5}
-      - {center: [30.206, 28.308], radius: 1.5}
-      - {center: [31.251, 29.383], radius: 1.5}
-    oracle: {waypoints: [[13.216, 36.448], [32.875, 33.375], [39.125, 27.375], [39.625, 25.625], [39.625, 24.125], [38.375, 22.125], [33.875, 19.875], [30.329, 19.823]], planned_length: 42.8176, driven_length: 42.2819, optimal_time: 14.094, step_limit: 85, oracle_steps: 44, min_clearance: 2.1418, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5053, average_visibility: 6.5679, dispersion: 1.5838, characteristic_dimension: 9.5094, tortuosity: 1.7946, score: 0.3856}
+      - {center: [22.193, 20.059], radius: 1.5}
+      - {center: [23.269, 19.014], radius: 1.5}
+      - {center: [24.344, 17.969], radius: 1.5}
+      - {center: [25.42, 16.923], radius: 1.5}
+      - {center: [26.496, 15.878], radius: 1.5}
+      - {center: [27.572, 14.833], radius: 1.5}
+      - {center: [28.648, 13.788], radius: 1.5}
+      - {center: [29.724, 12.743], radius: 1.5}
+      - {center: [30.8, 11.697], radius: 1.5}
+      - {center: [29.858, 27.949], radius: 1.5}
+      - {center: [30.934, 26.904], radius: 1.5}
+      - {center: [32.009, 25.858], radius: 1.5}
+      - {center: [33.085, 24.813], radius: 1.5}
+      - {center: [34.161, 23.768], radius: 1.5}
+      - {center: [35.237, 22.723], radius: 1.5}
+      - {center: [36.313, 21.678], radius: 1.5}
+      - {center: [37.389, 20.632], radius: 1.5}
+      - {center: [38.465, 19.587], radius: 1.5}
+      - {center: [15.225, 12.887], radius: 1.5}
+      - {center: [16.253, 13.945], radius: 1.5}
+      - {center: [17.282, 15.004], radius: 1.5}
+      - {center: [18.31, 16.063], radius: 1.5}
+      - {center: [19.339, 17.122], radius: 1.5}
+      - {center: [20.368, 18.181], radius: 1.5}
+      - {center: [21.396, 19.239], radius: 1.5}
+      - {center: [22.425, 20.298], radius: 1.5}
+      - {center: [23.454, 21.357], radius: 1.5}
+      - {center: [24.482, 22.416], radius: 1.5}
+      - {center: [25.511, 23.475], radius: 1.5}
+      - {center: [26.54, 24.533], radius: 1.5}
+      - {center: [27.568, 25.592], radius: 1.5}
+      - {center: [28.597, 26.651], radius: 1.5}
+      - {center: [29.625, 27.71], radius: 1.5}
+      - {center: [30.654, 28.769], radius: 1.5}
+      - {center: [31.683, 29.827], radius: 1.5}
+      - {center: [32.711, 30.886], radius: 1.5}
+      - {center: [33.74, 31.945], radius: 1.5}
+      - {center: [34.769, 33.004], radius: 1.5}
+      - {center: [35.797, 34.063], radius: 1.5}
+      - {center: [36.826, 35.121], radius: 1.5}
+    oracle: {waypoints: [[13.216, 36.448], [10.25, 12.125], [11.5, 9.5], [13.625, 8.125], [31.625, 6.75], [34.25, 8.0], [35.625, 10.375], [35.75, 12.625], [34.875, 14.625], [30.329, 19.823]], planned_length: 64.9878, driven_length: 64.7225, optimal_time: 21.5742, step_limit: 130, oracle_steps: 74, min_clearance: 3.4248, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3195, average_visibility: 6.6725, dispersion: 1.8621, characteristic_dimension: 8.0026, tortuosity: 2.7238, score: 0.4254}
   - name: bay-hard-039
     dim: 2
     family: bay
     tier: hard
-    step_limit: 125
+    step_limit: 129
     start: {position: [34.917, 11.651], heading: 1.737}
     target: {center: [21.77, 30.915], radius: 2.0}
     obstacles:
@@ -1594,44 +1997,63 @@ layouts:
       - {center: [14.788, 18.886], radius: 1.5}
       - {center: [13.569, 18.054], radius: 1.5}
       - {center: [12.35, 17.222], radius: 1.5}
-    oracle: {waypoints: [[34.917, 11.651], [11.375, 13.125], [9.625, 14.125], [8.375, 15.875], [8.125, 17.625], [9.875, 34.125], [11.125, 35.875], [12.875, 36.875], [14.875, 36.875], [16.875, 35.625], [21.77, 30.915]], planned_length: 61.4322, driven_length: 62.4511, optimal_time: 20.817, step_limit: 125, oracle_steps: 66, min_clearance: 2.7225, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5181, average_visibility: 6.5765, dispersion: 1.7571, characteristic_dimension: 8.1413, tortuosity: 2.634, score: 0.4496}
+    oracle: {waypoints: [[34.917, 11.651], [11.0, 12.375], [9.0, 13.5], [7.625, 15.5], [7.375, 17.75], [9.125, 34.5], [10.5, 36.5], [12.625, 37.625], [15.125, 37.625], [17.5, 36.25], [21.77, 30.915]], planned_length: 64.6639, driven_length: 64.1459, optimal_time: 21.382, step_limit: 129, oracle_steps: 74, min_clearance: 3.4905, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3421, average_visibility: 6.6742, dispersion: 1.7231, characteristic_dimension: 8.1413, tortuosity: 2.7726, score: 0.4198}
   - name: bay-hard-040
     dim: 2
     family: bay
     tier: hard
-    step_limit: 88
+    step_limit: 132
     start: {position: [31.642, 40.347], heading: -2.261}
     target: {center: [20.557, 17.734], radius: 2.0}
     obstacles:
-      - {center: [16.464, 26.423], radius: 1.5}
-      - {center: [15.804, 25.076], radius: 1.5}
-      - {center: [15.143, 23.729], radius: 1.5}
-      - {center: [14.483, 22.382], radius: 1.5}
-      - {center: [13.823, 21.035], radius: 1.5}
-      - {center: [29.933, 19.82], radius: 1.5}
-      - {center: [29.273, 18.473], radius: 1.5}
-      - {center: [28.612, 17.127], radius: 1.5}
-      - {center: [27.952, 15.78], radius: 1.5}
-      - {center: [27.292, 14.433], radius: 1.5}
-      - {center: [16.464, 26.423], radius: 1.5}
-      - {center: [17.811, 25.762], radius: 1.5}
-      - {center: [19.158, 25.102], radius: 1.5}
-      - {center: [20.505, 24.442], radius: 1.5}
-      - {center: [21.851, 23.782], radius: 1.5}
-      - {center: [23.198, 23.121], radius: 1.5}
-      - {center: [24.545, 22.461], radius: 1.5}
-      - {center: [25.892, 21.801], radius: 1.5}
-      - {center: [27.239, 21.141], radius: 1.5}
-      - {center: [28.586, 20.481], radius: 1.5}
-      - {center: [29.933, 19.82], radius: 1.5}
-    oracle: {waypoints: [[31.642, 40.347], [34.125, 19.375], [31.625, 13.875], [30.125, 11.375], [28.125, 10.375], [26.125, 10.375], [24.625, 11.375], [20.625, 16.125], [20.557, 17.734]], planned_length: 43.9346, driven_length: 43.6192, optimal_time: 14.5397, step_limit: 88, oracle_steps: 46, min_clearance: 2.2461, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5004, average_visibility: 6.5821, dispersion: 1.5706, characteristic_dimension: 9.5054, tortuosity: 1.7446, score: 0.3819}
+      - {center: [18.26, 25.542], radius: 1.5}
+      - {center: [17.6, 24.195], radius: 1.5}
+      - {center: [16.939, 22.849], radius: 1.5}
+      - {center: [16.279, 21.502], radius: 1.5}
+      - {center: [15.619, 20.155], radius: 1.5}
+      - {center: [14.959, 18.808], radius: 1.5}
+      - {center: [14.298, 17.461], radius: 1.5}
+      - {center: [13.638, 16.114], radius: 1.5}
+      - {center: [12.978, 14.767], radius: 1.5}
+      - {center: [28.137, 20.701], radius: 1.5}
+      - {center: [27.477, 19.354], radius: 1.5}
+      - {center: [26.817, 18.007], radius: 1.5}
+      - {center: [26.156, 16.66], radius: 1.5}
+      - {center: [25.496, 15.313], radius: 1.5}
+      - {center: [24.836, 13.966], radius: 1.5}
+      - {center: [24.176, 12.619], radius: 1.5}
+      - {center: [23.515, 11.272], radius: 1.5}
+      - {center: [22.855, 9.926], radius: 1.5}
+      - {center: [9.281, 29.944], radius: 1.5}
+      - {center: [10.606, 29.294], radius: 1.5}
+      - {center: [11.932, 28.644], radius: 1.5}
+      - {center: [13.257, 27.995], radius: 1.5}
+      - {center: [14.583, 27.345], radius: 1.5}
+      - {center: [15.908, 26.695], radius: 1.5}
+      - {center: [17.234, 26.045], radius: 1.5}
+      - {center: [18.559, 25.396], radius: 1.5}
+      - {center: [19.885, 24.746], radius: 1.5}
+      - {center: [21.21, 24.096], radius: 1.5}
+      - {center: [22.536, 23.446], radius: 1.5}
+      - {center: [23.861, 22.797], radius: 1.5}
+      - {center: [25.187, 22.147], radius: 1.5}
+      - {center: [26.512, 21.497], radius: 1.5}
+      - {center: [27.838, 20.847], radius: 1.5}
+      - {center: [29.163, 20.198], radius: 1.5}
+      - {center: [30.489, 19.548], radius: 1.5}
+      - {center: [31.814, 18.898], radius: 1.5}
+      - {center: [33.14, 18.248], radius: 1.5}
+      - {center: [34.465, 17.599], radius: 1.5}
+      - {center: [35.791, 16.949], radius: 1.5}
+      - {center: [37.116, 16.299], radius: 1.5}
+    oracle: {waypoints: [[31.642, 40.347], [6.875, 34.375], [5.125, 32.75], [4.25, 30.375], [4.625, 28.0], [8.625, 12.25], [10.5, 10.375], [13.125, 9.75], [15.375, 10.375], [17.0, 11.75], [20.557, 17.734]], planned_length: 65.8257, driven_length: 65.5061, optimal_time: 21.8354, step_limit: 132, oracle_steps: 74, min_clearance: 3.3922, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.339, average_visibility: 6.6179, dispersion: 2.234, characteristic_dimension: 7.7834, tortuosity: 2.6138, score: 0.4364}
   - name: bay-hard-041
     dim: 2
     family: bay
     tier: hard
-    step_limit: 125
+    step_limit: 131
     start: {position: [11.501, 17.773], heading: 0.394}
     target: {center: [35.711, 18.322], radius: 2.0}
     obstacles:
@@ -1675,13 +2097,13 @@ layouts:
       - {center: [29.428, 30.73], radius: 1.5}
       - {center: [29.395, 32.206], radius: 1.5}
       - {center: [29.361, 33.682], radius: 1.5}
-    oracle: {waypoints: [[11.501, 17.773], [26.375, 36.375], [27.375, 37.375], [29.875, 37.875], [31.625, 37.125], [44.375, 26.875], [45.375, 25.625], [45.625, 24.125], [45.625, 22.875], [44.625, 21.125], [40.125, 18.375], [35.711, 18.322]], planned_length: 62.1195, driven_length: 62.3212, optimal_time: 20.7737, step_limit: 125, oracle_steps: 64, min_clearance: 2.6034, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5021, average_visibility: 6.5262, dispersion: 2.088, characteristic_dimension: 6.9163, tortuosity: 2.5652, score: 0.4801}
+    oracle: {waypoints: [[11.501, 17.773], [25.625, 37.0], [27.0, 38.125], [30.125, 38.625], [32.125, 37.875], [45.0, 27.625], [46.125, 26.125], [46.625, 24.125], [46.375, 22.5], [45.25, 20.5], [40.125, 18.375], [35.711, 18.322]], planned_length: 65.2291, driven_length: 65.1472, optimal_time: 21.7157, step_limit: 131, oracle_steps: 73, min_clearance: 3.3329, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0981, average_visibility: 6.5853, dispersion: 2.1145, characteristic_dimension: 6.9151, tortuosity: 2.6936, score: 0.4612}
   - name: bay-hard-042
     dim: 2
     family: bay
     tier: hard
-    step_limit: 123
+    step_limit: 129
     start: {position: [31.865, 10.988], heading: 2.419}
     target: {center: [23.825, 32.311], radius: 2.0}
     obstacles:
@@ -1725,116 +2147,163 @@ layouts:
       - {center: [14.201, 22.27], radius: 1.5}
       - {center: [12.82, 21.749], radius: 1.5}
       - {center: [11.439, 21.228], radius: 1.5}
-    oracle: {waypoints: [[31.865, 10.988], [44.375, 30.875], [44.625, 32.875], [43.625, 34.875], [41.875, 36.125], [27.875, 43.875], [25.625, 43.875], [24.125, 42.875], [23.125, 41.625], [22.625, 39.625], [23.825, 32.311]], planned_length: 61.0256, driven_length: 61.2052, optimal_time: 20.4017, step_limit: 123, oracle_steps: 65, min_clearance: 2.6131, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.5405, dispersion: 2.2195, characteristic_dimension: 8.0156, tortuosity: 2.6779, score: 0.4663}
+    oracle: {waypoints: [[31.865, 10.988], [45.25, 30.75], [45.375, 33.0], [44.25, 35.5], [42.25, 36.875], [28.0, 44.75], [25.25, 44.625], [23.375, 43.5], [22.375, 42.125], [21.875, 39.375], [23.825, 32.311]], planned_length: 64.3344, driven_length: 64.1011, optimal_time: 21.367, step_limit: 129, oracle_steps: 75, min_clearance: 3.4098, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2734, average_visibility: 6.6051, dispersion: 2.3861, characteristic_dimension: 8.0152, tortuosity: 2.8231, score: 0.4444}
   - name: bay-hard-043
     dim: 2
     family: bay
     tier: hard
-    step_limit: 86
+    step_limit: 128
     start: {position: [41.571, 21.426], heading: 2.539}
     target: {center: [17.661, 25.531], radius: 2.0}
     obstacles:
-      - {center: [24.843, 31.907], radius: 1.5}
-      - {center: [23.365, 32.161], radius: 1.5}
-      - {center: [21.886, 32.415], radius: 1.5}
-      - {center: [20.408, 32.669], radius: 1.5}
-      - {center: [18.93, 32.923], radius: 1.5}
-      - {center: [22.305, 17.124], radius: 1.5}
-      - {center: [20.827, 17.378], radius: 1.5}
-      - {center: [19.348, 17.631], radius: 1.5}
-      - {center: [17.87, 17.885], radius: 1.5}
-      - {center: [16.392, 18.139], radius: 1.5}
-      - {center: [24.843, 31.907], radius: 1.5}
-      - {center: [24.589, 30.429], radius: 1.5}
-      - {center: [24.336, 28.951], radius: 1.5}
-      - {center: [24.082, 27.472], radius: 1.5}
-      - {center: [23.828, 25.994], radius: 1.5}
-      - {center: [23.574, 24.516], radius: 1.5}
-      - {center: [23.32, 23.037], radius: 1.5}
-      - {center: [23.067, 21.559], radius: 1.5}
-      - {center: [22.813, 20.08], radius: 1.5}
-      - {center: [22.559, 18.602], radius: 1.5}
-      - {center: [22.305, 17.124], radius: 1.5}
-    oracle: {waypoints: [[41.571, 21.426], [27.125, 35.375], [24.875, 36.125], [18.375, 37.125], [16.375, 36.125], [15.125, 34.625], [14.875, 32.875], [15.125, 31.125], [17.661, 25.531]], planned_length: 42.8957, driven_length: 42.7555, optimal_time: 14.2518, step_limit: 86, oracle_steps: 44, min_clearance: 2.2686, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5066, average_visibility: 6.5614, dispersion: 1.5145, characteristic_dimension: 9.514, tortuosity: 1.7682, score: 0.3822}
+      - {center: [24.505, 29.936], radius: 1.5}
+      - {center: [23.026, 30.19], radius: 1.5}
+      - {center: [21.548, 30.444], radius: 1.5}
+      - {center: [20.07, 30.698], radius: 1.5}
+      - {center: [18.591, 30.951], radius: 1.5}
+      - {center: [17.113, 31.205], radius: 1.5}
+      - {center: [15.635, 31.459], radius: 1.5}
+      - {center: [14.156, 31.713], radius: 1.5}
+      - {center: [12.678, 31.967], radius: 1.5}
+      - {center: [22.643, 19.095], radius: 1.5}
+      - {center: [21.165, 19.349], radius: 1.5}
+      - {center: [19.687, 19.602], radius: 1.5}
+      - {center: [18.208, 19.856], radius: 1.5}
+      - {center: [16.73, 20.11], radius: 1.5}
+      - {center: [15.252, 20.364], radius: 1.5}
+      - {center: [13.773, 20.618], radius: 1.5}
+      - {center: [12.295, 20.872], radius: 1.5}
+      - {center: [10.817, 21.125], radius: 1.5}
+      - {center: [26.197, 39.792], radius: 1.5}
+      - {center: [25.947, 38.337], radius: 1.5}
+      - {center: [25.697, 36.882], radius: 1.5}
+      - {center: [25.448, 35.427], radius: 1.5}
+      - {center: [25.198, 33.972], radius: 1.5}
+      - {center: [24.948, 32.518], radius: 1.5}
+      - {center: [24.698, 31.063], radius: 1.5}
+      - {center: [24.448, 29.608], radius: 1.5}
+      - {center: [24.199, 28.153], radius: 1.5}
+      - {center: [23.949, 26.698], radius: 1.5}
+      - {center: [23.699, 25.243], radius: 1.5}
+      - {center: [23.449, 23.788], radius: 1.5}
+      - {center: [23.199, 22.333], radius: 1.5}
+      - {center: [22.95, 20.878], radius: 1.5}
+      - {center: [22.7, 19.423], radius: 1.5}
+      - {center: [22.45, 17.968], radius: 1.5}
+      - {center: [22.2, 16.514], radius: 1.5}
+      - {center: [21.951, 15.059], radius: 1.5}
+      - {center: [21.701, 13.604], radius: 1.5}
+      - {center: [21.451, 12.149], radius: 1.5}
+      - {center: [21.201, 10.694], radius: 1.5}
+      - {center: [20.951, 9.239], radius: 1.5}
+    oracle: {waypoints: [[41.571, 21.426], [23.0, 4.625], [19.75, 4.375], [18.25, 5.0], [8.125, 16.875], [5.75, 20.875], [6.375, 23.5], [9.625, 26.0], [17.661, 25.531]], planned_length: 65.0335, driven_length: 63.8868, optimal_time: 21.2956, step_limit: 128, oracle_steps: 76, min_clearance: 3.2935, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.9846, average_visibility: 6.6081, dispersion: 2.2214, characteristic_dimension: 7.7403, tortuosity: 2.6807, score: 0.452}
   - name: bay-hard-044
     dim: 2
     family: bay
     tier: hard
-    step_limit: 102
+    step_limit: 129
     start: {position: [32.891, 10.749], heading: 2.45}
     target: {center: [21.788, 31.145], radius: 2.0}
     obstacles:
-      - {center: [30.365, 28.983], radius: 1.5}
-      - {center: [29.648, 30.3], radius: 1.5}
-      - {center: [28.931, 31.618], radius: 1.5}
-      - {center: [28.214, 32.935], radius: 1.5}
-      - {center: [27.496, 34.252], radius: 1.5}
-      - {center: [26.779, 35.57], radius: 1.5}
-      - {center: [26.062, 36.887], radius: 1.5}
-      - {center: [18.948, 22.767], radius: 1.5}
-      - {center: [18.23, 24.084], radius: 1.5}
-      - {center: [17.513, 25.402], radius: 1.5}
-      - {center: [16.796, 26.719], radius: 1.5}
-      - {center: [16.079, 28.037], radius: 1.5}
-      - {center: [15.362, 29.354], radius: 1.5}
-      - {center: [14.644, 30.671], radius: 1.5}
-      - {center: [34.757, 31.374], radius: 1.5}
-      - {center: [33.494, 30.686], radius: 1.5}
-      - {center: [32.232, 29.999], radius: 1.5}
-      - {center: [30.969, 29.312], radius: 1.5}
-      - {center: [29.707, 28.624], radius: 1.5}
-      - {center: [28.444, 27.937], radius: 1.5}
-      - {center: [27.181, 27.25], radius: 1.5}
-      - {center: [25.919, 26.562], radius: 1.5}
-      - {center: [24.656, 25.875], radius: 1.5}
-      - {center: [23.394, 25.188], radius: 1.5}
-      - {center: [22.131, 24.5], radius: 1.5}
-      - {center: [20.869, 23.813], radius: 1.5}
-      - {center: [19.606, 23.125], radius: 1.5}
-      - {center: [18.344, 22.438], radius: 1.5}
-      - {center: [17.081, 21.751], radius: 1.5}
-      - {center: [15.819, 21.063], radius: 1.5}
-      - {center: [14.556, 20.376], radius: 1.5}
-    oracle: {waypoints: [[32.891, 10.749], [12.625, 16.625], [10.875, 18.375], [10.375, 20.875], [10.625, 31.875], [11.625, 33.375], [12.375, 34.125], [14.375, 34.875], [16.625, 34.375], [21.788, 31.145]], planned_length: 50.5223, driven_length: 50.5485, optimal_time: 16.8495, step_limit: 102, oracle_steps: 52, min_clearance: 2.5117, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5026, average_visibility: 6.5945, dispersion: 1.6373, characteristic_dimension: 9.5178, tortuosity: 2.1756, score: 0.4056}
+      - {center: [29.487, 28.505], radius: 1.5}
+      - {center: [28.77, 29.822], radius: 1.5}
+      - {center: [28.053, 31.139], radius: 1.5}
+      - {center: [27.335, 32.457], radius: 1.5}
+      - {center: [26.618, 33.774], radius: 1.5}
+      - {center: [25.901, 35.092], radius: 1.5}
+      - {center: [25.184, 36.409], radius: 1.5}
+      - {center: [24.466, 37.727], radius: 1.5}
+      - {center: [23.749, 39.044], radius: 1.5}
+      - {center: [19.826, 23.245], radius: 1.5}
+      - {center: [19.109, 24.562], radius: 1.5}
+      - {center: [18.391, 25.88], radius: 1.5}
+      - {center: [17.674, 27.197], radius: 1.5}
+      - {center: [16.957, 28.515], radius: 1.5}
+      - {center: [16.24, 29.832], radius: 1.5}
+      - {center: [15.523, 31.15], radius: 1.5}
+      - {center: [14.805, 32.467], radius: 1.5}
+      - {center: [14.088, 33.784], radius: 1.5}
+      - {center: [38.27, 33.286], radius: 1.5}
+      - {center: [36.973, 32.58], radius: 1.5}
+      - {center: [35.677, 31.874], radius: 1.5}
+      - {center: [34.38, 31.169], radius: 1.5}
+      - {center: [33.084, 30.463], radius: 1.5}
+      - {center: [31.787, 29.757], radius: 1.5}
+      - {center: [30.491, 29.051], radius: 1.5}
+      - {center: [29.194, 28.345], radius: 1.5}
+      - {center: [27.898, 27.639], radius: 1.5}
+      - {center: [26.601, 26.934], radius: 1.5}
+      - {center: [25.305, 26.228], radius: 1.5}
+      - {center: [24.008, 25.522], radius: 1.5}
+      - {center: [22.712, 24.816], radius: 1.5}
+      - {center: [21.415, 24.11], radius: 1.5}
+      - {center: [20.119, 23.404], radius: 1.5}
+      - {center: [18.822, 22.699], radius: 1.5}
+      - {center: [17.526, 21.993], radius: 1.5}
+      - {center: [16.229, 21.287], radius: 1.5}
+      - {center: [14.933, 20.581], radius: 1.5}
+      - {center: [13.636, 19.875], radius: 1.5}
+      - {center: [12.34, 19.169], radius: 1.5}
+      - {center: [11.043, 18.464], radius: 1.5}
+    oracle: {waypoints: [[32.891, 10.749], [9.0, 13.875], [7.0, 15.5], [6.0, 18.125], [9.625, 36.125], [11.0, 37.75], [13.375, 38.75], [15.375, 38.625], [17.75, 37.25], [21.788, 31.145]], planned_length: 64.6154, driven_length: 64.3226, optimal_time: 21.4409, step_limit: 129, oracle_steps: 73, min_clearance: 3.4118, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3154, average_visibility: 6.6656, dispersion: 2.0154, characteristic_dimension: 8.1148, tortuosity: 2.7825, score: 0.429}
   - name: bay-hard-045
     dim: 2
     family: bay
     tier: hard
-    step_limit: 86
+    step_limit: 131
     start: {position: [36.974, 13.6], heading: 2.836}
     target: {center: [19.544, 30.195], radius: 2.0}
     obstacles:
-      - {center: [29.061, 31.489], radius: 1.5}
-      - {center: [27.975, 32.523], radius: 1.5}
-      - {center: [26.888, 33.558], radius: 1.5}
-      - {center: [25.802, 34.592], radius: 1.5}
-      - {center: [24.716, 35.626], radius: 1.5}
-      - {center: [18.718, 20.625], radius: 1.5}
-      - {center: [17.632, 21.66], radius: 1.5}
-      - {center: [16.545, 22.694], radius: 1.5}
-      - {center: [15.459, 23.728], radius: 1.5}
-      - {center: [14.372, 24.763], radius: 1.5}
-      - {center: [29.061, 31.489], radius: 1.5}
-      - {center: [28.027, 30.403], radius: 1.5}
-      - {center: [26.992, 29.316], radius: 1.5}
-      - {center: [25.958, 28.23], radius: 1.5}
-      - {center: [24.924, 27.144], radius: 1.5}
-      - {center: [23.89, 26.057], radius: 1.5}
-      - {center: [22.855, 24.971], radius: 1.5}
-      - {center: [21.821, 23.885], radius: 1.5}
-      - {center: [20.787, 22.798], radius: 1.5}
-      - {center: [19.752, 21.712], radius: 1.5}
-      - {center: [18.718, 20.625], radius: 1.5}
-    oracle: {waypoints: [[36.974, 13.6], [32.875, 33.125], [31.875, 34.375], [26.625, 39.375], [25.125, 39.625], [24.875, 39.625], [24.625, 39.625], [23.375, 39.625], [21.375, 38.125], [19.625, 33.625], [19.544, 30.195]], planned_length: 42.8314, driven_length: 42.951, optimal_time: 14.317, step_limit: 86, oracle_steps: 46, min_clearance: 2.1636, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5003, average_visibility: 6.5645, dispersion: 1.5723, characteristic_dimension: 9.5025, tortuosity: 1.7797, score: 0.3848}
+      - {center: [27.682, 30.041], radius: 1.5}
+      - {center: [26.596, 31.075], radius: 1.5}
+      - {center: [25.509, 32.109], radius: 1.5}
+      - {center: [24.423, 33.144], radius: 1.5}
+      - {center: [23.337, 34.178], radius: 1.5}
+      - {center: [22.25, 35.212], radius: 1.5}
+      - {center: [21.164, 36.246], radius: 1.5}
+      - {center: [20.077, 37.281], radius: 1.5}
+      - {center: [18.991, 38.315], radius: 1.5}
+      - {center: [20.097, 22.074], radius: 1.5}
+      - {center: [19.011, 23.108], radius: 1.5}
+      - {center: [17.924, 24.143], radius: 1.5}
+      - {center: [16.838, 25.177], radius: 1.5}
+      - {center: [15.752, 26.211], radius: 1.5}
+      - {center: [14.665, 27.245], radius: 1.5}
+      - {center: [13.579, 28.28], radius: 1.5}
+      - {center: [12.492, 29.314], radius: 1.5}
+      - {center: [11.406, 30.348], radius: 1.5}
+      - {center: [34.577, 37.283], radius: 1.5}
+      - {center: [33.56, 36.214], radius: 1.5}
+      - {center: [32.542, 35.145], radius: 1.5}
+      - {center: [31.524, 34.076], radius: 1.5}
+      - {center: [30.506, 33.007], radius: 1.5}
+      - {center: [29.488, 31.937], radius: 1.5}
+      - {center: [28.47, 30.868], radius: 1.5}
+      - {center: [27.452, 29.799], radius: 1.5}
+      - {center: [26.434, 28.73], radius: 1.5}
+      - {center: [25.416, 27.661], radius: 1.5}
+      - {center: [24.398, 26.592], radius: 1.5}
+      - {center: [23.381, 25.523], radius: 1.5}
+      - {center: [22.363, 24.454], radius: 1.5}
+      - {center: [21.345, 23.384], radius: 1.5}
+      - {center: [20.327, 22.315], radius: 1.5}
+      - {center: [19.309, 21.246], radius: 1.5}
+      - {center: [18.291, 20.177], radius: 1.5}
+      - {center: [17.273, 19.108], radius: 1.5}
+      - {center: [16.255, 18.039], radius: 1.5}
+      - {center: [15.237, 16.97], radius: 1.5}
+      - {center: [14.22, 15.901], radius: 1.5}
+      - {center: [13.202, 14.831], radius: 1.5}
+    oracle: {waypoints: [[36.974, 13.6], [39.625, 37.625], [39.125, 39.375], [38.0, 41.0], [35.375, 42.25], [18.125, 43.25], [16.25, 42.5], [14.75, 41.0], [14.0, 38.625], [14.375, 36.375], [19.544, 30.195]], planned_length: 65.1228, driven_length: 65.3165, optimal_time: 21.7722, step_limit: 131, oracle_steps: 76, min_clearance: 3.5295, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2864, average_visibility: 6.6781, dispersion: 1.8779, characteristic_dimension: 8.0085, tortuosity: 2.7059, score: 0.4262}
   - name: bay-hard-046
     dim: 2
     family: bay
     tier: hard
-    step_limit: 123
+    step_limit: 129
     start: {position: [35.764, 36.715], heading: -1.957}
     target: {center: [21.051, 20.208], radius: 2.0}
     obstacles:
@@ -1878,44 +2347,63 @@ layouts:
       - {center: [34.41, 16.338], radius: 1.5}
       - {center: [35.512, 15.356], radius: 1.5}
       - {center: [36.614, 14.374], radius: 1.5}
-    oracle: {waypoints: [[35.764, 36.715], [12.625, 39.125], [10.875, 38.125], [9.875, 37.125], [9.375, 35.125], [8.875, 18.375], [9.875, 16.625], [11.625, 15.375], [14.125, 15.375], [15.375, 16.125], [21.051, 20.208]], planned_length: 60.6288, driven_length: 61.4514, optimal_time: 20.4838, step_limit: 123, oracle_steps: 65, min_clearance: 2.6515, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5037, average_visibility: 6.5558, dispersion: 1.8279, characteristic_dimension: 8.0496, tortuosity: 2.7419, score: 0.4571}
+    oracle: {waypoints: [[35.764, 36.715], [12.25, 39.875], [10.125, 38.75], [9.125, 37.5], [8.375, 35.125], [8.125, 18.0], [9.25, 16.0], [11.375, 14.625], [14.5, 14.625], [16.0, 15.375], [21.051, 20.208]], planned_length: 63.9666, driven_length: 64.1641, optimal_time: 21.388, step_limit: 129, oracle_steps: 74, min_clearance: 3.3218, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1704, average_visibility: 6.662, dispersion: 1.7743, characteristic_dimension: 8.0493, tortuosity: 2.8928, score: 0.4323}
   - name: bay-hard-047
     dim: 2
     family: bay
     tier: hard
-    step_limit: 89
+    step_limit: 132
     start: {position: [22.15, 43.665], heading: -2.081}
     target: {center: [21.865, 18.158], radius: 2.0}
     obstacles:
-      - {center: [14.432, 24.242], radius: 1.5}
-      - {center: [14.416, 22.742], radius: 1.5}
-      - {center: [14.399, 21.242], radius: 1.5}
-      - {center: [14.382, 19.742], radius: 1.5}
-      - {center: [14.365, 18.242], radius: 1.5}
-      - {center: [29.432, 24.074], radius: 1.5}
-      - {center: [29.415, 22.574], radius: 1.5}
-      - {center: [29.398, 21.074], radius: 1.5}
-      - {center: [29.381, 19.574], radius: 1.5}
-      - {center: [29.364, 18.074], radius: 1.5}
-      - {center: [14.432, 24.242], radius: 1.5}
-      - {center: [15.932, 24.225], radius: 1.5}
-      - {center: [17.432, 24.208], radius: 1.5}
-      - {center: [18.932, 24.192], radius: 1.5}
-      - {center: [20.432, 24.175], radius: 1.5}
-      - {center: [21.932, 24.158], radius: 1.5}
-      - {center: [23.432, 24.141], radius: 1.5}
-      - {center: [24.932, 24.124], radius: 1.5}
-      - {center: [26.432, 24.108], radius: 1.5}
-      - {center: [27.932, 24.091], radius: 1.5}
-      - {center: [29.432, 24.074], radius: 1.5}
-    oracle: {waypoints: [[22.15, 43.665], [33.375, 25.375], [33.625, 20.125], [33.375, 16.875], [32.375, 15.375], [30.875, 14.125], [28.875, 13.875], [27.125, 14.625], [21.865, 18.158]], planned_length: 43.9866, driven_length: 44.1359, optimal_time: 14.712, step_limit: 89, oracle_steps: 47, min_clearance: 2.4052, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5012, average_visibility: 6.5741, dispersion: 1.5254, characteristic_dimension: 9.5042, tortuosity: 1.7244, score: 0.3797}
+      - {center: [16.432, 24.22], radius: 1.5}
+      - {center: [16.416, 22.72], radius: 1.5}
+      - {center: [16.399, 21.22], radius: 1.5}
+      - {center: [16.382, 19.72], radius: 1.5}
+      - {center: [16.365, 18.22], radius: 1.5}
+      - {center: [16.348, 16.72], radius: 1.5}
+      - {center: [16.332, 15.22], radius: 1.5}
+      - {center: [16.315, 13.72], radius: 1.5}
+      - {center: [16.298, 12.22], radius: 1.5}
+      - {center: [27.432, 24.096], radius: 1.5}
+      - {center: [27.415, 22.596], radius: 1.5}
+      - {center: [27.398, 21.097], radius: 1.5}
+      - {center: [27.381, 19.597], radius: 1.5}
+      - {center: [27.364, 18.097], radius: 1.5}
+      - {center: [27.348, 16.597], radius: 1.5}
+      - {center: [27.331, 15.097], radius: 1.5}
+      - {center: [27.314, 13.597], radius: 1.5}
+      - {center: [27.297, 12.097], radius: 1.5}
+      - {center: [6.433, 24.331], radius: 1.5}
+      - {center: [7.909, 24.315], radius: 1.5}
+      - {center: [9.385, 24.298], radius: 1.5}
+      - {center: [10.861, 24.282], radius: 1.5}
+      - {center: [12.337, 24.265], radius: 1.5}
+      - {center: [13.813, 24.249], radius: 1.5}
+      - {center: [15.29, 24.232], radius: 1.5}
+      - {center: [16.766, 24.216], radius: 1.5}
+      - {center: [18.242, 24.199], radius: 1.5}
+      - {center: [19.718, 24.183], radius: 1.5}
+      - {center: [21.194, 24.166], radius: 1.5}
+      - {center: [22.67, 24.15], radius: 1.5}
+      - {center: [24.146, 24.133], radius: 1.5}
+      - {center: [25.622, 24.117], radius: 1.5}
+      - {center: [27.098, 24.1], radius: 1.5}
+      - {center: [28.574, 24.084], radius: 1.5}
+      - {center: [30.051, 24.067], radius: 1.5}
+      - {center: [31.527, 24.051], radius: 1.5}
+      - {center: [33.003, 24.034], radius: 1.5}
+      - {center: [34.479, 24.018], radius: 1.5}
+      - {center: [35.955, 24.001], radius: 1.5}
+      - {center: [37.431, 23.984], radius: 1.5}
+    oracle: {waypoints: [[22.15, 43.665], [41.625, 26.75], [42.5, 24.125], [41.875, 21.625], [30.0, 7.875], [27.375, 7.0], [25.0, 7.625], [21.875, 11.625], [21.865, 18.158]], planned_length: 66.139, driven_length: 65.8659, optimal_time: 21.9553, step_limit: 132, oracle_steps: 77, min_clearance: 3.3319, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0633, average_visibility: 6.6756, dispersion: 1.7293, characteristic_dimension: 8.0015, tortuosity: 2.5928, score: 0.4276}
   - name: bay-hard-048
     dim: 2
     family: bay
     tier: hard
-    step_limit: 125
+    step_limit: 130
     start: {position: [39.706, 27.694], heading: -2.745}
     target: {center: [17.191, 20.761], radius: 2.0}
     obstacles:
@@ -1959,36 +2447,55 @@ layouts:
       - {center: [26.618, 10.535], radius: 1.5}
       - {center: [27.052, 9.124], radius: 1.5}
       - {center: [27.487, 7.713], radius: 1.5}
-    oracle: {waypoints: [[39.706, 27.694], [19.625, 41.375], [17.125, 41.375], [15.375, 40.125], [5.875, 25.625], [5.625, 23.875], [6.625, 21.625], [8.375, 20.375], [10.625, 20.125], [17.191, 20.761]], planned_length: 61.5251, driven_length: 62.1175, optimal_time: 20.7058, step_limit: 125, oracle_steps: 65, min_clearance: 2.6362, buffer: 1.0}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.557, dispersion: 2.0, characteristic_dimension: 8.1283, tortuosity: 2.6116, score: 0.4564}
+    oracle: {waypoints: [[39.706, 27.694], [19.875, 42.125], [16.875, 42.125], [14.625, 40.75], [5.125, 26.0], [4.875, 23.625], [6.0, 21.0], [8.25, 19.5], [11.0, 19.375], [17.191, 20.761]], planned_length: 64.7527, driven_length: 64.8029, optimal_time: 21.601, step_limit: 130, oracle_steps: 74, min_clearance: 3.3538, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2587, average_visibility: 6.6432, dispersion: 2.0613, characteristic_dimension: 8.1277, tortuosity: 2.7486, score: 0.4318}
   - name: bay-hard-049
     dim: 2
     family: bay
     tier: hard
-    step_limit: 87
+    step_limit: 131
     start: {position: [10.794, 34.691], heading: -0.898}
     target: {center: [31.542, 21.917], radius: 2.0}
     obstacles:
-      - {center: [22.501, 18.676], radius: 1.5}
-      - {center: [23.778, 17.889], radius: 1.5}
-      - {center: [25.055, 17.103], radius: 1.5}
-      - {center: [26.333, 16.316], radius: 1.5}
-      - {center: [27.61, 15.53], radius: 1.5}
-      - {center: [30.365, 31.449], radius: 1.5}
-      - {center: [31.642, 30.662], radius: 1.5}
-      - {center: [32.92, 29.876], radius: 1.5}
-      - {center: [34.197, 29.09], radius: 1.5}
-      - {center: [35.474, 28.303], radius: 1.5}
-      - {center: [22.501, 18.676], radius: 1.5}
-      - {center: [23.287, 19.953], radius: 1.5}
-      - {center: [24.074, 21.23], radius: 1.5}
-      - {center: [24.86, 22.508], radius: 1.5}
-      - {center: [25.646, 23.785], radius: 1.5}
-      - {center: [26.433, 25.062], radius: 1.5}
-      - {center: [27.219, 26.34], radius: 1.5}
-      - {center: [28.006, 27.617], radius: 1.5}
-      - {center: [28.792, 28.894], radius: 1.5}
-      - {center: [29.579, 30.172], radius: 1.5}
-      - {center: [30.365, 31.449], radius: 1.5}
-    oracle: {waypoints: [[10.794, 34.691], [31.125, 35.625], [36.375, 32.625], [38.125, 31.375], [39.625, 29.625], [39.375, 26.875], [38.125, 25.125], [31.542, 21.917]], planned_length: 43.0896, driven_length: 43.1313, optimal_time: 14.3771, step_limit: 87, oracle_steps: 46, min_clearance: 2.2538, buffer: 1.0}
-    metrics: {closest_obstacle: 2.504, average_visibility: 6.5594, dispersion: 1.5172, characteristic_dimension: 9.5211, tortuosity: 1.7685, score: 0.3824}
+      - {center: [23.549, 20.379], radius: 1.5}
+      - {center: [24.827, 19.592], radius: 1.5}
+      - {center: [26.104, 18.806], radius: 1.5}
+      - {center: [27.381, 18.019], radius: 1.5}
+      - {center: [28.659, 17.233], radius: 1.5}
+      - {center: [29.936, 16.447], radius: 1.5}
+      - {center: [31.213, 15.66], radius: 1.5}
+      - {center: [32.491, 14.874], radius: 1.5}
+      - {center: [33.768, 14.087], radius: 1.5}
+      - {center: [29.316, 29.746], radius: 1.5}
+      - {center: [30.594, 28.959], radius: 1.5}
+      - {center: [31.871, 28.173], radius: 1.5}
+      - {center: [33.148, 27.386], radius: 1.5}
+      - {center: [34.426, 26.6], radius: 1.5}
+      - {center: [35.703, 25.814], radius: 1.5}
+      - {center: [36.98, 25.027], radius: 1.5}
+      - {center: [38.258, 24.241], radius: 1.5}
+      - {center: [39.535, 23.454], radius: 1.5}
+      - {center: [18.307, 11.863], radius: 1.5}
+      - {center: [19.08, 13.12], radius: 1.5}
+      - {center: [19.854, 14.377], radius: 1.5}
+      - {center: [20.628, 15.634], radius: 1.5}
+      - {center: [21.402, 16.891], radius: 1.5}
+      - {center: [22.176, 18.149], radius: 1.5}
+      - {center: [22.95, 19.406], radius: 1.5}
+      - {center: [23.724, 20.663], radius: 1.5}
+      - {center: [24.498, 21.92], radius: 1.5}
+      - {center: [25.272, 23.177], radius: 1.5}
+      - {center: [26.046, 24.434], radius: 1.5}
+      - {center: [26.82, 25.691], radius: 1.5}
+      - {center: [27.594, 26.948], radius: 1.5}
+      - {center: [28.368, 28.205], radius: 1.5}
+      - {center: [29.142, 29.462], radius: 1.5}
+      - {center: [29.916, 30.719], radius: 1.5}
+      - {center: [30.69, 31.976], radius: 1.5}
+      - {center: [31.463, 33.233], radius: 1.5}
+      - {center: [32.237, 34.49], radius: 1.5}
+      - {center: [33.011, 35.747], radius: 1.5}
+      - {center: [33.785, 37.004], radius: 1.5}
+      - {center: [34.559, 38.261], radius: 1.5}
+    oracle: {waypoints: [[10.794, 34.691], [13.625, 10.0], [14.375, 8.75], [16.0, 7.375], [18.75, 6.875], [35.5, 9.375], [37.5, 10.75], [38.625, 12.875], [38.625, 15.375], [37.25, 17.75], [31.542, 21.917]], planned_length: 65.3128, driven_length: 65.4462, optimal_time: 21.8154, step_limit: 131, oracle_steps: 73, min_clearance: 3.452, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3283, average_visibility: 6.6826, dispersion: 1.7719, characteristic_dimension: 8.1101, tortuosity: 2.6806, score: 0.4194}

@@ -3,7 +3,7 @@ layouts:
     dim: 2
     family: bay
     tier: medium
-    step_limit: 103
+    step_limit: 107
     start: {position: [13.409, 13.763], heading: 0.474}
     target: {center: [30.075, 29.904], radius: 2.0}
     obstacles:
@@ -38,318 +38,341 @@ layouts:
       - {center: [19.765, 31.925], radius: 1.5}
       - {center: [18.765, 32.958], radius: 1.5}
       - {center: [17.765, 33.991], radius: 1.5}
-    oracle: {waypoints: [[13.409, 13.763], [34.625, 13.375], [36.125, 14.125], [37.375, 15.375], [40.875, 27.125], [40.625, 28.875], [39.875, 29.875], [38.875, 30.875], [37.375, 31.375], [35.625, 31.375], [30.075, 29.904]], planned_length: 50.4293, driven_length: 51.3923, optimal_time: 17.1308, step_limit: 103, oracle_steps: 53, min_clearance: 2.5336, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5077, average_visibility: 6.5843, dispersion: 1.7044, characteristic_dimension: 9.5167, tortuosity: 2.1736, score: 0.4073}
+    oracle: {waypoints: [[13.409, 13.763], [34.625, 12.5], [36.5, 13.25], [38.125, 15.0], [41.75, 27.125], [41.375, 29.25], [40.625, 30.5], [39.5, 31.5], [37.625, 32.25], [35.25, 32.125], [30.075, 29.904]], planned_length: 53.4664, driven_length: 53.4539, optimal_time: 17.818, step_limit: 107, oracle_steps: 60, min_clearance: 3.3205, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.346, average_visibility: 6.7145, dispersion: 1.7581, characteristic_dimension: 10.0052, tortuosity: 2.3045, score: 0.3708}
   - name: bay-medium-001
     dim: 2
     family: bay
     tier: medium
-    step_limit: 89
+    step_limit: 112
     start: {position: [15.193, 10.306], heading: 0.928}
     target: {center: [29.106, 32.107], radius: 2.0}
     obstacles:
-      - {center: [32.201, 23.014], radius: 1.5}
-      - {center: [33.008, 24.279], radius: 1.5}
-      - {center: [33.815, 25.543], radius: 1.5}
-      - {center: [34.621, 26.808], radius: 1.5}
-      - {center: [35.428, 28.072], radius: 1.5}
-      - {center: [19.556, 31.084], radius: 1.5}
-      - {center: [20.363, 32.348], radius: 1.5}
-      - {center: [21.17, 33.613], radius: 1.5}
-      - {center: [21.977, 34.877], radius: 1.5}
-      - {center: [22.784, 36.142], radius: 1.5}
-      - {center: [32.201, 23.014], radius: 1.5}
-      - {center: [30.936, 23.821], radius: 1.5}
-      - {center: [29.672, 24.628], radius: 1.5}
-      - {center: [28.407, 25.435], radius: 1.5}
-      - {center: [27.143, 26.242], radius: 1.5}
+      - {center: [31.358, 23.552], radius: 1.5}
+      - {center: [32.165, 24.817], radius: 1.5}
+      - {center: [32.972, 26.081], radius: 1.5}
+      - {center: [33.779, 27.346], radius: 1.5}
+      - {center: [34.585, 28.61], radius: 1.5}
+      - {center: [35.392, 29.875], radius: 1.5}
+      - {center: [36.199, 31.139], radius: 1.5}
+      - {center: [20.399, 30.546], radius: 1.5}
+      - {center: [21.206, 31.811], radius: 1.5}
+      - {center: [22.013, 33.075], radius: 1.5}
+      - {center: [22.82, 34.339], radius: 1.5}
+      - {center: [23.627, 35.604], radius: 1.5}
+      - {center: [24.434, 36.868], radius: 1.5}
+      - {center: [25.241, 38.133], radius: 1.5}
+      - {center: [35.572, 20.863], radius: 1.5}
+      - {center: [34.361, 21.636], radius: 1.5}
+      - {center: [33.149, 22.409], radius: 1.5}
+      - {center: [31.937, 23.183], radius: 1.5}
+      - {center: [30.725, 23.956], radius: 1.5}
+      - {center: [29.514, 24.729], radius: 1.5}
+      - {center: [28.302, 25.503], radius: 1.5}
+      - {center: [27.09, 26.276], radius: 1.5}
       - {center: [25.878, 27.049], radius: 1.5}
-      - {center: [24.614, 27.856], radius: 1.5}
-      - {center: [23.35, 28.663], radius: 1.5}
-      - {center: [22.085, 29.47], radius: 1.5}
-      - {center: [20.821, 30.277], radius: 1.5}
-      - {center: [19.556, 31.084], radius: 1.5}
-    oracle: {waypoints: [[15.193, 10.306], [15.375, 31.625], [16.125, 33.375], [20.125, 39.375], [21.875, 40.125], [23.125, 40.375], [25.375, 39.375], [29.125, 34.375], [29.106, 32.107]], planned_length: 44.5938, driven_length: 44.0244, optimal_time: 14.6748, step_limit: 89, oracle_steps: 46, min_clearance: 2.1813, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5064, average_visibility: 6.5944, dispersion: 1.5778, characteristic_dimension: 9.5096, tortuosity: 1.7243, score: 0.3801}
+      - {center: [24.667, 27.823], radius: 1.5}
+      - {center: [23.455, 28.596], radius: 1.5}
+      - {center: [22.243, 29.369], radius: 1.5}
+      - {center: [21.031, 30.143], radius: 1.5}
+      - {center: [19.82, 30.916], radius: 1.5}
+      - {center: [18.608, 31.689], radius: 1.5}
+      - {center: [17.396, 32.463], radius: 1.5}
+      - {center: [16.184, 33.236], radius: 1.5}
+    oracle: {waypoints: [[15.193, 10.306], [11.125, 33.375], [11.5, 35.0], [12.375, 36.5], [20.125, 42.125], [25.625, 43.125], [27.75, 42.5], [29.75, 40.375], [30.125, 37.0], [29.106, 32.107]], planned_length: 55.5224, driven_length: 55.7048, optimal_time: 18.5683, step_limit: 112, oracle_steps: 63, min_clearance: 3.5563, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2294, average_visibility: 6.7547, dispersion: 1.7768, characteristic_dimension: 10.1679, tortuosity: 2.1469, score: 0.3651}
   - name: bay-medium-002
     dim: 2
     family: bay
     tier: medium
-    step_limit: 127
+    step_limit: 110
     start: {position: [35.951, 11.509], heading: 2.455}
     target: {center: [19.721, 31.503], radius: 2.0}
     obstacles:
-      - {center: [27.773, 30.311], radius: 1.5}
-      - {center: [26.827, 31.476], radius: 1.5}
-      - {center: [25.882, 32.64], radius: 1.5}
-      - {center: [24.937, 33.805], radius: 1.5}
-      - {center: [23.991, 34.97], radius: 1.5}
-      - {center: [23.046, 36.134], radius: 1.5}
-      - {center: [22.101, 37.299], radius: 1.5}
-      - {center: [21.155, 38.464], radius: 1.5}
-      - {center: [20.21, 39.628], radius: 1.5}
-      - {center: [19.232, 23.379], radius: 1.5}
-      - {center: [18.287, 24.543], radius: 1.5}
-      - {center: [17.341, 25.708], radius: 1.5}
-      - {center: [16.396, 26.873], radius: 1.5}
-      - {center: [15.451, 28.037], radius: 1.5}
-      - {center: [14.505, 29.202], radius: 1.5}
-      - {center: [13.56, 30.366], radius: 1.5}
-      - {center: [12.615, 31.531], radius: 1.5}
-      - {center: [11.669, 32.696], radius: 1.5}
-      - {center: [35.537, 36.614], radius: 1.5}
-      - {center: [34.391, 35.683], radius: 1.5}
-      - {center: [33.244, 34.753], radius: 1.5}
-      - {center: [32.098, 33.823], radius: 1.5}
-      - {center: [30.952, 32.892], radius: 1.5}
-      - {center: [29.806, 31.962], radius: 1.5}
-      - {center: [28.66, 31.032], radius: 1.5}
-      - {center: [27.514, 30.101], radius: 1.5}
-      - {center: [26.368, 29.171], radius: 1.5}
-      - {center: [25.222, 28.24], radius: 1.5}
-      - {center: [24.075, 27.31], radius: 1.5}
-      - {center: [22.929, 26.38], radius: 1.5}
-      - {center: [21.783, 25.449], radius: 1.5}
-      - {center: [20.637, 24.519], radius: 1.5}
-      - {center: [19.491, 23.589], radius: 1.5}
-      - {center: [18.345, 22.658], radius: 1.5}
-      - {center: [17.199, 21.728], radius: 1.5}
-      - {center: [16.053, 20.798], radius: 1.5}
-      - {center: [14.906, 19.867], radius: 1.5}
-      - {center: [13.76, 18.937], radius: 1.5}
-      - {center: [12.614, 18.007], radius: 1.5}
-      - {center: [11.468, 17.076], radius: 1.5}
-    oracle: {waypoints: [[35.951, 11.509], [10.125, 13.125], [8.625, 14.125], [7.625, 15.625], [7.375, 17.375], [7.625, 33.875], [8.625, 35.375], [10.125, 36.625], [12.375, 36.875], [14.375, 35.875], [19.721, 31.503]], planned_length: 62.9131, driven_length: 63.0773, optimal_time: 21.0258, step_limit: 127, oracle_steps: 65, min_clearance: 2.5175, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5036, average_visibility: 6.5856, dispersion: 1.7233, characteristic_dimension: 8.117, tortuosity: 2.443, score: 0.4435}
+      - {center: [28.549, 30.941], radius: 1.5}
+      - {center: [27.604, 32.106], radius: 1.5}
+      - {center: [26.658, 33.271], radius: 1.5}
+      - {center: [25.713, 34.435], radius: 1.5}
+      - {center: [24.768, 35.6], radius: 1.5}
+      - {center: [23.822, 36.765], radius: 1.5}
+      - {center: [22.877, 37.929], radius: 1.5}
+      - {center: [18.456, 22.748], radius: 1.5}
+      - {center: [17.51, 23.913], radius: 1.5}
+      - {center: [16.565, 25.078], radius: 1.5}
+      - {center: [15.62, 26.242], radius: 1.5}
+      - {center: [14.674, 27.407], radius: 1.5}
+      - {center: [13.729, 28.571], radius: 1.5}
+      - {center: [12.784, 29.736], radius: 1.5}
+      - {center: [32.431, 34.093], radius: 1.5}
+      - {center: [31.315, 33.187], radius: 1.5}
+      - {center: [30.199, 32.281], radius: 1.5}
+      - {center: [29.083, 31.375], radius: 1.5}
+      - {center: [27.967, 30.469], radius: 1.5}
+      - {center: [26.851, 29.563], radius: 1.5}
+      - {center: [25.735, 28.657], radius: 1.5}
+      - {center: [24.618, 27.751], radius: 1.5}
+      - {center: [23.502, 26.845], radius: 1.5}
+      - {center: [22.386, 25.939], radius: 1.5}
+      - {center: [21.27, 25.033], radius: 1.5}
+      - {center: [20.154, 24.127], radius: 1.5}
+      - {center: [19.038, 23.221], radius: 1.5}
+      - {center: [17.922, 22.315], radius: 1.5}
+      - {center: [16.806, 21.409], radius: 1.5}
+      - {center: [15.69, 20.503], radius: 1.5}
+      - {center: [14.574, 19.597], radius: 1.5}
+    oracle: {waypoints: [[35.951, 11.509], [37.375, 34.875], [36.5, 37.0], [29.875, 41.875], [22.125, 42.875], [20.125, 42.125], [18.625, 40.625], [17.875, 38.625], [18.125, 36.25], [19.721, 31.503]], planned_length: 55.5366, driven_length: 54.9431, optimal_time: 18.3144, step_limit: 110, oracle_steps: 63, min_clearance: 3.2772, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2544, average_visibility: 6.7563, dispersion: 1.7054, characteristic_dimension: 10.0894, tortuosity: 2.1566, score: 0.3642}
   - name: bay-medium-003
     dim: 2
     family: bay
     tier: medium
-    step_limit: 125
+    step_limit: 105
     start: {position: [40.055, 19.357], heading: 2.506}
     target: {center: [18.816, 25.425], radius: 2.0}
     obstacles:
-      - {center: [26.096, 29.065], radius: 1.5}
-      - {center: [24.654, 29.477], radius: 1.5}
-      - {center: [23.211, 29.89], radius: 1.5}
-      - {center: [21.769, 30.302], radius: 1.5}
-      - {center: [20.327, 30.714], radius: 1.5}
-      - {center: [18.884, 31.126], radius: 1.5}
-      - {center: [17.442, 31.538], radius: 1.5}
-      - {center: [16.0, 31.95], radius: 1.5}
-      - {center: [14.558, 32.362], radius: 1.5}
-      - {center: [23.074, 18.489], radius: 1.5}
-      - {center: [21.632, 18.901], radius: 1.5}
-      - {center: [20.189, 19.313], radius: 1.5}
-      - {center: [18.747, 19.725], radius: 1.5}
-      - {center: [17.305, 20.137], radius: 1.5}
-      - {center: [15.862, 20.549], radius: 1.5}
-      - {center: [14.42, 20.961], radius: 1.5}
-      - {center: [12.978, 21.373], radius: 1.5}
-      - {center: [11.536, 21.785], radius: 1.5}
-      - {center: [28.843, 38.681], radius: 1.5}
-      - {center: [28.437, 37.261], radius: 1.5}
-      - {center: [28.032, 35.842], radius: 1.5}
-      - {center: [27.626, 34.422], radius: 1.5}
-      - {center: [27.221, 33.003], radius: 1.5}
-      - {center: [26.815, 31.584], radius: 1.5}
-      - {center: [26.41, 30.164], radius: 1.5}
-      - {center: [26.004, 28.745], radius: 1.5}
-      - {center: [25.599, 27.325], radius: 1.5}
-      - {center: [25.193, 25.906], radius: 1.5}
-      - {center: [24.788, 24.487], radius: 1.5}
-      - {center: [24.382, 23.067], radius: 1.5}
-      - {center: [23.977, 21.648], radius: 1.5}
-      - {center: [23.571, 20.228], radius: 1.5}
-      - {center: [23.165, 18.809], radius: 1.5}
-      - {center: [22.76, 17.39], radius: 1.5}
-      - {center: [22.354, 15.97], radius: 1.5}
-      - {center: [21.949, 14.551], radius: 1.5}
-      - {center: [21.543, 13.132], radius: 1.5}
-      - {center: [21.138, 11.712], radius: 1.5}
-      - {center: [20.732, 10.293], radius: 1.5}
-      - {center: [20.327, 8.873], radius: 1.5}
-    oracle: {waypoints: [[40.055, 19.357], [22.125, 5.125], [20.375, 4.625], [18.125, 5.375], [8.375, 15.625], [7.375, 22.375], [8.125, 24.125], [9.375, 25.375], [11.375, 25.875], [18.816, 25.425]], planned_length: 61.2416, driven_length: 62.0824, optimal_time: 20.6941, step_limit: 125, oracle_steps: 66, min_clearance: 2.2874, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5071, average_visibility: 6.5669, dispersion: 2.0407, characteristic_dimension: 7.3731, tortuosity: 2.7725, score: 0.4751}
+      - {center: [26.371, 30.027], radius: 1.5}
+      - {center: [24.928, 30.439], radius: 1.5}
+      - {center: [23.486, 30.851], radius: 1.5}
+      - {center: [22.044, 31.263], radius: 1.5}
+      - {center: [20.601, 31.675], radius: 1.5}
+      - {center: [19.159, 32.087], radius: 1.5}
+      - {center: [17.717, 32.499], radius: 1.5}
+      - {center: [22.799, 17.527], radius: 1.5}
+      - {center: [21.357, 17.939], radius: 1.5}
+      - {center: [19.915, 18.351], radius: 1.5}
+      - {center: [18.472, 18.763], radius: 1.5}
+      - {center: [17.03, 19.175], radius: 1.5}
+      - {center: [15.588, 19.587], radius: 1.5}
+      - {center: [14.145, 20.0], radius: 1.5}
+      - {center: [27.744, 34.834], radius: 1.5}
+      - {center: [27.349, 33.452], radius: 1.5}
+      - {center: [26.954, 32.07], radius: 1.5}
+      - {center: [26.559, 30.688], radius: 1.5}
+      - {center: [26.165, 29.306], radius: 1.5}
+      - {center: [25.77, 27.924], radius: 1.5}
+      - {center: [25.375, 26.541], radius: 1.5}
+      - {center: [24.98, 25.159], radius: 1.5}
+      - {center: [24.585, 23.777], radius: 1.5}
+      - {center: [24.19, 22.395], radius: 1.5}
+      - {center: [23.795, 21.013], radius: 1.5}
+      - {center: [23.4, 19.63], radius: 1.5}
+      - {center: [23.005, 18.248], radius: 1.5}
+      - {center: [22.61, 16.866], radius: 1.5}
+      - {center: [22.215, 15.484], radius: 1.5}
+      - {center: [21.821, 14.102], radius: 1.5}
+      - {center: [21.426, 12.719], radius: 1.5}
+    oracle: {waypoints: [[40.055, 19.357], [23.125, 8.0], [20.75, 7.75], [18.875, 8.375], [10.5, 16.5], [9.375, 18.5], [9.375, 21.5], [10.75, 23.75], [16.125, 25.375], [18.816, 25.425]], planned_length: 52.6579, driven_length: 52.3914, optimal_time: 17.4638, step_limit: 105, oracle_steps: 62, min_clearance: 3.231, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.073, average_visibility: 6.7066, dispersion: 1.8019, characteristic_dimension: 10.0875, tortuosity: 2.3839, score: 0.3835}
   - name: bay-medium-004
     dim: 2
     family: bay
     tier: medium
-    step_limit: 86
+    step_limit: 107
     start: {position: [11.186, 15.784], heading: 0.716}
     target: {center: [31.196, 28.37], radius: 2.0}
     obstacles:
-      - {center: [30.11, 18.827], radius: 1.5}
-      - {center: [31.38, 19.625], radius: 1.5}
-      - {center: [32.65, 20.424], radius: 1.5}
-      - {center: [33.919, 21.222], radius: 1.5}
-      - {center: [35.189, 22.021], radius: 1.5}
-      - {center: [22.124, 31.524], radius: 1.5}
-      - {center: [23.394, 32.322], radius: 1.5}
-      - {center: [24.663, 33.121], radius: 1.5}
-      - {center: [25.933, 33.92], radius: 1.5}
-      - {center: [27.203, 34.718], radius: 1.5}
-      - {center: [30.11, 18.827], radius: 1.5}
-      - {center: [29.312, 20.096], radius: 1.5}
-      - {center: [28.513, 21.366], radius: 1.5}
-      - {center: [27.714, 22.636], radius: 1.5}
-      - {center: [26.916, 23.905], radius: 1.5}
+      - {center: [29.578, 19.673], radius: 1.5}
+      - {center: [30.847, 20.472], radius: 1.5}
+      - {center: [32.117, 21.27], radius: 1.5}
+      - {center: [33.387, 22.069], radius: 1.5}
+      - {center: [34.657, 22.867], radius: 1.5}
+      - {center: [35.926, 23.666], radius: 1.5}
+      - {center: [37.196, 24.465], radius: 1.5}
+      - {center: [22.656, 30.677], radius: 1.5}
+      - {center: [23.926, 31.476], radius: 1.5}
+      - {center: [25.196, 32.275], radius: 1.5}
+      - {center: [26.466, 33.073], radius: 1.5}
+      - {center: [27.735, 33.872], radius: 1.5}
+      - {center: [29.005, 34.67], radius: 1.5}
+      - {center: [30.275, 35.469], radius: 1.5}
+      - {center: [32.24, 15.441], radius: 1.5}
+      - {center: [31.474, 16.657], radius: 1.5}
+      - {center: [30.709, 17.874], radius: 1.5}
+      - {center: [29.944, 19.091], radius: 1.5}
+      - {center: [29.178, 20.308], radius: 1.5}
+      - {center: [28.413, 21.525], radius: 1.5}
+      - {center: [27.648, 22.742], radius: 1.5}
+      - {center: [26.882, 23.958], radius: 1.5}
       - {center: [26.117, 25.175], radius: 1.5}
-      - {center: [25.318, 26.445], radius: 1.5}
-      - {center: [24.52, 27.715], radius: 1.5}
-      - {center: [23.721, 28.984], radius: 1.5}
-      - {center: [22.923, 30.254], radius: 1.5}
-      - {center: [22.124, 31.524], radius: 1.5}
-    oracle: {waypoints: [[11.186, 15.784], [30.625, 14.625], [32.375, 15.375], [38.125, 19.125], [39.125, 20.625], [39.375, 22.625], [38.375, 24.625], [33.625, 28.375], [31.196, 28.37]], planned_length: 42.7775, driven_length: 42.5445, optimal_time: 14.1815, step_limit: 86, oracle_steps: 45, min_clearance: 2.1606, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5147, average_visibility: 6.5738, dispersion: 1.6532, characteristic_dimension: 9.5248, tortuosity: 1.8096, score: 0.3875}
+      - {center: [25.352, 26.392], radius: 1.5}
+      - {center: [24.586, 27.609], radius: 1.5}
+      - {center: [23.821, 28.826], radius: 1.5}
+      - {center: [23.056, 30.042], radius: 1.5}
+      - {center: [22.29, 31.259], radius: 1.5}
+      - {center: [21.525, 32.476], radius: 1.5}
+      - {center: [20.76, 33.693], radius: 1.5}
+      - {center: [19.994, 34.91], radius: 1.5}
+    oracle: {waypoints: [[11.186, 15.784], [15.25, 36.5], [16.5, 38.5], [18.25, 39.625], [31.25, 40.375], [33.25, 39.5], [34.875, 37.5], [35.25, 34.875], [34.5, 32.75], [31.196, 28.37]], planned_length: 53.7229, driven_length: 53.1737, optimal_time: 17.7246, step_limit: 107, oracle_steps: 61, min_clearance: 3.3285, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3077, average_visibility: 6.7161, dispersion: 1.7407, characteristic_dimension: 10.1539, tortuosity: 2.2726, score: 0.3678}
   - name: bay-medium-005
     dim: 2
     family: bay
     tier: medium
-    step_limit: 86
+    step_limit: 106
     start: {position: [39.584, 17.498], heading: 2.751}
     target: {center: [16.339, 19.72], radius: 2.0}
     obstacles:
-      - {center: [23.025, 26.615], radius: 1.5}
-      - {center: [21.532, 26.758], radius: 1.5}
-      - {center: [20.039, 26.901], radius: 1.5}
-      - {center: [18.546, 27.044], radius: 1.5}
-      - {center: [17.053, 27.186], radius: 1.5}
-      - {center: [21.598, 11.683], radius: 1.5}
-      - {center: [20.104, 11.826], radius: 1.5}
-      - {center: [18.611, 11.969], radius: 1.5}
-      - {center: [17.118, 12.112], radius: 1.5}
-      - {center: [15.625, 12.255], radius: 1.5}
-      - {center: [23.025, 26.615], radius: 1.5}
-      - {center: [22.883, 25.122], radius: 1.5}
-      - {center: [22.74, 23.629], radius: 1.5}
-      - {center: [22.597, 22.136], radius: 1.5}
-      - {center: [22.454, 20.643], radius: 1.5}
+      - {center: [22.93, 25.62], radius: 1.5}
+      - {center: [21.437, 25.763], radius: 1.5}
+      - {center: [19.944, 25.905], radius: 1.5}
+      - {center: [18.451, 26.048], radius: 1.5}
+      - {center: [16.957, 26.191], radius: 1.5}
+      - {center: [15.464, 26.334], radius: 1.5}
+      - {center: [13.971, 26.477], radius: 1.5}
+      - {center: [21.693, 12.679], radius: 1.5}
+      - {center: [20.2, 12.822], radius: 1.5}
+      - {center: [18.706, 12.964], radius: 1.5}
+      - {center: [17.213, 13.107], radius: 1.5}
+      - {center: [15.72, 13.25], radius: 1.5}
+      - {center: [14.227, 13.393], radius: 1.5}
+      - {center: [12.734, 13.536], radius: 1.5}
+      - {center: [23.406, 30.597], radius: 1.5}
+      - {center: [23.269, 29.166], radius: 1.5}
+      - {center: [23.132, 27.735], radius: 1.5}
+      - {center: [22.996, 26.304], radius: 1.5}
+      - {center: [22.859, 24.873], radius: 1.5}
+      - {center: [22.722, 23.442], radius: 1.5}
+      - {center: [22.585, 22.011], radius: 1.5}
+      - {center: [22.448, 20.58], radius: 1.5}
       - {center: [22.311, 19.149], radius: 1.5}
-      - {center: [22.169, 17.656], radius: 1.5}
-      - {center: [22.026, 16.163], radius: 1.5}
-      - {center: [21.883, 14.67], radius: 1.5}
-      - {center: [21.74, 13.177], radius: 1.5}
-      - {center: [21.598, 11.683], radius: 1.5}
-    oracle: {waypoints: [[39.584, 17.498], [24.875, 30.375], [20.125, 31.125], [16.375, 31.375], [14.375, 30.375], [13.125, 28.625], [12.875, 26.625], [13.625, 24.875], [16.339, 19.72]], planned_length: 42.2483, driven_length: 42.528, optimal_time: 14.176, step_limit: 86, oracle_steps: 44, min_clearance: 2.3732, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5027, average_visibility: 6.5508, dispersion: 1.5882, characteristic_dimension: 9.5349, tortuosity: 1.8093, score: 0.3867}
+      - {center: [22.175, 17.718], radius: 1.5}
+      - {center: [22.038, 16.287], radius: 1.5}
+      - {center: [21.901, 14.856], radius: 1.5}
+      - {center: [21.764, 13.425], radius: 1.5}
+      - {center: [21.627, 11.995], radius: 1.5}
+      - {center: [21.49, 10.564], radius: 1.5}
+      - {center: [21.354, 9.133], radius: 1.5}
+      - {center: [21.217, 7.702], radius: 1.5}
+    oracle: {waypoints: [[39.584, 17.498], [23.25, 3.125], [20.5, 2.75], [18.5, 3.5], [9.125, 10.0], [8.125, 11.5], [7.875, 14.75], [8.5, 16.25], [13.375, 19.625], [16.339, 19.72]], planned_length: 53.6589, driven_length: 52.8147, optimal_time: 17.6049, step_limit: 106, oracle_steps: 63, min_clearance: 3.3534, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1416, average_visibility: 6.5418, dispersion: 2.4074, characteristic_dimension: 6.2052, tortuosity: 2.2979, score: 0.4683}
   - name: bay-medium-006
     dim: 2
     family: bay
     tier: medium
-    step_limit: 128
+    step_limit: 111
     start: {position: [27.627, 40.894], heading: -1.46}
     target: {center: [31.451, 15.994], radius: 2.0}
     obstacles:
-      - {center: [25.104, 21.09], radius: 1.5}
-      - {center: [25.332, 19.607], radius: 1.5}
-      - {center: [25.56, 18.125], radius: 1.5}
-      - {center: [25.787, 16.642], radius: 1.5}
-      - {center: [26.015, 15.159], radius: 1.5}
-      - {center: [26.243, 13.677], radius: 1.5}
-      - {center: [26.47, 12.194], radius: 1.5}
-      - {center: [26.698, 10.712], radius: 1.5}
-      - {center: [26.926, 9.229], radius: 1.5}
-      - {center: [35.977, 22.76], radius: 1.5}
-      - {center: [36.204, 21.277], radius: 1.5}
-      - {center: [36.432, 19.795], radius: 1.5}
-      - {center: [36.66, 18.312], radius: 1.5}
-      - {center: [36.887, 16.829], radius: 1.5}
-      - {center: [37.115, 15.347], radius: 1.5}
-      - {center: [37.343, 13.864], radius: 1.5}
-      - {center: [37.571, 12.382], radius: 1.5}
-      - {center: [37.798, 10.899], radius: 1.5}
-      - {center: [15.22, 19.572], radius: 1.5}
-      - {center: [16.679, 19.796], radius: 1.5}
-      - {center: [18.138, 20.02], radius: 1.5}
-      - {center: [19.597, 20.244], radius: 1.5}
-      - {center: [21.056, 20.468], radius: 1.5}
-      - {center: [22.515, 20.692], radius: 1.5}
-      - {center: [23.974, 20.916], radius: 1.5}
-      - {center: [25.434, 21.14], radius: 1.5}
-      - {center: [26.893, 21.365], radius: 1.5}
-      - {center: [28.352, 21.589], radius: 1.5}
-      - {center: [29.811, 21.813], radius: 1.5}
-      - {center: [31.27, 22.037], radius: 1.5}
-      - {center: [32.729, 22.261], radius: 1.5}
-      - {center: [34.188, 22.485], radius: 1.5}
-      - {center: [35.647, 22.709], radius: 1.5}
-      - {center: [37.106, 22.933], radius: 1.5}
-      - {center: [38.565, 23.157], radius: 1.5}
-      - {center: [40.024, 23.382], radius: 1.5}
-      - {center: [41.483, 23.606], radius: 1.5}
-      - {center: [42.942, 23.83], radius: 1.5}
-      - {center: [44.402, 24.054], radius: 1.5}
-      - {center: [45.861, 24.278], radius: 1.5}
-    oracle: {waypoints: [[27.627, 40.894], [11.625, 21.625], [11.125, 19.875], [11.375, 17.875], [13.125, 15.875], [24.875, 5.625], [26.625, 5.125], [28.625, 5.375], [31.125, 7.625], [31.451, 15.994]], planned_length: 62.7071, driven_length: 63.5928, optimal_time: 21.1976, step_limit: 128, oracle_steps: 66, min_clearance: 2.5982, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5018, average_visibility: 6.5628, dispersion: 1.9921, characteristic_dimension: 7.7295, tortuosity: 2.4892, score: 0.4595}
+      - {center: [24.116, 20.938], radius: 1.5}
+      - {center: [24.343, 19.455], radius: 1.5}
+      - {center: [24.571, 17.973], radius: 1.5}
+      - {center: [24.799, 16.49], radius: 1.5}
+      - {center: [25.027, 15.008], radius: 1.5}
+      - {center: [25.254, 13.525], radius: 1.5}
+      - {center: [25.482, 12.042], radius: 1.5}
+      - {center: [36.965, 22.912], radius: 1.5}
+      - {center: [37.193, 21.429], radius: 1.5}
+      - {center: [37.42, 19.946], radius: 1.5}
+      - {center: [37.648, 18.464], radius: 1.5}
+      - {center: [37.876, 16.981], radius: 1.5}
+      - {center: [38.104, 15.499], radius: 1.5}
+      - {center: [38.331, 14.016], radius: 1.5}
+      - {center: [19.174, 20.179], radius: 1.5}
+      - {center: [20.594, 20.397], radius: 1.5}
+      - {center: [22.015, 20.615], radius: 1.5}
+      - {center: [23.436, 20.834], radius: 1.5}
+      - {center: [24.857, 21.052], radius: 1.5}
+      - {center: [26.278, 21.27], radius: 1.5}
+      - {center: [27.699, 21.488], radius: 1.5}
+      - {center: [29.119, 21.707], radius: 1.5}
+      - {center: [30.54, 21.925], radius: 1.5}
+      - {center: [31.961, 22.143], radius: 1.5}
+      - {center: [33.382, 22.361], radius: 1.5}
+      - {center: [34.803, 22.58], radius: 1.5}
+      - {center: [36.224, 22.798], radius: 1.5}
+      - {center: [37.645, 23.016], radius: 1.5}
+      - {center: [39.065, 23.234], radius: 1.5}
+      - {center: [40.486, 23.452], radius: 1.5}
+      - {center: [41.907, 23.671], radius: 1.5}
+    oracle: {waypoints: [[27.627, 40.894], [45.25, 27.375], [46.375, 26.0], [46.875, 23.0], [42.5, 11.25], [40.75, 9.625], [38.375, 9.0], [35.875, 9.625], [33.125, 13.375], [31.451, 15.994]], planned_length: 54.7466, driven_length: 55.0976, optimal_time: 18.3659, step_limit: 111, oracle_steps: 63, min_clearance: 3.3073, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0779, average_visibility: 6.5635, dispersion: 2.3636, characteristic_dimension: 6.5963, tortuosity: 2.1732, score: 0.4568}
   - name: bay-medium-007
     dim: 2
     family: bay
     tier: medium
-    step_limit: 82
+    step_limit: 107
     start: {position: [16.241, 39.17], heading: -1.104}
     target: {center: [25.92, 19.339], radius: 2.0}
     obstacles:
-      - {center: [16.548, 21.442], radius: 1.5}
-      - {center: [17.206, 20.094], radius: 1.5}
-      - {center: [17.864, 18.746], radius: 1.5}
-      - {center: [18.522, 17.398], radius: 1.5}
-      - {center: [19.18, 16.05], radius: 1.5}
-      - {center: [30.028, 28.021], radius: 1.5}
-      - {center: [30.686, 26.673], radius: 1.5}
-      - {center: [31.344, 25.325], radius: 1.5}
-      - {center: [32.002, 23.977], radius: 1.5}
-      - {center: [32.66, 22.629], radius: 1.5}
-      - {center: [16.548, 21.442], radius: 1.5}
-      - {center: [17.896, 22.1], radius: 1.5}
-      - {center: [19.244, 22.757], radius: 1.5}
-      - {center: [20.592, 23.415], radius: 1.5}
-      - {center: [21.94, 24.073], radius: 1.5}
+      - {center: [17.447, 21.88], radius: 1.5}
+      - {center: [18.105, 20.532], radius: 1.5}
+      - {center: [18.763, 19.184], radius: 1.5}
+      - {center: [19.421, 17.836], radius: 1.5}
+      - {center: [20.079, 16.488], radius: 1.5}
+      - {center: [20.736, 15.14], radius: 1.5}
+      - {center: [21.394, 13.792], radius: 1.5}
+      - {center: [29.13, 27.582], radius: 1.5}
+      - {center: [29.788, 26.234], radius: 1.5}
+      - {center: [30.445, 24.886], radius: 1.5}
+      - {center: [31.103, 23.538], radius: 1.5}
+      - {center: [31.761, 22.19], radius: 1.5}
+      - {center: [32.419, 20.842], radius: 1.5}
+      - {center: [33.077, 19.494], radius: 1.5}
+      - {center: [12.953, 19.687], radius: 1.5}
+      - {center: [14.245, 20.318], radius: 1.5}
+      - {center: [15.537, 20.948], radius: 1.5}
+      - {center: [16.829, 21.579], radius: 1.5}
+      - {center: [18.121, 22.209], radius: 1.5}
+      - {center: [19.413, 22.84], radius: 1.5}
+      - {center: [20.705, 23.47], radius: 1.5}
+      - {center: [21.996, 24.101], radius: 1.5}
       - {center: [23.288, 24.731], radius: 1.5}
-      - {center: [24.636, 25.389], radius: 1.5}
-      - {center: [25.984, 26.047], radius: 1.5}
-      - {center: [27.332, 26.705], radius: 1.5}
-      - {center: [28.68, 27.363], radius: 1.5}
-      - {center: [30.028, 28.021], radius: 1.5}
-    oracle: {waypoints: [[16.241, 39.17], [12.375, 21.125], [13.375, 18.375], [15.875, 13.625], [17.125, 12.375], [19.625, 11.875], [21.375, 12.625], [25.125, 16.125], [25.92, 19.339]], planned_length: 41.41, driven_length: 40.8252, optimal_time: 13.6084, step_limit: 82, oracle_steps: 43, min_clearance: 2.2578, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5016, average_visibility: 6.5518, dispersion: 1.6766, characteristic_dimension: 9.5072, tortuosity: 1.8766, score: 0.3934}
+      - {center: [24.58, 25.362], radius: 1.5}
+      - {center: [25.872, 25.992], radius: 1.5}
+      - {center: [27.164, 26.623], radius: 1.5}
+      - {center: [28.456, 27.253], radius: 1.5}
+      - {center: [29.747, 27.884], radius: 1.5}
+      - {center: [31.039, 28.514], radius: 1.5}
+      - {center: [32.331, 29.145], radius: 1.5}
+      - {center: [33.623, 29.775], radius: 1.5}
+    oracle: {waypoints: [[16.241, 39.17], [36.125, 34.125], [37.5, 33.0], [38.5, 31.0], [38.5, 28.625], [37.875, 18.0], [37.0, 16.375], [35.75, 15.25], [33.375, 14.5], [31.125, 14.875], [25.92, 19.339]], planned_length: 52.7011, driven_length: 53.0172, optimal_time: 17.6724, step_limit: 107, oracle_steps: 62, min_clearance: 3.3024, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2777, average_visibility: 6.7052, dispersion: 1.8208, characteristic_dimension: 10.0828, tortuosity: 2.3882, score: 0.3768}
   - name: bay-medium-008
     dim: 2
     family: bay
     tier: medium
-    step_limit: 87
+    step_limit: 110
     start: {position: [34.342, 39.133], heading: -1.937}
     target: {center: [20.335, 18.333], radius: 2.0}
     obstacles:
-      - {center: [17.466, 27.499], radius: 1.5}
-      - {center: [16.628, 26.254], radius: 1.5}
-      - {center: [15.79, 25.01], radius: 1.5}
-      - {center: [14.952, 23.766], radius: 1.5}
-      - {center: [14.114, 22.522], radius: 1.5}
-      - {center: [29.907, 19.12], radius: 1.5}
-      - {center: [29.069, 17.876], radius: 1.5}
-      - {center: [28.232, 16.632], radius: 1.5}
-      - {center: [27.394, 15.387], radius: 1.5}
-      - {center: [26.556, 14.143], radius: 1.5}
-      - {center: [17.466, 27.499], radius: 1.5}
-      - {center: [18.71, 26.661], radius: 1.5}
-      - {center: [19.954, 25.823], radius: 1.5}
-      - {center: [21.198, 24.985], radius: 1.5}
-      - {center: [22.442, 24.147], radius: 1.5}
+      - {center: [18.295, 26.94], radius: 1.5}
+      - {center: [17.457, 25.696], radius: 1.5}
+      - {center: [16.619, 24.452], radius: 1.5}
+      - {center: [15.781, 23.207], radius: 1.5}
+      - {center: [14.944, 21.963], radius: 1.5}
+      - {center: [14.106, 20.719], radius: 1.5}
+      - {center: [13.268, 19.475], radius: 1.5}
+      - {center: [29.078, 19.678], radius: 1.5}
+      - {center: [28.24, 18.434], radius: 1.5}
+      - {center: [27.402, 17.19], radius: 1.5}
+      - {center: [26.564, 15.946], radius: 1.5}
+      - {center: [25.726, 14.702], radius: 1.5}
+      - {center: [24.889, 13.458], radius: 1.5}
+      - {center: [24.051, 12.213], radius: 1.5}
+      - {center: [14.148, 29.733], radius: 1.5}
+      - {center: [15.34, 28.93], radius: 1.5}
+      - {center: [16.532, 28.127], radius: 1.5}
+      - {center: [17.725, 27.324], radius: 1.5}
+      - {center: [18.917, 26.521], radius: 1.5}
+      - {center: [20.109, 25.718], radius: 1.5}
+      - {center: [21.302, 24.915], radius: 1.5}
+      - {center: [22.494, 24.112], radius: 1.5}
       - {center: [23.686, 23.309], radius: 1.5}
-      - {center: [24.931, 22.471], radius: 1.5}
-      - {center: [26.175, 21.634], radius: 1.5}
-      - {center: [27.419, 20.796], radius: 1.5}
-      - {center: [28.663, 19.958], radius: 1.5}
-      - {center: [29.907, 19.12], radius: 1.5}
-    oracle: {waypoints: [[34.342, 39.133], [34.125, 18.625], [33.375, 16.875], [29.375, 11.125], [27.625, 10.125], [25.375, 10.125], [24.125, 10.875], [20.375, 14.875], [20.335, 18.333]], planned_length: 44.082, driven_length: 43.3438, optimal_time: 14.4479, step_limit: 87, oracle_steps: 45, min_clearance: 2.1818, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5086, average_visibility: 6.5961, dispersion: 1.573, characteristic_dimension: 9.5122, tortuosity: 1.7579, score: 0.382}
+      - {center: [24.879, 22.506], radius: 1.5}
+      - {center: [26.071, 21.703], radius: 1.5}
+      - {center: [27.263, 20.9], radius: 1.5}
+      - {center: [28.456, 20.097], radius: 1.5}
+      - {center: [29.648, 19.294], radius: 1.5}
+      - {center: [30.84, 18.492], radius: 1.5}
+      - {center: [32.033, 17.689], radius: 1.5}
+      - {center: [33.225, 16.886], radius: 1.5}
+    oracle: {waypoints: [[34.342, 39.133], [38.125, 15.875], [37.5, 14.25], [35.5, 12.375], [24.875, 7.25], [22.75, 7.375], [21.0, 8.25], [19.625, 9.875], [19.0, 12.375], [20.335, 18.333]], planned_length: 54.7392, driven_length: 54.5778, optimal_time: 18.1926, step_limit: 110, oracle_steps: 62, min_clearance: 3.175, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1743, average_visibility: 6.722, dispersion: 1.7273, characteristic_dimension: 10.2167, tortuosity: 2.1829, score: 0.3674}
   - name: bay-medium-009
     dim: 2
     family: bay
     tier: medium
-    step_limit: 101
+    step_limit: 105
     start: {position: [27.087, 7.444], heading: 2.202}
     target: {center: [23.674, 29.352], radius: 2.0}
     obstacles:
@@ -384,144 +407,136 @@ layouts:
       - {center: [16.076, 22.096], radius: 1.5}
       - {center: [14.655, 21.874], radius: 1.5}
       - {center: [13.235, 21.653], radius: 1.5}
-    oracle: {waypoints: [[27.087, 7.444], [39.875, 23.625], [40.125, 25.875], [39.125, 27.875], [32.125, 36.625], [30.375, 37.375], [28.625, 37.375], [26.875, 36.375], [23.625, 31.625], [23.674, 29.352]], planned_length: 50.0281, driven_length: 50.3638, optimal_time: 16.7879, step_limit: 101, oracle_steps: 54, min_clearance: 2.5037, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5063, average_visibility: 6.5839, dispersion: 1.7426, characteristic_dimension: 9.5225, tortuosity: 2.2563, score: 0.4116}
+    oracle: {waypoints: [[27.087, 7.444], [40.625, 23.375], [40.875, 26.125], [39.75, 28.5], [32.75, 37.25], [30.5, 38.25], [28.25, 38.125], [26.25, 37.0], [23.625, 31.625], [23.674, 29.352]], planned_length: 52.7668, driven_length: 52.2351, optimal_time: 17.4117, step_limit: 105, oracle_steps: 62, min_clearance: 3.2633, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1585, average_visibility: 6.7068, dispersion: 1.8122, characteristic_dimension: 10.1213, tortuosity: 2.3799, score: 0.3799}
   - name: bay-medium-010
     dim: 2
     family: bay
     tier: medium
-    step_limit: 125
+    step_limit: 109
     start: {position: [8.214, 30.912], heading: -0.361}
     target: {center: [31.376, 24.756], radius: 2.0}
     obstacles:
-      - {center: [24.165, 20.982], radius: 1.5}
-      - {center: [25.615, 20.596], radius: 1.5}
-      - {center: [27.064, 20.211], radius: 1.5}
-      - {center: [28.514, 19.826], radius: 1.5}
-      - {center: [29.964, 19.441], radius: 1.5}
-      - {center: [31.413, 19.055], radius: 1.5}
-      - {center: [32.863, 18.67], radius: 1.5}
-      - {center: [34.313, 18.285], radius: 1.5}
-      - {center: [35.762, 17.9], radius: 1.5}
-      - {center: [26.99, 31.613], radius: 1.5}
-      - {center: [28.44, 31.227], radius: 1.5}
-      - {center: [29.89, 30.842], radius: 1.5}
-      - {center: [31.339, 30.457], radius: 1.5}
-      - {center: [32.789, 30.072], radius: 1.5}
-      - {center: [34.239, 29.686], radius: 1.5}
-      - {center: [35.688, 29.301], radius: 1.5}
-      - {center: [37.138, 28.916], radius: 1.5}
-      - {center: [38.588, 28.531], radius: 1.5}
-      - {center: [21.596, 11.317], radius: 1.5}
-      - {center: [21.976, 12.744], radius: 1.5}
-      - {center: [22.355, 14.171], radius: 1.5}
-      - {center: [22.734, 15.597], radius: 1.5}
-      - {center: [23.113, 17.024], radius: 1.5}
-      - {center: [23.492, 18.451], radius: 1.5}
-      - {center: [23.871, 19.877], radius: 1.5}
-      - {center: [24.25, 21.304], radius: 1.5}
-      - {center: [24.63, 22.731], radius: 1.5}
-      - {center: [25.009, 24.157], radius: 1.5}
-      - {center: [25.388, 25.584], radius: 1.5}
-      - {center: [25.767, 27.011], radius: 1.5}
-      - {center: [26.146, 28.437], radius: 1.5}
-      - {center: [26.525, 29.864], radius: 1.5}
-      - {center: [26.905, 31.291], radius: 1.5}
-      - {center: [27.284, 32.717], radius: 1.5}
-      - {center: [27.663, 34.144], radius: 1.5}
-      - {center: [28.042, 35.571], radius: 1.5}
-      - {center: [28.421, 36.997], radius: 1.5}
-      - {center: [28.8, 38.424], radius: 1.5}
-      - {center: [29.179, 39.851], radius: 1.5}
-      - {center: [29.559, 41.277], radius: 1.5}
-    oracle: {waypoints: [[8.214, 30.912], [27.875, 45.125], [30.125, 45.375], [31.625, 44.875], [33.125, 43.375], [42.375, 30.125], [42.625, 28.875], [42.625, 27.375], [41.625, 25.875], [40.625, 24.875], [38.375, 24.375], [31.376, 24.756]], planned_length: 61.692, driven_length: 62.2005, optimal_time: 20.7335, step_limit: 125, oracle_steps: 65, min_clearance: 2.6262, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5002, average_visibility: 6.5336, dispersion: 2.0968, characteristic_dimension: 7.2231, tortuosity: 2.5741, score: 0.4749}
+      - {center: [23.908, 20.015], radius: 1.5}
+      - {center: [25.358, 19.63], radius: 1.5}
+      - {center: [26.807, 19.245], radius: 1.5}
+      - {center: [28.257, 18.859], radius: 1.5}
+      - {center: [29.707, 18.474], radius: 1.5}
+      - {center: [31.156, 18.089], radius: 1.5}
+      - {center: [32.606, 17.704], radius: 1.5}
+      - {center: [27.247, 32.579], radius: 1.5}
+      - {center: [28.697, 32.194], radius: 1.5}
+      - {center: [30.146, 31.809], radius: 1.5}
+      - {center: [31.596, 31.423], radius: 1.5}
+      - {center: [33.046, 31.038], radius: 1.5}
+      - {center: [34.495, 30.653], radius: 1.5}
+      - {center: [35.945, 30.268], radius: 1.5}
+      - {center: [22.624, 15.183], radius: 1.5}
+      - {center: [22.993, 16.572], radius: 1.5}
+      - {center: [23.362, 17.962], radius: 1.5}
+      - {center: [23.731, 19.351], radius: 1.5}
+      - {center: [24.101, 20.74], radius: 1.5}
+      - {center: [24.47, 22.129], radius: 1.5}
+      - {center: [24.839, 23.519], radius: 1.5}
+      - {center: [25.208, 24.908], radius: 1.5}
+      - {center: [25.578, 26.297], radius: 1.5}
+      - {center: [25.947, 27.686], radius: 1.5}
+      - {center: [26.316, 29.076], radius: 1.5}
+      - {center: [26.685, 30.465], radius: 1.5}
+      - {center: [27.054, 31.854], radius: 1.5}
+      - {center: [27.424, 33.244], radius: 1.5}
+      - {center: [27.793, 34.633], radius: 1.5}
+      - {center: [28.162, 36.022], radius: 1.5}
+      - {center: [28.531, 37.411], radius: 1.5}
+    oracle: {waypoints: [[8.214, 30.912], [18.75, 12.0], [20.5, 10.625], [22.625, 10.125], [24.75, 10.625], [34.625, 13.125], [36.5, 14.5], [37.5, 16.625], [37.375, 19.25], [36.5, 20.875], [31.376, 24.756]], planned_length: 54.0021, driven_length: 54.4958, optimal_time: 18.1653, step_limit: 109, oracle_steps: 62, min_clearance: 3.4141, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3385, average_visibility: 6.7219, dispersion: 1.7248, characteristic_dimension: 10.0939, tortuosity: 2.2533, score: 0.3665}
   - name: bay-medium-011
     dim: 2
     family: bay
     tier: medium
-    step_limit: 125
+    step_limit: 108
     start: {position: [42.451, 21.32], heading: 3.023}
     target: {center: [18.791, 22.782], radius: 2.0}
     obstacles:
-      - {center: [25.119, 27.901], radius: 1.5}
-      - {center: [23.622, 27.994], radius: 1.5}
-      - {center: [22.124, 28.086], radius: 1.5}
-      - {center: [20.627, 28.179], radius: 1.5}
-      - {center: [19.13, 28.271], radius: 1.5}
-      - {center: [17.633, 28.364], radius: 1.5}
-      - {center: [16.136, 28.456], radius: 1.5}
-      - {center: [14.639, 28.549], radius: 1.5}
-      - {center: [13.142, 28.641], radius: 1.5}
-      - {center: [24.44, 16.922], radius: 1.5}
-      - {center: [22.943, 17.014], radius: 1.5}
-      - {center: [21.446, 17.107], radius: 1.5}
-      - {center: [19.949, 17.199], radius: 1.5}
-      - {center: [18.452, 17.292], radius: 1.5}
-      - {center: [16.955, 17.384], radius: 1.5}
-      - {center: [15.457, 17.477], radius: 1.5}
-      - {center: [13.96, 17.569], radius: 1.5}
-      - {center: [12.463, 17.662], radius: 1.5}
-      - {center: [25.735, 37.882], radius: 1.5}
-      - {center: [25.644, 36.409], radius: 1.5}
-      - {center: [25.553, 34.935], radius: 1.5}
-      - {center: [25.462, 33.462], radius: 1.5}
-      - {center: [25.371, 31.989], radius: 1.5}
-      - {center: [25.28, 30.515], radius: 1.5}
-      - {center: [25.189, 29.042], radius: 1.5}
-      - {center: [25.098, 27.568], radius: 1.5}
-      - {center: [25.007, 26.095], radius: 1.5}
-      - {center: [24.916, 24.622], radius: 1.5}
-      - {center: [24.825, 23.148], radius: 1.5}
-      - {center: [24.734, 21.675], radius: 1.5}
-      - {center: [24.643, 20.201], radius: 1.5}
-      - {center: [24.552, 18.728], radius: 1.5}
-      - {center: [24.461, 17.255], radius: 1.5}
-      - {center: [24.37, 15.781], radius: 1.5}
-      - {center: [24.279, 14.308], radius: 1.5}
-      - {center: [24.188, 12.835], radius: 1.5}
-      - {center: [24.097, 11.361], radius: 1.5}
-      - {center: [24.006, 9.888], radius: 1.5}
-      - {center: [23.915, 8.414], radius: 1.5}
-      - {center: [23.824, 6.941], radius: 1.5}
-    oracle: {waypoints: [[42.451, 21.32], [26.375, 3.625], [24.375, 2.875], [22.625, 2.875], [20.875, 4.125], [9.125, 15.125], [8.375, 17.125], [8.625, 19.375], [10.625, 21.625], [18.791, 22.782]], planned_length: 61.6969, driven_length: 62.2532, optimal_time: 20.7511, step_limit: 125, oracle_steps: 65, min_clearance: 2.6997, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5018, average_visibility: 6.441, dispersion: 2.25, characteristic_dimension: 5.4456, tortuosity: 2.6027, score: 0.5145}
+      - {center: [25.18, 28.899], radius: 1.5}
+      - {center: [23.683, 28.992], radius: 1.5}
+      - {center: [22.186, 29.084], radius: 1.5}
+      - {center: [20.689, 29.177], radius: 1.5}
+      - {center: [19.192, 29.269], radius: 1.5}
+      - {center: [17.695, 29.362], radius: 1.5}
+      - {center: [16.197, 29.454], radius: 1.5}
+      - {center: [24.379, 15.924], radius: 1.5}
+      - {center: [22.882, 16.016], radius: 1.5}
+      - {center: [21.384, 16.109], radius: 1.5}
+      - {center: [19.887, 16.201], radius: 1.5}
+      - {center: [18.39, 16.294], radius: 1.5}
+      - {center: [16.893, 16.386], radius: 1.5}
+      - {center: [15.396, 16.479], radius: 1.5}
+      - {center: [25.489, 33.89], radius: 1.5}
+      - {center: [25.4, 32.455], radius: 1.5}
+      - {center: [25.311, 31.02], radius: 1.5}
+      - {center: [25.223, 29.585], radius: 1.5}
+      - {center: [25.134, 28.151], radius: 1.5}
+      - {center: [25.045, 26.716], radius: 1.5}
+      - {center: [24.957, 25.281], radius: 1.5}
+      - {center: [24.868, 23.846], radius: 1.5}
+      - {center: [24.78, 22.412], radius: 1.5}
+      - {center: [24.691, 20.977], radius: 1.5}
+      - {center: [24.602, 19.542], radius: 1.5}
+      - {center: [24.514, 18.107], radius: 1.5}
+      - {center: [24.425, 16.672], radius: 1.5}
+      - {center: [24.336, 15.238], radius: 1.5}
+      - {center: [24.248, 13.803], radius: 1.5}
+      - {center: [24.159, 12.368], radius: 1.5}
+      - {center: [24.07, 10.933], radius: 1.5}
+    oracle: {waypoints: [[42.451, 21.32], [28.75, 37.75], [26.75, 38.75], [25.0, 38.875], [23.0, 38.25], [13.25, 33.5], [11.875, 32.0], [11.25, 30.25], [11.375, 28.125], [12.75, 25.75], [18.791, 22.782]], planned_length: 53.8213, driven_length: 53.5619, optimal_time: 17.854, step_limit: 108, oracle_steps: 61, min_clearance: 3.3542, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.339, average_visibility: 6.7207, dispersion: 1.7512, characteristic_dimension: 10.0842, tortuosity: 2.2704, score: 0.368}
   - name: bay-medium-012
     dim: 2
     family: bay
     tier: medium
-    step_limit: 83
+    step_limit: 106
     start: {position: [10.079, 17.853], heading: 0.466}
     target: {center: [31.227, 25.264], radius: 2.0}
     obstacles:
-      - {center: [28.046, 16.202], radius: 1.5}
-      - {center: [29.461, 16.698], radius: 1.5}
-      - {center: [30.877, 17.194], radius: 1.5}
-      - {center: [32.292, 17.69], radius: 1.5}
-      - {center: [33.708, 18.186], radius: 1.5}
-      - {center: [23.084, 30.358], radius: 1.5}
-      - {center: [24.5, 30.854], radius: 1.5}
-      - {center: [25.916, 31.35], radius: 1.5}
-      - {center: [27.331, 31.846], radius: 1.5}
-      - {center: [28.747, 32.342], radius: 1.5}
-      - {center: [28.046, 16.202], radius: 1.5}
-      - {center: [27.549, 17.617], radius: 1.5}
-      - {center: [27.053, 19.033], radius: 1.5}
-      - {center: [26.557, 20.449], radius: 1.5}
-      - {center: [26.061, 21.864], radius: 1.5}
+      - {center: [27.715, 17.146], radius: 1.5}
+      - {center: [29.13, 17.642], radius: 1.5}
+      - {center: [30.546, 18.138], radius: 1.5}
+      - {center: [31.962, 18.634], radius: 1.5}
+      - {center: [33.377, 19.13], radius: 1.5}
+      - {center: [34.793, 19.626], radius: 1.5}
+      - {center: [36.208, 20.122], radius: 1.5}
+      - {center: [23.415, 29.414], radius: 1.5}
+      - {center: [24.831, 29.91], radius: 1.5}
+      - {center: [26.246, 30.406], radius: 1.5}
+      - {center: [27.662, 30.902], radius: 1.5}
+      - {center: [29.078, 31.398], radius: 1.5}
+      - {center: [30.493, 31.895], radius: 1.5}
+      - {center: [31.909, 32.391], radius: 1.5}
+      - {center: [29.369, 12.427], radius: 1.5}
+      - {center: [28.893, 13.784], radius: 1.5}
+      - {center: [28.418, 15.14], radius: 1.5}
+      - {center: [27.942, 16.497], radius: 1.5}
+      - {center: [27.467, 17.853], radius: 1.5}
+      - {center: [26.991, 19.21], radius: 1.5}
+      - {center: [26.516, 20.567], radius: 1.5}
+      - {center: [26.04, 21.923], radius: 1.5}
       - {center: [25.565, 23.28], radius: 1.5}
-      - {center: [25.069, 24.695], radius: 1.5}
-      - {center: [24.573, 26.111], radius: 1.5}
-      - {center: [24.077, 27.527], radius: 1.5}
-      - {center: [23.581, 28.942], radius: 1.5}
-      - {center: [23.084, 30.358], radius: 1.5}
-    oracle: {waypoints: [[10.079, 17.853], [19.875, 32.875], [20.875, 33.875], [28.125, 36.375], [29.875, 36.375], [31.125, 35.625], [32.375, 34.375], [32.875, 32.375], [31.227, 25.264]], planned_length: 41.3535, driven_length: 41.0522, optimal_time: 13.6841, step_limit: 83, oracle_steps: 43, min_clearance: 2.1264, buffer: 1.0}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.5281, dispersion: 1.5928, characteristic_dimension: 9.5032, tortuosity: 1.8454, score: 0.3902}
+      - {center: [25.09, 24.636], radius: 1.5}
+      - {center: [24.614, 25.993], radius: 1.5}
+      - {center: [24.139, 27.35], radius: 1.5}
+      - {center: [23.663, 28.706], radius: 1.5}
+      - {center: [23.188, 30.063], radius: 1.5}
+      - {center: [22.712, 31.419], radius: 1.5}
+      - {center: [22.237, 32.776], radius: 1.5}
+      - {center: [21.761, 34.133], radius: 1.5}
+    oracle: {waypoints: [[10.079, 17.853], [28.375, 7.5], [30.375, 7.5], [32.625, 8.625], [40.625, 17.75], [41.25, 20.375], [40.625, 22.5], [36.625, 25.375], [31.227, 25.264]], planned_length: 52.9115, driven_length: 52.5828, optimal_time: 17.5276, step_limit: 106, oracle_steps: 62, min_clearance: 3.2433, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0102, average_visibility: 6.7072, dispersion: 1.8216, characteristic_dimension: 10.0535, tortuosity: 2.3612, score: 0.386}
   - name: bay-medium-013
     dim: 2
     family: bay
     tier: medium
-    step_limit: 104
+    step_limit: 108
     start: {position: [43.556, 21.315], heading: -2.751}
     target: {center: [19.869, 23.508], radius: 2.0}
     obstacles:
@@ -556,94 +571,95 @@ layouts:
       - {center: [25.048, 14.367], radius: 1.5}
       - {center: [24.916, 12.936], radius: 1.5}
       - {center: [24.783, 11.504], radius: 1.5}
-    oracle: {waypoints: [[43.556, 21.315], [29.625, 37.375], [28.375, 38.375], [26.625, 38.625], [24.625, 37.875], [15.125, 33.625], [13.875, 32.375], [13.375, 30.375], [13.625, 28.625], [14.875, 27.125], [19.869, 23.508]], planned_length: 50.888, driven_length: 51.5268, optimal_time: 17.1756, step_limit: 104, oracle_steps: 55, min_clearance: 2.5974, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5021, average_visibility: 6.5876, dispersion: 1.6878, characteristic_dimension: 9.5074, tortuosity: 2.1392, score: 0.4057}
+    oracle: {waypoints: [[43.556, 21.315], [30.25, 38.125], [28.625, 39.125], [26.25, 39.375], [24.0, 38.5], [14.625, 34.375], [13.125, 32.75], [12.5, 30.75], [12.875, 28.25], [14.125, 26.5], [19.869, 23.508]], planned_length: 53.8535, driven_length: 53.9132, optimal_time: 17.9711, step_limit: 108, oracle_steps: 63, min_clearance: 3.3747, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.354, average_visibility: 6.7184, dispersion: 1.7788, characteristic_dimension: 10.098, tortuosity: 2.2639, score: 0.3677}
   - name: bay-medium-014
     dim: 2
     family: bay
     tier: medium
-    step_limit: 86
+    step_limit: 107
     start: {position: [19.656, 40.377], heading: -1.499}
     target: {center: [25.322, 16.768], radius: 2.0}
     obstacles:
-      - {center: [16.629, 20.852], radius: 1.5}
-      - {center: [16.979, 19.393], radius: 1.5}
-      - {center: [17.329, 17.935], radius: 1.5}
-      - {center: [17.679, 16.476], radius: 1.5}
-      - {center: [18.029, 15.017], radius: 1.5}
-      - {center: [31.215, 24.353], radius: 1.5}
-      - {center: [31.565, 22.894], radius: 1.5}
-      - {center: [31.915, 21.435], radius: 1.5}
-      - {center: [32.265, 19.977], radius: 1.5}
-      - {center: [32.615, 18.518], radius: 1.5}
-      - {center: [16.629, 20.852], radius: 1.5}
-      - {center: [18.088, 21.202], radius: 1.5}
-      - {center: [19.546, 21.552], radius: 1.5}
-      - {center: [21.005, 21.902], radius: 1.5}
-      - {center: [22.463, 22.252], radius: 1.5}
+      - {center: [17.601, 21.085], radius: 1.5}
+      - {center: [17.951, 19.627], radius: 1.5}
+      - {center: [18.301, 18.168], radius: 1.5}
+      - {center: [18.652, 16.709], radius: 1.5}
+      - {center: [19.002, 15.251], radius: 1.5}
+      - {center: [19.352, 13.792], radius: 1.5}
+      - {center: [19.702, 12.334], radius: 1.5}
+      - {center: [30.242, 24.119], radius: 1.5}
+      - {center: [30.592, 22.661], radius: 1.5}
+      - {center: [30.942, 21.202], radius: 1.5}
+      - {center: [31.293, 19.743], radius: 1.5}
+      - {center: [31.643, 18.285], radius: 1.5}
+      - {center: [31.993, 16.826], radius: 1.5}
+      - {center: [32.343, 15.368], radius: 1.5}
+      - {center: [12.739, 19.918], radius: 1.5}
+      - {center: [14.137, 20.254], radius: 1.5}
+      - {center: [15.535, 20.589], radius: 1.5}
+      - {center: [16.933, 20.925], radius: 1.5}
+      - {center: [18.331, 21.26], radius: 1.5}
+      - {center: [19.728, 21.596], radius: 1.5}
+      - {center: [21.126, 21.931], radius: 1.5}
+      - {center: [22.524, 22.267], radius: 1.5}
       - {center: [23.922, 22.602], radius: 1.5}
-      - {center: [25.38, 22.952], radius: 1.5}
-      - {center: [26.839, 23.302], radius: 1.5}
-      - {center: [28.298, 23.652], radius: 1.5}
-      - {center: [29.756, 24.003], radius: 1.5}
-      - {center: [31.215, 24.353], radius: 1.5}
-    oracle: {waypoints: [[19.656, 40.377], [34.125, 27.125], [35.125, 25.875], [36.625, 19.125], [36.625, 17.375], [35.375, 15.375], [33.375, 14.375], [31.125, 14.625], [25.322, 16.768]], planned_length: 42.9305, driven_length: 42.756, optimal_time: 14.252, step_limit: 86, oracle_steps: 45, min_clearance: 2.1878, buffer: 1.0}
-    metrics: {closest_obstacle: 2.504, average_visibility: 6.5588, dispersion: 1.5145, characteristic_dimension: 9.5105, tortuosity: 1.7682, score: 0.3825}
+      - {center: [25.32, 22.938], radius: 1.5}
+      - {center: [26.717, 23.273], radius: 1.5}
+      - {center: [28.115, 23.609], radius: 1.5}
+      - {center: [29.513, 23.944], radius: 1.5}
+      - {center: [30.911, 24.28], radius: 1.5}
+      - {center: [32.309, 24.615], radius: 1.5}
+      - {center: [33.706, 24.951], radius: 1.5}
+      - {center: [35.104, 25.286], radius: 1.5}
+    oracle: {waypoints: [[19.656, 40.377], [38.75, 28.75], [40.0, 26.375], [39.875, 23.75], [36.625, 12.75], [34.625, 10.875], [32.0, 10.375], [29.5, 11.25], [25.322, 16.768]], planned_length: 54.121, driven_length: 53.4808, optimal_time: 17.8269, step_limit: 107, oracle_steps: 62, min_clearance: 3.2281, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2538, average_visibility: 6.718, dispersion: 1.6972, characteristic_dimension: 10.1263, tortuosity: 2.2291, score: 0.3674}
   - name: bay-medium-015
     dim: 2
     family: bay
     tier: medium
-    step_limit: 126
+    step_limit: 109
     start: {position: [41.627, 32.305], heading: -2.89}
     target: {center: [18.093, 25.522], radius: 2.0}
     obstacles:
-      - {center: [22.335, 32.469], radius: 1.5}
-      - {center: [20.894, 32.053], radius: 1.5}
-      - {center: [19.453, 31.638], radius: 1.5}
-      - {center: [18.011, 31.223], radius: 1.5}
-      - {center: [16.57, 30.807], radius: 1.5}
-      - {center: [15.129, 30.392], radius: 1.5}
-      - {center: [13.687, 29.976], radius: 1.5}
-      - {center: [12.246, 29.561], radius: 1.5}
-      - {center: [10.805, 29.146], radius: 1.5}
-      - {center: [25.382, 21.899], radius: 1.5}
-      - {center: [23.94, 21.484], radius: 1.5}
-      - {center: [22.499, 21.068], radius: 1.5}
-      - {center: [21.058, 20.653], radius: 1.5}
-      - {center: [19.616, 20.237], radius: 1.5}
-      - {center: [18.175, 19.822], radius: 1.5}
-      - {center: [16.734, 19.407], radius: 1.5}
-      - {center: [15.292, 18.991], radius: 1.5}
-      - {center: [13.851, 18.576], radius: 1.5}
-      - {center: [19.566, 42.078], radius: 1.5}
-      - {center: [19.975, 40.659], radius: 1.5}
-      - {center: [20.384, 39.241], radius: 1.5}
-      - {center: [20.793, 37.822], radius: 1.5}
-      - {center: [21.201, 36.404], radius: 1.5}
-      - {center: [21.61, 34.985], radius: 1.5}
-      - {center: [22.019, 33.567], radius: 1.5}
-      - {center: [22.428, 32.149], radius: 1.5}
-      - {center: [22.837, 30.73], radius: 1.5}
-      - {center: [23.245, 29.312], radius: 1.5}
-      - {center: [23.654, 27.893], radius: 1.5}
-      - {center: [24.063, 26.475], radius: 1.5}
-      - {center: [24.472, 25.056], radius: 1.5}
-      - {center: [24.881, 23.638], radius: 1.5}
-      - {center: [25.289, 22.219], radius: 1.5}
-      - {center: [25.698, 20.801], radius: 1.5}
-      - {center: [26.107, 19.382], radius: 1.5}
-      - {center: [26.516, 17.964], radius: 1.5}
-      - {center: [26.925, 16.545], radius: 1.5}
-      - {center: [27.333, 15.127], radius: 1.5}
-      - {center: [27.742, 13.709], radius: 1.5}
-      - {center: [28.151, 12.29], radius: 1.5}
-    oracle: {waypoints: [[41.627, 32.305], [21.125, 45.875], [19.625, 46.125], [18.375, 46.125], [16.875, 45.125], [7.625, 33.625], [6.625, 28.875], [7.375, 26.875], [8.625, 25.625], [10.125, 25.125], [12.125, 25.125], [18.093, 25.522]], planned_length: 62.2383, driven_length: 62.5926, optimal_time: 20.8642, step_limit: 126, oracle_steps: 65, min_clearance: 2.5831, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5016, average_visibility: 6.5239, dispersion: 2.216, characteristic_dimension: 6.4241, tortuosity: 2.5412, score: 0.4916}
+      - {center: [22.059, 33.43], radius: 1.5}
+      - {center: [20.617, 33.014], radius: 1.5}
+      - {center: [19.176, 32.599], radius: 1.5}
+      - {center: [17.735, 32.184], radius: 1.5}
+      - {center: [16.293, 31.768], radius: 1.5}
+      - {center: [14.852, 31.353], radius: 1.5}
+      - {center: [13.411, 30.937], radius: 1.5}
+      - {center: [25.659, 20.938], radius: 1.5}
+      - {center: [24.217, 20.523], radius: 1.5}
+      - {center: [22.776, 20.107], radius: 1.5}
+      - {center: [21.335, 19.692], radius: 1.5}
+      - {center: [19.893, 19.277], radius: 1.5}
+      - {center: [18.452, 18.861], radius: 1.5}
+      - {center: [17.011, 18.446], radius: 1.5}
+      - {center: [20.674, 38.234], radius: 1.5}
+      - {center: [21.072, 36.853], radius: 1.5}
+      - {center: [21.47, 35.472], radius: 1.5}
+      - {center: [21.868, 34.09], radius: 1.5}
+      - {center: [22.266, 32.709], radius: 1.5}
+      - {center: [22.664, 31.328], radius: 1.5}
+      - {center: [23.062, 29.946], radius: 1.5}
+      - {center: [23.46, 28.565], radius: 1.5}
+      - {center: [23.859, 27.184], radius: 1.5}
+      - {center: [24.257, 25.803], radius: 1.5}
+      - {center: [24.655, 24.421], radius: 1.5}
+      - {center: [25.053, 23.04], radius: 1.5}
+      - {center: [25.451, 21.659], radius: 1.5}
+      - {center: [25.849, 20.278], radius: 1.5}
+      - {center: [26.247, 18.896], radius: 1.5}
+      - {center: [26.645, 17.515], radius: 1.5}
+      - {center: [27.043, 16.134], radius: 1.5}
+    oracle: {waypoints: [[41.627, 32.305], [21.75, 43.125], [18.75, 42.875], [17.25, 41.875], [9.25, 33.75], [8.375, 31.375], [8.5, 29.875], [9.75, 27.5], [14.125, 25.625], [18.093, 25.522]], planned_length: 54.296, driven_length: 54.0292, optimal_time: 18.0097, step_limit: 109, oracle_steps: 62, min_clearance: 3.3394, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1012, average_visibility: 6.7217, dispersion: 1.79, characteristic_dimension: 10.0872, tortuosity: 2.2169, score: 0.3754}
   - name: bay-medium-016
     dim: 2
     family: bay
     tier: medium
-    step_limit: 102
+    step_limit: 107
     start: {position: [36.934, 35.83], heading: -2.795}
     target: {center: [19.871, 20.9], radius: 2.0}
     obstacles:
@@ -678,13 +694,13 @@ layouts:
       - {center: [30.066, 18.36], radius: 1.5}
       - {center: [31.012, 17.278], radius: 1.5}
       - {center: [31.959, 16.196], radius: 1.5}
-    oracle: {waypoints: [[36.934, 35.83], [36.125, 15.625], [35.375, 13.875], [34.125, 12.625], [23.625, 9.875], [20.375, 10.125], [19.375, 10.875], [18.375, 11.875], [17.875, 13.375], [17.875, 15.125], [19.871, 20.9]], planned_length: 50.1122, driven_length: 50.8226, optimal_time: 16.9409, step_limit: 102, oracle_steps: 54, min_clearance: 2.8239, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.5921, dispersion: 1.703, characteristic_dimension: 9.5143, tortuosity: 2.2102, score: 0.4088}
+    oracle: {waypoints: [[36.934, 35.83], [36.875, 15.25], [36.0, 13.25], [34.5, 11.875], [23.75, 9.375], [20.0, 9.375], [18.75, 10.125], [17.625, 11.375], [17.0, 13.0], [17.0, 15.125], [19.871, 20.9]], planned_length: 53.0396, driven_length: 53.0455, optimal_time: 17.6818, step_limit: 107, oracle_steps: 62, min_clearance: 3.4845, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1579, average_visibility: 6.7066, dispersion: 1.8037, characteristic_dimension: 10.0983, tortuosity: 2.3394, score: 0.3786}
   - name: bay-medium-017
     dim: 2
     family: bay
     tier: medium
-    step_limit: 101
+    step_limit: 106
     start: {position: [9.278, 27.83], heading: -0.078}
     target: {center: [30.515, 19.938], radius: 2.0}
     obstacles:
@@ -719,13 +735,13 @@ layouts:
       - {center: [27.896, 30.113], radius: 1.5}
       - {center: [28.396, 31.46], radius: 1.5}
       - {center: [28.897, 32.807], radius: 1.5}
-    oracle: {waypoints: [[9.278, 27.83], [28.125, 36.875], [29.875, 36.875], [31.625, 35.875], [39.125, 27.125], [39.625, 25.625], [39.625, 23.875], [38.375, 21.875], [34.375, 19.875], [30.515, 19.938]], planned_length: 50.2173, driven_length: 50.3359, optimal_time: 16.7786, step_limit: 101, oracle_steps: 52, min_clearance: 2.5782, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.5858, dispersion: 1.7426, characteristic_dimension: 9.5053, tortuosity: 2.2165, score: 0.4104}
+    oracle: {waypoints: [[9.278, 27.83], [28.125, 37.75], [30.25, 37.625], [32.0, 36.75], [39.875, 27.625], [40.5, 26.0], [40.375, 23.5], [39.0, 21.25], [34.375, 19.875], [30.515, 19.938]], planned_length: 53.0034, driven_length: 52.8569, optimal_time: 17.619, step_limit: 106, oracle_steps: 61, min_clearance: 3.2543, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0513, average_visibility: 6.7092, dispersion: 1.8037, characteristic_dimension: 10.0289, tortuosity: 2.3395, score: 0.3837}
   - name: bay-medium-018
     dim: 2
     family: bay
     tier: medium
-    step_limit: 102
+    step_limit: 105
     start: {position: [34.964, 11.8], heading: 2.162}
     target: {center: [22.538, 30.496], radius: 2.0}
     obstacles:
@@ -760,63 +776,54 @@ layouts:
       - {center: [18.676, 20.725], radius: 1.5}
       - {center: [17.479, 19.929], radius: 1.5}
       - {center: [16.281, 19.134], radius: 1.5}
-    oracle: {waypoints: [[34.964, 11.8], [14.375, 15.375], [12.625, 17.125], [12.125, 19.375], [11.375, 30.375], [12.375, 32.125], [14.125, 33.375], [15.875, 33.625], [22.538, 30.496]], planned_length: 49.9974, driven_length: 50.5203, optimal_time: 16.8401, step_limit: 102, oracle_steps: 53, min_clearance: 2.5138, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5022, average_visibility: 6.5757, dispersion: 1.6716, characteristic_dimension: 9.5053, tortuosity: 2.2272, score: 0.4094}
+    oracle: {waypoints: [[34.964, 11.8], [13.875, 14.75], [11.875, 16.75], [11.25, 19.375], [10.625, 30.75], [11.75, 32.75], [13.75, 34.125], [16.0, 34.375], [22.538, 30.496]], planned_length: 52.801, driven_length: 52.4218, optimal_time: 17.4739, step_limit: 105, oracle_steps: 62, min_clearance: 3.1145, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0549, average_visibility: 6.6966, dispersion: 1.7559, characteristic_dimension: 10.0862, tortuosity: 2.3521, score: 0.3822}
   - name: bay-medium-019
     dim: 2
     family: bay
     tier: medium
-    step_limit: 126
+    step_limit: 108
     start: {position: [9.814, 31.454], heading: -0.204}
     target: {center: [31.995, 21.354], radius: 2.0}
     obstacles:
-      - {center: [24.255, 18.835], radius: 1.5}
-      - {center: [25.62, 18.213], radius: 1.5}
-      - {center: [26.986, 17.592], radius: 1.5}
-      - {center: [28.351, 16.97], radius: 1.5}
-      - {center: [29.716, 16.348], radius: 1.5}
-      - {center: [31.081, 15.727], radius: 1.5}
-      - {center: [32.446, 15.105], radius: 1.5}
-      - {center: [33.811, 14.484], radius: 1.5}
-      - {center: [35.176, 13.862], radius: 1.5}
-      - {center: [28.814, 28.846], radius: 1.5}
-      - {center: [30.179, 28.224], radius: 1.5}
-      - {center: [31.544, 27.603], radius: 1.5}
-      - {center: [32.909, 26.981], radius: 1.5}
-      - {center: [34.274, 26.359], radius: 1.5}
-      - {center: [35.64, 25.738], radius: 1.5}
-      - {center: [37.005, 25.116], radius: 1.5}
-      - {center: [38.37, 24.494], radius: 1.5}
-      - {center: [39.735, 23.873], radius: 1.5}
-      - {center: [20.111, 9.734], radius: 1.5}
-      - {center: [20.723, 11.078], radius: 1.5}
-      - {center: [21.335, 12.421], radius: 1.5}
-      - {center: [21.946, 13.764], radius: 1.5}
-      - {center: [22.558, 15.108], radius: 1.5}
-      - {center: [23.17, 16.451], radius: 1.5}
-      - {center: [23.782, 17.795], radius: 1.5}
-      - {center: [24.393, 19.138], radius: 1.5}
-      - {center: [25.005, 20.482], radius: 1.5}
-      - {center: [25.617, 21.825], radius: 1.5}
-      - {center: [26.229, 23.169], radius: 1.5}
-      - {center: [26.84, 24.512], radius: 1.5}
-      - {center: [27.452, 25.856], radius: 1.5}
-      - {center: [28.064, 27.199], radius: 1.5}
-      - {center: [28.676, 28.543], radius: 1.5}
-      - {center: [29.287, 29.886], radius: 1.5}
-      - {center: [29.899, 31.229], radius: 1.5}
-      - {center: [30.511, 32.573], radius: 1.5}
-      - {center: [31.123, 33.916], radius: 1.5}
-      - {center: [31.735, 35.26], radius: 1.5}
-      - {center: [32.346, 36.603], radius: 1.5}
-      - {center: [32.958, 37.947], radius: 1.5}
-    oracle: {waypoints: [[9.814, 31.454], [16.375, 7.875], [17.625, 6.375], [19.625, 5.625], [21.625, 5.875], [37.125, 10.125], [38.875, 11.875], [39.375, 14.375], [38.625, 16.125], [33.125, 21.375], [31.995, 21.354]], planned_length: 62.313, driven_length: 62.876, optimal_time: 20.9587, step_limit: 126, oracle_steps: 66, min_clearance: 2.6382, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5169, average_visibility: 6.5624, dispersion: 2.0398, characteristic_dimension: 8.0174, tortuosity: 2.5567, score: 0.4571}
+      - {center: [23.841, 17.925], radius: 1.5}
+      - {center: [25.206, 17.303], radius: 1.5}
+      - {center: [26.571, 16.682], radius: 1.5}
+      - {center: [27.936, 16.06], radius: 1.5}
+      - {center: [29.301, 15.438], radius: 1.5}
+      - {center: [30.666, 14.817], radius: 1.5}
+      - {center: [32.032, 14.195], radius: 1.5}
+      - {center: [29.228, 29.756], radius: 1.5}
+      - {center: [30.593, 29.134], radius: 1.5}
+      - {center: [31.959, 28.513], radius: 1.5}
+      - {center: [33.324, 27.891], radius: 1.5}
+      - {center: [34.689, 27.269], radius: 1.5}
+      - {center: [36.054, 26.648], radius: 1.5}
+      - {center: [37.419, 26.026], radius: 1.5}
+      - {center: [21.769, 13.374], radius: 1.5}
+      - {center: [22.364, 14.683], radius: 1.5}
+      - {center: [22.96, 15.991], radius: 1.5}
+      - {center: [23.556, 17.299], radius: 1.5}
+      - {center: [24.152, 18.607], radius: 1.5}
+      - {center: [24.747, 19.916], radius: 1.5}
+      - {center: [25.343, 21.224], radius: 1.5}
+      - {center: [25.939, 22.532], radius: 1.5}
+      - {center: [26.535, 23.84], radius: 1.5}
+      - {center: [27.13, 25.149], radius: 1.5}
+      - {center: [27.726, 26.457], radius: 1.5}
+      - {center: [28.322, 27.765], radius: 1.5}
+      - {center: [28.917, 29.073], radius: 1.5}
+      - {center: [29.513, 30.382], radius: 1.5}
+      - {center: [30.109, 31.69], radius: 1.5}
+      - {center: [30.705, 32.998], radius: 1.5}
+      - {center: [31.3, 34.306], radius: 1.5}
+    oracle: {waypoints: [[9.814, 31.454], [17.5, 10.75], [18.75, 9.375], [20.625, 8.5], [21.625, 8.375], [21.875, 8.375], [23.375, 8.625], [33.375, 9.375], [35.0, 10.125], [36.25, 11.5], [37.0, 13.625], [36.625, 16.25], [31.995, 21.354]], planned_length: 54.2628, driven_length: 53.9493, optimal_time: 17.9831, step_limit: 108, oracle_steps: 63, min_clearance: 3.4217, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2836, average_visibility: 6.72, dispersion: 1.726, characteristic_dimension: 10.0263, tortuosity: 2.2264, score: 0.3687}
   - name: bay-medium-020
     dim: 2
     family: bay
     tier: medium
-    step_limit: 102
+    step_limit: 106
     start: {position: [38.426, 15.225], heading: 2.598}
     target: {center: [19.181, 27.772], radius: 2.0}
     obstacles:
@@ -851,125 +858,136 @@ layouts:
       - {center: [19.497, 17.27], radius: 1.5}
       - {center: [18.712, 16.066], radius: 1.5}
       - {center: [17.927, 14.861], radius: 1.5}
-    oracle: {waypoints: [[38.426, 15.225], [34.375, 35.625], [33.125, 37.375], [31.375, 38.125], [20.125, 38.875], [19.125, 38.875], [17.375, 37.875], [16.125, 35.875], [16.125, 33.875], [19.181, 27.772]], planned_length: 50.3273, driven_length: 50.5532, optimal_time: 16.8511, step_limit: 102, oracle_steps: 53, min_clearance: 2.5327, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5064, average_visibility: 6.5804, dispersion: 1.6453, characteristic_dimension: 9.5116, tortuosity: 2.1906, score: 0.4068}
+    oracle: {waypoints: [[38.426, 15.225], [35.125, 36.0], [33.5, 38.125], [31.625, 39.0], [20.125, 39.875], [19.125, 39.75], [16.75, 38.5], [15.375, 36.125], [15.375, 33.5], [19.181, 27.772]], planned_length: 53.2512, driven_length: 52.8108, optimal_time: 17.6036, step_limit: 106, oracle_steps: 61, min_clearance: 3.4359, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2847, average_visibility: 6.7134, dispersion: 1.7674, characteristic_dimension: 10.2003, tortuosity: 2.3179, score: 0.3703}
   - name: bay-medium-021
     dim: 2
     family: bay
     tier: medium
-    step_limit: 128
+    step_limit: 111
     start: {position: [6.804, 31.893], heading: 0.17}
     target: {center: [31.659, 29.856], radius: 2.0}
     obstacles:
-      - {center: [25.23, 24.864], radius: 1.5}
-      - {center: [26.725, 24.742], radius: 1.5}
-      - {center: [28.22, 24.619], radius: 1.5}
-      - {center: [29.715, 24.497], radius: 1.5}
-      - {center: [31.21, 24.374], radius: 1.5}
-      - {center: [32.705, 24.252], radius: 1.5}
-      - {center: [34.2, 24.129], radius: 1.5}
-      - {center: [35.695, 24.006], radius: 1.5}
-      - {center: [37.19, 23.884], radius: 1.5}
-      - {center: [26.129, 35.828], radius: 1.5}
-      - {center: [27.624, 35.705], radius: 1.5}
-      - {center: [29.119, 35.582], radius: 1.5}
-      - {center: [30.614, 35.46], radius: 1.5}
-      - {center: [32.109, 35.337], radius: 1.5}
-      - {center: [33.604, 35.215], radius: 1.5}
-      - {center: [35.099, 35.092], radius: 1.5}
-      - {center: [36.594, 34.97], radius: 1.5}
-      - {center: [38.089, 34.847], radius: 1.5}
-      - {center: [24.413, 14.898], radius: 1.5}
-      - {center: [24.534, 16.369], radius: 1.5}
-      - {center: [24.654, 17.84], radius: 1.5}
-      - {center: [24.775, 19.312], radius: 1.5}
-      - {center: [24.896, 20.783], radius: 1.5}
-      - {center: [25.016, 22.254], radius: 1.5}
-      - {center: [25.137, 23.725], radius: 1.5}
-      - {center: [25.257, 25.197], radius: 1.5}
-      - {center: [25.378, 26.668], radius: 1.5}
-      - {center: [25.499, 28.139], radius: 1.5}
-      - {center: [25.619, 29.61], radius: 1.5}
-      - {center: [25.74, 31.082], radius: 1.5}
-      - {center: [25.86, 32.553], radius: 1.5}
-      - {center: [25.981, 34.024], radius: 1.5}
-      - {center: [26.102, 35.495], radius: 1.5}
-      - {center: [26.222, 36.967], radius: 1.5}
-      - {center: [26.343, 38.438], radius: 1.5}
-      - {center: [26.464, 39.909], radius: 1.5}
-      - {center: [26.584, 41.38], radius: 1.5}
-      - {center: [26.705, 42.852], radius: 1.5}
-      - {center: [26.825, 44.323], radius: 1.5}
-      - {center: [26.946, 45.794], radius: 1.5}
-    oracle: {waypoints: [[6.804, 31.893], [21.625, 11.875], [23.375, 10.875], [25.625, 10.875], [27.125, 11.875], [39.875, 20.875], [40.875, 21.875], [41.375, 24.375], [40.625, 26.125], [36.875, 29.875], [31.659, 29.856]], planned_length: 62.9693, driven_length: 63.6376, optimal_time: 21.2125, step_limit: 128, oracle_steps: 67, min_clearance: 2.5518, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5075, average_visibility: 6.5759, dispersion: 1.7708, characteristic_dimension: 8.1009, tortuosity: 2.525, score: 0.4478}
+      - {center: [25.148, 23.868], radius: 1.5}
+      - {center: [26.643, 23.745], radius: 1.5}
+      - {center: [28.138, 23.623], radius: 1.5}
+      - {center: [29.633, 23.5], radius: 1.5}
+      - {center: [31.128, 23.377], radius: 1.5}
+      - {center: [32.623, 23.255], radius: 1.5}
+      - {center: [34.118, 23.132], radius: 1.5}
+      - {center: [26.211, 36.824], radius: 1.5}
+      - {center: [27.706, 36.702], radius: 1.5}
+      - {center: [29.201, 36.579], radius: 1.5}
+      - {center: [30.696, 36.457], radius: 1.5}
+      - {center: [32.191, 36.334], radius: 1.5}
+      - {center: [33.686, 36.211], radius: 1.5}
+      - {center: [35.181, 36.089], radius: 1.5}
+      - {center: [24.74, 18.884], radius: 1.5}
+      - {center: [24.857, 20.317], radius: 1.5}
+      - {center: [24.975, 21.75], radius: 1.5}
+      - {center: [25.092, 23.183], radius: 1.5}
+      - {center: [25.21, 24.615], radius: 1.5}
+      - {center: [25.327, 26.048], radius: 1.5}
+      - {center: [25.445, 27.481], radius: 1.5}
+      - {center: [25.562, 28.913], radius: 1.5}
+      - {center: [25.68, 30.346], radius: 1.5}
+      - {center: [25.797, 31.779], radius: 1.5}
+      - {center: [25.914, 33.211], radius: 1.5}
+      - {center: [26.032, 34.644], radius: 1.5}
+      - {center: [26.149, 36.077], radius: 1.5}
+      - {center: [26.267, 37.509], radius: 1.5}
+      - {center: [26.384, 38.942], radius: 1.5}
+      - {center: [26.502, 40.375], radius: 1.5}
+      - {center: [26.619, 41.808], radius: 1.5}
+    oracle: {waypoints: [[6.804, 31.893], [21.75, 14.875], [23.625, 14.0], [25.875, 14.0], [37.125, 19.125], [38.625, 20.875], [39.125, 22.625], [38.875, 24.75], [37.75, 26.625], [31.875, 29.875], [31.659, 29.856]], planned_length: 54.7129, driven_length: 55.0875, optimal_time: 18.3625, step_limit: 111, oracle_steps: 63, min_clearance: 3.3593, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3149, average_visibility: 6.7244, dispersion: 1.7364, characteristic_dimension: 10.1109, tortuosity: 2.1939, score: 0.3648}
   - name: bay-medium-022
     dim: 2
     family: bay
     tier: medium
-    step_limit: 84
+    step_limit: 105
     start: {position: [33.459, 11.627], heading: 2.435}
     target: {center: [21.825, 30.618], radius: 2.0}
     obstacles:
-      - {center: [31.354, 29.419], radius: 1.5}
-      - {center: [30.571, 30.698], radius: 1.5}
-      - {center: [29.787, 31.977], radius: 1.5}
-      - {center: [29.004, 33.257], radius: 1.5}
-      - {center: [28.22, 34.536], radius: 1.5}
-      - {center: [18.564, 21.584], radius: 1.5}
-      - {center: [17.78, 22.863], radius: 1.5}
-      - {center: [16.997, 24.142], radius: 1.5}
-      - {center: [16.213, 25.421], radius: 1.5}
-      - {center: [15.429, 26.7], radius: 1.5}
-      - {center: [31.354, 29.419], radius: 1.5}
-      - {center: [30.075, 28.636], radius: 1.5}
-      - {center: [28.796, 27.852], radius: 1.5}
-      - {center: [27.517, 27.069], radius: 1.5}
-      - {center: [26.238, 26.285], radius: 1.5}
+      - {center: [30.502, 28.897], radius: 1.5}
+      - {center: [29.718, 30.176], radius: 1.5}
+      - {center: [28.935, 31.455], radius: 1.5}
+      - {center: [28.151, 32.734], radius: 1.5}
+      - {center: [27.367, 34.013], radius: 1.5}
+      - {center: [26.584, 35.292], radius: 1.5}
+      - {center: [25.8, 36.571], radius: 1.5}
+      - {center: [19.416, 22.106], radius: 1.5}
+      - {center: [18.633, 23.385], radius: 1.5}
+      - {center: [17.849, 24.664], radius: 1.5}
+      - {center: [17.066, 25.943], radius: 1.5}
+      - {center: [16.282, 27.222], radius: 1.5}
+      - {center: [15.499, 28.501], radius: 1.5}
+      - {center: [14.715, 29.78], radius: 1.5}
+      - {center: [34.765, 31.509], radius: 1.5}
+      - {center: [33.539, 30.758], radius: 1.5}
+      - {center: [32.314, 30.007], radius: 1.5}
+      - {center: [31.088, 29.256], radius: 1.5}
+      - {center: [29.862, 28.505], radius: 1.5}
+      - {center: [28.636, 27.754], radius: 1.5}
+      - {center: [27.411, 27.003], radius: 1.5}
+      - {center: [26.185, 26.252], radius: 1.5}
       - {center: [24.959, 25.501], radius: 1.5}
-      - {center: [23.68, 24.718], radius: 1.5}
-      - {center: [22.401, 23.934], radius: 1.5}
-      - {center: [21.122, 23.151], radius: 1.5}
-      - {center: [19.843, 22.367], radius: 1.5}
-      - {center: [18.564, 21.584], radius: 1.5}
-    oracle: {waypoints: [[33.459, 11.627], [35.375, 29.375], [35.375, 30.625], [31.375, 37.125], [29.875, 38.375], [27.875, 38.625], [26.125, 38.125], [21.875, 33.875], [21.825, 30.618]], planned_length: 41.7892, driven_length: 41.7741, optimal_time: 13.9247, step_limit: 84, oracle_steps: 45, min_clearance: 2.1544, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.5564, dispersion: 1.6686, characteristic_dimension: 9.5188, tortuosity: 1.8764, score: 0.3928}
+      - {center: [23.733, 24.751], radius: 1.5}
+      - {center: [22.507, 24.0], radius: 1.5}
+      - {center: [21.282, 23.249], radius: 1.5}
+      - {center: [20.056, 22.498], radius: 1.5}
+      - {center: [18.83, 21.747], radius: 1.5}
+      - {center: [17.604, 20.996], radius: 1.5}
+      - {center: [16.379, 20.245], radius: 1.5}
+      - {center: [15.153, 19.494], radius: 1.5}
+    oracle: {waypoints: [[33.459, 11.627], [13.5, 14.75], [11.5, 16.0], [10.375, 18.0], [9.875, 31.125], [10.875, 33.0], [12.0, 34.0], [14.125, 34.75], [16.75, 34.375], [21.825, 30.618]], planned_length: 52.8392, driven_length: 52.2869, optimal_time: 17.429, step_limit: 105, oracle_steps: 60, min_clearance: 3.2483, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2858, average_visibility: 6.7045, dispersion: 1.7653, characteristic_dimension: 10.1309, tortuosity: 2.3725, score: 0.3737}
   - name: bay-medium-023
     dim: 2
     family: bay
     tier: medium
-    step_limit: 85
+    step_limit: 106
     start: {position: [35.876, 12.971], heading: 2.074}
     target: {center: [20.583, 30.257], radius: 2.0}
     obstacles:
-      - {center: [30.175, 30.733], radius: 1.5}
-      - {center: [29.181, 31.856], radius: 1.5}
-      - {center: [28.187, 32.979], radius: 1.5}
-      - {center: [27.194, 34.103], radius: 1.5}
-      - {center: [26.2, 35.226], radius: 1.5}
-      - {center: [18.941, 20.793], radius: 1.5}
-      - {center: [17.947, 21.917], radius: 1.5}
-      - {center: [16.953, 23.04], radius: 1.5}
-      - {center: [15.959, 24.163], radius: 1.5}
-      - {center: [14.965, 25.287], radius: 1.5}
-      - {center: [30.175, 30.733], radius: 1.5}
-      - {center: [29.052, 29.739], radius: 1.5}
-      - {center: [27.929, 28.745], radius: 1.5}
-      - {center: [26.805, 27.751], radius: 1.5}
-      - {center: [25.682, 26.757], radius: 1.5}
+      - {center: [29.426, 30.07], radius: 1.5}
+      - {center: [28.433, 31.193], radius: 1.5}
+      - {center: [27.439, 32.317], radius: 1.5}
+      - {center: [26.445, 33.44], radius: 1.5}
+      - {center: [25.451, 34.564], radius: 1.5}
+      - {center: [24.457, 35.687], radius: 1.5}
+      - {center: [23.463, 36.81], radius: 1.5}
+      - {center: [19.69, 21.456], radius: 1.5}
+      - {center: [18.696, 22.579], radius: 1.5}
+      - {center: [17.702, 23.703], radius: 1.5}
+      - {center: [16.708, 24.826], radius: 1.5}
+      - {center: [15.714, 25.949], radius: 1.5}
+      - {center: [14.72, 27.073], radius: 1.5}
+      - {center: [13.726, 28.196], radius: 1.5}
+      - {center: [33.171, 33.383], radius: 1.5}
+      - {center: [32.095, 32.431], radius: 1.5}
+      - {center: [31.018, 31.478], radius: 1.5}
+      - {center: [29.941, 30.526], radius: 1.5}
+      - {center: [28.865, 29.573], radius: 1.5}
+      - {center: [27.788, 28.62], radius: 1.5}
+      - {center: [26.712, 27.668], radius: 1.5}
+      - {center: [25.635, 26.715], radius: 1.5}
       - {center: [24.558, 25.763], radius: 1.5}
-      - {center: [23.435, 24.769], radius: 1.5}
-      - {center: [22.312, 23.775], radius: 1.5}
-      - {center: [21.188, 22.781], radius: 1.5}
-      - {center: [20.065, 21.787], radius: 1.5}
-      - {center: [18.941, 20.793], radius: 1.5}
-    oracle: {waypoints: [[35.876, 12.971], [34.125, 32.125], [32.875, 33.875], [28.625, 38.625], [26.625, 39.375], [24.625, 39.125], [23.125, 37.875], [20.625, 33.875], [20.583, 30.257]], planned_length: 42.1976, driven_length: 42.362, optimal_time: 14.1207, step_limit: 85, oracle_steps: 44, min_clearance: 2.2243, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5036, average_visibility: 6.5648, dispersion: 1.6588, characteristic_dimension: 9.5143, tortuosity: 1.8283, score: 0.3896}
+      - {center: [23.482, 24.81], radius: 1.5}
+      - {center: [22.405, 23.858], radius: 1.5}
+      - {center: [21.329, 22.905], radius: 1.5}
+      - {center: [20.252, 21.953], radius: 1.5}
+      - {center: [19.175, 21.0], radius: 1.5}
+      - {center: [18.099, 20.048], radius: 1.5}
+      - {center: [17.022, 19.095], radius: 1.5}
+      - {center: [15.945, 18.143], radius: 1.5}
+    oracle: {waypoints: [[35.876, 12.971], [14.375, 13.375], [12.0, 15.0], [9.625, 23.375], [8.875, 29.5], [9.75, 31.25], [11.375, 32.625], [13.875, 33.25], [20.583, 30.257]], planned_length: 53.2661, driven_length: 52.926, optimal_time: 17.642, step_limit: 106, oracle_steps: 62, min_clearance: 3.3622, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1531, average_visibility: 6.7009, dispersion: 1.7581, characteristic_dimension: 10.0836, tortuosity: 2.3079, score: 0.3769}
   - name: bay-medium-024
     dim: 2
     family: bay
     tier: medium
-    step_limit: 106
+    step_limit: 111
     start: {position: [12.152, 13.451], heading: 0.644}
     target: {center: [31.155, 30.532], radius: 2.0}
     obstacles:
@@ -1004,63 +1022,54 @@ layouts:
       - {center: [20.927, 32.936], radius: 1.5}
       - {center: [19.966, 34.005], radius: 1.5}
       - {center: [19.005, 35.074], radius: 1.5}
-    oracle: {waypoints: [[12.152, 13.451], [35.375, 13.875], [37.125, 14.875], [41.875, 21.875], [41.875, 28.375], [40.875, 30.375], [39.125, 31.625], [37.125, 31.875], [31.155, 30.532]], planned_length: 52.7233, driven_length: 52.8672, optimal_time: 17.6224, step_limit: 106, oracle_steps: 55, min_clearance: 2.5191, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.6641, dispersion: 1.6887, characteristic_dimension: 9.5141, tortuosity: 2.0634, score: 0.4}
+    oracle: {waypoints: [[12.152, 13.451], [35.625, 13.125], [37.75, 14.25], [41.875, 21.875], [42.625, 28.75], [41.5, 31.0], [39.25, 32.5], [36.75, 32.625], [31.155, 30.532]], planned_length: 55.1613, driven_length: 55.215, optimal_time: 18.405, step_limit: 111, oracle_steps: 63, min_clearance: 3.395, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.234, average_visibility: 6.7421, dispersion: 1.7477, characteristic_dimension: 10.0619, tortuosity: 2.1588, score: 0.367}
   - name: bay-medium-025
     dim: 2
     family: bay
     tier: medium
-    step_limit: 126
+    step_limit: 109
     start: {position: [9.653, 32.427], heading: -0.219}
     target: {center: [32.243, 24.297], radius: 2.0}
     obstacles:
-      - {center: [24.735, 21.154], radius: 1.5}
-      - {center: [26.147, 20.646], radius: 1.5}
-      - {center: [27.558, 20.138], radius: 1.5}
-      - {center: [28.969, 19.63], radius: 1.5}
-      - {center: [30.381, 19.122], radius: 1.5}
-      - {center: [31.792, 18.614], radius: 1.5}
-      - {center: [33.203, 18.106], radius: 1.5}
-      - {center: [34.615, 17.598], radius: 1.5}
-      - {center: [36.026, 17.09], radius: 1.5}
-      - {center: [28.46, 31.504], radius: 1.5}
-      - {center: [29.872, 30.996], radius: 1.5}
-      - {center: [31.283, 30.488], radius: 1.5}
-      - {center: [32.695, 29.98], radius: 1.5}
-      - {center: [34.106, 29.472], radius: 1.5}
-      - {center: [35.517, 28.964], radius: 1.5}
-      - {center: [36.929, 28.456], radius: 1.5}
-      - {center: [38.34, 27.948], radius: 1.5}
-      - {center: [39.751, 27.44], radius: 1.5}
-      - {center: [21.349, 11.745], radius: 1.5}
-      - {center: [21.849, 13.133], radius: 1.5}
-      - {center: [22.349, 14.522], radius: 1.5}
-      - {center: [22.848, 15.911], radius: 1.5}
-      - {center: [23.348, 17.3], radius: 1.5}
-      - {center: [23.848, 18.689], radius: 1.5}
-      - {center: [24.348, 20.078], radius: 1.5}
-      - {center: [24.848, 21.467], radius: 1.5}
-      - {center: [25.348, 22.856], radius: 1.5}
-      - {center: [25.848, 24.245], radius: 1.5}
-      - {center: [26.348, 25.634], radius: 1.5}
-      - {center: [26.848, 27.023], radius: 1.5}
-      - {center: [27.348, 28.412], radius: 1.5}
-      - {center: [27.848, 29.801], radius: 1.5}
-      - {center: [28.348, 31.19], radius: 1.5}
-      - {center: [28.847, 32.579], radius: 1.5}
-      - {center: [29.347, 33.968], radius: 1.5}
-      - {center: [29.847, 35.357], radius: 1.5}
-      - {center: [30.347, 36.746], radius: 1.5}
-      - {center: [30.847, 38.135], radius: 1.5}
-      - {center: [31.347, 39.524], radius: 1.5}
-      - {center: [31.847, 40.913], radius: 1.5}
-    oracle: {waypoints: [[9.653, 32.427], [30.625, 44.875], [32.375, 45.125], [34.375, 44.125], [35.375, 43.125], [43.875, 28.375], [43.625, 25.875], [42.625, 24.625], [41.875, 23.875], [40.125, 23.375], [38.625, 23.375], [32.243, 24.297]], planned_length: 61.7722, driven_length: 62.7822, optimal_time: 20.9274, step_limit: 126, oracle_steps: 65, min_clearance: 2.6119, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.5416, dispersion: 2.2249, characteristic_dimension: 7.5874, tortuosity: 2.5729, score: 0.4711}
+      - {center: [24.397, 20.213], radius: 1.5}
+      - {center: [25.808, 19.705], radius: 1.5}
+      - {center: [27.219, 19.197], radius: 1.5}
+      - {center: [28.631, 18.689], radius: 1.5}
+      - {center: [30.042, 18.181], radius: 1.5}
+      - {center: [31.453, 17.673], radius: 1.5}
+      - {center: [32.865, 17.165], radius: 1.5}
+      - {center: [28.799, 32.445], radius: 1.5}
+      - {center: [30.21, 31.937], radius: 1.5}
+      - {center: [31.622, 31.429], radius: 1.5}
+      - {center: [33.033, 30.921], radius: 1.5}
+      - {center: [34.445, 30.413], radius: 1.5}
+      - {center: [35.856, 29.905], radius: 1.5}
+      - {center: [37.267, 29.397], radius: 1.5}
+      - {center: [22.703, 15.508], radius: 1.5}
+      - {center: [23.19, 16.861], radius: 1.5}
+      - {center: [23.677, 18.213], radius: 1.5}
+      - {center: [24.164, 19.566], radius: 1.5}
+      - {center: [24.651, 20.918], radius: 1.5}
+      - {center: [25.137, 22.271], radius: 1.5}
+      - {center: [25.624, 23.624], radius: 1.5}
+      - {center: [26.111, 24.976], radius: 1.5}
+      - {center: [26.598, 26.329], radius: 1.5}
+      - {center: [27.085, 27.681], radius: 1.5}
+      - {center: [27.571, 29.034], radius: 1.5}
+      - {center: [28.058, 30.386], radius: 1.5}
+      - {center: [28.545, 31.739], radius: 1.5}
+      - {center: [29.032, 33.091], radius: 1.5}
+      - {center: [29.519, 34.444], radius: 1.5}
+      - {center: [30.006, 35.797], radius: 1.5}
+      - {center: [30.492, 37.149], radius: 1.5}
+    oracle: {waypoints: [[9.653, 32.427], [18.5, 12.75], [20.25, 11.125], [22.625, 10.5], [35.0, 12.625], [37.125, 14.5], [37.875, 16.625], [37.625, 18.75], [36.5, 20.625], [32.243, 24.297]], planned_length: 54.01, driven_length: 54.1308, optimal_time: 18.0436, step_limit: 109, oracle_steps: 62, min_clearance: 3.269, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3172, average_visibility: 6.7195, dispersion: 1.7615, characteristic_dimension: 10.0492, tortuosity: 2.2496, score: 0.3689}
   - name: bay-medium-026
     dim: 2
     family: bay
     tier: medium
-    step_limit: 103
+    step_limit: 108
     start: {position: [29.372, 9.463], heading: 2.137}
     target: {center: [21.72, 31.283], radius: 2.0}
     obstacles:
@@ -1095,44 +1104,54 @@ layouts:
       - {center: [15.566, 22.767], radius: 1.5}
       - {center: [14.21, 22.291], radius: 1.5}
       - {center: [12.853, 21.815], radius: 1.5}
-    oracle: {waypoints: [[29.372, 9.463], [38.625, 28.625], [38.625, 30.375], [37.625, 32.125], [28.875, 39.875], [27.125, 40.375], [25.375, 40.125], [23.625, 38.875], [21.625, 34.375], [21.72, 31.283]], planned_length: 50.4896, driven_length: 51.1091, optimal_time: 17.0364, step_limit: 103, oracle_steps: 54, min_clearance: 2.5514, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.5879, dispersion: 1.7143, characteristic_dimension: 9.5196, tortuosity: 2.1835, score: 0.4081}
+    oracle: {waypoints: [[29.372, 9.463], [39.5, 28.625], [39.5, 30.375], [38.25, 32.875], [29.375, 40.625], [27.25, 41.25], [25.25, 41.0], [23.0, 39.5], [21.625, 34.375], [21.72, 31.283]], planned_length: 53.336, driven_length: 53.6219, optimal_time: 17.874, step_limit: 108, oracle_steps: 62, min_clearance: 3.286, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0676, average_visibility: 6.7112, dispersion: 1.8047, characteristic_dimension: 10.0673, tortuosity: 2.3066, score: 0.3812}
   - name: bay-medium-027
     dim: 2
     family: bay
     tier: medium
-    step_limit: 85
+    step_limit: 106
     start: {position: [10.899, 30.014], heading: 0.074}
     target: {center: [33.938, 25.769], radius: 2.0}
     obstacles:
-      - {center: [26.678, 19.481], radius: 1.5}
-      - {center: [28.153, 19.209], radius: 1.5}
-      - {center: [29.629, 18.937], radius: 1.5}
-      - {center: [31.104, 18.665], radius: 1.5}
-      - {center: [32.579, 18.394], radius: 1.5}
-      - {center: [29.396, 34.232], radius: 1.5}
-      - {center: [30.871, 33.961], radius: 1.5}
-      - {center: [32.346, 33.689], radius: 1.5}
-      - {center: [33.821, 33.417], radius: 1.5}
-      - {center: [35.296, 33.145], radius: 1.5}
-      - {center: [26.678, 19.481], radius: 1.5}
-      - {center: [26.95, 20.956], radius: 1.5}
-      - {center: [27.222, 22.431], radius: 1.5}
-      - {center: [27.493, 23.906], radius: 1.5}
-      - {center: [27.765, 25.381], radius: 1.5}
+      - {center: [26.859, 20.464], radius: 1.5}
+      - {center: [28.335, 20.192], radius: 1.5}
+      - {center: [29.81, 19.92], radius: 1.5}
+      - {center: [31.285, 19.649], radius: 1.5}
+      - {center: [32.76, 19.377], radius: 1.5}
+      - {center: [34.235, 19.105], radius: 1.5}
+      - {center: [35.71, 18.833], radius: 1.5}
+      - {center: [29.215, 33.249], radius: 1.5}
+      - {center: [30.69, 32.977], radius: 1.5}
+      - {center: [32.165, 32.705], radius: 1.5}
+      - {center: [33.64, 32.434], radius: 1.5}
+      - {center: [35.115, 32.162], radius: 1.5}
+      - {center: [36.59, 31.89], radius: 1.5}
+      - {center: [38.066, 31.618], radius: 1.5}
+      - {center: [25.954, 15.547], radius: 1.5}
+      - {center: [26.214, 16.96], radius: 1.5}
+      - {center: [26.474, 18.374], radius: 1.5}
+      - {center: [26.735, 19.788], radius: 1.5}
+      - {center: [26.995, 21.202], radius: 1.5}
+      - {center: [27.256, 22.615], radius: 1.5}
+      - {center: [27.516, 24.029], radius: 1.5}
+      - {center: [27.777, 25.443], radius: 1.5}
       - {center: [28.037, 26.856], radius: 1.5}
-      - {center: [28.309, 28.332], radius: 1.5}
-      - {center: [28.58, 29.807], radius: 1.5}
-      - {center: [28.852, 31.282], radius: 1.5}
-      - {center: [29.124, 32.757], radius: 1.5}
-      - {center: [29.396, 34.232], radius: 1.5}
-    oracle: {waypoints: [[10.899, 30.014], [23.875, 16.625], [24.625, 15.875], [27.375, 15.125], [32.375, 14.375], [33.875, 14.375], [35.625, 15.625], [36.625, 17.375], [36.625, 19.625], [33.938, 25.769]], planned_length: 42.2342, driven_length: 42.3997, optimal_time: 14.1332, step_limit: 85, oracle_steps: 45, min_clearance: 2.205, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.5464, dispersion: 1.5412, characteristic_dimension: 9.5035, tortuosity: 1.8028, score: 0.3859}
+      - {center: [28.297, 28.27], radius: 1.5}
+      - {center: [28.558, 29.684], radius: 1.5}
+      - {center: [28.818, 31.098], radius: 1.5}
+      - {center: [29.079, 32.511], radius: 1.5}
+      - {center: [29.339, 33.925], radius: 1.5}
+      - {center: [29.6, 35.339], radius: 1.5}
+      - {center: [29.86, 36.752], radius: 1.5}
+      - {center: [30.12, 38.166], radius: 1.5}
+    oracle: {waypoints: [[10.899, 30.014], [28.375, 42.875], [30.875, 43.125], [32.875, 42.375], [42.0, 34.75], [43.0, 32.5], [43.0, 30.625], [41.875, 28.375], [36.875, 25.875], [33.938, 25.769]], planned_length: 53.6201, driven_length: 52.8582, optimal_time: 17.6194, step_limit: 106, oracle_steps: 61, min_clearance: 3.3502, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1049, average_visibility: 6.7164, dispersion: 1.8241, characteristic_dimension: 10.1165, tortuosity: 2.2888, score: 0.3786}
   - name: bay-medium-028
     dim: 2
     family: bay
     tier: medium
-    step_limit: 104
+    step_limit: 109
     start: {position: [7.368, 17.202], heading: 0.013}
     target: {center: [31.461, 18.784], radius: 2.0}
     obstacles:
@@ -1167,63 +1186,54 @@ layouts:
       - {center: [24.909, 26.997], radius: 1.5}
       - {center: [24.815, 28.432], radius: 1.5}
       - {center: [24.721, 29.866], radius: 1.5}
-    oracle: {waypoints: [[7.368, 17.202], [22.125, 33.125], [23.875, 33.875], [25.875, 33.875], [36.375, 28.875], [37.625, 27.625], [38.125, 25.625], [37.875, 23.875], [37.125, 22.875], [32.875, 18.875], [31.461, 18.784]], planned_length: 51.3437, driven_length: 51.6424, optimal_time: 17.2141, step_limit: 104, oracle_steps: 54, min_clearance: 2.5772, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5091, average_visibility: 6.6047, dispersion: 1.6715, characteristic_dimension: 9.5094, tortuosity: 2.1265, score: 0.404}
+    oracle: {waypoints: [[7.368, 17.202], [21.5, 33.75], [23.625, 34.75], [25.875, 34.75], [37.0, 29.5], [38.375, 28.0], [39.125, 25.625], [38.75, 23.75], [37.75, 22.125], [32.875, 18.875], [31.461, 18.784]], planned_length: 54.2829, driven_length: 54.0135, optimal_time: 18.0045, step_limit: 109, oracle_steps: 62, min_clearance: 3.3798, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3451, average_visibility: 6.7246, dispersion: 1.7443, characteristic_dimension: 10.0955, tortuosity: 2.2482, score: 0.3664}
   - name: bay-medium-029
     dim: 2
     family: bay
     tier: medium
-    step_limit: 124
+    step_limit: 107
     start: {position: [34.548, 38.739], heading: -1.81}
     target: {center: [22.481, 18.939], radius: 2.0}
     obstacles:
-      - {center: [20.907, 26.925], radius: 1.5}
-      - {center: [20.126, 25.644], radius: 1.5}
-      - {center: [19.345, 24.363], radius: 1.5}
-      - {center: [18.565, 23.082], radius: 1.5}
-      - {center: [17.784, 21.801], radius: 1.5}
-      - {center: [17.003, 20.521], radius: 1.5}
-      - {center: [16.223, 19.24], radius: 1.5}
-      - {center: [15.442, 17.959], radius: 1.5}
-      - {center: [14.662, 16.678], radius: 1.5}
-      - {center: [30.3, 21.2], radius: 1.5}
-      - {center: [29.519, 19.919], radius: 1.5}
-      - {center: [28.738, 18.639], radius: 1.5}
-      - {center: [27.958, 17.358], radius: 1.5}
-      - {center: [27.177, 16.077], radius: 1.5}
-      - {center: [26.397, 14.796], radius: 1.5}
-      - {center: [25.616, 13.515], radius: 1.5}
-      - {center: [24.835, 12.234], radius: 1.5}
-      - {center: [24.055, 10.953], radius: 1.5}
-      - {center: [12.367, 32.129], radius: 1.5}
-      - {center: [13.628, 31.361], radius: 1.5}
-      - {center: [14.889, 30.593], radius: 1.5}
-      - {center: [16.149, 29.824], radius: 1.5}
-      - {center: [17.41, 29.056], radius: 1.5}
-      - {center: [18.67, 28.288], radius: 1.5}
-      - {center: [19.931, 27.52], radius: 1.5}
-      - {center: [21.191, 26.751], radius: 1.5}
-      - {center: [22.452, 25.983], radius: 1.5}
-      - {center: [23.712, 25.215], radius: 1.5}
-      - {center: [24.973, 24.447], radius: 1.5}
-      - {center: [26.233, 23.678], radius: 1.5}
-      - {center: [27.494, 22.91], radius: 1.5}
-      - {center: [28.754, 22.142], radius: 1.5}
-      - {center: [30.015, 21.374], radius: 1.5}
-      - {center: [31.276, 20.605], radius: 1.5}
-      - {center: [32.536, 19.837], radius: 1.5}
-      - {center: [33.797, 19.069], radius: 1.5}
-      - {center: [35.057, 18.301], radius: 1.5}
-      - {center: [36.318, 17.533], radius: 1.5}
-      - {center: [37.578, 16.764], radius: 1.5}
-      - {center: [38.839, 15.996], radius: 1.5}
-    oracle: {waypoints: [[34.548, 38.739], [11.125, 36.125], [9.625, 35.125], [8.625, 33.875], [8.125, 32.125], [10.875, 14.875], [12.125, 13.375], [13.875, 12.625], [15.875, 12.625], [17.625, 13.875], [22.481, 18.939]], planned_length: 61.2829, driven_length: 61.6396, optimal_time: 20.5465, step_limit: 124, oracle_steps: 65, min_clearance: 2.6362, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.5689, dispersion: 1.7895, characteristic_dimension: 8.1078, tortuosity: 2.6429, score: 0.452}
+      - {center: [20.053, 27.445], radius: 1.5}
+      - {center: [19.272, 26.164], radius: 1.5}
+      - {center: [18.491, 24.884], radius: 1.5}
+      - {center: [17.711, 23.603], radius: 1.5}
+      - {center: [16.93, 22.322], radius: 1.5}
+      - {center: [16.15, 21.041], radius: 1.5}
+      - {center: [15.369, 19.76], radius: 1.5}
+      - {center: [31.154, 20.68], radius: 1.5}
+      - {center: [30.373, 19.399], radius: 1.5}
+      - {center: [29.592, 18.118], radius: 1.5}
+      - {center: [28.812, 16.837], radius: 1.5}
+      - {center: [28.031, 15.556], radius: 1.5}
+      - {center: [27.25, 14.275], radius: 1.5}
+      - {center: [26.47, 12.995], radius: 1.5}
+      - {center: [15.783, 30.047], radius: 1.5}
+      - {center: [17.011, 29.299], radius: 1.5}
+      - {center: [18.238, 28.551], radius: 1.5}
+      - {center: [19.466, 27.803], radius: 1.5}
+      - {center: [20.693, 27.055], radius: 1.5}
+      - {center: [21.921, 26.307], radius: 1.5}
+      - {center: [23.148, 25.559], radius: 1.5}
+      - {center: [24.376, 24.811], radius: 1.5}
+      - {center: [25.603, 24.063], radius: 1.5}
+      - {center: [26.831, 23.314], radius: 1.5}
+      - {center: [28.058, 22.566], radius: 1.5}
+      - {center: [29.286, 21.818], radius: 1.5}
+      - {center: [30.513, 21.07], radius: 1.5}
+      - {center: [31.741, 20.322], radius: 1.5}
+      - {center: [32.968, 19.574], radius: 1.5}
+      - {center: [34.196, 18.826], radius: 1.5}
+      - {center: [35.423, 18.078], radius: 1.5}
+    oracle: {waypoints: [[34.548, 38.739], [40.5, 17.875], [39.75, 15.5], [39.125, 14.75], [38.75, 14.375], [31.375, 9.375], [25.25, 8.125], [23.625, 8.875], [21.875, 11.0], [22.481, 18.939]], planned_length: 53.3596, driven_length: 53.1871, optimal_time: 17.729, step_limit: 107, oracle_steps: 62, min_clearance: 3.0532, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.9312, average_visibility: 6.7161, dispersion: 1.7581, characteristic_dimension: 9.9426, tortuosity: 2.3012, score: 0.3869}
   - name: bay-medium-030
     dim: 2
     family: bay
     tier: medium
-    step_limit: 106
+    step_limit: 109
     start: {position: [33.273, 9.257], heading: 1.953}
     target: {center: [23.529, 32.446], radius: 2.0}
     obstacles:
@@ -1258,63 +1268,54 @@ layouts:
       - {center: [17.902, 23.573], radius: 1.5}
       - {center: [16.577, 23.016], radius: 1.5}
       - {center: [15.252, 22.459], radius: 1.5}
-    oracle: {waypoints: [[33.273, 9.257], [40.625, 31.125], [40.125, 33.375], [38.375, 35.125], [29.875, 41.625], [27.625, 41.875], [25.625, 40.875], [23.625, 37.875], [23.529, 32.446]], planned_length: 52.0863, driven_length: 52.9534, optimal_time: 17.6511, step_limit: 106, oracle_steps: 55, min_clearance: 2.5263, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5152, average_visibility: 6.6117, dispersion: 1.6381, characteristic_dimension: 9.5179, tortuosity: 2.0708, score: 0.4}
+    oracle: {waypoints: [[33.273, 9.257], [41.5, 31.125], [40.875, 33.75], [38.625, 35.875], [30.25, 42.375], [27.25, 42.625], [25.0, 41.5], [23.25, 37.875], [23.529, 32.446]], planned_length: 54.7465, driven_length: 54.4484, optimal_time: 18.1495, step_limit: 109, oracle_steps: 62, min_clearance: 3.3026, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1645, average_visibility: 6.7213, dispersion: 1.7182, characteristic_dimension: 10.001, tortuosity: 2.1765, score: 0.3712}
   - name: bay-medium-031
     dim: 2
     family: bay
     tier: medium
-    step_limit: 126
+    step_limit: 110
     start: {position: [39.108, 15.797], heading: 2.447}
     target: {center: [18.503, 28.802], radius: 2.0}
     obstacles:
-      - {center: [26.512, 30.25], radius: 1.5}
-      - {center: [25.244, 31.051], radius: 1.5}
-      - {center: [23.975, 31.852], radius: 1.5}
-      - {center: [22.707, 32.652], radius: 1.5}
-      - {center: [21.438, 33.453], radius: 1.5}
-      - {center: [20.17, 34.253], radius: 1.5}
-      - {center: [18.901, 35.054], radius: 1.5}
-      - {center: [17.633, 35.855], radius: 1.5}
-      - {center: [16.364, 36.655], radius: 1.5}
-      - {center: [20.641, 20.948], radius: 1.5}
-      - {center: [19.373, 21.749], radius: 1.5}
-      - {center: [18.104, 22.549], radius: 1.5}
-      - {center: [16.836, 23.35], radius: 1.5}
-      - {center: [15.567, 24.151], radius: 1.5}
-      - {center: [14.299, 24.951], radius: 1.5}
-      - {center: [13.03, 25.752], radius: 1.5}
-      - {center: [11.762, 26.552], radius: 1.5}
-      - {center: [10.493, 27.353], radius: 1.5}
-      - {center: [31.85, 38.707], radius: 1.5}
-      - {center: [31.062, 37.459], radius: 1.5}
-      - {center: [30.274, 36.21], radius: 1.5}
-      - {center: [29.486, 34.962], radius: 1.5}
-      - {center: [28.698, 33.714], radius: 1.5}
-      - {center: [27.91, 32.465], radius: 1.5}
-      - {center: [27.122, 31.217], radius: 1.5}
-      - {center: [26.334, 29.969], radius: 1.5}
-      - {center: [25.546, 28.72], radius: 1.5}
-      - {center: [24.759, 27.472], radius: 1.5}
-      - {center: [23.971, 26.223], radius: 1.5}
-      - {center: [23.183, 24.975], radius: 1.5}
-      - {center: [22.395, 23.727], radius: 1.5}
-      - {center: [21.607, 22.478], radius: 1.5}
-      - {center: [20.819, 21.23], radius: 1.5}
-      - {center: [20.031, 19.982], radius: 1.5}
-      - {center: [19.243, 18.733], radius: 1.5}
-      - {center: [18.455, 17.485], radius: 1.5}
-      - {center: [17.668, 16.237], radius: 1.5}
-      - {center: [16.88, 14.988], radius: 1.5}
-      - {center: [16.092, 13.74], radius: 1.5}
-      - {center: [15.304, 12.492], radius: 1.5}
-    oracle: {waypoints: [[39.108, 15.797], [35.875, 39.875], [35.125, 41.125], [33.875, 42.375], [31.625, 42.875], [15.125, 40.625], [13.875, 39.875], [12.875, 38.875], [12.125, 36.625], [12.875, 34.375], [18.503, 28.802]], planned_length: 62.0129, driven_length: 62.857, optimal_time: 20.9523, step_limit: 126, oracle_steps: 65, min_clearance: 2.7101, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5122, average_visibility: 6.5794, dispersion: 1.736, characteristic_dimension: 8.1205, tortuosity: 2.5451, score: 0.4469}
+      - {center: [27.046, 31.096], radius: 1.5}
+      - {center: [25.778, 31.897], radius: 1.5}
+      - {center: [24.509, 32.697], radius: 1.5}
+      - {center: [23.241, 33.498], radius: 1.5}
+      - {center: [21.972, 34.298], radius: 1.5}
+      - {center: [20.704, 35.099], radius: 1.5}
+      - {center: [19.435, 35.9], radius: 1.5}
+      - {center: [20.108, 20.103], radius: 1.5}
+      - {center: [18.839, 20.903], radius: 1.5}
+      - {center: [17.571, 21.704], radius: 1.5}
+      - {center: [16.302, 22.504], radius: 1.5}
+      - {center: [15.034, 23.305], radius: 1.5}
+      - {center: [13.765, 24.106], radius: 1.5}
+      - {center: [12.497, 24.906], radius: 1.5}
+      - {center: [29.715, 35.324], radius: 1.5}
+      - {center: [28.947, 34.109], radius: 1.5}
+      - {center: [28.18, 32.893], radius: 1.5}
+      - {center: [27.413, 31.677], radius: 1.5}
+      - {center: [26.646, 30.462], radius: 1.5}
+      - {center: [25.878, 29.246], radius: 1.5}
+      - {center: [25.111, 28.031], radius: 1.5}
+      - {center: [24.344, 26.815], radius: 1.5}
+      - {center: [23.577, 25.599], radius: 1.5}
+      - {center: [22.81, 24.384], radius: 1.5}
+      - {center: [22.042, 23.168], radius: 1.5}
+      - {center: [21.275, 21.952], radius: 1.5}
+      - {center: [20.508, 20.737], radius: 1.5}
+      - {center: [19.741, 19.521], radius: 1.5}
+      - {center: [18.973, 18.306], radius: 1.5}
+      - {center: [18.206, 17.09], radius: 1.5}
+      - {center: [17.439, 15.874], radius: 1.5}
+    oracle: {waypoints: [[39.108, 15.797], [34.125, 37.75], [32.5, 39.5], [30.125, 40.375], [18.875, 40.875], [16.75, 40.125], [14.875, 38.0], [14.375, 35.875], [14.875, 33.75], [18.503, 28.802]], planned_length: 54.2808, driven_length: 54.5724, optimal_time: 18.1908, step_limit: 110, oracle_steps: 61, min_clearance: 3.3289, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3087, average_visibility: 6.7265, dispersion: 1.7352, characteristic_dimension: 10.1608, tortuosity: 2.2277, score: 0.3655}
   - name: bay-medium-032
     dim: 2
     family: bay
     tier: medium
-    step_limit: 104
+    step_limit: 107
     start: {position: [25.493, 41.162], heading: -1.59}
     target: {center: [29.111, 18.035], radius: 2.0}
     obstacles:
@@ -1349,175 +1350,177 @@ layouts:
       - {center: [36.705, 25.296], radius: 1.5}
       - {center: [38.126, 25.518], radius: 1.5}
       - {center: [39.546, 25.74], radius: 1.5}
-    oracle: {waypoints: [[25.493, 41.162], [12.875, 23.625], [12.625, 21.625], [13.625, 19.625], [20.375, 11.125], [21.625, 10.125], [23.625, 9.875], [25.375, 10.625], [29.125, 14.375], [29.111, 18.035]], planned_length: 51.194, driven_length: 51.9349, optimal_time: 17.3116, step_limit: 104, oracle_steps: 54, min_clearance: 2.5126, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.6023, dispersion: 1.7379, characteristic_dimension: 9.5084, tortuosity: 2.187, score: 0.4085}
+    oracle: {waypoints: [[25.493, 41.162], [12.125, 24.0], [11.875, 21.375], [12.75, 19.25], [19.625, 10.5], [21.375, 9.375], [24.0, 9.125], [25.75, 9.75], [29.125, 14.375], [29.111, 18.035]], planned_length: 53.7779, driven_length: 53.3079, optimal_time: 17.7693, step_limit: 107, oracle_steps: 62, min_clearance: 3.3855, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1421, average_visibility: 6.7234, dispersion: 1.7972, characteristic_dimension: 10.1219, tortuosity: 2.2974, score: 0.3766}
   - name: bay-medium-033
     dim: 2
     family: bay
     tier: medium
-    step_limit: 128
+    step_limit: 110
     start: {position: [10.583, 15.397], heading: 0.374}
     target: {center: [31.978, 29.97], radius: 2.0}
     obstacles:
-      - {center: [30.115, 22.046], radius: 1.5}
-      - {center: [31.355, 22.891], radius: 1.5}
-      - {center: [32.595, 23.735], radius: 1.5}
-      - {center: [33.835, 24.579], radius: 1.5}
-      - {center: [35.074, 25.424], radius: 1.5}
-      - {center: [36.314, 26.268], radius: 1.5}
-      - {center: [37.554, 27.113], radius: 1.5}
-      - {center: [38.794, 27.957], radius: 1.5}
-      - {center: [40.033, 28.801], radius: 1.5}
-      - {center: [23.923, 31.138], radius: 1.5}
-      - {center: [25.163, 31.982], radius: 1.5}
-      - {center: [26.403, 32.826], radius: 1.5}
-      - {center: [27.642, 33.671], radius: 1.5}
-      - {center: [28.882, 34.515], radius: 1.5}
-      - {center: [30.122, 35.36], radius: 1.5}
-      - {center: [31.362, 36.204], radius: 1.5}
-      - {center: [32.601, 37.048], radius: 1.5}
-      - {center: [33.841, 37.893], radius: 1.5}
-      - {center: [35.745, 13.781], radius: 1.5}
-      - {center: [34.914, 15.001], radius: 1.5}
-      - {center: [34.083, 16.221], radius: 1.5}
-      - {center: [33.252, 17.441], radius: 1.5}
-      - {center: [32.421, 18.661], radius: 1.5}
-      - {center: [31.59, 19.882], radius: 1.5}
-      - {center: [30.759, 21.102], radius: 1.5}
-      - {center: [29.928, 22.322], radius: 1.5}
-      - {center: [29.097, 23.542], radius: 1.5}
-      - {center: [28.266, 24.762], radius: 1.5}
-      - {center: [27.435, 25.982], radius: 1.5}
-      - {center: [26.604, 27.202], radius: 1.5}
-      - {center: [25.773, 28.422], radius: 1.5}
-      - {center: [24.942, 29.642], radius: 1.5}
-      - {center: [24.111, 30.862], radius: 1.5}
-      - {center: [23.28, 32.082], radius: 1.5}
-      - {center: [22.449, 33.302], radius: 1.5}
-      - {center: [21.618, 34.522], radius: 1.5}
-      - {center: [20.787, 35.742], radius: 1.5}
-      - {center: [19.956, 36.963], radius: 1.5}
-      - {center: [19.125, 38.183], radius: 1.5}
-      - {center: [18.294, 39.403], radius: 1.5}
-    oracle: {waypoints: [[10.583, 15.397], [14.375, 40.875], [15.625, 42.625], [17.875, 43.625], [35.125, 41.875], [36.625, 40.875], [37.625, 39.625], [37.875, 38.125], [37.875, 36.625], [36.625, 34.875], [31.978, 29.97]], planned_length: 63.0416, driven_length: 63.9797, optimal_time: 21.3266, step_limit: 128, oracle_steps: 67, min_clearance: 2.5632, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5191, average_visibility: 6.5873, dispersion: 1.937, characteristic_dimension: 8.1427, tortuosity: 2.4353, score: 0.4475}
+      - {center: [30.678, 21.22], radius: 1.5}
+      - {center: [31.918, 22.064], radius: 1.5}
+      - {center: [33.158, 22.908], radius: 1.5}
+      - {center: [34.398, 23.753], radius: 1.5}
+      - {center: [35.637, 24.597], radius: 1.5}
+      - {center: [36.877, 25.442], radius: 1.5}
+      - {center: [38.117, 26.286], radius: 1.5}
+      - {center: [23.36, 31.964], radius: 1.5}
+      - {center: [24.6, 32.809], radius: 1.5}
+      - {center: [25.84, 33.653], radius: 1.5}
+      - {center: [27.079, 34.497], radius: 1.5}
+      - {center: [28.319, 35.342], radius: 1.5}
+      - {center: [29.559, 36.186], radius: 1.5}
+      - {center: [30.799, 37.031], radius: 1.5}
+      - {center: [33.493, 17.087], radius: 1.5}
+      - {center: [32.684, 18.275], radius: 1.5}
+      - {center: [31.875, 19.463], radius: 1.5}
+      - {center: [31.065, 20.651], radius: 1.5}
+      - {center: [30.256, 21.84], radius: 1.5}
+      - {center: [29.447, 23.028], radius: 1.5}
+      - {center: [28.638, 24.216], radius: 1.5}
+      - {center: [27.828, 25.404], radius: 1.5}
+      - {center: [27.019, 26.592], radius: 1.5}
+      - {center: [26.21, 27.78], radius: 1.5}
+      - {center: [25.401, 28.968], radius: 1.5}
+      - {center: [24.592, 30.156], radius: 1.5}
+      - {center: [23.782, 31.344], radius: 1.5}
+      - {center: [22.973, 32.532], radius: 1.5}
+      - {center: [22.164, 33.72], radius: 1.5}
+      - {center: [21.355, 34.909], radius: 1.5}
+      - {center: [20.545, 36.097], radius: 1.5}
+    oracle: {waypoints: [[10.583, 15.397], [34.125, 12.125], [36.75, 13.25], [41.875, 21.875], [43.125, 26.125], [42.875, 27.875], [41.0, 30.375], [38.75, 31.25], [31.978, 29.97]], planned_length: 55.2858, driven_length: 54.6789, optimal_time: 18.2263, step_limit: 110, oracle_steps: 62, min_clearance: 3.4777, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2611, average_visibility: 6.7332, dispersion: 1.722, characteristic_dimension: 10.208, tortuosity: 2.1357, score: 0.3619}
   - name: bay-medium-034
     dim: 2
     family: bay
     tier: medium
-    step_limit: 85
+    step_limit: 108
     start: {position: [40.129, 17.827], heading: 3.085}
     target: {center: [18.339, 26.847], radius: 2.0}
     obstacles:
-      - {center: [26.751, 31.482], radius: 1.5}
-      - {center: [25.365, 32.056], radius: 1.5}
-      - {center: [23.979, 32.629], radius: 1.5}
-      - {center: [22.593, 33.203], radius: 1.5}
-      - {center: [21.207, 33.777], radius: 1.5}
-      - {center: [21.014, 17.622], radius: 1.5}
-      - {center: [19.628, 18.196], radius: 1.5}
-      - {center: [18.242, 18.77], radius: 1.5}
-      - {center: [16.856, 19.344], radius: 1.5}
-      - {center: [15.47, 19.917], radius: 1.5}
-      - {center: [26.751, 31.482], radius: 1.5}
-      - {center: [26.177, 30.096], radius: 1.5}
-      - {center: [25.604, 28.71], radius: 1.5}
-      - {center: [25.03, 27.324], radius: 1.5}
-      - {center: [24.456, 25.938], radius: 1.5}
+      - {center: [26.369, 30.558], radius: 1.5}
+      - {center: [24.983, 31.132], radius: 1.5}
+      - {center: [23.597, 31.705], radius: 1.5}
+      - {center: [22.211, 32.279], radius: 1.5}
+      - {center: [20.825, 32.853], radius: 1.5}
+      - {center: [19.439, 33.427], radius: 1.5}
+      - {center: [18.053, 34.0], radius: 1.5}
+      - {center: [21.396, 18.546], radius: 1.5}
+      - {center: [20.01, 19.12], radius: 1.5}
+      - {center: [18.625, 19.694], radius: 1.5}
+      - {center: [17.239, 20.268], radius: 1.5}
+      - {center: [15.853, 20.841], radius: 1.5}
+      - {center: [14.467, 21.415], radius: 1.5}
+      - {center: [13.081, 21.989], radius: 1.5}
+      - {center: [28.281, 35.178], radius: 1.5}
+      - {center: [27.731, 33.849], radius: 1.5}
+      - {center: [27.181, 32.521], radius: 1.5}
+      - {center: [26.632, 31.193], radius: 1.5}
+      - {center: [26.082, 29.865], radius: 1.5}
+      - {center: [25.532, 28.537], radius: 1.5}
+      - {center: [24.982, 27.209], radius: 1.5}
+      - {center: [24.432, 25.88], radius: 1.5}
       - {center: [23.883, 24.552], radius: 1.5}
-      - {center: [23.309, 23.166], radius: 1.5}
-      - {center: [22.735, 21.78], radius: 1.5}
-      - {center: [22.161, 20.394], radius: 1.5}
-      - {center: [21.588, 19.008], radius: 1.5}
-      - {center: [21.014, 17.622], radius: 1.5}
-    oracle: {waypoints: [[40.129, 17.827], [29.875, 34.125], [28.375, 35.375], [21.875, 37.875], [20.125, 37.875], [18.625, 36.875], [17.625, 35.875], [17.125, 34.125], [17.375, 32.125], [18.339, 26.847]], planned_length: 42.34, driven_length: 42.134, optimal_time: 14.0447, step_limit: 85, oracle_steps: 45, min_clearance: 2.2164, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5077, average_visibility: 6.5509, dispersion: 1.5439, characteristic_dimension: 9.5169, tortuosity: 1.7954, score: 0.3849}
+      - {center: [23.333, 23.224], radius: 1.5}
+      - {center: [22.783, 21.896], radius: 1.5}
+      - {center: [22.233, 20.568], radius: 1.5}
+      - {center: [21.683, 19.239], radius: 1.5}
+      - {center: [21.133, 17.911], radius: 1.5}
+      - {center: [20.584, 16.583], radius: 1.5}
+      - {center: [20.034, 15.255], radius: 1.5}
+      - {center: [19.484, 13.927], radius: 1.5}
+    oracle: {waypoints: [[40.129, 17.827], [20.375, 9.0], [18.0, 9.125], [16.375, 10.0], [15.25, 11.25], [8.625, 19.625], [8.125, 22.75], [9.25, 25.25], [12.875, 27.0], [18.339, 26.847]], planned_length: 53.6183, driven_length: 53.5392, optimal_time: 17.8464, step_limit: 108, oracle_steps: 61, min_clearance: 3.3031, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1023, average_visibility: 6.7175, dispersion: 1.7593, characteristic_dimension: 10.0, tortuosity: 2.2736, score: 0.3785}
   - name: bay-medium-035
     dim: 2
     family: bay
     tier: medium
-    step_limit: 128
+    step_limit: 110
     start: {position: [40.336, 17.565], heading: 2.908}
     target: {center: [17.561, 30.018], radius: 2.0}
     obstacles:
-      - {center: [25.464, 31.965], radius: 1.5}
-      - {center: [24.148, 32.685], radius: 1.5}
-      - {center: [22.832, 33.404], radius: 1.5}
-      - {center: [21.516, 34.124], radius: 1.5}
-      - {center: [20.199, 34.844], radius: 1.5}
-      - {center: [18.883, 35.563], radius: 1.5}
-      - {center: [17.567, 36.283], radius: 1.5}
-      - {center: [16.251, 37.003], radius: 1.5}
-      - {center: [14.935, 37.722], radius: 1.5}
-      - {center: [20.186, 22.314], radius: 1.5}
-      - {center: [18.87, 23.033], radius: 1.5}
-      - {center: [17.554, 23.753], radius: 1.5}
-      - {center: [16.238, 24.473], radius: 1.5}
-      - {center: [14.922, 25.192], radius: 1.5}
-      - {center: [13.606, 25.912], radius: 1.5}
-      - {center: [12.29, 26.632], radius: 1.5}
-      - {center: [10.974, 27.351], radius: 1.5}
-      - {center: [9.658, 28.071], radius: 1.5}
-      - {center: [30.261, 40.739], radius: 1.5}
-      - {center: [29.553, 39.444], radius: 1.5}
-      - {center: [28.845, 38.149], radius: 1.5}
-      - {center: [28.137, 36.853], radius: 1.5}
-      - {center: [27.429, 35.558], radius: 1.5}
-      - {center: [26.72, 34.263], radius: 1.5}
-      - {center: [26.012, 32.968], radius: 1.5}
-      - {center: [25.304, 31.673], radius: 1.5}
-      - {center: [24.596, 30.377], radius: 1.5}
-      - {center: [23.888, 29.082], radius: 1.5}
-      - {center: [23.179, 27.787], radius: 1.5}
-      - {center: [22.471, 26.492], radius: 1.5}
-      - {center: [21.763, 25.197], radius: 1.5}
-      - {center: [21.055, 23.901], radius: 1.5}
-      - {center: [20.346, 22.606], radius: 1.5}
-      - {center: [19.638, 21.311], radius: 1.5}
-      - {center: [18.93, 20.016], radius: 1.5}
-      - {center: [18.222, 18.721], radius: 1.5}
-      - {center: [17.514, 17.425], radius: 1.5}
-      - {center: [16.805, 16.13], radius: 1.5}
-      - {center: [16.097, 14.835], radius: 1.5}
-      - {center: [15.389, 13.54], radius: 1.5}
-    oracle: {waypoints: [[40.336, 17.565], [33.875, 42.875], [32.375, 44.375], [30.125, 44.875], [13.375, 41.625], [12.125, 40.625], [11.125, 39.375], [10.875, 37.625], [11.125, 36.125], [11.875, 35.125], [16.875, 30.125], [17.561, 30.018]], planned_length: 63.1156, driven_length: 63.8756, optimal_time: 21.2919, step_limit: 128, oracle_steps: 67, min_clearance: 2.4916, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5004, average_visibility: 6.5559, dispersion: 2.126, characteristic_dimension: 7.7612, tortuosity: 2.4315, score: 0.4606}
+      - {center: [25.944, 32.842], radius: 1.5}
+      - {center: [24.628, 33.562], radius: 1.5}
+      - {center: [23.311, 34.282], radius: 1.5}
+      - {center: [21.995, 35.001], radius: 1.5}
+      - {center: [20.679, 35.721], radius: 1.5}
+      - {center: [19.363, 36.441], radius: 1.5}
+      - {center: [18.047, 37.16], radius: 1.5}
+      - {center: [19.707, 21.436], radius: 1.5}
+      - {center: [18.391, 22.156], radius: 1.5}
+      - {center: [17.075, 22.876], radius: 1.5}
+      - {center: [15.758, 23.595], radius: 1.5}
+      - {center: [14.442, 24.315], radius: 1.5}
+      - {center: [13.126, 25.034], radius: 1.5}
+      - {center: [11.81, 25.754], radius: 1.5}
+      - {center: [28.342, 37.229], radius: 1.5}
+      - {center: [27.653, 35.968], radius: 1.5}
+      - {center: [26.963, 34.707], radius: 1.5}
+      - {center: [26.273, 33.446], radius: 1.5}
+      - {center: [25.584, 32.184], radius: 1.5}
+      - {center: [24.894, 30.923], radius: 1.5}
+      - {center: [24.204, 29.662], radius: 1.5}
+      - {center: [23.515, 28.401], radius: 1.5}
+      - {center: [22.825, 27.139], radius: 1.5}
+      - {center: [22.136, 25.878], radius: 1.5}
+      - {center: [21.446, 24.617], radius: 1.5}
+      - {center: [20.756, 23.356], radius: 1.5}
+      - {center: [20.067, 22.094], radius: 1.5}
+      - {center: [19.377, 20.833], radius: 1.5}
+      - {center: [18.687, 19.572], radius: 1.5}
+      - {center: [17.998, 18.311], radius: 1.5}
+      - {center: [17.308, 17.049], radius: 1.5}
+    oracle: {waypoints: [[40.336, 17.565], [32.625, 39.875], [30.75, 41.625], [28.125, 42.25], [17.375, 42.125], [15.0, 41.125], [13.375, 39.0], [13.125, 36.25], [17.561, 30.018]], planned_length: 55.2819, driven_length: 54.9267, optimal_time: 18.3089, step_limit: 110, oracle_steps: 64, min_clearance: 3.2159, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.038, average_visibility: 6.7259, dispersion: 1.6592, characteristic_dimension: 10.081, tortuosity: 2.1297, score: 0.3707}
   - name: bay-medium-036
     dim: 2
     family: bay
     tier: medium
-    step_limit: 85
+    step_limit: 107
     start: {position: [12.654, 35.621], heading: -0.584}
     target: {center: [30.49, 20.455], radius: 2.0}
     obstacles:
-      - {center: [21.06, 18.628], radius: 1.5}
-      - {center: [22.203, 17.656], radius: 1.5}
-      - {center: [23.346, 16.685], radius: 1.5}
-      - {center: [24.489, 15.713], radius: 1.5}
-      - {center: [25.631, 14.741], radius: 1.5}
-      - {center: [30.777, 30.055], radius: 1.5}
-      - {center: [31.92, 29.084], radius: 1.5}
-      - {center: [33.063, 28.112], radius: 1.5}
-      - {center: [34.205, 27.14], radius: 1.5}
-      - {center: [35.348, 26.169], radius: 1.5}
-      - {center: [21.06, 18.628], radius: 1.5}
-      - {center: [22.032, 19.771], radius: 1.5}
-      - {center: [23.004, 20.913], radius: 1.5}
-      - {center: [23.975, 22.056], radius: 1.5}
-      - {center: [24.947, 23.199], radius: 1.5}
+      - {center: [21.708, 19.39], radius: 1.5}
+      - {center: [22.851, 18.418], radius: 1.5}
+      - {center: [23.994, 17.446], radius: 1.5}
+      - {center: [25.136, 16.475], radius: 1.5}
+      - {center: [26.279, 15.503], radius: 1.5}
+      - {center: [27.422, 14.531], radius: 1.5}
+      - {center: [28.565, 13.56], radius: 1.5}
+      - {center: [30.129, 29.294], radius: 1.5}
+      - {center: [31.272, 28.322], radius: 1.5}
+      - {center: [32.415, 27.35], radius: 1.5}
+      - {center: [33.558, 26.379], radius: 1.5}
+      - {center: [34.7, 25.407], radius: 1.5}
+      - {center: [35.843, 24.435], radius: 1.5}
+      - {center: [36.986, 23.464], radius: 1.5}
+      - {center: [18.469, 15.581], radius: 1.5}
+      - {center: [19.4, 16.676], radius: 1.5}
+      - {center: [20.332, 17.771], radius: 1.5}
+      - {center: [21.263, 18.866], radius: 1.5}
+      - {center: [22.194, 19.961], radius: 1.5}
+      - {center: [23.125, 21.056], radius: 1.5}
+      - {center: [24.056, 22.151], radius: 1.5}
+      - {center: [24.988, 23.247], radius: 1.5}
       - {center: [25.919, 24.342], radius: 1.5}
-      - {center: [26.89, 25.484], radius: 1.5}
-      - {center: [27.862, 26.627], radius: 1.5}
-      - {center: [28.834, 27.77], radius: 1.5}
-      - {center: [29.805, 28.913], radius: 1.5}
-      - {center: [30.777, 30.055], radius: 1.5}
-    oracle: {waypoints: [[12.654, 35.621], [31.875, 34.125], [33.125, 33.375], [38.625, 28.625], [39.375, 27.125], [39.375, 24.875], [38.125, 23.125], [33.125, 20.375], [30.49, 20.455]], planned_length: 42.4243, driven_length: 42.1726, optimal_time: 14.0575, step_limit: 85, oracle_steps: 44, min_clearance: 2.1167, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.5651, dispersion: 1.6608, characteristic_dimension: 9.5115, tortuosity: 1.8121, score: 0.3888}
+      - {center: [26.85, 25.437], radius: 1.5}
+      - {center: [27.781, 26.532], radius: 1.5}
+      - {center: [28.712, 27.627], radius: 1.5}
+      - {center: [29.643, 28.722], radius: 1.5}
+      - {center: [30.575, 29.817], radius: 1.5}
+      - {center: [31.506, 30.912], radius: 1.5}
+      - {center: [32.437, 32.008], radius: 1.5}
+      - {center: [33.368, 33.103], radius: 1.5}
+    oracle: {waypoints: [[12.654, 35.621], [33.375, 38.125], [34.875, 37.875], [37.0, 36.625], [41.125, 27.875], [41.875, 22.375], [40.75, 20.125], [39.5, 19.125], [37.125, 18.375], [30.49, 20.455]], planned_length: 53.6427, driven_length: 53.0656, optimal_time: 17.6885, step_limit: 107, oracle_steps: 61, min_clearance: 3.5794, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1977, average_visibility: 6.7257, dispersion: 1.75, characteristic_dimension: 10.1134, tortuosity: 2.2912, score: 0.3732}
   - name: bay-medium-037
     dim: 2
     family: bay
     tier: medium
-    step_limit: 103
+    step_limit: 106
     start: {position: [29.013, 40.363], heading: -2.117}
     target: {center: [21.317, 18.714], radius: 2.0}
     obstacles:
@@ -1552,144 +1555,136 @@ layouts:
       - {center: [31.454, 21.478], radius: 1.5}
       - {center: [32.808, 20.997], radius: 1.5}
       - {center: [34.163, 20.515], radius: 1.5}
-    oracle: {waypoints: [[29.013, 40.363], [38.125, 21.625], [38.375, 20.125], [37.375, 17.875], [28.125, 9.875], [26.125, 9.625], [24.375, 10.125], [21.375, 12.875], [21.317, 18.714]], planned_length: 50.7931, driven_length: 51.023, optimal_time: 17.0077, step_limit: 103, oracle_steps: 54, min_clearance: 2.4936, buffer: 1.0}
-    metrics: {closest_obstacle: 2.505, average_visibility: 6.5974, dispersion: 1.7366, characteristic_dimension: 9.5082, tortuosity: 2.2107, score: 0.4096}
+    oracle: {waypoints: [[29.013, 40.363], [39.0, 21.875], [39.125, 19.875], [38.0, 17.25], [28.5, 9.125], [25.75, 8.75], [23.875, 9.375], [21.375, 12.875], [21.317, 18.714]], planned_length: 53.2658, driven_length: 52.7511, optimal_time: 17.5837, step_limit: 106, oracle_steps: 62, min_clearance: 3.2383, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1058, average_visibility: 6.7113, dispersion: 1.786, characteristic_dimension: 10.0574, tortuosity: 2.3183, score: 0.3799}
   - name: bay-medium-038
     dim: 2
     family: bay
     tier: medium
-    step_limit: 127
+    step_limit: 110
     start: {position: [40.155, 31.75], heading: -2.801}
     target: {center: [17.964, 21.139], radius: 2.0}
     obstacles:
-      - {center: [21.005, 28.689], radius: 1.5}
-      - {center: [19.651, 28.042], radius: 1.5}
-      - {center: [18.298, 27.395], radius: 1.5}
-      - {center: [16.945, 26.748], radius: 1.5}
-      - {center: [15.592, 26.101], radius: 1.5}
-      - {center: [14.238, 25.454], radius: 1.5}
-      - {center: [12.885, 24.806], radius: 1.5}
-      - {center: [11.532, 24.159], radius: 1.5}
-      - {center: [10.179, 23.512], radius: 1.5}
-      - {center: [25.75, 18.765], radius: 1.5}
-      - {center: [24.397, 18.118], radius: 1.5}
-      - {center: [23.043, 17.471], radius: 1.5}
-      - {center: [21.69, 16.824], radius: 1.5}
-      - {center: [20.337, 16.177], radius: 1.5}
-      - {center: [18.984, 15.53], radius: 1.5}
-      - {center: [17.63, 14.883], radius: 1.5}
-      - {center: [16.277, 14.236], radius: 1.5}
-      - {center: [14.924, 13.589], radius: 1.5}
-      - {center: [16.691, 37.711], radius: 1.5}
-      - {center: [17.327, 36.379], radius: 1.5}
-      - {center: [17.964, 35.047], radius: 1.5}
-      - {center: [18.601, 33.715], radius: 1.5}
-      - {center: [19.238, 32.384], radius: 1.5}
-      - {center: [19.875, 31.052], radius: 1.5}
-      - {center: [20.512, 29.72], radius: 1.5}
-      - {center: [21.148, 28.388], radius: 1.5}
-      - {center: [21.785, 27.057], radius: 1.5}
-      - {center: [22.422, 25.725], radius: 1.5}
-      - {center: [23.059, 24.393], radius: 1.5}
-      - {center: [23.696, 23.061], radius: 1.5}
-      - {center: [24.333, 21.73], radius: 1.5}
-      - {center: [24.969, 20.398], radius: 1.5}
-      - {center: [25.606, 19.066], radius: 1.5}
-      - {center: [26.243, 17.734], radius: 1.5}
-      - {center: [26.88, 16.402], radius: 1.5}
-      - {center: [27.517, 15.071], radius: 1.5}
-      - {center: [28.153, 13.739], radius: 1.5}
-      - {center: [28.79, 12.407], radius: 1.5}
-      - {center: [29.427, 11.075], radius: 1.5}
-      - {center: [30.064, 9.744], radius: 1.5}
-    oracle: {waypoints: [[40.155, 31.75], [33.875, 8.125], [33.125, 7.125], [32.125, 6.125], [30.125, 5.625], [28.375, 5.875], [13.125, 9.875], [11.625, 11.125], [10.875, 12.875], [10.875, 14.625], [11.875, 16.375], [17.964, 21.139]], planned_length: 62.0581, driven_length: 63.2582, optimal_time: 21.0861, step_limit: 127, oracle_steps: 66, min_clearance: 2.6416, buffer: 1.0}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.5638, dispersion: 2.024, characteristic_dimension: 8.0415, tortuosity: 2.523, score: 0.4557}
+      - {center: [20.573, 29.591], radius: 1.5}
+      - {center: [19.22, 28.944], radius: 1.5}
+      - {center: [17.867, 28.297], radius: 1.5}
+      - {center: [16.513, 27.65], radius: 1.5}
+      - {center: [15.16, 27.003], radius: 1.5}
+      - {center: [13.807, 26.356], radius: 1.5}
+      - {center: [12.454, 25.709], radius: 1.5}
+      - {center: [26.181, 17.863], radius: 1.5}
+      - {center: [24.828, 17.216], radius: 1.5}
+      - {center: [23.475, 16.569], radius: 1.5}
+      - {center: [22.122, 15.922], radius: 1.5}
+      - {center: [20.768, 15.275], radius: 1.5}
+      - {center: [19.415, 14.628], radius: 1.5}
+      - {center: [18.062, 13.981], radius: 1.5}
+      - {center: [18.416, 34.102], radius: 1.5}
+      - {center: [19.036, 32.805], radius: 1.5}
+      - {center: [19.656, 31.508], radius: 1.5}
+      - {center: [20.277, 30.211], radius: 1.5}
+      - {center: [20.897, 28.915], radius: 1.5}
+      - {center: [21.517, 27.618], radius: 1.5}
+      - {center: [22.137, 26.321], radius: 1.5}
+      - {center: [22.757, 25.024], radius: 1.5}
+      - {center: [23.377, 23.727], radius: 1.5}
+      - {center: [23.997, 22.43], radius: 1.5}
+      - {center: [24.618, 21.133], radius: 1.5}
+      - {center: [25.238, 19.837], radius: 1.5}
+      - {center: [25.858, 18.54], radius: 1.5}
+      - {center: [26.478, 17.243], radius: 1.5}
+      - {center: [27.098, 15.946], radius: 1.5}
+      - {center: [27.718, 14.649], radius: 1.5}
+      - {center: [28.338, 13.352], radius: 1.5}
+    oracle: {waypoints: [[40.155, 31.75], [19.5, 39.0], [16.875, 38.875], [14.625, 37.375], [7.875, 27.75], [7.5, 25.0], [8.25, 23.0], [11.125, 20.875], [17.964, 21.139]], planned_length: 54.3092, driven_length: 54.5156, optimal_time: 18.1719, step_limit: 110, oracle_steps: 62, min_clearance: 3.3057, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1779, average_visibility: 6.7222, dispersion: 1.7352, characteristic_dimension: 10.0625, tortuosity: 2.2079, score: 0.3713}
   - name: bay-medium-039
     dim: 2
     family: bay
     tier: medium
-    step_limit: 88
+    step_limit: 108
     start: {position: [19.43, 40.771], heading: -1.031}
     target: {center: [29.226, 17.523], radius: 2.0}
     obstacles:
-      - {center: [19.984, 20.14], radius: 1.5}
-      - {center: [20.567, 18.757], radius: 1.5}
-      - {center: [21.149, 17.375], radius: 1.5}
-      - {center: [21.732, 15.993], radius: 1.5}
-      - {center: [22.314, 14.61], radius: 1.5}
-      - {center: [33.807, 25.964], radius: 1.5}
-      - {center: [34.39, 24.582], radius: 1.5}
-      - {center: [34.972, 23.199], radius: 1.5}
-      - {center: [35.555, 21.817], radius: 1.5}
-      - {center: [36.137, 20.435], radius: 1.5}
-      - {center: [19.984, 20.14], radius: 1.5}
-      - {center: [21.367, 20.722], radius: 1.5}
-      - {center: [22.749, 21.305], radius: 1.5}
-      - {center: [24.131, 21.887], radius: 1.5}
-      - {center: [25.514, 22.469], radius: 1.5}
+      - {center: [20.906, 20.528], radius: 1.5}
+      - {center: [21.488, 19.146], radius: 1.5}
+      - {center: [22.071, 17.763], radius: 1.5}
+      - {center: [22.653, 16.381], radius: 1.5}
+      - {center: [23.236, 14.999], radius: 1.5}
+      - {center: [23.818, 13.616], radius: 1.5}
+      - {center: [24.401, 12.234], radius: 1.5}
+      - {center: [32.886, 25.576], radius: 1.5}
+      - {center: [33.468, 24.194], radius: 1.5}
+      - {center: [34.051, 22.811], radius: 1.5}
+      - {center: [34.633, 21.429], radius: 1.5}
+      - {center: [35.216, 20.047], radius: 1.5}
+      - {center: [35.798, 18.664], radius: 1.5}
+      - {center: [36.381, 17.282], radius: 1.5}
+      - {center: [16.298, 18.586], radius: 1.5}
+      - {center: [17.623, 19.145], radius: 1.5}
+      - {center: [18.948, 19.703], radius: 1.5}
+      - {center: [20.272, 20.261], radius: 1.5}
+      - {center: [21.597, 20.819], radius: 1.5}
+      - {center: [22.922, 21.377], radius: 1.5}
+      - {center: [24.247, 21.936], radius: 1.5}
+      - {center: [25.571, 22.494], radius: 1.5}
       - {center: [26.896, 23.052], radius: 1.5}
-      - {center: [28.278, 23.634], radius: 1.5}
-      - {center: [29.661, 24.217], radius: 1.5}
-      - {center: [31.043, 24.799], radius: 1.5}
-      - {center: [32.425, 25.382], radius: 1.5}
-      - {center: [33.807, 25.964], radius: 1.5}
-    oracle: {waypoints: [[19.43, 40.771], [15.875, 19.875], [16.625, 17.375], [18.875, 12.375], [20.375, 10.875], [22.625, 10.375], [24.625, 11.125], [29.125, 16.375], [29.226, 17.523]], planned_length: 43.9186, driven_length: 43.9496, optimal_time: 14.6499, step_limit: 88, oracle_steps: 46, min_clearance: 2.2811, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5065, average_visibility: 6.5822, dispersion: 1.5706, characteristic_dimension: 9.5131, tortuosity: 1.7409, score: 0.3813}
+      - {center: [28.221, 23.61], radius: 1.5}
+      - {center: [29.545, 24.168], radius: 1.5}
+      - {center: [30.87, 24.726], radius: 1.5}
+      - {center: [32.195, 25.285], radius: 1.5}
+      - {center: [33.519, 25.843], radius: 1.5}
+      - {center: [34.844, 26.401], radius: 1.5}
+      - {center: [36.169, 26.959], radius: 1.5}
+      - {center: [37.494, 27.517], radius: 1.5}
+    oracle: {waypoints: [[19.43, 40.771], [11.25, 18.875], [11.875, 16.25], [20.375, 8.625], [25.125, 7.25], [27.25, 8.125], [29.375, 11.625], [29.226, 17.523]], planned_length: 54.7289, driven_length: 53.7743, optimal_time: 17.9248, step_limit: 108, oracle_steps: 63, min_clearance: 3.3616, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0679, average_visibility: 6.7248, dispersion: 1.7182, characteristic_dimension: 10.0009, tortuosity: 2.1694, score: 0.3743}
   - name: bay-medium-040
     dim: 2
     family: bay
     tier: medium
-    step_limit: 123
+    step_limit: 108
     start: {position: [16.352, 38.723], heading: -0.571}
     target: {center: [28.248, 18.944], radius: 2.0}
     obstacles:
-      - {center: [20.442, 21.251], radius: 1.5}
-      - {center: [21.216, 19.965], radius: 1.5}
-      - {center: [21.989, 18.68], radius: 1.5}
-      - {center: [22.762, 17.394], radius: 1.5}
-      - {center: [23.535, 16.109], radius: 1.5}
-      - {center: [24.308, 14.824], radius: 1.5}
-      - {center: [25.081, 13.538], radius: 1.5}
-      - {center: [25.854, 12.253], radius: 1.5}
-      - {center: [26.627, 10.967], radius: 1.5}
-      - {center: [29.869, 26.92], radius: 1.5}
-      - {center: [30.642, 25.635], radius: 1.5}
-      - {center: [31.415, 24.349], radius: 1.5}
-      - {center: [32.188, 23.064], radius: 1.5}
-      - {center: [32.961, 21.778], radius: 1.5}
-      - {center: [33.734, 20.493], radius: 1.5}
-      - {center: [34.508, 19.207], radius: 1.5}
-      - {center: [35.281, 17.922], radius: 1.5}
-      - {center: [36.054, 16.637], radius: 1.5}
-      - {center: [11.873, 16.097], radius: 1.5}
-      - {center: [13.138, 16.858], radius: 1.5}
-      - {center: [14.403, 17.618], radius: 1.5}
-      - {center: [15.668, 18.379], radius: 1.5}
-      - {center: [16.933, 19.14], radius: 1.5}
-      - {center: [18.198, 19.901], radius: 1.5}
-      - {center: [19.463, 20.662], radius: 1.5}
-      - {center: [20.728, 21.422], radius: 1.5}
-      - {center: [21.993, 22.183], radius: 1.5}
-      - {center: [23.258, 22.944], radius: 1.5}
-      - {center: [24.523, 23.705], radius: 1.5}
-      - {center: [25.788, 24.466], radius: 1.5}
-      - {center: [27.053, 25.227], radius: 1.5}
-      - {center: [28.318, 25.987], radius: 1.5}
-      - {center: [29.583, 26.748], radius: 1.5}
-      - {center: [30.848, 27.509], radius: 1.5}
-      - {center: [32.113, 28.27], radius: 1.5}
-      - {center: [33.378, 29.031], radius: 1.5}
-      - {center: [34.643, 29.792], radius: 1.5}
-      - {center: [35.908, 30.552], radius: 1.5}
-      - {center: [37.173, 31.313], radius: 1.5}
-      - {center: [38.438, 32.074], radius: 1.5}
-    oracle: {waypoints: [[16.352, 38.723], [39.625, 36.125], [41.125, 35.125], [42.375, 33.625], [42.625, 31.375], [39.875, 14.875], [38.625, 13.375], [36.875, 12.625], [34.875, 12.625], [33.625, 13.375], [28.248, 18.944]], planned_length: 61.2198, driven_length: 61.4708, optimal_time: 20.4903, step_limit: 123, oracle_steps: 63, min_clearance: 2.6815, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5111, average_visibility: 6.5706, dispersion: 1.7967, characteristic_dimension: 8.1049, tortuosity: 2.6524, score: 0.4522}
+      - {center: [19.586, 20.735], radius: 1.5}
+      - {center: [20.359, 19.45], radius: 1.5}
+      - {center: [21.132, 18.164], radius: 1.5}
+      - {center: [21.905, 16.879], radius: 1.5}
+      - {center: [22.678, 15.594], radius: 1.5}
+      - {center: [23.451, 14.308], radius: 1.5}
+      - {center: [24.224, 13.023], radius: 1.5}
+      - {center: [30.726, 27.435], radius: 1.5}
+      - {center: [31.499, 26.15], radius: 1.5}
+      - {center: [32.272, 24.865], radius: 1.5}
+      - {center: [33.045, 23.579], radius: 1.5}
+      - {center: [33.818, 22.294], radius: 1.5}
+      - {center: [34.591, 21.008], radius: 1.5}
+      - {center: [35.364, 19.723], radius: 1.5}
+      - {center: [15.301, 18.158], radius: 1.5}
+      - {center: [16.533, 18.899], radius: 1.5}
+      - {center: [17.765, 19.64], radius: 1.5}
+      - {center: [18.996, 20.381], radius: 1.5}
+      - {center: [20.228, 21.122], radius: 1.5}
+      - {center: [21.46, 21.863], radius: 1.5}
+      - {center: [22.692, 22.604], radius: 1.5}
+      - {center: [23.924, 23.344], radius: 1.5}
+      - {center: [25.156, 24.085], radius: 1.5}
+      - {center: [26.388, 24.826], radius: 1.5}
+      - {center: [27.619, 25.567], radius: 1.5}
+      - {center: [28.851, 26.308], radius: 1.5}
+      - {center: [30.083, 27.049], radius: 1.5}
+      - {center: [31.315, 27.79], radius: 1.5}
+      - {center: [32.547, 28.531], radius: 1.5}
+      - {center: [33.779, 29.272], radius: 1.5}
+      - {center: [35.011, 30.012], radius: 1.5}
+    oracle: {waypoints: [[16.352, 38.723], [37.5, 34.375], [39.375, 32.5], [40.0, 30.375], [40.375, 19.375], [39.875, 17.5], [38.25, 15.625], [36.0, 14.75], [33.375, 15.125], [28.248, 18.944]], planned_length: 53.3439, driven_length: 53.5058, optimal_time: 17.8353, step_limit: 108, oracle_steps: 61, min_clearance: 3.343, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2757, average_visibility: 6.7134, dispersion: 1.7767, characteristic_dimension: 10.1164, tortuosity: 2.3112, score: 0.3721}
   - name: bay-medium-041
     dim: 2
     family: bay
     tier: medium
-    step_limit: 102
+    step_limit: 107
     start: {position: [23.186, 41.305], heading: -1.035}
     target: {center: [29.327, 19.056], radius: 2.0}
     obstacles:
@@ -1724,13 +1719,13 @@ layouts:
       - {center: [36.044, 27.135], radius: 1.5}
       - {center: [37.43, 27.517], radius: 1.5}
       - {center: [38.816, 27.9], radius: 1.5}
-    oracle: {waypoints: [[23.186, 41.305], [12.625, 22.875], [12.625, 20.625], [13.375, 19.375], [21.625, 10.875], [23.375, 10.375], [24.875, 10.375], [26.625, 11.375], [29.375, 15.375], [29.327, 19.056]], planned_length: 50.6656, driven_length: 50.9525, optimal_time: 16.9842, step_limit: 102, oracle_steps: 54, min_clearance: 2.6452, buffer: 1.0}
-    metrics: {closest_obstacle: 2.514, average_visibility: 6.5944, dispersion: 1.6961, characteristic_dimension: 9.524, tortuosity: 2.1951, score: 0.4074}
+    oracle: {waypoints: [[23.186, 41.305], [11.75, 22.875], [11.875, 20.25], [12.625, 18.75], [21.25, 10.125], [23.0, 9.5], [25.25, 9.625], [27.25, 10.75], [29.375, 15.375], [29.327, 19.056]], planned_length: 53.37, driven_length: 53.2156, optimal_time: 17.7385, step_limit: 107, oracle_steps: 63, min_clearance: 3.3169, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.121, average_visibility: 6.7104, dispersion: 1.7767, characteristic_dimension: 10.0892, tortuosity: 2.3123, score: 0.3784}
   - name: bay-medium-042
     dim: 2
     family: bay
     tier: medium
-    step_limit: 103
+    step_limit: 106
     start: {position: [22.48, 7.794], heading: 1.435}
     target: {center: [19.302, 30.901], radius: 2.0}
     obstacles:
@@ -1765,44 +1760,54 @@ layouts:
       - {center: [11.575, 23.782], radius: 1.5}
       - {center: [10.151, 23.586], radius: 1.5}
       - {center: [8.727, 23.39], radius: 1.5}
-    oracle: {waypoints: [[22.48, 7.794], [35.375, 24.875], [35.625, 27.375], [34.875, 28.875], [28.375, 37.375], [27.375, 38.375], [25.375, 38.875], [23.625, 38.625], [20.625, 35.875], [19.302, 30.901]], planned_length: 50.7521, driven_length: 51.3911, optimal_time: 17.1304, step_limit: 103, oracle_steps: 53, min_clearance: 2.5377, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5016, average_visibility: 6.5952, dispersion: 1.6878, characteristic_dimension: 9.5017, tortuosity: 2.1759, score: 0.4072}
+    oracle: {waypoints: [[22.48, 7.794], [36.125, 24.5], [36.375, 27.75], [35.625, 29.375], [29.125, 38.0], [28.0, 39.0], [25.0, 39.75], [23.375, 39.375], [20.375, 35.875], [19.302, 30.901]], planned_length: 53.3831, driven_length: 52.7728, optimal_time: 17.5909, step_limit: 106, oracle_steps: 61, min_clearance: 3.1972, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.9899, average_visibility: 6.7151, dispersion: 1.786, characteristic_dimension: 9.9992, tortuosity: 2.2887, score: 0.384}
   - name: bay-medium-043
     dim: 2
     family: bay
     tier: medium
-    step_limit: 83
+    step_limit: 105
     start: {position: [11.508, 33.703], heading: -0.894}
     target: {center: [31.317, 23.744], radius: 2.0}
     obstacles:
-      - {center: [22.588, 19.738], radius: 1.5}
-      - {center: [23.928, 19.064], radius: 1.5}
-      - {center: [25.268, 18.39], radius: 1.5}
-      - {center: [26.608, 17.717], radius: 1.5}
-      - {center: [27.949, 17.043], radius: 1.5}
-      - {center: [29.326, 33.14], radius: 1.5}
-      - {center: [30.666, 32.466], radius: 1.5}
-      - {center: [32.006, 31.792], radius: 1.5}
-      - {center: [33.346, 31.118], radius: 1.5}
-      - {center: [34.686, 30.445], radius: 1.5}
-      - {center: [22.588, 19.738], radius: 1.5}
-      - {center: [23.262, 21.078], radius: 1.5}
-      - {center: [23.935, 22.418], radius: 1.5}
-      - {center: [24.609, 23.758], radius: 1.5}
-      - {center: [25.283, 25.099], radius: 1.5}
+      - {center: [23.037, 20.631], radius: 1.5}
+      - {center: [24.377, 19.958], radius: 1.5}
+      - {center: [25.717, 19.284], radius: 1.5}
+      - {center: [27.058, 18.61], radius: 1.5}
+      - {center: [28.398, 17.936], radius: 1.5}
+      - {center: [29.738, 17.263], radius: 1.5}
+      - {center: [31.078, 16.589], radius: 1.5}
+      - {center: [28.876, 32.246], radius: 1.5}
+      - {center: [30.217, 31.572], radius: 1.5}
+      - {center: [31.557, 30.899], radius: 1.5}
+      - {center: [32.897, 30.225], radius: 1.5}
+      - {center: [34.237, 29.551], radius: 1.5}
+      - {center: [35.577, 28.877], radius: 1.5}
+      - {center: [36.917, 28.204], radius: 1.5}
+      - {center: [20.791, 16.164], radius: 1.5}
+      - {center: [21.437, 17.449], radius: 1.5}
+      - {center: [22.083, 18.733], radius: 1.5}
+      - {center: [22.728, 20.017], radius: 1.5}
+      - {center: [23.374, 21.302], radius: 1.5}
+      - {center: [24.02, 22.586], radius: 1.5}
+      - {center: [24.665, 23.87], radius: 1.5}
+      - {center: [25.311, 25.154], radius: 1.5}
       - {center: [25.957, 26.439], radius: 1.5}
-      - {center: [26.631, 27.779], radius: 1.5}
-      - {center: [27.304, 29.119], radius: 1.5}
-      - {center: [27.978, 30.459], radius: 1.5}
-      - {center: [28.652, 31.799], radius: 1.5}
-      - {center: [29.326, 33.14], radius: 1.5}
-    oracle: {waypoints: [[11.508, 33.703], [19.375, 17.125], [20.875, 15.875], [27.375, 12.875], [29.375, 13.125], [31.125, 14.375], [32.125, 16.375], [31.317, 23.744]], planned_length: 41.2768, driven_length: 41.4589, optimal_time: 13.8196, step_limit: 83, oracle_steps: 43, min_clearance: 2.1857, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5171, average_visibility: 6.539, dispersion: 1.6168, characteristic_dimension: 9.5271, tortuosity: 1.8617, score: 0.3905}
+      - {center: [26.602, 27.723], radius: 1.5}
+      - {center: [27.248, 29.007], radius: 1.5}
+      - {center: [27.894, 30.292], radius: 1.5}
+      - {center: [28.54, 31.576], radius: 1.5}
+      - {center: [29.185, 32.86], radius: 1.5}
+      - {center: [29.831, 34.145], radius: 1.5}
+      - {center: [30.477, 35.429], radius: 1.5}
+      - {center: [31.122, 36.713], radius: 1.5}
+    oracle: {waypoints: [[11.508, 33.703], [16.375, 13.75], [18.0, 12.0], [19.75, 11.25], [32.75, 11.875], [34.5, 12.875], [35.625, 14.5], [36.125, 16.625], [35.625, 18.75], [31.317, 23.744]], planned_length: 52.7985, driven_length: 52.4068, optimal_time: 17.4689, step_limit: 105, oracle_steps: 60, min_clearance: 3.2766, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.289, average_visibility: 6.7027, dispersion: 1.7934, characteristic_dimension: 10.1196, tortuosity: 2.3814, score: 0.3748}
   - name: bay-medium-044
     dim: 2
     family: bay
     tier: medium
-    step_limit: 103
+    step_limit: 108
     start: {position: [16.262, 38.982], heading: -0.778}
     target: {center: [28.07, 18.787], radius: 2.0}
     obstacles:
@@ -1837,63 +1842,54 @@ layouts:
       - {center: [32.487, 28.32], radius: 1.5}
       - {center: [33.728, 29.046], radius: 1.5}
       - {center: [34.969, 29.771], radius: 1.5}
-    oracle: {waypoints: [[16.262, 38.982], [37.125, 33.375], [38.375, 32.125], [39.125, 30.125], [39.375, 18.875], [38.375, 16.875], [36.875, 15.625], [34.375, 15.375], [32.875, 16.125], [28.07, 18.787]], planned_length: 50.6311, driven_length: 51.3296, optimal_time: 17.1099, step_limit: 103, oracle_steps: 53, min_clearance: 2.6299, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.593, dispersion: 1.6275, characteristic_dimension: 9.5147, tortuosity: 2.1643, score: 0.405}
+    oracle: {waypoints: [[16.262, 38.982], [37.5, 34.125], [39.0, 32.75], [40.0, 30.125], [40.125, 18.625], [39.125, 16.375], [37.25, 14.875], [34.375, 14.5], [32.5, 15.25], [28.07, 18.787]], planned_length: 53.5818, driven_length: 53.8131, optimal_time: 17.9377, step_limit: 108, oracle_steps: 61, min_clearance: 3.3139, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3098, average_visibility: 6.7174, dispersion: 1.7778, characteristic_dimension: 10.0984, tortuosity: 2.2904, score: 0.3703}
   - name: bay-medium-045
     dim: 2
     family: bay
     tier: medium
-    step_limit: 128
+    step_limit: 109
     start: {position: [6.687, 22.795], heading: -0.562}
     target: {center: [31.896, 19.305], radius: 2.0}
     obstacles:
-      - {center: [25.198, 14.68], radius: 1.5}
-      - {center: [26.684, 14.474], radius: 1.5}
-      - {center: [28.17, 14.268], radius: 1.5}
-      - {center: [29.656, 14.063], radius: 1.5}
-      - {center: [31.142, 13.857], radius: 1.5}
-      - {center: [32.627, 13.651], radius: 1.5}
-      - {center: [34.113, 13.446], radius: 1.5}
-      - {center: [35.599, 13.24], radius: 1.5}
-      - {center: [37.085, 13.034], radius: 1.5}
-      - {center: [26.707, 25.576], radius: 1.5}
-      - {center: [28.193, 25.37], radius: 1.5}
-      - {center: [29.678, 25.165], radius: 1.5}
-      - {center: [31.164, 24.959], radius: 1.5}
-      - {center: [32.65, 24.753], radius: 1.5}
-      - {center: [34.136, 24.547], radius: 1.5}
-      - {center: [35.622, 24.342], radius: 1.5}
-      - {center: [37.108, 24.136], radius: 1.5}
-      - {center: [38.593, 23.93], radius: 1.5}
-      - {center: [23.827, 4.774], radius: 1.5}
-      - {center: [24.029, 6.237], radius: 1.5}
-      - {center: [24.232, 7.699], radius: 1.5}
-      - {center: [24.434, 9.161], radius: 1.5}
-      - {center: [24.637, 10.623], radius: 1.5}
-      - {center: [24.839, 12.086], radius: 1.5}
-      - {center: [25.041, 13.548], radius: 1.5}
-      - {center: [25.244, 15.01], radius: 1.5}
-      - {center: [25.446, 16.472], radius: 1.5}
-      - {center: [25.649, 17.935], radius: 1.5}
-      - {center: [25.851, 19.397], radius: 1.5}
-      - {center: [26.054, 20.859], radius: 1.5}
-      - {center: [26.256, 22.321], radius: 1.5}
-      - {center: [26.459, 23.784], radius: 1.5}
-      - {center: [26.661, 25.246], radius: 1.5}
-      - {center: [26.863, 26.708], radius: 1.5}
-      - {center: [27.066, 28.17], radius: 1.5}
-      - {center: [27.268, 29.632], radius: 1.5}
-      - {center: [27.471, 31.095], radius: 1.5}
-      - {center: [27.673, 32.557], radius: 1.5}
-      - {center: [27.876, 34.019], radius: 1.5}
-      - {center: [28.078, 35.481], radius: 1.5}
-    oracle: {waypoints: [[6.687, 22.795], [26.125, 39.125], [28.125, 39.625], [30.125, 39.125], [31.875, 37.375], [42.125, 26.125], [42.625, 24.625], [42.625, 22.875], [41.625, 21.125], [39.125, 19.375], [31.896, 19.305]], planned_length: 62.832, driven_length: 63.5251, optimal_time: 21.175, step_limit: 128, oracle_steps: 67, min_clearance: 2.5648, buffer: 1.0}
-    metrics: {closest_obstacle: 2.509, average_visibility: 6.5876, dispersion: 1.7312, characteristic_dimension: 8.1012, tortuosity: 2.4689, score: 0.4446}
+      - {center: [25.061, 13.689], radius: 1.5}
+      - {center: [26.547, 13.484], radius: 1.5}
+      - {center: [28.033, 13.278], radius: 1.5}
+      - {center: [29.519, 13.072], radius: 1.5}
+      - {center: [31.004, 12.866], radius: 1.5}
+      - {center: [32.49, 12.661], radius: 1.5}
+      - {center: [33.976, 12.455], radius: 1.5}
+      - {center: [26.844, 26.566], radius: 1.5}
+      - {center: [28.33, 26.361], radius: 1.5}
+      - {center: [29.816, 26.155], radius: 1.5}
+      - {center: [31.301, 25.949], radius: 1.5}
+      - {center: [32.787, 25.744], radius: 1.5}
+      - {center: [34.273, 25.538], radius: 1.5}
+      - {center: [35.759, 25.332], radius: 1.5}
+      - {center: [24.375, 8.737], radius: 1.5}
+      - {center: [24.573, 10.16], radius: 1.5}
+      - {center: [24.77, 11.584], radius: 1.5}
+      - {center: [24.967, 13.008], radius: 1.5}
+      - {center: [25.164, 14.432], radius: 1.5}
+      - {center: [25.361, 15.856], radius: 1.5}
+      - {center: [25.558, 17.28], radius: 1.5}
+      - {center: [25.755, 18.704], radius: 1.5}
+      - {center: [25.952, 20.128], radius: 1.5}
+      - {center: [26.15, 21.552], radius: 1.5}
+      - {center: [26.347, 22.976], radius: 1.5}
+      - {center: [26.544, 24.4], radius: 1.5}
+      - {center: [26.741, 25.824], radius: 1.5}
+      - {center: [26.938, 27.247], radius: 1.5}
+      - {center: [27.135, 28.671], radius: 1.5}
+      - {center: [27.332, 30.095], radius: 1.5}
+      - {center: [27.53, 31.519], radius: 1.5}
+    oracle: {waypoints: [[6.687, 22.795], [21.5, 4.625], [23.875, 3.75], [26.0, 4.0], [36.5, 8.125], [38.375, 10.0], [39.0, 12.625], [38.375, 14.875], [35.875, 17.125], [31.896, 19.305]], planned_length: 54.9806, driven_length: 54.2818, optimal_time: 18.0939, step_limit: 109, oracle_steps: 61, min_clearance: 3.3851, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2415, average_visibility: 6.6235, dispersion: 2.2986, characteristic_dimension: 7.2371, tortuosity: 2.1604, score: 0.4353}
   - name: bay-medium-046
     dim: 2
     family: bay
     tier: medium
-    step_limit: 105
+    step_limit: 110
     start: {position: [35.541, 11.638], heading: 2.419}
     target: {center: [20.206, 31.269], radius: 2.0}
     obstacles:
@@ -1928,63 +1924,54 @@ layouts:
       - {center: [17.103, 21.231], radius: 1.5}
       - {center: [15.97, 20.346], radius: 1.5}
       - {center: [14.837, 19.462], radius: 1.5}
-    oracle: {waypoints: [[35.541, 11.638], [37.125, 34.375], [36.375, 35.875], [34.875, 37.375], [24.375, 41.625], [23.375, 41.875], [21.375, 41.125], [20.125, 40.125], [19.375, 38.125], [20.206, 31.269]], planned_length: 51.7277, driven_length: 52.3275, optimal_time: 17.4425, step_limit: 105, oracle_steps: 55, min_clearance: 2.4783, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5075, average_visibility: 6.606, dispersion: 1.5673, characteristic_dimension: 9.5079, tortuosity: 2.0765, score: 0.3992}
+    oracle: {waypoints: [[35.541, 11.638], [37.875, 34.625], [37.25, 36.25], [35.375, 38.0], [24.75, 42.5], [23.125, 42.625], [21.0, 42.0], [19.375, 40.5], [18.5, 38.125], [20.206, 31.269]], planned_length: 54.6021, driven_length: 54.7619, optimal_time: 18.254, step_limit: 110, oracle_steps: 63, min_clearance: 3.3478, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2173, average_visibility: 6.722, dispersion: 1.7091, characteristic_dimension: 10.0943, tortuosity: 2.1919, score: 0.368}
   - name: bay-medium-047
     dim: 2
     family: bay
     tier: medium
-    step_limit: 127
+    step_limit: 108
     start: {position: [40.203, 32.746], heading: -2.913}
     target: {center: [17.977, 22.547], radius: 2.0}
     obstacles:
-      - {center: [21.136, 30.048], radius: 1.5}
-      - {center: [19.773, 29.422], radius: 1.5}
-      - {center: [18.41, 28.797], radius: 1.5}
-      - {center: [17.046, 28.171], radius: 1.5}
-      - {center: [15.683, 27.545], radius: 1.5}
-      - {center: [14.32, 26.92], radius: 1.5}
-      - {center: [12.956, 26.294], radius: 1.5}
-      - {center: [11.593, 25.668], radius: 1.5}
-      - {center: [10.23, 25.043], radius: 1.5}
-      - {center: [25.724, 20.05], radius: 1.5}
-      - {center: [24.361, 19.425], radius: 1.5}
-      - {center: [22.997, 18.799], radius: 1.5}
-      - {center: [21.634, 18.173], radius: 1.5}
-      - {center: [20.271, 17.548], radius: 1.5}
-      - {center: [18.908, 16.922], radius: 1.5}
-      - {center: [17.544, 16.296], radius: 1.5}
-      - {center: [16.181, 15.671], radius: 1.5}
-      - {center: [14.818, 15.045], radius: 1.5}
-      - {center: [16.965, 39.136], radius: 1.5}
-      - {center: [17.581, 37.795], radius: 1.5}
-      - {center: [18.197, 36.453], radius: 1.5}
-      - {center: [18.812, 35.111], radius: 1.5}
-      - {center: [19.428, 33.77], radius: 1.5}
-      - {center: [20.044, 32.428], radius: 1.5}
-      - {center: [20.66, 31.086], radius: 1.5}
-      - {center: [21.275, 29.745], radius: 1.5}
-      - {center: [21.891, 28.403], radius: 1.5}
-      - {center: [22.507, 27.061], radius: 1.5}
-      - {center: [23.122, 25.72], radius: 1.5}
-      - {center: [23.738, 24.378], radius: 1.5}
-      - {center: [24.354, 23.036], radius: 1.5}
-      - {center: [24.969, 21.695], radius: 1.5}
-      - {center: [25.585, 20.353], radius: 1.5}
-      - {center: [26.201, 19.011], radius: 1.5}
-      - {center: [26.816, 17.67], radius: 1.5}
-      - {center: [27.432, 16.328], radius: 1.5}
-      - {center: [28.048, 14.986], radius: 1.5}
-      - {center: [28.664, 13.645], radius: 1.5}
-      - {center: [29.279, 12.303], radius: 1.5}
-      - {center: [29.895, 10.962], radius: 1.5}
-    oracle: {waypoints: [[40.203, 32.746], [33.625, 9.125], [32.375, 7.625], [30.625, 6.875], [28.875, 6.875], [12.875, 11.375], [11.625, 12.375], [10.625, 14.625], [11.125, 16.875], [12.375, 18.375], [17.977, 22.547]], planned_length: 62.0524, driven_length: 63.0174, optimal_time: 21.0058, step_limit: 127, oracle_steps: 66, min_clearance: 2.6255, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5023, average_visibility: 6.58, dispersion: 1.824, characteristic_dimension: 8.0203, tortuosity: 2.5375, score: 0.4511}
+      - {center: [20.719, 30.957], radius: 1.5}
+      - {center: [19.356, 30.331], radius: 1.5}
+      - {center: [17.993, 29.705], radius: 1.5}
+      - {center: [16.629, 29.08], radius: 1.5}
+      - {center: [15.266, 28.454], radius: 1.5}
+      - {center: [13.903, 27.829], radius: 1.5}
+      - {center: [12.539, 27.203], radius: 1.5}
+      - {center: [26.141, 19.141], radius: 1.5}
+      - {center: [24.778, 18.516], radius: 1.5}
+      - {center: [23.415, 17.89], radius: 1.5}
+      - {center: [22.051, 17.264], radius: 1.5}
+      - {center: [20.688, 16.639], radius: 1.5}
+      - {center: [19.325, 16.013], radius: 1.5}
+      - {center: [17.961, 15.388], radius: 1.5}
+      - {center: [18.634, 35.501], radius: 1.5}
+      - {center: [19.233, 34.194], radius: 1.5}
+      - {center: [19.833, 32.888], radius: 1.5}
+      - {center: [20.432, 31.581], radius: 1.5}
+      - {center: [21.032, 30.275], radius: 1.5}
+      - {center: [21.632, 28.968], radius: 1.5}
+      - {center: [22.231, 27.662], radius: 1.5}
+      - {center: [22.831, 26.355], radius: 1.5}
+      - {center: [23.43, 25.049], radius: 1.5}
+      - {center: [24.03, 23.742], radius: 1.5}
+      - {center: [24.629, 22.436], radius: 1.5}
+      - {center: [25.229, 21.129], radius: 1.5}
+      - {center: [25.828, 19.823], radius: 1.5}
+      - {center: [26.428, 18.516], radius: 1.5}
+      - {center: [27.027, 17.21], radius: 1.5}
+      - {center: [27.627, 15.903], radius: 1.5}
+      - {center: [28.227, 14.597], radius: 1.5}
+    oracle: {waypoints: [[40.203, 32.746], [19.125, 40.5], [17.0, 40.25], [14.625, 38.5], [7.75, 28.75], [7.625, 26.25], [8.5, 24.25], [11.625, 22.25], [17.977, 22.547]], planned_length: 54.2342, driven_length: 53.8805, optimal_time: 17.9602, step_limit: 108, oracle_steps: 62, min_clearance: 3.1703, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1645, average_visibility: 6.7188, dispersion: 1.7248, characteristic_dimension: 10.0305, tortuosity: 2.2178, score: 0.3726}
   - name: bay-medium-048
     dim: 2
     family: bay
     tier: medium
-    step_limit: 104
+    step_limit: 110
     start: {position: [8.903, 16.471], heading: 0.771}
     target: {center: [32.434, 24.542], radius: 2.0}
     obstacles:
@@ -2019,55 +2006,46 @@ layouts:
       - {center: [23.961, 30.754], radius: 1.5}
       - {center: [23.494, 32.114], radius: 1.5}
       - {center: [23.028, 33.473], radius: 1.5}
-    oracle: {waypoints: [[8.903, 16.471], [19.875, 36.125], [21.125, 37.125], [23.125, 37.625], [35.125, 35.375], [36.875, 33.625], [37.375, 31.125], [36.375, 29.125], [32.434, 24.542]], planned_length: 51.6856, driven_length: 51.6449, optimal_time: 17.215, step_limit: 104, oracle_steps: 53, min_clearance: 2.5066, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5058, average_visibility: 6.5962, dispersion: 1.6154, characteristic_dimension: 9.5137, tortuosity: 2.0777, score: 0.4007}
+    oracle: {waypoints: [[8.903, 16.471], [19.25, 36.75], [20.625, 37.875], [23.125, 38.5], [35.5, 36.125], [37.625, 34.0], [38.125, 31.0], [37.25, 28.75], [32.434, 24.542]], planned_length: 54.5767, driven_length: 54.5935, optimal_time: 18.1978, step_limit: 110, oracle_steps: 62, min_clearance: 3.2755, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2857, average_visibility: 6.7224, dispersion: 1.7273, characteristic_dimension: 10.0862, tortuosity: 2.1939, score: 0.3662}
   - name: bay-medium-049
     dim: 2
     family: bay
     tier: medium
-    step_limit: 124
+    step_limit: 106
     start: {position: [28.713, 9.238], heading: 1.584}
     target: {center: [22.827, 31.262], radius: 2.0}
     obstacles:
-      - {center: [29.69, 26.885], radius: 1.5}
-      - {center: [29.303, 28.335], radius: 1.5}
-      - {center: [28.915, 29.784], radius: 1.5}
-      - {center: [28.528, 31.233], radius: 1.5}
-      - {center: [28.141, 32.682], radius: 1.5}
-      - {center: [27.754, 34.131], radius: 1.5}
-      - {center: [27.366, 35.58], radius: 1.5}
-      - {center: [26.979, 37.03], radius: 1.5}
-      - {center: [26.592, 38.479], radius: 1.5}
-      - {center: [19.063, 24.046], radius: 1.5}
-      - {center: [18.676, 25.495], radius: 1.5}
-      - {center: [18.288, 26.944], radius: 1.5}
-      - {center: [17.901, 28.393], radius: 1.5}
-      - {center: [17.514, 29.842], radius: 1.5}
-      - {center: [17.127, 31.291], radius: 1.5}
-      - {center: [16.739, 32.741], radius: 1.5}
-      - {center: [16.352, 34.19], radius: 1.5}
-      - {center: [15.965, 35.639], radius: 1.5}
-      - {center: [39.351, 29.467], radius: 1.5}
-      - {center: [37.925, 29.086], radius: 1.5}
-      - {center: [36.499, 28.705], radius: 1.5}
-      - {center: [35.072, 28.324], radius: 1.5}
-      - {center: [33.646, 27.943], radius: 1.5}
-      - {center: [32.22, 27.562], radius: 1.5}
-      - {center: [30.794, 27.181], radius: 1.5}
-      - {center: [29.368, 26.799], radius: 1.5}
-      - {center: [27.942, 26.418], radius: 1.5}
-      - {center: [26.516, 26.037], radius: 1.5}
-      - {center: [25.089, 25.656], radius: 1.5}
-      - {center: [23.663, 25.275], radius: 1.5}
-      - {center: [22.237, 24.894], radius: 1.5}
-      - {center: [20.811, 24.513], radius: 1.5}
-      - {center: [19.385, 24.132], radius: 1.5}
-      - {center: [17.959, 23.751], radius: 1.5}
-      - {center: [16.532, 23.37], radius: 1.5}
-      - {center: [15.106, 22.988], radius: 1.5}
-      - {center: [13.68, 22.607], radius: 1.5}
-      - {center: [12.254, 22.226], radius: 1.5}
-      - {center: [10.828, 21.845], radius: 1.5}
-      - {center: [9.402, 21.464], radius: 1.5}
-    oracle: {waypoints: [[28.713, 9.238], [43.125, 27.625], [43.375, 29.125], [43.375, 30.625], [42.625, 31.875], [32.375, 41.625], [26.125, 42.625], [24.125, 41.875], [22.625, 39.875], [22.375, 38.125], [22.827, 31.262]], planned_length: 61.5982, driven_length: 61.737, optimal_time: 20.579, step_limit: 124, oracle_steps: 64, min_clearance: 2.3735, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5031, average_visibility: 6.6051, dispersion: 1.8468, characteristic_dimension: 8.1022, tortuosity: 2.702, score: 0.4542}
+      - {center: [30.656, 27.144], radius: 1.5}
+      - {center: [30.269, 28.593], radius: 1.5}
+      - {center: [29.881, 30.042], radius: 1.5}
+      - {center: [29.494, 31.491], radius: 1.5}
+      - {center: [29.107, 32.94], radius: 1.5}
+      - {center: [28.72, 34.389], radius: 1.5}
+      - {center: [28.333, 35.839], radius: 1.5}
+      - {center: [18.097, 23.788], radius: 1.5}
+      - {center: [17.709, 25.237], radius: 1.5}
+      - {center: [17.322, 26.686], radius: 1.5}
+      - {center: [16.935, 28.135], radius: 1.5}
+      - {center: [16.548, 29.584], radius: 1.5}
+      - {center: [16.16, 31.033], radius: 1.5}
+      - {center: [15.773, 32.482], radius: 1.5}
+      - {center: [35.486, 28.434], radius: 1.5}
+      - {center: [34.098, 28.063], radius: 1.5}
+      - {center: [32.709, 27.692], radius: 1.5}
+      - {center: [31.32, 27.321], radius: 1.5}
+      - {center: [29.931, 26.95], radius: 1.5}
+      - {center: [28.543, 26.579], radius: 1.5}
+      - {center: [27.154, 26.208], radius: 1.5}
+      - {center: [25.765, 25.837], radius: 1.5}
+      - {center: [24.376, 25.466], radius: 1.5}
+      - {center: [22.988, 25.094], radius: 1.5}
+      - {center: [21.599, 24.723], radius: 1.5}
+      - {center: [20.21, 24.352], radius: 1.5}
+      - {center: [18.821, 23.981], radius: 1.5}
+      - {center: [17.432, 23.61], radius: 1.5}
+      - {center: [16.044, 23.239], radius: 1.5}
+      - {center: [14.655, 22.868], radius: 1.5}
+      - {center: [13.266, 22.497], radius: 1.5}
+    oracle: {waypoints: [[28.713, 9.238], [40.25, 26.875], [40.375, 29.5], [39.25, 31.75], [31.5, 39.75], [29.375, 40.75], [26.875, 40.625], [24.875, 39.5], [22.875, 35.375], [22.827, 31.262]], planned_length: 53.2011, driven_length: 52.7783, optimal_time: 17.5928, step_limit: 106, oracle_steps: 61, min_clearance: 3.3714, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2095, average_visibility: 6.716, dispersion: 1.8037, characteristic_dimension: 10.0942, tortuosity: 2.3337, score: 0.3764}

@@ -3,120 +3,122 @@ layouts:
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 61
-    start: {position: [17.043, 44.413], heading: -1.89}
-    target: {center: [17.043, 12.276], radius: 2.0}
+    step_limit: 67
+    start: {position: [42.172, 28.406], heading: 3.071}
+    target: {center: [7.61, 28.406], radius: 2.0}
     obstacles:
-      - {center: [24.756, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [27.662, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [30.567, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [33.473, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [36.378, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [39.284, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.189, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.095, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [10.756, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.837, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.919, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 28.075], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[17.043, 44.413], [17.043, 12.276]], planned_length: 32.137, driven_length: 30.3513, optimal_time: 10.1171, step_limit: 61, oracle_steps: 31, min_clearance: 4.1696, buffer: 1.0}
-    metrics: {closest_obstacle: 4.2876, average_visibility: 6.9389, dispersion: 1.2, characteristic_dimension: 10.0036, tortuosity: 1.0, score: 0.203}
+      - {center: [25.807, 23.154], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 20.509], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 17.865], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 15.221], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 12.577], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 9.933], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 7.288], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 4.644], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 37.154], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 39.865], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 42.577], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 45.288], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.807, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+    oracle: {waypoints: [[42.172, 28.406], [7.61, 28.406]], planned_length: 34.562, driven_length: 33.4968, optimal_time: 11.1656, step_limit: 67, oracle_steps: 34, min_clearance: 3.2374, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2532, average_visibility: 6.9214, dispersion: 0.7429, characteristic_dimension: 10.0061, tortuosity: 1.0, score: 0.2297}
   - name: convoy-easy-001
     dim: 2
     family: convoy
     tier: easy
     step_limit: 61
-    start: {position: [6.101, 40.159], heading: 0.461}
-    target: {center: [37.465, 40.159], radius: 2.0}
+    start: {position: [10.754, 19.064], heading: -0.089}
+    target: {center: [42.468, 19.064], radius: 2.0}
     obstacles:
-      - {center: [24.629, 47.507], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 35.507], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 32.714], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 29.922], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 27.13], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 24.338], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 21.546], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 18.753], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 15.961], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 13.169], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 10.377], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 7.584], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 4.792], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.629, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-    oracle: {waypoints: [[6.101, 40.159], [37.465, 40.159]], planned_length: 31.364, driven_length: 30.179, optimal_time: 10.0597, step_limit: 61, oracle_steps: 31, min_clearance: 2.8202, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6557, average_visibility: 6.883, dispersion: 1.1339, characteristic_dimension: 8.0174, tortuosity: 1.0, score: 0.2984}
+      - {center: [26.177, 28.92], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 31.646], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 34.371], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 37.097], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 39.823], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 42.549], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 45.274], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 14.92], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 12.336], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 9.752], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 7.168], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 4.584], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.177, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[10.754, 19.064], [42.468, 19.064]], planned_length: 31.714, driven_length: 30.4968, optimal_time: 10.1656, step_limit: 61, oracle_steps: 31, min_clearance: 2.1853, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1449, average_visibility: 6.8532, dispersion: 0.8281, characteristic_dimension: 9.1459, tortuosity: 1.0, score: 0.2897}
   - name: convoy-easy-002
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 61
-    start: {position: [41.13, 10.165], heading: 2.041}
-    target: {center: [41.13, 41.543], radius: 2.0}
+    step_limit: 69
+    start: {position: [28.501, 7.012], heading: 2.012}
+    target: {center: [28.501, 42.464], radius: 2.0}
     obstacles:
-      - {center: [34.13, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [31.21, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [28.289, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [25.368, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [22.447, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [19.526, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [16.605, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [13.684, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [10.763, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [7.842, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [4.921, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [2.0, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [48.0, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [48.0, 25.595], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[41.13, 10.165], [41.13, 41.543]], planned_length: 31.378, driven_length: 30.1618, optimal_time: 10.0539, step_limit: 61, oracle_steps: 31, min_clearance: 4.8617, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8704, average_visibility: 6.9469, dispersion: 1.0709, characteristic_dimension: 9.8725, tortuosity: 1.0, score: 0.1808}
+      - {center: [21.018, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [18.302, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [15.585, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [12.868, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [10.151, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.434, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.717, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [35.018, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [37.615, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [40.211, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.807, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.404, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[28.501, 7.012], [28.501, 42.464]], planned_length: 35.452, driven_length: 34.2092, optimal_time: 11.4031, step_limit: 69, oracle_steps: 35, min_clearance: 4.6659, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.5172, average_visibility: 6.9516, dispersion: 0.993, characteristic_dimension: 10.0011, tortuosity: 1.0, score: 0.1892}
   - name: convoy-easy-003
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 59
-    start: {position: [38.587, 16.795], heading: 2.654}
-    target: {center: [8.154, 16.795], radius: 2.0}
+    step_limit: 57
+    start: {position: [11.675, 26.392], heading: -0.187}
+    target: {center: [41.699, 26.392], radius: 2.0}
     obstacles:
-      - {center: [24.403, 10.8], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 7.867], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 4.933], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 24.8], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 27.7], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 30.6], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 33.5], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 36.4], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 39.3], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 42.2], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 45.1], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.403, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[38.587, 16.795], [8.154, 16.795]], planned_length: 30.433, driven_length: 29.1275, optimal_time: 9.7092, step_limit: 59, oracle_steps: 30, min_clearance: 3.9693, buffer: 1.0}
-    metrics: {closest_obstacle: 3.996, average_visibility: 6.9339, dispersion: 1.1545, characteristic_dimension: 10.006, tortuosity: 1.0, score: 0.2126}
+      - {center: [26.589, 34.022], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 36.818], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 39.613], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 42.409], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 45.204], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 20.022], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 17.447], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 14.873], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 12.298], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 9.724], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 7.149], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 4.575], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [26.589, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[11.675, 26.392], [41.699, 26.392]], planned_length: 30.024, driven_length: 28.459, optimal_time: 9.4863, step_limit: 57, oracle_steps: 29, min_clearance: 4.4193, buffer: 0.5, swept: true}
+    metrics: {closest_obstacle: 4.3707, average_visibility: 6.9409, dispersion: 1.1803, characteristic_dimension: 10.0043, tortuosity: 1.0, score: 0.1995}
   - name: convoy-easy-004
     dim: 2
     family: convoy
     tier: easy
     step_limit: 65
-    start: {position: [9.523, 22.667], heading: 0.203}
-    target: {center: [43.627, 22.667], radius: 2.0}
+    start: {position: [5.445, 19.537], heading: 0.335}
+    target: {center: [39.146, 19.537], radius: 2.0}
     obstacles:
-      - {center: [27.817, 30.024], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 33.02], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 36.016], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 39.012], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 42.008], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 45.004], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 16.024], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 13.219], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 10.414], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 7.61], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 4.805], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.817, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[9.523, 22.667], [43.627, 22.667]], planned_length: 34.104, driven_length: 32.4499, optimal_time: 10.8166, step_limit: 65, oracle_steps: 33, min_clearance: 4.7715, buffer: 1.0}
-    metrics: {closest_obstacle: 4.6436, average_visibility: 6.9505, dispersion: 1.058, characteristic_dimension: 10.0041, tortuosity: 1.0, score: 0.1862}
+      - {center: [21.72, 29.136], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 31.831], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 34.526], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 37.221], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 39.916], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 42.61], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 45.305], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 15.136], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 12.509], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 9.882], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 7.255], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 4.627], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.72, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[5.445, 19.537], [39.146, 19.537]], planned_length: 33.701, driven_length: 32.3351, optimal_time: 10.7784, step_limit: 65, oracle_steps: 33, min_clearance: 2.5025, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.401, average_visibility: 6.8728, dispersion: 0.8382, characteristic_dimension: 9.401, tortuosity: 1.0, score: 0.2754}
   - name: convoy-easy-005
     dim: 2
     family: convoy
@@ -139,130 +141,127 @@ layouts:
       - {center: [25.281, 43.096], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [25.281, 45.548], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [25.281, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[42.694, 28.339], [12.216, 28.339]], planned_length: 30.478, driven_length: 29.4733, optimal_time: 9.8244, step_limit: 59, oracle_steps: 30, min_clearance: 4.6642, buffer: 1.0}
+    oracle: {waypoints: [[42.694, 28.339], [12.216, 28.339]], planned_length: 30.478, driven_length: 29.4733, optimal_time: 9.8244, step_limit: 59, oracle_steps: 30, min_clearance: 4.6642, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.6004, average_visibility: 6.9453, dispersion: 1.1382, characteristic_dimension: 10.0029, tortuosity: 1.0, score: 0.1899}
   - name: convoy-easy-006
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 57
-    start: {position: [11.442, 38.114], heading: 0.148}
-    target: {center: [41.585, 38.114], radius: 2.0}
+    step_limit: 67
+    start: {position: [44.201, 21.053], heading: 2.829}
+    target: {center: [9.893, 21.053], radius: 2.0}
     obstacles:
-      - {center: [24.534, 44.083], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 46.042], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 30.083], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 27.275], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 24.467], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 21.658], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 18.85], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 16.042], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 13.233], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 10.425], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 7.617], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 4.808], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [24.534, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[11.442, 38.114], [41.585, 38.114]], planned_length: 30.143, driven_length: 28.4801, optimal_time: 9.4934, step_limit: 57, oracle_steps: 29, min_clearance: 4.1151, buffer: 1.0}
-    metrics: {closest_obstacle: 3.9717, average_visibility: 6.932, dispersion: 1.1639, characteristic_dimension: 10.0162, tortuosity: 1.0, score: 0.2136}
+      - {center: [23.679, 12.94], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 10.205], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 7.47], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 4.735], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 26.94], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 29.573], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 32.205], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 34.838], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 37.47], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 40.103], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 42.735], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 45.368], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.679, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+    oracle: {waypoints: [[44.201, 21.053], [9.893, 21.053]], planned_length: 34.308, driven_length: 33.3578, optimal_time: 11.1193, step_limit: 67, oracle_steps: 34, min_clearance: 3.7322, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.887, average_visibility: 6.9354, dispersion: 1.0935, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.2151}
   - name: convoy-easy-007
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 59
-    start: {position: [11.603, 37.359], heading: -0.452}
-    target: {center: [42.086, 37.359], radius: 2.0}
+    step_limit: 57
+    start: {position: [41.682, 29.302], heading: -2.801}
+    target: {center: [11.58, 29.302], radius: 2.0}
     obstacles:
-      - {center: [27.524, 44.571], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 46.286], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 30.571], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 27.714], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 24.857], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 22.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 19.143], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 16.286], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 13.429], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 10.571], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 7.714], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 4.857], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.524, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[11.603, 37.359], [42.086, 37.359]], planned_length: 30.483, driven_length: 29.1948, optimal_time: 9.7316, step_limit: 59, oracle_steps: 30, min_clearance: 4.632, buffer: 1.0}
-    metrics: {closest_obstacle: 4.7891, average_visibility: 6.9474, dispersion: 1.1057, characteristic_dimension: 10.0074, tortuosity: 1.0, score: 0.1821}
+      - {center: [27.906, 19.766], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 16.805], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 13.844], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 10.883], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 7.922], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 4.961], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 33.766], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 36.613], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 39.459], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 42.306], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 45.153], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [27.906, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+    oracle: {waypoints: [[41.682, 29.302], [11.58, 29.302]], planned_length: 30.102, driven_length: 28.3278, optimal_time: 9.4426, step_limit: 57, oracle_steps: 29, min_clearance: 2.3481, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.4645, average_visibility: 6.8713, dispersion: 0.8197, characteristic_dimension: 9.4651, tortuosity: 1.0, score: 0.2715}
   - name: convoy-easy-008
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 65
-    start: {position: [38.905, 40.009], heading: 2.93}
-    target: {center: [5.194, 40.009], radius: 2.0}
+    step_limit: 67
+    start: {position: [15.979, 5.962], heading: 1.357}
+    target: {center: [15.979, 40.797], radius: 2.0}
     obstacles:
-      - {center: [19.165, 35.318], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 32.541], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 29.765], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 26.988], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 24.212], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 21.435], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 18.659], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 15.882], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 13.106], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 10.329], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 7.553], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 4.776], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 47.318], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.165, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
-    oracle: {waypoints: [[38.905, 40.009], [5.194, 40.009]], planned_length: 33.711, driven_length: 32.4441, optimal_time: 10.8147, step_limit: 65, oracle_steps: 33, min_clearance: 2.7956, buffer: 1.0}
-    metrics: {closest_obstacle: 2.691, average_visibility: 6.8842, dispersion: 1.1176, characteristic_dimension: 8.0, tortuosity: 1.0, score: 0.297}
+      - {center: [8.177, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [6.118, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.059, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [22.177, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [25.046, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [27.915, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [30.785, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [33.654, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [36.523, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [39.392, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.262, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.131, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[15.979, 5.962], [15.979, 40.797]], planned_length: 34.835, driven_length: 33.4423, optimal_time: 11.1474, step_limit: 67, oracle_steps: 34, min_clearance: 4.1322, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.198, average_visibility: 6.9434, dispersion: 1.0922, characteristic_dimension: 10.0002, tortuosity: 1.0, score: 0.2035}
   - name: convoy-easy-009
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 61
-    start: {position: [6.335, 7.375], heading: 1.221}
-    target: {center: [6.335, 38.827], radius: 2.0}
+    step_limit: 69
+    start: {position: [23.289, 8.315], heading: 1.851}
+    target: {center: [23.289, 43.956], radius: 2.0}
     obstacles:
-      - {center: [2.0, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [2.0, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [12.335, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [15.307, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [18.279, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [21.251, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [24.224, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [27.196, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [30.168, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [33.14, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [36.112, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [39.084, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [42.056, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [45.028, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-      - {center: [48.0, 23.89], radius: 2.0, velocity: [0.0, -0.7]}
-    oracle: {waypoints: [[6.335, 7.375], [6.335, 38.827]], planned_length: 31.452, driven_length: 30.3192, optimal_time: 10.1064, step_limit: 61, oracle_steps: 31, min_clearance: 2.3014, buffer: 1.0}
-    metrics: {closest_obstacle: 2.335, average_visibility: 6.7765, dispersion: 2.6772, characteristic_dimension: 6.3351, tortuosity: 1.0, score: 0.3823}
+      - {center: [15.881, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [13.105, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [10.329, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.552, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.776, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [29.881, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [32.47, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [35.058, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [37.646, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [40.235, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.823, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.412, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[23.289, 8.315], [23.289, 43.956]], planned_length: 35.641, driven_length: 34.3883, optimal_time: 11.4628, step_limit: 69, oracle_steps: 35, min_clearance: 4.6939, buffer: 0.5, swept: true}
+    metrics: {closest_obstacle: 4.5954, average_visibility: 6.9512, dispersion: 1.0278, characteristic_dimension: 10.0223, tortuosity: 1.0, score: 0.1869}
   - name: convoy-easy-010
     dim: 2
     family: convoy
     tier: easy
     step_limit: 63
-    start: {position: [29.771, 8.924], heading: 2.069}
-    target: {center: [29.771, 41.068], radius: 2.0}
+    start: {position: [20.117, 42.109], heading: -2.024}
+    target: {center: [20.117, 9.717], radius: 2.0}
     obstacles:
-      - {center: [20.819, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [18.131, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [15.442, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [12.754, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [10.065, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [7.377, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [4.688, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [2.0, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [34.819, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [37.456, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [40.092, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [42.728, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [45.364, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [48.0, 23.085], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[29.771, 8.924], [29.771, 41.068]], planned_length: 32.144, driven_length: 31.1072, optimal_time: 10.3691, step_limit: 63, oracle_steps: 32, min_clearance: 3.0279, buffer: 1.0}
-    metrics: {closest_obstacle: 3.049, average_visibility: 6.9047, dispersion: 0.7538, characteristic_dimension: 10.0049, tortuosity: 1.0, score: 0.2379}
+      - {center: [26.24, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [28.96, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [31.68, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [34.4, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [37.12, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [39.84, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [42.56, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [45.28, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [12.24, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [9.68, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [7.12, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [4.56, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[20.117, 42.109], [20.117, 9.717]], planned_length: 32.392, driven_length: 31.1934, optimal_time: 10.3978, step_limit: 63, oracle_steps: 32, min_clearance: 4.2551, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.1242, average_visibility: 6.9414, dispersion: 1.084, characteristic_dimension: 10.0071, tortuosity: 1.0, score: 0.2059}
   - name: convoy-easy-011
     dim: 2
     family: convoy
@@ -285,33 +284,31 @@ layouts:
       - {center: [27.442, 6.586], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [27.442, 4.293], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [27.442, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[13.062, 14.355], [44.176, 14.355]], planned_length: 31.114, driven_length: 30.1716, optimal_time: 10.0572, step_limit: 61, oracle_steps: 31, min_clearance: 3.4303, buffer: 1.0}
+    oracle: {waypoints: [[13.062, 14.355], [44.176, 14.355]], planned_length: 31.114, driven_length: 30.1716, optimal_time: 10.0572, step_limit: 61, oracle_steps: 31, min_clearance: 3.4303, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.4766, average_visibility: 6.9166, dispersion: 0.9524, characteristic_dimension: 10.0033, tortuosity: 1.0, score: 0.227}
   - name: convoy-easy-012
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 63
-    start: {position: [7.133, 41.691], heading: -0.432}
-    target: {center: [39.433, 41.691], radius: 2.0}
+    step_limit: 71
+    start: {position: [9.706, 42.56], heading: -2.065}
+    target: {center: [9.706, 7.023], radius: 2.0}
     obstacles:
-      - {center: [24.83, 47.908], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 35.908], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 33.083], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 30.257], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 27.431], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 24.606], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 21.78], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 18.954], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 16.128], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 13.303], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 10.477], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 7.651], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 4.826], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.83, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-    oracle: {waypoints: [[7.133, 41.691], [39.433, 41.691]], planned_length: 32.3, driven_length: 31.2223, optimal_time: 10.4074, step_limit: 63, oracle_steps: 32, min_clearance: 3.6528, buffer: 1.0}
-    metrics: {closest_obstacle: 3.7843, average_visibility: 6.9019, dispersion: 1.1908, characteristic_dimension: 8.0076, tortuosity: 1.0, score: 0.2585}
+      - {center: [21.316, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [24.281, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [27.246, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [30.211, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [33.176, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [36.141, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [39.105, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [42.07, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [45.035, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [7.316, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [4.658, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[9.706, 42.56], [12.875, 29.625], [12.625, 19.875], [9.706, 7.023]], planned_length: 36.2501, driven_length: 35.1826, optimal_time: 11.7275, step_limit: 71, oracle_steps: 37, min_clearance: 3.7506, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4488, average_visibility: 6.9294, dispersion: 0.7483, characteristic_dimension: 10.0016, tortuosity: 1.0201, score: 0.2265}
   - name: convoy-easy-013
     dim: 2
     family: convoy
@@ -334,7 +331,7 @@ layouts:
       - {center: [44.362, 27.894], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [46.181, 27.894], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 27.894], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[36.874, 7.475], [36.874, 42.599]], planned_length: 35.124, driven_length: 33.3699, optimal_time: 11.1233, step_limit: 67, oracle_steps: 34, min_clearance: 4.3529, buffer: 1.0}
+    oracle: {waypoints: [[36.874, 7.475], [36.874, 42.599]], planned_length: 35.124, driven_length: 33.3699, optimal_time: 11.1233, step_limit: 67, oracle_steps: 34, min_clearance: 4.3529, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.5131, average_visibility: 6.9511, dispersion: 0.9859, characteristic_dimension: 10.0072, tortuosity: 1.0, score: 0.1891}
   - name: convoy-easy-014
     dim: 2
@@ -358,7 +355,7 @@ layouts:
       - {center: [26.396, 6.218], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [26.396, 4.109], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [26.396, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[8.49, 14.049], [40.169, 14.049]], planned_length: 31.679, driven_length: 30.4288, optimal_time: 10.1429, step_limit: 61, oracle_steps: 31, min_clearance: 3.8548, buffer: 1.0}
+    oracle: {waypoints: [[8.49, 14.049], [40.169, 14.049]], planned_length: 31.679, driven_length: 30.4288, optimal_time: 10.1429, step_limit: 61, oracle_steps: 31, min_clearance: 3.8548, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.7251, average_visibility: 6.9282, dispersion: 1.0625, characteristic_dimension: 10.0179, tortuosity: 1.0, score: 0.2201}
   - name: convoy-easy-015
     dim: 2
@@ -368,94 +365,95 @@ layouts:
     start: {position: [43.912, 6.77], heading: 1.605}
     target: {center: [43.912, 39.609], radius: 2.0}
     obstacles:
-      - {center: [37.412, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [34.461, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [31.51, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [28.559, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [25.608, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [22.657, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [19.706, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [16.755, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [13.804, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [10.853, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [7.902, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [4.951, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 25.64], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[43.912, 6.77], [43.912, 39.609]], planned_length: 32.839, driven_length: 31.4958, optimal_time: 10.4986, step_limit: 63, oracle_steps: 32, min_clearance: 2.097, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0885, average_visibility: 6.7301, dispersion: 2.7068, characteristic_dimension: 6.5902, tortuosity: 1.0, score: 0.3887}
+      - {center: [36.912, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [34.002, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [31.093, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [28.184, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [25.275, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [22.365, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [19.456, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [16.547, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [13.637, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [10.728, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.819, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.909, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[43.912, 6.77], [43.912, 39.609]], planned_length: 32.839, driven_length: 31.4958, optimal_time: 10.4986, step_limit: 63, oracle_steps: 32, min_clearance: 2.1113, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.088, average_visibility: 6.7348, dispersion: 2.6015, characteristic_dimension: 7.088, tortuosity: 1.0, score: 0.3769}
   - name: convoy-easy-016
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 65
-    start: {position: [8.83, 40.2], heading: -1.539}
-    target: {center: [8.83, 6.197], radius: 2.0}
+    step_limit: 59
+    start: {position: [6.212, 25.095], heading: 0.003}
+    target: {center: [36.828, 25.095], radius: 2.0}
     obstacles:
-      - {center: [15.83, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [18.755, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [21.679, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [24.604, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [27.528, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [30.453, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [33.377, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [36.302, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [39.226, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.151, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.075, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 24.423], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[8.83, 40.2], [8.83, 6.197]], planned_length: 34.003, driven_length: 32.4958, optimal_time: 10.8319, step_limit: 65, oracle_steps: 33, min_clearance: 4.8108, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8323, average_visibility: 6.9485, dispersion: 1.0725, characteristic_dimension: 9.8458, tortuosity: 1.0, score: 0.1826}
+      - {center: [21.609, 32.347], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 34.956], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 37.565], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 40.174], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 42.782], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 45.391], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 18.347], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 15.623], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 12.898], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 10.174], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 7.449], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 4.725], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.609, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[6.212, 25.095], [36.828, 25.095]], planned_length: 30.616, driven_length: 29.4953, optimal_time: 9.8318, step_limit: 59, oracle_steps: 30, min_clearance: 4.7454, buffer: 0.5, swept: true}
+    metrics: {closest_obstacle: 4.7488, average_visibility: 6.9462, dispersion: 1.1613, characteristic_dimension: 10.0053, tortuosity: 1.0, score: 0.1851}
   - name: convoy-easy-017
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 67
-    start: {position: [5.164, 14.82], heading: -0.305}
-    target: {center: [39.445, 14.82], radius: 2.0}
+    step_limit: 65
+    start: {position: [10.355, 27.357], heading: -0.326}
+    target: {center: [43.736, 27.357], radius: 2.0}
     obstacles:
-      - {center: [23.025, 22.467], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 25.304], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 28.141], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 30.978], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 33.815], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 36.652], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 39.489], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 42.326], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 45.163], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 8.467], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 6.311], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 4.156], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.025, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[5.164, 14.82], [39.445, 14.82]], planned_length: 34.281, driven_length: 33.3654, optimal_time: 11.1218, step_limit: 67, oracle_steps: 34, min_clearance: 4.1791, buffer: 1.0}
-    metrics: {closest_obstacle: 4.3563, average_visibility: 6.94, dispersion: 1.1367, characteristic_dimension: 10.021, tortuosity: 1.0, score: 0.1986}
+      - {center: [25.711, 32.913], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 35.427], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 37.942], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 40.456], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 42.971], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 45.485], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 18.913], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 16.094], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 13.275], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 10.456], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 7.638], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 4.819], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [25.711, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[10.355, 27.357], [43.736, 27.357]], planned_length: 33.381, driven_length: 32.3447, optimal_time: 10.7816, step_limit: 65, oracle_steps: 33, min_clearance: 3.5711, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.5562, average_visibility: 6.9264, dispersion: 0.9185, characteristic_dimension: 10.0013, tortuosity: 1.0, score: 0.223}
   - name: convoy-easy-018
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 59
-    start: {position: [42.092, 18.323], heading: -2.96}
-    target: {center: [11.066, 18.323], radius: 2.0}
+    step_limit: 57
+    start: {position: [19.528, 40.082], heading: -1.354}
+    target: {center: [19.528, 9.914], radius: 2.0}
     obstacles:
-      - {center: [26.365, 10.442], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 7.628], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 4.814], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 24.442], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 27.387], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 30.331], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 33.276], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 36.221], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 39.166], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 42.11], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 45.055], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.365, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[42.092, 18.323], [11.066, 18.323]], planned_length: 31.026, driven_length: 29.4623, optimal_time: 9.8208, step_limit: 59, oracle_steps: 30, min_clearance: 4.0943, buffer: 1.0}
-    metrics: {closest_obstacle: 4.123, average_visibility: 6.9366, dispersion: 1.1429, characteristic_dimension: 10.0243, tortuosity: 1.0, score: 0.2073}
+      - {center: [29.273, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [31.949, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [34.624, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [37.299, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [39.974, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [42.65, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [45.325, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [15.273, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [12.619, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [9.964, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [7.309, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [4.655, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[19.528, 40.082], [19.528, 9.914]], planned_length: 30.168, driven_length: 28.4393, optimal_time: 9.4798, step_limit: 57, oracle_steps: 29, min_clearance: 2.2448, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.2559, average_visibility: 6.8538, dispersion: 0.8361, characteristic_dimension: 9.257, tortuosity: 1.0, score: 0.2838}
   - name: convoy-easy-019
     dim: 2
     family: convoy
@@ -464,71 +462,71 @@ layouts:
     start: {position: [40.238, 8.418], heading: 1.265}
     target: {center: [40.238, 42.764], radius: 2.0}
     obstacles:
-      - {center: [34.272, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [31.338, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [28.404, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [25.471, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [22.537, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [19.603, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [16.669, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [13.735, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [10.801, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [7.868, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [4.934, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [47.272, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 27.795], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[40.238, 8.418], [40.238, 42.764]], planned_length: 34.346, driven_length: 33.3646, optimal_time: 11.1215, step_limit: 67, oracle_steps: 34, min_clearance: 4.145, buffer: 1.0}
-    metrics: {closest_obstacle: 3.9662, average_visibility: 6.9285, dispersion: 1.0216, characteristic_dimension: 9.001, tortuosity: 1.0, score: 0.2288}
+      - {center: [33.308, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [30.462, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [27.616, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [24.77, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [21.923, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [19.077, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [16.231, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [13.385, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [10.539, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.692, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.846, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [47.308, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[40.238, 8.418], [40.238, 42.764]], planned_length: 34.346, driven_length: 33.3646, optimal_time: 11.1215, step_limit: 67, oracle_steps: 34, min_clearance: 4.8866, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.9302, average_visibility: 6.9539, dispersion: 0.9353, characteristic_dimension: 10.0012, tortuosity: 1.0, score: 0.1727}
   - name: convoy-easy-020
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 65
-    start: {position: [41.64, 40.654], heading: 2.817}
-    target: {center: [7.498, 40.654], radius: 2.0}
+    step_limit: 67
+    start: {position: [10.008, 27.457], heading: 0.115}
+    target: {center: [44.849, 27.457], radius: 2.0}
     obstacles:
-      - {center: [21.069, 33.666], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 30.788], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 27.909], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 25.03], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 22.151], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 19.273], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 16.394], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 13.515], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 10.636], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 7.758], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 4.879], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 47.666], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.069, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[41.64, 40.654], [7.498, 40.654]], planned_length: 34.142, driven_length: 32.346, optimal_time: 10.782, step_limit: 65, oracle_steps: 33, min_clearance: 4.8589, buffer: 1.0}
-    metrics: {closest_obstacle: 4.988, average_visibility: 6.954, dispersion: 0.8986, characteristic_dimension: 10.0003, tortuosity: 1.0, score: 0.1697}
+      - {center: [27.55, 33.847], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 36.677], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 39.508], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 42.339], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 45.169], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 19.847], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 16.872], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 13.898], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 10.923], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 7.949], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 4.974], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.55, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[10.008, 27.457], [44.849, 27.457]], planned_length: 34.841, driven_length: 33.4941, optimal_time: 11.1647, step_limit: 67, oracle_steps: 34, min_clearance: 4.339, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.3909, average_visibility: 6.9428, dispersion: 1.1206, characteristic_dimension: 10.0058, tortuosity: 1.0, score: 0.1971}
   - name: convoy-easy-021
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 59
-    start: {position: [10.8, 40.691], heading: -0.199}
-    target: {center: [41.818, 40.691], radius: 2.0}
+    step_limit: 69
+    start: {position: [41.662, 5.059], heading: 2.881}
+    target: {center: [5.839, 5.059], radius: 2.0}
     obstacles:
-      - {center: [24.477, 47.689], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 35.689], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 32.881], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 30.074], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 27.266], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 24.459], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 21.652], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 18.844], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 16.037], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 13.23], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 10.422], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 7.615], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 4.807], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [24.477, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-    oracle: {waypoints: [[10.8, 40.691], [41.818, 40.691]], planned_length: 31.018, driven_length: 29.4515, optimal_time: 9.8172, step_limit: 59, oracle_steps: 30, min_clearance: 3.2038, buffer: 1.0}
-    metrics: {closest_obstacle: 3.003, average_visibility: 6.8896, dispersion: 1.0794, characteristic_dimension: 8.0049, tortuosity: 1.0, score: 0.2845}
+      - {center: [23.884, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 12.059], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 15.054], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 18.049], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 21.044], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 24.039], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 27.034], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 30.029], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 33.025], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 36.02], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 39.015], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 42.01], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 45.005], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [23.884, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+    oracle: {waypoints: [[41.662, 5.059], [32.5, 7.0], [22.0, 7.0], [5.839, 5.059]], planned_length: 36.1425, driven_length: 34.3409, optimal_time: 11.447, step_limit: 69, oracle_steps: 35, min_clearance: 2.8781, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.003, average_visibility: 6.7366, dispersion: 2.7808, characteristic_dimension: 6.0742, tortuosity: 1.0089, score: 0.3683}
   - name: convoy-easy-022
     dim: 2
     family: convoy
@@ -552,7 +550,7 @@ layouts:
       - {center: [7.609, 19.336], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [4.805, 19.336], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 19.336], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[42.655, 40.593], [42.655, 5.741]], planned_length: 34.852, driven_length: 33.2151, optimal_time: 11.0717, step_limit: 67, oracle_steps: 34, min_clearance: 3.2539, buffer: 1.0}
+    oracle: {waypoints: [[42.655, 40.593], [42.655, 5.741]], planned_length: 34.852, driven_length: 33.2151, optimal_time: 11.0717, step_limit: 67, oracle_steps: 34, min_clearance: 3.2539, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.3494, average_visibility: 6.897, dispersion: 1.1915, characteristic_dimension: 8.3688, tortuosity: 1.0, score: 0.2679}
   - name: convoy-easy-023
     dim: 2
@@ -576,7 +574,7 @@ layouts:
       - {center: [43.434, 27.808], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [45.717, 27.808], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 27.808], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[33.125, 11.837], [33.125, 43.25]], planned_length: 31.413, driven_length: 30.3878, optimal_time: 10.1293, step_limit: 61, oracle_steps: 31, min_clearance: 3.9007, buffer: 1.0}
+    oracle: {waypoints: [[33.125, 11.837], [33.125, 43.25]], planned_length: 31.413, driven_length: 30.3878, optimal_time: 10.1293, step_limit: 61, oracle_steps: 31, min_clearance: 3.9007, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.9742, average_visibility: 6.9361, dispersion: 1.1654, characteristic_dimension: 10.0009, tortuosity: 1.0, score: 0.2137}
   - name: convoy-easy-024
     dim: 2
@@ -600,7 +598,7 @@ layouts:
       - {center: [42.282, 28.702], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [45.141, 28.702], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 28.702], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[9.45, 10.104], [9.45, 44.244]], planned_length: 34.14, driven_length: 32.4968, optimal_time: 10.8323, step_limit: 65, oracle_steps: 33, min_clearance: 4.8485, buffer: 1.0}
+    oracle: {waypoints: [[9.45, 10.104], [9.45, 44.244]], planned_length: 34.14, driven_length: 32.4968, optimal_time: 10.8323, step_limit: 65, oracle_steps: 33, min_clearance: 4.8485, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.9002, average_visibility: 6.9503, dispersion: 1.029, characteristic_dimension: 10.0014, tortuosity: 1.0, score: 0.1762}
   - name: convoy-easy-025
     dim: 2
@@ -610,23 +608,23 @@ layouts:
     start: {position: [38.528, 42.776], heading: 3.118}
     target: {center: [8.193, 42.776], radius: 2.0}
     obstacles:
-      - {center: [19.833, 36.276], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 33.42], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 30.564], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 27.707], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 24.851], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 21.995], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 19.138], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 16.282], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 13.425], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 10.569], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 7.713], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 4.856], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 2.0], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [19.833, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
-    oracle: {waypoints: [[38.528, 42.776], [8.193, 42.776]], planned_length: 30.335, driven_length: 28.4956, optimal_time: 9.4985, step_limit: 57, oracle_steps: 29, min_clearance: 3.2197, buffer: 1.0}
-    metrics: {closest_obstacle: 3.225, average_visibility: 6.8757, dispersion: 1.3496, characteristic_dimension: 7.729, tortuosity: 1.0, score: 0.2886}
+      - {center: [19.833, 35.776], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 32.962], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 30.147], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 27.332], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 24.518], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 21.703], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 18.888], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 16.073], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 13.259], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 10.444], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 7.629], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 4.815], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [19.833, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+    oracle: {waypoints: [[38.528, 42.776], [8.193, 42.776]], planned_length: 30.335, driven_length: 28.4956, optimal_time: 9.4985, step_limit: 57, oracle_steps: 29, min_clearance: 3.2092, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2246, average_visibility: 6.8828, dispersion: 1.2358, characteristic_dimension: 8.2271, tortuosity: 1.0, score: 0.2765}
   - name: convoy-easy-026
     dim: 2
     family: convoy
@@ -635,73 +633,69 @@ layouts:
     start: {position: [8.439, 42.148], heading: -1.712}
     target: {center: [8.439, 10.875], radius: 2.0}
     obstacles:
-      - {center: [14.149, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [16.97, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [19.791, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [22.612, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [25.433, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [28.254, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [31.075, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [33.895, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [36.716, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [39.537, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [42.358, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [45.179, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [48.0, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.149, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.0, 24.066], radius: 2.0, velocity: [-0.0, 0.7]}
-    oracle: {waypoints: [[8.439, 42.148], [8.439, 10.875]], planned_length: 31.273, driven_length: 29.4832, optimal_time: 9.8277, step_limit: 59, oracle_steps: 30, min_clearance: 3.6928, buffer: 1.0}
-    metrics: {closest_obstacle: 3.7101, average_visibility: 6.8971, dispersion: 1.2441, characteristic_dimension: 8.0004, tortuosity: 1.0, score: 0.2628}
+      - {center: [15.439, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [18.399, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [21.359, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [24.319, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [27.279, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [30.24, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [33.2, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [36.16, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [39.12, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [42.08, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [45.04, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[8.439, 42.148], [8.439, 10.875]], planned_length: 31.273, driven_length: 29.4832, optimal_time: 9.8277, step_limit: 59, oracle_steps: 30, min_clearance: 4.3514, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.4418, average_visibility: 6.9327, dispersion: 1.1654, characteristic_dimension: 9.4571, tortuosity: 1.0, score: 0.2067}
   - name: convoy-easy-027
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 58
-    start: {position: [43.094, 5.839], heading: -2.948}
-    target: {center: [12.832, 5.839], radius: 2.0}
+    step_limit: 61
+    start: {position: [24.818, 6.865], heading: 1.742}
+    target: {center: [24.818, 38.936], radius: 2.0}
     obstacles:
-      - {center: [28.182, 2.0], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 2.0], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 12.339], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 15.31], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 18.282], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 21.254], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 24.226], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 27.198], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 30.169], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 33.141], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 36.113], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 39.085], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 42.056], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 45.028], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [28.182, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
-    oracle: {waypoints: [[43.094, 5.839], [12.832, 5.839]], planned_length: 30.262, driven_length: 28.6834, optimal_time: 9.5611, step_limit: 58, oracle_steps: 45, min_clearance: 1.8368, buffer: 1.0}
-    metrics: {closest_obstacle: 1.8419, average_visibility: 6.6944, dispersion: 2.6341, characteristic_dimension: 6.3501, tortuosity: 1.0, score: 0.4012}
+      - {center: [16.832, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [13.866, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [10.899, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.933, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.966, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [30.832, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [33.694, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [36.555, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [39.416, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.277, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.139, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[24.818, 6.865], [24.818, 38.936]], planned_length: 32.071, driven_length: 30.4685, optimal_time: 10.1562, step_limit: 61, oracle_steps: 31, min_clearance: 4.1524, buffer: 0.25, swept: true}
+    metrics: {closest_obstacle: 4.0145, average_visibility: 6.938, dispersion: 1.1231, characteristic_dimension: 10.0027, tortuosity: 1.0, score: 0.2111}
   - name: convoy-easy-028
     dim: 2
     family: convoy
     tier: easy
     step_limit: 65
-    start: {position: [6.898, 40.34], heading: -1.099}
-    target: {center: [6.898, 7.102], radius: 2.0}
+    start: {position: [5.875, 10.63], heading: 1.422}
+    target: {center: [5.875, 43.081], radius: 2.0}
     obstacles:
-      - {center: [12.898, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [15.823, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [18.748, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [21.673, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [24.598, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [27.524, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [30.449, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [33.374, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [36.299, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [39.224, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [42.15, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [45.075, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [48.0, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.0, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.0, 21.282], radius: 2.0, velocity: [-0.0, 0.7]}
-    oracle: {waypoints: [[6.898, 40.34], [6.898, 7.102]], planned_length: 33.238, driven_length: 32.1584, optimal_time: 10.7195, step_limit: 65, oracle_steps: 33, min_clearance: 3.0935, buffer: 1.0}
-    metrics: {closest_obstacle: 2.8984, average_visibility: 6.8615, dispersion: 2.8358, characteristic_dimension: 6.9, tortuosity: 1.0, score: 0.3531}
+      - {center: [3.116, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [17.116, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [19.924, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [22.731, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [25.539, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [28.347, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [31.154, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [33.962, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [36.77, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [39.577, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.385, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.192, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[5.875, 10.63], [8.625, 18.875], [8.375, 28.0], [5.875, 43.081]], planned_length: 33.1068, driven_length: 32.0088, optimal_time: 10.6696, step_limit: 65, oracle_steps: 33, min_clearance: 3.4191, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3875, average_visibility: 6.9018, dispersion: 1.4627, characteristic_dimension: 10.0094, tortuosity: 1.0202, score: 0.2473}
   - name: convoy-easy-029
     dim: 2
     family: convoy
@@ -724,80 +718,80 @@ layouts:
       - {center: [42.507, 29.321], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [45.254, 29.321], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 29.321], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[11.683, 11.124], [11.683, 43.053]], planned_length: 31.929, driven_length: 30.4735, optimal_time: 10.1578, step_limit: 61, oracle_steps: 31, min_clearance: 3.2458, buffer: 1.0}
+    oracle: {waypoints: [[11.683, 11.124], [11.683, 43.053]], planned_length: 31.929, driven_length: 30.4735, optimal_time: 10.1578, step_limit: 61, oracle_steps: 31, min_clearance: 3.2458, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.1471, average_visibility: 6.9073, dispersion: 0.8217, characteristic_dimension: 10.0005, tortuosity: 1.0, score: 0.236}
   - name: convoy-easy-030
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 69
-    start: {position: [5.914, 20.517], heading: -0.222}
-    target: {center: [41.802, 20.517], radius: 2.0}
+    step_limit: 57
+    start: {position: [29.189, 8.853], heading: 1.422}
+    target: {center: [29.189, 39.129], radius: 2.0}
     obstacles:
-      - {center: [27.207, 26.3], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 29.012], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 31.725], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 34.437], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 37.15], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 39.862], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 42.575], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 45.287], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 12.3], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 9.725], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 7.15], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 4.575], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [27.207, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[5.914, 20.517], [41.802, 20.517]], planned_length: 35.888, driven_length: 34.4361, optimal_time: 11.4787, step_limit: 69, oracle_steps: 35, min_clearance: 3.903, buffer: 1.0}
-    metrics: {closest_obstacle: 3.783, average_visibility: 6.9361, dispersion: 1.0207, characteristic_dimension: 10.0, tortuosity: 1.0, score: 0.2171}
+      - {center: [23.066, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [20.433, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [17.8, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [15.166, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [12.533, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [9.9, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.267, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.633, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [37.066, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [39.8, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.533, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.267, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[29.189, 8.853], [29.189, 39.129]], planned_length: 30.276, driven_length: 28.4797, optimal_time: 9.4932, step_limit: 57, oracle_steps: 29, min_clearance: 4.0248, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.126, average_visibility: 6.9355, dispersion: 1.1707, characteristic_dimension: 10.0185, tortuosity: 1.0, score: 0.208}
   - name: convoy-easy-031
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 65
-    start: {position: [9.499, 30.128], heading: -0.08}
-    target: {center: [43.808, 30.128], radius: 2.0}
+    step_limit: 63
+    start: {position: [21.654, 41.575], heading: -1.225}
+    target: {center: [21.654, 8.929], radius: 2.0}
     obstacles:
-      - {center: [25.406, 35.811], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 38.249], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 40.687], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 43.125], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 45.562], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 21.811], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 18.981], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 16.151], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 13.321], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 10.491], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 7.66], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 4.83], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.406, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[9.499, 30.128], [43.808, 30.128]], planned_length: 34.309, driven_length: 32.4969, optimal_time: 10.8323, step_limit: 65, oracle_steps: 33, min_clearance: 3.6535, buffer: 1.0}
-    metrics: {closest_obstacle: 3.6834, average_visibility: 6.9323, dispersion: 0.9928, characteristic_dimension: 10.0024, tortuosity: 1.0, score: 0.22}
+      - {center: [28.444, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [31.238, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [34.032, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [36.825, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [39.619, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [42.413, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [45.206, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [14.444, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [11.956, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [9.467, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [6.978, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [4.489, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[21.654, 41.575], [21.654, 8.929]], planned_length: 32.646, driven_length: 31.3238, optimal_time: 10.4413, step_limit: 63, oracle_steps: 32, min_clearance: 4.7238, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.7929, average_visibility: 6.9504, dispersion: 1.0303, characteristic_dimension: 10.02, tortuosity: 1.0, score: 0.1798}
   - name: convoy-easy-032
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 65
-    start: {position: [41.214, 10.513], heading: -2.719}
-    target: {center: [7.453, 10.513], radius: 2.0}
+    step_limit: 67
+    start: {position: [41.596, 36.109], heading: 2.625}
+    target: {center: [7.584, 36.109], radius: 2.0}
     obstacles:
-      - {center: [24.362, 3.483], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 17.483], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 20.257], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 23.032], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 25.806], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 28.58], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 31.354], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 34.129], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 36.903], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 39.677], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 42.451], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 45.226], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.362, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[41.214, 10.513], [7.453, 10.513]], planned_length: 33.761, driven_length: 32.2336, optimal_time: 10.7445, step_limit: 65, oracle_steps: 33, min_clearance: 4.8385, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9702, average_visibility: 6.953, dispersion: 0.9051, characteristic_dimension: 10.0012, tortuosity: 1.0, score: 0.1705}
+      - {center: [22.259, 29.004], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 26.304], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 23.603], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 20.903], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 18.203], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 15.502], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 12.802], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 10.101], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 7.401], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 4.7], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 43.004], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 45.502], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [22.259, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+    oracle: {waypoints: [[41.596, 36.109], [7.584, 36.109]], planned_length: 34.012, driven_length: 33.0684, optimal_time: 11.0228, step_limit: 67, oracle_steps: 34, min_clearance: 4.7001, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.8952, average_visibility: 6.9532, dispersion: 0.9855, characteristic_dimension: 10.0012, tortuosity: 1.0, score: 0.1752}
   - name: convoy-easy-033
     dim: 2
     family: convoy
@@ -821,7 +815,7 @@ layouts:
       - {center: [28.764, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [28.764, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [28.764, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[43.685, 43.998], [12.05, 43.998]], planned_length: 31.635, driven_length: 30.3774, optimal_time: 10.1258, step_limit: 61, oracle_steps: 33, min_clearance: 2.0245, buffer: 1.0}
+    oracle: {waypoints: [[43.685, 43.998], [12.05, 43.998]], planned_length: 31.635, driven_length: 30.3774, optimal_time: 10.1258, step_limit: 61, oracle_steps: 33, min_clearance: 2.0245, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.0022, average_visibility: 6.7071, dispersion: 2.6562, characteristic_dimension: 7.0026, tortuosity: 1.0, score: 0.3837}
   - name: convoy-easy-034
     dim: 2
@@ -844,56 +838,55 @@ layouts:
       - {center: [21.495, 42.06], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [21.495, 45.03], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [21.495, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[40.107, 12.505], [8.816, 12.505]], planned_length: 31.291, driven_length: 29.424, optimal_time: 9.808, step_limit: 59, oracle_steps: 30, min_clearance: 3.0729, buffer: 1.0}
+    oracle: {waypoints: [[40.107, 12.505], [8.816, 12.505]], planned_length: 31.291, driven_length: 29.424, optimal_time: 9.808, step_limit: 59, oracle_steps: 30, min_clearance: 3.0729, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.235, average_visibility: 6.9123, dispersion: 0.8346, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.233}
   - name: convoy-easy-035
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 69
-    start: {position: [42.161, 15.912], heading: 3.067}
-    target: {center: [6.584, 15.912], radius: 2.0}
+    step_limit: 67
+    start: {position: [27.111, 43.454], heading: -1.657}
+    target: {center: [27.111, 8.645], radius: 2.0}
     obstacles:
-      - {center: [22.891, 8.311], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 6.207], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 4.104], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 22.311], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 25.165], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 28.02], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 30.874], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 33.728], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 36.583], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 39.437], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 42.291], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 45.146], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [22.891, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[42.161, 15.912], [6.584, 15.912]], planned_length: 35.577, driven_length: 34.4968, optimal_time: 11.4989, step_limit: 69, oracle_steps: 35, min_clearance: 4.3375, buffer: 1.0}
-    metrics: {closest_obstacle: 4.4007, average_visibility: 6.9497, dispersion: 1.0139, characteristic_dimension: 10.0109, tortuosity: 1.0, score: 0.1938}
+      - {center: [35.313, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [37.85, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [40.388, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [42.925, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [45.463, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [21.313, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [18.554, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [15.795, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [13.036, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [10.277, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [7.518, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [4.759, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[27.111, 43.454], [27.111, 8.645]], planned_length: 34.809, driven_length: 33.4971, optimal_time: 11.1657, step_limit: 67, oracle_steps: 34, min_clearance: 3.8203, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.7983, average_visibility: 6.9369, dispersion: 1.0213, characteristic_dimension: 10.0018, tortuosity: 1.0, score: 0.2165}
   - name: convoy-easy-036
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 61
-    start: {position: [44.178, 11.246], heading: -2.719}
-    target: {center: [12.68, 11.246], radius: 2.0}
+    step_limit: 65
+    start: {position: [9.357, 28.568], heading: 0.183}
+    target: {center: [43.63, 28.568], radius: 2.0}
     obstacles:
-      - {center: [29.771, 6.44], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 4.22], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 20.44], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 23.196], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 25.952], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 28.708], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 31.464], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 34.22], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 36.976], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 39.732], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 42.488], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 45.244], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [29.771, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[44.178, 11.246], [12.68, 11.246]], planned_length: 31.498, driven_length: 30.2339, optimal_time: 10.078, step_limit: 61, oracle_steps: 31, min_clearance: 2.7798, buffer: 1.0}
-    metrics: {closest_obstacle: 2.8063, average_visibility: 6.8899, dispersion: 0.8031, characteristic_dimension: 9.8068, tortuosity: 1.0, score: 0.252}
+      - {center: [30.433, 36.733], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 39.55], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 42.366], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 45.183], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 22.733], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 19.771], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 16.809], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 13.847], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 10.886], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 7.924], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 4.962], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [30.433, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[9.357, 28.568], [43.63, 28.568]], planned_length: 34.273, driven_length: 32.4624, optimal_time: 10.8208, step_limit: 65, oracle_steps: 33, min_clearance: 3.9598, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.8357, average_visibility: 6.9373, dispersion: 1.0504, characteristic_dimension: 10.0042, tortuosity: 1.0, score: 0.2158}
   - name: convoy-easy-037
     dim: 2
     family: convoy
@@ -902,119 +895,117 @@ layouts:
     start: {position: [6.323, 7.031], heading: -0.131}
     target: {center: [39.648, 7.031], radius: 2.0}
     obstacles:
-      - {center: [21.991, 13.031], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 15.945], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 18.859], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 21.774], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 24.688], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 27.602], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 30.516], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 33.43], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 36.344], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 39.258], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 42.172], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 45.086], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [21.991, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-    oracle: {waypoints: [[6.323, 7.031], [39.648, 7.031]], planned_length: 33.325, driven_length: 31.4879, optimal_time: 10.496, step_limit: 63, oracle_steps: 32, min_clearance: 3.1438, buffer: 1.0}
-    metrics: {closest_obstacle: 3.0311, average_visibility: 6.869, dispersion: 1.2444, characteristic_dimension: 7.0314, tortuosity: 1.0, score: 0.3059}
+      - {center: [21.991, 14.031], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 16.862], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 19.693], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 22.524], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 25.354], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 28.185], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 31.016], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 33.846], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 36.677], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 39.508], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 42.339], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 45.169], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [21.991, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[6.323, 7.031], [39.648, 7.031]], planned_length: 33.325, driven_length: 31.4879, optimal_time: 10.496, step_limit: 63, oracle_steps: 32, min_clearance: 3.056, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0328, average_visibility: 6.8851, dispersion: 1.2, characteristic_dimension: 8.0402, tortuosity: 1.0, score: 0.2859}
   - name: convoy-easy-038
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 65
-    start: {position: [20.445, 43.196], heading: -1.233}
-    target: {center: [20.445, 9.552], radius: 2.0}
+    step_limit: 69
+    start: {position: [6.77, 27.784], heading: -0.468}
+    target: {center: [42.707, 27.784], radius: 2.0}
     obstacles:
-      - {center: [29.968, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [32.544, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [35.12, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [37.696, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [40.272, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.848, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.424, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [15.968, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [13.174, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [10.381, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.587, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.794, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 27.699], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[20.445, 43.196], [20.445, 9.552]], planned_length: 33.644, driven_length: 32.3322, optimal_time: 10.7774, step_limit: 65, oracle_steps: 33, min_clearance: 2.5143, buffer: 1.0}
-    metrics: {closest_obstacle: 2.4809, average_visibility: 6.8834, dispersion: 0.7206, characteristic_dimension: 9.4858, tortuosity: 1.0, score: 0.2678}
+      - {center: [23.308, 34.101], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 36.881], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 39.661], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 42.44], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 45.22], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 20.101], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 17.515], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 14.929], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 12.343], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 9.758], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 7.172], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 4.586], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [23.308, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[6.77, 27.784], [42.707, 27.784]], planned_length: 35.937, driven_length: 34.1646, optimal_time: 11.3882, step_limit: 69, oracle_steps: 35, min_clearance: 4.4934, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.3198, average_visibility: 6.9492, dispersion: 0.9793, characteristic_dimension: 10.0177, tortuosity: 1.0, score: 0.1958}
   - name: convoy-easy-039
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 67
-    start: {position: [5.374, 44.166], heading: -0.009}
-    target: {center: [39.711, 44.166], radius: 2.0}
+    step_limit: 62
+    start: {position: [8.895, 32.793], heading: 0.368}
+    target: {center: [41.128, 32.793], radius: 2.0}
     obstacles:
-      - {center: [23.358, 47.899], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 33.899], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 31.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 28.1], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 25.2], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 22.3], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 19.4], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 16.5], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 13.6], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 10.7], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 7.8], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 4.9], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.358, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[5.374, 44.166], [39.711, 44.166]], planned_length: 34.337, driven_length: 33.0841, optimal_time: 11.028, step_limit: 67, oracle_steps: 54, min_clearance: 1.7293, buffer: 1.0}
-    metrics: {closest_obstacle: 1.7356, average_visibility: 6.7272, dispersion: 2.2302, characteristic_dimension: 8.7378, tortuosity: 1.0, score: 0.3507}
+      - {center: [27.239, 36.94], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 39.705], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 42.47], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 45.235], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 22.94], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 19.948], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 16.957], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 13.966], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 10.974], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 7.983], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 4.991], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.239, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[8.895, 32.793], [41.128, 32.793]], planned_length: 32.233, driven_length: 30.9014, optimal_time: 10.3005, step_limit: 62, oracle_steps: 32, min_clearance: 1.9331, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1482, average_visibility: 6.8576, dispersion: 0.8, characteristic_dimension: 9.1494, tortuosity: 1.0, score: 0.2887}
   - name: convoy-easy-040
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 61
-    start: {position: [19.442, 44.871], heading: -1.982}
-    target: {center: [19.442, 13.296], radius: 2.0}
+    step_limit: 65
+    start: {position: [27.029, 10.677], heading: 1.836}
+    target: {center: [27.029, 44.18], radius: 2.0}
     obstacles:
-      - {center: [28.565, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [31.341, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [34.118, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [36.894, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [39.671, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.447, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.224, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [14.565, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [12.052, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [9.539, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.026, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.513, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 30.015], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[19.442, 44.871], [19.442, 13.296]], planned_length: 31.575, driven_length: 30.248, optimal_time: 10.0827, step_limit: 61, oracle_steps: 31, min_clearance: 2.8193, buffer: 1.0}
-    metrics: {closest_obstacle: 2.8776, average_visibility: 6.8876, dispersion: 0.8438, characteristic_dimension: 9.8784, tortuosity: 1.0, score: 0.2492}
+      - {center: [19.656, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [16.713, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [13.771, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [10.828, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.885, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.943, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [33.656, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [36.525, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [39.394, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.262, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.131, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[27.029, 10.677], [27.029, 44.18]], planned_length: 33.503, driven_length: 32.4025, optimal_time: 10.8008, step_limit: 65, oracle_steps: 33, min_clearance: 4.7968, buffer: 0.25, swept: true}
+    metrics: {closest_obstacle: 4.627, average_visibility: 6.9476, dispersion: 1.1029, characteristic_dimension: 10.0, tortuosity: 1.0, score: 0.1881}
   - name: convoy-easy-041
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 69
-    start: {position: [41.928, 34.876], heading: 2.679}
-    target: {center: [6.493, 34.876], radius: 2.0}
+    step_limit: 59
+    start: {position: [10.543, 43.603], heading: -0.224}
+    target: {center: [40.578, 43.603], radius: 2.0}
     obstacles:
-      - {center: [21.388, 26.209], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 23.519], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 20.829], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 18.139], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 15.449], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 12.759], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 10.07], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 7.38], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 4.69], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 40.209], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 42.806], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 45.403], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [21.388, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[41.928, 34.876], [6.493, 34.876]], planned_length: 35.435, driven_length: 34.1747, optimal_time: 11.3916, step_limit: 69, oracle_steps: 35, min_clearance: 3.2034, buffer: 1.0}
-    metrics: {closest_obstacle: 3.3331, average_visibility: 6.9256, dispersion: 0.7832, characteristic_dimension: 10.0004, tortuosity: 1.0, score: 0.2278}
+      - {center: [27.964, 46.775], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 32.775], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 29.977], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 27.179], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 24.382], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 21.584], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 18.786], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 15.988], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 13.191], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 10.393], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 7.595], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 4.798], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [27.964, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[10.543, 43.603], [21.625, 41.25], [29.125, 41.375], [40.578, 43.603]], planned_length: 30.4978, driven_length: 29.29, optimal_time: 9.7633, step_limit: 59, oracle_steps: 30, min_clearance: 3.8026, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4686, average_visibility: 6.9124, dispersion: 1.2846, characteristic_dimension: 10.0032, tortuosity: 1.0154, score: 0.2387}
   - name: convoy-easy-042
     dim: 2
     family: convoy
@@ -1036,56 +1027,54 @@ layouts:
       - {center: [21.336, 7.92], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [21.336, 4.96], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [21.336, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[6.486, 27.983], [37.089, 27.983]], planned_length: 30.603, driven_length: 29.4677, optimal_time: 9.8226, step_limit: 59, oracle_steps: 30, min_clearance: 3.8373, buffer: 1.0}
+    oracle: {waypoints: [[6.486, 27.983], [37.089, 27.983]], planned_length: 30.603, driven_length: 29.4677, optimal_time: 9.8226, step_limit: 59, oracle_steps: 30, min_clearance: 3.8373, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.7783, average_visibility: 6.929, dispersion: 1.1613, characteristic_dimension: 10.0017, tortuosity: 1.0, score: 0.2209}
   - name: convoy-easy-043
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 60
-    start: {position: [15.136, 37.571], heading: -1.665}
-    target: {center: [15.136, 6.773], radius: 2.0}
+    step_limit: 57
+    start: {position: [39.294, 18.519], heading: -2.974}
+    target: {center: [9.126, 18.519], radius: 2.0}
     obstacles:
-      - {center: [18.805, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [21.725, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [24.644, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [27.564, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [30.483, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [33.403, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [36.322, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [39.242, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [42.161, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [45.081, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [48.0, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [5.805, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [3.903, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [2.0, 18.763], radius: 2.0, velocity: [-0.0, 0.55]}
-    oracle: {waypoints: [[15.136, 37.571], [15.136, 6.773]], planned_length: 30.798, driven_length: 29.5069, optimal_time: 9.8356, step_limit: 60, oracle_steps: 47, min_clearance: 1.628, buffer: 1.0}
-    metrics: {closest_obstacle: 1.6734, average_visibility: 6.8666, dispersion: 0.624, characteristic_dimension: 8.6771, tortuosity: 1.0, score: 0.3099}
+      - {center: [25.819, 10.865], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 7.91], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 4.955], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 24.865], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 27.757], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 30.649], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 33.541], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 36.433], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 39.325], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 42.216], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 45.108], radius: 2.0, velocity: [0.4, 0.0]}
+      - {center: [25.819, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
+    oracle: {waypoints: [[39.294, 18.519], [9.126, 18.519]], planned_length: 30.168, driven_length: 28.4702, optimal_time: 9.4901, step_limit: 57, oracle_steps: 29, min_clearance: 4.1977, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.3469, average_visibility: 6.9408, dispersion: 1.1803, characteristic_dimension: 10.0055, tortuosity: 1.0, score: 0.2003}
   - name: convoy-easy-044
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 61
-    start: {position: [20.998, 39.282], heading: -1.785}
-    target: {center: [20.998, 7.807], radius: 2.0}
+    step_limit: 63
+    start: {position: [34.862, 10.252], heading: 1.803}
+    target: {center: [34.862, 42.952], radius: 2.0}
     obstacles:
-      - {center: [28.478, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [31.267, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [34.056, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [36.845, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [39.633, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.422, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.211, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [14.478, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [11.983, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [9.487, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [6.991, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.496, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 24.526], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[20.998, 39.282], [20.998, 7.807]], planned_length: 31.475, driven_length: 30.4417, optimal_time: 10.1472, step_limit: 61, oracle_steps: 31, min_clearance: 4.5695, buffer: 1.0}
-    metrics: {closest_obstacle: 4.5205, average_visibility: 6.9454, dispersion: 1.1181, characteristic_dimension: 10.0036, tortuosity: 1.0, score: 0.1923}
+      - {center: [28.58, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [25.627, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [22.673, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [19.72, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [16.767, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [13.813, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [10.86, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [7.907, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [4.953, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.58, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.29, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[34.862, 10.252], [34.862, 42.952]], planned_length: 32.7, driven_length: 31.4291, optimal_time: 10.4764, step_limit: 63, oracle_steps: 32, min_clearance: 4.1183, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.282, average_visibility: 6.9431, dispersion: 1.0606, characteristic_dimension: 10.0002, tortuosity: 1.0, score: 0.1997}
   - name: convoy-easy-045
     dim: 2
     family: convoy
@@ -1108,58 +1097,55 @@ layouts:
       - {center: [43.384, 27.197], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [45.692, 27.197], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 27.197], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[31.584, 8.185], [31.584, 42.168]], planned_length: 33.983, driven_length: 32.4041, optimal_time: 10.8014, step_limit: 65, oracle_steps: 33, min_clearance: 4.6424, buffer: 1.0}
+    oracle: {waypoints: [[31.584, 8.185], [31.584, 42.168]], planned_length: 33.983, driven_length: 32.4041, optimal_time: 10.8014, step_limit: 65, oracle_steps: 33, min_clearance: 4.6424, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.8164, average_visibility: 6.9531, dispersion: 1.0073, characteristic_dimension: 10.0024, tortuosity: 1.0, score: 0.1786}
   - name: convoy-easy-046
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 67
-    start: {position: [6.102, 43.658], heading: -1.213}
-    target: {center: [6.102, 9.247], radius: 2.0}
+    step_limit: 61
+    start: {position: [37.486, 41.687], heading: -2.052}
+    target: {center: [37.486, 10.735], radius: 2.0}
     obstacles:
-      - {center: [12.602, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [15.552, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [18.502, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [21.451, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [24.401, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [27.351, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [30.301, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [33.251, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [36.201, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [39.15, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [42.1, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [45.05, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [48.0, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [2.0, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [2.0, 22.949], radius: 2.0, velocity: [-0.0, 0.55]}
-    oracle: {waypoints: [[6.102, 43.658], [6.102, 9.247]], planned_length: 34.411, driven_length: 33.0119, optimal_time: 11.004, step_limit: 67, oracle_steps: 40, min_clearance: 2.1331, buffer: 1.0}
-    metrics: {closest_obstacle: 2.1023, average_visibility: 6.7469, dispersion: 2.6331, characteristic_dimension: 6.6034, tortuosity: 1.0, score: 0.3856}
+      - {center: [44.609, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [46.305, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [30.609, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [27.748, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [24.887, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [22.027, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [19.166, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [16.305, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [13.444, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [10.583, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [7.722, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [4.861, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[37.486, 41.687], [37.486, 10.735]], planned_length: 30.952, driven_length: 30.1407, optimal_time: 10.0469, step_limit: 61, oracle_steps: 31, min_clearance: 4.6546, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.877, average_visibility: 6.9482, dispersion: 1.072, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.1782}
   - name: convoy-easy-047
     dim: 2
     family: convoy
     tier: easy
-    step_limit: 63
-    start: {position: [7.361, 7.986], heading: 1.653}
-    target: {center: [7.361, 40.787], radius: 2.0}
+    step_limit: 59
+    start: {position: [13.803, 23.749], heading: 0.31}
+    target: {center: [44.046, 23.749], radius: 2.0}
     obstacles:
-      - {center: [2.0, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [13.861, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [16.706, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [19.551, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [22.396, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [25.241, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [28.085, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [30.93, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [33.775, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [36.62, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [39.465, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [42.31, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [45.155, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 25.271], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[7.361, 7.986], [7.361, 40.787]], planned_length: 32.801, driven_length: 31.4968, optimal_time: 10.4989, step_limit: 63, oracle_steps: 32, min_clearance: 3.3734, buffer: 1.0}
-    metrics: {closest_obstacle: 3.361, average_visibility: 6.8913, dispersion: 1.2481, characteristic_dimension: 7.8611, tortuosity: 1.0, score: 0.2783}
+      - {center: [28.438, 30.568], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 33.473], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 36.378], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 39.284], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 42.189], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 45.095], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 16.568], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 13.654], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 10.741], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 7.827], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 4.914], radius: 2.0, velocity: [-0.4, 0.0]}
+      - {center: [28.438, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
+    oracle: {waypoints: [[13.803, 23.749], [44.046, 23.749]], planned_length: 30.243, driven_length: 29.3597, optimal_time: 9.7866, step_limit: 59, oracle_steps: 30, min_clearance: 4.8296, buffer: 0.25, swept: true}
+    metrics: {closest_obstacle: 4.8191, average_visibility: 6.9444, dispersion: 1.1803, characteristic_dimension: 10.0007, tortuosity: 1.0, score: 0.1831}
   - name: convoy-easy-048
     dim: 2
     family: convoy
@@ -1168,22 +1154,22 @@ layouts:
     start: {position: [11.129, 39.167], heading: -1.441}
     target: {center: [11.129, 7.422], radius: 2.0}
     obstacles:
-      - {center: [16.324, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [19.203, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [22.083, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [24.963, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [27.842, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [30.722, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [33.602, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [36.481, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [39.361, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [42.241, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [45.12, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [48.0, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [3.324, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [2.0, 22.636], radius: 2.0, velocity: [-0.0, 0.55]}
-    oracle: {waypoints: [[11.129, 39.167], [11.129, 7.422]], planned_length: 31.745, driven_length: 30.4881, optimal_time: 10.1627, step_limit: 61, oracle_steps: 31, min_clearance: 3.2281, buffer: 1.0}
-    metrics: {closest_obstacle: 3.1992, average_visibility: 6.9078, dispersion: 1.0781, characteristic_dimension: 9.0217, tortuosity: 1.0, score: 0.2583}
+      - {center: [17.815, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [20.559, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [23.303, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [26.047, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [28.791, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [31.536, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [34.28, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [37.024, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [39.768, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [42.512, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [45.256, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [48.0, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [3.815, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+      - {center: [2.0, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
+    oracle: {waypoints: [[11.129, 39.167], [11.129, 7.422]], planned_length: 31.745, driven_length: 30.4881, optimal_time: 10.1627, step_limit: 61, oracle_steps: 31, min_clearance: 4.6677, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.686, average_visibility: 6.9479, dispersion: 1.0781, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.1853}
   - name: convoy-easy-049
     dim: 2
     family: convoy
@@ -1192,19 +1178,19 @@ layouts:
     start: {position: [9.896, 7.077], heading: 1.64}
     target: {center: [9.896, 39.301], radius: 2.0}
     obstacles:
-      - {center: [2.743, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [15.743, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [18.676, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [21.608, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [24.541, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [27.473, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [30.405, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [33.338, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [36.27, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [39.203, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [42.135, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [45.068, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 22.615], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[9.896, 7.077], [9.896, 39.301]], planned_length: 32.224, driven_length: 30.4965, optimal_time: 10.1655, step_limit: 61, oracle_steps: 31, min_clearance: 3.7846, buffer: 1.0}
-    metrics: {closest_obstacle: 3.8471, average_visibility: 6.9216, dispersion: 1.0769, characteristic_dimension: 9.0004, tortuosity: 1.0, score: 0.2347}
+      - {center: [2.784, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [2.0, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [16.784, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [19.621, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [22.459, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [25.297, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [28.135, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [30.973, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [33.811, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [36.649, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [39.486, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [42.324, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [45.162, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+      - {center: [48.0, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
+    oracle: {waypoints: [[9.896, 7.077], [9.896, 39.301]], planned_length: 32.224, driven_length: 30.4965, optimal_time: 10.1655, step_limit: 61, oracle_steps: 31, min_clearance: 4.8487, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.8909, average_visibility: 6.9505, dispersion: 1.0308, characteristic_dimension: 10.0197, tortuosity: 1.0, score: 0.1762}

@@ -3,50 +3,51 @@ layouts:
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 62
-    start: {position: [33.814, 9.046], heading: 1.2}
-    target: {center: [33.814, 41.298], radius: 2.0}
+    step_limit: 104
+    start: {position: [44.499, 22.299], heading: -3.115}
+    target: {center: [9.094, 22.299], radius: 2.0}
     obstacles:
-      - {center: [30.205, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [27.384, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [24.564, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [21.743, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [18.923, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [16.102, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [13.282, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [10.461, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [7.641, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [4.82, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [43.205, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [45.602, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 24.119], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[33.814, 9.046], [33.814, 41.298]], planned_length: 32.252, driven_length: 30.7346, optimal_time: 10.2449, step_limit: 62, oracle_steps: 48, min_clearance: 1.5551, buffer: 1.0}
-    metrics: {closest_obstacle: 1.6183, average_visibility: 6.8688, dispersion: 0.5802, characteristic_dimension: 8.6258, tortuosity: 1.0, score: 0.3117}
+      - {center: [26.157, 30.509], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 27.658], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 24.807], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 21.956], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 19.105], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 16.254], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 13.403], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 10.553], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 7.702], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 4.851], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 42.509], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 45.254], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.157, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[44.499, 22.299], [44.375, 32.25], [43.0, 34.5], [40.375, 35.875], [24.875, 35.875], [22.625, 34.75], [9.094, 22.299]], planned_length: 51.9555, driven_length: 51.5203, optimal_time: 17.1734, step_limit: 104, oracle_steps: 59, min_clearance: 3.3612, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3667, average_visibility: 6.8915, dispersion: 1.2249, characteristic_dimension: 8.0038, tortuosity: 1.4675, score: 0.3386}
   - name: convoy-hard-001
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 65
-    start: {position: [7.569, 42.119], heading: -2.018}
-    target: {center: [7.569, 8.987], radius: 2.0}
+    step_limit: 95
+    start: {position: [7.779, 22.088], heading: 0.151}
+    target: {center: [42.012, 22.088], radius: 2.0}
     obstacles:
-      - {center: [16.338, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [19.217, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [22.095, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [24.973, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [27.852, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [30.73, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [33.608, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [36.487, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [39.365, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.243, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.122, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.338, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 27.159], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[7.569, 42.119], [7.569, 8.987]], planned_length: 33.132, driven_length: 32.2024, optimal_time: 10.7341, step_limit: 65, oracle_steps: 33, min_clearance: 3.144, buffer: 1.0}
-    metrics: {closest_obstacle: 3.2319, average_visibility: 6.9146, dispersion: 0.7761, characteristic_dimension: 10.0046, tortuosity: 1.0, score: 0.2315}
+      - {center: [27.021, 41.018], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 43.346], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 45.673], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 29.018], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 26.316], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 23.615], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 20.913], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 18.211], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 15.509], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 12.807], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 10.105], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 7.404], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 4.702], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.021, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[7.779, 22.088], [10.375, 32.0], [12.375, 33.875], [14.5, 34.5], [28.375, 34.375], [30.25, 33.5], [42.012, 22.088]], planned_length: 47.5358, driven_length: 47.2889, optimal_time: 15.763, step_limit: 95, oracle_steps: 53, min_clearance: 3.5059, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4487, average_visibility: 6.9323, dispersion: 0.8021, characteristic_dimension: 8.0129, tortuosity: 1.3886, score: 0.316}
   - name: convoy-hard-002
     dim: 2
     family: convoy
@@ -55,144 +56,147 @@ layouts:
     start: {position: [5.519, 9.19], heading: -0.163}
     target: {center: [41.391, 9.19], radius: 2.0}
     obstacles:
-      - {center: [23.993, 16.182], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 19.074], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 21.967], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 24.859], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 27.752], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 30.645], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 33.537], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 36.43], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 39.322], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 42.215], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 45.107], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 2.182], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [23.993, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[5.519, 9.19], [41.391, 9.19]], planned_length: 35.872, driven_length: 34.4731, optimal_time: 11.491, step_limit: 69, oracle_steps: 35, min_clearance: 4.8911, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9924, average_visibility: 6.9511, dispersion: 0.9103, characteristic_dimension: 10.0031, tortuosity: 1.0, score: 0.1698}
+      - {center: [23.993, 14.405], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 17.205], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 20.004], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 22.804], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 25.604], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 28.403], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 31.203], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 34.002], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 36.802], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 39.601], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 42.401], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 45.2], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 2.405], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.993, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[5.519, 9.19], [41.391, 9.19]], planned_length: 35.872, driven_length: 34.4731, optimal_time: 11.491, step_limit: 69, oracle_steps: 35, min_clearance: 3.2266, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2164, average_visibility: 6.902, dispersion: 1.131, characteristic_dimension: 8.0074, tortuosity: 1.0, score: 0.2776}
   - name: convoy-hard-003
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 67
+    step_limit: 88
     start: {position: [43.264, 22.67], heading: 2.847}
     target: {center: [8.202, 22.67], radius: 2.0}
     obstacles:
-      - {center: [23.433, 14.364], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 11.891], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 9.418], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 6.946], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 4.473], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 28.364], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 31.169], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 33.974], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 36.779], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 39.585], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 42.39], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 45.195], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.433, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[43.264, 22.67], [8.202, 22.67]], planned_length: 35.062, driven_length: 33.3753, optimal_time: 11.1251, step_limit: 67, oracle_steps: 34, min_clearance: 3.5162, buffer: 1.0}
-    metrics: {closest_obstacle: 3.694, average_visibility: 6.9353, dispersion: 0.9577, characteristic_dimension: 10.0002, tortuosity: 1.0, score: 0.2187}
+      - {center: [23.433, 5.999], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 3.999], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 17.999], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 20.726], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 23.454], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 26.181], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 28.908], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 31.636], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 34.363], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 37.09], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 39.818], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 42.545], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 45.273], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.433, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[43.264, 22.67], [40.875, 14.75], [38.5, 12.875], [35.25, 12.5], [22.25, 12.625], [20.25, 13.5], [8.202, 22.67]], planned_length: 44.8944, driven_length: 43.8946, optimal_time: 14.6315, step_limit: 88, oracle_steps: 50, min_clearance: 3.4774, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4665, average_visibility: 6.9264, dispersion: 0.895, characteristic_dimension: 8.0004, tortuosity: 1.2804, score: 0.3059}
   - name: convoy-hard-004
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 67
-    start: {position: [10.331, 40.116], heading: 0.453}
-    target: {center: [44.435, 40.116], radius: 2.0}
+    step_limit: 109
+    start: {position: [19.074, 39.801], heading: -1.562}
+    target: {center: [19.074, 9.011], radius: 2.0}
     obstacles:
-      - {center: [29.878, 47.132], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 33.132], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 30.302], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 27.472], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 24.642], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 21.812], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 18.981], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 16.151], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 13.321], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 10.491], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 7.66], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 4.83], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.878, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[10.331, 40.116], [44.435, 40.116]], planned_length: 34.104, driven_length: 33.1927, optimal_time: 11.0642, step_limit: 67, oracle_steps: 34, min_clearance: 4.8354, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9841, average_visibility: 6.9491, dispersion: 0.9855, characteristic_dimension: 10.0006, tortuosity: 1.0, score: 0.1721}
+      - {center: [41.553, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [43.702, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.851, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [29.553, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [26.798, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [24.042, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [21.287, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [18.532, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [15.776, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [13.021, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [10.266, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [7.511, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.755, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[19.074, 39.801], [22.875, 42.625], [30.75, 42.625], [32.875, 41.625], [34.625, 39.375], [35.125, 36.875], [34.875, 24.75], [33.75, 22.625], [19.074, 9.011]], planned_length: 54.9089, driven_length: 54.0307, optimal_time: 18.0102, step_limit: 109, oracle_steps: 64, min_clearance: 3.8648, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.56, average_visibility: 6.9376, dispersion: 0.7059, characteristic_dimension: 8.0005, tortuosity: 1.7833, score: 0.3415}
   - name: convoy-hard-005
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
-    start: {position: [11.403, 8.461], heading: 0.02}
-    target: {center: [44.305, 8.461], radius: 2.0}
+    step_limit: 97
+    start: {position: [26.305, 8.546], heading: 1.536}
+    target: {center: [26.305, 40.756], radius: 2.0}
     obstacles:
-      - {center: [25.875, 14.163], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 16.983], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 19.803], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 22.622], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 25.442], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 28.262], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 31.082], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 33.901], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 36.721], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 39.541], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 42.361], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 45.18], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 2.163], radius: 2.0, velocity: [-0.7, 0.0]}
-      - {center: [25.875, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-    oracle: {waypoints: [[11.403, 8.461], [44.305, 8.461]], planned_length: 32.902, driven_length: 31.4955, optimal_time: 10.4985, step_limit: 63, oracle_steps: 32, min_clearance: 3.7308, buffer: 1.0}
-    metrics: {closest_obstacle: 3.7028, average_visibility: 6.8997, dispersion: 1.2632, characteristic_dimension: 8.0046, tortuosity: 1.0, score: 0.2634}
+      - {center: [6.487, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.244, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [18.487, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [21.439, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [24.39, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [27.341, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [30.292, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [33.244, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [36.195, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.146, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.097, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.049, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[26.305, 8.546], [17.0, 8.125], [14.875, 9.25], [14.0, 10.25], [13.0, 12.875], [13.125, 26.75], [14.25, 29.0], [26.305, 40.756]], planned_length: 49.0861, driven_length: 48.4038, optimal_time: 16.1346, step_limit: 97, oracle_steps: 56, min_clearance: 3.7029, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4587, average_visibility: 6.9332, dispersion: 0.7677, characteristic_dimension: 8.0092, tortuosity: 1.5239, score: 0.3276}
   - name: convoy-hard-006
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 61
-    start: {position: [38.633, 14.681], heading: -2.996}
-    target: {center: [7.174, 14.681], radius: 2.0}
+    step_limit: 142
+    start: {position: [43.782, 8.693], heading: 1.562}
+    target: {center: [43.782, 39.333], radius: 2.0}
     obstacles:
-      - {center: [23.496, 9.434], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 6.956], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 4.478], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 23.434], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 26.163], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 28.893], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 31.623], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 34.352], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 37.082], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 39.811], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 42.541], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 45.27], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.496, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[38.633, 14.681], [7.174, 14.681]], planned_length: 31.459, driven_length: 30.4813, optimal_time: 10.1604, step_limit: 61, oracle_steps: 31, min_clearance: 3.2965, buffer: 1.0}
-    metrics: {closest_obstacle: 3.2473, average_visibility: 6.9119, dispersion: 0.8189, characteristic_dimension: 10.0014, tortuosity: 1.0, score: 0.2322}
+      - {center: [11.851, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [9.388, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [6.925, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.463, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [23.851, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [26.534, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [29.217, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [31.901, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [34.584, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [37.267, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.95, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.634, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.317, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[43.782, 8.693], [37.375, 7.5], [22.625, 7.625], [20.0, 9.0], [18.625, 11.25], [18.375, 24.625], [19.125, 26.875], [28.125, 34.875], [43.782, 39.333]], planned_length: 70.9378, driven_length: 70.9511, optimal_time: 23.6504, step_limit: 142, oracle_steps: 80, min_clearance: 3.4443, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.1201, average_visibility: 6.9382, dispersion: 0.6877, characteristic_dimension: 8.0048, tortuosity: 2.3152, score: 0.3827}
   - name: convoy-hard-007
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 67
-    start: {position: [44.893, 6.506], heading: -3.123}
-    target: {center: [10.195, 6.506], radius: 2.0}
+    step_limit: 97
+    start: {position: [25.283, 9.623], heading: 1.692}
+    target: {center: [25.283, 44.556], radius: 2.0}
     obstacles:
-      - {center: [25.496, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 12.506], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 15.464], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 18.422], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 21.38], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 24.337], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 27.295], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 30.253], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 33.211], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 36.169], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 39.127], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 42.084], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 45.042], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [25.496, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
-    oracle: {waypoints: [[44.893, 6.506], [10.195, 6.506]], planned_length: 34.698, driven_length: 33.4955, optimal_time: 11.1652, step_limit: 67, oracle_steps: 34, min_clearance: 2.5061, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5067, average_visibility: 6.8179, dispersion: 2.9429, characteristic_dimension: 6.5093, tortuosity: 1.0, score: 0.3784}
+      - {center: [8.856, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [6.57, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.285, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [20.856, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [23.57, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [26.284, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [28.999, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [31.713, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [34.428, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [37.142, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.857, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.571, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.286, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[25.283, 9.623], [22.5, 7.125], [19.25, 7.125], [17.25, 8.25], [15.625, 10.625], [15.375, 25.875], [16.125, 28.25], [25.283, 44.556]], planned_length: 48.6065, driven_length: 48.0578, optimal_time: 16.0193, step_limit: 97, oracle_steps: 58, min_clearance: 3.1944, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3179, average_visibility: 6.9281, dispersion: 0.8571, characteristic_dimension: 8.0011, tortuosity: 1.3914, score: 0.3227}
   - name: convoy-hard-008
     dim: 2
     family: convoy
@@ -216,81 +220,80 @@ layouts:
       - {center: [23.916, 7.598], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [23.916, 4.799], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [23.916, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-    oracle: {waypoints: [[5.201, 40.219], [39.904, 40.219]], planned_length: 34.703, driven_length: 33.2857, optimal_time: 11.0952, step_limit: 67, oracle_steps: 34, min_clearance: 2.4749, buffer: 1.0}
+    oracle: {waypoints: [[5.201, 40.219], [39.904, 40.219]], planned_length: 34.703, driven_length: 33.2857, optimal_time: 11.0952, step_limit: 67, oracle_steps: 34, min_clearance: 2.4749, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.6367, average_visibility: 6.8869, dispersion: 1.0571, characteristic_dimension: 8.0356, tortuosity: 1.0, score: 0.2968}
   - name: convoy-hard-009
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 61
-    start: {position: [29.898, 11.884], heading: 1.377}
-    target: {center: [29.898, 43.422], radius: 2.0}
+    step_limit: 116
+    start: {position: [39.477, 14.191], heading: 3.091}
+    target: {center: [6.916, 14.191], radius: 2.0}
     obstacles:
-      - {center: [20.783, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [18.1, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [15.417, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [12.733, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [10.05, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [7.367, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [4.683, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [2.0, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [34.783, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [37.427, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [40.07, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [42.713, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [45.357, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [48.0, 30.914], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[29.898, 11.884], [29.898, 43.422]], planned_length: 31.538, driven_length: 30.4552, optimal_time: 10.1517, step_limit: 61, oracle_steps: 31, min_clearance: 2.7421, buffer: 1.0}
-    metrics: {closest_obstacle: 2.8854, average_visibility: 6.8956, dispersion: 0.7656, characteristic_dimension: 9.886, tortuosity: 1.0, score: 0.2465}
+      - {center: [21.339, 27.594], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 24.75], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 21.906], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 19.062], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 16.219], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 13.375], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 10.531], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 7.687], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 4.844], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 39.594], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 42.396], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 45.198], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [21.339, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[39.477, 14.191], [38.625, 29.125], [37.25, 31.5], [35.0, 32.875], [19.75, 32.875], [17.875, 31.875], [6.875, 16.125], [6.916, 14.191]], planned_length: 58.8599, driven_length: 57.8689, optimal_time: 19.2896, step_limit: 116, oracle_steps: 66, min_clearance: 3.4467, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.2813, average_visibility: 6.9423, dispersion: 0.7173, characteristic_dimension: 8.0016, tortuosity: 1.8077, score: 0.3532}
   - name: convoy-hard-010
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
-    start: {position: [30.743, 42.624], heading: -1.377}
-    target: {center: [30.743, 9.5], radius: 2.0}
+    step_limit: 101
+    start: {position: [20.542, 36.695], heading: -1.807}
+    target: {center: [20.542, 5.324], radius: 2.0}
     obstacles:
-      - {center: [38.022, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [40.517, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [43.011, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.506, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [24.022, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [21.269, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [18.517, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [15.764, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [13.011, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [10.258, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.506, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.753, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 23.809], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[30.743, 42.624], [30.743, 9.5]], planned_length: 33.124, driven_length: 31.4556, optimal_time: 10.4852, step_limit: 63, oracle_steps: 32, min_clearance: 4.8611, buffer: 1.0}
-    metrics: {closest_obstacle: 4.7214, average_visibility: 6.9505, dispersion: 1.0299, characteristic_dimension: 10.0028, tortuosity: 1.0, score: 0.1827}
+      - {center: [42.534, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.267, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [30.534, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [27.68, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [24.827, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [21.974, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [19.12, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [16.267, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [13.413, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [10.56, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [7.707, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.853, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[20.542, 36.695], [33.0, 33.5], [34.5, 32.375], [35.625, 30.625], [36.125, 27.875], [35.875, 16.125], [34.5, 13.625], [21.125, 5.375], [20.542, 5.324]], planned_length: 50.5175, driven_length: 50.0114, optimal_time: 16.6705, step_limit: 101, oracle_steps: 57, min_clearance: 3.8262, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.5707, average_visibility: 6.9255, dispersion: 0.9118, characteristic_dimension: 8.0104, tortuosity: 1.6103, score: 0.3343}
   - name: convoy-hard-011
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 59
-    start: {position: [37.791, 8.998], heading: -2.881}
-    target: {center: [6.703, 8.998], radius: 2.0}
+    step_limit: 69
+    start: {position: [5.769, 34.449], heading: -0.063}
+    target: {center: [37.922, 34.449], radius: 2.0}
     obstacles:
-      - {center: [19.834, 2.292], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 14.292], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 17.101], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 19.91], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 22.719], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 25.528], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 28.337], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 31.146], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 33.955], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 36.764], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 39.573], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 42.382], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 45.191], radius: 2.0, velocity: [0.7, 0.0]}
-      - {center: [19.834, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
-    oracle: {waypoints: [[37.791, 8.998], [6.703, 8.998]], planned_length: 31.088, driven_length: 29.4053, optimal_time: 9.8018, step_limit: 59, oracle_steps: 30, min_clearance: 3.3218, buffer: 1.0}
-    metrics: {closest_obstacle: 3.2955, average_visibility: 6.8922, dispersion: 1.254, characteristic_dimension: 8.0077, tortuosity: 1.0, score: 0.2781}
+      - {center: [25.804, 45.562], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 33.562], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 30.692], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 27.823], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 24.954], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 22.085], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 19.215], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 16.346], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 13.477], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 10.608], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 7.738], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 4.869], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.804, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[5.769, 34.449], [12.375, 38.875], [27.25, 38.875], [37.922, 34.449]], planned_length: 34.38, driven_length: 34.0136, optimal_time: 11.3379, step_limit: 69, oracle_steps: 37, min_clearance: 3.0086, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3143, average_visibility: 6.8988, dispersion: 1.2086, characteristic_dimension: 8.0068, tortuosity: 1.0693, score: 0.2891}
   - name: convoy-hard-012
     dim: 2
     family: convoy
@@ -299,116 +302,121 @@ layouts:
     start: {position: [9.855, 8.819], heading: 1.8}
     target: {center: [9.855, 42.685], radius: 2.0}
     obstacles:
-      - {center: [2.698, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [15.698, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [18.634, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [21.571, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [24.508, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [27.444, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [30.381, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [33.317, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [36.254, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [39.19, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [42.127, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [45.063, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 27.588], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[9.855, 8.819], [9.855, 42.685]], planned_length: 33.866, driven_length: 32.4314, optimal_time: 10.8105, step_limit: 65, oracle_steps: 33, min_clearance: 3.9647, buffer: 1.0}
-    metrics: {closest_obstacle: 3.8432, average_visibility: 6.9256, dispersion: 1.0365, characteristic_dimension: 9.0011, tortuosity: 1.0, score: 0.2337}
+      - {center: [2.399, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [14.399, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [17.199, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [19.999, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [22.799, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [25.599, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [28.399, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [31.199, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [33.999, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [36.8, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.6, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.4, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.2, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[9.855, 8.819], [9.855, 42.685]], planned_length: 33.866, driven_length: 32.4314, optimal_time: 10.8105, step_limit: 65, oracle_steps: 33, min_clearance: 2.608, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5473, average_visibility: 6.8881, dispersion: 0.9927, characteristic_dimension: 8.015, tortuosity: 1.0, score: 0.2987}
   - name: convoy-hard-013
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 57
-    start: {position: [36.644, 36.721], heading: -1.548}
-    target: {center: [36.644, 6.259], radius: 2.0}
+    step_limit: 67
+    start: {position: [34.136, 12.271], heading: 1.09}
+    target: {center: [34.136, 43.693], radius: 2.0}
     obstacles:
-      - {center: [43.798, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.899, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [29.798, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [27.018, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [24.238, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [21.459, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [18.679, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [15.899, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [13.119, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [10.339, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.56, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.78, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 18.133], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[36.644, 36.721], [36.644, 6.259]], planned_length: 30.462, driven_length: 28.4956, optimal_time: 9.4985, step_limit: 57, oracle_steps: 29, min_clearance: 4.8589, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8466, average_visibility: 6.9466, dispersion: 1.1382, characteristic_dimension: 10.0043, tortuosity: 1.0, score: 0.1809}
+      - {center: [33.394, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [30.54, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [27.686, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [24.832, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [21.978, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [19.124, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [16.27, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [13.416, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [10.562, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [7.708, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.854, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.394, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[34.136, 12.271], [38.375, 16.0], [38.875, 18.875], [38.625, 31.125], [34.136, 43.693]], planned_length: 34.1621, driven_length: 33.2154, optimal_time: 11.0718, step_limit: 67, oracle_steps: 36, min_clearance: 3.4176, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.381, average_visibility: 6.9028, dispersion: 1.1594, characteristic_dimension: 8.0003, tortuosity: 1.0872, score: 0.2885}
   - name: convoy-hard-014
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
-    start: {position: [11.329, 11.157], heading: 1.739}
-    target: {center: [11.329, 44.372], radius: 2.0}
+    step_limit: 90
+    start: {position: [27.02, 35.964], heading: -1.17}
+    target: {center: [27.02, 5.886], radius: 2.0}
     obstacles:
-      - {center: [4.205, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [2.0, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [18.205, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [21.184, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [24.164, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [27.143, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [30.123, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [33.102, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [36.082, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [39.061, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [42.041, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [45.02, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [48.0, 31.349], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[11.329, 11.157], [11.329, 44.372]], planned_length: 33.215, driven_length: 31.4705, optimal_time: 10.4902, step_limit: 63, oracle_steps: 32, min_clearance: 4.9896, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8763, average_visibility: 6.9483, dispersion: 1.1045, characteristic_dimension: 10.0018, tortuosity: 1.0, score: 0.179}
+      - {center: [20.295, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [23.065, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [25.836, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [28.606, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [31.377, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [34.147, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [36.918, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [39.688, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [42.459, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.229, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [8.295, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [6.197, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.098, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[27.02, 35.964], [18.375, 35.875], [15.875, 34.0], [14.875, 31.75], [14.875, 18.75], [16.0, 16.25], [27.02, 5.886]], planned_length: 45.102, driven_length: 44.8319, optimal_time: 14.944, step_limit: 90, oracle_steps: 53, min_clearance: 3.656, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4205, average_visibility: 6.9247, dispersion: 0.8901, characteristic_dimension: 8.0026, tortuosity: 1.4995, score: 0.3302}
   - name: convoy-hard-015
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 57
-    start: {position: [39.536, 10.475], heading: -2.884}
-    target: {center: [9.239, 10.475], radius: 2.0}
+    step_limit: 118
+    start: {position: [18.021, 7.32], heading: 1.603}
+    target: {center: [18.021, 41.653], radius: 2.0}
     obstacles:
-      - {center: [23.157, 4.467], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 18.467], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 21.421], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 24.374], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 27.327], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 30.28], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 33.234], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 36.187], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 39.14], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 42.093], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 45.047], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [23.157, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[39.536, 10.475], [9.239, 10.475]], planned_length: 30.297, driven_length: 28.4076, optimal_time: 9.4692, step_limit: 57, oracle_steps: 29, min_clearance: 3.9235, buffer: 1.0}
-    metrics: {closest_obstacle: 4.0085, average_visibility: 6.9335, dispersion: 1.1545, characteristic_dimension: 10.0032, tortuosity: 1.0, score: 0.2122}
+      - {center: [29.372, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [26.635, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [23.898, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [21.16, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [18.423, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [15.686, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [12.949, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [10.212, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [7.474, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.737, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [41.372, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [43.581, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.791, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[18.021, 7.32], [19.375, 5.5], [21.375, 5.125], [30.75, 5.375], [33.0, 6.5], [34.375, 8.375], [34.875, 10.125], [34.625, 25.375], [33.5, 27.375], [18.021, 41.653]], planned_length: 58.9476, driven_length: 58.5821, optimal_time: 19.5274, step_limit: 118, oracle_steps: 70, min_clearance: 3.8051, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.469, average_visibility: 6.8823, dispersion: 1.2152, characteristic_dimension: 8.0055, tortuosity: 1.7169, score: 0.3547}
   - name: convoy-hard-016
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
+    step_limit: 122
     start: {position: [36.019, 6.668], heading: 1.416}
     target: {center: [36.019, 42.305], radius: 2.0}
     obstacles:
-      - {center: [27.345, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [24.529, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [21.712, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [18.896, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [16.08, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [13.264, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [10.448, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [7.632, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [4.816, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [2.0, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [41.345, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [43.563, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [45.782, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [48.0, 23.812], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[36.019, 6.668], [36.019, 42.305]], planned_length: 35.637, driven_length: 34.4773, optimal_time: 11.4924, step_limit: 69, oracle_steps: 35, min_clearance: 3.2639, buffer: 1.0}
-    metrics: {closest_obstacle: 3.3263, average_visibility: 6.925, dispersion: 0.7639, characteristic_dimension: 10.0019, tortuosity: 1.0, score: 0.2275}
+      - {center: [10.893, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [7.928, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.964, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [22.893, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [25.682, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [28.472, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [31.262, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [34.051, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [36.841, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.631, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.421, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.21, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[36.019, 6.668], [33.875, 5.25], [22.0, 5.375], [20.0, 6.125], [18.125, 8.0], [17.375, 10.125], [17.625, 25.5], [19.0, 27.75], [36.019, 42.305]], planned_length: 61.8953, driven_length: 60.9279, optimal_time: 20.3093, step_limit: 122, oracle_steps: 71, min_clearance: 3.8436, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4825, average_visibility: 6.885, dispersion: 1.2048, characteristic_dimension: 8.0036, tortuosity: 1.7368, score: 0.3552}
   - name: convoy-hard-017
     dim: 2
     family: convoy
@@ -417,116 +425,122 @@ layouts:
     start: {position: [40.087, 7.557], heading: 1.351}
     target: {center: [40.087, 43.398], radius: 2.0}
     obstacles:
-      - {center: [34.081, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [31.165, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [28.248, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [25.332, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [22.415, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [19.499, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [16.582, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [13.666, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [10.749, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [7.833, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [4.916, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [47.081, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 28.038], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[40.087, 7.557], [40.087, 43.398]], planned_length: 35.841, driven_length: 34.4377, optimal_time: 11.4792, step_limit: 69, oracle_steps: 35, min_clearance: 4.1634, buffer: 1.0}
-    metrics: {closest_obstacle: 4.0073, average_visibility: 6.9312, dispersion: 0.9931, characteristic_dimension: 9.0076, tortuosity: 1.0, score: 0.2264}
+      - {center: [35.33, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [32.553, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [29.775, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [26.998, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [24.22, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [21.443, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [18.665, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [15.888, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [13.11, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [10.333, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [7.555, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.778, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [47.33, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[40.087, 7.557], [40.087, 43.398]], planned_length: 35.841, driven_length: 34.4377, optimal_time: 11.4792, step_limit: 69, oracle_steps: 35, min_clearance: 2.892, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7573, average_visibility: 6.8993, dispersion: 0.9517, characteristic_dimension: 8.0014, tortuosity: 1.0, score: 0.29}
   - name: convoy-hard-018
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
+    step_limit: 117
     start: {position: [38.841, 41.381], heading: -1.314}
     target: {center: [38.841, 8.355], radius: 2.0}
     obstacles:
-      - {center: [45.69, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [31.69, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [28.721, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [25.752, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [22.783, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [19.814, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [16.845, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [13.876, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [10.907, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.938, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.969, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 25.399], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[38.841, 41.381], [38.841, 8.355]], planned_length: 33.026, driven_length: 31.4095, optimal_time: 10.4698, step_limit: 63, oracle_steps: 32, min_clearance: 4.7877, buffer: 1.0}
-    metrics: {closest_obstacle: 4.849, average_visibility: 6.9513, dispersion: 1.0149, characteristic_dimension: 10.0002, tortuosity: 1.0, score: 0.1777}
+      - {center: [26.128, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [28.862, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [31.596, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [34.33, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [37.064, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [39.798, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [42.532, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.266, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [14.128, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [11.703, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [9.277, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [6.851, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.426, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[38.841, 41.381], [32.875, 42.75], [24.375, 42.625], [22.125, 41.25], [21.125, 39.75], [20.625, 37.875], [20.875, 23.75], [22.0, 21.75], [38.841, 8.355]], planned_length: 58.9425, driven_length: 58.3933, optimal_time: 19.4644, step_limit: 117, oracle_steps: 67, min_clearance: 3.8014, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4734, average_visibility: 6.9444, dispersion: 0.6667, characteristic_dimension: 8.0049, tortuosity: 1.7847, score: 0.3434}
   - name: convoy-hard-019
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
+    step_limit: 105
     start: {position: [41.416, 20.742], heading: 2.859}
     target: {center: [5.505, 20.742], radius: 2.0}
     obstacles:
-      - {center: [20.815, 15.462], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 12.769], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 10.077], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 7.385], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 4.692], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 29.462], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 32.11], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 34.758], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 37.407], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 40.055], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 42.703], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 45.352], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [20.815, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[41.416, 20.742], [5.505, 20.742]], planned_length: 35.911, driven_length: 34.3861, optimal_time: 11.462, step_limit: 69, oracle_steps: 35, min_clearance: 3.4274, buffer: 1.0}
-    metrics: {closest_obstacle: 3.2802, average_visibility: 6.9189, dispersion: 0.8138, characteristic_dimension: 10.0009, tortuosity: 1.0, score: 0.2306}
+      - {center: [20.815, 29.903], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 27.112], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 24.322], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 21.532], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 18.741], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 15.951], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 13.161], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 10.371], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 7.58], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 4.79], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 41.903], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 43.935], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 45.967], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [20.815, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[41.416, 20.742], [38.625, 32.625], [37.25, 34.25], [35.125, 35.25], [26.125, 35.5], [19.0, 35.125], [17.125, 34.0], [5.505, 20.742]], planned_length: 52.638, driven_length: 52.1376, optimal_time: 17.3792, step_limit: 105, oracle_steps: 58, min_clearance: 3.4156, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4802, average_visibility: 6.9346, dispersion: 0.8113, characteristic_dimension: 8.0041, tortuosity: 1.4658, score: 0.3227}
   - name: convoy-hard-020
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
+    step_limit: 66
     start: {position: [37.649, 38.507], heading: -2.084}
     target: {center: [37.649, 5.672], radius: 2.0}
     obstacles:
-      - {center: [45.028, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [31.028, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [28.125, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [25.222, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [22.319, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [19.417, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [16.514, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [13.611, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [10.708, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.806, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.903, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 22.575], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[37.649, 38.507], [37.649, 5.672]], planned_length: 32.835, driven_length: 31.0766, optimal_time: 10.3589, step_limit: 63, oracle_steps: 32, min_clearance: 4.4412, buffer: 1.0}
-    metrics: {closest_obstacle: 4.6212, average_visibility: 6.9452, dispersion: 1.1579, characteristic_dimension: 10.0013, tortuosity: 1.0, score: 0.1897}
+      - {center: [46.916, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [34.916, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [31.924, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [28.931, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [25.939, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [22.947, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [19.954, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [16.962, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [13.969, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [10.977, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [7.985, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.992, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[37.649, 38.507], [40.125, 36.375], [40.5, 27.125], [40.125, 20.75], [37.649, 5.672]], planned_length: 34.191, driven_length: 32.8927, optimal_time: 10.9642, step_limit: 66, oracle_steps: 38, min_clearance: 3.5389, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.5369, average_visibility: 6.9011, dispersion: 1.2029, characteristic_dimension: 8.0, tortuosity: 1.0413, score: 0.2759}
   - name: convoy-hard-021
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 65
+    step_limit: 73
     start: {position: [44.644, 32.646], heading: -2.618}
     target: {center: [11.367, 32.646], radius: 2.0}
     obstacles:
-      - {center: [27.516, 29.041], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 26.337], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 23.633], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 20.929], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 18.225], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 15.52], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 12.816], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 10.112], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 7.408], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 4.704], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 2.0], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 42.041], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 45.02], radius: 2.0, velocity: [0.55, 0.0]}
-      - {center: [27.516, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
-    oracle: {waypoints: [[44.644, 32.646], [11.367, 32.646]], planned_length: 33.277, driven_length: 32.2869, optimal_time: 10.7623, step_limit: 65, oracle_steps: 50, min_clearance: 1.6659, buffer: 1.0}
-    metrics: {closest_obstacle: 1.6142, average_visibility: 6.8648, dispersion: 0.6815, characteristic_dimension: 8.6216, tortuosity: 1.0, score: 0.3145}
+      - {center: [27.516, 32.51], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 29.737], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 26.963], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 24.189], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 21.416], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 18.642], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 15.868], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 13.095], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 10.321], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 7.547], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 4.774], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 44.51], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 46.255], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [27.516, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[44.644, 32.646], [43.875, 35.875], [42.125, 37.375], [39.875, 38.0], [26.25, 37.875], [11.367, 32.646]], planned_length: 37.3598, driven_length: 36.0597, optimal_time: 12.0199, step_limit: 73, oracle_steps: 43, min_clearance: 3.2594, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4412, average_visibility: 6.8943, dispersion: 1.2715, characteristic_dimension: 8.007, tortuosity: 1.1227, score: 0.295}
   - name: convoy-hard-022
     dim: 2
     family: convoy
@@ -550,150 +564,153 @@ layouts:
       - {center: [42.447, 25.293], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [45.224, 25.293], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 25.293], radius: 2.0, velocity: [0.0, -0.7]}
-    oracle: {waypoints: [[10.798, 8.135], [10.798, 43.694]], planned_length: 35.559, driven_length: 34.3916, optimal_time: 11.4639, step_limit: 69, oracle_steps: 46, min_clearance: 1.8893, buffer: 1.0}
+    oracle: {waypoints: [[10.798, 8.135], [10.798, 43.694]], planned_length: 35.559, driven_length: 34.3916, optimal_time: 11.4639, step_limit: 69, oracle_steps: 46, min_clearance: 1.8893, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 1.8866, average_visibility: 6.8895, dispersion: 0.8333, characteristic_dimension: 8.0061, tortuosity: 1.0, score: 0.3189}
   - name: convoy-hard-023
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
+    step_limit: 117
     start: {position: [13.462, 44.199], heading: -2.093}
     target: {center: [13.462, 8.437], radius: 2.0}
     obstacles:
-      - {center: [21.339, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [24.301, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [27.263, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [30.226, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [33.188, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [36.151, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [39.113, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.075, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.038, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.339, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.669, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 23.462], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[13.462, 44.199], [13.462, 8.437]], planned_length: 35.762, driven_length: 34.0564, optimal_time: 11.3521, step_limit: 69, oracle_steps: 35, min_clearance: 4.007, buffer: 1.0}
-    metrics: {closest_obstacle: 4.123, average_visibility: 6.9426, dispersion: 1.0621, characteristic_dimension: 10.0, tortuosity: 1.0, score: 0.2055}
+      - {center: [37.796, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [40.347, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [42.898, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.449, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [25.796, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [22.821, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [19.847, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [16.872, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [13.898, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [10.923, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [7.949, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.974, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[13.462, 44.199], [28.375, 41.375], [30.25, 39.75], [31.25, 37.25], [31.125, 22.0], [30.0, 19.875], [15.875, 8.375], [13.462, 8.437]], planned_length: 58.635, driven_length: 58.1907, optimal_time: 19.3969, step_limit: 117, oracle_steps: 68, min_clearance: 3.6369, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4311, average_visibility: 6.9383, dispersion: 0.8475, characteristic_dimension: 8.0135, tortuosity: 1.6396, score: 0.3396}
   - name: convoy-hard-024
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
+    step_limit: 134
     start: {position: [44.176, 37.467], heading: 2.669}
     target: {center: [8.332, 37.467], radius: 2.0}
     obstacles:
-      - {center: [24.944, 26.961], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 24.188], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 21.414], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 18.641], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 15.867], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 13.094], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 10.32], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 7.547], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 4.773], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 40.961], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 43.307], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 45.654], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.944, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[44.176, 37.467], [8.332, 37.467]], planned_length: 35.844, driven_length: 34.0788, optimal_time: 11.3596, step_limit: 69, oracle_steps: 57, min_clearance: 1.5237, buffer: 1.0}
-    metrics: {closest_obstacle: 1.4942, average_visibility: 6.8661, dispersion: 0.6345, characteristic_dimension: 8.4943, tortuosity: 1.0, score: 0.3198}
+      - {center: [24.944, 8.948], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 6.632], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 4.316], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 20.948], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 23.653], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 26.358], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 29.063], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 31.769], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 34.474], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 37.179], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 39.884], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 42.59], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 45.295], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [24.944, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[44.176, 37.467], [43.125, 19.0], [41.5, 16.75], [39.375, 15.625], [23.5, 15.625], [21.375, 16.75], [8.375, 31.875], [8.332, 37.467]], planned_length: 67.4924, driven_length: 66.6177, optimal_time: 22.2059, step_limit: 134, oracle_steps: 76, min_clearance: 3.631, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3231, average_visibility: 6.9325, dispersion: 1.1365, characteristic_dimension: 8.0008, tortuosity: 1.8829, score: 0.3669}
   - name: convoy-hard-025
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
+    step_limit: 67
     start: {position: [8.419, 13.937], heading: 0.144}
     target: {center: [41.17, 13.937], radius: 2.0}
     obstacles:
-      - {center: [28.192, 20.281], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 23.053], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 25.825], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 28.597], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 31.369], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 34.141], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 36.912], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 39.684], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 42.456], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 45.228], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 6.281], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 4.141], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [28.192, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[8.419, 13.937], [41.17, 13.937]], planned_length: 32.751, driven_length: 31.4824, optimal_time: 10.4941, step_limit: 63, oracle_steps: 32, min_clearance: 4.221, buffer: 1.0}
-    metrics: {closest_obstacle: 4.344, average_visibility: 6.9452, dispersion: 1.0827, characteristic_dimension: 10.0, tortuosity: 1.0, score: 0.1979}
+      - {center: [28.192, 15.323], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 18.294], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 21.265], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 24.235], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 27.206], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 30.176], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 33.147], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 36.118], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 39.088], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 42.059], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 45.029], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 3.323], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [28.192, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[8.419, 13.937], [15.375, 9.875], [29.0, 9.875], [41.17, 13.937]], planned_length: 34.5102, driven_length: 33.4378, optimal_time: 11.1459, step_limit: 67, oracle_steps: 36, min_clearance: 3.1395, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4549, average_visibility: 6.9055, dispersion: 1.1, characteristic_dimension: 8.0377, tortuosity: 1.0537, score: 0.2777}
   - name: convoy-hard-026
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
+    step_limit: 125
     start: {position: [6.54, 11.067], heading: -0.292}
     target: {center: [38.908, 11.067], radius: 2.0}
     obstacles:
-      - {center: [21.55, 19.588], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 22.429], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 25.271], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 28.112], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 30.953], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 33.794], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 36.635], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 39.476], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 42.318], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 45.159], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 5.588], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 3.794], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [21.55, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[6.54, 11.067], [38.908, 11.067]], planned_length: 32.368, driven_length: 31.3783, optimal_time: 10.4594, step_limit: 63, oracle_steps: 32, min_clearance: 3.4732, buffer: 1.0}
-    metrics: {closest_obstacle: 3.4791, average_visibility: 6.9239, dispersion: 0.855, characteristic_dimension: 10.0008, tortuosity: 1.0, score: 0.2243}
+      - {center: [21.55, 37.722], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 40.292], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 42.861], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 45.431], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 25.722], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 22.757], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 19.792], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 16.826], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 13.861], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 10.896], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 7.931], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 4.965], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [21.55, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[6.54, 11.067], [4.0, 16.625], [4.125, 26.75], [5.5, 29.5], [7.625, 30.875], [11.625, 31.25], [22.625, 31.125], [24.875, 30.125], [38.875, 11.875], [38.908, 11.067]], planned_length: 63.1328, driven_length: 62.3012, optimal_time: 20.7671, step_limit: 125, oracle_steps: 72, min_clearance: 3.7026, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3522, average_visibility: 6.7885, dispersion: 1.2756, characteristic_dimension: 8.0003, tortuosity: 1.9505, score: 0.3771}
   - name: convoy-hard-027
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 57
+    step_limit: 124
     start: {position: [12.032, 11.746], heading: 0.009}
     target: {center: [42.479, 11.746], radius: 2.0}
     obstacles:
-      - {center: [29.124, 21.307], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 24.273], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 27.239], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 30.205], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 33.171], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 36.136], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 39.102], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 42.068], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 45.034], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 7.307], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 4.654], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [29.124, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[12.032, 11.746], [42.479, 11.746]], planned_length: 30.447, driven_length: 28.4954, optimal_time: 9.4985, step_limit: 57, oracle_steps: 29, min_clearance: 2.4381, buffer: 1.0}
-    metrics: {closest_obstacle: 2.441, average_visibility: 6.87, dispersion: 0.7967, characteristic_dimension: 9.4434, tortuosity: 1.0, score: 0.2723}
+      - {center: [29.124, 39.43], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 42.286], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 45.143], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 27.43], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 24.604], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 21.779], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 18.953], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 16.128], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 13.302], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 10.477], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 7.651], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 4.826], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [29.124, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[12.032, 11.746], [12.875, 29.125], [14.125, 31.25], [15.625, 32.375], [18.625, 33.0], [30.0, 32.875], [32.0, 32.125], [42.375, 19.625], [42.479, 11.746]], planned_length: 62.4403, driven_length: 61.5727, optimal_time: 20.5242, step_limit: 124, oracle_steps: 70, min_clearance: 3.7904, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.453, average_visibility: 6.9439, dispersion: 0.6375, characteristic_dimension: 8.0005, tortuosity: 2.0508, score: 0.3581}
   - name: convoy-hard-028
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 59
+    step_limit: 63
     start: {position: [12.438, 13.61], heading: 1.38}
     target: {center: [12.438, 44.609], radius: 2.0}
     obstacles:
-      - {center: [4.32, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [17.32, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [20.109, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [22.898, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [25.687, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [28.476, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [31.265, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [34.055, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [36.844, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [39.633, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [42.422, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [45.211, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 31.128], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[12.438, 13.61], [12.438, 44.609]], planned_length: 30.999, driven_length: 29.4567, optimal_time: 9.8189, step_limit: 59, oracle_steps: 30, min_clearance: 2.8365, buffer: 1.0}
-    metrics: {closest_obstacle: 2.8827, average_visibility: 6.8893, dispersion: 1.184, characteristic_dimension: 9.0033, tortuosity: 1.0, score: 0.2733}
+      - {center: [3.283, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [15.283, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [18.257, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [21.232, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [24.206, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [27.18, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [30.154, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [33.129, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [36.103, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.077, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.051, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.026, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[12.438, 13.61], [9.75, 19.875], [9.875, 32.25], [12.438, 44.609]], planned_length: 31.8149, driven_length: 31.174, optimal_time: 10.3913, step_limit: 63, oracle_steps: 33, min_clearance: 3.2052, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4723, average_visibility: 6.8905, dispersion: 1.3178, characteristic_dimension: 8.0054, tortuosity: 1.0263, score: 0.2785}
   - name: convoy-hard-029
     dim: 2
     family: convoy
@@ -702,141 +719,143 @@ layouts:
     start: {position: [40.077, 38.95], heading: -2.868}
     target: {center: [6.727, 38.95], radius: 2.0}
     obstacles:
-      - {center: [19.772, 31.978], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 28.98], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 25.982], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 22.984], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 19.987], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 16.989], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 13.991], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 10.993], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 7.996], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 4.998], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 45.978], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [19.772, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[40.077, 38.95], [6.727, 38.95]], planned_length: 33.35, driven_length: 32.3951, optimal_time: 10.7984, step_limit: 65, oracle_steps: 33, min_clearance: 4.8104, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9754, average_visibility: 6.9527, dispersion: 0.9778, characteristic_dimension: 10.024, tortuosity: 1.0, score: 0.1717}
+      - {center: [19.772, 34.835], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 31.85], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 28.865], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 25.88], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 22.895], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 19.91], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 16.925], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 13.94], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 10.955], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 7.97], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 4.985], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 46.835], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [19.772, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[40.077, 38.95], [6.727, 38.95]], planned_length: 33.35, driven_length: 32.3951, optimal_time: 10.7984, step_limit: 65, oracle_steps: 33, min_clearance: 1.9528, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1213, average_visibility: 6.868, dispersion: 1.0963, characteristic_dimension: 8.026, tortuosity: 1.0, score: 0.3172}
   - name: convoy-hard-030
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 62
+    step_limit: 122
     start: {position: [33.42, 7.355], heading: 1.838}
     target: {center: [33.42, 38.818], radius: 2.0}
     obstacles:
-      - {center: [23.321, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [20.656, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [17.991, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [15.326, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [12.66, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [9.995, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [7.33, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [4.665, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [2.0, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [37.321, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [39.991, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [42.66, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [45.33, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-      - {center: [48.0, 22.938], radius: 2.0, velocity: [0.0, -0.4]}
-    oracle: {waypoints: [[33.42, 7.355], [33.42, 38.818]], planned_length: 31.463, driven_length: 30.5294, optimal_time: 10.1765, step_limit: 62, oracle_steps: 50, min_clearance: 1.7524, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9013, average_visibility: 6.8783, dispersion: 0.6457, characteristic_dimension: 8.9015, tortuosity: 1.0, score: 0.2977}
+      - {center: [7.866, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.933, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [19.866, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [22.68, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [25.493, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [28.306, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [31.12, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [33.933, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [36.747, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.56, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.373, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.187, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[33.42, 7.355], [28.625, 5.375], [18.375, 5.625], [16.0, 7.0], [14.625, 9.25], [14.375, 23.375], [15.125, 25.75], [30.375, 38.875], [33.42, 38.818]], planned_length: 60.6057, driven_length: 60.6007, optimal_time: 20.2002, step_limit: 122, oracle_steps: 71, min_clearance: 3.5368, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.2918, average_visibility: 6.8968, dispersion: 1.1967, characteristic_dimension: 8.0234, tortuosity: 1.9263, score: 0.3725}
   - name: convoy-hard-031
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 65
-    start: {position: [8.023, 42.52], heading: -1.071}
-    target: {center: [8.023, 9.374], radius: 2.0}
+    step_limit: 104
+    start: {position: [41.243, 29.896], heading: 2.828}
+    target: {center: [6.43, 29.896], radius: 2.0}
     obstacles:
-      - {center: [14.006, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [16.839, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [19.672, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [22.505, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [25.338, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [28.17, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [31.003, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [33.836, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [36.669, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [39.502, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [42.334, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [45.167, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [48.0, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.006, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.0, 24.933], radius: 2.0, velocity: [-0.0, 0.7]}
-    oracle: {waypoints: [[8.023, 42.52], [8.023, 9.374]], planned_length: 33.146, driven_length: 32.1035, optimal_time: 10.7012, step_limit: 65, oracle_steps: 33, min_clearance: 3.8327, buffer: 1.0}
-    metrics: {closest_obstacle: 3.983, average_visibility: 6.9048, dispersion: 1.1642, characteristic_dimension: 8.0003, tortuosity: 1.0, score: 0.2506}
+      - {center: [25.338, 10.714], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 7.81], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 4.905], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 22.714], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 25.524], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 28.333], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 31.143], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 33.952], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 36.762], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 39.571], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 42.381], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 45.19], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.338, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[41.243, 29.896], [43.75, 26.625], [43.625, 21.125], [42.625, 19.25], [41.0, 17.875], [39.0, 17.25], [24.0, 17.375], [21.75, 18.5], [6.43, 29.896]], planned_length: 52.5815, driven_length: 51.5059, optimal_time: 17.1686, step_limit: 104, oracle_steps: 62, min_clearance: 3.6043, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4375, average_visibility: 6.9306, dispersion: 1.0472, characteristic_dimension: 8.0015, tortuosity: 1.5104, score: 0.3344}
   - name: convoy-hard-032
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 63
-    start: {position: [10.908, 44.423], heading: -1.871}
-    target: {center: [10.908, 11.201], radius: 2.0}
+    step_limit: 90
+    start: {position: [24.694, 39.523], heading: -1.138}
+    target: {center: [24.694, 5.376], radius: 2.0}
     obstacles:
-      - {center: [17.662, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [20.42, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [23.178, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [25.936, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [28.694, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [31.452, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [34.21, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [36.968, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [39.726, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.484, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.242, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [3.662, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 29.004], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[10.908, 44.423], [10.908, 11.201]], planned_length: 33.222, driven_length: 31.3705, optimal_time: 10.4568, step_limit: 63, oracle_steps: 32, min_clearance: 4.7563, buffer: 1.0}
-    metrics: {closest_obstacle: 4.7545, average_visibility: 6.9474, dispersion: 1.1343, characteristic_dimension: 10.0032, tortuosity: 1.0, score: 0.1842}
+      - {center: [42.366, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.183, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [30.366, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [27.529, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [24.693, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [21.856, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [19.02, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [16.183, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [13.346, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [10.51, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [7.673, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.837, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[24.694, 39.523], [33.5, 36.75], [35.125, 35.0], [35.875, 32.875], [35.625, 18.5], [34.25, 16.25], [24.694, 5.376]], planned_length: 45.3642, driven_length: 44.8241, optimal_time: 14.9414, step_limit: 90, oracle_steps: 49, min_clearance: 3.3665, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.429, average_visibility: 6.9226, dispersion: 0.929, characteristic_dimension: 8.001, tortuosity: 1.3285, score: 0.3138}
   - name: convoy-hard-033
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
-    start: {position: [43.687, 27.901], heading: -3.033}
-    target: {center: [7.748, 27.901], radius: 2.0}
+    step_limit: 108
+    start: {position: [31.531, 7.499], heading: 1.382}
+    target: {center: [31.531, 37.704], radius: 2.0}
     obstacles:
-      - {center: [25.229, 20.543], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 17.894], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 15.245], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 12.596], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 9.947], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 7.298], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 4.649], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 34.543], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 37.234], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 39.926], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 42.617], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 45.309], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.229, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[43.687, 27.901], [7.748, 27.901]], planned_length: 35.939, driven_length: 34.4961, optimal_time: 11.4987, step_limit: 69, oracle_steps: 35, min_clearance: 4.7111, buffer: 1.0}
-    metrics: {closest_obstacle: 4.6421, average_visibility: 6.9525, dispersion: 1.0069, characteristic_dimension: 10.0006, tortuosity: 1.0, score: 0.185}
+      - {center: [7.51, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [4.755, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [2.0, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [19.51, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [22.359, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [25.208, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [28.057, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [30.906, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [33.755, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [36.604, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [39.453, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [42.302, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [45.151, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+      - {center: [48.0, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
+    oracle: {waypoints: [[31.531, 7.499], [17.75, 9.5], [15.625, 10.75], [14.625, 12.125], [14.0, 14.625], [14.125, 26.875], [15.25, 29.25], [27.875, 37.625], [31.531, 37.704]], planned_length: 54.3538, driven_length: 53.719, optimal_time: 17.9063, step_limit: 108, oracle_steps: 62, min_clearance: 3.8181, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.497, average_visibility: 6.9385, dispersion: 0.7032, characteristic_dimension: 8.0001, tortuosity: 1.7995, score: 0.3447}
   - name: convoy-hard-034
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 57
+    step_limit: 121
     start: {position: [5.239, 14.947], heading: 0.062}
     target: {center: [35.384, 14.947], radius: 2.0}
     obstacles:
-      - {center: [19.846, 24.83], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 27.727], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 30.623], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 33.519], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 36.415], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 39.311], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 42.208], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 45.104], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 10.83], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 7.887], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 4.943], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [19.846, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[5.239, 14.947], [35.384, 14.947]], planned_length: 30.145, driven_length: 28.4964, optimal_time: 9.4988, step_limit: 57, oracle_steps: 29, min_clearance: 2.0599, buffer: 1.0}
-    metrics: {closest_obstacle: 2.1219, average_visibility: 6.8346, dispersion: 0.9836, characteristic_dimension: 9.1271, tortuosity: 1.0, score: 0.2953}
+      - {center: [19.846, 41.171], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 43.447], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 45.724], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 29.171], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 26.454], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 23.737], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 21.02], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 18.303], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 15.585], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 12.868], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 10.151], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 7.434], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 4.717], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [19.846, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[5.239, 14.947], [3.25, 18.125], [3.375, 29.75], [4.125, 32.0], [5.75, 33.75], [8.625, 34.75], [20.625, 34.625], [23.25, 33.5], [35.375, 17.625], [35.384, 14.947]], planned_length: 60.6889, driven_length: 60.2579, optimal_time: 20.086, step_limit: 121, oracle_steps: 71, min_clearance: 3.8188, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4475, average_visibility: 6.6755, dispersion: 1.3852, characteristic_dimension: 8.0004, tortuosity: 2.0132, score: 0.3828}
   - name: convoy-hard-035
     dim: 2
     family: convoy
@@ -860,130 +879,128 @@ layouts:
       - {center: [7.779, 23.02], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [4.89, 23.02], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 23.02], radius: 2.0, velocity: [-0.0, 0.7]}
-    oracle: {waypoints: [[42.677, 38.459], [42.677, 7.624]], planned_length: 30.835, driven_length: 29.4968, optimal_time: 9.8323, step_limit: 59, oracle_steps: 30, min_clearance: 3.423, buffer: 1.0}
+    oracle: {waypoints: [[42.677, 38.459], [42.677, 7.624]], planned_length: 30.835, driven_length: 29.4968, optimal_time: 9.8323, step_limit: 59, oracle_steps: 30, min_clearance: 3.423, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 3.3232, average_visibility: 6.8719, dispersion: 1.28, characteristic_dimension: 7.3242, tortuosity: 1.0, score: 0.2907}
   - name: convoy-hard-036
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 61
-    start: {position: [44.593, 11.976], heading: -2.811}
-    target: {center: [12.753, 11.976], radius: 2.0}
+    step_limit: 138
+    start: {position: [8.376, 39.94], heading: 0.258}
+    target: {center: [44.3, 39.94], radius: 2.0}
     obstacles:
-      - {center: [28.373, 8.255], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 6.17], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 4.085], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 22.255], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 25.115], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 27.976], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 30.836], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 33.697], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 36.558], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 39.418], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 42.279], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 45.139], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.373, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[44.593, 11.976], [12.753, 11.976]], planned_length: 31.84, driven_length: 30.1441, optimal_time: 10.048, step_limit: 61, oracle_steps: 49, min_clearance: 1.7668, buffer: 1.0}
-    metrics: {closest_obstacle: 1.7211, average_visibility: 6.8533, dispersion: 0.7907, characteristic_dimension: 8.7212, tortuosity: 1.0, score: 0.3119}
+      - {center: [25.868, 22.635], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 25.453], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 28.271], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 31.09], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 33.908], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 36.727], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 39.545], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 42.363], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 45.182], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 10.635], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 7.757], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 4.878], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [25.868, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[8.376, 39.94], [7.5, 29.5], [7.5, 21.375], [8.625, 19.125], [10.5, 17.625], [12.375, 17.125], [27.5, 17.375], [29.5, 18.5], [44.3, 39.94]], planned_length: 68.9329, driven_length: 68.9156, optimal_time: 22.9719, step_limit: 138, oracle_steps: 77, min_clearance: 3.8652, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4835, average_visibility: 6.9497, dispersion: 0.6282, characteristic_dimension: 8.0031, tortuosity: 1.9189, score: 0.3498}
   - name: convoy-hard-037
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 59
+    step_limit: 63
     start: {position: [7.32, 15.309], heading: 0.516}
     target: {center: [37.553, 15.309], radius: 2.0}
     obstacles:
-      - {center: [20.769, 22.251], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 25.112], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 27.973], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 30.834], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 33.695], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 36.556], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 39.417], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 42.278], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 45.139], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 8.251], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 6.168], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 4.084], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [20.769, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[7.32, 15.309], [37.553, 15.309]], planned_length: 30.233, driven_length: 29.0701, optimal_time: 9.69, step_limit: 59, oracle_steps: 30, min_clearance: 4.9546, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9422, average_visibility: 6.9475, dispersion: 1.0492, characteristic_dimension: 10.0015, tortuosity: 1.0, score: 0.1753}
+      - {center: [20.769, 16.835], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 19.668], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 22.501], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 25.335], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 28.168], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 31.001], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 33.834], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 36.667], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 39.5], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 42.334], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 45.167], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 4.835], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [20.769, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[7.32, 15.309], [8.0, 12.75], [10.375, 11.5], [17.125, 11.25], [22.125, 11.5], [37.553, 15.309]], planned_length: 32.9838, driven_length: 31.4172, optimal_time: 10.4724, step_limit: 63, oracle_steps: 39, min_clearance: 3.5786, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4964, average_visibility: 6.9019, dispersion: 1.1128, characteristic_dimension: 8.0006, tortuosity: 1.091, score: 0.2838}
   - name: convoy-hard-038
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
-    start: {position: [12.332, 7.041], heading: 1.221}
-    target: {center: [12.332, 42.395], radius: 2.0}
+    step_limit: 99
+    start: {position: [41.076, 30.276], heading: -3.01}
+    target: {center: [8.516, 30.276], radius: 2.0}
     obstacles:
-      - {center: [4.152, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [17.152, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [19.956, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [22.761, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [25.565, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [28.369, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [31.174, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [33.978, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [36.783, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [39.587, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [42.391, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [45.196, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 26.752], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[12.332, 7.041], [12.332, 42.395]], planned_length: 35.354, driven_length: 34.3183, optimal_time: 11.4394, step_limit: 69, oracle_steps: 35, min_clearance: 2.6209, buffer: 1.0}
-    metrics: {closest_obstacle: 2.8216, average_visibility: 6.9054, dispersion: 0.9231, characteristic_dimension: 9.0077, tortuosity: 1.0, score: 0.2685}
+      - {center: [23.852, 10.132], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 7.422], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 4.711], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 22.132], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 25.007], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 27.881], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 30.755], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 33.629], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 36.503], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 39.377], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 42.252], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 45.126], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.852, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[41.076, 30.276], [41.125, 20.5], [39.75, 18.25], [37.875, 17.0], [36.375, 16.625], [22.625, 16.75], [20.5, 17.75], [8.516, 30.276]], planned_length: 49.6472, driven_length: 49.285, optimal_time: 16.4283, step_limit: 99, oracle_steps: 56, min_clearance: 3.6057, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4757, average_visibility: 6.9344, dispersion: 0.76, characteristic_dimension: 8.0027, tortuosity: 1.5248, score: 0.3269}
   - name: convoy-hard-039
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 67
-    start: {position: [10.717, 44.254], heading: -1.445}
-    target: {center: [10.717, 9.638], radius: 2.0}
+    step_limit: 121
+    start: {position: [42.108, 14.282], heading: -3.046}
+    target: {center: [8.177, 14.282], radius: 2.0}
     obstacles:
-      - {center: [14.746, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [17.517, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [20.288, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [23.059, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [25.831, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [28.602, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [31.373, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [34.144, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [36.915, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [39.686, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [42.458, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [45.229, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [48.0, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.746, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-      - {center: [2.0, 25.149], radius: 2.0, velocity: [-0.0, 0.7]}
-    oracle: {waypoints: [[10.717, 44.254], [10.717, 9.638]], planned_length: 34.616, driven_length: 33.4902, optimal_time: 11.1634, step_limit: 67, oracle_steps: 34, min_clearance: 1.9984, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0373, average_visibility: 6.8657, dispersion: 1.1143, characteristic_dimension: 8.0337, tortuosity: 1.0, score: 0.3206}
+      - {center: [22.81, 28.773], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 25.798], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 22.823], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 19.849], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 16.874], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 13.899], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 10.924], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 7.95], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 4.975], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 40.773], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 43.182], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 45.591], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [22.81, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[42.108, 14.282], [39.875, 31.0], [38.5, 32.875], [36.875, 33.875], [34.125, 34.375], [21.5, 34.125], [19.25, 33.0], [8.125, 16.625], [8.177, 14.282]], planned_length: 61.178, driven_length: 60.2206, optimal_time: 20.0735, step_limit: 121, oracle_steps: 68, min_clearance: 3.8553, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.5957, average_visibility: 6.9453, dispersion: 0.6341, characteristic_dimension: 8.0286, tortuosity: 1.803, score: 0.3389}
   - name: convoy-hard-040
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 61
-    start: {position: [41.968, 43.087], heading: 2.623}
-    target: {center: [11.059, 43.087], radius: 2.0}
+    step_limit: 118
+    start: {position: [40.725, 38.871], heading: 3.088}
+    target: {center: [7.632, 38.871], radius: 2.0}
     obstacles:
-      - {center: [28.165, 35.09], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 32.332], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 29.575], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 26.817], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 24.06], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 21.302], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 18.545], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 15.787], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 13.03], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 10.272], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 7.515], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 4.757], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [28.165, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[41.968, 43.087], [11.059, 43.087]], planned_length: 30.909, driven_length: 30.0655, optimal_time: 10.0218, step_limit: 61, oracle_steps: 31, min_clearance: 2.9054, buffer: 1.0}
-    metrics: {closest_obstacle: 2.9165, average_visibility: 6.8847, dispersion: 2.72, characteristic_dimension: 8.9273, tortuosity: 1.0, score: 0.312}
+      - {center: [23.968, 13.725], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 10.794], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 7.863], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 4.931], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 25.725], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 28.51], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 31.294], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 34.078], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 36.863], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 39.647], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 42.431], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 45.216], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [23.968, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[40.725, 38.871], [41.375, 24.625], [40.25, 22.25], [38.625, 20.875], [36.5, 20.25], [22.625, 20.375], [20.75, 21.25], [7.625, 37.875], [7.632, 38.871]], planned_length: 59.3547, driven_length: 58.8004, optimal_time: 19.6001, step_limit: 118, oracle_steps: 67, min_clearance: 3.7874, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4578, average_visibility: 6.945, dispersion: 0.636, characteristic_dimension: 8.0025, tortuosity: 1.7936, score: 0.3438}
   - name: convoy-hard-041
     dim: 2
     family: convoy
@@ -1006,103 +1023,106 @@ layouts:
       - {center: [29.261, 7.974], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [29.261, 4.987], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [29.261, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
-    oracle: {waypoints: [[8.73, 38.421], [41.905, 38.421]], planned_length: 33.175, driven_length: 31.473, optimal_time: 10.491, step_limit: 63, oracle_steps: 45, min_clearance: 1.5883, buffer: 1.0}
+    oracle: {waypoints: [[8.73, 38.421], [41.905, 38.421]], planned_length: 33.175, driven_length: 31.473, optimal_time: 10.491, step_limit: 63, oracle_steps: 45, min_clearance: 1.5883, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 1.5625, average_visibility: 6.8666, dispersion: 0.7313, characteristic_dimension: 8.0017, tortuosity: 1.0, score: 0.3289}
   - name: convoy-hard-042
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
-    start: {position: [30.152, 43.347], heading: -1.052}
-    target: {center: [30.152, 8.086], radius: 2.0}
+    step_limit: 132
+    start: {position: [7.135, 5.51], heading: -0.259}
+    target: {center: [40.721, 5.51], radius: 2.0}
     obstacles:
-      - {center: [37.527, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [40.145, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [42.763, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [45.382, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [48.0, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [23.527, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [20.836, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [18.145, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [15.454, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [12.763, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [10.073, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [7.382, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [4.691, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-      - {center: [2.0, 22.593], radius: 2.0, velocity: [-0.0, 0.4]}
-    oracle: {waypoints: [[30.152, 43.347], [30.152, 8.086]], planned_length: 35.261, driven_length: 34.0635, optimal_time: 11.3545, step_limit: 69, oracle_steps: 35, min_clearance: 4.7071, buffer: 1.0}
-    metrics: {closest_obstacle: 4.625, average_visibility: 6.9524, dispersion: 1.021, characteristic_dimension: 10.0002, tortuosity: 1.0, score: 0.186}
+      - {center: [23.806, 34.069], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 36.855], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 39.642], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 42.428], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 45.214], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 22.069], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 19.202], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 16.335], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 13.468], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 10.601], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 7.734], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 4.867], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [23.806, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[7.135, 5.51], [6.375, 23.0], [7.5, 25.5], [9.625, 27.125], [11.875, 27.625], [24.875, 27.5], [26.75, 26.75], [40.625, 11.375], [40.721, 5.51]], planned_length: 66.8238, driven_length: 65.929, optimal_time: 21.9763, step_limit: 132, oracle_steps: 76, min_clearance: 3.8928, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.5521, average_visibility: 6.9391, dispersion: 1.145, characteristic_dimension: 8.0027, tortuosity: 1.9896, score: 0.3643}
   - name: convoy-hard-043
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
+    step_limit: 72
     start: {position: [12.675, 41.147], heading: -1.411}
     target: {center: [12.675, 5.159], radius: 2.0}
     obstacles:
-      - {center: [17.209, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [20.008, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [22.807, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [25.606, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [28.406, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [31.205, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [34.004, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [36.803, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [39.602, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [42.402, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [45.201, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [48.0, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [4.209, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [2.0, 21.72], radius: 2.0, velocity: [-0.0, 0.55]}
-    oracle: {waypoints: [[12.675, 41.147], [12.675, 5.159]], planned_length: 35.988, driven_length: 34.4748, optimal_time: 11.4916, step_limit: 69, oracle_steps: 35, min_clearance: 2.4287, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5341, average_visibility: 6.89, dispersion: 0.869, characteristic_dimension: 9.0005, tortuosity: 1.0, score: 0.2782}
+      - {center: [15.071, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [18.064, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [21.058, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [24.052, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [27.045, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [30.039, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [33.032, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [36.026, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [39.019, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [42.013, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.006, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [3.071, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[12.675, 41.147], [9.625, 35.5], [9.625, 20.875], [12.675, 5.159]], planned_length: 37.0523, driven_length: 35.8238, optimal_time: 11.9413, step_limit: 72, oracle_steps: 38, min_clearance: 3.1396, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4465, average_visibility: 6.9065, dispersion: 1.1467, characteristic_dimension: 8.0027, tortuosity: 1.0296, score: 0.2753}
   - name: convoy-hard-044
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 65
-    start: {position: [5.432, 39.241], heading: 0.258}
-    target: {center: [38.88, 39.241], radius: 2.0}
+    step_limit: 73
+    start: {position: [31.36, 42.096], heading: -1.294}
+    target: {center: [31.36, 10.515], radius: 2.0}
     obstacles:
-      - {center: [25.945, 46.477], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 48.0], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 32.477], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 29.706], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 26.935], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 24.165], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 21.394], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 18.624], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 15.853], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 13.082], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 10.312], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 7.541], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 4.771], radius: 2.0, velocity: [-0.4, 0.0]}
-      - {center: [25.945, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
-    oracle: {waypoints: [[5.432, 39.241], [38.88, 39.241]], planned_length: 33.448, driven_length: 32.4086, optimal_time: 10.8029, step_limit: 65, oracle_steps: 33, min_clearance: 4.9133, buffer: 1.0}
-    metrics: {closest_obstacle: 4.7643, average_visibility: 6.9465, dispersion: 1.1407, characteristic_dimension: 10.0018, tortuosity: 1.0, score: 0.184}
+      - {center: [44.187, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [46.094, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [32.187, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [29.443, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [26.699, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [23.954, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [21.21, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [18.466, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [15.721, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [12.977, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [10.233, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [7.489, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.744, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[31.36, 42.096], [35.0, 41.625], [36.75, 40.0], [37.75, 37.125], [37.625, 24.0], [31.36, 10.515]], planned_length: 37.0973, driven_length: 36.0987, optimal_time: 12.0329, step_limit: 73, oracle_steps: 42, min_clearance: 3.3591, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.5133, average_visibility: 6.912, dispersion: 1.0267, characteristic_dimension: 8.006, tortuosity: 1.1747, score: 0.2937}
   - name: convoy-hard-045
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 65
-    start: {position: [42.995, 39.02], heading: -3.005}
-    target: {center: [8.772, 39.02], radius: 2.0}
+    step_limit: 96
+    start: {position: [8.111, 21.961], heading: -0.296}
+    target: {center: [40.921, 21.961], radius: 2.0}
     obstacles:
-      - {center: [24.913, 31.216], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 28.295], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 25.373], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 22.451], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 19.53], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 16.608], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 13.687], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 10.765], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 7.843], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 4.922], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 45.216], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [24.913, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[42.995, 39.02], [8.772, 39.02]], planned_length: 34.223, driven_length: 32.4858, optimal_time: 10.8286, step_limit: 65, oracle_steps: 33, min_clearance: 4.2727, buffer: 1.0}
-    metrics: {closest_obstacle: 4.1969, average_visibility: 6.9454, dispersion: 1.0145, characteristic_dimension: 10.0056, tortuosity: 1.0, score: 0.2015}
+      - {center: [27.289, 41.961], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 43.974], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 45.987], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 29.961], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 27.164], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 24.368], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 21.572], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 18.776], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 15.98], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 13.184], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 10.388], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 7.592], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 4.796], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.289, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[8.111, 21.961], [10.375, 32.5], [12.0, 34.375], [14.25, 35.375], [28.375, 35.375], [30.75, 34.25], [40.921, 21.961]], planned_length: 48.4279, driven_length: 47.8218, optimal_time: 15.9406, step_limit: 96, oracle_steps: 55, min_clearance: 3.5167, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.4143, average_visibility: 6.9318, dispersion: 0.7795, characteristic_dimension: 8.0017, tortuosity: 1.476, score: 0.3254}
   - name: convoy-hard-046
     dim: 2
     family: convoy
@@ -1111,91 +1131,93 @@ layouts:
     start: {position: [43.839, 40.73], heading: -2.629}
     target: {center: [8.209, 40.73], radius: 2.0}
     obstacles:
-      - {center: [26.158, 33.741], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 30.856], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 27.97], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 25.085], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 22.199], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 19.313], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 16.428], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 13.542], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 10.657], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 7.771], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 4.886], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 47.741], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [26.158, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[43.839, 40.73], [8.209, 40.73]], planned_length: 35.63, driven_length: 34.0764, optimal_time: 11.3588, step_limit: 69, oracle_steps: 35, min_clearance: 4.7618, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9891, average_visibility: 6.9547, dispersion: 0.9167, characteristic_dimension: 10.0004, tortuosity: 1.0, score: 0.1701}
+      - {center: [26.158, 35.562], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 32.765], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 29.968], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 27.172], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 24.375], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 21.578], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 18.781], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 15.984], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 13.187], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 10.391], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 7.594], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 4.797], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 47.562], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [26.158, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[43.839, 40.73], [8.209, 40.73]], planned_length: 35.63, driven_length: 34.0764, optimal_time: 11.3588, step_limit: 69, oracle_steps: 35, min_clearance: 3.0096, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1685, average_visibility: 6.9028, dispersion: 1.1111, characteristic_dimension: 8.0027, tortuosity: 1.0, score: 0.2789}
   - name: convoy-hard-047
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 59
-    start: {position: [37.841, 7.542], heading: 1.53}
-    target: {center: [37.841, 38.237], radius: 2.0}
+    step_limit: 93
+    start: {position: [24.72, 41.038], heading: -1.342}
+    target: {center: [24.72, 7.336], radius: 2.0}
     obstacles:
-      - {center: [32.821, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [30.02, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [27.218, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [24.416, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [21.614, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [18.812, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [16.01, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [13.208, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [10.406, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [7.604, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [4.802, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [2.0, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [45.821, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-      - {center: [48.0, 26.639], radius: 2.0, velocity: [0.0, -0.55]}
-    oracle: {waypoints: [[37.841, 7.542], [37.841, 38.237]], planned_length: 30.695, driven_length: 29.4959, optimal_time: 9.832, step_limit: 59, oracle_steps: 30, min_clearance: 3.0347, buffer: 1.0}
-    metrics: {closest_obstacle: 3.02, average_visibility: 6.8996, dispersion: 1.1129, characteristic_dimension: 9.0, tortuosity: 1.0, score: 0.2663}
+      - {center: [41.612, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [43.741, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [45.871, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [48.0, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [29.612, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [26.851, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [24.089, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [21.328, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [18.567, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [15.806, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [13.045, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [10.284, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [7.522, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [4.761, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+      - {center: [2.0, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
+    oracle: {waypoints: [[24.72, 41.038], [28.875, 43.25], [31.75, 42.875], [33.75, 41.5], [35.0, 39.0], [34.875, 24.125], [24.72, 7.336]], planned_length: 47.3254, driven_length: 46.4056, optimal_time: 15.4685, step_limit: 93, oracle_steps: 55, min_clearance: 3.4577, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3569, average_visibility: 6.9307, dispersion: 0.8901, characteristic_dimension: 8.0296, tortuosity: 1.4042, score: 0.3228}
   - name: convoy-hard-048
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 61
+    step_limit: 107
     start: {position: [44.808, 16.978], heading: -2.619}
     target: {center: [13.17, 16.978], radius: 2.0}
     obstacles:
-      - {center: [25.409, 11.233], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 8.925], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 6.616], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 4.308], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 2.0], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 25.233], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 28.079], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 30.925], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 33.77], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 36.616], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 39.462], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 42.308], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 45.154], radius: 2.0, velocity: [0.4, 0.0]}
-      - {center: [25.409, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
-    oracle: {waypoints: [[44.808, 16.978], [13.17, 16.978]], planned_length: 31.638, driven_length: 30.0572, optimal_time: 10.0191, step_limit: 61, oracle_steps: 31, min_clearance: 3.5524, buffer: 1.0}
-    metrics: {closest_obstacle: 3.7453, average_visibility: 6.9226, dispersion: 1.1875, characteristic_dimension: 10.0015, tortuosity: 1.0, score: 0.223}
+      - {center: [25.409, 27.733], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 24.874], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 22.015], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 19.156], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 16.296], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 13.437], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 10.578], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 7.719], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 4.859], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 2.0], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 39.733], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 42.489], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 45.244], radius: 2.0, velocity: [0.7, 0.0]}
+      - {center: [25.409, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
+    oracle: {waypoints: [[44.808, 16.978], [42.375, 30.125], [41.25, 31.75], [38.5, 33.125], [24.25, 33.125], [22.25, 32.25], [13.125, 20.875], [13.17, 16.978]], planned_length: 53.3343, driven_length: 53.2135, optimal_time: 17.7378, step_limit: 107, oracle_steps: 63, min_clearance: 3.6235, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.3925, average_visibility: 6.9161, dispersion: 1.0791, characteristic_dimension: 8.0025, tortuosity: 1.6858, score: 0.351}
   - name: convoy-hard-049
     dim: 2
     family: convoy
     tier: hard
-    step_limit: 69
-    start: {position: [39.739, 43.725], heading: -1.853}
-    target: {center: [39.739, 8.306], radius: 2.0}
+    step_limit: 113
+    start: {position: [10.955, 12.538], heading: -0.212}
+    target: {center: [41.48, 12.538], radius: 2.0}
     obstacles:
-      - {center: [46.8, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [48.0, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [33.8, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [30.909, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [28.018, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [25.127, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [22.236, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [19.345, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [16.454, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [13.564, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [10.673, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [7.782, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [4.891, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-      - {center: [2.0, 26.362], radius: 2.0, velocity: [-0.0, 0.55]}
-    oracle: {waypoints: [[39.739, 43.725], [39.739, 8.306]], planned_length: 35.419, driven_length: 34.3865, optimal_time: 11.4622, step_limit: 69, oracle_steps: 35, min_clearance: 3.8463, buffer: 1.0}
-    metrics: {closest_obstacle: 3.9392, average_visibility: 6.9306, dispersion: 1.049, characteristic_dimension: 9.001, tortuosity: 1.0, score: 0.2304}
+      - {center: [27.813, 37.589], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 40.191], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 42.794], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 45.397], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 48.0], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 25.589], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 22.64], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 19.691], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 16.743], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 13.794], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 10.846], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 7.897], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 4.949], radius: 2.0, velocity: [-0.7, 0.0]}
+      - {center: [27.813, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
+    oracle: {waypoints: [[10.955, 12.538], [11.625, 27.5], [12.875, 29.5], [14.875, 30.75], [16.625, 31.125], [29.375, 30.875], [32.0, 29.25], [41.48, 12.538]], planned_length: 56.537, driven_length: 56.2598, optimal_time: 18.7533, step_limit: 113, oracle_steps: 64, min_clearance: 3.9244, buffer: 1.0, swept: true}
+    metrics: {closest_obstacle: 3.5147, average_visibility: 6.9411, dispersion: 0.693, characteristic_dimension: 8.0057, tortuosity: 1.8522, score: 0.3468}

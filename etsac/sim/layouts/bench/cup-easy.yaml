@@ -3,7 +3,7 @@ layouts:
     dim: 2
     family: cup
     tier: easy
-    step_limit: 82
+    step_limit: 84
     start: {position: [14.868, 36.688], heading: -1.154}
     target: {center: [31.239, 11.457], radius: 2.0}
     obstacles:
@@ -25,46 +25,41 @@ layouts:
       - {center: [29.68, 24.753], radius: 1.5}
       - {center: [30.906, 25.549], radius: 1.5}
       - {center: [32.132, 26.344], radius: 1.5}
-    oracle: {waypoints: [[14.868, 36.688], [33.125, 31.625], [34.625, 30.125], [36.125, 27.625], [36.375, 26.125], [31.239, 11.457]], planned_length: 41.0447, driven_length: 40.7869, optimal_time: 13.5956, step_limit: 82, oracle_steps: 43, min_clearance: 2.5278, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5217, average_visibility: 6.7278, dispersion: 1.2048, characteristic_dimension: 9.5248, tortuosity: 1.3647, score: 0.3356}
+    oracle: {waypoints: [[14.868, 36.688], [33.75, 32.25], [35.25, 30.75], [36.875, 28.0], [37.125, 26.0], [31.239, 11.457]], planned_length: 42.4166, driven_length: 41.7006, optimal_time: 13.9002, step_limit: 84, oracle_steps: 47, min_clearance: 3.2163, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2352, average_visibility: 6.8022, dispersion: 1.1813, characteristic_dimension: 10.2618, tortuosity: 1.4103, score: 0.2982}
   - name: cup-easy-001
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 84
     start: {position: [33.735, 39.465], heading: -1.456}
     target: {center: [25.445, 8.687], radius: 2.0}
     obstacles:
-      - {center: [20.877, 24.179], radius: 1.5}
-      - {center: [21.224, 25.467], radius: 1.5}
-      - {center: [21.57, 26.754], radius: 1.5}
-      - {center: [21.917, 28.042], radius: 1.5}
-      - {center: [22.264, 29.329], radius: 1.5}
-      - {center: [22.611, 30.616], radius: 1.5}
-      - {center: [34.395, 20.538], radius: 1.5}
-      - {center: [34.742, 21.826], radius: 1.5}
-      - {center: [35.089, 23.113], radius: 1.5}
-      - {center: [35.435, 24.401], radius: 1.5}
-      - {center: [35.782, 25.688], radius: 1.5}
-      - {center: [36.129, 26.976], radius: 1.5}
-      - {center: [20.53, 22.892], radius: 1.5}
-      - {center: [21.882, 22.528], radius: 1.5}
-      - {center: [23.234, 22.164], radius: 1.5}
-      - {center: [24.586, 21.799], radius: 1.5}
-      - {center: [25.937, 21.435], radius: 1.5}
-      - {center: [27.289, 21.071], radius: 1.5}
-      - {center: [28.641, 20.707], radius: 1.5}
-      - {center: [29.993, 20.343], radius: 1.5}
-      - {center: [31.345, 19.979], radius: 1.5}
-      - {center: [32.697, 19.615], radius: 1.5}
-      - {center: [34.048, 19.251], radius: 1.5}
-    oracle: {waypoints: [[33.735, 39.465], [40.125, 28.125], [40.375, 26.875], [37.625, 17.125], [28.625, 8.625], [25.445, 8.687]], planned_length: 39.9816, driven_length: 39.1234, optimal_time: 13.0411, step_limit: 79, oracle_steps: 41, min_clearance: 2.1445, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.5658, dispersion: 1.4037, characteristic_dimension: 9.5027, tortuosity: 1.2543, score: 0.3334}
+      - {center: [18.376, 24.508], radius: 1.5}
+      - {center: [18.636, 25.473], radius: 1.5}
+      - {center: [36.722, 19.566], radius: 1.5}
+      - {center: [36.983, 20.532], radius: 1.5}
+      - {center: [18.116, 23.542], radius: 1.5}
+      - {center: [19.527, 23.162], radius: 1.5}
+      - {center: [20.939, 22.782], radius: 1.5}
+      - {center: [22.35, 22.402], radius: 1.5}
+      - {center: [23.761, 22.022], radius: 1.5}
+      - {center: [25.172, 21.641], radius: 1.5}
+      - {center: [26.584, 21.261], radius: 1.5}
+      - {center: [27.995, 20.881], radius: 1.5}
+      - {center: [29.406, 20.501], radius: 1.5}
+      - {center: [30.817, 20.121], radius: 1.5}
+      - {center: [32.229, 19.741], radius: 1.5}
+      - {center: [33.64, 19.361], radius: 1.5}
+      - {center: [35.051, 18.981], radius: 1.5}
+      - {center: [36.462, 18.601], radius: 1.5}
+    oracle: {waypoints: [[33.735, 39.465], [42.0, 21.125], [41.375, 17.625], [40.25, 15.25], [28.375, 8.625], [25.445, 8.687]], planned_length: 42.8283, driven_length: 41.7849, optimal_time: 13.9283, step_limit: 84, oracle_steps: 46, min_clearance: 3.255, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2727, average_visibility: 6.8217, dispersion: 1.052, characteristic_dimension: 10.2944, tortuosity: 1.3436, score: 0.2855}
   - name: cup-easy-002
     dim: 2
     family: cup
     tier: easy
-    step_limit: 88
+    step_limit: 90
     start: {position: [9.474, 19.74], heading: 0.285}
     target: {center: [42.944, 17.042], radius: 2.0}
     obstacles:
@@ -86,118 +81,97 @@ layouts:
       - {center: [31.142, 24.892], radius: 1.5}
       - {center: [31.26, 26.348], radius: 1.5}
       - {center: [31.377, 27.805], radius: 1.5}
-    oracle: {waypoints: [[9.474, 19.74], [25.875, 5.375], [27.875, 4.875], [29.875, 4.625], [32.125, 5.375], [42.944, 17.042]], planned_length: 44.1626, driven_length: 43.65, optimal_time: 14.55, step_limit: 88, oracle_steps: 46, min_clearance: 2.7291, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5253, average_visibility: 6.691, dispersion: 1.5506, characteristic_dimension: 7.3697, tortuosity: 1.3152, score: 0.3788}
+    oracle: {waypoints: [[9.474, 19.74], [25.25, 4.75], [27.875, 4.0], [29.5, 3.875], [32.5, 4.625], [42.944, 17.042]], planned_length: 45.4394, driven_length: 44.6897, optimal_time: 14.8966, step_limit: 90, oracle_steps: 49, min_clearance: 3.5751, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.258, average_visibility: 6.6988, dispersion: 1.6721, characteristic_dimension: 7.3671, tortuosity: 1.3532, score: 0.3593}
   - name: cup-easy-003
     dim: 2
     family: cup
     tier: easy
-    step_limit: 83
+    step_limit: 90
     start: {position: [20.954, 9.107], heading: 0.84}
     target: {center: [32.245, 41.168], radius: 2.0}
     obstacles:
-      - {center: [31.965, 24.704], radius: 1.5}
-      - {center: [31.485, 23.341], radius: 1.5}
-      - {center: [31.005, 21.979], radius: 1.5}
-      - {center: [30.525, 20.616], radius: 1.5}
-      - {center: [30.045, 19.254], radius: 1.5}
-      - {center: [29.566, 17.891], radius: 1.5}
-      - {center: [29.086, 16.529], radius: 1.5}
-      - {center: [28.606, 15.167], radius: 1.5}
-      - {center: [28.126, 13.804], radius: 1.5}
-      - {center: [22.532, 28.025], radius: 1.5}
-      - {center: [22.053, 26.663], radius: 1.5}
-      - {center: [21.573, 25.3], radius: 1.5}
-      - {center: [21.093, 23.938], radius: 1.5}
-      - {center: [20.613, 22.576], radius: 1.5}
-      - {center: [20.133, 21.213], radius: 1.5}
-      - {center: [19.654, 19.851], radius: 1.5}
-      - {center: [19.174, 18.488], radius: 1.5}
-      - {center: [18.694, 17.126], radius: 1.5}
-      - {center: [32.444, 26.066], radius: 1.5}
-      - {center: [31.097, 26.541], radius: 1.5}
-      - {center: [29.75, 27.015], radius: 1.5}
-      - {center: [28.402, 27.49], radius: 1.5}
-      - {center: [27.055, 27.964], radius: 1.5}
-      - {center: [25.707, 28.439], radius: 1.5}
-      - {center: [24.36, 28.913], radius: 1.5}
-      - {center: [23.012, 29.388], radius: 1.5}
-    oracle: {waypoints: [[20.954, 9.107], [15.375, 14.625], [14.625, 16.375], [14.625, 18.125], [19.375, 31.375], [25.125, 37.375], [32.245, 41.168]], planned_length: 41.9542, driven_length: 41.3104, optimal_time: 13.7701, step_limit: 83, oracle_steps: 45, min_clearance: 2.2836, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5012, average_visibility: 6.4476, dispersion: 1.5976, characteristic_dimension: 9.5013, tortuosity: 1.2343, score: 0.3391}
+      - {center: [36.357, 23.628], radius: 1.5}
+      - {center: [36.025, 22.685], radius: 1.5}
+      - {center: [18.436, 29.939], radius: 1.5}
+      - {center: [18.103, 28.996], radius: 1.5}
+      - {center: [36.689, 24.571], radius: 1.5}
+      - {center: [35.31, 25.057], radius: 1.5}
+      - {center: [33.932, 25.542], radius: 1.5}
+      - {center: [32.553, 26.028], radius: 1.5}
+      - {center: [31.175, 26.513], radius: 1.5}
+      - {center: [29.796, 26.999], radius: 1.5}
+      - {center: [28.418, 27.484], radius: 1.5}
+      - {center: [27.039, 27.97], radius: 1.5}
+      - {center: [25.661, 28.455], radius: 1.5}
+      - {center: [24.282, 28.941], radius: 1.5}
+      - {center: [22.903, 29.426], radius: 1.5}
+      - {center: [21.525, 29.912], radius: 1.5}
+      - {center: [20.146, 30.397], radius: 1.5}
+      - {center: [18.768, 30.883], radius: 1.5}
+    oracle: {waypoints: [[20.954, 9.107], [13.125, 28.5], [14.125, 32.75], [15.75, 34.875], [32.245, 41.168]], planned_length: 45.6095, driven_length: 44.7404, optimal_time: 14.9135, step_limit: 90, oracle_steps: 50, min_clearance: 3.4432, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2332, average_visibility: 6.8259, dispersion: 1.0217, characteristic_dimension: 10.2792, tortuosity: 1.3418, score: 0.2861}
   - name: cup-easy-004
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 86
     start: {position: [40.067, 22.454], heading: -2.921}
     target: {center: [8.142, 18.662], radius: 2.0}
     obstacles:
-      - {center: [22.394, 26.255], radius: 1.5}
-      - {center: [23.719, 26.413], radius: 1.5}
-      - {center: [25.043, 26.57], radius: 1.5}
-      - {center: [26.367, 26.727], radius: 1.5}
-      - {center: [27.691, 26.884], radius: 1.5}
-      - {center: [29.015, 27.042], radius: 1.5}
-      - {center: [24.046, 12.353], radius: 1.5}
-      - {center: [25.37, 12.51], radius: 1.5}
-      - {center: [26.694, 12.668], radius: 1.5}
-      - {center: [28.018, 12.825], radius: 1.5}
-      - {center: [29.342, 12.982], radius: 1.5}
-      - {center: [30.666, 13.139], radius: 1.5}
-      - {center: [21.07, 26.098], radius: 1.5}
-      - {center: [21.236, 24.708], radius: 1.5}
-      - {center: [21.401, 23.318], radius: 1.5}
-      - {center: [21.566, 21.927], radius: 1.5}
-      - {center: [21.731, 20.537], radius: 1.5}
-      - {center: [21.896, 19.147], radius: 1.5}
-      - {center: [22.061, 17.757], radius: 1.5}
-      - {center: [22.226, 16.367], radius: 1.5}
-      - {center: [22.391, 14.976], radius: 1.5}
-      - {center: [22.557, 13.586], radius: 1.5}
-      - {center: [22.722, 12.196], radius: 1.5}
-    oracle: {waypoints: [[40.067, 22.454], [31.125, 30.625], [29.375, 31.125], [19.875, 30.125], [18.375, 29.125], [8.142, 18.662]], planned_length: 39.9235, driven_length: 39.2751, optimal_time: 13.0917, step_limit: 79, oracle_steps: 42, min_clearance: 2.2173, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5136, average_visibility: 6.5534, dispersion: 1.4161, characteristic_dimension: 9.5369, tortuosity: 1.2418, score: 0.3314}
+      - {center: [21.769, 28.699], radius: 1.5}
+      - {center: [22.762, 28.817], radius: 1.5}
+      - {center: [24.01, 9.831], radius: 1.5}
+      - {center: [25.003, 9.949], radius: 1.5}
+      - {center: [20.776, 28.581], radius: 1.5}
+      - {center: [20.948, 27.129], radius: 1.5}
+      - {center: [21.12, 25.678], radius: 1.5}
+      - {center: [21.293, 24.227], radius: 1.5}
+      - {center: [21.465, 22.775], radius: 1.5}
+      - {center: [21.638, 21.324], radius: 1.5}
+      - {center: [21.81, 19.873], radius: 1.5}
+      - {center: [21.982, 18.421], radius: 1.5}
+      - {center: [22.155, 16.97], radius: 1.5}
+      - {center: [22.327, 15.519], radius: 1.5}
+      - {center: [22.499, 14.067], radius: 1.5}
+      - {center: [22.672, 12.616], radius: 1.5}
+      - {center: [22.844, 11.165], radius: 1.5}
+      - {center: [23.017, 9.713], radius: 1.5}
+    oracle: {waypoints: [[40.067, 22.454], [24.25, 33.625], [20.875, 33.625], [18.0, 32.75], [8.125, 21.125], [8.142, 18.662]], planned_length: 43.4604, driven_length: 42.8165, optimal_time: 14.2722, step_limit: 86, oracle_steps: 49, min_clearance: 3.266, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2862, average_visibility: 6.8283, dispersion: 1.0629, characteristic_dimension: 10.3129, tortuosity: 1.3518, score: 0.2856}
   - name: cup-easy-005
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 87
     start: {position: [20.596, 10.07], heading: 1.799}
     target: {center: [24.397, 41.627], radius: 2.0}
     obstacles:
-      - {center: [27.415, 28.082], radius: 1.5}
-      - {center: [27.242, 26.648], radius: 1.5}
-      - {center: [27.069, 25.214], radius: 1.5}
-      - {center: [26.896, 23.78], radius: 1.5}
-      - {center: [26.724, 22.345], radius: 1.5}
-      - {center: [26.551, 20.911], radius: 1.5}
-      - {center: [26.378, 19.477], radius: 1.5}
-      - {center: [26.205, 18.043], radius: 1.5}
-      - {center: [26.033, 16.609], radius: 1.5}
-      - {center: [17.487, 29.278], radius: 1.5}
-      - {center: [17.314, 27.844], radius: 1.5}
-      - {center: [17.141, 26.41], radius: 1.5}
-      - {center: [16.968, 24.976], radius: 1.5}
-      - {center: [16.796, 23.542], radius: 1.5}
-      - {center: [16.623, 22.107], radius: 1.5}
-      - {center: [16.45, 20.673], radius: 1.5}
-      - {center: [16.277, 19.239], radius: 1.5}
-      - {center: [16.104, 17.805], radius: 1.5}
-      - {center: [27.588, 29.516], radius: 1.5}
-      - {center: [26.169, 29.687], radius: 1.5}
-      - {center: [24.751, 29.858], radius: 1.5}
-      - {center: [23.333, 30.028], radius: 1.5}
-      - {center: [21.914, 30.199], radius: 1.5}
-      - {center: [20.496, 30.37], radius: 1.5}
-      - {center: [19.078, 30.541], radius: 1.5}
-      - {center: [17.659, 30.712], radius: 1.5}
-    oracle: {waypoints: [[20.596, 10.07], [28.375, 13.125], [29.875, 14.875], [31.625, 29.375], [31.625, 30.625], [30.375, 32.625], [24.397, 41.627]], planned_length: 39.6821, driven_length: 39.4519, optimal_time: 13.1506, step_limit: 79, oracle_steps: 43, min_clearance: 2.1207, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5112, average_visibility: 6.3652, dispersion: 1.75, characteristic_dimension: 9.5378, tortuosity: 1.2485, score: 0.3461}
+      - {center: [31.936, 27.985], radius: 1.5}
+      - {center: [31.816, 26.992], radius: 1.5}
+      - {center: [13.072, 30.257], radius: 1.5}
+      - {center: [12.952, 29.264], radius: 1.5}
+      - {center: [32.055, 28.978], radius: 1.5}
+      - {center: [30.604, 29.152], radius: 1.5}
+      - {center: [29.153, 29.327], radius: 1.5}
+      - {center: [27.702, 29.502], radius: 1.5}
+      - {center: [26.251, 29.677], radius: 1.5}
+      - {center: [24.8, 29.852], radius: 1.5}
+      - {center: [23.349, 30.026], radius: 1.5}
+      - {center: [21.898, 30.201], radius: 1.5}
+      - {center: [20.447, 30.376], radius: 1.5}
+      - {center: [18.996, 30.551], radius: 1.5}
+      - {center: [17.545, 30.726], radius: 1.5}
+      - {center: [16.094, 30.9], radius: 1.5}
+      - {center: [14.643, 31.075], radius: 1.5}
+      - {center: [13.192, 31.25], radius: 1.5}
+    oracle: {waypoints: [[20.596, 10.07], [36.0, 24.25], [36.875, 27.125], [36.875, 30.375], [35.75, 32.375], [24.397, 41.627]], planned_length: 44.1323, driven_length: 43.2454, optimal_time: 14.4151, step_limit: 87, oracle_steps: 48, min_clearance: 3.5059, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3021, average_visibility: 6.8158, dispersion: 1.1011, characteristic_dimension: 10.3188, tortuosity: 1.3885, score: 0.2901}
   - name: cup-easy-006
     dim: 2
     family: cup
     tier: easy
-    step_limit: 83
+    step_limit: 86
     start: {position: [9.646, 29.998], heading: -0.176}
     target: {center: [40.329, 21.172], radius: 2.0}
     obstacles:
@@ -219,364 +193,293 @@ layouts:
       - {center: [31.039, 31.756], radius: 1.5}
       - {center: [31.444, 33.16], radius: 1.5}
       - {center: [31.848, 34.565], radius: 1.5}
-    oracle: {waypoints: [[9.646, 29.998], [21.875, 13.875], [23.375, 12.875], [26.875, 12.125], [28.875, 12.875], [40.329, 21.172]], planned_length: 41.8977, driven_length: 41.2902, optimal_time: 13.7634, step_limit: 83, oracle_steps: 43, min_clearance: 2.6676, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5137, average_visibility: 6.7371, dispersion: 1.1479, characteristic_dimension: 9.5138, tortuosity: 1.3123, score: 0.3285}
+    oracle: {waypoints: [[9.646, 29.998], [21.125, 13.25], [23.0, 12.125], [26.875, 11.25], [29.375, 12.125], [40.329, 21.172]], planned_length: 43.3191, driven_length: 42.8964, optimal_time: 14.2988, step_limit: 86, oracle_steps: 47, min_clearance: 3.5864, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3637, average_visibility: 6.821, dispersion: 1.1314, characteristic_dimension: 10.3709, tortuosity: 1.3568, score: 0.2842}
   - name: cup-easy-007
     dim: 2
     family: cup
     tier: easy
-    step_limit: 82
+    step_limit: 90
     start: {position: [29.781, 7.986], heading: 1.968}
     target: {center: [23.984, 40.117], radius: 2.0}
     obstacles:
-      - {center: [31.429, 27.321], radius: 1.5}
-      - {center: [31.686, 25.9], radius: 1.5}
-      - {center: [31.942, 24.478], radius: 1.5}
-      - {center: [32.199, 23.057], radius: 1.5}
-      - {center: [32.455, 21.635], radius: 1.5}
-      - {center: [32.712, 20.214], radius: 1.5}
-      - {center: [32.968, 18.792], radius: 1.5}
-      - {center: [33.224, 17.371], radius: 1.5}
-      - {center: [33.481, 15.949], radius: 1.5}
-      - {center: [21.588, 25.546], radius: 1.5}
-      - {center: [21.845, 24.124], radius: 1.5}
-      - {center: [22.101, 22.703], radius: 1.5}
-      - {center: [22.357, 21.281], radius: 1.5}
-      - {center: [22.614, 19.86], radius: 1.5}
-      - {center: [22.87, 18.438], radius: 1.5}
-      - {center: [23.127, 17.017], radius: 1.5}
-      - {center: [23.383, 15.595], radius: 1.5}
-      - {center: [23.64, 14.174], radius: 1.5}
-      - {center: [31.173, 28.743], radius: 1.5}
-      - {center: [29.767, 28.489], radius: 1.5}
-      - {center: [28.361, 28.235], radius: 1.5}
-      - {center: [26.955, 27.982], radius: 1.5}
-      - {center: [25.549, 27.728], radius: 1.5}
-      - {center: [24.143, 27.474], radius: 1.5}
-      - {center: [22.737, 27.221], radius: 1.5}
-      - {center: [21.332, 26.967], radius: 1.5}
-    oracle: {waypoints: [[29.781, 7.986], [36.375, 13.125], [37.375, 14.375], [37.625, 16.625], [35.125, 30.125], [33.875, 31.875], [23.984, 40.117]], planned_length: 40.9796, driven_length: 40.8183, optimal_time: 13.6061, step_limit: 82, oracle_steps: 44, min_clearance: 2.3195, buffer: 1.0}
-    metrics: {closest_obstacle: 2.507, average_visibility: 6.4076, dispersion: 1.7091, characteristic_dimension: 9.5305, tortuosity: 1.2551, score: 0.345}
+      - {center: [35.779, 28.557], radius: 1.5}
+      - {center: [35.956, 27.573], radius: 1.5}
+      - {center: [17.081, 25.184], radius: 1.5}
+      - {center: [17.258, 24.2], radius: 1.5}
+      - {center: [35.601, 29.542], radius: 1.5}
+      - {center: [34.163, 29.282], radius: 1.5}
+      - {center: [32.725, 29.023], radius: 1.5}
+      - {center: [31.286, 28.763], radius: 1.5}
+      - {center: [29.848, 28.504], radius: 1.5}
+      - {center: [28.41, 28.244], radius: 1.5}
+      - {center: [26.971, 27.985], radius: 1.5}
+      - {center: [25.533, 27.725], radius: 1.5}
+      - {center: [24.095, 27.466], radius: 1.5}
+      - {center: [22.656, 27.206], radius: 1.5}
+      - {center: [21.218, 26.947], radius: 1.5}
+      - {center: [19.78, 26.687], radius: 1.5}
+      - {center: [18.341, 26.427], radius: 1.5}
+      - {center: [16.903, 26.168], radius: 1.5}
+    oracle: {waypoints: [[29.781, 7.986], [13.625, 20.75], [12.625, 22.25], [11.875, 25.875], [12.125, 27.75], [13.125, 29.5], [23.984, 40.117]], planned_length: 45.1882, driven_length: 44.7627, optimal_time: 14.9209, step_limit: 90, oracle_steps: 48, min_clearance: 3.5712, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.4331, average_visibility: 6.8279, dispersion: 1.044, characteristic_dimension: 10.4634, tortuosity: 1.384, score: 0.2805}
   - name: cup-easy-008
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 88
     start: {position: [19.176, 8.056], heading: 1.185}
     target: {center: [24.356, 40.418], radius: 2.0}
     obstacles:
-      - {center: [26.222, 26.605], radius: 1.5}
-      - {center: [25.994, 25.179], radius: 1.5}
-      - {center: [25.765, 23.753], radius: 1.5}
-      - {center: [25.537, 22.326], radius: 1.5}
-      - {center: [25.309, 20.9], radius: 1.5}
-      - {center: [25.081, 19.474], radius: 1.5}
-      - {center: [24.852, 18.048], radius: 1.5}
-      - {center: [24.624, 16.621], radius: 1.5}
-      - {center: [24.396, 15.195], radius: 1.5}
-      - {center: [16.348, 28.186], radius: 1.5}
-      - {center: [16.119, 26.759], radius: 1.5}
-      - {center: [15.891, 25.333], radius: 1.5}
-      - {center: [15.663, 23.907], radius: 1.5}
-      - {center: [15.435, 22.48], radius: 1.5}
-      - {center: [15.206, 21.054], radius: 1.5}
-      - {center: [14.978, 19.628], radius: 1.5}
-      - {center: [14.75, 18.202], radius: 1.5}
-      - {center: [14.521, 16.775], radius: 1.5}
-      - {center: [26.45, 28.032], radius: 1.5}
-      - {center: [25.04, 28.257], radius: 1.5}
-      - {center: [23.629, 28.483], radius: 1.5}
-      - {center: [22.218, 28.709], radius: 1.5}
-      - {center: [20.808, 28.935], radius: 1.5}
-      - {center: [19.397, 29.16], radius: 1.5}
-      - {center: [17.987, 29.386], radius: 1.5}
-      - {center: [16.576, 29.612], radius: 1.5}
-    oracle: {waypoints: [[19.176, 8.056], [26.875, 11.875], [28.125, 13.375], [29.625, 21.375], [30.625, 28.625], [29.875, 30.375], [24.356, 40.418]], planned_length: 39.3683, driven_length: 39.2409, optimal_time: 13.0803, step_limit: 79, oracle_steps: 41, min_clearance: 2.2595, buffer: 1.0}
-    metrics: {closest_obstacle: 2.501, average_visibility: 6.3874, dispersion: 1.7107, characteristic_dimension: 9.5442, tortuosity: 1.2012, score: 0.3384}
+      - {center: [30.736, 26.333], radius: 1.5}
+      - {center: [30.578, 25.346], radius: 1.5}
+      - {center: [11.974, 29.336], radius: 1.5}
+      - {center: [11.816, 28.348], radius: 1.5}
+      - {center: [30.894, 27.32], radius: 1.5}
+      - {center: [29.451, 27.551], radius: 1.5}
+      - {center: [28.007, 27.782], radius: 1.5}
+      - {center: [26.564, 28.013], radius: 1.5}
+      - {center: [25.121, 28.244], radius: 1.5}
+      - {center: [23.678, 28.475], radius: 1.5}
+      - {center: [22.235, 28.706], radius: 1.5}
+      - {center: [20.791, 28.937], radius: 1.5}
+      - {center: [19.348, 29.168], radius: 1.5}
+      - {center: [17.905, 29.399], radius: 1.5}
+      - {center: [16.462, 29.63], radius: 1.5}
+      - {center: [15.019, 29.861], radius: 1.5}
+      - {center: [13.576, 30.092], radius: 1.5}
+      - {center: [12.132, 30.323], radius: 1.5}
+    oracle: {waypoints: [[19.176, 8.056], [34.875, 22.75], [35.75, 25.875], [35.875, 27.875], [35.125, 30.0], [24.356, 40.418]], planned_length: 43.9889, driven_length: 43.5237, optimal_time: 14.5079, step_limit: 88, oracle_steps: 47, min_clearance: 3.4333, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3328, average_visibility: 6.8176, dispersion: 1.0734, characteristic_dimension: 10.3335, tortuosity: 1.3422, score: 0.2831}
   - name: cup-easy-009
     dim: 2
     family: cup
     tier: easy
-    step_limit: 78
+    step_limit: 85
     start: {position: [7.171, 24.027], heading: -0.249}
     target: {center: [36.828, 28.756], radius: 2.0}
     obstacles:
-      - {center: [25.289, 21.885], radius: 1.5}
-      - {center: [23.862, 21.658], radius: 1.5}
-      - {center: [22.436, 21.43], radius: 1.5}
-      - {center: [21.009, 21.203], radius: 1.5}
-      - {center: [19.583, 20.975], radius: 1.5}
-      - {center: [18.157, 20.748], radius: 1.5}
-      - {center: [16.73, 20.52], radius: 1.5}
-      - {center: [15.304, 20.293], radius: 1.5}
-      - {center: [13.877, 20.065], radius: 1.5}
-      - {center: [23.714, 31.76], radius: 1.5}
-      - {center: [22.287, 31.533], radius: 1.5}
-      - {center: [20.861, 31.305], radius: 1.5}
-      - {center: [19.435, 31.078], radius: 1.5}
-      - {center: [18.008, 30.85], radius: 1.5}
-      - {center: [16.582, 30.623], radius: 1.5}
-      - {center: [15.155, 30.395], radius: 1.5}
-      - {center: [13.729, 30.168], radius: 1.5}
-      - {center: [12.303, 29.94], radius: 1.5}
-      - {center: [26.715, 22.112], radius: 1.5}
-      - {center: [26.49, 23.523], radius: 1.5}
-      - {center: [26.265, 24.934], radius: 1.5}
-      - {center: [26.04, 26.345], radius: 1.5}
-      - {center: [25.815, 27.755], radius: 1.5}
-      - {center: [25.59, 29.166], radius: 1.5}
-      - {center: [25.365, 30.577], radius: 1.5}
-      - {center: [25.14, 31.988], radius: 1.5}
-    oracle: {waypoints: [[7.171, 24.027], [8.375, 31.375], [9.625, 33.125], [11.625, 34.125], [25.625, 36.125], [27.125, 35.625], [36.828, 28.756]], planned_length: 39.4442, driven_length: 38.9544, optimal_time: 12.9848, step_limit: 78, oracle_steps: 43, min_clearance: 2.3078, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5272, average_visibility: 6.3604, dispersion: 1.8239, characteristic_dimension: 9.5529, tortuosity: 1.3134, score: 0.3551}
+      - {center: [26.436, 17.511], radius: 1.5}
+      - {center: [25.449, 17.354], radius: 1.5}
+      - {center: [23.444, 36.274], radius: 1.5}
+      - {center: [22.457, 36.117], radius: 1.5}
+      - {center: [27.424, 17.669], radius: 1.5}
+      - {center: [27.194, 19.112], radius: 1.5}
+      - {center: [26.963, 20.555], radius: 1.5}
+      - {center: [26.733, 21.999], radius: 1.5}
+      - {center: [26.503, 23.442], radius: 1.5}
+      - {center: [26.273, 24.885], radius: 1.5}
+      - {center: [26.043, 26.328], radius: 1.5}
+      - {center: [25.813, 27.772], radius: 1.5}
+      - {center: [25.582, 29.215], radius: 1.5}
+      - {center: [25.352, 30.658], radius: 1.5}
+      - {center: [25.122, 32.102], radius: 1.5}
+      - {center: [24.892, 33.545], radius: 1.5}
+      - {center: [24.662, 34.988], radius: 1.5}
+      - {center: [24.432, 36.432], radius: 1.5}
+    oracle: {waypoints: [[7.171, 24.027], [19.25, 40.0], [21.375, 41.0], [25.25, 41.375], [27.75, 40.25], [36.828, 28.756]], planned_length: 43.6556, driven_length: 42.4999, optimal_time: 14.1666, step_limit: 85, oracle_steps: 48, min_clearance: 3.4823, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3413, average_visibility: 6.8076, dispersion: 1.1818, characteristic_dimension: 10.3449, tortuosity: 1.4537, score: 0.297}
   - name: cup-easy-010
     dim: 2
     family: cup
     tier: easy
-    step_limit: 82
+    step_limit: 89
     start: {position: [26.681, 42.631], heading: -1.327}
     target: {center: [19.481, 9.639], radius: 2.0}
     obstacles:
-      - {center: [16.214, 23.986], radius: 1.5}
-      - {center: [16.498, 25.289], radius: 1.5}
-      - {center: [16.782, 26.592], radius: 1.5}
-      - {center: [17.067, 27.894], radius: 1.5}
-      - {center: [17.351, 29.197], radius: 1.5}
-      - {center: [17.635, 30.5], radius: 1.5}
-      - {center: [29.892, 21.001], radius: 1.5}
-      - {center: [30.176, 22.304], radius: 1.5}
-      - {center: [30.46, 23.606], radius: 1.5}
-      - {center: [30.745, 24.909], radius: 1.5}
-      - {center: [31.029, 26.212], radius: 1.5}
-      - {center: [31.313, 27.514], radius: 1.5}
-      - {center: [15.929, 22.684], radius: 1.5}
-      - {center: [17.297, 22.385], radius: 1.5}
-      - {center: [18.665, 22.087], radius: 1.5}
-      - {center: [20.033, 21.788], radius: 1.5}
-      - {center: [21.401, 21.489], radius: 1.5}
-      - {center: [22.768, 21.191], radius: 1.5}
-      - {center: [24.136, 20.892], radius: 1.5}
-      - {center: [25.504, 20.594], radius: 1.5}
-      - {center: [26.872, 20.295], radius: 1.5}
-      - {center: [28.24, 19.997], radius: 1.5}
-      - {center: [29.607, 19.698], radius: 1.5}
-    oracle: {waypoints: [[26.681, 42.631], [14.375, 33.125], [13.375, 30.625], [11.875, 22.875], [11.875, 21.625], [12.875, 19.875], [19.481, 9.639]], planned_length: 41.5845, driven_length: 40.7757, optimal_time: 13.5919, step_limit: 82, oracle_steps: 44, min_clearance: 2.1667, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.5647, dispersion: 1.4048, characteristic_dimension: 9.5032, tortuosity: 1.2315, score: 0.3304}
+      - {center: [13.7, 24.194], radius: 1.5}
+      - {center: [13.913, 25.171], radius: 1.5}
+      - {center: [32.263, 20.142], radius: 1.5}
+      - {center: [32.476, 21.119], radius: 1.5}
+      - {center: [13.487, 23.217], radius: 1.5}
+      - {center: [14.915, 22.905], radius: 1.5}
+      - {center: [16.343, 22.593], radius: 1.5}
+      - {center: [17.771, 22.282], radius: 1.5}
+      - {center: [19.199, 21.97], radius: 1.5}
+      - {center: [20.626, 21.658], radius: 1.5}
+      - {center: [22.054, 21.347], radius: 1.5}
+      - {center: [23.482, 21.035], radius: 1.5}
+      - {center: [24.91, 20.723], radius: 1.5}
+      - {center: [26.338, 20.412], radius: 1.5}
+      - {center: [27.766, 20.1], radius: 1.5}
+      - {center: [29.194, 19.789], radius: 1.5}
+      - {center: [30.622, 19.477], radius: 1.5}
+      - {center: [32.05, 19.165], radius: 1.5}
+    oracle: {waypoints: [[26.681, 42.631], [9.625, 27.75], [8.5, 23.875], [8.875, 21.25], [9.875, 19.75], [19.481, 9.639]], planned_length: 45.0712, driven_length: 44.4358, optimal_time: 14.8119, step_limit: 89, oracle_steps: 49, min_clearance: 3.4312, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2628, average_visibility: 6.8239, dispersion: 1.044, characteristic_dimension: 10.2728, tortuosity: 1.3347, score: 0.2849}
   - name: cup-easy-011
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 84
     start: {position: [29.466, 12.176], heading: 2.124}
     target: {center: [21.546, 41.896], radius: 2.0}
     obstacles:
-      - {center: [28.675, 29.368], radius: 1.5}
-      - {center: [29.047, 27.973], radius: 1.5}
-      - {center: [29.419, 26.577], radius: 1.5}
-      - {center: [29.791, 25.181], radius: 1.5}
-      - {center: [30.163, 23.785], radius: 1.5}
-      - {center: [30.535, 22.39], radius: 1.5}
-      - {center: [30.907, 20.994], radius: 1.5}
-      - {center: [31.279, 19.598], radius: 1.5}
-      - {center: [31.651, 18.202], radius: 1.5}
-      - {center: [19.013, 26.793], radius: 1.5}
-      - {center: [19.385, 25.398], radius: 1.5}
-      - {center: [19.757, 24.002], radius: 1.5}
-      - {center: [20.128, 22.606], radius: 1.5}
-      - {center: [20.5, 21.21], radius: 1.5}
-      - {center: [20.872, 19.815], radius: 1.5}
-      - {center: [21.244, 18.419], radius: 1.5}
-      - {center: [21.616, 17.023], radius: 1.5}
-      - {center: [21.988, 15.627], radius: 1.5}
-      - {center: [28.303, 30.764], radius: 1.5}
-      - {center: [26.923, 30.396], radius: 1.5}
-      - {center: [25.543, 30.028], radius: 1.5}
-      - {center: [24.162, 29.66], radius: 1.5}
-      - {center: [22.782, 29.293], radius: 1.5}
-      - {center: [21.401, 28.925], radius: 1.5}
-      - {center: [20.021, 28.557], radius: 1.5}
-      - {center: [18.641, 28.189], radius: 1.5}
-    oracle: {waypoints: [[29.466, 12.176], [34.375, 15.125], [35.625, 16.875], [35.875, 18.625], [31.875, 32.875], [22.625, 41.875], [21.546, 41.896]], planned_length: 38.4309, driven_length: 38.0006, optimal_time: 12.6669, step_limit: 77, oracle_steps: 42, min_clearance: 2.2463, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5048, average_visibility: 6.3637, dispersion: 1.729, characteristic_dimension: 9.5049, tortuosity: 1.2495, score: 0.3465}
+      - {center: [32.909, 30.957], radius: 1.5}
+      - {center: [33.167, 29.99], radius: 1.5}
+      - {center: [14.55, 26.064], radius: 1.5}
+      - {center: [14.807, 25.098], radius: 1.5}
+      - {center: [32.652, 31.923], radius: 1.5}
+      - {center: [31.239, 31.546], radius: 1.5}
+      - {center: [29.827, 31.17], radius: 1.5}
+      - {center: [28.415, 30.794], radius: 1.5}
+      - {center: [27.003, 30.417], radius: 1.5}
+      - {center: [25.59, 30.041], radius: 1.5}
+      - {center: [24.178, 29.665], radius: 1.5}
+      - {center: [22.766, 29.288], radius: 1.5}
+      - {center: [21.354, 28.912], radius: 1.5}
+      - {center: [19.941, 28.536], radius: 1.5}
+      - {center: [18.529, 28.159], radius: 1.5}
+      - {center: [17.117, 27.783], radius: 1.5}
+      - {center: [15.705, 27.407], radius: 1.5}
+      - {center: [14.292, 27.03], radius: 1.5}
+    oracle: {waypoints: [[29.466, 12.176], [38.0, 28.625], [38.125, 30.75], [37.125, 34.25], [28.375, 41.875], [21.546, 41.896]], planned_length: 42.7349, driven_length: 41.7852, optimal_time: 13.9284, step_limit: 84, oracle_steps: 48, min_clearance: 3.395, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.194, average_visibility: 6.8375, dispersion: 0.9884, characteristic_dimension: 10.202, tortuosity: 1.3894, score: 0.2929}
   - name: cup-easy-012
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 85
     start: {position: [39.888, 27.435], heading: -2.95}
     target: {center: [10.57, 15.996], radius: 2.0}
     obstacles:
-      - {center: [21.85, 24.537], radius: 1.5}
-      - {center: [23.195, 25.062], radius: 1.5}
-      - {center: [24.541, 25.587], radius: 1.5}
-      - {center: [25.887, 26.112], radius: 1.5}
-      - {center: [27.232, 26.637], radius: 1.5}
-      - {center: [28.578, 27.162], radius: 1.5}
-      - {center: [29.923, 27.687], radius: 1.5}
-      - {center: [31.269, 28.212], radius: 1.5}
-      - {center: [32.615, 28.737], radius: 1.5}
-      - {center: [25.485, 15.221], radius: 1.5}
-      - {center: [26.83, 15.746], radius: 1.5}
-      - {center: [28.176, 16.271], radius: 1.5}
-      - {center: [29.521, 16.796], radius: 1.5}
-      - {center: [30.867, 17.321], radius: 1.5}
-      - {center: [32.213, 17.846], radius: 1.5}
-      - {center: [33.558, 18.371], radius: 1.5}
-      - {center: [34.904, 18.896], radius: 1.5}
-      - {center: [36.25, 19.421], radius: 1.5}
-      - {center: [20.504, 24.012], radius: 1.5}
-      - {center: [21.023, 22.681], radius: 1.5}
-      - {center: [21.543, 21.35], radius: 1.5}
-      - {center: [22.062, 20.019], radius: 1.5}
-      - {center: [22.581, 18.689], radius: 1.5}
-      - {center: [23.1, 17.358], radius: 1.5}
-      - {center: [23.62, 16.027], radius: 1.5}
-      - {center: [24.139, 14.696], radius: 1.5}
-    oracle: {waypoints: [[39.888, 27.435], [34.625, 32.375], [32.625, 32.875], [30.625, 32.375], [18.125, 27.375], [10.625, 18.875], [10.57, 15.996]], planned_length: 39.0196, driven_length: 39.1933, optimal_time: 13.0644, step_limit: 79, oracle_steps: 42, min_clearance: 2.2428, buffer: 1.0}
-    metrics: {closest_obstacle: 2.506, average_visibility: 6.3935, dispersion: 1.6962, characteristic_dimension: 9.5063, tortuosity: 1.2399, score: 0.3435}
+      - {center: [19.8, 28.568], radius: 1.5}
+      - {center: [20.731, 28.931], radius: 1.5}
+      - {center: [26.706, 10.867], radius: 1.5}
+      - {center: [27.638, 11.231], radius: 1.5}
+      - {center: [18.868, 28.204], radius: 1.5}
+      - {center: [19.399, 26.843], radius: 1.5}
+      - {center: [19.931, 25.481], radius: 1.5}
+      - {center: [20.462, 24.119], radius: 1.5}
+      - {center: [20.993, 22.758], radius: 1.5}
+      - {center: [21.525, 21.396], radius: 1.5}
+      - {center: [22.056, 20.035], radius: 1.5}
+      - {center: [22.587, 18.673], radius: 1.5}
+      - {center: [23.118, 17.312], radius: 1.5}
+      - {center: [23.65, 15.95], radius: 1.5}
+      - {center: [24.181, 14.588], radius: 1.5}
+      - {center: [24.712, 13.227], radius: 1.5}
+      - {center: [25.243, 11.865], radius: 1.5}
+      - {center: [25.775, 10.504], radius: 1.5}
+    oracle: {waypoints: [[39.888, 27.435], [20.875, 34.0], [18.0, 33.25], [16.25, 32.5], [10.625, 25.625], [10.57, 15.996]], planned_length: 43.5017, driven_length: 42.1156, optimal_time: 14.0385, step_limit: 85, oracle_steps: 46, min_clearance: 3.3543, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.247, average_visibility: 6.847, dispersion: 0.9773, characteristic_dimension: 10.2629, tortuosity: 1.3823, score: 0.2885}
   - name: cup-easy-013
     dim: 2
     family: cup
     tier: easy
-    step_limit: 81
+    step_limit: 93
     start: {position: [31.958, 41.795], heading: -1.768}
     target: {center: [26.9, 8.46], radius: 2.0}
     obstacles:
-      - {center: [23.371, 23.328], radius: 1.5}
-      - {center: [23.588, 24.756], radius: 1.5}
-      - {center: [23.805, 26.184], radius: 1.5}
-      - {center: [24.021, 27.612], radius: 1.5}
-      - {center: [24.238, 29.04], radius: 1.5}
-      - {center: [24.455, 30.468], radius: 1.5}
-      - {center: [24.671, 31.896], radius: 1.5}
-      - {center: [24.888, 33.324], radius: 1.5}
-      - {center: [25.105, 34.752], radius: 1.5}
-      - {center: [33.258, 21.828], radius: 1.5}
-      - {center: [33.475, 23.256], radius: 1.5}
-      - {center: [33.691, 24.684], radius: 1.5}
-      - {center: [33.908, 26.112], radius: 1.5}
-      - {center: [34.125, 27.54], radius: 1.5}
-      - {center: [34.341, 28.968], radius: 1.5}
-      - {center: [34.558, 30.396], radius: 1.5}
-      - {center: [34.775, 31.824], radius: 1.5}
-      - {center: [34.991, 33.252], radius: 1.5}
-      - {center: [23.155, 21.899], radius: 1.5}
-      - {center: [24.567, 21.685], radius: 1.5}
-      - {center: [25.979, 21.471], radius: 1.5}
-      - {center: [27.392, 21.257], radius: 1.5}
-      - {center: [28.804, 21.042], radius: 1.5}
-      - {center: [30.217, 20.828], radius: 1.5}
-      - {center: [31.629, 20.614], radius: 1.5}
-      - {center: [33.041, 20.399], radius: 1.5}
-    oracle: {waypoints: [[31.958, 41.795], [38.625, 35.375], [39.125, 33.125], [36.875, 18.625], [32.125, 13.625], [26.9, 8.46]], planned_length: 40.4775, driven_length: 40.4819, optimal_time: 13.494, step_limit: 81, oracle_steps: 43, min_clearance: 2.218, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.3995, dispersion: 1.6687, characteristic_dimension: 9.5045, tortuosity: 1.2005, score: 0.3375}
+      - {center: [18.855, 23.563], radius: 1.5}
+      - {center: [19.005, 24.552], radius: 1.5}
+      - {center: [37.64, 20.713], radius: 1.5}
+      - {center: [37.79, 21.702], radius: 1.5}
+      - {center: [18.705, 22.574], radius: 1.5}
+      - {center: [20.15, 22.355], radius: 1.5}
+      - {center: [21.595, 22.136], radius: 1.5}
+      - {center: [23.04, 21.917], radius: 1.5}
+      - {center: [24.485, 21.698], radius: 1.5}
+      - {center: [25.93, 21.478], radius: 1.5}
+      - {center: [27.375, 21.259], radius: 1.5}
+      - {center: [28.82, 21.04], radius: 1.5}
+      - {center: [30.265, 20.821], radius: 1.5}
+      - {center: [31.71, 20.601], radius: 1.5}
+      - {center: [33.155, 20.382], radius: 1.5}
+      - {center: [34.6, 20.163], radius: 1.5}
+      - {center: [36.045, 19.944], radius: 1.5}
+      - {center: [37.49, 19.724], radius: 1.5}
+    oracle: {waypoints: [[31.958, 41.795], [15.125, 27.75], [14.25, 26.125], [13.625, 22.375], [14.375, 20.0], [26.9, 8.46]], planned_length: 47.0916, driven_length: 46.1227, optimal_time: 15.3742, step_limit: 93, oracle_steps: 50, min_clearance: 3.6233, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3282, average_visibility: 6.8274, dispersion: 1.0316, characteristic_dimension: 10.3301, tortuosity: 1.3967, score: 0.2878}
   - name: cup-easy-014
     dim: 2
     family: cup
     tier: easy
-    step_limit: 82
+    step_limit: 87
     start: {position: [37.444, 13.898], heading: 2.444}
     target: {center: [12.467, 35.581], radius: 2.0}
     obstacles:
-      - {center: [27.244, 31.05], radius: 1.5}
-      - {center: [28.251, 30.176], radius: 1.5}
-      - {center: [29.258, 29.302], radius: 1.5}
-      - {center: [30.265, 28.428], radius: 1.5}
-      - {center: [31.272, 27.554], radius: 1.5}
-      - {center: [32.279, 26.68], radius: 1.5}
-      - {center: [18.067, 20.478], radius: 1.5}
-      - {center: [19.074, 19.604], radius: 1.5}
-      - {center: [20.08, 18.73], radius: 1.5}
-      - {center: [21.087, 17.856], radius: 1.5}
-      - {center: [22.094, 16.982], radius: 1.5}
-      - {center: [23.101, 16.107], radius: 1.5}
-      - {center: [26.238, 31.924], radius: 1.5}
-      - {center: [25.32, 30.867], radius: 1.5}
-      - {center: [24.402, 29.81], radius: 1.5}
-      - {center: [23.484, 28.752], radius: 1.5}
-      - {center: [22.566, 27.695], radius: 1.5}
-      - {center: [21.649, 26.638], radius: 1.5}
-      - {center: [20.731, 25.581], radius: 1.5}
-      - {center: [19.813, 24.523], radius: 1.5}
-      - {center: [18.895, 23.466], radius: 1.5}
-      - {center: [17.978, 22.409], radius: 1.5}
-      - {center: [17.06, 21.352], radius: 1.5}
-    oracle: {waypoints: [[37.444, 13.898], [36.375, 27.625], [35.375, 29.375], [28.125, 35.625], [25.875, 36.125], [12.467, 35.581]], planned_length: 41.0801, driven_length: 40.7103, optimal_time: 13.5701, step_limit: 82, oracle_steps: 43, min_clearance: 2.1543, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5222, average_visibility: 6.5666, dispersion: 1.3976, characteristic_dimension: 9.5425, tortuosity: 1.242, score: 0.3302}
+      - {center: [28.632, 33.156], radius: 1.5}
+      - {center: [29.387, 32.501], radius: 1.5}
+      - {center: [16.176, 18.808], radius: 1.5}
+      - {center: [16.931, 18.153], radius: 1.5}
+      - {center: [27.876, 33.812], radius: 1.5}
+      - {center: [26.918, 32.708], radius: 1.5}
+      - {center: [25.96, 31.604], radius: 1.5}
+      - {center: [25.002, 30.501], radius: 1.5}
+      - {center: [24.044, 29.397], radius: 1.5}
+      - {center: [23.086, 28.293], radius: 1.5}
+      - {center: [22.128, 27.19], radius: 1.5}
+      - {center: [21.17, 26.086], radius: 1.5}
+      - {center: [20.212, 24.982], radius: 1.5}
+      - {center: [19.253, 23.879], radius: 1.5}
+      - {center: [18.295, 22.775], radius: 1.5}
+      - {center: [17.337, 21.671], radius: 1.5}
+      - {center: [16.379, 20.568], radius: 1.5}
+      - {center: [15.421, 19.464], radius: 1.5}
+    oracle: {waypoints: [[37.444, 13.898], [33.875, 34.75], [32.25, 36.625], [30.0, 38.375], [27.625, 38.875], [12.467, 35.581]], planned_length: 44.4257, driven_length: 43.4544, optimal_time: 14.4848, step_limit: 87, oracle_steps: 47, min_clearance: 3.4471, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3031, average_visibility: 6.8266, dispersion: 1.095, characteristic_dimension: 10.3537, tortuosity: 1.3432, score: 0.2842}
   - name: cup-easy-015
     dim: 2
     family: cup
     tier: easy
-    step_limit: 78
+    step_limit: 84
     start: {position: [36.394, 36.343], heading: -2.73}
     target: {center: [16.277, 12.888], radius: 2.0}
     obstacles:
-      - {center: [22.373, 26.23], radius: 1.5}
-      - {center: [23.313, 27.327], radius: 1.5}
-      - {center: [24.254, 28.423], radius: 1.5}
-      - {center: [25.194, 29.52], radius: 1.5}
-      - {center: [26.135, 30.616], radius: 1.5}
-      - {center: [27.075, 31.712], radius: 1.5}
-      - {center: [28.015, 32.809], radius: 1.5}
-      - {center: [28.956, 33.905], radius: 1.5}
-      - {center: [29.896, 35.002], radius: 1.5}
-      - {center: [29.963, 19.72], radius: 1.5}
-      - {center: [30.904, 20.816], radius: 1.5}
-      - {center: [31.844, 21.913], radius: 1.5}
-      - {center: [32.785, 23.009], radius: 1.5}
-      - {center: [33.725, 24.106], radius: 1.5}
-      - {center: [34.665, 25.202], radius: 1.5}
-      - {center: [35.606, 26.298], radius: 1.5}
-      - {center: [36.546, 27.395], radius: 1.5}
-      - {center: [37.487, 28.491], radius: 1.5}
-      - {center: [21.433, 25.134], radius: 1.5}
-      - {center: [22.517, 24.204], radius: 1.5}
-      - {center: [23.601, 23.274], radius: 1.5}
-      - {center: [24.686, 22.344], radius: 1.5}
-      - {center: [25.77, 21.414], radius: 1.5}
-      - {center: [26.854, 20.484], radius: 1.5}
-      - {center: [27.939, 19.554], radius: 1.5}
-      - {center: [29.023, 18.624], radius: 1.5}
-    oracle: {waypoints: [[36.394, 36.343], [30.625, 39.125], [28.375, 38.875], [26.375, 37.375], [16.375, 25.375], [16.277, 12.888]], planned_length: 39.2765, driven_length: 38.6913, optimal_time: 12.8971, step_limit: 78, oracle_steps: 41, min_clearance: 2.3397, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5118, average_visibility: 6.4017, dispersion: 1.7233, characteristic_dimension: 9.5355, tortuosity: 1.2711, score: 0.3472}
+      - {center: [18.668, 28.823], radius: 1.5}
+      - {center: [19.319, 29.582], radius: 1.5}
+      - {center: [33.09, 16.453], radius: 1.5}
+      - {center: [33.741, 17.212], radius: 1.5}
+      - {center: [18.017, 28.064], radius: 1.5}
+      - {center: [19.126, 27.112], radius: 1.5}
+      - {center: [20.236, 26.161], radius: 1.5}
+      - {center: [21.345, 25.209], radius: 1.5}
+      - {center: [22.454, 24.258], radius: 1.5}
+      - {center: [23.564, 23.306], radius: 1.5}
+      - {center: [24.673, 22.355], radius: 1.5}
+      - {center: [25.783, 21.403], radius: 1.5}
+      - {center: [26.892, 20.451], radius: 1.5}
+      - {center: [28.001, 19.5], radius: 1.5}
+      - {center: [29.111, 18.548], radius: 1.5}
+      - {center: [30.22, 17.597], radius: 1.5}
+      - {center: [31.329, 16.645], radius: 1.5}
+      - {center: [32.439, 15.694], radius: 1.5}
+    oracle: {waypoints: [[36.394, 36.343], [17.5, 34.25], [15.625, 33.0], [13.375, 30.0], [13.125, 27.0], [16.277, 12.888]], planned_length: 42.4832, driven_length: 41.9236, optimal_time: 13.9745, step_limit: 84, oracle_steps: 45, min_clearance: 3.2189, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2872, average_visibility: 6.8159, dispersion: 1.1462, characteristic_dimension: 10.3009, tortuosity: 1.3748, score: 0.2907}
   - name: cup-easy-016
     dim: 2
     family: cup
     tier: easy
-    step_limit: 83
+    step_limit: 90
     start: {position: [26.549, 7.796], heading: 1.94}
     target: {center: [31.008, 39.979], radius: 2.0}
     obstacles:
-      - {center: [36.373, 26.355], radius: 1.5}
-      - {center: [36.19, 25.035], radius: 1.5}
-      - {center: [36.007, 23.714], radius: 1.5}
-      - {center: [35.824, 22.393], radius: 1.5}
-      - {center: [35.641, 21.073], radius: 1.5}
-      - {center: [35.458, 19.752], radius: 1.5}
-      - {center: [22.505, 28.277], radius: 1.5}
-      - {center: [22.322, 26.956], radius: 1.5}
-      - {center: [22.139, 25.636], radius: 1.5}
-      - {center: [21.956, 24.315], radius: 1.5}
-      - {center: [21.773, 22.994], radius: 1.5}
-      - {center: [21.59, 21.673], radius: 1.5}
-      - {center: [36.556, 27.676], radius: 1.5}
-      - {center: [35.169, 27.868], radius: 1.5}
-      - {center: [33.782, 28.06], radius: 1.5}
-      - {center: [32.396, 28.253], radius: 1.5}
-      - {center: [31.009, 28.445], radius: 1.5}
-      - {center: [29.622, 28.637], radius: 1.5}
-      - {center: [28.235, 28.829], radius: 1.5}
-      - {center: [26.849, 29.021], radius: 1.5}
-      - {center: [25.462, 29.213], radius: 1.5}
-      - {center: [24.075, 29.406], radius: 1.5}
-      - {center: [22.688, 29.598], radius: 1.5}
-    oracle: {waypoints: [[26.549, 7.796], [38.625, 17.125], [39.625, 19.125], [40.625, 27.875], [40.375, 29.375], [38.875, 31.125], [31.008, 39.979]], planned_length: 41.9725, driven_length: 41.3711, optimal_time: 13.7904, step_limit: 83, oracle_steps: 45, min_clearance: 2.1498, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5055, average_visibility: 6.5548, dispersion: 1.4438, characteristic_dimension: 9.5128, tortuosity: 1.2918, score: 0.339}
+      - {center: [38.895, 26.342], radius: 1.5}
+      - {center: [38.758, 25.352], radius: 1.5}
+      - {center: [20.075, 28.95], radius: 1.5}
+      - {center: [19.937, 27.96], radius: 1.5}
+      - {center: [39.032, 27.333], radius: 1.5}
+      - {center: [37.584, 27.534], radius: 1.5}
+      - {center: [36.137, 27.734], radius: 1.5}
+      - {center: [34.689, 27.935], radius: 1.5}
+      - {center: [33.241, 28.135], radius: 1.5}
+      - {center: [31.794, 28.336], radius: 1.5}
+      - {center: [30.346, 28.537], radius: 1.5}
+      - {center: [28.898, 28.737], radius: 1.5}
+      - {center: [27.45, 28.938], radius: 1.5}
+      - {center: [26.003, 29.138], radius: 1.5}
+      - {center: [24.555, 29.339], radius: 1.5}
+      - {center: [23.107, 29.54], radius: 1.5}
+      - {center: [21.66, 29.74], radius: 1.5}
+      - {center: [20.212, 29.941], radius: 1.5}
+    oracle: {waypoints: [[26.549, 7.796], [42.875, 22.5], [43.75, 24.875], [43.875, 28.625], [42.5, 31.0], [31.008, 39.979]], planned_length: 45.5828, driven_length: 44.6225, optimal_time: 14.8742, step_limit: 90, oracle_steps: 50, min_clearance: 3.5402, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2983, average_visibility: 6.8105, dispersion: 1.4239, characteristic_dimension: 9.4692, tortuosity: 1.403, score: 0.3154}
   - name: cup-easy-017
     dim: 2
     family: cup
     tier: easy
-    step_limit: 85
+    step_limit: 86
     start: {position: [28.421, 38.361], heading: -2.313}
     target: {center: [16.539, 10.301], radius: 2.0}
     obstacles:
@@ -598,85 +501,69 @@ layouts:
       - {center: [26.854, 18.385], radius: 1.5}
       - {center: [28.2, 17.815], radius: 1.5}
       - {center: [29.546, 17.246], radius: 1.5}
-    oracle: {waypoints: [[28.421, 38.361], [34.375, 19.625], [34.375, 17.875], [32.875, 14.875], [28.125, 10.375], [16.539, 10.301]], planned_length: 42.8928, driven_length: 42.2, optimal_time: 14.0667, step_limit: 85, oracle_steps: 45, min_clearance: 2.6296, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5123, average_visibility: 6.7852, dispersion: 1.0636, characteristic_dimension: 9.5123, tortuosity: 1.4076, score: 0.3354}
+    oracle: {waypoints: [[28.421, 38.361], [35.25, 20.0], [35.125, 17.625], [33.75, 14.5], [28.125, 10.375], [16.539, 10.301]], planned_length: 43.9439, driven_length: 42.8833, optimal_time: 14.2944, step_limit: 86, oracle_steps: 48, min_clearance: 3.5299, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.201, average_visibility: 6.8401, dispersion: 1.0847, characteristic_dimension: 10.2393, tortuosity: 1.4421, score: 0.2995}
   - name: cup-easy-018
     dim: 2
     family: cup
     tier: easy
-    step_limit: 78
+    step_limit: 85
     start: {position: [41.73, 33.395], heading: -2.642}
     target: {center: [11.038, 26.684], radius: 2.0}
     obstacles:
-      - {center: [23.297, 35.51], radius: 1.5}
-      - {center: [24.708, 35.818], radius: 1.5}
-      - {center: [26.119, 36.127], radius: 1.5}
-      - {center: [27.53, 36.435], radius: 1.5}
-      - {center: [28.941, 36.744], radius: 1.5}
-      - {center: [30.352, 37.052], radius: 1.5}
-      - {center: [31.763, 37.361], radius: 1.5}
-      - {center: [33.174, 37.669], radius: 1.5}
-      - {center: [34.586, 37.978], radius: 1.5}
-      - {center: [25.433, 25.74], radius: 1.5}
-      - {center: [26.844, 26.049], radius: 1.5}
-      - {center: [28.255, 26.358], radius: 1.5}
-      - {center: [29.666, 26.666], radius: 1.5}
-      - {center: [31.077, 26.975], radius: 1.5}
-      - {center: [32.488, 27.283], radius: 1.5}
-      - {center: [33.899, 27.592], radius: 1.5}
-      - {center: [35.311, 27.9], radius: 1.5}
-      - {center: [36.722, 28.209], radius: 1.5}
-      - {center: [21.886, 35.201], radius: 1.5}
-      - {center: [22.191, 33.806], radius: 1.5}
-      - {center: [22.496, 32.41], radius: 1.5}
-      - {center: [22.801, 31.014], radius: 1.5}
-      - {center: [23.106, 29.619], radius: 1.5}
-      - {center: [23.411, 28.223], radius: 1.5}
-      - {center: [23.717, 26.828], radius: 1.5}
-      - {center: [24.022, 25.432], radius: 1.5}
-    oracle: {waypoints: [[41.73, 33.395], [40.625, 26.625], [39.375, 25.125], [38.125, 24.375], [24.375, 21.375], [22.875, 21.375], [11.038, 26.684]], planned_length: 38.8164, driven_length: 38.6777, optimal_time: 12.8926, step_limit: 78, oracle_steps: 41, min_clearance: 2.2109, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5097, average_visibility: 6.3595, dispersion: 1.7325, characteristic_dimension: 9.5255, tortuosity: 1.2355, score: 0.3444}
+      - {center: [21.901, 39.811], radius: 1.5}
+      - {center: [22.878, 40.024], radius: 1.5}
+      - {center: [25.96, 21.249], radius: 1.5}
+      - {center: [26.937, 21.463], radius: 1.5}
+      - {center: [20.924, 39.597], radius: 1.5}
+      - {center: [21.237, 38.169], radius: 1.5}
+      - {center: [21.549, 36.742], radius: 1.5}
+      - {center: [21.861, 35.314], radius: 1.5}
+      - {center: [22.173, 33.886], radius: 1.5}
+      - {center: [22.485, 32.458], radius: 1.5}
+      - {center: [22.798, 31.03], radius: 1.5}
+      - {center: [23.11, 29.603], radius: 1.5}
+      - {center: [23.422, 28.175], radius: 1.5}
+      - {center: [23.734, 26.747], radius: 1.5}
+      - {center: [24.046, 25.319], radius: 1.5}
+      - {center: [24.359, 23.891], radius: 1.5}
+      - {center: [24.671, 22.464], radius: 1.5}
+      - {center: [24.983, 21.036], radius: 1.5}
+    oracle: {waypoints: [[41.73, 33.395], [30.0, 17.5], [28.25, 16.625], [24.0, 16.125], [22.0, 17.0], [11.038, 26.684]], planned_length: 42.8004, driven_length: 42.2175, optimal_time: 14.0725, step_limit: 85, oracle_steps: 46, min_clearance: 3.2885, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2628, average_visibility: 6.8158, dispersion: 1.1329, characteristic_dimension: 10.2862, tortuosity: 1.3623, score: 0.2902}
   - name: cup-easy-019
     dim: 2
     family: cup
     tier: easy
-    step_limit: 78
+    step_limit: 84
     start: {position: [38.954, 19.435], heading: 2.962}
     target: {center: [10.206, 31.782], radius: 2.0}
     obstacles:
-      - {center: [25.309, 29.682], radius: 1.5}
-      - {center: [26.636, 29.112], radius: 1.5}
-      - {center: [27.963, 28.542], radius: 1.5}
-      - {center: [29.291, 27.972], radius: 1.5}
-      - {center: [30.618, 27.402], radius: 1.5}
-      - {center: [31.945, 26.832], radius: 1.5}
-      - {center: [33.272, 26.262], radius: 1.5}
-      - {center: [34.599, 25.692], radius: 1.5}
-      - {center: [35.927, 25.122], radius: 1.5}
-      - {center: [21.363, 20.493], radius: 1.5}
-      - {center: [22.69, 19.923], radius: 1.5}
-      - {center: [24.017, 19.353], radius: 1.5}
-      - {center: [25.344, 18.783], radius: 1.5}
-      - {center: [26.672, 18.213], radius: 1.5}
-      - {center: [27.999, 17.643], radius: 1.5}
-      - {center: [29.326, 17.073], radius: 1.5}
-      - {center: [30.653, 16.503], radius: 1.5}
-      - {center: [31.98, 15.933], radius: 1.5}
-      - {center: [23.982, 30.252], radius: 1.5}
-      - {center: [23.418, 28.939], radius: 1.5}
-      - {center: [22.854, 27.627], radius: 1.5}
-      - {center: [22.291, 26.314], radius: 1.5}
-      - {center: [21.727, 25.001], radius: 1.5}
-      - {center: [21.163, 23.689], radius: 1.5}
-      - {center: [20.599, 22.376], radius: 1.5}
-      - {center: [20.035, 21.063], radius: 1.5}
-    oracle: {waypoints: [[38.954, 19.435], [40.125, 25.625], [39.375, 27.375], [34.625, 31.875], [24.125, 34.375], [10.206, 31.782]], planned_length: 39.6988, driven_length: 38.8114, optimal_time: 12.9371, step_limit: 78, oracle_steps: 43, min_clearance: 2.202, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5077, average_visibility: 6.4887, dispersion: 1.7375, characteristic_dimension: 9.5112, tortuosity: 1.2688, score: 0.3454}
+      - {center: [26.677, 33.992], radius: 1.5}
+      - {center: [27.595, 33.597], radius: 1.5}
+      - {center: [19.178, 16.534], radius: 1.5}
+      - {center: [20.097, 16.139], radius: 1.5}
+      - {center: [25.758, 34.387], radius: 1.5}
+      - {center: [25.181, 33.044], radius: 1.5}
+      - {center: [24.604, 31.701], radius: 1.5}
+      - {center: [24.027, 30.358], radius: 1.5}
+      - {center: [23.451, 29.015], radius: 1.5}
+      - {center: [22.874, 27.672], radius: 1.5}
+      - {center: [22.297, 26.329], radius: 1.5}
+      - {center: [21.72, 24.986], radius: 1.5}
+      - {center: [21.143, 23.643], radius: 1.5}
+      - {center: [20.567, 22.3], radius: 1.5}
+      - {center: [19.99, 20.957], radius: 1.5}
+      - {center: [19.413, 19.614], radius: 1.5}
+      - {center: [18.836, 18.272], radius: 1.5}
+      - {center: [18.26, 16.929], radius: 1.5}
+    oracle: {waypoints: [[38.954, 19.435], [31.5, 36.75], [29.75, 38.125], [26.125, 39.375], [23.5, 38.875], [10.206, 31.782]], planned_length: 42.6514, driven_length: 41.506, optimal_time: 13.8353, step_limit: 84, oracle_steps: 46, min_clearance: 3.3004, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3313, average_visibility: 6.8206, dispersion: 1.1047, characteristic_dimension: 10.3338, tortuosity: 1.3632, score: 0.2861}
   - name: cup-easy-020
     dim: 2
     family: cup
     tier: easy
-    step_limit: 83
+    step_limit: 84
     start: {position: [35.557, 12.828], heading: 1.778}
     target: {center: [15.721, 36.971], radius: 2.0}
     obstacles:
@@ -698,77 +585,64 @@ layouts:
       - {center: [17.104, 23.506], radius: 1.5}
       - {center: [15.975, 22.578], radius: 1.5}
       - {center: [14.846, 21.65], radius: 1.5}
-    oracle: {waypoints: [[35.557, 12.828], [34.875, 33.125], [33.875, 34.875], [31.875, 37.125], [29.875, 37.875], [15.721, 36.971]], planned_length: 41.6533, driven_length: 41.1295, optimal_time: 13.7098, step_limit: 83, oracle_steps: 42, min_clearance: 2.5706, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5177, average_visibility: 6.7344, dispersion: 1.131, characteristic_dimension: 9.5232, tortuosity: 1.333, score: 0.3302}
+    oracle: {waypoints: [[35.557, 12.828], [35.625, 33.5], [34.75, 35.25], [32.5, 37.75], [29.875, 38.75], [15.721, 36.971]], planned_length: 43.0665, driven_length: 41.704, optimal_time: 13.9013, step_limit: 84, oracle_steps: 45, min_clearance: 3.2818, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3255, average_visibility: 6.8132, dispersion: 1.1494, characteristic_dimension: 10.327, tortuosity: 1.3783, score: 0.2894}
   - name: cup-easy-021
     dim: 2
     family: cup
     tier: easy
-    step_limit: 83
+    step_limit: 88
     start: {position: [34.402, 39.143], heading: -2.112}
     target: {center: [20.302, 9.759], radius: 2.0}
     obstacles:
-      - {center: [21.593, 26.527], radius: 1.5}
-      - {center: [22.218, 27.829], radius: 1.5}
-      - {center: [22.843, 29.131], radius: 1.5}
-      - {center: [23.468, 30.434], radius: 1.5}
-      - {center: [24.093, 31.736], radius: 1.5}
-      - {center: [24.718, 33.038], radius: 1.5}
-      - {center: [25.343, 34.34], radius: 1.5}
-      - {center: [25.968, 35.643], radius: 1.5}
-      - {center: [26.593, 36.945], radius: 1.5}
-      - {center: [30.609, 22.201], radius: 1.5}
-      - {center: [31.234, 23.503], radius: 1.5}
-      - {center: [31.859, 24.805], radius: 1.5}
-      - {center: [32.484, 26.107], radius: 1.5}
-      - {center: [33.109, 27.41], radius: 1.5}
-      - {center: [33.733, 28.712], radius: 1.5}
-      - {center: [34.358, 30.014], radius: 1.5}
-      - {center: [34.983, 31.316], radius: 1.5}
-      - {center: [35.608, 32.619], radius: 1.5}
-      - {center: [20.968, 25.225], radius: 1.5}
-      - {center: [22.256, 24.607], radius: 1.5}
-      - {center: [23.544, 23.989], radius: 1.5}
-      - {center: [24.832, 23.37], radius: 1.5}
-      - {center: [26.12, 22.752], radius: 1.5}
-      - {center: [27.408, 22.134], radius: 1.5}
-      - {center: [28.696, 21.516], radius: 1.5}
-      - {center: [29.984, 20.898], radius: 1.5}
-    oracle: {waypoints: [[34.402, 39.143], [39.125, 34.875], [39.625, 33.125], [39.625, 31.375], [33.375, 18.625], [24.625, 9.875], [20.302, 9.759]], planned_length: 40.8342, driven_length: 41.2069, optimal_time: 13.7356, step_limit: 83, oracle_steps: 45, min_clearance: 2.2483, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5027, average_visibility: 6.4253, dispersion: 1.5758, characteristic_dimension: 9.5053, tortuosity: 1.2529, score: 0.3414}
+      - {center: [17.344, 28.073], radius: 1.5}
+      - {center: [17.776, 28.975], radius: 1.5}
+      - {center: [34.474, 19.853], radius: 1.5}
+      - {center: [34.906, 20.754], radius: 1.5}
+      - {center: [16.911, 27.172], radius: 1.5}
+      - {center: [18.229, 26.539], radius: 1.5}
+      - {center: [19.547, 25.907], radius: 1.5}
+      - {center: [20.864, 25.275], radius: 1.5}
+      - {center: [22.182, 24.642], radius: 1.5}
+      - {center: [23.5, 24.01], radius: 1.5}
+      - {center: [24.817, 23.378], radius: 1.5}
+      - {center: [26.135, 22.745], radius: 1.5}
+      - {center: [27.453, 22.113], radius: 1.5}
+      - {center: [28.77, 21.481], radius: 1.5}
+      - {center: [30.088, 20.848], radius: 1.5}
+      - {center: [31.406, 20.216], radius: 1.5}
+      - {center: [32.723, 19.584], radius: 1.5}
+      - {center: [34.041, 18.951], radius: 1.5}
+    oracle: {waypoints: [[34.402, 39.143], [40.0, 20.625], [38.75, 17.25], [38.25, 16.25], [30.625, 9.875], [20.302, 9.759]], planned_length: 44.3253, driven_length: 43.5335, optimal_time: 14.5112, step_limit: 88, oracle_steps: 49, min_clearance: 3.3129, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2728, average_visibility: 6.8517, dispersion: 0.9497, characteristic_dimension: 10.2894, tortuosity: 1.36, score: 0.2839}
   - name: cup-easy-022
     dim: 2
     family: cup
     tier: easy
-    step_limit: 81
+    step_limit: 87
     start: {position: [8.992, 32.612], heading: -0.115}
     target: {center: [40.567, 22.212], radius: 2.0}
     obstacles:
-      - {center: [26.301, 20.739], radius: 1.5}
-      - {center: [25.035, 21.156], radius: 1.5}
-      - {center: [23.769, 21.573], radius: 1.5}
-      - {center: [22.502, 21.99], radius: 1.5}
-      - {center: [21.236, 22.407], radius: 1.5}
-      - {center: [19.969, 22.824], radius: 1.5}
-      - {center: [30.681, 34.036], radius: 1.5}
-      - {center: [29.415, 34.453], radius: 1.5}
-      - {center: [28.148, 34.871], radius: 1.5}
-      - {center: [26.882, 35.288], radius: 1.5}
-      - {center: [25.615, 35.705], radius: 1.5}
-      - {center: [24.349, 36.122], radius: 1.5}
-      - {center: [27.568, 20.322], radius: 1.5}
-      - {center: [28.006, 21.652], radius: 1.5}
-      - {center: [28.444, 22.981], radius: 1.5}
-      - {center: [28.882, 24.311], radius: 1.5}
-      - {center: [29.32, 25.641], radius: 1.5}
-      - {center: [29.758, 26.971], radius: 1.5}
-      - {center: [30.196, 28.3], radius: 1.5}
-      - {center: [30.633, 29.63], radius: 1.5}
-      - {center: [31.071, 30.96], radius: 1.5}
-      - {center: [31.509, 32.29], radius: 1.5}
-      - {center: [31.947, 33.619], radius: 1.5}
-    oracle: {waypoints: [[8.992, 32.612], [16.875, 20.125], [18.125, 19.125], [27.375, 16.125], [29.375, 16.625], [40.567, 22.212]], planned_length: 40.6628, driven_length: 40.3908, optimal_time: 13.4636, step_limit: 81, oracle_steps: 43, min_clearance: 2.1744, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5263, average_visibility: 6.5605, dispersion: 1.4268, characteristic_dimension: 9.5528, tortuosity: 1.2232, score: 0.3283}
+      - {center: [25.836, 18.26], radius: 1.5}
+      - {center: [24.886, 18.573], radius: 1.5}
+      - {center: [31.78, 36.307], radius: 1.5}
+      - {center: [30.83, 36.619], radius: 1.5}
+      - {center: [26.786, 17.947], radius: 1.5}
+      - {center: [27.243, 19.336], radius: 1.5}
+      - {center: [27.7, 20.724], radius: 1.5}
+      - {center: [28.157, 22.112], radius: 1.5}
+      - {center: [28.615, 23.5], radius: 1.5}
+      - {center: [29.072, 24.888], radius: 1.5}
+      - {center: [29.529, 26.276], radius: 1.5}
+      - {center: [29.986, 27.665], radius: 1.5}
+      - {center: [30.443, 29.053], radius: 1.5}
+      - {center: [30.901, 30.441], radius: 1.5}
+      - {center: [31.358, 31.829], radius: 1.5}
+      - {center: [31.815, 33.217], radius: 1.5}
+      - {center: [32.272, 34.606], radius: 1.5}
+      - {center: [32.729, 35.994], radius: 1.5}
+    oracle: {waypoints: [[8.992, 32.612], [21.125, 15.25], [23.125, 13.875], [26.625, 12.875], [28.875, 13.375], [40.567, 22.212]], planned_length: 44.2092, driven_length: 43.2262, optimal_time: 14.4087, step_limit: 87, oracle_steps: 47, min_clearance: 3.6686, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3697, average_visibility: 6.8243, dispersion: 1.1011, characteristic_dimension: 10.4269, tortuosity: 1.3299, score: 0.2791}
   - name: cup-easy-023
     dim: 2
     family: cup
@@ -795,13 +669,13 @@ layouts:
       - {center: [23.384, 34.693], radius: 1.5}
       - {center: [22.476, 35.838], radius: 1.5}
       - {center: [21.567, 36.983], radius: 1.5}
-    oracle: {waypoints: [[12.497, 15.9], [33.125, 16.875], [35.625, 18.625], [38.125, 21.375], [38.124, 36.225]], planned_length: 42.2692, driven_length: 41.8315, optimal_time: 13.9438, step_limit: 84, oracle_steps: 43, min_clearance: 2.5911, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5025, average_visibility: 6.7693, dispersion: 1.0643, characteristic_dimension: 9.5041, tortuosity: 1.2923, score: 0.3237}
+    oracle: {waypoints: [[12.497, 15.9], [33.5, 16.125], [36.25, 18.0], [38.375, 21.375], [38.124, 36.225]], planned_length: 43.173, driven_length: 41.8214, optimal_time: 13.9405, step_limit: 84, oracle_steps: 45, min_clearance: 3.3032, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1171, average_visibility: 6.8162, dispersion: 1.0805, characteristic_dimension: 10.1651, tortuosity: 1.3199, score: 0.2917}
   - name: cup-easy-024
     dim: 2
     family: cup
     tier: easy
-    step_limit: 85
+    step_limit: 88
     start: {position: [19.324, 7.741], heading: 1.603}
     target: {center: [26.912, 39.694], radius: 2.0}
     obstacles:
@@ -823,121 +697,97 @@ layouts:
       - {center: [18.572, 29.397], radius: 1.5}
       - {center: [17.15, 29.735], radius: 1.5}
       - {center: [15.728, 30.072], radius: 1.5}
-    oracle: {waypoints: [[19.324, 7.741], [11.125, 27.625], [11.625, 31.125], [12.875, 33.125], [25.875, 39.625], [26.912, 39.694]], planned_length: 42.9758, driven_length: 42.0101, optimal_time: 14.0034, step_limit: 85, oracle_steps: 43, min_clearance: 2.6098, buffer: 1.0}
-    metrics: {closest_obstacle: 2.508, average_visibility: 6.7487, dispersion: 1.0867, characteristic_dimension: 9.5133, tortuosity: 1.3086, score: 0.3264}
+    oracle: {waypoints: [[19.324, 7.741], [10.25, 27.625], [10.875, 31.375], [12.25, 33.75], [25.875, 39.625], [26.912, 39.694]], planned_length: 44.2796, driven_length: 43.5888, optimal_time: 14.5296, step_limit: 88, oracle_steps: 47, min_clearance: 3.3644, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2547, average_visibility: 6.8155, dispersion: 1.0615, characteristic_dimension: 10.2574, tortuosity: 1.3483, score: 0.2877}
   - name: cup-easy-025
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 87
     start: {position: [10.876, 26.992], heading: 0.004}
     target: {center: [41.009, 22.782], radius: 2.0}
     obstacles:
-      - {center: [28.051, 19.336], radius: 1.5}
-      - {center: [26.62, 19.536], radius: 1.5}
-      - {center: [25.19, 19.736], radius: 1.5}
-      - {center: [23.759, 19.936], radius: 1.5}
-      - {center: [22.328, 20.136], radius: 1.5}
-      - {center: [20.898, 20.336], radius: 1.5}
-      - {center: [19.467, 20.536], radius: 1.5}
-      - {center: [18.037, 20.735], radius: 1.5}
-      - {center: [16.606, 20.935], radius: 1.5}
-      - {center: [29.434, 29.24], radius: 1.5}
-      - {center: [28.004, 29.44], radius: 1.5}
-      - {center: [26.573, 29.64], radius: 1.5}
-      - {center: [25.143, 29.84], radius: 1.5}
-      - {center: [23.712, 30.04], radius: 1.5}
-      - {center: [22.282, 30.24], radius: 1.5}
-      - {center: [20.851, 30.439], radius: 1.5}
-      - {center: [19.42, 30.639], radius: 1.5}
-      - {center: [17.99, 30.839], radius: 1.5}
-      - {center: [29.481, 19.137], radius: 1.5}
-      - {center: [29.679, 20.551], radius: 1.5}
-      - {center: [29.877, 21.966], radius: 1.5}
-      - {center: [30.074, 23.381], radius: 1.5}
-      - {center: [30.272, 24.796], radius: 1.5}
-      - {center: [30.47, 26.211], radius: 1.5}
-      - {center: [30.667, 27.626], radius: 1.5}
-      - {center: [30.865, 29.04], radius: 1.5}
-    oracle: {waypoints: [[10.876, 26.992], [15.125, 33.875], [16.875, 34.875], [19.625, 34.875], [32.625, 32.875], [36.625, 29.125], [41.009, 22.782]], planned_length: 39.2009, driven_length: 38.4579, optimal_time: 12.8193, step_limit: 77, oracle_steps: 41, min_clearance: 2.362, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5033, average_visibility: 6.3733, dispersion: 1.8354, characteristic_dimension: 9.5033, tortuosity: 1.2884, score: 0.3538}
+      - {center: [27.868, 14.818], radius: 1.5}
+      - {center: [26.878, 14.957], radius: 1.5}
+      - {center: [30.497, 33.635], radius: 1.5}
+      - {center: [29.507, 33.774], radius: 1.5}
+      - {center: [28.859, 14.68], radius: 1.5}
+      - {center: [29.061, 16.127], radius: 1.5}
+      - {center: [29.263, 17.575], radius: 1.5}
+      - {center: [29.465, 19.022], radius: 1.5}
+      - {center: [29.667, 20.47], radius: 1.5}
+      - {center: [29.87, 21.917], radius: 1.5}
+      - {center: [30.072, 23.365], radius: 1.5}
+      - {center: [30.274, 24.812], radius: 1.5}
+      - {center: [30.476, 26.26], radius: 1.5}
+      - {center: [30.679, 27.707], radius: 1.5}
+      - {center: [30.881, 29.155], radius: 1.5}
+      - {center: [31.083, 30.602], radius: 1.5}
+      - {center: [31.285, 32.05], radius: 1.5}
+      - {center: [31.488, 33.497], radius: 1.5}
+    oracle: {waypoints: [[10.876, 26.992], [23.75, 11.0], [26.125, 10.0], [29.75, 9.75], [31.25, 10.25], [33.375, 12.5], [41.009, 22.782]], planned_length: 44.2228, driven_length: 43.3085, optimal_time: 14.4362, step_limit: 87, oracle_steps: 48, min_clearance: 3.5478, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2807, average_visibility: 6.8072, dispersion: 1.1461, characteristic_dimension: 10.2833, tortuosity: 1.4535, score: 0.2994}
   - name: cup-easy-026
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 82
     start: {position: [13.617, 13.496], heading: 0.817}
     target: {center: [33.639, 36.004], radius: 2.0}
     obstacles:
-      - {center: [28.624, 21.328], radius: 1.5}
-      - {center: [27.664, 20.249], radius: 1.5}
-      - {center: [26.704, 19.17], radius: 1.5}
-      - {center: [25.744, 18.09], radius: 1.5}
-      - {center: [24.784, 17.011], radius: 1.5}
-      - {center: [23.824, 15.932], radius: 1.5}
-      - {center: [22.864, 14.853], radius: 1.5}
-      - {center: [21.904, 13.773], radius: 1.5}
-      - {center: [20.944, 12.694], radius: 1.5}
-      - {center: [21.153, 27.975], radius: 1.5}
-      - {center: [20.193, 26.895], radius: 1.5}
-      - {center: [19.233, 25.816], radius: 1.5}
-      - {center: [18.272, 24.737], radius: 1.5}
-      - {center: [17.312, 23.658], radius: 1.5}
-      - {center: [16.352, 22.578], radius: 1.5}
-      - {center: [15.392, 21.499], radius: 1.5}
-      - {center: [14.432, 20.42], radius: 1.5}
-      - {center: [13.472, 19.341], radius: 1.5}
-      - {center: [29.584, 22.407], radius: 1.5}
-      - {center: [28.517, 23.357], radius: 1.5}
-      - {center: [27.45, 24.306], radius: 1.5}
-      - {center: [26.382, 25.256], radius: 1.5}
-      - {center: [25.315, 26.205], radius: 1.5}
-      - {center: [24.247, 27.155], radius: 1.5}
-      - {center: [23.18, 28.104], radius: 1.5}
-      - {center: [22.113, 29.054], radius: 1.5}
-    oracle: {waypoints: [[13.617, 13.496], [10.125, 16.875], [9.375, 18.625], [9.375, 20.375], [10.625, 22.375], [20.625, 33.375], [33.639, 36.004]], planned_length: 39.0146, driven_length: 39.0039, optimal_time: 13.0013, step_limit: 79, oracle_steps: 43, min_clearance: 2.2757, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5082, average_visibility: 6.3764, dispersion: 1.7468, characteristic_dimension: 9.5114, tortuosity: 1.2951, score: 0.352}
+      - {center: [32.282, 18.669], radius: 1.5}
+      - {center: [31.617, 17.922], radius: 1.5}
+      - {center: [18.086, 31.297], radius: 1.5}
+      - {center: [17.421, 30.55], radius: 1.5}
+      - {center: [32.947, 19.417], radius: 1.5}
+      - {center: [31.855, 20.388], radius: 1.5}
+      - {center: [30.763, 21.359], radius: 1.5}
+      - {center: [29.67, 22.331], radius: 1.5}
+      - {center: [28.578, 23.302], radius: 1.5}
+      - {center: [27.486, 24.274], radius: 1.5}
+      - {center: [26.394, 25.245], radius: 1.5}
+      - {center: [25.302, 26.216], radius: 1.5}
+      - {center: [24.21, 27.188], radius: 1.5}
+      - {center: [23.118, 28.159], radius: 1.5}
+      - {center: [22.026, 29.13], radius: 1.5}
+      - {center: [20.934, 30.102], radius: 1.5}
+      - {center: [19.842, 31.073], radius: 1.5}
+      - {center: [18.75, 32.045], radius: 1.5}
+    oracle: {waypoints: [[13.617, 13.496], [12.625, 32.0], [14.0, 34.25], [17.0, 36.75], [33.639, 36.004]], planned_length: 41.7283, driven_length: 40.6969, optimal_time: 13.5656, step_limit: 82, oracle_steps: 46, min_clearance: 3.0954, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1221, average_visibility: 6.7971, dispersion: 1.1548, characteristic_dimension: 10.128, tortuosity: 1.3852, score: 0.3017}
   - name: cup-easy-027
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 82
     start: {position: [21.982, 42.928], heading: -1.767}
     target: {center: [17.682, 12.66], radius: 2.0}
     obstacles:
-      - {center: [13.27, 27.748], radius: 1.5}
-      - {center: [13.473, 29.178], radius: 1.5}
-      - {center: [13.676, 30.608], radius: 1.5}
-      - {center: [13.879, 32.038], radius: 1.5}
-      - {center: [14.083, 33.469], radius: 1.5}
-      - {center: [14.286, 34.899], radius: 1.5}
-      - {center: [14.489, 36.329], radius: 1.5}
-      - {center: [14.692, 37.759], radius: 1.5}
-      - {center: [14.895, 39.189], radius: 1.5}
-      - {center: [23.171, 26.342], radius: 1.5}
-      - {center: [23.374, 27.772], radius: 1.5}
-      - {center: [23.577, 29.202], radius: 1.5}
-      - {center: [23.78, 30.632], radius: 1.5}
-      - {center: [23.983, 32.062], radius: 1.5}
-      - {center: [24.186, 33.492], radius: 1.5}
-      - {center: [24.39, 34.922], radius: 1.5}
-      - {center: [24.593, 36.352], radius: 1.5}
-      - {center: [24.796, 37.782], radius: 1.5}
-      - {center: [13.067, 26.318], radius: 1.5}
-      - {center: [14.481, 26.117], radius: 1.5}
-      - {center: [15.896, 25.916], radius: 1.5}
-      - {center: [17.31, 25.715], radius: 1.5}
-      - {center: [18.724, 25.514], radius: 1.5}
-      - {center: [20.139, 25.313], radius: 1.5}
-      - {center: [21.553, 25.113], radius: 1.5}
-      - {center: [22.967, 24.912], radius: 1.5}
-    oracle: {waypoints: [[21.982, 42.928], [26.875, 41.375], [28.375, 39.875], [28.875, 38.125], [27.125, 24.125], [26.125, 22.375], [17.682, 12.66]], planned_length: 38.0705, driven_length: 38.2777, optimal_time: 12.7592, step_limit: 77, oracle_steps: 42, min_clearance: 2.2684, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5012, average_visibility: 6.3534, dispersion: 1.7532, characteristic_dimension: 9.5108, tortuosity: 1.2453, score: 0.3469}
+      - {center: [8.752, 27.941], radius: 1.5}
+      - {center: [8.893, 28.931], radius: 1.5}
+      - {center: [27.563, 25.269], radius: 1.5}
+      - {center: [27.704, 26.259], radius: 1.5}
+      - {center: [8.612, 26.951], radius: 1.5}
+      - {center: [10.059, 26.745], radius: 1.5}
+      - {center: [11.506, 26.54], radius: 1.5}
+      - {center: [12.953, 26.334], radius: 1.5}
+      - {center: [14.4, 26.129], radius: 1.5}
+      - {center: [15.847, 25.923], radius: 1.5}
+      - {center: [17.294, 25.718], radius: 1.5}
+      - {center: [18.741, 25.512], radius: 1.5}
+      - {center: [20.188, 25.306], radius: 1.5}
+      - {center: [21.635, 25.101], radius: 1.5}
+      - {center: [23.082, 24.895], radius: 1.5}
+      - {center: [24.529, 24.69], radius: 1.5}
+      - {center: [25.976, 24.484], radius: 1.5}
+      - {center: [27.423, 24.279], radius: 1.5}
+    oracle: {waypoints: [[21.982, 42.928], [32.5, 27.75], [32.625, 25.25], [31.875, 22.0], [27.125, 18.125], [17.682, 12.66]], planned_length: 41.3452, driven_length: 40.5754, optimal_time: 13.5251, step_limit: 82, oracle_steps: 45, min_clearance: 3.1875, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.081, average_visibility: 6.8099, dispersion: 1.1617, characteristic_dimension: 10.0992, tortuosity: 1.3524, score: 0.3}
   - name: cup-easy-028
     dim: 2
     family: cup
     tier: easy
-    step_limit: 81
+    step_limit: 82
     start: {position: [19.959, 43.154], heading: -1.549}
     target: {center: [21.147, 12.497], radius: 2.0}
     obstacles:
@@ -959,121 +809,97 @@ layouts:
       - {center: [25.913, 25.885], radius: 1.5}
       - {center: [27.373, 25.941], radius: 1.5}
       - {center: [28.833, 25.998], radius: 1.5}
-    oracle: {waypoints: [[19.959, 43.154], [32.375, 30.125], [32.875, 28.125], [32.875, 24.875], [32.125, 23.625], [21.147, 12.497]], planned_length: 40.3985, driven_length: 40.1713, optimal_time: 13.3904, step_limit: 81, oracle_steps: 42, min_clearance: 2.4985, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5103, average_visibility: 6.7369, dispersion: 1.1411, characteristic_dimension: 9.5104, tortuosity: 1.3168, score: 0.329}
+    oracle: {waypoints: [[19.959, 43.154], [33.125, 30.5], [33.75, 28.25], [33.625, 24.5], [32.75, 22.875], [21.147, 12.497]], planned_length: 41.761, driven_length: 40.8504, optimal_time: 13.6168, step_limit: 82, oracle_steps: 45, min_clearance: 3.2179, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3332, average_visibility: 6.8146, dispersion: 1.1361, characteristic_dimension: 10.3335, tortuosity: 1.3612, score: 0.2868}
   - name: cup-easy-029
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 86
     start: {position: [39.089, 33.727], heading: -2.949}
     target: {center: [8.065, 28.029], radius: 2.0}
     obstacles:
-      - {center: [20.013, 34.136], radius: 1.5}
-      - {center: [21.434, 34.397], radius: 1.5}
-      - {center: [22.854, 34.658], radius: 1.5}
-      - {center: [24.275, 34.919], radius: 1.5}
-      - {center: [25.696, 35.18], radius: 1.5}
-      - {center: [27.117, 35.441], radius: 1.5}
-      - {center: [28.537, 35.702], radius: 1.5}
-      - {center: [29.958, 35.963], radius: 1.5}
-      - {center: [31.379, 36.224], radius: 1.5}
-      - {center: [21.819, 24.301], radius: 1.5}
-      - {center: [23.24, 24.562], radius: 1.5}
-      - {center: [24.661, 24.823], radius: 1.5}
-      - {center: [26.081, 25.084], radius: 1.5}
-      - {center: [27.502, 25.345], radius: 1.5}
-      - {center: [28.923, 25.605], radius: 1.5}
-      - {center: [30.343, 25.866], radius: 1.5}
-      - {center: [31.764, 26.127], radius: 1.5}
-      - {center: [33.185, 26.388], radius: 1.5}
-      - {center: [18.592, 33.876], radius: 1.5}
-      - {center: [18.85, 32.47], radius: 1.5}
-      - {center: [19.108, 31.065], radius: 1.5}
-      - {center: [19.367, 29.66], radius: 1.5}
-      - {center: [19.625, 28.255], radius: 1.5}
-      - {center: [19.883, 26.85], radius: 1.5}
-      - {center: [20.141, 25.445], radius: 1.5}
-      - {center: [20.399, 24.04], radius: 1.5}
-    oracle: {waypoints: [[39.089, 33.727], [34.125, 39.375], [32.125, 40.375], [25.125, 39.375], [16.875, 37.625], [15.625, 36.625], [8.065, 28.029]], planned_length: 38.3083, driven_length: 38.4108, optimal_time: 12.8036, step_limit: 77, oracle_steps: 41, min_clearance: 2.3328, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5015, average_visibility: 6.3649, dispersion: 1.7935, characteristic_dimension: 9.5175, tortuosity: 1.2145, score: 0.3434}
+      - {center: [18.763, 38.482], radius: 1.5}
+      - {center: [19.747, 38.663], radius: 1.5}
+      - {center: [22.195, 19.795], radius: 1.5}
+      - {center: [23.179, 19.975], radius: 1.5}
+      - {center: [17.78, 38.301], radius: 1.5}
+      - {center: [18.044, 36.864], radius: 1.5}
+      - {center: [18.308, 35.426], radius: 1.5}
+      - {center: [18.572, 33.989], radius: 1.5}
+      - {center: [18.836, 32.551], radius: 1.5}
+      - {center: [19.1, 31.114], radius: 1.5}
+      - {center: [19.364, 29.677], radius: 1.5}
+      - {center: [19.628, 28.239], radius: 1.5}
+      - {center: [19.892, 26.802], radius: 1.5}
+      - {center: [20.156, 25.364], radius: 1.5}
+      - {center: [20.42, 23.927], radius: 1.5}
+      - {center: [20.684, 22.489], radius: 1.5}
+      - {center: [20.948, 21.052], radius: 1.5}
+      - {center: [21.211, 19.614], radius: 1.5}
+    oracle: {waypoints: [[39.089, 33.727], [21.125, 43.5], [19.125, 43.625], [15.25, 42.625], [8.125, 33.875], [8.065, 28.029]], planned_length: 43.5865, driven_length: 42.5703, optimal_time: 14.1901, step_limit: 86, oracle_steps: 48, min_clearance: 3.4716, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1926, average_visibility: 6.8312, dispersion: 1.2386, characteristic_dimension: 9.8395, tortuosity: 1.3818, score: 0.3051}
   - name: cup-easy-030
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 86
     start: {position: [23.855, 9.761], heading: 2.179}
     target: {center: [18.829, 42.74], radius: 2.0}
     obstacles:
-      - {center: [24.828, 27.948], radius: 1.5}
-      - {center: [25.046, 26.52], radius: 1.5}
-      - {center: [25.263, 25.092], radius: 1.5}
-      - {center: [25.481, 23.664], radius: 1.5}
-      - {center: [25.699, 22.236], radius: 1.5}
-      - {center: [25.916, 20.808], radius: 1.5}
-      - {center: [26.134, 19.38], radius: 1.5}
-      - {center: [26.351, 17.952], radius: 1.5}
-      - {center: [26.569, 16.524], radius: 1.5}
-      - {center: [14.942, 26.442], radius: 1.5}
-      - {center: [15.16, 25.014], radius: 1.5}
-      - {center: [15.377, 23.586], radius: 1.5}
-      - {center: [15.595, 22.158], radius: 1.5}
-      - {center: [15.813, 20.73], radius: 1.5}
-      - {center: [16.03, 19.302], radius: 1.5}
-      - {center: [16.248, 17.874], radius: 1.5}
-      - {center: [16.466, 16.446], radius: 1.5}
-      - {center: [16.683, 15.018], radius: 1.5}
-      - {center: [24.61, 29.376], radius: 1.5}
-      - {center: [23.198, 29.161], radius: 1.5}
-      - {center: [21.786, 28.946], radius: 1.5}
-      - {center: [20.374, 28.73], radius: 1.5}
-      - {center: [18.961, 28.515], radius: 1.5}
-      - {center: [17.549, 28.3], radius: 1.5}
-      - {center: [16.137, 28.085], radius: 1.5}
-      - {center: [14.725, 27.869], radius: 1.5}
-    oracle: {waypoints: [[23.855, 9.761], [29.125, 13.375], [30.125, 14.375], [30.625, 16.125], [30.375, 19.625], [28.375, 31.125], [18.829, 42.74]], planned_length: 39.8404, driven_length: 39.1586, optimal_time: 13.0529, step_limit: 79, oracle_steps: 43, min_clearance: 2.4045, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5097, average_visibility: 6.3936, dispersion: 1.6646, characteristic_dimension: 9.5257, tortuosity: 1.1943, score: 0.3361}
+      - {center: [29.21, 29.065], radius: 1.5}
+      - {center: [29.36, 28.077], radius: 1.5}
+      - {center: [10.427, 26.203], radius: 1.5}
+      - {center: [10.577, 25.214], radius: 1.5}
+      - {center: [29.059, 30.054], radius: 1.5}
+      - {center: [27.614, 29.834], radius: 1.5}
+      - {center: [26.169, 29.614], radius: 1.5}
+      - {center: [24.725, 29.393], radius: 1.5}
+      - {center: [23.28, 29.173], radius: 1.5}
+      - {center: [21.835, 28.953], radius: 1.5}
+      - {center: [20.39, 28.733], radius: 1.5}
+      - {center: [18.945, 28.513], radius: 1.5}
+      - {center: [17.5, 28.292], radius: 1.5}
+      - {center: [16.055, 28.072], radius: 1.5}
+      - {center: [14.611, 27.852], radius: 1.5}
+      - {center: [13.166, 27.632], radius: 1.5}
+      - {center: [11.721, 27.412], radius: 1.5}
+      - {center: [10.276, 27.192], radius: 1.5}
+    oracle: {waypoints: [[23.855, 9.761], [34.125, 26.5], [34.125, 30.0], [33.375, 32.625], [23.625, 41.375], [18.829, 42.74]], planned_length: 43.9555, driven_length: 42.9267, optimal_time: 14.3089, step_limit: 86, oracle_steps: 48, min_clearance: 3.4427, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.265, average_visibility: 6.8372, dispersion: 1.0282, characteristic_dimension: 10.2651, tortuosity: 1.3176, score: 0.2823}
   - name: cup-easy-031
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 88
     start: {position: [22.679, 11.118], heading: 1.025}
     target: {center: [34.642, 40.517], radius: 2.0}
     obstacles:
-      - {center: [33.88, 26.083], radius: 1.5}
-      - {center: [33.335, 24.745], radius: 1.5}
-      - {center: [32.791, 23.407], radius: 1.5}
-      - {center: [32.247, 22.069], radius: 1.5}
-      - {center: [31.702, 20.732], radius: 1.5}
-      - {center: [31.158, 19.394], radius: 1.5}
-      - {center: [30.613, 18.056], radius: 1.5}
-      - {center: [30.069, 16.718], radius: 1.5}
-      - {center: [29.525, 15.38], radius: 1.5}
-      - {center: [24.617, 29.852], radius: 1.5}
-      - {center: [24.073, 28.514], radius: 1.5}
-      - {center: [23.529, 27.176], radius: 1.5}
-      - {center: [22.984, 25.838], radius: 1.5}
-      - {center: [22.44, 24.501], radius: 1.5}
-      - {center: [21.895, 23.163], radius: 1.5}
-      - {center: [21.351, 21.825], radius: 1.5}
-      - {center: [20.806, 20.487], radius: 1.5}
-      - {center: [20.262, 19.149], radius: 1.5}
-      - {center: [34.424, 27.421], radius: 1.5}
-      - {center: [33.101, 27.96], radius: 1.5}
-      - {center: [31.778, 28.498], radius: 1.5}
-      - {center: [30.455, 29.036], radius: 1.5}
-      - {center: [29.131, 29.575], radius: 1.5}
-      - {center: [27.808, 30.113], radius: 1.5}
-      - {center: [26.485, 30.652], radius: 1.5}
-      - {center: [25.162, 31.19], radius: 1.5}
-    oracle: {waypoints: [[22.679, 11.118], [30.875, 11.375], [32.875, 12.875], [38.625, 27.125], [38.125, 29.375], [34.642, 40.517]], planned_length: 40.045, driven_length: 39.4537, optimal_time: 13.1512, step_limit: 79, oracle_steps: 42, min_clearance: 2.1379, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5079, average_visibility: 6.3849, dispersion: 1.716, characteristic_dimension: 9.5116, tortuosity: 1.2617, score: 0.3469}
+      - {center: [38.216, 24.799], radius: 1.5}
+      - {center: [37.839, 23.873], radius: 1.5}
+      - {center: [20.617, 31.96], radius: 1.5}
+      - {center: [20.24, 31.034], radius: 1.5}
+      - {center: [38.592, 25.725], radius: 1.5}
+      - {center: [37.239, 26.276], radius: 1.5}
+      - {center: [35.885, 26.827], radius: 1.5}
+      - {center: [34.531, 27.378], radius: 1.5}
+      - {center: [33.177, 27.929], radius: 1.5}
+      - {center: [31.824, 28.479], radius: 1.5}
+      - {center: [30.47, 29.03], radius: 1.5}
+      - {center: [29.116, 29.581], radius: 1.5}
+      - {center: [27.762, 30.132], radius: 1.5}
+      - {center: [26.409, 30.683], radius: 1.5}
+      - {center: [25.055, 31.234], radius: 1.5}
+      - {center: [23.701, 31.784], radius: 1.5}
+      - {center: [22.347, 32.335], radius: 1.5}
+      - {center: [20.994, 32.886], radius: 1.5}
+    oracle: {waypoints: [[22.679, 11.118], [40.875, 19.875], [42.375, 21.75], [43.5, 24.75], [43.375, 27.25], [34.642, 40.517]], planned_length: 44.1851, driven_length: 43.7848, optimal_time: 14.5949, step_limit: 88, oracle_steps: 47, min_clearance: 3.5073, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3339, average_visibility: 6.8148, dispersion: 1.3258, characteristic_dimension: 9.9094, tortuosity: 1.3921, score: 0.3025}
   - name: cup-easy-032
     dim: 2
     family: cup
     tier: easy
-    step_limit: 82
+    step_limit: 83
     start: {position: [38.95, 29.224], heading: -2.551}
     target: {center: [11.066, 15.402], radius: 2.0}
     obstacles:
@@ -1095,148 +921,125 @@ layouts:
       - {center: [22.851, 15.448], radius: 1.5}
       - {center: [23.501, 14.138], radius: 1.5}
       - {center: [24.15, 12.829], radius: 1.5}
-    oracle: {waypoints: [[38.95, 29.224], [29.125, 11.125], [27.625, 9.875], [24.375, 8.625], [22.375, 9.125], [11.066, 15.402]], planned_length: 41.0242, driven_length: 40.853, optimal_time: 13.6177, step_limit: 82, oracle_steps: 42, min_clearance: 2.6359, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5062, average_visibility: 6.7268, dispersion: 1.1807, characteristic_dimension: 9.5062, tortuosity: 1.3182, score: 0.3307}
+    oracle: {waypoints: [[38.95, 29.224], [29.875, 10.625], [28.0, 9.125], [24.375, 7.75], [21.875, 8.375], [11.066, 15.402]], planned_length: 42.4424, driven_length: 41.2575, optimal_time: 13.7525, step_limit: 83, oracle_steps: 45, min_clearance: 3.4933, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3294, average_visibility: 6.8077, dispersion: 1.193, characteristic_dimension: 10.3316, tortuosity: 1.3638, score: 0.2888}
   - name: cup-easy-033
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 86
     start: {position: [15.575, 36.044], heading: -1.307}
     target: {center: [35.57, 12.217], radius: 2.0}
     obstacles:
-      - {center: [24.264, 18.752], radius: 1.5}
-      - {center: [23.335, 19.859], radius: 1.5}
-      - {center: [22.407, 20.965], radius: 1.5}
-      - {center: [21.478, 22.072], radius: 1.5}
-      - {center: [20.55, 23.178], radius: 1.5}
-      - {center: [19.621, 24.285], radius: 1.5}
-      - {center: [18.693, 25.391], radius: 1.5}
-      - {center: [17.764, 26.498], radius: 1.5}
-      - {center: [16.836, 27.604], radius: 1.5}
-      - {center: [31.924, 25.18], radius: 1.5}
-      - {center: [30.996, 26.287], radius: 1.5}
-      - {center: [30.067, 27.393], radius: 1.5}
-      - {center: [29.139, 28.5], radius: 1.5}
-      - {center: [28.21, 29.606], radius: 1.5}
-      - {center: [27.281, 30.713], radius: 1.5}
-      - {center: [26.353, 31.819], radius: 1.5}
-      - {center: [25.424, 32.926], radius: 1.5}
-      - {center: [24.496, 34.032], radius: 1.5}
-      - {center: [25.192, 17.646], radius: 1.5}
-      - {center: [26.287, 18.564], radius: 1.5}
-      - {center: [27.381, 19.482], radius: 1.5}
-      - {center: [28.475, 20.401], radius: 1.5}
-      - {center: [29.57, 21.319], radius: 1.5}
-      - {center: [30.664, 22.237], radius: 1.5}
-      - {center: [31.758, 23.156], radius: 1.5}
-      - {center: [32.853, 24.074], radius: 1.5}
-    oracle: {waypoints: [[15.575, 36.044], [12.625, 27.875], [13.125, 25.625], [23.125, 13.875], [35.57, 12.217]], planned_length: 38.9745, driven_length: 38.3807, optimal_time: 12.7936, step_limit: 77, oracle_steps: 40, min_clearance: 2.1813, buffer: 1.0}
-    metrics: {closest_obstacle: 2.511, average_visibility: 6.3606, dispersion: 1.7834, characteristic_dimension: 9.5301, tortuosity: 1.253, score: 0.3477}
+      - {center: [21.102, 15.519], radius: 1.5}
+      - {center: [20.46, 16.285], radius: 1.5}
+      - {center: [35.657, 27.733], radius: 1.5}
+      - {center: [35.014, 28.499], radius: 1.5}
+      - {center: [21.745, 14.753], radius: 1.5}
+      - {center: [22.865, 15.693], radius: 1.5}
+      - {center: [23.984, 16.632], radius: 1.5}
+      - {center: [25.104, 17.572], radius: 1.5}
+      - {center: [26.223, 18.511], radius: 1.5}
+      - {center: [27.343, 19.451], radius: 1.5}
+      - {center: [28.463, 20.39], radius: 1.5}
+      - {center: [29.582, 21.33], radius: 1.5}
+      - {center: [30.702, 22.269], radius: 1.5}
+      - {center: [31.821, 23.209], radius: 1.5}
+      - {center: [32.941, 24.148], radius: 1.5}
+      - {center: [34.06, 25.088], radius: 1.5}
+      - {center: [35.18, 26.027], radius: 1.5}
+      - {center: [36.3, 26.967], radius: 1.5}
+    oracle: {waypoints: [[15.575, 36.044], [15.625, 15.0], [16.375, 13.375], [19.25, 10.375], [21.875, 9.75], [35.57, 12.217]], planned_length: 43.6028, driven_length: 42.6058, optimal_time: 14.2019, step_limit: 86, oracle_steps: 46, min_clearance: 3.3418, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3318, average_visibility: 6.8071, dispersion: 1.1591, characteristic_dimension: 10.3318, tortuosity: 1.4018, score: 0.2919}
   - name: cup-easy-034
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 85
     start: {position: [25.938, 41.152], heading: -0.956}
     target: {center: [32.193, 11.692], radius: 2.0}
     obstacles:
-      - {center: [23.522, 23.389], radius: 1.5}
-      - {center: [23.245, 24.693], radius: 1.5}
-      - {center: [22.968, 25.997], radius: 1.5}
-      - {center: [22.691, 27.301], radius: 1.5}
-      - {center: [22.415, 28.606], radius: 1.5}
-      - {center: [22.138, 29.91], radius: 1.5}
-      - {center: [37.217, 26.296], radius: 1.5}
-      - {center: [36.94, 27.601], radius: 1.5}
-      - {center: [36.663, 28.905], radius: 1.5}
-      - {center: [36.386, 30.209], radius: 1.5}
-      - {center: [36.109, 31.513], radius: 1.5}
-      - {center: [35.832, 32.818], radius: 1.5}
-      - {center: [23.799, 22.084], radius: 1.5}
-      - {center: [25.169, 22.375], radius: 1.5}
-      - {center: [26.538, 22.666], radius: 1.5}
-      - {center: [27.908, 22.957], radius: 1.5}
-      - {center: [29.277, 23.247], radius: 1.5}
-      - {center: [30.646, 23.538], radius: 1.5}
-      - {center: [32.016, 23.829], radius: 1.5}
-      - {center: [33.385, 24.12], radius: 1.5}
-      - {center: [34.755, 24.411], radius: 1.5}
-      - {center: [36.124, 24.701], radius: 1.5}
-      - {center: [37.494, 24.992], radius: 1.5}
-    oracle: {waypoints: [[25.938, 41.152], [18.375, 31.625], [18.125, 30.375], [18.125, 28.625], [20.125, 20.125], [28.375, 11.625], [32.193, 11.692]], planned_length: 39.5848, driven_length: 39.0641, optimal_time: 13.0214, step_limit: 79, oracle_steps: 43, min_clearance: 2.1774, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5014, average_visibility: 6.5569, dispersion: 1.4125, characteristic_dimension: 9.5014, tortuosity: 1.3144, score: 0.3412}
+      - {center: [21.146, 22.543], radius: 1.5}
+      - {center: [20.938, 23.522], radius: 1.5}
+      - {center: [39.732, 26.49], radius: 1.5}
+      - {center: [39.524, 27.468], radius: 1.5}
+      - {center: [21.354, 21.565], radius: 1.5}
+      - {center: [22.783, 21.869], radius: 1.5}
+      - {center: [24.213, 22.172], radius: 1.5}
+      - {center: [25.643, 22.476], radius: 1.5}
+      - {center: [27.072, 22.779], radius: 1.5}
+      - {center: [28.502, 23.083], radius: 1.5}
+      - {center: [29.932, 23.386], radius: 1.5}
+      - {center: [31.361, 23.69], radius: 1.5}
+      - {center: [32.791, 23.994], radius: 1.5}
+      - {center: [34.221, 24.297], radius: 1.5}
+      - {center: [35.65, 24.601], radius: 1.5}
+      - {center: [37.08, 24.904], radius: 1.5}
+      - {center: [38.51, 25.208], radius: 1.5}
+      - {center: [39.939, 25.511], radius: 1.5}
+    oracle: {waypoints: [[25.938, 41.152], [16.125, 25.0], [16.125, 22.125], [16.875, 19.25], [25.625, 11.625], [32.193, 11.692]], planned_length: 42.92, driven_length: 42.1617, optimal_time: 14.0539, step_limit: 85, oracle_steps: 49, min_clearance: 3.3613, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1889, average_visibility: 6.8324, dispersion: 1.052, characteristic_dimension: 10.197, tortuosity: 1.4251, score: 0.2985}
   - name: cup-easy-035
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 84
     start: {position: [38.45, 16.376], heading: 2.087}
     target: {center: [14.051, 34.429], radius: 2.0}
     obstacles:
-      - {center: [28.57, 31.656], radius: 1.5}
-      - {center: [29.641, 30.863], radius: 1.5}
-      - {center: [30.713, 30.069], radius: 1.5}
-      - {center: [31.785, 29.276], radius: 1.5}
-      - {center: [32.857, 28.483], radius: 1.5}
-      - {center: [33.929, 27.69], radius: 1.5}
-      - {center: [20.242, 20.401], radius: 1.5}
-      - {center: [21.314, 19.608], radius: 1.5}
-      - {center: [22.386, 18.815], radius: 1.5}
-      - {center: [23.458, 18.022], radius: 1.5}
-      - {center: [24.53, 17.229], radius: 1.5}
-      - {center: [25.602, 16.436], radius: 1.5}
-      - {center: [27.498, 32.449], radius: 1.5}
-      - {center: [26.665, 31.323], radius: 1.5}
-      - {center: [25.832, 30.198], radius: 1.5}
-      - {center: [25.0, 29.072], radius: 1.5}
-      - {center: [24.167, 27.947], radius: 1.5}
-      - {center: [23.334, 26.822], radius: 1.5}
-      - {center: [22.501, 25.696], radius: 1.5}
-      - {center: [21.669, 24.571], radius: 1.5}
-      - {center: [20.836, 23.445], radius: 1.5}
-      - {center: [20.003, 22.32], radius: 1.5}
-      - {center: [19.171, 21.194], radius: 1.5}
-    oracle: {waypoints: [[38.45, 16.376], [37.875, 29.125], [36.375, 31.125], [28.875, 36.375], [26.875, 36.625], [14.051, 34.429]], planned_length: 39.4431, driven_length: 38.4865, optimal_time: 12.8288, step_limit: 77, oracle_steps: 40, min_clearance: 2.1604, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5067, average_visibility: 6.5351, dispersion: 1.4591, characteristic_dimension: 9.5119, tortuosity: 1.2995, score: 0.3409}
+      - {center: [29.789, 33.864], radius: 1.5}
+      - {center: [30.592, 33.269], radius: 1.5}
+      - {center: [18.487, 18.59], radius: 1.5}
+      - {center: [19.291, 17.995], radius: 1.5}
+      - {center: [28.985, 34.458], radius: 1.5}
+      - {center: [28.115, 33.283], radius: 1.5}
+      - {center: [27.246, 32.109], radius: 1.5}
+      - {center: [26.377, 30.934], radius: 1.5}
+      - {center: [25.507, 29.759], radius: 1.5}
+      - {center: [24.638, 28.584], radius: 1.5}
+      - {center: [23.769, 27.409], radius: 1.5}
+      - {center: [22.899, 26.234], radius: 1.5}
+      - {center: [22.03, 25.059], radius: 1.5}
+      - {center: [21.161, 23.884], radius: 1.5}
+      - {center: [20.292, 22.709], radius: 1.5}
+      - {center: [19.422, 21.535], radius: 1.5}
+      - {center: [18.553, 20.36], radius: 1.5}
+      - {center: [17.684, 19.185], radius: 1.5}
+    oracle: {waypoints: [[38.45, 16.376], [35.125, 35.5], [34.0, 37.0], [30.5, 39.25], [28.0, 39.375], [14.051, 34.429]], planned_length: 42.7498, driven_length: 41.5336, optimal_time: 13.8445, step_limit: 84, oracle_steps: 45, min_clearance: 3.2559, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3482, average_visibility: 6.8116, dispersion: 1.1744, characteristic_dimension: 10.37, tortuosity: 1.4085, score: 0.2915}
   - name: cup-easy-036
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 82
     start: {position: [13.757, 13.577], heading: 0.98}
     target: {center: [36.319, 33.39], radius: 2.0}
     obstacles:
-      - {center: [31.519, 18.128], radius: 1.5}
-      - {center: [30.517, 17.248], radius: 1.5}
-      - {center: [29.515, 16.368], radius: 1.5}
-      - {center: [28.514, 15.488], radius: 1.5}
-      - {center: [27.512, 14.609], radius: 1.5}
-      - {center: [26.51, 13.729], radius: 1.5}
-      - {center: [22.281, 28.648], radius: 1.5}
-      - {center: [21.28, 27.768], radius: 1.5}
-      - {center: [20.278, 26.888], radius: 1.5}
-      - {center: [19.276, 26.008], radius: 1.5}
-      - {center: [18.274, 25.128], radius: 1.5}
-      - {center: [17.272, 24.249], radius: 1.5}
-      - {center: [32.521, 19.008], radius: 1.5}
-      - {center: [31.597, 20.06], radius: 1.5}
-      - {center: [30.674, 21.112], radius: 1.5}
-      - {center: [29.75, 22.164], radius: 1.5}
-      - {center: [28.826, 23.216], radius: 1.5}
-      - {center: [27.902, 24.267], radius: 1.5}
-      - {center: [26.978, 25.319], radius: 1.5}
-      - {center: [26.055, 26.371], radius: 1.5}
-      - {center: [25.131, 27.423], radius: 1.5}
-      - {center: [24.207, 28.475], radius: 1.5}
-      - {center: [23.283, 29.527], radius: 1.5}
-    oracle: {waypoints: [[13.757, 13.577], [13.125, 25.125], [14.125, 26.875], [21.375, 33.375], [24.125, 33.625], [36.319, 33.39]], planned_length: 38.2756, driven_length: 38.1066, optimal_time: 12.7022, step_limit: 77, oracle_steps: 40, min_clearance: 2.227, buffer: 1.0}
-    metrics: {closest_obstacle: 2.505, average_visibility: 6.5325, dispersion: 1.5484, characteristic_dimension: 9.5153, tortuosity: 1.2747, score: 0.3402}
+      - {center: [33.419, 16.469], radius: 1.5}
+      - {center: [32.668, 15.809], radius: 1.5}
+      - {center: [20.882, 30.746], radius: 1.5}
+      - {center: [20.131, 30.086], radius: 1.5}
+      - {center: [34.171, 17.129], radius: 1.5}
+      - {center: [33.206, 18.227], radius: 1.5}
+      - {center: [32.242, 19.326], radius: 1.5}
+      - {center: [31.278, 20.424], radius: 1.5}
+      - {center: [30.313, 21.522], radius: 1.5}
+      - {center: [29.349, 22.62], radius: 1.5}
+      - {center: [28.384, 23.718], radius: 1.5}
+      - {center: [27.42, 24.817], radius: 1.5}
+      - {center: [26.456, 25.915], radius: 1.5}
+      - {center: [25.491, 27.013], radius: 1.5}
+      - {center: [24.527, 28.111], radius: 1.5}
+      - {center: [23.563, 29.209], radius: 1.5}
+      - {center: [22.598, 30.308], radius: 1.5}
+      - {center: [21.634, 31.406], radius: 1.5}
+    oracle: {waypoints: [[13.757, 13.577], [15.375, 31.75], [17.0, 34.0], [19.375, 35.875], [22.25, 36.375], [36.319, 33.39]], planned_length: 41.3466, driven_length: 40.9094, optimal_time: 13.6365, step_limit: 82, oracle_steps: 44, min_clearance: 3.2578, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.291, average_visibility: 6.8105, dispersion: 1.1856, characteristic_dimension: 10.3412, tortuosity: 1.377, score: 0.2912}
   - name: cup-easy-037
     dim: 2
     family: cup
     tier: easy
-    step_limit: 88
+    step_limit: 89
     start: {position: [41.288, 33.679], heading: 3.093}
     target: {center: [9.761, 22.958], radius: 2.0}
     obstacles:
@@ -1258,112 +1061,97 @@ layouts:
       - {center: [23.388, 19.951], radius: 1.5}
       - {center: [23.858, 18.567], radius: 1.5}
       - {center: [24.329, 17.183], radius: 1.5}
-    oracle: {waypoints: [[41.288, 33.679], [20.625, 39.875], [19.125, 39.875], [15.875, 38.625], [9.875, 31.375], [9.761, 22.958]], planned_length: 44.3826, driven_length: 43.7995, optimal_time: 14.5998, step_limit: 88, oracle_steps: 45, min_clearance: 2.6047, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5021, average_visibility: 6.7903, dispersion: 0.9497, characteristic_dimension: 9.5142, tortuosity: 1.3328, score: 0.3248}
+    oracle: {waypoints: [[41.288, 33.679], [21.0, 40.75], [19.125, 40.75], [15.5, 39.375], [9.875, 31.375], [9.761, 22.958]], planned_length: 45.4343, driven_length: 44.4729, optimal_time: 14.8243, step_limit: 89, oracle_steps: 48, min_clearance: 3.4601, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1366, average_visibility: 6.8462, dispersion: 0.9727, characteristic_dimension: 10.1871, tortuosity: 1.3644, score: 0.2919}
   - name: cup-easy-038
     dim: 2
     family: cup
     tier: easy
-    step_limit: 80
+    step_limit: 86
     start: {position: [8.117, 26.704], heading: 0.048}
     target: {center: [40.496, 26.758], radius: 2.0}
     obstacles:
-      - {center: [26.988, 20.64], radius: 1.5}
-      - {center: [25.654, 20.638], radius: 1.5}
-      - {center: [24.321, 20.635], radius: 1.5}
-      - {center: [22.988, 20.633], radius: 1.5}
-      - {center: [21.654, 20.631], radius: 1.5}
-      - {center: [20.321, 20.629], radius: 1.5}
-      - {center: [26.964, 34.64], radius: 1.5}
-      - {center: [25.631, 34.638], radius: 1.5}
-      - {center: [24.298, 34.635], radius: 1.5}
-      - {center: [22.964, 34.633], radius: 1.5}
-      - {center: [21.631, 34.631], radius: 1.5}
-      - {center: [20.298, 34.629], radius: 1.5}
-      - {center: [28.321, 20.642], radius: 1.5}
-      - {center: [28.319, 22.042], radius: 1.5}
-      - {center: [28.316, 23.442], radius: 1.5}
-      - {center: [28.314, 24.842], radius: 1.5}
-      - {center: [28.312, 26.242], radius: 1.5}
-      - {center: [28.309, 27.642], radius: 1.5}
-      - {center: [28.307, 29.042], radius: 1.5}
-      - {center: [28.305, 30.442], radius: 1.5}
-      - {center: [28.302, 31.842], radius: 1.5}
-      - {center: [28.3, 33.242], radius: 1.5}
-      - {center: [28.298, 34.642], radius: 1.5}
-    oracle: {waypoints: [[8.117, 26.704], [18.125, 17.125], [19.625, 16.625], [29.625, 16.625], [31.375, 17.875], [40.496, 26.758]], planned_length: 40.317, driven_length: 39.58, optimal_time: 13.1933, step_limit: 80, oracle_steps: 42, min_clearance: 2.1262, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.5527, dispersion: 1.411, characteristic_dimension: 9.5047, tortuosity: 1.2452, score: 0.3326}
+      - {center: [27.325, 18.14], radius: 1.5}
+      - {center: [26.325, 18.139], radius: 1.5}
+      - {center: [27.294, 37.14], radius: 1.5}
+      - {center: [26.294, 37.139], radius: 1.5}
+      - {center: [28.325, 18.142], radius: 1.5}
+      - {center: [28.323, 19.604], radius: 1.5}
+      - {center: [28.32, 21.065], radius: 1.5}
+      - {center: [28.318, 22.527], radius: 1.5}
+      - {center: [28.315, 23.988], radius: 1.5}
+      - {center: [28.313, 25.45], radius: 1.5}
+      - {center: [28.311, 26.911], radius: 1.5}
+      - {center: [28.308, 28.373], radius: 1.5}
+      - {center: [28.306, 29.834], radius: 1.5}
+      - {center: [28.303, 31.296], radius: 1.5}
+      - {center: [28.301, 32.757], radius: 1.5}
+      - {center: [28.298, 34.219], radius: 1.5}
+      - {center: [28.296, 35.68], radius: 1.5}
+      - {center: [28.294, 37.142], radius: 1.5}
+    oracle: {waypoints: [[8.117, 26.704], [24.125, 13.625], [25.875, 13.125], [29.875, 13.375], [32.0, 14.75], [40.496, 26.758]], planned_length: 43.7402, driven_length: 42.9722, optimal_time: 14.3241, step_limit: 86, oracle_steps: 47, min_clearance: 3.5193, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3445, average_visibility: 6.8219, dispersion: 1.125, characteristic_dimension: 10.3616, tortuosity: 1.3509, score: 0.2842}
   - name: cup-easy-039
     dim: 2
     family: cup
     tier: easy
-    step_limit: 79
+    step_limit: 85
     start: {position: [37.947, 18.394], heading: 2.207}
     target: {center: [11.102, 31.907], radius: 2.0}
     obstacles:
-      - {center: [25.246, 32.867], radius: 1.5}
-      - {center: [26.437, 32.268], radius: 1.5}
-      - {center: [27.628, 31.668], radius: 1.5}
-      - {center: [28.819, 31.069], radius: 1.5}
-      - {center: [30.01, 30.469], radius: 1.5}
-      - {center: [31.2, 29.87], radius: 1.5}
-      - {center: [18.951, 20.362], radius: 1.5}
-      - {center: [20.142, 19.763], radius: 1.5}
-      - {center: [21.333, 19.163], radius: 1.5}
-      - {center: [22.524, 18.564], radius: 1.5}
-      - {center: [23.715, 17.964], radius: 1.5}
-      - {center: [24.906, 17.365], radius: 1.5}
-      - {center: [24.055, 33.467], radius: 1.5}
-      - {center: [23.425, 32.216], radius: 1.5}
-      - {center: [22.796, 30.966], radius: 1.5}
-      - {center: [22.166, 29.715], radius: 1.5}
-      - {center: [21.537, 28.465], radius: 1.5}
-      - {center: [20.907, 27.214], radius: 1.5}
-      - {center: [20.278, 25.964], radius: 1.5}
-      - {center: [19.648, 24.713], radius: 1.5}
-      - {center: [19.019, 23.463], radius: 1.5}
-      - {center: [18.39, 22.212], radius: 1.5}
-      - {center: [17.76, 20.962], radius: 1.5}
-    oracle: {waypoints: [[37.947, 18.394], [25.125, 13.125], [23.125, 13.625], [15.375, 17.625], [11.125, 22.375], [11.102, 31.907]], planned_length: 40.5511, driven_length: 39.4328, optimal_time: 13.1443, step_limit: 79, oracle_steps: 43, min_clearance: 2.1941, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5033, average_visibility: 6.5832, dispersion: 1.4634, characteristic_dimension: 9.505, tortuosity: 1.3493, score: 0.3455}
+      - {center: [26.072, 35.25], radius: 1.5}
+      - {center: [26.965, 34.8], radius: 1.5}
+      - {center: [17.529, 18.279], radius: 1.5}
+      - {center: [18.422, 17.829], radius: 1.5}
+      - {center: [25.179, 35.7], radius: 1.5}
+      - {center: [24.522, 34.394], radius: 1.5}
+      - {center: [23.865, 33.089], radius: 1.5}
+      - {center: [23.207, 31.783], radius: 1.5}
+      - {center: [22.55, 30.478], radius: 1.5}
+      - {center: [21.893, 29.172], radius: 1.5}
+      - {center: [21.236, 27.867], radius: 1.5}
+      - {center: [20.579, 26.561], radius: 1.5}
+      - {center: [19.922, 25.256], radius: 1.5}
+      - {center: [19.265, 23.95], radius: 1.5}
+      - {center: [18.607, 22.645], radius: 1.5}
+      - {center: [17.95, 21.339], radius: 1.5}
+      - {center: [17.293, 20.034], radius: 1.5}
+      - {center: [16.636, 18.728], radius: 1.5}
+    oracle: {waypoints: [[37.947, 18.394], [18.125, 12.75], [15.125, 13.875], [13.0, 15.25], [11.125, 20.375], [11.102, 31.907]], planned_length: 43.3342, driven_length: 42.3379, optimal_time: 14.1126, step_limit: 85, oracle_steps: 48, min_clearance: 3.3791, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1097, average_visibility: 6.8105, dispersion: 1.1771, characteristic_dimension: 10.115, tortuosity: 1.4419, score: 0.3082}
   - name: cup-easy-040
     dim: 2
     family: cup
     tier: easy
-    step_limit: 78
+    step_limit: 85
     start: {position: [39.54, 28.499], heading: -2.933}
     target: {center: [8.382, 26.041], radius: 2.0}
     obstacles:
-      - {center: [22.446, 35.042], radius: 1.5}
-      - {center: [23.775, 35.147], radius: 1.5}
-      - {center: [25.104, 35.251], radius: 1.5}
-      - {center: [26.434, 35.356], radius: 1.5}
-      - {center: [27.763, 35.461], radius: 1.5}
-      - {center: [29.092, 35.566], radius: 1.5}
-      - {center: [23.547, 21.085], radius: 1.5}
-      - {center: [24.876, 21.19], radius: 1.5}
-      - {center: [26.205, 21.295], radius: 1.5}
-      - {center: [27.535, 21.4], radius: 1.5}
-      - {center: [28.864, 21.504], radius: 1.5}
-      - {center: [30.193, 21.609], radius: 1.5}
-      - {center: [21.117, 34.937], radius: 1.5}
-      - {center: [21.227, 33.541], radius: 1.5}
-      - {center: [21.337, 32.145], radius: 1.5}
-      - {center: [21.447, 30.75], radius: 1.5}
-      - {center: [21.557, 29.354], radius: 1.5}
-      - {center: [21.667, 27.958], radius: 1.5}
-      - {center: [21.777, 26.563], radius: 1.5}
-      - {center: [21.887, 25.167], radius: 1.5}
-      - {center: [21.998, 23.771], radius: 1.5}
-      - {center: [22.108, 22.376], radius: 1.5}
-      - {center: [22.218, 20.98], radius: 1.5}
-    oracle: {waypoints: [[39.54, 28.499], [33.375, 19.125], [32.125, 17.875], [29.125, 17.375], [21.375, 16.875], [19.875, 17.625], [8.382, 26.041]], planned_length: 39.7168, driven_length: 38.7908, optimal_time: 12.9303, step_limit: 78, oracle_steps: 41, min_clearance: 2.2135, buffer: 1.0}
-    metrics: {closest_obstacle: 2.501, average_visibility: 6.5442, dispersion: 1.4875, characteristic_dimension: 9.5067, tortuosity: 1.2707, score: 0.3381}
+      - {center: [21.917, 37.508], radius: 1.5}
+      - {center: [22.914, 37.586], radius: 1.5}
+      - {center: [23.411, 18.567], radius: 1.5}
+      - {center: [24.408, 18.645], radius: 1.5}
+      - {center: [20.92, 37.429], radius: 1.5}
+      - {center: [21.035, 35.972], radius: 1.5}
+      - {center: [21.15, 34.515], radius: 1.5}
+      - {center: [21.265, 33.058], radius: 1.5}
+      - {center: [21.38, 31.601], radius: 1.5}
+      - {center: [21.495, 30.144], radius: 1.5}
+      - {center: [21.61, 28.687], radius: 1.5}
+      - {center: [21.725, 27.23], radius: 1.5}
+      - {center: [21.84, 25.773], radius: 1.5}
+      - {center: [21.955, 24.316], radius: 1.5}
+      - {center: [22.07, 22.859], radius: 1.5}
+      - {center: [22.185, 21.402], radius: 1.5}
+      - {center: [22.299, 19.945], radius: 1.5}
+      - {center: [22.414, 18.488], radius: 1.5}
+    oracle: {waypoints: [[39.54, 28.499], [27.25, 14.5], [25.5, 13.75], [21.25, 13.625], [19.0, 14.75], [8.382, 26.041]], planned_length: 42.799, driven_length: 42.1534, optimal_time: 14.0511, step_limit: 85, oracle_steps: 46, min_clearance: 3.3187, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3275, average_visibility: 6.8211, dispersion: 1.0983, characteristic_dimension: 10.3295, tortuosity: 1.3694, score: 0.2868}
   - name: cup-easy-041
     dim: 2
     family: cup
     tier: easy
-    step_limit: 85
+    step_limit: 86
     start: {position: [9.992, 18.525], heading: 0.755}
     target: {center: [40.445, 28.011], radius: 2.0}
     obstacles:
@@ -1385,85 +1173,69 @@ layouts:
       - {center: [28.254, 30.251], radius: 1.5}
       - {center: [27.819, 31.646], radius: 1.5}
       - {center: [27.384, 33.042], radius: 1.5}
-    oracle: {waypoints: [[9.992, 18.525], [22.625, 35.375], [24.125, 36.375], [27.125, 37.125], [29.125, 36.875], [40.445, 28.011]], planned_length: 42.348, driven_length: 42.1555, optimal_time: 14.0518, step_limit: 85, oracle_steps: 43, min_clearance: 2.5477, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5188, average_visibility: 6.7313, dispersion: 1.1696, characteristic_dimension: 9.539, tortuosity: 1.3277, score: 0.3303}
+    oracle: {waypoints: [[9.992, 18.525], [21.875, 36.0], [24.0, 37.25], [27.125, 38.125], [29.5, 37.625], [40.445, 28.011]], planned_length: 43.8379, driven_length: 42.6286, optimal_time: 14.2095, step_limit: 86, oracle_steps: 46, min_clearance: 3.4912, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3402, average_visibility: 6.8137, dispersion: 1.1525, characteristic_dimension: 10.3471, tortuosity: 1.3744, score: 0.2881}
   - name: cup-easy-042
     dim: 2
     family: cup
     tier: easy
-    step_limit: 77
+    step_limit: 83
     start: {position: [10.196, 22.426], heading: 0.016}
     target: {center: [39.667, 30.57], radius: 2.0}
     obstacles:
-      - {center: [28.735, 21.334], radius: 1.5}
-      - {center: [27.342, 20.949], radius: 1.5}
-      - {center: [25.95, 20.565], radius: 1.5}
-      - {center: [24.558, 20.18], radius: 1.5}
-      - {center: [23.166, 19.795], radius: 1.5}
-      - {center: [21.773, 19.41], radius: 1.5}
-      - {center: [20.381, 19.026], radius: 1.5}
-      - {center: [18.989, 18.641], radius: 1.5}
-      - {center: [17.597, 18.256], radius: 1.5}
-      - {center: [26.071, 30.973], radius: 1.5}
-      - {center: [24.679, 30.588], radius: 1.5}
-      - {center: [23.286, 30.203], radius: 1.5}
-      - {center: [21.894, 29.819], radius: 1.5}
-      - {center: [20.502, 29.434], radius: 1.5}
-      - {center: [19.11, 29.049], radius: 1.5}
-      - {center: [17.717, 28.664], radius: 1.5}
-      - {center: [16.325, 28.28], radius: 1.5}
-      - {center: [14.933, 27.895], radius: 1.5}
-      - {center: [30.127, 21.719], radius: 1.5}
-      - {center: [29.746, 23.096], radius: 1.5}
-      - {center: [29.366, 24.473], radius: 1.5}
-      - {center: [28.985, 25.85], radius: 1.5}
-      - {center: [28.605, 27.227], radius: 1.5}
-      - {center: [28.224, 28.604], radius: 1.5}
-      - {center: [27.844, 29.981], radius: 1.5}
-      - {center: [27.463, 31.358], radius: 1.5}
-    oracle: {waypoints: [[10.196, 22.426], [10.875, 28.875], [11.875, 30.625], [13.125, 31.625], [26.875, 35.375], [28.625, 35.375], [39.667, 30.57]], planned_length: 38.1454, driven_length: 38.4116, optimal_time: 12.8039, step_limit: 77, oracle_steps: 42, min_clearance: 2.2039, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5104, average_visibility: 6.3482, dispersion: 1.7792, characteristic_dimension: 9.517, tortuosity: 1.2476, score: 0.3476}
+      - {center: [30.362, 17.115], radius: 1.5}
+      - {center: [29.398, 16.849], radius: 1.5}
+      - {center: [25.301, 35.429], radius: 1.5}
+      - {center: [24.337, 35.162], radius: 1.5}
+      - {center: [31.326, 17.382], radius: 1.5}
+      - {center: [30.936, 18.79], radius: 1.5}
+      - {center: [30.547, 20.199], radius: 1.5}
+      - {center: [30.158, 21.608], radius: 1.5}
+      - {center: [29.768, 23.016], radius: 1.5}
+      - {center: [29.379, 24.425], radius: 1.5}
+      - {center: [28.99, 25.834], radius: 1.5}
+      - {center: [28.6, 27.243], radius: 1.5}
+      - {center: [28.211, 28.651], radius: 1.5}
+      - {center: [27.822, 30.06], radius: 1.5}
+      - {center: [27.432, 31.469], radius: 1.5}
+      - {center: [27.043, 32.878], radius: 1.5}
+      - {center: [26.654, 34.286], radius: 1.5}
+      - {center: [26.265, 35.695], radius: 1.5}
+    oracle: {waypoints: [[10.196, 22.426], [20.375, 38.25], [22.0, 39.625], [26.375, 40.75], [29.25, 39.75], [39.667, 30.57]], planned_length: 42.3899, driven_length: 41.4267, optimal_time: 13.8089, step_limit: 83, oracle_steps: 46, min_clearance: 3.5313, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3114, average_visibility: 6.8111, dispersion: 1.1813, characteristic_dimension: 10.3165, tortuosity: 1.3864, score: 0.2918}
   - name: cup-easy-043
     dim: 2
     family: cup
     tier: easy
-    step_limit: 84
+    step_limit: 92
     start: {position: [8.689, 27.195], heading: -0.069}
     target: {center: [41.095, 17.115], radius: 2.0}
     obstacles:
-      - {center: [26.13, 16.244], radius: 1.5}
-      - {center: [24.751, 16.673], radius: 1.5}
-      - {center: [23.371, 17.102], radius: 1.5}
-      - {center: [21.992, 17.531], radius: 1.5}
-      - {center: [20.613, 17.96], radius: 1.5}
-      - {center: [19.234, 18.39], radius: 1.5}
-      - {center: [17.854, 18.819], radius: 1.5}
-      - {center: [16.475, 19.248], radius: 1.5}
-      - {center: [15.096, 19.677], radius: 1.5}
-      - {center: [29.1, 25.793], radius: 1.5}
-      - {center: [27.721, 26.222], radius: 1.5}
-      - {center: [26.342, 26.651], radius: 1.5}
-      - {center: [24.962, 27.08], radius: 1.5}
-      - {center: [23.583, 27.509], radius: 1.5}
-      - {center: [22.204, 27.938], radius: 1.5}
-      - {center: [20.825, 28.367], radius: 1.5}
-      - {center: [19.445, 28.796], radius: 1.5}
-      - {center: [18.066, 29.225], radius: 1.5}
-      - {center: [27.509, 15.815], radius: 1.5}
-      - {center: [27.933, 17.179], radius: 1.5}
-      - {center: [28.358, 18.543], radius: 1.5}
-      - {center: [28.782, 19.908], radius: 1.5}
-      - {center: [29.206, 21.272], radius: 1.5}
-      - {center: [29.631, 22.636], radius: 1.5}
-      - {center: [30.055, 24.0], radius: 1.5}
-      - {center: [30.479, 25.364], radius: 1.5}
-    oracle: {waypoints: [[8.689, 27.195], [16.125, 32.875], [18.125, 33.375], [30.125, 29.875], [32.625, 28.875], [41.125, 20.375], [41.095, 17.115]], planned_length: 41.8923, driven_length: 41.8222, optimal_time: 13.9407, step_limit: 84, oracle_steps: 44, min_clearance: 2.2184, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5009, average_visibility: 6.4379, dispersion: 1.574, characteristic_dimension: 9.5036, tortuosity: 1.2344, score: 0.3387}
+      - {center: [25.218, 11.815], radius: 1.5}
+      - {center: [24.263, 12.112], radius: 1.5}
+      - {center: [30.861, 29.958], radius: 1.5}
+      - {center: [29.906, 30.255], radius: 1.5}
+      - {center: [26.172, 11.518], radius: 1.5}
+      - {center: [26.607, 12.914], radius: 1.5}
+      - {center: [27.041, 14.309], radius: 1.5}
+      - {center: [27.475, 15.705], radius: 1.5}
+      - {center: [27.909, 17.101], radius: 1.5}
+      - {center: [28.343, 18.496], radius: 1.5}
+      - {center: [28.777, 19.892], radius: 1.5}
+      - {center: [29.211, 21.287], radius: 1.5}
+      - {center: [29.645, 22.683], radius: 1.5}
+      - {center: [30.08, 24.078], radius: 1.5}
+      - {center: [30.514, 25.474], radius: 1.5}
+      - {center: [30.948, 26.87], radius: 1.5}
+      - {center: [31.382, 28.265], radius: 1.5}
+      - {center: [31.816, 29.661], radius: 1.5}
+    oracle: {waypoints: [[8.689, 27.195], [21.0, 8.25], [24.25, 6.875], [27.25, 6.625], [29.5, 7.75], [41.095, 17.115]], planned_length: 46.5531, driven_length: 45.6425, optimal_time: 15.2142, step_limit: 92, oracle_steps: 50, min_clearance: 3.5215, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2866, average_visibility: 6.8269, dispersion: 1.2553, characteristic_dimension: 10.0201, tortuosity: 1.3717, score: 0.2979}
   - name: cup-easy-044
     dim: 2
     family: cup
     tier: easy
-    step_limit: 84
+    step_limit: 86
     start: {position: [10.819, 28.804], heading: -0.334}
     target: {center: [43.965, 30.926], radius: 2.0}
     obstacles:
@@ -1485,13 +1257,13 @@ layouts:
       - {center: [30.635, 38.144], radius: 1.5}
       - {center: [30.541, 39.603], radius: 1.5}
       - {center: [30.448, 41.061], radius: 1.5}
-    oracle: {waypoints: [[10.819, 28.804], [28.625, 17.875], [32.875, 18.125], [34.125, 18.875], [43.875, 29.125], [43.965, 30.926]], planned_length: 42.5574, driven_length: 41.8744, optimal_time: 13.9581, step_limit: 84, oracle_steps: 43, min_clearance: 2.5146, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5091, average_visibility: 6.7547, dispersion: 1.2209, characteristic_dimension: 9.5092, tortuosity: 1.2813, score: 0.3264}
+    oracle: {waypoints: [[10.819, 28.804], [28.375, 17.125], [33.0, 17.25], [34.75, 18.125], [43.875, 29.125], [43.965, 30.926]], planned_length: 43.7645, driven_length: 42.6134, optimal_time: 14.2045, step_limit: 86, oracle_steps: 47, min_clearance: 3.2307, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2513, average_visibility: 6.8237, dispersion: 1.209, characteristic_dimension: 10.312, tortuosity: 1.3177, score: 0.2868}
   - name: cup-easy-045
     dim: 2
     family: cup
     tier: easy
-    step_limit: 87
+    step_limit: 88
     start: {position: [8.647, 33.607], heading: -0.453}
     target: {center: [41.684, 31.393], radius: 2.0}
     obstacles:
@@ -1513,112 +1285,97 @@ layouts:
       - {center: [29.548, 39.094], radius: 1.5}
       - {center: [29.645, 40.552], radius: 1.5}
       - {center: [29.743, 42.011], radius: 1.5}
-    oracle: {waypoints: [[8.647, 33.607], [24.375, 19.625], [26.125, 19.125], [29.125, 18.875], [31.125, 19.875], [41.684, 31.393]], planned_length: 43.7364, driven_length: 43.1243, optimal_time: 14.3748, step_limit: 87, oracle_steps: 44, min_clearance: 2.6042, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7536, dispersion: 1.0568, characteristic_dimension: 9.5202, tortuosity: 1.3209, score: 0.327}
+    oracle: {waypoints: [[8.647, 33.607], [23.875, 18.875], [26.125, 18.125], [29.375, 18.125], [31.75, 19.25], [41.684, 31.393]], planned_length: 45.1263, driven_length: 43.9436, optimal_time: 14.6479, step_limit: 88, oracle_steps: 47, min_clearance: 3.4575, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3402, average_visibility: 6.8267, dispersion: 1.0769, characteristic_dimension: 10.3439, tortuosity: 1.3629, score: 0.2847}
   - name: cup-easy-046
     dim: 2
     family: cup
     tier: easy
-    step_limit: 82
+    step_limit: 87
     start: {position: [21.948, 9.937], heading: 1.418}
     target: {center: [17.806, 43.584], radius: 2.0}
     obstacles:
-      - {center: [27.853, 28.555], radius: 1.5}
-      - {center: [28.016, 27.232], radius: 1.5}
-      - {center: [28.179, 25.909], radius: 1.5}
-      - {center: [28.342, 24.585], radius: 1.5}
-      - {center: [28.505, 23.262], radius: 1.5}
-      - {center: [28.668, 21.939], radius: 1.5}
-      - {center: [13.958, 26.845], radius: 1.5}
-      - {center: [14.121, 25.521], radius: 1.5}
-      - {center: [14.284, 24.198], radius: 1.5}
-      - {center: [14.447, 22.875], radius: 1.5}
-      - {center: [14.61, 21.551], radius: 1.5}
-      - {center: [14.773, 20.228], radius: 1.5}
-      - {center: [27.69, 29.879], radius: 1.5}
-      - {center: [26.301, 29.708], radius: 1.5}
-      - {center: [24.911, 29.537], radius: 1.5}
-      - {center: [23.522, 29.366], radius: 1.5}
-      - {center: [22.132, 29.195], radius: 1.5}
-      - {center: [20.743, 29.023], radius: 1.5}
-      - {center: [19.353, 28.852], radius: 1.5}
-      - {center: [17.964, 28.681], radius: 1.5}
-      - {center: [16.574, 28.51], radius: 1.5}
-      - {center: [15.185, 28.339], radius: 1.5}
-      - {center: [13.795, 28.168], radius: 1.5}
-    oracle: {waypoints: [[21.948, 9.937], [11.875, 17.375], [10.875, 18.625], [9.625, 28.875], [10.625, 30.875], [17.806, 43.584]], planned_length: 41.2818, driven_length: 40.9206, optimal_time: 13.6402, step_limit: 82, oracle_steps: 44, min_clearance: 2.1547, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5169, average_visibility: 6.5695, dispersion: 1.4371, characteristic_dimension: 9.547, tortuosity: 1.2177, score: 0.328}
+      - {center: [30.294, 29.192], radius: 1.5}
+      - {center: [30.416, 28.199], radius: 1.5}
+      - {center: [11.436, 26.87], radius: 1.5}
+      - {center: [11.559, 25.878], radius: 1.5}
+      - {center: [30.172, 30.184], radius: 1.5}
+      - {center: [28.721, 30.006], radius: 1.5}
+      - {center: [27.271, 29.827], radius: 1.5}
+      - {center: [25.82, 29.649], radius: 1.5}
+      - {center: [24.369, 29.47], radius: 1.5}
+      - {center: [22.919, 29.291], radius: 1.5}
+      - {center: [21.468, 29.113], radius: 1.5}
+      - {center: [20.018, 28.934], radius: 1.5}
+      - {center: [18.567, 28.756], radius: 1.5}
+      - {center: [17.116, 28.577], radius: 1.5}
+      - {center: [15.666, 28.398], radius: 1.5}
+      - {center: [14.215, 28.22], radius: 1.5}
+      - {center: [12.765, 28.041], radius: 1.5}
+      - {center: [11.314, 27.863], radius: 1.5}
+    oracle: {waypoints: [[21.948, 9.937], [7.125, 23.5], [6.25, 27.625], [6.875, 30.25], [17.806, 43.584]], planned_length: 44.2487, driven_length: 43.4324, optimal_time: 14.4775, step_limit: 87, oracle_steps: 48, min_clearance: 3.3024, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2482, average_visibility: 6.8247, dispersion: 1.3483, characteristic_dimension: 9.8149, tortuosity: 1.3052, score: 0.298}
   - name: cup-easy-047
     dim: 2
     family: cup
     tier: easy
-    step_limit: 81
+    step_limit: 87
     start: {position: [10.987, 20.021], heading: 0.274}
     target: {center: [39.888, 32.133], radius: 2.0}
     obstacles:
-      - {center: [30.512, 20.45], radius: 1.5}
-      - {center: [29.282, 19.935], radius: 1.5}
-      - {center: [28.052, 19.42], radius: 1.5}
-      - {center: [26.823, 18.904], radius: 1.5}
-      - {center: [25.593, 18.389], radius: 1.5}
-      - {center: [24.363, 17.874], radius: 1.5}
-      - {center: [25.101, 33.362], radius: 1.5}
-      - {center: [23.871, 32.847], radius: 1.5}
-      - {center: [22.641, 32.332], radius: 1.5}
-      - {center: [21.411, 31.816], radius: 1.5}
-      - {center: [20.182, 31.301], radius: 1.5}
-      - {center: [18.952, 30.786], radius: 1.5}
-      - {center: [31.741, 20.966], radius: 1.5}
-      - {center: [31.2, 22.257], radius: 1.5}
-      - {center: [30.659, 23.548], radius: 1.5}
-      - {center: [30.118, 24.839], radius: 1.5}
-      - {center: [29.577, 26.131], radius: 1.5}
-      - {center: [29.036, 27.422], radius: 1.5}
-      - {center: [28.495, 28.713], radius: 1.5}
-      - {center: [27.954, 30.004], radius: 1.5}
-      - {center: [27.412, 31.295], radius: 1.5}
-      - {center: [26.871, 32.587], radius: 1.5}
-      - {center: [26.33, 33.878], radius: 1.5}
-    oracle: {waypoints: [[10.987, 20.021], [15.375, 32.875], [16.875, 34.375], [25.375, 37.875], [26.375, 38.125], [28.625, 37.375], [39.888, 32.133]], planned_length: 40.7216, driven_length: 40.1741, optimal_time: 13.3914, step_limit: 81, oracle_steps: 43, min_clearance: 2.1694, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5078, average_visibility: 6.5551, dispersion: 1.4756, characteristic_dimension: 9.5102, tortuosity: 1.2995, score: 0.3407}
+      - {center: [31.786, 18.274], radius: 1.5}
+      - {center: [30.863, 17.887], radius: 1.5}
+      - {center: [24.442, 35.797], radius: 1.5}
+      - {center: [23.519, 35.41], radius: 1.5}
+      - {center: [32.708, 18.66], radius: 1.5}
+      - {center: [32.143, 20.008], radius: 1.5}
+      - {center: [31.578, 21.356], radius: 1.5}
+      - {center: [31.013, 22.704], radius: 1.5}
+      - {center: [30.448, 24.052], radius: 1.5}
+      - {center: [29.883, 25.4], radius: 1.5}
+      - {center: [29.318, 26.748], radius: 1.5}
+      - {center: [28.753, 28.096], radius: 1.5}
+      - {center: [28.189, 29.444], radius: 1.5}
+      - {center: [27.624, 30.792], radius: 1.5}
+      - {center: [27.059, 32.14], radius: 1.5}
+      - {center: [26.494, 33.488], radius: 1.5}
+      - {center: [25.929, 34.835], radius: 1.5}
+      - {center: [25.364, 36.183], radius: 1.5}
+    oracle: {waypoints: [[10.987, 20.021], [19.75, 38.75], [21.75, 40.125], [25.375, 41.25], [27.75, 40.625], [39.888, 32.133]], planned_length: 44.1698, driven_length: 43.294, optimal_time: 14.4313, step_limit: 87, oracle_steps: 48, min_clearance: 3.4453, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3294, average_visibility: 6.8156, dispersion: 1.1348, characteristic_dimension: 10.3371, tortuosity: 1.4095, score: 0.2918}
   - name: cup-easy-048
     dim: 2
     family: cup
     tier: easy
-    step_limit: 83
+    step_limit: 88
     start: {position: [40.532, 19.872], heading: 2.893}
     target: {center: [9.614, 29.371], radius: 2.0}
     obstacles:
-      - {center: [26.313, 31.263], radius: 1.5}
-      - {center: [27.588, 30.872], radius: 1.5}
-      - {center: [28.862, 30.48], radius: 1.5}
-      - {center: [30.137, 30.089], radius: 1.5}
-      - {center: [31.411, 29.697], radius: 1.5}
-      - {center: [32.686, 29.306], radius: 1.5}
-      - {center: [22.202, 17.881], radius: 1.5}
-      - {center: [23.476, 17.489], radius: 1.5}
-      - {center: [24.751, 17.098], radius: 1.5}
-      - {center: [26.025, 16.706], radius: 1.5}
-      - {center: [27.3, 16.314], radius: 1.5}
-      - {center: [28.574, 15.923], radius: 1.5}
-      - {center: [25.039, 31.655], radius: 1.5}
-      - {center: [24.627, 30.317], radius: 1.5}
-      - {center: [24.216, 28.978], radius: 1.5}
-      - {center: [23.805, 27.64], radius: 1.5}
-      - {center: [23.394, 26.302], radius: 1.5}
-      - {center: [22.983, 24.964], radius: 1.5}
-      - {center: [22.572, 23.625], radius: 1.5}
-      - {center: [22.161, 22.287], radius: 1.5}
-      - {center: [21.749, 20.949], radius: 1.5}
-      - {center: [21.338, 19.611], radius: 1.5}
-      - {center: [20.927, 18.272], radius: 1.5}
-    oracle: {waypoints: [[40.532, 19.872], [36.125, 31.625], [34.875, 32.875], [25.125, 35.875], [23.125, 35.375], [9.614, 29.371]], planned_length: 41.3675, driven_length: 41.2023, optimal_time: 13.7341, step_limit: 83, oracle_steps: 44, min_clearance: 2.1593, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5362, average_visibility: 6.567, dispersion: 1.4132, characteristic_dimension: 9.5362, tortuosity: 1.279, score: 0.3348}
+      - {center: [26.729, 33.751], radius: 1.5}
+      - {center: [27.685, 33.457], radius: 1.5}
+      - {center: [21.149, 15.589], radius: 1.5}
+      - {center: [22.105, 15.295], radius: 1.5}
+      - {center: [25.773, 34.045], radius: 1.5}
+      - {center: [25.344, 32.648], radius: 1.5}
+      - {center: [24.914, 31.251], radius: 1.5}
+      - {center: [24.485, 29.853], radius: 1.5}
+      - {center: [24.056, 28.456], radius: 1.5}
+      - {center: [23.627, 27.059], radius: 1.5}
+      - {center: [23.197, 25.662], radius: 1.5}
+      - {center: [22.768, 24.265], radius: 1.5}
+      - {center: [22.339, 22.868], radius: 1.5}
+      - {center: [21.91, 21.471], radius: 1.5}
+      - {center: [21.481, 20.074], radius: 1.5}
+      - {center: [21.051, 18.677], radius: 1.5}
+      - {center: [20.622, 17.28], radius: 1.5}
+      - {center: [20.193, 15.883], radius: 1.5}
+    oracle: {waypoints: [[40.532, 19.872], [31.25, 37.0], [29.5, 38.125], [26.5, 39.0], [23.75, 38.625], [9.614, 29.371]], planned_length: 44.3579, driven_length: 43.5943, optimal_time: 14.5314, step_limit: 88, oracle_steps: 48, min_clearance: 3.3276, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3122, average_visibility: 6.8245, dispersion: 1.095, characteristic_dimension: 10.3407, tortuosity: 1.3714, score: 0.2872}
   - name: cup-easy-049
     dim: 2
     family: cup
     tier: easy
-    step_limit: 81
+    step_limit: 84
     start: {position: [12.779, 33.768], heading: -0.486}
     target: {center: [40.576, 21.66], radius: 2.0}
     obstacles:
@@ -1640,5 +1397,5 @@ layouts:
       - {center: [32.799, 30.63], radius: 1.5}
       - {center: [33.383, 31.97], radius: 1.5}
       - {center: [33.967, 33.31], radius: 1.5}
-    oracle: {waypoints: [[12.779, 33.768], [31.625, 38.125], [33.375, 38.125], [36.375, 36.625], [40.625, 31.875], [40.576, 21.66]], planned_length: 41.0361, driven_length: 40.1269, optimal_time: 13.3756, step_limit: 81, oracle_steps: 42, min_clearance: 2.6164, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5054, average_visibility: 6.7747, dispersion: 1.1446, characteristic_dimension: 9.5098, tortuosity: 1.3535, score: 0.3324}
+    oracle: {waypoints: [[12.779, 33.768], [31.625, 39.125], [33.75, 38.875], [36.75, 37.5], [40.625, 31.875], [40.576, 21.66]], planned_length: 42.078, driven_length: 41.6392, optimal_time: 13.8797, step_limit: 84, oracle_steps: 46, min_clearance: 3.5092, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1689, average_visibility: 6.8332, dispersion: 1.1647, characteristic_dimension: 10.2239, tortuosity: 1.3878, score: 0.2977}

@@ -3,73 +3,79 @@ layouts:
     dim: 2
     family: cup
     tier: hard
-    step_limit: 78
+    step_limit: 79
     start: {position: [10.036, 19.728], heading: 0.644}
     target: {center: [38.119, 33.411], radius: 2.0}
     obstacles:
-      - {center: [28.881, 22.368], radius: 1.5}
-      - {center: [27.682, 21.784], radius: 1.5}
-      - {center: [26.483, 21.2], radius: 1.5}
-      - {center: [25.285, 20.616], radius: 1.5}
-      - {center: [24.086, 20.032], radius: 1.5}
-      - {center: [22.887, 19.448], radius: 1.5}
-      - {center: [22.748, 34.953], radius: 1.5}
-      - {center: [21.55, 34.369], radius: 1.5}
-      - {center: [20.351, 33.785], radius: 1.5}
-      - {center: [19.152, 33.201], radius: 1.5}
-      - {center: [17.954, 32.617], radius: 1.5}
-      - {center: [16.755, 32.033], radius: 1.5}
-      - {center: [30.079, 22.952], radius: 1.5}
-      - {center: [29.466, 24.21], radius: 1.5}
-      - {center: [28.853, 25.469], radius: 1.5}
-      - {center: [28.24, 26.727], radius: 1.5}
-      - {center: [27.626, 27.986], radius: 1.5}
-      - {center: [27.013, 29.244], radius: 1.5}
-      - {center: [26.4, 30.503], radius: 1.5}
-      - {center: [25.787, 31.762], radius: 1.5}
-      - {center: [25.173, 33.02], radius: 1.5}
-      - {center: [24.56, 34.279], radius: 1.5}
-      - {center: [23.947, 35.537], radius: 1.5}
-    oracle: {waypoints: [[10.036, 19.728], [22.375, 15.375], [23.875, 15.375], [32.875, 19.875], [38.125, 28.125], [38.119, 33.411]], planned_length: 39.7114, driven_length: 38.922, optimal_time: 12.974, step_limit: 78, oracle_steps: 42, min_clearance: 2.1199, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.5626, dispersion: 1.375, characteristic_dimension: 9.5134, tortuosity: 1.2712, score: 0.3346}
+      - {center: [27.905, 24.117], radius: 1.5}
+      - {center: [26.606, 23.484], radius: 1.5}
+      - {center: [25.308, 22.852], radius: 1.5}
+      - {center: [24.009, 22.219], radius: 1.5}
+      - {center: [22.711, 21.586], radius: 1.5}
+      - {center: [21.412, 20.954], radius: 1.5}
+      - {center: [20.114, 20.321], radius: 1.5}
+      - {center: [18.815, 19.688], radius: 1.5}
+      - {center: [17.517, 19.055], radius: 1.5}
+      - {center: [23.524, 33.107], radius: 1.5}
+      - {center: [22.226, 32.474], radius: 1.5}
+      - {center: [20.927, 31.841], radius: 1.5}
+      - {center: [19.629, 31.209], radius: 1.5}
+      - {center: [18.33, 30.576], radius: 1.5}
+      - {center: [17.032, 29.943], radius: 1.5}
+      - {center: [15.733, 29.31], radius: 1.5}
+      - {center: [14.435, 28.678], radius: 1.5}
+      - {center: [13.136, 28.045], radius: 1.5}
+      - {center: [29.203, 24.75], radius: 1.5}
+      - {center: [28.577, 26.034], radius: 1.5}
+      - {center: [27.952, 27.318], radius: 1.5}
+      - {center: [27.326, 28.602], radius: 1.5}
+      - {center: [26.7, 29.887], radius: 1.5}
+      - {center: [26.074, 31.171], radius: 1.5}
+      - {center: [25.449, 32.455], radius: 1.5}
+      - {center: [24.823, 33.739], radius: 1.5}
+    oracle: {waypoints: [[10.036, 19.728], [15.125, 14.625], [17.875, 14.0], [22.5, 15.875], [32.25, 20.75], [38.125, 29.375], [38.119, 33.411]], planned_length: 40.3902, driven_length: 39.3177, optimal_time: 13.1059, step_limit: 79, oracle_steps: 47, min_clearance: 3.4205, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2709, average_visibility: 6.5802, dispersion: 1.7055, characteristic_dimension: 10.3222, tortuosity: 1.2929, score: 0.3024}
   - name: cup-hard-001
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 83
     start: {position: [38.115, 18.056], heading: -2.84}
     target: {center: [7.123, 23.917], radius: 2.0}
     obstacles:
-      - {center: [20.453, 28.574], radius: 1.5}
-      - {center: [21.763, 28.327], radius: 1.5}
-      - {center: [23.074, 28.079], radius: 1.5}
-      - {center: [24.384, 27.831], radius: 1.5}
-      - {center: [25.694, 27.583], radius: 1.5}
-      - {center: [27.004, 27.335], radius: 1.5}
-      - {center: [17.852, 14.818], radius: 1.5}
-      - {center: [19.162, 14.57], radius: 1.5}
-      - {center: [20.472, 14.323], radius: 1.5}
-      - {center: [21.782, 14.075], radius: 1.5}
-      - {center: [23.092, 13.827], radius: 1.5}
-      - {center: [24.402, 13.579], radius: 1.5}
-      - {center: [19.143, 28.822], radius: 1.5}
-      - {center: [18.883, 27.446], radius: 1.5}
-      - {center: [18.623, 26.071], radius: 1.5}
-      - {center: [18.363, 24.695], radius: 1.5}
-      - {center: [18.103, 23.32], radius: 1.5}
-      - {center: [17.842, 21.944], radius: 1.5}
-      - {center: [17.582, 20.568], radius: 1.5}
-      - {center: [17.322, 19.193], radius: 1.5}
-      - {center: [17.062, 17.817], radius: 1.5}
-      - {center: [16.802, 16.442], radius: 1.5}
-      - {center: [16.542, 15.066], radius: 1.5}
-    oracle: {waypoints: [[38.115, 18.056], [30.125, 29.875], [29.125, 30.875], [26.625, 31.625], [19.375, 32.875], [18.125, 32.875], [16.375, 31.875], [7.123, 23.917]], planned_length: 41.1168, driven_length: 40.4582, optimal_time: 13.4861, step_limit: 81, oracle_steps: 44, min_clearance: 2.1975, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5002, average_visibility: 6.5393, dispersion: 1.4699, characteristic_dimension: 9.5031, tortuosity: 1.3036, score: 0.3419}
+      - {center: [20.191, 26.588], radius: 1.5}
+      - {center: [21.61, 26.32], radius: 1.5}
+      - {center: [23.029, 26.052], radius: 1.5}
+      - {center: [24.449, 25.783], radius: 1.5}
+      - {center: [25.868, 25.515], radius: 1.5}
+      - {center: [27.287, 25.246], radius: 1.5}
+      - {center: [28.707, 24.978], radius: 1.5}
+      - {center: [30.126, 24.71], radius: 1.5}
+      - {center: [31.545, 24.441], radius: 1.5}
+      - {center: [18.333, 16.763], radius: 1.5}
+      - {center: [19.752, 16.494], radius: 1.5}
+      - {center: [21.171, 16.226], radius: 1.5}
+      - {center: [22.59, 15.957], radius: 1.5}
+      - {center: [24.01, 15.689], radius: 1.5}
+      - {center: [25.429, 15.421], radius: 1.5}
+      - {center: [26.848, 15.152], radius: 1.5}
+      - {center: [28.268, 14.884], radius: 1.5}
+      - {center: [29.687, 14.615], radius: 1.5}
+      - {center: [18.772, 26.857], radius: 1.5}
+      - {center: [18.506, 25.453], radius: 1.5}
+      - {center: [18.241, 24.05], radius: 1.5}
+      - {center: [17.975, 22.646], radius: 1.5}
+      - {center: [17.71, 21.242], radius: 1.5}
+      - {center: [17.444, 19.838], radius: 1.5}
+      - {center: [17.179, 18.435], radius: 1.5}
+      - {center: [16.913, 17.031], radius: 1.5}
+    oracle: {waypoints: [[38.115, 18.056], [33.375, 11.25], [32.0, 10.125], [29.25, 9.625], [15.0, 12.375], [13.5, 13.375], [7.125, 22.375], [7.123, 23.917]], planned_length: 41.7524, driven_length: 41.0711, optimal_time: 13.6904, step_limit: 83, oracle_steps: 46, min_clearance: 3.1985, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3326, average_visibility: 6.588, dispersion: 1.7278, characteristic_dimension: 10.3862, tortuosity: 1.3237, score: 0.3029}
   - name: cup-hard-002
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 85
     start: {position: [37.846, 17.75], heading: 2.631}
     target: {center: [11.04, 35.317], radius: 2.0}
     obstacles:
@@ -99,41 +105,44 @@ layouts:
       - {center: [20.741, 26.517], radius: 1.5}
       - {center: [19.958, 25.322], radius: 1.5}
       - {center: [19.175, 24.127], radius: 1.5}
-    oracle: {waypoints: [[37.846, 17.75], [39.625, 25.125], [39.375, 26.875], [38.125, 28.625], [26.125, 36.375], [23.875, 36.625], [11.04, 35.317]], planned_length: 40.9552, driven_length: 40.8146, optimal_time: 13.6049, step_limit: 82, oracle_steps: 44, min_clearance: 2.2623, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5078, average_visibility: 6.3929, dispersion: 1.7333, characteristic_dimension: 9.541, tortuosity: 1.2779, score: 0.3486}
+    oracle: {waypoints: [[37.846, 17.75], [40.5, 24.75], [40.125, 27.375], [38.75, 29.25], [26.25, 37.25], [23.5, 37.375], [11.04, 35.317]], planned_length: 42.6855, driven_length: 42.2252, optimal_time: 14.0751, step_limit: 85, oracle_steps: 49, min_clearance: 3.1902, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3265, average_visibility: 6.5868, dispersion: 1.7209, characteristic_dimension: 10.335, tortuosity: 1.3319, score: 0.3049}
   - name: cup-hard-003
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 81
     start: {position: [14.448, 11.881], heading: 1.192}
     target: {center: [32.355, 38.52], radius: 2.0}
     obstacles:
-      - {center: [28.986, 22.826], radius: 1.5}
-      - {center: [28.242, 21.72], radius: 1.5}
-      - {center: [27.498, 20.613], radius: 1.5}
-      - {center: [26.754, 19.506], radius: 1.5}
-      - {center: [26.011, 18.4], radius: 1.5}
-      - {center: [25.267, 17.293], radius: 1.5}
-      - {center: [17.367, 30.637], radius: 1.5}
-      - {center: [16.623, 29.53], radius: 1.5}
-      - {center: [15.88, 28.423], radius: 1.5}
-      - {center: [15.136, 27.317], radius: 1.5}
-      - {center: [14.392, 26.21], radius: 1.5}
-      - {center: [13.648, 25.104], radius: 1.5}
-      - {center: [29.73, 23.933], radius: 1.5}
-      - {center: [28.568, 24.714], radius: 1.5}
-      - {center: [27.406, 25.495], radius: 1.5}
-      - {center: [26.244, 26.276], radius: 1.5}
-      - {center: [25.082, 27.057], radius: 1.5}
-      - {center: [23.92, 27.838], radius: 1.5}
-      - {center: [22.759, 28.619], radius: 1.5}
-      - {center: [21.597, 29.4], radius: 1.5}
-      - {center: [20.435, 30.181], radius: 1.5}
-      - {center: [19.273, 30.962], radius: 1.5}
-      - {center: [18.111, 31.743], radius: 1.5}
-    oracle: {waypoints: [[14.448, 11.881], [26.625, 13.375], [28.125, 14.375], [33.625, 22.375], [33.875, 24.625], [32.355, 38.52]], planned_length: 40.0211, driven_length: 39.0317, optimal_time: 13.0106, step_limit: 79, oracle_steps: 42, min_clearance: 2.1865, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5087, average_visibility: 6.5505, dispersion: 1.4321, characteristic_dimension: 9.5511, tortuosity: 1.2468, score: 0.3324}
+      - {center: [27.264, 23.85], radius: 1.5}
+      - {center: [26.458, 22.651], radius: 1.5}
+      - {center: [25.653, 21.452], radius: 1.5}
+      - {center: [24.847, 20.253], radius: 1.5}
+      - {center: [24.041, 19.055], radius: 1.5}
+      - {center: [23.235, 17.856], radius: 1.5}
+      - {center: [22.429, 16.657], radius: 1.5}
+      - {center: [21.623, 15.458], radius: 1.5}
+      - {center: [20.817, 14.259], radius: 1.5}
+      - {center: [18.965, 29.429], radius: 1.5}
+      - {center: [18.159, 28.23], radius: 1.5}
+      - {center: [17.353, 27.031], radius: 1.5}
+      - {center: [16.548, 25.832], radius: 1.5}
+      - {center: [15.742, 24.633], radius: 1.5}
+      - {center: [14.936, 23.435], radius: 1.5}
+      - {center: [14.13, 22.236], radius: 1.5}
+      - {center: [13.324, 21.037], radius: 1.5}
+      - {center: [12.518, 19.838], radius: 1.5}
+      - {center: [28.07, 25.048], radius: 1.5}
+      - {center: [26.884, 25.845], radius: 1.5}
+      - {center: [25.699, 26.642], radius: 1.5}
+      - {center: [24.513, 27.439], radius: 1.5}
+      - {center: [23.328, 28.236], radius: 1.5}
+      - {center: [22.142, 29.033], radius: 1.5}
+      - {center: [20.956, 29.83], radius: 1.5}
+      - {center: [19.771, 30.627], radius: 1.5}
+    oracle: {waypoints: [[14.448, 11.881], [20.625, 9.25], [22.75, 9.625], [24.25, 10.625], [32.375, 21.875], [32.355, 38.52]], planned_length: 41.1969, driven_length: 40.4041, optimal_time: 13.468, step_limit: 81, oracle_steps: 48, min_clearance: 2.9112, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.8012, average_visibility: 6.5818, dispersion: 1.6867, characteristic_dimension: 9.8012, tortuosity: 1.2835, score: 0.3273}
   - name: cup-hard-004
     dim: 2
     family: cup
@@ -142,31 +151,39 @@ layouts:
     start: {position: [35.503, 36.94], heading: -1.829}
     target: {center: [13.282, 12.481], radius: 2.0}
     obstacles:
-      - {center: [15.865, 30.69], radius: 1.5}
-      - {center: [16.538, 31.43], radius: 1.5}
-      - {center: [29.928, 17.914], radius: 1.5}
-      - {center: [30.601, 18.654], radius: 1.5}
-      - {center: [15.193, 29.95], radius: 1.5}
-      - {center: [16.275, 28.967], radius: 1.5}
-      - {center: [17.356, 27.984], radius: 1.5}
-      - {center: [18.438, 27.001], radius: 1.5}
-      - {center: [19.52, 26.019], radius: 1.5}
-      - {center: [20.602, 25.036], radius: 1.5}
-      - {center: [21.683, 24.053], radius: 1.5}
-      - {center: [22.765, 23.07], radius: 1.5}
-      - {center: [23.847, 22.088], radius: 1.5}
-      - {center: [24.929, 21.105], radius: 1.5}
-      - {center: [26.01, 20.122], radius: 1.5}
-      - {center: [27.092, 19.139], radius: 1.5}
-      - {center: [28.174, 18.156], radius: 1.5}
-      - {center: [29.256, 17.174], radius: 1.5}
-    oracle: {waypoints: [[35.503, 36.94], [34.625, 17.375], [33.375, 15.625], [30.125, 12.375], [13.282, 12.481]], planned_length: 43.1748, driven_length: 41.8768, optimal_time: 13.9589, step_limit: 84, oracle_steps: 43, min_clearance: 2.49, buffer: 1.0}
-    metrics: {closest_obstacle: 2.509, average_visibility: 6.7797, dispersion: 1.046, characteristic_dimension: 9.5108, tortuosity: 1.3065, score: 0.3243}
+      - {center: [19.495, 27.993], radius: 1.5}
+      - {center: [20.466, 29.062], radius: 1.5}
+      - {center: [21.437, 30.131], radius: 1.5}
+      - {center: [22.409, 31.2], radius: 1.5}
+      - {center: [23.38, 32.269], radius: 1.5}
+      - {center: [24.351, 33.339], radius: 1.5}
+      - {center: [25.323, 34.408], radius: 1.5}
+      - {center: [26.294, 35.477], radius: 1.5}
+      - {center: [27.265, 36.546], radius: 1.5}
+      - {center: [26.896, 21.269], radius: 1.5}
+      - {center: [27.868, 22.338], radius: 1.5}
+      - {center: [28.839, 23.407], radius: 1.5}
+      - {center: [29.81, 24.476], radius: 1.5}
+      - {center: [30.782, 25.545], radius: 1.5}
+      - {center: [31.753, 26.614], radius: 1.5}
+      - {center: [32.724, 27.683], radius: 1.5}
+      - {center: [33.695, 28.752], radius: 1.5}
+      - {center: [34.667, 29.822], radius: 1.5}
+      - {center: [18.524, 26.924], radius: 1.5}
+      - {center: [19.581, 25.963], radius: 1.5}
+      - {center: [20.638, 25.003], radius: 1.5}
+      - {center: [21.696, 24.042], radius: 1.5}
+      - {center: [22.753, 23.081], radius: 1.5}
+      - {center: [23.81, 22.121], radius: 1.5}
+      - {center: [24.868, 21.16], radius: 1.5}
+      - {center: [25.925, 20.2], radius: 1.5}
+    oracle: {waypoints: [[35.503, 36.94], [39.5, 31.125], [39.625, 29.125], [39.0, 27.25], [28.0, 15.625], [13.282, 12.481]], planned_length: 42.091, driven_length: 41.8989, optimal_time: 13.9663, step_limit: 84, oracle_steps: 47, min_clearance: 2.9894, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1517, average_visibility: 6.5673, dispersion: 1.6824, characteristic_dimension: 10.1548, tortuosity: 1.2737, score: 0.3073}
   - name: cup-hard-005
     dim: 2
     family: cup
     tier: hard
-    step_limit: 77
+    step_limit: 80
     start: {position: [38.657, 18.676], heading: -3.077}
     target: {center: [9.634, 31.149], radius: 2.0}
     obstacles:
@@ -196,13 +213,13 @@ layouts:
       - {center: [18.929, 23.696], radius: 1.5}
       - {center: [18.365, 22.383], radius: 1.5}
       - {center: [17.801, 21.07], radius: 1.5}
-    oracle: {waypoints: [[38.657, 18.676], [37.625, 26.625], [36.625, 27.875], [33.125, 31.125], [22.125, 34.375], [20.125, 34.125], [9.634, 31.149]], planned_length: 38.7833, driven_length: 38.2447, optimal_time: 12.7482, step_limit: 77, oracle_steps: 42, min_clearance: 2.2873, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5087, average_visibility: 6.463, dispersion: 1.7962, characteristic_dimension: 9.5157, tortuosity: 1.2277, score: 0.3422}
+    oracle: {waypoints: [[38.657, 18.676], [38.375, 27.0], [37.375, 28.5], [33.125, 31.125], [22.125, 35.25], [19.75, 34.875], [9.634, 31.149]], planned_length: 40.0597, driven_length: 39.5128, optimal_time: 13.1709, step_limit: 80, oracle_steps: 46, min_clearance: 3.2182, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.244, average_visibility: 6.5772, dispersion: 1.7901, characteristic_dimension: 10.2451, tortuosity: 1.2681, score: 0.304}
   - name: cup-hard-006
     dim: 2
     family: cup
     tier: hard
-    step_limit: 78
+    step_limit: 80
     start: {position: [25.782, 9.586], heading: 1.549}
     target: {center: [30.62, 39.728], radius: 2.0}
     obstacles:
@@ -232,36 +249,44 @@ layouts:
       - {center: [25.258, 27.251], radius: 1.5}
       - {center: [23.848, 27.478], radius: 1.5}
       - {center: [22.437, 27.704], radius: 1.5}
-    oracle: {waypoints: [[25.782, 9.586], [30.875, 9.125], [32.625, 9.875], [34.125, 11.625], [36.375, 26.125], [36.125, 27.875], [30.62, 39.728]], planned_length: 38.8329, driven_length: 38.8766, optimal_time: 12.9589, step_limit: 78, oracle_steps: 43, min_clearance: 2.1987, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5151, average_visibility: 6.3549, dispersion: 1.7452, characteristic_dimension: 9.5317, tortuosity: 1.2721, score: 0.3492}
+    oracle: {waypoints: [[25.782, 9.586], [31.25, 8.375], [33.25, 9.25], [34.875, 11.375], [37.375, 26.125], [36.875, 28.25], [30.62, 39.728]], planned_length: 40.6737, driven_length: 39.9242, optimal_time: 13.3081, step_limit: 80, oracle_steps: 48, min_clearance: 2.7628, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0774, average_visibility: 6.5628, dispersion: 1.7439, characteristic_dimension: 10.1247, tortuosity: 1.3324, score: 0.3191}
   - name: cup-hard-007
     dim: 2
     family: cup
     tier: hard
-    step_limit: 86
+    step_limit: 82
     start: {position: [15.832, 38.724], heading: -0.816}
     target: {center: [32.765, 12.435], radius: 2.0}
     obstacles:
-      - {center: [17.892, 19.085], radius: 1.5}
-      - {center: [17.351, 19.926], radius: 1.5}
-      - {center: [33.866, 29.374], radius: 1.5}
-      - {center: [33.324, 30.214], radius: 1.5}
-      - {center: [18.434, 18.245], radius: 1.5}
-      - {center: [19.662, 19.036], radius: 1.5}
-      - {center: [20.891, 19.827], radius: 1.5}
-      - {center: [22.12, 20.619], radius: 1.5}
-      - {center: [23.349, 21.41], radius: 1.5}
-      - {center: [24.577, 22.202], radius: 1.5}
-      - {center: [25.806, 22.993], radius: 1.5}
-      - {center: [27.035, 23.785], radius: 1.5}
-      - {center: [28.263, 24.576], radius: 1.5}
-      - {center: [29.492, 25.367], radius: 1.5}
-      - {center: [30.721, 26.159], radius: 1.5}
-      - {center: [31.95, 26.95], radius: 1.5}
-      - {center: [33.178, 27.742], radius: 1.5}
-      - {center: [34.407, 28.533], radius: 1.5}
-    oracle: {waypoints: [[15.832, 38.724], [13.125, 19.625], [13.875, 17.625], [15.375, 15.625], [18.875, 12.375], [32.765, 12.435]], planned_length: 42.5923, driven_length: 42.5495, optimal_time: 14.1832, step_limit: 86, oracle_steps: 45, min_clearance: 2.6895, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5015, average_visibility: 6.786, dispersion: 1.093, characteristic_dimension: 9.5078, tortuosity: 1.3621, score: 0.3319}
+      - {center: [21.435, 21.896], radius: 1.5}
+      - {center: [20.653, 23.11], radius: 1.5}
+      - {center: [19.87, 24.324], radius: 1.5}
+      - {center: [19.088, 25.539], radius: 1.5}
+      - {center: [18.306, 26.753], radius: 1.5}
+      - {center: [17.524, 27.967], radius: 1.5}
+      - {center: [16.742, 29.182], radius: 1.5}
+      - {center: [15.96, 30.396], radius: 1.5}
+      - {center: [15.177, 31.61], radius: 1.5}
+      - {center: [29.842, 27.311], radius: 1.5}
+      - {center: [29.06, 28.525], radius: 1.5}
+      - {center: [28.277, 29.739], radius: 1.5}
+      - {center: [27.495, 30.954], radius: 1.5}
+      - {center: [26.713, 32.168], radius: 1.5}
+      - {center: [25.931, 33.382], radius: 1.5}
+      - {center: [25.149, 34.597], radius: 1.5}
+      - {center: [24.367, 35.811], radius: 1.5}
+      - {center: [23.584, 37.025], radius: 1.5}
+      - {center: [22.217, 20.681], radius: 1.5}
+      - {center: [23.418, 21.455], radius: 1.5}
+      - {center: [24.619, 22.228], radius: 1.5}
+      - {center: [25.82, 23.002], radius: 1.5}
+      - {center: [27.021, 23.776], radius: 1.5}
+      - {center: [28.222, 24.549], radius: 1.5}
+      - {center: [29.423, 25.323], radius: 1.5}
+      - {center: [30.624, 26.096], radius: 1.5}
+    oracle: {waypoints: [[15.832, 38.724], [10.625, 33.75], [10.125, 31.625], [10.625, 29.5], [18.75, 17.0], [29.875, 12.375], [32.765, 12.435]], planned_length: 41.4143, driven_length: 40.6504, optimal_time: 13.5501, step_limit: 82, oracle_steps: 48, min_clearance: 3.1432, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1928, average_visibility: 6.5757, dispersion: 1.7006, characteristic_dimension: 10.1928, tortuosity: 1.3244, score: 0.3113}
   - name: cup-hard-008
     dim: 2
     family: cup
@@ -270,153 +295,183 @@ layouts:
     start: {position: [37.157, 34.023], heading: -2.844}
     target: {center: [12.604, 16.054], radius: 2.0}
     obstacles:
-      - {center: [17.074, 32.09], radius: 1.5}
-      - {center: [17.881, 32.68], radius: 1.5}
-      - {center: [28.295, 16.757], radius: 1.5}
-      - {center: [29.102, 17.348], radius: 1.5}
-      - {center: [16.267, 31.499], radius: 1.5}
-      - {center: [17.13, 30.32], radius: 1.5}
-      - {center: [17.994, 29.14], radius: 1.5}
-      - {center: [18.857, 27.961], radius: 1.5}
-      - {center: [19.72, 26.781], radius: 1.5}
-      - {center: [20.583, 25.602], radius: 1.5}
-      - {center: [21.446, 24.423], radius: 1.5}
-      - {center: [22.309, 23.243], radius: 1.5}
-      - {center: [23.173, 22.064], radius: 1.5}
-      - {center: [24.036, 20.884], radius: 1.5}
-      - {center: [24.899, 19.705], radius: 1.5}
-      - {center: [25.762, 18.525], radius: 1.5}
-      - {center: [26.625, 17.346], radius: 1.5}
-      - {center: [27.488, 16.167], radius: 1.5}
-    oracle: {waypoints: [[37.157, 34.023], [32.875, 15.625], [31.625, 14.125], [29.125, 12.375], [27.625, 12.125], [26.375, 12.125], [12.604, 16.054]], planned_length: 40.9851, driven_length: 40.4653, optimal_time: 13.4884, step_limit: 81, oracle_steps: 43, min_clearance: 2.5997, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5016, average_visibility: 6.7304, dispersion: 1.1758, characteristic_dimension: 9.5122, tortuosity: 1.347, score: 0.3338}
+      - {center: [20.091, 28.721], radius: 1.5}
+      - {center: [21.256, 29.574], radius: 1.5}
+      - {center: [22.422, 30.427], radius: 1.5}
+      - {center: [23.587, 31.28], radius: 1.5}
+      - {center: [24.753, 32.133], radius: 1.5}
+      - {center: [25.919, 32.986], radius: 1.5}
+      - {center: [27.084, 33.839], radius: 1.5}
+      - {center: [28.25, 34.692], radius: 1.5}
+      - {center: [29.416, 35.545], radius: 1.5}
+      - {center: [25.996, 20.651], radius: 1.5}
+      - {center: [27.162, 21.504], radius: 1.5}
+      - {center: [28.328, 22.357], radius: 1.5}
+      - {center: [29.493, 23.21], radius: 1.5}
+      - {center: [30.659, 24.063], radius: 1.5}
+      - {center: [31.825, 24.916], radius: 1.5}
+      - {center: [32.99, 25.769], radius: 1.5}
+      - {center: [34.156, 26.622], radius: 1.5}
+      - {center: [35.321, 27.476], radius: 1.5}
+      - {center: [18.925, 27.868], radius: 1.5}
+      - {center: [19.769, 26.715], radius: 1.5}
+      - {center: [20.612, 25.562], radius: 1.5}
+      - {center: [21.456, 24.409], radius: 1.5}
+      - {center: [22.3, 23.256], radius: 1.5}
+      - {center: [23.143, 22.104], radius: 1.5}
+      - {center: [23.987, 20.951], radius: 1.5}
+      - {center: [24.831, 19.798], radius: 1.5}
+    oracle: {waypoints: [[37.157, 34.023], [40.25, 28.375], [40.125, 26.0], [38.75, 23.75], [26.625, 15.125], [23.875, 14.875], [12.604, 16.054]], planned_length: 40.4282, driven_length: 40.3253, optimal_time: 13.4418, step_limit: 81, oracle_steps: 48, min_clearance: 3.1278, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2565, average_visibility: 6.5605, dispersion: 1.7423, characteristic_dimension: 10.2744, tortuosity: 1.3287, score: 0.3095}
   - name: cup-hard-009
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 81
     start: {position: [10.58, 31.125], heading: 0.383}
     target: {center: [42.207, 29.622], radius: 2.0}
     obstacles:
-      - {center: [28.458, 22.405], radius: 1.5}
-      - {center: [27.126, 22.468], radius: 1.5}
-      - {center: [25.795, 22.531], radius: 1.5}
-      - {center: [24.463, 22.595], radius: 1.5}
-      - {center: [23.131, 22.658], radius: 1.5}
-      - {center: [21.799, 22.721], radius: 1.5}
-      - {center: [29.123, 36.389], radius: 1.5}
-      - {center: [27.791, 36.452], radius: 1.5}
-      - {center: [26.459, 36.516], radius: 1.5}
-      - {center: [25.127, 36.579], radius: 1.5}
-      - {center: [23.796, 36.642], radius: 1.5}
-      - {center: [22.464, 36.705], radius: 1.5}
-      - {center: [29.79, 22.341], radius: 1.5}
-      - {center: [29.856, 23.74], radius: 1.5}
-      - {center: [29.923, 25.138], radius: 1.5}
-      - {center: [29.989, 26.537], radius: 1.5}
-      - {center: [30.056, 27.935], radius: 1.5}
-      - {center: [30.122, 29.334], radius: 1.5}
-      - {center: [30.189, 30.732], radius: 1.5}
-      - {center: [30.255, 32.13], radius: 1.5}
-      - {center: [30.322, 33.529], radius: 1.5}
-      - {center: [30.388, 34.927], radius: 1.5}
-      - {center: [30.455, 36.326], radius: 1.5}
-    oracle: {waypoints: [[10.58, 31.125], [20.125, 40.125], [22.125, 40.875], [31.625, 40.375], [33.125, 39.375], [42.207, 29.622]], planned_length: 39.8977, driven_length: 39.6089, optimal_time: 13.203, step_limit: 80, oracle_steps: 41, min_clearance: 2.2131, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5194, average_visibility: 6.5523, dispersion: 1.4286, characteristic_dimension: 9.5261, tortuosity: 1.2601, score: 0.3341}
+      - {center: [28.442, 24.408], radius: 1.5}
+      - {center: [26.999, 24.476], radius: 1.5}
+      - {center: [25.557, 24.545], radius: 1.5}
+      - {center: [24.114, 24.614], radius: 1.5}
+      - {center: [22.671, 24.682], radius: 1.5}
+      - {center: [21.228, 24.751], radius: 1.5}
+      - {center: [19.785, 24.819], radius: 1.5}
+      - {center: [18.342, 24.888], radius: 1.5}
+      - {center: [16.9, 24.956], radius: 1.5}
+      - {center: [28.917, 34.396], radius: 1.5}
+      - {center: [27.474, 34.465], radius: 1.5}
+      - {center: [26.031, 34.534], radius: 1.5}
+      - {center: [24.589, 34.602], radius: 1.5}
+      - {center: [23.146, 34.671], radius: 1.5}
+      - {center: [21.703, 34.739], radius: 1.5}
+      - {center: [20.26, 34.808], radius: 1.5}
+      - {center: [18.817, 34.877], radius: 1.5}
+      - {center: [17.374, 34.945], radius: 1.5}
+      - {center: [29.885, 24.339], radius: 1.5}
+      - {center: [29.953, 25.766], radius: 1.5}
+      - {center: [30.021, 27.193], radius: 1.5}
+      - {center: [30.088, 28.62], radius: 1.5}
+      - {center: [30.156, 30.047], radius: 1.5}
+      - {center: [30.224, 31.474], radius: 1.5}
+      - {center: [30.292, 32.901], radius: 1.5}
+      - {center: [30.36, 34.328], radius: 1.5}
+    oracle: {waypoints: [[10.58, 31.125], [13.375, 38.0], [15.0, 39.375], [18.25, 39.875], [31.375, 39.25], [33.625, 38.125], [42.207, 29.622]], planned_length: 40.5748, driven_length: 40.4529, optimal_time: 13.4843, step_limit: 81, oracle_steps: 45, min_clearance: 3.3318, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2395, average_visibility: 6.5704, dispersion: 1.7561, characteristic_dimension: 10.2777, tortuosity: 1.2815, score: 0.3045}
   - name: cup-hard-010
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 82
     start: {position: [41.09, 33.457], heading: 2.905}
     target: {center: [10.194, 32.351], radius: 2.0}
     obstacles:
-      - {center: [23.977, 42.007], radius: 1.5}
-      - {center: [24.976, 42.043], radius: 1.5}
-      - {center: [24.656, 23.019], radius: 1.5}
-      - {center: [25.656, 23.055], radius: 1.5}
-      - {center: [22.977, 41.971], radius: 1.5}
-      - {center: [23.03, 40.51], radius: 1.5}
-      - {center: [23.082, 39.05], radius: 1.5}
-      - {center: [23.134, 37.589], radius: 1.5}
-      - {center: [23.187, 36.129], radius: 1.5}
-      - {center: [23.239, 34.668], radius: 1.5}
-      - {center: [23.291, 33.207], radius: 1.5}
-      - {center: [23.343, 31.747], radius: 1.5}
-      - {center: [23.396, 30.286], radius: 1.5}
-      - {center: [23.448, 28.826], radius: 1.5}
-      - {center: [23.5, 27.365], radius: 1.5}
-      - {center: [23.553, 25.904], radius: 1.5}
-      - {center: [23.605, 24.444], radius: 1.5}
-      - {center: [23.657, 22.983], radius: 1.5}
-    oracle: {waypoints: [[41.09, 33.457], [27.125, 45.625], [25.375, 46.125], [22.125, 46.125], [20.375, 45.125], [10.194, 32.351]], planned_length: 41.9429, driven_length: 41.79, optimal_time: 13.93, step_limit: 84, oracle_steps: 43, min_clearance: 2.5511, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5006, average_visibility: 6.5991, dispersion: 1.7751, characteristic_dimension: 6.4571, tortuosity: 1.3567, score: 0.4092}
+      - {center: [24.582, 37.526], radius: 1.5}
+      - {center: [26.025, 37.577], radius: 1.5}
+      - {center: [27.469, 37.629], radius: 1.5}
+      - {center: [28.912, 37.681], radius: 1.5}
+      - {center: [30.356, 37.732], radius: 1.5}
+      - {center: [31.8, 37.784], radius: 1.5}
+      - {center: [33.243, 37.836], radius: 1.5}
+      - {center: [34.687, 37.887], radius: 1.5}
+      - {center: [36.13, 37.939], radius: 1.5}
+      - {center: [24.94, 27.532], radius: 1.5}
+      - {center: [26.383, 27.584], radius: 1.5}
+      - {center: [27.827, 27.635], radius: 1.5}
+      - {center: [29.27, 27.687], radius: 1.5}
+      - {center: [30.714, 27.739], radius: 1.5}
+      - {center: [32.157, 27.79], radius: 1.5}
+      - {center: [33.601, 27.842], radius: 1.5}
+      - {center: [35.044, 27.894], radius: 1.5}
+      - {center: [36.488, 27.945], radius: 1.5}
+      - {center: [23.138, 37.474], radius: 1.5}
+      - {center: [23.189, 36.046], radius: 1.5}
+      - {center: [23.241, 34.619], radius: 1.5}
+      - {center: [23.292, 33.191], radius: 1.5}
+      - {center: [23.343, 31.763], radius: 1.5}
+      - {center: [23.394, 30.336], radius: 1.5}
+      - {center: [23.445, 28.908], radius: 1.5}
+      - {center: [23.496, 27.48], radius: 1.5}
+    oracle: {waypoints: [[41.09, 33.457], [40.5, 40.375], [38.5, 42.375], [35.25, 42.875], [22.125, 42.375], [20.5, 41.75], [10.194, 32.351]], planned_length: 41.8836, driven_length: 40.8014, optimal_time: 13.6005, step_limit: 82, oracle_steps: 48, min_clearance: 3.0129, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0623, average_visibility: 6.565, dispersion: 1.7515, characteristic_dimension: 10.0764, tortuosity: 1.3548, score: 0.3231}
   - name: cup-hard-011
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 82
     start: {position: [42.27, 27.221], heading: 2.867}
     target: {center: [10.605, 27.517], radius: 2.0}
     obstacles:
-      - {center: [25.199, 34.808], radius: 1.5}
-      - {center: [26.532, 34.795], radius: 1.5}
-      - {center: [27.865, 34.783], radius: 1.5}
-      - {center: [29.198, 34.77], radius: 1.5}
-      - {center: [30.532, 34.758], radius: 1.5}
-      - {center: [31.865, 34.745], radius: 1.5}
-      - {center: [25.068, 20.808], radius: 1.5}
-      - {center: [26.401, 20.796], radius: 1.5}
-      - {center: [27.734, 20.783], radius: 1.5}
-      - {center: [29.068, 20.771], radius: 1.5}
-      - {center: [30.401, 20.758], radius: 1.5}
-      - {center: [31.734, 20.746], radius: 1.5}
-      - {center: [23.865, 34.82], radius: 1.5}
-      - {center: [23.852, 33.42], radius: 1.5}
-      - {center: [23.839, 32.02], radius: 1.5}
-      - {center: [23.826, 30.62], radius: 1.5}
-      - {center: [23.813, 29.22], radius: 1.5}
-      - {center: [23.8, 27.82], radius: 1.5}
-      - {center: [23.787, 26.42], radius: 1.5}
-      - {center: [23.774, 25.021], radius: 1.5}
-      - {center: [23.761, 23.621], radius: 1.5}
-      - {center: [23.748, 22.221], radius: 1.5}
-      - {center: [23.735, 20.821], radius: 1.5}
-    oracle: {waypoints: [[42.27, 27.221], [34.375, 17.625], [32.625, 16.625], [23.125, 16.625], [21.125, 17.625], [10.605, 27.517]], planned_length: 40.6183, driven_length: 39.7787, optimal_time: 13.2596, step_limit: 80, oracle_steps: 43, min_clearance: 2.285, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5203, average_visibility: 6.5636, dispersion: 1.4634, characteristic_dimension: 9.5341, tortuosity: 1.2827, score: 0.3372}
+      - {center: [25.291, 32.807], radius: 1.5}
+      - {center: [26.735, 32.793], radius: 1.5}
+      - {center: [28.18, 32.78], radius: 1.5}
+      - {center: [29.624, 32.766], radius: 1.5}
+      - {center: [31.069, 32.753], radius: 1.5}
+      - {center: [32.513, 32.739], radius: 1.5}
+      - {center: [33.957, 32.726], radius: 1.5}
+      - {center: [35.402, 32.712], radius: 1.5}
+      - {center: [36.846, 32.699], radius: 1.5}
+      - {center: [25.198, 22.807], radius: 1.5}
+      - {center: [26.642, 22.794], radius: 1.5}
+      - {center: [28.086, 22.78], radius: 1.5}
+      - {center: [29.531, 22.767], radius: 1.5}
+      - {center: [30.975, 22.753], radius: 1.5}
+      - {center: [32.42, 22.74], radius: 1.5}
+      - {center: [33.864, 22.726], radius: 1.5}
+      - {center: [35.308, 22.713], radius: 1.5}
+      - {center: [36.753, 22.699], radius: 1.5}
+      - {center: [23.847, 32.82], radius: 1.5}
+      - {center: [23.833, 31.392], radius: 1.5}
+      - {center: [23.82, 29.963], radius: 1.5}
+      - {center: [23.807, 28.535], radius: 1.5}
+      - {center: [23.793, 27.106], radius: 1.5}
+      - {center: [23.78, 25.678], radius: 1.5}
+      - {center: [23.767, 24.249], radius: 1.5}
+      - {center: [23.753, 22.821], radius: 1.5}
+    oracle: {waypoints: [[42.27, 27.221], [41.125, 20.25], [39.5, 18.5], [37.5, 17.75], [23.0, 17.875], [20.5, 19.0], [10.605, 27.517]], planned_length: 41.8862, driven_length: 40.8337, optimal_time: 13.6112, step_limit: 82, oracle_steps: 48, min_clearance: 3.2069, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2127, average_visibility: 6.5773, dispersion: 1.7396, characteristic_dimension: 10.257, tortuosity: 1.3227, score: 0.3101}
   - name: cup-hard-012
     dim: 2
     family: cup
     tier: hard
-    step_limit: 91
+    step_limit: 88
     start: {position: [40.181, 17.844], heading: 2.749}
     target: {center: [9.738, 32.175], radius: 2.0}
     obstacles:
-      - {center: [28.053, 34.181], radius: 1.5}
-      - {center: [28.957, 33.755], radius: 1.5}
-      - {center: [19.96, 16.99], radius: 1.5}
-      - {center: [20.865, 16.564], radius: 1.5}
-      - {center: [27.148, 34.607], radius: 1.5}
-      - {center: [26.525, 33.284], radius: 1.5}
-      - {center: [25.903, 31.962], radius: 1.5}
-      - {center: [25.28, 30.64], radius: 1.5}
-      - {center: [24.658, 29.317], radius: 1.5}
-      - {center: [24.035, 27.995], radius: 1.5}
-      - {center: [23.413, 26.673], radius: 1.5}
-      - {center: [22.79, 25.35], radius: 1.5}
-      - {center: [22.168, 24.028], radius: 1.5}
-      - {center: [21.545, 22.706], radius: 1.5}
-      - {center: [20.923, 21.383], radius: 1.5}
-      - {center: [20.3, 20.061], radius: 1.5}
-      - {center: [19.678, 18.739], radius: 1.5}
-      - {center: [19.055, 17.416], radius: 1.5}
-    oracle: {waypoints: [[40.181, 17.844], [20.875, 12.375], [18.375, 13.125], [16.625, 14.125], [9.625, 21.875], [9.738, 32.175]], planned_length: 45.4352, driven_length: 45.0444, optimal_time: 15.0148, step_limit: 91, oracle_steps: 47, min_clearance: 2.6265, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5094, average_visibility: 6.8003, dispersion: 0.918, characteristic_dimension: 9.515, tortuosity: 1.3503, score: 0.3254}
+      - {center: [26.538, 29.92], radius: 1.5}
+      - {center: [27.845, 29.305], radius: 1.5}
+      - {center: [29.152, 28.69], radius: 1.5}
+      - {center: [30.459, 28.074], radius: 1.5}
+      - {center: [31.765, 27.459], radius: 1.5}
+      - {center: [33.072, 26.844], radius: 1.5}
+      - {center: [34.379, 26.229], radius: 1.5}
+      - {center: [35.686, 25.613], radius: 1.5}
+      - {center: [36.993, 24.998], radius: 1.5}
+      - {center: [22.279, 20.872], radius: 1.5}
+      - {center: [23.586, 20.257], radius: 1.5}
+      - {center: [24.892, 19.642], radius: 1.5}
+      - {center: [26.199, 19.027], radius: 1.5}
+      - {center: [27.506, 18.412], radius: 1.5}
+      - {center: [28.813, 17.796], radius: 1.5}
+      - {center: [30.12, 17.181], radius: 1.5}
+      - {center: [31.427, 16.566], radius: 1.5}
+      - {center: [32.734, 15.951], radius: 1.5}
+      - {center: [25.231, 30.535], radius: 1.5}
+      - {center: [24.623, 29.243], radius: 1.5}
+      - {center: [24.014, 27.95], radius: 1.5}
+      - {center: [23.406, 26.658], radius: 1.5}
+      - {center: [22.797, 25.365], radius: 1.5}
+      - {center: [22.189, 24.073], radius: 1.5}
+      - {center: [21.58, 22.78], radius: 1.5}
+      - {center: [20.972, 21.488], radius: 1.5}
+    oracle: {waypoints: [[40.181, 17.844], [35.25, 11.625], [33.5, 11.0], [31.375, 11.125], [18.125, 17.375], [9.625, 27.875], [9.738, 32.175]], planned_length: 44.3844, driven_length: 43.8098, optimal_time: 14.6033, step_limit: 88, oracle_steps: 51, min_clearance: 3.1565, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1608, average_visibility: 6.612, dispersion: 1.6089, characteristic_dimension: 10.1802, tortuosity: 1.3191, score: 0.3087}
   - name: cup-hard-013
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 84
     start: {position: [19.005, 39.141], heading: -0.746}
     target: {center: [29.676, 8.799], radius: 2.0}
     obstacles:
@@ -446,13 +501,13 @@ layouts:
       - {center: [27.626, 22.777], radius: 1.5}
       - {center: [28.974, 23.251], radius: 1.5}
       - {center: [30.321, 23.725], radius: 1.5}
-    oracle: {waypoints: [[19.005, 39.141], [14.125, 35.875], [13.875, 35.625], [13.625, 35.375], [12.875, 34.625], [12.375, 32.125], [17.375, 18.125], [28.375, 8.875], [29.676, 8.799]], planned_length: 40.7309, driven_length: 40.4825, optimal_time: 13.4942, step_limit: 81, oracle_steps: 45, min_clearance: 2.2575, buffer: 1.0}
-    metrics: {closest_obstacle: 2.499, average_visibility: 6.4048, dispersion: 1.7195, characteristic_dimension: 9.5008, tortuosity: 1.2664, score: 0.3475}
+    oracle: {waypoints: [[19.005, 39.141], [13.5, 36.625], [13.25, 36.375], [12.875, 36.0], [12.125, 35.0], [11.625, 31.875], [16.625, 17.75], [28.375, 8.875], [29.676, 8.799]], planned_length: 42.3635, driven_length: 41.6492, optimal_time: 13.8831, step_limit: 84, oracle_steps: 50, min_clearance: 3.1351, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1896, average_visibility: 6.5776, dispersion: 1.7193, characteristic_dimension: 10.2207, tortuosity: 1.3171, score: 0.3105}
   - name: cup-hard-014
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 82
     start: {position: [34.856, 38.826], heading: -2.049}
     target: {center: [17.002, 10.956], radius: 2.0}
     obstacles:
@@ -482,102 +537,121 @@ layouts:
       - {center: [26.224, 20.393], radius: 1.5}
       - {center: [27.427, 19.622], radius: 1.5}
       - {center: [28.63, 18.852], radius: 1.5}
-    oracle: {waypoints: [[34.856, 38.826], [26.625, 39.375], [24.625, 38.375], [17.125, 28.875], [16.125, 24.375], [17.002, 10.956]], planned_length: 40.6465, driven_length: 40.1631, optimal_time: 13.3877, step_limit: 81, oracle_steps: 43, min_clearance: 2.6837, buffer: 1.0}
-    metrics: {closest_obstacle: 2.509, average_visibility: 6.4686, dispersion: 1.7073, characteristic_dimension: 9.5154, tortuosity: 1.2281, score: 0.3399}
+    oracle: {waypoints: [[34.856, 38.826], [26.375, 40.125], [24.125, 39.125], [17.125, 28.875], [15.125, 24.375], [17.002, 10.956]], planned_length: 41.9284, driven_length: 40.9316, optimal_time: 13.6439, step_limit: 82, oracle_steps: 47, min_clearance: 3.2162, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1992, average_visibility: 6.5871, dispersion: 1.6923, characteristic_dimension: 10.2013, tortuosity: 1.2668, score: 0.3035}
   - name: cup-hard-015
     dim: 2
     family: cup
     tier: hard
-    step_limit: 88
+    step_limit: 84
     start: {position: [38.271, 35.31], heading: -2.729}
     target: {center: [11.44, 17.182], radius: 2.0}
     obstacles:
-      - {center: [17.111, 32.674], radius: 1.5}
-      - {center: [17.94, 33.233], radius: 1.5}
-      - {center: [27.748, 16.93], radius: 1.5}
-      - {center: [28.577, 17.49], radius: 1.5}
-      - {center: [16.283, 32.114], radius: 1.5}
-      - {center: [17.101, 30.903], radius: 1.5}
-      - {center: [17.919, 29.692], radius: 1.5}
-      - {center: [18.738, 28.481], radius: 1.5}
-      - {center: [19.556, 27.27], radius: 1.5}
-      - {center: [20.374, 26.059], radius: 1.5}
-      - {center: [21.192, 24.847], radius: 1.5}
-      - {center: [22.01, 23.636], radius: 1.5}
-      - {center: [22.829, 22.425], radius: 1.5}
-      - {center: [23.647, 21.214], radius: 1.5}
-      - {center: [24.465, 20.003], radius: 1.5}
-      - {center: [25.283, 18.792], radius: 1.5}
-      - {center: [26.101, 17.581], radius: 1.5}
-      - {center: [26.92, 16.37], radius: 1.5}
-    oracle: {waypoints: [[38.271, 35.31], [17.125, 37.375], [14.375, 35.875], [11.375, 32.875], [11.44, 17.182]], planned_length: 44.3149, driven_length: 43.6181, optimal_time: 14.5394, step_limit: 88, oracle_steps: 45, min_clearance: 2.6657, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5089, average_visibility: 6.7704, dispersion: 1.095, characteristic_dimension: 9.5093, tortuosity: 1.3685, score: 0.3328}
+      - {center: [19.999, 29.194], radius: 1.5}
+      - {center: [21.196, 30.002], radius: 1.5}
+      - {center: [22.393, 30.811], radius: 1.5}
+      - {center: [23.59, 31.62], radius: 1.5}
+      - {center: [24.786, 32.428], radius: 1.5}
+      - {center: [25.983, 33.237], radius: 1.5}
+      - {center: [27.18, 34.045], radius: 1.5}
+      - {center: [28.377, 34.854], radius: 1.5}
+      - {center: [29.574, 35.663], radius: 1.5}
+      - {center: [25.597, 20.908], radius: 1.5}
+      - {center: [26.794, 21.716], radius: 1.5}
+      - {center: [27.991, 22.525], radius: 1.5}
+      - {center: [29.188, 23.333], radius: 1.5}
+      - {center: [30.385, 24.142], radius: 1.5}
+      - {center: [31.582, 24.951], radius: 1.5}
+      - {center: [32.779, 25.759], radius: 1.5}
+      - {center: [33.975, 26.568], radius: 1.5}
+      - {center: [35.172, 27.377], radius: 1.5}
+      - {center: [18.802, 28.385], radius: 1.5}
+      - {center: [19.602, 27.201], radius: 1.5}
+      - {center: [20.402, 26.018], radius: 1.5}
+      - {center: [21.201, 24.834], radius: 1.5}
+      - {center: [22.001, 23.65], radius: 1.5}
+      - {center: [22.801, 22.466], radius: 1.5}
+      - {center: [23.601, 21.283], radius: 1.5}
+      - {center: [24.4, 20.099], radius: 1.5}
+    oracle: {waypoints: [[38.271, 35.31], [40.125, 26.625], [39.375, 24.625], [30.125, 17.125], [23.875, 15.125], [11.44, 17.182]], planned_length: 42.0914, driven_length: 41.6914, optimal_time: 13.8971, step_limit: 84, oracle_steps: 48, min_clearance: 3.2067, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.078, average_visibility: 6.6152, dispersion: 1.7176, characteristic_dimension: 10.0895, tortuosity: 1.2999, score: 0.3138}
   - name: cup-hard-016
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 83
     start: {position: [15.975, 11.69], heading: 1.504}
     target: {center: [31.174, 39.44], radius: 2.0}
     obstacles:
-      - {center: [31.358, 24.675], radius: 1.5}
-      - {center: [30.718, 23.506], radius: 1.5}
-      - {center: [30.077, 22.336], radius: 1.5}
-      - {center: [29.437, 21.167], radius: 1.5}
-      - {center: [28.796, 19.998], radius: 1.5}
-      - {center: [28.155, 18.828], radius: 1.5}
-      - {center: [19.079, 31.401], radius: 1.5}
-      - {center: [18.439, 30.231], radius: 1.5}
-      - {center: [17.798, 29.062], radius: 1.5}
-      - {center: [17.158, 27.892], radius: 1.5}
-      - {center: [16.517, 26.723], radius: 1.5}
-      - {center: [15.877, 25.554], radius: 1.5}
-      - {center: [31.999, 25.845], radius: 1.5}
-      - {center: [30.771, 26.517], radius: 1.5}
-      - {center: [29.543, 27.19], radius: 1.5}
-      - {center: [28.315, 27.862], radius: 1.5}
-      - {center: [27.087, 28.535], radius: 1.5}
-      - {center: [25.859, 29.207], radius: 1.5}
-      - {center: [24.631, 29.88], radius: 1.5}
-      - {center: [23.403, 30.552], radius: 1.5}
-      - {center: [22.176, 31.225], radius: 1.5}
-      - {center: [20.948, 31.897], radius: 1.5}
-      - {center: [19.72, 32.57], radius: 1.5}
-    oracle: {waypoints: [[15.975, 11.69], [11.875, 24.875], [11.875, 26.875], [16.625, 35.375], [23.125, 39.375], [31.174, 39.44]], planned_length: 41.2264, driven_length: 40.5365, optimal_time: 13.5122, step_limit: 82, oracle_steps: 42, min_clearance: 2.184, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.58, dispersion: 1.3735, characteristic_dimension: 9.502, tortuosity: 1.303, score: 0.3382}
+      - {center: [29.551, 25.538], radius: 1.5}
+      - {center: [28.857, 24.272], radius: 1.5}
+      - {center: [28.163, 23.005], radius: 1.5}
+      - {center: [27.469, 21.738], radius: 1.5}
+      - {center: [26.775, 20.471], radius: 1.5}
+      - {center: [26.081, 19.204], radius: 1.5}
+      - {center: [25.387, 17.937], radius: 1.5}
+      - {center: [24.693, 16.67], radius: 1.5}
+      - {center: [23.999, 15.404], radius: 1.5}
+      - {center: [20.78, 30.342], radius: 1.5}
+      - {center: [20.086, 29.075], radius: 1.5}
+      - {center: [19.392, 27.809], radius: 1.5}
+      - {center: [18.698, 26.542], radius: 1.5}
+      - {center: [18.004, 25.275], radius: 1.5}
+      - {center: [17.311, 24.008], radius: 1.5}
+      - {center: [16.617, 22.741], radius: 1.5}
+      - {center: [15.923, 21.474], radius: 1.5}
+      - {center: [15.229, 20.207], radius: 1.5}
+      - {center: [30.244, 26.805], radius: 1.5}
+      - {center: [28.992, 27.492], radius: 1.5}
+      - {center: [27.739, 28.178], radius: 1.5}
+      - {center: [26.486, 28.864], radius: 1.5}
+      - {center: [25.233, 29.55], radius: 1.5}
+      - {center: [23.98, 30.237], radius: 1.5}
+      - {center: [22.727, 30.923], radius: 1.5}
+      - {center: [21.474, 31.609], radius: 1.5}
+    oracle: {waypoints: [[15.975, 11.69], [10.625, 18.25], [10.25, 20.875], [12.125, 25.0], [17.75, 35.0], [26.125, 39.375], [31.174, 39.44]], planned_length: 41.6196, driven_length: 41.1763, optimal_time: 13.7254, step_limit: 83, oracle_steps: 46, min_clearance: 3.3671, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2302, average_visibility: 6.5879, dispersion: 1.7024, characteristic_dimension: 10.2428, tortuosity: 1.3154, score: 0.3077}
   - name: cup-hard-017
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 80
     start: {position: [38.145, 32.52], heading: -2.84}
     target: {center: [11.509, 14.706], radius: 2.0}
     obstacles:
-      - {center: [16.616, 30.833], radius: 1.5}
-      - {center: [17.447, 31.389], radius: 1.5}
-      - {center: [27.178, 15.04], radius: 1.5}
-      - {center: [28.009, 15.596], radius: 1.5}
-      - {center: [15.785, 30.277], radius: 1.5}
-      - {center: [16.597, 29.063], radius: 1.5}
-      - {center: [17.409, 27.848], radius: 1.5}
-      - {center: [18.222, 26.633], radius: 1.5}
-      - {center: [19.034, 25.418], radius: 1.5}
-      - {center: [19.847, 24.203], radius: 1.5}
-      - {center: [20.659, 22.988], radius: 1.5}
-      - {center: [21.472, 21.773], radius: 1.5}
-      - {center: [22.284, 20.558], radius: 1.5}
-      - {center: [23.097, 19.343], radius: 1.5}
-      - {center: [23.909, 18.128], radius: 1.5}
-      - {center: [24.722, 16.914], radius: 1.5}
-      - {center: [25.534, 15.699], radius: 1.5}
-      - {center: [26.347, 14.484], radius: 1.5}
-    oracle: {waypoints: [[38.145, 32.52], [31.625, 13.625], [30.375, 12.125], [27.375, 10.375], [25.375, 10.375], [11.509, 14.706]], planned_length: 41.9406, driven_length: 41.7854, optimal_time: 13.9285, step_limit: 84, oracle_steps: 44, min_clearance: 2.6862, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5403, average_visibility: 6.7473, dispersion: 1.1243, characteristic_dimension: 9.551, tortuosity: 1.3088, score: 0.3256}
+      - {center: [19.487, 27.34], radius: 1.5}
+      - {center: [20.687, 28.143], radius: 1.5}
+      - {center: [21.888, 28.946], radius: 1.5}
+      - {center: [23.089, 29.749], radius: 1.5}
+      - {center: [24.29, 30.552], radius: 1.5}
+      - {center: [25.49, 31.355], radius: 1.5}
+      - {center: [26.691, 32.158], radius: 1.5}
+      - {center: [27.892, 32.961], radius: 1.5}
+      - {center: [29.092, 33.764], radius: 1.5}
+      - {center: [25.046, 19.027], radius: 1.5}
+      - {center: [26.246, 19.83], radius: 1.5}
+      - {center: [27.447, 20.633], radius: 1.5}
+      - {center: [28.648, 21.436], radius: 1.5}
+      - {center: [29.849, 22.239], radius: 1.5}
+      - {center: [31.049, 23.042], radius: 1.5}
+      - {center: [32.25, 23.845], radius: 1.5}
+      - {center: [33.451, 24.648], radius: 1.5}
+      - {center: [34.651, 25.451], radius: 1.5}
+      - {center: [18.286, 26.537], radius: 1.5}
+      - {center: [19.08, 25.349], radius: 1.5}
+      - {center: [19.874, 24.162], radius: 1.5}
+      - {center: [20.668, 22.974], radius: 1.5}
+      - {center: [21.463, 21.787], radius: 1.5}
+      - {center: [22.257, 20.599], radius: 1.5}
+      - {center: [23.051, 19.412], radius: 1.5}
+      - {center: [23.845, 18.224], radius: 1.5}
+    oracle: {waypoints: [[38.145, 32.52], [39.625, 24.875], [38.875, 22.75], [27.875, 14.625], [23.125, 13.25], [11.509, 14.706]], planned_length: 40.3677, driven_length: 39.836, optimal_time: 13.2787, step_limit: 80, oracle_steps: 46, min_clearance: 3.1853, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0783, average_visibility: 6.5701, dispersion: 1.7423, characteristic_dimension: 10.0988, tortuosity: 1.2598, score: 0.3106}
   - name: cup-hard-018
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 84
     start: {position: [38.991, 30.534], heading: -2.241}
     target: {center: [10.47, 14.918], radius: 2.0}
     obstacles:
@@ -607,46 +681,49 @@ layouts:
       - {center: [23.302, 20.094], radius: 1.5}
       - {center: [23.988, 18.841], radius: 1.5}
       - {center: [24.674, 17.588], radius: 1.5}
-    oracle: {waypoints: [[38.991, 30.534], [40.125, 24.125], [40.125, 22.625], [39.125, 21.125], [31.125, 14.875], [24.375, 13.375], [10.47, 14.918]], planned_length: 40.8683, driven_length: 40.7485, optimal_time: 13.5828, step_limit: 82, oracle_steps: 43, min_clearance: 2.4127, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5097, average_visibility: 6.4965, dispersion: 1.7455, characteristic_dimension: 9.5279, tortuosity: 1.2569, score: 0.3435}
+    oracle: {waypoints: [[38.991, 30.534], [41.125, 24.125], [40.875, 22.375], [39.75, 20.375], [31.125, 14.875], [24.0, 12.625], [10.47, 14.918]], planned_length: 42.2416, driven_length: 41.6467, optimal_time: 13.8822, step_limit: 84, oracle_steps: 47, min_clearance: 3.1481, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0311, average_visibility: 6.6078, dispersion: 1.7176, characteristic_dimension: 10.0461, tortuosity: 1.2991, score: 0.3164}
   - name: cup-hard-019
     dim: 2
     family: cup
     tier: hard
-    step_limit: 78
+    step_limit: 79
     start: {position: [9.533, 30.415], heading: 0.072}
     target: {center: [38.814, 21.629], radius: 2.0}
     obstacles:
-      - {center: [25.106, 19.283], radius: 1.5}
-      - {center: [23.829, 19.666], radius: 1.5}
-      - {center: [22.552, 20.049], radius: 1.5}
-      - {center: [21.275, 20.433], radius: 1.5}
-      - {center: [19.997, 20.816], radius: 1.5}
-      - {center: [18.72, 21.199], radius: 1.5}
-      - {center: [29.129, 32.692], radius: 1.5}
-      - {center: [27.852, 33.075], radius: 1.5}
-      - {center: [26.575, 33.459], radius: 1.5}
-      - {center: [25.298, 33.842], radius: 1.5}
-      - {center: [24.021, 34.225], radius: 1.5}
-      - {center: [22.744, 34.608], radius: 1.5}
-      - {center: [26.383, 18.9], radius: 1.5}
-      - {center: [26.785, 20.241], radius: 1.5}
-      - {center: [27.188, 21.582], radius: 1.5}
-      - {center: [27.59, 22.922], radius: 1.5}
-      - {center: [27.992, 24.263], radius: 1.5}
-      - {center: [28.395, 25.604], radius: 1.5}
-      - {center: [28.797, 26.945], radius: 1.5}
-      - {center: [29.199, 28.286], radius: 1.5}
-      - {center: [29.602, 29.627], radius: 1.5}
-      - {center: [30.004, 30.968], radius: 1.5}
-      - {center: [30.407, 32.309], radius: 1.5}
-    oracle: {waypoints: [[9.533, 30.415], [15.375, 18.875], [16.625, 17.625], [25.875, 14.875], [27.625, 14.875], [38.814, 21.629]], planned_length: 39.1718, driven_length: 38.638, optimal_time: 12.8793, step_limit: 78, oracle_steps: 42, min_clearance: 2.1104, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.5204, dispersion: 1.4937, characteristic_dimension: 9.51, tortuosity: 1.2813, score: 0.3401}
+      - {center: [25.574, 21.23], radius: 1.5}
+      - {center: [24.191, 21.646], radius: 1.5}
+      - {center: [22.807, 22.061], radius: 1.5}
+      - {center: [21.424, 22.476], radius: 1.5}
+      - {center: [20.04, 22.891], radius: 1.5}
+      - {center: [18.657, 23.306], radius: 1.5}
+      - {center: [17.273, 23.721], radius: 1.5}
+      - {center: [15.89, 24.136], radius: 1.5}
+      - {center: [14.506, 24.552], radius: 1.5}
+      - {center: [28.448, 30.809], radius: 1.5}
+      - {center: [27.065, 31.224], radius: 1.5}
+      - {center: [25.681, 31.639], radius: 1.5}
+      - {center: [24.298, 32.054], radius: 1.5}
+      - {center: [22.914, 32.469], radius: 1.5}
+      - {center: [21.531, 32.884], radius: 1.5}
+      - {center: [20.147, 33.299], radius: 1.5}
+      - {center: [18.764, 33.715], radius: 1.5}
+      - {center: [17.38, 34.13], radius: 1.5}
+      - {center: [26.958, 20.815], radius: 1.5}
+      - {center: [27.368, 22.184], radius: 1.5}
+      - {center: [27.779, 23.552], radius: 1.5}
+      - {center: [28.189, 24.92], radius: 1.5}
+      - {center: [28.6, 26.288], radius: 1.5}
+      - {center: [29.011, 27.657], radius: 1.5}
+      - {center: [29.421, 29.025], radius: 1.5}
+      - {center: [29.832, 30.393], radius: 1.5}
+    oracle: {waypoints: [[9.533, 30.415], [9.875, 22.625], [11.75, 20.375], [20.125, 17.625], [27.125, 15.75], [29.0, 16.25], [38.814, 21.629]], planned_length: 39.92, driven_length: 39.0221, optimal_time: 13.0074, step_limit: 79, oracle_steps: 46, min_clearance: 3.2831, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2119, average_visibility: 6.5552, dispersion: 1.8012, characteristic_dimension: 10.2151, tortuosity: 1.3058, score: 0.3111}
   - name: cup-hard-020
     dim: 2
     family: cup
     tier: hard
-    step_limit: 75
+    step_limit: 77
     start: {position: [22.988, 39.436], heading: -1.697}
     target: {center: [32.448, 9.901], radius: 2.0}
     obstacles:
@@ -676,41 +753,49 @@ layouts:
       - {center: [29.883, 20.671], radius: 1.5}
       - {center: [31.243, 21.106], radius: 1.5}
       - {center: [32.604, 21.542], radius: 1.5}
-    oracle: {waypoints: [[22.988, 39.436], [30.625, 37.625], [32.375, 35.875], [36.625, 22.125], [36.625, 20.375], [32.448, 9.901]], planned_length: 37.7417, driven_length: 37.4448, optimal_time: 12.4816, step_limit: 75, oracle_steps: 41, min_clearance: 2.2215, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5149, average_visibility: 6.3561, dispersion: 1.8158, characteristic_dimension: 9.522, tortuosity: 1.217, score: 0.344}
+    oracle: {waypoints: [[22.988, 39.436], [31.0, 38.375], [33.0, 36.375], [37.625, 22.125], [37.375, 20.0], [32.448, 9.901]], planned_length: 39.2686, driven_length: 38.3209, optimal_time: 12.7736, step_limit: 77, oracle_steps: 45, min_clearance: 3.186, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2249, average_visibility: 6.554, dispersion: 1.8113, characteristic_dimension: 10.2532, tortuosity: 1.2662, score: 0.3055}
   - name: cup-hard-021
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 79
     start: {position: [15.704, 12.613], heading: 1.312}
     target: {center: [35.136, 37.549], radius: 2.0}
     obstacles:
-      - {center: [36.134, 21.563], radius: 1.5}
-      - {center: [35.52, 20.774], radius: 1.5}
-      - {center: [21.147, 33.241], radius: 1.5}
-      - {center: [20.533, 32.453], radius: 1.5}
-      - {center: [36.749, 22.352], radius: 1.5}
-      - {center: [35.596, 23.25], radius: 1.5}
-      - {center: [34.443, 24.148], radius: 1.5}
-      - {center: [33.29, 25.047], radius: 1.5}
-      - {center: [32.138, 25.945], radius: 1.5}
-      - {center: [30.985, 26.843], radius: 1.5}
-      - {center: [29.832, 27.742], radius: 1.5}
-      - {center: [28.679, 28.64], radius: 1.5}
-      - {center: [27.526, 29.538], radius: 1.5}
-      - {center: [26.373, 30.437], radius: 1.5}
-      - {center: [25.22, 31.335], radius: 1.5}
-      - {center: [24.068, 32.234], radius: 1.5}
-      - {center: [22.915, 33.132], radius: 1.5}
-      - {center: [21.762, 34.03], radius: 1.5}
-    oracle: {waypoints: [[15.704, 12.613], [16.375, 33.125], [17.375, 35.125], [19.375, 37.375], [21.125, 38.125], [35.136, 37.549]], planned_length: 41.6962, driven_length: 41.1361, optimal_time: 13.712, step_limit: 83, oracle_steps: 42, min_clearance: 2.6856, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5079, average_visibility: 6.7324, dispersion: 1.119, characteristic_dimension: 9.5111, tortuosity: 1.3189, score: 0.3289}
+      - {center: [32.311, 23.978], radius: 1.5}
+      - {center: [31.424, 22.839], radius: 1.5}
+      - {center: [30.536, 21.699], radius: 1.5}
+      - {center: [29.648, 20.56], radius: 1.5}
+      - {center: [28.76, 19.421], radius: 1.5}
+      - {center: [27.872, 18.281], radius: 1.5}
+      - {center: [26.984, 17.142], radius: 1.5}
+      - {center: [26.096, 16.003], radius: 1.5}
+      - {center: [25.209, 14.863], radius: 1.5}
+      - {center: [24.424, 30.125], radius: 1.5}
+      - {center: [23.536, 28.986], radius: 1.5}
+      - {center: [22.648, 27.846], radius: 1.5}
+      - {center: [21.76, 26.707], radius: 1.5}
+      - {center: [20.872, 25.567], radius: 1.5}
+      - {center: [19.984, 24.428], radius: 1.5}
+      - {center: [19.096, 23.289], radius: 1.5}
+      - {center: [18.209, 22.149], radius: 1.5}
+      - {center: [17.321, 21.01], radius: 1.5}
+      - {center: [33.199, 25.118], radius: 1.5}
+      - {center: [32.072, 25.996], radius: 1.5}
+      - {center: [30.946, 26.874], radius: 1.5}
+      - {center: [29.819, 27.752], radius: 1.5}
+      - {center: [28.692, 28.63], radius: 1.5}
+      - {center: [27.565, 29.508], radius: 1.5}
+      - {center: [26.438, 30.386], radius: 1.5}
+      - {center: [25.311, 31.264], radius: 1.5}
+    oracle: {waypoints: [[15.704, 12.613], [12.25, 20.875], [12.875, 23.375], [22.125, 35.125], [28.625, 37.625], [35.136, 37.549]], planned_length: 39.9616, driven_length: 39.1673, optimal_time: 13.0558, step_limit: 79, oracle_steps: 44, min_clearance: 3.1833, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2322, average_visibility: 6.5747, dispersion: 1.7391, characteristic_dimension: 10.2347, tortuosity: 1.2641, score: 0.3029}
   - name: cup-hard-022
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 84
     start: {position: [10.848, 29.864], heading: -0.861}
     target: {center: [40.068, 19.191], radius: 2.0}
     obstacles:
@@ -740,46 +825,49 @@ layouts:
       - {center: [29.093, 25.742], radius: 1.5}
       - {center: [29.584, 27.083], radius: 1.5}
       - {center: [30.074, 28.425], radius: 1.5}
-    oracle: {waypoints: [[10.848, 29.864], [10.375, 22.875], [10.875, 21.375], [13.125, 19.125], [26.375, 14.875], [28.125, 15.125], [40.068, 19.191]], planned_length: 40.067, driven_length: 39.9941, optimal_time: 13.3314, step_limit: 80, oracle_steps: 42, min_clearance: 2.4343, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5074, average_visibility: 6.4149, dispersion: 1.7901, characteristic_dimension: 9.5131, tortuosity: 1.288, score: 0.3511}
+    oracle: {waypoints: [[10.848, 29.864], [9.5, 22.625], [10.25, 20.75], [13.125, 18.625], [26.375, 14.0], [28.5, 14.375], [40.068, 19.191]], planned_length: 41.6803, driven_length: 41.5656, optimal_time: 13.8552, step_limit: 84, oracle_steps: 47, min_clearance: 3.1445, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1912, average_visibility: 6.5688, dispersion: 1.7738, characteristic_dimension: 10.2304, tortuosity: 1.3398, score: 0.3144}
   - name: cup-hard-023
     dim: 2
     family: cup
     tier: hard
-    step_limit: 78
+    step_limit: 77
     start: {position: [8.509, 32.619], heading: 0.301}
     target: {center: [38.747, 26.857], radius: 2.0}
     obstacles:
-      - {center: [26.048, 23.294], radius: 1.5}
-      - {center: [24.739, 23.543], radius: 1.5}
-      - {center: [23.429, 23.793], radius: 1.5}
-      - {center: [22.119, 24.042], radius: 1.5}
-      - {center: [20.809, 24.292], radius: 1.5}
-      - {center: [19.5, 24.542], radius: 1.5}
-      - {center: [28.669, 37.046], radius: 1.5}
-      - {center: [27.359, 37.296], radius: 1.5}
-      - {center: [26.049, 37.545], radius: 1.5}
-      - {center: [24.74, 37.795], radius: 1.5}
-      - {center: [23.43, 38.045], radius: 1.5}
-      - {center: [22.12, 38.294], radius: 1.5}
-      - {center: [27.358, 23.044], radius: 1.5}
-      - {center: [27.62, 24.419], radius: 1.5}
-      - {center: [27.882, 25.795], radius: 1.5}
-      - {center: [28.144, 27.17], radius: 1.5}
-      - {center: [28.406, 28.545], radius: 1.5}
-      - {center: [28.668, 29.921], radius: 1.5}
-      - {center: [28.93, 31.296], radius: 1.5}
-      - {center: [29.193, 32.671], radius: 1.5}
-      - {center: [29.455, 34.046], radius: 1.5}
-      - {center: [29.717, 35.422], radius: 1.5}
-      - {center: [29.979, 36.797], radius: 1.5}
-    oracle: {waypoints: [[8.509, 32.619], [16.625, 21.625], [18.125, 20.625], [27.875, 18.875], [29.625, 19.625], [38.747, 26.857]], planned_length: 38.9187, driven_length: 38.5336, optimal_time: 12.8445, step_limit: 78, oracle_steps: 42, min_clearance: 2.1363, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5127, average_visibility: 6.518, dispersion: 1.5287, characteristic_dimension: 9.5372, tortuosity: 1.2643, score: 0.3381}
+      - {center: [26.314, 25.279], radius: 1.5}
+      - {center: [24.895, 25.55], radius: 1.5}
+      - {center: [23.476, 25.82], radius: 1.5}
+      - {center: [22.057, 26.09], radius: 1.5}
+      - {center: [20.638, 26.361], radius: 1.5}
+      - {center: [19.219, 26.631], radius: 1.5}
+      - {center: [17.8, 26.901], radius: 1.5}
+      - {center: [16.381, 27.172], radius: 1.5}
+      - {center: [14.962, 27.442], radius: 1.5}
+      - {center: [28.185, 35.103], radius: 1.5}
+      - {center: [26.766, 35.373], radius: 1.5}
+      - {center: [25.348, 35.643], radius: 1.5}
+      - {center: [23.929, 35.914], radius: 1.5}
+      - {center: [22.51, 36.184], radius: 1.5}
+      - {center: [21.091, 36.454], radius: 1.5}
+      - {center: [19.672, 36.725], radius: 1.5}
+      - {center: [18.253, 36.995], radius: 1.5}
+      - {center: [16.834, 37.265], radius: 1.5}
+      - {center: [27.733, 25.009], radius: 1.5}
+      - {center: [28.0, 26.412], radius: 1.5}
+      - {center: [28.267, 27.816], radius: 1.5}
+      - {center: [28.535, 29.219], radius: 1.5}
+      - {center: [28.802, 30.622], radius: 1.5}
+      - {center: [29.07, 32.025], radius: 1.5}
+      - {center: [29.337, 33.429], radius: 1.5}
+      - {center: [29.604, 34.832], radius: 1.5}
+    oracle: {waypoints: [[8.509, 32.619], [10.625, 24.875], [11.5, 23.75], [14.125, 22.5], [28.125, 20.0], [30.75, 21.0], [38.747, 26.857]], planned_length: 39.3035, driven_length: 38.2511, optimal_time: 12.7504, step_limit: 77, oracle_steps: 45, min_clearance: 3.1767, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3217, average_visibility: 6.5578, dispersion: 1.8239, characteristic_dimension: 10.3218, tortuosity: 1.2768, score: 0.3022}
   - name: cup-hard-024
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 82
     start: {position: [11.965, 26.219], heading: -0.86}
     target: {center: [40.035, 15.447], radius: 2.0}
     obstacles:
@@ -809,41 +897,49 @@ layouts:
       - {center: [29.393, 21.935], radius: 1.5}
       - {center: [29.905, 23.269], radius: 1.5}
       - {center: [30.417, 24.603], radius: 1.5}
-    oracle: {waypoints: [[11.965, 26.219], [10.625, 20.125], [10.875, 18.125], [13.375, 15.375], [26.625, 11.125], [28.375, 11.375], [40.035, 15.447]], planned_length: 40.0049, driven_length: 39.5493, optimal_time: 13.1831, step_limit: 80, oracle_steps: 42, min_clearance: 2.4289, buffer: 1.0}
-    metrics: {closest_obstacle: 2.507, average_visibility: 6.4154, dispersion: 1.8025, characteristic_dimension: 9.5155, tortuosity: 1.3306, score: 0.3564}
+    oracle: {waypoints: [[11.965, 26.219], [9.625, 20.125], [10.125, 17.875], [13.25, 15.125], [26.625, 10.25], [28.75, 10.625], [40.035, 15.447]], planned_length: 41.661, driven_length: 40.8478, optimal_time: 13.6159, step_limit: 82, oracle_steps: 48, min_clearance: 3.116, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0591, average_visibility: 6.5535, dispersion: 1.7976, characteristic_dimension: 10.0649, tortuosity: 1.3857, score: 0.3282}
   - name: cup-hard-025
     dim: 2
     family: cup
     tier: hard
-    step_limit: 89
+    step_limit: 86
     start: {position: [20.786, 7.144], heading: 1.395}
     target: {center: [26.78, 39.831], radius: 2.0}
     obstacles:
-      - {center: [33.462, 22.839], radius: 1.5}
-      - {center: [33.282, 21.856], radius: 1.5}
-      - {center: [14.774, 26.266], radius: 1.5}
-      - {center: [14.594, 25.283], radius: 1.5}
-      - {center: [33.643, 23.823], radius: 1.5}
-      - {center: [32.205, 24.087], radius: 1.5}
-      - {center: [30.767, 24.35], radius: 1.5}
-      - {center: [29.33, 24.614], radius: 1.5}
-      - {center: [27.892, 24.877], radius: 1.5}
-      - {center: [26.455, 25.141], radius: 1.5}
-      - {center: [25.017, 25.405], radius: 1.5}
-      - {center: [23.58, 25.668], radius: 1.5}
-      - {center: [22.142, 25.932], radius: 1.5}
-      - {center: [20.705, 26.195], radius: 1.5}
-      - {center: [19.267, 26.459], radius: 1.5}
-      - {center: [17.829, 26.723], radius: 1.5}
-      - {center: [16.392, 26.986], radius: 1.5}
-      - {center: [14.954, 27.25], radius: 1.5}
-    oracle: {waypoints: [[20.786, 7.144], [36.625, 19.375], [37.375, 21.375], [37.875, 24.125], [37.125, 26.125], [26.78, 39.831]], planned_length: 44.2507, driven_length: 44.2641, optimal_time: 14.7547, step_limit: 89, oracle_steps: 46, min_clearance: 2.5911, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5014, average_visibility: 6.7599, dispersion: 1.0726, characteristic_dimension: 9.5037, tortuosity: 1.3316, score: 0.3288}
+      - {center: [28.956, 23.214], radius: 1.5}
+      - {center: [28.695, 21.793], radius: 1.5}
+      - {center: [28.435, 20.372], radius: 1.5}
+      - {center: [28.174, 18.952], radius: 1.5}
+      - {center: [27.914, 17.531], radius: 1.5}
+      - {center: [27.653, 16.11], radius: 1.5}
+      - {center: [27.393, 14.689], radius: 1.5}
+      - {center: [27.132, 13.269], radius: 1.5}
+      - {center: [26.872, 11.848], radius: 1.5}
+      - {center: [19.12, 25.017], radius: 1.5}
+      - {center: [18.859, 23.597], radius: 1.5}
+      - {center: [18.599, 22.176], radius: 1.5}
+      - {center: [18.338, 20.755], radius: 1.5}
+      - {center: [18.078, 19.334], radius: 1.5}
+      - {center: [17.817, 17.914], radius: 1.5}
+      - {center: [17.557, 16.493], radius: 1.5}
+      - {center: [17.296, 15.072], radius: 1.5}
+      - {center: [17.036, 13.651], radius: 1.5}
+      - {center: [29.216, 24.635], radius: 1.5}
+      - {center: [27.811, 24.892], radius: 1.5}
+      - {center: [26.406, 25.15], radius: 1.5}
+      - {center: [25.001, 25.408], radius: 1.5}
+      - {center: [23.596, 25.665], radius: 1.5}
+      - {center: [22.191, 25.923], radius: 1.5}
+      - {center: [20.786, 26.181], radius: 1.5}
+      - {center: [19.38, 26.438], radius: 1.5}
+    oracle: {waypoints: [[20.786, 7.144], [13.875, 9.75], [12.625, 11.25], [12.0, 13.875], [14.875, 28.625], [15.625, 29.75], [26.78, 39.831]], planned_length: 43.4519, driven_length: 42.5773, optimal_time: 14.1924, step_limit: 86, oracle_steps: 49, min_clearance: 3.1128, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2658, average_visibility: 6.5945, dispersion: 1.6686, characteristic_dimension: 10.2694, tortuosity: 1.3075, score: 0.304}
   - name: cup-hard-026
     dim: 2
     family: cup
     tier: hard
-    step_limit: 78
+    step_limit: 79
     start: {position: [23.38, 9.917], heading: 2.008}
     target: {center: [25.599, 42.488], radius: 2.0}
     obstacles:
@@ -873,13 +969,13 @@ layouts:
       - {center: [23.889, 30.413], radius: 1.5}
       - {center: [22.463, 30.51], radius: 1.5}
       - {center: [21.038, 30.607], radius: 1.5}
-    oracle: {waypoints: [[23.38, 9.917], [16.875, 15.125], [16.125, 16.875], [16.375, 24.125], [17.125, 32.125], [18.125, 33.375], [25.599, 42.488]], planned_length: 38.913, driven_length: 38.7728, optimal_time: 12.9243, step_limit: 78, oracle_steps: 40, min_clearance: 2.3095, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5023, average_visibility: 6.3869, dispersion: 1.758, characteristic_dimension: 9.5047, tortuosity: 1.1919, score: 0.339}
+    oracle: {waypoints: [[23.38, 9.917], [16.25, 14.5], [15.25, 16.625], [15.625, 24.375], [16.375, 32.5], [17.375, 34.0], [25.599, 42.488]], planned_length: 40.3645, driven_length: 39.2316, optimal_time: 13.0772, step_limit: 79, oracle_steps: 43, min_clearance: 3.235, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2512, average_visibility: 6.5719, dispersion: 1.7546, characteristic_dimension: 10.3046, tortuosity: 1.2364, score: 0.2978}
   - name: cup-hard-027
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 82
     start: {position: [11.731, 15.193], heading: 0.116}
     target: {center: [37.931, 34.639], radius: 2.0}
     obstacles:
@@ -909,41 +1005,49 @@ layouts:
       - {center: [26.936, 27.906], radius: 1.5}
       - {center: [26.085, 29.053], radius: 1.5}
       - {center: [25.234, 30.2], radius: 1.5}
-    oracle: {waypoints: [[11.731, 15.193], [10.625, 23.125], [11.625, 25.125], [24.375, 34.625], [37.931, 34.639]], planned_length: 39.7009, driven_length: 39.0724, optimal_time: 13.0241, step_limit: 79, oracle_steps: 43, min_clearance: 2.1746, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5309, average_visibility: 6.3877, dispersion: 1.7125, characteristic_dimension: 9.5406, tortuosity: 1.2168, score: 0.3395}
+    oracle: {waypoints: [[11.731, 15.193], [9.875, 23.375], [11.0, 25.75], [24.25, 35.125], [37.931, 34.639]], planned_length: 40.9387, driven_length: 40.5865, optimal_time: 13.5288, step_limit: 82, oracle_steps: 48, min_clearance: 2.983, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0888, average_visibility: 6.5438, dispersion: 1.7212, characteristic_dimension: 10.1341, tortuosity: 1.2547, score: 0.3092}
   - name: cup-hard-028
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 80
     start: {position: [38.966, 23.994], heading: -3.099}
     target: {center: [7.954, 19.935], radius: 2.0}
     obstacles:
-      - {center: [19.914, 30.147], radius: 1.5}
-      - {center: [20.906, 30.277], radius: 1.5}
-      - {center: [22.38, 11.308], radius: 1.5}
-      - {center: [23.372, 11.438], radius: 1.5}
-      - {center: [18.923, 30.017], radius: 1.5}
-      - {center: [19.112, 28.568], radius: 1.5}
-      - {center: [19.302, 27.119], radius: 1.5}
-      - {center: [19.492, 25.67], radius: 1.5}
-      - {center: [19.682, 24.221], radius: 1.5}
-      - {center: [19.871, 22.772], radius: 1.5}
-      - {center: [20.061, 21.322], radius: 1.5}
-      - {center: [20.251, 19.873], radius: 1.5}
-      - {center: [20.44, 18.424], radius: 1.5}
-      - {center: [20.63, 16.975], radius: 1.5}
-      - {center: [20.82, 15.526], radius: 1.5}
-      - {center: [21.009, 14.077], radius: 1.5}
-      - {center: [21.199, 12.627], radius: 1.5}
-      - {center: [21.389, 11.178], radius: 1.5}
-    oracle: {waypoints: [[38.966, 23.994], [21.875, 34.375], [17.875, 34.125], [15.875, 32.875], [7.954, 19.935]], planned_length: 41.5349, driven_length: 40.5727, optimal_time: 13.5242, step_limit: 82, oracle_steps: 42, min_clearance: 2.5585, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5058, average_visibility: 6.7339, dispersion: 1.1548, characteristic_dimension: 9.5366, tortuosity: 1.328, score: 0.3304}
+      - {center: [20.939, 25.743], radius: 1.5}
+      - {center: [22.371, 25.93], radius: 1.5}
+      - {center: [23.803, 26.118], radius: 1.5}
+      - {center: [25.236, 26.305], radius: 1.5}
+      - {center: [26.668, 26.493], radius: 1.5}
+      - {center: [28.1, 26.68], radius: 1.5}
+      - {center: [29.532, 26.868], radius: 1.5}
+      - {center: [30.965, 27.055], radius: 1.5}
+      - {center: [32.397, 27.243], radius: 1.5}
+      - {center: [22.237, 15.828], radius: 1.5}
+      - {center: [23.669, 16.015], radius: 1.5}
+      - {center: [25.101, 16.203], radius: 1.5}
+      - {center: [26.534, 16.39], radius: 1.5}
+      - {center: [27.966, 16.577], radius: 1.5}
+      - {center: [29.398, 16.765], radius: 1.5}
+      - {center: [30.83, 16.952], radius: 1.5}
+      - {center: [32.263, 17.14], radius: 1.5}
+      - {center: [33.695, 17.327], radius: 1.5}
+      - {center: [19.507, 25.556], radius: 1.5}
+      - {center: [19.692, 24.139], radius: 1.5}
+      - {center: [19.878, 22.723], radius: 1.5}
+      - {center: [20.063, 21.306], radius: 1.5}
+      - {center: [20.248, 19.89], radius: 1.5}
+      - {center: [20.434, 18.473], radius: 1.5}
+      - {center: [20.619, 17.057], radius: 1.5}
+      - {center: [20.805, 15.64], radius: 1.5}
+    oracle: {waypoints: [[38.966, 23.994], [36.0, 30.75], [34.0, 32.0], [31.25, 32.125], [17.75, 30.25], [15.875, 29.0], [7.954, 19.935]], planned_length: 40.4109, driven_length: 39.5824, optimal_time: 13.1941, step_limit: 80, oracle_steps: 46, min_clearance: 3.2323, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2104, average_visibility: 6.5692, dispersion: 1.7423, characteristic_dimension: 10.2108, tortuosity: 1.2921, score: 0.3078}
   - name: cup-hard-029
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 80
     start: {position: [33.518, 10.802], heading: 1.423}
     target: {center: [23.706, 40.86], radius: 2.0}
     obstacles:
@@ -973,112 +1077,121 @@ layouts:
       - {center: [24.336, 28.676], radius: 1.5}
       - {center: [22.978, 28.233], radius: 1.5}
       - {center: [21.62, 27.789], radius: 1.5}
-    oracle: {waypoints: [[33.518, 10.802], [38.875, 16.625], [39.375, 18.875], [34.625, 33.125], [26.125, 40.875], [23.706, 40.86]], planned_length: 39.1598, driven_length: 39.0305, optimal_time: 13.0102, step_limit: 79, oracle_steps: 41, min_clearance: 2.1923, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5093, average_visibility: 6.3856, dispersion: 1.6962, characteristic_dimension: 9.5103, tortuosity: 1.2385, score: 0.3434}
+    oracle: {waypoints: [[33.518, 10.802], [39.625, 16.25], [40.125, 19.125], [35.25, 33.75], [26.125, 40.875], [23.706, 40.86]], planned_length: 40.5144, driven_length: 39.9454, optimal_time: 13.3151, step_limit: 80, oracle_steps: 46, min_clearance: 3.1069, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1776, average_visibility: 6.5647, dispersion: 1.6829, characteristic_dimension: 10.1847, tortuosity: 1.2813, score: 0.3068}
   - name: cup-hard-030
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 81
     start: {position: [17.807, 39.415], heading: -1.026}
     target: {center: [31.457, 10.944], radius: 2.0}
     obstacles:
-      - {center: [17.974, 20.595], radius: 1.5}
-      - {center: [17.398, 21.798], radius: 1.5}
-      - {center: [16.822, 23.0], radius: 1.5}
-      - {center: [16.245, 24.202], radius: 1.5}
-      - {center: [15.669, 25.405], radius: 1.5}
-      - {center: [15.092, 26.607], radius: 1.5}
-      - {center: [30.599, 26.648], radius: 1.5}
-      - {center: [30.022, 27.85], radius: 1.5}
-      - {center: [29.446, 29.052], radius: 1.5}
-      - {center: [28.869, 30.255], radius: 1.5}
-      - {center: [28.293, 31.457], radius: 1.5}
-      - {center: [27.716, 32.659], radius: 1.5}
-      - {center: [18.551, 19.393], radius: 1.5}
-      - {center: [19.813, 19.998], radius: 1.5}
-      - {center: [21.076, 20.604], radius: 1.5}
-      - {center: [22.338, 21.209], radius: 1.5}
-      - {center: [23.6, 21.814], radius: 1.5}
-      - {center: [24.863, 22.419], radius: 1.5}
-      - {center: [26.125, 23.025], radius: 1.5}
-      - {center: [27.388, 23.63], radius: 1.5}
-      - {center: [28.65, 24.235], radius: 1.5}
-      - {center: [29.913, 24.84], radius: 1.5}
-      - {center: [31.175, 25.445], radius: 1.5}
-    oracle: {waypoints: [[17.807, 39.415], [29.625, 36.375], [31.375, 34.875], [35.375, 25.875], [34.875, 23.625], [31.457, 10.944]], planned_length: 39.7949, driven_length: 39.7453, optimal_time: 13.2484, step_limit: 80, oracle_steps: 42, min_clearance: 2.1474, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5073, average_visibility: 6.5547, dispersion: 1.4783, characteristic_dimension: 9.5136, tortuosity: 1.2604, score: 0.3359}
+      - {center: [19.73, 21.56], radius: 1.5}
+      - {center: [19.105, 22.863], radius: 1.5}
+      - {center: [18.481, 24.165], radius: 1.5}
+      - {center: [17.856, 25.468], radius: 1.5}
+      - {center: [17.232, 26.77], radius: 1.5}
+      - {center: [16.608, 28.073], radius: 1.5}
+      - {center: [15.983, 29.375], radius: 1.5}
+      - {center: [15.359, 30.678], radius: 1.5}
+      - {center: [14.734, 31.98], radius: 1.5}
+      - {center: [28.747, 25.883], radius: 1.5}
+      - {center: [28.123, 27.186], radius: 1.5}
+      - {center: [27.498, 28.488], radius: 1.5}
+      - {center: [26.874, 29.791], radius: 1.5}
+      - {center: [26.249, 31.093], radius: 1.5}
+      - {center: [25.625, 32.396], radius: 1.5}
+      - {center: [25.0, 33.698], radius: 1.5}
+      - {center: [24.376, 35.001], radius: 1.5}
+      - {center: [23.752, 36.303], radius: 1.5}
+      - {center: [20.354, 20.258], radius: 1.5}
+      - {center: [21.642, 20.875], radius: 1.5}
+      - {center: [22.931, 21.493], radius: 1.5}
+      - {center: [24.219, 22.111], radius: 1.5}
+      - {center: [25.507, 22.728], radius: 1.5}
+      - {center: [26.795, 23.346], radius: 1.5}
+      - {center: [28.083, 23.963], radius: 1.5}
+      - {center: [29.372, 24.581], radius: 1.5}
+    oracle: {waypoints: [[17.807, 39.415], [23.875, 41.375], [25.5, 41.0], [27.0, 40.125], [31.375, 33.875], [34.375, 25.125], [34.125, 23.0], [31.457, 10.944]], planned_length: 41.1474, driven_length: 40.4237, optimal_time: 13.4746, step_limit: 81, oracle_steps: 47, min_clearance: 3.1814, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2888, average_visibility: 6.6228, dispersion: 1.747, characteristic_dimension: 10.3002, tortuosity: 1.3032, score: 0.3032}
   - name: cup-hard-031
     dim: 2
     family: cup
     tier: hard
-    step_limit: 77
+    step_limit: 80
     start: {position: [33.399, 9.552], heading: 1.551}
     target: {center: [31.711, 40.766], radius: 2.0}
     obstacles:
-      - {center: [40.677, 27.525], radius: 1.5}
-      - {center: [40.749, 26.194], radius: 1.5}
-      - {center: [40.821, 24.863], radius: 1.5}
-      - {center: [40.893, 23.531], radius: 1.5}
-      - {center: [40.965, 22.2], radius: 1.5}
-      - {center: [41.037, 20.868], radius: 1.5}
-      - {center: [26.697, 26.769], radius: 1.5}
-      - {center: [26.769, 25.438], radius: 1.5}
-      - {center: [26.841, 24.106], radius: 1.5}
-      - {center: [26.913, 22.775], radius: 1.5}
-      - {center: [26.985, 21.444], radius: 1.5}
-      - {center: [27.057, 20.112], radius: 1.5}
-      - {center: [40.605, 28.857], radius: 1.5}
-      - {center: [39.207, 28.781], radius: 1.5}
-      - {center: [37.809, 28.705], radius: 1.5}
-      - {center: [36.411, 28.63], radius: 1.5}
-      - {center: [35.013, 28.554], radius: 1.5}
-      - {center: [33.615, 28.479], radius: 1.5}
-      - {center: [32.217, 28.403], radius: 1.5}
-      - {center: [30.819, 28.327], radius: 1.5}
-      - {center: [29.421, 28.252], radius: 1.5}
-      - {center: [28.023, 28.176], radius: 1.5}
-      - {center: [26.625, 28.1], radius: 1.5}
-    oracle: {waypoints: [[33.399, 9.552], [24.375, 17.125], [23.375, 18.125], [22.875, 20.625], [22.625, 27.875], [22.625, 29.375], [23.625, 30.875], [31.711, 40.766]], planned_length: 39.077, driven_length: 38.4524, optimal_time: 12.8175, step_limit: 77, oracle_steps: 41, min_clearance: 2.1587, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5002, average_visibility: 6.5413, dispersion: 1.5063, characteristic_dimension: 9.5019, tortuosity: 1.2501, score: 0.3362}
+      - {center: [38.685, 27.306], radius: 1.5}
+      - {center: [38.763, 25.864], radius: 1.5}
+      - {center: [38.841, 24.422], radius: 1.5}
+      - {center: [38.92, 22.979], radius: 1.5}
+      - {center: [38.998, 21.537], radius: 1.5}
+      - {center: [39.076, 20.095], radius: 1.5}
+      - {center: [39.154, 18.652], radius: 1.5}
+      - {center: [39.232, 17.21], radius: 1.5}
+      - {center: [39.31, 15.768], radius: 1.5}
+      - {center: [28.7, 26.766], radius: 1.5}
+      - {center: [28.778, 25.324], radius: 1.5}
+      - {center: [28.856, 23.882], radius: 1.5}
+      - {center: [28.934, 22.439], radius: 1.5}
+      - {center: [29.012, 20.997], radius: 1.5}
+      - {center: [29.09, 19.555], radius: 1.5}
+      - {center: [29.168, 18.112], radius: 1.5}
+      - {center: [29.246, 16.67], radius: 1.5}
+      - {center: [29.324, 15.228], radius: 1.5}
+      - {center: [38.607, 28.749], radius: 1.5}
+      - {center: [37.181, 28.672], radius: 1.5}
+      - {center: [35.754, 28.594], radius: 1.5}
+      - {center: [34.328, 28.517], radius: 1.5}
+      - {center: [32.901, 28.44], radius: 1.5}
+      - {center: [31.475, 28.363], radius: 1.5}
+      - {center: [30.049, 28.286], radius: 1.5}
+      - {center: [28.622, 28.209], radius: 1.5}
+    oracle: {waypoints: [[33.399, 9.552], [27.0, 10.75], [25.125, 12.5], [24.25, 15.125], [23.625, 28.0], [24.375, 30.875], [31.711, 40.766]], planned_length: 40.0179, driven_length: 39.8689, optimal_time: 13.2896, step_limit: 80, oracle_steps: 46, min_clearance: 3.2951, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2834, average_visibility: 6.5755, dispersion: 1.7407, characteristic_dimension: 10.3147, tortuosity: 1.2802, score: 0.3016}
   - name: cup-hard-032
     dim: 2
     family: cup
     tier: hard
-    step_limit: 76
+    step_limit: 79
     start: {position: [17.58, 38.902], heading: -1.169}
     target: {center: [28.528, 10.079], radius: 2.0}
     obstacles:
-      - {center: [15.665, 20.069], radius: 1.5}
-      - {center: [15.192, 21.315], radius: 1.5}
-      - {center: [14.718, 22.562], radius: 1.5}
-      - {center: [14.245, 23.808], radius: 1.5}
-      - {center: [13.772, 25.054], radius: 1.5}
-      - {center: [13.298, 26.301], radius: 1.5}
-      - {center: [28.753, 25.04], radius: 1.5}
-      - {center: [28.28, 26.286], radius: 1.5}
-      - {center: [27.806, 27.533], radius: 1.5}
-      - {center: [27.333, 28.779], radius: 1.5}
-      - {center: [26.859, 30.025], radius: 1.5}
-      - {center: [26.386, 31.272], radius: 1.5}
-      - {center: [16.139, 18.822], radius: 1.5}
-      - {center: [17.448, 19.319], radius: 1.5}
-      - {center: [18.756, 19.816], radius: 1.5}
-      - {center: [20.065, 20.314], radius: 1.5}
-      - {center: [21.374, 20.811], radius: 1.5}
-      - {center: [22.683, 21.308], radius: 1.5}
-      - {center: [23.991, 21.805], radius: 1.5}
-      - {center: [25.3, 22.302], radius: 1.5}
-      - {center: [26.609, 22.799], radius: 1.5}
-      - {center: [27.918, 23.296], radius: 1.5}
-      - {center: [29.226, 23.793], radius: 1.5}
-    oracle: {waypoints: [[17.58, 38.902], [28.875, 34.625], [30.375, 32.625], [33.375, 24.125], [33.125, 22.375], [28.528, 10.079]], planned_length: 38.4865, driven_length: 37.7505, optimal_time: 12.5835, step_limit: 76, oracle_steps: 40, min_clearance: 2.1629, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5031, average_visibility: 6.542, dispersion: 1.5097, characteristic_dimension: 9.5184, tortuosity: 1.2483, score: 0.3356}
+      - {center: [17.496, 20.883], radius: 1.5}
+      - {center: [16.983, 22.233], radius: 1.5}
+      - {center: [16.47, 23.583], radius: 1.5}
+      - {center: [15.957, 24.934], radius: 1.5}
+      - {center: [15.444, 26.284], radius: 1.5}
+      - {center: [14.931, 27.634], radius: 1.5}
+      - {center: [14.418, 28.985], radius: 1.5}
+      - {center: [13.905, 30.335], radius: 1.5}
+      - {center: [13.392, 31.685], radius: 1.5}
+      - {center: [26.844, 24.433], radius: 1.5}
+      - {center: [26.331, 25.784], radius: 1.5}
+      - {center: [25.818, 27.134], radius: 1.5}
+      - {center: [25.305, 28.484], radius: 1.5}
+      - {center: [24.792, 29.835], radius: 1.5}
+      - {center: [24.28, 31.185], radius: 1.5}
+      - {center: [23.767, 32.535], radius: 1.5}
+      - {center: [23.254, 33.886], radius: 1.5}
+      - {center: [22.741, 35.236], radius: 1.5}
+      - {center: [18.008, 19.532], radius: 1.5}
+      - {center: [19.344, 20.04], radius: 1.5}
+      - {center: [20.679, 20.547], radius: 1.5}
+      - {center: [22.015, 21.054], radius: 1.5}
+      - {center: [23.35, 21.561], radius: 1.5}
+      - {center: [24.686, 22.069], radius: 1.5}
+      - {center: [26.021, 22.576], radius: 1.5}
+      - {center: [27.357, 23.083], radius: 1.5}
+    oracle: {waypoints: [[17.58, 38.902], [23.875, 40.125], [25.75, 39.25], [28.625, 34.375], [32.375, 23.625], [32.125, 21.5], [28.528, 10.079]], planned_length: 39.6404, driven_length: 39.1865, optimal_time: 13.0622, step_limit: 79, oracle_steps: 47, min_clearance: 2.9148, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0846, average_visibility: 6.5661, dispersion: 1.725, characteristic_dimension: 10.1408, tortuosity: 1.2857, score: 0.3125}
   - name: cup-hard-033
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 83
     start: {position: [15.192, 11.375], heading: 1.224}
     target: {center: [34.412, 38.451], radius: 2.0}
     obstacles:
@@ -1108,13 +1221,13 @@ layouts:
       - {center: [25.289, 29.671], radius: 1.5}
       - {center: [24.124, 30.498], radius: 1.5}
       - {center: [22.959, 31.325], radius: 1.5}
-    oracle: {waypoints: [[15.192, 11.375], [24.625, 10.875], [26.375, 11.875], [34.875, 23.875], [35.125, 25.125], [35.125, 26.875], [34.412, 38.451]], planned_length: 40.7899, driven_length: 40.8301, optimal_time: 13.61, step_limit: 82, oracle_steps: 44, min_clearance: 2.1393, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5005, average_visibility: 6.3873, dispersion: 1.697, characteristic_dimension: 9.5089, tortuosity: 1.2285, score: 0.3424}
+    oracle: {waypoints: [[15.192, 11.375], [25.0, 10.125], [27.0, 11.25], [35.625, 23.375], [36.125, 25.125], [35.875, 27.125], [34.412, 38.451]], planned_length: 42.3174, driven_length: 41.4614, optimal_time: 13.8205, step_limit: 83, oracle_steps: 48, min_clearance: 3.1995, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0948, average_visibility: 6.5879, dispersion: 1.6842, characteristic_dimension: 10.1202, tortuosity: 1.2745, score: 0.3095}
   - name: cup-hard-034
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 83
     start: {position: [36.112, 35.116], heading: -2.643}
     target: {center: [12.191, 15.09], radius: 2.0}
     obstacles:
@@ -1144,36 +1257,44 @@ layouts:
       - {center: [23.873, 21.525], radius: 1.5}
       - {center: [24.791, 20.43], radius: 1.5}
       - {center: [25.708, 19.335], radius: 1.5}
-    oracle: {waypoints: [[36.112, 35.116], [31.125, 39.125], [29.375, 39.375], [28.125, 39.375], [26.875, 38.625], [15.875, 29.375], [12.125, 18.625], [12.191, 15.09]], planned_length: 40.1673, driven_length: 39.8294, optimal_time: 13.2765, step_limit: 80, oracle_steps: 43, min_clearance: 2.1663, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.3774, dispersion: 1.7531, characteristic_dimension: 9.5084, tortuosity: 1.2875, score: 0.3514}
+    oracle: {waypoints: [[36.112, 35.116], [31.5, 39.875], [29.375, 40.375], [27.75, 40.125], [26.125, 39.25], [15.25, 30.0], [12.125, 18.625], [12.191, 15.09]], planned_length: 41.9088, driven_length: 41.0141, optimal_time: 13.6714, step_limit: 83, oracle_steps: 48, min_clearance: 3.19, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1881, average_visibility: 6.5762, dispersion: 1.7515, characteristic_dimension: 10.214, tortuosity: 1.3434, score: 0.3145}
   - name: cup-hard-035
     dim: 2
     family: cup
     tier: hard
-    step_limit: 85
+    step_limit: 81
     start: {position: [6.826, 23.753], heading: -0.539}
     target: {center: [39.646, 19.209], radius: 2.0}
     obstacles:
-      - {center: [24.694, 12.57], radius: 1.5}
-      - {center: [23.704, 12.707], radius: 1.5}
-      - {center: [27.3, 31.39], radius: 1.5}
-      - {center: [26.31, 31.527], radius: 1.5}
-      - {center: [25.685, 12.433], radius: 1.5}
-      - {center: [25.885, 13.88], radius: 1.5}
-      - {center: [26.086, 15.328], radius: 1.5}
-      - {center: [26.286, 16.776], radius: 1.5}
-      - {center: [26.487, 18.223], radius: 1.5}
-      - {center: [26.687, 19.671], radius: 1.5}
-      - {center: [26.888, 21.119], radius: 1.5}
-      - {center: [27.088, 22.567], radius: 1.5}
-      - {center: [27.288, 24.014], radius: 1.5}
-      - {center: [27.489, 25.462], radius: 1.5}
-      - {center: [27.689, 26.91], radius: 1.5}
-      - {center: [27.89, 28.358], radius: 1.5}
-      - {center: [28.09, 29.805], radius: 1.5}
-      - {center: [28.291, 31.253], radius: 1.5}
-    oracle: {waypoints: [[6.826, 23.753], [21.625, 9.125], [24.375, 8.375], [26.875, 8.375], [28.375, 9.375], [39.646, 19.209]], planned_length: 42.9196, driven_length: 42.1331, optimal_time: 14.0444, step_limit: 85, oracle_steps: 43, min_clearance: 2.5064, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7522, dispersion: 1.0983, characteristic_dimension: 9.5096, tortuosity: 1.2954, score: 0.3253}
+      - {center: [24.871, 17.088], radius: 1.5}
+      - {center: [23.441, 17.286], radius: 1.5}
+      - {center: [22.01, 17.484], radius: 1.5}
+      - {center: [20.579, 17.682], radius: 1.5}
+      - {center: [19.148, 17.88], radius: 1.5}
+      - {center: [17.717, 18.079], radius: 1.5}
+      - {center: [16.287, 18.277], radius: 1.5}
+      - {center: [14.856, 18.475], radius: 1.5}
+      - {center: [13.425, 18.673], radius: 1.5}
+      - {center: [26.243, 26.994], radius: 1.5}
+      - {center: [24.812, 27.192], radius: 1.5}
+      - {center: [23.381, 27.39], radius: 1.5}
+      - {center: [21.95, 27.588], radius: 1.5}
+      - {center: [20.52, 27.786], radius: 1.5}
+      - {center: [19.089, 27.984], radius: 1.5}
+      - {center: [17.658, 28.182], radius: 1.5}
+      - {center: [16.227, 28.38], radius: 1.5}
+      - {center: [14.796, 28.578], radius: 1.5}
+      - {center: [26.302, 16.89], radius: 1.5}
+      - {center: [26.498, 18.305], radius: 1.5}
+      - {center: [26.694, 19.72], radius: 1.5}
+      - {center: [26.89, 21.135], radius: 1.5}
+      - {center: [27.086, 22.55], radius: 1.5}
+      - {center: [27.282, 23.965], radius: 1.5}
+      - {center: [27.478, 25.38], radius: 1.5}
+      - {center: [27.674, 26.796], radius: 1.5}
+    oracle: {waypoints: [[6.826, 23.753], [9.5, 15.5], [11.25, 14.125], [26.125, 11.875], [27.875, 12.125], [39.646, 19.209]], planned_length: 41.4512, driven_length: 40.3776, optimal_time: 13.4592, step_limit: 81, oracle_steps: 45, min_clearance: 3.177, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2136, average_visibility: 6.5825, dispersion: 1.7006, characteristic_dimension: 10.2268, tortuosity: 1.2511, score: 0.3009}
   - name: cup-hard-036
     dim: 2
     family: cup
@@ -1182,153 +1303,183 @@ layouts:
     start: {position: [8.566, 32.774], heading: -0.156}
     target: {center: [42.246, 30.48], radius: 2.0}
     obstacles:
-      - {center: [27.396, 23.261], radius: 1.5}
-      - {center: [26.066, 23.352], radius: 1.5}
-      - {center: [24.736, 23.442], radius: 1.5}
-      - {center: [23.406, 23.533], radius: 1.5}
-      - {center: [22.075, 23.623], radius: 1.5}
-      - {center: [20.745, 23.714], radius: 1.5}
-      - {center: [28.348, 37.229], radius: 1.5}
-      - {center: [27.017, 37.319], radius: 1.5}
-      - {center: [25.687, 37.41], radius: 1.5}
-      - {center: [24.357, 37.5], radius: 1.5}
-      - {center: [23.027, 37.591], radius: 1.5}
-      - {center: [21.696, 37.682], radius: 1.5}
-      - {center: [28.727, 23.17], radius: 1.5}
-      - {center: [28.822, 24.567], radius: 1.5}
-      - {center: [28.917, 25.964], radius: 1.5}
-      - {center: [29.012, 27.361], radius: 1.5}
-      - {center: [29.107, 28.757], radius: 1.5}
-      - {center: [29.202, 30.154], radius: 1.5}
-      - {center: [29.297, 31.551], radius: 1.5}
-      - {center: [29.392, 32.948], radius: 1.5}
-      - {center: [29.488, 34.344], radius: 1.5}
-      - {center: [29.583, 35.741], radius: 1.5}
-      - {center: [29.678, 37.138], radius: 1.5}
-    oracle: {waypoints: [[8.566, 32.774], [19.875, 41.375], [22.125, 41.875], [30.875, 41.125], [32.125, 40.375], [42.246, 30.48]], planned_length: 40.9072, driven_length: 40.6695, optimal_time: 13.5565, step_limit: 82, oracle_steps: 43, min_clearance: 2.2004, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5002, average_visibility: 6.573, dispersion: 1.3818, characteristic_dimension: 9.5292, tortuosity: 1.2118, score: 0.3266}
+      - {center: [27.421, 25.264], radius: 1.5}
+      - {center: [25.98, 25.362], radius: 1.5}
+      - {center: [24.539, 25.46], radius: 1.5}
+      - {center: [23.098, 25.558], radius: 1.5}
+      - {center: [21.657, 25.656], radius: 1.5}
+      - {center: [20.216, 25.755], radius: 1.5}
+      - {center: [18.775, 25.853], radius: 1.5}
+      - {center: [17.334, 25.951], radius: 1.5}
+      - {center: [15.892, 26.049], radius: 1.5}
+      - {center: [28.101, 35.241], radius: 1.5}
+      - {center: [26.66, 35.339], radius: 1.5}
+      - {center: [25.219, 35.437], radius: 1.5}
+      - {center: [23.778, 35.535], radius: 1.5}
+      - {center: [22.336, 35.633], radius: 1.5}
+      - {center: [20.895, 35.732], radius: 1.5}
+      - {center: [19.454, 35.83], radius: 1.5}
+      - {center: [18.013, 35.928], radius: 1.5}
+      - {center: [16.572, 36.026], radius: 1.5}
+      - {center: [28.862, 25.166], radius: 1.5}
+      - {center: [28.96, 26.591], radius: 1.5}
+      - {center: [29.057, 28.016], radius: 1.5}
+      - {center: [29.154, 29.441], radius: 1.5}
+      - {center: [29.251, 30.867], radius: 1.5}
+      - {center: [29.348, 32.292], radius: 1.5}
+      - {center: [29.445, 33.717], radius: 1.5}
+      - {center: [29.542, 35.143], radius: 1.5}
+    oracle: {waypoints: [[8.566, 32.774], [13.5, 40.0], [15.875, 41.0], [31.25, 39.875], [33.25, 38.5], [42.246, 30.48]], planned_length: 41.2218, driven_length: 40.5751, optimal_time: 13.525, step_limit: 82, oracle_steps: 46, min_clearance: 3.126, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2781, average_visibility: 6.5791, dispersion: 1.6988, characteristic_dimension: 10.3375, tortuosity: 1.2211, score: 0.2926}
   - name: cup-hard-037
     dim: 2
     family: cup
     tier: hard
-    step_limit: 89
+    step_limit: 86
     start: {position: [39.407, 34.472], heading: -2.255}
     target: {center: [10.884, 17.99], radius: 2.0}
     obstacles:
-      - {center: [18.713, 33.321], radius: 1.5}
-      - {center: [19.579, 33.821], radius: 1.5}
-      - {center: [28.22, 16.87], radius: 1.5}
-      - {center: [29.085, 17.37], radius: 1.5}
-      - {center: [17.848, 32.82], radius: 1.5}
-      - {center: [18.579, 31.555], radius: 1.5}
-      - {center: [19.31, 30.289], radius: 1.5}
-      - {center: [20.041, 29.024], radius: 1.5}
-      - {center: [20.773, 27.758], radius: 1.5}
-      - {center: [21.504, 26.493], radius: 1.5}
-      - {center: [22.235, 25.228], radius: 1.5}
-      - {center: [22.966, 23.962], radius: 1.5}
-      - {center: [23.698, 22.697], radius: 1.5}
-      - {center: [24.429, 21.431], radius: 1.5}
-      - {center: [25.16, 20.166], radius: 1.5}
-      - {center: [25.891, 18.9], radius: 1.5}
-      - {center: [26.622, 17.635], radius: 1.5}
-      - {center: [27.354, 16.369], radius: 1.5}
-    oracle: {waypoints: [[39.407, 34.472], [19.625, 37.875], [17.875, 37.625], [15.125, 35.875], [10.875, 30.125], [10.884, 17.99]], planned_length: 44.3851, driven_length: 44.2771, optimal_time: 14.759, step_limit: 89, oracle_steps: 47, min_clearance: 2.6433, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5032, average_visibility: 6.7937, dispersion: 0.9944, characteristic_dimension: 9.5366, tortuosity: 1.3473, score: 0.327}
+      - {center: [21.35, 29.647], radius: 1.5}
+      - {center: [22.6, 30.369], radius: 1.5}
+      - {center: [23.851, 31.092], radius: 1.5}
+      - {center: [25.102, 31.815], radius: 1.5}
+      - {center: [26.352, 32.537], radius: 1.5}
+      - {center: [27.603, 33.26], radius: 1.5}
+      - {center: [28.854, 33.983], radius: 1.5}
+      - {center: [30.104, 34.705], radius: 1.5}
+      - {center: [31.355, 35.428], radius: 1.5}
+      - {center: [26.353, 20.988], radius: 1.5}
+      - {center: [27.604, 21.711], radius: 1.5}
+      - {center: [28.854, 22.434], radius: 1.5}
+      - {center: [30.105, 23.156], radius: 1.5}
+      - {center: [31.356, 23.879], radius: 1.5}
+      - {center: [32.606, 24.602], radius: 1.5}
+      - {center: [33.857, 25.324], radius: 1.5}
+      - {center: [35.108, 26.047], radius: 1.5}
+      - {center: [36.358, 26.77], radius: 1.5}
+      - {center: [20.099, 28.924], radius: 1.5}
+      - {center: [20.814, 27.687], radius: 1.5}
+      - {center: [21.529, 26.45], radius: 1.5}
+      - {center: [22.243, 25.213], radius: 1.5}
+      - {center: [22.958, 23.976], radius: 1.5}
+      - {center: [23.673, 22.739], radius: 1.5}
+      - {center: [24.387, 21.503], radius: 1.5}
+      - {center: [25.102, 20.266], radius: 1.5}
+    oracle: {waypoints: [[39.407, 34.472], [41.375, 27.125], [41.125, 25.25], [40.25, 23.625], [33.125, 17.875], [24.875, 15.25], [10.884, 17.99]], planned_length: 43.4133, driven_length: 42.8471, optimal_time: 14.2824, step_limit: 86, oracle_steps: 48, min_clearance: 3.098, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2111, average_visibility: 6.6554, dispersion: 1.7029, characteristic_dimension: 10.2234, tortuosity: 1.3178, score: 0.3071}
   - name: cup-hard-038
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 84
     start: {position: [40.583, 31.591], heading: -2.873}
     target: {center: [12.397, 20.208], radius: 2.0}
     obstacles:
-      - {center: [21.853, 31.473], radius: 1.5}
-      - {center: [23.09, 31.972], radius: 1.5}
-      - {center: [24.326, 32.471], radius: 1.5}
-      - {center: [25.562, 32.971], radius: 1.5}
-      - {center: [26.798, 33.47], radius: 1.5}
-      - {center: [28.035, 33.969], radius: 1.5}
-      - {center: [27.096, 18.491], radius: 1.5}
-      - {center: [28.332, 18.991], radius: 1.5}
-      - {center: [29.568, 19.49], radius: 1.5}
-      - {center: [30.805, 19.989], radius: 1.5}
-      - {center: [32.041, 20.488], radius: 1.5}
-      - {center: [33.277, 20.988], radius: 1.5}
-      - {center: [20.617, 30.973], radius: 1.5}
-      - {center: [21.141, 29.675], radius: 1.5}
-      - {center: [21.665, 28.377], radius: 1.5}
-      - {center: [22.19, 27.079], radius: 1.5}
-      - {center: [22.714, 25.781], radius: 1.5}
-      - {center: [23.238, 24.483], radius: 1.5}
-      - {center: [23.762, 23.185], radius: 1.5}
-      - {center: [24.287, 21.886], radius: 1.5}
-      - {center: [24.811, 20.588], radius: 1.5}
-      - {center: [25.335, 19.29], radius: 1.5}
-      - {center: [25.86, 17.992], radius: 1.5}
-    oracle: {waypoints: [[40.583, 31.591], [28.875, 38.125], [26.625, 37.875], [18.375, 34.375], [12.375, 28.625], [12.397, 20.208]], planned_length: 41.3608, driven_length: 40.4923, optimal_time: 13.4974, step_limit: 81, oracle_steps: 43, min_clearance: 2.1312, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5075, average_visibility: 6.5947, dispersion: 1.3293, characteristic_dimension: 9.508, tortuosity: 1.3607, score: 0.3429}
+      - {center: [22.705, 29.66], radius: 1.5}
+      - {center: [24.045, 30.201], radius: 1.5}
+      - {center: [25.384, 30.742], radius: 1.5}
+      - {center: [26.723, 31.282], radius: 1.5}
+      - {center: [28.063, 31.823], radius: 1.5}
+      - {center: [29.402, 32.364], radius: 1.5}
+      - {center: [30.741, 32.905], radius: 1.5}
+      - {center: [32.081, 33.446], radius: 1.5}
+      - {center: [33.42, 33.987], radius: 1.5}
+      - {center: [26.45, 20.387], radius: 1.5}
+      - {center: [27.789, 20.928], radius: 1.5}
+      - {center: [29.129, 21.469], radius: 1.5}
+      - {center: [30.468, 22.01], radius: 1.5}
+      - {center: [31.807, 22.551], radius: 1.5}
+      - {center: [33.147, 23.092], radius: 1.5}
+      - {center: [34.486, 23.633], radius: 1.5}
+      - {center: [35.825, 24.174], radius: 1.5}
+      - {center: [37.165, 24.715], radius: 1.5}
+      - {center: [21.366, 29.119], radius: 1.5}
+      - {center: [21.901, 27.794], radius: 1.5}
+      - {center: [22.436, 26.47], radius: 1.5}
+      - {center: [22.971, 25.145], radius: 1.5}
+      - {center: [23.506, 23.82], radius: 1.5}
+      - {center: [24.041, 22.496], radius: 1.5}
+      - {center: [24.576, 21.171], radius: 1.5}
+      - {center: [25.111, 19.846], radius: 1.5}
+    oracle: {waypoints: [[40.583, 31.591], [36.25, 38.125], [33.875, 39.0], [31.5, 38.625], [18.5, 33.25], [12.375, 25.125], [12.397, 20.208]], planned_length: 41.9351, driven_length: 41.6363, optimal_time: 13.8788, step_limit: 84, oracle_steps: 49, min_clearance: 3.2224, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1456, average_visibility: 6.5852, dispersion: 1.7515, characteristic_dimension: 10.2082, tortuosity: 1.3795, score: 0.3198}
   - name: cup-hard-039
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 79
     start: {position: [40.927, 34.171], heading: -2.617}
     target: {center: [12.593, 23.423], radius: 2.0}
     obstacles:
-      - {center: [22.099, 35.841], radius: 1.5}
-      - {center: [23.034, 36.196], radius: 1.5}
-      - {center: [28.838, 18.076], radius: 1.5}
-      - {center: [29.773, 18.431], radius: 1.5}
-      - {center: [21.164, 35.486], radius: 1.5}
-      - {center: [21.682, 34.12], radius: 1.5}
-      - {center: [22.201, 32.753], radius: 1.5}
-      - {center: [22.719, 31.387], radius: 1.5}
-      - {center: [23.238, 30.02], radius: 1.5}
-      - {center: [23.756, 28.654], radius: 1.5}
-      - {center: [24.274, 27.287], radius: 1.5}
-      - {center: [24.793, 25.921], radius: 1.5}
-      - {center: [25.311, 24.554], radius: 1.5}
-      - {center: [25.829, 23.188], radius: 1.5}
-      - {center: [26.348, 21.821], radius: 1.5}
-      - {center: [26.866, 20.454], radius: 1.5}
-      - {center: [27.384, 19.088], radius: 1.5}
-      - {center: [27.903, 17.721], radius: 1.5}
-    oracle: {waypoints: [[40.927, 34.171], [23.375, 40.375], [20.875, 39.875], [18.875, 38.875], [12.625, 32.625], [12.593, 23.423]], planned_length: 41.4427, driven_length: 41.497, optimal_time: 13.8323, step_limit: 83, oracle_steps: 44, min_clearance: 2.5149, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5151, average_visibility: 6.7833, dispersion: 0.982, characteristic_dimension: 9.5154, tortuosity: 1.3676, score: 0.3291}
+      - {center: [24.111, 31.791], radius: 1.5}
+      - {center: [25.461, 32.303], radius: 1.5}
+      - {center: [26.812, 32.816], radius: 1.5}
+      - {center: [28.162, 33.328], radius: 1.5}
+      - {center: [29.513, 33.84], radius: 1.5}
+      - {center: [30.863, 34.353], radius: 1.5}
+      - {center: [32.214, 34.865], radius: 1.5}
+      - {center: [33.564, 35.377], radius: 1.5}
+      - {center: [34.915, 35.889], radius: 1.5}
+      - {center: [27.657, 22.441], radius: 1.5}
+      - {center: [29.008, 22.953], radius: 1.5}
+      - {center: [30.358, 23.466], radius: 1.5}
+      - {center: [31.709, 23.978], radius: 1.5}
+      - {center: [33.06, 24.49], radius: 1.5}
+      - {center: [34.41, 25.003], radius: 1.5}
+      - {center: [35.761, 25.515], radius: 1.5}
+      - {center: [37.111, 26.027], radius: 1.5}
+      - {center: [38.462, 26.54], radius: 1.5}
+      - {center: [22.76, 31.279], radius: 1.5}
+      - {center: [23.267, 29.943], radius: 1.5}
+      - {center: [23.773, 28.607], radius: 1.5}
+      - {center: [24.28, 27.272], radius: 1.5}
+      - {center: [24.787, 25.936], radius: 1.5}
+      - {center: [25.293, 24.6], radius: 1.5}
+      - {center: [25.8, 23.265], radius: 1.5}
+      - {center: [26.307, 21.929], radius: 1.5}
+    oracle: {waypoints: [[40.927, 34.171], [38.75, 39.125], [37.125, 40.375], [34.5, 40.875], [20.25, 35.625], [12.625, 26.125], [12.593, 23.423]], planned_length: 40.2037, driven_length: 39.4515, optimal_time: 13.1505, step_limit: 79, oracle_steps: 49, min_clearance: 3.0857, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1785, average_visibility: 6.555, dispersion: 1.716, characteristic_dimension: 10.1985, tortuosity: 1.3267, score: 0.3129}
   - name: cup-hard-040
     dim: 2
     family: cup
     tier: hard
-    step_limit: 85
+    step_limit: 81
     start: {position: [23.234, 9.068], heading: 1.559}
     target: {center: [19.441, 40.11], radius: 2.0}
     obstacles:
-      - {center: [30.852, 29.282], radius: 1.5}
-      - {center: [30.974, 28.29], radius: 1.5}
-      - {center: [11.993, 26.978], radius: 1.5}
-      - {center: [12.114, 25.985], radius: 1.5}
-      - {center: [30.731, 30.275], radius: 1.5}
-      - {center: [29.28, 30.098], radius: 1.5}
-      - {center: [27.83, 29.921], radius: 1.5}
-      - {center: [26.379, 29.743], radius: 1.5}
-      - {center: [24.928, 29.566], radius: 1.5}
-      - {center: [23.477, 29.389], radius: 1.5}
-      - {center: [22.027, 29.211], radius: 1.5}
-      - {center: [20.576, 29.034], radius: 1.5}
-      - {center: [19.125, 28.857], radius: 1.5}
-      - {center: [17.674, 28.68], radius: 1.5}
-      - {center: [16.224, 28.502], radius: 1.5}
-      - {center: [14.773, 28.325], radius: 1.5}
-      - {center: [13.322, 28.148], radius: 1.5}
-      - {center: [11.871, 27.971], radius: 1.5}
-    oracle: {waypoints: [[23.234, 9.068], [8.875, 23.375], [8.125, 25.125], [7.625, 28.125], [8.375, 30.125], [18.125, 40.125], [19.441, 40.11]], planned_length: 42.6338, driven_length: 42.0244, optimal_time: 14.0081, step_limit: 85, oracle_steps: 44, min_clearance: 2.7851, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5055, average_visibility: 6.744, dispersion: 1.1163, characteristic_dimension: 9.5055, tortuosity: 1.3633, score: 0.3337}
+      - {center: [26.439, 28.296], radius: 1.5}
+      - {center: [26.615, 26.862], radius: 1.5}
+      - {center: [26.79, 25.428], radius: 1.5}
+      - {center: [26.965, 23.994], radius: 1.5}
+      - {center: [27.14, 22.56], radius: 1.5}
+      - {center: [27.315, 21.127], radius: 1.5}
+      - {center: [27.491, 19.693], radius: 1.5}
+      - {center: [27.666, 18.259], radius: 1.5}
+      - {center: [27.841, 16.825], radius: 1.5}
+      - {center: [16.513, 27.083], radius: 1.5}
+      - {center: [16.688, 25.649], radius: 1.5}
+      - {center: [16.864, 24.215], radius: 1.5}
+      - {center: [17.039, 22.781], radius: 1.5}
+      - {center: [17.214, 21.348], radius: 1.5}
+      - {center: [17.389, 19.914], radius: 1.5}
+      - {center: [17.564, 18.48], radius: 1.5}
+      - {center: [17.74, 17.046], radius: 1.5}
+      - {center: [17.915, 15.612], radius: 1.5}
+      - {center: [26.264, 29.729], radius: 1.5}
+      - {center: [24.846, 29.556], radius: 1.5}
+      - {center: [23.428, 29.383], radius: 1.5}
+      - {center: [22.01, 29.209], radius: 1.5}
+      - {center: [20.592, 29.036], radius: 1.5}
+      - {center: [19.174, 28.863], radius: 1.5}
+      - {center: [17.756, 28.69], radius: 1.5}
+      - {center: [16.338, 28.516], radius: 1.5}
+    oracle: {waypoints: [[23.234, 9.068], [15.25, 11.375], [13.375, 13.5], [11.875, 23.875], [11.375, 29.125], [12.125, 31.25], [19.441, 40.11]], planned_length: 40.6448, driven_length: 40.3282, optimal_time: 13.4427, step_limit: 81, oracle_steps: 46, min_clearance: 3.1661, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2969, average_visibility: 6.5651, dispersion: 1.7683, characteristic_dimension: 10.3087, tortuosity: 1.2997, score: 0.3045}
   - name: cup-hard-041
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 81
     start: {position: [14.73, 12.619], heading: 1.454}
     target: {center: [31.047, 38.506], radius: 2.0}
     obstacles:
@@ -1358,46 +1509,49 @@ layouts:
       - {center: [22.021, 29.4], radius: 1.5}
       - {center: [20.812, 30.162], radius: 1.5}
       - {center: [19.604, 30.924], radius: 1.5}
-    oracle: {waypoints: [[14.73, 12.619], [20.875, 10.375], [22.875, 10.875], [23.875, 11.625], [31.125, 20.375], [32.125, 25.375], [31.047, 38.506]], planned_length: 39.491, driven_length: 39.5009, optimal_time: 13.167, step_limit: 80, oracle_steps: 44, min_clearance: 2.5513, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5079, average_visibility: 6.454, dispersion: 1.8113, characteristic_dimension: 9.5204, tortuosity: 1.2905, score: 0.3507}
+    oracle: {waypoints: [[14.73, 12.619], [20.5, 9.625], [23.375, 10.125], [24.5, 10.875], [31.125, 20.375], [33.125, 25.375], [31.047, 38.506]], planned_length: 41.0323, driven_length: 40.4039, optimal_time: 13.468, step_limit: 81, oracle_steps: 48, min_clearance: 3.1367, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2019, average_visibility: 6.5901, dispersion: 1.7952, characteristic_dimension: 10.2154, tortuosity: 1.3409, score: 0.3144}
   - name: cup-hard-042
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 82
     start: {position: [14.782, 13.603], heading: 0.73}
     target: {center: [34.633, 38.049], radius: 2.0}
     obstacles:
-      - {center: [32.141, 24.367], radius: 1.5}
-      - {center: [31.3, 23.332], radius: 1.5}
-      - {center: [30.46, 22.297], radius: 1.5}
-      - {center: [29.619, 21.262], radius: 1.5}
-      - {center: [28.779, 20.227], radius: 1.5}
-      - {center: [27.938, 19.191], radius: 1.5}
-      - {center: [21.273, 33.192], radius: 1.5}
-      - {center: [20.432, 32.157], radius: 1.5}
-      - {center: [19.592, 31.122], radius: 1.5}
-      - {center: [18.751, 30.087], radius: 1.5}
-      - {center: [17.911, 29.052], radius: 1.5}
-      - {center: [17.07, 28.017], radius: 1.5}
-      - {center: [32.981, 25.402], radius: 1.5}
-      - {center: [31.894, 26.284], radius: 1.5}
-      - {center: [30.808, 27.167], radius: 1.5}
-      - {center: [29.721, 28.049], radius: 1.5}
-      - {center: [28.634, 28.932], radius: 1.5}
-      - {center: [27.547, 29.814], radius: 1.5}
-      - {center: [26.46, 30.697], radius: 1.5}
-      - {center: [25.374, 31.579], radius: 1.5}
-      - {center: [24.287, 32.462], radius: 1.5}
-      - {center: [23.2, 33.344], radius: 1.5}
-      - {center: [22.113, 34.227], radius: 1.5}
-    oracle: {waypoints: [[14.782, 13.603], [29.125, 15.125], [30.625, 16.125], [36.625, 23.375], [37.125, 25.375], [34.633, 38.049]], planned_length: 40.6153, driven_length: 40.0308, optimal_time: 13.3436, step_limit: 81, oracle_steps: 42, min_clearance: 2.2021, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5254, average_visibility: 6.5413, dispersion: 1.4634, characteristic_dimension: 9.5372, tortuosity: 1.2898, score: 0.3385}
+      - {center: [30.518, 25.541], radius: 1.5}
+      - {center: [29.608, 24.42], radius: 1.5}
+      - {center: [28.697, 23.299], radius: 1.5}
+      - {center: [27.787, 22.177], radius: 1.5}
+      - {center: [26.876, 21.056], radius: 1.5}
+      - {center: [25.966, 19.935], radius: 1.5}
+      - {center: [25.055, 18.813], radius: 1.5}
+      - {center: [24.144, 17.692], radius: 1.5}
+      - {center: [23.234, 16.571], radius: 1.5}
+      - {center: [22.755, 31.845], radius: 1.5}
+      - {center: [21.845, 30.724], radius: 1.5}
+      - {center: [20.934, 29.602], radius: 1.5}
+      - {center: [20.024, 28.481], radius: 1.5}
+      - {center: [19.113, 27.36], radius: 1.5}
+      - {center: [18.203, 26.238], radius: 1.5}
+      - {center: [17.292, 25.117], radius: 1.5}
+      - {center: [16.381, 23.996], radius: 1.5}
+      - {center: [15.471, 22.874], radius: 1.5}
+      - {center: [31.429, 26.663], radius: 1.5}
+      - {center: [30.32, 27.563], radius: 1.5}
+      - {center: [29.211, 28.464], radius: 1.5}
+      - {center: [28.102, 29.364], radius: 1.5}
+      - {center: [26.993, 30.265], radius: 1.5}
+      - {center: [25.884, 31.165], radius: 1.5}
+      - {center: [24.775, 32.066], radius: 1.5}
+      - {center: [23.666, 32.966], radius: 1.5}
+    oracle: {waypoints: [[14.782, 13.603], [24.0, 11.625], [26.5, 12.75], [35.875, 24.375], [36.5, 26.875], [34.633, 38.049]], planned_length: 41.0094, driven_length: 40.6406, optimal_time: 13.5469, step_limit: 82, oracle_steps: 46, min_clearance: 3.1556, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1756, average_visibility: 6.5695, dispersion: 1.7831, characteristic_dimension: 10.2315, tortuosity: 1.3023, score: 0.3109}
   - name: cup-hard-043
     dim: 2
     family: cup
     tier: hard
-    step_limit: 77
+    step_limit: 80
     start: {position: [24.818, 40.359], heading: -1.82}
     target: {center: [16.377, 11.151], radius: 2.0}
     obstacles:
@@ -1427,41 +1581,49 @@ layouts:
       - {center: [23.018, 22.186], radius: 1.5}
       - {center: [24.391, 21.79], radius: 1.5}
       - {center: [25.763, 21.393], radius: 1.5}
-    oracle: {waypoints: [[24.818, 40.359], [19.375, 40.875], [17.125, 39.875], [15.875, 38.125], [12.125, 24.625], [12.125, 22.875], [16.377, 11.151]], planned_length: 38.3126, driven_length: 38.4218, optimal_time: 12.8073, step_limit: 77, oracle_steps: 42, min_clearance: 2.2398, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5065, average_visibility: 6.3572, dispersion: 1.7419, characteristic_dimension: 9.5134, tortuosity: 1.2601, score: 0.3482}
+    oracle: {waypoints: [[24.818, 40.359], [19.125, 41.625], [16.5, 40.5], [15.0, 38.25], [11.125, 24.625], [11.375, 22.625], [16.377, 11.151]], planned_length: 40.0899, driven_length: 39.8686, optimal_time: 13.2895, step_limit: 80, oracle_steps: 47, min_clearance: 3.0454, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2108, average_visibility: 6.5682, dispersion: 1.7407, characteristic_dimension: 10.2609, tortuosity: 1.3186, score: 0.31}
   - name: cup-hard-044
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 82
     start: {position: [35.171, 12.156], heading: 2.054}
     target: {center: [14.48, 37.244], radius: 2.0}
     obstacles:
-      - {center: [30.488, 30.946], radius: 1.5}
-      - {center: [31.125, 30.175], radius: 1.5}
-      - {center: [15.83, 18.858], radius: 1.5}
-      - {center: [16.467, 18.086], radius: 1.5}
-      - {center: [29.852, 31.718], radius: 1.5}
-      - {center: [28.725, 30.788], radius: 1.5}
-      - {center: [27.597, 29.858], radius: 1.5}
-      - {center: [26.47, 28.928], radius: 1.5}
-      - {center: [25.342, 27.998], radius: 1.5}
-      - {center: [24.214, 27.068], radius: 1.5}
-      - {center: [23.087, 26.139], radius: 1.5}
-      - {center: [21.959, 25.209], radius: 1.5}
-      - {center: [20.832, 24.279], radius: 1.5}
-      - {center: [19.704, 23.349], radius: 1.5}
-      - {center: [18.577, 22.419], radius: 1.5}
-      - {center: [17.449, 21.489], radius: 1.5}
-      - {center: [16.322, 20.559], radius: 1.5}
-      - {center: [15.194, 19.629], radius: 1.5}
-    oracle: {waypoints: [[35.171, 12.156], [35.125, 31.375], [33.875, 33.375], [30.125, 37.125], [14.48, 37.244]], planned_length: 42.5263, driven_length: 41.5259, optimal_time: 13.842, step_limit: 84, oracle_steps: 43, min_clearance: 2.4605, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5047, average_visibility: 6.7876, dispersion: 1.0698, characteristic_dimension: 9.5074, tortuosity: 1.3077, score: 0.325}
+      - {center: [27.3, 27.74], radius: 1.5}
+      - {center: [28.219, 26.626], radius: 1.5}
+      - {center: [29.138, 25.512], radius: 1.5}
+      - {center: [30.057, 24.397], radius: 1.5}
+      - {center: [30.976, 23.283], radius: 1.5}
+      - {center: [31.895, 22.169], radius: 1.5}
+      - {center: [32.814, 21.054], radius: 1.5}
+      - {center: [33.733, 19.94], radius: 1.5}
+      - {center: [34.652, 18.826], radius: 1.5}
+      - {center: [19.585, 21.378], radius: 1.5}
+      - {center: [20.504, 20.264], radius: 1.5}
+      - {center: [21.423, 19.149], radius: 1.5}
+      - {center: [22.342, 18.035], radius: 1.5}
+      - {center: [23.261, 16.921], radius: 1.5}
+      - {center: [24.18, 15.806], radius: 1.5}
+      - {center: [25.099, 14.692], radius: 1.5}
+      - {center: [26.018, 13.577], radius: 1.5}
+      - {center: [26.937, 12.463], radius: 1.5}
+      - {center: [26.381, 28.855], radius: 1.5}
+      - {center: [25.278, 27.946], radius: 1.5}
+      - {center: [24.176, 27.037], radius: 1.5}
+      - {center: [23.074, 26.128], radius: 1.5}
+      - {center: [21.972, 25.219], radius: 1.5}
+      - {center: [20.87, 24.31], radius: 1.5}
+      - {center: [19.768, 23.401], radius: 1.5}
+      - {center: [18.666, 22.492], radius: 1.5}
+    oracle: {waypoints: [[35.171, 12.156], [39.5, 17.5], [39.625, 19.375], [38.75, 21.75], [29.375, 32.875], [17.625, 37.125], [14.48, 37.244]], planned_length: 41.4783, driven_length: 40.6308, optimal_time: 13.5436, step_limit: 82, oracle_steps: 47, min_clearance: 3.0784, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.103, average_visibility: 6.5809, dispersion: 1.6527, characteristic_dimension: 10.1191, tortuosity: 1.2755, score: 0.3088}
   - name: cup-hard-045
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 82
     start: {position: [37.713, 15.629], heading: 2.173}
     target: {center: [12.603, 36.453], radius: 2.0}
     obstacles:
@@ -1491,46 +1653,49 @@ layouts:
       - {center: [20.917, 25.059], radius: 1.5}
       - {center: [20.005, 23.959], radius: 1.5}
       - {center: [19.093, 22.859], radius: 1.5}
-    oracle: {waypoints: [[37.713, 15.629], [39.625, 22.125], [39.125, 24.375], [25.625, 36.375], [12.603, 36.453]], planned_length: 40.1611, driven_length: 39.5634, optimal_time: 13.1878, step_limit: 80, oracle_steps: 42, min_clearance: 2.3124, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.4586, dispersion: 1.6667, characteristic_dimension: 9.5063, tortuosity: 1.2311, score: 0.3399}
+    oracle: {waypoints: [[37.713, 15.629], [40.5, 22.125], [39.75, 24.875], [25.625, 36.375], [12.603, 36.453]], planned_length: 41.1557, driven_length: 40.7737, optimal_time: 13.5912, step_limit: 82, oracle_steps: 47, min_clearance: 2.9338, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1073, average_visibility: 6.5584, dispersion: 1.6747, characteristic_dimension: 10.1234, tortuosity: 1.2616, score: 0.308}
   - name: cup-hard-046
     dim: 2
     family: cup
     tier: hard
-    step_limit: 77
+    step_limit: 78
     start: {position: [28.555, 38.054], heading: -1.892}
     target: {center: [25.255, 7.521], radius: 2.0}
     obstacles:
-      - {center: [20.934, 20.359], radius: 1.5}
-      - {center: [21.077, 21.684], radius: 1.5}
-      - {center: [21.22, 23.01], radius: 1.5}
-      - {center: [21.364, 24.336], radius: 1.5}
-      - {center: [21.507, 25.661], radius: 1.5}
-      - {center: [21.65, 26.987], radius: 1.5}
-      - {center: [34.853, 18.854], radius: 1.5}
-      - {center: [34.996, 20.18], radius: 1.5}
-      - {center: [35.139, 21.506], radius: 1.5}
-      - {center: [35.283, 22.831], radius: 1.5}
-      - {center: [35.426, 24.157], radius: 1.5}
-      - {center: [35.569, 25.482], radius: 1.5}
-      - {center: [20.791, 19.033], radius: 1.5}
-      - {center: [22.183, 18.883], radius: 1.5}
-      - {center: [23.574, 18.732], radius: 1.5}
-      - {center: [24.966, 18.582], radius: 1.5}
-      - {center: [26.358, 18.431], radius: 1.5}
-      - {center: [27.75, 18.281], radius: 1.5}
-      - {center: [29.142, 18.13], radius: 1.5}
-      - {center: [30.534, 17.98], radius: 1.5}
-      - {center: [31.926, 17.83], radius: 1.5}
-      - {center: [33.318, 17.679], radius: 1.5}
-      - {center: [34.71, 17.529], radius: 1.5}
-    oracle: {waypoints: [[28.555, 38.054], [19.125, 30.125], [17.875, 28.875], [16.875, 21.875], [16.625, 18.375], [17.625, 16.375], [25.255, 7.521]], planned_length: 38.5923, driven_length: 38.3161, optimal_time: 12.772, step_limit: 77, oracle_steps: 40, min_clearance: 2.3158, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5041, average_visibility: 6.5313, dispersion: 1.5385, characteristic_dimension: 9.5054, tortuosity: 1.2566, score: 0.3379}
+      - {center: [22.934, 20.254], radius: 1.5}
+      - {center: [23.089, 21.69], radius: 1.5}
+      - {center: [23.245, 23.126], radius: 1.5}
+      - {center: [23.4, 24.563], radius: 1.5}
+      - {center: [23.555, 25.999], radius: 1.5}
+      - {center: [23.71, 27.435], radius: 1.5}
+      - {center: [23.866, 28.871], radius: 1.5}
+      - {center: [24.021, 30.307], radius: 1.5}
+      - {center: [24.176, 31.743], radius: 1.5}
+      - {center: [32.876, 19.18], radius: 1.5}
+      - {center: [33.032, 20.616], radius: 1.5}
+      - {center: [33.187, 22.052], radius: 1.5}
+      - {center: [33.342, 23.488], radius: 1.5}
+      - {center: [33.497, 24.924], radius: 1.5}
+      - {center: [33.652, 26.36], radius: 1.5}
+      - {center: [33.808, 27.796], radius: 1.5}
+      - {center: [33.963, 29.232], radius: 1.5}
+      - {center: [34.118, 30.668], radius: 1.5}
+      - {center: [22.779, 18.818], radius: 1.5}
+      - {center: [24.199, 18.665], radius: 1.5}
+      - {center: [25.62, 18.511], radius: 1.5}
+      - {center: [27.04, 18.358], radius: 1.5}
+      - {center: [28.46, 18.204], radius: 1.5}
+      - {center: [29.881, 18.051], radius: 1.5}
+      - {center: [31.301, 17.897], radius: 1.5}
+      - {center: [32.721, 17.744], radius: 1.5}
+    oracle: {waypoints: [[28.555, 38.054], [21.5, 36.0], [20.0, 34.5], [19.125, 32.125], [17.875, 17.75], [19.0, 15.5], [25.255, 7.521]], planned_length: 39.0836, driven_length: 38.9724, optimal_time: 12.9908, step_limit: 78, oracle_steps: 44, min_clearance: 3.144, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2933, average_visibility: 6.554, dispersion: 1.8101, characteristic_dimension: 10.3079, tortuosity: 1.2726, score: 0.3028}
   - name: cup-hard-047
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 83
     start: {position: [31.218, 38.942], heading: -1.815}
     target: {center: [15.405, 10.333], radius: 2.0}
     obstacles:
@@ -1560,41 +1725,49 @@ layouts:
       - {center: [24.004, 20.531], radius: 1.5}
       - {center: [25.254, 19.84], radius: 1.5}
       - {center: [26.504, 19.149], radius: 1.5}
-    oracle: {waypoints: [[31.218, 38.942], [24.125, 39.375], [22.875, 39.375], [21.625, 38.625], [15.375, 32.125], [13.625, 23.875], [15.405, 10.333]], planned_length: 40.9233, driven_length: 40.2851, optimal_time: 13.4284, step_limit: 81, oracle_steps: 44, min_clearance: 2.1492, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5018, average_visibility: 6.5282, dispersion: 1.7091, characteristic_dimension: 9.5028, tortuosity: 1.2519, score: 0.3418}
+    oracle: {waypoints: [[31.218, 38.942], [24.125, 40.375], [22.5, 40.125], [20.875, 39.25], [15.375, 32.125], [12.75, 23.875], [15.405, 10.333]], planned_length: 42.1843, driven_length: 41.4752, optimal_time: 13.8251, step_limit: 83, oracle_steps: 48, min_clearance: 3.1054, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2329, average_visibility: 6.6452, dispersion: 1.7059, characteristic_dimension: 10.2445, tortuosity: 1.2905, score: 0.3031}
   - name: cup-hard-048
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 78
     start: {position: [21.921, 39.743], heading: -1.649}
     target: {center: [15.894, 7.813], radius: 2.0}
     obstacles:
-      - {center: [10.136, 21.415], radius: 1.5}
-      - {center: [10.321, 22.397], radius: 1.5}
-      - {center: [28.806, 17.89], radius: 1.5}
-      - {center: [28.992, 18.873], radius: 1.5}
-      - {center: [9.95, 20.432], radius: 1.5}
-      - {center: [11.386, 20.161], radius: 1.5}
-      - {center: [12.823, 19.89], radius: 1.5}
-      - {center: [14.259, 19.619], radius: 1.5}
-      - {center: [15.695, 19.348], radius: 1.5}
-      - {center: [17.131, 19.076], radius: 1.5}
-      - {center: [18.567, 18.805], radius: 1.5}
-      - {center: [20.003, 18.534], radius: 1.5}
-      - {center: [21.44, 18.263], radius: 1.5}
-      - {center: [22.876, 17.992], radius: 1.5}
-      - {center: [24.312, 17.721], radius: 1.5}
-      - {center: [25.748, 17.45], radius: 1.5}
-      - {center: [27.184, 17.179], radius: 1.5}
-      - {center: [28.621, 16.908], radius: 1.5}
-    oracle: {waypoints: [[21.921, 39.743], [6.625, 24.375], [5.875, 20.625], [6.125, 18.875], [7.375, 17.125], [15.894, 7.813]], planned_length: 42.0463, driven_length: 41.377, optimal_time: 13.7923, step_limit: 83, oracle_steps: 43, min_clearance: 2.6904, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5079, average_visibility: 6.7265, dispersion: 1.4824, characteristic_dimension: 8.4519, tortuosity: 1.294, score: 0.3545}
+      - {center: [14.64, 21.017], radius: 1.5}
+      - {center: [14.908, 22.436], radius: 1.5}
+      - {center: [15.176, 23.855], radius: 1.5}
+      - {center: [15.444, 25.275], radius: 1.5}
+      - {center: [15.712, 26.694], radius: 1.5}
+      - {center: [15.98, 28.114], radius: 1.5}
+      - {center: [16.248, 29.533], radius: 1.5}
+      - {center: [16.516, 30.952], radius: 1.5}
+      - {center: [16.784, 32.372], radius: 1.5}
+      - {center: [24.467, 19.162], radius: 1.5}
+      - {center: [24.734, 20.581], radius: 1.5}
+      - {center: [25.002, 22.0], radius: 1.5}
+      - {center: [25.27, 23.42], radius: 1.5}
+      - {center: [25.538, 24.839], radius: 1.5}
+      - {center: [25.806, 26.259], radius: 1.5}
+      - {center: [26.074, 27.678], radius: 1.5}
+      - {center: [26.342, 29.097], radius: 1.5}
+      - {center: [26.61, 30.517], radius: 1.5}
+      - {center: [14.372, 19.597], radius: 1.5}
+      - {center: [15.776, 19.332], radius: 1.5}
+      - {center: [17.18, 19.067], radius: 1.5}
+      - {center: [18.584, 18.802], radius: 1.5}
+      - {center: [19.987, 18.537], radius: 1.5}
+      - {center: [21.391, 18.272], radius: 1.5}
+      - {center: [22.795, 18.007], radius: 1.5}
+      - {center: [24.199, 17.742], radius: 1.5}
+    oracle: {waypoints: [[21.921, 39.743], [13.625, 36.25], [12.375, 34.75], [10.625, 26.625], [9.375, 19.375], [10.25, 16.75], [15.894, 7.813]], planned_length: 39.9592, driven_length: 38.8438, optimal_time: 12.9479, step_limit: 78, oracle_steps: 44, min_clearance: 3.2717, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3011, average_visibility: 6.5697, dispersion: 1.7267, characteristic_dimension: 10.3023, tortuosity: 1.2297, score: 0.2946}
   - name: cup-hard-049
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 82
     start: {position: [27.552, 40.457], heading: -1.562}
     target: {center: [29.599, 7.293], radius: 2.0}
     obstacles:
@@ -1624,5 +1797,5 @@ layouts:
       - {center: [29.944, 19.613], radius: 1.5}
       - {center: [31.37, 19.701], radius: 1.5}
       - {center: [32.796, 19.789], radius: 1.5}
-    oracle: {waypoints: [[27.552, 40.457], [34.625, 35.875], [35.875, 34.375], [36.625, 25.375], [36.875, 18.875], [36.125, 17.375], [29.599, 7.293]], planned_length: 39.6029, driven_length: 39.5724, optimal_time: 13.1908, step_limit: 80, oracle_steps: 42, min_clearance: 2.2331, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5006, average_visibility: 6.3977, dispersion: 1.7125, characteristic_dimension: 9.5114, tortuosity: 1.1919, score: 0.3374}
+    oracle: {waypoints: [[27.552, 40.457], [35.25, 36.625], [36.625, 34.75], [37.5, 25.375], [37.75, 18.875], [36.875, 16.875], [29.599, 7.293]], planned_length: 41.0592, driven_length: 40.7744, optimal_time: 13.5915, step_limit: 82, oracle_steps: 46, min_clearance: 3.1961, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2946, average_visibility: 6.5855, dispersion: 1.7108, characteristic_dimension: 10.3114, tortuosity: 1.2357, score: 0.2946}

@@ -3,35 +3,40 @@ layouts:
     dim: 2
     family: cup
     tier: medium
-    step_limit: 86
+    step_limit: 84
     start: {position: [14.642, 37.856], heading: -0.817}
     target: {center: [36.253, 12.068], radius: 2.0}
     obstacles:
-      - {center: [19.475, 16.221], radius: 1.5}
-      - {center: [18.833, 16.987], radius: 1.5}
-      - {center: [34.038, 28.424], radius: 1.5}
-      - {center: [33.395, 29.191], radius: 1.5}
-      - {center: [20.118, 15.454], radius: 1.5}
-      - {center: [21.238, 16.393], radius: 1.5}
-      - {center: [22.358, 17.332], radius: 1.5}
-      - {center: [23.478, 18.27], radius: 1.5}
-      - {center: [24.598, 19.209], radius: 1.5}
-      - {center: [25.719, 20.148], radius: 1.5}
-      - {center: [26.839, 21.087], radius: 1.5}
-      - {center: [27.959, 22.025], radius: 1.5}
-      - {center: [29.079, 22.964], radius: 1.5}
-      - {center: [30.199, 23.903], radius: 1.5}
-      - {center: [31.319, 24.842], radius: 1.5}
-      - {center: [32.44, 25.78], radius: 1.5}
-      - {center: [33.56, 26.719], radius: 1.5}
-      - {center: [34.68, 27.658], radius: 1.5}
-    oracle: {waypoints: [[14.642, 37.856], [35.375, 32.875], [37.625, 30.625], [38.625, 28.875], [38.875, 27.125], [36.253, 12.068]], planned_length: 43.5718, driven_length: 42.7026, optimal_time: 14.2342, step_limit: 86, oracle_steps: 44, min_clearance: 2.6994, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5068, average_visibility: 6.7588, dispersion: 1.0795, characteristic_dimension: 9.5098, tortuosity: 1.295, score: 0.3245}
+      - {center: [21.177, 18.082], radius: 1.5}
+      - {center: [20.321, 19.104], radius: 1.5}
+      - {center: [19.464, 20.126], radius: 1.5}
+      - {center: [18.608, 21.148], radius: 1.5}
+      - {center: [17.752, 22.169], radius: 1.5}
+      - {center: [16.895, 23.191], radius: 1.5}
+      - {center: [31.908, 27.074], radius: 1.5}
+      - {center: [31.051, 28.096], radius: 1.5}
+      - {center: [30.195, 29.118], radius: 1.5}
+      - {center: [29.338, 30.14], radius: 1.5}
+      - {center: [28.482, 31.162], radius: 1.5}
+      - {center: [27.625, 32.184], radius: 1.5}
+      - {center: [22.034, 17.06], radius: 1.5}
+      - {center: [23.107, 17.959], radius: 1.5}
+      - {center: [24.18, 18.858], radius: 1.5}
+      - {center: [25.253, 19.758], radius: 1.5}
+      - {center: [26.326, 20.657], radius: 1.5}
+      - {center: [27.399, 21.556], radius: 1.5}
+      - {center: [28.472, 22.455], radius: 1.5}
+      - {center: [29.545, 23.354], radius: 1.5}
+      - {center: [30.618, 24.254], radius: 1.5}
+      - {center: [31.691, 25.153], radius: 1.5}
+      - {center: [32.764, 26.052], radius: 1.5}
+    oracle: {waypoints: [[14.642, 37.856], [29.375, 36.875], [31.0, 35.875], [37.125, 28.5], [37.75, 26.5], [36.253, 12.068]], planned_length: 42.8653, driven_length: 41.8849, optimal_time: 13.9616, step_limit: 84, oracle_steps: 46, min_clearance: 3.0562, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2985, average_visibility: 6.7018, dispersion: 1.3757, characteristic_dimension: 10.3074, tortuosity: 1.274, score: 0.2877}
   - name: cup-medium-001
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 85
     start: {position: [40.988, 30.443], heading: -2.309}
     target: {center: [9.525, 18.315], radius: 2.0}
     obstacles:
@@ -58,13 +63,13 @@ layouts:
       - {center: [23.84, 18.39], radius: 1.5}
       - {center: [24.343, 17.084], radius: 1.5}
       - {center: [24.847, 15.778], radius: 1.5}
-    oracle: {waypoints: [[40.988, 30.443], [27.875, 35.875], [25.875, 35.625], [17.625, 32.375], [9.625, 23.875], [9.525, 18.315]], planned_length: 42.3097, driven_length: 41.3029, optimal_time: 13.7676, step_limit: 83, oracle_steps: 45, min_clearance: 2.2148, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5147, average_visibility: 6.6114, dispersion: 1.2865, characteristic_dimension: 9.5169, tortuosity: 1.2548, score: 0.3285}
+    oracle: {waypoints: [[40.988, 30.443], [28.25, 36.625], [25.75, 36.5], [17.0, 33.0], [9.625, 23.875], [9.525, 18.315]], planned_length: 43.3796, driven_length: 42.0443, optimal_time: 14.0148, step_limit: 85, oracle_steps: 48, min_clearance: 3.0876, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3028, average_visibility: 6.7228, dispersion: 1.2457, characteristic_dimension: 10.3201, tortuosity: 1.2865, score: 0.285}
   - name: cup-medium-002
     dim: 2
     family: cup
     tier: medium
-    step_limit: 78
+    step_limit: 82
     start: {position: [25.078, 43.694], heading: -1.617}
     target: {center: [25.943, 11.7], radius: 2.0}
     obstacles:
@@ -91,13 +96,13 @@ layouts:
       - {center: [30.859, 23.743], radius: 1.5}
       - {center: [32.258, 23.781], radius: 1.5}
       - {center: [33.658, 23.819], radius: 1.5}
-    oracle: {waypoints: [[25.078, 43.694], [15.875, 33.625], [15.375, 31.875], [15.625, 22.375], [16.625, 20.625], [25.943, 11.7]], planned_length: 39.8827, driven_length: 38.93, optimal_time: 12.9767, step_limit: 78, oracle_steps: 41, min_clearance: 2.1633, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5358, average_visibility: 6.554, dispersion: 1.4783, characteristic_dimension: 9.5521, tortuosity: 1.2461, score: 0.3324}
+    oracle: {waypoints: [[25.078, 43.694], [15.125, 34.0], [14.5, 32.25], [14.875, 22.0], [16.0, 20.0], [25.943, 11.7]], planned_length: 41.2555, driven_length: 40.7984, optimal_time: 13.5995, step_limit: 82, oracle_steps: 45, min_clearance: 3.0638, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3387, average_visibility: 6.6835, dispersion: 1.497, characteristic_dimension: 10.3398, tortuosity: 1.289, score: 0.291}
   - name: cup-medium-003
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 84
     start: {position: [17.605, 39.061], heading: -1.412}
     target: {center: [34.61, 10.814], radius: 2.0}
     obstacles:
@@ -124,13 +129,13 @@ layouts:
       - {center: [31.578, 24.646], radius: 1.5}
       - {center: [32.777, 25.368], radius: 1.5}
       - {center: [33.977, 26.09], radius: 1.5}
-    oracle: {waypoints: [[17.605, 39.061], [13.625, 25.625], [14.375, 23.375], [19.125, 15.875], [28.125, 10.875], [34.61, 10.814]], planned_length: 42.0433, driven_length: 41.3399, optimal_time: 13.78, step_limit: 83, oracle_steps: 43, min_clearance: 2.1709, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5066, average_visibility: 6.5868, dispersion: 1.3176, characteristic_dimension: 9.5228, tortuosity: 1.2752, score: 0.3327}
+    oracle: {waypoints: [[17.605, 39.061], [12.875, 25.25], [13.625, 23.0], [18.5, 15.25], [28.125, 10.875], [34.61, 10.814]], planned_length: 43.1839, driven_length: 41.906, optimal_time: 13.9687, step_limit: 84, oracle_steps: 46, min_clearance: 2.9231, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0594, average_visibility: 6.7069, dispersion: 1.3333, characteristic_dimension: 10.0694, tortuosity: 1.3098, score: 0.3038}
   - name: cup-medium-004
     dim: 2
     family: cup
     tier: medium
-    step_limit: 82
+    step_limit: 84
     start: {position: [10.026, 28.866], heading: -0.689}
     target: {center: [38.845, 14.911], radius: 2.0}
     obstacles:
@@ -157,49 +162,46 @@ layouts:
       - {center: [28.198, 25.038], radius: 1.5}
       - {center: [28.808, 26.298], radius: 1.5}
       - {center: [29.418, 27.558], radius: 1.5}
-    oracle: {waypoints: [[10.026, 28.866], [12.375, 16.625], [13.875, 14.875], [22.625, 10.875], [24.375, 10.875], [38.845, 14.911]], planned_length: 41.1625, driven_length: 40.9551, optimal_time: 13.6517, step_limit: 82, oracle_steps: 43, min_clearance: 2.1272, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.5648, dispersion: 1.4337, characteristic_dimension: 9.5023, tortuosity: 1.2855, score: 0.338}
+    oracle: {waypoints: [[10.026, 28.866], [11.5, 16.5], [13.375, 14.25], [22.625, 10.0], [24.625, 10.125], [38.845, 14.911]], planned_length: 42.5697, driven_length: 41.7423, optimal_time: 13.9141, step_limit: 84, oracle_steps: 46, min_clearance: 2.999, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2915, average_visibility: 6.6906, dispersion: 1.4302, characteristic_dimension: 10.2989, tortuosity: 1.3295, score: 0.2963}
   - name: cup-medium-005
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 83
     start: {position: [8.394, 31.45], heading: 0.114}
     target: {center: [38.779, 22.342], radius: 2.0}
     obstacles:
-      - {center: [23.85, 21.872], radius: 1.5}
-      - {center: [22.467, 22.286], radius: 1.5}
-      - {center: [21.083, 22.701], radius: 1.5}
-      - {center: [19.699, 23.116], radius: 1.5}
-      - {center: [18.316, 23.531], radius: 1.5}
-      - {center: [16.932, 23.945], radius: 1.5}
-      - {center: [15.548, 24.36], radius: 1.5}
-      - {center: [14.165, 24.775], radius: 1.5}
-      - {center: [12.781, 25.19], radius: 1.5}
-      - {center: [26.721, 31.451], radius: 1.5}
-      - {center: [25.338, 31.865], radius: 1.5}
-      - {center: [23.954, 32.28], radius: 1.5}
-      - {center: [22.571, 32.695], radius: 1.5}
-      - {center: [21.187, 33.11], radius: 1.5}
-      - {center: [19.803, 33.524], radius: 1.5}
-      - {center: [18.42, 33.939], radius: 1.5}
-      - {center: [17.036, 34.354], radius: 1.5}
-      - {center: [15.652, 34.769], radius: 1.5}
-      - {center: [25.234, 21.457], radius: 1.5}
-      - {center: [25.644, 22.825], radius: 1.5}
-      - {center: [26.054, 24.194], radius: 1.5}
-      - {center: [26.464, 25.562], radius: 1.5}
-      - {center: [26.874, 26.931], radius: 1.5}
-      - {center: [27.285, 28.299], radius: 1.5}
-      - {center: [27.695, 29.667], radius: 1.5}
-      - {center: [28.105, 31.036], radius: 1.5}
-    oracle: {waypoints: [[8.394, 31.45], [8.625, 24.375], [9.625, 22.625], [10.625, 21.625], [24.875, 17.375], [26.875, 17.625], [38.779, 22.342]], planned_length: 40.1989, driven_length: 40.0083, optimal_time: 13.3361, step_limit: 81, oracle_steps: 44, min_clearance: 2.1589, buffer: 1.0}
-    metrics: {closest_obstacle: 2.506, average_visibility: 6.3766, dispersion: 1.7531, characteristic_dimension: 9.526, tortuosity: 1.2673, score: 0.3486}
+      - {center: [23.382, 19.924], radius: 1.5}
+      - {center: [22.105, 20.307], radius: 1.5}
+      - {center: [20.828, 20.69], radius: 1.5}
+      - {center: [19.551, 21.073], radius: 1.5}
+      - {center: [18.274, 21.455], radius: 1.5}
+      - {center: [16.996, 21.838], radius: 1.5}
+      - {center: [27.402, 33.335], radius: 1.5}
+      - {center: [26.125, 33.717], radius: 1.5}
+      - {center: [24.848, 34.1], radius: 1.5}
+      - {center: [23.571, 34.483], radius: 1.5}
+      - {center: [22.293, 34.866], radius: 1.5}
+      - {center: [21.016, 35.249], radius: 1.5}
+      - {center: [24.66, 19.541], radius: 1.5}
+      - {center: [25.061, 20.882], radius: 1.5}
+      - {center: [25.463, 22.223], radius: 1.5}
+      - {center: [25.865, 23.564], radius: 1.5}
+      - {center: [26.267, 24.905], radius: 1.5}
+      - {center: [26.669, 26.246], radius: 1.5}
+      - {center: [27.071, 27.587], radius: 1.5}
+      - {center: [27.473, 28.929], radius: 1.5}
+      - {center: [27.875, 30.27], radius: 1.5}
+      - {center: [28.277, 31.611], radius: 1.5}
+      - {center: [28.679, 32.952], radius: 1.5}
+    oracle: {waypoints: [[8.394, 31.45], [12.875, 19.0], [14.5, 17.5], [24.625, 14.5], [27.25, 15.25], [38.779, 22.342]], planned_length: 42.2691, driven_length: 41.2824, optimal_time: 13.7608, step_limit: 83, oracle_steps: 47, min_clearance: 3.0325, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.338, average_visibility: 6.6875, dispersion: 1.4152, characteristic_dimension: 10.3439, tortuosity: 1.3325, score: 0.2939}
   - name: cup-medium-006
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 82
     start: {position: [38.066, 15.736], heading: 2.875}
     target: {center: [11.363, 30.361], radius: 2.0}
     obstacles:
@@ -226,113 +228,112 @@ layouts:
       - {center: [18.558, 21.623], radius: 1.5}
       - {center: [17.885, 20.395], radius: 1.5}
       - {center: [17.213, 19.167], radius: 1.5}
-    oracle: {waypoints: [[38.066, 15.736], [24.375, 11.125], [22.375, 11.625], [14.375, 16.125], [11.375, 20.875], [11.363, 30.361]], planned_length: 40.791, driven_length: 40.2263, optimal_time: 13.4088, step_limit: 81, oracle_steps: 42, min_clearance: 2.1767, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5257, average_visibility: 6.5693, dispersion: 1.4545, characteristic_dimension: 9.5358, tortuosity: 1.3398, score: 0.3433}
+    oracle: {waypoints: [[38.066, 15.736], [24.375, 10.25], [21.875, 10.875], [13.75, 15.5], [11.375, 20.875], [11.363, 30.361]], planned_length: 42.0376, driven_length: 40.6859, optimal_time: 13.562, step_limit: 82, oracle_steps: 45, min_clearance: 3.0352, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1497, average_visibility: 6.6881, dispersion: 1.4706, characteristic_dimension: 10.1537, tortuosity: 1.3807, score: 0.3108}
   - name: cup-medium-007
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 85
     start: {position: [8.273, 25.563], heading: -0.182}
     target: {center: [39.269, 32.601], radius: 2.0}
     obstacles:
-      - {center: [25.434, 24.608], radius: 1.5}
-      - {center: [24.025, 24.288], radius: 1.5}
-      - {center: [22.617, 23.968], radius: 1.5}
-      - {center: [21.208, 23.649], radius: 1.5}
-      - {center: [19.799, 23.329], radius: 1.5}
-      - {center: [18.391, 23.009], radius: 1.5}
-      - {center: [16.982, 22.689], radius: 1.5}
-      - {center: [15.574, 22.369], radius: 1.5}
-      - {center: [14.165, 22.049], radius: 1.5}
-      - {center: [23.219, 34.36], radius: 1.5}
-      - {center: [21.811, 34.04], radius: 1.5}
-      - {center: [20.402, 33.72], radius: 1.5}
-      - {center: [18.993, 33.4], radius: 1.5}
-      - {center: [17.585, 33.08], radius: 1.5}
-      - {center: [16.176, 32.761], radius: 1.5}
-      - {center: [14.768, 32.441], radius: 1.5}
-      - {center: [13.359, 32.121], radius: 1.5}
-      - {center: [11.951, 31.801], radius: 1.5}
-      - {center: [26.842, 24.928], radius: 1.5}
-      - {center: [26.526, 26.321], radius: 1.5}
-      - {center: [26.21, 27.714], radius: 1.5}
-      - {center: [25.893, 29.107], radius: 1.5}
-      - {center: [25.577, 30.5], radius: 1.5}
-      - {center: [25.261, 31.894], radius: 1.5}
-      - {center: [24.944, 33.287], radius: 1.5}
-      - {center: [24.628, 34.68], radius: 1.5}
-    oracle: {waypoints: [[8.273, 25.563], [10.625, 19.875], [12.125, 18.375], [14.625, 17.875], [28.625, 21.125], [32.125, 24.375], [39.269, 32.601]], planned_length: 40.8696, driven_length: 40.4526, optimal_time: 13.4842, step_limit: 81, oracle_steps: 43, min_clearance: 2.311, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5006, average_visibility: 6.3968, dispersion: 1.7576, characteristic_dimension: 9.5046, tortuosity: 1.2858, score: 0.351}
+      - {center: [25.985, 22.682], radius: 1.5}
+      - {center: [24.685, 22.387], radius: 1.5}
+      - {center: [23.384, 22.092], radius: 1.5}
+      - {center: [22.084, 21.797], radius: 1.5}
+      - {center: [20.784, 21.501], radius: 1.5}
+      - {center: [19.484, 21.206], radius: 1.5}
+      - {center: [22.885, 36.335], radius: 1.5}
+      - {center: [21.584, 36.04], radius: 1.5}
+      - {center: [20.284, 35.744], radius: 1.5}
+      - {center: [18.984, 35.449], radius: 1.5}
+      - {center: [17.684, 35.154], radius: 1.5}
+      - {center: [16.384, 34.859], radius: 1.5}
+      - {center: [27.285, 22.978], radius: 1.5}
+      - {center: [26.975, 24.343], radius: 1.5}
+      - {center: [26.665, 25.708], radius: 1.5}
+      - {center: [26.355, 27.073], radius: 1.5}
+      - {center: [26.045, 28.439], radius: 1.5}
+      - {center: [25.735, 29.804], radius: 1.5}
+      - {center: [25.425, 31.169], radius: 1.5}
+      - {center: [25.115, 32.534], radius: 1.5}
+      - {center: [24.805, 33.9], radius: 1.5}
+      - {center: [24.495, 35.265], radius: 1.5}
+      - {center: [24.185, 36.63], radius: 1.5}
+    oracle: {waypoints: [[8.273, 25.563], [16.75, 17.0], [18.75, 16.25], [22.0, 16.625], [29.75, 18.625], [39.375, 29.625], [39.269, 32.601]], planned_length: 43.0551, driven_length: 42.3809, optimal_time: 14.127, step_limit: 85, oracle_steps: 48, min_clearance: 3.1241, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2216, average_visibility: 6.7013, dispersion: 1.3563, characteristic_dimension: 10.2289, tortuosity: 1.3546, score: 0.3008}
   - name: cup-medium-008
     dim: 2
     family: cup
     tier: medium
-    step_limit: 82
+    step_limit: 78
     start: {position: [8.699, 20.733], heading: 0.625}
     target: {center: [39.14, 24.423], radius: 2.0}
     obstacles:
-      - {center: [26.959, 14.76], radius: 1.5}
-      - {center: [25.966, 14.64], radius: 1.5}
-      - {center: [24.673, 33.622], radius: 1.5}
-      - {center: [23.68, 33.501], radius: 1.5}
-      - {center: [27.952, 14.88], radius: 1.5}
-      - {center: [27.776, 16.331], radius: 1.5}
-      - {center: [27.6, 17.782], radius: 1.5}
-      - {center: [27.424, 19.233], radius: 1.5}
-      - {center: [27.249, 20.684], radius: 1.5}
-      - {center: [27.073, 22.135], radius: 1.5}
-      - {center: [26.897, 23.586], radius: 1.5}
-      - {center: [26.721, 25.037], radius: 1.5}
-      - {center: [26.545, 26.488], radius: 1.5}
-      - {center: [26.369, 27.938], radius: 1.5}
-      - {center: [26.193, 29.389], radius: 1.5}
-      - {center: [26.018, 30.84], radius: 1.5}
-      - {center: [25.842, 32.291], radius: 1.5}
-      - {center: [25.666, 33.742], radius: 1.5}
-    oracle: {waypoints: [[8.699, 20.733], [24.625, 10.625], [27.875, 10.625], [30.125, 11.375], [39.125, 20.625], [39.14, 24.423]], planned_length: 41.1886, driven_length: 40.7751, optimal_time: 13.5917, step_limit: 82, oracle_steps: 44, min_clearance: 2.6019, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5017, average_visibility: 6.7589, dispersion: 1.0964, characteristic_dimension: 9.502, tortuosity: 1.3432, score: 0.3308}
+      - {center: [26.327, 17.202], radius: 1.5}
+      - {center: [25.004, 17.041], radius: 1.5}
+      - {center: [23.68, 16.881], radius: 1.5}
+      - {center: [22.357, 16.72], radius: 1.5}
+      - {center: [21.033, 16.56], radius: 1.5}
+      - {center: [19.709, 16.399], radius: 1.5}
+      - {center: [24.643, 31.1], radius: 1.5}
+      - {center: [23.319, 30.939], radius: 1.5}
+      - {center: [21.996, 30.779], radius: 1.5}
+      - {center: [20.672, 30.619], radius: 1.5}
+      - {center: [19.348, 30.458], radius: 1.5}
+      - {center: [18.025, 30.298], radius: 1.5}
+      - {center: [27.651, 17.362], radius: 1.5}
+      - {center: [27.483, 18.752], radius: 1.5}
+      - {center: [27.314, 20.142], radius: 1.5}
+      - {center: [27.146, 21.531], radius: 1.5}
+      - {center: [26.977, 22.921], radius: 1.5}
+      - {center: [26.809, 24.311], radius: 1.5}
+      - {center: [26.64, 25.701], radius: 1.5}
+      - {center: [26.472, 27.091], radius: 1.5}
+      - {center: [26.304, 28.481], radius: 1.5}
+      - {center: [26.135, 29.87], radius: 1.5}
+      - {center: [25.967, 31.26], radius: 1.5}
+    oracle: {waypoints: [[8.699, 20.733], [17.5, 11.875], [19.375, 11.375], [21.875, 11.625], [28.875, 12.5], [30.5, 13.25], [39.125, 24.125], [39.14, 24.423]], planned_length: 39.9625, driven_length: 38.953, optimal_time: 12.9843, step_limit: 78, oracle_steps: 45, min_clearance: 3.2179, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2566, average_visibility: 6.6779, dispersion: 1.4907, characteristic_dimension: 10.2593, tortuosity: 1.3032, score: 0.2971}
   - name: cup-medium-009
     dim: 2
     family: cup
     tier: medium
-    step_limit: 76
+    step_limit: 80
     start: {position: [29.379, 8.679], heading: 2.179}
     target: {center: [25.499, 40.098], radius: 2.0}
     obstacles:
-      - {center: [30.902, 26.568], radius: 1.5}
-      - {center: [31.079, 25.134], radius: 1.5}
-      - {center: [31.256, 23.701], radius: 1.5}
-      - {center: [31.433, 22.267], radius: 1.5}
-      - {center: [31.61, 20.834], radius: 1.5}
-      - {center: [31.787, 19.4], radius: 1.5}
-      - {center: [31.964, 17.967], radius: 1.5}
-      - {center: [32.141, 16.533], radius: 1.5}
-      - {center: [32.318, 15.1], radius: 1.5}
-      - {center: [20.977, 25.342], radius: 1.5}
-      - {center: [21.154, 23.909], radius: 1.5}
-      - {center: [21.331, 22.475], radius: 1.5}
-      - {center: [21.508, 21.042], radius: 1.5}
-      - {center: [21.685, 19.608], radius: 1.5}
-      - {center: [21.862, 18.174], radius: 1.5}
-      - {center: [22.039, 16.741], radius: 1.5}
-      - {center: [22.216, 15.307], radius: 1.5}
-      - {center: [22.393, 13.874], radius: 1.5}
-      - {center: [30.725, 28.002], radius: 1.5}
-      - {center: [29.307, 27.826], radius: 1.5}
-      - {center: [27.889, 27.651], radius: 1.5}
-      - {center: [26.471, 27.476], radius: 1.5}
-      - {center: [25.053, 27.301], radius: 1.5}
-      - {center: [23.636, 27.126], radius: 1.5}
-      - {center: [22.218, 26.951], radius: 1.5}
-      - {center: [20.8, 26.776], radius: 1.5}
-    oracle: {waypoints: [[29.379, 8.679], [34.875, 11.875], [36.125, 13.375], [36.375, 15.125], [34.625, 29.625], [25.499, 40.098]], planned_length: 38.5745, driven_length: 37.9047, optimal_time: 12.6349, step_limit: 76, oracle_steps: 42, min_clearance: 2.1965, buffer: 1.0}
-    metrics: {closest_obstacle: 2.508, average_visibility: 6.357, dispersion: 1.7308, characteristic_dimension: 9.5138, tortuosity: 1.2185, score: 0.3424}
+      - {center: [32.873, 26.923], radius: 1.5}
+      - {center: [33.036, 25.6], radius: 1.5}
+      - {center: [33.2, 24.277], radius: 1.5}
+      - {center: [33.363, 22.954], radius: 1.5}
+      - {center: [33.527, 21.63], radius: 1.5}
+      - {center: [33.69, 20.307], radius: 1.5}
+      - {center: [18.979, 25.207], radius: 1.5}
+      - {center: [19.142, 23.884], radius: 1.5}
+      - {center: [19.305, 22.561], radius: 1.5}
+      - {center: [19.469, 21.238], radius: 1.5}
+      - {center: [19.632, 19.914], radius: 1.5}
+      - {center: [19.796, 18.591], radius: 1.5}
+      - {center: [32.71, 28.247], radius: 1.5}
+      - {center: [31.32, 28.075], radius: 1.5}
+      - {center: [29.931, 27.903], radius: 1.5}
+      - {center: [28.541, 27.732], radius: 1.5}
+      - {center: [27.152, 27.56], radius: 1.5}
+      - {center: [25.762, 27.389], radius: 1.5}
+      - {center: [24.373, 27.217], radius: 1.5}
+      - {center: [22.983, 27.045], radius: 1.5}
+      - {center: [21.594, 26.874], radius: 1.5}
+      - {center: [20.205, 26.702], radius: 1.5}
+      - {center: [18.815, 26.531], radius: 1.5}
+    oracle: {waypoints: [[29.379, 8.679], [38.0, 17.75], [38.75, 20.625], [37.5, 29.75], [36.25, 31.875], [25.499, 40.098]], planned_length: 40.6962, driven_length: 39.6288, optimal_time: 13.2096, step_limit: 80, oracle_steps: 45, min_clearance: 3.1462, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3166, average_visibility: 6.696, dispersion: 1.4512, characteristic_dimension: 10.348, tortuosity: 1.2855, score: 0.2897}
   - name: cup-medium-010
     dim: 2
     family: cup
     tier: medium
-    step_limit: 79
+    step_limit: 82
     start: {position: [10.194, 25.606], heading: -0.486}
     target: {center: [42.074, 18.535], radius: 2.0}
     obstacles:
@@ -359,41 +360,46 @@ layouts:
       - {center: [30.199, 26.403], radius: 1.5}
       - {center: [30.502, 27.77], radius: 1.5}
       - {center: [30.806, 29.137], radius: 1.5}
-    oracle: {waypoints: [[10.194, 25.606], [16.625, 14.875], [17.875, 13.625], [22.375, 12.375], [27.875, 11.375], [29.375, 11.625], [42.074, 18.535]], planned_length: 40.5168, driven_length: 39.3965, optimal_time: 13.1322, step_limit: 79, oracle_steps: 41, min_clearance: 2.2563, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5054, average_visibility: 6.5578, dispersion: 1.4146, characteristic_dimension: 9.5067, tortuosity: 1.2408, score: 0.3319}
+    oracle: {waypoints: [[10.194, 25.606], [15.75, 14.5], [17.25, 13.0], [22.125, 11.625], [27.875, 10.375], [29.75, 10.875], [42.074, 18.535]], planned_length: 41.9401, driven_length: 40.862, optimal_time: 13.6207, step_limit: 82, oracle_steps: 45, min_clearance: 3.3026, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2801, average_visibility: 6.6991, dispersion: 1.4201, characteristic_dimension: 10.3066, tortuosity: 1.2843, score: 0.2908}
   - name: cup-medium-011
     dim: 2
     family: cup
     tier: medium
-    step_limit: 86
+    step_limit: 83
     start: {position: [12.719, 36.597], heading: -0.603}
     target: {center: [36.83, 14.912], radius: 2.0}
     obstacles:
-      - {center: [20.594, 16.394], radius: 1.5}
-      - {center: [19.85, 17.063], radius: 1.5}
-      - {center: [33.299, 30.521], radius: 1.5}
-      - {center: [32.556, 31.19], radius: 1.5}
-      - {center: [21.337, 15.726], radius: 1.5}
-      - {center: [22.315, 16.812], radius: 1.5}
-      - {center: [23.292, 17.899], radius: 1.5}
-      - {center: [24.269, 18.986], radius: 1.5}
-      - {center: [25.247, 20.072], radius: 1.5}
-      - {center: [26.224, 21.159], radius: 1.5}
-      - {center: [27.201, 22.246], radius: 1.5}
-      - {center: [28.179, 23.332], radius: 1.5}
-      - {center: [29.156, 24.419], radius: 1.5}
-      - {center: [30.133, 25.506], radius: 1.5}
-      - {center: [31.111, 26.592], radius: 1.5}
-      - {center: [32.088, 27.679], radius: 1.5}
-      - {center: [33.066, 28.766], radius: 1.5}
-      - {center: [34.043, 29.852], radius: 1.5}
-    oracle: {waypoints: [[12.719, 36.597], [33.875, 35.125], [35.375, 34.125], [37.375, 32.375], [38.125, 30.375], [36.83, 14.912]], planned_length: 43.3206, driven_length: 42.7317, optimal_time: 14.2439, step_limit: 86, oracle_steps: 44, min_clearance: 2.6545, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5058, average_visibility: 6.7415, dispersion: 1.0971, characteristic_dimension: 9.5115, tortuosity: 1.3359, score: 0.3301}
+      - {center: [22.018, 18.476], radius: 1.5}
+      - {center: [21.026, 19.368], radius: 1.5}
+      - {center: [20.035, 20.259], radius: 1.5}
+      - {center: [19.044, 21.151], radius: 1.5}
+      - {center: [18.052, 22.042], radius: 1.5}
+      - {center: [17.061, 22.934], radius: 1.5}
+      - {center: [31.38, 28.885], radius: 1.5}
+      - {center: [30.388, 29.777], radius: 1.5}
+      - {center: [29.397, 30.668], radius: 1.5}
+      - {center: [28.406, 31.56], radius: 1.5}
+      - {center: [27.414, 32.452], radius: 1.5}
+      - {center: [26.423, 33.343], radius: 1.5}
+      - {center: [23.009, 17.584], radius: 1.5}
+      - {center: [23.945, 18.625], radius: 1.5}
+      - {center: [24.881, 19.666], radius: 1.5}
+      - {center: [25.818, 20.707], radius: 1.5}
+      - {center: [26.754, 21.748], radius: 1.5}
+      - {center: [27.69, 22.789], radius: 1.5}
+      - {center: [28.626, 23.83], radius: 1.5}
+      - {center: [29.563, 24.871], radius: 1.5}
+      - {center: [30.499, 25.912], radius: 1.5}
+      - {center: [31.435, 26.953], radius: 1.5}
+      - {center: [32.371, 27.994], radius: 1.5}
+    oracle: {waypoints: [[12.719, 36.597], [26.875, 38.375], [29.25, 37.5], [37.125, 29.625], [36.83, 14.912]], planned_length: 42.6512, driven_length: 41.0886, optimal_time: 13.6962, step_limit: 83, oracle_steps: 46, min_clearance: 2.7286, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.015, average_visibility: 6.6722, dispersion: 1.3953, characteristic_dimension: 10.0153, tortuosity: 1.3153, score: 0.3095}
   - name: cup-medium-012
     dim: 2
     family: cup
     tier: medium
-    step_limit: 77
+    step_limit: 78
     start: {position: [32.617, 37.452], heading: -2.441}
     target: {center: [16.342, 11.766], radius: 2.0}
     obstacles:
@@ -420,49 +426,46 @@ layouts:
       - {center: [27.808, 19.798], radius: 1.5}
       - {center: [28.991, 19.049], radius: 1.5}
       - {center: [30.174, 18.3], radius: 1.5}
-    oracle: {waypoints: [[32.617, 37.452], [21.625, 36.625], [19.875, 35.625], [16.125, 30.125], [14.375, 26.875], [14.125, 25.375], [16.342, 11.766]], planned_length: 38.6957, driven_length: 38.2724, optimal_time: 12.7575, step_limit: 77, oracle_steps: 40, min_clearance: 2.3121, buffer: 1.0}
-    metrics: {closest_obstacle: 2.508, average_visibility: 6.5364, dispersion: 1.4872, characteristic_dimension: 9.524, tortuosity: 1.2725, score: 0.338}
+    oracle: {waypoints: [[32.617, 37.452], [21.25, 37.375], [19.25, 36.25], [15.375, 30.5], [13.5, 27.125], [13.375, 25.25], [16.342, 11.766]], planned_length: 40.1424, driven_length: 38.8948, optimal_time: 12.9649, step_limit: 78, oracle_steps: 43, min_clearance: 3.2522, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3345, average_visibility: 6.6803, dispersion: 1.4938, characteristic_dimension: 10.3345, tortuosity: 1.3201, score: 0.2949}
   - name: cup-medium-013
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 84
     start: {position: [16.284, 9.589], heading: 0.934}
     target: {center: [29.586, 40.517], radius: 2.0}
     obstacles:
-      - {center: [29.173, 23.352], radius: 1.5}
-      - {center: [28.602, 22.025], radius: 1.5}
-      - {center: [28.031, 20.698], radius: 1.5}
-      - {center: [27.461, 19.371], radius: 1.5}
-      - {center: [26.89, 18.044], radius: 1.5}
-      - {center: [26.319, 16.717], radius: 1.5}
-      - {center: [25.749, 15.391], radius: 1.5}
-      - {center: [25.178, 14.064], radius: 1.5}
-      - {center: [24.607, 12.737], radius: 1.5}
-      - {center: [19.986, 27.303], radius: 1.5}
-      - {center: [19.416, 25.976], radius: 1.5}
-      - {center: [18.845, 24.649], radius: 1.5}
-      - {center: [18.274, 23.322], radius: 1.5}
-      - {center: [17.704, 21.995], radius: 1.5}
-      - {center: [17.133, 20.668], radius: 1.5}
-      - {center: [16.562, 19.341], radius: 1.5}
-      - {center: [15.992, 18.014], radius: 1.5}
-      - {center: [15.421, 16.688], radius: 1.5}
-      - {center: [29.744, 24.679], radius: 1.5}
-      - {center: [28.431, 25.243], radius: 1.5}
-      - {center: [27.119, 25.808], radius: 1.5}
-      - {center: [25.806, 26.372], radius: 1.5}
-      - {center: [24.494, 26.937], radius: 1.5}
-      - {center: [23.182, 27.501], radius: 1.5}
-      - {center: [21.869, 28.066], radius: 1.5}
-      - {center: [20.557, 28.63], radius: 1.5}
-    oracle: {waypoints: [[16.284, 9.589], [11.625, 14.875], [11.375, 16.625], [11.375, 17.875], [17.125, 30.875], [27.125, 40.625], [29.586, 40.517]], planned_length: 40.7086, driven_length: 40.2617, optimal_time: 13.4206, step_limit: 81, oracle_steps: 44, min_clearance: 2.2656, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5037, average_visibility: 6.433, dispersion: 1.5854, characteristic_dimension: 9.506, tortuosity: 1.2091, score: 0.3356}
+      - {center: [31.054, 22.664], radius: 1.5}
+      - {center: [30.527, 21.439], radius: 1.5}
+      - {center: [30.0, 20.214], radius: 1.5}
+      - {center: [29.474, 18.989], radius: 1.5}
+      - {center: [28.947, 17.765], radius: 1.5}
+      - {center: [28.42, 16.54], radius: 1.5}
+      - {center: [18.193, 28.195], radius: 1.5}
+      - {center: [17.666, 26.97], radius: 1.5}
+      - {center: [17.139, 25.746], radius: 1.5}
+      - {center: [16.613, 24.521], radius: 1.5}
+      - {center: [16.086, 23.296], radius: 1.5}
+      - {center: [15.559, 22.071], radius: 1.5}
+      - {center: [31.581, 23.889], radius: 1.5}
+      - {center: [30.295, 24.442], radius: 1.5}
+      - {center: [29.009, 24.995], radius: 1.5}
+      - {center: [27.722, 25.548], radius: 1.5}
+      - {center: [26.436, 26.101], radius: 1.5}
+      - {center: [25.15, 26.654], radius: 1.5}
+      - {center: [23.864, 27.208], radius: 1.5}
+      - {center: [22.578, 27.761], radius: 1.5}
+      - {center: [21.292, 28.314], radius: 1.5}
+      - {center: [20.006, 28.867], radius: 1.5}
+      - {center: [18.72, 29.42], radius: 1.5}
+    oracle: {waypoints: [[16.284, 9.589], [10.625, 21.25], [10.875, 23.875], [14.75, 32.5], [26.375, 40.625], [29.586, 40.517]], planned_length: 42.4497, driven_length: 41.8371, optimal_time: 13.9457, step_limit: 84, oracle_steps: 48, min_clearance: 3.0844, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2977, average_visibility: 6.7096, dispersion: 1.3216, characteristic_dimension: 10.3031, tortuosity: 1.2609, score: 0.2846}
   - name: cup-medium-014
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 84
     start: {position: [15.147, 39.118], heading: -0.887}
     target: {center: [32.874, 10.871], radius: 2.0}
     obstacles:
@@ -489,108 +492,107 @@ layouts:
       - {center: [29.617, 23.157], radius: 1.5}
       - {center: [30.803, 23.901], radius: 1.5}
       - {center: [31.988, 24.645], radius: 1.5}
-    oracle: {waypoints: [[15.147, 39.118], [29.625, 35.125], [32.875, 32.125], [36.125, 25.375], [35.875, 23.125], [32.874, 10.871]], planned_length: 41.8131, driven_length: 41.3759, optimal_time: 13.792, step_limit: 83, oracle_steps: 43, min_clearance: 2.3062, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5031, average_visibility: 6.5904, dispersion: 1.4083, characteristic_dimension: 9.5064, tortuosity: 1.2538, score: 0.3326}
+    oracle: {waypoints: [[15.147, 39.118], [29.75, 36.0], [33.0, 32.375], [36.875, 25.75], [36.625, 22.75], [32.874, 10.871]], planned_length: 42.9433, driven_length: 41.7867, optimal_time: 13.9289, step_limit: 84, oracle_steps: 46, min_clearance: 3.143, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0563, average_visibility: 6.6905, dispersion: 1.3873, characteristic_dimension: 10.0643, tortuosity: 1.2877, score: 0.3032}
   - name: cup-medium-015
     dim: 2
     family: cup
     tier: medium
-    step_limit: 84
+    step_limit: 82
     start: {position: [14.903, 13.154], heading: 1.132}
     target: {center: [32.081, 38.057], radius: 2.0}
     obstacles:
-      - {center: [31.999, 21.28], radius: 1.5}
-      - {center: [31.431, 20.457], radius: 1.5}
-      - {center: [16.359, 32.069], radius: 1.5}
-      - {center: [15.792, 31.246], radius: 1.5}
-      - {center: [32.567, 22.104], radius: 1.5}
-      - {center: [31.364, 22.933], radius: 1.5}
-      - {center: [30.161, 23.763], radius: 1.5}
-      - {center: [28.958, 24.593], radius: 1.5}
-      - {center: [27.755, 25.423], radius: 1.5}
-      - {center: [26.552, 26.253], radius: 1.5}
-      - {center: [25.349, 27.083], radius: 1.5}
-      - {center: [24.146, 27.913], radius: 1.5}
-      - {center: [22.943, 28.743], radius: 1.5}
-      - {center: [21.739, 29.573], radius: 1.5}
-      - {center: [20.536, 30.403], radius: 1.5}
-      - {center: [19.333, 31.232], radius: 1.5}
-      - {center: [18.13, 32.062], radius: 1.5}
-      - {center: [16.927, 32.892], radius: 1.5}
-    oracle: {waypoints: [[14.903, 13.154], [11.625, 31.625], [12.375, 33.625], [14.375, 36.125], [18.625, 38.125], [32.081, 38.057]], planned_length: 42.2504, driven_length: 41.5586, optimal_time: 13.8529, step_limit: 84, oracle_steps: 43, min_clearance: 2.5048, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5126, average_visibility: 6.7588, dispersion: 1.1228, characteristic_dimension: 9.5154, tortuosity: 1.3966, score: 0.3365}
+      - {center: [29.752, 22.426], radius: 1.5}
+      - {center: [28.995, 21.328], radius: 1.5}
+      - {center: [28.238, 20.231], radius: 1.5}
+      - {center: [27.481, 19.133], radius: 1.5}
+      - {center: [26.724, 18.035], radius: 1.5}
+      - {center: [25.967, 16.938], radius: 1.5}
+      - {center: [18.228, 30.375], radius: 1.5}
+      - {center: [17.471, 29.278], radius: 1.5}
+      - {center: [16.714, 28.18], radius: 1.5}
+      - {center: [15.957, 27.083], radius: 1.5}
+      - {center: [15.2, 25.985], radius: 1.5}
+      - {center: [14.442, 24.887], radius: 1.5}
+      - {center: [30.509, 23.523], radius: 1.5}
+      - {center: [29.357, 24.318], radius: 1.5}
+      - {center: [28.204, 25.113], radius: 1.5}
+      - {center: [27.052, 25.908], radius: 1.5}
+      - {center: [25.9, 26.703], radius: 1.5}
+      - {center: [24.747, 27.498], radius: 1.5}
+      - {center: [23.595, 28.293], radius: 1.5}
+      - {center: [22.442, 29.088], radius: 1.5}
+      - {center: [21.29, 29.883], radius: 1.5}
+      - {center: [20.137, 30.678], radius: 1.5}
+      - {center: [18.985, 31.473], radius: 1.5}
+    oracle: {waypoints: [[14.903, 13.154], [27.375, 12.125], [29.25, 13.125], [32.625, 17.75], [35.375, 22.25], [35.125, 25.5], [32.081, 38.057]], planned_length: 41.8189, driven_length: 40.8298, optimal_time: 13.6099, step_limit: 82, oracle_steps: 47, min_clearance: 3.1893, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1809, average_visibility: 6.6789, dispersion: 1.4556, characteristic_dimension: 10.192, tortuosity: 1.3823, score: 0.309}
   - name: cup-medium-016
     dim: 2
     family: cup
     tier: medium
-    step_limit: 82
+    step_limit: 86
     start: {position: [21.444, 42.329], heading: -1.406}
     target: {center: [28.955, 9.337], radius: 2.0}
     obstacles:
-      - {center: [21.562, 22.839], radius: 1.5}
-      - {center: [21.241, 24.248], radius: 1.5}
-      - {center: [20.921, 25.656], radius: 1.5}
-      - {center: [20.6, 27.064], radius: 1.5}
-      - {center: [20.28, 28.473], radius: 1.5}
-      - {center: [19.959, 29.881], radius: 1.5}
-      - {center: [19.638, 31.29], radius: 1.5}
-      - {center: [19.318, 32.698], radius: 1.5}
-      - {center: [18.997, 34.106], radius: 1.5}
-      - {center: [31.313, 25.059], radius: 1.5}
-      - {center: [30.992, 26.467], radius: 1.5}
-      - {center: [30.671, 27.876], radius: 1.5}
-      - {center: [30.351, 29.284], radius: 1.5}
-      - {center: [30.03, 30.693], radius: 1.5}
-      - {center: [29.709, 32.101], radius: 1.5}
-      - {center: [29.389, 33.509], radius: 1.5}
-      - {center: [29.068, 34.918], radius: 1.5}
-      - {center: [28.747, 36.326], radius: 1.5}
-      - {center: [21.883, 21.431], radius: 1.5}
-      - {center: [23.276, 21.748], radius: 1.5}
-      - {center: [24.669, 22.065], radius: 1.5}
-      - {center: [26.062, 22.382], radius: 1.5}
-      - {center: [27.454, 22.699], radius: 1.5}
-      - {center: [28.847, 23.016], radius: 1.5}
-      - {center: [30.24, 23.333], radius: 1.5}
-      - {center: [31.633, 23.651], radius: 1.5}
-    oracle: {waypoints: [[21.444, 42.329], [15.375, 36.125], [14.875, 34.125], [18.125, 19.625], [20.375, 17.125], [28.955, 9.337]], planned_length: 40.551, driven_length: 40.7066, optimal_time: 13.5689, step_limit: 82, oracle_steps: 43, min_clearance: 2.1661, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5026, average_visibility: 6.3963, dispersion: 1.6585, characteristic_dimension: 9.5044, tortuosity: 1.1985, score: 0.3371}
+      - {center: [19.637, 22.287], radius: 1.5}
+      - {center: [19.341, 23.587], radius: 1.5}
+      - {center: [19.045, 24.887], radius: 1.5}
+      - {center: [18.749, 26.187], radius: 1.5}
+      - {center: [18.453, 27.487], radius: 1.5}
+      - {center: [18.157, 28.787], radius: 1.5}
+      - {center: [33.287, 25.395], radius: 1.5}
+      - {center: [32.991, 26.695], radius: 1.5}
+      - {center: [32.695, 27.995], radius: 1.5}
+      - {center: [32.399, 29.295], radius: 1.5}
+      - {center: [32.103, 30.595], radius: 1.5}
+      - {center: [31.807, 31.895], radius: 1.5}
+      - {center: [19.933, 20.987], radius: 1.5}
+      - {center: [21.298, 21.298], radius: 1.5}
+      - {center: [22.663, 21.608], radius: 1.5}
+      - {center: [24.028, 21.919], radius: 1.5}
+      - {center: [25.393, 22.23], radius: 1.5}
+      - {center: [26.758, 22.541], radius: 1.5}
+      - {center: [28.123, 22.851], radius: 1.5}
+      - {center: [29.488, 23.162], radius: 1.5}
+      - {center: [30.853, 23.473], radius: 1.5}
+      - {center: [32.218, 23.784], radius: 1.5}
+      - {center: [33.583, 24.094], radius: 1.5}
+    oracle: {waypoints: [[21.444, 42.329], [13.375, 30.25], [13.375, 27.25], [15.375, 18.875], [16.125, 17.75], [26.125, 9.375], [28.955, 9.337]], planned_length: 43.3628, driven_length: 42.9366, optimal_time: 14.3122, step_limit: 86, oracle_steps: 48, min_clearance: 3.0562, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2822, average_visibility: 6.719, dispersion: 1.3257, characteristic_dimension: 10.2825, tortuosity: 1.2816, score: 0.2879}
   - name: cup-medium-017
     dim: 2
     family: cup
     tier: medium
-    step_limit: 76
+    step_limit: 79
     start: {position: [39.851, 26.752], heading: -2.98}
     target: {center: [9.805, 32.053], radius: 2.0}
     obstacles:
-      - {center: [24.262, 35.785], radius: 1.5}
-      - {center: [25.684, 35.534], radius: 1.5}
-      - {center: [27.107, 35.283], radius: 1.5}
-      - {center: [28.529, 35.032], radius: 1.5}
-      - {center: [29.952, 34.781], radius: 1.5}
-      - {center: [31.374, 34.53], radius: 1.5}
-      - {center: [32.797, 34.279], radius: 1.5}
-      - {center: [34.219, 34.028], radius: 1.5}
-      - {center: [35.642, 33.778], radius: 1.5}
-      - {center: [22.524, 25.937], radius: 1.5}
-      - {center: [23.947, 25.686], radius: 1.5}
-      - {center: [25.369, 25.435], radius: 1.5}
-      - {center: [26.792, 25.184], radius: 1.5}
-      - {center: [28.214, 24.933], radius: 1.5}
-      - {center: [29.637, 24.683], radius: 1.5}
-      - {center: [31.059, 24.432], radius: 1.5}
-      - {center: [32.482, 24.181], radius: 1.5}
-      - {center: [33.904, 23.93], radius: 1.5}
-      - {center: [22.839, 36.036], radius: 1.5}
-      - {center: [22.591, 34.629], radius: 1.5}
-      - {center: [22.343, 33.223], radius: 1.5}
-      - {center: [22.095, 31.816], radius: 1.5}
-      - {center: [21.847, 30.409], radius: 1.5}
-      - {center: [21.598, 29.002], radius: 1.5}
-      - {center: [21.35, 27.595], radius: 1.5}
-      - {center: [21.102, 26.188], radius: 1.5}
-    oracle: {waypoints: [[39.851, 26.752], [37.125, 21.375], [35.625, 20.125], [33.875, 19.875], [19.375, 22.375], [17.375, 24.125], [9.805, 32.053]], planned_length: 38.082, driven_length: 37.5521, optimal_time: 12.5174, step_limit: 76, oracle_steps: 40, min_clearance: 2.1757, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5012, average_visibility: 6.3355, dispersion: 1.7403, characteristic_dimension: 9.513, tortuosity: 1.2482, score: 0.3474}
+      - {center: [24.5, 37.774], radius: 1.5}
+      - {center: [25.813, 37.542], radius: 1.5}
+      - {center: [27.126, 37.311], radius: 1.5}
+      - {center: [28.439, 37.079], radius: 1.5}
+      - {center: [29.752, 36.847], radius: 1.5}
+      - {center: [31.065, 36.616], radius: 1.5}
+      - {center: [22.067, 23.987], radius: 1.5}
+      - {center: [23.381, 23.755], radius: 1.5}
+      - {center: [24.694, 23.524], radius: 1.5}
+      - {center: [26.007, 23.292], radius: 1.5}
+      - {center: [27.32, 23.06], radius: 1.5}
+      - {center: [28.633, 22.829], radius: 1.5}
+      - {center: [23.187, 38.006], radius: 1.5}
+      - {center: [22.944, 36.627], radius: 1.5}
+      - {center: [22.7, 35.248], radius: 1.5}
+      - {center: [22.457, 33.87], radius: 1.5}
+      - {center: [22.214, 32.491], radius: 1.5}
+      - {center: [21.971, 31.112], radius: 1.5}
+      - {center: [21.727, 29.734], radius: 1.5}
+      - {center: [21.484, 28.355], radius: 1.5}
+      - {center: [21.241, 26.976], radius: 1.5}
+      - {center: [20.998, 25.597], radius: 1.5}
+      - {center: [20.754, 24.219], radius: 1.5}
+    oracle: {waypoints: [[39.851, 26.752], [30.375, 18.125], [27.875, 17.875], [18.75, 19.625], [17.125, 20.75], [9.805, 32.053]], planned_length: 40.0613, driven_length: 39.2683, optimal_time: 13.0894, step_limit: 79, oracle_steps: 43, min_clearance: 3.0738, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1511, average_visibility: 6.6746, dispersion: 1.4938, characteristic_dimension: 10.1572, tortuosity: 1.3131, score: 0.3042}
   - name: cup-medium-018
     dim: 2
     family: cup
@@ -599,59 +601,69 @@ layouts:
     start: {position: [38.275, 16.881], heading: 2.374}
     target: {center: [10.627, 32.962], radius: 2.0}
     obstacles:
-      - {center: [27.79, 32.83], radius: 1.5}
-      - {center: [28.654, 32.327], radius: 1.5}
-      - {center: [18.237, 16.406], radius: 1.5}
-      - {center: [19.101, 15.903], radius: 1.5}
-      - {center: [26.925, 33.332], radius: 1.5}
-      - {center: [26.191, 32.069], radius: 1.5}
-      - {center: [25.456, 30.806], radius: 1.5}
-      - {center: [24.721, 29.542], radius: 1.5}
-      - {center: [23.986, 28.279], radius: 1.5}
-      - {center: [23.251, 27.015], radius: 1.5}
-      - {center: [22.516, 25.752], radius: 1.5}
-      - {center: [21.782, 24.489], radius: 1.5}
-      - {center: [21.047, 23.225], radius: 1.5}
-      - {center: [20.312, 21.962], radius: 1.5}
-      - {center: [19.577, 20.699], radius: 1.5}
-      - {center: [18.842, 19.435], radius: 1.5}
-      - {center: [18.107, 18.172], radius: 1.5}
-      - {center: [17.373, 16.908], radius: 1.5}
-    oracle: {waypoints: [[38.275, 16.881], [32.125, 34.625], [30.375, 36.125], [27.875, 37.375], [25.875, 37.375], [10.627, 32.962]], planned_length: 41.7533, driven_length: 40.8571, optimal_time: 13.619, step_limit: 82, oracle_steps: 42, min_clearance: 2.4649, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7501, dispersion: 1.1124, characteristic_dimension: 9.5139, tortuosity: 1.3054, score: 0.3268}
+      - {center: [26.821, 30.501], radius: 1.5}
+      - {center: [27.974, 29.831], radius: 1.5}
+      - {center: [29.126, 29.16], radius: 1.5}
+      - {center: [30.279, 28.49], radius: 1.5}
+      - {center: [31.431, 27.819], radius: 1.5}
+      - {center: [32.584, 27.149], radius: 1.5}
+      - {center: [19.782, 18.399], radius: 1.5}
+      - {center: [20.935, 17.729], radius: 1.5}
+      - {center: [22.087, 17.058], radius: 1.5}
+      - {center: [23.24, 16.388], radius: 1.5}
+      - {center: [24.392, 15.718], radius: 1.5}
+      - {center: [25.545, 15.047], radius: 1.5}
+      - {center: [25.668, 31.171], radius: 1.5}
+      - {center: [24.965, 29.961], radius: 1.5}
+      - {center: [24.261, 28.751], radius: 1.5}
+      - {center: [23.557, 27.541], radius: 1.5}
+      - {center: [22.853, 26.331], radius: 1.5}
+      - {center: [22.149, 25.12], radius: 1.5}
+      - {center: [21.445, 23.91], radius: 1.5}
+      - {center: [20.741, 22.7], radius: 1.5}
+      - {center: [20.037, 21.49], radius: 1.5}
+      - {center: [19.333, 20.28], radius: 1.5}
+      - {center: [18.629, 19.07], radius: 1.5}
+    oracle: {waypoints: [[38.275, 16.881], [37.125, 29.25], [35.5, 31.25], [27.0, 36.0], [24.875, 36.125], [10.627, 32.962]], planned_length: 41.46, driven_length: 40.9985, optimal_time: 13.6662, step_limit: 82, oracle_steps: 45, min_clearance: 3.0492, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.216, average_visibility: 6.692, dispersion: 1.4491, characteristic_dimension: 10.2304, tortuosity: 1.2963, score: 0.2969}
   - name: cup-medium-019
     dim: 2
     family: cup
     tier: medium
-    step_limit: 88
+    step_limit: 82
     start: {position: [38.936, 15.945], heading: 2.854}
     target: {center: [11.07, 32.206], radius: 2.0}
     obstacles:
-      - {center: [26.501, 33.621], radius: 1.5}
-      - {center: [27.365, 33.117], radius: 1.5}
-      - {center: [16.925, 17.21], radius: 1.5}
-      - {center: [17.789, 16.706], radius: 1.5}
-      - {center: [25.637, 34.125], radius: 1.5}
-      - {center: [24.901, 32.862], radius: 1.5}
-      - {center: [24.164, 31.6], radius: 1.5}
-      - {center: [23.428, 30.338], radius: 1.5}
-      - {center: [22.691, 29.075], radius: 1.5}
-      - {center: [21.954, 27.813], radius: 1.5}
-      - {center: [21.218, 26.551], radius: 1.5}
-      - {center: [20.481, 25.288], radius: 1.5}
-      - {center: [19.745, 24.026], radius: 1.5}
-      - {center: [19.008, 22.764], radius: 1.5}
-      - {center: [18.271, 21.501], radius: 1.5}
-      - {center: [17.535, 20.239], radius: 1.5}
-      - {center: [16.798, 18.977], radius: 1.5}
-      - {center: [16.062, 17.714], radius: 1.5}
-    oracle: {waypoints: [[38.936, 15.945], [17.625, 12.625], [16.125, 12.875], [13.375, 14.625], [11.125, 17.625], [11.07, 32.206]], planned_length: 44.6795, driven_length: 43.8757, optimal_time: 14.6252, step_limit: 88, oracle_steps: 45, min_clearance: 2.6418, buffer: 1.0}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.7656, dispersion: 1.1111, characteristic_dimension: 9.5324, tortuosity: 1.3848, score: 0.3348}
+      - {center: [25.529, 31.294], radius: 1.5}
+      - {center: [26.681, 30.622], radius: 1.5}
+      - {center: [27.832, 29.95], radius: 1.5}
+      - {center: [28.984, 29.278], radius: 1.5}
+      - {center: [30.136, 28.606], radius: 1.5}
+      - {center: [31.287, 27.934], radius: 1.5}
+      - {center: [18.473, 19.202], radius: 1.5}
+      - {center: [19.625, 18.53], radius: 1.5}
+      - {center: [20.776, 17.858], radius: 1.5}
+      - {center: [21.928, 17.186], radius: 1.5}
+      - {center: [23.08, 16.514], radius: 1.5}
+      - {center: [24.231, 15.842], radius: 1.5}
+      - {center: [24.377, 31.966], radius: 1.5}
+      - {center: [23.672, 30.756], radius: 1.5}
+      - {center: [22.966, 29.547], radius: 1.5}
+      - {center: [22.261, 28.338], radius: 1.5}
+      - {center: [21.555, 27.129], radius: 1.5}
+      - {center: [20.849, 25.92], radius: 1.5}
+      - {center: [20.144, 24.71], radius: 1.5}
+      - {center: [19.438, 23.501], radius: 1.5}
+      - {center: [18.733, 22.292], radius: 1.5}
+      - {center: [18.027, 21.083], radius: 1.5}
+      - {center: [17.322, 19.874], radius: 1.5}
+    oracle: {waypoints: [[38.936, 15.945], [35.625, 30.5], [33.125, 32.625], [25.375, 36.875], [22.5, 36.625], [11.07, 32.206]], planned_length: 42.1871, driven_length: 40.8746, optimal_time: 13.6249, step_limit: 82, oracle_steps: 46, min_clearance: 3.0525, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2656, average_visibility: 6.686, dispersion: 1.4471, characteristic_dimension: 10.2775, tortuosity: 1.3076, score: 0.2957}
   - name: cup-medium-020
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 84
     start: {position: [35.845, 12.366], heading: 2.015}
     target: {center: [16.763, 37.754], radius: 2.0}
     obstacles:
@@ -678,13 +690,13 @@ layouts:
       - {center: [20.763, 25.71], radius: 1.5}
       - {center: [19.644, 24.869], radius: 1.5}
       - {center: [18.525, 24.028], radius: 1.5}
-    oracle: {waypoints: [[35.845, 12.366], [22.125, 13.625], [20.625, 14.625], [16.875, 19.125], [14.625, 22.625], [14.375, 24.875], [16.763, 37.754]], planned_length: 40.9613, driven_length: 40.1549, optimal_time: 13.385, step_limit: 81, oracle_steps: 43, min_clearance: 2.3809, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.561, dispersion: 1.4303, characteristic_dimension: 9.5158, tortuosity: 1.2897, score: 0.3383}
+    oracle: {waypoints: [[35.845, 12.366], [21.75, 12.875], [19.875, 14.0], [16.125, 18.875], [13.75, 22.5], [13.625, 25.125], [16.763, 37.754]], planned_length: 42.416, driven_length: 41.871, optimal_time: 13.957, step_limit: 84, oracle_steps: 47, min_clearance: 3.0963, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.312, average_visibility: 6.6928, dispersion: 1.4269, characteristic_dimension: 10.3175, tortuosity: 1.3355, score: 0.2958}
   - name: cup-medium-021
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 83
     start: {position: [37.855, 34.385], heading: -2.775}
     target: {center: [11.441, 16.546], radius: 2.0}
     obstacles:
@@ -711,113 +723,112 @@ layouts:
       - {center: [24.517, 19.195], radius: 1.5}
       - {center: [25.3, 18.035], radius: 1.5}
       - {center: [26.084, 16.874], radius: 1.5}
-    oracle: {waypoints: [[37.855, 34.385], [24.625, 37.125], [22.875, 36.625], [15.375, 31.375], [11.375, 25.625], [11.441, 16.546]], planned_length: 40.5694, driven_length: 40.3099, optimal_time: 13.4366, step_limit: 81, oracle_steps: 42, min_clearance: 2.157, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5149, average_visibility: 6.5847, dispersion: 1.3902, characteristic_dimension: 9.5587, tortuosity: 1.2728, score: 0.3333}
+    oracle: {waypoints: [[37.855, 34.385], [24.625, 38.0], [22.5, 37.375], [14.625, 32.0], [11.375, 25.625], [11.441, 16.546]], planned_length: 41.6994, driven_length: 41.1028, optimal_time: 13.7009, step_limit: 83, oracle_steps: 45, min_clearance: 3.1325, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3018, average_visibility: 6.7116, dispersion: 1.4048, characteristic_dimension: 10.3273, tortuosity: 1.3083, score: 0.2917}
   - name: cup-medium-022
     dim: 2
     family: cup
     tier: medium
-    step_limit: 76
+    step_limit: 78
     start: {position: [22.214, 10.485], heading: 1.224}
     target: {center: [26.259, 41.109], radius: 2.0}
     obstacles:
-      - {center: [30.762, 26.982], radius: 1.5}
-      - {center: [30.573, 25.55], radius: 1.5}
-      - {center: [30.384, 24.118], radius: 1.5}
-      - {center: [30.195, 22.686], radius: 1.5}
-      - {center: [30.005, 21.254], radius: 1.5}
-      - {center: [29.816, 19.822], radius: 1.5}
-      - {center: [29.627, 18.39], radius: 1.5}
-      - {center: [29.438, 16.958], radius: 1.5}
-      - {center: [29.249, 15.526], radius: 1.5}
-      - {center: [20.848, 28.292], radius: 1.5}
-      - {center: [20.659, 26.86], radius: 1.5}
-      - {center: [20.47, 25.428], radius: 1.5}
-      - {center: [20.281, 23.996], radius: 1.5}
-      - {center: [20.091, 22.564], radius: 1.5}
-      - {center: [19.902, 21.132], radius: 1.5}
-      - {center: [19.713, 19.7], radius: 1.5}
-      - {center: [19.524, 18.268], radius: 1.5}
-      - {center: [19.335, 16.836], radius: 1.5}
-      - {center: [30.951, 28.414], radius: 1.5}
-      - {center: [29.535, 28.601], radius: 1.5}
-      - {center: [28.119, 28.788], radius: 1.5}
-      - {center: [26.702, 28.975], radius: 1.5}
-      - {center: [25.286, 29.162], radius: 1.5}
-      - {center: [23.87, 29.349], radius: 1.5}
-      - {center: [22.453, 29.537], radius: 1.5}
-      - {center: [21.037, 29.724], radius: 1.5}
-    oracle: {waypoints: [[22.214, 10.485], [16.875, 13.625], [15.625, 14.875], [15.125, 17.375], [17.125, 31.125], [18.125, 32.625], [26.259, 41.109]], planned_length: 37.962, driven_length: 37.5478, optimal_time: 12.5159, step_limit: 76, oracle_steps: 41, min_clearance: 2.338, buffer: 1.0}
-    metrics: {closest_obstacle: 2.51, average_visibility: 6.3632, dispersion: 1.7647, characteristic_dimension: 9.5101, tortuosity: 1.2289, score: 0.3445}
+      - {center: [32.759, 26.83], radius: 1.5}
+      - {center: [32.585, 25.509], radius: 1.5}
+      - {center: [32.41, 24.187], radius: 1.5}
+      - {center: [32.236, 22.865], radius: 1.5}
+      - {center: [32.061, 21.543], radius: 1.5}
+      - {center: [31.886, 20.221], radius: 1.5}
+      - {center: [18.88, 28.664], radius: 1.5}
+      - {center: [18.705, 27.342], radius: 1.5}
+      - {center: [18.531, 26.02], radius: 1.5}
+      - {center: [18.356, 24.698], radius: 1.5}
+      - {center: [18.181, 23.376], radius: 1.5}
+      - {center: [18.007, 22.054], radius: 1.5}
+      - {center: [32.934, 28.152], radius: 1.5}
+      - {center: [31.546, 28.336], radius: 1.5}
+      - {center: [30.158, 28.519], radius: 1.5}
+      - {center: [28.77, 28.702], radius: 1.5}
+      - {center: [27.382, 28.886], radius: 1.5}
+      - {center: [25.994, 29.069], radius: 1.5}
+      - {center: [24.606, 29.252], radius: 1.5}
+      - {center: [23.218, 29.436], radius: 1.5}
+      - {center: [21.83, 29.619], radius: 1.5}
+      - {center: [20.442, 29.802], radius: 1.5}
+      - {center: [19.054, 29.985], radius: 1.5}
+    oracle: {waypoints: [[22.214, 10.485], [13.625, 19.625], [13.0, 21.875], [14.375, 31.75], [15.75, 33.75], [26.259, 41.109]], planned_length: 40.1043, driven_length: 38.9784, optimal_time: 12.9928, step_limit: 78, oracle_steps: 44, min_clearance: 3.0804, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3569, average_visibility: 6.6783, dispersion: 1.5062, characteristic_dimension: 10.3583, tortuosity: 1.2983, score: 0.2915}
   - name: cup-medium-023
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 85
     start: {position: [9.534, 22.531], heading: 0.358}
     target: {center: [40.264, 34.746], radius: 2.0}
     obstacles:
-      - {center: [29.549, 25.576], radius: 1.5}
-      - {center: [28.207, 25.043], radius: 1.5}
-      - {center: [26.864, 24.509], radius: 1.5}
-      - {center: [25.522, 23.976], radius: 1.5}
-      - {center: [24.18, 23.442], radius: 1.5}
-      - {center: [22.838, 22.908], radius: 1.5}
-      - {center: [21.495, 22.375], radius: 1.5}
-      - {center: [20.153, 21.841], radius: 1.5}
-      - {center: [18.811, 21.308], radius: 1.5}
-      - {center: [25.855, 34.869], radius: 1.5}
-      - {center: [24.513, 34.335], radius: 1.5}
-      - {center: [23.171, 33.802], radius: 1.5}
-      - {center: [21.828, 33.268], radius: 1.5}
-      - {center: [20.486, 32.735], radius: 1.5}
-      - {center: [19.144, 32.201], radius: 1.5}
-      - {center: [17.801, 31.668], radius: 1.5}
-      - {center: [16.459, 31.134], radius: 1.5}
-      - {center: [15.117, 30.601], radius: 1.5}
-      - {center: [30.891, 26.11], radius: 1.5}
-      - {center: [30.364, 27.437], radius: 1.5}
-      - {center: [29.836, 28.765], radius: 1.5}
-      - {center: [29.308, 30.092], radius: 1.5}
-      - {center: [28.781, 31.42], radius: 1.5}
-      - {center: [28.253, 32.747], radius: 1.5}
-      - {center: [27.725, 34.075], radius: 1.5}
-      - {center: [27.198, 35.403], radius: 1.5}
-    oracle: {waypoints: [[9.534, 22.531], [17.375, 17.375], [19.375, 17.125], [33.125, 22.625], [40.375, 30.375], [40.264, 34.746]], planned_length: 41.194, driven_length: 41.2298, optimal_time: 13.7433, step_limit: 83, oracle_steps: 44, min_clearance: 2.1942, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5123, average_visibility: 6.4409, dispersion: 1.6145, characteristic_dimension: 9.5152, tortuosity: 1.2457, score: 0.3405}
+      - {center: [30.391, 23.759], radius: 1.5}
+      - {center: [29.152, 23.266], radius: 1.5}
+      - {center: [27.913, 22.774], radius: 1.5}
+      - {center: [26.674, 22.281], radius: 1.5}
+      - {center: [25.435, 21.789], radius: 1.5}
+      - {center: [24.196, 21.296], radius: 1.5}
+      - {center: [25.22, 36.769], radius: 1.5}
+      - {center: [23.981, 36.276], radius: 1.5}
+      - {center: [22.742, 35.784], radius: 1.5}
+      - {center: [21.503, 35.291], radius: 1.5}
+      - {center: [20.264, 34.799], radius: 1.5}
+      - {center: [19.025, 34.306], radius: 1.5}
+      - {center: [31.63, 24.251], radius: 1.5}
+      - {center: [31.113, 25.552], radius: 1.5}
+      - {center: [30.596, 26.853], radius: 1.5}
+      - {center: [30.079, 28.154], radius: 1.5}
+      - {center: [29.562, 29.455], radius: 1.5}
+      - {center: [29.044, 30.756], radius: 1.5}
+      - {center: [28.527, 32.057], radius: 1.5}
+      - {center: [28.01, 33.358], radius: 1.5}
+      - {center: [27.493, 34.659], radius: 1.5}
+      - {center: [26.976, 35.96], radius: 1.5}
+      - {center: [26.459, 37.261], radius: 1.5}
+    oracle: {waypoints: [[9.534, 22.531], [23.875, 16.25], [26.625, 16.875], [34.5, 20.125], [40.375, 29.375], [40.264, 34.746]], planned_length: 43.3257, driven_length: 42.4337, optimal_time: 14.1446, step_limit: 85, oracle_steps: 48, min_clearance: 2.9915, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1351, average_visibility: 6.708, dispersion: 1.3029, characteristic_dimension: 10.1862, tortuosity: 1.3102, score: 0.2981}
   - name: cup-medium-024
     dim: 2
     family: cup
     tier: medium
-    step_limit: 86
+    step_limit: 84
     start: {position: [11.558, 34.394], heading: -0.739}
     target: {center: [38.442, 14.004], radius: 2.0}
     obstacles:
-      - {center: [21.334, 15.931], radius: 1.5}
-      - {center: [20.538, 16.535], radius: 1.5}
-      - {center: [32.816, 31.069], radius: 1.5}
-      - {center: [32.019, 31.673], radius: 1.5}
-      - {center: [22.131, 15.326], radius: 1.5}
-      - {center: [23.014, 16.491], radius: 1.5}
-      - {center: [23.898, 17.655], radius: 1.5}
-      - {center: [24.781, 18.82], radius: 1.5}
-      - {center: [25.664, 19.984], radius: 1.5}
-      - {center: [26.547, 21.149], radius: 1.5}
-      - {center: [27.43, 22.313], radius: 1.5}
-      - {center: [28.314, 23.478], radius: 1.5}
-      - {center: [29.197, 24.642], radius: 1.5}
-      - {center: [30.08, 25.807], radius: 1.5}
-      - {center: [30.963, 26.971], radius: 1.5}
-      - {center: [31.847, 28.136], radius: 1.5}
-      - {center: [32.73, 29.3], radius: 1.5}
-      - {center: [33.613, 30.465], radius: 1.5}
-    oracle: {waypoints: [[11.558, 34.394], [16.875, 14.625], [18.125, 13.125], [20.875, 11.375], [22.625, 11.125], [38.442, 14.004]], planned_length: 43.5283, driven_length: 42.7063, optimal_time: 14.2354, step_limit: 86, oracle_steps: 44, min_clearance: 2.6485, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5076, average_visibility: 6.762, dispersion: 1.0682, characteristic_dimension: 9.5473, tortuosity: 1.29, score: 0.3228}
+      - {center: [22.58, 18.124], radius: 1.5}
+      - {center: [21.517, 18.93], radius: 1.5}
+      - {center: [20.455, 19.735], radius: 1.5}
+      - {center: [19.393, 20.541], radius: 1.5}
+      - {center: [18.33, 21.347], radius: 1.5}
+      - {center: [17.268, 22.153], radius: 1.5}
+      - {center: [31.04, 29.279], radius: 1.5}
+      - {center: [29.977, 30.084], radius: 1.5}
+      - {center: [28.915, 30.89], radius: 1.5}
+      - {center: [27.853, 31.696], radius: 1.5}
+      - {center: [26.79, 32.501], radius: 1.5}
+      - {center: [25.728, 33.307], radius: 1.5}
+      - {center: [23.642, 17.318], radius: 1.5}
+      - {center: [24.488, 18.434], radius: 1.5}
+      - {center: [25.334, 19.549], radius: 1.5}
+      - {center: [26.18, 20.665], radius: 1.5}
+      - {center: [27.026, 21.78], radius: 1.5}
+      - {center: [27.872, 22.895], radius: 1.5}
+      - {center: [28.718, 24.011], radius: 1.5}
+      - {center: [29.564, 25.126], radius: 1.5}
+      - {center: [30.41, 26.242], radius: 1.5}
+      - {center: [31.256, 27.357], radius: 1.5}
+      - {center: [32.102, 28.473], radius: 1.5}
+    oracle: {waypoints: [[11.558, 34.394], [12.625, 20.25], [13.375, 19.0], [19.5, 14.125], [23.875, 12.25], [38.442, 14.004]], planned_length: 42.9022, driven_length: 41.9248, optimal_time: 13.9749, step_limit: 84, oracle_steps: 46, min_clearance: 3.0671, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0671, average_visibility: 6.7036, dispersion: 1.3642, characteristic_dimension: 10.0712, tortuosity: 1.2715, score: 0.2997}
   - name: cup-medium-025
     dim: 2
     family: cup
     tier: medium
-    step_limit: 79
+    step_limit: 80
     start: {position: [39.133, 22.175], heading: 3.03}
     target: {center: [8.883, 32.601], radius: 2.0}
     obstacles:
@@ -844,8 +855,8 @@ layouts:
       - {center: [18.135, 23.536], radius: 1.5}
       - {center: [17.679, 22.213], radius: 1.5}
       - {center: [17.222, 20.889], radius: 1.5}
-    oracle: {waypoints: [[39.133, 22.175], [32.375, 34.375], [30.375, 35.625], [22.625, 38.125], [20.625, 38.125], [8.883, 32.601]], planned_length: 39.4249, driven_length: 39.288, optimal_time: 13.096, step_limit: 79, oracle_steps: 42, min_clearance: 2.1946, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5009, average_visibility: 6.5509, dispersion: 1.4591, characteristic_dimension: 9.5025, tortuosity: 1.2322, score: 0.3324}
+    oracle: {waypoints: [[39.133, 22.175], [33.0, 35.0], [30.625, 36.375], [23.0, 39.0], [20.625, 39.0], [8.883, 32.601]], planned_length: 40.7719, driven_length: 39.9721, optimal_time: 13.324, step_limit: 80, oracle_steps: 45, min_clearance: 3.0831, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2969, average_visibility: 6.6871, dispersion: 1.4667, characteristic_dimension: 10.3022, tortuosity: 1.2743, score: 0.2905}
   - name: cup-medium-026
     dim: 2
     family: cup
@@ -854,67 +865,69 @@ layouts:
     start: {position: [36.736, 14.587], heading: 2.813}
     target: {center: [13.316, 36.813], radius: 2.0}
     obstacles:
-      - {center: [27.981, 30.963], radius: 1.5}
-      - {center: [29.029, 29.969], radius: 1.5}
-      - {center: [30.076, 28.975], radius: 1.5}
-      - {center: [31.124, 27.98], radius: 1.5}
-      - {center: [32.172, 26.986], radius: 1.5}
-      - {center: [33.22, 25.992], radius: 1.5}
-      - {center: [34.267, 24.997], radius: 1.5}
-      - {center: [35.315, 24.003], radius: 1.5}
-      - {center: [36.363, 23.009], radius: 1.5}
-      - {center: [21.097, 23.71], radius: 1.5}
-      - {center: [22.145, 22.715], radius: 1.5}
-      - {center: [23.193, 21.721], radius: 1.5}
-      - {center: [24.24, 20.727], radius: 1.5}
-      - {center: [25.288, 19.732], radius: 1.5}
-      - {center: [26.336, 18.738], radius: 1.5}
-      - {center: [27.384, 17.744], radius: 1.5}
-      - {center: [28.431, 16.749], radius: 1.5}
-      - {center: [29.479, 15.755], radius: 1.5}
-      - {center: [26.933, 31.957], radius: 1.5}
-      - {center: [25.95, 30.921], radius: 1.5}
-      - {center: [24.967, 29.885], radius: 1.5}
-      - {center: [23.983, 28.849], radius: 1.5}
-      - {center: [23.0, 27.813], radius: 1.5}
-      - {center: [22.016, 26.776], radius: 1.5}
-      - {center: [21.033, 25.74], radius: 1.5}
-      - {center: [20.05, 24.704], radius: 1.5}
-    oracle: {waypoints: [[36.736, 14.587], [30.125, 11.625], [27.875, 11.875], [26.375, 13.125], [15.125, 23.875], [13.316, 36.813]], planned_length: 40.0849, driven_length: 40.0232, optimal_time: 13.3411, step_limit: 81, oracle_steps: 42, min_clearance: 2.1732, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5036, average_visibility: 6.4132, dispersion: 1.7037, characteristic_dimension: 9.5037, tortuosity: 1.2415, score: 0.3435}
+      - {center: [29.277, 32.49], radius: 1.5}
+      - {center: [30.244, 31.573], radius: 1.5}
+      - {center: [31.211, 30.655], radius: 1.5}
+      - {center: [32.179, 29.737], radius: 1.5}
+      - {center: [33.146, 28.819], radius: 1.5}
+      - {center: [34.113, 27.901], radius: 1.5}
+      - {center: [19.64, 22.335], radius: 1.5}
+      - {center: [20.607, 21.418], radius: 1.5}
+      - {center: [21.574, 20.5], radius: 1.5}
+      - {center: [22.541, 19.582], radius: 1.5}
+      - {center: [23.508, 18.664], radius: 1.5}
+      - {center: [24.476, 17.746], radius: 1.5}
+      - {center: [28.31, 33.408], radius: 1.5}
+      - {center: [27.346, 32.393], radius: 1.5}
+      - {center: [26.383, 31.377], radius: 1.5}
+      - {center: [25.419, 30.362], radius: 1.5}
+      - {center: [24.455, 29.346], radius: 1.5}
+      - {center: [23.491, 28.331], radius: 1.5}
+      - {center: [22.528, 27.315], radius: 1.5}
+      - {center: [21.564, 26.3], radius: 1.5}
+      - {center: [20.6, 25.284], radius: 1.5}
+      - {center: [19.636, 24.269], radius: 1.5}
+      - {center: [18.673, 23.253], radius: 1.5}
+    oracle: {waypoints: [[36.736, 14.587], [23.25, 12.875], [21.125, 14.0], [14.625, 20.25], [13.375, 24.875], [13.316, 36.813]], planned_length: 41.7451, driven_length: 40.3586, optimal_time: 13.4529, step_limit: 81, oracle_steps: 44, min_clearance: 3.1357, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1778, average_visibility: 6.6952, dispersion: 1.4286, characteristic_dimension: 10.2055, tortuosity: 1.2929, score: 0.2977}
   - name: cup-medium-027
     dim: 2
     family: cup
     tier: medium
-    step_limit: 84
+    step_limit: 81
     start: {position: [6.451, 24.902], heading: -0.063}
     target: {center: [36.993, 27.464], radius: 2.0}
     obstacles:
-      - {center: [24.323, 17.33], radius: 1.5}
-      - {center: [23.326, 17.247], radius: 1.5}
-      - {center: [22.734, 36.264], radius: 1.5}
-      - {center: [21.737, 36.18], radius: 1.5}
-      - {center: [25.319, 17.414], radius: 1.5}
-      - {center: [25.197, 18.87], radius: 1.5}
-      - {center: [25.075, 20.327], radius: 1.5}
-      - {center: [24.952, 21.783], radius: 1.5}
-      - {center: [24.83, 23.239], radius: 1.5}
-      - {center: [24.708, 24.696], radius: 1.5}
-      - {center: [24.586, 26.152], radius: 1.5}
-      - {center: [24.464, 27.609], radius: 1.5}
-      - {center: [24.341, 29.065], radius: 1.5}
-      - {center: [24.219, 30.522], radius: 1.5}
-      - {center: [24.097, 31.978], radius: 1.5}
-      - {center: [23.975, 33.434], radius: 1.5}
-      - {center: [23.853, 34.891], radius: 1.5}
-      - {center: [23.73, 36.347], radius: 1.5}
-    oracle: {waypoints: [[6.451, 24.902], [21.375, 13.625], [23.125, 13.125], [26.375, 13.375], [28.125, 14.375], [36.993, 27.464]], planned_length: 41.6109, driven_length: 41.5903, optimal_time: 13.8634, step_limit: 84, oracle_steps: 43, min_clearance: 2.5626, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5198, average_visibility: 6.7311, dispersion: 1.1905, characteristic_dimension: 9.5393, tortuosity: 1.3576, score: 0.3342}
+      - {center: [23.781, 19.794], radius: 1.5}
+      - {center: [22.453, 19.682], radius: 1.5}
+      - {center: [21.124, 19.571], radius: 1.5}
+      - {center: [19.795, 19.459], radius: 1.5}
+      - {center: [18.467, 19.348], radius: 1.5}
+      - {center: [17.138, 19.236], radius: 1.5}
+      - {center: [22.611, 33.744], radius: 1.5}
+      - {center: [21.282, 33.633], radius: 1.5}
+      - {center: [19.953, 33.522], radius: 1.5}
+      - {center: [18.625, 33.41], radius: 1.5}
+      - {center: [17.296, 33.299], radius: 1.5}
+      - {center: [15.967, 33.187], radius: 1.5}
+      - {center: [25.11, 19.905], radius: 1.5}
+      - {center: [24.993, 21.3], radius: 1.5}
+      - {center: [24.876, 22.695], radius: 1.5}
+      - {center: [24.759, 24.09], radius: 1.5}
+      - {center: [24.642, 25.485], radius: 1.5}
+      - {center: [24.525, 26.88], radius: 1.5}
+      - {center: [24.408, 28.276], radius: 1.5}
+      - {center: [24.291, 29.671], radius: 1.5}
+      - {center: [24.174, 31.066], radius: 1.5}
+      - {center: [24.057, 32.461], radius: 1.5}
+      - {center: [23.939, 33.856], radius: 1.5}
+    oracle: {waypoints: [[6.451, 24.902], [14.25, 15.125], [16.625, 14.25], [26.625, 15.125], [29.0, 16.75], [36.993, 27.464]], planned_length: 41.3206, driven_length: 40.1325, optimal_time: 13.3775, step_limit: 81, oracle_steps: 45, min_clearance: 3.1108, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3017, average_visibility: 6.6827, dispersion: 1.521, characteristic_dimension: 10.3423, tortuosity: 1.3482, score: 0.2997}
   - name: cup-medium-028
     dim: 2
     family: cup
     tier: medium
-    step_limit: 87
+    step_limit: 88
     start: {position: [18.66, 9.356], heading: 1.178}
     target: {center: [29.105, 41.311], radius: 2.0}
     obstacles:
@@ -941,85 +954,79 @@ layouts:
       - {center: [20.814, 29.349], radius: 1.5}
       - {center: [19.483, 29.784], radius: 1.5}
       - {center: [18.153, 30.219], radius: 1.5}
-    oracle: {waypoints: [[18.66, 9.356], [11.625, 21.375], [11.625, 23.875], [14.625, 32.375], [23.875, 41.375], [29.105, 41.311]], planned_length: 43.5767, driven_length: 43.0004, optimal_time: 14.3335, step_limit: 87, oracle_steps: 46, min_clearance: 2.187, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5061, average_visibility: 6.6142, dispersion: 1.2841, characteristic_dimension: 9.5062, tortuosity: 1.2962, score: 0.3339}
+    oracle: {waypoints: [[18.66, 9.356], [10.875, 21.125], [10.875, 24.125], [13.875, 32.875], [23.875, 41.375], [29.105, 41.311]], planned_length: 44.7156, driven_length: 43.8583, optimal_time: 14.6194, step_limit: 88, oracle_steps: 50, min_clearance: 3.1018, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2933, average_visibility: 6.7253, dispersion: 1.2889, characteristic_dimension: 10.2962, tortuosity: 1.3301, score: 0.2918}
   - name: cup-medium-029
     dim: 2
     family: cup
     tier: medium
-    step_limit: 80
+    step_limit: 83
     start: {position: [7.476, 30.787], heading: 0.006}
     target: {center: [39.854, 24.316], radius: 2.0}
     obstacles:
-      - {center: [24.6, 22.999], radius: 1.5}
-      - {center: [23.184, 23.283], radius: 1.5}
-      - {center: [21.767, 23.566], radius: 1.5}
-      - {center: [20.351, 23.849], radius: 1.5}
-      - {center: [18.934, 24.132], radius: 1.5}
-      - {center: [17.518, 24.415], radius: 1.5}
-      - {center: [16.102, 24.698], radius: 1.5}
-      - {center: [14.685, 24.981], radius: 1.5}
-      - {center: [13.269, 25.264], radius: 1.5}
-      - {center: [26.56, 32.806], radius: 1.5}
-      - {center: [25.144, 33.089], radius: 1.5}
-      - {center: [23.727, 33.372], radius: 1.5}
-      - {center: [22.311, 33.655], radius: 1.5}
-      - {center: [20.894, 33.938], radius: 1.5}
-      - {center: [19.478, 34.221], radius: 1.5}
-      - {center: [18.061, 34.504], radius: 1.5}
-      - {center: [16.645, 34.787], radius: 1.5}
-      - {center: [15.228, 35.07], radius: 1.5}
-      - {center: [26.017, 22.716], radius: 1.5}
-      - {center: [26.297, 24.117], radius: 1.5}
-      - {center: [26.576, 25.518], radius: 1.5}
-      - {center: [26.856, 26.919], radius: 1.5}
-      - {center: [27.136, 28.32], radius: 1.5}
-      - {center: [27.416, 29.721], radius: 1.5}
-      - {center: [27.696, 31.122], radius: 1.5}
-      - {center: [27.976, 32.522], radius: 1.5}
-    oracle: {waypoints: [[7.476, 30.787], [9.625, 23.375], [10.875, 21.875], [13.625, 20.875], [26.125, 18.625], [27.625, 18.875], [39.854, 24.316]], planned_length: 40.2024, driven_length: 39.8258, optimal_time: 13.2753, step_limit: 80, oracle_steps: 43, min_clearance: 2.3568, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5032, average_visibility: 6.397, dispersion: 1.6914, characteristic_dimension: 9.508, tortuosity: 1.2176, score: 0.3404}
+      - {center: [24.317, 21.016], radius: 1.5}
+      - {center: [23.01, 21.278], radius: 1.5}
+      - {center: [21.702, 21.539], radius: 1.5}
+      - {center: [20.395, 21.8], radius: 1.5}
+      - {center: [19.087, 22.062], radius: 1.5}
+      - {center: [17.78, 22.323], radius: 1.5}
+      - {center: [27.061, 34.745], radius: 1.5}
+      - {center: [25.753, 35.006], radius: 1.5}
+      - {center: [24.446, 35.268], radius: 1.5}
+      - {center: [23.138, 35.529], radius: 1.5}
+      - {center: [21.831, 35.79], radius: 1.5}
+      - {center: [20.523, 36.052], radius: 1.5}
+      - {center: [25.625, 20.755], radius: 1.5}
+      - {center: [25.899, 22.128], radius: 1.5}
+      - {center: [26.173, 23.501], radius: 1.5}
+      - {center: [26.448, 24.874], radius: 1.5}
+      - {center: [26.722, 26.247], radius: 1.5}
+      - {center: [26.996, 27.619], radius: 1.5}
+      - {center: [27.271, 28.992], radius: 1.5}
+      - {center: [27.545, 30.365], radius: 1.5}
+      - {center: [27.82, 31.738], radius: 1.5}
+      - {center: [28.094, 33.111], radius: 1.5}
+      - {center: [28.368, 34.484], radius: 1.5}
+    oracle: {waypoints: [[7.476, 30.787], [14.25, 18.75], [16.375, 17.5], [25.875, 15.75], [28.125, 16.375], [39.854, 24.316]], planned_length: 42.437, driven_length: 41.2421, optimal_time: 13.7474, step_limit: 83, oracle_steps: 46, min_clearance: 3.0584, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3289, average_visibility: 6.7003, dispersion: 1.4035, characteristic_dimension: 10.3534, tortuosity: 1.2853, score: 0.2878}
   - name: cup-medium-030
     dim: 2
     family: cup
     tier: medium
-    step_limit: 75
+    step_limit: 77
     start: {position: [42.465, 24.623], heading: 2.956}
     target: {center: [12.487, 27.421], radius: 2.0}
     obstacles:
-      - {center: [25.467, 29.961], radius: 1.5}
-      - {center: [26.905, 29.827], radius: 1.5}
-      - {center: [28.343, 29.693], radius: 1.5}
-      - {center: [29.781, 29.558], radius: 1.5}
-      - {center: [31.22, 29.424], radius: 1.5}
-      - {center: [32.658, 29.29], radius: 1.5}
-      - {center: [34.096, 29.156], radius: 1.5}
-      - {center: [35.534, 29.022], radius: 1.5}
-      - {center: [36.972, 28.887], radius: 1.5}
-      - {center: [24.538, 20.004], radius: 1.5}
-      - {center: [25.976, 19.87], radius: 1.5}
-      - {center: [27.414, 19.736], radius: 1.5}
-      - {center: [28.852, 19.602], radius: 1.5}
-      - {center: [30.291, 19.467], radius: 1.5}
-      - {center: [31.729, 19.333], radius: 1.5}
-      - {center: [33.167, 19.199], radius: 1.5}
-      - {center: [34.605, 19.065], radius: 1.5}
-      - {center: [36.043, 18.931], radius: 1.5}
-      - {center: [24.029, 30.095], radius: 1.5}
-      - {center: [23.896, 28.673], radius: 1.5}
-      - {center: [23.763, 27.25], radius: 1.5}
-      - {center: [23.63, 25.828], radius: 1.5}
-      - {center: [23.498, 24.406], radius: 1.5}
-      - {center: [23.365, 22.983], radius: 1.5}
-      - {center: [23.232, 21.561], radius: 1.5}
-      - {center: [23.1, 20.138], radius: 1.5}
-    oracle: {waypoints: [[42.465, 24.623], [40.625, 30.875], [39.625, 32.125], [37.875, 32.875], [23.875, 34.125], [22.375, 33.875], [12.487, 27.421]], planned_length: 37.4062, driven_length: 37.1954, optimal_time: 12.3985, step_limit: 75, oracle_steps: 40, min_clearance: 2.1993, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5017, average_visibility: 6.3309, dispersion: 1.7881, characteristic_dimension: 9.5135, tortuosity: 1.2424, score: 0.348}
+      - {center: [25.542, 31.963], radius: 1.5}
+      - {center: [26.87, 31.839], radius: 1.5}
+      - {center: [28.197, 31.715], radius: 1.5}
+      - {center: [29.525, 31.591], radius: 1.5}
+      - {center: [30.852, 31.467], radius: 1.5}
+      - {center: [32.18, 31.343], radius: 1.5}
+      - {center: [24.241, 18.023], radius: 1.5}
+      - {center: [25.569, 17.899], radius: 1.5}
+      - {center: [26.896, 17.775], radius: 1.5}
+      - {center: [28.224, 17.652], radius: 1.5}
+      - {center: [29.552, 17.528], radius: 1.5}
+      - {center: [30.879, 17.404], radius: 1.5}
+      - {center: [24.215, 32.087], radius: 1.5}
+      - {center: [24.084, 30.693], radius: 1.5}
+      - {center: [23.954, 29.299], radius: 1.5}
+      - {center: [23.824, 27.905], radius: 1.5}
+      - {center: [23.694, 26.511], radius: 1.5}
+      - {center: [23.564, 25.117], radius: 1.5}
+      - {center: [23.434, 23.723], radius: 1.5}
+      - {center: [23.304, 22.329], radius: 1.5}
+      - {center: [23.174, 20.935], radius: 1.5}
+      - {center: [23.044, 19.541], radius: 1.5}
+      - {center: [22.914, 18.147], radius: 1.5}
+    oracle: {waypoints: [[42.465, 24.623], [35.75, 34.875], [34.0, 36.0], [30.875, 36.5], [23.875, 37.125], [22.0, 36.625], [12.487, 27.421]], planned_length: 39.7056, driven_length: 38.3112, optimal_time: 12.7704, step_limit: 77, oracle_steps: 43, min_clearance: 3.2478, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.302, average_visibility: 6.6717, dispersion: 1.55, characteristic_dimension: 10.3067, tortuosity: 1.3188, score: 0.2981}
   - name: cup-medium-031
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 83
     start: {position: [37.838, 35.246], heading: -2.527}
     target: {center: [12.023, 14.271], radius: 2.0}
     obstacles:
@@ -1046,13 +1053,13 @@ layouts:
       - {center: [25.054, 20.509], radius: 1.5}
       - {center: [25.936, 19.423], radius: 1.5}
       - {center: [26.819, 18.336], radius: 1.5}
-    oracle: {waypoints: [[37.838, 35.246], [37.125, 22.375], [35.875, 20.375], [28.375, 14.375], [26.375, 14.125], [12.023, 14.271]], planned_length: 41.2222, driven_length: 40.4428, optimal_time: 13.4809, step_limit: 81, oracle_steps: 43, min_clearance: 2.1704, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5076, average_visibility: 6.5753, dispersion: 1.3735, characteristic_dimension: 9.5431, tortuosity: 1.2393, score: 0.3295}
+    oracle: {waypoints: [[37.838, 35.246], [37.875, 22.125], [36.5, 19.75], [28.5, 13.625], [26.125, 13.375], [12.023, 14.271]], planned_length: 42.4594, driven_length: 41.4509, optimal_time: 13.817, step_limit: 83, oracle_steps: 46, min_clearance: 2.952, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2629, average_visibility: 6.6975, dispersion: 1.3801, characteristic_dimension: 10.2911, tortuosity: 1.2765, score: 0.2898}
   - name: cup-medium-032
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 85
     start: {position: [31.997, 8.898], heading: 1.609}
     target: {center: [23.935, 41.226], radius: 2.0}
     obstacles:
@@ -1079,249 +1086,244 @@ layouts:
       - {center: [22.822, 28.007], radius: 1.5}
       - {center: [21.464, 27.668], radius: 1.5}
       - {center: [20.105, 27.329], radius: 1.5}
-    oracle: {waypoints: [[31.997, 8.898], [39.625, 21.625], [39.625, 24.125], [37.375, 32.625], [34.375, 35.875], [23.935, 41.226]], planned_length: 42.285, driven_length: 41.3979, optimal_time: 13.7993, step_limit: 83, oracle_steps: 43, min_clearance: 2.1857, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5, average_visibility: 6.5865, dispersion: 1.3801, characteristic_dimension: 9.5, tortuosity: 1.2691, score: 0.3342}
+    oracle: {waypoints: [[31.997, 8.898], [40.375, 21.375], [40.5, 24.125], [38.0, 33.25], [34.375, 35.875], [23.935, 41.226]], planned_length: 43.45, driven_length: 42.3478, optimal_time: 14.1159, step_limit: 85, oracle_steps: 46, min_clearance: 2.9981, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0801, average_visibility: 6.6952, dispersion: 1.3943, characteristic_dimension: 10.1197, tortuosity: 1.3041, score: 0.3033}
   - name: cup-medium-033
     dim: 2
     family: cup
     tier: medium
-    step_limit: 85
+    step_limit: 82
     start: {position: [12.608, 36.86], heading: -0.54}
     target: {center: [37.104, 14.236], radius: 2.0}
     obstacles:
-      - {center: [20.849, 17.718], radius: 1.5}
-      - {center: [20.114, 18.396], radius: 1.5}
-      - {center: [33.74, 31.675], radius: 1.5}
-      - {center: [33.005, 32.354], radius: 1.5}
-      - {center: [21.584, 17.039], radius: 1.5}
-      - {center: [22.575, 18.113], radius: 1.5}
-      - {center: [23.567, 19.186], radius: 1.5}
-      - {center: [24.558, 20.26], radius: 1.5}
-      - {center: [25.55, 21.334], radius: 1.5}
-      - {center: [26.542, 22.407], radius: 1.5}
-      - {center: [27.533, 23.481], radius: 1.5}
-      - {center: [28.525, 24.555], radius: 1.5}
-      - {center: [29.516, 25.628], radius: 1.5}
-      - {center: [30.508, 26.702], radius: 1.5}
-      - {center: [31.5, 27.776], radius: 1.5}
-      - {center: [32.491, 28.849], radius: 1.5}
-      - {center: [33.483, 29.923], radius: 1.5}
-      - {center: [34.475, 30.997], radius: 1.5}
-    oracle: {waypoints: [[12.608, 36.86], [16.125, 17.125], [17.125, 15.625], [19.625, 13.375], [21.875, 12.875], [37.104, 14.236]], planned_length: 42.8067, driven_length: 42.0158, optimal_time: 14.0053, step_limit: 85, oracle_steps: 44, min_clearance: 2.7836, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.7569, dispersion: 1.0751, characteristic_dimension: 9.5385, tortuosity: 1.2837, score: 0.3227}
+      - {center: [22.3, 19.78], radius: 1.5}
+      - {center: [21.321, 20.685], radius: 1.5}
+      - {center: [20.341, 21.589], radius: 1.5}
+      - {center: [19.362, 22.494], radius: 1.5}
+      - {center: [18.382, 23.399], radius: 1.5}
+      - {center: [17.403, 24.303], radius: 1.5}
+      - {center: [31.799, 30.065], radius: 1.5}
+      - {center: [30.819, 30.97], radius: 1.5}
+      - {center: [29.84, 31.874], radius: 1.5}
+      - {center: [28.86, 32.779], radius: 1.5}
+      - {center: [27.881, 33.683], radius: 1.5}
+      - {center: [26.901, 34.588], radius: 1.5}
+      - {center: [23.28, 18.876], radius: 1.5}
+      - {center: [24.23, 19.904], radius: 1.5}
+      - {center: [25.179, 20.933], radius: 1.5}
+      - {center: [26.129, 21.961], radius: 1.5}
+      - {center: [27.079, 22.989], radius: 1.5}
+      - {center: [28.029, 24.018], radius: 1.5}
+      - {center: [28.979, 25.046], radius: 1.5}
+      - {center: [29.929, 26.075], radius: 1.5}
+      - {center: [30.879, 27.103], radius: 1.5}
+      - {center: [31.829, 28.132], radius: 1.5}
+      - {center: [32.778, 29.16], radius: 1.5}
+    oracle: {waypoints: [[12.608, 36.86], [12.625, 22.75], [13.625, 21.0], [22.375, 13.875], [37.104, 14.236]], planned_length: 42.143, driven_length: 40.534, optimal_time: 13.5113, step_limit: 82, oracle_steps: 46, min_clearance: 2.681, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.9494, average_visibility: 6.6791, dispersion: 1.3882, characteristic_dimension: 9.9652, tortuosity: 1.2638, score: 0.3063}
   - name: cup-medium-034
     dim: 2
     family: cup
     tier: medium
-    step_limit: 80
+    step_limit: 84
     start: {position: [31.552, 40.725], heading: -2.158}
     target: {center: [22.813, 8.161], radius: 2.0}
     obstacles:
-      - {center: [20.896, 23.454], radius: 1.5}
-      - {center: [21.271, 24.849], radius: 1.5}
-      - {center: [21.645, 26.244], radius: 1.5}
-      - {center: [22.019, 27.639], radius: 1.5}
-      - {center: [22.394, 29.034], radius: 1.5}
-      - {center: [22.768, 30.429], radius: 1.5}
-      - {center: [23.143, 31.825], radius: 1.5}
-      - {center: [23.517, 33.22], radius: 1.5}
-      - {center: [23.891, 34.615], radius: 1.5}
-      - {center: [30.555, 20.862], radius: 1.5}
-      - {center: [30.929, 22.257], radius: 1.5}
-      - {center: [31.303, 23.652], radius: 1.5}
-      - {center: [31.678, 25.047], radius: 1.5}
-      - {center: [32.052, 26.443], radius: 1.5}
-      - {center: [32.427, 27.838], radius: 1.5}
-      - {center: [32.801, 29.233], radius: 1.5}
-      - {center: [33.175, 30.628], radius: 1.5}
-      - {center: [33.55, 32.023], radius: 1.5}
-      - {center: [20.522, 22.059], radius: 1.5}
-      - {center: [21.902, 21.689], radius: 1.5}
-      - {center: [23.282, 21.318], radius: 1.5}
-      - {center: [24.661, 20.948], radius: 1.5}
-      - {center: [26.041, 20.578], radius: 1.5}
-      - {center: [27.421, 20.208], radius: 1.5}
-      - {center: [28.801, 19.837], radius: 1.5}
-      - {center: [30.18, 19.467], radius: 1.5}
-    oracle: {waypoints: [[31.552, 40.725], [37.125, 34.125], [37.625, 32.375], [37.375, 30.125], [33.875, 17.625], [32.375, 15.875], [22.813, 8.161]], planned_length: 40.2934, driven_length: 39.9156, optimal_time: 13.3052, step_limit: 80, oracle_steps: 43, min_clearance: 2.3052, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5053, average_visibility: 6.4065, dispersion: 1.6687, characteristic_dimension: 9.5121, tortuosity: 1.1951, score: 0.3364}
+      - {center: [18.936, 23.865], radius: 1.5}
+      - {center: [19.282, 25.153], radius: 1.5}
+      - {center: [19.627, 26.441], radius: 1.5}
+      - {center: [19.973, 27.728], radius: 1.5}
+      - {center: [20.318, 29.016], radius: 1.5}
+      - {center: [20.664, 30.304], radius: 1.5}
+      - {center: [32.458, 20.237], radius: 1.5}
+      - {center: [32.803, 21.524], radius: 1.5}
+      - {center: [33.149, 22.812], radius: 1.5}
+      - {center: [33.494, 24.1], radius: 1.5}
+      - {center: [33.84, 25.388], radius: 1.5}
+      - {center: [34.185, 26.675], radius: 1.5}
+      - {center: [18.59, 22.577], radius: 1.5}
+      - {center: [19.943, 22.214], radius: 1.5}
+      - {center: [21.295, 21.852], radius: 1.5}
+      - {center: [22.647, 21.489], radius: 1.5}
+      - {center: [23.999, 21.126], radius: 1.5}
+      - {center: [25.351, 20.763], radius: 1.5}
+      - {center: [26.703, 20.4], radius: 1.5}
+      - {center: [28.055, 20.037], radius: 1.5}
+      - {center: [29.408, 19.674], radius: 1.5}
+      - {center: [30.76, 19.312], radius: 1.5}
+      - {center: [32.112, 18.949], radius: 1.5}
+    oracle: {waypoints: [[31.552, 40.725], [39.0, 28.125], [39.125, 25.875], [36.625, 16.75], [32.875, 13.875], [22.813, 8.161]], planned_length: 42.6479, driven_length: 41.8823, optimal_time: 13.9608, step_limit: 84, oracle_steps: 47, min_clearance: 3.1199, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.9918, average_visibility: 6.6978, dispersion: 1.3837, characteristic_dimension: 10.0171, tortuosity: 1.2649, score: 0.3033}
   - name: cup-medium-035
     dim: 2
     family: cup
     tier: medium
-    step_limit: 79
+    step_limit: 82
     start: {position: [8.137, 30.763], heading: -0.458}
     target: {center: [40.423, 29.266], radius: 2.0}
     obstacles:
-      - {center: [26.696, 25.489], radius: 1.5}
-      - {center: [25.253, 25.556], radius: 1.5}
-      - {center: [23.81, 25.623], radius: 1.5}
-      - {center: [22.367, 25.69], radius: 1.5}
-      - {center: [20.924, 25.757], radius: 1.5}
-      - {center: [19.481, 25.824], radius: 1.5}
-      - {center: [18.038, 25.891], radius: 1.5}
-      - {center: [16.595, 25.958], radius: 1.5}
-      - {center: [15.153, 26.024], radius: 1.5}
-      - {center: [27.159, 35.478], radius: 1.5}
-      - {center: [25.716, 35.545], radius: 1.5}
-      - {center: [24.273, 35.612], radius: 1.5}
-      - {center: [22.83, 35.679], radius: 1.5}
-      - {center: [21.387, 35.746], radius: 1.5}
-      - {center: [19.944, 35.813], radius: 1.5}
-      - {center: [18.502, 35.88], radius: 1.5}
-      - {center: [17.059, 35.947], radius: 1.5}
-      - {center: [15.616, 36.014], radius: 1.5}
-      - {center: [28.139, 25.422], radius: 1.5}
-      - {center: [28.205, 26.849], radius: 1.5}
-      - {center: [28.271, 28.276], radius: 1.5}
-      - {center: [28.337, 29.703], radius: 1.5}
-      - {center: [28.403, 31.13], radius: 1.5}
-      - {center: [28.469, 32.557], radius: 1.5}
-      - {center: [28.536, 33.984], radius: 1.5}
-      - {center: [28.602, 35.412], radius: 1.5}
-    oracle: {waypoints: [[8.137, 30.763], [11.875, 23.625], [13.125, 22.375], [15.375, 21.875], [29.375, 21.375], [40.423, 29.266]], planned_length: 39.7158, driven_length: 39.3895, optimal_time: 13.1298, step_limit: 79, oracle_steps: 41, min_clearance: 2.2352, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5004, average_visibility: 6.3845, dispersion: 1.725, characteristic_dimension: 9.5067, tortuosity: 1.2288, score: 0.3433}
+      - {center: [26.714, 23.486], radius: 1.5}
+      - {center: [25.382, 23.548], radius: 1.5}
+      - {center: [24.05, 23.61], radius: 1.5}
+      - {center: [22.718, 23.671], radius: 1.5}
+      - {center: [21.386, 23.733], radius: 1.5}
+      - {center: [20.055, 23.795], radius: 1.5}
+      - {center: [27.363, 37.471], radius: 1.5}
+      - {center: [26.031, 37.533], radius: 1.5}
+      - {center: [24.699, 37.595], radius: 1.5}
+      - {center: [23.367, 37.656], radius: 1.5}
+      - {center: [22.035, 37.718], radius: 1.5}
+      - {center: [20.703, 37.78], radius: 1.5}
+      - {center: [28.046, 23.424], radius: 1.5}
+      - {center: [28.111, 24.823], radius: 1.5}
+      - {center: [28.176, 26.221], radius: 1.5}
+      - {center: [28.24, 27.62], radius: 1.5}
+      - {center: [28.305, 29.018], radius: 1.5}
+      - {center: [28.37, 30.417], radius: 1.5}
+      - {center: [28.435, 31.815], radius: 1.5}
+      - {center: [28.5, 33.214], radius: 1.5}
+      - {center: [28.565, 34.612], radius: 1.5}
+      - {center: [28.63, 36.011], radius: 1.5}
+      - {center: [28.694, 37.409], radius: 1.5}
+    oracle: {waypoints: [[8.137, 30.763], [17.25, 19.625], [19.875, 18.75], [29.5, 18.625], [31.75, 20.0], [40.423, 29.266]], planned_length: 42.1124, driven_length: 40.7793, optimal_time: 13.5931, step_limit: 82, oracle_steps: 44, min_clearance: 2.957, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2808, average_visibility: 6.6906, dispersion: 1.3882, characteristic_dimension: 10.2838, tortuosity: 1.303, score: 0.2929}
   - name: cup-medium-036
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 84
     start: {position: [10.348, 29.16], heading: -0.078}
     target: {center: [41.731, 20.894], radius: 2.0}
     obstacles:
-      - {center: [25.898, 20.229], radius: 1.5}
-      - {center: [24.501, 20.597], radius: 1.5}
-      - {center: [23.104, 20.965], radius: 1.5}
-      - {center: [21.707, 21.332], radius: 1.5}
-      - {center: [20.311, 21.7], radius: 1.5}
-      - {center: [18.914, 22.068], radius: 1.5}
-      - {center: [17.517, 22.436], radius: 1.5}
-      - {center: [16.12, 22.804], radius: 1.5}
-      - {center: [14.723, 23.172], radius: 1.5}
-      - {center: [28.445, 29.899], radius: 1.5}
-      - {center: [27.048, 30.267], radius: 1.5}
-      - {center: [25.651, 30.635], radius: 1.5}
-      - {center: [24.254, 31.003], radius: 1.5}
-      - {center: [22.857, 31.371], radius: 1.5}
-      - {center: [21.461, 31.738], radius: 1.5}
-      - {center: [20.064, 32.106], radius: 1.5}
-      - {center: [18.667, 32.474], radius: 1.5}
-      - {center: [17.27, 32.842], radius: 1.5}
-      - {center: [27.295, 19.861], radius: 1.5}
-      - {center: [27.658, 21.242], radius: 1.5}
-      - {center: [28.022, 22.624], radius: 1.5}
-      - {center: [28.386, 24.005], radius: 1.5}
-      - {center: [28.75, 25.387], radius: 1.5}
-      - {center: [29.114, 26.768], radius: 1.5}
-      - {center: [29.478, 28.15], radius: 1.5}
-      - {center: [29.842, 29.531], radius: 1.5}
-    oracle: {waypoints: [[10.348, 29.16], [10.625, 22.125], [11.875, 20.125], [13.625, 19.125], [27.625, 15.625], [41.731, 20.894]], planned_length: 40.9033, driven_length: 40.3728, optimal_time: 13.4576, step_limit: 81, oracle_steps: 44, min_clearance: 2.2795, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5299, average_visibility: 6.3999, dispersion: 1.697, characteristic_dimension: 9.5591, tortuosity: 1.2604, score: 0.3442}
+      - {center: [25.496, 18.266], radius: 1.5}
+      - {center: [24.206, 18.606], radius: 1.5}
+      - {center: [22.917, 18.946], radius: 1.5}
+      - {center: [21.628, 19.285], radius: 1.5}
+      - {center: [20.338, 19.625], radius: 1.5}
+      - {center: [19.049, 19.964], radius: 1.5}
+      - {center: [29.062, 31.805], radius: 1.5}
+      - {center: [27.772, 32.144], radius: 1.5}
+      - {center: [26.483, 32.484], radius: 1.5}
+      - {center: [25.193, 32.823], radius: 1.5}
+      - {center: [23.904, 33.163], radius: 1.5}
+      - {center: [22.615, 33.503], radius: 1.5}
+      - {center: [26.785, 17.927], radius: 1.5}
+      - {center: [27.142, 19.281], radius: 1.5}
+      - {center: [27.498, 20.634], radius: 1.5}
+      - {center: [27.855, 21.988], radius: 1.5}
+      - {center: [28.211, 23.342], radius: 1.5}
+      - {center: [28.568, 24.696], radius: 1.5}
+      - {center: [28.925, 26.05], radius: 1.5}
+      - {center: [29.281, 27.404], radius: 1.5}
+      - {center: [29.638, 28.757], radius: 1.5}
+      - {center: [29.994, 30.111], radius: 1.5}
+      - {center: [30.351, 31.465], radius: 1.5}
+    oracle: {waypoints: [[10.348, 29.16], [15.0, 17.0], [17.0, 15.375], [26.375, 12.875], [28.25, 13.125], [41.731, 20.894]], planned_length: 42.75, driven_length: 41.5814, optimal_time: 13.8605, step_limit: 84, oracle_steps: 47, min_clearance: 3.1882, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3408, average_visibility: 6.7043, dispersion: 1.3873, characteristic_dimension: 10.3459, tortuosity: 1.3173, score: 0.2908}
   - name: cup-medium-037
     dim: 2
     family: cup
     tier: medium
-    step_limit: 77
+    step_limit: 81
     start: {position: [9.638, 28.436], heading: -0.7}
     target: {center: [39.662, 20.158], radius: 2.0}
     obstacles:
-      - {center: [25.765, 17.927], radius: 1.5}
-      - {center: [24.373, 18.311], radius: 1.5}
-      - {center: [22.98, 18.695], radius: 1.5}
-      - {center: [21.588, 19.079], radius: 1.5}
-      - {center: [20.195, 19.462], radius: 1.5}
-      - {center: [18.803, 19.846], radius: 1.5}
-      - {center: [17.41, 20.23], radius: 1.5}
-      - {center: [16.018, 20.614], radius: 1.5}
-      - {center: [14.625, 20.998], radius: 1.5}
-      - {center: [28.423, 27.567], radius: 1.5}
-      - {center: [27.031, 27.951], radius: 1.5}
-      - {center: [25.638, 28.335], radius: 1.5}
-      - {center: [24.246, 28.719], radius: 1.5}
-      - {center: [22.853, 29.103], radius: 1.5}
-      - {center: [21.461, 29.487], radius: 1.5}
-      - {center: [20.068, 29.871], radius: 1.5}
-      - {center: [18.676, 30.255], radius: 1.5}
-      - {center: [17.283, 30.638], radius: 1.5}
-      - {center: [27.158, 17.543], radius: 1.5}
-      - {center: [27.537, 18.92], radius: 1.5}
-      - {center: [27.917, 20.297], radius: 1.5}
-      - {center: [28.297, 21.674], radius: 1.5}
-      - {center: [28.676, 23.052], radius: 1.5}
-      - {center: [29.056, 24.429], radius: 1.5}
-      - {center: [29.436, 25.806], radius: 1.5}
-      - {center: [29.816, 27.183], radius: 1.5}
-    oracle: {waypoints: [[9.638, 28.436], [14.625, 33.875], [16.375, 34.625], [17.375, 34.875], [31.625, 30.875], [32.875, 29.875], [39.662, 20.158]], planned_length: 38.5681, driven_length: 38.2801, optimal_time: 12.76, step_limit: 77, oracle_steps: 42, min_clearance: 2.2014, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5148, average_visibility: 6.3573, dispersion: 1.7821, characteristic_dimension: 9.5271, tortuosity: 1.2384, score: 0.3458}
+      - {center: [25.341, 15.969], radius: 1.5}
+      - {center: [24.055, 16.324], radius: 1.5}
+      - {center: [22.77, 16.678], radius: 1.5}
+      - {center: [21.484, 17.032], radius: 1.5}
+      - {center: [20.199, 17.387], radius: 1.5}
+      - {center: [18.914, 17.741], radius: 1.5}
+      - {center: [29.062, 29.466], radius: 1.5}
+      - {center: [27.776, 29.82], radius: 1.5}
+      - {center: [26.491, 30.174], radius: 1.5}
+      - {center: [25.206, 30.529], radius: 1.5}
+      - {center: [23.92, 30.883], radius: 1.5}
+      - {center: [22.635, 31.238], radius: 1.5}
+      - {center: [26.626, 15.615], radius: 1.5}
+      - {center: [26.998, 16.964], radius: 1.5}
+      - {center: [27.37, 18.314], radius: 1.5}
+      - {center: [27.742, 19.664], radius: 1.5}
+      - {center: [28.114, 21.013], radius: 1.5}
+      - {center: [28.487, 22.363], radius: 1.5}
+      - {center: [28.859, 23.713], radius: 1.5}
+      - {center: [29.231, 25.062], radius: 1.5}
+      - {center: [29.603, 26.412], radius: 1.5}
+      - {center: [29.975, 27.762], radius: 1.5}
+      - {center: [30.347, 29.111], radius: 1.5}
+    oracle: {waypoints: [[9.638, 28.436], [21.0, 36.0], [23.75, 36.125], [33.0, 33.375], [39.625, 24.375], [39.662, 20.158]], planned_length: 41.4451, driven_length: 40.328, optimal_time: 13.4427, step_limit: 81, oracle_steps: 47, min_clearance: 3.0379, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1646, average_visibility: 6.6937, dispersion: 1.4251, characteristic_dimension: 10.201, tortuosity: 1.3307, score: 0.3026}
   - name: cup-medium-038
     dim: 2
     family: cup
     tier: medium
-    step_limit: 79
+    step_limit: 81
     start: {position: [17.357, 10.448], heading: 1.708}
     target: {center: [22.525, 43.103], radius: 2.0}
     obstacles:
-      - {center: [23.96, 29.019], radius: 1.5}
-      - {center: [23.735, 27.593], radius: 1.5}
-      - {center: [23.509, 26.166], radius: 1.5}
-      - {center: [23.283, 24.739], radius: 1.5}
-      - {center: [23.057, 23.313], radius: 1.5}
-      - {center: [22.832, 21.886], radius: 1.5}
-      - {center: [22.606, 20.459], radius: 1.5}
-      - {center: [22.38, 19.033], radius: 1.5}
-      - {center: [22.154, 17.606], radius: 1.5}
-      - {center: [14.083, 30.582], radius: 1.5}
-      - {center: [13.857, 29.156], radius: 1.5}
-      - {center: [13.632, 27.729], radius: 1.5}
-      - {center: [13.406, 26.302], radius: 1.5}
-      - {center: [13.18, 24.875], radius: 1.5}
-      - {center: [12.954, 23.449], radius: 1.5}
-      - {center: [12.729, 22.022], radius: 1.5}
-      - {center: [12.503, 20.595], radius: 1.5}
-      - {center: [12.277, 19.169], radius: 1.5}
-      - {center: [24.186, 30.446], radius: 1.5}
-      - {center: [22.775, 30.669], radius: 1.5}
-      - {center: [21.364, 30.893], radius: 1.5}
-      - {center: [19.953, 31.116], radius: 1.5}
-      - {center: [18.542, 31.339], radius: 1.5}
-      - {center: [17.131, 31.562], radius: 1.5}
-      - {center: [15.72, 31.786], radius: 1.5}
-      - {center: [14.309, 32.009], radius: 1.5}
-    oracle: {waypoints: [[17.357, 10.448], [24.625, 14.375], [25.875, 15.625], [28.375, 30.125], [27.875, 32.375], [22.525, 43.103]], planned_length: 39.0357, driven_length: 39.0432, optimal_time: 13.0144, step_limit: 79, oracle_steps: 42, min_clearance: 2.1869, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5045, average_visibility: 6.3836, dispersion: 1.7215, characteristic_dimension: 9.5336, tortuosity: 1.1807, score: 0.3359}
+      - {center: [25.953, 28.817], radius: 1.5}
+      - {center: [25.745, 27.5], radius: 1.5}
+      - {center: [25.536, 26.183], radius: 1.5}
+      - {center: [25.328, 24.866], radius: 1.5}
+      - {center: [25.12, 23.549], radius: 1.5}
+      - {center: [24.911, 22.232], radius: 1.5}
+      - {center: [12.125, 31.005], radius: 1.5}
+      - {center: [11.917, 29.688], radius: 1.5}
+      - {center: [11.708, 28.371], radius: 1.5}
+      - {center: [11.5, 27.054], radius: 1.5}
+      - {center: [11.292, 25.737], radius: 1.5}
+      - {center: [11.083, 24.42], radius: 1.5}
+      - {center: [26.162, 30.133], radius: 1.5}
+      - {center: [24.779, 30.352], radius: 1.5}
+      - {center: [23.396, 30.571], radius: 1.5}
+      - {center: [22.013, 30.79], radius: 1.5}
+      - {center: [20.63, 31.009], radius: 1.5}
+      - {center: [19.248, 31.228], radius: 1.5}
+      - {center: [17.865, 31.446], radius: 1.5}
+      - {center: [16.482, 31.665], radius: 1.5}
+      - {center: [15.099, 31.884], radius: 1.5}
+      - {center: [13.716, 32.103], radius: 1.5}
+      - {center: [12.334, 32.322], radius: 1.5}
+    oracle: {waypoints: [[17.357, 10.448], [29.125, 19.5], [30.0, 22.125], [31.125, 30.75], [30.375, 32.875], [22.525, 43.103]], planned_length: 41.4584, driven_length: 40.4205, optimal_time: 13.4735, step_limit: 81, oracle_steps: 45, min_clearance: 2.9939, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2352, average_visibility: 6.696, dispersion: 1.4251, characteristic_dimension: 10.2661, tortuosity: 1.254, score: 0.2896}
   - name: cup-medium-039
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 80
     start: {position: [26.713, 10.309], heading: 1.356}
     target: {center: [20.22, 42.095], radius: 2.0}
     obstacles:
-      - {center: [30.693, 31.249], radius: 1.5}
-      - {center: [30.893, 30.269], radius: 1.5}
-      - {center: [12.078, 27.446], radius: 1.5}
-      - {center: [12.278, 26.466], radius: 1.5}
-      - {center: [30.493, 32.228], radius: 1.5}
-      - {center: [29.061, 31.936], radius: 1.5}
-      - {center: [27.629, 31.643], radius: 1.5}
-      - {center: [26.197, 31.351], radius: 1.5}
-      - {center: [24.765, 31.058], radius: 1.5}
-      - {center: [23.333, 30.766], radius: 1.5}
-      - {center: [21.901, 30.473], radius: 1.5}
-      - {center: [20.469, 30.181], radius: 1.5}
-      - {center: [19.037, 29.888], radius: 1.5}
-      - {center: [17.605, 29.596], radius: 1.5}
-      - {center: [16.173, 29.303], radius: 1.5}
-      - {center: [14.741, 29.011], radius: 1.5}
-      - {center: [13.309, 28.718], radius: 1.5}
-      - {center: [11.877, 28.426], radius: 1.5}
-    oracle: {waypoints: [[26.713, 10.309], [34.875, 29.375], [35.125, 30.625], [34.125, 34.125], [32.875, 35.625], [20.22, 42.095]], planned_length: 41.82, driven_length: 41.1351, optimal_time: 13.7117, step_limit: 83, oracle_steps: 42, min_clearance: 2.5041, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5062, average_visibility: 6.7435, dispersion: 1.1243, characteristic_dimension: 9.5167, tortuosity: 1.2891, score: 0.3252}
+      - {center: [28.31, 30.422], radius: 1.5}
+      - {center: [28.577, 29.115], radius: 1.5}
+      - {center: [28.844, 27.809], radius: 1.5}
+      - {center: [29.111, 26.503], radius: 1.5}
+      - {center: [29.378, 25.196], radius: 1.5}
+      - {center: [29.645, 23.89], radius: 1.5}
+      - {center: [14.594, 27.62], radius: 1.5}
+      - {center: [14.861, 26.313], radius: 1.5}
+      - {center: [15.127, 25.007], radius: 1.5}
+      - {center: [15.394, 23.701], radius: 1.5}
+      - {center: [15.661, 22.394], radius: 1.5}
+      - {center: [15.928, 21.088], radius: 1.5}
+      - {center: [28.044, 31.728], radius: 1.5}
+      - {center: [26.672, 31.448], radius: 1.5}
+      - {center: [25.3, 31.168], radius: 1.5}
+      - {center: [23.929, 30.887], radius: 1.5}
+      - {center: [22.557, 30.607], radius: 1.5}
+      - {center: [21.185, 30.327], radius: 1.5}
+      - {center: [19.814, 30.047], radius: 1.5}
+      - {center: [18.442, 29.767], radius: 1.5}
+      - {center: [17.07, 29.486], radius: 1.5}
+      - {center: [15.698, 29.206], radius: 1.5}
+      - {center: [14.327, 28.926], radius: 1.5}
+    oracle: {waypoints: [[26.713, 10.309], [34.375, 22.25], [34.625, 24.375], [32.625, 33.75], [31.5, 35.375], [20.375, 42.125], [20.22, 42.095]], planned_length: 41.0603, driven_length: 39.6278, optimal_time: 13.2093, step_limit: 80, oracle_steps: 43, min_clearance: 3.1034, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3672, average_visibility: 6.6917, dispersion: 1.4458, characteristic_dimension: 10.4127, tortuosity: 1.2656, score: 0.2843}
   - name: cup-medium-040
     dim: 2
     family: cup
     tier: medium
-    step_limit: 79
+    step_limit: 81
     start: {position: [35.534, 12.3], heading: 2.429}
     target: {center: [15.768, 38.003], radius: 2.0}
     obstacles:
@@ -1348,149 +1350,145 @@ layouts:
       - {center: [21.685, 25.22], radius: 1.5}
       - {center: [20.575, 24.367], radius: 1.5}
       - {center: [19.465, 23.513], radius: 1.5}
-    oracle: {waypoints: [[35.534, 12.3], [23.125, 13.125], [21.375, 14.375], [15.625, 21.875], [15.375, 23.875], [15.768, 38.003]], planned_length: 40.1865, driven_length: 39.1292, optimal_time: 13.0431, step_limit: 79, oracle_steps: 41, min_clearance: 2.1599, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5012, average_visibility: 6.5542, dispersion: 1.4074, characteristic_dimension: 9.5336, tortuosity: 1.2394, score: 0.3314}
+    oracle: {waypoints: [[35.534, 12.3], [22.875, 12.375], [20.625, 13.75], [14.875, 21.5], [14.5, 24.125], [15.768, 38.003]], planned_length: 41.5337, driven_length: 40.2328, optimal_time: 13.4109, step_limit: 81, oracle_steps: 44, min_clearance: 3.0745, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3057, average_visibility: 6.6965, dispersion: 1.4048, characteristic_dimension: 10.3057, tortuosity: 1.2809, score: 0.2892}
   - name: cup-medium-041
     dim: 2
     family: cup
     tier: medium
-    step_limit: 80
+    step_limit: 83
     start: {position: [37.055, 13.652], heading: 2.047}
     target: {center: [13.985, 35.286], radius: 2.0}
     obstacles:
-      - {center: [26.719, 29.849], radius: 1.5}
-      - {center: [27.773, 28.861], radius: 1.5}
-      - {center: [28.826, 27.873], radius: 1.5}
-      - {center: [29.88, 26.884], radius: 1.5}
-      - {center: [30.934, 25.896], radius: 1.5}
-      - {center: [31.987, 24.908], radius: 1.5}
-      - {center: [33.041, 23.92], radius: 1.5}
-      - {center: [34.095, 22.932], radius: 1.5}
-      - {center: [35.148, 21.944], radius: 1.5}
-      - {center: [19.879, 22.554], radius: 1.5}
-      - {center: [20.932, 21.566], radius: 1.5}
-      - {center: [21.986, 20.578], radius: 1.5}
-      - {center: [23.04, 19.59], radius: 1.5}
-      - {center: [24.093, 18.602], radius: 1.5}
-      - {center: [25.147, 17.614], radius: 1.5}
-      - {center: [26.201, 16.626], radius: 1.5}
-      - {center: [27.254, 15.638], radius: 1.5}
-      - {center: [28.308, 14.65], radius: 1.5}
-      - {center: [25.665, 30.837], radius: 1.5}
-      - {center: [24.688, 29.795], radius: 1.5}
-      - {center: [23.711, 28.753], radius: 1.5}
-      - {center: [22.734, 27.71], radius: 1.5}
-      - {center: [21.757, 26.668], radius: 1.5}
-      - {center: [20.779, 25.626], radius: 1.5}
-      - {center: [19.802, 24.584], radius: 1.5}
-      - {center: [18.825, 23.542], radius: 1.5}
-    oracle: {waypoints: [[37.055, 13.652], [39.375, 22.125], [38.625, 24.125], [27.375, 35.375], [13.985, 35.286]], planned_length: 40.2211, driven_length: 39.9688, optimal_time: 13.3229, step_limit: 80, oracle_steps: 42, min_clearance: 2.3133, buffer: 1.0}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.4301, dispersion: 1.7531, characteristic_dimension: 9.5039, tortuosity: 1.2717, score: 0.3482}
+      - {center: [28.006, 31.384], radius: 1.5}
+      - {center: [28.979, 30.472], radius: 1.5}
+      - {center: [29.951, 29.559], radius: 1.5}
+      - {center: [30.924, 28.647], radius: 1.5}
+      - {center: [31.896, 27.735], radius: 1.5}
+      - {center: [32.869, 26.823], radius: 1.5}
+      - {center: [18.429, 21.171], radius: 1.5}
+      - {center: [19.402, 20.259], radius: 1.5}
+      - {center: [20.375, 19.347], radius: 1.5}
+      - {center: [21.347, 18.435], radius: 1.5}
+      - {center: [22.32, 17.523], radius: 1.5}
+      - {center: [23.292, 16.611], radius: 1.5}
+      - {center: [27.033, 32.296], radius: 1.5}
+      - {center: [26.076, 31.274], radius: 1.5}
+      - {center: [25.118, 30.253], radius: 1.5}
+      - {center: [24.16, 29.232], radius: 1.5}
+      - {center: [23.203, 28.211], radius: 1.5}
+      - {center: [22.245, 27.189], radius: 1.5}
+      - {center: [21.287, 26.168], radius: 1.5}
+      - {center: [20.33, 25.147], radius: 1.5}
+      - {center: [19.372, 24.126], radius: 1.5}
+      - {center: [18.415, 23.105], radius: 1.5}
+      - {center: [17.457, 22.083], radius: 1.5}
+    oracle: {waypoints: [[37.055, 13.652], [37.625, 28.375], [36.125, 30.625], [29.75, 36.5], [27.75, 37.25], [13.985, 35.286]], planned_length: 42.1479, driven_length: 41.4085, optimal_time: 13.8028, step_limit: 83, oracle_steps: 45, min_clearance: 3.0137, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1925, average_visibility: 6.6835, dispersion: 1.4353, characteristic_dimension: 10.1978, tortuosity: 1.3327, score: 0.3024}
   - name: cup-medium-042
     dim: 2
     family: cup
     tier: medium
-    step_limit: 78
+    step_limit: 79
     start: {position: [40.757, 20.559], heading: 2.955}
     target: {center: [11.825, 29.525], radius: 2.0}
     obstacles:
-      - {center: [25.905, 31.183], radius: 1.5}
-      - {center: [27.285, 30.755], radius: 1.5}
-      - {center: [28.665, 30.328], radius: 1.5}
-      - {center: [30.044, 29.9], radius: 1.5}
-      - {center: [31.424, 29.473], radius: 1.5}
-      - {center: [32.804, 29.045], radius: 1.5}
-      - {center: [34.183, 28.618], radius: 1.5}
-      - {center: [35.563, 28.19], radius: 1.5}
-      - {center: [36.943, 27.763], radius: 1.5}
-      - {center: [22.945, 21.631], radius: 1.5}
-      - {center: [24.325, 21.203], radius: 1.5}
-      - {center: [25.705, 20.776], radius: 1.5}
-      - {center: [27.084, 20.348], radius: 1.5}
-      - {center: [28.464, 19.921], radius: 1.5}
-      - {center: [29.844, 19.493], radius: 1.5}
-      - {center: [31.224, 19.066], radius: 1.5}
-      - {center: [32.603, 18.638], radius: 1.5}
-      - {center: [33.983, 18.211], radius: 1.5}
-      - {center: [24.525, 31.61], radius: 1.5}
-      - {center: [24.103, 30.246], radius: 1.5}
-      - {center: [23.68, 28.881], radius: 1.5}
-      - {center: [23.257, 27.517], radius: 1.5}
-      - {center: [22.834, 26.152], radius: 1.5}
-      - {center: [22.411, 24.788], radius: 1.5}
-      - {center: [21.988, 23.423], radius: 1.5}
-      - {center: [21.566, 22.058], radius: 1.5}
-    oracle: {waypoints: [[40.757, 20.559], [36.875, 15.375], [35.625, 14.375], [33.625, 14.125], [19.625, 18.375], [13.125, 24.625], [11.825, 29.525]], planned_length: 38.8105, driven_length: 38.9507, optimal_time: 12.9836, step_limit: 78, oracle_steps: 42, min_clearance: 2.2067, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5002, average_visibility: 6.373, dispersion: 1.7325, characteristic_dimension: 9.5016, tortuosity: 1.2813, score: 0.3506}
+      - {center: [26.391, 33.126], radius: 1.5}
+      - {center: [27.665, 32.731], radius: 1.5}
+      - {center: [28.938, 32.337], radius: 1.5}
+      - {center: [30.212, 31.942], radius: 1.5}
+      - {center: [31.485, 31.548], radius: 1.5}
+      - {center: [32.759, 31.153], radius: 1.5}
+      - {center: [22.247, 19.753], radius: 1.5}
+      - {center: [23.521, 19.359], radius: 1.5}
+      - {center: [24.794, 18.964], radius: 1.5}
+      - {center: [26.068, 18.569], radius: 1.5}
+      - {center: [27.342, 18.175], radius: 1.5}
+      - {center: [28.615, 17.78], radius: 1.5}
+      - {center: [25.117, 33.521], radius: 1.5}
+      - {center: [24.703, 32.183], radius: 1.5}
+      - {center: [24.289, 30.846], radius: 1.5}
+      - {center: [23.874, 29.509], radius: 1.5}
+      - {center: [23.46, 28.172], radius: 1.5}
+      - {center: [23.045, 26.834], radius: 1.5}
+      - {center: [22.631, 25.497], radius: 1.5}
+      - {center: [22.217, 24.16], radius: 1.5}
+      - {center: [21.802, 22.823], radius: 1.5}
+      - {center: [21.388, 21.485], radius: 1.5}
+      - {center: [20.974, 20.148], radius: 1.5}
+    oracle: {waypoints: [[40.757, 20.559], [30.5, 13.125], [27.625, 12.875], [18.375, 15.875], [14.125, 21.125], [11.825, 29.525]], planned_length: 40.7417, driven_length: 39.3875, optimal_time: 13.1292, step_limit: 79, oracle_steps: 44, min_clearance: 3.0604, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2087, average_visibility: 6.6877, dispersion: 1.4756, characteristic_dimension: 10.2311, tortuosity: 1.3451, score: 0.3035}
   - name: cup-medium-043
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 81
     start: {position: [28.417, 12.069], heading: 2.195}
     target: {center: [23.218, 42.384], radius: 2.0}
     obstacles:
-      - {center: [35.548, 31.301], radius: 1.5}
-      - {center: [35.717, 30.316], radius: 1.5}
-      - {center: [16.821, 28.09], radius: 1.5}
-      - {center: [16.99, 27.105], radius: 1.5}
-      - {center: [35.379, 32.287], radius: 1.5}
-      - {center: [33.938, 32.04], radius: 1.5}
-      - {center: [32.498, 31.793], radius: 1.5}
-      - {center: [31.057, 31.546], radius: 1.5}
-      - {center: [29.617, 31.299], radius: 1.5}
-      - {center: [28.176, 31.052], radius: 1.5}
-      - {center: [26.736, 30.805], radius: 1.5}
-      - {center: [25.295, 30.558], radius: 1.5}
-      - {center: [23.855, 30.311], radius: 1.5}
-      - {center: [22.414, 30.064], radius: 1.5}
-      - {center: [20.974, 29.817], radius: 1.5}
-      - {center: [19.533, 29.57], radius: 1.5}
-      - {center: [18.093, 29.323], radius: 1.5}
-      - {center: [16.652, 29.076], radius: 1.5}
-    oracle: {waypoints: [[28.417, 12.069], [13.625, 24.625], [12.875, 26.625], [12.625, 29.125], [12.625, 30.375], [14.125, 32.375], [23.218, 42.384]], planned_length: 41.3236, driven_length: 41.046, optimal_time: 13.682, step_limit: 83, oracle_steps: 42, min_clearance: 2.4838, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5012, average_visibility: 6.7307, dispersion: 1.1737, characteristic_dimension: 9.5153, tortuosity: 1.3435, score: 0.3333}
+      - {center: [33.14, 30.55], radius: 1.5}
+      - {center: [33.365, 29.236], radius: 1.5}
+      - {center: [33.591, 27.922], radius: 1.5}
+      - {center: [33.816, 26.608], radius: 1.5}
+      - {center: [34.041, 25.294], radius: 1.5}
+      - {center: [34.267, 23.979], radius: 1.5}
+      - {center: [19.342, 28.184], radius: 1.5}
+      - {center: [19.567, 26.87], radius: 1.5}
+      - {center: [19.792, 25.556], radius: 1.5}
+      - {center: [20.018, 24.242], radius: 1.5}
+      - {center: [20.243, 22.928], radius: 1.5}
+      - {center: [20.468, 21.613], radius: 1.5}
+      - {center: [32.915, 31.864], radius: 1.5}
+      - {center: [31.535, 31.628], radius: 1.5}
+      - {center: [30.155, 31.391], radius: 1.5}
+      - {center: [28.775, 31.155], radius: 1.5}
+      - {center: [27.395, 30.918], radius: 1.5}
+      - {center: [26.015, 30.681], radius: 1.5}
+      - {center: [24.636, 30.445], radius: 1.5}
+      - {center: [23.256, 30.208], radius: 1.5}
+      - {center: [21.876, 29.972], radius: 1.5}
+      - {center: [20.496, 29.735], radius: 1.5}
+      - {center: [19.116, 29.498], radius: 1.5}
+    oracle: {waypoints: [[28.417, 12.069], [17.0, 18.0], [15.875, 19.625], [14.125, 29.875], [14.75, 32.0], [23.218, 42.384]], planned_length: 40.8544, driven_length: 40.0236, optimal_time: 13.3412, step_limit: 81, oracle_steps: 44, min_clearance: 3.0956, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3049, average_visibility: 6.6723, dispersion: 1.4788, characteristic_dimension: 10.3179, tortuosity: 1.3283, score: 0.2971}
   - name: cup-medium-044
     dim: 2
     family: cup
     tier: medium
-    step_limit: 78
+    step_limit: 81
     start: {position: [29.979, 11.644], heading: 2.002}
     target: {center: [16.125, 39.103], radius: 2.0}
     obstacles:
-      - {center: [27.135, 29.977], radius: 1.5}
-      - {center: [27.786, 28.688], radius: 1.5}
-      - {center: [28.437, 27.398], radius: 1.5}
-      - {center: [29.087, 26.109], radius: 1.5}
-      - {center: [29.738, 24.819], radius: 1.5}
-      - {center: [30.389, 23.529], radius: 1.5}
-      - {center: [31.039, 22.24], radius: 1.5}
-      - {center: [31.69, 20.95], radius: 1.5}
-      - {center: [32.341, 19.661], radius: 1.5}
-      - {center: [18.207, 25.473], radius: 1.5}
-      - {center: [18.858, 24.183], radius: 1.5}
-      - {center: [19.509, 22.894], radius: 1.5}
-      - {center: [20.159, 21.604], radius: 1.5}
-      - {center: [20.81, 20.315], radius: 1.5}
-      - {center: [21.461, 19.025], radius: 1.5}
-      - {center: [22.111, 17.735], radius: 1.5}
-      - {center: [22.762, 16.446], radius: 1.5}
-      - {center: [23.413, 15.156], radius: 1.5}
-      - {center: [26.485, 31.267], radius: 1.5}
-      - {center: [25.209, 30.624], radius: 1.5}
-      - {center: [23.934, 29.98], radius: 1.5}
-      - {center: [22.658, 29.337], radius: 1.5}
-      - {center: [21.383, 28.693], radius: 1.5}
-      - {center: [20.108, 28.05], radius: 1.5}
-      - {center: [18.832, 27.406], radius: 1.5}
-      - {center: [17.557, 26.763], radius: 1.5}
-    oracle: {waypoints: [[29.979, 11.644], [23.375, 11.125], [22.125, 11.125], [20.375, 12.375], [16.125, 20.125], [13.375, 26.125], [13.625, 28.125], [16.125, 39.103]], planned_length: 38.7386, driven_length: 38.9251, optimal_time: 12.975, step_limit: 78, oracle_steps: 42, min_clearance: 2.3411, buffer: 1.0}
-    metrics: {closest_obstacle: 2.501, average_visibility: 6.3722, dispersion: 1.7821, characteristic_dimension: 9.5161, tortuosity: 1.2595, score: 0.3488}
+      - {center: [28.871, 30.978], radius: 1.5}
+      - {center: [29.472, 29.787], radius: 1.5}
+      - {center: [30.072, 28.597], radius: 1.5}
+      - {center: [30.673, 27.406], radius: 1.5}
+      - {center: [31.273, 26.216], radius: 1.5}
+      - {center: [31.874, 25.026], radius: 1.5}
+      - {center: [16.372, 24.671], radius: 1.5}
+      - {center: [16.972, 23.481], radius: 1.5}
+      - {center: [17.573, 22.29], radius: 1.5}
+      - {center: [18.174, 21.1], radius: 1.5}
+      - {center: [18.774, 19.91], radius: 1.5}
+      - {center: [19.375, 18.719], radius: 1.5}
+      - {center: [28.27, 32.168], radius: 1.5}
+      - {center: [27.02, 31.537], radius: 1.5}
+      - {center: [25.771, 30.907], radius: 1.5}
+      - {center: [24.521, 30.276], radius: 1.5}
+      - {center: [23.271, 29.645], radius: 1.5}
+      - {center: [22.021, 29.015], radius: 1.5}
+      - {center: [20.771, 28.384], radius: 1.5}
+      - {center: [19.521, 27.754], radius: 1.5}
+      - {center: [18.271, 27.123], radius: 1.5}
+      - {center: [17.021, 26.492], radius: 1.5}
+      - {center: [15.771, 25.862], radius: 1.5}
+    oracle: {waypoints: [[29.979, 11.644], [17.375, 14.125], [15.5, 15.5], [10.875, 24.75], [11.125, 27.75], [16.125, 39.103]], planned_length: 40.9285, driven_length: 40.0159, optimal_time: 13.3386, step_limit: 81, oracle_steps: 45, min_clearance: 3.0778, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2873, average_visibility: 6.6765, dispersion: 1.503, characteristic_dimension: 10.299, tortuosity: 1.3307, score: 0.2988}
   - name: cup-medium-045
     dim: 2
     family: cup
     tier: medium
-    step_limit: 80
+    step_limit: 82
     start: {position: [41.206, 24.049], heading: 2.512}
     target: {center: [7.984, 28.054], radius: 2.0}
     obstacles:
@@ -1517,49 +1515,46 @@ layouts:
       - {center: [20.878, 23.546], radius: 1.5}
       - {center: [20.71, 22.156], radius: 1.5}
       - {center: [20.543, 20.766], radius: 1.5}
-    oracle: {waypoints: [[41.206, 24.049], [29.875, 15.875], [27.875, 15.625], [19.125, 16.875], [17.625, 17.875], [7.984, 28.054]], planned_length: 40.6488, driven_length: 39.6039, optimal_time: 13.2013, step_limit: 80, oracle_steps: 43, min_clearance: 2.1882, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5037, average_visibility: 6.5686, dispersion: 1.4024, characteristic_dimension: 9.5374, tortuosity: 1.2148, score: 0.3274}
+    oracle: {waypoints: [[41.206, 24.049], [30.25, 15.125], [27.625, 14.875], [19.0, 16.0], [16.75, 17.5], [7.984, 28.054]], planned_length: 41.8893, driven_length: 40.849, optimal_time: 13.6163, step_limit: 82, oracle_steps: 46, min_clearance: 3.082, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2462, average_visibility: 6.7015, dispersion: 1.3964, characteristic_dimension: 10.2625, tortuosity: 1.2518, score: 0.2881}
   - name: cup-medium-046
     dim: 2
     family: cup
     tier: medium
-    step_limit: 81
+    step_limit: 83
     start: {position: [36.791, 34.914], heading: -2.189}
     target: {center: [13.616, 13.534], radius: 2.0}
     obstacles:
-      - {center: [20.443, 26.964], radius: 1.5}
-      - {center: [21.505, 27.944], radius: 1.5}
-      - {center: [22.567, 28.923], radius: 1.5}
-      - {center: [23.628, 29.903], radius: 1.5}
-      - {center: [24.69, 30.882], radius: 1.5}
-      - {center: [25.752, 31.861], radius: 1.5}
-      - {center: [26.813, 32.841], radius: 1.5}
-      - {center: [27.875, 33.82], radius: 1.5}
-      - {center: [28.937, 34.8], radius: 1.5}
-      - {center: [27.224, 19.614], radius: 1.5}
-      - {center: [28.286, 20.594], radius: 1.5}
-      - {center: [29.347, 21.573], radius: 1.5}
-      - {center: [30.409, 22.553], radius: 1.5}
-      - {center: [31.471, 23.532], radius: 1.5}
-      - {center: [32.532, 24.511], radius: 1.5}
-      - {center: [33.594, 25.491], radius: 1.5}
-      - {center: [34.656, 26.47], radius: 1.5}
-      - {center: [35.717, 27.45], radius: 1.5}
-      - {center: [19.382, 25.985], radius: 1.5}
-      - {center: [20.35, 24.935], radius: 1.5}
-      - {center: [21.319, 23.885], radius: 1.5}
-      - {center: [22.288, 22.835], radius: 1.5}
-      - {center: [23.256, 21.785], radius: 1.5}
-      - {center: [24.225, 20.735], radius: 1.5}
-      - {center: [25.194, 19.685], radius: 1.5}
-      - {center: [26.162, 18.635], radius: 1.5}
-    oracle: {waypoints: [[36.791, 34.914], [39.875, 28.125], [39.625, 25.875], [38.375, 24.375], [26.625, 13.625], [13.616, 13.534]], planned_length: 40.608, driven_length: 40.2516, optimal_time: 13.4172, step_limit: 81, oracle_steps: 43, min_clearance: 2.1929, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5103, average_visibility: 6.4127, dispersion: 1.7805, characteristic_dimension: 9.5118, tortuosity: 1.2879, score: 0.3509}
+      - {center: [19.006, 28.359], radius: 1.5}
+      - {center: [19.986, 29.263], radius: 1.5}
+      - {center: [20.966, 30.167], radius: 1.5}
+      - {center: [21.946, 31.071], radius: 1.5}
+      - {center: [22.926, 31.975], radius: 1.5}
+      - {center: [23.906, 32.879], radius: 1.5}
+      - {center: [28.499, 18.069], radius: 1.5}
+      - {center: [29.479, 18.973], radius: 1.5}
+      - {center: [30.459, 19.877], radius: 1.5}
+      - {center: [31.439, 20.781], radius: 1.5}
+      - {center: [32.419, 21.685], radius: 1.5}
+      - {center: [33.399, 22.589], radius: 1.5}
+      - {center: [18.026, 27.455], radius: 1.5}
+      - {center: [18.975, 26.426], radius: 1.5}
+      - {center: [19.924, 25.397], radius: 1.5}
+      - {center: [20.874, 24.368], radius: 1.5}
+      - {center: [21.823, 23.339], radius: 1.5}
+      - {center: [22.772, 22.31], radius: 1.5}
+      - {center: [23.721, 21.281], radius: 1.5}
+      - {center: [24.671, 20.252], radius: 1.5}
+      - {center: [25.62, 19.223], radius: 1.5}
+      - {center: [26.569, 18.194], radius: 1.5}
+      - {center: [27.519, 17.165], radius: 1.5}
+    oracle: {waypoints: [[36.791, 34.914], [38.375, 22.0], [37.625, 19.875], [30.125, 12.875], [27.875, 12.125], [13.616, 13.534]], planned_length: 42.2235, driven_length: 41.4464, optimal_time: 13.8155, step_limit: 83, oracle_steps: 46, min_clearance: 3.1268, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3676, average_visibility: 6.6902, dispersion: 1.4353, characteristic_dimension: 10.3732, tortuosity: 1.3391, score: 0.2934}
   - name: cup-medium-047
     dim: 2
     family: cup
     tier: medium
-    step_limit: 79
+    step_limit: 82
     start: {position: [23.1, 9.599], heading: 1.993}
     target: {center: [23.736, 40.415], radius: 2.0}
     obstacles:
@@ -1586,69 +1581,71 @@ layouts:
       - {center: [19.613, 28.288], radius: 1.5}
       - {center: [18.213, 28.316], radius: 1.5}
       - {center: [16.813, 28.345], radius: 1.5}
-    oracle: {waypoints: [[23.1, 9.599], [13.375, 17.875], [12.625, 19.375], [12.625, 28.875], [13.375, 30.625], [23.736, 40.415]], planned_length: 40.1054, driven_length: 39.4262, optimal_time: 13.1421, step_limit: 79, oracle_steps: 41, min_clearance: 2.2664, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5045, average_visibility: 6.5473, dispersion: 1.5062, characteristic_dimension: 9.5171, tortuosity: 1.3012, score: 0.3419}
+    oracle: {waypoints: [[23.1, 9.599], [12.625, 17.375], [11.75, 19.25], [11.875, 29.25], [12.625, 31.125], [23.736, 40.415]], planned_length: 41.6181, driven_length: 40.819, optimal_time: 13.6063, step_limit: 82, oracle_steps: 45, min_clearance: 3.1422, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2859, average_visibility: 6.6788, dispersion: 1.5, characteristic_dimension: 10.3242, tortuosity: 1.3502, score: 0.3004}
   - name: cup-medium-048
     dim: 2
     family: cup
     tier: medium
-    step_limit: 82
+    step_limit: 84
     start: {position: [41.527, 16.019], heading: 2.593}
     target: {center: [9.039, 24.257], radius: 2.0}
     obstacles:
-      - {center: [24.922, 26.029], radius: 1.5}
-      - {center: [26.322, 25.674], radius: 1.5}
-      - {center: [27.723, 25.319], radius: 1.5}
-      - {center: [29.123, 24.964], radius: 1.5}
-      - {center: [30.523, 24.609], radius: 1.5}
-      - {center: [31.923, 24.254], radius: 1.5}
-      - {center: [33.323, 23.899], radius: 1.5}
-      - {center: [34.723, 23.544], radius: 1.5}
-      - {center: [36.123, 23.189], radius: 1.5}
-      - {center: [22.464, 16.336], radius: 1.5}
-      - {center: [23.864, 15.981], radius: 1.5}
-      - {center: [25.265, 15.626], radius: 1.5}
-      - {center: [26.665, 15.271], radius: 1.5}
-      - {center: [28.065, 14.916], radius: 1.5}
-      - {center: [29.465, 14.561], radius: 1.5}
-      - {center: [30.865, 14.206], radius: 1.5}
-      - {center: [32.265, 13.851], radius: 1.5}
-      - {center: [33.665, 13.496], radius: 1.5}
-      - {center: [23.522, 26.384], radius: 1.5}
-      - {center: [23.171, 24.999], radius: 1.5}
-      - {center: [22.82, 23.615], radius: 1.5}
-      - {center: [22.469, 22.23], radius: 1.5}
-      - {center: [22.118, 20.845], radius: 1.5}
-      - {center: [21.766, 19.46], radius: 1.5}
-      - {center: [21.415, 18.076], radius: 1.5}
-      - {center: [21.064, 16.691], radius: 1.5}
-    oracle: {waypoints: [[41.527, 16.019], [36.125, 10.125], [34.125, 9.375], [30.875, 9.875], [18.875, 13.125], [9.039, 24.257]], planned_length: 40.7065, driven_length: 40.6043, optimal_time: 13.5348, step_limit: 82, oracle_steps: 44, min_clearance: 2.3474, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.4036, dispersion: 1.6951, characteristic_dimension: 9.5072, tortuosity: 1.2145, score: 0.34}
+      - {center: [25.306, 27.995], radius: 1.5}
+      - {center: [26.599, 27.667], radius: 1.5}
+      - {center: [27.891, 27.34], radius: 1.5}
+      - {center: [29.183, 27.012], radius: 1.5}
+      - {center: [30.476, 26.684], radius: 1.5}
+      - {center: [31.768, 26.356], radius: 1.5}
+      - {center: [21.865, 14.425], radius: 1.5}
+      - {center: [23.157, 14.097], radius: 1.5}
+      - {center: [24.45, 13.769], radius: 1.5}
+      - {center: [25.742, 13.441], radius: 1.5}
+      - {center: [27.035, 13.114], radius: 1.5}
+      - {center: [28.327, 12.786], radius: 1.5}
+      - {center: [24.014, 28.323], radius: 1.5}
+      - {center: [23.67, 26.966], radius: 1.5}
+      - {center: [23.326, 25.609], radius: 1.5}
+      - {center: [22.981, 24.252], radius: 1.5}
+      - {center: [22.637, 22.895], radius: 1.5}
+      - {center: [22.293, 21.538], radius: 1.5}
+      - {center: [21.949, 20.18], radius: 1.5}
+      - {center: [21.605, 18.823], radius: 1.5}
+      - {center: [21.261, 17.466], radius: 1.5}
+      - {center: [20.917, 16.109], radius: 1.5}
+      - {center: [20.573, 14.752], radius: 1.5}
+    oracle: {waypoints: [[41.527, 16.019], [29.875, 8.0], [27.375, 7.875], [18.125, 10.375], [15.875, 13.0], [9.039, 24.257]], planned_length: 42.8571, driven_length: 41.727, optimal_time: 13.909, step_limit: 84, oracle_steps: 47, min_clearance: 3.0542, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2075, average_visibility: 6.7001, dispersion: 1.3988, characteristic_dimension: 10.2177, tortuosity: 1.2787, score: 0.2938}
   - name: cup-medium-049
     dim: 2
     family: cup
     tier: medium
-    step_limit: 83
+    step_limit: 81
     start: {position: [33.403, 12.299], heading: 2.586}
     target: {center: [14.118, 37.919], radius: 2.0}
     obstacles:
-      - {center: [29.573, 31.135], radius: 1.5}
-      - {center: [30.174, 30.336], radius: 1.5}
-      - {center: [14.393, 19.709], radius: 1.5}
-      - {center: [14.994, 18.91], radius: 1.5}
-      - {center: [28.971, 31.934], radius: 1.5}
-      - {center: [27.803, 31.055], radius: 1.5}
-      - {center: [26.636, 30.176], radius: 1.5}
-      - {center: [25.468, 29.297], radius: 1.5}
-      - {center: [24.3, 28.418], radius: 1.5}
-      - {center: [23.133, 27.539], radius: 1.5}
-      - {center: [21.965, 26.66], radius: 1.5}
-      - {center: [20.797, 25.781], radius: 1.5}
-      - {center: [19.63, 24.903], radius: 1.5}
-      - {center: [18.462, 24.024], radius: 1.5}
-      - {center: [17.294, 23.145], radius: 1.5}
-      - {center: [16.127, 22.266], radius: 1.5}
-      - {center: [14.959, 21.387], radius: 1.5}
-      - {center: [13.791, 20.508], radius: 1.5}
-    oracle: {waypoints: [[33.403, 12.299], [34.375, 30.875], [33.625, 32.625], [31.125, 35.625], [18.125, 37.875], [14.118, 37.919]], planned_length: 41.611, driven_length: 41.3126, optimal_time: 13.7709, step_limit: 83, oracle_steps: 44, min_clearance: 2.6848, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.7518, dispersion: 1.1071, characteristic_dimension: 9.5281, tortuosity: 1.2976, score: 0.3254}
+      - {center: [27.776, 29.366], radius: 1.5}
+      - {center: [28.578, 28.3], radius: 1.5}
+      - {center: [29.379, 27.235], radius: 1.5}
+      - {center: [30.181, 26.17], radius: 1.5}
+      - {center: [30.983, 25.105], radius: 1.5}
+      - {center: [31.785, 24.039], radius: 1.5}
+      - {center: [16.59, 20.946], radius: 1.5}
+      - {center: [17.392, 19.881], radius: 1.5}
+      - {center: [18.194, 18.815], radius: 1.5}
+      - {center: [18.996, 17.75], radius: 1.5}
+      - {center: [19.798, 16.685], radius: 1.5}
+      - {center: [20.6, 15.62], radius: 1.5}
+      - {center: [26.974, 30.431], radius: 1.5}
+      - {center: [25.855, 29.589], radius: 1.5}
+      - {center: [24.737, 28.747], radius: 1.5}
+      - {center: [23.618, 27.905], radius: 1.5}
+      - {center: [22.5, 27.063], radius: 1.5}
+      - {center: [21.381, 26.221], radius: 1.5}
+      - {center: [20.263, 25.379], radius: 1.5}
+      - {center: [19.144, 24.537], radius: 1.5}
+      - {center: [18.026, 23.695], radius: 1.5}
+      - {center: [16.907, 22.853], radius: 1.5}
+      - {center: [15.789, 22.011], radius: 1.5}
+    oracle: {waypoints: [[33.403, 12.299], [36.875, 23.875], [36.5, 25.75], [30.25, 34.25], [20.375, 37.875], [14.118, 37.919]], planned_length: 41.3246, driven_length: 40.3355, optimal_time: 13.4452, step_limit: 81, oracle_steps: 46, min_clearance: 3.1008, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2147, average_visibility: 6.6923, dispersion: 1.4132, characteristic_dimension: 10.2171, tortuosity: 1.2887, score: 0.2954}

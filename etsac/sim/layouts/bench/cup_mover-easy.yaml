@@ -3,7 +3,7 @@ layouts:
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 77
+    step_limit: 79
     start: {position: [29.774, 7.627], heading: 1.906}
     target: {center: [25.992, 37.71], radius: 2.0}
     obstacles:
@@ -29,149 +29,141 @@ layouts:
       - {center: [19.068, 24.558], radius: 1.5}
       - {center: [17.663, 24.381], radius: 1.5}
       - {center: [36.389, 18.672], radius: 2.5, velocity: [-0.397, -0.05]}
-    oracle: {waypoints: [[29.774, 7.627], [39.125, 20.125], [39.375, 21.875], [38.375, 28.125], [37.375, 29.375], [26.125, 37.625], [25.992, 37.71]], planned_length: 39.4157, driven_length: 38.4698, optimal_time: 12.8233, step_limit: 77, oracle_steps: 52, min_clearance: 2.009, buffer: 1.0}
-    metrics: {closest_obstacle: 1.995, average_visibility: 6.4791, dispersion: 1.673, characteristic_dimension: 9.0079, tortuosity: 1.3, score: 0.3756}
+    oracle: {waypoints: [[29.774, 7.627], [39.875, 19.875], [40.125, 22.125], [39.125, 28.5], [38.0, 30.125], [26.125, 37.625], [25.992, 37.71]], planned_length: 40.7721, driven_length: 39.411, optimal_time: 13.137, step_limit: 79, oracle_steps: 51, min_clearance: 1.975, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9438, average_visibility: 6.596, dispersion: 1.6242, characteristic_dimension: 8.9488, tortuosity: 1.3447, score: 0.3791}
   - name: cup_mover-easy-001
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
-    start: {position: [31.949, 10.704], heading: 2.481}
-    target: {center: [19.708, 40.571], radius: 2.0}
+    step_limit: 82
+    start: {position: [15.006, 35.296], heading: -0.888}
+    target: {center: [36.044, 13.821], radius: 2.0}
     obstacles:
-      - {center: [32.003, 30.41], radius: 1.5}
-      - {center: [32.572, 29.022], radius: 1.5}
-      - {center: [33.141, 27.634], radius: 1.5}
-      - {center: [33.709, 26.246], radius: 1.5}
-      - {center: [34.278, 24.858], radius: 1.5}
-      - {center: [34.847, 23.47], radius: 1.5}
-      - {center: [19.974, 25.479], radius: 1.5}
-      - {center: [20.543, 24.092], radius: 1.5}
-      - {center: [21.112, 22.704], radius: 1.5}
-      - {center: [21.681, 21.316], radius: 1.5}
-      - {center: [22.249, 19.928], radius: 1.5}
-      - {center: [22.818, 18.54], radius: 1.5}
-      - {center: [31.434, 31.798], radius: 1.5}
-      - {center: [30.097, 31.25], radius: 1.5}
-      - {center: [28.761, 30.702], radius: 1.5}
-      - {center: [27.424, 30.154], radius: 1.5}
-      - {center: [26.088, 29.606], radius: 1.5}
-      - {center: [24.751, 29.059], radius: 1.5}
-      - {center: [23.415, 28.511], radius: 1.5}
-      - {center: [22.078, 27.963], radius: 1.5}
-      - {center: [20.742, 27.415], radius: 1.5}
-      - {center: [19.405, 26.867], radius: 1.5}
-      - {center: [35.843, 20.636], radius: 2.5, velocity: [-0.555, -0.228]}
-    oracle: {waypoints: [[31.949, 10.704], [20.375, 15.125], [18.875, 17.125], [15.375, 26.125], [15.375, 28.125], [19.708, 40.571]], planned_length: 39.7249, driven_length: 38.854, optimal_time: 12.9513, step_limit: 78, oracle_steps: 40, min_clearance: 2.1881, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.5319, dispersion: 1.5, characteristic_dimension: 9.5256, tortuosity: 1.2307, score: 0.3332}
+      - {center: [21.26, 15.346], radius: 1.5}
+      - {center: [20.386, 16.238], radius: 1.5}
+      - {center: [19.511, 17.131], radius: 1.5}
+      - {center: [18.636, 18.024], radius: 1.5}
+      - {center: [33.404, 27.242], radius: 1.5}
+      - {center: [32.529, 28.135], radius: 1.5}
+      - {center: [31.655, 29.028], radius: 1.5}
+      - {center: [30.78, 29.921], radius: 1.5}
+      - {center: [22.135, 14.453], radius: 1.5}
+      - {center: [23.147, 15.444], radius: 1.5}
+      - {center: [24.159, 16.435], radius: 1.5}
+      - {center: [25.171, 17.427], radius: 1.5}
+      - {center: [26.183, 18.418], radius: 1.5}
+      - {center: [27.195, 19.41], radius: 1.5}
+      - {center: [28.207, 20.401], radius: 1.5}
+      - {center: [29.219, 21.392], radius: 1.5}
+      - {center: [30.231, 22.384], radius: 1.5}
+      - {center: [31.243, 23.375], radius: 1.5}
+      - {center: [32.255, 24.367], radius: 1.5}
+      - {center: [33.267, 25.358], radius: 1.5}
+      - {center: [34.279, 26.349], radius: 1.5}
+      - {center: [29.577, 32.943], radius: 2.5, velocity: [-0.286, -0.28]}
+    oracle: {waypoints: [[15.006, 35.296], [32.5, 34.625], [34.0, 33.75], [38.625, 28.875], [39.25, 27.0], [38.875, 24.375], [36.044, 13.821]], planned_length: 41.5184, driven_length: 40.727, optimal_time: 13.5757, step_limit: 82, oracle_steps: 51, min_clearance: 2.0013, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9711, average_visibility: 6.5912, dispersion: 1.619, characteristic_dimension: 9.0003, tortuosity: 1.3811, score: 0.3811}
   - name: cup_mover-easy-002
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
-    start: {position: [21.889, 39.068], heading: -1.477}
-    target: {center: [29.216, 7.966], radius: 2.0}
+    step_limit: 83
+    start: {position: [10.932, 20.704], heading: -0.114}
+    target: {center: [41.143, 31.66], radius: 2.0}
     obstacles:
-      - {center: [20.316, 21.452], radius: 1.5}
-      - {center: [19.972, 22.912], radius: 1.5}
-      - {center: [19.629, 24.372], radius: 1.5}
-      - {center: [19.285, 25.832], radius: 1.5}
-      - {center: [18.941, 27.292], radius: 1.5}
-      - {center: [18.597, 28.752], radius: 1.5}
-      - {center: [32.97, 24.433], radius: 1.5}
-      - {center: [32.626, 25.893], radius: 1.5}
-      - {center: [32.282, 27.353], radius: 1.5}
-      - {center: [31.938, 28.813], radius: 1.5}
-      - {center: [31.594, 30.273], radius: 1.5}
-      - {center: [31.25, 31.733], radius: 1.5}
-      - {center: [20.66, 19.992], radius: 1.5}
-      - {center: [22.066, 20.323], radius: 1.5}
-      - {center: [23.472, 20.654], radius: 1.5}
-      - {center: [24.878, 20.986], radius: 1.5}
-      - {center: [26.284, 21.317], radius: 1.5}
-      - {center: [27.69, 21.648], radius: 1.5}
-      - {center: [29.096, 21.979], radius: 1.5}
-      - {center: [30.502, 22.311], radius: 1.5}
-      - {center: [31.908, 22.642], radius: 1.5}
-      - {center: [33.314, 22.973], radius: 1.5}
-      - {center: [32.36, 35.077], radius: 2.5, velocity: [-0.584, -0.138]}
-    oracle: {waypoints: [[21.889, 39.068], [14.875, 30.625], [14.375, 28.375], [16.875, 18.125], [26.875, 7.875], [29.216, 7.966]], planned_length: 40.4945, driven_length: 40.4613, optimal_time: 13.4871, step_limit: 81, oracle_steps: 43, min_clearance: 2.259, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5145, average_visibility: 6.5414, dispersion: 1.4356, characteristic_dimension: 9.5152, tortuosity: 1.2673, score: 0.3358}
+      - {center: [29.768, 19.834], radius: 1.5}
+      - {center: [28.593, 19.407], radius: 1.5}
+      - {center: [27.418, 18.981], radius: 1.5}
+      - {center: [26.243, 18.555], radius: 1.5}
+      - {center: [23.973, 35.815], radius: 1.5}
+      - {center: [22.797, 35.389], radius: 1.5}
+      - {center: [21.622, 34.963], radius: 1.5}
+      - {center: [20.447, 34.537], radius: 1.5}
+      - {center: [30.943, 20.26], radius: 1.5}
+      - {center: [30.46, 21.592], radius: 1.5}
+      - {center: [29.977, 22.923], radius: 1.5}
+      - {center: [29.494, 24.255], radius: 1.5}
+      - {center: [29.011, 25.587], radius: 1.5}
+      - {center: [28.528, 26.919], radius: 1.5}
+      - {center: [28.046, 28.251], radius: 1.5}
+      - {center: [27.563, 29.582], radius: 1.5}
+      - {center: [27.08, 30.914], radius: 1.5}
+      - {center: [26.597, 32.246], radius: 1.5}
+      - {center: [26.114, 33.578], radius: 1.5}
+      - {center: [25.631, 34.91], radius: 1.5}
+      - {center: [25.148, 36.241], radius: 1.5}
+      - {center: [24.026, 15.868], radius: 2.5, velocity: [-0.136, 0.376]}
+    oracle: {waypoints: [[10.932, 20.704], [25.375, 13.625], [28.625, 14.125], [34.0, 16.25], [41.125, 26.625], [41.143, 31.66]], planned_length: 42.7736, driven_length: 41.3747, optimal_time: 13.7916, step_limit: 83, oracle_steps: 57, min_clearance: 2.0245, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9845, average_visibility: 6.6348, dispersion: 1.3988, characteristic_dimension: 9.0128, tortuosity: 1.331, score: 0.3682}
   - name: cup_mover-easy-003
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 77
+    step_limit: 82
     start: {position: [23.214, 39.227], heading: -2.153}
     target: {center: [18.983, 8.782], radius: 2.0}
     obstacles:
-      - {center: [13.344, 23.46], radius: 1.5}
-      - {center: [13.55, 24.946], radius: 1.5}
-      - {center: [13.757, 26.432], radius: 1.5}
-      - {center: [13.963, 27.917], radius: 1.5}
-      - {center: [14.17, 29.403], radius: 1.5}
-      - {center: [14.376, 30.889], radius: 1.5}
-      - {center: [26.22, 21.671], radius: 1.5}
-      - {center: [26.427, 23.156], radius: 1.5}
-      - {center: [26.633, 24.642], radius: 1.5}
-      - {center: [26.84, 26.128], radius: 1.5}
-      - {center: [27.046, 27.613], radius: 1.5}
-      - {center: [27.253, 29.099], radius: 1.5}
-      - {center: [13.137, 21.974], radius: 1.5}
-      - {center: [14.568, 21.776], radius: 1.5}
-      - {center: [15.999, 21.577], radius: 1.5}
-      - {center: [17.43, 21.378], radius: 1.5}
-      - {center: [18.86, 21.179], radius: 1.5}
-      - {center: [20.291, 20.98], radius: 1.5}
-      - {center: [21.722, 20.781], radius: 1.5}
-      - {center: [23.152, 20.583], radius: 1.5}
-      - {center: [24.583, 20.384], radius: 1.5}
-      - {center: [26.014, 20.185], radius: 1.5}
-      - {center: [29.712, 31.786], radius: 2.5, velocity: [-0.594, 0.083]}
-    oracle: {waypoints: [[23.214, 39.227], [30.875, 31.125], [31.375, 29.125], [29.875, 18.625], [29.125, 17.625], [20.125, 8.875], [18.983, 8.782]], planned_length: 38.7668, driven_length: 38.2325, optimal_time: 12.7442, step_limit: 77, oracle_steps: 57, min_clearance: 2.058, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0382, average_visibility: 6.3756, dispersion: 1.9363, characteristic_dimension: 9.0505, tortuosity: 1.2612, score: 0.3781}
+      - {center: [11.329, 23.488], radius: 1.5}
+      - {center: [11.501, 24.726], radius: 1.5}
+      - {center: [11.673, 25.964], radius: 1.5}
+      - {center: [11.845, 27.202], radius: 1.5}
+      - {center: [28.167, 21.148], radius: 1.5}
+      - {center: [28.339, 22.386], radius: 1.5}
+      - {center: [28.511, 23.624], radius: 1.5}
+      - {center: [28.683, 24.862], radius: 1.5}
+      - {center: [11.157, 22.25], radius: 1.5}
+      - {center: [12.56, 22.055], radius: 1.5}
+      - {center: [13.963, 21.86], radius: 1.5}
+      - {center: [15.366, 21.665], radius: 1.5}
+      - {center: [16.769, 21.47], radius: 1.5}
+      - {center: [18.172, 21.275], radius: 1.5}
+      - {center: [19.576, 21.08], radius: 1.5}
+      - {center: [20.979, 20.885], radius: 1.5}
+      - {center: [22.382, 20.69], radius: 1.5}
+      - {center: [23.785, 20.495], radius: 1.5}
+      - {center: [25.188, 20.3], radius: 1.5}
+      - {center: [26.591, 20.105], radius: 1.5}
+      - {center: [27.995, 19.91], radius: 1.5}
+      - {center: [29.162, 27.824], radius: 2.5, velocity: [-0.396, 0.055]}
+    oracle: {waypoints: [[23.214, 39.227], [33.375, 26.625], [33.625, 24.0], [32.625, 18.0], [31.875, 16.75], [22.625, 8.875], [18.983, 8.782]], planned_length: 42.1569, driven_length: 40.7597, optimal_time: 13.5866, step_limit: 82, oracle_steps: 50, min_clearance: 2.2407, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.102, average_visibility: 6.6279, dispersion: 1.5176, characteristic_dimension: 9.1022, tortuosity: 1.3715, score: 0.3699}
   - name: cup_mover-easy-004
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 84
     start: {position: [41.345, 31.738], heading: 2.932}
     target: {center: [11.581, 23.541], radius: 2.0}
     obstacles:
-      - {center: [23.415, 30.978], radius: 1.5}
-      - {center: [24.808, 31.362], radius: 1.5}
-      - {center: [26.2, 31.745], radius: 1.5}
-      - {center: [27.593, 32.129], radius: 1.5}
-      - {center: [28.985, 32.512], radius: 1.5}
-      - {center: [30.378, 32.896], radius: 1.5}
-      - {center: [31.771, 33.279], radius: 1.5}
-      - {center: [33.163, 33.663], radius: 1.5}
-      - {center: [34.556, 34.046], radius: 1.5}
-      - {center: [26.07, 21.337], radius: 1.5}
-      - {center: [27.463, 21.721], radius: 1.5}
-      - {center: [28.855, 22.104], radius: 1.5}
-      - {center: [30.248, 22.488], radius: 1.5}
-      - {center: [31.641, 22.871], radius: 1.5}
-      - {center: [33.033, 23.255], radius: 1.5}
-      - {center: [34.426, 23.638], radius: 1.5}
-      - {center: [35.818, 24.022], radius: 1.5}
-      - {center: [37.211, 24.405], radius: 1.5}
-      - {center: [22.022, 30.594], radius: 1.5}
-      - {center: [22.402, 29.217], radius: 1.5}
-      - {center: [22.781, 27.84], radius: 1.5}
-      - {center: [23.16, 26.463], radius: 1.5}
-      - {center: [23.54, 25.085], radius: 1.5}
-      - {center: [23.919, 23.708], radius: 1.5}
-      - {center: [24.298, 22.331], radius: 1.5}
-      - {center: [24.678, 20.953], radius: 1.5}
-      - {center: [40.797, 22.683], radius: 2.5, velocity: [-0.186, 0.675]}
-    oracle: {waypoints: [[41.345, 31.738], [37.375, 37.125], [35.375, 38.125], [33.625, 38.125], [20.375, 34.375], [19.375, 33.625], [11.625, 25.375], [11.581, 23.541]], planned_length: 38.8521, driven_length: 38.8535, optimal_time: 12.9512, step_limit: 78, oracle_steps: 41, min_clearance: 2.3038, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5049, average_visibility: 6.3804, dispersion: 1.8344, characteristic_dimension: 9.5102, tortuosity: 1.2585, score: 0.3497}
+      - {center: [22.298, 34.301], radius: 1.5}
+      - {center: [23.503, 34.633], radius: 1.5}
+      - {center: [24.708, 34.965], radius: 1.5}
+      - {center: [25.914, 35.296], radius: 1.5}
+      - {center: [26.812, 17.911], radius: 1.5}
+      - {center: [28.017, 18.243], radius: 1.5}
+      - {center: [29.222, 18.575], radius: 1.5}
+      - {center: [30.428, 18.907], radius: 1.5}
+      - {center: [21.093, 33.969], radius: 1.5}
+      - {center: [21.469, 32.603], radius: 1.5}
+      - {center: [21.845, 31.237], radius: 1.5}
+      - {center: [22.222, 29.871], radius: 1.5}
+      - {center: [22.598, 28.506], radius: 1.5}
+      - {center: [22.974, 27.14], radius: 1.5}
+      - {center: [23.35, 25.774], radius: 1.5}
+      - {center: [23.726, 24.408], radius: 1.5}
+      - {center: [24.102, 23.042], radius: 1.5}
+      - {center: [24.479, 21.677], radius: 1.5}
+      - {center: [24.855, 20.311], radius: 1.5}
+      - {center: [25.231, 18.945], radius: 1.5}
+      - {center: [25.607, 17.579], radius: 1.5}
+      - {center: [33.084, 20.559], radius: 2.5, velocity: [-0.106, 0.386]}
+    oracle: {waypoints: [[41.345, 31.738], [27.25, 40.125], [24.5, 40.125], [18.5, 38.25], [12.875, 31.625], [11.581, 23.541]], planned_length: 42.3155, driven_length: 41.5654, optimal_time: 13.8551, step_limit: 84, oracle_steps: 45, min_clearance: 3.1384, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2487, average_visibility: 6.7713, dispersion: 1.193, characteristic_dimension: 10.2633, tortuosity: 1.3707, score: 0.2948}
   - name: cup_mover-easy-005
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 82
+    step_limit: 85
     start: {position: [28.674, 39.153], heading: -2.386}
     target: {center: [16.007, 9.636], radius: 2.0}
     obstacles:
@@ -197,50 +189,45 @@ layouts:
       - {center: [27.778, 17.418], radius: 1.5}
       - {center: [29.08, 16.859], radius: 1.5}
       - {center: [29.702, 25.298], radius: 2.5, velocity: [-0.368, 0.158]}
-    oracle: {waypoints: [[28.674, 39.153], [12.875, 31.375], [11.625, 29.875], [9.375, 24.125], [9.375, 22.625], [16.007, 9.636]], planned_length: 41.8211, driven_length: 40.6588, optimal_time: 13.5529, step_limit: 82, oracle_steps: 42, min_clearance: 2.2414, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5085, average_visibility: 6.6478, dispersion: 1.2544, characteristic_dimension: 9.5092, tortuosity: 1.302, score: 0.3328}
+    oracle: {waypoints: [[28.674, 39.153], [12.375, 32.125], [10.875, 30.25], [8.5, 24.25], [8.625, 22.25], [16.007, 9.636]], planned_length: 43.223, driven_length: 42.2277, optimal_time: 14.0759, step_limit: 85, oracle_steps: 46, min_clearance: 3.1766, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3354, average_visibility: 6.7531, dispersion: 1.2644, characteristic_dimension: 10.3529, tortuosity: 1.3457, score: 0.2896}
   - name: cup_mover-easy-006
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 82
+    step_limit: 83
     start: {position: [37.08, 36.889], heading: -2.817}
     target: {center: [12.54, 14.369], radius: 2.0}
     obstacles:
-      - {center: [19.705, 29.477], radius: 1.5}
-      - {center: [20.769, 30.454], radius: 1.5}
-      - {center: [21.833, 31.43], radius: 1.5}
-      - {center: [22.897, 32.407], radius: 1.5}
-      - {center: [23.962, 33.384], radius: 1.5}
-      - {center: [25.026, 34.36], radius: 1.5}
-      - {center: [26.09, 35.337], radius: 1.5}
-      - {center: [27.154, 36.313], radius: 1.5}
-      - {center: [28.219, 37.29], radius: 1.5}
-      - {center: [26.466, 22.109], radius: 1.5}
-      - {center: [27.53, 23.086], radius: 1.5}
-      - {center: [28.594, 24.062], radius: 1.5}
-      - {center: [29.659, 25.039], radius: 1.5}
-      - {center: [30.723, 26.016], radius: 1.5}
-      - {center: [31.787, 26.992], radius: 1.5}
-      - {center: [32.851, 27.969], radius: 1.5}
-      - {center: [33.916, 28.946], radius: 1.5}
-      - {center: [34.98, 29.922], radius: 1.5}
-      - {center: [18.64, 28.5], radius: 1.5}
-      - {center: [19.606, 27.448], radius: 1.5}
-      - {center: [20.572, 26.395], radius: 1.5}
-      - {center: [21.538, 25.343], radius: 1.5}
-      - {center: [22.504, 24.29], radius: 1.5}
-      - {center: [23.47, 23.238], radius: 1.5}
-      - {center: [24.436, 22.185], radius: 1.5}
-      - {center: [25.402, 21.133], radius: 1.5}
-      - {center: [29.483, 40.349], radius: 2.5, velocity: [0.473, -0.516]}
-    oracle: {waypoints: [[37.08, 36.889], [39.125, 30.125], [38.625, 27.875], [24.625, 14.375], [12.54, 14.369]], planned_length: 40.9049, driven_length: 40.9748, optimal_time: 13.6583, step_limit: 82, oracle_steps: 45, min_clearance: 2.2508, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.4642, dispersion: 1.8303, characteristic_dimension: 9.505, tortuosity: 1.2281, score: 0.3435}
+      - {center: [17.195, 31.924], radius: 1.5}
+      - {center: [18.116, 32.769], radius: 1.5}
+      - {center: [19.037, 33.615], radius: 1.5}
+      - {center: [19.958, 34.46], radius: 1.5}
+      - {center: [28.689, 19.399], radius: 1.5}
+      - {center: [29.61, 20.244], radius: 1.5}
+      - {center: [30.531, 21.089], radius: 1.5}
+      - {center: [31.452, 21.934], radius: 1.5}
+      - {center: [16.274, 31.079], radius: 1.5}
+      - {center: [17.232, 30.035], radius: 1.5}
+      - {center: [18.19, 28.992], radius: 1.5}
+      - {center: [19.147, 27.948], radius: 1.5}
+      - {center: [20.105, 26.904], radius: 1.5}
+      - {center: [21.063, 25.86], radius: 1.5}
+      - {center: [22.021, 24.816], radius: 1.5}
+      - {center: [22.979, 23.773], radius: 1.5}
+      - {center: [23.937, 22.729], radius: 1.5}
+      - {center: [24.895, 21.685], radius: 1.5}
+      - {center: [25.852, 20.641], radius: 1.5}
+      - {center: [26.81, 19.598], radius: 1.5}
+      - {center: [27.768, 18.554], radius: 1.5}
+      - {center: [23.589, 34.94], radius: 2.5, velocity: [0.27, -0.295]}
+    oracle: {waypoints: [[37.08, 36.889], [36.125, 20.125], [34.75, 18.125], [29.25, 13.75], [12.54, 14.369]], planned_length: 42.9675, driven_length: 41.4625, optimal_time: 13.8208, step_limit: 83, oracle_steps: 47, min_clearance: 3.0617, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1827, average_visibility: 6.7556, dispersion: 1.2254, characteristic_dimension: 10.2045, tortuosity: 1.29, score: 0.2904}
   - name: cup_mover-easy-007
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 87
+    step_limit: 88
     start: {position: [9.827, 18.5], heading: 0.665}
     target: {center: [39.946, 32.786], radius: 2.0}
     obstacles:
@@ -266,46 +253,45 @@ layouts:
       - {center: [24.229, 33.749], radius: 1.5}
       - {center: [23.622, 35.029], radius: 1.5}
       - {center: [23.828, 15.928], radius: 2.5, velocity: [-0.171, 0.361]}
-    oracle: {waypoints: [[9.827, 18.5], [26.125, 13.375], [27.875, 13.625], [33.375, 16.375], [39.875, 24.125], [39.946, 32.786]], planned_length: 43.778, driven_length: 43.0845, optimal_time: 14.3615, step_limit: 87, oracle_steps: 51, min_clearance: 1.9843, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9462, average_visibility: 6.565, dispersion: 1.4124, characteristic_dimension: 8.9572, tortuosity: 1.3133, score: 0.3709}
+    oracle: {waypoints: [[9.827, 18.5], [26.125, 12.5], [28.25, 12.875], [33.875, 15.625], [39.875, 24.125], [39.946, 32.786]], planned_length: 44.852, driven_length: 43.5127, optimal_time: 14.5042, step_limit: 88, oracle_steps: 51, min_clearance: 2.1735, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1147, average_visibility: 6.6631, dispersion: 1.3702, characteristic_dimension: 9.1632, tortuosity: 1.3455, score: 0.3608}
   - name: cup_mover-easy-008
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 80
+    step_limit: 87
     start: {position: [34.74, 13.832], heading: 2.587}
     target: {center: [13.67, 36.781], radius: 2.0}
     obstacles:
-      - {center: [26.845, 32.133], radius: 1.5}
-      - {center: [27.859, 31.029], radius: 1.5}
-      - {center: [28.873, 29.924], radius: 1.5}
-      - {center: [29.888, 28.819], radius: 1.5}
-      - {center: [30.902, 27.714], radius: 1.5}
-      - {center: [31.917, 26.609], radius: 1.5}
-      - {center: [17.268, 23.342], radius: 1.5}
-      - {center: [18.283, 22.237], radius: 1.5}
-      - {center: [19.297, 21.132], radius: 1.5}
-      - {center: [20.312, 20.027], radius: 1.5}
-      - {center: [21.326, 18.922], radius: 1.5}
-      - {center: [22.341, 17.817], radius: 1.5}
-      - {center: [25.83, 33.238], radius: 1.5}
-      - {center: [24.766, 32.262], radius: 1.5}
-      - {center: [23.702, 31.285], radius: 1.5}
-      - {center: [22.638, 30.308], radius: 1.5}
-      - {center: [21.574, 29.331], radius: 1.5}
-      - {center: [20.51, 28.354], radius: 1.5}
-      - {center: [19.446, 27.377], radius: 1.5}
-      - {center: [18.382, 26.4], radius: 1.5}
-      - {center: [17.318, 25.423], radius: 1.5}
-      - {center: [16.254, 24.446], radius: 1.5}
-      - {center: [24.127, 15.384], radius: 2.5, velocity: [0.442, 0.406]}
-    oracle: {waypoints: [[34.74, 13.832], [21.875, 13.625], [20.125, 14.375], [13.625, 20.875], [12.125, 23.625], [13.67, 36.781]], planned_length: 40.3419, driven_length: 39.9937, optimal_time: 13.3312, step_limit: 80, oracle_steps: 48, min_clearance: 2.158, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0393, average_visibility: 6.3905, dispersion: 1.9387, characteristic_dimension: 9.0668, tortuosity: 1.2949, score: 0.3815}
+      - {center: [28.149, 33.67], radius: 1.5}
+      - {center: [28.994, 32.749], radius: 1.5}
+      - {center: [29.839, 31.829], radius: 1.5}
+      - {center: [30.685, 30.908], radius: 1.5}
+      - {center: [15.626, 22.173], radius: 1.5}
+      - {center: [16.471, 21.252], radius: 1.5}
+      - {center: [17.317, 20.332], radius: 1.5}
+      - {center: [18.162, 19.411], radius: 1.5}
+      - {center: [27.303, 34.591], radius: 1.5}
+      - {center: [26.26, 33.633], radius: 1.5}
+      - {center: [25.216, 32.675], radius: 1.5}
+      - {center: [24.173, 31.717], radius: 1.5}
+      - {center: [23.129, 30.759], radius: 1.5}
+      - {center: [22.086, 29.801], radius: 1.5}
+      - {center: [21.042, 28.842], radius: 1.5}
+      - {center: [19.998, 27.884], radius: 1.5}
+      - {center: [18.955, 26.926], radius: 1.5}
+      - {center: [17.911, 25.968], radius: 1.5}
+      - {center: [16.868, 25.01], radius: 1.5}
+      - {center: [15.824, 24.052], radius: 1.5}
+      - {center: [14.781, 23.094], radius: 1.5}
+      - {center: [21.421, 18.33], radius: 2.5, velocity: [0.295, 0.271]}
+    oracle: {waypoints: [[34.74, 13.832], [35.625, 31.75], [35.0, 33.5], [30.5, 38.5], [28.375, 39.5], [25.75, 39.375], [13.67, 36.781]], planned_length: 43.8568, driven_length: 43.2632, optimal_time: 14.4211, step_limit: 87, oracle_steps: 48, min_clearance: 3.2419, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3525, average_visibility: 6.7532, dispersion: 1.2994, characteristic_dimension: 10.3607, tortuosity: 1.4077, score: 0.2963}
   - name: cup_mover-easy-009
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 86
+    step_limit: 85
     start: {position: [21.022, 40.866], heading: -1.116}
     target: {center: [32.372, 9.92], radius: 2.0}
     obstacles:
@@ -331,13 +317,13 @@ layouts:
       - {center: [36.111, 23.598], radius: 1.5}
       - {center: [37.441, 24.086], radius: 1.5}
       - {center: [18.734, 25.746], radius: 2.5, velocity: [0.376, 0.138]}
-    oracle: {waypoints: [[21.022, 40.866], [15.625, 23.125], [16.125, 20.625], [18.125, 15.875], [24.625, 9.875], [32.372, 9.92]], planned_length: 42.8402, driven_length: 42.5519, optimal_time: 14.184, step_limit: 86, oracle_steps: 45, min_clearance: 1.9492, buffer: 1.0}
-    metrics: {closest_obstacle: 2.1098, average_visibility: 6.5604, dispersion: 1.3757, characteristic_dimension: 9.1198, tortuosity: 1.2997, score: 0.3596}
+    oracle: {waypoints: [[21.022, 40.866], [14.75, 23.125], [15.375, 20.375], [17.375, 15.375], [24.625, 9.875], [32.372, 9.92]], planned_length: 43.8696, driven_length: 42.3566, optimal_time: 14.1189, step_limit: 85, oracle_steps: 47, min_clearance: 2.4612, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6001, average_visibility: 6.6751, dispersion: 1.3785, characteristic_dimension: 9.626, tortuosity: 1.3309, score: 0.333}
   - name: cup_mover-easy-010
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 79
+    step_limit: 82
     start: {position: [28.993, 9.346], heading: 1.632}
     target: {center: [17.837, 38.115], radius: 2.0}
     obstacles:
@@ -363,13 +349,13 @@ layouts:
       - {center: [13.871, 24.643], radius: 1.5}
       - {center: [12.55, 24.131], radius: 1.5}
       - {center: [32.702, 23.365], radius: 2.5, velocity: [-0.373, -0.145]}
-    oracle: {waypoints: [[28.993, 9.346], [34.375, 25.375], [33.875, 27.625], [31.875, 32.625], [25.125, 38.125], [17.837, 38.115]], planned_length: 40.5935, driven_length: 39.3536, optimal_time: 13.1179, step_limit: 79, oracle_steps: 52, min_clearance: 1.9889, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9894, average_visibility: 6.5329, dispersion: 1.4756, characteristic_dimension: 8.9931, tortuosity: 1.3156, score: 0.3714}
+    oracle: {waypoints: [[28.993, 9.346], [35.25, 25.375], [34.625, 28.0], [32.625, 33.0], [25.125, 38.125], [17.837, 38.115]], planned_length: 41.6623, driven_length: 40.5045, optimal_time: 13.5015, step_limit: 82, oracle_steps: 52, min_clearance: 2.0015, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9719, average_visibility: 6.6232, dispersion: 1.4405, characteristic_dimension: 9.0029, tortuosity: 1.3502, score: 0.3723}
   - name: cup_mover-easy-011
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
+    step_limit: 82
     start: {position: [39.969, 17.724], heading: 2.355}
     target: {center: [12.312, 31.075], radius: 2.0}
     obstacles:
@@ -395,182 +381,173 @@ layouts:
       - {center: [19.842, 20.569], radius: 1.5}
       - {center: [19.226, 19.293], radius: 1.5}
       - {center: [26.459, 15.874], radius: 2.5, velocity: [0.174, 0.36]}
-    oracle: {waypoints: [[39.969, 17.724], [23.625, 12.875], [20.875, 13.875], [16.625, 16.125], [12.375, 21.375], [12.312, 31.075]], planned_length: 41.238, driven_length: 40.4278, optimal_time: 13.4759, step_limit: 81, oracle_steps: 46, min_clearance: 1.971, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9463, average_visibility: 6.5343, dispersion: 1.5663, characteristic_dimension: 8.9479, tortuosity: 1.3428, score: 0.3791}
+    oracle: {waypoints: [[39.969, 17.724], [23.5, 12.125], [20.5, 13.125], [16.25, 15.25], [12.375, 21.375], [12.312, 31.075]], planned_length: 42.2567, driven_length: 40.8576, optimal_time: 13.6192, step_limit: 82, oracle_steps: 48, min_clearance: 2.3362, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.2343, average_visibility: 6.6352, dispersion: 1.5322, characteristic_dimension: 9.2385, tortuosity: 1.376, score: 0.3632}
   - name: cup_mover-easy-012
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 82
+    step_limit: 86
     start: {position: [28.822, 8.873], heading: 2.159}
     target: {center: [20.133, 40.75], radius: 2.0}
     obstacles:
-      - {center: [30.545, 29.622], radius: 1.5}
-      - {center: [30.94, 28.175], radius: 1.5}
-      - {center: [31.334, 26.728], radius: 1.5}
-      - {center: [31.729, 25.281], radius: 1.5}
-      - {center: [32.123, 23.834], radius: 1.5}
-      - {center: [32.518, 22.386], radius: 1.5}
-      - {center: [18.003, 26.204], radius: 1.5}
-      - {center: [18.397, 24.756], radius: 1.5}
-      - {center: [18.792, 23.309], radius: 1.5}
-      - {center: [19.186, 21.862], radius: 1.5}
-      - {center: [19.581, 20.415], radius: 1.5}
-      - {center: [19.975, 18.968], radius: 1.5}
-      - {center: [30.151, 31.07], radius: 1.5}
-      - {center: [28.757, 30.69], radius: 1.5}
-      - {center: [27.364, 30.31], radius: 1.5}
-      - {center: [25.97, 29.93], radius: 1.5}
-      - {center: [24.576, 29.55], radius: 1.5}
-      - {center: [23.183, 29.17], radius: 1.5}
-      - {center: [21.789, 28.79], radius: 1.5}
-      - {center: [20.396, 28.41], radius: 1.5}
-      - {center: [19.002, 28.031], radius: 1.5}
-      - {center: [17.608, 27.651], radius: 1.5}
-      - {center: [32.556, 19.288], radius: 2.5, velocity: [-0.579, -0.158]}
-    oracle: {waypoints: [[28.822, 8.873], [17.625, 15.625], [16.375, 16.875], [13.375, 27.875], [14.125, 29.875], [20.133, 40.75]], planned_length: 40.805, driven_length: 40.5138, optimal_time: 13.5046, step_limit: 82, oracle_steps: 42, min_clearance: 2.1493, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5239, average_visibility: 6.5207, dispersion: 1.4667, characteristic_dimension: 9.5284, tortuosity: 1.235, score: 0.3325}
+      - {center: [32.409, 30.39], radius: 1.5}
+      - {center: [32.738, 29.184], radius: 1.5}
+      - {center: [33.067, 27.978], radius: 1.5}
+      - {center: [33.395, 26.772], radius: 1.5}
+      - {center: [16.008, 25.919], radius: 1.5}
+      - {center: [16.336, 24.713], radius: 1.5}
+      - {center: [16.665, 23.507], radius: 1.5}
+      - {center: [16.994, 22.301], radius: 1.5}
+      - {center: [32.08, 31.596], radius: 1.5}
+      - {center: [30.714, 31.223], radius: 1.5}
+      - {center: [29.347, 30.85], radius: 1.5}
+      - {center: [27.98, 30.478], radius: 1.5}
+      - {center: [26.613, 30.105], radius: 1.5}
+      - {center: [25.246, 29.733], radius: 1.5}
+      - {center: [23.88, 29.36], radius: 1.5}
+      - {center: [22.513, 28.988], radius: 1.5}
+      - {center: [21.146, 28.615], radius: 1.5}
+      - {center: [19.779, 28.242], radius: 1.5}
+      - {center: [18.412, 27.87], radius: 1.5}
+      - {center: [17.046, 27.497], radius: 1.5}
+      - {center: [15.679, 27.125], radius: 1.5}
+      - {center: [31.504, 23.147], radius: 2.5, velocity: [-0.386, -0.105]}
+    oracle: {waypoints: [[28.822, 8.873], [13.375, 18.75], [12.375, 20.375], [10.75, 26.25], [10.75, 28.125], [11.875, 30.375], [20.133, 40.75]], planned_length: 43.9893, driven_length: 42.7509, optimal_time: 14.2503, step_limit: 86, oracle_steps: 46, min_clearance: 3.2988, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3559, average_visibility: 6.7662, dispersion: 1.2429, characteristic_dimension: 10.3649, tortuosity: 1.3314, score: 0.2861}
   - name: cup_mover-easy-013
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 80
+    step_limit: 86
     start: {position: [38.204, 17.463], heading: 2.547}
     target: {center: [11.183, 35.436], radius: 2.0}
     obstacles:
-      - {center: [26.344, 32.41], radius: 1.5}
-      - {center: [27.547, 31.61], radius: 1.5}
-      - {center: [28.75, 30.81], radius: 1.5}
-      - {center: [29.952, 30.01], radius: 1.5}
-      - {center: [31.155, 29.21], radius: 1.5}
-      - {center: [32.358, 28.41], radius: 1.5}
-      - {center: [33.561, 27.61], radius: 1.5}
-      - {center: [34.763, 26.81], radius: 1.5}
-      - {center: [35.966, 26.01], radius: 1.5}
-      - {center: [20.806, 24.084], radius: 1.5}
-      - {center: [22.009, 23.284], radius: 1.5}
-      - {center: [23.212, 22.484], radius: 1.5}
-      - {center: [24.414, 21.684], radius: 1.5}
-      - {center: [25.617, 20.884], radius: 1.5}
-      - {center: [26.82, 20.084], radius: 1.5}
-      - {center: [28.022, 19.284], radius: 1.5}
-      - {center: [29.225, 18.484], radius: 1.5}
-      - {center: [30.428, 17.684], radius: 1.5}
-      - {center: [25.142, 33.21], radius: 1.5}
-      - {center: [24.35, 32.02], radius: 1.5}
-      - {center: [23.559, 30.831], radius: 1.5}
-      - {center: [22.768, 29.642], radius: 1.5}
-      - {center: [21.977, 28.452], radius: 1.5}
-      - {center: [21.186, 27.263], radius: 1.5}
-      - {center: [20.395, 26.073], radius: 1.5}
-      - {center: [19.603, 24.884], radius: 1.5}
-      - {center: [40.373, 27.219], radius: 2.5, velocity: [-0.388, -0.583]}
-    oracle: {waypoints: [[38.204, 17.463], [31.375, 13.625], [29.375, 13.625], [23.375, 17.375], [16.875, 21.875], [11.125, 29.125], [11.183, 35.436]], planned_length: 40.3794, driven_length: 39.9807, optimal_time: 13.3269, step_limit: 80, oracle_steps: 43, min_clearance: 2.2712, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5021, average_visibility: 6.4142, dispersion: 1.6319, characteristic_dimension: 9.5204, tortuosity: 1.2443, score: 0.3418}
+      - {center: [28.121, 35.432], radius: 1.5}
+      - {center: [29.162, 34.74], radius: 1.5}
+      - {center: [30.202, 34.047], radius: 1.5}
+      - {center: [31.243, 33.355], radius: 1.5}
+      - {center: [18.706, 21.277], radius: 1.5}
+      - {center: [19.747, 20.585], radius: 1.5}
+      - {center: [20.787, 19.893], radius: 1.5}
+      - {center: [21.828, 19.2], radius: 1.5}
+      - {center: [27.08, 36.124], radius: 1.5}
+      - {center: [26.295, 34.945], radius: 1.5}
+      - {center: [25.511, 33.765], radius: 1.5}
+      - {center: [24.726, 32.585], radius: 1.5}
+      - {center: [23.942, 31.406], radius: 1.5}
+      - {center: [23.157, 30.226], radius: 1.5}
+      - {center: [22.373, 29.047], radius: 1.5}
+      - {center: [21.588, 27.867], radius: 1.5}
+      - {center: [20.803, 26.688], radius: 1.5}
+      - {center: [20.019, 25.508], radius: 1.5}
+      - {center: [19.234, 24.329], radius: 1.5}
+      - {center: [18.45, 23.149], radius: 1.5}
+      - {center: [17.665, 21.969], radius: 1.5}
+      - {center: [33.712, 31.649], radius: 2.5, velocity: [-0.222, -0.333]}
+    oracle: {waypoints: [[38.204, 17.463], [21.625, 14.125], [19.25, 14.875], [13.625, 19.0], [11.125, 27.625], [11.183, 35.436]], planned_length: 43.1689, driven_length: 42.5085, optimal_time: 14.1695, step_limit: 86, oracle_steps: 47, min_clearance: 3.1366, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2077, average_visibility: 6.7657, dispersion: 1.1954, characteristic_dimension: 10.2274, tortuosity: 1.3302, score: 0.2927}
   - name: cup_mover-easy-014
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 76
+    step_limit: 80
     start: {position: [34.23, 36.984], heading: -1.695}
     target: {center: [17.667, 11.352], radius: 2.0}
     obstacles:
-      - {center: [20.631, 25.263], radius: 1.5}
-      - {center: [21.445, 26.523], radius: 1.5}
-      - {center: [22.259, 27.783], radius: 1.5}
-      - {center: [23.073, 29.043], radius: 1.5}
-      - {center: [23.887, 30.303], radius: 1.5}
-      - {center: [24.701, 31.563], radius: 1.5}
-      - {center: [31.55, 18.208], radius: 1.5}
-      - {center: [32.364, 19.468], radius: 1.5}
-      - {center: [33.178, 20.728], radius: 1.5}
-      - {center: [33.992, 21.987], radius: 1.5}
-      - {center: [34.806, 23.247], radius: 1.5}
-      - {center: [35.62, 24.507], radius: 1.5}
-      - {center: [19.817, 24.004], radius: 1.5}
-      - {center: [21.03, 23.22], radius: 1.5}
-      - {center: [22.243, 22.436], radius: 1.5}
-      - {center: [23.456, 21.652], radius: 1.5}
-      - {center: [24.67, 20.868], radius: 1.5}
-      - {center: [25.883, 20.084], radius: 1.5}
-      - {center: [27.096, 19.3], radius: 1.5}
-      - {center: [28.309, 18.516], radius: 1.5}
-      - {center: [29.522, 17.732], radius: 1.5}
-      - {center: [30.736, 16.948], radius: 1.5}
-      - {center: [36.607, 27.441], radius: 2.5, velocity: [-0.504, 0.326]}
-    oracle: {waypoints: [[34.23, 36.984], [23.625, 35.625], [21.625, 34.375], [15.875, 25.375], [15.625, 23.375], [17.667, 11.352]], planned_length: 37.941, driven_length: 37.6026, optimal_time: 12.5342, step_limit: 76, oracle_steps: 41, min_clearance: 2.2018, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5151, average_visibility: 6.4939, dispersion: 1.7516, characteristic_dimension: 9.5501, tortuosity: 1.2432, score: 0.3414}
+      - {center: [18.815, 26.139], radius: 1.5}
+      - {center: [19.494, 27.189], radius: 1.5}
+      - {center: [20.172, 28.239], radius: 1.5}
+      - {center: [20.851, 29.289], radius: 1.5}
+      - {center: [33.094, 16.912], radius: 1.5}
+      - {center: [33.772, 17.962], radius: 1.5}
+      - {center: [34.451, 19.012], radius: 1.5}
+      - {center: [35.129, 20.062], radius: 1.5}
+      - {center: [18.137, 25.089], radius: 1.5}
+      - {center: [19.327, 24.32], radius: 1.5}
+      - {center: [20.517, 23.551], radius: 1.5}
+      - {center: [21.707, 22.782], radius: 1.5}
+      - {center: [22.897, 22.013], radius: 1.5}
+      - {center: [24.086, 21.245], radius: 1.5}
+      - {center: [25.276, 20.476], radius: 1.5}
+      - {center: [26.466, 19.707], radius: 1.5}
+      - {center: [27.656, 18.938], radius: 1.5}
+      - {center: [28.846, 18.169], radius: 1.5}
+      - {center: [30.036, 17.4], radius: 1.5}
+      - {center: [31.226, 16.631], radius: 1.5}
+      - {center: [32.415, 15.863], radius: 1.5}
+      - {center: [34.436, 24.081], radius: 2.5, velocity: [-0.336, 0.217]}
+    oracle: {waypoints: [[34.23, 36.984], [18.75, 33.875], [16.625, 32.0], [13.375, 26.625], [13.375, 23.5], [17.667, 11.352]], planned_length: 40.9131, driven_length: 39.8127, optimal_time: 13.2709, step_limit: 80, oracle_steps: 45, min_clearance: 3.1876, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.262, average_visibility: 6.7455, dispersion: 1.3455, characteristic_dimension: 10.262, tortuosity: 1.3406, score: 0.2956}
   - name: cup_mover-easy-015
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 83
     start: {position: [19.118, 8.955], heading: 1.406}
     target: {center: [26.329, 40.112], radius: 2.0}
     obstacles:
-      - {center: [28.491, 26.729], radius: 1.5}
-      - {center: [28.153, 25.268], radius: 1.5}
-      - {center: [27.815, 23.807], radius: 1.5}
-      - {center: [27.476, 22.345], radius: 1.5}
-      - {center: [27.138, 20.884], radius: 1.5}
-      - {center: [26.8, 19.422], radius: 1.5}
-      - {center: [15.826, 29.661], radius: 1.5}
-      - {center: [15.488, 28.199], radius: 1.5}
-      - {center: [15.149, 26.738], radius: 1.5}
-      - {center: [14.811, 25.276], radius: 1.5}
-      - {center: [14.473, 23.815], radius: 1.5}
-      - {center: [14.135, 22.354], radius: 1.5}
-      - {center: [28.829, 28.191], radius: 1.5}
-      - {center: [27.422, 28.516], radius: 1.5}
-      - {center: [26.015, 28.842], radius: 1.5}
-      - {center: [24.608, 29.168], radius: 1.5}
-      - {center: [23.2, 29.493], radius: 1.5}
-      - {center: [21.793, 29.819], radius: 1.5}
-      - {center: [20.386, 30.145], radius: 1.5}
-      - {center: [18.979, 30.471], radius: 1.5}
-      - {center: [17.571, 30.796], radius: 1.5}
-      - {center: [16.164, 31.122], radius: 1.5}
-      - {center: [28.758, 15.89], radius: 2.5, velocity: [-0.585, 0.135]}
-    oracle: {waypoints: [[19.118, 8.955], [30.125, 16.875], [30.875, 18.875], [32.875, 27.875], [32.875, 29.375], [26.329, 40.112]], planned_length: 38.9909, driven_length: 38.7448, optimal_time: 12.9149, step_limit: 78, oracle_steps: 52, min_clearance: 2.0331, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9979, average_visibility: 6.3615, dispersion: 1.8089, characteristic_dimension: 9.0087, tortuosity: 1.2192, score: 0.3721}
+      - {center: [30.496, 26.522], radius: 1.5}
+      - {center: [30.214, 25.304], radius: 1.5}
+      - {center: [29.932, 24.086], radius: 1.5}
+      - {center: [29.65, 22.868], radius: 1.5}
+      - {center: [13.934, 30.355], radius: 1.5}
+      - {center: [13.652, 29.137], radius: 1.5}
+      - {center: [13.37, 27.92], radius: 1.5}
+      - {center: [13.088, 26.702], radius: 1.5}
+      - {center: [30.778, 27.74], radius: 1.5}
+      - {center: [29.398, 28.059], radius: 1.5}
+      - {center: [28.017, 28.379], radius: 1.5}
+      - {center: [26.637, 28.698], radius: 1.5}
+      - {center: [25.257, 29.017], radius: 1.5}
+      - {center: [23.877, 29.337], radius: 1.5}
+      - {center: [22.497, 29.656], radius: 1.5}
+      - {center: [21.117, 29.976], radius: 1.5}
+      - {center: [19.736, 30.295], radius: 1.5}
+      - {center: [18.356, 30.615], radius: 1.5}
+      - {center: [16.976, 30.934], radius: 1.5}
+      - {center: [15.596, 31.253], radius: 1.5}
+      - {center: [14.216, 31.573], radius: 1.5}
+      - {center: [29.66, 19.787], radius: 2.5, velocity: [-0.39, 0.09]}
+    oracle: {waypoints: [[19.118, 8.955], [33.25, 19.375], [34.125, 20.625], [35.875, 27.625], [35.375, 29.75], [26.329, 40.112]], planned_length: 42.2375, driven_length: 41.0354, optimal_time: 13.6785, step_limit: 83, oracle_steps: 46, min_clearance: 2.1021, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1662, average_visibility: 6.619, dispersion: 1.5176, characteristic_dimension: 9.1737, tortuosity: 1.3207, score: 0.3609}
   - name: cup_mover-easy-016
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 84
     start: {position: [31.523, 39.264], heading: -1.389}
     target: {center: [22.401, 8.279], radius: 2.0}
     obstacles:
-      - {center: [21.053, 22.26], radius: 1.5}
-      - {center: [21.477, 23.699], radius: 1.5}
-      - {center: [21.9, 25.138], radius: 1.5}
-      - {center: [22.324, 26.577], radius: 1.5}
-      - {center: [22.747, 28.016], radius: 1.5}
-      - {center: [23.171, 29.455], radius: 1.5}
-      - {center: [33.524, 18.588], radius: 1.5}
-      - {center: [33.947, 20.027], radius: 1.5}
-      - {center: [34.371, 21.466], radius: 1.5}
-      - {center: [34.795, 22.905], radius: 1.5}
-      - {center: [35.218, 24.344], radius: 1.5}
-      - {center: [35.642, 25.783], radius: 1.5}
-      - {center: [20.629, 20.821], radius: 1.5}
-      - {center: [22.015, 20.413], radius: 1.5}
-      - {center: [23.401, 20.005], radius: 1.5}
-      - {center: [24.786, 19.597], radius: 1.5}
-      - {center: [26.172, 19.189], radius: 1.5}
-      - {center: [27.557, 18.781], radius: 1.5}
-      - {center: [28.943, 18.373], radius: 1.5}
-      - {center: [30.329, 17.965], radius: 1.5}
-      - {center: [31.714, 17.557], radius: 1.5}
-      - {center: [33.1, 17.149], radius: 1.5}
-      - {center: [35.102, 29.069], radius: 2.5, velocity: [-0.576, 0.169]}
-    oracle: {waypoints: [[31.523, 39.264], [20.625, 32.625], [19.625, 31.625], [16.625, 21.625], [16.625, 19.625], [22.401, 8.279]], planned_length: 39.3471, driven_length: 38.714, optimal_time: 12.9047, step_limit: 78, oracle_steps: 42, min_clearance: 2.1709, buffer: 1.0}
-    metrics: {closest_obstacle: 2.504, average_visibility: 6.5045, dispersion: 1.8994, characteristic_dimension: 9.5041, tortuosity: 1.2182, score: 0.3427}
+      - {center: [19.064, 22.585], radius: 1.5}
+      - {center: [19.417, 23.784], radius: 1.5}
+      - {center: [19.77, 24.983], radius: 1.5}
+      - {center: [20.123, 26.182], radius: 1.5}
+      - {center: [35.372, 17.784], radius: 1.5}
+      - {center: [35.725, 18.983], radius: 1.5}
+      - {center: [36.078, 20.182], radius: 1.5}
+      - {center: [36.431, 21.381], radius: 1.5}
+      - {center: [18.711, 21.386], radius: 1.5}
+      - {center: [20.07, 20.986], radius: 1.5}
+      - {center: [21.429, 20.586], radius: 1.5}
+      - {center: [22.788, 20.186], radius: 1.5}
+      - {center: [24.147, 19.785], radius: 1.5}
+      - {center: [25.506, 19.385], radius: 1.5}
+      - {center: [26.865, 18.985], radius: 1.5}
+      - {center: [28.224, 18.585], radius: 1.5}
+      - {center: [29.583, 18.185], radius: 1.5}
+      - {center: [30.942, 17.785], radius: 1.5}
+      - {center: [32.301, 17.385], radius: 1.5}
+      - {center: [33.66, 16.985], radius: 1.5}
+      - {center: [35.019, 16.585], radius: 1.5}
+      - {center: [33.972, 25.232], radius: 2.5, velocity: [-0.384, 0.113]}
+    oracle: {waypoints: [[31.523, 39.264], [16.875, 30.0], [15.875, 28.875], [13.875, 22.75], [13.875, 20.0], [15.25, 17.75], [22.401, 8.279]], planned_length: 42.5344, driven_length: 41.766, optimal_time: 13.922, step_limit: 84, oracle_steps: 47, min_clearance: 3.3138, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3361, average_visibility: 6.7567, dispersion: 1.2791, characteristic_dimension: 10.3363, tortuosity: 1.3169, score: 0.2869}
   - name: cup_mover-easy-017
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
+    step_limit: 84
     start: {position: [30.712, 44.144], heading: -1.282}
     target: {center: [32.848, 13.347], radius: 2.0}
     obstacles:
@@ -596,218 +573,205 @@ layouts:
       - {center: [38.412, 24.326], radius: 1.5}
       - {center: [39.825, 24.424], radius: 1.5}
       - {center: [23.777, 31.33], radius: 2.5, velocity: [0.399, 0.028]}
-    oracle: {waypoints: [[30.712, 44.144], [42.875, 31.875], [43.625, 29.625], [43.875, 23.375], [42.875, 21.625], [32.848, 13.347]], planned_length: 40.921, driven_length: 40.4213, optimal_time: 13.4738, step_limit: 81, oracle_steps: 42, min_clearance: 2.2519, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.6151, dispersion: 1.8909, characteristic_dimension: 8.6783, tortuosity: 1.3255, score: 0.3677}
+    oracle: {waypoints: [[30.712, 44.144], [43.625, 32.25], [44.5, 29.625], [44.625, 23.0], [43.5, 21.0], [32.848, 13.347]], planned_length: 42.36, driven_length: 41.8722, optimal_time: 13.9574, step_limit: 84, oracle_steps: 46, min_clearance: 3.1769, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2723, average_visibility: 6.685, dispersion: 2.0117, characteristic_dimension: 8.679, tortuosity: 1.3722, score: 0.3458}
   - name: cup_mover-easy-018
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 80
+    step_limit: 84
     start: {position: [13.094, 34.264], heading: -0.394}
     target: {center: [36.665, 14.019], radius: 2.0}
     obstacles:
-      - {center: [22.988, 19.536], radius: 1.5}
-      - {center: [21.892, 20.477], radius: 1.5}
-      - {center: [20.796, 21.418], radius: 1.5}
-      - {center: [19.7, 22.359], radius: 1.5}
-      - {center: [18.605, 23.301], radius: 1.5}
-      - {center: [17.509, 24.242], radius: 1.5}
-      - {center: [16.413, 25.183], radius: 1.5}
-      - {center: [15.317, 26.124], radius: 1.5}
-      - {center: [14.222, 27.065], radius: 1.5}
-      - {center: [29.503, 27.122], radius: 1.5}
-      - {center: [28.407, 28.063], radius: 1.5}
-      - {center: [27.312, 29.004], radius: 1.5}
-      - {center: [26.216, 29.946], radius: 1.5}
-      - {center: [25.12, 30.887], radius: 1.5}
-      - {center: [24.024, 31.828], radius: 1.5}
-      - {center: [22.929, 32.769], radius: 1.5}
-      - {center: [21.833, 33.71], radius: 1.5}
-      - {center: [20.737, 34.651], radius: 1.5}
-      - {center: [24.083, 18.595], radius: 1.5}
-      - {center: [25.014, 19.679], radius: 1.5}
-      - {center: [25.945, 20.762], radius: 1.5}
-      - {center: [26.876, 21.846], radius: 1.5}
-      - {center: [27.807, 22.93], radius: 1.5}
-      - {center: [28.737, 24.014], radius: 1.5}
-      - {center: [29.668, 25.097], radius: 1.5}
-      - {center: [30.599, 26.181], radius: 1.5}
-      - {center: [19.653, 37.993], radius: 2.5, velocity: [-0.456, -0.531]}
-    oracle: {waypoints: [[13.094, 34.264], [10.125, 27.875], [10.125, 26.125], [11.125, 24.375], [23.125, 14.125], [36.665, 14.019]], planned_length: 40.1329, driven_length: 39.9413, optimal_time: 13.3138, step_limit: 80, oracle_steps: 44, min_clearance: 2.2153, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5211, average_visibility: 6.3615, dispersion: 2.0247, characteristic_dimension: 9.5294, tortuosity: 1.2916, score: 0.3582}
+      - {center: [20.855, 16.754], radius: 1.5}
+      - {center: [19.907, 17.569], radius: 1.5}
+      - {center: [18.958, 18.383], radius: 1.5}
+      - {center: [18.01, 19.198], radius: 1.5}
+      - {center: [31.931, 29.651], radius: 1.5}
+      - {center: [30.983, 30.465], radius: 1.5}
+      - {center: [30.035, 31.279], radius: 1.5}
+      - {center: [29.086, 32.094], radius: 1.5}
+      - {center: [21.803, 15.94], radius: 1.5}
+      - {center: [22.726, 17.015], radius: 1.5}
+      - {center: [23.649, 18.089], radius: 1.5}
+      - {center: [24.572, 19.164], radius: 1.5}
+      - {center: [25.495, 20.239], radius: 1.5}
+      - {center: [26.418, 21.313], radius: 1.5}
+      - {center: [27.341, 22.388], radius: 1.5}
+      - {center: [28.264, 23.463], radius: 1.5}
+      - {center: [29.187, 24.537], radius: 1.5}
+      - {center: [30.11, 25.612], radius: 1.5}
+      - {center: [31.033, 26.687], radius: 1.5}
+      - {center: [31.956, 27.761], radius: 1.5}
+      - {center: [32.879, 28.836], radius: 1.5}
+      - {center: [25.721, 32.78], radius: 2.5, velocity: [-0.261, -0.303]}
+    oracle: {waypoints: [[13.094, 34.264], [13.125, 18.125], [13.875, 16.375], [18.0, 12.625], [20.375, 11.125], [23.25, 11.125], [36.665, 14.019]], planned_length: 43.0254, driven_length: 41.6154, optimal_time: 13.8718, step_limit: 84, oracle_steps: 47, min_clearance: 3.1774, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.315, average_visibility: 6.7535, dispersion: 1.2759, characteristic_dimension: 10.315, tortuosity: 1.3847, score: 0.2955}
   - name: cup_mover-easy-019
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 79
-    start: {position: [25.278, 10.921], heading: 1.927}
-    target: {center: [20.923, 43.401], radius: 2.0}
+    step_limit: 84
+    start: {position: [26.345, 39.073], heading: -2.126}
+    target: {center: [16.734, 10.586], radius: 2.0}
     obstacles:
-      - {center: [30.831, 29.078], radius: 1.5}
-      - {center: [31.031, 27.591], radius: 1.5}
-      - {center: [31.23, 26.104], radius: 1.5}
-      - {center: [31.429, 24.617], radius: 1.5}
-      - {center: [31.629, 23.131], radius: 1.5}
-      - {center: [31.828, 21.644], radius: 1.5}
-      - {center: [17.947, 27.35], radius: 1.5}
-      - {center: [18.146, 25.863], radius: 1.5}
-      - {center: [18.345, 24.376], radius: 1.5}
-      - {center: [18.545, 22.89], radius: 1.5}
-      - {center: [18.744, 21.403], radius: 1.5}
-      - {center: [18.943, 19.916], radius: 1.5}
-      - {center: [30.632, 30.564], radius: 1.5}
-      - {center: [29.2, 30.372], radius: 1.5}
-      - {center: [27.769, 30.18], radius: 1.5}
-      - {center: [26.337, 29.988], radius: 1.5}
-      - {center: [24.905, 29.796], radius: 1.5}
-      - {center: [23.474, 29.604], radius: 1.5}
-      - {center: [22.042, 29.412], radius: 1.5}
-      - {center: [20.61, 29.22], radius: 1.5}
-      - {center: [19.179, 29.029], radius: 1.5}
-      - {center: [17.747, 28.837], radius: 1.5}
-      - {center: [30.845, 18.485], radius: 2.5, velocity: [-0.595, -0.08]}
-    oracle: {waypoints: [[25.278, 10.921], [15.875, 17.125], [14.875, 18.875], [13.625, 29.625], [20.923, 43.401]], planned_length: 39.693, driven_length: 39.2048, optimal_time: 13.0683, step_limit: 79, oracle_steps: 41, min_clearance: 2.1517, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5053, average_visibility: 6.5159, dispersion: 1.8625, characteristic_dimension: 9.5225, tortuosity: 1.2112, score: 0.3401}
+      - {center: [12.328, 24.92], radius: 1.5}
+      - {center: [12.728, 26.105], radius: 1.5}
+      - {center: [13.128, 27.289], radius: 1.5}
+      - {center: [13.527, 28.473], radius: 1.5}
+      - {center: [28.436, 19.486], radius: 1.5}
+      - {center: [28.836, 20.67], radius: 1.5}
+      - {center: [29.235, 21.854], radius: 1.5}
+      - {center: [29.635, 23.039], radius: 1.5}
+      - {center: [11.929, 23.736], radius: 1.5}
+      - {center: [13.271, 23.283], radius: 1.5}
+      - {center: [14.613, 22.83], radius: 1.5}
+      - {center: [15.956, 22.377], radius: 1.5}
+      - {center: [17.298, 21.924], radius: 1.5}
+      - {center: [18.64, 21.471], radius: 1.5}
+      - {center: [19.983, 21.018], radius: 1.5}
+      - {center: [21.325, 20.566], radius: 1.5}
+      - {center: [22.667, 20.113], radius: 1.5}
+      - {center: [24.01, 19.66], radius: 1.5}
+      - {center: [25.352, 19.207], radius: 1.5}
+      - {center: [26.694, 18.754], radius: 1.5}
+      - {center: [28.037, 18.301], radius: 1.5}
+      - {center: [30.567, 25.89], radius: 2.5, velocity: [-0.379, 0.128]}
+    oracle: {waypoints: [[26.345, 39.073], [34.5, 24.25], [34.625, 22.625], [32.375, 15.75], [25.375, 10.625], [16.734, 10.586]], planned_length: 43.0985, driven_length: 41.716, optimal_time: 13.9053, step_limit: 84, oracle_steps: 49, min_clearance: 2.2763, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.186, average_visibility: 6.6376, dispersion: 1.4943, characteristic_dimension: 9.2304, tortuosity: 1.4335, score: 0.37}
   - name: cup_mover-easy-020
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 83
     start: {position: [27.333, 39.698], heading: -0.933}
     target: {center: [31.795, 7.434], radius: 2.0}
     obstacles:
-      - {center: [23.733, 20.042], radius: 1.5}
-      - {center: [23.535, 21.473], radius: 1.5}
-      - {center: [23.337, 22.904], radius: 1.5}
-      - {center: [23.139, 24.334], radius: 1.5}
-      - {center: [22.941, 25.765], radius: 1.5}
-      - {center: [22.743, 27.196], radius: 1.5}
-      - {center: [22.545, 28.627], radius: 1.5}
-      - {center: [22.348, 30.058], radius: 1.5}
-      - {center: [22.15, 31.489], radius: 1.5}
-      - {center: [33.638, 21.412], radius: 1.5}
-      - {center: [33.441, 22.843], radius: 1.5}
-      - {center: [33.243, 24.274], radius: 1.5}
-      - {center: [33.045, 25.704], radius: 1.5}
-      - {center: [32.847, 27.135], radius: 1.5}
-      - {center: [32.649, 28.566], radius: 1.5}
-      - {center: [32.451, 29.997], radius: 1.5}
-      - {center: [32.253, 31.428], radius: 1.5}
-      - {center: [32.055, 32.859], radius: 1.5}
-      - {center: [23.931, 18.611], radius: 1.5}
-      - {center: [25.346, 18.807], radius: 1.5}
-      - {center: [26.761, 19.003], radius: 1.5}
-      - {center: [28.176, 19.198], radius: 1.5}
-      - {center: [29.591, 19.394], radius: 1.5}
-      - {center: [31.006, 19.59], radius: 1.5}
-      - {center: [32.421, 19.785], radius: 1.5}
-      - {center: [33.836, 19.981], radius: 1.5}
-      - {center: [19.271, 34.119], radius: 2.5, velocity: [0.693, 0.096]}
-    oracle: {waypoints: [[27.333, 39.698], [34.625, 36.125], [35.875, 34.625], [37.875, 20.125], [37.875, 18.875], [31.795, 7.434]], planned_length: 38.9164, driven_length: 38.7298, optimal_time: 12.9099, step_limit: 78, oracle_steps: 40, min_clearance: 2.122, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5213, average_visibility: 6.3673, dispersion: 1.7197, characteristic_dimension: 9.5418, tortuosity: 1.1948, score: 0.3376}
+      - {center: [20.292, 19.37], radius: 1.5}
+      - {center: [20.121, 20.608], radius: 1.5}
+      - {center: [19.95, 21.846], radius: 1.5}
+      - {center: [19.779, 23.085], radius: 1.5}
+      - {center: [37.132, 21.699], radius: 1.5}
+      - {center: [36.961, 22.937], radius: 1.5}
+      - {center: [36.79, 24.175], radius: 1.5}
+      - {center: [36.618, 25.413], radius: 1.5}
+      - {center: [20.464, 18.132], radius: 1.5}
+      - {center: [21.867, 18.326], radius: 1.5}
+      - {center: [23.27, 18.52], radius: 1.5}
+      - {center: [24.674, 18.714], radius: 1.5}
+      - {center: [26.077, 18.908], radius: 1.5}
+      - {center: [27.48, 19.102], radius: 1.5}
+      - {center: [28.883, 19.296], radius: 1.5}
+      - {center: [30.287, 19.49], radius: 1.5}
+      - {center: [31.69, 19.684], radius: 1.5}
+      - {center: [33.093, 19.878], radius: 1.5}
+      - {center: [34.497, 20.072], radius: 1.5}
+      - {center: [35.9, 20.267], radius: 1.5}
+      - {center: [37.303, 20.461], radius: 1.5}
+      - {center: [20.367, 26.195], radius: 2.5, velocity: [0.396, 0.055]}
+    oracle: {waypoints: [[27.333, 39.698], [40.75, 28.25], [41.5, 26.5], [42.375, 20.375], [41.875, 18.375], [41.125, 17.25], [31.795, 7.434]], planned_length: 42.6846, driven_length: 41.1615, optimal_time: 13.7205, step_limit: 83, oracle_steps: 44, min_clearance: 3.1756, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3414, average_visibility: 6.7626, dispersion: 1.2326, characteristic_dimension: 10.3558, tortuosity: 1.3105, score: 0.2843}
   - name: cup_mover-easy-021
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 84
-    start: {position: [11.185, 23.53], heading: -0.397}
-    target: {center: [43.642, 27.478], radius: 2.0}
+    step_limit: 81
+    start: {position: [36.379, 33.927], heading: -2.112}
+    target: {center: [11.613, 15.924], radius: 2.0}
     obstacles:
-      - {center: [30.828, 17.757], radius: 1.5}
-      - {center: [29.587, 17.606], radius: 1.5}
-      - {center: [28.346, 17.455], radius: 1.5}
-      - {center: [27.105, 17.304], radius: 1.5}
-      - {center: [28.775, 34.632], radius: 1.5}
-      - {center: [27.534, 34.481], radius: 1.5}
-      - {center: [26.294, 34.331], radius: 1.5}
-      - {center: [25.053, 34.18], radius: 1.5}
-      - {center: [32.068, 17.908], radius: 1.5}
-      - {center: [31.897, 19.314], radius: 1.5}
-      - {center: [31.726, 20.72], radius: 1.5}
-      - {center: [31.555, 22.127], radius: 1.5}
-      - {center: [31.384, 23.533], radius: 1.5}
-      - {center: [31.213, 24.939], radius: 1.5}
-      - {center: [31.042, 26.345], radius: 1.5}
-      - {center: [30.871, 27.752], radius: 1.5}
-      - {center: [30.7, 29.158], radius: 1.5}
-      - {center: [30.529, 30.564], radius: 1.5}
-      - {center: [30.358, 31.971], radius: 1.5}
-      - {center: [30.187, 33.377], radius: 1.5}
-      - {center: [30.016, 34.783], radius: 1.5}
-      - {center: [24.272, 15.748], radius: 2.5, velocity: [-0.048, 0.397]}
-    oracle: {waypoints: [[11.185, 23.53], [25.625, 13.375], [27.625, 13.125], [33.875, 14.125], [37.375, 17.375], [43.642, 27.478]], planned_length: 42.6635, driven_length: 41.7003, optimal_time: 13.9001, step_limit: 84, oracle_steps: 53, min_clearance: 2.0189, buffer: 1.0}
-    metrics: {closest_obstacle: 1.996, average_visibility: 6.5351, dispersion: 1.5698, characteristic_dimension: 8.996, tortuosity: 1.3048, score: 0.3722}
+      - {center: [17.735, 29.699], radius: 1.5}
+      - {center: [18.746, 30.434], radius: 1.5}
+      - {center: [19.757, 31.169], radius: 1.5}
+      - {center: [20.768, 31.904], radius: 1.5}
+      - {center: [27.731, 15.949], radius: 1.5}
+      - {center: [28.742, 16.684], radius: 1.5}
+      - {center: [29.753, 17.419], radius: 1.5}
+      - {center: [30.765, 18.154], radius: 1.5}
+      - {center: [16.724, 28.964], radius: 1.5}
+      - {center: [17.557, 27.818], radius: 1.5}
+      - {center: [18.39, 26.673], radius: 1.5}
+      - {center: [19.223, 25.527], radius: 1.5}
+      - {center: [20.056, 24.381], radius: 1.5}
+      - {center: [20.889, 23.235], radius: 1.5}
+      - {center: [21.722, 22.089], radius: 1.5}
+      - {center: [22.555, 20.943], radius: 1.5}
+      - {center: [23.388, 19.797], radius: 1.5}
+      - {center: [24.221, 18.651], radius: 1.5}
+      - {center: [25.054, 17.506], radius: 1.5}
+      - {center: [25.887, 16.36], radius: 1.5}
+      - {center: [26.72, 15.214], radius: 1.5}
+      - {center: [21.877, 35.481], radius: 2.5, velocity: [0.235, -0.324]}
+    oracle: {waypoints: [[36.379, 33.927], [20.125, 36.875], [17.5, 35.75], [12.75, 32.0], [11.625, 28.125], [11.613, 15.924]], planned_length: 41.663, driven_length: 40.3743, optimal_time: 13.4581, step_limit: 81, oracle_steps: 57, min_clearance: 2.0142, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9629, average_visibility: 6.6038, dispersion: 1.5476, characteristic_dimension: 8.9637, tortuosity: 1.3607, score: 0.3778}
   - name: cup_mover-easy-022
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
-    start: {position: [20.688, 39.963], heading: -0.676}
-    target: {center: [34.912, 10.061], radius: 2.0}
+    step_limit: 86
+    start: {position: [10.112, 15.126], heading: 0.533}
+    target: {center: [39.49, 30.147], radius: 2.0}
     obstacles:
-      - {center: [23.55, 22.243], radius: 1.5}
-      - {center: [22.906, 23.597], radius: 1.5}
-      - {center: [22.262, 24.952], radius: 1.5}
-      - {center: [21.617, 26.306], radius: 1.5}
-      - {center: [20.973, 27.661], radius: 1.5}
-      - {center: [20.329, 29.015], radius: 1.5}
-      - {center: [35.29, 27.827], radius: 1.5}
-      - {center: [34.646, 29.182], radius: 1.5}
-      - {center: [34.001, 30.536], radius: 1.5}
-      - {center: [33.357, 31.891], radius: 1.5}
-      - {center: [32.713, 33.245], radius: 1.5}
-      - {center: [32.068, 34.6], radius: 1.5}
-      - {center: [24.195, 20.888], radius: 1.5}
-      - {center: [25.499, 21.509], radius: 1.5}
-      - {center: [26.804, 22.129], radius: 1.5}
-      - {center: [28.108, 22.75], radius: 1.5}
-      - {center: [29.412, 23.37], radius: 1.5}
-      - {center: [30.717, 23.991], radius: 1.5}
-      - {center: [32.021, 24.611], radius: 1.5}
-      - {center: [33.326, 25.231], radius: 1.5}
-      - {center: [34.63, 25.852], radius: 1.5}
-      - {center: [35.934, 26.472], radius: 1.5}
-      - {center: [31.534, 37.668], radius: 2.5, velocity: [-0.542, -0.258]}
-    oracle: {waypoints: [[20.688, 39.963], [16.125, 29.375], [16.625, 27.125], [20.875, 18.375], [31.875, 10.125], [34.912, 10.061]], planned_length: 40.3495, driven_length: 40.3667, optimal_time: 13.4556, step_limit: 81, oracle_steps: 44, min_clearance: 2.2319, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5027, average_visibility: 6.5519, dispersion: 1.4479, characteristic_dimension: 9.5036, tortuosity: 1.2185, score: 0.3302}
+      - {center: [30.031, 14.884], radius: 1.5}
+      - {center: [28.918, 14.315], radius: 1.5}
+      - {center: [27.805, 13.746], radius: 1.5}
+      - {center: [26.692, 13.177], radius: 1.5}
+      - {center: [22.292, 30.021], radius: 1.5}
+      - {center: [21.179, 29.452], radius: 1.5}
+      - {center: [20.066, 28.883], radius: 1.5}
+      - {center: [18.953, 28.314], radius: 1.5}
+      - {center: [31.143, 15.453], radius: 1.5}
+      - {center: [30.499, 16.715], radius: 1.5}
+      - {center: [29.854, 17.976], radius: 1.5}
+      - {center: [29.209, 19.237], radius: 1.5}
+      - {center: [28.564, 20.499], radius: 1.5}
+      - {center: [27.919, 21.76], radius: 1.5}
+      - {center: [27.274, 23.022], radius: 1.5}
+      - {center: [26.629, 24.283], radius: 1.5}
+      - {center: [25.984, 25.544], radius: 1.5}
+      - {center: [25.339, 26.806], radius: 1.5}
+      - {center: [24.694, 28.067], radius: 1.5}
+      - {center: [24.049, 29.328], radius: 1.5}
+      - {center: [23.404, 30.59], radius: 1.5}
+      - {center: [15.246, 28.972], radius: 2.5, velocity: [0.182, -0.356]}
+    oracle: {waypoints: [[10.112, 15.126], [14.625, 30.875], [15.5, 32.0], [22.375, 35.5], [24.875, 35.375], [39.49, 30.147]], planned_length: 43.5478, driven_length: 42.7147, optimal_time: 14.2382, step_limit: 86, oracle_steps: 59, min_clearance: 1.9945, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9641, average_visibility: 6.6304, dispersion: 1.4091, characteristic_dimension: 8.9841, tortuosity: 1.3198, score: 0.3686}
   - name: cup_mover-easy-023
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 83
     start: {position: [12.43, 33.475], heading: -0.481}
     target: {center: [39.956, 20.354], radius: 2.0}
     obstacles:
-      - {center: [25.472, 20.921], radius: 1.5}
-      - {center: [24.118, 21.567], radius: 1.5}
-      - {center: [22.764, 22.212], radius: 1.5}
-      - {center: [21.41, 22.858], radius: 1.5}
-      - {center: [20.056, 23.503], radius: 1.5}
-      - {center: [18.702, 24.148], radius: 1.5}
-      - {center: [31.066, 32.656], radius: 1.5}
-      - {center: [29.712, 33.302], radius: 1.5}
-      - {center: [28.358, 33.947], radius: 1.5}
-      - {center: [27.004, 34.593], radius: 1.5}
-      - {center: [25.65, 35.238], radius: 1.5}
-      - {center: [24.296, 35.884], radius: 1.5}
-      - {center: [26.826, 20.276], radius: 1.5}
-      - {center: [27.448, 21.58], radius: 1.5}
-      - {center: [28.069, 22.884], radius: 1.5}
-      - {center: [28.691, 24.188], radius: 1.5}
-      - {center: [29.312, 25.492], radius: 1.5}
-      - {center: [29.934, 26.795], radius: 1.5}
-      - {center: [30.555, 28.099], radius: 1.5}
-      - {center: [31.177, 29.403], radius: 1.5}
-      - {center: [31.798, 30.707], radius: 1.5}
-      - {center: [32.42, 32.011], radius: 1.5}
-      - {center: [22.131, 38.315], radius: 2.5, velocity: [-0.258, -0.542]}
-    oracle: {waypoints: [[12.43, 33.475], [14.875, 22.375], [16.625, 20.375], [26.125, 16.125], [28.375, 16.375], [39.956, 20.354]], planned_length: 38.9403, driven_length: 38.6252, optimal_time: 12.8751, step_limit: 78, oracle_steps: 41, min_clearance: 2.2352, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5483, average_visibility: 6.5192, dispersion: 1.5796, characteristic_dimension: 9.5533, tortuosity: 1.277, score: 0.3393}
+      - {center: [24.837, 19.008], radius: 1.5}
+      - {center: [23.709, 19.546], radius: 1.5}
+      - {center: [22.581, 20.084], radius: 1.5}
+      - {center: [21.452, 20.622], radius: 1.5}
+      - {center: [32.152, 34.354], radius: 1.5}
+      - {center: [31.024, 34.892], radius: 1.5}
+      - {center: [29.895, 35.43], radius: 1.5}
+      - {center: [28.767, 35.968], radius: 1.5}
+      - {center: [25.966, 18.471], radius: 1.5}
+      - {center: [26.575, 19.749], radius: 1.5}
+      - {center: [27.185, 21.028], radius: 1.5}
+      - {center: [27.794, 22.307], radius: 1.5}
+      - {center: [28.404, 23.586], radius: 1.5}
+      - {center: [29.014, 24.865], radius: 1.5}
+      - {center: [29.623, 26.143], radius: 1.5}
+      - {center: [30.233, 27.422], radius: 1.5}
+      - {center: [30.842, 28.701], radius: 1.5}
+      - {center: [31.452, 29.98], radius: 1.5}
+      - {center: [32.061, 31.259], radius: 1.5}
+      - {center: [32.671, 32.538], radius: 1.5}
+      - {center: [33.281, 33.816], radius: 1.5}
+      - {center: [25.742, 36.594], radius: 2.5, velocity: [-0.172, -0.361]}
+    oracle: {waypoints: [[12.43, 33.475], [17.25, 17.875], [19.25, 16.125], [25.125, 13.5], [27.25, 13.625], [39.956, 20.354]], planned_length: 41.9265, driven_length: 41.4447, optimal_time: 13.8149, step_limit: 83, oracle_steps: 46, min_clearance: 3.0835, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3258, average_visibility: 6.7467, dispersion: 1.2899, characteristic_dimension: 10.3404, tortuosity: 1.3749, score: 0.2942}
   - name: cup_mover-easy-024
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 79
+    step_limit: 81
     start: {position: [40.513, 31.281], heading: -3.092}
     target: {center: [12.886, 19.11], radius: 2.0}
     obstacles:
@@ -833,13 +797,13 @@ layouts:
       - {center: [24.666, 17.972], radius: 1.5}
       - {center: [25.237, 16.676], radius: 1.5}
       - {center: [26.062, 34.647], radius: 2.5, velocity: [0.161, -0.366]}
-    oracle: {waypoints: [[40.513, 31.281], [33.125, 16.125], [31.375, 14.875], [26.125, 12.625], [24.125, 12.625], [12.886, 19.11]], planned_length: 39.699, driven_length: 39.026, optimal_time: 13.0087, step_limit: 79, oracle_steps: 42, min_clearance: 2.3124, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5141, average_visibility: 6.6232, dispersion: 1.3625, characteristic_dimension: 9.55, tortuosity: 1.315, score: 0.3368}
+    oracle: {waypoints: [[40.513, 31.281], [33.875, 15.75], [31.875, 14.125], [26.125, 11.75], [23.75, 11.875], [12.886, 19.11]], planned_length: 41.1191, driven_length: 40.4939, optimal_time: 13.498, step_limit: 81, oracle_steps: 46, min_clearance: 3.2228, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3209, average_visibility: 6.7329, dispersion: 1.3735, characteristic_dimension: 10.3653, tortuosity: 1.3621, score: 0.295}
   - name: cup_mover-easy-025
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 79
+    step_limit: 80
     start: {position: [35.18, 35.746], heading: -2.122}
     target: {center: [13.971, 13.204], radius: 2.0}
     obstacles:
@@ -865,116 +829,109 @@ layouts:
       - {center: [29.091, 16.909], radius: 1.5}
       - {center: [30.123, 15.938], radius: 1.5}
       - {center: [33.702, 23.555], radius: 2.5, velocity: [-0.291, 0.274]}
-    oracle: {waypoints: [[35.18, 35.746], [20.375, 35.375], [18.875, 34.625], [13.875, 29.375], [13.625, 26.625], [13.971, 13.204]], planned_length: 39.9235, driven_length: 39.145, optimal_time: 13.0483, step_limit: 79, oracle_steps: 42, min_clearance: 2.2121, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.6447, dispersion: 1.2919, characteristic_dimension: 9.5058, tortuosity: 1.2899, score: 0.3326}
+    oracle: {waypoints: [[35.18, 35.746], [20.125, 36.125], [18.5, 35.5], [13.125, 29.625], [12.875, 26.375], [13.971, 13.204]], planned_length: 41.2397, driven_length: 39.7966, optimal_time: 13.2655, step_limit: 80, oracle_steps: 45, min_clearance: 3.1226, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.26, average_visibility: 6.7441, dispersion: 1.2771, characteristic_dimension: 10.2702, tortuosity: 1.3324, score: 0.293}
   - name: cup_mover-easy-026
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 83
     start: {position: [31.177, 12.063], heading: 1.842}
     target: {center: [15.036, 37.511], radius: 2.0}
     obstacles:
-      - {center: [27.702, 30.549], radius: 1.5}
-      - {center: [28.506, 29.282], radius: 1.5}
-      - {center: [29.309, 28.015], radius: 1.5}
-      - {center: [30.112, 26.748], radius: 1.5}
-      - {center: [30.916, 25.482], radius: 1.5}
-      - {center: [31.719, 24.215], radius: 1.5}
-      - {center: [16.724, 23.585], radius: 1.5}
-      - {center: [17.528, 22.319], radius: 1.5}
-      - {center: [18.331, 21.052], radius: 1.5}
-      - {center: [19.134, 19.785], radius: 1.5}
-      - {center: [19.938, 18.519], radius: 1.5}
-      - {center: [20.741, 17.252], radius: 1.5}
-      - {center: [26.899, 31.815], radius: 1.5}
-      - {center: [25.679, 31.042], radius: 1.5}
-      - {center: [24.459, 30.268], radius: 1.5}
-      - {center: [23.239, 29.494], radius: 1.5}
-      - {center: [22.02, 28.721], radius: 1.5}
-      - {center: [20.8, 27.947], radius: 1.5}
-      - {center: [19.58, 27.173], radius: 1.5}
-      - {center: [18.36, 26.399], radius: 1.5}
-      - {center: [17.141, 25.626], radius: 1.5}
-      - {center: [15.921, 24.852], radius: 1.5}
-      - {center: [34.605, 22.493], radius: 2.5, velocity: [-0.507, -0.321]}
-    oracle: {waypoints: [[31.177, 12.063], [19.125, 13.375], [17.625, 14.625], [11.875, 23.625], [11.875, 25.875], [15.036, 37.511]], planned_length: 39.0635, driven_length: 38.7506, optimal_time: 12.9169, step_limit: 78, oracle_steps: 42, min_clearance: 2.1827, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5136, average_visibility: 6.4886, dispersion: 1.5696, characteristic_dimension: 9.5261, tortuosity: 1.2963, score: 0.344}
+      - {center: [29.257, 31.831], radius: 1.5}
+      - {center: [29.927, 30.775], radius: 1.5}
+      - {center: [30.596, 29.72], radius: 1.5}
+      - {center: [31.266, 28.664], radius: 1.5}
+      - {center: [14.901, 22.725], radius: 1.5}
+      - {center: [15.571, 21.67], radius: 1.5}
+      - {center: [16.24, 20.614], radius: 1.5}
+      - {center: [16.91, 19.559], radius: 1.5}
+      - {center: [28.588, 32.886], radius: 1.5}
+      - {center: [27.391, 32.128], radius: 1.5}
+      - {center: [26.195, 31.369], radius: 1.5}
+      - {center: [24.999, 30.61], radius: 1.5}
+      - {center: [23.802, 29.851], radius: 1.5}
+      - {center: [22.606, 29.092], radius: 1.5}
+      - {center: [21.41, 28.334], radius: 1.5}
+      - {center: [20.213, 27.575], radius: 1.5}
+      - {center: [19.017, 26.816], radius: 1.5}
+      - {center: [17.821, 26.057], radius: 1.5}
+      - {center: [16.624, 25.298], radius: 1.5}
+      - {center: [15.428, 24.54], radius: 1.5}
+      - {center: [14.232, 23.781], radius: 1.5}
+      - {center: [32.462, 25.871], radius: 2.5, velocity: [-0.338, -0.214]}
+    oracle: {waypoints: [[31.177, 12.063], [14.5, 15.125], [12.75, 16.75], [9.5, 22.125], [9.25, 24.375], [15.036, 37.511]], planned_length: 42.2427, driven_length: 41.346, optimal_time: 13.782, step_limit: 83, oracle_steps: 47, min_clearance: 3.103, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2976, average_visibility: 6.7376, dispersion: 1.3647, characteristic_dimension: 10.3, tortuosity: 1.4018, score: 0.3008}
   - name: cup_mover-easy-027
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 76
+    step_limit: 83
     start: {position: [15.811, 10.075], heading: 1.075}
     target: {center: [30.353, 38.126], radius: 2.0}
     obstacles:
-      - {center: [28.479, 23.144], radius: 1.5}
-      - {center: [27.788, 21.812], radius: 1.5}
-      - {center: [27.098, 20.48], radius: 1.5}
-      - {center: [26.408, 19.149], radius: 1.5}
-      - {center: [25.717, 17.817], radius: 1.5}
-      - {center: [25.027, 16.485], radius: 1.5}
-      - {center: [16.938, 29.127], radius: 1.5}
-      - {center: [16.247, 27.795], radius: 1.5}
-      - {center: [15.557, 26.463], radius: 1.5}
-      - {center: [14.866, 25.132], radius: 1.5}
-      - {center: [14.176, 23.8], radius: 1.5}
-      - {center: [13.486, 22.468], radius: 1.5}
-      - {center: [29.169, 24.475], radius: 1.5}
-      - {center: [27.887, 25.14], radius: 1.5}
-      - {center: [26.604, 25.805], radius: 1.5}
-      - {center: [25.322, 26.47], radius: 1.5}
-      - {center: [24.04, 27.135], radius: 1.5}
-      - {center: [22.757, 27.799], radius: 1.5}
-      - {center: [21.475, 28.464], radius: 1.5}
-      - {center: [20.193, 29.129], radius: 1.5}
-      - {center: [18.91, 29.794], radius: 1.5}
-      - {center: [17.628, 30.459], radius: 1.5}
-      - {center: [25.576, 12.821], radius: 2.5, velocity: [-0.533, 0.276]}
-    oracle: {waypoints: [[15.811, 10.075], [27.125, 12.875], [30.375, 16.125], [33.375, 24.125], [30.353, 38.126]], planned_length: 39.1189, driven_length: 37.8814, optimal_time: 12.6271, step_limit: 76, oracle_steps: 55, min_clearance: 2.0656, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0269, average_visibility: 6.4246, dispersion: 1.9494, characteristic_dimension: 9.0434, tortuosity: 1.2381, score: 0.3746}
+      - {center: [30.369, 22.445], radius: 1.5}
+      - {center: [29.794, 21.335], radius: 1.5}
+      - {center: [29.219, 20.226], radius: 1.5}
+      - {center: [28.644, 19.116], radius: 1.5}
+      - {center: [15.277, 30.269], radius: 1.5}
+      - {center: [14.702, 29.16], radius: 1.5}
+      - {center: [14.126, 28.05], radius: 1.5}
+      - {center: [13.551, 26.94], radius: 1.5}
+      - {center: [30.945, 23.555], radius: 1.5}
+      - {center: [29.687, 24.207], radius: 1.5}
+      - {center: [28.429, 24.859], radius: 1.5}
+      - {center: [27.172, 25.511], radius: 1.5}
+      - {center: [25.914, 26.163], radius: 1.5}
+      - {center: [24.656, 26.815], radius: 1.5}
+      - {center: [23.399, 27.467], radius: 1.5}
+      - {center: [22.141, 28.119], radius: 1.5}
+      - {center: [20.883, 28.771], radius: 1.5}
+      - {center: [19.625, 29.423], radius: 1.5}
+      - {center: [18.368, 30.075], radius: 1.5}
+      - {center: [17.11, 30.727], radius: 1.5}
+      - {center: [15.852, 31.379], radius: 1.5}
+      - {center: [27.417, 16.373], radius: 2.5, velocity: [-0.355, 0.184]}
+    oracle: {waypoints: [[15.811, 10.075], [31.5, 15.0], [32.75, 16.25], [35.875, 22.625], [35.75, 25.0], [30.353, 38.126]], planned_length: 41.8819, driven_length: 41.2963, optimal_time: 13.7654, step_limit: 83, oracle_steps: 48, min_clearance: 2.1985, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0685, average_visibility: 6.615, dispersion: 1.5385, characteristic_dimension: 9.1057, tortuosity: 1.3255, score: 0.3669}
   - name: cup_mover-easy-028
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 82
+    step_limit: 87
     start: {position: [35.86, 11.191], heading: 1.717}
     target: {center: [16.183, 38.809], radius: 2.0}
     obstacles:
-      - {center: [28.064, 29.818], radius: 1.5}
-      - {center: [28.902, 28.641], radius: 1.5}
-      - {center: [29.74, 27.465], radius: 1.5}
-      - {center: [30.578, 26.288], radius: 1.5}
-      - {center: [31.416, 25.112], radius: 1.5}
-      - {center: [32.255, 23.936], radius: 1.5}
-      - {center: [33.093, 22.759], radius: 1.5}
-      - {center: [33.931, 21.583], radius: 1.5}
-      - {center: [34.769, 20.406], radius: 1.5}
-      - {center: [19.92, 24.015], radius: 1.5}
-      - {center: [20.758, 22.839], radius: 1.5}
-      - {center: [21.596, 21.662], radius: 1.5}
-      - {center: [22.434, 20.486], radius: 1.5}
-      - {center: [23.272, 19.31], radius: 1.5}
-      - {center: [24.11, 18.133], radius: 1.5}
-      - {center: [24.948, 16.957], radius: 1.5}
-      - {center: [25.786, 15.78], radius: 1.5}
-      - {center: [26.625, 14.604], radius: 1.5}
-      - {center: [27.226, 30.994], radius: 1.5}
-      - {center: [26.062, 30.165], radius: 1.5}
-      - {center: [24.899, 29.336], radius: 1.5}
-      - {center: [23.735, 28.507], radius: 1.5}
-      - {center: [22.572, 27.678], radius: 1.5}
-      - {center: [21.408, 26.849], radius: 1.5}
-      - {center: [20.245, 26.021], radius: 1.5}
-      - {center: [19.081, 25.192], radius: 1.5}
-      - {center: [38.535, 19.406], radius: 2.5, velocity: [-0.57, -0.406]}
-    oracle: {waypoints: [[35.86, 11.191], [38.875, 19.875], [38.625, 22.125], [30.125, 33.875], [22.625, 38.875], [16.183, 38.809]], planned_length: 41.4147, driven_length: 40.6244, optimal_time: 13.5415, step_limit: 82, oracle_steps: 61, min_clearance: 2.0579, buffer: 1.0}
-    metrics: {closest_obstacle: 2.014, average_visibility: 6.338, dispersion: 1.8802, characteristic_dimension: 9.0518, tortuosity: 1.2213, score: 0.3734}
+      - {center: [30.802, 32.007], radius: 1.5}
+      - {center: [31.527, 30.989], radius: 1.5}
+      - {center: [32.252, 29.971], radius: 1.5}
+      - {center: [32.978, 28.953], radius: 1.5}
+      - {center: [16.956, 22.143], radius: 1.5}
+      - {center: [17.681, 21.125], radius: 1.5}
+      - {center: [18.407, 20.107], radius: 1.5}
+      - {center: [19.132, 19.089], radius: 1.5}
+      - {center: [30.076, 33.025], radius: 1.5}
+      - {center: [28.923, 32.203], radius: 1.5}
+      - {center: [27.769, 31.381], radius: 1.5}
+      - {center: [26.615, 30.559], radius: 1.5}
+      - {center: [25.461, 29.737], radius: 1.5}
+      - {center: [24.307, 28.915], radius: 1.5}
+      - {center: [23.154, 28.093], radius: 1.5}
+      - {center: [22.0, 27.271], radius: 1.5}
+      - {center: [20.846, 26.449], radius: 1.5}
+      - {center: [19.692, 25.627], radius: 1.5}
+      - {center: [18.538, 24.805], radius: 1.5}
+      - {center: [17.385, 23.983], radius: 1.5}
+      - {center: [16.231, 23.161], radius: 1.5}
+      - {center: [33.893, 25.921], radius: 2.5, velocity: [-0.326, -0.232]}
+    oracle: {waypoints: [[35.86, 11.191], [37.875, 30.0], [36.75, 32.25], [33.125, 37.0], [25.625, 38.875], [16.183, 38.809]], planned_length: 44.5805, driven_length: 43.4665, optimal_time: 14.4888, step_limit: 87, oracle_steps: 47, min_clearance: 3.0208, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.9419, average_visibility: 6.6805, dispersion: 1.4889, characteristic_dimension: 9.9602, tortuosity: 1.3146, score: 0.3152}
   - name: cup_mover-easy-029
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
+    step_limit: 84
     start: {position: [18.973, 41.284], heading: -1.666}
     target: {center: [25.343, 11.149], radius: 2.0}
     obstacles:
@@ -1000,13 +957,13 @@ layouts:
       - {center: [30.494, 24.318], radius: 1.5}
       - {center: [31.88, 24.611], radius: 1.5}
       - {center: [14.453, 29.104], radius: 2.5, velocity: [0.391, 0.083]}
-    oracle: {waypoints: [[18.973, 41.284], [10.375, 27.625], [10.125, 25.625], [11.375, 19.625], [12.625, 17.875], [25.343, 11.149]], planned_length: 40.8218, driven_length: 40.1303, optimal_time: 13.3768, step_limit: 81, oracle_steps: 44, min_clearance: 2.2677, buffer: 1.0}
-    metrics: {closest_obstacle: 2.1251, average_visibility: 6.4945, dispersion: 1.6606, characteristic_dimension: 9.1256, tortuosity: 1.3253, score: 0.3709}
+    oracle: {waypoints: [[18.973, 41.284], [9.625, 28.0], [9.25, 25.375], [10.5, 19.5], [12.0, 17.25], [25.343, 11.149]], planned_length: 42.2774, driven_length: 41.7454, optimal_time: 13.9151, step_limit: 84, oracle_steps: 46, min_clearance: 2.672, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.4581, average_visibility: 6.6339, dispersion: 1.6374, characteristic_dimension: 9.4826, tortuosity: 1.3726, score: 0.353}
   - name: cup_mover-easy-030
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
+    step_limit: 84
     start: {position: [33.729, 12.635], heading: 1.673}
     target: {center: [15.372, 38.486], radius: 2.0}
     obstacles:
@@ -1032,50 +989,45 @@ layouts:
       - {center: [17.496, 25.372], radius: 1.5}
       - {center: [16.341, 24.552], radius: 1.5}
       - {center: [21.682, 18.533], radius: 2.5, velocity: [0.326, 0.232]}
-    oracle: {waypoints: [[33.729, 12.635], [17.125, 16.875], [15.375, 18.625], [12.375, 23.125], [12.125, 24.875], [15.372, 38.486]], planned_length: 40.7807, driven_length: 40.3723, optimal_time: 13.4574, step_limit: 81, oracle_steps: 44, min_clearance: 2.344, buffer: 1.0}
-    metrics: {closest_obstacle: 2.3739, average_visibility: 6.5207, dispersion: 1.6485, characteristic_dimension: 9.384, tortuosity: 1.2862, score: 0.3516}
+    oracle: {waypoints: [[33.729, 12.635], [16.75, 16.125], [14.75, 18.125], [11.625, 22.875], [11.375, 25.25], [15.372, 38.486]], planned_length: 42.0626, driven_length: 41.624, optimal_time: 13.8747, step_limit: 84, oracle_steps: 47, min_clearance: 2.9182, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.8105, average_visibility: 6.65, dispersion: 1.6353, characteristic_dimension: 9.8208, tortuosity: 1.3267, score: 0.3285}
   - name: cup_mover-easy-031
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
+    step_limit: 87
     start: {position: [18.536, 38.999], heading: -1.238}
     target: {center: [22.715, 6.76], radius: 2.0}
     obstacles:
-      - {center: [15.502, 19.213], radius: 1.5}
-      - {center: [15.317, 20.646], radius: 1.5}
-      - {center: [15.131, 22.078], radius: 1.5}
-      - {center: [14.945, 23.511], radius: 1.5}
-      - {center: [14.76, 24.943], radius: 1.5}
-      - {center: [14.574, 26.376], radius: 1.5}
-      - {center: [14.388, 27.808], radius: 1.5}
-      - {center: [14.203, 29.241], radius: 1.5}
-      - {center: [14.017, 30.673], radius: 1.5}
-      - {center: [25.42, 20.499], radius: 1.5}
-      - {center: [25.234, 21.931], radius: 1.5}
-      - {center: [25.048, 23.364], radius: 1.5}
-      - {center: [24.862, 24.796], radius: 1.5}
-      - {center: [24.677, 26.229], radius: 1.5}
-      - {center: [24.491, 27.661], radius: 1.5}
-      - {center: [24.305, 29.094], radius: 1.5}
-      - {center: [24.12, 30.526], radius: 1.5}
-      - {center: [23.934, 31.959], radius: 1.5}
-      - {center: [15.688, 17.781], radius: 1.5}
-      - {center: [17.105, 17.965], radius: 1.5}
-      - {center: [18.522, 18.148], radius: 1.5}
-      - {center: [19.938, 18.332], radius: 1.5}
-      - {center: [21.355, 18.516], radius: 1.5}
-      - {center: [22.772, 18.699], radius: 1.5}
-      - {center: [24.188, 18.883], radius: 1.5}
-      - {center: [25.605, 19.066], radius: 1.5}
-      - {center: [9.801, 33.152], radius: 2.5, velocity: [0.694, 0.09]}
-    oracle: {waypoints: [[18.536, 38.999], [26.625, 35.125], [27.875, 33.375], [29.625, 19.375], [29.625, 17.875], [22.715, 6.76]], planned_length: 39.8162, driven_length: 40.007, optimal_time: 13.3357, step_limit: 81, oracle_steps: 42, min_clearance: 2.182, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5181, average_visibility: 6.3769, dispersion: 1.7143, characteristic_dimension: 9.5226, tortuosity: 1.2248, score: 0.3418}
+      - {center: [12.057, 18.571], radius: 1.5}
+      - {center: [11.896, 19.81], radius: 1.5}
+      - {center: [11.735, 21.05], radius: 1.5}
+      - {center: [11.574, 22.29], radius: 1.5}
+      - {center: [28.915, 20.756], radius: 1.5}
+      - {center: [28.755, 21.996], radius: 1.5}
+      - {center: [28.594, 23.235], radius: 1.5}
+      - {center: [28.433, 24.475], radius: 1.5}
+      - {center: [12.217, 17.331], radius: 1.5}
+      - {center: [13.622, 17.513], radius: 1.5}
+      - {center: [15.027, 17.695], radius: 1.5}
+      - {center: [16.432, 17.877], radius: 1.5}
+      - {center: [17.837, 18.059], radius: 1.5}
+      - {center: [19.242, 18.242], radius: 1.5}
+      - {center: [20.647, 18.424], radius: 1.5}
+      - {center: [22.052, 18.606], radius: 1.5}
+      - {center: [23.456, 18.788], radius: 1.5}
+      - {center: [24.861, 18.97], radius: 1.5}
+      - {center: [26.266, 19.152], radius: 1.5}
+      - {center: [27.671, 19.334], radius: 1.5}
+      - {center: [29.076, 19.516], radius: 1.5}
+      - {center: [10.829, 25.218], radius: 2.5, velocity: [0.397, 0.051]}
+    oracle: {waypoints: [[18.536, 38.999], [32.625, 27.25], [33.5, 24.625], [34.125, 19.375], [33.625, 17.375], [32.875, 16.25], [22.715, 6.76]], planned_length: 43.7154, driven_length: 43.1467, optimal_time: 14.3822, step_limit: 87, oracle_steps: 47, min_clearance: 3.1873, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3167, average_visibility: 6.7616, dispersion: 1.2273, characteristic_dimension: 10.3299, tortuosity: 1.3447, score: 0.2894}
   - name: cup_mover-easy-032
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 83
+    step_limit: 86
     start: {position: [8.724, 19.633], heading: 0.369}
     target: {center: [41.352, 23.117], radius: 2.0}
     obstacles:
@@ -1101,194 +1053,173 @@ layouts:
       - {center: [27.652, 29.521], radius: 1.5}
       - {center: [27.502, 30.93], radius: 1.5}
       - {center: [21.316, 13.511], radius: 2.5, velocity: [-0.042, 0.398]}
-    oracle: {waypoints: [[8.724, 19.633], [22.875, 9.625], [25.125, 9.375], [30.875, 10.125], [32.375, 11.375], [41.352, 23.117]], planned_length: 42.1279, driven_length: 41.4006, optimal_time: 13.8002, step_limit: 83, oracle_steps: 46, min_clearance: 2.1756, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0696, average_visibility: 6.5172, dispersion: 1.5529, characteristic_dimension: 9.0719, tortuosity: 1.2839, score: 0.3657}
+    oracle: {waypoints: [[8.724, 19.633], [22.75, 8.75], [25.5, 8.625], [31.25, 9.375], [33.0, 10.625], [41.352, 23.117]], planned_length: 43.482, driven_length: 42.5429, optimal_time: 14.181, step_limit: 86, oracle_steps: 48, min_clearance: 2.3152, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.3441, average_visibility: 6.6441, dispersion: 1.4971, characteristic_dimension: 9.353, tortuosity: 1.3251, score: 0.3505}
   - name: cup_mover-easy-033
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 82
     start: {position: [15.991, 39.147], heading: -1.624}
     target: {center: [27.058, 10.512], radius: 2.0}
     obstacles:
-      - {center: [18.71, 21.15], radius: 1.5}
-      - {center: [18.189, 22.497], radius: 1.5}
-      - {center: [17.669, 23.844], radius: 1.5}
-      - {center: [17.148, 25.192], radius: 1.5}
-      - {center: [16.627, 26.539], radius: 1.5}
-      - {center: [16.106, 27.886], radius: 1.5}
-      - {center: [15.586, 29.234], radius: 1.5}
-      - {center: [15.065, 30.581], radius: 1.5}
-      - {center: [14.544, 31.928], radius: 1.5}
-      - {center: [28.038, 24.755], radius: 1.5}
-      - {center: [27.517, 26.102], radius: 1.5}
-      - {center: [26.996, 27.45], radius: 1.5}
-      - {center: [26.475, 28.797], radius: 1.5}
-      - {center: [25.955, 30.144], radius: 1.5}
-      - {center: [25.434, 31.492], radius: 1.5}
-      - {center: [24.913, 32.839], radius: 1.5}
-      - {center: [24.392, 34.186], radius: 1.5}
-      - {center: [23.872, 35.534], radius: 1.5}
-      - {center: [19.231, 19.803], radius: 1.5}
-      - {center: [20.563, 20.318], radius: 1.5}
-      - {center: [21.896, 20.833], radius: 1.5}
-      - {center: [23.228, 21.348], radius: 1.5}
-      - {center: [24.561, 21.863], radius: 1.5}
-      - {center: [25.893, 22.378], radius: 1.5}
-      - {center: [27.226, 22.893], radius: 1.5}
-      - {center: [28.558, 23.408], radius: 1.5}
-      - {center: [24.019, 38.807], radius: 2.5, velocity: [-0.653, -0.252]}
-    oracle: {waypoints: [[15.991, 39.147], [11.375, 34.625], [10.375, 32.625], [10.625, 30.375], [15.875, 17.375], [24.125, 10.625], [27.058, 10.512]], planned_length: 38.5766, driven_length: 38.7457, optimal_time: 12.9152, step_limit: 78, oracle_steps: 41, min_clearance: 2.2989, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5053, average_visibility: 6.3867, dispersion: 1.9231, characteristic_dimension: 9.5197, tortuosity: 1.2566, score: 0.3513}
+      - {center: [15.516, 19.707], radius: 1.5}
+      - {center: [15.065, 20.873], radius: 1.5}
+      - {center: [14.614, 22.039], radius: 1.5}
+      - {center: [14.164, 23.204], radius: 1.5}
+      - {center: [31.372, 25.836], radius: 1.5}
+      - {center: [30.922, 27.001], radius: 1.5}
+      - {center: [30.471, 28.167], radius: 1.5}
+      - {center: [30.02, 29.333], radius: 1.5}
+      - {center: [15.966, 18.541], radius: 1.5}
+      - {center: [17.288, 19.051], radius: 1.5}
+      - {center: [18.609, 19.562], radius: 1.5}
+      - {center: [19.93, 20.073], radius: 1.5}
+      - {center: [21.252, 20.584], radius: 1.5}
+      - {center: [22.573, 21.094], radius: 1.5}
+      - {center: [23.895, 21.605], radius: 1.5}
+      - {center: [25.216, 22.116], radius: 1.5}
+      - {center: [26.537, 22.627], radius: 1.5}
+      - {center: [27.859, 23.137], radius: 1.5}
+      - {center: [29.18, 23.648], radius: 1.5}
+      - {center: [30.502, 24.159], radius: 1.5}
+      - {center: [31.823, 24.67], radius: 1.5}
+      - {center: [26.903, 31.345], radius: 2.5, velocity: [-0.373, -0.144]}
+    oracle: {waypoints: [[15.991, 39.147], [9.25, 24.25], [9.375, 21.75], [11.875, 15.625], [19.125, 10.625], [27.058, 10.512]], planned_length: 42.2106, driven_length: 40.8309, optimal_time: 13.6103, step_limit: 82, oracle_steps: 45, min_clearance: 3.2055, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2233, average_visibility: 6.7701, dispersion: 1.1882, characteristic_dimension: 10.2814, tortuosity: 1.375, score: 0.2958}
   - name: cup_mover-easy-034
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 82
+    step_limit: 85
     start: {position: [17.426, 9.503], heading: 1.462}
     target: {center: [30.151, 39.987], radius: 2.0}
     obstacles:
-      - {center: [30.214, 24.428], radius: 1.5}
-      - {center: [29.658, 23.095], radius: 1.5}
-      - {center: [29.102, 21.762], radius: 1.5}
-      - {center: [28.545, 20.429], radius: 1.5}
-      - {center: [27.989, 19.096], radius: 1.5}
-      - {center: [27.432, 17.763], radius: 1.5}
-      - {center: [26.876, 16.43], radius: 1.5}
-      - {center: [26.32, 15.097], radius: 1.5}
-      - {center: [25.763, 13.764], radius: 1.5}
-      - {center: [20.986, 28.28], radius: 1.5}
-      - {center: [20.43, 26.947], radius: 1.5}
-      - {center: [19.873, 25.614], radius: 1.5}
-      - {center: [19.317, 24.281], radius: 1.5}
-      - {center: [18.76, 22.948], radius: 1.5}
-      - {center: [18.204, 21.615], radius: 1.5}
-      - {center: [17.648, 20.282], radius: 1.5}
-      - {center: [17.091, 18.949], radius: 1.5}
-      - {center: [16.535, 17.616], radius: 1.5}
-      - {center: [30.771, 25.761], radius: 1.5}
-      - {center: [29.453, 26.311], radius: 1.5}
-      - {center: [28.134, 26.861], radius: 1.5}
-      - {center: [26.816, 27.412], radius: 1.5}
-      - {center: [25.498, 27.962], radius: 1.5}
-      - {center: [24.179, 28.512], radius: 1.5}
-      - {center: [22.861, 29.063], radius: 1.5}
-      - {center: [21.543, 29.613], radius: 1.5}
-      - {center: [27.625, 9.736], radius: 2.5, velocity: [-0.646, 0.27]}
-    oracle: {waypoints: [[17.426, 9.503], [12.625, 16.125], [12.375, 18.375], [18.125, 31.875], [26.375, 39.875], [30.151, 39.987]], planned_length: 40.3862, driven_length: 40.8042, optimal_time: 13.6014, step_limit: 82, oracle_steps: 43, min_clearance: 2.2046, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5039, average_visibility: 6.4293, dispersion: 1.6442, characteristic_dimension: 9.5039, tortuosity: 1.2226, score: 0.3391}
+      - {center: [33.519, 23.259], radius: 1.5}
+      - {center: [33.038, 22.106], radius: 1.5}
+      - {center: [32.556, 20.952], radius: 1.5}
+      - {center: [32.075, 19.798], radius: 1.5}
+      - {center: [17.831, 29.808], radius: 1.5}
+      - {center: [17.35, 28.654], radius: 1.5}
+      - {center: [16.868, 27.501], radius: 1.5}
+      - {center: [16.387, 26.347], radius: 1.5}
+      - {center: [34.001, 24.413], radius: 1.5}
+      - {center: [32.693, 24.958], radius: 1.5}
+      - {center: [31.386, 25.504], radius: 1.5}
+      - {center: [30.079, 26.05], radius: 1.5}
+      - {center: [28.771, 26.595], radius: 1.5}
+      - {center: [27.464, 27.141], radius: 1.5}
+      - {center: [26.157, 27.687], radius: 1.5}
+      - {center: [24.849, 28.233], radius: 1.5}
+      - {center: [23.542, 28.778], radius: 1.5}
+      - {center: [22.235, 29.324], radius: 1.5}
+      - {center: [20.927, 29.87], radius: 1.5}
+      - {center: [19.62, 30.415], radius: 1.5}
+      - {center: [18.313, 30.961], radius: 1.5}
+      - {center: [30.706, 17.119], radius: 2.5, velocity: [-0.369, 0.154]}
+    oracle: {waypoints: [[17.426, 9.503], [11.5, 25.25], [11.625, 27.875], [14.5, 34.25], [24.125, 39.875], [30.151, 39.987]], planned_length: 43.6216, driven_length: 42.0345, optimal_time: 14.0115, step_limit: 85, oracle_steps: 46, min_clearance: 3.1314, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2644, average_visibility: 6.7744, dispersion: 1.1591, characteristic_dimension: 10.2981, tortuosity: 1.3205, score: 0.2871}
   - name: cup_mover-easy-035
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 77
+    step_limit: 81
     start: {position: [11.226, 18.656], heading: 0.558}
     target: {center: [40.409, 28.333], radius: 2.0}
     obstacles:
-      - {center: [29.521, 18.187], radius: 1.5}
-      - {center: [28.15, 17.733], radius: 1.5}
-      - {center: [26.779, 17.278], radius: 1.5}
-      - {center: [25.408, 16.824], radius: 1.5}
-      - {center: [24.037, 16.369], radius: 1.5}
-      - {center: [22.666, 15.914], radius: 1.5}
-      - {center: [21.295, 15.46], radius: 1.5}
-      - {center: [19.924, 15.005], radius: 1.5}
-      - {center: [18.553, 14.55], radius: 1.5}
-      - {center: [26.373, 27.679], radius: 1.5}
-      - {center: [25.002, 27.225], radius: 1.5}
-      - {center: [23.631, 26.77], radius: 1.5}
-      - {center: [22.26, 26.315], radius: 1.5}
-      - {center: [20.889, 25.861], radius: 1.5}
-      - {center: [19.518, 25.406], radius: 1.5}
-      - {center: [18.147, 24.951], radius: 1.5}
-      - {center: [16.776, 24.497], radius: 1.5}
-      - {center: [15.405, 24.042], radius: 1.5}
-      - {center: [30.892, 18.642], radius: 1.5}
-      - {center: [30.442, 19.998], radius: 1.5}
-      - {center: [29.993, 21.354], radius: 1.5}
-      - {center: [29.543, 22.71], radius: 1.5}
-      - {center: [29.093, 24.066], radius: 1.5}
-      - {center: [28.644, 25.422], radius: 1.5}
-      - {center: [28.194, 26.778], radius: 1.5}
-      - {center: [27.744, 28.134], radius: 1.5}
-      - {center: [16.396, 11.522], radius: 2.5, velocity: [-0.22, 0.664]}
-    oracle: {waypoints: [[11.226, 18.656], [11.375, 25.125], [12.375, 26.875], [14.625, 28.375], [27.875, 32.375], [40.409, 28.333]], planned_length: 38.2007, driven_length: 38.3963, optimal_time: 12.7988, step_limit: 77, oracle_steps: 41, min_clearance: 2.4102, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5224, average_visibility: 6.3711, dispersion: 1.9091, characteristic_dimension: 9.5353, tortuosity: 1.2425, score: 0.3487}
+      - {center: [30.807, 14.926], radius: 1.5}
+      - {center: [29.621, 14.533], radius: 1.5}
+      - {center: [28.434, 14.14], radius: 1.5}
+      - {center: [27.248, 13.746], radius: 1.5}
+      - {center: [25.456, 31.062], radius: 1.5}
+      - {center: [24.27, 30.669], radius: 1.5}
+      - {center: [23.083, 30.276], radius: 1.5}
+      - {center: [21.897, 29.882], radius: 1.5}
+      - {center: [31.993, 15.32], radius: 1.5}
+      - {center: [31.548, 16.665], radius: 1.5}
+      - {center: [31.102, 18.009], radius: 1.5}
+      - {center: [30.656, 19.354], radius: 1.5}
+      - {center: [30.21, 20.699], radius: 1.5}
+      - {center: [29.764, 22.043], radius: 1.5}
+      - {center: [29.318, 23.388], radius: 1.5}
+      - {center: [28.872, 24.733], radius: 1.5}
+      - {center: [28.426, 26.077], radius: 1.5}
+      - {center: [27.981, 27.422], radius: 1.5}
+      - {center: [27.535, 28.767], radius: 1.5}
+      - {center: [27.089, 30.111], radius: 1.5}
+      - {center: [26.643, 31.456], radius: 1.5}
+      - {center: [23.99, 14.04], radius: 2.5, velocity: [-0.126, 0.38]}
+    oracle: {waypoints: [[11.226, 18.656], [17.875, 32.875], [19.625, 34.375], [26.375, 36.5], [29.0, 35.875], [40.409, 28.333]], planned_length: 41.4532, driven_length: 40.2018, optimal_time: 13.4006, step_limit: 81, oracle_steps: 44, min_clearance: 3.1684, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3449, average_visibility: 6.7491, dispersion: 1.3174, characteristic_dimension: 10.3893, tortuosity: 1.3483, score: 0.2903}
   - name: cup_mover-easy-036
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
+    step_limit: 84
     start: {position: [11.154, 16.782], heading: 0.444}
     target: {center: [38.909, 34.928], radius: 2.0}
     obstacles:
-      - {center: [31.141, 20.495], radius: 1.5}
-      - {center: [29.885, 19.674], radius: 1.5}
-      - {center: [28.63, 18.853], radius: 1.5}
-      - {center: [27.374, 18.032], radius: 1.5}
-      - {center: [26.119, 17.211], radius: 1.5}
-      - {center: [24.863, 16.39], radius: 1.5}
-      - {center: [24.027, 31.375], radius: 1.5}
-      - {center: [22.771, 30.555], radius: 1.5}
-      - {center: [21.516, 29.734], radius: 1.5}
-      - {center: [20.26, 28.913], radius: 1.5}
-      - {center: [19.005, 28.092], radius: 1.5}
-      - {center: [17.749, 27.271], radius: 1.5}
-      - {center: [32.396, 21.315], radius: 1.5}
-      - {center: [31.606, 22.524], radius: 1.5}
-      - {center: [30.815, 23.733], radius: 1.5}
-      - {center: [30.025, 24.942], radius: 1.5}
-      - {center: [29.235, 26.151], radius: 1.5}
-      - {center: [28.444, 27.36], radius: 1.5}
-      - {center: [27.654, 28.569], radius: 1.5}
-      - {center: [26.863, 29.778], radius: 1.5}
-      - {center: [26.073, 30.987], radius: 1.5}
-      - {center: [25.282, 32.196], radius: 1.5}
-      - {center: [13.044, 28.986], radius: 2.5, velocity: [0.328, -0.502]}
-    oracle: {waypoints: [[11.154, 16.782], [14.125, 29.375], [19.875, 34.875], [25.375, 36.375], [38.909, 34.928]], planned_length: 40.2076, driven_length: 38.7209, optimal_time: 12.907, step_limit: 78, oracle_steps: 58, min_clearance: 2.096, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0588, average_visibility: 6.462, dispersion: 1.7407, characteristic_dimension: 9.0607, tortuosity: 1.2125, score: 0.3634}
+      - {center: [32.444, 18.957], radius: 1.5}
+      - {center: [31.398, 18.273], radius: 1.5}
+      - {center: [30.352, 17.589], radius: 1.5}
+      - {center: [29.306, 16.905], radius: 1.5}
+      - {center: [23.142, 33.186], radius: 1.5}
+      - {center: [22.095, 32.502], radius: 1.5}
+      - {center: [21.049, 31.818], radius: 1.5}
+      - {center: [20.003, 31.134], radius: 1.5}
+      - {center: [33.491, 19.641], radius: 1.5}
+      - {center: [32.715, 20.827], radius: 1.5}
+      - {center: [31.94, 22.013], radius: 1.5}
+      - {center: [31.165, 23.199], radius: 1.5}
+      - {center: [30.39, 24.384], radius: 1.5}
+      - {center: [29.615, 25.57], radius: 1.5}
+      - {center: [28.839, 26.756], radius: 1.5}
+      - {center: [28.064, 27.942], radius: 1.5}
+      - {center: [27.289, 29.127], radius: 1.5}
+      - {center: [26.514, 30.313], radius: 1.5}
+      - {center: [25.738, 31.499], radius: 1.5}
+      - {center: [24.963, 32.685], radius: 1.5}
+      - {center: [24.188, 33.87], radius: 1.5}
+      - {center: [16.392, 31.175], radius: 2.5, velocity: [0.219, -0.335]}
+    oracle: {waypoints: [[11.154, 16.782], [15.625, 33.625], [17.5, 35.5], [23.0, 38.75], [25.75, 38.625], [38.909, 34.928]], planned_length: 42.8877, driven_length: 41.5986, optimal_time: 13.8662, step_limit: 84, oracle_steps: 53, min_clearance: 2.0214, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9854, average_visibility: 6.6292, dispersion: 1.422, characteristic_dimension: 8.9856, tortuosity: 1.2933, score: 0.365}
   - name: cup_mover-easy-037
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 80
+    step_limit: 84
     start: {position: [36.643, 13.916], heading: 2.198}
     target: {center: [14.003, 34.863], radius: 2.0}
     obstacles:
-      - {center: [27.319, 28.628], radius: 1.5}
-      - {center: [28.379, 27.647], radius: 1.5}
-      - {center: [29.439, 26.666], radius: 1.5}
-      - {center: [30.499, 25.685], radius: 1.5}
-      - {center: [31.56, 24.705], radius: 1.5}
-      - {center: [32.62, 23.724], radius: 1.5}
-      - {center: [33.68, 22.743], radius: 1.5}
-      - {center: [34.74, 21.762], radius: 1.5}
-      - {center: [35.801, 20.781], radius: 1.5}
-      - {center: [20.527, 21.288], radius: 1.5}
-      - {center: [21.588, 20.307], radius: 1.5}
-      - {center: [22.648, 19.326], radius: 1.5}
-      - {center: [23.708, 18.345], radius: 1.5}
-      - {center: [24.768, 17.364], radius: 1.5}
-      - {center: [25.829, 16.383], radius: 1.5}
-      - {center: [26.889, 15.402], radius: 1.5}
-      - {center: [27.949, 14.421], radius: 1.5}
-      - {center: [29.009, 13.44], radius: 1.5}
-      - {center: [26.259, 29.609], radius: 1.5}
-      - {center: [25.288, 28.561], radius: 1.5}
-      - {center: [24.318, 27.512], radius: 1.5}
-      - {center: [23.348, 26.464], radius: 1.5}
-      - {center: [22.378, 25.415], radius: 1.5}
-      - {center: [21.408, 24.366], radius: 1.5}
-      - {center: [20.437, 23.318], radius: 1.5}
-      - {center: [19.467, 22.269], radius: 1.5}
-      - {center: [29.327, 9.366], radius: 2.5, velocity: [0.475, 0.514]}
-    oracle: {waypoints: [[36.643, 13.916], [39.875, 19.875], [39.875, 21.875], [39.125, 23.125], [27.125, 34.875], [14.003, 34.863]], planned_length: 40.1535, driven_length: 39.9532, optimal_time: 13.3177, step_limit: 80, oracle_steps: 43, min_clearance: 2.3042, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5004, average_visibility: 6.4346, dispersion: 1.8642, characteristic_dimension: 9.5008, tortuosity: 1.3018, score: 0.3546}
+      - {center: [29.553, 31.329], radius: 1.5}
+      - {center: [30.471, 30.481], radius: 1.5}
+      - {center: [31.388, 29.632], radius: 1.5}
+      - {center: [32.306, 28.783], radius: 1.5}
+      - {center: [18.008, 18.851], radius: 1.5}
+      - {center: [18.925, 18.002], radius: 1.5}
+      - {center: [19.843, 17.153], radius: 1.5}
+      - {center: [20.76, 16.305], radius: 1.5}
+      - {center: [28.636, 32.178], radius: 1.5}
+      - {center: [27.673, 31.139], radius: 1.5}
+      - {center: [26.711, 30.099], radius: 1.5}
+      - {center: [25.749, 29.059], radius: 1.5}
+      - {center: [24.787, 28.019], radius: 1.5}
+      - {center: [23.825, 26.979], radius: 1.5}
+      - {center: [22.863, 25.939], radius: 1.5}
+      - {center: [21.901, 24.899], radius: 1.5}
+      - {center: [20.939, 23.86], radius: 1.5}
+      - {center: [19.977, 22.82], radius: 1.5}
+      - {center: [19.014, 21.78], radius: 1.5}
+      - {center: [18.052, 20.74], radius: 1.5}
+      - {center: [17.09, 19.7], radius: 1.5}
+      - {center: [23.455, 14.799], radius: 2.5, velocity: [0.272, 0.294]}
+    oracle: {waypoints: [[36.643, 13.916], [37.125, 30.125], [36.25, 31.875], [32.375, 35.5], [30.0, 37.0], [27.875, 37.125], [14.003, 34.863]], planned_length: 42.4719, driven_length: 41.7744, optimal_time: 13.9248, step_limit: 84, oracle_steps: 46, min_clearance: 3.0337, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.277, average_visibility: 6.7505, dispersion: 1.2865, characteristic_dimension: 10.2811, tortuosity: 1.377, score: 0.297}
   - name: cup_mover-easy-038
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 85
+    step_limit: 86
     start: {position: [37.862, 14.103], heading: 2.109}
     target: {center: [11.739, 33.845], radius: 2.0}
     obstacles:
@@ -1314,153 +1245,141 @@ layouts:
       - {center: [18.578, 19.344], radius: 1.5}
       - {center: [17.724, 18.214], radius: 1.5}
       - {center: [34.185, 26.727], radius: 2.5, velocity: [-0.241, -0.319]}
-    oracle: {waypoints: [[37.862, 14.103], [35.875, 30.125], [34.875, 31.625], [29.625, 35.625], [27.375, 35.875], [11.739, 33.845]], planned_length: 42.5788, driven_length: 42.2671, optimal_time: 14.089, step_limit: 85, oracle_steps: 50, min_clearance: 2.0465, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9744, average_visibility: 6.5239, dispersion: 1.6047, characteristic_dimension: 8.9786, tortuosity: 1.3004, score: 0.374}
+    oracle: {waypoints: [[37.862, 14.103], [36.75, 30.25], [35.5, 32.375], [30.0, 36.375], [27.375, 36.75], [11.739, 33.845]], planned_length: 44.0066, driven_length: 42.5857, optimal_time: 14.1952, step_limit: 86, oracle_steps: 48, min_clearance: 2.2372, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1034, average_visibility: 6.6405, dispersion: 1.5169, characteristic_dimension: 9.1407, tortuosity: 1.344, score: 0.3658}
   - name: cup_mover-easy-039
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 84
+    step_limit: 90
     start: {position: [11.378, 14.494], heading: 0.392}
     target: {center: [38.622, 34.718], radius: 2.0}
     obstacles:
-      - {center: [29.659, 22.033], radius: 1.5}
-      - {center: [28.499, 21.173], radius: 1.5}
-      - {center: [27.339, 20.312], radius: 1.5}
-      - {center: [26.179, 19.451], radius: 1.5}
-      - {center: [25.02, 18.59], radius: 1.5}
-      - {center: [23.86, 17.729], radius: 1.5}
-      - {center: [22.7, 16.868], radius: 1.5}
-      - {center: [21.54, 16.007], radius: 1.5}
-      - {center: [20.38, 15.146], radius: 1.5}
-      - {center: [23.698, 30.063], radius: 1.5}
-      - {center: [22.538, 29.202], radius: 1.5}
-      - {center: [21.379, 28.341], radius: 1.5}
-      - {center: [20.219, 27.48], radius: 1.5}
-      - {center: [19.059, 26.619], radius: 1.5}
-      - {center: [17.899, 25.758], radius: 1.5}
-      - {center: [16.739, 24.897], radius: 1.5}
-      - {center: [15.58, 24.036], radius: 1.5}
-      - {center: [14.42, 23.175], radius: 1.5}
-      - {center: [30.819, 22.894], radius: 1.5}
-      - {center: [29.967, 24.042], radius: 1.5}
-      - {center: [29.116, 25.189], radius: 1.5}
-      - {center: [28.264, 26.336], radius: 1.5}
-      - {center: [27.412, 27.483], radius: 1.5}
-      - {center: [26.561, 28.63], radius: 1.5}
-      - {center: [25.709, 29.777], radius: 1.5}
-      - {center: [24.858, 30.924], radius: 1.5}
-      - {center: [10.869, 22.925], radius: 2.5, velocity: [0.417, -0.562]}
-    oracle: {waypoints: [[11.378, 14.494], [10.375, 23.125], [10.375, 24.375], [11.375, 25.875], [22.625, 34.625], [25.375, 35.125], [38.622, 34.718]], planned_length: 42.0424, driven_length: 41.8863, optimal_time: 13.9621, step_limit: 84, oracle_steps: 65, min_clearance: 2.0627, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0091, average_visibility: 6.3546, dispersion: 1.9647, characteristic_dimension: 9.0658, tortuosity: 1.2391, score: 0.3774}
+      - {center: [31.901, 19.339], radius: 1.5}
+      - {center: [30.897, 18.594], radius: 1.5}
+      - {center: [29.894, 17.849], radius: 1.5}
+      - {center: [28.89, 17.104], radius: 1.5}
+      - {center: [21.768, 32.989], radius: 1.5}
+      - {center: [20.764, 32.244], radius: 1.5}
+      - {center: [19.761, 31.499], radius: 1.5}
+      - {center: [18.757, 30.754], radius: 1.5}
+      - {center: [32.905, 20.084], radius: 1.5}
+      - {center: [32.06, 21.222], radius: 1.5}
+      - {center: [31.216, 22.359], radius: 1.5}
+      - {center: [30.372, 23.497], radius: 1.5}
+      - {center: [29.527, 24.634], radius: 1.5}
+      - {center: [28.683, 25.772], radius: 1.5}
+      - {center: [27.838, 26.909], radius: 1.5}
+      - {center: [26.994, 28.047], radius: 1.5}
+      - {center: [26.149, 29.184], radius: 1.5}
+      - {center: [25.305, 30.322], radius: 1.5}
+      - {center: [24.461, 31.459], radius: 1.5}
+      - {center: [23.616, 32.597], radius: 1.5}
+      - {center: [22.772, 33.734], radius: 1.5}
+      - {center: [17.293, 27.693], radius: 2.5, velocity: [0.238, -0.321]}
+    oracle: {waypoints: [[11.378, 14.494], [29.375, 12.125], [31.75, 13.0], [36.25, 16.375], [38.625, 20.375], [38.622, 34.718]], planned_length: 45.3033, driven_length: 44.7777, optimal_time: 14.9259, step_limit: 90, oracle_steps: 48, min_clearance: 3.2502, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2706, average_visibility: 6.7884, dispersion: 1.1694, characteristic_dimension: 10.3081, tortuosity: 1.3352, score: 0.2882}
   - name: cup_mover-easy-040
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 77
+    step_limit: 84
     start: {position: [14.018, 37.813], heading: -0.874}
     target: {center: [33.479, 11.978], radius: 2.0}
     obstacles:
-      - {center: [22.456, 19.617], radius: 1.5}
-      - {center: [21.587, 20.771], radius: 1.5}
-      - {center: [20.718, 21.924], radius: 1.5}
-      - {center: [19.849, 23.078], radius: 1.5}
-      - {center: [18.98, 24.232], radius: 1.5}
-      - {center: [18.11, 25.386], radius: 1.5}
-      - {center: [17.241, 26.539], radius: 1.5}
-      - {center: [16.372, 27.693], radius: 1.5}
-      - {center: [15.503, 28.847], radius: 1.5}
-      - {center: [30.443, 25.634], radius: 1.5}
-      - {center: [29.574, 26.788], radius: 1.5}
-      - {center: [28.705, 27.941], radius: 1.5}
-      - {center: [27.836, 29.095], radius: 1.5}
-      - {center: [26.967, 30.249], radius: 1.5}
-      - {center: [26.098, 31.402], radius: 1.5}
-      - {center: [25.229, 32.556], radius: 1.5}
-      - {center: [24.36, 33.71], radius: 1.5}
-      - {center: [23.49, 34.864], radius: 1.5}
-      - {center: [23.325, 18.463], radius: 1.5}
-      - {center: [24.466, 19.323], radius: 1.5}
-      - {center: [25.607, 20.182], radius: 1.5}
-      - {center: [26.748, 21.042], radius: 1.5}
-      - {center: [27.889, 21.901], radius: 1.5}
-      - {center: [29.03, 22.761], radius: 1.5}
-      - {center: [30.171, 23.621], radius: 1.5}
-      - {center: [31.312, 24.48], radius: 1.5}
-      - {center: [11.776, 29.795], radius: 2.5, velocity: [0.559, 0.421]}
-    oracle: {waypoints: [[14.018, 37.813], [11.375, 29.125], [11.625, 27.375], [18.375, 18.125], [20.875, 15.125], [29.125, 11.875], [33.479, 11.978]], planned_length: 39.4273, driven_length: 38.3722, optimal_time: 12.7907, step_limit: 77, oracle_steps: 58, min_clearance: 2.0083, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9677, average_visibility: 6.2897, dispersion: 2.0, characteristic_dimension: 9.019, tortuosity: 1.219, score: 0.3798}
+      - {center: [19.777, 17.356], radius: 1.5}
+      - {center: [19.025, 18.354], radius: 1.5}
+      - {center: [18.273, 19.353], radius: 1.5}
+      - {center: [17.521, 20.351], radius: 1.5}
+      - {center: [33.356, 27.584], radius: 1.5}
+      - {center: [32.604, 28.583], radius: 1.5}
+      - {center: [31.852, 29.581], radius: 1.5}
+      - {center: [31.1, 30.58], radius: 1.5}
+      - {center: [20.53, 16.357], radius: 1.5}
+      - {center: [21.661, 17.21], radius: 1.5}
+      - {center: [22.793, 18.062], radius: 1.5}
+      - {center: [23.924, 18.914], radius: 1.5}
+      - {center: [25.056, 19.767], radius: 1.5}
+      - {center: [26.187, 20.619], radius: 1.5}
+      - {center: [27.319, 21.472], radius: 1.5}
+      - {center: [28.45, 22.324], radius: 1.5}
+      - {center: [29.582, 23.176], radius: 1.5}
+      - {center: [30.713, 24.029], radius: 1.5}
+      - {center: [31.845, 24.881], radius: 1.5}
+      - {center: [32.976, 25.734], radius: 1.5}
+      - {center: [34.108, 26.586], radius: 1.5}
+      - {center: [16.59, 23.405], radius: 2.5, velocity: [0.319, 0.241]}
+    oracle: {waypoints: [[14.018, 37.813], [12.625, 19.25], [13.75, 17.0], [18.0, 12.0], [23.375, 11.875], [33.479, 11.978]], planned_length: 43.174, driven_length: 41.8451, optimal_time: 13.9484, step_limit: 84, oracle_steps: 47, min_clearance: 3.015, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.9153, average_visibility: 6.6566, dispersion: 1.6667, characteristic_dimension: 9.9155, tortuosity: 1.3348, score: 0.3244}
   - name: cup_mover-easy-041
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 79
+    step_limit: 83
     start: {position: [11.601, 23.917], heading: -0.303}
     target: {center: [43.551, 24.373], radius: 2.0}
     obstacles:
-      - {center: [29.933, 16.694], radius: 1.5}
-      - {center: [28.433, 16.672], radius: 1.5}
-      - {center: [26.933, 16.651], radius: 1.5}
-      - {center: [25.433, 16.63], radius: 1.5}
-      - {center: [23.933, 16.608], radius: 1.5}
-      - {center: [22.433, 16.587], radius: 1.5}
-      - {center: [29.747, 29.693], radius: 1.5}
-      - {center: [28.247, 29.671], radius: 1.5}
-      - {center: [26.747, 29.65], radius: 1.5}
-      - {center: [25.247, 29.628], radius: 1.5}
-      - {center: [23.748, 29.607], radius: 1.5}
-      - {center: [22.248, 29.585], radius: 1.5}
-      - {center: [31.432, 16.715], radius: 1.5}
-      - {center: [31.412, 18.16], radius: 1.5}
-      - {center: [31.391, 19.604], radius: 1.5}
-      - {center: [31.371, 21.048], radius: 1.5}
-      - {center: [31.35, 22.492], radius: 1.5}
-      - {center: [31.329, 23.937], radius: 1.5}
-      - {center: [31.309, 25.381], radius: 1.5}
-      - {center: [31.288, 26.825], radius: 1.5}
-      - {center: [31.267, 28.27], radius: 1.5}
-      - {center: [31.247, 29.714], radius: 1.5}
-      - {center: [19.19, 33.6], radius: 2.5, velocity: [0.009, -0.6]}
-    oracle: {waypoints: [[11.601, 23.917], [19.375, 32.375], [20.125, 33.125], [21.625, 33.625], [31.875, 33.875], [33.875, 32.875], [43.551, 24.373]], planned_length: 39.4994, driven_length: 39.3724, optimal_time: 13.1241, step_limit: 79, oracle_steps: 61, min_clearance: 2.0856, buffer: 1.0}
-    metrics: {closest_obstacle: 2.1021, average_visibility: 6.3996, dispersion: 1.8994, characteristic_dimension: 9.1075, tortuosity: 1.2362, score: 0.3699}
+      - {center: [30.211, 14.698], radius: 1.5}
+      - {center: [28.961, 14.68], radius: 1.5}
+      - {center: [27.711, 14.662], radius: 1.5}
+      - {center: [26.462, 14.644], radius: 1.5}
+      - {center: [29.968, 31.696], radius: 1.5}
+      - {center: [28.718, 31.678], radius: 1.5}
+      - {center: [27.469, 31.66], radius: 1.5}
+      - {center: [26.219, 31.642], radius: 1.5}
+      - {center: [31.461, 14.715], radius: 1.5}
+      - {center: [31.441, 16.132], radius: 1.5}
+      - {center: [31.421, 17.549], radius: 1.5}
+      - {center: [31.4, 18.965], radius: 1.5}
+      - {center: [31.38, 20.382], radius: 1.5}
+      - {center: [31.36, 21.798], radius: 1.5}
+      - {center: [31.34, 23.215], radius: 1.5}
+      - {center: [31.319, 24.631], radius: 1.5}
+      - {center: [31.299, 26.048], radius: 1.5}
+      - {center: [31.279, 27.464], radius: 1.5}
+      - {center: [31.259, 28.881], radius: 1.5}
+      - {center: [31.238, 30.297], radius: 1.5}
+      - {center: [31.218, 31.714], radius: 1.5}
+      - {center: [23.19, 33.657], radius: 2.5, velocity: [0.006, -0.4]}
+    oracle: {waypoints: [[11.601, 23.917], [24.0, 36.125], [26.875, 36.625], [32.25, 36.625], [34.5, 35.5], [43.551, 24.373]], planned_length: 42.5523, driven_length: 41.4878, optimal_time: 13.8293, step_limit: 83, oracle_steps: 55, min_clearance: 2.0013, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0088, average_visibility: 6.6159, dispersion: 1.5349, characteristic_dimension: 9.0171, tortuosity: 1.3317, score: 0.3713}
   - name: cup_mover-easy-042
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
+    step_limit: 86
     start: {position: [40.393, 29.764], heading: -2.871}
     target: {center: [7.304, 24.243], radius: 2.0}
     obstacles:
-      - {center: [19.37, 33.906], radius: 1.5}
-      - {center: [20.849, 34.153], radius: 1.5}
-      - {center: [22.329, 34.4], radius: 1.5}
-      - {center: [23.808, 34.647], radius: 1.5}
-      - {center: [25.288, 34.893], radius: 1.5}
-      - {center: [26.768, 35.14], radius: 1.5}
-      - {center: [21.509, 21.083], radius: 1.5}
-      - {center: [22.989, 21.33], radius: 1.5}
-      - {center: [24.469, 21.577], radius: 1.5}
-      - {center: [25.948, 21.824], radius: 1.5}
-      - {center: [27.428, 22.071], radius: 1.5}
-      - {center: [28.907, 22.318], radius: 1.5}
-      - {center: [17.89, 33.659], radius: 1.5}
-      - {center: [18.128, 32.234], radius: 1.5}
-      - {center: [18.366, 30.81], radius: 1.5}
-      - {center: [18.604, 29.385], radius: 1.5}
-      - {center: [18.841, 27.96], radius: 1.5}
-      - {center: [19.079, 26.535], radius: 1.5}
-      - {center: [19.317, 25.111], radius: 1.5}
-      - {center: [19.554, 23.686], radius: 1.5}
-      - {center: [19.792, 22.261], radius: 1.5}
-      - {center: [20.03, 20.836], radius: 1.5}
-      - {center: [32.095, 21.438], radius: 2.5, velocity: [-0.099, 0.592]}
-    oracle: {waypoints: [[40.393, 29.764], [31.875, 19.625], [30.875, 18.625], [21.875, 16.875], [19.625, 16.625], [17.375, 17.625], [7.304, 24.243]], planned_length: 40.6019, driven_length: 40.17, optimal_time: 13.39, step_limit: 81, oracle_steps: 48, min_clearance: 2.0959, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9976, average_visibility: 6.397, dispersion: 1.7317, characteristic_dimension: 9.0252, tortuosity: 1.2103, score: 0.3676}
+      - {center: [18.794, 35.838], radius: 1.5}
+      - {center: [20.027, 36.043], radius: 1.5}
+      - {center: [21.26, 36.249], radius: 1.5}
+      - {center: [22.493, 36.455], radius: 1.5}
+      - {center: [21.592, 19.069], radius: 1.5}
+      - {center: [22.825, 19.275], radius: 1.5}
+      - {center: [24.058, 19.481], radius: 1.5}
+      - {center: [25.291, 19.687], radius: 1.5}
+      - {center: [17.561, 35.632], radius: 1.5}
+      - {center: [17.794, 34.234], radius: 1.5}
+      - {center: [18.027, 32.837], radius: 1.5}
+      - {center: [18.261, 31.44], radius: 1.5}
+      - {center: [18.494, 30.042], radius: 1.5}
+      - {center: [18.727, 28.645], radius: 1.5}
+      - {center: [18.96, 27.248], radius: 1.5}
+      - {center: [19.193, 25.85], radius: 1.5}
+      - {center: [19.426, 24.453], radius: 1.5}
+      - {center: [19.66, 23.056], radius: 1.5}
+      - {center: [19.893, 21.658], radius: 1.5}
+      - {center: [20.126, 20.261], radius: 1.5}
+      - {center: [20.359, 18.864], radius: 1.5}
+      - {center: [28.15, 20.779], radius: 2.5, velocity: [-0.066, 0.395]}
+    oracle: {waypoints: [[40.393, 29.764], [28.75, 16.0], [26.125, 14.75], [20.0, 13.875], [17.5, 14.75], [7.304, 24.243]], planned_length: 43.7024, driven_length: 42.7621, optimal_time: 14.254, step_limit: 86, oracle_steps: 46, min_clearance: 3.0134, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1379, average_visibility: 6.6844, dispersion: 1.5568, characteristic_dimension: 10.1847, tortuosity: 1.3027, score: 0.3042}
   - name: cup_mover-easy-043
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 81
+    step_limit: 84
     start: {position: [41.121, 27.975], heading: -2.562}
     target: {center: [12.762, 18.181], radius: 2.0}
     obstacles:
@@ -1486,116 +1405,109 @@ layouts:
       - {center: [25.425, 14.314], radius: 1.5}
       - {center: [25.887, 12.975], radius: 1.5}
       - {center: [28.045, 31.234], radius: 2.5, velocity: [0.131, -0.378]}
-    oracle: {waypoints: [[41.121, 27.975], [25.625, 34.875], [22.875, 34.375], [17.875, 32.375], [12.875, 26.125], [12.762, 18.181]], planned_length: 41.0917, driven_length: 40.3382, optimal_time: 13.4461, step_limit: 81, oracle_steps: 45, min_clearance: 2.1326, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0396, average_visibility: 6.5291, dispersion: 1.5904, characteristic_dimension: 9.0528, tortuosity: 1.3696, score: 0.3775}
+    oracle: {waypoints: [[41.121, 27.975], [25.875, 35.625], [22.625, 35.125], [17.25, 33.0], [12.875, 26.125], [12.762, 18.181]], planned_length: 42.2195, driven_length: 41.5252, optimal_time: 13.8417, step_limit: 84, oracle_steps: 48, min_clearance: 2.5043, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.3785, average_visibility: 6.6404, dispersion: 1.5882, characteristic_dimension: 9.4044, tortuosity: 1.4072, score: 0.3595}
   - name: cup_mover-easy-044
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 83
-    start: {position: [28.459, 8.832], heading: 1.783}
-    target: {center: [18.114, 37.987], radius: 2.0}
+    step_limit: 82
+    start: {position: [13.726, 36.125], heading: -0.455}
+    target: {center: [37.567, 17.58], radius: 2.0}
     obstacles:
-      - {center: [29.007, 26.354], radius: 1.5}
-      - {center: [29.509, 24.94], radius: 1.5}
-      - {center: [30.01, 23.527], radius: 1.5}
-      - {center: [30.512, 22.113], radius: 1.5}
-      - {center: [31.014, 20.7], radius: 1.5}
-      - {center: [31.515, 19.286], radius: 1.5}
-      - {center: [16.755, 22.007], radius: 1.5}
-      - {center: [17.257, 20.593], radius: 1.5}
-      - {center: [17.759, 19.179], radius: 1.5}
-      - {center: [18.26, 17.766], radius: 1.5}
-      - {center: [18.762, 16.352], radius: 1.5}
-      - {center: [19.264, 14.939], radius: 1.5}
-      - {center: [28.505, 27.768], radius: 1.5}
-      - {center: [27.144, 27.285], radius: 1.5}
-      - {center: [25.783, 26.802], radius: 1.5}
-      - {center: [24.422, 26.319], radius: 1.5}
-      - {center: [23.06, 25.836], radius: 1.5}
-      - {center: [21.699, 25.353], radius: 1.5}
-      - {center: [20.338, 24.87], radius: 1.5}
-      - {center: [18.976, 24.386], radius: 1.5}
-      - {center: [17.615, 23.903], radius: 1.5}
-      - {center: [16.254, 23.42], radius: 1.5}
-      - {center: [19.868, 11.97], radius: 2.5, velocity: [0.565, 0.201]}
-    oracle: {waypoints: [[28.459, 8.832], [35.375, 17.625], [35.625, 20.125], [32.125, 29.875], [23.625, 37.875], [18.114, 37.987]], planned_length: 41.2434, driven_length: 41.2456, optimal_time: 13.7485, step_limit: 83, oracle_steps: 44, min_clearance: 2.2525, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5063, average_visibility: 6.5538, dispersion: 1.6265, characteristic_dimension: 9.5182, tortuosity: 1.3332, score: 0.3483}
+      - {center: [23.851, 18.842], radius: 1.5}
+      - {center: [22.864, 19.609], radius: 1.5}
+      - {center: [21.878, 20.376], radius: 1.5}
+      - {center: [20.891, 21.144], radius: 1.5}
+      - {center: [34.289, 32.26], radius: 1.5}
+      - {center: [33.302, 33.028], radius: 1.5}
+      - {center: [32.315, 33.795], radius: 1.5}
+      - {center: [31.329, 34.562], radius: 1.5}
+      - {center: [24.838, 18.074], radius: 1.5}
+      - {center: [25.708, 19.192], radius: 1.5}
+      - {center: [26.577, 20.31], radius: 1.5}
+      - {center: [27.447, 21.429], radius: 1.5}
+      - {center: [28.317, 22.547], radius: 1.5}
+      - {center: [29.187, 23.665], radius: 1.5}
+      - {center: [30.057, 24.783], radius: 1.5}
+      - {center: [30.926, 25.902], radius: 1.5}
+      - {center: [31.796, 27.02], radius: 1.5}
+      - {center: [32.666, 28.138], radius: 1.5}
+      - {center: [33.536, 29.256], radius: 1.5}
+      - {center: [34.406, 30.374], radius: 1.5}
+      - {center: [35.275, 31.493], radius: 1.5}
+      - {center: [17.885, 22.166], radius: 2.5, velocity: [0.246, 0.316]}
+    oracle: {waypoints: [[13.726, 36.125], [16.25, 19.25], [18.25, 16.875], [23.125, 13.375], [25.625, 13.125], [37.567, 17.58]], planned_length: 41.4273, driven_length: 40.5673, optimal_time: 13.5224, step_limit: 82, oracle_steps: 48, min_clearance: 1.959, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9775, average_visibility: 6.5885, dispersion: 1.5928, characteristic_dimension: 8.9869, tortuosity: 1.3716, score: 0.3795}
   - name: cup_mover-easy-045
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 78
-    start: {position: [21.128, 39.191], heading: -0.753}
-    target: {center: [32.752, 10.459], radius: 2.0}
+    step_limit: 85
+    start: {position: [40.11, 26.496], heading: -2.846}
+    target: {center: [7.148, 20.462], radius: 2.0}
     obstacles:
-      - {center: [20.83, 20.535], radius: 1.5}
-      - {center: [20.268, 21.926], radius: 1.5}
-      - {center: [19.705, 23.316], radius: 1.5}
-      - {center: [19.143, 24.707], radius: 1.5}
-      - {center: [18.58, 26.097], radius: 1.5}
-      - {center: [18.017, 27.488], radius: 1.5}
-      - {center: [32.881, 25.41], radius: 1.5}
-      - {center: [32.319, 26.801], radius: 1.5}
-      - {center: [31.756, 28.191], radius: 1.5}
-      - {center: [31.194, 29.582], radius: 1.5}
-      - {center: [30.631, 30.972], radius: 1.5}
-      - {center: [30.069, 32.363], radius: 1.5}
-      - {center: [21.393, 19.144], radius: 1.5}
-      - {center: [22.732, 19.686], radius: 1.5}
-      - {center: [24.071, 20.228], radius: 1.5}
-      - {center: [25.41, 20.77], radius: 1.5}
-      - {center: [26.749, 21.311], radius: 1.5}
-      - {center: [28.088, 21.853], radius: 1.5}
-      - {center: [29.427, 22.395], radius: 1.5}
-      - {center: [30.766, 22.936], radius: 1.5}
-      - {center: [32.105, 23.478], radius: 1.5}
-      - {center: [33.444, 24.02], radius: 1.5}
-      - {center: [14.794, 29.42], radius: 2.5, velocity: [0.556, 0.225]}
-    oracle: {waypoints: [[21.128, 39.191], [32.375, 35.875], [33.875, 34.125], [37.625, 24.375], [37.125, 22.125], [32.752, 10.459]], planned_length: 39.2404, driven_length: 38.5685, optimal_time: 12.8562, step_limit: 78, oracle_steps: 40, min_clearance: 2.1867, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.5155, dispersion: 1.557, characteristic_dimension: 9.5306, tortuosity: 1.2661, score: 0.3395}
+      - {center: [20.602, 32.817], radius: 1.5}
+      - {center: [21.832, 33.042], radius: 1.5}
+      - {center: [23.061, 33.267], radius: 1.5}
+      - {center: [24.291, 33.492], radius: 1.5}
+      - {center: [23.663, 16.095], radius: 1.5}
+      - {center: [24.893, 16.32], radius: 1.5}
+      - {center: [26.122, 16.545], radius: 1.5}
+      - {center: [27.352, 16.77], radius: 1.5}
+      - {center: [19.372, 32.592], radius: 1.5}
+      - {center: [19.628, 31.198], radius: 1.5}
+      - {center: [19.883, 29.805], radius: 1.5}
+      - {center: [20.138, 28.411], radius: 1.5}
+      - {center: [20.393, 27.018], radius: 1.5}
+      - {center: [20.648, 25.624], radius: 1.5}
+      - {center: [20.903, 24.231], radius: 1.5}
+      - {center: [21.158, 22.837], radius: 1.5}
+      - {center: [21.413, 21.444], radius: 1.5}
+      - {center: [21.668, 20.05], radius: 1.5}
+      - {center: [21.924, 18.657], radius: 1.5}
+      - {center: [22.179, 17.263], radius: 1.5}
+      - {center: [22.434, 15.87], radius: 1.5}
+      - {center: [30.106, 18.385], radius: 2.5, velocity: [-0.072, 0.393]}
+    oracle: {waypoints: [[40.11, 26.496], [31.125, 13.5], [29.75, 12.375], [24.25, 11.125], [22.125, 10.875], [19.75, 11.625], [7.148, 20.462]], planned_length: 43.2383, driven_length: 42.4374, optimal_time: 14.1458, step_limit: 85, oracle_steps: 46, min_clearance: 2.8928, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7788, average_visibility: 6.6736, dispersion: 1.5402, characteristic_dimension: 9.7791, tortuosity: 1.2903, score: 0.3231}
   - name: cup_mover-easy-046
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 79
+    step_limit: 85
     start: {position: [9.134, 28.926], heading: -0.408}
     target: {center: [41.188, 18.04], radius: 2.0}
     obstacles:
-      - {center: [26.407, 19.348], radius: 1.5}
-      - {center: [25.039, 19.812], radius: 1.5}
-      - {center: [23.671, 20.277], radius: 1.5}
-      - {center: [22.304, 20.741], radius: 1.5}
-      - {center: [20.936, 21.206], radius: 1.5}
-      - {center: [19.568, 21.67], radius: 1.5}
-      - {center: [18.2, 22.135], radius: 1.5}
-      - {center: [16.833, 22.599], radius: 1.5}
-      - {center: [15.465, 23.064], radius: 1.5}
-      - {center: [29.623, 28.816], radius: 1.5}
-      - {center: [28.255, 29.281], radius: 1.5}
-      - {center: [26.887, 29.745], radius: 1.5}
-      - {center: [25.52, 30.21], radius: 1.5}
-      - {center: [24.152, 30.674], radius: 1.5}
-      - {center: [22.784, 31.139], radius: 1.5}
-      - {center: [21.416, 31.604], radius: 1.5}
-      - {center: [20.049, 32.068], radius: 1.5}
-      - {center: [18.681, 32.533], radius: 1.5}
-      - {center: [27.774, 18.883], radius: 1.5}
-      - {center: [28.234, 20.236], radius: 1.5}
-      - {center: [28.693, 21.588], radius: 1.5}
-      - {center: [29.153, 22.941], radius: 1.5}
-      - {center: [29.612, 24.294], radius: 1.5}
-      - {center: [30.072, 25.646], radius: 1.5}
-      - {center: [30.531, 26.999], radius: 1.5}
-      - {center: [30.99, 28.352], radius: 1.5}
-      - {center: [16.51, 35.469], radius: 2.5, velocity: [-0.225, -0.663]}
-    oracle: {waypoints: [[9.134, 28.926], [11.875, 20.875], [14.875, 18.125], [27.125, 14.875], [29.125, 14.875], [41.188, 18.04]], planned_length: 39.7196, driven_length: 39.0532, optimal_time: 13.0177, step_limit: 79, oracle_steps: 41, min_clearance: 2.4822, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5089, average_visibility: 6.4614, dispersion: 1.7625, characteristic_dimension: 9.5103, tortuosity: 1.1733, score: 0.3339}
+      - {center: [25.465, 15.971], radius: 1.5}
+      - {center: [24.282, 16.373], radius: 1.5}
+      - {center: [23.098, 16.775], radius: 1.5}
+      - {center: [21.914, 17.177], radius: 1.5}
+      - {center: [30.932, 32.068], radius: 1.5}
+      - {center: [29.749, 32.47], radius: 1.5}
+      - {center: [28.565, 32.872], radius: 1.5}
+      - {center: [27.382, 33.274], radius: 1.5}
+      - {center: [26.649, 15.569], radius: 1.5}
+      - {center: [27.104, 16.91], radius: 1.5}
+      - {center: [27.56, 18.252], radius: 1.5}
+      - {center: [28.016, 19.593], radius: 1.5}
+      - {center: [28.471, 20.935], radius: 1.5}
+      - {center: [28.927, 22.276], radius: 1.5}
+      - {center: [29.382, 23.617], radius: 1.5}
+      - {center: [29.838, 24.959], radius: 1.5}
+      - {center: [30.294, 26.3], radius: 1.5}
+      - {center: [30.749, 27.642], radius: 1.5}
+      - {center: [31.205, 28.983], radius: 1.5}
+      - {center: [31.66, 30.325], radius: 1.5}
+      - {center: [32.116, 31.666], radius: 1.5}
+      - {center: [24.085, 32.896], radius: 2.5, velocity: [-0.129, -0.379]}
+    oracle: {waypoints: [[9.134, 28.926], [18.5, 13.5], [20.5, 12.375], [26.625, 10.5], [29.0, 11.125], [41.188, 18.04]], planned_length: 43.2158, driven_length: 42.1037, optimal_time: 14.0346, step_limit: 85, oracle_steps: 46, min_clearance: 3.1997, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3269, average_visibility: 6.7687, dispersion: 1.2299, characteristic_dimension: 10.3677, tortuosity: 1.2766, score: 0.2803}
   - name: cup_mover-easy-047
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 84
+    step_limit: 87
     start: {position: [36.627, 34.515], heading: -2.729}
     target: {center: [12.798, 14.218], radius: 2.0}
     obstacles:
@@ -1621,50 +1533,45 @@ layouts:
       - {center: [25.564, 15.658], radius: 1.5}
       - {center: [26.482, 14.579], radius: 1.5}
       - {center: [22.043, 32.129], radius: 2.5, velocity: [0.259, -0.305]}
-    oracle: {waypoints: [[36.627, 34.515], [18.375, 34.875], [16.625, 33.875], [12.625, 30.375], [11.875, 29.625], [11.375, 27.875], [12.798, 14.218]], planned_length: 42.1978, driven_length: 41.7157, optimal_time: 13.9052, step_limit: 84, oracle_steps: 44, min_clearance: 2.2309, buffer: 1.0}
-    metrics: {closest_obstacle: 2.2457, average_visibility: 6.5022, dispersion: 1.6706, characteristic_dimension: 9.2724, tortuosity: 1.3481, score: 0.3665}
+    oracle: {waypoints: [[36.627, 34.515], [18.0, 35.625], [15.875, 34.5], [12.0, 31.125], [11.25, 30.25], [10.5, 28.25], [12.798, 14.218]], planned_length: 43.7105, driven_length: 43.0902, optimal_time: 14.3634, step_limit: 87, oracle_steps: 47, min_clearance: 2.6019, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6298, average_visibility: 6.6398, dispersion: 1.6477, characteristic_dimension: 9.6493, tortuosity: 1.3964, score: 0.3463}
   - name: cup_mover-easy-048
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 79
+    step_limit: 85
     start: {position: [8.978, 22.655], heading: 0.622}
     target: {center: [40.223, 31.756], radius: 2.0}
     obstacles:
-      - {center: [28.786, 22.187], radius: 1.5}
-      - {center: [27.399, 21.783], radius: 1.5}
-      - {center: [26.012, 21.379], radius: 1.5}
-      - {center: [24.626, 20.975], radius: 1.5}
-      - {center: [23.239, 20.571], radius: 1.5}
-      - {center: [21.852, 20.167], radius: 1.5}
-      - {center: [20.465, 19.763], radius: 1.5}
-      - {center: [19.078, 19.359], radius: 1.5}
-      - {center: [17.691, 18.955], radius: 1.5}
-      - {center: [25.99, 31.788], radius: 1.5}
-      - {center: [24.603, 31.384], radius: 1.5}
-      - {center: [23.216, 30.98], radius: 1.5}
-      - {center: [21.829, 30.576], radius: 1.5}
-      - {center: [20.442, 30.172], radius: 1.5}
-      - {center: [19.056, 29.768], radius: 1.5}
-      - {center: [17.669, 29.364], radius: 1.5}
-      - {center: [16.282, 28.96], radius: 1.5}
-      - {center: [14.895, 28.556], radius: 1.5}
-      - {center: [30.173, 22.59], radius: 1.5}
-      - {center: [29.773, 23.962], radius: 1.5}
-      - {center: [29.374, 25.334], radius: 1.5}
-      - {center: [28.974, 26.705], radius: 1.5}
-      - {center: [28.575, 28.077], radius: 1.5}
-      - {center: [28.175, 29.448], radius: 1.5}
-      - {center: [27.776, 30.82], radius: 1.5}
-      - {center: [27.376, 32.192], radius: 1.5}
-      - {center: [15.014, 17.419], radius: 2.5, velocity: [-0.196, 0.672]}
-    oracle: {waypoints: [[8.978, 22.655], [11.125, 30.375], [12.375, 31.875], [15.625, 33.125], [27.375, 36.375], [29.375, 35.875], [40.223, 31.756]], planned_length: 39.3041, driven_length: 39.3644, optimal_time: 13.1215, step_limit: 79, oracle_steps: 41, min_clearance: 2.3431, buffer: 1.0}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.3775, dispersion: 2.0881, characteristic_dimension: 9.5078, tortuosity: 1.2077, score: 0.3496}
+      - {center: [29.951, 18.881], radius: 1.5}
+      - {center: [28.751, 18.531], radius: 1.5}
+      - {center: [27.551, 18.181], radius: 1.5}
+      - {center: [26.351, 17.832], radius: 1.5}
+      - {center: [25.198, 35.202], radius: 1.5}
+      - {center: [23.997, 34.853], radius: 1.5}
+      - {center: [22.797, 34.503], radius: 1.5}
+      - {center: [21.597, 34.154], radius: 1.5}
+      - {center: [31.152, 19.23], radius: 1.5}
+      - {center: [30.755, 20.59], radius: 1.5}
+      - {center: [30.359, 21.95], radius: 1.5}
+      - {center: [29.963, 23.311], radius: 1.5}
+      - {center: [29.567, 24.671], radius: 1.5}
+      - {center: [29.171, 26.031], radius: 1.5}
+      - {center: [28.775, 27.391], radius: 1.5}
+      - {center: [28.379, 28.751], radius: 1.5}
+      - {center: [27.982, 30.111], radius: 1.5}
+      - {center: [27.586, 31.471], radius: 1.5}
+      - {center: [27.19, 32.832], radius: 1.5}
+      - {center: [26.794, 34.192], radius: 1.5}
+      - {center: [26.398, 35.552], radius: 1.5}
+      - {center: [22.695, 19.656], radius: 2.5, velocity: [-0.112, 0.384]}
+    oracle: {waypoints: [[8.978, 22.655], [17.625, 37.25], [19.25, 38.625], [26.125, 40.625], [28.5, 40.125], [40.223, 31.756]], planned_length: 43.0837, driven_length: 42.2538, optimal_time: 14.0846, step_limit: 85, oracle_steps: 46, min_clearance: 3.2291, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.4086, average_visibility: 6.7635, dispersion: 1.2644, characteristic_dimension: 10.4413, tortuosity: 1.3239, score: 0.2826}
   - name: cup_mover-easy-049
     dim: 2
     family: cup_mover
     tier: easy
-    step_limit: 84
+    step_limit: 87
     start: {position: [35.854, 12.797], heading: 2.245}
     target: {center: [13.558, 36.844], radius: 2.0}
     obstacles:
@@ -1690,5 +1597,5 @@ layouts:
       - {center: [16.074, 22.64], radius: 1.5}
       - {center: [15.036, 21.677], radius: 1.5}
       - {center: [33.556, 27.939], radius: 2.5, velocity: [-0.293, -0.272]}
-    oracle: {waypoints: [[35.854, 12.797], [34.875, 30.875], [33.875, 32.375], [29.625, 36.875], [27.375, 37.375], [13.558, 36.844]], planned_length: 42.2291, driven_length: 41.9634, optimal_time: 13.9878, step_limit: 84, oracle_steps: 50, min_clearance: 2.0082, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0234, average_visibility: 6.5168, dispersion: 1.5412, characteristic_dimension: 9.053, tortuosity: 1.2878, score: 0.3679}
+    oracle: {waypoints: [[35.854, 12.797], [35.625, 31.25], [34.5, 33.125], [30.125, 37.5], [27.375, 38.25], [13.558, 36.844]], planned_length: 43.567, driven_length: 43.026, optimal_time: 14.342, step_limit: 87, oracle_steps: 49, min_clearance: 1.9565, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9926, average_visibility: 6.6236, dispersion: 1.4886, characteristic_dimension: 8.9991, tortuosity: 1.3286, score: 0.3704}

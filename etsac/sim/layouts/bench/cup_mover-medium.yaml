@@ -3,77 +3,73 @@ layouts:
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 77
+    step_limit: 80
     start: {position: [24.505, 43.228], heading: -1.89}
     target: {center: [23.068, 10.119], radius: 2.0}
     obstacles:
-      - {center: [17.266, 23.663], radius: 1.5}
-      - {center: [17.328, 25.106], radius: 1.5}
-      - {center: [17.391, 26.549], radius: 1.5}
-      - {center: [17.454, 27.992], radius: 1.5}
-      - {center: [17.516, 29.435], radius: 1.5}
-      - {center: [17.579, 30.878], radius: 1.5}
-      - {center: [17.642, 32.322], radius: 1.5}
-      - {center: [17.704, 33.765], radius: 1.5}
-      - {center: [17.767, 35.208], radius: 1.5}
-      - {center: [27.256, 23.23], radius: 1.5}
-      - {center: [27.319, 24.673], radius: 1.5}
-      - {center: [27.382, 26.116], radius: 1.5}
-      - {center: [27.444, 27.559], radius: 1.5}
-      - {center: [27.507, 29.002], radius: 1.5}
-      - {center: [27.569, 30.445], radius: 1.5}
-      - {center: [27.632, 31.888], radius: 1.5}
-      - {center: [27.695, 33.331], radius: 1.5}
-      - {center: [27.757, 34.774], radius: 1.5}
-      - {center: [17.203, 22.22], radius: 1.5}
-      - {center: [18.63, 22.158], radius: 1.5}
-      - {center: [20.058, 22.096], radius: 1.5}
-      - {center: [21.485, 22.034], radius: 1.5}
-      - {center: [22.912, 21.972], radius: 1.5}
-      - {center: [24.339, 21.91], radius: 1.5}
-      - {center: [25.767, 21.848], radius: 1.5}
-      - {center: [27.194, 21.786], radius: 1.5}
-      - {center: [33.217, 37.54], radius: 2.5, velocity: [-0.699, 0.03]}
-    oracle: {waypoints: [[24.505, 43.228], [31.125, 37.125], [31.875, 35.375], [31.375, 21.125], [30.375, 19.125], [23.068, 10.119]], planned_length: 39.0002, driven_length: 38.0443, optimal_time: 12.6814, step_limit: 77, oracle_steps: 65, min_clearance: 2.093, buffer: 1.0}
-    metrics: {closest_obstacle: 2.2177, average_visibility: 6.3219, dispersion: 2.0633, characteristic_dimension: 9.2367, tortuosity: 1.1768, score: 0.3615}
+      - {center: [15.77, 23.784], radius: 1.5}
+      - {center: [15.835, 25.282], radius: 1.5}
+      - {center: [15.9, 26.781], radius: 1.5}
+      - {center: [15.965, 28.279], radius: 1.5}
+      - {center: [16.03, 29.778], radius: 1.5}
+      - {center: [16.095, 31.277], radius: 1.5}
+      - {center: [28.757, 23.22], radius: 1.5}
+      - {center: [28.822, 24.719], radius: 1.5}
+      - {center: [28.887, 26.217], radius: 1.5}
+      - {center: [28.952, 27.716], radius: 1.5}
+      - {center: [29.018, 29.214], radius: 1.5}
+      - {center: [29.083, 30.713], radius: 1.5}
+      - {center: [15.705, 22.285], radius: 1.5}
+      - {center: [17.148, 22.222], radius: 1.5}
+      - {center: [18.591, 22.16], radius: 1.5}
+      - {center: [20.034, 22.097], radius: 1.5}
+      - {center: [21.477, 22.035], radius: 1.5}
+      - {center: [22.92, 21.972], radius: 1.5}
+      - {center: [24.363, 21.909], radius: 1.5}
+      - {center: [25.806, 21.847], radius: 1.5}
+      - {center: [27.249, 21.784], radius: 1.5}
+      - {center: [28.692, 21.721], radius: 1.5}
+      - {center: [33.044, 33.544], radius: 2.5, velocity: [-0.599, 0.026]}
+    oracle: {waypoints: [[24.505, 43.228], [33.625, 32.875], [34.125, 30.875], [33.625, 20.875], [32.625, 18.625], [23.068, 10.119]], planned_length: 41.1274, driven_length: 39.7661, optimal_time: 13.2554, step_limit: 80, oracle_steps: 55, min_clearance: 2.0306, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0021, average_visibility: 6.5521, dispersion: 1.6988, characteristic_dimension: 9.0375, tortuosity: 1.241, score: 0.3661}
   - name: cup_mover-medium-001
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 79
-    start: {position: [37.798, 33.841], heading: -2.971}
-    target: {center: [13.272, 14.535], radius: 2.0}
+    step_limit: 82
+    start: {position: [37.412, 29.636], heading: -2.955}
+    target: {center: [6.694, 33.695], radius: 2.0}
     obstacles:
-      - {center: [20.162, 28.322], radius: 1.5}
-      - {center: [21.341, 29.25], radius: 1.5}
-      - {center: [22.519, 30.178], radius: 1.5}
-      - {center: [23.698, 31.105], radius: 1.5}
-      - {center: [24.877, 32.033], radius: 1.5}
-      - {center: [26.055, 32.961], radius: 1.5}
-      - {center: [28.203, 18.107], radius: 1.5}
-      - {center: [29.382, 19.035], radius: 1.5}
-      - {center: [30.56, 19.963], radius: 1.5}
-      - {center: [31.739, 20.89], radius: 1.5}
-      - {center: [32.918, 21.818], radius: 1.5}
-      - {center: [34.096, 22.746], radius: 1.5}
-      - {center: [18.983, 27.394], radius: 1.5}
-      - {center: [19.877, 26.259], radius: 1.5}
-      - {center: [20.77, 25.124], radius: 1.5}
-      - {center: [21.664, 23.989], radius: 1.5}
-      - {center: [22.557, 22.854], radius: 1.5}
-      - {center: [23.451, 21.719], radius: 1.5}
-      - {center: [24.344, 20.584], radius: 1.5}
-      - {center: [25.238, 19.449], radius: 1.5}
-      - {center: [26.131, 18.314], radius: 1.5}
-      - {center: [27.024, 17.179], radius: 1.5}
-      - {center: [27.665, 35.767], radius: 2.5, velocity: [0.371, -0.471]}
-    oracle: {waypoints: [[37.798, 33.841], [38.125, 21.875], [37.625, 20.625], [31.875, 14.625], [27.625, 13.125], [25.875, 13.125], [13.272, 14.535]], planned_length: 40.5657, driven_length: 39.4046, optimal_time: 13.1349, step_limit: 79, oracle_steps: 43, min_clearance: 2.5056, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5039, average_visibility: 6.5617, dispersion: 1.5366, characteristic_dimension: 9.5085, tortuosity: 1.2996, score: 0.3422}
+      - {center: [21.758, 38.538], radius: 1.5}
+      - {center: [23.245, 38.342], radius: 1.5}
+      - {center: [24.732, 38.145], radius: 1.5}
+      - {center: [26.219, 37.949], radius: 1.5}
+      - {center: [27.706, 37.752], radius: 1.5}
+      - {center: [29.193, 37.556], radius: 1.5}
+      - {center: [20.055, 25.65], radius: 1.5}
+      - {center: [21.542, 25.454], radius: 1.5}
+      - {center: [23.029, 25.257], radius: 1.5}
+      - {center: [24.517, 25.061], radius: 1.5}
+      - {center: [26.004, 24.864], radius: 1.5}
+      - {center: [27.491, 24.668], radius: 1.5}
+      - {center: [20.271, 38.735], radius: 1.5}
+      - {center: [20.082, 37.303], radius: 1.5}
+      - {center: [19.893, 35.871], radius: 1.5}
+      - {center: [19.703, 34.439], radius: 1.5}
+      - {center: [19.514, 33.007], radius: 1.5}
+      - {center: [19.325, 31.575], radius: 1.5}
+      - {center: [19.136, 30.143], radius: 1.5}
+      - {center: [18.947, 28.711], radius: 1.5}
+      - {center: [18.757, 27.279], radius: 1.5}
+      - {center: [18.568, 25.847], radius: 1.5}
+      - {center: [30.105, 21.553], radius: 2.5, velocity: [0.079, 0.595]}
+    oracle: {waypoints: [[37.412, 29.636], [31.125, 21.25], [30.125, 20.375], [28.5, 19.75], [25.625, 19.875], [16.875, 21.125], [15.25, 22.125], [6.625, 32.375], [6.694, 33.695]], planned_length: 41.8932, driven_length: 40.7921, optimal_time: 13.5974, step_limit: 82, oracle_steps: 65, min_clearance: 2.1169, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1696, average_visibility: 6.5765, dispersion: 1.9763, characteristic_dimension: 9.2155, tortuosity: 1.352, score: 0.3762}
   - name: cup_mover-medium-002
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 84
+    step_limit: 85
     start: {position: [14.108, 38.042], heading: -1.187}
     target: {center: [35.414, 11.958], radius: 2.0}
     obstacles:
@@ -100,13 +96,13 @@ layouts:
       - {center: [29.857, 26.194], radius: 1.5}
       - {center: [30.976, 27.108], radius: 1.5}
       - {center: [24.569, 37.369], radius: 2.5, velocity: [-0.465, -0.38]}
-    oracle: {waypoints: [[14.108, 38.042], [26.375, 38.125], [28.375, 36.875], [35.375, 28.125], [35.414, 11.958]], planned_length: 41.9983, driven_length: 41.6265, optimal_time: 13.8755, step_limit: 84, oracle_steps: 57, min_clearance: 2.0199, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0049, average_visibility: 6.4379, dispersion: 1.8225, characteristic_dimension: 9.0127, tortuosity: 1.247, score: 0.3736}
+    oracle: {waypoints: [[14.108, 38.042], [26.75, 38.875], [29.0, 37.5], [35.875, 28.125], [35.414, 11.958]], planned_length: 43.1055, driven_length: 42.0599, optimal_time: 14.02, step_limit: 85, oracle_steps: 58, min_clearance: 2.0383, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0008, average_visibility: 6.5522, dispersion: 1.7701, characteristic_dimension: 9.0044, tortuosity: 1.2799, score: 0.3734}
   - name: cup_mover-medium-003
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 81
+    step_limit: 82
     start: {position: [39.225, 14.98], heading: 2.661}
     target: {center: [10.775, 32.769], radius: 2.0}
     obstacles:
@@ -133,45 +129,46 @@ layouts:
       - {center: [18.639, 20.405], radius: 1.5}
       - {center: [17.873, 19.18], radius: 1.5}
       - {center: [36.129, 25.742], radius: 2.5, velocity: [-0.318, -0.509]}
-    oracle: {waypoints: [[39.225, 14.98], [36.125, 27.375], [30.625, 32.875], [24.625, 34.375], [10.775, 32.769]], planned_length: 40.6824, driven_length: 40.0877, optimal_time: 13.3626, step_limit: 81, oracle_steps: 53, min_clearance: 2.078, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0234, average_visibility: 6.4697, dispersion: 1.7683, characteristic_dimension: 9.0578, tortuosity: 1.2125, score: 0.3652}
+    oracle: {waypoints: [[39.225, 14.98], [36.875, 27.75], [30.625, 32.875], [24.625, 35.25], [10.775, 32.769]], planned_length: 41.5904, driven_length: 40.9163, optimal_time: 13.6388, step_limit: 82, oracle_steps: 54, min_clearance: 2.1322, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0566, average_visibility: 6.5596, dispersion: 1.7262, characteristic_dimension: 9.0729, tortuosity: 1.2395, score: 0.3637}
   - name: cup_mover-medium-004
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 83
     start: {position: [8.235, 29.131], heading: 0.641}
     target: {center: [41.617, 33.386], radius: 2.0}
     obstacles:
-      - {center: [27.291, 21.623], radius: 1.5}
-      - {center: [26.051, 21.465], radius: 1.5}
-      - {center: [24.811, 21.307], radius: 1.5}
-      - {center: [23.571, 21.149], radius: 1.5}
-      - {center: [25.142, 38.487], radius: 1.5}
-      - {center: [23.902, 38.328], radius: 1.5}
-      - {center: [22.662, 38.17], radius: 1.5}
-      - {center: [21.422, 38.012], radius: 1.5}
-      - {center: [28.531, 21.781], radius: 1.5}
-      - {center: [28.352, 23.186], radius: 1.5}
-      - {center: [28.173, 24.592], radius: 1.5}
-      - {center: [27.994, 25.997], radius: 1.5}
-      - {center: [27.815, 27.402], radius: 1.5}
-      - {center: [27.636, 28.808], radius: 1.5}
-      - {center: [27.457, 30.213], radius: 1.5}
-      - {center: [27.277, 31.618], radius: 1.5}
-      - {center: [27.098, 33.023], radius: 1.5}
-      - {center: [26.919, 34.429], radius: 1.5}
-      - {center: [26.74, 35.834], radius: 1.5}
-      - {center: [26.561, 37.239], radius: 1.5}
-      - {center: [26.382, 38.645], radius: 1.5}
-      - {center: [18.398, 38.007], radius: 2.5, velocity: [0.051, -0.397]}
-    oracle: {waypoints: [[8.235, 29.131], [18.375, 40.625], [19.375, 41.625], [22.375, 42.375], [26.625, 42.875], [28.625, 42.125], [41.617, 33.386]], planned_length: 41.907, driven_length: 40.9505, optimal_time: 13.6502, step_limit: 82, oracle_steps: 49, min_clearance: 2.0328, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9658, average_visibility: 6.5261, dispersion: 1.4793, characteristic_dimension: 8.9936, tortuosity: 1.2453, score: 0.364}
+      - {center: [26.79, 23.575], radius: 1.5}
+      - {center: [25.303, 23.386], radius: 1.5}
+      - {center: [23.815, 23.196], radius: 1.5}
+      - {center: [22.327, 23.006], radius: 1.5}
+      - {center: [20.839, 22.817], radius: 1.5}
+      - {center: [19.351, 22.627], radius: 1.5}
+      - {center: [25.147, 36.471], radius: 1.5}
+      - {center: [23.659, 36.281], radius: 1.5}
+      - {center: [22.171, 36.092], radius: 1.5}
+      - {center: [20.683, 35.902], radius: 1.5}
+      - {center: [19.195, 35.712], radius: 1.5}
+      - {center: [17.707, 35.523], radius: 1.5}
+      - {center: [28.278, 23.765], radius: 1.5}
+      - {center: [28.096, 25.198], radius: 1.5}
+      - {center: [27.913, 26.631], radius: 1.5}
+      - {center: [27.731, 28.064], radius: 1.5}
+      - {center: [27.548, 29.496], radius: 1.5}
+      - {center: [27.365, 30.929], radius: 1.5}
+      - {center: [27.183, 32.362], radius: 1.5}
+      - {center: [27.0, 33.795], radius: 1.5}
+      - {center: [26.817, 35.228], radius: 1.5}
+      - {center: [26.635, 36.661], radius: 1.5}
+      - {center: [14.431, 37.501], radius: 2.5, velocity: [0.076, -0.595]}
+    oracle: {waypoints: [[8.235, 29.131], [13.875, 38.75], [15.0, 39.75], [18.25, 40.625], [27.25, 41.625], [29.375, 40.875], [41.617, 33.386]], planned_length: 41.6813, driven_length: 41.0693, optimal_time: 13.6898, step_limit: 83, oracle_steps: 57, min_clearance: 2.0673, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0425, average_visibility: 6.568, dispersion: 1.6905, characteristic_dimension: 9.063, tortuosity: 1.2386, score: 0.3632}
   - name: cup_mover-medium-005
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 78
+    step_limit: 80
     start: {position: [12.157, 20.558], heading: 0.616}
     target: {center: [40.239, 32.825], radius: 2.0}
     obstacles:
@@ -198,8 +195,8 @@ layouts:
       - {center: [26.764, 33.462], radius: 1.5}
       - {center: [26.186, 34.785], radius: 1.5}
       - {center: [14.853, 30.752], radius: 2.5, velocity: [0.24, -0.55]}
-    oracle: {waypoints: [[12.157, 20.558], [22.375, 15.125], [24.625, 15.375], [33.625, 19.375], [40.125, 26.375], [40.239, 32.825]], planned_length: 39.6888, driven_length: 38.7036, optimal_time: 12.9012, step_limit: 78, oracle_steps: 42, min_clearance: 2.2414, buffer: 1.0}
-    metrics: {closest_obstacle: 2.518, average_visibility: 6.5527, dispersion: 1.4625, characteristic_dimension: 9.5217, tortuosity: 1.2951, score: 0.3393}
+    oracle: {waypoints: [[12.157, 20.558], [22.0, 14.375], [25.0, 14.625], [34.25, 18.75], [40.125, 26.375], [40.239, 32.825]], planned_length: 40.8392, driven_length: 39.7172, optimal_time: 13.2391, step_limit: 80, oracle_steps: 46, min_clearance: 3.1783, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2526, average_visibility: 6.6774, dispersion: 1.4667, characteristic_dimension: 10.2956, tortuosity: 1.3327, score: 0.2994}
   - name: cup_mover-medium-006
     dim: 2
     family: cup_mover
@@ -208,72 +205,69 @@ layouts:
     start: {position: [29.316, 9.204], heading: 2.148}
     target: {center: [23.484, 39.025], radius: 2.0}
     obstacles:
-      - {center: [33.989, 26.882], radius: 1.5}
-      - {center: [34.229, 25.656], radius: 1.5}
-      - {center: [34.469, 24.429], radius: 1.5}
-      - {center: [34.708, 23.202], radius: 1.5}
-      - {center: [17.305, 23.62], radius: 1.5}
-      - {center: [17.545, 22.393], radius: 1.5}
-      - {center: [17.785, 21.166], radius: 1.5}
-      - {center: [18.024, 19.939], radius: 1.5}
-      - {center: [33.749, 28.109], radius: 1.5}
-      - {center: [32.358, 27.837], radius: 1.5}
-      - {center: [30.968, 27.565], radius: 1.5}
-      - {center: [29.578, 27.293], radius: 1.5}
-      - {center: [28.187, 27.022], radius: 1.5}
-      - {center: [26.797, 26.75], radius: 1.5}
-      - {center: [25.407, 26.478], radius: 1.5}
-      - {center: [24.016, 26.206], radius: 1.5}
-      - {center: [22.626, 25.934], radius: 1.5}
-      - {center: [21.236, 25.662], radius: 1.5}
-      - {center: [19.846, 25.39], radius: 1.5}
-      - {center: [18.455, 25.118], radius: 1.5}
-      - {center: [17.065, 24.846], radius: 1.5}
-      - {center: [34.093, 20.025], radius: 2.5, velocity: [-0.393, -0.077]}
-    oracle: {waypoints: [[29.316, 9.204], [38.625, 21.625], [38.875, 23.875], [37.625, 29.625], [36.125, 31.625], [23.484, 39.025]], planned_length: 40.818, driven_length: 40.0774, optimal_time: 13.3591, step_limit: 81, oracle_steps: 46, min_clearance: 2.1884, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0707, average_visibility: 6.5062, dispersion: 1.7455, characteristic_dimension: 9.0732, tortuosity: 1.3433, score: 0.3777}
+      - {center: [32.074, 26.253], radius: 1.5}
+      - {center: [32.362, 24.781], radius: 1.5}
+      - {center: [32.65, 23.309], radius: 1.5}
+      - {center: [32.938, 21.837], radius: 1.5}
+      - {center: [33.225, 20.365], radius: 1.5}
+      - {center: [33.513, 18.893], radius: 1.5}
+      - {center: [19.316, 23.758], radius: 1.5}
+      - {center: [19.603, 22.286], radius: 1.5}
+      - {center: [19.891, 20.814], radius: 1.5}
+      - {center: [20.179, 19.342], radius: 1.5}
+      - {center: [20.467, 17.87], radius: 1.5}
+      - {center: [20.755, 16.398], radius: 1.5}
+      - {center: [31.786, 27.725], radius: 1.5}
+      - {center: [30.368, 27.448], radius: 1.5}
+      - {center: [28.951, 27.171], radius: 1.5}
+      - {center: [27.533, 26.894], radius: 1.5}
+      - {center: [26.116, 26.616], radius: 1.5}
+      - {center: [24.698, 26.339], radius: 1.5}
+      - {center: [23.28, 26.062], radius: 1.5}
+      - {center: [21.863, 25.785], radius: 1.5}
+      - {center: [20.445, 25.507], radius: 1.5}
+      - {center: [19.028, 25.23], radius: 1.5}
+      - {center: [34.861, 16.099], radius: 2.5, velocity: [-0.589, -0.115]}
+    oracle: {waypoints: [[29.316, 9.204], [37.25, 15.5], [38.5, 18.125], [38.125, 21.375], [36.375, 29.75], [35.0, 31.625], [23.484, 39.025]], planned_length: 40.8772, driven_length: 40.2205, optimal_time: 13.4068, step_limit: 81, oracle_steps: 60, min_clearance: 2.133, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1505, average_visibility: 6.5586, dispersion: 1.9273, characteristic_dimension: 9.1706, tortuosity: 1.3453, score: 0.3763}
   - name: cup_mover-medium-007
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 80
+    step_limit: 81
     start: {position: [41.444, 21.156], heading: -3.002}
     target: {center: [11.731, 29.016], radius: 2.0}
     obstacles:
-      - {center: [24.848, 31.045], radius: 1.5}
-      - {center: [26.244, 30.676], radius: 1.5}
-      - {center: [27.641, 30.306], radius: 1.5}
-      - {center: [29.037, 29.937], radius: 1.5}
-      - {center: [30.434, 29.567], radius: 1.5}
-      - {center: [31.83, 29.198], radius: 1.5}
-      - {center: [33.226, 28.829], radius: 1.5}
-      - {center: [34.623, 28.459], radius: 1.5}
-      - {center: [36.019, 28.09], radius: 1.5}
-      - {center: [22.291, 21.377], radius: 1.5}
-      - {center: [23.687, 21.008], radius: 1.5}
-      - {center: [25.083, 20.639], radius: 1.5}
-      - {center: [26.48, 20.269], radius: 1.5}
-      - {center: [27.876, 19.9], radius: 1.5}
-      - {center: [29.273, 19.53], radius: 1.5}
-      - {center: [30.669, 19.161], radius: 1.5}
-      - {center: [32.066, 18.792], radius: 1.5}
-      - {center: [33.462, 18.422], radius: 1.5}
-      - {center: [23.452, 31.414], radius: 1.5}
-      - {center: [23.086, 30.033], radius: 1.5}
-      - {center: [22.721, 28.652], radius: 1.5}
-      - {center: [22.356, 27.271], radius: 1.5}
-      - {center: [21.99, 25.89], radius: 1.5}
-      - {center: [21.625, 24.509], radius: 1.5}
-      - {center: [21.26, 23.128], radius: 1.5}
-      - {center: [20.894, 21.747], radius: 1.5}
-      - {center: [39.971, 31.296], radius: 2.5, velocity: [-0.179, -0.677]}
-    oracle: {waypoints: [[41.444, 21.156], [35.875, 15.125], [34.375, 14.375], [32.375, 14.375], [18.875, 18.125], [11.625, 25.125], [11.731, 29.016]], planned_length: 39.8674, driven_length: 39.7228, optimal_time: 13.2409, step_limit: 80, oracle_steps: 42, min_clearance: 2.2693, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5084, average_visibility: 6.3986, dispersion: 1.7019, characteristic_dimension: 9.5114, tortuosity: 1.2971, score: 0.3505}
+      - {center: [25.285, 32.481], radius: 1.5}
+      - {center: [26.735, 32.097], radius: 1.5}
+      - {center: [28.186, 31.714], radius: 1.5}
+      - {center: [29.636, 31.33], radius: 1.5}
+      - {center: [31.086, 30.946], radius: 1.5}
+      - {center: [32.536, 30.563], radius: 1.5}
+      - {center: [21.961, 19.913], radius: 1.5}
+      - {center: [23.411, 19.53], radius: 1.5}
+      - {center: [24.861, 19.146], radius: 1.5}
+      - {center: [26.311, 18.762], radius: 1.5}
+      - {center: [27.761, 18.379], radius: 1.5}
+      - {center: [29.211, 17.995], radius: 1.5}
+      - {center: [23.835, 32.864], radius: 1.5}
+      - {center: [23.466, 31.468], radius: 1.5}
+      - {center: [23.096, 30.072], radius: 1.5}
+      - {center: [22.727, 28.675], radius: 1.5}
+      - {center: [22.358, 27.279], radius: 1.5}
+      - {center: [21.988, 25.882], radius: 1.5}
+      - {center: [21.619, 24.486], radius: 1.5}
+      - {center: [21.249, 23.09], radius: 1.5}
+      - {center: [20.88, 21.693], radius: 1.5}
+      - {center: [20.511, 20.297], radius: 1.5}
+      - {center: [36.104, 32.319], radius: 2.5, velocity: [-0.153, -0.58]}
+    oracle: {waypoints: [[41.444, 21.156], [31.125, 13.375], [28.0, 13.125], [18.125, 15.875], [16.0, 18.125], [11.731, 29.016]], planned_length: 41.1022, driven_length: 40.2648, optimal_time: 13.4216, step_limit: 81, oracle_steps: 44, min_clearance: 3.1096, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2579, average_visibility: 6.6571, dispersion: 1.5663, characteristic_dimension: 10.2686, tortuosity: 1.3373, score: 0.3033}
   - name: cup_mover-medium-008
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 80
+    step_limit: 82
     start: {position: [14.388, 37.706], heading: -1.038}
     target: {center: [32.251, 11.616], radius: 2.0}
     obstacles:
@@ -300,77 +294,74 @@ layouts:
       - {center: [30.283, 24.371], radius: 1.5}
       - {center: [31.475, 25.187], radius: 1.5}
       - {center: [11.851, 26.295], radius: 2.5, velocity: [0.495, 0.339]}
-    oracle: {waypoints: [[14.388, 37.706], [11.625, 25.625], [11.625, 24.125], [17.375, 15.375], [22.125, 11.625], [32.251, 11.616]], planned_length: 40.541, driven_length: 39.7074, optimal_time: 13.2358, step_limit: 80, oracle_steps: 56, min_clearance: 2.0757, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0461, average_visibility: 6.4319, dispersion: 1.8537, characteristic_dimension: 9.0768, tortuosity: 1.2822, score: 0.3762}
+    oracle: {waypoints: [[14.388, 37.706], [10.625, 25.625], [10.875, 23.75], [16.625, 15.0], [22.125, 11.625], [32.251, 11.616]], planned_length: 41.5942, driven_length: 40.7304, optimal_time: 13.5768, step_limit: 82, oracle_steps: 56, min_clearance: 2.0712, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0258, average_visibility: 6.5596, dispersion: 1.7143, characteristic_dimension: 9.026, tortuosity: 1.3155, score: 0.3747}
   - name: cup_mover-medium-009
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 87
-    start: {position: [22.792, 41.083], heading: -1.5}
-    target: {center: [34.534, 9.741], radius: 2.0}
+    step_limit: 78
+    start: {position: [13.756, 13.941], heading: 0.474}
+    target: {center: [34.832, 36.583], radius: 2.0}
     obstacles:
-      - {center: [21.537, 21.444], radius: 1.5}
-      - {center: [21.098, 22.614], radius: 1.5}
-      - {center: [20.66, 23.785], radius: 1.5}
-      - {center: [20.221, 24.955], radius: 1.5}
-      - {center: [37.456, 27.408], radius: 1.5}
-      - {center: [37.018, 28.578], radius: 1.5}
-      - {center: [36.579, 29.749], radius: 1.5}
-      - {center: [36.141, 30.919], radius: 1.5}
-      - {center: [21.975, 20.273], radius: 1.5}
-      - {center: [23.302, 20.77], radius: 1.5}
-      - {center: [24.629, 21.267], radius: 1.5}
-      - {center: [25.955, 21.764], radius: 1.5}
-      - {center: [27.282, 22.261], radius: 1.5}
-      - {center: [28.608, 22.758], radius: 1.5}
-      - {center: [29.935, 23.255], radius: 1.5}
-      - {center: [31.262, 23.752], radius: 1.5}
-      - {center: [32.588, 24.249], radius: 1.5}
-      - {center: [33.915, 24.746], radius: 1.5}
-      - {center: [35.242, 25.243], radius: 1.5}
-      - {center: [36.568, 25.74], radius: 1.5}
-      - {center: [37.895, 26.237], radius: 1.5}
-      - {center: [34.806, 33.623], radius: 2.5, velocity: [-0.375, -0.14]}
-    oracle: {waypoints: [[22.792, 41.083], [16.125, 25.625], [16.125, 23.875], [18.625, 17.875], [28.125, 9.625], [34.534, 9.741]], planned_length: 44.0767, driven_length: 43.1813, optimal_time: 14.3938, step_limit: 87, oracle_steps: 45, min_clearance: 2.2223, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5085, average_visibility: 6.7013, dispersion: 1.1236, characteristic_dimension: 9.5137, tortuosity: 1.3169, score: 0.3297}
+      - {center: [31.248, 21.461], radius: 1.5}
+      - {center: [30.226, 20.363], radius: 1.5}
+      - {center: [29.204, 19.265], radius: 1.5}
+      - {center: [28.182, 18.167], radius: 1.5}
+      - {center: [27.16, 17.069], radius: 1.5}
+      - {center: [26.138, 15.971], radius: 1.5}
+      - {center: [21.733, 30.319], radius: 1.5}
+      - {center: [20.711, 29.221], radius: 1.5}
+      - {center: [19.689, 28.123], radius: 1.5}
+      - {center: [18.667, 27.025], radius: 1.5}
+      - {center: [17.645, 25.927], radius: 1.5}
+      - {center: [16.623, 24.829], radius: 1.5}
+      - {center: [32.27, 22.559], radius: 1.5}
+      - {center: [31.213, 23.543], radius: 1.5}
+      - {center: [30.156, 24.527], radius: 1.5}
+      - {center: [29.098, 25.512], radius: 1.5}
+      - {center: [28.041, 26.496], radius: 1.5}
+      - {center: [26.984, 27.48], radius: 1.5}
+      - {center: [25.927, 28.464], radius: 1.5}
+      - {center: [24.869, 29.448], radius: 1.5}
+      - {center: [23.812, 30.432], radius: 1.5}
+      - {center: [22.755, 31.417], radius: 1.5}
+      - {center: [13.371, 23.757], radius: 2.5, velocity: [0.439, -0.409]}
+    oracle: {waypoints: [[13.756, 13.941], [11.625, 25.0], [12.375, 27.5], [22.125, 36.625], [34.832, 36.583]], planned_length: 39.9335, driven_length: 38.6464, optimal_time: 12.8821, step_limit: 78, oracle_steps: 55, min_clearance: 2.0658, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0255, average_visibility: 6.4995, dispersion: 1.9006, characteristic_dimension: 9.0344, tortuosity: 1.291, score: 0.3781}
   - name: cup_mover-medium-010
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 78
+    step_limit: 79
     start: {position: [17.096, 9.964], heading: 1.055}
     target: {center: [19.348, 40.508], radius: 2.0}
     obstacles:
-      - {center: [24.128, 26.641], radius: 1.5}
-      - {center: [24.022, 25.201], radius: 1.5}
-      - {center: [23.916, 23.76], radius: 1.5}
-      - {center: [23.809, 22.32], radius: 1.5}
-      - {center: [23.703, 20.879], radius: 1.5}
-      - {center: [23.597, 19.438], radius: 1.5}
-      - {center: [23.491, 17.998], radius: 1.5}
-      - {center: [23.385, 16.557], radius: 1.5}
-      - {center: [23.278, 15.117], radius: 1.5}
-      - {center: [14.155, 27.376], radius: 1.5}
-      - {center: [14.049, 25.936], radius: 1.5}
-      - {center: [13.943, 24.495], radius: 1.5}
-      - {center: [13.837, 23.055], radius: 1.5}
-      - {center: [13.73, 21.614], radius: 1.5}
-      - {center: [13.624, 20.174], radius: 1.5}
-      - {center: [13.518, 18.733], radius: 1.5}
-      - {center: [13.412, 17.293], radius: 1.5}
-      - {center: [13.305, 15.852], radius: 1.5}
-      - {center: [24.234, 28.082], radius: 1.5}
-      - {center: [22.81, 28.187], radius: 1.5}
-      - {center: [21.385, 28.292], radius: 1.5}
-      - {center: [19.96, 28.397], radius: 1.5}
-      - {center: [18.536, 28.502], radius: 1.5}
-      - {center: [17.111, 28.607], radius: 1.5}
-      - {center: [15.686, 28.712], radius: 1.5}
-      - {center: [14.261, 28.817], radius: 1.5}
-      - {center: [24.802, 11.996], radius: 2.5, velocity: [-0.698, 0.051]}
-    oracle: {waypoints: [[17.096, 9.964], [11.125, 12.375], [9.625, 13.875], [9.125, 16.125], [10.375, 30.375], [11.375, 31.625], [19.348, 40.508]], planned_length: 38.7074, driven_length: 38.7959, optimal_time: 12.932, step_limit: 78, oracle_steps: 43, min_clearance: 2.279, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5017, average_visibility: 6.3436, dispersion: 2.0385, characteristic_dimension: 9.5045, tortuosity: 1.2638, score: 0.3568}
+      - {center: [25.62, 26.475], radius: 1.5}
+      - {center: [25.51, 24.979], radius: 1.5}
+      - {center: [25.399, 23.484], radius: 1.5}
+      - {center: [25.289, 21.988], radius: 1.5}
+      - {center: [25.179, 20.492], radius: 1.5}
+      - {center: [25.068, 18.996], radius: 1.5}
+      - {center: [12.655, 27.431], radius: 1.5}
+      - {center: [12.545, 25.935], radius: 1.5}
+      - {center: [12.435, 24.439], radius: 1.5}
+      - {center: [12.324, 22.943], radius: 1.5}
+      - {center: [12.214, 21.448], radius: 1.5}
+      - {center: [12.104, 19.952], radius: 1.5}
+      - {center: [25.73, 27.971], radius: 1.5}
+      - {center: [24.29, 28.078], radius: 1.5}
+      - {center: [22.849, 28.184], radius: 1.5}
+      - {center: [21.409, 28.29], radius: 1.5}
+      - {center: [19.968, 28.396], radius: 1.5}
+      - {center: [18.528, 28.502], radius: 1.5}
+      - {center: [17.087, 28.609], radius: 1.5}
+      - {center: [15.647, 28.715], radius: 1.5}
+      - {center: [14.206, 28.821], radius: 1.5}
+      - {center: [12.765, 28.927], radius: 1.5}
+      - {center: [25.096, 15.986], radius: 2.5, velocity: [-0.598, 0.044]}
+    oracle: {waypoints: [[17.096, 9.964], [7.875, 17.25], [7.125, 20.5], [8.0, 30.5], [9.5, 32.75], [19.348, 40.508]], planned_length: 40.3667, driven_length: 39.2941, optimal_time: 13.098, step_limit: 79, oracle_steps: 45, min_clearance: 3.1131, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2283, average_visibility: 6.6565, dispersion: 1.546, characteristic_dimension: 10.2643, tortuosity: 1.318, score: 0.3018}
   - name: cup_mover-medium-011
     dim: 2
     family: cup_mover
@@ -402,13 +393,13 @@ layouts:
       - {center: [19.775, 22.166], radius: 1.5}
       - {center: [18.923, 20.999], radius: 1.5}
       - {center: [37.633, 26.266], radius: 2.5, velocity: [-0.354, -0.484]}
-    oracle: {waypoints: [[38.254, 14.01], [26.375, 11.625], [25.125, 11.625], [22.375, 13.375], [16.375, 17.875], [11.625, 22.625], [11.515, 33.546]], planned_length: 41.7647, driven_length: 41.2446, optimal_time: 13.7482, step_limit: 83, oracle_steps: 44, min_clearance: 2.2048, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.5809, dispersion: 1.3846, characteristic_dimension: 9.5128, tortuosity: 1.2612, score: 0.3332}
+    oracle: {waypoints: [[38.254, 14.01], [26.375, 10.625], [24.75, 10.875], [21.75, 12.75], [15.75, 17.125], [11.625, 22.625], [11.515, 33.546]], planned_length: 42.756, driven_length: 41.4931, optimal_time: 13.831, step_limit: 83, oracle_steps: 47, min_clearance: 3.2741, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3471, average_visibility: 6.7141, dispersion: 1.3873, characteristic_dimension: 10.3963, tortuosity: 1.2911, score: 0.2863}
   - name: cup_mover-medium-012
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 77
+    step_limit: 79
     start: {position: [34.489, 37.748], heading: -2.428}
     target: {center: [17.111, 11.812], radius: 2.0}
     obstacles:
@@ -435,50 +426,46 @@ layouts:
       - {center: [28.977, 18.951], radius: 1.5}
       - {center: [30.177, 18.147], radius: 1.5}
       - {center: [23.049, 37.368], radius: 2.5, velocity: [0.498, -0.334]}
-    oracle: {waypoints: [[34.489, 37.748], [23.125, 36.875], [21.375, 35.625], [15.375, 26.625], [15.375, 24.125], [17.111, 11.812]], planned_length: 39.2995, driven_length: 38.4565, optimal_time: 12.8188, step_limit: 77, oracle_steps: 63, min_clearance: 2.1355, buffer: 1.0}
-    metrics: {closest_obstacle: 2.2388, average_visibility: 6.4011, dispersion: 1.9245, characteristic_dimension: 9.2449, tortuosity: 1.2588, score: 0.3659}
+    oracle: {waypoints: [[34.489, 37.748], [22.75, 37.625], [20.625, 36.25], [14.625, 27.0], [14.625, 23.75], [17.111, 11.812]], planned_length: 40.7403, driven_length: 39.4318, optimal_time: 13.1439, step_limit: 79, oracle_steps: 64, min_clearance: 2.1669, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1982, average_visibility: 6.5566, dispersion: 1.878, characteristic_dimension: 9.2189, tortuosity: 1.305, score: 0.3679}
   - name: cup_mover-medium-013
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 85
     start: {position: [25.4, 6.343], heading: 1.891}
     target: {center: [23.549, 39.375], radius: 2.0}
     obstacles:
-      - {center: [29.293, 26.536], radius: 1.5}
-      - {center: [29.374, 25.094], radius: 1.5}
-      - {center: [29.455, 23.652], radius: 1.5}
-      - {center: [29.536, 22.209], radius: 1.5}
-      - {center: [29.617, 20.767], radius: 1.5}
-      - {center: [29.697, 19.325], radius: 1.5}
-      - {center: [29.778, 17.883], radius: 1.5}
-      - {center: [29.859, 16.441], radius: 1.5}
-      - {center: [29.94, 14.999], radius: 1.5}
-      - {center: [19.309, 25.976], radius: 1.5}
-      - {center: [19.39, 24.534], radius: 1.5}
-      - {center: [19.471, 23.092], radius: 1.5}
-      - {center: [19.551, 21.65], radius: 1.5}
-      - {center: [19.632, 20.208], radius: 1.5}
-      - {center: [19.713, 18.765], radius: 1.5}
-      - {center: [19.794, 17.323], radius: 1.5}
-      - {center: [19.875, 15.881], radius: 1.5}
-      - {center: [19.956, 14.439], radius: 1.5}
-      - {center: [29.212, 27.978], radius: 1.5}
-      - {center: [27.786, 27.898], radius: 1.5}
-      - {center: [26.36, 27.818], radius: 1.5}
-      - {center: [24.933, 27.738], radius: 1.5}
-      - {center: [23.507, 27.658], radius: 1.5}
-      - {center: [22.081, 27.578], radius: 1.5}
-      - {center: [20.654, 27.499], radius: 1.5}
-      - {center: [19.228, 27.419], radius: 1.5}
-      - {center: [15.653, 11.193], radius: 2.5, velocity: [0.699, 0.039]}
-    oracle: {waypoints: [[25.4, 6.343], [33.125, 12.375], [34.125, 14.375], [33.375, 28.625], [32.375, 30.625], [23.549, 39.375]], planned_length: 40.9711, driven_length: 40.9863, optimal_time: 13.6621, step_limit: 82, oracle_steps: 44, min_clearance: 2.2923, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5143, average_visibility: 6.4185, dispersion: 1.7697, characteristic_dimension: 9.5208, tortuosity: 1.2384, score: 0.3439}
+      - {center: [30.794, 26.564], radius: 1.5}
+      - {center: [30.878, 25.067], radius: 1.5}
+      - {center: [30.962, 23.569], radius: 1.5}
+      - {center: [31.046, 22.071], radius: 1.5}
+      - {center: [31.13, 20.574], radius: 1.5}
+      - {center: [31.214, 19.076], radius: 1.5}
+      - {center: [17.814, 25.837], radius: 1.5}
+      - {center: [17.898, 24.339], radius: 1.5}
+      - {center: [17.982, 22.842], radius: 1.5}
+      - {center: [18.066, 21.344], radius: 1.5}
+      - {center: [18.15, 19.846], radius: 1.5}
+      - {center: [18.234, 18.349], radius: 1.5}
+      - {center: [30.71, 28.062], radius: 1.5}
+      - {center: [29.268, 27.981], radius: 1.5}
+      - {center: [27.826, 27.9], radius: 1.5}
+      - {center: [26.384, 27.82], radius: 1.5}
+      - {center: [24.941, 27.739], radius: 1.5}
+      - {center: [23.499, 27.658], radius: 1.5}
+      - {center: [22.057, 27.577], radius: 1.5}
+      - {center: [20.615, 27.496], radius: 1.5}
+      - {center: [19.173, 27.415], radius: 1.5}
+      - {center: [17.73, 27.335], radius: 1.5}
+      - {center: [15.43, 15.187], radius: 2.5, velocity: [0.599, 0.034]}
+    oracle: {waypoints: [[25.4, 6.343], [14.125, 15.5], [13.25, 17.875], [12.875, 28.625], [14.25, 31.0], [23.549, 39.375]], planned_length: 43.0714, driven_length: 42.0174, optimal_time: 14.0058, step_limit: 85, oracle_steps: 56, min_clearance: 2.0476, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0057, average_visibility: 6.5538, dispersion: 1.7356, characteristic_dimension: 9.0211, tortuosity: 1.3019, score: 0.3747}
   - name: cup_mover-medium-014
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 81
+    step_limit: 82
     start: {position: [13.14, 36.922], heading: -0.329}
     target: {center: [35.713, 14.851], radius: 2.0}
     obstacles:
@@ -505,72 +492,74 @@ layouts:
       - {center: [29.694, 28.381], radius: 1.5}
       - {center: [30.704, 29.413], radius: 1.5}
       - {center: [23.226, 38.931], radius: 2.5, velocity: [-0.419, -0.429]}
-    oracle: {waypoints: [[13.14, 36.922], [11.125, 26.625], [11.125, 25.375], [12.125, 23.625], [21.125, 14.875], [35.713, 14.851]], planned_length: 40.8983, driven_length: 40.2095, optimal_time: 13.4032, step_limit: 81, oracle_steps: 44, min_clearance: 2.2372, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5211, average_visibility: 6.5657, dispersion: 1.503, characteristic_dimension: 9.5551, tortuosity: 1.2955, score: 0.3393}
+    oracle: {waypoints: [[13.14, 36.922], [10.125, 26.625], [10.375, 25.0], [11.5, 23.0], [21.125, 14.875], [35.713, 14.851]], planned_length: 41.852, driven_length: 40.9155, optimal_time: 13.6385, step_limit: 82, oracle_steps: 48, min_clearance: 2.6308, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.8234, average_visibility: 6.6498, dispersion: 1.5148, characteristic_dimension: 9.836, tortuosity: 1.3257, score: 0.3246}
   - name: cup_mover-medium-015
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 81
     start: {position: [31.569, 38.73], heading: -2.421}
     target: {center: [15.31, 10.549], radius: 2.0}
     obstacles:
-      - {center: [16.51, 27.162], radius: 1.5}
-      - {center: [17.135, 28.244], radius: 1.5}
-      - {center: [17.76, 29.327], radius: 1.5}
-      - {center: [18.384, 30.41], radius: 1.5}
-      - {center: [31.235, 18.666], radius: 1.5}
-      - {center: [31.86, 19.749], radius: 1.5}
-      - {center: [32.485, 20.831], radius: 1.5}
-      - {center: [33.109, 21.914], radius: 1.5}
-      - {center: [15.886, 26.079], radius: 1.5}
-      - {center: [17.113, 25.371], radius: 1.5}
-      - {center: [18.34, 24.663], radius: 1.5}
-      - {center: [19.567, 23.955], radius: 1.5}
-      - {center: [20.794, 23.247], radius: 1.5}
-      - {center: [22.021, 22.539], radius: 1.5}
-      - {center: [23.248, 21.831], radius: 1.5}
-      - {center: [24.475, 21.123], radius: 1.5}
-      - {center: [25.702, 20.415], radius: 1.5}
-      - {center: [26.929, 19.707], radius: 1.5}
-      - {center: [28.156, 18.999], radius: 1.5}
-      - {center: [29.383, 18.291], radius: 1.5}
-      - {center: [30.61, 17.583], radius: 1.5}
-      - {center: [34.452, 24.603], radius: 2.5, velocity: [-0.346, 0.2]}
-    oracle: {waypoints: [[31.569, 38.73], [16.625, 34.125], [15.625, 33.375], [14.625, 32.125], [11.875, 27.125], [11.875, 24.875], [15.31, 10.549]], planned_length: 41.1766, driven_length: 40.6782, optimal_time: 13.5594, step_limit: 82, oracle_steps: 42, min_clearance: 2.2742, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5067, average_visibility: 6.6572, dispersion: 1.2651, characteristic_dimension: 9.5114, tortuosity: 1.2656, score: 0.3284}
+      - {center: [18.368, 26.379], radius: 1.5}
+      - {center: [19.117, 27.678], radius: 1.5}
+      - {center: [19.867, 28.977], radius: 1.5}
+      - {center: [20.616, 30.276], radius: 1.5}
+      - {center: [21.366, 31.576], radius: 1.5}
+      - {center: [22.116, 32.875], radius: 1.5}
+      - {center: [29.628, 19.882], radius: 1.5}
+      - {center: [30.377, 21.181], radius: 1.5}
+      - {center: [31.127, 22.481], radius: 1.5}
+      - {center: [31.877, 23.78], radius: 1.5}
+      - {center: [32.626, 25.079], radius: 1.5}
+      - {center: [33.376, 26.378], radius: 1.5}
+      - {center: [17.618, 25.079], radius: 1.5}
+      - {center: [18.869, 24.358], radius: 1.5}
+      - {center: [20.12, 23.636], radius: 1.5}
+      - {center: [21.371, 22.914], radius: 1.5}
+      - {center: [22.622, 22.192], radius: 1.5}
+      - {center: [23.874, 21.47], radius: 1.5}
+      - {center: [25.125, 20.748], radius: 1.5}
+      - {center: [26.376, 20.026], radius: 1.5}
+      - {center: [27.627, 19.305], radius: 1.5}
+      - {center: [28.878, 18.583], radius: 1.5}
+      - {center: [36.451, 28.068], radius: 2.5, velocity: [-0.52, 0.3]}
+    oracle: {waypoints: [[31.569, 38.73], [19.875, 37.375], [18.375, 36.25], [14.75, 30.125], [12.75, 26.25], [12.625, 24.75], [15.31, 10.549]], planned_length: 41.0831, driven_length: 40.3236, optimal_time: 13.4412, step_limit: 81, oracle_steps: 44, min_clearance: 3.2218, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2292, average_visibility: 6.675, dispersion: 1.494, characteristic_dimension: 10.2498, tortuosity: 1.2627, score: 0.2936}
   - name: cup_mover-medium-016
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 84
-    start: {position: [33.483, 11.197], heading: 2.019}
-    target: {center: [15.856, 38.653], radius: 2.0}
+    step_limit: 83
+    start: {position: [43.874, 31.249], heading: 2.944}
+    target: {center: [13.449, 33.455], radius: 2.0}
     obstacles:
-      - {center: [31.082, 32.062], radius: 1.5}
-      - {center: [31.757, 31.01], radius: 1.5}
-      - {center: [32.433, 29.958], radius: 1.5}
-      - {center: [33.108, 28.906], radius: 1.5}
-      - {center: [16.776, 22.878], radius: 1.5}
-      - {center: [17.452, 21.826], radius: 1.5}
-      - {center: [18.127, 20.774], radius: 1.5}
-      - {center: [18.802, 19.722], radius: 1.5}
-      - {center: [30.407, 33.114], radius: 1.5}
-      - {center: [29.214, 32.349], radius: 1.5}
-      - {center: [28.022, 31.583], radius: 1.5}
-      - {center: [26.83, 30.818], radius: 1.5}
-      - {center: [25.638, 30.052], radius: 1.5}
-      - {center: [24.446, 29.287], radius: 1.5}
-      - {center: [23.254, 28.522], radius: 1.5}
-      - {center: [22.062, 27.756], radius: 1.5}
-      - {center: [20.87, 26.991], radius: 1.5}
-      - {center: [19.678, 26.226], radius: 1.5}
-      - {center: [18.485, 25.46], radius: 1.5}
-      - {center: [17.293, 24.695], radius: 1.5}
-      - {center: [16.101, 23.929], radius: 1.5}
-      - {center: [21.879, 18.132], radius: 2.5, velocity: [0.337, 0.216]}
-    oracle: {waypoints: [[33.483, 11.197], [16.625, 16.125], [15.375, 17.375], [12.125, 22.625], [11.875, 24.125], [15.856, 38.653]], planned_length: 42.0901, driven_length: 41.5458, optimal_time: 13.8486, step_limit: 84, oracle_steps: 44, min_clearance: 2.2691, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5636, average_visibility: 6.558, dispersion: 1.6941, characteristic_dimension: 9.5804, tortuosity: 1.29, score: 0.3416}
+      - {center: [28.311, 39.074], radius: 1.5}
+      - {center: [29.807, 38.966], radius: 1.5}
+      - {center: [31.303, 38.857], radius: 1.5}
+      - {center: [32.8, 38.749], radius: 1.5}
+      - {center: [34.296, 38.64], radius: 1.5}
+      - {center: [35.792, 38.532], radius: 1.5}
+      - {center: [27.371, 26.108], radius: 1.5}
+      - {center: [28.868, 26.0], radius: 1.5}
+      - {center: [30.364, 25.891], radius: 1.5}
+      - {center: [31.86, 25.783], radius: 1.5}
+      - {center: [33.356, 25.675], radius: 1.5}
+      - {center: [34.852, 25.566], radius: 1.5}
+      - {center: [26.815, 39.183], radius: 1.5}
+      - {center: [26.711, 37.742], radius: 1.5}
+      - {center: [26.606, 36.301], radius: 1.5}
+      - {center: [26.502, 34.861], radius: 1.5}
+      - {center: [26.398, 33.42], radius: 1.5}
+      - {center: [26.293, 31.979], radius: 1.5}
+      - {center: [26.189, 30.539], radius: 1.5}
+      - {center: [26.084, 29.098], radius: 1.5}
+      - {center: [25.98, 27.657], radius: 1.5}
+      - {center: [25.875, 26.217], radius: 1.5}
+      - {center: [37.795, 24.671], radius: 2.5, velocity: [0.043, 0.598]}
+    oracle: {waypoints: [[43.874, 31.249], [38.5, 22.125], [36.625, 20.875], [34.0, 20.625], [24.625, 21.375], [22.25, 22.75], [13.449, 33.455]], planned_length: 41.487, driven_length: 41.0725, optimal_time: 13.6908, step_limit: 83, oracle_steps: 62, min_clearance: 2.1161, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1986, average_visibility: 6.5659, dispersion: 2.0479, characteristic_dimension: 9.2194, tortuosity: 1.36, score: 0.3781}
   - name: cup_mover-medium-017
     dim: 2
     family: cup_mover
@@ -602,50 +591,46 @@ layouts:
       - {center: [26.744, 31.789], radius: 1.5}
       - {center: [26.245, 33.144], radius: 1.5}
       - {center: [15.005, 28.941], radius: 2.5, velocity: [0.207, -0.563]}
-    oracle: {waypoints: [[10.85, 19.534], [21.125, 13.875], [22.625, 13.625], [32.875, 17.375], [40.875, 25.875], [40.855, 30.584]], planned_length: 40.5471, driven_length: 40.3111, optimal_time: 13.437, step_limit: 81, oracle_steps: 42, min_clearance: 2.1787, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.5507, dispersion: 1.439, characteristic_dimension: 9.5081, tortuosity: 1.2681, score: 0.3362}
+    oracle: {waypoints: [[10.85, 19.534], [21.0, 13.0], [23.0, 12.875], [33.5, 16.75], [40.875, 25.875], [40.855, 30.584]], planned_length: 41.7091, driven_length: 40.2678, optimal_time: 13.4226, step_limit: 81, oracle_steps: 45, min_clearance: 3.122, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2651, average_visibility: 6.6807, dispersion: 1.4167, characteristic_dimension: 10.3045, tortuosity: 1.3044, score: 0.2942}
   - name: cup_mover-medium-018
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 86
     start: {position: [33.62, 39.168], heading: -2.437}
     target: {center: [17.254, 10.536], radius: 2.0}
     obstacles:
-      - {center: [20.649, 26.886], radius: 1.5}
-      - {center: [21.366, 28.14], radius: 1.5}
-      - {center: [22.082, 29.394], radius: 1.5}
-      - {center: [22.799, 30.648], radius: 1.5}
-      - {center: [23.516, 31.902], radius: 1.5}
-      - {center: [24.233, 33.156], radius: 1.5}
-      - {center: [24.95, 34.41], radius: 1.5}
-      - {center: [25.666, 35.664], radius: 1.5}
-      - {center: [26.383, 36.918], radius: 1.5}
-      - {center: [29.331, 21.923], radius: 1.5}
-      - {center: [30.047, 23.177], radius: 1.5}
-      - {center: [30.764, 24.431], radius: 1.5}
-      - {center: [31.481, 25.685], radius: 1.5}
-      - {center: [32.198, 26.939], radius: 1.5}
-      - {center: [32.915, 28.193], radius: 1.5}
-      - {center: [33.631, 29.447], radius: 1.5}
-      - {center: [34.348, 30.702], radius: 1.5}
-      - {center: [35.065, 31.956], radius: 1.5}
-      - {center: [19.932, 25.632], radius: 1.5}
-      - {center: [21.172, 24.923], radius: 1.5}
-      - {center: [22.413, 24.214], radius: 1.5}
-      - {center: [23.653, 23.505], radius: 1.5}
-      - {center: [24.893, 22.796], radius: 1.5}
-      - {center: [26.133, 22.087], radius: 1.5}
-      - {center: [27.374, 21.378], radius: 1.5}
-      - {center: [28.614, 20.669], radius: 1.5}
-      - {center: [38.334, 33.543], radius: 2.5, velocity: [-0.608, 0.347]}
-    oracle: {waypoints: [[33.62, 39.168], [25.875, 40.375], [24.125, 39.375], [17.375, 29.625], [16.625, 25.875], [17.254, 10.536]], planned_length: 40.8887, driven_length: 40.8047, optimal_time: 13.6016, step_limit: 82, oracle_steps: 43, min_clearance: 1.9014, buffer: 0.25}
-    metrics: {closest_obstacle: 1.7555, average_visibility: 6.2624, dispersion: 1.8909, characteristic_dimension: 8.7702, tortuosity: 1.2398, score: 0.3928}
+      - {center: [19.374, 27.678], radius: 1.5}
+      - {center: [20.118, 28.981], radius: 1.5}
+      - {center: [20.863, 30.283], radius: 1.5}
+      - {center: [21.607, 31.585], radius: 1.5}
+      - {center: [22.352, 32.887], radius: 1.5}
+      - {center: [23.096, 34.19], radius: 1.5}
+      - {center: [30.66, 21.227], radius: 1.5}
+      - {center: [31.405, 22.529], radius: 1.5}
+      - {center: [32.149, 23.832], radius: 1.5}
+      - {center: [32.894, 25.134], radius: 1.5}
+      - {center: [33.638, 26.436], radius: 1.5}
+      - {center: [34.382, 27.738], radius: 1.5}
+      - {center: [18.63, 26.376], radius: 1.5}
+      - {center: [19.884, 25.659], radius: 1.5}
+      - {center: [21.138, 24.942], radius: 1.5}
+      - {center: [22.392, 24.226], radius: 1.5}
+      - {center: [23.646, 23.509], radius: 1.5}
+      - {center: [24.9, 22.792], radius: 1.5}
+      - {center: [26.154, 22.075], radius: 1.5}
+      - {center: [27.408, 21.358], radius: 1.5}
+      - {center: [28.662, 20.642], radius: 1.5}
+      - {center: [29.916, 19.925], radius: 1.5}
+      - {center: [36.349, 30.07], radius: 2.5, velocity: [-0.521, 0.298]}
+    oracle: {waypoints: [[33.62, 39.168], [21.25, 38.875], [20.0, 38.125], [19.75, 37.875], [19.375, 37.5], [17.125, 33.875], [13.75, 27.5], [13.875, 24.75], [17.254, 10.536]], planned_length: 43.5578, driven_length: 42.7606, optimal_time: 14.2535, step_limit: 86, oracle_steps: 47, min_clearance: 3.1432, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2278, average_visibility: 6.6844, dispersion: 1.5341, characteristic_dimension: 10.2322, tortuosity: 1.3208, score: 0.3016}
   - name: cup_mover-medium-019
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 79
+    step_limit: 82
     start: {position: [35.419, 37.972], heading: -2.441}
     target: {center: [16.04, 12.011], radius: 2.0}
     obstacles:
@@ -672,45 +657,41 @@ layouts:
       - {center: [26.585, 19.793], radius: 1.5}
       - {center: [27.742, 18.929], radius: 1.5}
       - {center: [38.28, 26.037], radius: 2.5, velocity: [-0.481, 0.359]}
-    oracle: {waypoints: [[35.419, 37.972], [37.375, 26.125], [36.625, 23.875], [30.875, 16.375], [26.375, 12.125], [16.04, 12.011]], planned_length: 40.355, driven_length: 39.3914, optimal_time: 13.1305, step_limit: 79, oracle_steps: 60, min_clearance: 2.0877, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0475, average_visibility: 6.4486, dispersion: 1.7055, characteristic_dimension: 9.0865, tortuosity: 1.2457, score: 0.3673}
+    oracle: {waypoints: [[35.419, 37.972], [38.125, 26.0], [37.375, 23.5], [31.5, 15.625], [26.375, 12.125], [16.04, 12.011]], planned_length: 41.2508, driven_length: 40.5511, optimal_time: 13.517, step_limit: 82, oracle_steps: 61, min_clearance: 2.0799, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0586, average_visibility: 6.5835, dispersion: 1.6647, characteristic_dimension: 9.0618, tortuosity: 1.2733, score: 0.3659}
   - name: cup_mover-medium-020
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 80
+    step_limit: 82
     start: {position: [32.988, 11.517], heading: 2.042}
     target: {center: [15.167, 38.999], radius: 2.0}
     obstacles:
-      - {center: [25.825, 29.673], radius: 1.5}
-      - {center: [26.611, 28.461], radius: 1.5}
-      - {center: [27.397, 27.249], radius: 1.5}
-      - {center: [28.183, 26.037], radius: 1.5}
-      - {center: [28.968, 24.825], radius: 1.5}
-      - {center: [29.754, 23.613], radius: 1.5}
-      - {center: [30.54, 22.401], radius: 1.5}
-      - {center: [31.326, 21.189], radius: 1.5}
-      - {center: [32.112, 19.977], radius: 1.5}
-      - {center: [17.435, 24.232], radius: 1.5}
-      - {center: [18.22, 23.02], radius: 1.5}
-      - {center: [19.006, 21.808], radius: 1.5}
-      - {center: [19.792, 20.596], radius: 1.5}
-      - {center: [20.578, 19.384], radius: 1.5}
-      - {center: [21.364, 18.172], radius: 1.5}
-      - {center: [22.15, 16.96], radius: 1.5}
-      - {center: [22.936, 15.748], radius: 1.5}
-      - {center: [23.722, 14.536], radius: 1.5}
-      - {center: [25.039, 30.884], radius: 1.5}
-      - {center: [23.84, 30.107], radius: 1.5}
-      - {center: [22.642, 29.33], radius: 1.5}
-      - {center: [21.443, 28.553], radius: 1.5}
-      - {center: [20.245, 27.775], radius: 1.5}
-      - {center: [19.046, 26.998], radius: 1.5}
-      - {center: [17.847, 26.221], radius: 1.5}
-      - {center: [16.649, 25.444], radius: 1.5}
-      - {center: [23.228, 10.64], radius: 2.5, velocity: [0.587, 0.381]}
-    oracle: {waypoints: [[32.988, 11.517], [36.125, 19.125], [36.125, 21.125], [28.375, 33.375], [21.125, 38.875], [15.167, 38.999]], planned_length: 39.7845, driven_length: 39.634, optimal_time: 13.2113, step_limit: 80, oracle_steps: 42, min_clearance: 2.1678, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.4099, dispersion: 1.6522, characteristic_dimension: 9.5177, tortuosity: 1.2146, score: 0.3386}
+      - {center: [27.114, 30.442], radius: 1.5}
+      - {center: [27.93, 29.184], radius: 1.5}
+      - {center: [28.746, 27.925], radius: 1.5}
+      - {center: [29.562, 26.666], radius: 1.5}
+      - {center: [30.378, 25.408], radius: 1.5}
+      - {center: [31.194, 24.149], radius: 1.5}
+      - {center: [16.206, 23.369], radius: 1.5}
+      - {center: [17.022, 22.11], radius: 1.5}
+      - {center: [17.839, 20.852], radius: 1.5}
+      - {center: [18.655, 19.593], radius: 1.5}
+      - {center: [19.471, 18.335], radius: 1.5}
+      - {center: [20.287, 17.076], radius: 1.5}
+      - {center: [26.298, 31.701], radius: 1.5}
+      - {center: [25.086, 30.915], radius: 1.5}
+      - {center: [23.874, 30.129], radius: 1.5}
+      - {center: [22.662, 29.343], radius: 1.5}
+      - {center: [21.45, 28.557], radius: 1.5}
+      - {center: [20.238, 27.771], radius: 1.5}
+      - {center: [19.026, 26.985], radius: 1.5}
+      - {center: [17.814, 26.199], radius: 1.5}
+      - {center: [16.602, 25.413], radius: 1.5}
+      - {center: [15.39, 24.628], radius: 1.5}
+      - {center: [21.051, 13.996], radius: 2.5, velocity: [0.503, 0.326]}
+    oracle: {waypoints: [[32.988, 11.517], [36.125, 25.0], [35.5, 26.75], [30.0, 35.125], [23.625, 38.875], [15.167, 38.999]], planned_length: 41.576, driven_length: 40.5699, optimal_time: 13.5233, step_limit: 82, oracle_steps: 45, min_clearance: 2.9638, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1102, average_visibility: 6.6933, dispersion: 1.4167, characteristic_dimension: 10.1539, tortuosity: 1.2693, score: 0.298}
   - name: cup_mover-medium-021
     dim: 2
     family: cup_mover
@@ -742,13 +723,13 @@ layouts:
       - {center: [21.299, 32.485], radius: 1.5}
       - {center: [20.138, 33.345], radius: 1.5}
       - {center: [25.003, 14.808], radius: 2.5, velocity: [-0.482, 0.357]}
-    oracle: {waypoints: [[14.835, 13.375], [26.375, 14.375], [28.125, 15.375], [34.375, 23.875], [34.625, 25.375], [33.397, 38.434]], planned_length: 38.7866, driven_length: 38.5, optimal_time: 12.8333, step_limit: 78, oracle_steps: 54, min_clearance: 2.0433, buffer: 1.0}
-    metrics: {closest_obstacle: 2.004, average_visibility: 6.3779, dispersion: 1.9236, characteristic_dimension: 9.0328, tortuosity: 1.2438, score: 0.377}
+    oracle: {waypoints: [[14.835, 13.375], [26.375, 13.5], [28.75, 14.75], [35.125, 23.5], [35.625, 25.375], [33.397, 38.434]], planned_length: 40.2388, driven_length: 38.8894, optimal_time: 12.9631, step_limit: 78, oracle_steps: 54, min_clearance: 2.0415, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9867, average_visibility: 6.5393, dispersion: 1.8148, characteristic_dimension: 9.0499, tortuosity: 1.2903, score: 0.3758}
   - name: cup_mover-medium-022
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 80
+    step_limit: 82
     start: {position: [22.157, 38.605], heading: -2.054}
     target: {center: [16.6, 8.473], radius: 2.0}
     obstacles:
@@ -775,13 +756,13 @@ layouts:
       - {center: [23.391, 18.439], radius: 1.5}
       - {center: [24.811, 18.177], radius: 1.5}
       - {center: [14.727, 32.239], radius: 2.5, velocity: [0.59, -0.109]}
-    oracle: {waypoints: [[22.157, 38.605], [30.125, 28.875], [30.625, 26.875], [28.625, 16.375], [22.875, 10.375], [16.6, 8.473]], planned_length: 40.1939, driven_length: 39.5914, optimal_time: 13.1971, step_limit: 80, oracle_steps: 43, min_clearance: 2.209, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.5294, dispersion: 1.8272, characteristic_dimension: 9.5011, tortuosity: 1.3118, score: 0.3521}
+    oracle: {waypoints: [[22.157, 38.605], [30.875, 29.375], [31.5, 26.875], [29.375, 16.125], [22.875, 10.375], [16.6, 8.473]], planned_length: 41.4665, driven_length: 40.7829, optimal_time: 13.5943, step_limit: 82, oracle_steps: 47, min_clearance: 3.1033, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0614, average_visibility: 6.6649, dispersion: 1.7365, characteristic_dimension: 10.0719, tortuosity: 1.3533, score: 0.3198}
   - name: cup_mover-medium-023
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 84
     start: {position: [10.171, 21.645], heading: 0.928}
     target: {center: [39.256, 34.231], radius: 2.0}
     obstacles:
@@ -808,46 +789,46 @@ layouts:
       - {center: [26.142, 34.179], radius: 1.5}
       - {center: [25.568, 35.505], radius: 1.5}
       - {center: [19.662, 18.936], radius: 2.5, velocity: [-0.238, 0.551]}
-    oracle: {waypoints: [[10.171, 21.645], [21.625, 15.875], [24.125, 16.125], [33.375, 20.375], [39.375, 28.875], [39.256, 34.231]], planned_length: 41.279, driven_length: 40.5114, optimal_time: 13.5038, step_limit: 82, oracle_steps: 50, min_clearance: 2.1762, buffer: 1.0}
-    metrics: {closest_obstacle: 2.1075, average_visibility: 6.432, dispersion: 1.8683, characteristic_dimension: 9.1554, tortuosity: 1.3025, score: 0.3754}
+    oracle: {waypoints: [[10.171, 21.645], [21.25, 15.125], [24.375, 15.375], [34.0, 19.75], [39.375, 28.875], [39.256, 34.231]], planned_length: 42.5105, driven_length: 41.6604, optimal_time: 13.8868, step_limit: 84, oracle_steps: 52, min_clearance: 2.2786, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1539, average_visibility: 6.5626, dispersion: 1.8023, characteristic_dimension: 9.1771, tortuosity: 1.3414, score: 0.3724}
   - name: cup_mover-medium-024
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 78
-    start: {position: [35.893, 11.802], heading: 1.898}
-    target: {center: [18.336, 37.231], radius: 2.0}
+    step_limit: 81
+    start: {position: [35.907, 36.413], heading: -2.643}
+    target: {center: [12.777, 13.722], radius: 2.0}
     obstacles:
-      - {center: [31.244, 31.47], radius: 1.5}
-      - {center: [32.096, 30.236], radius: 1.5}
-      - {center: [32.948, 29.001], radius: 1.5}
-      - {center: [33.801, 27.767], radius: 1.5}
-      - {center: [34.653, 26.533], radius: 1.5}
-      - {center: [35.505, 25.298], radius: 1.5}
-      - {center: [20.546, 24.084], radius: 1.5}
-      - {center: [21.398, 22.85], radius: 1.5}
-      - {center: [22.251, 21.615], radius: 1.5}
-      - {center: [23.103, 20.381], radius: 1.5}
-      - {center: [23.955, 19.146], radius: 1.5}
-      - {center: [24.807, 17.912], radius: 1.5}
-      - {center: [30.392, 32.704], radius: 1.5}
-      - {center: [29.203, 31.884], radius: 1.5}
-      - {center: [28.014, 31.063], radius: 1.5}
-      - {center: [26.826, 30.242], radius: 1.5}
-      - {center: [25.637, 29.422], radius: 1.5}
-      - {center: [24.448, 28.601], radius: 1.5}
-      - {center: [23.26, 27.78], radius: 1.5}
-      - {center: [22.071, 26.96], radius: 1.5}
-      - {center: [20.882, 26.139], radius: 1.5}
-      - {center: [19.694, 25.318], radius: 1.5}
-      - {center: [25.616, 14.825], radius: 2.5, velocity: [0.494, 0.341]}
-    oracle: {waypoints: [[35.893, 11.802], [23.125, 14.125], [21.875, 15.125], [15.875, 23.625], [15.625, 25.375], [15.875, 26.875], [18.336, 37.231]], planned_length: 38.9156, driven_length: 38.8455, optimal_time: 12.9485, step_limit: 78, oracle_steps: 49, min_clearance: 2.1585, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0554, average_visibility: 6.3519, dispersion: 1.9873, characteristic_dimension: 9.0636, tortuosity: 1.2594, score: 0.3789}
+      - {center: [19.49, 27.624], radius: 1.5}
+      - {center: [20.561, 28.675], radius: 1.5}
+      - {center: [21.631, 29.725], radius: 1.5}
+      - {center: [22.702, 30.776], radius: 1.5}
+      - {center: [23.773, 31.826], radius: 1.5}
+      - {center: [24.844, 32.877], radius: 1.5}
+      - {center: [28.594, 18.344], radius: 1.5}
+      - {center: [29.665, 19.395], radius: 1.5}
+      - {center: [30.735, 20.445], radius: 1.5}
+      - {center: [31.806, 21.496], radius: 1.5}
+      - {center: [32.877, 22.546], radius: 1.5}
+      - {center: [33.948, 23.597], radius: 1.5}
+      - {center: [18.419, 26.574], radius: 1.5}
+      - {center: [19.431, 25.543], radius: 1.5}
+      - {center: [20.442, 24.512], radius: 1.5}
+      - {center: [21.454, 23.481], radius: 1.5}
+      - {center: [22.465, 22.449], radius: 1.5}
+      - {center: [23.477, 21.418], radius: 1.5}
+      - {center: [24.488, 20.387], radius: 1.5}
+      - {center: [25.5, 19.356], radius: 1.5}
+      - {center: [26.512, 18.325], radius: 1.5}
+      - {center: [27.523, 17.294], radius: 1.5}
+      - {center: [25.536, 36.455], radius: 2.5, velocity: [0.42, -0.428]}
+    oracle: {waypoints: [[35.907, 36.413], [25.0, 37.875], [22.0, 37.0], [12.875, 26.875], [12.777, 13.722]], planned_length: 40.9131, driven_length: 40.0144, optimal_time: 13.3381, step_limit: 81, oracle_steps: 55, min_clearance: 2.0554, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0343, average_visibility: 6.5282, dispersion: 1.7576, characteristic_dimension: 9.0487, tortuosity: 1.2627, score: 0.3696}
   - name: cup_mover-medium-025
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 79
+    step_limit: 80
     start: {position: [34.054, 11.073], heading: 2.17}
     target: {center: [19.798, 39.409], radius: 2.0}
     obstacles:
@@ -874,13 +855,13 @@ layouts:
       - {center: [21.07, 27.348], radius: 1.5}
       - {center: [19.78, 26.699], radius: 1.5}
       - {center: [24.229, 15.504], radius: 2.5, velocity: [0.536, 0.27]}
-    oracle: {waypoints: [[34.054, 11.073], [21.625, 15.125], [19.875, 16.875], [15.625, 26.125], [15.875, 28.125], [19.798, 39.409]], planned_length: 39.6894, driven_length: 39.2169, optimal_time: 13.0723, step_limit: 79, oracle_steps: 49, min_clearance: 2.124, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0613, average_visibility: 6.3901, dispersion: 1.8625, characteristic_dimension: 9.1015, tortuosity: 1.2512, score: 0.3728}
+    oracle: {waypoints: [[34.054, 11.073], [21.0, 14.5], [19.25, 16.625], [14.75, 26.125], [15.0, 28.25], [19.798, 39.409]], planned_length: 41.0475, driven_length: 39.7078, optimal_time: 13.2359, step_limit: 80, oracle_steps: 50, min_clearance: 2.2672, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1349, average_visibility: 6.5387, dispersion: 1.8554, characteristic_dimension: 9.1516, tortuosity: 1.2941, score: 0.3701}
   - name: cup_mover-medium-026
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 78
+    step_limit: 80
     start: {position: [40.673, 32.677], heading: -2.754}
     target: {center: [8.72, 33.373], radius: 2.0}
     obstacles:
@@ -907,13 +888,13 @@ layouts:
       - {center: [20.258, 26.902], radius: 1.5}
       - {center: [20.226, 25.458], radius: 1.5}
       - {center: [32.229, 25.444], radius: 2.5, velocity: [0.013, 0.6]}
-    oracle: {waypoints: [[40.673, 32.677], [31.625, 41.875], [29.625, 42.375], [19.875, 42.625], [17.875, 41.625], [8.72, 33.373]], planned_length: 39.2783, driven_length: 38.8085, optimal_time: 12.9362, step_limit: 78, oracle_steps: 42, min_clearance: 2.2697, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5143, average_visibility: 6.5252, dispersion: 1.522, characteristic_dimension: 9.5197, tortuosity: 1.229, score: 0.3335}
+    oracle: {waypoints: [[40.673, 32.677], [32.0, 42.625], [29.875, 43.25], [19.5, 43.375], [17.25, 42.25], [8.72, 33.373]], planned_length: 40.6153, driven_length: 39.8229, optimal_time: 13.2743, step_limit: 80, oracle_steps: 45, min_clearance: 3.1229, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.249, average_visibility: 6.6599, dispersion: 2.0732, characteristic_dimension: 10.0491, tortuosity: 1.2708, score: 0.3124}
   - name: cup_mover-medium-027
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 77
+    step_limit: 79
     start: {position: [31.925, 9.636], heading: 1.783}
     target: {center: [21.366, 38.082], radius: 2.0}
     obstacles:
@@ -940,13 +921,13 @@ layouts:
       - {center: [21.202, 25.842], radius: 1.5}
       - {center: [19.847, 25.339], radius: 1.5}
       - {center: [35.414, 18.318], radius: 2.5, velocity: [-0.563, -0.209]}
-    oracle: {waypoints: [[31.925, 9.636], [20.875, 13.375], [19.875, 14.125], [18.625, 16.625], [15.625, 25.125], [16.125, 27.125], [21.366, 38.082]], planned_length: 38.9319, driven_length: 38.1396, optimal_time: 12.7132, step_limit: 77, oracle_steps: 41, min_clearance: 2.2283, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5159, average_visibility: 6.4979, dispersion: 1.9618, characteristic_dimension: 9.5209, tortuosity: 1.2831, score: 0.352}
+    oracle: {waypoints: [[31.925, 9.636], [20.375, 12.625], [19.25, 13.5], [17.875, 16.25], [14.875, 24.75], [15.375, 27.625], [21.366, 38.082]], planned_length: 40.4139, driven_length: 39.4186, optimal_time: 13.1395, step_limit: 79, oracle_steps: 45, min_clearance: 3.1519, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.293, average_visibility: 6.6508, dispersion: 1.9018, characteristic_dimension: 10.3256, tortuosity: 1.3319, score: 0.309}
   - name: cup_mover-medium-028
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 79
+    step_limit: 83
     start: {position: [40.841, 19.169], heading: -2.717}
     target: {center: [9.208, 17.674], radius: 2.0}
     obstacles:
@@ -973,45 +954,46 @@ layouts:
       - {center: [20.859, 12.77], radius: 1.5}
       - {center: [20.927, 11.327], radius: 1.5}
       - {center: [32.195, 27.105], radius: 2.5, velocity: [0.028, -0.599]}
-    oracle: {waypoints: [[40.841, 19.169], [31.375, 28.375], [29.125, 28.875], [19.125, 28.375], [17.625, 27.375], [9.208, 17.674]], planned_length: 40.168, driven_length: 39.4339, optimal_time: 13.1446, step_limit: 79, oracle_steps: 54, min_clearance: 2.0714, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0216, average_visibility: 6.393, dispersion: 1.8765, characteristic_dimension: 9.0826, tortuosity: 1.2684, score: 0.377}
+    oracle: {waypoints: [[40.841, 19.169], [31.75, 29.125], [29.125, 29.75], [18.875, 29.125], [16.875, 28.0], [9.208, 17.674]], planned_length: 41.6054, driven_length: 41.0949, optimal_time: 13.6983, step_limit: 83, oracle_steps: 55, min_clearance: 2.0835, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0178, average_visibility: 6.5427, dispersion: 1.8095, characteristic_dimension: 9.0727, tortuosity: 1.3138, score: 0.3768}
   - name: cup_mover-medium-029
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 84
+    step_limit: 82
     start: {position: [40.548, 18.692], heading: 3.011}
     target: {center: [9.058, 30.214], radius: 2.0}
     obstacles:
-      - {center: [25.042, 34.847], radius: 1.5}
-      - {center: [26.216, 34.417], radius: 1.5}
-      - {center: [27.39, 33.988], radius: 1.5}
-      - {center: [28.564, 33.558], radius: 1.5}
-      - {center: [19.201, 18.882], radius: 1.5}
-      - {center: [20.375, 18.452], radius: 1.5}
-      - {center: [21.548, 18.023], radius: 1.5}
-      - {center: [22.722, 17.593], radius: 1.5}
-      - {center: [23.868, 35.276], radius: 1.5}
-      - {center: [23.382, 33.946], radius: 1.5}
-      - {center: [22.895, 32.615], radius: 1.5}
-      - {center: [22.408, 31.285], radius: 1.5}
-      - {center: [21.921, 29.955], radius: 1.5}
-      - {center: [21.434, 28.624], radius: 1.5}
-      - {center: [20.948, 27.294], radius: 1.5}
-      - {center: [20.461, 25.963], radius: 1.5}
-      - {center: [19.974, 24.633], radius: 1.5}
-      - {center: [19.487, 23.303], radius: 1.5}
-      - {center: [19.0, 21.972], radius: 1.5}
-      - {center: [18.514, 20.642], radius: 1.5}
-      - {center: [18.027, 19.311], radius: 1.5}
-      - {center: [24.842, 14.657], radius: 2.5, velocity: [0.137, 0.376]}
-    oracle: {waypoints: [[40.548, 18.692], [22.625, 13.375], [15.625, 15.875], [9.125, 24.125], [9.058, 30.214]], planned_length: 42.7204, driven_length: 41.7472, optimal_time: 13.9157, step_limit: 84, oracle_steps: 54, min_clearance: 1.9936, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9666, average_visibility: 6.5489, dispersion: 1.3721, characteristic_dimension: 8.9718, tortuosity: 1.274, score: 0.3647}
+      - {center: [24.59, 32.883], radius: 1.5}
+      - {center: [25.998, 32.367], radius: 1.5}
+      - {center: [27.407, 31.852], radius: 1.5}
+      - {center: [28.816, 31.336], radius: 1.5}
+      - {center: [30.224, 30.821], radius: 1.5}
+      - {center: [31.633, 30.305], radius: 1.5}
+      - {center: [20.123, 20.674], radius: 1.5}
+      - {center: [21.531, 20.159], radius: 1.5}
+      - {center: [22.94, 19.643], radius: 1.5}
+      - {center: [24.349, 19.128], radius: 1.5}
+      - {center: [25.757, 18.612], radius: 1.5}
+      - {center: [27.166, 18.097], radius: 1.5}
+      - {center: [23.181, 33.398], radius: 1.5}
+      - {center: [22.685, 32.042], radius: 1.5}
+      - {center: [22.188, 30.685], radius: 1.5}
+      - {center: [21.692, 29.329], radius: 1.5}
+      - {center: [21.196, 27.972], radius: 1.5}
+      - {center: [20.699, 26.616], radius: 1.5}
+      - {center: [20.203, 25.259], radius: 1.5}
+      - {center: [19.707, 23.903], radius: 1.5}
+      - {center: [19.21, 22.546], radius: 1.5}
+      - {center: [18.714, 21.19], radius: 1.5}
+      - {center: [28.599, 13.283], radius: 2.5, velocity: [0.206, 0.563]}
+    oracle: {waypoints: [[40.548, 18.692], [27.75, 13.125], [23.5, 14.125], [16.125, 16.875], [9.125, 24.875], [9.058, 30.214]], planned_length: 42.163, driven_length: 40.8625, optimal_time: 13.6208, step_limit: 82, oracle_steps: 58, min_clearance: 2.0462, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9863, average_visibility: 6.5723, dispersion: 1.5176, characteristic_dimension: 9.0004, tortuosity: 1.2574, score: 0.3643}
   - name: cup_mover-medium-030
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 84
     start: {position: [8.841, 17.082], heading: 0.516}
     target: {center: [39.929, 27.517], radius: 2.0}
     obstacles:
@@ -1038,40 +1020,41 @@ layouts:
       - {center: [26.935, 28.272], radius: 1.5}
       - {center: [26.475, 29.642], radius: 1.5}
       - {center: [14.787, 26.752], radius: 2.5, velocity: [0.191, -0.569]}
-    oracle: {waypoints: [[8.841, 17.082], [14.625, 29.125], [15.875, 30.375], [26.375, 33.875], [28.375, 33.375], [39.929, 27.517]], planned_length: 41.2114, driven_length: 40.5179, optimal_time: 13.506, step_limit: 82, oracle_steps: 50, min_clearance: 2.1256, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0355, average_visibility: 6.4049, dispersion: 1.8313, characteristic_dimension: 9.0365, tortuosity: 1.2567, score: 0.3744}
+    oracle: {waypoints: [[8.841, 17.082], [13.875, 29.75], [15.25, 31.0], [26.0, 34.625], [28.75, 34.125], [39.929, 27.517]], planned_length: 42.6156, driven_length: 41.7367, optimal_time: 13.9122, step_limit: 84, oracle_steps: 50, min_clearance: 2.1233, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9997, average_visibility: 6.5451, dispersion: 1.7326, characteristic_dimension: 9.0265, tortuosity: 1.2996, score: 0.3747}
   - name: cup_mover-medium-031
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 84
+    step_limit: 83
     start: {position: [32.649, 40.378], heading: -1.601}
     target: {center: [18.766, 9.581], radius: 2.0}
     obstacles:
-      - {center: [15.591, 26.471], radius: 1.5}
-      - {center: [16.105, 27.61], radius: 1.5}
-      - {center: [16.619, 28.75], radius: 1.5}
-      - {center: [17.132, 29.889], radius: 1.5}
-      - {center: [31.089, 19.484], radius: 1.5}
-      - {center: [31.603, 20.624], radius: 1.5}
-      - {center: [32.117, 21.763], radius: 1.5}
-      - {center: [32.63, 22.903], radius: 1.5}
-      - {center: [15.078, 25.331], radius: 1.5}
-      - {center: [16.369, 24.749], radius: 1.5}
-      - {center: [17.661, 24.167], radius: 1.5}
-      - {center: [18.952, 23.585], radius: 1.5}
-      - {center: [20.244, 23.002], radius: 1.5}
-      - {center: [21.535, 22.42], radius: 1.5}
-      - {center: [22.827, 21.838], radius: 1.5}
-      - {center: [24.118, 21.256], radius: 1.5}
-      - {center: [25.41, 20.674], radius: 1.5}
-      - {center: [26.701, 20.091], radius: 1.5}
-      - {center: [27.993, 19.509], radius: 1.5}
-      - {center: [29.284, 18.927], radius: 1.5}
-      - {center: [30.576, 18.345], radius: 1.5}
-      - {center: [32.866, 26.088], radius: 2.5, velocity: [-0.365, 0.164]}
-    oracle: {waypoints: [[32.649, 40.378], [36.875, 22.875], [35.625, 19.375], [33.875, 15.875], [26.375, 9.625], [18.766, 9.581]], planned_length: 43.0075, driven_length: 41.7514, optimal_time: 13.9171, step_limit: 84, oracle_steps: 43, min_clearance: 2.406, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5071, average_visibility: 6.5998, dispersion: 1.4598, characteristic_dimension: 9.514, tortuosity: 1.2731, score: 0.3358}
+      - {center: [17.517, 25.877], radius: 1.5}
+      - {center: [18.134, 27.244], radius: 1.5}
+      - {center: [18.75, 28.612], radius: 1.5}
+      - {center: [19.367, 29.979], radius: 1.5}
+      - {center: [19.983, 31.347], radius: 1.5}
+      - {center: [20.6, 32.714], radius: 1.5}
+      - {center: [29.369, 20.534], radius: 1.5}
+      - {center: [29.985, 21.902], radius: 1.5}
+      - {center: [30.602, 23.269], radius: 1.5}
+      - {center: [31.218, 24.637], radius: 1.5}
+      - {center: [31.835, 26.004], radius: 1.5}
+      - {center: [32.451, 27.372], radius: 1.5}
+      - {center: [16.901, 24.509], radius: 1.5}
+      - {center: [18.218, 23.916], radius: 1.5}
+      - {center: [19.535, 23.322], radius: 1.5}
+      - {center: [20.851, 22.728], radius: 1.5}
+      - {center: [22.168, 22.135], radius: 1.5}
+      - {center: [23.485, 21.541], radius: 1.5}
+      - {center: [24.802, 20.948], radius: 1.5}
+      - {center: [26.119, 20.354], radius: 1.5}
+      - {center: [27.436, 19.76], radius: 1.5}
+      - {center: [28.752, 19.167], radius: 1.5}
+      - {center: [34.51, 29.734], radius: 2.5, velocity: [-0.547, 0.247]}
+    oracle: {waypoints: [[32.649, 40.378], [37.5, 27.625], [36.875, 25.0], [33.0, 16.5], [24.875, 9.625], [18.766, 9.581]], planned_length: 42.437, driven_length: 41.4646, optimal_time: 13.8215, step_limit: 83, oracle_steps: 49, min_clearance: 2.1374, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0576, average_visibility: 6.5761, dispersion: 1.5556, characteristic_dimension: 9.0864, tortuosity: 1.2562, score: 0.3609}
   - name: cup_mover-medium-032
     dim: 2
     family: cup_mover
@@ -1103,13 +1086,13 @@ layouts:
       - {center: [26.023, 17.683], radius: 1.5}
       - {center: [26.779, 16.452], radius: 1.5}
       - {center: [38.141, 20.882], radius: 2.5, velocity: [-0.314, 0.511]}
-    oracle: {waypoints: [[39.166, 32.488], [28.125, 36.375], [26.125, 36.125], [17.375, 30.625], [11.125, 23.625], [11.186, 15.299]], planned_length: 41.7662, driven_length: 41.5075, optimal_time: 13.8358, step_limit: 84, oracle_steps: 45, min_clearance: 2.1412, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5007, average_visibility: 6.5659, dispersion: 1.3373, characteristic_dimension: 9.5095, tortuosity: 1.2719, score: 0.3338}
+    oracle: {waypoints: [[39.166, 32.488], [28.125, 37.25], [25.75, 36.875], [16.625, 31.25], [11.125, 23.625], [11.186, 15.299]], planned_length: 42.8759, driven_length: 41.9373, optimal_time: 13.9791, step_limit: 84, oracle_steps: 48, min_clearance: 3.1259, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2913, average_visibility: 6.7017, dispersion: 1.341, characteristic_dimension: 10.2928, tortuosity: 1.3057, score: 0.2911}
   - name: cup_mover-medium-033
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 76
+    step_limit: 78
     start: {position: [36.232, 36.696], heading: -2.07}
     target: {center: [14.043, 16.242], radius: 2.0}
     obstacles:
@@ -1136,13 +1119,13 @@ layouts:
       - {center: [25.054, 20.986], radius: 1.5}
       - {center: [26.033, 19.924], radius: 1.5}
       - {center: [37.721, 24.949], radius: 2.5, velocity: [-0.407, 0.441]}
-    oracle: {waypoints: [[36.232, 36.696], [36.875, 25.625], [35.875, 23.375], [27.875, 16.125], [26.125, 15.875], [14.043, 16.242]], planned_length: 38.2036, driven_length: 37.8388, optimal_time: 12.6129, step_limit: 76, oracle_steps: 63, min_clearance: 2.1602, buffer: 1.0}
-    metrics: {closest_obstacle: 2.2279, average_visibility: 6.3949, dispersion: 1.987, characteristic_dimension: 9.2647, tortuosity: 1.2659, score: 0.3686}
+    oracle: {waypoints: [[36.232, 36.696], [37.625, 25.5], [36.5, 22.75], [28.125, 15.375], [26.125, 14.875], [14.043, 16.242]], planned_length: 39.6335, driven_length: 38.5074, optimal_time: 12.8358, step_limit: 78, oracle_steps: 64, min_clearance: 2.1543, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.1979, average_visibility: 6.5445, dispersion: 1.9125, characteristic_dimension: 9.2676, tortuosity: 1.3133, score: 0.3692}
   - name: cup_mover-medium-034
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 83
+    step_limit: 84
     start: {position: [31.37, 7.302], heading: 1.675}
     target: {center: [32.427, 39.818], radius: 2.0}
     obstacles:
@@ -1169,45 +1152,46 @@ layouts:
       - {center: [26.669, 26.147], radius: 1.5}
       - {center: [25.226, 26.194], radius: 1.5}
       - {center: [22.302, 14.283], radius: 2.5, velocity: [0.6, -0.019]}
-    oracle: {waypoints: [[31.37, 7.302], [41.125, 14.125], [42.125, 16.375], [42.375, 26.625], [41.375, 28.375], [32.427, 39.818]], planned_length: 41.1613, driven_length: 41.0727, optimal_time: 13.6909, step_limit: 83, oracle_steps: 44, min_clearance: 2.2676, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.5439, dispersion: 1.494, characteristic_dimension: 9.506, tortuosity: 1.2652, score: 0.3376}
+    oracle: {waypoints: [[31.37, 7.302], [41.75, 13.5], [42.875, 16.0], [43.125, 26.75], [42.25, 28.75], [32.427, 39.818]], planned_length: 42.5654, driven_length: 41.6308, optimal_time: 13.8769, step_limit: 84, oracle_steps: 47, min_clearance: 3.0931, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2741, average_visibility: 6.6741, dispersion: 1.7326, characteristic_dimension: 10.2815, tortuosity: 1.3084, score: 0.3029}
   - name: cup_mover-medium-035
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 79
+    step_limit: 77
     start: {position: [37.823, 36.586], heading: -2.803}
     target: {center: [14.333, 16.473], radius: 2.0}
     obstacles:
-      - {center: [18.919, 33.506], radius: 1.5}
-      - {center: [19.868, 34.319], radius: 1.5}
-      - {center: [20.818, 35.132], radius: 1.5}
-      - {center: [21.767, 35.945], radius: 1.5}
-      - {center: [29.975, 20.592], radius: 1.5}
-      - {center: [30.925, 21.405], radius: 1.5}
-      - {center: [31.874, 22.218], radius: 1.5}
-      - {center: [32.824, 23.031], radius: 1.5}
-      - {center: [17.969, 32.693], radius: 1.5}
-      - {center: [18.891, 31.617], radius: 1.5}
-      - {center: [19.812, 30.541], radius: 1.5}
-      - {center: [20.733, 29.464], radius: 1.5}
-      - {center: [21.655, 28.388], radius: 1.5}
-      - {center: [22.576, 27.312], radius: 1.5}
-      - {center: [23.498, 26.236], radius: 1.5}
-      - {center: [24.419, 25.16], radius: 1.5}
-      - {center: [25.34, 24.084], radius: 1.5}
-      - {center: [26.262, 23.008], radius: 1.5}
-      - {center: [27.183, 21.932], radius: 1.5}
-      - {center: [28.104, 20.856], radius: 1.5}
-      - {center: [29.026, 19.779], radius: 1.5}
-      - {center: [35.443, 24.585], radius: 2.5, velocity: [-0.26, 0.304]}
-    oracle: {waypoints: [[37.823, 36.586], [36.875, 21.875], [35.875, 20.375], [30.625, 15.875], [28.375, 15.625], [14.333, 16.473]], planned_length: 39.7904, driven_length: 39.281, optimal_time: 13.0937, step_limit: 79, oracle_steps: 52, min_clearance: 2.0237, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0185, average_visibility: 6.4956, dispersion: 1.6522, characteristic_dimension: 9.0374, tortuosity: 1.2867, score: 0.3717}
+      - {center: [20.409, 32.149], radius: 1.5}
+      - {center: [21.549, 33.125], radius: 1.5}
+      - {center: [22.688, 34.1], radius: 1.5}
+      - {center: [23.828, 35.076], radius: 1.5}
+      - {center: [24.967, 36.051], radius: 1.5}
+      - {center: [26.107, 37.027], radius: 1.5}
+      - {center: [28.864, 22.274], radius: 1.5}
+      - {center: [30.004, 23.25], radius: 1.5}
+      - {center: [31.143, 24.225], radius: 1.5}
+      - {center: [32.283, 25.201], radius: 1.5}
+      - {center: [33.422, 26.176], radius: 1.5}
+      - {center: [34.562, 27.152], radius: 1.5}
+      - {center: [19.27, 31.174], radius: 1.5}
+      - {center: [20.21, 30.076], radius: 1.5}
+      - {center: [21.149, 28.979], radius: 1.5}
+      - {center: [22.088, 27.882], radius: 1.5}
+      - {center: [23.028, 26.785], radius: 1.5}
+      - {center: [23.967, 25.687], radius: 1.5}
+      - {center: [24.907, 24.59], radius: 1.5}
+      - {center: [25.846, 23.493], radius: 1.5}
+      - {center: [26.786, 22.396], radius: 1.5}
+      - {center: [27.725, 21.299], radius: 1.5}
+      - {center: [38.482, 27.186], radius: 2.5, velocity: [-0.39, 0.456]}
+    oracle: {waypoints: [[37.823, 36.586], [39.5, 26.25], [39.0, 24.75], [36.375, 22.125], [28.125, 16.25], [14.333, 16.473]], planned_length: 39.6865, driven_length: 38.3306, optimal_time: 12.7769, step_limit: 77, oracle_steps: 64, min_clearance: 2.1505, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.2029, average_visibility: 6.5356, dispersion: 1.975, characteristic_dimension: 9.2038, tortuosity: 1.2833, score: 0.3684}
   - name: cup_mover-medium-036
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 83
     start: {position: [19.236, 10.774], heading: 1.54}
     target: {center: [17.61, 43.557], radius: 2.0}
     obstacles:
@@ -1234,109 +1218,107 @@ layouts:
       - {center: [12.864, 29.778], radius: 1.5}
       - {center: [11.422, 29.707], radius: 1.5}
       - {center: [12.734, 17.757], radius: 2.5, velocity: [0.599, 0.03]}
-    oracle: {waypoints: [[19.236, 10.774], [28.375, 19.125], [28.875, 20.875], [28.625, 30.625], [27.875, 32.625], [17.61, 43.557]], planned_length: 41.085, driven_length: 40.7368, optimal_time: 13.5789, step_limit: 82, oracle_steps: 43, min_clearance: 2.2793, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5037, average_visibility: 6.5389, dispersion: 1.8434, characteristic_dimension: 9.5104, tortuosity: 1.2517, score: 0.3446}
+    oracle: {waypoints: [[19.236, 10.774], [29.125, 18.75], [29.875, 20.875], [29.375, 31.0], [28.5, 33.25], [17.61, 43.557]], planned_length: 42.5038, driven_length: 41.2708, optimal_time: 13.7569, step_limit: 83, oracle_steps: 46, min_clearance: 3.1758, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2164, average_visibility: 6.6779, dispersion: 1.7558, characteristic_dimension: 10.2358, tortuosity: 1.2949, score: 0.3047}
   - name: cup_mover-medium-037
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 80
     start: {position: [41.321, 18.797], heading: -2.807}
     target: {center: [11.434, 23.798], radius: 2.0}
     obstacles:
-      - {center: [24.385, 30.8], radius: 1.5}
-      - {center: [25.618, 30.594], radius: 1.5}
-      - {center: [26.851, 30.387], radius: 1.5}
-      - {center: [28.084, 30.181], radius: 1.5}
-      - {center: [21.58, 14.033], radius: 1.5}
-      - {center: [22.813, 13.827], radius: 1.5}
-      - {center: [24.046, 13.621], radius: 1.5}
-      - {center: [25.279, 13.414], radius: 1.5}
-      - {center: [23.152, 31.006], radius: 1.5}
-      - {center: [22.919, 29.609], radius: 1.5}
-      - {center: [22.685, 28.212], radius: 1.5}
-      - {center: [22.451, 26.815], radius: 1.5}
-      - {center: [22.217, 25.417], radius: 1.5}
-      - {center: [21.983, 24.02], radius: 1.5}
-      - {center: [21.75, 22.623], radius: 1.5}
-      - {center: [21.516, 21.226], radius: 1.5}
-      - {center: [21.282, 19.828], radius: 1.5}
-      - {center: [21.048, 18.431], radius: 1.5}
-      - {center: [20.815, 17.034], radius: 1.5}
-      - {center: [20.581, 15.637], radius: 1.5}
-      - {center: [20.347, 14.239], radius: 1.5}
-      - {center: [31.096, 30.006], radius: 2.5, velocity: [-0.066, -0.395]}
-    oracle: {waypoints: [[41.321, 18.797], [26.375, 9.375], [23.875, 9.375], [18.875, 10.375], [17.375, 11.375], [11.375, 21.875], [11.434, 23.798]], planned_length: 41.0871, driven_length: 40.5733, optimal_time: 13.5244, step_limit: 82, oracle_steps: 42, min_clearance: 2.3395, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5012, average_visibility: 6.6367, dispersion: 1.3133, characteristic_dimension: 9.5215, tortuosity: 1.3559, score: 0.3407}
+      - {center: [24.302, 28.786], radius: 1.5}
+      - {center: [25.781, 28.539], radius: 1.5}
+      - {center: [27.261, 28.291], radius: 1.5}
+      - {center: [28.74, 28.044], radius: 1.5}
+      - {center: [30.22, 27.796], radius: 1.5}
+      - {center: [31.699, 27.549], radius: 1.5}
+      - {center: [22.157, 15.964], radius: 1.5}
+      - {center: [23.636, 15.717], radius: 1.5}
+      - {center: [25.115, 15.469], radius: 1.5}
+      - {center: [26.595, 15.222], radius: 1.5}
+      - {center: [28.074, 14.974], radius: 1.5}
+      - {center: [29.554, 14.727], radius: 1.5}
+      - {center: [22.822, 29.034], radius: 1.5}
+      - {center: [22.584, 27.609], radius: 1.5}
+      - {center: [22.346, 26.184], radius: 1.5}
+      - {center: [22.107, 24.76], radius: 1.5}
+      - {center: [21.869, 23.335], radius: 1.5}
+      - {center: [21.631, 21.91], radius: 1.5}
+      - {center: [21.392, 20.486], radius: 1.5}
+      - {center: [21.154, 19.061], radius: 1.5}
+      - {center: [20.915, 17.637], radius: 1.5}
+      - {center: [20.677, 16.212], radius: 1.5}
+      - {center: [35.041, 29.346], radius: 2.5, velocity: [-0.099, -0.592]}
+    oracle: {waypoints: [[41.321, 18.797], [31.25, 10.0], [28.875, 9.75], [19.0, 11.5], [16.375, 13.625], [11.434, 23.798]], planned_length: 40.4758, driven_length: 39.6199, optimal_time: 13.2066, step_limit: 80, oracle_steps: 43, min_clearance: 3.1368, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.176, average_visibility: 6.6497, dispersion: 1.5828, characteristic_dimension: 10.1853, tortuosity: 1.3357, score: 0.3083}
   - name: cup_mover-medium-038
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 77
+    step_limit: 79
     start: {position: [37.799, 18.771], heading: 2.945}
     target: {center: [12.23, 35.757], radius: 2.0}
     obstacles:
-      - {center: [25.62, 34.029], radius: 1.5}
-      - {center: [26.823, 33.229], radius: 1.5}
-      - {center: [28.026, 32.43], radius: 1.5}
-      - {center: [29.229, 31.631], radius: 1.5}
-      - {center: [30.432, 30.832], radius: 1.5}
-      - {center: [31.635, 30.032], radius: 1.5}
-      - {center: [32.839, 29.233], radius: 1.5}
-      - {center: [34.042, 28.434], radius: 1.5}
-      - {center: [35.245, 27.634], radius: 1.5}
-      - {center: [20.086, 25.699], radius: 1.5}
-      - {center: [21.289, 24.9], radius: 1.5}
-      - {center: [22.492, 24.101], radius: 1.5}
-      - {center: [23.696, 23.301], radius: 1.5}
-      - {center: [24.899, 22.502], radius: 1.5}
-      - {center: [26.102, 21.703], radius: 1.5}
-      - {center: [27.305, 20.903], radius: 1.5}
-      - {center: [28.508, 20.104], radius: 1.5}
-      - {center: [29.711, 19.305], radius: 1.5}
-      - {center: [24.417, 34.828], radius: 1.5}
-      - {center: [23.626, 33.638], radius: 1.5}
-      - {center: [22.836, 32.448], radius: 1.5}
-      - {center: [22.045, 31.258], radius: 1.5}
-      - {center: [21.255, 30.068], radius: 1.5}
-      - {center: [20.464, 28.878], radius: 1.5}
-      - {center: [19.674, 27.688], radius: 1.5}
-      - {center: [18.883, 26.498], radius: 1.5}
-      - {center: [38.763, 27.509], radius: 2.5, velocity: [-0.387, -0.583]}
-    oracle: {waypoints: [[37.799, 18.771], [30.375, 15.125], [28.375, 15.375], [15.875, 23.625], [12.125, 30.625], [12.23, 35.757]], planned_length: 38.3379, driven_length: 38.2261, optimal_time: 12.742, step_limit: 77, oracle_steps: 40, min_clearance: 2.156, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5082, average_visibility: 6.3631, dispersion: 1.9613, characteristic_dimension: 9.5206, tortuosity: 1.2489, score: 0.3519}
+      - {center: [26.496, 35.247], radius: 1.5}
+      - {center: [27.745, 34.417], radius: 1.5}
+      - {center: [28.995, 33.587], radius: 1.5}
+      - {center: [30.244, 32.757], radius: 1.5}
+      - {center: [31.494, 31.927], radius: 1.5}
+      - {center: [32.743, 31.097], radius: 1.5}
+      - {center: [19.302, 24.419], radius: 1.5}
+      - {center: [20.552, 23.589], radius: 1.5}
+      - {center: [21.801, 22.759], radius: 1.5}
+      - {center: [23.051, 21.929], radius: 1.5}
+      - {center: [24.3, 21.099], radius: 1.5}
+      - {center: [25.55, 20.269], radius: 1.5}
+      - {center: [25.247, 36.077], radius: 1.5}
+      - {center: [24.447, 34.874], radius: 1.5}
+      - {center: [23.648, 33.671], radius: 1.5}
+      - {center: [22.849, 32.468], radius: 1.5}
+      - {center: [22.049, 31.265], radius: 1.5}
+      - {center: [21.25, 30.062], radius: 1.5}
+      - {center: [20.451, 28.858], radius: 1.5}
+      - {center: [19.652, 27.655], radius: 1.5}
+      - {center: [18.852, 26.452], radius: 1.5}
+      - {center: [18.053, 25.249], radius: 1.5}
+      - {center: [35.431, 29.722], radius: 2.5, velocity: [-0.332, -0.5]}
+    oracle: {waypoints: [[37.799, 18.771], [25.375, 15.25], [23.125, 15.875], [14.25, 22.0], [12.125, 27.125], [12.23, 35.757]], planned_length: 40.2126, driven_length: 39.1234, optimal_time: 13.0411, step_limit: 79, oracle_steps: 43, min_clearance: 3.0606, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2585, average_visibility: 6.6601, dispersion: 1.5556, characteristic_dimension: 10.261, tortuosity: 1.31, score: 0.3}
   - name: cup_mover-medium-039
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 82
+    step_limit: 83
     start: {position: [10.953, 28.277], heading: -0.848}
     target: {center: [39.349, 18.434], radius: 2.0}
     obstacles:
-      - {center: [23.767, 14.858], radius: 1.5}
-      - {center: [22.586, 15.267], radius: 1.5}
-      - {center: [21.405, 15.677], radius: 1.5}
-      - {center: [20.224, 16.086], radius: 1.5}
-      - {center: [29.335, 30.92], radius: 1.5}
-      - {center: [28.154, 31.33], radius: 1.5}
-      - {center: [26.973, 31.739], radius: 1.5}
-      - {center: [25.792, 32.148], radius: 1.5}
-      - {center: [24.948, 14.448], radius: 1.5}
-      - {center: [25.412, 15.787], radius: 1.5}
-      - {center: [25.876, 17.126], radius: 1.5}
-      - {center: [26.34, 18.464], radius: 1.5}
-      - {center: [26.804, 19.803], radius: 1.5}
-      - {center: [27.268, 21.141], radius: 1.5}
-      - {center: [27.732, 22.48], radius: 1.5}
-      - {center: [28.196, 23.818], radius: 1.5}
-      - {center: [28.66, 25.157], radius: 1.5}
-      - {center: [29.124, 26.495], radius: 1.5}
-      - {center: [29.588, 27.834], radius: 1.5}
-      - {center: [30.052, 29.172], radius: 1.5}
-      - {center: [30.516, 30.511], radius: 1.5}
-      - {center: [22.537, 31.919], radius: 2.5, velocity: [-0.131, -0.378]}
-    oracle: {waypoints: [[10.953, 28.277], [16.875, 13.625], [18.375, 12.375], [24.375, 10.375], [25.875, 10.375], [27.375, 11.125], [39.349, 18.434]], planned_length: 41.2862, driven_length: 40.5507, optimal_time: 13.5169, step_limit: 82, oracle_steps: 42, min_clearance: 2.2399, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5285, average_visibility: 6.6375, dispersion: 1.3293, characteristic_dimension: 9.5324, tortuosity: 1.3738, score: 0.3418}
+      - {center: [24.186, 16.829], radius: 1.5}
+      - {center: [22.768, 17.321], radius: 1.5}
+      - {center: [21.351, 17.812], radius: 1.5}
+      - {center: [19.934, 18.303], radius: 1.5}
+      - {center: [18.517, 18.795], radius: 1.5}
+      - {center: [17.099, 19.286], radius: 1.5}
+      - {center: [28.444, 29.112], radius: 1.5}
+      - {center: [27.026, 29.604], radius: 1.5}
+      - {center: [25.609, 30.095], radius: 1.5}
+      - {center: [24.192, 30.586], radius: 1.5}
+      - {center: [22.775, 31.078], radius: 1.5}
+      - {center: [21.357, 31.569], radius: 1.5}
+      - {center: [25.603, 16.338], radius: 1.5}
+      - {center: [26.076, 17.703], radius: 1.5}
+      - {center: [26.549, 19.068], radius: 1.5}
+      - {center: [27.022, 20.432], radius: 1.5}
+      - {center: [27.495, 21.797], radius: 1.5}
+      - {center: [27.968, 23.162], radius: 1.5}
+      - {center: [28.442, 24.527], radius: 1.5}
+      - {center: [28.915, 25.892], radius: 1.5}
+      - {center: [29.388, 27.256], radius: 1.5}
+      - {center: [29.861, 28.621], radius: 1.5}
+      - {center: [18.758, 33.229], radius: 2.5, velocity: [-0.197, -0.567]}
+    oracle: {waypoints: [[10.953, 28.277], [19.25, 36.125], [21.375, 36.625], [23.5, 36.125], [32.5, 32.875], [39.375, 23.875], [39.349, 18.434]], planned_length: 42.122, driven_length: 41.2334, optimal_time: 13.7445, step_limit: 83, oracle_steps: 63, min_clearance: 2.091, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0937, average_visibility: 6.5741, dispersion: 1.8353, characteristic_dimension: 9.1308, tortuosity: 1.4016, score: 0.3823}
   - name: cup_mover-medium-040
     dim: 2
     family: cup_mover
@@ -1345,35 +1327,36 @@ layouts:
     start: {position: [9.732, 18.282], heading: 0.255}
     target: {center: [39.557, 32.237], radius: 2.0}
     obstacles:
-      - {center: [29.437, 17.995], radius: 1.5}
-      - {center: [28.305, 17.466], radius: 1.5}
-      - {center: [27.172, 16.936], radius: 1.5}
-      - {center: [26.04, 16.406], radius: 1.5}
-      - {center: [22.233, 33.393], radius: 1.5}
-      - {center: [21.1, 32.864], radius: 1.5}
-      - {center: [19.968, 32.334], radius: 1.5}
-      - {center: [18.836, 31.804], radius: 1.5}
-      - {center: [30.569, 18.525], radius: 1.5}
-      - {center: [29.969, 19.808], radius: 1.5}
-      - {center: [29.368, 21.092], radius: 1.5}
-      - {center: [28.768, 22.375], radius: 1.5}
-      - {center: [28.168, 23.658], radius: 1.5}
-      - {center: [27.567, 24.941], radius: 1.5}
-      - {center: [26.967, 26.224], radius: 1.5}
-      - {center: [26.367, 27.507], radius: 1.5}
-      - {center: [25.766, 28.79], radius: 1.5}
-      - {center: [25.166, 30.074], radius: 1.5}
-      - {center: [24.565, 31.357], radius: 1.5}
-      - {center: [23.965, 32.64], radius: 1.5}
-      - {center: [23.365, 33.923], radius: 1.5}
-      - {center: [16.472, 29.777], radius: 2.5, velocity: [0.17, -0.362]}
-    oracle: {waypoints: [[9.732, 18.282], [15.375, 34.125], [17.125, 35.625], [22.875, 38.125], [25.375, 37.625], [39.557, 32.237]], planned_length: 43.1133, driven_length: 42.0063, optimal_time: 14.0021, step_limit: 85, oracle_steps: 47, min_clearance: 2.2297, buffer: 1.0}
-    metrics: {closest_obstacle: 2.1108, average_visibility: 6.5353, dispersion: 1.5977, characteristic_dimension: 9.132, tortuosity: 1.3093, score: 0.3668}
+      - {center: [28.363, 19.701], radius: 1.5}
+      - {center: [27.004, 19.065], radius: 1.5}
+      - {center: [25.646, 18.43], radius: 1.5}
+      - {center: [24.287, 17.794], radius: 1.5}
+      - {center: [22.928, 17.158], radius: 1.5}
+      - {center: [21.57, 16.523], radius: 1.5}
+      - {center: [22.854, 31.476], radius: 1.5}
+      - {center: [21.495, 30.84], radius: 1.5}
+      - {center: [20.136, 30.205], radius: 1.5}
+      - {center: [18.778, 29.569], radius: 1.5}
+      - {center: [17.419, 28.933], radius: 1.5}
+      - {center: [16.06, 28.298], radius: 1.5}
+      - {center: [29.721, 20.337], radius: 1.5}
+      - {center: [29.109, 21.645], radius: 1.5}
+      - {center: [28.497, 22.953], radius: 1.5}
+      - {center: [27.885, 24.262], radius: 1.5}
+      - {center: [27.273, 25.57], radius: 1.5}
+      - {center: [26.661, 26.878], radius: 1.5}
+      - {center: [26.049, 28.187], radius: 1.5}
+      - {center: [25.437, 29.495], radius: 1.5}
+      - {center: [24.824, 30.803], radius: 1.5}
+      - {center: [24.212, 32.112], radius: 1.5}
+      - {center: [12.849, 28.082], radius: 2.5, velocity: [0.254, -0.543]}
+    oracle: {waypoints: [[9.732, 18.282], [11.25, 29.75], [12.375, 31.75], [14.0, 32.875], [23.125, 37.0], [25.75, 36.875], [39.557, 32.237]], planned_length: 43.0464, driven_length: 42.0941, optimal_time: 14.0314, step_limit: 85, oracle_steps: 56, min_clearance: 2.0412, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0262, average_visibility: 6.5687, dispersion: 1.7816, characteristic_dimension: 9.0512, tortuosity: 1.3073, score: 0.3747}
   - name: cup_mover-medium-041
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 81
+    step_limit: 83
     start: {position: [39.949, 17.424], heading: -2.923}
     target: {center: [8.288, 25.132], radius: 2.0}
     obstacles:
@@ -1400,13 +1383,13 @@ layouts:
       - {center: [20.037, 16.523], radius: 1.5}
       - {center: [19.696, 15.12], radius: 1.5}
       - {center: [31.343, 12.229], radius: 2.5, velocity: [0.142, 0.583]}
-    oracle: {waypoints: [[39.949, 17.424], [34.625, 28.375], [32.875, 29.625], [22.875, 31.875], [20.625, 31.375], [8.288, 25.132]], planned_length: 40.7087, driven_length: 40.4891, optimal_time: 13.4964, step_limit: 81, oracle_steps: 44, min_clearance: 2.1908, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.5326, dispersion: 1.5976, characteristic_dimension: 9.5072, tortuosity: 1.2493, score: 0.3385}
+    oracle: {waypoints: [[39.949, 17.424], [35.25, 29.0], [33.125, 30.375], [22.875, 32.75], [20.125, 32.0], [8.288, 25.132]], planned_length: 42.0816, driven_length: 41.0794, optimal_time: 13.6931, step_limit: 83, oracle_steps: 47, min_clearance: 3.1095, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2317, average_visibility: 6.6761, dispersion: 1.5176, characteristic_dimension: 10.2337, tortuosity: 1.2914, score: 0.2978}
   - name: cup_mover-medium-042
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 80
+    step_limit: 82
     start: {position: [35.817, 34.375], heading: -2.77}
     target: {center: [12.483, 13.301], radius: 2.0}
     obstacles:
@@ -1433,8 +1416,8 @@ layouts:
       - {center: [23.665, 17.144], radius: 1.5}
       - {center: [24.633, 16.073], radius: 1.5}
       - {center: [36.066, 21.316], radius: 2.5, velocity: [-0.402, 0.445]}
-    oracle: {waypoints: [[35.817, 34.375], [35.375, 21.125], [34.375, 19.375], [26.625, 12.375], [24.125, 11.875], [12.483, 13.301]], planned_length: 39.9948, driven_length: 39.5367, optimal_time: 13.1789, step_limit: 80, oracle_steps: 58, min_clearance: 2.038, buffer: 1.0}
-    metrics: {closest_obstacle: 2.026, average_visibility: 6.3874, dispersion: 1.8385, characteristic_dimension: 9.026, tortuosity: 1.272, score: 0.3775}
+    oracle: {waypoints: [[35.817, 34.375], [36.125, 20.75], [35.25, 19.0], [27.0, 11.625], [23.875, 11.125], [12.483, 13.301]], planned_length: 41.4136, driven_length: 40.7089, optimal_time: 13.5696, step_limit: 82, oracle_steps: 59, min_clearance: 2.0273, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9888, average_visibility: 6.5353, dispersion: 1.7485, characteristic_dimension: 9.018, tortuosity: 1.3171, score: 0.378}
   - name: cup_mover-medium-043
     dim: 2
     family: cup_mover
@@ -1466,13 +1449,13 @@ layouts:
       - {center: [19.048, 23.702], radius: 1.5}
       - {center: [18.098, 22.614], radius: 1.5}
       - {center: [24.633, 11.858], radius: 2.5, velocity: [0.395, 0.452]}
-    oracle: {waypoints: [[36.791, 13.926], [24.625, 12.625], [23.125, 12.875], [15.125, 19.875], [12.625, 23.375], [12.589, 35.088]], planned_length: 40.4004, driven_length: 40.273, optimal_time: 13.4243, step_limit: 81, oracle_steps: 61, min_clearance: 2.0926, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0718, average_visibility: 6.4293, dispersion: 1.8037, characteristic_dimension: 9.1095, tortuosity: 1.2567, score: 0.3704}
+    oracle: {waypoints: [[36.791, 13.926], [24.625, 11.625], [22.75, 12.125], [14.375, 19.25], [12.625, 23.375], [12.589, 35.088]], planned_length: 41.5119, driven_length: 40.1742, optimal_time: 13.3914, step_limit: 81, oracle_steps: 60, min_clearance: 2.0847, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0429, average_visibility: 6.5609, dispersion: 1.7143, characteristic_dimension: 9.0484, tortuosity: 1.2912, score: 0.3708}
   - name: cup_mover-medium-044
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 78
+    step_limit: 81
     start: {position: [43.301, 20.63], heading: -3.074}
     target: {center: [11.68, 23.603], radius: 2.0}
     obstacles:
@@ -1499,45 +1482,46 @@ layouts:
       - {center: [23.834, 18.094], radius: 1.5}
       - {center: [23.699, 16.656], radius: 1.5}
       - {center: [35.403, 12.946], radius: 2.5, velocity: [0.056, 0.597]}
-    oracle: {waypoints: [[43.301, 20.63], [34.625, 12.125], [32.125, 11.625], [22.625, 12.625], [20.875, 13.625], [11.68, 23.603]], planned_length: 39.8356, driven_length: 38.923, optimal_time: 12.9743, step_limit: 78, oracle_steps: 58, min_clearance: 2.0977, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0597, average_visibility: 6.4091, dispersion: 1.9379, characteristic_dimension: 9.1097, tortuosity: 1.2543, score: 0.3744}
+    oracle: {waypoints: [[43.301, 20.63], [35.0, 11.375], [31.75, 10.875], [22.625, 11.75], [20.25, 13.0], [11.68, 23.603]], planned_length: 41.2046, driven_length: 40.0486, optimal_time: 13.3495, step_limit: 81, oracle_steps: 59, min_clearance: 2.1064, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0939, average_visibility: 6.5515, dispersion: 1.8554, characteristic_dimension: 9.1283, tortuosity: 1.2974, score: 0.372}
   - name: cup_mover-medium-045
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 85
+    step_limit: 81
     start: {position: [28.007, 8.901], heading: 2.236}
     target: {center: [19.193, 40.569], radius: 2.0}
     obstacles:
-      - {center: [30.063, 28.598], radius: 1.5}
-      - {center: [30.398, 27.394], radius: 1.5}
-      - {center: [30.733, 26.189], radius: 1.5}
-      - {center: [31.068, 24.985], radius: 1.5}
-      - {center: [13.685, 24.04], radius: 1.5}
-      - {center: [14.021, 22.835], radius: 1.5}
-      - {center: [14.356, 21.631], radius: 1.5}
-      - {center: [14.691, 20.427], radius: 1.5}
-      - {center: [29.728, 29.802], radius: 1.5}
-      - {center: [28.363, 29.422], radius: 1.5}
-      - {center: [26.998, 29.042], radius: 1.5}
-      - {center: [25.633, 28.663], radius: 1.5}
-      - {center: [24.269, 28.283], radius: 1.5}
-      - {center: [22.904, 27.903], radius: 1.5}
-      - {center: [21.539, 27.523], radius: 1.5}
-      - {center: [20.174, 27.143], radius: 1.5}
-      - {center: [18.809, 26.763], radius: 1.5}
-      - {center: [17.445, 26.383], radius: 1.5}
-      - {center: [16.08, 26.004], radius: 1.5}
-      - {center: [14.715, 25.624], radius: 1.5}
-      - {center: [13.35, 25.244], radius: 1.5}
-      - {center: [31.364, 21.953], radius: 2.5, velocity: [-0.385, -0.107]}
-    oracle: {waypoints: [[28.007, 8.901], [35.125, 24.125], [35.125, 26.125], [33.375, 31.875], [24.125, 40.625], [19.193, 40.569]], planned_length: 42.4814, driven_length: 42.1684, optimal_time: 14.0561, step_limit: 85, oracle_steps: 47, min_clearance: 2.3607, buffer: 1.0}
-    metrics: {closest_obstacle: 2.2597, average_visibility: 6.5624, dispersion: 1.4854, characteristic_dimension: 9.2698, tortuosity: 1.2923, score: 0.3533}
+      - {center: [28.203, 27.821], radius: 1.5}
+      - {center: [28.605, 26.376], radius: 1.5}
+      - {center: [29.008, 24.931], radius: 1.5}
+      - {center: [29.41, 23.486], radius: 1.5}
+      - {center: [29.812, 22.04], radius: 1.5}
+      - {center: [30.214, 20.595], radius: 1.5}
+      - {center: [15.679, 24.335], radius: 1.5}
+      - {center: [16.081, 22.89], radius: 1.5}
+      - {center: [16.484, 21.445], radius: 1.5}
+      - {center: [16.886, 20.0], radius: 1.5}
+      - {center: [17.288, 18.555], radius: 1.5}
+      - {center: [17.69, 17.11], radius: 1.5}
+      - {center: [27.801, 29.266], radius: 1.5}
+      - {center: [26.409, 28.879], radius: 1.5}
+      - {center: [25.018, 28.491], radius: 1.5}
+      - {center: [23.626, 28.104], radius: 1.5}
+      - {center: [22.235, 27.717], radius: 1.5}
+      - {center: [20.843, 27.329], radius: 1.5}
+      - {center: [19.452, 26.942], radius: 1.5}
+      - {center: [18.06, 26.555], radius: 1.5}
+      - {center: [16.669, 26.167], radius: 1.5}
+      - {center: [15.277, 25.78], radius: 1.5}
+      - {center: [32.437, 18.1], radius: 2.5, velocity: [-0.578, -0.161]}
+    oracle: {waypoints: [[28.007, 8.901], [34.875, 18.75], [35.125, 21.625], [32.0, 32.0], [21.875, 40.625], [19.193, 40.569]], planned_length: 41.7116, driven_length: 40.3562, optimal_time: 13.4521, step_limit: 81, oracle_steps: 54, min_clearance: 2.1501, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.035, average_visibility: 6.5592, dispersion: 1.7143, characteristic_dimension: 9.0381, tortuosity: 1.2689, score: 0.3686}
   - name: cup_mover-medium-046
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 81
+    step_limit: 82
     start: {position: [13.479, 15.706], heading: 1.163}
     target: {center: [37.855, 36.15], radius: 2.0}
     obstacles:
@@ -1564,78 +1548,74 @@ layouts:
       - {center: [24.36, 32.086], radius: 1.5}
       - {center: [23.432, 33.192], radius: 1.5}
       - {center: [23.279, 14.701], radius: 2.5, velocity: [-0.386, 0.46]}
-    oracle: {waypoints: [[13.479, 15.706], [24.625, 13.375], [26.625, 13.625], [34.625, 20.375], [37.875, 24.375], [37.855, 36.15]], planned_length: 40.7988, driven_length: 40.3585, optimal_time: 13.4528, step_limit: 81, oracle_steps: 55, min_clearance: 2.0478, buffer: 1.0}
-    metrics: {closest_obstacle: 2.0501, average_visibility: 6.4334, dispersion: 1.9152, characteristic_dimension: 9.0812, tortuosity: 1.2824, score: 0.3775}
+    oracle: {waypoints: [[13.479, 15.706], [24.625, 12.375], [27.0, 12.875], [35.25, 19.625], [37.875, 24.375], [37.855, 36.15]], planned_length: 41.9217, driven_length: 40.858, optimal_time: 13.6193, step_limit: 82, oracle_steps: 55, min_clearance: 2.0612, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.005, average_visibility: 6.567, dispersion: 1.7988, characteristic_dimension: 9.0051, tortuosity: 1.3177, score: 0.378}
   - name: cup_mover-medium-047
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 85
-    start: {position: [9.951, 16.825], heading: 0.38}
-    target: {center: [40.049, 32.35], radius: 2.0}
+    step_limit: 81
+    start: {position: [9.679, 22.217], heading: -0.081}
+    target: {center: [39.15, 31.662], radius: 2.0}
     obstacles:
-      - {center: [30.217, 20.084], radius: 1.5}
-      - {center: [28.884, 19.397], radius: 1.5}
-      - {center: [27.551, 18.709], radius: 1.5}
-      - {center: [26.218, 18.021], radius: 1.5}
-      - {center: [24.885, 17.334], radius: 1.5}
-      - {center: [23.552, 16.646], radius: 1.5}
-      - {center: [24.257, 31.638], radius: 1.5}
-      - {center: [22.924, 30.95], radius: 1.5}
-      - {center: [21.591, 30.262], radius: 1.5}
-      - {center: [20.258, 29.575], radius: 1.5}
-      - {center: [18.925, 28.887], radius: 1.5}
-      - {center: [17.592, 28.199], radius: 1.5}
-      - {center: [31.55, 20.772], radius: 1.5}
-      - {center: [30.888, 22.056], radius: 1.5}
-      - {center: [30.226, 23.339], radius: 1.5}
-      - {center: [29.564, 24.623], radius: 1.5}
-      - {center: [28.901, 25.907], radius: 1.5}
-      - {center: [28.239, 27.19], radius: 1.5}
-      - {center: [27.577, 28.474], radius: 1.5}
-      - {center: [26.915, 29.758], radius: 1.5}
-      - {center: [26.253, 31.042], radius: 1.5}
-      - {center: [25.59, 32.325], radius: 1.5}
-      - {center: [21.22, 14.622], radius: 2.5, velocity: [-0.275, 0.533]}
-    oracle: {waypoints: [[9.951, 16.825], [22.875, 12.625], [24.875, 12.625], [33.875, 17.375], [40.125, 24.125], [40.049, 32.35]], planned_length: 43.1904, driven_length: 42.1429, optimal_time: 14.0476, step_limit: 85, oracle_steps: 50, min_clearance: 2.0842, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9971, average_visibility: 6.4686, dispersion: 1.6552, characteristic_dimension: 9.0589, tortuosity: 1.2753, score: 0.3715}
+      - {center: [26.546, 21.967], radius: 1.5}
+      - {center: [25.118, 21.509], radius: 1.5}
+      - {center: [23.689, 21.051], radius: 1.5}
+      - {center: [22.261, 20.593], radius: 1.5}
+      - {center: [20.833, 20.136], radius: 1.5}
+      - {center: [19.404, 19.678], radius: 1.5}
+      - {center: [22.579, 34.347], radius: 1.5}
+      - {center: [21.15, 33.889], radius: 1.5}
+      - {center: [19.722, 33.431], radius: 1.5}
+      - {center: [18.294, 32.973], radius: 1.5}
+      - {center: [16.865, 32.515], radius: 1.5}
+      - {center: [15.437, 32.058], radius: 1.5}
+      - {center: [27.975, 22.425], radius: 1.5}
+      - {center: [27.534, 23.8], radius: 1.5}
+      - {center: [27.093, 25.176], radius: 1.5}
+      - {center: [26.652, 26.551], radius: 1.5}
+      - {center: [26.211, 27.927], radius: 1.5}
+      - {center: [25.771, 29.302], radius: 1.5}
+      - {center: [25.33, 30.678], radius: 1.5}
+      - {center: [24.889, 32.053], radius: 1.5}
+      - {center: [24.448, 33.429], radius: 1.5}
+      - {center: [24.007, 34.804], radius: 1.5}
+      - {center: [17.086, 17.08], radius: 2.5, velocity: [-0.183, 0.571]}
+    oracle: {waypoints: [[9.679, 22.217], [17.25, 15.125], [19.375, 14.625], [21.5, 15.125], [30.75, 18.25], [39.125, 28.375], [39.15, 31.662]], planned_length: 40.9305, driven_length: 40.22, optimal_time: 13.4067, step_limit: 81, oracle_steps: 66, min_clearance: 2.1596, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.3068, average_visibility: 6.5872, dispersion: 1.8545, characteristic_dimension: 9.316, tortuosity: 1.3226, score: 0.3628}
   - name: cup_mover-medium-048
     dim: 2
     family: cup_mover
     tier: medium
-    step_limit: 79
+    step_limit: 80
     start: {position: [35.894, 11.926], heading: 2.436}
     target: {center: [14.98, 38.107], radius: 2.0}
     obstacles:
-      - {center: [26.727, 29.547], radius: 1.5}
-      - {center: [27.628, 28.418], radius: 1.5}
-      - {center: [28.53, 27.289], radius: 1.5}
-      - {center: [29.431, 26.161], radius: 1.5}
-      - {center: [30.333, 25.032], radius: 1.5}
-      - {center: [31.234, 23.904], radius: 1.5}
-      - {center: [32.136, 22.775], radius: 1.5}
-      - {center: [33.037, 21.647], radius: 1.5}
-      - {center: [33.939, 20.518], radius: 1.5}
-      - {center: [18.914, 23.305], radius: 1.5}
-      - {center: [19.815, 22.177], radius: 1.5}
-      - {center: [20.717, 21.048], radius: 1.5}
-      - {center: [21.618, 19.919], radius: 1.5}
-      - {center: [22.52, 18.791], radius: 1.5}
-      - {center: [23.421, 17.662], radius: 1.5}
-      - {center: [24.323, 16.534], radius: 1.5}
-      - {center: [25.224, 15.405], radius: 1.5}
-      - {center: [26.126, 14.277], radius: 1.5}
-      - {center: [25.825, 30.675], radius: 1.5}
-      - {center: [24.709, 29.783], radius: 1.5}
-      - {center: [23.593, 28.892], radius: 1.5}
-      - {center: [22.477, 28.0], radius: 1.5}
-      - {center: [21.361, 27.109], radius: 1.5}
-      - {center: [20.244, 26.217], radius: 1.5}
-      - {center: [19.128, 25.325], radius: 1.5}
-      - {center: [18.012, 24.434], radius: 1.5}
-      - {center: [37.956, 19.887], radius: 2.5, velocity: [-0.547, -0.437]}
-    oracle: {waypoints: [[35.894, 11.926], [38.125, 20.625], [37.375, 22.875], [28.625, 33.625], [21.875, 38.125], [14.98, 38.107]], planned_length: 40.2207, driven_length: 39.4177, optimal_time: 13.1392, step_limit: 79, oracle_steps: 60, min_clearance: 2.0421, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9858, average_visibility: 6.3292, dispersion: 1.9136, characteristic_dimension: 8.9902, tortuosity: 1.2003, score: 0.3738}
+      - {center: [27.933, 30.439], radius: 1.5}
+      - {center: [28.87, 29.267], radius: 1.5}
+      - {center: [29.806, 28.095], radius: 1.5}
+      - {center: [30.742, 26.923], radius: 1.5}
+      - {center: [31.678, 25.751], radius: 1.5}
+      - {center: [32.614, 24.579], radius: 1.5}
+      - {center: [17.776, 22.325], radius: 1.5}
+      - {center: [18.712, 21.154], radius: 1.5}
+      - {center: [19.649, 19.982], radius: 1.5}
+      - {center: [20.585, 18.81], radius: 1.5}
+      - {center: [21.521, 17.638], radius: 1.5}
+      - {center: [22.457, 16.466], radius: 1.5}
+      - {center: [26.997, 31.611], radius: 1.5}
+      - {center: [25.869, 30.71], radius: 1.5}
+      - {center: [24.74, 29.808], radius: 1.5}
+      - {center: [23.611, 28.907], radius: 1.5}
+      - {center: [22.483, 28.005], radius: 1.5}
+      - {center: [21.354, 27.104], radius: 1.5}
+      - {center: [20.226, 26.202], radius: 1.5}
+      - {center: [19.097, 25.301], radius: 1.5}
+      - {center: [17.969, 24.399], radius: 1.5}
+      - {center: [16.84, 23.497], radius: 1.5}
+      - {center: [35.46, 23.013], radius: 2.5, velocity: [-0.469, -0.374]}
+    oracle: {waypoints: [[35.894, 11.926], [37.625, 24.625], [37.375, 26.125], [34.5, 30.25], [28.875, 36.25], [14.98, 38.107]], planned_length: 41.6081, driven_length: 39.9863, optimal_time: 13.3288, step_limit: 80, oracle_steps: 48, min_clearance: 2.1935, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.0471, average_visibility: 6.5383, dispersion: 1.7024, characteristic_dimension: 9.0475, tortuosity: 1.2417, score: 0.3648}
   - name: cup_mover-medium-049
     dim: 2
     family: cup_mover
@@ -1644,27 +1624,28 @@ layouts:
     start: {position: [34.18, 38.485], heading: -1.824}
     target: {center: [14.184, 11.515], radius: 2.0}
     obstacles:
-      - {center: [15.127, 27.925], radius: 1.5}
-      - {center: [15.871, 28.929], radius: 1.5}
-      - {center: [16.616, 29.933], radius: 1.5}
-      - {center: [17.36, 30.937], radius: 1.5}
-      - {center: [28.783, 17.8], radius: 1.5}
-      - {center: [29.527, 18.804], radius: 1.5}
-      - {center: [30.272, 19.808], radius: 1.5}
-      - {center: [31.016, 20.812], radius: 1.5}
-      - {center: [14.382, 26.921], radius: 1.5}
-      - {center: [15.52, 26.077], radius: 1.5}
-      - {center: [16.658, 25.233], radius: 1.5}
-      - {center: [17.796, 24.389], radius: 1.5}
-      - {center: [18.934, 23.546], radius: 1.5}
-      - {center: [20.072, 22.702], radius: 1.5}
-      - {center: [21.21, 21.858], radius: 1.5}
-      - {center: [22.348, 21.014], radius: 1.5}
-      - {center: [23.486, 20.171], radius: 1.5}
-      - {center: [24.624, 19.327], radius: 1.5}
-      - {center: [25.762, 18.483], radius: 1.5}
-      - {center: [26.9, 17.64], radius: 1.5}
-      - {center: [28.038, 16.796], radius: 1.5}
-      - {center: [34.264, 22.139], radius: 2.5, velocity: [-0.321, 0.238]}
-    oracle: {waypoints: [[34.18, 38.485], [35.125, 19.875], [33.625, 17.375], [30.625, 13.625], [26.875, 11.625], [14.184, 11.515]], planned_length: 43.2933, driven_length: 41.9794, optimal_time: 13.9931, step_limit: 84, oracle_steps: 54, min_clearance: 2.004, buffer: 1.0}
-    metrics: {closest_obstacle: 1.9621, average_visibility: 6.5489, dispersion: 1.44, characteristic_dimension: 8.9697, tortuosity: 1.2895, score: 0.3684}
+      - {center: [16.882, 26.934], radius: 1.5}
+      - {center: [17.775, 28.139], radius: 1.5}
+      - {center: [18.669, 29.344], radius: 1.5}
+      - {center: [19.562, 30.549], radius: 1.5}
+      - {center: [20.456, 31.754], radius: 1.5}
+      - {center: [21.349, 32.959], radius: 1.5}
+      - {center: [27.325, 19.192], radius: 1.5}
+      - {center: [28.218, 20.397], radius: 1.5}
+      - {center: [29.112, 21.602], radius: 1.5}
+      - {center: [30.005, 22.807], radius: 1.5}
+      - {center: [30.898, 24.012], radius: 1.5}
+      - {center: [31.792, 25.217], radius: 1.5}
+      - {center: [15.989, 25.729], radius: 1.5}
+      - {center: [17.149, 24.869], radius: 1.5}
+      - {center: [18.309, 24.009], radius: 1.5}
+      - {center: [19.47, 23.149], radius: 1.5}
+      - {center: [20.63, 22.288], radius: 1.5}
+      - {center: [21.79, 21.428], radius: 1.5}
+      - {center: [22.951, 20.568], radius: 1.5}
+      - {center: [24.111, 19.707], radius: 1.5}
+      - {center: [25.271, 18.847], radius: 1.5}
+      - {center: [26.432, 17.987], radius: 1.5}
+      - {center: [36.646, 25.352], radius: 2.5, velocity: [-0.482, 0.357]}
+    oracle: {waypoints: [[34.18, 38.485], [36.75, 24.5], [36.0, 22.5], [29.625, 14.125], [22.875, 11.625], [14.184, 11.515]], planned_length: 42.7702, driven_length: 41.749, optimal_time: 13.9163, step_limit: 84, oracle_steps: 59, min_clearance: 2.0505, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 1.9914, average_visibility: 6.5762, dispersion: 1.6301, characteristic_dimension: 9.0031, tortuosity: 1.2739, score: 0.3688}

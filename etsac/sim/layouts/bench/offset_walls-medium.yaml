@@ -3,82 +3,84 @@ layouts:
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 106
+    step_limit: 89
     start: {position: [43.895, 43.874], heading: -2.582}
     target: {center: [13.469, 31.406], radius: 2.0}
     obstacles:
-      - {center: [34.5, 40.284], radius: 3.0}
-      - {center: [35.638, 37.508], radius: 3.0}
-      - {center: [36.775, 34.732], radius: 3.0}
-      - {center: [37.913, 31.956], radius: 3.0}
-      - {center: [39.051, 29.18], radius: 3.0}
-      - {center: [40.188, 26.404], radius: 3.0}
-      - {center: [41.326, 23.628], radius: 3.0}
-      - {center: [42.463, 20.852], radius: 3.0}
-      - {center: [43.601, 18.076], radius: 3.0}
-      - {center: [44.738, 15.3], radius: 3.0}
-      - {center: [45.876, 12.525], radius: 3.0}
-      - {center: [47.013, 9.749], radius: 3.0}
-      - {center: [48.151, 6.973], radius: 3.0}
-      - {center: [49.289, 4.197], radius: 3.0}
-      - {center: [30.519, 50.0], radius: 3.0}
-      - {center: [30.093, 19.392], radius: 3.0}
-      - {center: [31.231, 16.616], radius: 3.0}
-      - {center: [32.368, 13.84], radius: 3.0}
-      - {center: [33.506, 11.064], radius: 3.0}
-      - {center: [34.643, 8.288], radius: 3.0}
-      - {center: [35.781, 5.512], radius: 3.0}
-      - {center: [36.919, 2.736], radius: 3.0}
-      - {center: [26.112, 29.108], radius: 3.0}
-      - {center: [24.974, 31.884], radius: 3.0}
-      - {center: [23.837, 34.66], radius: 3.0}
-      - {center: [22.699, 37.436], radius: 3.0}
-      - {center: [21.562, 40.212], radius: 3.0}
-      - {center: [20.424, 42.988], radius: 3.0}
-      - {center: [19.286, 45.764], radius: 3.0}
-      - {center: [18.149, 48.54], radius: 3.0}
-    oracle: {waypoints: [[43.895, 43.874], [34.375, 45.375], [32.625, 45.125], [30.875, 43.875], [29.375, 41.625], [30.125, 32.125], [31.125, 30.625], [31.125, 27.625], [29.875, 25.625], [28.125, 24.375], [25.875, 23.875], [23.625, 24.625], [13.469, 31.406]], planned_length: 51.9898, driven_length: 52.6738, optimal_time: 17.5579, step_limit: 106, oracle_steps: 55, min_clearance: 1.6275, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0036, average_visibility: 5.7622, dispersion: 3.866, characteristic_dimension: 4.5, tortuosity: 1.5811, score: 0.5599}
+      - {center: [35.69, 39.359], radius: 3.0}
+      - {center: [36.828, 36.583], radius: 3.0}
+      - {center: [37.965, 33.807], radius: 3.0}
+      - {center: [39.103, 31.031], radius: 3.0}
+      - {center: [40.24, 28.255], radius: 3.0}
+      - {center: [41.378, 25.479], radius: 3.0}
+      - {center: [42.515, 22.703], radius: 3.0}
+      - {center: [43.653, 19.927], radius: 3.0}
+      - {center: [44.79, 17.151], radius: 3.0}
+      - {center: [45.928, 14.375], radius: 3.0}
+      - {center: [47.066, 11.599], radius: 3.0}
+      - {center: [48.203, 8.823], radius: 3.0}
+      - {center: [49.341, 6.047], radius: 3.0}
+      - {center: [31.329, 50.0], radius: 3.0}
+      - {center: [27.693, 23.272], radius: 3.0}
+      - {center: [28.83, 20.496], radius: 3.0}
+      - {center: [29.968, 17.72], radius: 3.0}
+      - {center: [31.106, 14.944], radius: 3.0}
+      - {center: [32.243, 12.168], radius: 3.0}
+      - {center: [33.381, 9.392], radius: 3.0}
+      - {center: [34.518, 6.616], radius: 3.0}
+      - {center: [35.656, 3.84], radius: 3.0}
+      - {center: [36.793, 1.064], radius: 3.0}
+      - {center: [23.332, 33.913], radius: 3.0}
+      - {center: [22.195, 36.689], radius: 3.0}
+      - {center: [21.057, 39.465], radius: 3.0}
+      - {center: [19.92, 42.241], radius: 3.0}
+      - {center: [18.782, 45.017], radius: 3.0}
+      - {center: [17.644, 47.793], radius: 3.0}
+    oracle: {waypoints: [[43.895, 43.874], [36.5, 45.75], [34.75, 45.25], [31.125, 43.625], [28.875, 40.125], [29.625, 32.25], [28.625, 30.125], [27.125, 29.25], [23.375, 27.75], [21.625, 27.625], [13.469, 31.406]], planned_length: 44.3615, driven_length: 44.0091, optimal_time: 14.6697, step_limit: 89, oracle_steps: 53, min_clearance: 2.4754, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7345, average_visibility: 6.1365, dispersion: 3.9665, characteristic_dimension: 5.5023, tortuosity: 1.3491, score: 0.4852}
   - name: offset_walls-medium-001
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 61
+    step_limit: 95
     start: {position: [31.743, 5.168], heading: 1.983}
     target: {center: [27.542, 36.527], radius: 2.0}
     obstacles:
-      - {center: [22.418, 11.029], radius: 3.0}
-      - {center: [19.445, 10.63], radius: 3.0}
-      - {center: [16.471, 10.232], radius: 3.0}
-      - {center: [13.498, 9.834], radius: 3.0}
-      - {center: [10.525, 9.435], radius: 3.0}
-      - {center: [7.551, 9.037], radius: 3.0}
-      - {center: [4.578, 8.639], radius: 3.0}
-      - {center: [1.604, 8.241], radius: 3.0}
-      - {center: [37.286, 13.02], radius: 3.0}
-      - {center: [40.259, 13.418], radius: 3.0}
-      - {center: [43.232, 13.816], radius: 3.0}
-      - {center: [46.206, 14.215], radius: 3.0}
-      - {center: [49.179, 14.613], radius: 3.0}
-      - {center: [20.427, 25.896], radius: 3.0}
-      - {center: [17.454, 25.497], radius: 3.0}
-      - {center: [14.48, 25.099], radius: 3.0}
-      - {center: [11.507, 24.701], radius: 3.0}
-      - {center: [8.533, 24.303], radius: 3.0}
-      - {center: [5.56, 23.904], radius: 3.0}
-      - {center: [2.586, 23.506], radius: 3.0}
-      - {center: [35.294, 27.887], radius: 3.0}
-      - {center: [38.268, 28.285], radius: 3.0}
-      - {center: [41.241, 28.684], radius: 3.0}
-      - {center: [44.215, 29.082], radius: 3.0}
-      - {center: [47.188, 29.48], radius: 3.0}
-    oracle: {waypoints: [[31.743, 5.168], [27.542, 36.527]], planned_length: 31.6391, driven_length: 30.3898, optimal_time: 10.1299, step_limit: 61, oracle_steps: 31, min_clearance: 3.3559, buffer: 1.0}
-    metrics: {closest_obstacle: 3.5369, average_visibility: 6.7112, dispersion: 3.2344, characteristic_dimension: 9.207, tortuosity: 1.0, score: 0.3022}
+      - {center: [30.991, 12.933], radius: 3.0}
+      - {center: [28.018, 12.535], radius: 3.0}
+      - {center: [25.044, 12.137], radius: 3.0}
+      - {center: [22.071, 11.739], radius: 3.0}
+      - {center: [19.098, 11.34], radius: 3.0}
+      - {center: [16.124, 10.942], radius: 3.0}
+      - {center: [13.151, 10.544], radius: 3.0}
+      - {center: [10.177, 10.146], radius: 3.0}
+      - {center: [7.204, 9.747], radius: 3.0}
+      - {center: [4.23, 9.349], radius: 3.0}
+      - {center: [1.257, 8.951], radius: 3.0}
+      - {center: [42.39, 14.46], radius: 3.0}
+      - {center: [45.363, 14.858], radius: 3.0}
+      - {center: [48.336, 15.257], radius: 3.0}
+      - {center: [15.323, 24.455], radius: 3.0}
+      - {center: [12.35, 24.057], radius: 3.0}
+      - {center: [9.376, 23.659], radius: 3.0}
+      - {center: [6.403, 23.261], radius: 3.0}
+      - {center: [3.429, 22.862], radius: 3.0}
+      - {center: [0.456, 22.464], radius: 3.0}
+      - {center: [26.721, 25.982], radius: 3.0}
+      - {center: [29.695, 26.38], radius: 3.0}
+      - {center: [32.668, 26.779], radius: 3.0}
+      - {center: [35.642, 27.177], radius: 3.0}
+      - {center: [38.615, 27.575], radius: 3.0}
+      - {center: [41.588, 27.973], radius: 3.0}
+      - {center: [44.562, 28.372], radius: 3.0}
+      - {center: [47.535, 28.77], radius: 3.0}
+    oracle: {waypoints: [[31.743, 5.168], [36.625, 9.625], [37.0, 11.5], [36.375, 15.875], [35.75, 17.375], [31.0, 20.0], [25.25, 19.625], [22.5, 21.0], [21.5, 22.25], [20.875, 26.25], [20.625, 28.25], [22.0, 30.5], [27.542, 36.527]], planned_length: 47.3204, driven_length: 47.232, optimal_time: 15.744, step_limit: 95, oracle_steps: 60, min_clearance: 2.4639, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7349, average_visibility: 6.1617, dispersion: 3.8429, characteristic_dimension: 5.5969, tortuosity: 1.4956, score: 0.4942}
   - name: offset_walls-medium-002
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 96
+    step_limit: 97
     start: {position: [38.914, 22.363], heading: 2.809}
     target: {center: [10.671, 40.688], radius: 2.0}
     obstacles:
@@ -114,181 +116,174 @@ layouts:
       - {center: [25.546, 43.401], radius: 3.0}
       - {center: [27.179, 45.918], radius: 3.0}
       - {center: [28.812, 48.435], radius: 3.0}
-    oracle: {waypoints: [[38.914, 22.363], [36.875, 30.375], [35.375, 32.375], [33.125, 33.625], [27.125, 33.625], [22.125, 28.625], [19.625, 27.625], [16.875, 28.125], [15.375, 29.125], [10.625, 34.625], [10.671, 40.688]], planned_length: 47.0332, driven_length: 47.9006, optimal_time: 15.9669, step_limit: 96, oracle_steps: 51, min_clearance: 2.3829, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5072, average_visibility: 6.1752, dispersion: 3.4842, characteristic_dimension: 5.6844, tortuosity: 1.397, score: 0.4821}
+    oracle: {waypoints: [[38.914, 22.363], [37.75, 30.5], [36.25, 32.0], [32.5, 34.375], [27.125, 33.625], [22.75, 28.0], [19.75, 26.875], [17.5, 27.5], [14.5, 29.375], [10.625, 34.625], [10.671, 40.688]], planned_length: 48.9984, driven_length: 48.2106, optimal_time: 16.0702, step_limit: 97, oracle_steps: 60, min_clearance: 2.4845, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.743, average_visibility: 6.2306, dispersion: 3.5939, characteristic_dimension: 5.6842, tortuosity: 1.4554, score: 0.4804}
   - name: offset_walls-medium-003
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 109
+    step_limit: 93
     start: {position: [43.134, 40.79], heading: -1.393}
     target: {center: [35.805, 11.474], radius: 2.0}
     obstacles:
-      - {center: [34.206, 34.948], radius: 3.0}
-      - {center: [37.116, 34.221], radius: 3.0}
-      - {center: [40.026, 33.493], radius: 3.0}
-      - {center: [42.937, 32.766], radius: 3.0}
-      - {center: [45.847, 32.038], radius: 3.0}
-      - {center: [48.758, 31.311], radius: 3.0}
-      - {center: [24.019, 37.495], radius: 3.0}
-      - {center: [21.109, 38.222], radius: 3.0}
-      - {center: [18.198, 38.95], radius: 3.0}
-      - {center: [15.288, 39.678], radius: 3.0}
-      - {center: [12.377, 40.405], radius: 3.0}
-      - {center: [9.467, 41.133], radius: 3.0}
-      - {center: [6.556, 41.86], radius: 3.0}
-      - {center: [3.646, 42.588], radius: 3.0}
-      - {center: [0.735, 43.315], radius: 3.0}
-      - {center: [50.0, 18.631], radius: 3.0}
-      - {center: [39.813, 21.177], radius: 3.0}
-      - {center: [36.903, 21.905], radius: 3.0}
-      - {center: [33.993, 22.632], radius: 3.0}
-      - {center: [31.082, 23.36], radius: 3.0}
-      - {center: [28.172, 24.088], radius: 3.0}
-      - {center: [25.261, 24.815], radius: 3.0}
-      - {center: [22.351, 25.543], radius: 3.0}
-      - {center: [19.44, 26.27], radius: 3.0}
-      - {center: [16.53, 26.998], radius: 3.0}
-      - {center: [13.619, 27.725], radius: 3.0}
-      - {center: [10.709, 28.453], radius: 3.0}
-      - {center: [7.799, 29.18], radius: 3.0}
-      - {center: [4.888, 29.908], radius: 3.0}
-      - {center: [1.978, 30.635], radius: 3.0}
-    oracle: {waypoints: [[43.134, 40.79], [32.625, 39.875], [30.625, 38.625], [29.375, 36.875], [29.125, 34.625], [29.625, 32.625], [30.875, 31.125], [37.625, 26.875], [41.875, 25.875], [43.625, 24.625], [44.875, 22.375], [44.875, 19.875], [43.875, 18.125], [36.625, 11.375], [35.805, 11.474]], planned_length: 53.6502, driven_length: 54.4136, optimal_time: 18.1379, step_limit: 109, oracle_steps: 59, min_clearance: 1.529, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0028, average_visibility: 5.719, dispersion: 3.6296, characteristic_dimension: 4.5898, tortuosity: 1.7754, score: 0.5675}
+      - {center: [39.723, 34.342], radius: 3.0}
+      - {center: [42.634, 33.615], radius: 3.0}
+      - {center: [45.544, 32.887], radius: 3.0}
+      - {center: [48.455, 32.16], radius: 3.0}
+      - {center: [28.567, 37.131], radius: 3.0}
+      - {center: [25.656, 37.859], radius: 3.0}
+      - {center: [22.746, 38.586], radius: 3.0}
+      - {center: [19.835, 39.314], radius: 3.0}
+      - {center: [16.925, 40.041], radius: 3.0}
+      - {center: [14.014, 40.769], radius: 3.0}
+      - {center: [11.104, 41.496], radius: 3.0}
+      - {center: [8.193, 42.224], radius: 3.0}
+      - {center: [5.283, 42.952], radius: 3.0}
+      - {center: [2.373, 43.679], radius: 3.0}
+      - {center: [50.0, 17.858], radius: 3.0}
+      - {center: [38.843, 20.647], radius: 3.0}
+      - {center: [35.933, 21.374], radius: 3.0}
+      - {center: [33.022, 22.102], radius: 3.0}
+      - {center: [30.112, 22.829], radius: 3.0}
+      - {center: [27.202, 23.557], radius: 3.0}
+      - {center: [24.291, 24.285], radius: 3.0}
+      - {center: [21.381, 25.012], radius: 3.0}
+      - {center: [18.47, 25.74], radius: 3.0}
+      - {center: [15.56, 26.467], radius: 3.0}
+      - {center: [12.649, 27.195], radius: 3.0}
+      - {center: [9.739, 27.922], radius: 3.0}
+      - {center: [6.828, 28.65], radius: 3.0}
+      - {center: [3.918, 29.377], radius: 3.0}
+      - {center: [1.008, 30.105], radius: 3.0}
+    oracle: {waypoints: [[43.134, 40.79], [37.25, 40.375], [35.125, 39.0], [34.625, 37.875], [33.625, 33.875], [33.625, 32.0], [34.625, 30.25], [40.625, 26.875], [42.375, 26.125], [43.75, 25.0], [45.125, 22.375], [44.125, 18.25], [43.75, 16.5], [37.375, 11.375], [35.805, 11.474]], planned_length: 46.9893, driven_length: 46.3772, optimal_time: 15.4591, step_limit: 93, oracle_steps: 60, min_clearance: 2.4983, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6976, average_visibility: 6.1383, dispersion: 3.7566, characteristic_dimension: 5.6212, tortuosity: 1.555, score: 0.4987}
   - name: offset_walls-medium-004
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 130
+    step_limit: 97
     start: {position: [10.319, 7.421], heading: 0.089}
     target: {center: [41.501, 20.712], radius: 2.0}
     obstacles:
-      - {center: [14.703, 27.302], radius: 3.0}
-      - {center: [13.526, 30.062], radius: 3.0}
-      - {center: [12.35, 32.822], radius: 3.0}
-      - {center: [11.174, 35.582], radius: 3.0}
-      - {center: [9.997, 38.341], radius: 3.0}
-      - {center: [8.821, 41.101], radius: 3.0}
-      - {center: [7.645, 43.861], radius: 3.0}
-      - {center: [6.468, 46.621], radius: 3.0}
-      - {center: [5.292, 49.38], radius: 3.0}
-      - {center: [18.82, 17.643], radius: 3.0}
-      - {center: [19.996, 14.884], radius: 3.0}
-      - {center: [21.173, 12.124], radius: 3.0}
-      - {center: [22.349, 9.364], radius: 3.0}
-      - {center: [23.525, 6.604], radius: 3.0}
-      - {center: [24.702, 3.845], radius: 3.0}
-      - {center: [25.878, 1.085], radius: 3.0}
-      - {center: [35.152, 9.93], radius: 3.0}
-      - {center: [33.976, 12.69], radius: 3.0}
-      - {center: [32.8, 15.449], radius: 3.0}
-      - {center: [31.623, 18.209], radius: 3.0}
-      - {center: [30.447, 20.969], radius: 3.0}
-      - {center: [29.271, 23.729], radius: 3.0}
-      - {center: [28.094, 26.488], radius: 3.0}
-      - {center: [26.918, 29.248], radius: 3.0}
-      - {center: [25.742, 32.008], radius: 3.0}
-      - {center: [24.565, 34.768], radius: 3.0}
-      - {center: [23.389, 37.527], radius: 3.0}
-      - {center: [22.213, 40.287], radius: 3.0}
-      - {center: [21.036, 43.047], radius: 3.0}
-      - {center: [19.86, 45.807], radius: 3.0}
-      - {center: [18.684, 48.566], radius: 3.0}
-      - {center: [39.27, 0.271], radius: 3.0}
-    oracle: {waypoints: [[10.319, 7.421], [14.125, 19.875], [15.875, 21.875], [17.625, 22.625], [19.125, 22.875], [21.375, 22.125], [26.625, 17.125], [30.875, 7.125], [32.625, 5.375], [34.625, 4.875], [36.375, 4.875], [38.625, 6.125], [41.625, 10.625], [41.501, 20.712]], planned_length: 63.9485, driven_length: 64.6271, optimal_time: 21.5424, step_limit: 130, oracle_steps: 68, min_clearance: 1.5371, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0004, average_visibility: 5.7865, dispersion: 3.3463, characteristic_dimension: 4.5002, tortuosity: 1.8866, score: 0.5668}
+      - {center: [15.777, 22.869], radius: 3.0}
+      - {center: [14.601, 25.629], radius: 3.0}
+      - {center: [13.425, 28.388], radius: 3.0}
+      - {center: [12.248, 31.148], radius: 3.0}
+      - {center: [11.072, 33.908], radius: 3.0}
+      - {center: [9.896, 36.668], radius: 3.0}
+      - {center: [8.719, 39.427], radius: 3.0}
+      - {center: [7.543, 42.187], radius: 3.0}
+      - {center: [6.367, 44.947], radius: 3.0}
+      - {center: [5.19, 47.707], radius: 3.0}
+      - {center: [20.287, 12.29], radius: 3.0}
+      - {center: [21.463, 9.53], radius: 3.0}
+      - {center: [22.639, 6.77], radius: 3.0}
+      - {center: [23.816, 4.01], radius: 3.0}
+      - {center: [24.992, 1.251], radius: 3.0}
+      - {center: [33.686, 15.283], radius: 3.0}
+      - {center: [32.509, 18.043], radius: 3.0}
+      - {center: [31.333, 20.803], radius: 3.0}
+      - {center: [30.157, 23.563], radius: 3.0}
+      - {center: [28.98, 26.322], radius: 3.0}
+      - {center: [27.804, 29.082], radius: 3.0}
+      - {center: [26.628, 31.842], radius: 3.0}
+      - {center: [25.451, 34.602], radius: 3.0}
+      - {center: [24.275, 37.361], radius: 3.0}
+      - {center: [23.099, 40.121], radius: 3.0}
+      - {center: [21.922, 42.881], radius: 3.0}
+      - {center: [20.746, 45.641], radius: 3.0}
+      - {center: [19.57, 48.4], radius: 3.0}
+      - {center: [38.195, 4.704], radius: 3.0}
+      - {center: [39.371, 1.945], radius: 3.0}
+    oracle: {waypoints: [[10.319, 7.421], [15.375, 16.375], [19.625, 18.25], [23.25, 18.125], [29.5, 10.25], [32.5, 8.875], [34.75, 9.5], [38.125, 10.875], [41.625, 15.875], [41.501, 20.712]], planned_length: 48.8305, driven_length: 48.3499, optimal_time: 16.1166, step_limit: 97, oracle_steps: 59, min_clearance: 2.5597, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7206, average_visibility: 6.2264, dispersion: 3.5533, characteristic_dimension: 5.5008, tortuosity: 1.4406, score: 0.4822}
   - name: offset_walls-medium-005
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 131
+    step_limit: 98
     start: {position: [42.905, 39.463], heading: -2.716}
     target: {center: [22.094, 11.812], radius: 2.0}
     obstacles:
-      - {center: [30.808, 35.343], radius: 3.0}
-      - {center: [33.205, 33.539], radius: 3.0}
-      - {center: [35.602, 31.735], radius: 3.0}
-      - {center: [37.999, 29.931], radius: 3.0}
-      - {center: [40.396, 28.127], radius: 3.0}
-      - {center: [42.793, 26.323], radius: 3.0}
-      - {center: [45.19, 24.519], radius: 3.0}
-      - {center: [47.587, 22.715], radius: 3.0}
-      - {center: [49.984, 20.911], radius: 3.0}
-      - {center: [22.419, 41.657], radius: 3.0}
-      - {center: [20.022, 43.461], radius: 3.0}
-      - {center: [17.625, 45.265], radius: 3.0}
-      - {center: [15.228, 47.069], radius: 3.0}
-      - {center: [12.831, 48.873], radius: 3.0}
-      - {center: [42.768, 11.323], radius: 3.0}
-      - {center: [45.165, 9.519], radius: 3.0}
-      - {center: [47.562, 7.715], radius: 3.0}
-      - {center: [49.959, 5.911], radius: 3.0}
-      - {center: [34.378, 17.637], radius: 3.0}
-      - {center: [31.981, 19.441], radius: 3.0}
-      - {center: [29.585, 21.245], radius: 3.0}
-      - {center: [27.188, 23.049], radius: 3.0}
-      - {center: [24.791, 24.853], radius: 3.0}
-      - {center: [22.394, 26.657], radius: 3.0}
-      - {center: [19.997, 28.461], radius: 3.0}
-      - {center: [17.6, 30.265], radius: 3.0}
-      - {center: [15.203, 32.069], radius: 3.0}
-      - {center: [12.806, 33.873], radius: 3.0}
-      - {center: [10.409, 35.677], radius: 3.0}
-      - {center: [8.012, 37.482], radius: 3.0}
-      - {center: [5.615, 39.286], radius: 3.0}
-      - {center: [3.218, 41.09], radius: 3.0}
-      - {center: [0.821, 42.894], radius: 3.0}
-    oracle: {waypoints: [[42.905, 39.463], [30.625, 40.375], [28.875, 40.125], [27.125, 38.875], [25.625, 36.625], [25.875, 33.125], [38.625, 20.625], [39.375, 18.625], [39.625, 17.625], [38.875, 15.125], [35.875, 11.875], [22.094, 11.812]], planned_length: 64.2815, driven_length: 65.1268, optimal_time: 21.7089, step_limit: 131, oracle_steps: 67, min_clearance: 1.8385, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0049, average_visibility: 5.8315, dispersion: 3.3977, characteristic_dimension: 4.5805, tortuosity: 1.8574, score: 0.5636}
+      - {center: [35.654, 32.635], radius: 3.0}
+      - {center: [38.051, 30.831], radius: 3.0}
+      - {center: [40.448, 29.027], radius: 3.0}
+      - {center: [42.845, 27.223], radius: 3.0}
+      - {center: [45.242, 25.419], radius: 3.0}
+      - {center: [47.639, 23.615], radius: 3.0}
+      - {center: [26.465, 39.55], radius: 3.0}
+      - {center: [24.068, 41.355], radius: 3.0}
+      - {center: [21.671, 43.159], radius: 3.0}
+      - {center: [19.274, 44.963], radius: 3.0}
+      - {center: [16.877, 46.767], radius: 3.0}
+      - {center: [14.48, 48.571], radius: 3.0}
+      - {center: [38.721, 13.43], radius: 3.0}
+      - {center: [41.118, 11.626], radius: 3.0}
+      - {center: [43.515, 9.822], radius: 3.0}
+      - {center: [45.912, 8.018], radius: 3.0}
+      - {center: [48.309, 6.214], radius: 3.0}
+      - {center: [29.533, 20.345], radius: 3.0}
+      - {center: [27.136, 22.149], radius: 3.0}
+      - {center: [24.739, 23.953], radius: 3.0}
+      - {center: [22.342, 25.757], radius: 3.0}
+      - {center: [19.945, 27.561], radius: 3.0}
+      - {center: [17.548, 29.365], radius: 3.0}
+      - {center: [15.151, 31.17], radius: 3.0}
+      - {center: [12.754, 32.974], radius: 3.0}
+      - {center: [10.357, 34.778], radius: 3.0}
+      - {center: [7.96, 36.582], radius: 3.0}
+      - {center: [5.563, 38.386], radius: 3.0}
+      - {center: [3.166, 40.19], radius: 3.0}
+      - {center: [0.769, 41.994], radius: 3.0}
+    oracle: {waypoints: [[42.905, 39.463], [33.125, 38.625], [30.375, 35.125], [29.125, 33.375], [30.25, 27.875], [34.75, 24.25], [36.0, 21.375], [36.0, 19.375], [34.75, 17.75], [28.875, 11.875], [22.094, 11.812]], planned_length: 50.0848, driven_length: 48.7775, optimal_time: 16.2592, step_limit: 98, oracle_steps: 61, min_clearance: 2.6655, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.524, average_visibility: 6.2438, dispersion: 3.5743, characteristic_dimension: 5.6085, tortuosity: 1.4472, score: 0.4881}
   - name: offset_walls-medium-006
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 120
+    step_limit: 96
     start: {position: [36.574, 44.062], heading: -2.698}
     target: {center: [7.97, 25.269], radius: 2.0}
     obstacles:
-      - {center: [26.719, 41.225], radius: 3.0}
-      - {center: [28.366, 38.717], radius: 3.0}
-      - {center: [30.014, 36.21], radius: 3.0}
-      - {center: [31.661, 33.703], radius: 3.0}
-      - {center: [33.308, 31.195], radius: 3.0}
-      - {center: [34.956, 28.688], radius: 3.0}
-      - {center: [36.603, 26.181], radius: 3.0}
-      - {center: [38.25, 23.674], radius: 3.0}
-      - {center: [39.898, 21.166], radius: 3.0}
-      - {center: [41.545, 18.659], radius: 3.0}
-      - {center: [43.192, 16.152], radius: 3.0}
-      - {center: [44.839, 13.645], radius: 3.0}
-      - {center: [46.487, 11.137], radius: 3.0}
-      - {center: [48.134, 8.63], radius: 3.0}
-      - {center: [49.781, 6.123], radius: 3.0}
-      - {center: [20.954, 50.0], radius: 3.0}
-      - {center: [28.334, 16.913], radius: 3.0}
-      - {center: [29.981, 14.406], radius: 3.0}
-      - {center: [31.628, 11.899], radius: 3.0}
-      - {center: [33.275, 9.391], radius: 3.0}
-      - {center: [34.923, 6.884], radius: 3.0}
-      - {center: [36.57, 4.377], radius: 3.0}
-      - {center: [38.217, 1.87], radius: 3.0}
-      - {center: [22.568, 25.689], radius: 3.0}
-      - {center: [20.921, 28.196], radius: 3.0}
-      - {center: [19.273, 30.703], radius: 3.0}
-      - {center: [17.626, 33.211], radius: 3.0}
-      - {center: [15.979, 35.718], radius: 3.0}
-      - {center: [14.332, 38.225], radius: 3.0}
-      - {center: [12.684, 40.732], radius: 3.0}
-      - {center: [11.037, 43.24], radius: 3.0}
-      - {center: [9.39, 45.747], radius: 3.0}
-      - {center: [7.742, 48.254], radius: 3.0}
-    oracle: {waypoints: [[36.574, 44.062], [26.875, 46.375], [24.375, 45.875], [21.625, 43.375], [21.875, 36.125], [27.375, 27.625], [27.625, 25.625], [27.375, 23.875], [26.375, 22.375], [25.375, 21.375], [23.375, 20.625], [21.375, 20.625], [7.97, 25.269]], planned_length: 58.9385, driven_length: 59.967, optimal_time: 19.989, step_limit: 120, oracle_steps: 62, min_clearance: 1.5722, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0068, average_visibility: 5.7087, dispersion: 3.6962, characteristic_dimension: 4.6474, tortuosity: 1.7221, score: 0.5648}
+      - {center: [28.831, 39.376], radius: 3.0}
+      - {center: [30.478, 36.869], radius: 3.0}
+      - {center: [32.126, 34.361], radius: 3.0}
+      - {center: [33.773, 31.854], radius: 3.0}
+      - {center: [35.42, 29.347], radius: 3.0}
+      - {center: [37.068, 26.839], radius: 3.0}
+      - {center: [38.715, 24.332], radius: 3.0}
+      - {center: [40.362, 21.825], radius: 3.0}
+      - {center: [42.01, 19.318], radius: 3.0}
+      - {center: [43.657, 16.81], radius: 3.0}
+      - {center: [45.304, 14.303], radius: 3.0}
+      - {center: [46.951, 11.796], radius: 3.0}
+      - {center: [48.599, 9.289], radius: 3.0}
+      - {center: [22.517, 48.987], radius: 3.0}
+      - {center: [25.236, 20.262], radius: 3.0}
+      - {center: [26.883, 17.755], radius: 3.0}
+      - {center: [28.53, 15.248], radius: 3.0}
+      - {center: [30.178, 12.741], radius: 3.0}
+      - {center: [31.825, 10.233], radius: 3.0}
+      - {center: [33.472, 7.726], radius: 3.0}
+      - {center: [35.12, 5.219], radius: 3.0}
+      - {center: [36.767, 2.711], radius: 3.0}
+      - {center: [38.414, 0.204], radius: 3.0}
+      - {center: [18.921, 29.874], radius: 3.0}
+      - {center: [17.274, 32.381], radius: 3.0}
+      - {center: [15.627, 34.888], radius: 3.0}
+      - {center: [13.979, 37.395], radius: 3.0}
+      - {center: [12.332, 39.903], radius: 3.0}
+      - {center: [10.685, 42.41], radius: 3.0}
+      - {center: [9.037, 44.917], radius: 3.0}
+      - {center: [7.39, 47.424], radius: 3.0}
+      - {center: [5.743, 49.932], radius: 3.0}
+    oracle: {waypoints: [[36.574, 44.062], [29.0, 45.875], [26.5, 44.75], [22.75, 41.75], [24.375, 33.125], [25.375, 30.75], [24.875, 27.25], [23.5, 26.0], [19.875, 23.625], [18.75, 23.375], [7.97, 25.269]], planned_length: 48.5105, driven_length: 47.8418, optimal_time: 15.9473, step_limit: 96, oracle_steps: 59, min_clearance: 2.5791, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5375, average_visibility: 6.1385, dispersion: 3.7755, characteristic_dimension: 5.6989, tortuosity: 1.4174, score: 0.4911}
   - name: offset_walls-medium-007
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 92
+    step_limit: 96
     start: {position: [36.201, 27.092], heading: -3.024}
     target: {center: [5.431, 12.905], radius: 2.0}
     obstacles:
@@ -322,93 +317,94 @@ layouts:
       - {center: [2.768, 40.981], radius: 3.0}
       - {center: [1.512, 43.706], radius: 3.0}
       - {center: [0.256, 46.43], radius: 3.0}
-    oracle: {waypoints: [[36.201, 27.092], [25.375, 30.125], [22.625, 29.375], [20.625, 27.625], [19.625, 25.125], [19.625, 15.125], [18.375, 12.875], [16.625, 11.375], [14.375, 10.875], [12.125, 11.125], [5.431, 12.905]], planned_length: 45.8175, driven_length: 45.9639, optimal_time: 15.3213, step_limit: 92, oracle_steps: 47, min_clearance: 2.3511, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5025, average_visibility: 6.1502, dispersion: 3.5351, characteristic_dimension: 5.5095, tortuosity: 1.3522, score: 0.4827}
+    oracle: {waypoints: [[36.201, 27.092], [25.75, 30.875], [21.75, 29.125], [19.875, 28.0], [19.25, 26.0], [20.375, 14.75], [19.25, 12.5], [17.5, 11.625], [13.75, 10.125], [11.75, 10.375], [5.431, 12.905]], planned_length: 48.402, driven_length: 47.9171, optimal_time: 15.9724, step_limit: 96, oracle_steps: 57, min_clearance: 2.4585, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7217, average_visibility: 6.2033, dispersion: 3.6718, characteristic_dimension: 5.5081, tortuosity: 1.4285, score: 0.4845}
   - name: offset_walls-medium-008
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 59
+    step_limit: 93
     start: {position: [21.653, 8.131], heading: 2.147}
     target: {center: [8.973, 36.595], radius: 2.0}
     obstacles:
-      - {center: [11.017, 14.192], radius: 3.0}
-      - {center: [8.277, 12.971], radius: 3.0}
-      - {center: [5.536, 11.751], radius: 3.0}
-      - {center: [2.796, 10.53], radius: 3.0}
-      - {center: [0.055, 9.309], radius: 3.0}
-      - {center: [24.719, 20.296], radius: 3.0}
-      - {center: [27.459, 21.517], radius: 3.0}
-      - {center: [30.2, 22.737], radius: 3.0}
-      - {center: [32.94, 23.958], radius: 3.0}
-      - {center: [35.681, 25.179], radius: 3.0}
-      - {center: [38.421, 26.4], radius: 3.0}
-      - {center: [41.161, 27.62], radius: 3.0}
-      - {center: [43.902, 28.841], radius: 3.0}
-      - {center: [46.642, 30.062], radius: 3.0}
-      - {center: [49.383, 31.283], radius: 3.0}
-      - {center: [4.913, 27.894], radius: 3.0}
-      - {center: [2.173, 26.673], radius: 3.0}
-      - {center: [18.615, 33.998], radius: 3.0}
-      - {center: [21.356, 35.219], radius: 3.0}
-      - {center: [24.096, 36.439], radius: 3.0}
-      - {center: [26.836, 37.66], radius: 3.0}
-      - {center: [29.577, 38.881], radius: 3.0}
-      - {center: [32.317, 40.102], radius: 3.0}
-      - {center: [35.058, 41.322], radius: 3.0}
-      - {center: [37.798, 42.543], radius: 3.0}
-      - {center: [40.538, 43.764], radius: 3.0}
-      - {center: [43.279, 44.985], radius: 3.0}
-      - {center: [46.019, 46.205], radius: 3.0}
-      - {center: [48.76, 47.426], radius: 3.0}
-    oracle: {waypoints: [[21.653, 8.131], [8.973, 36.595]], planned_length: 31.1606, driven_length: 29.4756, optimal_time: 9.8252, step_limit: 59, oracle_steps: 30, min_clearance: 4.3269, buffer: 1.0}
-    metrics: {closest_obstacle: 4.2496, average_visibility: 6.7482, dispersion: 3.2381, characteristic_dimension: 9.0091, tortuosity: 1.0, score: 0.2789}
+      - {center: [5.916, 12.741], radius: 3.0}
+      - {center: [3.176, 11.52], radius: 3.0}
+      - {center: [0.435, 10.3], radius: 3.0}
+      - {center: [16.421, 17.42], radius: 3.0}
+      - {center: [19.161, 18.641], radius: 3.0}
+      - {center: [21.902, 19.862], radius: 3.0}
+      - {center: [24.642, 21.083], radius: 3.0}
+      - {center: [27.383, 22.303], radius: 3.0}
+      - {center: [30.123, 23.524], radius: 3.0}
+      - {center: [32.863, 24.745], radius: 3.0}
+      - {center: [35.604, 25.966], radius: 3.0}
+      - {center: [38.344, 27.186], radius: 3.0}
+      - {center: [41.085, 28.407], radius: 3.0}
+      - {center: [43.825, 29.628], radius: 3.0}
+      - {center: [46.565, 30.849], radius: 3.0}
+      - {center: [49.306, 32.069], radius: 3.0}
+      - {center: [13.211, 30.77], radius: 3.0}
+      - {center: [10.471, 29.549], radius: 3.0}
+      - {center: [7.73, 28.328], radius: 3.0}
+      - {center: [4.99, 27.107], radius: 3.0}
+      - {center: [2.25, 25.887], radius: 3.0}
+      - {center: [23.716, 35.449], radius: 3.0}
+      - {center: [26.457, 36.67], radius: 3.0}
+      - {center: [29.197, 37.891], radius: 3.0}
+      - {center: [31.937, 39.111], radius: 3.0}
+      - {center: [34.678, 40.332], radius: 3.0}
+      - {center: [37.418, 41.553], radius: 3.0}
+      - {center: [40.159, 42.774], radius: 3.0}
+      - {center: [42.899, 43.994], radius: 3.0}
+      - {center: [45.639, 45.215], radius: 3.0}
+      - {center: [48.38, 46.436], radius: 3.0}
+    oracle: {waypoints: [[21.653, 8.131], [12.625, 12.125], [10.75, 16.0], [10.75, 20.625], [18.875, 27.5], [19.75, 30.25], [18.125, 33.875], [16.75, 36.25], [12.625, 37.25], [8.973, 36.595]], planned_length: 47.0027, driven_length: 46.239, optimal_time: 15.413, step_limit: 93, oracle_steps: 58, min_clearance: 2.6292, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6714, average_visibility: 6.1543, dispersion: 3.6421, characteristic_dimension: 5.5036, tortuosity: 1.5084, score: 0.4945}
   - name: offset_walls-medium-009
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 118
+    step_limit: 96
     start: {position: [41.175, 20.653], heading: -2.8}
     target: {center: [9.471, 10.136], radius: 2.0}
     obstacles:
-      - {center: [29.792, 23.622], radius: 3.0}
-      - {center: [30.736, 20.775], radius: 3.0}
-      - {center: [31.681, 17.927], radius: 3.0}
-      - {center: [32.625, 15.08], radius: 3.0}
-      - {center: [33.57, 12.232], radius: 3.0}
-      - {center: [34.515, 9.385], radius: 3.0}
-      - {center: [35.459, 6.537], radius: 3.0}
-      - {center: [36.404, 3.69], radius: 3.0}
-      - {center: [37.348, 0.843], radius: 3.0}
-      - {center: [26.486, 33.588], radius: 3.0}
-      - {center: [25.541, 36.435], radius: 3.0}
-      - {center: [24.597, 39.283], radius: 3.0}
-      - {center: [23.652, 42.13], radius: 3.0}
-      - {center: [22.708, 44.978], radius: 3.0}
-      - {center: [21.763, 47.825], radius: 3.0}
-      - {center: [24.985, 0.0], radius: 3.0}
-      - {center: [21.679, 9.966], radius: 3.0}
-      - {center: [20.734, 12.813], radius: 3.0}
-      - {center: [19.79, 15.661], radius: 3.0}
-      - {center: [18.845, 18.508], radius: 3.0}
-      - {center: [17.901, 21.356], radius: 3.0}
-      - {center: [16.956, 24.203], radius: 3.0}
-      - {center: [16.012, 27.051], radius: 3.0}
-      - {center: [15.067, 29.898], radius: 3.0}
-      - {center: [14.122, 32.745], radius: 3.0}
-      - {center: [13.178, 35.593], radius: 3.0}
-      - {center: [12.233, 38.44], radius: 3.0}
-      - {center: [11.289, 41.288], radius: 3.0}
-      - {center: [10.344, 44.135], radius: 3.0}
-      - {center: [9.4, 46.983], radius: 3.0}
-      - {center: [8.455, 49.83], radius: 3.0}
-    oracle: {waypoints: [[41.175, 20.653], [32.375, 28.125], [30.625, 28.625], [28.375, 28.625], [26.625, 27.625], [24.625, 25.375], [25.125, 16.875], [26.875, 9.875], [26.125, 7.375], [24.875, 5.875], [22.625, 4.875], [20.625, 4.875], [9.471, 10.136]], planned_length: 57.7277, driven_length: 58.8572, optimal_time: 19.6191, step_limit: 118, oracle_steps: 62, min_clearance: 1.7056, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0032, average_visibility: 5.7731, dispersion: 3.5862, characteristic_dimension: 4.5212, tortuosity: 1.7282, score: 0.563}
+      - {center: [32.235, 18.638], radius: 3.0}
+      - {center: [33.18, 15.79], radius: 3.0}
+      - {center: [34.124, 12.943], radius: 3.0}
+      - {center: [35.069, 10.096], radius: 3.0}
+      - {center: [36.013, 7.248], radius: 3.0}
+      - {center: [36.958, 4.401], radius: 3.0}
+      - {center: [37.903, 1.553], radius: 3.0}
+      - {center: [28.615, 29.553], radius: 3.0}
+      - {center: [27.67, 32.4], radius: 3.0}
+      - {center: [26.726, 35.248], radius: 3.0}
+      - {center: [25.781, 38.095], radius: 3.0}
+      - {center: [24.837, 40.943], radius: 3.0}
+      - {center: [23.892, 43.79], radius: 3.0}
+      - {center: [22.947, 46.638], radius: 3.0}
+      - {center: [22.003, 49.485], radius: 3.0}
+      - {center: [23.83, 1.099], radius: 3.0}
+      - {center: [20.209, 12.015], radius: 3.0}
+      - {center: [19.264, 14.862], radius: 3.0}
+      - {center: [18.32, 17.709], radius: 3.0}
+      - {center: [17.375, 20.557], radius: 3.0}
+      - {center: [16.431, 23.404], radius: 3.0}
+      - {center: [15.486, 26.252], radius: 3.0}
+      - {center: [14.542, 29.099], radius: 3.0}
+      - {center: [13.597, 31.947], radius: 3.0}
+      - {center: [12.653, 34.794], radius: 3.0}
+      - {center: [11.708, 37.641], radius: 3.0}
+      - {center: [10.764, 40.489], radius: 3.0}
+      - {center: [9.819, 43.336], radius: 3.0}
+      - {center: [8.875, 46.184], radius: 3.0}
+      - {center: [7.93, 49.031], radius: 3.0}
+    oracle: {waypoints: [[41.175, 20.653], [33.625, 25.0], [32.625, 24.875], [28.125, 23.375], [25.75, 19.875], [26.625, 10.875], [25.625, 8.375], [24.0, 7.25], [19.875, 5.875], [18.0, 5.875], [9.471, 10.136]], planned_length: 48.1616, driven_length: 47.7554, optimal_time: 15.9185, step_limit: 96, oracle_steps: 58, min_clearance: 2.5011, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7064, average_visibility: 6.1867, dispersion: 3.6289, characteristic_dimension: 5.5296, tortuosity: 1.4418, score: 0.4854}
   - name: offset_walls-medium-010
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 92
+    step_limit: 96
     start: {position: [21.087, 39.108], heading: -1.924}
     target: {center: [21.486, 6.126], radius: 2.0}
     obstacles:
@@ -440,13 +436,13 @@ layouts:
       - {center: [6.229, 14.32], radius: 3.0}
       - {center: [3.229, 14.284], radius: 3.0}
       - {center: [0.229, 14.247], radius: 3.0}
-    oracle: {waypoints: [[21.087, 39.108], [28.125, 30.625], [28.625, 28.375], [28.625, 26.625], [27.375, 24.375], [21.875, 20.125], [18.875, 19.875], [16.625, 18.375], [15.375, 16.375], [15.125, 13.625], [15.875, 11.625], [19.875, 7.375], [21.486, 6.126]], planned_length: 45.4471, driven_length: 45.9049, optimal_time: 15.3016, step_limit: 92, oracle_steps: 49, min_clearance: 2.0119, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5021, average_visibility: 6.1225, dispersion: 3.5738, characteristic_dimension: 5.5026, tortuosity: 1.3778, score: 0.4873}
+    oracle: {waypoints: [[21.087, 39.108], [28.75, 31.25], [28.75, 29.25], [28.875, 25.75], [28.0, 23.75], [22.0, 20.875], [18.5, 20.625], [16.0, 19.0], [15.0, 17.25], [15.0, 12.75], [15.125, 11.125], [19.875, 7.375], [21.486, 6.126]], planned_length: 48.0407, driven_length: 47.6163, optimal_time: 15.8721, step_limit: 96, oracle_steps: 60, min_clearance: 2.4675, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7264, average_visibility: 6.182, dispersion: 3.6082, characteristic_dimension: 5.5016, tortuosity: 1.4565, score: 0.4862}
   - name: offset_walls-medium-011
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 93
+    step_limit: 96
     start: {position: [32.188, 35.708], heading: -2.262}
     target: {center: [7.904, 13.539], radius: 2.0}
     obstacles:
@@ -483,13 +479,13 @@ layouts:
       - {center: [5.244, 28.638], radius: 3.0}
       - {center: [3.221, 30.853], radius: 3.0}
       - {center: [1.199, 33.069], radius: 3.0}
-    oracle: {waypoints: [[32.188, 35.708], [29.875, 25.125], [28.125, 22.875], [25.875, 21.875], [19.125, 21.875], [16.125, 24.875], [13.375, 25.875], [10.875, 25.375], [9.375, 24.375], [7.875, 22.625], [7.375, 20.125], [7.904, 13.539]], planned_length: 45.8782, driven_length: 46.1065, optimal_time: 15.3688, step_limit: 93, oracle_steps: 48, min_clearance: 1.9354, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5047, average_visibility: 6.1077, dispersion: 3.5027, characteristic_dimension: 5.5113, tortuosity: 1.3953, score: 0.4875}
+    oracle: {waypoints: [[32.188, 35.708], [30.75, 25.25], [27.5, 22.25], [25.875, 21.0], [19.75, 22.5], [16.5, 25.625], [13.5, 26.625], [11.25, 26.25], [10.0, 25.125], [7.0, 22.375], [6.5, 19.875], [7.904, 13.539]], planned_length: 48.0781, driven_length: 47.9349, optimal_time: 15.9783, step_limit: 96, oracle_steps: 59, min_clearance: 2.4857, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6969, average_visibility: 6.1802, dispersion: 3.8041, characteristic_dimension: 5.5113, tortuosity: 1.4622, score: 0.4926}
   - name: offset_walls-medium-012
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 81
+    step_limit: 83
     start: {position: [6.076, 5.463], heading: 0.38}
     target: {center: [36.528, 12.092], radius: 2.0}
     obstacles:
@@ -522,53 +518,57 @@ layouts:
       - {center: [19.186, 46.413], radius: 3.0}
       - {center: [18.548, 49.344], radius: 3.0}
       - {center: [29.289, 0.0], radius: 3.0}
-    oracle: {waypoints: [[6.076, 5.463], [9.375, 11.625], [11.375, 13.125], [13.625, 13.625], [15.625, 13.375], [19.625, 10.625], [23.875, 6.375], [26.375, 5.625], [28.625, 5.875], [30.375, 6.875], [36.528, 12.092]], planned_length: 39.631, driven_length: 40.2541, optimal_time: 13.418, step_limit: 81, oracle_steps: 42, min_clearance: 2.3508, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.0928, dispersion: 3.9, characteristic_dimension: 5.6753, tortuosity: 1.2716, score: 0.481}
+    oracle: {waypoints: [[6.076, 5.463], [8.75, 12.25], [10.375, 13.125], [14.5, 14.0], [16.0, 14.125], [19.625, 10.75], [23.5, 5.625], [25.625, 5.125], [29.625, 5.875], [31.125, 6.25], [36.528, 12.092]], planned_length: 41.9967, driven_length: 41.0435, optimal_time: 13.6812, step_limit: 83, oracle_steps: 52, min_clearance: 2.3407, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7111, average_visibility: 6.1646, dispersion: 4.0592, characteristic_dimension: 5.6775, tortuosity: 1.3476, score: 0.4842}
   - name: offset_walls-medium-013
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 63
+    step_limit: 97
     start: {position: [12.628, 39.06], heading: -1.068}
     target: {center: [32.401, 12.152], radius: 2.0}
     obstacles:
-      - {center: [24.92, 36.44], radius: 3.0}
-      - {center: [27.338, 38.216], radius: 3.0}
-      - {center: [29.755, 39.993], radius: 3.0}
-      - {center: [32.173, 41.769], radius: 3.0}
-      - {center: [34.59, 43.546], radius: 3.0}
-      - {center: [37.008, 45.322], radius: 3.0}
-      - {center: [39.425, 47.099], radius: 3.0}
-      - {center: [41.843, 48.875], radius: 3.0}
-      - {center: [12.833, 27.558], radius: 3.0}
-      - {center: [10.415, 25.781], radius: 3.0}
-      - {center: [7.998, 24.005], radius: 3.0}
-      - {center: [5.581, 22.228], radius: 3.0}
-      - {center: [3.163, 20.452], radius: 3.0}
-      - {center: [0.746, 18.675], radius: 3.0}
-      - {center: [33.803, 24.353], radius: 3.0}
-      - {center: [36.22, 26.129], radius: 3.0}
-      - {center: [38.638, 27.905], radius: 3.0}
-      - {center: [41.055, 29.682], radius: 3.0}
-      - {center: [43.473, 31.458], radius: 3.0}
-      - {center: [45.89, 33.235], radius: 3.0}
-      - {center: [48.307, 35.011], radius: 3.0}
-      - {center: [21.715, 15.47], radius: 3.0}
-      - {center: [19.298, 13.694], radius: 3.0}
-      - {center: [16.88, 11.917], radius: 3.0}
-      - {center: [14.463, 10.141], radius: 3.0}
-      - {center: [12.045, 8.364], radius: 3.0}
-      - {center: [9.628, 6.588], radius: 3.0}
-      - {center: [7.21, 4.811], radius: 3.0}
-      - {center: [4.793, 3.035], radius: 3.0}
-      - {center: [2.376, 1.258], radius: 3.0}
-    oracle: {waypoints: [[12.628, 39.06], [32.401, 12.152]], planned_length: 33.3918, driven_length: 31.488, optimal_time: 10.496, step_limit: 63, oracle_steps: 32, min_clearance: 3.7274, buffer: 1.0}
-    metrics: {closest_obstacle: 3.6462, average_visibility: 6.7425, dispersion: 2.9778, characteristic_dimension: 9.2729, tortuosity: 1.0, score: 0.2897}
+      - {center: [29.595, 38.944], radius: 3.0}
+      - {center: [32.012, 40.721], radius: 3.0}
+      - {center: [34.43, 42.497], radius: 3.0}
+      - {center: [36.847, 44.274], radius: 3.0}
+      - {center: [39.265, 46.05], radius: 3.0}
+      - {center: [41.682, 47.827], radius: 3.0}
+      - {center: [44.1, 49.603], radius: 3.0}
+      - {center: [20.328, 32.135], radius: 3.0}
+      - {center: [17.911, 30.358], radius: 3.0}
+      - {center: [15.493, 28.582], radius: 3.0}
+      - {center: [13.076, 26.805], radius: 3.0}
+      - {center: [10.658, 25.029], radius: 3.0}
+      - {center: [8.241, 23.252], radius: 3.0}
+      - {center: [5.823, 21.476], radius: 3.0}
+      - {center: [3.406, 19.699], radius: 3.0}
+      - {center: [0.988, 17.923], radius: 3.0}
+      - {center: [26.308, 19.776], radius: 3.0}
+      - {center: [28.725, 21.552], radius: 3.0}
+      - {center: [31.143, 23.328], radius: 3.0}
+      - {center: [33.56, 25.105], radius: 3.0}
+      - {center: [35.977, 26.881], radius: 3.0}
+      - {center: [38.395, 28.658], radius: 3.0}
+      - {center: [40.812, 30.434], radius: 3.0}
+      - {center: [43.23, 32.211], radius: 3.0}
+      - {center: [45.647, 33.987], radius: 3.0}
+      - {center: [48.065, 35.764], radius: 3.0}
+      - {center: [17.041, 12.966], radius: 3.0}
+      - {center: [14.623, 11.189], radius: 3.0}
+      - {center: [12.206, 9.413], radius: 3.0}
+      - {center: [9.788, 7.636], radius: 3.0}
+      - {center: [7.371, 5.86], radius: 3.0}
+      - {center: [4.953, 4.083], radius: 3.0}
+      - {center: [2.536, 2.307], radius: 3.0}
+      - {center: [0.118, 0.53], radius: 3.0}
+    oracle: {waypoints: [[12.628, 39.06], [22.875, 38.125], [23.75, 37.25], [26.375, 33.625], [25.75, 27.375], [20.625, 23.0], [19.75, 19.875], [20.5, 18.0], [22.75, 15.0], [26.875, 12.125], [32.401, 12.152]], planned_length: 48.591, driven_length: 48.0579, optimal_time: 16.0193, step_limit: 97, oracle_steps: 60, min_clearance: 2.5543, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7121, average_visibility: 6.2112, dispersion: 3.6735, characteristic_dimension: 5.6274, tortuosity: 1.4552, score: 0.4851}
   - name: offset_walls-medium-014
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 94
+    step_limit: 96
     start: {position: [42.352, 7.278], heading: 2.902}
     target: {center: [14.555, 26.286], radius: 2.0}
     obstacles:
@@ -600,287 +600,291 @@ layouts:
       - {center: [38.745, 43.087], radius: 3.0}
       - {center: [40.439, 45.564], radius: 3.0}
       - {center: [42.132, 48.04], radius: 3.0}
-    oracle: {waypoints: [[42.352, 7.278], [33.125, 5.875], [30.625, 6.625], [27.875, 9.375], [28.375, 18.125], [29.125, 19.375], [29.375, 21.625], [28.875, 23.625], [27.375, 25.625], [24.625, 26.875], [14.555, 26.286]], planned_length: 45.9876, driven_length: 46.5018, optimal_time: 15.5006, step_limit: 94, oracle_steps: 48, min_clearance: 2.161, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5023, average_visibility: 6.1219, dispersion: 3.7838, characteristic_dimension: 5.6917, tortuosity: 1.3656, score: 0.4878}
+    oracle: {waypoints: [[42.352, 7.278], [33.125, 5.0], [30.875, 6.375], [27.375, 9.375], [29.125, 17.5], [30.0, 19.25], [30.25, 22.0], [29.625, 24.125], [28.25, 25.25], [24.375, 27.75], [14.555, 26.286]], planned_length: 48.3115, driven_length: 47.93, optimal_time: 15.9767, step_limit: 96, oracle_steps: 60, min_clearance: 2.4628, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5537, average_visibility: 6.1731, dispersion: 3.9179, characteristic_dimension: 5.6915, tortuosity: 1.4347, score: 0.4949}
   - name: offset_walls-medium-015
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 65
+    step_limit: 96
     start: {position: [35.563, 26.588], heading: -2.289}
     target: {center: [9.422, 5.22], radius: 2.0}
     obstacles:
-      - {center: [32.115, 13.476], radius: 3.0}
-      - {center: [34.013, 11.154], radius: 3.0}
-      - {center: [35.912, 8.831], radius: 3.0}
-      - {center: [37.811, 6.508], radius: 3.0}
-      - {center: [39.709, 4.186], radius: 3.0}
-      - {center: [41.608, 1.863], radius: 3.0}
-      - {center: [22.621, 25.09], radius: 3.0}
-      - {center: [20.723, 27.413], radius: 3.0}
-      - {center: [18.824, 29.735], radius: 3.0}
-      - {center: [16.925, 32.058], radius: 3.0}
-      - {center: [15.027, 34.381], radius: 3.0}
-      - {center: [13.128, 36.704], radius: 3.0}
-      - {center: [11.229, 39.026], radius: 3.0}
-      - {center: [9.331, 41.349], radius: 3.0}
-      - {center: [7.432, 43.672], radius: 3.0}
-      - {center: [5.533, 45.995], radius: 3.0}
-      - {center: [3.634, 48.317], radius: 3.0}
-      - {center: [20.501, 3.983], radius: 3.0}
-      - {center: [22.4, 1.66], radius: 3.0}
-      - {center: [11.008, 15.597], radius: 3.0}
-      - {center: [9.109, 17.919], radius: 3.0}
-      - {center: [7.21, 20.242], radius: 3.0}
-      - {center: [5.312, 22.565], radius: 3.0}
-      - {center: [3.413, 24.888], radius: 3.0}
-      - {center: [1.514, 27.21], radius: 3.0}
-    oracle: {waypoints: [[35.563, 26.588], [9.422, 5.22]], planned_length: 33.763, driven_length: 32.4712, optimal_time: 10.8237, step_limit: 65, oracle_steps: 33, min_clearance: 3.8717, buffer: 1.0}
-    metrics: {closest_obstacle: 4.0311, average_visibility: 6.7485, dispersion: 3.1971, characteristic_dimension: 9.1164, tortuosity: 1.0, score: 0.2839}
+      - {center: [34.857, 8.937], radius: 3.0}
+      - {center: [36.755, 6.614], radius: 3.0}
+      - {center: [38.654, 4.292], radius: 3.0}
+      - {center: [40.553, 1.969], radius: 3.0}
+      - {center: [27.578, 17.841], radius: 3.0}
+      - {center: [25.68, 20.163], radius: 3.0}
+      - {center: [23.781, 22.486], radius: 3.0}
+      - {center: [21.882, 24.809], radius: 3.0}
+      - {center: [19.984, 27.132], radius: 3.0}
+      - {center: [18.085, 29.454], radius: 3.0}
+      - {center: [16.186, 31.777], radius: 3.0}
+      - {center: [14.288, 34.1], radius: 3.0}
+      - {center: [12.389, 36.423], radius: 3.0}
+      - {center: [10.49, 38.745], radius: 3.0}
+      - {center: [8.592, 41.068], radius: 3.0}
+      - {center: [6.693, 43.391], radius: 3.0}
+      - {center: [4.794, 45.713], radius: 3.0}
+      - {center: [2.896, 48.036], radius: 3.0}
+      - {center: [15.544, 11.232], radius: 3.0}
+      - {center: [17.443, 8.91], radius: 3.0}
+      - {center: [19.341, 6.587], radius: 3.0}
+      - {center: [21.24, 4.264], radius: 3.0}
+      - {center: [23.139, 1.941], radius: 3.0}
+      - {center: [8.266, 20.136], radius: 3.0}
+      - {center: [6.367, 22.459], radius: 3.0}
+      - {center: [4.468, 24.782], radius: 3.0}
+      - {center: [2.57, 27.104], radius: 3.0}
+      - {center: [0.671, 29.427], radius: 3.0}
+    oracle: {waypoints: [[35.563, 26.588], [33.625, 15.375], [30.375, 12.75], [28.375, 11.375], [22.0, 13.625], [19.0, 16.75], [15.875, 17.75], [14.0, 17.375], [11.0, 15.0], [9.125, 12.625], [9.422, 5.22]], planned_length: 48.5328, driven_length: 47.9917, optimal_time: 15.9972, step_limit: 96, oracle_steps: 59, min_clearance: 2.4084, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7188, average_visibility: 6.1966, dispersion: 3.6735, characteristic_dimension: 5.5558, tortuosity: 1.4375, score: 0.4849}
   - name: offset_walls-medium-016
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 129
+    step_limit: 94
     start: {position: [36.827, 27.179], heading: -2.376}
     target: {center: [10.833, 9.311], radius: 2.0}
     obstacles:
-      - {center: [26.397, 28.387], radius: 3.0}
-      - {center: [28.097, 25.915], radius: 3.0}
-      - {center: [29.796, 23.443], radius: 3.0}
-      - {center: [31.495, 20.971], radius: 3.0}
-      - {center: [33.195, 18.498], radius: 3.0}
-      - {center: [34.894, 16.026], radius: 3.0}
-      - {center: [36.594, 13.554], radius: 3.0}
-      - {center: [38.293, 11.082], radius: 3.0}
-      - {center: [39.992, 8.609], radius: 3.0}
-      - {center: [41.692, 6.137], radius: 3.0}
-      - {center: [43.391, 3.665], radius: 3.0}
-      - {center: [45.091, 1.193], radius: 3.0}
-      - {center: [20.449, 37.04], radius: 3.0}
-      - {center: [18.75, 39.512], radius: 3.0}
-      - {center: [17.05, 41.985], radius: 3.0}
-      - {center: [15.351, 44.457], radius: 3.0}
-      - {center: [13.652, 46.929], radius: 3.0}
-      - {center: [11.952, 49.401], radius: 3.0}
-      - {center: [30.104, 1.812], radius: 3.0}
-      - {center: [24.156, 10.465], radius: 3.0}
-      - {center: [22.456, 12.937], radius: 3.0}
-      - {center: [20.757, 15.409], radius: 3.0}
-      - {center: [19.057, 17.881], radius: 3.0}
-      - {center: [17.358, 20.353], radius: 3.0}
-      - {center: [15.658, 22.826], radius: 3.0}
-      - {center: [13.959, 25.298], radius: 3.0}
-      - {center: [12.26, 27.77], radius: 3.0}
-      - {center: [10.56, 30.242], radius: 3.0}
-      - {center: [8.861, 32.715], radius: 3.0}
-      - {center: [7.161, 35.187], radius: 3.0}
-      - {center: [5.462, 37.659], radius: 3.0}
-      - {center: [3.763, 40.131], radius: 3.0}
-      - {center: [2.063, 42.604], radius: 3.0}
-      - {center: [0.364, 45.076], radius: 3.0}
-    oracle: {waypoints: [[36.827, 27.179], [28.375, 33.125], [26.125, 33.625], [23.875, 32.875], [21.375, 30.625], [21.375, 24.125], [28.875, 12.375], [29.375, 10.125], [28.625, 7.875], [27.625, 6.625], [25.375, 5.375], [23.125, 5.375], [10.833, 9.311]], planned_length: 62.8217, driven_length: 64.121, optimal_time: 21.3737, step_limit: 129, oracle_steps: 68, min_clearance: 1.8062, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0054, average_visibility: 5.6994, dispersion: 3.6443, characteristic_dimension: 4.6376, tortuosity: 1.9916, score: 0.5797}
+      - {center: [30.131, 24.28], radius: 3.0}
+      - {center: [31.83, 21.807], radius: 3.0}
+      - {center: [33.53, 19.335], radius: 3.0}
+      - {center: [35.229, 16.863], radius: 3.0}
+      - {center: [36.928, 14.391], radius: 3.0}
+      - {center: [38.628, 11.918], radius: 3.0}
+      - {center: [40.327, 9.446], radius: 3.0}
+      - {center: [42.027, 6.974], radius: 3.0}
+      - {center: [43.726, 4.502], radius: 3.0}
+      - {center: [45.426, 2.029], radius: 3.0}
+      - {center: [23.616, 33.757], radius: 3.0}
+      - {center: [21.917, 36.229], radius: 3.0}
+      - {center: [20.218, 38.701], radius: 3.0}
+      - {center: [18.518, 41.173], radius: 3.0}
+      - {center: [16.819, 43.646], radius: 3.0}
+      - {center: [15.119, 46.118], radius: 3.0}
+      - {center: [13.42, 48.59], radius: 3.0}
+      - {center: [26.936, 5.095], radius: 3.0}
+      - {center: [28.636, 2.623], radius: 3.0}
+      - {center: [30.335, 0.151], radius: 3.0}
+      - {center: [20.422, 14.572], radius: 3.0}
+      - {center: [18.722, 17.044], radius: 3.0}
+      - {center: [17.023, 19.517], radius: 3.0}
+      - {center: [15.324, 21.989], radius: 3.0}
+      - {center: [13.624, 24.461], radius: 3.0}
+      - {center: [11.925, 26.933], radius: 3.0}
+      - {center: [10.225, 29.406], radius: 3.0}
+      - {center: [8.526, 31.878], radius: 3.0}
+      - {center: [6.827, 34.35], radius: 3.0}
+      - {center: [5.127, 36.822], radius: 3.0}
+      - {center: [3.428, 39.295], radius: 3.0}
+      - {center: [1.728, 41.767], radius: 3.0}
+      - {center: [0.029, 44.239], radius: 3.0}
+    oracle: {waypoints: [[36.827, 27.179], [31.625, 30.625], [29.25, 30.625], [25.75, 28.25], [24.0, 26.5], [25.375, 18.75], [26.375, 17.25], [26.875, 13.75], [26.0, 11.5], [22.125, 8.75], [19.5, 8.125], [10.833, 9.311]], planned_length: 47.1407, driven_length: 46.9031, optimal_time: 15.6344, step_limit: 94, oracle_steps: 60, min_clearance: 2.4934, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6502, average_visibility: 6.1705, dispersion: 3.6737, characteristic_dimension: 5.6855, tortuosity: 1.4945, score: 0.4911}
   - name: offset_walls-medium-017
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 122
+    step_limit: 96
     start: {position: [25.239, 35.239], heading: -1.51}
     target: {center: [43.211, 6.17], radius: 2.0}
     obstacles:
-      - {center: [25.253, 23.78], radius: 3.0}
-      - {center: [27.805, 25.357], radius: 3.0}
-      - {center: [30.356, 26.935], radius: 3.0}
-      - {center: [32.908, 28.512], radius: 3.0}
-      - {center: [35.46, 30.09], radius: 3.0}
-      - {center: [38.012, 31.667], radius: 3.0}
-      - {center: [40.563, 33.245], radius: 3.0}
-      - {center: [43.115, 34.823], radius: 3.0}
-      - {center: [45.667, 36.4], radius: 3.0}
-      - {center: [48.218, 37.978], radius: 3.0}
-      - {center: [16.322, 18.258], radius: 3.0}
-      - {center: [13.77, 16.68], radius: 3.0}
-      - {center: [11.219, 15.103], radius: 3.0}
-      - {center: [8.667, 13.525], radius: 3.0}
-      - {center: [6.115, 11.948], radius: 3.0}
-      - {center: [3.563, 10.37], radius: 3.0}
-      - {center: [1.012, 8.792], radius: 3.0}
-      - {center: [50.0, 24.971], radius: 3.0}
-      - {center: [41.069, 19.449], radius: 3.0}
-      - {center: [38.517, 17.872], radius: 3.0}
-      - {center: [35.966, 16.294], radius: 3.0}
-      - {center: [33.414, 14.717], radius: 3.0}
-      - {center: [30.862, 13.139], radius: 3.0}
-      - {center: [28.31, 11.562], radius: 3.0}
-      - {center: [25.759, 9.984], radius: 3.0}
-      - {center: [23.207, 8.406], radius: 3.0}
-      - {center: [20.655, 6.829], radius: 3.0}
-      - {center: [18.104, 5.251], radius: 3.0}
-      - {center: [15.552, 3.674], radius: 3.0}
-      - {center: [13.0, 2.096], radius: 3.0}
-      - {center: [10.448, 0.519], radius: 3.0}
-    oracle: {waypoints: [[25.239, 35.239], [20.125, 24.875], [20.375, 22.125], [21.625, 20.125], [24.125, 18.625], [29.625, 19.125], [39.625, 24.375], [41.875, 24.625], [44.125, 23.625], [45.625, 21.875], [46.125, 19.875], [46.125, 18.125], [43.211, 6.17]], planned_length: 59.5569, driven_length: 60.5214, optimal_time: 20.1738, step_limit: 122, oracle_steps: 62, min_clearance: 1.8136, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0008, average_visibility: 5.7129, dispersion: 3.825, characteristic_dimension: 4.6058, tortuosity: 1.7427, score: 0.5702}
+      - {center: [29.537, 27.31], radius: 3.0}
+      - {center: [32.088, 28.887], radius: 3.0}
+      - {center: [34.64, 30.465], radius: 3.0}
+      - {center: [37.192, 32.042], radius: 3.0}
+      - {center: [39.744, 33.62], radius: 3.0}
+      - {center: [42.295, 35.198], radius: 3.0}
+      - {center: [44.847, 36.775], radius: 3.0}
+      - {center: [47.399, 38.353], radius: 3.0}
+      - {center: [49.95, 39.93], radius: 3.0}
+      - {center: [19.755, 21.262], radius: 3.0}
+      - {center: [17.204, 19.685], radius: 3.0}
+      - {center: [14.652, 18.107], radius: 3.0}
+      - {center: [12.1, 16.53], radius: 3.0}
+      - {center: [9.548, 14.952], radius: 3.0}
+      - {center: [6.997, 13.374], radius: 3.0}
+      - {center: [4.445, 11.797], radius: 3.0}
+      - {center: [1.893, 10.219], radius: 3.0}
+      - {center: [48.544, 23.189], radius: 3.0}
+      - {center: [38.762, 17.142], radius: 3.0}
+      - {center: [36.211, 15.564], radius: 3.0}
+      - {center: [33.659, 13.986], radius: 3.0}
+      - {center: [31.107, 12.409], radius: 3.0}
+      - {center: [28.555, 10.831], radius: 3.0}
+      - {center: [26.004, 9.254], radius: 3.0}
+      - {center: [23.452, 7.676], radius: 3.0}
+      - {center: [20.9, 6.099], radius: 3.0}
+      - {center: [18.349, 4.521], radius: 3.0}
+      - {center: [15.797, 2.943], radius: 3.0}
+      - {center: [13.245, 1.366], radius: 3.0}
+    oracle: {waypoints: [[25.239, 35.239], [23.0, 27.0], [24.0, 25.375], [25.75, 22.5], [27.5, 21.125], [36.5, 23.25], [39.25, 23.625], [41.875, 22.875], [44.125, 19.375], [45.25, 17.5], [43.211, 6.17]], planned_length: 48.6496, driven_length: 47.5347, optimal_time: 15.8449, step_limit: 96, oracle_steps: 58, min_clearance: 2.6399, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5514, average_visibility: 6.1614, dispersion: 4.0306, characteristic_dimension: 5.6424, tortuosity: 1.4235, score: 0.4979}
   - name: offset_walls-medium-018
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 130
+    step_limit: 97
     start: {position: [37.844, 22.895], heading: 2.944}
     target: {center: [6.109, 36.544], radius: 2.0}
     obstacles:
-      - {center: [19.688, 10.879], radius: 3.0}
-      - {center: [18.503, 8.123], radius: 3.0}
-      - {center: [17.318, 5.367], radius: 3.0}
-      - {center: [16.132, 2.611], radius: 3.0}
-      - {center: [23.837, 20.524], radius: 3.0}
-      - {center: [25.022, 23.28], radius: 3.0}
-      - {center: [26.207, 26.036], radius: 3.0}
-      - {center: [27.393, 28.792], radius: 3.0}
-      - {center: [28.578, 31.548], radius: 3.0}
-      - {center: [29.763, 34.304], radius: 3.0}
-      - {center: [30.949, 37.06], radius: 3.0}
-      - {center: [32.134, 39.816], radius: 3.0}
-      - {center: [33.319, 42.572], radius: 3.0}
-      - {center: [34.504, 45.328], radius: 3.0}
-      - {center: [35.69, 48.084], radius: 3.0}
-      - {center: [18.147, 37.667], radius: 3.0}
-      - {center: [16.962, 34.911], radius: 3.0}
-      - {center: [15.776, 32.155], radius: 3.0}
-      - {center: [14.591, 29.399], radius: 3.0}
-      - {center: [13.406, 26.643], radius: 3.0}
-      - {center: [12.221, 23.887], radius: 3.0}
-      - {center: [11.035, 21.132], radius: 3.0}
-      - {center: [9.85, 18.376], radius: 3.0}
-      - {center: [8.665, 15.62], radius: 3.0}
-      - {center: [7.479, 12.864], radius: 3.0}
-      - {center: [6.294, 10.108], radius: 3.0}
-      - {center: [5.109, 7.352], radius: 3.0}
-      - {center: [3.924, 4.596], radius: 3.0}
-      - {center: [2.738, 1.84], radius: 3.0}
-      - {center: [22.295, 47.313], radius: 3.0}
-    oracle: {waypoints: [[37.844, 22.895], [25.125, 15.375], [22.125, 15.625], [20.625, 16.625], [18.625, 18.625], [19.125, 24.375], [23.375, 37.375], [22.875, 39.875], [21.125, 41.875], [18.625, 42.875], [16.125, 42.375], [6.109, 36.544]], planned_length: 63.905, driven_length: 64.6465, optimal_time: 21.5488, step_limit: 130, oracle_steps: 67, min_clearance: 1.801, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0126, average_visibility: 5.8018, dispersion: 3.4319, characteristic_dimension: 4.5012, tortuosity: 1.8499, score: 0.566}
+      - {center: [22.155, 14.716], radius: 3.0}
+      - {center: [20.97, 11.96], radius: 3.0}
+      - {center: [19.785, 9.204], radius: 3.0}
+      - {center: [18.599, 6.448], radius: 3.0}
+      - {center: [17.414, 3.692], radius: 3.0}
+      - {center: [16.229, 0.937], radius: 3.0}
+      - {center: [26.699, 25.281], radius: 3.0}
+      - {center: [27.884, 28.036], radius: 3.0}
+      - {center: [29.069, 30.792], radius: 3.0}
+      - {center: [30.255, 33.548], radius: 3.0}
+      - {center: [31.44, 36.304], radius: 3.0}
+      - {center: [32.625, 39.06], radius: 3.0}
+      - {center: [33.811, 41.816], radius: 3.0}
+      - {center: [34.996, 44.572], radius: 3.0}
+      - {center: [36.181, 47.328], radius: 3.0}
+      - {center: [15.285, 32.911], radius: 3.0}
+      - {center: [14.1, 30.155], radius: 3.0}
+      - {center: [12.914, 27.399], radius: 3.0}
+      - {center: [11.729, 24.643], radius: 3.0}
+      - {center: [10.544, 21.887], radius: 3.0}
+      - {center: [9.359, 19.131], radius: 3.0}
+      - {center: [8.173, 16.375], radius: 3.0}
+      - {center: [6.988, 13.619], radius: 3.0}
+      - {center: [5.803, 10.864], radius: 3.0}
+      - {center: [4.617, 8.108], radius: 3.0}
+      - {center: [3.432, 5.352], radius: 3.0}
+      - {center: [2.247, 2.596], radius: 3.0}
+      - {center: [19.829, 43.475], radius: 3.0}
+      - {center: [21.014, 46.231], radius: 3.0}
+      - {center: [22.199, 48.987], radius: 3.0}
+    oracle: {waypoints: [[37.844, 22.895], [27.375, 18.75], [25.625, 19.375], [21.75, 21.125], [20.25, 24.125], [21.625, 34.375], [20.625, 36.625], [19.25, 37.5], [15.125, 39.25], [13.0, 39.0], [6.109, 36.544]], planned_length: 49.0938, driven_length: 48.1056, optimal_time: 16.0352, step_limit: 97, oracle_steps: 57, min_clearance: 2.4859, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.675, average_visibility: 6.2205, dispersion: 3.5657, characteristic_dimension: 5.5017, tortuosity: 1.4211, score: 0.4825}
   - name: offset_walls-medium-019
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 128
+    step_limit: 93
     start: {position: [6.185, 24.991], heading: 0.147}
     target: {center: [36.257, 35.524], radius: 2.0}
     obstacles:
-      - {center: [9.316, 44.613], radius: 3.0}
-      - {center: [8.324, 47.445], radius: 3.0}
-      - {center: [12.787, 34.704], radius: 3.0}
-      - {center: [13.779, 31.872], radius: 3.0}
-      - {center: [14.771, 29.041], radius: 3.0}
-      - {center: [15.763, 26.21], radius: 3.0}
-      - {center: [16.754, 23.378], radius: 3.0}
-      - {center: [17.746, 20.547], radius: 3.0}
-      - {center: [18.738, 17.716], radius: 3.0}
-      - {center: [19.73, 14.884], radius: 3.0}
-      - {center: [20.721, 12.053], radius: 3.0}
-      - {center: [21.713, 9.222], radius: 3.0}
-      - {center: [22.705, 6.39], radius: 3.0}
-      - {center: [23.697, 3.559], radius: 3.0}
-      - {center: [24.688, 0.728], radius: 3.0}
-      - {center: [28.576, 25.93], radius: 3.0}
-      - {center: [27.584, 28.761], radius: 3.0}
-      - {center: [26.592, 31.592], radius: 3.0}
-      - {center: [25.6, 34.424], radius: 3.0}
-      - {center: [24.609, 37.255], radius: 3.0}
-      - {center: [23.617, 40.086], radius: 3.0}
-      - {center: [22.625, 42.918], radius: 3.0}
-      - {center: [21.633, 45.749], radius: 3.0}
-      - {center: [20.642, 48.58], radius: 3.0}
-      - {center: [32.047, 16.02], radius: 3.0}
-      - {center: [33.039, 13.189], radius: 3.0}
-      - {center: [34.03, 10.357], radius: 3.0}
-      - {center: [35.022, 7.526], radius: 3.0}
-      - {center: [36.014, 4.695], radius: 3.0}
-      - {center: [37.006, 1.863], radius: 3.0}
-    oracle: {waypoints: [[6.185, 24.991], [7.875, 36.625], [9.125, 38.125], [10.125, 39.125], [12.375, 39.875], [14.375, 39.625], [16.375, 38.375], [21.875, 29.875], [24.125, 23.375], [25.375, 21.875], [27.625, 20.875], [29.875, 20.875], [31.625, 21.875], [36.375, 26.875], [36.257, 35.524]], planned_length: 63.098, driven_length: 63.9712, optimal_time: 21.3237, step_limit: 128, oracle_steps: 68, min_clearance: 1.5368, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0034, average_visibility: 5.7933, dispersion: 3.6929, characteristic_dimension: 4.5118, tortuosity: 1.9803, score: 0.58}
+      - {center: [10.096, 40.118], radius: 3.0}
+      - {center: [9.104, 42.95], radius: 3.0}
+      - {center: [8.113, 45.781], radius: 3.0}
+      - {center: [7.121, 48.612], radius: 3.0}
+      - {center: [13.898, 29.265], radius: 3.0}
+      - {center: [14.89, 26.434], radius: 3.0}
+      - {center: [15.881, 23.602], radius: 3.0}
+      - {center: [16.873, 20.771], radius: 3.0}
+      - {center: [17.865, 17.94], radius: 3.0}
+      - {center: [18.857, 15.108], radius: 3.0}
+      - {center: [19.848, 12.277], radius: 3.0}
+      - {center: [20.84, 9.446], radius: 3.0}
+      - {center: [21.832, 6.614], radius: 3.0}
+      - {center: [22.824, 3.783], radius: 3.0}
+      - {center: [23.815, 0.952], radius: 3.0}
+      - {center: [27.465, 31.368], radius: 3.0}
+      - {center: [26.473, 34.2], radius: 3.0}
+      - {center: [25.482, 37.031], radius: 3.0}
+      - {center: [24.49, 39.862], radius: 3.0}
+      - {center: [23.498, 42.694], radius: 3.0}
+      - {center: [22.506, 45.525], radius: 3.0}
+      - {center: [21.515, 48.356], radius: 3.0}
+      - {center: [31.267, 20.515], radius: 3.0}
+      - {center: [32.259, 17.684], radius: 3.0}
+      - {center: [33.25, 14.852], radius: 3.0}
+      - {center: [34.242, 12.021], radius: 3.0}
+      - {center: [35.234, 9.19], radius: 3.0}
+      - {center: [36.226, 6.358], radius: 3.0}
+      - {center: [37.218, 3.527], radius: 3.0}
+      - {center: [38.209, 0.696], radius: 3.0}
+    oracle: {waypoints: [[6.185, 24.991], [8.375, 32.75], [12.5, 34.875], [16.125, 35.375], [23.75, 26.0], [26.125, 25.0], [26.875, 25.0], [31.0, 26.5], [32.875, 27.75], [36.257, 35.524]], planned_length: 46.8934, driven_length: 46.2359, optimal_time: 15.412, step_limit: 93, oracle_steps: 59, min_clearance: 2.5165, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.583, average_visibility: 6.1592, dispersion: 3.8519, characteristic_dimension: 5.5162, tortuosity: 1.4717, score: 0.4993}
   - name: offset_walls-medium-020
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 69
+    step_limit: 98
     start: {position: [36.203, 8.751], heading: 2.381}
     target: {center: [18.474, 39.357], radius: 2.0}
     obstacles:
-      - {center: [25.46, 12.575], radius: 3.0}
-      - {center: [22.864, 11.071], radius: 3.0}
-      - {center: [20.268, 9.568], radius: 3.0}
-      - {center: [17.672, 8.064], radius: 3.0}
-      - {center: [15.076, 6.56], radius: 3.0}
-      - {center: [12.48, 5.056], radius: 3.0}
-      - {center: [9.884, 3.553], radius: 3.0}
-      - {center: [7.289, 2.049], radius: 3.0}
-      - {center: [4.693, 0.545], radius: 3.0}
-      - {center: [38.44, 20.094], radius: 3.0}
-      - {center: [41.035, 21.598], radius: 3.0}
-      - {center: [43.631, 23.101], radius: 3.0}
-      - {center: [46.227, 24.605], radius: 3.0}
-      - {center: [48.823, 26.109], radius: 3.0}
-      - {center: [17.941, 25.555], radius: 3.0}
-      - {center: [15.345, 24.051], radius: 3.0}
-      - {center: [12.749, 22.547], radius: 3.0}
-      - {center: [10.153, 21.044], radius: 3.0}
-      - {center: [7.558, 19.54], radius: 3.0}
-      - {center: [4.962, 18.036], radius: 3.0}
-      - {center: [2.366, 16.532], radius: 3.0}
-      - {center: [30.921, 33.073], radius: 3.0}
-      - {center: [33.517, 34.577], radius: 3.0}
-      - {center: [36.113, 36.081], radius: 3.0}
-      - {center: [38.709, 37.585], radius: 3.0}
-      - {center: [41.304, 39.088], radius: 3.0}
-      - {center: [43.9, 40.592], radius: 3.0}
-      - {center: [46.496, 42.096], radius: 3.0}
-      - {center: [49.092, 43.6], radius: 3.0}
-    oracle: {waypoints: [[36.203, 8.751], [18.474, 39.357]], planned_length: 35.3701, driven_length: 34.3838, optimal_time: 11.4613, step_limit: 69, oracle_steps: 35, min_clearance: 4.3641, buffer: 1.0}
-    metrics: {closest_obstacle: 4.3793, average_visibility: 6.7753, dispersion: 2.8252, characteristic_dimension: 9.2053, tortuosity: 1.0, score: 0.2595}
+      - {center: [32.655, 17.61], radius: 3.0}
+      - {center: [30.06, 16.106], radius: 3.0}
+      - {center: [27.464, 14.603], radius: 3.0}
+      - {center: [24.868, 13.099], radius: 3.0}
+      - {center: [22.272, 11.595], radius: 3.0}
+      - {center: [19.676, 10.091], radius: 3.0}
+      - {center: [17.08, 8.588], radius: 3.0}
+      - {center: [14.484, 7.084], radius: 3.0}
+      - {center: [11.888, 5.58], radius: 3.0}
+      - {center: [9.292, 4.076], radius: 3.0}
+      - {center: [6.696, 2.573], radius: 3.0}
+      - {center: [4.1, 1.069], radius: 3.0}
+      - {center: [42.606, 23.374], radius: 3.0}
+      - {center: [45.202, 24.878], radius: 3.0}
+      - {center: [47.798, 26.382], radius: 3.0}
+      - {center: [13.774, 22.274], radius: 3.0}
+      - {center: [11.178, 20.77], radius: 3.0}
+      - {center: [8.583, 19.267], radius: 3.0}
+      - {center: [5.987, 17.763], radius: 3.0}
+      - {center: [3.391, 16.259], radius: 3.0}
+      - {center: [0.795, 14.756], radius: 3.0}
+      - {center: [23.725, 28.039], radius: 3.0}
+      - {center: [26.321, 29.542], radius: 3.0}
+      - {center: [28.917, 31.046], radius: 3.0}
+      - {center: [31.513, 32.55], radius: 3.0}
+      - {center: [34.109, 34.054], radius: 3.0}
+      - {center: [36.705, 35.557], radius: 3.0}
+      - {center: [39.301, 37.061], radius: 3.0}
+      - {center: [41.897, 38.565], radius: 3.0}
+      - {center: [44.493, 40.069], radius: 3.0}
+      - {center: [47.089, 41.572], radius: 3.0}
+      - {center: [49.684, 43.076], radius: 3.0}
+    oracle: {waypoints: [[36.203, 8.751], [39.25, 17.75], [37.25, 21.125], [35.125, 23.625], [26.75, 22.25], [24.375, 21.5], [21.625, 21.875], [19.875, 23.25], [17.75, 26.875], [17.25, 28.875], [18.474, 39.357]], planned_length: 49.5005, driven_length: 48.7994, optimal_time: 16.2665, step_limit: 98, oracle_steps: 62, min_clearance: 2.4402, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5355, average_visibility: 6.2322, dispersion: 3.52, characteristic_dimension: 5.5943, tortuosity: 1.3995, score: 0.4822}
   - name: offset_walls-medium-021
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 57
+    step_limit: 73
     start: {position: [25.028, 10.527], heading: 1.496}
     target: {center: [26.045, 40.581], radius: 2.0}
     obstacles:
-      - {center: [17.823, 16.453], radius: 3.0}
-      - {center: [14.825, 16.554], radius: 3.0}
-      - {center: [11.827, 16.656], radius: 3.0}
-      - {center: [8.828, 16.757], radius: 3.0}
-      - {center: [5.83, 16.859], radius: 3.0}
-      - {center: [2.832, 16.96], radius: 3.0}
-      - {center: [32.815, 15.945], radius: 3.0}
-      - {center: [35.813, 15.844], radius: 3.0}
-      - {center: [38.811, 15.742], radius: 3.0}
-      - {center: [41.809, 15.641], radius: 3.0}
-      - {center: [44.808, 15.539], radius: 3.0}
-      - {center: [47.806, 15.438], radius: 3.0}
-      - {center: [18.331, 31.444], radius: 3.0}
-      - {center: [15.332, 31.546], radius: 3.0}
-      - {center: [12.334, 31.647], radius: 3.0}
-      - {center: [9.336, 31.749], radius: 3.0}
-      - {center: [6.337, 31.85], radius: 3.0}
-      - {center: [3.339, 31.952], radius: 3.0}
-      - {center: [0.341, 32.053], radius: 3.0}
-      - {center: [33.322, 30.937], radius: 3.0}
-      - {center: [36.32, 30.835], radius: 3.0}
-      - {center: [39.319, 30.734], radius: 3.0}
-      - {center: [42.317, 30.632], radius: 3.0}
-      - {center: [45.315, 30.531], radius: 3.0}
-      - {center: [48.313, 30.429], radius: 3.0}
-    oracle: {waypoints: [[25.028, 10.527], [26.045, 40.581]], planned_length: 30.0712, driven_length: 28.496, optimal_time: 9.4987, step_limit: 57, oracle_steps: 29, min_clearance: 4.4093, buffer: 1.0}
-    metrics: {closest_obstacle: 4.4008, average_visibility: 6.7418, dispersion: 3.3279, characteristic_dimension: 9.0132, tortuosity: 1.0, score: 0.2758}
+      - {center: [12.602, 17.38], radius: 3.0}
+      - {center: [9.603, 17.481], radius: 3.0}
+      - {center: [6.605, 17.583], radius: 3.0}
+      - {center: [3.607, 17.684], radius: 3.0}
+      - {center: [0.608, 17.786], radius: 3.0}
+      - {center: [30.092, 16.788], radius: 3.0}
+      - {center: [33.09, 16.686], radius: 3.0}
+      - {center: [36.088, 16.585], radius: 3.0}
+      - {center: [39.086, 16.483], radius: 3.0}
+      - {center: [42.085, 16.382], radius: 3.0}
+      - {center: [45.083, 16.28], radius: 3.0}
+      - {center: [48.081, 16.179], radius: 3.0}
+      - {center: [27.05, 30.399], radius: 3.0}
+      - {center: [24.052, 30.5], radius: 3.0}
+      - {center: [21.054, 30.602], radius: 3.0}
+      - {center: [18.055, 30.703], radius: 3.0}
+      - {center: [15.057, 30.805], radius: 3.0}
+      - {center: [12.059, 30.906], radius: 3.0}
+      - {center: [9.061, 31.007], radius: 3.0}
+      - {center: [6.062, 31.109], radius: 3.0}
+      - {center: [3.064, 31.21], radius: 3.0}
+      - {center: [0.066, 31.312], radius: 3.0}
+      - {center: [38.544, 30.01], radius: 3.0}
+      - {center: [41.542, 29.908], radius: 3.0}
+      - {center: [44.54, 29.807], radius: 3.0}
+      - {center: [47.538, 29.705], radius: 3.0}
+    oracle: {waypoints: [[25.028, 10.527], [23.625, 17.5], [25.875, 21.75], [32.625, 27.0], [32.75, 28.75], [32.875, 32.5], [32.5, 34.0], [26.045, 40.581]], planned_length: 36.7439, driven_length: 36.0055, optimal_time: 12.0018, step_limit: 73, oracle_steps: 43, min_clearance: 2.6613, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7492, average_visibility: 6.3541, dispersion: 3.1351, characteristic_dimension: 5.508, tortuosity: 1.2219, score: 0.4421}
   - name: offset_walls-medium-022
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 93
+    step_limit: 96
     start: {position: [33.928, 7.835], heading: 1.622}
     target: {center: [23.307, 39.425], radius: 2.0}
     obstacles:
@@ -913,88 +917,92 @@ layouts:
       - {center: [42.198, 33.674], radius: 3.0}
       - {center: [45.041, 34.63], radius: 3.0}
       - {center: [47.885, 35.586], radius: 3.0}
-    oracle: {waypoints: [[33.928, 7.835], [27.125, 10.875], [24.875, 13.125], [24.875, 17.875], [33.125, 25.875], [34.125, 28.375], [33.875, 30.875], [32.375, 33.125], [23.307, 39.425]], planned_length: 45.8261, driven_length: 46.0834, optimal_time: 15.3611, step_limit: 93, oracle_steps: 49, min_clearance: 2.1273, buffer: 1.0}
-    metrics: {closest_obstacle: 2.512, average_visibility: 6.1356, dispersion: 3.4919, characteristic_dimension: 5.5252, tortuosity: 1.375, score: 0.4838}
+    oracle: {waypoints: [[33.928, 7.835], [26.5, 10.25], [24.875, 13.875], [24.25, 17.625], [33.75, 25.25], [34.875, 28.0], [33.625, 31.75], [32.875, 33.875], [23.307, 39.425]], planned_length: 48.0053, driven_length: 47.7695, optimal_time: 15.9232, step_limit: 96, oracle_steps: 62, min_clearance: 2.6023, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.531, average_visibility: 6.1885, dispersion: 3.5876, characteristic_dimension: 5.5251, tortuosity: 1.4404, score: 0.4906}
   - name: offset_walls-medium-023
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 61
+    step_limit: 94
     start: {position: [6.811, 18.028], heading: 0.035}
     target: {center: [37.353, 8.281], radius: 2.0}
     obstacles:
-      - {center: [16.229, 23.445], radius: 3.0}
-      - {center: [17.141, 26.303], radius: 3.0}
-      - {center: [18.053, 29.161], radius: 3.0}
-      - {center: [18.965, 32.019], radius: 3.0}
-      - {center: [19.877, 34.877], radius: 3.0}
-      - {center: [20.789, 37.735], radius: 3.0}
-      - {center: [21.701, 40.593], radius: 3.0}
-      - {center: [22.613, 43.451], radius: 3.0}
-      - {center: [23.525, 46.309], radius: 3.0}
-      - {center: [24.437, 49.167], radius: 3.0}
-      - {center: [11.668, 9.155], radius: 3.0}
-      - {center: [10.756, 6.297], radius: 3.0}
-      - {center: [9.844, 3.439], radius: 3.0}
-      - {center: [8.932, 0.581], radius: 3.0}
-      - {center: [30.519, 18.885], radius: 3.0}
-      - {center: [31.431, 21.743], radius: 3.0}
-      - {center: [32.343, 24.601], radius: 3.0}
-      - {center: [33.255, 27.459], radius: 3.0}
-      - {center: [34.167, 30.317], radius: 3.0}
-      - {center: [35.079, 33.175], radius: 3.0}
-      - {center: [35.991, 36.033], radius: 3.0}
-      - {center: [36.903, 38.891], radius: 3.0}
-      - {center: [37.815, 41.749], radius: 3.0}
-      - {center: [38.727, 44.607], radius: 3.0}
-      - {center: [39.639, 47.465], radius: 3.0}
-      - {center: [25.958, 4.595], radius: 3.0}
-      - {center: [25.046, 1.737], radius: 3.0}
-    oracle: {waypoints: [[6.811, 18.028], [37.353, 8.281]], planned_length: 32.0596, driven_length: 30.3255, optimal_time: 10.1085, step_limit: 61, oracle_steps: 31, min_clearance: 3.7338, buffer: 1.0}
-    metrics: {closest_obstacle: 3.976, average_visibility: 6.7437, dispersion: 3.1846, characteristic_dimension: 9.0822, tortuosity: 1.0, score: 0.2863}
+      - {center: [14.283, 14.881], radius: 3.0}
+      - {center: [15.195, 17.739], radius: 3.0}
+      - {center: [16.107, 20.597], radius: 3.0}
+      - {center: [17.019, 23.455], radius: 3.0}
+      - {center: [17.931, 26.313], radius: 3.0}
+      - {center: [18.843, 29.171], radius: 3.0}
+      - {center: [19.755, 32.029], radius: 3.0}
+      - {center: [20.667, 34.887], radius: 3.0}
+      - {center: [21.579, 37.745], radius: 3.0}
+      - {center: [22.491, 40.603], radius: 3.0}
+      - {center: [23.403, 43.461], radius: 3.0}
+      - {center: [24.315, 46.319], radius: 3.0}
+      - {center: [25.227, 49.177], radius: 3.0}
+      - {center: [10.787, 3.925], radius: 3.0}
+      - {center: [9.875, 1.067], radius: 3.0}
+      - {center: [31.4, 24.114], radius: 3.0}
+      - {center: [32.312, 26.972], radius: 3.0}
+      - {center: [33.224, 29.83], radius: 3.0}
+      - {center: [34.136, 32.688], radius: 3.0}
+      - {center: [35.048, 35.546], radius: 3.0}
+      - {center: [35.96, 38.404], radius: 3.0}
+      - {center: [36.872, 41.262], radius: 3.0}
+      - {center: [37.785, 44.12], radius: 3.0}
+      - {center: [38.697, 46.978], radius: 3.0}
+      - {center: [39.609, 49.836], radius: 3.0}
+      - {center: [27.904, 13.159], radius: 3.0}
+      - {center: [26.992, 10.301], radius: 3.0}
+      - {center: [26.08, 7.443], radius: 3.0}
+      - {center: [25.168, 4.585], radius: 3.0}
+      - {center: [24.256, 1.726], radius: 3.0}
+    oracle: {waypoints: [[6.811, 18.028], [8.875, 11.25], [13.0, 9.25], [16.875, 8.875], [22.875, 17.25], [24.0, 18.375], [26.375, 19.5], [27.5, 19.25], [31.5, 18.0], [33.875, 15.75], [37.353, 8.281]], planned_length: 46.9379, driven_length: 46.7942, optimal_time: 15.5981, step_limit: 94, oracle_steps: 60, min_clearance: 2.665, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.605, average_visibility: 6.167, dispersion: 3.7143, characteristic_dimension: 5.5367, tortuosity: 1.4641, score: 0.4937}
   - name: offset_walls-medium-024
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 128
+    step_limit: 94
     start: {position: [8.014, 29.122], heading: -0.107}
     target: {center: [37.494, 36.881], radius: 2.0}
     obstacles:
-      - {center: [12.166, 47.704], radius: 3.0}
-      - {center: [14.839, 37.549], radius: 3.0}
-      - {center: [15.602, 34.648], radius: 3.0}
-      - {center: [16.366, 31.747], radius: 3.0}
-      - {center: [17.129, 28.846], radius: 3.0}
-      - {center: [17.893, 25.945], radius: 3.0}
-      - {center: [18.656, 23.043], radius: 3.0}
-      - {center: [19.42, 20.142], radius: 3.0}
-      - {center: [20.183, 17.241], radius: 3.0}
-      - {center: [20.947, 14.34], radius: 3.0}
-      - {center: [21.711, 11.439], radius: 3.0}
-      - {center: [22.474, 8.537], radius: 3.0}
-      - {center: [23.238, 5.636], radius: 3.0}
-      - {center: [24.001, 2.735], radius: 3.0}
-      - {center: [29.879, 27.548], radius: 3.0}
-      - {center: [29.116, 30.449], radius: 3.0}
-      - {center: [28.352, 33.351], radius: 3.0}
-      - {center: [27.589, 36.252], radius: 3.0}
-      - {center: [26.825, 39.153], radius: 3.0}
-      - {center: [26.062, 42.054], radius: 3.0}
-      - {center: [25.298, 44.955], radius: 3.0}
-      - {center: [24.534, 47.857], radius: 3.0}
-      - {center: [32.552, 17.394], radius: 3.0}
-      - {center: [33.315, 14.493], radius: 3.0}
-      - {center: [34.079, 11.592], radius: 3.0}
-      - {center: [34.843, 8.69], radius: 3.0}
-      - {center: [35.606, 5.789], radius: 3.0}
-      - {center: [36.37, 2.888], radius: 3.0}
-    oracle: {waypoints: [[8.014, 29.122], [10.125, 39.625], [11.625, 41.625], [13.875, 42.625], [16.125, 42.625], [17.875, 41.625], [22.125, 37.125], [25.125, 25.625], [26.125, 24.125], [27.625, 22.875], [30.375, 22.375], [32.625, 23.125], [37.375, 28.375], [37.494, 36.881]], planned_length: 62.5243, driven_length: 63.7543, optimal_time: 21.2514, step_limit: 128, oracle_steps: 68, min_clearance: 1.597, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0012, average_visibility: 5.753, dispersion: 3.6032, characteristic_dimension: 4.5743, tortuosity: 2.0511, score: 0.5814}
+      - {center: [12.586, 43.161], radius: 3.0}
+      - {center: [11.823, 46.062], radius: 3.0}
+      - {center: [11.059, 48.963], radius: 3.0}
+      - {center: [15.513, 32.04], radius: 3.0}
+      - {center: [16.277, 29.138], radius: 3.0}
+      - {center: [17.04, 26.237], radius: 3.0}
+      - {center: [17.804, 23.336], radius: 3.0}
+      - {center: [18.567, 20.435], radius: 3.0}
+      - {center: [19.331, 17.534], radius: 3.0}
+      - {center: [20.094, 14.632], radius: 3.0}
+      - {center: [20.858, 11.731], radius: 3.0}
+      - {center: [21.622, 8.83], radius: 3.0}
+      - {center: [22.385, 5.929], radius: 3.0}
+      - {center: [23.149, 3.028], radius: 3.0}
+      - {center: [23.912, 0.126], radius: 3.0}
+      - {center: [29.205, 33.058], radius: 3.0}
+      - {center: [28.441, 35.959], radius: 3.0}
+      - {center: [27.678, 38.86], radius: 3.0}
+      - {center: [26.914, 41.762], radius: 3.0}
+      - {center: [26.151, 44.663], radius: 3.0}
+      - {center: [25.387, 47.564], radius: 3.0}
+      - {center: [32.132, 21.937], radius: 3.0}
+      - {center: [32.895, 19.036], radius: 3.0}
+      - {center: [33.659, 16.134], radius: 3.0}
+      - {center: [34.422, 13.233], radius: 3.0}
+      - {center: [35.186, 10.332], radius: 3.0}
+      - {center: [35.95, 7.431], radius: 3.0}
+      - {center: [36.713, 4.53], radius: 3.0}
+      - {center: [37.477, 1.628], radius: 3.0}
+    oracle: {waypoints: [[8.014, 29.122], [10.5, 36.25], [12.125, 37.125], [15.875, 38.125], [17.5, 38.25], [20.0, 36.75], [24.75, 28.25], [27.625, 26.75], [29.0, 27.0], [33.25, 28.125], [37.375, 33.625], [37.494, 36.881]], planned_length: 46.728, driven_length: 46.5041, optimal_time: 15.5014, step_limit: 94, oracle_steps: 60, min_clearance: 2.5358, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6961, average_visibility: 6.161, dispersion: 3.7553, characteristic_dimension: 5.5992, tortuosity: 1.5329, score: 0.4966}
   - name: offset_walls-medium-025
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 96
+    step_limit: 97
     start: {position: [23.822, 43.994], heading: -0.714}
     target: {center: [35.169, 11.309], radius: 2.0}
     obstacles:
@@ -1028,13 +1036,13 @@ layouts:
       - {center: [7.2, 14.71], radius: 3.0}
       - {center: [4.366, 13.726], radius: 3.0}
       - {center: [1.532, 12.742], radius: 3.0}
-    oracle: {waypoints: [[23.822, 43.994], [30.875, 40.375], [32.875, 37.875], [32.875, 33.625], [24.875, 25.875], [23.875, 23.625], [23.875, 20.875], [25.125, 18.875], [33.125, 11.375], [35.169, 11.309]], planned_length: 47.0988, driven_length: 47.5218, optimal_time: 15.8406, step_limit: 96, oracle_steps: 49, min_clearance: 2.241, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5021, average_visibility: 6.1791, dispersion: 3.4421, characteristic_dimension: 5.5192, tortuosity: 1.3613, score: 0.4803}
+    oracle: {waypoints: [[23.822, 43.994], [31.5, 41.0], [33.0, 37.125], [33.375, 33.5], [24.125, 26.25], [23.0, 23.625], [24.125, 20.125], [24.875, 18.0], [33.125, 11.375], [35.169, 11.309]], planned_length: 49.2049, driven_length: 48.2548, optimal_time: 16.0849, step_limit: 97, oracle_steps: 60, min_clearance: 2.6819, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6858, average_visibility: 6.2255, dispersion: 3.5657, characteristic_dimension: 5.5202, tortuosity: 1.4222, score: 0.4817}
   - name: offset_walls-medium-026
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 89
+    step_limit: 92
     start: {position: [24.977, 33.87], heading: -1.235}
     target: {center: [41.438, 7.97], radius: 2.0}
     obstacles:
@@ -1065,13 +1073,13 @@ layouts:
       - {center: [23.348, 4.4], radius: 3.0}
       - {center: [20.816, 2.791], radius: 3.0}
       - {center: [18.284, 1.182], radius: 3.0}
-    oracle: {waypoints: [[24.977, 33.87], [23.625, 24.125], [23.875, 22.125], [24.875, 20.625], [27.125, 18.375], [36.375, 19.125], [37.625, 19.625], [39.875, 19.625], [42.125, 18.375], [43.625, 16.625], [44.125, 14.375], [43.875, 12.125], [41.438, 7.97]], planned_length: 43.9798, driven_length: 44.4814, optimal_time: 14.8271, step_limit: 89, oracle_steps: 46, min_clearance: 2.3643, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5111, average_visibility: 6.0573, dispersion: 3.7062, characteristic_dimension: 5.6652, tortuosity: 1.4331, score: 0.4948}
+    oracle: {waypoints: [[24.977, 33.87], [22.625, 24.125], [23.25, 22.75], [25.125, 19.75], [26.875, 18.0], [35.875, 19.875], [37.625, 20.5], [40.125, 20.375], [42.0, 19.25], [44.25, 15.875], [45.125, 14.375], [44.625, 11.75], [41.438, 7.97]], planned_length: 46.6983, driven_length: 45.7908, optimal_time: 15.2636, step_limit: 92, oracle_steps: 58, min_clearance: 2.362, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5075, average_visibility: 6.1235, dispersion: 3.8617, characteristic_dimension: 5.6674, tortuosity: 1.5217, score: 0.505}
   - name: offset_walls-medium-027
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 95
+    step_limit: 97
     start: {position: [37.514, 6.988], heading: 1.806}
     target: {center: [34.775, 40.788], radius: 2.0}
     obstacles:
@@ -1103,13 +1111,13 @@ layouts:
       - {center: [43.566, 30.501], radius: 3.0}
       - {center: [46.556, 30.743], radius: 3.0}
       - {center: [49.547, 30.985], radius: 3.0}
-    oracle: {waypoints: [[37.514, 6.988], [43.375, 14.125], [43.875, 17.125], [42.875, 19.625], [38.375, 24.125], [33.625, 24.125], [31.375, 25.125], [29.875, 26.625], [28.875, 29.375], [29.375, 32.125], [34.775, 40.788]], planned_length: 46.5961, driven_length: 47.1655, optimal_time: 15.7218, step_limit: 95, oracle_steps: 50, min_clearance: 2.0875, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5142, average_visibility: 6.1328, dispersion: 3.5106, characteristic_dimension: 5.5363, tortuosity: 1.3741, score: 0.484}
+    oracle: {waypoints: [[37.514, 6.988], [44.125, 13.875], [43.875, 18.125], [43.625, 20.125], [38.375, 23.5], [33.375, 23.375], [30.75, 24.5], [29.125, 26.25], [28.75, 30.25], [28.625, 32.375], [34.775, 40.788]], planned_length: 48.8737, driven_length: 48.4393, optimal_time: 16.1464, step_limit: 97, oracle_steps: 61, min_clearance: 2.5313, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7158, average_visibility: 6.1901, dispersion: 3.6142, characteristic_dimension: 5.5354, tortuosity: 1.4412, score: 0.4844}
   - name: offset_walls-medium-028
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 78
+    step_limit: 83
     start: {position: [40.269, 13.27], heading: -3.008}
     target: {center: [10.014, 14.693], radius: 2.0}
     obstacles:
@@ -1140,128 +1148,135 @@ layouts:
       - {center: [21.268, 42.775], radius: 3.0}
       - {center: [21.409, 45.771], radius: 3.0}
       - {center: [21.55, 48.768], radius: 3.0}
-    oracle: {waypoints: [[40.269, 13.27], [34.875, 10.625], [32.125, 10.625], [29.875, 11.875], [25.375, 17.875], [24.625, 19.625], [22.625, 21.375], [20.375, 21.875], [18.875, 21.875], [16.625, 20.875], [10.014, 14.693]], planned_length: 38.7112, driven_length: 38.8005, optimal_time: 12.9335, step_limit: 78, oracle_steps: 40, min_clearance: 2.3281, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5027, average_visibility: 6.2004, dispersion: 3.3333, characteristic_dimension: 5.5124, tortuosity: 1.2781, score: 0.4676}
+    oracle: {waypoints: [[40.269, 13.27], [35.25, 9.875], [31.875, 9.875], [29.25, 11.25], [26.25, 18.25], [25.375, 20.0], [23.375, 21.875], [21.25, 22.0], [18.0, 22.125], [16.25, 21.625], [10.014, 14.693]], planned_length: 41.2368, driven_length: 41.2915, optimal_time: 13.7638, step_limit: 83, oracle_steps: 49, min_clearance: 2.5671, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7399, average_visibility: 6.2872, dispersion: 3.5542, characteristic_dimension: 5.5124, tortuosity: 1.3615, score: 0.4716}
   - name: offset_walls-medium-029
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 59
+    step_limit: 95
     start: {position: [16.093, 7.574], heading: 0.75}
     target: {center: [40.228, 26.29], radius: 2.0}
     obstacles:
-      - {center: [15.828, 17.735], radius: 3.0}
-      - {center: [13.99, 20.106], radius: 3.0}
-      - {center: [12.151, 22.476], radius: 3.0}
-      - {center: [10.313, 24.847], radius: 3.0}
-      - {center: [8.474, 27.218], radius: 3.0}
-      - {center: [6.636, 29.589], radius: 3.0}
-      - {center: [4.798, 31.959], radius: 3.0}
-      - {center: [2.959, 34.33], radius: 3.0}
-      - {center: [1.121, 36.701], radius: 3.0}
-      - {center: [25.02, 5.881], radius: 3.0}
-      - {center: [26.858, 3.511], radius: 3.0}
-      - {center: [28.697, 1.14], radius: 3.0}
-      - {center: [27.682, 26.927], radius: 3.0}
-      - {center: [25.843, 29.298], radius: 3.0}
-      - {center: [24.005, 31.668], radius: 3.0}
-      - {center: [22.166, 34.039], radius: 3.0}
-      - {center: [20.328, 36.41], radius: 3.0}
-      - {center: [18.49, 38.78], radius: 3.0}
-      - {center: [16.651, 41.151], radius: 3.0}
-      - {center: [14.813, 43.522], radius: 3.0}
-      - {center: [12.974, 45.893], radius: 3.0}
-      - {center: [11.136, 48.263], radius: 3.0}
-      - {center: [36.873, 15.073], radius: 3.0}
-      - {center: [38.712, 12.703], radius: 3.0}
-      - {center: [40.55, 10.332], radius: 3.0}
-      - {center: [42.389, 7.961], radius: 3.0}
-      - {center: [44.227, 5.59], radius: 3.0}
-      - {center: [46.065, 3.22], radius: 3.0}
-      - {center: [47.904, 0.849], radius: 3.0}
-    oracle: {waypoints: [[16.093, 7.574], [40.228, 26.29]], planned_length: 30.5416, driven_length: 29.4968, optimal_time: 9.8323, step_limit: 59, oracle_steps: 30, min_clearance: 3.7995, buffer: 1.0}
-    metrics: {closest_obstacle: 3.8086, average_visibility: 6.7259, dispersion: 3.2419, characteristic_dimension: 9.1842, tortuosity: 1.0, score: 0.2925}
+      - {center: [13.203, 22.343], radius: 3.0}
+      - {center: [11.365, 24.714], radius: 3.0}
+      - {center: [9.527, 27.085], radius: 3.0}
+      - {center: [7.688, 29.455], radius: 3.0}
+      - {center: [5.85, 31.826], radius: 3.0}
+      - {center: [4.012, 34.197], radius: 3.0}
+      - {center: [2.173, 36.568], radius: 3.0}
+      - {center: [0.335, 38.938], radius: 3.0}
+      - {center: [20.251, 13.256], radius: 3.0}
+      - {center: [23.927, 8.514], radius: 3.0}
+      - {center: [25.766, 6.143], radius: 3.0}
+      - {center: [27.604, 3.773], radius: 3.0}
+      - {center: [29.443, 1.402], radius: 3.0}
+      - {center: [32.451, 19.553], radius: 3.0}
+      - {center: [30.612, 21.923], radius: 3.0}
+      - {center: [28.774, 24.294], radius: 3.0}
+      - {center: [26.936, 26.665], radius: 3.0}
+      - {center: [25.097, 29.036], radius: 3.0}
+      - {center: [23.259, 31.406], radius: 3.0}
+      - {center: [21.421, 33.777], radius: 3.0}
+      - {center: [19.582, 36.148], radius: 3.0}
+      - {center: [17.744, 38.518], radius: 3.0}
+      - {center: [15.905, 40.889], radius: 3.0}
+      - {center: [14.067, 43.26], radius: 3.0}
+      - {center: [12.229, 45.631], radius: 3.0}
+      - {center: [10.39, 48.001], radius: 3.0}
+      - {center: [39.498, 10.465], radius: 3.0}
+      - {center: [41.336, 8.094], radius: 3.0}
+      - {center: [43.175, 5.723], radius: 3.0}
+      - {center: [45.013, 3.353], radius: 3.0}
+      - {center: [46.852, 0.982], radius: 3.0}
+    oracle: {waypoints: [[16.093, 7.574], [13.75, 12.875], [14.125, 15.5], [15.625, 16.875], [19.25, 19.75], [25.25, 18.125], [29.25, 13.875], [32.125, 13.0], [34.25, 13.625], [37.5, 16.25], [40.125, 21.125], [40.228, 26.29]], planned_length: 47.2621, driven_length: 47.2507, optimal_time: 15.7502, step_limit: 95, oracle_steps: 60, min_clearance: 2.366, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7106, average_visibility: 6.1821, dispersion: 3.7382, characteristic_dimension: 5.5851, tortuosity: 1.5475, score: 0.4966}
   - name: offset_walls-medium-030
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 65
+    step_limit: 96
     start: {position: [6.48, 11.964], heading: 0.379}
     target: {center: [35.046, 29.645], radius: 2.0}
     obstacles:
-      - {center: [12.109, 23.265], radius: 3.0}
-      - {center: [10.53, 25.816], radius: 3.0}
-      - {center: [8.951, 28.367], radius: 3.0}
-      - {center: [7.372, 30.917], radius: 3.0}
-      - {center: [5.793, 33.468], radius: 3.0}
-      - {center: [4.214, 36.019], radius: 3.0}
-      - {center: [2.635, 38.57], radius: 3.0}
-      - {center: [1.056, 41.121], radius: 3.0}
-      - {center: [20.004, 10.51], radius: 3.0}
-      - {center: [21.583, 7.96], radius: 3.0}
-      - {center: [23.162, 5.409], radius: 3.0}
-      - {center: [24.741, 2.858], radius: 3.0}
-      - {center: [26.32, 0.307], radius: 3.0}
-      - {center: [24.863, 31.16], radius: 3.0}
-      - {center: [23.284, 33.71], radius: 3.0}
-      - {center: [21.705, 36.261], radius: 3.0}
-      - {center: [20.127, 38.812], radius: 3.0}
-      - {center: [18.548, 41.363], radius: 3.0}
-      - {center: [16.969, 43.914], radius: 3.0}
-      - {center: [15.39, 46.465], radius: 3.0}
-      - {center: [13.811, 49.016], radius: 3.0}
-      - {center: [32.758, 18.405], radius: 3.0}
-      - {center: [34.337, 15.854], radius: 3.0}
-      - {center: [35.916, 13.303], radius: 3.0}
-      - {center: [37.495, 10.753], radius: 3.0}
-      - {center: [39.074, 8.202], radius: 3.0}
-      - {center: [40.653, 5.651], radius: 3.0}
-      - {center: [42.232, 3.1], radius: 3.0}
-      - {center: [43.811, 0.549], radius: 3.0}
-    oracle: {waypoints: [[6.48, 11.964], [35.046, 29.645]], planned_length: 33.5952, driven_length: 32.4669, optimal_time: 10.8223, step_limit: 65, oracle_steps: 33, min_clearance: 3.4727, buffer: 1.0}
-    metrics: {closest_obstacle: 3.6468, average_visibility: 6.7439, dispersion: 3.0, characteristic_dimension: 9.312, tortuosity: 1.0, score: 0.2895}
+      - {center: [17.352, 16.22], radius: 3.0}
+      - {center: [15.773, 18.77], radius: 3.0}
+      - {center: [14.194, 21.321], radius: 3.0}
+      - {center: [12.615, 23.872], radius: 3.0}
+      - {center: [11.036, 26.423], radius: 3.0}
+      - {center: [9.457, 28.974], radius: 3.0}
+      - {center: [7.878, 31.525], radius: 3.0}
+      - {center: [6.299, 34.076], radius: 3.0}
+      - {center: [4.72, 36.626], radius: 3.0}
+      - {center: [3.142, 39.177], radius: 3.0}
+      - {center: [1.563, 41.728], radius: 3.0}
+      - {center: [23.405, 6.441], radius: 3.0}
+      - {center: [24.984, 3.89], radius: 3.0}
+      - {center: [26.563, 1.339], radius: 3.0}
+      - {center: [21.463, 35.229], radius: 3.0}
+      - {center: [19.884, 37.78], radius: 3.0}
+      - {center: [18.305, 40.331], radius: 3.0}
+      - {center: [16.726, 42.881], radius: 3.0}
+      - {center: [15.147, 45.432], radius: 3.0}
+      - {center: [13.568, 47.983], radius: 3.0}
+      - {center: [27.515, 25.451], radius: 3.0}
+      - {center: [29.094, 22.9], radius: 3.0}
+      - {center: [30.673, 20.349], radius: 3.0}
+      - {center: [32.252, 17.798], radius: 3.0}
+      - {center: [33.831, 15.247], radius: 3.0}
+      - {center: [35.41, 12.696], radius: 3.0}
+      - {center: [36.989, 10.145], radius: 3.0}
+      - {center: [38.568, 7.594], radius: 3.0}
+      - {center: [40.147, 5.044], radius: 3.0}
+      - {center: [41.726, 2.493], radius: 3.0}
+    oracle: {waypoints: [[6.48, 11.964], [17.625, 9.625], [19.125, 10.5], [22.5, 12.625], [23.625, 14.5], [22.0, 22.0], [21.125, 24.25], [21.375, 27.625], [22.5, 29.125], [25.375, 30.875], [27.375, 32.0], [35.046, 29.645]], planned_length: 48.3314, driven_length: 47.7855, optimal_time: 15.9285, step_limit: 96, oracle_steps: 58, min_clearance: 2.5163, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7165, average_visibility: 6.2087, dispersion: 3.641, characteristic_dimension: 5.6456, tortuosity: 1.4386, score: 0.4823}
   - name: offset_walls-medium-031
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 63
+    step_limit: 95
     start: {position: [36.423, 26.439], heading: 2.38}
     target: {center: [6.412, 39.565], radius: 2.0}
     obstacles:
-      - {center: [25.293, 22.812], radius: 3.0}
-      - {center: [24.091, 20.063], radius: 3.0}
-      - {center: [22.889, 17.314], radius: 3.0}
-      - {center: [21.687, 14.566], radius: 3.0}
-      - {center: [20.485, 11.817], radius: 3.0}
-      - {center: [19.282, 9.069], radius: 3.0}
-      - {center: [18.08, 6.32], radius: 3.0}
-      - {center: [16.878, 3.572], radius: 3.0}
-      - {center: [15.676, 0.823], radius: 3.0}
-      - {center: [31.304, 36.555], radius: 3.0}
-      - {center: [32.506, 39.303], radius: 3.0}
-      - {center: [33.709, 42.052], radius: 3.0}
-      - {center: [34.911, 44.8], radius: 3.0}
-      - {center: [36.113, 47.549], radius: 3.0}
-      - {center: [11.55, 28.823], radius: 3.0}
-      - {center: [10.348, 26.074], radius: 3.0}
-      - {center: [9.146, 23.325], radius: 3.0}
-      - {center: [7.944, 20.577], radius: 3.0}
-      - {center: [6.742, 17.828], radius: 3.0}
-      - {center: [5.54, 15.08], radius: 3.0}
-      - {center: [4.337, 12.331], radius: 3.0}
-      - {center: [3.135, 9.582], radius: 3.0}
-      - {center: [1.933, 6.834], radius: 3.0}
-      - {center: [0.731, 4.085], radius: 3.0}
-      - {center: [17.561, 42.566], radius: 3.0}
-      - {center: [18.764, 45.314], radius: 3.0}
-      - {center: [19.966, 48.063], radius: 3.0}
-    oracle: {waypoints: [[36.423, 26.439], [6.412, 39.565]], planned_length: 32.7559, driven_length: 31.32, optimal_time: 10.44, step_limit: 63, oracle_steps: 32, min_clearance: 4.3229, buffer: 1.0}
-    metrics: {closest_obstacle: 4.2172, average_visibility: 6.7585, dispersion: 3.1579, characteristic_dimension: 9.0058, tortuosity: 1.0, score: 0.2778}
+      - {center: [22.502, 18.302], radius: 3.0}
+      - {center: [21.3, 15.554], radius: 3.0}
+      - {center: [20.098, 12.805], radius: 3.0}
+      - {center: [18.896, 10.056], radius: 3.0}
+      - {center: [17.694, 7.308], radius: 3.0}
+      - {center: [16.492, 4.559], radius: 3.0}
+      - {center: [15.289, 1.811], radius: 3.0}
+      - {center: [27.111, 28.838], radius: 3.0}
+      - {center: [28.313, 31.587], radius: 3.0}
+      - {center: [29.515, 34.336], radius: 3.0}
+      - {center: [30.717, 37.084], radius: 3.0}
+      - {center: [31.919, 39.833], radius: 3.0}
+      - {center: [33.122, 42.581], radius: 3.0}
+      - {center: [34.324, 45.33], radius: 3.0}
+      - {center: [35.526, 48.079], radius: 3.0}
+      - {center: [15.744, 36.539], radius: 3.0}
+      - {center: [14.542, 33.79], radius: 3.0}
+      - {center: [13.34, 31.042], radius: 3.0}
+      - {center: [12.137, 28.293], radius: 3.0}
+      - {center: [10.935, 25.544], radius: 3.0}
+      - {center: [9.733, 22.796], radius: 3.0}
+      - {center: [8.531, 20.047], radius: 3.0}
+      - {center: [7.329, 17.299], radius: 3.0}
+      - {center: [6.126, 14.55], radius: 3.0}
+      - {center: [4.924, 11.801], radius: 3.0}
+      - {center: [3.722, 9.053], radius: 3.0}
+      - {center: [2.52, 6.304], radius: 3.0}
+      - {center: [1.318, 3.556], radius: 3.0}
+      - {center: [0.116, 0.807], radius: 3.0}
+      - {center: [20.352, 47.075], radius: 3.0}
+      - {center: [21.554, 49.824], radius: 3.0}
+    oracle: {waypoints: [[36.423, 26.439], [27.875, 22.375], [24.125, 23.875], [22.0, 24.75], [20.75, 27.5], [22.125, 37.875], [21.0, 40.375], [19.5, 41.125], [15.875, 42.75], [14.25, 42.875], [6.412, 39.565]], planned_length: 47.8175, driven_length: 47.0519, optimal_time: 15.684, step_limit: 95, oracle_steps: 59, min_clearance: 2.5859, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7183, average_visibility: 6.1842, dispersion: 3.6891, characteristic_dimension: 5.5026, tortuosity: 1.4598, score: 0.4887}
   - name: offset_walls-medium-032
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 95
+    step_limit: 97
     start: {position: [38.387, 24.245], heading: 2.125}
     target: {center: [7.698, 41.517], radius: 2.0}
     obstacles:
@@ -1294,13 +1309,13 @@ layouts:
       - {center: [2.565, 14.238], radius: 3.0}
       - {center: [1.094, 11.623], radius: 3.0}
       - {center: [21.448, 47.789], radius: 3.0}
-    oracle: {waypoints: [[38.387, 24.245], [25.125, 23.375], [23.125, 24.375], [20.625, 26.875], [21.375, 38.625], [20.625, 40.625], [19.125, 42.375], [16.625, 43.375], [13.875, 43.125], [7.698, 41.517]], planned_length: 47.1137, driven_length: 47.0207, optimal_time: 15.6736, step_limit: 95, oracle_steps: 50, min_clearance: 2.3193, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5011, average_visibility: 6.1703, dispersion: 3.5053, characteristic_dimension: 5.5778, tortuosity: 1.3379, score: 0.4786}
+    oracle: {waypoints: [[38.387, 24.245], [25.75, 22.75], [22.25, 24.625], [20.625, 25.875], [21.5, 39.5], [21.375, 41.125], [20.0, 42.0], [16.125, 44.125], [13.5, 43.875], [7.698, 41.517]], planned_length: 48.9777, driven_length: 48.3526, optimal_time: 16.1175, step_limit: 97, oracle_steps: 62, min_clearance: 2.4711, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5112, average_visibility: 6.2079, dispersion: 3.6041, characteristic_dimension: 5.5773, tortuosity: 1.3908, score: 0.4853}
   - name: offset_walls-medium-033
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 91
+    step_limit: 94
     start: {position: [44.262, 32.846], heading: -2.542}
     target: {center: [20.021, 12.658], radius: 2.0}
     obstacles:
@@ -1336,13 +1351,13 @@ layouts:
       - {center: [7.135, 43.584], radius: 3.0}
       - {center: [5.215, 45.889], radius: 3.0}
       - {center: [3.296, 48.194], radius: 3.0}
-    oracle: {waypoints: [[44.262, 32.846], [37.375, 34.375], [35.125, 34.125], [33.125, 32.875], [31.375, 30.375], [31.875, 22.625], [33.375, 20.625], [33.875, 18.375], [33.625, 16.375], [32.375, 14.375], [29.875, 12.625], [20.021, 12.658]], planned_length: 44.5794, driven_length: 45.4016, optimal_time: 15.1339, step_limit: 91, oracle_steps: 48, min_clearance: 2.0029, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5166, average_visibility: 6.0827, dispersion: 3.6778, characteristic_dimension: 5.5442, tortuosity: 1.4131, score: 0.4934}
+    oracle: {waypoints: [[44.262, 32.846], [37.75, 35.25], [35.5, 35.0], [32.375, 32.375], [30.75, 30.5], [32.25, 23.375], [34.25, 20.75], [34.75, 18.5], [34.375, 16.0], [33.125, 14.875], [29.5, 11.75], [20.021, 12.658]], planned_length: 47.1721, driven_length: 46.5705, optimal_time: 15.5235, step_limit: 94, oracle_steps: 60, min_clearance: 2.4811, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7191, average_visibility: 6.1541, dispersion: 3.7684, characteristic_dimension: 5.5442, tortuosity: 1.4953, score: 0.494}
   - name: offset_walls-medium-034
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 90
+    step_limit: 93
     start: {position: [34.072, 11.921], heading: 2.799}
     target: {center: [8.348, 27.609], radius: 2.0}
     obstacles:
@@ -1378,141 +1393,141 @@ layouts:
       - {center: [27.988, 42.889], radius: 3.0}
       - {center: [29.55, 45.45], radius: 3.0}
       - {center: [31.112, 48.012], radius: 3.0}
-    oracle: {waypoints: [[34.072, 11.921], [33.875, 18.875], [32.625, 21.125], [30.125, 23.125], [23.875, 22.875], [18.875, 17.875], [16.625, 16.875], [14.125, 16.875], [12.125, 17.875], [8.375, 22.125], [8.348, 27.609]], planned_length: 44.4086, driven_length: 44.5076, optimal_time: 14.8359, step_limit: 90, oracle_steps: 48, min_clearance: 2.4146, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5089, average_visibility: 6.0873, dispersion: 3.6872, characteristic_dimension: 5.6331, tortuosity: 1.4739, score: 0.498}
+    oracle: {waypoints: [[34.072, 11.921], [34.625, 19.125], [33.5, 21.125], [29.375, 23.625], [23.875, 22.875], [19.5, 17.25], [16.75, 16.0], [14.75, 16.125], [11.25, 18.25], [8.375, 22.125], [8.348, 27.609]], planned_length: 46.4487, driven_length: 46.3299, optimal_time: 15.4433, step_limit: 93, oracle_steps: 59, min_clearance: 2.3768, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7196, average_visibility: 6.145, dispersion: 3.7433, characteristic_dimension: 5.6312, tortuosity: 1.5416, score: 0.4961}
   - name: offset_walls-medium-035
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 129
+    step_limit: 95
     start: {position: [41.866, 16.759], heading: 2.989}
     target: {center: [13.601, 34.824], radius: 2.0}
     obstacles:
-      - {center: [21.617, 8.382], radius: 3.0}
-      - {center: [20.002, 5.854], radius: 3.0}
-      - {center: [18.386, 3.327], radius: 3.0}
-      - {center: [16.771, 0.799], radius: 3.0}
-      - {center: [27.272, 17.23], radius: 3.0}
-      - {center: [28.888, 19.757], radius: 3.0}
-      - {center: [30.503, 22.285], radius: 3.0}
-      - {center: [32.119, 24.813], radius: 3.0}
-      - {center: [33.734, 27.341], radius: 3.0}
-      - {center: [35.35, 29.869], radius: 3.0}
-      - {center: [36.965, 32.397], radius: 3.0}
-      - {center: [38.581, 34.924], radius: 3.0}
-      - {center: [40.197, 37.452], radius: 3.0}
-      - {center: [41.812, 39.98], radius: 3.0}
-      - {center: [43.428, 42.508], radius: 3.0}
-      - {center: [45.043, 45.036], radius: 3.0}
-      - {center: [46.659, 47.564], radius: 3.0}
-      - {center: [24.431, 35.067], radius: 3.0}
-      - {center: [22.815, 32.539], radius: 3.0}
-      - {center: [21.2, 30.012], radius: 3.0}
-      - {center: [19.584, 27.484], radius: 3.0}
-      - {center: [17.968, 24.956], radius: 3.0}
-      - {center: [16.353, 22.428], radius: 3.0}
-      - {center: [14.737, 19.9], radius: 3.0}
-      - {center: [13.122, 17.372], radius: 3.0}
-      - {center: [11.506, 14.845], radius: 3.0}
-      - {center: [9.891, 12.317], radius: 3.0}
-      - {center: [8.275, 9.789], radius: 3.0}
-      - {center: [6.659, 7.261], radius: 3.0}
-      - {center: [5.044, 4.733], radius: 3.0}
-      - {center: [3.428, 2.205], radius: 3.0}
-      - {center: [30.085, 43.915], radius: 3.0}
-      - {center: [31.701, 46.442], radius: 3.0}
-      - {center: [33.316, 48.97], radius: 3.0}
-    oracle: {waypoints: [[41.866, 16.759], [27.875, 12.125], [25.375, 12.375], [23.375, 13.875], [22.125, 16.125], [22.625, 21.125], [29.375, 33.625], [29.625, 35.625], [28.625, 38.125], [26.875, 39.625], [24.875, 40.125], [23.125, 40.125], [13.601, 34.824]], planned_length: 63.2803, driven_length: 64.3921, optimal_time: 21.464, step_limit: 129, oracle_steps: 66, min_clearance: 1.7901, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0115, average_visibility: 5.7754, dispersion: 3.4353, characteristic_dimension: 4.6278, tortuosity: 1.8864, score: 0.5667}
+      - {center: [24.673, 11.77], radius: 3.0}
+      - {center: [23.057, 9.242], radius: 3.0}
+      - {center: [21.442, 6.714], radius: 3.0}
+      - {center: [19.826, 4.187], radius: 3.0}
+      - {center: [18.21, 1.659], radius: 3.0}
+      - {center: [30.866, 21.46], radius: 3.0}
+      - {center: [32.481, 23.988], radius: 3.0}
+      - {center: [34.097, 26.516], radius: 3.0}
+      - {center: [35.713, 29.044], radius: 3.0}
+      - {center: [37.328, 31.571], radius: 3.0}
+      - {center: [38.944, 34.099], radius: 3.0}
+      - {center: [40.559, 36.627], radius: 3.0}
+      - {center: [42.175, 39.155], radius: 3.0}
+      - {center: [43.79, 41.683], radius: 3.0}
+      - {center: [45.406, 44.211], radius: 3.0}
+      - {center: [47.022, 46.738], radius: 3.0}
+      - {center: [48.637, 49.266], radius: 3.0}
+      - {center: [20.837, 30.837], radius: 3.0}
+      - {center: [19.221, 28.309], radius: 3.0}
+      - {center: [17.606, 25.781], radius: 3.0}
+      - {center: [15.99, 23.253], radius: 3.0}
+      - {center: [14.375, 20.725], radius: 3.0}
+      - {center: [12.759, 18.198], radius: 3.0}
+      - {center: [11.143, 15.67], radius: 3.0}
+      - {center: [9.528, 13.142], radius: 3.0}
+      - {center: [7.912, 10.614], radius: 3.0}
+      - {center: [6.297, 8.086], radius: 3.0}
+      - {center: [4.681, 5.559], radius: 3.0}
+      - {center: [3.066, 3.031], radius: 3.0}
+      - {center: [1.45, 0.503], radius: 3.0}
+      - {center: [27.03, 40.527], radius: 3.0}
+      - {center: [28.646, 43.055], radius: 3.0}
+      - {center: [30.261, 45.582], radius: 3.0}
+      - {center: [31.877, 48.11], radius: 3.0}
+    oracle: {waypoints: [[41.866, 16.759], [30.375, 15.0], [27.125, 17.0], [24.75, 19.25], [26.625, 28.0], [27.25, 29.625], [27.125, 32.5], [26.375, 34.125], [23.25, 36.125], [21.375, 37.25], [19.125, 37.125], [13.601, 34.824]], planned_length: 48.204, driven_length: 47.0006, optimal_time: 15.6669, step_limit: 95, oracle_steps: 57, min_clearance: 2.4676, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5177, average_visibility: 6.2067, dispersion: 3.5773, characteristic_dimension: 5.6702, tortuosity: 1.437, score: 0.4874}
   - name: offset_walls-medium-036
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 126
+    step_limit: 92
     start: {position: [23.66, 13.123], heading: 0.484}
     target: {center: [41.162, 39.075], radius: 2.0}
     obstacles:
-      - {center: [14.976, 30.669], radius: 3.0}
-      - {center: [12.489, 32.346], radius: 3.0}
-      - {center: [10.002, 34.024], radius: 3.0}
-      - {center: [7.514, 35.701], radius: 3.0}
-      - {center: [5.027, 37.379], radius: 3.0}
-      - {center: [2.54, 39.056], radius: 3.0}
-      - {center: [0.053, 40.733], radius: 3.0}
-      - {center: [23.681, 24.798], radius: 3.0}
-      - {center: [26.169, 23.121], radius: 3.0}
-      - {center: [28.656, 21.443], radius: 3.0}
-      - {center: [31.143, 19.766], radius: 3.0}
-      - {center: [33.63, 18.088], radius: 3.0}
-      - {center: [36.118, 16.411], radius: 3.0}
-      - {center: [38.605, 14.734], radius: 3.0}
-      - {center: [41.092, 13.056], radius: 3.0}
-      - {center: [43.579, 11.379], radius: 3.0}
-      - {center: [46.066, 9.701], radius: 3.0}
-      - {center: [48.554, 8.024], radius: 3.0}
-      - {center: [41.295, 27.393], radius: 3.0}
-      - {center: [38.807, 29.071], radius: 3.0}
-      - {center: [36.32, 30.748], radius: 3.0}
-      - {center: [33.833, 32.426], radius: 3.0}
-      - {center: [31.346, 34.103], radius: 3.0}
-      - {center: [28.859, 35.78], radius: 3.0}
-      - {center: [26.371, 37.458], radius: 3.0}
-      - {center: [23.884, 39.135], radius: 3.0}
-      - {center: [21.397, 40.813], radius: 3.0}
-      - {center: [18.91, 42.49], radius: 3.0}
-      - {center: [16.422, 44.167], radius: 3.0}
-      - {center: [13.935, 45.845], radius: 3.0}
-      - {center: [11.448, 47.522], radius: 3.0}
-      - {center: [8.961, 49.2], radius: 3.0}
-      - {center: [50.0, 21.522], radius: 3.0}
-    oracle: {waypoints: [[23.66, 13.123], [18.625, 23.625], [18.625, 26.125], [19.625, 27.875], [21.625, 29.875], [27.875, 29.875], [39.875, 22.375], [42.625, 22.375], [44.375, 23.375], [45.625, 24.625], [46.375, 26.625], [46.375, 28.625], [41.162, 39.075]], planned_length: 61.739, driven_length: 62.7903, optimal_time: 20.9301, step_limit: 126, oracle_steps: 67, min_clearance: 1.8025, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0082, average_visibility: 5.6373, dispersion: 3.7903, characteristic_dimension: 4.6539, tortuosity: 1.9724, score: 0.5837}
+      - {center: [18.288, 27.531], radius: 3.0}
+      - {center: [15.8, 29.208], radius: 3.0}
+      - {center: [13.313, 30.886], radius: 3.0}
+      - {center: [10.826, 32.563], radius: 3.0}
+      - {center: [8.339, 34.241], radius: 3.0}
+      - {center: [5.851, 35.918], radius: 3.0}
+      - {center: [3.364, 37.595], radius: 3.0}
+      - {center: [0.877, 39.273], radius: 3.0}
+      - {center: [27.822, 21.101], radius: 3.0}
+      - {center: [30.309, 19.424], radius: 3.0}
+      - {center: [32.796, 17.746], radius: 3.0}
+      - {center: [35.284, 16.069], radius: 3.0}
+      - {center: [37.771, 14.391], radius: 3.0}
+      - {center: [40.258, 12.714], radius: 3.0}
+      - {center: [42.745, 11.036], radius: 3.0}
+      - {center: [45.233, 9.359], radius: 3.0}
+      - {center: [47.72, 7.682], radius: 3.0}
+      - {center: [37.443, 30.896], radius: 3.0}
+      - {center: [34.956, 32.573], radius: 3.0}
+      - {center: [32.469, 34.25], radius: 3.0}
+      - {center: [29.981, 35.928], radius: 3.0}
+      - {center: [27.494, 37.605], radius: 3.0}
+      - {center: [25.007, 39.283], radius: 3.0}
+      - {center: [22.52, 40.96], radius: 3.0}
+      - {center: [20.032, 42.637], radius: 3.0}
+      - {center: [17.545, 44.315], radius: 3.0}
+      - {center: [15.058, 45.992], radius: 3.0}
+      - {center: [12.571, 47.67], radius: 3.0}
+      - {center: [10.084, 49.347], radius: 3.0}
+      - {center: [46.977, 24.466], radius: 3.0}
+      - {center: [49.465, 22.788], radius: 3.0}
+    oracle: {waypoints: [[23.66, 13.123], [21.25, 21.625], [22.25, 23.125], [25.375, 27.125], [33.125, 26.0], [35.625, 24.625], [39.25, 24.625], [40.875, 25.75], [43.25, 29.25], [44.0, 31.375], [41.162, 39.075]], planned_length: 46.6911, driven_length: 45.9136, optimal_time: 15.3045, step_limit: 92, oracle_steps: 61, min_clearance: 2.5092, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6101, average_visibility: 6.1465, dispersion: 3.8936, characteristic_dimension: 5.7065, tortuosity: 1.4916, score: 0.4981}
   - name: offset_walls-medium-037
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 69
+    step_limit: 100
     start: {position: [15.301, 8.554], heading: 0.733}
     target: {center: [37.694, 36.569], radius: 2.0}
     obstacles:
-      - {center: [16.65, 21.242], radius: 3.0}
-      - {center: [14.307, 23.115], radius: 3.0}
-      - {center: [11.964, 24.988], radius: 3.0}
-      - {center: [9.62, 26.861], radius: 3.0}
-      - {center: [7.277, 28.734], radius: 3.0}
-      - {center: [4.934, 30.607], radius: 3.0}
-      - {center: [2.59, 32.48], radius: 3.0}
-      - {center: [0.247, 34.353], radius: 3.0}
-      - {center: [28.367, 11.876], radius: 3.0}
-      - {center: [30.711, 10.003], radius: 3.0}
-      - {center: [33.054, 8.13], radius: 3.0}
-      - {center: [35.398, 6.257], radius: 3.0}
-      - {center: [37.741, 4.384], radius: 3.0}
-      - {center: [40.084, 2.511], radius: 3.0}
-      - {center: [42.428, 0.638], radius: 3.0}
-      - {center: [26.016, 32.959], radius: 3.0}
-      - {center: [23.673, 34.832], radius: 3.0}
-      - {center: [21.329, 36.705], radius: 3.0}
-      - {center: [18.986, 38.578], radius: 3.0}
-      - {center: [16.642, 40.451], radius: 3.0}
-      - {center: [14.299, 42.324], radius: 3.0}
-      - {center: [11.956, 44.197], radius: 3.0}
-      - {center: [9.612, 46.07], radius: 3.0}
-      - {center: [7.269, 47.944], radius: 3.0}
-      - {center: [4.925, 49.817], radius: 3.0}
-      - {center: [37.733, 23.593], radius: 3.0}
-      - {center: [40.076, 21.72], radius: 3.0}
-      - {center: [42.42, 19.847], radius: 3.0}
-      - {center: [44.763, 17.974], radius: 3.0}
-      - {center: [47.106, 16.101], radius: 3.0}
-      - {center: [49.45, 14.228], radius: 3.0}
-    oracle: {waypoints: [[15.301, 8.554], [37.694, 36.569]], planned_length: 35.8648, driven_length: 34.4729, optimal_time: 11.491, step_limit: 69, oracle_steps: 35, min_clearance: 3.701, buffer: 1.0}
-    metrics: {closest_obstacle: 3.8684, average_visibility: 6.7674, dispersion: 2.8138, characteristic_dimension: 9.1451, tortuosity: 1.0, score: 0.2791}
+      - {center: [13.018, 25.105], radius: 3.0}
+      - {center: [10.674, 26.979], radius: 3.0}
+      - {center: [8.331, 28.852], radius: 3.0}
+      - {center: [5.988, 30.725], radius: 3.0}
+      - {center: [3.644, 32.598], radius: 3.0}
+      - {center: [1.301, 34.471], radius: 3.0}
+      - {center: [22.001, 17.925], radius: 3.0}
+      - {center: [24.344, 16.052], radius: 3.0}
+      - {center: [26.688, 14.179], radius: 3.0}
+      - {center: [29.031, 12.306], radius: 3.0}
+      - {center: [31.374, 10.433], radius: 3.0}
+      - {center: [33.718, 8.56], radius: 3.0}
+      - {center: [36.061, 6.687], radius: 3.0}
+      - {center: [38.404, 4.813], radius: 3.0}
+      - {center: [40.748, 2.94], radius: 3.0}
+      - {center: [43.091, 1.067], radius: 3.0}
+      - {center: [32.383, 26.91], radius: 3.0}
+      - {center: [30.039, 28.783], radius: 3.0}
+      - {center: [27.696, 30.656], radius: 3.0}
+      - {center: [25.352, 32.529], radius: 3.0}
+      - {center: [23.009, 34.402], radius: 3.0}
+      - {center: [20.666, 36.275], radius: 3.0}
+      - {center: [18.322, 38.148], radius: 3.0}
+      - {center: [15.979, 40.021], radius: 3.0}
+      - {center: [13.635, 41.894], radius: 3.0}
+      - {center: [11.292, 43.768], radius: 3.0}
+      - {center: [8.949, 45.641], radius: 3.0}
+      - {center: [6.605, 47.514], radius: 3.0}
+      - {center: [4.262, 49.387], radius: 3.0}
+      - {center: [41.366, 19.729], radius: 3.0}
+      - {center: [43.709, 17.856], radius: 3.0}
+      - {center: [46.052, 15.983], radius: 3.0}
+      - {center: [48.396, 14.11], radius: 3.0}
+    oracle: {waypoints: [[15.301, 8.554], [15.875, 19.375], [18.25, 22.5], [20.0, 24.125], [28.0, 22.125], [28.75, 21.5], [31.25, 20.5], [34.125, 20.625], [35.375, 21.5], [35.75, 22.0], [36.0, 22.25], [38.25, 25.125], [38.875, 27.25], [37.694, 36.569]], planned_length: 49.7059, driven_length: 49.5953, optimal_time: 16.5318, step_limit: 100, oracle_steps: 60, min_clearance: 2.4751, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5307, average_visibility: 6.2392, dispersion: 3.46, characteristic_dimension: 5.5666, tortuosity: 1.3859, score: 0.4798}
   - name: offset_walls-medium-038
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 95
+    step_limit: 97
     start: {position: [10.491, 17.075], heading: 0.703}
     target: {center: [31.328, 43.93], radius: 2.0}
     obstacles:
@@ -1549,293 +1564,299 @@ layouts:
       - {center: [43.456, 22.327], radius: 3.0}
       - {center: [45.826, 20.488], radius: 3.0}
       - {center: [48.197, 18.649], radius: 3.0}
-    oracle: {waypoints: [[10.491, 17.075], [20.375, 19.625], [22.125, 20.875], [23.875, 23.125], [23.375, 30.375], [19.625, 34.125], [18.875, 36.625], [19.125, 38.875], [20.375, 40.875], [24.625, 43.875], [31.328, 43.93]], planned_length: 46.917, driven_length: 47.1019, optimal_time: 15.7006, step_limit: 95, oracle_steps: 49, min_clearance: 1.9354, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5011, average_visibility: 6.1459, dispersion: 3.8624, characteristic_dimension: 5.5851, tortuosity: 1.3803, score: 0.4927}
+    oracle: {waypoints: [[10.491, 17.075], [20.5, 18.75], [21.75, 20.0], [24.625, 23.75], [23.125, 29.875], [18.875, 33.75], [18.0, 36.625], [18.375, 38.5], [20.75, 41.625], [24.625, 43.875], [31.328, 43.93]], planned_length: 48.7251, driven_length: 48.3948, optimal_time: 16.1316, step_limit: 97, oracle_steps: 59, min_clearance: 2.4131, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7328, average_visibility: 6.1976, dispersion: 3.9898, characteristic_dimension: 5.5847, tortuosity: 1.4335, score: 0.4913}
   - name: offset_walls-medium-039
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 129
+    step_limit: 96
     start: {position: [44.284, 22.484], heading: 2.449}
     target: {center: [13.15, 34.567], radius: 2.0}
     obstacles:
-      - {center: [29.389, 10.517], radius: 3.0}
-      - {center: [28.303, 7.72], radius: 3.0}
-      - {center: [27.218, 4.924], radius: 3.0}
-      - {center: [26.132, 2.127], radius: 3.0}
-      - {center: [33.187, 20.306], radius: 3.0}
-      - {center: [34.273, 23.103], radius: 3.0}
-      - {center: [35.358, 25.899], radius: 3.0}
-      - {center: [36.444, 28.696], radius: 3.0}
-      - {center: [37.529, 31.493], radius: 3.0}
-      - {center: [38.614, 34.29], radius: 3.0}
-      - {center: [39.7, 37.087], radius: 3.0}
-      - {center: [40.785, 39.883], radius: 3.0}
-      - {center: [41.871, 42.68], radius: 3.0}
-      - {center: [42.956, 45.477], radius: 3.0}
-      - {center: [44.041, 48.274], radius: 3.0}
-      - {center: [26.885, 37.233], radius: 3.0}
-      - {center: [25.799, 34.436], radius: 3.0}
-      - {center: [24.714, 31.639], radius: 3.0}
-      - {center: [23.628, 28.843], radius: 3.0}
-      - {center: [22.543, 26.046], radius: 3.0}
-      - {center: [21.458, 23.249], radius: 3.0}
-      - {center: [20.372, 20.452], radius: 3.0}
-      - {center: [19.287, 17.656], radius: 3.0}
-      - {center: [18.201, 14.859], radius: 3.0}
-      - {center: [17.116, 12.062], radius: 3.0}
-      - {center: [16.031, 9.265], radius: 3.0}
-      - {center: [14.945, 6.469], radius: 3.0}
-      - {center: [13.86, 3.672], radius: 3.0}
-      - {center: [12.774, 0.875], radius: 3.0}
-      - {center: [30.684, 47.022], radius: 3.0}
-      - {center: [31.769, 49.818], radius: 3.0}
-    oracle: {waypoints: [[44.284, 22.484], [35.375, 15.625], [32.875, 15.125], [30.625, 15.875], [28.125, 18.125], [28.125, 25.875], [31.875, 36.125], [32.125, 37.375], [31.375, 39.875], [29.625, 41.625], [27.375, 42.375], [25.125, 42.125], [13.15, 34.567]], planned_length: 63.3485, driven_length: 64.2648, optimal_time: 21.4216, step_limit: 129, oracle_steps: 68, min_clearance: 1.7067, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0074, average_visibility: 5.7608, dispersion: 3.5294, characteristic_dimension: 4.5047, tortuosity: 1.8969, score: 0.5724}
+      - {center: [31.716, 14.441], radius: 3.0}
+      - {center: [30.63, 11.644], radius: 3.0}
+      - {center: [29.545, 8.848], radius: 3.0}
+      - {center: [28.46, 6.051], radius: 3.0}
+      - {center: [27.374, 3.254], radius: 3.0}
+      - {center: [26.289, 0.457], radius: 3.0}
+      - {center: [35.877, 25.162], radius: 3.0}
+      - {center: [36.962, 27.959], radius: 3.0}
+      - {center: [38.047, 30.756], radius: 3.0}
+      - {center: [39.133, 33.552], radius: 3.0}
+      - {center: [40.218, 36.349], radius: 3.0}
+      - {center: [41.304, 39.146], radius: 3.0}
+      - {center: [42.389, 41.943], radius: 3.0}
+      - {center: [43.474, 44.739], radius: 3.0}
+      - {center: [44.56, 47.536], radius: 3.0}
+      - {center: [24.196, 32.377], radius: 3.0}
+      - {center: [23.11, 29.58], radius: 3.0}
+      - {center: [22.025, 26.783], radius: 3.0}
+      - {center: [20.939, 23.987], radius: 3.0}
+      - {center: [19.854, 21.19], radius: 3.0}
+      - {center: [18.769, 18.393], radius: 3.0}
+      - {center: [17.683, 15.596], radius: 3.0}
+      - {center: [16.598, 12.8], radius: 3.0}
+      - {center: [15.512, 10.003], radius: 3.0}
+      - {center: [14.427, 7.206], radius: 3.0}
+      - {center: [13.342, 4.409], radius: 3.0}
+      - {center: [12.256, 1.612], radius: 3.0}
+      - {center: [28.356, 43.098], radius: 3.0}
+      - {center: [29.442, 45.895], radius: 3.0}
+      - {center: [30.527, 48.691], radius: 3.0}
+    oracle: {waypoints: [[44.284, 22.484], [37.0, 18.75], [35.25, 19.25], [31.625, 20.625], [29.625, 23.375], [30.625, 33.375], [29.625, 36.0], [27.75, 37.125], [23.5, 38.875], [21.125, 38.125], [13.15, 34.567]], planned_length: 48.1477, driven_length: 47.9307, optimal_time: 15.9769, step_limit: 96, oracle_steps: 59, min_clearance: 2.5405, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7448, average_visibility: 6.1962, dispersion: 3.6289, characteristic_dimension: 5.5025, tortuosity: 1.4417, score: 0.4842}
   - name: offset_walls-medium-040
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 127
+    step_limit: 94
     start: {position: [35.556, 10.104], heading: 1.998}
     target: {center: [12.387, 32.018], radius: 2.0}
     obstacles:
-      - {center: [32.38, 21.502], radius: 3.0}
-      - {center: [30.318, 19.322], radius: 3.0}
-      - {center: [28.257, 17.142], radius: 3.0}
-      - {center: [26.195, 14.963], radius: 3.0}
-      - {center: [24.134, 12.783], radius: 3.0}
-      - {center: [22.073, 10.604], radius: 3.0}
-      - {center: [20.011, 8.424], radius: 3.0}
-      - {center: [17.95, 6.245], radius: 3.0}
-      - {center: [15.888, 4.065], radius: 3.0}
-      - {center: [13.827, 1.886], radius: 3.0}
-      - {center: [39.595, 29.13], radius: 3.0}
-      - {center: [41.656, 31.31], radius: 3.0}
-      - {center: [43.718, 33.489], radius: 3.0}
-      - {center: [45.779, 35.669], radius: 3.0}
-      - {center: [47.841, 37.848], radius: 3.0}
-      - {center: [49.902, 40.028], radius: 3.0}
-      - {center: [7.17, 12.311], radius: 3.0}
-      - {center: [5.109, 10.131], radius: 3.0}
-      - {center: [3.047, 7.952], radius: 3.0}
-      - {center: [0.986, 5.772], radius: 3.0}
-      - {center: [14.385, 19.939], radius: 3.0}
-      - {center: [16.446, 22.119], radius: 3.0}
-      - {center: [18.508, 24.298], radius: 3.0}
-      - {center: [20.569, 26.478], radius: 3.0}
-      - {center: [22.631, 28.658], radius: 3.0}
-      - {center: [24.692, 30.837], radius: 3.0}
-      - {center: [26.754, 33.017], radius: 3.0}
-      - {center: [28.815, 35.196], radius: 3.0}
-      - {center: [30.877, 37.376], radius: 3.0}
-      - {center: [32.938, 39.555], radius: 3.0}
-      - {center: [35.0, 41.735], radius: 3.0}
-      - {center: [37.061, 43.914], radius: 3.0}
-      - {center: [39.122, 46.094], radius: 3.0}
-      - {center: [41.184, 48.273], radius: 3.0}
-    oracle: {waypoints: [[35.556, 10.104], [37.625, 21.625], [36.875, 24.125], [34.375, 26.625], [29.875, 26.375], [16.875, 15.375], [14.875, 14.875], [13.125, 14.875], [11.375, 15.875], [9.875, 17.375], [9.375, 19.125], [9.375, 21.375], [12.387, 32.018]], planned_length: 62.4667, driven_length: 63.1065, optimal_time: 21.0355, step_limit: 127, oracle_steps: 65, min_clearance: 1.8165, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0021, average_visibility: 5.7499, dispersion: 3.5936, characteristic_dimension: 4.5033, tortuosity: 1.9588, score: 0.5779}
+      - {center: [29.145, 16.99], radius: 3.0}
+      - {center: [27.084, 14.811], radius: 3.0}
+      - {center: [25.022, 12.631], radius: 3.0}
+      - {center: [22.961, 10.452], radius: 3.0}
+      - {center: [20.9, 8.272], radius: 3.0}
+      - {center: [18.838, 6.093], radius: 3.0}
+      - {center: [16.777, 3.913], radius: 3.0}
+      - {center: [14.715, 1.733], radius: 3.0}
+      - {center: [37.048, 25.345], radius: 3.0}
+      - {center: [39.109, 27.525], radius: 3.0}
+      - {center: [41.17, 29.704], radius: 3.0}
+      - {center: [43.232, 31.884], radius: 3.0}
+      - {center: [45.293, 34.063], radius: 3.0}
+      - {center: [47.355, 36.243], radius: 3.0}
+      - {center: [49.416, 38.423], radius: 3.0}
+      - {center: [9.717, 16.096], radius: 3.0}
+      - {center: [7.656, 13.916], radius: 3.0}
+      - {center: [5.594, 11.737], radius: 3.0}
+      - {center: [3.533, 9.557], radius: 3.0}
+      - {center: [1.471, 7.377], radius: 3.0}
+      - {center: [17.619, 24.451], radius: 3.0}
+      - {center: [19.681, 26.63], radius: 3.0}
+      - {center: [21.742, 28.81], radius: 3.0}
+      - {center: [23.804, 30.989], radius: 3.0}
+      - {center: [25.865, 33.169], radius: 3.0}
+      - {center: [27.927, 35.348], radius: 3.0}
+      - {center: [29.988, 37.528], radius: 3.0}
+      - {center: [32.05, 39.707], radius: 3.0}
+      - {center: [34.111, 41.887], radius: 3.0}
+      - {center: [36.173, 44.066], radius: 3.0}
+      - {center: [38.234, 46.246], radius: 3.0}
+      - {center: [40.295, 48.426], radius: 3.0}
+    oracle: {waypoints: [[35.556, 10.104], [35.375, 18.875], [34.125, 20.125], [30.75, 23.375], [23.75, 21.5], [21.0, 18.875], [18.5, 18.0], [16.125, 18.125], [14.875, 19.125], [11.5, 22.25], [11.125, 24.75], [12.387, 32.018]], planned_length: 47.4066, driven_length: 46.7531, optimal_time: 15.5844, step_limit: 94, oracle_steps: 59, min_clearance: 2.5519, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7126, average_visibility: 6.1618, dispersion: 3.6859, characteristic_dimension: 5.5049, tortuosity: 1.4865, score: 0.4919}
   - name: offset_walls-medium-041
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 59
+    step_limit: 92
     start: {position: [44.653, 29.419], heading: -1.954}
     target: {center: [24.687, 6.315], radius: 2.0}
     obstacles:
-      - {center: [44.729, 18.848], radius: 3.0}
-      - {center: [46.999, 16.886], radius: 3.0}
-      - {center: [49.269, 14.925], radius: 3.0}
-      - {center: [33.38, 28.656], radius: 3.0}
-      - {center: [31.11, 30.617], radius: 3.0}
-      - {center: [28.84, 32.579], radius: 3.0}
-      - {center: [26.57, 34.54], radius: 3.0}
-      - {center: [24.3, 36.502], radius: 3.0}
-      - {center: [22.03, 38.464], radius: 3.0}
-      - {center: [19.76, 40.425], radius: 3.0}
-      - {center: [17.491, 42.387], radius: 3.0}
-      - {center: [15.221, 44.348], radius: 3.0}
-      - {center: [12.951, 46.31], radius: 3.0}
-      - {center: [10.681, 48.271], radius: 3.0}
-      - {center: [34.921, 7.499], radius: 3.0}
-      - {center: [37.191, 5.537], radius: 3.0}
-      - {center: [39.461, 3.575], radius: 3.0}
-      - {center: [41.731, 1.614], radius: 3.0}
-      - {center: [23.572, 17.306], radius: 3.0}
-      - {center: [21.302, 19.268], radius: 3.0}
-      - {center: [19.032, 21.23], radius: 3.0}
-      - {center: [16.762, 23.191], radius: 3.0}
-      - {center: [14.492, 25.153], radius: 3.0}
-      - {center: [12.222, 27.114], radius: 3.0}
-      - {center: [9.953, 29.076], radius: 3.0}
-      - {center: [7.683, 31.037], radius: 3.0}
-      - {center: [5.413, 32.999], radius: 3.0}
-      - {center: [3.143, 34.961], radius: 3.0}
-      - {center: [0.873, 36.922], radius: 3.0}
-    oracle: {waypoints: [[44.653, 29.419], [24.687, 6.315]], planned_length: 30.5358, driven_length: 29.3401, optimal_time: 9.78, step_limit: 59, oracle_steps: 30, min_clearance: 4.1013, buffer: 1.0}
-    metrics: {closest_obstacle: 3.9694, average_visibility: 6.7205, dispersion: 3.5484, characteristic_dimension: 9.0607, tortuosity: 1.0, score: 0.2967}
+      - {center: [48.211, 14.848], radius: 3.0}
+      - {center: [39.51, 22.367], radius: 3.0}
+      - {center: [37.24, 24.328], radius: 3.0}
+      - {center: [34.97, 26.29], radius: 3.0}
+      - {center: [32.7, 28.252], radius: 3.0}
+      - {center: [30.43, 30.213], radius: 3.0}
+      - {center: [28.16, 32.175], radius: 3.0}
+      - {center: [25.89, 34.136], radius: 3.0}
+      - {center: [23.621, 36.098], radius: 3.0}
+      - {center: [21.351, 38.06], radius: 3.0}
+      - {center: [19.081, 40.021], radius: 3.0}
+      - {center: [16.811, 41.983], radius: 3.0}
+      - {center: [14.541, 43.944], radius: 3.0}
+      - {center: [12.271, 45.906], radius: 3.0}
+      - {center: [10.001, 47.867], radius: 3.0}
+      - {center: [7.732, 49.829], radius: 3.0}
+      - {center: [28.791, 13.787], radius: 3.0}
+      - {center: [31.061, 11.826], radius: 3.0}
+      - {center: [33.331, 9.864], radius: 3.0}
+      - {center: [35.601, 7.903], radius: 3.0}
+      - {center: [37.87, 5.941], radius: 3.0}
+      - {center: [40.14, 3.979], radius: 3.0}
+      - {center: [42.41, 2.018], radius: 3.0}
+      - {center: [44.68, 0.056], radius: 3.0}
+      - {center: [20.09, 21.307], radius: 3.0}
+      - {center: [17.82, 23.268], radius: 3.0}
+      - {center: [15.55, 25.23], radius: 3.0}
+      - {center: [13.28, 27.191], radius: 3.0}
+      - {center: [11.01, 29.153], radius: 3.0}
+      - {center: [8.741, 31.114], radius: 3.0}
+      - {center: [6.471, 33.076], radius: 3.0}
+      - {center: [4.201, 35.038], radius: 3.0}
+      - {center: [1.931, 36.999], radius: 3.0}
+    oracle: {waypoints: [[44.653, 29.419], [45.875, 21.0], [44.875, 19.75], [41.375, 16.125], [33.75, 18.0], [31.75, 19.625], [29.5, 20.25], [26.5, 19.875], [24.0, 17.0], [22.5, 15.25], [22.375, 12.625], [24.687, 6.315]], planned_length: 46.3976, driven_length: 45.8934, optimal_time: 15.2978, step_limit: 92, oracle_steps: 59, min_clearance: 2.616, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6161, average_visibility: 6.0323, dispersion: 3.9786, characteristic_dimension: 5.5306, tortuosity: 1.5194, score: 0.5089}
   - name: offset_walls-medium-042
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 126
+    step_limit: 93
     start: {position: [5.175, 21.804], heading: 0.437}
     target: {center: [34.531, 31.161], radius: 2.0}
     obstacles:
-      - {center: [18.065, 18.211], radius: 3.0}
-      - {center: [17.154, 21.069], radius: 3.0}
-      - {center: [16.243, 23.928], radius: 3.0}
-      - {center: [15.332, 26.786], radius: 3.0}
-      - {center: [14.421, 29.644], radius: 3.0}
-      - {center: [13.51, 32.503], radius: 3.0}
-      - {center: [12.599, 35.361], radius: 3.0}
-      - {center: [11.688, 38.219], radius: 3.0}
-      - {center: [10.777, 41.078], radius: 3.0}
-      - {center: [9.866, 43.936], radius: 3.0}
-      - {center: [8.955, 46.794], radius: 3.0}
-      - {center: [8.044, 49.653], radius: 3.0}
-      - {center: [21.254, 8.207], radius: 3.0}
-      - {center: [22.165, 5.349], radius: 3.0}
-      - {center: [23.076, 2.49], radius: 3.0}
-      - {center: [22.21, 44.722], radius: 3.0}
-      - {center: [21.299, 47.58], radius: 3.0}
-      - {center: [25.399, 34.718], radius: 3.0}
-      - {center: [26.31, 31.859], radius: 3.0}
-      - {center: [27.221, 29.001], radius: 3.0}
-      - {center: [28.132, 26.143], radius: 3.0}
-      - {center: [29.043, 23.284], radius: 3.0}
-      - {center: [29.954, 20.426], radius: 3.0}
-      - {center: [30.865, 17.568], radius: 3.0}
-      - {center: [31.776, 14.71], radius: 3.0}
-      - {center: [32.687, 11.851], radius: 3.0}
-      - {center: [33.598, 8.993], radius: 3.0}
-      - {center: [34.509, 6.135], radius: 3.0}
-      - {center: [35.42, 3.276], radius: 3.0}
-      - {center: [36.332, 0.418], radius: 3.0}
-    oracle: {waypoints: [[5.175, 21.804], [16.125, 13.375], [18.625, 13.125], [20.875, 13.875], [23.125, 16.125], [23.125, 23.125], [20.375, 34.125], [20.375, 36.125], [21.625, 38.125], [23.125, 39.375], [25.625, 39.875], [28.125, 39.125], [34.625, 32.375], [34.531, 31.161]], planned_length: 62.2823, driven_length: 62.7268, optimal_time: 20.9089, step_limit: 126, oracle_steps: 66, min_clearance: 1.8189, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0022, average_visibility: 5.72, dispersion: 3.6016, characteristic_dimension: 4.5283, tortuosity: 2.0214, score: 0.5816}
+      - {center: [15.68, 23.224], radius: 3.0}
+      - {center: [14.769, 26.082], radius: 3.0}
+      - {center: [13.858, 28.94], radius: 3.0}
+      - {center: [12.947, 31.798], radius: 3.0}
+      - {center: [12.036, 34.657], radius: 3.0}
+      - {center: [11.125, 37.515], radius: 3.0}
+      - {center: [10.214, 40.373], radius: 3.0}
+      - {center: [9.303, 43.232], radius: 3.0}
+      - {center: [8.392, 46.09], radius: 3.0}
+      - {center: [7.481, 48.948], radius: 3.0}
+      - {center: [19.173, 12.267], radius: 3.0}
+      - {center: [20.084, 9.408], radius: 3.0}
+      - {center: [20.995, 6.55], radius: 3.0}
+      - {center: [21.906, 3.692], radius: 3.0}
+      - {center: [22.817, 0.833], radius: 3.0}
+      - {center: [24.291, 40.662], radius: 3.0}
+      - {center: [23.38, 43.52], radius: 3.0}
+      - {center: [22.469, 46.379], radius: 3.0}
+      - {center: [21.558, 49.237], radius: 3.0}
+      - {center: [27.784, 29.705], radius: 3.0}
+      - {center: [28.695, 26.847], radius: 3.0}
+      - {center: [29.606, 23.989], radius: 3.0}
+      - {center: [30.517, 21.13], radius: 3.0}
+      - {center: [31.428, 18.272], radius: 3.0}
+      - {center: [32.339, 15.414], radius: 3.0}
+      - {center: [33.25, 12.555], radius: 3.0}
+      - {center: [34.161, 9.697], radius: 3.0}
+      - {center: [35.072, 6.839], radius: 3.0}
+      - {center: [35.983, 3.98], radius: 3.0}
+      - {center: [36.894, 1.122], radius: 3.0}
+    oracle: {waypoints: [[5.175, 21.804], [14.25, 16.875], [16.0, 17.25], [19.75, 18.5], [22.125, 21.875], [21.375, 30.875], [22.5, 33.5], [23.625, 34.375], [28.0, 35.75], [29.875, 35.875], [32.5, 34.25], [34.531, 31.161]], planned_length: 46.7583, driven_length: 46.4275, optimal_time: 15.4758, step_limit: 93, oracle_steps: 57, min_clearance: 2.543, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7021, average_visibility: 6.1494, dispersion: 3.7672, characteristic_dimension: 5.5379, tortuosity: 1.5176, score: 0.4968}
   - name: offset_walls-medium-043
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 124
+    step_limit: 95
     start: {position: [44.155, 21.69], heading: 2.959}
     target: {center: [13.358, 14.843], radius: 2.0}
     obstacles:
-      - {center: [33.403, 25.674], radius: 3.0}
-      - {center: [34.054, 22.745], radius: 3.0}
-      - {center: [34.706, 19.817], radius: 3.0}
-      - {center: [35.357, 16.888], radius: 3.0}
-      - {center: [36.008, 13.96], radius: 3.0}
-      - {center: [36.659, 11.031], radius: 3.0}
-      - {center: [37.31, 8.103], radius: 3.0}
-      - {center: [37.961, 5.174], radius: 3.0}
-      - {center: [38.612, 2.246], radius: 3.0}
-      - {center: [31.125, 35.923], radius: 3.0}
-      - {center: [30.473, 38.852], radius: 3.0}
-      - {center: [29.822, 41.78], radius: 3.0}
-      - {center: [29.171, 44.709], radius: 3.0}
-      - {center: [28.52, 47.637], radius: 3.0}
-      - {center: [26.818, 0.0], radius: 3.0}
-      - {center: [24.54, 10.25], radius: 3.0}
-      - {center: [23.889, 13.178], radius: 3.0}
-      - {center: [23.237, 16.107], radius: 3.0}
-      - {center: [22.586, 19.035], radius: 3.0}
-      - {center: [21.935, 21.964], radius: 3.0}
-      - {center: [21.284, 24.892], radius: 3.0}
-      - {center: [20.633, 27.821], radius: 3.0}
-      - {center: [19.982, 30.749], radius: 3.0}
-      - {center: [19.331, 33.678], radius: 3.0}
-      - {center: [18.68, 36.606], radius: 3.0}
-      - {center: [18.029, 39.535], radius: 3.0}
-      - {center: [17.377, 42.463], radius: 3.0}
-      - {center: [16.726, 45.392], radius: 3.0}
-      - {center: [16.075, 48.32], radius: 3.0}
-    oracle: {waypoints: [[44.155, 21.69], [36.375, 29.875], [33.875, 30.875], [31.375, 30.375], [29.625, 29.125], [28.375, 27.125], [28.375, 18.875], [29.625, 10.125], [29.375, 8.375], [28.125, 6.625], [26.375, 5.375], [23.625, 5.125], [21.875, 5.875], [15.375, 12.125], [13.358, 14.843]], planned_length: 61.2688, driven_length: 61.9934, optimal_time: 20.6645, step_limit: 124, oracle_steps: 64, min_clearance: 1.8304, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0015, average_visibility: 5.7291, dispersion: 3.6356, characteristic_dimension: 4.6255, tortuosity: 1.942, score: 0.5764}
+      - {center: [35.329, 20.468], radius: 3.0}
+      - {center: [35.98, 17.539], radius: 3.0}
+      - {center: [36.631, 14.611], radius: 3.0}
+      - {center: [37.283, 11.682], radius: 3.0}
+      - {center: [37.934, 8.754], radius: 3.0}
+      - {center: [38.585, 5.825], radius: 3.0}
+      - {center: [39.236, 2.897], radius: 3.0}
+      - {center: [32.833, 31.693], radius: 3.0}
+      - {center: [32.182, 34.622], radius: 3.0}
+      - {center: [31.531, 37.55], radius: 3.0}
+      - {center: [30.88, 40.479], radius: 3.0}
+      - {center: [30.229, 43.407], radius: 3.0}
+      - {center: [29.578, 46.336], radius: 3.0}
+      - {center: [28.927, 49.264], radius: 3.0}
+      - {center: [25.189, 3.871], radius: 3.0}
+      - {center: [25.841, 0.943], radius: 3.0}
+      - {center: [22.694, 15.097], radius: 3.0}
+      - {center: [22.042, 18.026], radius: 3.0}
+      - {center: [21.391, 20.954], radius: 3.0}
+      - {center: [20.74, 23.883], radius: 3.0}
+      - {center: [20.089, 26.811], radius: 3.0}
+      - {center: [19.438, 29.74], radius: 3.0}
+      - {center: [18.787, 32.668], radius: 3.0}
+      - {center: [18.136, 35.597], radius: 3.0}
+      - {center: [17.485, 38.525], radius: 3.0}
+      - {center: [16.834, 41.454], radius: 3.0}
+      - {center: [16.183, 44.382], radius: 3.0}
+      - {center: [15.531, 47.311], radius: 3.0}
+    oracle: {waypoints: [[44.155, 21.69], [37.5, 26.625], [35.25, 26.375], [31.25, 25.5], [28.375, 21.125], [29.125, 14.125], [28.125, 11.5], [26.25, 10.0], [21.75, 9.0], [19.375, 9.5], [13.358, 14.843]], planned_length: 47.2126, driven_length: 47.1849, optimal_time: 15.7283, step_limit: 95, oracle_steps: 58, min_clearance: 2.3885, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7118, average_visibility: 6.1618, dispersion: 3.8105, characteristic_dimension: 5.6654, tortuosity: 1.4965, score: 0.493}
   - name: offset_walls-medium-044
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 67
+    step_limit: 98
     start: {position: [38.715, 10.523], heading: 1.829}
     target: {center: [23.589, 42.519], radius: 2.0}
     obstacles:
-      - {center: [27.695, 16.391], radius: 3.0}
-      - {center: [24.983, 15.108], radius: 3.0}
-      - {center: [22.271, 13.826], radius: 3.0}
-      - {center: [19.559, 12.544], radius: 3.0}
-      - {center: [16.847, 11.262], radius: 3.0}
-      - {center: [14.134, 9.98], radius: 3.0}
-      - {center: [11.422, 8.698], radius: 3.0}
-      - {center: [8.71, 7.416], radius: 3.0}
-      - {center: [5.998, 6.133], radius: 3.0}
-      - {center: [3.285, 4.851], radius: 3.0}
-      - {center: [0.573, 3.569], radius: 3.0}
-      - {center: [41.256, 22.801], radius: 3.0}
-      - {center: [43.969, 24.083], radius: 3.0}
-      - {center: [46.681, 25.366], radius: 3.0}
-      - {center: [49.393, 26.648], radius: 3.0}
-      - {center: [21.285, 29.952], radius: 3.0}
-      - {center: [18.572, 28.669], radius: 3.0}
-      - {center: [15.86, 27.387], radius: 3.0}
-      - {center: [13.148, 26.105], radius: 3.0}
-      - {center: [10.436, 24.823], radius: 3.0}
-      - {center: [7.724, 23.541], radius: 3.0}
-      - {center: [5.011, 22.259], radius: 3.0}
-      - {center: [2.299, 20.977], radius: 3.0}
-      - {center: [34.846, 36.362], radius: 3.0}
-      - {center: [37.558, 37.644], radius: 3.0}
-      - {center: [40.27, 38.927], radius: 3.0}
-      - {center: [42.982, 40.209], radius: 3.0}
-      - {center: [45.695, 41.491], radius: 3.0}
-      - {center: [48.407, 42.773], radius: 3.0}
-    oracle: {waypoints: [[38.715, 10.523], [23.589, 42.519]], planned_length: 35.3912, driven_length: 33.462, optimal_time: 11.154, step_limit: 67, oracle_steps: 34, min_clearance: 4.2601, buffer: 1.0}
-    metrics: {closest_obstacle: 4.4546, average_visibility: 6.7801, dispersion: 2.8951, characteristic_dimension: 9.0274, tortuosity: 1.0, score: 0.2616}
+      - {center: [22.628, 14.825], radius: 3.0}
+      - {center: [19.916, 13.543], radius: 3.0}
+      - {center: [17.204, 12.261], radius: 3.0}
+      - {center: [14.492, 10.978], radius: 3.0}
+      - {center: [11.78, 9.696], radius: 3.0}
+      - {center: [9.067, 8.414], radius: 3.0}
+      - {center: [6.355, 7.132], radius: 3.0}
+      - {center: [3.643, 5.85], radius: 3.0}
+      - {center: [0.931, 4.568], radius: 3.0}
+      - {center: [33.025, 19.74], radius: 3.0}
+      - {center: [35.738, 21.022], radius: 3.0}
+      - {center: [38.45, 22.304], radius: 3.0}
+      - {center: [41.162, 23.586], radius: 3.0}
+      - {center: [43.874, 24.868], radius: 3.0}
+      - {center: [46.586, 26.15], radius: 3.0}
+      - {center: [49.299, 27.433], radius: 3.0}
+      - {center: [29.516, 33.013], radius: 3.0}
+      - {center: [26.804, 31.731], radius: 3.0}
+      - {center: [24.091, 30.449], radius: 3.0}
+      - {center: [21.379, 29.167], radius: 3.0}
+      - {center: [18.667, 27.885], radius: 3.0}
+      - {center: [15.955, 26.602], radius: 3.0}
+      - {center: [13.243, 25.32], radius: 3.0}
+      - {center: [10.53, 24.038], radius: 3.0}
+      - {center: [7.818, 22.756], radius: 3.0}
+      - {center: [5.106, 21.474], radius: 3.0}
+      - {center: [2.394, 20.192], radius: 3.0}
+      - {center: [39.913, 37.928], radius: 3.0}
+      - {center: [42.625, 39.21], radius: 3.0}
+      - {center: [45.337, 40.492], radius: 3.0}
+      - {center: [48.049, 41.774], radius: 3.0}
+    oracle: {waypoints: [[38.715, 10.523], [29.5, 14.25], [27.5, 18.0], [27.25, 22.75], [35.0, 29.5], [36.0, 32.375], [35.375, 34.125], [33.625, 37.875], [25.125, 42.625], [23.589, 42.519]], planned_length: 49.5414, driven_length: 48.8955, optimal_time: 16.2985, step_limit: 98, oracle_steps: 61, min_clearance: 2.5093, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.609, average_visibility: 6.2391, dispersion: 3.44, characteristic_dimension: 5.513, tortuosity: 1.3998, score: 0.4788}
   - name: offset_walls-medium-045
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 61
+    step_limit: 92
     start: {position: [9.123, 10.136], heading: 0.24}
     target: {center: [31.719, 31.715], radius: 2.0}
     obstacles:
-      - {center: [10.219, 20.582], radius: 3.0}
-      - {center: [8.147, 22.752], radius: 3.0}
-      - {center: [6.075, 24.921], radius: 3.0}
-      - {center: [4.004, 27.091], radius: 3.0}
-      - {center: [1.932, 29.26], radius: 3.0}
-      - {center: [20.579, 9.734], radius: 3.0}
-      - {center: [22.651, 7.564], radius: 3.0}
-      - {center: [24.723, 5.395], radius: 3.0}
-      - {center: [26.794, 3.225], radius: 3.0}
-      - {center: [28.866, 1.055], radius: 3.0}
-      - {center: [21.067, 30.941], radius: 3.0}
-      - {center: [18.995, 33.111], radius: 3.0}
-      - {center: [16.923, 35.281], radius: 3.0}
-      - {center: [14.852, 37.45], radius: 3.0}
-      - {center: [12.78, 39.62], radius: 3.0}
-      - {center: [10.708, 41.789], radius: 3.0}
-      - {center: [8.636, 43.959], radius: 3.0}
-      - {center: [6.564, 46.129], radius: 3.0}
-      - {center: [4.492, 48.298], radius: 3.0}
-      - {center: [31.427, 20.093], radius: 3.0}
-      - {center: [33.499, 17.924], radius: 3.0}
-      - {center: [35.571, 15.754], radius: 3.0}
-      - {center: [37.642, 13.585], radius: 3.0}
-      - {center: [39.714, 11.415], radius: 3.0}
-      - {center: [41.786, 9.245], radius: 3.0}
-      - {center: [43.858, 7.076], radius: 3.0}
-      - {center: [45.93, 4.906], radius: 3.0}
-      - {center: [48.002, 2.736], radius: 3.0}
-    oracle: {waypoints: [[9.123, 10.136], [31.719, 31.715]], planned_length: 31.2447, driven_length: 30.0576, optimal_time: 10.0192, step_limit: 61, oracle_steps: 31, min_clearance: 3.453, buffer: 1.0}
-    metrics: {closest_obstacle: 3.797, average_visibility: 6.7259, dispersion: 3.1746, characteristic_dimension: 9.0063, tortuosity: 1.0, score: 0.2945}
+      - {center: [16.805, 14.772], radius: 3.0}
+      - {center: [14.733, 16.941], radius: 3.0}
+      - {center: [12.661, 19.111], radius: 3.0}
+      - {center: [10.589, 21.281], radius: 3.0}
+      - {center: [8.517, 23.45], radius: 3.0}
+      - {center: [6.445, 25.62], radius: 3.0}
+      - {center: [4.373, 27.79], radius: 3.0}
+      - {center: [2.301, 29.959], radius: 3.0}
+      - {center: [0.229, 32.129], radius: 3.0}
+      - {center: [24.747, 6.455], radius: 3.0}
+      - {center: [26.819, 4.285], radius: 3.0}
+      - {center: [28.891, 2.116], radius: 3.0}
+      - {center: [16.899, 34.22], radius: 3.0}
+      - {center: [14.827, 36.39], radius: 3.0}
+      - {center: [12.755, 38.559], radius: 3.0}
+      - {center: [10.683, 40.729], radius: 3.0}
+      - {center: [8.611, 42.899], radius: 3.0}
+      - {center: [6.54, 45.068], radius: 3.0}
+      - {center: [4.468, 47.238], radius: 3.0}
+      - {center: [2.396, 49.408], radius: 3.0}
+      - {center: [24.841, 25.903], radius: 3.0}
+      - {center: [26.913, 23.734], radius: 3.0}
+      - {center: [28.985, 21.564], radius: 3.0}
+      - {center: [31.057, 19.395], radius: 3.0}
+      - {center: [33.129, 17.225], radius: 3.0}
+      - {center: [35.201, 15.055], radius: 3.0}
+      - {center: [37.273, 12.886], radius: 3.0}
+      - {center: [39.345, 10.716], radius: 3.0}
+      - {center: [41.417, 8.547], radius: 3.0}
+      - {center: [43.488, 6.377], radius: 3.0}
+      - {center: [45.56, 4.207], radius: 3.0}
+      - {center: [47.632, 2.038], radius: 3.0}
+    oracle: {waypoints: [[9.123, 10.136], [18.0, 8.375], [19.25, 9.125], [23.0, 12.75], [21.75, 19.75], [19.125, 22.75], [18.25, 25.875], [19.0, 28.25], [23.125, 32.25], [31.719, 31.715]], planned_length: 46.9128, driven_length: 45.9697, optimal_time: 15.3232, step_limit: 92, oracle_steps: 59, min_clearance: 2.4107, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7415, average_visibility: 6.1374, dispersion: 3.672, characteristic_dimension: 5.5029, tortuosity: 1.5015, score: 0.4926}
   - name: offset_walls-medium-046
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 87
+    step_limit: 91
     start: {position: [25.416, 30.06], heading: -1.721}
     target: {center: [6.65, 6.473], radius: 2.0}
     obstacles:
@@ -1866,13 +1887,13 @@ layouts:
       - {center: [24.744, 3.193], radius: 3.0}
       - {center: [27.092, 1.325], radius: 3.0}
       - {center: [1.659, 21.559], radius: 3.0}
-    oracle: {waypoints: [[25.416, 30.06], [26.625, 23.375], [26.125, 20.875], [24.375, 18.875], [22.125, 17.875], [15.125, 17.875], [13.375, 19.375], [10.625, 20.125], [7.875, 19.375], [6.375, 18.125], [5.125, 15.875], [5.125, 12.875], [6.65, 6.473]], planned_length: 43.5761, driven_length: 43.4148, optimal_time: 14.4716, step_limit: 87, oracle_steps: 45, min_clearance: 1.9994, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5035, average_visibility: 5.9927, dispersion: 4.0568, characteristic_dimension: 5.5693, tortuosity: 1.4457, score: 0.5087}
+    oracle: {waypoints: [[25.416, 30.06], [27.625, 23.375], [26.875, 21.5], [24.0, 18.0], [22.125, 17.0], [15.75, 18.5], [13.75, 20.125], [10.625, 21.0], [8.0, 20.25], [6.875, 18.875], [4.25, 15.5], [4.375, 12.625], [6.65, 6.473]], planned_length: 46.3048, driven_length: 45.4717, optimal_time: 15.1572, step_limit: 91, oracle_steps: 57, min_clearance: 2.488, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7338, average_visibility: 6.0531, dispersion: 4.0642, characteristic_dimension: 5.5682, tortuosity: 1.5362, score: 0.5069}
   - name: offset_walls-medium-047
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 91
+    step_limit: 94
     start: {position: [36.149, 11.533], heading: 2.504}
     target: {center: [19.049, 38.84], radius: 2.0}
     obstacles:
@@ -1910,55 +1931,54 @@ layouts:
       - {center: [44.085, 45.035], radius: 3.0}
       - {center: [46.627, 46.627], radius: 3.0}
       - {center: [49.17, 48.219], radius: 3.0}
-    oracle: {waypoints: [[36.149, 11.533], [26.375, 14.875], [23.625, 17.375], [23.625, 24.125], [28.875, 29.375], [29.875, 32.125], [29.375, 34.875], [27.375, 37.375], [22.125, 38.875], [19.049, 38.84]], planned_length: 45.6798, driven_length: 45.4843, optimal_time: 15.1614, step_limit: 91, oracle_steps: 47, min_clearance: 2.2161, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5083, average_visibility: 6.1094, dispersion: 3.5652, characteristic_dimension: 5.6558, tortuosity: 1.4178, score: 0.4886}
+    oracle: {waypoints: [[36.149, 11.533], [26.0, 14.125], [23.375, 18.25], [23.625, 24.125], [29.625, 29.0], [30.625, 31.75], [30.0, 34.125], [27.375, 38.25], [22.125, 38.875], [19.049, 38.84]], planned_length: 47.61, driven_length: 46.7548, optimal_time: 15.5849, step_limit: 94, oracle_steps: 58, min_clearance: 2.3827, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7409, average_visibility: 6.1684, dispersion: 3.6458, characteristic_dimension: 5.653, tortuosity: 1.4777, score: 0.4862}
   - name: offset_walls-medium-048
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 127
+    step_limit: 94
     start: {position: [36.564, 39.962], heading: -2.209}
     target: {center: [17.736, 15.692], radius: 2.0}
     obstacles:
-      - {center: [46.263, 22.946], radius: 3.0}
-      - {center: [48.633, 21.107], radius: 3.0}
-      - {center: [37.967, 29.382], radius: 3.0}
-      - {center: [35.596, 31.221], radius: 3.0}
-      - {center: [33.226, 33.06], radius: 3.0}
-      - {center: [30.856, 34.898], radius: 3.0}
-      - {center: [28.485, 36.737], radius: 3.0}
-      - {center: [26.115, 38.576], radius: 3.0}
-      - {center: [23.745, 40.415], radius: 3.0}
-      - {center: [21.374, 42.254], radius: 3.0}
-      - {center: [19.004, 44.093], radius: 3.0}
-      - {center: [16.633, 45.932], radius: 3.0}
-      - {center: [14.263, 47.77], radius: 3.0}
-      - {center: [11.893, 49.609], radius: 3.0}
-      - {center: [19.945, 28.175], radius: 3.0}
-      - {center: [22.315, 26.336], radius: 3.0}
-      - {center: [24.685, 24.498], radius: 3.0}
-      - {center: [27.056, 22.659], radius: 3.0}
-      - {center: [29.426, 20.82], radius: 3.0}
-      - {center: [31.797, 18.981], radius: 3.0}
-      - {center: [34.167, 17.142], radius: 3.0}
-      - {center: [36.537, 15.303], radius: 3.0}
-      - {center: [38.908, 13.464], radius: 3.0}
-      - {center: [41.278, 11.626], radius: 3.0}
-      - {center: [43.648, 9.787], radius: 3.0}
-      - {center: [46.019, 7.948], radius: 3.0}
-      - {center: [48.389, 6.109], radius: 3.0}
-      - {center: [11.648, 34.611], radius: 3.0}
-      - {center: [9.278, 36.45], radius: 3.0}
-      - {center: [6.908, 38.289], radius: 3.0}
-      - {center: [4.537, 40.128], radius: 3.0}
-      - {center: [2.167, 41.967], radius: 3.0}
-    oracle: {waypoints: [[36.564, 39.962], [42.875, 31.125], [43.125, 28.625], [42.125, 26.375], [39.875, 24.375], [34.375, 24.375], [21.625, 33.125], [19.375, 33.375], [17.375, 32.625], [15.875, 31.375], [14.875, 29.125], [14.875, 26.875], [17.736, 15.692]], planned_length: 62.4157, driven_length: 63.4127, optimal_time: 21.1376, step_limit: 127, oracle_steps: 67, min_clearance: 1.8851, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0071, average_visibility: 5.6973, dispersion: 3.5936, characteristic_dimension: 4.5631, tortuosity: 2.032, score: 0.5818}
+      - {center: [43.167, 26.297], radius: 3.0}
+      - {center: [45.538, 24.458], radius: 3.0}
+      - {center: [47.908, 22.619], radius: 3.0}
+      - {center: [34.081, 33.346], radius: 3.0}
+      - {center: [29.34, 37.023], radius: 3.0}
+      - {center: [26.97, 38.862], radius: 3.0}
+      - {center: [24.599, 40.701], radius: 3.0}
+      - {center: [22.229, 42.54], radius: 3.0}
+      - {center: [19.859, 44.379], radius: 3.0}
+      - {center: [17.488, 46.218], radius: 3.0}
+      - {center: [15.118, 48.056], radius: 3.0}
+      - {center: [12.747, 49.895], radius: 3.0}
+      - {center: [23.831, 24.211], radius: 3.0}
+      - {center: [26.201, 22.373], radius: 3.0}
+      - {center: [28.571, 20.534], radius: 3.0}
+      - {center: [30.942, 18.695], radius: 3.0}
+      - {center: [33.312, 16.856], radius: 3.0}
+      - {center: [35.682, 15.017], radius: 3.0}
+      - {center: [38.053, 13.178], radius: 3.0}
+      - {center: [40.423, 11.34], radius: 3.0}
+      - {center: [42.794, 9.501], radius: 3.0}
+      - {center: [45.164, 7.662], radius: 3.0}
+      - {center: [47.534, 5.823], radius: 3.0}
+      - {center: [49.905, 3.984], radius: 3.0}
+      - {center: [14.744, 31.26], radius: 3.0}
+      - {center: [12.374, 33.099], radius: 3.0}
+      - {center: [10.003, 34.938], radius: 3.0}
+      - {center: [7.633, 36.777], radius: 3.0}
+      - {center: [5.263, 38.616], radius: 3.0}
+      - {center: [2.892, 40.455], radius: 3.0}
+      - {center: [0.522, 42.293], radius: 3.0}
+    oracle: {waypoints: [[36.564, 39.962], [40.125, 35.75], [40.625, 33.375], [40.5, 32.25], [37.625, 28.625], [35.5, 27.0], [27.75, 29.375], [26.25, 30.25], [23.625, 30.75], [21.375, 30.25], [18.75, 27.0], [17.25, 24.125], [17.736, 15.692]], planned_length: 47.0632, driven_length: 46.8972, optimal_time: 15.6324, step_limit: 94, oracle_steps: 61, min_clearance: 2.6451, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6523, average_visibility: 6.1807, dispersion: 3.6947, characteristic_dimension: 5.5861, tortuosity: 1.5322, score: 0.4963}
   - name: offset_walls-medium-049
     dim: 2
     family: offset_walls
     tier: medium
-    step_limit: 93
+    step_limit: 96
     start: {position: [9.059, 17.179], heading: -0.225}
     target: {center: [42.553, 14.314], radius: 2.0}
     obstacles:
@@ -1990,5 +2010,5 @@ layouts:
       - {center: [32.569, 7.922], radius: 3.0}
       - {center: [32.313, 4.932], radius: 3.0}
       - {center: [32.058, 1.943], radius: 3.0}
-    oracle: {waypoints: [[9.059, 17.179], [16.875, 10.625], [19.375, 9.875], [21.875, 10.375], [23.375, 11.375], [27.625, 16.625], [28.125, 19.125], [29.625, 21.125], [31.875, 22.375], [33.625, 22.625], [36.125, 21.875], [42.625, 15.625], [42.553, 14.314]], planned_length: 46.2488, driven_length: 46.3886, optimal_time: 15.4629, step_limit: 93, oracle_steps: 48, min_clearance: 2.1345, buffer: 1.0}
-    metrics: {closest_obstacle: 2.505, average_visibility: 6.1565, dispersion: 3.4839, characteristic_dimension: 5.5389, tortuosity: 1.3758, score: 0.4831}
+    oracle: {waypoints: [[9.059, 17.179], [16.125, 10.125], [20.25, 9.75], [22.375, 9.625], [24.0, 10.625], [26.75, 16.625], [27.375, 19.5], [29.0, 21.75], [31.125, 22.875], [32.75, 22.75], [36.875, 22.375], [42.625, 15.625], [42.553, 14.314]], planned_length: 48.8372, driven_length: 47.655, optimal_time: 15.885, step_limit: 96, oracle_steps: 58, min_clearance: 2.405, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.7162, average_visibility: 6.2162, dispersion: 3.6041, characteristic_dimension: 5.5392, tortuosity: 1.4528, score: 0.4844}

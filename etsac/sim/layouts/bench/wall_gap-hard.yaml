@@ -3,79 +3,82 @@ layouts:
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 65
+    step_limit: 122
     start: {position: [33.434, 6.248], heading: 1.307}
     target: {center: [28.469, 39.599], radius: 2.0}
     obstacles:
-      - {center: [22.029, 21.406], radius: 3.0}
-      - {center: [19.062, 20.964], radius: 3.0}
-      - {center: [16.094, 20.523], radius: 3.0}
-      - {center: [13.127, 20.081], radius: 3.0}
-      - {center: [10.16, 19.639], radius: 3.0}
-      - {center: [7.192, 19.198], radius: 3.0}
-      - {center: [4.225, 18.756], radius: 3.0}
-      - {center: [1.258, 18.314], radius: 3.0}
-      - {center: [37.855, 23.762], radius: 3.0}
-      - {center: [40.822, 24.204], radius: 3.0}
-      - {center: [43.789, 24.645], radius: 3.0}
-      - {center: [46.757, 25.087], radius: 3.0}
-      - {center: [49.724, 25.529], radius: 3.0}
-    oracle: {waypoints: [[33.434, 6.248], [28.469, 39.599]], planned_length: 33.7185, driven_length: 32.2473, optimal_time: 10.7491, step_limit: 65, oracle_steps: 33, min_clearance: 3.7896, buffer: 1.0}
-    metrics: {closest_obstacle: 3.952, average_visibility: 6.9051, dispersion: 1.25, characteristic_dimension: 10.3083, tortuosity: 1.0, score: 0.2119}
+      - {center: [2.129, 18.444], radius: 3.0}
+      - {center: [12.514, 19.99], radius: 3.0}
+      - {center: [15.482, 20.432], radius: 3.0}
+      - {center: [18.449, 20.873], radius: 3.0}
+      - {center: [21.416, 21.315], radius: 3.0}
+      - {center: [24.384, 21.757], radius: 3.0}
+      - {center: [27.351, 22.198], radius: 3.0}
+      - {center: [30.318, 22.64], radius: 3.0}
+      - {center: [33.286, 23.082], radius: 3.0}
+      - {center: [36.253, 23.523], radius: 3.0}
+      - {center: [39.22, 23.965], radius: 3.0}
+      - {center: [42.187, 24.407], radius: 3.0}
+      - {center: [45.155, 24.848], radius: 3.0}
+      - {center: [48.122, 25.29], radius: 3.0}
+    oracle: {waypoints: [[33.434, 6.248], [9.375, 14.875], [7.75, 16.25], [7.25, 19.75], [6.875, 22.125], [8.25, 24.25], [28.469, 39.599]], planned_length: 61.5437, driven_length: 60.515, optimal_time: 20.1717, step_limit: 122, oracle_steps: 69, min_clearance: 2.0847, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2455, average_visibility: 6.6373, dispersion: 1.5565, characteristic_dimension: 4.5881, tortuosity: 1.8252, score: 0.4837}
   - name: wall_gap-hard-001
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 67
+    step_limit: 77
     start: {position: [10.175, 39.093], heading: -0.276}
     target: {center: [44.531, 31.675], radius: 2.0}
     obstacles:
-      - {center: [27.846, 43.6], radius: 3.0}
-      - {center: [28.479, 46.533], radius: 3.0}
-      - {center: [29.112, 49.465], radius: 3.0}
-      - {center: [24.469, 27.961], radius: 3.0}
-      - {center: [23.836, 25.028], radius: 3.0}
-      - {center: [23.203, 22.096], radius: 3.0}
-      - {center: [22.57, 19.164], radius: 3.0}
-      - {center: [21.937, 16.231], radius: 3.0}
-      - {center: [21.304, 13.299], radius: 3.0}
-      - {center: [20.67, 10.366], radius: 3.0}
-      - {center: [20.037, 7.434], radius: 3.0}
-      - {center: [19.404, 4.501], radius: 3.0}
-      - {center: [18.771, 1.569], radius: 3.0}
-    oracle: {waypoints: [[10.175, 39.093], [44.531, 31.675]], planned_length: 35.1477, driven_length: 33.4966, optimal_time: 11.1655, step_limit: 67, oracle_steps: 34, min_clearance: 4.8065, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8654, average_visibility: 6.9212, dispersion: 1.4366, characteristic_dimension: 10.4732, tortuosity: 1.0, score: 0.1799}
+      - {center: [28.99, 48.898], radius: 3.0}
+      - {center: [26.774, 38.634], radius: 3.0}
+      - {center: [26.141, 35.702], radius: 3.0}
+      - {center: [25.508, 32.769], radius: 3.0}
+      - {center: [24.874, 29.837], radius: 3.0}
+      - {center: [24.241, 26.904], radius: 3.0}
+      - {center: [23.608, 23.972], radius: 3.0}
+      - {center: [22.975, 21.039], radius: 3.0}
+      - {center: [22.342, 18.107], radius: 3.0}
+      - {center: [21.709, 15.175], radius: 3.0}
+      - {center: [21.076, 12.242], radius: 3.0}
+      - {center: [20.442, 9.31], radius: 3.0}
+      - {center: [19.809, 6.377], radius: 3.0}
+      - {center: [19.176, 3.445], radius: 3.0}
+      - {center: [18.543, 0.512], radius: 3.0}
+    oracle: {waypoints: [[10.175, 39.093], [26.0, 44.125], [30.25, 43.25], [44.531, 31.675]], planned_length: 39.3277, driven_length: 38.4403, optimal_time: 12.8134, step_limit: 77, oracle_steps: 41, min_clearance: 1.8812, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2224, average_visibility: 6.5782, dispersion: 1.9371, characteristic_dimension: 4.6366, tortuosity: 1.1189, score: 0.4257}
   - name: wall_gap-hard-002
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 99
+    step_limit: 152
     start: {position: [42.643, 15.401], heading: 2.535}
     target: {center: [26.933, 44.877], radius: 2.0}
     obstacles:
-      - {center: [13.942, 20.029], radius: 3.0}
-      - {center: [11.294, 18.618], radius: 3.0}
-      - {center: [8.647, 17.207], radius: 3.0}
-      - {center: [6.0, 15.796], radius: 3.0}
-      - {center: [3.352, 14.385], radius: 3.0}
-      - {center: [0.705, 12.974], radius: 3.0}
-      - {center: [23.649, 25.203], radius: 3.0}
-      - {center: [26.296, 26.614], radius: 3.0}
-      - {center: [28.944, 28.025], radius: 3.0}
-      - {center: [31.591, 29.436], radius: 3.0}
-      - {center: [34.239, 30.847], radius: 3.0}
-      - {center: [36.886, 32.258], radius: 3.0}
-      - {center: [39.534, 33.669], radius: 3.0}
-      - {center: [42.181, 35.08], radius: 3.0}
-      - {center: [44.829, 36.491], radius: 3.0}
-      - {center: [47.476, 37.902], radius: 3.0}
-    oracle: {waypoints: [[42.643, 15.401], [21.875, 20.375], [20.375, 21.375], [19.125, 22.625], [18.625, 24.625], [18.625, 26.625], [26.933, 44.877]], planned_length: 49.0413, driven_length: 49.0675, optimal_time: 16.3558, step_limit: 99, oracle_steps: 50, min_clearance: 2.22, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0021, average_visibility: 6.5558, dispersion: 1.6566, characteristic_dimension: 5.0467, tortuosity: 1.4683, score: 0.4624}
+      - {center: [1.613, 13.458], radius: 3.0}
+      - {center: [10.879, 18.396], radius: 3.0}
+      - {center: [13.526, 19.807], radius: 3.0}
+      - {center: [16.173, 21.218], radius: 3.0}
+      - {center: [18.821, 22.63], radius: 3.0}
+      - {center: [21.468, 24.041], radius: 3.0}
+      - {center: [24.116, 25.452], radius: 3.0}
+      - {center: [26.763, 26.863], radius: 3.0}
+      - {center: [29.411, 28.274], radius: 3.0}
+      - {center: [32.058, 29.685], radius: 3.0}
+      - {center: [34.706, 31.096], radius: 3.0}
+      - {center: [37.353, 32.507], radius: 3.0}
+      - {center: [40.0, 33.918], radius: 3.0}
+      - {center: [42.648, 35.329], radius: 3.0}
+      - {center: [45.295, 36.74], radius: 3.0}
+      - {center: [47.943, 38.151], radius: 3.0}
+    oracle: {waypoints: [[42.643, 15.401], [10.875, 12.375], [9.625, 12.5], [7.625, 13.375], [5.625, 17.125], [5.0, 18.25], [5.125, 20.125], [6.5, 22.5], [26.933, 44.877]], planned_length: 75.8139, driven_length: 75.5561, optimal_time: 25.1854, step_limit: 152, oracle_steps: 82, min_clearance: 2.0729, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2348, average_visibility: 6.6497, dispersion: 1.5016, characteristic_dimension: 4.5401, tortuosity: 2.2698, score: 0.5047}
   - name: wall_gap-hard-003
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 96
+    step_limit: 97
     start: {position: [9.867, 23.681], heading: 0.57}
     target: {center: [43.554, 34.482], radius: 2.0}
     obstacles:
@@ -94,8 +97,8 @@ layouts:
       - {center: [33.788, 7.977], radius: 3.0}
       - {center: [34.704, 5.12], radius: 3.0}
       - {center: [35.62, 2.264], radius: 3.0}
-    oracle: {waypoints: [[9.867, 23.681], [19.875, 42.875], [22.125, 44.375], [24.125, 44.625], [26.625, 43.625], [43.554, 34.482]], planned_length: 48.299, driven_length: 47.8237, optimal_time: 15.9412, step_limit: 96, oracle_steps: 49, min_clearance: 1.7452, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0035, average_visibility: 6.5459, dispersion: 1.6615, characteristic_dimension: 4.5282, tortuosity: 1.3653, score: 0.4619}
+    oracle: {waypoints: [[9.867, 23.681], [19.25, 43.5], [21.25, 44.125], [24.875, 45.25], [27.25, 44.25], [43.554, 34.482]], planned_length: 49.402, driven_length: 48.087, optimal_time: 16.029, step_limit: 97, oracle_steps: 53, min_clearance: 2.1732, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2418, average_visibility: 6.5856, dispersion: 1.6683, characteristic_dimension: 4.5275, tortuosity: 1.3965, score: 0.4556}
   - name: wall_gap-hard-004
     dim: 2
     family: wall_gap
@@ -119,91 +122,96 @@ layouts:
       - {center: [25.028, 7.025], radius: 3.0}
       - {center: [25.798, 4.126], radius: 3.0}
       - {center: [26.569, 1.226], radius: 3.0}
-    oracle: {waypoints: [[5.424, 10.443], [12.625, 38.125], [13.875, 39.875], [15.625, 40.875], [18.125, 41.125], [20.125, 40.375], [40.213, 19.683]], planned_length: 66.2569, driven_length: 66.5263, optimal_time: 22.1754, step_limit: 134, oracle_steps: 69, min_clearance: 1.8192, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0015, average_visibility: 6.5863, dispersion: 1.5655, characteristic_dimension: 4.5728, tortuosity: 1.8407, score: 0.4955}
+    oracle: {waypoints: [[5.424, 10.443], [11.75, 38.25], [13.0, 40.25], [15.125, 40.875], [18.75, 41.875], [20.5, 41.125], [40.213, 19.683]], planned_length: 67.882, driven_length: 66.5364, optimal_time: 22.1788, step_limit: 134, oracle_steps: 74, min_clearance: 2.0806, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2342, average_visibility: 6.6532, dispersion: 1.5604, characteristic_dimension: 4.5714, tortuosity: 1.8859, score: 0.4876}
   - name: wall_gap-hard-005
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 67
+    step_limit: 125
     start: {position: [11.779, 14.423], heading: 0.2}
     target: {center: [43.017, 29.915], radius: 2.0}
     obstacles:
-      - {center: [21.597, 29.713], radius: 3.0}
-      - {center: [20.264, 32.401], radius: 3.0}
-      - {center: [18.931, 35.089], radius: 3.0}
-      - {center: [17.598, 37.776], radius: 3.0}
-      - {center: [16.266, 40.464], radius: 3.0}
-      - {center: [14.933, 43.152], radius: 3.0}
-      - {center: [13.6, 45.839], radius: 3.0}
-      - {center: [12.267, 48.527], radius: 3.0}
-      - {center: [28.706, 15.379], radius: 3.0}
-      - {center: [30.038, 12.691], radius: 3.0}
-      - {center: [31.371, 10.004], radius: 3.0}
-      - {center: [32.704, 7.316], radius: 3.0}
-      - {center: [34.037, 4.629], radius: 3.0}
-      - {center: [35.37, 1.941], radius: 3.0}
-    oracle: {waypoints: [[11.779, 14.423], [43.017, 29.915]], planned_length: 34.8685, driven_length: 33.4062, optimal_time: 11.1354, step_limit: 67, oracle_steps: 34, min_clearance: 3.4918, buffer: 1.0}
-    metrics: {closest_obstacle: 3.6649, average_visibility: 6.8951, dispersion: 1.1773, characteristic_dimension: 10.063, tortuosity: 1.0, score: 0.2253}
+      - {center: [12.325, 48.409], radius: 3.0}
+      - {center: [16.99, 39.003], radius: 3.0}
+      - {center: [18.323, 36.315], radius: 3.0}
+      - {center: [19.656, 33.627], radius: 3.0}
+      - {center: [20.989, 30.94], radius: 3.0}
+      - {center: [22.322, 28.252], radius: 3.0}
+      - {center: [23.655, 25.564], radius: 3.0}
+      - {center: [24.987, 22.877], radius: 3.0}
+      - {center: [26.32, 20.189], radius: 3.0}
+      - {center: [27.653, 17.501], radius: 3.0}
+      - {center: [28.986, 14.814], radius: 3.0}
+      - {center: [30.319, 12.126], radius: 3.0}
+      - {center: [31.652, 9.438], radius: 3.0}
+      - {center: [32.985, 6.751], radius: 3.0}
+      - {center: [34.317, 4.063], radius: 3.0}
+      - {center: [35.65, 1.375], radius: 3.0}
+    oracle: {waypoints: [[11.779, 14.423], [11.125, 40.375], [12.125, 42.375], [15.75, 44.25], [18.25, 44.875], [20.5, 43.875], [43.017, 29.915]], planned_length: 63.81, driven_length: 62.4798, optimal_time: 20.8266, step_limit: 125, oracle_steps: 70, min_clearance: 2.0168, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2305, average_visibility: 6.6291, dispersion: 1.4864, characteristic_dimension: 4.5209, tortuosity: 1.83, score: 0.4843}
   - name: wall_gap-hard-006
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 61
+    step_limit: 111
     start: {position: [44.067, 30.989], heading: -2.214}
     target: {center: [18.66, 11.616], radius: 2.0}
     obstacles:
-      - {center: [38.341, 15.448], radius: 3.0}
-      - {center: [40.16, 13.063], radius: 3.0}
-      - {center: [41.979, 10.677], radius: 3.0}
-      - {center: [43.798, 8.291], radius: 3.0}
-      - {center: [45.617, 5.906], radius: 3.0}
-      - {center: [47.437, 3.52], radius: 3.0}
-      - {center: [49.256, 1.135], radius: 3.0}
-      - {center: [28.639, 28.171], radius: 3.0}
-      - {center: [26.82, 30.557], radius: 3.0}
-      - {center: [25.001, 32.942], radius: 3.0}
-      - {center: [23.182, 35.328], radius: 3.0}
-      - {center: [21.363, 37.713], radius: 3.0}
-      - {center: [19.544, 40.099], radius: 3.0}
-      - {center: [17.725, 42.485], radius: 3.0}
-      - {center: [15.906, 44.87], radius: 3.0}
-      - {center: [14.087, 47.256], radius: 3.0}
-      - {center: [12.268, 49.641], radius: 3.0}
-    oracle: {waypoints: [[44.067, 30.989], [18.66, 11.616]], planned_length: 31.9504, driven_length: 30.3924, optimal_time: 10.1308, step_limit: 61, oracle_steps: 31, min_clearance: 4.2113, buffer: 1.0}
-    metrics: {closest_obstacle: 4.1138, average_visibility: 6.904, dispersion: 1.4419, characteristic_dimension: 10.2556, tortuosity: 1.0, score: 0.2118}
+      - {center: [48.837, 1.684], radius: 3.0}
+      - {center: [42.47, 10.033], radius: 3.0}
+      - {center: [40.651, 12.419], radius: 3.0}
+      - {center: [38.832, 14.804], radius: 3.0}
+      - {center: [37.013, 17.19], radius: 3.0}
+      - {center: [35.194, 19.576], radius: 3.0}
+      - {center: [33.375, 21.961], radius: 3.0}
+      - {center: [31.556, 24.347], radius: 3.0}
+      - {center: [29.737, 26.732], radius: 3.0}
+      - {center: [27.917, 29.118], radius: 3.0}
+      - {center: [26.098, 31.503], radius: 3.0}
+      - {center: [24.279, 33.889], radius: 3.0}
+      - {center: [22.46, 36.275], radius: 3.0}
+      - {center: [20.641, 38.66], radius: 3.0}
+      - {center: [18.822, 41.046], radius: 3.0}
+      - {center: [17.003, 43.431], radius: 3.0}
+      - {center: [15.184, 45.817], radius: 3.0}
+      - {center: [13.365, 48.202], radius: 3.0}
+    oracle: {waypoints: [[44.067, 30.989], [48.5, 9.625], [47.75, 7.5], [46.625, 6.5], [43.25, 4.0], [40.75, 4.25], [18.66, 11.616]], planned_length: 55.576, driven_length: 55.1833, optimal_time: 18.3944, step_limit: 111, oracle_steps: 61, min_clearance: 1.794, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.1866, average_visibility: 6.0697, dispersion: 2.5982, characteristic_dimension: 4.5301, tortuosity: 1.7394, score: 0.5238}
   - name: wall_gap-hard-007
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 61
+    step_limit: 147
     start: {position: [10.201, 30.053], heading: -0.499}
     target: {center: [32.043, 7.366], radius: 2.0}
     obstacles:
-      - {center: [29.243, 24.396], radius: 3.0}
-      - {center: [31.404, 26.476], radius: 3.0}
-      - {center: [33.566, 28.557], radius: 3.0}
-      - {center: [35.727, 30.638], radius: 3.0}
-      - {center: [37.888, 32.718], radius: 3.0}
-      - {center: [40.049, 34.799], radius: 3.0}
-      - {center: [42.21, 36.88], radius: 3.0}
-      - {center: [44.372, 38.96], radius: 3.0}
-      - {center: [46.533, 41.041], radius: 3.0}
-      - {center: [48.694, 43.122], radius: 3.0}
-      - {center: [17.717, 13.299], radius: 3.0}
-      - {center: [15.556, 11.218], radius: 3.0}
-      - {center: [13.395, 9.137], radius: 3.0}
-      - {center: [11.233, 7.056], radius: 3.0}
-      - {center: [9.072, 4.976], radius: 3.0}
-      - {center: [6.911, 2.895], radius: 3.0}
-      - {center: [4.75, 0.814], radius: 3.0}
-    oracle: {waypoints: [[10.201, 30.053], [32.043, 7.366]], planned_length: 31.4924, driven_length: 30.3651, optimal_time: 10.1217, step_limit: 61, oracle_steps: 31, min_clearance: 3.3308, buffer: 1.0}
-    metrics: {closest_obstacle: 3.2056, average_visibility: 6.8558, dispersion: 1.1024, characteristic_dimension: 10.0062, tortuosity: 1.0, score: 0.2423}
+      - {center: [48.508, 42.943], radius: 3.0}
+      - {center: [40.944, 35.661], radius: 3.0}
+      - {center: [38.783, 33.58], radius: 3.0}
+      - {center: [36.622, 31.499], radius: 3.0}
+      - {center: [34.461, 29.419], radius: 3.0}
+      - {center: [32.299, 27.338], radius: 3.0}
+      - {center: [30.138, 25.257], radius: 3.0}
+      - {center: [27.977, 23.177], radius: 3.0}
+      - {center: [25.816, 21.096], radius: 3.0}
+      - {center: [23.655, 19.015], radius: 3.0}
+      - {center: [21.493, 16.934], radius: 3.0}
+      - {center: [19.332, 14.854], radius: 3.0}
+      - {center: [17.171, 12.773], radius: 3.0}
+      - {center: [15.01, 10.692], radius: 3.0}
+      - {center: [12.849, 8.612], radius: 3.0}
+      - {center: [10.688, 6.531], radius: 3.0}
+      - {center: [8.526, 4.45], radius: 3.0}
+      - {center: [6.365, 2.37], radius: 3.0}
+      - {center: [4.204, 0.289], radius: 3.0}
+    oracle: {waypoints: [[10.201, 30.053], [40.25, 41.625], [42.875, 41.25], [45.375, 38.625], [46.75, 37.125], [46.875, 34.75], [45.75, 32.0], [32.043, 7.366]], planned_length: 74.0519, driven_length: 73.4289, optimal_time: 24.4763, step_limit: 147, oracle_steps: 80, min_clearance: 1.9861, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2478, average_visibility: 6.5431, dispersion: 1.6443, characteristic_dimension: 4.5051, tortuosity: 2.3514, score: 0.5145}
   - name: wall_gap-hard-008
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 118
+    step_limit: 120
     start: {position: [16.717, 19.127], heading: 1.122}
     target: {center: [38.121, 44.902], radius: 2.0}
     obstacles:
@@ -225,13 +233,13 @@ layouts:
       - {center: [44.085, 14.826], radius: 3.0}
       - {center: [46.393, 12.91], radius: 3.0}
       - {center: [48.701, 10.993], radius: 3.0}
-    oracle: {waypoints: [[16.717, 19.127], [6.875, 40.125], [6.625, 42.625], [7.625, 44.625], [9.125, 46.125], [11.875, 46.875], [38.121, 44.902]], planned_length: 59.2305, driven_length: 58.9226, optimal_time: 19.6409, step_limit: 118, oracle_steps: 61, min_clearance: 1.8632, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0066, average_visibility: 6.2157, dispersion: 2.479, characteristic_dimension: 4.5348, tortuosity: 1.7679, score: 0.5249}
+    oracle: {waypoints: [[16.717, 19.127], [6.0, 40.0], [5.75, 42.625], [6.875, 44.0], [9.375, 47.0], [11.875, 47.75], [38.121, 44.902]], planned_length: 60.7922, driven_length: 59.6469, optimal_time: 19.8823, step_limit: 120, oracle_steps: 66, min_clearance: 2.1262, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2382, average_visibility: 6.1861, dispersion: 2.5061, characteristic_dimension: 4.535, tortuosity: 1.8145, score: 0.5209}
   - name: wall_gap-hard-009
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 124
+    step_limit: 126
     start: {position: [21.831, 6.043], heading: 1.625}
     target: {center: [16.78, 38.314], radius: 2.0}
     obstacles:
@@ -249,35 +257,37 @@ layouts:
       - {center: [5.383, 22.878], radius: 3.0}
       - {center: [2.42, 22.414], radius: 3.0}
       - {center: [48.36, 29.603], radius: 3.0}
-    oracle: {waypoints: [[21.831, 6.043], [42.125, 24.875], [43.125, 27.125], [42.875, 29.625], [41.625, 31.625], [30.625, 38.375], [16.78, 38.314]], planned_length: 61.7698, driven_length: 61.5741, optimal_time: 20.5247, step_limit: 124, oracle_steps: 64, min_clearance: 1.8268, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0104, average_visibility: 6.6143, dispersion: 1.3494, characteristic_dimension: 4.5979, tortuosity: 1.8911, score: 0.4914}
+    oracle: {waypoints: [[21.831, 6.043], [42.875, 24.5], [43.5, 26.25], [42.875, 30.625], [42.25, 32.25], [30.625, 38.375], [16.78, 38.314]], planned_length: 62.995, driven_length: 62.6557, optimal_time: 20.8852, step_limit: 126, oracle_steps: 69, min_clearance: 1.8894, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2138, average_visibility: 6.6669, dispersion: 1.3913, characteristic_dimension: 4.5991, tortuosity: 1.9286, score: 0.4856}
   - name: wall_gap-hard-010
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 61
+    step_limit: 70
     start: {position: [5.151, 36.671], heading: 0.133}
     target: {center: [36.927, 36.19], radius: 2.0}
     obstacles:
-      - {center: [22.436, 44.715], radius: 3.0}
-      - {center: [22.482, 47.714], radius: 3.0}
-      - {center: [22.194, 28.717], radius: 3.0}
-      - {center: [22.149, 25.717], radius: 3.0}
-      - {center: [22.104, 22.717], radius: 3.0}
-      - {center: [22.058, 19.718], radius: 3.0}
-      - {center: [22.013, 16.718], radius: 3.0}
-      - {center: [21.968, 13.718], radius: 3.0}
-      - {center: [21.922, 10.719], radius: 3.0}
-      - {center: [21.877, 7.719], radius: 3.0}
-      - {center: [21.832, 4.719], radius: 3.0}
-      - {center: [21.786, 1.72], radius: 3.0}
-    oracle: {waypoints: [[5.151, 36.671], [36.927, 36.19]], planned_length: 31.7796, driven_length: 30.4802, optimal_time: 10.1601, step_limit: 61, oracle_steps: 31, min_clearance: 4.8151, buffer: 1.0}
-    metrics: {closest_obstacle: 4.6952, average_visibility: 6.9115, dispersion: 1.5194, characteristic_dimension: 10.0033, tortuosity: 1.0, score: 0.197}
+      - {center: [22.508, 49.43], radius: 3.0}
+      - {center: [22.349, 38.932], radius: 3.0}
+      - {center: [22.304, 35.932], radius: 3.0}
+      - {center: [22.258, 32.932], radius: 3.0}
+      - {center: [22.213, 29.933], radius: 3.0}
+      - {center: [22.167, 26.933], radius: 3.0}
+      - {center: [22.122, 23.933], radius: 3.0}
+      - {center: [22.077, 20.934], radius: 3.0}
+      - {center: [22.031, 17.934], radius: 3.0}
+      - {center: [21.986, 14.934], radius: 3.0}
+      - {center: [21.941, 11.935], radius: 3.0}
+      - {center: [21.895, 8.935], radius: 3.0}
+      - {center: [21.85, 5.935], radius: 3.0}
+      - {center: [21.805, 2.936], radius: 3.0}
+    oracle: {waypoints: [[5.151, 36.671], [20.875, 44.25], [25.375, 44.125], [36.927, 36.19]], planned_length: 35.9717, driven_length: 34.8425, optimal_time: 11.6142, step_limit: 70, oracle_steps: 37, min_clearance: 1.8362, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2235, average_visibility: 6.5223, dispersion: 2.1103, characteristic_dimension: 4.5003, tortuosity: 1.1319, score: 0.4361}
   - name: wall_gap-hard-011
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 100
+    step_limit: 101
     start: {position: [38.279, 34.376], heading: -2.386}
     target: {center: [5.493, 22.315], radius: 2.0}
     obstacles:
@@ -296,37 +306,38 @@ layouts:
       - {center: [29.06, 5.087], radius: 3.0}
       - {center: [30.095, 2.272], radius: 3.0}
       - {center: [13.005, 48.728], radius: 3.0}
-    oracle: {waypoints: [[38.279, 34.376], [17.875, 43.875], [15.125, 43.875], [13.125, 42.625], [5.375, 31.125], [5.493, 22.315]], planned_length: 50.2937, driven_length: 49.9472, optimal_time: 16.6491, step_limit: 100, oracle_steps: 53, min_clearance: 1.7709, buffer: 0.5}
-    metrics: {closest_obstacle: 2.002, average_visibility: 6.54, dispersion: 2.0, characteristic_dimension: 4.5076, tortuosity: 1.4397, score: 0.4786}
+    oracle: {waypoints: [[38.279, 34.376], [17.875, 44.75], [15.875, 44.25], [12.25, 42.875], [5.375, 31.125], [5.493, 22.315]], planned_length: 51.2527, driven_length: 50.04, optimal_time: 16.68, step_limit: 101, oracle_steps: 57, min_clearance: 2.0652, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2054, average_visibility: 6.5723, dispersion: 2.0193, characteristic_dimension: 4.5062, tortuosity: 1.4671, score: 0.4733}
   - name: wall_gap-hard-012
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 92
+    step_limit: 129
     start: {position: [29.505, 8.637], heading: 1.331}
     target: {center: [32.469, 43.963], radius: 2.0}
     obstacles:
-      - {center: [10.649, 29.248], radius: 3.0}
-      - {center: [7.659, 29.499], radius: 3.0}
-      - {center: [4.67, 29.75], radius: 3.0}
-      - {center: [1.68, 30.001], radius: 3.0}
-      - {center: [21.61, 28.329], radius: 3.0}
-      - {center: [24.6, 28.078], radius: 3.0}
-      - {center: [27.589, 27.827], radius: 3.0}
-      - {center: [30.579, 27.576], radius: 3.0}
-      - {center: [33.568, 27.325], radius: 3.0}
-      - {center: [36.558, 27.074], radius: 3.0}
-      - {center: [39.547, 26.824], radius: 3.0}
-      - {center: [42.537, 26.573], radius: 3.0}
-      - {center: [45.526, 26.322], radius: 3.0}
-      - {center: [48.516, 26.071], radius: 3.0}
-    oracle: {waypoints: [[29.505, 8.637], [16.875, 26.125], [16.375, 28.625], [17.125, 30.875], [22.625, 36.625], [32.469, 43.963]], planned_length: 46.7281, driven_length: 45.9482, optimal_time: 15.3161, step_limit: 92, oracle_steps: 48, min_clearance: 2.2359, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0009, average_visibility: 6.5915, dispersion: 1.617, characteristic_dimension: 5.0327, tortuosity: 1.3181, score: 0.4452}
+      - {center: [0.307, 30.116], radius: 3.0}
+      - {center: [10.77, 29.238], radius: 3.0}
+      - {center: [13.759, 28.987], radius: 3.0}
+      - {center: [16.749, 28.737], radius: 3.0}
+      - {center: [19.738, 28.486], radius: 3.0}
+      - {center: [22.728, 28.235], radius: 3.0}
+      - {center: [25.717, 27.984], radius: 3.0}
+      - {center: [28.707, 27.733], radius: 3.0}
+      - {center: [31.696, 27.482], radius: 3.0}
+      - {center: [34.686, 27.231], radius: 3.0}
+      - {center: [37.675, 26.981], radius: 3.0}
+      - {center: [40.665, 26.73], radius: 3.0}
+      - {center: [43.654, 26.479], radius: 3.0}
+      - {center: [46.644, 26.228], radius: 3.0}
+      - {center: [49.633, 25.977], radius: 3.0}
+    oracle: {waypoints: [[29.505, 8.637], [6.25, 25.25], [5.25, 26.875], [5.625, 31.125], [5.75, 32.625], [11.375, 37.125], [32.469, 43.963]], planned_length: 65.6374, driven_length: 64.1928, optimal_time: 21.3976, step_limit: 129, oracle_steps: 72, min_clearance: 1.9605, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2095, average_visibility: 6.6685, dispersion: 1.4394, characteristic_dimension: 4.5315, tortuosity: 1.8515, score: 0.4838}
   - name: wall_gap-hard-013
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 131
+    step_limit: 134
     start: {position: [14.674, 13.01], heading: 1.148}
     target: {center: [37.474, 38.639], radius: 2.0}
     obstacles:
@@ -349,108 +360,113 @@ layouts:
       - {center: [43.288, 10.165], radius: 3.0}
       - {center: [45.53, 8.171], radius: 3.0}
       - {center: [47.771, 6.177], radius: 3.0}
-    oracle: {waypoints: [[14.674, 13.01], [4.625, 39.125], [4.625, 41.375], [5.625, 43.125], [7.125, 44.625], [9.125, 45.125], [10.875, 45.125], [37.474, 38.639]], planned_length: 65.5585, driven_length: 65.0583, optimal_time: 21.6861, step_limit: 131, oracle_steps: 67, min_clearance: 1.8809, buffer: 0.5}
-    metrics: {closest_obstacle: 2.015, average_visibility: 6.5017, dispersion: 1.8636, characteristic_dimension: 4.5135, tortuosity: 1.9112, score: 0.5099}
+    oracle: {waypoints: [[14.674, 13.01], [3.75, 39.0], [3.75, 41.25], [4.875, 42.625], [7.5, 45.5], [9.125, 46.125], [11.25, 45.875], [37.474, 38.639]], planned_length: 67.1968, driven_length: 66.6379, optimal_time: 22.2126, step_limit: 134, oracle_steps: 73, min_clearance: 2.0426, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2411, average_visibility: 6.4897, dispersion: 1.9407, characteristic_dimension: 4.5137, tortuosity: 1.9589, score: 0.5065}
   - name: wall_gap-hard-014
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 76
+    step_limit: 117
     start: {position: [17.886, 35.789], heading: -1.677}
     target: {center: [19.721, 5.529], radius: 2.0}
     obstacles:
-      - {center: [36.099, 20.88], radius: 3.0}
-      - {center: [39.094, 21.062], radius: 3.0}
-      - {center: [42.088, 21.243], radius: 3.0}
-      - {center: [45.083, 21.425], radius: 3.0}
-      - {center: [48.077, 21.607], radius: 3.0}
-      - {center: [25.119, 20.214], radius: 3.0}
-      - {center: [22.125, 20.033], radius: 3.0}
-      - {center: [19.13, 19.851], radius: 3.0}
-      - {center: [16.136, 19.67], radius: 3.0}
-      - {center: [13.141, 19.488], radius: 3.0}
-      - {center: [10.147, 19.306], radius: 3.0}
-      - {center: [7.152, 19.125], radius: 3.0}
-      - {center: [4.158, 18.943], radius: 3.0}
-      - {center: [1.163, 18.762], radius: 3.0}
-    oracle: {waypoints: [[17.886, 35.789], [29.375, 23.125], [30.125, 21.125], [30.125, 18.875], [29.125, 17.125], [19.721, 5.529]], planned_length: 38.4304, driven_length: 37.9777, optimal_time: 12.6592, step_limit: 76, oracle_steps: 40, min_clearance: 1.955, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0065, average_visibility: 6.5069, dispersion: 1.9226, characteristic_dimension: 5.0204, tortuosity: 1.2677, score: 0.4492}
+      - {center: [47.245, 21.556], radius: 3.0}
+      - {center: [36.764, 20.921], radius: 3.0}
+      - {center: [33.77, 20.739], radius: 3.0}
+      - {center: [30.775, 20.557], radius: 3.0}
+      - {center: [27.781, 20.376], radius: 3.0}
+      - {center: [24.786, 20.194], radius: 3.0}
+      - {center: [21.792, 20.013], radius: 3.0}
+      - {center: [18.797, 19.831], radius: 3.0}
+      - {center: [15.803, 19.649], radius: 3.0}
+      - {center: [12.808, 19.468], radius: 3.0}
+      - {center: [9.814, 19.286], radius: 3.0}
+      - {center: [6.819, 19.105], radius: 3.0}
+      - {center: [3.825, 18.923], radius: 3.0}
+      - {center: [0.83, 18.741], radius: 3.0}
+    oracle: {waypoints: [[17.886, 35.789], [40.0, 26.0], [41.25, 25.0], [41.875, 23.5], [42.125, 19.25], [41.875, 17.75], [27.375, 5.625], [19.721, 5.529]], planned_length: 59.7436, driven_length: 58.4271, optimal_time: 19.4757, step_limit: 117, oracle_steps: 67, min_clearance: 1.9597, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2472, average_visibility: 6.6045, dispersion: 1.8167, characteristic_dimension: 4.5164, tortuosity: 1.9707, score: 0.5005}
   - name: wall_gap-hard-015
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 86
+    step_limit: 139
     start: {position: [36.917, 9.973], heading: 2.543}
     target: {center: [13.968, 29.363], radius: 2.0}
     obstacles:
-      - {center: [30.341, 28.275], radius: 3.0}
-      - {center: [28.405, 25.984], radius: 3.0}
-      - {center: [26.469, 23.692], radius: 3.0}
-      - {center: [24.533, 21.4], radius: 3.0}
-      - {center: [22.597, 19.109], radius: 3.0}
-      - {center: [20.661, 16.817], radius: 3.0}
-      - {center: [18.725, 14.526], radius: 3.0}
-      - {center: [16.788, 12.234], radius: 3.0}
-      - {center: [14.852, 9.942], radius: 3.0}
-      - {center: [12.916, 7.651], radius: 3.0}
-      - {center: [10.98, 5.359], radius: 3.0}
-      - {center: [9.044, 3.068], radius: 3.0}
-      - {center: [7.108, 0.776], radius: 3.0}
-      - {center: [37.441, 36.678], radius: 3.0}
-      - {center: [39.377, 38.969], radius: 3.0}
-      - {center: [41.313, 41.261], radius: 3.0}
-      - {center: [43.249, 43.552], radius: 3.0}
-      - {center: [45.185, 45.844], radius: 3.0}
-      - {center: [47.121, 48.136], radius: 3.0}
-    oracle: {waypoints: [[36.917, 9.973], [35.375, 30.375], [33.125, 32.625], [30.875, 33.375], [28.625, 33.125], [13.968, 29.363]], planned_length: 43.4098, driven_length: 42.8139, optimal_time: 14.2713, step_limit: 86, oracle_steps: 45, min_clearance: 2.2501, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0073, average_visibility: 6.5086, dispersion: 1.7943, characteristic_dimension: 5.0341, tortuosity: 1.4449, score: 0.465}
+      - {center: [39.789, 39.457], radius: 3.0}
+      - {center: [37.852, 37.165], radius: 3.0}
+      - {center: [35.916, 34.874], radius: 3.0}
+      - {center: [33.98, 32.582], radius: 3.0}
+      - {center: [32.044, 30.29], radius: 3.0}
+      - {center: [30.108, 27.999], radius: 3.0}
+      - {center: [28.172, 25.707], radius: 3.0}
+      - {center: [26.236, 23.416], radius: 3.0}
+      - {center: [24.299, 21.124], radius: 3.0}
+      - {center: [22.363, 18.832], radius: 3.0}
+      - {center: [20.427, 16.541], radius: 3.0}
+      - {center: [18.491, 14.249], radius: 3.0}
+      - {center: [16.555, 11.958], radius: 3.0}
+      - {center: [14.619, 9.666], radius: 3.0}
+      - {center: [12.683, 7.375], radius: 3.0}
+      - {center: [10.747, 5.083], radius: 3.0}
+      - {center: [8.81, 2.791], radius: 3.0}
+      - {center: [6.874, 0.5], radius: 3.0}
+      - {center: [46.565, 47.477], radius: 3.0}
+      - {center: [48.501, 49.769], radius: 3.0}
+    oracle: {waypoints: [[36.917, 9.973], [45.75, 38.75], [45.5, 41.375], [43.875, 42.875], [41.0, 45.25], [38.75, 45.375], [36.5, 44.5], [13.968, 29.363]], planned_length: 70.4916, driven_length: 69.3594, optimal_time: 23.1198, step_limit: 139, oracle_steps: 77, min_clearance: 2.0975, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2379, average_visibility: 6.5345, dispersion: 1.894, characteristic_dimension: 4.5322, tortuosity: 2.3463, score: 0.5207}
   - name: wall_gap-hard-016
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 67
+    step_limit: 165
     start: {position: [31.776, 43.621], heading: -0.792}
     target: {center: [43.937, 11.111], radius: 2.0}
     obstacles:
-      - {center: [42.985, 27.597], radius: 3.0}
-      - {center: [45.794, 28.648], radius: 3.0}
-      - {center: [48.604, 29.699], radius: 3.0}
-      - {center: [27.999, 21.991], radius: 3.0}
-      - {center: [25.189, 20.94], radius: 3.0}
-      - {center: [22.379, 19.889], radius: 3.0}
-      - {center: [19.569, 18.838], radius: 3.0}
-      - {center: [16.759, 17.787], radius: 3.0}
-      - {center: [13.95, 16.735], radius: 3.0}
-      - {center: [11.14, 15.684], radius: 3.0}
-      - {center: [8.33, 14.633], radius: 3.0}
-      - {center: [5.52, 13.582], radius: 3.0}
-      - {center: [2.71, 12.531], radius: 3.0}
-    oracle: {waypoints: [[31.776, 43.621], [38.125, 24.625], [43.937, 11.111]], planned_length: 34.7397, driven_length: 33.1791, optimal_time: 11.0597, step_limit: 67, oracle_steps: 34, min_clearance: 2.5571, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5515, average_visibility: 6.8131, dispersion: 1.1286, characteristic_dimension: 9.5584, tortuosity: 1.0009, score: 0.2762}
+      - {center: [10.116, 15.301], radius: 3.0}
+      - {center: [12.926, 16.352], radius: 3.0}
+      - {center: [15.736, 17.404], radius: 3.0}
+      - {center: [18.545, 18.455], radius: 3.0}
+      - {center: [21.355, 19.506], radius: 3.0}
+      - {center: [24.165, 20.557], radius: 3.0}
+      - {center: [26.975, 21.608], radius: 3.0}
+      - {center: [29.785, 22.659], radius: 3.0}
+      - {center: [32.595, 23.71], radius: 3.0}
+      - {center: [35.404, 24.761], radius: 3.0}
+      - {center: [38.214, 25.812], radius: 3.0}
+      - {center: [41.024, 26.863], radius: 3.0}
+      - {center: [43.834, 27.915], radius: 3.0}
+      - {center: [46.644, 28.966], radius: 3.0}
+      - {center: [49.454, 30.017], radius: 3.0}
+      - {center: [0.281, 11.623], radius: 3.0}
+    oracle: {waypoints: [[31.776, 43.621], [5.75, 19.5], [4.25, 16.625], [4.25, 15.875], [5.75, 12.0], [6.5, 10.5], [8.5, 9.5], [11.125, 9.375], [43.937, 11.111]], planned_length: 83.0318, driven_length: 82.2231, optimal_time: 27.4077, step_limit: 165, oracle_steps: 91, min_clearance: 2.1458, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2377, average_visibility: 6.6658, dispersion: 1.3593, characteristic_dimension: 4.5066, tortuosity: 2.3922, score: 0.5057}
   - name: wall_gap-hard-017
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 71
+    step_limit: 77
     start: {position: [38.042, 43.086], heading: -1.354}
     target: {center: [34.673, 7.875], radius: 2.0}
     obstacles:
-      - {center: [46.711, 24.673], radius: 3.0}
-      - {center: [49.697, 24.387], radius: 3.0}
-      - {center: [35.761, 25.72], radius: 3.0}
-      - {center: [32.775, 26.006], radius: 3.0}
-      - {center: [29.788, 26.292], radius: 3.0}
-      - {center: [26.802, 26.577], radius: 3.0}
-      - {center: [23.816, 26.863], radius: 3.0}
-      - {center: [20.829, 27.149], radius: 3.0}
-      - {center: [17.843, 27.434], radius: 3.0}
-      - {center: [14.856, 27.72], radius: 3.0}
-      - {center: [11.87, 28.006], radius: 3.0}
-      - {center: [8.884, 28.291], radius: 3.0}
-      - {center: [5.897, 28.577], radius: 3.0}
-      - {center: [2.911, 28.863], radius: 3.0}
-    oracle: {waypoints: [[38.042, 43.086], [40.875, 25.625], [40.375, 23.375], [34.673, 7.875]], planned_length: 36.5097, driven_length: 35.3799, optimal_time: 11.7933, step_limit: 71, oracle_steps: 36, min_clearance: 2.0899, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0134, average_visibility: 6.6102, dispersion: 1.7838, characteristic_dimension: 5.0421, tortuosity: 1.0322, score: 0.4062}
+      - {center: [49.978, 24.36], radius: 3.0}
+      - {center: [39.525, 25.36], radius: 3.0}
+      - {center: [36.539, 25.646], radius: 3.0}
+      - {center: [33.553, 25.931], radius: 3.0}
+      - {center: [30.566, 26.217], radius: 3.0}
+      - {center: [27.58, 26.503], radius: 3.0}
+      - {center: [24.594, 26.788], radius: 3.0}
+      - {center: [21.607, 27.074], radius: 3.0}
+      - {center: [18.621, 27.36], radius: 3.0}
+      - {center: [15.634, 27.645], radius: 3.0}
+      - {center: [12.648, 27.931], radius: 3.0}
+      - {center: [9.662, 28.217], radius: 3.0}
+      - {center: [6.675, 28.503], radius: 3.0}
+      - {center: [3.689, 28.788], radius: 3.0}
+      - {center: [0.703, 29.074], radius: 3.0}
+    oracle: {waypoints: [[38.042, 43.086], [45.0, 27.0], [44.625, 23.375], [44.25, 21.625], [34.673, 7.875]], planned_length: 39.717, driven_length: 38.1858, optimal_time: 12.7286, step_limit: 77, oracle_steps: 40, min_clearance: 1.8291, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2241, average_visibility: 6.575, dispersion: 1.8625, characteristic_dimension: 4.538, tortuosity: 1.1228, score: 0.4263}
   - name: wall_gap-hard-018
     dim: 2
     family: wall_gap
@@ -474,110 +490,114 @@ layouts:
       - {center: [41.587, 12.047], radius: 3.0}
       - {center: [44.393, 10.985], radius: 3.0}
       - {center: [47.198, 9.923], radius: 3.0}
-    oracle: {waypoints: [[12.223, 7.952], [5.625, 22.875], [5.875, 25.625], [7.375, 27.625], [23.069, 36.607]], planned_length: 39.6604, driven_length: 39.6966, optimal_time: 13.2322, step_limit: 80, oracle_steps: 42, min_clearance: 1.7431, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0014, average_visibility: 6.4643, dispersion: 1.9375, characteristic_dimension: 4.5048, tortuosity: 1.2944, score: 0.4636}
+    oracle: {waypoints: [[12.223, 7.952], [4.75, 22.75], [6.125, 26.5], [6.875, 28.375], [23.069, 36.607]], planned_length: 40.7577, driven_length: 39.8413, optimal_time: 13.2804, step_limit: 80, oracle_steps: 46, min_clearance: 2.0962, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2276, average_visibility: 6.5047, dispersion: 1.9758, characteristic_dimension: 4.5039, tortuosity: 1.3303, score: 0.4594}
   - name: wall_gap-hard-019
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 59
+    step_limit: 128
     start: {position: [14.425, 44.28], heading: -1.938}
     target: {center: [17.919, 14.076], radius: 2.0}
     obstacles:
-      - {center: [24.998, 29.985], radius: 3.0}
-      - {center: [27.979, 30.33], radius: 3.0}
-      - {center: [30.959, 30.675], radius: 3.0}
-      - {center: [33.939, 31.019], radius: 3.0}
-      - {center: [36.919, 31.364], radius: 3.0}
-      - {center: [39.899, 31.709], radius: 3.0}
-      - {center: [42.879, 32.054], radius: 3.0}
-      - {center: [45.859, 32.399], radius: 3.0}
-      - {center: [48.839, 32.743], radius: 3.0}
-      - {center: [9.104, 28.146], radius: 3.0}
-      - {center: [6.124, 27.801], radius: 3.0}
-      - {center: [3.144, 27.457], radius: 3.0}
-      - {center: [0.164, 27.112], radius: 3.0}
-    oracle: {waypoints: [[14.425, 44.28], [17.919, 14.076]], planned_length: 30.4054, driven_length: 29.1377, optimal_time: 9.7126, step_limit: 59, oracle_steps: 30, min_clearance: 3.9287, buffer: 1.0}
-    metrics: {closest_obstacle: 4.1399, average_visibility: 6.8992, dispersion: 1.5447, characteristic_dimension: 10.1877, tortuosity: 1.0, score: 0.2148}
+      - {center: [47.13, 32.546], radius: 3.0}
+      - {center: [36.699, 31.339], radius: 3.0}
+      - {center: [33.719, 30.994], radius: 3.0}
+      - {center: [30.739, 30.649], radius: 3.0}
+      - {center: [27.759, 30.304], radius: 3.0}
+      - {center: [24.779, 29.96], radius: 3.0}
+      - {center: [21.799, 29.615], radius: 3.0}
+      - {center: [18.819, 29.27], radius: 3.0}
+      - {center: [15.839, 28.925], radius: 3.0}
+      - {center: [12.858, 28.58], radius: 3.0}
+      - {center: [9.878, 28.236], radius: 3.0}
+      - {center: [6.898, 27.891], radius: 3.0}
+      - {center: [3.918, 27.546], radius: 3.0}
+      - {center: [0.938, 27.201], radius: 3.0}
+    oracle: {waypoints: [[14.425, 44.28], [40.0, 36.375], [41.625, 34.375], [42.125, 29.75], [41.625, 27.875], [25.375, 14.125], [17.919, 14.076]], planned_length: 64.6811, driven_length: 63.7269, optimal_time: 21.2423, step_limit: 128, oracle_steps: 73, min_clearance: 1.9299, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2251, average_visibility: 6.6417, dispersion: 1.5769, characteristic_dimension: 4.5557, tortuosity: 2.1273, score: 0.501}
   - name: wall_gap-hard-020
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 90
+    step_limit: 129
     start: {position: [18.442, 5.391], heading: 1.835}
     target: {center: [17.997, 41.238], radius: 2.0}
     obstacles:
-      - {center: [26.739, 22.946], radius: 3.0}
-      - {center: [23.739, 22.909], radius: 3.0}
-      - {center: [20.739, 22.871], radius: 3.0}
-      - {center: [17.739, 22.834], radius: 3.0}
-      - {center: [14.739, 22.797], radius: 3.0}
-      - {center: [11.74, 22.759], radius: 3.0}
-      - {center: [8.74, 22.722], radius: 3.0}
-      - {center: [5.74, 22.685], radius: 3.0}
-      - {center: [2.74, 22.648], radius: 3.0}
-      - {center: [37.738, 23.083], radius: 3.0}
-      - {center: [40.737, 23.12], radius: 3.0}
-      - {center: [43.737, 23.157], radius: 3.0}
-      - {center: [46.737, 23.195], radius: 3.0}
-      - {center: [49.737, 23.232], radius: 3.0}
-    oracle: {waypoints: [[18.442, 5.391], [31.375, 20.625], [31.875, 23.125], [31.375, 25.125], [29.875, 27.125], [17.997, 41.238]], planned_length: 45.5407, driven_length: 44.7077, optimal_time: 14.9026, step_limit: 90, oracle_steps: 47, min_clearance: 2.1173, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0014, average_visibility: 6.5836, dispersion: 1.6413, characteristic_dimension: 5.0007, tortuosity: 1.2703, score: 0.4409}
+      - {center: [38.174, 23.088], radius: 3.0}
+      - {center: [35.174, 23.051], radius: 3.0}
+      - {center: [32.175, 23.014], radius: 3.0}
+      - {center: [29.175, 22.976], radius: 3.0}
+      - {center: [26.175, 22.939], radius: 3.0}
+      - {center: [23.175, 22.902], radius: 3.0}
+      - {center: [20.175, 22.864], radius: 3.0}
+      - {center: [17.176, 22.827], radius: 3.0}
+      - {center: [14.176, 22.79], radius: 3.0}
+      - {center: [11.176, 22.752], radius: 3.0}
+      - {center: [8.176, 22.715], radius: 3.0}
+      - {center: [5.177, 22.678], radius: 3.0}
+      - {center: [2.177, 22.641], radius: 3.0}
+      - {center: [48.673, 23.219], radius: 3.0}
+    oracle: {waypoints: [[18.442, 5.391], [41.75, 18.25], [43.375, 20.375], [43.375, 25.5], [42.5, 27.25], [20.375, 41.125], [17.997, 41.238]], planned_length: 64.8729, driven_length: 64.0878, optimal_time: 21.3626, step_limit: 129, oracle_steps: 72, min_clearance: 2.0664, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2015, average_visibility: 6.6552, dispersion: 1.4483, characteristic_dimension: 4.5047, tortuosity: 1.8096, score: 0.4827}
   - name: wall_gap-hard-021
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 67
+    step_limit: 85
     start: {position: [25.376, 36.599], heading: -2.17}
     target: {center: [5.098, 8.382], radius: 2.0}
     obstacles:
-      - {center: [19.788, 16.612], radius: 3.0}
-      - {center: [22.224, 14.862], radius: 3.0}
-      - {center: [24.66, 13.111], radius: 3.0}
-      - {center: [27.097, 11.36], radius: 3.0}
-      - {center: [29.533, 9.609], radius: 3.0}
-      - {center: [31.969, 7.859], radius: 3.0}
-      - {center: [34.405, 6.108], radius: 3.0}
-      - {center: [36.841, 4.357], radius: 3.0}
-      - {center: [39.277, 2.607], radius: 3.0}
-      - {center: [41.714, 0.856], radius: 3.0}
-      - {center: [6.795, 25.949], radius: 3.0}
-      - {center: [4.359, 27.7], radius: 3.0}
-      - {center: [1.923, 29.451], radius: 3.0}
-    oracle: {waypoints: [[25.376, 36.599], [5.098, 8.382]], planned_length: 34.7476, driven_length: 33.4956, optimal_time: 11.1652, step_limit: 67, oracle_steps: 34, min_clearance: 4.1082, buffer: 1.0}
-    metrics: {closest_obstacle: 4.1262, average_visibility: 6.9019, dispersion: 1.4143, characteristic_dimension: 10.3809, tortuosity: 1.0, score: 0.2085}
+      - {center: [8.606, 24.648], radius: 3.0}
+      - {center: [11.042, 22.897], radius: 3.0}
+      - {center: [13.478, 21.147], radius: 3.0}
+      - {center: [15.914, 19.396], radius: 3.0}
+      - {center: [18.351, 17.645], radius: 3.0}
+      - {center: [20.787, 15.895], radius: 3.0}
+      - {center: [23.223, 14.144], radius: 3.0}
+      - {center: [25.659, 12.393], radius: 3.0}
+      - {center: [28.095, 10.642], radius: 3.0}
+      - {center: [30.531, 8.892], radius: 3.0}
+      - {center: [32.968, 7.141], radius: 3.0}
+      - {center: [35.404, 5.39], radius: 3.0}
+      - {center: [37.84, 3.64], radius: 3.0}
+      - {center: [40.276, 1.889], radius: 3.0}
+      - {center: [42.712, 0.138], radius: 3.0}
+      - {center: [0.079, 30.776], radius: 3.0}
+    oracle: {waypoints: [[25.376, 36.599], [5.875, 29.75], [3.5, 26.5], [2.5, 24.625], [5.098, 8.382]], planned_length: 43.2685, driven_length: 42.2941, optimal_time: 14.098, step_limit: 85, oracle_steps: 46, min_clearance: 1.955, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2155, average_visibility: 6.2432, dispersion: 2.3314, characteristic_dimension: 4.611, tortuosity: 1.2452, score: 0.464}
   - name: wall_gap-hard-022
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 71
+    step_limit: 84
     start: {position: [43.192, 35.981], heading: -2.526}
     target: {center: [26.539, 5.692], radius: 2.0}
     obstacles:
-      - {center: [43.928, 14.454], radius: 3.0}
-      - {center: [46.557, 13.008], radius: 3.0}
-      - {center: [49.186, 11.563], radius: 3.0}
-      - {center: [34.289, 19.753], radius: 3.0}
-      - {center: [31.66, 21.199], radius: 3.0}
-      - {center: [29.031, 22.644], radius: 3.0}
-      - {center: [26.402, 24.089], radius: 3.0}
-      - {center: [23.773, 25.535], radius: 3.0}
-      - {center: [21.144, 26.98], radius: 3.0}
-      - {center: [18.515, 28.425], radius: 3.0}
-      - {center: [15.887, 29.871], radius: 3.0}
-      - {center: [13.258, 31.316], radius: 3.0}
-      - {center: [10.629, 32.761], radius: 3.0}
-      - {center: [8.0, 34.207], radius: 3.0}
-      - {center: [5.371, 35.652], radius: 3.0}
-      - {center: [2.742, 37.097], radius: 3.0}
-      - {center: [0.113, 38.543], radius: 3.0}
-    oracle: {waypoints: [[43.192, 35.981], [38.875, 17.375], [36.875, 15.125], [26.539, 5.692]], planned_length: 36.104, driven_length: 35.3764, optimal_time: 11.7921, step_limit: 71, oracle_steps: 37, min_clearance: 1.9839, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0059, average_visibility: 6.5881, dispersion: 1.9863, characteristic_dimension: 5.0588, tortuosity: 1.0445, score: 0.4141}
+      - {center: [48.692, 11.834], radius: 3.0}
+      - {center: [39.491, 16.893], radius: 3.0}
+      - {center: [36.862, 18.338], radius: 3.0}
+      - {center: [34.233, 19.784], radius: 3.0}
+      - {center: [31.604, 21.229], radius: 3.0}
+      - {center: [28.975, 22.675], radius: 3.0}
+      - {center: [26.346, 24.12], radius: 3.0}
+      - {center: [23.718, 25.565], radius: 3.0}
+      - {center: [21.089, 27.011], radius: 3.0}
+      - {center: [18.46, 28.456], radius: 3.0}
+      - {center: [15.831, 29.901], radius: 3.0}
+      - {center: [13.202, 31.347], radius: 3.0}
+      - {center: [10.573, 32.792], radius: 3.0}
+      - {center: [7.944, 34.237], radius: 3.0}
+      - {center: [5.315, 35.683], radius: 3.0}
+      - {center: [2.687, 37.128], radius: 3.0}
+      - {center: [0.058, 38.573], radius: 3.0}
+    oracle: {waypoints: [[43.192, 35.981], [45.25, 16.5], [43.375, 13.0], [34.375, 5.625], [26.539, 5.692]], planned_length: 43.032, driven_length: 41.7211, optimal_time: 13.907, step_limit: 84, oracle_steps: 47, min_clearance: 1.8891, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2378, average_visibility: 6.4887, dispersion: 2.8966, characteristic_dimension: 4.5534, tortuosity: 1.245, score: 0.4713}
   - name: wall_gap-hard-023
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 92
+    step_limit: 93
     start: {position: [44.122, 21.23], heading: 2.89}
     target: {center: [14.365, 26.828], radius: 2.0}
     obstacles:
@@ -595,64 +615,63 @@ layouts:
       - {center: [32.61, 42.452], radius: 3.0}
       - {center: [33.164, 45.401], radius: 3.0}
       - {center: [33.719, 48.349], radius: 3.0}
-    oracle: {waypoints: [[44.122, 21.23], [29.875, 8.625], [27.625, 7.875], [25.125, 8.125], [22.875, 9.875], [14.365, 26.828]], planned_length: 45.7263, driven_length: 45.6684, optimal_time: 15.2228, step_limit: 92, oracle_steps: 48, min_clearance: 1.8488, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0106, average_visibility: 6.4953, dispersion: 1.8478, characteristic_dimension: 4.6428, tortuosity: 1.5102, score: 0.4797}
+    oracle: {waypoints: [[44.122, 21.23], [30.25, 7.875], [28.375, 7.375], [24.125, 8.125], [22.25, 9.375], [14.365, 26.828]], planned_length: 46.917, driven_length: 46.3342, optimal_time: 15.4447, step_limit: 93, oracle_steps: 52, min_clearance: 1.8715, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2196, average_visibility: 6.5639, dispersion: 1.873, characteristic_dimension: 4.6428, tortuosity: 1.5495, score: 0.4742}
   - name: wall_gap-hard-024
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 90
+    step_limit: 132
     start: {position: [11.751, 9.202], heading: 0.949}
     target: {center: [26.441, 40.801], radius: 2.0}
     obstacles:
-      - {center: [25.9, 19.941], radius: 3.0}
-      - {center: [23.18, 21.206], radius: 3.0}
-      - {center: [20.46, 22.471], radius: 3.0}
-      - {center: [17.739, 23.735], radius: 3.0}
-      - {center: [15.019, 25.0], radius: 3.0}
-      - {center: [12.298, 26.265], radius: 3.0}
-      - {center: [9.578, 27.53], radius: 3.0}
-      - {center: [6.858, 28.794], radius: 3.0}
-      - {center: [4.137, 30.059], radius: 3.0}
-      - {center: [1.417, 31.324], radius: 3.0}
-      - {center: [35.875, 15.304], radius: 3.0}
-      - {center: [38.595, 14.039], radius: 3.0}
-      - {center: [41.316, 12.774], radius: 3.0}
-      - {center: [44.036, 11.509], radius: 3.0}
-      - {center: [46.756, 10.245], radius: 3.0}
-      - {center: [49.477, 8.98], radius: 3.0}
-    oracle: {waypoints: [[11.751, 9.202], [28.625, 15.625], [29.875, 16.625], [30.875, 18.625], [31.125, 20.375], [26.441, 40.801]], planned_length: 44.6159, driven_length: 44.6055, optimal_time: 14.8685, step_limit: 90, oracle_steps: 46, min_clearance: 1.8971, buffer: 0.5}
-    metrics: {closest_obstacle: 2.004, average_visibility: 6.5754, dispersion: 1.6222, characteristic_dimension: 5.0087, tortuosity: 1.2803, score: 0.4416}
+      - {center: [37.855, 14.383], radius: 3.0}
+      - {center: [35.135, 15.648], radius: 3.0}
+      - {center: [32.415, 16.913], radius: 3.0}
+      - {center: [29.694, 18.177], radius: 3.0}
+      - {center: [26.974, 19.442], radius: 3.0}
+      - {center: [24.254, 20.707], radius: 3.0}
+      - {center: [21.533, 21.972], radius: 3.0}
+      - {center: [18.813, 23.236], radius: 3.0}
+      - {center: [16.092, 24.501], radius: 3.0}
+      - {center: [13.372, 25.766], radius: 3.0}
+      - {center: [10.652, 27.031], radius: 3.0}
+      - {center: [7.931, 28.295], radius: 3.0}
+      - {center: [5.211, 29.56], radius: 3.0}
+      - {center: [2.491, 30.825], radius: 3.0}
+      - {center: [47.377, 9.956], radius: 3.0}
+    oracle: {waypoints: [[11.751, 9.202], [39.625, 8.625], [41.625, 9.875], [43.125, 13.25], [43.625, 14.5], [43.625, 16.125], [26.441, 40.801]], planned_length: 66.9729, driven_length: 65.5402, optimal_time: 21.8467, step_limit: 132, oracle_steps: 73, min_clearance: 1.9077, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2241, average_visibility: 6.638, dispersion: 1.4572, characteristic_dimension: 4.5079, tortuosity: 1.9219, score: 0.489}
   - name: wall_gap-hard-025
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 87
+    step_limit: 127
     start: {position: [11.776, 24.948], heading: -0.472}
     target: {center: [42.842, 14.203], radius: 2.0}
     obstacles:
-      - {center: [30.732, 38.561], radius: 3.0}
-      - {center: [31.713, 41.397], radius: 3.0}
-      - {center: [32.693, 44.232], radius: 3.0}
-      - {center: [33.674, 47.067], radius: 3.0}
-      - {center: [34.655, 49.902], radius: 3.0}
-      - {center: [27.136, 28.166], radius: 3.0}
-      - {center: [26.156, 25.33], radius: 3.0}
-      - {center: [25.175, 22.495], radius: 3.0}
-      - {center: [24.194, 19.66], radius: 3.0}
-      - {center: [23.214, 16.825], radius: 3.0}
-      - {center: [22.233, 13.99], radius: 3.0}
-      - {center: [21.252, 11.155], radius: 3.0}
-      - {center: [20.272, 8.319], radius: 3.0}
-      - {center: [19.291, 5.484], radius: 3.0}
-      - {center: [18.31, 2.649], radius: 3.0}
-    oracle: {waypoints: [[11.776, 24.948], [25.625, 33.125], [27.625, 33.375], [30.125, 32.375], [42.875, 17.375], [42.842, 14.203]], planned_length: 43.6498, driven_length: 43.1619, optimal_time: 14.3873, step_limit: 87, oracle_steps: 46, min_clearance: 1.8063, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0047, average_visibility: 6.5541, dispersion: 1.6705, characteristic_dimension: 5.0196, tortuosity: 1.3279, score: 0.4488}
+      - {center: [34.234, 48.685], radius: 3.0}
+      - {center: [30.801, 38.762], radius: 3.0}
+      - {center: [29.821, 35.927], radius: 3.0}
+      - {center: [28.84, 33.091], radius: 3.0}
+      - {center: [27.859, 30.256], radius: 3.0}
+      - {center: [26.879, 27.421], radius: 3.0}
+      - {center: [25.898, 24.586], radius: 3.0}
+      - {center: [24.917, 21.751], radius: 3.0}
+      - {center: [23.937, 18.915], radius: 3.0}
+      - {center: [22.956, 16.08], radius: 3.0}
+      - {center: [21.975, 13.245], radius: 3.0}
+      - {center: [20.995, 10.41], radius: 3.0}
+      - {center: [20.014, 7.575], radius: 3.0}
+      - {center: [19.033, 4.739], radius: 3.0}
+      - {center: [18.053, 1.904], radius: 3.0}
+    oracle: {waypoints: [[11.776, 24.948], [26.75, 43.25], [29.0, 44.5], [31.0, 44.25], [34.875, 42.875], [42.875, 32.375], [42.842, 14.203]], planned_length: 63.7207, driven_length: 63.059, optimal_time: 21.0197, step_limit: 127, oracle_steps: 71, min_clearance: 2.0412, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2396, average_visibility: 6.6585, dispersion: 1.4141, characteristic_dimension: 4.5179, tortuosity: 1.9385, score: 0.4874}
   - name: wall_gap-hard-026
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 94
+    step_limit: 95
     start: {position: [40.777, 21.627], heading: 1.876}
     target: {center: [20.266, 44.838], radius: 2.0}
     obstacles:
@@ -675,13 +694,13 @@ layouts:
       - {center: [3.297, 9.594], radius: 3.0}
       - {center: [1.049, 7.608], radius: 3.0}
       - {center: [47.134, 48.332], radius: 3.0}
-    oracle: {waypoints: [[40.777, 21.627], [44.375, 41.375], [44.125, 43.125], [43.125, 44.625], [41.875, 45.875], [39.125, 46.625], [20.266, 44.838]], planned_length: 47.2053, driven_length: 46.8637, optimal_time: 15.6212, step_limit: 94, oracle_steps: 48, min_clearance: 1.8798, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0125, average_visibility: 6.1844, dispersion: 2.7579, characteristic_dimension: 4.5152, tortuosity: 1.524, score: 0.5148}
+    oracle: {waypoints: [[40.777, 21.627], [45.375, 41.375], [45.0, 42.75], [43.875, 44.125], [41.5, 46.75], [39.0, 47.375], [20.266, 44.838]], planned_length: 48.4999, driven_length: 47.2204, optimal_time: 15.7401, step_limit: 95, oracle_steps: 52, min_clearance: 1.963, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2399, average_visibility: 6.1477, dispersion: 2.8513, characteristic_dimension: 4.5153, tortuosity: 1.5658, score: 0.5134}
   - name: wall_gap-hard-027
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 72
+    step_limit: 73
     start: {position: [38.169, 35.795], heading: -2.999}
     target: {center: [6.275, 36.274], radius: 2.0}
     obstacles:
@@ -700,38 +719,38 @@ layouts:
       - {center: [19.54, 3.288], radius: 3.0}
       - {center: [19.495, 0.288], radius: 3.0}
       - {center: [20.238, 49.782], radius: 3.0}
-    oracle: {waypoints: [[38.169, 35.795], [21.125, 44.375], [18.875, 44.375], [16.625, 43.125], [6.275, 36.274]], planned_length: 36.3177, driven_length: 35.5489, optimal_time: 11.8496, step_limit: 72, oracle_steps: 37, min_clearance: 1.8459, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0176, average_visibility: 6.4926, dispersion: 1.9864, characteristic_dimension: 4.5035, tortuosity: 1.1386, score: 0.4423}
+    oracle: {waypoints: [[38.169, 35.795], [22.0, 44.5], [18.0, 44.625], [16.0, 43.75], [6.275, 36.274]], planned_length: 36.8148, driven_length: 36.0821, optimal_time: 12.0274, step_limit: 73, oracle_steps: 39, min_clearance: 1.7911, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2255, average_visibility: 6.5253, dispersion: 2.0268, characteristic_dimension: 4.5011, tortuosity: 1.1542, score: 0.4373}
   - name: wall_gap-hard-028
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 70
+    step_limit: 107
     start: {position: [12.408, 23.445], heading: 0.107}
     target: {center: [42.291, 30.899], radius: 2.0}
     obstacles:
-      - {center: [29.309, 23.535], radius: 3.0}
-      - {center: [28.583, 26.446], radius: 3.0}
-      - {center: [27.857, 29.357], radius: 3.0}
-      - {center: [27.131, 32.268], radius: 3.0}
-      - {center: [26.405, 35.179], radius: 3.0}
-      - {center: [25.679, 38.09], radius: 3.0}
-      - {center: [24.953, 41.0], radius: 3.0}
-      - {center: [24.227, 43.911], radius: 3.0}
-      - {center: [23.501, 46.822], radius: 3.0}
-      - {center: [22.775, 49.733], radius: 3.0}
-      - {center: [31.971, 12.862], radius: 3.0}
-      - {center: [32.697, 9.952], radius: 3.0}
-      - {center: [33.423, 7.041], radius: 3.0}
-      - {center: [34.149, 4.13], radius: 3.0}
-      - {center: [34.875, 1.219], radius: 3.0}
-    oracle: {waypoints: [[12.408, 23.445], [28.875, 18.375], [30.875, 18.625], [32.625, 19.625], [42.291, 30.899]], planned_length: 36.1114, driven_length: 34.9078, optimal_time: 11.6359, step_limit: 70, oracle_steps: 36, min_clearance: 1.8756, buffer: 0.5}
-    metrics: {closest_obstacle: 2.041, average_visibility: 6.5177, dispersion: 1.9178, characteristic_dimension: 5.1055, tortuosity: 1.1725, score: 0.4332}
+      - {center: [31.876, 13.243], radius: 3.0}
+      - {center: [31.15, 16.154], radius: 3.0}
+      - {center: [30.424, 19.065], radius: 3.0}
+      - {center: [29.698, 21.976], radius: 3.0}
+      - {center: [28.972, 24.886], radius: 3.0}
+      - {center: [28.246, 27.797], radius: 3.0}
+      - {center: [27.52, 30.708], radius: 3.0}
+      - {center: [26.794, 33.619], radius: 3.0}
+      - {center: [26.068, 36.53], radius: 3.0}
+      - {center: [25.342, 39.44], radius: 3.0}
+      - {center: [24.616, 42.351], radius: 3.0}
+      - {center: [23.89, 45.262], radius: 3.0}
+      - {center: [23.164, 48.173], radius: 3.0}
+      - {center: [34.417, 3.055], radius: 3.0}
+      - {center: [35.143, 0.144], radius: 3.0}
+    oracle: {waypoints: [[12.408, 23.445], [28.5, 8.25], [30.625, 7.5], [34.5, 8.5], [35.875, 8.875], [42.375, 17.375], [42.291, 30.899]], planned_length: 54.0377, driven_length: 53.2105, optimal_time: 17.7368, step_limit: 107, oracle_steps: 60, min_clearance: 1.9494, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2494, average_visibility: 6.6449, dispersion: 1.4954, characteristic_dimension: 4.5921, tortuosity: 1.7545, score: 0.4773}
   - name: wall_gap-hard-029
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 86
+    step_limit: 85
     start: {position: [34.271, 44.145], heading: -2.127}
     target: {center: [27.847, 10.422], radius: 2.0}
     obstacles:
@@ -749,132 +768,136 @@ layouts:
       - {center: [8.388, 30.628], radius: 3.0}
       - {center: [5.441, 31.19], radius: 3.0}
       - {center: [2.494, 31.751], radius: 3.0}
-    oracle: {waypoints: [[34.271, 44.145], [42.875, 26.125], [42.875, 23.625], [41.875, 21.875], [28.625, 10.375], [27.847, 10.422]], planned_length: 42.8083, driven_length: 42.5772, optimal_time: 14.1924, step_limit: 86, oracle_steps: 45, min_clearance: 1.7863, buffer: 0.5}
-    metrics: {closest_obstacle: 2.005, average_visibility: 6.5348, dispersion: 1.7688, characteristic_dimension: 4.6491, tortuosity: 1.247, score: 0.4488}
+    oracle: {waypoints: [[34.271, 44.145], [43.5, 26.875], [42.75, 22.75], [42.5, 21.125], [28.625, 10.375], [27.847, 10.422]], planned_length: 43.7496, driven_length: 42.4321, optimal_time: 14.144, step_limit: 85, oracle_steps: 48, min_clearance: 2.0995, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2189, average_visibility: 6.592, dispersion: 1.7955, characteristic_dimension: 4.6462, tortuosity: 1.2744, score: 0.4435}
   - name: wall_gap-hard-030
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 71
+    step_limit: 84
     start: {position: [7.193, 34.788], heading: -0.312}
     target: {center: [41.46, 29.82], radius: 2.0}
     obstacles:
-      - {center: [28.305, 42.904], radius: 3.0}
-      - {center: [28.735, 45.873], radius: 3.0}
-      - {center: [29.166, 48.842], radius: 3.0}
-      - {center: [26.727, 32.018], radius: 3.0}
-      - {center: [26.296, 29.049], radius: 3.0}
-      - {center: [25.866, 26.08], radius: 3.0}
-      - {center: [25.435, 23.111], radius: 3.0}
-      - {center: [25.005, 20.142], radius: 3.0}
-      - {center: [24.574, 17.173], radius: 3.0}
-      - {center: [24.144, 14.204], radius: 3.0}
-      - {center: [23.714, 11.235], radius: 3.0}
-      - {center: [23.283, 8.266], radius: 3.0}
-      - {center: [22.853, 5.297], radius: 3.0}
-      - {center: [22.422, 2.328], radius: 3.0}
-    oracle: {waypoints: [[7.193, 34.788], [27.125, 37.125], [29.125, 36.625], [41.46, 29.82]], planned_length: 36.2177, driven_length: 35.0374, optimal_time: 11.6791, step_limit: 71, oracle_steps: 36, min_clearance: 2.0507, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0268, average_visibility: 6.595, dispersion: 1.8493, characteristic_dimension: 5.0973, tortuosity: 1.046, score: 0.4093}
+      - {center: [29.106, 48.428], radius: 3.0}
+      - {center: [27.599, 38.036], radius: 3.0}
+      - {center: [27.169, 35.067], radius: 3.0}
+      - {center: [26.738, 32.098], radius: 3.0}
+      - {center: [26.308, 29.129], radius: 3.0}
+      - {center: [25.877, 26.16], radius: 3.0}
+      - {center: [25.447, 23.191], radius: 3.0}
+      - {center: [25.017, 20.222], radius: 3.0}
+      - {center: [24.586, 17.254], radius: 3.0}
+      - {center: [24.156, 14.285], radius: 3.0}
+      - {center: [23.725, 11.316], radius: 3.0}
+      - {center: [23.295, 8.347], radius: 3.0}
+      - {center: [22.864, 5.378], radius: 3.0}
+      - {center: [22.434, 2.409], radius: 3.0}
+    oracle: {waypoints: [[7.193, 34.788], [25.875, 43.625], [29.625, 43.125], [31.375, 42.75], [41.375, 30.625], [41.46, 29.82]], planned_length: 42.7658, driven_length: 41.666, optimal_time: 13.8887, step_limit: 84, oracle_steps: 46, min_clearance: 1.8743, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.1891, average_visibility: 6.5963, dispersion: 1.7225, characteristic_dimension: 4.585, tortuosity: 1.2351, score: 0.4388}
   - name: wall_gap-hard-031
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 63
+    step_limit: 72
     start: {position: [42.27, 34.213], heading: 2.677}
     target: {center: [10.772, 34.499], radius: 2.0}
     obstacles:
-      - {center: [29.211, 33.084], radius: 3.0}
-      - {center: [29.183, 30.084], radius: 3.0}
-      - {center: [29.156, 27.084], radius: 3.0}
-      - {center: [29.129, 24.084], radius: 3.0}
-      - {center: [29.101, 21.084], radius: 3.0}
-      - {center: [29.074, 18.084], radius: 3.0}
-      - {center: [29.047, 15.084], radius: 3.0}
-      - {center: [29.019, 12.085], radius: 3.0}
-      - {center: [28.992, 9.085], radius: 3.0}
-      - {center: [28.965, 6.085], radius: 3.0}
-      - {center: [28.938, 3.085], radius: 3.0}
-      - {center: [28.91, 0.085], radius: 3.0}
-      - {center: [29.311, 44.083], radius: 3.0}
-      - {center: [29.338, 47.083], radius: 3.0}
-    oracle: {waypoints: [[42.27, 34.213], [29.875, 38.125], [27.875, 38.125], [10.772, 34.499]], planned_length: 32.4808, driven_length: 31.2988, optimal_time: 10.4329, step_limit: 63, oracle_steps: 32, min_clearance: 1.9154, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0086, average_visibility: 6.5633, dispersion: 2.0, characteristic_dimension: 5.0046, tortuosity: 1.0312, score: 0.4136}
+      - {center: [29.256, 38.079], radius: 3.0}
+      - {center: [29.229, 35.08], radius: 3.0}
+      - {center: [29.201, 32.08], radius: 3.0}
+      - {center: [29.174, 29.08], radius: 3.0}
+      - {center: [29.147, 26.08], radius: 3.0}
+      - {center: [29.119, 23.08], radius: 3.0}
+      - {center: [29.092, 20.08], radius: 3.0}
+      - {center: [29.065, 17.08], radius: 3.0}
+      - {center: [29.038, 14.08], radius: 3.0}
+      - {center: [29.01, 11.081], radius: 3.0}
+      - {center: [28.983, 8.081], radius: 3.0}
+      - {center: [28.956, 5.081], radius: 3.0}
+      - {center: [28.928, 2.081], radius: 3.0}
+      - {center: [29.352, 48.579], radius: 3.0}
+    oracle: {waypoints: [[42.27, 34.213], [32.375, 43.25], [30.75, 43.375], [27.0, 43.375], [10.772, 34.499]], planned_length: 37.2773, driven_length: 35.9389, optimal_time: 11.9796, step_limit: 72, oracle_steps: 39, min_clearance: 2.0231, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2041, average_visibility: 6.5358, dispersion: 1.9603, characteristic_dimension: 4.5026, tortuosity: 1.1834, score: 0.4403}
   - name: wall_gap-hard-032
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 63
+    step_limit: 159
     start: {position: [5.871, 11.104], heading: 1.142}
     target: {center: [11.188, 43.027], radius: 2.0}
     obstacles:
-      - {center: [2.235, 28.916], radius: 3.0}
-      - {center: [18.018, 26.288], radius: 3.0}
-      - {center: [20.977, 25.795], radius: 3.0}
-      - {center: [23.936, 25.302], radius: 3.0}
-      - {center: [26.895, 24.809], radius: 3.0}
-      - {center: [29.855, 24.316], radius: 3.0}
-      - {center: [32.814, 23.823], radius: 3.0}
-      - {center: [35.773, 23.33], radius: 3.0}
-      - {center: [38.732, 22.837], radius: 3.0}
-      - {center: [41.691, 22.344], radius: 3.0}
-      - {center: [44.651, 21.851], radius: 3.0}
-      - {center: [47.61, 21.359], radius: 3.0}
-    oracle: {waypoints: [[5.871, 11.104], [11.188, 43.027]], planned_length: 32.3628, driven_length: 31.4037, optimal_time: 10.4679, step_limit: 63, oracle_steps: 32, min_clearance: 3.6617, buffer: 1.0}
-    metrics: {closest_obstacle: 3.5131, average_visibility: 6.8693, dispersion: 1.6794, characteristic_dimension: 10.3901, tortuosity: 1.0, score: 0.2381}
+      - {center: [36.597, 23.193], radius: 3.0}
+      - {center: [33.638, 23.686], radius: 3.0}
+      - {center: [30.679, 24.179], radius: 3.0}
+      - {center: [27.719, 24.672], radius: 3.0}
+      - {center: [24.76, 25.164], radius: 3.0}
+      - {center: [21.801, 25.657], radius: 3.0}
+      - {center: [18.842, 26.15], radius: 3.0}
+      - {center: [15.883, 26.643], radius: 3.0}
+      - {center: [12.923, 27.136], radius: 3.0}
+      - {center: [9.964, 27.629], radius: 3.0}
+      - {center: [7.005, 28.122], radius: 3.0}
+      - {center: [4.046, 28.615], radius: 3.0}
+      - {center: [1.086, 29.108], radius: 3.0}
+      - {center: [46.954, 21.468], radius: 3.0}
+      - {center: [49.914, 20.975], radius: 3.0}
+    oracle: {waypoints: [[5.871, 11.104], [38.875, 17.625], [40.5, 18.625], [41.375, 19.75], [42.0, 23.5], [42.25, 25.25], [41.25, 27.0], [17.875, 43.125], [11.188, 43.027]], planned_length: 79.6454, driven_length: 79.2557, optimal_time: 26.4186, step_limit: 159, oracle_steps: 88, min_clearance: 1.9622, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2218, average_visibility: 6.6852, dispersion: 1.475, characteristic_dimension: 4.6145, tortuosity: 2.461, score: 0.509}
   - name: wall_gap-hard-033
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 74
+    step_limit: 88
     start: {position: [19.66, 7.258], heading: 1.491}
     target: {center: [16.699, 42.188], radius: 2.0}
     obstacles:
-      - {center: [5.646, 24.139], radius: 3.0}
-      - {center: [2.657, 23.885], radius: 3.0}
-      - {center: [16.607, 25.068], radius: 3.0}
-      - {center: [19.596, 25.321], radius: 3.0}
-      - {center: [22.585, 25.574], radius: 3.0}
-      - {center: [25.574, 25.828], radius: 3.0}
-      - {center: [28.564, 26.081], radius: 3.0}
-      - {center: [31.553, 26.335], radius: 3.0}
-      - {center: [34.542, 26.588], radius: 3.0}
-      - {center: [37.532, 26.841], radius: 3.0}
-      - {center: [40.521, 27.095], radius: 3.0}
-      - {center: [43.51, 27.348], radius: 3.0}
-      - {center: [46.499, 27.601], radius: 3.0}
-      - {center: [49.489, 27.855], radius: 3.0}
-    oracle: {waypoints: [[19.66, 7.258], [11.625, 23.875], [11.375, 25.375], [16.699, 42.188]], planned_length: 37.6142, driven_length: 36.7024, optimal_time: 12.2341, step_limit: 74, oracle_steps: 38, min_clearance: 1.9105, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0051, average_visibility: 6.5947, dispersion: 1.75, characteristic_dimension: 5.0334, tortuosity: 1.073, score: 0.4136}
+      - {center: [0.445, 23.698], radius: 3.0}
+      - {center: [10.908, 24.585], radius: 3.0}
+      - {center: [13.897, 24.838], radius: 3.0}
+      - {center: [16.886, 25.091], radius: 3.0}
+      - {center: [19.876, 25.345], radius: 3.0}
+      - {center: [22.865, 25.598], radius: 3.0}
+      - {center: [25.854, 25.852], radius: 3.0}
+      - {center: [28.843, 26.105], radius: 3.0}
+      - {center: [31.833, 26.358], radius: 3.0}
+      - {center: [34.822, 26.612], radius: 3.0}
+      - {center: [37.811, 26.865], radius: 3.0}
+      - {center: [40.801, 27.118], radius: 3.0}
+      - {center: [43.79, 27.372], radius: 3.0}
+      - {center: [46.779, 27.625], radius: 3.0}
+      - {center: [49.768, 27.879], radius: 3.0}
+    oracle: {waypoints: [[19.66, 7.258], [6.0, 21.25], [5.75, 23.0], [5.5, 26.75], [6.125, 28.25], [16.699, 42.188]], planned_length: 44.2005, driven_length: 43.6248, optimal_time: 14.5416, step_limit: 88, oracle_steps: 48, min_clearance: 2.0091, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2478, average_visibility: 6.5919, dispersion: 1.6854, characteristic_dimension: 4.529, tortuosity: 1.2609, score: 0.4402}
   - name: wall_gap-hard-034
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 91
+    step_limit: 136
     start: {position: [39.135, 21.456], heading: -2.812}
     target: {center: [10.818, 11.067], radius: 2.0}
     obstacles:
-      - {center: [23.856, 26.681], radius: 3.0}
-      - {center: [24.89, 23.864], radius: 3.0}
-      - {center: [25.923, 21.048], radius: 3.0}
-      - {center: [26.956, 18.231], radius: 3.0}
-      - {center: [27.99, 15.415], radius: 3.0}
-      - {center: [29.023, 12.599], radius: 3.0}
-      - {center: [30.056, 9.782], radius: 3.0}
-      - {center: [31.09, 6.966], radius: 3.0}
-      - {center: [32.123, 4.149], radius: 3.0}
-      - {center: [33.156, 1.333], radius: 3.0}
-      - {center: [20.068, 37.008], radius: 3.0}
-      - {center: [19.034, 39.824], radius: 3.0}
-      - {center: [18.001, 42.64], radius: 3.0}
-      - {center: [16.968, 45.457], radius: 3.0}
-      - {center: [15.934, 48.273], radius: 3.0}
-    oracle: {waypoints: [[39.135, 21.456], [26.125, 31.375], [23.125, 31.875], [20.875, 30.875], [10.875, 19.375], [10.818, 11.067]], planned_length: 45.4115, driven_length: 45.2854, optimal_time: 15.0951, step_limit: 91, oracle_steps: 48, min_clearance: 1.8998, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0029, average_visibility: 6.5537, dispersion: 1.6721, characteristic_dimension: 5.0078, tortuosity: 1.5056, score: 0.4669}
+      - {center: [19.448, 38.697], radius: 3.0}
+      - {center: [20.481, 35.88], radius: 3.0}
+      - {center: [21.515, 33.064], radius: 3.0}
+      - {center: [22.548, 30.247], radius: 3.0}
+      - {center: [23.581, 27.431], radius: 3.0}
+      - {center: [24.615, 24.614], radius: 3.0}
+      - {center: [25.648, 21.798], radius: 3.0}
+      - {center: [26.681, 18.982], radius: 3.0}
+      - {center: [27.714, 16.165], radius: 3.0}
+      - {center: [28.748, 13.349], radius: 3.0}
+      - {center: [29.781, 10.532], radius: 3.0}
+      - {center: [30.814, 7.716], radius: 3.0}
+      - {center: [31.848, 4.899], radius: 3.0}
+      - {center: [32.881, 2.083], radius: 3.0}
+      - {center: [15.831, 48.554], radius: 3.0}
+    oracle: {waypoints: [[39.135, 21.456], [23.875, 42.75], [22.5, 43.875], [20.25, 44.625], [16.625, 43.25], [14.875, 42.625], [10.875, 33.625], [10.818, 11.067]], planned_length: 68.4879, driven_length: 67.9214, optimal_time: 22.6405, step_limit: 136, oracle_steps: 76, min_clearance: 2.0291, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2416, average_visibility: 6.6405, dispersion: 1.44, characteristic_dimension: 4.5099, tortuosity: 2.2706, score: 0.5038}
   - name: wall_gap-hard-035
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 149
+    step_limit: 151
     start: {position: [22.66, 10.316], heading: 1.94}
     target: {center: [8.141, 37.737], radius: 2.0}
     obstacles:
@@ -894,8 +917,8 @@ layouts:
       - {center: [4.041, 19.931], radius: 3.0}
       - {center: [1.39, 18.527], radius: 3.0}
       - {center: [47.787, 43.094], radius: 3.0}
-    oracle: {waypoints: [[22.66, 10.316], [43.125, 35.875], [43.625, 38.125], [43.375, 39.875], [42.125, 41.875], [40.125, 43.125], [37.875, 43.375], [8.141, 37.737]], planned_length: 74.0599, driven_length: 74.4433, optimal_time: 24.8144, step_limit: 149, oracle_steps: 77, min_clearance: 1.8684, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0089, average_visibility: 6.5673, dispersion: 1.6443, characteristic_dimension: 4.536, tortuosity: 2.3869, score: 0.5232}
+    oracle: {waypoints: [[22.66, 10.316], [43.875, 35.5], [44.5, 37.875], [44.0, 39.125], [42.0, 42.75], [40.5, 43.875], [37.625, 44.125], [8.141, 37.737]], planned_length: 75.8001, driven_length: 75.3375, optimal_time: 25.1125, step_limit: 151, oracle_steps: 82, min_clearance: 2.0216, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2332, average_visibility: 6.6278, dispersion: 1.7246, characteristic_dimension: 4.5371, tortuosity: 2.443, score: 0.5173}
   - name: wall_gap-hard-036
     dim: 2
     family: wall_gap
@@ -923,13 +946,13 @@ layouts:
       - {center: [47.438, 47.277], radius: 3.0}
       - {center: [49.257, 49.663], radius: 3.0}
       - {center: [11.97, 0.755], radius: 3.0}
-    oracle: {waypoints: [[11.976, 32.446], [13.375, 7.625], [14.375, 5.875], [16.125, 4.375], [18.625, 3.875], [39.861, 11.186]], planned_length: 54.1896, driven_length: 54.397, optimal_time: 18.1323, step_limit: 109, oracle_steps: 57, min_clearance: 1.8049, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0306, average_visibility: 6.4818, dispersion: 1.7706, characteristic_dimension: 4.5774, tortuosity: 1.5454, score: 0.4817}
+    oracle: {waypoints: [[11.976, 32.446], [12.625, 7.25], [13.5, 6.25], [16.75, 3.75], [18.875, 3.125], [39.861, 11.186]], planned_length: 55.3294, driven_length: 54.3647, optimal_time: 18.1216, step_limit: 109, oracle_steps: 61, min_clearance: 2.1261, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2116, average_visibility: 6.4961, dispersion: 1.8296, characteristic_dimension: 4.5721, tortuosity: 1.5779, score: 0.4789}
   - name: wall_gap-hard-037
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 141
+    step_limit: 144
     start: {position: [41.771, 8.288], heading: 2.951}
     target: {center: [9.888, 15.683], radius: 2.0}
     obstacles:
@@ -948,8 +971,8 @@ layouts:
       - {center: [21.092, 1.657], radius: 3.0}
       - {center: [31.598, 46.955], radius: 3.0}
       - {center: [32.276, 49.877], radius: 3.0}
-    oracle: {waypoints: [[41.771, 8.288], [33.875, 38.875], [32.625, 40.625], [30.125, 41.875], [27.625, 41.625], [25.625, 40.375], [9.875, 15.875], [9.888, 15.683]], planned_length: 70.7246, driven_length: 70.1937, optimal_time: 23.3979, step_limit: 141, oracle_steps: 73, min_clearance: 1.8844, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0025, average_visibility: 6.564, dispersion: 1.4155, characteristic_dimension: 4.611, tortuosity: 2.1609, score: 0.5077}
+    oracle: {waypoints: [[41.771, 8.288], [34.625, 39.375], [33.375, 41.125], [29.25, 42.125], [27.5, 42.5], [25.0, 41.0], [9.875, 15.875], [9.888, 15.683]], planned_length: 72.5168, driven_length: 71.5957, optimal_time: 23.8652, step_limit: 144, oracle_steps: 80, min_clearance: 2.083, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2473, average_visibility: 6.6461, dispersion: 1.4452, characteristic_dimension: 4.6113, tortuosity: 2.2156, score: 0.4995}
   - name: wall_gap-hard-038
     dim: 2
     family: wall_gap
@@ -958,27 +981,28 @@ layouts:
     start: {position: [7.171, 42.495], heading: -2.054}
     target: {center: [6.273, 11.086], radius: 2.0}
     obstacles:
-      - {center: [11.523, 28.065], radius: 3.0}
-      - {center: [14.522, 27.979], radius: 3.0}
-      - {center: [17.521, 27.894], radius: 3.0}
-      - {center: [20.519, 27.808], radius: 3.0}
-      - {center: [23.518, 27.722], radius: 3.0}
-      - {center: [26.517, 27.636], radius: 3.0}
-      - {center: [29.516, 27.551], radius: 3.0}
-      - {center: [32.515, 27.465], radius: 3.0}
-      - {center: [35.513, 27.379], radius: 3.0}
-      - {center: [38.512, 27.293], radius: 3.0}
-      - {center: [41.511, 27.208], radius: 3.0}
-      - {center: [44.51, 27.122], radius: 3.0}
-      - {center: [47.508, 27.036], radius: 3.0}
-      - {center: [0.528, 28.38], radius: 3.0}
-    oracle: {waypoints: [[7.171, 42.495], [6.375, 25.125], [6.273, 11.086]], planned_length: 31.4276, driven_length: 30.2176, optimal_time: 10.0725, step_limit: 61, oracle_steps: 31, min_clearance: 2.2071, buffer: 0.5}
-    metrics: {closest_obstacle: 2.008, average_visibility: 6.5589, dispersion: 2.9449, characteristic_dimension: 5.0049, tortuosity: 1.0002, score: 0.4313}
+      - {center: [10.515, 28.094], radius: 3.0}
+      - {center: [13.514, 28.008], radius: 3.0}
+      - {center: [16.513, 27.922], radius: 3.0}
+      - {center: [19.512, 27.837], radius: 3.0}
+      - {center: [22.511, 27.751], radius: 3.0}
+      - {center: [25.509, 27.665], radius: 3.0}
+      - {center: [28.508, 27.58], radius: 3.0}
+      - {center: [31.507, 27.494], radius: 3.0}
+      - {center: [34.506, 27.408], radius: 3.0}
+      - {center: [37.504, 27.322], radius: 3.0}
+      - {center: [40.503, 27.237], radius: 3.0}
+      - {center: [43.502, 27.151], radius: 3.0}
+      - {center: [46.501, 27.065], radius: 3.0}
+      - {center: [49.5, 26.979], radius: 3.0}
+      - {center: [0.02, 28.394], radius: 3.0}
+    oracle: {waypoints: [[7.171, 42.495], [5.25, 26.5], [6.273, 11.086]], planned_length: 31.5579, driven_length: 30.2335, optimal_time: 10.0778, step_limit: 61, oracle_steps: 31, min_clearance: 2.1838, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.0374, average_visibility: 6.4491, dispersion: 3.0312, characteristic_dimension: 4.5036, tortuosity: 1.0043, score: 0.4455}
   - name: wall_gap-hard-039
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 92
+    step_limit: 95
     start: {position: [33.587, 21.4], heading: 2.017}
     target: {center: [13.11, 43.752], radius: 2.0}
     obstacles:
@@ -997,111 +1021,113 @@ layouts:
       - {center: [3.716, 18.027], radius: 3.0}
       - {center: [1.504, 16.001], radius: 3.0}
       - {center: [38.003, 49.439], radius: 3.0}
-    oracle: {waypoints: [[33.587, 21.4], [35.375, 43.375], [34.375, 45.375], [33.125, 46.625], [31.125, 47.375], [28.875, 47.375], [13.11, 43.752]], planned_length: 46.6134, driven_length: 45.8178, optimal_time: 15.2726, step_limit: 92, oracle_steps: 47, min_clearance: 1.8194, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0129, average_visibility: 6.1615, dispersion: 2.4787, characteristic_dimension: 4.512, tortuosity: 1.5377, score: 0.5097}
+    oracle: {waypoints: [[33.587, 21.4], [36.125, 43.625], [35.125, 44.75], [32.75, 47.375], [31.375, 48.25], [28.625, 48.125], [13.11, 43.752]], planned_length: 47.9167, driven_length: 47.3725, optimal_time: 15.7908, step_limit: 95, oracle_steps: 53, min_clearance: 2.2046, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2214, average_visibility: 6.1283, dispersion: 2.4663, characteristic_dimension: 4.5099, tortuosity: 1.5807, score: 0.5064}
   - name: wall_gap-hard-040
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 66
+    step_limit: 75
     start: {position: [32.028, 13.162], heading: 1.684}
     target: {center: [41.961, 43.839], radius: 2.0}
     obstacles:
-      - {center: [35.989, 25.914], radius: 3.0}
-      - {center: [33.135, 26.838], radius: 3.0}
-      - {center: [30.281, 27.762], radius: 3.0}
-      - {center: [27.426, 28.686], radius: 3.0}
-      - {center: [24.572, 29.61], radius: 3.0}
-      - {center: [21.718, 30.534], radius: 3.0}
-      - {center: [18.864, 31.459], radius: 3.0}
-      - {center: [16.01, 32.383], radius: 3.0}
-      - {center: [13.156, 33.307], radius: 3.0}
-      - {center: [10.302, 34.231], radius: 3.0}
-      - {center: [7.448, 35.155], radius: 3.0}
-      - {center: [4.594, 36.079], radius: 3.0}
-      - {center: [1.74, 37.004], radius: 3.0}
-      - {center: [46.454, 22.525], radius: 3.0}
-      - {center: [49.308, 21.601], radius: 3.0}
-    oracle: {waypoints: [[32.028, 13.162], [41.875, 25.125], [41.961, 43.839]], planned_length: 34.2086, driven_length: 32.974, optimal_time: 10.9913, step_limit: 66, oracle_steps: 35, min_clearance: 1.8644, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0474, average_visibility: 6.5696, dispersion: 2.0145, characteristic_dimension: 5.0341, tortuosity: 1.0609, score: 0.4173}
+      - {center: [39.937, 24.635], radius: 3.0}
+      - {center: [37.083, 25.559], radius: 3.0}
+      - {center: [34.229, 26.483], radius: 3.0}
+      - {center: [31.375, 27.408], radius: 3.0}
+      - {center: [28.521, 28.332], radius: 3.0}
+      - {center: [25.667, 29.256], radius: 3.0}
+      - {center: [22.812, 30.18], radius: 3.0}
+      - {center: [19.958, 31.104], radius: 3.0}
+      - {center: [17.104, 32.028], radius: 3.0}
+      - {center: [14.25, 32.953], radius: 3.0}
+      - {center: [11.396, 33.877], radius: 3.0}
+      - {center: [8.542, 34.801], radius: 3.0}
+      - {center: [5.688, 35.725], radius: 3.0}
+      - {center: [2.834, 36.649], radius: 3.0}
+      - {center: [49.926, 21.4], radius: 3.0}
+    oracle: {waypoints: [[32.028, 13.162], [43.75, 20.0], [44.5, 21.625], [45.875, 25.75], [41.961, 43.839]], planned_length: 38.2161, driven_length: 37.1208, optimal_time: 12.3736, step_limit: 75, oracle_steps: 42, min_clearance: 1.9485, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2201, average_visibility: 6.454, dispersion: 2.4935, characteristic_dimension: 4.5271, tortuosity: 1.1852, score: 0.4552}
   - name: wall_gap-hard-041
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 61
+    step_limit: 79
     start: {position: [6.58, 38.432], heading: -0.001}
     target: {center: [36.806, 27.427], radius: 2.0}
     obstacles:
-      - {center: [22.307, 41.787], radius: 3.0}
-      - {center: [23.333, 44.606], radius: 3.0}
-      - {center: [24.359, 47.425], radius: 3.0}
-      - {center: [16.832, 26.753], radius: 3.0}
-      - {center: [15.806, 23.934], radius: 3.0}
-      - {center: [14.779, 21.115], radius: 3.0}
-      - {center: [13.753, 18.296], radius: 3.0}
-      - {center: [12.726, 15.477], radius: 3.0}
-      - {center: [11.7, 12.658], radius: 3.0}
-      - {center: [10.674, 9.839], radius: 3.0}
-      - {center: [9.647, 7.021], radius: 3.0}
-      - {center: [8.621, 4.202], radius: 3.0}
-      - {center: [7.594, 1.383], radius: 3.0}
-    oracle: {waypoints: [[6.58, 38.432], [36.806, 27.427]], planned_length: 32.1671, driven_length: 30.3209, optimal_time: 10.107, step_limit: 61, oracle_steps: 31, min_clearance: 4.5734, buffer: 1.0}
-    metrics: {closest_obstacle: 4.4673, average_visibility: 6.9157, dispersion: 1.4462, characteristic_dimension: 10.0292, tortuosity: 1.0, score: 0.2029}
+      - {center: [25.035, 49.28], radius: 3.0}
+      - {center: [21.442, 39.414], radius: 3.0}
+      - {center: [20.416, 36.595], radius: 3.0}
+      - {center: [19.389, 33.776], radius: 3.0}
+      - {center: [18.363, 30.957], radius: 3.0}
+      - {center: [17.336, 28.138], radius: 3.0}
+      - {center: [16.31, 25.319], radius: 3.0}
+      - {center: [15.284, 22.5], radius: 3.0}
+      - {center: [14.257, 19.681], radius: 3.0}
+      - {center: [13.231, 16.862], radius: 3.0}
+      - {center: [12.204, 14.043], radius: 3.0}
+      - {center: [11.178, 11.224], radius: 3.0}
+      - {center: [10.151, 8.405], radius: 3.0}
+      - {center: [9.125, 5.586], radius: 3.0}
+      - {center: [8.098, 2.767], radius: 3.0}
+    oracle: {waypoints: [[6.58, 38.432], [20.375, 45.375], [24.5, 43.875], [26.0, 43.25], [36.806, 27.427]], planned_length: 40.6188, driven_length: 39.3255, optimal_time: 13.1085, step_limit: 79, oracle_steps: 43, min_clearance: 2.0809, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2376, average_visibility: 6.5199, dispersion: 1.9878, characteristic_dimension: 4.508, tortuosity: 1.2627, score: 0.4508}
   - name: wall_gap-hard-042
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 94
+    step_limit: 150
     start: {position: [14.178, 36.814], heading: -2.141}
     target: {center: [6.773, 6.089], radius: 2.0}
     obstacles:
-      - {center: [31.238, 14.502], radius: 3.0}
-      - {center: [34.154, 13.799], radius: 3.0}
-      - {center: [37.071, 13.096], radius: 3.0}
-      - {center: [39.987, 12.393], radius: 3.0}
-      - {center: [42.904, 11.69], radius: 3.0}
-      - {center: [45.82, 10.987], radius: 3.0}
-      - {center: [48.737, 10.284], radius: 3.0}
-      - {center: [20.544, 17.079], radius: 3.0}
-      - {center: [17.627, 17.782], radius: 3.0}
-      - {center: [14.711, 18.485], radius: 3.0}
-      - {center: [11.794, 19.188], radius: 3.0}
-      - {center: [8.878, 19.891], radius: 3.0}
-      - {center: [5.961, 20.594], radius: 3.0}
-      - {center: [3.045, 21.297], radius: 3.0}
-      - {center: [0.129, 22.0], radius: 3.0}
-    oracle: {waypoints: [[14.178, 36.814], [25.375, 18.875], [25.625, 16.875], [25.125, 14.625], [18.125, 7.375], [6.773, 6.089]], planned_length: 46.9695, driven_length: 46.889, optimal_time: 15.6297, step_limit: 94, oracle_steps: 50, min_clearance: 2.2088, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0011, average_visibility: 6.5923, dispersion: 1.8624, characteristic_dimension: 5.1185, tortuosity: 1.4862, score: 0.4669}
+      - {center: [46.289, 10.874], radius: 3.0}
+      - {center: [49.205, 10.172], radius: 3.0}
+      - {center: [36.081, 13.335], radius: 3.0}
+      - {center: [33.164, 14.038], radius: 3.0}
+      - {center: [30.248, 14.741], radius: 3.0}
+      - {center: [27.331, 15.444], radius: 3.0}
+      - {center: [24.415, 16.146], radius: 3.0}
+      - {center: [21.498, 16.849], radius: 3.0}
+      - {center: [18.582, 17.552], radius: 3.0}
+      - {center: [15.666, 18.255], radius: 3.0}
+      - {center: [12.749, 18.958], radius: 3.0}
+      - {center: [9.833, 19.661], radius: 3.0}
+      - {center: [6.916, 20.364], radius: 3.0}
+      - {center: [4.0, 21.067], radius: 3.0}
+      - {center: [1.083, 21.77], radius: 3.0}
+    oracle: {waypoints: [[14.178, 36.814], [40.0, 17.875], [41.375, 16.25], [41.75, 14.625], [41.375, 12.875], [40.5, 9.25], [34.875, 6.125], [6.773, 6.089]], planned_length: 75.8748, driven_length: 74.7367, optimal_time: 24.9122, step_limit: 150, oracle_steps: 83, min_clearance: 1.9374, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2464, average_visibility: 6.6532, dispersion: 2.177, characteristic_dimension: 4.5996, tortuosity: 2.4007, score: 0.5248}
   - name: wall_gap-hard-043
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 87
+    step_limit: 119
     start: {position: [20.996, 8.487], heading: 1.144}
     target: {center: [23.985, 44.183], radius: 2.0}
     obstacles:
-      - {center: [29.914, 28.42], radius: 3.0}
-      - {center: [26.924, 28.67], radius: 3.0}
-      - {center: [23.935, 28.92], radius: 3.0}
-      - {center: [20.945, 29.17], radius: 3.0}
-      - {center: [17.956, 29.421], radius: 3.0}
-      - {center: [14.966, 29.671], radius: 3.0}
-      - {center: [11.977, 29.921], radius: 3.0}
-      - {center: [8.987, 30.172], radius: 3.0}
-      - {center: [5.997, 30.422], radius: 3.0}
-      - {center: [3.008, 30.672], radius: 3.0}
-      - {center: [0.018, 30.923], radius: 3.0}
-      - {center: [40.875, 27.502], radius: 3.0}
-      - {center: [43.865, 27.251], radius: 3.0}
-      - {center: [46.855, 27.001], radius: 3.0}
-      - {center: [49.844, 26.751], radius: 3.0}
-    oracle: {waypoints: [[20.996, 8.487], [34.375, 25.875], [35.125, 28.375], [34.625, 30.625], [23.985, 44.183]], planned_length: 44.089, driven_length: 43.1942, optimal_time: 14.3981, step_limit: 87, oracle_steps: 44, min_clearance: 2.1637, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0047, average_visibility: 6.5799, dispersion: 1.6517, characteristic_dimension: 5.0323, tortuosity: 1.2308, score: 0.4355}
+      - {center: [39.231, 27.639], radius: 3.0}
+      - {center: [36.241, 27.89], radius: 3.0}
+      - {center: [33.252, 28.14], radius: 3.0}
+      - {center: [30.262, 28.39], radius: 3.0}
+      - {center: [27.273, 28.641], radius: 3.0}
+      - {center: [24.283, 28.891], radius: 3.0}
+      - {center: [21.294, 29.141], radius: 3.0}
+      - {center: [18.304, 29.392], radius: 3.0}
+      - {center: [15.314, 29.642], radius: 3.0}
+      - {center: [12.325, 29.892], radius: 3.0}
+      - {center: [9.335, 30.142], radius: 3.0}
+      - {center: [6.346, 30.393], radius: 3.0}
+      - {center: [3.356, 30.643], radius: 3.0}
+      - {center: [0.367, 30.893], radius: 3.0}
+      - {center: [49.694, 26.763], radius: 3.0}
+    oracle: {waypoints: [[20.996, 8.487], [43.25, 23.125], [44.25, 24.5], [44.625, 28.5], [44.625, 30.375], [43.5, 31.875], [26.875, 44.125], [23.985, 44.183]], planned_length: 59.6457, driven_length: 59.0847, optimal_time: 19.6949, step_limit: 119, oracle_steps: 65, min_clearance: 1.9053, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2099, average_visibility: 6.6358, dispersion: 1.5833, characteristic_dimension: 4.531, tortuosity: 1.6651, score: 0.4762}
   - name: wall_gap-hard-044
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 120
+    step_limit: 121
     start: {position: [15.671, 39.608], heading: -0.944}
     target: {center: [25.24, 6.449], radius: 2.0}
     obstacles:
@@ -1120,13 +1146,13 @@ layouts:
       - {center: [6.943, 16.261], radius: 3.0}
       - {center: [4.061, 15.429], radius: 3.0}
       - {center: [1.178, 14.597], radius: 3.0}
-    oracle: {waypoints: [[15.671, 39.608], [41.625, 29.625], [43.375, 27.625], [43.875, 25.125], [43.125, 22.875], [39.625, 19.125], [25.24, 6.449]], planned_length: 59.6892, driven_length: 59.602, optimal_time: 19.8673, step_limit: 120, oracle_steps: 61, min_clearance: 1.7493, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0029, average_visibility: 6.5682, dispersion: 1.5167, characteristic_dimension: 4.5532, tortuosity: 1.7295, score: 0.4881}
+    oracle: {waypoints: [[15.671, 39.608], [42.25, 30.25], [43.25, 28.5], [44.375, 24.375], [43.75, 22.25], [39.625, 19.125], [25.24, 6.449]], planned_length: 61.0327, driven_length: 60.2622, optimal_time: 20.0874, step_limit: 121, oracle_steps: 67, min_clearance: 1.9714, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2484, average_visibility: 6.605, dispersion: 1.5854, characteristic_dimension: 4.5507, tortuosity: 1.7684, score: 0.4824}
   - name: wall_gap-hard-045
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 81
+    step_limit: 82
     start: {position: [8.058, 44.88], heading: -1.112}
     target: {center: [23.475, 14.333], radius: 2.0}
     obstacles:
@@ -1146,30 +1172,33 @@ layouts:
       - {center: [45.447, 45.189], radius: 3.0}
       - {center: [48.125, 46.541], radius: 3.0}
       - {center: [1.256, 22.887], radius: 3.0}
-    oracle: {waypoints: [[8.058, 44.88], [5.625, 28.125], [5.625, 26.125], [6.875, 24.125], [21.125, 14.375], [23.475, 14.333]], planned_length: 40.9059, driven_length: 40.4198, optimal_time: 13.4733, step_limit: 81, oracle_steps: 42, min_clearance: 1.7965, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0033, average_visibility: 6.5127, dispersion: 2.1455, characteristic_dimension: 4.5246, tortuosity: 1.1955, score: 0.4542}
+    oracle: {waypoints: [[8.058, 44.88], [4.625, 28.125], [5.125, 26.875], [7.0, 23.25], [21.125, 14.375], [23.475, 14.333]], planned_length: 41.5627, driven_length: 40.8515, optimal_time: 13.6172, step_limit: 82, oracle_steps: 45, min_clearance: 1.9903, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2318, average_visibility: 6.5153, dispersion: 2.2976, characteristic_dimension: 4.5263, tortuosity: 1.2147, score: 0.4523}
   - name: wall_gap-hard-046
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 61
+    step_limit: 71
     start: {position: [35.0, 44.308], heading: -1.619}
     target: {center: [38.857, 12.889], radius: 2.0}
     obstacles:
-      - {center: [44.89, 32.028], radius: 3.0}
-      - {center: [47.868, 32.393], radius: 3.0}
-      - {center: [29.009, 30.078], radius: 3.0}
-      - {center: [26.031, 29.713], radius: 3.0}
-      - {center: [23.054, 29.347], radius: 3.0}
-      - {center: [20.076, 28.982], radius: 3.0}
-      - {center: [17.098, 28.616], radius: 3.0}
-      - {center: [14.121, 28.251], radius: 3.0}
-      - {center: [11.143, 27.885], radius: 3.0}
-      - {center: [8.166, 27.52], radius: 3.0}
-      - {center: [5.188, 27.154], radius: 3.0}
-      - {center: [2.21, 26.789], radius: 3.0}
-    oracle: {waypoints: [[35.0, 44.308], [38.857, 12.889]], planned_length: 31.6549, driven_length: 30.4689, optimal_time: 10.1563, step_limit: 61, oracle_steps: 31, min_clearance: 4.6511, buffer: 1.0}
-    metrics: {closest_obstacle: 4.6805, average_visibility: 6.9139, dispersion: 1.5469, characteristic_dimension: 10.211, tortuosity: 1.0, score: 0.1944}
+      - {center: [49.493, 32.593], radius: 3.0}
+      - {center: [39.071, 31.313], radius: 3.0}
+      - {center: [36.093, 30.948], radius: 3.0}
+      - {center: [33.115, 30.582], radius: 3.0}
+      - {center: [30.138, 30.217], radius: 3.0}
+      - {center: [27.16, 29.851], radius: 3.0}
+      - {center: [24.183, 29.486], radius: 3.0}
+      - {center: [21.205, 29.12], radius: 3.0}
+      - {center: [18.227, 28.755], radius: 3.0}
+      - {center: [15.25, 28.389], radius: 3.0}
+      - {center: [12.272, 28.024], radius: 3.0}
+      - {center: [9.294, 27.658], radius: 3.0}
+      - {center: [6.317, 27.293], radius: 3.0}
+      - {center: [3.339, 26.927], radius: 3.0}
+      - {center: [0.361, 26.562], radius: 3.0}
+    oracle: {waypoints: [[35.0, 44.308], [44.0, 34.25], [44.5, 30.25], [44.625, 29.0], [38.857, 12.889]], planned_length: 35.8966, driven_length: 35.0349, optimal_time: 11.6783, step_limit: 71, oracle_steps: 38, min_clearance: 1.8782, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2464, average_visibility: 6.5182, dispersion: 2.1793, characteristic_dimension: 4.5641, tortuosity: 1.134, score: 0.4363}
   - name: wall_gap-hard-047
     dim: 2
     family: wall_gap
@@ -1178,27 +1207,28 @@ layouts:
     start: {position: [8.642, 42.834], heading: 0.341}
     target: {center: [40.653, 44.454], radius: 2.0}
     obstacles:
-      - {center: [27.12, 49.643], radius: 3.0}
-      - {center: [27.675, 38.657], radius: 3.0}
-      - {center: [27.827, 35.66], radius: 3.0}
-      - {center: [27.979, 32.664], radius: 3.0}
-      - {center: [28.13, 29.668], radius: 3.0}
-      - {center: [28.282, 26.672], radius: 3.0}
-      - {center: [28.433, 23.676], radius: 3.0}
-      - {center: [28.585, 20.68], radius: 3.0}
-      - {center: [28.737, 17.683], radius: 3.0}
-      - {center: [28.888, 14.687], radius: 3.0}
-      - {center: [29.04, 11.691], radius: 3.0}
-      - {center: [29.191, 8.695], radius: 3.0}
-      - {center: [29.343, 5.699], radius: 3.0}
-      - {center: [29.495, 2.703], radius: 3.0}
-    oracle: {waypoints: [[8.642, 42.834], [40.653, 44.454]], planned_length: 32.052, driven_length: 30.3793, optimal_time: 10.1264, step_limit: 61, oracle_steps: 31, min_clearance: 2.162, buffer: 0.5}
-    metrics: {closest_obstacle: 2.1344, average_visibility: 6.5403, dispersion: 2.9385, characteristic_dimension: 5.0154, tortuosity: 1.0, score: 0.4269}
+      - {center: [27.105, 49.931], radius: 3.0}
+      - {center: [27.636, 39.445], radius: 3.0}
+      - {center: [27.787, 36.448], radius: 3.0}
+      - {center: [27.939, 33.452], radius: 3.0}
+      - {center: [28.09, 30.456], radius: 3.0}
+      - {center: [28.242, 27.46], radius: 3.0}
+      - {center: [28.394, 24.464], radius: 3.0}
+      - {center: [28.545, 21.468], radius: 3.0}
+      - {center: [28.697, 18.471], radius: 3.0}
+      - {center: [28.848, 15.475], radius: 3.0}
+      - {center: [29.0, 12.479], radius: 3.0}
+      - {center: [29.151, 9.483], radius: 3.0}
+      - {center: [29.303, 6.487], radius: 3.0}
+      - {center: [29.455, 3.491], radius: 3.0}
+      - {center: [29.606, 0.494], radius: 3.0}
+    oracle: {waypoints: [[8.642, 42.834], [29.25, 44.75], [40.653, 44.454]], planned_length: 32.1037, driven_length: 30.3753, optimal_time: 10.1251, step_limit: 61, oracle_steps: 31, min_clearance: 2.191, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.1332, average_visibility: 6.4451, dispersion: 2.9385, characteristic_dimension: 4.5132, tortuosity: 1.0016, score: 0.4391}
   - name: wall_gap-hard-048
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 128
+    step_limit: 129
     start: {position: [20.73, 41.183], heading: -1.912}
     target: {center: [18.482, 6.751], radius: 2.0}
     obstacles:
@@ -1217,34 +1247,33 @@ layouts:
       - {center: [6.166, 22.831], radius: 3.0}
       - {center: [3.172, 23.026], radius: 3.0}
       - {center: [0.179, 23.222], radius: 3.0}
-    oracle: {waypoints: [[20.73, 41.183], [42.875, 24.125], [44.125, 22.125], [44.125, 19.375], [43.125, 17.625], [32.125, 6.875], [18.482, 6.751]], planned_length: 64.1013, driven_length: 63.6193, optimal_time: 21.2064, step_limit: 128, oracle_steps: 67, min_clearance: 1.8239, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0018, average_visibility: 6.6378, dispersion: 1.6744, characteristic_dimension: 4.5191, tortuosity: 1.8577, score: 0.4987}
+    oracle: {waypoints: [[20.73, 41.183], [43.625, 24.625], [44.5, 23.0], [44.125, 18.375], [43.75, 16.875], [32.125, 6.875], [18.482, 6.751]], planned_length: 65.2649, driven_length: 64.1786, optimal_time: 21.3929, step_limit: 129, oracle_steps: 72, min_clearance: 1.9455, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.1989, average_visibility: 6.6837, dispersion: 1.673, characteristic_dimension: 4.5212, tortuosity: 1.8914, score: 0.492}
   - name: wall_gap-hard-049
     dim: 2
     family: wall_gap
     tier: hard
-    step_limit: 93
+    step_limit: 147
     start: {position: [27.506, 13.568], heading: 2.148}
     target: {center: [6.883, 35.946], radius: 2.0}
     obstacles:
-      - {center: [26.581, 31.828], radius: 3.0}
-      - {center: [24.375, 29.795], radius: 3.0}
-      - {center: [22.169, 27.762], radius: 3.0}
-      - {center: [19.963, 25.728], radius: 3.0}
-      - {center: [17.757, 23.695], radius: 3.0}
-      - {center: [15.551, 21.662], radius: 3.0}
-      - {center: [13.345, 19.629], radius: 3.0}
-      - {center: [11.139, 17.596], radius: 3.0}
-      - {center: [8.933, 15.563], radius: 3.0}
-      - {center: [6.727, 13.53], radius: 3.0}
-      - {center: [4.52, 11.497], radius: 3.0}
-      - {center: [2.314, 9.464], radius: 3.0}
-      - {center: [0.108, 7.431], radius: 3.0}
-      - {center: [34.67, 39.282], radius: 3.0}
-      - {center: [36.876, 41.315], radius: 3.0}
-      - {center: [39.082, 43.348], radius: 3.0}
-      - {center: [41.288, 45.382], radius: 3.0}
-      - {center: [43.494, 47.415], radius: 3.0}
-      - {center: [45.7, 49.448], radius: 3.0}
-    oracle: {waypoints: [[27.506, 13.568], [31.625, 31.375], [31.625, 33.125], [30.625, 34.875], [29.125, 36.375], [27.125, 36.875], [6.883, 35.946]], planned_length: 46.4889, driven_length: 46.0195, optimal_time: 15.3398, step_limit: 93, oracle_steps: 48, min_clearance: 1.9717, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0141, average_visibility: 6.5155, dispersion: 1.7433, characteristic_dimension: 5.0077, tortuosity: 1.5277, score: 0.4713}
+      - {center: [37.127, 41.547], radius: 3.0}
+      - {center: [34.921, 39.514], radius: 3.0}
+      - {center: [32.715, 37.481], radius: 3.0}
+      - {center: [30.509, 35.448], radius: 3.0}
+      - {center: [28.303, 33.415], radius: 3.0}
+      - {center: [26.097, 31.382], radius: 3.0}
+      - {center: [23.891, 29.348], radius: 3.0}
+      - {center: [21.685, 27.315], radius: 3.0}
+      - {center: [19.479, 25.282], radius: 3.0}
+      - {center: [17.273, 23.249], radius: 3.0}
+      - {center: [15.067, 21.216], radius: 3.0}
+      - {center: [12.861, 19.183], radius: 3.0}
+      - {center: [10.655, 17.15], radius: 3.0}
+      - {center: [8.449, 15.117], radius: 3.0}
+      - {center: [6.242, 13.084], radius: 3.0}
+      - {center: [4.036, 11.051], radius: 3.0}
+      - {center: [1.83, 9.018], radius: 3.0}
+      - {center: [44.848, 48.663], radius: 3.0}
+    oracle: {waypoints: [[27.506, 13.568], [43.0, 40.25], [42.75, 43.25], [41.625, 44.375], [39.25, 47.0], [37.375, 47.625], [34.875, 47.125], [6.883, 35.946]], planned_length: 73.6634, driven_length: 73.3629, optimal_time: 24.4543, step_limit: 147, oracle_steps: 81, min_clearance: 2.0487, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2334, average_visibility: 6.4712, dispersion: 1.8176, characteristic_dimension: 4.507, tortuosity: 2.4206, score: 0.5239}

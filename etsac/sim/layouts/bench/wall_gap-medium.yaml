@@ -3,7 +3,7 @@ layouts:
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 95
+    step_limit: 97
     start: {position: [10.759, 40.586], heading: -1.476}
     target: {center: [26.664, 9.136], radius: 2.0}
     obstacles:
@@ -23,38 +23,38 @@ layouts:
       - {center: [5.806, 20.284], radius: 3.0}
       - {center: [3.129, 18.93], radius: 3.0}
       - {center: [0.452, 17.576], radius: 3.0}
-    oracle: {waypoints: [[10.759, 40.586], [29.875, 35.625], [31.625, 33.875], [32.375, 31.375], [32.125, 29.375], [26.664, 9.136]], planned_length: 47.8126, driven_length: 47.0789, optimal_time: 15.693, step_limit: 95, oracle_steps: 50, min_clearance: 2.0532, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0088, average_visibility: 6.5776, dispersion: 1.544, characteristic_dimension: 5.0262, tortuosity: 1.3567, score: 0.4479}
+    oracle: {waypoints: [[10.759, 40.586], [30.125, 36.375], [31.5, 34.75], [33.25, 31.375], [32.875, 29.0], [26.664, 9.136]], planned_length: 48.9657, driven_length: 48.2158, optimal_time: 16.0719, step_limit: 97, oracle_steps: 54, min_clearance: 2.2058, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4694, average_visibility: 6.6328, dispersion: 1.6041, characteristic_dimension: 5.0263, tortuosity: 1.3894, score: 0.4346}
   - name: wall_gap-medium-001
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 143
+    step_limit: 95
     start: {position: [41.223, 41.413], heading: 3.11}
     target: {center: [9.61, 30.117], radius: 2.0}
     obstacles:
-      - {center: [38.1, 2.512], radius: 3.0}
-      - {center: [34.567, 12.399], radius: 3.0}
-      - {center: [33.557, 15.225], radius: 3.0}
-      - {center: [32.548, 18.05], radius: 3.0}
-      - {center: [31.538, 20.875], radius: 3.0}
-      - {center: [30.529, 23.7], radius: 3.0}
-      - {center: [29.52, 26.525], radius: 3.0}
-      - {center: [28.51, 29.35], radius: 3.0}
-      - {center: [27.501, 32.175], radius: 3.0}
-      - {center: [26.491, 35.0], radius: 3.0}
-      - {center: [25.482, 37.825], radius: 3.0}
-      - {center: [24.472, 40.65], radius: 3.0}
-      - {center: [23.463, 43.475], radius: 3.0}
-      - {center: [22.453, 46.3], radius: 3.0}
-      - {center: [21.444, 49.125], radius: 3.0}
-    oracle: {waypoints: [[41.223, 41.413], [39.625, 11.125], [38.625, 9.375], [37.125, 7.875], [35.125, 7.375], [33.125, 7.375], [31.125, 8.625], [9.61, 30.117]], planned_length: 71.2976, driven_length: 71.2736, optimal_time: 23.7579, step_limit: 143, oracle_steps: 75, min_clearance: 1.8666, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0084, average_visibility: 6.5886, dispersion: 1.3937, characteristic_dimension: 4.5093, tortuosity: 2.1238, score: 0.5065}
+      - {center: [33.402, 15.659], radius: 3.0}
+      - {center: [34.411, 12.834], radius: 3.0}
+      - {center: [35.421, 10.009], radius: 3.0}
+      - {center: [36.43, 7.184], radius: 3.0}
+      - {center: [37.44, 4.359], radius: 3.0}
+      - {center: [38.449, 1.534], radius: 3.0}
+      - {center: [29.701, 26.018], radius: 3.0}
+      - {center: [28.691, 28.843], radius: 3.0}
+      - {center: [27.682, 31.668], radius: 3.0}
+      - {center: [26.672, 34.493], radius: 3.0}
+      - {center: [25.663, 37.318], radius: 3.0}
+      - {center: [24.653, 40.143], radius: 3.0}
+      - {center: [23.644, 42.968], radius: 3.0}
+      - {center: [22.635, 45.793], radius: 3.0}
+      - {center: [21.625, 48.619], radius: 3.0}
+    oracle: {waypoints: [[41.223, 41.413], [34.75, 22.75], [34.0, 21.75], [29.875, 20.25], [27.625, 20.375], [9.61, 30.117]], planned_length: 48.1268, driven_length: 47.1932, optimal_time: 15.7311, step_limit: 95, oracle_steps: 53, min_clearance: 2.2937, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4812, average_visibility: 6.6217, dispersion: 1.6495, characteristic_dimension: 5.0133, tortuosity: 1.4336, score: 0.4403}
   - name: wall_gap-medium-002
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 86
+    step_limit: 87
     start: {position: [12.904, 29.448], heading: -0.659}
     target: {center: [42.763, 17.427], radius: 2.0}
     obstacles:
@@ -74,8 +74,8 @@ layouts:
       - {center: [22.597, 5.724], radius: 3.0}
       - {center: [21.476, 2.941], radius: 3.0}
       - {center: [20.356, 0.158], radius: 3.0}
-    oracle: {waypoints: [[12.904, 29.448], [32.125, 35.875], [34.625, 35.625], [37.125, 33.625], [42.763, 17.427]], planned_length: 43.1322, driven_length: 42.67, optimal_time: 14.2233, step_limit: 86, oracle_steps: 45, min_clearance: 2.1326, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0066, average_visibility: 6.5382, dispersion: 1.7241, characteristic_dimension: 5.0032, tortuosity: 1.34, score: 0.4522}
+    oracle: {waypoints: [[12.904, 29.448], [32.125, 36.75], [33.875, 36.25], [37.75, 34.0], [42.763, 17.427]], planned_length: 44.1767, driven_length: 43.1045, optimal_time: 14.3682, step_limit: 87, oracle_steps: 49, min_clearance: 2.4066, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.3394, average_visibility: 6.5892, dispersion: 1.7416, characteristic_dimension: 5.0047, tortuosity: 1.3725, score: 0.4426}
   - name: wall_gap-medium-003
     dim: 2
     family: wall_gap
@@ -100,13 +100,13 @@ layouts:
       - {center: [47.819, 48.07], radius: 3.0}
       - {center: [23.941, 4.14], radius: 3.0}
       - {center: [22.508, 1.504], radius: 3.0}
-    oracle: {waypoints: [[13.185, 23.5], [27.375, 8.375], [40.992, 8.386]], planned_length: 34.3564, driven_length: 33.0885, optimal_time: 11.0295, step_limit: 67, oracle_steps: 34, min_clearance: 2.1124, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0428, average_visibility: 6.5524, dispersion: 1.9568, characteristic_dimension: 5.0517, tortuosity: 1.0855, score: 0.4204}
+    oracle: {waypoints: [[13.185, 23.5], [27.0, 8.75], [40.992, 8.386]], planned_length: 34.2061, driven_length: 33.1811, optimal_time: 11.0604, step_limit: 67, oracle_steps: 36, min_clearance: 2.1279, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.0571, average_visibility: 6.5421, dispersion: 1.942, characteristic_dimension: 5.0523, tortuosity: 1.0808, score: 0.419}
   - name: wall_gap-medium-004
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 81
+    step_limit: 82
     start: {position: [30.425, 7.195], heading: 1.174}
     target: {center: [30.848, 38.778], radius: 2.0}
     obstacles:
@@ -124,41 +124,41 @@ layouts:
       - {center: [41.271, 21.749], radius: 3.0}
       - {center: [44.271, 21.709], radius: 3.0}
       - {center: [47.27, 21.669], radius: 3.0}
-    oracle: {waypoints: [[30.425, 7.195], [19.125, 18.875], [18.125, 21.375], [18.375, 23.625], [19.625, 25.625], [30.848, 38.778]], planned_length: 40.8568, driven_length: 40.1995, optimal_time: 13.3998, step_limit: 81, oracle_steps: 43, min_clearance: 1.9633, buffer: 0.5}
-    metrics: {closest_obstacle: 2.008, average_visibility: 6.5365, dispersion: 1.7697, characteristic_dimension: 5.0014, tortuosity: 1.2935, score: 0.448}
+    oracle: {waypoints: [[30.425, 7.195], [18.375, 18.5], [17.75, 20.5], [17.75, 24.375], [19.0, 26.25], [30.848, 38.778]], planned_length: 41.9899, driven_length: 40.6305, optimal_time: 13.5435, step_limit: 82, oracle_steps: 46, min_clearance: 2.1126, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.477, average_visibility: 6.5894, dispersion: 1.7633, characteristic_dimension: 5.0021, tortuosity: 1.3294, score: 0.4334}
   - name: wall_gap-medium-005
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 107
+    step_limit: 82
     start: {position: [20.298, 11.777], heading: 1.047}
     target: {center: [40.633, 39.888], radius: 2.0}
     obstacles:
-      - {center: [40.343, 14.996], radius: 3.0}
-      - {center: [37.913, 16.754], radius: 3.0}
-      - {center: [35.482, 18.512], radius: 3.0}
-      - {center: [33.051, 20.271], radius: 3.0}
-      - {center: [30.62, 22.029], radius: 3.0}
-      - {center: [28.19, 23.787], radius: 3.0}
-      - {center: [25.759, 25.546], radius: 3.0}
-      - {center: [23.328, 27.304], radius: 3.0}
-      - {center: [20.898, 29.062], radius: 3.0}
-      - {center: [18.467, 30.821], radius: 3.0}
-      - {center: [16.036, 32.579], radius: 3.0}
-      - {center: [13.606, 34.337], radius: 3.0}
-      - {center: [11.175, 36.096], radius: 3.0}
-      - {center: [8.744, 37.854], radius: 3.0}
-      - {center: [6.314, 39.612], radius: 3.0}
-      - {center: [3.883, 41.371], radius: 3.0}
-      - {center: [1.452, 43.129], radius: 3.0}
-      - {center: [48.851, 8.842], radius: 3.0}
-    oracle: {waypoints: [[20.298, 11.777], [41.375, 9.875], [43.375, 10.875], [44.625, 12.125], [45.375, 14.125], [45.375, 16.375], [40.633, 39.888]], planned_length: 53.5389, driven_length: 53.3157, optimal_time: 17.7719, step_limit: 107, oracle_steps: 56, min_clearance: 1.8565, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0075, average_visibility: 6.4876, dispersion: 1.9259, characteristic_dimension: 4.6068, tortuosity: 1.5431, score: 0.4855}
+      - {center: [32.841, 20.423], radius: 3.0}
+      - {center: [30.41, 22.181], radius: 3.0}
+      - {center: [27.979, 23.94], radius: 3.0}
+      - {center: [25.549, 25.698], radius: 3.0}
+      - {center: [23.118, 27.456], radius: 3.0}
+      - {center: [20.687, 29.215], radius: 3.0}
+      - {center: [18.257, 30.973], radius: 3.0}
+      - {center: [15.826, 32.731], radius: 3.0}
+      - {center: [13.395, 34.49], radius: 3.0}
+      - {center: [10.964, 36.248], radius: 3.0}
+      - {center: [8.534, 38.006], radius: 3.0}
+      - {center: [6.103, 39.765], radius: 3.0}
+      - {center: [3.672, 41.523], radius: 3.0}
+      - {center: [1.242, 43.281], radius: 3.0}
+      - {center: [41.753, 13.976], radius: 3.0}
+      - {center: [44.184, 12.217], radius: 3.0}
+      - {center: [46.615, 10.459], radius: 3.0}
+      - {center: [49.045, 8.701], radius: 3.0}
+    oracle: {waypoints: [[20.298, 11.777], [35.75, 15.125], [40.625, 21.125], [40.633, 39.888]], planned_length: 42.3044, driven_length: 40.6475, optimal_time: 13.5492, step_limit: 82, oracle_steps: 45, min_clearance: 2.0973, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.3837, average_visibility: 6.6386, dispersion: 1.7544, characteristic_dimension: 5.1195, tortuosity: 1.2193, score: 0.4195}
   - name: wall_gap-medium-006
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 84
+    step_limit: 86
     start: {position: [33.994, 14.133], heading: 1.559}
     target: {center: [21.351, 42.397], radius: 2.0}
     obstacles:
@@ -177,111 +177,115 @@ layouts:
       - {center: [42.849, 32.319], radius: 3.0}
       - {center: [45.588, 33.544], radius: 3.0}
       - {center: [48.326, 34.769], radius: 3.0}
-    oracle: {waypoints: [[33.994, 14.133], [18.625, 17.875], [16.625, 19.625], [15.875, 21.875], [15.875, 23.625], [21.351, 42.397]], planned_length: 42.1516, driven_length: 41.7318, optimal_time: 13.9106, step_limit: 84, oracle_steps: 45, min_clearance: 1.8424, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0106, average_visibility: 6.5196, dispersion: 1.7647, characteristic_dimension: 5.0075, tortuosity: 1.3614, score: 0.4559}
+    oracle: {waypoints: [[33.994, 14.133], [18.25, 17.125], [16.625, 18.625], [15.0, 22.25], [15.125, 24.0], [21.351, 42.397]], planned_length: 43.3862, driven_length: 42.5894, optimal_time: 14.1965, step_limit: 86, oracle_steps: 49, min_clearance: 2.0825, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4694, average_visibility: 6.577, dispersion: 1.8171, characteristic_dimension: 5.0058, tortuosity: 1.4012, score: 0.4431}
   - name: wall_gap-medium-007
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 150
+    step_limit: 105
     start: {position: [19.293, 11.182], heading: 2.041}
     target: {center: [9.496, 40.861], radius: 2.0}
     obstacles:
-      - {center: [39.968, 36.567], radius: 3.0}
-      - {center: [37.12, 35.627], radius: 3.0}
-      - {center: [34.271, 34.686], radius: 3.0}
-      - {center: [31.422, 33.746], radius: 3.0}
-      - {center: [28.573, 32.806], radius: 3.0}
-      - {center: [25.724, 31.865], radius: 3.0}
-      - {center: [22.876, 30.925], radius: 3.0}
-      - {center: [20.027, 29.984], radius: 3.0}
-      - {center: [17.178, 29.044], radius: 3.0}
-      - {center: [14.329, 28.104], radius: 3.0}
-      - {center: [11.48, 27.163], radius: 3.0}
-      - {center: [8.632, 26.223], radius: 3.0}
-      - {center: [5.783, 25.282], radius: 3.0}
-      - {center: [2.934, 24.342], radius: 3.0}
-      - {center: [0.085, 23.402], radius: 3.0}
-      - {center: [49.939, 39.858], radius: 3.0}
-    oracle: {waypoints: [[19.293, 11.182], [43.625, 33.125], [44.625, 34.375], [45.125, 36.625], [44.625, 38.875], [42.875, 40.875], [40.625, 41.625], [9.496, 40.861]], planned_length: 75.1431, driven_length: 74.8148, optimal_time: 24.9383, step_limit: 150, oracle_steps: 78, min_clearance: 1.8465, buffer: 0.5}
-    metrics: {closest_obstacle: 2.006, average_visibility: 6.5449, dispersion: 1.4768, characteristic_dimension: 4.522, tortuosity: 2.4043, score: 0.5207}
+      - {center: [27.07, 32.309], radius: 3.0}
+      - {center: [24.222, 31.369], radius: 3.0}
+      - {center: [21.373, 30.429], radius: 3.0}
+      - {center: [18.524, 29.488], radius: 3.0}
+      - {center: [15.675, 28.548], radius: 3.0}
+      - {center: [12.826, 27.608], radius: 3.0}
+      - {center: [9.977, 26.667], radius: 3.0}
+      - {center: [7.129, 25.727], radius: 3.0}
+      - {center: [4.28, 24.786], radius: 3.0}
+      - {center: [1.431, 23.846], radius: 3.0}
+      - {center: [37.516, 35.757], radius: 3.0}
+      - {center: [40.365, 36.698], radius: 3.0}
+      - {center: [43.214, 37.638], radius: 3.0}
+      - {center: [46.062, 38.579], radius: 3.0}
+      - {center: [48.911, 39.519], radius: 3.0}
+    oracle: {waypoints: [[19.293, 11.182], [32.625, 30.0], [33.0, 32.0], [31.875, 35.125], [31.5, 36.375], [24.875, 40.875], [9.496, 40.861]], planned_length: 53.1111, driven_length: 52.2582, optimal_time: 17.4194, step_limit: 105, oracle_steps: 59, min_clearance: 2.182, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4749, average_visibility: 6.6616, dispersion: 1.5047, characteristic_dimension: 5.0272, tortuosity: 1.6993, score: 0.4573}
   - name: wall_gap-medium-008
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 63
+    step_limit: 89
     start: {position: [5.311, 37.77], heading: -0.083}
     target: {center: [35.273, 23.756], radius: 2.0}
     obstacles:
-      - {center: [21.514, 37.758], radius: 3.0}
-      - {center: [22.785, 40.476], radius: 3.0}
-      - {center: [24.056, 43.193], radius: 3.0}
-      - {center: [25.327, 45.91], radius: 3.0}
-      - {center: [26.598, 48.628], radius: 3.0}
-      - {center: [14.735, 23.265], radius: 3.0}
-      - {center: [13.464, 20.548], radius: 3.0}
-      - {center: [12.193, 17.83], radius: 3.0}
-      - {center: [10.922, 15.113], radius: 3.0}
-      - {center: [9.651, 12.396], radius: 3.0}
-      - {center: [8.38, 9.678], radius: 3.0}
-      - {center: [7.108, 6.961], radius: 3.0}
-      - {center: [5.837, 4.243], radius: 3.0}
-      - {center: [4.566, 1.526], radius: 3.0}
-    oracle: {waypoints: [[5.311, 37.77], [35.273, 23.756]], planned_length: 33.0774, driven_length: 31.3143, optimal_time: 10.4381, step_limit: 63, oracle_steps: 32, min_clearance: 3.6639, buffer: 1.0}
-    metrics: {closest_obstacle: 3.8539, average_visibility: 6.8914, dispersion: 1.4627, characteristic_dimension: 10.0276, tortuosity: 1.0, score: 0.2263}
+      - {center: [14.908, 23.635], radius: 3.0}
+      - {center: [16.179, 26.353], radius: 3.0}
+      - {center: [17.45, 29.07], radius: 3.0}
+      - {center: [18.721, 31.787], radius: 3.0}
+      - {center: [19.992, 34.505], radius: 3.0}
+      - {center: [21.263, 37.222], radius: 3.0}
+      - {center: [22.535, 39.94], radius: 3.0}
+      - {center: [23.806, 42.657], radius: 3.0}
+      - {center: [25.077, 45.374], radius: 3.0}
+      - {center: [26.348, 48.092], radius: 3.0}
+      - {center: [10.247, 13.671], radius: 3.0}
+      - {center: [8.976, 10.954], radius: 3.0}
+      - {center: [7.705, 8.236], radius: 3.0}
+      - {center: [6.434, 5.519], radius: 3.0}
+      - {center: [5.163, 2.802], radius: 3.0}
+      - {center: [3.892, 0.084], radius: 3.0}
+    oracle: {waypoints: [[5.311, 37.77], [9.625, 20.75], [10.625, 19.625], [14.25, 17.875], [16.625, 17.875], [35.273, 23.756]], planned_length: 45.0171, driven_length: 44.4115, optimal_time: 14.8038, step_limit: 89, oracle_steps: 50, min_clearance: 2.2331, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4734, average_visibility: 6.5899, dispersion: 2.033, characteristic_dimension: 5.013, tortuosity: 1.361, score: 0.4436}
   - name: wall_gap-medium-009
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 61
+    step_limit: 79
     start: {position: [8.337, 21.371], heading: 0.819}
     target: {center: [36.656, 34.264], radius: 2.0}
     obstacles:
-      - {center: [18.044, 33.561], radius: 3.0}
-      - {center: [16.8, 36.291], radius: 3.0}
-      - {center: [15.557, 39.022], radius: 3.0}
-      - {center: [14.314, 41.752], radius: 3.0}
-      - {center: [13.071, 44.482], radius: 3.0}
-      - {center: [11.828, 47.213], radius: 3.0}
-      - {center: [10.585, 49.943], radius: 3.0}
-      - {center: [24.673, 18.999], radius: 3.0}
-      - {center: [25.916, 16.269], radius: 3.0}
-      - {center: [27.16, 13.539], radius: 3.0}
-      - {center: [28.403, 10.808], radius: 3.0}
-      - {center: [29.646, 8.078], radius: 3.0}
-      - {center: [30.889, 5.348], radius: 3.0}
-      - {center: [32.132, 2.617], radius: 3.0}
-    oracle: {waypoints: [[8.337, 21.371], [36.656, 34.264]], planned_length: 31.1158, driven_length: 30.2714, optimal_time: 10.0905, step_limit: 61, oracle_steps: 31, min_clearance: 3.8898, buffer: 1.0}
-    metrics: {closest_obstacle: 4.0724, average_visibility: 6.9005, dispersion: 1.4603, characteristic_dimension: 10.0159, tortuosity: 1.0, score: 0.2182}
+      - {center: [23.58, 21.4], radius: 3.0}
+      - {center: [22.337, 24.131], radius: 3.0}
+      - {center: [21.094, 26.861], radius: 3.0}
+      - {center: [19.851, 29.591], radius: 3.0}
+      - {center: [18.608, 32.322], radius: 3.0}
+      - {center: [17.365, 35.052], radius: 3.0}
+      - {center: [16.122, 37.782], radius: 3.0}
+      - {center: [14.878, 40.513], radius: 3.0}
+      - {center: [13.635, 43.243], radius: 3.0}
+      - {center: [12.392, 45.973], radius: 3.0}
+      - {center: [11.149, 48.704], radius: 3.0}
+      - {center: [28.138, 11.389], radius: 3.0}
+      - {center: [29.381, 8.659], radius: 3.0}
+      - {center: [30.624, 5.929], radius: 3.0}
+      - {center: [31.867, 3.198], radius: 3.0}
+      - {center: [33.111, 0.468], radius: 3.0}
+    oracle: {waypoints: [[8.337, 21.371], [22.375, 15.5], [24.25, 15.625], [28.0, 17.375], [36.625, 32.875], [36.656, 34.264]], planned_length: 40.3611, driven_length: 39.4443, optimal_time: 13.1481, step_limit: 79, oracle_steps: 45, min_clearance: 2.0347, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4838, average_visibility: 6.5785, dispersion: 1.8282, characteristic_dimension: 5.0064, tortuosity: 1.2971, score: 0.4313}
   - name: wall_gap-medium-010
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 65
+    step_limit: 73
     start: {position: [38.253, 37.992], heading: -2.467}
     target: {center: [25.674, 7.075], radius: 2.0}
     obstacles:
-      - {center: [40.675, 20.102], radius: 3.0}
-      - {center: [43.454, 18.971], radius: 3.0}
-      - {center: [46.233, 17.841], radius: 3.0}
-      - {center: [49.011, 16.71], radius: 3.0}
-      - {center: [25.855, 26.132], radius: 3.0}
-      - {center: [23.076, 27.262], radius: 3.0}
-      - {center: [20.297, 28.393], radius: 3.0}
-      - {center: [17.518, 29.524], radius: 3.0}
-      - {center: [14.739, 30.654], radius: 3.0}
-      - {center: [11.961, 31.785], radius: 3.0}
-      - {center: [9.182, 32.915], radius: 3.0}
-      - {center: [6.403, 34.046], radius: 3.0}
-      - {center: [3.624, 35.176], radius: 3.0}
-      - {center: [0.845, 36.307], radius: 3.0}
-    oracle: {waypoints: [[38.253, 37.992], [25.674, 7.075]], planned_length: 33.378, driven_length: 32.0831, optimal_time: 10.6944, step_limit: 65, oracle_steps: 33, min_clearance: 3.8084, buffer: 1.0}
-    metrics: {closest_obstacle: 4.0143, average_visibility: 6.9051, dispersion: 1.363, characteristic_dimension: 10.0009, tortuosity: 1.0, score: 0.2181}
+      - {center: [44.707, 18.461], radius: 3.0}
+      - {center: [47.486, 17.331], radius: 3.0}
+      - {center: [34.518, 22.607], radius: 3.0}
+      - {center: [31.739, 23.737], radius: 3.0}
+      - {center: [28.961, 24.868], radius: 3.0}
+      - {center: [26.182, 25.999], radius: 3.0}
+      - {center: [23.403, 27.129], radius: 3.0}
+      - {center: [20.624, 28.26], radius: 3.0}
+      - {center: [17.845, 29.39], radius: 3.0}
+      - {center: [15.067, 30.521], radius: 3.0}
+      - {center: [12.288, 31.652], radius: 3.0}
+      - {center: [9.509, 32.782], radius: 3.0}
+      - {center: [6.73, 33.913], radius: 3.0}
+      - {center: [3.951, 35.043], radius: 3.0}
+      - {center: [1.173, 36.174], radius: 3.0}
+    oracle: {waypoints: [[38.253, 37.992], [40.375, 22.25], [38.875, 18.75], [25.875, 7.125], [25.674, 7.075]], planned_length: 37.339, driven_length: 36.43, optimal_time: 12.1433, step_limit: 73, oracle_steps: 40, min_clearance: 2.0794, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4743, average_visibility: 6.5966, dispersion: 1.8411, characteristic_dimension: 5.003, tortuosity: 1.1187, score: 0.4069}
   - name: wall_gap-medium-011
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 97
+    step_limit: 98
     start: {position: [7.087, 12.828], heading: 0.204}
     target: {center: [40.051, 13.992], radius: 2.0}
     obstacles:
@@ -299,40 +303,40 @@ layouts:
       - {center: [24.616, 7.338], radius: 3.0}
       - {center: [24.722, 4.34], radius: 3.0}
       - {center: [24.828, 1.342], radius: 3.0}
-    oracle: {waypoints: [[7.087, 12.828], [20.625, 29.125], [22.125, 30.125], [23.875, 30.375], [25.375, 30.375], [27.375, 29.125], [40.051, 13.992]], planned_length: 48.3561, driven_length: 48.4667, optimal_time: 16.1556, step_limit: 97, oracle_steps: 50, min_clearance: 2.1814, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0085, average_visibility: 6.5468, dispersion: 1.6103, characteristic_dimension: 5.0056, tortuosity: 1.466, score: 0.4618}
+    oracle: {waypoints: [[7.087, 12.828], [19.875, 29.75], [21.375, 30.75], [24.625, 30.875], [26.125, 30.875], [27.75, 30.0], [40.051, 13.992]], planned_length: 49.7997, driven_length: 48.7815, optimal_time: 16.2605, step_limit: 98, oracle_steps: 54, min_clearance: 2.184, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4809, average_visibility: 6.6179, dispersion: 1.6418, characteristic_dimension: 5.0059, tortuosity: 1.5098, score: 0.4474}
   - name: wall_gap-medium-012
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 131
+    step_limit: 91
     start: {position: [42.934, 40.366], heading: -2.349}
     target: {center: [20.115, 15.027], radius: 2.0}
     obstacles:
-      - {center: [14.567, 41.367], radius: 3.0}
-      - {center: [16.797, 39.359], radius: 3.0}
-      - {center: [19.026, 37.352], radius: 3.0}
-      - {center: [21.255, 35.344], radius: 3.0}
-      - {center: [23.484, 33.337], radius: 3.0}
-      - {center: [25.714, 31.329], radius: 3.0}
-      - {center: [27.943, 29.321], radius: 3.0}
-      - {center: [30.172, 27.314], radius: 3.0}
-      - {center: [32.402, 25.306], radius: 3.0}
-      - {center: [34.631, 23.299], radius: 3.0}
-      - {center: [36.86, 21.291], radius: 3.0}
-      - {center: [39.089, 19.284], radius: 3.0}
-      - {center: [41.319, 17.276], radius: 3.0}
-      - {center: [43.548, 15.269], radius: 3.0}
-      - {center: [45.777, 13.261], radius: 3.0}
-      - {center: [48.007, 11.254], radius: 3.0}
-      - {center: [6.765, 48.393], radius: 3.0}
-    oracle: {waypoints: [[42.934, 40.366], [15.125, 46.375], [13.125, 46.375], [11.125, 45.125], [9.875, 43.625], [9.375, 40.875], [10.375, 38.375], [20.115, 15.027]], planned_length: 65.5477, driven_length: 65.4569, optimal_time: 21.819, step_limit: 131, oracle_steps: 68, min_clearance: 1.8645, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0044, average_visibility: 6.4464, dispersion: 1.8788, characteristic_dimension: 4.5127, tortuosity: 1.9223, score: 0.5129}
+      - {center: [24.178, 32.712], radius: 3.0}
+      - {center: [26.407, 30.705], radius: 3.0}
+      - {center: [28.636, 28.697], radius: 3.0}
+      - {center: [30.866, 26.689], radius: 3.0}
+      - {center: [33.095, 24.682], radius: 3.0}
+      - {center: [35.324, 22.674], radius: 3.0}
+      - {center: [37.554, 20.667], radius: 3.0}
+      - {center: [39.783, 18.659], radius: 3.0}
+      - {center: [42.012, 16.652], radius: 3.0}
+      - {center: [44.242, 14.644], radius: 3.0}
+      - {center: [46.471, 12.637], radius: 3.0}
+      - {center: [48.7, 10.629], radius: 3.0}
+      - {center: [16.004, 40.073], radius: 3.0}
+      - {center: [13.775, 42.081], radius: 3.0}
+      - {center: [11.545, 44.088], radius: 3.0}
+      - {center: [9.316, 46.096], radius: 3.0}
+      - {center: [7.087, 48.103], radius: 3.0}
+    oracle: {waypoints: [[42.934, 40.366], [22.125, 38.375], [19.5, 35.75], [18.5, 34.625], [18.125, 32.625], [20.115, 15.027]], planned_length: 45.8666, driven_length: 45.4333, optimal_time: 15.1444, step_limit: 91, oracle_steps: 50, min_clearance: 2.3665, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4561, average_visibility: 6.6188, dispersion: 1.6757, characteristic_dimension: 5.0139, tortuosity: 1.3451, score: 0.4327}
   - name: wall_gap-medium-013
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 93
+    step_limit: 94
     start: {position: [11.259, 10.208], heading: 0.824}
     target: {center: [26.972, 39.57], radius: 2.0}
     obstacles:
@@ -352,38 +356,40 @@ layouts:
       - {center: [42.117, 9.501], radius: 3.0}
       - {center: [44.763, 8.085], radius: 3.0}
       - {center: [47.408, 6.67], radius: 3.0}
-    oracle: {waypoints: [[11.259, 10.208], [29.125, 12.625], [30.875, 14.125], [31.875, 15.625], [32.375, 17.625], [26.972, 39.57]], planned_length: 46.7983, driven_length: 46.2891, optimal_time: 15.4297, step_limit: 93, oracle_steps: 48, min_clearance: 1.997, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0018, average_visibility: 6.5533, dispersion: 1.6296, characteristic_dimension: 5.0488, tortuosity: 1.4053, score: 0.4557}
+    oracle: {waypoints: [[11.259, 10.208], [29.5, 12.0], [30.875, 13.125], [32.625, 16.125], [33.125, 17.75], [26.972, 39.57]], planned_length: 47.9496, driven_length: 46.692, optimal_time: 15.564, step_limit: 94, oracle_steps: 52, min_clearance: 2.277, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4514, average_visibility: 6.6062, dispersion: 1.6891, characteristic_dimension: 5.0447, tortuosity: 1.4398, score: 0.4428}
   - name: wall_gap-medium-014
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 69
+    step_limit: 88
     start: {position: [13.718, 7.727], heading: 1.242}
     target: {center: [37.63, 33.589], radius: 2.0}
     obstacles:
-      - {center: [17.429, 24.533], radius: 3.0}
-      - {center: [15.226, 26.569], radius: 3.0}
-      - {center: [13.024, 28.606], radius: 3.0}
-      - {center: [10.821, 30.643], radius: 3.0}
-      - {center: [8.618, 32.679], radius: 3.0}
-      - {center: [6.416, 34.716], radius: 3.0}
-      - {center: [4.213, 36.753], radius: 3.0}
-      - {center: [2.01, 38.789], radius: 3.0}
-      - {center: [29.177, 13.67], radius: 3.0}
-      - {center: [31.38, 11.634], radius: 3.0}
-      - {center: [33.582, 9.597], radius: 3.0}
-      - {center: [35.785, 7.56], radius: 3.0}
-      - {center: [37.988, 5.524], radius: 3.0}
-      - {center: [40.19, 3.487], radius: 3.0}
-      - {center: [42.393, 1.45], radius: 3.0}
-    oracle: {waypoints: [[13.718, 7.727], [37.63, 33.589]], planned_length: 35.2225, driven_length: 34.2391, optimal_time: 11.413, step_limit: 69, oracle_steps: 35, min_clearance: 4.5219, buffer: 1.0}
-    metrics: {closest_obstacle: 4.3171, average_visibility: 6.9193, dispersion: 1.2817, characteristic_dimension: 10.0241, tortuosity: 1.0, score: 0.2042}
+      - {center: [10.753, 30.706], radius: 3.0}
+      - {center: [8.55, 32.743], radius: 3.0}
+      - {center: [6.347, 34.779], radius: 3.0}
+      - {center: [4.145, 36.816], radius: 3.0}
+      - {center: [1.942, 38.853], radius: 3.0}
+      - {center: [18.829, 23.238], radius: 3.0}
+      - {center: [21.032, 21.201], radius: 3.0}
+      - {center: [23.235, 19.165], radius: 3.0}
+      - {center: [25.437, 17.128], radius: 3.0}
+      - {center: [27.64, 15.091], radius: 3.0}
+      - {center: [29.843, 13.055], radius: 3.0}
+      - {center: [32.045, 11.018], radius: 3.0}
+      - {center: [34.248, 8.981], radius: 3.0}
+      - {center: [36.451, 6.945], radius: 3.0}
+      - {center: [38.654, 4.908], radius: 3.0}
+      - {center: [40.856, 2.871], radius: 3.0}
+      - {center: [43.059, 0.834], radius: 3.0}
+    oracle: {waypoints: [[13.718, 7.727], [12.875, 24.0], [13.75, 25.875], [22.125, 33.625], [37.63, 33.589]], planned_length: 45.2796, driven_length: 43.9611, optimal_time: 14.6537, step_limit: 88, oracle_steps: 48, min_clearance: 2.1071, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.386, average_visibility: 6.6686, dispersion: 1.541, characteristic_dimension: 5.0069, tortuosity: 1.2855, score: 0.4237}
   - name: wall_gap-medium-015
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 89
+    step_limit: 91
     start: {position: [37.888, 9.755], heading: 2.691}
     target: {center: [14.895, 35.489], radius: 2.0}
     obstacles:
@@ -407,8 +413,8 @@ layouts:
       - {center: [44.847, 40.438], radius: 3.0}
       - {center: [47.084, 42.437], radius: 3.0}
       - {center: [49.321, 44.436], radius: 3.0}
-    oracle: {waypoints: [[37.888, 9.755], [37.125, 30.625], [35.875, 32.625], [32.125, 35.375], [14.895, 35.489]], planned_length: 45.1231, driven_length: 44.3543, optimal_time: 14.7848, step_limit: 89, oracle_steps: 47, min_clearance: 2.1511, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0044, average_visibility: 6.6052, dispersion: 1.6264, characteristic_dimension: 5.0186, tortuosity: 1.3075, score: 0.4439}
+    oracle: {waypoints: [[37.888, 9.755], [38.0, 30.625], [35.625, 33.5], [32.125, 35.375], [14.895, 35.489]], planned_length: 45.8004, driven_length: 45.032, optimal_time: 15.0107, step_limit: 91, oracle_steps: 50, min_clearance: 2.3514, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.459, average_visibility: 6.6293, dispersion: 1.6324, characteristic_dimension: 5.0141, tortuosity: 1.3272, score: 0.4292}
   - name: wall_gap-medium-016
     dim: 2
     family: wall_gap
@@ -432,8 +438,8 @@ layouts:
       - {center: [44.294, 33.27], radius: 3.0}
       - {center: [46.289, 35.511], radius: 3.0}
       - {center: [48.284, 37.751], radius: 3.0}
-    oracle: {waypoints: [[44.268, 12.135], [28.875, 12.625], [27.125, 13.625], [21.375, 20.375], [21.44, 32.463]], planned_length: 38.3716, driven_length: 37.7583, optimal_time: 12.5861, step_limit: 76, oracle_steps: 41, min_clearance: 1.7718, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0066, average_visibility: 6.5733, dispersion: 1.9097, characteristic_dimension: 5.0162, tortuosity: 1.2553, score: 0.4455}
+    oracle: {waypoints: [[44.268, 12.135], [28.875, 11.75], [27.5, 12.75], [21.375, 20.375], [21.44, 32.463]], planned_length: 38.9666, driven_length: 37.9692, optimal_time: 12.6564, step_limit: 76, oracle_steps: 44, min_clearance: 2.4815, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2352, average_visibility: 6.6006, dispersion: 1.8981, characteristic_dimension: 5.0155, tortuosity: 1.2748, score: 0.4386}
   - name: wall_gap-medium-017
     dim: 2
     family: wall_gap
@@ -458,36 +464,37 @@ layouts:
       - {center: [13.1, 4.142], radius: 3.0}
       - {center: [10.824, 2.187], radius: 3.0}
       - {center: [8.549, 0.231], radius: 3.0}
-    oracle: {waypoints: [[18.452, 33.44], [36.375, 26.125], [41.125, 20.875], [41.168, 7.008]], planned_length: 40.3053, driven_length: 38.972, optimal_time: 12.9907, step_limit: 78, oracle_steps: 40, min_clearance: 2.0307, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0175, average_visibility: 6.6286, dispersion: 1.7423, characteristic_dimension: 5.0262, tortuosity: 1.1565, score: 0.4256}
+    oracle: {waypoints: [[18.452, 33.44], [36.25, 27.0], [41.125, 20.875], [41.168, 7.008]], planned_length: 40.6226, driven_length: 38.9171, optimal_time: 12.9724, step_limit: 78, oracle_steps: 42, min_clearance: 2.2692, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.3673, average_visibility: 6.6492, dispersion: 1.7561, characteristic_dimension: 5.0261, tortuosity: 1.1656, score: 0.414}
   - name: wall_gap-medium-018
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 59
+    step_limit: 64
     start: {position: [33.594, 7.091], heading: 1.369}
     target: {center: [32.169, 37.816], radius: 2.0}
     obstacles:
-      - {center: [24.966, 23.522], radius: 3.0}
-      - {center: [21.969, 23.383], radius: 3.0}
-      - {center: [18.972, 23.244], radius: 3.0}
-      - {center: [15.975, 23.105], radius: 3.0}
-      - {center: [12.979, 22.966], radius: 3.0}
-      - {center: [9.982, 22.827], radius: 3.0}
-      - {center: [6.985, 22.688], radius: 3.0}
-      - {center: [3.988, 22.549], radius: 3.0}
-      - {center: [0.991, 22.41], radius: 3.0}
-      - {center: [40.948, 24.264], radius: 3.0}
-      - {center: [43.945, 24.403], radius: 3.0}
-      - {center: [46.942, 24.542], radius: 3.0}
-      - {center: [49.939, 24.681], radius: 3.0}
-    oracle: {waypoints: [[33.594, 7.091], [32.169, 37.816]], planned_length: 30.758, driven_length: 29.4156, optimal_time: 9.8052, step_limit: 59, oracle_steps: 30, min_clearance: 4.9822, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8577, average_visibility: 6.9186, dispersion: 1.424, characteristic_dimension: 10.0288, tortuosity: 1.0, score: 0.188}
+      - {center: [32.359, 23.865], radius: 3.0}
+      - {center: [29.362, 23.726], radius: 3.0}
+      - {center: [26.365, 23.587], radius: 3.0}
+      - {center: [23.368, 23.448], radius: 3.0}
+      - {center: [20.372, 23.309], radius: 3.0}
+      - {center: [17.375, 23.17], radius: 3.0}
+      - {center: [14.378, 23.031], radius: 3.0}
+      - {center: [11.381, 22.892], radius: 3.0}
+      - {center: [8.385, 22.753], radius: 3.0}
+      - {center: [5.388, 22.614], radius: 3.0}
+      - {center: [2.391, 22.475], radius: 3.0}
+      - {center: [43.347, 24.375], radius: 3.0}
+      - {center: [46.344, 24.514], radius: 3.0}
+      - {center: [49.34, 24.653], radius: 3.0}
+    oracle: {waypoints: [[33.594, 7.091], [37.875, 22.375], [37.75, 26.25], [32.169, 37.816]], planned_length: 32.5914, driven_length: 31.7981, optimal_time: 10.5994, step_limit: 64, oracle_steps: 33, min_clearance: 2.1808, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4665, average_visibility: 6.5722, dispersion: 2.0606, characteristic_dimension: 5.0104, tortuosity: 1.0596, score: 0.4033}
   - name: wall_gap-medium-019
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 61
+    step_limit: 63
     start: {position: [7.146, 6.087], heading: 1.286}
     target: {center: [16.339, 36.084], radius: 2.0}
     obstacles:
@@ -505,13 +512,13 @@ layouts:
       - {center: [41.876, 8.773], radius: 3.0}
       - {center: [44.744, 7.894], radius: 3.0}
       - {center: [47.612, 7.015], radius: 3.0}
-    oracle: {waypoints: [[7.146, 6.087], [8.125, 18.875], [16.339, 36.084]], planned_length: 31.8942, driven_length: 30.3936, optimal_time: 10.1312, step_limit: 61, oracle_steps: 31, min_clearance: 2.2333, buffer: 0.5}
-    metrics: {closest_obstacle: 2.1399, average_visibility: 6.5737, dispersion: 2.093, characteristic_dimension: 5.0447, tortuosity: 1.0166, score: 0.4073}
+    oracle: {waypoints: [[7.146, 6.087], [7.625, 18.125], [16.339, 36.084]], planned_length: 32.009, driven_length: 31.0448, optimal_time: 10.3483, step_limit: 63, oracle_steps: 32, min_clearance: 2.3582, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2549, average_visibility: 6.579, dispersion: 2.1077, characteristic_dimension: 5.0429, tortuosity: 1.0202, score: 0.4041}
   - name: wall_gap-medium-020
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 77
+    step_limit: 80
     start: {position: [16.027, 38.74], heading: -1.468}
     target: {center: [24.752, 9.896], radius: 2.0}
     obstacles:
@@ -530,164 +537,167 @@ layouts:
       - {center: [6.46, 21.844], radius: 3.0}
       - {center: [3.589, 20.976], radius: 3.0}
       - {center: [0.717, 20.107], radius: 3.0}
-    oracle: {waypoints: [[16.027, 38.74], [29.875, 31.875], [31.375, 29.875], [31.625, 27.625], [31.375, 26.125], [24.752, 9.896]], planned_length: 39.2692, driven_length: 38.4986, optimal_time: 12.8329, step_limit: 77, oracle_steps: 41, min_clearance: 1.7701, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0001, average_visibility: 6.5027, dispersion: 1.8491, characteristic_dimension: 5.0482, tortuosity: 1.3031, score: 0.4515}
+    oracle: {waypoints: [[16.027, 38.74], [30.5, 32.5], [31.375, 30.875], [32.5, 27.25], [32.25, 26.0], [24.752, 9.896]], planned_length: 40.4408, driven_length: 39.5609, optimal_time: 13.187, step_limit: 80, oracle_steps: 45, min_clearance: 2.2425, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4724, average_visibility: 6.5656, dispersion: 1.8773, characteristic_dimension: 5.0472, tortuosity: 1.342, score: 0.4377}
   - name: wall_gap-medium-021
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 65
+    step_limit: 108
     start: {position: [42.909, 6.596], heading: 3.123}
     target: {center: [11.047, 17.38], radius: 2.0}
     obstacles:
-      - {center: [24.375, 7.623], radius: 3.0}
-      - {center: [23.414, 4.781], radius: 3.0}
-      - {center: [22.452, 1.939], radius: 3.0}
-      - {center: [29.505, 22.778], radius: 3.0}
-      - {center: [30.466, 25.62], radius: 3.0}
-      - {center: [31.428, 28.461], radius: 3.0}
-      - {center: [32.39, 31.303], radius: 3.0}
-      - {center: [33.352, 34.145], radius: 3.0}
-      - {center: [34.313, 36.986], radius: 3.0}
-      - {center: [35.275, 39.828], radius: 3.0}
-      - {center: [36.237, 42.67], radius: 3.0}
-      - {center: [37.198, 45.511], radius: 3.0}
-      - {center: [38.16, 48.353], radius: 3.0}
-    oracle: {waypoints: [[42.909, 6.596], [14.125, 17.375], [11.047, 17.38]], planned_length: 33.8141, driven_length: 32.2277, optimal_time: 10.7426, step_limit: 65, oracle_steps: 33, min_clearance: 2.4235, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5384, average_visibility: 6.8165, dispersion: 0.9927, characteristic_dimension: 9.5396, tortuosity: 1.0052, score: 0.2744}
+      - {center: [30.696, 26.298], radius: 3.0}
+      - {center: [29.734, 23.456], radius: 3.0}
+      - {center: [28.772, 20.614], radius: 3.0}
+      - {center: [27.811, 17.773], radius: 3.0}
+      - {center: [26.849, 14.931], radius: 3.0}
+      - {center: [25.887, 12.089], radius: 3.0}
+      - {center: [24.925, 9.248], radius: 3.0}
+      - {center: [23.964, 6.406], radius: 3.0}
+      - {center: [23.002, 3.564], radius: 3.0}
+      - {center: [22.04, 0.723], radius: 3.0}
+      - {center: [34.222, 36.717], radius: 3.0}
+      - {center: [35.184, 39.559], radius: 3.0}
+      - {center: [36.146, 42.4], radius: 3.0}
+      - {center: [37.107, 45.242], radius: 3.0}
+      - {center: [38.069, 48.084], radius: 3.0}
+    oracle: {waypoints: [[42.909, 6.596], [35.875, 29.375], [34.75, 30.75], [31.0, 32.0], [29.25, 32.125], [27.125, 31.125], [11.047, 17.38]], planned_length: 54.8252, driven_length: 53.7175, optimal_time: 17.9058, step_limit: 108, oracle_steps: 60, min_clearance: 2.1935, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4946, average_visibility: 6.639, dispersion: 1.5747, characteristic_dimension: 5.0245, tortuosity: 1.6299, score: 0.454}
   - name: wall_gap-medium-022
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 97
+    step_limit: 73
     start: {position: [9.583, 21.098], heading: 0.445}
     target: {center: [42.457, 26.354], radius: 2.0}
     obstacles:
-      - {center: [27.132, 12.822], radius: 3.0}
-      - {center: [26.658, 15.784], radius: 3.0}
-      - {center: [26.185, 18.746], radius: 3.0}
-      - {center: [25.711, 21.709], radius: 3.0}
-      - {center: [25.237, 24.671], radius: 3.0}
-      - {center: [24.764, 27.634], radius: 3.0}
-      - {center: [24.29, 30.596], radius: 3.0}
-      - {center: [23.816, 33.558], radius: 3.0}
-      - {center: [23.343, 36.521], radius: 3.0}
-      - {center: [22.869, 39.483], radius: 3.0}
-      - {center: [22.395, 42.445], radius: 3.0}
-      - {center: [21.922, 45.408], radius: 3.0}
-      - {center: [21.448, 48.37], radius: 3.0}
-      - {center: [28.79, 2.453], radius: 3.0}
-    oracle: {waypoints: [[9.583, 21.098], [24.875, 8.125], [27.625, 7.625], [30.125, 8.625], [42.375, 22.875], [42.457, 26.354]], planned_length: 47.8128, driven_length: 48.0111, optimal_time: 16.0037, step_limit: 97, oracle_steps: 51, min_clearance: 1.8028, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0071, average_visibility: 6.5522, dispersion: 1.6062, characteristic_dimension: 4.6035, tortuosity: 1.4362, score: 0.4661}
+      - {center: [25.765, 21.368], radius: 3.0}
+      - {center: [25.292, 24.33], radius: 3.0}
+      - {center: [24.818, 27.293], radius: 3.0}
+      - {center: [24.344, 30.255], radius: 3.0}
+      - {center: [23.871, 33.217], radius: 3.0}
+      - {center: [23.397, 36.18], radius: 3.0}
+      - {center: [22.924, 39.142], radius: 3.0}
+      - {center: [22.45, 42.105], radius: 3.0}
+      - {center: [21.976, 45.067], radius: 3.0}
+      - {center: [21.503, 48.029], radius: 3.0}
+      - {center: [27.502, 10.506], radius: 3.0}
+      - {center: [27.976, 7.543], radius: 3.0}
+      - {center: [28.449, 4.581], radius: 3.0}
+      - {center: [28.923, 1.619], radius: 3.0}
+    oracle: {waypoints: [[9.583, 21.098], [24.875, 15.625], [29.125, 16.375], [42.457, 26.354]], planned_length: 37.2106, driven_length: 36.0225, optimal_time: 12.0075, step_limit: 73, oracle_steps: 39, min_clearance: 2.1082, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4978, average_visibility: 6.6044, dispersion: 1.88, characteristic_dimension: 5.1197, tortuosity: 1.1177, score: 0.4045}
   - name: wall_gap-medium-023
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 76
+    step_limit: 67
     start: {position: [30.716, 7.497], heading: 1.279}
     target: {center: [40.558, 39.837], radius: 2.0}
     obstacles:
-      - {center: [38.944, 22.595], radius: 3.0}
-      - {center: [36.074, 23.468], radius: 3.0}
-      - {center: [33.204, 24.342], radius: 3.0}
-      - {center: [30.334, 25.215], radius: 3.0}
-      - {center: [27.464, 26.089], radius: 3.0}
-      - {center: [24.594, 26.962], radius: 3.0}
-      - {center: [21.724, 27.836], radius: 3.0}
-      - {center: [18.854, 28.709], radius: 3.0}
-      - {center: [15.984, 29.583], radius: 3.0}
-      - {center: [13.114, 30.456], radius: 3.0}
-      - {center: [10.244, 31.33], radius: 3.0}
-      - {center: [7.374, 32.203], radius: 3.0}
-      - {center: [4.504, 33.077], radius: 3.0}
-      - {center: [1.634, 33.95], radius: 3.0}
-      - {center: [48.989, 19.538], radius: 3.0}
-    oracle: {waypoints: [[30.716, 7.497], [43.375, 19.875], [44.125, 22.375], [40.558, 39.837]], planned_length: 38.1376, driven_length: 37.7317, optimal_time: 12.5772, step_limit: 76, oracle_steps: 39, min_clearance: 1.8692, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0266, average_visibility: 6.5278, dispersion: 1.961, characteristic_dimension: 4.5406, tortuosity: 1.1282, score: 0.4381}
+      - {center: [34.516, 23.943], radius: 3.0}
+      - {center: [31.646, 24.816], radius: 3.0}
+      - {center: [28.776, 25.69], radius: 3.0}
+      - {center: [25.906, 26.563], radius: 3.0}
+      - {center: [23.036, 27.437], radius: 3.0}
+      - {center: [20.166, 28.31], radius: 3.0}
+      - {center: [17.296, 29.184], radius: 3.0}
+      - {center: [14.426, 30.057], radius: 3.0}
+      - {center: [11.556, 30.931], radius: 3.0}
+      - {center: [8.686, 31.804], radius: 3.0}
+      - {center: [5.816, 32.678], radius: 3.0}
+      - {center: [2.946, 33.551], radius: 3.0}
+      - {center: [0.076, 34.425], radius: 3.0}
+      - {center: [45.039, 20.74], radius: 3.0}
+      - {center: [47.909, 19.866], radius: 3.0}
+    oracle: {waypoints: [[30.716, 7.497], [41.0, 25.125], [40.558, 39.837]], planned_length: 35.1271, driven_length: 33.496, optimal_time: 11.1653, step_limit: 67, oracle_steps: 35, min_clearance: 1.8394, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.0055, average_visibility: 6.6023, dispersion: 1.9155, characteristic_dimension: 5.0468, tortuosity: 1.0391, score: 0.4112}
   - name: wall_gap-medium-024
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 94
+    step_limit: 75
     start: {position: [9.909, 5.992], heading: 1.112}
     target: {center: [25.978, 36.605], radius: 2.0}
     obstacles:
-      - {center: [1.132, 31.487], radius: 3.0}
-      - {center: [10.429, 26.607], radius: 3.0}
-      - {center: [13.086, 25.213], radius: 3.0}
-      - {center: [15.742, 23.818], radius: 3.0}
-      - {center: [18.398, 22.424], radius: 3.0}
-      - {center: [21.055, 21.03], radius: 3.0}
-      - {center: [23.711, 19.635], radius: 3.0}
-      - {center: [26.367, 18.241], radius: 3.0}
-      - {center: [29.023, 16.847], radius: 3.0}
-      - {center: [31.68, 15.453], radius: 3.0}
-      - {center: [34.336, 14.058], radius: 3.0}
-      - {center: [36.992, 12.664], radius: 3.0}
-      - {center: [39.649, 11.27], radius: 3.0}
-      - {center: [42.305, 9.875], radius: 3.0}
-      - {center: [44.961, 8.481], radius: 3.0}
-      - {center: [47.618, 7.087], radius: 3.0}
-    oracle: {waypoints: [[9.909, 5.992], [5.375, 26.125], [5.375, 27.875], [6.375, 29.625], [13.375, 36.625], [25.978, 36.605]], planned_length: 46.9053, driven_length: 46.88, optimal_time: 15.6267, step_limit: 94, oracle_steps: 49, min_clearance: 1.8351, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0011, average_visibility: 6.5836, dispersion: 1.7354, characteristic_dimension: 4.5341, tortuosity: 1.3567, score: 0.4617}
+      - {center: [6.94, 28.439], radius: 3.0}
+      - {center: [4.283, 29.833], radius: 3.0}
+      - {center: [1.627, 31.227], radius: 3.0}
+      - {center: [16.679, 23.326], radius: 3.0}
+      - {center: [19.336, 21.932], radius: 3.0}
+      - {center: [21.992, 20.538], radius: 3.0}
+      - {center: [24.648, 19.143], radius: 3.0}
+      - {center: [27.305, 17.749], radius: 3.0}
+      - {center: [29.961, 16.355], radius: 3.0}
+      - {center: [32.617, 14.961], radius: 3.0}
+      - {center: [35.273, 13.566], radius: 3.0}
+      - {center: [37.93, 12.172], radius: 3.0}
+      - {center: [40.586, 10.778], radius: 3.0}
+      - {center: [43.242, 9.383], radius: 3.0}
+      - {center: [45.899, 7.989], radius: 3.0}
+      - {center: [48.555, 6.595], radius: 3.0}
+    oracle: {waypoints: [[9.909, 5.992], [10.875, 24.0], [12.625, 27.375], [23.375, 36.625], [25.978, 36.605]], planned_length: 38.6205, driven_length: 37.4921, optimal_time: 12.4974, step_limit: 75, oracle_steps: 41, min_clearance: 2.0959, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4633, average_visibility: 6.6321, dispersion: 1.8205, characteristic_dimension: 5.0384, tortuosity: 1.117, score: 0.4049}
   - name: wall_gap-medium-025
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 142
+    step_limit: 95
     start: {position: [18.16, 42.022], heading: -2.25}
     target: {center: [9.62, 8.779], radius: 2.0}
     obstacles:
-      - {center: [47.027, 16.855], radius: 3.0}
-      - {center: [49.932, 16.108], radius: 3.0}
-      - {center: [36.857, 19.467], radius: 3.0}
-      - {center: [33.951, 20.214], radius: 3.0}
-      - {center: [31.046, 20.96], radius: 3.0}
-      - {center: [28.14, 21.707], radius: 3.0}
-      - {center: [25.234, 22.453], radius: 3.0}
-      - {center: [22.329, 23.199], radius: 3.0}
-      - {center: [19.423, 23.946], radius: 3.0}
-      - {center: [16.517, 24.692], radius: 3.0}
-      - {center: [13.612, 25.439], radius: 3.0}
-      - {center: [10.706, 26.185], radius: 3.0}
-      - {center: [7.8, 26.932], radius: 3.0}
-      - {center: [4.895, 27.678], radius: 3.0}
-      - {center: [1.989, 28.424], radius: 3.0}
-    oracle: {waypoints: [[18.16, 42.022], [40.875, 22.625], [41.875, 20.625], [41.875, 18.125], [40.875, 16.375], [32.875, 8.875], [9.62, 8.779]], planned_length: 70.8427, driven_length: 70.814, optimal_time: 23.6047, step_limit: 142, oracle_steps: 75, min_clearance: 1.8405, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0038, average_visibility: 6.6639, dispersion: 1.186, characteristic_dimension: 4.5849, tortuosity: 2.064, score: 0.4952}
+      - {center: [33.75, 20.265], radius: 3.0}
+      - {center: [36.656, 19.519], radius: 3.0}
+      - {center: [39.561, 18.772], radius: 3.0}
+      - {center: [42.467, 18.026], radius: 3.0}
+      - {center: [45.373, 17.28], radius: 3.0}
+      - {center: [48.278, 16.533], radius: 3.0}
+      - {center: [23.096, 23.002], radius: 3.0}
+      - {center: [20.19, 23.749], radius: 3.0}
+      - {center: [17.285, 24.495], radius: 3.0}
+      - {center: [14.379, 25.242], radius: 3.0}
+      - {center: [11.473, 25.988], radius: 3.0}
+      - {center: [8.568, 26.734], radius: 3.0}
+      - {center: [5.662, 27.481], radius: 3.0}
+      - {center: [2.757, 28.227], radius: 3.0}
+    oracle: {waypoints: [[18.16, 42.022], [28.875, 24.625], [28.125, 20.625], [27.75, 19.125], [14.625, 8.875], [9.62, 8.779]], planned_length: 47.707, driven_length: 47.0645, optimal_time: 15.6882, step_limit: 95, oracle_steps: 54, min_clearance: 2.4934, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.3821, average_visibility: 6.6473, dispersion: 1.5833, characteristic_dimension: 5.0944, tortuosity: 1.39, score: 0.4356}
   - name: wall_gap-medium-026
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 65
+    step_limit: 92
     start: {position: [31.278, 13.371], heading: 2.743}
     target: {center: [6.34, 35.353], radius: 2.0}
     obstacles:
-      - {center: [13.95, 15.082], radius: 3.0}
-      - {center: [11.966, 12.832], radius: 3.0}
-      - {center: [9.983, 10.581], radius: 3.0}
-      - {center: [7.999, 8.331], radius: 3.0}
-      - {center: [6.015, 6.08], radius: 3.0}
-      - {center: [4.031, 3.83], radius: 3.0}
-      - {center: [2.048, 1.579], radius: 3.0}
-      - {center: [24.53, 27.085], radius: 3.0}
-      - {center: [26.514, 29.335], radius: 3.0}
-      - {center: [28.498, 31.586], radius: 3.0}
-      - {center: [30.481, 33.836], radius: 3.0}
-      - {center: [32.465, 36.087], radius: 3.0}
-      - {center: [34.449, 38.337], radius: 3.0}
-      - {center: [36.433, 40.588], radius: 3.0}
-      - {center: [38.416, 42.838], radius: 3.0}
-      - {center: [40.4, 45.089], radius: 3.0}
-      - {center: [42.384, 47.339], radius: 3.0}
-      - {center: [44.368, 49.59], radius: 3.0}
-    oracle: {waypoints: [[31.278, 13.371], [6.34, 35.353]], planned_length: 33.2432, driven_length: 32.3469, optimal_time: 10.7823, step_limit: 65, oracle_steps: 33, min_clearance: 2.9654, buffer: 1.0}
-    metrics: {closest_obstacle: 2.8269, average_visibility: 6.8356, dispersion: 0.9851, characteristic_dimension: 9.8319, tortuosity: 1.0, score: 0.2569}
+      - {center: [7.289, 7.526], radius: 3.0}
+      - {center: [5.305, 5.275], radius: 3.0}
+      - {center: [3.321, 3.025], radius: 3.0}
+      - {center: [1.338, 0.774], radius: 3.0}
+      - {center: [14.563, 15.777], radius: 3.0}
+      - {center: [16.546, 18.028], radius: 3.0}
+      - {center: [18.53, 20.278], radius: 3.0}
+      - {center: [20.514, 22.529], radius: 3.0}
+      - {center: [22.498, 24.779], radius: 3.0}
+      - {center: [24.482, 27.03], radius: 3.0}
+      - {center: [26.465, 29.28], radius: 3.0}
+      - {center: [28.449, 31.531], radius: 3.0}
+      - {center: [30.433, 33.781], radius: 3.0}
+      - {center: [32.417, 36.032], radius: 3.0}
+      - {center: [34.4, 38.282], radius: 3.0}
+      - {center: [36.384, 40.533], radius: 3.0}
+      - {center: [38.368, 42.783], radius: 3.0}
+      - {center: [40.352, 45.034], radius: 3.0}
+      - {center: [42.335, 47.284], radius: 3.0}
+      - {center: [44.319, 49.535], radius: 3.0}
+    oracle: {waypoints: [[31.278, 13.371], [14.125, 9.75], [12.25, 10.5], [6.375, 16.875], [6.34, 35.353]], planned_length: 46.6978, driven_length: 45.5239, optimal_time: 15.1746, step_limit: 92, oracle_steps: 51, min_clearance: 2.3281, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2782, average_visibility: 6.6243, dispersion: 2.5, characteristic_dimension: 5.0197, tortuosity: 1.4047, score: 0.4658}
   - name: wall_gap-medium-027
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 75
+    step_limit: 76
     start: {position: [43.027, 39.877], heading: -2.817}
     target: {center: [12.536, 21.013], radius: 2.0}
     obstacles:
@@ -708,31 +718,33 @@ layouts:
       - {center: [19.661, 43.741], radius: 3.0}
       - {center: [18.082, 46.292], radius: 3.0}
       - {center: [16.504, 48.843], radius: 3.0}
-    oracle: {waypoints: [[43.027, 39.877], [25.125, 36.625], [23.375, 35.375], [12.536, 21.013]], planned_length: 38.3386, driven_length: 37.2066, optimal_time: 12.4022, step_limit: 75, oracle_steps: 38, min_clearance: 1.9373, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0027, average_visibility: 6.5971, dispersion: 1.7677, characteristic_dimension: 5.1227, tortuosity: 1.0693, score: 0.4118}
+    oracle: {waypoints: [[43.027, 39.877], [25.5, 37.375], [22.375, 35.375], [12.536, 21.013]], planned_length: 38.8239, driven_length: 37.5329, optimal_time: 12.511, step_limit: 76, oracle_steps: 39, min_clearance: 2.1157, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4888, average_visibility: 6.6345, dispersion: 1.7707, characteristic_dimension: 5.1255, tortuosity: 1.0828, score: 0.3954}
   - name: wall_gap-medium-028
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 67
+    step_limit: 69
     start: {position: [43.177, 41.46], heading: 3.089}
     target: {center: [9.249, 34.088], radius: 2.0}
     obstacles:
-      - {center: [28.839, 30.312], radius: 3.0}
-      - {center: [29.476, 27.381], radius: 3.0}
-      - {center: [30.113, 24.449], radius: 3.0}
-      - {center: [30.75, 21.518], radius: 3.0}
-      - {center: [31.387, 18.586], radius: 3.0}
-      - {center: [32.024, 15.655], radius: 3.0}
-      - {center: [32.661, 12.723], radius: 3.0}
-      - {center: [33.298, 9.791], radius: 3.0}
-      - {center: [33.935, 6.86], radius: 3.0}
-      - {center: [34.572, 3.928], radius: 3.0}
-      - {center: [35.209, 0.997], radius: 3.0}
-      - {center: [25.441, 45.948], radius: 3.0}
-      - {center: [24.804, 48.879], radius: 3.0}
-    oracle: {waypoints: [[43.177, 41.46], [9.249, 34.088]], planned_length: 34.7197, driven_length: 33.4009, optimal_time: 11.1336, step_limit: 67, oracle_steps: 34, min_clearance: 4.977, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8502, average_visibility: 6.9251, dispersion: 1.3571, characteristic_dimension: 10.4694, tortuosity: 1.0, score: 0.1784}
+      - {center: [27.661, 35.731], radius: 3.0}
+      - {center: [28.298, 32.8], radius: 3.0}
+      - {center: [28.936, 29.868], radius: 3.0}
+      - {center: [29.573, 26.937], radius: 3.0}
+      - {center: [30.21, 24.005], radius: 3.0}
+      - {center: [30.847, 21.073], radius: 3.0}
+      - {center: [31.484, 18.142], radius: 3.0}
+      - {center: [32.121, 15.21], radius: 3.0}
+      - {center: [32.758, 12.279], radius: 3.0}
+      - {center: [33.395, 9.347], radius: 3.0}
+      - {center: [34.032, 6.416], radius: 3.0}
+      - {center: [34.669, 3.484], radius: 3.0}
+      - {center: [35.306, 0.552], radius: 3.0}
+      - {center: [25.326, 46.481], radius: 3.0}
+      - {center: [24.689, 49.412], radius: 3.0}
+    oracle: {waypoints: [[43.177, 41.46], [27.625, 41.375], [9.249, 34.088]], planned_length: 35.3203, driven_length: 34.028, optimal_time: 11.3427, step_limit: 69, oracle_steps: 35, min_clearance: 2.3102, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2602, average_visibility: 6.6287, dispersion: 1.8042, characteristic_dimension: 5.1538, tortuosity: 1.0173, score: 0.3923}
   - name: wall_gap-medium-029
     dim: 2
     family: wall_gap
@@ -759,212 +771,218 @@ layouts:
       - {center: [36.66, 5.181], radius: 3.0}
       - {center: [38.709, 2.99], radius: 3.0}
       - {center: [40.758, 0.798], radius: 3.0}
-    oracle: {waypoints: [[6.097, 12.111], [11.625, 29.625], [17.125, 35.125], [30.801, 35.21]], planned_length: 39.8201, driven_length: 38.6265, optimal_time: 12.8755, step_limit: 78, oracle_steps: 40, min_clearance: 1.9779, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0056, average_visibility: 6.6169, dispersion: 1.913, characteristic_dimension: 5.0069, tortuosity: 1.1774, score: 0.434}
+    oracle: {waypoints: [[6.097, 12.111], [10.75, 29.5], [17.125, 35.125], [30.801, 35.21]], planned_length: 40.1789, driven_length: 38.5838, optimal_time: 12.8613, step_limit: 78, oracle_steps: 42, min_clearance: 2.2483, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.3908, average_visibility: 6.6421, dispersion: 1.963, characteristic_dimension: 5.0093, tortuosity: 1.188, score: 0.422}
   - name: wall_gap-medium-030
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 57
+    step_limit: 65
     start: {position: [44.854, 20.107], heading: -2.872}
     target: {center: [14.771, 17.069], radius: 2.0}
     obstacles:
-      - {center: [29.614, 9.912], radius: 3.0}
-      - {center: [29.916, 6.927], radius: 3.0}
-      - {center: [30.217, 3.942], radius: 3.0}
-      - {center: [30.518, 0.958], radius: 3.0}
-      - {center: [28.006, 25.831], radius: 3.0}
-      - {center: [27.705, 28.816], radius: 3.0}
-      - {center: [27.403, 31.801], radius: 3.0}
-      - {center: [27.102, 34.785], radius: 3.0}
-      - {center: [26.8, 37.77], radius: 3.0}
-      - {center: [26.499, 40.755], radius: 3.0}
-      - {center: [26.198, 43.74], radius: 3.0}
-      - {center: [25.896, 46.725], radius: 3.0}
-      - {center: [25.595, 49.71], radius: 3.0}
-    oracle: {waypoints: [[44.854, 20.107], [14.771, 17.069]], planned_length: 30.236, driven_length: 28.4695, optimal_time: 9.4898, step_limit: 57, oracle_steps: 29, min_clearance: 4.5215, buffer: 1.0}
-    metrics: {closest_obstacle: 4.3881, average_visibility: 6.9005, dispersion: 1.6066, characteristic_dimension: 10.1435, tortuosity: 1.0, score: 0.2081}
+      - {center: [29.979, 6.299], radius: 3.0}
+      - {center: [30.28, 3.314], radius: 3.0}
+      - {center: [30.582, 0.329], radius: 3.0}
+      - {center: [28.874, 17.243], radius: 3.0}
+      - {center: [28.572, 20.228], radius: 3.0}
+      - {center: [28.271, 23.213], radius: 3.0}
+      - {center: [27.969, 26.198], radius: 3.0}
+      - {center: [27.668, 29.182], radius: 3.0}
+      - {center: [27.366, 32.167], radius: 3.0}
+      - {center: [27.065, 35.152], radius: 3.0}
+      - {center: [26.763, 38.137], radius: 3.0}
+      - {center: [26.462, 41.122], radius: 3.0}
+      - {center: [26.16, 44.106], radius: 3.0}
+      - {center: [25.859, 47.091], radius: 3.0}
+    oracle: {waypoints: [[44.854, 20.107], [31.25, 12.0], [27.375, 11.5], [14.771, 17.069]], planned_length: 33.523, driven_length: 32.0587, optimal_time: 10.6862, step_limit: 65, oracle_steps: 34, min_clearance: 2.092, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4917, average_visibility: 6.5517, dispersion: 2.1765, characteristic_dimension: 5.0473, tortuosity: 1.1087, score: 0.4135}
   - name: wall_gap-medium-031
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 131
+    step_limit: 92
     start: {position: [38.343, 34.919], heading: -2.911}
     target: {center: [14.592, 15.108], radius: 2.0}
     obstacles:
-      - {center: [48.233, 0.417], radius: 3.0}
-      - {center: [41.507, 8.48], radius: 3.0}
-      - {center: [39.586, 10.784], radius: 3.0}
-      - {center: [37.664, 13.088], radius: 3.0}
-      - {center: [35.742, 15.392], radius: 3.0}
-      - {center: [33.821, 17.695], radius: 3.0}
-      - {center: [31.899, 19.999], radius: 3.0}
-      - {center: [29.977, 22.303], radius: 3.0}
-      - {center: [28.056, 24.607], radius: 3.0}
-      - {center: [26.134, 26.91], radius: 3.0}
-      - {center: [24.213, 29.214], radius: 3.0}
-      - {center: [22.291, 31.518], radius: 3.0}
-      - {center: [20.369, 33.822], radius: 3.0}
-      - {center: [18.448, 36.126], radius: 3.0}
-      - {center: [16.526, 38.429], radius: 3.0}
-      - {center: [14.605, 40.733], radius: 3.0}
-      - {center: [12.683, 43.037], radius: 3.0}
-      - {center: [10.761, 45.341], radius: 3.0}
-      - {center: [8.84, 47.644], radius: 3.0}
-      - {center: [6.918, 49.948], radius: 3.0}
-    oracle: {waypoints: [[38.343, 34.919], [46.625, 9.125], [46.375, 6.625], [44.875, 4.625], [42.625, 3.375], [40.375, 3.375], [14.592, 15.108]], planned_length: 65.2545, driven_length: 65.0025, optimal_time: 21.6675, step_limit: 131, oracle_steps: 69, min_clearance: 1.9089, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0058, average_visibility: 6.3297, dispersion: 2.0837, characteristic_dimension: 4.5361, tortuosity: 2.1098, score: 0.5301}
+      - {center: [40.98, 9.113], radius: 3.0}
+      - {center: [42.901, 6.809], radius: 3.0}
+      - {center: [44.823, 4.505], radius: 3.0}
+      - {center: [46.744, 2.201], radius: 3.0}
+      - {center: [33.934, 17.56], radius: 3.0}
+      - {center: [32.012, 19.864], radius: 3.0}
+      - {center: [30.09, 22.168], radius: 3.0}
+      - {center: [28.169, 24.471], radius: 3.0}
+      - {center: [26.247, 26.775], radius: 3.0}
+      - {center: [24.325, 29.079], radius: 3.0}
+      - {center: [22.404, 31.383], radius: 3.0}
+      - {center: [20.482, 33.686], radius: 3.0}
+      - {center: [18.561, 35.99], radius: 3.0}
+      - {center: [16.639, 38.294], radius: 3.0}
+      - {center: [14.717, 40.598], radius: 3.0}
+      - {center: [12.796, 42.902], radius: 3.0}
+      - {center: [10.874, 45.205], radius: 3.0}
+      - {center: [8.953, 47.509], radius: 3.0}
+      - {center: [7.031, 49.813], radius: 3.0}
+    oracle: {waypoints: [[38.343, 34.919], [39.875, 16.625], [39.0, 14.625], [36.25, 12.375], [34.125, 11.5], [14.592, 15.108]], planned_length: 46.2558, driven_length: 45.806, optimal_time: 15.2687, step_limit: 92, oracle_steps: 52, min_clearance: 2.1288, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4796, average_visibility: 6.5924, dispersion: 1.7754, characteristic_dimension: 5.0396, tortuosity: 1.4956, score: 0.4496}
   - name: wall_gap-medium-032
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 91
+    step_limit: 73
     start: {position: [11.727, 20.012], heading: 0.502}
     target: {center: [44.626, 22.209], radius: 2.0}
     obstacles:
-      - {center: [31.715, 11.458], radius: 3.0}
-      - {center: [31.515, 14.451], radius: 3.0}
-      - {center: [31.315, 17.444], radius: 3.0}
-      - {center: [31.115, 20.438], radius: 3.0}
-      - {center: [30.915, 23.431], radius: 3.0}
-      - {center: [30.715, 26.424], radius: 3.0}
-      - {center: [30.515, 29.418], radius: 3.0}
-      - {center: [30.315, 32.411], radius: 3.0}
-      - {center: [30.115, 35.404], radius: 3.0}
-      - {center: [29.915, 38.398], radius: 3.0}
-      - {center: [29.715, 41.391], radius: 3.0}
-      - {center: [29.515, 44.384], radius: 3.0}
-      - {center: [29.315, 47.378], radius: 3.0}
-      - {center: [32.415, 0.981], radius: 3.0}
-    oracle: {waypoints: [[11.727, 20.012], [29.375, 6.875], [31.375, 6.375], [33.625, 6.625], [35.625, 8.125], [44.626, 22.209]], planned_length: 45.5407, driven_length: 45.3359, optimal_time: 15.112, step_limit: 91, oracle_steps: 48, min_clearance: 1.8504, buffer: 0.5}
-    metrics: {closest_obstacle: 2.013, average_visibility: 6.5112, dispersion: 1.8478, characteristic_dimension: 4.5228, tortuosity: 1.3812, score: 0.469}
+      - {center: [31.238, 18.589], radius: 3.0}
+      - {center: [31.038, 21.583], radius: 3.0}
+      - {center: [30.838, 24.576], radius: 3.0}
+      - {center: [30.638, 27.569], radius: 3.0}
+      - {center: [30.438, 30.563], radius: 3.0}
+      - {center: [30.239, 33.556], radius: 3.0}
+      - {center: [30.039, 36.549], radius: 3.0}
+      - {center: [29.839, 39.543], radius: 3.0}
+      - {center: [29.639, 42.536], radius: 3.0}
+      - {center: [29.439, 45.529], radius: 3.0}
+      - {center: [29.239, 48.523], radius: 3.0}
+      - {center: [31.972, 7.614], radius: 3.0}
+      - {center: [32.171, 4.62], radius: 3.0}
+      - {center: [32.371, 1.627], radius: 3.0}
+    oracle: {waypoints: [[11.727, 20.012], [30.0, 13.0], [34.125, 13.25], [44.626, 22.209]], planned_length: 37.5082, driven_length: 36.2582, optimal_time: 12.0861, step_limit: 73, oracle_steps: 40, min_clearance: 2.0206, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4964, average_visibility: 6.5845, dispersion: 2.0, characteristic_dimension: 5.0216, tortuosity: 1.1376, score: 0.4131}
   - name: wall_gap-medium-033
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 69
+    step_limit: 96
     start: {position: [29.119, 37.453], heading: -1.725}
     target: {center: [13.398, 5.717], radius: 2.0}
     obstacles:
-      - {center: [30.27, 17.628], radius: 3.0}
-      - {center: [32.958, 16.296], radius: 3.0}
-      - {center: [35.646, 14.964], radius: 3.0}
-      - {center: [38.334, 13.633], radius: 3.0}
-      - {center: [41.023, 12.301], radius: 3.0}
-      - {center: [43.711, 10.969], radius: 3.0}
-      - {center: [46.399, 9.638], radius: 3.0}
-      - {center: [49.087, 8.306], radius: 3.0}
-      - {center: [15.932, 24.73], radius: 3.0}
-      - {center: [13.244, 26.061], radius: 3.0}
-      - {center: [10.556, 27.393], radius: 3.0}
-      - {center: [7.868, 28.725], radius: 3.0}
-      - {center: [5.179, 30.056], radius: 3.0}
-      - {center: [2.491, 31.388], radius: 3.0}
-    oracle: {waypoints: [[29.119, 37.453], [13.398, 5.717]], planned_length: 35.4164, driven_length: 34.3641, optimal_time: 11.4547, step_limit: 69, oracle_steps: 35, min_clearance: 3.2961, buffer: 1.0}
-    metrics: {closest_obstacle: 3.1692, average_visibility: 6.8663, dispersion: 1.049, characteristic_dimension: 10.0637, tortuosity: 1.0, score: 0.2409}
+      - {center: [39.459, 13.075], radius: 3.0}
+      - {center: [42.147, 11.744], radius: 3.0}
+      - {center: [44.836, 10.412], radius: 3.0}
+      - {center: [47.524, 9.08], radius: 3.0}
+      - {center: [29.602, 17.958], radius: 3.0}
+      - {center: [26.914, 19.29], radius: 3.0}
+      - {center: [24.226, 20.622], radius: 3.0}
+      - {center: [21.537, 21.953], radius: 3.0}
+      - {center: [18.849, 23.285], radius: 3.0}
+      - {center: [16.161, 24.617], radius: 3.0}
+      - {center: [13.473, 25.948], radius: 3.0}
+      - {center: [10.784, 27.28], radius: 3.0}
+      - {center: [8.096, 28.612], radius: 3.0}
+      - {center: [5.408, 29.943], radius: 3.0}
+      - {center: [2.72, 31.275], radius: 3.0}
+      - {center: [0.031, 32.607], radius: 3.0}
+    oracle: {waypoints: [[29.119, 37.453], [35.625, 18.625], [35.375, 17.25], [33.75, 14.0], [23.875, 5.625], [13.398, 5.717]], planned_length: 48.3772, driven_length: 47.526, optimal_time: 15.842, step_limit: 96, oracle_steps: 52, min_clearance: 2.1954, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4807, average_visibility: 6.6257, dispersion: 2.0, characteristic_dimension: 5.0221, tortuosity: 1.366, score: 0.4418}
   - name: wall_gap-medium-034
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 59
+    step_limit: 81
     start: {position: [32.003, 36.915], heading: -2.167}
     target: {center: [9.654, 15.458], radius: 2.0}
     obstacles:
-      - {center: [25.5, 19.18], radius: 3.0}
-      - {center: [27.578, 17.016], radius: 3.0}
-      - {center: [29.655, 14.852], radius: 3.0}
-      - {center: [31.733, 12.688], radius: 3.0}
-      - {center: [33.811, 10.524], radius: 3.0}
-      - {center: [35.888, 8.36], radius: 3.0}
-      - {center: [37.966, 6.196], radius: 3.0}
-      - {center: [40.044, 4.032], radius: 3.0}
-      - {center: [42.121, 1.867], radius: 3.0}
-      - {center: [14.419, 30.722], radius: 3.0}
-      - {center: [12.342, 32.886], radius: 3.0}
-      - {center: [10.264, 35.05], radius: 3.0}
-      - {center: [8.186, 37.215], radius: 3.0}
-      - {center: [6.109, 39.379], radius: 3.0}
-      - {center: [4.031, 41.543], radius: 3.0}
-      - {center: [1.953, 43.707], radius: 3.0}
-    oracle: {waypoints: [[32.003, 36.915], [9.654, 15.458]], planned_length: 30.9819, driven_length: 29.4445, optimal_time: 9.8148, step_limit: 59, oracle_steps: 30, min_clearance: 4.8536, buffer: 1.0}
-    metrics: {closest_obstacle: 4.7107, average_visibility: 6.9179, dispersion: 1.408, characteristic_dimension: 10.0058, tortuosity: 1.0, score: 0.1934}
+      - {center: [32.144, 12.26], radius: 3.0}
+      - {center: [34.222, 10.095], radius: 3.0}
+      - {center: [36.3, 7.931], radius: 3.0}
+      - {center: [38.377, 5.767], radius: 3.0}
+      - {center: [40.455, 3.603], radius: 3.0}
+      - {center: [42.533, 1.439], radius: 3.0}
+      - {center: [24.526, 20.195], radius: 3.0}
+      - {center: [22.449, 22.359], radius: 3.0}
+      - {center: [20.371, 24.523], radius: 3.0}
+      - {center: [18.293, 26.687], radius: 3.0}
+      - {center: [16.216, 28.851], radius: 3.0}
+      - {center: [14.138, 31.015], radius: 3.0}
+      - {center: [12.06, 33.179], radius: 3.0}
+      - {center: [9.983, 35.343], radius: 3.0}
+      - {center: [7.905, 37.507], radius: 3.0}
+      - {center: [5.827, 39.672], radius: 3.0}
+      - {center: [3.75, 41.836], radius: 3.0}
+      - {center: [1.672, 44.0], radius: 3.0}
+    oracle: {waypoints: [[32.003, 36.915], [30.125, 18.0], [29.0, 16.875], [26.5, 14.5], [24.125, 14.125], [9.654, 15.458]], planned_length: 40.984, driven_length: 40.0235, optimal_time: 13.3412, step_limit: 81, oracle_steps: 44, min_clearance: 2.3176, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4888, average_visibility: 6.5761, dispersion: 1.8424, characteristic_dimension: 5.0022, tortuosity: 1.3228, score: 0.4346}
   - name: wall_gap-medium-035
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 59
+    step_limit: 70
     start: {position: [15.893, 13.653], heading: 0.648}
     target: {center: [29.324, 41.336], radius: 2.0}
     obstacles:
-      - {center: [14.782, 30.034], radius: 3.0}
-      - {center: [12.083, 31.344], radius: 3.0}
-      - {center: [9.384, 32.653], radius: 3.0}
-      - {center: [6.685, 33.963], radius: 3.0}
-      - {center: [3.986, 35.273], radius: 3.0}
-      - {center: [1.287, 36.582], radius: 3.0}
-      - {center: [29.177, 23.05], radius: 3.0}
-      - {center: [31.876, 21.74], radius: 3.0}
-      - {center: [34.575, 20.431], radius: 3.0}
-      - {center: [37.274, 19.121], radius: 3.0}
-      - {center: [39.973, 17.812], radius: 3.0}
-      - {center: [42.673, 16.502], radius: 3.0}
-      - {center: [45.372, 15.193], radius: 3.0}
-      - {center: [48.071, 13.883], radius: 3.0}
-    oracle: {waypoints: [[15.893, 13.653], [29.324, 41.336]], planned_length: 30.7691, driven_length: 29.1594, optimal_time: 9.7198, step_limit: 59, oracle_steps: 30, min_clearance: 4.638, buffer: 1.0}
-    metrics: {closest_obstacle: 4.8505, average_visibility: 6.9182, dispersion: 1.472, characteristic_dimension: 10.0514, tortuosity: 1.0, score: 0.1891}
+      - {center: [9.989, 32.36], radius: 3.0}
+      - {center: [7.29, 33.669], radius: 3.0}
+      - {center: [4.591, 34.979], radius: 3.0}
+      - {center: [1.892, 36.289], radius: 3.0}
+      - {center: [19.885, 27.558], radius: 3.0}
+      - {center: [22.584, 26.249], radius: 3.0}
+      - {center: [25.284, 24.939], radius: 3.0}
+      - {center: [27.983, 23.629], radius: 3.0}
+      - {center: [30.682, 22.32], radius: 3.0}
+      - {center: [33.381, 21.01], radius: 3.0}
+      - {center: [36.08, 19.701], radius: 3.0}
+      - {center: [38.779, 18.391], radius: 3.0}
+      - {center: [41.478, 17.082], radius: 3.0}
+      - {center: [44.177, 15.772], radius: 3.0}
+      - {center: [46.876, 14.463], radius: 3.0}
+      - {center: [49.575, 13.153], radius: 3.0}
+    oracle: {waypoints: [[15.893, 13.653], [13.875, 27.375], [14.125, 28.25], [15.625, 31.375], [26.625, 41.375], [29.324, 41.336]], planned_length: 35.8113, driven_length: 34.6122, optimal_time: 11.5374, step_limit: 70, oracle_steps: 40, min_clearance: 2.0714, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4922, average_visibility: 6.5871, dispersion: 1.931, characteristic_dimension: 5.0156, tortuosity: 1.1639, score: 0.4155}
   - name: wall_gap-medium-036
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 119
+    step_limit: 83
     start: {position: [43.892, 22.257], heading: -2.663}
     target: {center: [13.607, 18.829], radius: 2.0}
     obstacles:
-      - {center: [25.901, 38.918], radius: 3.0}
-      - {center: [26.239, 35.937], radius: 3.0}
-      - {center: [26.576, 32.956], radius: 3.0}
-      - {center: [26.914, 29.975], radius: 3.0}
-      - {center: [27.251, 26.994], radius: 3.0}
-      - {center: [27.589, 24.013], radius: 3.0}
-      - {center: [27.926, 21.032], radius: 3.0}
-      - {center: [28.263, 18.051], radius: 3.0}
-      - {center: [28.601, 15.07], radius: 3.0}
-      - {center: [28.938, 12.09], radius: 3.0}
-      - {center: [29.276, 9.109], radius: 3.0}
-      - {center: [29.613, 6.128], radius: 3.0}
-      - {center: [29.951, 3.147], radius: 3.0}
-      - {center: [30.288, 0.166], radius: 3.0}
-      - {center: [24.72, 49.352], radius: 3.0}
-    oracle: {waypoints: [[43.892, 22.257], [29.625, 42.375], [28.125, 43.625], [25.375, 44.125], [22.875, 43.125], [13.625, 31.875], [13.607, 18.829]], planned_length: 59.7141, driven_length: 59.3083, optimal_time: 19.7694, step_limit: 119, oracle_steps: 63, min_clearance: 1.8062, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0095, average_visibility: 6.5894, dispersion: 1.4583, characteristic_dimension: 4.5514, tortuosity: 1.9592, score: 0.4994}
+      - {center: [27.071, 28.583], radius: 3.0}
+      - {center: [27.409, 25.602], radius: 3.0}
+      - {center: [27.746, 22.621], radius: 3.0}
+      - {center: [28.084, 19.64], radius: 3.0}
+      - {center: [28.421, 16.659], radius: 3.0}
+      - {center: [28.759, 13.678], radius: 3.0}
+      - {center: [29.096, 10.697], radius: 3.0}
+      - {center: [29.433, 7.716], radius: 3.0}
+      - {center: [29.771, 4.735], radius: 3.0}
+      - {center: [30.108, 1.754], radius: 3.0}
+      - {center: [25.834, 39.513], radius: 3.0}
+      - {center: [25.496, 42.494], radius: 3.0}
+      - {center: [25.159, 45.475], radius: 3.0}
+      - {center: [24.822, 48.456], radius: 3.0}
+    oracle: {waypoints: [[43.892, 22.257], [29.375, 34.125], [27.875, 34.25], [25.0, 33.875], [23.25, 33.25], [13.625, 19.375], [13.607, 18.829]], planned_length: 42.4465, driven_length: 41.3921, optimal_time: 13.7974, step_limit: 83, oracle_steps: 47, min_clearance: 2.2491, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4842, average_visibility: 6.5705, dispersion: 1.9064, characteristic_dimension: 5.0593, tortuosity: 1.3927, score: 0.4431}
   - name: wall_gap-medium-037
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 61
+    step_limit: 62
     start: {position: [12.052, 12.127], heading: 1.738}
     target: {center: [15.631, 43.261], radius: 2.0}
     obstacles:
-      - {center: [6.131, 31.269], radius: 3.0}
-      - {center: [3.151, 31.612], radius: 3.0}
-      - {center: [0.171, 31.955], radius: 3.0}
-      - {center: [22.027, 29.442], radius: 3.0}
-      - {center: [25.007, 29.1], radius: 3.0}
-      - {center: [27.987, 28.757], radius: 3.0}
-      - {center: [30.968, 28.415], radius: 3.0}
-      - {center: [33.948, 28.072], radius: 3.0}
-      - {center: [36.929, 27.73], radius: 3.0}
-      - {center: [39.909, 27.387], radius: 3.0}
-      - {center: [42.889, 27.045], radius: 3.0}
-      - {center: [45.87, 26.702], radius: 3.0}
-      - {center: [48.85, 26.359], radius: 3.0}
-    oracle: {waypoints: [[12.052, 12.127], [15.631, 43.261]], planned_length: 31.339, driven_length: 30.3874, optimal_time: 10.1291, step_limit: 61, oracle_steps: 31, min_clearance: 4.9762, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9326, average_visibility: 6.9183, dispersion: 1.5118, characteristic_dimension: 10.1822, tortuosity: 1.0, score: 0.1847}
+      - {center: [5.021, 31.397], radius: 3.0}
+      - {center: [2.04, 31.74], radius: 3.0}
+      - {center: [15.949, 30.141], radius: 3.0}
+      - {center: [18.929, 29.799], radius: 3.0}
+      - {center: [21.909, 29.456], radius: 3.0}
+      - {center: [24.89, 29.113], radius: 3.0}
+      - {center: [27.87, 28.771], radius: 3.0}
+      - {center: [30.85, 28.428], radius: 3.0}
+      - {center: [33.831, 28.086], radius: 3.0}
+      - {center: [36.811, 27.743], radius: 3.0}
+      - {center: [39.792, 27.401], radius: 3.0}
+      - {center: [42.772, 27.058], radius: 3.0}
+      - {center: [45.752, 26.715], radius: 3.0}
+      - {center: [48.733, 26.373], radius: 3.0}
+    oracle: {waypoints: [[12.052, 12.127], [10.625, 32.0], [15.631, 43.261]], planned_length: 32.2477, driven_length: 30.8776, optimal_time: 10.2925, step_limit: 62, oracle_steps: 32, min_clearance: 2.2623, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.1775, average_visibility: 6.577, dispersion: 2.0462, characteristic_dimension: 5.0622, tortuosity: 1.029, score: 0.4067}
   - name: wall_gap-medium-038
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 69
+    step_limit: 70
     start: {position: [42.58, 14.157], heading: 1.871}
     target: {center: [25.014, 41.736], radius: 2.0}
     obstacles:
@@ -985,13 +1003,13 @@ layouts:
       - {center: [44.169, 34.126], radius: 3.0}
       - {center: [46.699, 35.738], radius: 3.0}
       - {center: [49.229, 37.349], radius: 3.0}
-    oracle: {waypoints: [[42.58, 14.157], [39.625, 30.375], [38.375, 31.875], [25.014, 41.736]], planned_length: 35.0435, driven_length: 34.2109, optimal_time: 11.4036, step_limit: 69, oracle_steps: 35, min_clearance: 1.9659, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0126, average_visibility: 6.5551, dispersion: 1.9155, characteristic_dimension: 5.1485, tortuosity: 1.0717, score: 0.4163}
+    oracle: {waypoints: [[42.58, 14.157], [40.375, 29.875], [38.375, 32.875], [25.014, 41.736]], planned_length: 35.5097, driven_length: 34.5525, optimal_time: 11.5175, step_limit: 70, oracle_steps: 36, min_clearance: 2.1495, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4835, average_visibility: 6.5965, dispersion: 1.9444, characteristic_dimension: 5.1453, tortuosity: 1.086, score: 0.4012}
   - name: wall_gap-medium-039
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 115
+    step_limit: 117
     start: {position: [7.166, 8.603], heading: 1.331}
     target: {center: [5.066, 39.543], radius: 2.0}
     obstacles:
@@ -1009,38 +1027,37 @@ layouts:
       - {center: [42.711, 28.972], radius: 3.0}
       - {center: [45.704, 29.175], radius: 3.0}
       - {center: [48.698, 29.378], radius: 3.0}
-    oracle: {waypoints: [[7.166, 8.603], [26.125, 23.875], [27.125, 24.875], [27.875, 27.125], [27.625, 29.375], [26.625, 30.875], [16.875, 39.625], [5.066, 39.543]], planned_length: 57.1074, driven_length: 57.1354, optimal_time: 19.0451, step_limit: 115, oracle_steps: 59, min_clearance: 2.0542, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0082, average_visibility: 6.6114, dispersion: 1.4174, characteristic_dimension: 5.0232, tortuosity: 1.8415, score: 0.4827}
+    oracle: {waypoints: [[7.166, 8.603], [26.75, 23.125], [27.75, 24.25], [28.375, 26.375], [28.125, 30.125], [27.25, 31.625], [16.875, 39.625], [5.066, 39.543]], planned_length: 58.5063, driven_length: 58.4095, optimal_time: 19.4698, step_limit: 117, oracle_steps: 64, min_clearance: 2.0464, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4782, average_visibility: 6.6742, dispersion: 1.4746, characteristic_dimension: 5.0243, tortuosity: 1.8866, score: 0.4678}
   - name: wall_gap-medium-040
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 90
+    step_limit: 74
     start: {position: [43.531, 8.086], heading: 2.269}
     target: {center: [22.044, 33.064], radius: 2.0}
     obstacles:
-      - {center: [40.767, 25.917], radius: 3.0}
-      - {center: [38.493, 23.961], radius: 3.0}
-      - {center: [36.219, 22.004], radius: 3.0}
-      - {center: [33.944, 20.048], radius: 3.0}
-      - {center: [31.67, 18.092], radius: 3.0}
-      - {center: [29.396, 16.135], radius: 3.0}
-      - {center: [27.122, 14.179], radius: 3.0}
-      - {center: [24.847, 12.222], radius: 3.0}
-      - {center: [22.573, 10.266], radius: 3.0}
-      - {center: [20.299, 8.309], radius: 3.0}
-      - {center: [18.024, 6.353], radius: 3.0}
-      - {center: [15.75, 4.396], radius: 3.0}
-      - {center: [13.476, 2.44], radius: 3.0}
-      - {center: [11.202, 0.484], radius: 3.0}
-      - {center: [48.727, 32.765], radius: 3.0}
-    oracle: {waypoints: [[43.531, 8.086], [45.875, 26.375], [45.375, 28.125], [43.875, 30.125], [35.375, 33.125], [22.044, 33.064]], planned_length: 45.1036, driven_length: 44.8326, optimal_time: 14.9442, step_limit: 90, oracle_steps: 47, min_clearance: 1.8314, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0039, average_visibility: 6.3999, dispersion: 2.3516, characteristic_dimension: 4.5262, tortuosity: 1.3689, score: 0.4838}
+      - {center: [35.074, 21.019], radius: 3.0}
+      - {center: [32.799, 19.063], radius: 3.0}
+      - {center: [30.525, 17.107], radius: 3.0}
+      - {center: [28.251, 15.15], radius: 3.0}
+      - {center: [25.976, 13.194], radius: 3.0}
+      - {center: [23.702, 11.237], radius: 3.0}
+      - {center: [21.428, 9.281], radius: 3.0}
+      - {center: [19.154, 7.324], radius: 3.0}
+      - {center: [16.879, 5.368], radius: 3.0}
+      - {center: [14.605, 3.411], radius: 3.0}
+      - {center: [12.331, 1.455], radius: 3.0}
+      - {center: [43.413, 28.193], radius: 3.0}
+      - {center: [45.687, 30.149], radius: 3.0}
+      - {center: [47.961, 32.106], radius: 3.0}
+    oracle: {waypoints: [[43.531, 8.086], [40.75, 22.875], [39.75, 24.0], [28.125, 33.125], [22.044, 33.064]], planned_length: 37.4133, driven_length: 36.542, optimal_time: 12.1807, step_limit: 74, oracle_steps: 40, min_clearance: 2.3352, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.2325, average_visibility: 6.6131, dispersion: 1.9868, characteristic_dimension: 5.0305, tortuosity: 1.1355, score: 0.421}
   - name: wall_gap-medium-041
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 72
+    step_limit: 75
     start: {position: [18.734, 12.827], heading: 1.471}
     target: {center: [23.361, 43.818], radius: 2.0}
     obstacles:
@@ -1058,31 +1075,32 @@ layouts:
       - {center: [41.111, 28.204], radius: 3.0}
       - {center: [44.078, 27.761], radius: 3.0}
       - {center: [47.045, 27.318], radius: 3.0}
-    oracle: {waypoints: [[18.734, 12.827], [12.375, 30.875], [12.375, 31.625], [12.375, 31.875], [12.375, 33.125], [13.375, 34.875], [23.125, 43.875], [23.361, 43.818]], planned_length: 36.9127, driven_length: 35.9172, optimal_time: 11.9724, step_limit: 72, oracle_steps: 37, min_clearance: 1.9716, buffer: 0.5}
-    metrics: {closest_obstacle: 1.9993, average_visibility: 6.5163, dispersion: 1.9597, characteristic_dimension: 5.1093, tortuosity: 1.178, score: 0.4365}
+    oracle: {waypoints: [[18.734, 12.827], [11.625, 30.25], [11.75, 30.875], [11.75, 31.125], [12.125, 34.0], [12.5, 35.25], [23.125, 43.875], [23.361, 43.818]], planned_length: 37.8371, driven_length: 37.0369, optimal_time: 12.3456, step_limit: 75, oracle_steps: 40, min_clearance: 2.107, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4973, average_visibility: 6.5798, dispersion: 2.0131, characteristic_dimension: 5.104, tortuosity: 1.2075, score: 0.4222}
   - name: wall_gap-medium-042
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 65
+    step_limit: 87
     start: {position: [40.786, 31.232], heading: -2.922}
     target: {center: [8.115, 22.317], radius: 2.0}
     obstacles:
-      - {center: [25.751, 16.894], radius: 3.0}
-      - {center: [26.54, 14.0], radius: 3.0}
-      - {center: [27.33, 11.106], radius: 3.0}
-      - {center: [28.12, 8.212], radius: 3.0}
-      - {center: [28.91, 5.317], radius: 3.0}
-      - {center: [29.699, 2.423], radius: 3.0}
-      - {center: [21.539, 32.33], radius: 3.0}
-      - {center: [20.749, 35.224], radius: 3.0}
-      - {center: [19.959, 38.118], radius: 3.0}
-      - {center: [19.169, 41.012], radius: 3.0}
-      - {center: [18.38, 43.907], radius: 3.0}
-      - {center: [17.59, 46.801], radius: 3.0}
-      - {center: [16.8, 49.695], radius: 3.0}
-    oracle: {waypoints: [[40.786, 31.232], [8.115, 22.317]], planned_length: 33.8655, driven_length: 32.4961, optimal_time: 10.832, step_limit: 65, oracle_steps: 33, min_clearance: 3.0817, buffer: 1.0}
-    metrics: {closest_obstacle: 3.1268, average_visibility: 6.8615, dispersion: 0.9781, characteristic_dimension: 10.1515, tortuosity: 1.0, score: 0.2392}
+      - {center: [28.018, 8.586], radius: 3.0}
+      - {center: [28.807, 5.692], radius: 3.0}
+      - {center: [29.597, 2.798], radius: 3.0}
+      - {center: [25.122, 19.198], radius: 3.0}
+      - {center: [24.332, 22.092], radius: 3.0}
+      - {center: [23.542, 24.986], radius: 3.0}
+      - {center: [22.753, 27.881], radius: 3.0}
+      - {center: [21.963, 30.775], radius: 3.0}
+      - {center: [21.173, 33.669], radius: 3.0}
+      - {center: [20.383, 36.563], radius: 3.0}
+      - {center: [19.594, 39.457], radius: 3.0}
+      - {center: [18.804, 42.351], radius: 3.0}
+      - {center: [18.014, 45.246], radius: 3.0}
+      - {center: [17.224, 48.14], radius: 3.0}
+    oracle: {waypoints: [[40.786, 31.232], [29.625, 15.25], [28.5, 14.375], [24.75, 13.375], [22.875, 13.625], [8.115, 22.317]], planned_length: 43.8204, driven_length: 43.2626, optimal_time: 14.4209, step_limit: 87, oracle_steps: 47, min_clearance: 2.0736, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4694, average_visibility: 6.6181, dispersion: 1.7288, characteristic_dimension: 5.0746, tortuosity: 1.294, score: 0.4266}
   - name: wall_gap-medium-043
     dim: 2
     family: wall_gap
@@ -1107,8 +1125,8 @@ layouts:
       - {center: [43.705, 38.66], radius: 3.0}
       - {center: [46.444, 39.884], radius: 3.0}
       - {center: [49.182, 41.109], radius: 3.0}
-    oracle: {waypoints: [[30.134, 16.321], [33.375, 32.125], [32.625, 34.375], [23.125, 43.875], [17.812, 43.876]], planned_length: 37.2526, driven_length: 36.7859, optimal_time: 12.262, step_limit: 74, oracle_steps: 38, min_clearance: 1.9317, buffer: 0.5}
-    metrics: {closest_obstacle: 2.002, average_visibility: 6.5334, dispersion: 2.1457, characteristic_dimension: 5.0038, tortuosity: 1.2342, score: 0.4502}
+    oracle: {waypoints: [[30.134, 16.321], [34.25, 31.75], [32.625, 35.25], [23.125, 43.875], [17.812, 43.876]], planned_length: 37.9717, driven_length: 36.6978, optimal_time: 12.2326, step_limit: 74, oracle_steps: 41, min_clearance: 2.2576, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4872, average_visibility: 6.5721, dispersion: 2.2092, characteristic_dimension: 5.0053, tortuosity: 1.258, score: 0.4361}
   - name: wall_gap-medium-044
     dim: 2
     family: wall_gap
@@ -1136,8 +1154,8 @@ layouts:
       - {center: [43.353, 43.411], radius: 3.0}
       - {center: [45.574, 45.428], radius: 3.0}
       - {center: [47.794, 47.445], radius: 3.0}
-    oracle: {waypoints: [[34.95, 11.986], [14.875, 14.375], [13.375, 15.375], [12.125, 16.875], [11.625, 18.875], [11.875, 21.125], [13.795, 35.272]], planned_length: 42.5741, driven_length: 42.6475, optimal_time: 14.2158, step_limit: 86, oracle_steps: 44, min_clearance: 2.0833, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0099, average_visibility: 6.5195, dispersion: 1.7209, characteristic_dimension: 5.0096, tortuosity: 1.3532, score: 0.4539}
+    oracle: {waypoints: [[34.95, 11.986], [14.75, 13.5], [13.625, 14.5], [11.25, 17.0], [10.625, 18.875], [11.125, 21.5], [13.795, 35.272]], planned_length: 43.8872, driven_length: 42.7788, optimal_time: 14.2596, step_limit: 86, oracle_steps: 47, min_clearance: 2.3008, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4747, average_visibility: 6.5865, dispersion: 1.7853, characteristic_dimension: 5.0096, tortuosity: 1.395, score: 0.4411}
   - name: wall_gap-medium-045
     dim: 2
     family: wall_gap
@@ -1164,58 +1182,57 @@ layouts:
       - {center: [5.282, 14.851], radius: 3.0}
       - {center: [2.806, 13.157], radius: 3.0}
       - {center: [0.33, 11.464], radius: 3.0}
-    oracle: {waypoints: [[11.632, 40.844], [11.625, 22.375], [12.375, 20.125], [19.125, 13.375], [30.42, 13.378]], planned_length: 41.6817, driven_length: 41.2258, optimal_time: 13.7419, step_limit: 83, oracle_steps: 44, min_clearance: 2.2299, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0161, average_visibility: 6.6288, dispersion: 1.631, characteristic_dimension: 5.1678, tortuosity: 1.2526, score: 0.4335}
+    oracle: {waypoints: [[11.632, 40.844], [10.875, 22.0], [11.625, 20.625], [19.125, 13.375], [30.42, 13.378]], planned_length: 42.1518, driven_length: 41.1668, optimal_time: 13.7223, step_limit: 83, oracle_steps: 47, min_clearance: 2.3632, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.1546, average_visibility: 6.6563, dispersion: 1.6706, characteristic_dimension: 5.169, tortuosity: 1.2667, score: 0.4305}
   - name: wall_gap-medium-046
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 134
+    step_limit: 87
     start: {position: [25.931, 33.292], heading: -1.296}
     target: {center: [39.303, 5.861], radius: 2.0}
     obstacles:
-      - {center: [12.877, 7.475], radius: 3.0}
-      - {center: [15.574, 8.789], radius: 3.0}
-      - {center: [18.27, 10.104], radius: 3.0}
-      - {center: [20.967, 11.418], radius: 3.0}
-      - {center: [23.664, 12.733], radius: 3.0}
-      - {center: [26.36, 14.047], radius: 3.0}
-      - {center: [29.057, 15.362], radius: 3.0}
-      - {center: [31.754, 16.676], radius: 3.0}
-      - {center: [34.45, 17.991], radius: 3.0}
-      - {center: [37.147, 19.305], radius: 3.0}
-      - {center: [39.844, 20.62], radius: 3.0}
-      - {center: [42.54, 21.935], radius: 3.0}
-      - {center: [45.237, 23.249], radius: 3.0}
-      - {center: [47.934, 24.564], radius: 3.0}
-      - {center: [3.439, 2.874], radius: 3.0}
-      - {center: [0.742, 1.559], radius: 3.0}
-    oracle: {waypoints: [[25.931, 33.292], [8.125, 9.625], [7.875, 7.875], [7.875, 6.125], [8.875, 4.375], [10.125, 3.125], [12.125, 2.375], [13.875, 2.375], [39.303, 5.861]], planned_length: 66.4702, driven_length: 66.7213, optimal_time: 22.2404, step_limit: 134, oracle_steps: 69, min_clearance: 1.834, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0022, average_visibility: 6.181, dispersion: 2.3221, characteristic_dimension: 4.4759, tortuosity: 2.1782, score: 0.5445}
+      - {center: [25.897, 13.821], radius: 3.0}
+      - {center: [28.594, 15.136], radius: 3.0}
+      - {center: [31.291, 16.451], radius: 3.0}
+      - {center: [33.987, 17.765], radius: 3.0}
+      - {center: [36.684, 19.08], radius: 3.0}
+      - {center: [39.381, 20.394], radius: 3.0}
+      - {center: [42.077, 21.709], radius: 3.0}
+      - {center: [44.774, 23.023], radius: 3.0}
+      - {center: [47.471, 24.338], radius: 3.0}
+      - {center: [16.009, 9.002], radius: 3.0}
+      - {center: [13.313, 7.687], radius: 3.0}
+      - {center: [10.616, 6.372], radius: 3.0}
+      - {center: [7.919, 5.058], radius: 3.0}
+      - {center: [5.223, 3.743], radius: 3.0}
+      - {center: [2.526, 2.429], radius: 3.0}
+    oracle: {waypoints: [[25.931, 33.292], [20.0, 15.0], [20.125, 13.0], [21.875, 9.5], [28.375, 5.875], [39.303, 5.861]], planned_length: 43.517, driven_length: 43.1371, optimal_time: 14.379, step_limit: 87, oracle_steps: 47, min_clearance: 1.9928, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4702, average_visibility: 6.5736, dispersion: 2.3977, characteristic_dimension: 5.0204, tortuosity: 1.426, score: 0.4599}
   - name: wall_gap-medium-047
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 93
+    step_limit: 75
     start: {position: [26.129, 41.576], heading: -1.788}
     target: {center: [27.21, 6.95], radius: 2.0}
     obstacles:
-      - {center: [47.419, 25.675], radius: 3.0}
-      - {center: [36.924, 25.347], radius: 3.0}
-      - {center: [33.926, 25.253], radius: 3.0}
-      - {center: [30.927, 25.16], radius: 3.0}
-      - {center: [27.929, 25.066], radius: 3.0}
-      - {center: [24.93, 24.972], radius: 3.0}
-      - {center: [21.931, 24.878], radius: 3.0}
-      - {center: [18.933, 24.785], radius: 3.0}
-      - {center: [15.934, 24.691], radius: 3.0}
-      - {center: [12.936, 24.597], radius: 3.0}
-      - {center: [9.937, 24.504], radius: 3.0}
-      - {center: [6.939, 24.41], radius: 3.0}
-      - {center: [3.94, 24.316], radius: 3.0}
-      - {center: [0.942, 24.223], radius: 3.0}
-    oracle: {waypoints: [[26.129, 41.576], [41.125, 28.375], [42.125, 25.875], [41.625, 23.125], [39.875, 21.125], [27.21, 6.95]], planned_length: 47.1326, driven_length: 46.4429, optimal_time: 15.481, step_limit: 93, oracle_steps: 49, min_clearance: 1.7461, buffer: 0.5}
-    metrics: {closest_obstacle: 2.0012, average_visibility: 6.5443, dispersion: 1.6316, characteristic_dimension: 4.5071, tortuosity: 1.3605, score: 0.4612}
+      - {center: [39.463, 25.426], radius: 3.0}
+      - {center: [42.462, 25.52], radius: 3.0}
+      - {center: [45.46, 25.614], radius: 3.0}
+      - {center: [48.459, 25.707], radius: 3.0}
+      - {center: [28.469, 25.083], radius: 3.0}
+      - {center: [25.47, 24.989], radius: 3.0}
+      - {center: [22.472, 24.895], radius: 3.0}
+      - {center: [19.473, 24.802], radius: 3.0}
+      - {center: [16.475, 24.708], radius: 3.0}
+      - {center: [13.476, 24.614], radius: 3.0}
+      - {center: [10.477, 24.521], radius: 3.0}
+      - {center: [7.479, 24.427], radius: 3.0}
+      - {center: [4.48, 24.333], radius: 3.0}
+      - {center: [1.482, 24.24], radius: 3.0}
+    oracle: {waypoints: [[26.129, 41.576], [33.875, 27.375], [34.0, 23.25], [27.21, 6.95]], planned_length: 37.9608, driven_length: 37.2485, optimal_time: 12.4162, step_limit: 75, oracle_steps: 40, min_clearance: 2.1131, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4734, average_visibility: 6.6164, dispersion: 1.817, characteristic_dimension: 5.0053, tortuosity: 1.0958, score: 0.402}
   - name: wall_gap-medium-048
     dim: 2
     family: wall_gap
@@ -1224,41 +1241,43 @@ layouts:
     start: {position: [7.033, 41.544], heading: -1.724}
     target: {center: [11.49, 9.271], radius: 2.0}
     obstacles:
-      - {center: [16.733, 29.099], radius: 3.0}
-      - {center: [19.705, 29.51], radius: 3.0}
-      - {center: [22.677, 29.92], radius: 3.0}
-      - {center: [25.649, 30.33], radius: 3.0}
-      - {center: [28.62, 30.741], radius: 3.0}
-      - {center: [31.592, 31.151], radius: 3.0}
-      - {center: [34.564, 31.562], radius: 3.0}
-      - {center: [37.536, 31.972], radius: 3.0}
-      - {center: [40.508, 32.382], radius: 3.0}
-      - {center: [43.479, 32.793], radius: 3.0}
-      - {center: [46.451, 33.203], radius: 3.0}
-      - {center: [49.423, 33.613], radius: 3.0}
-      - {center: [0.884, 26.911], radius: 3.0}
-    oracle: {waypoints: [[7.033, 41.544], [11.49, 9.271]], planned_length: 32.5793, driven_length: 31.3798, optimal_time: 10.4599, step_limit: 63, oracle_steps: 32, min_clearance: 4.9698, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9063, average_visibility: 6.9209, dispersion: 1.4242, characteristic_dimension: 10.2622, tortuosity: 1.0, score: 0.182}
+      - {center: [12.313, 28.489], radius: 3.0}
+      - {center: [15.285, 28.899], radius: 3.0}
+      - {center: [18.256, 29.31], radius: 3.0}
+      - {center: [21.228, 29.72], radius: 3.0}
+      - {center: [24.2, 30.13], radius: 3.0}
+      - {center: [27.172, 30.541], radius: 3.0}
+      - {center: [30.144, 30.951], radius: 3.0}
+      - {center: [33.115, 31.362], radius: 3.0}
+      - {center: [36.087, 31.772], radius: 3.0}
+      - {center: [39.059, 32.182], radius: 3.0}
+      - {center: [42.031, 32.593], radius: 3.0}
+      - {center: [45.003, 33.003], radius: 3.0}
+      - {center: [47.974, 33.413], radius: 3.0}
+      - {center: [1.416, 26.984], radius: 3.0}
+    oracle: {waypoints: [[7.033, 41.544], [6.75, 28.75], [11.49, 9.271]], planned_length: 32.8445, driven_length: 31.2465, optimal_time: 10.4155, step_limit: 63, oracle_steps: 32, min_clearance: 2.3558, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.344, average_visibility: 6.6038, dispersion: 2.4361, characteristic_dimension: 5.0919, tortuosity: 1.0081, score: 0.4051}
   - name: wall_gap-medium-049
     dim: 2
     family: wall_gap
     tier: medium
-    step_limit: 59
+    step_limit: 65
     start: {position: [38.03, 12.806], heading: 2.686}
     target: {center: [8.465, 20.296], radius: 2.0}
     obstacles:
-      - {center: [22.098, 7.723], radius: 3.0}
-      - {center: [21.362, 4.815], radius: 3.0}
-      - {center: [20.625, 1.907], radius: 3.0}
-      - {center: [26.027, 23.233], radius: 3.0}
-      - {center: [26.764, 26.141], radius: 3.0}
-      - {center: [27.501, 29.049], radius: 3.0}
-      - {center: [28.238, 31.958], radius: 3.0}
-      - {center: [28.974, 34.866], radius: 3.0}
-      - {center: [29.711, 37.774], radius: 3.0}
-      - {center: [30.448, 40.682], radius: 3.0}
-      - {center: [31.184, 43.59], radius: 3.0}
-      - {center: [31.921, 46.498], radius: 3.0}
-      - {center: [32.658, 49.406], radius: 3.0}
-    oracle: {waypoints: [[38.03, 12.806], [8.465, 20.296]], planned_length: 30.499, driven_length: 29.4458, optimal_time: 9.8153, step_limit: 59, oracle_steps: 30, min_clearance: 4.0586, buffer: 1.0}
-    metrics: {closest_obstacle: 4.1602, average_visibility: 6.9041, dispersion: 1.4146, characteristic_dimension: 10.2958, tortuosity: 1.0, score: 0.2087}
+      - {center: [21.278, 4.486], radius: 3.0}
+      - {center: [20.542, 1.577], radius: 3.0}
+      - {center: [23.98, 15.149], radius: 3.0}
+      - {center: [24.716, 18.057], radius: 3.0}
+      - {center: [25.453, 20.965], radius: 3.0}
+      - {center: [26.19, 23.873], radius: 3.0}
+      - {center: [26.926, 26.781], radius: 3.0}
+      - {center: [27.663, 29.689], radius: 3.0}
+      - {center: [28.4, 32.598], radius: 3.0}
+      - {center: [29.136, 35.506], radius: 3.0}
+      - {center: [29.873, 38.414], radius: 3.0}
+      - {center: [30.61, 41.322], radius: 3.0}
+      - {center: [31.347, 44.23], radius: 3.0}
+      - {center: [32.083, 47.138], radius: 3.0}
+    oracle: {waypoints: [[38.03, 12.806], [24.75, 9.25], [23.375, 9.625], [20.125, 10.5], [8.465, 20.296]], planned_length: 33.7676, driven_length: 32.2977, optimal_time: 10.7659, step_limit: 65, oracle_steps: 35, min_clearance: 2.1317, buffer: 0.5, swept: false}
+    metrics: {closest_obstacle: 2.4925, average_visibility: 6.5749, dispersion: 2.073, characteristic_dimension: 5.0992, tortuosity: 1.1072, score: 0.4091}

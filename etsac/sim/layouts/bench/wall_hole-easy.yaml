@@ -3,7 +3,7 @@ layouts:
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 67
+    step_limit: 59
     start: {position: [31.959, 37.762, 10.677], heading: -0.891, pitch: 0.0}
     target: {center: [40.988, 9.71, 21.048], radius: 2.0}
     obstacles:
@@ -30,27 +30,25 @@ layouts:
       - {center: [30.804, 16.971, 8.51], radius: 3.0}
       - {center: [30.153, 18.154, 12.275], radius: 3.0}
       - {center: [29.503, 19.337, 16.04], radius: 3.0}
+      - {center: [28.852, 20.519, 19.806], radius: 3.0}
+      - {center: [28.202, 21.702, 23.571], radius: 3.0}
       - {center: [27.552, 22.885, 27.337], radius: 3.0}
       - {center: [26.901, 24.068, 31.102], radius: 3.0}
       - {center: [35.878, 15.91, 1.221], radius: 3.0}
       - {center: [35.228, 17.093, 4.986], radius: 3.0}
       - {center: [34.577, 18.276, 8.752], radius: 3.0}
-      - {center: [33.927, 19.458, 12.517], radius: 3.0}
+      - {center: [31.976, 23.006, 23.813], radius: 3.0}
       - {center: [31.325, 24.189, 27.579], radius: 3.0}
       - {center: [30.675, 25.372, 31.344], radius: 3.0}
       - {center: [39.652, 17.215, 1.463], radius: 3.0}
       - {center: [39.001, 18.397, 5.229], radius: 3.0}
       - {center: [38.351, 19.58, 8.994], radius: 3.0}
-      - {center: [37.701, 20.763, 12.759], radius: 3.0}
-      - {center: [37.05, 21.945, 16.525], radius: 3.0}
       - {center: [35.099, 25.493, 27.821], radius: 3.0}
       - {center: [34.449, 26.676, 31.586], radius: 3.0}
       - {center: [43.425, 18.519, 1.705], radius: 3.0}
       - {center: [42.775, 19.701, 5.471], radius: 3.0}
       - {center: [42.125, 20.884, 9.236], radius: 3.0}
       - {center: [41.474, 22.067, 13.002], radius: 3.0}
-      - {center: [40.824, 23.249, 16.767], radius: 3.0}
-      - {center: [40.173, 24.432, 20.532], radius: 3.0}
       - {center: [39.523, 25.615, 24.298], radius: 3.0}
       - {center: [38.873, 26.798, 28.063], radius: 3.0}
       - {center: [38.222, 27.98, 31.829], radius: 3.0}
@@ -71,8 +69,8 @@ layouts:
       - {center: [46.42, 29.406, 28.547], radius: 3.0}
       - {center: [45.769, 30.589, 32.313], radius: 3.0}
       - {center: [49.543, 31.893, 32.555], radius: 3.0}
-    oracle: {waypoints: [[31.959, 37.762, 10.677], [33.75, 22.75, 21.25], [34.25, 20.75, 21.25], [40.988, 9.71, 21.048]], planned_length: 33.4456, driven_length: 33.0905, optimal_time: 11.0302, step_limit: 67, oracle_steps: 39, min_clearance: 2.7297, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5554, average_visibility: 6.811, dispersion: 1.2938, characteristic_dimension: 7.1698, tortuosity: 1.0706, score: 0.3367}
+    oracle: {waypoints: [[31.959, 37.762, 10.677], [40.988, 9.71, 21.048]], planned_length: 31.2409, driven_length: 29.4434, optimal_time: 9.8145, step_limit: 59, oracle_steps: 31, min_clearance: 2.8022, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6578, average_visibility: 6.9021, dispersion: 1.2487, characteristic_dimension: 9.0541, tortuosity: 1.0, score: 0.2818}
   - name: wall_hole-easy-001
     dim: 3
     family: wall_hole
@@ -150,13 +148,13 @@ layouts:
       - {center: [31.611, 27.221, 45.454], radius: 3.0}
       - {center: [28.889, 24.843, 47.167], radius: 3.0}
       - {center: [26.166, 22.466, 48.88], radius: 3.0}
-    oracle: {waypoints: [[20.423, 40.58, 27.533], [42.144, 15.759, 27.602]], planned_length: 32.9832, driven_length: 31.3013, optimal_time: 10.4338, step_limit: 63, oracle_steps: 32, min_clearance: 2.696, buffer: 1.0}
+    oracle: {waypoints: [[20.423, 40.58, 27.533], [42.144, 15.759, 27.602]], planned_length: 32.9832, driven_length: 31.3013, optimal_time: 10.4338, step_limit: 63, oracle_steps: 32, min_clearance: 2.696, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.657, average_visibility: 6.9135, dispersion: 0.802, characteristic_dimension: 9.7486, tortuosity: 1.0, score: 0.2577}
   - name: wall_hole-easy-002
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 84
+    step_limit: 69
     start: {position: [19.882, 6.972, 28.522], heading: 0.749, pitch: 0.0}
     target: {center: [40.828, 34.456, 20.195], radius: 2.0}
     obstacles:
@@ -179,6 +177,8 @@ layouts:
       - {center: [42.602, 8.886, 23.357], radius: 3.0}
       - {center: [45.4, 7.513, 25.864], radius: 3.0}
       - {center: [21.397, 20.631, 8.782], radius: 3.0}
+      - {center: [24.195, 19.258, 11.289], radius: 3.0}
+      - {center: [26.994, 17.885, 13.796], radius: 3.0}
       - {center: [29.792, 16.512, 16.303], radius: 3.0}
       - {center: [32.59, 15.138, 18.81], radius: 3.0}
       - {center: [35.388, 13.765, 21.317], radius: 3.0}
@@ -186,25 +186,19 @@ layouts:
       - {center: [40.985, 11.019, 26.33], radius: 3.0}
       - {center: [43.783, 9.646, 28.837], radius: 3.0}
       - {center: [19.781, 22.764, 11.755], radius: 3.0}
-      - {center: [28.175, 18.644, 19.276], radius: 3.0}
-      - {center: [30.974, 17.271, 21.783], radius: 3.0}
-      - {center: [33.772, 15.898, 24.289], radius: 3.0}
+      - {center: [22.579, 21.391, 14.262], radius: 3.0}
+      - {center: [25.377, 20.018, 16.769], radius: 3.0}
       - {center: [36.57, 14.525, 26.796], radius: 3.0}
       - {center: [39.368, 13.152, 29.303], radius: 3.0}
       - {center: [42.167, 11.779, 31.81], radius: 3.0}
       - {center: [18.164, 24.897, 14.728], radius: 3.0}
       - {center: [20.962, 23.524, 17.235], radius: 3.0}
-      - {center: [26.559, 20.777, 22.249], radius: 3.0}
-      - {center: [29.357, 19.404, 24.755], radius: 3.0}
-      - {center: [32.155, 18.031, 27.262], radius: 3.0}
       - {center: [34.954, 16.658, 29.769], radius: 3.0}
       - {center: [37.752, 15.285, 32.276], radius: 3.0}
       - {center: [40.55, 13.912, 34.783], radius: 3.0}
       - {center: [16.547, 27.029, 17.701], radius: 3.0}
       - {center: [19.346, 25.656, 20.208], radius: 3.0}
       - {center: [22.144, 24.283, 22.715], radius: 3.0}
-      - {center: [24.942, 22.91, 25.221], radius: 3.0}
-      - {center: [27.74, 21.537, 27.728], radius: 3.0}
       - {center: [30.539, 20.164, 30.235], radius: 3.0}
       - {center: [33.337, 18.791, 32.742], radius: 3.0}
       - {center: [36.135, 17.418, 35.249], radius: 3.0}
@@ -236,13 +230,13 @@ layouts:
       - {center: [28.487, 25.189, 41.66], radius: 3.0}
       - {center: [31.285, 23.816, 44.167], radius: 3.0}
       - {center: [34.084, 22.443, 46.674], radius: 3.0}
-    oracle: {waypoints: [[19.882, 6.972, 28.522], [22.25, 16.25, 19.25], [22.75, 16.25, 18.75], [22.75, 17.25, 17.75], [23.25, 17.25, 17.25], [23.25, 18.25, 16.25], [24.75, 19.75, 14.75], [27.25, 22.25, 14.75], [40.828, 34.456, 20.195]], planned_length: 42.7576, driven_length: 41.9309, optimal_time: 13.977, step_limit: 84, oracle_steps: 51, min_clearance: 2.6958, buffer: 1.0}
-    metrics: {closest_obstacle: 2.505, average_visibility: 6.7392, dispersion: 1.4412, characteristic_dimension: 7.0561, tortuosity: 1.2029, score: 0.3669}
+    oracle: {waypoints: [[19.882, 6.972, 28.522], [40.828, 34.456, 20.195]], planned_length: 35.545, driven_length: 34.0687, optimal_time: 11.3562, step_limit: 69, oracle_steps: 35, min_clearance: 2.8964, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6575, average_visibility: 6.9163, dispersion: 0.9444, characteristic_dimension: 8.8249, tortuosity: 1.0, score: 0.278}
   - name: wall_hole-easy-003
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 76
+    step_limit: 63
     start: {position: [7.061, 24.111, 21.521], heading: 0.35, pitch: 0.0}
     target: {center: [38.733, 32.911, 18.135], radius: 2.0}
     obstacles:
@@ -277,23 +271,19 @@ layouts:
       - {center: [24.866, 15.947, 20.625], radius: 3.0}
       - {center: [23.94, 19.69, 21.69], radius: 3.0}
       - {center: [23.014, 23.432, 22.755], radius: 3.0}
-      - {center: [22.088, 27.175, 23.82], radius: 3.0}
-      - {center: [21.162, 30.918, 24.885], radius: 3.0}
       - {center: [20.236, 34.661, 25.95], radius: 3.0}
       - {center: [19.31, 38.403, 27.015], radius: 3.0}
       - {center: [18.384, 42.146, 28.08], radius: 3.0}
       - {center: [25.125, 13.13, 15.726], radius: 3.0}
       - {center: [24.199, 16.873, 16.791], radius: 3.0}
       - {center: [23.273, 20.615, 17.856], radius: 3.0}
-      - {center: [22.347, 24.358, 18.921], radius: 3.0}
-      - {center: [21.421, 28.101, 19.986], radius: 3.0}
-      - {center: [20.495, 31.844, 21.051], radius: 3.0}
+      - {center: [18.643, 39.329, 23.181], radius: 3.0}
+      - {center: [17.717, 43.072, 24.246], radius: 3.0}
       - {center: [24.458, 14.056, 11.892], radius: 3.0}
       - {center: [23.532, 17.798, 12.957], radius: 3.0}
       - {center: [22.606, 21.541, 14.022], radius: 3.0}
       - {center: [21.68, 25.284, 15.087], radius: 3.0}
-      - {center: [20.754, 29.027, 16.152], radius: 3.0}
-      - {center: [19.828, 32.769, 17.217], radius: 3.0}
+      - {center: [17.976, 40.255, 19.347], radius: 3.0}
       - {center: [17.05, 43.998, 20.412], radius: 3.0}
       - {center: [23.791, 14.981, 8.059], radius: 3.0}
       - {center: [22.865, 18.724, 9.124], radius: 3.0}
@@ -322,13 +312,13 @@ layouts:
       - {center: [16.9, 39.29, 6.781], radius: 3.0}
       - {center: [15.974, 43.032, 7.846], radius: 3.0}
       - {center: [15.048, 46.775, 8.911], radius: 3.0}
-    oracle: {waypoints: [[7.061, 24.111, 21.521], [17.25, 36.75, 20.75], [20.75, 37.75, 20.25], [38.733, 32.911, 18.135]], planned_length: 38.6695, driven_length: 37.6369, optimal_time: 12.5456, step_limit: 76, oracle_steps: 39, min_clearance: 2.3786, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6096, average_visibility: 6.6699, dispersion: 1.3547, characteristic_dimension: 6.7888, tortuosity: 1.1702, score: 0.3632}
+    oracle: {waypoints: [[7.061, 24.111, 21.521], [38.733, 32.911, 18.135]], planned_length: 33.0457, driven_length: 31.4684, optimal_time: 10.4895, step_limit: 63, oracle_steps: 32, min_clearance: 2.5732, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6574, average_visibility: 6.8731, dispersion: 0.9801, characteristic_dimension: 8.9794, tortuosity: 1.0, score: 0.2773}
   - name: wall_hole-easy-004
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 70
+    step_limit: 64
     start: {position: [14.01, 36.948, 23.523], heading: -0.309, pitch: 0.0}
     target: {center: [43.653, 24.185, 14.776], radius: 2.0}
     obstacles:
@@ -344,6 +334,8 @@ layouts:
       - {center: [19.205, 13.032, 17.722], radius: 3.0}
       - {center: [21.022, 15.473, 20.318], radius: 3.0}
       - {center: [22.839, 17.914, 22.914], radius: 3.0}
+      - {center: [24.656, 20.355, 25.51], radius: 3.0}
+      - {center: [26.473, 22.796, 28.106], radius: 3.0}
       - {center: [28.29, 25.238, 30.702], radius: 3.0}
       - {center: [30.107, 27.679, 33.298], radius: 3.0}
       - {center: [31.924, 30.12, 35.894], radius: 3.0}
@@ -351,6 +343,8 @@ layouts:
       - {center: [19.558, 15.809, 14.864], radius: 3.0}
       - {center: [21.375, 18.25, 17.46], radius: 3.0}
       - {center: [23.192, 20.691, 20.056], radius: 3.0}
+      - {center: [25.009, 23.132, 22.652], radius: 3.0}
+      - {center: [28.643, 28.014, 27.845], radius: 3.0}
       - {center: [30.46, 30.455, 30.441], radius: 3.0}
       - {center: [32.277, 32.896, 33.037], radius: 3.0}
       - {center: [34.094, 35.337, 35.633], radius: 3.0}
@@ -363,9 +357,6 @@ layouts:
       - {center: [20.262, 21.362, 9.149], radius: 3.0}
       - {center: [22.079, 23.803, 11.745], radius: 3.0}
       - {center: [23.896, 26.245, 14.341], radius: 3.0}
-      - {center: [25.713, 28.686, 16.937], radius: 3.0}
-      - {center: [27.53, 31.127, 19.533], radius: 3.0}
-      - {center: [29.347, 33.568, 22.129], radius: 3.0}
       - {center: [31.164, 36.009, 24.726], radius: 3.0}
       - {center: [32.981, 38.45, 27.322], radius: 3.0}
       - {center: [34.798, 40.891, 29.918], radius: 3.0}
@@ -373,7 +364,6 @@ layouts:
       - {center: [22.432, 26.58, 8.888], radius: 3.0}
       - {center: [24.249, 29.021, 11.484], radius: 3.0}
       - {center: [26.066, 31.462, 14.08], radius: 3.0}
-      - {center: [27.883, 33.903, 16.676], radius: 3.0}
       - {center: [29.7, 36.344, 19.272], radius: 3.0}
       - {center: [31.517, 38.786, 21.868], radius: 3.0}
       - {center: [33.334, 41.227, 24.464], radius: 3.0}
@@ -403,13 +393,13 @@ layouts:
       - {center: [30.757, 44.675, 10.699], radius: 3.0}
       - {center: [32.574, 47.116, 13.295], radius: 3.0}
       - {center: [34.391, 49.557, 15.891], radius: 3.0}
-    oracle: {waypoints: [[14.01, 36.948, 23.523], [25.75, 26.25, 22.25], [28.75, 24.25, 19.75], [43.653, 24.185, 14.776]], planned_length: 36.0329, driven_length: 34.6018, optimal_time: 11.5339, step_limit: 70, oracle_steps: 38, min_clearance: 2.3879, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5308, average_visibility: 6.7574, dispersion: 1.2511, characteristic_dimension: 7.1472, tortuosity: 1.0776, score: 0.3397}
+    oracle: {waypoints: [[14.01, 36.948, 23.523], [43.653, 24.185, 14.776]], planned_length: 33.4382, driven_length: 31.9026, optimal_time: 10.6342, step_limit: 64, oracle_steps: 33, min_clearance: 2.4103, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6566, average_visibility: 6.8199, dispersion: 1.1556, characteristic_dimension: 9.2414, tortuosity: 1.0, score: 0.2785}
   - name: wall_hole-easy-005
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 72
+    step_limit: 69
     start: {position: [41.64, 21.334, 14.729], heading: 2.32, pitch: 0.0}
     target: {center: [7.836, 32.312, 10.918], radius: 2.0}
     obstacles:
@@ -440,19 +430,17 @@ layouts:
       - {center: [20.631, 23.456, 28.482], radius: 3.0}
       - {center: [21.073, 23.436, 24.507], radius: 3.0}
       - {center: [21.515, 23.417, 20.531], radius: 3.0}
-      - {center: [21.957, 23.398, 16.556], radius: 3.0}
-      - {center: [22.399, 23.379, 12.58], radius: 3.0}
+      - {center: [23.283, 23.34, 4.629], radius: 3.0}
       - {center: [23.725, 23.321, 0.654], radius: 3.0}
       - {center: [21.854, 27.262, 28.6], radius: 3.0}
       - {center: [22.296, 27.243, 24.624], radius: 3.0}
       - {center: [22.738, 27.224, 20.649], radius: 3.0}
-      - {center: [23.18, 27.205, 16.673], radius: 3.0}
+      - {center: [24.506, 27.147, 4.747], radius: 3.0}
       - {center: [24.948, 27.127, 0.771], radius: 3.0}
       - {center: [23.077, 31.069, 28.717], radius: 3.0}
       - {center: [23.519, 31.05, 24.742], radius: 3.0}
       - {center: [23.961, 31.03, 20.766], radius: 3.0}
-      - {center: [24.403, 31.011, 16.791], radius: 3.0}
-      - {center: [24.845, 30.992, 12.815], radius: 3.0}
+      - {center: [25.729, 30.953, 4.864], radius: 3.0}
       - {center: [26.171, 30.934, 0.889], radius: 3.0}
       - {center: [24.3, 34.876, 28.835], radius: 3.0}
       - {center: [24.742, 34.856, 24.859], radius: 3.0}
@@ -478,13 +466,13 @@ layouts:
       - {center: [28.956, 42.393, 9.192], radius: 3.0}
       - {center: [29.398, 42.373, 5.217], radius: 3.0}
       - {center: [29.84, 42.354, 1.242], radius: 3.0}
-    oracle: {waypoints: [[41.64, 21.334, 14.729], [23.75, 27.25, 8.75], [7.836, 32.312, 10.918]], planned_length: 36.6085, driven_length: 35.7852, optimal_time: 11.9284, step_limit: 72, oracle_steps: 38, min_clearance: 2.5589, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.8445, dispersion: 1.2523, characteristic_dimension: 9.1575, tortuosity: 1.0241, score: 0.292}
+    oracle: {waypoints: [[41.64, 21.334, 14.729], [7.836, 32.312, 10.918]], planned_length: 35.7456, driven_length: 34.0617, optimal_time: 11.3539, step_limit: 69, oracle_steps: 35, min_clearance: 4.9087, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0, average_visibility: 6.9278, dispersion: 1.2222, characteristic_dimension: 10.1042, tortuosity: 1.0, score: 0.1762}
   - name: wall_hole-easy-006
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 69
+    step_limit: 67
     start: {position: [12.058, 29.668, 35.066], heading: -0.656, pitch: 0.0}
     target: {center: [44.901, 19.417, 39.852], radius: 2.0}
     obstacles:
@@ -517,24 +505,22 @@ layouts:
       - {center: [30.051, 25.125, 21.024], radius: 3.0}
       - {center: [29.189, 24.127, 24.801], radius: 3.0}
       - {center: [28.328, 23.129, 28.577], radius: 3.0}
-      - {center: [27.466, 22.131, 32.354], radius: 3.0}
-      - {center: [26.604, 21.134, 36.13], radius: 3.0}
-      - {center: [25.742, 20.136, 39.907], radius: 3.0}
       - {center: [24.881, 19.138, 43.683], radius: 3.0}
       - {center: [24.019, 18.14, 47.46], radius: 3.0}
       - {center: [31.028, 28.814, 22.222], radius: 3.0}
       - {center: [30.166, 27.816, 25.999], radius: 3.0}
-      - {center: [26.719, 23.825, 41.105], radius: 3.0}
+      - {center: [29.305, 26.819, 29.775], radius: 3.0}
       - {center: [25.858, 22.827, 44.881], radius: 3.0}
       - {center: [24.996, 21.829, 48.657], radius: 3.0}
       - {center: [32.005, 32.504, 23.42], radius: 3.0}
       - {center: [31.143, 31.506, 27.196], radius: 3.0}
-      - {center: [27.696, 27.514, 42.302], radius: 3.0}
+      - {center: [30.282, 30.508, 30.973], radius: 3.0}
       - {center: [26.835, 26.516, 46.079], radius: 3.0}
       - {center: [25.973, 25.519, 49.855], radius: 3.0}
       - {center: [32.982, 36.193, 24.618], radius: 3.0}
       - {center: [32.12, 35.195, 28.394], radius: 3.0}
       - {center: [31.258, 34.197, 32.171], radius: 3.0}
+      - {center: [30.397, 33.199, 35.947], radius: 3.0}
       - {center: [29.535, 32.201, 39.724], radius: 3.0}
       - {center: [28.673, 31.204, 43.5], radius: 3.0}
       - {center: [27.811, 30.206, 47.276], radius: 3.0}
@@ -552,13 +538,13 @@ layouts:
       - {center: [31.489, 39.58, 42.119], radius: 3.0}
       - {center: [30.627, 38.582, 45.895], radius: 3.0}
       - {center: [29.765, 37.584, 49.672], radius: 3.0}
-    oracle: {waypoints: [[12.058, 29.668, 35.066], [28.75, 26.75, 36.75], [44.901, 19.417, 39.852]], planned_length: 35.0356, driven_length: 34.02, optimal_time: 11.34, step_limit: 69, oracle_steps: 35, min_clearance: 2.3337, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5254, average_visibility: 6.7657, dispersion: 1.1033, characteristic_dimension: 7.0954, tortuosity: 1.0086, score: 0.3242}
+    oracle: {waypoints: [[12.058, 29.668, 35.066], [44.901, 19.417, 39.852]], planned_length: 34.7369, driven_length: 33.2612, optimal_time: 11.0871, step_limit: 67, oracle_steps: 34, min_clearance: 4.7966, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0, average_visibility: 6.9436, dispersion: 1.0952, characteristic_dimension: 11.0451, tortuosity: 1.0, score: 0.1554}
   - name: wall_hole-easy-007
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 80
+    step_limit: 66
     start: {position: [37.425, 14.38, 29.517], heading: 2.889, pitch: 0.0}
     target: {center: [6.192, 22.141, 39.492], radius: 2.0}
     obstacles:
@@ -591,39 +577,34 @@ layouts:
       - {center: [18.502, 2.147, 35.723], radius: 3.0}
       - {center: [19.046, 5.914, 34.493], radius: 3.0}
       - {center: [19.589, 9.681, 33.263], radius: 3.0}
-      - {center: [20.132, 13.448, 32.033], radius: 3.0}
-      - {center: [20.676, 17.215, 30.803], radius: 3.0}
-      - {center: [21.219, 20.983, 29.573], radius: 3.0}
       - {center: [21.762, 24.75, 28.343], radius: 3.0}
       - {center: [22.305, 28.517, 27.113], radius: 3.0}
       - {center: [22.849, 32.284, 25.883], radius: 3.0}
       - {center: [19.901, 3.126, 39.34], radius: 3.0}
       - {center: [20.444, 6.893, 38.11], radius: 3.0}
       - {center: [20.988, 10.66, 36.88], radius: 3.0}
-      - {center: [21.531, 14.428, 35.65], radius: 3.0}
-      - {center: [22.074, 18.195, 34.42], radius: 3.0}
-      - {center: [22.617, 21.962, 33.19], radius: 3.0}
       - {center: [23.161, 25.729, 31.96], radius: 3.0}
       - {center: [23.704, 29.497, 30.73], radius: 3.0}
       - {center: [24.247, 33.264, 29.5], radius: 3.0}
       - {center: [21.3, 4.105, 42.957], radius: 3.0}
       - {center: [21.843, 7.873, 41.727], radius: 3.0}
       - {center: [22.386, 11.64, 40.497], radius: 3.0}
-      - {center: [22.929, 15.407, 39.267], radius: 3.0}
-      - {center: [23.473, 19.174, 38.037], radius: 3.0}
-      - {center: [24.016, 22.941, 36.807], radius: 3.0}
       - {center: [24.559, 26.709, 35.577], radius: 3.0}
       - {center: [25.103, 30.476, 34.347], radius: 3.0}
       - {center: [25.646, 34.243, 33.117], radius: 3.0}
       - {center: [22.698, 5.085, 46.574], radius: 3.0}
       - {center: [23.241, 8.852, 45.345], radius: 3.0}
       - {center: [23.785, 12.619, 44.115], radius: 3.0}
+      - {center: [24.328, 16.386, 42.885], radius: 3.0}
+      - {center: [24.871, 20.154, 41.655], radius: 3.0}
       - {center: [25.415, 23.921, 40.425], radius: 3.0}
       - {center: [25.958, 27.688, 39.195], radius: 3.0}
       - {center: [26.501, 31.455, 37.965], radius: 3.0}
       - {center: [27.044, 35.222, 36.735], radius: 3.0}
       - {center: [24.64, 9.831, 48.962], radius: 3.0}
       - {center: [25.183, 13.598, 47.732], radius: 3.0}
+      - {center: [25.727, 17.366, 46.502], radius: 3.0}
+      - {center: [26.27, 21.133, 45.272], radius: 3.0}
       - {center: [26.813, 24.9, 44.042], radius: 3.0}
       - {center: [27.356, 28.667, 42.812], radius: 3.0}
       - {center: [27.9, 32.435, 41.582], radius: 3.0}
@@ -633,13 +614,13 @@ layouts:
       - {center: [28.755, 29.647, 46.429], radius: 3.0}
       - {center: [29.298, 33.414, 45.199], radius: 3.0}
       - {center: [29.842, 37.181, 43.969], radius: 3.0}
-    oracle: {waypoints: [[37.425, 14.38, 29.517], [28.75, 15.75, 38.25], [28.75, 16.75, 39.25], [28.25, 16.75, 39.75], [28.25, 17.75, 40.75], [27.75, 17.75, 41.25], [27.75, 18.25, 41.75], [25.75, 18.75, 43.25], [22.75, 19.25, 43.75], [6.192, 22.141, 39.492]], planned_length: 40.3063, driven_length: 39.6374, optimal_time: 13.2125, step_limit: 80, oracle_steps: 49, min_clearance: 2.1098, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5203, average_visibility: 6.6607, dispersion: 1.411, characteristic_dimension: 6.828, tortuosity: 1.1963, score: 0.3711}
+    oracle: {waypoints: [[37.425, 14.38, 29.517], [6.192, 22.141, 39.492]], planned_length: 33.6932, driven_length: 32.6977, optimal_time: 10.8992, step_limit: 66, oracle_steps: 34, min_clearance: 4.7561, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0005, average_visibility: 6.9464, dispersion: 1.0588, characteristic_dimension: 10.35, tortuosity: 1.0, score: 0.1671}
   - name: wall_hole-easy-008
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 81
+    step_limit: 68
     start: {position: [25.654, 10.485, 21.02], heading: 1.305, pitch: 0.0}
     target: {center: [24.362, 44.112, 30.559], radius: 2.0}
     obstacles:
@@ -674,7 +655,6 @@ layouts:
       - {center: [25.867, 28.965, 13.14], radius: 3.0}
       - {center: [26.892, 27.946, 16.87], radius: 3.0}
       - {center: [27.916, 26.927, 20.6], radius: 3.0}
-      - {center: [28.941, 25.909, 24.33], radius: 3.0}
       - {center: [29.965, 24.89, 28.059], radius: 3.0}
       - {center: [30.99, 23.871, 31.789], radius: 3.0}
       - {center: [32.015, 22.852, 35.519], radius: 3.0}
@@ -682,18 +662,12 @@ layouts:
       - {center: [20.979, 29.567, 10.357], radius: 3.0}
       - {center: [22.003, 28.548, 14.087], radius: 3.0}
       - {center: [23.028, 27.529, 17.817], radius: 3.0}
-      - {center: [24.053, 26.51, 21.547], radius: 3.0}
-      - {center: [25.077, 25.491, 25.277], radius: 3.0}
-      - {center: [26.102, 24.473, 29.007], radius: 3.0}
       - {center: [27.126, 23.454, 32.737], radius: 3.0}
       - {center: [28.151, 22.435, 36.467], radius: 3.0}
       - {center: [29.175, 21.416, 40.197], radius: 3.0}
       - {center: [17.115, 29.149, 11.305], radius: 3.0}
       - {center: [18.14, 28.131, 15.035], radius: 3.0}
       - {center: [19.164, 27.112, 18.764], radius: 3.0}
-      - {center: [20.189, 26.093, 22.494], radius: 3.0}
-      - {center: [21.213, 25.074, 26.224], radius: 3.0}
-      - {center: [22.238, 24.055, 29.954], radius: 3.0}
       - {center: [23.262, 23.037, 33.684], radius: 3.0}
       - {center: [24.287, 22.018, 37.414], radius: 3.0}
       - {center: [25.312, 20.999, 41.144], radius: 3.0}
@@ -701,6 +675,7 @@ layouts:
       - {center: [14.276, 27.713, 15.982], radius: 3.0}
       - {center: [15.3, 26.695, 19.712], radius: 3.0}
       - {center: [16.325, 25.676, 23.442], radius: 3.0}
+      - {center: [18.374, 23.638, 30.902], radius: 3.0}
       - {center: [19.399, 22.619, 34.631], radius: 3.0}
       - {center: [20.423, 21.6, 38.361], radius: 3.0}
       - {center: [21.448, 20.582, 42.091], radius: 3.0}
@@ -708,6 +683,8 @@ layouts:
       - {center: [10.412, 27.296, 16.929], radius: 3.0}
       - {center: [11.437, 26.277, 20.659], radius: 3.0}
       - {center: [12.461, 25.258, 24.389], radius: 3.0}
+      - {center: [13.486, 24.24, 28.119], radius: 3.0}
+      - {center: [14.51, 23.221, 31.849], radius: 3.0}
       - {center: [15.535, 22.202, 35.579], radius: 3.0}
       - {center: [16.56, 21.183, 39.309], radius: 3.0}
       - {center: [17.584, 20.164, 43.039], radius: 3.0}
@@ -720,8 +697,8 @@ layouts:
       - {center: [11.671, 21.785, 36.526], radius: 3.0}
       - {center: [12.696, 20.766, 40.256], radius: 3.0}
       - {center: [13.72, 19.747, 43.986], radius: 3.0}
-    oracle: {waypoints: [[25.654, 10.485, 21.02], [16.75, 22.25, 29.75], [16.75, 23.75, 29.75], [16.25, 24.25, 30.25], [24.362, 44.112, 30.559]], planned_length: 40.9667, driven_length: 40.2676, optimal_time: 13.4225, step_limit: 81, oracle_steps: 44, min_clearance: 2.2155, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5113, average_visibility: 6.6661, dispersion: 1.3495, characteristic_dimension: 6.7224, tortuosity: 1.1712, score: 0.3681}
+    oracle: {waypoints: [[25.654, 10.485, 21.02], [24.362, 44.112, 30.559]], planned_length: 34.9777, driven_length: 33.8662, optimal_time: 11.2887, step_limit: 68, oracle_steps: 35, min_clearance: 2.4132, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6572, average_visibility: 6.8807, dispersion: 1.0591, characteristic_dimension: 9.0104, tortuosity: 1.0, score: 0.2785}
   - name: wall_hole-easy-009
     dim: 3
     family: wall_hole
@@ -773,7 +750,7 @@ layouts:
       - {center: [17.429, 27.119, 16.198], radius: 3.0}
       - {center: [16.104, 30.441, 14.407], radius: 3.0}
       - {center: [14.779, 33.763, 12.616], radius: 3.0}
-    oracle: {waypoints: [[38.985, 20.515, 5.865], [6.919, 7.301, 5.085]], planned_length: 34.6907, driven_length: 33.4795, optimal_time: 11.1598, step_limit: 67, oracle_steps: 34, min_clearance: 2.5533, buffer: 1.0}
+    oracle: {waypoints: [[38.985, 20.515, 5.865], [6.919, 7.301, 5.085]], planned_length: 34.6907, driven_length: 33.4795, optimal_time: 11.1598, step_limit: 67, oracle_steps: 34, min_clearance: 2.5533, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.6568, average_visibility: 6.7104, dispersion: 2.1238, characteristic_dimension: 8.9006, tortuosity: 1.0, score: 0.312}
   - name: wall_hole-easy-010
     dim: 3
@@ -847,13 +824,13 @@ layouts:
       - {center: [18.867, 36.814, 16.995], radius: 3.0}
       - {center: [16.712, 34.041, 15.08], radius: 3.0}
       - {center: [14.558, 31.268, 13.164], radius: 3.0}
-    oracle: {waypoints: [[35.159, 26.639, 30.102], [7.363, 41.993, 39.145]], planned_length: 33.0172, driven_length: 31.8543, optimal_time: 10.6181, step_limit: 64, oracle_steps: 33, min_clearance: 2.6046, buffer: 1.0}
+    oracle: {waypoints: [[35.159, 26.639, 30.102], [7.363, 41.993, 39.145]], planned_length: 33.0172, driven_length: 31.8543, optimal_time: 10.6181, step_limit: 64, oracle_steps: 33, min_clearance: 2.6046, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.6573, average_visibility: 6.8406, dispersion: 1.0448, characteristic_dimension: 9.3381, tortuosity: 1.0, score: 0.2733}
   - name: wall_hole-easy-011
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 68
+    step_limit: 63
     start: {position: [37.743, 38.093, 12.203], heading: -3.052, pitch: 0.0}
     target: {center: [9.836, 21.355, 16.268], radius: 2.0}
     obstacles:
@@ -883,22 +860,17 @@ layouts:
       - {center: [27.527, 23.661, 24.76], radius: 3.0}
       - {center: [26.556, 24.351, 20.941], radius: 3.0}
       - {center: [25.586, 25.042, 17.123], radius: 3.0}
-      - {center: [24.616, 25.732, 13.304], radius: 3.0}
       - {center: [23.645, 26.422, 9.486], radius: 3.0}
       - {center: [22.675, 27.113, 5.667], radius: 3.0}
       - {center: [21.705, 27.803, 1.848], radius: 3.0}
       - {center: [26.633, 26.34, 29.661], radius: 3.0}
       - {center: [25.663, 27.03, 25.843], radius: 3.0}
       - {center: [24.693, 27.721, 22.024], radius: 3.0}
-      - {center: [23.722, 28.411, 18.206], radius: 3.0}
-      - {center: [22.752, 29.102, 14.387], radius: 3.0}
-      - {center: [21.782, 29.792, 10.568], radius: 3.0}
       - {center: [20.812, 30.483, 6.75], radius: 3.0}
       - {center: [19.841, 31.173, 2.931], radius: 3.0}
       - {center: [24.77, 29.71, 30.744], radius: 3.0}
       - {center: [23.8, 30.4, 26.926], radius: 3.0}
       - {center: [22.829, 31.091, 23.107], radius: 3.0}
-      - {center: [21.859, 31.781, 19.288], radius: 3.0}
       - {center: [18.948, 33.852, 7.832], radius: 3.0}
       - {center: [17.978, 34.543, 4.014], radius: 3.0}
       - {center: [17.007, 35.233, 0.195], radius: 3.0}
@@ -912,6 +884,8 @@ layouts:
       - {center: [20.073, 37.14, 29.091], radius: 3.0}
       - {center: [19.102, 37.83, 25.272], radius: 3.0}
       - {center: [18.132, 38.521, 21.454], radius: 3.0}
+      - {center: [17.162, 39.211, 17.635], radius: 3.0}
+      - {center: [16.192, 39.901, 13.817], radius: 3.0}
       - {center: [15.221, 40.592, 9.998], radius: 3.0}
       - {center: [14.251, 41.282, 6.179], radius: 3.0}
       - {center: [13.281, 41.973, 2.361], radius: 3.0}
@@ -924,8 +898,8 @@ layouts:
       - {center: [13.358, 43.962, 11.081], radius: 3.0}
       - {center: [12.387, 44.652, 7.262], radius: 3.0}
       - {center: [11.417, 45.342, 3.444], radius: 3.0}
-    oracle: {waypoints: [[37.743, 38.093, 12.203], [20.25, 34.25, 14.25], [15.25, 29.75, 16.25], [9.836, 21.355, 16.268]], planned_length: 35.034, driven_length: 33.6398, optimal_time: 11.2133, step_limit: 68, oracle_steps: 35, min_clearance: 2.6765, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5097, average_visibility: 6.7324, dispersion: 1.0986, characteristic_dimension: 7.0772, tortuosity: 1.0683, score: 0.337}
+    oracle: {waypoints: [[37.743, 38.093, 12.203], [9.836, 21.355, 16.268]], planned_length: 32.7946, driven_length: 31.1596, optimal_time: 10.3865, step_limit: 63, oracle_steps: 32, min_clearance: 2.6357, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6564, average_visibility: 6.863, dispersion: 1.0977, characteristic_dimension: 8.9706, tortuosity: 1.0, score: 0.2807}
   - name: wall_hole-easy-012
     dim: 3
     family: wall_hole
@@ -1003,7 +977,7 @@ layouts:
       - {center: [26.784, 39.773, 24.269], radius: 3.0}
       - {center: [26.062, 42.857, 26.711], radius: 3.0}
       - {center: [25.341, 45.942, 29.153], radius: 3.0}
-    oracle: {waypoints: [[9.81, 21.757, 28.906], [41.853, 25.053, 34.212]], planned_length: 32.6461, driven_length: 31.3602, optimal_time: 10.4534, step_limit: 63, oracle_steps: 32, min_clearance: 4.7905, buffer: 1.0}
+    oracle: {waypoints: [[9.81, 21.757, 28.906], [41.853, 25.053, 34.212]], planned_length: 32.6461, driven_length: 31.3602, optimal_time: 10.4534, step_limit: 63, oracle_steps: 32, min_clearance: 4.7905, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.9999, average_visibility: 6.9578, dispersion: 0.6364, characteristic_dimension: 10.2059, tortuosity: 1.0, score: 0.1588}
   - name: wall_hole-easy-013
     dim: 3
@@ -1085,13 +1059,13 @@ layouts:
       - {center: [10.237, 17.684, 13.404], radius: 3.0}
       - {center: [9.399, 18.183, 9.525], radius: 3.0}
       - {center: [8.561, 18.682, 5.646], radius: 3.0}
-    oracle: {waypoints: [[16.743, 38.821, 22.968], [32.528, 13.823, 16.34]], planned_length: 30.2985, driven_length: 28.9617, optimal_time: 9.6539, step_limit: 58, oracle_steps: 30, min_clearance: 4.812, buffer: 1.0}
+    oracle: {waypoints: [[16.743, 38.821, 22.968], [32.528, 13.823, 16.34]], planned_length: 30.2985, driven_length: 28.9617, optimal_time: 9.6539, step_limit: 58, oracle_steps: 30, min_clearance: 4.812, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.9997, average_visibility: 6.9341, dispersion: 1.3442, characteristic_dimension: 10.7253, tortuosity: 1.0, score: 0.1678}
   - name: wall_hole-easy-014
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 73
+    step_limit: 67
     start: {position: [11.226, 21.769, 15.644], heading: 0.015, pitch: 0.0}
     target: {center: [43.239, 7.73, 13.924], radius: 2.0}
     obstacles:
@@ -1118,25 +1092,23 @@ layouts:
       - {center: [35.117, 28.589, 19.296], radius: 3.0}
       - {center: [33.638, 25.463, 17.287], radius: 3.0}
       - {center: [32.159, 22.336, 15.278], radius: 3.0}
-      - {center: [30.68, 19.209, 13.269], radius: 3.0}
-      - {center: [29.201, 16.082, 11.26], radius: 3.0}
       - {center: [27.722, 12.956, 9.251], radius: 3.0}
       - {center: [26.243, 9.829, 7.242], radius: 3.0}
       - {center: [24.763, 6.702, 5.233], radius: 3.0}
       - {center: [23.284, 3.576, 3.224], radius: 3.0}
       - {center: [34.465, 26.679, 22.749], radius: 3.0}
-      - {center: [28.549, 14.172, 14.713], radius: 3.0}
-      - {center: [27.07, 11.045, 12.704], radius: 3.0}
+      - {center: [32.986, 23.552, 20.74], radius: 3.0}
       - {center: [25.59, 7.919, 10.695], radius: 3.0}
       - {center: [24.111, 4.792, 8.686], radius: 3.0}
       - {center: [22.632, 1.665, 6.677], radius: 3.0}
       - {center: [33.813, 24.769, 26.202], radius: 3.0}
-      - {center: [27.897, 12.262, 18.167], radius: 3.0}
+      - {center: [32.334, 21.642, 24.193], radius: 3.0}
       - {center: [26.417, 9.135, 16.158], radius: 3.0}
       - {center: [24.938, 6.008, 14.149], radius: 3.0}
       - {center: [23.459, 2.882, 12.14], radius: 3.0}
       - {center: [33.161, 22.858, 29.656], radius: 3.0}
       - {center: [31.682, 19.732, 27.647], radius: 3.0}
+      - {center: [30.203, 16.605, 25.638], radius: 3.0}
       - {center: [28.724, 13.478, 23.629], radius: 3.0}
       - {center: [27.244, 10.351, 21.62], radius: 3.0}
       - {center: [25.765, 7.225, 19.611], radius: 3.0}
@@ -1156,13 +1128,13 @@ layouts:
       - {center: [25.94, 6.531, 28.527], radius: 3.0}
       - {center: [24.461, 3.404, 26.518], radius: 3.0}
       - {center: [22.982, 0.277, 24.509], radius: 3.0}
-    oracle: {waypoints: [[11.226, 21.769, 15.644], [29.25, 18.25, 18.75], [31.75, 16.75, 18.75], [43.239, 7.73, 13.924]], planned_length: 36.924, driven_length: 36.3987, optimal_time: 12.1329, step_limit: 73, oracle_steps: 38, min_clearance: 2.8748, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5844, average_visibility: 6.7606, dispersion: 1.2796, characteristic_dimension: 7.2238, tortuosity: 1.055, score: 0.333}
+    oracle: {waypoints: [[11.226, 21.769, 15.644], [43.239, 7.73, 13.924]], planned_length: 34.9983, driven_length: 33.22, optimal_time: 11.0733, step_limit: 67, oracle_steps: 34, min_clearance: 2.599, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6571, average_visibility: 6.836, dispersion: 1.0827, characteristic_dimension: 8.826, tortuosity: 1.0, score: 0.2837}
   - name: wall_hole-easy-015
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 79
+    step_limit: 69
     start: {position: [15.29, 36.024, 35.548], heading: -0.787, pitch: 0.0}
     target: {center: [37.201, 8.467, 40.416], radius: 2.0}
     obstacles:
@@ -1178,6 +1150,7 @@ layouts:
       - {center: [39.136, 35.978, 44.933], radius: 3.0}
       - {center: [37.774, 34.3, 41.568], radius: 3.0}
       - {center: [36.411, 32.622, 38.202], radius: 3.0}
+      - {center: [35.049, 30.944, 34.836], radius: 3.0}
       - {center: [33.686, 29.266, 31.47], radius: 3.0}
       - {center: [32.324, 27.588, 28.105], radius: 3.0}
       - {center: [30.961, 25.91, 24.739], radius: 3.0}
@@ -1185,6 +1158,8 @@ layouts:
       - {center: [28.236, 22.555, 18.007], radius: 3.0}
       - {center: [36.296, 34.089, 47.024], radius: 3.0}
       - {center: [34.934, 32.411, 43.658], radius: 3.0}
+      - {center: [33.572, 30.733, 40.293], radius: 3.0}
+      - {center: [32.209, 29.056, 36.927], radius: 3.0}
       - {center: [30.847, 27.378, 33.561], radius: 3.0}
       - {center: [29.484, 25.7, 30.195], radius: 3.0}
       - {center: [28.122, 24.022, 26.83], radius: 3.0}
@@ -1192,24 +1167,17 @@ layouts:
       - {center: [25.397, 20.666, 20.098], radius: 3.0}
       - {center: [33.457, 32.201, 49.115], radius: 3.0}
       - {center: [32.095, 30.523, 45.749], radius: 3.0}
-      - {center: [28.007, 25.489, 35.652], radius: 3.0}
-      - {center: [26.645, 23.811, 32.286], radius: 3.0}
+      - {center: [30.732, 28.845, 42.383], radius: 3.0}
       - {center: [25.282, 22.134, 28.92], radius: 3.0}
       - {center: [23.92, 20.456, 25.555], radius: 3.0}
       - {center: [22.557, 18.778, 22.189], radius: 3.0}
       - {center: [29.255, 28.635, 47.84], radius: 3.0}
       - {center: [27.893, 26.957, 44.474], radius: 3.0}
-      - {center: [26.53, 25.279, 41.108], radius: 3.0}
-      - {center: [25.168, 23.601, 37.743], radius: 3.0}
-      - {center: [23.805, 21.923, 34.377], radius: 3.0}
       - {center: [22.443, 20.245, 31.011], radius: 3.0}
       - {center: [21.08, 18.567, 27.645], radius: 3.0}
       - {center: [19.718, 16.889, 24.28], radius: 3.0}
       - {center: [26.416, 26.746, 49.931], radius: 3.0}
       - {center: [25.053, 25.068, 46.565], radius: 3.0}
-      - {center: [23.691, 23.39, 43.199], radius: 3.0}
-      - {center: [22.328, 21.713, 39.833], radius: 3.0}
-      - {center: [20.966, 20.035, 36.468], radius: 3.0}
       - {center: [19.603, 18.357, 33.102], radius: 3.0}
       - {center: [18.241, 16.679, 29.736], radius: 3.0}
       - {center: [16.878, 15.001, 26.37], radius: 3.0}
@@ -1232,8 +1200,8 @@ layouts:
       - {center: [11.085, 12.692, 39.374], radius: 3.0}
       - {center: [9.723, 11.014, 36.009], radius: 3.0}
       - {center: [8.36, 9.336, 32.643], radius: 3.0}
-    oracle: {waypoints: [[15.29, 36.024, 35.548], [29.75, 29.75, 39.25], [37.25, 20.25, 40.25], [37.201, 8.467, 40.416]], planned_length: 40.1206, driven_length: 39.4844, optimal_time: 13.1615, step_limit: 79, oracle_steps: 41, min_clearance: 2.5216, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.7404, dispersion: 1.214, characteristic_dimension: 6.9327, tortuosity: 1.1288, score: 0.3526}
+    oracle: {waypoints: [[15.29, 36.024, 35.548], [37.201, 8.467, 40.416]], planned_length: 35.5412, driven_length: 34.4309, optimal_time: 11.477, step_limit: 69, oracle_steps: 35, min_clearance: 4.7998, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0007, average_visibility: 6.9667, dispersion: 1.0, characteristic_dimension: 12.3581, tortuosity: 1.0, score: 0.1285}
   - name: wall_hole-easy-016
     dim: 3
     family: wall_hole
@@ -1306,13 +1274,13 @@ layouts:
       - {center: [20.351, 34.618, 14.125], radius: 3.0}
       - {center: [18.093, 36.25, 16.996], radius: 3.0}
       - {center: [15.836, 37.883, 19.866], radius: 3.0}
-    oracle: {waypoints: [[28.375, 13.952, 21.041], [44.076, 42.037, 17.415]], planned_length: 32.3796, driven_length: 30.4435, optimal_time: 10.1478, step_limit: 61, oracle_steps: 31, min_clearance: 2.5758, buffer: 1.0}
+    oracle: {waypoints: [[28.375, 13.952, 21.041], [44.076, 42.037, 17.415]], planned_length: 32.3796, driven_length: 30.4435, optimal_time: 10.1478, step_limit: 61, oracle_steps: 31, min_clearance: 2.5758, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.6573, average_visibility: 6.8101, dispersion: 1.2163, characteristic_dimension: 8.9803, tortuosity: 1.0, score: 0.285}
   - name: wall_hole-easy-017
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 70
+    step_limit: 58
     start: {position: [20.502, 41.272, 17.225], heading: -0.97, pitch: 0.0}
     target: {center: [44.979, 25.922, 25.652], radius: 2.0}
     obstacles:
@@ -1346,36 +1314,32 @@ layouts:
       - {center: [30.288, 37.945, 37.159], radius: 3.0}
       - {center: [31.444, 37.692, 33.338], radius: 3.0}
       - {center: [32.601, 37.438, 29.517], radius: 3.0}
-      - {center: [33.757, 37.185, 25.696], radius: 3.0}
-      - {center: [34.914, 36.932, 21.876], radius: 3.0}
       - {center: [36.07, 36.679, 18.055], radius: 3.0}
       - {center: [37.227, 36.425, 14.234], radius: 3.0}
       - {center: [38.383, 36.172, 10.413], radius: 3.0}
       - {center: [39.54, 35.919, 6.593], radius: 3.0}
       - {center: [28.268, 34.514, 36.775], radius: 3.0}
       - {center: [29.425, 34.261, 32.954], radius: 3.0}
-      - {center: [30.581, 34.007, 29.133], radius: 3.0}
-      - {center: [31.738, 33.754, 25.313], radius: 3.0}
-      - {center: [32.894, 33.501, 21.492], radius: 3.0}
-      - {center: [34.051, 33.247, 17.671], radius: 3.0}
       - {center: [35.207, 32.994, 13.85], radius: 3.0}
       - {center: [36.364, 32.741, 10.03], radius: 3.0}
       - {center: [37.52, 32.487, 6.209], radius: 3.0}
       - {center: [26.248, 31.083, 36.391], radius: 3.0}
       - {center: [27.405, 30.829, 32.57], radius: 3.0}
-      - {center: [30.875, 30.069, 21.108], radius: 3.0}
-      - {center: [32.031, 29.816, 17.287], radius: 3.0}
+      - {center: [28.561, 30.576, 28.749], radius: 3.0}
       - {center: [33.188, 29.563, 13.466], radius: 3.0}
       - {center: [34.344, 29.309, 9.646], radius: 3.0}
       - {center: [35.501, 29.056, 5.825], radius: 3.0}
       - {center: [24.229, 27.651, 36.007], radius: 3.0}
-      - {center: [28.855, 26.638, 20.724], radius: 3.0}
+      - {center: [25.385, 27.398, 32.186], radius: 3.0}
+      - {center: [26.542, 27.145, 28.366], radius: 3.0}
+      - {center: [27.698, 26.891, 24.545], radius: 3.0}
       - {center: [30.011, 26.385, 16.903], radius: 3.0}
       - {center: [31.168, 26.131, 13.083], radius: 3.0}
       - {center: [32.324, 25.878, 9.262], radius: 3.0}
       - {center: [33.481, 25.625, 5.441], radius: 3.0}
       - {center: [22.209, 24.22, 35.623], radius: 3.0}
       - {center: [23.366, 23.967, 31.803], radius: 3.0}
+      - {center: [24.522, 23.713, 27.982], radius: 3.0}
       - {center: [25.679, 23.46, 24.161], radius: 3.0}
       - {center: [26.835, 23.207, 20.34], radius: 3.0}
       - {center: [27.992, 22.954, 16.519], radius: 3.0}
@@ -1391,8 +1355,8 @@ layouts:
       - {center: [27.129, 19.269, 12.315], radius: 3.0}
       - {center: [28.285, 19.016, 8.494], radius: 3.0}
       - {center: [29.442, 18.762, 4.673], radius: 3.0}
-    oracle: {waypoints: [[20.502, 41.272, 17.225], [26.75, 30.75, 24.75], [28.25, 29.25, 26.25], [32.25, 25.75, 25.75], [44.979, 25.922, 25.652]], planned_length: 35.0329, driven_length: 34.6205, optimal_time: 11.5402, step_limit: 70, oracle_steps: 41, min_clearance: 2.812, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5051, average_visibility: 6.6444, dispersion: 1.554, characteristic_dimension: 6.8889, tortuosity: 1.164, score: 0.3699}
+    oracle: {waypoints: [[20.502, 41.272, 17.225], [44.979, 25.922, 25.652]], planned_length: 30.0959, driven_length: 28.8385, optimal_time: 9.6128, step_limit: 58, oracle_steps: 30, min_clearance: 2.938, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6569, average_visibility: 6.9018, dispersion: 1.1475, characteristic_dimension: 10.2249, tortuosity: 1.0, score: 0.2581}
   - name: wall_hole-easy-018
     dim: 3
     family: wall_hole
@@ -1471,7 +1435,7 @@ layouts:
       - {center: [30.375, 35.138, 40.034], radius: 3.0}
       - {center: [31.765, 38.2, 37.868], radius: 3.0}
       - {center: [33.155, 41.262, 35.702], radius: 3.0}
-    oracle: {waypoints: [[34.613, 15.184, 29.319], [7.297, 30.233, 33.068]], planned_length: 31.4116, driven_length: 30.206, optimal_time: 10.0687, step_limit: 61, oracle_steps: 31, min_clearance: 4.7701, buffer: 1.0}
+    oracle: {waypoints: [[34.613, 15.184, 29.319], [7.297, 30.233, 33.068]], planned_length: 31.4116, driven_length: 30.206, optimal_time: 10.0687, step_limit: 61, oracle_steps: 31, min_clearance: 4.7701, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.9996, average_visibility: 6.9583, dispersion: 1.1286, characteristic_dimension: 12.309, tortuosity: 1.0, score: 0.1329}
   - name: wall_hole-easy-019
     dim: 3
@@ -1552,13 +1516,13 @@ layouts:
       - {center: [36.45, 22.931, 36.68], radius: 3.0}
       - {center: [35.028, 25.121, 39.71], radius: 3.0}
       - {center: [33.607, 27.311, 42.74], radius: 3.0}
-    oracle: {waypoints: [[37.993, 37.143, 16.569], [16.879, 10.513, 25.914]], planned_length: 35.2461, driven_length: 33.9134, optimal_time: 11.3045, step_limit: 68, oracle_steps: 35, min_clearance: 4.7504, buffer: 1.0}
+    oracle: {waypoints: [[37.993, 37.143, 16.569], [16.879, 10.513, 25.914]], planned_length: 35.2461, driven_length: 33.9134, optimal_time: 11.3045, step_limit: 68, oracle_steps: 35, min_clearance: 4.7504, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.9991, average_visibility: 6.9716, dispersion: 0.9859, characteristic_dimension: 11.9471, tortuosity: 1.0, score: 0.1355}
   - name: wall_hole-easy-020
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 69
+    step_limit: 64
     start: {position: [19.067, 39.318, 33.099], heading: -1.011, pitch: 0.0}
     target: {center: [34.163, 11.271, 24.575], radius: 2.0}
     obstacles:
@@ -1592,22 +1556,19 @@ layouts:
       - {center: [12.266, 17.667, 31.771], radius: 3.0}
       - {center: [15.814, 19.491, 32.055], radius: 3.0}
       - {center: [19.363, 21.314, 32.34], radius: 3.0}
-      - {center: [22.912, 23.138, 32.624], radius: 3.0}
-      - {center: [26.461, 24.962, 32.908], radius: 3.0}
-      - {center: [30.009, 26.786, 33.192], radius: 3.0}
       - {center: [33.558, 28.609, 33.476], radius: 3.0}
       - {center: [37.107, 30.433, 33.76], radius: 3.0}
       - {center: [40.655, 32.257, 34.044], radius: 3.0}
       - {center: [12.036, 18.714, 27.918], radius: 3.0}
       - {center: [15.585, 20.538, 28.202], radius: 3.0}
       - {center: [19.133, 22.362, 28.486], radius: 3.0}
-      - {center: [22.682, 24.186, 28.77], radius: 3.0}
+      - {center: [33.328, 29.657, 29.623], radius: 3.0}
       - {center: [36.877, 31.481, 29.907], radius: 3.0}
       - {center: [40.425, 33.304, 30.191], radius: 3.0}
       - {center: [11.806, 19.762, 24.064], radius: 3.0}
       - {center: [15.355, 21.585, 24.348], radius: 3.0}
       - {center: [18.904, 23.409, 24.632], radius: 3.0}
-      - {center: [22.452, 25.233, 24.917], radius: 3.0}
+      - {center: [33.098, 30.704, 25.769], radius: 3.0}
       - {center: [36.647, 32.528, 26.053], radius: 3.0}
       - {center: [40.196, 34.352, 26.337], radius: 3.0}
       - {center: [11.576, 20.809, 20.211], radius: 3.0}
@@ -1615,6 +1576,8 @@ layouts:
       - {center: [18.674, 24.457, 20.779], radius: 3.0}
       - {center: [22.223, 26.28, 21.063], radius: 3.0}
       - {center: [25.771, 28.104, 21.347], radius: 3.0}
+      - {center: [29.32, 29.928, 21.631], radius: 3.0}
+      - {center: [32.869, 31.752, 21.915], radius: 3.0}
       - {center: [36.417, 33.575, 22.2], radius: 3.0}
       - {center: [39.966, 35.399, 22.484], radius: 3.0}
       - {center: [11.347, 21.857, 16.357], radius: 3.0}
@@ -1635,13 +1598,13 @@ layouts:
       - {center: [32.409, 33.847, 14.208], radius: 3.0}
       - {center: [35.958, 35.67, 14.492], radius: 3.0}
       - {center: [39.506, 37.494, 14.777], radius: 3.0}
-    oracle: {waypoints: [[19.067, 39.318, 33.099], [34.25, 20.25, 24.75], [34.163, 11.271, 24.575]], planned_length: 34.7458, driven_length: 34.0151, optimal_time: 11.3384, step_limit: 69, oracle_steps: 36, min_clearance: 2.802, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5254, average_visibility: 6.8207, dispersion: 1.0095, characteristic_dimension: 6.7694, tortuosity: 1.0538, score: 0.3347}
+    oracle: {waypoints: [[19.067, 39.318, 33.099], [34.163, 11.271, 24.575]], planned_length: 32.9724, driven_length: 31.9159, optimal_time: 10.6386, step_limit: 64, oracle_steps: 33, min_clearance: 4.7458, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0002, average_visibility: 6.936, dispersion: 1.208, characteristic_dimension: 10.1649, tortuosity: 1.0, score: 0.1745}
   - name: wall_hole-easy-021
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 68
+    step_limit: 63
     start: {position: [18.994, 37.411, 18.344], heading: -0.601, pitch: 0.0}
     target: {center: [34.037, 9.756, 23.789], radius: 2.0}
     obstacles:
@@ -1664,28 +1627,24 @@ layouts:
       - {center: [26.568, 18.063, 1.784], radius: 3.0}
       - {center: [41.601, 31.223, 27.098], radius: 3.0}
       - {center: [39.379, 29.46, 24.278], radius: 3.0}
+      - {center: [37.157, 27.696, 21.458], radius: 3.0}
       - {center: [30.492, 22.405, 12.998], radius: 3.0}
       - {center: [28.27, 20.641, 10.178], radius: 3.0}
       - {center: [26.048, 18.877, 7.358], radius: 3.0}
       - {center: [23.826, 17.113, 4.538], radius: 3.0}
       - {center: [38.859, 30.274, 29.852], radius: 3.0}
       - {center: [36.637, 28.511, 27.032], radius: 3.0}
-      - {center: [27.75, 21.456, 15.751], radius: 3.0}
       - {center: [25.528, 19.692, 12.931], radius: 3.0}
       - {center: [23.306, 17.928, 10.111], radius: 3.0}
       - {center: [21.085, 16.164, 7.291], radius: 3.0}
       - {center: [36.117, 29.325, 32.605], radius: 3.0}
       - {center: [33.895, 27.561, 29.785], radius: 3.0}
-      - {center: [27.23, 22.27, 21.325], radius: 3.0}
-      - {center: [25.008, 20.506, 18.505], radius: 3.0}
       - {center: [22.787, 18.743, 15.685], radius: 3.0}
       - {center: [20.565, 16.979, 12.865], radius: 3.0}
       - {center: [18.343, 15.215, 10.045], radius: 3.0}
       - {center: [33.376, 28.376, 35.359], radius: 3.0}
       - {center: [31.154, 26.612, 32.539], radius: 3.0}
       - {center: [28.932, 24.848, 29.719], radius: 3.0}
-      - {center: [26.71, 23.085, 26.899], radius: 3.0}
-      - {center: [24.488, 21.321, 24.079], radius: 3.0}
       - {center: [22.267, 19.557, 21.259], radius: 3.0}
       - {center: [20.045, 17.793, 18.439], radius: 3.0}
       - {center: [17.823, 16.03, 15.618], radius: 3.0}
@@ -1717,8 +1676,8 @@ layouts:
       - {center: [11.82, 14.946, 26.699], radius: 3.0}
       - {center: [9.598, 13.182, 23.879], radius: 3.0}
       - {center: [7.376, 11.418, 21.059], radius: 3.0}
-    oracle: {waypoints: [[18.994, 37.411, 18.344], [30.25, 26.25, 23.75], [34.25, 22.25, 23.75], [34.037, 9.756, 23.789]], planned_length: 34.9006, driven_length: 33.5414, optimal_time: 11.1805, step_limit: 68, oracle_steps: 36, min_clearance: 2.569, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5119, average_visibility: 6.8141, dispersion: 1.0686, characteristic_dimension: 9.6984, tortuosity: 1.0924, score: 0.2904}
+    oracle: {waypoints: [[18.994, 37.411, 18.344], [34.037, 9.756, 23.789]], planned_length: 31.949, driven_length: 31.0887, optimal_time: 10.3629, step_limit: 63, oracle_steps: 32, min_clearance: 2.7047, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6565, average_visibility: 6.8952, dispersion: 0.9871, characteristic_dimension: 9.6736, tortuosity: 1.0, score: 0.2643}
   - name: wall_hole-easy-022
     dim: 3
     family: wall_hole
@@ -1780,13 +1739,13 @@ layouts:
       - {center: [31.828, 24.707, 26.665], radius: 3.0}
       - {center: [33.963, 21.324, 26.665], radius: 3.0}
       - {center: [36.097, 17.942, 26.666], radius: 3.0}
-    oracle: {waypoints: [[9.295, 19.948, 16.645], [36.316, 36.997, 6.671]], planned_length: 33.4706, driven_length: 31.7055, optimal_time: 10.5685, step_limit: 64, oracle_steps: 33, min_clearance: 2.4632, buffer: 1.0}
+    oracle: {waypoints: [[9.295, 19.948, 16.645], [36.316, 36.997, 6.671]], planned_length: 33.4706, driven_length: 31.7055, optimal_time: 10.5685, step_limit: 64, oracle_steps: 33, min_clearance: 2.4632, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.6574, average_visibility: 6.8695, dispersion: 1.2889, characteristic_dimension: 9.7351, tortuosity: 1.0, score: 0.2714}
   - name: wall_hole-easy-023
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 64
+    step_limit: 59
     start: {position: [40.508, 9.394, 38.923], heading: -2.905, pitch: 0.0}
     target: {center: [10.001, 7.989, 42.768], radius: 2.0}
     obstacles:
@@ -1794,16 +1753,14 @@ layouts:
       - {center: [26.211, 1.845, 44.873], radius: 3.0}
       - {center: [26.47, 9.383, 49.68], radius: 3.0}
       - {center: [26.134, 7.327, 46.266], radius: 3.0}
-      - {center: [25.799, 5.271, 42.851], radius: 3.0}
-      - {center: [25.463, 3.216, 39.436], radius: 3.0}
+      - {center: [25.127, 1.16, 36.021], radius: 3.0}
       - {center: [26.058, 12.809, 47.658], radius: 3.0}
-      - {center: [25.722, 10.753, 44.243], radius: 3.0}
-      - {center: [25.386, 8.698, 40.829], radius: 3.0}
+      - {center: [24.379, 2.531, 30.584], radius: 3.0}
       - {center: [24.043, 0.475, 27.169], radius: 3.0}
       - {center: [25.981, 18.291, 49.051], radius: 3.0}
       - {center: [25.645, 16.236, 45.636], radius: 3.0}
       - {center: [25.309, 14.18, 42.221], radius: 3.0}
-      - {center: [24.973, 12.124, 38.806], radius: 3.0}
+      - {center: [23.966, 5.957, 28.562], radius: 3.0}
       - {center: [23.63, 3.901, 25.147], radius: 3.0}
       - {center: [25.568, 21.718, 47.029], radius: 3.0}
       - {center: [25.232, 19.662, 43.614], radius: 3.0}
@@ -1831,13 +1788,13 @@ layouts:
       - {center: [23.064, 18.292, 25.91], radius: 3.0}
       - {center: [22.728, 16.236, 22.495], radius: 3.0}
       - {center: [22.392, 14.181, 19.081], radius: 3.0}
-    oracle: {waypoints: [[40.508, 9.394, 38.923], [25.75, 7.75, 35.25], [22.75, 7.75, 35.75], [10.001, 7.989, 42.768]], planned_length: 32.8931, driven_length: 31.8359, optimal_time: 10.612, step_limit: 64, oracle_steps: 35, min_clearance: 2.7888, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5265, average_visibility: 6.7348, dispersion: 1.1579, characteristic_dimension: 6.7467, tortuosity: 1.0686, score: 0.3439}
+    oracle: {waypoints: [[40.508, 9.394, 38.923], [10.001, 7.989, 42.768]], planned_length: 30.7804, driven_length: 29.4056, optimal_time: 9.8019, step_limit: 59, oracle_steps: 30, min_clearance: 2.4774, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.658, average_visibility: 6.8086, dispersion: 0.928, characteristic_dimension: 8.969, tortuosity: 1.0, score: 0.278}
   - name: wall_hole-easy-024
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 82
+    step_limit: 58
     start: {position: [37.139, 44.401, 44.008], heading: -2.063, pitch: 0.0}
     target: {center: [38.08, 14.542, 38.864], radius: 2.0}
     obstacles:
@@ -1849,32 +1806,26 @@ layouts:
       - {center: [32.634, 34.997, 19.976], radius: 3.0}
       - {center: [47.358, 33.053, 33.955], radius: 3.0}
       - {center: [43.984, 33.314, 31.822], radius: 3.0}
+      - {center: [40.611, 33.575, 29.689], radius: 3.0}
+      - {center: [37.237, 33.836, 27.557], radius: 3.0}
       - {center: [33.863, 34.097, 25.424], radius: 3.0}
       - {center: [30.489, 34.358, 23.291], radius: 3.0}
       - {center: [48.587, 32.153, 39.403], radius: 3.0}
       - {center: [45.213, 32.414, 37.27], radius: 3.0}
-      - {center: [41.839, 32.675, 35.137], radius: 3.0}
+      - {center: [35.092, 33.197, 30.872], radius: 3.0}
       - {center: [31.718, 33.458, 28.739], radius: 3.0}
       - {center: [28.344, 33.719, 26.606], radius: 3.0}
       - {center: [49.815, 31.253, 44.851], radius: 3.0}
       - {center: [46.442, 31.514, 42.718], radius: 3.0}
-      - {center: [43.068, 31.775, 40.585], radius: 3.0}
-      - {center: [39.694, 32.036, 38.453], radius: 3.0}
-      - {center: [36.32, 32.297, 36.32], radius: 3.0}
+      - {center: [32.946, 32.558, 34.187], radius: 3.0}
       - {center: [29.572, 32.819, 32.054], radius: 3.0}
       - {center: [26.199, 33.08, 29.921], radius: 3.0}
       - {center: [47.67, 30.614, 48.166], radius: 3.0}
       - {center: [44.296, 30.875, 46.033], radius: 3.0}
-      - {center: [40.923, 31.136, 43.901], radius: 3.0}
-      - {center: [37.549, 31.397, 41.768], radius: 3.0}
-      - {center: [34.175, 31.659, 39.635], radius: 3.0}
-      - {center: [30.801, 31.92, 37.502], radius: 3.0}
       - {center: [27.427, 32.181, 35.369], radius: 3.0}
       - {center: [24.053, 32.442, 33.236], radius: 3.0}
       - {center: [42.151, 30.237, 49.349], radius: 3.0}
       - {center: [38.777, 30.498, 47.216], radius: 3.0}
-      - {center: [35.404, 30.759, 45.083], radius: 3.0}
-      - {center: [32.03, 31.02, 42.95], radius: 3.0}
       - {center: [28.656, 31.281, 40.817], radius: 3.0}
       - {center: [25.282, 31.542, 38.684], radius: 3.0}
       - {center: [21.908, 31.803, 36.551], radius: 3.0}
@@ -1889,13 +1840,13 @@ layouts:
       - {center: [17.618, 30.525, 43.182], radius: 3.0}
       - {center: [18.847, 29.625, 48.63], radius: 3.0}
       - {center: [15.473, 29.886, 46.497], radius: 3.0}
-    oracle: {waypoints: [[37.139, 44.401, 44.008], [37.75, 37.75, 37.75], [38.75, 37.75, 36.75], [38.75, 37.25, 36.25], [38.75, 37.75, 35.75], [38.75, 37.25, 35.25], [37.75, 37.25, 34.25], [38.25, 37.25, 33.75], [38.25, 34.75, 31.25], [38.25, 31.75, 30.75], [38.08, 14.542, 38.864]], planned_length: 40.4123, driven_length: 40.8632, optimal_time: 13.6211, step_limit: 82, oracle_steps: 56, min_clearance: 1.7685, buffer: 1.0}
-    metrics: {closest_obstacle: 2.506, average_visibility: 6.6272, dispersion: 1.4888, characteristic_dimension: 6.8319, tortuosity: 1.3331, score: 0.3916}
+    oracle: {waypoints: [[37.139, 44.401, 44.008], [38.08, 14.542, 38.864]], planned_length: 30.3135, driven_length: 28.9909, optimal_time: 9.6636, step_limit: 58, oracle_steps: 30, min_clearance: 2.7925, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.657, average_visibility: 6.874, dispersion: 1.2575, characteristic_dimension: 9.1258, tortuosity: 1.0, score: 0.2816}
   - name: wall_hole-easy-025
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 75
+    step_limit: 69
     start: {position: [40.625, 29.62, 37.925], heading: -2.655, pitch: 0.0}
     target: {center: [9.419, 13.525, 30.681], radius: 2.0}
     obstacles:
@@ -1911,24 +1862,24 @@ layouts:
       - {center: [20.738, 34.614, 24.323], radius: 3.0}
       - {center: [20.282, 33.752, 28.203], radius: 3.0}
       - {center: [19.826, 32.89, 32.082], radius: 3.0}
+      - {center: [19.37, 32.028, 35.961], radius: 3.0}
+      - {center: [18.914, 31.166, 39.841], radius: 3.0}
       - {center: [18.458, 30.305, 43.72], radius: 3.0}
       - {center: [18.002, 29.443, 47.599], radius: 3.0}
       - {center: [23.11, 32.007, 19.899], radius: 3.0}
       - {center: [22.654, 31.145, 23.778], radius: 3.0}
       - {center: [22.198, 30.283, 27.657], radius: 3.0}
       - {center: [21.742, 29.421, 31.537], radius: 3.0}
+      - {center: [20.374, 26.836, 43.175], radius: 3.0}
       - {center: [19.918, 25.974, 47.054], radius: 3.0}
       - {center: [25.026, 28.538, 19.353], radius: 3.0}
       - {center: [24.57, 27.676, 23.232], radius: 3.0}
       - {center: [24.114, 26.814, 27.112], radius: 3.0}
-      - {center: [23.658, 25.952, 30.991], radius: 3.0}
+      - {center: [22.289, 23.367, 42.629], radius: 3.0}
       - {center: [21.833, 22.505, 46.508], radius: 3.0}
       - {center: [26.942, 25.069, 18.808], radius: 3.0}
       - {center: [26.486, 24.207, 22.687], radius: 3.0}
       - {center: [26.029, 23.345, 26.566], radius: 3.0}
-      - {center: [25.573, 22.483, 30.446], radius: 3.0}
-      - {center: [25.117, 21.622, 34.325], radius: 3.0}
-      - {center: [24.661, 20.76, 38.204], radius: 3.0}
       - {center: [24.205, 19.898, 42.084], radius: 3.0}
       - {center: [23.749, 19.036, 45.963], radius: 3.0}
       - {center: [23.293, 18.174, 49.842], radius: 3.0}
@@ -1936,7 +1887,6 @@ layouts:
       - {center: [28.401, 20.738, 22.142], radius: 3.0}
       - {center: [27.945, 19.876, 26.021], radius: 3.0}
       - {center: [27.489, 19.015, 29.9], radius: 3.0}
-      - {center: [27.033, 18.153, 33.78], radius: 3.0}
       - {center: [26.577, 17.291, 37.659], radius: 3.0}
       - {center: [26.121, 16.429, 41.538], radius: 3.0}
       - {center: [25.665, 15.567, 45.418], radius: 3.0}
@@ -1968,8 +1918,8 @@ layouts:
       - {center: [31.868, 6.023, 39.902], radius: 3.0}
       - {center: [31.412, 5.161, 43.782], radius: 3.0}
       - {center: [30.956, 4.299, 47.661], radius: 3.0}
-    oracle: {waypoints: [[40.625, 29.62, 37.925], [22.75, 26.25, 36.75], [20.75, 24.75, 36.25], [9.419, 13.525, 30.681]], planned_length: 37.6713, driven_length: 37.0064, optimal_time: 12.3355, step_limit: 75, oracle_steps: 38, min_clearance: 2.4097, buffer: 1.0}
-    metrics: {closest_obstacle: 2.578, average_visibility: 6.7795, dispersion: 0.8684, characteristic_dimension: 9.1736, tortuosity: 1.0508, score: 0.2862}
+    oracle: {waypoints: [[40.625, 29.62, 37.925], [9.419, 13.525, 30.681]], planned_length: 35.8516, driven_length: 34.2687, optimal_time: 11.4229, step_limit: 69, oracle_steps: 35, min_clearance: 2.4793, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6579, average_visibility: 6.8799, dispersion: 1.0069, characteristic_dimension: 9.2001, tortuosity: 1.0, score: 0.2738}
   - name: wall_hole-easy-026
     dim: 3
     family: wall_hole
@@ -2047,13 +1997,13 @@ layouts:
       - {center: [29.725, 34.629, 48.767], radius: 3.0}
       - {center: [28.13, 30.999, 49.296], radius: 3.0}
       - {center: [26.534, 27.37, 49.824], radius: 3.0}
-    oracle: {waypoints: [[9.26, 37.612, 37.735], [36.786, 24.455, 30.468]], planned_length: 31.3623, driven_length: 30.0961, optimal_time: 10.032, step_limit: 61, oracle_steps: 31, min_clearance: 2.393, buffer: 1.0}
+    oracle: {waypoints: [[9.26, 37.612, 37.735], [36.786, 24.455, 30.468]], planned_length: 31.3623, driven_length: 30.0961, optimal_time: 10.032, step_limit: 61, oracle_steps: 31, min_clearance: 2.393, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.6569, average_visibility: 6.9025, dispersion: 1.0919, characteristic_dimension: 8.889, tortuosity: 1.0, score: 0.2809}
   - name: wall_hole-easy-027
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 76
+    step_limit: 60
     start: {position: [18.544, 22.153, 36.91], heading: -0.184, pitch: 0.0}
     target: {center: [43.324, 6.25, 26.953], radius: 2.0}
     obstacles:
@@ -2081,27 +2031,24 @@ layouts:
       - {center: [19.509, 2.962, 27.573], radius: 3.0}
       - {center: [21.91, 5.423, 29.618], radius: 3.0}
       - {center: [24.311, 7.884, 31.662], radius: 3.0}
-      - {center: [26.711, 10.345, 33.706], radius: 3.0}
-      - {center: [29.112, 12.807, 35.75], radius: 3.0}
-      - {center: [31.513, 15.268, 37.795], radius: 3.0}
       - {center: [33.914, 17.729, 39.839], radius: 3.0}
       - {center: [36.315, 20.19, 41.883], radius: 3.0}
       - {center: [38.716, 22.651, 43.927], radius: 3.0}
       - {center: [19.767, 5.361, 24.383], radius: 3.0}
-      - {center: [26.969, 12.744, 30.516], radius: 3.0}
-      - {center: [29.37, 15.205, 32.56], radius: 3.0}
-      - {center: [31.771, 17.667, 34.604], radius: 3.0}
+      - {center: [22.167, 7.822, 26.427], radius: 3.0}
+      - {center: [24.568, 10.283, 28.471], radius: 3.0}
       - {center: [34.171, 20.128, 36.648], radius: 3.0}
       - {center: [36.572, 22.589, 38.693], radius: 3.0}
       - {center: [38.973, 25.05, 40.737], radius: 3.0}
       - {center: [20.024, 7.76, 21.192], radius: 3.0}
-      - {center: [29.627, 17.604, 29.369], radius: 3.0}
-      - {center: [32.028, 20.065, 31.414], radius: 3.0}
+      - {center: [22.425, 10.221, 23.237], radius: 3.0}
+      - {center: [24.826, 12.682, 25.281], radius: 3.0}
       - {center: [34.429, 22.526, 33.458], radius: 3.0}
       - {center: [36.83, 24.988, 35.502], radius: 3.0}
       - {center: [39.231, 27.449, 37.546], radius: 3.0}
       - {center: [20.282, 10.158, 18.002], radius: 3.0}
       - {center: [22.683, 12.62, 20.046], radius: 3.0}
+      - {center: [25.083, 15.081, 22.09], radius: 3.0}
       - {center: [27.484, 17.542, 24.135], radius: 3.0}
       - {center: [29.885, 20.003, 26.179], radius: 3.0}
       - {center: [32.286, 22.464, 28.223], radius: 3.0}
@@ -2126,13 +2073,13 @@ layouts:
       - {center: [35.202, 29.723, 23.886], radius: 3.0}
       - {center: [37.603, 32.184, 25.931], radius: 3.0}
       - {center: [40.003, 34.645, 27.975], radius: 3.0}
-    oracle: {waypoints: [[18.544, 22.153, 36.91], [22.25, 12.75, 27.25], [23.75, 10.75, 26.25], [28.75, 6.25, 26.75], [43.324, 6.25, 26.953]], planned_length: 37.9943, driven_length: 37.8407, optimal_time: 12.6136, step_limit: 76, oracle_steps: 46, min_clearance: 2.709, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5118, average_visibility: 6.7335, dispersion: 2.0044, characteristic_dimension: 6.9194, tortuosity: 1.2224, score: 0.3861}
+    oracle: {waypoints: [[18.544, 22.153, 36.91], [43.324, 6.25, 26.953]], planned_length: 31.0821, driven_length: 29.5547, optimal_time: 9.8516, step_limit: 60, oracle_steps: 31, min_clearance: 4.7161, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0003, average_visibility: 6.9674, dispersion: 1.1164, characteristic_dimension: 10.3424, tortuosity: 1.0, score: 0.1681}
   - name: wall_hole-easy-028
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 81
+    step_limit: 69
     start: {position: [5.197, 21.76, 8.442], heading: 0.258, pitch: 0.0}
     target: {center: [40.444, 18.886, 13.49], radius: 2.0}
     obstacles:
@@ -2166,45 +2113,41 @@ layouts:
       - {center: [18.716, 8.098, 21.371], radius: 3.0}
       - {center: [19.259, 11.643, 19.598], radius: 3.0}
       - {center: [19.802, 15.187, 17.826], radius: 3.0}
-      - {center: [20.345, 18.732, 16.054], radius: 3.0}
-      - {center: [20.888, 22.277, 14.281], radius: 3.0}
-      - {center: [21.43, 25.821, 12.509], radius: 3.0}
       - {center: [21.973, 29.366, 10.737], radius: 3.0}
       - {center: [22.516, 32.91, 8.964], radius: 3.0}
       - {center: [23.059, 36.455, 7.192], radius: 3.0}
       - {center: [19.074, 6.273, 17.83], radius: 3.0}
       - {center: [19.617, 9.817, 16.057], radius: 3.0}
       - {center: [20.16, 13.362, 14.285], radius: 3.0}
-      - {center: [20.703, 16.906, 12.513], radius: 3.0}
-      - {center: [21.246, 20.451, 10.74], radius: 3.0}
-      - {center: [21.789, 23.996, 8.968], radius: 3.0}
       - {center: [22.332, 27.54, 7.195], radius: 3.0}
       - {center: [22.874, 31.085, 5.423], radius: 3.0}
       - {center: [23.417, 34.629, 3.651], radius: 3.0}
       - {center: [19.433, 4.447, 14.289], radius: 3.0}
       - {center: [19.976, 7.992, 12.516], radius: 3.0}
       - {center: [20.518, 11.536, 10.744], radius: 3.0}
-      - {center: [21.061, 15.081, 8.971], radius: 3.0}
-      - {center: [21.604, 18.626, 7.199], radius: 3.0}
-      - {center: [22.147, 22.17, 5.427], radius: 3.0}
       - {center: [22.69, 25.715, 3.654], radius: 3.0}
       - {center: [23.233, 29.259, 1.882], radius: 3.0}
       - {center: [23.776, 32.804, 0.11], radius: 3.0}
       - {center: [19.791, 2.622, 10.747], radius: 3.0}
       - {center: [20.334, 6.166, 8.975], radius: 3.0}
+      - {center: [20.877, 9.711, 7.203], radius: 3.0}
+      - {center: [21.42, 13.256, 5.43], radius: 3.0}
       - {center: [22.505, 20.345, 1.886], radius: 3.0}
       - {center: [23.048, 23.889, 0.113], radius: 3.0}
       - {center: [20.149, 0.796, 7.206], radius: 3.0}
       - {center: [20.692, 4.341, 5.434], radius: 3.0}
+      - {center: [21.235, 7.885, 3.662], radius: 3.0}
+      - {center: [21.778, 11.43, 1.889], radius: 3.0}
+      - {center: [22.321, 14.975, 0.117], radius: 3.0}
       - {center: [21.05, 2.515, 1.893], radius: 3.0}
       - {center: [21.593, 6.06, 0.121], radius: 3.0}
-    oracle: {waypoints: [[5.197, 21.76, 8.442], [19.25, 15.25, 3.25], [21.25, 14.75, 3.25], [23.25, 14.75, 3.25], [40.444, 18.886, 13.49]], planned_length: 40.8315, driven_length: 40.3613, optimal_time: 13.4538, step_limit: 81, oracle_steps: 44, min_clearance: 2.7405, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5138, average_visibility: 6.6145, dispersion: 1.5717, characteristic_dimension: 5.984, tortuosity: 1.143, score: 0.3842}
+    oracle: {waypoints: [[5.197, 21.76, 8.442], [40.444, 18.886, 13.49]], planned_length: 35.7224, driven_length: 34.2723, optimal_time: 11.4241, step_limit: 69, oracle_steps: 35, min_clearance: 4.7718, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.9993, average_visibility: 6.9547, dispersion: 0.9769, characteristic_dimension: 10.3335, tortuosity: 1.0, score: 0.1651}
   - name: wall_hole-easy-029
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 69
+    step_limit: 61
     start: {position: [43.817, 40.272, 32.062], heading: -2.362, pitch: 0.0}
     target: {center: [23.614, 16.302, 28.526], radius: 2.0}
     obstacles:
@@ -2222,6 +2165,8 @@ layouts:
       - {center: [44.25, 19.612, 35.01], radius: 3.0}
       - {center: [43.748, 20.603, 31.167], radius: 3.0}
       - {center: [43.246, 21.593, 27.324], radius: 3.0}
+      - {center: [42.744, 22.583, 23.481], radius: 3.0}
+      - {center: [42.242, 23.573, 19.638], radius: 3.0}
       - {center: [41.74, 24.563, 15.795], radius: 3.0}
       - {center: [41.237, 25.553, 11.952], radius: 3.0}
       - {center: [42.224, 20.037, 43.711], radius: 3.0}
@@ -2229,30 +2174,25 @@ layouts:
       - {center: [41.22, 22.017, 36.025], radius: 3.0}
       - {center: [40.717, 23.007, 32.182], radius: 3.0}
       - {center: [40.215, 23.997, 28.34], radius: 3.0}
+      - {center: [39.713, 24.987, 24.497], radius: 3.0}
+      - {center: [39.211, 25.977, 20.654], radius: 3.0}
       - {center: [38.709, 26.968, 16.811], radius: 3.0}
       - {center: [38.207, 27.958, 12.968], radius: 3.0}
       - {center: [39.193, 22.442, 44.727], radius: 3.0}
       - {center: [38.691, 23.432, 40.884], radius: 3.0}
       - {center: [38.189, 24.422, 37.041], radius: 3.0}
-      - {center: [37.687, 25.412, 33.198], radius: 3.0}
-      - {center: [37.184, 26.402, 29.355], radius: 3.0}
+      - {center: [36.18, 28.382, 21.669], radius: 3.0}
       - {center: [35.678, 29.372, 17.827], radius: 3.0}
       - {center: [35.176, 30.362, 13.984], radius: 3.0}
       - {center: [36.162, 24.846, 45.742], radius: 3.0}
       - {center: [35.66, 25.837, 41.899], radius: 3.0}
       - {center: [35.158, 26.827, 38.056], radius: 3.0}
-      - {center: [34.656, 27.817, 34.214], radius: 3.0}
-      - {center: [34.154, 28.807, 30.371], radius: 3.0}
-      - {center: [33.651, 29.797, 26.528], radius: 3.0}
       - {center: [33.149, 30.787, 22.685], radius: 3.0}
       - {center: [32.647, 31.777, 18.842], radius: 3.0}
       - {center: [32.145, 32.767, 14.999], radius: 3.0}
       - {center: [33.131, 27.251, 46.758], radius: 3.0}
       - {center: [32.629, 28.241, 42.915], radius: 3.0}
       - {center: [32.127, 29.231, 39.072], radius: 3.0}
-      - {center: [31.625, 30.221, 35.229], radius: 3.0}
-      - {center: [31.123, 31.211, 31.386], radius: 3.0}
-      - {center: [30.621, 32.202, 27.544], radius: 3.0}
       - {center: [30.118, 33.192, 23.701], radius: 3.0}
       - {center: [29.616, 34.182, 19.858], radius: 3.0}
       - {center: [29.114, 35.172, 16.015], radius: 3.0}
@@ -2283,13 +2223,13 @@ layouts:
       - {center: [21.026, 40.406, 26.747], radius: 3.0}
       - {center: [20.524, 41.396, 22.905], radius: 3.0}
       - {center: [20.022, 42.386, 19.062], radius: 3.0}
-    oracle: {waypoints: [[43.817, 40.272, 32.062], [38.25, 27.75, 23.75], [36.25, 25.25, 23.75], [23.614, 16.302, 28.526]], planned_length: 35.4323, driven_length: 34.4262, optimal_time: 11.4754, step_limit: 69, oracle_steps: 40, min_clearance: 2.669, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5669, average_visibility: 6.6761, dispersion: 1.4033, characteristic_dimension: 6.8355, tortuosity: 1.1232, score: 0.3577}
+    oracle: {waypoints: [[43.817, 40.272, 32.062], [23.614, 16.302, 28.526]], planned_length: 31.5472, driven_length: 30.458, optimal_time: 10.1527, step_limit: 61, oracle_steps: 31, min_clearance: 4.8526, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.9998, average_visibility: 6.9512, dispersion: 1.2656, characteristic_dimension: 10.5203, tortuosity: 1.0, score: 0.169}
   - name: wall_hole-easy-030
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 60
+    step_limit: 61
     start: {position: [25.335, 19.646, 27.128], heading: 2.117, pitch: 0.0}
     target: {center: [7.113, 43.918, 34.099], radius: 2.0}
     obstacles:
@@ -2314,27 +2254,26 @@ layouts:
       - {center: [6.733, 22.414, 36.129], radius: 3.0}
       - {center: [8.008, 24.314, 32.848], radius: 3.0}
       - {center: [9.284, 26.214, 29.568], radius: 3.0}
+      - {center: [10.559, 28.114, 26.287], radius: 3.0}
+      - {center: [11.835, 30.014, 23.006], radius: 3.0}
+      - {center: [13.11, 31.914, 19.725], radius: 3.0}
       - {center: [14.386, 33.814, 16.445], radius: 3.0}
       - {center: [15.662, 35.714, 13.164], radius: 3.0}
       - {center: [8.439, 22.149, 41.516], radius: 3.0}
       - {center: [9.715, 24.049, 38.235], radius: 3.0}
       - {center: [10.991, 25.948, 34.954], radius: 3.0}
-      - {center: [12.266, 27.848, 31.674], radius: 3.0}
+      - {center: [16.093, 33.548, 21.831], radius: 3.0}
       - {center: [17.368, 35.448, 18.551], radius: 3.0}
       - {center: [18.644, 37.348, 15.27], radius: 3.0}
       - {center: [11.422, 23.783, 43.622], radius: 3.0}
       - {center: [12.697, 25.683, 40.341], radius: 3.0}
       - {center: [13.973, 27.583, 37.06], radius: 3.0}
-      - {center: [15.249, 29.482, 33.779], radius: 3.0}
       - {center: [19.075, 35.182, 23.937], radius: 3.0}
       - {center: [20.351, 37.082, 20.656], radius: 3.0}
       - {center: [21.626, 38.982, 17.376], radius: 3.0}
       - {center: [14.404, 25.417, 45.728], radius: 3.0}
       - {center: [15.68, 27.317, 42.447], radius: 3.0}
       - {center: [16.955, 29.217, 39.166], radius: 3.0}
-      - {center: [18.231, 31.117, 35.885], radius: 3.0}
-      - {center: [19.507, 33.016, 32.605], radius: 3.0}
-      - {center: [20.782, 34.916, 29.324], radius: 3.0}
       - {center: [22.058, 36.816, 26.043], radius: 3.0}
       - {center: [23.333, 38.716, 22.762], radius: 3.0}
       - {center: [24.609, 40.616, 19.482], radius: 3.0}
@@ -2364,13 +2303,13 @@ layouts:
       - {center: [31.005, 41.719, 32.361], radius: 3.0}
       - {center: [32.28, 43.619, 29.08], radius: 3.0}
       - {center: [33.556, 45.518, 25.799], radius: 3.0}
-    oracle: {waypoints: [[25.335, 19.646, 27.128], [14.75, 31.75, 28.25], [7.113, 43.918, 34.099]], planned_length: 31.6297, driven_length: 29.9263, optimal_time: 9.9754, step_limit: 60, oracle_steps: 31, min_clearance: 2.6916, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6576, average_visibility: 6.7783, dispersion: 1.4115, characteristic_dimension: 9.2218, tortuosity: 1.0157, score: 0.2895}
+    oracle: {waypoints: [[25.335, 19.646, 27.128], [7.113, 43.918, 34.099]], planned_length: 31.1411, driven_length: 30.1268, optimal_time: 10.0423, step_limit: 61, oracle_steps: 31, min_clearance: 4.8242, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0003, average_visibility: 6.9612, dispersion: 1.1799, characteristic_dimension: 12.3555, tortuosity: 1.0, score: 0.1332}
   - name: wall_hole-easy-031
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 71
+    step_limit: 68
     start: {position: [43.445, 43.934, 34.722], heading: -2.943, pitch: 0.0}
     target: {center: [11.319, 34.746, 24.916], radius: 2.0}
     obstacles:
@@ -2392,17 +2331,15 @@ layouts:
       - {center: [34.51, 31.927, 16.889], radius: 3.0}
       - {center: [32.967, 34.551, 19.483], radius: 3.0}
       - {center: [31.425, 37.176, 22.078], radius: 3.0}
-      - {center: [28.339, 42.426, 27.266], radius: 3.0}
-      - {center: [26.797, 45.051, 29.86], radius: 3.0}
       - {center: [25.254, 47.676, 32.455], radius: 3.0}
       - {center: [34.455, 29.099, 19.718], radius: 3.0}
       - {center: [32.913, 31.724, 22.312], radius: 3.0}
-      - {center: [26.742, 42.223, 32.689], radius: 3.0}
+      - {center: [31.37, 34.349, 24.906], radius: 3.0}
       - {center: [25.2, 44.848, 35.283], radius: 3.0}
       - {center: [23.657, 47.473, 37.878], radius: 3.0}
       - {center: [34.401, 26.271, 22.546], radius: 3.0}
       - {center: [32.858, 28.896, 25.141], radius: 3.0}
-      - {center: [26.687, 39.396, 35.518], radius: 3.0}
+      - {center: [31.315, 31.521, 27.735], radius: 3.0}
       - {center: [25.145, 42.02, 38.112], radius: 3.0}
       - {center: [23.602, 44.645, 40.706], radius: 3.0}
       - {center: [22.06, 47.27, 43.3], radius: 3.0}
@@ -2432,13 +2369,13 @@ layouts:
       - {center: [26.523, 30.912, 44.003], radius: 3.0}
       - {center: [24.981, 33.537, 46.598], radius: 3.0}
       - {center: [23.438, 36.162, 49.192], radius: 3.0}
-    oracle: {waypoints: [[43.445, 43.934, 34.722], [28.75, 35.75, 26.75], [11.319, 34.746, 24.916]], planned_length: 36.1698, driven_length: 35.2694, optimal_time: 11.7565, step_limit: 71, oracle_steps: 38, min_clearance: 2.3181, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5208, average_visibility: 6.8331, dispersion: 1.1689, characteristic_dimension: 8.3648, tortuosity: 1.0387, score: 0.3068}
+    oracle: {waypoints: [[43.445, 43.934, 34.722], [11.319, 34.746, 24.916]], planned_length: 34.8232, driven_length: 33.781, optimal_time: 11.2603, step_limit: 68, oracle_steps: 35, min_clearance: 4.786, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9691, dispersion: 0.8747, characteristic_dimension: 10.0024, tortuosity: 1.0, score: 0.1682}
   - name: wall_hole-easy-032
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 75
+    step_limit: 61
     start: {position: [25.614, 5.74, 13.307], heading: 1.886, pitch: 0.0}
     target: {center: [30.837, 36.723, 11.377], radius: 2.0}
     obstacles:
@@ -2451,33 +2388,28 @@ layouts:
       - {center: [9.334, 23.018, 18.906], radius: 3.0}
       - {center: [11.521, 22.444, 15.606], radius: 3.0}
       - {center: [13.708, 21.87, 12.307], radius: 3.0}
+      - {center: [15.895, 21.295, 9.007], radius: 3.0}
+      - {center: [18.082, 20.721, 5.708], radius: 3.0}
+      - {center: [20.27, 20.147, 2.408], radius: 3.0}
       - {center: [12.617, 22.605, 21.153], radius: 3.0}
       - {center: [14.804, 22.031, 17.854], radius: 3.0}
       - {center: [16.991, 21.456, 14.554], radius: 3.0}
       - {center: [19.178, 20.882, 11.255], radius: 3.0}
+      - {center: [23.552, 19.734, 4.656], radius: 3.0}
       - {center: [25.739, 19.159, 1.356], radius: 3.0}
       - {center: [15.899, 22.191, 23.401], radius: 3.0}
       - {center: [18.086, 21.617, 20.102], radius: 3.0}
       - {center: [20.274, 21.043, 16.802], radius: 3.0}
-      - {center: [22.461, 20.469, 13.503], radius: 3.0}
-      - {center: [24.648, 19.895, 10.203], radius: 3.0}
-      - {center: [26.835, 19.32, 6.904], radius: 3.0}
       - {center: [29.022, 18.746, 3.604], radius: 3.0}
       - {center: [31.209, 18.172, 0.305], radius: 3.0}
       - {center: [19.182, 21.778, 25.649], radius: 3.0}
       - {center: [21.369, 21.204, 22.35], radius: 3.0}
       - {center: [23.556, 20.63, 19.05], radius: 3.0}
-      - {center: [25.743, 20.055, 15.751], radius: 3.0}
-      - {center: [27.93, 19.481, 12.451], radius: 3.0}
-      - {center: [30.118, 18.907, 9.152], radius: 3.0}
       - {center: [32.305, 18.333, 5.852], radius: 3.0}
       - {center: [34.492, 17.758, 2.553], radius: 3.0}
       - {center: [22.465, 21.365, 27.897], radius: 3.0}
       - {center: [24.652, 20.791, 24.598], radius: 3.0}
       - {center: [26.839, 20.216, 21.298], radius: 3.0}
-      - {center: [29.026, 19.642, 17.999], radius: 3.0}
-      - {center: [31.213, 19.068, 14.699], radius: 3.0}
-      - {center: [33.4, 18.494, 11.4], radius: 3.0}
       - {center: [35.587, 17.919, 8.1], radius: 3.0}
       - {center: [37.775, 17.345, 4.801], radius: 3.0}
       - {center: [39.962, 16.771, 1.501], radius: 3.0}
@@ -2508,13 +2440,13 @@ layouts:
       - {center: [45.436, 16.68, 14.844], radius: 3.0}
       - {center: [47.623, 16.105, 11.544], radius: 3.0}
       - {center: [49.81, 15.531, 8.245], radius: 3.0}
-    oracle: {waypoints: [[25.614, 5.74, 13.307], [21.25, 18.25, 5.75], [21.25, 21.25, 5.75], [22.25, 22.75, 5.75], [30.837, 36.723, 11.377]], planned_length: 37.3948, driven_length: 37.0927, optimal_time: 12.3642, step_limit: 75, oracle_steps: 42, min_clearance: 2.7034, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5441, average_visibility: 6.6872, dispersion: 1.4746, characteristic_dimension: 6.8023, tortuosity: 1.1879, score: 0.3703}
+    oracle: {waypoints: [[25.614, 5.74, 13.307], [30.837, 36.723, 11.377]], planned_length: 31.4794, driven_length: 30.1301, optimal_time: 10.0434, step_limit: 61, oracle_steps: 31, min_clearance: 4.9208, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9515, dispersion: 0.7717, characteristic_dimension: 10.902, tortuosity: 1.0, score: 0.1497}
   - name: wall_hole-easy-033
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 81
+    step_limit: 70
     start: {position: [21.616, 12.602, 26.412], heading: 1.193, pitch: 0.0}
     target: {center: [35.192, 44.116, 16.397], radius: 2.0}
     obstacles:
@@ -2548,27 +2480,24 @@ layouts:
       - {center: [21.33, 26.596, 6.61], radius: 3.0}
       - {center: [23.782, 26.544, 9.77], radius: 3.0}
       - {center: [26.234, 26.491, 12.93], radius: 3.0}
-      - {center: [28.686, 26.439, 16.09], radius: 3.0}
-      - {center: [31.138, 26.387, 19.25], radius: 3.0}
-      - {center: [33.59, 26.335, 22.41], radius: 3.0}
       - {center: [36.042, 26.282, 25.569], radius: 3.0}
       - {center: [38.495, 26.23, 28.729], radius: 3.0}
       - {center: [40.947, 26.178, 31.889], radius: 3.0}
       - {center: [18.559, 28.483, 8.792], radius: 3.0}
-      - {center: [25.915, 28.326, 18.272], radius: 3.0}
-      - {center: [28.367, 28.274, 21.431], radius: 3.0}
-      - {center: [30.819, 28.222, 24.591], radius: 3.0}
+      - {center: [21.011, 28.431, 11.952], radius: 3.0}
+      - {center: [23.463, 28.378, 15.112], radius: 3.0}
       - {center: [33.271, 28.17, 27.751], radius: 3.0}
       - {center: [35.723, 28.117, 30.911], radius: 3.0}
       - {center: [38.176, 28.065, 34.071], radius: 3.0}
       - {center: [15.787, 30.37, 10.974], radius: 3.0}
-      - {center: [25.596, 30.161, 23.613], radius: 3.0}
-      - {center: [28.048, 30.109, 26.773], radius: 3.0}
+      - {center: [18.24, 30.318, 14.134], radius: 3.0}
+      - {center: [20.692, 30.266, 17.293], radius: 3.0}
       - {center: [30.5, 30.057, 29.933], radius: 3.0}
       - {center: [32.952, 30.005, 33.092], radius: 3.0}
       - {center: [35.404, 29.952, 36.252], radius: 3.0}
       - {center: [13.016, 32.257, 13.155], radius: 3.0}
       - {center: [15.469, 32.205, 16.315], radius: 3.0}
+      - {center: [17.921, 32.153, 19.475], radius: 3.0}
       - {center: [20.373, 32.101, 22.635], radius: 3.0}
       - {center: [22.825, 32.048, 25.795], radius: 3.0}
       - {center: [25.277, 31.996, 28.954], radius: 3.0}
@@ -2593,13 +2522,13 @@ layouts:
       - {center: [22.187, 35.718, 36.478], radius: 3.0}
       - {center: [24.639, 35.666, 39.637], radius: 3.0}
       - {center: [27.091, 35.614, 42.797], radius: 3.0}
-    oracle: {waypoints: [[21.616, 12.602, 26.412], [21.25, 27.25, 15.25], [21.25, 30.25, 15.25], [23.25, 32.25, 15.25], [35.192, 44.116, 16.397]], planned_length: 41.1221, driven_length: 40.3507, optimal_time: 13.4502, step_limit: 81, oracle_steps: 47, min_clearance: 2.5431, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5528, average_visibility: 6.7708, dispersion: 1.3574, characteristic_dimension: 7.0605, tortuosity: 1.1504, score: 0.3545}
+    oracle: {waypoints: [[21.616, 12.602, 26.412], [35.192, 44.116, 16.397]], planned_length: 35.7455, driven_length: 34.7858, optimal_time: 11.5953, step_limit: 70, oracle_steps: 36, min_clearance: 4.8106, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9676, dispersion: 0.7963, characteristic_dimension: 10.2203, tortuosity: 1.0, score: 0.1623}
   - name: wall_hole-easy-034
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 72
+    step_limit: 67
     start: {position: [5.177, 44.043, 27.152], heading: -0.139, pitch: 0.0}
     target: {center: [38.555, 35.897, 29.919], radius: 2.0}
     obstacles:
@@ -2615,25 +2544,19 @@ layouts:
       - {center: [23.992, 35.961, 14.715], radius: 3.0}
       - {center: [23.209, 32.285, 13.345], radius: 3.0}
       - {center: [22.425, 28.609, 11.976], radius: 3.0}
-      - {center: [24.941, 42.049, 21.199], radius: 3.0}
+      - {center: [26.508, 49.4, 23.938], radius: 3.0}
       - {center: [24.157, 38.373, 19.829], radius: 3.0}
       - {center: [23.374, 34.697, 18.459], radius: 3.0}
       - {center: [22.59, 31.022, 17.09], radius: 3.0}
       - {center: [21.807, 27.346, 15.72], radius: 3.0}
-      - {center: [24.322, 40.785, 24.943], radius: 3.0}
-      - {center: [23.538, 37.11, 23.574], radius: 3.0}
       - {center: [22.755, 33.434, 22.204], radius: 3.0}
       - {center: [21.971, 29.758, 20.834], radius: 3.0}
       - {center: [21.188, 26.083, 19.465], radius: 3.0}
-      - {center: [23.703, 39.522, 28.688], radius: 3.0}
-      - {center: [22.92, 35.846, 27.318], radius: 3.0}
       - {center: [22.136, 32.171, 25.948], radius: 3.0}
       - {center: [21.352, 28.495, 24.579], radius: 3.0}
       - {center: [20.569, 24.819, 23.209], radius: 3.0}
       - {center: [25.435, 49.285, 36.541], radius: 3.0}
       - {center: [24.651, 45.61, 35.171], radius: 3.0}
-      - {center: [23.868, 41.934, 33.802], radius: 3.0}
-      - {center: [23.084, 38.259, 32.432], radius: 3.0}
       - {center: [22.301, 34.583, 31.062], radius: 3.0}
       - {center: [21.517, 30.907, 29.693], radius: 3.0}
       - {center: [20.734, 27.232, 28.323], radius: 3.0}
@@ -2663,8 +2586,8 @@ layouts:
       - {center: [19.661, 27.117, 40.926], radius: 3.0}
       - {center: [18.877, 23.442, 39.557], radius: 3.0}
       - {center: [18.094, 19.766, 38.187], radius: 3.0}
-    oracle: {waypoints: [[5.177, 44.043, 27.152], [24.75, 45.25, 28.25], [26.75, 44.25, 29.25], [38.555, 35.897, 29.919]], planned_length: 36.5672, driven_length: 35.8549, optimal_time: 11.9516, step_limit: 72, oracle_steps: 37, min_clearance: 2.4873, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.6591, dispersion: 1.8198, characteristic_dimension: 7.5195, tortuosity: 1.0609, score: 0.3481}
+    oracle: {waypoints: [[5.177, 44.043, 27.152], [38.555, 35.897, 29.919]], planned_length: 34.4689, driven_length: 33.4775, optimal_time: 11.1592, step_limit: 67, oracle_steps: 34, min_clearance: 2.665, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6571, average_visibility: 6.9094, dispersion: 1.1079, characteristic_dimension: 9.7493, tortuosity: 1.0, score: 0.2655}
   - name: wall_hole-easy-035
     dim: 3
     family: wall_hole
@@ -2732,7 +2655,7 @@ layouts:
       - {center: [44.479, 28.816, 40.399], radius: 3.0}
       - {center: [43.384, 27.454, 43.997], radius: 3.0}
       - {center: [42.29, 26.092, 47.595], radius: 3.0}
-    oracle: {waypoints: [[24.979, 40.585, 43.367], [31.959, 9.913, 33.88]], planned_length: 32.8557, driven_length: 31.7597, optimal_time: 10.5866, step_limit: 64, oracle_steps: 33, min_clearance: 4.7905, buffer: 1.0}
+    oracle: {waypoints: [[24.979, 40.585, 43.367], [31.959, 9.913, 33.88]], planned_length: 32.8557, driven_length: 31.7597, optimal_time: 10.5866, step_limit: 64, oracle_steps: 33, min_clearance: 4.7905, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 5.0, average_visibility: 6.9561, dispersion: 1.1429, characteristic_dimension: 10.2201, tortuosity: 1.0, score: 0.1713}
   - name: wall_hole-easy-036
     dim: 3
@@ -2790,7 +2713,7 @@ layouts:
       - {center: [19.376, 20.199, 28.708], radius: 3.0}
       - {center: [18.114, 16.477, 29.451], radius: 3.0}
       - {center: [16.852, 12.754, 30.194], radius: 3.0}
-    oracle: {waypoints: [[42.172, 23.68, 41.787], [8.312, 35.571, 43.861]], planned_length: 35.9471, driven_length: 34.4777, optimal_time: 11.4926, step_limit: 69, oracle_steps: 35, min_clearance: 4.9673, buffer: 1.0}
+    oracle: {waypoints: [[42.172, 23.68, 41.787], [8.312, 35.571, 43.861]], planned_length: 35.9471, driven_length: 34.4777, optimal_time: 11.4926, step_limit: 69, oracle_steps: 35, min_clearance: 4.9673, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 5.0, average_visibility: 6.9426, dispersion: 1.3011, characteristic_dimension: 10.582, tortuosity: 1.0, score: 0.169}
   - name: wall_hole-easy-037
     dim: 3
@@ -2843,7 +2766,7 @@ layouts:
       - {center: [19.852, 31.898, 27.814], radius: 3.0}
       - {center: [19.095, 27.976, 27.61], radius: 3.0}
       - {center: [18.339, 24.053, 27.406], radius: 3.0}
-    oracle: {waypoints: [[5.173, 43.7, 12.183], [36.729, 37.608, 12.297]], planned_length: 32.1389, driven_length: 30.4966, optimal_time: 10.1655, step_limit: 61, oracle_steps: 31, min_clearance: 4.9281, buffer: 1.0}
+    oracle: {waypoints: [[5.173, 43.7, 12.183], [36.729, 37.608, 12.297]], planned_length: 32.1389, driven_length: 30.4966, optimal_time: 10.1655, step_limit: 61, oracle_steps: 31, min_clearance: 4.9281, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.9995, average_visibility: 6.9248, dispersion: 1.3436, characteristic_dimension: 10.5737, tortuosity: 1.0, score: 0.1708}
   - name: wall_hole-easy-038
     dim: 3
@@ -2916,7 +2839,7 @@ layouts:
       - {center: [41.17, 11.931, 29.349], radius: 3.0}
       - {center: [43.045, 9.263, 31.666], radius: 3.0}
       - {center: [44.92, 6.596, 33.982], radius: 3.0}
-    oracle: {waypoints: [[38.837, 32.484, 41.09], [15.124, 8.051, 32.151]], planned_length: 35.202, driven_length: 33.9494, optimal_time: 11.3165, step_limit: 68, oracle_steps: 35, min_clearance: 4.7465, buffer: 1.0}
+    oracle: {waypoints: [[38.837, 32.484, 41.09], [15.124, 8.051, 32.151]], planned_length: 35.202, driven_length: 33.9494, optimal_time: 11.3165, step_limit: 68, oracle_steps: 35, min_clearance: 4.7465, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 4.9995, average_visibility: 6.9742, dispersion: 0.9906, characteristic_dimension: 11.7836, tortuosity: 1.0, score: 0.1385}
   - name: wall_hole-easy-039
     dim: 3
@@ -2998,13 +2921,13 @@ layouts:
       - {center: [25.542, 12.353, 39.735], radius: 3.0}
       - {center: [25.888, 13.423, 43.574], radius: 3.0}
       - {center: [26.234, 14.493, 47.412], radius: 3.0}
-    oracle: {waypoints: [[38.704, 26.931, 26.149], [5.814, 24.069, 29.912]], planned_length: 33.2281, driven_length: 31.366, optimal_time: 10.4553, step_limit: 63, oracle_steps: 32, min_clearance: 4.8011, buffer: 1.0}
+    oracle: {waypoints: [[38.704, 26.931, 26.149], [5.814, 24.069, 29.912]], planned_length: 33.2281, driven_length: 31.366, optimal_time: 10.4553, step_limit: 63, oracle_steps: 32, min_clearance: 4.8011, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 5.0002, average_visibility: 6.9376, dispersion: 0.9303, characteristic_dimension: 10.3139, tortuosity: 1.0, score: 0.1648}
   - name: wall_hole-easy-040
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 79
+    step_limit: 66
     start: {position: [42.473, 25.926, 27.83], heading: -2.419, pitch: 0.0}
     target: {center: [10.788, 18.386, 38.399], radius: 2.0}
     obstacles:
@@ -3038,23 +2961,19 @@ layouts:
       - {center: [31.981, 6.645, 35.029], radius: 3.0}
       - {center: [30.671, 10.142, 33.596], radius: 3.0}
       - {center: [29.361, 13.639, 32.163], radius: 3.0}
-      - {center: [28.051, 17.137, 30.731], radius: 3.0}
-      - {center: [26.741, 20.634, 29.298], radius: 3.0}
-      - {center: [25.431, 24.131, 27.865], radius: 3.0}
+      - {center: [24.121, 27.629, 26.433], radius: 3.0}
+      - {center: [22.811, 31.126, 25.0], radius: 3.0}
       - {center: [21.501, 34.623, 23.567], radius: 3.0}
       - {center: [32.745, 8.375, 38.553], radius: 3.0}
       - {center: [31.435, 11.872, 37.121], radius: 3.0}
       - {center: [30.125, 15.369, 35.688], radius: 3.0}
-      - {center: [28.815, 18.867, 34.255], radius: 3.0}
-      - {center: [27.505, 22.364, 32.823], radius: 3.0}
-      - {center: [26.195, 25.861, 31.39], radius: 3.0}
+      - {center: [23.575, 32.856, 28.525], radius: 3.0}
       - {center: [22.265, 36.353, 27.092], radius: 3.0}
       - {center: [33.509, 10.105, 42.078], radius: 3.0}
       - {center: [32.199, 13.602, 40.645], radius: 3.0}
       - {center: [30.889, 17.099, 39.213], radius: 3.0}
-      - {center: [29.579, 20.597, 37.78], radius: 3.0}
-      - {center: [28.269, 24.094, 36.347], radius: 3.0}
-      - {center: [26.959, 27.591, 34.915], radius: 3.0}
+      - {center: [25.649, 31.089, 33.482], radius: 3.0}
+      - {center: [24.339, 34.586, 32.049], radius: 3.0}
       - {center: [23.029, 38.083, 30.617], radius: 3.0}
       - {center: [34.273, 11.835, 45.603], radius: 3.0}
       - {center: [32.963, 15.332, 44.17], radius: 3.0}
@@ -3081,13 +3000,13 @@ layouts:
       - {center: [27.941, 36.279, 44.056], radius: 3.0}
       - {center: [26.631, 39.776, 42.623], radius: 3.0}
       - {center: [25.321, 43.274, 41.191], radius: 3.0}
-    oracle: {waypoints: [[42.473, 25.926, 27.83], [25.75, 29.75, 27.25], [22.75, 29.25, 27.75], [10.788, 18.386, 38.399]], planned_length: 39.5991, driven_length: 39.4392, optimal_time: 13.1464, step_limit: 79, oracle_steps: 43, min_clearance: 2.3994, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5054, average_visibility: 6.7197, dispersion: 1.2958, characteristic_dimension: 6.8221, tortuosity: 1.1565, score: 0.3614}
+    oracle: {waypoints: [[42.473, 25.926, 27.83], [10.788, 18.386, 38.399]], planned_length: 34.2417, driven_length: 32.6896, optimal_time: 10.8965, step_limit: 66, oracle_steps: 34, min_clearance: 4.7949, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0001, average_visibility: 6.963, dispersion: 1.0531, characteristic_dimension: 10.6105, tortuosity: 1.0, score: 0.1617}
   - name: wall_hole-easy-041
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 80
+    step_limit: 67
     start: {position: [5.579, 31.459, 6.587], heading: -0.293, pitch: 0.0}
     target: {center: [39.713, 32.363, 13.997], radius: 2.0}
     obstacles:
@@ -3107,23 +3026,18 @@ layouts:
       - {center: [21.948, 14.257, 13.141], radius: 3.0}
       - {center: [24.12, 39.253, 0.083], radius: 3.0}
       - {center: [23.703, 36.017, 2.399], radius: 3.0}
-      - {center: [23.286, 32.782, 4.714], radius: 3.0}
-      - {center: [22.869, 29.547, 7.029], radius: 3.0}
-      - {center: [22.453, 26.312, 9.344], radius: 3.0}
+      - {center: [22.036, 23.077, 11.66], radius: 3.0}
+      - {center: [21.619, 19.842, 13.975], radius: 3.0}
       - {center: [21.202, 16.607, 16.29], radius: 3.0}
       - {center: [23.791, 44.838, 0.918], radius: 3.0}
       - {center: [23.374, 41.603, 3.233], radius: 3.0}
       - {center: [22.957, 38.368, 5.548], radius: 3.0}
-      - {center: [22.54, 35.133, 7.864], radius: 3.0}
-      - {center: [22.124, 31.898, 10.179], radius: 3.0}
-      - {center: [21.707, 28.662, 12.494], radius: 3.0}
+      - {center: [21.29, 25.427, 14.809], radius: 3.0}
+      - {center: [20.873, 22.192, 17.125], radius: 3.0}
       - {center: [20.456, 18.957, 19.44], radius: 3.0}
       - {center: [23.045, 47.188, 4.067], radius: 3.0}
       - {center: [22.628, 43.953, 6.383], radius: 3.0}
       - {center: [22.211, 40.718, 8.698], radius: 3.0}
-      - {center: [21.795, 37.483, 11.013], radius: 3.0}
-      - {center: [21.378, 34.248, 13.328], radius: 3.0}
-      - {center: [20.961, 31.013, 15.644], radius: 3.0}
       - {center: [20.544, 27.778, 17.959], radius: 3.0}
       - {center: [20.127, 24.542, 20.274], radius: 3.0}
       - {center: [19.71, 21.307, 22.589], radius: 3.0}
@@ -3151,13 +3065,13 @@ layouts:
       - {center: [18.306, 34.828, 27.408], radius: 3.0}
       - {center: [17.889, 31.593, 29.723], radius: 3.0}
       - {center: [17.472, 28.358, 32.038], radius: 3.0}
-    oracle: {waypoints: [[5.579, 31.459, 6.587], [20.25, 23.25, 14.25], [23.25, 23.25, 14.25], [39.713, 32.363, 13.997]], planned_length: 40.2942, driven_length: 39.9319, optimal_time: 13.3106, step_limit: 80, oracle_steps: 43, min_clearance: 2.5495, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5316, average_visibility: 6.6955, dispersion: 1.3742, characteristic_dimension: 6.7187, tortuosity: 1.1532, score: 0.3645}
+    oracle: {waypoints: [[5.579, 31.459, 6.587], [39.713, 32.363, 13.997]], planned_length: 34.9407, driven_length: 33.2146, optimal_time: 11.0715, step_limit: 67, oracle_steps: 34, min_clearance: 4.7512, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.9993, average_visibility: 6.9522, dispersion: 0.7423, characteristic_dimension: 10.5568, tortuosity: 1.0, score: 0.1553}
   - name: wall_hole-easy-042
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 58
+    step_limit: 59
     start: {position: [10.423, 14.584, 38.029], heading: -0.444, pitch: 0.0}
     target: {center: [39.676, 13.158, 31.519], radius: 2.0}
     obstacles:
@@ -3191,25 +3105,24 @@ layouts:
       - {center: [29.517, 26.65, 44.342], radius: 3.0}
       - {center: [28.713, 24.23, 41.26], radius: 3.0}
       - {center: [27.909, 21.811, 38.178], radius: 3.0}
-      - {center: [27.105, 19.391, 35.096], radius: 3.0}
-      - {center: [26.301, 16.971, 32.014], radius: 3.0}
-      - {center: [25.497, 14.552, 28.932], radius: 3.0}
       - {center: [24.693, 12.132, 25.85], radius: 3.0}
       - {center: [23.889, 9.712, 22.768], radius: 3.0}
       - {center: [23.086, 7.293, 19.686], radius: 3.0}
       - {center: [29.895, 23.471, 46.739], radius: 3.0}
       - {center: [29.091, 21.051, 43.657], radius: 3.0}
-      - {center: [25.876, 11.372, 31.329], radius: 3.0}
+      - {center: [28.288, 18.631, 40.575], radius: 3.0}
       - {center: [25.072, 8.952, 28.247], radius: 3.0}
       - {center: [24.268, 6.533, 25.165], radius: 3.0}
       - {center: [23.464, 4.113, 22.083], radius: 3.0}
       - {center: [30.274, 20.291, 49.137], radius: 3.0}
       - {center: [29.47, 17.871, 46.055], radius: 3.0}
-      - {center: [26.255, 8.193, 33.727], radius: 3.0}
+      - {center: [28.666, 15.452, 42.973], radius: 3.0}
       - {center: [25.451, 5.773, 30.645], radius: 3.0}
       - {center: [24.647, 3.353, 27.563], radius: 3.0}
       - {center: [23.843, 0.934, 24.481], radius: 3.0}
       - {center: [29.849, 14.692, 48.452], radius: 3.0}
+      - {center: [29.045, 12.272, 45.37], radius: 3.0}
+      - {center: [28.241, 9.853, 42.288], radius: 3.0}
       - {center: [27.437, 7.433, 39.206], radius: 3.0}
       - {center: [26.633, 5.013, 36.124], radius: 3.0}
       - {center: [25.829, 2.594, 33.042], radius: 3.0}
@@ -3220,13 +3133,13 @@ layouts:
       - {center: [27.012, 1.834, 38.521], radius: 3.0}
       - {center: [28.998, 3.494, 47.083], radius: 3.0}
       - {center: [28.194, 1.074, 44.001], radius: 3.0}
-    oracle: {waypoints: [[10.423, 14.584, 38.029], [28.25, 13.25, 36.25], [39.676, 13.158, 31.519]], planned_length: 30.3322, driven_length: 28.8278, optimal_time: 9.6093, step_limit: 58, oracle_steps: 30, min_clearance: 2.3393, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5132, average_visibility: 6.7374, dispersion: 1.2195, characteristic_dimension: 6.8877, tortuosity: 1.011, score: 0.3326}
+    oracle: {waypoints: [[10.423, 14.584, 38.029], [39.676, 13.158, 31.519]], planned_length: 30.0025, driven_length: 29.1368, optimal_time: 9.7123, step_limit: 59, oracle_steps: 30, min_clearance: 4.7338, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 4.9999, average_visibility: 6.9518, dispersion: 0.6995, characteristic_dimension: 10.4076, tortuosity: 1.0, score: 0.1569}
   - name: wall_hole-easy-043
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 68
+    step_limit: 63
     start: {position: [30.993, 35.558, 23.66], heading: -2.49, pitch: 0.0}
     target: {center: [9.834, 10.317, 27.216], radius: 2.0}
     obstacles:
@@ -3260,8 +3173,6 @@ layouts:
       - {center: [9.007, 31.49, 33.897], radius: 3.0}
       - {center: [11.872, 28.931, 32.782], radius: 3.0}
       - {center: [14.737, 26.372, 31.666], radius: 3.0}
-      - {center: [17.602, 23.814, 30.551], radius: 3.0}
-      - {center: [20.467, 21.255, 29.435], radius: 3.0}
       - {center: [23.331, 18.696, 28.32], radius: 3.0}
       - {center: [26.196, 16.137, 27.204], radius: 3.0}
       - {center: [29.061, 13.578, 26.089], radius: 3.0}
@@ -3269,19 +3180,19 @@ layouts:
       - {center: [7.882, 31.895, 30.08], radius: 3.0}
       - {center: [10.747, 29.336, 28.964], radius: 3.0}
       - {center: [13.612, 26.777, 27.849], radius: 3.0}
-      - {center: [19.342, 21.66, 25.618], radius: 3.0}
-      - {center: [22.207, 19.101, 24.503], radius: 3.0}
       - {center: [25.072, 16.542, 23.387], radius: 3.0}
       - {center: [27.937, 13.983, 22.272], radius: 3.0}
       - {center: [30.802, 11.424, 21.156], radius: 3.0}
       - {center: [6.757, 32.3, 26.262], radius: 3.0}
       - {center: [9.622, 29.741, 25.147], radius: 3.0}
-      - {center: [21.082, 19.506, 20.685], radius: 3.0}
+      - {center: [12.487, 27.182, 24.032], radius: 3.0}
       - {center: [23.947, 16.947, 19.57], radius: 3.0}
       - {center: [26.812, 14.388, 18.454], radius: 3.0}
       - {center: [29.677, 11.829, 17.339], radius: 3.0}
       - {center: [5.633, 32.705, 22.445], radius: 3.0}
       - {center: [8.498, 30.146, 21.33], radius: 3.0}
+      - {center: [11.363, 27.587, 20.214], radius: 3.0}
+      - {center: [14.228, 25.028, 19.099], radius: 3.0}
       - {center: [19.958, 19.911, 16.868], radius: 3.0}
       - {center: [22.823, 17.352, 15.753], radius: 3.0}
       - {center: [25.688, 14.793, 14.637], radius: 3.0}
@@ -3304,13 +3215,13 @@ layouts:
       - {center: [20.574, 18.162, 8.118], radius: 3.0}
       - {center: [23.439, 15.603, 7.003], radius: 3.0}
       - {center: [26.304, 13.044, 5.887], radius: 3.0}
-    oracle: {waypoints: [[30.993, 35.558, 23.66], [17.25, 23.75, 20.75], [15.75, 22.25, 21.25], [9.834, 10.317, 27.216]], planned_length: 35.1248, driven_length: 33.8704, optimal_time: 11.2901, step_limit: 68, oracle_steps: 36, min_clearance: 2.7709, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5856, average_visibility: 6.7666, dispersion: 1.1784, characteristic_dimension: 7.0562, tortuosity: 1.0603, score: 0.3343}
+    oracle: {waypoints: [[30.993, 35.558, 23.66], [9.834, 10.317, 27.216]], planned_length: 33.1279, driven_length: 31.4006, optimal_time: 10.4669, step_limit: 63, oracle_steps: 32, min_clearance: 2.6703, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6566, average_visibility: 6.9173, dispersion: 1.194, characteristic_dimension: 9.5443, tortuosity: 1.0, score: 0.2712}
   - name: wall_hole-easy-044
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 67
+    step_limit: 60
     start: {position: [35.468, 11.13, 7.155], heading: 2.167, pitch: 0.0}
     target: {center: [17.378, 34.484, 16.189], radius: 2.0}
     obstacles:
@@ -3341,24 +3252,22 @@ layouts:
       - {center: [29.836, 28.933, 1.135], radius: 3.0}
       - {center: [29.867, 27.511, 4.873], radius: 3.0}
       - {center: [29.898, 26.088, 8.612], radius: 3.0}
-      - {center: [29.928, 24.666, 12.35], radius: 3.0}
-      - {center: [29.959, 23.244, 16.089], radius: 3.0}
       - {center: [29.989, 21.821, 19.827], radius: 3.0}
       - {center: [30.02, 20.399, 23.566], radius: 3.0}
       - {center: [30.051, 18.977, 27.304], radius: 3.0}
       - {center: [26.594, 26.735, 0.325], radius: 3.0}
       - {center: [26.625, 25.312, 4.064], radius: 3.0}
-      - {center: [26.655, 23.89, 7.802], radius: 3.0}
-      - {center: [26.686, 22.468, 11.541], radius: 3.0}
       - {center: [26.778, 18.201, 22.756], radius: 3.0}
       - {center: [26.808, 16.779, 26.495], radius: 3.0}
       - {center: [23.382, 23.114, 3.254], radius: 3.0}
-      - {center: [23.413, 21.692, 6.992], radius: 3.0}
+      - {center: [23.505, 17.425, 18.208], radius: 3.0}
       - {center: [23.536, 16.003, 21.946], radius: 3.0}
       - {center: [23.566, 14.58, 25.685], radius: 3.0}
       - {center: [20.14, 20.916, 2.444], radius: 3.0}
       - {center: [20.171, 19.494, 6.183], radius: 3.0}
       - {center: [20.201, 18.072, 9.921], radius: 3.0}
+      - {center: [20.232, 16.649, 13.66], radius: 3.0}
+      - {center: [20.263, 15.227, 17.398], radius: 3.0}
       - {center: [20.293, 13.805, 21.137], radius: 3.0}
       - {center: [20.324, 12.382, 24.875], radius: 3.0}
       - {center: [16.898, 18.718, 1.635], radius: 3.0}
@@ -3375,13 +3284,13 @@ layouts:
       - {center: [13.778, 10.831, 15.779], radius: 3.0}
       - {center: [13.809, 9.408, 19.517], radius: 3.0}
       - {center: [13.839, 7.986, 23.256], radius: 3.0}
-    oracle: {waypoints: [[35.468, 11.13, 7.155], [25.75, 19.25, 16.25], [17.25, 28.75, 16.25], [17.378, 34.484, 16.189]], planned_length: 34.0747, driven_length: 33.2968, optimal_time: 11.0989, step_limit: 67, oracle_steps: 40, min_clearance: 2.7208, buffer: 1.0}
-    metrics: {closest_obstacle: 2.501, average_visibility: 6.7679, dispersion: 1.2512, characteristic_dimension: 6.9897, tortuosity: 1.1031, score: 0.3477}
+    oracle: {waypoints: [[35.468, 11.13, 7.155], [17.378, 34.484, 16.189]], planned_length: 30.8913, driven_length: 29.7185, optimal_time: 9.9062, step_limit: 60, oracle_steps: 31, min_clearance: 2.7768, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6573, average_visibility: 6.9026, dispersion: 1.2427, characteristic_dimension: 9.8661, tortuosity: 1.0, score: 0.2669}
   - name: wall_hole-easy-045
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 69
+    step_limit: 67
     start: {position: [7.228, 21.126, 20.083], heading: 0.126, pitch: 0.0}
     target: {center: [41.091, 27.99, 25.606], radius: 2.0}
     obstacles:
@@ -3415,29 +3324,26 @@ layouts:
       - {center: [26.412, 8.903, 17.878], radius: 3.0}
       - {center: [25.413, 12.206, 19.902], radius: 3.0}
       - {center: [24.414, 15.508, 21.925], radius: 3.0}
-      - {center: [23.414, 18.811, 23.949], radius: 3.0}
-      - {center: [22.415, 22.113, 25.973], radius: 3.0}
-      - {center: [21.415, 25.416, 27.996], radius: 3.0}
       - {center: [20.416, 28.718, 30.02], radius: 3.0}
       - {center: [19.416, 32.021, 32.043], radius: 3.0}
       - {center: [18.417, 35.323, 34.067], radius: 3.0}
       - {center: [26.537, 11.02, 14.486], radius: 3.0}
       - {center: [25.537, 14.322, 16.51], radius: 3.0}
       - {center: [24.538, 17.625, 18.533], radius: 3.0}
-      - {center: [21.54, 27.532, 24.604], radius: 3.0}
       - {center: [20.54, 30.834, 26.628], radius: 3.0}
       - {center: [19.541, 34.137, 28.651], radius: 3.0}
       - {center: [18.541, 37.439, 30.675], radius: 3.0}
       - {center: [26.661, 13.136, 11.094], radius: 3.0}
       - {center: [25.661, 16.438, 13.118], radius: 3.0}
       - {center: [24.662, 19.741, 15.141], radius: 3.0}
-      - {center: [21.664, 29.648, 21.212], radius: 3.0}
       - {center: [20.664, 32.951, 23.235], radius: 3.0}
       - {center: [19.665, 36.253, 25.259], radius: 3.0}
       - {center: [18.666, 39.556, 27.283], radius: 3.0}
       - {center: [26.785, 15.252, 7.702], radius: 3.0}
       - {center: [25.786, 18.554, 9.725], radius: 3.0}
       - {center: [24.786, 21.857, 11.749], radius: 3.0}
+      - {center: [23.787, 25.159, 13.773], radius: 3.0}
+      - {center: [22.787, 28.462, 15.796], radius: 3.0}
       - {center: [21.788, 31.764, 17.82], radius: 3.0}
       - {center: [20.789, 35.067, 19.843], radius: 3.0}
       - {center: [19.789, 38.369, 21.867], radius: 3.0}
@@ -3460,8 +3366,8 @@ layouts:
       - {center: [21.037, 39.299, 13.059], radius: 3.0}
       - {center: [20.038, 42.601, 15.083], radius: 3.0}
       - {center: [19.038, 45.904, 17.106], radius: 3.0}
-    oracle: {waypoints: [[7.228, 21.126, 20.083], [22.75, 23.25, 20.25], [41.091, 27.99, 25.606]], planned_length: 35.3537, driven_length: 34.2635, optimal_time: 11.4212, step_limit: 69, oracle_steps: 35, min_clearance: 2.7905, buffer: 1.0}
-    metrics: {closest_obstacle: 2.7634, average_visibility: 6.7672, dispersion: 1.1655, characteristic_dimension: 7.3153, tortuosity: 1.0104, score: 0.3134}
+    oracle: {waypoints: [[7.228, 21.126, 20.083], [41.091, 27.99, 25.606]], planned_length: 34.9903, driven_length: 33.4187, optimal_time: 11.1396, step_limit: 67, oracle_steps: 34, min_clearance: 4.7962, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0001, average_visibility: 6.9527, dispersion: 0.6998, characteristic_dimension: 10.4068, tortuosity: 1.0, score: 0.1569}
   - name: wall_hole-easy-046
     dim: 3
     family: wall_hole
@@ -3487,29 +3393,27 @@ layouts:
       - {center: [31.315, 6.107, 46.218], radius: 3.0}
       - {center: [29.182, 9.314, 45.139], radius: 3.0}
       - {center: [27.048, 12.52, 44.059], radius: 3.0}
-      - {center: [24.914, 15.726, 42.98], radius: 3.0}
-      - {center: [22.78, 18.933, 41.9], radius: 3.0}
-      - {center: [20.646, 22.139, 40.82], radius: 3.0}
       - {center: [18.512, 25.345, 39.741], radius: 3.0}
       - {center: [16.378, 28.552, 38.661], radius: 3.0}
       - {center: [14.244, 31.758, 37.581], radius: 3.0}
       - {center: [32.179, 5.389, 42.379], radius: 3.0}
       - {center: [30.045, 8.596, 41.3], radius: 3.0}
       - {center: [27.911, 11.802, 40.22], radius: 3.0}
-      - {center: [25.777, 15.008, 39.14], radius: 3.0}
       - {center: [19.375, 24.627, 35.901], radius: 3.0}
       - {center: [17.242, 27.834, 34.822], radius: 3.0}
       - {center: [15.108, 31.04, 33.742], radius: 3.0}
       - {center: [33.043, 4.671, 38.54], radius: 3.0}
       - {center: [30.909, 7.878, 37.461], radius: 3.0}
       - {center: [28.775, 11.084, 36.381], radius: 3.0}
-      - {center: [26.641, 14.29, 35.301], radius: 3.0}
+      - {center: [20.239, 23.909, 32.062], radius: 3.0}
       - {center: [18.105, 27.116, 30.983], radius: 3.0}
       - {center: [15.971, 30.322, 29.903], radius: 3.0}
       - {center: [33.906, 3.953, 34.701], radius: 3.0}
       - {center: [31.772, 7.16, 33.621], radius: 3.0}
       - {center: [29.638, 10.366, 32.542], radius: 3.0}
       - {center: [27.504, 13.572, 31.462], radius: 3.0}
+      - {center: [25.37, 16.779, 30.383], radius: 3.0}
+      - {center: [23.237, 19.985, 29.303], radius: 3.0}
       - {center: [21.103, 23.191, 28.223], radius: 3.0}
       - {center: [18.969, 26.398, 27.144], radius: 3.0}
       - {center: [16.835, 29.604, 26.064], radius: 3.0}
@@ -3531,13 +3435,13 @@ layouts:
       - {center: [22.83, 21.755, 20.545], radius: 3.0}
       - {center: [20.696, 24.962, 19.465], radius: 3.0}
       - {center: [18.562, 28.168, 18.386], radius: 3.0}
-    oracle: {waypoints: [[10.253, 8.877, 36.795], [23.75, 20.25, 36.25], [37.822, 28.103, 39.401]], planned_length: 34.0783, driven_length: 32.3423, optimal_time: 10.7808, step_limit: 65, oracle_steps: 33, min_clearance: 2.6461, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6113, average_visibility: 6.7602, dispersion: 1.2222, characteristic_dimension: 7.0632, tortuosity: 1.0109, score: 0.3253}
+    oracle: {waypoints: [[10.253, 8.877, 36.795], [37.822, 28.103, 39.401]], planned_length: 33.7117, driven_length: 32.4844, optimal_time: 10.8281, step_limit: 65, oracle_steps: 33, min_clearance: 4.8985, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9534, dispersion: 1.0882, characteristic_dimension: 10.9851, tortuosity: 1.0, score: 0.1561}
   - name: wall_hole-easy-047
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 76
+    step_limit: 69
     start: {position: [8.244, 17.845, 28.798], heading: 1.252, pitch: 0.0}
     target: {center: [32.498, 43.509, 26.341], radius: 2.0}
     obstacles:
@@ -3572,7 +3476,6 @@ layouts:
       - {center: [27.27, 23.667, 19.612], radius: 3.0}
       - {center: [25.866, 25.316, 22.976], radius: 3.0}
       - {center: [24.463, 26.964, 26.339], radius: 3.0}
-      - {center: [23.059, 28.612, 29.703], radius: 3.0}
       - {center: [21.656, 30.261, 33.066], radius: 3.0}
       - {center: [20.252, 31.909, 36.43], radius: 3.0}
       - {center: [18.849, 33.558, 39.793], radius: 3.0}
@@ -3580,16 +3483,12 @@ layouts:
       - {center: [26.12, 24.226, 14.102], radius: 3.0}
       - {center: [24.716, 25.875, 17.465], radius: 3.0}
       - {center: [23.313, 27.523, 20.829], radius: 3.0}
-      - {center: [21.91, 29.171, 24.192], radius: 3.0}
-      - {center: [20.506, 30.82, 27.556], radius: 3.0}
-      - {center: [19.103, 32.468, 30.919], radius: 3.0}
       - {center: [17.699, 34.116, 34.283], radius: 3.0}
       - {center: [16.296, 35.765, 37.646], radius: 3.0}
       - {center: [14.892, 37.413, 41.01], radius: 3.0}
       - {center: [23.567, 26.433, 11.955], radius: 3.0}
       - {center: [22.163, 28.082, 15.318], radius: 3.0}
       - {center: [20.76, 29.73, 18.682], radius: 3.0}
-      - {center: [19.356, 31.379, 22.045], radius: 3.0}
       - {center: [15.146, 36.324, 32.136], radius: 3.0}
       - {center: [13.743, 37.972, 35.499], radius: 3.0}
       - {center: [12.339, 39.62, 38.863], radius: 3.0}
@@ -3604,6 +3503,8 @@ layouts:
       - {center: [17.057, 32.496, 11.024], radius: 3.0}
       - {center: [15.654, 34.145, 14.388], radius: 3.0}
       - {center: [14.25, 35.793, 17.751], radius: 3.0}
+      - {center: [12.847, 37.441, 21.115], radius: 3.0}
+      - {center: [11.443, 39.09, 24.478], radius: 3.0}
       - {center: [10.04, 40.738, 27.842], radius: 3.0}
       - {center: [8.636, 42.386, 31.205], radius: 3.0}
       - {center: [7.233, 44.035, 34.569], radius: 3.0}
@@ -3616,13 +3517,13 @@ layouts:
       - {center: [7.487, 42.945, 25.695], radius: 3.0}
       - {center: [6.083, 44.594, 29.058], radius: 3.0}
       - {center: [4.68, 46.242, 32.422], radius: 3.0}
-    oracle: {waypoints: [[8.244, 17.845, 28.798], [15.75, 33.75, 26.25], [26.75, 43.75, 26.25], [32.498, 43.509, 26.341]], planned_length: 38.3906, driven_length: 37.9357, optimal_time: 12.6452, step_limit: 76, oracle_steps: 39, min_clearance: 2.8257, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5252, average_visibility: 6.7306, dispersion: 1.3075, characteristic_dimension: 7.2413, tortuosity: 1.0846, score: 0.3416}
+    oracle: {waypoints: [[8.244, 17.845, 28.798], [32.498, 43.509, 26.341]], planned_length: 35.3968, driven_length: 34.201, optimal_time: 11.4003, step_limit: 69, oracle_steps: 35, min_clearance: 2.6726, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6568, average_visibility: 6.8344, dispersion: 1.1049, characteristic_dimension: 8.8853, tortuosity: 1.0, score: 0.2833}
   - name: wall_hole-easy-048
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 68
+    step_limit: 63
     start: {position: [21.847, 6.614, 24.548], heading: 1.45, pitch: 0.0}
     target: {center: [39.524, 32.936, 18.949], radius: 2.0}
     obstacles:
@@ -3656,21 +3557,19 @@ layouts:
       - {center: [20.881, 26.745, 25.677], radius: 3.0}
       - {center: [23.32, 24.609, 23.333], radius: 3.0}
       - {center: [25.758, 22.473, 20.99], radius: 3.0}
-      - {center: [28.196, 20.338, 18.646], radius: 3.0}
-      - {center: [30.635, 18.202, 16.303], radius: 3.0}
+      - {center: [33.073, 16.066, 13.959], radius: 3.0}
       - {center: [35.512, 13.93, 11.616], radius: 3.0}
       - {center: [37.95, 11.794, 9.272], radius: 3.0}
       - {center: [20.73, 28.019, 31.186], radius: 3.0}
       - {center: [23.169, 25.883, 28.843], radius: 3.0}
       - {center: [25.607, 23.747, 26.499], radius: 3.0}
-      - {center: [28.045, 21.611, 24.156], radius: 3.0}
-      - {center: [30.484, 19.475, 21.812], radius: 3.0}
+      - {center: [37.799, 13.067, 14.782], radius: 3.0}
       - {center: [40.237, 10.931, 12.438], radius: 3.0}
       - {center: [23.017, 27.156, 34.352], radius: 3.0}
       - {center: [25.456, 25.02, 32.009], radius: 3.0}
       - {center: [27.894, 22.884, 29.665], radius: 3.0}
       - {center: [30.333, 20.748, 27.322], radius: 3.0}
-      - {center: [32.771, 18.612, 24.978], radius: 3.0}
+      - {center: [40.086, 12.204, 17.948], radius: 3.0}
       - {center: [42.525, 10.068, 15.605], radius: 3.0}
       - {center: [25.305, 26.294, 37.518], radius: 3.0}
       - {center: [27.743, 24.158, 35.175], radius: 3.0}
@@ -3699,13 +3598,13 @@ layouts:
       - {center: [44.51, 11.753, 29.79], radius: 3.0}
       - {center: [46.948, 9.617, 27.446], radius: 3.0}
       - {center: [49.386, 7.481, 25.103], radius: 3.0}
-    oracle: {waypoints: [[21.847, 6.614, 24.548], [34.25, 15.75, 19.75], [39.75, 26.25, 18.75], [39.524, 32.936, 18.949]], planned_length: 34.7226, driven_length: 33.7055, optimal_time: 11.2352, step_limit: 68, oracle_steps: 36, min_clearance: 2.3094, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5094, average_visibility: 6.7573, dispersion: 1.2143, characteristic_dimension: 7.3809, tortuosity: 1.0784, score: 0.3355}
+    oracle: {waypoints: [[21.847, 6.614, 24.548], [39.524, 32.936, 18.949]], planned_length: 32.1974, driven_length: 31.0875, optimal_time: 10.3625, step_limit: 63, oracle_steps: 32, min_clearance: 2.4501, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6568, average_visibility: 6.8187, dispersion: 1.2, characteristic_dimension: 9.3457, tortuosity: 1.0, score: 0.2777}
   - name: wall_hole-easy-049
     dim: 3
     family: wall_hole
     tier: easy
-    step_limit: 69
+    step_limit: 64
     start: {position: [13.408, 42.688, 33.589], heading: -0.818, pitch: 0.0}
     target: {center: [42.437, 32.151, 44.093], radius: 2.0}
     obstacles:
@@ -3737,25 +3636,19 @@ layouts:
       - {center: [32.718, 33.821, 27.559], radius: 3.0}
       - {center: [31.279, 33.568, 31.283], radius: 3.0}
       - {center: [29.84, 33.315, 35.006], radius: 3.0}
-      - {center: [28.4, 33.062, 38.73], radius: 3.0}
-      - {center: [26.961, 32.809, 42.453], radius: 3.0}
       - {center: [25.522, 32.556, 46.177], radius: 3.0}
       - {center: [24.082, 32.303, 49.9], radius: 3.0}
       - {center: [35.279, 37.851, 24.526], radius: 3.0}
       - {center: [33.839, 37.598, 28.249], radius: 3.0}
       - {center: [32.4, 37.345, 31.973], radius: 3.0}
-      - {center: [30.961, 37.092, 35.696], radius: 3.0}
-      - {center: [29.522, 36.839, 39.42], radius: 3.0}
       - {center: [36.4, 41.628, 25.216], radius: 3.0}
       - {center: [34.961, 41.375, 28.939], radius: 3.0}
       - {center: [33.522, 41.122, 32.663], radius: 3.0}
-      - {center: [32.082, 40.869, 36.386], radius: 3.0}
-      - {center: [30.643, 40.616, 40.11], radius: 3.0}
       - {center: [37.521, 45.405, 25.906], radius: 3.0}
       - {center: [36.082, 45.152, 29.629], radius: 3.0}
       - {center: [34.643, 44.899, 33.353], radius: 3.0}
       - {center: [33.204, 44.646, 37.076], radius: 3.0}
-      - {center: [31.764, 44.393, 40.8], radius: 3.0}
+      - {center: [28.886, 43.887, 48.247], radius: 3.0}
       - {center: [38.643, 49.182, 26.596], radius: 3.0}
       - {center: [37.203, 48.929, 30.319], radius: 3.0}
       - {center: [35.764, 48.676, 34.043], radius: 3.0}
@@ -3763,5 +3656,5 @@ layouts:
       - {center: [32.886, 48.17, 41.49], radius: 3.0}
       - {center: [31.446, 47.917, 45.213], radius: 3.0}
       - {center: [30.007, 47.664, 48.937], radius: 3.0}
-    oracle: {waypoints: [[13.408, 42.688, 33.589], [26.75, 38.25, 44.25], [29.25, 37.25, 45.25], [42.437, 32.151, 44.093]], planned_length: 34.7035, driven_length: 34.4476, optimal_time: 11.4825, step_limit: 69, oracle_steps: 41, min_clearance: 2.7654, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5483, average_visibility: 6.6698, dispersion: 1.6762, characteristic_dimension: 7.594, tortuosity: 1.0639, score: 0.3417}
+    oracle: {waypoints: [[13.408, 42.688, 33.589], [42.437, 32.151, 44.093]], planned_length: 32.6197, driven_length: 31.5631, optimal_time: 10.521, step_limit: 64, oracle_steps: 33, min_clearance: 2.848, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6573, average_visibility: 6.9232, dispersion: 1.0, characteristic_dimension: 9.6977, tortuosity: 1.0, score: 0.2633}

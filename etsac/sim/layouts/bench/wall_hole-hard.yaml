@@ -3,7 +3,7 @@ layouts:
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 64
+    step_limit: 75
     start: {position: [26.291, 13.555, 32.857], heading: 2.726, pitch: 0.0}
     target: {center: [8.222, 37.55, 31.446], radius: 2.0}
     obstacles:
@@ -19,7 +19,6 @@ layouts:
       - {center: [9.039, 19.415, 42.301], radius: 3.0}
       - {center: [8.541, 18.81, 38.379], radius: 3.0}
       - {center: [8.043, 18.204, 34.456], radius: 3.0}
-      - {center: [7.047, 16.993, 26.611], radius: 3.0}
       - {center: [6.549, 16.387, 22.689], radius: 3.0}
       - {center: [6.052, 15.781, 18.767], radius: 3.0}
       - {center: [13.193, 22.96, 49.384], radius: 3.0}
@@ -32,6 +31,9 @@ layouts:
       - {center: [15.854, 24.688, 44.701], radius: 3.0}
       - {center: [15.356, 24.083, 40.778], radius: 3.0}
       - {center: [14.858, 23.477, 36.856], radius: 3.0}
+      - {center: [14.36, 22.871, 32.934], radius: 3.0}
+      - {center: [13.862, 22.265, 29.011], radius: 3.0}
+      - {center: [13.364, 21.66, 25.089], radius: 3.0}
       - {center: [12.866, 21.054, 21.166], radius: 3.0}
       - {center: [12.368, 20.448, 17.244], radius: 3.0}
       - {center: [19.51, 27.627, 47.862], radius: 3.0}
@@ -79,13 +81,13 @@ layouts:
       - {center: [29.155, 33.328, 21.282], radius: 3.0}
       - {center: [28.657, 32.722, 17.36], radius: 3.0}
       - {center: [28.159, 32.116, 13.438], radius: 3.0}
-    oracle: {waypoints: [[26.291, 13.555, 32.857], [14.25, 20.75, 31.25], [8.25, 27.25, 31.25], [8.222, 37.55, 31.446]], planned_length: 33.2665, driven_length: 31.9355, optimal_time: 10.6452, step_limit: 64, oracle_steps: 33, min_clearance: 2.5772, buffer: 1.0}
-    metrics: {closest_obstacle: 2.501, average_visibility: 6.7438, dispersion: 1.0173, characteristic_dimension: 9.3058, tortuosity: 1.1063, score: 0.3009}
+    oracle: {waypoints: [[26.291, 13.555, 32.857], [10.75, 17.25, 29.25], [8.75, 19.75, 28.75], [8.25, 22.25, 30.25], [8.222, 37.55, 31.446]], planned_length: 37.9215, driven_length: 37.1677, optimal_time: 12.3892, step_limit: 75, oracle_steps: 44, min_clearance: 2.5156, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5305, average_visibility: 6.6675, dispersion: 1.4597, characteristic_dimension: 6.981, tortuosity: 1.2611, score: 0.3775}
   - name: wall_hole-hard-001
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 63
+    step_limit: 74
     start: {position: [12.56, 43.651, 22.539], heading: -0.814, pitch: 0.0}
     target: {center: [37.502, 23.459, 20.283], radius: 2.0}
     obstacles:
@@ -101,8 +103,6 @@ layouts:
       - {center: [14.956, 25.049, 6.307], radius: 3.0}
       - {center: [15.327, 25.062, 10.289], radius: 3.0}
       - {center: [15.697, 25.075, 14.272], radius: 3.0}
-      - {center: [16.068, 25.087, 18.255], radius: 3.0}
-      - {center: [16.438, 25.1, 22.238], radius: 3.0}
       - {center: [16.809, 25.113, 26.221], radius: 3.0}
       - {center: [17.179, 25.125, 30.203], radius: 3.0}
       - {center: [17.55, 25.138, 34.186], radius: 3.0}
@@ -117,12 +117,16 @@ layouts:
       - {center: [19.954, 31.277, 5.822], radius: 3.0}
       - {center: [20.325, 31.29, 9.805], radius: 3.0}
       - {center: [20.695, 31.302, 13.787], radius: 3.0}
+      - {center: [21.436, 31.328, 21.753], radius: 3.0}
+      - {center: [21.807, 31.341, 25.736], radius: 3.0}
       - {center: [22.177, 31.353, 29.718], radius: 3.0}
       - {center: [22.548, 31.366, 33.701], radius: 3.0}
       - {center: [22.918, 31.379, 37.684], radius: 3.0}
       - {center: [22.453, 34.391, 5.579], radius: 3.0}
       - {center: [22.824, 34.404, 9.562], radius: 3.0}
       - {center: [23.194, 34.416, 13.545], radius: 3.0}
+      - {center: [23.565, 34.429, 17.528], radius: 3.0}
+      - {center: [23.935, 34.442, 21.51], radius: 3.0}
       - {center: [24.306, 34.454, 25.493], radius: 3.0}
       - {center: [24.676, 34.467, 29.476], radius: 3.0}
       - {center: [25.047, 34.48, 33.459], radius: 3.0}
@@ -163,13 +167,13 @@ layouts:
       - {center: [34.672, 46.923, 28.506], radius: 3.0}
       - {center: [35.042, 46.936, 32.489], radius: 3.0}
       - {center: [35.413, 46.948, 36.472], radius: 3.0}
-    oracle: {waypoints: [[12.56, 43.651, 22.539], [22.75, 33.25, 20.25], [37.502, 23.459, 20.283]], planned_length: 32.4452, driven_length: 31.3133, optimal_time: 10.4378, step_limit: 63, oracle_steps: 32, min_clearance: 2.7166, buffer: 1.0}
-    metrics: {closest_obstacle: 2.564, average_visibility: 6.7412, dispersion: 1.1807, characteristic_dimension: 6.9363, tortuosity: 1.0086, score: 0.3283}
+    oracle: {waypoints: [[12.56, 43.651, 22.539], [16.25, 29.25, 20.25], [18.75, 26.25, 20.25], [37.502, 23.459, 20.283]], planned_length: 37.9051, driven_length: 36.9318, optimal_time: 12.3106, step_limit: 74, oracle_steps: 40, min_clearance: 2.529, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.523, average_visibility: 6.6944, dispersion: 1.5076, characteristic_dimension: 6.629, tortuosity: 1.1783, score: 0.3735}
   - name: wall_hole-hard-002
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 71
+    step_limit: 74
     start: {position: [9.143, 39.39, 27.191], heading: 0.197, pitch: 0.0}
     target: {center: [40.952, 38.595, 15.69], radius: 2.0}
     obstacles:
@@ -204,24 +208,26 @@ layouts:
       - {center: [24.501, 27.353, 24.594], radius: 3.0}
       - {center: [24.272, 31.243, 23.691], radius: 3.0}
       - {center: [24.044, 35.133, 22.789], radius: 3.0}
+      - {center: [23.815, 39.023, 21.886], radius: 3.0}
+      - {center: [23.586, 42.913, 20.984], radius: 3.0}
       - {center: [23.357, 46.804, 20.082], radius: 3.0}
       - {center: [23.387, 22.537, 21.844], radius: 3.0}
       - {center: [23.158, 26.427, 20.942], radius: 3.0}
       - {center: [22.929, 30.317, 20.039], radius: 3.0}
       - {center: [22.7, 34.207, 19.137], radius: 3.0}
+      - {center: [22.471, 38.097, 18.235], radius: 3.0}
       - {center: [21.784, 49.767, 15.527], radius: 3.0}
       - {center: [22.043, 21.61, 18.192], radius: 3.0}
       - {center: [21.814, 25.5, 17.29], radius: 3.0}
       - {center: [21.585, 29.391, 16.387], radius: 3.0}
       - {center: [21.356, 33.281, 15.485], radius: 3.0}
+      - {center: [21.127, 37.171, 14.583], radius: 3.0}
       - {center: [20.44, 48.841, 11.875], radius: 3.0}
       - {center: [20.7, 20.684, 14.54], radius: 3.0}
       - {center: [20.471, 24.574, 13.638], radius: 3.0}
       - {center: [20.242, 28.464, 12.736], radius: 3.0}
       - {center: [20.013, 32.354, 11.833], radius: 3.0}
       - {center: [19.784, 36.245, 10.931], radius: 3.0}
-      - {center: [19.555, 40.135, 10.028], radius: 3.0}
-      - {center: [19.326, 44.025, 9.126], radius: 3.0}
       - {center: [19.097, 47.915, 8.223], radius: 3.0}
       - {center: [19.356, 19.758, 10.888], radius: 3.0}
       - {center: [19.127, 23.648, 9.986], radius: 3.0}
@@ -231,13 +237,13 @@ layouts:
       - {center: [18.211, 39.208, 6.376], radius: 3.0}
       - {center: [17.982, 43.099, 5.474], radius: 3.0}
       - {center: [17.753, 46.989, 4.571], radius: 3.0}
-    oracle: {waypoints: [[9.143, 39.39, 27.191], [21.75, 39.25, 16.25], [40.952, 38.595, 15.69]], planned_length: 35.9145, driven_length: 35.4587, optimal_time: 11.8196, step_limit: 71, oracle_steps: 43, min_clearance: 2.9835, buffer: 1.0}
-    metrics: {closest_obstacle: 2.7789, average_visibility: 6.8518, dispersion: 1.0667, characteristic_dimension: 9.1572, tortuosity: 1.0615, score: 0.284}
+    oracle: {waypoints: [[9.143, 39.39, 27.191], [19.75, 42.75, 16.75], [21.25, 42.75, 15.25], [24.25, 42.75, 15.25], [40.952, 38.595, 15.69]], planned_length: 37.5962, driven_length: 36.6289, optimal_time: 12.2096, step_limit: 74, oracle_steps: 45, min_clearance: 2.7465, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5225, average_visibility: 6.7031, dispersion: 1.1447, characteristic_dimension: 6.7237, tortuosity: 1.1112, score: 0.3522}
   - name: wall_hole-hard-003
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 70
+    step_limit: 76
     start: {position: [8.193, 19.263, 29.89], heading: 0.756, pitch: 0.0}
     target: {center: [29.14, 44.921, 25.483], radius: 2.0}
     obstacles:
@@ -254,19 +260,21 @@ layouts:
       - {center: [5.611, 42.801, 29.391], radius: 3.0}
       - {center: [7.314, 40.884, 26.321], radius: 3.0}
       - {center: [9.017, 38.966, 23.251], radius: 3.0}
-      - {center: [14.126, 33.214, 14.042], radius: 3.0}
       - {center: [15.829, 31.296, 10.973], radius: 3.0}
       - {center: [17.532, 29.379, 7.903], radius: 3.0}
       - {center: [6.518, 43.019, 34.97], radius: 3.0}
       - {center: [8.221, 41.101, 31.901], radius: 3.0}
       - {center: [9.924, 39.184, 28.831], radius: 3.0}
       - {center: [11.627, 37.266, 25.761], radius: 3.0}
+      - {center: [16.736, 31.514, 16.552], radius: 3.0}
       - {center: [18.439, 29.596, 13.482], radius: 3.0}
       - {center: [20.142, 27.679, 10.413], radius: 3.0}
       - {center: [9.128, 41.319, 37.48], radius: 3.0}
       - {center: [10.831, 39.401, 34.41], radius: 3.0}
       - {center: [12.534, 37.484, 31.341], radius: 3.0}
       - {center: [14.237, 35.566, 28.271], radius: 3.0}
+      - {center: [15.94, 33.649, 25.201], radius: 3.0}
+      - {center: [17.643, 31.731, 22.132], radius: 3.0}
       - {center: [19.346, 29.814, 19.062], radius: 3.0}
       - {center: [21.049, 27.896, 15.992], radius: 3.0}
       - {center: [22.752, 25.979, 12.923], radius: 3.0}
@@ -314,13 +322,13 @@ layouts:
       - {center: [32.396, 21.315, 31.611], radius: 3.0}
       - {center: [34.099, 19.398, 28.541], radius: 3.0}
       - {center: [35.802, 17.48, 25.471], radius: 3.0}
-    oracle: {waypoints: [[8.193, 19.263, 29.89], [15.25, 33.25, 23.25], [17.25, 35.25, 23.25], [29.14, 44.921, 25.483]], planned_length: 35.3322, driven_length: 34.8792, optimal_time: 11.6264, step_limit: 70, oracle_steps: 38, min_clearance: 2.6933, buffer: 1.0}
-    metrics: {closest_obstacle: 2.515, average_visibility: 6.7052, dispersion: 1.4918, characteristic_dimension: 7.0293, tortuosity: 1.0574, score: 0.3464}
+    oracle: {waypoints: [[8.193, 19.263, 29.89], [12.25, 33.75, 20.75], [14.25, 35.75, 20.25], [15.75, 37.25, 20.75], [29.14, 44.921, 25.483]], planned_length: 38.7961, driven_length: 37.8624, optimal_time: 12.6208, step_limit: 76, oracle_steps: 44, min_clearance: 2.7694, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5199, average_visibility: 6.6944, dispersion: 1.6008, characteristic_dimension: 7.4266, tortuosity: 1.1611, score: 0.3589}
   - name: wall_hole-hard-004
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 69
+    step_limit: 78
     start: {position: [19.814, 38.504, 31.74], heading: -1.212, pitch: 0.0}
     target: {center: [42.682, 15.951, 39.674], radius: 2.0}
     obstacles:
@@ -353,19 +361,22 @@ layouts:
       - {center: [19.064, 15.07, 40.695], radius: 3.0}
       - {center: [40.733, 30.685, 22.623], radius: 3.0}
       - {center: [38.198, 29.035, 25.24], radius: 3.0}
+      - {center: [35.663, 27.385, 27.858], radius: 3.0}
+      - {center: [33.128, 25.736, 30.475], radius: 3.0}
       - {center: [30.593, 24.086, 33.093], radius: 3.0}
       - {center: [28.058, 22.437, 35.711], radius: 3.0}
       - {center: [25.523, 20.787, 38.328], radius: 3.0}
       - {center: [22.988, 19.137, 40.946], radius: 3.0}
       - {center: [20.453, 17.488, 43.563], radius: 3.0}
       - {center: [42.122, 33.102, 25.491], radius: 3.0}
+      - {center: [34.517, 28.153, 33.344], radius: 3.0}
       - {center: [31.982, 26.503, 35.961], radius: 3.0}
       - {center: [29.447, 24.854, 38.579], radius: 3.0}
       - {center: [26.912, 23.204, 41.197], radius: 3.0}
       - {center: [24.377, 21.555, 43.814], radius: 3.0}
       - {center: [21.842, 19.905, 46.432], radius: 3.0}
       - {center: [43.511, 35.519, 28.359], radius: 3.0}
-      - {center: [40.976, 33.87, 30.977], radius: 3.0}
+      - {center: [35.906, 30.57, 36.212], radius: 3.0}
       - {center: [33.371, 28.921, 38.83], radius: 3.0}
       - {center: [30.836, 27.271, 41.448], radius: 3.0}
       - {center: [28.301, 25.621, 44.065], radius: 3.0}
@@ -391,8 +402,8 @@ layouts:
       - {center: [42.608, 39.472, 42.2], radius: 3.0}
       - {center: [40.072, 37.822, 44.818], radius: 3.0}
       - {center: [37.537, 36.172, 47.435], radius: 3.0}
-    oracle: {waypoints: [[19.814, 38.504, 31.74], [33.75, 28.75, 31.25], [34.75, 27.75, 31.25], [35.75, 26.25, 31.75], [42.682, 15.951, 39.674]], planned_length: 35.0304, driven_length: 34.0179, optimal_time: 11.3393, step_limit: 69, oracle_steps: 37, min_clearance: 2.4656, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5004, average_visibility: 6.7564, dispersion: 1.2582, characteristic_dimension: 7.1011, tortuosity: 1.0588, score: 0.3386}
+    oracle: {waypoints: [[19.814, 38.504, 31.74], [37.25, 32.75, 31.25], [38.75, 31.25, 31.25], [42.75, 27.25, 35.25], [42.682, 15.951, 39.674]], planned_length: 39.5514, driven_length: 38.9392, optimal_time: 12.9797, step_limit: 78, oracle_steps: 46, min_clearance: 2.543, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5285, average_visibility: 6.694, dispersion: 1.3708, characteristic_dimension: 6.9942, tortuosity: 1.1955, score: 0.3657}
   - name: wall_hole-hard-005
     dim: 3
     family: wall_hole
@@ -455,13 +466,13 @@ layouts:
       - {center: [49.415, 18.176, 41.802], radius: 3.0}
       - {center: [49.331, 19.308, 45.637], radius: 3.0}
       - {center: [49.247, 20.441, 49.472], radius: 3.0}
-    oracle: {waypoints: [[43.045, 35.539, 36.533], [20.25, 31.75, 36.75], [17.75, 28.75, 36.75], [17.75, 24.75, 36.75], [19.25, 22.75, 38.25], [32.774, 7.279, 44.655]], planned_length: 55.4532, driven_length: 54.8107, optimal_time: 18.2702, step_limit: 110, oracle_steps: 60, min_clearance: 2.6906, buffer: 1.0}
+    oracle: {waypoints: [[43.045, 35.539, 36.533], [20.25, 31.75, 36.75], [17.75, 28.75, 36.75], [17.75, 24.75, 36.75], [19.25, 22.75, 38.25], [32.774, 7.279, 44.655]], planned_length: 55.4532, driven_length: 54.9132, optimal_time: 18.3044, step_limit: 110, oracle_steps: 64, min_clearance: 2.6089, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5378, average_visibility: 6.8141, dispersion: 0.8879, characteristic_dimension: 9.5759, tortuosity: 1.7804, score: 0.3579}
   - name: wall_hole-hard-006
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 82
+    step_limit: 81
     start: {position: [26.83, 6.353, 19.963], heading: 2.171, pitch: 0.0}
     target: {center: [18.577, 36.908, 31.007], radius: 2.0}
     obstacles:
@@ -541,13 +552,13 @@ layouts:
       - {center: [28.603, 28.834, 10.21], radius: 3.0}
       - {center: [25.935, 29.184, 7.25], radius: 3.0}
       - {center: [23.268, 29.533, 4.29], radius: 3.0}
-    oracle: {waypoints: [[26.83, 6.353, 19.963], [26.25, 23.75, 15.75], [25.75, 26.25, 15.75], [23.75, 31.75, 21.25], [23.25, 31.75, 21.75], [23.25, 32.25, 22.25], [22.75, 32.25, 22.75], [22.75, 32.75, 23.25], [22.25, 32.75, 23.75], [22.25, 33.25, 24.25], [21.75, 33.25, 24.75], [21.75, 33.75, 25.25], [21.25, 33.75, 25.75], [21.25, 34.25, 26.25], [20.75, 34.25, 26.75], [20.75, 34.75, 27.25], [20.25, 34.75, 27.75], [20.25, 35.25, 28.25], [19.75, 35.25, 28.75], [19.75, 35.75, 29.25], [19.25, 35.75, 29.75], [18.577, 36.908, 31.007]], planned_length: 42.3476, driven_length: 40.5837, optimal_time: 13.5279, step_limit: 82, oracle_steps: 46, min_clearance: 2.6312, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5078, average_visibility: 6.7412, dispersion: 1.2242, characteristic_dimension: 6.992, tortuosity: 1.2633, score: 0.3705}
+    oracle: {waypoints: [[26.83, 6.353, 19.963], [26.25, 23.75, 15.75], [25.75, 26.25, 15.75], [23.75, 31.75, 21.25], [18.577, 36.908, 31.007]], planned_length: 40.6786, driven_length: 40.2298, optimal_time: 13.4099, step_limit: 81, oracle_steps: 46, min_clearance: 2.6321, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5082, average_visibility: 6.7315, dispersion: 1.252, characteristic_dimension: 6.9908, tortuosity: 1.2135, score: 0.3649}
   - name: wall_hole-hard-007
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 67
+    step_limit: 83
     start: {position: [33.293, 8.772, 36.654], heading: 2.182, pitch: 0.0}
     target: {center: [22.919, 40.844, 44.356], radius: 2.0}
     obstacles:
@@ -573,27 +584,33 @@ layouts:
       - {center: [33.446, 30.649, 30.511], radius: 3.0}
       - {center: [32.758, 29.52, 34.286], radius: 3.0}
       - {center: [32.07, 28.391, 38.061], radius: 3.0}
+      - {center: [31.382, 27.262, 41.836], radius: 3.0}
+      - {center: [30.694, 26.133, 45.611], radius: 3.0}
       - {center: [30.006, 25.004, 49.386], radius: 3.0}
       - {center: [30.381, 30.799, 25.759], radius: 3.0}
       - {center: [29.693, 29.67, 29.534], radius: 3.0}
       - {center: [29.005, 28.541, 33.309], radius: 3.0}
+      - {center: [28.317, 27.412, 37.084], radius: 3.0}
+      - {center: [27.629, 26.283, 40.859], radius: 3.0}
+      - {center: [26.941, 25.153, 44.634], radius: 3.0}
       - {center: [26.253, 24.024, 48.41], radius: 3.0}
       - {center: [26.628, 29.82, 24.782], radius: 3.0}
       - {center: [25.94, 28.691, 28.557], radius: 3.0}
       - {center: [25.252, 27.562, 32.332], radius: 3.0}
+      - {center: [24.564, 26.432, 36.107], radius: 3.0}
+      - {center: [23.876, 25.303, 39.882], radius: 3.0}
+      - {center: [23.188, 24.174, 43.657], radius: 3.0}
       - {center: [22.5, 23.045, 47.433], radius: 3.0}
       - {center: [22.875, 28.841, 23.805], radius: 3.0}
       - {center: [22.187, 27.711, 27.58], radius: 3.0}
       - {center: [21.499, 26.582, 31.355], radius: 3.0}
       - {center: [20.81, 25.453, 35.13], radius: 3.0}
-      - {center: [18.746, 22.066, 46.456], radius: 3.0}
+      - {center: [20.122, 24.324, 38.905], radius: 3.0}
       - {center: [19.121, 27.861, 22.828], radius: 3.0}
       - {center: [18.433, 26.732, 26.603], radius: 3.0}
       - {center: [17.745, 25.603, 30.378], radius: 3.0}
       - {center: [17.057, 24.474, 34.153], radius: 3.0}
       - {center: [16.369, 23.345, 37.928], radius: 3.0}
-      - {center: [15.681, 22.215, 41.703], radius: 3.0}
-      - {center: [14.993, 21.086, 45.479], radius: 3.0}
       - {center: [14.305, 19.957, 49.254], radius: 3.0}
       - {center: [15.368, 26.882, 21.851], radius: 3.0}
       - {center: [14.68, 25.753, 25.626], radius: 3.0}
@@ -603,13 +620,13 @@ layouts:
       - {center: [11.928, 21.236, 40.726], radius: 3.0}
       - {center: [11.24, 20.107, 44.502], radius: 3.0}
       - {center: [10.552, 18.978, 48.277], radius: 3.0}
-    oracle: {waypoints: [[33.293, 8.772, 36.654], [22.919, 40.844, 44.356]], planned_length: 34.5768, driven_length: 33.1709, optimal_time: 11.057, step_limit: 67, oracle_steps: 34, min_clearance: 2.744, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6567, average_visibility: 6.9046, dispersion: 1.1048, characteristic_dimension: 9.9565, tortuosity: 1.0, score: 0.2618}
+    oracle: {waypoints: [[33.293, 8.772, 36.654], [19.25, 20.25, 43.75], [17.75, 22.25, 44.25], [17.75, 26.25, 44.75], [22.919, 40.844, 44.356]], planned_length: 41.5437, driven_length: 41.0337, optimal_time: 13.6779, step_limit: 83, oracle_steps: 45, min_clearance: 2.5688, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5006, average_visibility: 6.6489, dispersion: 1.7024, characteristic_dimension: 6.7227, tortuosity: 1.2015, score: 0.3821}
   - name: wall_hole-hard-008
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 65
+    step_limit: 78
     start: {position: [43.566, 17.108, 40.126], heading: -2.876, pitch: 0.0}
     target: {center: [10.693, 8.98, 41.894], radius: 2.0}
     obstacles:
@@ -629,14 +646,18 @@ layouts:
       - {center: [29.52, 6.763, 24.347], radius: 3.0}
       - {center: [30.258, 9.04, 48.56], radius: 3.0}
       - {center: [29.979, 9.307, 44.579], radius: 3.0}
-      - {center: [29.139, 10.105, 32.635], radius: 3.0}
-      - {center: [28.859, 10.371, 28.654], radius: 3.0}
+      - {center: [29.699, 9.573, 40.598], radius: 3.0}
+      - {center: [29.419, 9.839, 36.616], radius: 3.0}
       - {center: [28.579, 10.637, 24.672], radius: 3.0}
       - {center: [29.318, 12.915, 48.885], radius: 3.0}
-      - {center: [27.919, 14.245, 28.979], radius: 3.0}
+      - {center: [29.038, 13.181, 44.904], radius: 3.0}
+      - {center: [28.758, 13.447, 40.923], radius: 3.0}
+      - {center: [28.478, 13.713, 36.941], radius: 3.0}
       - {center: [27.639, 14.512, 24.997], radius: 3.0}
       - {center: [28.378, 16.789, 49.21], radius: 3.0}
       - {center: [28.098, 17.055, 45.229], radius: 3.0}
+      - {center: [27.818, 17.321, 41.248], radius: 3.0}
+      - {center: [27.538, 17.587, 37.266], radius: 3.0}
       - {center: [27.258, 17.854, 33.285], radius: 3.0}
       - {center: [26.978, 18.12, 29.304], radius: 3.0}
       - {center: [26.698, 18.386, 25.323], radius: 3.0}
@@ -660,13 +681,13 @@ layouts:
       - {center: [24.437, 29.476, 34.26], radius: 3.0}
       - {center: [24.157, 29.742, 30.279], radius: 3.0}
       - {center: [23.877, 30.009, 26.298], radius: 3.0}
-    oracle: {waypoints: [[43.566, 17.108, 40.126], [10.693, 8.98, 41.894]], planned_length: 33.9091, driven_length: 32.4908, optimal_time: 10.8303, step_limit: 65, oracle_steps: 33, min_clearance: 2.6063, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6571, average_visibility: 6.8816, dispersion: 1.0608, characteristic_dimension: 8.9276, tortuosity: 1.0, score: 0.2801}
+    oracle: {waypoints: [[43.566, 17.108, 40.126], [29.75, 12.25, 31.25], [26.75, 11.75, 31.75], [10.693, 8.98, 41.894]], planned_length: 39.401, driven_length: 38.7197, optimal_time: 12.9066, step_limit: 78, oracle_steps: 46, min_clearance: 2.8704, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5392, average_visibility: 6.6673, dispersion: 1.3082, characteristic_dimension: 6.8016, tortuosity: 1.162, score: 0.3632}
   - name: wall_hole-hard-009
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 80
+    step_limit: 79
     start: {position: [22.811, 41.223, 43.515], heading: -1.891, pitch: 0.0}
     target: {center: [16.82, 7.094, 40.171], radius: 2.0}
     obstacles:
@@ -725,13 +746,13 @@ layouts:
       - {center: [4.087, 29.608, 35.0], radius: 3.0}
       - {center: [3.927, 30.025, 31.025], radius: 3.0}
       - {center: [3.766, 30.443, 27.05], radius: 3.0}
-    oracle: {waypoints: [[22.811, 41.223, 43.515], [11.25, 29.25, 44.25], [10.75, 25.75, 44.25], [16.82, 7.094, 40.171]], planned_length: 40.2336, driven_length: 39.7666, optimal_time: 13.2555, step_limit: 80, oracle_steps: 41, min_clearance: 2.4514, buffer: 1.0}
+    oracle: {waypoints: [[22.811, 41.223, 43.515], [11.25, 29.25, 44.25], [10.75, 25.75, 44.25], [16.82, 7.094, 40.171]], planned_length: 40.2336, driven_length: 39.211, optimal_time: 13.0703, step_limit: 79, oracle_steps: 42, min_clearance: 2.4482, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.6333, average_visibility: 6.696, dispersion: 1.823, characteristic_dimension: 6.7724, tortuosity: 1.1557, score: 0.3714}
   - name: wall_hole-hard-010
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 69
+    step_limit: 86
     start: {position: [13.436, 34.103, 32.544], heading: -0.977, pitch: 0.0}
     target: {center: [42.079, 13.507, 30.522], radius: 2.0}
     obstacles:
@@ -739,7 +760,6 @@ layouts:
       - {center: [40.701, 38.364, 36.381], radius: 3.0}
       - {center: [39.634, 37.243, 32.693], radius: 3.0}
       - {center: [38.568, 36.122, 29.004], radius: 3.0}
-      - {center: [37.502, 35.002, 25.315], radius: 3.0}
       - {center: [36.436, 33.881, 21.626], radius: 3.0}
       - {center: [35.369, 32.76, 17.937], radius: 3.0}
       - {center: [34.303, 31.64, 14.249], radius: 3.0}
@@ -747,27 +767,32 @@ layouts:
       - {center: [39.681, 36.433, 41.6], radius: 3.0}
       - {center: [38.615, 35.313, 37.911], radius: 3.0}
       - {center: [37.548, 34.192, 34.222], radius: 3.0}
-      - {center: [36.482, 33.071, 30.534], radius: 3.0}
-      - {center: [35.416, 31.951, 26.845], radius: 3.0}
-      - {center: [34.35, 30.83, 23.156], radius: 3.0}
       - {center: [33.284, 29.709, 19.467], radius: 3.0}
       - {center: [32.217, 28.589, 15.779], radius: 3.0}
       - {center: [31.151, 27.468, 12.09], radius: 3.0}
       - {center: [37.595, 33.382, 43.13], radius: 3.0}
       - {center: [36.529, 32.262, 39.441], radius: 3.0}
       - {center: [35.463, 31.141, 35.752], radius: 3.0}
+      - {center: [34.396, 30.02, 32.064], radius: 3.0}
+      - {center: [32.264, 27.779, 24.686], radius: 3.0}
       - {center: [31.198, 26.658, 20.997], radius: 3.0}
       - {center: [30.132, 25.538, 17.308], radius: 3.0}
       - {center: [29.065, 24.417, 13.62], radius: 3.0}
       - {center: [35.509, 30.331, 44.66], radius: 3.0}
       - {center: [34.443, 29.211, 40.971], radius: 3.0}
       - {center: [33.377, 28.09, 37.282], radius: 3.0}
+      - {center: [32.311, 26.969, 33.593], radius: 3.0}
+      - {center: [31.244, 25.849, 29.905], radius: 3.0}
+      - {center: [30.178, 24.728, 26.216], radius: 3.0}
       - {center: [29.112, 23.607, 22.527], radius: 3.0}
       - {center: [28.046, 22.486, 18.838], radius: 3.0}
       - {center: [26.979, 21.366, 15.149], radius: 3.0}
       - {center: [33.423, 27.28, 46.19], radius: 3.0}
       - {center: [32.357, 26.16, 42.501], radius: 3.0}
       - {center: [31.291, 25.039, 38.812], radius: 3.0}
+      - {center: [30.225, 23.918, 35.123], radius: 3.0}
+      - {center: [29.158, 22.798, 31.434], radius: 3.0}
+      - {center: [28.092, 21.677, 27.746], radius: 3.0}
       - {center: [27.026, 20.556, 24.057], radius: 3.0}
       - {center: [25.96, 19.435, 20.368], radius: 3.0}
       - {center: [24.894, 18.315, 16.679], radius: 3.0}
@@ -775,6 +800,7 @@ layouts:
       - {center: [30.271, 23.109, 44.031], radius: 3.0}
       - {center: [29.205, 21.988, 40.342], radius: 3.0}
       - {center: [28.139, 20.867, 36.653], radius: 3.0}
+      - {center: [27.073, 19.747, 32.964], radius: 3.0}
       - {center: [26.006, 18.626, 29.275], radius: 3.0}
       - {center: [24.94, 17.505, 25.587], radius: 3.0}
       - {center: [23.874, 16.384, 21.898], radius: 3.0}
@@ -804,13 +830,13 @@ layouts:
       - {center: [18.683, 8.352, 30.176], radius: 3.0}
       - {center: [17.616, 7.231, 26.487], radius: 3.0}
       - {center: [16.55, 6.111, 22.799], radius: 3.0}
-    oracle: {waypoints: [[13.436, 34.103, 32.544], [42.079, 13.507, 30.522]], planned_length: 35.337, driven_length: 34.3053, optimal_time: 11.4351, step_limit: 69, oracle_steps: 35, min_clearance: 2.6485, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6571, average_visibility: 6.8494, dispersion: 1.035, characteristic_dimension: 9.1806, tortuosity: 1.0, score: 0.2757}
+    oracle: {waypoints: [[13.436, 34.103, 32.544], [33.75, 32.75, 27.25], [35.75, 31.75, 26.75], [37.75, 29.75, 27.25], [42.079, 13.507, 30.522]], planned_length: 43.3251, driven_length: 42.7753, optimal_time: 14.2584, step_limit: 86, oracle_steps: 47, min_clearance: 2.342, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5276, average_visibility: 6.7475, dispersion: 1.3448, characteristic_dimension: 5.4952, tortuosity: 1.2261, score: 0.395}
   - name: wall_hole-hard-011
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 83
+    step_limit: 81
     start: {position: [6.137, 6.079, 28.949], heading: 0.732, pitch: 0.0}
     target: {center: [31.872, 23.236, 27.039], radius: 2.0}
     obstacles:
@@ -888,13 +914,13 @@ layouts:
       - {center: [24.245, 6.123, 13.162], radius: 3.0}
       - {center: [22.977, 7.638, 9.685], radius: 3.0}
       - {center: [21.709, 9.153, 6.207], radius: 3.0}
-    oracle: {waypoints: [[6.137, 6.079, 28.949], [22.75, 6.25, 33.25], [24.75, 6.75, 33.25], [26.25, 8.25, 33.25], [31.75, 14.25, 27.25], [31.872, 23.236, 27.039]], planned_length: 40.4456, driven_length: 41.0224, optimal_time: 13.6741, step_limit: 83, oracle_steps: 49, min_clearance: 2.5624, buffer: 1.0}
+    oracle: {waypoints: [[6.137, 6.079, 28.949], [22.75, 6.25, 33.25], [24.75, 6.75, 33.25], [26.25, 8.25, 33.25], [31.75, 14.25, 27.25], [31.872, 23.236, 27.039]], planned_length: 40.4456, driven_length: 40.1539, optimal_time: 13.3846, step_limit: 81, oracle_steps: 49, min_clearance: 2.5626, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.518, average_visibility: 6.644, dispersion: 1.9673, characteristic_dimension: 7.0509, tortuosity: 1.3052, score: 0.3954}
   - name: wall_hole-hard-012
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 79
+    step_limit: 78
     start: {position: [31.428, 40.049, 24.836], heading: -1.827, pitch: 0.0}
     target: {center: [11.18, 11.708, 27.215], radius: 2.0}
     obstacles:
@@ -975,13 +1001,13 @@ layouts:
       - {center: [34.624, 18.94, 35.847], radius: 3.0}
       - {center: [34.374, 19.452, 39.807], radius: 3.0}
       - {center: [34.123, 19.963, 43.766], radius: 3.0}
-    oracle: {waypoints: [[31.428, 40.049, 24.836], [30.75, 22.75, 25.25], [28.75, 20.25, 25.75], [11.18, 11.708, 27.215]], planned_length: 40.1488, driven_length: 39.0751, optimal_time: 13.025, step_limit: 79, oracle_steps: 40, min_clearance: 2.4261, buffer: 1.0}
+    oracle: {waypoints: [[31.428, 40.049, 24.836], [30.75, 22.75, 25.25], [28.75, 20.25, 25.75], [11.18, 11.708, 27.215]], planned_length: 40.1488, driven_length: 38.6502, optimal_time: 12.8834, step_limit: 78, oracle_steps: 41, min_clearance: 2.4235, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.519, average_visibility: 6.6744, dispersion: 1.2757, characteristic_dimension: 6.7289, tortuosity: 1.15, score: 0.3624}
   - name: wall_hole-hard-013
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 70
+    step_limit: 76
     start: {position: [35.075, 13.139, 13.64], heading: 2.601, pitch: 0.0}
     target: {center: [9.568, 37.794, 8.447], radius: 2.0}
     obstacles:
@@ -1005,16 +1031,21 @@ layouts:
       - {center: [17.253, 22.494, 24.219], radius: 3.0}
       - {center: [17.152, 21.57, 20.329], radius: 3.0}
       - {center: [17.051, 20.646, 16.438], radius: 3.0}
+      - {center: [16.95, 19.722, 12.548], radius: 3.0}
       - {center: [16.646, 16.949, 0.876], radius: 3.0}
       - {center: [20.164, 26.172, 27.383], radius: 3.0}
       - {center: [20.063, 25.247, 23.492], radius: 3.0}
       - {center: [19.961, 24.323, 19.602], radius: 3.0}
       - {center: [19.86, 23.399, 15.711], radius: 3.0}
+      - {center: [19.759, 22.475, 11.821], radius: 3.0}
       - {center: [19.455, 19.703, 0.149], radius: 3.0}
       - {center: [22.973, 28.925, 26.656], radius: 3.0}
       - {center: [22.872, 28.001, 22.765], radius: 3.0}
       - {center: [22.771, 27.076, 18.875], radius: 3.0}
       - {center: [22.669, 26.152, 14.984], radius: 3.0}
+      - {center: [22.568, 25.228, 11.094], radius: 3.0}
+      - {center: [22.467, 24.304, 7.203], radius: 3.0}
+      - {center: [22.366, 23.38, 3.313], radius: 3.0}
       - {center: [25.782, 31.678, 25.928], radius: 3.0}
       - {center: [25.681, 30.754, 22.038], radius: 3.0}
       - {center: [25.58, 29.83, 18.148], radius: 3.0}
@@ -1043,13 +1074,13 @@ layouts:
       - {center: [33.805, 36.241, 8.185], radius: 3.0}
       - {center: [33.703, 35.317, 4.295], radius: 3.0}
       - {center: [33.602, 34.393, 0.404], radius: 3.0}
-    oracle: {waypoints: [[35.075, 13.139, 13.64], [21.25, 24.25, 9.25], [9.568, 37.794, 8.447]], planned_length: 36.1758, driven_length: 34.9659, optimal_time: 11.6553, step_limit: 70, oracle_steps: 36, min_clearance: 2.539, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5628, average_visibility: 6.7888, dispersion: 0.8767, characteristic_dimension: 9.3856, tortuosity: 1.009, score: 0.275}
+    oracle: {waypoints: [[35.075, 13.139, 13.64], [19.75, 19.25, 7.25], [18.75, 20.25, 6.75], [16.75, 22.25, 6.75], [9.568, 37.794, 8.447]], planned_length: 39.228, driven_length: 37.8652, optimal_time: 12.6217, step_limit: 76, oracle_steps: 41, min_clearance: 2.6751, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5139, average_visibility: 6.6951, dispersion: 1.3924, characteristic_dimension: 6.8547, tortuosity: 1.0941, score: 0.3538}
   - name: wall_hole-hard-014
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 74
+    step_limit: 115
     start: {position: [7.803, 32.077, 25.407], heading: -0.855, pitch: 0.0}
     target: {center: [37.587, 13.098, 32.148], radius: 2.0}
     obstacles:
@@ -1064,7 +1095,6 @@ layouts:
       - {center: [11.102, 4.04, 22.91], radius: 3.0}
       - {center: [29.046, 27.799, 10.52], radius: 3.0}
       - {center: [26.87, 25.085, 12.494], radius: 3.0}
-      - {center: [24.693, 22.37, 14.467], radius: 3.0}
       - {center: [22.517, 19.656, 16.44], radius: 3.0}
       - {center: [20.341, 16.941, 18.414], radius: 3.0}
       - {center: [18.164, 14.227, 20.387], radius: 3.0}
@@ -1072,7 +1102,6 @@ layouts:
       - {center: [13.811, 8.798, 24.334], radius: 3.0}
       - {center: [11.635, 6.083, 26.307], radius: 3.0}
       - {center: [29.579, 29.842, 13.918], radius: 3.0}
-      - {center: [27.403, 27.128, 15.891], radius: 3.0}
       - {center: [20.873, 18.984, 21.811], radius: 3.0}
       - {center: [18.697, 16.269, 23.785], radius: 3.0}
       - {center: [16.52, 13.555, 25.758], radius: 3.0}
@@ -1080,12 +1109,16 @@ layouts:
       - {center: [12.168, 8.126, 29.705], radius: 3.0}
       - {center: [30.112, 31.885, 17.315], radius: 3.0}
       - {center: [27.936, 29.17, 19.289], radius: 3.0}
+      - {center: [23.583, 23.741, 23.235], radius: 3.0}
+      - {center: [21.406, 21.027, 25.209], radius: 3.0}
       - {center: [19.23, 18.312, 27.182], radius: 3.0}
       - {center: [17.053, 15.598, 29.156], radius: 3.0}
       - {center: [14.877, 12.883, 31.129], radius: 3.0}
       - {center: [12.7, 10.168, 33.102], radius: 3.0}
       - {center: [30.645, 33.928, 20.713], radius: 3.0}
       - {center: [28.468, 31.213, 22.686], radius: 3.0}
+      - {center: [26.292, 28.498, 24.66], radius: 3.0}
+      - {center: [24.115, 25.784, 26.633], radius: 3.0}
       - {center: [21.939, 23.069, 28.606], radius: 3.0}
       - {center: [19.763, 20.355, 30.58], radius: 3.0}
       - {center: [17.586, 17.64, 32.553], radius: 3.0}
@@ -1126,13 +1159,13 @@ layouts:
       - {center: [21.894, 28.526, 44.17], radius: 3.0}
       - {center: [19.717, 25.811, 46.143], radius: 3.0}
       - {center: [17.541, 23.097, 48.117], radius: 3.0}
-    oracle: {waypoints: [[7.803, 32.077, 25.407], [23.75, 26.25, 24.25], [25.25, 24.75, 24.25], [37.587, 13.098, 32.148]], planned_length: 37.8566, driven_length: 36.5567, optimal_time: 12.1856, step_limit: 74, oracle_steps: 39, min_clearance: 2.5577, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6069, average_visibility: 6.8431, dispersion: 1.1024, characteristic_dimension: 9.675, tortuosity: 1.0529, score: 0.2805}
+    oracle: {waypoints: [[7.803, 32.077, 25.407], [15.25, 13.75, 11.75], [16.25, 12.75, 11.25], [18.25, 10.75, 11.25], [20.25, 8.75, 13.25], [37.587, 13.098, 32.148]], planned_length: 57.8428, driven_length: 57.3447, optimal_time: 19.1149, step_limit: 115, oracle_steps: 69, min_clearance: 2.4861, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5001, average_visibility: 6.8263, dispersion: 0.8498, characteristic_dimension: 9.5817, tortuosity: 1.6088, score: 0.3459}
   - name: wall_hole-hard-015
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 66
+    step_limit: 78
     start: {position: [32.89, 40.043, 40.359], heading: -1.651, pitch: 0.0}
     target: {center: [33.851, 7.585, 30.165], radius: 2.0}
     obstacles:
@@ -1160,17 +1193,23 @@ layouts:
       - {center: [19.054, 26.172, 27.415], radius: 3.0}
       - {center: [21.939, 25.42, 30.082], radius: 3.0}
       - {center: [24.824, 24.667, 32.749], radius: 3.0}
+      - {center: [27.708, 23.915, 35.416], radius: 3.0}
+      - {center: [30.593, 23.163, 38.083], radius: 3.0}
       - {center: [33.478, 22.411, 40.749], radius: 3.0}
       - {center: [36.363, 21.659, 43.416], radius: 3.0}
       - {center: [39.248, 20.907, 46.083], radius: 3.0}
       - {center: [42.132, 20.155, 48.75], radius: 3.0}
       - {center: [21.823, 27.111, 24.685], radius: 3.0}
-      - {center: [24.708, 26.359, 27.352], radius: 3.0}
+      - {center: [30.477, 24.855, 32.686], radius: 3.0}
+      - {center: [33.362, 24.103, 35.353], radius: 3.0}
+      - {center: [36.247, 23.35, 38.02], radius: 3.0}
       - {center: [39.131, 22.598, 40.686], radius: 3.0}
       - {center: [42.016, 21.846, 43.353], radius: 3.0}
       - {center: [44.901, 21.094, 46.02], radius: 3.0}
       - {center: [24.591, 28.051, 21.955], radius: 3.0}
-      - {center: [27.476, 27.298, 24.622], radius: 3.0}
+      - {center: [33.246, 25.794, 29.956], radius: 3.0}
+      - {center: [36.13, 25.042, 32.623], radius: 3.0}
+      - {center: [39.015, 24.29, 35.29], radius: 3.0}
       - {center: [41.9, 23.538, 37.957], radius: 3.0}
       - {center: [44.785, 22.786, 40.623], radius: 3.0}
       - {center: [47.67, 22.033, 43.29], radius: 3.0}
@@ -1195,13 +1234,13 @@ layouts:
       - {center: [41.552, 28.612, 21.766], radius: 3.0}
       - {center: [44.436, 27.86, 24.433], radius: 3.0}
       - {center: [47.321, 27.108, 27.1], radius: 3.0}
-    oracle: {waypoints: [[32.89, 40.043, 40.359], [33.851, 7.585, 30.165]], planned_length: 34.0347, driven_length: 32.6832, optimal_time: 10.8944, step_limit: 66, oracle_steps: 34, min_clearance: 2.9086, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6569, average_visibility: 6.8905, dispersion: 0.8213, characteristic_dimension: 9.6694, tortuosity: 1.0, score: 0.2603}
+    oracle: {waypoints: [[32.89, 40.043, 40.359], [28.25, 27.75, 28.25], [28.25, 25.25, 27.25], [33.851, 7.585, 30.165]], planned_length: 39.3204, driven_length: 38.7271, optimal_time: 12.909, step_limit: 78, oracle_steps: 47, min_clearance: 2.6152, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5055, average_visibility: 6.6782, dispersion: 1.2746, characteristic_dimension: 6.7459, tortuosity: 1.1553, score: 0.3633}
   - name: wall_hole-hard-016
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 59
+    step_limit: 73
     start: {position: [44.998, 39.325, 16.765], heading: -2.532, pitch: 0.0}
     target: {center: [30.966, 12.559, 14.621], radius: 2.0}
     obstacles:
@@ -1232,36 +1271,40 @@ layouts:
       - {center: [24.266, 34.349, 19.569], radius: 3.0}
       - {center: [27.807, 32.489, 19.621], radius: 3.0}
       - {center: [31.348, 30.629, 19.674], radius: 3.0}
+      - {center: [34.888, 28.768, 19.726], radius: 3.0}
+      - {center: [38.429, 26.908, 19.778], radius: 3.0}
+      - {center: [41.97, 25.048, 19.83], radius: 3.0}
       - {center: [45.51, 23.187, 19.883], radius: 3.0}
       - {center: [49.051, 21.327, 19.935], radius: 3.0}
       - {center: [24.444, 34.576, 15.579], radius: 3.0}
       - {center: [27.985, 32.715, 15.632], radius: 3.0}
       - {center: [31.525, 30.855, 15.684], radius: 3.0}
+      - {center: [35.066, 28.995, 15.736], radius: 3.0}
+      - {center: [38.607, 27.134, 15.788], radius: 3.0}
+      - {center: [42.147, 25.274, 15.841], radius: 3.0}
       - {center: [45.688, 23.414, 15.893], radius: 3.0}
       - {center: [49.229, 21.553, 15.945], radius: 3.0}
       - {center: [24.622, 34.802, 11.59], radius: 3.0}
       - {center: [28.162, 32.942, 11.642], radius: 3.0}
       - {center: [31.703, 31.081, 11.694], radius: 3.0}
+      - {center: [35.244, 29.221, 11.747], radius: 3.0}
+      - {center: [38.785, 27.361, 11.799], radius: 3.0}
+      - {center: [42.325, 25.5, 11.851], radius: 3.0}
       - {center: [45.866, 23.64, 11.903], radius: 3.0}
       - {center: [49.407, 21.78, 11.956], radius: 3.0}
       - {center: [24.8, 35.028, 7.6], radius: 3.0}
       - {center: [28.34, 33.168, 7.652], radius: 3.0}
       - {center: [31.881, 31.307, 7.705], radius: 3.0}
       - {center: [35.422, 29.447, 7.757], radius: 3.0}
-      - {center: [38.962, 27.587, 7.809], radius: 3.0}
-      - {center: [42.503, 25.726, 7.861], radius: 3.0}
-      - {center: [46.044, 23.866, 7.914], radius: 3.0}
       - {center: [49.584, 22.006, 7.966], radius: 3.0}
       - {center: [24.977, 35.254, 3.611], radius: 3.0}
       - {center: [28.518, 33.394, 3.663], radius: 3.0}
       - {center: [32.059, 31.534, 3.715], radius: 3.0}
       - {center: [35.599, 29.673, 3.767], radius: 3.0}
-      - {center: [39.14, 27.813, 3.82], radius: 3.0}
-      - {center: [42.681, 25.953, 3.872], radius: 3.0}
       - {center: [46.221, 24.092, 3.924], radius: 3.0}
       - {center: [49.762, 22.232, 3.976], radius: 3.0}
-    oracle: {waypoints: [[44.998, 39.325, 16.765], [30.966, 12.559, 14.621]], planned_length: 30.2971, driven_length: 29.1338, optimal_time: 9.7113, step_limit: 59, oracle_steps: 30, min_clearance: 4.7919, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9098, dispersion: 1.5339, characteristic_dimension: 10.0745, tortuosity: 1.0, score: 0.185}
+    oracle: {waypoints: [[44.998, 39.325, 16.765], [42.25, 29.25, 7.75], [40.75, 27.25, 6.25], [38.75, 24.75, 6.75], [30.966, 12.559, 14.621]], planned_length: 36.4188, driven_length: 36.2646, optimal_time: 12.0882, step_limit: 73, oracle_steps: 45, min_clearance: 2.9606, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5414, average_visibility: 6.6777, dispersion: 1.7914, characteristic_dimension: 7.6688, tortuosity: 1.2021, score: 0.3649}
   - name: wall_hole-hard-017
     dim: 3
     family: wall_hole
@@ -1328,7 +1371,7 @@ layouts:
       - {center: [19.56, 29.154, 19.802], radius: 3.0}
       - {center: [19.582, 31.675, 16.697], radius: 3.0}
       - {center: [19.604, 34.195, 13.591], radius: 3.0}
-    oracle: {waypoints: [[6.375, 37.785, 37.018], [18.75, 35.75, 28.75], [21.25, 35.25, 28.25], [23.25, 35.25, 28.75], [37.457, 35.007, 34.985]], planned_length: 35.1979, driven_length: 34.4702, optimal_time: 11.4901, step_limit: 69, oracle_steps: 41, min_clearance: 3.0819, buffer: 1.0}
+    oracle: {waypoints: [[6.375, 37.785, 37.018], [18.75, 35.75, 28.75], [21.25, 35.25, 28.25], [23.25, 35.25, 28.75], [37.457, 35.007, 34.985]], planned_length: 35.1979, driven_length: 34.3636, optimal_time: 11.4545, step_limit: 69, oracle_steps: 41, min_clearance: 3.0845, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5274, average_visibility: 6.7048, dispersion: 1.3991, characteristic_dimension: 6.798, tortuosity: 1.1255, score: 0.3593}
   - name: wall_hole-hard-018
     dim: 3
@@ -1405,13 +1448,13 @@ layouts:
       - {center: [20.819, 31.478, 40.327], radius: 3.0}
       - {center: [18.68, 31.236, 43.698], radius: 3.0}
       - {center: [16.54, 30.994, 47.069], radius: 3.0}
-    oracle: {waypoints: [[8.093, 39.92, 23.363], [22.25, 32.75, 9.75], [23.75, 31.25, 8.25], [25.75, 28.25, 8.25], [25.75, 25.75, 9.25], [25.75, 24.25, 10.75], [19.25, 12.25, 24.25], [18.75, 12.25, 24.75], [18.75, 11.75, 25.25], [18.25, 11.75, 25.75], [18.25, 11.25, 26.25], [17.75, 11.25, 26.75], [17.931, 10.505, 27.496]], planned_length: 55.7271, driven_length: 54.8766, optimal_time: 18.2922, step_limit: 110, oracle_steps: 64, min_clearance: 2.7138, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5039, average_visibility: 6.7996, dispersion: 0.872, characteristic_dimension: 9.6554, tortuosity: 1.7809, score: 0.3577}
+    oracle: {waypoints: [[8.093, 39.92, 23.363], [22.25, 32.75, 9.75], [23.75, 31.25, 8.25], [25.75, 28.25, 8.25], [25.75, 25.75, 9.25], [25.75, 24.25, 10.75], [17.931, 10.505, 27.496]], planned_length: 54.9579, driven_length: 54.5545, optimal_time: 18.1848, step_limit: 110, oracle_steps: 65, min_clearance: 2.7167, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7939, dispersion: 0.8929, characteristic_dimension: 9.6552, tortuosity: 1.7564, score: 0.3568}
   - name: wall_hole-hard-019
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 65
+    step_limit: 75
     start: {position: [18.98, 9.07, 7.549], heading: 1.383, pitch: 0.0}
     target: {center: [13.456, 42.176, 12.61], radius: 2.0}
     obstacles:
@@ -1422,7 +1465,6 @@ layouts:
       - {center: [0.971, 23.517, 14.586], radius: 3.0}
       - {center: [9.447, 22.772, 28.714], radius: 3.0}
       - {center: [8.27, 23.157, 24.91], radius: 3.0}
-      - {center: [7.093, 23.542, 21.107], radius: 3.0}
       - {center: [5.915, 23.927, 17.304], radius: 3.0}
       - {center: [4.738, 24.312, 13.5], radius: 3.0}
       - {center: [3.561, 24.697, 9.697], radius: 3.0}
@@ -1430,23 +1472,28 @@ layouts:
       - {center: [1.206, 25.467, 2.09], radius: 3.0}
       - {center: [13.214, 23.566, 27.628], radius: 3.0}
       - {center: [12.037, 23.951, 23.825], radius: 3.0}
-      - {center: [10.86, 24.336, 20.021], radius: 3.0}
-      - {center: [9.682, 24.721, 16.218], radius: 3.0}
       - {center: [8.505, 25.106, 12.415], radius: 3.0}
       - {center: [7.328, 25.491, 8.611], radius: 3.0}
       - {center: [6.15, 25.877, 4.808], radius: 3.0}
       - {center: [4.973, 26.262, 1.005], radius: 3.0}
       - {center: [16.981, 24.361, 26.543], radius: 3.0}
       - {center: [15.804, 24.746, 22.739], radius: 3.0}
-      - {center: [14.627, 25.131, 18.936], radius: 3.0}
+      - {center: [12.272, 25.901, 11.329], radius: 3.0}
+      - {center: [11.095, 26.286, 7.526], radius: 3.0}
       - {center: [9.917, 26.671, 3.722], radius: 3.0}
       - {center: [20.748, 25.155, 25.457], radius: 3.0}
       - {center: [19.571, 25.54, 21.654], radius: 3.0}
       - {center: [18.394, 25.925, 17.85], radius: 3.0}
+      - {center: [17.216, 26.31, 14.047], radius: 3.0}
+      - {center: [16.039, 26.695, 10.243], radius: 3.0}
+      - {center: [14.862, 27.08, 6.44], radius: 3.0}
       - {center: [13.684, 27.466, 2.637], radius: 3.0}
       - {center: [24.515, 25.949, 24.371], radius: 3.0}
       - {center: [23.338, 26.335, 20.568], radius: 3.0}
       - {center: [22.161, 26.72, 16.765], radius: 3.0}
+      - {center: [20.983, 27.105, 12.961], radius: 3.0}
+      - {center: [19.806, 27.49, 9.158], radius: 3.0}
+      - {center: [18.629, 27.875, 5.354], radius: 3.0}
       - {center: [17.451, 28.26, 1.551], radius: 3.0}
       - {center: [28.282, 26.744, 23.286], radius: 3.0}
       - {center: [27.105, 27.129, 19.482], radius: 3.0}
@@ -1467,13 +1514,13 @@ layouts:
       - {center: [32.284, 29.488, 9.704], radius: 3.0}
       - {center: [31.107, 29.873, 5.901], radius: 3.0}
       - {center: [29.93, 30.258, 2.098], radius: 3.0}
-    oracle: {waypoints: [[18.98, 9.07, 7.549], [13.456, 42.176, 12.61]], planned_length: 33.9431, driven_length: 32.2527, optimal_time: 10.7509, step_limit: 65, oracle_steps: 33, min_clearance: 4.8264, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0005, average_visibility: 6.9463, dispersion: 0.8856, characteristic_dimension: 10.252, tortuosity: 1.0, score: 0.1645}
+    oracle: {waypoints: [[18.98, 9.07, 7.549], [12.25, 24.25, 16.75], [12.25, 26.75, 17.25], [13.456, 42.176, 12.61]], planned_length: 37.6871, driven_length: 37.0091, optimal_time: 12.3364, step_limit: 75, oracle_steps: 43, min_clearance: 2.7, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5124, average_visibility: 6.6791, dispersion: 1.3553, characteristic_dimension: 6.8306, tortuosity: 1.1103, score: 0.3565}
   - name: wall_hole-hard-020
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 65
+    step_limit: 77
     start: {position: [44.456, 13.338, 13.435], heading: 1.512, pitch: 0.0}
     target: {center: [32.713, 42.005, 18.895], radius: 2.0}
     obstacles:
@@ -1496,16 +1543,19 @@ layouts:
       - {center: [45.872, 30.857, 24.371], radius: 3.0}
       - {center: [42.169, 29.345, 24.347], radius: 3.0}
       - {center: [38.466, 27.833, 24.322], radius: 3.0}
-      - {center: [27.357, 23.296, 24.25], radius: 3.0}
+      - {center: [34.763, 26.32, 24.298], radius: 3.0}
       - {center: [23.654, 21.784, 24.226], radius: 3.0}
       - {center: [49.334, 33.022, 20.456], radius: 3.0}
       - {center: [45.631, 31.509, 20.432], radius: 3.0}
       - {center: [41.928, 29.997, 20.407], radius: 3.0}
-      - {center: [27.116, 23.948, 20.311], radius: 3.0}
+      - {center: [38.225, 28.485, 20.383], radius: 3.0}
       - {center: [23.413, 22.435, 20.287], radius: 3.0}
       - {center: [49.094, 33.673, 16.516], radius: 3.0}
       - {center: [45.391, 32.161, 16.492], radius: 3.0}
       - {center: [41.688, 30.649, 16.468], radius: 3.0}
+      - {center: [37.985, 29.136, 16.444], radius: 3.0}
+      - {center: [34.282, 27.624, 16.42], radius: 3.0}
+      - {center: [30.579, 26.112, 16.396], radius: 3.0}
       - {center: [26.876, 24.6, 16.372], radius: 3.0}
       - {center: [23.173, 23.087, 16.347], radius: 3.0}
       - {center: [48.853, 34.325, 12.577], radius: 3.0}
@@ -1540,8 +1590,8 @@ layouts:
       - {center: [29.617, 28.719, 0.639], radius: 3.0}
       - {center: [25.914, 27.207, 0.615], radius: 3.0}
       - {center: [22.211, 25.694, 0.591], radius: 3.0}
-    oracle: {waypoints: [[44.456, 13.338, 13.435], [32.75, 29.75, 18.75], [32.713, 42.005, 18.895]], planned_length: 33.1038, driven_length: 32.2968, optimal_time: 10.7656, step_limit: 65, oracle_steps: 34, min_clearance: 2.7444, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5685, average_visibility: 6.8462, dispersion: 1.2488, characteristic_dimension: 7.6232, tortuosity: 1.0524, score: 0.3227}
+    oracle: {waypoints: [[44.456, 13.338, 13.435], [30.25, 23.75, 21.75], [29.25, 25.75, 21.75], [29.25, 26.75, 21.75], [32.713, 42.005, 18.895]], planned_length: 38.6147, driven_length: 38.2541, optimal_time: 12.7514, step_limit: 77, oracle_steps: 44, min_clearance: 2.703, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5168, average_visibility: 6.7217, dispersion: 1.5256, characteristic_dimension: 6.7637, tortuosity: 1.2276, score: 0.3778}
   - name: wall_hole-hard-021
     dim: 3
     family: wall_hole
@@ -1611,13 +1661,13 @@ layouts:
       - {center: [23.395, 13.048, 23.139], radius: 3.0}
       - {center: [25.2, 15.315, 20.382], radius: 3.0}
       - {center: [27.004, 17.582, 17.624], radius: 3.0}
-    oracle: {waypoints: [[11.179, 26.07, 37.455], [18.25, 13.75, 39.75], [19.25, 12.75, 39.75], [21.75, 11.25, 41.25], [37.913, 11.282, 42.795]], planned_length: 35.3188, driven_length: 34.2486, optimal_time: 11.4162, step_limit: 69, oracle_steps: 36, min_clearance: 2.2625, buffer: 1.0}
+    oracle: {waypoints: [[11.179, 26.07, 37.455], [18.25, 13.75, 39.75], [19.25, 12.75, 39.75], [21.75, 11.25, 41.25], [37.913, 11.282, 42.795]], planned_length: 35.3188, driven_length: 34.1963, optimal_time: 11.3988, step_limit: 69, oracle_steps: 38, min_clearance: 2.2589, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5164, average_visibility: 6.6692, dispersion: 1.3846, characteristic_dimension: 6.8784, tortuosity: 1.1388, score: 0.361}
   - name: wall_hole-hard-022
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 74
+    step_limit: 75
     start: {position: [22.032, 7.967, 32.34], heading: 1.795, pitch: 0.0}
     target: {center: [7.802, 39.144, 30.152], radius: 2.0}
     obstacles:
@@ -1688,7 +1738,7 @@ layouts:
       - {center: [13.652, 23.661, 13.316], radius: 3.0}
       - {center: [10.344, 22.041, 11.755], radius: 3.0}
       - {center: [7.037, 20.422, 10.194], radius: 3.0}
-    oracle: {waypoints: [[22.032, 7.967, 32.34], [21.75, 27.25, 28.75], [20.25, 28.75, 28.25], [18.75, 30.25, 28.25], [7.802, 39.144, 30.152]], planned_length: 38.1502, driven_length: 36.7303, optimal_time: 12.2434, step_limit: 74, oracle_steps: 38, min_clearance: 2.7691, buffer: 1.0}
+    oracle: {waypoints: [[22.032, 7.967, 32.34], [21.75, 27.25, 28.75], [20.25, 28.75, 28.25], [18.75, 30.25, 28.25], [7.802, 39.144, 30.152]], planned_length: 38.1502, driven_length: 37.1209, optimal_time: 12.3736, step_limit: 75, oracle_steps: 40, min_clearance: 2.6215, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5038, average_visibility: 6.7104, dispersion: 1.1299, characteristic_dimension: 6.7965, tortuosity: 1.1109, score: 0.351}
   - name: wall_hole-hard-023
     dim: 3
@@ -1774,13 +1824,13 @@ layouts:
       - {center: [14.81, 29.609, 34.415], radius: 3.0}
       - {center: [14.758, 28.748, 38.321], radius: 3.0}
       - {center: [14.706, 27.886, 42.227], radius: 3.0}
-    oracle: {waypoints: [[28.538, 11.894, 22.497], [21.25, 28.75, 28.75], [21.75, 31.75, 28.75], [32.631, 43.628, 29.553]], planned_length: 38.5693, driven_length: 38.0844, optimal_time: 12.6948, step_limit: 77, oracle_steps: 40, min_clearance: 2.4869, buffer: 1.0}
+    oracle: {waypoints: [[28.538, 11.894, 22.497], [21.25, 28.75, 28.75], [21.75, 31.75, 28.75], [32.631, 43.628, 29.553]], planned_length: 38.5693, driven_length: 38.0364, optimal_time: 12.6788, step_limit: 77, oracle_steps: 42, min_clearance: 2.4855, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5812, average_visibility: 6.6738, dispersion: 1.3889, characteristic_dimension: 6.9284, tortuosity: 1.1771, score: 0.3634}
   - name: wall_hole-hard-024
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 68
+    step_limit: 76
     start: {position: [5.419, 17.405, 16.889], heading: 0.351, pitch: 0.0}
     target: {center: [35.3, 27.108, 26.672], radius: 2.0}
     obstacles:
@@ -1820,19 +1870,21 @@ layouts:
       - {center: [21.195, 9.987, 25.259], radius: 3.0}
       - {center: [21.476, 6.759, 27.604], radius: 3.0}
       - {center: [17.58, 34.632, 11.858], radius: 3.0}
+      - {center: [18.422, 24.947, 18.893], radius: 3.0}
       - {center: [18.702, 21.718, 21.238], radius: 3.0}
       - {center: [18.983, 18.49, 23.583], radius: 3.0}
       - {center: [19.263, 15.262, 25.928], radius: 3.0}
       - {center: [19.544, 12.033, 28.273], radius: 3.0}
       - {center: [19.825, 8.805, 30.618], radius: 3.0}
       - {center: [15.929, 36.678, 14.872], radius: 3.0}
+      - {center: [16.77, 26.993, 21.907], radius: 3.0}
       - {center: [17.051, 23.764, 24.252], radius: 3.0}
       - {center: [17.332, 20.536, 26.597], radius: 3.0}
       - {center: [17.612, 17.308, 28.942], radius: 3.0}
       - {center: [17.893, 14.079, 31.287], radius: 3.0}
       - {center: [18.173, 10.851, 33.632], radius: 3.0}
       - {center: [14.277, 38.724, 17.887], radius: 3.0}
-      - {center: [14.558, 35.495, 20.232], radius: 3.0}
+      - {center: [14.839, 32.267, 22.577], radius: 3.0}
       - {center: [15.119, 29.039, 24.922], radius: 3.0}
       - {center: [15.4, 25.81, 27.267], radius: 3.0}
       - {center: [15.68, 22.582, 29.612], radius: 3.0}
@@ -1857,13 +1909,13 @@ layouts:
       - {center: [12.658, 23.446, 37.986], radius: 3.0}
       - {center: [12.939, 20.218, 40.331], radius: 3.0}
       - {center: [13.219, 16.989, 42.676], radius: 3.0}
-    oracle: {waypoints: [[5.419, 17.405, 16.889], [16.75, 26.75, 19.25], [19.25, 27.25, 20.25], [35.3, 27.108, 26.672]], planned_length: 34.9023, driven_length: 33.9759, optimal_time: 11.3253, step_limit: 68, oracle_steps: 35, min_clearance: 2.4104, buffer: 1.0}
-    metrics: {closest_obstacle: 2.528, average_visibility: 6.7247, dispersion: 1.3381, characteristic_dimension: 7.3184, tortuosity: 1.0607, score: 0.3369}
+    oracle: {waypoints: [[5.419, 17.405, 16.889], [15.75, 29.75, 16.75], [18.25, 30.25, 17.25], [19.75, 30.25, 17.75], [35.3, 27.108, 26.672]], planned_length: 38.4783, driven_length: 37.5567, optimal_time: 12.5189, step_limit: 76, oracle_steps: 41, min_clearance: 2.3464, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5133, average_visibility: 6.681, dispersion: 1.4237, characteristic_dimension: 6.8834, tortuosity: 1.1694, score: 0.3662}
   - name: wall_hole-hard-025
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 84
+    step_limit: 82
     start: {position: [6.764, 28.264, 20.78], heading: -0.423, pitch: 0.0}
     target: {center: [37.764, 30.613, 31.385], radius: 2.0}
     obstacles:
@@ -1942,13 +1994,13 @@ layouts:
       - {center: [29.188, 19.027, 13.186], radius: 3.0}
       - {center: [30.215, 20.856, 9.78], radius: 3.0}
       - {center: [31.242, 22.684, 6.374], radius: 3.0}
-    oracle: {waypoints: [[6.764, 28.264, 20.78], [25.75, 28.25, 15.75], [28.25, 28.25, 16.25], [35.25, 28.25, 23.25], [35.25, 28.75, 23.75], [35.75, 28.75, 24.25], [35.75, 29.25, 24.75], [36.25, 29.25, 25.25], [36.25, 29.75, 25.75], [36.75, 29.75, 26.25], [36.75, 30.25, 26.75], [37.25, 30.25, 27.25], [37.25, 30.75, 27.75], [37.75, 30.75, 28.25], [37.25, 30.75, 28.75], [37.75, 30.75, 29.25], [37.25, 30.75, 29.75], [37.75, 30.75, 30.25], [37.25, 30.75, 30.75], [37.764, 30.613, 31.385]], planned_length: 43.525, driven_length: 41.6839, optimal_time: 13.8946, step_limit: 84, oracle_steps: 50, min_clearance: 2.7226, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5027, average_visibility: 6.731, dispersion: 1.072, characteristic_dimension: 6.8939, tortuosity: 1.325, score: 0.3763}
+    oracle: {waypoints: [[6.764, 28.264, 20.78], [25.75, 28.25, 15.75], [28.25, 28.25, 16.25], [35.75, 28.75, 24.25], [37.75, 30.75, 28.25], [37.25, 30.75, 28.75], [37.75, 30.75, 29.25], [37.25, 30.75, 29.75], [37.75, 30.75, 30.25], [37.25, 30.75, 30.75], [37.764, 30.613, 31.385]], planned_length: 42.4306, driven_length: 40.9151, optimal_time: 13.6384, step_limit: 82, oracle_steps: 53, min_clearance: 2.8018, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5159, average_visibility: 6.7197, dispersion: 1.0994, characteristic_dimension: 6.8937, tortuosity: 1.2917, score: 0.3729}
   - name: wall_hole-hard-026
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 72
+    step_limit: 81
     start: {position: [40.303, 44.536, 20.252], heading: -1.864, pitch: 0.0}
     target: {center: [24.676, 14.245, 26.153], radius: 2.0}
     obstacles:
@@ -1984,6 +2036,8 @@ layouts:
       - {center: [25.021, 33.116, 26.49], radius: 3.0}
       - {center: [28.59, 31.348, 26.865], radius: 3.0}
       - {center: [32.158, 29.58, 27.241], radius: 3.0}
+      - {center: [35.727, 27.813, 27.617], radius: 3.0}
+      - {center: [39.295, 26.045, 27.992], radius: 3.0}
       - {center: [42.864, 24.277, 28.368], radius: 3.0}
       - {center: [46.432, 22.509, 28.744], radius: 3.0}
       - {center: [17.912, 35.873, 21.815], radius: 3.0}
@@ -1991,14 +2045,14 @@ layouts:
       - {center: [25.049, 32.337, 22.566], radius: 3.0}
       - {center: [28.617, 30.57, 22.942], radius: 3.0}
       - {center: [32.186, 28.802, 23.318], radius: 3.0}
-      - {center: [42.891, 23.499, 24.445], radius: 3.0}
+      - {center: [35.754, 27.034, 23.693], radius: 3.0}
       - {center: [46.46, 21.731, 24.82], radius: 3.0}
       - {center: [17.939, 35.094, 17.891], radius: 3.0}
       - {center: [21.508, 33.327, 18.267], radius: 3.0}
       - {center: [25.076, 31.559, 18.643], radius: 3.0}
       - {center: [28.645, 29.791, 19.018], radius: 3.0}
       - {center: [32.213, 28.023, 19.394], radius: 3.0}
-      - {center: [42.919, 22.72, 20.521], radius: 3.0}
+      - {center: [35.782, 26.256, 19.77], radius: 3.0}
       - {center: [46.487, 20.952, 20.897], radius: 3.0}
       - {center: [17.967, 34.316, 13.968], radius: 3.0}
       - {center: [21.535, 32.548, 14.344], radius: 3.0}
@@ -2027,13 +2081,13 @@ layouts:
       - {center: [39.432, 22.152, 8.375], radius: 3.0}
       - {center: [43.001, 20.385, 8.751], radius: 3.0}
       - {center: [46.569, 18.617, 9.127], radius: 3.0}
-    oracle: {waypoints: [[40.303, 44.536, 20.252], [37.75, 27.25, 24.25], [35.75, 25.25, 26.25], [24.676, 14.245, 26.153]], planned_length: 37.0017, driven_length: 35.7162, optimal_time: 11.9054, step_limit: 72, oracle_steps: 39, min_clearance: 2.7315, buffer: 1.0}
-    metrics: {closest_obstacle: 2.575, average_visibility: 6.7632, dispersion: 1.2667, characteristic_dimension: 6.4076, tortuosity: 1.0697, score: 0.3504}
+    oracle: {waypoints: [[40.303, 44.536, 20.252], [41.25, 25.25, 21.25], [39.75, 23.25, 22.75], [28.75, 14.25, 26.25], [24.676, 14.245, 26.153]], planned_length: 40.9629, driven_length: 40.0508, optimal_time: 13.3503, step_limit: 81, oracle_steps: 46, min_clearance: 2.5202, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5108, average_visibility: 6.6852, dispersion: 1.2889, characteristic_dimension: 6.8541, tortuosity: 1.1842, score: 0.3655}
   - name: wall_hole-hard-027
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 66
+    step_limit: 75
     start: {position: [26.458, 36.382, 42.024], heading: -2.123, pitch: 0.0}
     target: {center: [23.095, 6.384, 32.979], radius: 2.0}
     obstacles:
@@ -2086,12 +2140,15 @@ layouts:
       - {center: [37.166, 18.677, 36.118], radius: 3.0}
       - {center: [33.45, 18.647, 37.599], radius: 3.0}
       - {center: [29.734, 18.617, 39.08], radius: 3.0}
+      - {center: [26.019, 18.587, 40.561], radius: 3.0}
+      - {center: [22.303, 18.557, 42.042], radius: 3.0}
       - {center: [18.588, 18.527, 43.523], radius: 3.0}
       - {center: [14.872, 18.496, 45.004], radius: 3.0}
       - {center: [11.156, 18.466, 46.486], radius: 3.0}
       - {center: [42.3, 17.483, 38.171], radius: 3.0}
       - {center: [38.584, 17.453, 39.652], radius: 3.0}
       - {center: [34.869, 17.422, 41.133], radius: 3.0}
+      - {center: [31.153, 17.392, 42.614], radius: 3.0}
       - {center: [20.006, 17.302, 47.057], radius: 3.0}
       - {center: [16.291, 17.272, 48.538], radius: 3.0}
       - {center: [43.718, 16.258, 41.705], radius: 3.0}
@@ -2102,13 +2159,13 @@ layouts:
       - {center: [41.421, 15.003, 46.72], radius: 3.0}
       - {center: [37.706, 14.973, 48.201], radius: 3.0}
       - {center: [33.99, 14.943, 49.682], radius: 3.0}
-    oracle: {waypoints: [[26.458, 36.382, 42.024], [25.25, 18.25, 42.75], [24.25, 16.25, 41.25], [23.095, 6.384, 32.979]], planned_length: 33.8053, driven_length: 32.9701, optimal_time: 10.99, step_limit: 66, oracle_steps: 37, min_clearance: 2.7316, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5194, average_visibility: 6.7228, dispersion: 1.1727, characteristic_dimension: 6.8072, tortuosity: 1.0728, score: 0.3445}
+    oracle: {waypoints: [[26.458, 36.382, 42.024], [26.25, 18.75, 46.25], [25.75, 15.75, 45.75], [23.75, 6.75, 34.75], [22.75, 6.25, 33.25], [23.095, 6.384, 32.979]], planned_length: 37.897, driven_length: 37.0114, optimal_time: 12.3371, step_limit: 75, oracle_steps: 44, min_clearance: 2.7818, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5121, average_visibility: 6.5651, dispersion: 1.8344, characteristic_dimension: 6.4479, tortuosity: 1.2026, score: 0.3925}
   - name: wall_hole-hard-028
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 67
+    step_limit: 80
     start: {position: [12.853, 43.743, 21.201], heading: -2.048, pitch: 0.0}
     target: {center: [9.846, 9.855, 14.35], radius: 2.0}
     obstacles:
@@ -2123,27 +2180,30 @@ layouts:
       - {center: [28.221, 25.715, 19.416], radius: 3.0}
       - {center: [25.722, 26.546, 16.405], radius: 3.0}
       - {center: [23.224, 27.376, 13.394], radius: 3.0}
-      - {center: [20.725, 28.207, 10.383], radius: 3.0}
-      - {center: [18.226, 29.037, 7.372], radius: 3.0}
       - {center: [15.727, 29.868, 4.361], radius: 3.0}
       - {center: [13.228, 30.698, 1.35], radius: 3.0}
       - {center: [27.616, 24.653, 24.939], radius: 3.0}
       - {center: [25.117, 25.483, 21.928], radius: 3.0}
       - {center: [22.618, 26.313, 18.917], radius: 3.0}
       - {center: [20.119, 27.144, 15.906], radius: 3.0}
-      - {center: [15.122, 28.805, 9.884], radius: 3.0}
       - {center: [12.623, 29.635, 6.873], radius: 3.0}
       - {center: [10.124, 30.466, 3.862], radius: 3.0}
       - {center: [7.625, 31.296, 0.851], radius: 3.0}
       - {center: [24.512, 24.42, 27.451], radius: 3.0}
       - {center: [22.013, 25.251, 24.44], radius: 3.0}
       - {center: [19.514, 26.081, 21.429], radius: 3.0}
+      - {center: [17.015, 26.912, 18.418], radius: 3.0}
+      - {center: [14.516, 27.742, 15.407], radius: 3.0}
+      - {center: [12.018, 28.572, 12.396], radius: 3.0}
       - {center: [9.519, 29.403, 9.385], radius: 3.0}
       - {center: [7.02, 30.233, 6.374], radius: 3.0}
       - {center: [4.521, 31.064, 3.363], radius: 3.0}
       - {center: [21.408, 24.188, 29.963], radius: 3.0}
       - {center: [18.909, 25.018, 26.952], radius: 3.0}
       - {center: [16.41, 25.849, 23.941], radius: 3.0}
+      - {center: [13.911, 26.679, 20.93], radius: 3.0}
+      - {center: [11.412, 27.51, 17.919], radius: 3.0}
+      - {center: [8.913, 28.34, 14.908], radius: 3.0}
       - {center: [6.415, 29.17, 11.897], radius: 3.0}
       - {center: [3.916, 30.001, 8.886], radius: 3.0}
       - {center: [1.417, 30.831, 5.876], radius: 3.0}
@@ -2151,6 +2211,8 @@ layouts:
       - {center: [15.805, 24.786, 29.464], radius: 3.0}
       - {center: [13.306, 25.616, 26.453], radius: 3.0}
       - {center: [10.807, 26.447, 23.442], radius: 3.0}
+      - {center: [8.308, 27.277, 20.431], radius: 3.0}
+      - {center: [5.809, 28.108, 17.42], radius: 3.0}
       - {center: [3.31, 28.938, 14.41], radius: 3.0}
       - {center: [0.812, 29.769, 11.399], radius: 3.0}
       - {center: [15.2, 23.723, 34.987], radius: 3.0}
@@ -2169,13 +2231,13 @@ layouts:
       - {center: [6.493, 24.089, 37.001], radius: 3.0}
       - {center: [3.994, 24.919, 33.99], radius: 3.0}
       - {center: [1.495, 25.75, 30.979], radius: 3.0}
-    oracle: {waypoints: [[12.853, 43.743, 21.201], [9.846, 9.855, 14.35]], planned_length: 34.7041, driven_length: 33.1675, optimal_time: 11.0558, step_limit: 67, oracle_steps: 34, min_clearance: 2.859, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6576, average_visibility: 6.8884, dispersion: 0.9, characteristic_dimension: 9.1463, tortuosity: 1.0, score: 0.2718}
+    oracle: {waypoints: [[12.853, 43.743, 21.201], [17.25, 30.75, 11.25], [17.25, 27.25, 10.25], [9.846, 9.855, 14.35]], planned_length: 39.9309, driven_length: 39.5419, optimal_time: 13.1806, step_limit: 80, oracle_steps: 46, min_clearance: 2.8061, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5013, average_visibility: 6.697, dispersion: 1.3168, characteristic_dimension: 6.669, tortuosity: 1.1506, score: 0.3646}
   - name: wall_hole-hard-029
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 80
+    step_limit: 78
     start: {position: [35.266, 8.761, 10.582], heading: 2.15, pitch: 0.0}
     target: {center: [26.412, 41.914, 20.261], radius: 2.0}
     obstacles:
@@ -2248,13 +2310,13 @@ layouts:
       - {center: [42.129, 32.813, 5.878], radius: 3.0}
       - {center: [38.876, 32.622, 3.557], radius: 3.0}
       - {center: [35.624, 32.431, 1.237], radius: 3.0}
-    oracle: {waypoints: [[35.266, 8.761, 10.582], [22.75, 23.25, 19.75], [22.75, 26.75, 19.75], [26.412, 41.914, 20.261]], planned_length: 40.3364, driven_length: 39.7221, optimal_time: 13.2407, step_limit: 80, oracle_steps: 43, min_clearance: 2.5989, buffer: 1.0}
+    oracle: {waypoints: [[35.266, 8.761, 10.582], [22.75, 23.25, 19.75], [22.75, 26.75, 19.75], [26.412, 41.914, 20.261]], planned_length: 40.3364, driven_length: 38.9927, optimal_time: 12.9976, step_limit: 78, oracle_steps: 44, min_clearance: 2.5997, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5498, average_visibility: 6.7308, dispersion: 1.2393, characteristic_dimension: 5.7093, tortuosity: 1.1313, score: 0.3745}
   - name: wall_hole-hard-030
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 63
+    step_limit: 74
     start: {position: [28.013, 44.234, 11.296], heading: -1.865, pitch: 0.0}
     target: {center: [23.069, 13.145, 18.021], radius: 2.0}
     obstacles:
@@ -2264,8 +2326,6 @@ layouts:
       - {center: [4.909, 31.496, 5.689], radius: 3.0}
       - {center: [28.2, 26.682, 0.556], radius: 3.0}
       - {center: [24.585, 27.573, 2.016], radius: 3.0}
-      - {center: [20.969, 28.463, 3.476], radius: 3.0}
-      - {center: [17.353, 29.354, 4.937], radius: 3.0}
       - {center: [13.737, 30.245, 6.397], radius: 3.0}
       - {center: [10.122, 31.136, 7.858], radius: 3.0}
       - {center: [6.506, 32.027, 9.318], radius: 3.0}
@@ -2273,26 +2333,32 @@ layouts:
       - {center: [33.413, 26.322, 2.724], radius: 3.0}
       - {center: [29.797, 27.213, 4.185], radius: 3.0}
       - {center: [26.181, 28.104, 5.645], radius: 3.0}
-      - {center: [22.565, 28.995, 7.105], radius: 3.0}
-      - {center: [18.95, 29.885, 8.566], radius: 3.0}
-      - {center: [15.334, 30.776, 10.026], radius: 3.0}
       - {center: [11.718, 31.667, 11.486], radius: 3.0}
       - {center: [8.102, 32.558, 12.947], radius: 3.0}
       - {center: [38.625, 25.962, 4.893], radius: 3.0}
       - {center: [35.009, 26.853, 6.353], radius: 3.0}
       - {center: [31.393, 27.744, 7.813], radius: 3.0}
+      - {center: [27.778, 28.635, 9.274], radius: 3.0}
+      - {center: [24.162, 29.526, 10.734], radius: 3.0}
+      - {center: [20.546, 30.416, 12.195], radius: 3.0}
       - {center: [16.93, 31.307, 13.655], radius: 3.0}
       - {center: [13.315, 32.198, 15.115], radius: 3.0}
       - {center: [9.699, 33.089, 16.576], radius: 3.0}
       - {center: [40.221, 26.493, 8.522], radius: 3.0}
       - {center: [36.606, 27.384, 9.982], radius: 3.0}
       - {center: [32.99, 28.275, 11.442], radius: 3.0}
+      - {center: [29.374, 29.166, 12.903], radius: 3.0}
+      - {center: [25.758, 30.057, 14.363], radius: 3.0}
+      - {center: [22.143, 30.948, 15.824], radius: 3.0}
       - {center: [18.527, 31.838, 17.284], radius: 3.0}
       - {center: [14.911, 32.729, 18.744], radius: 3.0}
       - {center: [11.295, 33.62, 20.205], radius: 3.0}
       - {center: [41.818, 27.025, 12.151], radius: 3.0}
       - {center: [38.202, 27.915, 13.611], radius: 3.0}
       - {center: [34.586, 28.806, 15.071], radius: 3.0}
+      - {center: [30.971, 29.697, 16.532], radius: 3.0}
+      - {center: [27.355, 30.588, 17.992], radius: 3.0}
+      - {center: [23.739, 31.479, 19.452], radius: 3.0}
       - {center: [20.123, 32.37, 20.913], radius: 3.0}
       - {center: [16.508, 33.26, 22.373], radius: 3.0}
       - {center: [12.892, 34.151, 23.834], radius: 3.0}
@@ -2323,8 +2389,8 @@ layouts:
       - {center: [24.913, 33.963, 31.8], radius: 3.0}
       - {center: [21.297, 34.854, 33.26], radius: 3.0}
       - {center: [17.682, 35.745, 34.72], radius: 3.0}
-    oracle: {waypoints: [[28.013, 44.234, 11.296], [23.069, 13.145, 18.021]], planned_length: 32.19, driven_length: 31.2397, optimal_time: 10.4132, step_limit: 63, oracle_steps: 32, min_clearance: 4.8202, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0001, average_visibility: 6.9508, dispersion: 1.1846, characteristic_dimension: 10.2552, tortuosity: 1.0, score: 0.1718}
+    oracle: {waypoints: [[28.013, 44.234, 11.296], [21.75, 31.75, 6.25], [20.75, 30.25, 6.25], [20.25, 28.25, 6.75], [20.25, 25.75, 8.75], [23.069, 13.145, 18.021]], planned_length: 37.8754, driven_length: 36.9494, optimal_time: 12.3165, step_limit: 74, oracle_steps: 42, min_clearance: 2.5573, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5155, average_visibility: 6.6828, dispersion: 1.4858, characteristic_dimension: 6.6983, tortuosity: 1.1766, score: 0.3721}
   - name: wall_hole-hard-031
     dim: 3
     family: wall_hole
@@ -2407,13 +2473,13 @@ layouts:
       - {center: [32.769, 16.701, 16.242], radius: 3.0}
       - {center: [33.485, 15.267, 12.577], radius: 3.0}
       - {center: [34.201, 13.832, 8.912], radius: 3.0}
-    oracle: {waypoints: [[9.097, 14.542, 21.195], [10.25, 29.75, 14.25], [11.25, 31.75, 13.25], [13.25, 33.75, 13.25], [28.917, 41.527, 14.504]], planned_length: 39.5723, driven_length: 38.8101, optimal_time: 12.9367, step_limit: 78, oracle_steps: 42, min_clearance: 2.7197, buffer: 1.0}
+    oracle: {waypoints: [[9.097, 14.542, 21.195], [10.25, 29.75, 14.25], [11.25, 31.75, 13.25], [13.25, 33.75, 13.25], [28.917, 41.527, 14.504]], planned_length: 39.5723, driven_length: 38.8513, optimal_time: 12.9504, step_limit: 78, oracle_steps: 43, min_clearance: 2.7222, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5993, average_visibility: 6.6968, dispersion: 1.325, characteristic_dimension: 6.9681, tortuosity: 1.159, score: 0.3571}
   - name: wall_hole-hard-032
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 69
+    step_limit: 114
     start: {position: [36.217, 9.007, 31.342], heading: 2.125, pitch: 0.0}
     target: {center: [7.549, 28.693, 24.756], radius: 2.0}
     obstacles:
@@ -2437,20 +2503,22 @@ layouts:
       - {center: [16.258, 3.334, 16.587], radius: 3.0}
       - {center: [18.924, 16.955, 45.696], radius: 3.0}
       - {center: [18.884, 15.634, 41.921], radius: 3.0}
-      - {center: [18.844, 14.313, 38.146], radius: 3.0}
+      - {center: [18.804, 12.991, 34.37], radius: 3.0}
       - {center: [18.764, 11.67, 30.595], radius: 3.0}
       - {center: [18.724, 10.348, 26.82], radius: 3.0}
       - {center: [18.684, 9.027, 23.045], radius: 3.0}
       - {center: [18.644, 7.706, 19.269], radius: 3.0}
       - {center: [18.604, 6.384, 15.494], radius: 3.0}
       - {center: [21.27, 20.006, 44.603], radius: 3.0}
-      - {center: [21.23, 18.684, 40.828], radius: 3.0}
+      - {center: [21.11, 14.72, 29.503], radius: 3.0}
       - {center: [21.07, 13.399, 25.727], radius: 3.0}
       - {center: [21.03, 12.077, 21.952], radius: 3.0}
       - {center: [20.99, 10.756, 18.177], radius: 3.0}
       - {center: [20.95, 9.435, 14.402], radius: 3.0}
       - {center: [23.616, 23.056, 43.511], radius: 3.0}
       - {center: [23.575, 21.734, 39.736], radius: 3.0}
+      - {center: [23.495, 19.092, 32.185], radius: 3.0}
+      - {center: [23.455, 17.77, 28.41], radius: 3.0}
       - {center: [23.415, 16.449, 24.635], radius: 3.0}
       - {center: [23.375, 15.128, 20.86], radius: 3.0}
       - {center: [23.335, 13.806, 17.084], radius: 3.0}
@@ -2491,13 +2559,13 @@ layouts:
       - {center: [32.758, 27.329, 16.489], radius: 3.0}
       - {center: [32.718, 26.007, 12.714], radius: 3.0}
       - {center: [32.678, 24.686, 8.939], radius: 3.0}
-    oracle: {waypoints: [[36.217, 9.007, 31.342], [22.75, 17.25, 30.25], [7.549, 28.693, 24.756]], planned_length: 35.6311, driven_length: 34.0356, optimal_time: 11.3452, step_limit: 69, oracle_steps: 35, min_clearance: 2.2979, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5116, average_visibility: 6.7562, dispersion: 1.1065, characteristic_dimension: 7.0796, tortuosity: 1.0067, score: 0.325}
+    oracle: {waypoints: [[36.217, 9.007, 31.342], [38.25, 31.25, 26.25], [37.75, 33.25, 25.75], [36.25, 34.75, 24.25], [32.75, 35.75, 24.25], [7.549, 28.693, 24.756]], planned_length: 57.4436, driven_length: 56.6866, optimal_time: 18.8955, step_limit: 114, oracle_steps: 63, min_clearance: 2.6708, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5176, average_visibility: 6.8246, dispersion: 0.6984, characteristic_dimension: 9.5567, tortuosity: 1.623, score: 0.343}
   - name: wall_hole-hard-033
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 63
+    step_limit: 73
     start: {position: [36.515, 42.956, 38.671], heading: -3.03, pitch: 0.0}
     target: {center: [7.264, 31.126, 41.427], radius: 2.0}
     obstacles:
@@ -2509,11 +2577,12 @@ layouts:
       - {center: [17.898, 44.122, 44.031], radius: 3.0}
       - {center: [19.282, 41.27, 46.471], radius: 3.0}
       - {center: [20.665, 38.418, 48.911], radius: 3.0}
-      - {center: [15.795, 47.452, 36.0], radius: 3.0}
+      - {center: [19.945, 38.896, 43.32], radius: 3.0}
       - {center: [21.328, 36.044, 45.76], radius: 3.0}
       - {center: [22.711, 33.193, 48.2], radius: 3.0}
       - {center: [15.075, 47.93, 30.41], radius: 3.0}
-      - {center: [16.459, 45.078, 32.85], radius: 3.0}
+      - {center: [19.225, 39.374, 37.73], radius: 3.0}
+      - {center: [20.608, 36.522, 40.17], radius: 3.0}
       - {center: [21.991, 33.671, 42.61], radius: 3.0}
       - {center: [23.375, 30.819, 45.05], radius: 3.0}
       - {center: [24.758, 27.967, 47.49], radius: 3.0}
@@ -2521,6 +2590,7 @@ layouts:
       - {center: [15.739, 45.556, 27.259], radius: 3.0}
       - {center: [17.122, 42.704, 29.699], radius: 3.0}
       - {center: [18.505, 39.852, 32.139], radius: 3.0}
+      - {center: [19.888, 37.0, 34.579], radius: 3.0}
       - {center: [21.272, 34.149, 37.019], radius: 3.0}
       - {center: [22.655, 31.297, 39.46], radius: 3.0}
       - {center: [24.038, 28.445, 41.9], radius: 3.0}
@@ -2553,13 +2623,13 @@ layouts:
       - {center: [26.028, 21.323, 32.448], radius: 3.0}
       - {center: [27.411, 18.472, 34.888], radius: 3.0}
       - {center: [28.794, 15.62, 37.328], radius: 3.0}
-    oracle: {waypoints: [[36.515, 42.956, 38.671], [19.25, 38.75, 41.25], [7.264, 31.126, 41.427]], planned_length: 32.1625, driven_length: 31.3294, optimal_time: 10.4431, step_limit: 63, oracle_steps: 32, min_clearance: 2.5201, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6097, average_visibility: 6.7688, dispersion: 1.2821, characteristic_dimension: 7.0252, tortuosity: 1.0155, score: 0.3282}
+    oracle: {waypoints: [[36.515, 42.956, 38.671], [19.25, 44.75, 36.25], [17.25, 44.75, 36.25], [15.25, 43.25, 37.25], [7.25, 32.75, 41.25], [7.264, 31.126, 41.427]], planned_length: 37.6454, driven_length: 36.4859, optimal_time: 12.162, step_limit: 73, oracle_steps: 41, min_clearance: 2.437, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5176, average_visibility: 6.6674, dispersion: 2.0219, characteristic_dimension: 6.7755, tortuosity: 1.1886, score: 0.3861}
   - name: wall_hole-hard-034
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 65
+    step_limit: 78
     start: {position: [19.498, 40.369, 19.193], heading: -1.274, pitch: 0.0}
     target: {center: [30.747, 9.794, 26.195], radius: 2.0}
     obstacles:
@@ -2593,22 +2663,27 @@ layouts:
       - {center: [34.757, 32.657, 33.813], radius: 3.0}
       - {center: [33.075, 31.271, 30.459], radius: 3.0}
       - {center: [31.394, 29.884, 27.105], radius: 3.0}
+      - {center: [29.713, 28.497, 23.751], radius: 3.0}
+      - {center: [28.031, 27.11, 20.397], radius: 3.0}
       - {center: [26.35, 25.724, 17.043], radius: 3.0}
       - {center: [24.669, 24.337, 13.689], radius: 3.0}
       - {center: [22.987, 22.95, 10.335], radius: 3.0}
       - {center: [21.306, 21.563, 6.98], radius: 3.0}
       - {center: [31.388, 31.878, 35.824], radius: 3.0}
-      - {center: [29.706, 30.492, 32.47], radius: 3.0}
+      - {center: [26.344, 27.718, 25.762], radius: 3.0}
+      - {center: [24.662, 26.331, 22.408], radius: 3.0}
+      - {center: [22.981, 24.945, 19.054], radius: 3.0}
       - {center: [21.3, 23.558, 15.7], radius: 3.0}
       - {center: [19.618, 22.171, 12.345], radius: 3.0}
       - {center: [17.937, 20.784, 8.991], radius: 3.0}
       - {center: [28.019, 31.099, 37.835], radius: 3.0}
-      - {center: [26.337, 29.713, 34.481], radius: 3.0}
+      - {center: [22.975, 26.939, 27.773], radius: 3.0}
+      - {center: [21.293, 25.552, 24.419], radius: 3.0}
+      - {center: [19.612, 24.166, 21.064], radius: 3.0}
       - {center: [17.931, 22.779, 17.71], radius: 3.0}
       - {center: [16.249, 21.392, 14.356], radius: 3.0}
       - {center: [14.568, 20.005, 11.002], radius: 3.0}
       - {center: [24.65, 30.321, 39.846], radius: 3.0}
-      - {center: [22.968, 28.934, 36.492], radius: 3.0}
       - {center: [21.287, 27.547, 33.138], radius: 3.0}
       - {center: [19.606, 26.16, 29.783], radius: 3.0}
       - {center: [17.924, 24.774, 26.429], radius: 3.0}
@@ -2634,13 +2709,13 @@ layouts:
       - {center: [7.824, 20.442, 23.743], radius: 3.0}
       - {center: [6.142, 19.056, 20.389], radius: 3.0}
       - {center: [4.461, 17.669, 17.035], radius: 3.0}
-    oracle: {waypoints: [[19.498, 40.369, 19.193], [30.747, 9.794, 26.195]], planned_length: 33.3226, driven_length: 32.2225, optimal_time: 10.7408, step_limit: 65, oracle_steps: 33, min_clearance: 2.8961, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6578, average_visibility: 6.9041, dispersion: 0.9086, characteristic_dimension: 9.0907, tortuosity: 1.0, score: 0.2726}
+    oracle: {waypoints: [[19.498, 40.369, 19.193], [27.25, 30.75, 30.75], [27.75, 27.25, 31.25], [30.747, 9.794, 26.195]], planned_length: 38.9063, driven_length: 38.7074, optimal_time: 12.9025, step_limit: 78, oracle_steps: 47, min_clearance: 2.8883, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5044, average_visibility: 6.6762, dispersion: 1.3461, characteristic_dimension: 6.9236, tortuosity: 1.1676, score: 0.3637}
   - name: wall_hole-hard-035
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 64
+    step_limit: 74
     start: {position: [35.47, 6.67, 19.149], heading: 2.368, pitch: 0.0}
     target: {center: [25.064, 35.996, 29.172], radius: 2.0}
     obstacles:
@@ -2658,8 +2733,6 @@ layouts:
       - {center: [25.986, 25.59, 11.012], radius: 3.0}
       - {center: [29.611, 26.362, 12.516], radius: 3.0}
       - {center: [33.237, 27.135, 14.019], radius: 3.0}
-      - {center: [36.862, 27.907, 15.523], radius: 3.0}
-      - {center: [40.487, 28.68, 17.026], radius: 3.0}
       - {center: [44.113, 29.452, 18.53], radius: 3.0}
       - {center: [47.738, 30.225, 20.033], radius: 3.0}
       - {center: [17.624, 22.454, 11.503], radius: 3.0}
@@ -2667,25 +2740,30 @@ layouts:
       - {center: [24.874, 23.999, 14.51], radius: 3.0}
       - {center: [28.5, 24.772, 16.013], radius: 3.0}
       - {center: [32.125, 25.544, 17.517], radius: 3.0}
-      - {center: [35.75, 26.317, 19.02], radius: 3.0}
-      - {center: [39.375, 27.089, 20.524], radius: 3.0}
       - {center: [43.001, 27.862, 22.027], radius: 3.0}
       - {center: [46.626, 28.635, 23.531], radius: 3.0}
       - {center: [16.512, 20.864, 15.001], radius: 3.0}
       - {center: [20.137, 21.637, 16.504], radius: 3.0}
       - {center: [23.763, 22.409, 18.008], radius: 3.0}
-      - {center: [38.264, 25.499, 24.022], radius: 3.0}
+      - {center: [27.388, 23.182, 19.511], radius: 3.0}
+      - {center: [31.013, 23.954, 21.015], radius: 3.0}
       - {center: [41.889, 26.272, 25.525], radius: 3.0}
       - {center: [45.514, 27.044, 27.029], radius: 3.0}
       - {center: [15.4, 19.274, 18.499], radius: 3.0}
       - {center: [19.025, 20.047, 20.002], radius: 3.0}
       - {center: [22.651, 20.819, 21.506], radius: 3.0}
+      - {center: [26.276, 21.592, 23.009], radius: 3.0}
+      - {center: [29.901, 22.364, 24.513], radius: 3.0}
+      - {center: [33.527, 23.137, 26.016], radius: 3.0}
       - {center: [37.152, 23.909, 27.52], radius: 3.0}
       - {center: [40.777, 24.682, 29.023], radius: 3.0}
       - {center: [44.402, 25.454, 30.527], radius: 3.0}
       - {center: [14.288, 17.684, 21.997], radius: 3.0}
       - {center: [17.914, 18.456, 23.5], radius: 3.0}
       - {center: [21.539, 19.229, 25.004], radius: 3.0}
+      - {center: [25.164, 20.001, 26.507], radius: 3.0}
+      - {center: [28.789, 20.774, 28.011], radius: 3.0}
+      - {center: [32.415, 21.547, 29.514], radius: 3.0}
       - {center: [36.04, 22.319, 31.018], radius: 3.0}
       - {center: [39.665, 23.092, 32.521], radius: 3.0}
       - {center: [43.291, 23.864, 34.025], radius: 3.0}
@@ -2716,13 +2794,13 @@ layouts:
       - {center: [32.705, 17.549, 41.511], radius: 3.0}
       - {center: [36.33, 18.321, 43.015], radius: 3.0}
       - {center: [39.955, 19.094, 44.518], radius: 3.0}
-    oracle: {waypoints: [[35.47, 6.67, 19.149], [25.064, 35.996, 29.172]], planned_length: 32.6919, driven_length: 31.696, optimal_time: 10.5653, step_limit: 64, oracle_steps: 33, min_clearance: 4.7722, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9527, dispersion: 1.2525, characteristic_dimension: 10.5558, tortuosity: 1.0, score: 0.168}
+    oracle: {waypoints: [[35.47, 6.67, 19.149], [36.75, 25.25, 20.75], [35.75, 26.75, 21.75], [27.75, 34.75, 29.25], [25.064, 35.996, 29.172]], planned_length: 37.2901, driven_length: 36.7648, optimal_time: 12.2549, step_limit: 74, oracle_steps: 44, min_clearance: 2.5378, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5014, average_visibility: 6.7127, dispersion: 1.2671, characteristic_dimension: 6.7549, tortuosity: 1.1407, score: 0.3599}
   - name: wall_hole-hard-036
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 69
+    step_limit: 73
     start: {position: [8.294, 44.6, 30.602], heading: 0.01, pitch: 0.0}
     target: {center: [40.689, 42.753, 36.178], radius: 2.0}
     obstacles:
@@ -2756,30 +2834,31 @@ layouts:
       - {center: [24.583, 28.947, 27.142], radius: 3.0}
       - {center: [24.525, 32.632, 28.698], radius: 3.0}
       - {center: [24.468, 36.316, 30.254], radius: 3.0}
+      - {center: [24.41, 40.0, 31.81], radius: 3.0}
       - {center: [24.352, 43.685, 33.366], radius: 3.0}
       - {center: [24.294, 47.369, 34.922], radius: 3.0}
       - {center: [25.295, 30.488, 23.52], radius: 3.0}
       - {center: [25.237, 34.172, 25.076], radius: 3.0}
+      - {center: [25.063, 45.226, 29.744], radius: 3.0}
       - {center: [25.006, 48.91, 31.3], radius: 3.0}
       - {center: [26.006, 32.029, 19.898], radius: 3.0}
       - {center: [25.948, 35.713, 21.454], radius: 3.0}
+      - {center: [25.775, 46.767, 26.122], radius: 3.0}
       - {center: [26.717, 33.57, 16.275], radius: 3.0}
       - {center: [26.659, 37.254, 17.832], radius: 3.0}
-      - {center: [26.602, 40.939, 19.388], radius: 3.0}
-      - {center: [26.544, 44.623, 20.944], radius: 3.0}
       - {center: [26.486, 48.308, 22.5], radius: 3.0}
       - {center: [27.428, 35.111, 12.653], radius: 3.0}
       - {center: [27.371, 38.795, 14.21], radius: 3.0}
       - {center: [27.313, 42.48, 15.766], radius: 3.0}
       - {center: [27.255, 46.164, 17.322], radius: 3.0}
       - {center: [27.197, 49.849, 18.878], radius: 3.0}
-    oracle: {waypoints: [[8.294, 44.6, 30.602], [24.75, 42.75, 27.75], [27.75, 42.75, 28.75], [40.689, 42.753, 36.178]], planned_length: 34.8853, driven_length: 34.331, optimal_time: 11.4437, step_limit: 69, oracle_steps: 37, min_clearance: 2.7153, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5218, average_visibility: 6.7719, dispersion: 1.8771, characteristic_dimension: 7.7139, tortuosity: 1.0596, score: 0.3418}
+    oracle: {waypoints: [[8.294, 44.6, 30.602], [24.25, 40.75, 26.25], [27.25, 40.75, 26.75], [40.689, 42.753, 36.178]], planned_length: 36.5605, driven_length: 36.2242, optimal_time: 12.0747, step_limit: 73, oracle_steps: 40, min_clearance: 2.6771, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.503, average_visibility: 6.6929, dispersion: 1.4189, characteristic_dimension: 6.6157, tortuosity: 1.1105, score: 0.3619}
   - name: wall_hole-hard-037
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 67
+    step_limit: 77
     start: {position: [35.671, 37.816, 9.329], heading: -2.017, pitch: 0.0}
     target: {center: [30.427, 6.686, 5.522], radius: 2.0}
     obstacles:
@@ -2801,18 +2880,21 @@ layouts:
       - {center: [20.995, 23.34, 11.132], radius: 3.0}
       - {center: [17.752, 23.601, 13.459], radius: 3.0}
       - {center: [42.699, 20.998, 0.386], radius: 3.0}
+      - {center: [39.456, 21.26, 2.714], radius: 3.0}
+      - {center: [36.213, 21.521, 5.041], radius: 3.0}
       - {center: [32.97, 21.783, 7.368], radius: 3.0}
       - {center: [29.728, 22.045, 9.695], radius: 3.0}
       - {center: [26.485, 22.306, 12.023], radius: 3.0}
       - {center: [23.242, 22.568, 14.35], radius: 3.0}
       - {center: [19.999, 22.83, 16.677], radius: 3.0}
       - {center: [48.188, 19.965, 1.277], radius: 3.0}
+      - {center: [38.46, 20.749, 8.259], radius: 3.0}
       - {center: [35.217, 21.011, 10.586], radius: 3.0}
       - {center: [31.975, 21.273, 12.913], radius: 3.0}
       - {center: [28.732, 21.534, 15.241], radius: 3.0}
       - {center: [25.489, 21.796, 17.568], radius: 3.0}
       - {center: [22.247, 22.058, 19.895], radius: 3.0}
-      - {center: [47.193, 19.454, 6.822], radius: 3.0}
+      - {center: [40.707, 19.977, 11.477], radius: 3.0}
       - {center: [37.465, 20.239, 13.804], radius: 3.0}
       - {center: [34.222, 20.501, 16.131], radius: 3.0}
       - {center: [30.979, 20.762, 18.458], radius: 3.0}
@@ -2833,13 +2915,13 @@ layouts:
       - {center: [35.473, 19.218, 24.894], radius: 3.0}
       - {center: [32.231, 19.48, 27.221], radius: 3.0}
       - {center: [28.988, 19.742, 29.549], radius: 3.0}
-    oracle: {waypoints: [[35.671, 37.816, 9.329], [38.25, 22.75, 5.75], [38.25, 19.75, 5.75], [30.427, 6.686, 5.522]], planned_length: 33.9275, driven_length: 33.3898, optimal_time: 11.1299, step_limit: 67, oracle_steps: 35, min_clearance: 2.4688, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5226, average_visibility: 6.7073, dispersion: 1.9173, characteristic_dimension: 6.8582, tortuosity: 1.067, score: 0.3615}
+    oracle: {waypoints: [[35.671, 37.816, 9.329], [43.75, 22.25, 6.25], [43.75, 19.25, 6.25], [41.25, 16.25, 5.75], [30.427, 6.686, 5.522]], planned_length: 39.188, driven_length: 38.2736, optimal_time: 12.7579, step_limit: 77, oracle_steps: 43, min_clearance: 2.5398, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5156, average_visibility: 6.6284, dispersion: 1.827, characteristic_dimension: 6.9592, tortuosity: 1.2324, score: 0.3851}
   - name: wall_hole-hard-038
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 66
+    step_limit: 80
     start: {position: [41.874, 13.615, 30.658], heading: 2.054, pitch: 0.0}
     target: {center: [27.667, 43.339, 21.905], radius: 2.0}
     obstacles:
@@ -2850,8 +2932,6 @@ layouts:
       - {center: [39.333, 35.389, 44.495], radius: 3.0}
       - {center: [37.027, 35.249, 47.761], radius: 3.0}
       - {center: [48.047, 34.136, 26.097], radius: 3.0}
-      - {center: [45.741, 33.996, 29.363], radius: 3.0}
-      - {center: [43.436, 33.856, 32.629], radius: 3.0}
       - {center: [41.131, 33.716, 35.894], radius: 3.0}
       - {center: [38.826, 33.576, 39.16], radius: 3.0}
       - {center: [36.521, 33.436, 42.426], radius: 3.0}
@@ -2859,7 +2939,6 @@ layouts:
       - {center: [49.845, 32.462, 17.496], radius: 3.0}
       - {center: [47.54, 32.322, 20.762], radius: 3.0}
       - {center: [45.235, 32.182, 24.028], radius: 3.0}
-      - {center: [42.929, 32.042, 27.294], radius: 3.0}
       - {center: [38.319, 31.762, 33.826], radius: 3.0}
       - {center: [36.014, 31.622, 37.092], radius: 3.0}
       - {center: [33.709, 31.482, 40.358], radius: 3.0}
@@ -2867,18 +2946,26 @@ layouts:
       - {center: [47.033, 30.509, 15.428], radius: 3.0}
       - {center: [44.728, 30.369, 18.694], radius: 3.0}
       - {center: [42.423, 30.229, 21.96], radius: 3.0}
+      - {center: [40.118, 30.089, 25.226], radius: 3.0}
+      - {center: [37.812, 29.949, 28.492], radius: 3.0}
+      - {center: [35.507, 29.809, 31.758], radius: 3.0}
       - {center: [33.202, 29.669, 35.024], radius: 3.0}
       - {center: [30.897, 29.529, 38.29], radius: 3.0}
       - {center: [28.592, 29.389, 41.556], radius: 3.0}
       - {center: [44.221, 28.556, 13.359], radius: 3.0}
       - {center: [41.916, 28.416, 16.625], radius: 3.0}
       - {center: [39.611, 28.276, 19.891], radius: 3.0}
+      - {center: [37.306, 28.136, 23.157], radius: 3.0}
+      - {center: [35.0, 27.996, 26.423], radius: 3.0}
+      - {center: [32.695, 27.856, 29.689], radius: 3.0}
       - {center: [30.39, 27.716, 32.955], radius: 3.0}
       - {center: [28.085, 27.576, 36.221], radius: 3.0}
       - {center: [25.78, 27.436, 39.487], radius: 3.0}
       - {center: [41.409, 26.603, 11.291], radius: 3.0}
       - {center: [39.104, 26.463, 14.557], radius: 3.0}
       - {center: [36.799, 26.323, 17.823], radius: 3.0}
+      - {center: [34.494, 26.183, 21.089], radius: 3.0}
+      - {center: [32.189, 26.043, 24.355], radius: 3.0}
       - {center: [29.883, 25.903, 27.621], radius: 3.0}
       - {center: [27.578, 25.763, 30.887], radius: 3.0}
       - {center: [25.273, 25.623, 34.153], radius: 3.0}
@@ -2910,13 +2997,13 @@ layouts:
       - {center: [19.143, 19.903, 24.682], radius: 3.0}
       - {center: [16.837, 19.763, 27.948], radius: 3.0}
       - {center: [14.532, 19.623, 31.214], radius: 3.0}
-    oracle: {waypoints: [[41.874, 13.615, 30.658], [27.667, 43.339, 21.905]], planned_length: 34.0877, driven_length: 32.9231, optimal_time: 10.9744, step_limit: 66, oracle_steps: 34, min_clearance: 2.6934, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6576, average_visibility: 6.8994, dispersion: 0.9807, characteristic_dimension: 8.8695, tortuosity: 1.0, score: 0.2786}
+    oracle: {waypoints: [[41.874, 13.615, 30.658], [43.25, 30.75, 29.75], [42.75, 32.75, 29.75], [41.75, 33.75, 29.25], [32.25, 43.25, 21.75], [27.667, 43.339, 21.905]], planned_length: 40.7488, driven_length: 39.668, optimal_time: 13.2227, step_limit: 80, oracle_steps: 47, min_clearance: 2.3225, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5015, average_visibility: 6.6996, dispersion: 1.5488, characteristic_dimension: 6.8835, tortuosity: 1.1954, score: 0.373}
   - name: wall_hole-hard-039
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 68
+    step_limit: 77
     start: {position: [34.135, 9.117, 15.795], heading: 1.683, pitch: 0.0}
     target: {center: [30.504, 43.615, 20.302], radius: 2.0}
     obstacles:
@@ -2956,18 +3043,20 @@ layouts:
       - {center: [45.729, 28.532, 8.682], radius: 3.0}
       - {center: [17.554, 23.62, 23.583], radius: 3.0}
       - {center: [21.257, 24.192, 22.185], radius: 3.0}
+      - {center: [24.961, 24.765, 20.786], radius: 3.0}
+      - {center: [28.664, 25.337, 19.387], radius: 3.0}
+      - {center: [32.368, 25.91, 17.989], radius: 3.0}
       - {center: [36.071, 26.482, 16.59], radius: 3.0}
       - {center: [39.775, 27.055, 15.191], radius: 3.0}
       - {center: [43.478, 27.627, 13.793], radius: 3.0}
       - {center: [47.182, 28.2, 12.394], radius: 3.0}
       - {center: [19.007, 23.288, 27.295], radius: 3.0}
-      - {center: [22.71, 23.86, 25.897], radius: 3.0}
+      - {center: [33.821, 25.578, 21.701], radius: 3.0}
       - {center: [37.524, 26.15, 20.302], radius: 3.0}
       - {center: [41.228, 26.723, 18.903], radius: 3.0}
       - {center: [44.931, 27.295, 17.505], radius: 3.0}
       - {center: [48.635, 27.868, 16.106], radius: 3.0}
       - {center: [20.46, 22.956, 31.007], radius: 3.0}
-      - {center: [24.163, 23.528, 29.608], radius: 3.0}
       - {center: [35.274, 25.246, 25.412], radius: 3.0}
       - {center: [38.978, 25.818, 24.014], radius: 3.0}
       - {center: [42.681, 26.391, 22.615], radius: 3.0}
@@ -2988,13 +3077,13 @@ layouts:
       - {center: [41.884, 25.154, 31.438], radius: 3.0}
       - {center: [45.587, 25.727, 30.039], radius: 3.0}
       - {center: [49.291, 26.299, 28.64], radius: 3.0}
-    oracle: {waypoints: [[34.135, 9.117, 15.795], [30.75, 27.25, 20.25], [30.504, 43.615, 20.302]], planned_length: 35.3435, driven_length: 33.9565, optimal_time: 11.3188, step_limit: 68, oracle_steps: 35, min_clearance: 2.8092, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5672, average_visibility: 6.7925, dispersion: 0.9697, characteristic_dimension: 6.7747, tortuosity: 1.0104, score: 0.3248}
+    oracle: {waypoints: [[34.135, 9.117, 15.795], [29.25, 23.25, 24.75], [29.25, 26.25, 25.25], [30.504, 43.615, 20.302]], planned_length: 38.5708, driven_length: 38.0909, optimal_time: 12.697, step_limit: 77, oracle_steps: 44, min_clearance: 2.967, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6638, average_visibility: 6.7318, dispersion: 1.2009, characteristic_dimension: 6.8075, tortuosity: 1.1026, score: 0.3448}
   - name: wall_hole-hard-040
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 59
+    step_limit: 72
     start: {position: [12.902, 12.271, 19.684], heading: 1.406, pitch: 0.0}
     target: {center: [23.198, 40.957, 19.805], radius: 2.0}
     obstacles:
@@ -3010,9 +3099,6 @@ layouts:
       - {center: [37.232, 21.815, 16.163], radius: 3.0}
       - {center: [34.67, 22.722, 19.098], radius: 3.0}
       - {center: [32.109, 23.629, 22.033], radius: 3.0}
-      - {center: [29.547, 24.536, 24.969], radius: 3.0}
-      - {center: [26.986, 25.443, 27.904], radius: 3.0}
-      - {center: [24.424, 26.35, 30.839], radius: 3.0}
       - {center: [21.863, 27.257, 33.775], radius: 3.0}
       - {center: [19.301, 28.164, 36.71], radius: 3.0}
       - {center: [16.74, 29.071, 39.645], radius: 3.0}
@@ -3020,25 +3106,33 @@ layouts:
       - {center: [31.911, 23.724, 16.381], radius: 3.0}
       - {center: [29.35, 24.631, 19.316], radius: 3.0}
       - {center: [26.788, 25.538, 22.251], radius: 3.0}
-      - {center: [21.665, 27.352, 28.122], radius: 3.0}
       - {center: [19.104, 28.259, 31.058], radius: 3.0}
       - {center: [16.542, 29.166, 33.993], radius: 3.0}
       - {center: [13.981, 30.073, 36.928], radius: 3.0}
       - {center: [31.713, 23.819, 10.728], radius: 3.0}
       - {center: [29.152, 24.726, 13.663], radius: 3.0}
       - {center: [26.59, 25.633, 16.599], radius: 3.0}
+      - {center: [24.029, 26.54, 19.534], radius: 3.0}
+      - {center: [21.468, 27.447, 22.47], radius: 3.0}
+      - {center: [18.906, 28.354, 25.405], radius: 3.0}
       - {center: [16.345, 29.261, 28.34], radius: 3.0}
       - {center: [13.783, 30.168, 31.276], radius: 3.0}
       - {center: [11.222, 31.074, 34.211], radius: 3.0}
       - {center: [28.954, 24.821, 8.011], radius: 3.0}
       - {center: [26.393, 25.728, 10.946], radius: 3.0}
       - {center: [23.831, 26.635, 13.882], radius: 3.0}
+      - {center: [21.27, 27.542, 16.817], radius: 3.0}
+      - {center: [18.708, 28.448, 19.752], radius: 3.0}
+      - {center: [16.147, 29.355, 22.688], radius: 3.0}
       - {center: [13.585, 30.262, 25.623], radius: 3.0}
       - {center: [11.024, 31.169, 28.558], radius: 3.0}
       - {center: [8.463, 32.076, 31.494], radius: 3.0}
       - {center: [26.195, 25.823, 5.294], radius: 3.0}
       - {center: [23.634, 26.729, 8.229], radius: 3.0}
       - {center: [21.072, 27.636, 11.164], radius: 3.0}
+      - {center: [18.511, 28.543, 14.1], radius: 3.0}
+      - {center: [15.949, 29.45, 17.035], radius: 3.0}
+      - {center: [13.388, 30.357, 19.97], radius: 3.0}
       - {center: [10.826, 31.264, 22.906], radius: 3.0}
       - {center: [8.265, 32.171, 25.841], radius: 3.0}
       - {center: [5.703, 33.078, 28.777], radius: 3.0}
@@ -3065,8 +3159,8 @@ layouts:
       - {center: [7.672, 32.456, 8.883], radius: 3.0}
       - {center: [5.11, 33.363, 11.819], radius: 3.0}
       - {center: [2.549, 34.27, 14.754], radius: 3.0}
-    oracle: {waypoints: [[12.902, 12.271, 19.684], [23.198, 40.957, 19.805]], planned_length: 30.478, driven_length: 29.4632, optimal_time: 9.8211, step_limit: 59, oracle_steps: 30, min_clearance: 4.9065, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9995, average_visibility: 6.9717, dispersion: 0.748, characteristic_dimension: 10.8875, tortuosity: 1.0, score: 0.1488}
+    oracle: {waypoints: [[12.902, 12.271, 19.684], [22.75, 24.75, 27.25], [24.25, 26.25, 27.25], [24.25, 29.25, 27.25], [23.198, 40.957, 19.805]], planned_length: 36.6404, driven_length: 35.85, optimal_time: 11.95, step_limit: 72, oracle_steps: 42, min_clearance: 2.6475, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5307, average_visibility: 6.6713, dispersion: 1.4595, characteristic_dimension: 6.8323, tortuosity: 1.2022, score: 0.3724}
   - name: wall_hole-hard-041
     dim: 3
     family: wall_hole
@@ -3132,13 +3226,13 @@ layouts:
       - {center: [48.603, 33.488, 17.418], radius: 3.0}
       - {center: [46.24, 34.001, 14.233], radius: 3.0}
       - {center: [43.876, 34.513, 11.047], radius: 3.0}
-    oracle: {waypoints: [[42.11, 13.349, 29.043], [30.75, 26.25, 28.75], [30.25, 28.75, 28.75], [30.75, 31.75, 28.75], [38.933, 44.725, 36.445]], planned_length: 39.9448, driven_length: 39.4846, optimal_time: 13.1615, step_limit: 79, oracle_steps: 42, min_clearance: 2.5237, buffer: 1.0}
+    oracle: {waypoints: [[42.11, 13.349, 29.043], [30.75, 26.25, 28.75], [30.25, 28.75, 28.75], [30.75, 31.75, 28.75], [38.933, 44.725, 36.445]], planned_length: 39.9448, driven_length: 39.4983, optimal_time: 13.1661, step_limit: 79, oracle_steps: 43, min_clearance: 2.5218, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5238, average_visibility: 6.7521, dispersion: 1.4658, characteristic_dimension: 6.8817, tortuosity: 1.2331, score: 0.3737}
   - name: wall_hole-hard-042
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 66
+    step_limit: 84
     start: {position: [24.742, 44.649, 24.464], heading: -2.38, pitch: 0.0}
     target: {center: [12.745, 14.902, 34.965], radius: 2.0}
     obstacles:
@@ -3153,8 +3247,6 @@ layouts:
       - {center: [12.526, 24.474, 8.611], radius: 3.0}
       - {center: [37.112, 21.867, 29.317], radius: 3.0}
       - {center: [33.818, 22.419, 27.116], radius: 3.0}
-      - {center: [30.524, 22.971, 24.915], radius: 3.0}
-      - {center: [27.229, 23.523, 22.715], radius: 3.0}
       - {center: [23.935, 24.074, 20.514], radius: 3.0}
       - {center: [20.641, 24.626, 18.313], radius: 3.0}
       - {center: [17.346, 25.178, 16.113], radius: 3.0}
@@ -3162,8 +3254,7 @@ layouts:
       - {center: [10.758, 26.281, 11.711], radius: 3.0}
       - {center: [35.344, 23.675, 32.417], radius: 3.0}
       - {center: [32.05, 24.226, 30.216], radius: 3.0}
-      - {center: [28.756, 24.778, 28.015], radius: 3.0}
-      - {center: [25.461, 25.33, 25.814], radius: 3.0}
+      - {center: [22.167, 25.882, 23.614], radius: 3.0}
       - {center: [18.873, 26.433, 21.413], radius: 3.0}
       - {center: [15.578, 26.985, 19.212], radius: 3.0}
       - {center: [12.284, 27.537, 17.012], radius: 3.0}
@@ -3171,18 +3262,26 @@ layouts:
       - {center: [33.576, 25.482, 35.516], radius: 3.0}
       - {center: [30.282, 26.034, 33.315], radius: 3.0}
       - {center: [26.988, 26.585, 31.115], radius: 3.0}
+      - {center: [23.693, 27.137, 28.914], radius: 3.0}
+      - {center: [20.399, 27.689, 26.713], radius: 3.0}
+      - {center: [17.105, 28.241, 24.513], radius: 3.0}
       - {center: [13.81, 28.792, 22.312], radius: 3.0}
       - {center: [10.516, 29.344, 20.111], radius: 3.0}
       - {center: [7.222, 29.896, 17.91], radius: 3.0}
       - {center: [31.808, 27.289, 38.616], radius: 3.0}
       - {center: [28.514, 27.841, 36.415], radius: 3.0}
       - {center: [25.22, 28.393, 34.214], radius: 3.0}
+      - {center: [21.925, 28.945, 32.014], radius: 3.0}
+      - {center: [18.631, 29.496, 29.813], radius: 3.0}
+      - {center: [15.337, 30.048, 27.612], radius: 3.0}
       - {center: [12.042, 30.6, 25.412], radius: 3.0}
       - {center: [8.748, 31.152, 23.211], radius: 3.0}
       - {center: [5.454, 31.703, 21.01], radius: 3.0}
       - {center: [30.04, 29.097, 41.715], radius: 3.0}
       - {center: [26.746, 29.648, 39.515], radius: 3.0}
       - {center: [23.452, 30.2, 37.314], radius: 3.0}
+      - {center: [20.157, 30.752, 35.113], radius: 3.0}
+      - {center: [16.863, 31.304, 32.913], radius: 3.0}
       - {center: [13.569, 31.855, 30.712], radius: 3.0}
       - {center: [10.274, 32.407, 28.511], radius: 3.0}
       - {center: [6.98, 32.959, 26.31], radius: 3.0}
@@ -3212,13 +3311,13 @@ layouts:
       - {center: [8.265, 37.277, 40.011], radius: 3.0}
       - {center: [4.971, 37.829, 37.81], radius: 3.0}
       - {center: [1.676, 38.381, 35.609], radius: 3.0}
-    oracle: {waypoints: [[24.742, 44.649, 24.464], [12.745, 14.902, 34.965]], planned_length: 33.7503, driven_length: 32.6477, optimal_time: 10.8826, step_limit: 66, oracle_steps: 34, min_clearance: 2.5797, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6568, average_visibility: 6.893, dispersion: 1.0706, characteristic_dimension: 8.9088, tortuosity: 1.0, score: 0.2803}
+    oracle: {waypoints: [[24.742, 44.649, 24.464], [27.75, 25.25, 24.75], [26.75, 23.25, 26.25], [17.75, 14.75, 34.75], [12.745, 14.902, 34.965]], planned_length: 42.3541, driven_length: 41.7887, optimal_time: 13.9296, step_limit: 84, oracle_steps: 51, min_clearance: 2.558, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5003, average_visibility: 6.6999, dispersion: 1.2554, characteristic_dimension: 6.8062, tortuosity: 1.2549, score: 0.375}
   - name: wall_hole-hard-043
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 78
+    step_limit: 79
     start: {position: [11.576, 16.067, 24.586], heading: 0.441, pitch: 0.0}
     target: {center: [41.387, 32.881, 19.78], radius: 2.0}
     obstacles:
@@ -3299,13 +3398,13 @@ layouts:
       - {center: [23.501, 23.464, 4.563], radius: 3.0}
       - {center: [21.514, 26.515, 2.908], radius: 3.0}
       - {center: [19.526, 29.567, 1.253], radius: 3.0}
-    oracle: {waypoints: [[11.576, 16.067, 24.586], [22.25, 28.25, 29.75], [23.75, 29.75, 29.75], [25.75, 30.75, 29.25], [41.387, 32.881, 19.78]], planned_length: 39.8182, driven_length: 38.8903, optimal_time: 12.9634, step_limit: 78, oracle_steps: 42, min_clearance: 2.692, buffer: 1.0}
+    oracle: {waypoints: [[11.576, 16.067, 24.586], [22.25, 28.25, 29.75], [23.75, 29.75, 29.75], [25.75, 30.75, 29.25], [41.387, 32.881, 19.78]], planned_length: 39.8182, driven_length: 39.3852, optimal_time: 13.1284, step_limit: 79, oracle_steps: 43, min_clearance: 2.694, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5563, average_visibility: 6.6949, dispersion: 1.3251, characteristic_dimension: 6.8834, tortuosity: 1.1521, score: 0.3592}
   - name: wall_hole-hard-044
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 67
+    step_limit: 74
     start: {position: [42.34, 32.252, 26.198], heading: 3.051, pitch: 0.0}
     target: {center: [12.514, 19.648, 24.964], radius: 2.0}
     obstacles:
@@ -3337,13 +3436,14 @@ layouts:
       - {center: [34.276, 13.26, 27.023], radius: 3.0}
       - {center: [35.715, 10.04, 25.136], radius: 3.0}
       - {center: [23.593, 37.593, 36.705], radius: 3.0}
-      - {center: [25.031, 34.373, 34.818], radius: 3.0}
+      - {center: [27.909, 27.932, 31.045], radius: 3.0}
       - {center: [29.348, 24.712, 29.159], radius: 3.0}
       - {center: [30.787, 21.492, 27.272], radius: 3.0}
       - {center: [32.226, 18.272, 25.385], radius: 3.0}
       - {center: [33.665, 15.051, 23.499], radius: 3.0}
       - {center: [35.104, 11.831, 21.612], radius: 3.0}
       - {center: [22.981, 39.385, 33.181], radius: 3.0}
+      - {center: [27.298, 29.724, 27.521], radius: 3.0}
       - {center: [28.737, 26.503, 25.635], radius: 3.0}
       - {center: [30.176, 23.283, 23.748], radius: 3.0}
       - {center: [31.615, 20.063, 21.862], radius: 3.0}
@@ -3351,6 +3451,8 @@ layouts:
       - {center: [34.493, 13.622, 18.088], radius: 3.0}
       - {center: [22.37, 41.176, 29.657], radius: 3.0}
       - {center: [23.809, 37.956, 27.771], radius: 3.0}
+      - {center: [25.248, 34.735, 25.884], radius: 3.0}
+      - {center: [26.687, 31.515, 23.997], radius: 3.0}
       - {center: [28.126, 28.295, 22.111], radius: 3.0}
       - {center: [29.565, 25.074, 20.224], radius: 3.0}
       - {center: [31.004, 21.854, 18.338], radius: 3.0}
@@ -3383,13 +3485,13 @@ layouts:
       - {center: [29.17, 27.228, 7.766], radius: 3.0}
       - {center: [30.609, 24.008, 5.88], radius: 3.0}
       - {center: [32.048, 20.788, 3.993], radius: 3.0}
-    oracle: {waypoints: [[42.34, 32.252, 26.198], [27.25, 32.25, 26.25], [25.25, 30.75, 26.25], [12.514, 19.648, 24.964]], planned_length: 34.5345, driven_length: 33.1755, optimal_time: 11.0585, step_limit: 67, oracle_steps: 34, min_clearance: 2.7388, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5243, average_visibility: 6.7361, dispersion: 1.2238, characteristic_dimension: 6.952, tortuosity: 1.0658, score: 0.3414}
+    oracle: {waypoints: [[42.34, 32.252, 26.198], [27.25, 33.75, 31.75], [24.25, 32.25, 31.75], [12.514, 19.648, 24.964]], planned_length: 38.012, driven_length: 36.8806, optimal_time: 12.2935, step_limit: 74, oracle_steps: 41, min_clearance: 2.7256, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.532, average_visibility: 6.6585, dispersion: 1.29, characteristic_dimension: 6.75, tortuosity: 1.1731, score: 0.3658}
   - name: wall_hole-hard-045
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 61
+    step_limit: 79
     start: {position: [21.419, 15.772, 9.335], heading: 1.188, pitch: 0.0}
     target: {center: [38.08, 42.949, 11.446], radius: 2.0}
     obstacles:
@@ -3407,31 +3509,38 @@ layouts:
       - {center: [38.504, 23.922, 20.497], radius: 3.0}
       - {center: [35.139, 25.92, 21.322], radius: 3.0}
       - {center: [31.774, 27.919, 22.146], radius: 3.0}
-      - {center: [28.409, 29.918, 22.971], radius: 3.0}
-      - {center: [25.044, 31.917, 23.795], radius: 3.0}
       - {center: [21.678, 33.916, 24.62], radius: 3.0}
       - {center: [18.313, 35.915, 25.444], radius: 3.0}
       - {center: [44.665, 20.576, 14.943], radius: 3.0}
       - {center: [41.3, 22.575, 15.768], radius: 3.0}
       - {center: [37.935, 24.574, 16.592], radius: 3.0}
       - {center: [34.57, 26.573, 17.417], radius: 3.0}
-      - {center: [24.474, 32.57, 19.89], radius: 3.0}
-      - {center: [21.109, 34.569, 20.715], radius: 3.0}
+      - {center: [31.205, 28.572, 18.241], radius: 3.0}
       - {center: [17.744, 36.568, 21.539], radius: 3.0}
       - {center: [44.096, 21.228, 11.038], radius: 3.0}
       - {center: [40.731, 23.227, 11.862], radius: 3.0}
       - {center: [37.366, 25.226, 12.687], radius: 3.0}
+      - {center: [34.0, 27.225, 13.511], radius: 3.0}
+      - {center: [30.635, 29.224, 14.336], radius: 3.0}
+      - {center: [27.27, 31.223, 15.16], radius: 3.0}
+      - {center: [23.905, 33.222, 15.985], radius: 3.0}
       - {center: [20.54, 35.221, 16.809], radius: 3.0}
       - {center: [17.175, 37.22, 17.634], radius: 3.0}
       - {center: [43.527, 21.881, 7.133], radius: 3.0}
       - {center: [40.161, 23.879, 7.957], radius: 3.0}
       - {center: [36.796, 25.878, 8.782], radius: 3.0}
+      - {center: [33.431, 27.877, 9.606], radius: 3.0}
+      - {center: [30.066, 29.876, 10.431], radius: 3.0}
+      - {center: [26.701, 31.875, 11.255], radius: 3.0}
+      - {center: [23.336, 33.874, 12.08], radius: 3.0}
       - {center: [19.97, 35.873, 12.904], radius: 3.0}
       - {center: [16.605, 37.872, 13.729], radius: 3.0}
       - {center: [42.957, 22.533, 3.228], radius: 3.0}
       - {center: [39.592, 24.532, 4.052], radius: 3.0}
       - {center: [36.227, 26.531, 4.877], radius: 3.0}
       - {center: [32.862, 28.53, 5.701], radius: 3.0}
+      - {center: [29.497, 30.529, 6.526], radius: 3.0}
+      - {center: [26.131, 32.528, 7.35], radius: 3.0}
       - {center: [22.766, 34.527, 8.175], radius: 3.0}
       - {center: [19.401, 36.525, 8.999], radius: 3.0}
       - {center: [16.036, 38.524, 9.824], radius: 3.0}
@@ -3446,13 +3555,13 @@ layouts:
       - {center: [21.628, 35.831, 0.364], radius: 3.0}
       - {center: [18.262, 37.83, 1.189], radius: 3.0}
       - {center: [14.897, 39.829, 2.013], radius: 3.0}
-    oracle: {waypoints: [[21.419, 15.772, 9.335], [38.08, 42.949, 11.446]], planned_length: 31.9474, driven_length: 30.4567, optimal_time: 10.1522, step_limit: 61, oracle_steps: 31, min_clearance: 2.8046, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6579, average_visibility: 6.9195, dispersion: 0.8217, characteristic_dimension: 9.8413, tortuosity: 1.0, score: 0.2563}
+    oracle: {waypoints: [[21.419, 15.772, 9.335], [25.75, 29.25, 20.25], [26.75, 31.25, 20.75], [28.25, 32.75, 20.75], [38.08, 42.949, 11.446]], planned_length: 39.236, driven_length: 39.1093, optimal_time: 13.0364, step_limit: 79, oracle_steps: 48, min_clearance: 2.7364, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5222, average_visibility: 6.6745, dispersion: 1.27, characteristic_dimension: 6.8013, tortuosity: 1.2281, score: 0.3719}
   - name: wall_hole-hard-046
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 82
+    step_limit: 81
     start: {position: [20.526, 43.765, 25.903], heading: -0.938, pitch: 0.0}
     target: {center: [30.253, 9.707, 19.507], radius: 2.0}
     obstacles:
@@ -3533,13 +3642,13 @@ layouts:
       - {center: [41.092, 32.785, 16.623], radius: 3.0}
       - {center: [44.04, 33.123, 19.306], radius: 3.0}
       - {center: [46.987, 33.461, 21.989], radius: 3.0}
-    oracle: {waypoints: [[20.526, 43.765, 25.903], [17.25, 27.75, 17.75], [17.25, 25.25, 17.75], [18.75, 23.25, 17.75], [30.253, 9.707, 19.507]], planned_length: 41.1225, driven_length: 40.5102, optimal_time: 13.5034, step_limit: 82, oracle_steps: 44, min_clearance: 2.6097, buffer: 1.0}
+    oracle: {waypoints: [[20.526, 43.765, 25.903], [17.25, 27.75, 17.75], [17.25, 25.25, 17.75], [18.75, 23.25, 17.75], [30.253, 9.707, 19.507]], planned_length: 41.1225, driven_length: 40.2109, optimal_time: 13.4036, step_limit: 81, oracle_steps: 45, min_clearance: 2.5992, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5071, average_visibility: 6.703, dispersion: 1.257, characteristic_dimension: 6.8576, tortuosity: 1.1425, score: 0.3581}
   - name: wall_hole-hard-047
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 73
+    step_limit: 83
     start: {position: [12.026, 8.071, 38.115], heading: 0.788, pitch: 0.0}
     target: {center: [40.667, 28.262, 33.513], radius: 2.0}
     obstacles:
@@ -3581,18 +3690,20 @@ layouts:
       - {center: [29.709, 7.892, 23.267], radius: 3.0}
       - {center: [18.803, 28.45, 45.593], radius: 3.0}
       - {center: [20.383, 25.664, 43.197], radius: 3.0}
+      - {center: [21.963, 22.877, 40.802], radius: 3.0}
+      - {center: [23.542, 20.09, 38.406], radius: 3.0}
       - {center: [25.122, 17.304, 36.01], radius: 3.0}
       - {center: [26.702, 14.517, 33.615], radius: 3.0}
       - {center: [28.281, 11.73, 31.219], radius: 3.0}
       - {center: [29.861, 8.943, 28.824], radius: 3.0}
       - {center: [31.441, 6.157, 26.428], radius: 3.0}
       - {center: [20.535, 26.715, 48.753], radius: 3.0}
-      - {center: [22.115, 23.928, 46.358], radius: 3.0}
+      - {center: [26.854, 15.568, 39.171], radius: 3.0}
       - {center: [28.433, 12.781, 36.775], radius: 3.0}
       - {center: [30.013, 9.995, 34.38], radius: 3.0}
       - {center: [31.593, 7.208, 31.984], radius: 3.0}
       - {center: [33.172, 4.421, 29.589], radius: 3.0}
-      - {center: [23.846, 22.192, 49.519], radius: 3.0}
+      - {center: [27.005, 16.619, 44.727], radius: 3.0}
       - {center: [28.585, 13.832, 42.332], radius: 3.0}
       - {center: [30.165, 11.046, 39.936], radius: 3.0}
       - {center: [31.744, 8.259, 37.54], radius: 3.0}
@@ -3608,13 +3719,13 @@ layouts:
       - {center: [33.628, 7.574, 46.257], radius: 3.0}
       - {center: [35.207, 4.788, 43.862], radius: 3.0}
       - {center: [36.787, 2.001, 41.466], radius: 3.0}
-    oracle: {waypoints: [[12.026, 8.071, 38.115], [23.25, 19.75, 40.75], [25.25, 21.75, 39.75], [40.667, 28.262, 33.513]], planned_length: 37.2713, driven_length: 36.4788, optimal_time: 12.1596, step_limit: 73, oracle_steps: 39, min_clearance: 2.6795, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5194, average_visibility: 6.8084, dispersion: 1.2362, characteristic_dimension: 7.389, tortuosity: 1.0545, score: 0.3299}
+    oracle: {waypoints: [[12.026, 8.071, 38.115], [22.75, 20.25, 45.75], [24.75, 21.75, 45.75], [40.667, 28.262, 33.513]], planned_length: 41.5408, driven_length: 41.2101, optimal_time: 13.7367, step_limit: 83, oracle_steps: 48, min_clearance: 2.7195, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5528, average_visibility: 6.6905, dispersion: 1.631, characteristic_dimension: 7.035, tortuosity: 1.1753, score: 0.3678}
   - name: wall_hole-hard-048
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 63
+    step_limit: 75
     start: {position: [42.111, 6.546, 29.095], heading: 2.107, pitch: 0.0}
     target: {center: [33.125, 35.641, 40.161], radius: 2.0}
     obstacles:
@@ -3632,18 +3743,23 @@ layouts:
       - {center: [36.416, 15.433, 47.841], radius: 3.0}
       - {center: [47.919, 26.066, 29.223], radius: 3.0}
       - {center: [45.503, 24.309, 31.883], radius: 3.0}
-      - {center: [35.842, 17.278, 42.524], radius: 3.0}
-      - {center: [33.427, 15.52, 45.184], radius: 3.0}
+      - {center: [43.088, 22.551, 34.543], radius: 3.0}
+      - {center: [40.673, 20.793, 37.204], radius: 3.0}
+      - {center: [38.257, 19.036, 39.864], radius: 3.0}
       - {center: [31.012, 13.763, 47.844], radius: 3.0}
       - {center: [47.345, 27.911, 23.906], radius: 3.0}
       - {center: [44.929, 26.154, 26.566], radius: 3.0}
       - {center: [42.514, 24.396, 29.227], radius: 3.0}
-      - {center: [32.853, 17.365, 39.867], radius: 3.0}
-      - {center: [30.438, 15.607, 42.528], radius: 3.0}
+      - {center: [40.099, 22.638, 31.887], radius: 3.0}
+      - {center: [37.684, 20.88, 34.547], radius: 3.0}
+      - {center: [35.268, 19.123, 37.207], radius: 3.0}
       - {center: [28.022, 13.85, 45.188], radius: 3.0}
       - {center: [44.356, 27.998, 21.25], radius: 3.0}
       - {center: [41.94, 26.241, 23.91], radius: 3.0}
       - {center: [39.525, 24.483, 26.57], radius: 3.0}
+      - {center: [37.11, 22.725, 29.23], radius: 3.0}
+      - {center: [34.694, 20.967, 31.891], radius: 3.0}
+      - {center: [32.279, 19.21, 34.551], radius: 3.0}
       - {center: [29.864, 17.452, 37.211], radius: 3.0}
       - {center: [27.448, 15.694, 39.871], radius: 3.0}
       - {center: [25.033, 13.937, 42.531], radius: 3.0}
@@ -3674,13 +3790,13 @@ layouts:
       - {center: [20.896, 17.713, 29.241], radius: 3.0}
       - {center: [18.481, 15.955, 31.902], radius: 3.0}
       - {center: [16.065, 14.198, 34.562], radius: 3.0}
-    oracle: {waypoints: [[42.111, 6.546, 29.095], [33.125, 35.641, 40.161]], planned_length: 32.3994, driven_length: 31.3361, optimal_time: 10.4454, step_limit: 63, oracle_steps: 33, min_clearance: 4.7518, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9995, average_visibility: 6.97, dispersion: 0.8142, characteristic_dimension: 10.0532, tortuosity: 1.0, score: 0.1657}
+    oracle: {waypoints: [[42.111, 6.546, 29.095], [33.25, 15.25, 41.25], [32.75, 18.25, 42.25], [32.75, 20.75, 42.25], [33.125, 35.641, 40.161]], planned_length: 38.1218, driven_length: 37.4459, optimal_time: 12.482, step_limit: 75, oracle_steps: 45, min_clearance: 2.9137, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5549, average_visibility: 6.6856, dispersion: 1.3377, characteristic_dimension: 6.8023, tortuosity: 1.1766, score: 0.365}
   - name: wall_hole-hard-049
     dim: 3
     family: wall_hole
     tier: hard
-    step_limit: 115
+    step_limit: 113
     start: {position: [20.405, 6.945, 43.965], heading: 1.039, pitch: 0.0}
     target: {center: [33.182, 38.787, 36.115], radius: 2.0}
     obstacles:
@@ -3742,5 +3858,5 @@ layouts:
       - {center: [33.873, 20.364, 48.655], radius: 3.0}
       - {center: [37.599, 18.927, 48.891], radius: 3.0}
       - {center: [41.324, 17.49, 49.126], radius: 3.0}
-    oracle: {waypoints: [[20.405, 6.945, 43.965], [6.75, 23.75, 38.25], [5.75, 26.25, 37.25], [6.25, 28.75, 37.25], [9.25, 32.25, 36.25], [33.182, 38.787, 36.115]], planned_length: 57.3427, driven_length: 57.0141, optimal_time: 19.0047, step_limit: 115, oracle_steps: 60, min_clearance: 2.8601, buffer: 1.0}
+    oracle: {waypoints: [[20.405, 6.945, 43.965], [6.75, 23.75, 38.25], [5.75, 26.25, 37.25], [6.25, 28.75, 37.25], [9.25, 32.25, 36.25], [33.182, 38.787, 36.115]], planned_length: 57.3427, driven_length: 56.2284, optimal_time: 18.7428, step_limit: 113, oracle_steps: 63, min_clearance: 2.8531, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5269, average_visibility: 6.8352, dispersion: 0.9062, characteristic_dimension: 8.7203, tortuosity: 1.6292, score: 0.3633}

@@ -3,7 +3,7 @@ layouts:
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 63
+    step_limit: 66
     start: {position: [22.93, 5.238, 10.679], heading: 0.569, pitch: 0.0}
     target: {center: [41.785, 31.909, 7.31], radius: 2.0}
     obstacles:
@@ -25,20 +25,21 @@ layouts:
       - {center: [41.305, 11.009, 17.614], radius: 3.0}
       - {center: [42.662, 10.52, 21.345], radius: 3.0}
       - {center: [31.537, 15.733, 0.344], radius: 3.0}
+      - {center: [32.894, 15.244, 4.074], radius: 3.0}
+      - {center: [34.252, 14.756, 7.805], radius: 3.0}
+      - {center: [35.609, 14.267, 11.536], radius: 3.0}
       - {center: [36.967, 13.779, 15.266], radius: 3.0}
       - {center: [38.325, 13.29, 18.997], radius: 3.0}
       - {center: [39.682, 12.802, 22.728], radius: 3.0}
-      - {center: [28.556, 18.014, 1.727], radius: 3.0}
+      - {center: [32.629, 16.549, 12.919], radius: 3.0}
       - {center: [33.987, 16.06, 16.65], radius: 3.0}
       - {center: [35.344, 15.572, 20.38], radius: 3.0}
       - {center: [36.702, 15.083, 24.111], radius: 3.0}
-      - {center: [25.576, 20.296, 3.11], radius: 3.0}
+      - {center: [29.649, 18.83, 14.302], radius: 3.0}
       - {center: [31.007, 18.342, 18.033], radius: 3.0}
       - {center: [32.364, 17.853, 21.764], radius: 3.0}
       - {center: [33.722, 17.365, 25.494], radius: 3.0}
       - {center: [21.238, 23.066, 0.762], radius: 3.0}
-      - {center: [22.596, 22.577, 4.493], radius: 3.0}
-      - {center: [23.954, 22.089, 8.224], radius: 3.0}
       - {center: [25.311, 21.6, 11.955], radius: 3.0}
       - {center: [26.669, 21.112, 15.685], radius: 3.0}
       - {center: [28.026, 20.623, 19.416], radius: 3.0}
@@ -60,13 +61,13 @@ layouts:
       - {center: [22.066, 25.186, 22.183], radius: 3.0}
       - {center: [23.424, 24.698, 25.913], radius: 3.0}
       - {center: [24.781, 24.209, 29.644], radius: 3.0}
-    oracle: {waypoints: [[22.93, 5.238, 10.679], [41.785, 31.909, 7.31]], planned_length: 32.836, driven_length: 31.2497, optimal_time: 10.4166, step_limit: 63, oracle_steps: 32, min_clearance: 4.7834, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0005, average_visibility: 6.9571, dispersion: 1.1679, characteristic_dimension: 10.2388, tortuosity: 1.0, score: 0.1715}
+    oracle: {waypoints: [[22.93, 5.238, 10.679], [30.25, 19.25, 7.25], [41.785, 31.909, 7.31]], planned_length: 33.3027, driven_length: 32.5308, optimal_time: 10.8436, step_limit: 66, oracle_steps: 34, min_clearance: 2.2393, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5292, average_visibility: 6.7669, dispersion: 1.1753, characteristic_dimension: 9.5067, tortuosity: 1.0142, score: 0.2831}
   - name: wall_hole-medium-001
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 65
+    step_limit: 67
     start: {position: [41.57, 38.006, 25.989], heading: -2.826, pitch: 0.0}
     target: {center: [18.328, 14.293, 30.877], radius: 2.0}
     obstacles:
@@ -91,8 +92,6 @@ layouts:
       - {center: [23.406, 37.529, 40.707], radius: 3.0}
       - {center: [25.986, 34.742, 39.453], radius: 3.0}
       - {center: [28.566, 31.954, 38.198], radius: 3.0}
-      - {center: [31.146, 29.167, 36.943], radius: 3.0}
-      - {center: [33.726, 26.38, 35.689], radius: 3.0}
       - {center: [36.306, 23.592, 34.434], radius: 3.0}
       - {center: [38.886, 20.805, 33.179], radius: 3.0}
       - {center: [41.466, 18.017, 31.925], radius: 3.0}
@@ -100,18 +99,23 @@ layouts:
       - {center: [22.114, 38.022, 36.954], radius: 3.0}
       - {center: [24.693, 35.235, 35.699], radius: 3.0}
       - {center: [27.273, 32.448, 34.445], radius: 3.0}
+      - {center: [35.013, 24.085, 30.681], radius: 3.0}
       - {center: [37.593, 21.298, 29.426], radius: 3.0}
       - {center: [40.173, 18.511, 28.171], radius: 3.0}
       - {center: [42.753, 15.723, 26.917], radius: 3.0}
       - {center: [20.821, 38.516, 33.201], radius: 3.0}
       - {center: [23.401, 35.728, 31.946], radius: 3.0}
       - {center: [25.981, 32.941, 30.692], radius: 3.0}
+      - {center: [33.721, 24.579, 26.928], radius: 3.0}
       - {center: [36.301, 21.791, 25.673], radius: 3.0}
       - {center: [38.881, 19.004, 24.418], radius: 3.0}
       - {center: [41.461, 16.216, 23.163], radius: 3.0}
       - {center: [19.529, 39.009, 29.448], radius: 3.0}
       - {center: [22.109, 36.221, 28.193], radius: 3.0}
       - {center: [24.689, 33.434, 26.938], radius: 3.0}
+      - {center: [27.269, 30.647, 25.684], radius: 3.0}
+      - {center: [29.848, 27.859, 24.429], radius: 3.0}
+      - {center: [32.428, 25.072, 23.174], radius: 3.0}
       - {center: [35.008, 22.284, 21.92], radius: 3.0}
       - {center: [37.588, 19.497, 20.665], radius: 3.0}
       - {center: [40.168, 16.709, 19.41], radius: 3.0}
@@ -142,13 +146,13 @@ layouts:
       - {center: [31.131, 23.764, 10.66], radius: 3.0}
       - {center: [33.711, 20.976, 9.405], radius: 3.0}
       - {center: [36.291, 18.189, 8.151], radius: 3.0}
-    oracle: {waypoints: [[41.57, 38.006, 25.989], [18.328, 14.293, 30.877]], planned_length: 33.5617, driven_length: 32.0927, optimal_time: 10.6976, step_limit: 65, oracle_steps: 33, min_clearance: 4.7534, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0006, average_visibility: 6.9639, dispersion: 1.0049, characteristic_dimension: 10.2699, tortuosity: 1.0, score: 0.1667}
+    oracle: {waypoints: [[41.57, 38.006, 25.989], [30.25, 27.25, 30.75], [18.328, 14.293, 30.877]], planned_length: 33.9326, driven_length: 33.3301, optimal_time: 11.11, step_limit: 67, oracle_steps: 35, min_clearance: 2.7299, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5403, average_visibility: 6.7554, dispersion: 1.2701, characteristic_dimension: 6.6724, tortuosity: 1.0111, score: 0.3363}
   - name: wall_hole-medium-002
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 65
+    step_limit: 64
     start: {position: [23.721, 35.774, 23.468], heading: -1.027, pitch: 0.0}
     target: {center: [25.645, 6.431, 32.877], radius: 2.0}
     obstacles:
@@ -227,13 +231,13 @@ layouts:
       - {center: [40.65, 21.339, 19.923], radius: 3.0}
       - {center: [43.811, 22.273, 22.188], radius: 3.0}
       - {center: [46.972, 23.207, 24.454], radius: 3.0}
-    oracle: {waypoints: [[23.721, 35.774, 23.468], [29.25, 22.75, 24.25], [29.25, 20.25, 25.75], [25.645, 6.431, 32.877]], planned_length: 33.0471, driven_length: 32.3468, optimal_time: 10.7823, step_limit: 65, oracle_steps: 34, min_clearance: 2.4796, buffer: 1.0}
+    oracle: {waypoints: [[23.721, 35.774, 23.468], [29.25, 22.75, 24.25], [29.25, 20.25, 25.75], [25.645, 6.431, 32.877]], planned_length: 33.0471, driven_length: 31.8192, optimal_time: 10.6064, step_limit: 64, oracle_steps: 34, min_clearance: 2.4791, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5082, average_visibility: 6.6803, dispersion: 1.5473, characteristic_dimension: 7.0273, tortuosity: 1.0704, score: 0.3511}
   - name: wall_hole-medium-003
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 59
+    step_limit: 65
     start: {position: [40.539, 34.988, 10.575], heading: -1.979, pitch: 0.0}
     target: {center: [36.495, 5.034, 17.075], radius: 2.0}
     obstacles:
@@ -255,19 +259,25 @@ layouts:
       - {center: [26.741, 23.749, 21.282], radius: 3.0}
       - {center: [30.706, 23.232, 21.367], radius: 3.0}
       - {center: [34.672, 22.715, 21.451], radius: 3.0}
-      - {center: [42.603, 21.681, 21.621], radius: 3.0}
       - {center: [46.569, 21.164, 21.706], radius: 3.0}
       - {center: [22.749, 23.421, 17.287], radius: 3.0}
       - {center: [26.714, 22.904, 17.372], radius: 3.0}
       - {center: [30.68, 22.387, 17.457], radius: 3.0}
+      - {center: [34.645, 21.87, 17.542], radius: 3.0}
       - {center: [46.542, 20.319, 17.796], radius: 3.0}
       - {center: [22.722, 22.576, 13.378], radius: 3.0}
       - {center: [26.688, 22.059, 13.463], radius: 3.0}
       - {center: [30.653, 21.542, 13.547], radius: 3.0}
+      - {center: [34.619, 21.025, 13.632], radius: 3.0}
+      - {center: [38.584, 20.508, 13.717], radius: 3.0}
+      - {center: [42.55, 19.992, 13.802], radius: 3.0}
       - {center: [46.515, 19.475, 13.887], radius: 3.0}
       - {center: [22.696, 21.731, 9.468], radius: 3.0}
       - {center: [26.661, 21.214, 9.553], radius: 3.0}
       - {center: [30.627, 20.697, 9.638], radius: 3.0}
+      - {center: [34.592, 20.181, 9.722], radius: 3.0}
+      - {center: [38.558, 19.664, 9.807], radius: 3.0}
+      - {center: [42.523, 19.147, 9.892], radius: 3.0}
       - {center: [46.489, 18.63, 9.977], radius: 3.0}
       - {center: [22.669, 20.887, 5.558], radius: 3.0}
       - {center: [26.635, 20.37, 5.643], radius: 3.0}
@@ -283,13 +293,13 @@ layouts:
       - {center: [38.505, 17.974, 1.988], radius: 3.0}
       - {center: [42.47, 17.457, 2.073], radius: 3.0}
       - {center: [46.436, 16.94, 2.158], radius: 3.0}
-    oracle: {waypoints: [[40.539, 34.988, 10.575], [36.495, 5.034, 17.075]], planned_length: 30.9168, driven_length: 29.2261, optimal_time: 9.742, step_limit: 59, oracle_steps: 30, min_clearance: 4.848, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9997, average_visibility: 6.9238, dispersion: 1.3547, characteristic_dimension: 10.2396, tortuosity: 1.0, score: 0.1772}
+    oracle: {waypoints: [[40.539, 34.988, 10.575], [40.75, 22.25, 18.75], [39.75, 19.75, 19.25], [36.495, 5.034, 17.075]], planned_length: 33.1035, driven_length: 32.3313, optimal_time: 10.7771, step_limit: 65, oracle_steps: 38, min_clearance: 2.9541, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.561, average_visibility: 6.6355, dispersion: 1.5025, characteristic_dimension: 6.7106, tortuosity: 1.0707, score: 0.3551}
   - name: wall_hole-medium-004
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 79
+    step_limit: 73
     start: {position: [27.383, 42.405, 20.688], heading: -1.413, pitch: 0.0}
     target: {center: [17.998, 8.648, 22.987], radius: 2.0}
     obstacles:
@@ -325,21 +335,20 @@ layouts:
       - {center: [20.104, 27.524, 30.192], radius: 3.0}
       - {center: [22.844, 26.575, 27.436], radius: 3.0}
       - {center: [25.584, 25.625, 24.681], radius: 3.0}
-      - {center: [28.324, 24.676, 21.926], radius: 3.0}
+      - {center: [33.804, 22.777, 16.416], radius: 3.0}
       - {center: [36.544, 21.828, 13.66], radius: 3.0}
       - {center: [11.913, 29.98, 32.814], radius: 3.0}
       - {center: [14.653, 29.03, 30.059], radius: 3.0}
       - {center: [17.393, 28.081, 27.304], radius: 3.0}
       - {center: [20.133, 27.132, 24.548], radius: 3.0}
       - {center: [22.873, 26.182, 21.793], radius: 3.0}
-      - {center: [25.613, 25.233, 19.038], radius: 3.0}
       - {center: [33.833, 22.385, 10.772], radius: 3.0}
       - {center: [9.202, 30.537, 29.926], radius: 3.0}
       - {center: [11.942, 29.587, 27.171], radius: 3.0}
       - {center: [14.682, 28.638, 24.416], radius: 3.0}
       - {center: [17.422, 27.689, 21.66], radius: 3.0}
       - {center: [20.162, 26.739, 18.905], radius: 3.0}
-      - {center: [22.902, 25.79, 16.15], radius: 3.0}
+      - {center: [28.382, 23.891, 10.64], radius: 3.0}
       - {center: [31.122, 22.942, 7.884], radius: 3.0}
       - {center: [6.491, 31.094, 27.038], radius: 3.0}
       - {center: [9.231, 30.144, 24.283], radius: 3.0}
@@ -367,8 +376,8 @@ layouts:
       - {center: [14.769, 27.461, 7.486], radius: 3.0}
       - {center: [17.509, 26.511, 4.731], radius: 3.0}
       - {center: [20.249, 25.562, 1.976], radius: 3.0}
-    oracle: {waypoints: [[27.383, 42.405, 20.688], [30.75, 25.75, 16.75], [30.75, 23.75, 16.75], [29.75, 22.25, 16.75], [28.25, 20.75, 16.75], [17.998, 8.648, 22.987]], planned_length: 40.4093, driven_length: 39.4617, optimal_time: 13.1539, step_limit: 79, oracle_steps: 41, min_clearance: 2.626, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5312, average_visibility: 6.7593, dispersion: 1.182, characteristic_dimension: 6.9582, tortuosity: 1.1508, score: 0.3532}
+    oracle: {waypoints: [[27.383, 42.405, 20.688], [27.75, 26.75, 19.25], [27.75, 24.25, 19.25], [17.998, 8.648, 22.987]], planned_length: 36.9999, driven_length: 36.2938, optimal_time: 12.0979, step_limit: 73, oracle_steps: 38, min_clearance: 2.6739, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5003, average_visibility: 6.7917, dispersion: 1.2036, characteristic_dimension: 7.2826, tortuosity: 1.0537, score: 0.332}
   - name: wall_hole-medium-005
     dim: 3
     family: wall_hole
@@ -448,7 +457,7 @@ layouts:
       - {center: [35.438, 21.868, 20.338], radius: 3.0}
       - {center: [36.958, 20.832, 16.786], radius: 3.0}
       - {center: [38.477, 19.796, 13.234], radius: 3.0}
-    oracle: {waypoints: [[18.193, 5.211, 26.826], [11.75, 21.25, 21.25], [16.972, 39.568, 16.284]], planned_length: 37.8464, driven_length: 36.347, optimal_time: 12.1157, step_limit: 73, oracle_steps: 38, min_clearance: 2.6184, buffer: 1.0}
+    oracle: {waypoints: [[18.193, 5.211, 26.826], [11.75, 21.25, 21.25], [16.972, 39.568, 16.284]], planned_length: 37.8464, driven_length: 36.3307, optimal_time: 12.1102, step_limit: 73, oracle_steps: 39, min_clearance: 2.6099, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5956, average_visibility: 6.7801, dispersion: 1.1721, characteristic_dimension: 6.9971, tortuosity: 1.0525, score: 0.333}
   - name: wall_hole-medium-006
     dim: 3
@@ -527,13 +536,13 @@ layouts:
       - {center: [36.367, 23.77, 30.472], radius: 3.0}
       - {center: [38.053, 20.244, 29.62], radius: 3.0}
       - {center: [39.738, 16.717, 28.768], radius: 3.0}
-    oracle: {waypoints: [[16.47, 26.442, 17.605], [32.25, 32.25, 17.75], [44.77, 40.468, 15.542]], planned_length: 31.9536, driven_length: 30.6979, optimal_time: 10.2326, step_limit: 62, oracle_steps: 32, min_clearance: 2.3704, buffer: 1.0}
+    oracle: {waypoints: [[16.47, 26.442, 17.605], [32.25, 32.25, 17.75], [44.77, 40.468, 15.542]], planned_length: 31.9536, driven_length: 30.5115, optimal_time: 10.1705, step_limit: 62, oracle_steps: 32, min_clearance: 2.3698, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5875, average_visibility: 6.7335, dispersion: 1.2558, characteristic_dimension: 7.9005, tortuosity: 1.0095, score: 0.3123}
   - name: wall_hole-medium-007
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 61
+    step_limit: 67
     start: {position: [10.099, 18.216, 15.975], heading: -0.406, pitch: 0.0}
     target: {center: [38.818, 5.483, 13.285], radius: 2.0}
     obstacles:
@@ -551,25 +560,26 @@ layouts:
       - {center: [16.996, 0.387, 9.733], radius: 3.0}
       - {center: [18.197, 2.411, 12.968], radius: 3.0}
       - {center: [19.397, 4.435, 16.202], radius: 3.0}
-      - {center: [20.598, 6.459, 19.436], radius: 3.0}
-      - {center: [21.798, 8.483, 22.671], radius: 3.0}
-      - {center: [22.999, 10.508, 25.905], radius: 3.0}
       - {center: [24.199, 12.532, 29.14], radius: 3.0}
       - {center: [25.4, 14.556, 32.374], radius: 3.0}
       - {center: [16.929, 1.411, 4.17], radius: 3.0}
       - {center: [18.13, 3.435, 7.405], radius: 3.0}
       - {center: [19.33, 5.459, 10.639], radius: 3.0}
-      - {center: [24.132, 13.556, 23.577], radius: 3.0}
+      - {center: [20.531, 7.483, 13.873], radius: 3.0}
       - {center: [25.333, 15.58, 26.811], radius: 3.0}
       - {center: [26.533, 17.605, 30.045], radius: 3.0}
       - {center: [18.063, 4.459, 1.842], radius: 3.0}
       - {center: [19.263, 6.483, 5.076], radius: 3.0}
       - {center: [20.464, 8.508, 8.31], radius: 3.0}
-      - {center: [25.266, 16.605, 21.248], radius: 3.0}
+      - {center: [21.664, 10.532, 11.545], radius: 3.0}
+      - {center: [22.865, 12.556, 14.779], radius: 3.0}
       - {center: [26.466, 18.629, 24.482], radius: 3.0}
       - {center: [27.667, 20.653, 27.717], radius: 3.0}
       - {center: [20.397, 9.532, 2.747], radius: 3.0}
       - {center: [21.597, 11.556, 5.982], radius: 3.0}
+      - {center: [22.798, 13.58, 9.216], radius: 3.0}
+      - {center: [23.998, 15.605, 12.451], radius: 3.0}
+      - {center: [25.199, 17.629, 15.685], radius: 3.0}
       - {center: [26.399, 19.653, 18.919], radius: 3.0}
       - {center: [27.6, 21.677, 22.154], radius: 3.0}
       - {center: [28.8, 23.701, 25.388], radius: 3.0}
@@ -594,13 +604,13 @@ layouts:
       - {center: [29.8, 28.798, 11.934], radius: 3.0}
       - {center: [31.0, 30.822, 15.168], radius: 3.0}
       - {center: [32.201, 32.847, 18.403], radius: 3.0}
-    oracle: {waypoints: [[10.099, 18.216, 15.975], [38.818, 5.483, 13.285]], planned_length: 31.5301, driven_length: 30.4816, optimal_time: 10.1605, step_limit: 61, oracle_steps: 31, min_clearance: 4.9342, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0007, average_visibility: 6.9499, dispersion: 1.0833, characteristic_dimension: 11.8626, tortuosity: 1.0, score: 0.1401}
+    oracle: {waypoints: [[10.099, 18.216, 15.975], [20.75, 9.75, 19.25], [22.25, 9.25, 19.25], [24.75, 7.75, 17.75], [38.818, 5.483, 13.285]], planned_length: 33.7869, driven_length: 33.0218, optimal_time: 11.0073, step_limit: 67, oracle_steps: 38, min_clearance: 2.6619, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5044, average_visibility: 6.762, dispersion: 1.5377, characteristic_dimension: 7.1426, tortuosity: 1.0716, score: 0.3468}
   - name: wall_hole-medium-008
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 65
+    step_limit: 67
     start: {position: [7.632, 22.761, 23.446], heading: 0.334, pitch: 0.0}
     target: {center: [39.785, 33.322, 24.159], radius: 2.0}
     obstacles:
@@ -678,13 +688,13 @@ layouts:
       - {center: [22.525, 30.136, 41.529], radius: 3.0}
       - {center: [23.513, 26.976, 43.773], radius: 3.0}
       - {center: [24.501, 23.816, 46.018], radius: 3.0}
-    oracle: {waypoints: [[7.632, 22.761, 23.446], [23.75, 28.75, 21.75], [39.785, 33.322, 24.159]], planned_length: 34.1253, driven_length: 32.3292, optimal_time: 10.7764, step_limit: 65, oracle_steps: 33, min_clearance: 2.6669, buffer: 1.0}
+    oracle: {waypoints: [[7.632, 22.761, 23.446], [23.75, 28.75, 21.75], [39.785, 33.322, 24.159]], planned_length: 34.1253, driven_length: 33.2174, optimal_time: 11.0725, step_limit: 67, oracle_steps: 34, min_clearance: 2.668, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5347, average_visibility: 6.7676, dispersion: 1.2271, characteristic_dimension: 7.6787, tortuosity: 1.0081, score: 0.3162}
   - name: wall_hole-medium-009
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 68
+    step_limit: 72
     start: {position: [9.906, 23.222, 28.523], heading: 0.868, pitch: 0.0}
     target: {center: [36.926, 42.764, 38.955], radius: 2.0}
     obstacles:
@@ -707,23 +717,28 @@ layouts:
       - {center: [25.81, 23.413, 44.257], radius: 3.0}
       - {center: [23.847, 26.718, 43.15], radius: 3.0}
       - {center: [21.884, 30.023, 42.044], radius: 3.0}
-      - {center: [15.995, 39.937, 38.724], radius: 3.0}
+      - {center: [19.921, 33.328, 40.937], radius: 3.0}
       - {center: [14.032, 43.242, 37.617], radius: 3.0}
       - {center: [12.069, 46.547, 36.51], radius: 3.0}
       - {center: [29.378, 19.839, 41.71], radius: 3.0}
       - {center: [27.415, 23.143, 40.603], radius: 3.0}
       - {center: [25.452, 26.448, 39.497], radius: 3.0}
+      - {center: [23.489, 29.753, 38.39], radius: 3.0}
       - {center: [15.637, 42.972, 33.963], radius: 3.0}
       - {center: [13.674, 46.277, 32.857], radius: 3.0}
       - {center: [30.984, 19.569, 38.056], radius: 3.0}
       - {center: [29.021, 22.874, 36.95], radius: 3.0}
       - {center: [27.058, 26.179, 35.843], radius: 3.0}
+      - {center: [25.095, 29.483, 34.736], radius: 3.0}
+      - {center: [23.132, 32.788, 33.63], radius: 3.0}
       - {center: [17.243, 42.703, 30.31], radius: 3.0}
       - {center: [15.28, 46.008, 29.203], radius: 3.0}
       - {center: [32.59, 19.299, 34.403], radius: 3.0}
       - {center: [30.627, 22.604, 33.296], radius: 3.0}
       - {center: [28.664, 25.909, 32.189], radius: 3.0}
       - {center: [26.701, 29.214, 31.083], radius: 3.0}
+      - {center: [24.738, 32.518, 29.976], radius: 3.0}
+      - {center: [22.775, 35.823, 28.869], radius: 3.0}
       - {center: [20.812, 39.128, 27.763], radius: 3.0}
       - {center: [18.849, 42.433, 26.656], radius: 3.0}
       - {center: [16.886, 45.738, 25.549], radius: 3.0}
@@ -754,13 +769,13 @@ layouts:
       - {center: [25.629, 38.319, 16.802], radius: 3.0}
       - {center: [23.666, 41.624, 15.695], radius: 3.0}
       - {center: [21.703, 44.929, 14.589], radius: 3.0}
-    oracle: {waypoints: [[9.906, 23.222, 28.523], [36.926, 42.764, 38.955]], planned_length: 34.9399, driven_length: 33.705, optimal_time: 11.235, step_limit: 68, oracle_steps: 35, min_clearance: 2.8194, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6574, average_visibility: 6.9215, dispersion: 0.8652, characteristic_dimension: 10.3867, tortuosity: 1.0, score: 0.2475}
+    oracle: {waypoints: [[9.906, 23.222, 28.523], [19.25, 36.25, 36.25], [35.25, 42.75, 38.75], [36.926, 42.764, 38.955]], planned_length: 36.9358, driven_length: 35.8798, optimal_time: 11.9599, step_limit: 72, oracle_steps: 40, min_clearance: 2.3698, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5074, average_visibility: 6.8204, dispersion: 1.1588, characteristic_dimension: 8.9157, tortuosity: 1.0571, score: 0.3007}
   - name: wall_hole-medium-010
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 75
+    step_limit: 72
     start: {position: [33.44, 44.977, 18.557], heading: -1.947, pitch: 0.0}
     target: {center: [29.862, 10.294, 22.064], radius: 2.0}
     obstacles:
@@ -802,20 +817,19 @@ layouts:
       - {center: [47.562, 24.38, 23.782], radius: 3.0}
       - {center: [15.56, 27.421, 21.204], radius: 3.0}
       - {center: [19.533, 26.993, 21.029], radius: 3.0}
-      - {center: [23.506, 26.566, 20.855], radius: 3.0}
-      - {center: [27.48, 26.138, 20.68], radius: 3.0}
       - {center: [31.453, 25.711, 20.505], radius: 3.0}
       - {center: [35.426, 25.283, 20.33], radius: 3.0}
       - {center: [39.399, 24.856, 20.156], radius: 3.0}
       - {center: [43.373, 24.428, 19.981], radius: 3.0}
       - {center: [47.346, 24.001, 19.806], radius: 3.0}
       - {center: [15.344, 27.041, 17.228], radius: 3.0}
-      - {center: [31.237, 25.331, 16.529], radius: 3.0}
+      - {center: [19.317, 26.614, 17.053], radius: 3.0}
       - {center: [35.21, 24.904, 16.354], radius: 3.0}
       - {center: [39.184, 24.476, 16.18], radius: 3.0}
       - {center: [43.157, 24.049, 16.005], radius: 3.0}
       - {center: [47.13, 23.621, 15.83], radius: 3.0}
       - {center: [15.128, 26.662, 13.252], radius: 3.0}
+      - {center: [19.102, 26.234, 13.077], radius: 3.0}
       - {center: [31.021, 24.951, 12.553], radius: 3.0}
       - {center: [34.995, 24.524, 12.378], radius: 3.0}
       - {center: [38.968, 24.096, 12.203], radius: 3.0}
@@ -839,13 +853,13 @@ layouts:
       - {center: [38.536, 23.337, 4.251], radius: 3.0}
       - {center: [42.51, 22.909, 4.077], radius: 3.0}
       - {center: [46.483, 22.482, 3.902], radius: 3.0}
-    oracle: {waypoints: [[33.44, 44.977, 18.557], [25.75, 26.25, 15.25], [25.75, 23.75, 15.75], [29.862, 10.294, 22.064]], planned_length: 38.4843, driven_length: 37.2161, optimal_time: 12.4054, step_limit: 75, oracle_steps: 39, min_clearance: 2.5521, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5208, average_visibility: 6.703, dispersion: 1.1441, characteristic_dimension: 6.7109, tortuosity: 1.0982, score: 0.3504}
+    oracle: {waypoints: [[33.44, 44.977, 18.557], [26.25, 26.25, 18.25], [26.25, 23.25, 18.75], [29.862, 10.294, 22.064]], planned_length: 36.9559, driven_length: 35.7279, optimal_time: 11.9093, step_limit: 72, oracle_steps: 37, min_clearance: 2.5409, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5228, average_visibility: 6.7984, dispersion: 1.1678, characteristic_dimension: 7.0268, tortuosity: 1.0546, score: 0.3349}
   - name: wall_hole-medium-011
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 59
+    step_limit: 63
     start: {position: [34.489, 37.488, 24.932], heading: -3.14, pitch: 0.0}
     target: {center: [5.846, 26.853, 25.725], radius: 2.0}
     obstacles:
@@ -878,19 +892,21 @@ layouts:
       - {center: [25.424, 15.054, 26.03], radius: 3.0}
       - {center: [14.938, 44.008, 35.605], radius: 3.0}
       - {center: [16.166, 40.579, 33.953], radius: 3.0}
-      - {center: [17.394, 37.149, 32.301], radius: 3.0}
+      - {center: [19.849, 30.289, 28.997], radius: 3.0}
+      - {center: [21.077, 26.86, 27.345], radius: 3.0}
       - {center: [22.305, 23.43, 25.693], radius: 3.0}
       - {center: [23.533, 20.0, 24.041], radius: 3.0}
       - {center: [24.761, 16.57, 22.389], radius: 3.0}
       - {center: [14.274, 45.525, 31.964], radius: 3.0}
       - {center: [15.502, 42.095, 30.312], radius: 3.0}
-      - {center: [16.73, 38.665, 28.66], radius: 3.0}
+      - {center: [20.413, 28.376, 23.704], radius: 3.0}
       - {center: [21.641, 24.946, 22.052], radius: 3.0}
       - {center: [22.869, 21.517, 20.4], radius: 3.0}
       - {center: [24.097, 18.087, 18.747], radius: 3.0}
       - {center: [13.611, 47.041, 28.323], radius: 3.0}
       - {center: [14.838, 43.611, 26.67], radius: 3.0}
-      - {center: [16.066, 40.182, 25.018], radius: 3.0}
+      - {center: [18.522, 33.322, 21.714], radius: 3.0}
+      - {center: [19.75, 29.892, 20.062], radius: 3.0}
       - {center: [20.977, 26.463, 18.41], radius: 3.0}
       - {center: [22.205, 23.033, 16.758], radius: 3.0}
       - {center: [23.433, 19.603, 15.106], radius: 3.0}
@@ -919,13 +935,13 @@ layouts:
       - {center: [18.986, 31.012, 7.486], radius: 3.0}
       - {center: [20.214, 27.582, 5.834], radius: 3.0}
       - {center: [21.441, 24.152, 4.182], radius: 3.0}
-    oracle: {waypoints: [[34.489, 37.488, 24.932], [5.846, 26.853, 25.725]], planned_length: 30.5639, driven_length: 29.3121, optimal_time: 9.7707, step_limit: 59, oracle_steps: 30, min_clearance: 4.8199, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0, average_visibility: 6.9492, dispersion: 1.3495, characteristic_dimension: 10.4002, tortuosity: 1.0, score: 0.1734}
+    oracle: {waypoints: [[34.489, 37.488, 24.932], [17.25, 37.25, 25.75], [5.846, 26.853, 25.725]], planned_length: 32.6921, driven_length: 31.0082, optimal_time: 10.3361, step_limit: 63, oracle_steps: 33, min_clearance: 2.6537, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5138, average_visibility: 6.8226, dispersion: 1.0859, characteristic_dimension: 7.1258, tortuosity: 1.0696, score: 0.3334}
   - name: wall_hole-medium-012
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 64
+    step_limit: 65
     start: {position: [5.246, 8.649, 43.167], heading: 1.306, pitch: 0.0}
     target: {center: [16.047, 35.053, 33.201], radius: 2.0}
     obstacles:
@@ -981,13 +997,13 @@ layouts:
       - {center: [3.365, 28.002, 45.483], radius: 3.0}
       - {center: [6.167, 27.933, 48.337], radius: 3.0}
       - {center: [0.894, 29.946, 47.956], radius: 3.0}
-    oracle: {waypoints: [[5.246, 8.649, 43.167], [7.75, 19.75, 33.75], [8.75, 22.25, 32.75], [16.047, 35.053, 33.201]], planned_length: 32.3866, driven_length: 31.5361, optimal_time: 10.512, step_limit: 64, oracle_steps: 38, min_clearance: 2.983, buffer: 1.0}
+    oracle: {waypoints: [[5.246, 8.649, 43.167], [7.75, 19.75, 33.75], [8.75, 22.25, 32.75], [16.047, 35.053, 33.201]], planned_length: 32.3866, driven_length: 32.3608, optimal_time: 10.7869, step_limit: 65, oracle_steps: 39, min_clearance: 2.9959, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5568, average_visibility: 6.6946, dispersion: 1.8728, characteristic_dimension: 7.003, tortuosity: 1.0718, score: 0.3577}
   - name: wall_hole-medium-013
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 76
+    step_limit: 65
     start: {position: [7.182, 43.691, 11.14], heading: -1.088, pitch: 0.0}
     target: {center: [25.181, 16.223, 10.843], radius: 2.0}
     obstacles:
@@ -1030,35 +1046,33 @@ layouts:
       - {center: [3.367, 20.962, 14.32], radius: 3.0}
       - {center: [6.635, 23.112, 13.487], radius: 3.0}
       - {center: [9.903, 25.263, 12.654], radius: 3.0}
-      - {center: [13.171, 27.414, 11.82], radius: 3.0}
-      - {center: [16.439, 29.564, 10.987], radius: 3.0}
       - {center: [19.708, 31.715, 10.154], radius: 3.0}
       - {center: [22.976, 33.865, 9.321], radius: 3.0}
       - {center: [26.244, 36.016, 8.487], radius: 3.0}
       - {center: [29.512, 38.166, 7.654], radius: 3.0}
       - {center: [2.65, 20.535, 10.408], radius: 3.0}
       - {center: [5.919, 22.685, 9.575], radius: 3.0}
-      - {center: [9.187, 24.836, 8.742], radius: 3.0}
-      - {center: [15.723, 29.137, 7.075], radius: 3.0}
       - {center: [18.991, 31.287, 6.242], radius: 3.0}
       - {center: [22.26, 33.438, 5.409], radius: 3.0}
       - {center: [25.528, 35.588, 4.575], radius: 3.0}
       - {center: [28.796, 37.739, 3.742], radius: 3.0}
       - {center: [1.934, 20.108, 6.496], radius: 3.0}
       - {center: [5.202, 22.258, 5.663], radius: 3.0}
+      - {center: [8.471, 24.409, 4.829], radius: 3.0}
       - {center: [18.275, 30.86, 2.33], radius: 3.0}
       - {center: [21.543, 33.011, 1.497], radius: 3.0}
       - {center: [24.811, 35.161, 0.663], radius: 3.0}
       - {center: [1.218, 19.68, 2.584], radius: 3.0}
       - {center: [4.486, 21.831, 1.751], radius: 3.0}
       - {center: [7.754, 23.981, 0.917], radius: 3.0}
-    oracle: {waypoints: [[7.182, 43.691, 11.14], [11.25, 28.75, 3.75], [12.25, 27.75, 2.75], [14.25, 25.75, 2.75], [25.181, 16.223, 10.843]], planned_length: 38.324, driven_length: 37.5144, optimal_time: 12.5048, step_limit: 76, oracle_steps: 44, min_clearance: 2.6099, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5242, average_visibility: 6.6122, dispersion: 1.7505, characteristic_dimension: 6.0486, tortuosity: 1.167, score: 0.3908}
+      - {center: [11.022, 26.132, 0.084], radius: 3.0}
+    oracle: {waypoints: [[7.182, 43.691, 11.14], [14.25, 28.75, 10.25], [25.181, 16.223, 10.843]], planned_length: 33.1886, driven_length: 32.1851, optimal_time: 10.7284, step_limit: 65, oracle_steps: 33, min_clearance: 2.6311, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5043, average_visibility: 6.7357, dispersion: 1.2488, characteristic_dimension: 7.2404, tortuosity: 1.0106, score: 0.3272}
   - name: wall_hole-medium-014
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 114
+    step_limit: 66
     start: {position: [5.107, 43.972, 44.246], heading: -1.762, pitch: 0.0}
     target: {center: [8.603, 12.627, 41.648], radius: 2.0}
     obstacles:
@@ -1082,14 +1096,11 @@ layouts:
       - {center: [13.916, 30.988, 37.939], radius: 3.0}
       - {center: [15.77, 31.486, 34.429], radius: 3.0}
       - {center: [17.623, 31.983, 30.92], radius: 3.0}
-      - {center: [4.839, 29.26, 46.577], radius: 3.0}
       - {center: [6.693, 29.757, 43.067], radius: 3.0}
       - {center: [8.546, 30.255, 39.558], radius: 3.0}
       - {center: [10.399, 30.753, 36.048], radius: 3.0}
       - {center: [12.253, 31.25, 32.539], radius: 3.0}
       - {center: [14.106, 31.748, 29.029], radius: 3.0}
-      - {center: [1.322, 29.024, 44.686], radius: 3.0}
-      - {center: [3.176, 29.522, 41.177], radius: 3.0}
       - {center: [5.029, 30.019, 37.667], radius: 3.0}
       - {center: [6.882, 30.517, 34.158], radius: 3.0}
       - {center: [8.736, 31.015, 30.648], radius: 3.0}
@@ -1101,13 +1112,13 @@ layouts:
       - {center: [1.701, 30.544, 26.867], radius: 3.0}
       - {center: [3.555, 31.041, 23.357], radius: 3.0}
       - {center: [0.038, 30.806, 21.466], radius: 3.0}
-    oracle: {waypoints: [[5.107, 43.972, 44.246], [20.25, 36.75, 29.25], [21.75, 34.25, 27.25], [21.75, 30.25, 27.25], [21.25, 28.25, 28.75], [8.603, 12.627, 41.648]], planned_length: 56.4699, driven_length: 56.5642, optimal_time: 18.8547, step_limit: 114, oracle_steps: 66, min_clearance: 2.6059, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5232, average_visibility: 6.7794, dispersion: 1.0426, characteristic_dimension: 9.5316, tortuosity: 1.7844, score: 0.3643}
+    oracle: {waypoints: [[5.107, 43.972, 44.246], [2.75, 29.75, 47.25], [3.75, 26.25, 46.75], [8.603, 12.627, 41.648]], planned_length: 33.7351, driven_length: 32.8053, optimal_time: 10.9351, step_limit: 66, oracle_steps: 35, min_clearance: 2.6581, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5121, average_visibility: 6.2066, dispersion: 2.4755, characteristic_dimension: 5.6258, tortuosity: 1.066, score: 0.4124}
   - name: wall_hole-medium-015
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 65
+    step_limit: 70
     start: {position: [28.97, 40.808, 33.481], heading: -2.3, pitch: 0.0}
     target: {center: [6.22, 17.088, 25.5], radius: 2.0}
     obstacles:
@@ -1131,26 +1142,29 @@ layouts:
       - {center: [3.095, 39.893, 37.856], radius: 3.0}
       - {center: [20.67, 31.708, 12.085], radius: 3.0}
       - {center: [18.755, 32.385, 15.531], radius: 3.0}
-      - {center: [16.841, 33.062, 18.977], radius: 3.0}
-      - {center: [14.926, 33.739, 22.424], radius: 3.0}
       - {center: [13.011, 34.416, 25.87], radius: 3.0}
       - {center: [11.097, 35.092, 29.316], radius: 3.0}
       - {center: [9.182, 35.769, 32.762], radius: 3.0}
       - {center: [7.267, 36.446, 36.208], radius: 3.0}
       - {center: [5.353, 37.123, 39.654], radius: 3.0}
       - {center: [22.927, 28.938, 13.883], radius: 3.0}
-      - {center: [21.012, 29.615, 17.329], radius: 3.0}
+      - {center: [15.268, 31.646, 27.668], radius: 3.0}
+      - {center: [13.354, 32.323, 31.114], radius: 3.0}
       - {center: [11.439, 32.999, 34.56], radius: 3.0}
       - {center: [9.524, 33.676, 38.006], radius: 3.0}
       - {center: [7.61, 34.353, 41.452], radius: 3.0}
       - {center: [25.184, 26.169, 15.681], radius: 3.0}
       - {center: [23.27, 26.845, 19.127], radius: 3.0}
+      - {center: [17.526, 28.876, 29.466], radius: 3.0}
+      - {center: [15.611, 29.553, 32.912], radius: 3.0}
       - {center: [13.696, 30.229, 36.358], radius: 3.0}
       - {center: [11.782, 30.906, 39.804], radius: 3.0}
       - {center: [9.867, 31.583, 43.251], radius: 3.0}
       - {center: [27.441, 23.399, 17.479], radius: 3.0}
       - {center: [25.527, 24.075, 20.925], radius: 3.0}
       - {center: [23.612, 24.752, 24.372], radius: 3.0}
+      - {center: [21.697, 25.429, 27.818], radius: 3.0}
+      - {center: [19.783, 26.106, 31.264], radius: 3.0}
       - {center: [17.868, 26.783, 34.71], radius: 3.0}
       - {center: [15.953, 27.46, 38.156], radius: 3.0}
       - {center: [14.039, 28.136, 41.602], radius: 3.0}
@@ -1181,13 +1195,13 @@ layouts:
       - {center: [24.639, 18.473, 40.104], radius: 3.0}
       - {center: [22.725, 19.15, 43.55], radius: 3.0}
       - {center: [20.81, 19.827, 46.997], radius: 3.0}
-    oracle: {waypoints: [[28.97, 40.808, 33.481], [6.22, 17.088, 25.5]], planned_length: 33.8216, driven_length: 32.0429, optimal_time: 10.681, step_limit: 65, oracle_steps: 33, min_clearance: 2.8745, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6573, average_visibility: 6.9169, dispersion: 0.9002, characteristic_dimension: 9.6631, tortuosity: 1.0, score: 0.2616}
+    oracle: {waypoints: [[28.97, 40.808, 33.481], [19.75, 30.25, 24.25], [17.25, 27.75, 23.75], [6.22, 17.088, 25.5]], planned_length: 35.7946, driven_length: 34.7972, optimal_time: 11.5991, step_limit: 70, oracle_steps: 40, min_clearance: 2.9683, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5539, average_visibility: 6.7623, dispersion: 1.3471, characteristic_dimension: 8.1345, tortuosity: 1.0583, score: 0.3198}
   - name: wall_hole-medium-016
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 69
+    step_limit: 72
     start: {position: [9.081, 17.845, 37.459], heading: 0.385, pitch: 0.0}
     target: {center: [44.324, 16.776, 30.68], radius: 2.0}
     obstacles:
@@ -1203,27 +1217,27 @@ layouts:
       - {center: [29.497, 12.391, 47.341], radius: 3.0}
       - {center: [25.078, 1.371, 26.104], radius: 3.0}
       - {center: [25.755, 3.744, 29.252], radius: 3.0}
-      - {center: [26.433, 6.117, 32.4], radius: 3.0}
-      - {center: [27.11, 8.49, 35.548], radius: 3.0}
-      - {center: [27.788, 10.863, 38.696], radius: 3.0}
       - {center: [28.465, 13.236, 41.844], radius: 3.0}
       - {center: [29.143, 15.609, 44.992], radius: 3.0}
       - {center: [29.82, 17.982, 48.14], radius: 3.0}
       - {center: [24.723, 4.589, 23.754], radius: 3.0}
       - {center: [25.401, 6.962, 26.902], radius: 3.0}
-      - {center: [26.078, 9.335, 30.05], radius: 3.0}
+      - {center: [28.111, 16.454, 39.494], radius: 3.0}
       - {center: [28.788, 18.827, 42.642], radius: 3.0}
       - {center: [29.466, 21.2, 45.79], radius: 3.0}
       - {center: [30.143, 23.573, 48.938], radius: 3.0}
       - {center: [24.369, 7.807, 21.405], radius: 3.0}
       - {center: [25.047, 10.18, 24.553], radius: 3.0}
-      - {center: [25.724, 12.553, 27.701], radius: 3.0}
+      - {center: [27.757, 19.672, 37.145], radius: 3.0}
       - {center: [28.434, 22.045, 40.293], radius: 3.0}
       - {center: [29.112, 24.418, 43.441], radius: 3.0}
       - {center: [29.789, 26.791, 46.589], radius: 3.0}
       - {center: [24.015, 11.025, 19.056], radius: 3.0}
       - {center: [24.692, 13.398, 22.203], radius: 3.0}
       - {center: [25.37, 15.771, 25.351], radius: 3.0}
+      - {center: [26.047, 18.144, 28.499], radius: 3.0}
+      - {center: [26.725, 20.517, 31.647], radius: 3.0}
+      - {center: [27.402, 22.89, 34.795], radius: 3.0}
       - {center: [28.08, 25.263, 37.943], radius: 3.0}
       - {center: [28.757, 27.636, 41.091], radius: 3.0}
       - {center: [29.435, 30.009, 44.239], radius: 3.0}
@@ -1254,13 +1268,13 @@ layouts:
       - {center: [27.017, 34.916, 30.895], radius: 3.0}
       - {center: [27.694, 37.289, 34.043], radius: 3.0}
       - {center: [28.372, 39.662, 37.191], radius: 3.0}
-    oracle: {waypoints: [[9.081, 17.845, 37.459], [44.324, 16.776, 30.68]], planned_length: 35.905, driven_length: 34.1471, optimal_time: 11.3824, step_limit: 69, oracle_steps: 35, min_clearance: 4.8665, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0007, average_visibility: 6.9547, dispersion: 0.6483, characteristic_dimension: 10.4655, tortuosity: 1.0, score: 0.1545}
+    oracle: {waypoints: [[9.081, 17.845, 37.459], [26.25, 15.25, 33.25], [27.75, 15.25, 33.25], [44.324, 16.776, 30.68]], planned_length: 36.2082, driven_length: 35.5654, optimal_time: 11.8551, step_limit: 72, oracle_steps: 37, min_clearance: 2.4063, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5067, average_visibility: 6.7975, dispersion: 1.0959, characteristic_dimension: 8.1394, tortuosity: 1.0084, score: 0.3048}
   - name: wall_hole-medium-017
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 78
+    step_limit: 65
     start: {position: [9.342, 36.407, 43.402], heading: -0.833, pitch: 0.0}
     target: {center: [31.032, 12.774, 36.085], radius: 2.0}
     obstacles:
@@ -1276,6 +1290,8 @@ layouts:
       - {center: [27.155, 37.016, 25.655], radius: 3.0}
       - {center: [24.367, 34.237, 26.368], radius: 3.0}
       - {center: [21.58, 31.458, 27.081], radius: 3.0}
+      - {center: [18.793, 28.68, 27.795], radius: 3.0}
+      - {center: [16.006, 25.901, 28.508], radius: 3.0}
       - {center: [13.218, 23.122, 29.221], radius: 3.0}
       - {center: [10.431, 20.343, 29.935], radius: 3.0}
       - {center: [7.644, 17.564, 30.648], radius: 3.0}
@@ -1290,17 +1306,12 @@ layouts:
       - {center: [29.415, 36.717, 33.323], radius: 3.0}
       - {center: [26.628, 33.938, 34.036], radius: 3.0}
       - {center: [23.841, 31.159, 34.75], radius: 3.0}
-      - {center: [21.054, 28.38, 35.463], radius: 3.0}
-      - {center: [18.266, 25.601, 36.176], radius: 3.0}
-      - {center: [15.479, 22.822, 36.889], radius: 3.0}
       - {center: [12.692, 20.043, 37.603], radius: 3.0}
       - {center: [9.905, 17.265, 38.316], radius: 3.0}
       - {center: [7.118, 14.486, 39.029], radius: 3.0}
       - {center: [30.546, 36.568, 37.157], radius: 3.0}
       - {center: [27.758, 33.789, 37.87], radius: 3.0}
       - {center: [24.971, 31.01, 38.584], radius: 3.0}
-      - {center: [22.184, 28.231, 39.297], radius: 3.0}
-      - {center: [19.397, 25.452, 40.01], radius: 3.0}
       - {center: [16.61, 22.673, 40.724], radius: 3.0}
       - {center: [13.822, 19.894, 41.437], radius: 3.0}
       - {center: [11.035, 17.115, 42.15], radius: 3.0}
@@ -1324,13 +1335,13 @@ layouts:
       - {center: [13.296, 16.816, 49.818], radius: 3.0}
       - {center: [33.937, 36.119, 48.659], radius: 3.0}
       - {center: [31.15, 33.34, 49.372], radius: 3.0}
-    oracle: {waypoints: [[9.342, 36.407, 43.402], [13.25, 30.25, 36.25], [13.75, 30.25, 35.75], [13.75, 29.75, 35.25], [14.25, 29.75, 34.75], [14.25, 29.25, 34.25], [14.75, 29.25, 33.75], [14.75, 28.75, 33.25], [15.75, 28.75, 32.25], [17.25, 27.25, 30.75], [18.75, 25.75, 30.25], [31.032, 12.774, 36.085]], planned_length: 39.4442, driven_length: 38.9524, optimal_time: 12.9841, step_limit: 78, oracle_steps: 49, min_clearance: 2.4647, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5373, average_visibility: 6.6434, dispersion: 1.4465, characteristic_dimension: 6.811, tortuosity: 1.1989, score: 0.3725}
+    oracle: {waypoints: [[9.342, 36.407, 43.402], [21.25, 24.25, 36.25], [31.032, 12.774, 36.085]], planned_length: 33.5395, driven_length: 32.143, optimal_time: 10.7143, step_limit: 65, oracle_steps: 35, min_clearance: 2.6915, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5176, average_visibility: 6.8425, dispersion: 1.4412, characteristic_dimension: 9.8686, tortuosity: 1.0194, score: 0.2824}
   - name: wall_hole-medium-018
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 116
+    step_limit: 114
     start: {position: [42.819, 17.613, 6.709], heading: -2.882, pitch: 0.0}
     target: {center: [8.222, 8.204, 5.747], radius: 2.0}
     obstacles:
@@ -1379,7 +1390,7 @@ layouts:
       - {center: [22.465, 22.909, 20.742], radius: 3.0}
       - {center: [21.445, 26.724, 20.104], radius: 3.0}
       - {center: [20.425, 30.539, 19.465], radius: 3.0}
-    oracle: {waypoints: [[42.819, 17.613, 6.709], [23.25, 33.75, 5.25], [19.25, 33.75, 5.25], [14.75, 29.75, 5.75], [8.222, 8.204, 5.747]], planned_length: 57.961, driven_length: 57.5022, optimal_time: 19.1674, step_limit: 116, oracle_steps: 60, min_clearance: 2.65, buffer: 1.0}
+    oracle: {waypoints: [[42.819, 17.613, 6.709], [23.25, 33.75, 5.25], [19.25, 33.75, 5.25], [14.75, 29.75, 5.75], [8.222, 8.204, 5.747]], planned_length: 57.961, driven_length: 56.9015, optimal_time: 18.9672, step_limit: 114, oracle_steps: 63, min_clearance: 2.6508, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5033, average_visibility: 6.759, dispersion: 1.9256, characteristic_dimension: 9.5198, tortuosity: 1.616, score: 0.3762}
   - name: wall_hole-medium-019
     dim: 3
@@ -1459,13 +1470,13 @@ layouts:
       - {center: [24.152, 42.62, 45.005], radius: 3.0}
       - {center: [22.371, 46.029, 43.905], radius: 3.0}
       - {center: [20.59, 49.437, 42.805], radius: 3.0}
-    oracle: {waypoints: [[42.17, 42.423, 29.772], [30.75, 30.75, 30.25], [27.75, 28.25, 31.75], [13.448, 28.019, 31.638]], planned_length: 34.8248, driven_length: 33.964, optimal_time: 11.3213, step_limit: 68, oracle_steps: 36, min_clearance: 2.3834, buffer: 1.0}
+    oracle: {waypoints: [[42.17, 42.423, 29.772], [30.75, 30.75, 30.25], [27.75, 28.25, 31.75], [13.448, 28.019, 31.638]], planned_length: 34.8248, driven_length: 33.7318, optimal_time: 11.2439, step_limit: 68, oracle_steps: 37, min_clearance: 2.3812, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5063, average_visibility: 6.734, dispersion: 1.4184, characteristic_dimension: 6.7248, tortuosity: 1.082, score: 0.3539}
   - name: wall_hole-medium-020
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 74
+    step_limit: 67
     start: {position: [5.417, 36.309, 23.043], heading: -0.812, pitch: 0.0}
     target: {center: [23.293, 13.212, 13.269], radius: 2.0}
     obstacles:
@@ -1482,6 +1493,8 @@ layouts:
       - {center: [13.607, 18.383, 33.878], radius: 3.0}
       - {center: [15.972, 21.007, 32.002], radius: 3.0}
       - {center: [18.337, 23.632, 30.126], radius: 3.0}
+      - {center: [20.702, 26.256, 28.25], radius: 3.0}
+      - {center: [25.432, 31.505, 24.498], radius: 3.0}
       - {center: [27.797, 34.129, 22.623], radius: 3.0}
       - {center: [30.163, 36.753, 20.747], radius: 3.0}
       - {center: [9.002, 15.42, 32.457], radius: 3.0}
@@ -1494,9 +1507,6 @@ layouts:
       - {center: [9.127, 17.706, 27.284], radius: 3.0}
       - {center: [11.493, 20.331, 25.408], radius: 3.0}
       - {center: [13.858, 22.955, 23.533], radius: 3.0}
-      - {center: [16.223, 25.579, 21.657], radius: 3.0}
-      - {center: [18.588, 28.204, 19.781], radius: 3.0}
-      - {center: [20.953, 30.828, 17.905], radius: 3.0}
       - {center: [23.318, 33.452, 16.029], radius: 3.0}
       - {center: [25.683, 36.077, 14.153], radius: 3.0}
       - {center: [4.523, 14.744, 25.863], radius: 3.0}
@@ -1539,13 +1549,13 @@ layouts:
       - {center: [5.024, 23.888, 5.172], radius: 3.0}
       - {center: [7.389, 26.513, 3.296], radius: 3.0}
       - {center: [9.755, 29.137, 1.42], radius: 3.0}
-    oracle: {waypoints: [[5.417, 36.309, 23.043], [18.75, 29.25, 25.25], [20.25, 27.75, 25.25], [21.25, 26.25, 24.25], [23.25, 22.25, 20.25], [23.293, 13.212, 13.269]], planned_length: 36.85, driven_length: 36.7496, optimal_time: 12.2499, step_limit: 74, oracle_steps: 41, min_clearance: 2.5937, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5005, average_visibility: 6.7234, dispersion: 1.3154, characteristic_dimension: 6.7782, tortuosity: 1.1965, score: 0.3686}
+    oracle: {waypoints: [[5.417, 36.309, 23.043], [17.25, 27.25, 22.75], [23.25, 21.25, 16.75], [23.293, 13.212, 13.269]], planned_length: 34.0572, driven_length: 33.3598, optimal_time: 11.1199, step_limit: 67, oracle_steps: 38, min_clearance: 2.4374, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5285, average_visibility: 6.7134, dispersion: 1.3382, characteristic_dimension: 6.8776, tortuosity: 1.1058, score: 0.3529}
   - name: wall_hole-medium-021
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 113
+    step_limit: 73
     start: {position: [11.299, 9.32, 14.778], heading: 0.489, pitch: 0.0}
     target: {center: [38.216, 30.179, 6.61], radius: 2.0}
     obstacles:
@@ -1554,16 +1564,12 @@ layouts:
       - {center: [12.527, 31.127, 4.197], radius: 3.0}
       - {center: [14.925, 27.935, 3.945], radius: 3.0}
       - {center: [17.322, 24.742, 3.693], radius: 3.0}
-      - {center: [24.514, 15.166, 2.938], radius: 3.0}
       - {center: [26.911, 11.974, 2.686], radius: 3.0}
       - {center: [29.308, 8.782, 2.434], radius: 3.0}
       - {center: [31.706, 5.59, 2.182], radius: 3.0}
       - {center: [13.422, 31.492, 8.079], radius: 3.0}
       - {center: [15.819, 28.3, 7.827], radius: 3.0}
       - {center: [18.216, 25.108, 7.575], radius: 3.0}
-      - {center: [20.614, 21.916, 7.323], radius: 3.0}
-      - {center: [23.011, 18.724, 7.071], radius: 3.0}
-      - {center: [25.408, 15.532, 6.819], radius: 3.0}
       - {center: [27.806, 12.34, 6.567], radius: 3.0}
       - {center: [30.203, 9.147, 6.316], radius: 3.0}
       - {center: [32.6, 5.955, 6.064], radius: 3.0}
@@ -1612,13 +1618,13 @@ layouts:
       - {center: [32.279, 14.167, 25.975], radius: 3.0}
       - {center: [34.676, 10.975, 25.723], radius: 3.0}
       - {center: [37.073, 7.783, 25.471], radius: 3.0}
-    oracle: {waypoints: [[11.299, 9.32, 14.778], [9.25, 32.25, 14.25], [9.75, 34.75, 14.25], [11.75, 36.25, 14.25], [13.25, 37.25, 13.25], [16.25, 37.25, 13.25], [38.216, 30.179, 6.61]], planned_length: 57.1509, driven_length: 56.4068, optimal_time: 18.8023, step_limit: 113, oracle_steps: 60, min_clearance: 2.6375, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5137, average_visibility: 6.844, dispersion: 0.6319, characteristic_dimension: 9.5273, tortuosity: 1.632, score: 0.3422}
+    oracle: {waypoints: [[11.299, 9.32, 14.778], [21.25, 19.25, 5.75], [23.75, 21.75, 5.75], [38.216, 30.179, 6.61]], planned_length: 37.0074, driven_length: 36.3274, optimal_time: 12.1091, step_limit: 73, oracle_steps: 42, min_clearance: 2.9931, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.572, average_visibility: 6.7855, dispersion: 1.7911, characteristic_dimension: 8.7116, tortuosity: 1.0568, score: 0.3188}
   - name: wall_hole-medium-022
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 63
+    step_limit: 68
     start: {position: [6.73, 44.497, 30.308], heading: -0.772, pitch: 0.0}
     target: {center: [21.985, 15.065, 28.659], radius: 2.0}
     obstacles:
@@ -1651,18 +1657,21 @@ layouts:
       - {center: [14.82, 30.472, 11.608], radius: 3.0}
       - {center: [23.947, 33.477, 42.392], radius: 3.0}
       - {center: [22.406, 32.883, 38.749], radius: 3.0}
-      - {center: [20.865, 32.288, 35.106], radius: 3.0}
+      - {center: [17.783, 31.099, 27.819], radius: 3.0}
+      - {center: [16.242, 30.504, 24.176], radius: 3.0}
       - {center: [14.701, 29.91, 20.533], radius: 3.0}
       - {center: [13.16, 29.315, 16.89], radius: 3.0}
       - {center: [11.619, 28.721, 13.247], radius: 3.0}
       - {center: [20.746, 31.726, 44.031], radius: 3.0}
-      - {center: [19.205, 31.132, 40.388], radius: 3.0}
+      - {center: [14.582, 29.348, 29.459], radius: 3.0}
+      - {center: [13.041, 28.754, 25.816], radius: 3.0}
       - {center: [11.5, 28.159, 22.173], radius: 3.0}
       - {center: [9.959, 27.565, 18.53], radius: 3.0}
       - {center: [8.418, 26.97, 14.887], radius: 3.0}
       - {center: [17.545, 29.975, 45.671], radius: 3.0}
       - {center: [16.004, 29.381, 42.028], radius: 3.0}
-      - {center: [14.463, 28.786, 38.385], radius: 3.0}
+      - {center: [11.381, 27.597, 31.099], radius: 3.0}
+      - {center: [9.84, 27.003, 27.456], radius: 3.0}
       - {center: [8.299, 26.408, 23.813], radius: 3.0}
       - {center: [6.758, 25.814, 20.17], radius: 3.0}
       - {center: [5.217, 25.219, 16.527], radius: 3.0}
@@ -1688,13 +1697,13 @@ layouts:
       - {center: [3.319, 22.939, 39.661], radius: 3.0}
       - {center: [1.778, 22.344, 36.018], radius: 3.0}
       - {center: [0.238, 21.75, 32.375], radius: 3.0}
-    oracle: {waypoints: [[6.73, 44.497, 30.308], [21.985, 15.065, 28.659]], planned_length: 33.1915, driven_length: 31.3434, optimal_time: 10.4478, step_limit: 63, oracle_steps: 32, min_clearance: 4.8367, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0009, average_visibility: 6.962, dispersion: 1.2139, characteristic_dimension: 11.9675, tortuosity: 1.0, score: 0.1411}
+    oracle: {waypoints: [[6.73, 44.497, 30.308], [17.25, 31.75, 33.75], [18.25, 30.25, 33.75], [21.985, 15.065, 28.659]], planned_length: 35.1303, driven_length: 33.7641, optimal_time: 11.2547, step_limit: 68, oracle_steps: 36, min_clearance: 2.7894, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5478, average_visibility: 6.7927, dispersion: 1.4742, characteristic_dimension: 7.4082, tortuosity: 1.0584, score: 0.3356}
   - name: wall_hole-medium-023
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 59
+    step_limit: 63
     start: {position: [5.329, 23.0, 8.641], heading: -0.019, pitch: 0.0}
     target: {center: [35.605, 18.557, 9.878], radius: 2.0}
     obstacles:
@@ -1709,8 +1718,6 @@ layouts:
       - {center: [19.681, 5.52, 1.787], radius: 3.0}
       - {center: [19.716, 6.81, 5.574], radius: 3.0}
       - {center: [19.751, 8.1, 9.36], radius: 3.0}
-      - {center: [19.785, 9.389, 13.146], radius: 3.0}
-      - {center: [19.82, 10.679, 16.932], radius: 3.0}
       - {center: [19.854, 11.969, 20.718], radius: 3.0}
       - {center: [19.889, 13.259, 24.504], radius: 3.0}
       - {center: [19.924, 14.549, 28.29], radius: 3.0}
@@ -1724,11 +1731,15 @@ layouts:
       - {center: [21.092, 20.742, 21.944], radius: 3.0}
       - {center: [21.127, 22.032, 25.73], radius: 3.0}
       - {center: [21.52, 18.034, 1.733], radius: 3.0}
+      - {center: [21.555, 19.324, 5.519], radius: 3.0}
+      - {center: [21.589, 20.614, 9.305], radius: 3.0}
+      - {center: [21.624, 21.904, 13.091], radius: 3.0}
       - {center: [21.659, 23.194, 16.877], radius: 3.0}
       - {center: [21.693, 24.484, 20.664], radius: 3.0}
       - {center: [21.728, 25.774, 24.45], radius: 3.0}
       - {center: [22.121, 21.776, 0.453], radius: 3.0}
       - {center: [22.156, 23.066, 4.239], radius: 3.0}
+      - {center: [22.191, 24.356, 8.025], radius: 3.0}
       - {center: [22.225, 25.646, 11.811], radius: 3.0}
       - {center: [22.26, 26.936, 15.597], radius: 3.0}
       - {center: [22.295, 28.226, 19.383], radius: 3.0}
@@ -1751,13 +1762,13 @@ layouts:
       - {center: [24.064, 38.16, 11.756], radius: 3.0}
       - {center: [24.099, 39.45, 15.543], radius: 3.0}
       - {center: [24.134, 40.74, 19.329], radius: 3.0}
-    oracle: {waypoints: [[5.329, 23.0, 8.641], [35.605, 18.557, 9.878]], planned_length: 30.6253, driven_length: 29.4839, optimal_time: 9.828, step_limit: 59, oracle_steps: 30, min_clearance: 2.533, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6571, average_visibility: 6.8473, dispersion: 1.0376, characteristic_dimension: 8.9994, tortuosity: 1.0, score: 0.2791}
+    oracle: {waypoints: [[5.329, 23.0, 8.641], [20.75, 14.75, 9.75], [24.75, 15.75, 9.75], [35.605, 18.557, 9.878]], planned_length: 32.8602, driven_length: 31.4791, optimal_time: 10.493, step_limit: 63, oracle_steps: 34, min_clearance: 2.3732, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5043, average_visibility: 6.7413, dispersion: 1.3233, characteristic_dimension: 6.8623, tortuosity: 1.073, score: 0.3473}
   - name: wall_hole-medium-024
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 70
+    step_limit: 77
     start: {position: [41.441, 9.091, 26.924], heading: 3.028, pitch: 0.0}
     target: {center: [9.778, 23.214, 36.227], radius: 2.0}
     obstacles:
@@ -1787,18 +1798,25 @@ layouts:
       - {center: [22.498, 2.333, 40.038], radius: 3.0}
       - {center: [22.927, 5.147, 37.227], radius: 3.0}
       - {center: [23.356, 7.961, 34.417], radius: 3.0}
+      - {center: [23.785, 10.774, 31.606], radius: 3.0}
+      - {center: [24.215, 13.588, 28.796], radius: 3.0}
+      - {center: [24.644, 16.402, 25.985], radius: 3.0}
       - {center: [25.073, 19.215, 23.175], radius: 3.0}
       - {center: [25.502, 22.029, 20.364], radius: 3.0}
       - {center: [25.932, 24.843, 17.554], radius: 3.0}
       - {center: [24.333, 4.701, 42.689], radius: 3.0}
       - {center: [24.762, 7.515, 39.878], radius: 3.0}
       - {center: [25.191, 10.329, 37.068], radius: 3.0}
+      - {center: [25.62, 13.142, 34.257], radius: 3.0}
+      - {center: [26.05, 15.956, 31.446], radius: 3.0}
+      - {center: [26.479, 18.77, 28.636], radius: 3.0}
       - {center: [26.908, 21.583, 25.825], radius: 3.0}
       - {center: [27.337, 24.397, 23.015], radius: 3.0}
       - {center: [27.767, 27.211, 20.204], radius: 3.0}
       - {center: [26.168, 7.069, 45.339], radius: 3.0}
       - {center: [26.597, 9.883, 42.529], radius: 3.0}
       - {center: [27.026, 12.696, 39.718], radius: 3.0}
+      - {center: [27.455, 15.51, 36.908], radius: 3.0}
       - {center: [28.743, 23.951, 28.476], radius: 3.0}
       - {center: [29.172, 26.765, 25.666], radius: 3.0}
       - {center: [29.601, 29.578, 22.855], radius: 3.0}
@@ -1806,7 +1824,6 @@ layouts:
       - {center: [28.432, 12.251, 45.179], radius: 3.0}
       - {center: [28.861, 15.064, 42.369], radius: 3.0}
       - {center: [29.29, 17.878, 39.558], radius: 3.0}
-      - {center: [30.149, 23.505, 33.937], radius: 3.0}
       - {center: [30.578, 26.319, 31.127], radius: 3.0}
       - {center: [31.007, 29.133, 28.316], radius: 3.0}
       - {center: [31.436, 31.946, 25.506], radius: 3.0}
@@ -1825,13 +1842,13 @@ layouts:
       - {center: [34.248, 31.055, 36.428], radius: 3.0}
       - {center: [34.677, 33.868, 33.618], radius: 3.0}
       - {center: [35.106, 36.682, 30.807], radius: 3.0}
-    oracle: {waypoints: [[41.441, 9.091, 26.924], [9.778, 23.214, 36.227]], planned_length: 35.8964, driven_length: 34.9456, optimal_time: 11.6485, step_limit: 70, oracle_steps: 36, min_clearance: 4.7772, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9997, average_visibility: 6.9775, dispersion: 0.7034, characteristic_dimension: 10.1587, tortuosity: 1.0, score: 0.1608}
+    oracle: {waypoints: [[41.441, 9.091, 26.924], [25.75, 23.25, 36.25], [9.778, 23.214, 36.227]], planned_length: 39.0731, driven_length: 38.2508, optimal_time: 12.7503, step_limit: 77, oracle_steps: 43, min_clearance: 2.4976, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6107, average_visibility: 6.7248, dispersion: 1.2911, characteristic_dimension: 6.7807, tortuosity: 1.0885, score: 0.3473}
   - name: wall_hole-medium-025
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 66
+    step_limit: 68
     start: {position: [27.224, 38.853, 42.762], heading: -2.077, pitch: 0.0}
     target: {center: [16.974, 8.266, 41.374], radius: 2.0}
     obstacles:
@@ -1889,13 +1906,13 @@ layouts:
       - {center: [16.195, 26.353, 25.415], radius: 3.0}
       - {center: [18.782, 25.621, 22.453], radius: 3.0}
       - {center: [21.369, 24.888, 19.491], radius: 3.0}
-    oracle: {waypoints: [[27.224, 38.853, 42.762], [16.75, 25.75, 42.75], [16.25, 22.75, 41.75], [16.974, 8.266, 41.374]], planned_length: 34.4833, driven_length: 32.9073, optimal_time: 10.9691, step_limit: 66, oracle_steps: 34, min_clearance: 2.4571, buffer: 1.0}
+    oracle: {waypoints: [[27.224, 38.853, 42.762], [16.75, 25.75, 42.75], [16.25, 22.75, 41.75], [16.974, 8.266, 41.374]], planned_length: 34.4833, driven_length: 33.5612, optimal_time: 11.1871, step_limit: 68, oracle_steps: 36, min_clearance: 2.454, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5693, average_visibility: 6.7754, dispersion: 1.1127, characteristic_dimension: 9.6217, tortuosity: 1.068, score: 0.2877}
   - name: wall_hole-medium-026
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 67
+    step_limit: 73
     start: {position: [29.901, 42.334, 41.242], heading: -1.583, pitch: 0.0}
     target: {center: [38.661, 8.67, 36.117], radius: 2.0}
     obstacles:
@@ -1911,28 +1928,30 @@ layouts:
       - {center: [47.69, 30.921, 37.415], radius: 3.0}
       - {center: [27.808, 23.899, 49.556], radius: 3.0}
       - {center: [30.691, 25.034, 47.026], radius: 3.0}
+      - {center: [33.573, 26.169, 44.495], radius: 3.0}
+      - {center: [36.455, 27.305, 41.964], radius: 3.0}
+      - {center: [39.337, 28.44, 39.434], radius: 3.0}
       - {center: [42.219, 29.575, 36.903], radius: 3.0}
       - {center: [45.101, 30.71, 34.373], radius: 3.0}
       - {center: [47.984, 31.846, 31.842], radius: 3.0}
       - {center: [22.338, 22.553, 49.045], radius: 3.0}
       - {center: [25.22, 23.689, 46.514], radius: 3.0}
       - {center: [28.102, 24.824, 43.983], radius: 3.0}
+      - {center: [30.984, 25.959, 41.453], radius: 3.0}
+      - {center: [33.866, 27.094, 38.922], radius: 3.0}
       - {center: [39.631, 29.365, 33.861], radius: 3.0}
       - {center: [42.513, 30.5, 31.33], radius: 3.0}
       - {center: [45.395, 31.635, 28.8], radius: 3.0}
       - {center: [19.749, 22.343, 46.002], radius: 3.0}
       - {center: [22.631, 23.478, 43.472], radius: 3.0}
       - {center: [25.514, 24.613, 40.941], radius: 3.0}
-      - {center: [37.042, 29.155, 30.819], radius: 3.0}
+      - {center: [28.396, 25.749, 38.41], radius: 3.0}
       - {center: [39.925, 30.29, 28.288], radius: 3.0}
       - {center: [42.807, 31.425, 25.757], radius: 3.0}
       - {center: [17.161, 22.133, 42.96], radius: 3.0}
       - {center: [20.043, 23.268, 40.429], radius: 3.0}
       - {center: [22.925, 24.403, 37.899], radius: 3.0}
       - {center: [25.807, 25.538, 35.368], radius: 3.0}
-      - {center: [28.69, 26.674, 32.838], radius: 3.0}
-      - {center: [31.572, 27.809, 30.307], radius: 3.0}
-      - {center: [34.454, 28.944, 27.776], radius: 3.0}
       - {center: [37.336, 30.079, 25.246], radius: 3.0}
       - {center: [40.218, 31.215, 22.715], radius: 3.0}
       - {center: [14.572, 21.922, 39.918], radius: 3.0}
@@ -1953,13 +1972,13 @@ layouts:
       - {center: [29.277, 28.524, 21.692], radius: 3.0}
       - {center: [32.159, 29.659, 19.161], radius: 3.0}
       - {center: [35.041, 30.794, 16.63], radius: 3.0}
-    oracle: {waypoints: [[29.901, 42.334, 41.242], [38.661, 8.67, 36.117]], planned_length: 35.1606, driven_length: 33.3352, optimal_time: 11.1117, step_limit: 67, oracle_steps: 34, min_clearance: 4.7554, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9994, average_visibility: 6.9684, dispersion: 0.5258, characteristic_dimension: 10.1258, tortuosity: 1.0, score: 0.1572}
+    oracle: {waypoints: [[29.901, 42.334, 41.242], [31.75, 28.25, 33.75], [31.75, 26.25, 33.75], [38.661, 8.67, 36.117]], planned_length: 37.0969, driven_length: 36.044, optimal_time: 12.0147, step_limit: 73, oracle_steps: 41, min_clearance: 2.9218, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5882, average_visibility: 6.7933, dispersion: 1.2978, characteristic_dimension: 6.661, tortuosity: 1.0551, score: 0.3427}
   - name: wall_hole-medium-027
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 74
+    step_limit: 65
     start: {position: [9.402, 39.38, 24.207], heading: -0.74, pitch: 0.0}
     target: {center: [23.014, 12.786, 16.684], radius: 2.0}
     obstacles:
@@ -1974,18 +1993,20 @@ layouts:
       - {center: [18.842, 33.641, 5.387], radius: 3.0}
       - {center: [15.805, 31.621, 7.029], radius: 3.0}
       - {center: [12.768, 29.602, 8.672], radius: 3.0}
+      - {center: [9.731, 27.583, 10.315], radius: 3.0}
+      - {center: [6.694, 25.564, 11.958], radius: 3.0}
+      - {center: [3.657, 23.544, 13.601], radius: 3.0}
       - {center: [0.62, 21.525, 15.244], radius: 3.0}
       - {center: [23.79, 35.644, 7.258], radius: 3.0}
       - {center: [20.753, 33.625, 8.9], radius: 3.0}
       - {center: [17.716, 31.606, 10.543], radius: 3.0}
       - {center: [14.679, 29.586, 12.186], radius: 3.0}
+      - {center: [5.568, 23.529, 17.115], radius: 3.0}
       - {center: [2.531, 21.509, 18.758], radius: 3.0}
       - {center: [25.701, 35.628, 10.771], radius: 3.0}
       - {center: [22.664, 33.609, 12.414], radius: 3.0}
       - {center: [19.627, 31.59, 14.057], radius: 3.0}
       - {center: [16.59, 29.571, 15.7], radius: 3.0}
-      - {center: [13.553, 27.551, 17.343], radius: 3.0}
-      - {center: [10.516, 25.532, 18.986], radius: 3.0}
       - {center: [7.479, 23.513, 20.629], radius: 3.0}
       - {center: [4.442, 21.494, 22.271], radius: 3.0}
       - {center: [1.405, 19.474, 23.914], radius: 3.0}
@@ -2034,8 +2055,8 @@ layouts:
       - {center: [17.035, 23.434, 38.198], radius: 3.0}
       - {center: [13.998, 21.415, 39.841], radius: 3.0}
       - {center: [10.961, 19.396, 41.483], radius: 3.0}
-    oracle: {waypoints: [[9.402, 39.38, 24.207], [8.75, 29.75, 15.75], [8.75, 28.25, 14.25], [9.75, 26.25, 13.25], [11.25, 24.25, 13.25], [23.014, 12.786, 16.684]], planned_length: 36.6849, driven_length: 36.7181, optimal_time: 12.2394, step_limit: 74, oracle_steps: 44, min_clearance: 2.6055, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5009, average_visibility: 6.6881, dispersion: 1.2432, characteristic_dimension: 6.8321, tortuosity: 1.1908, score: 0.366}
+    oracle: {waypoints: [[9.402, 39.38, 24.207], [10.75, 28.25, 17.75], [11.75, 26.25, 16.75], [23.014, 12.786, 16.684]], planned_length: 32.9418, driven_length: 32.3353, optimal_time: 10.7784, step_limit: 65, oracle_steps: 37, min_clearance: 2.7518, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5145, average_visibility: 6.6466, dispersion: 1.4837, characteristic_dimension: 6.8285, tortuosity: 1.0693, score: 0.3536}
   - name: wall_hole-medium-028
     dim: 3
     family: wall_hole
@@ -2118,13 +2139,13 @@ layouts:
       - {center: [26.355, 40.628, 14.515], radius: 3.0}
       - {center: [27.542, 43.936, 16.424], radius: 3.0}
       - {center: [28.729, 47.245, 18.334], radius: 3.0}
-    oracle: {waypoints: [[9.138, 28.184, 30.023], [24.75, 26.25, 18.25], [27.75, 26.25, 18.25], [42.364, 22.929, 18.472]], planned_length: 37.6371, driven_length: 36.4087, optimal_time: 12.1362, step_limit: 73, oracle_steps: 43, min_clearance: 2.5577, buffer: 1.0}
+    oracle: {waypoints: [[9.138, 28.184, 30.023], [24.75, 26.25, 18.25], [27.75, 26.25, 18.25], [42.364, 22.929, 18.472]], planned_length: 37.6371, driven_length: 36.353, optimal_time: 12.1177, step_limit: 73, oracle_steps: 43, min_clearance: 2.5762, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5511, average_visibility: 6.7649, dispersion: 1.057, characteristic_dimension: 7.7246, tortuosity: 1.0582, score: 0.32}
   - name: wall_hole-medium-029
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 57
+    step_limit: 63
     start: {position: [30.532, 10.882, 33.422], heading: 1.995, pitch: 0.0}
     target: {center: [22.483, 39.433, 28.83], radius: 2.0}
     obstacles:
@@ -2150,23 +2171,28 @@ layouts:
       - {center: [32.756, 26.871, 18.095], radius: 3.0}
       - {center: [33.06, 27.588, 22.019], radius: 3.0}
       - {center: [33.364, 28.305, 25.942], radius: 3.0}
-      - {center: [34.276, 30.455, 37.713], radius: 3.0}
+      - {center: [33.668, 29.021, 29.866], radius: 3.0}
       - {center: [34.58, 31.171, 41.636], radius: 3.0}
       - {center: [34.884, 31.888, 45.56], radius: 3.0}
       - {center: [28.611, 25.149, 14.653], radius: 3.0}
       - {center: [28.915, 25.865, 18.576], radius: 3.0}
       - {center: [29.219, 26.582, 22.5], radius: 3.0}
+      - {center: [29.523, 27.299, 26.423], radius: 3.0}
       - {center: [30.739, 30.166, 42.117], radius: 3.0}
       - {center: [31.043, 30.882, 46.041], radius: 3.0}
       - {center: [24.769, 24.143, 15.134], radius: 3.0}
       - {center: [25.073, 24.86, 19.058], radius: 3.0}
       - {center: [25.377, 25.576, 22.981], radius: 3.0}
+      - {center: [25.681, 26.293, 26.905], radius: 3.0}
+      - {center: [25.985, 27.01, 30.828], radius: 3.0}
       - {center: [26.897, 29.16, 42.599], radius: 3.0}
       - {center: [27.201, 29.877, 46.522], radius: 3.0}
       - {center: [20.928, 23.137, 15.615], radius: 3.0}
       - {center: [21.232, 23.854, 19.539], radius: 3.0}
       - {center: [21.536, 24.571, 23.462], radius: 3.0}
       - {center: [21.84, 25.287, 27.386], radius: 3.0}
+      - {center: [22.144, 26.004, 31.309], radius: 3.0}
+      - {center: [22.448, 26.721, 35.233], radius: 3.0}
       - {center: [22.752, 27.438, 39.156], radius: 3.0}
       - {center: [23.056, 28.154, 43.08], radius: 3.0}
       - {center: [23.36, 28.871, 47.003], radius: 3.0}
@@ -2197,13 +2223,13 @@ layouts:
       - {center: [11.227, 24.421, 40.6], radius: 3.0}
       - {center: [11.531, 25.137, 44.524], radius: 3.0}
       - {center: [11.835, 25.854, 48.447], radius: 3.0}
-    oracle: {waypoints: [[30.532, 10.882, 33.422], [22.483, 39.433, 28.83]], planned_length: 30.0172, driven_length: 28.3994, optimal_time: 9.4665, step_limit: 57, oracle_steps: 29, min_clearance: 2.4466, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6575, average_visibility: 6.9231, dispersion: 0.7978, characteristic_dimension: 9.8176, tortuosity: 1.0, score: 0.2561}
+    oracle: {waypoints: [[30.532, 10.882, 33.422], [30.75, 27.25, 34.25], [29.25, 30.25, 34.25], [22.483, 39.433, 28.83]], planned_length: 32.3737, driven_length: 31.192, optimal_time: 10.3973, step_limit: 63, oracle_steps: 34, min_clearance: 2.5314, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5491, average_visibility: 6.8151, dispersion: 1.3028, characteristic_dimension: 8.9437, tortuosity: 1.0785, score: 0.3062}
   - name: wall_hole-medium-030
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 83
+    step_limit: 71
     start: {position: [12.401, 28.375, 30.392], heading: -0.555, pitch: 0.0}
     target: {center: [37.912, 5.602, 35.037], radius: 2.0}
     obstacles:
@@ -2242,22 +2268,19 @@ layouts:
       - {center: [24.284, 20.624, 48.801], radius: 3.0}
       - {center: [22.103, 11.867, 17.841], radius: 3.0}
       - {center: [22.704, 13.292, 21.529], radius: 3.0}
-      - {center: [23.305, 14.718, 25.218], radius: 3.0}
-      - {center: [23.906, 16.143, 28.907], radius: 3.0}
       - {center: [24.507, 17.569, 32.596], radius: 3.0}
       - {center: [25.108, 18.994, 36.285], radius: 3.0}
       - {center: [25.708, 20.419, 39.973], radius: 3.0}
       - {center: [26.309, 21.845, 43.662], radius: 3.0}
       - {center: [26.91, 23.27, 47.351], radius: 3.0}
       - {center: [24.729, 14.513, 16.39], radius: 3.0}
-      - {center: [26.532, 18.789, 27.457], radius: 3.0}
       - {center: [27.133, 20.214, 31.146], radius: 3.0}
       - {center: [27.734, 21.64, 34.835], radius: 3.0}
       - {center: [28.334, 23.065, 38.523], radius: 3.0}
       - {center: [28.935, 24.491, 42.212], radius: 3.0}
       - {center: [29.536, 25.916, 45.901], radius: 3.0}
       - {center: [27.356, 17.159, 14.94], radius: 3.0}
-      - {center: [29.158, 21.435, 26.007], radius: 3.0}
+      - {center: [27.956, 18.584, 18.629], radius: 3.0}
       - {center: [29.759, 22.86, 29.696], radius: 3.0}
       - {center: [30.36, 24.286, 33.384], radius: 3.0}
       - {center: [30.96, 25.711, 37.073], radius: 3.0}
@@ -2281,8 +2304,8 @@ layouts:
       - {center: [36.213, 31.003, 34.173], radius: 3.0}
       - {center: [36.813, 32.428, 37.862], radius: 3.0}
       - {center: [37.414, 33.854, 41.551], radius: 3.0}
-    oracle: {waypoints: [[12.401, 28.375, 30.392], [25.25, 19.25, 21.75], [27.75, 16.75, 22.25], [36.75, 6.25, 33.75], [37.912, 5.602, 35.037]], planned_length: 41.3814, driven_length: 41.1382, optimal_time: 13.7127, step_limit: 83, oracle_steps: 48, min_clearance: 2.9058, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5091, average_visibility: 6.6676, dispersion: 1.4691, characteristic_dimension: 6.8369, tortuosity: 1.1991, score: 0.373}
+    oracle: {waypoints: [[12.401, 28.375, 30.392], [24.75, 16.75, 26.75], [37.912, 5.602, 35.037]], planned_length: 36.4826, driven_length: 35.3024, optimal_time: 11.7675, step_limit: 71, oracle_steps: 39, min_clearance: 2.8086, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5781, average_visibility: 6.751, dispersion: 1.3515, characteristic_dimension: 7.4062, tortuosity: 1.0571, score: 0.3324}
   - name: wall_hole-medium-031
     dim: 3
     family: wall_hole
@@ -2349,13 +2372,13 @@ layouts:
       - {center: [36.109, 23.554, 22.998], radius: 3.0}
       - {center: [34.72, 23.377, 26.745], radius: 3.0}
       - {center: [33.332, 23.2, 30.492], radius: 3.0}
-    oracle: {waypoints: [[24.074, 42.7, 10.9], [22.25, 24.25, 13.75], [23.705, 7.19, 9.087]], planned_length: 36.5033, driven_length: 35.4056, optimal_time: 11.8019, step_limit: 71, oracle_steps: 37, min_clearance: 2.733, buffer: 1.0}
+    oracle: {waypoints: [[24.074, 42.7, 10.9], [22.25, 24.25, 13.75], [23.705, 7.19, 9.087]], planned_length: 36.5033, driven_length: 35.2997, optimal_time: 11.7666, step_limit: 71, oracle_steps: 37, min_clearance: 2.7411, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5061, average_visibility: 6.8247, dispersion: 1.0405, characteristic_dimension: 8.9753, tortuosity: 1.0266, score: 0.291}
   - name: wall_hole-medium-032
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 76
+    step_limit: 64
     start: {position: [9.688, 34.152, 18.893], heading: -1.886, pitch: 0.0}
     target: {center: [5.34, 5.169, 8.465], radius: 2.0}
     obstacles:
@@ -2373,21 +2396,19 @@ layouts:
       - {center: [14.912, 23.312, 4.016], radius: 3.0}
       - {center: [12.566, 24.715, 1.095], radius: 3.0}
       - {center: [23.445, 15.921, 21.002], radius: 3.0}
+      - {center: [21.1, 17.324, 18.081], radius: 3.0}
       - {center: [16.41, 20.129, 12.239], radius: 3.0}
       - {center: [14.065, 21.532, 9.318], radius: 3.0}
       - {center: [11.72, 22.934, 6.397], radius: 3.0}
       - {center: [9.375, 24.337, 3.476], radius: 3.0}
       - {center: [7.029, 25.74, 0.555], radius: 3.0}
       - {center: [20.254, 15.543, 23.383], radius: 3.0}
-      - {center: [13.218, 19.751, 14.62], radius: 3.0}
       - {center: [10.873, 21.154, 11.699], radius: 3.0}
       - {center: [8.528, 22.557, 8.778], radius: 3.0}
       - {center: [6.183, 23.959, 5.857], radius: 3.0}
       - {center: [3.838, 25.362, 2.936], radius: 3.0}
       - {center: [1.492, 26.765, 0.015], radius: 3.0}
       - {center: [17.062, 15.165, 25.764], radius: 3.0}
-      - {center: [12.372, 17.971, 19.922], radius: 3.0}
-      - {center: [10.026, 19.373, 17.001], radius: 3.0}
       - {center: [7.681, 20.776, 14.08], radius: 3.0}
       - {center: [5.336, 22.179, 11.159], radius: 3.0}
       - {center: [2.991, 23.581, 8.238], radius: 3.0}
@@ -2409,13 +2430,13 @@ layouts:
       - {center: [0.451, 18.24, 24.144], radius: 3.0}
       - {center: [4.295, 13.654, 35.289], radius: 3.0}
       - {center: [1.949, 15.056, 32.368], radius: 3.0}
-    oracle: {waypoints: [[9.688, 34.152, 18.893], [16.75, 21.25, 18.75], [17.75, 20.25, 17.75], [17.75, 17.25, 17.75], [15.25, 14.25, 15.25], [5.34, 5.169, 8.465]], planned_length: 39.1347, driven_length: 37.8407, optimal_time: 12.6136, step_limit: 76, oracle_steps: 41, min_clearance: 2.3265, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.6635, dispersion: 1.5865, characteristic_dimension: 6.7001, tortuosity: 1.2581, score: 0.3866}
+    oracle: {waypoints: [[9.688, 34.152, 18.893], [12.25, 20.25, 17.25], [12.25, 17.75, 16.25], [5.34, 5.169, 8.465]], planned_length: 33.2528, driven_length: 31.9504, optimal_time: 10.6501, step_limit: 64, oracle_steps: 34, min_clearance: 2.3023, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.502, average_visibility: 6.7116, dispersion: 1.6938, characteristic_dimension: 6.7798, tortuosity: 1.069, score: 0.3583}
   - name: wall_hole-medium-033
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 79
+    step_limit: 65
     start: {position: [30.959, 20.825, 17.028], heading: 2.937, pitch: 0.0}
     target: {center: [7.499, 41.387, 19.414], radius: 2.0}
     obstacles:
@@ -2431,21 +2452,18 @@ layouts:
       - {center: [9.152, 20.762, 18.476], radius: 3.0}
       - {center: [10.392, 22.565, 15.127], radius: 3.0}
       - {center: [11.632, 24.369, 11.779], radius: 3.0}
+      - {center: [14.112, 27.975, 5.083], radius: 3.0}
       - {center: [15.352, 29.778, 1.734], radius: 3.0}
       - {center: [9.01, 19.572, 27.339], radius: 3.0}
       - {center: [10.25, 21.375, 23.991], radius: 3.0}
       - {center: [11.49, 23.178, 20.643], radius: 3.0}
       - {center: [12.73, 24.981, 17.294], radius: 3.0}
-      - {center: [13.97, 26.785, 13.946], radius: 3.0}
       - {center: [17.69, 32.194, 3.901], radius: 3.0}
       - {center: [18.93, 33.997, 0.553], radius: 3.0}
       - {center: [11.348, 21.988, 29.506], radius: 3.0}
       - {center: [12.588, 23.791, 26.158], radius: 3.0}
       - {center: [13.828, 25.594, 22.81], radius: 3.0}
       - {center: [15.068, 27.398, 19.461], radius: 3.0}
-      - {center: [16.308, 29.201, 16.113], radius: 3.0}
-      - {center: [17.548, 31.004, 12.765], radius: 3.0}
-      - {center: [18.788, 32.807, 9.417], radius: 3.0}
       - {center: [20.028, 34.61, 6.068], radius: 3.0}
       - {center: [21.268, 36.413, 2.72], radius: 3.0}
       - {center: [13.686, 24.404, 31.673], radius: 3.0}
@@ -2493,13 +2511,13 @@ layouts:
       - {center: [30.478, 44.888, 20.252], radius: 3.0}
       - {center: [31.718, 46.691, 16.904], radius: 3.0}
       - {center: [32.958, 48.494, 13.555], radius: 3.0}
-    oracle: {waypoints: [[30.959, 20.825, 17.028], [17.25, 26.75, 9.25], [16.25, 27.75, 8.25], [15.25, 28.75, 8.25], [14.75, 29.25, 8.25], [13.75, 30.25, 8.75], [7.25, 37.75, 16.25], [7.499, 41.387, 19.414]], planned_length: 39.4589, driven_length: 39.2825, optimal_time: 13.0942, step_limit: 79, oracle_steps: 47, min_clearance: 2.7248, buffer: 1.0}
-    metrics: {closest_obstacle: 2.4972, average_visibility: 6.6508, dispersion: 1.4759, characteristic_dimension: 7.1689, tortuosity: 1.2612, score: 0.3762}
+    oracle: {waypoints: [[30.959, 20.825, 17.028], [16.75, 28.75, 13.75], [15.25, 30.25, 13.75], [7.499, 41.387, 19.414]], planned_length: 33.4214, driven_length: 32.3484, optimal_time: 10.7828, step_limit: 65, oracle_steps: 35, min_clearance: 2.8571, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5692, average_visibility: 6.7309, dispersion: 1.3877, characteristic_dimension: 7.2523, tortuosity: 1.0682, score: 0.339}
   - name: wall_hole-medium-034
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 65
+    step_limit: 68
     start: {position: [10.898, 10.692, 13.743], heading: 1.913, pitch: 0.0}
     target: {center: [5.899, 43.965, 7.753], radius: 2.0}
     obstacles:
@@ -2522,14 +2540,17 @@ layouts:
       - {center: [20.948, 29.981, 21.171], radius: 3.0}
       - {center: [17.408, 29.149, 19.505], radius: 3.0}
       - {center: [13.869, 28.317, 17.839], radius: 3.0}
+      - {center: [10.329, 27.485, 16.172], radius: 3.0}
+      - {center: [6.789, 26.653, 14.506], radius: 3.0}
       - {center: [22.717, 29.604, 17.603], radius: 3.0}
       - {center: [19.177, 28.772, 15.937], radius: 3.0}
       - {center: [15.637, 27.94, 14.27], radius: 3.0}
-      - {center: [1.477, 24.613, 7.605], radius: 3.0}
+      - {center: [12.097, 27.109, 12.604], radius: 3.0}
       - {center: [24.485, 29.228, 14.035], radius: 3.0}
       - {center: [20.945, 28.396, 12.369], radius: 3.0}
       - {center: [17.405, 27.564, 10.702], radius: 3.0}
-      - {center: [3.245, 24.236, 4.037], radius: 3.0}
+      - {center: [13.865, 26.732, 9.036], radius: 3.0}
+      - {center: [10.325, 25.9, 7.369], radius: 3.0}
       - {center: [26.253, 28.851, 10.467], radius: 3.0}
       - {center: [22.713, 28.019, 8.8], radius: 3.0}
       - {center: [19.173, 27.187, 7.134], radius: 3.0}
@@ -2544,13 +2565,13 @@ layouts:
       - {center: [13.861, 25.147, 0.233], radius: 3.0}
       - {center: [29.789, 28.098, 3.331], radius: 3.0}
       - {center: [26.249, 27.266, 1.664], radius: 3.0}
-    oracle: {waypoints: [[10.898, 10.692, 13.743], [5.899, 43.965, 7.753]], planned_length: 34.1755, driven_length: 32.3551, optimal_time: 10.785, step_limit: 65, oracle_steps: 33, min_clearance: 4.7822, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9509, dispersion: 1.1353, characteristic_dimension: 10.1862, tortuosity: 1.0, score: 0.1719}
+    oracle: {waypoints: [[10.898, 10.692, 13.743], [4.75, 25.75, 8.75], [5.899, 43.965, 7.753]], planned_length: 35.2923, driven_length: 33.9808, optimal_time: 11.3269, step_limit: 68, oracle_steps: 36, min_clearance: 2.4434, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5538, average_visibility: 6.7142, dispersion: 1.9068, characteristic_dimension: 7.658, tortuosity: 1.0327, score: 0.3392}
   - name: wall_hole-medium-035
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 67
+    step_limit: 66
     start: {position: [10.139, 9.147, 25.359], heading: 1.306, pitch: 0.0}
     target: {center: [25.645, 34.345, 14.615], radius: 2.0}
     obstacles:
@@ -2628,13 +2649,13 @@ layouts:
       - {center: [27.697, 23.038, 34.913], radius: 3.0}
       - {center: [31.117, 20.965, 34.99], radius: 3.0}
       - {center: [34.538, 18.893, 35.066], radius: 3.0}
-    oracle: {waypoints: [[10.139, 9.147, 25.359], [15.75, 20.75, 14.75], [15.75, 23.25, 14.75], [25.645, 34.345, 14.615]], planned_length: 34.0602, driven_length: 33.4199, optimal_time: 11.14, step_limit: 67, oracle_steps: 41, min_clearance: 2.7403, buffer: 1.0}
+    oracle: {waypoints: [[10.139, 9.147, 25.359], [15.75, 20.75, 14.75], [15.75, 23.25, 14.75], [25.645, 34.345, 14.615]], planned_length: 34.0602, driven_length: 32.8252, optimal_time: 10.9417, step_limit: 66, oracle_steps: 42, min_clearance: 2.7681, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5637, average_visibility: 6.7594, dispersion: 1.2802, characteristic_dimension: 6.7845, tortuosity: 1.0821, score: 0.3466}
   - name: wall_hole-medium-036
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 71
+    step_limit: 62
     start: {position: [6.779, 24.306, 39.324], heading: -1.097, pitch: 0.0}
     target: {center: [30.396, 7.229, 30.905], radius: 2.0}
     obstacles:
@@ -2678,20 +2699,18 @@ layouts:
       - {center: [23.792, 19.304, 45.362], radius: 3.0}
       - {center: [21.854, 18.272, 42.019], radius: 3.0}
       - {center: [19.916, 17.24, 38.675], radius: 3.0}
-      - {center: [17.978, 16.208, 35.332], radius: 3.0}
-      - {center: [16.04, 15.176, 31.988], radius: 3.0}
       - {center: [12.164, 13.112, 25.301], radius: 3.0}
       - {center: [10.225, 12.08, 21.958], radius: 3.0}
       - {center: [22.196, 16.163, 47.257], radius: 3.0}
       - {center: [20.258, 15.131, 43.913], radius: 3.0}
       - {center: [18.32, 14.099, 40.57], radius: 3.0}
-      - {center: [16.382, 13.067, 37.226], radius: 3.0}
+      - {center: [10.568, 9.971, 27.196], radius: 3.0}
       - {center: [8.63, 8.939, 23.852], radius: 3.0}
       - {center: [20.601, 13.023, 49.151], radius: 3.0}
       - {center: [18.663, 11.991, 45.808], radius: 3.0}
       - {center: [16.725, 10.959, 42.464], radius: 3.0}
       - {center: [14.786, 9.927, 39.121], radius: 3.0}
-      - {center: [12.848, 8.895, 35.777], radius: 3.0}
+      - {center: [10.91, 7.862, 32.434], radius: 3.0}
       - {center: [8.972, 6.83, 29.09], radius: 3.0}
       - {center: [7.034, 5.798, 25.747], radius: 3.0}
       - {center: [17.067, 8.85, 47.702], radius: 3.0}
@@ -2707,13 +2726,13 @@ layouts:
       - {center: [9.657, 2.613, 39.566], radius: 3.0}
       - {center: [7.719, 1.581, 36.223], radius: 3.0}
       - {center: [5.781, 0.549, 32.879], radius: 3.0}
-    oracle: {waypoints: [[6.779, 24.306, 39.324], [11.25, 12.25, 31.25], [13.25, 10.25, 30.25], [30.396, 7.229, 30.905]], planned_length: 35.6055, driven_length: 35.3836, optimal_time: 11.7945, step_limit: 71, oracle_steps: 40, min_clearance: 1.9796, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5092, average_visibility: 6.6563, dispersion: 1.7546, characteristic_dimension: 5.3357, tortuosity: 1.1737, score: 0.4041}
+    oracle: {waypoints: [[6.779, 24.306, 39.324], [24.25, 7.25, 30.75], [30.396, 7.229, 30.905]], planned_length: 32.0257, driven_length: 30.7896, optimal_time: 10.2632, step_limit: 62, oracle_steps: 35, min_clearance: 2.6285, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5635, average_visibility: 6.7666, dispersion: 1.2923, characteristic_dimension: 7.1709, tortuosity: 1.0557, score: 0.335}
   - name: wall_hole-medium-037
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 112
+    step_limit: 64
     start: {position: [24.653, 39.632, 16.87], heading: -2.497, pitch: 0.0}
     target: {center: [10.463, 10.011, 16.931], radius: 2.0}
     obstacles:
@@ -2751,8 +2770,6 @@ layouts:
       - {center: [22.909, 21.153, 6.758], radius: 3.0}
       - {center: [20.984, 22.082, 10.14], radius: 3.0}
       - {center: [19.06, 23.011, 13.521], radius: 3.0}
-      - {center: [17.136, 23.94, 16.902], radius: 3.0}
-      - {center: [15.211, 24.868, 20.284], radius: 3.0}
       - {center: [13.287, 25.797, 23.665], radius: 3.0}
       - {center: [11.363, 26.726, 27.047], radius: 3.0}
       - {center: [9.438, 27.655, 30.428], radius: 3.0}
@@ -2760,14 +2777,13 @@ layouts:
       - {center: [25.96, 19.696, 8.895], radius: 3.0}
       - {center: [24.036, 20.625, 12.276], radius: 3.0}
       - {center: [22.111, 21.553, 15.658], radius: 3.0}
-      - {center: [20.187, 22.482, 19.039], radius: 3.0}
-      - {center: [16.338, 24.34, 25.802], radius: 3.0}
       - {center: [14.414, 25.269, 29.184], radius: 3.0}
       - {center: [12.49, 26.197, 32.565], radius: 3.0}
       - {center: [30.936, 17.31, 7.65], radius: 3.0}
       - {center: [29.011, 18.239, 11.032], radius: 3.0}
       - {center: [27.087, 19.167, 14.413], radius: 3.0}
       - {center: [25.163, 20.096, 17.795], radius: 3.0}
+      - {center: [19.39, 22.882, 27.939], radius: 3.0}
       - {center: [17.465, 23.811, 31.32], radius: 3.0}
       - {center: [15.541, 24.74, 34.702], radius: 3.0}
       - {center: [33.987, 15.852, 9.787], radius: 3.0}
@@ -2775,6 +2791,7 @@ layouts:
       - {center: [30.138, 17.71, 16.55], radius: 3.0}
       - {center: [28.214, 18.639, 19.931], radius: 3.0}
       - {center: [26.29, 19.568, 23.313], radius: 3.0}
+      - {center: [24.365, 20.496, 26.694], radius: 3.0}
       - {center: [22.441, 21.425, 30.076], radius: 3.0}
       - {center: [20.517, 22.354, 33.457], radius: 3.0}
       - {center: [18.592, 23.283, 36.839], radius: 3.0}
@@ -2787,13 +2804,13 @@ layouts:
       - {center: [25.492, 19.968, 32.212], radius: 3.0}
       - {center: [23.568, 20.896, 35.594], radius: 3.0}
       - {center: [21.643, 21.825, 38.975], radius: 3.0}
-    oracle: {waypoints: [[24.653, 39.632, 16.87], [8.25, 32.75, 32.75], [6.75, 31.25, 33.75], [5.25, 29.75, 33.75], [4.75, 27.25, 33.75], [4.25, 25.25, 31.75], [10.463, 10.011, 16.931]], planned_length: 55.8792, driven_length: 55.7875, optimal_time: 18.5958, step_limit: 112, oracle_steps: 66, min_clearance: 2.5893, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5221, average_visibility: 6.746, dispersion: 1.28, characteristic_dimension: 7.6346, tortuosity: 1.7013, score: 0.4003}
+    oracle: {waypoints: [[24.653, 39.632, 16.87], [17.25, 23.75, 19.25], [10.463, 10.011, 16.931]], planned_length: 33.1819, driven_length: 31.6684, optimal_time: 10.5561, step_limit: 64, oracle_steps: 33, min_clearance: 2.7169, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.6807, average_visibility: 6.7718, dispersion: 1.3582, characteristic_dimension: 7.5481, tortuosity: 1.0103, score: 0.3169}
   - name: wall_hole-medium-038
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 69
+    step_limit: 73
     start: {position: [5.544, 41.892, 13.649], heading: -0.795, pitch: 0.0}
     target: {center: [34.512, 21.625, 18.519], radius: 2.0}
     obstacles:
@@ -2807,7 +2824,6 @@ layouts:
       - {center: [28.36, 41.389, 4.865], radius: 3.0}
       - {center: [26.096, 38.099, 4.638], radius: 3.0}
       - {center: [23.833, 34.809, 4.41], radius: 3.0}
-      - {center: [21.569, 31.519, 4.183], radius: 3.0}
       - {center: [19.305, 28.229, 3.956], radius: 3.0}
       - {center: [17.042, 24.939, 3.729], radius: 3.0}
       - {center: [14.778, 21.649, 3.502], radius: 3.0}
@@ -2815,26 +2831,31 @@ layouts:
       - {center: [30.046, 44.804, 9.048], radius: 3.0}
       - {center: [27.782, 41.514, 8.821], radius: 3.0}
       - {center: [25.518, 38.224, 8.594], radius: 3.0}
-      - {center: [23.255, 34.934, 8.367], radius: 3.0}
-      - {center: [18.727, 28.354, 7.912], radius: 3.0}
       - {center: [16.464, 25.064, 7.685], radius: 3.0}
       - {center: [14.2, 21.774, 7.458], radius: 3.0}
       - {center: [11.937, 18.484, 7.231], radius: 3.0}
       - {center: [29.468, 44.929, 13.004], radius: 3.0}
       - {center: [27.204, 41.639, 12.777], radius: 3.0}
       - {center: [24.94, 38.349, 12.55], radius: 3.0}
+      - {center: [22.677, 35.059, 12.323], radius: 3.0}
       - {center: [15.886, 25.188, 11.641], radius: 3.0}
       - {center: [13.622, 21.898, 11.414], radius: 3.0}
       - {center: [11.359, 18.608, 11.187], radius: 3.0}
       - {center: [28.89, 45.053, 16.96], radius: 3.0}
       - {center: [26.626, 41.763, 16.733], radius: 3.0}
       - {center: [24.362, 38.473, 16.506], radius: 3.0}
+      - {center: [22.099, 35.183, 16.279], radius: 3.0}
+      - {center: [19.835, 31.893, 16.052], radius: 3.0}
+      - {center: [17.572, 28.603, 15.824], radius: 3.0}
       - {center: [15.308, 25.313, 15.597], radius: 3.0}
       - {center: [13.044, 22.023, 15.37], radius: 3.0}
       - {center: [10.781, 18.733, 15.143], radius: 3.0}
       - {center: [28.312, 45.178, 20.916], radius: 3.0}
       - {center: [26.048, 41.888, 20.689], radius: 3.0}
       - {center: [23.784, 38.598, 20.462], radius: 3.0}
+      - {center: [21.521, 35.308, 20.235], radius: 3.0}
+      - {center: [19.257, 32.018, 20.008], radius: 3.0}
+      - {center: [16.994, 28.728, 19.78], radius: 3.0}
       - {center: [14.73, 25.438, 19.553], radius: 3.0}
       - {center: [12.466, 22.147, 19.326], radius: 3.0}
       - {center: [10.203, 18.857, 19.099], radius: 3.0}
@@ -2865,13 +2886,13 @@ layouts:
       - {center: [12.996, 25.811, 31.422], radius: 3.0}
       - {center: [10.732, 22.521, 31.194], radius: 3.0}
       - {center: [8.469, 19.231, 30.967], radius: 3.0}
-    oracle: {waypoints: [[5.544, 41.892, 13.649], [34.512, 21.625, 18.519]], planned_length: 35.6877, driven_length: 34.3999, optimal_time: 11.4666, step_limit: 69, oracle_steps: 35, min_clearance: 4.8251, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9518, dispersion: 1.1296, characteristic_dimension: 10.5423, tortuosity: 1.0, score: 0.1652}
+    oracle: {waypoints: [[5.544, 41.892, 13.649], [18.25, 30.75, 10.75], [20.25, 29.75, 10.75], [34.512, 21.625, 18.519]], planned_length: 37.542, driven_length: 36.3551, optimal_time: 12.1184, step_limit: 73, oracle_steps: 39, min_clearance: 2.7231, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5407, average_visibility: 6.7148, dispersion: 1.3947, characteristic_dimension: 6.755, tortuosity: 1.052, score: 0.3468}
   - name: wall_hole-medium-039
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 79
+    step_limit: 70
     start: {position: [10.355, 8.834, 10.302], heading: 1.068, pitch: 0.0}
     target: {center: [32.849, 34.103, 15.226], radius: 2.0}
     obstacles:
@@ -2908,18 +2929,17 @@ layouts:
       - {center: [20.175, 26.054, 5.099], radius: 3.0}
       - {center: [20.515, 26.522, 1.141], radius: 3.0}
       - {center: [21.127, 20.589, 28.789], radius: 3.0}
-      - {center: [22.148, 21.995, 16.916], radius: 3.0}
       - {center: [22.488, 22.464, 12.958], radius: 3.0}
       - {center: [22.828, 22.932, 9.0], radius: 3.0}
       - {center: [23.168, 23.401, 5.042], radius: 3.0}
       - {center: [23.508, 23.869, 1.084], radius: 3.0}
       - {center: [24.12, 17.936, 28.733], radius: 3.0}
-      - {center: [25.141, 19.342, 16.859], radius: 3.0}
       - {center: [25.481, 19.81, 12.901], radius: 3.0}
       - {center: [25.821, 20.279, 8.943], radius: 3.0}
       - {center: [26.161, 20.747, 4.985], radius: 3.0}
       - {center: [26.501, 21.216, 1.027], radius: 3.0}
       - {center: [27.113, 15.283, 28.676], radius: 3.0}
+      - {center: [27.453, 15.752, 24.718], radius: 3.0}
       - {center: [27.794, 16.22, 20.76], radius: 3.0}
       - {center: [28.134, 16.689, 16.802], radius: 3.0}
       - {center: [28.474, 17.157, 12.844], radius: 3.0}
@@ -2942,13 +2962,13 @@ layouts:
       - {center: [34.8, 12.319, 8.773], radius: 3.0}
       - {center: [35.14, 12.788, 4.815], radius: 3.0}
       - {center: [35.48, 13.257, 0.857], radius: 3.0}
-    oracle: {waypoints: [[10.355, 8.834, 10.302], [21.75, 18.75, 21.75], [24.25, 21.25, 22.25], [32.849, 34.103, 15.226]], planned_length: 39.5087, driven_length: 39.0645, optimal_time: 13.0215, step_limit: 79, oracle_steps: 47, min_clearance: 2.8308, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5255, average_visibility: 6.6792, dispersion: 1.4292, characteristic_dimension: 6.5258, tortuosity: 1.1557, score: 0.3704}
+    oracle: {waypoints: [[10.355, 8.834, 10.302], [22.75, 20.25, 18.25], [24.75, 22.25, 18.25], [32.849, 34.103, 15.226]], planned_length: 36.1307, driven_length: 34.9591, optimal_time: 11.653, step_limit: 70, oracle_steps: 39, min_clearance: 2.8383, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5746, average_visibility: 6.726, dispersion: 1.2237, characteristic_dimension: 6.6893, tortuosity: 1.0569, score: 0.343}
   - name: wall_hole-medium-040
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 69
+    step_limit: 71
     start: {position: [29.834, 5.803, 9.083], heading: 1.851, pitch: 0.0}
     target: {center: [8.93, 34.648, 11.276], radius: 2.0}
     obstacles:
@@ -2978,15 +2998,18 @@ layouts:
       - {center: [18.273, 19.882, 26.689], radius: 3.0}
       - {center: [17.556, 19.662, 22.76], radius: 3.0}
       - {center: [16.84, 19.441, 18.831], radius: 3.0}
+      - {center: [16.124, 19.221, 14.902], radius: 3.0}
+      - {center: [15.408, 19.001, 10.973], radius: 3.0}
+      - {center: [14.692, 18.78, 7.044], radius: 3.0}
       - {center: [13.975, 18.56, 3.114], radius: 3.0}
       - {center: [21.435, 22.228, 25.981], radius: 3.0}
       - {center: [20.718, 22.007, 22.052], radius: 3.0}
       - {center: [20.002, 21.787, 18.123], radius: 3.0}
-      - {center: [17.137, 20.905, 2.406], radius: 3.0}
+      - {center: [19.286, 21.566, 14.194], radius: 3.0}
       - {center: [24.597, 24.573, 25.274], radius: 3.0}
       - {center: [23.88, 24.353, 21.344], radius: 3.0}
       - {center: [23.164, 24.132, 17.415], radius: 3.0}
-      - {center: [20.299, 23.251, 1.698], radius: 3.0}
+      - {center: [22.448, 23.912, 13.486], radius: 3.0}
       - {center: [27.759, 26.918, 24.566], radius: 3.0}
       - {center: [27.042, 26.698, 20.636], radius: 3.0}
       - {center: [26.326, 26.478, 16.707], radius: 3.0}
@@ -3007,13 +3030,13 @@ layouts:
       - {center: [31.934, 30.948, 11.362], radius: 3.0}
       - {center: [31.218, 30.727, 7.433], radius: 3.0}
       - {center: [30.501, 30.507, 3.504], radius: 3.0}
-    oracle: {waypoints: [[29.834, 5.803, 9.083], [8.93, 34.648, 11.276]], planned_length: 35.6906, driven_length: 34.3112, optimal_time: 11.4371, step_limit: 69, oracle_steps: 35, min_clearance: 4.9369, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9999, average_visibility: 6.9434, dispersion: 1.1944, characteristic_dimension: 10.5196, tortuosity: 1.0, score: 0.1675}
+    oracle: {waypoints: [[29.834, 5.803, 9.083], [20.25, 21.75, 8.75], [18.75, 23.25, 8.75], [8.93, 34.648, 11.276]], planned_length: 35.9851, driven_length: 35.1, optimal_time: 11.7, step_limit: 71, oracle_steps: 36, min_clearance: 2.5555, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5048, average_visibility: 6.7558, dispersion: 1.2092, characteristic_dimension: 6.9838, tortuosity: 1.0083, score: 0.3299}
   - name: wall_hole-medium-041
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 69
+    step_limit: 71
     start: {position: [37.766, 13.199, 30.592], heading: 2.338, pitch: 0.0}
     target: {center: [5.097, 23.352, 23.666], radius: 2.0}
     obstacles:
@@ -3047,12 +3070,17 @@ layouts:
       - {center: [27.025, 33.37, 31.069], radius: 3.0}
       - {center: [25.823, 29.556, 31.144], radius: 3.0}
       - {center: [24.622, 25.741, 31.22], radius: 3.0}
+      - {center: [23.42, 21.927, 31.296], radius: 3.0}
+      - {center: [22.219, 18.112, 31.372], radius: 3.0}
+      - {center: [21.017, 14.298, 31.447], radius: 3.0}
       - {center: [19.815, 10.483, 31.523], radius: 3.0}
       - {center: [18.614, 6.669, 31.599], radius: 3.0}
       - {center: [17.412, 2.854, 31.674], radius: 3.0}
       - {center: [27.759, 33.061, 27.149], radius: 3.0}
       - {center: [26.558, 29.246, 27.225], radius: 3.0}
       - {center: [25.356, 25.432, 27.3], radius: 3.0}
+      - {center: [24.155, 21.617, 27.376], radius: 3.0}
+      - {center: [21.752, 13.988, 27.528], radius: 3.0}
       - {center: [20.55, 10.174, 27.603], radius: 3.0}
       - {center: [19.349, 6.359, 27.679], radius: 3.0}
       - {center: [18.147, 2.545, 27.755], radius: 3.0}
@@ -3065,9 +3093,6 @@ layouts:
       - {center: [29.229, 32.442, 19.31], radius: 3.0}
       - {center: [28.028, 28.628, 19.385], radius: 3.0}
       - {center: [26.826, 24.813, 19.461], radius: 3.0}
-      - {center: [25.625, 20.999, 19.537], radius: 3.0}
-      - {center: [24.423, 17.184, 19.612], radius: 3.0}
-      - {center: [23.222, 13.37, 19.688], radius: 3.0}
       - {center: [22.02, 9.555, 19.764], radius: 3.0}
       - {center: [20.819, 5.741, 19.84], radius: 3.0}
       - {center: [19.617, 1.926, 19.915], radius: 3.0}
@@ -3089,13 +3114,13 @@ layouts:
       - {center: [23.49, 8.937, 11.924], radius: 3.0}
       - {center: [22.288, 5.122, 12.0], radius: 3.0}
       - {center: [21.087, 1.308, 12.076], radius: 3.0}
-    oracle: {waypoints: [[37.766, 13.199, 30.592], [5.097, 23.352, 23.666]], planned_length: 34.9044, driven_length: 34.0074, optimal_time: 11.3358, step_limit: 69, oracle_steps: 35, min_clearance: 4.8102, buffer: 1.0}
-    metrics: {closest_obstacle: 5.0005, average_visibility: 6.9232, dispersion: 1.2577, characteristic_dimension: 10.1141, tortuosity: 1.0, score: 0.177}
+    oracle: {waypoints: [[37.766, 13.199, 30.592], [23.25, 17.75, 23.25], [5.097, 23.352, 23.666]], planned_length: 35.894, driven_length: 35.3294, optimal_time: 11.7765, step_limit: 71, oracle_steps: 39, min_clearance: 2.6778, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5196, average_visibility: 6.8324, dispersion: 1.3609, characteristic_dimension: 9.2499, tortuosity: 1.0284, score: 0.2936}
   - name: wall_hole-medium-042
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 74
+    step_limit: 63
     start: {position: [7.787, 34.506, 31.172], heading: -0.851, pitch: 0.0}
     target: {center: [36.165, 22.779, 28.997], radius: 2.0}
     obstacles:
@@ -3129,23 +3154,20 @@ layouts:
       - {center: [17.358, 21.193, 27.9], radius: 3.0}
       - {center: [18.677, 23.898, 30.535], radius: 3.0}
       - {center: [19.997, 26.602, 33.17], radius: 3.0}
-      - {center: [21.317, 29.307, 35.805], radius: 3.0}
-      - {center: [22.636, 32.011, 38.44], radius: 3.0}
       - {center: [23.956, 34.716, 41.075], radius: 3.0}
       - {center: [25.276, 37.421, 43.71], radius: 3.0}
       - {center: [15.531, 18.306, 19.634], radius: 3.0}
       - {center: [16.851, 21.011, 22.269], radius: 3.0}
       - {center: [18.171, 23.715, 24.904], radius: 3.0}
       - {center: [19.49, 26.42, 27.539], radius: 3.0}
-      - {center: [20.81, 29.125, 30.174], radius: 3.0}
-      - {center: [22.13, 31.829, 32.809], radius: 3.0}
+      - {center: [24.769, 37.239, 38.079], radius: 3.0}
       - {center: [26.088, 39.943, 40.714], radius: 3.0}
       - {center: [16.344, 20.829, 16.638], radius: 3.0}
       - {center: [17.664, 23.533, 19.273], radius: 3.0}
       - {center: [18.983, 26.238, 21.908], radius: 3.0}
       - {center: [20.303, 28.943, 24.543], radius: 3.0}
       - {center: [21.623, 31.647, 27.178], radius: 3.0}
-      - {center: [22.942, 34.352, 29.813], radius: 3.0}
+      - {center: [25.582, 39.761, 35.083], radius: 3.0}
       - {center: [26.901, 42.466, 37.718], radius: 3.0}
       - {center: [17.157, 23.351, 13.641], radius: 3.0}
       - {center: [18.477, 26.056, 16.277], radius: 3.0}
@@ -3173,13 +3195,13 @@ layouts:
       - {center: [25.381, 41.919, 20.825], radius: 3.0}
       - {center: [26.7, 44.624, 23.46], radius: 3.0}
       - {center: [28.02, 47.328, 26.095], radius: 3.0}
-    oracle: {waypoints: [[7.787, 34.506, 31.172], [22.25, 37.25, 34.75], [25.25, 36.25, 34.75], [36.25, 24.75, 28.75], [36.165, 22.779, 28.997]], planned_length: 37.3075, driven_length: 36.9789, optimal_time: 12.3263, step_limit: 74, oracle_steps: 41, min_clearance: 2.3352, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5054, average_visibility: 6.6609, dispersion: 1.4084, characteristic_dimension: 6.8716, tortuosity: 1.212, score: 0.3729}
+    oracle: {waypoints: [[7.787, 34.506, 31.172], [22.75, 34.25, 32.25], [36.165, 22.779, 28.997]], planned_length: 32.9519, driven_length: 31.3054, optimal_time: 10.4351, step_limit: 63, oracle_steps: 35, min_clearance: 2.5419, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5445, average_visibility: 6.8087, dispersion: 1.213, characteristic_dimension: 7.24, tortuosity: 1.0705, score: 0.3339}
   - name: wall_hole-medium-043
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 64
+    step_limit: 65
     start: {position: [38.949, 27.343, 32.579], heading: 2.345, pitch: 0.0}
     target: {center: [10.536, 40.362, 42.293], radius: 2.0}
     obstacles:
@@ -3203,9 +3225,6 @@ layouts:
       - {center: [21.98, 37.397, 20.069], radius: 3.0}
       - {center: [23.562, 38.171, 23.66], radius: 3.0}
       - {center: [25.145, 38.945, 27.251], radius: 3.0}
-      - {center: [26.727, 39.718, 30.843], radius: 3.0}
-      - {center: [28.309, 40.492, 34.434], radius: 3.0}
-      - {center: [29.891, 41.265, 38.025], radius: 3.0}
       - {center: [31.474, 42.039, 41.617], radius: 3.0}
       - {center: [33.056, 42.813, 45.208], radius: 3.0}
       - {center: [34.638, 43.586, 48.8], radius: 3.0}
@@ -3217,11 +3236,16 @@ layouts:
       - {center: [19.582, 30.222, 22.671], radius: 3.0}
       - {center: [21.165, 30.996, 26.262], radius: 3.0}
       - {center: [22.747, 31.77, 29.853], radius: 3.0}
+      - {center: [24.329, 32.543, 33.445], radius: 3.0}
+      - {center: [27.494, 34.091, 40.628], radius: 3.0}
       - {center: [29.076, 34.864, 44.219], radius: 3.0}
       - {center: [30.658, 35.638, 47.81], radius: 3.0}
       - {center: [18.383, 26.635, 23.972], radius: 3.0}
       - {center: [19.966, 27.409, 27.563], radius: 3.0}
       - {center: [21.548, 28.182, 31.154], radius: 3.0}
+      - {center: [23.13, 28.956, 34.746], radius: 3.0}
+      - {center: [24.712, 29.729, 38.337], radius: 3.0}
+      - {center: [26.295, 30.503, 41.929], radius: 3.0}
       - {center: [27.877, 31.277, 45.52], radius: 3.0}
       - {center: [29.459, 32.05, 49.111], radius: 3.0}
       - {center: [17.184, 23.047, 25.273], radius: 3.0}
@@ -3245,13 +3269,13 @@ layouts:
       - {center: [21.116, 18.967, 42.24], radius: 3.0}
       - {center: [22.698, 19.741, 45.832], radius: 3.0}
       - {center: [24.28, 20.514, 49.423], radius: 3.0}
-    oracle: {waypoints: [[38.949, 27.343, 32.579], [10.536, 40.362, 42.293]], planned_length: 32.7285, driven_length: 31.7355, optimal_time: 10.5785, step_limit: 64, oracle_steps: 33, min_clearance: 4.7056, buffer: 1.0}
-    metrics: {closest_obstacle: 4.9999, average_visibility: 6.9488, dispersion: 1.1515, characteristic_dimension: 10.5659, tortuosity: 1.0, score: 0.1654}
+    oracle: {waypoints: [[38.949, 27.343, 32.579], [26.75, 37.25, 35.75], [10.536, 40.362, 42.293]], planned_length: 33.791, driven_length: 32.4032, optimal_time: 10.8011, step_limit: 65, oracle_steps: 34, min_clearance: 2.4676, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5697, average_visibility: 6.8172, dispersion: 1.3528, characteristic_dimension: 8.8961, tortuosity: 1.0325, score: 0.2992}
   - name: wall_hole-medium-044
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 77
+    step_limit: 66
     start: {position: [21.981, 36.303, 19.558], heading: -0.943, pitch: 0.0}
     target: {center: [41.899, 12.344, 22.929], radius: 2.0}
     obstacles:
@@ -3278,22 +3302,19 @@ layouts:
       - {center: [24.899, 20.971, 29.504], radius: 3.0}
       - {center: [27.986, 23.506, 29.29], radius: 3.0}
       - {center: [31.072, 26.042, 29.075], radius: 3.0}
-      - {center: [34.158, 28.578, 28.861], radius: 3.0}
+      - {center: [40.33, 33.649, 28.433], radius: 3.0}
       - {center: [43.417, 36.184, 28.218], radius: 3.0}
       - {center: [18.836, 15.431, 25.961], radius: 3.0}
       - {center: [21.922, 17.967, 25.747], radius: 3.0}
       - {center: [25.008, 20.503, 25.533], radius: 3.0}
       - {center: [28.094, 23.038, 25.319], radius: 3.0}
       - {center: [31.181, 25.574, 25.104], radius: 3.0}
-      - {center: [34.267, 28.109, 24.89], radius: 3.0}
       - {center: [43.526, 35.716, 24.247], radius: 3.0}
       - {center: [18.945, 14.963, 21.99], radius: 3.0}
       - {center: [22.031, 17.499, 21.776], radius: 3.0}
       - {center: [25.117, 20.035, 21.562], radius: 3.0}
       - {center: [28.203, 22.57, 21.348], radius: 3.0}
       - {center: [31.29, 25.106, 21.133], radius: 3.0}
-      - {center: [34.376, 27.641, 20.919], radius: 3.0}
-      - {center: [37.462, 30.177, 20.705], radius: 3.0}
       - {center: [40.548, 32.713, 20.491], radius: 3.0}
       - {center: [43.635, 35.248, 20.276], radius: 3.0}
       - {center: [19.054, 14.495, 18.019], radius: 3.0}
@@ -3332,13 +3353,13 @@ layouts:
       - {center: [37.898, 28.305, 4.821], radius: 3.0}
       - {center: [40.984, 30.84, 4.607], radius: 3.0}
       - {center: [44.07, 33.376, 4.392], radius: 3.0}
-    oracle: {waypoints: [[21.981, 36.303, 19.558], [36.75, 33.25, 25.25], [38.25, 31.75, 26.25], [39.75, 29.75, 25.75], [41.899, 12.344, 22.929]], planned_length: 38.778, driven_length: 38.3357, optimal_time: 12.7786, step_limit: 77, oracle_steps: 42, min_clearance: 2.3335, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5076, average_visibility: 6.6364, dispersion: 1.431, characteristic_dimension: 6.6927, tortuosity: 1.2374, score: 0.3808}
+    oracle: {waypoints: [[21.981, 36.303, 19.558], [34.25, 29.75, 22.75], [41.75, 21.25, 22.75], [41.899, 12.344, 22.929]], planned_length: 34.5157, driven_length: 32.8399, optimal_time: 10.9466, step_limit: 66, oracle_steps: 36, min_clearance: 2.4284, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5345, average_visibility: 6.7522, dispersion: 1.1333, characteristic_dimension: 7.5786, tortuosity: 1.1014, score: 0.333}
   - name: wall_hole-medium-045
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 75
+    step_limit: 69
     start: {position: [40.039, 36.501, 6.114], heading: -2.344, pitch: 0.0}
     target: {center: [26.624, 7.077, 17.592], radius: 2.0}
     obstacles:
@@ -3359,22 +3380,20 @@ layouts:
       - {center: [47.28, 12.383, 9.065], radius: 3.0}
       - {center: [48.791, 10.459, 5.9], radius: 3.0}
       - {center: [33.343, 26.579, 29.17], radius: 3.0}
+      - {center: [34.855, 24.656, 26.005], radius: 3.0}
       - {center: [39.389, 18.885, 16.511], radius: 3.0}
       - {center: [40.9, 16.961, 13.346], radius: 3.0}
       - {center: [42.411, 15.038, 10.181], radius: 3.0}
       - {center: [43.923, 13.114, 7.017], radius: 3.0}
       - {center: [45.434, 11.191, 3.852], radius: 3.0}
       - {center: [29.986, 27.311, 27.122], radius: 3.0}
-      - {center: [36.031, 19.617, 14.463], radius: 3.0}
+      - {center: [31.497, 25.387, 23.957], radius: 3.0}
       - {center: [37.543, 17.693, 11.298], radius: 3.0}
       - {center: [39.054, 15.77, 8.133], radius: 3.0}
       - {center: [40.566, 13.846, 4.969], radius: 3.0}
       - {center: [42.077, 11.922, 1.804], radius: 3.0}
       - {center: [26.629, 28.043, 25.074], radius: 3.0}
       - {center: [28.14, 26.119, 21.909], radius: 3.0}
-      - {center: [29.652, 24.195, 18.745], radius: 3.0}
-      - {center: [31.163, 22.272, 15.58], radius: 3.0}
-      - {center: [32.674, 20.348, 12.415], radius: 3.0}
       - {center: [34.186, 18.425, 9.25], radius: 3.0}
       - {center: [35.697, 16.501, 6.085], radius: 3.0}
       - {center: [37.208, 14.578, 2.921], radius: 3.0}
@@ -3405,13 +3424,13 @@ layouts:
       - {center: [17.734, 25.199, 7.388], radius: 3.0}
       - {center: [19.246, 23.275, 4.223], radius: 3.0}
       - {center: [20.757, 21.352, 1.058], radius: 3.0}
-    oracle: {waypoints: [[40.039, 36.501, 6.114], [35.75, 23.25, 18.75], [35.25, 22.75, 19.25], [34.75, 22.25, 19.75], [34.75, 20.75, 19.75], [32.75, 18.75, 19.75], [26.624, 7.077, 17.592]], planned_length: 38.2244, driven_length: 37.1031, optimal_time: 12.3677, step_limit: 75, oracle_steps: 45, min_clearance: 2.7382, buffer: 1.0}
-    metrics: {closest_obstacle: 2.4896, average_visibility: 6.6925, dispersion: 1.2251, characteristic_dimension: 6.6739, tortuosity: 1.1139, score: 0.3571}
+    oracle: {waypoints: [[40.039, 36.501, 6.114], [33.25, 21.25, 14.25], [29.75, 17.75, 17.75], [26.624, 7.077, 17.592]], planned_length: 35.7556, driven_length: 34.1353, optimal_time: 11.3784, step_limit: 69, oracle_steps: 40, min_clearance: 2.6778, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5037, average_visibility: 6.7812, dispersion: 1.2966, characteristic_dimension: 7.2481, tortuosity: 1.042, score: 0.333}
   - name: wall_hole-medium-046
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 71
+    step_limit: 63
     start: {position: [14.746, 43.448, 12.709], heading: -0.433, pitch: 0.0}
     target: {center: [42.092, 27.818, 10.72], radius: 2.0}
     obstacles:
@@ -3423,21 +3442,16 @@ layouts:
       - {center: [36.158, 47.593, 9.28], radius: 3.0}
       - {center: [34.258, 44.477, 7.644], radius: 3.0}
       - {center: [32.357, 41.36, 6.008], radius: 3.0}
-      - {center: [30.457, 38.244, 4.372], radius: 3.0}
       - {center: [37.445, 49.173, 14.557], radius: 3.0}
       - {center: [35.545, 46.056, 12.921], radius: 3.0}
       - {center: [33.644, 42.94, 11.285], radius: 3.0}
       - {center: [31.744, 39.823, 9.65], radius: 3.0}
-      - {center: [29.843, 36.707, 8.014], radius: 3.0}
       - {center: [24.142, 27.357, 3.107], radius: 3.0}
       - {center: [22.242, 24.24, 1.471], radius: 3.0}
       - {center: [36.831, 47.636, 18.198], radius: 3.0}
       - {center: [34.931, 44.519, 16.563], radius: 3.0}
       - {center: [33.031, 41.403, 14.927], radius: 3.0}
       - {center: [31.13, 38.286, 13.291], radius: 3.0}
-      - {center: [29.23, 35.17, 11.656], radius: 3.0}
-      - {center: [27.33, 32.053, 10.02], radius: 3.0}
-      - {center: [25.429, 28.936, 8.384], radius: 3.0}
       - {center: [23.529, 25.82, 6.749], radius: 3.0}
       - {center: [21.628, 22.703, 5.113], radius: 3.0}
       - {center: [36.218, 46.099, 21.84], radius: 3.0}
@@ -3476,13 +3490,13 @@ layouts:
       - {center: [22.975, 22.788, 22.95], radius: 3.0}
       - {center: [21.074, 19.672, 21.315], radius: 3.0}
       - {center: [19.174, 16.555, 19.679], radius: 3.0}
-    oracle: {waypoints: [[14.746, 43.448, 12.709], [26.75, 33.75, 4.25], [28.75, 32.75, 4.25], [30.75, 31.25, 5.75], [42.092, 27.818, 10.72]], planned_length: 35.5998, driven_length: 35.0401, optimal_time: 11.68, step_limit: 71, oracle_steps: 43, min_clearance: 2.6964, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.6162, dispersion: 1.8009, characteristic_dimension: 6.9501, tortuosity: 1.128, score: 0.3705}
+    oracle: {waypoints: [[14.746, 43.448, 12.709], [28.75, 34.25, 9.75], [42.092, 27.818, 10.72]], planned_length: 31.857, driven_length: 31.0886, optimal_time: 10.3629, step_limit: 63, oracle_steps: 32, min_clearance: 2.7672, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5344, average_visibility: 6.7732, dispersion: 1.1835, characteristic_dimension: 9.369, tortuosity: 1.0094, score: 0.2845}
   - name: wall_hole-medium-047
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 81
+    step_limit: 74
     start: {position: [10.189, 7.398, 38.841], heading: 1.616, pitch: 0.0}
     target: {center: [21.101, 41.422, 34.771], radius: 2.0}
     obstacles:
@@ -3518,8 +3532,6 @@ layouts:
       - {center: [29.035, 20.038, 45.448], radius: 3.0}
       - {center: [26.261, 20.589, 42.619], radius: 3.0}
       - {center: [23.488, 21.141, 39.79], radius: 3.0}
-      - {center: [20.714, 21.692, 36.962], radius: 3.0}
-      - {center: [17.94, 22.243, 34.133], radius: 3.0}
       - {center: [15.166, 22.795, 31.304], radius: 3.0}
       - {center: [12.392, 23.346, 28.476], radius: 3.0}
       - {center: [9.618, 23.897, 25.647], radius: 3.0}
@@ -3527,7 +3539,6 @@ layouts:
       - {center: [31.649, 18.866, 42.656], radius: 3.0}
       - {center: [28.875, 19.417, 39.827], radius: 3.0}
       - {center: [26.101, 19.969, 36.999], radius: 3.0}
-      - {center: [17.78, 21.622, 28.513], radius: 3.0}
       - {center: [15.006, 22.174, 25.684], radius: 3.0}
       - {center: [12.232, 22.725, 22.855], radius: 3.0}
       - {center: [9.458, 23.276, 20.027], radius: 3.0}
@@ -3541,18 +3552,19 @@ layouts:
       - {center: [36.877, 16.521, 37.073], radius: 3.0}
       - {center: [34.103, 17.073, 34.244], radius: 3.0}
       - {center: [31.329, 17.624, 31.415], radius: 3.0}
+      - {center: [28.555, 18.175, 28.587], radius: 3.0}
       - {center: [25.781, 18.727, 25.758], radius: 3.0}
       - {center: [23.007, 19.278, 22.929], radius: 3.0}
       - {center: [20.234, 19.829, 20.101], radius: 3.0}
       - {center: [17.46, 20.381, 17.272], radius: 3.0}
       - {center: [14.686, 20.932, 14.443], radius: 3.0}
-    oracle: {waypoints: [[10.189, 7.398, 38.841], [21.25, 18.25, 32.25], [22.25, 19.25, 31.75], [23.25, 22.75, 31.75], [21.101, 41.422, 34.771]], planned_length: 41.0156, driven_length: 40.2418, optimal_time: 13.4139, step_limit: 81, oracle_steps: 43, min_clearance: 2.5231, buffer: 1.0}
-    metrics: {closest_obstacle: 2.5082, average_visibility: 6.7203, dispersion: 1.2811, characteristic_dimension: 6.6603, tortuosity: 1.1405, score: 0.3614}
+    oracle: {waypoints: [[10.189, 7.398, 38.841], [21.25, 21.75, 34.75], [21.101, 41.422, 34.771]], planned_length: 38.2484, driven_length: 36.9025, optimal_time: 12.3008, step_limit: 74, oracle_steps: 40, min_clearance: 2.6465, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5431, average_visibility: 6.7651, dispersion: 1.2554, characteristic_dimension: 7.0959, tortuosity: 1.0636, score: 0.3376}
   - name: wall_hole-medium-048
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 63
+    step_limit: 64
     start: {position: [36.117, 5.678, 43.825], heading: 2.693, pitch: 0.0}
     target: {center: [9.879, 20.84, 33.957], radius: 2.0}
     obstacles:
@@ -3614,13 +3626,13 @@ layouts:
       - {center: [21.209, 3.429, 23.986], radius: 3.0}
       - {center: [19.244, 2.136, 27.222], radius: 3.0}
       - {center: [17.28, 0.842, 30.457], radius: 3.0}
-    oracle: {waypoints: [[36.117, 5.678, 43.825], [20.25, 10.75, 36.25], [9.879, 20.84, 33.957]], planned_length: 32.9494, driven_length: 31.4436, optimal_time: 10.4812, step_limit: 63, oracle_steps: 34, min_clearance: 2.5323, buffer: 1.0}
+    oracle: {waypoints: [[36.117, 5.678, 43.825], [20.25, 10.75, 36.25], [9.879, 20.84, 33.957]], planned_length: 32.9494, driven_length: 31.7399, optimal_time: 10.58, step_limit: 64, oracle_steps: 35, min_clearance: 2.5314, buffer: 1.0, swept: false}
     metrics: {closest_obstacle: 2.5973, average_visibility: 6.7869, dispersion: 1.6792, characteristic_dimension: 9.0, tortuosity: 1.0339, score: 0.3056}
   - name: wall_hole-medium-049
     dim: 3
     family: wall_hole
     tier: medium
-    step_limit: 67
+    step_limit: 71
     start: {position: [6.605, 40.602, 27.566], heading: -0.197, pitch: 0.0}
     target: {center: [39.066, 32.107, 20.044], radius: 2.0}
     obstacles:
@@ -3654,22 +3666,25 @@ layouts:
       - {center: [19.008, 40.902, 8.361], radius: 3.0}
       - {center: [19.323, 39.004, 11.868], radius: 3.0}
       - {center: [19.639, 37.106, 15.375], radius: 3.0}
+      - {center: [19.955, 35.209, 18.882], radius: 3.0}
+      - {center: [20.271, 33.311, 22.389], radius: 3.0}
       - {center: [20.587, 31.413, 25.896], radius: 3.0}
       - {center: [20.903, 29.515, 29.403], radius: 3.0}
       - {center: [21.219, 27.617, 32.909], radius: 3.0}
       - {center: [21.535, 25.719, 36.416], radius: 3.0}
       - {center: [20.289, 44.282, 10.075], radius: 3.0}
-      - {center: [20.605, 42.384, 13.582], radius: 3.0}
+      - {center: [21.553, 36.69, 24.102], radius: 3.0}
+      - {center: [21.869, 34.792, 27.609], radius: 3.0}
       - {center: [22.184, 32.894, 31.116], radius: 3.0}
       - {center: [22.5, 30.996, 34.623], radius: 3.0}
       - {center: [22.816, 29.099, 38.13], radius: 3.0}
       - {center: [21.571, 47.661, 11.788], radius: 3.0}
-      - {center: [21.887, 45.763, 15.295], radius: 3.0}
+      - {center: [22.834, 40.07, 25.816], radius: 3.0}
+      - {center: [23.15, 38.172, 29.323], radius: 3.0}
       - {center: [23.466, 36.274, 32.83], radius: 3.0}
       - {center: [23.782, 34.376, 36.337], radius: 3.0}
       - {center: [24.098, 32.478, 39.843], radius: 3.0}
       - {center: [23.168, 49.143, 17.009], radius: 3.0}
-      - {center: [23.484, 47.245, 20.516], radius: 3.0}
       - {center: [23.8, 45.347, 24.023], radius: 3.0}
       - {center: [24.116, 43.449, 27.529], radius: 3.0}
       - {center: [24.432, 41.551, 31.036], radius: 3.0}
@@ -3686,5 +3701,5 @@ layouts:
       - {center: [27.311, 46.413, 37.97], radius: 3.0}
       - {center: [27.627, 44.515, 41.477], radius: 3.0}
       - {center: [27.942, 42.617, 44.984], radius: 3.0}
-    oracle: {waypoints: [[6.605, 40.602, 27.566], [39.066, 32.107, 20.044]], planned_length: 34.3869, driven_length: 33.159, optimal_time: 11.053, step_limit: 67, oracle_steps: 34, min_clearance: 2.7787, buffer: 1.0}
-    metrics: {closest_obstacle: 2.6579, average_visibility: 6.9023, dispersion: 1.0216, characteristic_dimension: 9.2414, tortuosity: 1.0, score: 0.2727}
+    oracle: {waypoints: [[6.605, 40.602, 27.566], [20.75, 40.75, 20.25], [22.75, 40.75, 20.25], [39.066, 32.107, 20.044]], planned_length: 36.3907, driven_length: 35.3886, optimal_time: 11.7962, step_limit: 71, oracle_steps: 40, min_clearance: 2.6343, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 2.5484, average_visibility: 6.7497, dispersion: 1.2381, characteristic_dimension: 7.6448, tortuosity: 1.0583, score: 0.3265}

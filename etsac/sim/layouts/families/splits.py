@@ -41,14 +41,14 @@ def split_path(family: str, tier: str) -> Path:
     return Path(str(resources.files("etsac.sim.layouts.bench").joinpath(f"{family}-{tier}.yaml")))
 
 
-def split_scenario(family: str, max_steps: int = 500):
+def split_scenario(family: str, tier: str = "mixed", max_steps: int = 500):
     """The scenario a family's split is drawn and checked in: the static or dynamic scenario of its
-    dimension, with that family alone."""
+    dimension, with that family alone, of ``tier``."""
     from etsac.sim import scenario_config
 
     f = FAMILIES[family]
     base = ("dynamic" if f.moving else "static") + f"{f.dim}d"
-    return scenario_config(base, max_steps=max_steps, layout={"families": [family]})
+    return scenario_config(base, max_steps=max_steps, layout={"families": [family], "tier": tier})
 
 
 def parse_spec(spec: str) -> list[tuple[str, str]]:
@@ -106,7 +106,7 @@ def make_split(family: str, tier: str, size: int = SPLIT_SIZE, log=print) -> lis
     ``<family>-<tier>-<j>``; each carries ``step_limit``, ``oracle`` and ``metrics`` from the oracle."""
     from etsac.sim.planning import oracle_check
 
-    cfg = split_scenario(family)
+    cfg = split_scenario(family, tier)
     seeds = torch.arange(size, dtype=torch.int64) + split_seed(family, tier)
     episode = torch.zeros(size, dtype=torch.int64)
     chosen: list[Layout | None] = [None] * size
