@@ -20,7 +20,8 @@ def value(v) -> str:
 
 def main() -> None:
     print(
-        "| family | dim | movers | K | parameter (harder: +/-) | easy | medium | hard | narrowest passage easy / medium / hard (m) |"
+        "| family | dim | movers | K | parameter (harder: +/-) | easy | medium | hard "
+        "| narrowest passage easy / medium / hard (m) |"
     )
     print("|---|---|---|---|---|---|---|---|---|")
     for f in FAMILIES.values():

@@ -32,7 +32,8 @@ def main() -> None:
     args = parser.parse_args()
     torch.set_num_threads(1)
     print(
-        "| family | generator / oracle limit: median | 5th percentile | below the oracle's | draw ms / layout | oracle s / layout |"
+        "| family | generator / oracle limit: median | 5th percentile | below the oracle's "
+        "| draw ms / layout | oracle s / layout |"
     )
     print("|---|---|---|---|---|---|")
     for name in args.family or FAMILIES:

@@ -5,7 +5,6 @@ errors of a wrong split name."""
 from __future__ import annotations
 
 import pytest
-
 import torch
 
 from etsac.sim.layouts.families.draw import family_of

@@ -3,1799 +3,1949 @@ layouts:
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 87
     start: {position: [10.036, 19.728], heading: 0.644}
     target: {center: [38.119, 33.411], radius: 2.0}
     obstacles:
-      - {center: [27.905, 24.117], radius: 1.5}
-      - {center: [26.606, 23.484], radius: 1.5}
-      - {center: [25.308, 22.852], radius: 1.5}
-      - {center: [24.009, 22.219], radius: 1.5}
-      - {center: [22.711, 21.586], radius: 1.5}
-      - {center: [21.412, 20.954], radius: 1.5}
-      - {center: [20.114, 20.321], radius: 1.5}
-      - {center: [18.815, 19.688], radius: 1.5}
-      - {center: [17.517, 19.055], radius: 1.5}
-      - {center: [23.524, 33.107], radius: 1.5}
-      - {center: [22.226, 32.474], radius: 1.5}
-      - {center: [20.927, 31.841], radius: 1.5}
-      - {center: [19.629, 31.209], radius: 1.5}
-      - {center: [18.33, 30.576], radius: 1.5}
-      - {center: [17.032, 29.943], radius: 1.5}
-      - {center: [15.733, 29.31], radius: 1.5}
-      - {center: [14.435, 28.678], radius: 1.5}
-      - {center: [13.136, 28.045], radius: 1.5}
-      - {center: [29.203, 24.75], radius: 1.5}
-      - {center: [28.577, 26.034], radius: 1.5}
-      - {center: [27.952, 27.318], radius: 1.5}
-      - {center: [27.326, 28.602], radius: 1.5}
-      - {center: [26.7, 29.887], radius: 1.5}
-      - {center: [26.074, 31.171], radius: 1.5}
-      - {center: [25.449, 32.455], radius: 1.5}
-      - {center: [24.823, 33.739], radius: 1.5}
-    oracle: {waypoints: [[10.036, 19.728], [15.125, 14.625], [17.875, 14.0], [22.5, 15.875], [32.25, 20.75], [38.125, 29.375], [38.119, 33.411]], planned_length: 40.3902, driven_length: 39.3177, optimal_time: 13.1059, step_limit: 79, oracle_steps: 47, min_clearance: 3.4205, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2709, average_visibility: 6.5802, dispersion: 1.7055, characteristic_dimension: 10.3222, tortuosity: 1.2929, score: 0.3024}
+      - {center: [28.781, 22.319], radius: 1.5}
+      - {center: [27.482, 21.686], radius: 1.5}
+      - {center: [26.184, 21.054], radius: 1.5}
+      - {center: [24.885, 20.421], radius: 1.5}
+      - {center: [23.587, 19.788], radius: 1.5}
+      - {center: [22.288, 19.156], radius: 1.5}
+      - {center: [20.99, 18.523], radius: 1.5}
+      - {center: [19.691, 17.89], radius: 1.5}
+      - {center: [18.393, 17.257], radius: 1.5}
+      - {center: [22.648, 34.905], radius: 1.5}
+      - {center: [21.35, 34.272], radius: 1.5}
+      - {center: [20.051, 33.639], radius: 1.5}
+      - {center: [18.753, 33.006], radius: 1.5}
+      - {center: [17.454, 32.374], radius: 1.5}
+      - {center: [16.156, 31.741], radius: 1.5}
+      - {center: [14.857, 31.108], radius: 1.5}
+      - {center: [13.559, 30.476], radius: 1.5}
+      - {center: [12.26, 29.843], radius: 1.5}
+      - {center: [30.079, 22.952], radius: 1.5}
+      - {center: [29.466, 24.21], radius: 1.5}
+      - {center: [28.853, 25.469], radius: 1.5}
+      - {center: [28.24, 26.727], radius: 1.5}
+      - {center: [27.626, 27.986], radius: 1.5}
+      - {center: [27.013, 29.244], radius: 1.5}
+      - {center: [26.4, 30.503], radius: 1.5}
+      - {center: [25.787, 31.762], radius: 1.5}
+      - {center: [25.173, 33.02], radius: 1.5}
+      - {center: [24.56, 34.279], radius: 1.5}
+      - {center: [23.947, 35.537], radius: 1.5}
+    oracle: {waypoints: [[10.036, 19.728], [15.75, 13.0], [18.375, 12.25], [20.875, 12.875], [33.5, 19.25], [38.125, 28.125], [38.119, 33.411]], planned_length: 43.571, driven_length: 43.0814, optimal_time: 14.3605, step_limit: 87, oracle_steps: 50, min_clearance: 3.1898, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2457, average_visibility: 6.5949, dispersion: 1.6136, characteristic_dimension: 10.2612, tortuosity: 1.3948, score: 0.313}
   - name: cup-hard-001
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 90
     start: {position: [38.115, 18.056], heading: -2.84}
     target: {center: [7.123, 23.917], radius: 2.0}
     obstacles:
-      - {center: [20.191, 26.588], radius: 1.5}
-      - {center: [21.61, 26.32], radius: 1.5}
-      - {center: [23.029, 26.052], radius: 1.5}
-      - {center: [24.449, 25.783], radius: 1.5}
-      - {center: [25.868, 25.515], radius: 1.5}
-      - {center: [27.287, 25.246], radius: 1.5}
-      - {center: [28.707, 24.978], radius: 1.5}
-      - {center: [30.126, 24.71], radius: 1.5}
-      - {center: [31.545, 24.441], radius: 1.5}
-      - {center: [18.333, 16.763], radius: 1.5}
-      - {center: [19.752, 16.494], radius: 1.5}
-      - {center: [21.171, 16.226], radius: 1.5}
-      - {center: [22.59, 15.957], radius: 1.5}
-      - {center: [24.01, 15.689], radius: 1.5}
-      - {center: [25.429, 15.421], radius: 1.5}
-      - {center: [26.848, 15.152], radius: 1.5}
-      - {center: [28.268, 14.884], radius: 1.5}
-      - {center: [29.687, 14.615], radius: 1.5}
-      - {center: [18.772, 26.857], radius: 1.5}
-      - {center: [18.506, 25.453], radius: 1.5}
-      - {center: [18.241, 24.05], radius: 1.5}
-      - {center: [17.975, 22.646], radius: 1.5}
-      - {center: [17.71, 21.242], radius: 1.5}
-      - {center: [17.444, 19.838], radius: 1.5}
-      - {center: [17.179, 18.435], radius: 1.5}
-      - {center: [16.913, 17.031], radius: 1.5}
-    oracle: {waypoints: [[38.115, 18.056], [33.375, 11.25], [32.0, 10.125], [29.25, 9.625], [15.0, 12.375], [13.5, 13.375], [7.125, 22.375], [7.123, 23.917]], planned_length: 41.7524, driven_length: 41.0711, optimal_time: 13.6904, step_limit: 83, oracle_steps: 46, min_clearance: 3.1985, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3326, average_visibility: 6.588, dispersion: 1.7278, characteristic_dimension: 10.3862, tortuosity: 1.3237, score: 0.3029}
+      - {center: [20.562, 28.554], radius: 1.5}
+      - {center: [21.982, 28.285], radius: 1.5}
+      - {center: [23.401, 28.017], radius: 1.5}
+      - {center: [24.82, 27.748], radius: 1.5}
+      - {center: [26.24, 27.48], radius: 1.5}
+      - {center: [27.659, 27.212], radius: 1.5}
+      - {center: [29.078, 26.943], radius: 1.5}
+      - {center: [30.497, 26.675], radius: 1.5}
+      - {center: [31.917, 26.406], radius: 1.5}
+      - {center: [17.961, 14.797], radius: 1.5}
+      - {center: [19.38, 14.529], radius: 1.5}
+      - {center: [20.8, 14.261], radius: 1.5}
+      - {center: [22.219, 13.992], radius: 1.5}
+      - {center: [23.638, 13.724], radius: 1.5}
+      - {center: [25.057, 13.455], radius: 1.5}
+      - {center: [26.477, 13.187], radius: 1.5}
+      - {center: [27.896, 12.919], radius: 1.5}
+      - {center: [29.315, 12.65], radius: 1.5}
+      - {center: [19.143, 28.822], radius: 1.5}
+      - {center: [18.883, 27.446], radius: 1.5}
+      - {center: [18.623, 26.071], radius: 1.5}
+      - {center: [18.363, 24.695], radius: 1.5}
+      - {center: [18.103, 23.32], radius: 1.5}
+      - {center: [17.842, 21.944], radius: 1.5}
+      - {center: [17.582, 20.568], radius: 1.5}
+      - {center: [17.322, 19.193], radius: 1.5}
+      - {center: [17.062, 17.817], radius: 1.5}
+      - {center: [16.802, 16.442], radius: 1.5}
+      - {center: [16.542, 15.066], radius: 1.5}
+    oracle: {waypoints: [[38.115, 18.056], [36.375, 28.75], [34.25, 30.875], [19.375, 33.875], [17.75, 33.625], [15.75, 32.5], [7.123, 23.917]], planned_length: 45.1225, driven_length: 44.6852, optimal_time: 14.8951, step_limit: 90, oracle_steps: 52, min_clearance: 3.1674, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2766, average_visibility: 6.5906, dispersion: 1.6923, characteristic_dimension: 10.3141, tortuosity: 1.4306, score: 0.3166}
   - name: cup-hard-002
     dim: 2
     family: cup
     tier: hard
-    step_limit: 85
+    step_limit: 91
     start: {position: [37.846, 17.75], heading: 2.631}
     target: {center: [11.04, 35.317], radius: 2.0}
     obstacles:
-      - {center: [25.865, 31.699], radius: 1.5}
-      - {center: [27.073, 30.908], radius: 1.5}
-      - {center: [28.281, 30.116], radius: 1.5}
-      - {center: [29.489, 29.324], radius: 1.5}
-      - {center: [30.697, 28.532], radius: 1.5}
-      - {center: [31.905, 27.741], radius: 1.5}
-      - {center: [33.113, 26.949], radius: 1.5}
-      - {center: [34.322, 26.157], radius: 1.5}
-      - {center: [35.53, 25.366], radius: 1.5}
-      - {center: [20.383, 23.335], radius: 1.5}
-      - {center: [21.592, 22.544], radius: 1.5}
-      - {center: [22.8, 21.752], radius: 1.5}
-      - {center: [24.008, 20.96], radius: 1.5}
-      - {center: [25.216, 20.168], radius: 1.5}
-      - {center: [26.424, 19.377], radius: 1.5}
-      - {center: [27.632, 18.585], radius: 1.5}
-      - {center: [28.84, 17.793], radius: 1.5}
-      - {center: [30.049, 17.002], radius: 1.5}
-      - {center: [24.657, 32.491], radius: 1.5}
-      - {center: [23.873, 31.296], radius: 1.5}
-      - {center: [23.09, 30.101], radius: 1.5}
-      - {center: [22.307, 28.907], radius: 1.5}
-      - {center: [21.524, 27.712], radius: 1.5}
-      - {center: [20.741, 26.517], radius: 1.5}
-      - {center: [19.958, 25.322], radius: 1.5}
-      - {center: [19.175, 24.127], radius: 1.5}
-    oracle: {waypoints: [[37.846, 17.75], [40.5, 24.75], [40.125, 27.375], [38.75, 29.25], [26.25, 37.25], [23.5, 37.375], [11.04, 35.317]], planned_length: 42.6855, driven_length: 42.2252, optimal_time: 14.0751, step_limit: 85, oracle_steps: 49, min_clearance: 3.1902, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3265, average_visibility: 6.5868, dispersion: 1.7209, characteristic_dimension: 10.335, tortuosity: 1.3319, score: 0.3049}
+      - {center: [26.961, 33.372], radius: 1.5}
+      - {center: [28.169, 32.58], radius: 1.5}
+      - {center: [29.377, 31.789], radius: 1.5}
+      - {center: [30.585, 30.997], radius: 1.5}
+      - {center: [31.793, 30.205], radius: 1.5}
+      - {center: [33.002, 29.414], radius: 1.5}
+      - {center: [34.21, 28.622], radius: 1.5}
+      - {center: [35.418, 27.83], radius: 1.5}
+      - {center: [36.626, 27.038], radius: 1.5}
+      - {center: [19.287, 21.663], radius: 1.5}
+      - {center: [20.495, 20.871], radius: 1.5}
+      - {center: [21.703, 20.079], radius: 1.5}
+      - {center: [22.912, 19.287], radius: 1.5}
+      - {center: [24.12, 18.496], radius: 1.5}
+      - {center: [25.328, 17.704], radius: 1.5}
+      - {center: [26.536, 16.912], radius: 1.5}
+      - {center: [27.744, 16.12], radius: 1.5}
+      - {center: [28.952, 15.329], radius: 1.5}
+      - {center: [25.753, 34.164], radius: 1.5}
+      - {center: [24.985, 32.993], radius: 1.5}
+      - {center: [24.218, 31.822], radius: 1.5}
+      - {center: [23.451, 30.651], radius: 1.5}
+      - {center: [22.683, 29.48], radius: 1.5}
+      - {center: [21.916, 28.309], radius: 1.5}
+      - {center: [21.149, 27.138], radius: 1.5}
+      - {center: [20.381, 25.967], radius: 1.5}
+      - {center: [19.614, 24.796], radius: 1.5}
+      - {center: [18.846, 23.625], radius: 1.5}
+      - {center: [18.079, 22.454], radius: 1.5}
+    oracle: {waypoints: [[37.846, 17.75], [31.25, 10.875], [28.25, 10.375], [25.5, 11.625], [15.0, 18.5], [11.125, 25.125], [11.04, 35.317]], planned_length: 46.0075, driven_length: 45.3225, optimal_time: 15.1075, step_limit: 91, oracle_steps: 52, min_clearance: 3.2947, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.155, average_visibility: 6.626, dispersion: 1.5591, characteristic_dimension: 10.1866, tortuosity: 1.4355, score: 0.3195}
   - name: cup-hard-003
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 88
     start: {position: [14.448, 11.881], heading: 1.192}
     target: {center: [32.355, 38.52], radius: 2.0}
     obstacles:
-      - {center: [27.264, 23.85], radius: 1.5}
-      - {center: [26.458, 22.651], radius: 1.5}
-      - {center: [25.653, 21.452], radius: 1.5}
-      - {center: [24.847, 20.253], radius: 1.5}
-      - {center: [24.041, 19.055], radius: 1.5}
-      - {center: [23.235, 17.856], radius: 1.5}
-      - {center: [22.429, 16.657], radius: 1.5}
-      - {center: [21.623, 15.458], radius: 1.5}
-      - {center: [20.817, 14.259], radius: 1.5}
-      - {center: [18.965, 29.429], radius: 1.5}
-      - {center: [18.159, 28.23], radius: 1.5}
-      - {center: [17.353, 27.031], radius: 1.5}
-      - {center: [16.548, 25.832], radius: 1.5}
-      - {center: [15.742, 24.633], radius: 1.5}
-      - {center: [14.936, 23.435], radius: 1.5}
-      - {center: [14.13, 22.236], radius: 1.5}
-      - {center: [13.324, 21.037], radius: 1.5}
-      - {center: [12.518, 19.838], radius: 1.5}
-      - {center: [28.07, 25.048], radius: 1.5}
-      - {center: [26.884, 25.845], radius: 1.5}
-      - {center: [25.699, 26.642], radius: 1.5}
-      - {center: [24.513, 27.439], radius: 1.5}
-      - {center: [23.328, 28.236], radius: 1.5}
-      - {center: [22.142, 29.033], radius: 1.5}
-      - {center: [20.956, 29.83], radius: 1.5}
-      - {center: [19.771, 30.627], radius: 1.5}
-    oracle: {waypoints: [[14.448, 11.881], [20.625, 9.25], [22.75, 9.625], [24.25, 10.625], [32.375, 21.875], [32.355, 38.52]], planned_length: 41.1969, driven_length: 40.4041, optimal_time: 13.468, step_limit: 81, oracle_steps: 48, min_clearance: 2.9112, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8012, average_visibility: 6.5818, dispersion: 1.6867, characteristic_dimension: 9.8012, tortuosity: 1.2835, score: 0.3273}
+      - {center: [28.924, 22.734], radius: 1.5}
+      - {center: [28.118, 21.535], radius: 1.5}
+      - {center: [27.312, 20.336], radius: 1.5}
+      - {center: [26.507, 19.138], radius: 1.5}
+      - {center: [25.701, 17.939], radius: 1.5}
+      - {center: [24.895, 16.74], radius: 1.5}
+      - {center: [24.089, 15.541], radius: 1.5}
+      - {center: [23.283, 14.342], radius: 1.5}
+      - {center: [22.477, 13.144], radius: 1.5}
+      - {center: [17.305, 30.544], radius: 1.5}
+      - {center: [16.499, 29.346], radius: 1.5}
+      - {center: [15.694, 28.147], radius: 1.5}
+      - {center: [14.888, 26.948], radius: 1.5}
+      - {center: [14.082, 25.749], radius: 1.5}
+      - {center: [13.276, 24.55], radius: 1.5}
+      - {center: [12.47, 23.352], radius: 1.5}
+      - {center: [11.664, 22.153], radius: 1.5}
+      - {center: [10.859, 20.954], radius: 1.5}
+      - {center: [29.73, 23.933], radius: 1.5}
+      - {center: [28.568, 24.714], radius: 1.5}
+      - {center: [27.406, 25.495], radius: 1.5}
+      - {center: [26.244, 26.276], radius: 1.5}
+      - {center: [25.082, 27.057], radius: 1.5}
+      - {center: [23.92, 27.838], radius: 1.5}
+      - {center: [22.759, 28.619], radius: 1.5}
+      - {center: [21.597, 29.4], radius: 1.5}
+      - {center: [20.435, 30.181], radius: 1.5}
+      - {center: [19.273, 30.962], radius: 1.5}
+      - {center: [18.111, 31.743], radius: 1.5}
+    oracle: {waypoints: [[14.448, 11.881], [21.375, 8.25], [24.0, 8.375], [25.5, 9.125], [32.375, 17.375], [34.75, 24.125], [32.355, 38.52]], planned_length: 44.6136, driven_length: 43.7047, optimal_time: 14.5682, step_limit: 88, oracle_steps: 51, min_clearance: 3.2596, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1717, average_visibility: 6.6446, dispersion: 1.6333, characteristic_dimension: 10.1789, tortuosity: 1.3899, score: 0.3158}
   - name: cup-hard-004
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 90
     start: {position: [35.503, 36.94], heading: -1.829}
     target: {center: [13.282, 12.481], radius: 2.0}
     obstacles:
-      - {center: [19.495, 27.993], radius: 1.5}
-      - {center: [20.466, 29.062], radius: 1.5}
-      - {center: [21.437, 30.131], radius: 1.5}
-      - {center: [22.409, 31.2], radius: 1.5}
-      - {center: [23.38, 32.269], radius: 1.5}
-      - {center: [24.351, 33.339], radius: 1.5}
-      - {center: [25.323, 34.408], radius: 1.5}
-      - {center: [26.294, 35.477], radius: 1.5}
-      - {center: [27.265, 36.546], radius: 1.5}
-      - {center: [26.896, 21.269], radius: 1.5}
-      - {center: [27.868, 22.338], radius: 1.5}
-      - {center: [28.839, 23.407], radius: 1.5}
-      - {center: [29.81, 24.476], radius: 1.5}
-      - {center: [30.782, 25.545], radius: 1.5}
-      - {center: [31.753, 26.614], radius: 1.5}
-      - {center: [32.724, 27.683], radius: 1.5}
-      - {center: [33.695, 28.752], radius: 1.5}
-      - {center: [34.667, 29.822], radius: 1.5}
-      - {center: [18.524, 26.924], radius: 1.5}
-      - {center: [19.581, 25.963], radius: 1.5}
-      - {center: [20.638, 25.003], radius: 1.5}
-      - {center: [21.696, 24.042], radius: 1.5}
-      - {center: [22.753, 23.081], radius: 1.5}
-      - {center: [23.81, 22.121], radius: 1.5}
-      - {center: [24.868, 21.16], radius: 1.5}
-      - {center: [25.925, 20.2], radius: 1.5}
-    oracle: {waypoints: [[35.503, 36.94], [39.5, 31.125], [39.625, 29.125], [39.0, 27.25], [28.0, 15.625], [13.282, 12.481]], planned_length: 42.091, driven_length: 41.8989, optimal_time: 13.9663, step_limit: 84, oracle_steps: 47, min_clearance: 2.9894, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1517, average_visibility: 6.5673, dispersion: 1.6824, characteristic_dimension: 10.1548, tortuosity: 1.2737, score: 0.3073}
+      - {center: [18.015, 29.338], radius: 1.5}
+      - {center: [18.986, 30.407], radius: 1.5}
+      - {center: [19.957, 31.476], radius: 1.5}
+      - {center: [20.928, 32.545], radius: 1.5}
+      - {center: [21.9, 33.614], radius: 1.5}
+      - {center: [22.871, 34.683], radius: 1.5}
+      - {center: [23.842, 35.753], radius: 1.5}
+      - {center: [24.814, 36.822], radius: 1.5}
+      - {center: [25.785, 37.891], radius: 1.5}
+      - {center: [28.377, 19.924], radius: 1.5}
+      - {center: [29.348, 20.993], radius: 1.5}
+      - {center: [30.319, 22.062], radius: 1.5}
+      - {center: [31.291, 23.131], radius: 1.5}
+      - {center: [32.262, 24.2], radius: 1.5}
+      - {center: [33.233, 25.269], radius: 1.5}
+      - {center: [34.204, 26.338], radius: 1.5}
+      - {center: [35.176, 27.408], radius: 1.5}
+      - {center: [36.147, 28.477], radius: 1.5}
+      - {center: [17.043, 28.269], radius: 1.5}
+      - {center: [18.079, 27.327], radius: 1.5}
+      - {center: [19.116, 26.386], radius: 1.5}
+      - {center: [20.152, 25.445], radius: 1.5}
+      - {center: [21.188, 24.503], radius: 1.5}
+      - {center: [22.224, 23.562], radius: 1.5}
+      - {center: [23.261, 22.62], radius: 1.5}
+      - {center: [24.297, 21.679], radius: 1.5}
+      - {center: [25.333, 20.737], radius: 1.5}
+      - {center: [26.369, 19.796], radius: 1.5}
+      - {center: [27.405, 18.855], radius: 1.5}
+    oracle: {waypoints: [[35.503, 36.94], [40.875, 30.125], [41.125, 28.0], [40.0, 25.25], [30.5, 14.875], [23.625, 12.375], [13.282, 12.481]], planned_length: 45.5149, driven_length: 44.6076, optimal_time: 14.8692, step_limit: 90, oracle_steps: 50, min_clearance: 3.2144, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.234, average_visibility: 6.6227, dispersion: 1.5761, characteristic_dimension: 10.2569, tortuosity: 1.3773, score: 0.31}
   - name: cup-hard-005
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 87
     start: {position: [38.657, 18.676], heading: -3.077}
     target: {center: [9.634, 31.149], radius: 2.0}
     obstacles:
-      - {center: [23.077, 29.688], radius: 1.5}
-      - {center: [24.404, 29.117], radius: 1.5}
-      - {center: [25.731, 28.547], radius: 1.5}
-      - {center: [27.058, 27.977], radius: 1.5}
-      - {center: [28.385, 27.407], radius: 1.5}
-      - {center: [29.712, 26.836], radius: 1.5}
-      - {center: [31.039, 26.266], radius: 1.5}
-      - {center: [32.366, 25.696], radius: 1.5}
-      - {center: [33.693, 25.125], radius: 1.5}
-      - {center: [19.128, 20.5], radius: 1.5}
-      - {center: [20.456, 19.93], radius: 1.5}
-      - {center: [21.783, 19.36], radius: 1.5}
-      - {center: [23.11, 18.789], radius: 1.5}
-      - {center: [24.437, 18.219], radius: 1.5}
-      - {center: [25.764, 17.649], radius: 1.5}
-      - {center: [27.091, 17.078], radius: 1.5}
-      - {center: [28.418, 16.508], radius: 1.5}
-      - {center: [29.745, 15.938], radius: 1.5}
-      - {center: [21.75, 30.258], radius: 1.5}
-      - {center: [21.186, 28.946], radius: 1.5}
-      - {center: [20.621, 27.633], radius: 1.5}
-      - {center: [20.057, 26.321], radius: 1.5}
-      - {center: [19.493, 25.008], radius: 1.5}
-      - {center: [18.929, 23.696], radius: 1.5}
-      - {center: [18.365, 22.383], radius: 1.5}
-      - {center: [17.801, 21.07], radius: 1.5}
-    oracle: {waypoints: [[38.657, 18.676], [38.375, 27.0], [37.375, 28.5], [33.125, 31.125], [22.125, 35.25], [19.75, 34.875], [9.634, 31.149]], planned_length: 40.0597, driven_length: 39.5128, optimal_time: 13.1709, step_limit: 80, oracle_steps: 46, min_clearance: 3.2182, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.244, average_visibility: 6.5772, dispersion: 1.7901, characteristic_dimension: 10.2451, tortuosity: 1.2681, score: 0.304}
+      - {center: [23.866, 31.525], radius: 1.5}
+      - {center: [25.193, 30.955], radius: 1.5}
+      - {center: [26.52, 30.385], radius: 1.5}
+      - {center: [27.848, 29.814], radius: 1.5}
+      - {center: [29.175, 29.244], radius: 1.5}
+      - {center: [30.502, 28.674], radius: 1.5}
+      - {center: [31.829, 28.103], radius: 1.5}
+      - {center: [33.156, 27.533], radius: 1.5}
+      - {center: [34.483, 26.963], radius: 1.5}
+      - {center: [18.339, 18.663], radius: 1.5}
+      - {center: [19.666, 18.092], radius: 1.5}
+      - {center: [20.993, 17.522], radius: 1.5}
+      - {center: [22.32, 16.952], radius: 1.5}
+      - {center: [23.647, 16.381], radius: 1.5}
+      - {center: [24.974, 15.811], radius: 1.5}
+      - {center: [26.301, 15.241], radius: 1.5}
+      - {center: [27.628, 14.671], radius: 1.5}
+      - {center: [28.956, 14.1], radius: 1.5}
+      - {center: [22.539, 32.096], radius: 1.5}
+      - {center: [21.986, 30.809], radius: 1.5}
+      - {center: [21.434, 29.523], radius: 1.5}
+      - {center: [20.881, 28.237], radius: 1.5}
+      - {center: [20.328, 26.951], radius: 1.5}
+      - {center: [19.775, 25.664], radius: 1.5}
+      - {center: [19.223, 24.378], radius: 1.5}
+      - {center: [18.67, 23.092], radius: 1.5}
+      - {center: [18.117, 21.806], radius: 1.5}
+      - {center: [17.564, 20.519], radius: 1.5}
+      - {center: [17.012, 19.233], radius: 1.5}
+    oracle: {waypoints: [[38.657, 18.676], [39.375, 28.0], [38.375, 30.125], [36.0, 31.75], [23.625, 37.0], [21.0, 36.875], [9.634, 31.149]], planned_length: 43.3753, driven_length: 43.1345, optimal_time: 14.3782, step_limit: 87, oracle_steps: 50, min_clearance: 3.2877, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2981, average_visibility: 6.5871, dispersion: 1.68, characteristic_dimension: 10.308, tortuosity: 1.3731, score: 0.3099}
   - name: cup-hard-006
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 87
     start: {position: [25.782, 9.586], heading: 1.549}
     target: {center: [30.62, 39.728], radius: 2.0}
     obstacles:
-      - {center: [32.082, 24.693], radius: 1.5}
-      - {center: [31.853, 23.267], radius: 1.5}
-      - {center: [31.624, 21.841], radius: 1.5}
-      - {center: [31.395, 20.415], radius: 1.5}
-      - {center: [31.166, 18.988], radius: 1.5}
-      - {center: [30.937, 17.562], radius: 1.5}
-      - {center: [30.709, 16.136], radius: 1.5}
-      - {center: [30.48, 14.71], radius: 1.5}
-      - {center: [30.251, 13.284], radius: 1.5}
-      - {center: [22.208, 26.278], radius: 1.5}
-      - {center: [21.98, 24.852], radius: 1.5}
-      - {center: [21.751, 23.426], radius: 1.5}
-      - {center: [21.522, 21.999], radius: 1.5}
-      - {center: [21.293, 20.573], radius: 1.5}
-      - {center: [21.064, 19.147], radius: 1.5}
-      - {center: [20.835, 17.721], radius: 1.5}
-      - {center: [20.606, 16.295], radius: 1.5}
-      - {center: [20.377, 14.868], radius: 1.5}
-      - {center: [32.311, 26.119], radius: 1.5}
-      - {center: [30.9, 26.346], radius: 1.5}
-      - {center: [29.49, 26.572], radius: 1.5}
-      - {center: [28.079, 26.799], radius: 1.5}
-      - {center: [26.669, 27.025], radius: 1.5}
-      - {center: [25.258, 27.251], radius: 1.5}
-      - {center: [23.848, 27.478], radius: 1.5}
-      - {center: [22.437, 27.704], radius: 1.5}
-    oracle: {waypoints: [[25.782, 9.586], [31.25, 8.375], [33.25, 9.25], [34.875, 11.375], [37.375, 26.125], [36.875, 28.25], [30.62, 39.728]], planned_length: 40.6737, driven_length: 39.9242, optimal_time: 13.3081, step_limit: 80, oracle_steps: 48, min_clearance: 2.7628, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0774, average_visibility: 6.5628, dispersion: 1.7439, characteristic_dimension: 10.1247, tortuosity: 1.3324, score: 0.3191}
+      - {center: [34.057, 24.376], radius: 1.5}
+      - {center: [33.828, 22.95], radius: 1.5}
+      - {center: [33.599, 21.524], radius: 1.5}
+      - {center: [33.37, 20.098], radius: 1.5}
+      - {center: [33.141, 18.672], radius: 1.5}
+      - {center: [32.912, 17.245], radius: 1.5}
+      - {center: [32.683, 15.819], radius: 1.5}
+      - {center: [32.454, 14.393], radius: 1.5}
+      - {center: [32.225, 12.967], radius: 1.5}
+      - {center: [20.234, 26.595], radius: 1.5}
+      - {center: [20.005, 25.169], radius: 1.5}
+      - {center: [19.776, 23.743], radius: 1.5}
+      - {center: [19.547, 22.316], radius: 1.5}
+      - {center: [19.318, 20.89], radius: 1.5}
+      - {center: [19.089, 19.464], radius: 1.5}
+      - {center: [18.86, 18.038], radius: 1.5}
+      - {center: [18.631, 16.612], radius: 1.5}
+      - {center: [18.402, 15.185], radius: 1.5}
+      - {center: [34.286, 25.802], radius: 1.5}
+      - {center: [32.903, 26.024], radius: 1.5}
+      - {center: [31.521, 26.246], radius: 1.5}
+      - {center: [30.139, 26.468], radius: 1.5}
+      - {center: [28.756, 26.69], radius: 1.5}
+      - {center: [27.374, 26.912], radius: 1.5}
+      - {center: [25.992, 27.134], radius: 1.5}
+      - {center: [24.61, 27.356], radius: 1.5}
+      - {center: [23.227, 27.577], radius: 1.5}
+      - {center: [21.845, 27.799], radius: 1.5}
+      - {center: [20.463, 28.021], radius: 1.5}
+    oracle: {waypoints: [[25.782, 9.586], [32.875, 8.0], [35.125, 8.875], [36.625, 10.5], [37.75, 15.625], [39.25, 26.5], [38.5, 28.5], [30.62, 39.728]], planned_length: 43.972, driven_length: 43.4832, optimal_time: 14.4944, step_limit: 87, oracle_steps: 52, min_clearance: 3.2692, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2058, average_visibility: 6.5844, dispersion: 1.6949, characteristic_dimension: 10.2539, tortuosity: 1.4404, score: 0.3215}
   - name: cup-hard-007
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 88
     start: {position: [15.832, 38.724], heading: -0.816}
     target: {center: [32.765, 12.435], radius: 2.0}
     obstacles:
-      - {center: [21.435, 21.896], radius: 1.5}
-      - {center: [20.653, 23.11], radius: 1.5}
-      - {center: [19.87, 24.324], radius: 1.5}
-      - {center: [19.088, 25.539], radius: 1.5}
-      - {center: [18.306, 26.753], radius: 1.5}
-      - {center: [17.524, 27.967], radius: 1.5}
-      - {center: [16.742, 29.182], radius: 1.5}
-      - {center: [15.96, 30.396], radius: 1.5}
-      - {center: [15.177, 31.61], radius: 1.5}
-      - {center: [29.842, 27.311], radius: 1.5}
-      - {center: [29.06, 28.525], radius: 1.5}
-      - {center: [28.277, 29.739], radius: 1.5}
-      - {center: [27.495, 30.954], radius: 1.5}
-      - {center: [26.713, 32.168], radius: 1.5}
-      - {center: [25.931, 33.382], radius: 1.5}
-      - {center: [25.149, 34.597], radius: 1.5}
-      - {center: [24.367, 35.811], radius: 1.5}
-      - {center: [23.584, 37.025], radius: 1.5}
-      - {center: [22.217, 20.681], radius: 1.5}
-      - {center: [23.418, 21.455], radius: 1.5}
-      - {center: [24.619, 22.228], radius: 1.5}
-      - {center: [25.82, 23.002], radius: 1.5}
-      - {center: [27.021, 23.776], radius: 1.5}
-      - {center: [28.222, 24.549], radius: 1.5}
-      - {center: [29.423, 25.323], radius: 1.5}
-      - {center: [30.624, 26.096], radius: 1.5}
-    oracle: {waypoints: [[15.832, 38.724], [10.625, 33.75], [10.125, 31.625], [10.625, 29.5], [18.75, 17.0], [29.875, 12.375], [32.765, 12.435]], planned_length: 41.4143, driven_length: 40.6504, optimal_time: 13.5501, step_limit: 82, oracle_steps: 48, min_clearance: 3.1432, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1928, average_visibility: 6.5757, dispersion: 1.7006, characteristic_dimension: 10.1928, tortuosity: 1.3244, score: 0.3113}
+      - {center: [19.753, 20.813], radius: 1.5}
+      - {center: [18.971, 22.027], radius: 1.5}
+      - {center: [18.189, 23.241], radius: 1.5}
+      - {center: [17.407, 24.456], radius: 1.5}
+      - {center: [16.625, 25.67], radius: 1.5}
+      - {center: [15.842, 26.884], radius: 1.5}
+      - {center: [15.06, 28.099], radius: 1.5}
+      - {center: [14.278, 29.313], radius: 1.5}
+      - {center: [13.496, 30.527], radius: 1.5}
+      - {center: [31.523, 28.394], radius: 1.5}
+      - {center: [30.741, 29.608], radius: 1.5}
+      - {center: [29.959, 30.822], radius: 1.5}
+      - {center: [29.177, 32.037], radius: 1.5}
+      - {center: [28.394, 33.251], radius: 1.5}
+      - {center: [27.612, 34.465], radius: 1.5}
+      - {center: [26.83, 35.68], radius: 1.5}
+      - {center: [26.048, 36.894], radius: 1.5}
+      - {center: [25.266, 38.108], radius: 1.5}
+      - {center: [20.535, 19.598], radius: 1.5}
+      - {center: [21.712, 20.356], radius: 1.5}
+      - {center: [22.889, 21.115], radius: 1.5}
+      - {center: [24.066, 21.873], radius: 1.5}
+      - {center: [25.243, 22.631], radius: 1.5}
+      - {center: [26.42, 23.389], radius: 1.5}
+      - {center: [27.597, 24.147], radius: 1.5}
+      - {center: [28.774, 24.905], radius: 1.5}
+      - {center: [29.951, 25.663], radius: 1.5}
+      - {center: [31.128, 26.421], radius: 1.5}
+      - {center: [32.305, 27.179], radius: 1.5}
+    oracle: {waypoints: [[15.832, 38.724], [9.125, 33.0], [8.5, 30.75], [9.25, 27.875], [17.25, 15.75], [27.375, 12.375], [32.765, 12.435]], planned_length: 44.7133, driven_length: 43.8363, optimal_time: 14.6121, step_limit: 88, oracle_steps: 52, min_clearance: 3.1665, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1899, average_visibility: 6.5955, dispersion: 1.6111, characteristic_dimension: 10.2006, tortuosity: 1.4299, score: 0.3196}
   - name: cup-hard-008
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 86
     start: {position: [37.157, 34.023], heading: -2.844}
     target: {center: [12.604, 16.054], radius: 2.0}
     obstacles:
-      - {center: [20.091, 28.721], radius: 1.5}
-      - {center: [21.256, 29.574], radius: 1.5}
-      - {center: [22.422, 30.427], radius: 1.5}
-      - {center: [23.587, 31.28], radius: 1.5}
-      - {center: [24.753, 32.133], radius: 1.5}
-      - {center: [25.919, 32.986], radius: 1.5}
-      - {center: [27.084, 33.839], radius: 1.5}
-      - {center: [28.25, 34.692], radius: 1.5}
-      - {center: [29.416, 35.545], radius: 1.5}
-      - {center: [25.996, 20.651], radius: 1.5}
-      - {center: [27.162, 21.504], radius: 1.5}
-      - {center: [28.328, 22.357], radius: 1.5}
-      - {center: [29.493, 23.21], radius: 1.5}
-      - {center: [30.659, 24.063], radius: 1.5}
-      - {center: [31.825, 24.916], radius: 1.5}
-      - {center: [32.99, 25.769], radius: 1.5}
-      - {center: [34.156, 26.622], radius: 1.5}
-      - {center: [35.321, 27.476], radius: 1.5}
-      - {center: [18.925, 27.868], radius: 1.5}
-      - {center: [19.769, 26.715], radius: 1.5}
-      - {center: [20.612, 25.562], radius: 1.5}
-      - {center: [21.456, 24.409], radius: 1.5}
-      - {center: [22.3, 23.256], radius: 1.5}
-      - {center: [23.143, 22.104], radius: 1.5}
-      - {center: [23.987, 20.951], radius: 1.5}
-      - {center: [24.831, 19.798], radius: 1.5}
-    oracle: {waypoints: [[37.157, 34.023], [40.25, 28.375], [40.125, 26.0], [38.75, 23.75], [26.625, 15.125], [23.875, 14.875], [12.604, 16.054]], planned_length: 40.4282, driven_length: 40.3253, optimal_time: 13.4418, step_limit: 81, oracle_steps: 48, min_clearance: 3.1278, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2565, average_visibility: 6.5605, dispersion: 1.7423, characteristic_dimension: 10.2744, tortuosity: 1.3287, score: 0.3095}
+      - {center: [18.909, 30.335], radius: 1.5}
+      - {center: [20.075, 31.188], radius: 1.5}
+      - {center: [21.241, 32.041], radius: 1.5}
+      - {center: [22.406, 32.894], radius: 1.5}
+      - {center: [23.572, 33.747], radius: 1.5}
+      - {center: [24.738, 34.6], radius: 1.5}
+      - {center: [25.903, 35.453], radius: 1.5}
+      - {center: [27.069, 36.306], radius: 1.5}
+      - {center: [28.234, 37.159], radius: 1.5}
+      - {center: [27.178, 19.037], radius: 1.5}
+      - {center: [28.343, 19.89], radius: 1.5}
+      - {center: [29.509, 20.743], radius: 1.5}
+      - {center: [30.675, 21.596], radius: 1.5}
+      - {center: [31.84, 22.449], radius: 1.5}
+      - {center: [33.006, 23.302], radius: 1.5}
+      - {center: [34.171, 24.155], radius: 1.5}
+      - {center: [35.337, 25.009], radius: 1.5}
+      - {center: [36.503, 25.862], radius: 1.5}
+      - {center: [17.744, 29.482], radius: 1.5}
+      - {center: [18.571, 28.352], radius: 1.5}
+      - {center: [19.397, 27.222], radius: 1.5}
+      - {center: [20.224, 26.092], radius: 1.5}
+      - {center: [21.051, 24.963], radius: 1.5}
+      - {center: [21.878, 23.833], radius: 1.5}
+      - {center: [22.705, 22.703], radius: 1.5}
+      - {center: [23.532, 21.573], radius: 1.5}
+      - {center: [24.358, 20.444], radius: 1.5}
+      - {center: [25.185, 19.314], radius: 1.5}
+      - {center: [26.012, 18.184], radius: 1.5}
+    oracle: {waypoints: [[37.157, 34.023], [41.375, 27.0], [41.25, 24.25], [39.75, 22.0], [28.125, 13.625], [26.125, 13.125], [12.604, 16.054]], planned_length: 43.8731, driven_length: 42.9849, optimal_time: 14.3283, step_limit: 86, oracle_steps: 51, min_clearance: 3.2076, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2631, average_visibility: 6.5881, dispersion: 1.7401, characteristic_dimension: 10.301, tortuosity: 1.442, score: 0.3197}
   - name: cup-hard-009
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 88
     start: {position: [10.58, 31.125], heading: 0.383}
     target: {center: [42.207, 29.622], radius: 2.0}
     obstacles:
-      - {center: [28.442, 24.408], radius: 1.5}
-      - {center: [26.999, 24.476], radius: 1.5}
-      - {center: [25.557, 24.545], radius: 1.5}
-      - {center: [24.114, 24.614], radius: 1.5}
-      - {center: [22.671, 24.682], radius: 1.5}
-      - {center: [21.228, 24.751], radius: 1.5}
-      - {center: [19.785, 24.819], radius: 1.5}
-      - {center: [18.342, 24.888], radius: 1.5}
-      - {center: [16.9, 24.956], radius: 1.5}
-      - {center: [28.917, 34.396], radius: 1.5}
-      - {center: [27.474, 34.465], radius: 1.5}
-      - {center: [26.031, 34.534], radius: 1.5}
-      - {center: [24.589, 34.602], radius: 1.5}
-      - {center: [23.146, 34.671], radius: 1.5}
-      - {center: [21.703, 34.739], radius: 1.5}
-      - {center: [20.26, 34.808], radius: 1.5}
-      - {center: [18.817, 34.877], radius: 1.5}
-      - {center: [17.374, 34.945], radius: 1.5}
-      - {center: [29.885, 24.339], radius: 1.5}
-      - {center: [29.953, 25.766], radius: 1.5}
-      - {center: [30.021, 27.193], radius: 1.5}
-      - {center: [30.088, 28.62], radius: 1.5}
-      - {center: [30.156, 30.047], radius: 1.5}
-      - {center: [30.224, 31.474], radius: 1.5}
-      - {center: [30.292, 32.901], radius: 1.5}
-      - {center: [30.36, 34.328], radius: 1.5}
-    oracle: {waypoints: [[10.58, 31.125], [13.375, 38.0], [15.0, 39.375], [18.25, 39.875], [31.375, 39.25], [33.625, 38.125], [42.207, 29.622]], planned_length: 40.5748, driven_length: 40.4529, optimal_time: 13.4843, step_limit: 81, oracle_steps: 45, min_clearance: 3.3318, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2395, average_visibility: 6.5704, dispersion: 1.7561, characteristic_dimension: 10.2777, tortuosity: 1.2815, score: 0.3045}
+      - {center: [28.347, 22.41], radius: 1.5}
+      - {center: [26.904, 22.479], radius: 1.5}
+      - {center: [25.462, 22.547], radius: 1.5}
+      - {center: [24.019, 22.616], radius: 1.5}
+      - {center: [22.576, 22.684], radius: 1.5}
+      - {center: [21.133, 22.753], radius: 1.5}
+      - {center: [19.69, 22.822], radius: 1.5}
+      - {center: [18.247, 22.89], radius: 1.5}
+      - {center: [16.805, 22.959], radius: 1.5}
+      - {center: [29.012, 36.394], radius: 1.5}
+      - {center: [27.569, 36.463], radius: 1.5}
+      - {center: [26.126, 36.531], radius: 1.5}
+      - {center: [24.683, 36.6], radius: 1.5}
+      - {center: [23.241, 36.669], radius: 1.5}
+      - {center: [21.798, 36.737], radius: 1.5}
+      - {center: [20.355, 36.806], radius: 1.5}
+      - {center: [18.912, 36.874], radius: 1.5}
+      - {center: [17.469, 36.943], radius: 1.5}
+      - {center: [29.79, 22.341], radius: 1.5}
+      - {center: [29.856, 23.74], radius: 1.5}
+      - {center: [29.923, 25.138], radius: 1.5}
+      - {center: [29.989, 26.537], radius: 1.5}
+      - {center: [30.056, 27.935], radius: 1.5}
+      - {center: [30.122, 29.334], radius: 1.5}
+      - {center: [30.189, 30.732], radius: 1.5}
+      - {center: [30.255, 32.13], radius: 1.5}
+      - {center: [30.322, 33.529], radius: 1.5}
+      - {center: [30.388, 34.927], radius: 1.5}
+      - {center: [30.455, 36.326], radius: 1.5}
+    oracle: {waypoints: [[10.58, 31.125], [13.5, 40.0], [15.125, 41.375], [17.625, 42.0], [31.875, 41.125], [33.75, 40.125], [42.207, 29.622]], planned_length: 43.9351, driven_length: 43.5562, optimal_time: 14.5187, step_limit: 88, oracle_steps: 49, min_clearance: 3.1751, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.226, average_visibility: 6.5934, dispersion: 1.6723, characteristic_dimension: 10.2361, tortuosity: 1.3876, score: 0.315}
   - name: cup-hard-010
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 90
     start: {position: [41.09, 33.457], heading: 2.905}
     target: {center: [10.194, 32.351], radius: 2.0}
     obstacles:
-      - {center: [24.582, 37.526], radius: 1.5}
-      - {center: [26.025, 37.577], radius: 1.5}
-      - {center: [27.469, 37.629], radius: 1.5}
-      - {center: [28.912, 37.681], radius: 1.5}
-      - {center: [30.356, 37.732], radius: 1.5}
-      - {center: [31.8, 37.784], radius: 1.5}
-      - {center: [33.243, 37.836], radius: 1.5}
-      - {center: [34.687, 37.887], radius: 1.5}
-      - {center: [36.13, 37.939], radius: 1.5}
-      - {center: [24.94, 27.532], radius: 1.5}
-      - {center: [26.383, 27.584], radius: 1.5}
-      - {center: [27.827, 27.635], radius: 1.5}
-      - {center: [29.27, 27.687], radius: 1.5}
-      - {center: [30.714, 27.739], radius: 1.5}
-      - {center: [32.157, 27.79], radius: 1.5}
-      - {center: [33.601, 27.842], radius: 1.5}
-      - {center: [35.044, 27.894], radius: 1.5}
-      - {center: [36.488, 27.945], radius: 1.5}
-      - {center: [23.138, 37.474], radius: 1.5}
-      - {center: [23.189, 36.046], radius: 1.5}
-      - {center: [23.241, 34.619], radius: 1.5}
-      - {center: [23.292, 33.191], radius: 1.5}
-      - {center: [23.343, 31.763], radius: 1.5}
-      - {center: [23.394, 30.336], radius: 1.5}
-      - {center: [23.445, 28.908], radius: 1.5}
-      - {center: [23.496, 27.48], radius: 1.5}
-    oracle: {waypoints: [[41.09, 33.457], [40.5, 40.375], [38.5, 42.375], [35.25, 42.875], [22.125, 42.375], [20.5, 41.75], [10.194, 32.351]], planned_length: 41.8836, driven_length: 40.8014, optimal_time: 13.6005, step_limit: 82, oracle_steps: 48, min_clearance: 3.0129, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0623, average_visibility: 6.565, dispersion: 1.7515, characteristic_dimension: 10.0764, tortuosity: 1.3548, score: 0.3231}
+      - {center: [24.51, 39.524], radius: 1.5}
+      - {center: [25.954, 39.576], radius: 1.5}
+      - {center: [27.397, 39.628], radius: 1.5}
+      - {center: [28.841, 39.679], radius: 1.5}
+      - {center: [30.284, 39.731], radius: 1.5}
+      - {center: [31.728, 39.783], radius: 1.5}
+      - {center: [33.171, 39.834], radius: 1.5}
+      - {center: [34.615, 39.886], radius: 1.5}
+      - {center: [36.059, 39.938], radius: 1.5}
+      - {center: [25.011, 25.533], radius: 1.5}
+      - {center: [26.455, 25.585], radius: 1.5}
+      - {center: [27.898, 25.637], radius: 1.5}
+      - {center: [29.342, 25.688], radius: 1.5}
+      - {center: [30.785, 25.74], radius: 1.5}
+      - {center: [32.229, 25.792], radius: 1.5}
+      - {center: [33.672, 25.843], radius: 1.5}
+      - {center: [35.116, 25.895], radius: 1.5}
+      - {center: [36.559, 25.947], radius: 1.5}
+      - {center: [23.067, 39.473], radius: 1.5}
+      - {center: [23.117, 38.074], radius: 1.5}
+      - {center: [23.167, 36.674], radius: 1.5}
+      - {center: [23.217, 35.275], radius: 1.5}
+      - {center: [23.267, 33.876], radius: 1.5}
+      - {center: [23.317, 32.477], radius: 1.5}
+      - {center: [23.367, 31.078], radius: 1.5}
+      - {center: [23.417, 29.679], radius: 1.5}
+      - {center: [23.468, 28.28], radius: 1.5}
+      - {center: [23.518, 26.881], radius: 1.5}
+      - {center: [23.568, 25.482], radius: 1.5}
+    oracle: {waypoints: [[41.09, 33.457], [40.625, 42.0], [39.0, 44.0], [37.5, 44.75], [34.25, 44.875], [22.0, 44.375], [19.75, 43.25], [10.194, 32.351]], planned_length: 45.3328, driven_length: 44.9465, optimal_time: 14.9822, step_limit: 90, oracle_steps: 52, min_clearance: 3.2832, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1714, average_visibility: 6.495, dispersion: 2.623, characteristic_dimension: 8.563, tortuosity: 1.4663, score: 0.3817}
   - name: cup-hard-011
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 90
     start: {position: [42.27, 27.221], heading: 2.867}
     target: {center: [10.605, 27.517], radius: 2.0}
     obstacles:
-      - {center: [25.291, 32.807], radius: 1.5}
-      - {center: [26.735, 32.793], radius: 1.5}
-      - {center: [28.18, 32.78], radius: 1.5}
-      - {center: [29.624, 32.766], radius: 1.5}
-      - {center: [31.069, 32.753], radius: 1.5}
-      - {center: [32.513, 32.739], radius: 1.5}
-      - {center: [33.957, 32.726], radius: 1.5}
-      - {center: [35.402, 32.712], radius: 1.5}
-      - {center: [36.846, 32.699], radius: 1.5}
-      - {center: [25.198, 22.807], radius: 1.5}
-      - {center: [26.642, 22.794], radius: 1.5}
-      - {center: [28.086, 22.78], radius: 1.5}
-      - {center: [29.531, 22.767], radius: 1.5}
-      - {center: [30.975, 22.753], radius: 1.5}
-      - {center: [32.42, 22.74], radius: 1.5}
-      - {center: [33.864, 22.726], radius: 1.5}
-      - {center: [35.308, 22.713], radius: 1.5}
-      - {center: [36.753, 22.699], radius: 1.5}
-      - {center: [23.847, 32.82], radius: 1.5}
-      - {center: [23.833, 31.392], radius: 1.5}
-      - {center: [23.82, 29.963], radius: 1.5}
-      - {center: [23.807, 28.535], radius: 1.5}
-      - {center: [23.793, 27.106], radius: 1.5}
-      - {center: [23.78, 25.678], radius: 1.5}
-      - {center: [23.767, 24.249], radius: 1.5}
-      - {center: [23.753, 22.821], radius: 1.5}
-    oracle: {waypoints: [[42.27, 27.221], [41.125, 20.25], [39.5, 18.5], [37.5, 17.75], [23.0, 17.875], [20.5, 19.0], [10.605, 27.517]], planned_length: 41.8862, driven_length: 40.8337, optimal_time: 13.6112, step_limit: 82, oracle_steps: 48, min_clearance: 3.2069, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2127, average_visibility: 6.5773, dispersion: 1.7396, characteristic_dimension: 10.257, tortuosity: 1.3227, score: 0.3101}
+      - {center: [25.31, 34.807], radius: 1.5}
+      - {center: [26.754, 34.793], radius: 1.5}
+      - {center: [28.199, 34.78], radius: 1.5}
+      - {center: [29.643, 34.766], radius: 1.5}
+      - {center: [31.087, 34.753], radius: 1.5}
+      - {center: [32.532, 34.739], radius: 1.5}
+      - {center: [33.976, 34.726], radius: 1.5}
+      - {center: [35.42, 34.712], radius: 1.5}
+      - {center: [36.865, 34.699], radius: 1.5}
+      - {center: [25.179, 20.807], radius: 1.5}
+      - {center: [26.623, 20.794], radius: 1.5}
+      - {center: [28.068, 20.78], radius: 1.5}
+      - {center: [29.512, 20.767], radius: 1.5}
+      - {center: [30.956, 20.753], radius: 1.5}
+      - {center: [32.401, 20.74], radius: 1.5}
+      - {center: [33.845, 20.726], radius: 1.5}
+      - {center: [35.29, 20.713], radius: 1.5}
+      - {center: [36.734, 20.699], radius: 1.5}
+      - {center: [23.865, 34.82], radius: 1.5}
+      - {center: [23.852, 33.42], radius: 1.5}
+      - {center: [23.839, 32.02], radius: 1.5}
+      - {center: [23.826, 30.62], radius: 1.5}
+      - {center: [23.813, 29.22], radius: 1.5}
+      - {center: [23.8, 27.82], radius: 1.5}
+      - {center: [23.787, 26.42], radius: 1.5}
+      - {center: [23.774, 25.021], radius: 1.5}
+      - {center: [23.761, 23.621], radius: 1.5}
+      - {center: [23.748, 22.221], radius: 1.5}
+      - {center: [23.735, 20.821], radius: 1.5}
+    oracle: {waypoints: [[42.27, 27.221], [41.125, 18.25], [39.25, 16.375], [37.5, 15.75], [23.0, 15.875], [20.5, 17.0], [10.605, 27.517]], planned_length: 45.2359, driven_length: 44.6458, optimal_time: 14.8819, step_limit: 90, oracle_steps: 52, min_clearance: 3.1901, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1664, average_visibility: 6.5968, dispersion: 1.6813, characteristic_dimension: 10.1915, tortuosity: 1.4285, score: 0.3222}
   - name: cup-hard-012
     dim: 2
     family: cup
     tier: hard
-    step_limit: 88
+    step_limit: 95
     start: {position: [40.181, 17.844], heading: 2.749}
     target: {center: [9.738, 32.175], radius: 2.0}
     obstacles:
-      - {center: [26.538, 29.92], radius: 1.5}
-      - {center: [27.845, 29.305], radius: 1.5}
-      - {center: [29.152, 28.69], radius: 1.5}
-      - {center: [30.459, 28.074], radius: 1.5}
-      - {center: [31.765, 27.459], radius: 1.5}
-      - {center: [33.072, 26.844], radius: 1.5}
-      - {center: [34.379, 26.229], radius: 1.5}
-      - {center: [35.686, 25.613], radius: 1.5}
-      - {center: [36.993, 24.998], radius: 1.5}
-      - {center: [22.279, 20.872], radius: 1.5}
-      - {center: [23.586, 20.257], radius: 1.5}
-      - {center: [24.892, 19.642], radius: 1.5}
-      - {center: [26.199, 19.027], radius: 1.5}
-      - {center: [27.506, 18.412], radius: 1.5}
-      - {center: [28.813, 17.796], radius: 1.5}
-      - {center: [30.12, 17.181], radius: 1.5}
-      - {center: [31.427, 16.566], radius: 1.5}
-      - {center: [32.734, 15.951], radius: 1.5}
-      - {center: [25.231, 30.535], radius: 1.5}
-      - {center: [24.623, 29.243], radius: 1.5}
-      - {center: [24.014, 27.95], radius: 1.5}
-      - {center: [23.406, 26.658], radius: 1.5}
-      - {center: [22.797, 25.365], radius: 1.5}
-      - {center: [22.189, 24.073], radius: 1.5}
-      - {center: [21.58, 22.78], radius: 1.5}
-      - {center: [20.972, 21.488], radius: 1.5}
-    oracle: {waypoints: [[40.181, 17.844], [35.25, 11.625], [33.5, 11.0], [31.375, 11.125], [18.125, 17.375], [9.625, 27.875], [9.738, 32.175]], planned_length: 44.3844, driven_length: 43.8098, optimal_time: 14.6033, step_limit: 88, oracle_steps: 51, min_clearance: 3.1565, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1608, average_visibility: 6.612, dispersion: 1.6089, characteristic_dimension: 10.1802, tortuosity: 1.3191, score: 0.3087}
+      - {center: [27.39, 31.73], radius: 1.5}
+      - {center: [28.697, 31.114], radius: 1.5}
+      - {center: [30.004, 30.499], radius: 1.5}
+      - {center: [31.31, 29.884], radius: 1.5}
+      - {center: [32.617, 29.269], radius: 1.5}
+      - {center: [33.924, 28.653], radius: 1.5}
+      - {center: [35.231, 28.038], radius: 1.5}
+      - {center: [36.538, 27.423], radius: 1.5}
+      - {center: [37.845, 26.808], radius: 1.5}
+      - {center: [21.427, 19.063], radius: 1.5}
+      - {center: [22.734, 18.448], radius: 1.5}
+      - {center: [24.041, 17.832], radius: 1.5}
+      - {center: [25.347, 17.217], radius: 1.5}
+      - {center: [26.654, 16.602], radius: 1.5}
+      - {center: [27.961, 15.987], radius: 1.5}
+      - {center: [29.268, 15.372], radius: 1.5}
+      - {center: [30.575, 14.756], radius: 1.5}
+      - {center: [31.882, 14.141], radius: 1.5}
+      - {center: [26.083, 32.345], radius: 1.5}
+      - {center: [25.487, 31.078], radius: 1.5}
+      - {center: [24.89, 29.811], radius: 1.5}
+      - {center: [24.294, 28.545], radius: 1.5}
+      - {center: [23.698, 27.278], radius: 1.5}
+      - {center: [23.101, 26.011], radius: 1.5}
+      - {center: [22.505, 24.745], radius: 1.5}
+      - {center: [21.909, 23.478], radius: 1.5}
+      - {center: [21.313, 22.211], radius: 1.5}
+      - {center: [20.716, 20.945], radius: 1.5}
+      - {center: [20.12, 19.678], radius: 1.5}
+    oracle: {waypoints: [[40.181, 17.844], [34.875, 10.125], [33.0, 9.25], [30.25, 9.375], [17.0, 15.75], [9.625, 26.375], [9.738, 32.175]], planned_length: 47.6274, driven_length: 47.4989, optimal_time: 15.833, step_limit: 95, oracle_steps: 55, min_clearance: 3.1465, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2415, average_visibility: 6.6335, dispersion: 1.5312, characteristic_dimension: 10.3018, tortuosity: 1.4155, score: 0.3114}
   - name: cup-hard-013
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 92
     start: {position: [19.005, 39.141], heading: -0.746}
     target: {center: [29.676, 8.799], radius: 2.0}
     obstacles:
-      - {center: [20.408, 21.77], radius: 1.5}
-      - {center: [19.929, 23.132], radius: 1.5}
-      - {center: [19.45, 24.495], radius: 1.5}
-      - {center: [18.971, 25.858], radius: 1.5}
-      - {center: [18.492, 27.22], radius: 1.5}
-      - {center: [18.012, 28.583], radius: 1.5}
-      - {center: [17.533, 29.946], radius: 1.5}
-      - {center: [17.054, 31.308], radius: 1.5}
-      - {center: [16.575, 32.671], radius: 1.5}
-      - {center: [29.842, 25.088], radius: 1.5}
-      - {center: [29.363, 26.45], radius: 1.5}
-      - {center: [28.884, 27.813], radius: 1.5}
-      - {center: [28.404, 29.176], radius: 1.5}
-      - {center: [27.925, 30.538], radius: 1.5}
-      - {center: [27.446, 31.901], radius: 1.5}
-      - {center: [26.967, 33.263], radius: 1.5}
-      - {center: [26.487, 34.626], radius: 1.5}
-      - {center: [26.008, 35.989], radius: 1.5}
-      - {center: [20.888, 20.407], radius: 1.5}
-      - {center: [22.235, 20.881], radius: 1.5}
-      - {center: [23.583, 21.355], radius: 1.5}
-      - {center: [24.931, 21.829], radius: 1.5}
-      - {center: [26.278, 22.303], radius: 1.5}
-      - {center: [27.626, 22.777], radius: 1.5}
-      - {center: [28.974, 23.251], radius: 1.5}
-      - {center: [30.321, 23.725], radius: 1.5}
-    oracle: {waypoints: [[19.005, 39.141], [13.5, 36.625], [13.25, 36.375], [12.875, 36.0], [12.125, 35.0], [11.625, 31.875], [16.625, 17.75], [28.375, 8.875], [29.676, 8.799]], planned_length: 42.3635, driven_length: 41.6492, optimal_time: 13.8831, step_limit: 84, oracle_steps: 50, min_clearance: 3.1351, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1896, average_visibility: 6.5776, dispersion: 1.7193, characteristic_dimension: 10.2207, tortuosity: 1.3171, score: 0.3105}
+      - {center: [18.522, 21.106], radius: 1.5}
+      - {center: [18.043, 22.469], radius: 1.5}
+      - {center: [17.563, 23.831], radius: 1.5}
+      - {center: [17.084, 25.194], radius: 1.5}
+      - {center: [16.605, 26.557], radius: 1.5}
+      - {center: [16.126, 27.919], radius: 1.5}
+      - {center: [15.646, 29.282], radius: 1.5}
+      - {center: [15.167, 30.645], radius: 1.5}
+      - {center: [14.688, 32.007], radius: 1.5}
+      - {center: [31.729, 25.751], radius: 1.5}
+      - {center: [31.25, 27.114], radius: 1.5}
+      - {center: [30.77, 28.476], radius: 1.5}
+      - {center: [30.291, 29.839], radius: 1.5}
+      - {center: [29.812, 31.202], radius: 1.5}
+      - {center: [29.333, 32.564], radius: 1.5}
+      - {center: [28.853, 33.927], radius: 1.5}
+      - {center: [28.374, 35.29], radius: 1.5}
+      - {center: [27.895, 36.652], radius: 1.5}
+      - {center: [19.001, 19.744], radius: 1.5}
+      - {center: [20.322, 20.208], radius: 1.5}
+      - {center: [21.642, 20.673], radius: 1.5}
+      - {center: [22.963, 21.137], radius: 1.5}
+      - {center: [24.284, 21.602], radius: 1.5}
+      - {center: [25.604, 22.066], radius: 1.5}
+      - {center: [26.925, 22.531], radius: 1.5}
+      - {center: [28.246, 22.995], radius: 1.5}
+      - {center: [29.567, 23.46], radius: 1.5}
+      - {center: [30.887, 23.924], radius: 1.5}
+      - {center: [32.208, 24.389], radius: 1.5}
+    oracle: {waypoints: [[19.005, 39.141], [12.0, 36.25], [10.5, 34.75], [9.625, 32.375], [9.875, 30.625], [14.625, 17.25], [24.875, 8.875], [29.676, 8.799]], planned_length: 46.2297, driven_length: 45.5105, optimal_time: 15.1702, step_limit: 92, oracle_steps: 55, min_clearance: 3.2732, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2001, average_visibility: 6.6224, dispersion: 1.5699, characteristic_dimension: 10.2174, tortuosity: 1.4373, score: 0.3178}
   - name: cup-hard-014
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 89
     start: {position: [34.856, 38.826], heading: -2.049}
     target: {center: [17.002, 10.956], radius: 2.0}
     obstacles:
-      - {center: [20.989, 25.462], radius: 1.5}
-      - {center: [21.768, 26.679], radius: 1.5}
-      - {center: [22.547, 27.895], radius: 1.5}
-      - {center: [23.326, 29.111], radius: 1.5}
-      - {center: [24.106, 30.327], radius: 1.5}
-      - {center: [24.885, 31.544], radius: 1.5}
-      - {center: [25.664, 32.76], radius: 1.5}
-      - {center: [26.443, 33.976], radius: 1.5}
-      - {center: [27.222, 35.193], radius: 1.5}
-      - {center: [29.409, 20.068], radius: 1.5}
-      - {center: [30.189, 21.284], radius: 1.5}
-      - {center: [30.968, 22.501], radius: 1.5}
-      - {center: [31.747, 23.717], radius: 1.5}
-      - {center: [32.526, 24.933], radius: 1.5}
-      - {center: [33.305, 26.15], radius: 1.5}
-      - {center: [34.084, 27.366], radius: 1.5}
-      - {center: [34.864, 28.582], radius: 1.5}
-      - {center: [35.643, 29.798], radius: 1.5}
-      - {center: [20.21, 24.246], radius: 1.5}
-      - {center: [21.413, 23.475], radius: 1.5}
-      - {center: [22.616, 22.705], radius: 1.5}
-      - {center: [23.819, 21.934], radius: 1.5}
-      - {center: [25.022, 21.164], radius: 1.5}
-      - {center: [26.224, 20.393], radius: 1.5}
-      - {center: [27.427, 19.622], radius: 1.5}
-      - {center: [28.63, 18.852], radius: 1.5}
-    oracle: {waypoints: [[34.856, 38.826], [26.375, 40.125], [24.125, 39.125], [17.125, 28.875], [15.125, 24.375], [17.002, 10.956]], planned_length: 41.9284, driven_length: 40.9316, optimal_time: 13.6439, step_limit: 82, oracle_steps: 47, min_clearance: 3.2162, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1992, average_visibility: 6.5871, dispersion: 1.6923, characteristic_dimension: 10.2013, tortuosity: 1.2668, score: 0.3035}
+      - {center: [19.305, 26.541], radius: 1.5}
+      - {center: [20.084, 27.757], radius: 1.5}
+      - {center: [20.863, 28.974], radius: 1.5}
+      - {center: [21.642, 30.19], radius: 1.5}
+      - {center: [22.422, 31.406], radius: 1.5}
+      - {center: [23.201, 32.623], radius: 1.5}
+      - {center: [23.98, 33.839], radius: 1.5}
+      - {center: [24.759, 35.055], radius: 1.5}
+      - {center: [25.538, 36.271], radius: 1.5}
+      - {center: [31.094, 18.989], radius: 1.5}
+      - {center: [31.873, 20.206], radius: 1.5}
+      - {center: [32.652, 21.422], radius: 1.5}
+      - {center: [33.431, 22.638], radius: 1.5}
+      - {center: [34.21, 23.855], radius: 1.5}
+      - {center: [34.989, 25.071], radius: 1.5}
+      - {center: [35.768, 26.287], radius: 1.5}
+      - {center: [36.548, 27.503], radius: 1.5}
+      - {center: [37.327, 28.72], radius: 1.5}
+      - {center: [18.526, 25.325], radius: 1.5}
+      - {center: [19.705, 24.57], radius: 1.5}
+      - {center: [20.884, 23.814], radius: 1.5}
+      - {center: [22.062, 23.059], radius: 1.5}
+      - {center: [23.241, 22.304], radius: 1.5}
+      - {center: [24.42, 21.549], radius: 1.5}
+      - {center: [25.599, 20.794], radius: 1.5}
+      - {center: [26.778, 20.039], radius: 1.5}
+      - {center: [27.957, 19.283], radius: 1.5}
+      - {center: [29.136, 18.528], radius: 1.5}
+      - {center: [30.314, 17.773], radius: 1.5}
+    oracle: {waypoints: [[34.856, 38.826], [25.0, 41.25], [23.0, 40.625], [17.125, 32.875], [13.5, 25.875], [13.75, 23.75], [17.002, 10.956]], planned_length: 45.1936, driven_length: 44.0514, optimal_time: 14.6838, step_limit: 89, oracle_steps: 51, min_clearance: 3.3608, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1531, average_visibility: 6.6096, dispersion: 1.6374, characteristic_dimension: 10.1826, tortuosity: 1.3654, score: 0.3149}
   - name: cup-hard-015
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 90
     start: {position: [38.271, 35.31], heading: -2.729}
     target: {center: [11.44, 17.182], radius: 2.0}
     obstacles:
-      - {center: [19.999, 29.194], radius: 1.5}
-      - {center: [21.196, 30.002], radius: 1.5}
-      - {center: [22.393, 30.811], radius: 1.5}
-      - {center: [23.59, 31.62], radius: 1.5}
-      - {center: [24.786, 32.428], radius: 1.5}
-      - {center: [25.983, 33.237], radius: 1.5}
-      - {center: [27.18, 34.045], radius: 1.5}
-      - {center: [28.377, 34.854], radius: 1.5}
-      - {center: [29.574, 35.663], radius: 1.5}
-      - {center: [25.597, 20.908], radius: 1.5}
-      - {center: [26.794, 21.716], radius: 1.5}
-      - {center: [27.991, 22.525], radius: 1.5}
-      - {center: [29.188, 23.333], radius: 1.5}
-      - {center: [30.385, 24.142], radius: 1.5}
-      - {center: [31.582, 24.951], radius: 1.5}
-      - {center: [32.779, 25.759], radius: 1.5}
-      - {center: [33.975, 26.568], radius: 1.5}
-      - {center: [35.172, 27.377], radius: 1.5}
-      - {center: [18.802, 28.385], radius: 1.5}
-      - {center: [19.602, 27.201], radius: 1.5}
-      - {center: [20.402, 26.018], radius: 1.5}
-      - {center: [21.201, 24.834], radius: 1.5}
-      - {center: [22.001, 23.65], radius: 1.5}
-      - {center: [22.801, 22.466], radius: 1.5}
-      - {center: [23.601, 21.283], radius: 1.5}
-      - {center: [24.4, 20.099], radius: 1.5}
-    oracle: {waypoints: [[38.271, 35.31], [40.125, 26.625], [39.375, 24.625], [30.125, 17.125], [23.875, 15.125], [11.44, 17.182]], planned_length: 42.0914, driven_length: 41.6914, optimal_time: 13.8971, step_limit: 84, oracle_steps: 48, min_clearance: 3.2067, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.078, average_visibility: 6.6152, dispersion: 1.7176, characteristic_dimension: 10.0895, tortuosity: 1.2999, score: 0.3138}
+      - {center: [18.879, 30.851], radius: 1.5}
+      - {center: [20.076, 31.66], radius: 1.5}
+      - {center: [21.273, 32.468], radius: 1.5}
+      - {center: [22.47, 33.277], radius: 1.5}
+      - {center: [23.667, 34.085], radius: 1.5}
+      - {center: [24.864, 34.894], radius: 1.5}
+      - {center: [26.061, 35.703], radius: 1.5}
+      - {center: [27.257, 36.511], radius: 1.5}
+      - {center: [28.454, 37.32], radius: 1.5}
+      - {center: [26.717, 19.25], radius: 1.5}
+      - {center: [27.914, 20.059], radius: 1.5}
+      - {center: [29.111, 20.868], radius: 1.5}
+      - {center: [30.308, 21.676], radius: 1.5}
+      - {center: [31.504, 22.485], radius: 1.5}
+      - {center: [32.701, 23.294], radius: 1.5}
+      - {center: [33.898, 24.102], radius: 1.5}
+      - {center: [35.095, 24.911], radius: 1.5}
+      - {center: [36.292, 25.719], radius: 1.5}
+      - {center: [17.682, 30.042], radius: 1.5}
+      - {center: [18.466, 28.882], radius: 1.5}
+      - {center: [19.25, 27.722], radius: 1.5}
+      - {center: [20.034, 26.562], radius: 1.5}
+      - {center: [20.817, 25.402], radius: 1.5}
+      - {center: [21.601, 24.242], radius: 1.5}
+      - {center: [22.385, 23.082], radius: 1.5}
+      - {center: [23.169, 21.922], radius: 1.5}
+      - {center: [23.953, 20.762], radius: 1.5}
+      - {center: [24.736, 19.602], radius: 1.5}
+      - {center: [25.52, 18.442], radius: 1.5}
+    oracle: {waypoints: [[38.271, 35.31], [41.375, 25.875], [41.0, 24.0], [40.125, 22.5], [33.125, 17.125], [26.375, 13.5], [24.125, 13.625], [11.44, 17.182]], planned_length: 45.4963, driven_length: 44.6355, optimal_time: 14.8785, step_limit: 90, oracle_steps: 51, min_clearance: 3.4229, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2584, average_visibility: 6.6265, dispersion: 1.6393, characteristic_dimension: 10.2762, tortuosity: 1.405, score: 0.3131}
   - name: cup-hard-016
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 89
     start: {position: [15.975, 11.69], heading: 1.504}
     target: {center: [31.174, 39.44], radius: 2.0}
     obstacles:
-      - {center: [29.551, 25.538], radius: 1.5}
-      - {center: [28.857, 24.272], radius: 1.5}
-      - {center: [28.163, 23.005], radius: 1.5}
-      - {center: [27.469, 21.738], radius: 1.5}
-      - {center: [26.775, 20.471], radius: 1.5}
-      - {center: [26.081, 19.204], radius: 1.5}
-      - {center: [25.387, 17.937], radius: 1.5}
-      - {center: [24.693, 16.67], radius: 1.5}
-      - {center: [23.999, 15.404], radius: 1.5}
-      - {center: [20.78, 30.342], radius: 1.5}
-      - {center: [20.086, 29.075], radius: 1.5}
-      - {center: [19.392, 27.809], radius: 1.5}
-      - {center: [18.698, 26.542], radius: 1.5}
-      - {center: [18.004, 25.275], radius: 1.5}
-      - {center: [17.311, 24.008], radius: 1.5}
-      - {center: [16.617, 22.741], radius: 1.5}
-      - {center: [15.923, 21.474], radius: 1.5}
-      - {center: [15.229, 20.207], radius: 1.5}
-      - {center: [30.244, 26.805], radius: 1.5}
-      - {center: [28.992, 27.492], radius: 1.5}
-      - {center: [27.739, 28.178], radius: 1.5}
-      - {center: [26.486, 28.864], radius: 1.5}
-      - {center: [25.233, 29.55], radius: 1.5}
-      - {center: [23.98, 30.237], radius: 1.5}
-      - {center: [22.727, 30.923], radius: 1.5}
-      - {center: [21.474, 31.609], radius: 1.5}
-    oracle: {waypoints: [[15.975, 11.69], [10.625, 18.25], [10.25, 20.875], [12.125, 25.0], [17.75, 35.0], [26.125, 39.375], [31.174, 39.44]], planned_length: 41.6196, driven_length: 41.1763, optimal_time: 13.7254, step_limit: 83, oracle_steps: 46, min_clearance: 3.3671, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2302, average_visibility: 6.5879, dispersion: 1.7024, characteristic_dimension: 10.2428, tortuosity: 1.3154, score: 0.3077}
+      - {center: [31.305, 24.578], radius: 1.5}
+      - {center: [30.611, 23.311], radius: 1.5}
+      - {center: [29.917, 22.044], radius: 1.5}
+      - {center: [29.223, 20.777], radius: 1.5}
+      - {center: [28.529, 19.51], radius: 1.5}
+      - {center: [27.835, 18.243], radius: 1.5}
+      - {center: [27.141, 16.977], radius: 1.5}
+      - {center: [26.447, 15.71], radius: 1.5}
+      - {center: [25.754, 14.443], radius: 1.5}
+      - {center: [19.026, 31.303], radius: 1.5}
+      - {center: [18.332, 30.036], radius: 1.5}
+      - {center: [17.638, 28.769], radius: 1.5}
+      - {center: [16.944, 27.503], radius: 1.5}
+      - {center: [16.25, 26.236], radius: 1.5}
+      - {center: [15.556, 24.969], radius: 1.5}
+      - {center: [14.863, 23.702], radius: 1.5}
+      - {center: [14.169, 22.435], radius: 1.5}
+      - {center: [13.475, 21.168], radius: 1.5}
+      - {center: [31.999, 25.845], radius: 1.5}
+      - {center: [30.771, 26.517], radius: 1.5}
+      - {center: [29.543, 27.19], radius: 1.5}
+      - {center: [28.315, 27.862], radius: 1.5}
+      - {center: [27.087, 28.535], radius: 1.5}
+      - {center: [25.859, 29.207], radius: 1.5}
+      - {center: [24.631, 29.88], radius: 1.5}
+      - {center: [23.403, 30.552], radius: 1.5}
+      - {center: [22.176, 31.225], radius: 1.5}
+      - {center: [20.948, 31.897], radius: 1.5}
+      - {center: [19.72, 32.57], radius: 1.5}
+    oracle: {waypoints: [[15.975, 11.69], [9.125, 18.625], [8.5, 20.625], [8.875, 23.25], [16.0, 36.0], [23.125, 39.375], [31.174, 39.44]], planned_length: 45.0336, driven_length: 44.2671, optimal_time: 14.7557, step_limit: 89, oracle_steps: 50, min_clearance: 3.1921, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1935, average_visibility: 6.616, dispersion: 1.6154, characteristic_dimension: 10.1972, tortuosity: 1.4233, score: 0.3184}
   - name: cup-hard-017
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 86
     start: {position: [38.145, 32.52], heading: -2.84}
     target: {center: [11.509, 14.706], radius: 2.0}
     obstacles:
-      - {center: [19.487, 27.34], radius: 1.5}
-      - {center: [20.687, 28.143], radius: 1.5}
-      - {center: [21.888, 28.946], radius: 1.5}
-      - {center: [23.089, 29.749], radius: 1.5}
-      - {center: [24.29, 30.552], radius: 1.5}
-      - {center: [25.49, 31.355], radius: 1.5}
-      - {center: [26.691, 32.158], radius: 1.5}
-      - {center: [27.892, 32.961], radius: 1.5}
-      - {center: [29.092, 33.764], radius: 1.5}
-      - {center: [25.046, 19.027], radius: 1.5}
-      - {center: [26.246, 19.83], radius: 1.5}
-      - {center: [27.447, 20.633], radius: 1.5}
-      - {center: [28.648, 21.436], radius: 1.5}
-      - {center: [29.849, 22.239], radius: 1.5}
-      - {center: [31.049, 23.042], radius: 1.5}
-      - {center: [32.25, 23.845], radius: 1.5}
-      - {center: [33.451, 24.648], radius: 1.5}
-      - {center: [34.651, 25.451], radius: 1.5}
-      - {center: [18.286, 26.537], radius: 1.5}
-      - {center: [19.08, 25.349], radius: 1.5}
-      - {center: [19.874, 24.162], radius: 1.5}
-      - {center: [20.668, 22.974], radius: 1.5}
-      - {center: [21.463, 21.787], radius: 1.5}
-      - {center: [22.257, 20.599], radius: 1.5}
-      - {center: [23.051, 19.412], radius: 1.5}
-      - {center: [23.845, 18.224], radius: 1.5}
-    oracle: {waypoints: [[38.145, 32.52], [39.625, 24.875], [38.875, 22.75], [27.875, 14.625], [23.125, 13.25], [11.509, 14.706]], planned_length: 40.3677, driven_length: 39.836, optimal_time: 13.2787, step_limit: 80, oracle_steps: 46, min_clearance: 3.1853, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0783, average_visibility: 6.5701, dispersion: 1.7423, characteristic_dimension: 10.0988, tortuosity: 1.2598, score: 0.3106}
+      - {center: [18.375, 29.002], radius: 1.5}
+      - {center: [19.576, 29.805], radius: 1.5}
+      - {center: [20.776, 30.608], radius: 1.5}
+      - {center: [21.977, 31.411], radius: 1.5}
+      - {center: [23.178, 32.214], radius: 1.5}
+      - {center: [24.378, 33.017], radius: 1.5}
+      - {center: [25.579, 33.82], radius: 1.5}
+      - {center: [26.78, 34.623], radius: 1.5}
+      - {center: [27.98, 35.426], radius: 1.5}
+      - {center: [26.158, 17.365], radius: 1.5}
+      - {center: [27.358, 18.168], radius: 1.5}
+      - {center: [28.559, 18.971], radius: 1.5}
+      - {center: [29.76, 19.774], radius: 1.5}
+      - {center: [30.96, 20.577], radius: 1.5}
+      - {center: [32.161, 21.38], radius: 1.5}
+      - {center: [33.362, 22.183], radius: 1.5}
+      - {center: [34.562, 22.986], radius: 1.5}
+      - {center: [35.763, 23.789], radius: 1.5}
+      - {center: [17.174, 28.199], radius: 1.5}
+      - {center: [17.953, 27.036], radius: 1.5}
+      - {center: [18.731, 25.872], radius: 1.5}
+      - {center: [19.509, 24.708], radius: 1.5}
+      - {center: [20.287, 23.544], radius: 1.5}
+      - {center: [21.066, 22.381], radius: 1.5}
+      - {center: [21.844, 21.217], radius: 1.5}
+      - {center: [22.622, 20.053], radius: 1.5}
+      - {center: [23.4, 18.889], radius: 1.5}
+      - {center: [24.179, 17.726], radius: 1.5}
+      - {center: [24.957, 16.562], radius: 1.5}
+    oracle: {waypoints: [[38.145, 32.52], [40.75, 23.375], [40.0, 21.125], [31.375, 14.625], [25.75, 11.625], [11.509, 14.706]], planned_length: 43.626, driven_length: 42.6279, optimal_time: 14.2093, step_limit: 86, oracle_steps: 50, min_clearance: 3.2336, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1578, average_visibility: 6.5788, dispersion: 1.6932, characteristic_dimension: 10.2076, tortuosity: 1.3614, score: 0.3161}
   - name: cup-hard-018
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 91
     start: {position: [38.991, 30.534], heading: -2.241}
     target: {center: [10.47, 14.918], radius: 2.0}
     obstacles:
-      - {center: [21.139, 27.053], radius: 1.5}
-      - {center: [22.406, 27.746], radius: 1.5}
-      - {center: [23.673, 28.44], radius: 1.5}
-      - {center: [24.94, 29.134], radius: 1.5}
-      - {center: [26.207, 29.827], radius: 1.5}
-      - {center: [27.474, 30.521], radius: 1.5}
-      - {center: [28.741, 31.215], radius: 1.5}
-      - {center: [30.008, 31.909], radius: 1.5}
-      - {center: [31.275, 32.602], radius: 1.5}
-      - {center: [25.941, 18.281], radius: 1.5}
-      - {center: [27.208, 18.975], radius: 1.5}
-      - {center: [28.475, 19.669], radius: 1.5}
-      - {center: [29.742, 20.362], radius: 1.5}
-      - {center: [31.009, 21.056], radius: 1.5}
-      - {center: [32.276, 21.75], radius: 1.5}
-      - {center: [33.543, 22.443], radius: 1.5}
-      - {center: [34.81, 23.137], radius: 1.5}
-      - {center: [36.077, 23.831], radius: 1.5}
-      - {center: [19.872, 26.359], radius: 1.5}
-      - {center: [20.558, 25.106], radius: 1.5}
-      - {center: [21.244, 23.853], radius: 1.5}
-      - {center: [21.93, 22.6], radius: 1.5}
-      - {center: [22.616, 21.347], radius: 1.5}
-      - {center: [23.302, 20.094], radius: 1.5}
-      - {center: [23.988, 18.841], radius: 1.5}
-      - {center: [24.674, 17.588], radius: 1.5}
-    oracle: {waypoints: [[38.991, 30.534], [41.125, 24.125], [40.875, 22.375], [39.75, 20.375], [31.125, 14.875], [24.0, 12.625], [10.47, 14.918]], planned_length: 42.2416, driven_length: 41.6467, optimal_time: 13.8822, step_limit: 84, oracle_steps: 47, min_clearance: 3.1481, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0311, average_visibility: 6.6078, dispersion: 1.7176, characteristic_dimension: 10.0461, tortuosity: 1.2991, score: 0.3164}
+      - {center: [20.178, 28.807], radius: 1.5}
+      - {center: [21.445, 29.501], radius: 1.5}
+      - {center: [22.712, 30.194], radius: 1.5}
+      - {center: [23.979, 30.888], radius: 1.5}
+      - {center: [25.246, 31.582], radius: 1.5}
+      - {center: [26.513, 32.275], radius: 1.5}
+      - {center: [27.78, 32.969], radius: 1.5}
+      - {center: [29.047, 33.663], radius: 1.5}
+      - {center: [30.314, 34.356], radius: 1.5}
+      - {center: [26.902, 16.527], radius: 1.5}
+      - {center: [28.169, 17.221], radius: 1.5}
+      - {center: [29.436, 17.914], radius: 1.5}
+      - {center: [30.703, 18.608], radius: 1.5}
+      - {center: [31.97, 19.302], radius: 1.5}
+      - {center: [33.237, 19.996], radius: 1.5}
+      - {center: [34.504, 20.689], radius: 1.5}
+      - {center: [35.771, 21.383], radius: 1.5}
+      - {center: [37.038, 22.077], radius: 1.5}
+      - {center: [18.911, 28.113], radius: 1.5}
+      - {center: [19.584, 26.885], radius: 1.5}
+      - {center: [20.256, 25.657], radius: 1.5}
+      - {center: [20.928, 24.429], radius: 1.5}
+      - {center: [21.601, 23.201], radius: 1.5}
+      - {center: [22.273, 21.973], radius: 1.5}
+      - {center: [22.945, 20.745], radius: 1.5}
+      - {center: [23.618, 19.517], radius: 1.5}
+      - {center: [24.29, 18.289], radius: 1.5}
+      - {center: [24.962, 17.061], radius: 1.5}
+      - {center: [25.635, 15.833], radius: 1.5}
+    oracle: {waypoints: [[38.991, 30.534], [42.0, 22.75], [41.625, 20.0], [39.375, 17.625], [27.0, 11.0], [24.875, 10.875], [10.47, 14.918]], planned_length: 45.5194, driven_length: 45.0571, optimal_time: 15.019, step_limit: 91, oracle_steps: 51, min_clearance: 3.2252, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2591, average_visibility: 6.6077, dispersion: 1.6304, characteristic_dimension: 10.2616, tortuosity: 1.3999, score: 0.3131}
   - name: cup-hard-019
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 87
     start: {position: [9.533, 30.415], heading: 0.072}
     target: {center: [38.814, 21.629], radius: 2.0}
     obstacles:
-      - {center: [25.574, 21.23], radius: 1.5}
-      - {center: [24.191, 21.646], radius: 1.5}
-      - {center: [22.807, 22.061], radius: 1.5}
-      - {center: [21.424, 22.476], radius: 1.5}
-      - {center: [20.04, 22.891], radius: 1.5}
-      - {center: [18.657, 23.306], radius: 1.5}
-      - {center: [17.273, 23.721], radius: 1.5}
-      - {center: [15.89, 24.136], radius: 1.5}
-      - {center: [14.506, 24.552], radius: 1.5}
-      - {center: [28.448, 30.809], radius: 1.5}
-      - {center: [27.065, 31.224], radius: 1.5}
-      - {center: [25.681, 31.639], radius: 1.5}
-      - {center: [24.298, 32.054], radius: 1.5}
-      - {center: [22.914, 32.469], radius: 1.5}
-      - {center: [21.531, 32.884], radius: 1.5}
-      - {center: [20.147, 33.299], radius: 1.5}
-      - {center: [18.764, 33.715], radius: 1.5}
-      - {center: [17.38, 34.13], radius: 1.5}
-      - {center: [26.958, 20.815], radius: 1.5}
-      - {center: [27.368, 22.184], radius: 1.5}
-      - {center: [27.779, 23.552], radius: 1.5}
-      - {center: [28.189, 24.92], radius: 1.5}
-      - {center: [28.6, 26.288], radius: 1.5}
-      - {center: [29.011, 27.657], radius: 1.5}
-      - {center: [29.421, 29.025], radius: 1.5}
-      - {center: [29.832, 30.393], radius: 1.5}
-    oracle: {waypoints: [[9.533, 30.415], [9.875, 22.625], [11.75, 20.375], [20.125, 17.625], [27.125, 15.75], [29.0, 16.25], [38.814, 21.629]], planned_length: 39.92, driven_length: 39.0221, optimal_time: 13.0074, step_limit: 79, oracle_steps: 46, min_clearance: 3.2831, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2119, average_visibility: 6.5552, dispersion: 1.8012, characteristic_dimension: 10.2151, tortuosity: 1.3058, score: 0.3111}
+      - {center: [24.999, 19.315], radius: 1.5}
+      - {center: [23.616, 19.73], radius: 1.5}
+      - {center: [22.232, 20.145], radius: 1.5}
+      - {center: [20.849, 20.56], radius: 1.5}
+      - {center: [19.465, 20.975], radius: 1.5}
+      - {center: [18.082, 21.391], radius: 1.5}
+      - {center: [16.698, 21.806], radius: 1.5}
+      - {center: [15.315, 22.221], radius: 1.5}
+      - {center: [13.931, 22.636], radius: 1.5}
+      - {center: [29.023, 32.724], radius: 1.5}
+      - {center: [27.64, 33.139], radius: 1.5}
+      - {center: [26.256, 33.554], radius: 1.5}
+      - {center: [24.873, 33.97], radius: 1.5}
+      - {center: [23.489, 34.385], radius: 1.5}
+      - {center: [22.106, 34.8], radius: 1.5}
+      - {center: [20.722, 35.215], radius: 1.5}
+      - {center: [19.339, 35.63], radius: 1.5}
+      - {center: [17.955, 36.045], radius: 1.5}
+      - {center: [26.383, 18.9], radius: 1.5}
+      - {center: [26.785, 20.241], radius: 1.5}
+      - {center: [27.188, 21.582], radius: 1.5}
+      - {center: [27.59, 22.922], radius: 1.5}
+      - {center: [27.992, 24.263], radius: 1.5}
+      - {center: [28.395, 25.604], radius: 1.5}
+      - {center: [28.797, 26.945], radius: 1.5}
+      - {center: [29.199, 28.286], radius: 1.5}
+      - {center: [29.602, 29.627], radius: 1.5}
+      - {center: [30.004, 30.968], radius: 1.5}
+      - {center: [30.407, 32.309], radius: 1.5}
+    oracle: {waypoints: [[9.533, 30.415], [9.125, 21.25], [10.25, 19.25], [12.375, 17.875], [25.875, 13.875], [27.875, 14.125], [38.814, 21.629]], planned_length: 43.361, driven_length: 43.2299, optimal_time: 14.41, step_limit: 87, oracle_steps: 51, min_clearance: 3.2532, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2407, average_visibility: 6.582, dispersion: 1.7257, characteristic_dimension: 10.2428, tortuosity: 1.4184, score: 0.3191}
   - name: cup-hard-020
     dim: 2
     family: cup
     tier: hard
-    step_limit: 77
+    step_limit: 84
     start: {position: [22.988, 39.436], heading: -1.697}
     target: {center: [32.448, 9.901], radius: 2.0}
     obstacles:
-      - {center: [22.64, 19.867], radius: 1.5}
-      - {center: [22.199, 21.243], radius: 1.5}
-      - {center: [21.759, 22.619], radius: 1.5}
-      - {center: [21.318, 23.994], radius: 1.5}
-      - {center: [20.877, 25.37], radius: 1.5}
-      - {center: [20.437, 26.745], radius: 1.5}
-      - {center: [19.996, 28.121], radius: 1.5}
-      - {center: [19.556, 29.497], radius: 1.5}
-      - {center: [19.115, 30.872], radius: 1.5}
-      - {center: [32.163, 22.918], radius: 1.5}
-      - {center: [31.723, 24.293], radius: 1.5}
-      - {center: [31.282, 25.669], radius: 1.5}
-      - {center: [30.841, 27.044], radius: 1.5}
-      - {center: [30.401, 28.42], radius: 1.5}
-      - {center: [29.96, 29.796], radius: 1.5}
-      - {center: [29.52, 31.171], radius: 1.5}
-      - {center: [29.079, 32.547], radius: 1.5}
-      - {center: [28.638, 33.923], radius: 1.5}
-      - {center: [23.08, 18.492], radius: 1.5}
-      - {center: [24.441, 18.928], radius: 1.5}
-      - {center: [25.801, 19.363], radius: 1.5}
-      - {center: [27.162, 19.799], radius: 1.5}
-      - {center: [28.522, 20.235], radius: 1.5}
-      - {center: [29.883, 20.671], radius: 1.5}
-      - {center: [31.243, 21.106], radius: 1.5}
-      - {center: [32.604, 21.542], radius: 1.5}
-    oracle: {waypoints: [[22.988, 39.436], [31.0, 38.375], [33.0, 36.375], [37.625, 22.125], [37.375, 20.0], [32.448, 9.901]], planned_length: 39.2686, driven_length: 38.3209, optimal_time: 12.7736, step_limit: 77, oracle_steps: 45, min_clearance: 3.186, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2249, average_visibility: 6.554, dispersion: 1.8113, characteristic_dimension: 10.2532, tortuosity: 1.2662, score: 0.3055}
+      - {center: [20.735, 19.257], radius: 1.5}
+      - {center: [20.294, 20.633], radius: 1.5}
+      - {center: [19.854, 22.009], radius: 1.5}
+      - {center: [19.413, 23.384], radius: 1.5}
+      - {center: [18.973, 24.76], radius: 1.5}
+      - {center: [18.532, 26.135], radius: 1.5}
+      - {center: [18.091, 27.511], radius: 1.5}
+      - {center: [17.651, 28.887], radius: 1.5}
+      - {center: [17.21, 30.262], radius: 1.5}
+      - {center: [34.068, 23.528], radius: 1.5}
+      - {center: [33.627, 24.903], radius: 1.5}
+      - {center: [33.187, 26.279], radius: 1.5}
+      - {center: [32.746, 27.655], radius: 1.5}
+      - {center: [32.305, 29.03], radius: 1.5}
+      - {center: [31.865, 30.406], radius: 1.5}
+      - {center: [31.424, 31.781], radius: 1.5}
+      - {center: [30.984, 33.157], radius: 1.5}
+      - {center: [30.543, 34.533], radius: 1.5}
+      - {center: [21.176, 17.882], radius: 1.5}
+      - {center: [22.509, 18.309], radius: 1.5}
+      - {center: [23.842, 18.736], radius: 1.5}
+      - {center: [25.176, 19.163], radius: 1.5}
+      - {center: [26.509, 19.59], radius: 1.5}
+      - {center: [27.842, 20.017], radius: 1.5}
+      - {center: [29.175, 20.444], radius: 1.5}
+      - {center: [30.509, 20.871], radius: 1.5}
+      - {center: [31.842, 21.298], radius: 1.5}
+      - {center: [33.175, 21.725], radius: 1.5}
+      - {center: [34.508, 22.152], radius: 1.5}
+    oracle: {waypoints: [[22.988, 39.436], [31.875, 39.375], [33.75, 38.375], [34.75, 37.25], [39.5, 22.625], [39.25, 20.5], [32.448, 9.901]], planned_length: 42.628, driven_length: 41.8231, optimal_time: 13.941, step_limit: 84, oracle_steps: 49, min_clearance: 3.1336, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3414, average_visibility: 6.5682, dispersion: 1.7442, characteristic_dimension: 10.3529, tortuosity: 1.3745, score: 0.3098}
   - name: cup-hard-021
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 85
     start: {position: [15.704, 12.613], heading: 1.312}
     target: {center: [35.136, 37.549], radius: 2.0}
     obstacles:
-      - {center: [32.311, 23.978], radius: 1.5}
-      - {center: [31.424, 22.839], radius: 1.5}
-      - {center: [30.536, 21.699], radius: 1.5}
-      - {center: [29.648, 20.56], radius: 1.5}
-      - {center: [28.76, 19.421], radius: 1.5}
-      - {center: [27.872, 18.281], radius: 1.5}
-      - {center: [26.984, 17.142], radius: 1.5}
-      - {center: [26.096, 16.003], radius: 1.5}
-      - {center: [25.209, 14.863], radius: 1.5}
-      - {center: [24.424, 30.125], radius: 1.5}
-      - {center: [23.536, 28.986], radius: 1.5}
-      - {center: [22.648, 27.846], radius: 1.5}
-      - {center: [21.76, 26.707], radius: 1.5}
-      - {center: [20.872, 25.567], radius: 1.5}
-      - {center: [19.984, 24.428], radius: 1.5}
-      - {center: [19.096, 23.289], radius: 1.5}
-      - {center: [18.209, 22.149], radius: 1.5}
-      - {center: [17.321, 21.01], radius: 1.5}
-      - {center: [33.199, 25.118], radius: 1.5}
-      - {center: [32.072, 25.996], radius: 1.5}
-      - {center: [30.946, 26.874], radius: 1.5}
-      - {center: [29.819, 27.752], radius: 1.5}
-      - {center: [28.692, 28.63], radius: 1.5}
-      - {center: [27.565, 29.508], radius: 1.5}
-      - {center: [26.438, 30.386], radius: 1.5}
-      - {center: [25.311, 31.264], radius: 1.5}
-    oracle: {waypoints: [[15.704, 12.613], [12.25, 20.875], [12.875, 23.375], [22.125, 35.125], [28.625, 37.625], [35.136, 37.549]], planned_length: 39.9616, driven_length: 39.1673, optimal_time: 13.0558, step_limit: 79, oracle_steps: 44, min_clearance: 3.1833, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2322, average_visibility: 6.5747, dispersion: 1.7391, characteristic_dimension: 10.2347, tortuosity: 1.2641, score: 0.3029}
+      - {center: [33.889, 22.749], radius: 1.5}
+      - {center: [33.001, 21.609], radius: 1.5}
+      - {center: [32.113, 20.47], radius: 1.5}
+      - {center: [31.225, 19.331], radius: 1.5}
+      - {center: [30.338, 18.191], radius: 1.5}
+      - {center: [29.45, 17.052], radius: 1.5}
+      - {center: [28.562, 15.913], radius: 1.5}
+      - {center: [27.674, 14.773], radius: 1.5}
+      - {center: [26.786, 13.634], radius: 1.5}
+      - {center: [22.846, 31.354], radius: 1.5}
+      - {center: [21.958, 30.215], radius: 1.5}
+      - {center: [21.07, 29.075], radius: 1.5}
+      - {center: [20.182, 27.936], radius: 1.5}
+      - {center: [19.295, 26.797], radius: 1.5}
+      - {center: [18.407, 25.657], radius: 1.5}
+      - {center: [17.519, 24.518], radius: 1.5}
+      - {center: [16.631, 23.379], radius: 1.5}
+      - {center: [15.743, 22.239], radius: 1.5}
+      - {center: [34.777, 23.888], radius: 1.5}
+      - {center: [33.673, 24.749], radius: 1.5}
+      - {center: [32.568, 25.609], radius: 1.5}
+      - {center: [31.464, 26.47], radius: 1.5}
+      - {center: [30.36, 27.33], radius: 1.5}
+      - {center: [29.255, 28.191], radius: 1.5}
+      - {center: [28.151, 29.051], radius: 1.5}
+      - {center: [27.047, 29.912], radius: 1.5}
+      - {center: [25.943, 30.772], radius: 1.5}
+      - {center: [24.838, 31.633], radius: 1.5}
+      - {center: [23.734, 32.494], radius: 1.5}
+    oracle: {waypoints: [[15.704, 12.613], [10.75, 21.625], [11.125, 24.25], [20.125, 36.0], [23.875, 37.625], [35.136, 37.549]], planned_length: 43.0845, driven_length: 42.1321, optimal_time: 14.044, step_limit: 85, oracle_steps: 47, min_clearance: 3.1733, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1519, average_visibility: 6.5864, dispersion: 1.7241, characteristic_dimension: 10.1539, tortuosity: 1.3629, score: 0.318}
   - name: cup-hard-022
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 90
     start: {position: [10.848, 29.864], heading: -0.861}
     target: {center: [40.068, 19.191], radius: 2.0}
     obstacles:
-      - {center: [25.286, 19.528], radius: 1.5}
-      - {center: [23.929, 20.023], radius: 1.5}
-      - {center: [22.572, 20.519], radius: 1.5}
-      - {center: [21.216, 21.015], radius: 1.5}
-      - {center: [19.859, 21.51], radius: 1.5}
-      - {center: [18.502, 22.006], radius: 1.5}
-      - {center: [17.145, 22.501], radius: 1.5}
-      - {center: [15.789, 22.997], radius: 1.5}
-      - {center: [14.432, 23.493], radius: 1.5}
-      - {center: [28.717, 28.921], radius: 1.5}
-      - {center: [27.36, 29.416], radius: 1.5}
-      - {center: [26.003, 29.912], radius: 1.5}
-      - {center: [24.647, 30.408], radius: 1.5}
-      - {center: [23.29, 30.903], radius: 1.5}
-      - {center: [21.933, 31.399], radius: 1.5}
-      - {center: [20.576, 31.894], radius: 1.5}
-      - {center: [19.22, 32.39], radius: 1.5}
-      - {center: [17.863, 32.886], radius: 1.5}
-      - {center: [26.643, 19.032], radius: 1.5}
-      - {center: [27.133, 20.374], radius: 1.5}
-      - {center: [27.623, 21.716], radius: 1.5}
-      - {center: [28.113, 23.058], radius: 1.5}
-      - {center: [28.603, 24.4], radius: 1.5}
-      - {center: [29.093, 25.742], radius: 1.5}
-      - {center: [29.584, 27.083], radius: 1.5}
-      - {center: [30.074, 28.425], radius: 1.5}
-    oracle: {waypoints: [[10.848, 29.864], [9.5, 22.625], [10.25, 20.75], [13.125, 18.625], [26.375, 14.0], [28.5, 14.375], [40.068, 19.191]], planned_length: 41.6803, driven_length: 41.5656, optimal_time: 13.8552, step_limit: 84, oracle_steps: 47, min_clearance: 3.1445, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1912, average_visibility: 6.5688, dispersion: 1.7738, characteristic_dimension: 10.2304, tortuosity: 1.3398, score: 0.3144}
+      - {center: [24.6, 17.649], radius: 1.5}
+      - {center: [23.243, 18.145], radius: 1.5}
+      - {center: [21.886, 18.64], radius: 1.5}
+      - {center: [20.529, 19.136], radius: 1.5}
+      - {center: [19.173, 19.632], radius: 1.5}
+      - {center: [17.816, 20.127], radius: 1.5}
+      - {center: [16.459, 20.623], radius: 1.5}
+      - {center: [15.102, 21.118], radius: 1.5}
+      - {center: [13.746, 21.614], radius: 1.5}
+      - {center: [29.403, 30.799], radius: 1.5}
+      - {center: [28.046, 31.295], radius: 1.5}
+      - {center: [26.69, 31.791], radius: 1.5}
+      - {center: [25.333, 32.286], radius: 1.5}
+      - {center: [23.976, 32.782], radius: 1.5}
+      - {center: [22.619, 33.277], radius: 1.5}
+      - {center: [21.263, 33.773], radius: 1.5}
+      - {center: [19.906, 34.269], radius: 1.5}
+      - {center: [18.549, 34.764], radius: 1.5}
+      - {center: [25.956, 17.154], radius: 1.5}
+      - {center: [26.437, 18.469], radius: 1.5}
+      - {center: [26.917, 19.784], radius: 1.5}
+      - {center: [27.397, 21.099], radius: 1.5}
+      - {center: [27.878, 22.414], radius: 1.5}
+      - {center: [28.358, 23.729], radius: 1.5}
+      - {center: [28.839, 25.044], radius: 1.5}
+      - {center: [29.319, 26.359], radius: 1.5}
+      - {center: [29.799, 27.674], radius: 1.5}
+      - {center: [30.28, 28.989], radius: 1.5}
+      - {center: [30.76, 30.304], radius: 1.5}
+    oracle: {waypoints: [[10.848, 29.864], [8.75, 21.125], [9.625, 18.75], [12.125, 16.875], [24.875, 12.25], [27.5, 12.375], [40.068, 19.191]], planned_length: 45.1316, driven_length: 44.6086, optimal_time: 14.8695, step_limit: 90, oracle_steps: 50, min_clearance: 3.257, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2452, average_visibility: 6.5989, dispersion: 1.7033, characteristic_dimension: 10.2876, tortuosity: 1.4508, score: 0.3202}
   - name: cup-hard-023
     dim: 2
     family: cup
     tier: hard
-    step_limit: 77
+    step_limit: 84
     start: {position: [8.509, 32.619], heading: 0.301}
     target: {center: [38.747, 26.857], radius: 2.0}
     obstacles:
-      - {center: [26.314, 25.279], radius: 1.5}
-      - {center: [24.895, 25.55], radius: 1.5}
-      - {center: [23.476, 25.82], radius: 1.5}
-      - {center: [22.057, 26.09], radius: 1.5}
-      - {center: [20.638, 26.361], radius: 1.5}
-      - {center: [19.219, 26.631], radius: 1.5}
-      - {center: [17.8, 26.901], radius: 1.5}
-      - {center: [16.381, 27.172], radius: 1.5}
-      - {center: [14.962, 27.442], radius: 1.5}
-      - {center: [28.185, 35.103], radius: 1.5}
-      - {center: [26.766, 35.373], radius: 1.5}
-      - {center: [25.348, 35.643], radius: 1.5}
-      - {center: [23.929, 35.914], radius: 1.5}
-      - {center: [22.51, 36.184], radius: 1.5}
-      - {center: [21.091, 36.454], radius: 1.5}
-      - {center: [19.672, 36.725], radius: 1.5}
-      - {center: [18.253, 36.995], radius: 1.5}
-      - {center: [16.834, 37.265], radius: 1.5}
-      - {center: [27.733, 25.009], radius: 1.5}
-      - {center: [28.0, 26.412], radius: 1.5}
-      - {center: [28.267, 27.816], radius: 1.5}
-      - {center: [28.535, 29.219], radius: 1.5}
-      - {center: [28.802, 30.622], radius: 1.5}
-      - {center: [29.07, 32.025], radius: 1.5}
-      - {center: [29.337, 33.429], radius: 1.5}
-      - {center: [29.604, 34.832], radius: 1.5}
-    oracle: {waypoints: [[8.509, 32.619], [10.625, 24.875], [11.5, 23.75], [14.125, 22.5], [28.125, 20.0], [30.75, 21.0], [38.747, 26.857]], planned_length: 39.3035, driven_length: 38.2511, optimal_time: 12.7504, step_limit: 77, oracle_steps: 45, min_clearance: 3.1767, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3217, average_visibility: 6.5578, dispersion: 1.8239, characteristic_dimension: 10.3218, tortuosity: 1.2768, score: 0.3022}
+      - {center: [25.939, 23.315], radius: 1.5}
+      - {center: [24.52, 23.585], radius: 1.5}
+      - {center: [23.101, 23.855], radius: 1.5}
+      - {center: [21.683, 24.126], radius: 1.5}
+      - {center: [20.264, 24.396], radius: 1.5}
+      - {center: [18.845, 24.666], radius: 1.5}
+      - {center: [17.426, 24.937], radius: 1.5}
+      - {center: [16.007, 25.207], radius: 1.5}
+      - {center: [14.588, 25.477], radius: 1.5}
+      - {center: [28.56, 37.067], radius: 1.5}
+      - {center: [27.141, 37.338], radius: 1.5}
+      - {center: [25.722, 37.608], radius: 1.5}
+      - {center: [24.303, 37.878], radius: 1.5}
+      - {center: [22.884, 38.149], radius: 1.5}
+      - {center: [21.465, 38.419], radius: 1.5}
+      - {center: [20.046, 38.689], radius: 1.5}
+      - {center: [18.627, 38.96], radius: 1.5}
+      - {center: [17.208, 39.23], radius: 1.5}
+      - {center: [27.358, 23.044], radius: 1.5}
+      - {center: [27.62, 24.419], radius: 1.5}
+      - {center: [27.882, 25.795], radius: 1.5}
+      - {center: [28.144, 27.17], radius: 1.5}
+      - {center: [28.406, 28.545], radius: 1.5}
+      - {center: [28.668, 29.921], radius: 1.5}
+      - {center: [28.93, 31.296], radius: 1.5}
+      - {center: [29.193, 32.671], radius: 1.5}
+      - {center: [29.455, 34.046], radius: 1.5}
+      - {center: [29.717, 35.422], radius: 1.5}
+      - {center: [29.979, 36.797], radius: 1.5}
+    oracle: {waypoints: [[8.509, 32.619], [10.125, 23.125], [11.5, 21.5], [14.0, 20.5], [27.875, 18.0], [30.125, 18.875], [38.747, 26.857]], planned_length: 42.7139, driven_length: 41.6878, optimal_time: 13.8959, step_limit: 84, oracle_steps: 49, min_clearance: 3.1747, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2949, average_visibility: 6.5728, dispersion: 1.7674, characteristic_dimension: 10.3418, tortuosity: 1.3876, score: 0.3135}
   - name: cup-hard-024
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 91
     start: {position: [11.965, 26.219], heading: -0.86}
     target: {center: [40.035, 15.447], radius: 2.0}
     obstacles:
-      - {center: [25.485, 15.784], radius: 1.5}
-      - {center: [24.137, 16.301], radius: 1.5}
-      - {center: [22.788, 16.819], radius: 1.5}
-      - {center: [21.44, 17.336], radius: 1.5}
-      - {center: [20.091, 17.854], radius: 1.5}
-      - {center: [18.743, 18.371], radius: 1.5}
-      - {center: [17.394, 18.889], radius: 1.5}
-      - {center: [16.046, 19.406], radius: 1.5}
-      - {center: [14.697, 19.924], radius: 1.5}
-      - {center: [29.068, 25.12], radius: 1.5}
-      - {center: [27.72, 25.638], radius: 1.5}
-      - {center: [26.371, 26.155], radius: 1.5}
-      - {center: [25.022, 26.673], radius: 1.5}
-      - {center: [23.674, 27.19], radius: 1.5}
-      - {center: [22.325, 27.708], radius: 1.5}
-      - {center: [20.977, 28.225], radius: 1.5}
-      - {center: [19.628, 28.743], radius: 1.5}
-      - {center: [18.28, 29.26], radius: 1.5}
-      - {center: [26.834, 15.266], radius: 1.5}
-      - {center: [27.346, 16.6], radius: 1.5}
-      - {center: [27.858, 17.934], radius: 1.5}
-      - {center: [28.369, 19.268], radius: 1.5}
-      - {center: [28.881, 20.601], radius: 1.5}
-      - {center: [29.393, 21.935], radius: 1.5}
-      - {center: [29.905, 23.269], radius: 1.5}
-      - {center: [30.417, 24.603], radius: 1.5}
-    oracle: {waypoints: [[11.965, 26.219], [9.625, 20.125], [10.125, 17.875], [13.25, 15.125], [26.625, 10.25], [28.75, 10.625], [40.035, 15.447]], planned_length: 41.661, driven_length: 40.8478, optimal_time: 13.6159, step_limit: 82, oracle_steps: 48, min_clearance: 3.116, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0591, average_visibility: 6.5535, dispersion: 1.7976, characteristic_dimension: 10.0649, tortuosity: 1.3857, score: 0.3282}
+      - {center: [24.769, 13.917], radius: 1.5}
+      - {center: [23.42, 14.434], radius: 1.5}
+      - {center: [22.072, 14.952], radius: 1.5}
+      - {center: [20.723, 15.469], radius: 1.5}
+      - {center: [19.375, 15.987], radius: 1.5}
+      - {center: [18.026, 16.504], radius: 1.5}
+      - {center: [16.678, 17.022], radius: 1.5}
+      - {center: [15.329, 17.539], radius: 1.5}
+      - {center: [13.98, 18.057], radius: 1.5}
+      - {center: [29.785, 26.987], radius: 1.5}
+      - {center: [28.436, 27.505], radius: 1.5}
+      - {center: [27.088, 28.022], radius: 1.5}
+      - {center: [25.739, 28.54], radius: 1.5}
+      - {center: [24.39, 29.057], radius: 1.5}
+      - {center: [23.042, 29.575], radius: 1.5}
+      - {center: [21.693, 30.092], radius: 1.5}
+      - {center: [20.345, 30.61], radius: 1.5}
+      - {center: [18.996, 31.127], radius: 1.5}
+      - {center: [26.118, 13.399], radius: 1.5}
+      - {center: [26.619, 14.706], radius: 1.5}
+      - {center: [27.121, 16.013], radius: 1.5}
+      - {center: [27.622, 17.32], radius: 1.5}
+      - {center: [28.124, 18.628], radius: 1.5}
+      - {center: [28.625, 19.935], radius: 1.5}
+      - {center: [29.127, 21.242], radius: 1.5}
+      - {center: [29.629, 22.549], radius: 1.5}
+      - {center: [30.13, 23.856], radius: 1.5}
+      - {center: [30.632, 25.163], radius: 1.5}
+      - {center: [31.133, 26.47], radius: 1.5}
+    oracle: {waypoints: [[11.965, 26.219], [9.0, 18.625], [9.375, 16.0], [11.0, 14.0], [25.0, 8.5], [27.625, 8.625], [40.035, 15.447]], planned_length: 45.212, driven_length: 45.0545, optimal_time: 15.0182, step_limit: 91, oracle_steps: 52, min_clearance: 3.1573, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3405, average_visibility: 6.5871, dispersion: 1.7143, characteristic_dimension: 10.3473, tortuosity: 1.5038, score: 0.3211}
   - name: cup-hard-025
     dim: 2
     family: cup
     tier: hard
-    step_limit: 86
+    step_limit: 92
     start: {position: [20.786, 7.144], heading: 1.395}
     target: {center: [26.78, 39.831], radius: 2.0}
     obstacles:
-      - {center: [28.956, 23.214], radius: 1.5}
-      - {center: [28.695, 21.793], radius: 1.5}
-      - {center: [28.435, 20.372], radius: 1.5}
-      - {center: [28.174, 18.952], radius: 1.5}
-      - {center: [27.914, 17.531], radius: 1.5}
-      - {center: [27.653, 16.11], radius: 1.5}
-      - {center: [27.393, 14.689], radius: 1.5}
-      - {center: [27.132, 13.269], radius: 1.5}
-      - {center: [26.872, 11.848], radius: 1.5}
-      - {center: [19.12, 25.017], radius: 1.5}
-      - {center: [18.859, 23.597], radius: 1.5}
-      - {center: [18.599, 22.176], radius: 1.5}
-      - {center: [18.338, 20.755], radius: 1.5}
-      - {center: [18.078, 19.334], radius: 1.5}
-      - {center: [17.817, 17.914], radius: 1.5}
-      - {center: [17.557, 16.493], radius: 1.5}
-      - {center: [17.296, 15.072], radius: 1.5}
-      - {center: [17.036, 13.651], radius: 1.5}
-      - {center: [29.216, 24.635], radius: 1.5}
-      - {center: [27.811, 24.892], radius: 1.5}
-      - {center: [26.406, 25.15], radius: 1.5}
-      - {center: [25.001, 25.408], radius: 1.5}
-      - {center: [23.596, 25.665], radius: 1.5}
-      - {center: [22.191, 25.923], radius: 1.5}
-      - {center: [20.786, 26.181], radius: 1.5}
-      - {center: [19.38, 26.438], radius: 1.5}
-    oracle: {waypoints: [[20.786, 7.144], [13.875, 9.75], [12.625, 11.25], [12.0, 13.875], [14.875, 28.625], [15.625, 29.75], [26.78, 39.831]], planned_length: 43.4519, driven_length: 42.5773, optimal_time: 14.1924, step_limit: 86, oracle_steps: 49, min_clearance: 3.1128, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2658, average_visibility: 6.5945, dispersion: 1.6686, characteristic_dimension: 10.2694, tortuosity: 1.3075, score: 0.304}
+      - {center: [30.923, 22.853], radius: 1.5}
+      - {center: [30.663, 21.432], radius: 1.5}
+      - {center: [30.402, 20.012], radius: 1.5}
+      - {center: [30.142, 18.591], radius: 1.5}
+      - {center: [29.881, 17.17], radius: 1.5}
+      - {center: [29.62, 15.749], radius: 1.5}
+      - {center: [29.36, 14.329], radius: 1.5}
+      - {center: [29.099, 12.908], radius: 1.5}
+      - {center: [28.839, 11.487], radius: 1.5}
+      - {center: [17.153, 25.378], radius: 1.5}
+      - {center: [16.892, 23.957], radius: 1.5}
+      - {center: [16.632, 22.537], radius: 1.5}
+      - {center: [16.371, 21.116], radius: 1.5}
+      - {center: [16.111, 19.695], radius: 1.5}
+      - {center: [15.85, 18.274], radius: 1.5}
+      - {center: [15.59, 16.854], radius: 1.5}
+      - {center: [15.329, 15.433], radius: 1.5}
+      - {center: [15.068, 14.012], radius: 1.5}
+      - {center: [31.184, 24.274], radius: 1.5}
+      - {center: [29.807, 24.526], radius: 1.5}
+      - {center: [28.43, 24.779], radius: 1.5}
+      - {center: [27.053, 25.031], radius: 1.5}
+      - {center: [25.675, 25.284], radius: 1.5}
+      - {center: [24.298, 25.536], radius: 1.5}
+      - {center: [22.921, 25.789], radius: 1.5}
+      - {center: [21.544, 26.041], radius: 1.5}
+      - {center: [20.167, 26.294], radius: 1.5}
+      - {center: [18.79, 26.546], radius: 1.5}
+      - {center: [17.413, 26.799], radius: 1.5}
+    oracle: {waypoints: [[20.786, 7.144], [12.25, 9.875], [10.625, 11.625], [10.0, 14.375], [12.875, 29.0], [18.875, 34.125], [26.78, 39.831]], planned_length: 46.7155, driven_length: 45.8367, optimal_time: 15.2789, step_limit: 92, oracle_steps: 53, min_clearance: 3.1955, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1225, average_visibility: 6.6174, dispersion: 1.5532, characteristic_dimension: 10.1357, tortuosity: 1.4057, score: 0.3187}
   - name: cup-hard-026
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 88
     start: {position: [23.38, 9.917], heading: 2.008}
     target: {center: [25.599, 42.488], radius: 2.0}
     obstacles:
-      - {center: [30.917, 28.486], radius: 1.5}
-      - {center: [30.819, 27.045], radius: 1.5}
-      - {center: [30.721, 25.604], radius: 1.5}
-      - {center: [30.622, 24.163], radius: 1.5}
-      - {center: [30.524, 22.722], radius: 1.5}
-      - {center: [30.426, 21.281], radius: 1.5}
-      - {center: [30.328, 19.84], radius: 1.5}
-      - {center: [30.23, 18.399], radius: 1.5}
-      - {center: [30.132, 16.957], radius: 1.5}
-      - {center: [20.94, 29.166], radius: 1.5}
-      - {center: [20.842, 27.725], radius: 1.5}
-      - {center: [20.744, 26.284], radius: 1.5}
-      - {center: [20.645, 24.843], radius: 1.5}
-      - {center: [20.547, 23.401], radius: 1.5}
-      - {center: [20.449, 21.96], radius: 1.5}
-      - {center: [20.351, 20.519], radius: 1.5}
-      - {center: [20.253, 19.078], radius: 1.5}
-      - {center: [20.155, 17.637], radius: 1.5}
-      - {center: [31.015, 29.927], radius: 1.5}
-      - {center: [29.59, 30.024], radius: 1.5}
-      - {center: [28.164, 30.122], radius: 1.5}
-      - {center: [26.739, 30.219], radius: 1.5}
-      - {center: [25.314, 30.316], radius: 1.5}
-      - {center: [23.889, 30.413], radius: 1.5}
-      - {center: [22.463, 30.51], radius: 1.5}
-      - {center: [21.038, 30.607], radius: 1.5}
-    oracle: {waypoints: [[23.38, 9.917], [16.25, 14.5], [15.25, 16.625], [15.625, 24.375], [16.375, 32.5], [17.375, 34.0], [25.599, 42.488]], planned_length: 40.3645, driven_length: 39.2316, optimal_time: 13.0772, step_limit: 79, oracle_steps: 43, min_clearance: 3.235, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2512, average_visibility: 6.5719, dispersion: 1.7546, characteristic_dimension: 10.3046, tortuosity: 1.2364, score: 0.2978}
+      - {center: [32.912, 28.35], radius: 1.5}
+      - {center: [32.814, 26.909], radius: 1.5}
+      - {center: [32.716, 25.468], radius: 1.5}
+      - {center: [32.618, 24.027], radius: 1.5}
+      - {center: [32.52, 22.586], radius: 1.5}
+      - {center: [32.421, 21.145], radius: 1.5}
+      - {center: [32.323, 19.704], radius: 1.5}
+      - {center: [32.225, 18.263], radius: 1.5}
+      - {center: [32.127, 16.822], radius: 1.5}
+      - {center: [18.945, 29.302], radius: 1.5}
+      - {center: [18.846, 27.861], radius: 1.5}
+      - {center: [18.748, 26.42], radius: 1.5}
+      - {center: [18.65, 24.978], radius: 1.5}
+      - {center: [18.552, 23.537], radius: 1.5}
+      - {center: [18.454, 22.096], radius: 1.5}
+      - {center: [18.356, 20.655], radius: 1.5}
+      - {center: [18.257, 19.214], radius: 1.5}
+      - {center: [18.159, 17.773], radius: 1.5}
+      - {center: [33.01, 29.792], radius: 1.5}
+      - {center: [31.614, 29.887], radius: 1.5}
+      - {center: [30.217, 29.982], radius: 1.5}
+      - {center: [28.82, 30.077], radius: 1.5}
+      - {center: [27.423, 30.172], radius: 1.5}
+      - {center: [26.027, 30.267], radius: 1.5}
+      - {center: [24.63, 30.362], radius: 1.5}
+      - {center: [23.233, 30.457], radius: 1.5}
+      - {center: [21.836, 30.553], radius: 1.5}
+      - {center: [20.439, 30.648], radius: 1.5}
+      - {center: [19.043, 30.743], radius: 1.5}
+    oracle: {waypoints: [[23.38, 9.917], [14.875, 14.0], [13.875, 15.125], [13.25, 16.75], [13.875, 28.5], [14.25, 32.25], [15.375, 34.25], [25.599, 42.488]], planned_length: 43.6405, driven_length: 43.5625, optimal_time: 14.5208, step_limit: 88, oracle_steps: 48, min_clearance: 3.1633, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3242, average_visibility: 6.5957, dispersion: 1.6705, characteristic_dimension: 10.3287, tortuosity: 1.3368, score: 0.3041}
   - name: cup-hard-027
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 88
     start: {position: [11.731, 15.193], heading: 0.116}
     target: {center: [37.931, 34.639], radius: 2.0}
     obstacles:
-      - {center: [30.034, 21.309], radius: 1.5}
-      - {center: [28.874, 20.449], radius: 1.5}
-      - {center: [27.714, 19.588], radius: 1.5}
-      - {center: [26.554, 18.727], radius: 1.5}
-      - {center: [25.394, 17.866], radius: 1.5}
-      - {center: [24.234, 17.005], radius: 1.5}
-      - {center: [23.074, 16.144], radius: 1.5}
-      - {center: [21.914, 15.283], radius: 1.5}
-      - {center: [20.755, 14.422], radius: 1.5}
-      - {center: [24.074, 29.339], radius: 1.5}
-      - {center: [22.914, 28.479], radius: 1.5}
-      - {center: [21.754, 27.618], radius: 1.5}
-      - {center: [20.594, 26.757], radius: 1.5}
-      - {center: [19.434, 25.896], radius: 1.5}
-      - {center: [18.274, 25.035], radius: 1.5}
-      - {center: [17.114, 24.174], radius: 1.5}
-      - {center: [15.955, 23.313], radius: 1.5}
-      - {center: [14.795, 22.452], radius: 1.5}
-      - {center: [31.193, 22.17], radius: 1.5}
-      - {center: [30.342, 23.317], radius: 1.5}
-      - {center: [29.491, 24.465], radius: 1.5}
-      - {center: [28.639, 25.612], radius: 1.5}
-      - {center: [27.788, 26.759], radius: 1.5}
-      - {center: [26.936, 27.906], radius: 1.5}
-      - {center: [26.085, 29.053], radius: 1.5}
-      - {center: [25.234, 30.2], radius: 1.5}
-    oracle: {waypoints: [[11.731, 15.193], [9.875, 23.375], [11.0, 25.75], [24.25, 35.125], [37.931, 34.639]], planned_length: 40.9387, driven_length: 40.5865, optimal_time: 13.5288, step_limit: 82, oracle_steps: 48, min_clearance: 2.983, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0888, average_visibility: 6.5438, dispersion: 1.7212, characteristic_dimension: 10.1341, tortuosity: 1.2547, score: 0.3092}
+      - {center: [31.226, 19.703], radius: 1.5}
+      - {center: [30.066, 18.843], radius: 1.5}
+      - {center: [28.906, 17.982], radius: 1.5}
+      - {center: [27.746, 17.121], radius: 1.5}
+      - {center: [26.586, 16.26], radius: 1.5}
+      - {center: [25.426, 15.399], radius: 1.5}
+      - {center: [24.266, 14.538], radius: 1.5}
+      - {center: [23.106, 13.677], radius: 1.5}
+      - {center: [21.947, 12.816], radius: 1.5}
+      - {center: [22.882, 30.945], radius: 1.5}
+      - {center: [21.722, 30.084], radius: 1.5}
+      - {center: [20.562, 29.224], radius: 1.5}
+      - {center: [19.402, 28.363], radius: 1.5}
+      - {center: [18.242, 27.502], radius: 1.5}
+      - {center: [17.082, 26.641], radius: 1.5}
+      - {center: [15.922, 25.78], radius: 1.5}
+      - {center: [14.763, 24.919], radius: 1.5}
+      - {center: [13.603, 24.058], radius: 1.5}
+      - {center: [32.385, 20.564], radius: 1.5}
+      - {center: [31.551, 21.689], radius: 1.5}
+      - {center: [30.717, 22.813], radius: 1.5}
+      - {center: [29.882, 23.937], radius: 1.5}
+      - {center: [29.048, 25.061], radius: 1.5}
+      - {center: [28.213, 26.185], radius: 1.5}
+      - {center: [27.379, 27.309], radius: 1.5}
+      - {center: [26.545, 28.434], radius: 1.5}
+      - {center: [25.71, 29.558], radius: 1.5}
+      - {center: [24.876, 30.682], radius: 1.5}
+      - {center: [24.042, 31.806], radius: 1.5}
+    oracle: {waypoints: [[11.731, 15.193], [8.625, 24.625], [9.375, 26.75], [19.75, 34.875], [23.25, 36.75], [25.5, 36.625], [37.931, 34.639]], planned_length: 44.1743, driven_length: 43.8761, optimal_time: 14.6254, step_limit: 88, oracle_steps: 52, min_clearance: 3.1753, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0519, average_visibility: 6.5868, dispersion: 1.6517, characteristic_dimension: 10.0641, tortuosity: 1.3539, score: 0.3205}
   - name: cup-hard-028
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 88
     start: {position: [38.966, 23.994], heading: -3.099}
     target: {center: [7.954, 19.935], radius: 2.0}
     obstacles:
-      - {center: [20.939, 25.743], radius: 1.5}
-      - {center: [22.371, 25.93], radius: 1.5}
-      - {center: [23.803, 26.118], radius: 1.5}
-      - {center: [25.236, 26.305], radius: 1.5}
-      - {center: [26.668, 26.493], radius: 1.5}
-      - {center: [28.1, 26.68], radius: 1.5}
-      - {center: [29.532, 26.868], radius: 1.5}
-      - {center: [30.965, 27.055], radius: 1.5}
-      - {center: [32.397, 27.243], radius: 1.5}
-      - {center: [22.237, 15.828], radius: 1.5}
-      - {center: [23.669, 16.015], radius: 1.5}
-      - {center: [25.101, 16.203], radius: 1.5}
-      - {center: [26.534, 16.39], radius: 1.5}
-      - {center: [27.966, 16.577], radius: 1.5}
-      - {center: [29.398, 16.765], radius: 1.5}
-      - {center: [30.83, 16.952], radius: 1.5}
-      - {center: [32.263, 17.14], radius: 1.5}
-      - {center: [33.695, 17.327], radius: 1.5}
-      - {center: [19.507, 25.556], radius: 1.5}
-      - {center: [19.692, 24.139], radius: 1.5}
-      - {center: [19.878, 22.723], radius: 1.5}
-      - {center: [20.063, 21.306], radius: 1.5}
-      - {center: [20.248, 19.89], radius: 1.5}
-      - {center: [20.434, 18.473], radius: 1.5}
-      - {center: [20.619, 17.057], radius: 1.5}
-      - {center: [20.805, 15.64], radius: 1.5}
-    oracle: {waypoints: [[38.966, 23.994], [36.0, 30.75], [34.0, 32.0], [31.25, 32.125], [17.75, 30.25], [15.875, 29.0], [7.954, 19.935]], planned_length: 40.4109, driven_length: 39.5824, optimal_time: 13.1941, step_limit: 80, oracle_steps: 46, min_clearance: 3.2323, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2104, average_visibility: 6.5692, dispersion: 1.7423, characteristic_dimension: 10.2108, tortuosity: 1.2921, score: 0.3078}
+      - {center: [20.679, 27.726], radius: 1.5}
+      - {center: [22.112, 27.914], radius: 1.5}
+      - {center: [23.544, 28.101], radius: 1.5}
+      - {center: [24.976, 28.288], radius: 1.5}
+      - {center: [26.408, 28.476], radius: 1.5}
+      - {center: [27.841, 28.663], radius: 1.5}
+      - {center: [29.273, 28.851], radius: 1.5}
+      - {center: [30.705, 29.038], radius: 1.5}
+      - {center: [32.137, 29.226], radius: 1.5}
+      - {center: [22.497, 13.844], radius: 1.5}
+      - {center: [23.929, 14.032], radius: 1.5}
+      - {center: [25.361, 14.219], radius: 1.5}
+      - {center: [26.793, 14.407], radius: 1.5}
+      - {center: [28.225, 14.594], radius: 1.5}
+      - {center: [29.658, 14.782], radius: 1.5}
+      - {center: [31.09, 14.969], radius: 1.5}
+      - {center: [32.522, 15.157], radius: 1.5}
+      - {center: [33.954, 15.344], radius: 1.5}
+      - {center: [19.247, 27.539], radius: 1.5}
+      - {center: [19.429, 26.15], radius: 1.5}
+      - {center: [19.611, 24.762], radius: 1.5}
+      - {center: [19.792, 23.374], radius: 1.5}
+      - {center: [19.974, 21.986], radius: 1.5}
+      - {center: [20.156, 20.598], radius: 1.5}
+      - {center: [20.337, 19.21], radius: 1.5}
+      - {center: [20.519, 17.821], radius: 1.5}
+      - {center: [20.701, 16.433], radius: 1.5}
+      - {center: [20.883, 15.045], radius: 1.5}
+      - {center: [21.064, 13.657], radius: 1.5}
+    oracle: {waypoints: [[38.966, 23.994], [36.125, 32.25], [34.0, 33.875], [31.125, 34.125], [17.25, 32.125], [15.625, 31.0], [7.954, 19.935]], planned_length: 43.7509, driven_length: 43.5149, optimal_time: 14.505, step_limit: 88, oracle_steps: 50, min_clearance: 3.1762, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2551, average_visibility: 6.5841, dispersion: 1.6836, characteristic_dimension: 10.2637, tortuosity: 1.3988, score: 0.3151}
   - name: cup-hard-029
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 88
     start: {position: [33.518, 10.802], heading: 1.423}
     target: {center: [23.706, 40.86], radius: 2.0}
     obstacles:
-      - {center: [31.574, 29.519], radius: 1.5}
-      - {center: [32.023, 28.146], radius: 1.5}
-      - {center: [32.471, 26.773], radius: 1.5}
-      - {center: [32.919, 25.4], radius: 1.5}
-      - {center: [33.367, 24.027], radius: 1.5}
-      - {center: [33.815, 22.654], radius: 1.5}
-      - {center: [34.264, 21.28], radius: 1.5}
-      - {center: [34.712, 19.907], radius: 1.5}
-      - {center: [35.16, 18.534], radius: 1.5}
-      - {center: [22.068, 26.416], radius: 1.5}
-      - {center: [22.516, 25.043], radius: 1.5}
-      - {center: [22.964, 23.67], radius: 1.5}
-      - {center: [23.413, 22.297], radius: 1.5}
-      - {center: [23.861, 20.924], radius: 1.5}
-      - {center: [24.309, 19.55], radius: 1.5}
-      - {center: [24.757, 18.177], radius: 1.5}
-      - {center: [25.206, 16.804], radius: 1.5}
-      - {center: [25.654, 15.431], radius: 1.5}
-      - {center: [31.126, 30.892], radius: 1.5}
-      - {center: [29.768, 30.449], radius: 1.5}
-      - {center: [28.41, 30.006], radius: 1.5}
-      - {center: [27.052, 29.562], radius: 1.5}
-      - {center: [25.694, 29.119], radius: 1.5}
-      - {center: [24.336, 28.676], radius: 1.5}
-      - {center: [22.978, 28.233], radius: 1.5}
-      - {center: [21.62, 27.789], radius: 1.5}
-    oracle: {waypoints: [[33.518, 10.802], [39.625, 16.25], [40.125, 19.125], [35.25, 33.75], [26.125, 40.875], [23.706, 40.86]], planned_length: 40.5144, driven_length: 39.9454, optimal_time: 13.3151, step_limit: 80, oracle_steps: 46, min_clearance: 3.1069, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1776, average_visibility: 6.5647, dispersion: 1.6829, characteristic_dimension: 10.1847, tortuosity: 1.2813, score: 0.3068}
+      - {center: [33.476, 30.14], radius: 1.5}
+      - {center: [33.924, 28.767], radius: 1.5}
+      - {center: [34.372, 27.394], radius: 1.5}
+      - {center: [34.82, 26.021], radius: 1.5}
+      - {center: [35.269, 24.647], radius: 1.5}
+      - {center: [35.717, 23.274], radius: 1.5}
+      - {center: [36.165, 21.901], radius: 1.5}
+      - {center: [36.613, 20.528], radius: 1.5}
+      - {center: [37.061, 19.155], radius: 1.5}
+      - {center: [20.167, 25.795], radius: 1.5}
+      - {center: [20.615, 24.422], radius: 1.5}
+      - {center: [21.063, 23.049], radius: 1.5}
+      - {center: [21.511, 21.676], radius: 1.5}
+      - {center: [21.96, 20.303], radius: 1.5}
+      - {center: [22.408, 18.93], radius: 1.5}
+      - {center: [22.856, 17.557], radius: 1.5}
+      - {center: [23.304, 16.183], radius: 1.5}
+      - {center: [23.753, 14.81], radius: 1.5}
+      - {center: [33.027, 31.513], radius: 1.5}
+      - {center: [31.696, 31.079], radius: 1.5}
+      - {center: [30.366, 30.644], radius: 1.5}
+      - {center: [29.035, 30.21], radius: 1.5}
+      - {center: [27.704, 29.775], radius: 1.5}
+      - {center: [26.373, 29.341], radius: 1.5}
+      - {center: [25.042, 28.906], radius: 1.5}
+      - {center: [23.711, 28.472], radius: 1.5}
+      - {center: [22.38, 28.037], radius: 1.5}
+      - {center: [21.049, 27.603], radius: 1.5}
+      - {center: [19.718, 27.169], radius: 1.5}
+    oracle: {waypoints: [[33.518, 10.802], [41.0, 16.0], [42.0, 18.375], [42.0, 20.125], [37.375, 34.0], [28.875, 40.875], [23.706, 40.86]], planned_length: 44.1642, driven_length: 43.7231, optimal_time: 14.5744, step_limit: 88, oracle_steps: 50, min_clearance: 3.2141, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1684, average_visibility: 6.6078, dispersion: 1.6292, characteristic_dimension: 10.1891, tortuosity: 1.3968, score: 0.3174}
   - name: cup-hard-030
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 87
     start: {position: [17.807, 39.415], heading: -1.026}
     target: {center: [31.457, 10.944], radius: 2.0}
     obstacles:
-      - {center: [19.73, 21.56], radius: 1.5}
-      - {center: [19.105, 22.863], radius: 1.5}
-      - {center: [18.481, 24.165], radius: 1.5}
-      - {center: [17.856, 25.468], radius: 1.5}
-      - {center: [17.232, 26.77], radius: 1.5}
-      - {center: [16.608, 28.073], radius: 1.5}
-      - {center: [15.983, 29.375], radius: 1.5}
-      - {center: [15.359, 30.678], radius: 1.5}
-      - {center: [14.734, 31.98], radius: 1.5}
-      - {center: [28.747, 25.883], radius: 1.5}
-      - {center: [28.123, 27.186], radius: 1.5}
-      - {center: [27.498, 28.488], radius: 1.5}
-      - {center: [26.874, 29.791], radius: 1.5}
-      - {center: [26.249, 31.093], radius: 1.5}
-      - {center: [25.625, 32.396], radius: 1.5}
-      - {center: [25.0, 33.698], radius: 1.5}
-      - {center: [24.376, 35.001], radius: 1.5}
-      - {center: [23.752, 36.303], radius: 1.5}
-      - {center: [20.354, 20.258], radius: 1.5}
-      - {center: [21.642, 20.875], radius: 1.5}
-      - {center: [22.931, 21.493], radius: 1.5}
-      - {center: [24.219, 22.111], radius: 1.5}
-      - {center: [25.507, 22.728], radius: 1.5}
-      - {center: [26.795, 23.346], radius: 1.5}
-      - {center: [28.083, 23.963], radius: 1.5}
-      - {center: [29.372, 24.581], radius: 1.5}
-    oracle: {waypoints: [[17.807, 39.415], [23.875, 41.375], [25.5, 41.0], [27.0, 40.125], [31.375, 33.875], [34.375, 25.125], [34.125, 23.0], [31.457, 10.944]], planned_length: 41.1474, driven_length: 40.4237, optimal_time: 13.4746, step_limit: 81, oracle_steps: 47, min_clearance: 3.1814, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2888, average_visibility: 6.6228, dispersion: 1.747, characteristic_dimension: 10.3002, tortuosity: 1.3032, score: 0.3032}
+      - {center: [17.926, 20.696], radius: 1.5}
+      - {center: [17.302, 21.998], radius: 1.5}
+      - {center: [16.677, 23.301], radius: 1.5}
+      - {center: [16.053, 24.603], radius: 1.5}
+      - {center: [15.429, 25.906], radius: 1.5}
+      - {center: [14.804, 27.208], radius: 1.5}
+      - {center: [14.18, 28.511], radius: 1.5}
+      - {center: [13.555, 29.813], radius: 1.5}
+      - {center: [12.931, 31.116], radius: 1.5}
+      - {center: [30.551, 26.748], radius: 1.5}
+      - {center: [29.926, 28.05], radius: 1.5}
+      - {center: [29.302, 29.353], radius: 1.5}
+      - {center: [28.677, 30.655], radius: 1.5}
+      - {center: [28.053, 31.958], radius: 1.5}
+      - {center: [27.428, 33.26], radius: 1.5}
+      - {center: [26.804, 34.563], radius: 1.5}
+      - {center: [26.179, 35.865], radius: 1.5}
+      - {center: [25.555, 37.168], radius: 1.5}
+      - {center: [18.551, 19.393], radius: 1.5}
+      - {center: [19.813, 19.998], radius: 1.5}
+      - {center: [21.076, 20.604], radius: 1.5}
+      - {center: [22.338, 21.209], radius: 1.5}
+      - {center: [23.6, 21.814], radius: 1.5}
+      - {center: [24.863, 22.419], radius: 1.5}
+      - {center: [26.125, 23.025], radius: 1.5}
+      - {center: [27.388, 23.63], radius: 1.5}
+      - {center: [28.65, 24.235], radius: 1.5}
+      - {center: [29.913, 24.84], radius: 1.5}
+      - {center: [31.175, 25.445], radius: 1.5}
+    oracle: {waypoints: [[17.807, 39.415], [26.25, 42.125], [28.5, 41.25], [31.375, 36.625], [36.25, 25.625], [31.457, 10.944]], planned_length: 44.2026, driven_length: 43.0439, optimal_time: 14.348, step_limit: 87, oracle_steps: 51, min_clearance: 3.1709, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0077, average_visibility: 6.5715, dispersion: 1.6966, characteristic_dimension: 10.0184, tortuosity: 1.4, score: 0.3294}
   - name: cup-hard-031
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 87
     start: {position: [33.399, 9.552], heading: 1.551}
     target: {center: [31.711, 40.766], radius: 2.0}
     obstacles:
-      - {center: [38.685, 27.306], radius: 1.5}
-      - {center: [38.763, 25.864], radius: 1.5}
-      - {center: [38.841, 24.422], radius: 1.5}
-      - {center: [38.92, 22.979], radius: 1.5}
-      - {center: [38.998, 21.537], radius: 1.5}
-      - {center: [39.076, 20.095], radius: 1.5}
-      - {center: [39.154, 18.652], radius: 1.5}
-      - {center: [39.232, 17.21], radius: 1.5}
-      - {center: [39.31, 15.768], radius: 1.5}
-      - {center: [28.7, 26.766], radius: 1.5}
-      - {center: [28.778, 25.324], radius: 1.5}
-      - {center: [28.856, 23.882], radius: 1.5}
-      - {center: [28.934, 22.439], radius: 1.5}
-      - {center: [29.012, 20.997], radius: 1.5}
-      - {center: [29.09, 19.555], radius: 1.5}
-      - {center: [29.168, 18.112], radius: 1.5}
-      - {center: [29.246, 16.67], radius: 1.5}
-      - {center: [29.324, 15.228], radius: 1.5}
-      - {center: [38.607, 28.749], radius: 1.5}
-      - {center: [37.181, 28.672], radius: 1.5}
-      - {center: [35.754, 28.594], radius: 1.5}
-      - {center: [34.328, 28.517], radius: 1.5}
-      - {center: [32.901, 28.44], radius: 1.5}
-      - {center: [31.475, 28.363], radius: 1.5}
-      - {center: [30.049, 28.286], radius: 1.5}
-      - {center: [28.622, 28.209], radius: 1.5}
-    oracle: {waypoints: [[33.399, 9.552], [27.0, 10.75], [25.125, 12.5], [24.25, 15.125], [23.625, 28.0], [24.375, 30.875], [31.711, 40.766]], planned_length: 40.0179, driven_length: 39.8689, optimal_time: 13.2896, step_limit: 80, oracle_steps: 46, min_clearance: 3.2951, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2834, average_visibility: 6.5755, dispersion: 1.7407, characteristic_dimension: 10.3147, tortuosity: 1.2802, score: 0.3016}
+      - {center: [40.683, 27.414], radius: 1.5}
+      - {center: [40.761, 25.972], radius: 1.5}
+      - {center: [40.839, 24.53], radius: 1.5}
+      - {center: [40.917, 23.087], radius: 1.5}
+      - {center: [40.995, 21.645], radius: 1.5}
+      - {center: [41.073, 20.203], radius: 1.5}
+      - {center: [41.151, 18.76], radius: 1.5}
+      - {center: [41.229, 17.318], radius: 1.5}
+      - {center: [41.307, 15.876], radius: 1.5}
+      - {center: [26.703, 26.658], radius: 1.5}
+      - {center: [26.781, 25.216], radius: 1.5}
+      - {center: [26.859, 23.773], radius: 1.5}
+      - {center: [26.937, 22.331], radius: 1.5}
+      - {center: [27.015, 20.889], radius: 1.5}
+      - {center: [27.093, 19.446], radius: 1.5}
+      - {center: [27.171, 18.004], radius: 1.5}
+      - {center: [27.249, 16.562], radius: 1.5}
+      - {center: [27.327, 15.119], radius: 1.5}
+      - {center: [40.605, 28.857], radius: 1.5}
+      - {center: [39.207, 28.781], radius: 1.5}
+      - {center: [37.809, 28.705], radius: 1.5}
+      - {center: [36.411, 28.63], radius: 1.5}
+      - {center: [35.013, 28.554], radius: 1.5}
+      - {center: [33.615, 28.479], radius: 1.5}
+      - {center: [32.217, 28.403], radius: 1.5}
+      - {center: [30.819, 28.327], radius: 1.5}
+      - {center: [29.421, 28.252], radius: 1.5}
+      - {center: [28.023, 28.176], radius: 1.5}
+      - {center: [26.625, 28.1], radius: 1.5}
+    oracle: {waypoints: [[33.399, 9.552], [25.125, 10.625], [23.875, 11.5], [22.875, 12.75], [22.25, 15.625], [21.625, 27.875], [21.875, 29.75], [22.875, 31.5], [31.711, 40.766]], planned_length: 43.3888, driven_length: 43.2245, optimal_time: 14.4082, step_limit: 87, oracle_steps: 50, min_clearance: 3.3328, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2399, average_visibility: 6.5935, dispersion: 1.7371, characteristic_dimension: 10.2693, tortuosity: 1.388, score: 0.3155}
   - name: cup-hard-032
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 85
     start: {position: [17.58, 38.902], heading: -1.169}
     target: {center: [28.528, 10.079], radius: 2.0}
     obstacles:
-      - {center: [17.496, 20.883], radius: 1.5}
-      - {center: [16.983, 22.233], radius: 1.5}
-      - {center: [16.47, 23.583], radius: 1.5}
-      - {center: [15.957, 24.934], radius: 1.5}
-      - {center: [15.444, 26.284], radius: 1.5}
-      - {center: [14.931, 27.634], radius: 1.5}
-      - {center: [14.418, 28.985], radius: 1.5}
-      - {center: [13.905, 30.335], radius: 1.5}
-      - {center: [13.392, 31.685], radius: 1.5}
-      - {center: [26.844, 24.433], radius: 1.5}
-      - {center: [26.331, 25.784], radius: 1.5}
-      - {center: [25.818, 27.134], radius: 1.5}
-      - {center: [25.305, 28.484], radius: 1.5}
-      - {center: [24.792, 29.835], radius: 1.5}
-      - {center: [24.28, 31.185], radius: 1.5}
-      - {center: [23.767, 32.535], radius: 1.5}
-      - {center: [23.254, 33.886], radius: 1.5}
-      - {center: [22.741, 35.236], radius: 1.5}
-      - {center: [18.008, 19.532], radius: 1.5}
-      - {center: [19.344, 20.04], radius: 1.5}
-      - {center: [20.679, 20.547], radius: 1.5}
-      - {center: [22.015, 21.054], radius: 1.5}
-      - {center: [23.35, 21.561], radius: 1.5}
-      - {center: [24.686, 22.069], radius: 1.5}
-      - {center: [26.021, 22.576], radius: 1.5}
-      - {center: [27.357, 23.083], radius: 1.5}
-    oracle: {waypoints: [[17.58, 38.902], [23.875, 40.125], [25.75, 39.25], [28.625, 34.375], [32.375, 23.625], [32.125, 21.5], [28.528, 10.079]], planned_length: 39.6404, driven_length: 39.1865, optimal_time: 13.0622, step_limit: 79, oracle_steps: 47, min_clearance: 2.9148, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0846, average_visibility: 6.5661, dispersion: 1.725, characteristic_dimension: 10.1408, tortuosity: 1.2857, score: 0.3125}
+      - {center: [15.626, 20.173], radius: 1.5}
+      - {center: [15.113, 21.523], radius: 1.5}
+      - {center: [14.6, 22.873], radius: 1.5}
+      - {center: [14.087, 24.224], radius: 1.5}
+      - {center: [13.574, 25.574], radius: 1.5}
+      - {center: [13.061, 26.924], radius: 1.5}
+      - {center: [12.549, 28.274], radius: 1.5}
+      - {center: [12.036, 29.625], radius: 1.5}
+      - {center: [11.523, 30.975], radius: 1.5}
+      - {center: [28.714, 25.144], radius: 1.5}
+      - {center: [28.201, 26.494], radius: 1.5}
+      - {center: [27.688, 27.844], radius: 1.5}
+      - {center: [27.175, 29.195], radius: 1.5}
+      - {center: [26.662, 30.545], radius: 1.5}
+      - {center: [26.149, 31.895], radius: 1.5}
+      - {center: [25.636, 33.245], radius: 1.5}
+      - {center: [25.123, 34.596], radius: 1.5}
+      - {center: [24.611, 35.946], radius: 1.5}
+      - {center: [16.139, 18.822], radius: 1.5}
+      - {center: [17.448, 19.319], radius: 1.5}
+      - {center: [18.756, 19.816], radius: 1.5}
+      - {center: [20.065, 20.314], radius: 1.5}
+      - {center: [21.374, 20.811], radius: 1.5}
+      - {center: [22.683, 21.308], radius: 1.5}
+      - {center: [23.991, 21.805], radius: 1.5}
+      - {center: [25.3, 22.302], radius: 1.5}
+      - {center: [26.609, 22.799], radius: 1.5}
+      - {center: [27.918, 23.296], radius: 1.5}
+      - {center: [29.226, 23.793], radius: 1.5}
+    oracle: {waypoints: [[17.58, 38.902], [25.5, 40.875], [27.375, 40.125], [29.25, 37.875], [34.25, 24.125], [34.0, 22.25], [28.528, 10.079]], planned_length: 42.9773, driven_length: 42.035, optimal_time: 14.0117, step_limit: 85, oracle_steps: 49, min_clearance: 3.1145, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.0693, average_visibility: 6.574, dispersion: 1.7225, characteristic_dimension: 10.1054, tortuosity: 1.3939, score: 0.3255}
   - name: cup-hard-033
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 90
     start: {position: [15.192, 11.375], heading: 1.224}
     target: {center: [34.412, 38.451], radius: 2.0}
     obstacles:
-      - {center: [30.277, 24.359], radius: 1.5}
-      - {center: [29.441, 23.181], radius: 1.5}
-      - {center: [28.605, 22.003], radius: 1.5}
-      - {center: [27.769, 20.825], radius: 1.5}
-      - {center: [26.933, 19.647], radius: 1.5}
-      - {center: [26.097, 18.469], radius: 1.5}
-      - {center: [25.261, 17.291], radius: 1.5}
-      - {center: [24.425, 16.114], radius: 1.5}
-      - {center: [23.589, 14.936], radius: 1.5}
-      - {center: [22.123, 30.147], radius: 1.5}
-      - {center: [21.287, 28.969], radius: 1.5}
-      - {center: [20.451, 27.791], radius: 1.5}
-      - {center: [19.615, 26.613], radius: 1.5}
-      - {center: [18.779, 25.435], radius: 1.5}
-      - {center: [17.942, 24.258], radius: 1.5}
-      - {center: [17.106, 23.08], radius: 1.5}
-      - {center: [16.27, 21.902], radius: 1.5}
-      - {center: [15.434, 20.724], radius: 1.5}
-      - {center: [31.113, 25.536], radius: 1.5}
-      - {center: [29.949, 26.363], radius: 1.5}
-      - {center: [28.784, 27.19], radius: 1.5}
-      - {center: [27.619, 28.017], radius: 1.5}
-      - {center: [26.454, 28.844], radius: 1.5}
-      - {center: [25.289, 29.671], radius: 1.5}
-      - {center: [24.124, 30.498], radius: 1.5}
-      - {center: [22.959, 31.325], radius: 1.5}
-    oracle: {waypoints: [[15.192, 11.375], [25.0, 10.125], [27.0, 11.25], [35.625, 23.375], [36.125, 25.125], [35.875, 27.125], [34.412, 38.451]], planned_length: 42.3174, driven_length: 41.4614, optimal_time: 13.8205, step_limit: 83, oracle_steps: 48, min_clearance: 3.1995, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0948, average_visibility: 6.5879, dispersion: 1.6842, characteristic_dimension: 10.1202, tortuosity: 1.2745, score: 0.3095}
+      - {center: [31.908, 23.201], radius: 1.5}
+      - {center: [31.072, 22.023], radius: 1.5}
+      - {center: [30.236, 20.845], radius: 1.5}
+      - {center: [29.4, 19.667], radius: 1.5}
+      - {center: [28.564, 18.489], radius: 1.5}
+      - {center: [27.728, 17.312], radius: 1.5}
+      - {center: [26.892, 16.134], radius: 1.5}
+      - {center: [26.056, 14.956], radius: 1.5}
+      - {center: [25.219, 13.778], radius: 1.5}
+      - {center: [20.492, 31.305], radius: 1.5}
+      - {center: [19.656, 30.127], radius: 1.5}
+      - {center: [18.82, 28.949], radius: 1.5}
+      - {center: [17.984, 27.771], radius: 1.5}
+      - {center: [17.148, 26.593], radius: 1.5}
+      - {center: [16.312, 25.415], radius: 1.5}
+      - {center: [15.475, 24.237], radius: 1.5}
+      - {center: [14.639, 23.06], radius: 1.5}
+      - {center: [13.803, 21.882], radius: 1.5}
+      - {center: [32.744, 24.379], radius: 1.5}
+      - {center: [31.603, 25.189], radius: 1.5}
+      - {center: [30.461, 25.999], radius: 1.5}
+      - {center: [29.32, 26.81], radius: 1.5}
+      - {center: [28.178, 27.62], radius: 1.5}
+      - {center: [27.036, 28.431], radius: 1.5}
+      - {center: [25.895, 29.241], radius: 1.5}
+      - {center: [24.753, 30.051], radius: 1.5}
+      - {center: [23.611, 30.862], radius: 1.5}
+      - {center: [22.47, 31.672], radius: 1.5}
+      - {center: [21.328, 32.482], radius: 1.5}
+    oracle: {waypoints: [[15.192, 11.375], [25.625, 8.75], [28.25, 9.75], [34.75, 18.625], [37.625, 23.25], [37.5, 26.0], [34.412, 38.451]], planned_length: 45.5947, driven_length: 44.5371, optimal_time: 14.8457, step_limit: 90, oracle_steps: 51, min_clearance: 3.1409, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2414, average_visibility: 6.6014, dispersion: 1.6196, characteristic_dimension: 10.2855, tortuosity: 1.3732, score: 0.3104}
   - name: cup-hard-034
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 91
     start: {position: [36.112, 35.116], heading: -2.643}
     target: {center: [12.191, 15.09], radius: 2.0}
     obstacles:
-      - {center: [20.396, 27.93], radius: 1.5}
-      - {center: [21.503, 28.857], radius: 1.5}
-      - {center: [22.611, 29.784], radius: 1.5}
-      - {center: [23.719, 30.711], radius: 1.5}
-      - {center: [24.826, 31.639], radius: 1.5}
-      - {center: [25.934, 32.566], radius: 1.5}
-      - {center: [27.041, 33.493], radius: 1.5}
-      - {center: [28.149, 34.42], radius: 1.5}
-      - {center: [29.256, 35.347], radius: 1.5}
-      - {center: [26.815, 20.262], radius: 1.5}
-      - {center: [27.923, 21.189], radius: 1.5}
-      - {center: [29.03, 22.116], radius: 1.5}
-      - {center: [30.138, 23.044], radius: 1.5}
-      - {center: [31.245, 23.971], radius: 1.5}
-      - {center: [32.353, 24.898], radius: 1.5}
-      - {center: [33.46, 25.825], radius: 1.5}
-      - {center: [34.568, 26.752], radius: 1.5}
-      - {center: [35.676, 27.68], radius: 1.5}
-      - {center: [19.288, 27.002], radius: 1.5}
-      - {center: [20.205, 25.907], radius: 1.5}
-      - {center: [21.122, 24.812], radius: 1.5}
-      - {center: [22.039, 23.716], radius: 1.5}
-      - {center: [22.956, 22.621], radius: 1.5}
-      - {center: [23.873, 21.525], radius: 1.5}
-      - {center: [24.791, 20.43], radius: 1.5}
-      - {center: [25.708, 19.335], radius: 1.5}
-    oracle: {waypoints: [[36.112, 35.116], [31.5, 39.875], [29.375, 40.375], [27.75, 40.125], [26.125, 39.25], [15.25, 30.0], [12.125, 18.625], [12.191, 15.09]], planned_length: 41.9088, driven_length: 41.0141, optimal_time: 13.6714, step_limit: 83, oracle_steps: 48, min_clearance: 3.19, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1881, average_visibility: 6.5762, dispersion: 1.7515, characteristic_dimension: 10.214, tortuosity: 1.3434, score: 0.3145}
+      - {center: [19.112, 29.463], radius: 1.5}
+      - {center: [20.22, 30.39], radius: 1.5}
+      - {center: [21.327, 31.318], radius: 1.5}
+      - {center: [22.435, 32.245], radius: 1.5}
+      - {center: [23.542, 33.172], radius: 1.5}
+      - {center: [24.65, 34.099], radius: 1.5}
+      - {center: [25.757, 35.026], radius: 1.5}
+      - {center: [26.865, 35.954], radius: 1.5}
+      - {center: [27.973, 36.881], radius: 1.5}
+      - {center: [28.099, 18.728], radius: 1.5}
+      - {center: [29.206, 19.656], radius: 1.5}
+      - {center: [30.314, 20.583], radius: 1.5}
+      - {center: [31.422, 21.51], radius: 1.5}
+      - {center: [32.529, 22.437], radius: 1.5}
+      - {center: [33.637, 23.364], radius: 1.5}
+      - {center: [34.744, 24.292], radius: 1.5}
+      - {center: [35.852, 25.219], radius: 1.5}
+      - {center: [36.959, 26.146], radius: 1.5}
+      - {center: [18.005, 28.536], radius: 1.5}
+      - {center: [18.903, 27.463], radius: 1.5}
+      - {center: [19.802, 26.389], radius: 1.5}
+      - {center: [20.701, 25.316], radius: 1.5}
+      - {center: [21.599, 24.242], radius: 1.5}
+      - {center: [22.498, 23.169], radius: 1.5}
+      - {center: [23.397, 22.095], radius: 1.5}
+      - {center: [24.295, 21.022], radius: 1.5}
+      - {center: [25.194, 19.948], radius: 1.5}
+      - {center: [26.093, 18.875], radius: 1.5}
+      - {center: [26.991, 17.801], radius: 1.5}
+    oracle: {waypoints: [[36.112, 35.116], [30.25, 41.375], [27.625, 41.875], [25.5, 41.25], [14.375, 32.0], [12.125, 27.375], [12.191, 15.09]], planned_length: 45.3593, driven_length: 45.1784, optimal_time: 15.0595, step_limit: 91, oracle_steps: 52, min_clearance: 3.186, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2355, average_visibility: 6.6152, dispersion: 1.6393, characteristic_dimension: 10.2358, tortuosity: 1.454, score: 0.3198}
   - name: cup-hard-035
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 89
     start: {position: [6.826, 23.753], heading: -0.539}
     target: {center: [39.646, 19.209], radius: 2.0}
     obstacles:
-      - {center: [24.871, 17.088], radius: 1.5}
-      - {center: [23.441, 17.286], radius: 1.5}
-      - {center: [22.01, 17.484], radius: 1.5}
-      - {center: [20.579, 17.682], radius: 1.5}
-      - {center: [19.148, 17.88], radius: 1.5}
-      - {center: [17.717, 18.079], radius: 1.5}
-      - {center: [16.287, 18.277], radius: 1.5}
-      - {center: [14.856, 18.475], radius: 1.5}
-      - {center: [13.425, 18.673], radius: 1.5}
-      - {center: [26.243, 26.994], radius: 1.5}
-      - {center: [24.812, 27.192], radius: 1.5}
-      - {center: [23.381, 27.39], radius: 1.5}
-      - {center: [21.95, 27.588], radius: 1.5}
-      - {center: [20.52, 27.786], radius: 1.5}
-      - {center: [19.089, 27.984], radius: 1.5}
-      - {center: [17.658, 28.182], radius: 1.5}
-      - {center: [16.227, 28.38], radius: 1.5}
-      - {center: [14.796, 28.578], radius: 1.5}
-      - {center: [26.302, 16.89], radius: 1.5}
-      - {center: [26.498, 18.305], radius: 1.5}
-      - {center: [26.694, 19.72], radius: 1.5}
-      - {center: [26.89, 21.135], radius: 1.5}
-      - {center: [27.086, 22.55], radius: 1.5}
-      - {center: [27.282, 23.965], radius: 1.5}
-      - {center: [27.478, 25.38], radius: 1.5}
-      - {center: [27.674, 26.796], radius: 1.5}
-    oracle: {waypoints: [[6.826, 23.753], [9.5, 15.5], [11.25, 14.125], [26.125, 11.875], [27.875, 12.125], [39.646, 19.209]], planned_length: 41.4512, driven_length: 40.3776, optimal_time: 13.4592, step_limit: 81, oracle_steps: 45, min_clearance: 3.177, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2136, average_visibility: 6.5825, dispersion: 1.7006, characteristic_dimension: 10.2268, tortuosity: 1.2511, score: 0.3009}
+      - {center: [24.597, 15.107], radius: 1.5}
+      - {center: [23.166, 15.305], radius: 1.5}
+      - {center: [21.735, 15.503], radius: 1.5}
+      - {center: [20.305, 15.701], radius: 1.5}
+      - {center: [18.874, 15.899], radius: 1.5}
+      - {center: [17.443, 16.097], radius: 1.5}
+      - {center: [16.012, 16.296], radius: 1.5}
+      - {center: [14.581, 16.494], radius: 1.5}
+      - {center: [13.151, 16.692], radius: 1.5}
+      - {center: [26.517, 28.975], radius: 1.5}
+      - {center: [25.086, 29.173], radius: 1.5}
+      - {center: [23.655, 29.371], radius: 1.5}
+      - {center: [22.225, 29.569], radius: 1.5}
+      - {center: [20.794, 29.767], radius: 1.5}
+      - {center: [19.363, 29.965], radius: 1.5}
+      - {center: [17.932, 30.163], radius: 1.5}
+      - {center: [16.501, 30.361], radius: 1.5}
+      - {center: [15.071, 30.559], radius: 1.5}
+      - {center: [26.028, 14.909], radius: 1.5}
+      - {center: [26.22, 16.296], radius: 1.5}
+      - {center: [26.412, 17.682], radius: 1.5}
+      - {center: [26.604, 19.069], radius: 1.5}
+      - {center: [26.796, 20.456], radius: 1.5}
+      - {center: [26.988, 21.843], radius: 1.5}
+      - {center: [27.18, 23.23], radius: 1.5}
+      - {center: [27.372, 24.616], radius: 1.5}
+      - {center: [27.564, 26.003], radius: 1.5}
+      - {center: [27.756, 27.39], radius: 1.5}
+      - {center: [27.948, 28.777], radius: 1.5}
+    oracle: {waypoints: [[6.826, 23.753], [9.0, 13.875], [11.0, 12.125], [25.875, 9.875], [27.5, 10.125], [29.75, 11.5], [39.646, 19.209]], planned_length: 44.6414, driven_length: 44.2009, optimal_time: 14.7336, step_limit: 89, oracle_steps: 49, min_clearance: 3.1548, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1595, average_visibility: 6.5997, dispersion: 1.6889, characteristic_dimension: 10.2118, tortuosity: 1.3473, score: 0.3137}
   - name: cup-hard-036
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 89
     start: {position: [8.566, 32.774], heading: -0.156}
     target: {center: [42.246, 30.48], radius: 2.0}
     obstacles:
-      - {center: [27.421, 25.264], radius: 1.5}
-      - {center: [25.98, 25.362], radius: 1.5}
-      - {center: [24.539, 25.46], radius: 1.5}
-      - {center: [23.098, 25.558], radius: 1.5}
-      - {center: [21.657, 25.656], radius: 1.5}
-      - {center: [20.216, 25.755], radius: 1.5}
-      - {center: [18.775, 25.853], radius: 1.5}
-      - {center: [17.334, 25.951], radius: 1.5}
-      - {center: [15.892, 26.049], radius: 1.5}
-      - {center: [28.101, 35.241], radius: 1.5}
-      - {center: [26.66, 35.339], radius: 1.5}
-      - {center: [25.219, 35.437], radius: 1.5}
-      - {center: [23.778, 35.535], radius: 1.5}
-      - {center: [22.336, 35.633], radius: 1.5}
-      - {center: [20.895, 35.732], radius: 1.5}
-      - {center: [19.454, 35.83], radius: 1.5}
-      - {center: [18.013, 35.928], radius: 1.5}
-      - {center: [16.572, 36.026], radius: 1.5}
-      - {center: [28.862, 25.166], radius: 1.5}
-      - {center: [28.96, 26.591], radius: 1.5}
-      - {center: [29.057, 28.016], radius: 1.5}
-      - {center: [29.154, 29.441], radius: 1.5}
-      - {center: [29.251, 30.867], radius: 1.5}
-      - {center: [29.348, 32.292], radius: 1.5}
-      - {center: [29.445, 33.717], radius: 1.5}
-      - {center: [29.542, 35.143], radius: 1.5}
-    oracle: {waypoints: [[8.566, 32.774], [13.5, 40.0], [15.875, 41.0], [31.25, 39.875], [33.25, 38.5], [42.246, 30.48]], planned_length: 41.2218, driven_length: 40.5751, optimal_time: 13.525, step_limit: 82, oracle_steps: 46, min_clearance: 3.126, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2781, average_visibility: 6.5791, dispersion: 1.6988, characteristic_dimension: 10.3375, tortuosity: 1.2211, score: 0.2926}
+      - {center: [27.285, 23.268], radius: 1.5}
+      - {center: [25.844, 23.367], radius: 1.5}
+      - {center: [24.403, 23.465], radius: 1.5}
+      - {center: [22.962, 23.563], radius: 1.5}
+      - {center: [21.521, 23.661], radius: 1.5}
+      - {center: [20.08, 23.759], radius: 1.5}
+      - {center: [18.639, 23.857], radius: 1.5}
+      - {center: [17.198, 23.956], radius: 1.5}
+      - {center: [15.757, 24.054], radius: 1.5}
+      - {center: [28.237, 37.236], radius: 1.5}
+      - {center: [26.796, 37.334], radius: 1.5}
+      - {center: [25.355, 37.432], radius: 1.5}
+      - {center: [23.913, 37.531], radius: 1.5}
+      - {center: [22.472, 37.629], radius: 1.5}
+      - {center: [21.031, 37.727], radius: 1.5}
+      - {center: [19.59, 37.825], radius: 1.5}
+      - {center: [18.149, 37.923], radius: 1.5}
+      - {center: [16.708, 38.021], radius: 1.5}
+      - {center: [28.727, 23.17], radius: 1.5}
+      - {center: [28.822, 24.567], radius: 1.5}
+      - {center: [28.917, 25.964], radius: 1.5}
+      - {center: [29.012, 27.361], radius: 1.5}
+      - {center: [29.107, 28.757], radius: 1.5}
+      - {center: [29.202, 30.154], radius: 1.5}
+      - {center: [29.297, 31.551], radius: 1.5}
+      - {center: [29.392, 32.948], radius: 1.5}
+      - {center: [29.488, 34.344], radius: 1.5}
+      - {center: [29.583, 35.741], radius: 1.5}
+      - {center: [29.678, 37.138], radius: 1.5}
+    oracle: {waypoints: [[8.566, 32.774], [12.875, 41.25], [14.0, 42.25], [16.25, 43.0], [30.875, 42.0], [32.75, 41.125], [42.246, 30.48]], planned_length: 44.3786, driven_length: 44.2013, optimal_time: 14.7338, step_limit: 89, oracle_steps: 50, min_clearance: 3.1784, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3684, average_visibility: 6.6074, dispersion: 1.6313, characteristic_dimension: 10.3773, tortuosity: 1.3146, score: 0.2978}
   - name: cup-hard-037
     dim: 2
     family: cup
     tier: hard
-    step_limit: 86
+    step_limit: 94
     start: {position: [39.407, 34.472], heading: -2.255}
     target: {center: [10.884, 17.99], radius: 2.0}
     obstacles:
-      - {center: [21.35, 29.647], radius: 1.5}
-      - {center: [22.6, 30.369], radius: 1.5}
-      - {center: [23.851, 31.092], radius: 1.5}
-      - {center: [25.102, 31.815], radius: 1.5}
-      - {center: [26.352, 32.537], radius: 1.5}
-      - {center: [27.603, 33.26], radius: 1.5}
-      - {center: [28.854, 33.983], radius: 1.5}
-      - {center: [30.104, 34.705], radius: 1.5}
-      - {center: [31.355, 35.428], radius: 1.5}
-      - {center: [26.353, 20.988], radius: 1.5}
-      - {center: [27.604, 21.711], radius: 1.5}
-      - {center: [28.854, 22.434], radius: 1.5}
-      - {center: [30.105, 23.156], radius: 1.5}
-      - {center: [31.356, 23.879], radius: 1.5}
-      - {center: [32.606, 24.602], radius: 1.5}
-      - {center: [33.857, 25.324], radius: 1.5}
-      - {center: [35.108, 26.047], radius: 1.5}
-      - {center: [36.358, 26.77], radius: 1.5}
-      - {center: [20.099, 28.924], radius: 1.5}
-      - {center: [20.814, 27.687], radius: 1.5}
-      - {center: [21.529, 26.45], radius: 1.5}
-      - {center: [22.243, 25.213], radius: 1.5}
-      - {center: [22.958, 23.976], radius: 1.5}
-      - {center: [23.673, 22.739], radius: 1.5}
-      - {center: [24.387, 21.503], radius: 1.5}
-      - {center: [25.102, 20.266], radius: 1.5}
-    oracle: {waypoints: [[39.407, 34.472], [41.375, 27.125], [41.125, 25.25], [40.25, 23.625], [33.125, 17.875], [24.875, 15.25], [10.884, 17.99]], planned_length: 43.4133, driven_length: 42.8471, optimal_time: 14.2824, step_limit: 86, oracle_steps: 48, min_clearance: 3.098, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2111, average_visibility: 6.6554, dispersion: 1.7029, characteristic_dimension: 10.2234, tortuosity: 1.3178, score: 0.3071}
+      - {center: [20.349, 31.378], radius: 1.5}
+      - {center: [21.6, 32.101], radius: 1.5}
+      - {center: [22.85, 32.824], radius: 1.5}
+      - {center: [24.101, 33.546], radius: 1.5}
+      - {center: [25.352, 34.269], radius: 1.5}
+      - {center: [26.602, 34.992], radius: 1.5}
+      - {center: [27.853, 35.714], radius: 1.5}
+      - {center: [29.104, 36.437], radius: 1.5}
+      - {center: [30.354, 37.16], radius: 1.5}
+      - {center: [27.354, 19.257], radius: 1.5}
+      - {center: [28.604, 19.979], radius: 1.5}
+      - {center: [29.855, 20.702], radius: 1.5}
+      - {center: [31.106, 21.425], radius: 1.5}
+      - {center: [32.356, 22.147], radius: 1.5}
+      - {center: [33.607, 22.87], radius: 1.5}
+      - {center: [34.858, 23.593], radius: 1.5}
+      - {center: [36.108, 24.315], radius: 1.5}
+      - {center: [37.359, 25.038], radius: 1.5}
+      - {center: [19.098, 30.656], radius: 1.5}
+      - {center: [19.799, 29.444], radius: 1.5}
+      - {center: [20.499, 28.231], radius: 1.5}
+      - {center: [21.2, 27.019], radius: 1.5}
+      - {center: [21.9, 25.807], radius: 1.5}
+      - {center: [22.601, 24.595], radius: 1.5}
+      - {center: [23.301, 23.383], radius: 1.5}
+      - {center: [24.002, 22.17], radius: 1.5}
+      - {center: [24.702, 20.958], radius: 1.5}
+      - {center: [25.402, 19.746], radius: 1.5}
+      - {center: [26.103, 18.534], radius: 1.5}
+    oracle: {waypoints: [[39.407, 34.472], [33.25, 41.25], [30.375, 42.25], [28.0, 41.625], [15.875, 34.5], [10.875, 27.875], [10.884, 17.99]], planned_length: 46.9053, driven_length: 46.5751, optimal_time: 15.525, step_limit: 94, oracle_steps: 54, min_clearance: 3.2549, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.3149, average_visibility: 6.6489, dispersion: 1.4709, characteristic_dimension: 10.325, tortuosity: 1.4238, score: 0.3072}
   - name: cup-hard-038
     dim: 2
     family: cup
     tier: hard
-    step_limit: 84
+    step_limit: 90
     start: {position: [40.583, 31.591], heading: -2.873}
     target: {center: [12.397, 20.208], radius: 2.0}
     obstacles:
-      - {center: [22.705, 29.66], radius: 1.5}
-      - {center: [24.045, 30.201], radius: 1.5}
-      - {center: [25.384, 30.742], radius: 1.5}
-      - {center: [26.723, 31.282], radius: 1.5}
-      - {center: [28.063, 31.823], radius: 1.5}
-      - {center: [29.402, 32.364], radius: 1.5}
-      - {center: [30.741, 32.905], radius: 1.5}
-      - {center: [32.081, 33.446], radius: 1.5}
-      - {center: [33.42, 33.987], radius: 1.5}
-      - {center: [26.45, 20.387], radius: 1.5}
-      - {center: [27.789, 20.928], radius: 1.5}
-      - {center: [29.129, 21.469], radius: 1.5}
-      - {center: [30.468, 22.01], radius: 1.5}
-      - {center: [31.807, 22.551], radius: 1.5}
-      - {center: [33.147, 23.092], radius: 1.5}
-      - {center: [34.486, 23.633], radius: 1.5}
-      - {center: [35.825, 24.174], radius: 1.5}
-      - {center: [37.165, 24.715], radius: 1.5}
-      - {center: [21.366, 29.119], radius: 1.5}
-      - {center: [21.901, 27.794], radius: 1.5}
-      - {center: [22.436, 26.47], radius: 1.5}
-      - {center: [22.971, 25.145], radius: 1.5}
-      - {center: [23.506, 23.82], radius: 1.5}
-      - {center: [24.041, 22.496], radius: 1.5}
-      - {center: [24.576, 21.171], radius: 1.5}
-      - {center: [25.111, 19.846], radius: 1.5}
-    oracle: {waypoints: [[40.583, 31.591], [36.25, 38.125], [33.875, 39.0], [31.5, 38.625], [18.5, 33.25], [12.375, 25.125], [12.397, 20.208]], planned_length: 41.9351, driven_length: 41.6363, optimal_time: 13.8788, step_limit: 84, oracle_steps: 49, min_clearance: 3.2224, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1456, average_visibility: 6.5852, dispersion: 1.7515, characteristic_dimension: 10.2082, tortuosity: 1.3795, score: 0.3198}
+      - {center: [21.956, 31.514], radius: 1.5}
+      - {center: [23.296, 32.055], radius: 1.5}
+      - {center: [24.635, 32.596], radius: 1.5}
+      - {center: [25.974, 33.137], radius: 1.5}
+      - {center: [27.314, 33.678], radius: 1.5}
+      - {center: [28.653, 34.219], radius: 1.5}
+      - {center: [29.992, 34.76], radius: 1.5}
+      - {center: [31.332, 35.301], radius: 1.5}
+      - {center: [32.671, 35.841], radius: 1.5}
+      - {center: [27.199, 18.533], radius: 1.5}
+      - {center: [28.538, 19.074], radius: 1.5}
+      - {center: [29.878, 19.615], radius: 1.5}
+      - {center: [31.217, 20.156], radius: 1.5}
+      - {center: [32.556, 20.697], radius: 1.5}
+      - {center: [33.896, 21.237], radius: 1.5}
+      - {center: [35.235, 21.778], radius: 1.5}
+      - {center: [36.574, 22.319], radius: 1.5}
+      - {center: [37.914, 22.86], radius: 1.5}
+      - {center: [20.617, 30.973], radius: 1.5}
+      - {center: [21.141, 29.675], radius: 1.5}
+      - {center: [21.665, 28.377], radius: 1.5}
+      - {center: [22.19, 27.079], radius: 1.5}
+      - {center: [22.714, 25.781], radius: 1.5}
+      - {center: [23.238, 24.483], radius: 1.5}
+      - {center: [23.762, 23.185], radius: 1.5}
+      - {center: [24.287, 21.886], radius: 1.5}
+      - {center: [24.811, 20.588], radius: 1.5}
+      - {center: [25.335, 19.29], radius: 1.5}
+      - {center: [25.86, 17.992], radius: 1.5}
+    oracle: {waypoints: [[40.583, 31.591], [36.25, 39.375], [34.5, 40.5], [32.875, 40.875], [31.125, 40.625], [18.0, 35.25], [12.375, 28.625], [12.397, 20.208]], planned_length: 45.7155, driven_length: 44.8938, optimal_time: 14.9646, step_limit: 90, oracle_steps: 52, min_clearance: 3.1961, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2634, average_visibility: 6.6238, dispersion: 1.5652, characteristic_dimension: 10.2756, tortuosity: 1.5039, score: 0.3205}
   - name: cup-hard-039
     dim: 2
     family: cup
     tier: hard
-    step_limit: 79
+    step_limit: 88
     start: {position: [40.927, 34.171], heading: -2.617}
     target: {center: [12.593, 23.423], radius: 2.0}
     obstacles:
-      - {center: [24.111, 31.791], radius: 1.5}
-      - {center: [25.461, 32.303], radius: 1.5}
-      - {center: [26.812, 32.816], radius: 1.5}
-      - {center: [28.162, 33.328], radius: 1.5}
-      - {center: [29.513, 33.84], radius: 1.5}
-      - {center: [30.863, 34.353], radius: 1.5}
-      - {center: [32.214, 34.865], radius: 1.5}
-      - {center: [33.564, 35.377], radius: 1.5}
-      - {center: [34.915, 35.889], radius: 1.5}
-      - {center: [27.657, 22.441], radius: 1.5}
-      - {center: [29.008, 22.953], radius: 1.5}
-      - {center: [30.358, 23.466], radius: 1.5}
-      - {center: [31.709, 23.978], radius: 1.5}
-      - {center: [33.06, 24.49], radius: 1.5}
-      - {center: [34.41, 25.003], radius: 1.5}
-      - {center: [35.761, 25.515], radius: 1.5}
-      - {center: [37.111, 26.027], radius: 1.5}
-      - {center: [38.462, 26.54], radius: 1.5}
-      - {center: [22.76, 31.279], radius: 1.5}
-      - {center: [23.267, 29.943], radius: 1.5}
-      - {center: [23.773, 28.607], radius: 1.5}
-      - {center: [24.28, 27.272], radius: 1.5}
-      - {center: [24.787, 25.936], radius: 1.5}
-      - {center: [25.293, 24.6], radius: 1.5}
-      - {center: [25.8, 23.265], radius: 1.5}
-      - {center: [26.307, 21.929], radius: 1.5}
-    oracle: {waypoints: [[40.927, 34.171], [38.75, 39.125], [37.125, 40.375], [34.5, 40.875], [20.25, 35.625], [12.625, 26.125], [12.593, 23.423]], planned_length: 40.2037, driven_length: 39.4515, optimal_time: 13.1505, step_limit: 79, oracle_steps: 49, min_clearance: 3.0857, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1785, average_visibility: 6.555, dispersion: 1.716, characteristic_dimension: 10.1985, tortuosity: 1.3267, score: 0.3129}
+      - {center: [23.401, 33.661], radius: 1.5}
+      - {center: [24.752, 34.173], radius: 1.5}
+      - {center: [26.102, 34.686], radius: 1.5}
+      - {center: [27.453, 35.198], radius: 1.5}
+      - {center: [28.804, 35.71], radius: 1.5}
+      - {center: [30.154, 36.223], radius: 1.5}
+      - {center: [31.505, 36.735], radius: 1.5}
+      - {center: [32.855, 37.247], radius: 1.5}
+      - {center: [34.206, 37.759], radius: 1.5}
+      - {center: [28.367, 20.571], radius: 1.5}
+      - {center: [29.717, 21.084], radius: 1.5}
+      - {center: [31.068, 21.596], radius: 1.5}
+      - {center: [32.418, 22.108], radius: 1.5}
+      - {center: [33.769, 22.62], radius: 1.5}
+      - {center: [35.119, 23.133], radius: 1.5}
+      - {center: [36.47, 23.645], radius: 1.5}
+      - {center: [37.821, 24.157], radius: 1.5}
+      - {center: [39.171, 24.67], radius: 1.5}
+      - {center: [22.051, 33.149], radius: 1.5}
+      - {center: [22.547, 31.84], radius: 1.5}
+      - {center: [23.044, 30.531], radius: 1.5}
+      - {center: [23.54, 29.222], radius: 1.5}
+      - {center: [24.037, 27.913], radius: 1.5}
+      - {center: [24.533, 26.604], radius: 1.5}
+      - {center: [25.03, 25.295], radius: 1.5}
+      - {center: [25.527, 23.986], radius: 1.5}
+      - {center: [26.023, 22.677], radius: 1.5}
+      - {center: [26.52, 21.368], radius: 1.5}
+      - {center: [27.016, 20.059], radius: 1.5}
+    oracle: {waypoints: [[40.927, 34.171], [38.125, 40.875], [36.25, 42.375], [33.0, 42.625], [19.375, 37.375], [12.625, 29.625], [12.593, 23.423]], planned_length: 44.0077, driven_length: 43.8231, optimal_time: 14.6077, step_limit: 88, oracle_steps: 53, min_clearance: 3.1911, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2599, average_visibility: 6.6002, dispersion: 1.6067, characteristic_dimension: 10.2711, tortuosity: 1.4522, score: 0.3177}
   - name: cup-hard-040
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 88
     start: {position: [23.234, 9.068], heading: 1.559}
     target: {center: [19.441, 40.11], radius: 2.0}
     obstacles:
-      - {center: [26.439, 28.296], radius: 1.5}
-      - {center: [26.615, 26.862], radius: 1.5}
-      - {center: [26.79, 25.428], radius: 1.5}
-      - {center: [26.965, 23.994], radius: 1.5}
-      - {center: [27.14, 22.56], radius: 1.5}
-      - {center: [27.315, 21.127], radius: 1.5}
-      - {center: [27.491, 19.693], radius: 1.5}
-      - {center: [27.666, 18.259], radius: 1.5}
-      - {center: [27.841, 16.825], radius: 1.5}
-      - {center: [16.513, 27.083], radius: 1.5}
-      - {center: [16.688, 25.649], radius: 1.5}
-      - {center: [16.864, 24.215], radius: 1.5}
-      - {center: [17.039, 22.781], radius: 1.5}
-      - {center: [17.214, 21.348], radius: 1.5}
-      - {center: [17.389, 19.914], radius: 1.5}
-      - {center: [17.564, 18.48], radius: 1.5}
-      - {center: [17.74, 17.046], radius: 1.5}
-      - {center: [17.915, 15.612], radius: 1.5}
-      - {center: [26.264, 29.729], radius: 1.5}
-      - {center: [24.846, 29.556], radius: 1.5}
-      - {center: [23.428, 29.383], radius: 1.5}
-      - {center: [22.01, 29.209], radius: 1.5}
-      - {center: [20.592, 29.036], radius: 1.5}
-      - {center: [19.174, 28.863], radius: 1.5}
-      - {center: [17.756, 28.69], radius: 1.5}
-      - {center: [16.338, 28.516], radius: 1.5}
-    oracle: {waypoints: [[23.234, 9.068], [15.25, 11.375], [13.375, 13.5], [11.875, 23.875], [11.375, 29.125], [12.125, 31.25], [19.441, 40.11]], planned_length: 40.6448, driven_length: 40.3282, optimal_time: 13.4427, step_limit: 81, oracle_steps: 46, min_clearance: 3.1661, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2969, average_visibility: 6.5651, dispersion: 1.7683, characteristic_dimension: 10.3087, tortuosity: 1.2997, score: 0.3045}
+      - {center: [28.425, 28.538], radius: 1.5}
+      - {center: [28.6, 27.104], radius: 1.5}
+      - {center: [28.775, 25.671], radius: 1.5}
+      - {center: [28.95, 24.237], radius: 1.5}
+      - {center: [29.125, 22.803], radius: 1.5}
+      - {center: [29.301, 21.369], radius: 1.5}
+      - {center: [29.476, 19.935], radius: 1.5}
+      - {center: [29.651, 18.502], radius: 1.5}
+      - {center: [29.826, 17.068], radius: 1.5}
+      - {center: [14.528, 26.84], radius: 1.5}
+      - {center: [14.703, 25.406], radius: 1.5}
+      - {center: [14.878, 23.972], radius: 1.5}
+      - {center: [15.054, 22.539], radius: 1.5}
+      - {center: [15.229, 21.105], radius: 1.5}
+      - {center: [15.404, 19.671], radius: 1.5}
+      - {center: [15.579, 18.237], radius: 1.5}
+      - {center: [15.754, 16.804], radius: 1.5}
+      - {center: [15.93, 15.37], radius: 1.5}
+      - {center: [28.25, 29.972], radius: 1.5}
+      - {center: [26.86, 29.802], radius: 1.5}
+      - {center: [25.47, 29.632], radius: 1.5}
+      - {center: [24.081, 29.462], radius: 1.5}
+      - {center: [22.691, 29.293], radius: 1.5}
+      - {center: [21.301, 29.123], radius: 1.5}
+      - {center: [19.912, 28.953], radius: 1.5}
+      - {center: [18.522, 28.783], radius: 1.5}
+      - {center: [17.132, 28.613], radius: 1.5}
+      - {center: [15.743, 28.444], radius: 1.5}
+      - {center: [14.353, 28.274], radius: 1.5}
+    oracle: {waypoints: [[23.234, 9.068], [13.25, 11.125], [11.375, 13.25], [9.375, 28.75], [10.5, 31.5], [19.441, 40.11]], planned_length: 44.04, driven_length: 43.8143, optimal_time: 14.6048, step_limit: 88, oracle_steps: 51, min_clearance: 3.1098, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1986, average_visibility: 6.5729, dispersion: 1.7191, characteristic_dimension: 10.2591, tortuosity: 1.4082, score: 0.3194}
   - name: cup-hard-041
     dim: 2
     family: cup
     tier: hard
-    step_limit: 81
+    step_limit: 88
     start: {position: [14.73, 12.619], heading: 1.454}
     target: {center: [31.047, 38.506], radius: 2.0}
     obstacles:
-      - {center: [27.293, 24.37], radius: 1.5}
-      - {center: [26.523, 23.148], radius: 1.5}
-      - {center: [25.753, 21.926], radius: 1.5}
-      - {center: [24.983, 20.704], radius: 1.5}
-      - {center: [24.213, 19.482], radius: 1.5}
-      - {center: [23.442, 18.26], radius: 1.5}
-      - {center: [22.672, 17.038], radius: 1.5}
-      - {center: [21.902, 15.816], radius: 1.5}
-      - {center: [21.132, 14.594], radius: 1.5}
-      - {center: [18.834, 29.702], radius: 1.5}
-      - {center: [18.063, 28.48], radius: 1.5}
-      - {center: [17.293, 27.258], radius: 1.5}
-      - {center: [16.523, 26.036], radius: 1.5}
-      - {center: [15.753, 24.814], radius: 1.5}
-      - {center: [14.983, 23.592], radius: 1.5}
-      - {center: [14.212, 22.37], radius: 1.5}
-      - {center: [13.442, 21.148], radius: 1.5}
-      - {center: [12.672, 19.926], radius: 1.5}
-      - {center: [28.064, 25.591], radius: 1.5}
-      - {center: [26.855, 26.353], radius: 1.5}
-      - {center: [25.647, 27.115], radius: 1.5}
-      - {center: [24.438, 27.877], radius: 1.5}
-      - {center: [23.229, 28.638], radius: 1.5}
-      - {center: [22.021, 29.4], radius: 1.5}
-      - {center: [20.812, 30.162], radius: 1.5}
-      - {center: [19.604, 30.924], radius: 1.5}
-    oracle: {waypoints: [[14.73, 12.619], [20.5, 9.625], [23.375, 10.125], [24.5, 10.875], [31.125, 20.375], [33.125, 25.375], [31.047, 38.506]], planned_length: 41.0323, driven_length: 40.4039, optimal_time: 13.468, step_limit: 81, oracle_steps: 48, min_clearance: 3.1367, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2019, average_visibility: 6.5901, dispersion: 1.7952, characteristic_dimension: 10.2154, tortuosity: 1.3409, score: 0.3144}
+      - {center: [28.985, 23.303], radius: 1.5}
+      - {center: [28.215, 22.081], radius: 1.5}
+      - {center: [27.445, 20.859], radius: 1.5}
+      - {center: [26.675, 19.637], radius: 1.5}
+      - {center: [25.905, 18.415], radius: 1.5}
+      - {center: [25.134, 17.193], radius: 1.5}
+      - {center: [24.364, 15.971], radius: 1.5}
+      - {center: [23.594, 14.749], radius: 1.5}
+      - {center: [22.824, 13.527], radius: 1.5}
+      - {center: [17.142, 30.768], radius: 1.5}
+      - {center: [16.372, 29.546], radius: 1.5}
+      - {center: [15.601, 28.324], radius: 1.5}
+      - {center: [14.831, 27.102], radius: 1.5}
+      - {center: [14.061, 25.88], radius: 1.5}
+      - {center: [13.291, 24.658], radius: 1.5}
+      - {center: [12.521, 23.436], radius: 1.5}
+      - {center: [11.75, 22.214], radius: 1.5}
+      - {center: [10.98, 20.992], radius: 1.5}
+      - {center: [29.756, 24.525], radius: 1.5}
+      - {center: [28.571, 25.272], radius: 1.5}
+      - {center: [27.387, 26.018], radius: 1.5}
+      - {center: [26.203, 26.765], radius: 1.5}
+      - {center: [25.018, 27.511], radius: 1.5}
+      - {center: [23.834, 28.258], radius: 1.5}
+      - {center: [22.649, 29.004], radius: 1.5}
+      - {center: [21.465, 29.751], radius: 1.5}
+      - {center: [20.281, 30.497], radius: 1.5}
+      - {center: [19.096, 31.244], radius: 1.5}
+      - {center: [17.912, 31.99], radius: 1.5}
+    oracle: {waypoints: [[14.73, 12.619], [21.75, 8.625], [24.75, 8.875], [26.25, 9.875], [31.125, 17.25], [34.75, 23.875], [34.375, 26.5], [31.047, 38.506]], planned_length: 44.3927, driven_length: 43.695, optimal_time: 14.565, step_limit: 88, oracle_steps: 52, min_clearance: 3.266, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1931, average_visibility: 6.5861, dispersion: 1.7095, characteristic_dimension: 10.2165, tortuosity: 1.4507, score: 0.3239}
   - name: cup-hard-042
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 89
     start: {position: [14.782, 13.603], heading: 0.73}
     target: {center: [34.633, 38.049], radius: 2.0}
     obstacles:
-      - {center: [30.518, 25.541], radius: 1.5}
-      - {center: [29.608, 24.42], radius: 1.5}
-      - {center: [28.697, 23.299], radius: 1.5}
-      - {center: [27.787, 22.177], radius: 1.5}
-      - {center: [26.876, 21.056], radius: 1.5}
-      - {center: [25.966, 19.935], radius: 1.5}
-      - {center: [25.055, 18.813], radius: 1.5}
-      - {center: [24.144, 17.692], radius: 1.5}
-      - {center: [23.234, 16.571], radius: 1.5}
-      - {center: [22.755, 31.845], radius: 1.5}
-      - {center: [21.845, 30.724], radius: 1.5}
-      - {center: [20.934, 29.602], radius: 1.5}
-      - {center: [20.024, 28.481], radius: 1.5}
-      - {center: [19.113, 27.36], radius: 1.5}
-      - {center: [18.203, 26.238], radius: 1.5}
-      - {center: [17.292, 25.117], radius: 1.5}
-      - {center: [16.381, 23.996], radius: 1.5}
-      - {center: [15.471, 22.874], radius: 1.5}
-      - {center: [31.429, 26.663], radius: 1.5}
-      - {center: [30.32, 27.563], radius: 1.5}
-      - {center: [29.211, 28.464], radius: 1.5}
-      - {center: [28.102, 29.364], radius: 1.5}
-      - {center: [26.993, 30.265], radius: 1.5}
-      - {center: [25.884, 31.165], radius: 1.5}
-      - {center: [24.775, 32.066], radius: 1.5}
-      - {center: [23.666, 32.966], radius: 1.5}
-    oracle: {waypoints: [[14.782, 13.603], [24.0, 11.625], [26.5, 12.75], [35.875, 24.375], [36.5, 26.875], [34.633, 38.049]], planned_length: 41.0094, driven_length: 40.6406, optimal_time: 13.5469, step_limit: 82, oracle_steps: 46, min_clearance: 3.1556, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1756, average_visibility: 6.5695, dispersion: 1.7831, characteristic_dimension: 10.2315, tortuosity: 1.3023, score: 0.3109}
+      - {center: [32.071, 24.281], radius: 1.5}
+      - {center: [31.16, 23.159], radius: 1.5}
+      - {center: [30.25, 22.038], radius: 1.5}
+      - {center: [29.339, 20.917], radius: 1.5}
+      - {center: [28.429, 19.795], radius: 1.5}
+      - {center: [27.518, 18.674], radius: 1.5}
+      - {center: [26.608, 17.553], radius: 1.5}
+      - {center: [25.697, 16.431], radius: 1.5}
+      - {center: [24.787, 15.31], radius: 1.5}
+      - {center: [21.203, 33.106], radius: 1.5}
+      - {center: [20.292, 31.984], radius: 1.5}
+      - {center: [19.381, 30.863], radius: 1.5}
+      - {center: [18.471, 29.742], radius: 1.5}
+      - {center: [17.56, 28.62], radius: 1.5}
+      - {center: [16.65, 27.499], radius: 1.5}
+      - {center: [15.739, 26.378], radius: 1.5}
+      - {center: [14.829, 25.256], radius: 1.5}
+      - {center: [13.918, 24.135], radius: 1.5}
+      - {center: [32.981, 25.402], radius: 1.5}
+      - {center: [31.894, 26.284], radius: 1.5}
+      - {center: [30.808, 27.167], radius: 1.5}
+      - {center: [29.721, 28.049], radius: 1.5}
+      - {center: [28.634, 28.932], radius: 1.5}
+      - {center: [27.547, 29.814], radius: 1.5}
+      - {center: [26.46, 30.697], radius: 1.5}
+      - {center: [25.374, 31.579], radius: 1.5}
+      - {center: [24.287, 32.462], radius: 1.5}
+      - {center: [23.2, 33.344], radius: 1.5}
+      - {center: [22.113, 34.227], radius: 1.5}
+    oracle: {waypoints: [[14.782, 13.603], [24.875, 10.25], [27.125, 10.875], [28.75, 12.25], [37.375, 23.0], [38.0, 25.375], [34.633, 38.049]], planned_length: 44.4511, driven_length: 44.0751, optimal_time: 14.6917, step_limit: 89, oracle_steps: 50, min_clearance: 3.2206, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2743, average_visibility: 6.59, dispersion: 1.7095, characteristic_dimension: 10.2828, tortuosity: 1.4116, score: 0.3158}
   - name: cup-hard-043
     dim: 2
     family: cup
     tier: hard
-    step_limit: 80
+    step_limit: 86
     start: {position: [24.818, 40.359], heading: -1.82}
     target: {center: [16.377, 11.151], radius: 2.0}
     obstacles:
-      - {center: [16.557, 25.557], radius: 1.5}
-      - {center: [16.958, 26.944], radius: 1.5}
-      - {center: [17.359, 28.332], radius: 1.5}
-      - {center: [17.76, 29.72], radius: 1.5}
-      - {center: [18.161, 31.107], radius: 1.5}
-      - {center: [18.562, 32.495], radius: 1.5}
-      - {center: [18.963, 33.883], radius: 1.5}
-      - {center: [19.364, 35.27], radius: 1.5}
-      - {center: [19.765, 36.658], radius: 1.5}
-      - {center: [26.164, 22.781], radius: 1.5}
-      - {center: [26.565, 24.168], radius: 1.5}
-      - {center: [26.966, 25.556], radius: 1.5}
-      - {center: [27.367, 26.944], radius: 1.5}
-      - {center: [27.768, 28.331], radius: 1.5}
-      - {center: [28.169, 29.719], radius: 1.5}
-      - {center: [28.57, 31.107], radius: 1.5}
-      - {center: [28.971, 32.494], radius: 1.5}
-      - {center: [29.372, 33.882], radius: 1.5}
-      - {center: [16.156, 24.169], radius: 1.5}
-      - {center: [17.529, 23.773], radius: 1.5}
-      - {center: [18.901, 23.376], radius: 1.5}
-      - {center: [20.274, 22.979], radius: 1.5}
-      - {center: [21.646, 22.583], radius: 1.5}
-      - {center: [23.018, 22.186], radius: 1.5}
-      - {center: [24.391, 21.79], radius: 1.5}
-      - {center: [25.763, 21.393], radius: 1.5}
-    oracle: {waypoints: [[24.818, 40.359], [19.125, 41.625], [16.5, 40.5], [15.0, 38.25], [11.125, 24.625], [11.375, 22.625], [16.377, 11.151]], planned_length: 40.0899, driven_length: 39.8686, optimal_time: 13.2895, step_limit: 80, oracle_steps: 47, min_clearance: 3.0454, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2108, average_visibility: 6.5682, dispersion: 1.7407, characteristic_dimension: 10.2609, tortuosity: 1.3186, score: 0.31}
+      - {center: [14.636, 26.112], radius: 1.5}
+      - {center: [15.037, 27.5], radius: 1.5}
+      - {center: [15.438, 28.887], radius: 1.5}
+      - {center: [15.839, 30.275], radius: 1.5}
+      - {center: [16.24, 31.663], radius: 1.5}
+      - {center: [16.641, 33.05], radius: 1.5}
+      - {center: [17.042, 34.438], radius: 1.5}
+      - {center: [17.443, 35.826], radius: 1.5}
+      - {center: [17.844, 37.213], radius: 1.5}
+      - {center: [28.086, 22.225], radius: 1.5}
+      - {center: [28.487, 23.613], radius: 1.5}
+      - {center: [28.888, 25.001], radius: 1.5}
+      - {center: [29.289, 26.388], radius: 1.5}
+      - {center: [29.69, 27.776], radius: 1.5}
+      - {center: [30.091, 29.164], radius: 1.5}
+      - {center: [30.492, 30.551], radius: 1.5}
+      - {center: [30.893, 31.939], radius: 1.5}
+      - {center: [31.294, 33.327], radius: 1.5}
+      - {center: [14.235, 24.724], radius: 1.5}
+      - {center: [15.58, 24.336], radius: 1.5}
+      - {center: [16.925, 23.947], radius: 1.5}
+      - {center: [18.27, 23.558], radius: 1.5}
+      - {center: [19.615, 23.17], radius: 1.5}
+      - {center: [20.96, 22.781], radius: 1.5}
+      - {center: [22.305, 22.392], radius: 1.5}
+      - {center: [23.65, 22.004], radius: 1.5}
+      - {center: [24.995, 21.615], radius: 1.5}
+      - {center: [26.34, 21.226], radius: 1.5}
+      - {center: [27.685, 20.838], radius: 1.5}
+    oracle: {waypoints: [[24.818, 40.359], [16.875, 42.125], [14.5, 41.0], [13.125, 38.875], [9.25, 25.125], [9.625, 22.75], [16.377, 11.151]], planned_length: 43.4071, driven_length: 42.9008, optimal_time: 14.3003, step_limit: 86, oracle_steps: 50, min_clearance: 3.182, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.086, average_visibility: 6.5819, dispersion: 1.7257, characteristic_dimension: 10.1349, tortuosity: 1.4277, score: 0.3276}
   - name: cup-hard-044
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 89
     start: {position: [35.171, 12.156], heading: 2.054}
     target: {center: [14.48, 37.244], radius: 2.0}
     obstacles:
-      - {center: [27.3, 27.74], radius: 1.5}
-      - {center: [28.219, 26.626], radius: 1.5}
-      - {center: [29.138, 25.512], radius: 1.5}
-      - {center: [30.057, 24.397], radius: 1.5}
-      - {center: [30.976, 23.283], radius: 1.5}
-      - {center: [31.895, 22.169], radius: 1.5}
-      - {center: [32.814, 21.054], radius: 1.5}
-      - {center: [33.733, 19.94], radius: 1.5}
-      - {center: [34.652, 18.826], radius: 1.5}
-      - {center: [19.585, 21.378], radius: 1.5}
-      - {center: [20.504, 20.264], radius: 1.5}
-      - {center: [21.423, 19.149], radius: 1.5}
-      - {center: [22.342, 18.035], radius: 1.5}
-      - {center: [23.261, 16.921], radius: 1.5}
-      - {center: [24.18, 15.806], radius: 1.5}
-      - {center: [25.099, 14.692], radius: 1.5}
-      - {center: [26.018, 13.577], radius: 1.5}
-      - {center: [26.937, 12.463], radius: 1.5}
-      - {center: [26.381, 28.855], radius: 1.5}
-      - {center: [25.278, 27.946], radius: 1.5}
-      - {center: [24.176, 27.037], radius: 1.5}
-      - {center: [23.074, 26.128], radius: 1.5}
-      - {center: [21.972, 25.219], radius: 1.5}
-      - {center: [20.87, 24.31], radius: 1.5}
-      - {center: [19.768, 23.401], radius: 1.5}
-      - {center: [18.666, 22.492], radius: 1.5}
-    oracle: {waypoints: [[35.171, 12.156], [39.5, 17.5], [39.625, 19.375], [38.75, 21.75], [29.375, 32.875], [17.625, 37.125], [14.48, 37.244]], planned_length: 41.4783, driven_length: 40.6308, optimal_time: 13.5436, step_limit: 82, oracle_steps: 47, min_clearance: 3.0784, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.103, average_visibility: 6.5809, dispersion: 1.6527, characteristic_dimension: 10.1191, tortuosity: 1.2755, score: 0.3088}
+      - {center: [28.843, 29.013], radius: 1.5}
+      - {center: [29.762, 27.899], radius: 1.5}
+      - {center: [30.681, 26.784], radius: 1.5}
+      - {center: [31.6, 25.67], radius: 1.5}
+      - {center: [32.519, 24.556], radius: 1.5}
+      - {center: [33.438, 23.441], radius: 1.5}
+      - {center: [34.357, 22.327], radius: 1.5}
+      - {center: [35.276, 21.212], radius: 1.5}
+      - {center: [36.195, 20.098], radius: 1.5}
+      - {center: [18.042, 20.105], radius: 1.5}
+      - {center: [18.961, 18.991], radius: 1.5}
+      - {center: [19.88, 17.877], radius: 1.5}
+      - {center: [20.799, 16.762], radius: 1.5}
+      - {center: [21.718, 15.648], radius: 1.5}
+      - {center: [22.637, 14.534], radius: 1.5}
+      - {center: [23.556, 13.419], radius: 1.5}
+      - {center: [24.475, 12.305], radius: 1.5}
+      - {center: [25.394, 11.191], radius: 1.5}
+      - {center: [27.924, 30.127], radius: 1.5}
+      - {center: [26.843, 29.237], radius: 1.5}
+      - {center: [25.763, 28.346], radius: 1.5}
+      - {center: [24.683, 27.455], radius: 1.5}
+      - {center: [23.603, 26.564], radius: 1.5}
+      - {center: [22.523, 25.674], radius: 1.5}
+      - {center: [21.443, 24.783], radius: 1.5}
+      - {center: [20.363, 23.892], radius: 1.5}
+      - {center: [19.283, 23.001], radius: 1.5}
+      - {center: [18.203, 22.111], radius: 1.5}
+      - {center: [17.123, 21.22], radius: 1.5}
+    oracle: {waypoints: [[35.171, 12.156], [40.875, 18.25], [41.125, 21.0], [40.375, 22.875], [31.5, 33.625], [25.875, 37.125], [14.48, 37.244]], planned_length: 45.0886, driven_length: 44.2874, optimal_time: 14.7625, step_limit: 89, oracle_steps: 51, min_clearance: 3.2289, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.1797, average_visibility: 6.6256, dispersion: 1.5824, characteristic_dimension: 10.1837, tortuosity: 1.3865, score: 0.3143}
   - name: cup-hard-045
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 88
     start: {position: [37.713, 15.629], heading: 2.173}
     target: {center: [12.603, 36.453], radius: 2.0}
     obstacles:
-      - {center: [26.588, 29.635], radius: 1.5}
-      - {center: [27.7, 28.713], radius: 1.5}
-      - {center: [28.812, 27.791], radius: 1.5}
-      - {center: [29.924, 26.869], radius: 1.5}
-      - {center: [31.036, 25.947], radius: 1.5}
-      - {center: [32.148, 25.024], radius: 1.5}
-      - {center: [33.259, 24.102], radius: 1.5}
-      - {center: [34.371, 23.18], radius: 1.5}
-      - {center: [35.483, 22.258], radius: 1.5}
-      - {center: [20.205, 21.937], radius: 1.5}
-      - {center: [21.317, 21.015], radius: 1.5}
-      - {center: [22.429, 20.093], radius: 1.5}
-      - {center: [23.54, 19.171], radius: 1.5}
-      - {center: [24.652, 18.249], radius: 1.5}
-      - {center: [25.764, 17.327], radius: 1.5}
-      - {center: [26.876, 16.405], radius: 1.5}
-      - {center: [27.988, 15.483], radius: 1.5}
-      - {center: [29.1, 14.561], radius: 1.5}
-      - {center: [25.476, 30.557], radius: 1.5}
-      - {center: [24.565, 29.457], radius: 1.5}
-      - {center: [23.653, 28.358], radius: 1.5}
-      - {center: [22.741, 27.258], radius: 1.5}
-      - {center: [21.829, 26.158], radius: 1.5}
-      - {center: [20.917, 25.059], radius: 1.5}
-      - {center: [20.005, 23.959], radius: 1.5}
-      - {center: [19.093, 22.859], radius: 1.5}
-    oracle: {waypoints: [[37.713, 15.629], [40.5, 22.125], [39.75, 24.875], [25.625, 36.375], [12.603, 36.453]], planned_length: 41.1557, driven_length: 40.7737, optimal_time: 13.5912, step_limit: 82, oracle_steps: 47, min_clearance: 2.9338, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1073, average_visibility: 6.5584, dispersion: 1.6747, characteristic_dimension: 10.1234, tortuosity: 1.2616, score: 0.308}
+      - {center: [27.865, 31.174], radius: 1.5}
+      - {center: [28.977, 30.252], radius: 1.5}
+      - {center: [30.089, 29.33], radius: 1.5}
+      - {center: [31.201, 28.408], radius: 1.5}
+      - {center: [32.312, 27.486], radius: 1.5}
+      - {center: [33.424, 26.564], radius: 1.5}
+      - {center: [34.536, 25.642], radius: 1.5}
+      - {center: [35.648, 24.72], radius: 1.5}
+      - {center: [36.76, 23.798], radius: 1.5}
+      - {center: [18.928, 20.398], radius: 1.5}
+      - {center: [20.04, 19.476], radius: 1.5}
+      - {center: [21.152, 18.554], radius: 1.5}
+      - {center: [22.264, 17.632], radius: 1.5}
+      - {center: [23.376, 16.71], radius: 1.5}
+      - {center: [24.487, 15.787], radius: 1.5}
+      - {center: [25.599, 14.865], radius: 1.5}
+      - {center: [26.711, 13.943], radius: 1.5}
+      - {center: [27.823, 13.021], radius: 1.5}
+      - {center: [26.753, 32.096], radius: 1.5}
+      - {center: [25.859, 31.019], radius: 1.5}
+      - {center: [24.966, 29.941], radius: 1.5}
+      - {center: [24.072, 28.863], radius: 1.5}
+      - {center: [23.178, 27.786], radius: 1.5}
+      - {center: [22.285, 26.708], radius: 1.5}
+      - {center: [21.391, 25.63], radius: 1.5}
+      - {center: [20.497, 24.553], radius: 1.5}
+      - {center: [19.604, 23.475], radius: 1.5}
+      - {center: [18.71, 22.397], radius: 1.5}
+      - {center: [17.816, 21.32], radius: 1.5}
+    oracle: {waypoints: [[37.713, 15.629], [41.75, 23.125], [41.375, 25.75], [40.375, 27.25], [27.875, 37.0], [12.603, 36.453]], planned_length: 44.103, driven_length: 43.6331, optimal_time: 14.5444, step_limit: 88, oracle_steps: 50, min_clearance: 2.9754, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.057, average_visibility: 6.5726, dispersion: 1.6629, characteristic_dimension: 10.0835, tortuosity: 1.352, score: 0.3204}
   - name: cup-hard-046
     dim: 2
     family: cup
     tier: hard
-    step_limit: 78
+    step_limit: 84
     start: {position: [28.555, 38.054], heading: -1.892}
     target: {center: [25.255, 7.521], radius: 2.0}
     obstacles:
-      - {center: [22.934, 20.254], radius: 1.5}
-      - {center: [23.089, 21.69], radius: 1.5}
-      - {center: [23.245, 23.126], radius: 1.5}
-      - {center: [23.4, 24.563], radius: 1.5}
-      - {center: [23.555, 25.999], radius: 1.5}
-      - {center: [23.71, 27.435], radius: 1.5}
-      - {center: [23.866, 28.871], radius: 1.5}
-      - {center: [24.021, 30.307], radius: 1.5}
-      - {center: [24.176, 31.743], radius: 1.5}
-      - {center: [32.876, 19.18], radius: 1.5}
-      - {center: [33.032, 20.616], radius: 1.5}
-      - {center: [33.187, 22.052], radius: 1.5}
-      - {center: [33.342, 23.488], radius: 1.5}
-      - {center: [33.497, 24.924], radius: 1.5}
-      - {center: [33.652, 26.36], radius: 1.5}
-      - {center: [33.808, 27.796], radius: 1.5}
-      - {center: [33.963, 29.232], radius: 1.5}
-      - {center: [34.118, 30.668], radius: 1.5}
-      - {center: [22.779, 18.818], radius: 1.5}
-      - {center: [24.199, 18.665], radius: 1.5}
-      - {center: [25.62, 18.511], radius: 1.5}
-      - {center: [27.04, 18.358], radius: 1.5}
-      - {center: [28.46, 18.204], radius: 1.5}
-      - {center: [29.881, 18.051], radius: 1.5}
-      - {center: [31.301, 17.897], radius: 1.5}
-      - {center: [32.721, 17.744], radius: 1.5}
-    oracle: {waypoints: [[28.555, 38.054], [21.5, 36.0], [20.0, 34.5], [19.125, 32.125], [17.875, 17.75], [19.0, 15.5], [25.255, 7.521]], planned_length: 39.0836, driven_length: 38.9724, optimal_time: 12.9908, step_limit: 78, oracle_steps: 44, min_clearance: 3.144, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2933, average_visibility: 6.554, dispersion: 1.8101, characteristic_dimension: 10.3079, tortuosity: 1.2726, score: 0.3028}
+      - {center: [20.946, 20.469], radius: 1.5}
+      - {center: [21.101, 21.905], radius: 1.5}
+      - {center: [21.256, 23.341], radius: 1.5}
+      - {center: [21.412, 24.777], radius: 1.5}
+      - {center: [21.567, 26.214], radius: 1.5}
+      - {center: [21.722, 27.65], radius: 1.5}
+      - {center: [21.877, 29.086], radius: 1.5}
+      - {center: [22.032, 30.522], radius: 1.5}
+      - {center: [22.188, 31.958], radius: 1.5}
+      - {center: [34.865, 18.965], radius: 1.5}
+      - {center: [35.02, 20.401], radius: 1.5}
+      - {center: [35.175, 21.837], radius: 1.5}
+      - {center: [35.33, 23.273], radius: 1.5}
+      - {center: [35.486, 24.709], radius: 1.5}
+      - {center: [35.641, 26.145], radius: 1.5}
+      - {center: [35.796, 27.581], radius: 1.5}
+      - {center: [35.951, 29.017], radius: 1.5}
+      - {center: [36.107, 30.453], radius: 1.5}
+      - {center: [20.791, 19.033], radius: 1.5}
+      - {center: [22.183, 18.883], radius: 1.5}
+      - {center: [23.574, 18.732], radius: 1.5}
+      - {center: [24.966, 18.582], radius: 1.5}
+      - {center: [26.358, 18.431], radius: 1.5}
+      - {center: [27.75, 18.281], radius: 1.5}
+      - {center: [29.142, 18.13], radius: 1.5}
+      - {center: [30.534, 17.98], radius: 1.5}
+      - {center: [31.926, 17.83], radius: 1.5}
+      - {center: [33.318, 17.679], radius: 1.5}
+      - {center: [34.71, 17.529], radius: 1.5}
+    oracle: {waypoints: [[28.555, 38.054], [19.75, 36.375], [17.875, 34.5], [17.125, 31.5], [15.875, 18.0], [17.0, 15.75], [25.255, 7.521]], planned_length: 42.4369, driven_length: 41.7652, optimal_time: 13.9217, step_limit: 84, oracle_steps: 48, min_clearance: 3.2004, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2964, average_visibility: 6.5684, dispersion: 1.7778, characteristic_dimension: 10.3188, tortuosity: 1.3818, score: 0.3136}
   - name: cup-hard-047
     dim: 2
     family: cup
     tier: hard
-    step_limit: 83
+    step_limit: 91
     start: {position: [31.218, 38.942], heading: -1.815}
     target: {center: [15.405, 10.333], radius: 2.0}
     obstacles:
-      - {center: [18.451, 25.251], radius: 1.5}
-      - {center: [19.15, 26.515], radius: 1.5}
-      - {center: [19.849, 27.779], radius: 1.5}
-      - {center: [20.547, 29.043], radius: 1.5}
-      - {center: [21.246, 30.307], radius: 1.5}
-      - {center: [21.945, 31.572], radius: 1.5}
-      - {center: [22.644, 32.836], radius: 1.5}
-      - {center: [23.342, 34.1], radius: 1.5}
-      - {center: [24.041, 35.364], radius: 1.5}
-      - {center: [27.203, 20.413], radius: 1.5}
-      - {center: [27.902, 21.677], radius: 1.5}
-      - {center: [28.601, 22.941], radius: 1.5}
-      - {center: [29.299, 24.206], radius: 1.5}
-      - {center: [29.998, 25.47], radius: 1.5}
-      - {center: [30.697, 26.734], radius: 1.5}
-      - {center: [31.396, 27.998], radius: 1.5}
-      - {center: [32.094, 29.262], radius: 1.5}
-      - {center: [32.793, 30.527], radius: 1.5}
-      - {center: [17.752, 23.987], radius: 1.5}
-      - {center: [19.003, 23.295], radius: 1.5}
-      - {center: [20.253, 22.604], radius: 1.5}
-      - {center: [21.503, 21.913], radius: 1.5}
-      - {center: [22.753, 21.222], radius: 1.5}
-      - {center: [24.004, 20.531], radius: 1.5}
-      - {center: [25.254, 19.84], radius: 1.5}
-      - {center: [26.504, 19.149], radius: 1.5}
-    oracle: {waypoints: [[31.218, 38.942], [24.125, 40.375], [22.5, 40.125], [20.875, 39.25], [15.375, 32.125], [12.75, 23.875], [15.405, 10.333]], planned_length: 42.1843, driven_length: 41.4752, optimal_time: 13.8251, step_limit: 83, oracle_steps: 48, min_clearance: 3.1054, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2329, average_visibility: 6.6452, dispersion: 1.7059, characteristic_dimension: 10.2445, tortuosity: 1.2905, score: 0.3031}
+      - {center: [16.701, 26.218], radius: 1.5}
+      - {center: [17.399, 27.482], radius: 1.5}
+      - {center: [18.098, 28.747], radius: 1.5}
+      - {center: [18.797, 30.011], radius: 1.5}
+      - {center: [19.496, 31.275], radius: 1.5}
+      - {center: [20.195, 32.539], radius: 1.5}
+      - {center: [20.893, 33.803], radius: 1.5}
+      - {center: [21.592, 35.068], radius: 1.5}
+      - {center: [22.291, 36.332], radius: 1.5}
+      - {center: [28.953, 19.446], radius: 1.5}
+      - {center: [29.652, 20.71], radius: 1.5}
+      - {center: [30.351, 21.974], radius: 1.5}
+      - {center: [31.05, 23.238], radius: 1.5}
+      - {center: [31.749, 24.502], radius: 1.5}
+      - {center: [32.447, 25.766], radius: 1.5}
+      - {center: [33.146, 27.031], radius: 1.5}
+      - {center: [33.845, 28.295], radius: 1.5}
+      - {center: [34.544, 29.559], radius: 1.5}
+      - {center: [16.002, 24.954], radius: 1.5}
+      - {center: [17.227, 24.277], radius: 1.5}
+      - {center: [18.452, 23.6], radius: 1.5}
+      - {center: [19.678, 22.922], radius: 1.5}
+      - {center: [20.903, 22.245], radius: 1.5}
+      - {center: [22.128, 21.568], radius: 1.5}
+      - {center: [23.354, 20.89], radius: 1.5}
+      - {center: [24.579, 20.213], radius: 1.5}
+      - {center: [25.804, 19.536], radius: 1.5}
+      - {center: [27.029, 18.859], radius: 1.5}
+      - {center: [28.255, 18.181], radius: 1.5}
+    oracle: {waypoints: [[31.218, 38.942], [22.375, 41.375], [20.75, 41.125], [18.875, 40.0], [15.375, 34.375], [11.0, 25.625], [11.375, 23.0], [15.405, 10.333]], planned_length: 45.3544, driven_length: 45.0572, optimal_time: 15.0191, step_limit: 91, oracle_steps: 52, min_clearance: 3.3577, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2753, average_visibility: 6.6095, dispersion: 1.6284, characteristic_dimension: 10.2853, tortuosity: 1.3875, score: 0.3107}
   - name: cup-hard-048
     dim: 2
     family: cup
     tier: hard
-    step_limit: 78
+    step_limit: 85
     start: {position: [21.921, 39.743], heading: -1.649}
     target: {center: [15.894, 7.813], radius: 2.0}
     obstacles:
-      - {center: [14.64, 21.017], radius: 1.5}
-      - {center: [14.908, 22.436], radius: 1.5}
-      - {center: [15.176, 23.855], radius: 1.5}
-      - {center: [15.444, 25.275], radius: 1.5}
-      - {center: [15.712, 26.694], radius: 1.5}
-      - {center: [15.98, 28.114], radius: 1.5}
-      - {center: [16.248, 29.533], radius: 1.5}
-      - {center: [16.516, 30.952], radius: 1.5}
-      - {center: [16.784, 32.372], radius: 1.5}
-      - {center: [24.467, 19.162], radius: 1.5}
-      - {center: [24.734, 20.581], radius: 1.5}
-      - {center: [25.002, 22.0], radius: 1.5}
-      - {center: [25.27, 23.42], radius: 1.5}
-      - {center: [25.538, 24.839], radius: 1.5}
-      - {center: [25.806, 26.259], radius: 1.5}
-      - {center: [26.074, 27.678], radius: 1.5}
-      - {center: [26.342, 29.097], radius: 1.5}
-      - {center: [26.61, 30.517], radius: 1.5}
-      - {center: [14.372, 19.597], radius: 1.5}
-      - {center: [15.776, 19.332], radius: 1.5}
-      - {center: [17.18, 19.067], radius: 1.5}
-      - {center: [18.584, 18.802], radius: 1.5}
-      - {center: [19.987, 18.537], radius: 1.5}
-      - {center: [21.391, 18.272], radius: 1.5}
-      - {center: [22.795, 18.007], radius: 1.5}
-      - {center: [24.199, 17.742], radius: 1.5}
-    oracle: {waypoints: [[21.921, 39.743], [13.625, 36.25], [12.375, 34.75], [10.625, 26.625], [9.375, 19.375], [10.25, 16.75], [15.894, 7.813]], planned_length: 39.9592, driven_length: 38.8438, optimal_time: 12.9479, step_limit: 78, oracle_steps: 44, min_clearance: 3.2717, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3011, average_visibility: 6.5697, dispersion: 1.7267, characteristic_dimension: 10.3023, tortuosity: 1.2297, score: 0.2946}
+      - {center: [12.675, 21.388], radius: 1.5}
+      - {center: [12.943, 22.807], radius: 1.5}
+      - {center: [13.211, 24.226], radius: 1.5}
+      - {center: [13.479, 25.646], radius: 1.5}
+      - {center: [13.747, 27.065], radius: 1.5}
+      - {center: [14.014, 28.484], radius: 1.5}
+      - {center: [14.282, 29.904], radius: 1.5}
+      - {center: [14.55, 31.323], radius: 1.5}
+      - {center: [14.818, 32.743], radius: 1.5}
+      - {center: [26.432, 18.791], radius: 1.5}
+      - {center: [26.7, 20.21], radius: 1.5}
+      - {center: [26.968, 21.63], radius: 1.5}
+      - {center: [27.236, 23.049], radius: 1.5}
+      - {center: [27.504, 24.468], radius: 1.5}
+      - {center: [27.771, 25.888], radius: 1.5}
+      - {center: [28.039, 27.307], radius: 1.5}
+      - {center: [28.307, 28.726], radius: 1.5}
+      - {center: [28.575, 30.146], radius: 1.5}
+      - {center: [12.407, 19.968], radius: 1.5}
+      - {center: [13.783, 19.709], radius: 1.5}
+      - {center: [15.158, 19.449], radius: 1.5}
+      - {center: [16.534, 19.189], radius: 1.5}
+      - {center: [17.91, 18.929], radius: 1.5}
+      - {center: [19.285, 18.67], radius: 1.5}
+      - {center: [20.661, 18.41], radius: 1.5}
+      - {center: [22.037, 18.15], radius: 1.5}
+      - {center: [23.413, 17.891], radius: 1.5}
+      - {center: [24.788, 17.631], radius: 1.5}
+      - {center: [26.164, 17.371], radius: 1.5}
+    oracle: {waypoints: [[21.921, 39.743], [12.0, 36.875], [10.375, 35.125], [8.125, 24.25], [7.375, 20.125], [7.625, 18.5], [8.75, 16.5], [15.894, 7.813]], planned_length: 43.1994, driven_length: 42.3016, optimal_time: 14.1005, step_limit: 85, oracle_steps: 48, min_clearance: 3.1533, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.2521, average_visibility: 6.5918, dispersion: 1.6667, characteristic_dimension: 10.2762, tortuosity: 1.3295, score: 0.3069}
   - name: cup-hard-049
     dim: 2
     family: cup
     tier: hard
-    step_limit: 82
+    step_limit: 87
     start: {position: [27.552, 40.457], heading: -1.562}
     target: {center: [29.599, 7.293], radius: 2.0}
     obstacles:
-      - {center: [22.726, 20.614], radius: 1.5}
-      - {center: [22.637, 22.056], radius: 1.5}
-      - {center: [22.548, 23.498], radius: 1.5}
-      - {center: [22.459, 24.939], radius: 1.5}
-      - {center: [22.37, 26.381], radius: 1.5}
-      - {center: [22.281, 27.823], radius: 1.5}
-      - {center: [22.192, 29.265], radius: 1.5}
-      - {center: [22.103, 30.706], radius: 1.5}
-      - {center: [22.014, 32.148], radius: 1.5}
-      - {center: [32.707, 21.23], radius: 1.5}
-      - {center: [32.618, 22.672], radius: 1.5}
-      - {center: [32.529, 24.114], radius: 1.5}
-      - {center: [32.44, 25.555], radius: 1.5}
-      - {center: [32.351, 26.997], radius: 1.5}
-      - {center: [32.262, 28.439], radius: 1.5}
-      - {center: [32.173, 29.881], radius: 1.5}
-      - {center: [32.084, 31.322], radius: 1.5}
-      - {center: [31.995, 32.764], radius: 1.5}
-      - {center: [22.815, 19.173], radius: 1.5}
-      - {center: [24.241, 19.261], radius: 1.5}
-      - {center: [25.667, 19.349], radius: 1.5}
-      - {center: [27.092, 19.437], radius: 1.5}
-      - {center: [28.518, 19.525], radius: 1.5}
-      - {center: [29.944, 19.613], radius: 1.5}
-      - {center: [31.37, 19.701], radius: 1.5}
-      - {center: [32.796, 19.789], radius: 1.5}
-    oracle: {waypoints: [[27.552, 40.457], [35.25, 36.625], [36.625, 34.75], [37.5, 25.375], [37.75, 18.875], [36.875, 16.875], [29.599, 7.293]], planned_length: 41.0592, driven_length: 40.7744, optimal_time: 13.5915, step_limit: 82, oracle_steps: 46, min_clearance: 3.1961, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2946, average_visibility: 6.5855, dispersion: 1.7108, characteristic_dimension: 10.3114, tortuosity: 1.2357, score: 0.2946}
+      - {center: [20.73, 20.491], radius: 1.5}
+      - {center: [20.641, 21.933], radius: 1.5}
+      - {center: [20.552, 23.375], radius: 1.5}
+      - {center: [20.463, 24.816], radius: 1.5}
+      - {center: [20.374, 26.258], radius: 1.5}
+      - {center: [20.285, 27.7], radius: 1.5}
+      - {center: [20.196, 29.141], radius: 1.5}
+      - {center: [20.107, 30.583], radius: 1.5}
+      - {center: [20.018, 32.025], radius: 1.5}
+      - {center: [34.703, 21.353], radius: 1.5}
+      - {center: [34.614, 22.795], radius: 1.5}
+      - {center: [34.525, 24.237], radius: 1.5}
+      - {center: [34.436, 25.679], radius: 1.5}
+      - {center: [34.347, 27.12], radius: 1.5}
+      - {center: [34.258, 28.562], radius: 1.5}
+      - {center: [34.169, 30.004], radius: 1.5}
+      - {center: [34.08, 31.445], radius: 1.5}
+      - {center: [33.991, 32.887], radius: 1.5}
+      - {center: [20.819, 19.049], radius: 1.5}
+      - {center: [22.216, 19.136], radius: 1.5}
+      - {center: [23.613, 19.222], radius: 1.5}
+      - {center: [25.011, 19.308], radius: 1.5}
+      - {center: [26.408, 19.394], radius: 1.5}
+      - {center: [27.805, 19.481], radius: 1.5}
+      - {center: [29.203, 19.567], radius: 1.5}
+      - {center: [30.6, 19.653], radius: 1.5}
+      - {center: [31.997, 19.739], radius: 1.5}
+      - {center: [33.395, 19.826], radius: 1.5}
+      - {center: [34.792, 19.912], radius: 1.5}
+    oracle: {waypoints: [[27.552, 40.457], [37.25, 36.75], [38.75, 34.5], [39.375, 26.5], [39.625, 18.625], [38.25, 16.25], [29.599, 7.293]], planned_length: 44.1868, driven_length: 43.4713, optimal_time: 14.4904, step_limit: 87, oracle_steps: 49, min_clearance: 3.185, buffer: 1.0, swept: false}
+    metrics: {closest_obstacle: 3.272, average_visibility: 6.5947, dispersion: 1.6292, characteristic_dimension: 10.2749, tortuosity: 1.3298, score: 0.3052}
