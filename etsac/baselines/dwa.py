@@ -18,12 +18,13 @@ Each control period T, for N vehicles at once:
 4. the score of a candidate, each term in [0, 1]:
    ``heading_weight`` (1 - |e| / pi), e the angle between the body x axis at the horizon's end
    and the direction from there to the target (1 when the path enters the target disc);
-   ``clearance_weight`` min(c, ``clearance_cap``) /
-   ``clearance_cap``, c the least distance of its points to a hit point less rho_c; and
-   ``speed_weight`` u / max_speed; ``progress_weight`` (1 + (d_0 - d_M) / (max_speed horizon)) / 2,
-   d_0 and d_M the distances to the target now and at the horizon's end (a vehicle that stops in
-   front of an obstacle while facing the target gains nothing by it). Candidates with c below
-   ``safety_margin`` are left out; if none is left, the one with the largest c is taken;
+   ``clearance_weight`` min(c, ``clearance_cap``) / ``clearance_cap`` times u / max_speed, c the
+   least distance of its points to a hit point less rho_c (the clearance kept while moving: a
+   stop earns none, else stopping in front of an obstacle while facing the target would outscore
+   every way round it); ``speed_weight`` u / max_speed; and ``progress_weight`` max(0, d_0 - d_M)
+   / (max_speed horizon), d_0 and d_M the distances to the target now and at the horizon's end.
+   Candidates with c below ``safety_margin`` are left out; if none is left, the one with the
+   largest c is taken;
 5. the chosen (u, r(, q)) turned into force and torques by Eq. (3) inverted over one period (the
    oracle follower's ``invert_dynamics``), divided by tau_max and clipped to [-1, 1].
 
@@ -258,11 +259,11 @@ class DWAPolicy:
         heading = 1.0 - torch.arccos(cos_error.clamp(-1.0, 1.0)) / math.pi
         reaches = torch.linalg.vector_norm(target[:, None, None] - paths, dim=-1).amin(dim=2) < self.cfg.target_radius
         heading = torch.where(reaches, torch.ones_like(heading), heading)  # the path enters the target disc
-        free = clearance.clamp(max=g.clearance_cap) / g.clearance_cap
         speed = candidates[..., 0] / self.max_speed
+        free = clearance.clamp(max=g.clearance_cap) / g.clearance_cap * speed  # a stop earns none
         now = torch.linalg.vector_norm(target - pose[:, : self.dim], dim=-1)[:, None]
         closer = (now - torch.linalg.vector_norm(to_target, dim=-1)) / (self.max_speed * g.horizon)
-        progress = (1.0 + closer.clamp(-1.0, 1.0)) / 2
+        progress = closer.clamp(0.0, 1.0)
         score = g.heading_weight * heading + g.clearance_weight * free + g.speed_weight * speed
         score = score + g.progress_weight * progress
         score = torch.where(clearance >= g.safety_margin, score, torch.full_like(score, -math.inf))
