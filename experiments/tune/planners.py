@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import time
+import warnings
 from pathlib import Path
 
 import optuna
@@ -113,6 +114,7 @@ def main() -> None:
         return score
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)  # enqueue_trial in 2.10
     study = optuna.create_study(direction="maximize", sampler=optuna.samplers.TPESampler(seed=args.seed))
     study.enqueue_trial({name: getattr(shipped, name) for name in space})  # trial 0: the shipped gains
     study.optimize(objective, n_trials=args.trials)
