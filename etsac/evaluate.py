@@ -79,7 +79,9 @@ OPTIONS = POLICY_OPTIONS + [
 ]
 PREFIXES = ("scenario", "apf", "dwa", "bug")
 GRID = "grid"  # grid.scenario.<field>=v1,v2,...: kept as text (etsac.evaluation.robustness reads it)
-SUMMARY = "Evaluate a policy (run dir / checkpoint) or a baseline (policy=apf|random) on seeded episodes."
+SUMMARY = (
+    "Evaluate a policy (run dir / checkpoint) or a baseline (policy=apf|dwa|bug|oracle|random) on seeded episodes."
+)
 
 
 def _summarize(batches, scenario, safe_distance: float | None = None) -> dict:

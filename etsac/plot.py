@@ -129,7 +129,7 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
     """The policy as a figure title names it: ``SAC 2026-01-01/12-00-00 latest.pt (seed 0, preset=paper)``
     (the run directory's last two path parts, the checkpoint file, the run's seed and preset), ``SAC
     <folder>/<file>.pt`` for a checkpoint outside a run, ``APF`` (with its changed gains), ``random
-    policy`` or ``SB3 SAC <model file>``."""
+    policy``, ``SB3 SAC <model file>``, or the planner's name (DWA, Bug2, oracle)."""
     if source.kind == "sac":
         checkpoint = Path(source.checkpoint)
         if source.run_dir is None:
@@ -145,7 +145,12 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
         return "APF" + (f" ({gains})" if gains else "")
     if source.kind == "sb3":
         return f"SB3 SAC {Path(source.details['model']).name}"
+    if source.kind in PLANNER_NAMES:
+        return PLANNER_NAMES[source.kind]
     return "random policy"
+
+
+PLANNER_NAMES = {"dwa": "DWA", "bug": "Bug2", "oracle": "oracle (true map)"}
 
 
 def trajectory(argv: list[str]) -> int:

@@ -104,6 +104,25 @@ def _damping(x: torch.Tensor, coeffs) -> torch.Tensor:
     return x * (a + x.abs() * b + x * x * c)
 
 
+FAR = 1.0e4  # m: where the beams that met no surface put their point, out of every path's reach
+
+
+def least_distance(paths: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
+    """The least distance (N, C) m from each candidate's path points ``paths`` (N, C, M, d) to the
+    obstacle points ``points`` (N, M, K, d) of the same moments: min over m, k of |p_cm - o_mk|.
+
+    |p - o|^2 = |p|^2 + (|o|^2 - 2 p . o): the bracket as one batched product over (N, M), its
+    minimum over k taken before |p|^2 (constant in k) is added; no (N, C, M, K, d) tensor.
+    """
+    n, c, m, d = paths.shape
+    along = paths.transpose(1, 2).reshape(n * m, c, d)  # (N M, C, d)
+    obstacles = points.reshape(n * m, -1, d)  # (N M, K, d)
+    square = (obstacles * obstacles).sum(-1)[:, None, :]  # (N M, 1, K)
+    bracket = torch.baddbmm(square, along, obstacles.transpose(1, 2), alpha=-2.0)  # (N M, C, K)
+    nearest = bracket.amin(dim=-1) + (along * along).sum(-1)  # (N M, C)
+    return nearest.reshape(n, m, c).amin(dim=1).clamp_min(0.0).sqrt()
+
+
 def _spread(low: torch.Tensor, high: torch.Tensor, count: int) -> torch.Tensor:
     """``count`` values (N, count) evenly from ``low`` to ``high`` (N,) (one: their middle)."""
     if count == 1:
@@ -245,14 +264,9 @@ class DWAPolicy:
             g.horizon / g.rollout_steps
         )
         moved = points[:, None] + g.motion_gain * times[None, :, None, None] * motion[:, None]  # (N, M, K, d)
-        # |path - point|^2 for every candidate, step and point without an (N, C, M, K, d) tensor
-        square = (
-            (paths * paths).sum(-1)[..., None]
-            + (moved * moved).sum(-1)[:, None]
-            - 2.0 * torch.einsum("ncmd,nmkd->ncmk", paths, moved)
-        )
-        square = torch.where(valid[:, None, None, :], square.clamp_min(0.0), torch.full_like(square, math.inf))
-        clearance = square.amin(dim=(2, 3)).sqrt() - rho_c  # (N, C), inf where nothing was hit
+        moved = torch.where(valid[:, None, :, None], moved, torch.full_like(moved, FAR))  # no surface there
+        here = pose[:, None, None, : self.dim]  # distances from vehicle-centred coordinates: no cancellation
+        clearance = least_distance(paths - here, moved - here) - rho_c  # (N, C)
         target = self.view.target_earth(state, pose)
         to_target = target[:, None] - paths[:, :, -1]
         cos_error = (to_target * axis).sum(-1) / torch.linalg.vector_norm(to_target, dim=-1).clamp_min(1e-9)

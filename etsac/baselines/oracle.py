@@ -8,6 +8,9 @@ that gives a path (the straight line to the target when none does); every contro
 ``PursuitController.act`` drives the paths, slowing for the movers' known motion. Unlike
 ``oracle_check`` it does not drive each buffer to choose among them, nor plan around the regions
 movers sweep, so on a layout that needs either it can do worse than the oracle's record.
+With ``first_episodes_only`` it plans only each vehicle's first episode, the one ``etsac.evaluate``
+records (``policy=oracle`` does so): the later episodes a batch steps through until its last
+vehicle finishes drive straight at their targets, unplanned and unrecorded.
 Settings: ``OracleConfig`` (docs/environment.md, "The oracle").
 """
 
@@ -51,21 +54,30 @@ class OraclePolicy:
     """The planner and follower of ``etsac.sim.planning`` on ``env``'s true map, as a policy.
 
     ``waypoints``: each vehicle's planned path (W_i, d) m; ``planned`` (N,) bool: whether A* found
-    it (else the straight line). Actions (N, A) in [-1, 1].
+    it (else the straight line); ``first_episodes_only``: plan only each vehicle's first episode
+    (module docstring). Actions (N, A) in [-1, 1].
     """
 
     needs = frozenset({"pose", "velocity"})
 
-    def __init__(self, env: AUVEnv, oracle: OracleConfig | None = None):
+    def __init__(self, env: AUVEnv, oracle: OracleConfig | None = None, first_episodes_only: bool = False):
         self.env, self.cfg = env, env.cfg
         self.oracle = (oracle or OracleConfig()).validate()
+        self.first_episodes_only = first_episodes_only
+        self.started = torch.zeros(env.num_envs, dtype=torch.bool)
         self.waypoints: list[np.ndarray] | None = None
         self.planned = torch.zeros(env.num_envs, dtype=torch.bool)
         self.controller: PursuitController | None = None
 
     def plan(self, vehicle: int) -> np.ndarray:
-        """Vehicle ``vehicle``'s path (W, d) m for the episode it starts now."""
+        """Vehicle ``vehicle``'s path (W, d) m for the episode it starts now (with
+        ``first_episodes_only``, after its first episode: the straight line to the target)."""
         layout = scene_layout(self.env, vehicle)
+        again = bool(self.started[vehicle])
+        self.started[vehicle] = True
+        if again and self.first_episodes_only:
+            self.planned[vehicle] = False
+            return np.array([layout.start_position, layout.target_center], dtype=np.float64)
         for buffer in self.oracle.buffers:
             path = plan_path(layout, self.cfg, self.oracle, buffer)
             if path is not None:

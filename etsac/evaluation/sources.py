@@ -112,7 +112,8 @@ def policy_source(
         kind = "sac" if (run or checkpoint) else None
     if kind is None:
         raise UsageError(
-            "say what to evaluate: run=<run dir>, checkpoint=<file.pt>, or policy=apf|random scenario=<name>."
+            "say what to evaluate: run=<run dir>, checkpoint=<file.pt>, or "
+            "policy=apf|dwa|bug|oracle|random scenario=<name>."
         )
     if kind not in POLICIES:
         raise UsageError(f"policy must be one of {', '.join(POLICIES)}, got '{kind}'.")
@@ -197,7 +198,13 @@ def planner_source(kind: str, scenario: ScenarioConfig, overrides: dict) -> Poli
     """``policy=dwa`` / ``policy=bug`` with the gains of conf/baseline/<kind>.yaml and ``overrides``
     over them, or ``policy=oracle`` (the true map, ``OracleConfig``'s defaults)."""
     if kind == "oracle":
-        return PolicySource("oracle", scenario, OraclePolicy, "oracle", details={"map": "true (a reference)"})
+        return PolicySource(
+            "oracle",
+            scenario,
+            lambda env: OraclePolicy(env, first_episodes_only=True),  # a rollout records only those
+            "oracle",
+            details={"map": "true (a reference)"},
+        )
     schema, policy = {"dwa": (DWAGains, DWAPolicy), "bug": (BugGains, BugPolicy)}[kind]
     try:
         gains = load_gains(schema, kind, overrides)

@@ -242,3 +242,12 @@ def test_planner_mistakes_exit_with_one_line(argv, message, capsys):
     assert run_cli(main, [*argv, "episodes=1"]) == 2
     err = capsys.readouterr().err.strip()
     assert message in err and len(err.splitlines()) == 1
+
+
+def test_the_oracle_policy_for_evaluation_plans_only_first_episodes():
+    cfg = scenario_config("static2d")
+    env = evaluation_env(cfg, 2)
+    policy = OraclePolicy(env, first_episodes_only=True)
+    episodes = rollout(env, policy, [Layout("near", 2, [10.0, 25.0], 0.0, [16.0, 25.0]), GAP])
+    assert Outcome(int(episodes.outcome[1])) == Outcome.success  # the recorded episodes are planned
+    assert not bool(policy.planned[0]) and len(policy.waypoints[0]) == 2  # the later ones drive straight
