@@ -111,14 +111,17 @@ def least_distance(paths: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
     """The least distance (N, C) m from each candidate's path points ``paths`` (N, C, M, d) to the
     obstacle points ``points`` (N, M, K, d) of the same moments: min over m, k of |p_cm - o_mk|.
 
-    |p - o|^2 = |p|^2 + (|o|^2 - 2 p . o): the bracket as one batched product over (N, M), its
-    minimum over k taken before |p|^2 (constant in k) is added; no (N, C, M, K, d) tensor.
+    |p - o|^2 = |p|^2 + (|o|^2 - 2 p . o): the bracket is one batched product over (N, M) of [p, 1]
+    and [-2 o, |o|^2], its minimum over k taken before |p|^2 (constant in k) is added; no
+    (N, C, M, K, d) tensor.
     """
     n, c, m, d = paths.shape
     along = paths.transpose(1, 2).reshape(n * m, c, d)  # (N M, C, d)
     obstacles = points.reshape(n * m, -1, d)  # (N M, K, d)
-    square = (obstacles * obstacles).sum(-1)[:, None, :]  # (N M, 1, K)
-    bracket = torch.baddbmm(square, along, obstacles.transpose(1, 2), alpha=-2.0)  # (N M, C, K)
+    square = (obstacles * obstacles).sum(-1, keepdim=True)  # (N M, K, 1)
+    left = torch.cat((along, torch.ones_like(along[..., :1])), dim=-1)  # (N M, C, d + 1)
+    right = torch.cat((-2.0 * obstacles, square), dim=-1)  # (N M, K, d + 1)
+    bracket = torch.bmm(left, right.transpose(1, 2))  # (N M, C, K)
     nearest = bracket.amin(dim=-1) + (along * along).sum(-1)  # (N M, C)
     return nearest.reshape(n, m, c).amin(dim=1).clamp_min(0.0).sqrt()
 
