@@ -49,6 +49,16 @@ def test_dwa_in_an_open_field_drives_straight_at_the_target_at_the_top_speed():
     assert action[0].tolist() == pytest.approx([1.0, 0.0], abs=1e-6)
 
 
+def test_dwa_in_3d_holds_its_pitch_when_the_target_lies_straight_ahead():
+    cfg = scenario_config("static3d")
+    layout = Layout("open3d", 3, [10.0, 25.0, 25.0], 0.0, [40.0, 25.0, 25.0])
+    _, policy, state, seen = first_readings(cfg, [layout], DWAPolicy, DWAGains())
+    window = policy.window(seen["pose"], seen["velocity"])
+    # at rest and level, the pitch rate reachable in one period is T tau_q,max / m55 = 2.2 rad/s: q_max bounds it
+    assert [float(window["q"][0][0]), float(window["q"][1][0])] == pytest.approx([-0.3, 0.3])
+    assert policy.choose(state, seen)[0].tolist() == pytest.approx([2.0, 0.0, 0.0], abs=1e-6)
+
+
 def test_dwa_turns_away_from_a_wall_ahead_in_the_beams():
     cfg = scenario_config("static2d")
     gains = DWAGains()
