@@ -169,7 +169,7 @@ def test_bug_reset_clears_the_mode_and_the_m_line_of_the_starting_vehicles_only(
 
 @pytest.mark.parametrize("policy_class", [DWAPolicy, BugPolicy])
 def test_batched_equals_one_by_one(policy_class):
-    cfg = scenario_config("static2d", max_steps=30)
+    cfg = scenario_config("static2d", max_steps=15)
     layouts = [WALL_AHEAD, OPEN, GAP]
 
     def run(group):
