@@ -8,6 +8,7 @@ each call is charged to the innermost part of the step it runs in.
     python experiments/bench/env_ops.py --scenarios static2d dynamic3d --disturbances none harsh
     python experiments/bench/env_ops.py --scenarios static2d --disturbances none --sensing second_obstacle=true
     obstacle_memory=true
+    python experiments/bench/env_ops.py --scenarios static3d --disturbances none --families wall_hole --tier hard
 """
 
 from __future__ import annotations
@@ -125,8 +126,14 @@ def main() -> None:
         metavar="FIELD=VALUE",
         help="scenario.sensing fields for every count, e.g. second_obstacle=true obstacle_memory=true",
     )
+    parser.add_argument("--families", nargs="+", help="benchmark layout families of every episode (default: none)")
+    parser.add_argument("--tier", default="mixed", help="their tier: easy, medium, hard or mixed")
     args = parser.parse_args()
     sensing = sensing_overrides(args.sensing)
+    if args.families:
+        import env_steps
+
+        env_steps.FAMILIES.update(families=args.families, tier=args.tier)
     for scenario in args.scenarios:
         reference = None
         for disturbance in args.disturbances:

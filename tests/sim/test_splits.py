@@ -83,11 +83,12 @@ def test_every_split_layout_passes_the_oracle_check(family, tier):
     _passes(load_layouts(split_path(family, tier)), family, tier)
 
 
-def test_regenerating_a_split_reproduces_the_shipped_one():
+@pytest.mark.parametrize("family, tier", [("cup", "hard"), ("forest", "medium")])
+def test_regenerating_a_split_reproduces_the_shipped_one(family, tier):
     """The splits are a pure function of the generators: a generator that changed without its
     splits being remade (python -m etsac.sim.layouts.make_splits) fails here."""
-    shipped = load_layouts(split_path("cup", "hard"))[:3]
-    made = make_split("cup", "hard", 3, log=lambda line: None)
+    shipped = load_layouts(split_path(family, tier))[:2]
+    made = make_split(family, tier, 2, log=lambda line: None)
     assert [lay.to_dict() for lay in made] == [lay.to_dict() for lay in shipped]
 
 

@@ -61,9 +61,10 @@ def scatter(u, low: torch.Tensor, high: torch.Tensor, count: int, radius: tuple[
         c = low[:, None, :] + u.take(candidates * dim).view(-1, candidates, dim) * (high - low)[:, None, :]
         r = u.between(radius[0], radius[1], candidates)
         ok = keep(c, r) if keep is not None else torch.ones(r.shape, dtype=torch.bool, device=r.device)
-        for c0, r0, a0 in zip(centers, radii, actives):
-            apart = torch.linalg.vector_norm(c - c0[:, None], dim=-1) - r - r0[:, None] >= gap
-            ok = ok & (apart | ~a0[:, None])
+        if centers:  # against every circle placed before, at once: (M, C, j)
+            c0, r0, a0 = torch.stack(centers, 1), torch.stack(radii, 1), torch.stack(actives, 1)
+            gaps = torch.linalg.vector_norm(c[:, :, None] - c0[:, None], dim=-1) - r[..., None] - r0[:, None]
+            ok = ok & ((gaps >= gap) | ~a0[:, None]).all(dim=-1)
         first = torch.argmax(ok.to(torch.int8), dim=1)
         centers.append(c[rows, first])
         radii.append(r[rows, first])
