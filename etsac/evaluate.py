@@ -177,7 +177,8 @@ def main(argv: list[str]) -> int:
             f"unsafe steps: clearance - rho_c <= {safe:g} m (safe_distance), not the scenario's E_r "
             f"(rho_s = {scenario.sensing.rho_s:g} m)"
         )
-    print(format_table([r for r in results if r["set"] != "family"]))
+    bench = bool(values["layouts"]) and values["layouts"].startswith("bench:")  # thousands of layouts: cells only
+    print(format_table([r for r in results if r["set"] != "family" and not (bench and r["set"] == "layout")]))
     if any(r["set"] == "family" for r in results):
         print(family_table([r for r in results if r["set"] == "family"]))
     paths = write_results(out, meta, results, rows)

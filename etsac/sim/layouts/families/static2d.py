@@ -24,6 +24,9 @@ ROUND = 2.5  # m kept between a reference path and the surfaces it passes
 # straight line times these (at or above the oracle's driven length in most layouts: docs/benchmark.md).
 FOREST_DETOUR = 1.8
 CORRIDOR_DETOUR = 1.4
+# Through gaps the driven path is longer than the polyline through their centres (turns).
+WALL_DETOUR = 1.1
+OFFSET_WALLS_DETOUR = 1.15
 
 
 def _local(center, active, radius, path_length, velocity=None) -> LocalLayout:
@@ -112,7 +115,7 @@ def wall_gap(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     y_gap = gap_position(u, ctx, x, width, u.between(*p["gap_position"]))
     center, active = wall_with_gap(x, y_gap, width, h.dtype)
     start, target = ends(ctx)
-    return _local(center, active, WALL_RADIUS, polyline(start, xy(x, y_gap), target))
+    return _local(center, active, WALL_RADIUS, polyline(start, xy(x, y_gap), target) * WALL_DETOUR)
 
 
 def offset_walls(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
@@ -132,7 +135,7 @@ def offset_walls(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
         gaps.append(xy(x, y))
     center, active = shapes.stack(*walls)
     start, target = ends(ctx)
-    return _local(center, active, WALL_RADIUS, polyline(start, gaps[0], gaps[1], target))
+    return _local(center, active, WALL_RADIUS, polyline(start, gaps[0], gaps[1], target) * OFFSET_WALLS_DETOUR)
 
 
 def cup_shape(u: Uniforms, ctx: Context, depth: float, mouth: float):

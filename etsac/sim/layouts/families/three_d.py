@@ -16,7 +16,7 @@ import torch
 from etsac.sim.layouts.families import shapes
 from etsac.sim.layouts.families.family import Context, LocalLayout, Uniforms
 from etsac.sim.layouts.families.moving2d import MEET_SPEED
-from etsac.sim.layouts.families.static2d import FOREST_DETOUR, _clear_of_ends
+from etsac.sim.layouts.families.static2d import FOREST_DETOUR, WALL_DETOUR, _clear_of_ends
 
 ROUND = 3.0  # m kept between a reference path and the surfaces it passes
 
@@ -61,9 +61,9 @@ def wall_hole(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
     hole = _direction(u) * u.between(*p["hole_offset"])[:, None]
     center, active = holed_wall(x, hole, p, h.dtype)
     start, target = ends3(ctx)
-    through = torch.cat((x[:, None], hole), -1)
+    through = torch.cat((x[:, None], hole), -1)  # the driven path is longer than through the hole's centre
     radius = torch.full(active.shape, p["sphere_radius"], dtype=h.dtype, device=h.device)
-    return LocalLayout(center, radius, torch.zeros_like(center), active, polyline(start, through, target))
+    return LocalLayout(center, radius, torch.zeros_like(center), active, polyline(start, through, target) * WALL_DETOUR)
 
 
 def offset_walls3d(u: Uniforms, p: dict, ctx: Context) -> LocalLayout:
