@@ -22,13 +22,17 @@ import numpy as np
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.layouts.layout import Layout, check_layout
 from etsac.sim.planning.config import OracleConfig, step_limit
-from etsac.sim.planning.follower import FollowResult, follow_paths
+from etsac.sim.planning.follower import LEFT_AREA, TOO_CLOSE, FollowResult, follow_paths
 from etsac.sim.planning.metrics import difficulty_metrics
 from etsac.sim.planning.planner import PlannedPath, plan_path
 from etsac.sim.planning.record import OracleRecord
 from etsac.sim.planning.sweeps import swept_layout
 
-NO_PATH, TOO_CLOSE, LEFT_AREA, BUDGET, OVER_LIMIT = "no path", "too close", "left the area", "budget", "step limit"
+NO_PATH, BUDGET, OVER_LIMIT = "no path", "budget", "step limit"  # besides the follower's TOO_CLOSE, LEFT_AREA
+NO_PATH_REASON = (
+    "no path at the required clearance: the start or the target centre lies within it of an obstacle or a wall, "
+    "or no passage is wide enough"
+)
 
 
 @dataclass
@@ -47,12 +51,12 @@ class OracleCheck:
 
 def _verdict(follow: FollowResult, limit: int, required: float) -> tuple[str, str]:
     """(failure code, reason) of a drive, or ("", "") when it passes."""
-    if follow.outcome == "too close":
+    if follow.outcome == TOO_CLOSE:
         return (
             TOO_CLOSE,
             f"the follower came within {follow.min_clearance:.2f} m of an obstacle (needs {required:.2f} m)",
         )
-    if follow.outcome == "left the area":
+    if follow.outcome == LEFT_AREA:
         return LEFT_AREA, "the follower left the mission area"
     if not follow.reached:
         return BUDGET, f"the follower did not reach the target within its budget of {follow.steps} steps"
@@ -78,6 +82,7 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
     # First around the static obstacles (movers met by the speed choice), then, for layouts with
     # movers still failing, around the movers' sweeps as well.
     attempts = [(False, b) for b in oracle.buffers] + [(True, b) for b in oracle.buffers]
+    sweep_time: dict[int, float] = {}
     for swept, buffer in attempts:
         pending = [i for i in range(len(layouts)) if checks[i] is None and (not swept or i in with_movers)]
         if not pending:
@@ -86,12 +91,14 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
         for i in pending:
             planning = layouts[i]
             if swept:
-                duration = plan_path(layouts[i], cfg, oracle, 0.0)
-                duration = duration.length if duration else math.dist(planning.start_position, planning.target_center)
-                planning = swept_layout(planning, cfg.area_max, duration / oracle.cruise_speed, required + buffer)
+                if i not in sweep_time:  # the time to drive the static plan (or the straight line)
+                    static_plan = plan_path(planning, cfg, oracle, 0.0)
+                    straight = math.dist(planning.start_position, planning.target_center)
+                    sweep_time[i] = (static_plan.length if static_plan else straight) / oracle.cruise_speed
+                planning = swept_layout(planning, cfg.area_max, sweep_time[i], required + buffer)
             plans[i] = plan_path(planning, cfg, oracle, buffer)
             if plans[i] is None and i not in last:
-                last[i] = (NO_PATH, "no path at the required clearance", None, None)
+                last[i] = (NO_PATH, NO_PATH_REASON, None, None)
         planned = [i for i in pending if plans[i] is not None]
         if not planned:
             continue
