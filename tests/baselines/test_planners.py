@@ -114,6 +114,26 @@ def test_dwa_estimates_a_hit_points_motion_from_the_previous_readings_and_forget
     assert motion[0].abs().sum() == 0 and motion[1, 0].tolist() == pytest.approx([0.5 / period, 0.0])
 
 
+def test_dwa_extrapolates_a_moving_surface_along_the_horizon():
+    """A surface beside the path that the last two readings show coming closer at 1 m/s leaves the
+    straight candidate less clearance than the same surface held still (motion_gain 0)."""
+    cfg = scenario_config("dynamic2d")
+    layout = Layout("beside", 2, [10.0, 25.0], 0.0, [40.0, 25.0], obstacles=[Obstacle([16.0, 30.0], 2.0)])
+    clearances = {}
+    for gain in (0.0, 1.0):
+        _, policy, state, seen = first_readings(cfg, [layout], DWAPolicy, DWAGains(motion_gain=gain))
+        points, valid = policy.view.hit_points(seen["beams"], seen["pose"])
+        # the previous period saw every hit point 0.5 m further from the m-line: 1 m/s towards it
+        policy.previous_points, policy.previous_valid = points + torch.tensor([0.0, 0.5]), valid.clone()
+        candidates, _, clearance = policy.scores(state, seen)
+        straight = int((candidates[0, :, 1].abs() + (candidates[0, :, 0] - candidates[0, :, 0].max()).abs()).argmin())
+        clearances[gain] = float(clearance[0, straight])
+    # held still: the straight path passes 5 - 2 - rho_c = 2 m from the surface (the beams sample the
+    # circle 11.25 deg apart, so a little more from its hit points); moving in, less
+    assert 2.0 <= clearances[0.0] <= 2.4
+    assert clearances[1.0] < clearances[0.0] - 1.0
+
+
 def run_bug(layout, gains=None, max_steps=300):
     """Bug2 on ``layout`` step by step: outcome, positions (T + 1, 2), modes (T,) and the env."""
     cfg = scenario_config("static2d", max_steps=max_steps, max_obstacles=7)
