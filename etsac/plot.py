@@ -28,14 +28,14 @@ from etsac.checkpoint import device_problem
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation.argument_rules import check_count, check_seed
 from etsac.evaluation.rollout import evaluation_env, rollout
-from etsac.evaluation.sources import POLICY_OPTIONS, layout_file, policy_source
+from etsac.evaluation.sources import POLICY_OPTIONS, layout_source, policy_source
 from etsac.plotting import CurveError, learning_curves_figure, save_episode_gif, trajectory_figure
 from etsac.plotting.curves import run_config
 from etsac.plotting.figure_limits import dpi_problem, format_problem
 from etsac.plotting.robustness import RobustnessError, read_robustness_csv, robustness_figure
 from etsac.plotting.training import training_signals_figure
 from etsac.policy import load_policy
-from etsac.sim import Outcome, load_layouts, scenario_config
+from etsac.sim import Outcome, scenario_config
 
 CURVE_OPTIONS = [
     Option(
@@ -173,7 +173,7 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
     """The policy as a figure title names it: ``SAC 2026-01-01/12-00-00 latest.pt (seed 0, preset=paper)``
     (the run directory's last two path parts, the checkpoint file, the run's seed and preset), ``SAC
     <folder>/<file>.pt`` for a checkpoint outside a run, ``APF`` (with its changed gains), ``random
-    policy`` or ``SB3 SAC <model file>``."""
+    policy``, ``SB3 SAC <model file>``, or the planner's name (DWA, Bug2, oracle)."""
     if source.kind == "sac":
         checkpoint = Path(source.checkpoint)
         if source.run_dir is None:
@@ -189,7 +189,12 @@ def policy_name(source, apf_overrides: dict | None = None) -> str:
         return "APF" + (f" ({gains})" if gains else "")
     if source.kind == "sb3":
         return f"SB3 SAC {Path(source.details['model']).name}"
+    if source.kind in PLANNER_NAMES:
+        return PLANNER_NAMES[source.kind]
     return "random policy"
+
+
+PLANNER_NAMES = {"dwa": "DWA", "bug": "Bug2", "oracle": "oracle (true map)"}
 
 
 def trajectory(argv: list[str]) -> int:
@@ -214,7 +219,7 @@ def trajectory(argv: list[str]) -> int:
             )
     layouts = None
     if values["layouts"]:
-        suite = load_layouts(layout_file(values["layouts"]))
+        suite = layout_source(values["layouts"])[1]
         named = [entry for entry in suite if entry.name == values["layout"]]
         chosen = suite[0] if values["layout"] is None else (named[0] if named else None)
         if chosen is None:
@@ -224,6 +229,8 @@ def trajectory(argv: list[str]) -> int:
             )
         if len(chosen.obstacles) > scenario.obstacle_slots:
             scenario = scenario_config(scenario, max_obstacles=len(chosen.obstacles))
+        if (chosen.step_limit or 0) > scenario.max_steps:  # the benchmark's own step limit
+            scenario = scenario_config(scenario, max_steps=chosen.step_limit)
         layouts = [chosen]
     elif values["layout"] is not None:
         raise UsageError("layout= names a layout of a layouts= file; give layouts=<file> too.")

@@ -18,10 +18,11 @@ import torch
 
 from etsac.evaluation.argument_rules import check_count, check_distance, check_seed
 from etsac.evaluation.evaluation_size import check_size
+from etsac.evaluation.families import family_cells, family_table, random_family_cells
 from etsac.evaluation.metadata import evaluation_metadata
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, write_results
-from etsac.evaluation.rollout import iter_episodes
+from etsac.evaluation.rollout import EVAL_SEED_OFFSET, iter_episodes
 from etsac.evaluation.sources import PolicySource
 from etsac.sim import load_layouts, scenario_config
 from etsac.sim.config.scenario import ScenarioConfig
@@ -61,6 +62,7 @@ def evaluate_policy(
     safe_distance: float | None = None,
     command: str = "etsac.evaluation.evaluate_policy",
     log: Callable[[str], None] = print,
+    layouts: list | None = None,
 ) -> Evaluation:
     """Evaluate ``source`` on ``episodes`` random episodes of ``seed`` and the suite at ``layouts_path``.
 
@@ -70,19 +72,24 @@ def evaluate_policy(
     Args:
         out: the folder of summary.json, summary.csv and episodes.csv; ``None`` writes nothing.
         episodes: random evaluation episodes (0 with a suite: the suite only).
-        layouts_path: a layout-suite YAML file (``etsac.sim.layouts.layout``), or ``None``.
+        layouts_path: a layout-suite YAML file (``etsac.sim.layouts.layout``), or ``None``; with
+            ``layouts`` given, the path that names them (``bench-static2d-cup-hard`` for a frozen split).
         batch: vehicles stepped together. device: where the environment runs.
         safe_distance: rho_s (m) of Eq. (26) on the recorded clearances; ``None``: the scenario's E_r.
         command: recorded in the metadata. log: where the printed lines go (``print``).
     """
     check_count(episodes, "episodes", 0), check_count(episodes_per_layout, "episodes_per_layout")
     check_seed(seed), check_count(batch, "batch"), check_distance(safe_distance, "safe_distance")
-    layouts = load_layouts(layouts_path) if layouts_path else None
+    if layouts is None and layouts_path:
+        layouts = load_layouts(layouts_path)
     scenario = source.scenario
     if layouts is not None:  # room for the suite's largest layout (empty slots change nothing)
         most = max(len(lay.obstacles) for lay in layouts)
         if most > scenario.obstacle_slots:
             scenario = scenario_config(scenario, max_obstacles=most)
+        longest = max(lay.step_limit or 0 for lay in layouts)  # a layout's own step limit (the benchmark's)
+        if longest > scenario.max_steps:
+            scenario = scenario_config(scenario, max_steps=longest)
         for lay in layouts:
             check_layout(lay, scenario.dim, scenario.area_max, scenario.sensing.rho_c, scenario.obstacle_slots)
     suite_episodes = len(layouts) * episodes_per_layout if layouts is not None else 0
@@ -95,6 +102,12 @@ def evaluate_policy(
         per = summarize_batches(batches, scenario, safe_distance)
         results.append({"set": "random_layouts", "name": scenario.name, "metrics": summarize(per)})
         rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
+        if scenario.layout.families:  # the benchmark's families: per family and tier too
+            cells = random_family_cells(scenario, EVAL_SEED_OFFSET + seed, episodes)
+            results += [
+                {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
+                for cell, mine in cells.items()
+            ]
     if layouts is not None:
         count = suite_episodes
         batches = iter_episodes(scenario, source.factory, count, seed, layouts, batch, device)
@@ -107,6 +120,11 @@ def evaluate_policy(
             )
         results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
+        cells = family_cells([layouts[j % len(layouts)] for j in range(count)])
+        results += [
+            {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
+            for cell, mine in cells.items()
+        ]
 
     counts = {
         "random_episodes": episodes,
@@ -121,7 +139,10 @@ def evaluate_policy(
             f"unsafe steps: clearance - rho_c <= {safe_distance:g} m (safe_distance), not the scenario's E_r "
             f"(rho_s = {scenario.sensing.rho_s:g} m)"
         )
-    log(format_table(results))
+    bench = layouts_path is not None and layouts_path.name.startswith("bench-")  # thousands of layouts: cells only
+    log(format_table([r for r in results if r["set"] != "family" and not (bench and r["set"] == "layout")]))
+    if any(r["set"] == "family" for r in results):
+        log(family_table([r for r in results if r["set"] == "family"]))
     evaluation = Evaluation(results, rows, meta)
     if out is not None:
         evaluation.paths = write_results(Path(out), meta, results, rows)

@@ -20,14 +20,17 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from etsac import run_directory as files
-from etsac.baselines import APFGains, APFPolicy, RandomPolicy
+from etsac.baselines import APFGains, APFPolicy, BugGains, BugPolicy, DWAGains, DWAPolicy, OraclePolicy, RandomPolicy
+from etsac.baselines.gains import load_gains
 from etsac.command_line import Option, UsageError
 from etsac.configuration import ConfigError  # importing it registers by_dim, which the YAML files use
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.disturbances.config import DisturbanceConfig
 
-POLICIES = ("sac", "random", "apf", "sb3")
+POLICIES = ("sac", "random", "apf", "dwa", "bug", "oracle", "sb3")
+PLANNERS = ("dwa", "bug")
+"""Baselines whose gains ship in conf/baseline/<name>.yaml and take ``<name>.<gain>=`` overrides."""
 
 # The arguments that say where a policy comes from; ``etsac.evaluate`` and ``etsac.plot trajectory`` share them.
 POLICY_OPTIONS = [
@@ -42,9 +45,11 @@ POLICY_OPTIONS = [
         "checkpoint of a run directory: latest (the final policy, as sweep= and the "
         "published figures) or best (chosen during training)",
     ),
-    Option("policy", str, None, "sac (the default with run/checkpoint), apf, random or sb3"),
+    Option(
+        "policy", str, None, "sac (the default with run/checkpoint), apf, dwa, bug, oracle (true map), random or sb3"
+    ),
     Option("model", str, None, "Stable-Baselines3 SAC model (.zip) for policy=sb3 (needs stable-baselines3)"),
-    Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for apf/random)"),
+    Option("scenario", str, None, "static2d, static3d, dynamic2d or dynamic3d (required for a baseline)"),
     Option(
         "disturbance",
         str,
@@ -94,11 +99,14 @@ def policy_source(
     device: str = "cpu",
     sweep_key: bool = True,
     load: Callable | None = None,
+    planner_overrides: dict | None = None,
 ) -> PolicySource:
     """Resolve ``run``, ``checkpoint``, ``which``, ``policy``, ``scenario`` and ``seed`` arguments.
 
     ``load`` loads a trained policy (``etsac.policy.load_policy``: path, device=, which=); only
     ``policy=sac`` needs it.
+
+    ``planner_overrides``: ``{"dwa": {gain: value}, "bug": {...}}``, put over conf/baseline/<name>.yaml.
 
     ``which`` defaults to ``latest`` (``checkpoints/latest.pt``, the final policy). A ``run=``
     that is a folder of runs (a Hydra multirun) is refused with a pointer to one of its runs and,
@@ -112,12 +120,16 @@ def policy_source(
         kind = "sac" if (run or checkpoint) else None
     if kind is None:
         raise UsageError(
-            "say what to evaluate: run=<run dir>, checkpoint=<file.pt>, or policy=apf|random scenario=<name>."
+            "say what to evaluate: run=<run dir>, checkpoint=<file.pt>, or "
+            "policy=apf|dwa|bug|oracle|random scenario=<name>."
         )
     if kind not in POLICIES:
         raise UsageError(f"policy must be one of {', '.join(POLICIES)}, got '{kind}'.")
     if apf_overrides and kind != "apf":
         raise UsageError("apf.<gain>=... overrides only apply to policy=apf.")
+    for planner, overrides in (planner_overrides or {}).items():
+        if overrides and kind != planner:
+            raise UsageError(f"{planner}.<gain>=... overrides only apply to policy={planner}.")
     if scenario_name is not None and scenario_name not in SCENARIOS:
         raise UsageError(f"unknown scenario '{scenario_name}'; choose one of {', '.join(SCENARIOS)}.")
 
@@ -170,14 +182,17 @@ def policy_source(
     scenario = scenario_config(scenario, **scenario_overrides)
     if kind == "sb3":
         return _sb3_source(model, scenario, device)
-    return baseline_source(kind, scenario, apf_overrides)
+    return baseline_source(kind, scenario, apf_overrides, planner_overrides)
 
 
-BASELINES = ("apf", "random")
+BASELINES = ("apf", "dwa", "bug", "oracle", "random")
 
 
-def baseline_source(kind: str, scenario: ScenarioConfig, apf_overrides: dict | None = None) -> PolicySource:
-    """The baseline ``kind`` (``apf`` with ``apf_overrides`` of its gains, or ``random``) on ``scenario``."""
+def baseline_source(
+    kind: str, scenario: ScenarioConfig, apf_overrides: dict | None = None, planner_overrides: dict | None = None
+) -> PolicySource:
+    """The baseline ``kind`` on ``scenario``: ``apf`` with ``apf_overrides`` of its gains, ``dwa`` / ``bug``
+    with ``planner_overrides`` (``{"dwa": {gain: value}, ...}``) over their YAML gains, ``oracle``, or ``random``."""
     if kind not in BASELINES:
         raise UsageError(f"baseline must be one of {', '.join(BASELINES)}, got '{kind}'.")
     if kind == "random":
@@ -188,6 +203,8 @@ def baseline_source(kind: str, scenario: ScenarioConfig, apf_overrides: dict | N
             "random",
             details={"policy_seed": "the batch's simulator seed"},
         )
+    if kind in PLANNERS or kind == "oracle":
+        return planner_source(kind, scenario, (planner_overrides or {}).get(kind) or {})
     gains = apf_gains(apf_overrides or {})
     return PolicySource(
         "apf",
@@ -195,6 +212,33 @@ def baseline_source(kind: str, scenario: ScenarioConfig, apf_overrides: dict | N
         lambda env: APFPolicy(env.cfg, gains),
         "apf",
         details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}},
+    )
+
+
+def planner_source(kind: str, scenario: ScenarioConfig, overrides: dict) -> PolicySource:
+    """``policy=dwa`` / ``policy=bug`` with the gains of conf/baseline/<kind>.yaml and ``overrides``
+    over them, or ``policy=oracle`` (the true map, ``OracleConfig``'s defaults)."""
+    if kind == "oracle":
+        return PolicySource(
+            "oracle",
+            scenario,
+            lambda env: OraclePolicy(env, first_episodes_only=True),  # a rollout records only those
+            "oracle",
+            details={"map": "true (a reference)"},
+        )
+    schema, policy = {"dwa": (DWAGains, DWAPolicy), "bug": (BugGains, BugPolicy)}[kind]
+    try:
+        gains = load_gains(schema, kind, overrides)
+        if kind == "bug" and scenario.dim != 2:
+            BugPolicy(scenario, gains)  # refuses a 3D scenario in one sentence
+    except ValueError as err:
+        raise UsageError(str(err)) from None
+    return PolicySource(
+        kind,
+        scenario,
+        lambda env: policy(env.cfg, gains, env.dtype, env.device),
+        kind,
+        details={"gains": gains.as_dict()},
     )
 
 
@@ -246,7 +290,7 @@ def _sb3_source(model: str | None, scenario: ScenarioConfig, device: str) -> Pol
 
 def layout_file(value: str) -> Path:
     """The layout file named on the command line: a path, or ``suite:<scenario>`` for the suite
-    shipped with etsac (``etsac.sim.layouts.suite``)."""
+    shipped with etsac (``etsac.sim.layouts.suite``). (``bench:`` splits: ``layout_source``.)"""
     if value.startswith("suite:"):
         from etsac.sim.layouts.suite import SUITES, suite_path
 
@@ -255,6 +299,24 @@ def layout_file(value: str) -> Path:
             raise UsageError(f"no shipped layout suite '{name}'; choose suite:<one of {', '.join(SUITES)}>.")
         return suite_path(name)
     return Path(value)
+
+
+def layout_source(value: str) -> tuple[Path, list]:
+    """The layouts named on the command line and a path that names them: a file, ``suite:<scenario>``,
+    or ``bench:<scenario>[/<family>[/<tier>]]`` (the benchmark's frozen splits,
+    ``etsac.sim.layouts.families.splits``; its path is ``bench-<scenario>[-<family>[-<tier>]]``)."""
+    from etsac.sim.layouts.layout import LayoutError, load_layouts
+
+    if value.startswith("bench:"):
+        from etsac.sim.layouts.families.splits import split_layouts
+
+        try:
+            layouts = split_layouts(value[len("bench:") :])
+        except LayoutError as err:
+            raise UsageError(str(err)) from None
+        return Path("bench-" + value[len("bench:") :].replace("/", "-")), layouts
+    path = layout_file(value)
+    return path, load_layouts(path)
 
 
 def _refuse_folder_of_runs(run: Path, sweep_key: bool) -> None:
