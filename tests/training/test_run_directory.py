@@ -70,7 +70,7 @@ def test_the_study_checkpoint_is_read_by_the_one_reader(tmp_path):
     with pytest.raises(CheckpointError, match="is not an etsac-study-v1 checkpoint"):
         files.read_study_checkpoint(tmp_path)
     path.write_bytes(b"torn")
-    with pytest.raises(CheckpointError, match="cannot be read"):
+    with pytest.raises(CheckpointError, match="study.pt.* is a text file, not a checkpoint"):
         files.read_study_checkpoint(tmp_path)
     torch.save({"format": "etsac-study-v1", "seeds": [0]}, path)
     with pytest.raises(CheckpointError, match="has no 'learners' entry"):
@@ -83,5 +83,5 @@ def test_an_unreadable_latest_checkpoint_is_a_reason_not_an_error(tmp_path):
     run = make_run(tmp_path / "run", checkpoints=())
     assert files.run_state(run) == "no checkpoints/latest.pt yet"
     (run / "checkpoints" / "latest.pt").write_bytes(b"torn")
-    assert files.run_state(run).startswith("checkpoint ") and "cannot be read" in files.run_state(run)
+    assert files.run_state(run).startswith("checkpoint ") and "is a text file, not a checkpoint" in files.run_state(run)
     assert not files.finished(run)
