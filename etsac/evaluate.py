@@ -36,7 +36,7 @@ import etsac
 from etsac.atomic import atomic_write_text
 from etsac.command_line import Option, UsageError, parse, run_cli, usage
 from etsac.evaluation import aggregate, robustness
-from etsac.evaluation.families import family_cells, family_table, random_family_cells
+from etsac.evaluation.families import family_cells, family_table, label_rows, random_family_cells
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, plural, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, run_episodes
@@ -129,6 +129,7 @@ def main(argv: list[str]) -> int:
         rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
         if scenario.layout.families:  # the benchmark's families: per family and tier too
             cells = random_family_cells(scenario, EVAL_SEED_OFFSET + seed, episodes)
+            label_rows(rows[-episodes:], cells)
             results += [
                 {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
                 for cell, mine in cells.items()
@@ -145,6 +146,7 @@ def main(argv: list[str]) -> int:
         results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
         cells = family_cells([layouts[j % len(layouts)] for j in range(count)])
+        label_rows(rows[-count:], cells)
         results += [
             {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
             for cell, mine in cells.items()

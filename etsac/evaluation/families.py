@@ -47,3 +47,12 @@ def family_table(results: list[dict]) -> str:
             f"{100 * m['timeout_rate']:7.1f}% {100 * m['unsafe_step_fraction_mean']:6.1f}%"
         )
     return "\n".join(lines)
+
+
+def label_rows(rows: list[dict], cells: dict[str, torch.Tensor]) -> None:
+    """Give each of the E episode rows (``report.episode_rows``) of ``cells`` its ``family`` and
+    ``tier`` (the columns episodes.csv then gains), in place."""
+    for name, mine in cells.items():
+        family, tier = name.split("/")
+        for i in mine.nonzero()[:, 0].tolist():
+            rows[i]["family"], rows[i]["tier"] = family, tier

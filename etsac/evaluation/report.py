@@ -117,12 +117,16 @@ def write_results(out_dir: Path, meta: dict, results: list[dict], episodes: list
         for r in results
     ]
     atomic_write_text(paths[1], csv_text(["set", "name", "scenario", "policy"] + keys, rows))
+    labelled = any("family" in e for e in episodes)  # the benchmark's layouts: family and tier columns
+    extra = ["family", "tier"] if labelled else []
     rows = [
         [e["set"], e["name"], e["episode"], Outcome(e["metrics"]["outcome"]).name]
+        + [e.get(k, "") for k in extra]
         + [e["metrics"][k] for k in EPISODE_COLUMNS]
         for e in episodes
     ]
-    atomic_write_text(paths[2], csv_text(["set", "name", "episode", "outcome"] + list(EPISODE_COLUMNS), rows))
+    header = ["set", "name", "episode", "outcome"] + extra + list(EPISODE_COLUMNS)
+    atomic_write_text(paths[2], csv_text(header, rows))
     return paths
 
 

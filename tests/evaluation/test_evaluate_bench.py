@@ -32,7 +32,9 @@ def test_a_split_by_name_reports_per_family_and_tier(tmp_path, capsys):
     assert {"set": "family", "name": "cup/easy"}.items() <= rows[-1].items()
     limits = {lay.name: lay.step_limit for lay in split_layouts("static2d/cup/easy")}
     with open(out / "episodes.csv", newline="") as f:
-        timeouts = [(row["name"], int(row["length"])) for row in csv.DictReader(f) if row["outcome"] == "timeout"]
+        episodes = list(csv.DictReader(f))
+    assert {(row["family"], row["tier"]) for row in episodes} == {("cup", "easy")}
+    timeouts = [(row["name"], int(row["length"])) for row in episodes if row["outcome"] == "timeout"]
     assert timeouts, "APF times out in cups"
     assert all(length == limits[name] for name, length in timeouts)  # each layout's own step limit
 
@@ -59,6 +61,9 @@ def test_random_episodes_of_the_families_report_per_cell(tmp_path, capsys):
     summary = json.loads((out / "summary.json").read_text())
     cells = {r["name"]: r["metrics"]["episodes"] for r in summary["results"] if r["set"] == "family"}
     assert set(cells) <= {"cup/hard", "forest/hard"} and sum(cells.values()) == 12
+    with open(out / "episodes.csv", newline="") as f:
+        labels = [f"{row['family']}/{row['tier']}" for row in csv.DictReader(f)]
+    assert {name: labels.count(name) for name in cells} == cells
 
 
 def test_make_splits_writes_a_split_that_evaluate_reads(tmp_path, capsys):
