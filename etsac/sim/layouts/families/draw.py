@@ -76,9 +76,7 @@ def draw_group(cfg, family, tier: str, keys, episode, area, dtype) -> dict:
     lay = cfg.layout
     half_length = u.between(*family.half_length)
     frame = draw_frame(u, half_length, family.extent, area, family.axis_aligned)
-    ctx = Context(
-        half_length, family.half_length[1], cfg.vehicle.v_max, lay.moving_speed[1], cfg.sensing.rho_c, frame, area
-    )
+    ctx = Context(half_length, cfg.vehicle.v_max, lay.moving_speed[1], frame, area)
     local = family.generate(u, family.parameters(tier), ctx)
     start, start_eta = start_pose(u, frame)
     target = frame.midpoint + half_length[:, None] * frame.axes[:, :, 0]

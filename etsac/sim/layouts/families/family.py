@@ -77,17 +77,15 @@ class Context:
 
     Attributes:
         half_length: (M,) h, m: the start lies at (-h, 0(, 0)), the target centre at (h, 0(, 0)).
-        h_max: the family's largest h, m (fixes slot counts). v_max: the vehicle's surge limit, m/s.
-        mover_speed_max: the scenario's ``layout.moving_speed[1]``, m/s. rho_c: collision radius, m.
+        v_max: the vehicle's surge limit, m/s. mover_speed_max: the scenario's
+        ``layout.moving_speed[1]``, m/s.
         frame: the layouts' world poses (``etsac.sim.layouts.families.frame.Frame``). area: (d,) the
         area's upper corner, m.
     """
 
     half_length: torch.Tensor
-    h_max: float
     v_max: float
     mover_speed_max: float
-    rho_c: float
     frame: object
     area: torch.Tensor
 

@@ -58,7 +58,7 @@ def draw_frame(
     half_length: (M,) h, m. extent: (behind, lateral), m: the family's local box is
     [-h, h + behind] x [-lateral, lateral] (x [-lateral, lateral]). area: (d,) the area's upper corner.
     """
-    m, dim = half_length.shape[0], area.shape[0]
+    dim = area.shape[0]
     yaw = u.between(-math.pi, math.pi)
     if axis_aligned:
         yaw = torch.floor((yaw + math.pi) / (math.pi / 2)).clamp(max=3) * (math.pi / 2)
@@ -85,7 +85,6 @@ def draw_frame(
     fallback = (area / 2 - centre_offset).clamp(MARGIN + line_reach, area - MARGIN - line_reach)
     spread = u.take(dim)
     midpoint = torch.where(high >= low, low + spread * (high - low), fallback)
-    del m
     return Frame(axes, midpoint, half_length)
 
 
