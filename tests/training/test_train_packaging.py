@@ -42,3 +42,8 @@ def test_wheel_contains_every_config_file(tmp_path):
     missing = [str(p) for p in configs if f"etsac/conf/{p.as_posix()}" not in names]
     assert not missing, f"not in the wheel: {missing}"
     assert "etsac/conf/__init__.py" in names and "etsac/train.py" in names
+    splits = sorted(p.name for p in (REPO / "etsac/sim/layouts/bench").glob("*.yaml"))
+    assert len(splits) == 48, "the benchmark's frozen splits: 16 families x 3 tiers"
+    missing = [name for name in splits if f"etsac/sim/layouts/bench/{name}" not in names]
+    assert not missing, f"splits not in the wheel: {missing}"
+    assert "etsac/sim/layouts/families/registry.py" in names
