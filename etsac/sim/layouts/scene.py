@@ -33,6 +33,9 @@ class Scene:
     step_limit: torch.Tensor
 
 
+NO_LIMIT = 2**62  # the step limit of a scene built without a scenario's max_steps and without its own
+
+
 def column_major(tensor: torch.Tensor) -> torch.Tensor:
     """The same values with the vehicle dimension N innermost in memory (dimensions reversed).
 
@@ -49,7 +52,8 @@ def scene_from_layouts(
     """Stack explicit layouts into a ``Scene`` with ``slots`` obstacle slots (empty slots padded).
 
     Layouts must already have passed ``etsac.sim.layouts.layout.check_layout``. A layout's step limit
-    is its own ``step_limit`` where it has one, at most ``max_steps`` (the scenario's), else ``max_steps``.
+    is its own ``step_limit`` where it has one, at most ``max_steps`` (the scenario's), else
+    ``max_steps``; with ``max_steps`` 0 (no scenario given) its own, or ``NO_LIMIT``.
     """
     m, dim = len(layouts), layouts[0].dim
     centre_of_area = [a / 2 for a in area_max]
@@ -63,7 +67,7 @@ def scene_from_layouts(
         pose = list(lay.start_position)
         pose += [lay.start_pitch, lay.start_heading] if dim == 3 else [lay.start_heading]
         start.append(pose)
-        own = lay.step_limit if lay.step_limit is not None else max_steps
+        own = lay.step_limit if lay.step_limit is not None else (max_steps if max_steps > 0 else NO_LIMIT)
         limits.append(min(own, max_steps) if max_steps > 0 else own)
         target.append(list(lay.target_center))
         target_radius.append(lay.target_radius)
