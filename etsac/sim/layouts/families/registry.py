@@ -222,7 +222,7 @@ _FAMILIES = (
         three_d.bowl,
         three_d.BOWL_SLOTS,
         _tiers(
-            {"bowl_radius": 8.0, "cap_angle": 60.0},
+            {"bowl_radius": 6.0, "cap_angle": 35.0},
             {"bowl_radius": 9.0, "cap_angle": 90.0},
             {"bowl_radius": 10.0, "cap_angle": 120.0},
         ),
