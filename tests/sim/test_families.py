@@ -268,3 +268,14 @@ def test_make_env_with_families_resumes_mid_episode():
         b, *_ = again.step(torch.full((2, 2), 0.5))
         assert torch.equal(a, b)
     assert torch.equal(env.scene.step_limit, again.scene.step_limit)
+
+
+def test_a_state_saved_before_scenes_held_step_limits_loads_with_max_steps():
+    env = make_env("static2d", 2, seed=1, max_steps=60)
+    env.reset()
+    saved = env.state_dict()
+    del saved["scene"]["step_limit"]
+    again = make_env("static2d", 2, seed=1, max_steps=60)
+    again.reset()
+    again.load_state_dict(saved)
+    assert again.scene.step_limit.tolist() == [60, 60]
