@@ -18,7 +18,7 @@ import torch
 
 from etsac.evaluation.argument_rules import check_count, check_distance, check_seed
 from etsac.evaluation.evaluation_size import check_size
-from etsac.evaluation.families import family_cells, family_table, random_family_cells
+from etsac.evaluation.families import family_cells, family_table, label_rows, random_family_cells
 from etsac.evaluation.metadata import evaluation_metadata
 from etsac.evaluation.metrics import episode_metrics, summarize
 from etsac.evaluation.report import episode_rows, format_table, write_results
@@ -104,6 +104,7 @@ def evaluate_policy(
         rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
         if scenario.layout.families:  # the benchmark's families: per family and tier too
             cells = random_family_cells(scenario, EVAL_SEED_OFFSET + seed, episodes)
+            label_rows(rows[-episodes:], cells)
             results += [
                 {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
                 for cell, mine in cells.items()
@@ -121,6 +122,7 @@ def evaluate_policy(
         results.append({"set": "suite", "name": layouts_path.stem, "metrics": summarize(per)})
         rows += episode_rows("layout", names, per)
         cells = family_cells([layouts[j % len(layouts)] for j in range(count)])
+        label_rows(rows[-count:], cells)
         results += [
             {"set": "family", "name": cell, "metrics": summarize({k: v[mine] for k, v in per.items()})}
             for cell, mine in cells.items()
