@@ -45,4 +45,6 @@ hydra:
   callbacks:
     sweep_summary:  # at the end of a multirun: where its runs are, and the command that aggregates them
       _target_: etsac.train.SweepSummary
+    made_folders:  # notes which folders a run makes, so that a refused run removes them
+      _target_: etsac.training.made_folders.MadeFolders
   output_subdir: ${if_set:${resume},.hydra_resume/${now:%Y-%m-%d_%H-%M-%S},.hydra}

@@ -61,3 +61,31 @@ def atomic_torch_save(obj: Any, path: str | Path) -> Path:
 def atomic_savefig(figure, path: str | Path, dpi: int | None = None) -> Path:
     """Save a matplotlib figure to ``path`` atomically (the format follows the suffix)."""
     return atomic_write(path, lambda temporary: figure.savefig(temporary, dpi=dpi))
+
+
+def output_problem(path: str | Path, folder: bool = False) -> str | None:
+    """Why nothing can be written at ``path`` (a file, or with ``folder`` a folder to write files into), as
+    a clause; ``None`` when it can.
+
+    Checked before any work, by trying: the first folder of ``path`` that exists (``path`` itself or
+    an ancestor) must be a folder where a file can be created (a temporary file is made there and
+    removed), and nothing on the way may be a file; a file target must not be a folder.
+    """
+    path = Path(path)
+    if path.exists():
+        if folder and not path.is_dir():
+            return f"'{path}' is a file, not a folder"
+        if not folder and path.is_dir():
+            return f"'{path}' is a folder, not a file"
+    existing = path if folder else path.parent
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        return f"'{existing}' is a file, not a folder"
+    try:
+        handle, probe = tempfile.mkstemp(dir=existing, prefix=".etsac-write-check.")
+    except OSError as err:
+        return f"no file can be created in '{existing}' ({err.strerror or type(err).__name__})"
+    os.close(handle)
+    os.remove(probe)
+    return None

@@ -21,6 +21,7 @@ Slurm time limit), each once a checkpoint was written.
 from __future__ import annotations
 
 import logging
+import signal
 import sys
 from dataclasses import dataclass
 from datetime import datetime
@@ -35,13 +36,23 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from etsac import run_directory as files
+from etsac.atomic import output_problem
 from etsac.checkpoint import CheckpointError
 from etsac.configuration import compose, one_sentence
 from etsac.run_directory import holds_run
-from etsac.training.config import ConfigError, train_config
+from etsac.training.config import ConfigError, TrainConfig, train_config
 from etsac.training.diverged import TrainingDiverged
+from etsac.training.fits import memory_problem
 from etsac.training.loop import Interrupted
-from etsac.training.start import ResumeError, resume, resumed_config, start
+from etsac.training.made_folders import (
+    keep_made,
+    outermost_new,
+    remove_empty_sweep,
+    remove_made,
+    remove_refused_job,
+    remove_refused_run,
+)
+from etsac.training.start import NothingLeft, ResumeError, resume, resumed_config, start
 
 __all__ = ["ResumeError", "resumed_config", "run_training", "main"]
 
@@ -60,17 +71,36 @@ def run(cfg: DictConfig) -> dict:
         train_cfg.resume = str(own) if holds_run(own) else None
         if train_cfg.resume:
             log.info("resume=auto: %s holds a run; continuing it", own)
-    if train_cfg.device.startswith("cuda") and not torch.cuda.is_available():
-        raise ConfigError(f"device={train_cfg.device} was asked for but torch sees no CUDA device; use device=cpu.")
     hydra_cfg = HydraConfig.get()
     overrides = list(hydra_cfg.overrides.task)
+    check_start(train_cfg, overrides)
+    try:  # building: layouts are sampled, networks made; Ctrl-C here stops before anything is trained
+        if train_cfg.resume:
+            job = resume(Path(train_cfg.resume), train_cfg, overrides)
+        else:
+            run_dir = Path(hydra_cfg.runtime.output_dir)
+            if holds_run(run_dir):
+                raise ConfigError(already_holds_run(run_dir))
+            job = start(train_cfg, run_dir, overrides)
+    except KeyboardInterrupt:
+        raise StoppedBeforeTraining() from None
+    keep_made()  # what the run writes from here on is its output
+    return job.train()
+
+
+class StoppedBeforeTraining(Exception):
+    """Ctrl-C (SIGINT) arrived while the run was being built (layouts, networks): nothing was trained."""
+
+
+def check_start(train_cfg: TrainConfig, overrides: list[str]) -> None:
+    """The refusals of a valid config that need no run directory, as ``ConfigError``: a CUDA device
+    that is not there, ``seed`` beside ``seeds``, and a new run too large for its device's memory."""
+    if train_cfg.device.startswith("cuda") and not torch.cuda.is_available():
+        raise ConfigError(f"device={train_cfg.device} was asked for but torch sees no CUDA device; use device=cpu.")
     check_seed_overrides(overrides)
-    if train_cfg.resume:
-        return resume(Path(train_cfg.resume), train_cfg, overrides).train()
-    run_dir = Path(hydra_cfg.runtime.output_dir)
-    if holds_run(run_dir):
-        raise ConfigError(already_holds_run(run_dir))
-    return start(train_cfg, run_dir, overrides).train()
+    problem = None if train_cfg.resume else memory_problem(train_cfg)  # a resumed run fitted when it started
+    if problem:
+        raise ConfigError(problem)
 
 
 AUTO = "auto"  # resume=auto: continue the run in the job's own directory if it holds one (a requeued job)
@@ -114,18 +144,48 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
     Returns ``TrainingResult(run_dir, metrics)``, ``metrics`` the last evaluation's summary
     (``return_mean``, ``success_rate``, ...). Raises ``ConfigError`` for a bad override.
     """
-    overrides = list(overrides or [])
+    overrides = api_overrides(overrides)
     if any(o.split("=", 1)[0].lstrip("+~") == "resume" for o in overrides):
         raise ConfigError("run_training starts new runs; resume one with python -m etsac.train resume=<run dir>.")
+    if run_dir is not None and not isinstance(run_dir, (str, Path)):
+        raise ConfigError(
+            f"run_dir must be a path (a str or a pathlib.Path), got {type(run_dir).__name__} {run_dir!r}."
+        )
     try:
         composed = compose("config", overrides)
     except Exception as err:  # Hydra's composition errors: one sentence, as on the command line
         raise ConfigError(one_sentence(err)) from None
-    check_seed_overrides(overrides)
+    train_cfg = train_config(composed)
+    check_start(train_cfg, overrides)
     target = Path(run_dir) if run_dir is not None else Path("outputs") / datetime.now().strftime("%Y-%m-%d/%H-%M-%S-%f")
+    problem = output_problem(target, folder=True)
+    if problem:
+        raise ConfigError(f"run_dir={str(target)!r} cannot hold the run: {problem}; give a folder you can write to.")
     if holds_run(target):
         raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
-    return TrainingResult(target, start(train_config(composed), target, overrides).train())
+    outermost = outermost_new(target)
+    try:
+        job = start(train_cfg, target, overrides)
+    except BaseException:  # a refusal or Ctrl-C while building: leave nothing this call created
+        remove_made(target, outermost)
+        raise
+    return TrainingResult(target, job.train())
+
+
+def api_overrides(overrides) -> list[str]:
+    """``run_training``'s overrides as a list of strings; anything else is refused with one sentence."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, str):
+        raise ConfigError(
+            f"overrides must be a list of key=value strings, got the string {overrides!r}; "
+            f"write [{', '.join(repr(o) for o in overrides.split())}]."
+        )
+    if not isinstance(overrides, (list, tuple)) or not all(isinstance(o, str) for o in overrides):
+        raise ConfigError(
+            f"overrides must be a list of key=value strings such as ['scenario=dynamic2d'], got {overrides!r}."
+        )
+    return list(overrides)
 
 
 def objective(metrics: dict[str, float]) -> float:
@@ -153,15 +213,41 @@ def main(cfg: DictConfig) -> float:
     """Hydra entry point; returns ``objective`` of the finished run (for sweepers such as Optuna)."""
     try:
         return objective(run(cfg))
+    except NothingLeft as finished:  # resume= of a finished run: say so, write nothing, succeed
+        remove_refused()
+        print(f"etsac.train: {finished}", file=sys.stderr)
+        if HydraConfig.get().mode == RunMode.RUN:
+            sys.exit(0)
+        return float("nan")
     except (ConfigError, CheckpointError, ResumeError, TrainingDiverged) as err:
         message = f"etsac.train: {err}"
+        if not isinstance(err, TrainingDiverged):  # refused before any training: leave nothing it created
+            remove_refused()
         if HydraConfig.get().mode == RunMode.RUN:
             print(message, file=sys.stderr)  # one line, no traceback
             sys.exit(1)
         raise RunError(message) from None  # a sweep: mark this job failed, let the others run
+    except StoppedBeforeTraining:
+        remove_refused()
+        print(
+            "etsac.train: stopped by SIGINT while the run was being built; nothing was trained or kept.",
+            file=sys.stderr,
+        )
+        logging.shutdown()
+        sys.exit(128 + signal.SIGINT)
     except Interrupted as stop:
         logging.shutdown()
         sys.exit(128 + stop.signum)
+
+
+def remove_refused() -> None:
+    """What a refused job created goes: a run's new directory (or, in a directory that existed, the
+    Hydra files and log it added), a sweep job's folder of Hydra files (``etsac.training.made_folders``)."""
+    hydra_cfg = HydraConfig.get()
+    if hydra_cfg.mode == RunMode.RUN:
+        remove_refused_run()
+    else:
+        remove_refused_job(hydra_cfg.runtime.output_dir, f"{hydra_cfg.job.name}.log")
 
 
 # Hydra's own command-line flags (``python -m etsac.train --hydra-help``); any other ``-x`` is a mistake.
@@ -212,13 +298,19 @@ def check_overrides(argv: list[str]) -> str | None:
                 f"etsac.train: {name} is not an option; settings are key=value overrides, e.g. "
                 f"{name.lstrip('-').replace('-', '_')}={value} (python -m etsac.train --help lists them)."
             )
-    if any(arg in ("-m", "--multirun") or arg.startswith("-") for arg in argv):
+    if any(arg in ("-m", "--multirun") for arg in argv):
+        return folder_problem(argv, "hydra.sweep.dir", "multirun")
+    if any(arg.startswith("-") for arg in argv):
         return None
     overrides = [arg for arg in argv if not arg.startswith("hydra.") and not arg.startswith("hydra/")]
     try:
         cfg = compose("config", overrides)
     except Exception as err:  # Hydra's ConfigCompositionException, OmegaConf's errors, ...
         return f"etsac.train: {one_sentence(err)}"
+    try:  # every range check and the start-up refusals, before Hydra makes the run directory
+        check_start(train_config(cfg), overrides)
+    except ConfigError as err:
+        return f"etsac.train: {err}"
     resume = cfg.get("resume")
     if resume == AUTO:
         return None  # the job's own directory decides, once Hydra has made it (run())
@@ -229,6 +321,9 @@ def check_overrides(argv: list[str]) -> str | None:
                 f"etsac.train: resume={resume}: no checkpoint at {latest}; "
                 "resume needs a run directory written by etsac.train."
             )
+    problem = None if resume else folder_problem(argv, "hydra.run.dir", "outputs")
+    if problem:
+        return problem
     run_dirs = [arg.split("=", 1)[1] for arg in argv if arg.startswith("hydra.run.dir=")]
     if run_dirs and not resume and holds_run(Path(run_dirs[-1])):  # before Hydra writes its files into it
         return f"etsac.train: {already_holds_run(Path(run_dirs[-1]))}"
@@ -241,9 +336,23 @@ def check_overrides(argv: list[str]) -> str | None:
     return None
 
 
+def folder_problem(argv: list[str], key: str, default: str) -> str | None:
+    """The one line refusing a run or sweep folder (``key=`` in ``argv``, else ``default`` under the
+    current directory) that cannot be made or written, or ``None``."""
+    given = [arg.split("=", 1)[1] for arg in argv if arg.startswith(f"{key}=")]
+    problem = output_problem(given[-1] if given else default, folder=True)
+    if problem is None:
+        return None
+    named = f"{key}={given[-1]}" if given else f"the default folder {default}/ (in the current directory)"
+    return f"etsac.train: {named} cannot hold the run: {problem}; give a folder you can write to ({key}=<folder>)."
+
+
 if __name__ == "__main__":
     problem = check_overrides(sys.argv[1:])
     if problem:
         print(problem, file=sys.stderr)
         sys.exit(1)
-    main()
+    try:
+        main()
+    finally:  # a multirun whose jobs were all refused leaves no sweep folder
+        remove_empty_sweep()

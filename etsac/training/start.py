@@ -4,7 +4,8 @@ build the run they train.
 ``start(cfg, run_dir)`` builds a new ``SingleRun`` or, with ``cfg.seeds``, a ``Study`` (from the
 networks of ``init_from`` when it is set); ``resume(run_dir, composed, overrides)`` continues the run
 or study of ``run_dir`` from its checkpoint, under the checkpoint's config with the overrides a
-resume may change (``resumed_config``). Both set torch's thread count from the config.
+resume may change (``resumed_config``); a run whose budget is spent raises ``NothingLeft`` before
+anything is built. Both set torch's thread count from the config.
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ def resume(run_dir: Path, composed: TrainConfig, overrides: Sequence[str]) -> Si
     if files.is_study(run_dir):
         study = files.read_study_checkpoint(run_dir)
         cfg = resumed_config(study["learners"][0]["config"], composed, list(overrides), run_dir, seeds=study["seeds"])
+        refuse_if_spent(study["learners"][0], cfg, run_dir)
         torch.set_num_threads(cfg.torch_threads)
         log.info(
             "resuming the study %s (seeds %s) at C = %d",
@@ -60,6 +62,7 @@ def resume(run_dir: Path, composed: TrainConfig, overrides: Sequence[str]) -> Si
         )
     checkpoint = read_checkpoint(latest)
     cfg = resumed_config(checkpoint["config"], composed, list(overrides), run_dir)
+    refuse_if_spent(checkpoint, cfg, run_dir)
     torch.set_num_threads(cfg.torch_threads)
     log.info("resuming %s at C = %d", run_dir, checkpoint["counters"]["step"])
     return SingleRun(cfg, run_dir, checkpoint)
@@ -81,6 +84,29 @@ def initial_agent_of(cfg: TrainConfig) -> dict | None:
 
 class ResumeError(ValueError):
     """``resume=`` cannot continue the named run as asked."""
+
+
+class NothingLeft(ResumeError):
+    """``resume=`` names a run whose budget (``total_steps``, ``max_minutes``) is spent: nothing to do.
+
+    ``etsac.train`` says so and exits 0 without writing anything (a requeued job of a finished run
+    ends as it should)."""
+
+
+def refuse_if_spent(checkpoint: dict, cfg: TrainConfig, run_dir: Path) -> None:
+    """Raise ``NothingLeft`` when the run of ``checkpoint`` (a learner's) has reached ``cfg.total_steps``
+    or spent ``cfg.max_minutes`` of wall time: continuing it would train no step."""
+    step, elapsed = checkpoint["counters"]["step"], checkpoint.get("workspace", {}).get("elapsed", 0.0)
+    if step >= cfg.total_steps:
+        spent = f"it reached total_steps={cfg.total_steps:,}"
+    elif cfg.max_minutes and elapsed >= 60.0 * cfg.max_minutes:
+        spent = f"its wall-clock budget max_minutes={cfg.max_minutes:g} is spent ({elapsed / 60.0:.1f} min)"
+    else:
+        return
+    raise NothingLeft(
+        f"{run_dir} has nothing left to train: {spent} at C = {step:,}; nothing was written (raise "
+        f"total_steps or max_minutes to train further, e.g. resume={run_dir} total_steps={2 * max(step, 1)})."
+    )
 
 
 def resumed_config(

@@ -254,6 +254,14 @@ class ScenarioConfig:
             f"inside the area (at most {span:.1f} m); lower it or boundary_margin.",
         )
         total = lay.num_static + lay.num_moving
+        room, covered, fit = layout_room(self)
+        need(
+            covered <= room,
+            f"layout.num_static={lay.num_static} and num_moving={lay.num_moving} obstacles of the smallest "
+            f"radii (static_radius {lay.static_radius[0]} m, moving_radius {lay.moving_radius[0]} m) cover "
+            f"{covered:,.0f} m^{self.dim}, more than the whole mission area ({room:,.0f} m^{self.dim}); at most "
+            f"{fit:,} static ones fit beside the moving ones: lower the counts or the radii.",
+        )
         need(
             self.max_obstacles == 0 or self.max_obstacles >= total,
             f"max_obstacles ({self.max_obstacles}) must be 0 or at least num_static + num_moving ({total}).",
@@ -279,3 +287,25 @@ class ScenarioConfig:
             "mix the sonar's reports with the truth); use event_flags=memoryless.",
         )
         return self
+
+
+def layout_room(cfg: ScenarioConfig) -> tuple[float, float, int]:
+    """The bound on how many obstacles a layout may hold, from the area they must fit in.
+
+    Returns ``(room, covered, fit)``: the mission area's size (m^2 in 2D, m^3 in 3D), what the
+    obstacles cover at their smallest radii (their discs or balls, as if none overlapped), and how
+    many static obstacles of the smallest static radius fit in what the moving ones leave. A layout
+    whose obstacles cover more than the whole area is refused (``ScenarioConfig.validate``).
+    """
+    lay = cfg.layout
+    ball = math.pi if cfg.dim == 2 else 4.0 * math.pi / 3.0  # area of the unit disc, volume of the unit ball
+
+    def footprint(radius: float) -> float:
+        return ball * radius**cfg.dim
+
+    room = math.prod(cfg.area_max)
+    moving = lay.num_moving * footprint(lay.moving_radius[0])
+    covered = lay.num_static * footprint(lay.static_radius[0]) + moving
+    static = footprint(lay.static_radius[0])
+    fit = int(max(0.0, room - moving) // static) if static > 0 else lay.num_static
+    return room, covered, fit
