@@ -21,6 +21,7 @@ Slurm time limit), each once a checkpoint was written.
 from __future__ import annotations
 
 import logging
+import os
 import signal
 import sys
 from dataclasses import dataclass
@@ -234,6 +235,10 @@ def main(cfg: DictConfig) -> float:
             file=sys.stderr,
         )
         logging.shutdown()
+        if HydraConfig.get().mode == RunMode.RUN:  # nothing to finalise: leave at once, not after a
+            sys.stdout.flush()  # teardown of torch's and Hydra's modules that takes seconds on a busy host
+            sys.stderr.flush()
+            os._exit(128 + signal.SIGINT)
         sys.exit(128 + signal.SIGINT)
     except Interrupted as stop:
         logging.shutdown()

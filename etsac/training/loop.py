@@ -47,19 +47,28 @@ def train(run) -> dict[str, float]:
     cfg, counters = run.cfg, run.counters
     threshold = learning_threshold(cfg.agent)  # |D| at which learning starts
     learning_from = counters.step + max(0, threshold - len(run.buffer))  # one transition per vehicle-step
+    budget_s = 60.0 * cfg.max_minutes - counters.wall_time() if cfg.max_minutes else None
     progress = Progress(
-        cfg.total_steps, start=counters.step, interval_s=cfg.progress_interval_s, learning_from=learning_from
+        cfg.total_steps,
+        start=counters.step,
+        interval_s=cfg.progress_interval_s,
+        learning_from=learning_from,
+        budget_s=budget_s,
+        budget_label=f"max_minutes={cfg.max_minutes:g}",
     )
     if run.records[0].last_eval:
         progress.last_eval = (counters.last_eval_step or 0, summary_of(run.records)["return_mean"])
+    learners = len(run.records)
     log.info(
-        "training %s (%s preset) in %s: C = %d -> %d, %d vehicle(s), device %s",
+        "training %s%s (%s preset) in %s: C = %d -> %d, %d vehicle(s)%s, device %s",
+        f"a study of {learners} learners (seeds {', '.join(map(str, cfg.seeds))}) on " if cfg.seeds else "",
         cfg.scenario.name,
         cfg.preset,
         run.run_dir,
         counters.step,
         cfg.total_steps,
         cfg.num_envs,
+        " per learner" if cfg.seeds else "",
         run.device,
     )
     if not cfg.save_buffer:

@@ -45,6 +45,9 @@ class Progress:
         stream: where to write (stdout). terminal: force terminal or plain mode (default: ask the
             stream). interval_s: seconds between plain lines. redraw_s: seconds between redraws
             on a terminal. clock: a monotonic clock in seconds (injectable for tests).
+        learning_from: the step C at which learning starts. budget_s: seconds of wall-clock budget
+            left when this process starts (``max_minutes`` less the run's earlier wall time), ``None``
+            for none; budget_label names it in the line (``max_minutes=1``).
     """
 
     def __init__(
@@ -57,8 +60,11 @@ class Progress:
         redraw_s: float = 0.2,
         clock: Callable[[], float] = time.monotonic,
         learning_from: int | None = None,
+        budget_s: float | None = None,
+        budget_label: str = "max_minutes",
     ):
         self.total = total
+        self.budget_s, self.budget_label = budget_s, budget_label
         self.learning_from = learning_from  # the step C at which learning is expected to start
         self.learning: bool | None = None if learning_from is None else start >= learning_from
         self._phase_start: tuple[float, int] | None = None  # (clock, step) when the phase began
@@ -92,16 +98,18 @@ class Progress:
             parts.insert(0, started if self.learning else f"filling the buffer {self.step:,}/{self.learning_from:,}")
         if self.last_eval is not None:
             parts.append(f"eval {self.last_eval[1]:.3f} @ {self.last_eval[0]:,}")
+        budget_left = None if self.budget_s is None else max(0.0, self.budget_s - (self.clock() - self.started))
+        by_steps = (self.total - self.step) / rate if rate > 0 else None
         if final is not None:
             parts.append(final)
-        elif rate <= 0:
+        elif budget_left is not None and by_steps is not None and budget_left <= by_steps:  # the budget ends first
+            parts.append(f"ETA {format_duration(budget_left)} ({self.budget_label})")
+        elif by_steps is None:
             parts.append("ETA after the first steps")
         elif filling:  # every remaining step at the filling speed: a lower bound
-            parts.append(
-                f"ETA > {format_duration((self.total - self.step) / rate)} (learning, slower, is timed once it starts)"
-            )
+            parts.append(f"ETA > {format_duration(by_steps)} (learning, slower, is timed once it starts)")
         else:
-            parts.append(f"ETA {format_duration((self.total - self.step) / rate)}")
+            parts.append(f"ETA {format_duration(by_steps)}")
         return " | ".join(parts)
 
     def update(

@@ -179,6 +179,11 @@ def test_a_learner_directory_is_a_run_for_every_command(tmp_path):
     study = tmp_path / "study"
     done = run_train(TINY + ["seeds=[4,5]", f"hydra.run.dir={study}"], tmp_path, timeout=300)
     assert done.returncode == 0, done.stderr
+    first = (study / "train.log").read_text().splitlines()[0]  # the first line says how many learners it trains
+    assert first.endswith(
+        f"training a study of 2 learners (seeds 4, 5) on static2d (paper preset) in {study}: "
+        "C = 0 -> 300, 1 vehicle(s) per learner, device cpu"
+    ), first
     policy = etsac.load_policy(study / "seed5")
     assert policy(torch.zeros(3, policy.state_dim)).shape == (3, policy.action_dim)
     evaluated = subprocess.run(

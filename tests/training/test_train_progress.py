@@ -96,3 +96,21 @@ def test_a_run_that_resumes_after_learning_started_is_learning_at_once():
     progress = Progress(1000, start=500, stream=stream, terminal=False, learning_from=200, clock=Clock())
     progress.update(500, force=True, learning=True)
     assert stream.getvalue().startswith("learning | step 500/1,000")
+
+
+def test_the_eta_is_the_earlier_of_the_steps_left_and_the_wall_clock_budget():
+    clock, stream = Clock(), io.StringIO()
+    # a one-minute budget of which 10 s were spent before this process (a resume): 50 s left
+    progress = Progress(
+        100_000, stream=stream, terminal=False, interval_s=1, clock=clock, budget_s=50.0, budget_label="max_minutes=1"
+    )
+    clock.now += 2.0
+    progress.update(200)  # 100 steps/s: the steps would take 998 s, the budget ends in 48 s
+    assert stream.getvalue().splitlines()[-1] == ("step 200/100,000 (0.2%) | 100 env-steps/s | ETA 48s (max_minutes=1)")
+    clock.now += 2.0
+    progress.update(99_900)  # now the steps end first (about 0 s left): the steps' ETA
+    assert stream.getvalue().splitlines()[-1] == "step 99,900/100,000 (99.9%) | 24,975 env-steps/s | ETA 0s"
+    filling = Progress(1000, stream=io.StringIO(), terminal=False, clock=clock, learning_from=500, budget_s=3.0)
+    clock.now += 1.0
+    filling.update(100, learning=False, force=True)  # the filling's lower bound (9 s) is later than the budget
+    assert filling.stream.getvalue().splitlines()[-1].endswith("| ETA 2s (max_minutes)")
