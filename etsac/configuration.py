@@ -90,7 +90,7 @@ def one_sentence(error: BaseException) -> str:
     # The key goes first, unless the reason names it already (bare, not quoted: "Missing mandatory value: a.b").
     named = bool(full_key) and re.search(rf"(?<![\w.']){re.escape(full_key)}(?![\w.'])", reason) is not None
     if "is not a ListConfig" in reason and full_key and given is not None:
-        reason = f"expected a list, got {given} (write a list, e.g. {full_key}=[{given}])"
+        reason = f"expected a list, got {given} (write a list, e.g. {full_key}=[{given},{given}])"
         if full_key == "seeds":  # a study of one learner is the single run of that seed
             reason = f"expected a list, got {given} (write a list, e.g. seeds=[{given}], or seed={given} for one run)"
     message = f"{full_key}: {reason}" if full_key and not named else reason

@@ -6,7 +6,7 @@ Examples::
     python -m etsac.train scenario=static2d preset=fast      # many vehicles per step, for wall clock
     python -m etsac.train -m scenario=static2d,dynamic2d seed=0,1   # a sweep (basic launcher)
     python -m etsac.train scenario=static2d "seeds=[0,1,2]"  # a study: three learners in one process
-    python -m etsac.train resume=outputs/2025-01-01/12-00-00 total_steps=300000
+    python -m etsac.train resume=outputs/2025-01-01/12-00-00-000000 total_steps=300000
     python -m etsac.train scenario=static2d init_from=runs/a scenario.reward.zeta_ou=0.1   # fine-tune runs/a's policy
 
 From Python: ``run_training(["scenario=dynamic2d", "total_steps=20000"], run_dir="runs/a")``.
@@ -139,7 +139,7 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
         overrides: command-line style overrides, composed with Hydra's compose API over conf/
             exactly as ``python -m etsac.train <overrides>`` would (``["scenario=dynamic2d",
             "total_steps=20000"]``); ``resume=`` and sweeps are for the command line.
-        run_dir: where the run writes; default ``outputs/<date>/<time>`` under the current
+        run_dir: where the run writes; default ``outputs/<date>/<time>-<microseconds>`` under the current
             directory, as the command does. An existing directory that holds a run is refused.
 
     Returns ``TrainingResult(run_dir, metrics)``, ``metrics`` the last evaluation's summary
@@ -156,14 +156,14 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
         composed = compose("config", overrides)
     except Exception as err:  # Hydra's composition errors: one sentence, as on the command line
         raise ConfigError(one_sentence(err)) from None
-    train_cfg = train_config(composed)
-    check_start(train_cfg, overrides)
     target = Path(run_dir) if run_dir is not None else Path("outputs") / datetime.now().strftime("%Y-%m-%d/%H-%M-%S-%f")
     problem = output_problem(target, folder=True)
     if problem:
         raise ConfigError(f"run_dir={str(target)!r} cannot hold the run: {problem}; give a folder you can write to.")
     if holds_run(target):
         raise ConfigError(f"{target} already holds a run; give another run_dir (or resume it from the command line).")
+    train_cfg = train_config(composed)
+    check_start(train_cfg, overrides)
     outermost = outermost_new(target)
     try:
         job = start(train_cfg, target, overrides)

@@ -45,6 +45,7 @@ from etsac.sim.sensing.geometry import detected_static_slots
 from etsac.sim.sensing.state_names import scenario_state_names
 from etsac.sim.task.actions import check_action
 from etsac.sim.task.obstacle_motion import move_obstacles, turn
+from etsac.sim.task.reward import REWARD_TERMS
 from etsac.sim.task.terminal import Outcome
 
 TURNING_COMPILE_OPTIONS = {"realize_opcount_threshold": 8}  # inductor: store pointwise chains longer than this
@@ -284,7 +285,7 @@ class AUVEnv:
             "E_d": obs.flags[:, 0],
             "E_r": obs.flags[:, 1],
             "clearance": obs.clearance,
-            "reward_components": {k: obs.components[k] for k in ("r_o", "r_b", "r_e", "r_f", "r_p")},
+            "reward_components": {k: obs.components[k] for k in REWARD_TERMS},
             "tau": obs.tau,
             "episode_return": s.episode_return.clone(),
             "episode_length": s.step_count.clone(),

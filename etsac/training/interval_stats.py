@@ -13,9 +13,11 @@ import torch.nn.functional as F
 
 from etsac.evaluation.metrics import RATE_OUTCOMES
 from etsac.sim import Outcome
+from etsac.sim.task.reward import REWARD_TERMS
 
-# Per vehicle-step sums, in this order.
-_STEP_KEYS = ("reward", "r_o", "r_b", "r_e", "r_f", "r_p", "E_d", "E_r", "clearance")
+# Per vehicle-step sums, in this order (a checkpoint names them: ``state_dict``'s ``step_keys``).
+_STEP_KEYS = ("reward", *REWARD_TERMS, "E_d", "E_r", "clearance")
+_SAVED_BEFORE_NAMES = ("reward", "r_o", "r_b", "r_e", "r_f", "r_p", "E_d", "E_r", "clearance")  # unnamed sums
 _NUM_OUTCOMES = len(Outcome)
 
 
@@ -48,16 +50,12 @@ class IntervalStats:
         values = torch.stack(
             (
                 reward,
-                components["r_o"],
-                components["r_b"],
-                components["r_e"],
-                components["r_f"],
-                components["r_p"],
+                *(components[term] for term in REWARD_TERMS),
                 info["E_d"],
                 info["E_r"],
                 clearance,
             )
-        )  # (9, N)
+        )  # (len(_STEP_KEYS), N)
         self.step_sums += values.sum(dim=1, dtype=torch.float64)
         self.vehicle_steps += reward.shape[0]
         done = (terminated | truncated).to(torch.float64)
@@ -103,6 +101,7 @@ class IntervalStats:
     def state_dict(self) -> dict:
         return {
             "step_sums": self.step_sums.cpu(),
+            "step_keys": list(_STEP_KEYS),
             "vehicle_steps": self.vehicle_steps,
             "clearance_steps": self.clearance_steps.cpu(),
             "episode_sums": self.episode_sums.cpu(),
@@ -114,7 +113,11 @@ class IntervalStats:
 
     def load_state_dict(self, state: dict) -> None:
         place = lambda t: None if t is None else t.to(self.device)  # noqa: E731
-        self.step_sums = place(state["step_sums"])
+        saved = dict(zip(state.get("step_keys", _SAVED_BEFORE_NAMES), state["step_sums"].tolist()))
+        # by name: a sum this version adds (a new reward term) starts at 0, one it dropped is left out
+        self.step_sums = torch.tensor(
+            [saved.get(key, 0.0) for key in _STEP_KEYS], dtype=state["step_sums"].dtype, device=self.device
+        )
         self.vehicle_steps = state["vehicle_steps"]
         self.clearance_steps = place(
             state.get("clearance_steps", torch.tensor(float(state["vehicle_steps"]), dtype=torch.float64))

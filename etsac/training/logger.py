@@ -24,6 +24,7 @@ import numpy as np
 
 from etsac import run_directory as files
 from etsac.evaluation.report import EVAL_COLUMNS, SELECTION_COLUMNS
+from etsac.sim.task.reward import REWARD_TERMS
 
 TRAIN_COLUMNS = (
     "step",
@@ -44,11 +45,7 @@ TRAIN_COLUMNS = (
     "sac/q2",
     "sac/target_q",
     "env/reward",
-    "env/r_o",
-    "env/r_b",
-    "env/r_e",
-    "env/r_f",
-    "env/r_p",
+    *(f"env/{term}" for term in REWARD_TERMS),  # every reward term (etsac/sim/task/reward.py)
     "env/E_d_rate",
     "env/E_r_rate",
     "env/clearance",

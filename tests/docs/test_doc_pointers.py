@@ -1,4 +1,4 @@
-"""Every code pointer of docs/algorithm.md and docs/environment.md lands where it says.
+"""Every code pointer of docs/algorithm.md, docs/environment.md and docs/howto-reward.md lands where it says.
 
 A pointer is a backticked ``path/to/module.py:Symbol`` (or ``path.py: Symbol``, dotted for
 methods, ``Class.method``); the test imports the module of the path and looks the symbol up. A
@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PAGES = ("docs/algorithm.md", "docs/environment.md")
+PAGES = ("docs/algorithm.md", "docs/environment.md", "docs/howto-reward.md")
 POINTER = re.compile(r"`((?:etsac|experiments|conf)/[\w/]+\.(?:py|yaml))(?::\s*([\w.]+(?:\s*,\s*[\w.]+)*))?`")
 
 

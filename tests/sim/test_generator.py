@@ -123,3 +123,28 @@ def test_chunked_candidates_give_the_layouts_of_all_sixteen_at_once(name, monkey
     whole = generator.sample_scenes(cfg, keys, episode)
     for field, value in vars(whole).items():
         assert torch.equal(getattr(chunked, field), value), field
+
+
+def test_more_obstacle_than_area_is_refused_with_the_count_that_fits():
+    with pytest.raises(ValueError) as refused:
+        scenario_config("static2d", layout={"num_static": 100_000})
+    # 100,000 discs of 2 m cover 100,000 * pi * 4 = 1,256,637 m^2; the 50 m x 50 m area holds 198 of them
+    assert str(refused.value) == (
+        "scenario 'static2d': layout.num_static=100000 and num_moving=0 obstacles of the smallest radii "
+        "(static_radius 2.0 m, moving_radius 2.0 m) cover 1,256,637 m^2, more than the whole mission area "
+        "(2,500 m^2); at most 198 static ones fit beside the moving ones: lower the counts or the radii."
+    )
+    scenario_config("static2d", layout={"num_static": 198})  # the bound itself is accepted
+    with pytest.raises(ValueError, match=r"at most 196 static ones fit beside the moving ones"):
+        # two moving balls of 2 m take 2 * pi * 4 m^2 of the 2,500: 196 static discs of 2 m are left
+        scenario_config("dynamic2d", layout={"num_static": 197})
+    with pytest.raises(ValueError, match=r"cover 2,094,395 m\^3, more than the whole mission area \(125,000 m\^3\)"):
+        scenario_config("static3d", layout={"num_static": 62_500})  # 62,500 balls of 2 m: 2.09e6 m^3
+
+
+def test_a_wall_of_many_small_obstacles_passes_and_is_drawn():
+    # 1,500 obstacles of 0.5 m (1,178 m^2 of the 2,500) in a corridor across the area: a wall
+    layout = {"num_static": 1500, "static_radius": [0.5, 0.5], "placement": "corridor", "corridor_halfwidth": 2.0}
+    env = make_env("static2d", 2, seed=3, compile=False, layout=layout)
+    env.reset()
+    assert env.scene.obstacle_radius.shape == (2, 1500) and bool(env.scene.obstacle_active.all())

@@ -30,8 +30,8 @@ template: |-
   python -m etsac.train scenario=dynamic2d "seeds=[0,1,2]"       # a study of three seeds
   python -m etsac.train -m scenario=static2d,dynamic2d seed=0,1,2   # a sweep: one run per job
   python -m etsac.train scenario=dynamic3d disturbance=current   # beyond the paper
-  python -m etsac.train resume=outputs/<date>/<time>             # continue a run
+  python -m etsac.train resume=outputs/<date>/<time>-<microseconds>   # continue a run
   python -m etsac.train scenario=static2d --cfg job              # print the composed config
-  python -m etsac.evaluate run=outputs/<date>/<time> which=latest episodes=1000
+  python -m etsac.evaluate run=outputs/<date>/<time>-<microseconds> which=latest episodes=1000
 
   ${hydra.help.footer}

@@ -13,6 +13,10 @@ import torch
 from etsac.sim.config.scenario import RewardConfig
 from etsac.sim.sensing.geometry import Bearing
 
+# Every term of r that ``reward_components`` returns, in the order the logs list them: each goes to
+# ``info["reward_components"]`` and is logged as ``env/<term>`` (train.csv, TensorBoard).
+REWARD_TERMS = ("r_o", "r_b", "r_e", "r_f", "r_p")
+
 
 def terminal_reward(flags_a: torch.Tensor, cfg: RewardConfig) -> torch.Tensor:
     """r_f of Eq. (31) from the terminal flags A (N, 2) of Table 1 (float 0/1); shape (N,)."""
