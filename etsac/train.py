@@ -13,9 +13,11 @@ From Python: ``run_training(["scenario=dynamic2d", "total_steps=20000"], run_dir
 
 Configuration: conf/ (shipped as ``etsac.conf``), schema ``etsac.training.config.TrainConfig``; see
 docs/configuration.md. Outputs: the Hydra run directory (``hydra.runtime.output_dir``), see
-docs/logging.md. Exit codes: 0 done; 1 a configuration, resume or divergence error (one line on
-stderr); 130 after Ctrl-C (SIGINT), 143 after SIGTERM and 140 after SIGUSR2 (submitit's signal before a
-Slurm time limit), each once a checkpoint was written.
+docs/logging.md. Exit codes: 0 done (also a ``resume=`` with nothing left to train: one line, nothing
+written); 1 a configuration, resume or divergence error (one line on stderr, and nothing the refused
+run created is left: ``etsac.training.made_folders``); 130 after Ctrl-C (SIGINT), 143 after SIGTERM
+and 140 after SIGUSR2 (submitit's signal before a Slurm time limit), each once a checkpoint was
+written (130 also for a Ctrl-C while the run is built, before any training: then nothing is kept).
 """
 
 from __future__ import annotations
