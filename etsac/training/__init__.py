@@ -6,6 +6,8 @@
 - ``record``: ``LearnerRecord``, one learner's logs, evaluation and selection records, checkpoints;
 - ``counters``: ``Counters``, C, the schedule and the wall time, shared by the loop and the records;
 - ``start``: starting, resuming and ``init_from``, for ``etsac.train`` and ``run_training`` alike;
+- ``fits``: whether a run's buffers and simulator fit in its device's free memory (refused up front if not);
+- ``made_folders``: the folders a run makes before it may be refused, removed when it is;
 - ``diverged``: the NaN/inf guard;
 - ``config``: ``TrainConfig``, the typed schema of ``conf/config.yaml``, its resolvers and checks;
 - ``periodic_eval``: the in-training evaluation of Sec. 4 (the rollout and metrics of ``etsac.evaluate``);
