@@ -145,7 +145,9 @@ def run_training(overrides: list[str] | None = None, run_dir: str | Path | None 
             directory, as the command does. An existing directory that holds a run is refused.
 
     Returns ``TrainingResult(run_dir, metrics)``, ``metrics`` the last evaluation's summary
-    (``return_mean``, ``success_rate``, ...). Raises ``ConfigError`` for a bad override.
+    (``return_mean``, ``success_rate``, ...). Raises ``ConfigError`` with one sentence, before any
+    work, for a bad override, overrides that are not a list of strings, and a ``run_dir`` that is not
+    a path or cannot be written; a run refused (or interrupted) while it is built leaves no ``run_dir``.
     """
     overrides = api_overrides(overrides)
     if any(o.split("=", 1)[0].lstrip("+~") == "resume" for o in overrides):
