@@ -2,15 +2,15 @@
 
 Examples::
 
-    python -m etsac.evaluate run=outputs/2026-01-01/12-00-00            # 1,000 random episodes of latest.pt
-    python -m etsac.evaluate run=outputs/2026-01-01/12-00-00 which=best # the checkpoint chosen during training
+    python -m etsac.evaluate run=outputs/2026-01-01/12-00-00-000000            # 1,000 random episodes of latest.pt
+    python -m etsac.evaluate run=outputs/2026-01-01/12-00-00-000000 which=best # the checkpoint chosen during training
     python -m etsac.evaluate checkpoint=best.pt layouts=suite.yaml       # a layout suite only
     python -m etsac.evaluate policy=apf scenario=static2d episodes=200 apf.repulsion=2
     python -m etsac.evaluate policy=bug scenario=static2d layouts=bench:static2d/cup/hard   # a frozen test split
     python -m etsac.evaluate policy=oracle scenario=dynamic2d   # A* on the true map: a reference
     python -m etsac.evaluate policy=random scenario=dynamic3d out=results/random3d
     python -m etsac.evaluate policy=sb3 model=runs/sb3/model.zip scenario=static2d   # pip install 'etsac[bench]'
-    python -m etsac.evaluate sweep=multirun/2026-01-01/12-00-00   # every run of a sweep, across seeds
+    python -m etsac.evaluate sweep=multirun/2026-01-01/12-00-00-000000   # every run of a sweep, across seeds
     python -m etsac.evaluate run=outputs/... grid.scenario.sensing.rho_max=3,5,7   # a robustness grid
 
 It reads the command line and dispatches to ``etsac.evaluation``'s ``evaluate_policy`` (summary.json,
