@@ -123,32 +123,40 @@ def compose(config_name: str = "config", overrides: Sequence[str] = (), conf: bo
         return hydra_compose(config_name, overrides=list(overrides))
 
 
-def yaml_defaults(path: str, section: str | None = None, dim: int = 2):
+def yaml_defaults(path: str, section: str | None = None, dim: int = 2, partial: bool = False):
     """Class decorator (under ``@dataclass``): every annotated field's default is its value in
-    ``conf/<path>`` (under the key ``section``, when given), resolved for a ``dim``-D scenario
+    ``conf/<path>`` (under the dotted key ``section``, when given), resolved for a ``dim``-D scenario
     (``by_dim``), so that the YAML file is the one place each value is written and ``Config()``
     in Python equals what Hydra composes. Enum fields take their member, float fields a float,
     list fields a fresh copy per instance.
 
-    Raises ``TypeError`` at import when the file and the class differ: a field without a value in
-    the file, a key of the file without a field, or a default written in the class as well.
+    ``partial``: only the fields the file sets take their default from it (a field whose type is a
+    dataclass is left to that class); the others keep the default written in the class.
+
+    Raises ``TypeError`` at import when the file and the class differ: a key of the file without a
+    field, a default written in the class as well as in the file, or (unless ``partial``) a field
+    without a value in the file.
     """
 
     def decorate(cls: type) -> type:
         where = f"conf/{path}" + (f" ({section})" if section else "")
         node = OmegaConf.create(resources.files("etsac.conf").joinpath(path).read_text())
-        root = OmegaConf.create({"scenario": {"dim": dim}, "node": node[section] if section else node})
+        chosen = OmegaConf.select(node, section) if section else node
+        root = OmegaConf.create({"scenario": {"dim": dim}, "node": chosen})
         values = OmegaConf.to_container(root["node"], resolve=True)  # ${scenario.dim} is dim here
         names = list(cls.__dict__.get("__annotations__", {}))
         hints = typing.get_type_hints(cls)
-        written = [name for name in names if name in cls.__dict__]
-        if written or set(names) != set(values):
+        if partial:  # a nested dataclass's block belongs to that class
+            values = {k: v for k, v in values.items() if not dataclasses.is_dataclass(hints.get(k))}
+        written = [name for name in names if name in cls.__dict__ and name in values]
+        missing = [] if partial else sorted(set(names) - set(values))
+        if written or missing or set(values) - set(names):
             raise TypeError(
                 f"{where} and {cls.__name__} must name the same fields, each value written in the file only "
-                f"(missing in the file: {sorted(set(names) - set(values))}; not fields: "
+                f"(missing in the file: {missing}; not fields: "
                 f"{sorted(set(values) - set(names))}; written in the class too: {written})."
             )
-        for name in names:
+        for name in (n for n in names if n in values):
             value, kind = values[name], hints[name]
             if isinstance(kind, type) and issubclass(kind, Enum):
                 value = kind(value)

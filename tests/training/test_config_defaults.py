@@ -72,3 +72,44 @@ def test_a_default_written_in_the_class_as_well_or_missing_from_the_file_is_refu
 
     with pytest.raises(TypeError, match=r"missing in the file: \['zeta_new'\]"):
         yaml_defaults("scenario/static2d.yaml", section="reward")(Missing)
+
+
+def test_the_scenario_values_of_static2d_are_written_once_and_are_the_python_defaults():
+    from etsac.sim.config.beams import BeamConfig
+    from etsac.sim.config.scenario import LayoutConfig, ScenarioConfig
+
+    composed = train_config(compose("config", ["scenario=static2d"])).scenario
+    assert (composed.name, composed.dim, composed.max_steps) == ("static2d", 2, 100)
+    defaults = ScenarioConfig()
+    assert (defaults.name, defaults.dim, defaults.max_steps) == (composed.name, composed.dim, composed.max_steps)
+    counts = (defaults.layout.num_static, defaults.layout.num_moving)
+    assert counts == (composed.layout.num_static, composed.layout.num_moving) == (LayoutConfig().num_static, 0)
+    assert defaults.sensing.beams == composed.sensing.beams == BeamConfig()
+    static3d = train_config(compose("config", ["scenario=static3d"])).scenario
+    assert (static3d.max_steps, static3d.layout.num_static, static3d.sensing.beams.count) == (125, 8, 7)
+
+
+def test_a_partial_class_takes_what_the_file_sets_and_keeps_its_own_other_defaults():
+    from etsac.configuration import yaml_defaults
+
+    @dataclasses.dataclass
+    @yaml_defaults("scenario/static2d.yaml", section="layout", partial=True)
+    class Counts:
+        num_static: int
+        num_moving: int
+        placement_note: str = "uniform"
+
+    assert Counts() == Counts(6, 0, "uniform")
+
+    class Twice:
+        num_static: int = 6
+        num_moving: int
+
+    with pytest.raises(TypeError, match=r"written in the class too: \['num_static'\]"):
+        yaml_defaults("scenario/static2d.yaml", section="layout", partial=True)(Twice)
+
+    class Unknown:
+        num_static: int
+
+    with pytest.raises(TypeError, match=r"not fields: \['num_moving'\]"):
+        yaml_defaults("scenario/static2d.yaml", section="layout", partial=True)(Unknown)

@@ -8,26 +8,30 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from etsac.configuration import yaml_defaults
+
 MAX_BEAMS = 1024  # count x elevation_count: beyond it the (N, K, M) intersection costs more than it tells
 
 
 @dataclass
+@yaml_defaults("scenario/static2d.yaml", section="sensing.beams", partial=True)
 class BeamConfig:
     """K beams over a field of view, from the vehicle's body frame, range rho_max (``sensing.rho_max``).
 
     2D: a fan of ``count`` beams over ``fov_deg`` of azimuth (``elevation_count`` must be 1). 3D: an
     azimuth x elevation grid of ``count`` x ``elevation_count`` beams over ``fov_deg`` x
     ``elevation_fov_deg``. A field of view of 360 deg spaces the beams 360 / count apart from -180 deg;
-    a narrower one spans it edge to edge (one beam: straight ahead). The dataclass's defaults are the
-    2D fan; the 3D scenario files set a grid.
+    a narrower one spans it edge to edge (one beam: straight ahead). The values are each scenario
+    file's ``sensing.beams`` block (the Python defaults: static2d's fan, ``yaml_defaults``); the 3D
+    files set a grid.
     """
 
-    enabled: bool = False  # compute the beams at every step and reset (off: the paper's step pays nothing)
-    count: int = 32  # beams across the azimuth
-    fov_deg: float = 360.0  # azimuth field of view, deg, in (0, 360]
+    enabled: bool  # compute the beams at every step and reset (off: the paper's step pays nothing)
+    count: int  # beams across the azimuth
+    fov_deg: float  # azimuth field of view, deg, in (0, 360]
+    walls: bool  # the mission area's boundary is seen as a surface (False: obstacles only)
     elevation_count: int = 1  # rows of beams across the elevation (3D); 1 in 2D
     elevation_fov_deg: float = 0.0  # elevation field of view, deg, in [0, 180] (3D)
-    walls: bool = True  # the mission area's boundary is seen as a surface (False: obstacles only)
 
     @property
     def num_beams(self) -> int:

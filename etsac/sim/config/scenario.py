@@ -124,11 +124,13 @@ class RewardConfig:
 
 
 @dataclass
+@yaml_defaults("scenario/static2d.yaml", section="layout", partial=True)
 class LayoutConfig:
-    """How random layouts (start pose, target, obstacles) are drawn. The paper gives none."""
+    """How random layouts (start pose, target, obstacles) are drawn. The paper gives none. The obstacle
+    counts are each scenario file's (the Python defaults: static2d's, ``yaml_defaults``)."""
 
-    num_static: int = 6
-    num_moving: int = 0
+    num_static: int
+    num_moving: int
     static_radius: tuple[float, float] = (2.0, 4.0)  # m, uniform
     moving_radius: tuple[float, float] = (2.0, 3.0)  # m, uniform
     moving_speed: tuple[float, float] = (0.3, 1.0)  # m/s, uniform; direction uniform
@@ -148,12 +150,14 @@ class LayoutConfig:
 
 
 @dataclass
+@yaml_defaults("scenario/static2d.yaml", partial=True)
 class ScenarioConfig:
-    """A complete scenario: vehicle, time stepping, area, sensing, reward, layouts, step limit."""
+    """A complete scenario: vehicle, time stepping, area, sensing, reward, layouts, step limit. Its
+    name, dimension and step limit are each scenario file's (the Python defaults: static2d's)."""
 
-    name: str = "static2d"
-    dim: int = 2
-    max_steps: int = 100  # episode step limit (A = [0, 1] when reached); 125 in the 3D scenario files
+    name: str
+    dim: int
+    max_steps: int  # episode step limit (A = [0, 1] when reached)
     target_radius: float = 2.0  # phi_b, Table 2
     max_obstacles: int = 0  # obstacle slots per vehicle; 0 means num_static + num_moving
     vehicle: VehicleParams = field(default_factory=VehicleParams)
