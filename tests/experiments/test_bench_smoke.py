@@ -13,11 +13,21 @@ from pathlib import Path
 
 import pytest
 
+from .scripts import run_script
+
 BENCH = Path(__file__).resolve().parents[2] / "experiments" / "bench"
 
 
 def run(script: str, *args: str) -> str:
+    """``python experiments/bench/<script> <args>`` in a subprocess: its stdout."""
     result = subprocess.run([sys.executable, str(BENCH / script), *args], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    return result.stdout
+
+
+def run_here(script: str, *args: str) -> str:
+    """The same in this process (tests/experiments/scripts.py): for a script's tests past its first."""
+    result = run_script(BENCH / script, *args)
     assert result.returncode == 0, result.stderr
     return result.stdout
 
@@ -31,7 +41,7 @@ def test_env_steps_prints_a_rate_per_scenario_and_size():
 
 
 def test_env_steps_times_disturbance_sets_side_by_side_with_a_ratio():
-    out = run(
+    out = run_here(
         "env_steps.py",
         "--scenarios",
         "static2d",
@@ -51,7 +61,7 @@ def test_env_steps_times_disturbance_sets_side_by_side_with_a_ratio():
 
 
 def test_env_steps_split_parts_add_up_to_at_most_the_step():
-    out = run(
+    out = run_here(
         "env_steps.py",
         "--scenarios",
         "static2d",
@@ -87,7 +97,7 @@ def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
 
 
 def test_env_ops_takes_sensing_fields_and_refuses_unknown_ones():
-    plain = run(
+    plain = run_here(
         "env_ops.py",
         "--scenarios",
         "static2d",
@@ -100,7 +110,7 @@ def test_env_ops_takes_sensing_fields_and_refuses_unknown_ones():
         "--sensing",
         "second_obstacle=true",
     )
-    memory = run(
+    memory = run_here(
         "env_ops.py",
         "--scenarios",
         "static2d",
@@ -119,21 +129,16 @@ def test_env_ops_takes_sensing_fields_and_refuses_unknown_ones():
         return float(next(line for line in out.splitlines() if line.startswith("static2d")).split()[2])
 
     assert calls(memory) > calls(plain)  # the memory's second pass over the obstacle slots
-    bad = subprocess.run(
-        [
-            sys.executable,
-            str(BENCH / "env_ops.py"),
-            "--scenarios",
-            "static2d",
-            "--num-envs",
-            "4",
-            "--steps",
-            "1",
-            "--sensing",
-            "no_such_field=1",
-        ],
-        capture_output=True,
-        text=True,
+    bad = run_script(
+        BENCH / "env_ops.py",
+        "--scenarios",
+        "static2d",
+        "--num-envs",
+        "4",
+        "--steps",
+        "1",
+        "--sensing",
+        "no_such_field=1",
     )
     assert bad.returncode != 0 and "scenario.sensing has no field 'no_such_field'" in bad.stderr
 
@@ -167,7 +172,7 @@ def test_sb3_updates_compares_both_libraries():
 
 @pytest.mark.skipif(importlib.util.find_spec("stable_baselines3") is None, reason="needs stable-baselines3")
 def test_update_floor_with_sb3_reports_both_ratios():
-    out = run("update_floor.py", "--rounds", "1", "--updates", "1", "--sb3")
+    out = run_here("update_floor.py", "--rounds", "1", "--updates", "1", "--sb3")
     assert out.count("Stable-Baselines3 update") == 2 and out.count("matrix products alone / SB3") == 2
 
 
@@ -197,6 +202,8 @@ def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
         "checkpoint_every=1000",
         "tensorboard=false",
         "figure_every=0",
+        "compile_env=false",  # the script's tabulation is checked here, the compiled step in tests/sim
+        "select_episodes=0",  # best.pt by the periodic return: no 200-episode selection evaluation
     )
     table = (tmp_path / "time_to_success.md").read_text()
     assert "| static2d | 2 min | 0 |" in table and table in out

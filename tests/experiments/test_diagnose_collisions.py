@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from .scripts import run_script
+
 SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose" / "collisions.py"
 
 
@@ -32,12 +34,7 @@ def test_every_collision_gets_a_line_and_the_outcomes_add_up(run_dir):
 
 def test_which_and_seed_pick_the_checkpoint_and_the_layouts(run_dir):
     def outcomes(*args: str) -> tuple[str, str]:
-        result = subprocess.run(
-            [sys.executable, str(SCRIPT), str(run_dir), "--episodes", "8", *args],
-            capture_output=True,
-            text=True,
-            timeout=300,
-        )
+        result = run_script(SCRIPT, str(run_dir), "--episodes", "8", *args)
         assert result.returncode == 0, result.stderr
         header, counts = result.stdout.splitlines()[:2]
         return header, counts

@@ -13,6 +13,8 @@ from pathlib import Path
 import pytest
 import torch
 
+from .scripts import run_script
+
 SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose" / "unsafe.py"
 pytest.importorskip("scipy")
 
@@ -114,12 +116,7 @@ def test_smoke_run_outcomes_add_up(run_dir):
 
 
 def test_smoke_run_of_apf_with_detour_bands():
-    result = subprocess.run(
-        [sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "8", "--detour"],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    result = run_script(SCRIPT, "apf:static2d", "--episodes", "8", "--detour")
     assert result.returncode == 0, result.stderr
     out = result.stdout
     assert out.startswith("apf:static2d, static2d, 8 held-out episodes")
@@ -130,15 +127,11 @@ def test_smoke_run_of_apf_with_detour_bands():
 
 
 def test_dynamic_scenes_split_the_first_entries_into_moving_and_static_obstacles():
-    result = subprocess.run(
-        [sys.executable, str(SCRIPT), "apf:dynamic2d", "--episodes", "24"], capture_output=True, text=True, timeout=300
-    )
+    result = run_script(SCRIPT, "apf:dynamic2d", "--episodes", "24")
     assert result.returncode == 0, result.stderr
     found = re.search(r"the entered obstacle moving (\d+\.\d)%, static (\d+\.\d)%", result.stdout)
     assert found and float(found[1]) + float(found[2]) == pytest.approx(100.0, abs=0.11)
-    static = subprocess.run(
-        [sys.executable, str(SCRIPT), "apf:static2d", "--episodes", "24"], capture_output=True, text=True, timeout=300
-    )
+    static = run_script(SCRIPT, "apf:static2d", "--episodes", "24")
     assert "first entry: detected before" in static.stdout  # unsafe successes are summarised ...
     assert "the entered obstacle moving" not in static.stdout  # ... without a split: nothing moves
 
@@ -151,8 +144,6 @@ def test_dynamic_scenes_split_the_first_entries_into_moving_and_static_obstacles
     ],
 )
 def test_refuses_a_3d_detour_and_an_unknown_scenario_in_one_sentence(argv, message):
-    result = subprocess.run(
-        [sys.executable, str(SCRIPT), *argv, "--episodes", "2"], capture_output=True, text=True, timeout=120
-    )
+    result = run_script(SCRIPT, *argv, "--episodes", "2")
     assert result.returncode == 2
     assert message in result.stderr

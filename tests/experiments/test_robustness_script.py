@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from .scripts import run_script
+
 SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "reproduce" / "robustness.py"
 
 
@@ -41,41 +43,12 @@ def test_apf_over_two_axes_writes_tables_and_the_figure(tmp_path):
         rows = list(csv.DictReader(handle))
     assert [r["axis"] for r in rows] == ["delay"] * 4 + ["effectiveness"] * 4
     assert all(0.0 <= float(r["APF"]) <= 1.0 for r in rows)
-    again = subprocess.run(
-        [
-            sys.executable,
-            str(SCRIPT),
-            "--scenario",
-            "static2d",
-            "--apf",
-            "--episodes",
-            "3",
-            "--axes",
-            "delay",
-            "--out",
-            str(out),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
+    again = run_script(
+        SCRIPT, "--scenario", "static2d", "--apf", "--episodes", "3", "--axes", "delay", "--out", str(out)
     )
     assert again.returncode == 0 and "$ " not in again.stdout  # nothing evaluated again
 
 
 def test_a_policy_needs_an_existing_run(tmp_path):
-    done = subprocess.run(
-        [
-            sys.executable,
-            str(SCRIPT),
-            "--scenario",
-            "static2d",
-            "--policy",
-            f"x={tmp_path / 'no'}",
-            "--out",
-            str(tmp_path),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    done = run_script(SCRIPT, "--scenario", "static2d", "--policy", f"x={tmp_path / 'no'}", "--out", str(tmp_path))
     assert done.returncode == 2 and "--policy must be LABEL=RUN_DIR with an existing run directory" in done.stderr

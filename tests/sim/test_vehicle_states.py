@@ -17,11 +17,13 @@ def rollout(env, actions):
 )
 def test_a_slice_of_vehicles_is_the_environment_of_its_seeds(scenario, disturbance):
     extra = {"disturbance": disturbance} if disturbance else {}
+    extra["max_steps"] = 30  # episodes of at most 30 steps: 40 steps reset every vehicle at least once
     seeds, n = [5, 0, 9], 2  # learner k's vehicles: seeds[k], seeds[k] + 1
     joint = make_env(scenario, len(seeds) * n, seeds=[s + i for s in seeds for i in range(n)], seed=seeds[0], **extra)
     g = torch.Generator().manual_seed(0)
-    actions = [torch.rand(len(seeds) * n, joint.action_dim, generator=g) * 2 - 1 for _ in range(150)]
-    rollout(joint, actions)  # 150 steps: every vehicle has been reset at least once
+    actions = [torch.rand(len(seeds) * n, joint.action_dim, generator=g) * 2 - 1 for _ in range(40)]
+    rollout(joint, actions)
+    assert bool((joint.episode >= 1).all())  # every vehicle has been reset at least once
     for k, seed in enumerate(seeds):
         own = make_env(scenario, n, seed=seed, **extra)
         rollout(own, [a[k * n : (k + 1) * n] for a in actions])
