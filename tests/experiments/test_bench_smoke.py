@@ -258,3 +258,17 @@ def test_evaluation_cost_compile_times_the_compiled_rollout_beside_the_eager_one
     row = re.search(r"^static2d\s+2\s+[\d.]+\s+[\d.]+\s+([\d.]+)\s+([\d.]+)\s+(\S+)$", out, re.MULTILINE)
     assert row, out
     assert float(row.group(3)) < 1e-3  # the compiled rollout's poses are the eager one's, to float tolerance
+
+
+@pytest.mark.slow
+def test_compile_cost_times_a_cold_and_a_warm_first_step():
+    out = run("compile_cost.py", "--scenarios", "static2d", "--num-envs", "2")
+    row = re.search(r"^static2d\s+2\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)$", out, re.MULTILINE)
+    assert row, out
+    cold, warm, step_ms = (float(v) for v in row.groups())
+    assert cold > warm > step_ms / 1000  # the cache saves most of a compile; a compiled step is far shorter
+
+
+def test_compile_cost_refuses_an_unknown_scenario():
+    done = run_script(BENCH / "compile_cost.py", "--scenarios", "nope")
+    assert done.returncode == 2 and "invalid choice: 'nope'" in done.stderr
