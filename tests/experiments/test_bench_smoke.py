@@ -262,7 +262,16 @@ def test_evaluation_cost_compile_times_the_compiled_rollout_beside_the_eager_one
 
 @pytest.mark.slow
 def test_compile_cost_times_a_cold_and_a_warm_first_step():
-    out = run("compile_cost.py", "--scenarios", "static2d", "--num-envs", "2")
+    script = str(BENCH / "compile_cost.py")
+    # two fresh processes, one compiling on an empty cache: minutes on a busy machine
+    done = subprocess.run(
+        [sys.executable, script, "--scenarios", "static2d", "--num-envs", "2"],
+        capture_output=True,
+        text=True,
+        timeout=1200,
+    )
+    assert done.returncode == 0, done.stderr
+    out = done.stdout
     row = re.search(r"^static2d\s+2\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)$", out, re.MULTILINE)
     assert row, out
     cold, warm, step_ms = (float(v) for v in row.groups())
