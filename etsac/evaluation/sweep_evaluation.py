@@ -57,7 +57,7 @@ def evaluate_sweep(
         threads: recorded in each run's evaluation command. reevaluate: evaluate even where an
             evaluation of the same size exists. unfinished: include runs still training or stopped.
         out: the aggregate's folder (default ``<sweep>/aggregate``).
-        baselines: ``apf`` and / or ``random``: each also evaluated on the same episodes of every
+        baselines: some of ``apf``, ``dwa``, ``bug``, ``oracle``, ``random``: each also evaluated on the same episodes of every
             scenario the runs were trained on, its row beside theirs (``with_baselines``).
         Other arguments as ``evaluate_policy``'s.
 
@@ -66,7 +66,7 @@ def evaluate_sweep(
     check_count(episodes, "episodes"), check_seed(seed), check_count(batch, "batch"), check_threads(threads)
     for kind in baselines:
         if kind not in BASELINES:
-            raise UsageError(f"baselines must name {' and / or '.join(BASELINES)}, got '{kind}'.")
+            raise UsageError(f"baselines must name some of {', '.join(BASELINES)} (comma-separated), got '{kind}'.")
     check_distance(safe_distance, "safe_distance")
     sweep = Path(sweep)
     if not sweep.is_dir():

@@ -219,7 +219,10 @@ def test_baselines_beside_the_trained_runs_on_the_same_episodes(sweep, capsys):
     assert run_cli(main, [f"sweep={sweep}", "episodes=6", "baselines=apf"]) == 0
     assert capsys.readouterr().out.count("reusing") == 6  # four runs, two baselines
     assert run_cli(main, [f"sweep={sweep}", "baselines=sac"]) == 2
-    assert "baselines must name apf and / or random, got 'sac'" in capsys.readouterr().err
+    assert (
+        "baselines must name some of apf, dwa, bug, oracle, random (comma-separated), got 'sac'"
+        in capsys.readouterr().err
+    )
     assert run_cli(main, ["policy=apf", "scenario=static2d", "baselines=apf"]) == 2
     assert "give sweep=<dir> too" in capsys.readouterr().err
 
