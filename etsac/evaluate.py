@@ -41,12 +41,7 @@ OPTIONS = POLICY_OPTIONS + [
     Option("sweep", str, None, "a Hydra multirun (or any folder of runs): evaluate every run's <which>.pt, aggregate"),
     Option("reevaluate", bool, False, "with sweep=: evaluate again even where an evaluation of the same size exists"),
     Option("unfinished", bool, False, "with sweep=: include runs still training or stopped early (default: skip them)"),
-    Option(
-        "baselines",
-        str,
-        None,
-        "with sweep=: baselines (apf,dwa,bug,oracle,random; comma-separated) on each scenario's same episodes",
-    ),
+    Option("baselines", str, None, "with sweep=: apf,dwa,bug,oracle,random (some) on each scenario's same episodes"),
     Option("episodes", int, 1000, "random evaluation episodes; default 0 when layouts= is given"),
     Option("layouts", str, None, "layout-suite YAML file, suite:<scenario>, or bench:<scenario>[/<family>[/<tier>]]"),
     Option("episodes_per_layout", int, 1, "episodes run on each layout of the suite"),

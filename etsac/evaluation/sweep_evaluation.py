@@ -57,8 +57,8 @@ def evaluate_sweep(
         threads: recorded in each run's evaluation command. reevaluate: evaluate even where an
             evaluation of the same size exists. unfinished: include runs still training or stopped.
         out: the aggregate's folder (default ``<sweep>/aggregate``).
-        baselines: some of ``apf``, ``dwa``, ``bug``, ``oracle``, ``random``: each also evaluated on the same episodes of every
-            scenario the runs were trained on, its row beside theirs (``with_baselines``).
+        baselines: some of ``apf``, ``dwa``, ``bug``, ``oracle``, ``random``: each also evaluated on the
+            same episodes of every scenario the runs were trained on, its row beside theirs (``with_baselines``).
         Other arguments as ``evaluate_policy``'s.
 
     Raises ``UsageError`` when ``sweep`` is no folder, or holds no (finished) run.
