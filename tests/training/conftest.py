@@ -1,15 +1,27 @@
-"""Shared helpers of the training-app tests: tiny configs, Hydra composition, subprocess runs.
+"""Shared helpers of the training-app tests: tiny configs, Hydra composition, command runs.
 
 Tiny overrides keep every run to seconds on two cores: a 256-transition buffer, small networks,
-50-step episodes (so evaluations are short), a log/eval/checkpoint schedule in hundreds, and the
-eager simulator step (the default compiled one is tested equal to it in tests/sim/test_compile.py).
+50-step episodes and two of them per evaluation (so evaluations are short), no selection
+evaluation (``select_episodes=0``; the tests of best.pt set their own), a log/eval/checkpoint
+schedule in hundreds, and the eager simulator step (the default compiled one is tested equal to
+it in tests/sim/test_compile.py).
+
+``python -m etsac.train`` is run two ways: ``run_train`` in a subprocess (for what needs a
+process of its own: signals, launchers, one smoke run per command) and ``train_here`` in this
+process, through the same ``check_overrides`` and Hydra ``main`` as ``__main__`` (exit code,
+stdout and stderr as a subprocess would give them, without the seconds of a fresh interpreter).
 """
 
 from __future__ import annotations
 
+import contextlib
+import io
+import logging
 import os
+import shutil
 import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -33,6 +45,8 @@ TINY = [
     "total_steps=300",
     "progress=false",
     "figure_every=2",
+    "eval_episodes=2",
+    "select_episodes=0",
     "compile_env=false",  # the eager step: no compile time per test (test_compiled_run_* compiles)
 ]
 
@@ -60,6 +74,43 @@ def run_train(args: list[str], cwd: Path, timeout: float = 120.0, **popen) -> su
     )
 
 
+def train_here(args: list[str], cwd: Path) -> subprocess.CompletedProcess:
+    """``python -m etsac.train <args>`` in ``cwd``, in this process: what ``__main__`` does
+    (``check_overrides``, then Hydra's ``main``), its exit code and its stdout and stderr captured;
+    the working directory, ``sys.argv``, Hydra's global state and the root logger's handlers are
+    put back afterwards."""
+    from hydra.core.global_hydra import GlobalHydra
+
+    import etsac.train as command
+
+    out, err, code = io.StringIO(), io.StringIO(), 0
+    argv, here, root = sys.argv, Path.cwd(), logging.getLogger()
+    handlers, level = list(root.handlers), root.level
+    try:
+        os.chdir(cwd)
+        sys.argv = ["etsac.train", *args]
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            problem = command.check_overrides(args)
+            if problem:
+                print(problem, file=sys.stderr)
+                code = 1
+            else:
+                try:
+                    command.main()
+                except SystemExit as stop:
+                    code = stop.code if isinstance(stop.code, int) else int(stop.code is not None)
+    finally:
+        sys.argv = argv
+        os.chdir(here)
+        GlobalHydra.instance().clear()
+        for handler in root.handlers:
+            if handler not in handlers:
+                handler.close()
+        root.handlers[:] = handlers
+        root.setLevel(level)
+    return subprocess.CompletedProcess(["etsac.train", *args], code, out.getvalue(), err.getvalue())
+
+
 def train_env() -> dict:
     env = dict(os.environ)
     env.pop("HYDRA_FULL_ERROR", None)
@@ -77,3 +128,51 @@ def only_run_dir(root: Path) -> Path:
 @pytest.fixture
 def tiny():
     return tiny_config
+
+
+def copy_of(run: Path, tmp_path: Path) -> Path:
+    """A copy of the run (or study) directory ``run`` in ``tmp_path``, for a test that writes into it."""
+    return Path(shutil.copytree(run, tmp_path / run.name))
+
+
+# Shared runs: trained once per test session (per xdist worker), read by many tests. They are
+# read-only: a test that resumes, evaluates into or otherwise writes to one works on ``copy_of`` it.
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory) -> Path:
+    """The run directory of ``python -m etsac.train`` (in this process) with ``TINY`` on static2d."""
+    root = tmp_path_factory.mktemp("tiny-run")
+    done = train_here([*TINY, "scenario=static2d", f"hydra.run.dir={root / 'run'}"], root)
+    assert done.returncode == 0, done.stderr
+    return root / "run"
+
+
+@pytest.fixture(scope="session")
+def tiny_study(tmp_path_factory) -> Path:
+    """The study directory of ``python -m etsac.train seeds=[4,5]`` (in this process) with ``TINY`` on static2d."""
+    root = tmp_path_factory.mktemp("tiny-study")
+    done = train_here([*TINY, "scenario=static2d", "seeds=[4,5]", f"hydra.run.dir={root / 'study'}"], root)
+    assert done.returncode == 0, done.stderr
+    return root / "study"
+
+
+@dataclass
+class Sweep:
+    """A finished multirun: its sweep directory and the command's process."""
+
+    dir: Path
+    done: subprocess.CompletedProcess
+
+
+@pytest.fixture(scope="session")
+def tiny_sweep(tmp_path_factory) -> Sweep:
+    """``python -m etsac.train -m`` over two scenarios and two seeds (the basic launcher: four jobs
+    one after another), in a subprocess: the multirun's smoke test, read by several tests."""
+    root = tmp_path_factory.mktemp("tiny-sweep")
+    args = ["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50"]
+    done = run_train(
+        [*args, "scenario=static2d,dynamic2d", "seed=0,1", f"hydra.sweep.dir={root / 'sweep'}"], root, timeout=300
+    )
+    assert done.returncode == 0, done.stderr
+    return Sweep(root / "sweep", done)

@@ -18,7 +18,7 @@ import pytest
 from etsac.checkpoint import read_checkpoint
 from etsac.run_directory import read_study_checkpoint
 
-from .conftest import TINY, run_train, train_env
+from .conftest import TINY, run_train, train_env, train_here
 
 
 def _wait_for_checkpoint(read, process, timeout=240) -> int:
@@ -64,7 +64,7 @@ def test_sigusr2_writes_a_checkpoint_and_the_requeued_job_continues_with_resume_
     assert process.returncode == 128 + signal.SIGUSR2, err[-2000:]
     stopped = step()
     assert "stopped by SIGUSR2" in out + err and f"resume={run_dir}" in out + err
-    requeued = run_train(base + [f"total_steps={stopped + 100}"], tmp_path, timeout=300)  # the same job, again
+    requeued = train_here(base + [f"total_steps={stopped + 100}"], tmp_path)  # the same job again (in this process)
     assert requeued.returncode == 0, requeued.stderr[-2000:]
     assert step() == stopped + 100  # continued from the signal's checkpoint, not started afresh
     assert "resume=auto" in requeued.stdout + requeued.stderr
@@ -113,6 +113,9 @@ def test_a_two_job_study_sweep_runs_through_the_submitit_launcher(tmp_path):
             "hydra/launcher=submitit_local",
             "hydra.launcher.timeout_min=10",
             *TINY,
+            "total_steps=100",
+            "agent.learning_starts=50",
+            "eval_every=50",
             "seeds=[0,1]",
             "scenario=static2d,dynamic2d",
             "resume=auto",
@@ -125,4 +128,4 @@ def test_a_two_job_study_sweep_runs_through_the_submitit_launcher(tmp_path):
     for job in ("0", "1"):
         for seed in (0, 1):
             saved = read_checkpoint(sweep / job / f"seed{seed}" / "checkpoints" / "latest.pt")
-            assert saved["counters"]["step"] == 300 and saved["config"]["seed"] == seed
+            assert saved["counters"]["step"] == 100 and saved["config"]["seed"] == seed

@@ -7,11 +7,11 @@ import pytest
 from etsac.train import run_training
 from etsac.training.config import ConfigError
 
-from .conftest import TINY, run_train, tiny_config
+from .conftest import TINY, copy_of, tiny_config, train_here
 
 
 def test_a_run_that_ends_before_its_first_update_is_refused(tmp_path):
-    done = run_train(["scenario=static2d", "total_steps=3000"], tmp_path)
+    done = train_here(["scenario=static2d", "total_steps=3000"], tmp_path)
     assert done.returncode == 1
     message = done.stderr.strip()
     assert len(message.splitlines()) == 1 and "Traceback" not in message
@@ -23,12 +23,10 @@ def test_a_run_that_ends_before_its_first_update_is_refused(tmp_path):
     tiny_config("total_steps=256")  # learning at |D| == B = 256: one update, accepted
 
 
-def test_a_new_run_into_a_directory_that_holds_a_run_is_refused(tmp_path):
-    run_dir = tmp_path / "run"
-    first = run_train(TINY + [f"hydra.run.dir={run_dir}"], tmp_path)
-    assert first.returncode == 0, first.stderr
+def test_a_new_run_into_a_directory_that_holds_a_run_is_refused(tiny_run, tmp_path):
+    run_dir = copy_of(tiny_run, tmp_path)
     before = (run_dir / "eval.csv").read_text(), (run_dir / ".hydra" / "overrides.yaml").read_text()
-    second = run_train(TINY + ["total_steps=400", f"hydra.run.dir={run_dir}"], tmp_path)
+    second = train_here(TINY + ["total_steps=400", f"hydra.run.dir={run_dir}"], tmp_path)
     assert second.returncode == 1
     assert f"{run_dir} already holds a run; continue it with resume={run_dir}" in second.stderr, second.stderr
     assert ((run_dir / "eval.csv").read_text(), (run_dir / ".hydra" / "overrides.yaml").read_text()) == before
@@ -37,8 +35,9 @@ def test_a_new_run_into_a_directory_that_holds_a_run_is_refused(tmp_path):
 
 
 def test_default_run_directories_of_two_launches_differ(tmp_path):
-    a = run_train(TINY + ["total_steps=256"], tmp_path)
-    b = run_train(TINY + ["total_steps=256"], tmp_path)
+    short = [*TINY, "total_steps=20", "agent.learning_starts=16", "tensorboard=false"]  # launched within a second
+    a = train_here(short, tmp_path)
+    b = train_here(short, tmp_path)
     assert a.returncode == b.returncode == 0, (a.stderr, b.stderr)
     runs = sorted(p.parent for p in tmp_path.glob("outputs/*/*/eval.csv"))
     assert len(runs) == 2
@@ -48,21 +47,18 @@ def test_default_run_directories_of_two_launches_differ(tmp_path):
     "args, hint", [(["--scenario", "dynamic2d"], "scenario=dynamic2d"), (["--total-steps=5"], "total_steps=5")]
 )
 def test_a_double_dash_option_names_the_key_value_form(tmp_path, args, hint):
-    done = run_train(args, tmp_path)
+    done = train_here(args, tmp_path)
     assert done.returncode == 1
     assert "is not an option; settings are key=value overrides" in done.stderr and hint in done.stderr, done.stderr
 
 
-def test_a_multirun_says_where_its_runs_are_and_how_to_aggregate_them(tmp_path):
-    sweep = tmp_path / "sweep"
-    done = run_train(["-m", *TINY, "total_steps=256", "seed=0,1", f"hydra.sweep.dir={sweep}"], tmp_path, timeout=240)
-    assert done.returncode == 0, done.stderr
-    assert f"python -m etsac.evaluate sweep={sweep}" in done.stderr
+def test_a_multirun_says_where_its_runs_are_and_how_to_aggregate_them(tiny_sweep):
+    assert f"python -m etsac.evaluate sweep={tiny_sweep.dir}" in tiny_sweep.done.stderr
 
 
 def test_train_log_says_which_disturbances_are_on_and_when_learning_starts(tmp_path):
-    run_dir = tmp_path / "run"
-    done = run_train(TINY + ["disturbance=current", f"hydra.run.dir={run_dir}"], tmp_path)
+    run_dir = tmp_path / "run"  # the first update at C = 256, then a few more steps
+    done = train_here(TINY + ["disturbance=current", "total_steps=260", f"hydra.run.dir={run_dir}"], tmp_path)
     assert done.returncode == 0, done.stderr
     log = (run_dir / "train.log").read_text()
     assert "disturbances on (training and every evaluation): current" in log

@@ -10,7 +10,7 @@ from etsac.checkpoint import read_checkpoint
 from etsac.sim import SCENARIOS
 from etsac.training.config import ConfigError, by_motion, config_to_dict, train_config
 
-from .conftest import TINY, compose_config, only_run_dir, run_train
+from .conftest import TINY, compose_config, only_run_dir, train_here
 
 # What the preset adds to preset=paper, as the overrides the measured runs were trained with:
 # five on every scenario (the static2d runs), two more where obstacles move (the dynamic2d runs).
@@ -113,10 +113,12 @@ def test_safe_preset_refuses_a_noisy_sonar_with_a_message_naming_the_fields():
 
 @pytest.mark.parametrize("scenario", ["dynamic2d", "static3d"])
 def test_train_command_runs_with_the_safe_preset(scenario, tmp_path):
-    done = run_train(TINY + [f"scenario={scenario}", "preset=safe"], tmp_path)
+    done = train_here(
+        TINY + [f"scenario={scenario}", "preset=safe", "total_steps=200", "agent.learning_starts=100"], tmp_path
+    )
     assert done.returncode == 0, done.stderr
     run_dir = only_run_dir(tmp_path)
     config = read_checkpoint(run_dir / "checkpoints" / "latest.pt")["config"]
     assert config["preset"] == "safe" and config["scenario"]["sensing"]["obstacle_memory"] is True
     with open(run_dir / "eval.csv", newline="") as handle:
-        assert [int(row["step"]) for row in csv.DictReader(handle)] == [0, 100, 200, 300]
+        assert [int(row["step"]) for row in csv.DictReader(handle)] == [0, 100, 200]

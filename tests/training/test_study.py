@@ -17,17 +17,17 @@ from etsac.train import run_training
 from etsac.training.single_run import SingleRun
 from etsac.training.study import Study
 
-from .conftest import TINY, run_train, tiny_config, train_env
+from .conftest import TINY, copy_of, tiny_config, train_env, train_here
 
-# 150 filling steps, then 100 updates; two moving obstacles; evaluations and a selection.
+# 100 filling steps, then 80 updates; two moving obstacles; evaluations and a selection.
 EARLY = (
     "scenario=dynamic2d",
-    "agent.learning_starts=150",
-    "total_steps=250",
-    "eval_every=125",
-    "checkpoint_every=125",
+    "agent.learning_starts=100",
+    "total_steps=180",
+    "eval_every=90",
+    "checkpoint_every=90",
     "select_episodes=6",
-    "log_every=50",
+    "log_every=45",
     "tensorboard=false",
 )
 COMPARED = (
@@ -68,12 +68,12 @@ def assert_close_rows(a, b, tol=1e-4):
         ([2], ()),
         ([1, 0], ("num_envs=2", "agent.updates_per_step=2")),
         ([0, 1], ("agent.actor_average=0.01", "agent.fused_critic=false")),
-        ([0, 1], ("preset=fast", "agent.learning_starts=150", "max_minutes=0")),
+        ([0, 1], ("preset=fast", "agent.learning_starts=100", "max_minutes=0")),
         ([0, 1], ("preset=safe",)),
     ],
 )
 def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra):
-    """The first 100 updates: losses, alpha, entropy, Q, rewards, episodes, evaluations, selections
+    """The first 80 updates: losses, alpha, entropy, Q, rewards, episodes, evaluations, selections
     and the networks of every learner agree with its own run to float tolerance."""
     study = Study(tiny_config(*EARLY, *extra, f"seeds=[{','.join(map(str, seeds))}]"), tmp_path / "study")
     study.train()
@@ -100,13 +100,15 @@ def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra
 
 
 def test_a_study_resumed_after_sigkill_equals_the_uninterrupted_study(tmp_path):
-    common = TINY + ["scenario=dynamic2d", "seeds=[0,1]", "save_buffer=true", "eval_episodes=2", "tensorboard=false"]
+    """The killed study needs a process of its own; the uninterrupted one and the resume run the
+    command in this process."""
+    common = TINY + ["scenario=dynamic2d", "seeds=[0,1]", "save_buffer=true", "tensorboard=false", "total_steps=500"]
     whole = tmp_path / "whole"
-    done = run_train(common + ["total_steps=600", f"hydra.run.dir={whole}"], tmp_path, timeout=300)
+    done = train_here(common + [f"hydra.run.dir={whole}"], tmp_path)
     assert done.returncode == 0, done.stderr
     split = tmp_path / "split"
     process = subprocess.Popen(
-        [sys.executable, "-m", "etsac.train", *common, "total_steps=600", f"hydra.run.dir={split}"],
+        [sys.executable, "-m", "etsac.train", *common, f"hydra.run.dir={split}"],
         cwd=tmp_path,
         env=train_env(),
         stdout=subprocess.PIPE,
@@ -127,10 +129,10 @@ def test_a_study_resumed_after_sigkill_equals_the_uninterrupted_study(tmp_path):
     process.communicate()
     assert process.returncode == -signal.SIGKILL, "the study ended before it could be killed"
     stopped = step()
-    assert 300 <= stopped < 600
-    resumed = run_train([f"resume={split}"], tmp_path, timeout=300)
+    assert 300 <= stopped < 500
+    resumed = train_here([f"resume={split}"], tmp_path)
     assert resumed.returncode == 0, resumed.stderr
-    assert read_study_checkpoint(split)["learners"][0]["counters"]["step"] == 600
+    assert read_study_checkpoint(split)["learners"][0]["counters"]["step"] == 500
     for seed in (0, 1):
         a = read_checkpoint(whole / f"seed{seed}" / "checkpoints" / "latest.pt")
         b = read_checkpoint(split / f"seed{seed}" / "checkpoints" / "latest.pt")
@@ -159,58 +161,34 @@ def test_a_study_resumed_after_sigkill_equals_the_uninterrupted_study(tmp_path):
     ],
 )
 def test_a_bad_seeds_value_is_one_clear_error(tmp_path, seeds, message):
-    done = run_train(TINY + [seeds], tmp_path)
+    done = train_here(TINY + [seeds], tmp_path)
     assert done.returncode == 1
     assert message in done.stderr and len(done.stderr.strip().splitlines()) == 1, done.stderr
     assert "Traceback" not in done.stderr
 
 
 def test_seed_and_seeds_together_are_refused(tmp_path):
-    done = run_train(TINY + ["seeds=[0,1]", "seed=3"], tmp_path)
+    done = train_here(TINY + ["seeds=[0,1]", "seed=3"], tmp_path)
     assert done.returncode == 1 and "seed and seeds cannot be combined" in done.stderr, done.stderr
     with pytest.raises(ValueError, match="seed and seeds cannot be combined"):
         run_training(TINY + ["seeds=[0,1]", "seed=3"], run_dir=tmp_path / "api")
 
 
-def test_a_learner_directory_is_a_run_for_every_command(tmp_path):
+def test_a_learner_directory_is_a_run_for_every_command(tiny_study, tmp_path, capsys):
     """load_policy, evaluate sweep=, plot curves, resume= and init_from= on a study's learners."""
     import etsac
+    from etsac import evaluate, plot
 
-    study = tmp_path / "study"
-    done = run_train(TINY + ["seeds=[4,5]", f"hydra.run.dir={study}"], tmp_path, timeout=300)
-    assert done.returncode == 0, done.stderr
+    study = copy_of(tiny_study, tmp_path)
     policy = etsac.load_policy(study / "seed5")
     assert policy(torch.zeros(3, policy.state_dim)).shape == (3, policy.action_dim)
-    evaluated = subprocess.run(
-        [sys.executable, "-m", "etsac.evaluate", f"sweep={study}", "episodes=4"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        env=train_env(),
-        timeout=300,
-    )
-    assert evaluated.returncode == 0, evaluated.stderr
+    assert evaluate.main([f"sweep={study}", "episodes=4"]) == 0, capsys.readouterr().err
     aggregated = list(csv.DictReader(open(study / "aggregate" / "aggregate.csv", newline="")))
     assert len(aggregated) == 1 and "static2d" in str(aggregated[0])  # the two learners: one group of two seeds
-    plotted = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "etsac.plot",
-            "curves",
-            f"{study}/seed4",
-            f"{study}/seed5",
-            f"out={tmp_path}/curves.png",
-        ],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        env=train_env(),
-        timeout=120,
-    )
-    assert plotted.returncode == 0 and (tmp_path / "curves.png").is_file(), plotted.stderr
-    resumed = run_train([f"resume={study}/seed4", "total_steps=400"], tmp_path, timeout=300)
+    assert plot.main(["curves", f"{study}/seed4", f"{study}/seed5", f"out={tmp_path}/curves.png"]) == 0
+    assert (tmp_path / "curves.png").is_file()
+    resumed = train_here([f"resume={study}/seed4", "total_steps=400"], tmp_path)
     assert resumed.returncode == 0, resumed.stderr
     assert read_checkpoint(study / "seed4" / "checkpoints" / "latest.pt")["counters"]["step"] == 400
-    tuned = run_train(TINY + [f"init_from={study}/seed5", f"hydra.run.dir={tmp_path}/tuned"], tmp_path, timeout=300)
+    tuned = train_here(TINY + [f"init_from={study}/seed5", f"hydra.run.dir={tmp_path}/tuned"], tmp_path)
     assert tuned.returncode == 0, tuned.stderr

@@ -1,18 +1,18 @@
-"""End-to-end: ``python -m etsac.train`` single run and ``-m`` sweep, outputs, TensorBoard keys."""
+"""End-to-end: ``python -m etsac.train`` single run and ``-m`` sweep (one subprocess each), outputs,
+TensorBoard keys, a sweep evaluated and aggregated across seeds."""
 
 from __future__ import annotations
 
 import csv
 import json
-import subprocess
-import sys
 
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
+from etsac import evaluate
 from etsac.checkpoint import read_checkpoint
 from etsac.training.logger import EVAL_COLUMNS
 
-from .conftest import TINY, only_run_dir, run_train, train_env
+from .conftest import TINY, copy_of, only_run_dir, run_train
 
 
 def test_single_run_writes_everything_into_its_run_directory(tmp_path):
@@ -82,37 +82,26 @@ def test_single_run_writes_everything_into_its_run_directory(tmp_path):
     assert "hparams/return_mean" in hparams.Tags()["scalars"]
 
 
-def test_multirun_with_the_basic_launcher(tmp_path):
-    done = run_train(
-        ["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50", "scenario=static2d,dynamic2d"],
-        tmp_path,
-    )
-    assert done.returncode == 0, done.stderr
-    jobs = sorted(tmp_path.glob("multirun/*/*/[0-9]"))
-    assert [j.name for j in jobs] == ["0", "1"]
-    scenarios = [read_checkpoint(j / "checkpoints" / "latest.pt")["config"]["scenario"]["name"] for j in jobs]
-    assert scenarios == ["static2d", "dynamic2d"]
+def test_multirun_with_the_basic_launcher(tiny_sweep):
+    jobs = sorted(tiny_sweep.dir.glob("[0-9]"))
+    assert [j.name for j in jobs] == ["0", "1", "2", "3"]
+    configs = [read_checkpoint(j / "checkpoints" / "latest.pt")["config"] for j in jobs]
+    assert [(c["scenario"]["name"], c["seed"]) for c in configs] == [
+        ("static2d", 0),
+        ("static2d", 1),
+        ("dynamic2d", 0),
+        ("dynamic2d", 1),
+    ]
     for job in jobs:
         assert (job / "eval.csv").is_file() and (job / ".hydra" / "overrides.yaml").is_file()
 
 
-def test_a_tiny_multirun_aggregates_across_seeds(tmp_path):
-    done = run_train(
-        ["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50", "scenario=static2d", "seed=0,1"],
-        tmp_path,
-    )
-    assert done.returncode == 0, done.stderr
-    (sweep,) = tmp_path.glob("multirun/*/*")
-    result = subprocess.run(
-        [sys.executable, "-m", "etsac.evaluate", f"sweep={sweep}", "episodes=4"],
-        cwd=tmp_path,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=train_env(),
-    )
-    assert result.returncode == 0, result.stderr
+def test_a_tiny_multirun_aggregates_across_seeds(tiny_sweep, tmp_path, capsys):
+    sweep = copy_of(tiny_sweep.dir, tmp_path)
+    assert evaluate.main([f"sweep={sweep}", "episodes=4"]) == 0, capsys.readouterr().err
     summary = json.loads((sweep / "aggregate" / "aggregate.json").read_text())
-    (group,) = summary["groups"]
-    assert group["group"] == "scenario=static2d" and group["seeds"] == [0, 1]
-    assert 0.0 <= group["success_rate"]["mean"] <= 1.0 and (sweep / "aggregate" / "aggregate.png").is_file()
+    groups = {group["group"]: group for group in summary["groups"]}
+    assert set(groups) == {"scenario=static2d", "scenario=dynamic2d"}
+    for group in groups.values():
+        assert group["seeds"] == [0, 1] and 0.0 <= group["success_rate"]["mean"] <= 1.0
+    assert (sweep / "aggregate" / "aggregate.png").is_file()

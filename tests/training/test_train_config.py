@@ -9,7 +9,7 @@ from omegaconf import OmegaConf
 from etsac.sim import SCENARIOS
 from etsac.training.config import ConfigError, config_from_dict, config_to_dict, train_config
 
-from .conftest import compose_config, run_train
+from .conftest import compose_config, train_here
 
 # Table 2 and Sec. 4: (B, b_s, H0, eval every, default total steps) per scenario.
 PAPER = {
@@ -158,7 +158,7 @@ def test_composition_errors_name_the_field(overrides, field):
     ],
 )
 def test_command_line_errors_exit_non_zero_without_traceback(tmp_path, args, needle):
-    done = run_train(args, tmp_path, timeout=60)
+    done = train_here(args, tmp_path)
     assert done.returncode == 1
     assert needle in done.stderr
     assert "Traceback" not in done.stderr
@@ -195,7 +195,7 @@ def test_command_line_errors_exit_non_zero_without_traceback(tmp_path, args, nee
     ],
 )
 def test_command_line_composition_errors_are_one_line(tmp_path, args, line):
-    done = run_train(args, tmp_path, timeout=60)
+    done = train_here(args, tmp_path)
     assert done.returncode == 1
     assert done.stderr.strip().splitlines() == [line]
 

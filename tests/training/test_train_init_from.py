@@ -11,42 +11,41 @@ from etsac.checkpoint import CheckpointError, read_checkpoint
 from etsac.training.config import ConfigError, config_yaml
 from etsac.training.single_run import SingleRun
 
-from .conftest import TINY, run_train, tiny_config
+from .conftest import TINY, tiny_config, train_here
+
+# The source run of every test here: the shared tiny static2d run (conftest.tiny_run), read only.
 
 
-def _source_run(tmp_path, *overrides):
-    run = SingleRun(tiny_config("scenario=static2d", *overrides), tmp_path / "source")
-    run.train()
-    return run, read_checkpoint(tmp_path / "source" / "checkpoints" / "latest.pt")
+def test_a_run_started_from_a_checkpoint_has_its_networks_and_temperature_and_fresh_optimizers(tiny_run, tmp_path):
+    import etsac
 
-
-def test_a_run_started_from_a_checkpoint_has_its_networks_and_temperature_and_fresh_optimizers(tmp_path):
-    source, saved = _source_run(tmp_path)
+    saved = read_checkpoint(tiny_run / "checkpoints" / "latest.pt")
     cfg = tiny_config(
-        "scenario=static2d", "scenario.reward.zeta_ou=0.1", "agent.init_alpha=0.5", f"init_from={tmp_path / 'source'}"
+        "scenario=static2d", "scenario.reward.zeta_ou=0.1", "agent.init_alpha=0.5", f"init_from={tiny_run}"
     )
     tuned = SingleRun(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
     for name in ("actor", "critic", "critic_target"):
-        mine, theirs = getattr(tuned.agent, name).state_dict(), getattr(source.agent, name).state_dict()
+        mine, theirs = getattr(tuned.agent, name).state_dict(), saved["agent"][name]
         assert all(torch.equal(mine[k], theirs[k]) for k in theirs), name
-    assert torch.equal(tuned.agent.log_alpha, source.agent.log_alpha)  # the loaded temperature, not init_alpha
+    assert torch.equal(tuned.agent.log_alpha, saved["agent"]["log_alpha"])  # the loaded temperature, not init_alpha
     assert float(tuned.agent.alpha) != pytest.approx(0.5)
     assert tuned.agent.actor_optimizer.state_dict()["state"] == {}  # the optimizers start afresh
     assert tuned.counters.step == 0 and len(tuned.buffer) == 0  # a new run: C = 0, an empty D
     state = tuned.env.reset()
-    assert torch.equal(tuned.agent.act(state, deterministic=True), source.agent.act(state, deterministic=True))
+    source_policy = etsac.load_policy(tiny_run)  # the source run's final actor, deterministic
+    assert torch.equal(tuned.agent.act(state, deterministic=True), source_policy(state))
     assert "init_from: " in config_yaml(cfg)  # recorded with the run's config
     tuned.train()
     assert tuned.counters.step == cfg.total_steps
 
 
-def test_networks_of_another_shape_are_refused_in_one_sentence(tmp_path):
-    _, saved = _source_run(tmp_path)
-    cfg = tiny_config("scenario=static3d", f"init_from={tmp_path / 'source'}")
+def test_networks_of_another_shape_are_refused_in_one_sentence(tiny_run, tmp_path):
+    saved = read_checkpoint(tiny_run / "checkpoints" / "latest.pt")
+    cfg = tiny_config("scenario=static3d", f"init_from={tiny_run}")
     with pytest.raises(CheckpointError) as info:
         SingleRun(cfg, tmp_path / "tuned", initial_agent=saved["agent"])
     assert str(info.value) == (
-        f"init_from={tmp_path / 'source'} cannot start this run: the saved networks have "
+        f"init_from={tiny_run} cannot start this run: the saved networks have "
         "other shapes than this agent's (state_dim 26, action_dim 3, actor_hidden [32, 32], "
         "critic_hidden [32, 32])."
     )
@@ -65,16 +64,15 @@ def test_resume_and_init_from_together_are_refused():
         tiny_config("resume=runs/a", "init_from=runs/b")
 
 
-def test_the_command_starts_from_a_run_directory_and_refuses_a_missing_one(tmp_path):
-    source = tmp_path / "source"
-    _source_run(tmp_path)  # in-process: the command is what is under test here
-    done = run_train(
+def test_the_command_starts_from_a_run_directory_and_refuses_a_missing_one(tiny_run, tmp_path):
+    source = tiny_run
+    done = train_here(
         [*TINY, "scenario=static2d", f"init_from={source}", f"hydra.run.dir={tmp_path / 'tuned'}"], tmp_path
     )
     assert done.returncode == 0, done.stderr
     assert f"starting from the networks and temperature of {source}/checkpoints/latest.pt" in done.stderr + done.stdout
     missing = tmp_path / "no-such-run"
-    refused = run_train([*TINY, f"init_from={missing}", f"hydra.run.dir={tmp_path / 'other'}"], tmp_path)
+    refused = train_here([*TINY, f"init_from={missing}", f"hydra.run.dir={tmp_path / 'other'}"], tmp_path)
     assert refused.returncode == 1
     assert refused.stderr.strip().splitlines() == [
         f"etsac.train: init_from={missing}: no checkpoint at {missing}; give a checkpoint "

@@ -21,7 +21,7 @@ from etsac.train import ResumeError, resumed_config
 from etsac.training.config import config_to_dict
 from etsac.training.single_run import SingleRun
 
-from .conftest import TINY, run_train, tiny_config, train_env
+from .conftest import TINY, tiny_config, train_env, train_here
 
 LOSS_COLUMNS = (
     "loss/critic",
@@ -46,31 +46,30 @@ def read_csv(path):
 
 @pytest.mark.parametrize("disturbance", ["none", "randomised"])
 def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path, disturbance):
-    """2,000 steps in one go vs 1,000 + resume to 2,000 with the buffer saved (4 vehicles,
+    """1,000 steps in one go vs 500 + resume to 1,000 with the buffer saved (4 vehicles,
     moving obstacles, episodes cut mid-way); also under randomised disturbances (their per-vehicle
     conditions, Gauss-Markov states and delay lines travel in the checkpoint)."""
     schedule = (
         "scenario=dynamic2d",
         "num_envs=4",
         "save_buffer=true",
-        "eval_every=1000",
-        "eval_episodes=2",
-        "log_every=200",
-        "checkpoint_every=1000",
+        "eval_every=500",
+        "log_every=100",
+        "checkpoint_every=500",
         f"disturbance={disturbance}",
     )
-    whole = SingleRun(tiny_config(*schedule, "total_steps=2000"), tmp_path / "whole")
+    whole = SingleRun(tiny_config(*schedule, "total_steps=1000"), tmp_path / "whole")
     whole.train()
-    first = SingleRun(tiny_config(*schedule, "total_steps=1000"), tmp_path / "split")
+    first = SingleRun(tiny_config(*schedule, "total_steps=500"), tmp_path / "split")
     first.train()
     saved = read_checkpoint(tmp_path / "split" / "checkpoints" / "latest.pt")
-    assert saved["counters"]["step"] == 1000 and "buffer" in saved
-    resumed_cfg = tiny_config(*schedule, "total_steps=2000")
+    assert saved["counters"]["step"] == 500 and "buffer" in saved
+    resumed_cfg = tiny_config(*schedule, "total_steps=1000")
     second = SingleRun(resumed_cfg, tmp_path / "split", checkpoint=saved)
     second.train()
     rows_whole = read_csv(tmp_path / "whole" / "train.csv")
     rows_split = read_csv(tmp_path / "split" / "train.csv")
-    assert [r["step"] for r in rows_split] == [r["step"] for r in rows_whole] == [str(s) for s in range(200, 2001, 200)]
+    assert [r["step"] for r in rows_split] == [r["step"] for r in rows_whole] == [str(s) for s in range(100, 1001, 100)]
     assert float(rows_whole[-1]["loss/critic"]) > 0 and int(rows_whole[-1]["updates"]) > 0
     for a, b in zip(rows_whole, rows_split):
         assert {k: a[k] for k in LOSS_COLUMNS} == {k: b[k] for k in LOSS_COLUMNS}
@@ -192,7 +191,7 @@ def test_sigkill_then_resume_continues_from_the_last_checkpoint(tmp_path):
     step = _checkpoint_step(latest)
     assert step >= 200 and step % 100 == 0
 
-    done = run_train([f"resume={run_dir}", f"total_steps={step + 200}"], tmp_path)
+    done = train_here([f"resume={run_dir}", f"total_steps={step + 200}"], tmp_path)  # the kill needed a process
     assert done.returncode == 0, done.stderr
     final = read_checkpoint(latest)
     assert final["counters"]["step"] == step + 200
@@ -253,7 +252,7 @@ def test_resume_refuses_changes_that_alter_learning(tmp_path):
 
 def test_resume_of_a_missing_directory_is_refused_and_creates_nothing(tmp_path):
     target = tmp_path / "no-such-run"
-    done = run_train([f"resume={target}"], tmp_path)
+    done = train_here([f"resume={target}"], tmp_path)
     assert done.returncode == 1
     assert done.stderr.strip().splitlines() == [
         f"etsac.train: resume={target}: no checkpoint at {target}/checkpoints/latest.pt; resume needs a run "

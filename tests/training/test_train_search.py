@@ -9,7 +9,7 @@ import yaml
 
 from etsac.train import objective
 
-from .conftest import TINY, run_train
+from .conftest import TINY, train_here
 
 
 def test_objective_is_the_final_selection_success_else_the_last_evaluation():
@@ -20,7 +20,7 @@ def test_objective_is_the_final_selection_success_else_the_last_evaluation():
 def test_optuna_search_over_the_fast_space_maximises_what_main_returns(tmp_path):
     pytest.importorskip("hydra_plugins.hydra_optuna_sweeper")
     sweep = tmp_path / "sweep"
-    done = run_train(
+    done = train_here(  # Hydra's Optuna sweeper in this process: the multirun's subprocess is test_train_cli's
         [
             "-m",
             "preset=fast",
@@ -36,7 +36,6 @@ def test_optuna_search_over_the_fast_space_maximises_what_main_returns(tmp_path)
             f"hydra.sweep.dir={sweep}",
         ],
         tmp_path,
-        timeout=300,
     )
     assert done.returncode == 0, done.stderr[-2000:]
     finals = []
