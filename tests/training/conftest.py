@@ -135,44 +135,72 @@ def copy_of(run: Path, tmp_path: Path) -> Path:
     return Path(shutil.copytree(run, tmp_path / run.name))
 
 
-# Shared runs: trained once per test session (per xdist worker), read by many tests. They are
+# Shared runs: trained once per test session, by whichever pytest-xdist worker asks first (the others
+# wait for it under a file lock and read the same directory), read by many tests. They are
 # read-only: a test that resumes, evaluates into or otherwise writes to one works on ``copy_of`` it.
+
+
+def shared_directory(tmp_path_factory, name: str, make) -> Path:
+    """``<session tmp>/<name>``, made once per session by ``make(root)`` (which writes it inside the
+    empty folder ``root`` and returns its path); every later call, in any worker, returns it."""
+    from filelock import FileLock
+
+    base = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        base = base.parent  # the workers' common folder
+    root, ready = base / f"shared-{name}", base / f"shared-{name}.ready"
+    with FileLock(str(base / f"shared-{name}.lock")):
+        if not ready.is_file():
+            shutil.rmtree(root, ignore_errors=True)  # a try that failed
+            root.mkdir()
+            ready.write_text(str(make(root)))
+    return Path(ready.read_text())
+
+
+def _train_shared(args: list[str], name: str):
+    def make(root: Path) -> Path:
+        done = train_here([*args, f"hydra.run.dir={root / name}"], root)
+        assert done.returncode == 0, done.stderr
+        return root / name
+
+    return make
 
 
 @pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory) -> Path:
     """The run directory of ``python -m etsac.train`` (in this process) with ``TINY`` on static2d."""
-    root = tmp_path_factory.mktemp("tiny-run")
-    done = train_here([*TINY, "scenario=static2d", f"hydra.run.dir={root / 'run'}"], root)
-    assert done.returncode == 0, done.stderr
-    return root / "run"
+    return shared_directory(tmp_path_factory, "tiny-run", _train_shared([*TINY, "scenario=static2d"], "run"))
 
 
 @pytest.fixture(scope="session")
 def tiny_study(tmp_path_factory) -> Path:
     """The study directory of ``python -m etsac.train seeds=[4,5]`` (in this process) with ``TINY`` on static2d."""
-    root = tmp_path_factory.mktemp("tiny-study")
-    done = train_here([*TINY, "scenario=static2d", "seeds=[4,5]", f"hydra.run.dir={root / 'study'}"], root)
-    assert done.returncode == 0, done.stderr
-    return root / "study"
+    args = [*TINY, "scenario=static2d", "seeds=[4,5]"]
+    return shared_directory(tmp_path_factory, "tiny-study", _train_shared(args, "study"))
 
 
 @dataclass
 class Sweep:
-    """A finished multirun: its sweep directory and the command's process."""
+    """A finished multirun: its sweep directory and what the command wrote to stderr."""
 
     dir: Path
-    done: subprocess.CompletedProcess
+    stderr: str
 
 
 @pytest.fixture(scope="session")
 def tiny_sweep(tmp_path_factory) -> Sweep:
     """``python -m etsac.train -m`` over two scenarios and two seeds (the basic launcher: four jobs
     one after another), in a subprocess: the multirun's smoke test, read by several tests."""
-    root = tmp_path_factory.mktemp("tiny-sweep")
-    args = ["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50"]
-    done = run_train(
-        [*args, "scenario=static2d,dynamic2d", "seed=0,1", f"hydra.sweep.dir={root / 'sweep'}"], root, timeout=300
-    )
-    assert done.returncode == 0, done.stderr
-    return Sweep(root / "sweep", done)
+
+    def make(root: Path) -> Path:
+        args = ["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50"]
+        sweep = root / "sweep"
+        done = run_train(
+            [*args, "scenario=static2d,dynamic2d", "seed=0,1", f"hydra.sweep.dir={sweep}"], root, timeout=300
+        )
+        assert done.returncode == 0, done.stderr
+        (root / "stderr.txt").write_text(done.stderr)
+        return sweep
+
+    sweep = shared_directory(tmp_path_factory, "tiny-sweep", make)
+    return Sweep(sweep, (sweep.parent / "stderr.txt").read_text())

@@ -53,7 +53,7 @@ def test_a_double_dash_option_names_the_key_value_form(tmp_path, args, hint):
 
 
 def test_a_multirun_says_where_its_runs_are_and_how_to_aggregate_them(tiny_sweep):
-    assert f"python -m etsac.evaluate sweep={tiny_sweep.dir}" in tiny_sweep.done.stderr
+    assert f"python -m etsac.evaluate sweep={tiny_sweep.dir}" in tiny_sweep.stderr
 
 
 def test_train_log_says_which_disturbances_are_on_and_when_learning_starts(tmp_path):
