@@ -7,6 +7,7 @@ checkpoint (C of ``Counters.last_checkpoint_step``).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import torch
@@ -31,3 +32,15 @@ def diverged(counters: Counters, what: str, checkpoint: Path, name: str = "") ->
 def all_finite(tensors: list[torch.Tensor]) -> bool:
     """Whether every tensor is free of NaN and inf (one host sync)."""
     return bool(torch.stack([t.detach().isfinite().all() for t in tensors]).all())
+
+
+def step_or_diverge(env, action: torch.Tensor, counters: Counters, checkpoint: Callable[[], Path]):
+    """``env.step(action)`` for actions (N, A); an action that is NaN or inf stops the run as
+    diverged (``checkpoint()``: as ``diverged``'s file, asked for only then), any other refusal
+    of the env is raised as it is."""
+    try:
+        return env.step(action)
+    except ValueError:
+        if not bool(torch.isfinite(action).all()):
+            raise diverged(counters, "the policy produced NaN/inf actions", checkpoint()) from None
+        raise

@@ -23,7 +23,7 @@ from etsac.agent import SAC, ReplayBuffer
 from etsac.sim import make_env
 from etsac.training.config import TrainConfig, learning_threshold
 from etsac.training.counters import Counters
-from etsac.training.diverged import diverged
+from etsac.training.diverged import step_or_diverge
 from etsac.training.periodic_eval import periodic_evaluation
 from etsac.training.record import LearnerParts, LearnerRecord, learner_parts
 
@@ -112,7 +112,9 @@ class SingleRun:
         action = self.agent.act(state)
         # Algorithm 1, lines 14-25: partial states and rewards, A and done (lines 15-17), E_d
         # (lines 18-20), E_r (lines 21-23), s' (Eq. (24)) and r (Eq. (32)), all inside env.step.
-        next_state, reward, terminated, truncated, info = self.step_env(action)
+        next_state, reward, terminated, truncated, info = step_or_diverge(
+            self.env, action, self.counters, self.checkpoint_path
+        )
         # Algorithm 1, line 26: D <- D u {(s, a, s', r)} with s' the true next state (before any
         # auto-reset) and the done flags kept apart: terminated (A = [1, x]) and truncated (A = [0, 1]).
         self.buffer.add(state, action, reward, info["final_state"], terminated, truncated)
@@ -129,15 +131,6 @@ class SingleRun:
         # Algorithm 1, line 35: t <- t + 1, s <- s'. Line 36 (until done) and lines 8-10 (reset)
         # happen per vehicle inside env.step: a finished vehicle already starts its next episode.
         self.state = next_state
-
-    def step_env(self, action: torch.Tensor):
-        """``env.step(action)``; an action that is NaN or inf stops the run as diverged."""
-        try:
-            return self.env.step(action)
-        except ValueError:
-            if not bool(torch.isfinite(action).all()):
-                raise diverged(self.counters, "the policy produced NaN/inf actions", self.checkpoint_path()) from None
-            raise
 
     def evaluate(self, episodes: int, record_obstacles: bool = False) -> list[tuple[dict, object]]:
         """``episodes`` deterministic episodes of the evaluation seed: [(summary, episodes)]."""

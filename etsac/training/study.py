@@ -36,7 +36,7 @@ from etsac.atomic import atomic_torch_save, atomic_write_text
 from etsac.sim import make_env
 from etsac.training.config import TrainConfig, learning_threshold
 from etsac.training.counters import Counters
-from etsac.training.diverged import diverged
+from etsac.training.diverged import step_or_diverge
 from etsac.training.periodic_eval import periodic_evaluations
 from etsac.training.record import LearnerParts, LearnerRecord, learner_parts
 
@@ -175,7 +175,9 @@ class Study:
         # Algorithm 1, lines 12-13, every learner with its own actor and its own noise.
         action = self.agent.act(state.view(learners, n, -1)).reshape(learners * n, -1)
         # Algorithm 1, lines 14-25, all learners' vehicles in one batch.
-        next_state, reward, terminated, truncated, info = self.step_env(action)
+        next_state, reward, terminated, truncated, info = step_or_diverge(
+            self.env, action, self.counters, self.checkpoint_path
+        )
         # Algorithm 1, line 26: each learner's transitions into its own D.
         self.buffer.add(
             state.view(learners, n, -1),
@@ -201,15 +203,6 @@ class Study:
                     record.stats.add_update(dict(zip(names, values[:, k].unbind())))
                 counters.updates += 1
         self.state = next_state  # Algorithm 1, line 35
-
-    def step_env(self, action: torch.Tensor):
-        """``env.step(action)``; an action that is NaN or inf stops the study as diverged."""
-        try:
-            return self.env.step(action)
-        except ValueError:
-            if not bool(torch.isfinite(action).all()):
-                raise diverged(self.counters, "the policy produced NaN/inf actions", self.checkpoint_path()) from None
-            raise
 
     def evaluate(self, episodes: int, record_obstacles: bool = False) -> list[tuple[dict, object]]:
         """Every learner's ``episodes`` deterministic episodes of its evaluation seed, as one batch."""
