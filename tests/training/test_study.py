@@ -11,6 +11,7 @@ import time
 import pytest
 import torch
 
+from etsac.agent import UPDATE_METRICS
 from etsac.checkpoint import read_checkpoint
 from etsac.run_directory import STUDY_FILE, read_study_checkpoint
 from etsac.train import run_training
@@ -31,14 +32,7 @@ EARLY = (
     "tensorboard=false",
 )
 COMPARED = (
-    "loss/critic",
-    "loss/actor",
-    "loss/alpha",
-    "sac/alpha",
-    "sac/entropy",
-    "sac/q1",
-    "sac/q2",
-    "sac/target_q",
+    *UPDATE_METRICS,
     "env/reward",
     "train/episode_return",
     "train/episodes",

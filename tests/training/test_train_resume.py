@@ -15,6 +15,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 import etsac.atomic
 from etsac import checkpoint as ckpt
+from etsac.agent import UPDATE_METRICS
 from etsac.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
 from etsac.sim import make_env
 from etsac.train import ResumeError, resumed_config
@@ -24,14 +25,7 @@ from etsac.training.single_run import SingleRun
 from .conftest import TINY, tiny_config, train_env, train_here
 
 LOSS_COLUMNS = (
-    "loss/critic",
-    "loss/actor",
-    "loss/alpha",
-    "sac/alpha",
-    "sac/entropy",
-    "sac/q1",
-    "sac/q2",
-    "sac/target_q",
+    *UPDATE_METRICS,
     "env/reward",
     "train/episode_return",
     "train/episodes",
