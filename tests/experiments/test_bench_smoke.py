@@ -204,6 +204,8 @@ def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
         "figure_every=0",
         "compile_env=false",  # the script's tabulation is checked here, the compiled step in tests/sim
         "select_episodes=0",  # best.pt by the periodic return: no 200-episode selection evaluation
+        "agent.actor_hidden=[32,32]",  # the tabulation does not depend on the networks' sizes
+        "agent.critic_hidden=[32,32]",
     )
     table = (tmp_path / "time_to_success.md").read_text()
     assert "| static2d | 2 min | 0 |" in table and table in out

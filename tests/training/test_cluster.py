@@ -104,6 +104,7 @@ def test_the_signal_is_handed_on_to_the_handler_that_was_there_before(tmp_path):
     assert final >= stopped and marker.read_text() == f"requeued at C = {final}"
 
 
+@pytest.mark.slow  # two submitit jobs, each a process of its own, like the joblib sweep
 def test_a_two_job_study_sweep_runs_through_the_submitit_launcher(tmp_path):
     pytest.importorskip("hydra_plugins.hydra_submitit_launcher")
     sweep = tmp_path / "sweep"

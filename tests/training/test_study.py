@@ -60,8 +60,7 @@ def assert_close_rows(a, b, tol=1e-4):
     [
         ([0, 3], ()),
         ([2], ()),
-        ([1, 0], ("num_envs=2", "agent.updates_per_step=2")),
-        ([0, 1], ("agent.actor_average=0.01", "agent.fused_critic=false")),
+        ([1, 0], ("num_envs=2", "agent.updates_per_step=2", "agent.actor_average=0.01", "agent.fused_critic=false")),
         ([0, 1], ("preset=fast", "agent.learning_starts=100", "max_minutes=0")),
         ([0, 1], ("preset=safe",)),
     ],
