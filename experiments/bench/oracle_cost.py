@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import argparse
 import collections
+import dataclasses
 import statistics
 import time
 
 import torch
 
-from etsac.sim import Layout, Obstacle, make_env
+from etsac.sim import Layout, make_env
+from etsac.sim.layouts.scene import layouts_from_scene
 from etsac.sim.planning import oracle_check
 
 
@@ -26,32 +28,8 @@ def random_layouts(scenario: str, count: int, seed: int, num_static: int) -> tup
     """``count`` first-episode layouts of ``scenario``'s generator (corridor placement) and the scenario."""
     env = make_env(scenario, count, seed=seed, layout={"placement": "corridor", "num_static": num_static})
     env.reset()
-    scene, dim = env.scene, env.dim
-    layouts = []
-    for i in range(count):
-        obstacles = [
-            Obstacle(
-                scene.obstacle_center[i, k].tolist(),
-                float(scene.obstacle_radius[i, k]),
-                scene.obstacle_velocity[i, k].tolist() if bool(scene.obstacle_moving[i, k]) else None,
-            )
-            for k in range(env.slots)
-            if bool(scene.obstacle_active[i, k])
-        ]
-        pose = scene.start_eta[i].tolist()
-        layouts.append(
-            Layout(
-                name=f"{scenario}-{i}",
-                dim=dim,
-                start_position=pose[:dim],
-                start_heading=pose[-1],
-                start_pitch=pose[3] if dim == 3 else 0.0,
-                target_center=scene.target_center[i].tolist(),
-                target_radius=float(scene.target_radius[i]),
-                obstacles=obstacles,
-            )
-        )
-    return layouts, env.cfg
+    layouts = layouts_from_scene(env.scene, [f"{scenario}-{i}" for i in range(count)])
+    return [dataclasses.replace(lay, step_limit=None) for lay in layouts], env.cfg  # the oracle derives its own
 
 
 def main() -> None:
