@@ -25,7 +25,7 @@ from etsac.baselines.gains import load_gains
 from etsac.command_line import Option, UsageError
 from etsac.configuration import ConfigError  # importing it registers by_dim, which the YAML files use
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
-from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.config.scenario import ScenarioConfig, StateChoice
 from etsac.sim.disturbances.config import DisturbanceConfig
 
 POLICIES = ("sac", "random", "apf", "dwa", "bug", "oracle", "sb3")
@@ -195,6 +195,7 @@ def baseline_source(
     with ``planner_overrides`` (``{"dwa": {gain: value}, ...}``) over their YAML gains, ``oracle``, or ``random``."""
     if kind not in BASELINES:
         raise UsageError(f"baseline must be one of {', '.join(BASELINES)}, got '{kind}'.")
+    scenario = paper_state(scenario)
     if kind == "random":
         return PolicySource(
             "random",
@@ -213,6 +214,15 @@ def baseline_source(
         "apf",
         details={"gains": {f.name: getattr(gains, f.name) for f in fields(gains)}},
     )
+
+
+def paper_state(scenario: ScenarioConfig) -> ScenarioConfig:
+    """``scenario`` with the paper's state (``sensing.state=paper``): the baselines read its terms (and
+    their own readings, ``needs``) whatever state a learner beside them sees; the episodes are the same."""
+    if scenario.sensing.state == StateChoice.paper:
+        return scenario
+    sensing = dataclasses.replace(scenario.sensing, state=StateChoice.paper)
+    return dataclasses.replace(scenario, sensing=sensing).validate()
 
 
 def planner_source(kind: str, scenario: ScenarioConfig, overrides: dict) -> PolicySource:

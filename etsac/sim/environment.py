@@ -25,7 +25,7 @@ import torch
 
 from etsac.sim import rng
 from etsac.sim.config.memory_layout import assign_rows, index_tensor
-from etsac.sim.config.scenario import EventFlags, ScenarioConfig
+from etsac.sim.config.scenario import EventFlags, ScenarioConfig, StateChoice
 from etsac.sim.disturbances.process import DisturbanceProcess
 from etsac.sim.episode_state import (
     EpisodeState,
@@ -129,7 +129,7 @@ class AUVEnv:
         # Beyond the paper: the sonar's beam readings beside the state, computed only when asked.
         self.beam_sensor: BeamSensor | None = None
         self._beams: torch.Tensor | None = None
-        if cfg.sensing.beams.enabled:
+        if cfg.sensing.beams.enabled or cfg.sensing.state != StateChoice.paper:
             self.enable_beams()
         self._next = NextEpisodes(
             cfg,
@@ -231,8 +231,12 @@ class AUVEnv:
         eta = scene.start_eta
         nu = torch.zeros_like(eta)
         steps = torch.zeros(eta.shape[0], dtype=torch.int64, device=self.device)
-        error = self.disturbances.sensor_error(ids, episode, steps, draws.get("sensor_magnitudes"))
-        obs = observe(self.cfg, eta, nu, scene, steps, None, initial=True, sensor_error=error)
+        magnitudes = draws.get("sensor_magnitudes")
+        error = self.disturbances.sensor_error(ids, episode, steps, magnitudes)
+        beams = None
+        if self.cfg.sensing.state != StateChoice.paper:  # the beams in the state: the first reading
+            beams = self.beam_sensor.read(eta, scene, episode, steps, magnitudes, ids)
+        obs = observe(self.cfg, eta, nu, scene, steps, None, initial=True, sensor_error=error, beams=beams)
         return obs.state, obs.flags
 
     def _start_episodes(self, ids: torch.Tensor, scene: Scene, first=None, draws: dict | None = None) -> None:
@@ -271,6 +275,7 @@ class AUVEnv:
         s.state[ids] = state
         if self.beam_sensor is not None:  # the new episodes' first readings
             magnitudes = self.disturbances.sensor_magnitudes
+            magnitudes = None if magnitudes is None else magnitudes[ids]
             first_beams = self.beam_sensor.read(
                 scene.start_eta, scene, s.episode[ids], s.step_count[ids], magnitudes, ids
             )
@@ -383,6 +388,9 @@ class AUVEnv:
         water = {"current": current, "current_field": current_field, "force": force}
         eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max, **water)
         error = d.sensor_error(None, episode, step_count)  # imperfect sonar and navigation, or None
+        beams = None
+        if self.beam_sensor is not None:  # the sonar's beams, beside the state (and in it: sensing.state)
+            beams = self.beam_sensor.read(eta, scene, episode, step_count, d.sensor_magnitudes)
         obs = observe(
             self.cfg,
             eta,
@@ -394,10 +402,8 @@ class AUVEnv:
             previous_rho_target=rho_target,
             sensor_error=error,
             known=known,
+            beams=beams,
         )
-        beams = None
-        if self.beam_sensor is not None:  # the sonar's beams, beside the state
-            beams = self.beam_sensor.read(eta, scene, episode, step_count, d.sensor_magnitudes)
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
         return eta, nu, obs._replace(state=obs.state.contiguous(), tau=tau, beams=beams)

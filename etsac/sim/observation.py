@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 import torch
 
-from etsac.sim.config.scenario import ScenarioConfig
+from etsac.sim.config.scenario import ScenarioConfig, StateChoice
 from etsac.sim.layouts.scene import Scene
 from etsac.sim.sensing.geometry import Attitude, nearest_obstacle, nearest_wall, relative_geometry
 from etsac.sim.sensing.sensor_errors import SensedPose, SensedView, sensed_view
@@ -69,6 +69,7 @@ def observe(
     previous_rho_target: torch.Tensor | None = None,
     sensor_error: dict | None = None,
     known: torch.Tensor | None = None,
+    beams: torch.Tensor | None = None,
 ) -> Observation:
     """Compose geometry, flags, terminal states, state and reward for M vehicles (pure function).
 
@@ -83,6 +84,8 @@ def observe(
             the terminal flags and every other output keep the true geometry.
             known: (M, K) bool, the static obstacles detected earlier in the episode
             (``sensing.obstacle_memory``; ``None`` at a first state: nothing known yet).
+            beams: (M, K) the beam readings at ``eta``, m (``etsac.sim.sensing.beam_sensor``; sensed
+            with ``disturbance.sensors``), needed with ``sensing.state`` = ``beams`` or ``both``.
 
     Returns:
         an ``Observation``; ``known`` is set with ``sensing.obstacle_memory`` only.
@@ -171,6 +174,8 @@ def observe(
         flags_a,
         seen.pose.attitude,
         extra,
+        obstacle_block=sensing.state != StateChoice.beams,
+        beam_ranges=None if sensing.state == StateChoice.paper else beams / sensing.rho_max,
     )
     components = None
     if action is not None:

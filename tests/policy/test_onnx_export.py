@@ -20,7 +20,12 @@ onnx = pytest.importorskip("onnx")
 pytest.importorskip("onnxscript")
 
 EVERY_BLOCK = {"sensing.sense_boundary": True, "sensing.second_obstacle": True, "sensing.obstacle_velocity": True}
-CASES = [(name, {}) for name in SCENARIOS] + [("static2d", EVERY_BLOCK), ("dynamic3d", EVERY_BLOCK)]
+CASES = {name: (name, {}) for name in SCENARIOS} | {
+    "static2d-every-block": ("static2d", EVERY_BLOCK),
+    "dynamic3d-every-block": ("dynamic3d", EVERY_BLOCK),
+    "static2d-beams": ("static2d", {"sensing.state": "beams"}),  # the beams instead of the paper's block
+    "dynamic3d-both": ("dynamic3d", {"sensing.state": "both"}),
+}
 
 
 def nested(flat: dict) -> dict:
@@ -37,7 +42,7 @@ def policy_of(scenario) -> Policy:
     return Policy(DeterministicActor(agent.policy_actor.requires_grad_(False)), scenario, "cpu")
 
 
-@pytest.mark.parametrize("name, layout", CASES, ids=[f"{n}{'-every-block' if o else ''}" for n, o in CASES])
+@pytest.mark.parametrize("name, layout", CASES.values(), ids=CASES.keys())
 def test_onnx_equals_torch_on_random_states(name, layout, tmp_path):
     scenario = scenario_config(name, **nested(layout)) if layout else scenario_config(name)
     policy = policy_of(scenario)

@@ -35,6 +35,14 @@ class EventFlags(Enum):
     latched = "latched"  # Algorithm 1 lines 18-23: once 1 within an episode, stays 1
 
 
+class StateChoice(Enum):
+    """What the state reports of the obstacles (``sensing.state``; not in the paper beyond ``paper``)."""
+
+    paper = "paper"  # the event-triggered nearest obstacle of Eq. (16)-(21), (26) (default: Eq. (24) exact)
+    beams = "beams"  # the sonar's beam ranges over rho_max instead of that block
+    both = "both"  # the paper's block and the beam ranges
+
+
 class Placement(Enum):
     """Where random obstacles are drawn."""
 
@@ -97,9 +105,13 @@ class SensingConfig:
     # over v_max, appended (2 entries in 2D, 3 in 3D; 0 when it is not detected) -- see
     # etsac.sim.sensing.state_vector.obstacle_velocity_terms.
     obstacle_velocity: bool = False
-    # Not in the paper (off by default; never in the state): the sonar's beam range readings, offered
-    # to policies beside the state -- etsac/sim/config/beams.py, etsac.sim.sensing.beams.
+    # Not in the paper (off by default): the sonar's beam range readings, offered to policies beside
+    # the state -- etsac/sim/config/beams.py, etsac.sim.sensing.beams -- and, with ``state``, in it.
     beams: BeamConfig = field(default_factory=BeamConfig)
+    # What the state reports of the obstacles: the paper's event-triggered nearest obstacle (E_d, E_r,
+    # rho_o and its bearing; the default, Eq. (24) exact), the beams' ranges over rho_max in its place
+    # (``beams``), or both -- see etsac.sim.sensing.state_vector.assemble_state.
+    state: StateChoice = StateChoice.paper
 
 
 @dataclass
@@ -218,6 +230,7 @@ class ScenarioConfig:
         for section, name, kind in (
             (self.integration, "method", Integrator),
             (self.sensing, "event_flags", EventFlags),
+            (self.sensing, "state", StateChoice),
             (self.layout, "placement", Placement),
         ):
             value = getattr(section, name)

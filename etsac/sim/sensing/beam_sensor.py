@@ -46,15 +46,14 @@ class BeamSensor:
     ) -> torch.Tensor:
         """The readings (M, K), m in [0, rho_max], of vehicles ``ids`` (``None``: all N) at poses
         ``eta`` (M, 5|3) in ``scene`` (M vehicles), at ``step`` (M,) of their episodes ``episode``
-        (M,); ``magnitudes`` (N, 7): every vehicle's episode's sensor error magnitudes (with
-        ``disturbance.sensors``; rows ``ids`` are read)."""
+        (M,); ``magnitudes`` (M, 7): those vehicles' episodes' sensor error magnitudes (with
+        ``disturbance.sensors``)."""
         dim, rho_max = self.dim, self.cfg.sensing.rho_max
         pose = eta.unbind(-1)
         attitude = Attitude.of(pose[3] if dim == 3 else None, pose[-1])
         body, error = self.body, None
         if self.errors_on:
             keys = self.keys if ids is None else self.keys[ids]
-            magnitudes = magnitudes if ids is None else magnitudes[ids]
             error = beam_errors(
                 self.cfg.disturbance.sensors, dim, keys, episode, step, magnitudes, self.num_beams, eta.dtype
             )

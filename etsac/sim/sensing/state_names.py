@@ -60,13 +60,38 @@ BOUNDARY_NAMES_3D = ("rho_w", "sin_beta_w", "cos_beta_w", "sin_alpha_w", "cos_al
 BOUNDARY_NAMES_2D = ("rho_w", "sin_alpha_w", "cos_alpha_w")
 SECOND_NAMES_3D = ("rho_o2", "sin_beta_o2", "cos_beta_o2", "sin_alpha_o2", "cos_alpha_o2")
 SECOND_NAMES_2D = ("rho_o2", "sin_alpha_o2", "cos_alpha_o2")
+# The paper's event-triggered obstacle block of Eq. (16)-(21), (26): what ``sensing.state=beams`` leaves out.
+OBSTACLE_BLOCK_3D = ("E_d", "E_r", "rho_o", "sin_beta_o", "cos_beta_o", "sin_alpha_o", "cos_alpha_o")
+OBSTACLE_BLOCK_2D = ("E_d", "E_r", "rho_o", "sin_alpha_o", "cos_alpha_o")
+STATE_CHOICES = ("paper", "beams", "both")  # ``sensing.state``
+
+
+def beam_names(num_beams: int) -> tuple[str, ...]:
+    """``beam_00``, ``beam_01``, ...: the beams' ranges over rho_max, beam k as numbered by
+    ``etsac.sim.sensing.beams.beam_angles`` (k = elevation row x count + azimuth)."""
+    width = max(2, len(str(num_beams - 1)))
+    return tuple(f"beam_{k:0{width}d}" for k in range(num_beams))
 
 
 def state_names(
-    dim: int, sense_boundary: bool = False, second_obstacle: bool = False, obstacle_velocity: bool = False
+    dim: int,
+    sense_boundary: bool = False,
+    second_obstacle: bool = False,
+    obstacle_velocity: bool = False,
+    state: str = "paper",
+    num_beams: int = 0,
 ) -> tuple[str, ...]:
-    """Names of the state entries, in order, for ``dim`` = 2 or 3 (and the optional sensing blocks)."""
+    """Names of the state entries, in order, for ``dim`` = 2 or 3 (and the optional sensing blocks).
+
+    ``state`` (``sensing.state``): ``paper`` keeps Eq. (24); ``beams`` leaves out the obstacle block
+    (``OBSTACLE_BLOCK_*``) and appends the ``num_beams`` beam ranges; ``both`` appends them to Eq. (24).
+    The optional blocks follow the beams."""
     names = STATE_NAMES_3D if dim == 3 else STATE_NAMES_2D
+    if state == "beams":
+        block = OBSTACLE_BLOCK_3D if dim == 3 else OBSTACLE_BLOCK_2D
+        names = tuple(name for name in names if name not in block)
+    if state in ("beams", "both"):
+        names = names + beam_names(num_beams)
     if sense_boundary:
         names = names + (BOUNDARY_NAMES_3D if dim == 3 else BOUNDARY_NAMES_2D)
     if second_obstacle:
@@ -79,4 +104,5 @@ def state_names(
 def scenario_state_names(cfg) -> tuple[str, ...]:
     """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks)."""
     s = cfg.sensing
-    return state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity)
+    state = getattr(s.state, "value", s.state)  # a StateChoice, or its string before validation
+    return state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity, state, s.beams.num_beams)

@@ -181,8 +181,14 @@ def assemble_state(
     flags_a: torch.Tensor,
     attitude: Attitude,
     extra: tuple[torch.Tensor, ...] = (),
+    obstacle_block: bool = True,
+    beam_ranges: torch.Tensor | None = None,
 ) -> torch.Tensor:
     """Eq. (24): the state vector, shape (N, 26) in 3D or (N, 17) in 2D, then ``extra``'s columns.
+
+    With ``sensing.state`` (not in the paper) ``obstacle_block=False`` leaves out E_d, E_r, rho_bar_o
+    and the obstacle's bearing (``beams``), and ``beam_ranges`` (N, K), the beams' ranges over rho_max
+    in [0, 1], follow Eq. (24)'s entries (``beams``, ``both``), before ``extra``.
 
     Args:
         eta: (N, 5) or (N, 3) pose; nu: (N, 5) or (N, 3) body velocity.
@@ -212,6 +218,8 @@ def assemble_state(
             ct,
             sp,
             cp,  # Eq. (15)
+        )
+        block = (
             e_d,
             e_r,
             rho_bar_o,  # Eq. (16), (26), (20)
@@ -219,6 +227,8 @@ def assemble_state(
             obstacle.cos_beta,
             obstacle.sin_alpha,
             obstacle.cos_alpha,  # Eq. (21)
+        )
+        rest = (
             rho_bar_b,  # Eq. (22)
             target.sin_beta,
             target.cos_beta,
@@ -238,18 +248,25 @@ def assemble_state(
             y / area_max[1],
             sp,
             cp,  # Eq. (15)
+        )
+        block = (
             e_d,
             e_r,
             rho_bar_o,  # Eq. (16), (26), (20)
             obstacle.sin_alpha,
             obstacle.cos_alpha,  # Eq. (21)
+        )
+        rest = (
             rho_bar_b,  # Eq. (22)
             target.sin_alpha,
             target.cos_alpha,  # Eq. (23)
             flags_a[:, 0],
             flags_a[:, 1],  # Table 1
         )
-    return stack_columns(columns + tuple(extra))  # Eq. (24), then etsac's optional sensing blocks
+    if not obstacle_block:  # sensing.state=beams: the beams report the obstacles instead
+        block = ()
+    beams = () if beam_ranges is None else tuple(beam_ranges.unbind(-1))
+    return stack_columns(columns + block + rest + beams + tuple(extra))  # Eq. (24), then etsac's blocks
 
 
 def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
@@ -265,7 +282,8 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     -(phi_o + rho_c) / (rho_max - rho_c) (inside an obstacle when it collides; with
     ``disturbance.sensors`` a range reading clamped at 0 or a phantom within rho_c gives
     -rho_c / (rho_max - rho_c) without a collision); the obstacle velocity block
-    is at most the fastest obstacle's speed over v_max; with ``sensing.obstacle_memory`` rho_bar_o2
+    is at most the fastest obstacle's speed over v_max; the beams' ranges (``sensing.state``) lie in
+    [0, 1]; with ``sensing.obstacle_memory`` rho_bar_o2
     reaches MEMORY_RHO_BAR_MAX (a known obstacle beyond rho_max); with ``disturbance.sensors`` the position
     and distance bounds widen by 3 sqrt(dim) standard deviations of the position noise (m). Without velocity
     saturation the velocity entries are unbounded (+-inf). Used for Gymnasium's observation space and checked by
@@ -312,5 +330,7 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
         "w_o": (-obstacle_speed, obstacle_speed),
     }
     names = scenario_state_names(cfg)
-    bounds = [rules.get(name, (-1.0, 1.0)) for name in names]  # every sin and cos: [-1, 1]
+    # the beams' ranges over rho_max (sensing.state): [0, 1], clamped there with sensor errors too
+    bounds = [(0.0, 1.0) if name.startswith("beam_") else rules.get(name, (-1.0, 1.0)) for name in names]
+    # every sin and cos: [-1, 1]
     return tuple(b[0] for b in bounds), tuple(b[1] for b in bounds)
