@@ -181,7 +181,17 @@ def observe(
     if action is not None:
         progress = None if previous_rho_target is None else previous_rho_target - target.rho
         components = reward_components(
-            e_r, rho_bar_o, obstacle, rho_bar_b, target, action, flags_a, cfg.reward, progress
+            e_r,
+            rho_bar_o,
+            obstacle,
+            rho_bar_b,
+            target,
+            action,
+            flags_a,
+            cfg.reward,
+            progress,
+            nearest.surface,
+            (sensing.rho_c, sensing.rho_s),
         )
     return Observation(
         state=state,

@@ -43,6 +43,13 @@ class StateChoice(Enum):
     both = "both"  # the paper's block and the beam ranges
 
 
+class ObstacleTerm(Enum):
+    """The obstacle term r_o of the reward (``reward.obstacle_term``)."""
+
+    paper = "paper"  # Eq. (27)-(28): switched by E_d and E_r (default)
+    clearance = "clearance"  # not in the paper: a plain cost on the clearance inside the unsafe area
+
+
 class Placement(Enum):
     """Where random obstacles are drawn."""
 
@@ -133,6 +140,11 @@ class RewardConfig:
     # Not in the paper (0 keeps Eq. (32) exact): r_p = progress_weight * (rho_b before - rho_b after),
     # a reward per metre of progress towards the target centre, added to r.
     progress_weight: float
+    # Not in the paper (``paper`` keeps Eq. (27)-(28)): ``clearance`` replaces r_o by a plain shaping on
+    # the nearest surface's clearance, without E_d, E_r or the bearing: -zeta_clearance * clip((rho_c +
+    # rho_s - clearance) / rho_s, 0, 1), 0 outside the unsafe area, zeta_clearance at the collision radius.
+    obstacle_term: ObstacleTerm
+    zeta_clearance: float
 
 
 @dataclass
@@ -231,6 +243,7 @@ class ScenarioConfig:
             (self.integration, "method", Integrator),
             (self.sensing, "event_flags", EventFlags),
             (self.sensing, "state", StateChoice),
+            (self.reward, "obstacle_term", ObstacleTerm),
             (self.layout, "placement", Placement),
         ):
             value = getattr(section, name)
@@ -239,6 +252,10 @@ class ScenarioConfig:
                 need(value in {member.value for member in kind}, f"{name} must be one of {options}, got {value!r}.")
                 setattr(section, name, kind(value))
         need(self.max_steps >= 1, f"max_steps must be at least 1, got {self.max_steps}.")
+        need(
+            self.reward.zeta_clearance >= 0,
+            f"reward.zeta_clearance is a cost and must be non-negative, got {self.reward.zeta_clearance}.",
+        )
         need(self.target_radius > 0, f"target_radius must be positive, got {self.target_radius}.")
         self.vehicle.validate()
         i = self.integration

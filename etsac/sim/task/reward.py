@@ -10,7 +10,7 @@ import math
 
 import torch
 
-from etsac.sim.config.scenario import RewardConfig
+from etsac.sim.config.scenario import ObstacleTerm, RewardConfig
 from etsac.sim.sensing.geometry import Bearing
 
 # Every term of r that ``reward_components`` returns, in the order the logs list them: each goes to
@@ -38,6 +38,8 @@ def reward_components(
     flags_a: torch.Tensor,
     cfg: RewardConfig,
     progress: torch.Tensor | None = None,
+    clearance: torch.Tensor | None = None,
+    unsafe: tuple[float, float] | None = None,
 ) -> dict[str, torch.Tensor]:
     """All reward terms for one step.
 
@@ -48,6 +50,9 @@ def reward_components(
             action tau / tau_max in [-1, 1]. flags_a: (N, 2) terminal flags A.
         progress: (N,) metres moved towards the target centre in this step, for the optional
             progress term r_p (``cfg.progress_weight``; not in the paper, 0 by default).
+        clearance: (N,) the nearest obstacle's surface distance rho - phi_o, m, and ``unsafe`` the
+            collision radius and safe distance (rho_c, rho_s), m: for ``cfg.obstacle_term=clearance``
+            (not in the paper), whose r_o replaces Eq. (27)-(28).
 
     Returns:
         dict of (N,) tensors ``r_o``, ``r_b``, ``r_e``, ``r_f``, ``r_p`` and their sum ``reward``.
@@ -59,6 +64,10 @@ def reward_components(
         obstacle_sum = obstacle_sum + (1 - 2 * obstacle.beta.abs() / math.pi)
         target_sum = target_sum + 2 * target.beta.abs() / math.pi
     r_o = -zeta_oe * obstacle_sum  # Eq. (28); 0 when nothing is detected
+    if cfg.obstacle_term == ObstacleTerm.clearance:  # etsac's ablation, not the paper's: no event trigger
+        rho_c, rho_s = unsafe
+        depth = ((rho_c + rho_s - clearance) / rho_s).clamp(0.0, 1.0)  # 0 at the unsafe area's edge, 1 at rho_c
+        r_o = -cfg.zeta_clearance * depth
     r_b = -cfg.zeta_b * target_sum  # Eq. (29)
     r_e = -cfg.zeta_e * (action * action).sum(dim=-1)  # Eq. (30)
     r_f = terminal_reward(flags_a, cfg)  # Eq. (31)
