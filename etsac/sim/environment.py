@@ -44,6 +44,7 @@ from etsac.sim.observation import Observation, observe
 from etsac.sim.physics.integrators import integrate, velocity_limits
 from etsac.sim.sensing.beam_sensor import BeamSensor
 from etsac.sim.sensing.geometry import detected_static_slots
+from etsac.sim.sensing.history import first_stacked_state, pushed_state
 from etsac.sim.sensing.state_names import scenario_state_names
 from etsac.sim.task.actions import check_action
 from etsac.sim.task.obstacle_motion import move_obstacles, turn
@@ -64,7 +65,8 @@ class AUVEnv:
 
     Attributes:
         num_envs: N. state_dim: 26 (3D) or 17 (2D), +5 / +3 for each of ``sensing.sense_boundary`` and
-            ``sensing.second_obstacle``, +3 / +2 for ``sensing.obstacle_velocity``. action_dim: 3 or 2.
+            ``sensing.second_obstacle``, +3 / +2 for ``sensing.obstacle_velocity``; with ``sensing.history``
+            = k that observation k + 1 times, then k actions (``etsac.sim.sensing.history``). action_dim: 3 or 2.
         episode_state: the running episodes (``EpisodeState``); ``eta``, ``nu``, ``step_count``,
             ``episode``, ``state`` and ``scene`` read its fields.
         disturbances: the disturbance process (``DisturbanceProcess``); ``conditions`` reads its own.
@@ -268,6 +270,9 @@ class AUVEnv:
             s.latched[ids] = flags
         if s.state is None:
             s.state = torch.zeros(self.num_envs, self.state_dim, dtype=self.dtype, device=self.device)
+        history = self.cfg.sensing.history
+        if history:  # sensing.history: the first observation repeated, zero actions (nothing of the last episode)
+            state = first_stacked_state(state, self.action_dim, history, self.cfg.sensing.history_actions)
         s.state[ids] = state
         if self.beam_sensor is not None:  # the new episodes' first readings
             magnitudes = self.disturbances.sensor_magnitudes
@@ -311,8 +316,19 @@ class AUVEnv:
         s.step_count += 1
         latched = s.latched if cfg.sensing.event_flags == EventFlags.latched else None
         known = s.known if cfg.sensing.obstacle_memory else None
+        previous = s.state if cfg.sensing.history else None  # the stacked state holds the history
         s.eta, s.nu, obs = self.advance(
-            s.eta, s.nu, action, s.scene, tuple(s.moving_slots), s.step_count, s.episode, latched, s.rho_target, known
+            s.eta,
+            s.nu,
+            action,
+            s.scene,
+            tuple(s.moving_slots),
+            s.step_count,
+            s.episode,
+            latched,
+            s.rho_target,
+            known,
+            previous,
         )
         s.rho_target = obs.rho_target
         if known is not None:
@@ -346,15 +362,17 @@ class AUVEnv:
         return s.state, reward, terminated, truncated, info
 
     def advance_vehicles(
-        self, eta, nu, action, scene, moving_slots, step_count, episode, latched, rho_target, known=None
+        self, eta, nu, action, scene, moving_slots, step_count, episode, latched, rho_target, known=None, previous=None
     ) -> tuple[torch.Tensor, torch.Tensor, Observation]:
         """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
         the control period and observe (``advance``: compiled if asked).
 
         eta, nu: (N, 5|3) poses (m, rad) and body velocities (m/s, rad/s); action: (N, action_dim) in
         [-1, 1]; step_count, episode: (N,) int64; latched: (N, 2) or ``None``; rho_target: (N,) the
-        target-centre distance before the step, m; known: (N, K) bool or ``None``. Returns the new eta,
-        nu and the ``Observation`` (its state row-major, its ``tau`` (N, action_dim) in N and N*m)."""
+        target-centre distance before the step, m; known: (N, K) bool or ``None``; previous: (N, S) the
+        stacked state before the step with ``sensing.history``, else ``None``. Returns the new eta, nu and
+        the ``Observation`` (its state row-major, stacked with ``sensing.history``; its ``tau``
+        (N, action_dim) in N and N*m)."""
         disturbance, dt, d = self.cfg.disturbance, self.cfg.integration.control_period, self.disturbances
         normals = d.step_normals(episode, step_count, moving_slots) if d.conditions is not None else {}
         if moving_slots:  # only slots that hold a moving obstacle in some vehicle, all at once
@@ -400,7 +418,10 @@ class AUVEnv:
             beams = self.beam_sensor.read(eta, scene, episode, step_count, d.sensor_magnitudes)
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
-        return eta, nu, obs._replace(state=obs.state.contiguous(), tau=tau, beams=beams)
+        state = obs.state.contiguous()
+        if previous is not None:  # sensing.history: o_{t+1}, then the k previous observations and actions
+            state = pushed_state(state, previous, action, self.cfg.sensing.history, self.cfg.sensing.history_actions)
+        return eta, nu, obs._replace(state=state, tau=tau, beams=beams)
 
     # ------------------------------------------------------------- save / load
     def state_dict(self, vehicles: slice | None = None) -> dict:
@@ -454,6 +475,12 @@ class AUVEnv:
             return value.to(device=self.device, dtype=kind).clone()
 
         saved = upgraded(saved)
+        width = saved["tensors"]["state"].shape[-1] if "state" in saved["tensors"] else self.state_dim
+        if width != self.state_dim:
+            raise ValueError(
+                f"the saved environment's state has {width} entries but this one's has {self.state_dim}; "
+                "load it into an environment of the same sensing options (sensing.history included)."
+            )
         load_into(self.episode_state, saved, placed, self.cfg.max_steps)
         self.disturbances.load(saved.get("conditions"), self.episode, placed)
         if self.beam_sensor is not None:  # a function of the loaded state: read again

@@ -27,7 +27,8 @@ class EpisodeState:
         known: (N, K) bool, the static obstacle slots detected in the episode (``sensing.obstacle_memory``).
         episode_return: (N,) the return of the episode so far.
         rho_target: (N,) the distance to the target centre after the last step, m (for r_p).
-        state: (N, S) the current state s, ``None`` before the first reset.
+        state: (N, S) the current state s, ``None`` before the first reset; with ``sensing.history`` the
+            stacked state, which holds the history the next state is built from (``etsac.sim.sensing.history``).
         scene: the obstacles and targets, ``None`` before the first reset.
         moving_slots: the obstacle slots that hold a moving obstacle in some vehicle.
     """

@@ -1,11 +1,13 @@
 """The names of the state's entries, in order (Eq. (24), then etsac's optional sensing blocks).
 
-A module of plain tuples that imports nothing of etsac, so that the scenario's config
+A module of plain tuples that imports nothing of etsac but the stacking (``history``), so that the scenario's config
 (``ScenarioConfig.state_dim``), the state assembly (``etsac.sim.sensing.state_vector``), the baselines and the
 exported policies read one record of the layout. docs/environment.md, "State layout", shows it.
 """
 
 from __future__ import annotations
+
+from etsac.sim.sensing.history import history_names
 
 STATE_NAMES_3D = (
     "v_x",
@@ -77,6 +79,8 @@ def state_names(
 
 
 def scenario_state_names(cfg) -> tuple[str, ...]:
-    """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks)."""
+    """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks), stacked with
+    ``sensing.history`` (``etsac.sim.sensing.history.history_names``)."""
     s = cfg.sensing
-    return state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity)
+    names = state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity)
+    return history_names(names, cfg.action_dim, s.history, s.history_actions)

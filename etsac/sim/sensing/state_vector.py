@@ -24,6 +24,7 @@ from etsac.sim.config.memory_layout import stack_columns
 from etsac.sim.config.scenario import SensingConfig
 from etsac.sim.disturbances.current import drift_bound
 from etsac.sim.sensing.geometry import Attitude, Bearing, NearestObstacle, bearing, to_body_frame
+from etsac.sim.sensing.history import base_name
 from etsac.sim.sensing.state_names import scenario_state_names
 
 
@@ -312,5 +313,6 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
         "w_o": (-obstacle_speed, obstacle_speed),
     }
     names = scenario_state_names(cfg)
-    bounds = [rules.get(name, (-1.0, 1.0)) for name in names]  # every sin and cos: [-1, 1]
+    # Every sin and cos: [-1, 1]; a past observation's entry (sensing.history) those of its own, a past action [-1, 1].
+    bounds = [rules.get(base_name(name), (-1.0, 1.0)) for name in names]
     return tuple(b[0] for b in bounds), tuple(b[1] for b in bounds)
