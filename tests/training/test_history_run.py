@@ -1,0 +1,47 @@
+"""A tiny training run with memory in the state (``scenario.sensing.history=2``): it trains, resumes
+mid-episode from its checkpoint, and its policy takes the stacked state in ``etsac.evaluate`` and in
+the exported TorchScript file."""
+
+from __future__ import annotations
+
+import json
+
+import torch
+
+from etsac.command_line import run_cli
+from etsac.evaluate import main as evaluate_main
+from etsac.policy import export_torchscript, load_policy
+from etsac.sim import make_env
+
+from .conftest import TINY, train_here
+
+HISTORY = ["scenario=static2d", "scenario.sensing.history=2"]
+STACKED = 3 * 17 + 2 * 2  # o_t, o_{t-1}, o_{t-2}, a_{t-1}, a_{t-2}
+
+
+def test_a_tiny_run_with_history_trains_resumes_evaluates_and_exports(tmp_path, capsys):
+    run = tmp_path / "run"
+    done = train_here(
+        [*TINY, *HISTORY, "total_steps=200", "agent.learning_starts=100", f"hydra.run.dir={run}"], tmp_path
+    )
+    assert done.returncode == 0, done.stderr
+    checkpoint = torch.load(run / "checkpoints" / "latest.pt", weights_only=False)
+    assert checkpoint["config"]["scenario"]["sensing"]["history"] == 2
+    resumed = train_here([f"resume={run}", "total_steps=300"], tmp_path)  # the env's stacked state loads back
+    assert resumed.returncode == 0, resumed.stderr
+    policy = load_policy(run)
+    assert policy.state_dim == STACKED and policy.scenario.sensing.history == 2
+    capsys.readouterr()
+    assert run_cli(evaluate_main, [f"run={run}", "episodes=2", "scenario.max_steps=30"]) == 0
+    summary = json.loads(next((run / "evaluation").glob("latest-2ep-*/summary.json")).read_text())
+    assert summary["random_episodes"] == 2 and summary["scenario"] == "static2d"
+    exported = export_torchscript(run, tmp_path / "policy.ts")
+    extra = {"metadata.json": ""}
+    module = torch.jit.load(str(exported), _extra_files=extra)
+    metadata = json.loads(extra["metadata.json"])
+    assert metadata["state_dim"] == STACKED and metadata["state_names"][17:19] == ["v_x@-1", "v_y@-1"]
+    env = make_env(policy.scenario, 3, seed=9)
+    states = env.reset()
+    for _ in range(4):
+        states, *_ = env.step(policy(states))
+    assert torch.allclose(module(states), policy(states), atol=1e-6)
