@@ -58,16 +58,16 @@ class _Counter(TorchDispatchMode):
 
 
 def sensing_overrides(items: list[str]) -> dict:
-    """``["second_obstacle=true", ...]`` -> ``{"second_obstacle": True, ...}`` (booleans, numbers or words)."""
+    """``["second_obstacle=true", "history=4", ...]`` -> ``{"second_obstacle": True, "history": 4, ...}``
+    (booleans, integers, other numbers or words)."""
     out = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep:
             raise SystemExit(f"--sensing takes FIELD=VALUE pairs of scenario.sensing, got {item!r}.")
         lowered = value.lower()
-        out[key] = (
-            lowered == "true" if lowered in ("true", "false") else (float(value) if value[:1].isdigit() else value)
-        )
+        number = int(value) if value.isdigit() else float(value) if value[:1].isdigit() else value
+        out[key] = lowered == "true" if lowered in ("true", "false") else number
     return out
 
 
