@@ -174,7 +174,9 @@ def test_a_state_of_another_history_is_refused_in_one_sentence():
 
 # -------------------------------------------------------------------------------- compiled = eager
 def test_the_compiled_step_with_history_equals_eager():
-    fast = make_env("static2d", 4, seed=3, max_steps=5, sensing={"history": 2}, compile=True)
+    """One integrator step per control period keeps the compile short (the stacking is what is new)."""
+    integration = {"physics_dt": 0.5}
+    fast = make_env("static2d", 4, seed=3, max_steps=5, integration=integration, sensing={"history": 2}, compile=True)
     fast.reset()
     assert fast.advance is not fast.advance_vehicles
     eager = eager_twin(fast)
