@@ -11,6 +11,8 @@
    and the reward r (Eq. (32)) at the new positions (with ``disturbance.sensors`` the state is
    built from the sensed view, ``etsac.sim.sensing.sensor_errors``; the reward and A keep the truth);
    with ``sensing.beams`` also the sonar's beam readings (``etsac.sim.sensing.beam_sensor``);
+   with ``sensing.history`` s' is stacked behind the previous observations and actions
+   (``etsac.sim.sensing.history``);
 5. keep the final state of every vehicle that finished, before its reset (``info["final_state"]``);
 6. auto-reset the finished vehicles to fresh random layouts and return their first states.
 
