@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 import torch
 
-from etsac.sim import make_env, scenario_config
+from etsac.sim import Layout, make_env, scenario_config
 from etsac.sim.sensing.history import MAX_HISTORY, base_name, first_stacked_state, pushed_state
 from etsac.sim.sensing.state_names import state_names
 from etsac.sim.sensing.state_vector import state_bounds
@@ -85,14 +85,39 @@ def test_a_first_state_is_the_first_observation_repeated_with_zero_actions(steps
     assert all(bool((block == 0).all()) for block in actions)
 
 
+def test_an_explicit_layout_starts_from_its_own_first_observation_mid_run():
+    env = make_env("static2d", 2, seed=4, sensing={"history": 2})
+    env.reset()
+    for _ in range(3):
+        env.step(torch.full((2, 2), 0.5))
+    probe = Layout("probe", 2, [10.0, 10.0], 0.0, [40.0, 10.0])
+    state = env.reset(layouts=[probe], env_ids=[1])
+    observations, actions = _blocks(state, 17, 2, 2)
+    assert state[1, 3].item() == pytest.approx(10.0 / 50.0)  # x of the probe's start
+    assert all(torch.equal(block[1], observations[0][1]) for block in observations)
+    assert all(bool((block[1] == 0).all()) for block in actions)
+    assert not torch.equal(observations[1][0], observations[0][0])  # vehicle 0's history goes on
+    assert torch.equal(actions[0][0], torch.full((2,), 0.5))
+
+
 # ------------------------------------------------------------------ stacking across auto-resets
-def test_stacking_follows_a_one_by_one_reference_across_auto_resets_and_partial_resets():
+# An imperfect sonar and a delayed, weak actuator: the past observations are the sensed ones, the
+# past actions the commanded ones.
+SENSED_AND_DELAYED = {
+    "sensors": {"range_noise_std": [0.3, 0.3], "miss_probability": [0.1, 0.1], "position_noise_std": [0.3, 0.3]},
+    "actuator": {"delay_steps": [1, 1], "weak_input": [0.5, 0.5]},
+}
+
+
+@pytest.mark.parametrize("disturbance", [None, SENSED_AND_DELAYED], ids=["paper", "sensed-and-delayed"])
+def test_stacking_follows_a_one_by_one_reference_across_auto_resets_and_partial_resets(disturbance):
     """Each vehicle's stacked state is its observations (those of the memoryless environment: the
     history changes no dynamics) stacked by hand: a finished vehicle starts from its new first
     observation repeated and zero actions, while the other vehicles' histories go on."""
     steps, n = 3, 4
-    plain = make_env("dynamic2d", n, seed=5, max_steps=6)
-    env = make_env("dynamic2d", n, seed=5, max_steps=6, sensing={"history": steps})
+    extra = {"disturbance": disturbance} if disturbance else {}
+    plain = make_env("dynamic2d", n, seed=5, max_steps=6, **extra)
+    env = make_env("dynamic2d", n, seed=5, max_steps=6, sensing={"history": steps}, **extra)
     o, a = 17, 2
     generator = torch.Generator().manual_seed(1)
     current = plain.reset().clone()
