@@ -42,14 +42,10 @@ def base_name(name: str) -> str:
     return name.split(HISTORY_MARK, 1)[0]
 
 
-def stacked_dim(observation_dim: int, action_dim: int, steps: int, actions: bool = True) -> int:
-    """The stacked state's length: (k + 1) O, plus k A with ``actions``."""
-    return (steps + 1) * observation_dim + (steps * action_dim if actions else 0)
-
-
 def first_stacked_state(observation: torch.Tensor, action_dim: int, steps: int, actions: bool = True) -> torch.Tensor:
     """The first stacked state of new episodes: their first observation (M, O) repeated k + 1 times,
-    then k zero actions with ``actions``. Returns (M, stacked_dim), contiguous."""
+    then k zero actions (A = ``action_dim`` each) with ``actions``. Returns (M, (k + 1) O + k A), or
+    (M, (k + 1) O) without ``actions``, contiguous."""
     blocks = [observation] * (steps + 1)
     if actions and steps:
         blocks.append(observation.new_zeros(observation.shape[0], steps * action_dim))
@@ -59,9 +55,9 @@ def first_stacked_state(observation: torch.Tensor, action_dim: int, steps: int, 
 def pushed_state(
     observation: torch.Tensor, previous: torch.Tensor, action: torch.Tensor, steps: int, actions: bool = True
 ) -> torch.Tensor:
-    """The stacked state after a step: the new observation (N, O), the k - 1 most recent observations
-    of the ``previous`` stacked state (N, stacked_dim), then with ``actions`` the ``action`` (N, A)
-    just taken and the k - 1 most recent actions of ``previous``. Returns (N, stacked_dim), contiguous.
+    """The stacked state after a step: the new observation (N, O), the k most recent observations of
+    the ``previous`` stacked state (N, S), then with ``actions`` the ``action`` (N, A) just taken and
+    the k - 1 most recent actions of ``previous``. Returns (N, S), contiguous.
 
     The oldest observation and action of ``previous`` (o_{t-k}, a_{t-k}) drop out; k = 0 gives the
     observation itself.
