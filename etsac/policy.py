@@ -114,8 +114,10 @@ class Policy:
         x = torch.as_tensor(state)
         single = x.dim() == 1
         if x.shape[-1] != self.state_dim or x.dim() not in (1, 2):
+            k = self.scenario.sensing.history
+            stacked = f" (with sensing.history={k}: the observation, its {k} previous ones and actions)" if k else ""
             raise ValueError(
-                f"state must have shape (N, {self.state_dim}) or ({self.state_dim},), got {tuple(x.shape)}."
+                f"state must have shape (N, {self.state_dim}) or ({self.state_dim},){stacked}, got {tuple(x.shape)}."
             )
         out_dtype = x.dtype if x.is_floating_point() else self.dtype
         action = self.module(x.to(self.device, self.dtype).reshape(-1, self.state_dim))

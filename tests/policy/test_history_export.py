@@ -47,6 +47,16 @@ def test_torchscript_of_a_history_state_equals_the_policy(scenario, history, tmp
     assert torch.allclose(module(states), policy(states), atol=1e-6)
 
 
+def test_an_observation_that_is_not_stacked_is_refused_in_one_sentence():
+    policy = policy_of(scenario_config("static2d", sensing={"history": 2}))
+    with pytest.raises(
+        ValueError,
+        match=r"^state must have shape \(N, 55\) or \(55,\) \(with sensing\.history=2: the observation, its 2 "
+        r"previous ones and actions\), got \(4, 17\)\.$",
+    ):
+        policy(torch.zeros(4, 17))
+
+
 def test_onnx_of_a_history_state_equals_the_policy(tmp_path):
     ort = pytest.importorskip("onnxruntime")
     onnx = pytest.importorskip("onnx")
