@@ -3,7 +3,8 @@
 What a run holds that grows with its inputs, in bytes:
 
 - the replay buffers, exactly as ``etsac.agent.ReplayBuffer`` allocates them: per learner, B rows
-  of s and s' (S float32 each), a (A float32), r (float32) and the two done flags (bool);
+  of s and s' (S float32 each; S grows with ``scenario.sensing.history``), a (A float32), r (float32)
+  and the two done flags (bool);
 - the simulator, about ``SIM_BYTES_PER_PAIR`` bytes per (vehicle, obstacle slot) pair: the peak of
   a reset (layout sampling and the first observation, float32), measured with ``num_envs`` of
   1,000 and 2,000 and 200 obstacle slots (247-279 bytes a pair).
@@ -51,9 +52,11 @@ def memory_problem(cfg: TrainConfig) -> str | None:
     if buffers + simulator <= free:
         return None
     learners = len(cfg.seeds or [cfg.seed])
+    history = cfg.scenario.sensing.history  # the stacked state's length grows with it
+    state = f", scenario.sensing.history ({history}: {cfg.scenario.state_dim:,} state entries)" if history else ""
     return (
         f"the run needs about {gib(buffers + simulator)} on {cfg.device} ({gib(buffers)} for {learners} replay "
         f"buffer(s) of agent.buffer_capacity={cfg.agent.buffer_capacity:,}, {gib(simulator)} for num_envs="
         f"{cfg.num_envs:,} vehicle(s) x {cfg.scenario.obstacle_slots:,} obstacle slot(s)) but {gib(free)} is free; "
-        f"lower agent.buffer_capacity, num_envs or the number of obstacles."
+        f"lower agent.buffer_capacity{state}, num_envs or the number of obstacles."
     )

@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from etsac.sim import Layout, make_env, scenario_config
-from etsac.sim.sensing.history import MAX_HISTORY, base_name, first_stacked_state, pushed_state
+from etsac.sim.sensing.history import base_name, first_stacked_state, pushed_state
 from etsac.sim.sensing.state_names import state_names
 from etsac.sim.sensing.state_vector import state_bounds
 
@@ -211,12 +211,16 @@ def test_the_compiled_step_with_history_equals_eager():
 
 
 # ------------------------------------------------------------------------------------ configuration
-@pytest.mark.parametrize("value", [-1, MAX_HISTORY + 1])
+@pytest.mark.parametrize("value", [-1, 101])
 def test_a_history_out_of_range_is_refused_in_one_sentence(value):
+    """At most the step limit (static2d: 100): an episode holds no older observation."""
     with pytest.raises(
-        ValueError, match=rf"sensing\.history must be a whole number of past steps from 0 \(off\) to {MAX_HISTORY}, "
+        ValueError,
+        match=r"^scenario 'static2d': sensing\.history must be a whole number of past steps from 0 \(off\) to "
+        rf"max_steps \(100: an episode holds no older observation\), got {value}; set it in that range\.$",
     ):
         make_env("static2d", 1, sensing={"history": value})
+    assert make_env("static2d", 1, max_steps=20, sensing={"history": 20}).state_dim == 21 * 17 + 20 * 2
 
 
 @pytest.mark.parametrize("field, value", [("history", 1.5), ("history", True), ("history_actions", "yes")])

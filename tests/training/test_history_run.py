@@ -45,3 +45,19 @@ def test_a_tiny_run_with_history_trains_resumes_evaluates_and_exports(tmp_path, 
     for _ in range(4):
         states, *_ = env.step(policy(states))
     assert torch.allclose(module(states), policy(states), atol=1e-6)
+
+
+def test_a_history_too_long_for_memory_is_refused_naming_it(monkeypatch):
+    from etsac.training import fits
+
+    from .conftest import tiny_config
+
+    cfg = tiny_config(*HISTORY, "agent.buffer_capacity=1000000", "agent.learning_starts=100")
+    row = 4 * (2 * STACKED + 2 + 1) + 2  # s and s' are the stacked states
+    assert fits.buffer_bytes(cfg) == 1_000_000 * row
+    monkeypatch.setattr(fits, "free_memory", lambda device: 2**28)
+    assert fits.memory_problem(cfg) == (
+        "the run needs about 0.4 GiB on cpu (0.4 GiB for 1 replay buffer(s) of agent.buffer_capacity=1,000,000, "
+        "0.0 GiB for num_envs=1 vehicle(s) x 6 obstacle slot(s)) but 0.2 GiB is free; lower "
+        "agent.buffer_capacity, scenario.sensing.history (2: 55 state entries), num_envs or the number of obstacles."
+    )

@@ -20,7 +20,6 @@ from etsac.finite import non_finite
 from etsac.sim.config.beams import BeamConfig
 from etsac.sim.disturbances.config import DisturbanceConfig
 from etsac.sim.physics.params import VehicleParams
-from etsac.sim.sensing.history import MAX_HISTORY
 from etsac.sim.sensing.state_names import scenario_state_names
 
 
@@ -103,7 +102,7 @@ class SensingConfig:
     beams: BeamConfig = field(default_factory=BeamConfig)
     # Not in the paper (0 keeps Eq. (24) exact): memory, the state is the observation o_t followed by the
     # k previous ones o_{t-1}..o_{t-k} and, with history_actions, the k previous actions a_{t-1}..a_{t-k}
-    # (history_actions is ignored at k = 0) -- see etsac.sim.sensing.history.
+    # (history_actions is ignored at k = 0; k <= max_steps) -- see etsac.sim.sensing.history.
     history: int = 0
     history_actions: bool = True
 
@@ -265,9 +264,9 @@ class ScenarioConfig:
             f"detection range sensing.rho_max ({s.rho_max}); lower rho_s or raise rho_max.",
         )
         need(
-            not isinstance(s.history, bool) and isinstance(s.history, int) and 0 <= s.history <= MAX_HISTORY,
-            f"sensing.history must be a whole number of past steps from 0 (off) to {MAX_HISTORY}, got "
-            f"{s.history!r}; set it in that range.",
+            not isinstance(s.history, bool) and isinstance(s.history, int) and 0 <= s.history <= self.max_steps,
+            f"sensing.history must be a whole number of past steps from 0 (off) to max_steps ({self.max_steps}: "
+            f"an episode holds no older observation), got {s.history!r}; set it in that range.",
         )
         need(
             isinstance(s.history_actions, bool),

@@ -10,7 +10,8 @@ so its first O entries are the observation itself, under their own names. The st
 own history buffer: the next one is a function of the next observation, this state and the action
 taken (``pushed_state``), so nothing besides the state is kept between steps. An episode starts
 from its own first observation repeated k + 1 times and zero actions (``first_stacked_state``):
-nothing of a previous episode enters it.
+nothing of a previous episode enters it. k is at most the episode's step limit (``max_steps``):
+beyond it every older entry would be the episode's first observation again.
 
 Pure functions; tensors (M, ...) with one row per vehicle. Imports nothing of etsac (the state's
 names, ``etsac.sim.sensing.state_names``, stack through ``history_names``).
@@ -20,9 +21,6 @@ from __future__ import annotations
 
 import torch
 
-# The longest history: 64 steps (32 s at the default 0.5 s control period); the paper's 3D state then
-# stacks to 26 * 65 + 3 * 64 = 1,882 entries, kept twice per transition in the replay buffer.
-MAX_HISTORY = 64
 HISTORY_MARK = "@"  # "x@-2": entry x of o_{t-2}; "a_0@-1": the first action entry of a_{t-1}
 
 
