@@ -167,6 +167,29 @@ def test_a_batch_with_history_equals_single_vehicle_runs():
     assert_batch_equals_singles(batched, batch.cfg, seed, actions)
 
 
+@pytest.mark.parametrize("scenario", ["static2d", "dynamic3d"])
+def test_every_stacked_state_lies_within_its_bounds_and_apf_reads_the_current_observation(scenario):
+    """Random and APF rollouts across auto-resets, final states included; APF (which reads entries by
+    name) acts on the stacked state as on the observation alone."""
+    from etsac.baselines import APFPolicy, RandomPolicy
+
+    cfg = scenario_config(scenario, max_steps=40, sensing={"history": 2, "sense_boundary": True})
+    low, high = (torch.tensor(b, dtype=torch.float64) for b in state_bounds(cfg))
+    observation_dim = (cfg.state_dim - 2 * cfg.action_dim) // 3
+    for policy in (RandomPolicy(cfg.action_dim, seed=1), APFPolicy(cfg)):
+        env = make_env(cfg, 32, seed=7)
+        state = env.reset()
+        for _ in range(50):
+            action = policy(state)
+            if isinstance(policy, APFPolicy):
+                assert torch.equal(action, policy(state[:, :observation_dim]))
+            state, _, _, _, info = env.step(action)
+            for emitted in (state, info["final_state"]):
+                x = emitted.to(torch.float64)
+                bad = ((x < low - 1e-5) | (x > high + 1e-5)).any(dim=0)
+                assert not bool(bad.any()), [env.state_names[i] for i in torch.nonzero(bad).flatten()]
+
+
 # --------------------------------------------------------------------------------------- resume
 def test_a_state_dict_round_trip_resumes_the_history_exactly():
     cfg = scenario_config("dynamic2d", max_steps=7, sensing={"history": 3})
