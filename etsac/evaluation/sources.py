@@ -158,6 +158,11 @@ def policy_source(
             raise UsageError(
                 f"scenario overrides change dim to {scenario.dim}; the policy was trained in {trained.dim}D."
             )
+        if scenario.state_dim != trained.state_dim:  # a sensing block or sensing.history added or dropped
+            raise UsageError(
+                f"scenario overrides change the state to {scenario.state_dim} entries but the policy takes "
+                f"{trained.state_dim}; keep the sensing options it was trained with (sensing.history included)."
+            )
         run_dir = Path(run) if run else files.run_of_checkpoint(checkpoint)
         return PolicySource(
             "sac",

@@ -33,6 +33,12 @@ def test_a_tiny_run_with_history_trains_resumes_evaluates_and_exports(tmp_path, 
     assert policy.state_dim == STACKED and policy.scenario.sensing.history == 2
     capsys.readouterr()
     assert run_cli(evaluate_main, [f"run={run}", "episodes=2", "scenario.max_steps=30"]) == 0
+    capsys.readouterr()
+    assert run_cli(evaluate_main, [f"run={run}", "episodes=2", "scenario.sensing.history=1"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"error: scenario overrides change the state to 36 entries but the policy takes {STACKED}; keep the "
+        "sensing options it was trained with (sensing.history included)."
+    )
     summary = json.loads(next((run / "evaluation").glob("latest-2ep-*/summary.json")).read_text())
     assert summary["random_episodes"] == 2 and summary["scenario"] == "static2d"
     exported = export_torchscript(run, tmp_path / "policy.ts")
