@@ -22,12 +22,14 @@ STACKED = 3 * 17 + 2 * 2  # o_t, o_{t-1}, o_{t-2}, a_{t-1}, a_{t-2}
 def test_a_tiny_run_with_history_trains_resumes_evaluates_and_exports(tmp_path, capsys):
     run = tmp_path / "run"
     done = train_here(
-        [*TINY, *HISTORY, "total_steps=200", "agent.learning_starts=100", f"hydra.run.dir={run}"], tmp_path
+        [*TINY, *HISTORY, "total_steps=130", "agent.learning_starts=100", f"hydra.run.dir={run}"], tmp_path
     )
     assert done.returncode == 0, done.stderr
     checkpoint = torch.load(run / "checkpoints" / "latest.pt", weights_only=False)
     assert checkpoint["config"]["scenario"]["sensing"]["history"] == 2
-    resumed = train_here([f"resume={run}", "total_steps=300"], tmp_path)  # the env's stacked state loads back
+    assert checkpoint["counters"]["step"] == 130  # mid-episode (50-step episodes): the stacked state is saved
+    assert checkpoint["env"]["tensors"]["state"].shape == (1, STACKED)
+    resumed = train_here([f"resume={run}", "total_steps=160"], tmp_path)  # and loads back
     assert resumed.returncode == 0, resumed.stderr
     policy = load_policy(run)
     assert policy.state_dim == STACKED and policy.scenario.sensing.history == 2
