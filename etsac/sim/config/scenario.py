@@ -119,6 +119,11 @@ class SensingConfig:
     # rho_o and its bearing; the default, Eq. (24) exact), the beams' ranges over rho_max in its place
     # (``beams``), or both -- see etsac.sim.sensing.state_vector.assemble_state.
     state: StateChoice = StateChoice.paper
+    # Not in the paper (0 keeps Eq. (24) exact): memory, the state is the observation o_t followed by the
+    # k previous ones o_{t-1}..o_{t-k} and, with history_actions, the k previous actions a_{t-1}..a_{t-k}
+    # (history_actions is ignored at k = 0; k <= max_steps) -- see etsac.sim.sensing.history.
+    history: int = 0
+    history_actions: bool = True
 
 
 @dataclass
@@ -287,6 +292,15 @@ class ScenarioConfig:
             s.rho_c + s.rho_s <= s.rho_max,
             f"the unsafe area (sensing.rho_c + sensing.rho_s = {s.rho_c + s.rho_s}) must lie within the "
             f"detection range sensing.rho_max ({s.rho_max}); lower rho_s or raise rho_max.",
+        )
+        need(
+            not isinstance(s.history, bool) and isinstance(s.history, int) and 0 <= s.history <= self.max_steps,
+            f"sensing.history must be a whole number of past steps from 0 (off) to max_steps ({self.max_steps}: "
+            f"an episode holds no older observation), got {s.history!r}; set it in that range.",
+        )
+        need(
+            isinstance(s.history_actions, bool),
+            f"sensing.history_actions must be true or false, got {s.history_actions!r}.",
         )
         try:
             s.beams.validate(self.dim)
