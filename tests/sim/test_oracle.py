@@ -149,13 +149,18 @@ def test_tortuosity_of_an_l_shaped_path_and_sampling():
 
 def test_score_terms_at_their_ends_and_the_score_orders_layouts():
     easiest = {"closest_obstacle": RHO_MAX, "average_visibility": RHO_MAX, "dispersion": 0.0,
-               "characteristic_dimension": 2 * RHO_MAX, "tortuosity": 1.0}  # fmt: skip
+               "characteristic_dimension": 2 * RHO_MAX, "tortuosity": 1.0, "trap_depth": 0.0}  # fmt: skip
     hardest = {"closest_obstacle": REQUIRED, "average_visibility": 0.0, "dispersion": 8.0,
-               "characteristic_dimension": 2 * REQUIRED, "tortuosity": 1e9}  # fmt: skip
+               "characteristic_dimension": 2 * REQUIRED, "tortuosity": 1e9, "trap_depth": 2 * RHO_MAX}  # fmt: skip
     assert set(score_terms(easiest, REQUIRED, RHO_MAX).values()) == {0.0}
     assert all(v == pytest.approx(1.0) for v in score_terms(hardest, REQUIRED, RHO_MAX).values())
     assert difficulty_score(easiest, REQUIRED, RHO_MAX) == 0.0
-    assert difficulty_score({**easiest, "tortuosity": 2.0}, REQUIRED, RHO_MAX) == pytest.approx(0.5 / 5)
+    assert difficulty_score({**easiest, "tortuosity": 2.0}, REQUIRED, RHO_MAX) == pytest.approx(0.5 / 6)
+    # the trap depth counts in metres up to the sonar range: 3.5 m of 7 is half the term
+    assert score_terms({**easiest, "trap_depth": 3.5}, REQUIRED, RHO_MAX)["trap_depth"] == pytest.approx(0.5)
+    assert difficulty_score({**easiest, "trap_depth": 3.5}, REQUIRED, RHO_MAX) == pytest.approx(0.5 / 6)
+    barn_only = {k: 1.0 for k in easiest if k != "trap_depth"}  # other weights: BARN's five alone
+    assert difficulty_score({**easiest, "trap_depth": 7.0}, REQUIRED, RHO_MAX, barn_only) == 0.0
     cfg = small_scenario()
     empty, gap = oracle_check(
         [

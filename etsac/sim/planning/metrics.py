@@ -12,7 +12,13 @@ planes. Over the samples:
   going once round a ring (3D: the mean over the three rings);
 * ``characteristic_dimension``: the least free width along any of the fan's axes (the free ranges
   of a ray and its opposite added, so at most 2 rho_max), m;
-* ``tortuosity``: the path's length over the straight start-target distance (1 for a straight path).
+* ``tortuosity``: the path's length over the straight start-target distance (1 for a straight path);
+
+and, not BARN's, a term that sees the local minima of a goal-seeking field, which BARN's metrics
+along the path do not (a cup facing the start scores no higher than a random layout on them):
+
+* ``trap_depth``: how far a greedy descent towards the target from the start must climb to get out of
+  the dead end it runs into, m (``etsac.sim.planning.trap``; 0 when it reaches the target).
 
 ``difficulty_score`` combines them into one number in [0, 1], higher = harder (``score_terms``).
 """
@@ -31,18 +37,20 @@ SCORE_WEIGHTS = {
     "dispersion": 1.0,
     "characteristic_dimension": 1.0,
     "tortuosity": 1.0,
+    "trap_depth": 1.0,
 }
 
 
 @dataclass
 class DifficultyMetrics:
-    """BARN's five metrics of one layout (module docstring) and the combined score."""
+    """BARN's five metrics of one layout, the trap depth (module docstring) and the combined score."""
 
     closest_obstacle: float
     average_visibility: float
     dispersion: float
     characteristic_dimension: float
     tortuosity: float
+    trap_depth: float
     score: float
 
     def to_dict(self) -> dict:
@@ -123,7 +131,8 @@ def free_ranges(
 def score_terms(metrics: dict, clearance: float, rho_max: float, rays: int = RAYS) -> dict:
     """Each metric mapped to [0, 1], 1 = hardest: closest obstacle 1 - (d - c) / (rho_max - c); visibility
     1 - v / rho_max; dispersion D / (rays / 2); characteristic dimension 1 - (w - 2c) / (2 rho_max - 2c);
-    tortuosity 1 - 1 / T; each clipped to [0, 1] (c: the required clearance rho_c + margin)."""
+    tortuosity 1 - 1 / T; trap depth t / rho_max (a trap as deep as the sonar range counts fully);
+    each clipped to [0, 1] (c: the required clearance rho_c + margin)."""
 
     def unit(x: float) -> float:
         return float(min(max(x, 0.0), 1.0))
@@ -135,6 +144,7 @@ def score_terms(metrics: dict, clearance: float, rho_max: float, rays: int = RAY
         "characteristic_dimension": 1
         - unit((metrics["characteristic_dimension"] - 2 * clearance) / (2 * rho_max - 2 * clearance)),
         "tortuosity": unit(1 - 1 / metrics["tortuosity"]),
+        "trap_depth": unit(metrics["trap_depth"] / rho_max),
     }
 
 
@@ -154,8 +164,9 @@ def difficulty_metrics(
     clearance: float,
     spacing: float = 0.25,
     track: tuple[np.ndarray, np.ndarray] | None = None,
+    trap_depth: float = 0.0,
 ) -> DifficultyMetrics:
-    """BARN's metrics and the score along a path (module docstring).
+    """BARN's metrics along a path, the trap depth and the score (module docstring).
 
     Args:
         waypoints: (W, d) the path from the start to the target centre, m.
@@ -165,6 +176,8 @@ def difficulty_metrics(
         track: for moving obstacles, ``(positions (T, d), obstacle_centres (T, K, d))`` of the
             follower's drive: each sample sees the obstacles where they were when the follower was
             nearest to it.
+        trap_depth: the layout's trap depth, m (``etsac.sim.planning.trap.trap_depth``, from the map,
+            not the path); 0: no trap.
     """
     points = sample_path(np.asarray(waypoints, dtype=np.float64), spacing)
     radii = np.asarray(radii, dtype=np.float64)
@@ -193,5 +206,6 @@ def difficulty_metrics(
         "dispersion": float(switches.mean()),
         "characteristic_dimension": float(widths.min()),
         "tortuosity": length / straight if straight > 0 else 1.0,
+        "trap_depth": float(trap_depth),
     }
     return DifficultyMetrics(**values, score=difficulty_score(values, clearance, rho_max))

@@ -23,10 +23,11 @@ from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.layouts.layout import Layout, check_layout
 from etsac.sim.planning.config import OracleConfig, step_limit
 from etsac.sim.planning.follower import LEFT_AREA, TOO_CLOSE, FollowResult, follow_paths
-from etsac.sim.planning.metrics import difficulty_metrics
+from etsac.sim.planning.metrics import DifficultyMetrics, difficulty_metrics
 from etsac.sim.planning.planner import PlannedPath, plan_path
 from etsac.sim.planning.record import OracleRecord
 from etsac.sim.planning.sweeps import swept_layout
+from etsac.sim.planning.trap import trap_depth
 
 NO_PATH, BUDGET, OVER_LIMIT = "no path", "budget", "step limit"  # besides the follower's TOO_CLOSE, LEFT_AREA
 NO_PATH_REASON = (
@@ -121,13 +122,22 @@ def oracle_check(layouts: list[Layout], cfg: ScenarioConfig, oracle: OracleConfi
     return checks
 
 
-def _record(layout, cfg, oracle, plan, follow, limit, buffer, required, swept) -> OracleRecord:
+def layout_metrics(
+    layout: Layout, cfg: ScenarioConfig, waypoints: np.ndarray, follow: FollowResult, clearance: float
+) -> DifficultyMetrics:
+    """The difficulty metrics of ``layout`` along the planned ``waypoints`` (W, d) m, its movers seen
+    where ``follow`` (the drive of that plan) met them, and its trap depth at ``clearance`` (m)."""
     centres = np.array([o.center for o in layout.obstacles], dtype=np.float64).reshape(-1, layout.dim)
     radii = np.array([o.radius for o in layout.obstacles], dtype=np.float64)
     track = (follow.positions, follow.obstacle_centres) if follow.obstacle_centres is not None else None
-    metrics = difficulty_metrics(
-        plan.waypoints, centres, radii, cfg.area_max, cfg.sensing.rho_max, required, track=track
+    depth = trap_depth(layout, cfg.area_max, clearance)
+    return difficulty_metrics(
+        waypoints, centres, radii, cfg.area_max, cfg.sensing.rho_max, clearance, track=track, trap_depth=depth
     )
+
+
+def _record(layout, cfg, oracle, plan, follow, limit, buffer, required, swept) -> OracleRecord:
+    metrics = layout_metrics(layout, cfg, plan.waypoints, follow, required)
     return OracleRecord(
         waypoints=plan.waypoints.tolist(),
         planned_length=plan.length,

@@ -137,6 +137,25 @@ def make_split(family: str, tier: str, size: int = SPLIT_SIZE, log=print) -> lis
     return chosen
 
 
+def remeasure_split(family: str, tier: str, path: Path | None = None) -> list[Layout]:
+    """The shipped split of ``family`` and ``tier`` (or the one at ``path``) with its ``metrics`` measured
+    again by the oracle, its layouts and the rest of each oracle record unchanged: for a change of the
+    difficulty metrics, not of a generator. Raises ``RuntimeError`` when a layout no longer passes or
+    its record differs (the planner, the follower or the simulator changed: make the split again)."""
+    from etsac.sim.planning import oracle_check
+
+    layouts = load_layouts(path or split_path(family, tier))
+    for lay, check in zip(layouts, oracle_check(layouts, split_scenario(family, tier))):
+        record = check.record.to_dict() if check.passed else None
+        if record is None or {k: v for k, v in record.items() if k != "metrics"} != lay.oracle:
+            raise RuntimeError(
+                f"{lay.name}: the oracle's record is no longer the one stored; make the split again with "
+                f"python -m etsac.sim.layouts.make_splits --family {family} --tier {tier}."
+            )
+        lay.metrics = record["metrics"]
+    return layouts
+
+
 def split_text(layouts: list[Layout]) -> str:
     """Compact YAML of a split (one line per obstacle), readable by ``load_layouts``."""
 
