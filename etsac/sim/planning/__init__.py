@@ -3,7 +3,7 @@
 Pure functions over ``etsac.sim.layouts.layout.Layout`` (docs/environment.md, "The oracle"):
 ``plan_path`` (occupancy grid, A*, string pulling); ``PursuitController`` (the control law, usable
 as a policy) and ``follow_paths`` (it driving Eq. (1)-(3), batched over vehicles); ``oracle_check``
-(plan, drive, accept: ``OracleRecord``); ``step_limit``; ``difficulty_metrics``; and
+(plan, drive, accept: ``OracleRecord``); ``step_limit``; ``difficulty_metrics`` and ``trap_depth``; and
 ``clearance_field`` (the torch distance field of many layouts).
 """
 
@@ -17,6 +17,7 @@ from etsac.sim.planning.oracle import OracleCheck, oracle_check
 from etsac.sim.planning.planner import PlannedPath, plan_path
 from etsac.sim.planning.pursuit import PursuitController
 from etsac.sim.planning.record import OracleRecord
+from etsac.sim.planning.trap import trap_depth
 
 __all__ = [
     "DifficultyMetrics",
@@ -37,5 +38,6 @@ __all__ = [
     "oracle_check",
     "plan_path",
     "step_limit",
+    "trap_depth",
     "wall_distance",
 ]
