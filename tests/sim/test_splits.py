@@ -14,6 +14,7 @@ from etsac.sim.layouts.families.splits import (
     SPLIT_SIZE,
     make_split,
     parse_spec,
+    remeasure_split,
     split_layouts,
     split_path,
     split_scenario,
@@ -21,7 +22,7 @@ from etsac.sim.layouts.families.splits import (
     split_text,
 )
 from etsac.sim.layouts.layout import LayoutError, load_layouts
-from etsac.sim.planning import OracleRecord, oracle_check
+from etsac.sim.planning import OracleRecord, difficulty_score, oracle_check
 from etsac.sim.rng import stream_keys
 
 SHIPPED = [(f, t) for f in FAMILIES for t in TIERS if split_path(f, t).is_file()]
@@ -62,7 +63,10 @@ def check_split(family, tier):
         assert lay.step_limit == record.step_limit <= cfg.max_steps
         assert record.waypoints[0] == pytest.approx(lay.start_position, abs=1e-3)
         assert record.min_clearance >= cfg.sensing.rho_c + 0.5 - 1e-6
-        assert record.metrics.tortuosity >= 1 - 1e-6
+        assert record.metrics.tortuosity >= 1 - 1e-6 and record.metrics.trap_depth >= 0
+        assert difficulty_score(lay.metrics, cfg.sensing.rho_c + 0.5, cfg.sensing.rho_max) == pytest.approx(
+            record.score, abs=1e-4
+        )
 
 
 def _passes(layouts, family, tier):
@@ -90,6 +94,22 @@ def test_regenerating_a_split_reproduces_the_shipped_one(family, tier):
     shipped = load_layouts(split_path(family, tier))[:2]
     made = make_split(family, tier, 2, log=lambda line: None)
     assert [lay.to_dict() for lay in made] == [lay.to_dict() for lay in shipped]
+
+
+def test_remeasuring_a_split_reproduces_its_metrics_and_refuses_a_changed_record(tmp_path):
+    """make_splits --metrics-only: the oracle run again on the shipped layouts (a cup with a mover:
+    the drive's track and the trap both count) gives the shipped metrics; a record that no longer
+    matches is one sentence naming the command that makes the split again."""
+    shipped = load_layouts(split_path("cup_mover", "hard"))[:2]
+    path = tmp_path / "split.yaml"
+    path.write_text(split_text(shipped))
+    again = remeasure_split("cup_mover", "hard", path)
+    assert [lay.to_dict() for lay in again] == [lay.to_dict() for lay in shipped]
+    assert all(lay.metrics["trap_depth"] > 7.0 for lay in again)  # a hard cup: deeper than the sonar range
+    shipped[1].oracle["step_limit"] += 1
+    path.write_text(split_text(shipped))
+    with pytest.raises(RuntimeError, match=r"cup_mover-hard-001: .* --family cup_mover --tier hard\.$"):
+        remeasure_split("cup_mover", "hard", path)
 
 
 def test_split_text_reads_back(tmp_path):

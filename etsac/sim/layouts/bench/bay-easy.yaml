@@ -29,7 +29,7 @@ layouts:
       - {center: [28.379, 19.765], radius: 1.5}
       - {center: [29.503, 18.771], radius: 1.5}
     oracle: {waypoints: [[36.055, 37.49], [34.0, 16.5], [28.125, 10.0], [25.375, 9.25], [23.125, 9.875], [21.0, 12.125], [19.91, 19.249]], planned_length: 45.3393, driven_length: 44.5715, optimal_time: 14.8572, step_limit: 90, oracle_steps: 51, min_clearance: 3.1021, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1977, average_visibility: 6.6774, dispersion: 1.5956, characteristic_dimension: 10.2123, tortuosity: 1.8612, score: 0.3488}
+    metrics: {closest_obstacle: 3.1977, average_visibility: 6.6774, dispersion: 1.5956, characteristic_dimension: 10.2123, tortuosity: 1.8612, trap_depth: 3.7843, score: 0.3808}
   - name: bay-easy-001
     dim: 2
     family: bay
@@ -60,7 +60,7 @@ layouts:
       - {center: [22.069, 21.925], radius: 1.5}
       - {center: [21.592, 20.503], radius: 1.5}
     oracle: {waypoints: [[39.977, 22.246], [30.25, 37.875], [28.75, 39.125], [20.375, 41.625], [18.0, 40.875], [16.125, 38.75], [15.625, 36.625], [16.125, 34.5], [18.289, 29.521]], planned_length: 44.221, driven_length: 43.4431, optimal_time: 14.481, step_limit: 87, oracle_steps: 51, min_clearance: 2.8771, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1998, average_visibility: 6.6759, dispersion: 1.6292, characteristic_dimension: 10.2177, tortuosity: 1.9331, score: 0.3535}
+    metrics: {closest_obstacle: 3.1998, average_visibility: 6.6759, dispersion: 1.6292, characteristic_dimension: 10.2177, tortuosity: 1.9331, trap_depth: 3.1913, score: 0.3706}
   - name: bay-easy-002
     dim: 2
     family: bay
@@ -91,7 +91,7 @@ layouts:
       - {center: [24.905, 19.629], radius: 1.5}
       - {center: [25.355, 18.198], radius: 1.5}
     oracle: {waypoints: [[40.114, 30.697], [28.5, 14.25], [24.625, 12.75], [20.125, 11.375], [18.125, 11.625], [15.875, 13.0], [14.875, 14.75], [14.875, 18.0], [17.383, 23.555]], planned_length: 45.0078, driven_length: 43.9931, optimal_time: 14.6644, step_limit: 88, oracle_steps: 51, min_clearance: 3.3092, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.256, average_visibility: 6.6903, dispersion: 1.5714, characteristic_dimension: 10.2561, tortuosity: 1.889, score: 0.3465}
+    metrics: {closest_obstacle: 3.256, average_visibility: 6.6903, dispersion: 1.5714, characteristic_dimension: 10.2561, tortuosity: 1.889, trap_depth: 3.2911, score: 0.3671}
   - name: bay-easy-003
     dim: 2
     family: bay
@@ -122,7 +122,7 @@ layouts:
       - {center: [21.067, 16.091], radius: 1.5}
       - {center: [20.878, 14.603], radius: 1.5}
     oracle: {waypoints: [[40.688, 19.646], [24.75, 34.125], [16.125, 35.25], [13.5, 34.0], [12.125, 32.0], [11.875, 29.375], [15.871, 22.799]], planned_length: 45.8971, driven_length: 45.0818, optimal_time: 15.0273, step_limit: 91, oracle_steps: 53, min_clearance: 3.1317, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1732, average_visibility: 6.6854, dispersion: 1.5676, characteristic_dimension: 10.2145, tortuosity: 1.8347, score: 0.3472}
+    metrics: {closest_obstacle: 3.1732, average_visibility: 6.6854, dispersion: 1.5676, characteristic_dimension: 10.2145, tortuosity: 1.8347, trap_depth: 3.6577, score: 0.3764}
   - name: bay-easy-004
     dim: 2
     family: bay
@@ -153,7 +153,7 @@ layouts:
       - {center: [15.138, 22.778], radius: 1.5}
       - {center: [13.652, 22.577], radius: 1.5}
     oracle: {waypoints: [[23.349, 6.859], [9.5, 19.75], [8.75, 21.5], [7.875, 29.125], [9.0, 31.75], [10.875, 33.125], [13.625, 33.5], [20.279, 29.529]], planned_length: 44.2045, driven_length: 43.8472, optimal_time: 14.6157, step_limit: 88, oracle_steps: 50, min_clearance: 3.1413, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1746, average_visibility: 6.6744, dispersion: 1.6742, characteristic_dimension: 10.2095, tortuosity: 1.9323, score: 0.3557}
+    metrics: {closest_obstacle: 3.1746, average_visibility: 6.6744, dispersion: 1.6742, characteristic_dimension: 10.2095, tortuosity: 1.9323, trap_depth: 3.6254, score: 0.3827}
   - name: bay-easy-005
     dim: 2
     family: bay
@@ -184,7 +184,7 @@ layouts:
       - {center: [28.814, 33.005], radius: 1.5}
       - {center: [28.896, 34.503], radius: 1.5}
     oracle: {waypoints: [[10.251, 28.006], [25.625, 15.125], [28.125, 14.5], [35.5, 14.375], [37.75, 15.75], [38.875, 17.75], [38.875, 20.625], [34.479, 26.688]], planned_length: 45.3055, driven_length: 44.2495, optimal_time: 14.7498, step_limit: 89, oracle_steps: 50, min_clearance: 3.093, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2265, average_visibility: 6.6865, dispersion: 1.5956, characteristic_dimension: 10.2685, tortuosity: 1.8672, score: 0.3468}
+    metrics: {closest_obstacle: 3.2265, average_visibility: 6.6865, dispersion: 1.5956, characteristic_dimension: 10.2685, tortuosity: 1.8672, trap_depth: 3.6225, score: 0.3752}
   - name: bay-easy-006
     dim: 2
     family: bay
@@ -215,7 +215,7 @@ layouts:
       - {center: [24.855, 15.6], radius: 1.5}
       - {center: [25.343, 14.181], radius: 1.5}
     oracle: {waypoints: [[41.281, 27.593], [28.5, 10.25], [22.375, 7.875], [19.625, 7.125], [18.0, 7.5], [16.0, 8.75], [14.875, 10.75], [14.875, 13.75], [17.23, 19.323]], planned_length: 46.3346, driven_length: 45.8706, optimal_time: 15.2902, step_limit: 92, oracle_steps: 53, min_clearance: 3.2585, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.295, average_visibility: 6.6982, dispersion: 1.5294, characteristic_dimension: 10.2971, tortuosity: 1.8218, score: 0.3391}
+    metrics: {closest_obstacle: 3.295, average_visibility: 6.6982, dispersion: 1.5294, characteristic_dimension: 10.2971, tortuosity: 1.8218, trap_depth: 3.1441, score: 0.3575}
   - name: bay-easy-007
     dim: 2
     family: bay
@@ -246,7 +246,7 @@ layouts:
       - {center: [22.106, 17.437], radius: 1.5}
       - {center: [21.988, 15.942], radius: 1.5}
     oracle: {waypoints: [[41.583, 21.926], [25.125, 35.5], [22.625, 36.0], [17.125, 36.375], [15.625, 36.125], [13.5, 34.75], [12.375, 32.75], [12.25, 30.375], [16.594, 23.889]], planned_length: 45.9268, driven_length: 44.9401, optimal_time: 14.98, step_limit: 90, oracle_steps: 51, min_clearance: 3.308, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1496, average_visibility: 6.6925, dispersion: 1.5676, characteristic_dimension: 10.2096, tortuosity: 1.8322, score: 0.3477}
+    metrics: {closest_obstacle: 3.1496, average_visibility: 6.6925, dispersion: 1.5676, characteristic_dimension: 10.2096, tortuosity: 1.8322, trap_depth: 3.7268, score: 0.3785}
   - name: bay-easy-008
     dim: 2
     family: bay
@@ -277,7 +277,7 @@ layouts:
       - {center: [29.063, 30.522], radius: 1.5}
       - {center: [29.917, 31.755], radius: 1.5}
     oracle: {waypoints: [[12.308, 34.824], [31.125, 36.625], [35.5, 34.0], [38.75, 31.5], [39.75, 29.375], [39.625, 26.75], [38.5, 24.875], [33.375, 22.125], [30.581, 22.174]], planned_length: 43.8791, driven_length: 43.2382, optimal_time: 14.4127, step_limit: 87, oracle_steps: 50, min_clearance: 3.1651, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2329, average_visibility: 6.6811, dispersion: 1.6949, characteristic_dimension: 10.2505, tortuosity: 1.9744, score: 0.3553}
+    metrics: {closest_obstacle: 3.2329, average_visibility: 6.6811, dispersion: 1.6949, characteristic_dimension: 10.2505, tortuosity: 1.9744, trap_depth: 3.5077, score: 0.3796}
   - name: bay-easy-009
     dim: 2
     family: bay
@@ -308,7 +308,7 @@ layouts:
       - {center: [26.3, 16.565], radius: 1.5}
       - {center: [26.839, 15.165], radius: 1.5}
     oracle: {waypoints: [[39.964, 28.256], [21.375, 34.25], [14.625, 31.875], [12.25, 30.5], [11.0, 28.25], [10.875, 26.5], [12.0, 23.75], [18.545, 20.008]], planned_length: 44.2702, driven_length: 43.4475, optimal_time: 14.4825, step_limit: 87, oracle_steps: 50, min_clearance: 3.2762, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2393, average_visibility: 6.6702, dispersion: 1.6313, characteristic_dimension: 10.2662, tortuosity: 1.9288, score: 0.3512}
+    metrics: {closest_obstacle: 3.2393, average_visibility: 6.6702, dispersion: 1.6313, characteristic_dimension: 10.2662, tortuosity: 1.9288, trap_depth: 3.2064, score: 0.369}
   - name: bay-easy-010
     dim: 2
     family: bay
@@ -339,7 +339,7 @@ layouts:
       - {center: [28.986, 25.279], radius: 1.5}
       - {center: [30.486, 25.268], radius: 1.5}
     oracle: {waypoints: [[23.104, 42.346], [11.125, 27.875], [10.5, 25.75], [10.625, 18.0], [11.75, 16.0], [13.75, 14.625], [15.25, 14.375], [18.125, 15.125], [22.945, 19.32]], planned_length: 44.3553, driven_length: 43.9642, optimal_time: 14.6547, step_limit: 88, oracle_steps: 50, min_clearance: 3.04, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2864, average_visibility: 6.6822, dispersion: 1.6313, characteristic_dimension: 10.3174, tortuosity: 1.9263, score: 0.348}
+    metrics: {closest_obstacle: 3.2864, average_visibility: 6.6822, dispersion: 1.6313, characteristic_dimension: 10.3174, tortuosity: 1.9263, trap_depth: 3.6785, score: 0.3776}
   - name: bay-easy-011
     dim: 2
     family: bay
@@ -370,7 +370,7 @@ layouts:
       - {center: [26.935, 31.588], radius: 1.5}
       - {center: [27.41, 33.011], radius: 1.5}
     oracle: {waypoints: [[8.933, 31.269], [18.875, 15.5], [20.25, 14.375], [27.25, 12.0], [30.0, 12.125], [32.0, 13.375], [33.125, 15.375], [33.125, 18.5], [30.728, 23.997]], planned_length: 44.3379, driven_length: 43.7971, optimal_time: 14.599, step_limit: 88, oracle_steps: 50, min_clearance: 3.183, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2722, average_visibility: 6.6827, dispersion: 1.6201, characteristic_dimension: 10.2749, tortuosity: 1.9297, score: 0.3492}
+    metrics: {closest_obstacle: 3.2722, average_visibility: 6.6827, dispersion: 1.6201, characteristic_dimension: 10.2749, tortuosity: 1.9297, trap_depth: 3.1691, score: 0.3665}
   - name: bay-easy-012
     dim: 2
     family: bay
@@ -401,7 +401,7 @@ layouts:
       - {center: [21.485, 20.519], radius: 1.5}
       - {center: [20.908, 19.135], radius: 1.5}
     oracle: {waypoints: [[39.79, 19.389], [30.25, 36.5], [28.25, 37.75], [21.875, 40.25], [19.75, 40.125], [17.5, 38.75], [16.25, 36.375], [16.375, 33.75], [18.256, 28.366]], planned_length: 44.5774, driven_length: 44.0242, optimal_time: 14.6747, step_limit: 89, oracle_steps: 51, min_clearance: 3.1669, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3328, average_visibility: 6.683, dispersion: 1.6111, characteristic_dimension: 10.3384, tortuosity: 1.9107, score: 0.3446}
+    metrics: {closest_obstacle: 3.3328, average_visibility: 6.683, dispersion: 1.6111, characteristic_dimension: 10.3384, tortuosity: 1.9107, trap_depth: 3.1376, score: 0.3619}
   - name: bay-easy-013
     dim: 2
     family: bay
@@ -432,7 +432,7 @@ layouts:
       - {center: [19.448, 21.638], radius: 1.5}
       - {center: [18.558, 20.43], radius: 1.5}
     oracle: {waypoints: [[39.07, 14.635], [16.75, 15.75], [10.125, 20.5], [9.125, 22.0], [8.75, 24.625], [9.625, 26.875], [14.625, 30.125], [18.176, 30.027]], planned_length: 46.8841, driven_length: 46.1062, optimal_time: 15.3687, step_limit: 93, oracle_steps: 53, min_clearance: 3.1791, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.156, average_visibility: 6.7079, dispersion: 1.5556, characteristic_dimension: 10.2114, tortuosity: 1.8066, score: 0.3452}
+    metrics: {closest_obstacle: 3.156, average_visibility: 6.7079, dispersion: 1.5556, characteristic_dimension: 10.2114, tortuosity: 1.8066, trap_depth: 3.5042, score: 0.3711}
   - name: bay-easy-014
     dim: 2
     family: bay
@@ -463,7 +463,7 @@ layouts:
       - {center: [16.505, 25.537], radius: 1.5}
       - {center: [15.013, 25.382], radius: 1.5}
     oracle: {waypoints: [[24.457, 7.041], [10.75, 22.75], [10.0, 25.375], [9.375, 31.375], [9.625, 32.875], [11.25, 35.25], [12.875, 36.125], [16.0, 36.125], [21.853, 32.124]], planned_length: 46.0697, driven_length: 45.7908, optimal_time: 15.2636, step_limit: 92, oracle_steps: 52, min_clearance: 3.2662, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.275, average_visibility: 6.6995, dispersion: 1.5699, characteristic_dimension: 10.2751, tortuosity: 1.8269, score: 0.3415}
+    metrics: {closest_obstacle: 3.275, average_visibility: 6.6995, dispersion: 1.5699, characteristic_dimension: 10.2751, tortuosity: 1.8269, trap_depth: 3.7331, score: 0.3735}
   - name: bay-easy-015
     dim: 2
     family: bay
@@ -494,7 +494,7 @@ layouts:
       - {center: [29.743, 22.004], radius: 1.5}
       - {center: [31.118, 21.407], radius: 1.5}
     oracle: {waypoints: [[30.794, 39.484], [36.125, 21.875], [35.875, 19.75], [33.0, 13.25], [31.375, 11.625], [29.75, 11.0], [27.25, 11.125], [25.0, 12.5], [21.849, 18.892]], planned_length: 43.951, driven_length: 42.9172, optimal_time: 14.3057, step_limit: 86, oracle_steps: 49, min_clearance: 3.2037, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3469, average_visibility: 6.6799, dispersion: 1.6271, characteristic_dimension: 10.3526, tortuosity: 1.9576, score: 0.3468}
+    metrics: {closest_obstacle: 3.3469, average_visibility: 6.6799, dispersion: 1.6271, characteristic_dimension: 10.3526, tortuosity: 1.9576, trap_depth: 3.016, score: 0.3608}
   - name: bay-easy-016
     dim: 2
     family: bay
@@ -525,7 +525,7 @@ layouts:
       - {center: [18.359, 23.213], radius: 1.5}
       - {center: [17.114, 22.376], radius: 1.5}
     oracle: {waypoints: [[33.8, 10.991], [34.375, 32.125], [29.5, 39.5], [27.75, 40.5], [25.125, 40.625], [23.25, 39.75], [19.875, 34.375], [19.992, 31.539]], planned_length: 45.8802, driven_length: 44.8886, optimal_time: 14.9629, step_limit: 90, oracle_steps: 52, min_clearance: 3.0937, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1562, average_visibility: 6.6941, dispersion: 1.6, characteristic_dimension: 10.2021, tortuosity: 1.8533, score: 0.3496}
+    metrics: {closest_obstacle: 3.1562, average_visibility: 6.6941, dispersion: 1.6, characteristic_dimension: 10.2021, tortuosity: 1.8533, trap_depth: 3.5291, score: 0.3754}
   - name: bay-easy-017
     dim: 2
     family: bay
@@ -556,7 +556,7 @@ layouts:
       - {center: [20.949, 20.964], radius: 1.5}
       - {center: [20.148, 19.696], radius: 1.5}
     oracle: {waypoints: [[37.993, 17.3], [19.375, 14.75], [17.625, 15.375], [11.625, 19.25], [10.75, 20.375], [10.125, 23.625], [10.875, 25.625], [15.625, 29.125], [19.078, 29.241]], planned_length: 44.0185, driven_length: 43.5933, optimal_time: 14.5311, step_limit: 88, oracle_steps: 52, min_clearance: 3.1807, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1875, average_visibility: 6.6867, dispersion: 1.6742, characteristic_dimension: 10.2269, tortuosity: 1.9679, score: 0.3564}
+    metrics: {closest_obstacle: 3.1875, average_visibility: 6.6867, dispersion: 1.6742, characteristic_dimension: 10.2269, tortuosity: 1.9679, trap_depth: 3.5289, score: 0.381}
   - name: bay-easy-018
     dim: 2
     family: bay
@@ -587,7 +587,7 @@ layouts:
       - {center: [27.965, 27.331], radius: 1.5}
       - {center: [28.32, 28.789], radius: 1.5}
     oracle: {waypoints: [[7.948, 26.03], [22.25, 9.875], [30.625, 7.75], [33.0, 8.375], [34.75, 10.0], [35.5, 11.75], [35.5, 13.875], [32.375, 20.082]], planned_length: 46.0388, driven_length: 45.2179, optimal_time: 15.0726, step_limit: 91, oracle_steps: 52, min_clearance: 3.1346, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2652, average_visibility: 6.6896, dispersion: 1.5269, characteristic_dimension: 10.2709, tortuosity: 1.8312, score: 0.3414}
+    metrics: {closest_obstacle: 3.2652, average_visibility: 6.6896, dispersion: 1.5269, characteristic_dimension: 10.2709, tortuosity: 1.8312, trap_depth: 3.5293, score: 0.3686}
   - name: bay-easy-019
     dim: 2
     family: bay
@@ -618,7 +618,7 @@ layouts:
       - {center: [32.888, 26.485], radius: 1.5}
       - {center: [34.252, 27.109], radius: 1.5}
     oracle: {waypoints: [[20.473, 39.213], [15.625, 20.375], [18.125, 14.25], [19.375, 12.0], [21.625, 10.625], [24.625, 10.625], [26.875, 12.125], [29.925, 18.534]], planned_length: 44.0801, driven_length: 44.0045, optimal_time: 14.6682, step_limit: 89, oracle_steps: 51, min_clearance: 3.1835, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2038, average_visibility: 6.6666, dispersion: 1.6067, characteristic_dimension: 10.2383, tortuosity: 1.9387, score: 0.353}
+    metrics: {closest_obstacle: 3.2038, average_visibility: 6.6666, dispersion: 1.6067, characteristic_dimension: 10.2383, tortuosity: 1.9387, trap_depth: 2.9672, score: 0.3648}
   - name: bay-easy-020
     dim: 2
     family: bay
@@ -649,7 +649,7 @@ layouts:
       - {center: [18.889, 23.197], radius: 1.5}
       - {center: [17.68, 22.309], radius: 1.5}
     oracle: {waypoints: [[35.173, 11.162], [34.625, 32.5], [29.75, 39.625], [28.25, 40.625], [25.625, 41.0], [23.5, 40.25], [20.125, 35.375], [20.173, 31.584]], planned_length: 46.4067, driven_length: 45.6291, optimal_time: 15.2097, step_limit: 92, oracle_steps: 54, min_clearance: 3.173, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1406, average_visibility: 6.7046, dispersion: 1.5722, characteristic_dimension: 10.1964, tortuosity: 1.8314, score: 0.348}
+    metrics: {closest_obstacle: 3.1406, average_visibility: 6.7046, dispersion: 1.5722, characteristic_dimension: 10.1964, tortuosity: 1.8314, trap_depth: 3.5258, score: 0.374}
   - name: bay-easy-021
     dim: 2
     family: bay
@@ -680,7 +680,7 @@ layouts:
       - {center: [25.87, 25.619], radius: 1.5}
       - {center: [27.36, 25.783], radius: 1.5}
     oracle: {waypoints: [[18.13, 41.013], [31.25, 29.0], [32.25, 26.875], [33.0, 19.125], [32.0, 16.75], [30.375, 15.375], [27.25, 14.875], [25.25, 15.625], [20.565, 18.995]], planned_length: 43.7012, driven_length: 43.3167, optimal_time: 14.4389, step_limit: 87, oracle_steps: 50, min_clearance: 3.1215, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2614, average_visibility: 6.6787, dispersion: 1.6932, characteristic_dimension: 10.3041, tortuosity: 1.9728, score: 0.3533}
+    metrics: {closest_obstacle: 3.2614, average_visibility: 6.6787, dispersion: 1.6932, characteristic_dimension: 10.3041, tortuosity: 1.9728, trap_depth: 3.5827, score: 0.3797}
   - name: bay-easy-022
     dim: 2
     family: bay
@@ -711,7 +711,7 @@ layouts:
       - {center: [21.351, 29.764], radius: 1.5}
       - {center: [20.031, 30.477], radius: 1.5}
     oracle: {waypoints: [[17.436, 9.888], [15.125, 31.5], [18.375, 38.0], [19.5, 39.5], [22.125, 40.75], [24.5, 40.5], [26.75, 39.0], [29.481, 32.193]], planned_length: 46.2116, driven_length: 45.6302, optimal_time: 15.2101, step_limit: 92, oracle_steps: 53, min_clearance: 3.2736, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2696, average_visibility: 6.6945, dispersion: 1.5054, characteristic_dimension: 10.2894, tortuosity: 1.823, score: 0.3398}
+    metrics: {closest_obstacle: 3.2696, average_visibility: 6.6945, dispersion: 1.5054, characteristic_dimension: 10.2894, tortuosity: 1.823, trap_depth: 2.717, score: 0.3478}
   - name: bay-easy-023
     dim: 2
     family: bay
@@ -742,7 +742,7 @@ layouts:
       - {center: [23.383, 17.585], radius: 1.5}
       - {center: [23.207, 16.095], radius: 1.5}
     oracle: {waypoints: [[41.435, 21.494], [28.0, 35.0], [25.375, 36.0], [18.125, 36.625], [15.75, 35.5], [14.625, 34.125], [14.0, 31.875], [14.375, 29.75], [18.129, 24.247]], planned_length: 44.6952, driven_length: 44.1767, optimal_time: 14.7256, step_limit: 89, oracle_steps: 50, min_clearance: 3.0988, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3252, average_visibility: 6.6873, dispersion: 1.6333, characteristic_dimension: 10.3308, tortuosity: 1.9045, score: 0.3451}
+    metrics: {closest_obstacle: 3.3252, average_visibility: 6.6873, dispersion: 1.6333, characteristic_dimension: 10.3308, tortuosity: 1.9045, trap_depth: 3.6937, score: 0.3755}
   - name: bay-easy-024
     dim: 2
     family: bay
@@ -773,7 +773,7 @@ layouts:
       - {center: [21.455, 19.59], radius: 1.5}
       - {center: [21.383, 18.092], radius: 1.5}
     oracle: {waypoints: [[41.224, 24.648], [24.25, 37.625], [20.125, 38.125], [14.5, 38.125], [12.625, 37.0], [11.625, 35.625], [11.125, 32.875], [12.0, 30.5], [15.749, 25.871]], planned_length: 46.3162, driven_length: 45.367, optimal_time: 15.1223, step_limit: 91, oracle_steps: 51, min_clearance: 3.1638, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2639, average_visibility: 6.6958, dispersion: 1.5508, characteristic_dimension: 10.266, tortuosity: 1.816, score: 0.3411}
+    metrics: {closest_obstacle: 3.2639, average_visibility: 6.6958, dispersion: 1.5508, characteristic_dimension: 10.266, tortuosity: 1.816, trap_depth: 3.6063, score: 0.3701}
   - name: bay-easy-025
     dim: 2
     family: bay
@@ -804,7 +804,7 @@ layouts:
       - {center: [21.186, 30.101], radius: 1.5}
       - {center: [19.875, 30.831], radius: 1.5}
     oracle: {waypoints: [[16.703, 9.711], [14.875, 30.625], [15.125, 32.5], [18.875, 39.25], [20.0, 40.25], [22.375, 41.125], [24.25, 40.875], [26.5, 39.5], [29.347, 32.426]], planned_length: 46.7972, driven_length: 46.2444, optimal_time: 15.4148, step_limit: 93, oracle_steps: 53, min_clearance: 3.1508, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2196, average_visibility: 6.7051, dispersion: 1.4603, characteristic_dimension: 10.2227, tortuosity: 1.8001, score: 0.34}
+    metrics: {closest_obstacle: 3.2196, average_visibility: 6.7051, dispersion: 1.4603, characteristic_dimension: 10.2227, tortuosity: 1.8001, trap_depth: 2.6681, score: 0.3468}
   - name: bay-easy-026
     dim: 2
     family: bay
@@ -835,7 +835,7 @@ layouts:
       - {center: [26.722, 22.985], radius: 1.5}
       - {center: [28.173, 22.605], radius: 1.5}
     oracle: {waypoints: [[24.993, 40.061], [9.875, 29.75], [8.875, 27.875], [7.125, 21.125], [7.375, 19.0], [8.375, 17.25], [9.875, 16.125], [12.625, 15.625], [19.398, 18.701]], planned_length: 43.6617, driven_length: 43.2239, optimal_time: 14.408, step_limit: 87, oracle_steps: 51, min_clearance: 3.2522, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.232, average_visibility: 6.6765, dispersion: 1.6364, characteristic_dimension: 10.2343, tortuosity: 1.9774, score: 0.3545}
+    metrics: {closest_obstacle: 3.232, average_visibility: 6.6765, dispersion: 1.6364, characteristic_dimension: 10.2343, tortuosity: 1.9774, trap_depth: 3.2865, score: 0.3737}
   - name: bay-easy-027
     dim: 2
     family: bay
@@ -866,7 +866,7 @@ layouts:
       - {center: [26.948, 36.709], radius: 1.5}
       - {center: [26.72, 38.192], radius: 1.5}
     oracle: {waypoints: [[10.557, 28.122], [23.75, 42.25], [26.375, 43.25], [32.375, 44.125], [34.25, 43.875], [36.0, 42.875], [37.125, 41.375], [37.625, 38.5], [36.875, 36.375], [33.789, 31.689]], planned_length: 44.7673, driven_length: 44.579, optimal_time: 14.8597, step_limit: 90, oracle_steps: 50, min_clearance: 3.3041, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2993, average_visibility: 6.6775, dispersion: 2.0884, characteristic_dimension: 9.4018, tortuosity: 1.9046, score: 0.3746}
+    metrics: {closest_obstacle: 3.2993, average_visibility: 6.6775, dispersion: 2.0884, characteristic_dimension: 9.4018, tortuosity: 1.9046, trap_depth: 3.5349, score: 0.3963}
   - name: bay-easy-028
     dim: 2
     family: bay
@@ -897,7 +897,7 @@ layouts:
       - {center: [20.862, 24.592], radius: 1.5}
       - {center: [19.376, 24.392], radius: 1.5}
     oracle: {waypoints: [[29.03, 8.905], [15.125, 21.75], [14.5, 23.25], [13.625, 31.125], [14.5, 33.25], [16.0, 34.625], [18.125, 35.375], [19.625, 35.25], [26.007, 31.34]], planned_length: 44.0546, driven_length: 43.9148, optimal_time: 14.6383, step_limit: 88, oracle_steps: 51, min_clearance: 3.0608, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2383, average_visibility: 6.6754, dispersion: 1.6742, characteristic_dimension: 10.2815, tortuosity: 1.9461, score: 0.3528}
+    metrics: {closest_obstacle: 3.2383, average_visibility: 6.6754, dispersion: 1.6742, characteristic_dimension: 10.2815, tortuosity: 1.9461, trap_depth: 3.6967, score: 0.382}
   - name: bay-easy-029
     dim: 2
     family: bay
@@ -928,7 +928,7 @@ layouts:
       - {center: [20.032, 21.37], radius: 1.5}
       - {center: [19.001, 20.28], radius: 1.5}
     oracle: {waypoints: [[36.755, 13.818], [17.5, 15.5], [15.375, 16.75], [10.375, 21.75], [9.625, 23.875], [9.875, 26.0], [10.875, 27.75], [15.125, 29.875], [19.793, 29.852]], planned_length: 44.6932, driven_length: 44.2644, optimal_time: 14.7548, step_limit: 89, oracle_steps: 50, min_clearance: 3.1316, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1791, average_visibility: 6.6912, dispersion: 1.6222, characteristic_dimension: 10.189, tortuosity: 1.9148, score: 0.3532}
+    metrics: {closest_obstacle: 3.1791, average_visibility: 6.6912, dispersion: 1.6222, characteristic_dimension: 10.189, tortuosity: 1.9148, trap_depth: 3.7278, score: 0.3831}
   - name: bay-easy-030
     dim: 2
     family: bay
@@ -959,7 +959,7 @@ layouts:
       - {center: [26.12, 19.767], radius: 1.5}
       - {center: [26.832, 18.447], radius: 1.5}
     oracle: {waypoints: [[39.931, 34.033], [19.125, 36.625], [16.0, 35.375], [11.0, 32.5], [9.625, 30.25], [9.625, 27.375], [10.625, 25.5], [16.125, 22.125], [17.991, 22.2]], planned_length: 46.0575, driven_length: 45.0734, optimal_time: 15.0245, step_limit: 91, oracle_steps: 52, min_clearance: 3.3043, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3043, average_visibility: 6.7078, dispersion: 1.6022, characteristic_dimension: 10.3071, tortuosity: 1.8477, score: 0.3417}
+    metrics: {closest_obstacle: 3.3043, average_visibility: 6.7078, dispersion: 1.6022, characteristic_dimension: 10.3071, tortuosity: 1.8477, trap_depth: 2.6787, score: 0.3485}
   - name: bay-easy-031
     dim: 2
     family: bay
@@ -990,7 +990,7 @@ layouts:
       - {center: [24.721, 27.105], radius: 1.5}
       - {center: [23.221, 27.071], radius: 1.5}
     oracle: {waypoints: [[31.161, 7.532], [18.5, 25.375], [18.25, 27.625], [18.125, 33.75], [19.125, 36.125], [21.0, 37.625], [23.125, 38.125], [25.25, 37.625], [30.585, 33.238]], planned_length: 46.52, driven_length: 46.4787, optimal_time: 15.4929, step_limit: 93, oracle_steps: 52, min_clearance: 3.2308, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3331, average_visibility: 6.7003, dispersion: 1.5426, characteristic_dimension: 10.3369, tortuosity: 1.8092, score: 0.3365}
+    metrics: {closest_obstacle: 3.3331, average_visibility: 6.7003, dispersion: 1.5426, characteristic_dimension: 10.3369, tortuosity: 1.8092, trap_depth: 3.6228, score: 0.3667}
   - name: bay-easy-032
     dim: 2
     family: bay
@@ -1021,7 +1021,7 @@ layouts:
       - {center: [36.495, 24.298], radius: 1.5}
       - {center: [37.99, 24.166], radius: 1.5}
     oracle: {waypoints: [[32.147, 43.287], [18.625, 27.875], [18.0, 25.375], [17.625, 18.375], [18.5, 16.5], [20.625, 14.875], [23.625, 14.625], [29.992, 18.848]], planned_length: 45.4848, driven_length: 44.6841, optimal_time: 14.8947, step_limit: 90, oracle_steps: 51, min_clearance: 3.116, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.18, average_visibility: 6.6857, dispersion: 1.5956, characteristic_dimension: 10.2388, tortuosity: 1.854, score: 0.3483}
+    metrics: {closest_obstacle: 3.18, average_visibility: 6.6857, dispersion: 1.5956, characteristic_dimension: 10.2388, tortuosity: 1.854, trap_depth: 3.6606, score: 0.3774}
   - name: bay-easy-033
     dim: 2
     family: bay
@@ -1052,7 +1052,7 @@ layouts:
       - {center: [13.548, 22.2], radius: 1.5}
       - {center: [12.051, 22.102], radius: 1.5}
     oracle: {waypoints: [[20.631, 5.86], [7.625, 19.75], [7.0, 22.375], [6.75, 29.125], [7.75, 31.25], [9.5, 32.625], [11.375, 33.125], [13.125, 32.875], [19.143, 28.58]], planned_length: 44.1575, driven_length: 44.1084, optimal_time: 14.7028, step_limit: 89, oracle_steps: 52, min_clearance: 3.226, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2469, average_visibility: 6.672, dispersion: 2.0562, characteristic_dimension: 10.159, tortuosity: 1.9394, score: 0.364}
+    metrics: {closest_obstacle: 3.2469, average_visibility: 6.672, dispersion: 2.0562, characteristic_dimension: 10.159, tortuosity: 1.9394, trap_depth: 3.5518, score: 0.3879}
   - name: bay-easy-034
     dim: 2
     family: bay
@@ -1083,7 +1083,7 @@ layouts:
       - {center: [24.098, 27.618], radius: 1.5}
       - {center: [22.626, 27.905], radius: 1.5}
     oracle: {waypoints: [[26.36, 7.883], [41.625, 22.375], [42.375, 24.875], [43.5, 31.375], [42.625, 33.75], [41.0, 35.25], [37.75, 35.875], [31.136, 32.357]], planned_length: 45.7987, driven_length: 44.8556, optimal_time: 14.9519, step_limit: 90, oracle_steps: 51, min_clearance: 3.1834, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2238, average_visibility: 6.6878, dispersion: 1.7405, characteristic_dimension: 10.0038, tortuosity: 1.8367, score: 0.3535}
+    metrics: {closest_obstacle: 3.2238, average_visibility: 6.6878, dispersion: 1.7405, characteristic_dimension: 10.0038, tortuosity: 1.8367, trap_depth: 3.5192, score: 0.3784}
   - name: bay-easy-035
     dim: 2
     family: bay
@@ -1114,7 +1114,7 @@ layouts:
       - {center: [33.922, 24.223], radius: 1.5}
       - {center: [35.37, 24.614], radius: 1.5}
     oracle: {waypoints: [[22.944, 41.866], [39.625, 27.25], [41.875, 19.625], [41.375, 16.5], [40.25, 15.0], [37.75, 13.875], [34.625, 14.375], [29.694, 16.866]], planned_length: 46.5989, driven_length: 46.5414, optimal_time: 15.5138, step_limit: 94, oracle_steps: 54, min_clearance: 3.2113, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2522, average_visibility: 6.6968, dispersion: 1.5106, characteristic_dimension: 10.2937, tortuosity: 1.7995, score: 0.339}
+    metrics: {closest_obstacle: 3.2522, average_visibility: 6.6968, dispersion: 1.5106, characteristic_dimension: 10.2937, tortuosity: 1.7995, trap_depth: 3.4689, score: 0.3651}
   - name: bay-easy-036
     dim: 2
     family: bay
@@ -1145,7 +1145,7 @@ layouts:
       - {center: [18.09, 26.53], radius: 1.5}
       - {center: [16.595, 26.649], radius: 1.5}
     oracle: {waypoints: [[22.635, 8.078], [35.875, 22.875], [36.5, 24.75], [36.875, 32.75], [36.0, 34.5], [34.375, 35.875], [31.625, 36.5], [29.25, 35.625], [24.548, 32.033]], planned_length: 45.1944, driven_length: 44.2861, optimal_time: 14.762, step_limit: 89, oracle_steps: 51, min_clearance: 3.0025, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2849, average_visibility: 6.6918, dispersion: 1.6154, characteristic_dimension: 10.2878, tortuosity: 1.8806, score: 0.3454}
+    metrics: {closest_obstacle: 3.2849, average_visibility: 6.6918, dispersion: 1.6154, characteristic_dimension: 10.2878, tortuosity: 1.8806, trap_depth: 3.5552, score: 0.3725}
   - name: bay-easy-037
     dim: 2
     family: bay
@@ -1176,7 +1176,7 @@ layouts:
       - {center: [18.186, 28.827], radius: 1.5}
       - {center: [16.849, 29.506], radius: 1.5}
     oracle: {waypoints: [[16.257, 11.766], [33.125, 18.625], [34.5, 20.125], [37.875, 27.25], [37.75, 29.5], [37.0, 31.0], [35.0, 32.625], [32.875, 33.125], [26.252, 31.463]], planned_length: 43.6468, driven_length: 43.3905, optimal_time: 14.4635, step_limit: 87, oracle_steps: 49, min_clearance: 3.0915, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.311, average_visibility: 6.6742, dispersion: 1.6818, characteristic_dimension: 10.3147, tortuosity: 1.9761, score: 0.3513}
+    metrics: {closest_obstacle: 3.311, average_visibility: 6.6742, dispersion: 1.6818, characteristic_dimension: 10.3147, tortuosity: 1.9761, trap_depth: 2.9438, score: 0.3628}
   - name: bay-easy-038
     dim: 2
     family: bay
@@ -1207,7 +1207,7 @@ layouts:
       - {center: [33.436, 25.75], radius: 1.5}
       - {center: [34.897, 26.09], radius: 1.5}
     oracle: {waypoints: [[23.513, 41.935], [39.0, 29.0], [40.375, 24.625], [41.25, 19.875], [40.625, 17.75], [38.75, 15.875], [36.5, 15.25], [34.25, 15.625], [28.951, 18.548]], planned_length: 45.1288, driven_length: 44.1127, optimal_time: 14.7042, step_limit: 89, oracle_steps: 50, min_clearance: 3.29, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2868, average_visibility: 6.6894, dispersion: 1.5824, characteristic_dimension: 10.2996, tortuosity: 1.8795, score: 0.3443}
+    metrics: {closest_obstacle: 3.2868, average_visibility: 6.6894, dispersion: 1.5824, characteristic_dimension: 10.2996, tortuosity: 1.8795, trap_depth: 3.3913, score: 0.3677}
   - name: bay-easy-039
     dim: 2
     family: bay
@@ -1238,7 +1238,7 @@ layouts:
       - {center: [26.155, 16.892], radius: 1.5}
       - {center: [26.762, 15.52], radius: 1.5}
     oracle: {waypoints: [[40.095, 29.62], [20.375, 34.25], [16.625, 32.875], [11.75, 30.5], [10.375, 28.125], [10.375, 25.5], [11.25, 23.75], [17.625, 19.875], [18.241, 19.952]], planned_length: 45.0801, driven_length: 44.7013, optimal_time: 14.9004, step_limit: 90, oracle_steps: 52, min_clearance: 3.2279, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1709, average_visibility: 6.6824, dispersion: 1.6044, characteristic_dimension: 10.2099, tortuosity: 1.8864, score: 0.3513}
+    metrics: {closest_obstacle: 3.1709, average_visibility: 6.6824, dispersion: 1.6044, characteristic_dimension: 10.2099, tortuosity: 1.8864, trap_depth: 2.9113, score: 0.3621}
   - name: bay-easy-040
     dim: 2
     family: bay
@@ -1269,7 +1269,7 @@ layouts:
       - {center: [24.767, 27.962], radius: 1.5}
       - {center: [24.259, 29.374], radius: 1.5}
     oracle: {waypoints: [[11.615, 16.852], [20.75, 33.0], [23.125, 34.25], [29.875, 36.5], [32.25, 35.875], [34.375, 33.75], [34.875, 30.75], [32.445, 24.349]], planned_length: 43.701, driven_length: 43.3078, optimal_time: 14.4359, step_limit: 87, oracle_steps: 49, min_clearance: 3.165, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.295, average_visibility: 6.6694, dispersion: 1.6364, characteristic_dimension: 10.3213, tortuosity: 1.974, score: 0.3506}
+    metrics: {closest_obstacle: 3.295, average_visibility: 6.6694, dispersion: 1.6364, characteristic_dimension: 10.3213, tortuosity: 1.974, trap_depth: 3.1966, score: 0.3683}
   - name: bay-easy-041
     dim: 2
     family: bay
@@ -1300,7 +1300,7 @@ layouts:
       - {center: [20.134, 30.001], radius: 1.5}
       - {center: [18.837, 30.755], radius: 1.5}
     oracle: {waypoints: [[15.473, 10.048], [13.875, 31.375], [14.625, 33.5], [17.875, 39.0], [19.5, 40.375], [22.125, 41.0], [24.625, 40.125], [28.375, 34.875], [28.337, 32.172]], planned_length: 46.6595, driven_length: 46.0591, optimal_time: 15.353, step_limit: 93, oracle_steps: 54, min_clearance: 3.2785, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1886, average_visibility: 6.7156, dispersion: 1.5426, characteristic_dimension: 10.2337, tortuosity: 1.8232, score: 0.3441}
+    metrics: {closest_obstacle: 3.1886, average_visibility: 6.7156, dispersion: 1.5426, characteristic_dimension: 10.2337, tortuosity: 1.8232, trap_depth: 3.1291, score: 0.3612}
   - name: bay-easy-042
     dim: 2
     family: bay
@@ -1331,7 +1331,7 @@ layouts:
       - {center: [27.151, 29.152], radius: 1.5}
       - {center: [27.34, 30.64], radius: 1.5}
     oracle: {waypoints: [[9.327, 25.36], [23.0, 11.375], [26.625, 10.5], [32.5, 10.125], [35.0, 11.5], [36.25, 13.75], [36.375, 15.625], [35.25, 18.25], [32.351, 22.446]], planned_length: 44.4367, driven_length: 43.5848, optimal_time: 14.5283, step_limit: 88, oracle_steps: 51, min_clearance: 3.2882, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.301, average_visibility: 6.6801, dispersion: 1.6648, characteristic_dimension: 10.3075, tortuosity: 1.9147, score: 0.348}
+    metrics: {closest_obstacle: 3.301, average_visibility: 6.6801, dispersion: 1.6648, characteristic_dimension: 10.3075, tortuosity: 1.9147, trap_depth: 3.5509, score: 0.3745}
   - name: bay-easy-043
     dim: 2
     family: bay
@@ -1362,7 +1362,7 @@ layouts:
       - {center: [20.815, 18.275], radius: 1.5}
       - {center: [20.193, 16.91], radius: 1.5}
     oracle: {waypoints: [[40.35, 15.973], [20.375, 11.875], [19.125, 12.0], [11.75, 15.375], [10.0, 17.75], [9.75, 20.125], [11.0, 22.75], [17.375, 26.125], [17.841, 26.222]], planned_length: 45.6927, driven_length: 44.599, optimal_time: 14.8663, step_limit: 90, oracle_steps: 51, min_clearance: 3.118, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.211, average_visibility: 6.6909, dispersion: 1.5652, characteristic_dimension: 10.2277, tortuosity: 1.8475, score: 0.3461}
+    metrics: {closest_obstacle: 3.211, average_visibility: 6.6909, dispersion: 1.5652, characteristic_dimension: 10.2277, tortuosity: 1.8475, trap_depth: 2.9466, score: 0.3586}
   - name: bay-easy-044
     dim: 2
     family: bay
@@ -1393,7 +1393,7 @@ layouts:
       - {center: [24.381, 17.815], radius: 1.5}
       - {center: [24.182, 16.329], radius: 1.5}
     oracle: {waypoints: [[41.638, 21.558], [29.5, 35.0], [26.625, 36.25], [19.125, 36.875], [16.875, 35.75], [15.625, 34.0], [15.25, 31.375], [16.125, 29.125], [19.23, 24.559]], planned_length: 44.0259, driven_length: 44.0027, optimal_time: 14.6676, step_limit: 89, oracle_steps: 50, min_clearance: 3.0092, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2756, average_visibility: 6.6802, dispersion: 1.6854, characteristic_dimension: 10.2875, tortuosity: 1.9474, score: 0.3515}
+    metrics: {closest_obstacle: 3.2756, average_visibility: 6.6802, dispersion: 1.6854, characteristic_dimension: 10.2875, tortuosity: 1.9474, trap_depth: 3.5898, score: 0.3784}
   - name: bay-easy-045
     dim: 2
     family: bay
@@ -1424,7 +1424,7 @@ layouts:
       - {center: [21.023, 23.626], radius: 1.5}
       - {center: [19.655, 23.01], radius: 1.5}
     oracle: {waypoints: [[33.738, 9.985], [17.0, 18.75], [15.375, 20.375], [12.25, 27.625], [12.375, 29.875], [13.375, 31.75], [14.75, 32.875], [17.375, 33.5], [24.034, 31.559]], planned_length: 44.8765, driven_length: 44.8115, optimal_time: 14.9372, step_limit: 90, oracle_steps: 52, min_clearance: 3.071, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3398, average_visibility: 6.6876, dispersion: 1.6022, characteristic_dimension: 10.3804, tortuosity: 1.897, score: 0.3425}
+    metrics: {closest_obstacle: 3.3398, average_visibility: 6.6876, dispersion: 1.6022, characteristic_dimension: 10.3804, tortuosity: 1.897, trap_depth: 3.0823, score: 0.3588}
   - name: bay-easy-046
     dim: 2
     family: bay
@@ -1455,7 +1455,7 @@ layouts:
       - {center: [30.84, 27.801], radius: 1.5}
       - {center: [31.848, 28.912], radius: 1.5}
     oracle: {waypoints: [[12.09, 36.725], [33.125, 33.75], [35.25, 32.625], [40.25, 28.0], [41.25, 25.625], [41.125, 23.5], [40.0, 21.5], [35.375, 19.375], [31.247, 19.326]], planned_length: 46.6782, driven_length: 46.0061, optimal_time: 15.3354, step_limit: 93, oracle_steps: 53, min_clearance: 3.2256, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1185, average_visibility: 6.7108, dispersion: 1.5426, characteristic_dimension: 10.124, tortuosity: 1.8037, score: 0.3476}
+    metrics: {closest_obstacle: 3.1185, average_visibility: 6.7108, dispersion: 1.5426, characteristic_dimension: 10.124, tortuosity: 1.8037, trap_depth: 3.8206, score: 0.3806}
   - name: bay-easy-047
     dim: 2
     family: bay
@@ -1486,7 +1486,7 @@ layouts:
       - {center: [19.409, 22.101], radius: 1.5}
       - {center: [18.35, 21.039], radius: 1.5}
     oracle: {waypoints: [[36.978, 13.06], [16.5, 16.375], [14.25, 18.125], [9.625, 23.0], [9.125, 25.875], [10.25, 28.5], [14.625, 30.625], [19.396, 30.586]], planned_length: 45.7239, driven_length: 44.9538, optimal_time: 14.9846, step_limit: 90, oracle_steps: 51, min_clearance: 3.1177, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0842, average_visibility: 6.692, dispersion: 1.5652, characteristic_dimension: 10.0922, tortuosity: 1.8418, score: 0.3528}
+    metrics: {closest_obstacle: 3.0842, average_visibility: 6.692, dispersion: 1.5652, characteristic_dimension: 10.0922, tortuosity: 1.8418, trap_depth: 3.6517, score: 0.3809}
   - name: bay-easy-048
     dim: 2
     family: bay
@@ -1517,7 +1517,7 @@ layouts:
       - {center: [22.182, 30.497], radius: 1.5}
       - {center: [21.231, 31.657], radius: 1.5}
     oracle: {waypoints: [[12.414, 14.731], [32.5, 15.375], [35.25, 17.25], [39.5, 21.0], [40.25, 22.625], [40.375, 23.625], [39.5, 26.75], [34.875, 29.625], [30.626, 29.661]], planned_length: 44.8302, driven_length: 44.1754, optimal_time: 14.7251, step_limit: 89, oracle_steps: 52, min_clearance: 3.2746, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1287, average_visibility: 6.6892, dispersion: 1.6243, characteristic_dimension: 10.1711, tortuosity: 1.9037, score: 0.3548}
+    metrics: {closest_obstacle: 3.1287, average_visibility: 6.6892, dispersion: 1.6243, characteristic_dimension: 10.1711, tortuosity: 1.9037, trap_depth: 3.819, score: 0.3866}
   - name: bay-easy-049
     dim: 2
     family: bay
@@ -1548,4 +1548,4 @@ layouts:
       - {center: [29.45, 20.521], radius: 1.5}
       - {center: [30.592, 19.548], radius: 1.5}
     oracle: {waypoints: [[35.579, 36.977], [35.375, 18.0], [33.875, 15.75], [29.375, 10.75], [27.25, 10.0], [24.75, 10.375], [23.5, 11.125], [20.875, 15.375], [20.992, 19.841]], planned_length: 44.1111, driven_length: 43.4978, optimal_time: 14.4993, step_limit: 87, oracle_steps: 51, min_clearance: 3.1587, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2521, average_visibility: 6.6826, dispersion: 1.6742, characteristic_dimension: 10.2975, tortuosity: 1.9602, score: 0.3525}
+    metrics: {closest_obstacle: 3.2521, average_visibility: 6.6826, dispersion: 1.6742, characteristic_dimension: 10.2975, tortuosity: 1.9602, trap_depth: 3.6798, score: 0.3814}

@@ -48,7 +48,7 @@ layouts:
       - {center: [12.302, 29.435], radius: 1.5}
       - {center: [10.908, 29.922], radius: 1.5}
     oracle: {waypoints: [[20.012, 8.995], [6.125, 28.375], [6.125, 31.5], [7.125, 33.25], [18.875, 41.375], [25.25, 42.875], [27.25, 42.0], [28.625, 40.5], [29.25, 38.75], [27.625, 30.625], [27.52, 30.471]], planned_length: 64.3655, driven_length: 63.9642, optimal_time: 21.3214, step_limit: 128, oracle_steps: 73, min_clearance: 3.1502, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0799, average_visibility: 6.6719, dispersion: 1.9459, characteristic_dimension: 8.0475, tortuosity: 2.8292, score: 0.4381}
+    metrics: {closest_obstacle: 3.0799, average_visibility: 6.6719, dispersion: 1.9459, characteristic_dimension: 8.0475, tortuosity: 2.8292, trap_depth: 10.1062, score: 0.5318}
   - name: bay-hard-001
     dim: 2
     family: bay
@@ -98,7 +98,7 @@ layouts:
       - {center: [15.044, 35.015], radius: 1.5}
       - {center: [13.835, 35.861], radius: 1.5}
     oracle: {waypoints: [[15.17, 10.737], [41.0, 13.375], [43.375, 15.25], [44.25, 17.625], [42.625, 35.375], [41.625, 37.0], [40.25, 38.125], [37.375, 38.625], [35.0, 37.75], [29.974, 31.89]], planned_length: 66.1995, driven_length: 66.1199, optimal_time: 22.04, step_limit: 133, oracle_steps: 76, min_clearance: 3.3553, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2933, average_visibility: 6.6672, dispersion: 2.1579, characteristic_dimension: 8.1249, tortuosity: 2.564, score: 0.4271}
+    metrics: {closest_obstacle: 3.2933, average_visibility: 6.6672, dispersion: 2.1579, characteristic_dimension: 8.1249, tortuosity: 2.564, trap_depth: 10.3338, score: 0.5225}
   - name: bay-hard-002
     dim: 2
     family: bay
@@ -148,7 +148,7 @@ layouts:
       - {center: [27.342, 9.129], radius: 1.5}
       - {center: [27.797, 7.725], radius: 1.5}
     oracle: {waypoints: [[38.941, 27.634], [19.75, 42.0], [17.25, 42.125], [15.25, 41.25], [6.875, 30.125], [4.875, 24.375], [5.125, 22.5], [6.5, 20.25], [8.75, 19.125], [17.308, 20.618]], planned_length: 64.4028, driven_length: 63.8926, optimal_time: 21.2975, step_limit: 128, oracle_steps: 75, min_clearance: 3.3688, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1022, average_visibility: 6.6476, dispersion: 2.0849, characteristic_dimension: 8.0948, tortuosity: 2.8319, score: 0.4407}
+    metrics: {closest_obstacle: 3.1022, average_visibility: 6.6476, dispersion: 2.0849, characteristic_dimension: 8.0948, tortuosity: 2.8319, trap_depth: 10.2255, score: 0.5339}
   - name: bay-hard-003
     dim: 2
     family: bay
@@ -198,7 +198,7 @@ layouts:
       - {center: [32.851, 13.254], radius: 1.5}
       - {center: [33.814, 12.136], radius: 1.5}
     oracle: {waypoints: [[37.666, 35.906], [38.625, 10.75], [37.5, 8.75], [35.375, 7.375], [17.625, 6.875], [16.0, 7.375], [14.25, 8.75], [13.25, 11.125], [13.375, 13.25], [14.375, 15.125], [19.154, 19.967]], planned_length: 65.3166, driven_length: 65.3629, optimal_time: 21.7876, step_limit: 131, oracle_steps: 73, min_clearance: 3.3605, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2553, average_visibility: 6.6729, dispersion: 1.8783, characteristic_dimension: 8.0831, tortuosity: 2.6738, score: 0.4253}
+    metrics: {closest_obstacle: 3.2553, average_visibility: 6.6729, dispersion: 1.8783, characteristic_dimension: 8.0831, tortuosity: 2.6738, trap_depth: 10.8188, score: 0.521}
   - name: bay-hard-004
     dim: 2
     family: bay
@@ -248,7 +248,7 @@ layouts:
       - {center: [35.443, 34.438], radius: 1.5}
       - {center: [36.447, 35.52], radius: 1.5}
     oracle: {waypoints: [[13.108, 36.04], [10.375, 12.25], [11.125, 10.125], [11.625, 9.5], [12.0, 9.125], [13.0, 8.375], [15.625, 7.75], [32.25, 7.125], [34.0, 8.0], [35.375, 9.625], [36.0, 12.125], [35.125, 14.75], [30.297, 20.079]], planned_length: 64.7358, driven_length: 64.5016, optimal_time: 21.5005, step_limit: 130, oracle_steps: 74, min_clearance: 3.4276, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2899, average_visibility: 6.6731, dispersion: 1.7385, characteristic_dimension: 8.0197, tortuosity: 2.7598, score: 0.424}
+    metrics: {closest_obstacle: 3.2899, average_visibility: 6.6731, dispersion: 1.7385, characteristic_dimension: 8.0197, tortuosity: 2.7598, trap_depth: 10.8098, score: 0.52}
   - name: bay-hard-005
     dim: 2
     family: bay
@@ -298,7 +298,7 @@ layouts:
       - {center: [27.488, 35.529], radius: 1.5}
       - {center: [27.727, 36.986], radius: 1.5}
     oracle: {waypoints: [[8.345, 24.457], [25.25, 41.375], [27.875, 42.0], [30.125, 41.375], [31.75, 40.0], [42.25, 27.75], [43.0, 24.875], [42.125, 22.375], [38.875, 20.25], [31.14, 20.719]], planned_length: 64.4651, driven_length: 64.3225, optimal_time: 21.4408, step_limit: 129, oracle_steps: 73, min_clearance: 3.44, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1291, average_visibility: 6.6712, dispersion: 1.722, characteristic_dimension: 8.1131, tortuosity: 2.7908, score: 0.4286}
+    metrics: {closest_obstacle: 3.1291, average_visibility: 6.6712, dispersion: 1.722, characteristic_dimension: 8.1131, tortuosity: 2.7908, trap_depth: 10.5463, score: 0.5238}
   - name: bay-hard-006
     dim: 2
     family: bay
@@ -348,7 +348,7 @@ layouts:
       - {center: [40.495, 20.736], radius: 1.5}
       - {center: [41.97, 20.682], radius: 1.5}
     oracle: {waypoints: [[27.204, 41.025], [46.125, 23.5], [47.0, 20.875], [46.375, 18.25], [34.5, 5.0], [31.875, 4.0], [29.125, 4.625], [26.375, 8.375], [26.261, 15.252]], planned_length: 66.2055, driven_length: 65.5373, optimal_time: 21.8458, step_limit: 132, oracle_steps: 75, min_clearance: 3.239, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0669, average_visibility: 6.5044, dispersion: 2.4586, characteristic_dimension: 6.5302, tortuosity: 2.5671, score: 0.4766}
+    metrics: {closest_obstacle: 3.0669, average_visibility: 6.5044, dispersion: 2.4586, characteristic_dimension: 6.5302, tortuosity: 2.5671, trap_depth: 10.6855, score: 0.5638}
   - name: bay-hard-007
     dim: 2
     family: bay
@@ -398,7 +398,7 @@ layouts:
       - {center: [7.177, 29.675], radius: 1.5}
       - {center: [5.714, 29.869], radius: 1.5}
     oracle: {waypoints: [[18.86, 11.148], [39.75, 22.0], [41.125, 24.0], [41.375, 26.625], [40.375, 28.875], [31.5, 42.75], [29.25, 43.875], [26.5, 43.75], [24.25, 42.25], [21.875, 34.625], [21.87, 33.773]], planned_length: 64.3482, driven_length: 64.5215, optimal_time: 21.5072, step_limit: 130, oracle_steps: 74, min_clearance: 3.4147, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1574, average_visibility: 6.6666, dispersion: 1.9459, characteristic_dimension: 8.1022, tortuosity: 2.8193, score: 0.4342}
+    metrics: {closest_obstacle: 3.1574, average_visibility: 6.6666, dispersion: 1.9459, characteristic_dimension: 8.1022, tortuosity: 2.8193, trap_depth: 10.6211, score: 0.5285}
   - name: bay-hard-008
     dim: 2
     family: bay
@@ -448,7 +448,7 @@ layouts:
       - {center: [11.912, 20.241], radius: 1.5}
       - {center: [10.568, 19.631], radius: 1.5}
     oracle: {waypoints: [[31.7, 10.574], [8.375, 15.125], [7.125, 16.0], [6.125, 17.25], [5.625, 20.5], [10.375, 37.25], [11.75, 38.75], [14.375, 39.75], [17.125, 39.125], [19.875, 35.5], [22.203, 31.5]], planned_length: 64.4324, driven_length: 64.4923, optimal_time: 21.4974, step_limit: 129, oracle_steps: 75, min_clearance: 3.2925, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1012, average_visibility: 6.6564, dispersion: 2.0541, characteristic_dimension: 8.0153, tortuosity: 2.8038, score: 0.4404}
+    metrics: {closest_obstacle: 3.1012, average_visibility: 6.6564, dispersion: 2.0541, characteristic_dimension: 8.0153, tortuosity: 2.8038, trap_depth: 9.8847, score: 0.5337}
   - name: bay-hard-009
     dim: 2
     family: bay
@@ -498,7 +498,7 @@ layouts:
       - {center: [23.945, 34.96], radius: 1.5}
       - {center: [23.782, 36.427], radius: 1.5}
     oracle: {waypoints: [[7.154, 18.982], [20.25, 40.0], [22.375, 41.25], [24.625, 41.375], [26.875, 40.375], [40.5, 31.25], [41.625, 29.25], [41.625, 26.375], [40.5, 24.375], [35.375, 21.625], [31.458, 21.685]], planned_length: 65.5416, driven_length: 65.4625, optimal_time: 21.8208, step_limit: 131, oracle_steps: 74, min_clearance: 3.4561, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2749, average_visibility: 6.6779, dispersion: 1.7273, characteristic_dimension: 8.1108, tortuosity: 2.6802, score: 0.4203}
+    metrics: {closest_obstacle: 3.2749, average_visibility: 6.6779, dispersion: 1.7273, characteristic_dimension: 8.1108, tortuosity: 2.6802, trap_depth: 10.6971, score: 0.5169}
   - name: bay-hard-010
     dim: 2
     family: bay
@@ -548,7 +548,7 @@ layouts:
       - {center: [44.191, 23.297], radius: 1.5}
       - {center: [45.662, 23.165], radius: 1.5}
     oracle: {waypoints: [[31.86, 42.671], [11.25, 29.5], [10.0, 27.5], [9.875, 25.0], [10.75, 23.0], [19.875, 9.75], [21.375, 8.625], [24.25, 8.125], [26.375, 8.875], [29.625, 13.375], [29.685, 18.583]], planned_length: 65.3978, driven_length: 64.7721, optimal_time: 21.5907, step_limit: 130, oracle_steps: 75, min_clearance: 3.4558, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1699, average_visibility: 6.6796, dispersion: 1.7338, characteristic_dimension: 8.1231, tortuosity: 2.704, score: 0.4247}
+    metrics: {closest_obstacle: 3.1699, average_visibility: 6.6796, dispersion: 1.7338, characteristic_dimension: 8.1231, tortuosity: 2.704, trap_depth: 10.7274, score: 0.5206}
   - name: bay-hard-011
     dim: 2
     family: bay
@@ -598,7 +598,7 @@ layouts:
       - {center: [8.954, 27.797], radius: 1.5}
       - {center: [7.488, 27.967], radius: 1.5}
     oracle: {waypoints: [[20.873, 8.815], [3.125, 25.5], [2.5, 27.5], [2.875, 30.0], [4.5, 32.0], [15.75, 42.75], [18.375, 43.75], [20.75, 43.375], [22.25, 42.375], [23.875, 39.125], [23.575, 32.143]], planned_length: 64.7583, driven_length: 64.9793, optimal_time: 21.6598, step_limit: 130, oracle_steps: 74, min_clearance: 3.4007, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2109, average_visibility: 6.512, dispersion: 2.3678, characteristic_dimension: 5.9882, tortuosity: 2.7576, score: 0.4841}
+    metrics: {closest_obstacle: 3.2109, average_visibility: 6.512, dispersion: 2.3678, characteristic_dimension: 5.9882, tortuosity: 2.7576, trap_depth: 10.4773, score: 0.5701}
   - name: bay-hard-012
     dim: 2
     family: bay
@@ -648,7 +648,7 @@ layouts:
       - {center: [38.876, 29.515], radius: 1.5}
       - {center: [40.184, 30.199], radius: 1.5}
     oracle: {waypoints: [[17.421, 40.276], [42.75, 34.5], [44.0, 33.5], [45.125, 31.0], [41.5, 13.0], [39.5, 10.625], [37.75, 10.0], [35.5, 10.125], [33.5, 11.25], [29.23, 17.699]], planned_length: 65.9287, driven_length: 65.383, optimal_time: 21.7943, step_limit: 131, oracle_steps: 75, min_clearance: 3.2643, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1871, average_visibility: 6.6439, dispersion: 2.1509, characteristic_dimension: 8.1205, tortuosity: 2.5876, score: 0.4322}
+    metrics: {closest_obstacle: 3.1871, average_visibility: 6.6439, dispersion: 2.1509, characteristic_dimension: 8.1205, tortuosity: 2.5876, trap_depth: 9.8213, score: 0.5268}
   - name: bay-hard-013
     dim: 2
     family: bay
@@ -698,7 +698,7 @@ layouts:
       - {center: [36.656, 28.327], radius: 1.5}
       - {center: [38.07, 28.75], radius: 1.5}
     oracle: {waypoints: [[18.278, 40.843], [3.875, 22.125], [3.375, 19.5], [4.25, 17.0], [15.375, 8.125], [21.75, 6.25], [23.875, 6.875], [25.5, 8.375], [26.375, 11.625], [24.937, 18.563]], planned_length: 64.6929, driven_length: 64.5806, optimal_time: 21.5269, step_limit: 130, oracle_steps: 74, min_clearance: 3.161, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1843, average_visibility: 6.5845, dispersion: 2.2846, characteristic_dimension: 6.8694, tortuosity: 2.782, score: 0.4655}
+    metrics: {closest_obstacle: 3.1843, average_visibility: 6.5845, dispersion: 2.2846, characteristic_dimension: 6.8694, tortuosity: 2.782, trap_depth: 10.4718, score: 0.5546}
   - name: bay-hard-014
     dim: 2
     family: bay
@@ -748,7 +748,7 @@ layouts:
       - {center: [16.706, 35.715], radius: 1.5}
       - {center: [15.76, 36.849], radius: 1.5}
     oracle: {waypoints: [[13.317, 14.629], [10.875, 38.0], [11.5, 39.5], [13.625, 41.375], [15.625, 41.875], [33.0, 41.625], [34.75, 40.625], [35.875, 39.125], [36.375, 37.125], [35.5, 34.0], [30.295, 28.788]], planned_length: 63.9588, driven_length: 63.8305, optimal_time: 21.2768, step_limit: 128, oracle_steps: 74, min_clearance: 3.4008, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.236, average_visibility: 6.6609, dispersion: 1.7821, characteristic_dimension: 8.124, tortuosity: 2.8931, score: 0.4288}
+    metrics: {closest_obstacle: 3.236, average_visibility: 6.6609, dispersion: 1.7821, characteristic_dimension: 8.124, tortuosity: 2.8931, trap_depth: 10.7487, score: 0.524}
   - name: bay-hard-015
     dim: 2
     family: bay
@@ -798,7 +798,7 @@ layouts:
       - {center: [31.156, 13.898], radius: 1.5}
       - {center: [31.893, 12.618], radius: 1.5}
     oracle: {waypoints: [[38.938, 34.559], [36.625, 11.0], [35.5, 9.125], [34.125, 8.125], [31.625, 7.625], [15.0, 10.5], [13.25, 11.5], [11.875, 13.375], [11.625, 16.5], [12.375, 18.125], [18.96, 23.058]], planned_length: 64.4735, driven_length: 64.8717, optimal_time: 21.6239, step_limit: 130, oracle_steps: 73, min_clearance: 3.5111, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2396, average_visibility: 6.6774, dispersion: 1.7683, characteristic_dimension: 8.1024, tortuosity: 2.7969, score: 0.4259}
+    metrics: {closest_obstacle: 3.2396, average_visibility: 6.6774, dispersion: 1.7683, characteristic_dimension: 8.1024, tortuosity: 2.7969, trap_depth: 10.0498, score: 0.5216}
   - name: bay-hard-016
     dim: 2
     family: bay
@@ -848,7 +848,7 @@ layouts:
       - {center: [14.51, 15.596], radius: 1.5}
       - {center: [13.523, 14.498], radius: 1.5}
     oracle: {waypoints: [[37.268, 13.992], [39.125, 38.75], [38.5, 40.25], [37.0, 41.75], [35.0, 42.5], [18.25, 43.125], [15.75, 42.25], [14.375, 40.75], [13.75, 39.25], [13.875, 36.5], [19.424, 30.036]], planned_length: 65.052, driven_length: 64.5669, optimal_time: 21.5223, step_limit: 130, oracle_steps: 74, min_clearance: 3.3577, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1824, average_visibility: 6.6755, dispersion: 1.8321, characteristic_dimension: 8.0408, tortuosity: 2.7109, score: 0.4285}
+    metrics: {closest_obstacle: 3.1824, average_visibility: 6.6755, dispersion: 1.8321, characteristic_dimension: 8.0408, tortuosity: 2.7109, trap_depth: 10.8579, score: 0.5237}
   - name: bay-hard-017
     dim: 2
     family: bay
@@ -898,7 +898,7 @@ layouts:
       - {center: [33.659, 13.834], radius: 1.5}
       - {center: [34.7, 12.787], radius: 1.5}
     oracle: {waypoints: [[36.866, 36.797], [11.625, 39.625], [9.5, 38.5], [8.125, 36.5], [6.375, 19.375], [6.625, 17.625], [8.5, 15.125], [10.75, 14.25], [13.375, 14.625], [19.517, 19.548]], planned_length: 65.2746, driven_length: 64.8894, optimal_time: 21.6298, step_limit: 130, oracle_steps: 76, min_clearance: 3.2602, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1892, average_visibility: 6.6724, dispersion: 1.9924, characteristic_dimension: 7.9999, tortuosity: 2.6681, score: 0.4319}
+    metrics: {closest_obstacle: 3.1892, average_visibility: 6.6724, dispersion: 1.9924, characteristic_dimension: 7.9999, tortuosity: 2.6681, trap_depth: 10.8323, score: 0.5266}
   - name: bay-hard-018
     dim: 2
     family: bay
@@ -948,7 +948,7 @@ layouts:
       - {center: [18.909, 36.507], radius: 1.5}
       - {center: [18.141, 37.769], radius: 1.5}
     oracle: {waypoints: [[10.988, 15.274], [13.25, 38.875], [14.5, 41.25], [16.875, 42.625], [19.375, 42.625], [35.5, 40.125], [37.0, 39.125], [37.75, 38.25], [38.5, 36.5], [38.375, 34.0], [37.25, 32.0], [31.323, 27.645]], planned_length: 64.9669, driven_length: 64.8007, optimal_time: 21.6002, step_limit: 130, oracle_steps: 73, min_clearance: 3.5337, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3372, average_visibility: 6.6803, dispersion: 1.7471, characteristic_dimension: 8.107, tortuosity: 2.7294, score: 0.4199}
+    metrics: {closest_obstacle: 3.3372, average_visibility: 6.6803, dispersion: 1.7471, characteristic_dimension: 8.107, tortuosity: 2.7294, trap_depth: 10.1849, score: 0.5166}
   - name: bay-hard-019
     dim: 2
     family: bay
@@ -998,7 +998,7 @@ layouts:
       - {center: [21.132, 13.965], radius: 1.5}
       - {center: [21.11, 12.489], radius: 1.5}
     oracle: {waypoints: [[39.58, 27.719], [24.5, 8.75], [21.875, 7.5], [19.5, 7.75], [17.25, 9.25], [6.0, 18.875], [4.875, 20.25], [4.25, 22.625], [4.875, 25.125], [8.375, 27.625], [15.339, 28.076]], planned_length: 65.1272, driven_length: 64.7334, optimal_time: 21.5778, step_limit: 130, oracle_steps: 74, min_clearance: 3.288, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0508, average_visibility: 6.6287, dispersion: 2.0305, characteristic_dimension: 7.7616, tortuosity: 2.6864, score: 0.444}
+    metrics: {closest_obstacle: 3.0508, average_visibility: 6.6287, dispersion: 2.0305, characteristic_dimension: 7.7616, tortuosity: 2.6864, trap_depth: 10.7539, score: 0.5366}
   - name: bay-hard-020
     dim: 2
     family: bay
@@ -1048,7 +1048,7 @@ layouts:
       - {center: [32.571, 37.645], radius: 1.5}
       - {center: [33.254, 38.953], radius: 1.5}
     oracle: {waypoints: [[10.559, 33.319], [14.375, 9.25], [15.5, 7.75], [18.125, 6.5], [20.875, 6.875], [36.0, 10.125], [38.0, 11.5], [39.125, 14.0], [38.625, 17.125], [36.875, 19.0], [31.398, 22.437]], planned_length: 64.7619, driven_length: 64.4906, optimal_time: 21.4969, step_limit: 129, oracle_steps: 74, min_clearance: 3.4368, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2685, average_visibility: 6.6744, dispersion: 1.8851, characteristic_dimension: 8.1188, tortuosity: 2.7547, score: 0.4265}
+    metrics: {closest_obstacle: 3.2685, average_visibility: 6.6744, dispersion: 1.8851, characteristic_dimension: 8.1188, tortuosity: 2.7547, trap_depth: 9.7507, score: 0.522}
   - name: bay-hard-021
     dim: 2
     family: bay
@@ -1098,7 +1098,7 @@ layouts:
       - {center: [16.157, 36.009], radius: 1.5}
       - {center: [15.104, 37.044], radius: 1.5}
     oracle: {waypoints: [[13.327, 13.119], [38.0, 10.375], [40.5, 11.5], [41.875, 13.5], [43.375, 32.0], [42.25, 34.25], [40.125, 35.625], [38.125, 35.875], [36.0, 35.25], [30.365, 30.461]], planned_length: 65.2267, driven_length: 65.3965, optimal_time: 21.7988, step_limit: 131, oracle_steps: 76, min_clearance: 3.3675, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2756, average_visibility: 6.6715, dispersion: 1.9084, characteristic_dimension: 8.0008, tortuosity: 2.683, score: 0.4271}
+    metrics: {closest_obstacle: 3.2756, average_visibility: 6.6715, dispersion: 1.9084, characteristic_dimension: 8.0008, tortuosity: 2.683, trap_depth: 10.7104, score: 0.5226}
   - name: bay-hard-022
     dim: 2
     family: bay
@@ -1148,7 +1148,7 @@ layouts:
       - {center: [35.111, 34.48], radius: 1.5}
       - {center: [36.08, 35.593], radius: 1.5}
     oracle: {waypoints: [[12.783, 35.324], [10.875, 11.0], [11.5, 9.5], [13.0, 8.0], [15.0, 7.25], [31.125, 6.875], [33.0, 7.125], [35.25, 8.75], [36.125, 10.375], [36.125, 13.375], [34.75, 15.625], [30.429, 19.963]], planned_length: 64.6828, driven_length: 64.0375, optimal_time: 21.3458, step_limit: 129, oracle_steps: 74, min_clearance: 3.358, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2421, average_visibility: 6.672, dispersion: 1.9385, characteristic_dimension: 8.0706, tortuosity: 2.7648, score: 0.43}
+    metrics: {closest_obstacle: 3.2421, average_visibility: 6.672, dispersion: 1.9385, characteristic_dimension: 8.0706, tortuosity: 2.7648, trap_depth: 10.7869, score: 0.525}
   - name: bay-hard-023
     dim: 2
     family: bay
@@ -1198,7 +1198,7 @@ layouts:
       - {center: [7.308, 30.287], radius: 1.5}
       - {center: [5.861, 30.582], radius: 1.5}
     oracle: {waypoints: [[17.529, 10.27], [39.25, 20.375], [40.875, 22.5], [41.125, 25.5], [32.75, 41.25], [31.125, 42.625], [28.5, 43.125], [26.0, 42.25], [22.5, 36.875], [22.249, 33.357]], planned_length: 64.8709, driven_length: 64.3827, optimal_time: 21.4609, step_limit: 129, oracle_steps: 74, min_clearance: 3.3992, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.126, average_visibility: 6.6718, dispersion: 1.7548, characteristic_dimension: 8.1485, tortuosity: 2.7529, score: 0.4279}
+    metrics: {closest_obstacle: 3.126, average_visibility: 6.6718, dispersion: 1.7548, characteristic_dimension: 8.1485, tortuosity: 2.7529, trap_depth: 10.556, score: 0.5232}
   - name: bay-hard-024
     dim: 2
     family: bay
@@ -1248,7 +1248,7 @@ layouts:
       - {center: [18.198, 14.8], radius: 1.5}
       - {center: [17.629, 13.438], radius: 1.5}
     oracle: {waypoints: [[40.017, 20.89], [33.875, 44.625], [33.0, 45.75], [30.375, 47.0], [28.25, 46.875], [12.25, 41.875], [10.5, 40.25], [9.75, 38.5], [9.875, 35.875], [11.5, 33.5], [18.061, 30.053]], planned_length: 64.9503, driven_length: 65.0975, optimal_time: 21.6992, step_limit: 131, oracle_steps: 75, min_clearance: 3.4201, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3172, average_visibility: 6.5148, dispersion: 2.3831, characteristic_dimension: 6.4556, tortuosity: 2.73, score: 0.4713}
+    metrics: {closest_obstacle: 3.3172, average_visibility: 6.5148, dispersion: 2.3831, characteristic_dimension: 6.4556, tortuosity: 2.73, trap_depth: 9.9161, score: 0.5594}
   - name: bay-hard-025
     dim: 2
     family: bay
@@ -1298,7 +1298,7 @@ layouts:
       - {center: [24.456, 12.82], radius: 1.5}
       - {center: [24.645, 11.356], radius: 1.5}
     oracle: {waypoints: [[41.574, 29.172], [23.5, 46.25], [21.75, 47.0], [19.125, 46.875], [17.0, 45.5], [5.625, 33.0], [5.0, 30.375], [5.875, 27.875], [9.0, 25.75], [16.709, 25.96]], planned_length: 65.6681, driven_length: 65.1111, optimal_time: 21.7037, step_limit: 131, oracle_steps: 75, min_clearance: 3.4424, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1425, average_visibility: 6.5278, dispersion: 2.4091, characteristic_dimension: 6.4036, tortuosity: 2.6192, score: 0.4757}
+    metrics: {closest_obstacle: 3.1425, average_visibility: 6.5278, dispersion: 2.4091, characteristic_dimension: 6.4036, tortuosity: 2.6192, trap_depth: 10.6191, score: 0.5631}
   - name: bay-hard-026
     dim: 2
     family: bay
@@ -1348,7 +1348,7 @@ layouts:
       - {center: [12.933, 33.685], radius: 1.5}
       - {center: [11.663, 34.438], radius: 1.5}
     oracle: {waypoints: [[15.532, 10.557], [40.5, 14.125], [42.625, 16.0], [43.375, 18.125], [43.125, 20.125], [40.375, 36.25], [39.0, 38.0], [36.625, 39.0], [34.5, 38.875], [32.75, 38.0], [28.057, 31.699]], planned_length: 65.4268, driven_length: 64.8876, optimal_time: 21.6292, step_limit: 130, oracle_steps: 75, min_clearance: 3.3426, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.273, average_visibility: 6.6794, dispersion: 1.8479, characteristic_dimension: 8.1022, tortuosity: 2.6625, score: 0.423}
+    metrics: {closest_obstacle: 3.273, average_visibility: 6.6794, dispersion: 1.8479, characteristic_dimension: 8.1022, tortuosity: 2.6625, trap_depth: 9.8552, score: 0.5192}
   - name: bay-hard-027
     dim: 2
     family: bay
@@ -1398,7 +1398,7 @@ layouts:
       - {center: [34.339, 35.565], radius: 1.5}
       - {center: [35.285, 36.698], radius: 1.5}
     oracle: {waypoints: [[13.048, 35.057], [10.5, 12.0], [11.0, 10.5], [12.625, 8.75], [14.875, 7.875], [32.625, 8.125], [35.0, 9.75], [36.0, 12.125], [35.875, 14.25], [34.875, 16.125], [29.967, 20.951]], planned_length: 63.9241, driven_length: 63.9721, optimal_time: 21.324, step_limit: 128, oracle_steps: 72, min_clearance: 3.4145, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2831, average_visibility: 6.6618, dispersion: 1.7821, characteristic_dimension: 8.1236, tortuosity: 2.9019, score: 0.4273}
+    metrics: {closest_obstacle: 3.2831, average_visibility: 6.6618, dispersion: 1.7821, characteristic_dimension: 8.1236, tortuosity: 2.9019, trap_depth: 10.7612, score: 0.5228}
   - name: bay-hard-028
     dim: 2
     family: bay
@@ -1448,7 +1448,7 @@ layouts:
       - {center: [16.548, 36.042], radius: 1.5}
       - {center: [15.562, 37.141], radius: 1.5}
     oracle: {waypoints: [[12.922, 13.951], [10.625, 38.0], [11.375, 39.875], [13.25, 41.625], [16.75, 42.0], [32.125, 42.625], [34.5, 41.5], [35.875, 39.5], [36.125, 37.0], [35.125, 34.625], [30.378, 29.609]], planned_length: 64.7009, driven_length: 64.1617, optimal_time: 21.3872, step_limit: 129, oracle_steps: 74, min_clearance: 3.4123, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2056, average_visibility: 6.6677, dispersion: 1.7462, characteristic_dimension: 8.0433, tortuosity: 2.7591, score: 0.4269}
+    metrics: {closest_obstacle: 3.2056, average_visibility: 6.6677, dispersion: 1.7462, characteristic_dimension: 8.0433, tortuosity: 2.7591, trap_depth: 10.7556, score: 0.5225}
   - name: bay-hard-029
     dim: 2
     family: bay
@@ -1498,7 +1498,7 @@ layouts:
       - {center: [40.449, 27.289], radius: 1.5}
       - {center: [41.897, 27.577], radius: 1.5}
     oracle: {waypoints: [[23.41, 41.091], [7.125, 24.0], [6.5, 21.875], [6.875, 19.5], [9.125, 17.125], [21.625, 7.125], [24.25, 6.75], [26.75, 7.75], [28.5, 10.5], [27.862, 18.673]], planned_length: 64.3078, driven_length: 64.4139, optimal_time: 21.4713, step_limit: 129, oracle_steps: 73, min_clearance: 3.4106, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2526, average_visibility: 6.6632, dispersion: 1.9305, characteristic_dimension: 8.1579, tortuosity: 2.8136, score: 0.4293}
+    metrics: {closest_obstacle: 3.2526, average_visibility: 6.6632, dispersion: 1.9305, characteristic_dimension: 8.1579, tortuosity: 2.8136, trap_depth: 10.5525, score: 0.5244}
   - name: bay-hard-030
     dim: 2
     family: bay
@@ -1548,7 +1548,7 @@ layouts:
       - {center: [26.918, 10.847], radius: 1.5}
       - {center: [27.248, 9.408], radius: 1.5}
     oracle: {waypoints: [[40.549, 28.365], [22.5, 44.125], [20.875, 44.625], [18.75, 44.375], [17.125, 43.5], [15.875, 42.0], [6.125, 28.875], [5.875, 26.625], [6.625, 24.5], [9.0, 22.5], [17.932, 23.173]], planned_length: 64.529, driven_length: 64.6653, optimal_time: 21.5551, step_limit: 130, oracle_steps: 74, min_clearance: 3.171, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0385, average_visibility: 6.6428, dispersion: 2.2154, characteristic_dimension: 8.1169, tortuosity: 2.7808, score: 0.4447}
+    metrics: {closest_obstacle: 3.0385, average_visibility: 6.6428, dispersion: 2.2154, characteristic_dimension: 8.1169, tortuosity: 2.7808, trap_depth: 10.5591, score: 0.5372}
   - name: bay-hard-031
     dim: 2
     family: bay
@@ -1598,7 +1598,7 @@ layouts:
       - {center: [22.283, 36.388], radius: 1.5}
       - {center: [21.81, 37.786], radius: 1.5}
     oracle: {waypoints: [[9.422, 17.23], [30.25, 3.625], [33.25, 3.625], [34.75, 4.375], [36.125, 6.0], [44.625, 20.0], [44.875, 22.375], [43.75, 25.0], [41.5, 26.5], [38.75, 26.625], [32.462, 25.027]], planned_length: 65.2507, driven_length: 64.9771, optimal_time: 21.659, step_limit: 130, oracle_steps: 74, min_clearance: 3.4153, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2961, average_visibility: 6.5617, dispersion: 2.4411, characteristic_dimension: 6.9212, tortuosity: 2.6826, score: 0.4624}
+    metrics: {closest_obstacle: 3.2961, average_visibility: 6.5617, dispersion: 2.4411, characteristic_dimension: 6.9212, tortuosity: 2.6826, trap_depth: 10.1285, score: 0.552}
   - name: bay-hard-032
     dim: 2
     family: bay
@@ -1648,7 +1648,7 @@ layouts:
       - {center: [21.507, 13.86], radius: 1.5}
       - {center: [21.454, 12.385], radius: 1.5}
     oracle: {waypoints: [[41.266, 27.193], [24.5, 8.375], [23.0, 7.625], [19.875, 7.625], [17.5, 9.25], [6.0, 19.5], [4.875, 22.0], [5.0, 24.25], [6.125, 26.25], [10.375, 28.125], [16.007, 28.088]], planned_length: 65.8552, driven_length: 65.4232, optimal_time: 21.8077, step_limit: 131, oracle_steps: 74, min_clearance: 3.4116, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.143, average_visibility: 6.6543, dispersion: 1.9774, characteristic_dimension: 8.0183, tortuosity: 2.6056, score: 0.4316}
+    metrics: {closest_obstacle: 3.143, average_visibility: 6.6543, dispersion: 1.9774, characteristic_dimension: 8.0183, tortuosity: 2.6056, trap_depth: 10.6922, score: 0.5263}
   - name: bay-hard-033
     dim: 2
     family: bay
@@ -1698,7 +1698,7 @@ layouts:
       - {center: [32.589, 36.968], radius: 1.5}
       - {center: [33.205, 38.309], radius: 1.5}
     oracle: {waypoints: [[9.63, 32.077], [15.875, 7.75], [18.0, 5.625], [19.875, 5.125], [21.875, 5.375], [37.875, 9.875], [39.375, 11.25], [40.25, 13.125], [40.125, 15.75], [39.25, 17.375], [33.375, 21.625], [32.191, 21.719]], planned_length: 65.7142, driven_length: 65.706, optimal_time: 21.902, step_limit: 132, oracle_steps: 76, min_clearance: 3.4115, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2959, average_visibility: 6.6522, dispersion: 2.0833, characteristic_dimension: 8.0214, tortuosity: 2.6471, score: 0.4299}
+    metrics: {closest_obstacle: 3.2959, average_visibility: 6.6522, dispersion: 2.0833, characteristic_dimension: 8.0214, tortuosity: 2.6471, trap_depth: 9.6845, score: 0.5249}
   - name: bay-hard-034
     dim: 2
     family: bay
@@ -1748,7 +1748,7 @@ layouts:
       - {center: [8.65, 29.159], radius: 1.5}
       - {center: [7.175, 29.221], radius: 1.5}
     oracle: {waypoints: [[21.878, 10.168], [3.5, 25.75], [2.25, 28.25], [2.375, 30.625], [3.375, 32.5], [14.25, 44.5], [16.875, 45.75], [19.0, 45.625], [20.75, 44.75], [22.875, 40.625], [22.917, 34.556]], planned_length: 65.2896, driven_length: 65.6248, optimal_time: 21.8749, step_limit: 132, oracle_steps: 74, min_clearance: 3.2947, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0492, average_visibility: 6.4395, dispersion: 2.5551, characteristic_dimension: 5.6758, tortuosity: 2.6747, score: 0.5001}
+    metrics: {closest_obstacle: 3.0492, average_visibility: 6.4395, dispersion: 2.5551, characteristic_dimension: 5.6758, tortuosity: 2.6747, trap_depth: 10.826, score: 0.5834}
   - name: bay-hard-035
     dim: 2
     family: bay
@@ -1798,7 +1798,7 @@ layouts:
       - {center: [9.851, 31.065], radius: 1.5}
       - {center: [8.44, 31.501], radius: 1.5}
     oracle: {waypoints: [[17.598, 8.635], [3.625, 30.125], [3.625, 32.875], [4.625, 34.75], [6.0, 35.875], [19.875, 44.75], [22.125, 45.0], [24.25, 44.25], [25.75, 42.75], [26.5, 40.625], [25.021, 32.658]], planned_length: 65.7507, driven_length: 65.5249, optimal_time: 21.8416, step_limit: 132, oracle_steps: 73, min_clearance: 3.3137, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2696, average_visibility: 6.5657, dispersion: 2.4151, characteristic_dimension: 6.9441, tortuosity: 2.615, score: 0.4602}
+    metrics: {closest_obstacle: 3.2696, average_visibility: 6.5657, dispersion: 2.4151, characteristic_dimension: 6.9441, tortuosity: 2.615, trap_depth: 10.2173, score: 0.5502}
   - name: bay-hard-036
     dim: 2
     family: bay
@@ -1848,7 +1848,7 @@ layouts:
       - {center: [14.289, 34.65], radius: 1.5}
       - {center: [13.087, 35.507], radius: 1.5}
     oracle: {waypoints: [[14.851, 11.273], [40.25, 12.875], [41.75, 13.875], [42.5, 14.75], [43.25, 16.5], [43.125, 19.0], [41.875, 34.75], [40.75, 36.625], [39.0, 37.75], [37.375, 38.125], [35.625, 37.875], [33.375, 36.375], [29.192, 31.398]], planned_length: 65.5193, driven_length: 65.2541, optimal_time: 21.7514, step_limit: 131, oracle_steps: 74, min_clearance: 3.3031, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2543, average_visibility: 6.6756, dispersion: 1.8409, characteristic_dimension: 8.1155, tortuosity: 2.6513, score: 0.4231}
+    metrics: {closest_obstacle: 3.2543, average_visibility: 6.6756, dispersion: 1.8409, characteristic_dimension: 8.1155, tortuosity: 2.6513, trap_depth: 10.5733, score: 0.5192}
   - name: bay-hard-037
     dim: 2
     family: bay
@@ -1898,7 +1898,7 @@ layouts:
       - {center: [14.764, 34.255], radius: 1.5}
       - {center: [13.619, 35.186], radius: 1.5}
     oracle: {waypoints: [[15.222, 12.582], [37.625, 10.625], [39.25, 10.875], [41.0, 11.875], [42.375, 13.875], [42.625, 16.375], [42.375, 32.375], [41.5, 34.25], [39.5, 35.875], [36.25, 36.125], [34.125, 35.0], [29.432, 30.067]], planned_length: 64.2083, driven_length: 63.78, optimal_time: 21.26, step_limit: 128, oracle_steps: 73, min_clearance: 3.5454, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2626, average_visibility: 6.67, dispersion: 1.7674, characteristic_dimension: 8.1177, tortuosity: 2.8498, score: 0.4263}
+    metrics: {closest_obstacle: 3.2626, average_visibility: 6.67, dispersion: 1.7674, characteristic_dimension: 8.1177, tortuosity: 2.8498, trap_depth: 10.7014, score: 0.5219}
   - name: bay-hard-038
     dim: 2
     family: bay
@@ -1948,7 +1948,7 @@ layouts:
       - {center: [35.797, 34.063], radius: 1.5}
       - {center: [36.826, 35.121], radius: 1.5}
     oracle: {waypoints: [[13.216, 36.448], [10.25, 12.125], [11.5, 9.5], [13.625, 8.125], [31.625, 6.75], [34.25, 8.0], [35.625, 10.375], [35.75, 12.625], [34.875, 14.625], [30.329, 19.823]], planned_length: 64.9878, driven_length: 64.7225, optimal_time: 21.5742, step_limit: 130, oracle_steps: 74, min_clearance: 3.4248, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3195, average_visibility: 6.6725, dispersion: 1.8621, characteristic_dimension: 8.0026, tortuosity: 2.7238, score: 0.4254}
+    metrics: {closest_obstacle: 3.3195, average_visibility: 6.6725, dispersion: 1.8621, characteristic_dimension: 8.0026, tortuosity: 2.7238, trap_depth: 10.7442, score: 0.5211}
   - name: bay-hard-039
     dim: 2
     family: bay
@@ -1998,7 +1998,7 @@ layouts:
       - {center: [13.569, 18.054], radius: 1.5}
       - {center: [12.35, 17.222], radius: 1.5}
     oracle: {waypoints: [[34.917, 11.651], [11.0, 12.375], [9.0, 13.5], [7.625, 15.5], [7.375, 17.75], [9.125, 34.5], [10.5, 36.5], [12.625, 37.625], [15.125, 37.625], [17.5, 36.25], [21.77, 30.915]], planned_length: 64.6639, driven_length: 64.1459, optimal_time: 21.382, step_limit: 129, oracle_steps: 74, min_clearance: 3.4905, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3421, average_visibility: 6.6742, dispersion: 1.7231, characteristic_dimension: 8.1413, tortuosity: 2.7726, score: 0.4198}
+    metrics: {closest_obstacle: 3.3421, average_visibility: 6.6742, dispersion: 1.7231, characteristic_dimension: 8.1413, tortuosity: 2.7726, trap_depth: 10.4836, score: 0.5165}
   - name: bay-hard-040
     dim: 2
     family: bay
@@ -2048,7 +2048,7 @@ layouts:
       - {center: [35.791, 16.949], radius: 1.5}
       - {center: [37.116, 16.299], radius: 1.5}
     oracle: {waypoints: [[31.642, 40.347], [6.875, 34.375], [5.125, 32.75], [4.25, 30.375], [4.625, 28.0], [8.625, 12.25], [10.5, 10.375], [13.125, 9.75], [15.375, 10.375], [17.0, 11.75], [20.557, 17.734]], planned_length: 65.8257, driven_length: 65.5061, optimal_time: 21.8354, step_limit: 132, oracle_steps: 74, min_clearance: 3.3922, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.339, average_visibility: 6.6179, dispersion: 2.234, characteristic_dimension: 7.7834, tortuosity: 2.6138, score: 0.4364}
+    metrics: {closest_obstacle: 3.339, average_visibility: 6.6179, dispersion: 2.234, characteristic_dimension: 7.7834, tortuosity: 2.6138, trap_depth: 9.8264, score: 0.5303}
   - name: bay-hard-041
     dim: 2
     family: bay
@@ -2098,7 +2098,7 @@ layouts:
       - {center: [29.395, 32.206], radius: 1.5}
       - {center: [29.361, 33.682], radius: 1.5}
     oracle: {waypoints: [[11.501, 17.773], [25.625, 37.0], [27.0, 38.125], [30.125, 38.625], [32.125, 37.875], [45.0, 27.625], [46.125, 26.125], [46.625, 24.125], [46.375, 22.5], [45.25, 20.5], [40.125, 18.375], [35.711, 18.322]], planned_length: 65.2291, driven_length: 65.1472, optimal_time: 21.7157, step_limit: 131, oracle_steps: 73, min_clearance: 3.3329, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0981, average_visibility: 6.5853, dispersion: 2.1145, characteristic_dimension: 6.9151, tortuosity: 2.6936, score: 0.4612}
+    metrics: {closest_obstacle: 3.0981, average_visibility: 6.5853, dispersion: 2.1145, characteristic_dimension: 6.9151, tortuosity: 2.6936, trap_depth: 10.7266, score: 0.551}
   - name: bay-hard-042
     dim: 2
     family: bay
@@ -2148,7 +2148,7 @@ layouts:
       - {center: [12.82, 21.749], radius: 1.5}
       - {center: [11.439, 21.228], radius: 1.5}
     oracle: {waypoints: [[31.865, 10.988], [45.25, 30.75], [45.375, 33.0], [44.25, 35.5], [42.25, 36.875], [28.0, 44.75], [25.25, 44.625], [23.375, 43.5], [22.375, 42.125], [21.875, 39.375], [23.825, 32.311]], planned_length: 64.3344, driven_length: 64.1011, optimal_time: 21.367, step_limit: 129, oracle_steps: 75, min_clearance: 3.4098, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2734, average_visibility: 6.6051, dispersion: 2.3861, characteristic_dimension: 8.0152, tortuosity: 2.8231, score: 0.4444}
+    metrics: {closest_obstacle: 3.2734, average_visibility: 6.6051, dispersion: 2.3861, characteristic_dimension: 8.0152, tortuosity: 2.8231, trap_depth: 10.329, score: 0.537}
   - name: bay-hard-043
     dim: 2
     family: bay
@@ -2198,7 +2198,7 @@ layouts:
       - {center: [21.201, 10.694], radius: 1.5}
       - {center: [20.951, 9.239], radius: 1.5}
     oracle: {waypoints: [[41.571, 21.426], [23.0, 4.625], [19.75, 4.375], [18.25, 5.0], [8.125, 16.875], [5.75, 20.875], [6.375, 23.5], [9.625, 26.0], [17.661, 25.531]], planned_length: 65.0335, driven_length: 63.8868, optimal_time: 21.2956, step_limit: 128, oracle_steps: 76, min_clearance: 3.2935, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9846, average_visibility: 6.6081, dispersion: 2.2214, characteristic_dimension: 7.7403, tortuosity: 2.6807, score: 0.452}
+    metrics: {closest_obstacle: 2.9846, average_visibility: 6.6081, dispersion: 2.2214, characteristic_dimension: 7.7403, tortuosity: 2.6807, trap_depth: 10.5715, score: 0.5433}
   - name: bay-hard-044
     dim: 2
     family: bay
@@ -2248,7 +2248,7 @@ layouts:
       - {center: [12.34, 19.169], radius: 1.5}
       - {center: [11.043, 18.464], radius: 1.5}
     oracle: {waypoints: [[32.891, 10.749], [9.0, 13.875], [7.0, 15.5], [6.0, 18.125], [9.625, 36.125], [11.0, 37.75], [13.375, 38.75], [15.375, 38.625], [17.75, 37.25], [21.788, 31.145]], planned_length: 64.6154, driven_length: 64.3226, optimal_time: 21.4409, step_limit: 129, oracle_steps: 73, min_clearance: 3.4118, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3154, average_visibility: 6.6656, dispersion: 2.0154, characteristic_dimension: 8.1148, tortuosity: 2.7825, score: 0.429}
+    metrics: {closest_obstacle: 3.3154, average_visibility: 6.6656, dispersion: 2.0154, characteristic_dimension: 8.1148, tortuosity: 2.7825, trap_depth: 9.6926, score: 0.5242}
   - name: bay-hard-045
     dim: 2
     family: bay
@@ -2298,7 +2298,7 @@ layouts:
       - {center: [14.22, 15.901], radius: 1.5}
       - {center: [13.202, 14.831], radius: 1.5}
     oracle: {waypoints: [[36.974, 13.6], [39.625, 37.625], [39.125, 39.375], [38.0, 41.0], [35.375, 42.25], [18.125, 43.25], [16.25, 42.5], [14.75, 41.0], [14.0, 38.625], [14.375, 36.375], [19.544, 30.195]], planned_length: 65.1228, driven_length: 65.3165, optimal_time: 21.7722, step_limit: 131, oracle_steps: 76, min_clearance: 3.5295, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2864, average_visibility: 6.6781, dispersion: 1.8779, characteristic_dimension: 8.0085, tortuosity: 2.7059, score: 0.4262}
+    metrics: {closest_obstacle: 3.2864, average_visibility: 6.6781, dispersion: 1.8779, characteristic_dimension: 8.0085, tortuosity: 2.7059, trap_depth: 10.7906, score: 0.5218}
   - name: bay-hard-046
     dim: 2
     family: bay
@@ -2348,7 +2348,7 @@ layouts:
       - {center: [35.512, 15.356], radius: 1.5}
       - {center: [36.614, 14.374], radius: 1.5}
     oracle: {waypoints: [[35.764, 36.715], [12.25, 39.875], [10.125, 38.75], [9.125, 37.5], [8.375, 35.125], [8.125, 18.0], [9.25, 16.0], [11.375, 14.625], [14.5, 14.625], [16.0, 15.375], [21.051, 20.208]], planned_length: 63.9666, driven_length: 64.1641, optimal_time: 21.388, step_limit: 129, oracle_steps: 74, min_clearance: 3.3218, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1704, average_visibility: 6.662, dispersion: 1.7743, characteristic_dimension: 8.0493, tortuosity: 2.8928, score: 0.4323}
+    metrics: {closest_obstacle: 3.1704, average_visibility: 6.662, dispersion: 1.7743, characteristic_dimension: 8.0493, tortuosity: 2.8928, trap_depth: 10.7815, score: 0.5269}
   - name: bay-hard-047
     dim: 2
     family: bay
@@ -2398,7 +2398,7 @@ layouts:
       - {center: [35.955, 24.001], radius: 1.5}
       - {center: [37.431, 23.984], radius: 1.5}
     oracle: {waypoints: [[22.15, 43.665], [41.625, 26.75], [42.5, 24.125], [41.875, 21.625], [30.0, 7.875], [27.375, 7.0], [25.0, 7.625], [21.875, 11.625], [21.865, 18.158]], planned_length: 66.139, driven_length: 65.8659, optimal_time: 21.9553, step_limit: 132, oracle_steps: 77, min_clearance: 3.3319, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0633, average_visibility: 6.6756, dispersion: 1.7293, characteristic_dimension: 8.0015, tortuosity: 2.5928, score: 0.4276}
+    metrics: {closest_obstacle: 3.0633, average_visibility: 6.6756, dispersion: 1.7293, characteristic_dimension: 8.0015, tortuosity: 2.5928, trap_depth: 10.8107, score: 0.523}
   - name: bay-hard-048
     dim: 2
     family: bay
@@ -2448,7 +2448,7 @@ layouts:
       - {center: [27.052, 9.124], radius: 1.5}
       - {center: [27.487, 7.713], radius: 1.5}
     oracle: {waypoints: [[39.706, 27.694], [19.875, 42.125], [16.875, 42.125], [14.625, 40.75], [5.125, 26.0], [4.875, 23.625], [6.0, 21.0], [8.25, 19.5], [11.0, 19.375], [17.191, 20.761]], planned_length: 64.7527, driven_length: 64.8029, optimal_time: 21.601, step_limit: 130, oracle_steps: 74, min_clearance: 3.3538, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2587, average_visibility: 6.6432, dispersion: 2.0613, characteristic_dimension: 8.1277, tortuosity: 2.7486, score: 0.4318}
+    metrics: {closest_obstacle: 3.2587, average_visibility: 6.6432, dispersion: 2.0613, characteristic_dimension: 8.1277, tortuosity: 2.7486, trap_depth: 10.3005, score: 0.5265}
   - name: bay-hard-049
     dim: 2
     family: bay
@@ -2498,4 +2498,4 @@ layouts:
       - {center: [33.785, 37.004], radius: 1.5}
       - {center: [34.559, 38.261], radius: 1.5}
     oracle: {waypoints: [[10.794, 34.691], [13.625, 10.0], [14.375, 8.75], [16.0, 7.375], [18.75, 6.875], [35.5, 9.375], [37.5, 10.75], [38.625, 12.875], [38.625, 15.375], [37.25, 17.75], [31.542, 21.917]], planned_length: 65.3128, driven_length: 65.4462, optimal_time: 21.8154, step_limit: 131, oracle_steps: 73, min_clearance: 3.452, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3283, average_visibility: 6.6826, dispersion: 1.7719, characteristic_dimension: 8.1101, tortuosity: 2.6806, score: 0.4194}
+    metrics: {closest_obstacle: 3.3283, average_visibility: 6.6826, dispersion: 1.7719, characteristic_dimension: 8.1101, tortuosity: 2.6806, trap_depth: 10.38, score: 0.5161}

@@ -39,7 +39,7 @@ layouts:
       - {center: [18.765, 32.958], radius: 1.5}
       - {center: [17.765, 33.991], radius: 1.5}
     oracle: {waypoints: [[13.409, 13.763], [34.625, 12.5], [36.5, 13.25], [38.125, 15.0], [41.75, 27.125], [41.375, 29.25], [40.625, 30.5], [39.5, 31.5], [37.625, 32.25], [35.25, 32.125], [30.075, 29.904]], planned_length: 53.4664, driven_length: 53.4539, optimal_time: 17.818, step_limit: 107, oracle_steps: 60, min_clearance: 3.3205, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.346, average_visibility: 6.7145, dispersion: 1.7581, characteristic_dimension: 10.0052, tortuosity: 2.3045, score: 0.3708}
+    metrics: {closest_obstacle: 3.346, average_visibility: 6.7145, dispersion: 1.7581, characteristic_dimension: 10.0052, tortuosity: 2.3045, trap_depth: 7.1536, score: 0.4757}
   - name: bay-medium-001
     dim: 2
     family: bay
@@ -80,7 +80,7 @@ layouts:
       - {center: [17.396, 32.463], radius: 1.5}
       - {center: [16.184, 33.236], radius: 1.5}
     oracle: {waypoints: [[15.193, 10.306], [11.125, 33.375], [11.5, 35.0], [12.375, 36.5], [20.125, 42.125], [25.625, 43.125], [27.75, 42.5], [29.75, 40.375], [30.125, 37.0], [29.106, 32.107]], planned_length: 55.5224, driven_length: 55.7048, optimal_time: 18.5683, step_limit: 112, oracle_steps: 63, min_clearance: 3.5563, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2294, average_visibility: 6.7547, dispersion: 1.7768, characteristic_dimension: 10.1679, tortuosity: 2.1469, score: 0.3651}
+    metrics: {closest_obstacle: 3.2294, average_visibility: 6.7547, dispersion: 1.7768, characteristic_dimension: 10.1679, tortuosity: 2.1469, trap_depth: 6.4692, score: 0.4582}
   - name: bay-medium-002
     dim: 2
     family: bay
@@ -121,7 +121,7 @@ layouts:
       - {center: [15.69, 20.503], radius: 1.5}
       - {center: [14.574, 19.597], radius: 1.5}
     oracle: {waypoints: [[35.951, 11.509], [37.375, 34.875], [36.5, 37.0], [29.875, 41.875], [22.125, 42.875], [20.125, 42.125], [18.625, 40.625], [17.875, 38.625], [18.125, 36.25], [19.721, 31.503]], planned_length: 55.5366, driven_length: 54.9431, optimal_time: 18.3144, step_limit: 110, oracle_steps: 63, min_clearance: 3.2772, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2544, average_visibility: 6.7563, dispersion: 1.7054, characteristic_dimension: 10.0894, tortuosity: 2.1566, score: 0.3642}
+    metrics: {closest_obstacle: 3.2544, average_visibility: 6.7563, dispersion: 1.7054, characteristic_dimension: 10.0894, tortuosity: 2.1566, trap_depth: 7.175, score: 0.4701}
   - name: bay-medium-003
     dim: 2
     family: bay
@@ -162,7 +162,7 @@ layouts:
       - {center: [21.821, 14.102], radius: 1.5}
       - {center: [21.426, 12.719], radius: 1.5}
     oracle: {waypoints: [[40.055, 19.357], [23.125, 8.0], [20.75, 7.75], [18.875, 8.375], [10.5, 16.5], [9.375, 18.5], [9.375, 21.5], [10.75, 23.75], [16.125, 25.375], [18.816, 25.425]], planned_length: 52.6579, driven_length: 52.3914, optimal_time: 17.4638, step_limit: 105, oracle_steps: 62, min_clearance: 3.231, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.073, average_visibility: 6.7066, dispersion: 1.8019, characteristic_dimension: 10.0875, tortuosity: 2.3839, score: 0.3835}
+    metrics: {closest_obstacle: 3.073, average_visibility: 6.7066, dispersion: 1.8019, characteristic_dimension: 10.0875, tortuosity: 2.3839, trap_depth: 6.7994, score: 0.4814}
   - name: bay-medium-004
     dim: 2
     family: bay
@@ -203,7 +203,7 @@ layouts:
       - {center: [20.76, 33.693], radius: 1.5}
       - {center: [19.994, 34.91], radius: 1.5}
     oracle: {waypoints: [[11.186, 15.784], [15.25, 36.5], [16.5, 38.5], [18.25, 39.625], [31.25, 40.375], [33.25, 39.5], [34.875, 37.5], [35.25, 34.875], [34.5, 32.75], [31.196, 28.37]], planned_length: 53.7229, driven_length: 53.1737, optimal_time: 17.7246, step_limit: 107, oracle_steps: 61, min_clearance: 3.3285, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3077, average_visibility: 6.7161, dispersion: 1.7407, characteristic_dimension: 10.1539, tortuosity: 2.2726, score: 0.3678}
+    metrics: {closest_obstacle: 3.3077, average_visibility: 6.7161, dispersion: 1.7407, characteristic_dimension: 10.1539, tortuosity: 2.2726, trap_depth: 6.6907, score: 0.4658}
   - name: bay-medium-005
     dim: 2
     family: bay
@@ -244,7 +244,7 @@ layouts:
       - {center: [21.354, 9.133], radius: 1.5}
       - {center: [21.217, 7.702], radius: 1.5}
     oracle: {waypoints: [[39.584, 17.498], [23.25, 3.125], [20.5, 2.75], [18.5, 3.5], [9.125, 10.0], [8.125, 11.5], [7.875, 14.75], [8.5, 16.25], [13.375, 19.625], [16.339, 19.72]], planned_length: 53.6589, driven_length: 52.8147, optimal_time: 17.6049, step_limit: 106, oracle_steps: 63, min_clearance: 3.3534, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1416, average_visibility: 6.5418, dispersion: 2.4074, characteristic_dimension: 6.2052, tortuosity: 2.2979, score: 0.4683}
+    metrics: {closest_obstacle: 3.1416, average_visibility: 6.5418, dispersion: 2.4074, characteristic_dimension: 6.2052, tortuosity: 2.2979, trap_depth: 7.067, score: 0.5569}
   - name: bay-medium-006
     dim: 2
     family: bay
@@ -285,7 +285,7 @@ layouts:
       - {center: [40.486, 23.452], radius: 1.5}
       - {center: [41.907, 23.671], radius: 1.5}
     oracle: {waypoints: [[27.627, 40.894], [45.25, 27.375], [46.375, 26.0], [46.875, 23.0], [42.5, 11.25], [40.75, 9.625], [38.375, 9.0], [35.875, 9.625], [33.125, 13.375], [31.451, 15.994]], planned_length: 54.7466, driven_length: 55.0976, optimal_time: 18.3659, step_limit: 111, oracle_steps: 63, min_clearance: 3.3073, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0779, average_visibility: 6.5635, dispersion: 2.3636, characteristic_dimension: 6.5963, tortuosity: 2.1732, score: 0.4568}
+    metrics: {closest_obstacle: 3.0779, average_visibility: 6.5635, dispersion: 2.3636, characteristic_dimension: 6.5963, tortuosity: 2.1732, trap_depth: 7.0308, score: 0.5473}
   - name: bay-medium-007
     dim: 2
     family: bay
@@ -326,7 +326,7 @@ layouts:
       - {center: [32.331, 29.145], radius: 1.5}
       - {center: [33.623, 29.775], radius: 1.5}
     oracle: {waypoints: [[16.241, 39.17], [36.125, 34.125], [37.5, 33.0], [38.5, 31.0], [38.5, 28.625], [37.875, 18.0], [37.0, 16.375], [35.75, 15.25], [33.375, 14.5], [31.125, 14.875], [25.92, 19.339]], planned_length: 52.7011, driven_length: 53.0172, optimal_time: 17.6724, step_limit: 107, oracle_steps: 62, min_clearance: 3.3024, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2777, average_visibility: 6.7052, dispersion: 1.8208, characteristic_dimension: 10.0828, tortuosity: 2.3882, score: 0.3768}
+    metrics: {closest_obstacle: 3.2777, average_visibility: 6.7052, dispersion: 1.8208, characteristic_dimension: 10.0828, tortuosity: 2.3882, trap_depth: 6.0604, score: 0.4583}
   - name: bay-medium-008
     dim: 2
     family: bay
@@ -367,7 +367,7 @@ layouts:
       - {center: [32.033, 17.689], radius: 1.5}
       - {center: [33.225, 16.886], radius: 1.5}
     oracle: {waypoints: [[34.342, 39.133], [38.125, 15.875], [37.5, 14.25], [35.5, 12.375], [24.875, 7.25], [22.75, 7.375], [21.0, 8.25], [19.625, 9.875], [19.0, 12.375], [20.335, 18.333]], planned_length: 54.7392, driven_length: 54.5778, optimal_time: 18.1926, step_limit: 110, oracle_steps: 62, min_clearance: 3.175, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1743, average_visibility: 6.722, dispersion: 1.7273, characteristic_dimension: 10.2167, tortuosity: 2.1829, score: 0.3674}
+    metrics: {closest_obstacle: 3.1743, average_visibility: 6.722, dispersion: 1.7273, characteristic_dimension: 10.2167, tortuosity: 2.1829, trap_depth: 6.8385, score: 0.469}
   - name: bay-medium-009
     dim: 2
     family: bay
@@ -408,7 +408,7 @@ layouts:
       - {center: [14.655, 21.874], radius: 1.5}
       - {center: [13.235, 21.653], radius: 1.5}
     oracle: {waypoints: [[27.087, 7.444], [40.625, 23.375], [40.875, 26.125], [39.75, 28.5], [32.75, 37.25], [30.5, 38.25], [28.25, 38.125], [26.25, 37.0], [23.625, 31.625], [23.674, 29.352]], planned_length: 52.7668, driven_length: 52.2351, optimal_time: 17.4117, step_limit: 105, oracle_steps: 62, min_clearance: 3.2633, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1585, average_visibility: 6.7068, dispersion: 1.8122, characteristic_dimension: 10.1213, tortuosity: 2.3799, score: 0.3799}
+    metrics: {closest_obstacle: 3.1585, average_visibility: 6.7068, dispersion: 1.8122, characteristic_dimension: 10.1213, tortuosity: 2.3799, trap_depth: 6.9002, score: 0.4808}
   - name: bay-medium-010
     dim: 2
     family: bay
@@ -449,7 +449,7 @@ layouts:
       - {center: [28.162, 36.022], radius: 1.5}
       - {center: [28.531, 37.411], radius: 1.5}
     oracle: {waypoints: [[8.214, 30.912], [18.75, 12.0], [20.5, 10.625], [22.625, 10.125], [24.75, 10.625], [34.625, 13.125], [36.5, 14.5], [37.5, 16.625], [37.375, 19.25], [36.5, 20.875], [31.376, 24.756]], planned_length: 54.0021, driven_length: 54.4958, optimal_time: 18.1653, step_limit: 109, oracle_steps: 62, min_clearance: 3.4141, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3385, average_visibility: 6.7219, dispersion: 1.7248, characteristic_dimension: 10.0939, tortuosity: 2.2533, score: 0.3665}
+    metrics: {closest_obstacle: 3.3385, average_visibility: 6.7219, dispersion: 1.7248, characteristic_dimension: 10.0939, tortuosity: 2.2533, trap_depth: 6.8222, score: 0.4678}
   - name: bay-medium-011
     dim: 2
     family: bay
@@ -490,7 +490,7 @@ layouts:
       - {center: [24.159, 12.368], radius: 1.5}
       - {center: [24.07, 10.933], radius: 1.5}
     oracle: {waypoints: [[42.451, 21.32], [28.75, 37.75], [26.75, 38.75], [25.0, 38.875], [23.0, 38.25], [13.25, 33.5], [11.875, 32.0], [11.25, 30.25], [11.375, 28.125], [12.75, 25.75], [18.791, 22.782]], planned_length: 53.8213, driven_length: 53.5619, optimal_time: 17.854, step_limit: 108, oracle_steps: 61, min_clearance: 3.3542, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.339, average_visibility: 6.7207, dispersion: 1.7512, characteristic_dimension: 10.0842, tortuosity: 2.2704, score: 0.368}
+    metrics: {closest_obstacle: 3.339, average_visibility: 6.7207, dispersion: 1.7512, characteristic_dimension: 10.0842, tortuosity: 2.2704, trap_depth: 7.0736, score: 0.4733}
   - name: bay-medium-012
     dim: 2
     family: bay
@@ -531,7 +531,7 @@ layouts:
       - {center: [22.237, 32.776], radius: 1.5}
       - {center: [21.761, 34.133], radius: 1.5}
     oracle: {waypoints: [[10.079, 17.853], [28.375, 7.5], [30.375, 7.5], [32.625, 8.625], [40.625, 17.75], [41.25, 20.375], [40.625, 22.5], [36.625, 25.375], [31.227, 25.264]], planned_length: 52.9115, driven_length: 52.5828, optimal_time: 17.5276, step_limit: 106, oracle_steps: 62, min_clearance: 3.2433, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0102, average_visibility: 6.7072, dispersion: 1.8216, characteristic_dimension: 10.0535, tortuosity: 2.3612, score: 0.386}
+    metrics: {closest_obstacle: 3.0102, average_visibility: 6.7072, dispersion: 1.8216, characteristic_dimension: 10.0535, tortuosity: 2.3612, trap_depth: 6.4924, score: 0.4763}
   - name: bay-medium-013
     dim: 2
     family: bay
@@ -572,7 +572,7 @@ layouts:
       - {center: [24.916, 12.936], radius: 1.5}
       - {center: [24.783, 11.504], radius: 1.5}
     oracle: {waypoints: [[43.556, 21.315], [30.25, 38.125], [28.625, 39.125], [26.25, 39.375], [24.0, 38.5], [14.625, 34.375], [13.125, 32.75], [12.5, 30.75], [12.875, 28.25], [14.125, 26.5], [19.869, 23.508]], planned_length: 53.8535, driven_length: 53.9132, optimal_time: 17.9711, step_limit: 108, oracle_steps: 63, min_clearance: 3.3747, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.354, average_visibility: 6.7184, dispersion: 1.7788, characteristic_dimension: 10.098, tortuosity: 2.2639, score: 0.3677}
+    metrics: {closest_obstacle: 3.354, average_visibility: 6.7184, dispersion: 1.7788, characteristic_dimension: 10.098, tortuosity: 2.2639, trap_depth: 7.1316, score: 0.4731}
   - name: bay-medium-014
     dim: 2
     family: bay
@@ -613,7 +613,7 @@ layouts:
       - {center: [33.706, 24.951], radius: 1.5}
       - {center: [35.104, 25.286], radius: 1.5}
     oracle: {waypoints: [[19.656, 40.377], [38.75, 28.75], [40.0, 26.375], [39.875, 23.75], [36.625, 12.75], [34.625, 10.875], [32.0, 10.375], [29.5, 11.25], [25.322, 16.768]], planned_length: 54.121, driven_length: 53.4808, optimal_time: 17.8269, step_limit: 107, oracle_steps: 62, min_clearance: 3.2281, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2538, average_visibility: 6.718, dispersion: 1.6972, characteristic_dimension: 10.1263, tortuosity: 2.2291, score: 0.3674}
+    metrics: {closest_obstacle: 3.2538, average_visibility: 6.718, dispersion: 1.6972, characteristic_dimension: 10.1263, tortuosity: 2.2291, trap_depth: 6.759, score: 0.4671}
   - name: bay-medium-015
     dim: 2
     family: bay
@@ -654,7 +654,7 @@ layouts:
       - {center: [26.645, 17.515], radius: 1.5}
       - {center: [27.043, 16.134], radius: 1.5}
     oracle: {waypoints: [[41.627, 32.305], [21.75, 43.125], [18.75, 42.875], [17.25, 41.875], [9.25, 33.75], [8.375, 31.375], [8.5, 29.875], [9.75, 27.5], [14.125, 25.625], [18.093, 25.522]], planned_length: 54.296, driven_length: 54.0292, optimal_time: 18.0097, step_limit: 109, oracle_steps: 62, min_clearance: 3.3394, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1012, average_visibility: 6.7217, dispersion: 1.79, characteristic_dimension: 10.0872, tortuosity: 2.2169, score: 0.3754}
+    metrics: {closest_obstacle: 3.1012, average_visibility: 6.7217, dispersion: 1.79, characteristic_dimension: 10.0872, tortuosity: 2.2169, trap_depth: 6.7884, score: 0.4745}
   - name: bay-medium-016
     dim: 2
     family: bay
@@ -695,7 +695,7 @@ layouts:
       - {center: [31.012, 17.278], radius: 1.5}
       - {center: [31.959, 16.196], radius: 1.5}
     oracle: {waypoints: [[36.934, 35.83], [36.875, 15.25], [36.0, 13.25], [34.5, 11.875], [23.75, 9.375], [20.0, 9.375], [18.75, 10.125], [17.625, 11.375], [17.0, 13.0], [17.0, 15.125], [19.871, 20.9]], planned_length: 53.0396, driven_length: 53.0455, optimal_time: 17.6818, step_limit: 107, oracle_steps: 62, min_clearance: 3.4845, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1579, average_visibility: 6.7066, dispersion: 1.8037, characteristic_dimension: 10.0983, tortuosity: 2.3394, score: 0.3786}
+    metrics: {closest_obstacle: 3.1579, average_visibility: 6.7066, dispersion: 1.8037, characteristic_dimension: 10.0983, tortuosity: 2.3394, trap_depth: 7.1629, score: 0.4822}
   - name: bay-medium-017
     dim: 2
     family: bay
@@ -736,7 +736,7 @@ layouts:
       - {center: [28.396, 31.46], radius: 1.5}
       - {center: [28.897, 32.807], radius: 1.5}
     oracle: {waypoints: [[9.278, 27.83], [28.125, 37.75], [30.25, 37.625], [32.0, 36.75], [39.875, 27.625], [40.5, 26.0], [40.375, 23.5], [39.0, 21.25], [34.375, 19.875], [30.515, 19.938]], planned_length: 53.0034, driven_length: 52.8569, optimal_time: 17.619, step_limit: 106, oracle_steps: 61, min_clearance: 3.2543, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0513, average_visibility: 6.7092, dispersion: 1.8037, characteristic_dimension: 10.0289, tortuosity: 2.3395, score: 0.3837}
+    metrics: {closest_obstacle: 3.0513, average_visibility: 6.7092, dispersion: 1.8037, characteristic_dimension: 10.0289, tortuosity: 2.3395, trap_depth: 6.4803, score: 0.474}
   - name: bay-medium-018
     dim: 2
     family: bay
@@ -777,7 +777,7 @@ layouts:
       - {center: [17.479, 19.929], radius: 1.5}
       - {center: [16.281, 19.134], radius: 1.5}
     oracle: {waypoints: [[34.964, 11.8], [13.875, 14.75], [11.875, 16.75], [11.25, 19.375], [10.625, 30.75], [11.75, 32.75], [13.75, 34.125], [16.0, 34.375], [22.538, 30.496]], planned_length: 52.801, driven_length: 52.4218, optimal_time: 17.4739, step_limit: 105, oracle_steps: 62, min_clearance: 3.1145, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0549, average_visibility: 6.6966, dispersion: 1.7559, characteristic_dimension: 10.0862, tortuosity: 2.3521, score: 0.3822}
+    metrics: {closest_obstacle: 3.0549, average_visibility: 6.6966, dispersion: 1.7559, characteristic_dimension: 10.0862, tortuosity: 2.3521, trap_depth: 6.926, score: 0.4834}
   - name: bay-medium-019
     dim: 2
     family: bay
@@ -818,7 +818,7 @@ layouts:
       - {center: [30.705, 32.998], radius: 1.5}
       - {center: [31.3, 34.306], radius: 1.5}
     oracle: {waypoints: [[9.814, 31.454], [17.5, 10.75], [18.75, 9.375], [20.625, 8.5], [21.625, 8.375], [21.875, 8.375], [23.375, 8.625], [33.375, 9.375], [35.0, 10.125], [36.25, 11.5], [37.0, 13.625], [36.625, 16.25], [31.995, 21.354]], planned_length: 54.2628, driven_length: 53.9493, optimal_time: 17.9831, step_limit: 108, oracle_steps: 63, min_clearance: 3.4217, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2836, average_visibility: 6.72, dispersion: 1.726, characteristic_dimension: 10.0263, tortuosity: 2.2264, score: 0.3687}
+    metrics: {closest_obstacle: 3.2836, average_visibility: 6.72, dispersion: 1.726, characteristic_dimension: 10.0263, tortuosity: 2.2264, trap_depth: 6.2327, score: 0.4557}
   - name: bay-medium-020
     dim: 2
     family: bay
@@ -859,7 +859,7 @@ layouts:
       - {center: [18.712, 16.066], radius: 1.5}
       - {center: [17.927, 14.861], radius: 1.5}
     oracle: {waypoints: [[38.426, 15.225], [35.125, 36.0], [33.5, 38.125], [31.625, 39.0], [20.125, 39.875], [19.125, 39.75], [16.75, 38.5], [15.375, 36.125], [15.375, 33.5], [19.181, 27.772]], planned_length: 53.2512, driven_length: 52.8108, optimal_time: 17.6036, step_limit: 106, oracle_steps: 61, min_clearance: 3.4359, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2847, average_visibility: 6.7134, dispersion: 1.7674, characteristic_dimension: 10.2003, tortuosity: 2.3179, score: 0.3703}
+    metrics: {closest_obstacle: 3.2847, average_visibility: 6.7134, dispersion: 1.7674, characteristic_dimension: 10.2003, tortuosity: 2.3179, trap_depth: 6.8814, score: 0.4724}
   - name: bay-medium-021
     dim: 2
     family: bay
@@ -900,7 +900,7 @@ layouts:
       - {center: [26.502, 40.375], radius: 1.5}
       - {center: [26.619, 41.808], radius: 1.5}
     oracle: {waypoints: [[6.804, 31.893], [21.75, 14.875], [23.625, 14.0], [25.875, 14.0], [37.125, 19.125], [38.625, 20.875], [39.125, 22.625], [38.875, 24.75], [37.75, 26.625], [31.875, 29.875], [31.659, 29.856]], planned_length: 54.7129, driven_length: 55.0875, optimal_time: 18.3625, step_limit: 111, oracle_steps: 63, min_clearance: 3.3593, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3149, average_visibility: 6.7244, dispersion: 1.7364, characteristic_dimension: 10.1109, tortuosity: 2.1939, score: 0.3648}
+    metrics: {closest_obstacle: 3.3149, average_visibility: 6.7244, dispersion: 1.7364, characteristic_dimension: 10.1109, tortuosity: 2.1939, trap_depth: 7.1329, score: 0.4707}
   - name: bay-medium-022
     dim: 2
     family: bay
@@ -941,7 +941,7 @@ layouts:
       - {center: [16.379, 20.245], radius: 1.5}
       - {center: [15.153, 19.494], radius: 1.5}
     oracle: {waypoints: [[33.459, 11.627], [13.5, 14.75], [11.5, 16.0], [10.375, 18.0], [9.875, 31.125], [10.875, 33.0], [12.0, 34.0], [14.125, 34.75], [16.75, 34.375], [21.825, 30.618]], planned_length: 52.8392, driven_length: 52.2869, optimal_time: 17.429, step_limit: 105, oracle_steps: 60, min_clearance: 3.2483, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2858, average_visibility: 6.7045, dispersion: 1.7653, characteristic_dimension: 10.1309, tortuosity: 2.3725, score: 0.3737}
+    metrics: {closest_obstacle: 3.2858, average_visibility: 6.7045, dispersion: 1.7653, characteristic_dimension: 10.1309, tortuosity: 2.3725, trap_depth: 6.9525, score: 0.4769}
   - name: bay-medium-023
     dim: 2
     family: bay
@@ -982,7 +982,7 @@ layouts:
       - {center: [17.022, 19.095], radius: 1.5}
       - {center: [15.945, 18.143], radius: 1.5}
     oracle: {waypoints: [[35.876, 12.971], [14.375, 13.375], [12.0, 15.0], [9.625, 23.375], [8.875, 29.5], [9.75, 31.25], [11.375, 32.625], [13.875, 33.25], [20.583, 30.257]], planned_length: 53.2661, driven_length: 52.926, optimal_time: 17.642, step_limit: 106, oracle_steps: 62, min_clearance: 3.3622, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1531, average_visibility: 6.7009, dispersion: 1.7581, characteristic_dimension: 10.0836, tortuosity: 2.3079, score: 0.3769}
+    metrics: {closest_obstacle: 3.1531, average_visibility: 6.7009, dispersion: 1.7581, characteristic_dimension: 10.0836, tortuosity: 2.3079, trap_depth: 7.1778, score: 0.4808}
   - name: bay-medium-024
     dim: 2
     family: bay
@@ -1023,7 +1023,7 @@ layouts:
       - {center: [19.966, 34.005], radius: 1.5}
       - {center: [19.005, 35.074], radius: 1.5}
     oracle: {waypoints: [[12.152, 13.451], [35.625, 13.125], [37.75, 14.25], [41.875, 21.875], [42.625, 28.75], [41.5, 31.0], [39.25, 32.5], [36.75, 32.625], [31.155, 30.532]], planned_length: 55.1613, driven_length: 55.215, optimal_time: 18.405, step_limit: 111, oracle_steps: 63, min_clearance: 3.395, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.234, average_visibility: 6.7421, dispersion: 1.7477, characteristic_dimension: 10.0619, tortuosity: 2.1588, score: 0.367}
+    metrics: {closest_obstacle: 3.234, average_visibility: 6.7421, dispersion: 1.7477, characteristic_dimension: 10.0619, tortuosity: 2.1588, trap_depth: 7.129, score: 0.4725}
   - name: bay-medium-025
     dim: 2
     family: bay
@@ -1064,7 +1064,7 @@ layouts:
       - {center: [30.006, 35.797], radius: 1.5}
       - {center: [30.492, 37.149], radius: 1.5}
     oracle: {waypoints: [[9.653, 32.427], [18.5, 12.75], [20.25, 11.125], [22.625, 10.5], [35.0, 12.625], [37.125, 14.5], [37.875, 16.625], [37.625, 18.75], [36.5, 20.625], [32.243, 24.297]], planned_length: 54.01, driven_length: 54.1308, optimal_time: 18.0436, step_limit: 109, oracle_steps: 62, min_clearance: 3.269, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3172, average_visibility: 6.7195, dispersion: 1.7615, characteristic_dimension: 10.0492, tortuosity: 2.2496, score: 0.3689}
+    metrics: {closest_obstacle: 3.3172, average_visibility: 6.7195, dispersion: 1.7615, characteristic_dimension: 10.0492, tortuosity: 2.2496, trap_depth: 6.5291, score: 0.4629}
   - name: bay-medium-026
     dim: 2
     family: bay
@@ -1105,7 +1105,7 @@ layouts:
       - {center: [14.21, 22.291], radius: 1.5}
       - {center: [12.853, 21.815], radius: 1.5}
     oracle: {waypoints: [[29.372, 9.463], [39.5, 28.625], [39.5, 30.375], [38.25, 32.875], [29.375, 40.625], [27.25, 41.25], [25.25, 41.0], [23.0, 39.5], [21.625, 34.375], [21.72, 31.283]], planned_length: 53.336, driven_length: 53.6219, optimal_time: 17.874, step_limit: 108, oracle_steps: 62, min_clearance: 3.286, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0676, average_visibility: 6.7112, dispersion: 1.8047, characteristic_dimension: 10.0673, tortuosity: 2.3066, score: 0.3812}
+    metrics: {closest_obstacle: 3.0676, average_visibility: 6.7112, dispersion: 1.8047, characteristic_dimension: 10.0673, tortuosity: 2.3066, trap_depth: 6.4671, score: 0.4716}
   - name: bay-medium-027
     dim: 2
     family: bay
@@ -1146,7 +1146,7 @@ layouts:
       - {center: [29.86, 36.752], radius: 1.5}
       - {center: [30.12, 38.166], radius: 1.5}
     oracle: {waypoints: [[10.899, 30.014], [28.375, 42.875], [30.875, 43.125], [32.875, 42.375], [42.0, 34.75], [43.0, 32.5], [43.0, 30.625], [41.875, 28.375], [36.875, 25.875], [33.938, 25.769]], planned_length: 53.6201, driven_length: 52.8582, optimal_time: 17.6194, step_limit: 106, oracle_steps: 61, min_clearance: 3.3502, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1049, average_visibility: 6.7164, dispersion: 1.8241, characteristic_dimension: 10.1165, tortuosity: 2.2888, score: 0.3786}
+    metrics: {closest_obstacle: 3.1049, average_visibility: 6.7164, dispersion: 1.8241, characteristic_dimension: 10.1165, tortuosity: 2.2888, trap_depth: 6.7953, score: 0.4773}
   - name: bay-medium-028
     dim: 2
     family: bay
@@ -1187,7 +1187,7 @@ layouts:
       - {center: [24.815, 28.432], radius: 1.5}
       - {center: [24.721, 29.866], radius: 1.5}
     oracle: {waypoints: [[7.368, 17.202], [21.5, 33.75], [23.625, 34.75], [25.875, 34.75], [37.0, 29.5], [38.375, 28.0], [39.125, 25.625], [38.75, 23.75], [37.75, 22.125], [32.875, 18.875], [31.461, 18.784]], planned_length: 54.2829, driven_length: 54.0135, optimal_time: 18.0045, step_limit: 109, oracle_steps: 62, min_clearance: 3.3798, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3451, average_visibility: 6.7246, dispersion: 1.7443, characteristic_dimension: 10.0955, tortuosity: 2.2482, score: 0.3664}
+    metrics: {closest_obstacle: 3.3451, average_visibility: 6.7246, dispersion: 1.7443, characteristic_dimension: 10.0955, tortuosity: 2.2482, trap_depth: 7.0169, score: 0.472}
   - name: bay-medium-029
     dim: 2
     family: bay
@@ -1228,7 +1228,7 @@ layouts:
       - {center: [34.196, 18.826], radius: 1.5}
       - {center: [35.423, 18.078], radius: 1.5}
     oracle: {waypoints: [[34.548, 38.739], [40.5, 17.875], [39.75, 15.5], [39.125, 14.75], [38.75, 14.375], [31.375, 9.375], [25.25, 8.125], [23.625, 8.875], [21.875, 11.0], [22.481, 18.939]], planned_length: 53.3596, driven_length: 53.1871, optimal_time: 17.729, step_limit: 107, oracle_steps: 62, min_clearance: 3.0532, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9312, average_visibility: 6.7161, dispersion: 1.7581, characteristic_dimension: 9.9426, tortuosity: 2.3012, score: 0.3869}
+    metrics: {closest_obstacle: 2.9312, average_visibility: 6.7161, dispersion: 1.7581, characteristic_dimension: 9.9426, tortuosity: 2.3012, trap_depth: 6.4978, score: 0.4771}
   - name: bay-medium-030
     dim: 2
     family: bay
@@ -1269,7 +1269,7 @@ layouts:
       - {center: [16.577, 23.016], radius: 1.5}
       - {center: [15.252, 22.459], radius: 1.5}
     oracle: {waypoints: [[33.273, 9.257], [41.5, 31.125], [40.875, 33.75], [38.625, 35.875], [30.25, 42.375], [27.25, 42.625], [25.0, 41.5], [23.25, 37.875], [23.529, 32.446]], planned_length: 54.7465, driven_length: 54.4484, optimal_time: 18.1495, step_limit: 109, oracle_steps: 62, min_clearance: 3.3026, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1645, average_visibility: 6.7213, dispersion: 1.7182, characteristic_dimension: 10.001, tortuosity: 2.1765, score: 0.3712}
+    metrics: {closest_obstacle: 3.1645, average_visibility: 6.7213, dispersion: 1.7182, characteristic_dimension: 10.001, tortuosity: 2.1765, trap_depth: 6.5824, score: 0.4661}
   - name: bay-medium-031
     dim: 2
     family: bay
@@ -1310,7 +1310,7 @@ layouts:
       - {center: [18.206, 17.09], radius: 1.5}
       - {center: [17.439, 15.874], radius: 1.5}
     oracle: {waypoints: [[39.108, 15.797], [34.125, 37.75], [32.5, 39.5], [30.125, 40.375], [18.875, 40.875], [16.75, 40.125], [14.875, 38.0], [14.375, 35.875], [14.875, 33.75], [18.503, 28.802]], planned_length: 54.2808, driven_length: 54.5724, optimal_time: 18.1908, step_limit: 110, oracle_steps: 61, min_clearance: 3.3289, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3087, average_visibility: 6.7265, dispersion: 1.7352, characteristic_dimension: 10.1608, tortuosity: 2.2277, score: 0.3655}
+    metrics: {closest_obstacle: 3.3087, average_visibility: 6.7265, dispersion: 1.7352, characteristic_dimension: 10.1608, tortuosity: 2.2277, trap_depth: 6.7047, score: 0.4642}
   - name: bay-medium-032
     dim: 2
     family: bay
@@ -1351,7 +1351,7 @@ layouts:
       - {center: [38.126, 25.518], radius: 1.5}
       - {center: [39.546, 25.74], radius: 1.5}
     oracle: {waypoints: [[25.493, 41.162], [12.125, 24.0], [11.875, 21.375], [12.75, 19.25], [19.625, 10.5], [21.375, 9.375], [24.0, 9.125], [25.75, 9.75], [29.125, 14.375], [29.111, 18.035]], planned_length: 53.7779, driven_length: 53.3079, optimal_time: 17.7693, step_limit: 107, oracle_steps: 62, min_clearance: 3.3855, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1421, average_visibility: 6.7234, dispersion: 1.7972, characteristic_dimension: 10.1219, tortuosity: 2.2974, score: 0.3766}
+    metrics: {closest_obstacle: 3.1421, average_visibility: 6.7234, dispersion: 1.7972, characteristic_dimension: 10.1219, tortuosity: 2.2974, trap_depth: 7.0589, score: 0.4805}
   - name: bay-medium-033
     dim: 2
     family: bay
@@ -1392,7 +1392,7 @@ layouts:
       - {center: [21.355, 34.909], radius: 1.5}
       - {center: [20.545, 36.097], radius: 1.5}
     oracle: {waypoints: [[10.583, 15.397], [34.125, 12.125], [36.75, 13.25], [41.875, 21.875], [43.125, 26.125], [42.875, 27.875], [41.0, 30.375], [38.75, 31.25], [31.978, 29.97]], planned_length: 55.2858, driven_length: 54.6789, optimal_time: 18.2263, step_limit: 110, oracle_steps: 62, min_clearance: 3.4777, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2611, average_visibility: 6.7332, dispersion: 1.722, characteristic_dimension: 10.208, tortuosity: 2.1357, score: 0.3619}
+    metrics: {closest_obstacle: 3.2611, average_visibility: 6.7332, dispersion: 1.722, characteristic_dimension: 10.208, tortuosity: 2.1357, trap_depth: 6.9202, score: 0.4664}
   - name: bay-medium-034
     dim: 2
     family: bay
@@ -1433,7 +1433,7 @@ layouts:
       - {center: [20.034, 15.255], radius: 1.5}
       - {center: [19.484, 13.927], radius: 1.5}
     oracle: {waypoints: [[40.129, 17.827], [20.375, 9.0], [18.0, 9.125], [16.375, 10.0], [15.25, 11.25], [8.625, 19.625], [8.125, 22.75], [9.25, 25.25], [12.875, 27.0], [18.339, 26.847]], planned_length: 53.6183, driven_length: 53.5392, optimal_time: 17.8464, step_limit: 108, oracle_steps: 61, min_clearance: 3.3031, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1023, average_visibility: 6.7175, dispersion: 1.7593, characteristic_dimension: 10.0, tortuosity: 2.2736, score: 0.3785}
+    metrics: {closest_obstacle: 3.1023, average_visibility: 6.7175, dispersion: 1.7593, characteristic_dimension: 10.0, tortuosity: 2.2736, trap_depth: 6.3103, score: 0.4657}
   - name: bay-medium-035
     dim: 2
     family: bay
@@ -1474,7 +1474,7 @@ layouts:
       - {center: [17.998, 18.311], radius: 1.5}
       - {center: [17.308, 17.049], radius: 1.5}
     oracle: {waypoints: [[40.336, 17.565], [32.625, 39.875], [30.75, 41.625], [28.125, 42.25], [17.375, 42.125], [15.0, 41.125], [13.375, 39.0], [13.125, 36.25], [17.561, 30.018]], planned_length: 55.2819, driven_length: 54.9267, optimal_time: 18.3089, step_limit: 110, oracle_steps: 64, min_clearance: 3.2159, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.038, average_visibility: 6.7259, dispersion: 1.6592, characteristic_dimension: 10.081, tortuosity: 2.1297, score: 0.3707}
+    metrics: {closest_obstacle: 3.038, average_visibility: 6.7259, dispersion: 1.6592, characteristic_dimension: 10.081, tortuosity: 2.1297, trap_depth: 5.8162, score: 0.4474}
   - name: bay-medium-036
     dim: 2
     family: bay
@@ -1515,7 +1515,7 @@ layouts:
       - {center: [32.437, 32.008], radius: 1.5}
       - {center: [33.368, 33.103], radius: 1.5}
     oracle: {waypoints: [[12.654, 35.621], [33.375, 38.125], [34.875, 37.875], [37.0, 36.625], [41.125, 27.875], [41.875, 22.375], [40.75, 20.125], [39.5, 19.125], [37.125, 18.375], [30.49, 20.455]], planned_length: 53.6427, driven_length: 53.0656, optimal_time: 17.6885, step_limit: 107, oracle_steps: 61, min_clearance: 3.5794, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1977, average_visibility: 6.7257, dispersion: 1.75, characteristic_dimension: 10.1134, tortuosity: 2.2912, score: 0.3732}
+    metrics: {closest_obstacle: 3.1977, average_visibility: 6.7257, dispersion: 1.75, characteristic_dimension: 10.1134, tortuosity: 2.2912, trap_depth: 7.146, score: 0.4777}
   - name: bay-medium-037
     dim: 2
     family: bay
@@ -1556,7 +1556,7 @@ layouts:
       - {center: [32.808, 20.997], radius: 1.5}
       - {center: [34.163, 20.515], radius: 1.5}
     oracle: {waypoints: [[29.013, 40.363], [39.0, 21.875], [39.125, 19.875], [38.0, 17.25], [28.5, 9.125], [25.75, 8.75], [23.875, 9.375], [21.375, 12.875], [21.317, 18.714]], planned_length: 53.2658, driven_length: 52.7511, optimal_time: 17.5837, step_limit: 106, oracle_steps: 62, min_clearance: 3.2383, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1058, average_visibility: 6.7113, dispersion: 1.786, characteristic_dimension: 10.0574, tortuosity: 2.3183, score: 0.3799}
+    metrics: {closest_obstacle: 3.1058, average_visibility: 6.7113, dispersion: 1.786, characteristic_dimension: 10.0574, tortuosity: 2.3183, trap_depth: 6.3984, score: 0.4689}
   - name: bay-medium-038
     dim: 2
     family: bay
@@ -1597,7 +1597,7 @@ layouts:
       - {center: [27.718, 14.649], radius: 1.5}
       - {center: [28.338, 13.352], radius: 1.5}
     oracle: {waypoints: [[40.155, 31.75], [19.5, 39.0], [16.875, 38.875], [14.625, 37.375], [7.875, 27.75], [7.5, 25.0], [8.25, 23.0], [11.125, 20.875], [17.964, 21.139]], planned_length: 54.3092, driven_length: 54.5156, optimal_time: 18.1719, step_limit: 110, oracle_steps: 62, min_clearance: 3.3057, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1779, average_visibility: 6.7222, dispersion: 1.7352, characteristic_dimension: 10.0625, tortuosity: 2.2079, score: 0.3713}
+    metrics: {closest_obstacle: 3.1779, average_visibility: 6.7222, dispersion: 1.7352, characteristic_dimension: 10.0625, tortuosity: 2.2079, trap_depth: 6.1343, score: 0.4555}
   - name: bay-medium-039
     dim: 2
     family: bay
@@ -1638,7 +1638,7 @@ layouts:
       - {center: [36.169, 26.959], radius: 1.5}
       - {center: [37.494, 27.517], radius: 1.5}
     oracle: {waypoints: [[19.43, 40.771], [11.25, 18.875], [11.875, 16.25], [20.375, 8.625], [25.125, 7.25], [27.25, 8.125], [29.375, 11.625], [29.226, 17.523]], planned_length: 54.7289, driven_length: 53.7743, optimal_time: 17.9248, step_limit: 108, oracle_steps: 63, min_clearance: 3.3616, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0679, average_visibility: 6.7248, dispersion: 1.7182, characteristic_dimension: 10.0009, tortuosity: 2.1694, score: 0.3743}
+    metrics: {closest_obstacle: 3.0679, average_visibility: 6.7248, dispersion: 1.7182, characteristic_dimension: 10.0009, tortuosity: 2.1694, trap_depth: 6.5381, score: 0.4676}
   - name: bay-medium-040
     dim: 2
     family: bay
@@ -1679,7 +1679,7 @@ layouts:
       - {center: [33.779, 29.272], radius: 1.5}
       - {center: [35.011, 30.012], radius: 1.5}
     oracle: {waypoints: [[16.352, 38.723], [37.5, 34.375], [39.375, 32.5], [40.0, 30.375], [40.375, 19.375], [39.875, 17.5], [38.25, 15.625], [36.0, 14.75], [33.375, 15.125], [28.248, 18.944]], planned_length: 53.3439, driven_length: 53.5058, optimal_time: 17.8353, step_limit: 108, oracle_steps: 61, min_clearance: 3.343, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2757, average_visibility: 6.7134, dispersion: 1.7767, characteristic_dimension: 10.1164, tortuosity: 2.3112, score: 0.3721}
+    metrics: {closest_obstacle: 3.2757, average_visibility: 6.7134, dispersion: 1.7767, characteristic_dimension: 10.1164, tortuosity: 2.3112, trap_depth: 6.5131, score: 0.4652}
   - name: bay-medium-041
     dim: 2
     family: bay
@@ -1720,7 +1720,7 @@ layouts:
       - {center: [37.43, 27.517], radius: 1.5}
       - {center: [38.816, 27.9], radius: 1.5}
     oracle: {waypoints: [[23.186, 41.305], [11.75, 22.875], [11.875, 20.25], [12.625, 18.75], [21.25, 10.125], [23.0, 9.5], [25.25, 9.625], [27.25, 10.75], [29.375, 15.375], [29.327, 19.056]], planned_length: 53.37, driven_length: 53.2156, optimal_time: 17.7385, step_limit: 107, oracle_steps: 63, min_clearance: 3.3169, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.121, average_visibility: 6.7104, dispersion: 1.7767, characteristic_dimension: 10.0892, tortuosity: 2.3123, score: 0.3784}
+    metrics: {closest_obstacle: 3.121, average_visibility: 6.7104, dispersion: 1.7767, characteristic_dimension: 10.0892, tortuosity: 2.3123, trap_depth: 6.7326, score: 0.4756}
   - name: bay-medium-042
     dim: 2
     family: bay
@@ -1761,7 +1761,7 @@ layouts:
       - {center: [10.151, 23.586], radius: 1.5}
       - {center: [8.727, 23.39], radius: 1.5}
     oracle: {waypoints: [[22.48, 7.794], [36.125, 24.5], [36.375, 27.75], [35.625, 29.375], [29.125, 38.0], [28.0, 39.0], [25.0, 39.75], [23.375, 39.375], [20.375, 35.875], [19.302, 30.901]], planned_length: 53.3831, driven_length: 52.7728, optimal_time: 17.5909, step_limit: 106, oracle_steps: 61, min_clearance: 3.1972, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9899, average_visibility: 6.7151, dispersion: 1.786, characteristic_dimension: 9.9992, tortuosity: 2.2887, score: 0.384}
+    metrics: {closest_obstacle: 2.9899, average_visibility: 6.7151, dispersion: 1.786, characteristic_dimension: 9.9992, tortuosity: 2.2887, trap_depth: 7.0827, score: 0.4866}
   - name: bay-medium-043
     dim: 2
     family: bay
@@ -1802,7 +1802,7 @@ layouts:
       - {center: [30.477, 35.429], radius: 1.5}
       - {center: [31.122, 36.713], radius: 1.5}
     oracle: {waypoints: [[11.508, 33.703], [16.375, 13.75], [18.0, 12.0], [19.75, 11.25], [32.75, 11.875], [34.5, 12.875], [35.625, 14.5], [36.125, 16.625], [35.625, 18.75], [31.317, 23.744]], planned_length: 52.7985, driven_length: 52.4068, optimal_time: 17.4689, step_limit: 105, oracle_steps: 60, min_clearance: 3.2766, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.289, average_visibility: 6.7027, dispersion: 1.7934, characteristic_dimension: 10.1196, tortuosity: 2.3814, score: 0.3748}
+    metrics: {closest_obstacle: 3.289, average_visibility: 6.7027, dispersion: 1.7934, characteristic_dimension: 10.1196, tortuosity: 2.3814, trap_depth: 6.1759, score: 0.4594}
   - name: bay-medium-044
     dim: 2
     family: bay
@@ -1843,7 +1843,7 @@ layouts:
       - {center: [33.728, 29.046], radius: 1.5}
       - {center: [34.969, 29.771], radius: 1.5}
     oracle: {waypoints: [[16.262, 38.982], [37.5, 34.125], [39.0, 32.75], [40.0, 30.125], [40.125, 18.625], [39.125, 16.375], [37.25, 14.875], [34.375, 14.5], [32.5, 15.25], [28.07, 18.787]], planned_length: 53.5818, driven_length: 53.8131, optimal_time: 17.9377, step_limit: 108, oracle_steps: 61, min_clearance: 3.3139, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3098, average_visibility: 6.7174, dispersion: 1.7778, characteristic_dimension: 10.0984, tortuosity: 2.2904, score: 0.3703}
+    metrics: {closest_obstacle: 3.3098, average_visibility: 6.7174, dispersion: 1.7778, characteristic_dimension: 10.0984, tortuosity: 2.2904, trap_depth: 6.4426, score: 0.462}
   - name: bay-medium-045
     dim: 2
     family: bay
@@ -1884,7 +1884,7 @@ layouts:
       - {center: [27.332, 30.095], radius: 1.5}
       - {center: [27.53, 31.519], radius: 1.5}
     oracle: {waypoints: [[6.687, 22.795], [21.5, 4.625], [23.875, 3.75], [26.0, 4.0], [36.5, 8.125], [38.375, 10.0], [39.0, 12.625], [38.375, 14.875], [35.875, 17.125], [31.896, 19.305]], planned_length: 54.9806, driven_length: 54.2818, optimal_time: 18.0939, step_limit: 109, oracle_steps: 61, min_clearance: 3.3851, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2415, average_visibility: 6.6235, dispersion: 2.2986, characteristic_dimension: 7.2371, tortuosity: 2.1604, score: 0.4353}
+    metrics: {closest_obstacle: 3.2415, average_visibility: 6.6235, dispersion: 2.2986, characteristic_dimension: 7.2371, tortuosity: 2.1604, trap_depth: 7.0874, score: 0.5294}
   - name: bay-medium-046
     dim: 2
     family: bay
@@ -1925,7 +1925,7 @@ layouts:
       - {center: [15.97, 20.346], radius: 1.5}
       - {center: [14.837, 19.462], radius: 1.5}
     oracle: {waypoints: [[35.541, 11.638], [37.875, 34.625], [37.25, 36.25], [35.375, 38.0], [24.75, 42.5], [23.125, 42.625], [21.0, 42.0], [19.375, 40.5], [18.5, 38.125], [20.206, 31.269]], planned_length: 54.6021, driven_length: 54.7619, optimal_time: 18.254, step_limit: 110, oracle_steps: 63, min_clearance: 3.3478, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2173, average_visibility: 6.722, dispersion: 1.7091, characteristic_dimension: 10.0943, tortuosity: 2.1919, score: 0.368}
+    metrics: {closest_obstacle: 3.2173, average_visibility: 6.722, dispersion: 1.7091, characteristic_dimension: 10.0943, tortuosity: 2.1919, trap_depth: 6.9094, score: 0.4712}
   - name: bay-medium-047
     dim: 2
     family: bay
@@ -1966,7 +1966,7 @@ layouts:
       - {center: [27.627, 15.903], radius: 1.5}
       - {center: [28.227, 14.597], radius: 1.5}
     oracle: {waypoints: [[40.203, 32.746], [19.125, 40.5], [17.0, 40.25], [14.625, 38.5], [7.75, 28.75], [7.625, 26.25], [8.5, 24.25], [11.625, 22.25], [17.977, 22.547]], planned_length: 54.2342, driven_length: 53.8805, optimal_time: 17.9602, step_limit: 108, oracle_steps: 62, min_clearance: 3.1703, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1645, average_visibility: 6.7188, dispersion: 1.7248, characteristic_dimension: 10.0305, tortuosity: 2.2178, score: 0.3726}
+    metrics: {closest_obstacle: 3.1645, average_visibility: 6.7188, dispersion: 1.7248, characteristic_dimension: 10.0305, tortuosity: 2.2178, trap_depth: 6.2233, score: 0.4587}
   - name: bay-medium-048
     dim: 2
     family: bay
@@ -2007,7 +2007,7 @@ layouts:
       - {center: [23.494, 32.114], radius: 1.5}
       - {center: [23.028, 33.473], radius: 1.5}
     oracle: {waypoints: [[8.903, 16.471], [19.25, 36.75], [20.625, 37.875], [23.125, 38.5], [35.5, 36.125], [37.625, 34.0], [38.125, 31.0], [37.25, 28.75], [32.434, 24.542]], planned_length: 54.5767, driven_length: 54.5935, optimal_time: 18.1978, step_limit: 110, oracle_steps: 62, min_clearance: 3.2755, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2857, average_visibility: 6.7224, dispersion: 1.7273, characteristic_dimension: 10.0862, tortuosity: 2.1939, score: 0.3662}
+    metrics: {closest_obstacle: 3.2857, average_visibility: 6.7224, dispersion: 1.7273, characteristic_dimension: 10.0862, tortuosity: 2.1939, trap_depth: 6.4849, score: 0.4595}
   - name: bay-medium-049
     dim: 2
     family: bay
@@ -2048,4 +2048,4 @@ layouts:
       - {center: [14.655, 22.868], radius: 1.5}
       - {center: [13.266, 22.497], radius: 1.5}
     oracle: {waypoints: [[28.713, 9.238], [40.25, 26.875], [40.375, 29.5], [39.25, 31.75], [31.5, 39.75], [29.375, 40.75], [26.875, 40.625], [24.875, 39.5], [22.875, 35.375], [22.827, 31.262]], planned_length: 53.2011, driven_length: 52.7783, optimal_time: 17.5928, step_limit: 106, oracle_steps: 61, min_clearance: 3.3714, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2095, average_visibility: 6.716, dispersion: 1.8037, characteristic_dimension: 10.0942, tortuosity: 2.3337, score: 0.3764}
+    metrics: {closest_obstacle: 3.2095, average_visibility: 6.716, dispersion: 1.8037, characteristic_dimension: 10.0942, tortuosity: 2.3337, trap_depth: 6.6694, score: 0.4724}

@@ -80,7 +80,7 @@ layouts:
       - {center: [36.761, 28.61, 21.595], radius: 3.0}
       - {center: [40.957, 43.651, 26.478], radius: 3.0}
     oracle: {waypoints: [[44.887, 35.472, 19.732], [37.75, 26.25, 14.75], [35.25, 24.75, 14.75], [28.75, 25.25, 14.75], [24.25, 28.75, 14.75], [22.25, 30.75, 15.25], [11.151, 42.224, 26.428]], planned_length: 50.1768, driven_length: 49.0096, optimal_time: 16.3365, step_limit: 99, oracle_steps: 58, min_clearance: 2.4835, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5022, average_visibility: 6.5914, dispersion: 1.4257, characteristic_dimension: 9.5887, tortuosity: 1.4316, score: 0.3514}
+    metrics: {closest_obstacle: 2.5022, average_visibility: 6.5914, dispersion: 1.4257, characteristic_dimension: 9.5887, tortuosity: 1.4316, trap_depth: 13.6322, score: 0.4595}
   - name: bowl-hard-001
     dim: 3
     family: bowl
@@ -162,7 +162,7 @@ layouts:
       - {center: [35.425, 11.222, 45.696], radius: 3.0}
       - {center: [33.952, 11.519, 29.404], radius: 3.0}
     oracle: {waypoints: [[35.888, 5.528, 35.521], [28.75, 2.75, 28.75], [27.25, 2.75, 27.25], [25.25, 4.75, 25.75], [23.75, 6.25, 25.25], [22.25, 7.75, 25.25], [20.75, 11.75, 25.25], [19.25, 13.25, 26.75], [19.25, 15.75, 26.75], [15.75, 19.75, 30.75], [15.55, 27.947, 38.158]], planned_length: 46.9194, driven_length: 46.2484, optimal_time: 15.4161, step_limit: 93, oracle_steps: 62, min_clearance: 2.5317, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5092, average_visibility: 6.4218, dispersion: 2.067, characteristic_dimension: 6.0124, tortuosity: 1.5442, score: 0.4472}
+    metrics: {closest_obstacle: 2.5092, average_visibility: 6.4218, dispersion: 2.067, characteristic_dimension: 6.0124, tortuosity: 1.5442, trap_depth: 13.4859, score: 0.5393}
   - name: bowl-hard-002
     dim: 3
     family: bowl
@@ -244,7 +244,7 @@ layouts:
       - {center: [18.067, 35.151, 15.535], radius: 3.0}
       - {center: [6.049, 24.143, 16.969], radius: 3.0}
     oracle: {waypoints: [[6.387, 33.425, 10.17], [6.25, 24.25, 3.25], [6.25, 21.75, 3.25], [8.75, 18.25, 3.25], [11.25, 15.75, 3.25], [17.25, 9.75, 9.25], [29.785, 9.978, 21.183]], planned_length: 49.5301, driven_length: 49.1434, optimal_time: 16.3811, step_limit: 99, oracle_steps: 61, min_clearance: 2.3216, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5104, average_visibility: 6.4951, dispersion: 2.25, characteristic_dimension: 6.1175, tortuosity: 1.4189, score: 0.4363}
+    metrics: {closest_obstacle: 2.5104, average_visibility: 6.4951, dispersion: 2.25, characteristic_dimension: 6.1175, tortuosity: 1.4189, trap_depth: 14.0096, score: 0.5302}
   - name: bowl-hard-003
     dim: 3
     family: bowl
@@ -326,7 +326,7 @@ layouts:
       - {center: [45.649, 12.401, 29.281], radius: 3.0}
       - {center: [39.724, 25.255, 37.488], radius: 3.0}
     oracle: {waypoints: [[44.003, 23.219, 28.51], [40.25, 26.25, 23.25], [38.25, 26.25, 21.25], [34.75, 26.25, 20.25], [31.75, 25.75, 20.25], [28.25, 22.25, 20.25], [23.25, 17.75, 24.75], [18.847, 5.965, 36.57]], planned_length: 46.9523, driven_length: 46.7106, optimal_time: 15.5702, step_limit: 94, oracle_steps: 59, min_clearance: 2.2983, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.509, average_visibility: 6.5957, dispersion: 1.5626, characteristic_dimension: 9.532, tortuosity: 1.4881, score: 0.3608}
+    metrics: {closest_obstacle: 2.509, average_visibility: 6.5957, dispersion: 1.5626, characteristic_dimension: 9.532, tortuosity: 1.4881, trap_depth: 13.4107, score: 0.4673}
   - name: bowl-hard-004
     dim: 3
     family: bowl
@@ -408,7 +408,7 @@ layouts:
       - {center: [15.709, 31.966, 1.23], radius: 3.0}
       - {center: [9.456, 31.799, 16.348], radius: 3.0}
     oracle: {waypoints: [[8.537, 24.264, 7.612], [15.75, 17.25, 13.75], [21.75, 17.25, 14.25], [23.25, 18.25, 15.75], [26.75, 21.75, 18.25], [35.25, 31.25, 18.25], [35.451, 43.907, 18.478]], planned_length: 51.105, driven_length: 49.6295, optimal_time: 16.5432, step_limit: 100, oracle_steps: 62, min_clearance: 2.4381, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.707, dispersion: 1.1456, characteristic_dimension: 9.6005, tortuosity: 1.4582, score: 0.3435}
+    metrics: {closest_obstacle: 2.5008, average_visibility: 6.707, dispersion: 1.1456, characteristic_dimension: 9.6005, tortuosity: 1.4582, trap_depth: 13.7374, score: 0.4529}
   - name: bowl-hard-005
     dim: 3
     family: bowl
@@ -490,7 +490,7 @@ layouts:
       - {center: [11.81, 7.263, 36.429], radius: 3.0}
       - {center: [14.542, 11.233, 20.794], radius: 3.0}
     oracle: {waypoints: [[7.191, 8.222, 27.127], [13.25, 3.75, 21.75], [16.25, 3.75, 20.25], [21.25, 3.75, 20.25], [25.75, 8.25, 20.25], [33.75, 16.25, 28.25], [33.864, 24.884, 36.454]], planned_length: 49.7384, driven_length: 49.1795, optimal_time: 16.3932, step_limit: 99, oracle_steps: 61, min_clearance: 2.3672, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.529, average_visibility: 6.5348, dispersion: 1.88, characteristic_dimension: 6.7728, tortuosity: 1.5163, score: 0.4224}
+    metrics: {closest_obstacle: 2.529, average_visibility: 6.5348, dispersion: 1.88, characteristic_dimension: 6.7728, tortuosity: 1.5163, trap_depth: 14.5685, score: 0.5186}
   - name: bowl-hard-006
     dim: 3
     family: bowl
@@ -572,7 +572,7 @@ layouts:
       - {center: [32.37, 14.781, 15.945], radius: 3.0}
       - {center: [39.126, 29.653, 16.881], radius: 3.0}
     oracle: {waypoints: [[40.028, 19.468, 13.886], [36.75, 12.25, 11.75], [35.75, 11.25, 11.75], [34.25, 9.75, 10.25], [30.75, 9.25, 9.75], [28.75, 9.25, 9.75], [25.25, 10.75, 8.25], [21.75, 14.25, 6.75], [11.75, 25.25, 6.75], [11.85, 32.264, 6.924]], planned_length: 48.9409, driven_length: 48.1028, optimal_time: 16.0343, step_limit: 97, oracle_steps: 58, min_clearance: 2.4102, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5017, average_visibility: 6.6473, dispersion: 1.797, characteristic_dimension: 9.5857, tortuosity: 1.5429, score: 0.3692}
+    metrics: {closest_obstacle: 2.5017, average_visibility: 6.6473, dispersion: 1.797, characteristic_dimension: 9.5857, tortuosity: 1.5429, trap_depth: 14.0013, score: 0.4743}
   - name: bowl-hard-007
     dim: 3
     family: bowl
@@ -654,7 +654,7 @@ layouts:
       - {center: [19.814, 32.791, 13.824], radius: 3.0}
       - {center: [14.466, 27.745, 28.44], radius: 3.0}
     oracle: {waypoints: [[12.848, 33.579, 21.267], [6.25, 31.25, 26.75], [4.25, 29.25, 28.25], [2.75, 26.75, 28.25], [2.75, 23.25, 28.25], [2.75, 19.75, 26.75], [2.75, 18.25, 25.25], [5.25, 13.75, 21.75], [15.29, 5.143, 11.915]], planned_length: 47.1412, driven_length: 47.089, optimal_time: 15.6963, step_limit: 95, oracle_steps: 57, min_clearance: 2.5364, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5109, average_visibility: 6.2852, dispersion: 2.4351, characteristic_dimension: 5.5483, tortuosity: 1.5696, score: 0.4708}
+    metrics: {closest_obstacle: 2.5109, average_visibility: 6.2852, dispersion: 2.4351, characteristic_dimension: 5.5483, tortuosity: 1.5696, trap_depth: 13.6593, score: 0.559}
   - name: bowl-hard-008
     dim: 3
     family: bowl
@@ -736,7 +736,7 @@ layouts:
       - {center: [14.855, 29.486, 7.674], radius: 3.0}
       - {center: [14.324, 34.858, 23.119], radius: 3.0}
     oracle: {waypoints: [[7.813, 28.274, 16.252], [9.25, 36.25, 8.25], [10.75, 37.75, 6.75], [12.25, 39.25, 6.75], [14.75, 41.25, 6.25], [17.25, 41.75, 6.25], [22.75, 41.75, 6.25], [27.75, 41.75, 8.25], [41.204, 35.96, 14.263]], planned_length: 48.6168, driven_length: 48.7525, optimal_time: 16.2508, step_limit: 98, oracle_steps: 60, min_clearance: 2.4233, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5083, average_visibility: 6.6621, dispersion: 1.8639, characteristic_dimension: 9.4155, tortuosity: 1.4165, score: 0.3617}
+    metrics: {closest_obstacle: 2.5083, average_visibility: 6.6621, dispersion: 1.8639, characteristic_dimension: 9.4155, tortuosity: 1.4165, trap_depth: 14.0426, score: 0.4681}
   - name: bowl-hard-009
     dim: 3
     family: bowl
@@ -818,7 +818,7 @@ layouts:
       - {center: [15.042, 45.532, 21.295], radius: 3.0}
       - {center: [18.473, 41.362, 36.739], radius: 3.0}
     oracle: {waypoints: [[11.592, 43.019, 31.456], [11.25, 36.75, 37.75], [11.25, 35.25, 38.25], [12.75, 33.75, 39.75], [14.75, 31.75, 40.25], [16.25, 30.25, 40.25], [18.75, 28.25, 38.75], [20.25, 26.75, 37.25], [24.75, 25.25, 33.25], [36.804, 26.937, 21.087]], planned_length: 47.6083, driven_length: 47.2648, optimal_time: 15.7549, step_limit: 95, oracle_steps: 58, min_clearance: 2.5308, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5066, average_visibility: 6.6094, dispersion: 1.4757, characteristic_dimension: 9.5323, tortuosity: 1.5042, score: 0.3597}
+    metrics: {closest_obstacle: 2.5066, average_visibility: 6.6094, dispersion: 1.4757, characteristic_dimension: 9.5323, tortuosity: 1.5042, trap_depth: 14.3728, score: 0.4664}
   - name: bowl-hard-010
     dim: 3
     family: bowl
@@ -900,7 +900,7 @@ layouts:
       - {center: [30.277, 16.651, 15.948], radius: 3.0}
       - {center: [18.644, 14.599, 27.268], radius: 3.0}
     oracle: {waypoints: [[26.828, 10.839, 23.317], [38.25, 12.25, 25.75], [40.25, 14.25, 27.75], [41.25, 16.75, 27.75], [41.75, 23.25, 27.75], [39.25, 28.25, 27.75], [26.221, 42.484, 27.842]], planned_length: 49.3261, driven_length: 48.4692, optimal_time: 16.1564, step_limit: 97, oracle_steps: 57, min_clearance: 2.5977, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5056, average_visibility: 6.6279, dispersion: 1.2663, characteristic_dimension: 9.5931, tortuosity: 1.5428, score: 0.3562}
+    metrics: {closest_obstacle: 2.5056, average_visibility: 6.6279, dispersion: 1.2663, characteristic_dimension: 9.5931, tortuosity: 1.5428, trap_depth: 13.7094, score: 0.4635}
   - name: bowl-hard-011
     dim: 3
     family: bowl
@@ -982,7 +982,7 @@ layouts:
       - {center: [17.085, 24.225, 25.345], radius: 3.0}
       - {center: [19.637, 38.258, 33.36], radius: 3.0}
     oracle: {waypoints: [[11.362, 32.175, 32.574], [14.25, 38.75, 38.75], [15.75, 40.25, 40.25], [17.75, 40.25, 42.25], [24.75, 40.25, 42.75], [28.75, 38.75, 42.75], [33.75, 33.75, 41.75], [43.332, 23.095, 37.422]], planned_length: 48.2987, driven_length: 47.7801, optimal_time: 15.9267, step_limit: 96, oracle_steps: 57, min_clearance: 2.563, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.6465, dispersion: 1.4632, characteristic_dimension: 9.5481, tortuosity: 1.4381, score: 0.3521}
+    metrics: {closest_obstacle: 2.502, average_visibility: 6.6465, dispersion: 1.4632, characteristic_dimension: 9.5481, tortuosity: 1.4381, trap_depth: 13.6119, score: 0.4601}
   - name: bowl-hard-012
     dim: 3
     family: bowl
@@ -1064,7 +1064,7 @@ layouts:
       - {center: [14.363, 16.293, 46.128], radius: 3.0}
       - {center: [15.439, 1.061, 40.251], radius: 3.0}
     oracle: {waypoints: [[6.037, 8.306, 43.515], [9.75, 21.25, 44.25], [11.75, 23.25, 45.25], [14.75, 24.25, 45.25], [24.25, 24.25, 45.25], [28.75, 21.75, 42.75], [39.718, 14.337, 35.299]], planned_length: 50.0621, driven_length: 48.7695, optimal_time: 16.2565, step_limit: 98, oracle_steps: 55, min_clearance: 2.5941, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5644, average_visibility: 6.5417, dispersion: 2.0231, characteristic_dimension: 8.2369, tortuosity: 1.4227, score: 0.3892}
+    metrics: {closest_obstacle: 2.5644, average_visibility: 6.5417, dispersion: 2.0231, characteristic_dimension: 8.2369, tortuosity: 1.4227, trap_depth: 14.0423, score: 0.491}
   - name: bowl-hard-013
     dim: 3
     family: bowl
@@ -1146,7 +1146,7 @@ layouts:
       - {center: [15.192, 24.873, 17.944], radius: 3.0}
       - {center: [11.206, 23.954, 33.786], radius: 3.0}
     oracle: {waypoints: [[7.5, 19.122, 24.421], [13.75, 12.25, 17.75], [15.75, 12.25, 15.75], [18.25, 12.25, 15.25], [22.25, 12.25, 15.25], [26.75, 12.25, 18.75], [28.75, 12.25, 20.75], [40.15, 23.814, 32.461]], planned_length: 49.3644, driven_length: 49.395, optimal_time: 16.465, step_limit: 99, oracle_steps: 60, min_clearance: 2.5082, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5002, average_visibility: 6.6012, dispersion: 1.4539, characteristic_dimension: 9.5673, tortuosity: 1.454, score: 0.3544}
+    metrics: {closest_obstacle: 2.5002, average_visibility: 6.6012, dispersion: 1.4539, characteristic_dimension: 9.5673, tortuosity: 1.454, trap_depth: 13.1504, score: 0.462}
   - name: bowl-hard-014
     dim: 3
     family: bowl
@@ -1228,7 +1228,7 @@ layouts:
       - {center: [33.175, 17.202, 29.692], radius: 3.0}
       - {center: [30.033, 33.2, 31.068], radius: 3.0}
     oracle: {waypoints: [[36.408, 27.668, 25.551], [32.25, 35.25, 20.75], [30.75, 36.75, 19.25], [28.25, 37.25, 18.75], [25.75, 37.25, 18.75], [21.25, 36.25, 18.75], [17.25, 33.25, 18.75], [16.25, 32.25, 19.25], [5.336, 20.999, 27.302]], planned_length: 46.3186, driven_length: 45.4813, optimal_time: 15.1604, step_limit: 91, oracle_steps: 53, min_clearance: 2.5014, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5224, average_visibility: 6.5991, dispersion: 1.6221, characteristic_dimension: 9.5631, tortuosity: 1.4553, score: 0.3581}
+    metrics: {closest_obstacle: 2.5224, average_visibility: 6.5991, dispersion: 1.6221, characteristic_dimension: 9.5631, tortuosity: 1.4553, trap_depth: 13.9338, score: 0.4651}
   - name: bowl-hard-015
     dim: 3
     family: bowl
@@ -1296,7 +1296,7 @@ layouts:
       - {center: [15.798, 33.564, 49.64], radius: 3.0}
       - {center: [20.128, 39.634, 35.076], radius: 3.0}
     oracle: {waypoints: [[16.069, 43.602, 43.328], [19.75, 46.25, 37.75], [19.25, 46.75, 36.75], [21.25, 47.25, 34.25], [22.25, 47.25, 33.25], [23.75, 45.25, 31.25], [27.75, 41.25, 29.75], [31.75, 35.25, 30.25], [43.862, 22.149, 43.151]], planned_length: 51.3678, driven_length: 51.3968, optimal_time: 17.1323, step_limit: 103, oracle_steps: 72, min_clearance: 1.9384, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.51, average_visibility: 6.5299, dispersion: 1.942, characteristic_dimension: 6.1129, tortuosity: 1.4631, score: 0.432}
+    metrics: {closest_obstacle: 2.51, average_visibility: 6.5299, dispersion: 1.942, characteristic_dimension: 6.1129, tortuosity: 1.4631, trap_depth: 13.7351, score: 0.5266}
   - name: bowl-hard-016
     dim: 3
     family: bowl
@@ -1378,7 +1378,7 @@ layouts:
       - {center: [35.106, 41.144, 30.965], radius: 3.0}
       - {center: [33.983, 26.135, 24.549], radius: 3.0}
     oracle: {waypoints: [[40.678, 31.605, 32.048], [41.25, 39.25, 24.75], [40.25, 41.25, 22.75], [36.75, 43.75, 20.25], [34.75, 43.75, 18.75], [29.75, 43.75, 17.75], [24.75, 43.75, 17.75], [8.695, 39.076, 21.292]], planned_length: 48.2511, driven_length: 48.1788, optimal_time: 16.0596, step_limit: 97, oracle_steps: 56, min_clearance: 2.7652, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5128, average_visibility: 6.6617, dispersion: 1.8769, characteristic_dimension: 9.3439, tortuosity: 1.3961, score: 0.3612}
+    metrics: {closest_obstacle: 2.5128, average_visibility: 6.6617, dispersion: 1.8769, characteristic_dimension: 9.3439, tortuosity: 1.3961, trap_depth: 13.9405, score: 0.4676}
   - name: bowl-hard-017
     dim: 3
     family: bowl
@@ -1460,7 +1460,7 @@ layouts:
       - {center: [25.084, 32.535, 5.674], radius: 3.0}
       - {center: [35.556, 27.653, 17.257], radius: 3.0}
     oracle: {waypoints: [[31.184, 35.968, 12.6], [23.75, 41.75, 17.25], [20.75, 41.75, 17.25], [17.25, 40.25, 18.75], [16.25, 39.25, 19.75], [11.25, 33.75, 19.75], [11.427, 11.736, 19.673]], planned_length: 48.7759, driven_length: 47.9194, optimal_time: 15.9731, step_limit: 96, oracle_steps: 59, min_clearance: 2.5286, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.661, dispersion: 1.3875, characteristic_dimension: 9.6009, tortuosity: 1.5216, score: 0.3565}
+    metrics: {closest_obstacle: 2.502, average_visibility: 6.661, dispersion: 1.3875, characteristic_dimension: 9.6009, tortuosity: 1.5216, trap_depth: 14.1978, score: 0.4637}
   - name: bowl-hard-018
     dim: 3
     family: bowl
@@ -1542,7 +1542,7 @@ layouts:
       - {center: [5.122, 28.727, 37.073], radius: 3.0}
       - {center: [19.822, 30.086, 30.019], radius: 3.0}
     oracle: {waypoints: [[12.399, 34.428, 34.22], [6.75, 30.25, 28.75], [5.25, 28.75, 27.25], [4.75, 23.75, 26.75], [4.75, 20.75, 26.75], [6.25, 16.75, 29.25], [8.25, 12.75, 33.25], [19.333, 6.322, 44.156]], planned_length: 47.3273, driven_length: 47.461, optimal_time: 15.8203, step_limit: 95, oracle_steps: 57, min_clearance: 2.6139, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5206, average_visibility: 6.5023, dispersion: 2.2234, characteristic_dimension: 7.892, tortuosity: 1.5463, score: 0.4144}
+    metrics: {closest_obstacle: 2.5206, average_visibility: 6.5023, dispersion: 2.2234, characteristic_dimension: 7.892, tortuosity: 1.5463, trap_depth: 13.9519, score: 0.512}
   - name: bowl-hard-019
     dim: 3
     family: bowl
@@ -1624,7 +1624,7 @@ layouts:
       - {center: [17.421, 25.752, 23.144], radius: 3.0}
       - {center: [26.144, 39.267, 20.153], radius: 3.0}
     oracle: {waypoints: [[18.008, 37.293, 28.697], [25.75, 37.25, 35.75], [27.75, 37.25, 36.25], [30.75, 37.25, 36.25], [36.25, 34.75, 34.25], [40.75, 30.25, 30.25], [44.828, 16.801, 16.812]], planned_length: 48.8597, driven_length: 48.6932, optimal_time: 16.2311, step_limit: 98, oracle_steps: 59, min_clearance: 2.6603, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5059, average_visibility: 6.6675, dispersion: 1.4822, characteristic_dimension: 9.5175, tortuosity: 1.3654, score: 0.345}
+    metrics: {closest_obstacle: 2.5059, average_visibility: 6.6675, dispersion: 1.4822, characteristic_dimension: 9.5175, tortuosity: 1.3654, trap_depth: 13.1049, score: 0.4542}
   - name: bowl-hard-020
     dim: 3
     family: bowl
@@ -1706,7 +1706,7 @@ layouts:
       - {center: [34.895, 27.746, 45.068], radius: 3.0}
       - {center: [31.369, 30.448, 29.321], radius: 3.0}
     oracle: {waypoints: [[33.776, 35.192, 39.27], [27.75, 29.75, 45.25], [26.25, 28.25, 45.25], [25.75, 26.25, 45.25], [25.75, 23.75, 45.25], [26.75, 20.75, 45.25], [29.75, 17.25, 45.25], [31.25, 15.75, 45.25], [35.75, 11.25, 41.25], [44.73, 5.999, 32.231]], planned_length: 47.9449, driven_length: 47.3633, optimal_time: 15.7878, step_limit: 95, oracle_steps: 59, min_clearance: 2.3094, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5057, average_visibility: 6.486, dispersion: 2.3212, characteristic_dimension: 8.0121, tortuosity: 1.4999, score: 0.4117}
+    metrics: {closest_obstacle: 2.5057, average_visibility: 6.486, dispersion: 2.3212, characteristic_dimension: 8.0121, tortuosity: 1.4999, trap_depth: 13.4467, score: 0.5097}
   - name: bowl-hard-021
     dim: 3
     family: bowl
@@ -1788,7 +1788,7 @@ layouts:
       - {center: [11.828, 17.151, 28.161], radius: 3.0}
       - {center: [15.12, 30.172, 37.505], radius: 3.0}
     oracle: {waypoints: [[5.649, 22.593, 37.126], [9.25, 32.75, 31.75], [10.75, 34.25, 30.25], [13.75, 34.75, 27.25], [15.75, 34.75, 26.25], [20.75, 34.75, 25.25], [25.75, 32.75, 25.25], [39.406, 21.988, 25.28]], planned_length: 49.0203, driven_length: 48.4219, optimal_time: 16.1406, step_limit: 97, oracle_steps: 55, min_clearance: 2.3974, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5116, average_visibility: 6.663, dispersion: 1.3434, characteristic_dimension: 9.5435, tortuosity: 1.37, score: 0.3415}
+    metrics: {closest_obstacle: 2.5116, average_visibility: 6.663, dispersion: 1.3434, characteristic_dimension: 9.5435, tortuosity: 1.37, trap_depth: 12.7617, score: 0.4512}
   - name: bowl-hard-022
     dim: 3
     family: bowl
@@ -1870,7 +1870,7 @@ layouts:
       - {center: [18.087, 15.354, 24.382], radius: 3.0}
       - {center: [31.402, 24.538, 26.842], radius: 3.0}
     oracle: {waypoints: [[29.088, 15.504, 21.706], [36.25, 22.75, 17.75], [36.75, 24.75, 17.25], [36.75, 29.25, 17.25], [34.75, 32.25, 17.25], [23.75, 43.25, 17.25], [10.317, 43.103, 17.421]], planned_length: 50.1474, driven_length: 49.331, optimal_time: 16.4437, step_limit: 99, oracle_steps: 57, min_clearance: 2.4169, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5231, average_visibility: 6.7015, dispersion: 1.4884, characteristic_dimension: 9.5735, tortuosity: 1.4902, score: 0.3548}
+    metrics: {closest_obstacle: 2.5231, average_visibility: 6.7015, dispersion: 1.4884, characteristic_dimension: 9.5735, tortuosity: 1.4902, trap_depth: 13.5357, score: 0.4623}
   - name: bowl-hard-023
     dim: 3
     family: bowl
@@ -1936,7 +1936,7 @@ layouts:
       - {center: [13.263, 19.595, 29.955], radius: 3.0}
       - {center: [5.78, 14.626, 16.28], radius: 3.0}
     oracle: {waypoints: [[8.266, 10.872, 26.04], [16.75, 12.75, 21.25], [18.25, 13.75, 19.75], [19.75, 15.25, 18.25], [19.75, 19.25, 15.25], [19.75, 21.75, 15.25], [19.25, 26.75, 14.75], [7.236, 44.959, 14.764]], planned_length: 49.2304, driven_length: 48.9301, optimal_time: 16.31, step_limit: 98, oracle_steps: 58, min_clearance: 2.4958, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.6861, dispersion: 1.2593, characteristic_dimension: 9.5119, tortuosity: 1.3706, score: 0.3396}
+    metrics: {closest_obstacle: 2.5038, average_visibility: 6.6861, dispersion: 1.2593, characteristic_dimension: 9.5119, tortuosity: 1.3706, trap_depth: 13.7044, score: 0.4497}
   - name: bowl-hard-024
     dim: 3
     family: bowl
@@ -2018,7 +2018,7 @@ layouts:
       - {center: [31.265, 16.118, 38.366], radius: 3.0}
       - {center: [36.786, 31.035, 34.532], radius: 3.0}
     oracle: {waypoints: [[42.752, 21.624, 34.126], [40.75, 30.25, 25.75], [37.75, 33.25, 22.75], [35.25, 34.75, 22.75], [30.25, 35.75, 22.75], [25.75, 35.75, 22.75], [9.895, 31.937, 28.835]], planned_length: 47.3051, driven_length: 46.7839, optimal_time: 15.5946, step_limit: 94, oracle_steps: 56, min_clearance: 2.4956, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5042, average_visibility: 6.6406, dispersion: 1.4485, characteristic_dimension: 9.5566, tortuosity: 1.3577, score: 0.3434}
+    metrics: {closest_obstacle: 2.5042, average_visibility: 6.6406, dispersion: 1.4485, characteristic_dimension: 9.5566, tortuosity: 1.3577, trap_depth: 13.5244, score: 0.4529}
   - name: bowl-hard-025
     dim: 3
     family: bowl
@@ -2090,7 +2090,7 @@ layouts:
       - {center: [30.822, 44.571, 5.573], radius: 3.0}
       - {center: [34.56, 29.072, 1.899], radius: 3.0}
     oracle: {waypoints: [[39.436, 36.576, 6.038], [39.25, 26.75, 9.75], [38.25, 24.25, 10.25], [35.75, 21.75, 11.25], [33.25, 20.75, 11.25], [29.25, 20.25, 11.25], [22.75, 20.75, 10.75], [5.54, 27.932, 10.016]], planned_length: 48.8432, driven_length: 48.1647, optimal_time: 16.0549, step_limit: 97, oracle_steps: 53, min_clearance: 2.5831, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5126, average_visibility: 6.6546, dispersion: 1.2081, characteristic_dimension: 9.5515, tortuosity: 1.3873, score: 0.34}
+    metrics: {closest_obstacle: 2.5126, average_visibility: 6.6546, dispersion: 1.2081, characteristic_dimension: 9.5515, tortuosity: 1.3873, trap_depth: 13.6239, score: 0.45}
   - name: bowl-hard-026
     dim: 3
     family: bowl
@@ -2172,7 +2172,7 @@ layouts:
       - {center: [28.69, 13.82, 21.438], radius: 3.0}
       - {center: [41.108, 24.473, 21.412], radius: 3.0}
     oracle: {waypoints: [[38.428, 13.493, 15.792], [29.25, 16.25, 7.25], [27.75, 17.25, 6.25], [26.25, 17.75, 6.25], [24.75, 19.25, 6.25], [21.25, 21.75, 7.75], [16.25, 27.75, 13.75], [16.426, 38.489, 24.483]], planned_length: 48.1896, driven_length: 48.4026, optimal_time: 16.1342, step_limit: 97, oracle_steps: 58, min_clearance: 2.8677, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5036, average_visibility: 6.673, dispersion: 1.4983, characteristic_dimension: 8.9628, tortuosity: 1.4002, score: 0.3591}
+    metrics: {closest_obstacle: 2.5036, average_visibility: 6.673, dispersion: 1.4983, characteristic_dimension: 8.9628, tortuosity: 1.4002, trap_depth: 13.9461, score: 0.4659}
   - name: bowl-hard-027
     dim: 3
     family: bowl
@@ -2254,7 +2254,7 @@ layouts:
       - {center: [20.608, 31.511, 18.967], radius: 3.0}
       - {center: [15.872, 21.868, 31.306], radius: 3.0}
     oracle: {waypoints: [[13.773, 24.94, 21.123], [16.75, 29.75, 15.25], [18.75, 31.75, 13.25], [20.75, 33.75, 13.25], [23.75, 34.25, 13.25], [27.75, 34.25, 14.25], [32.25, 34.25, 17.75], [35.25, 32.25, 20.25], [42.75, 24.75, 27.75], [42.714, 22.558, 29.857]], planned_length: 47.7306, driven_length: 48.084, optimal_time: 16.028, step_limit: 97, oracle_steps: 62, min_clearance: 2.3952, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5082, average_visibility: 6.6125, dispersion: 1.5278, characteristic_dimension: 9.5855, tortuosity: 1.574, score: 0.3658}
+    metrics: {closest_obstacle: 2.5082, average_visibility: 6.6125, dispersion: 1.5278, characteristic_dimension: 9.5855, tortuosity: 1.574, trap_depth: 13.3514, score: 0.4715}
   - name: bowl-hard-028
     dim: 3
     family: bowl
@@ -2336,7 +2336,7 @@ layouts:
       - {center: [31.285, 16.229, 47.144], radius: 3.0}
       - {center: [39.642, 28.409, 40.108], radius: 3.0}
     oracle: {waypoints: [[42.478, 18.956, 42.058], [44.75, 26.25, 34.75], [44.75, 27.75, 33.25], [43.25, 29.25, 31.75], [38.25, 34.25, 31.25], [31.75, 35.75, 31.25], [11.522, 34.347, 32.995]], planned_length: 49.4027, driven_length: 49.0075, optimal_time: 16.3358, step_limit: 99, oracle_steps: 59, min_clearance: 2.3665, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5194, average_visibility: 6.6617, dispersion: 1.5343, characteristic_dimension: 7.9057, tortuosity: 1.3823, score: 0.3771}
+    metrics: {closest_obstacle: 2.5194, average_visibility: 6.6617, dispersion: 1.5343, characteristic_dimension: 7.9057, tortuosity: 1.3823, trap_depth: 14.0268, score: 0.4809}
   - name: bowl-hard-029
     dim: 3
     family: bowl
@@ -2417,7 +2417,7 @@ layouts:
       - {center: [12.953, 34.299, 45.224], radius: 3.0}
       - {center: [22.45, 34.163, 31.902], radius: 3.0}
     oracle: {waypoints: [[19.712, 40.741, 40.294], [9.25, 38.75, 38.25], [7.25, 36.75, 37.25], [4.75, 33.25, 37.25], [4.75, 25.25, 37.25], [7.25, 20.25, 38.25], [15.748, 5.717, 38.377]], planned_length: 48.6599, driven_length: 47.4933, optimal_time: 15.8311, step_limit: 95, oracle_steps: 54, min_clearance: 2.5807, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5132, average_visibility: 6.6091, dispersion: 1.6735, characteristic_dimension: 7.3349, tortuosity: 1.3785, score: 0.3923}
+    metrics: {closest_obstacle: 2.5132, average_visibility: 6.6091, dispersion: 1.6735, characteristic_dimension: 7.3349, tortuosity: 1.3785, trap_depth: 13.3937, score: 0.4935}
   - name: bowl-hard-030
     dim: 3
     family: bowl
@@ -2492,7 +2492,7 @@ layouts:
       - {center: [32.149, 0.346, 37.677], radius: 3.0}
       - {center: [35.059, 16.327, 35.715], radius: 3.0}
     oracle: {waypoints: [[40.632, 6.861, 36.943], [37.25, 13.75, 43.75], [35.25, 15.25, 45.25], [31.25, 15.25, 46.25], [24.75, 15.25, 45.75], [22.25, 15.25, 44.25], [17.25, 15.25, 39.25], [8.3, 11.349, 29.103]], planned_length: 47.8838, driven_length: 47.7056, optimal_time: 15.9019, step_limit: 96, oracle_steps: 57, min_clearance: 2.6488, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5018, average_visibility: 6.5085, dispersion: 1.8826, characteristic_dimension: 6.4921, tortuosity: 1.4264, score: 0.421}
+    metrics: {closest_obstacle: 2.5018, average_visibility: 6.5085, dispersion: 1.8826, characteristic_dimension: 6.4921, tortuosity: 1.4264, trap_depth: 12.9163, score: 0.5175}
   - name: bowl-hard-031
     dim: 3
     family: bowl
@@ -2567,7 +2567,7 @@ layouts:
       - {center: [49.814, 11.778, 37.548], radius: 3.0}
       - {center: [41.169, 6.357, 24.759], radius: 3.0}
     oracle: {waypoints: [[43.109, 5.351, 35.115], [36.75, 5.25, 41.75], [34.75, 7.25, 43.75], [32.75, 9.75, 43.75], [31.75, 13.75, 43.75], [31.75, 19.75, 41.75], [31.75, 23.75, 37.75], [36.432, 34.432, 27.803]], planned_length: 47.2897, driven_length: 47.1028, optimal_time: 15.7009, step_limit: 95, oracle_steps: 60, min_clearance: 2.6353, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5328, average_visibility: 6.5947, dispersion: 2.3281, characteristic_dimension: 8.7261, tortuosity: 1.5393, score: 0.3982}
+    metrics: {closest_obstacle: 2.5328, average_visibility: 6.5947, dispersion: 2.3281, characteristic_dimension: 8.7261, tortuosity: 1.5393, trap_depth: 13.645, score: 0.4985}
   - name: bowl-hard-032
     dim: 3
     family: bowl
@@ -2649,7 +2649,7 @@ layouts:
       - {center: [30.693, 19.441, 14.966], radius: 3.0}
       - {center: [27.963, 15.888, 30.702], radius: 3.0}
     oracle: {waypoints: [[36.075, 13.075, 22.743], [25.75, 8.25, 23.25], [23.25, 8.25, 23.25], [17.25, 12.25, 23.75], [11.75, 20.25, 23.75], [11.62, 39.366, 23.96]], planned_length: 49.9623, driven_length: 49.016, optimal_time: 16.3387, step_limit: 99, oracle_steps: 55, min_clearance: 2.4668, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.7172, dispersion: 1.0779, characteristic_dimension: 9.5618, tortuosity: 1.3907, score: 0.3355}
+    metrics: {closest_obstacle: 2.502, average_visibility: 6.7172, dispersion: 1.0779, characteristic_dimension: 9.5618, tortuosity: 1.3907, trap_depth: 13.6743, score: 0.4462}
   - name: bowl-hard-033
     dim: 3
     family: bowl
@@ -2731,7 +2731,7 @@ layouts:
       - {center: [26.908, 20.402, 21.009], radius: 3.0}
       - {center: [19.757, 26.421, 7.58], radius: 3.0}
     oracle: {waypoints: [[14.988, 21.75, 16.846], [11.25, 31.25, 14.75], [11.25, 35.25, 14.75], [13.25, 38.25, 13.75], [20.25, 44.75, 13.75], [41.022, 44.619, 13.772]], planned_length: 48.4885, driven_length: 47.8226, optimal_time: 15.9409, step_limit: 96, oracle_steps: 54, min_clearance: 2.651, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5058, average_visibility: 6.6234, dispersion: 1.7983, characteristic_dimension: 8.8794, tortuosity: 1.3938, score: 0.3688}
+    metrics: {closest_obstacle: 2.5058, average_visibility: 6.6234, dispersion: 1.7983, characteristic_dimension: 8.8794, tortuosity: 1.3938, trap_depth: 13.4044, score: 0.474}
   - name: bowl-hard-034
     dim: 3
     family: bowl
@@ -2813,7 +2813,7 @@ layouts:
       - {center: [27.229, 13.631, 16.143], radius: 3.0}
       - {center: [32.766, 13.012, 31.526], radius: 3.0}
     oracle: {waypoints: [[34.521, 15.87, 21.187], [33.25, 25.75, 16.75], [31.75, 27.25, 15.75], [29.75, 29.25, 15.75], [26.75, 29.25, 15.75], [22.25, 29.25, 16.75], [19.25, 29.25, 18.25], [17.75, 29.25, 19.75], [5.525, 21.661, 31.434]], planned_length: 47.6991, driven_length: 47.4584, optimal_time: 15.8195, step_limit: 95, oracle_steps: 56, min_clearance: 2.6735, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5106, average_visibility: 6.6135, dispersion: 1.7153, characteristic_dimension: 9.5881, tortuosity: 1.5242, score: 0.3662}
+    metrics: {closest_obstacle: 2.5106, average_visibility: 6.6135, dispersion: 1.7153, characteristic_dimension: 9.5881, tortuosity: 1.5242, trap_depth: 13.5512, score: 0.4718}
   - name: bowl-hard-035
     dim: 3
     family: bowl
@@ -2895,7 +2895,7 @@ layouts:
       - {center: [20.747, 31.769, 14.1], radius: 3.0}
       - {center: [31.547, 35.101, 25.93], radius: 3.0}
     oracle: {waypoints: [[20.579, 37.59, 25.056], [17.25, 31.75, 31.25], [17.25, 31.25, 31.75], [17.25, 30.75, 32.25], [17.25, 29.75, 33.25], [17.25, 24.75, 33.75], [20.25, 20.25, 33.25], [23.25, 16.25, 31.25], [32.75, 7.25, 21.75], [35.483, 7.302, 19.378]], planned_length: 47.6008, driven_length: 47.1918, optimal_time: 15.7306, step_limit: 95, oracle_steps: 59, min_clearance: 2.6448, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4998, average_visibility: 6.6617, dispersion: 1.3681, characteristic_dimension: 9.5596, tortuosity: 1.3906, score: 0.3444}
+    metrics: {closest_obstacle: 2.4998, average_visibility: 6.6617, dispersion: 1.3681, characteristic_dimension: 9.5596, tortuosity: 1.3906, trap_depth: 13.1704, score: 0.4537}
   - name: bowl-hard-036
     dim: 3
     family: bowl
@@ -2977,7 +2977,7 @@ layouts:
       - {center: [28.149, 38.802, 9.671], radius: 3.0}
       - {center: [16.86, 40.357, 21.411], radius: 3.0}
     oracle: {waypoints: [[22.965, 44.899, 15.799], [29.25, 39.75, 20.75], [31.25, 36.75, 21.25], [31.25, 33.25, 21.25], [27.75, 27.75, 21.25], [24.75, 24.75, 20.75], [16.25, 17.75, 12.25], [12.595, 17.504, 8.923]], planned_length: 46.3048, driven_length: 45.7269, optimal_time: 15.2423, step_limit: 92, oracle_steps: 56, min_clearance: 2.1944, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5027, average_visibility: 6.5841, dispersion: 1.6364, characteristic_dimension: 9.5445, tortuosity: 1.539, score: 0.3674}
+    metrics: {closest_obstacle: 2.5027, average_visibility: 6.5841, dispersion: 1.6364, characteristic_dimension: 9.5445, tortuosity: 1.539, trap_depth: 13.8492, score: 0.4728}
   - name: bowl-hard-037
     dim: 3
     family: bowl
@@ -3059,7 +3059,7 @@ layouts:
       - {center: [44.319, 18.638, 18.395], radius: 3.0}
       - {center: [36.708, 33.099, 17.584], radius: 3.0}
     oracle: {waypoints: [[44.8, 27.948, 16.497], [39.75, 33.25, 22.75], [39.25, 33.75, 23.25], [37.75, 33.75, 24.75], [35.75, 32.75, 25.75], [32.75, 32.75, 25.75], [28.75, 29.75, 25.75], [25.25, 26.25, 23.75], [24.75, 25.75, 23.25], [24.25, 25.25, 22.75], [17.75, 15.25, 12.75], [17.877, 13.002, 10.698]], planned_length: 48.747, driven_length: 47.9089, optimal_time: 15.9696, step_limit: 96, oracle_steps: 60, min_clearance: 2.6134, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4947, average_visibility: 6.5723, dispersion: 1.6361, characteristic_dimension: 9.5455, tortuosity: 1.5557, score: 0.3694}
+    metrics: {closest_obstacle: 2.4947, average_visibility: 6.5723, dispersion: 1.6361, characteristic_dimension: 9.5455, tortuosity: 1.5557, trap_depth: 14.0558, score: 0.4745}
   - name: bowl-hard-038
     dim: 3
     family: bowl
@@ -3122,7 +3122,7 @@ layouts:
       - {center: [24.44, 36.376, 12.771], radius: 3.0}
       - {center: [35.733, 39.128, 10.049], radius: 3.0}
     oracle: {waypoints: [[27.942, 42.786, 5.854], [39.75, 43.25, 5.75], [42.75, 40.75, 5.75], [44.75, 37.25, 5.75], [45.25, 33.25, 6.25], [44.25, 26.75, 6.25], [40.75, 21.75, 6.25], [34.152, 13.185, 6.315]], planned_length: 47.3075, driven_length: 46.1925, optimal_time: 15.3975, step_limit: 93, oracle_steps: 53, min_clearance: 2.6352, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5096, average_visibility: 6.4618, dispersion: 2.8691, characteristic_dimension: 7.3607, tortuosity: 1.5639, score: 0.4432}
+    metrics: {closest_obstacle: 2.5096, average_visibility: 6.4618, dispersion: 2.8691, characteristic_dimension: 7.3607, tortuosity: 1.5639, trap_depth: 13.5128, score: 0.536}
   - name: bowl-hard-039
     dim: 3
     family: bowl
@@ -3204,7 +3204,7 @@ layouts:
       - {center: [32.895, 41.825, 36.078], radius: 3.0}
       - {center: [36.447, 37.753, 20.635], radius: 3.0}
     oracle: {waypoints: [[42.38, 41.306, 29.77], [47.25, 32.75, 31.75], [47.25, 27.75, 31.75], [45.75, 24.75, 31.75], [36.75, 17.75, 30.75], [18.434, 17.562, 30.978]], planned_length: 48.16, driven_length: 47.5159, optimal_time: 15.8386, step_limit: 96, oracle_steps: 54, min_clearance: 2.4302, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5597, average_visibility: 6.5091, dispersion: 1.7766, characteristic_dimension: 5.5558, tortuosity: 1.4272, score: 0.4333}
+    metrics: {closest_obstacle: 2.5597, average_visibility: 6.5091, dispersion: 1.7766, characteristic_dimension: 5.5558, tortuosity: 1.4272, trap_depth: 13.7205, score: 0.5278}
   - name: bowl-hard-040
     dim: 3
     family: bowl
@@ -3286,7 +3286,7 @@ layouts:
       - {center: [38.932, 25.863, 24.491], radius: 3.0}
       - {center: [36.249, 29.572, 8.783], radius: 3.0}
     oracle: {waypoints: [[38.32, 21.921, 14.129], [30.25, 21.25, 6.25], [28.25, 22.75, 4.75], [25.75, 23.75, 4.75], [21.75, 27.75, 6.25], [18.25, 32.25, 10.75], [18.159, 44.755, 23.387]], planned_length: 47.8003, driven_length: 47.1348, optimal_time: 15.7116, step_limit: 95, oracle_steps: 58, min_clearance: 2.5567, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5142, average_visibility: 6.5653, dispersion: 1.9413, characteristic_dimension: 7.5532, tortuosity: 1.5014, score: 0.4081}
+    metrics: {closest_obstacle: 2.5142, average_visibility: 6.5653, dispersion: 1.9413, characteristic_dimension: 7.5532, tortuosity: 1.5014, trap_depth: 14.2482, score: 0.5067}
   - name: bowl-hard-041
     dim: 3
     family: bowl
@@ -3368,7 +3368,7 @@ layouts:
       - {center: [24.06, 10.035, 12.966], radius: 3.0}
       - {center: [28.599, 14.939, 27.901], radius: 3.0}
     oracle: {waypoints: [[32.885, 5.626, 19.009], [37.75, 14.75, 9.25], [37.75, 16.25, 7.75], [35.75, 18.25, 5.75], [31.75, 22.25, 4.75], [28.75, 25.25, 4.75], [16.084, 36.827, 13.371]], planned_length: 48.9942, driven_length: 49.1046, optimal_time: 16.3682, step_limit: 99, oracle_steps: 58, min_clearance: 2.4674, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5165, average_visibility: 6.6009, dispersion: 1.797, characteristic_dimension: 7.5355, tortuosity: 1.3654, score: 0.3904}
+    metrics: {closest_obstacle: 2.5165, average_visibility: 6.6009, dispersion: 1.797, characteristic_dimension: 7.5355, tortuosity: 1.3654, trap_depth: 13.2416, score: 0.492}
   - name: bowl-hard-042
     dim: 3
     family: bowl
@@ -3450,7 +3450,7 @@ layouts:
       - {center: [29.932, 13.23, 42.804], radius: 3.0}
       - {center: [43.808, 21.693, 44.686], radius: 3.0}
     oracle: {waypoints: [[41.739, 9.28, 42.964], [34.25, 7.25, 33.75], [32.75, 7.25, 32.25], [30.75, 9.25, 30.25], [28.25, 11.75, 28.75], [27.75, 12.25, 28.75], [27.25, 12.75, 28.75], [24.75, 16.25, 28.75], [24.25, 24.25, 28.75], [25.106, 38.314, 31.11]], planned_length: 49.4892, driven_length: 48.9898, optimal_time: 16.3299, step_limit: 98, oracle_steps: 59, min_clearance: 2.0916, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4999, average_visibility: 6.6854, dispersion: 1.3132, characteristic_dimension: 9.5506, tortuosity: 1.3941, score: 0.3429}
+    metrics: {closest_obstacle: 2.4999, average_visibility: 6.6854, dispersion: 1.3132, characteristic_dimension: 9.5506, tortuosity: 1.3941, trap_depth: 13.9126, score: 0.4524}
   - name: bowl-hard-043
     dim: 3
     family: bowl
@@ -3532,7 +3532,7 @@ layouts:
       - {center: [13.198, 12.754, 18.883], radius: 3.0}
       - {center: [10.856, 26.778, 26.979], radius: 3.0}
     oracle: {waypoints: [[7.651, 17.39, 23.897], [9.25, 7.75, 21.75], [11.75, 5.25, 21.75], [14.75, 3.75, 21.75], [19.75, 3.75, 21.75], [26.25, 6.75, 23.75], [27.25, 7.75, 23.75], [38.73, 19.242, 28.87]], planned_length: 47.7732, driven_length: 46.9786, optimal_time: 15.6595, step_limit: 94, oracle_steps: 54, min_clearance: 2.5652, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5011, average_visibility: 6.499, dispersion: 1.8031, characteristic_dimension: 6.6658, tortuosity: 1.5152, score: 0.4243}
+    metrics: {closest_obstacle: 2.5011, average_visibility: 6.499, dispersion: 1.8031, characteristic_dimension: 6.6658, tortuosity: 1.5152, trap_depth: 13.6868, score: 0.5203}
   - name: bowl-hard-044
     dim: 3
     family: bowl
@@ -3614,7 +3614,7 @@ layouts:
       - {center: [33.033, 14.462, 16.862], radius: 3.0}
       - {center: [31.75, 15.501, 33.14], radius: 3.0}
     oracle: {waypoints: [[35.014, 7.683, 26.084], [41.75, 7.25, 33.25], [44.25, 10.25, 35.75], [45.25, 11.25, 36.25], [47.25, 15.75, 36.25], [47.25, 22.25, 36.25], [47.25, 23.75, 35.25], [47.25, 28.75, 30.75], [44.625, 36.233, 24.633]], planned_length: 45.9504, driven_length: 45.8731, optimal_time: 15.291, step_limit: 92, oracle_steps: 59, min_clearance: 2.1736, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5276, average_visibility: 6.1848, dispersion: 2.5658, characteristic_dimension: 5.6454, tortuosity: 1.5236, score: 0.4707}
+    metrics: {closest_obstacle: 2.5276, average_visibility: 6.1848, dispersion: 2.5658, characteristic_dimension: 5.6454, tortuosity: 1.5236, trap_depth: 14.1113, score: 0.5589}
   - name: bowl-hard-045
     dim: 3
     family: bowl
@@ -3696,7 +3696,7 @@ layouts:
       - {center: [39.3, 17.722, 19.248], radius: 3.0}
       - {center: [39.598, 12.936, 34.891], radius: 3.0}
     oracle: {waypoints: [[44.695, 12.849, 26.021], [38.75, 7.75, 31.25], [35.25, 6.75, 32.25], [30.75, 7.75, 33.25], [21.75, 17.75, 33.25], [21.984, 36.768, 33.321]], planned_length: 50.3824, driven_length: 49.862, optimal_time: 16.6207, step_limit: 100, oracle_steps: 59, min_clearance: 2.3333, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5048, average_visibility: 6.6996, dispersion: 1.3793, characteristic_dimension: 9.6224, tortuosity: 1.4914, score: 0.352}
+    metrics: {closest_obstacle: 2.5048, average_visibility: 6.6996, dispersion: 1.3793, characteristic_dimension: 9.6224, tortuosity: 1.4914, trap_depth: 13.2341, score: 0.46}
   - name: bowl-hard-046
     dim: 3
     family: bowl
@@ -3778,7 +3778,7 @@ layouts:
       - {center: [27.407, 6.186, 44.46], radius: 3.0}
       - {center: [34.442, 20.766, 42.09], radius: 3.0}
     oracle: {waypoints: [[36.589, 9.651, 40.199], [31.25, 3.75, 33.75], [28.75, 3.25, 31.25], [27.25, 3.25, 29.75], [24.75, 3.25, 29.75], [20.75, 7.25, 27.75], [18.75, 9.25, 27.75], [14.75, 13.25, 29.75], [7.728, 22.93, 39.01]], planned_length: 48.3881, driven_length: 47.272, optimal_time: 15.7573, step_limit: 95, oracle_steps: 60, min_clearance: 2.1821, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.4809, dispersion: 2.0991, characteristic_dimension: 6.4161, tortuosity: 1.522, score: 0.4374}
+    metrics: {closest_obstacle: 2.5019, average_visibility: 6.4809, dispersion: 2.0991, characteristic_dimension: 6.4161, tortuosity: 1.522, trap_depth: 14.071, score: 0.5311}
   - name: bowl-hard-047
     dim: 3
     family: bowl
@@ -3860,7 +3860,7 @@ layouts:
       - {center: [13.773, 13.214, 19.035], radius: 3.0}
       - {center: [19.137, 11.626, 34.41], radius: 3.0}
     oracle: {waypoints: [[14.35, 7.471, 26.66], [8.25, 14.75, 26.25], [7.75, 18.25, 26.25], [7.75, 20.75, 23.75], [9.25, 22.75, 22.25], [18.75, 32.25, 21.75], [34.852, 32.358, 21.635]], planned_length: 49.0395, driven_length: 48.4445, optimal_time: 16.1482, step_limit: 97, oracle_steps: 63, min_clearance: 2.6214, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5063, average_visibility: 6.7177, dispersion: 1.2896, characteristic_dimension: 9.5576, tortuosity: 1.5027, score: 0.3514}
+    metrics: {closest_obstacle: 2.5063, average_visibility: 6.7177, dispersion: 1.2896, characteristic_dimension: 9.5576, tortuosity: 1.5027, trap_depth: 13.5996, score: 0.4595}
   - name: bowl-hard-048
     dim: 3
     family: bowl
@@ -3939,7 +3939,7 @@ layouts:
       - {center: [32.178, 34.558, 1.763], radius: 3.0}
       - {center: [32.602, 40.86, 16.855], radius: 3.0}
     oracle: {waypoints: [[34.708, 41.999, 7.343], [38.75, 32.25, 8.75], [38.75, 28.75, 8.75], [35.75, 25.75, 10.75], [31.25, 23.25, 13.25], [24.75, 23.25, 13.25], [7.36, 26.838, 14.002]], planned_length: 48.8325, driven_length: 47.7997, optimal_time: 15.9332, step_limit: 96, oracle_steps: 56, min_clearance: 2.6101, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5014, average_visibility: 6.6273, dispersion: 1.3503, characteristic_dimension: 9.5168, tortuosity: 1.5274, score: 0.3586}
+    metrics: {closest_obstacle: 2.5014, average_visibility: 6.6273, dispersion: 1.3503, characteristic_dimension: 9.5168, tortuosity: 1.5274, trap_depth: 14.0116, score: 0.4655}
   - name: bowl-hard-049
     dim: 3
     family: bowl
@@ -4007,4 +4007,4 @@ layouts:
       - {center: [10.622, 0.686, 11.015], radius: 3.0}
       - {center: [13.091, 15.135, 18.282], radius: 3.0}
     oracle: {waypoints: [[7.611, 6.559, 19.676], [11.25, 13.25, 26.25], [12.75, 14.75, 27.75], [18.25, 16.75, 27.75], [24.25, 16.75, 25.25], [26.25, 16.75, 23.25], [30.75, 13.75, 18.75], [39.193, 5.447, 10.213]], planned_length: 49.4738, driven_length: 49.466, optimal_time: 16.4887, step_limit: 99, oracle_steps: 60, min_clearance: 2.268, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5119, average_visibility: 6.6337, dispersion: 1.5946, characteristic_dimension: 9.5266, tortuosity: 1.4998, score: 0.3615}
+    metrics: {closest_obstacle: 2.5119, average_visibility: 6.6337, dispersion: 1.5946, characteristic_dimension: 9.5266, tortuosity: 1.4998, trap_depth: 13.8039, score: 0.4679}

@@ -48,7 +48,7 @@ layouts:
       - {center: [26.415, 43.631, 32.951], radius: 3.0}
       - {center: [32.635, 28.134, 34.517], radius: 3.0}
     oracle: {waypoints: [[41.204, 42.107, 40.574], [29.75, 46.25, 29.25], [28.25, 46.25, 28.25], [25.75, 45.25, 27.25], [24.25, 43.75, 25.75], [19.75, 39.25, 25.75], [9.196, 28.839, 31.276]], planned_length: 46.0894, driven_length: 45.81, optimal_time: 15.27, step_limit: 92, oracle_steps: 54, min_clearance: 2.864, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5119, average_visibility: 6.6248, dispersion: 1.7634, characteristic_dimension: 6.8551, tortuosity: 1.2847, score: 0.3922}
+    metrics: {closest_obstacle: 2.5119, average_visibility: 6.6248, dispersion: 1.7634, characteristic_dimension: 6.8551, tortuosity: 1.2847, trap_depth: 7.5706, score: 0.4935}
   - name: bowl-medium-001
     dim: 3
     family: bowl
@@ -98,7 +98,7 @@ layouts:
       - {center: [13.937, 31.215, 47.446], radius: 3.0}
       - {center: [19.391, 27.722, 31.976], radius: 3.0}
     oracle: {waypoints: [[25.893, 38.784, 40.007], [28.25, 26.75, 32.25], [28.25, 25.75, 31.25], [28.25, 22.75, 31.25], [24.25, 18.75, 31.25], [18.75, 13.75, 35.75], [12.396, 9.752, 42.269]], planned_length: 43.2128, driven_length: 42.0242, optimal_time: 14.0081, step_limit: 85, oracle_steps: 51, min_clearance: 2.4544, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5011, average_visibility: 6.7167, dispersion: 1.318, characteristic_dimension: 9.5258, tortuosity: 1.3464, score: 0.3374}
+    metrics: {closest_obstacle: 2.5011, average_visibility: 6.7167, dispersion: 1.318, characteristic_dimension: 9.5258, tortuosity: 1.3464, trap_depth: 8.2012, score: 0.4479}
   - name: bowl-medium-002
     dim: 3
     family: bowl
@@ -148,7 +148,7 @@ layouts:
       - {center: [14.121, 20.131, 27.524], radius: 3.0}
       - {center: [14.638, 21.179, 44.255], radius: 3.0}
     oracle: {waypoints: [[13.053, 10.529, 37.771], [9.25, 19.75, 44.75], [9.25, 22.25, 46.75], [9.25, 24.75, 46.75], [11.75, 27.25, 46.75], [14.75, 30.75, 44.75], [24.006, 40.066, 35.16]], planned_length: 42.6969, driven_length: 41.9069, optimal_time: 13.969, step_limit: 84, oracle_steps: 51, min_clearance: 2.5082, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5161, average_visibility: 6.5372, dispersion: 1.8876, characteristic_dimension: 6.4144, tortuosity: 1.3507, score: 0.4133}
+    metrics: {closest_obstacle: 2.5161, average_visibility: 6.5372, dispersion: 1.8876, characteristic_dimension: 6.4144, tortuosity: 1.3507, trap_depth: 7.523, score: 0.5111}
   - name: bowl-medium-003
     dim: 3
     family: bowl
@@ -198,7 +198,7 @@ layouts:
       - {center: [32.297, 19.94, 28.646], radius: 3.0}
       - {center: [41.976, 21.305, 15.017], radius: 3.0}
     oracle: {waypoints: [[40.39, 9.883, 23.588], [31.25, 15.75, 32.25], [30.25, 16.75, 32.75], [28.75, 18.25, 32.75], [26.75, 21.25, 31.75], [24.75, 24.25, 28.75], [24.683, 37.469, 15.735]], planned_length: 44.4965, driven_length: 44.3959, optimal_time: 14.7986, step_limit: 89, oracle_steps: 53, min_clearance: 2.7888, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.746, dispersion: 1.1061, characteristic_dimension: 9.531, tortuosity: 1.3607, score: 0.3327}
+    metrics: {closest_obstacle: 2.5028, average_visibility: 6.746, dispersion: 1.1061, characteristic_dimension: 9.531, tortuosity: 1.3607, trap_depth: 7.8562, score: 0.4439}
   - name: bowl-medium-004
     dim: 3
     family: bowl
@@ -248,7 +248,7 @@ layouts:
       - {center: [29.702, 25.578, 9.319], radius: 3.0}
       - {center: [31.562, 19.427, 24.811], radius: 3.0}
     oracle: {waypoints: [[41.55, 15.943, 14.355], [42.25, 33.25, 13.75], [40.25, 36.25, 15.75], [37.75, 38.75, 18.25], [21.525, 38.791, 25.361]], planned_length: 43.4999, driven_length: 42.931, optimal_time: 14.3103, step_limit: 86, oracle_steps: 49, min_clearance: 2.5012, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5643, average_visibility: 6.7187, dispersion: 1.0324, characteristic_dimension: 9.6222, tortuosity: 1.3462, score: 0.3262}
+    metrics: {closest_obstacle: 2.5643, average_visibility: 6.7187, dispersion: 1.0324, characteristic_dimension: 9.6222, tortuosity: 1.3462, trap_depth: 7.7956, score: 0.4385}
   - name: bowl-medium-005
     dim: 3
     family: bowl
@@ -298,7 +298,7 @@ layouts:
       - {center: [26.715, 25.777, 28.483], radius: 3.0}
       - {center: [18.989, 28.679, 43.083], radius: 3.0}
     oracle: {waypoints: [[27.251, 40.628, 37.22], [17.25, 32.75, 46.75], [14.75, 30.25, 46.75], [13.75, 27.75, 46.75], [13.75, 26.25, 46.75], [8.75, 21.25, 41.75], [8.751, 11.837, 32.621]], planned_length: 45.404, driven_length: 44.9533, optimal_time: 14.9844, step_limit: 90, oracle_steps: 56, min_clearance: 2.7884, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5075, average_visibility: 6.6072, dispersion: 1.5592, characteristic_dimension: 6.0312, tortuosity: 1.3149, score: 0.4064}
+    metrics: {closest_obstacle: 2.5075, average_visibility: 6.6072, dispersion: 1.5592, characteristic_dimension: 6.0312, tortuosity: 1.3149, trap_depth: 8.2434, score: 0.5053}
   - name: bowl-medium-006
     dim: 3
     family: bowl
@@ -348,7 +348,7 @@ layouts:
       - {center: [32.547, 29.913, 31.548], radius: 3.0}
       - {center: [26.428, 25.367, 16.609], radius: 3.0}
     oracle: {waypoints: [[34.225, 16.583, 24.733], [32.25, 27.75, 13.75], [30.75, 29.25, 12.25], [29.25, 31.25, 12.25], [27.25, 32.25, 12.75], [23.25, 35.25, 15.75], [13.092, 42.758, 25.931]], planned_length: 45.231, driven_length: 45.5863, optimal_time: 15.1954, step_limit: 92, oracle_steps: 55, min_clearance: 2.6488, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5087, average_visibility: 6.6982, dispersion: 1.1648, characteristic_dimension: 9.6018, tortuosity: 1.3437, score: 0.3322}
+    metrics: {closest_obstacle: 2.5087, average_visibility: 6.6982, dispersion: 1.1648, characteristic_dimension: 9.6018, tortuosity: 1.3437, trap_depth: 7.9677, score: 0.4435}
   - name: bowl-medium-007
     dim: 3
     family: bowl
@@ -398,7 +398,7 @@ layouts:
       - {center: [31.693, 20.851, 29.008], radius: 3.0}
       - {center: [31.981, 5.139, 23.147], radius: 3.0}
     oracle: {waypoints: [[44.331, 12.866, 25.21], [35.75, 22.75, 34.25], [33.75, 23.25, 36.25], [30.25, 23.25, 37.25], [27.25, 22.25, 37.25], [23.25, 19.25, 36.75], [12.166, 8.798, 35.85]], planned_length: 45.8684, driven_length: 45.0695, optimal_time: 15.0232, step_limit: 91, oracle_steps: 52, min_clearance: 2.4901, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5129, average_visibility: 6.7071, dispersion: 1.2829, characteristic_dimension: 9.6315, tortuosity: 1.3442, score: 0.3343}
+    metrics: {closest_obstacle: 2.5129, average_visibility: 6.7071, dispersion: 1.2829, characteristic_dimension: 9.6315, tortuosity: 1.3442, trap_depth: 7.8695, score: 0.4452}
   - name: bowl-medium-008
     dim: 3
     family: bowl
@@ -448,7 +448,7 @@ layouts:
       - {center: [34.197, 9.365, 31.811], radius: 3.0}
       - {center: [33.725, 13.641, 48.021], radius: 3.0}
     oracle: {waypoints: [[44.723, 19.365, 38.613], [31.75, 21.75, 29.75], [29.25, 21.75, 28.25], [26.75, 21.75, 28.25], [24.75, 20.25, 28.25], [20.25, 15.75, 32.25], [13.25, 6.86, 40.525]], planned_length: 45.3417, driven_length: 45.3465, optimal_time: 15.1155, step_limit: 91, oracle_steps: 53, min_clearance: 2.5441, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5101, average_visibility: 6.7127, dispersion: 1.2532, characteristic_dimension: 9.5618, tortuosity: 1.3367, score: 0.3339}
+    metrics: {closest_obstacle: 2.5101, average_visibility: 6.7127, dispersion: 1.2532, characteristic_dimension: 9.5618, tortuosity: 1.3367, trap_depth: 8.0419, score: 0.4449}
   - name: bowl-medium-009
     dim: 3
     family: bowl
@@ -498,7 +498,7 @@ layouts:
       - {center: [24.794, 7.128, 30.079], radius: 3.0}
       - {center: [34.17, 14.44, 41.908], radius: 3.0}
     oracle: {waypoints: [[39.765, 7.072, 31.202], [39.75, 21.25, 36.75], [37.75, 23.75, 38.25], [34.25, 26.25, 38.75], [26.75, 26.25, 38.75], [15.459, 25.478, 38.492]], planned_length: 41.9108, driven_length: 41.4034, optimal_time: 13.8011, step_limit: 83, oracle_steps: 46, min_clearance: 2.3668, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.6955, dispersion: 1.0178, characteristic_dimension: 9.5483, tortuosity: 1.3369, score: 0.329}
+    metrics: {closest_obstacle: 2.5024, average_visibility: 6.6955, dispersion: 1.0178, characteristic_dimension: 9.5483, tortuosity: 1.3369, trap_depth: 8.1955, score: 0.4409}
   - name: bowl-medium-010
     dim: 3
     family: bowl
@@ -548,7 +548,7 @@ layouts:
       - {center: [33.343, 42.268, 36.828], radius: 3.0}
       - {center: [32.75, 25.59, 38.501], radius: 3.0}
     oracle: {waypoints: [[44.041, 33.571, 40.789], [36.25, 22.75, 41.75], [34.25, 20.75, 41.75], [29.75, 20.25, 42.25], [26.25, 21.75, 42.25], [22.75, 24.25, 42.25], [12.412, 35.265, 42.193]], planned_length: 43.9678, driven_length: 43.2654, optimal_time: 14.4218, step_limit: 87, oracle_steps: 48, min_clearance: 2.3657, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5046, average_visibility: 6.7058, dispersion: 1.1827, characteristic_dimension: 9.5396, tortuosity: 1.3868, score: 0.3383}
+    metrics: {closest_obstacle: 2.5046, average_visibility: 6.7058, dispersion: 1.1827, characteristic_dimension: 9.5396, tortuosity: 1.3868, trap_depth: 7.9762, score: 0.4486}
   - name: bowl-medium-011
     dim: 3
     family: bowl
@@ -598,7 +598,7 @@ layouts:
       - {center: [30.012, 32.665, 47.669], radius: 3.0}
       - {center: [34.004, 36.023, 31.729], radius: 3.0}
     oracle: {waypoints: [[40.62, 25.946, 41.073], [26.25, 20.25, 41.25], [24.25, 19.75, 40.75], [21.25, 21.25, 40.75], [19.25, 23.25, 40.25], [10.75, 35.25, 37.25], [10.504, 40.513, 37.075]], planned_length: 44.0864, driven_length: 43.4073, optimal_time: 14.4691, step_limit: 87, oracle_steps: 49, min_clearance: 2.3812, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5039, average_visibility: 6.7586, dispersion: 0.9551, characteristic_dimension: 9.5969, tortuosity: 1.3085, score: 0.3215}
+    metrics: {closest_obstacle: 2.5039, average_visibility: 6.7586, dispersion: 0.9551, characteristic_dimension: 9.5969, tortuosity: 1.3085, trap_depth: 7.7836, score: 0.4346}
   - name: bowl-medium-012
     dim: 3
     family: bowl
@@ -648,7 +648,7 @@ layouts:
       - {center: [15.397, 33.835, 17.696], radius: 3.0}
       - {center: [23.055, 24.913, 5.737], radius: 3.0}
     oracle: {waypoints: [[29.655, 36.677, 11.595], [31.75, 26.25, 21.25], [31.75, 25.25, 21.75], [31.75, 23.75, 22.25], [30.25, 22.25, 23.25], [27.25, 19.25, 23.25], [10.025, 9.189, 20.188]], planned_length: 43.8329, driven_length: 42.8472, optimal_time: 14.2824, step_limit: 86, oracle_steps: 51, min_clearance: 2.4475, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5015, average_visibility: 6.7377, dispersion: 1.1073, characteristic_dimension: 9.5616, tortuosity: 1.2576, score: 0.3204}
+    metrics: {closest_obstacle: 2.5015, average_visibility: 6.7377, dispersion: 1.1073, characteristic_dimension: 9.5616, tortuosity: 1.2576, trap_depth: 7.162, score: 0.4337}
   - name: bowl-medium-013
     dim: 3
     family: bowl
@@ -698,7 +698,7 @@ layouts:
       - {center: [34.928, 26.617, 12.065], radius: 3.0}
       - {center: [28.711, 12.068, 6.502], radius: 3.0}
     oracle: {waypoints: [[44.046, 12.141, 11.713], [32.25, 11.75, 23.75], [29.25, 11.75, 24.25], [26.25, 12.25, 24.25], [25.75, 12.75, 24.25], [25.25, 13.25, 24.25], [24.25, 14.25, 24.25], [11.977, 25.101, 15.063]], planned_length: 44.5513, driven_length: 44.8156, optimal_time: 14.9385, step_limit: 90, oracle_steps: 55, min_clearance: 2.877, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4985, average_visibility: 6.7159, dispersion: 1.1519, characteristic_dimension: 9.5504, tortuosity: 1.282, score: 0.3255}
+    metrics: {closest_obstacle: 2.4985, average_visibility: 6.7159, dispersion: 1.1519, characteristic_dimension: 9.5504, tortuosity: 1.282, trap_depth: 7.4722, score: 0.4379}
   - name: bowl-medium-014
     dim: 3
     family: bowl
@@ -748,7 +748,7 @@ layouts:
       - {center: [21.832, 22.632, 48.817], radius: 3.0}
       - {center: [15.684, 27.059, 33.854], radius: 3.0}
     oracle: {waypoints: [[25.503, 37.765, 41.881], [10.75, 30.25, 37.75], [9.25, 28.75, 37.75], [8.25, 27.25, 37.25], [7.75, 24.25, 36.75], [7.75, 21.75, 36.75], [9.25, 16.75, 37.25], [14.333, 5.161, 37.347]], planned_length: 44.5378, driven_length: 43.4268, optimal_time: 14.4756, step_limit: 87, oracle_steps: 47, min_clearance: 2.565, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5088, average_visibility: 6.7207, dispersion: 1.0037, characteristic_dimension: 9.5124, tortuosity: 1.2812, score: 0.3219}
+    metrics: {closest_obstacle: 2.5088, average_visibility: 6.7207, dispersion: 1.0037, characteristic_dimension: 9.5124, tortuosity: 1.2812, trap_depth: 7.9151, score: 0.4349}
   - name: bowl-medium-015
     dim: 3
     family: bowl
@@ -798,7 +798,7 @@ layouts:
       - {center: [26.606, 30.316, 27.273], radius: 3.0}
       - {center: [20.873, 19.442, 38.683], radius: 3.0}
     oracle: {waypoints: [[13.543, 28.229, 30.918], [13.75, 17.75, 23.25], [14.25, 15.75, 22.75], [15.75, 13.75, 22.75], [18.75, 10.75, 23.75], [23.75, 10.75, 24.25], [39.134, 10.998, 26.74]], planned_length: 42.5779, driven_length: 42.6747, optimal_time: 14.2249, step_limit: 86, oracle_steps: 51, min_clearance: 2.4935, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.508, average_visibility: 6.6944, dispersion: 1.0116, characteristic_dimension: 9.5197, tortuosity: 1.3676, score: 0.3326}
+    metrics: {closest_obstacle: 2.508, average_visibility: 6.6944, dispersion: 1.0116, characteristic_dimension: 9.5197, tortuosity: 1.3676, trap_depth: 7.6496, score: 0.4438}
   - name: bowl-medium-016
     dim: 3
     family: bowl
@@ -848,7 +848,7 @@ layouts:
       - {center: [22.879, 29.73, 31.423], radius: 3.0}
       - {center: [20.355, 32.685, 15.108], radius: 3.0}
     oracle: {waypoints: [[13.61, 40.704, 24.509], [25.25, 41.75, 13.25], [27.75, 39.25, 11.25], [30.25, 36.75, 10.75], [40.185, 21.397, 17.365]], planned_length: 43.3075, driven_length: 43.144, optimal_time: 14.3813, step_limit: 87, oracle_steps: 52, min_clearance: 2.4885, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5209, average_visibility: 6.7181, dispersion: 1.1657, characteristic_dimension: 9.5449, tortuosity: 1.2883, score: 0.3258}
+    metrics: {closest_obstacle: 2.5209, average_visibility: 6.7181, dispersion: 1.1657, characteristic_dimension: 9.5449, tortuosity: 1.2883, trap_depth: 8.0521, score: 0.4382}
   - name: bowl-medium-017
     dim: 3
     family: bowl
@@ -898,7 +898,7 @@ layouts:
       - {center: [20.19, 18.361, 39.346], radius: 3.0}
       - {center: [18.377, 24.51, 23.849], radius: 3.0}
     oracle: {waypoints: [[29.937, 28.136, 31.615], [14.75, 29.75, 27.25], [12.75, 29.25, 26.75], [6.75, 23.25, 25.75], [6.88, 5.187, 25.687]], planned_length: 44.613, driven_length: 43.6873, optimal_time: 14.5624, step_limit: 88, oracle_steps: 49, min_clearance: 2.3849, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5545, average_visibility: 6.7703, dispersion: 1.5519, characteristic_dimension: 9.5773, tortuosity: 1.3492, score: 0.3392}
+    metrics: {closest_obstacle: 2.5545, average_visibility: 6.7703, dispersion: 1.5519, characteristic_dimension: 9.5773, tortuosity: 1.3492, trap_depth: 7.9212, score: 0.4493}
   - name: bowl-medium-018
     dim: 3
     family: bowl
@@ -948,7 +948,7 @@ layouts:
       - {center: [20.664, 26.735, 20.014], radius: 3.0}
       - {center: [31.237, 29.436, 32.749], radius: 3.0}
     oracle: {waypoints: [[33.315, 19.953, 21.143], [19.75, 20.75, 27.75], [17.75, 22.25, 29.25], [14.25, 25.75, 31.25], [14.267, 44.485, 31.178]], planned_length: 42.0987, driven_length: 40.5929, optimal_time: 13.531, step_limit: 82, oracle_steps: 47, min_clearance: 2.4455, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5138, average_visibility: 6.7647, dispersion: 1.0196, characteristic_dimension: 9.5225, tortuosity: 1.2898, score: 0.3217}
+    metrics: {closest_obstacle: 2.5138, average_visibility: 6.7647, dispersion: 1.0196, characteristic_dimension: 9.5225, tortuosity: 1.2898, trap_depth: 7.5386, score: 0.4347}
   - name: bowl-medium-019
     dim: 3
     family: bowl
@@ -998,7 +998,7 @@ layouts:
       - {center: [27.204, 17.426, 4.159], radius: 3.0}
       - {center: [16.385, 17.136, 16.971], radius: 3.0}
     oracle: {waypoints: [[22.333, 5.49, 10.291], [32.75, 13.75, 3.75], [34.75, 15.75, 3.75], [35.25, 18.25, 3.75], [35.25, 22.25, 5.75], [34.75, 25.25, 8.75], [30.109, 36.266, 16.986]], planned_length: 43.4548, driven_length: 43.584, optimal_time: 14.528, step_limit: 88, oracle_steps: 50, min_clearance: 2.6434, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.526, average_visibility: 6.5671, dispersion: 1.9505, characteristic_dimension: 6.992, tortuosity: 1.3395, score: 0.4019}
+    metrics: {closest_obstacle: 2.526, average_visibility: 6.5671, dispersion: 1.9505, characteristic_dimension: 6.992, tortuosity: 1.3395, trap_depth: 8.0929, score: 0.5016}
   - name: bowl-medium-020
     dim: 3
     family: bowl
@@ -1048,7 +1048,7 @@ layouts:
       - {center: [36.08, 39.055, 35.574], radius: 3.0}
       - {center: [23.071, 29.925, 40.93], radius: 3.0}
     oracle: {waypoints: [[23.08, 42.315, 33.16], [33.25, 42.75, 43.75], [35.25, 40.75, 45.75], [39.25, 36.75, 45.25], [43.405, 19.513, 42.317]], planned_length: 41.8037, driven_length: 41.4417, optimal_time: 13.8139, step_limit: 83, oracle_steps: 52, min_clearance: 2.6893, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5106, average_visibility: 6.6559, dispersion: 1.9408, characteristic_dimension: 7.5233, tortuosity: 1.3109, score: 0.3868}
+    metrics: {closest_obstacle: 2.5106, average_visibility: 6.6559, dispersion: 1.9408, characteristic_dimension: 7.5233, tortuosity: 1.3109, trap_depth: 7.9088, score: 0.489}
   - name: bowl-medium-021
     dim: 3
     family: bowl
@@ -1098,7 +1098,7 @@ layouts:
       - {center: [21.166, 14.06, 5.651], radius: 3.0}
       - {center: [21.039, 16.919, 22.177], radius: 3.0}
     oracle: {waypoints: [[7.649, 18.244, 12.75], [20.75, 19.25, 3.25], [23.25, 19.25, 2.75], [26.75, 18.25, 2.75], [31.25, 15.25, 5.75], [41.7, 6.927, 14.478]], planned_length: 44.5462, driven_length: 44.2143, optimal_time: 14.7381, step_limit: 89, oracle_steps: 51, min_clearance: 2.6017, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5352, average_visibility: 6.5308, dispersion: 1.7889, characteristic_dimension: 5.447, tortuosity: 1.24, score: 0.4147}
+    metrics: {closest_obstacle: 2.5352, average_visibility: 6.5308, dispersion: 1.7889, characteristic_dimension: 5.447, tortuosity: 1.24, trap_depth: 6.9673, score: 0.5115}
   - name: bowl-medium-022
     dim: 3
     family: bowl
@@ -1148,7 +1148,7 @@ layouts:
       - {center: [27.572, 22.623, 20.328], radius: 3.0}
       - {center: [19.674, 24.678, 34.98], radius: 3.0}
     oracle: {waypoints: [[29.435, 15.139, 31.258], [18.75, 17.75, 21.75], [16.75, 20.25, 19.75], [15.25, 23.75, 19.75], [17.333, 42.417, 20.421]], planned_length: 40.9169, driven_length: 40.8877, optimal_time: 13.6292, step_limit: 82, oracle_steps: 49, min_clearance: 2.2844, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5065, average_visibility: 6.6817, dispersion: 1.2242, characteristic_dimension: 9.5369, tortuosity: 1.2888, score: 0.3291}
+    metrics: {closest_obstacle: 2.5065, average_visibility: 6.6817, dispersion: 1.2242, characteristic_dimension: 9.5369, tortuosity: 1.2888, trap_depth: 7.6752, score: 0.4409}
   - name: bowl-medium-023
     dim: 3
     family: bowl
@@ -1198,7 +1198,7 @@ layouts:
       - {center: [24.204, 25.625, 26.005], radius: 3.0}
       - {center: [27.596, 21.419, 10.128], radius: 3.0}
     oracle: {waypoints: [[23.816, 10.963, 19.336], [34.75, 20.75, 11.25], [35.25, 23.25, 11.25], [35.25, 27.75, 11.25], [24.204, 43.671, 11.231]], planned_length: 43.1819, driven_length: 42.4029, optimal_time: 14.1343, step_limit: 85, oracle_steps: 49, min_clearance: 2.3922, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5196, average_visibility: 6.7129, dispersion: 1.1916, characteristic_dimension: 9.536, tortuosity: 1.2814, score: 0.326}
+    metrics: {closest_obstacle: 2.5196, average_visibility: 6.7129, dispersion: 1.1916, characteristic_dimension: 9.536, tortuosity: 1.2814, trap_depth: 8.2095, score: 0.4383}
   - name: bowl-medium-024
     dim: 3
     family: bowl
@@ -1246,7 +1246,7 @@ layouts:
       - {center: [16.581, 29.754, 13.717], radius: 3.0}
       - {center: [0.074, 29.4, 16.66], radius: 3.0}
     oracle: {waypoints: [[7.685, 42.744, 12.259], [18.75, 32.75, 8.25], [19.25, 32.25, 7.75], [21.25, 30.25, 7.75], [21.25, 26.25, 7.75], [17.25, 19.25, 8.75], [8.287, 7.575, 8.707]], planned_length: 45.977, driven_length: 45.2372, optimal_time: 15.0791, step_limit: 91, oracle_steps: 50, min_clearance: 2.3706, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5106, average_visibility: 6.7271, dispersion: 1.0595, characteristic_dimension: 9.5725, tortuosity: 1.3005, score: 0.3242}
+    metrics: {closest_obstacle: 2.5106, average_visibility: 6.7271, dispersion: 1.0595, characteristic_dimension: 9.5725, tortuosity: 1.3005, trap_depth: 7.0866, score: 0.4369}
   - name: bowl-medium-025
     dim: 3
     family: bowl
@@ -1296,7 +1296,7 @@ layouts:
       - {center: [22.272, 5.143, 46.035], radius: 3.0}
       - {center: [18.663, 9.348, 30.205], radius: 3.0}
     oracle: {waypoints: [[9.976, 15.173, 41.524], [20.25, 21.75, 32.75], [23.75, 21.75, 30.25], [26.25, 21.25, 30.25], [30.75, 17.25, 30.25], [41.626, 6.298, 32.436]], planned_length: 43.4868, driven_length: 42.689, optimal_time: 14.2297, step_limit: 86, oracle_steps: 50, min_clearance: 2.7336, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5279, average_visibility: 6.7531, dispersion: 1.2, characteristic_dimension: 9.6625, tortuosity: 1.2751, score: 0.3217}
+    metrics: {closest_obstacle: 2.5279, average_visibility: 6.7531, dispersion: 1.2, characteristic_dimension: 9.6625, tortuosity: 1.2751, trap_depth: 7.9488, score: 0.4347}
   - name: bowl-medium-026
     dim: 3
     family: bowl
@@ -1346,7 +1346,7 @@ layouts:
       - {center: [20.73, 24.137, 40.69], radius: 3.0}
       - {center: [24.09, 14.473, 27.401], radius: 3.0}
     oracle: {waypoints: [[35.139, 21.788, 35.171], [31.25, 10.75, 45.25], [29.75, 9.25, 46.25], [27.75, 7.25, 46.25], [20.25, 6.25, 44.75], [6.166, 6.263, 39.699]], planned_length: 43.2946, driven_length: 43.3168, optimal_time: 14.4389, step_limit: 87, oracle_steps: 52, min_clearance: 2.3566, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5242, average_visibility: 6.6293, dispersion: 2.4419, characteristic_dimension: 7.412, tortuosity: 1.3048, score: 0.4009}
+    metrics: {closest_obstacle: 2.5242, average_visibility: 6.6293, dispersion: 2.4419, characteristic_dimension: 7.412, tortuosity: 1.3048, trap_depth: 7.4088, score: 0.5007}
   - name: bowl-medium-027
     dim: 3
     family: bowl
@@ -1396,7 +1396,7 @@ layouts:
       - {center: [24.206, 26.955, 30.722], radius: 3.0}
       - {center: [23.571, 29.054, 14.094], radius: 3.0}
     oracle: {waypoints: [[28.773, 18.175, 20.629], [28.25, 27.75, 11.25], [27.25, 30.25, 9.75], [24.75, 32.75, 9.75], [21.25, 36.25, 12.25], [20.75, 36.75, 12.75], [12.25, 43.25, 21.25], [8.203, 43.411, 25.044]], planned_length: 45.6577, driven_length: 45.5652, optimal_time: 15.1884, step_limit: 92, oracle_steps: 55, min_clearance: 2.6581, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4977, average_visibility: 6.7753, dispersion: 1.1159, characteristic_dimension: 9.4988, tortuosity: 1.3897, score: 0.336}
+    metrics: {closest_obstacle: 2.4977, average_visibility: 6.7753, dispersion: 1.1159, characteristic_dimension: 9.4988, tortuosity: 1.3897, trap_depth: 7.7826, score: 0.4466}
   - name: bowl-medium-028
     dim: 3
     family: bowl
@@ -1444,7 +1444,7 @@ layouts:
       - {center: [27.529, 3.407, 21.743], radius: 3.0}
       - {center: [30.432, 15.967, 11.016], radius: 3.0}
     oracle: {waypoints: [[40.559, 5.232, 15.764], [30.25, 5.75, 26.25], [27.25, 5.25, 27.25], [22.25, 5.75, 26.75], [9.25, 5.75, 13.75], [7.544, 7.65, 10.363]], planned_length: 45.5918, driven_length: 45.769, optimal_time: 15.2563, step_limit: 92, oracle_steps: 57, min_clearance: 2.7891, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5461, average_visibility: 6.6001, dispersion: 2.192, characteristic_dimension: 9.5602, tortuosity: 1.3593, score: 0.3618}
+    metrics: {closest_obstacle: 2.5461, average_visibility: 6.6001, dispersion: 2.192, characteristic_dimension: 9.5602, tortuosity: 1.3593, trap_depth: 8.2388, score: 0.4681}
   - name: bowl-medium-029
     dim: 3
     family: bowl
@@ -1494,7 +1494,7 @@ layouts:
       - {center: [28.615, 16.565, 3.084], radius: 3.0}
       - {center: [31.332, 21.619, 18.844], radius: 3.0}
     oracle: {waypoints: [[40.775, 11.797, 12.334], [40.25, 27.25, 18.25], [38.75, 29.25, 18.75], [36.25, 31.75, 18.75], [29.75, 37.25, 12.25], [21.217, 37.019, 7.155]], planned_length: 43.2933, driven_length: 43.5444, optimal_time: 14.5148, step_limit: 88, oracle_steps: 51, min_clearance: 2.4983, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5124, average_visibility: 6.7166, dispersion: 1.2267, characteristic_dimension: 9.5816, tortuosity: 1.3389, score: 0.3329}
+    metrics: {closest_obstacle: 2.5124, average_visibility: 6.7166, dispersion: 1.2267, characteristic_dimension: 9.5816, tortuosity: 1.3389, trap_depth: 8.201, score: 0.4441}
   - name: bowl-medium-030
     dim: 3
     family: bowl
@@ -1544,7 +1544,7 @@ layouts:
       - {center: [29.856, 33.036, 18.275], radius: 3.0}
       - {center: [21.536, 28.601, 32.146], radius: 3.0}
     oracle: {waypoints: [[17.405, 43.366, 24.442], [25.75, 33.75, 34.25], [27.25, 32.25, 35.75], [30.25, 28.25, 35.75], [30.75, 26.25, 35.25], [32.25, 23.75, 32.75], [32.371, 11.308, 22.593]], planned_length: 45.6936, driven_length: 45.8852, optimal_time: 15.2951, step_limit: 92, oracle_steps: 55, min_clearance: 2.7386, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5042, average_visibility: 6.7134, dispersion: 1.1449, characteristic_dimension: 9.5566, tortuosity: 1.2898, score: 0.326}
+    metrics: {closest_obstacle: 2.5042, average_visibility: 6.7134, dispersion: 1.1449, characteristic_dimension: 9.5566, tortuosity: 1.2898, trap_depth: 7.903, score: 0.4383}
   - name: bowl-medium-031
     dim: 3
     family: bowl
@@ -1594,7 +1594,7 @@ layouts:
       - {center: [20.449, 31.929, 35.091], radius: 3.0}
       - {center: [3.784, 30.039, 35.001], radius: 3.0}
     oracle: {waypoints: [[10.628, 40.603, 29.715], [20.25, 31.25, 22.25], [21.75, 29.25, 22.25], [22.75, 25.75, 22.75], [22.75, 21.25, 27.25], [14.347, 11.096, 37.27]], planned_length: 44.45, driven_length: 44.0697, optimal_time: 14.6899, step_limit: 89, oracle_steps: 52, min_clearance: 2.7688, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5076, average_visibility: 6.7127, dispersion: 1.2924, characteristic_dimension: 9.5681, tortuosity: 1.4486, score: 0.3464}
+    metrics: {closest_obstacle: 2.5076, average_visibility: 6.7127, dispersion: 1.2924, characteristic_dimension: 9.5681, tortuosity: 1.4486, trap_depth: 8.217, score: 0.4553}
   - name: bowl-medium-032
     dim: 3
     family: bowl
@@ -1644,7 +1644,7 @@ layouts:
       - {center: [6.68, 19.493, 35.934], radius: 3.0}
       - {center: [22.875, 22.631, 32.913], radius: 3.0}
     oracle: {waypoints: [[16.932, 9.464, 30.8], [27.25, 19.75, 30.75], [28.25, 21.25, 31.75], [28.25, 22.25, 31.75], [28.25, 22.75, 31.75], [28.25, 24.75, 31.75], [26.25, 28.75, 33.25], [11.75, 43.25, 33.75], [10.463, 43.137, 33.665]], planned_length: 46.6548, driven_length: 45.3005, optimal_time: 15.1002, step_limit: 91, oracle_steps: 52, min_clearance: 2.3297, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4996, average_visibility: 6.7327, dispersion: 1.0284, characteristic_dimension: 9.5466, tortuosity: 1.3559, score: 0.3305}
+    metrics: {closest_obstacle: 2.4996, average_visibility: 6.7327, dispersion: 1.0284, characteristic_dimension: 9.5466, tortuosity: 1.3559, trap_depth: 7.2819, score: 0.4421}
   - name: bowl-medium-033
     dim: 3
     family: bowl
@@ -1694,7 +1694,7 @@ layouts:
       - {center: [30.112, 39.714, 10.283], radius: 3.0}
       - {center: [26.542, 23.604, 7.28], radius: 3.0}
     oracle: {waypoints: [[41.673, 26.964, 8.437], [28.75, 18.75, 16.25], [25.25, 18.25, 16.25], [21.25, 19.25, 16.25], [8.25, 32.75, 15.75], [8.495, 33.471, 15.564]], planned_length: 44.3814, driven_length: 43.2975, optimal_time: 14.4325, step_limit: 87, oracle_steps: 49, min_clearance: 2.7444, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5137, average_visibility: 6.7394, dispersion: 1.0652, characteristic_dimension: 9.6327, tortuosity: 1.2844, score: 0.3209}
+    metrics: {closest_obstacle: 2.5137, average_visibility: 6.7394, dispersion: 1.0652, characteristic_dimension: 9.6327, tortuosity: 1.2844, trap_depth: 7.8986, score: 0.4341}
   - name: bowl-medium-034
     dim: 3
     family: bowl
@@ -1744,7 +1744,7 @@ layouts:
       - {center: [41.341, 24.423, 23.987], radius: 3.0}
       - {center: [31.47, 19.984, 11.175], radius: 3.0}
     oracle: {waypoints: [[42.804, 14.114, 16.828], [43.75, 26.75, 15.25], [43.75, 29.25, 15.25], [39.75, 33.25, 17.25], [35.75, 35.75, 21.25], [21.798, 35.63, 26.11]], planned_length: 42.2286, driven_length: 41.0481, optimal_time: 13.6827, step_limit: 83, oracle_steps: 48, min_clearance: 2.4217, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5083, average_visibility: 6.7543, dispersion: 1.5255, characteristic_dimension: 9.4793, tortuosity: 1.3419, score: 0.3416}
+    metrics: {closest_obstacle: 2.5083, average_visibility: 6.7543, dispersion: 1.5255, characteristic_dimension: 9.4793, tortuosity: 1.3419, trap_depth: 7.8902, score: 0.4514}
   - name: bowl-medium-035
     dim: 3
     family: bowl
@@ -1794,7 +1794,7 @@ layouts:
       - {center: [36.547, 23.648, 30.722], radius: 3.0}
       - {center: [34.65, 28.524, 14.787], radius: 3.0}
     oracle: {waypoints: [[28.492, 15.219, 21.087], [23.25, 26.25, 32.25], [23.25, 27.75, 33.75], [24.75, 29.75, 35.25], [25.75, 31.75, 35.25], [29.25, 35.25, 34.75], [38.348, 43.928, 29.142]], planned_length: 42.5609, driven_length: 41.9532, optimal_time: 13.9844, step_limit: 84, oracle_steps: 51, min_clearance: 2.522, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5061, average_visibility: 6.7185, dispersion: 1.2984, characteristic_dimension: 9.5534, tortuosity: 1.3553, score: 0.3372}
+    metrics: {closest_obstacle: 2.5061, average_visibility: 6.7185, dispersion: 1.2984, characteristic_dimension: 9.5534, tortuosity: 1.3553, trap_depth: 8.3344, score: 0.4477}
   - name: bowl-medium-036
     dim: 3
     family: bowl
@@ -1844,7 +1844,7 @@ layouts:
       - {center: [27.291, 30.966, 30.338], radius: 3.0}
       - {center: [27.052, 41.623, 17.389], radius: 3.0}
     oracle: {waypoints: [[38.152, 37.144, 24.335], [26.75, 40.75, 31.75], [23.75, 40.75, 32.75], [20.75, 40.25, 32.25], [18.25, 39.75, 30.25], [11.25, 33.25, 23.25], [8.585, 29.92, 19.471]], planned_length: 41.0969, driven_length: 41.5861, optimal_time: 13.862, step_limit: 84, oracle_steps: 49, min_clearance: 2.2387, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5026, average_visibility: 6.6413, dispersion: 1.3173, characteristic_dimension: 9.6137, tortuosity: 1.3333, score: 0.3365}
+    metrics: {closest_obstacle: 2.5026, average_visibility: 6.6413, dispersion: 1.3173, characteristic_dimension: 9.6137, tortuosity: 1.3333, trap_depth: 7.522, score: 0.4471}
   - name: bowl-medium-037
     dim: 3
     family: bowl
@@ -1892,7 +1892,7 @@ layouts:
       - {center: [33.835, 23.971, 5.1], radius: 3.0}
       - {center: [43.751, 21.627, 18.422], radius: 3.0}
     oracle: {waypoints: [[40.003, 8.657, 6.83], [28.75, 21.75, 6.75], [28.25, 25.75, 6.25], [28.25, 28.25, 6.25], [30.25, 31.25, 7.25], [32.25, 33.25, 7.25], [43.066, 43.938, 10.157]], planned_length: 45.8779, driven_length: 44.3939, optimal_time: 14.798, step_limit: 89, oracle_steps: 48, min_clearance: 2.3654, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5017, average_visibility: 6.702, dispersion: 1.8378, characteristic_dimension: 9.5537, tortuosity: 1.2898, score: 0.3438}
+    metrics: {closest_obstacle: 2.5017, average_visibility: 6.702, dispersion: 1.8378, characteristic_dimension: 9.5537, tortuosity: 1.2898, trap_depth: 8.3693, score: 0.4532}
   - name: bowl-medium-038
     dim: 3
     family: bowl
@@ -1942,7 +1942,7 @@ layouts:
       - {center: [19.948, 19.049, 33.129], radius: 3.0}
       - {center: [28.365, 22.587, 19.061], radius: 3.0}
     oracle: {waypoints: [[21.613, 11.1, 23.271], [30.25, 17.25, 32.25], [30.75, 18.25, 33.25], [30.75, 19.75, 34.75], [30.75, 24.25, 35.25], [23.043, 41.129, 32.18]], planned_length: 40.8505, driven_length: 39.7629, optimal_time: 13.2543, step_limit: 80, oracle_steps: 48, min_clearance: 2.5585, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5214, average_visibility: 6.6911, dispersion: 1.2929, characteristic_dimension: 9.6479, tortuosity: 1.3028, score: 0.3296}
+    metrics: {closest_obstacle: 2.5214, average_visibility: 6.6911, dispersion: 1.2929, characteristic_dimension: 9.6479, tortuosity: 1.3028, trap_depth: 7.0255, score: 0.4414}
   - name: bowl-medium-039
     dim: 3
     family: bowl
@@ -1992,7 +1992,7 @@ layouts:
       - {center: [28.307, 30.703, 28.868], radius: 3.0}
       - {center: [20.428, 21.593, 40.539], radius: 3.0}
     oracle: {waypoints: [[36.145, 21.698, 39.065], [33.75, 38.25, 39.75], [31.25, 41.25, 39.75], [28.75, 41.75, 39.75], [26.25, 41.75, 38.75], [21.75, 41.75, 38.75], [9.361, 41.692, 35.941]], planned_length: 43.0892, driven_length: 42.5607, optimal_time: 14.1869, step_limit: 86, oracle_steps: 48, min_clearance: 2.3479, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.7198, dispersion: 0.9234, characteristic_dimension: 9.5472, tortuosity: 1.2836, score: 0.3197}
+    metrics: {closest_obstacle: 2.5044, average_visibility: 6.7198, dispersion: 0.9234, characteristic_dimension: 9.5472, tortuosity: 1.2836, trap_depth: 7.2772, score: 0.4331}
   - name: bowl-medium-040
     dim: 3
     family: bowl
@@ -2042,7 +2042,7 @@ layouts:
       - {center: [17.181, 29.535, 27.961], radius: 3.0}
       - {center: [24.091, 18.936, 16.952], radius: 3.0}
     oracle: {waypoints: [[28.436, 31.362, 22.574], [20.25, 33.25, 30.75], [18.25, 33.25, 32.25], [15.25, 32.75, 32.25], [8.75, 24.75, 32.25], [8.812, 9.346, 32.087]], planned_length: 42.9769, driven_length: 42.8338, optimal_time: 14.2779, step_limit: 86, oracle_steps: 55, min_clearance: 2.5766, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.7544, dispersion: 1.052, characteristic_dimension: 9.5693, tortuosity: 1.3869, score: 0.3332}
+    metrics: {closest_obstacle: 2.503, average_visibility: 6.7544, dispersion: 1.052, characteristic_dimension: 9.5693, tortuosity: 1.3869, trap_depth: 8.0258, score: 0.4443}
   - name: bowl-medium-041
     dim: 3
     family: bowl
@@ -2092,7 +2092,7 @@ layouts:
       - {center: [31.042, 24.838, 21.679], radius: 3.0}
       - {center: [27.59, 15.285, 35.024], radius: 3.0}
     oracle: {waypoints: [[43.364, 18.809, 32.487], [28.75, 14.25, 40.75], [23.25, 14.25, 40.25], [21.25, 14.75, 39.25], [17.75, 17.75, 36.25], [9.669, 25.865, 28.237]], planned_length: 44.6875, driven_length: 43.8727, optimal_time: 14.6242, step_limit: 88, oracle_steps: 50, min_clearance: 2.5098, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5091, average_visibility: 6.6812, dispersion: 1.2704, characteristic_dimension: 9.6127, tortuosity: 1.2883, score: 0.3287}
+    metrics: {closest_obstacle: 2.5091, average_visibility: 6.6812, dispersion: 1.2704, characteristic_dimension: 9.6127, tortuosity: 1.2883, trap_depth: 7.5556, score: 0.4406}
   - name: bowl-medium-042
     dim: 3
     family: bowl
@@ -2142,7 +2142,7 @@ layouts:
       - {center: [11.451, 23.338, 16.596], radius: 3.0}
       - {center: [21.049, 12.156, 24.603], radius: 3.0}
     oracle: {waypoints: [[8.22, 7.97, 16.924], [15.75, 14.75, 6.25], [17.25, 15.75, 4.75], [18.75, 16.75, 4.25], [21.75, 19.25, 4.25], [23.25, 20.25, 5.25], [33.231, 29.422, 15.974]], planned_length: 42.1846, driven_length: 42.3111, optimal_time: 14.1037, step_limit: 85, oracle_steps: 52, min_clearance: 2.8083, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5039, average_visibility: 6.6223, dispersion: 1.5647, characteristic_dimension: 7.0337, tortuosity: 1.2797, score: 0.3838}
+    metrics: {closest_obstacle: 2.5039, average_visibility: 6.6223, dispersion: 1.5647, characteristic_dimension: 7.0337, tortuosity: 1.2797, trap_depth: 7.3028, score: 0.4865}
   - name: bowl-medium-043
     dim: 3
     family: bowl
@@ -2192,7 +2192,7 @@ layouts:
       - {center: [6.069, 23.378, 13.701], radius: 3.0}
       - {center: [18.362, 30.198, 4.555], radius: 3.0}
     oracle: {waypoints: [[8.287, 38.591, 13.834], [15.25, 28.25, 24.25], [17.25, 25.25, 25.25], [19.75, 22.75, 24.25], [21.75, 20.75, 22.25], [21.834, 10.414, 11.806]], planned_length: 41.8195, driven_length: 42.2582, optimal_time: 14.0861, step_limit: 85, oracle_steps: 51, min_clearance: 2.9125, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.6864, dispersion: 1.2821, characteristic_dimension: 9.5488, tortuosity: 1.3348, score: 0.3357}
+    metrics: {closest_obstacle: 2.5024, average_visibility: 6.6864, dispersion: 1.2821, characteristic_dimension: 9.5488, tortuosity: 1.3348, trap_depth: 7.7127, score: 0.4464}
   - name: bowl-medium-044
     dim: 3
     family: bowl
@@ -2242,7 +2242,7 @@ layouts:
       - {center: [26.76, 11.88, 11.504], radius: 3.0}
       - {center: [22.145, 16.633, 26.911], radius: 3.0}
     oracle: {waypoints: [[30.964, 24.376, 18.566], [18.75, 24.25, 8.25], [16.25, 23.25, 7.75], [13.25, 20.25, 7.75], [13.25, 19.25, 7.75], [13.25, 18.75, 7.75], [13.25, 17.75, 7.75], [6.75, 11.25, 14.25], [6.786, 6.039, 16.538]], planned_length: 42.4189, driven_length: 42.6009, optimal_time: 14.2003, step_limit: 86, oracle_steps: 56, min_clearance: 2.6403, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4998, average_visibility: 6.6519, dispersion: 1.5828, characteristic_dimension: 9.5415, tortuosity: 1.3948, score: 0.3508}
+    metrics: {closest_obstacle: 2.4998, average_visibility: 6.6519, dispersion: 1.5828, characteristic_dimension: 9.5415, tortuosity: 1.3948, trap_depth: 8.2362, score: 0.459}
   - name: bowl-medium-045
     dim: 3
     family: bowl
@@ -2292,7 +2292,7 @@ layouts:
       - {center: [30.141, 8.44, 38.634], radius: 3.0}
       - {center: [24.695, 21.805, 30.09], radius: 3.0}
     oracle: {waypoints: [[39.514, 19.304, 33.05], [26.75, 19.25, 43.25], [24.75, 19.25, 43.75], [22.75, 19.25, 43.75], [20.75, 17.25, 43.75], [8.176, 5.322, 32.055]], planned_length: 44.1372, driven_length: 43.8474, optimal_time: 14.6158, step_limit: 88, oracle_steps: 53, min_clearance: 2.7836, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5114, average_visibility: 6.7076, dispersion: 1.4794, characteristic_dimension: 9.3358, tortuosity: 1.2857, score: 0.3378}
+    metrics: {closest_obstacle: 2.5114, average_visibility: 6.7076, dispersion: 1.4794, characteristic_dimension: 9.3358, tortuosity: 1.2857, trap_depth: 7.7413, score: 0.4482}
   - name: bowl-medium-046
     dim: 3
     family: bowl
@@ -2342,7 +2342,7 @@ layouts:
       - {center: [34.338, 14.387, 18.039], radius: 3.0}
       - {center: [22.735, 19.717, 7.165], radius: 3.0}
     oracle: {waypoints: [[18.383, 9.16, 19.868], [33.75, 15.25, 25.25], [36.75, 17.75, 25.25], [40.25, 21.25, 21.75], [40.299, 33.839, 9.299]], planned_length: 45.0575, driven_length: 44.2509, optimal_time: 14.7503, step_limit: 89, oracle_steps: 50, min_clearance: 2.7024, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5129, average_visibility: 6.7113, dispersion: 1.0989, characteristic_dimension: 9.6163, tortuosity: 1.3001, score: 0.3248}
+    metrics: {closest_obstacle: 2.5129, average_visibility: 6.7113, dispersion: 1.0989, characteristic_dimension: 9.6163, tortuosity: 1.3001, trap_depth: 7.8405, score: 0.4373}
   - name: bowl-medium-047
     dim: 3
     family: bowl
@@ -2390,7 +2390,7 @@ layouts:
       - {center: [48.298, 15.625, 11.713], radius: 3.0}
       - {center: [32.72, 19.044, 16.903], radius: 3.0}
     oracle: {waypoints: [[38.476, 8.011, 17.392], [31.25, 16.25, 10.25], [30.75, 19.75, 9.25], [31.25, 23.25, 9.25], [33.25, 25.75, 9.25], [35.75, 28.75, 10.75], [44.771, 37.513, 15.543]], planned_length: 41.1342, driven_length: 40.6561, optimal_time: 13.552, step_limit: 82, oracle_steps: 47, min_clearance: 2.457, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5098, average_visibility: 6.6525, dispersion: 1.4618, characteristic_dimension: 9.611, tortuosity: 1.361, score: 0.3426}
+    metrics: {closest_obstacle: 2.5098, average_visibility: 6.6525, dispersion: 1.4618, characteristic_dimension: 9.611, tortuosity: 1.361, trap_depth: 7.6275, score: 0.4522}
   - name: bowl-medium-048
     dim: 3
     family: bowl
@@ -2440,7 +2440,7 @@ layouts:
       - {center: [28.69, 11.562, 25.358], radius: 3.0}
       - {center: [25.443, 24.48, 35.55], radius: 3.0}
     oracle: {waypoints: [[40.299, 21.675, 29.831], [29.25, 10.25, 35.25], [27.25, 8.75, 35.25], [23.75, 8.25, 35.25], [20.25, 8.25, 33.75], [8.12, 15.752, 26.362]], planned_length: 42.6979, driven_length: 41.6494, optimal_time: 13.8831, step_limit: 84, oracle_steps: 46, min_clearance: 2.6887, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5057, average_visibility: 6.7044, dispersion: 1.1705, characteristic_dimension: 9.5942, tortuosity: 1.2977, score: 0.3271}
+    metrics: {closest_obstacle: 2.5057, average_visibility: 6.7044, dispersion: 1.1705, characteristic_dimension: 9.5942, tortuosity: 1.2977, trap_depth: 7.7474, score: 0.4393}
   - name: bowl-medium-049
     dim: 3
     family: bowl
@@ -2484,4 +2484,4 @@ layouts:
       - {center: [26.675, 7.05, 42.923], radius: 3.0}
       - {center: [25.528, 22.827, 37.396], radius: 3.0}
     oracle: {waypoints: [[13.912, 13.943, 41.702], [26.25, 8.25, 32.75], [30.75, 8.25, 32.75], [33.75, 8.25, 34.25], [35.25, 8.25, 35.75], [44.784, 16.877, 44.936]], planned_length: 42.0494, driven_length: 41.8809, optimal_time: 13.9603, step_limit: 84, oracle_steps: 50, min_clearance: 2.6795, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5046, average_visibility: 6.66, dispersion: 1.5333, characteristic_dimension: 9.5658, tortuosity: 1.3486, score: 0.3438}
+    metrics: {closest_obstacle: 2.5046, average_visibility: 6.66, dispersion: 1.5333, characteristic_dimension: 9.5658, tortuosity: 1.3486, trap_depth: 7.7136, score: 0.4532}

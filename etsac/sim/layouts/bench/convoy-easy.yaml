@@ -22,7 +22,7 @@ layouts:
       - {center: [25.807, 45.288], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [25.807, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[42.172, 28.406], [7.61, 28.406]], planned_length: 34.562, driven_length: 33.4968, optimal_time: 11.1656, step_limit: 67, oracle_steps: 34, min_clearance: 3.2374, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2532, average_visibility: 6.9214, dispersion: 0.7429, characteristic_dimension: 10.0061, tortuosity: 1.0, score: 0.2297}
+    metrics: {closest_obstacle: 3.2532, average_visibility: 6.9214, dispersion: 0.7429, characteristic_dimension: 10.0061, tortuosity: 1.0, trap_depth: 0.0, score: 0.1914}
   - name: convoy-easy-001
     dim: 2
     family: convoy
@@ -46,7 +46,7 @@ layouts:
       - {center: [26.177, 4.584], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [26.177, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[10.754, 19.064], [42.468, 19.064]], planned_length: 31.714, driven_length: 30.4968, optimal_time: 10.1656, step_limit: 61, oracle_steps: 31, min_clearance: 2.1853, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1449, average_visibility: 6.8532, dispersion: 0.8281, characteristic_dimension: 9.1459, tortuosity: 1.0, score: 0.2897}
+    metrics: {closest_obstacle: 2.1449, average_visibility: 6.8532, dispersion: 0.8281, characteristic_dimension: 9.1459, tortuosity: 1.0, trap_depth: 0.0, score: 0.2414}
   - name: convoy-easy-002
     dim: 2
     family: convoy
@@ -70,7 +70,7 @@ layouts:
       - {center: [45.404, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 23.246], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[28.501, 7.012], [28.501, 42.464]], planned_length: 35.452, driven_length: 34.2092, optimal_time: 11.4031, step_limit: 69, oracle_steps: 35, min_clearance: 4.6659, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.5172, average_visibility: 6.9516, dispersion: 0.993, characteristic_dimension: 10.0011, tortuosity: 1.0, score: 0.1892}
+    metrics: {closest_obstacle: 4.5172, average_visibility: 6.9516, dispersion: 0.993, characteristic_dimension: 10.0011, tortuosity: 1.0, trap_depth: 0.0, score: 0.1577}
   - name: convoy-easy-003
     dim: 2
     family: convoy
@@ -94,7 +94,7 @@ layouts:
       - {center: [26.589, 4.575], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [26.589, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[11.675, 26.392], [41.699, 26.392]], planned_length: 30.024, driven_length: 28.459, optimal_time: 9.4863, step_limit: 57, oracle_steps: 29, min_clearance: 4.4193, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 4.3707, average_visibility: 6.9409, dispersion: 1.1803, characteristic_dimension: 10.0043, tortuosity: 1.0, score: 0.1995}
+    metrics: {closest_obstacle: 4.3707, average_visibility: 6.9409, dispersion: 1.1803, characteristic_dimension: 10.0043, tortuosity: 1.0, trap_depth: 0.0, score: 0.1662}
   - name: convoy-easy-004
     dim: 2
     family: convoy
@@ -118,7 +118,7 @@ layouts:
       - {center: [21.72, 4.627], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [21.72, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[5.445, 19.537], [39.146, 19.537]], planned_length: 33.701, driven_length: 32.3351, optimal_time: 10.7784, step_limit: 65, oracle_steps: 33, min_clearance: 2.5025, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.401, average_visibility: 6.8728, dispersion: 0.8382, characteristic_dimension: 9.401, tortuosity: 1.0, score: 0.2754}
+    metrics: {closest_obstacle: 2.401, average_visibility: 6.8728, dispersion: 0.8382, characteristic_dimension: 9.401, tortuosity: 1.0, trap_depth: 0.0, score: 0.2295}
   - name: convoy-easy-005
     dim: 2
     family: convoy
@@ -142,7 +142,7 @@ layouts:
       - {center: [25.281, 45.548], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [25.281, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[42.694, 28.339], [12.216, 28.339]], planned_length: 30.478, driven_length: 29.4733, optimal_time: 9.8244, step_limit: 59, oracle_steps: 30, min_clearance: 4.6642, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.6004, average_visibility: 6.9453, dispersion: 1.1382, characteristic_dimension: 10.0029, tortuosity: 1.0, score: 0.1899}
+    metrics: {closest_obstacle: 4.6004, average_visibility: 6.9453, dispersion: 1.1382, characteristic_dimension: 10.0029, tortuosity: 1.0, trap_depth: 0.0, score: 0.1583}
   - name: convoy-easy-006
     dim: 2
     family: convoy
@@ -166,7 +166,7 @@ layouts:
       - {center: [23.679, 45.368], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [23.679, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[44.201, 21.053], [9.893, 21.053]], planned_length: 34.308, driven_length: 33.3578, optimal_time: 11.1193, step_limit: 67, oracle_steps: 34, min_clearance: 3.7322, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.887, average_visibility: 6.9354, dispersion: 1.0935, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.2151}
+    metrics: {closest_obstacle: 3.887, average_visibility: 6.9354, dispersion: 1.0935, characteristic_dimension: 10.0001, tortuosity: 1.0, trap_depth: 0.0, score: 0.1793}
   - name: convoy-easy-007
     dim: 2
     family: convoy
@@ -189,7 +189,7 @@ layouts:
       - {center: [27.906, 45.153], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [27.906, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[41.682, 29.302], [11.58, 29.302]], planned_length: 30.102, driven_length: 28.3278, optimal_time: 9.4426, step_limit: 57, oracle_steps: 29, min_clearance: 2.3481, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4645, average_visibility: 6.8713, dispersion: 0.8197, characteristic_dimension: 9.4651, tortuosity: 1.0, score: 0.2715}
+    metrics: {closest_obstacle: 2.4645, average_visibility: 6.8713, dispersion: 0.8197, characteristic_dimension: 9.4651, tortuosity: 1.0, trap_depth: 0.0, score: 0.2263}
   - name: convoy-easy-008
     dim: 2
     family: convoy
@@ -213,7 +213,7 @@ layouts:
       - {center: [45.131, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 22.467], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[15.979, 5.962], [15.979, 40.797]], planned_length: 34.835, driven_length: 33.4423, optimal_time: 11.1474, step_limit: 67, oracle_steps: 34, min_clearance: 4.1322, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.198, average_visibility: 6.9434, dispersion: 1.0922, characteristic_dimension: 10.0002, tortuosity: 1.0, score: 0.2035}
+    metrics: {closest_obstacle: 4.198, average_visibility: 6.9434, dispersion: 1.0922, characteristic_dimension: 10.0002, tortuosity: 1.0, trap_depth: 0.0, score: 0.1696}
   - name: convoy-easy-009
     dim: 2
     family: convoy
@@ -237,7 +237,7 @@ layouts:
       - {center: [45.412, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 29.822], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[23.289, 8.315], [23.289, 43.956]], planned_length: 35.641, driven_length: 34.3883, optimal_time: 11.4628, step_limit: 69, oracle_steps: 35, min_clearance: 4.6939, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 4.5954, average_visibility: 6.9512, dispersion: 1.0278, characteristic_dimension: 10.0223, tortuosity: 1.0, score: 0.1869}
+    metrics: {closest_obstacle: 4.5954, average_visibility: 6.9512, dispersion: 1.0278, characteristic_dimension: 10.0223, tortuosity: 1.0, trap_depth: 0.0, score: 0.1557}
   - name: convoy-easy-010
     dim: 2
     family: convoy
@@ -261,7 +261,7 @@ layouts:
       - {center: [4.56, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 21.934], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[20.117, 42.109], [20.117, 9.717]], planned_length: 32.392, driven_length: 31.1934, optimal_time: 10.3978, step_limit: 63, oracle_steps: 32, min_clearance: 4.2551, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.1242, average_visibility: 6.9414, dispersion: 1.084, characteristic_dimension: 10.0071, tortuosity: 1.0, score: 0.2059}
+    metrics: {closest_obstacle: 4.1242, average_visibility: 6.9414, dispersion: 1.084, characteristic_dimension: 10.0071, tortuosity: 1.0, trap_depth: 0.0, score: 0.1716}
   - name: convoy-easy-011
     dim: 2
     family: convoy
@@ -285,7 +285,7 @@ layouts:
       - {center: [27.442, 4.293], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [27.442, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[13.062, 14.355], [44.176, 14.355]], planned_length: 31.114, driven_length: 30.1716, optimal_time: 10.0572, step_limit: 61, oracle_steps: 31, min_clearance: 3.4303, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.4766, average_visibility: 6.9166, dispersion: 0.9524, characteristic_dimension: 10.0033, tortuosity: 1.0, score: 0.227}
+    metrics: {closest_obstacle: 3.4766, average_visibility: 6.9166, dispersion: 0.9524, characteristic_dimension: 10.0033, tortuosity: 1.0, trap_depth: 0.0, score: 0.1892}
   - name: convoy-easy-012
     dim: 2
     family: convoy
@@ -308,7 +308,7 @@ layouts:
       - {center: [4.658, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 21.372], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[9.706, 42.56], [12.875, 29.625], [12.625, 19.875], [9.706, 7.023]], planned_length: 36.2501, driven_length: 35.1826, optimal_time: 11.7275, step_limit: 71, oracle_steps: 37, min_clearance: 3.7506, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4488, average_visibility: 6.9294, dispersion: 0.7483, characteristic_dimension: 10.0016, tortuosity: 1.0201, score: 0.2265}
+    metrics: {closest_obstacle: 3.4488, average_visibility: 6.9294, dispersion: 0.7483, characteristic_dimension: 10.0016, tortuosity: 1.0201, trap_depth: 0.0, score: 0.1887}
   - name: convoy-easy-013
     dim: 2
     family: convoy
@@ -332,7 +332,7 @@ layouts:
       - {center: [46.181, 27.894], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 27.894], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[36.874, 7.475], [36.874, 42.599]], planned_length: 35.124, driven_length: 33.3699, optimal_time: 11.1233, step_limit: 67, oracle_steps: 34, min_clearance: 4.3529, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.5131, average_visibility: 6.9511, dispersion: 0.9859, characteristic_dimension: 10.0072, tortuosity: 1.0, score: 0.1891}
+    metrics: {closest_obstacle: 4.5131, average_visibility: 6.9511, dispersion: 0.9859, characteristic_dimension: 10.0072, tortuosity: 1.0, trap_depth: 0.0, score: 0.1576}
   - name: convoy-easy-014
     dim: 2
     family: convoy
@@ -356,7 +356,7 @@ layouts:
       - {center: [26.396, 4.109], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [26.396, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[8.49, 14.049], [40.169, 14.049]], planned_length: 31.679, driven_length: 30.4288, optimal_time: 10.1429, step_limit: 61, oracle_steps: 31, min_clearance: 3.8548, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.7251, average_visibility: 6.9282, dispersion: 1.0625, characteristic_dimension: 10.0179, tortuosity: 1.0, score: 0.2201}
+    metrics: {closest_obstacle: 3.7251, average_visibility: 6.9282, dispersion: 1.0625, characteristic_dimension: 10.0179, tortuosity: 1.0, trap_depth: 0.0, score: 0.1834}
   - name: convoy-easy-015
     dim: 2
     family: convoy
@@ -381,7 +381,7 @@ layouts:
       - {center: [48.0, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 25.64], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[43.912, 6.77], [43.912, 39.609]], planned_length: 32.839, driven_length: 31.4958, optimal_time: 10.4986, step_limit: 63, oracle_steps: 32, min_clearance: 2.1113, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.088, average_visibility: 6.7348, dispersion: 2.6015, characteristic_dimension: 7.088, tortuosity: 1.0, score: 0.3769}
+    metrics: {closest_obstacle: 2.088, average_visibility: 6.7348, dispersion: 2.6015, characteristic_dimension: 7.088, tortuosity: 1.0, trap_depth: 0.0, score: 0.3141}
   - name: convoy-easy-016
     dim: 2
     family: convoy
@@ -405,7 +405,7 @@ layouts:
       - {center: [21.609, 4.725], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [21.609, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[6.212, 25.095], [36.828, 25.095]], planned_length: 30.616, driven_length: 29.4953, optimal_time: 9.8318, step_limit: 59, oracle_steps: 30, min_clearance: 4.7454, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 4.7488, average_visibility: 6.9462, dispersion: 1.1613, characteristic_dimension: 10.0053, tortuosity: 1.0, score: 0.1851}
+    metrics: {closest_obstacle: 4.7488, average_visibility: 6.9462, dispersion: 1.1613, characteristic_dimension: 10.0053, tortuosity: 1.0, trap_depth: 0.0, score: 0.1542}
   - name: convoy-easy-017
     dim: 2
     family: convoy
@@ -429,7 +429,7 @@ layouts:
       - {center: [25.711, 4.819], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [25.711, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[10.355, 27.357], [43.736, 27.357]], planned_length: 33.381, driven_length: 32.3447, optimal_time: 10.7816, step_limit: 65, oracle_steps: 33, min_clearance: 3.5711, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5562, average_visibility: 6.9264, dispersion: 0.9185, characteristic_dimension: 10.0013, tortuosity: 1.0, score: 0.223}
+    metrics: {closest_obstacle: 3.5562, average_visibility: 6.9264, dispersion: 0.9185, characteristic_dimension: 10.0013, tortuosity: 1.0, trap_depth: 0.0, score: 0.1858}
   - name: convoy-easy-018
     dim: 2
     family: convoy
@@ -453,7 +453,7 @@ layouts:
       - {center: [4.655, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 24.407], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[19.528, 40.082], [19.528, 9.914]], planned_length: 30.168, driven_length: 28.4393, optimal_time: 9.4798, step_limit: 57, oracle_steps: 29, min_clearance: 2.2448, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.2559, average_visibility: 6.8538, dispersion: 0.8361, characteristic_dimension: 9.257, tortuosity: 1.0, score: 0.2838}
+    metrics: {closest_obstacle: 2.2559, average_visibility: 6.8538, dispersion: 0.8361, characteristic_dimension: 9.257, tortuosity: 1.0, trap_depth: 0.0, score: 0.2365}
   - name: convoy-easy-019
     dim: 2
     family: convoy
@@ -477,7 +477,7 @@ layouts:
       - {center: [47.308, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 27.795], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[40.238, 8.418], [40.238, 42.764]], planned_length: 34.346, driven_length: 33.3646, optimal_time: 11.1215, step_limit: 67, oracle_steps: 34, min_clearance: 4.8866, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9302, average_visibility: 6.9539, dispersion: 0.9353, characteristic_dimension: 10.0012, tortuosity: 1.0, score: 0.1727}
+    metrics: {closest_obstacle: 4.9302, average_visibility: 6.9539, dispersion: 0.9353, characteristic_dimension: 10.0012, tortuosity: 1.0, trap_depth: 0.0, score: 0.1439}
   - name: convoy-easy-020
     dim: 2
     family: convoy
@@ -500,7 +500,7 @@ layouts:
       - {center: [27.55, 4.974], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [27.55, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[10.008, 27.457], [44.849, 27.457]], planned_length: 34.841, driven_length: 33.4941, optimal_time: 11.1647, step_limit: 67, oracle_steps: 34, min_clearance: 4.339, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3909, average_visibility: 6.9428, dispersion: 1.1206, characteristic_dimension: 10.0058, tortuosity: 1.0, score: 0.1971}
+    metrics: {closest_obstacle: 4.3909, average_visibility: 6.9428, dispersion: 1.1206, characteristic_dimension: 10.0058, tortuosity: 1.0, trap_depth: 0.0, score: 0.1643}
   - name: convoy-easy-021
     dim: 2
     family: convoy
@@ -526,7 +526,7 @@ layouts:
       - {center: [23.884, 45.005], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [23.884, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[41.662, 5.059], [32.5, 7.0], [22.0, 7.0], [5.839, 5.059]], planned_length: 36.1425, driven_length: 34.3409, optimal_time: 11.447, step_limit: 69, oracle_steps: 35, min_clearance: 2.8781, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.003, average_visibility: 6.7366, dispersion: 2.7808, characteristic_dimension: 6.0742, tortuosity: 1.0089, score: 0.3683}
+    metrics: {closest_obstacle: 3.003, average_visibility: 6.7366, dispersion: 2.7808, characteristic_dimension: 6.0742, tortuosity: 1.0089, trap_depth: 0.0, score: 0.3069}
   - name: convoy-easy-022
     dim: 2
     family: convoy
@@ -551,7 +551,7 @@ layouts:
       - {center: [4.805, 19.336], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 19.336], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[42.655, 40.593], [42.655, 5.741]], planned_length: 34.852, driven_length: 33.2151, optimal_time: 11.0717, step_limit: 67, oracle_steps: 34, min_clearance: 3.2539, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3494, average_visibility: 6.897, dispersion: 1.1915, characteristic_dimension: 8.3688, tortuosity: 1.0, score: 0.2679}
+    metrics: {closest_obstacle: 3.3494, average_visibility: 6.897, dispersion: 1.1915, characteristic_dimension: 8.3688, tortuosity: 1.0, trap_depth: 0.0, score: 0.2232}
   - name: convoy-easy-023
     dim: 2
     family: convoy
@@ -575,7 +575,7 @@ layouts:
       - {center: [45.717, 27.808], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 27.808], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[33.125, 11.837], [33.125, 43.25]], planned_length: 31.413, driven_length: 30.3878, optimal_time: 10.1293, step_limit: 61, oracle_steps: 31, min_clearance: 3.9007, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9742, average_visibility: 6.9361, dispersion: 1.1654, characteristic_dimension: 10.0009, tortuosity: 1.0, score: 0.2137}
+    metrics: {closest_obstacle: 3.9742, average_visibility: 6.9361, dispersion: 1.1654, characteristic_dimension: 10.0009, tortuosity: 1.0, trap_depth: 0.0, score: 0.1781}
   - name: convoy-easy-024
     dim: 2
     family: convoy
@@ -599,7 +599,7 @@ layouts:
       - {center: [45.141, 28.702], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 28.702], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[9.45, 10.104], [9.45, 44.244]], planned_length: 34.14, driven_length: 32.4968, optimal_time: 10.8323, step_limit: 65, oracle_steps: 33, min_clearance: 4.8485, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9002, average_visibility: 6.9503, dispersion: 1.029, characteristic_dimension: 10.0014, tortuosity: 1.0, score: 0.1762}
+    metrics: {closest_obstacle: 4.9002, average_visibility: 6.9503, dispersion: 1.029, characteristic_dimension: 10.0014, tortuosity: 1.0, trap_depth: 0.0, score: 0.1468}
   - name: convoy-easy-025
     dim: 2
     family: convoy
@@ -624,7 +624,7 @@ layouts:
       - {center: [19.833, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [19.833, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[38.528, 42.776], [8.193, 42.776]], planned_length: 30.335, driven_length: 28.4956, optimal_time: 9.4985, step_limit: 57, oracle_steps: 29, min_clearance: 3.2092, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2246, average_visibility: 6.8828, dispersion: 1.2358, characteristic_dimension: 8.2271, tortuosity: 1.0, score: 0.2765}
+    metrics: {closest_obstacle: 3.2246, average_visibility: 6.8828, dispersion: 1.2358, characteristic_dimension: 8.2271, tortuosity: 1.0, trap_depth: 0.0, score: 0.2304}
   - name: convoy-easy-026
     dim: 2
     family: convoy
@@ -648,7 +648,7 @@ layouts:
       - {center: [2.0, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 24.066], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[8.439, 42.148], [8.439, 10.875]], planned_length: 31.273, driven_length: 29.4832, optimal_time: 9.8277, step_limit: 59, oracle_steps: 30, min_clearance: 4.3514, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4418, average_visibility: 6.9327, dispersion: 1.1654, characteristic_dimension: 9.4571, tortuosity: 1.0, score: 0.2067}
+    metrics: {closest_obstacle: 4.4418, average_visibility: 6.9327, dispersion: 1.1654, characteristic_dimension: 9.4571, tortuosity: 1.0, trap_depth: 0.0, score: 0.1722}
   - name: convoy-easy-027
     dim: 2
     family: convoy
@@ -671,7 +671,7 @@ layouts:
       - {center: [45.139, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 26.747], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[24.818, 6.865], [24.818, 38.936]], planned_length: 32.071, driven_length: 30.4685, optimal_time: 10.1562, step_limit: 61, oracle_steps: 31, min_clearance: 4.1524, buffer: 0.25, swept: true}
-    metrics: {closest_obstacle: 4.0145, average_visibility: 6.938, dispersion: 1.1231, characteristic_dimension: 10.0027, tortuosity: 1.0, score: 0.2111}
+    metrics: {closest_obstacle: 4.0145, average_visibility: 6.938, dispersion: 1.1231, characteristic_dimension: 10.0027, tortuosity: 1.0, trap_depth: 0.0, score: 0.1759}
   - name: convoy-easy-028
     dim: 2
     family: convoy
@@ -695,7 +695,7 @@ layouts:
       - {center: [45.192, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 26.312], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[5.875, 10.63], [8.625, 18.875], [8.375, 28.0], [5.875, 43.081]], planned_length: 33.1068, driven_length: 32.0088, optimal_time: 10.6696, step_limit: 65, oracle_steps: 33, min_clearance: 3.4191, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3875, average_visibility: 6.9018, dispersion: 1.4627, characteristic_dimension: 10.0094, tortuosity: 1.0202, score: 0.2473}
+    metrics: {closest_obstacle: 3.3875, average_visibility: 6.9018, dispersion: 1.4627, characteristic_dimension: 10.0094, tortuosity: 1.0202, trap_depth: 0.0, score: 0.206}
   - name: convoy-easy-029
     dim: 2
     family: convoy
@@ -719,7 +719,7 @@ layouts:
       - {center: [45.254, 29.321], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 29.321], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[11.683, 11.124], [11.683, 43.053]], planned_length: 31.929, driven_length: 30.4735, optimal_time: 10.1578, step_limit: 61, oracle_steps: 31, min_clearance: 3.2458, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1471, average_visibility: 6.9073, dispersion: 0.8217, characteristic_dimension: 10.0005, tortuosity: 1.0, score: 0.236}
+    metrics: {closest_obstacle: 3.1471, average_visibility: 6.9073, dispersion: 0.8217, characteristic_dimension: 10.0005, tortuosity: 1.0, trap_depth: 0.0, score: 0.1967}
   - name: convoy-easy-030
     dim: 2
     family: convoy
@@ -743,7 +743,7 @@ layouts:
       - {center: [45.267, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 23.357], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[29.189, 8.853], [29.189, 39.129]], planned_length: 30.276, driven_length: 28.4797, optimal_time: 9.4932, step_limit: 57, oracle_steps: 29, min_clearance: 4.0248, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.126, average_visibility: 6.9355, dispersion: 1.1707, characteristic_dimension: 10.0185, tortuosity: 1.0, score: 0.208}
+    metrics: {closest_obstacle: 4.126, average_visibility: 6.9355, dispersion: 1.1707, characteristic_dimension: 10.0185, tortuosity: 1.0, trap_depth: 0.0, score: 0.1733}
   - name: convoy-easy-031
     dim: 2
     family: convoy
@@ -767,7 +767,7 @@ layouts:
       - {center: [4.489, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 26.265], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[21.654, 41.575], [21.654, 8.929]], planned_length: 32.646, driven_length: 31.3238, optimal_time: 10.4413, step_limit: 63, oracle_steps: 32, min_clearance: 4.7238, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.7929, average_visibility: 6.9504, dispersion: 1.0303, characteristic_dimension: 10.02, tortuosity: 1.0, score: 0.1798}
+    metrics: {closest_obstacle: 4.7929, average_visibility: 6.9504, dispersion: 1.0303, characteristic_dimension: 10.02, tortuosity: 1.0, trap_depth: 0.0, score: 0.1498}
   - name: convoy-easy-032
     dim: 2
     family: convoy
@@ -791,7 +791,7 @@ layouts:
       - {center: [22.259, 45.502], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [22.259, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[41.596, 36.109], [7.584, 36.109]], planned_length: 34.012, driven_length: 33.0684, optimal_time: 11.0228, step_limit: 67, oracle_steps: 34, min_clearance: 4.7001, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.8952, average_visibility: 6.9532, dispersion: 0.9855, characteristic_dimension: 10.0012, tortuosity: 1.0, score: 0.1752}
+    metrics: {closest_obstacle: 4.8952, average_visibility: 6.9532, dispersion: 0.9855, characteristic_dimension: 10.0012, tortuosity: 1.0, trap_depth: 0.0, score: 0.146}
   - name: convoy-easy-033
     dim: 2
     family: convoy
@@ -816,7 +816,7 @@ layouts:
       - {center: [28.764, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [28.764, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[43.685, 43.998], [12.05, 43.998]], planned_length: 31.635, driven_length: 30.3774, optimal_time: 10.1258, step_limit: 61, oracle_steps: 33, min_clearance: 2.0245, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0022, average_visibility: 6.7071, dispersion: 2.6562, characteristic_dimension: 7.0026, tortuosity: 1.0, score: 0.3837}
+    metrics: {closest_obstacle: 2.0022, average_visibility: 6.7071, dispersion: 2.6562, characteristic_dimension: 7.0026, tortuosity: 1.0, trap_depth: 0.0, score: 0.3198}
   - name: convoy-easy-034
     dim: 2
     family: convoy
@@ -839,7 +839,7 @@ layouts:
       - {center: [21.495, 45.03], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [21.495, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[40.107, 12.505], [8.816, 12.505]], planned_length: 31.291, driven_length: 29.424, optimal_time: 9.808, step_limit: 59, oracle_steps: 30, min_clearance: 3.0729, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.235, average_visibility: 6.9123, dispersion: 0.8346, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.233}
+    metrics: {closest_obstacle: 3.235, average_visibility: 6.9123, dispersion: 0.8346, characteristic_dimension: 10.0001, tortuosity: 1.0, trap_depth: 0.0, score: 0.1942}
   - name: convoy-easy-035
     dim: 2
     family: convoy
@@ -863,7 +863,7 @@ layouts:
       - {center: [4.759, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 27.537], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[27.111, 43.454], [27.111, 8.645]], planned_length: 34.809, driven_length: 33.4971, optimal_time: 11.1657, step_limit: 67, oracle_steps: 34, min_clearance: 3.8203, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.7983, average_visibility: 6.9369, dispersion: 1.0213, characteristic_dimension: 10.0018, tortuosity: 1.0, score: 0.2165}
+    metrics: {closest_obstacle: 3.7983, average_visibility: 6.9369, dispersion: 1.0213, characteristic_dimension: 10.0018, tortuosity: 1.0, trap_depth: 0.0, score: 0.1804}
   - name: convoy-easy-036
     dim: 2
     family: convoy
@@ -886,7 +886,7 @@ layouts:
       - {center: [30.433, 4.962], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [30.433, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[9.357, 28.568], [43.63, 28.568]], planned_length: 34.273, driven_length: 32.4624, optimal_time: 10.8208, step_limit: 65, oracle_steps: 33, min_clearance: 3.9598, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.8357, average_visibility: 6.9373, dispersion: 1.0504, characteristic_dimension: 10.0042, tortuosity: 1.0, score: 0.2158}
+    metrics: {closest_obstacle: 3.8357, average_visibility: 6.9373, dispersion: 1.0504, characteristic_dimension: 10.0042, tortuosity: 1.0, trap_depth: 0.0, score: 0.1798}
   - name: convoy-easy-037
     dim: 2
     family: convoy
@@ -911,7 +911,7 @@ layouts:
       - {center: [21.991, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [21.991, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[6.323, 7.031], [39.648, 7.031]], planned_length: 33.325, driven_length: 31.4879, optimal_time: 10.496, step_limit: 63, oracle_steps: 32, min_clearance: 3.056, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0328, average_visibility: 6.8851, dispersion: 1.2, characteristic_dimension: 8.0402, tortuosity: 1.0, score: 0.2859}
+    metrics: {closest_obstacle: 3.0328, average_visibility: 6.8851, dispersion: 1.2, characteristic_dimension: 8.0402, tortuosity: 1.0, trap_depth: 0.0, score: 0.2383}
   - name: convoy-easy-038
     dim: 2
     family: convoy
@@ -935,7 +935,7 @@ layouts:
       - {center: [23.308, 4.586], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [23.308, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[6.77, 27.784], [42.707, 27.784]], planned_length: 35.937, driven_length: 34.1646, optimal_time: 11.3882, step_limit: 69, oracle_steps: 35, min_clearance: 4.4934, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3198, average_visibility: 6.9492, dispersion: 0.9793, characteristic_dimension: 10.0177, tortuosity: 1.0, score: 0.1958}
+    metrics: {closest_obstacle: 4.3198, average_visibility: 6.9492, dispersion: 0.9793, characteristic_dimension: 10.0177, tortuosity: 1.0, trap_depth: 0.0, score: 0.1632}
   - name: convoy-easy-039
     dim: 2
     family: convoy
@@ -958,7 +958,7 @@ layouts:
       - {center: [27.239, 4.991], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [27.239, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[8.895, 32.793], [41.128, 32.793]], planned_length: 32.233, driven_length: 30.9014, optimal_time: 10.3005, step_limit: 62, oracle_steps: 32, min_clearance: 1.9331, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1482, average_visibility: 6.8576, dispersion: 0.8, characteristic_dimension: 9.1494, tortuosity: 1.0, score: 0.2887}
+    metrics: {closest_obstacle: 2.1482, average_visibility: 6.8576, dispersion: 0.8, characteristic_dimension: 9.1494, tortuosity: 1.0, trap_depth: 0.0, score: 0.2406}
   - name: convoy-easy-040
     dim: 2
     family: convoy
@@ -981,7 +981,7 @@ layouts:
       - {center: [45.131, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 30.464], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[27.029, 10.677], [27.029, 44.18]], planned_length: 33.503, driven_length: 32.4025, optimal_time: 10.8008, step_limit: 65, oracle_steps: 33, min_clearance: 4.7968, buffer: 0.25, swept: true}
-    metrics: {closest_obstacle: 4.627, average_visibility: 6.9476, dispersion: 1.1029, characteristic_dimension: 10.0, tortuosity: 1.0, score: 0.1881}
+    metrics: {closest_obstacle: 4.627, average_visibility: 6.9476, dispersion: 1.1029, characteristic_dimension: 10.0, tortuosity: 1.0, trap_depth: 0.0, score: 0.1567}
   - name: convoy-easy-041
     dim: 2
     family: convoy
@@ -1005,7 +1005,7 @@ layouts:
       - {center: [27.964, 4.798], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [27.964, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[10.543, 43.603], [21.625, 41.25], [29.125, 41.375], [40.578, 43.603]], planned_length: 30.4978, driven_length: 29.29, optimal_time: 9.7633, step_limit: 59, oracle_steps: 30, min_clearance: 3.8026, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4686, average_visibility: 6.9124, dispersion: 1.2846, characteristic_dimension: 10.0032, tortuosity: 1.0154, score: 0.2387}
+    metrics: {closest_obstacle: 3.4686, average_visibility: 6.9124, dispersion: 1.2846, characteristic_dimension: 10.0032, tortuosity: 1.0154, trap_depth: 0.0, score: 0.1989}
   - name: convoy-easy-042
     dim: 2
     family: convoy
@@ -1028,7 +1028,7 @@ layouts:
       - {center: [21.336, 4.96], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [21.336, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[6.486, 27.983], [37.089, 27.983]], planned_length: 30.603, driven_length: 29.4677, optimal_time: 9.8226, step_limit: 59, oracle_steps: 30, min_clearance: 3.8373, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.7783, average_visibility: 6.929, dispersion: 1.1613, characteristic_dimension: 10.0017, tortuosity: 1.0, score: 0.2209}
+    metrics: {closest_obstacle: 3.7783, average_visibility: 6.929, dispersion: 1.1613, characteristic_dimension: 10.0017, tortuosity: 1.0, trap_depth: 0.0, score: 0.1841}
   - name: convoy-easy-043
     dim: 2
     family: convoy
@@ -1051,7 +1051,7 @@ layouts:
       - {center: [25.819, 45.108], radius: 2.0, velocity: [0.4, 0.0]}
       - {center: [25.819, 48.0], radius: 2.0, velocity: [0.4, 0.0]}
     oracle: {waypoints: [[39.294, 18.519], [9.126, 18.519]], planned_length: 30.168, driven_length: 28.4702, optimal_time: 9.4901, step_limit: 57, oracle_steps: 29, min_clearance: 4.1977, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3469, average_visibility: 6.9408, dispersion: 1.1803, characteristic_dimension: 10.0055, tortuosity: 1.0, score: 0.2003}
+    metrics: {closest_obstacle: 4.3469, average_visibility: 6.9408, dispersion: 1.1803, characteristic_dimension: 10.0055, tortuosity: 1.0, trap_depth: 0.0, score: 0.1669}
   - name: convoy-easy-044
     dim: 2
     family: convoy
@@ -1074,7 +1074,7 @@ layouts:
       - {center: [45.29, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 29.645], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[34.862, 10.252], [34.862, 42.952]], planned_length: 32.7, driven_length: 31.4291, optimal_time: 10.4764, step_limit: 63, oracle_steps: 32, min_clearance: 4.1183, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.282, average_visibility: 6.9431, dispersion: 1.0606, characteristic_dimension: 10.0002, tortuosity: 1.0, score: 0.1997}
+    metrics: {closest_obstacle: 4.282, average_visibility: 6.9431, dispersion: 1.0606, characteristic_dimension: 10.0002, tortuosity: 1.0, trap_depth: 0.0, score: 0.1664}
   - name: convoy-easy-045
     dim: 2
     family: convoy
@@ -1098,7 +1098,7 @@ layouts:
       - {center: [45.692, 27.197], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 27.197], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[31.584, 8.185], [31.584, 42.168]], planned_length: 33.983, driven_length: 32.4041, optimal_time: 10.8014, step_limit: 65, oracle_steps: 33, min_clearance: 4.6424, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.8164, average_visibility: 6.9531, dispersion: 1.0073, characteristic_dimension: 10.0024, tortuosity: 1.0, score: 0.1786}
+    metrics: {closest_obstacle: 4.8164, average_visibility: 6.9531, dispersion: 1.0073, characteristic_dimension: 10.0024, tortuosity: 1.0, trap_depth: 0.0, score: 0.1488}
   - name: convoy-easy-046
     dim: 2
     family: convoy
@@ -1122,7 +1122,7 @@ layouts:
       - {center: [4.861, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 23.521], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[37.486, 41.687], [37.486, 10.735]], planned_length: 30.952, driven_length: 30.1407, optimal_time: 10.0469, step_limit: 61, oracle_steps: 31, min_clearance: 4.6546, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.877, average_visibility: 6.9482, dispersion: 1.072, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.1782}
+    metrics: {closest_obstacle: 4.877, average_visibility: 6.9482, dispersion: 1.072, characteristic_dimension: 10.0001, tortuosity: 1.0, trap_depth: 0.0, score: 0.1485}
   - name: convoy-easy-047
     dim: 2
     family: convoy
@@ -1145,7 +1145,7 @@ layouts:
       - {center: [28.438, 4.914], radius: 2.0, velocity: [-0.4, 0.0]}
       - {center: [28.438, 2.0], radius: 2.0, velocity: [-0.4, 0.0]}
     oracle: {waypoints: [[13.803, 23.749], [44.046, 23.749]], planned_length: 30.243, driven_length: 29.3597, optimal_time: 9.7866, step_limit: 59, oracle_steps: 30, min_clearance: 4.8296, buffer: 0.25, swept: true}
-    metrics: {closest_obstacle: 4.8191, average_visibility: 6.9444, dispersion: 1.1803, characteristic_dimension: 10.0007, tortuosity: 1.0, score: 0.1831}
+    metrics: {closest_obstacle: 4.8191, average_visibility: 6.9444, dispersion: 1.1803, characteristic_dimension: 10.0007, tortuosity: 1.0, trap_depth: 0.0, score: 0.1526}
   - name: convoy-easy-048
     dim: 2
     family: convoy
@@ -1169,7 +1169,7 @@ layouts:
       - {center: [3.815, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
       - {center: [2.0, 22.636], radius: 2.0, velocity: [-0.0, 0.4]}
     oracle: {waypoints: [[11.129, 39.167], [11.129, 7.422]], planned_length: 31.745, driven_length: 30.4881, optimal_time: 10.1627, step_limit: 61, oracle_steps: 31, min_clearance: 4.6677, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.686, average_visibility: 6.9479, dispersion: 1.0781, characteristic_dimension: 10.0001, tortuosity: 1.0, score: 0.1853}
+    metrics: {closest_obstacle: 4.686, average_visibility: 6.9479, dispersion: 1.0781, characteristic_dimension: 10.0001, tortuosity: 1.0, trap_depth: 0.0, score: 0.1544}
   - name: convoy-easy-049
     dim: 2
     family: convoy
@@ -1193,4 +1193,4 @@ layouts:
       - {center: [45.162, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
       - {center: [48.0, 22.615], radius: 2.0, velocity: [0.0, -0.4]}
     oracle: {waypoints: [[9.896, 7.077], [9.896, 39.301]], planned_length: 32.224, driven_length: 30.4965, optimal_time: 10.1655, step_limit: 61, oracle_steps: 31, min_clearance: 4.8487, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.8909, average_visibility: 6.9505, dispersion: 1.0308, characteristic_dimension: 10.0197, tortuosity: 1.0, score: 0.1762}
+    metrics: {closest_obstacle: 4.8909, average_visibility: 6.9505, dispersion: 1.0308, characteristic_dimension: 10.0197, tortuosity: 1.0, trap_depth: 0.0, score: 0.1469}

@@ -22,7 +22,7 @@ layouts:
       - {center: [26.157, 45.254], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [26.157, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[44.499, 22.299], [44.375, 32.25], [43.0, 34.5], [40.375, 35.875], [24.875, 35.875], [22.625, 34.75], [9.094, 22.299]], planned_length: 51.9555, driven_length: 51.5203, optimal_time: 17.1734, step_limit: 104, oracle_steps: 59, min_clearance: 3.3612, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3667, average_visibility: 6.8915, dispersion: 1.2249, characteristic_dimension: 8.0038, tortuosity: 1.4675, score: 0.3386}
+    metrics: {closest_obstacle: 3.3667, average_visibility: 6.8915, dispersion: 1.2249, characteristic_dimension: 8.0038, tortuosity: 1.4675, trap_depth: 0.0, score: 0.2821}
   - name: convoy-hard-001
     dim: 2
     family: convoy
@@ -47,7 +47,7 @@ layouts:
       - {center: [27.021, 4.702], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [27.021, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[7.779, 22.088], [10.375, 32.0], [12.375, 33.875], [14.5, 34.5], [28.375, 34.375], [30.25, 33.5], [42.012, 22.088]], planned_length: 47.5358, driven_length: 47.2889, optimal_time: 15.763, step_limit: 95, oracle_steps: 53, min_clearance: 3.5059, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4487, average_visibility: 6.9323, dispersion: 0.8021, characteristic_dimension: 8.0129, tortuosity: 1.3886, score: 0.316}
+    metrics: {closest_obstacle: 3.4487, average_visibility: 6.9323, dispersion: 0.8021, characteristic_dimension: 8.0129, tortuosity: 1.3886, trap_depth: 0.0, score: 0.2633}
   - name: convoy-hard-002
     dim: 2
     family: convoy
@@ -72,7 +72,7 @@ layouts:
       - {center: [23.993, 2.405], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [23.993, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[5.519, 9.19], [41.391, 9.19]], planned_length: 35.872, driven_length: 34.4731, optimal_time: 11.491, step_limit: 69, oracle_steps: 35, min_clearance: 3.2266, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2164, average_visibility: 6.902, dispersion: 1.131, characteristic_dimension: 8.0074, tortuosity: 1.0, score: 0.2776}
+    metrics: {closest_obstacle: 3.2164, average_visibility: 6.902, dispersion: 1.131, characteristic_dimension: 8.0074, tortuosity: 1.0, trap_depth: 0.0, score: 0.2313}
   - name: convoy-hard-003
     dim: 2
     family: convoy
@@ -97,7 +97,7 @@ layouts:
       - {center: [23.433, 45.273], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [23.433, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[43.264, 22.67], [40.875, 14.75], [38.5, 12.875], [35.25, 12.5], [22.25, 12.625], [20.25, 13.5], [8.202, 22.67]], planned_length: 44.8944, driven_length: 43.8946, optimal_time: 14.6315, step_limit: 88, oracle_steps: 50, min_clearance: 3.4774, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4665, average_visibility: 6.9264, dispersion: 0.895, characteristic_dimension: 8.0004, tortuosity: 1.2804, score: 0.3059}
+    metrics: {closest_obstacle: 3.4665, average_visibility: 6.9264, dispersion: 0.895, characteristic_dimension: 8.0004, tortuosity: 1.2804, trap_depth: 0.0, score: 0.2549}
   - name: convoy-hard-004
     dim: 2
     family: convoy
@@ -122,7 +122,7 @@ layouts:
       - {center: [4.755, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 26.235], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[19.074, 39.801], [22.875, 42.625], [30.75, 42.625], [32.875, 41.625], [34.625, 39.375], [35.125, 36.875], [34.875, 24.75], [33.75, 22.625], [19.074, 9.011]], planned_length: 54.9089, driven_length: 54.0307, optimal_time: 18.0102, step_limit: 109, oracle_steps: 64, min_clearance: 3.8648, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.56, average_visibility: 6.9376, dispersion: 0.7059, characteristic_dimension: 8.0005, tortuosity: 1.7833, score: 0.3415}
+    metrics: {closest_obstacle: 3.56, average_visibility: 6.9376, dispersion: 0.7059, characteristic_dimension: 8.0005, tortuosity: 1.7833, trap_depth: 0.0, score: 0.2845}
   - name: convoy-hard-005
     dim: 2
     family: convoy
@@ -146,7 +146,7 @@ layouts:
       - {center: [45.049, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 25.44], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[26.305, 8.546], [17.0, 8.125], [14.875, 9.25], [14.0, 10.25], [13.0, 12.875], [13.125, 26.75], [14.25, 29.0], [26.305, 40.756]], planned_length: 49.0861, driven_length: 48.4038, optimal_time: 16.1346, step_limit: 97, oracle_steps: 56, min_clearance: 3.7029, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4587, average_visibility: 6.9332, dispersion: 0.7677, characteristic_dimension: 8.0092, tortuosity: 1.5239, score: 0.3276}
+    metrics: {closest_obstacle: 3.4587, average_visibility: 6.9332, dispersion: 0.7677, characteristic_dimension: 8.0092, tortuosity: 1.5239, trap_depth: 0.0, score: 0.273}
   - name: convoy-hard-006
     dim: 2
     family: convoy
@@ -171,7 +171,7 @@ layouts:
       - {center: [45.317, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 24.01], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[43.782, 8.693], [37.375, 7.5], [22.625, 7.625], [20.0, 9.0], [18.625, 11.25], [18.375, 24.625], [19.125, 26.875], [28.125, 34.875], [43.782, 39.333]], planned_length: 70.9378, driven_length: 70.9511, optimal_time: 23.6504, step_limit: 142, oracle_steps: 80, min_clearance: 3.4443, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.1201, average_visibility: 6.9382, dispersion: 0.6877, characteristic_dimension: 8.0048, tortuosity: 2.3152, score: 0.3827}
+    metrics: {closest_obstacle: 3.1201, average_visibility: 6.9382, dispersion: 0.6877, characteristic_dimension: 8.0048, tortuosity: 2.3152, trap_depth: 0.0, score: 0.3189}
   - name: convoy-hard-007
     dim: 2
     family: convoy
@@ -196,7 +196,7 @@ layouts:
       - {center: [45.286, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 25.407], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[25.283, 9.623], [22.5, 7.125], [19.25, 7.125], [17.25, 8.25], [15.625, 10.625], [15.375, 25.875], [16.125, 28.25], [25.283, 44.556]], planned_length: 48.6065, driven_length: 48.0578, optimal_time: 16.0193, step_limit: 97, oracle_steps: 58, min_clearance: 3.1944, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3179, average_visibility: 6.9281, dispersion: 0.8571, characteristic_dimension: 8.0011, tortuosity: 1.3914, score: 0.3227}
+    metrics: {closest_obstacle: 3.3179, average_visibility: 6.9281, dispersion: 0.8571, characteristic_dimension: 8.0011, tortuosity: 1.3914, trap_depth: 0.0, score: 0.2689}
   - name: convoy-hard-008
     dim: 2
     family: convoy
@@ -221,7 +221,7 @@ layouts:
       - {center: [23.916, 4.799], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [23.916, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[5.201, 40.219], [39.904, 40.219]], planned_length: 34.703, driven_length: 33.2857, optimal_time: 11.0952, step_limit: 67, oracle_steps: 34, min_clearance: 2.4749, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6367, average_visibility: 6.8869, dispersion: 1.0571, characteristic_dimension: 8.0356, tortuosity: 1.0, score: 0.2968}
+    metrics: {closest_obstacle: 2.6367, average_visibility: 6.8869, dispersion: 1.0571, characteristic_dimension: 8.0356, tortuosity: 1.0, trap_depth: 0.0, score: 0.2473}
   - name: convoy-hard-009
     dim: 2
     family: convoy
@@ -245,7 +245,7 @@ layouts:
       - {center: [21.339, 45.198], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [21.339, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[39.477, 14.191], [38.625, 29.125], [37.25, 31.5], [35.0, 32.875], [19.75, 32.875], [17.875, 31.875], [6.875, 16.125], [6.916, 14.191]], planned_length: 58.8599, driven_length: 57.8689, optimal_time: 19.2896, step_limit: 116, oracle_steps: 66, min_clearance: 3.4467, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.2813, average_visibility: 6.9423, dispersion: 0.7173, characteristic_dimension: 8.0016, tortuosity: 1.8077, score: 0.3532}
+    metrics: {closest_obstacle: 3.2813, average_visibility: 6.9423, dispersion: 0.7173, characteristic_dimension: 8.0016, tortuosity: 1.8077, trap_depth: 0.0, score: 0.2944}
   - name: convoy-hard-010
     dim: 2
     family: convoy
@@ -269,7 +269,7 @@ layouts:
       - {center: [4.853, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 17.526], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[20.542, 36.695], [33.0, 33.5], [34.5, 32.375], [35.625, 30.625], [36.125, 27.875], [35.875, 16.125], [34.5, 13.625], [21.125, 5.375], [20.542, 5.324]], planned_length: 50.5175, driven_length: 50.0114, optimal_time: 16.6705, step_limit: 101, oracle_steps: 57, min_clearance: 3.8262, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5707, average_visibility: 6.9255, dispersion: 0.9118, characteristic_dimension: 8.0104, tortuosity: 1.6103, score: 0.3343}
+    metrics: {closest_obstacle: 3.5707, average_visibility: 6.9255, dispersion: 0.9118, characteristic_dimension: 8.0104, tortuosity: 1.6103, trap_depth: 0.0, score: 0.2786}
   - name: convoy-hard-011
     dim: 2
     family: convoy
@@ -293,7 +293,7 @@ layouts:
       - {center: [25.804, 4.869], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [25.804, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[5.769, 34.449], [12.375, 38.875], [27.25, 38.875], [37.922, 34.449]], planned_length: 34.38, driven_length: 34.0136, optimal_time: 11.3379, step_limit: 69, oracle_steps: 37, min_clearance: 3.0086, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3143, average_visibility: 6.8988, dispersion: 1.2086, characteristic_dimension: 8.0068, tortuosity: 1.0693, score: 0.2891}
+    metrics: {closest_obstacle: 3.3143, average_visibility: 6.8988, dispersion: 1.2086, characteristic_dimension: 8.0068, tortuosity: 1.0693, trap_depth: 0.0, score: 0.2409}
   - name: convoy-hard-012
     dim: 2
     family: convoy
@@ -318,7 +318,7 @@ layouts:
       - {center: [45.2, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 27.588], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[9.855, 8.819], [9.855, 42.685]], planned_length: 33.866, driven_length: 32.4314, optimal_time: 10.8105, step_limit: 65, oracle_steps: 33, min_clearance: 2.608, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5473, average_visibility: 6.8881, dispersion: 0.9927, characteristic_dimension: 8.015, tortuosity: 1.0, score: 0.2987}
+    metrics: {closest_obstacle: 2.5473, average_visibility: 6.8881, dispersion: 0.9927, characteristic_dimension: 8.015, tortuosity: 1.0, trap_depth: 0.0, score: 0.249}
   - name: convoy-hard-013
     dim: 2
     family: convoy
@@ -342,7 +342,7 @@ layouts:
       - {center: [45.394, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 29.351], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[34.136, 12.271], [38.375, 16.0], [38.875, 18.875], [38.625, 31.125], [34.136, 43.693]], planned_length: 34.1621, driven_length: 33.2154, optimal_time: 11.0718, step_limit: 67, oracle_steps: 36, min_clearance: 3.4176, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.381, average_visibility: 6.9028, dispersion: 1.1594, characteristic_dimension: 8.0003, tortuosity: 1.0872, score: 0.2885}
+    metrics: {closest_obstacle: 3.381, average_visibility: 6.9028, dispersion: 1.1594, characteristic_dimension: 8.0003, tortuosity: 1.0872, trap_depth: 0.0, score: 0.2404}
   - name: convoy-hard-014
     dim: 2
     family: convoy
@@ -367,7 +367,7 @@ layouts:
       - {center: [4.098, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 19.718], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[27.02, 35.964], [18.375, 35.875], [15.875, 34.0], [14.875, 31.75], [14.875, 18.75], [16.0, 16.25], [27.02, 5.886]], planned_length: 45.102, driven_length: 44.8319, optimal_time: 14.944, step_limit: 90, oracle_steps: 53, min_clearance: 3.656, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4205, average_visibility: 6.9247, dispersion: 0.8901, characteristic_dimension: 8.0026, tortuosity: 1.4995, score: 0.3302}
+    metrics: {closest_obstacle: 3.4205, average_visibility: 6.9247, dispersion: 0.8901, characteristic_dimension: 8.0026, tortuosity: 1.4995, trap_depth: 0.0, score: 0.2752}
   - name: convoy-hard-015
     dim: 2
     family: convoy
@@ -392,7 +392,7 @@ layouts:
       - {center: [45.791, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 23.708], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[18.021, 7.32], [19.375, 5.5], [21.375, 5.125], [30.75, 5.375], [33.0, 6.5], [34.375, 8.375], [34.875, 10.125], [34.625, 25.375], [33.5, 27.375], [18.021, 41.653]], planned_length: 58.9476, driven_length: 58.5821, optimal_time: 19.5274, step_limit: 118, oracle_steps: 70, min_clearance: 3.8051, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.469, average_visibility: 6.8823, dispersion: 1.2152, characteristic_dimension: 8.0055, tortuosity: 1.7169, score: 0.3547}
+    metrics: {closest_obstacle: 3.469, average_visibility: 6.8823, dispersion: 1.2152, characteristic_dimension: 8.0055, tortuosity: 1.7169, trap_depth: 0.0, score: 0.2955}
   - name: convoy-hard-016
     dim: 2
     family: convoy
@@ -416,7 +416,7 @@ layouts:
       - {center: [45.21, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 23.812], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[36.019, 6.668], [33.875, 5.25], [22.0, 5.375], [20.0, 6.125], [18.125, 8.0], [17.375, 10.125], [17.625, 25.5], [19.0, 27.75], [36.019, 42.305]], planned_length: 61.8953, driven_length: 60.9279, optimal_time: 20.3093, step_limit: 122, oracle_steps: 71, min_clearance: 3.8436, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4825, average_visibility: 6.885, dispersion: 1.2048, characteristic_dimension: 8.0036, tortuosity: 1.7368, score: 0.3552}
+    metrics: {closest_obstacle: 3.4825, average_visibility: 6.885, dispersion: 1.2048, characteristic_dimension: 8.0036, tortuosity: 1.7368, trap_depth: 0.0, score: 0.296}
   - name: convoy-hard-017
     dim: 2
     family: convoy
@@ -441,7 +441,7 @@ layouts:
       - {center: [47.33, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 28.038], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[40.087, 7.557], [40.087, 43.398]], planned_length: 35.841, driven_length: 34.4377, optimal_time: 11.4792, step_limit: 69, oracle_steps: 35, min_clearance: 2.892, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7573, average_visibility: 6.8993, dispersion: 0.9517, characteristic_dimension: 8.0014, tortuosity: 1.0, score: 0.29}
+    metrics: {closest_obstacle: 2.7573, average_visibility: 6.8993, dispersion: 0.9517, characteristic_dimension: 8.0014, tortuosity: 1.0, trap_depth: 0.0, score: 0.2417}
   - name: convoy-hard-018
     dim: 2
     family: convoy
@@ -466,7 +466,7 @@ layouts:
       - {center: [4.426, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 25.399], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[38.841, 41.381], [32.875, 42.75], [24.375, 42.625], [22.125, 41.25], [21.125, 39.75], [20.625, 37.875], [20.875, 23.75], [22.0, 21.75], [38.841, 8.355]], planned_length: 58.9425, driven_length: 58.3933, optimal_time: 19.4644, step_limit: 117, oracle_steps: 67, min_clearance: 3.8014, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4734, average_visibility: 6.9444, dispersion: 0.6667, characteristic_dimension: 8.0049, tortuosity: 1.7847, score: 0.3434}
+    metrics: {closest_obstacle: 3.4734, average_visibility: 6.9444, dispersion: 0.6667, characteristic_dimension: 8.0049, tortuosity: 1.7847, trap_depth: 0.0, score: 0.2862}
   - name: convoy-hard-019
     dim: 2
     family: convoy
@@ -491,7 +491,7 @@ layouts:
       - {center: [20.815, 45.967], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [20.815, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[41.416, 20.742], [38.625, 32.625], [37.25, 34.25], [35.125, 35.25], [26.125, 35.5], [19.0, 35.125], [17.125, 34.0], [5.505, 20.742]], planned_length: 52.638, driven_length: 52.1376, optimal_time: 17.3792, step_limit: 105, oracle_steps: 58, min_clearance: 3.4156, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4802, average_visibility: 6.9346, dispersion: 0.8113, characteristic_dimension: 8.0041, tortuosity: 1.4658, score: 0.3227}
+    metrics: {closest_obstacle: 3.4802, average_visibility: 6.9346, dispersion: 0.8113, characteristic_dimension: 8.0041, tortuosity: 1.4658, trap_depth: 0.0, score: 0.2689}
   - name: convoy-hard-020
     dim: 2
     family: convoy
@@ -515,7 +515,7 @@ layouts:
       - {center: [4.992, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 22.575], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[37.649, 38.507], [40.125, 36.375], [40.5, 27.125], [40.125, 20.75], [37.649, 5.672]], planned_length: 34.191, driven_length: 32.8927, optimal_time: 10.9642, step_limit: 66, oracle_steps: 38, min_clearance: 3.5389, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5369, average_visibility: 6.9011, dispersion: 1.2029, characteristic_dimension: 8.0, tortuosity: 1.0413, score: 0.2759}
+    metrics: {closest_obstacle: 3.5369, average_visibility: 6.9011, dispersion: 1.2029, characteristic_dimension: 8.0, tortuosity: 1.0413, trap_depth: 0.0, score: 0.2299}
   - name: convoy-hard-021
     dim: 2
     family: convoy
@@ -540,7 +540,7 @@ layouts:
       - {center: [27.516, 46.255], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [27.516, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[44.644, 32.646], [43.875, 35.875], [42.125, 37.375], [39.875, 38.0], [26.25, 37.875], [11.367, 32.646]], planned_length: 37.3598, driven_length: 36.0597, optimal_time: 12.0199, step_limit: 73, oracle_steps: 43, min_clearance: 3.2594, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4412, average_visibility: 6.8943, dispersion: 1.2715, characteristic_dimension: 8.007, tortuosity: 1.1227, score: 0.295}
+    metrics: {closest_obstacle: 3.4412, average_visibility: 6.8943, dispersion: 1.2715, characteristic_dimension: 8.007, tortuosity: 1.1227, trap_depth: 0.0, score: 0.2459}
   - name: convoy-hard-022
     dim: 2
     family: convoy
@@ -565,7 +565,7 @@ layouts:
       - {center: [45.224, 25.293], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 25.293], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[10.798, 8.135], [10.798, 43.694]], planned_length: 35.559, driven_length: 34.3916, optimal_time: 11.4639, step_limit: 69, oracle_steps: 46, min_clearance: 1.8893, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8866, average_visibility: 6.8895, dispersion: 0.8333, characteristic_dimension: 8.0061, tortuosity: 1.0, score: 0.3189}
+    metrics: {closest_obstacle: 1.8866, average_visibility: 6.8895, dispersion: 0.8333, characteristic_dimension: 8.0061, tortuosity: 1.0, trap_depth: 0.0, score: 0.2658}
   - name: convoy-hard-023
     dim: 2
     family: convoy
@@ -589,7 +589,7 @@ layouts:
       - {center: [4.974, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 23.462], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[13.462, 44.199], [28.375, 41.375], [30.25, 39.75], [31.25, 37.25], [31.125, 22.0], [30.0, 19.875], [15.875, 8.375], [13.462, 8.437]], planned_length: 58.635, driven_length: 58.1907, optimal_time: 19.3969, step_limit: 117, oracle_steps: 68, min_clearance: 3.6369, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4311, average_visibility: 6.9383, dispersion: 0.8475, characteristic_dimension: 8.0135, tortuosity: 1.6396, score: 0.3396}
+    metrics: {closest_obstacle: 3.4311, average_visibility: 6.9383, dispersion: 0.8475, characteristic_dimension: 8.0135, tortuosity: 1.6396, trap_depth: 0.0, score: 0.283}
   - name: convoy-hard-024
     dim: 2
     family: convoy
@@ -614,7 +614,7 @@ layouts:
       - {center: [24.944, 45.295], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [24.944, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[44.176, 37.467], [43.125, 19.0], [41.5, 16.75], [39.375, 15.625], [23.5, 15.625], [21.375, 16.75], [8.375, 31.875], [8.332, 37.467]], planned_length: 67.4924, driven_length: 66.6177, optimal_time: 22.2059, step_limit: 134, oracle_steps: 76, min_clearance: 3.631, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3231, average_visibility: 6.9325, dispersion: 1.1365, characteristic_dimension: 8.0008, tortuosity: 1.8829, score: 0.3669}
+    metrics: {closest_obstacle: 3.3231, average_visibility: 6.9325, dispersion: 1.1365, characteristic_dimension: 8.0008, tortuosity: 1.8829, trap_depth: 0.0, score: 0.3058}
   - name: convoy-hard-025
     dim: 2
     family: convoy
@@ -638,7 +638,7 @@ layouts:
       - {center: [28.192, 3.323], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [28.192, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[8.419, 13.937], [15.375, 9.875], [29.0, 9.875], [41.17, 13.937]], planned_length: 34.5102, driven_length: 33.4378, optimal_time: 11.1459, step_limit: 67, oracle_steps: 36, min_clearance: 3.1395, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4549, average_visibility: 6.9055, dispersion: 1.1, characteristic_dimension: 8.0377, tortuosity: 1.0537, score: 0.2777}
+    metrics: {closest_obstacle: 3.4549, average_visibility: 6.9055, dispersion: 1.1, characteristic_dimension: 8.0377, tortuosity: 1.0537, trap_depth: 0.0, score: 0.2314}
   - name: convoy-hard-026
     dim: 2
     family: convoy
@@ -662,7 +662,7 @@ layouts:
       - {center: [21.55, 4.965], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [21.55, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[6.54, 11.067], [4.0, 16.625], [4.125, 26.75], [5.5, 29.5], [7.625, 30.875], [11.625, 31.25], [22.625, 31.125], [24.875, 30.125], [38.875, 11.875], [38.908, 11.067]], planned_length: 63.1328, driven_length: 62.3012, optimal_time: 20.7671, step_limit: 125, oracle_steps: 72, min_clearance: 3.7026, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3522, average_visibility: 6.7885, dispersion: 1.2756, characteristic_dimension: 8.0003, tortuosity: 1.9505, score: 0.3771}
+    metrics: {closest_obstacle: 3.3522, average_visibility: 6.7885, dispersion: 1.2756, characteristic_dimension: 8.0003, tortuosity: 1.9505, trap_depth: 0.0, score: 0.3143}
   - name: convoy-hard-027
     dim: 2
     family: convoy
@@ -686,7 +686,7 @@ layouts:
       - {center: [29.124, 4.826], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [29.124, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[12.032, 11.746], [12.875, 29.125], [14.125, 31.25], [15.625, 32.375], [18.625, 33.0], [30.0, 32.875], [32.0, 32.125], [42.375, 19.625], [42.479, 11.746]], planned_length: 62.4403, driven_length: 61.5727, optimal_time: 20.5242, step_limit: 124, oracle_steps: 70, min_clearance: 3.7904, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.453, average_visibility: 6.9439, dispersion: 0.6375, characteristic_dimension: 8.0005, tortuosity: 2.0508, score: 0.3581}
+    metrics: {closest_obstacle: 3.453, average_visibility: 6.9439, dispersion: 0.6375, characteristic_dimension: 8.0005, tortuosity: 2.0508, trap_depth: 0.0, score: 0.2984}
   - name: convoy-hard-028
     dim: 2
     family: convoy
@@ -710,7 +710,7 @@ layouts:
       - {center: [45.026, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 31.128], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[12.438, 13.61], [9.75, 19.875], [9.875, 32.25], [12.438, 44.609]], planned_length: 31.8149, driven_length: 31.174, optimal_time: 10.3913, step_limit: 63, oracle_steps: 33, min_clearance: 3.2052, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4723, average_visibility: 6.8905, dispersion: 1.3178, characteristic_dimension: 8.0054, tortuosity: 1.0263, score: 0.2785}
+    metrics: {closest_obstacle: 3.4723, average_visibility: 6.8905, dispersion: 1.3178, characteristic_dimension: 8.0054, tortuosity: 1.0263, trap_depth: 0.0, score: 0.2321}
   - name: convoy-hard-029
     dim: 2
     family: convoy
@@ -734,7 +734,7 @@ layouts:
       - {center: [19.772, 46.835], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [19.772, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[40.077, 38.95], [6.727, 38.95]], planned_length: 33.35, driven_length: 32.3951, optimal_time: 10.7984, step_limit: 65, oracle_steps: 33, min_clearance: 1.9528, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1213, average_visibility: 6.868, dispersion: 1.0963, characteristic_dimension: 8.026, tortuosity: 1.0, score: 0.3172}
+    metrics: {closest_obstacle: 2.1213, average_visibility: 6.868, dispersion: 1.0963, characteristic_dimension: 8.026, tortuosity: 1.0, trap_depth: 0.0, score: 0.2643}
   - name: convoy-hard-030
     dim: 2
     family: convoy
@@ -758,7 +758,7 @@ layouts:
       - {center: [45.187, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 22.938], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[33.42, 7.355], [28.625, 5.375], [18.375, 5.625], [16.0, 7.0], [14.625, 9.25], [14.375, 23.375], [15.125, 25.75], [30.375, 38.875], [33.42, 38.818]], planned_length: 60.6057, driven_length: 60.6007, optimal_time: 20.2002, step_limit: 122, oracle_steps: 71, min_clearance: 3.5368, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.2918, average_visibility: 6.8968, dispersion: 1.1967, characteristic_dimension: 8.0234, tortuosity: 1.9263, score: 0.3725}
+    metrics: {closest_obstacle: 3.2918, average_visibility: 6.8968, dispersion: 1.1967, characteristic_dimension: 8.0234, tortuosity: 1.9263, trap_depth: 0.0, score: 0.3105}
   - name: convoy-hard-031
     dim: 2
     family: convoy
@@ -782,7 +782,7 @@ layouts:
       - {center: [25.338, 45.19], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [25.338, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[41.243, 29.896], [43.75, 26.625], [43.625, 21.125], [42.625, 19.25], [41.0, 17.875], [39.0, 17.25], [24.0, 17.375], [21.75, 18.5], [6.43, 29.896]], planned_length: 52.5815, driven_length: 51.5059, optimal_time: 17.1686, step_limit: 104, oracle_steps: 62, min_clearance: 3.6043, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4375, average_visibility: 6.9306, dispersion: 1.0472, characteristic_dimension: 8.0015, tortuosity: 1.5104, score: 0.3344}
+    metrics: {closest_obstacle: 3.4375, average_visibility: 6.9306, dispersion: 1.0472, characteristic_dimension: 8.0015, tortuosity: 1.5104, trap_depth: 0.0, score: 0.2786}
   - name: convoy-hard-032
     dim: 2
     family: convoy
@@ -806,7 +806,7 @@ layouts:
       - {center: [4.837, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 20.209], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[24.694, 39.523], [33.5, 36.75], [35.125, 35.0], [35.875, 32.875], [35.625, 18.5], [34.25, 16.25], [24.694, 5.376]], planned_length: 45.3642, driven_length: 44.8241, optimal_time: 14.9414, step_limit: 90, oracle_steps: 49, min_clearance: 3.3665, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.429, average_visibility: 6.9226, dispersion: 0.929, characteristic_dimension: 8.001, tortuosity: 1.3285, score: 0.3138}
+    metrics: {closest_obstacle: 3.429, average_visibility: 6.9226, dispersion: 0.929, characteristic_dimension: 8.001, tortuosity: 1.3285, trap_depth: 0.0, score: 0.2615}
   - name: convoy-hard-033
     dim: 2
     family: convoy
@@ -830,7 +830,7 @@ layouts:
       - {center: [45.151, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
       - {center: [48.0, 25.712], radius: 2.0, velocity: [0.0, -0.7]}
     oracle: {waypoints: [[31.531, 7.499], [17.75, 9.5], [15.625, 10.75], [14.625, 12.125], [14.0, 14.625], [14.125, 26.875], [15.25, 29.25], [27.875, 37.625], [31.531, 37.704]], planned_length: 54.3538, driven_length: 53.719, optimal_time: 17.9063, step_limit: 108, oracle_steps: 62, min_clearance: 3.8181, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.497, average_visibility: 6.9385, dispersion: 0.7032, characteristic_dimension: 8.0001, tortuosity: 1.7995, score: 0.3447}
+    metrics: {closest_obstacle: 3.497, average_visibility: 6.9385, dispersion: 0.7032, characteristic_dimension: 8.0001, tortuosity: 1.7995, trap_depth: 0.0, score: 0.2872}
   - name: convoy-hard-034
     dim: 2
     family: convoy
@@ -855,7 +855,7 @@ layouts:
       - {center: [19.846, 4.717], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [19.846, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[5.239, 14.947], [3.25, 18.125], [3.375, 29.75], [4.125, 32.0], [5.75, 33.75], [8.625, 34.75], [20.625, 34.625], [23.25, 33.5], [35.375, 17.625], [35.384, 14.947]], planned_length: 60.6889, driven_length: 60.2579, optimal_time: 20.086, step_limit: 121, oracle_steps: 71, min_clearance: 3.8188, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4475, average_visibility: 6.6755, dispersion: 1.3852, characteristic_dimension: 8.0004, tortuosity: 2.0132, score: 0.3828}
+    metrics: {closest_obstacle: 3.4475, average_visibility: 6.6755, dispersion: 1.3852, characteristic_dimension: 8.0004, tortuosity: 2.0132, trap_depth: 0.0, score: 0.319}
   - name: convoy-hard-035
     dim: 2
     family: convoy
@@ -880,7 +880,7 @@ layouts:
       - {center: [4.89, 23.02], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 23.02], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[42.677, 38.459], [42.677, 7.624]], planned_length: 30.835, driven_length: 29.4968, optimal_time: 9.8323, step_limit: 59, oracle_steps: 30, min_clearance: 3.423, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3232, average_visibility: 6.8719, dispersion: 1.28, characteristic_dimension: 7.3242, tortuosity: 1.0, score: 0.2907}
+    metrics: {closest_obstacle: 3.3232, average_visibility: 6.8719, dispersion: 1.28, characteristic_dimension: 7.3242, tortuosity: 1.0, trap_depth: 0.0, score: 0.2423}
   - name: convoy-hard-036
     dim: 2
     family: convoy
@@ -904,7 +904,7 @@ layouts:
       - {center: [25.868, 4.878], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [25.868, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[8.376, 39.94], [7.5, 29.5], [7.5, 21.375], [8.625, 19.125], [10.5, 17.625], [12.375, 17.125], [27.5, 17.375], [29.5, 18.5], [44.3, 39.94]], planned_length: 68.9329, driven_length: 68.9156, optimal_time: 22.9719, step_limit: 138, oracle_steps: 77, min_clearance: 3.8652, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4835, average_visibility: 6.9497, dispersion: 0.6282, characteristic_dimension: 8.0031, tortuosity: 1.9189, score: 0.3498}
+    metrics: {closest_obstacle: 3.4835, average_visibility: 6.9497, dispersion: 0.6282, characteristic_dimension: 8.0031, tortuosity: 1.9189, trap_depth: 0.0, score: 0.2915}
   - name: convoy-hard-037
     dim: 2
     family: convoy
@@ -928,7 +928,7 @@ layouts:
       - {center: [20.769, 4.835], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [20.769, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[7.32, 15.309], [8.0, 12.75], [10.375, 11.5], [17.125, 11.25], [22.125, 11.5], [37.553, 15.309]], planned_length: 32.9838, driven_length: 31.4172, optimal_time: 10.4724, step_limit: 63, oracle_steps: 39, min_clearance: 3.5786, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4964, average_visibility: 6.9019, dispersion: 1.1128, characteristic_dimension: 8.0006, tortuosity: 1.091, score: 0.2838}
+    metrics: {closest_obstacle: 3.4964, average_visibility: 6.9019, dispersion: 1.1128, characteristic_dimension: 8.0006, tortuosity: 1.091, trap_depth: 0.0, score: 0.2365}
   - name: convoy-hard-038
     dim: 2
     family: convoy
@@ -952,7 +952,7 @@ layouts:
       - {center: [23.852, 45.126], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [23.852, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[41.076, 30.276], [41.125, 20.5], [39.75, 18.25], [37.875, 17.0], [36.375, 16.625], [22.625, 16.75], [20.5, 17.75], [8.516, 30.276]], planned_length: 49.6472, driven_length: 49.285, optimal_time: 16.4283, step_limit: 99, oracle_steps: 56, min_clearance: 3.6057, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4757, average_visibility: 6.9344, dispersion: 0.76, characteristic_dimension: 8.0027, tortuosity: 1.5248, score: 0.3269}
+    metrics: {closest_obstacle: 3.4757, average_visibility: 6.9344, dispersion: 0.76, characteristic_dimension: 8.0027, tortuosity: 1.5248, trap_depth: 0.0, score: 0.2724}
   - name: convoy-hard-039
     dim: 2
     family: convoy
@@ -976,7 +976,7 @@ layouts:
       - {center: [22.81, 45.591], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [22.81, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[42.108, 14.282], [39.875, 31.0], [38.5, 32.875], [36.875, 33.875], [34.125, 34.375], [21.5, 34.125], [19.25, 33.0], [8.125, 16.625], [8.177, 14.282]], planned_length: 61.178, driven_length: 60.2206, optimal_time: 20.0735, step_limit: 121, oracle_steps: 68, min_clearance: 3.8553, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5957, average_visibility: 6.9453, dispersion: 0.6341, characteristic_dimension: 8.0286, tortuosity: 1.803, score: 0.3389}
+    metrics: {closest_obstacle: 3.5957, average_visibility: 6.9453, dispersion: 0.6341, characteristic_dimension: 8.0286, tortuosity: 1.803, trap_depth: 0.0, score: 0.2824}
   - name: convoy-hard-040
     dim: 2
     family: convoy
@@ -1000,7 +1000,7 @@ layouts:
       - {center: [23.968, 45.216], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [23.968, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[40.725, 38.871], [41.375, 24.625], [40.25, 22.25], [38.625, 20.875], [36.5, 20.25], [22.625, 20.375], [20.75, 21.25], [7.625, 37.875], [7.632, 38.871]], planned_length: 59.3547, driven_length: 58.8004, optimal_time: 19.6001, step_limit: 118, oracle_steps: 67, min_clearance: 3.7874, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4578, average_visibility: 6.945, dispersion: 0.636, characteristic_dimension: 8.0025, tortuosity: 1.7936, score: 0.3438}
+    metrics: {closest_obstacle: 3.4578, average_visibility: 6.945, dispersion: 0.636, characteristic_dimension: 8.0025, tortuosity: 1.7936, trap_depth: 0.0, score: 0.2865}
   - name: convoy-hard-041
     dim: 2
     family: convoy
@@ -1024,7 +1024,7 @@ layouts:
       - {center: [29.261, 4.987], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [29.261, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[8.73, 38.421], [41.905, 38.421]], planned_length: 33.175, driven_length: 31.473, optimal_time: 10.491, step_limit: 63, oracle_steps: 45, min_clearance: 1.5883, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.5625, average_visibility: 6.8666, dispersion: 0.7313, characteristic_dimension: 8.0017, tortuosity: 1.0, score: 0.3289}
+    metrics: {closest_obstacle: 1.5625, average_visibility: 6.8666, dispersion: 0.7313, characteristic_dimension: 8.0017, tortuosity: 1.0, trap_depth: 0.0, score: 0.2741}
   - name: convoy-hard-042
     dim: 2
     family: convoy
@@ -1048,7 +1048,7 @@ layouts:
       - {center: [23.806, 4.867], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [23.806, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[7.135, 5.51], [6.375, 23.0], [7.5, 25.5], [9.625, 27.125], [11.875, 27.625], [24.875, 27.5], [26.75, 26.75], [40.625, 11.375], [40.721, 5.51]], planned_length: 66.8238, driven_length: 65.929, optimal_time: 21.9763, step_limit: 132, oracle_steps: 76, min_clearance: 3.8928, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5521, average_visibility: 6.9391, dispersion: 1.145, characteristic_dimension: 8.0027, tortuosity: 1.9896, score: 0.3643}
+    metrics: {closest_obstacle: 3.5521, average_visibility: 6.9391, dispersion: 1.145, characteristic_dimension: 8.0027, tortuosity: 1.9896, trap_depth: 0.0, score: 0.3036}
   - name: convoy-hard-043
     dim: 2
     family: convoy
@@ -1072,7 +1072,7 @@ layouts:
       - {center: [3.071, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 21.72], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[12.675, 41.147], [9.625, 35.5], [9.625, 20.875], [12.675, 5.159]], planned_length: 37.0523, driven_length: 35.8238, optimal_time: 11.9413, step_limit: 72, oracle_steps: 38, min_clearance: 3.1396, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4465, average_visibility: 6.9065, dispersion: 1.1467, characteristic_dimension: 8.0027, tortuosity: 1.0296, score: 0.2753}
+    metrics: {closest_obstacle: 3.4465, average_visibility: 6.9065, dispersion: 1.1467, characteristic_dimension: 8.0027, tortuosity: 1.0296, trap_depth: 0.0, score: 0.2295}
   - name: convoy-hard-044
     dim: 2
     family: convoy
@@ -1097,7 +1097,7 @@ layouts:
       - {center: [4.744, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 24.897], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[31.36, 42.096], [35.0, 41.625], [36.75, 40.0], [37.75, 37.125], [37.625, 24.0], [31.36, 10.515]], planned_length: 37.0973, driven_length: 36.0987, optimal_time: 12.0329, step_limit: 73, oracle_steps: 42, min_clearance: 3.3591, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5133, average_visibility: 6.912, dispersion: 1.0267, characteristic_dimension: 8.006, tortuosity: 1.1747, score: 0.2937}
+    metrics: {closest_obstacle: 3.5133, average_visibility: 6.912, dispersion: 1.0267, characteristic_dimension: 8.006, tortuosity: 1.1747, trap_depth: 0.0, score: 0.2447}
   - name: convoy-hard-045
     dim: 2
     family: convoy
@@ -1122,7 +1122,7 @@ layouts:
       - {center: [27.289, 4.796], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [27.289, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[8.111, 21.961], [10.375, 32.5], [12.0, 34.375], [14.25, 35.375], [28.375, 35.375], [30.75, 34.25], [40.921, 21.961]], planned_length: 48.4279, driven_length: 47.8218, optimal_time: 15.9406, step_limit: 96, oracle_steps: 55, min_clearance: 3.5167, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4143, average_visibility: 6.9318, dispersion: 0.7795, characteristic_dimension: 8.0017, tortuosity: 1.476, score: 0.3254}
+    metrics: {closest_obstacle: 3.4143, average_visibility: 6.9318, dispersion: 0.7795, characteristic_dimension: 8.0017, tortuosity: 1.476, trap_depth: 0.0, score: 0.2712}
   - name: convoy-hard-046
     dim: 2
     family: convoy
@@ -1147,7 +1147,7 @@ layouts:
       - {center: [26.158, 47.562], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [26.158, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[43.839, 40.73], [8.209, 40.73]], planned_length: 35.63, driven_length: 34.0764, optimal_time: 11.3588, step_limit: 69, oracle_steps: 35, min_clearance: 3.0096, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1685, average_visibility: 6.9028, dispersion: 1.1111, characteristic_dimension: 8.0027, tortuosity: 1.0, score: 0.2789}
+    metrics: {closest_obstacle: 3.1685, average_visibility: 6.9028, dispersion: 1.1111, characteristic_dimension: 8.0027, tortuosity: 1.0, trap_depth: 0.0, score: 0.2324}
   - name: convoy-hard-047
     dim: 2
     family: convoy
@@ -1172,7 +1172,7 @@ layouts:
       - {center: [4.761, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
       - {center: [2.0, 25.785], radius: 2.0, velocity: [-0.0, 0.7]}
     oracle: {waypoints: [[24.72, 41.038], [28.875, 43.25], [31.75, 42.875], [33.75, 41.5], [35.0, 39.0], [34.875, 24.125], [24.72, 7.336]], planned_length: 47.3254, driven_length: 46.4056, optimal_time: 15.4685, step_limit: 93, oracle_steps: 55, min_clearance: 3.4577, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3569, average_visibility: 6.9307, dispersion: 0.8901, characteristic_dimension: 8.0296, tortuosity: 1.4042, score: 0.3228}
+    metrics: {closest_obstacle: 3.3569, average_visibility: 6.9307, dispersion: 0.8901, characteristic_dimension: 8.0296, tortuosity: 1.4042, trap_depth: 0.0, score: 0.269}
   - name: convoy-hard-048
     dim: 2
     family: convoy
@@ -1196,7 +1196,7 @@ layouts:
       - {center: [25.409, 45.244], radius: 2.0, velocity: [0.7, 0.0]}
       - {center: [25.409, 48.0], radius: 2.0, velocity: [0.7, 0.0]}
     oracle: {waypoints: [[44.808, 16.978], [42.375, 30.125], [41.25, 31.75], [38.5, 33.125], [24.25, 33.125], [22.25, 32.25], [13.125, 20.875], [13.17, 16.978]], planned_length: 53.3343, driven_length: 53.2135, optimal_time: 17.7378, step_limit: 107, oracle_steps: 63, min_clearance: 3.6235, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3925, average_visibility: 6.9161, dispersion: 1.0791, characteristic_dimension: 8.0025, tortuosity: 1.6858, score: 0.351}
+    metrics: {closest_obstacle: 3.3925, average_visibility: 6.9161, dispersion: 1.0791, characteristic_dimension: 8.0025, tortuosity: 1.6858, trap_depth: 0.0, score: 0.2925}
   - name: convoy-hard-049
     dim: 2
     family: convoy
@@ -1220,4 +1220,4 @@ layouts:
       - {center: [27.813, 4.949], radius: 2.0, velocity: [-0.7, 0.0]}
       - {center: [27.813, 2.0], radius: 2.0, velocity: [-0.7, 0.0]}
     oracle: {waypoints: [[10.955, 12.538], [11.625, 27.5], [12.875, 29.5], [14.875, 30.75], [16.625, 31.125], [29.375, 30.875], [32.0, 29.25], [41.48, 12.538]], planned_length: 56.537, driven_length: 56.2598, optimal_time: 18.7533, step_limit: 113, oracle_steps: 64, min_clearance: 3.9244, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5147, average_visibility: 6.9411, dispersion: 0.693, characteristic_dimension: 8.0057, tortuosity: 1.8522, score: 0.3468}
+    metrics: {closest_obstacle: 3.5147, average_visibility: 6.9411, dispersion: 0.693, characteristic_dimension: 8.0057, tortuosity: 1.8522, trap_depth: 0.0, score: 0.289}

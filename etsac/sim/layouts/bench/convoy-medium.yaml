@@ -22,7 +22,7 @@ layouts:
       - {center: [4.839, 21.074], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 21.074], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[28.616, 40.826], [21.375, 33.5], [20.75, 30.125], [21.125, 19.375], [28.616, 5.421]], planned_length: 40.3271, driven_length: 38.8999, optimal_time: 12.9666, step_limit: 78, oracle_steps: 43, min_clearance: 3.6507, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4894, average_visibility: 6.9273, dispersion: 0.9816, characteristic_dimension: 9.0035, tortuosity: 1.139, score: 0.2695}
+    metrics: {closest_obstacle: 3.4894, average_visibility: 6.9273, dispersion: 0.9816, characteristic_dimension: 9.0035, tortuosity: 1.139, trap_depth: 0.0, score: 0.2246}
   - name: convoy-medium-001
     dim: 2
     family: convoy
@@ -46,7 +46,7 @@ layouts:
       - {center: [4.846, 23.933], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 23.933], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[34.635, 41.933], [34.635, 11.727]], planned_length: 30.206, driven_length: 28.4962, optimal_time: 9.4987, step_limit: 57, oracle_steps: 29, min_clearance: 2.1774, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1815, average_visibility: 6.856, dispersion: 0.8689, characteristic_dimension: 9.0145, tortuosity: 1.0, score: 0.2917}
+    metrics: {closest_obstacle: 2.1815, average_visibility: 6.856, dispersion: 0.8689, characteristic_dimension: 9.0145, tortuosity: 1.0, trap_depth: 0.0, score: 0.2431}
   - name: convoy-medium-002
     dim: 2
     family: convoy
@@ -70,7 +70,7 @@ layouts:
       - {center: [20.688, 47.52], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [20.688, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[36.78, 40.61], [6.246, 40.61]], planned_length: 30.534, driven_length: 29.3831, optimal_time: 9.7944, step_limit: 59, oracle_steps: 30, min_clearance: 4.063, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0909, average_visibility: 6.921, dispersion: 1.2903, characteristic_dimension: 9.0055, tortuosity: 1.0, score: 0.2311}
+    metrics: {closest_obstacle: 4.0909, average_visibility: 6.921, dispersion: 1.2903, characteristic_dimension: 9.0055, tortuosity: 1.0, trap_depth: 0.0, score: 0.1926}
   - name: convoy-medium-003
     dim: 2
     family: convoy
@@ -94,7 +94,7 @@ layouts:
       - {center: [23.668, 45.68], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [23.668, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[44.932, 33.197], [34.125, 35.875], [22.0, 35.625], [10.303, 33.197]], planned_length: 35.2078, driven_length: 34.1637, optimal_time: 11.3879, step_limit: 69, oracle_steps: 35, min_clearance: 3.4006, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4039, average_visibility: 6.9115, dispersion: 1.0986, characteristic_dimension: 9.0175, tortuosity: 1.0167, score: 0.2546}
+    metrics: {closest_obstacle: 3.4039, average_visibility: 6.9115, dispersion: 1.0986, characteristic_dimension: 9.0175, tortuosity: 1.0167, trap_depth: 0.0, score: 0.2122}
   - name: convoy-medium-004
     dim: 2
     family: convoy
@@ -118,7 +118,7 @@ layouts:
       - {center: [24.989, 45.048], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [24.989, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[41.821, 17.813], [7.651, 17.813]], planned_length: 34.17, driven_length: 32.8511, optimal_time: 10.9504, step_limit: 66, oracle_steps: 51, min_clearance: 1.6618, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.6254, average_visibility: 6.8748, dispersion: 0.5652, characteristic_dimension: 8.629, tortuosity: 1.0, score: 0.3108}
+    metrics: {closest_obstacle: 1.6254, average_visibility: 6.8748, dispersion: 0.5652, characteristic_dimension: 8.629, tortuosity: 1.0, trap_depth: 0.0, score: 0.259}
   - name: convoy-medium-005
     dim: 2
     family: convoy
@@ -142,7 +142,7 @@ layouts:
       - {center: [25.498, 45.346], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [25.498, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[42.76, 16.548], [38.625, 25.375], [36.5, 26.875], [32.875, 27.25], [24.375, 27.125], [22.0, 26.0], [11.279, 16.548]], planned_length: 41.4145, driven_length: 41.1694, optimal_time: 13.7231, step_limit: 83, oracle_steps: 46, min_clearance: 3.5508, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5003, average_visibility: 6.9327, dispersion: 0.8503, characteristic_dimension: 9.0056, tortuosity: 1.3155, score: 0.2892}
+    metrics: {closest_obstacle: 3.5003, average_visibility: 6.9327, dispersion: 0.8503, characteristic_dimension: 9.0056, tortuosity: 1.3155, trap_depth: 0.0, score: 0.241}
   - name: convoy-medium-006
     dim: 2
     family: convoy
@@ -166,7 +166,7 @@ layouts:
       - {center: [45.191, 23.114], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 23.114], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[40.307, 6.906], [31.375, 8.25], [29.25, 10.25], [28.375, 12.875], [28.625, 24.5], [29.75, 26.75], [40.307, 42.722]], planned_length: 48.0066, driven_length: 47.2177, optimal_time: 15.7392, step_limit: 95, oracle_steps: 53, min_clearance: 3.6255, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4999, average_visibility: 6.9434, dispersion: 0.7526, characteristic_dimension: 9.0012, tortuosity: 1.3404, score: 0.2894}
+    metrics: {closest_obstacle: 3.4999, average_visibility: 6.9434, dispersion: 0.7526, characteristic_dimension: 9.0012, tortuosity: 1.3404, trap_depth: 0.0, score: 0.2412}
   - name: convoy-medium-007
     dim: 2
     family: convoy
@@ -190,7 +190,7 @@ layouts:
       - {center: [4.965, 22.208], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 22.208], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[34.516, 41.246], [26.0, 35.5], [24.875, 33.0], [24.875, 21.5], [25.875, 19.125], [34.516, 8.211]], planned_length: 41.0122, driven_length: 40.0091, optimal_time: 13.3364, step_limit: 81, oracle_steps: 45, min_clearance: 2.9194, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.9512, average_visibility: 6.9226, dispersion: 0.8072, characteristic_dimension: 9.0059, tortuosity: 1.2415, score: 0.2993}
+    metrics: {closest_obstacle: 2.9512, average_visibility: 6.9226, dispersion: 0.8072, characteristic_dimension: 9.0059, tortuosity: 1.2415, trap_depth: 0.0, score: 0.2494}
   - name: convoy-medium-008
     dim: 2
     family: convoy
@@ -215,7 +215,7 @@ layouts:
       - {center: [2.0, 20.97], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 20.97], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[8.076, 38.272], [8.076, 7.244]], planned_length: 31.028, driven_length: 29.3019, optimal_time: 9.7673, step_limit: 59, oracle_steps: 30, min_clearance: 4.1878, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0762, average_visibility: 6.9105, dispersion: 1.2857, characteristic_dimension: 8.5771, tortuosity: 1.0, score: 0.2396}
+    metrics: {closest_obstacle: 4.0762, average_visibility: 6.9105, dispersion: 1.2857, characteristic_dimension: 8.5771, tortuosity: 1.0, trap_depth: 0.0, score: 0.1997}
   - name: convoy-medium-009
     dim: 2
     family: convoy
@@ -239,7 +239,7 @@ layouts:
       - {center: [45.48, 26.093], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 26.093], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[36.15, 7.501], [28.125, 14.25], [27.375, 16.375], [27.625, 27.75], [28.75, 29.75], [36.15, 39.219]], planned_length: 38.4292, driven_length: 37.5417, optimal_time: 12.5139, step_limit: 76, oracle_steps: 43, min_clearance: 3.5756, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4255, average_visibility: 6.9264, dispersion: 0.9032, characteristic_dimension: 9.0228, tortuosity: 1.2116, score: 0.2801}
+    metrics: {closest_obstacle: 3.4255, average_visibility: 6.9264, dispersion: 0.9032, characteristic_dimension: 9.0228, tortuosity: 1.2116, trap_depth: 0.0, score: 0.2334}
   - name: convoy-medium-010
     dim: 2
     family: convoy
@@ -263,7 +263,7 @@ layouts:
       - {center: [23.097, 45.499], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [23.097, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[41.897, 44.399], [37.75, 35.0], [35.875, 33.25], [32.875, 32.5], [21.875, 32.625], [19.25, 34.0], [6.807, 44.399]], planned_length: 46.1106, driven_length: 45.1479, optimal_time: 15.0493, step_limit: 91, oracle_steps: 51, min_clearance: 3.6402, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4639, average_visibility: 6.931, dispersion: 0.9462, characteristic_dimension: 9.006, tortuosity: 1.3141, score: 0.2928}
+    metrics: {closest_obstacle: 3.4639, average_visibility: 6.931, dispersion: 0.9462, characteristic_dimension: 9.006, tortuosity: 1.3141, trap_depth: 0.0, score: 0.244}
   - name: convoy-medium-011
     dim: 2
     family: convoy
@@ -290,7 +290,7 @@ layouts:
       - {center: [25.977, 45.216], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [25.977, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[41.602, 5.309], [37.0, 6.875], [24.25, 6.875], [7.557, 5.309]], planned_length: 34.3774, driven_length: 33.5967, optimal_time: 11.1989, step_limit: 68, oracle_steps: 35, min_clearance: 2.6066, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 2.8756, average_visibility: 6.7463, dispersion: 2.8633, characteristic_dimension: 5.8119, tortuosity: 1.0098, score: 0.3796}
+    metrics: {closest_obstacle: 2.8756, average_visibility: 6.7463, dispersion: 2.8633, characteristic_dimension: 5.8119, tortuosity: 1.0098, trap_depth: 0.0, score: 0.3163}
   - name: convoy-medium-012
     dim: 2
     family: convoy
@@ -314,7 +314,7 @@ layouts:
       - {center: [45.029, 28.896], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 28.896], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[43.172, 9.435], [30.0, 14.375], [28.125, 16.625], [27.625, 18.625], [27.875, 30.5], [28.875, 32.375], [43.172, 43.54]], planned_length: 51.201, driven_length: 50.8615, optimal_time: 16.9538, step_limit: 102, oracle_steps: 57, min_clearance: 3.608, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.459, average_visibility: 6.945, dispersion: 0.7573, characteristic_dimension: 9.0027, tortuosity: 1.5013, score: 0.3069}
+    metrics: {closest_obstacle: 3.459, average_visibility: 6.945, dispersion: 0.7573, characteristic_dimension: 9.0027, tortuosity: 1.5013, trap_depth: 0.0, score: 0.2558}
   - name: convoy-medium-013
     dim: 2
     family: convoy
@@ -338,7 +338,7 @@ layouts:
       - {center: [20.803, 2.558], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [20.803, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[5.512, 9.298], [39.07, 9.298]], planned_length: 33.558, driven_length: 32.4959, optimal_time: 10.832, step_limit: 65, oracle_steps: 33, min_clearance: 4.3017, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2603, average_visibility: 6.9251, dispersion: 1.2353, characteristic_dimension: 9.0018, tortuosity: 1.0, score: 0.2235}
+    metrics: {closest_obstacle: 4.2603, average_visibility: 6.9251, dispersion: 1.2353, characteristic_dimension: 9.0018, tortuosity: 1.0, trap_depth: 0.0, score: 0.1863}
   - name: convoy-medium-014
     dim: 2
     family: convoy
@@ -362,7 +362,7 @@ layouts:
       - {center: [28.494, 4.662], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [28.494, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[8.807, 6.36], [14.75, 16.75], [17.125, 18.0], [29.0, 18.125], [31.375, 17.375], [43.609, 6.36]], planned_length: 45.4818, driven_length: 44.7106, optimal_time: 14.9035, step_limit: 90, oracle_steps: 51, min_clearance: 3.485, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4009, average_visibility: 6.9361, dispersion: 0.8962, characteristic_dimension: 9.0045, tortuosity: 1.3069, score: 0.2929}
+    metrics: {closest_obstacle: 3.4009, average_visibility: 6.9361, dispersion: 0.8962, characteristic_dimension: 9.0045, tortuosity: 1.3069, trap_depth: 0.0, score: 0.2441}
   - name: convoy-medium-015
     dim: 2
     family: convoy
@@ -386,7 +386,7 @@ layouts:
       - {center: [23.055, 45.025], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [23.055, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[40.654, 35.524], [36.75, 26.75], [34.625, 25.375], [21.5, 25.375], [7.838, 35.524]], planned_length: 42.2786, driven_length: 41.6932, optimal_time: 13.8977, step_limit: 84, oracle_steps: 47, min_clearance: 2.664, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.774, average_visibility: 6.9218, dispersion: 0.7719, characteristic_dimension: 9.0, tortuosity: 1.2884, score: 0.3109}
+    metrics: {closest_obstacle: 2.774, average_visibility: 6.9218, dispersion: 0.7719, characteristic_dimension: 9.0, tortuosity: 1.2884, trap_depth: 0.0, score: 0.2591}
   - name: convoy-medium-016
     dim: 2
     family: convoy
@@ -410,7 +410,7 @@ layouts:
       - {center: [19.411, 45.162], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [19.411, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[38.395, 24.929], [29.0, 29.125], [17.625, 28.875], [6.469, 24.929]], planned_length: 33.5005, driven_length: 32.4286, optimal_time: 10.8095, step_limit: 65, oracle_steps: 34, min_clearance: 3.3047, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3701, average_visibility: 6.9149, dispersion: 1.0882, characteristic_dimension: 9.0023, tortuosity: 1.0493, score: 0.2619}
+    metrics: {closest_obstacle: 3.3701, average_visibility: 6.9149, dispersion: 1.0882, characteristic_dimension: 9.0023, tortuosity: 1.0493, trap_depth: 0.0, score: 0.2183}
   - name: convoy-medium-017
     dim: 2
     family: convoy
@@ -434,7 +434,7 @@ layouts:
       - {center: [31.117, 45.207], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [31.117, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[44.976, 23.532], [45.125, 20.5], [43.5, 18.5], [41.375, 17.5], [30.75, 17.375], [13.663, 23.532]], planned_length: 36.7493, driven_length: 35.8729, optimal_time: 11.9576, step_limit: 72, oracle_steps: 44, min_clearance: 3.3988, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4218, average_visibility: 6.881, dispersion: 1.2838, characteristic_dimension: 9.0242, tortuosity: 1.1736, score: 0.2857}
+    metrics: {closest_obstacle: 3.4218, average_visibility: 6.881, dispersion: 1.2838, characteristic_dimension: 9.0242, tortuosity: 1.1736, trap_depth: 0.0, score: 0.2381}
   - name: convoy-medium-018
     dim: 2
     family: convoy
@@ -458,7 +458,7 @@ layouts:
       - {center: [25.714, 4.564], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [25.714, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[8.968, 6.53], [10.875, 17.5], [13.0, 19.625], [14.75, 20.25], [27.25, 20.125], [29.0, 19.25], [43.741, 6.53]], planned_length: 49.9255, driven_length: 49.0776, optimal_time: 16.3592, step_limit: 99, oracle_steps: 57, min_clearance: 3.5432, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3937, average_visibility: 6.943, dispersion: 0.796, characteristic_dimension: 9.0022, tortuosity: 1.4358, score: 0.3042}
+    metrics: {closest_obstacle: 3.3937, average_visibility: 6.943, dispersion: 0.796, characteristic_dimension: 9.0022, tortuosity: 1.4358, trap_depth: 0.0, score: 0.2535}
   - name: convoy-medium-019
     dim: 2
     family: convoy
@@ -482,7 +482,7 @@ layouts:
       - {center: [45.327, 28.261], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 28.261], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[28.601, 7.907], [21.625, 15.875], [21.125, 18.875], [21.375, 30.0], [28.601, 43.164]], planned_length: 39.7763, driven_length: 38.8775, optimal_time: 12.9592, step_limit: 78, oracle_steps: 41, min_clearance: 3.4023, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4046, average_visibility: 6.9288, dispersion: 0.882, characteristic_dimension: 9.0102, tortuosity: 1.1282, score: 0.2683}
+    metrics: {closest_obstacle: 3.4046, average_visibility: 6.9288, dispersion: 0.882, characteristic_dimension: 9.0102, tortuosity: 1.1282, trap_depth: 0.0, score: 0.2236}
   - name: convoy-medium-020
     dim: 2
     family: convoy
@@ -506,7 +506,7 @@ layouts:
       - {center: [23.835, 45.699], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [23.835, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[42.988, 30.858], [34.375, 33.625], [22.25, 33.375], [9.483, 30.858]], planned_length: 34.1869, driven_length: 33.047, optimal_time: 11.0157, step_limit: 67, oracle_steps: 34, min_clearance: 3.3127, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4008, average_visibility: 6.9183, dispersion: 1.029, characteristic_dimension: 9.0006, tortuosity: 1.0204, score: 0.2538}
+    metrics: {closest_obstacle: 3.4008, average_visibility: 6.9183, dispersion: 1.029, characteristic_dimension: 9.0006, tortuosity: 1.0204, trap_depth: 0.0, score: 0.2115}
   - name: convoy-medium-021
     dim: 2
     family: convoy
@@ -530,7 +530,7 @@ layouts:
       - {center: [19.716, 45.065], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [19.716, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[39.516, 13.831], [5.624, 13.831]], planned_length: 33.892, driven_length: 32.1414, optimal_time: 10.7138, step_limit: 65, oracle_steps: 33, min_clearance: 2.6029, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8153, average_visibility: 6.8992, dispersion: 1.0657, characteristic_dimension: 9.0013, tortuosity: 1.0, score: 0.2726}
+    metrics: {closest_obstacle: 2.8153, average_visibility: 6.8992, dispersion: 1.0657, characteristic_dimension: 9.0013, tortuosity: 1.0, trap_depth: 0.0, score: 0.2271}
   - name: convoy-medium-022
     dim: 2
     family: convoy
@@ -554,7 +554,7 @@ layouts:
       - {center: [25.438, 45.074], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [25.438, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[42.034, 34.748], [39.5, 29.625], [37.75, 28.375], [34.125, 27.875], [23.75, 28.125], [8.979, 34.748]], planned_length: 38.0912, driven_length: 36.8943, optimal_time: 12.2981, step_limit: 74, oracle_steps: 42, min_clearance: 3.5221, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4174, average_visibility: 6.9274, dispersion: 0.9221, characteristic_dimension: 9.0003, tortuosity: 1.1524, score: 0.2727}
+    metrics: {closest_obstacle: 3.4174, average_visibility: 6.9274, dispersion: 0.9221, characteristic_dimension: 9.0003, tortuosity: 1.1524, trap_depth: 0.0, score: 0.2273}
   - name: convoy-medium-023
     dim: 2
     family: convoy
@@ -578,7 +578,7 @@ layouts:
       - {center: [29.134, 4.8], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [29.134, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[8.214, 6.369], [14.5, 19.0], [16.5, 20.875], [19.125, 21.5], [30.375, 21.375], [32.5, 20.375], [43.875, 7.625], [43.874, 6.369]], planned_length: 51.4904, driven_length: 50.6162, optimal_time: 16.8721, step_limit: 102, oracle_steps: 56, min_clearance: 3.624, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4722, average_visibility: 6.9406, dispersion: 0.8406, characteristic_dimension: 9.0064, tortuosity: 1.4439, score: 0.3033}
+    metrics: {closest_obstacle: 3.4722, average_visibility: 6.9406, dispersion: 0.8406, characteristic_dimension: 9.0064, tortuosity: 1.4439, trap_depth: 0.0, score: 0.2527}
   - name: convoy-medium-024
     dim: 2
     family: convoy
@@ -602,7 +602,7 @@ layouts:
       - {center: [25.93, 4.678], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [25.93, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[5.445, 17.774], [16.375, 14.875], [27.75, 15.125], [40.769, 17.774]], planned_length: 35.9714, driven_length: 35.2077, optimal_time: 11.7359, step_limit: 71, oracle_steps: 37, min_clearance: 3.5339, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3797, average_visibility: 6.9158, dispersion: 1.0621, characteristic_dimension: 9.0027, tortuosity: 1.0183, score: 0.2551}
+    metrics: {closest_obstacle: 3.3797, average_visibility: 6.9158, dispersion: 1.0621, characteristic_dimension: 9.0027, tortuosity: 1.0183, trap_depth: 0.0, score: 0.2126}
   - name: convoy-medium-025
     dim: 2
     family: convoy
@@ -626,7 +626,7 @@ layouts:
       - {center: [45.321, 27.15], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 27.15], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[37.572, 8.254], [28.0, 15.0], [27.0, 17.25], [27.125, 28.625], [28.375, 30.75], [37.572, 39.444]], planned_length: 40.6695, driven_length: 39.9923, optimal_time: 13.3308, step_limit: 80, oracle_steps: 45, min_clearance: 3.055, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.8857, average_visibility: 6.919, dispersion: 0.8659, characteristic_dimension: 9.0017, tortuosity: 1.3039, score: 0.3111}
+    metrics: {closest_obstacle: 2.8857, average_visibility: 6.919, dispersion: 0.8659, characteristic_dimension: 9.0017, tortuosity: 1.3039, trap_depth: 0.0, score: 0.2592}
   - name: convoy-medium-026
     dim: 2
     family: convoy
@@ -650,7 +650,7 @@ layouts:
       - {center: [4.332, 28.246], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 28.246], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[25.651, 43.368], [21.75, 43.125], [19.875, 41.5], [18.875, 39.0], [18.875, 27.5], [25.651, 10.266]], planned_length: 39.1006, driven_length: 38.0566, optimal_time: 12.6855, step_limit: 77, oracle_steps: 44, min_clearance: 3.3669, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4551, average_visibility: 6.9267, dispersion: 1.1013, characteristic_dimension: 9.0059, tortuosity: 1.1812, score: 0.28}
+    metrics: {closest_obstacle: 3.4551, average_visibility: 6.9267, dispersion: 1.1013, characteristic_dimension: 9.0059, tortuosity: 1.1812, trap_depth: 0.0, score: 0.2333}
   - name: convoy-medium-027
     dim: 2
     family: convoy
@@ -674,7 +674,7 @@ layouts:
       - {center: [4.763, 20.761], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 20.761], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[23.67, 39.292], [18.125, 31.75], [17.75, 27.125], [17.875, 19.75], [23.67, 8.366]], planned_length: 34.1514, driven_length: 32.8634, optimal_time: 10.9545, step_limit: 66, oracle_steps: 35, min_clearance: 3.4123, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5092, average_visibility: 6.9202, dispersion: 1.029, characteristic_dimension: 9.0001, tortuosity: 1.1043, score: 0.2647}
+    metrics: {closest_obstacle: 3.5092, average_visibility: 6.9202, dispersion: 1.029, characteristic_dimension: 9.0001, tortuosity: 1.1043, trap_depth: 0.0, score: 0.2206}
   - name: convoy-medium-028
     dim: 2
     family: convoy
@@ -698,7 +698,7 @@ layouts:
       - {center: [21.717, 4.696], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [21.717, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[5.63, 37.893], [8.375, 28.625], [9.25, 27.5], [11.75, 26.25], [23.125, 26.375], [25.0, 27.375], [35.951, 37.893]], planned_length: 42.5709, driven_length: 41.5787, optimal_time: 13.8596, step_limit: 84, oracle_steps: 47, min_clearance: 2.979, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.8876, average_visibility: 6.9148, dispersion: 1.0581, characteristic_dimension: 9.0108, tortuosity: 1.404, score: 0.3267}
+    metrics: {closest_obstacle: 2.8876, average_visibility: 6.9148, dispersion: 1.0581, characteristic_dimension: 9.0108, tortuosity: 1.404, trap_depth: 0.0, score: 0.2722}
   - name: convoy-medium-029
     dim: 2
     family: convoy
@@ -722,7 +722,7 @@ layouts:
       - {center: [21.594, 3.032], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [21.594, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[6.026, 10.016], [38.07, 10.016]], planned_length: 32.044, driven_length: 30.3654, optimal_time: 10.1218, step_limit: 61, oracle_steps: 31, min_clearance: 4.0366, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0164, average_visibility: 6.9222, dispersion: 1.1538, characteristic_dimension: 9.0024, tortuosity: 1.0, score: 0.2304}
+    metrics: {closest_obstacle: 4.0164, average_visibility: 6.9222, dispersion: 1.1538, characteristic_dimension: 9.0024, tortuosity: 1.0, trap_depth: 0.0, score: 0.192}
   - name: convoy-medium-030
     dim: 2
     family: convoy
@@ -746,7 +746,7 @@ layouts:
       - {center: [20.018, 45.248], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [20.018, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[39.912, 9.562], [32.5, 20.0], [30.125, 21.125], [18.875, 21.125], [16.5, 20.0], [7.624, 9.562]], planned_length: 43.0095, driven_length: 42.3085, optimal_time: 14.1028, step_limit: 85, oracle_steps: 46, min_clearance: 3.5217, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3908, average_visibility: 6.9338, dispersion: 0.8046, characteristic_dimension: 9.0045, tortuosity: 1.3321, score: 0.2939}
+    metrics: {closest_obstacle: 3.3908, average_visibility: 6.9338, dispersion: 0.8046, characteristic_dimension: 9.0045, tortuosity: 1.3321, trap_depth: 0.0, score: 0.2449}
   - name: convoy-medium-031
     dim: 2
     family: convoy
@@ -770,7 +770,7 @@ layouts:
       - {center: [24.691, 45.045], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [24.691, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[38.957, 44.85], [38.875, 31.375], [37.25, 29.0], [35.0, 27.875], [23.375, 27.875], [21.125, 29.0], [6.784, 44.85]], planned_length: 54.384, driven_length: 53.8252, optimal_time: 17.9417, step_limit: 108, oracle_steps: 62, min_clearance: 3.7019, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.349, average_visibility: 6.9339, dispersion: 0.895, characteristic_dimension: 9.0, tortuosity: 1.6904, score: 0.3296}
+    metrics: {closest_obstacle: 3.349, average_visibility: 6.9339, dispersion: 0.895, characteristic_dimension: 9.0, tortuosity: 1.6904, trap_depth: 0.0, score: 0.2747}
   - name: convoy-medium-032
     dim: 2
     family: convoy
@@ -797,7 +797,7 @@ layouts:
       - {center: [29.696, 4.777], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [29.696, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[10.571, 44.604], [21.25, 43.0], [31.5, 43.0], [42.899, 44.604]], planned_length: 32.5601, driven_length: 31.3588, optimal_time: 10.4529, step_limit: 63, oracle_steps: 32, min_clearance: 2.6611, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 2.8965, average_visibility: 6.748, dispersion: 2.7121, characteristic_dimension: 5.8983, tortuosity: 1.0072, score: 0.373}
+    metrics: {closest_obstacle: 2.8965, average_visibility: 6.748, dispersion: 2.7121, characteristic_dimension: 5.8983, tortuosity: 1.0072, trap_depth: 0.0, score: 0.3108}
   - name: convoy-medium-033
     dim: 2
     family: convoy
@@ -821,7 +821,7 @@ layouts:
       - {center: [45.366, 27.33], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 27.33], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[24.171, 8.655], [29.625, 15.375], [30.0, 19.875], [29.875, 28.375], [24.171, 41.386]], planned_length: 35.8777, driven_length: 34.651, optimal_time: 11.5503, step_limit: 70, oracle_steps: 38, min_clearance: 3.3604, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.5017, average_visibility: 6.9231, dispersion: 0.9793, characteristic_dimension: 9.0011, tortuosity: 1.0961, score: 0.2623}
+    metrics: {closest_obstacle: 3.5017, average_visibility: 6.9231, dispersion: 0.9793, characteristic_dimension: 9.0011, tortuosity: 1.0961, trap_depth: 0.0, score: 0.2186}
   - name: convoy-medium-034
     dim: 2
     family: convoy
@@ -845,7 +845,7 @@ layouts:
       - {center: [23.364, 45.709], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [23.364, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[40.408, 34.049], [5.782, 34.049]], planned_length: 34.626, driven_length: 33.3339, optimal_time: 11.1113, step_limit: 67, oracle_steps: 50, min_clearance: 1.6841, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.6333, average_visibility: 6.8691, dispersion: 0.6429, characteristic_dimension: 8.6343, tortuosity: 1.0, score: 0.3125}
+    metrics: {closest_obstacle: 1.6333, average_visibility: 6.8691, dispersion: 0.6429, characteristic_dimension: 8.6343, tortuosity: 1.0, trap_depth: 0.0, score: 0.2604}
   - name: convoy-medium-035
     dim: 2
     family: convoy
@@ -869,7 +869,7 @@ layouts:
       - {center: [25.855, 45.017], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [25.855, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[42.67, 16.624], [39.625, 23.375], [37.375, 24.875], [24.375, 24.875], [8.584, 16.624]], planned_length: 40.9268, driven_length: 40.0962, optimal_time: 13.3654, step_limit: 81, oracle_steps: 45, min_clearance: 2.6356, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.7904, average_visibility: 6.9181, dispersion: 0.7758, characteristic_dimension: 9.0068, tortuosity: 1.2007, score: 0.299}
+    metrics: {closest_obstacle: 2.7904, average_visibility: 6.9181, dispersion: 0.7758, characteristic_dimension: 9.0068, tortuosity: 1.2007, trap_depth: 0.0, score: 0.2492}
   - name: convoy-medium-036
     dim: 2
     family: convoy
@@ -894,7 +894,7 @@ layouts:
       - {center: [45.033, 24.846], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 24.846], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[5.898, 9.26], [5.898, 42.32]], planned_length: 33.06, driven_length: 31.7249, optimal_time: 10.575, step_limit: 64, oracle_steps: 46, min_clearance: 1.8035, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9037, average_visibility: 6.724, dispersion: 2.5373, characteristic_dimension: 6.4204, tortuosity: 1.0, score: 0.3944}
+    metrics: {closest_obstacle: 1.9037, average_visibility: 6.724, dispersion: 2.5373, characteristic_dimension: 6.4204, tortuosity: 1.0, trap_depth: 0.0, score: 0.3287}
   - name: convoy-medium-037
     dim: 2
     family: convoy
@@ -918,7 +918,7 @@ layouts:
       - {center: [20.948, 4.334], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [20.948, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[5.515, 5.146], [7.125, 14.0], [7.875, 15.0], [8.25, 15.375], [9.0, 16.0], [11.375, 16.875], [22.5, 16.625], [24.25, 15.75], [37.828, 5.146]], planned_length: 44.5993, driven_length: 44.0109, optimal_time: 14.6703, step_limit: 89, oracle_steps: 50, min_clearance: 3.673, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4647, average_visibility: 6.906, dispersion: 1.3889, characteristic_dimension: 9.0045, tortuosity: 1.3802, score: 0.3119}
+    metrics: {closest_obstacle: 3.4647, average_visibility: 6.906, dispersion: 1.3889, characteristic_dimension: 9.0045, tortuosity: 1.3802, trap_depth: 0.0, score: 0.2599}
   - name: convoy-medium-038
     dim: 2
     family: convoy
@@ -942,7 +942,7 @@ layouts:
       - {center: [4.996, 24.133], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 24.133], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[39.068, 40.646], [32.625, 38.5], [31.625, 37.5], [30.5, 34.875], [30.625, 22.75], [39.068, 5.686]], planned_length: 42.2253, driven_length: 41.3841, optimal_time: 13.7947, step_limit: 83, oracle_steps: 46, min_clearance: 3.3757, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4243, average_visibility: 6.9315, dispersion: 0.9059, characteristic_dimension: 9.0007, tortuosity: 1.2078, score: 0.2799}
+    metrics: {closest_obstacle: 3.4243, average_visibility: 6.9315, dispersion: 0.9059, characteristic_dimension: 9.0007, tortuosity: 1.2078, trap_depth: 0.0, score: 0.2333}
   - name: convoy-medium-039
     dim: 2
     family: convoy
@@ -966,7 +966,7 @@ layouts:
       - {center: [23.807, 45.293], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [23.807, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[43.071, 15.642], [36.25, 23.125], [34.125, 23.75], [22.625, 23.625], [7.381, 15.642]], planned_length: 41.0488, driven_length: 40.2877, optimal_time: 13.4292, step_limit: 81, oracle_steps: 44, min_clearance: 2.9394, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.9506, average_visibility: 6.9251, dispersion: 0.8313, characteristic_dimension: 9.0293, tortuosity: 1.1501, score: 0.2867}
+    metrics: {closest_obstacle: 2.9506, average_visibility: 6.9251, dispersion: 0.8313, characteristic_dimension: 9.0293, tortuosity: 1.1501, trap_depth: 0.0, score: 0.2389}
   - name: convoy-medium-040
     dim: 2
     family: convoy
@@ -990,7 +990,7 @@ layouts:
       - {center: [45.06, 26.411], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 26.411], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[38.841, 7.27], [26.875, 13.75], [25.875, 15.125], [25.375, 18.0], [25.5, 27.625], [26.375, 29.5], [36.875, 37.875], [38.841, 37.981]], planned_length: 45.321, driven_length: 44.7257, optimal_time: 14.9086, step_limit: 90, oracle_steps: 51, min_clearance: 3.3466, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.9615, average_visibility: 6.9282, dispersion: 0.7978, characteristic_dimension: 9.0067, tortuosity: 1.4757, score: 0.3241}
+    metrics: {closest_obstacle: 2.9615, average_visibility: 6.9282, dispersion: 0.7978, characteristic_dimension: 9.0067, tortuosity: 1.4757, trap_depth: 0.0, score: 0.2701}
   - name: convoy-medium-041
     dim: 2
     family: convoy
@@ -1014,7 +1014,7 @@ layouts:
       - {center: [46.459, 24.647], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 24.647], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[36.524, 6.539], [36.524, 39.521]], planned_length: 32.982, driven_length: 31.4954, optimal_time: 10.4985, step_limit: 63, oracle_steps: 32, min_clearance: 2.6079, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6143, average_visibility: 6.8962, dispersion: 0.9023, characteristic_dimension: 9.0337, tortuosity: 1.0, score: 0.2753}
+    metrics: {closest_obstacle: 2.6143, average_visibility: 6.8962, dispersion: 0.9023, characteristic_dimension: 9.0337, tortuosity: 1.0, trap_depth: 0.0, score: 0.2294}
   - name: convoy-medium-042
     dim: 2
     family: convoy
@@ -1038,7 +1038,7 @@ layouts:
       - {center: [45.234, 24.661], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 24.661], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[37.3, 7.633], [37.3, 40.516]], planned_length: 32.883, driven_length: 31.4825, optimal_time: 10.4942, step_limit: 63, oracle_steps: 32, min_clearance: 3.0486, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0661, average_visibility: 6.9059, dispersion: 1.0376, characteristic_dimension: 9.0003, tortuosity: 1.0, score: 0.2626}
+    metrics: {closest_obstacle: 3.0661, average_visibility: 6.9059, dispersion: 1.0376, characteristic_dimension: 9.0003, tortuosity: 1.0, trap_depth: 0.0, score: 0.2188}
   - name: convoy-medium-043
     dim: 2
     family: convoy
@@ -1062,7 +1062,7 @@ layouts:
       - {center: [29.089, 4.951], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [29.089, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[12.654, 14.378], [43.98, 14.378]], planned_length: 31.326, driven_length: 29.3985, optimal_time: 9.7995, step_limit: 59, oracle_steps: 48, min_clearance: 1.573, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.5795, average_visibility: 6.8582, dispersion: 0.6457, characteristic_dimension: 8.5846, tortuosity: 1.0, score: 0.3158}
+    metrics: {closest_obstacle: 1.5795, average_visibility: 6.8582, dispersion: 0.6457, characteristic_dimension: 8.5846, tortuosity: 1.0, trap_depth: 0.0, score: 0.2631}
   - name: convoy-medium-044
     dim: 2
     family: convoy
@@ -1086,7 +1086,7 @@ layouts:
       - {center: [45.062, 27.239], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 27.239], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[9.646, 6.36], [9.646, 40.153]], planned_length: 33.793, driven_length: 32.2648, optimal_time: 10.7549, step_limit: 65, oracle_steps: 33, min_clearance: 4.2139, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0392, average_visibility: 6.928, dispersion: 1.0803, characteristic_dimension: 9.0014, tortuosity: 1.0, score: 0.2276}
+    metrics: {closest_obstacle: 4.0392, average_visibility: 6.928, dispersion: 1.0803, characteristic_dimension: 9.0014, tortuosity: 1.0, trap_depth: 0.0, score: 0.1897}
   - name: convoy-medium-045
     dim: 2
     family: convoy
@@ -1110,7 +1110,7 @@ layouts:
       - {center: [4.731, 23.563], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 23.563], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[11.365, 40.438], [21.5, 36.5], [23.0, 34.5], [23.375, 32.0], [23.25, 22.375], [22.25, 20.375], [11.365, 7.858]], planned_length: 44.3509, driven_length: 43.9955, optimal_time: 14.6652, step_limit: 88, oracle_steps: 49, min_clearance: 3.1118, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.9614, average_visibility: 6.9277, dispersion: 0.8045, characteristic_dimension: 9.0027, tortuosity: 1.3613, score: 0.313}
+    metrics: {closest_obstacle: 2.9614, average_visibility: 6.9277, dispersion: 0.8045, characteristic_dimension: 9.0027, tortuosity: 1.3613, trap_depth: 0.0, score: 0.2608}
   - name: convoy-medium-046
     dim: 2
     family: convoy
@@ -1134,7 +1134,7 @@ layouts:
       - {center: [23.585, 4.804], radius: 2.0, velocity: [-0.55, 0.0]}
       - {center: [23.585, 2.0], radius: 2.0, velocity: [-0.55, 0.0]}
     oracle: {waypoints: [[7.008, 30.183], [13.375, 32.75], [24.75, 32.625], [40.948, 30.183]], planned_length: 34.6217, driven_length: 32.9138, optimal_time: 10.9713, step_limit: 66, oracle_steps: 34, min_clearance: 3.2988, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4424, average_visibility: 6.9213, dispersion: 1.0143, characteristic_dimension: 9.0003, tortuosity: 1.0201, score: 0.2518}
+    metrics: {closest_obstacle: 3.4424, average_visibility: 6.9213, dispersion: 1.0143, characteristic_dimension: 9.0003, tortuosity: 1.0201, trap_depth: 0.0, score: 0.2098}
   - name: convoy-medium-047
     dim: 2
     family: convoy
@@ -1158,7 +1158,7 @@ layouts:
       - {center: [45.284, 23.997], radius: 2.0, velocity: [0.0, -0.55]}
       - {center: [48.0, 23.997], radius: 2.0, velocity: [0.0, -0.55]}
     oracle: {waypoints: [[13.56, 10.192], [18.0, 9.875], [20.25, 11.5], [21.125, 13.0], [21.5, 16.375], [21.375, 25.125], [13.56, 40.222]], planned_length: 38.1098, driven_length: 36.9822, optimal_time: 12.3274, step_limit: 74, oracle_steps: 45, min_clearance: 3.6049, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4873, average_visibility: 6.9281, dispersion: 0.9221, characteristic_dimension: 9.0002, tortuosity: 1.2691, score: 0.2861}
+    metrics: {closest_obstacle: 3.4873, average_visibility: 6.9281, dispersion: 0.9221, characteristic_dimension: 9.0002, tortuosity: 1.2691, trap_depth: 0.0, score: 0.2385}
   - name: convoy-medium-048
     dim: 2
     family: convoy
@@ -1182,7 +1182,7 @@ layouts:
       - {center: [4.049, 20.747], radius: 2.0, velocity: [-0.0, 0.55]}
       - {center: [2.0, 20.747], radius: 2.0, velocity: [-0.0, 0.55]}
     oracle: {waypoints: [[14.975, 38.285], [14.975, 5.964]], planned_length: 32.321, driven_length: 30.4676, optimal_time: 10.1559, step_limit: 61, oracle_steps: 31, min_clearance: 2.088, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.123, average_visibility: 6.8618, dispersion: 0.8855, characteristic_dimension: 9.0001, tortuosity: 1.0, score: 0.2943}
+    metrics: {closest_obstacle: 2.123, average_visibility: 6.8618, dispersion: 0.8855, characteristic_dimension: 9.0001, tortuosity: 1.0, trap_depth: 0.0, score: 0.2453}
   - name: convoy-medium-049
     dim: 2
     family: convoy
@@ -1206,4 +1206,4 @@ layouts:
       - {center: [24.648, 45.141], radius: 2.0, velocity: [0.55, 0.0]}
       - {center: [24.648, 48.0], radius: 2.0, velocity: [0.55, 0.0]}
     oracle: {waypoints: [[43.264, 16.265], [34.875, 13.875], [23.125, 14.125], [8.059, 16.265]], planned_length: 35.6927, driven_length: 34.9734, optimal_time: 11.6578, step_limit: 70, oracle_steps: 36, min_clearance: 3.2209, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.4111, average_visibility: 6.9221, dispersion: 1.0, characteristic_dimension: 9.0028, tortuosity: 1.0139, score: 0.2513}
+    metrics: {closest_obstacle: 3.4111, average_visibility: 6.9221, dispersion: 1.0, characteristic_dimension: 9.0028, tortuosity: 1.0139, trap_depth: 0.0, score: 0.2094}

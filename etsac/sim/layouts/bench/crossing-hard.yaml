@@ -13,7 +13,7 @@ layouts:
       - {center: [23.188, 8.349], radius: 2.729, velocity: [0.054, 0.999]}
       - {center: [17.549, 5.982], radius: 2.932, velocity: [0.054, 0.999]}
     oracle: {waypoints: [[44.396, 19.13], [10.601, 20.962]], planned_length: 33.8446, driven_length: 32.2523, optimal_time: 10.7508, step_limit: 65, oracle_steps: 47, min_clearance: 2.0768, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9577, average_visibility: 6.388, dispersion: 1.854, characteristic_dimension: 8.966, tortuosity: 1.0, score: 0.3387}
+    metrics: {closest_obstacle: 1.9577, average_visibility: 6.388, dispersion: 1.854, characteristic_dimension: 8.966, tortuosity: 1.0, trap_depth: 0.0, score: 0.2823}
   - name: crossing-hard-001
     dim: 2
     family: crossing
@@ -28,7 +28,7 @@ layouts:
       - {center: [24.044, 33.011], radius: 3.0, velocity: [0.028, 1.0]}
       - {center: [22.378, 47.973], radius: 2.027, velocity: [-0.028, -1.0]}
     oracle: {waypoints: [[44.613, 43.714], [36.75, 30.625], [33.5, 26.75], [30.625, 25.75], [20.625, 26.375], [18.375, 27.5], [13.375, 34.125], [13.492, 44.585]], planned_length: 54.6664, driven_length: 54.0742, optimal_time: 18.0247, step_limit: 109, oracle_steps: 77, min_clearance: 1.6497, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 1.5477, average_visibility: 6.8194, dispersion: 1.6273, characteristic_dimension: 4.2735, tortuosity: 1.7559, score: 0.5071}
+    metrics: {closest_obstacle: 1.5477, average_visibility: 6.8194, dispersion: 1.6273, characteristic_dimension: 4.2735, tortuosity: 1.7559, trap_depth: 0.0, score: 0.4225}
   - name: crossing-hard-002
     dim: 2
     family: crossing
@@ -43,7 +43,7 @@ layouts:
       - {center: [22.893, 2.057], radius: 2.057, velocity: [-0.021, 1.0]}
       - {center: [18.567, 2.069], radius: 2.069, velocity: [-0.021, 1.0]}
     oracle: {waypoints: [[44.562, 8.131], [8.692, 7.368]], planned_length: 35.8781, driven_length: 34.8056, optimal_time: 11.6019, step_limit: 70, oracle_steps: 49, min_clearance: 2.2066, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0921, average_visibility: 6.6559, dispersion: 1.7379, characteristic_dimension: 8.1724, tortuosity: 1.0, score: 0.3377}
+    metrics: {closest_obstacle: 2.0921, average_visibility: 6.6559, dispersion: 1.7379, characteristic_dimension: 8.1724, tortuosity: 1.0, trap_depth: 0.0, score: 0.2814}
   - name: crossing-hard-003
     dim: 2
     family: crossing
@@ -58,7 +58,7 @@ layouts:
       - {center: [9.661, 28.856], radius: 2.159, velocity: [0.989, 0.151]}
       - {center: [5.574, 33.059], radius: 2.417, velocity: [0.989, 0.151]}
     oracle: {waypoints: [[22.485, 8.218], [17.251, 42.554]], planned_length: 34.7326, driven_length: 33.4593, optimal_time: 11.1531, step_limit: 67, oracle_steps: 50, min_clearance: 2.2067, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0206, average_visibility: 6.806, dispersion: 1.6571, characteristic_dimension: 9.0207, tortuosity: 1.0, score: 0.3186}
+    metrics: {closest_obstacle: 2.0206, average_visibility: 6.806, dispersion: 1.6571, characteristic_dimension: 9.0207, tortuosity: 1.0, trap_depth: 0.0, score: 0.2655}
   - name: crossing-hard-004
     dim: 2
     family: crossing
@@ -73,7 +73,7 @@ layouts:
       - {center: [29.633, 42.677], radius: 2.75, velocity: [0.036, -0.999]}
       - {center: [35.355, 12.627], radius: 2.959, velocity: [-0.036, 0.999]}
     oracle: {waypoints: [[7.348, 27.594], [42.305, 28.859]], planned_length: 34.9799, driven_length: 33.2922, optimal_time: 11.0974, step_limit: 67, oracle_steps: 50, min_clearance: 2.1142, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9319, average_visibility: 6.2744, dispersion: 2.8085, characteristic_dimension: 6.0982, tortuosity: 1.0, score: 0.4189}
+    metrics: {closest_obstacle: 1.9319, average_visibility: 6.2744, dispersion: 2.8085, characteristic_dimension: 6.0982, tortuosity: 1.0, trap_depth: 0.0, score: 0.3491}
   - name: crossing-hard-005
     dim: 2
     family: crossing
@@ -88,7 +88,7 @@ layouts:
       - {center: [26.913, 38.05], radius: 2.487, velocity: [-0.579, -0.815]}
       - {center: [17.235, 21.267], radius: 2.784, velocity: [0.579, 0.815]}
     oracle: {waypoints: [[5.701, 42.741], [30.48, 25.135]], planned_length: 30.3969, driven_length: 28.8454, optimal_time: 9.6151, step_limit: 58, oracle_steps: 43, min_clearance: 2.1749, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0401, average_visibility: 6.4156, dispersion: 3.0407, characteristic_dimension: 5.7155, tortuosity: 1.0, score: 0.4237}
+    metrics: {closest_obstacle: 2.0401, average_visibility: 6.4156, dispersion: 3.0407, characteristic_dimension: 5.7155, tortuosity: 1.0, trap_depth: 0.0, score: 0.3531}
   - name: crossing-hard-006
     dim: 2
     family: crossing
@@ -103,7 +103,7 @@ layouts:
       - {center: [14.925, 29.65], radius: 2.312, velocity: [0.707, -0.707]}
       - {center: [36.069, 12.564], radius: 2.316, velocity: [-0.707, 0.707]}
     oracle: {waypoints: [[10.886, 6.091], [32.429, 27.612]], planned_length: 30.4509, driven_length: 28.7918, optimal_time: 9.5973, step_limit: 58, oracle_steps: 47, min_clearance: 2.0879, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9147, average_visibility: 6.4743, dispersion: 3.1707, characteristic_dimension: 7.0309, tortuosity: 1.0, score: 0.4059}
+    metrics: {closest_obstacle: 1.9147, average_visibility: 6.4743, dispersion: 3.1707, characteristic_dimension: 7.0309, tortuosity: 1.0, trap_depth: 0.0, score: 0.3383}
   - name: crossing-hard-007
     dim: 2
     family: crossing
@@ -118,7 +118,7 @@ layouts:
       - {center: [17.795, 40.763], radius: 2.21, velocity: [0.109, -0.994]}
       - {center: [16.555, 17.571], radius: 2.909, velocity: [-0.109, 0.994]}
     oracle: {waypoints: [[38.771, 34.239], [7.699, 30.822]], planned_length: 31.2593, driven_length: 29.4314, optimal_time: 9.8105, step_limit: 59, oracle_steps: 45, min_clearance: 2.1169, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9981, average_visibility: 6.4028, dispersion: 3.0551, characteristic_dimension: 5.7978, tortuosity: 1.0, score: 0.4245}
+    metrics: {closest_obstacle: 1.9981, average_visibility: 6.4028, dispersion: 3.0551, characteristic_dimension: 5.7978, tortuosity: 1.0, trap_depth: 0.0, score: 0.3537}
   - name: crossing-hard-008
     dim: 2
     family: crossing
@@ -133,7 +133,7 @@ layouts:
       - {center: [18.333, 32.749], radius: 2.617, velocity: [0.074, -0.997]}
       - {center: [14.327, 6.683], radius: 2.198, velocity: [-0.074, 0.997]}
     oracle: {waypoints: [[41.511, 24.702], [6.303, 22.083]], planned_length: 35.3053, driven_length: 33.9737, optimal_time: 11.3246, step_limit: 68, oracle_steps: 49, min_clearance: 2.1488, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0327, average_visibility: 6.5497, dispersion: 2.8951, characteristic_dimension: 7.875, tortuosity: 1.0, score: 0.3772}
+    metrics: {closest_obstacle: 2.0327, average_visibility: 6.5497, dispersion: 2.8951, characteristic_dimension: 7.875, tortuosity: 1.0, trap_depth: 0.0, score: 0.3144}
   - name: crossing-hard-009
     dim: 2
     family: crossing
@@ -148,7 +148,7 @@ layouts:
       - {center: [30.806, 26.677], radius: 2.691, velocity: [-0.96, -0.28]}
       - {center: [35.674, 22.782], radius: 2.45, velocity: [-0.96, -0.28]}
     oracle: {waypoints: [[12.34, 43.986], [22.33, 9.715]], planned_length: 35.6974, driven_length: 34.4882, optimal_time: 11.4961, step_limit: 69, oracle_steps: 51, min_clearance: 2.1194, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.965, average_visibility: 6.3768, dispersion: 2.0139, characteristic_dimension: 8.9964, tortuosity: 1.0, score: 0.3422}
+    metrics: {closest_obstacle: 1.965, average_visibility: 6.3768, dispersion: 2.0139, characteristic_dimension: 8.9964, tortuosity: 1.0, trap_depth: 0.0, score: 0.2852}
   - name: crossing-hard-010
     dim: 2
     family: crossing
@@ -163,7 +163,7 @@ layouts:
       - {center: [43.391, 19.232], radius: 2.975, velocity: [-0.995, -0.102]}
       - {center: [45.532, 15.166], radius: 2.828, velocity: [-0.995, -0.102]}
     oracle: {waypoints: [[28.285, 37.629], [31.537, 5.774]], planned_length: 32.0206, driven_length: 30.2958, optimal_time: 10.0986, step_limit: 61, oracle_steps: 48, min_clearance: 2.0866, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9035, average_visibility: 6.3979, dispersion: 2.5231, characteristic_dimension: 8.715, tortuosity: 1.0, score: 0.3617}
+    metrics: {closest_obstacle: 1.9035, average_visibility: 6.3979, dispersion: 2.5231, characteristic_dimension: 8.715, tortuosity: 1.0, trap_depth: 0.0, score: 0.3014}
   - name: crossing-hard-011
     dim: 2
     family: crossing
@@ -178,7 +178,7 @@ layouts:
       - {center: [2.351, 24.287], radius: 2.351, velocity: [0.926, 0.377]}
       - {center: [19.907, 35.289], radius: 2.719, velocity: [-0.926, -0.377]}
     oracle: {waypoints: [[18.186, 9.698], [6.594, 38.153]], planned_length: 30.7256, driven_length: 28.836, optimal_time: 9.612, step_limit: 58, oracle_steps: 42, min_clearance: 2.0176, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8781, average_visibility: 6.3992, dispersion: 3.0968, characteristic_dimension: 6.8027, tortuosity: 1.0, score: 0.4117}
+    metrics: {closest_obstacle: 1.8781, average_visibility: 6.3992, dispersion: 3.0968, characteristic_dimension: 6.8027, tortuosity: 1.0, trap_depth: 0.0, score: 0.3431}
   - name: crossing-hard-012
     dim: 2
     family: crossing
@@ -193,7 +193,7 @@ layouts:
       - {center: [23.469, 14.553], radius: 2.303, velocity: [0.353, 0.935]}
       - {center: [25.146, 8.974], radius: 2.826, velocity: [0.353, 0.935]}
     oracle: {waypoints: [[8.432, 30.98], [36.941, 20.208]], planned_length: 30.4762, driven_length: 28.7619, optimal_time: 9.5873, step_limit: 58, oracle_steps: 46, min_clearance: 2.1107, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9937, average_visibility: 6.4615, dispersion: 2.8293, characteristic_dimension: 8.27, tortuosity: 1.0, score: 0.3723}
+    metrics: {closest_obstacle: 1.9937, average_visibility: 6.4615, dispersion: 2.8293, characteristic_dimension: 8.27, tortuosity: 1.0, trap_depth: 0.0, score: 0.3103}
   - name: crossing-hard-013
     dim: 2
     family: crossing
@@ -208,7 +208,7 @@ layouts:
       - {center: [24.489, 16.625], radius: 2.679, velocity: [-0.406, 0.914]}
       - {center: [12.046, 39.603], radius: 2.945, velocity: [0.406, -0.914]}
     oracle: {waypoints: [[38.389, 37.099], [9.532, 24.271]], planned_length: 31.5798, driven_length: 30.6466, optimal_time: 10.2155, step_limit: 62, oracle_steps: 48, min_clearance: 2.1995, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0288, average_visibility: 6.4783, dispersion: 3.1406, characteristic_dimension: 6.6874, tortuosity: 1.0, score: 0.4071}
+    metrics: {closest_obstacle: 2.0288, average_visibility: 6.4783, dispersion: 3.1406, characteristic_dimension: 6.6874, tortuosity: 1.0, trap_depth: 0.0, score: 0.3393}
   - name: crossing-hard-014
     dim: 2
     family: crossing
@@ -223,7 +223,7 @@ layouts:
       - {center: [24.99, 20.868], radius: 2.479, velocity: [-0.984, 0.179]}
       - {center: [2.53, 20.598], radius: 2.53, velocity: [0.984, -0.179]}
     oracle: {waypoints: [[18.966, 43.865], [12.689, 9.332]], planned_length: 35.0988, driven_length: 33.9128, optimal_time: 11.3043, step_limit: 68, oracle_steps: 49, min_clearance: 2.0806, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9463, average_visibility: 6.591, dispersion: 2.0563, characteristic_dimension: 9.008, tortuosity: 1.0, score: 0.3376}
+    metrics: {closest_obstacle: 1.9463, average_visibility: 6.591, dispersion: 2.0563, characteristic_dimension: 9.008, tortuosity: 1.0, trap_depth: 0.0, score: 0.2814}
   - name: crossing-hard-015
     dim: 2
     family: crossing
@@ -238,7 +238,7 @@ layouts:
       - {center: [22.256, 41.339], radius: 2.155, velocity: [0.846, -0.533]}
       - {center: [45.446, 31.242], radius: 2.92, velocity: [-0.846, 0.533]}
     oracle: {waypoints: [[22.009, 18.716], [38.551, 44.961]], planned_length: 31.0232, driven_length: 29.936, optimal_time: 9.9787, step_limit: 60, oracle_steps: 49, min_clearance: 2.101, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8911, average_visibility: 6.4829, dispersion: 2.6984, characteristic_dimension: 8.395, tortuosity: 1.0, score: 0.3699}
+    metrics: {closest_obstacle: 1.8911, average_visibility: 6.4829, dispersion: 2.6984, characteristic_dimension: 8.395, tortuosity: 1.0, trap_depth: 0.0, score: 0.3083}
   - name: crossing-hard-016
     dim: 2
     family: crossing
@@ -253,7 +253,7 @@ layouts:
       - {center: [13.439, 27.023], radius: 2.606, velocity: [0.949, 0.314]}
       - {center: [11.609, 28.992], radius: 2.686, velocity: [0.949, 0.314]}
     oracle: {waypoints: [[31.602, 11.437], [22.034, 40.362]], planned_length: 30.4664, driven_length: 28.6102, optimal_time: 9.5367, step_limit: 58, oracle_steps: 47, min_clearance: 2.0448, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8642, average_visibility: 6.4522, dispersion: 2.4715, characteristic_dimension: 7.0624, tortuosity: 1.0, score: 0.3903}
+    metrics: {closest_obstacle: 1.8642, average_visibility: 6.4522, dispersion: 2.4715, characteristic_dimension: 7.0624, tortuosity: 1.0, trap_depth: 0.0, score: 0.3253}
   - name: crossing-hard-017
     dim: 2
     family: crossing
@@ -268,7 +268,7 @@ layouts:
       - {center: [31.735, 43.666], radius: 2.045, velocity: [0.177, -0.984]}
       - {center: [39.207, 15.515], radius: 2.571, velocity: [-0.177, 0.984]}
     oracle: {waypoints: [[13.595, 26.648], [44.392, 32.173]], planned_length: 31.2887, driven_length: 29.6049, optimal_time: 9.8683, step_limit: 60, oracle_steps: 48, min_clearance: 2.2036, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.094, average_visibility: 6.4119, dispersion: 2.378, characteristic_dimension: 6.4873, tortuosity: 1.0, score: 0.3912}
+    metrics: {closest_obstacle: 2.094, average_visibility: 6.4119, dispersion: 2.378, characteristic_dimension: 6.4873, tortuosity: 1.0, trap_depth: 0.0, score: 0.326}
   - name: crossing-hard-018
     dim: 2
     family: crossing
@@ -283,7 +283,7 @@ layouts:
       - {center: [22.801, 13.406], radius: 2.802, velocity: [0.085, 0.996]}
       - {center: [17.874, 12.973], radius: 2.802, velocity: [0.085, 0.996]}
     oracle: {waypoints: [[42.851, 21.629], [11.895, 24.283]], planned_length: 31.0696, driven_length: 29.593, optimal_time: 9.8643, step_limit: 60, oracle_steps: 47, min_clearance: 2.1801, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0201, average_visibility: 6.5467, dispersion: 2.4603, characteristic_dimension: 7.6657, tortuosity: 1.0, score: 0.3707}
+    metrics: {closest_obstacle: 2.0201, average_visibility: 6.5467, dispersion: 2.4603, characteristic_dimension: 7.6657, tortuosity: 1.0, trap_depth: 0.0, score: 0.3089}
   - name: crossing-hard-019
     dim: 2
     family: crossing
@@ -298,7 +298,7 @@ layouts:
       - {center: [36.808, 28.081], radius: 2.104, velocity: [-0.995, -0.102]}
       - {center: [9.978, 30.582], radius: 2.666, velocity: [0.995, 0.102]}
     oracle: {waypoints: [[29.954, 5.839], [26.423, 40.123]], planned_length: 34.4654, driven_length: 33.1251, optimal_time: 11.0417, step_limit: 67, oracle_steps: 52, min_clearance: 2.1181, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9539, average_visibility: 6.5639, dispersion: 2.2446, characteristic_dimension: 8.9683, tortuosity: 1.0, score: 0.3436}
+    metrics: {closest_obstacle: 1.9539, average_visibility: 6.5639, dispersion: 2.2446, characteristic_dimension: 8.9683, tortuosity: 1.0, trap_depth: 0.0, score: 0.2863}
   - name: crossing-hard-020
     dim: 2
     family: crossing
@@ -313,7 +313,7 @@ layouts:
       - {center: [31.745, 9.229], radius: 2.919, velocity: [-0.415, 0.91]}
       - {center: [36.47, 6.408], radius: 2.027, velocity: [-0.415, 0.91]}
     oracle: {waypoints: [[5.703, 8.847], [37.752, 23.48]], planned_length: 35.2316, driven_length: 33.8862, optimal_time: 11.2954, step_limit: 68, oracle_steps: 47, min_clearance: 2.1349, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9495, average_visibility: 6.4163, dispersion: 1.7887, characteristic_dimension: 8.9558, tortuosity: 1.0, score: 0.3368}
+    metrics: {closest_obstacle: 1.9495, average_visibility: 6.4163, dispersion: 1.7887, characteristic_dimension: 8.9558, tortuosity: 1.0, trap_depth: 0.0, score: 0.2806}
   - name: crossing-hard-021
     dim: 2
     family: crossing
@@ -328,7 +328,7 @@ layouts:
       - {center: [42.949, 22.041], radius: 2.051, velocity: [-0.822, -0.569]}
       - {center: [47.748, 20.509], radius: 2.252, velocity: [-0.822, -0.569]}
     oracle: {waypoints: [[22.192, 32.143], [40.426, 5.801]], planned_length: 32.0372, driven_length: 30.5119, optimal_time: 10.1706, step_limit: 62, oracle_steps: 45, min_clearance: 2.1337, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9997, average_visibility: 6.4091, dispersion: 3.1692, characteristic_dimension: 6.397, tortuosity: 1.0, score: 0.4162}
+    metrics: {closest_obstacle: 1.9997, average_visibility: 6.4091, dispersion: 3.1692, characteristic_dimension: 6.397, tortuosity: 1.0, trap_depth: 0.0, score: 0.3468}
   - name: crossing-hard-022
     dim: 2
     family: crossing
@@ -343,7 +343,7 @@ layouts:
       - {center: [18.071, 12.165], radius: 2.721, velocity: [0.633, 0.774]}
       - {center: [22.161, 9.47], radius: 2.895, velocity: [0.633, 0.774]}
     oracle: {waypoints: [[9.168, 35.735], [36.219, 13.64]], planned_length: 34.9277, driven_length: 33.8268, optimal_time: 11.2756, step_limit: 68, oracle_steps: 52, min_clearance: 2.1646, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9957, average_visibility: 6.7202, dispersion: 1.4752, characteristic_dimension: 9.0216, tortuosity: 1.0, score: 0.3174}
+    metrics: {closest_obstacle: 1.9957, average_visibility: 6.7202, dispersion: 1.4752, characteristic_dimension: 9.0216, tortuosity: 1.0, trap_depth: 0.0, score: 0.2645}
   - name: crossing-hard-023
     dim: 2
     family: crossing
@@ -358,7 +358,7 @@ layouts:
       - {center: [18.919, 10.614], radius: 2.24, velocity: [0.648, 0.762]}
       - {center: [35.926, 24.776], radius: 2.137, velocity: [-0.648, -0.762]}
     oracle: {waypoints: [[9.531, 29.815], [33.409, 9.522]], planned_length: 31.3363, driven_length: 29.8115, optimal_time: 9.9372, step_limit: 60, oracle_steps: 45, min_clearance: 2.0888, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.904, average_visibility: 6.525, dispersion: 2.9134, characteristic_dimension: 6.8535, tortuosity: 1.0, score: 0.4017}
+    metrics: {closest_obstacle: 1.904, average_visibility: 6.525, dispersion: 2.9134, characteristic_dimension: 6.8535, tortuosity: 1.0, trap_depth: 0.0, score: 0.3347}
   - name: crossing-hard-024
     dim: 2
     family: crossing
@@ -373,7 +373,7 @@ layouts:
       - {center: [20.037, 40.803], radius: 2.931, velocity: [0.624, -0.781]}
       - {center: [37.315, 25.373], radius: 2.884, velocity: [-0.624, 0.781]}
     oracle: {waypoints: [[9.358, 21.077], [33.807, 40.613]], planned_length: 31.2955, driven_length: 29.8594, optimal_time: 9.9531, step_limit: 60, oracle_steps: 45, min_clearance: 2.2008, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0362, average_visibility: 6.3778, dispersion: 3.3701, characteristic_dimension: 6.29, tortuosity: 1.0, score: 0.4227}
+    metrics: {closest_obstacle: 2.0362, average_visibility: 6.3778, dispersion: 3.3701, characteristic_dimension: 6.29, tortuosity: 1.0, trap_depth: 0.0, score: 0.3523}
   - name: crossing-hard-025
     dim: 2
     family: crossing
@@ -388,7 +388,7 @@ layouts:
       - {center: [36.917, 26.656], radius: 2.479, velocity: [-0.798, -0.603]}
       - {center: [41.316, 25.93], radius: 2.609, velocity: [-0.798, -0.603]}
     oracle: {waypoints: [[13.431, 35.651], [32.619, 10.248]], planned_length: 31.8354, driven_length: 30.2027, optimal_time: 10.0676, step_limit: 61, oracle_steps: 49, min_clearance: 2.0749, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9359, average_visibility: 6.3713, dispersion: 2.3411, characteristic_dimension: 8.7657, tortuosity: 1.0, score: 0.3558}
+    metrics: {closest_obstacle: 1.9359, average_visibility: 6.3713, dispersion: 2.3411, characteristic_dimension: 8.7657, tortuosity: 1.0, trap_depth: 0.0, score: 0.2965}
   - name: crossing-hard-026
     dim: 2
     family: crossing
@@ -403,7 +403,7 @@ layouts:
       - {center: [38.568, 13.118], radius: 2.386, velocity: [-0.472, 0.882]}
       - {center: [28.201, 38.117], radius: 2.631, velocity: [0.472, -0.882]}
     oracle: {waypoints: [[14.188, 14.04], [41.99, 28.913]], planned_length: 31.5303, driven_length: 30.5146, optimal_time: 10.1715, step_limit: 62, oracle_steps: 47, min_clearance: 2.1738, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9942, average_visibility: 6.4562, dispersion: 2.7656, characteristic_dimension: 6.7245, tortuosity: 1.0, score: 0.399}
+    metrics: {closest_obstacle: 1.9942, average_visibility: 6.4562, dispersion: 2.7656, characteristic_dimension: 6.7245, tortuosity: 1.0, trap_depth: 0.0, score: 0.3325}
   - name: crossing-hard-027
     dim: 2
     family: crossing
@@ -418,7 +418,7 @@ layouts:
       - {center: [14.537, 32.108], radius: 2.483, velocity: [0.241, -0.97]}
       - {center: [11.997, 33.62], radius: 2.855, velocity: [0.241, -0.97]}
     oracle: {waypoints: [[40.316, 27.532], [5.868, 18.961]], planned_length: 35.4983, driven_length: 34.2106, optimal_time: 11.4035, step_limit: 69, oracle_steps: 46, min_clearance: 2.0975, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9249, average_visibility: 6.5169, dispersion: 2.2098, characteristic_dimension: 7.0468, tortuosity: 1.0, score: 0.38}
+    metrics: {closest_obstacle: 1.9249, average_visibility: 6.5169, dispersion: 2.2098, characteristic_dimension: 7.0468, tortuosity: 1.0, trap_depth: 0.0, score: 0.3167}
   - name: crossing-hard-028
     dim: 2
     family: crossing
@@ -433,7 +433,7 @@ layouts:
       - {center: [11.737, 17.394], radius: 2.535, velocity: [0.946, 0.323]}
       - {center: [37.418, 24.217], radius: 2.72, velocity: [-0.946, -0.323]}
     oracle: {waypoints: [[18.671, 43.101], [29.231, 12.152]], planned_length: 32.701, driven_length: 31.4286, optimal_time: 10.4762, step_limit: 63, oracle_steps: 50, min_clearance: 2.0522, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8968, average_visibility: 6.4195, dispersion: 2.3485, characteristic_dimension: 6.1766, tortuosity: 1.0, score: 0.4031}
+    metrics: {closest_obstacle: 1.8968, average_visibility: 6.4195, dispersion: 2.3485, characteristic_dimension: 6.1766, tortuosity: 1.0, trap_depth: 0.0, score: 0.3359}
   - name: crossing-hard-029
     dim: 2
     family: crossing
@@ -448,7 +448,7 @@ layouts:
       - {center: [4.946, 25.946], radius: 2.49, velocity: [0.983, 0.185]}
       - {center: [2.603, 29.076], radius: 2.603, velocity: [0.983, 0.185]}
     oracle: {waypoints: [[19.962, 7.519], [13.907, 39.643]], planned_length: 32.6897, driven_length: 31.1064, optimal_time: 10.3688, step_limit: 63, oracle_steps: 46, min_clearance: 2.1088, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9402, average_visibility: 6.5632, dispersion: 1.7424, characteristic_dimension: 8.9514, tortuosity: 1.0, score: 0.3318}
+    metrics: {closest_obstacle: 1.9402, average_visibility: 6.5632, dispersion: 1.7424, characteristic_dimension: 8.9514, tortuosity: 1.0, trap_depth: 0.0, score: 0.2765}
   - name: crossing-hard-030
     dim: 2
     family: crossing
@@ -463,7 +463,7 @@ layouts:
       - {center: [8.267, 37.399], radius: 2.473, velocity: [0.494, -0.87]}
       - {center: [3.546, 38.123], radius: 2.568, velocity: [0.494, -0.87]}
     oracle: {waypoints: [[33.645, 36.289], [5.354, 20.221]], planned_length: 32.5355, driven_length: 30.6403, optimal_time: 10.2134, step_limit: 62, oracle_steps: 49, min_clearance: 2.2261, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1398, average_visibility: 6.4702, dispersion: 2.4848, characteristic_dimension: 8.7967, tortuosity: 1.0, score: 0.3486}
+    metrics: {closest_obstacle: 2.1398, average_visibility: 6.4702, dispersion: 2.4848, characteristic_dimension: 8.7967, tortuosity: 1.0, trap_depth: 0.0, score: 0.2905}
   - name: crossing-hard-031
     dim: 2
     family: crossing
@@ -478,7 +478,7 @@ layouts:
       - {center: [31.793, 5.492], radius: 2.54, velocity: [-0.284, 0.959]}
       - {center: [28.614, 25.005], radius: 2.776, velocity: [0.284, -0.959]}
     oracle: {waypoints: [[8.899, 8.463], [40.034, 17.684]], planned_length: 32.4718, driven_length: 31.0543, optimal_time: 10.3514, step_limit: 63, oracle_steps: 49, min_clearance: 2.0842, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9458, average_visibility: 6.6463, dispersion: 1.8321, characteristic_dimension: 8.0369, tortuosity: 1.0, score: 0.3481}
+    metrics: {closest_obstacle: 1.9458, average_visibility: 6.6463, dispersion: 1.8321, characteristic_dimension: 8.0369, tortuosity: 1.0, trap_depth: 0.0, score: 0.2901}
   - name: crossing-hard-032
     dim: 2
     family: crossing
@@ -493,7 +493,7 @@ layouts:
       - {center: [32.896, 23.511], radius: 2.178, velocity: [-0.59, 0.808]}
       - {center: [19.479, 46.074], radius: 2.3, velocity: [0.59, -0.808]}
     oracle: {waypoints: [[5.847, 19.766], [34.444, 40.652]], planned_length: 35.4121, driven_length: 33.5717, optimal_time: 11.1906, step_limit: 68, oracle_steps: 45, min_clearance: 2.1617, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9757, average_visibility: 6.4088, dispersion: 3.1748, characteristic_dimension: 5.8231, tortuosity: 1.0, score: 0.4276}
+    metrics: {closest_obstacle: 1.9757, average_visibility: 6.4088, dispersion: 3.1748, characteristic_dimension: 5.8231, tortuosity: 1.0, trap_depth: 0.0, score: 0.3564}
   - name: crossing-hard-033
     dim: 2
     family: crossing
@@ -508,7 +508,7 @@ layouts:
       - {center: [23.586, 36.309], radius: 2.54, velocity: [0.89, -0.457]}
       - {center: [45.924, 27.918], radius: 2.198, velocity: [-0.89, 0.457]}
     oracle: {waypoints: [[24.136, 11.965], [39.219, 41.354]], planned_length: 33.0335, driven_length: 31.6624, optimal_time: 10.5541, step_limit: 64, oracle_steps: 44, min_clearance: 2.2051, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0828, average_visibility: 6.3836, dispersion: 2.5522, characteristic_dimension: 6.3376, tortuosity: 1.0, score: 0.3995}
+    metrics: {closest_obstacle: 2.0828, average_visibility: 6.3836, dispersion: 2.5522, characteristic_dimension: 6.3376, tortuosity: 1.0, trap_depth: 0.0, score: 0.3329}
   - name: crossing-hard-034
     dim: 2
     family: crossing
@@ -523,7 +523,7 @@ layouts:
       - {center: [26.232, 25.347], radius: 2.571, velocity: [-0.318, -0.948]}
       - {center: [25.138, 28.209], radius: 2.357, velocity: [-0.318, -0.948]}
     oracle: {waypoints: [[41.606, 8.102], [13.003, 17.685]], planned_length: 30.1656, driven_length: 29.2048, optimal_time: 9.7349, step_limit: 59, oracle_steps: 45, min_clearance: 2.1551, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0173, average_visibility: 6.4699, dispersion: 2.4426, characteristic_dimension: 7.2808, tortuosity: 1.0, score: 0.3796}
+    metrics: {closest_obstacle: 2.0173, average_visibility: 6.4699, dispersion: 2.4426, characteristic_dimension: 7.2808, tortuosity: 1.0, trap_depth: 0.0, score: 0.3163}
   - name: crossing-hard-035
     dim: 2
     family: crossing
@@ -538,7 +538,7 @@ layouts:
       - {center: [21.197, 28.045], radius: 2.037, velocity: [0.61, -0.792]}
       - {center: [37.767, 9.106], radius: 2.358, velocity: [-0.61, 0.792]}
     oracle: {waypoints: [[10.633, 6.372], [35.815, 25.764]], planned_length: 31.7834, driven_length: 29.8147, optimal_time: 9.9382, step_limit: 60, oracle_steps: 49, min_clearance: 2.0904, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9595, average_visibility: 6.414, dispersion: 1.8295, characteristic_dimension: 8.9836, tortuosity: 1.0, score: 0.337}
+    metrics: {closest_obstacle: 1.9595, average_visibility: 6.414, dispersion: 1.8295, characteristic_dimension: 8.9836, tortuosity: 1.0, trap_depth: 0.0, score: 0.2808}
   - name: crossing-hard-036
     dim: 2
     family: crossing
@@ -553,7 +553,7 @@ layouts:
       - {center: [37.379, 29.836], radius: 2.115, velocity: [-0.529, -0.848]}
       - {center: [42.866, 31.644], radius: 2.233, velocity: [-0.529, -0.848]}
     oracle: {waypoints: [[13.326, 32.961], [43.052, 14.413]], planned_length: 35.038, driven_length: 33.1527, optimal_time: 11.0509, step_limit: 67, oracle_steps: 50, min_clearance: 2.1382, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0331, average_visibility: 6.5805, dispersion: 2.4648, characteristic_dimension: 8.3871, tortuosity: 1.0, score: 0.3563}
+    metrics: {closest_obstacle: 2.0331, average_visibility: 6.5805, dispersion: 2.4648, characteristic_dimension: 8.3871, tortuosity: 1.0, trap_depth: 0.0, score: 0.2969}
   - name: crossing-hard-037
     dim: 2
     family: crossing
@@ -568,7 +568,7 @@ layouts:
       - {center: [27.323, 18.291], radius: 2.478, velocity: [1.0, 0.027]}
       - {center: [47.038, 15.481], radius: 2.962, velocity: [-1.0, -0.027]}
     oracle: {waypoints: [[36.83, 39.303], [37.704, 6.725]], planned_length: 32.5897, driven_length: 31.4092, optimal_time: 10.4697, step_limit: 63, oracle_steps: 44, min_clearance: 2.0979, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9199, average_visibility: 6.5447, dispersion: 3.3636, characteristic_dimension: 7.7202, tortuosity: 1.0, score: 0.396}
+    metrics: {closest_obstacle: 1.9199, average_visibility: 6.5447, dispersion: 3.3636, characteristic_dimension: 7.7202, tortuosity: 1.0, trap_depth: 0.0, score: 0.33}
   - name: crossing-hard-038
     dim: 2
     family: crossing
@@ -583,7 +583,7 @@ layouts:
       - {center: [38.191, 24.421], radius: 2.571, velocity: [-0.612, 0.791]}
       - {center: [25.01, 45.791], radius: 2.482, velocity: [0.612, -0.791]}
     oracle: {waypoints: [[15.247, 20.7], [40.323, 40.115]], planned_length: 31.7135, driven_length: 30.1624, optimal_time: 10.0541, step_limit: 61, oracle_steps: 45, min_clearance: 2.0865, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9555, average_visibility: 6.3207, dispersion: 3.2188, characteristic_dimension: 5.8748, tortuosity: 1.0, score: 0.431}
+    metrics: {closest_obstacle: 1.9555, average_visibility: 6.3207, dispersion: 3.2188, characteristic_dimension: 5.8748, tortuosity: 1.0, trap_depth: 0.0, score: 0.3592}
   - name: crossing-hard-039
     dim: 2
     family: crossing
@@ -598,7 +598,7 @@ layouts:
       - {center: [10.34, 31.294], radius: 2.761, velocity: [0.975, -0.22]}
       - {center: [9.722, 35.434], radius: 2.685, velocity: [0.975, -0.22]}
     oracle: {waypoints: [[17.122, 7.581], [24.381, 39.714]], planned_length: 32.9427, driven_length: 31.9601, optimal_time: 10.6534, step_limit: 64, oracle_steps: 48, min_clearance: 2.1028, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9124, average_visibility: 6.5088, dispersion: 2.0, characteristic_dimension: 6.4654, tortuosity: 1.0, score: 0.386}
+    metrics: {closest_obstacle: 1.9124, average_visibility: 6.5088, dispersion: 2.0, characteristic_dimension: 6.4654, tortuosity: 1.0, trap_depth: 0.0, score: 0.3217}
   - name: crossing-hard-040
     dim: 2
     family: crossing
@@ -613,7 +613,7 @@ layouts:
       - {center: [24.084, 36.477], radius: 2.51, velocity: [-0.889, -0.459]}
       - {center: [24.839, 42.194], radius: 2.099, velocity: [-0.889, -0.459]}
     oracle: {waypoints: [[25.537, 14.2], [10.272, 43.779]], planned_length: 33.2857, driven_length: 32.0026, optimal_time: 10.6675, step_limit: 65, oracle_steps: 51, min_clearance: 2.0589, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9998, average_visibility: 6.6495, dispersion: 1.3926, characteristic_dimension: 9.0119, tortuosity: 1.0, score: 0.3173}
+    metrics: {closest_obstacle: 1.9998, average_visibility: 6.6495, dispersion: 1.3926, characteristic_dimension: 9.0119, tortuosity: 1.0, trap_depth: 0.0, score: 0.2645}
   - name: crossing-hard-041
     dim: 2
     family: crossing
@@ -628,7 +628,7 @@ layouts:
       - {center: [22.793, 39.54], radius: 2.172, velocity: [-0.635, -0.772]}
       - {center: [5.388, 23.799], radius: 2.489, velocity: [0.635, 0.772]}
     oracle: {waypoints: [[33.394, 19.364], [9.362, 39.139]], planned_length: 31.1221, driven_length: 30.0864, optimal_time: 10.0288, step_limit: 61, oracle_steps: 46, min_clearance: 2.2062, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0085, average_visibility: 6.5775, dispersion: 2.4127, characteristic_dimension: 9.0193, tortuosity: 1.0, score: 0.3445}
+    metrics: {closest_obstacle: 2.0085, average_visibility: 6.5775, dispersion: 2.4127, characteristic_dimension: 9.0193, tortuosity: 1.0, trap_depth: 0.0, score: 0.287}
   - name: crossing-hard-042
     dim: 2
     family: crossing
@@ -643,7 +643,7 @@ layouts:
       - {center: [12.528, 45.892], radius: 2.206, velocity: [0.776, -0.631]}
       - {center: [15.453, 47.232], radius: 2.768, velocity: [0.776, -0.631]}
     oracle: {waypoints: [[10.176, 18.39], [31.429, 44.499]], planned_length: 33.6656, driven_length: 32.1699, optimal_time: 10.7233, step_limit: 65, oracle_steps: 50, min_clearance: 2.1079, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9919, average_visibility: 6.5093, dispersion: 2.2206, characteristic_dimension: 8.9956, tortuosity: 1.0, score: 0.3426}
+    metrics: {closest_obstacle: 1.9919, average_visibility: 6.5093, dispersion: 2.2206, characteristic_dimension: 8.9956, tortuosity: 1.0, trap_depth: 0.0, score: 0.2855}
   - name: crossing-hard-043
     dim: 2
     family: crossing
@@ -658,7 +658,7 @@ layouts:
       - {center: [27.868, 14.273], radius: 2.532, velocity: [0.055, 0.999]}
       - {center: [30.951, 8.118], radius: 2.435, velocity: [0.055, 0.999]}
     oracle: {waypoints: [[7.845, 24.754], [40.405, 22.974]], planned_length: 32.6086, driven_length: 30.9112, optimal_time: 10.3037, step_limit: 62, oracle_steps: 48, min_clearance: 2.1108, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0166, average_visibility: 6.4491, dispersion: 2.1061, characteristic_dimension: 9.0178, tortuosity: 1.0, score: 0.3402}
+    metrics: {closest_obstacle: 2.0166, average_visibility: 6.4491, dispersion: 2.1061, characteristic_dimension: 9.0178, tortuosity: 1.0, trap_depth: 0.0, score: 0.2835}
   - name: crossing-hard-044
     dim: 2
     family: crossing
@@ -673,7 +673,7 @@ layouts:
       - {center: [23.218, 33.563], radius: 2.478, velocity: [0.997, -0.074]}
       - {center: [47.334, 34.461], radius: 2.666, velocity: [-0.997, 0.074]}
     oracle: {waypoints: [[34.103, 10.974], [36.519, 43.426]], planned_length: 32.5418, driven_length: 31.4027, optimal_time: 10.4676, step_limit: 63, oracle_steps: 45, min_clearance: 2.0757, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8959, average_visibility: 6.3491, dispersion: 2.7273, characteristic_dimension: 6.6499, tortuosity: 1.0, score: 0.406}
+    metrics: {closest_obstacle: 1.8959, average_visibility: 6.3491, dispersion: 2.7273, characteristic_dimension: 6.6499, tortuosity: 1.0, trap_depth: 0.0, score: 0.3383}
   - name: crossing-hard-045
     dim: 2
     family: crossing
@@ -688,7 +688,7 @@ layouts:
       - {center: [41.869, 15.467], radius: 2.11, velocity: [-0.941, 0.34]}
       - {center: [41.047, 14.182], radius: 2.229, velocity: [-0.941, 0.34]}
     oracle: {waypoints: [[38.458, 40.358], [27.344, 9.579]], planned_length: 32.7241, driven_length: 31.3875, optimal_time: 10.4625, step_limit: 63, oracle_steps: 47, min_clearance: 2.1817, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0315, average_visibility: 6.5508, dispersion: 2.7273, characteristic_dimension: 7.3617, tortuosity: 1.0, score: 0.3824}
+    metrics: {closest_obstacle: 2.0315, average_visibility: 6.5508, dispersion: 2.7273, characteristic_dimension: 7.3617, tortuosity: 1.0, trap_depth: 0.0, score: 0.3187}
   - name: crossing-hard-046
     dim: 2
     family: crossing
@@ -703,7 +703,7 @@ layouts:
       - {center: [39.061, 20.456], radius: 2.362, velocity: [-0.991, 0.131]}
       - {center: [41.64, 14.954], radius: 2.946, velocity: [-0.991, 0.131]}
     oracle: {waypoints: [[29.02, 42.274], [24.69, 9.576]], planned_length: 32.9835, driven_length: 31.8504, optimal_time: 10.6168, step_limit: 64, oracle_steps: 50, min_clearance: 2.0585, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8873, average_visibility: 6.3619, dispersion: 2.8571, characteristic_dimension: 8.843, tortuosity: 1.0, score: 0.3693}
+    metrics: {closest_obstacle: 1.8873, average_visibility: 6.3619, dispersion: 2.8571, characteristic_dimension: 8.843, tortuosity: 1.0, trap_depth: 0.0, score: 0.3078}
   - name: crossing-hard-047
     dim: 2
     family: crossing
@@ -718,7 +718,7 @@ layouts:
       - {center: [22.979, 37.553], radius: 2.044, velocity: [-0.454, -0.891]}
       - {center: [21.762, 41.024], radius: 2.54, velocity: [-0.454, -0.891]}
     oracle: {waypoints: [[37.233, 16.427], [7.091, 31.795]], planned_length: 33.8336, driven_length: 31.9041, optimal_time: 10.6347, step_limit: 64, oracle_steps: 49, min_clearance: 2.1329, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9479, average_visibility: 6.5324, dispersion: 2.365, characteristic_dimension: 8.9686, tortuosity: 1.0, score: 0.3477}
+    metrics: {closest_obstacle: 1.9479, average_visibility: 6.5324, dispersion: 2.365, characteristic_dimension: 8.9686, tortuosity: 1.0, trap_depth: 0.0, score: 0.2897}
   - name: crossing-hard-048
     dim: 2
     family: crossing
@@ -733,7 +733,7 @@ layouts:
       - {center: [34.02, 42.213], radius: 2.206, velocity: [-0.364, -0.932]}
       - {center: [27.726, 16.63], radius: 2.096, velocity: [0.364, 0.932]}
     oracle: {waypoints: [[8.969, 39.502], [41.425, 26.835]], planned_length: 34.8403, driven_length: 33.1099, optimal_time: 11.0366, step_limit: 67, oracle_steps: 50, min_clearance: 2.1241, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9713, average_visibility: 6.667, dispersion: 2.2979, characteristic_dimension: 8.9942, tortuosity: 1.0, score: 0.3408}
+    metrics: {closest_obstacle: 1.9713, average_visibility: 6.667, dispersion: 2.2979, characteristic_dimension: 8.9942, tortuosity: 1.0, trap_depth: 0.0, score: 0.284}
   - name: crossing-hard-049
     dim: 2
     family: crossing
@@ -748,4 +748,4 @@ layouts:
       - {center: [17.545, 16.601], radius: 2.988, velocity: [0.609, 0.793]}
       - {center: [16.441, 18.795], radius: 2.041, velocity: [0.609, 0.793]}
     oracle: {waypoints: [[41.533, 14.489], [17.039, 33.277]], planned_length: 30.8698, driven_length: 28.9964, optimal_time: 9.6655, step_limit: 58, oracle_steps: 46, min_clearance: 2.1388, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9596, average_visibility: 6.3469, dispersion: 2.496, characteristic_dimension: 5.4926, tortuosity: 1.0, score: 0.419}
+    metrics: {closest_obstacle: 1.9596, average_visibility: 6.3469, dispersion: 2.496, characteristic_dimension: 5.4926, tortuosity: 1.0, trap_depth: 0.0, score: 0.3492}

@@ -13,7 +13,7 @@ layouts:
       - {center: [16.146, 29.015, 29.497], radius: 2.219, velocity: [0.778, -0.02, -0.628]}
       - {center: [11.191, 31.623, 28.407], radius: 2.89, velocity: [0.905, 0.016, -0.424]}
     oracle: {waypoints: [[26.182, 9.882, 24.994], [23.809, 40.417, 21.086]], planned_length: 30.8754, driven_length: 29.3302, optimal_time: 9.7767, step_limit: 59, oracle_steps: 48, min_clearance: 2.126, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9594, average_visibility: 6.8036, dispersion: 1.1627, characteristic_dimension: 9.0995, tortuosity: 1.0, score: 0.3071}
+    metrics: {closest_obstacle: 1.9594, average_visibility: 6.8036, dispersion: 1.1627, characteristic_dimension: 9.0995, tortuosity: 1.0, trap_depth: 0.0, score: 0.2559}
   - name: crossing3d-hard-001
     dim: 3
     family: crossing3d
@@ -28,7 +28,7 @@ layouts:
       - {center: [31.135, 40.691, 41.959], radius: 2.365, velocity: [-0.092, -0.561, -0.823]}
       - {center: [35.527, 27.219, 47.384], radius: 2.616, velocity: [-0.014, 0.554, -0.832]}
     oracle: {waypoints: [[11.187, 37.659, 36.751], [42.362, 35.46, 34.768]], planned_length: 31.3153, driven_length: 29.5075, optimal_time: 9.8358, step_limit: 60, oracle_steps: 46, min_clearance: 2.1014, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8802, average_visibility: 6.7737, dispersion: 1.3071, characteristic_dimension: 7.9765, tortuosity: 1.0, score: 0.3348}
+    metrics: {closest_obstacle: 1.8802, average_visibility: 6.7737, dispersion: 1.3071, characteristic_dimension: 7.9765, tortuosity: 1.0, trap_depth: 0.0, score: 0.279}
   - name: crossing3d-hard-002
     dim: 3
     family: crossing3d
@@ -43,7 +43,7 @@ layouts:
       - {center: [27.336, 24.899, 43.115], radius: 2.72, velocity: [-0.133, -0.038, -0.99]}
       - {center: [36.344, 31.494, 37.003], radius: 2.849, velocity: [-0.652, -0.668, -0.359]}
     oracle: {waypoints: [[10.745, 38.499, 33.986], [33.614, 17.381, 31.722]], planned_length: 31.2104, driven_length: 29.838, optimal_time: 9.946, step_limit: 60, oracle_steps: 47, min_clearance: 2.1816, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.076, average_visibility: 6.8314, dispersion: 1.1799, characteristic_dimension: 9.0878, tortuosity: 1.0, score: 0.3027}
+    metrics: {closest_obstacle: 2.076, average_visibility: 6.8314, dispersion: 1.1799, characteristic_dimension: 9.0878, tortuosity: 1.0, trap_depth: 0.0, score: 0.2522}
   - name: crossing3d-hard-003
     dim: 3
     family: crossing3d
@@ -58,7 +58,7 @@ layouts:
       - {center: [21.649, 2.72, 27.232], radius: 2.72, velocity: [-0.07, 0.977, 0.202]}
       - {center: [16.816, 2.396, 25.184], radius: 2.396, velocity: [-0.084, 0.957, 0.278]}
     oracle: {waypoints: [[41.839, 11.381, 33.651], [8.927, 10.354, 27.265]], planned_length: 33.5415, driven_length: 31.9062, optimal_time: 10.6354, step_limit: 64, oracle_steps: 46, min_clearance: 2.2189, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0043, average_visibility: 6.8488, dispersion: 1.0833, characteristic_dimension: 9.0394, tortuosity: 1.0, score: 0.3033}
+    metrics: {closest_obstacle: 2.0043, average_visibility: 6.8488, dispersion: 1.0833, characteristic_dimension: 9.0394, tortuosity: 1.0, trap_depth: 0.0, score: 0.2527}
   - name: crossing3d-hard-004
     dim: 3
     family: crossing3d
@@ -73,7 +73,7 @@ layouts:
       - {center: [28.338, 18.367, 10.287], radius: 2.424, velocity: [-0.362, -0.033, 0.932]}
       - {center: [21.264, 17.184, 36.385], radius: 2.234, velocity: [0.203, -0.034, -0.979]}
     oracle: {waypoints: [[15.724, 38.55, 19.925], [27.386, 8.316, 23.393]], planned_length: 32.5902, driven_length: 31.1421, optimal_time: 10.3807, step_limit: 63, oracle_steps: 49, min_clearance: 2.1163, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9759, average_visibility: 6.8266, dispersion: 1.2121, characteristic_dimension: 8.0511, tortuosity: 1.0, score: 0.3261}
+    metrics: {closest_obstacle: 1.9759, average_visibility: 6.8266, dispersion: 1.2121, characteristic_dimension: 8.0511, tortuosity: 1.0, trap_depth: 0.0, score: 0.2718}
   - name: crossing3d-hard-005
     dim: 3
     family: crossing3d
@@ -88,7 +88,7 @@ layouts:
       - {center: [23.712, 36.494, 26.937], radius: 2.755, velocity: [-0.521, -0.595, 0.612]}
       - {center: [10.656, 18.729, 25.205], radius: 2.116, velocity: [0.299, 0.829, 0.473]}
     oracle: {waypoints: [[36.259, 20.232, 39.334], [8.191, 35.53, 30.291]], planned_length: 33.2207, driven_length: 32.1509, optimal_time: 10.717, step_limit: 65, oracle_steps: 48, min_clearance: 2.0375, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8866, average_visibility: 6.817, dispersion: 1.0846, characteristic_dimension: 8.9608, tortuosity: 1.0, score: 0.3099}
+    metrics: {closest_obstacle: 1.8866, average_visibility: 6.817, dispersion: 1.0846, characteristic_dimension: 8.9608, tortuosity: 1.0, trap_depth: 0.0, score: 0.2583}
   - name: crossing3d-hard-006
     dim: 3
     family: crossing3d
@@ -103,7 +103,7 @@ layouts:
       - {center: [31.887, 12.074, 15.823], radius: 2.816, velocity: [-0.12, 0.816, 0.566]}
       - {center: [32.395, 8.401, 22.154], radius: 2.694, velocity: [0.047, 0.988, 0.146]}
     oracle: {waypoints: [[10.257, 24.798, 16.105], [40.706, 21.735, 26.959]], planned_length: 32.4705, driven_length: 31.202, optimal_time: 10.4007, step_limit: 63, oracle_steps: 49, min_clearance: 2.0419, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9146, average_visibility: 6.7285, dispersion: 1.4656, characteristic_dimension: 6.8651, tortuosity: 1.0, score: 0.359}
+    metrics: {closest_obstacle: 1.9146, average_visibility: 6.7285, dispersion: 1.4656, characteristic_dimension: 6.8651, tortuosity: 1.0, trap_depth: 0.0, score: 0.2992}
   - name: crossing3d-hard-007
     dim: 3
     family: crossing3d
@@ -118,7 +118,7 @@ layouts:
       - {center: [36.425, 25.956, 15.538], radius: 2.092, velocity: [-0.968, 0.213, -0.136]}
       - {center: [23.454, 31.297, 2.337], radius: 2.337, velocity: [0.036, -0.015, 0.999]}
     oracle: {waypoints: [[19.028, 8.264, 13.568], [25.714, 38.822, 13.794]], planned_length: 31.2817, driven_length: 29.4609, optimal_time: 9.8203, step_limit: 59, oracle_steps: 45, min_clearance: 2.0674, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.907, average_visibility: 6.7775, dispersion: 1.3543, characteristic_dimension: 9.0353, tortuosity: 1.0, score: 0.3157}
+    metrics: {closest_obstacle: 1.907, average_visibility: 6.7775, dispersion: 1.3543, characteristic_dimension: 9.0353, tortuosity: 1.0, trap_depth: 0.0, score: 0.2631}
   - name: crossing3d-hard-008
     dim: 3
     family: crossing3d
@@ -133,7 +133,7 @@ layouts:
       - {center: [33.304, 44.729, 8.617], radius: 2.549, velocity: [-0.115, -0.754, 0.646]}
       - {center: [34.443, 37.442, 32.568], radius: 2.286, velocity: [0.135, -0.184, -0.974]}
     oracle: {waypoints: [[10.838, 35.38, 14.109], [44.027, 34.444, 18.897]], planned_length: 33.5457, driven_length: 32.3417, optimal_time: 10.7806, step_limit: 65, oracle_steps: 48, min_clearance: 2.0758, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9187, average_visibility: 6.7623, dispersion: 1.6569, characteristic_dimension: 8.9784, tortuosity: 1.0, score: 0.3243}
+    metrics: {closest_obstacle: 1.9187, average_visibility: 6.7623, dispersion: 1.6569, characteristic_dimension: 8.9784, tortuosity: 1.0, trap_depth: 0.0, score: 0.2702}
   - name: crossing3d-hard-009
     dim: 3
     family: crossing3d
@@ -148,7 +148,7 @@ layouts:
       - {center: [17.977, 26.063, 15.981], radius: 2.305, velocity: [-0.126, -0.416, 0.9]}
       - {center: [11.386, 17.817, 15.119], radius: 2.346, velocity: [0.116, 0.22, 0.969]}
     oracle: {waypoints: [[36.617, 12.191, 28.572], [5.639, 23.869, 29.631]], planned_length: 33.123, driven_length: 31.496, optimal_time: 10.4987, step_limit: 63, oracle_steps: 49, min_clearance: 2.1329, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9252, average_visibility: 6.7941, dispersion: 1.2786, characteristic_dimension: 9.0713, tortuosity: 1.0, score: 0.312}
+    metrics: {closest_obstacle: 1.9252, average_visibility: 6.7941, dispersion: 1.2786, characteristic_dimension: 9.0713, tortuosity: 1.0, trap_depth: 0.0, score: 0.26}
   - name: crossing3d-hard-010
     dim: 3
     family: crossing3d
@@ -163,7 +163,7 @@ layouts:
       - {center: [34.121, 34.853, 9.245], radius: 2.905, velocity: [-0.696, -0.675, 0.244]}
       - {center: [13.303, 18.325, 20.053], radius: 2.896, velocity: [0.604, 0.669, -0.434]}
     oracle: {waypoints: [[39.329, 7.957, 6.085], [17.606, 33.799, 15.664]], planned_length: 35.0921, driven_length: 33.8837, optimal_time: 11.2946, step_limit: 68, oracle_steps: 49, min_clearance: 2.091, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9456, average_visibility: 6.7859, dispersion: 1.2629, characteristic_dimension: 6.8193, tortuosity: 1.0, score: 0.352}
+    metrics: {closest_obstacle: 1.9456, average_visibility: 6.7859, dispersion: 1.2629, characteristic_dimension: 6.8193, tortuosity: 1.0, trap_depth: 0.0, score: 0.2934}
   - name: crossing3d-hard-011
     dim: 3
     family: crossing3d
@@ -178,7 +178,7 @@ layouts:
       - {center: [15.815, 15.421, 29.899], radius: 2.761, velocity: [0.269, -0.265, -0.926]}
       - {center: [17.06, 5.994, 5.749], radius: 2.425, velocity: [-0.183, 0.519, 0.835]}
     oracle: {waypoints: [[37.386, 8.43, 25.428], [7.857, 14.642, 15.072]], planned_length: 31.9029, driven_length: 30.626, optimal_time: 10.2087, step_limit: 62, oracle_steps: 47, min_clearance: 1.9982, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8509, average_visibility: 6.8383, dispersion: 0.8786, characteristic_dimension: 9.1217, tortuosity: 1.0, score: 0.3025}
+    metrics: {closest_obstacle: 1.8509, average_visibility: 6.8383, dispersion: 0.8786, characteristic_dimension: 9.1217, tortuosity: 1.0, trap_depth: 0.0, score: 0.2521}
   - name: crossing3d-hard-012
     dim: 3
     family: crossing3d
@@ -193,7 +193,7 @@ layouts:
       - {center: [40.989, 31.059, 27.807], radius: 2.57, velocity: [-0.532, -0.839, -0.114]}
       - {center: [45.605, 34.19, 31.649], radius: 2.883, velocity: [-0.495, -0.815, -0.301]}
     oracle: {waypoints: [[17.819, 34.484, 24.521], [44.198, 17.302, 27.701]], planned_length: 31.6415, driven_length: 30.4867, optimal_time: 10.1622, step_limit: 61, oracle_steps: 49, min_clearance: 2.0465, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9042, average_visibility: 6.7727, dispersion: 1.2656, characteristic_dimension: 9.0148, tortuosity: 1.0, score: 0.3141}
+    metrics: {closest_obstacle: 1.9042, average_visibility: 6.7727, dispersion: 1.2656, characteristic_dimension: 9.0148, tortuosity: 1.0, trap_depth: 0.0, score: 0.2617}
   - name: crossing3d-hard-013
     dim: 3
     family: crossing3d
@@ -208,7 +208,7 @@ layouts:
       - {center: [21.851, 18.007, 13.993], radius: 2.586, velocity: [-0.007, -0.216, 0.976]}
       - {center: [15.032, 12.499, 13.121], radius: 2.337, velocity: [0.195, 0.442, 0.875]}
     oracle: {waypoints: [[41.312, 9.893, 21.516], [10.251, 19.716, 23.474]], planned_length: 32.636, driven_length: 31.1083, optimal_time: 10.3694, step_limit: 63, oracle_steps: 46, min_clearance: 2.1249, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9566, average_visibility: 6.898, dispersion: 0.8485, characteristic_dimension: 9.247, tortuosity: 1.0, score: 0.2939}
+    metrics: {closest_obstacle: 1.9566, average_visibility: 6.898, dispersion: 0.8485, characteristic_dimension: 9.247, tortuosity: 1.0, trap_depth: 0.0, score: 0.245}
   - name: crossing3d-hard-014
     dim: 3
     family: crossing3d
@@ -223,7 +223,7 @@ layouts:
       - {center: [15.841, 20.182, 29.823], radius: 2.848, velocity: [0.731, 0.266, 0.628]}
       - {center: [22.065, 10.302, 42.986], radius: 2.65, velocity: [0.469, 0.611, -0.638]}
     oracle: {waypoints: [[12.465, 39.474, 43.922], [31.856, 12.817, 32.658]], planned_length: 34.8351, driven_length: 33.0243, optimal_time: 11.0081, step_limit: 67, oracle_steps: 49, min_clearance: 2.1413, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8996, average_visibility: 6.8624, dispersion: 0.9504, characteristic_dimension: 9.1033, tortuosity: 1.0, score: 0.3022}
+    metrics: {closest_obstacle: 1.8996, average_visibility: 6.8624, dispersion: 0.9504, characteristic_dimension: 9.1033, tortuosity: 1.0, trap_depth: 0.0, score: 0.2518}
   - name: crossing3d-hard-015
     dim: 3
     family: crossing3d
@@ -238,7 +238,7 @@ layouts:
       - {center: [23.318, 34.748, 11.349], radius: 2.437, velocity: [0.612, 0.011, 0.791]}
       - {center: [39.382, 32.444, 12.1], radius: 2.844, velocity: [-0.58, 0.32, 0.749]}
     oracle: {waypoints: [[25.911, 13.715, 26.65], [34.191, 44.756, 19.825]], planned_length: 32.8433, driven_length: 31.2887, optimal_time: 10.4296, step_limit: 63, oracle_steps: 46, min_clearance: 2.0963, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.969, average_visibility: 6.7658, dispersion: 1.4837, characteristic_dimension: 9.2387, tortuosity: 1.0, score: 0.3133}
+    metrics: {closest_obstacle: 1.969, average_visibility: 6.7658, dispersion: 1.4837, characteristic_dimension: 9.2387, tortuosity: 1.0, trap_depth: 0.0, score: 0.2611}
   - name: crossing3d-hard-016
     dim: 3
     family: crossing3d
@@ -253,7 +253,7 @@ layouts:
       - {center: [22.975, 45.999, 43.036], radius: 2.561, velocity: [-0.055, -0.926, -0.373]}
       - {center: [20.236, 37.844, 26.993], radius: 2.084, velocity: [-0.182, 0.025, 0.983]}
     oracle: {waypoints: [[42.951, 34.762, 43.501], [9.601, 39.292, 37.206]], planned_length: 34.2399, driven_length: 32.8012, optimal_time: 10.9337, step_limit: 66, oracle_steps: 44, min_clearance: 2.0053, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9312, average_visibility: 6.7941, dispersion: 1.2077, characteristic_dimension: 8.9939, tortuosity: 1.0, score: 0.3114}
+    metrics: {closest_obstacle: 1.9312, average_visibility: 6.7941, dispersion: 1.2077, characteristic_dimension: 8.9939, tortuosity: 1.0, trap_depth: 0.0, score: 0.2595}
   - name: crossing3d-hard-017
     dim: 3
     family: crossing3d
@@ -268,7 +268,7 @@ layouts:
       - {center: [35.71, 22.345, 44.922], radius: 2.554, velocity: [-0.102, -0.206, -0.973]}
       - {center: [38.482, 28.159, 23.918], radius: 2.124, velocity: [-0.14, -0.714, 0.686]}
     oracle: {waypoints: [[15.092, 24.522, 33.682], [44.419, 17.281, 32.13]], planned_length: 30.2475, driven_length: 28.5312, optimal_time: 9.5104, step_limit: 58, oracle_steps: 44, min_clearance: 2.0134, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9162, average_visibility: 6.7848, dispersion: 1.3989, characteristic_dimension: 8.3547, tortuosity: 1.0, score: 0.3286}
+    metrics: {closest_obstacle: 1.9162, average_visibility: 6.7848, dispersion: 1.3989, characteristic_dimension: 8.3547, tortuosity: 1.0, trap_depth: 0.0, score: 0.2739}
   - name: crossing3d-hard-018
     dim: 3
     family: crossing3d
@@ -283,7 +283,7 @@ layouts:
       - {center: [44.32, 23.515, 29.857], radius: 2.413, velocity: [-0.62, 0.177, -0.764]}
       - {center: [24.686, 33.484, 6.886], radius: 2.894, velocity: [0.604, -0.182, 0.776]}
     oracle: {waypoints: [[37.228, 5.588, 12.72], [34.398, 38.123, 22.57]], planned_length: 34.111, driven_length: 32.451, optimal_time: 10.817, step_limit: 65, oracle_steps: 52, min_clearance: 2.1473, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0021, average_visibility: 6.8221, dispersion: 1.2512, characteristic_dimension: 7.7486, tortuosity: 1.0, score: 0.3318}
+    metrics: {closest_obstacle: 2.0021, average_visibility: 6.8221, dispersion: 1.2512, characteristic_dimension: 7.7486, tortuosity: 1.0, trap_depth: 0.0, score: 0.2765}
   - name: crossing3d-hard-019
     dim: 3
     family: crossing3d
@@ -298,7 +298,7 @@ layouts:
       - {center: [36.826, 17.204, 26.565], radius: 2.493, velocity: [-0.554, 0.573, -0.603]}
       - {center: [29.276, 29.325, 6.217], radius: 2.082, velocity: [0.351, -0.156, 0.923]}
     oracle: {waypoints: [[13.244, 13.338, 23.077], [39.878, 31.691, 16.037]], planned_length: 33.1023, driven_length: 31.9322, optimal_time: 10.6441, step_limit: 64, oracle_steps: 48, min_clearance: 2.0696, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9319, average_visibility: 6.8483, dispersion: 0.8209, characteristic_dimension: 8.9474, tortuosity: 1.0, score: 0.301}
+    metrics: {closest_obstacle: 1.9319, average_visibility: 6.8483, dispersion: 0.8209, characteristic_dimension: 8.9474, tortuosity: 1.0, trap_depth: 0.0, score: 0.2508}
   - name: crossing3d-hard-020
     dim: 3
     family: crossing3d
@@ -313,7 +313,7 @@ layouts:
       - {center: [18.598, 20.704, 23.111], radius: 2.62, velocity: [0.646, 0.561, -0.517]}
       - {center: [15.296, 22.164, 26.788], radius: 2.033, velocity: [0.595, 0.55, -0.586]}
     oracle: {waypoints: [[38.096, 8.54, 11.329], [20.289, 36.859, 19.832]], planned_length: 34.516, driven_length: 33.1656, optimal_time: 11.0552, step_limit: 67, oracle_steps: 46, min_clearance: 1.991, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8497, average_visibility: 6.8202, dispersion: 1.0667, characteristic_dimension: 8.8852, tortuosity: 1.0, score: 0.3121}
+    metrics: {closest_obstacle: 1.8497, average_visibility: 6.8202, dispersion: 1.0667, characteristic_dimension: 8.8852, tortuosity: 1.0, trap_depth: 0.0, score: 0.2601}
   - name: crossing3d-hard-021
     dim: 3
     family: crossing3d
@@ -328,7 +328,7 @@ layouts:
       - {center: [15.621, 16.035, 15.075], radius: 2.071, velocity: [0.443, 0.506, 0.74]}
       - {center: [23.653, 36.842, 17.838], radius: 2.787, velocity: [-0.394, -0.804, 0.445]}
     oracle: {waypoints: [[37.627, 12.324, 20.917], [11.099, 28.126, 26.005]], planned_length: 31.2942, driven_length: 29.5791, optimal_time: 9.8597, step_limit: 60, oracle_steps: 48, min_clearance: 2.1433, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0045, average_visibility: 6.8336, dispersion: 1.1496, characteristic_dimension: 9.0204, tortuosity: 1.0, score: 0.3057}
+    metrics: {closest_obstacle: 2.0045, average_visibility: 6.8336, dispersion: 1.1496, characteristic_dimension: 9.0204, tortuosity: 1.0, trap_depth: 0.0, score: 0.2547}
   - name: crossing3d-hard-022
     dim: 3
     family: crossing3d
@@ -343,7 +343,7 @@ layouts:
       - {center: [44.004, 27.692, 23.872], radius: 2.804, velocity: [-0.744, 0.615, 0.262]}
       - {center: [47.337, 27.426, 30.347], radius: 2.076, velocity: [-0.677, 0.724, -0.132]}
     oracle: {waypoints: [[21.48, 22.113, 21.274], [41.933, 42.935, 30.479]], planned_length: 30.6041, driven_length: 29.2985, optimal_time: 9.7662, step_limit: 59, oracle_steps: 47, min_clearance: 2.1574, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0487, average_visibility: 6.7656, dispersion: 1.2903, characteristic_dimension: 9.0909, tortuosity: 1.0, score: 0.3083}
+    metrics: {closest_obstacle: 2.0487, average_visibility: 6.7656, dispersion: 1.2903, characteristic_dimension: 9.0909, tortuosity: 1.0, trap_depth: 0.0, score: 0.2569}
   - name: crossing3d-hard-023
     dim: 3
     family: crossing3d
@@ -358,7 +358,7 @@ layouts:
       - {center: [17.084, 20.792, 35.289], radius: 2.492, velocity: [-0.093, -0.977, 0.192]}
       - {center: [15.263, 12.029, 47.513], radius: 2.487, velocity: [-0.218, -0.15, -0.964]}
     oracle: {waypoints: [[35.408, 6.386, 33.608], [5.335, 10.451, 39.782]], planned_length: 30.9682, driven_length: 29.4046, optimal_time: 9.8015, step_limit: 59, oracle_steps: 44, min_clearance: 2.1154, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.944, average_visibility: 6.7367, dispersion: 1.824, characteristic_dimension: 9.0575, tortuosity: 1.0, score: 0.3268}
+    metrics: {closest_obstacle: 1.944, average_visibility: 6.7367, dispersion: 1.824, characteristic_dimension: 9.0575, tortuosity: 1.0, trap_depth: 0.0, score: 0.2724}
   - name: crossing3d-hard-024
     dim: 3
     family: crossing3d
@@ -373,7 +373,7 @@ layouts:
       - {center: [12.174, 30.149, 25.967], radius: 2.682, velocity: [0.57, 0.44, 0.694]}
       - {center: [22.705, 43.452, 46.582], radius: 2.294, velocity: [-0.374, -0.332, -0.866]}
     oracle: {waypoints: [[31.617, 16.926, 36.831], [13.563, 44.943, 33.892]], planned_length: 33.4595, driven_length: 31.7221, optimal_time: 10.574, step_limit: 64, oracle_steps: 47, min_clearance: 2.1001, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9764, average_visibility: 6.8298, dispersion: 1.2346, characteristic_dimension: 8.4499, tortuosity: 1.0, score: 0.3193}
+    metrics: {closest_obstacle: 1.9764, average_visibility: 6.8298, dispersion: 1.2346, characteristic_dimension: 8.4499, tortuosity: 1.0, trap_depth: 0.0, score: 0.2661}
   - name: crossing3d-hard-025
     dim: 3
     family: crossing3d
@@ -388,7 +388,7 @@ layouts:
       - {center: [14.897, 24.916, 3.455], radius: 2.657, velocity: [0.598, 0.081, 0.797]}
       - {center: [29.486, 25.466, 2.923], radius: 2.923, velocity: [-0.41, -0.353, 0.841]}
     oracle: {waypoints: [[12.51, 44.862, 15.142], [25.632, 13.702, 8.47]], planned_length: 34.4623, driven_length: 33.1312, optimal_time: 11.0437, step_limit: 67, oracle_steps: 51, min_clearance: 2.1542, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0478, average_visibility: 6.9116, dispersion: 0.6715, characteristic_dimension: 9.2911, tortuosity: 1.0, score: 0.285}
+    metrics: {closest_obstacle: 2.0478, average_visibility: 6.9116, dispersion: 0.6715, characteristic_dimension: 9.2911, tortuosity: 1.0, trap_depth: 0.0, score: 0.2375}
   - name: crossing3d-hard-026
     dim: 3
     family: crossing3d
@@ -403,7 +403,7 @@ layouts:
       - {center: [8.407, 17.541, 7.812], radius: 2.715, velocity: [0.925, 0.372, 0.079]}
       - {center: [16.362, 14.606, 17.414], radius: 2.593, velocity: [0.39, 0.371, -0.843]}
     oracle: {waypoints: [[12.117, 39.116, 12.952], [23.794, 11.528, 6.196]], planned_length: 30.7098, driven_length: 29.6343, optimal_time: 9.8781, step_limit: 60, oracle_steps: 45, min_clearance: 2.0999, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9364, average_visibility: 6.7527, dispersion: 1.4839, characteristic_dimension: 8.9486, tortuosity: 1.0, score: 0.3201}
+    metrics: {closest_obstacle: 1.9364, average_visibility: 6.7527, dispersion: 1.4839, characteristic_dimension: 8.9486, tortuosity: 1.0, trap_depth: 0.0, score: 0.2668}
   - name: crossing3d-hard-027
     dim: 3
     family: crossing3d
@@ -418,7 +418,7 @@ layouts:
       - {center: [17.76, 19.356, 25.436], radius: 2.398, velocity: [0.603, 0.267, -0.751]}
       - {center: [31.449, 22.535, 3.612], radius: 2.543, velocity: [-0.407, -0.067, 0.911]}
     oracle: {waypoints: [[12.173, 38.334, 12.248], [30.794, 14.862, 18.847]], planned_length: 30.6794, driven_length: 28.8765, optimal_time: 9.6255, step_limit: 58, oracle_steps: 47, min_clearance: 2.181, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0063, average_visibility: 6.8352, dispersion: 0.914, characteristic_dimension: 9.0122, tortuosity: 1.0, score: 0.2998}
+    metrics: {closest_obstacle: 2.0063, average_visibility: 6.8352, dispersion: 0.914, characteristic_dimension: 9.0122, tortuosity: 1.0, trap_depth: 0.0, score: 0.2499}
   - name: crossing3d-hard-028
     dim: 3
     family: crossing3d
@@ -433,7 +433,7 @@ layouts:
       - {center: [20.575, 17.559, 39.945], radius: 2.13, velocity: [0.345, -0.014, -0.939]}
       - {center: [40.563, 13.541, 36.095], radius: 2.903, velocity: [-0.963, -0.048, -0.266]}
     oracle: {waypoints: [[22.828, 39.05, 30.717], [24.205, 6.074, 31.7]], planned_length: 33.0194, driven_length: 31.6911, optimal_time: 10.5637, step_limit: 64, oracle_steps: 51, min_clearance: 2.0983, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9047, average_visibility: 6.7337, dispersion: 1.398, characteristic_dimension: 7.3006, tortuosity: 1.0, score: 0.3496}
+    metrics: {closest_obstacle: 1.9047, average_visibility: 6.7337, dispersion: 1.398, characteristic_dimension: 7.3006, tortuosity: 1.0, trap_depth: 0.0, score: 0.2914}
   - name: crossing3d-hard-029
     dim: 3
     family: crossing3d
@@ -448,7 +448,7 @@ layouts:
       - {center: [15.996, 26.922, 22.328], radius: 2.444, velocity: [0.44, 0.039, -0.897]}
       - {center: [32.408, 33.609, 9.857], radius: 2.378, velocity: [-0.977, -0.207, 0.055]}
     oracle: {waypoints: [[25.977, 7.451, 11.96], [19.15, 39.226, 10.004]], planned_length: 32.5589, driven_length: 30.9741, optimal_time: 10.3247, step_limit: 62, oracle_steps: 47, min_clearance: 2.1508, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9655, average_visibility: 6.7756, dispersion: 1.3232, characteristic_dimension: 9.0902, tortuosity: 1.0, score: 0.3118}
+    metrics: {closest_obstacle: 1.9655, average_visibility: 6.7756, dispersion: 1.3232, characteristic_dimension: 9.0902, tortuosity: 1.0, trap_depth: 0.0, score: 0.2599}
   - name: crossing3d-hard-030
     dim: 3
     family: crossing3d
@@ -463,7 +463,7 @@ layouts:
       - {center: [31.293, 27.132, 45.308], radius: 2.852, velocity: [-0.41, -0.608, -0.68]}
       - {center: [23.468, 21.748, 47.77], radius: 2.23, velocity: [0.007, 0.017, -1.0]}
     oracle: {waypoints: [[44.211, 8.113, 37.243], [17.172, 26.234, 37.367]], planned_length: 32.5499, driven_length: 31.3359, optimal_time: 10.4453, step_limit: 63, oracle_steps: 48, min_clearance: 2.1886, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0295, average_visibility: 6.9154, dispersion: 0.6111, characteristic_dimension: 9.1141, tortuosity: 1.0, score: 0.2873}
+    metrics: {closest_obstacle: 2.0295, average_visibility: 6.9154, dispersion: 0.6111, characteristic_dimension: 9.1141, tortuosity: 1.0, trap_depth: 0.0, score: 0.2394}
   - name: crossing3d-hard-031
     dim: 3
     family: crossing3d
@@ -478,7 +478,7 @@ layouts:
       - {center: [24.219, 40.341, 34.641], radius: 2.356, velocity: [-0.193, -0.687, -0.7]}
       - {center: [21.5, 44.842, 34.567], radius: 2.178, velocity: [-0.224, -0.777, -0.588]}
     oracle: {waypoints: [[43.165, 24.179, 25.594], [9.506, 34.601, 24.645]], planned_length: 35.2484, driven_length: 34.0502, optimal_time: 11.3501, step_limit: 69, oracle_steps: 50, min_clearance: 2.1107, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8951, average_visibility: 6.7981, dispersion: 1.3239, characteristic_dimension: 9.0979, tortuosity: 1.0, score: 0.3136}
+    metrics: {closest_obstacle: 1.8951, average_visibility: 6.7981, dispersion: 1.3239, characteristic_dimension: 9.0979, tortuosity: 1.0, trap_depth: 0.0, score: 0.2614}
   - name: crossing3d-hard-032
     dim: 3
     family: crossing3d
@@ -493,7 +493,7 @@ layouts:
       - {center: [2.818, 31.759, 35.864], radius: 2.68, velocity: [0.808, -0.42, -0.414]}
       - {center: [6.367, 32.399, 23.984], radius: 2.984, velocity: [0.822, -0.185, 0.538]}
     oracle: {waypoints: [[6.618, 9.512, 34.794], [17.363, 37.043, 27.862]], planned_length: 30.3556, driven_length: 28.9162, optimal_time: 9.6387, step_limit: 58, oracle_steps: 47, min_clearance: 1.9793, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8014, average_visibility: 6.8749, dispersion: 0.878, characteristic_dimension: 8.9969, tortuosity: 1.0, score: 0.3055}
+    metrics: {closest_obstacle: 1.8014, average_visibility: 6.8749, dispersion: 0.878, characteristic_dimension: 8.9969, tortuosity: 1.0, trap_depth: 0.0, score: 0.2546}
   - name: crossing3d-hard-033
     dim: 3
     family: crossing3d
@@ -508,7 +508,7 @@ layouts:
       - {center: [12.408, 18.866, 11.392], radius: 2.089, velocity: [-0.066, -0.277, 0.959]}
       - {center: [17.084, 6.819, 23.185], radius: 2.506, velocity: [-0.682, 0.542, -0.491]}
     oracle: {waypoints: [[20.858, 32.677, 24.389], [6.427, 6.888, 15.961]], planned_length: 30.7304, driven_length: 29.6452, optimal_time: 9.8817, step_limit: 60, oracle_steps: 43, min_clearance: 2.1335, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9943, average_visibility: 6.8864, dispersion: 0.9516, characteristic_dimension: 9.1565, tortuosity: 1.0, score: 0.2971}
+    metrics: {closest_obstacle: 1.9943, average_visibility: 6.8864, dispersion: 0.9516, characteristic_dimension: 9.1565, tortuosity: 1.0, trap_depth: 0.0, score: 0.2476}
   - name: crossing3d-hard-034
     dim: 3
     family: crossing3d
@@ -523,7 +523,7 @@ layouts:
       - {center: [16.519, 12.75, 31.954], radius: 2.131, velocity: [0.785, 0.619, 0.035]}
       - {center: [25.85, 19.397, 47.883], radius: 2.117, velocity: [0.21, 0.049, -0.977]}
     oracle: {waypoints: [[13.796, 40.066, 30.316], [34.784, 13.262, 33.487]], planned_length: 34.1907, driven_length: 32.7047, optimal_time: 10.9016, step_limit: 66, oracle_steps: 50, min_clearance: 2.1939, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0335, average_visibility: 6.7884, dispersion: 1.2222, characteristic_dimension: 9.0802, tortuosity: 1.0, score: 0.3067}
+    metrics: {closest_obstacle: 2.0335, average_visibility: 6.7884, dispersion: 1.2222, characteristic_dimension: 9.0802, tortuosity: 1.0, trap_depth: 0.0, score: 0.2555}
   - name: crossing3d-hard-035
     dim: 3
     family: crossing3d
@@ -538,7 +538,7 @@ layouts:
       - {center: [27.661, 24.032, 24.918], radius: 2.331, velocity: [0.741, 0.007, 0.671]}
       - {center: [31.192, 15.917, 21.969], radius: 2.197, velocity: [0.251, 0.253, 0.934]}
     oracle: {waypoints: [[41.832, 42.856, 25.816], [32.309, 12.296, 36.643]], planned_length: 33.7909, driven_length: 32.6294, optimal_time: 10.8765, step_limit: 66, oracle_steps: 47, min_clearance: 2.0746, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9473, average_visibility: 6.8178, dispersion: 1.3869, characteristic_dimension: 8.959, tortuosity: 1.0, score: 0.3153}
+    metrics: {closest_obstacle: 1.9473, average_visibility: 6.8178, dispersion: 1.3869, characteristic_dimension: 8.959, tortuosity: 1.0, trap_depth: 0.0, score: 0.2627}
   - name: crossing3d-hard-036
     dim: 3
     family: crossing3d
@@ -553,7 +553,7 @@ layouts:
       - {center: [25.244, 19.353, 22.786], radius: 2.75, velocity: [0.568, 0.424, -0.705]}
       - {center: [39.357, 24.006, 11.95], radius: 2.783, velocity: [-0.858, -0.381, 0.344]}
     oracle: {waypoints: [[25.523, 40.303, 22.26], [33.688, 13.036, 12.427]], planned_length: 30.1139, driven_length: 29.1152, optimal_time: 9.7051, step_limit: 59, oracle_steps: 43, min_clearance: 2.0725, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9826, average_visibility: 6.8811, dispersion: 0.9727, characteristic_dimension: 8.313, tortuosity: 1.0, score: 0.3136}
+    metrics: {closest_obstacle: 1.9826, average_visibility: 6.8811, dispersion: 0.9727, characteristic_dimension: 8.313, tortuosity: 1.0, trap_depth: 0.0, score: 0.2613}
   - name: crossing3d-hard-037
     dim: 3
     family: crossing3d
@@ -568,7 +568,7 @@ layouts:
       - {center: [47.772, 22.99, 25.696], radius: 2.228, velocity: [-0.957, -0.261, 0.127]}
       - {center: [34.956, 12.899, 33.533], radius: 2.046, velocity: [0.648, 0.31, -0.696]}
     oracle: {waypoints: [[36.345, 39.578, 31.023], [43.757, 9.193, 24.391]], planned_length: 31.9714, driven_length: 30.6896, optimal_time: 10.2299, step_limit: 62, oracle_steps: 47, min_clearance: 2.09, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8356, average_visibility: 6.871, dispersion: 1.1576, characteristic_dimension: 9.1065, tortuosity: 1.0, score: 0.3094}
+    metrics: {closest_obstacle: 1.8356, average_visibility: 6.871, dispersion: 1.1576, characteristic_dimension: 9.1065, tortuosity: 1.0, trap_depth: 0.0, score: 0.2578}
   - name: crossing3d-hard-038
     dim: 3
     family: crossing3d
@@ -583,7 +583,7 @@ layouts:
       - {center: [24.527, 31.964, 30.525], radius: 2.796, velocity: [0.626, -0.566, -0.537]}
       - {center: [31.993, 30.021, 39.886], radius: 2.672, velocity: [0.204, -0.16, -0.966]}
     oracle: {waypoints: [[17.307, 7.822, 22.904], [41.81, 34.15, 23.72]], planned_length: 35.9754, driven_length: 34.9038, optimal_time: 11.6346, step_limit: 70, oracle_steps: 53, min_clearance: 2.1378, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0252, average_visibility: 6.7819, dispersion: 1.2322, characteristic_dimension: 9.0943, tortuosity: 1.0, score: 0.3071}
+    metrics: {closest_obstacle: 2.0252, average_visibility: 6.7819, dispersion: 1.2322, characteristic_dimension: 9.0943, tortuosity: 1.0, trap_depth: 0.0, score: 0.2559}
   - name: crossing3d-hard-039
     dim: 3
     family: crossing3d
@@ -598,7 +598,7 @@ layouts:
       - {center: [24.478, 22.872, 41.957], radius: 2.974, velocity: [-0.12, 0.168, -0.978]}
       - {center: [25.223, 36.921, 31.676], radius: 2.736, velocity: [-0.44, -0.877, 0.193]}
     oracle: {waypoints: [[41.27, 14.542, 29.37], [11.928, 30.689, 35.748]], planned_length: 34.0934, driven_length: 33.2161, optimal_time: 11.072, step_limit: 67, oracle_steps: 50, min_clearance: 2.0993, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9423, average_visibility: 6.8798, dispersion: 0.8019, characteristic_dimension: 6.1572, tortuosity: 1.0, score: 0.35}
+    metrics: {closest_obstacle: 1.9423, average_visibility: 6.8798, dispersion: 0.8019, characteristic_dimension: 6.1572, tortuosity: 1.0, trap_depth: 0.0, score: 0.2917}
   - name: crossing3d-hard-040
     dim: 3
     family: crossing3d
@@ -613,7 +613,7 @@ layouts:
       - {center: [38.158, 32.161, 47.167], radius: 2.833, velocity: [0.08, 0.03, -0.996]}
       - {center: [39.023, 37.256, 33.053], radius: 2.52, velocity: [-0.04, -0.027, 0.999]}
     oracle: {waypoints: [[40.497, 11.65, 43.808], [38.071, 43.535, 44.588]], planned_length: 31.9867, driven_length: 30.4926, optimal_time: 10.1642, step_limit: 61, oracle_steps: 51, min_clearance: 2.0985, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9945, average_visibility: 6.6678, dispersion: 2.5685, characteristic_dimension: 8.0146, tortuosity: 1.0, score: 0.3645}
+    metrics: {closest_obstacle: 1.9945, average_visibility: 6.6678, dispersion: 2.5685, characteristic_dimension: 8.0146, tortuosity: 1.0, trap_depth: 0.0, score: 0.3038}
   - name: crossing3d-hard-041
     dim: 3
     family: crossing3d
@@ -628,7 +628,7 @@ layouts:
       - {center: [27.523, 21.362, 23.861], radius: 2.469, velocity: [0.385, -0.168, 0.907]}
       - {center: [41.032, 21.348, 23.266], radius: 2.219, velocity: [-0.634, -0.372, 0.678]}
     oracle: {waypoints: [[26.234, 39.575, 39.398], [34.244, 9.649, 30.447]], planned_length: 32.2466, driven_length: 31.4508, optimal_time: 10.4836, step_limit: 63, oracle_steps: 48, min_clearance: 2.4266, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.3107, average_visibility: 6.9095, dispersion: 0.841, characteristic_dimension: 9.3166, tortuosity: 1.0, score: 0.2793}
+    metrics: {closest_obstacle: 2.3107, average_visibility: 6.9095, dispersion: 0.841, characteristic_dimension: 9.3166, tortuosity: 1.0, trap_depth: 0.0, score: 0.2327}
   - name: crossing3d-hard-042
     dim: 3
     family: crossing3d
@@ -643,7 +643,7 @@ layouts:
       - {center: [32.681, 13.333, 2.002], radius: 2.002, velocity: [-0.033, 0.233, 0.972]}
       - {center: [41.376, 4.68, 17.574], radius: 2.136, velocity: [-0.231, 0.761, -0.606]}
     oracle: {waypoints: [[10.815, 9.952, 8.347], [44.155, 19.191, 7.267]], planned_length: 34.6133, driven_length: 32.9383, optimal_time: 10.9794, step_limit: 66, oracle_steps: 48, min_clearance: 2.0887, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9013, average_visibility: 6.9006, dispersion: 0.6905, characteristic_dimension: 9.1325, tortuosity: 1.0, score: 0.294}
+    metrics: {closest_obstacle: 1.9013, average_visibility: 6.9006, dispersion: 0.6905, characteristic_dimension: 9.1325, tortuosity: 1.0, trap_depth: 0.0, score: 0.245}
   - name: crossing3d-hard-043
     dim: 3
     family: crossing3d
@@ -658,7 +658,7 @@ layouts:
       - {center: [38.673, 30.962, 27.29], radius: 2.508, velocity: [-0.548, -0.824, 0.148]}
       - {center: [28.437, 12.988, 20.255], radius: 2.394, velocity: [0.445, 0.485, 0.753]}
     oracle: {waypoints: [[15.673, 30.937, 31.559], [40.311, 13.911, 27.938]], planned_length: 30.1667, driven_length: 28.4556, optimal_time: 9.4852, step_limit: 57, oracle_steps: 46, min_clearance: 2.0497, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9186, average_visibility: 6.7434, dispersion: 1.1639, characteristic_dimension: 5.7004, tortuosity: 1.0, score: 0.3721}
+    metrics: {closest_obstacle: 1.9186, average_visibility: 6.7434, dispersion: 1.1639, characteristic_dimension: 5.7004, tortuosity: 1.0, trap_depth: 0.0, score: 0.3101}
   - name: crossing3d-hard-044
     dim: 3
     family: crossing3d
@@ -673,7 +673,7 @@ layouts:
       - {center: [44.119, 24.096, 21.101], radius: 2.375, velocity: [-0.899, -0.429, 0.088]}
       - {center: [47.052, 19.244, 30.045], radius: 2.948, velocity: [-0.817, -0.29, -0.498]}
     oracle: {waypoints: [[24.771, 37.605, 25.372], [38.795, 7.169, 20.116]], planned_length: 33.9212, driven_length: 32.4744, optimal_time: 10.8248, step_limit: 65, oracle_steps: 49, min_clearance: 2.1215, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9706, average_visibility: 6.8085, dispersion: 1.1241, characteristic_dimension: 9.1047, tortuosity: 1.0, score: 0.3055}
+    metrics: {closest_obstacle: 1.9706, average_visibility: 6.8085, dispersion: 1.1241, characteristic_dimension: 9.1047, tortuosity: 1.0, trap_depth: 0.0, score: 0.2546}
   - name: crossing3d-hard-045
     dim: 3
     family: crossing3d
@@ -688,7 +688,7 @@ layouts:
       - {center: [28.054, 12.503, 25.704], radius: 2.383, velocity: [-0.411, 0.569, 0.713]}
       - {center: [25.067, 14.58, 21.86], radius: 2.864, velocity: [-0.33, 0.258, 0.908]}
     oracle: {waypoints: [[43.135, 26.903, 38.334], [14.209, 14.872, 31.251]], planned_length: 32.119, driven_length: 31.0369, optimal_time: 10.3456, step_limit: 63, oracle_steps: 47, min_clearance: 2.0786, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9769, average_visibility: 6.9151, dispersion: 0.8, characteristic_dimension: 9.0304, tortuosity: 1.0, score: 0.2954}
+    metrics: {closest_obstacle: 1.9769, average_visibility: 6.9151, dispersion: 0.8, characteristic_dimension: 9.0304, tortuosity: 1.0, trap_depth: 0.0, score: 0.2462}
   - name: crossing3d-hard-046
     dim: 3
     family: crossing3d
@@ -703,7 +703,7 @@ layouts:
       - {center: [17.313, 28.734, 13.097], radius: 2.96, velocity: [0.631, -0.116, 0.767]}
       - {center: [44.286, 22.483, 20.804], radius: 2.761, velocity: [-0.869, 0.493, 0.043]}
     oracle: {waypoints: [[14.431, 7.274, 29.038], [31.14, 37.548, 19.851]], planned_length: 35.7786, driven_length: 34.2241, optimal_time: 11.408, step_limit: 69, oracle_steps: 54, min_clearance: 2.1843, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0054, average_visibility: 6.7451, dispersion: 1.5448, characteristic_dimension: 9.1109, tortuosity: 1.0, score: 0.3164}
+    metrics: {closest_obstacle: 2.0054, average_visibility: 6.7451, dispersion: 1.5448, characteristic_dimension: 9.1109, tortuosity: 1.0, trap_depth: 0.0, score: 0.2637}
   - name: crossing3d-hard-047
     dim: 3
     family: crossing3d
@@ -718,7 +718,7 @@ layouts:
       - {center: [33.614, 28.125, 16.73], radius: 2.679, velocity: [-0.383, -0.916, -0.123]}
       - {center: [36.731, 18.856, 4.428], radius: 2.462, velocity: [-0.319, -0.131, 0.939]}
     oracle: {waypoints: [[9.199, 27.894, 9.788], [40.145, 13.815, 18.361]], planned_length: 35.0624, driven_length: 33.1938, optimal_time: 11.0646, step_limit: 67, oracle_steps: 44, min_clearance: 2.0169, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8615, average_visibility: 6.6978, dispersion: 1.4272, characteristic_dimension: 8.9365, tortuosity: 1.0, score: 0.3232}
+    metrics: {closest_obstacle: 1.8615, average_visibility: 6.6978, dispersion: 1.4272, characteristic_dimension: 8.9365, tortuosity: 1.0, trap_depth: 0.0, score: 0.2694}
   - name: crossing3d-hard-048
     dim: 3
     family: crossing3d
@@ -733,7 +733,7 @@ layouts:
       - {center: [31.172, 16.578, 25.782], radius: 2.424, velocity: [-0.182, 0.115, -0.977]}
       - {center: [39.721, 9.64, 7.832], radius: 2.557, velocity: [-0.876, 0.277, 0.394]}
     oracle: {waypoints: [[35.438, 37.183, 14.66], [25.156, 7.007, 13.019]], planned_length: 31.9218, driven_length: 30.0078, optimal_time: 10.0026, step_limit: 61, oracle_steps: 48, min_clearance: 2.0984, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.989, average_visibility: 6.822, dispersion: 1.3695, characteristic_dimension: 9.0084, tortuosity: 1.0, score: 0.3123}
+    metrics: {closest_obstacle: 1.989, average_visibility: 6.822, dispersion: 1.3695, characteristic_dimension: 9.0084, tortuosity: 1.0, trap_depth: 0.0, score: 0.2602}
   - name: crossing3d-hard-049
     dim: 3
     family: crossing3d
@@ -748,4 +748,4 @@ layouts:
       - {center: [25.935, 33.329, 35.712], radius: 2.619, velocity: [0.753, -0.658, -0.012]}
       - {center: [31.477, 28.094, 47.673], radius: 2.327, velocity: [0.382, -0.012, -0.924]}
     oracle: {waypoints: [[20.639, 8.111, 29.639], [43.543, 34.122, 38.77]], planned_length: 35.8405, driven_length: 34.3766, optimal_time: 11.4589, step_limit: 69, oracle_steps: 50, min_clearance: 2.1069, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9646, average_visibility: 6.8633, dispersion: 1.1218, characteristic_dimension: 9.0895, tortuosity: 1.0, score: 0.3043}
+    metrics: {closest_obstacle: 1.9646, average_visibility: 6.8633, dispersion: 1.1218, characteristic_dimension: 9.0895, tortuosity: 1.0, trap_depth: 0.0, score: 0.2536}

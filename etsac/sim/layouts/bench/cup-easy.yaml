@@ -19,7 +19,7 @@ layouts:
       - {center: [26.399, 22.625], radius: 1.5}
       - {center: [27.518, 23.351], radius: 1.5}
     oracle: {waypoints: [[14.868, 36.688], [29.625, 28.875], [31.875, 25.875], [32.5, 23.875], [31.239, 11.457]], planned_length: 35.0249, driven_length: 34.285, optimal_time: 11.4283, step_limit: 69, oracle_steps: 37, min_clearance: 3.1942, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3651, average_visibility: 6.811, dispersion: 1.2113, characteristic_dimension: 10.3992, tortuosity: 1.1645, score: 0.2616}
+    metrics: {closest_obstacle: 3.3651, average_visibility: 6.811, dispersion: 1.2113, characteristic_dimension: 10.3992, tortuosity: 1.1645, trap_depth: 2.5443, score: 0.2786}
   - name: cup-easy-001
     dim: 2
     family: cup
@@ -40,7 +40,7 @@ layouts:
       - {center: [29.864, 20.378], radius: 1.5}
       - {center: [31.152, 20.031], radius: 1.5}
     oracle: {waypoints: [[33.735, 39.465], [36.625, 21.25], [35.625, 17.75], [27.125, 10.125], [25.445, 8.687]], planned_length: 35.7132, driven_length: 34.0554, optimal_time: 11.3518, step_limit: 69, oracle_steps: 36, min_clearance: 3.2394, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1856, average_visibility: 6.8159, dispersion: 1.1389, characteristic_dimension: 10.1895, tortuosity: 1.1204, score: 0.2632}
+    metrics: {closest_obstacle: 3.1856, average_visibility: 6.8159, dispersion: 1.1389, characteristic_dimension: 10.1895, tortuosity: 1.1204, trap_depth: 2.2809, score: 0.2737}
   - name: cup-easy-002
     dim: 2
     family: cup
@@ -61,7 +61,7 @@ layouts:
       - {center: [30.828, 20.994], radius: 1.5}
       - {center: [30.935, 22.323], radius: 1.5}
     oracle: {waypoints: [[9.474, 19.74], [27.125, 9.625], [30.875, 9.375], [33.0, 10.125], [42.944, 17.042]], planned_length: 38.4687, driven_length: 37.9207, optimal_time: 12.6402, step_limit: 76, oracle_steps: 41, min_clearance: 3.4077, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3224, average_visibility: 6.832, dispersion: 1.0968, characteristic_dimension: 10.3545, tortuosity: 1.1456, score: 0.2577}
+    metrics: {closest_obstacle: 3.3224, average_visibility: 6.832, dispersion: 1.0968, characteristic_dimension: 10.3545, tortuosity: 1.1456, trap_depth: 2.5257, score: 0.2748}
   - name: cup-easy-003
     dim: 2
     family: cup
@@ -82,7 +82,7 @@ layouts:
       - {center: [25.213, 28.613], radius: 1.5}
       - {center: [23.955, 29.056], radius: 1.5}
     oracle: {waypoints: [[20.954, 9.107], [18.375, 28.125], [19.625, 31.625], [30.125, 41.125], [32.245, 41.168]], planned_length: 39.1888, driven_length: 38.4517, optimal_time: 12.8172, step_limit: 77, oracle_steps: 43, min_clearance: 3.2034, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2443, average_visibility: 6.8385, dispersion: 1.038, characteristic_dimension: 10.2735, tortuosity: 1.1529, score: 0.2614}
+    metrics: {closest_obstacle: 3.2443, average_visibility: 6.8385, dispersion: 1.038, characteristic_dimension: 10.2735, tortuosity: 1.1529, trap_depth: 0.0033, score: 0.2179}
   - name: cup-easy-004
     dim: 2
     family: cup
@@ -103,7 +103,7 @@ layouts:
       - {center: [22.211, 16.499], radius: 1.5}
       - {center: [22.368, 15.175], radius: 1.5}
     oracle: {waypoints: [[40.067, 22.454], [24.5, 28.25], [21.25, 28.125], [18.75, 27.375], [8.142, 18.662]], planned_length: 36.201, driven_length: 34.8335, optimal_time: 11.6112, step_limit: 70, oracle_steps: 37, min_clearance: 3.2743, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3456, average_visibility: 6.8287, dispersion: 1.1233, characteristic_dimension: 10.3523, tortuosity: 1.126, score: 0.2546}
+    metrics: {closest_obstacle: 3.3456, average_visibility: 6.8287, dispersion: 1.1233, characteristic_dimension: 10.3523, tortuosity: 1.126, trap_depth: 2.2003, score: 0.2645}
   - name: cup-easy-005
     dim: 2
     family: cup
@@ -124,7 +124,7 @@ layouts:
       - {center: [19.976, 30.433], radius: 1.5}
       - {center: [18.652, 30.592], radius: 1.5}
     oracle: {waypoints: [[20.596, 10.07], [31.125, 26.125], [31.625, 29.875], [31.25, 31.5], [24.397, 41.627]], planned_length: 36.8783, driven_length: 35.8183, optimal_time: 11.9394, step_limit: 72, oracle_steps: 39, min_clearance: 3.3084, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3249, average_visibility: 6.8207, dispersion: 1.1812, characteristic_dimension: 10.3846, tortuosity: 1.1602, score: 0.2616}
+    metrics: {closest_obstacle: 3.3249, average_visibility: 6.8207, dispersion: 1.1812, characteristic_dimension: 10.3846, tortuosity: 1.1602, trap_depth: 2.4735, score: 0.2769}
   - name: cup-easy-006
     dim: 2
     family: cup
@@ -145,7 +145,7 @@ layouts:
       - {center: [29.959, 27.998], radius: 1.5}
       - {center: [30.327, 29.279], radius: 1.5}
     oracle: {waypoints: [[9.646, 29.998], [24.0, 17.625], [28.75, 16.625], [40.329, 21.172]], planned_length: 36.2446, driven_length: 35.2838, optimal_time: 11.7613, step_limit: 71, oracle_steps: 38, min_clearance: 3.2903, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2296, average_visibility: 6.8145, dispersion: 1.1507, characteristic_dimension: 10.2862, tortuosity: 1.1352, score: 0.2625}
+    metrics: {closest_obstacle: 3.2296, average_visibility: 6.8145, dispersion: 1.1507, characteristic_dimension: 10.2862, tortuosity: 1.1352, trap_depth: 0.0062, score: 0.2189}
   - name: cup-easy-007
     dim: 2
     family: cup
@@ -166,7 +166,7 @@ layouts:
       - {center: [23.628, 27.381], radius: 1.5}
       - {center: [22.316, 27.145], radius: 1.5}
     oracle: {waypoints: [[29.781, 7.986], [35.625, 26.375], [35.0, 30.0], [33.75, 32.125], [23.984, 40.117]], planned_length: 38.0584, driven_length: 37.1709, optimal_time: 12.3903, step_limit: 75, oracle_steps: 40, min_clearance: 3.4063, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3746, average_visibility: 6.8296, dispersion: 1.1299, characteristic_dimension: 10.409, tortuosity: 1.1657, score: 0.2587}
+    metrics: {closest_obstacle: 3.3746, average_visibility: 6.8296, dispersion: 1.1299, characteristic_dimension: 10.409, tortuosity: 1.1657, trap_depth: 0.4037, score: 0.2252}
   - name: cup-easy-008
     dim: 2
     family: cup
@@ -187,7 +187,7 @@ layouts:
       - {center: [18.88, 29.243], radius: 1.5}
       - {center: [17.563, 29.454], radius: 1.5}
     oracle: {waypoints: [[19.176, 8.056], [29.875, 24.5], [30.375, 29.125], [24.356, 40.418]], planned_length: 37.067, driven_length: 35.6607, optimal_time: 11.8869, step_limit: 72, oracle_steps: 38, min_clearance: 3.3064, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.276, average_visibility: 6.8221, dispersion: 1.12, characteristic_dimension: 10.2913, tortuosity: 1.131, score: 0.2591}
+    metrics: {closest_obstacle: 3.276, average_visibility: 6.8221, dispersion: 1.12, characteristic_dimension: 10.2913, tortuosity: 1.131, trap_depth: 0.315, score: 0.2234}
   - name: cup-easy-009
     dim: 2
     family: cup
@@ -208,7 +208,7 @@ layouts:
       - {center: [25.508, 29.683], radius: 1.5}
       - {center: [25.298, 31.0], radius: 1.5}
     oracle: {waypoints: [[7.171, 24.027], [21.5, 35.375], [26.5, 35.875], [28.125, 35.125], [36.828, 28.756]], planned_length: 35.8775, driven_length: 34.7233, optimal_time: 11.5744, step_limit: 70, oracle_steps: 39, min_clearance: 3.1986, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2315, average_visibility: 6.8029, dispersion: 1.2276, characteristic_dimension: 10.2475, tortuosity: 1.1947, score: 0.2742}
+    metrics: {closest_obstacle: 3.2315, average_visibility: 6.8029, dispersion: 1.2276, characteristic_dimension: 10.2475, tortuosity: 1.1947, trap_depth: 2.7712, score: 0.2945}
   - name: cup-easy-010
     dim: 2
     family: cup
@@ -229,7 +229,7 @@ layouts:
       - {center: [25.374, 20.622], radius: 1.5}
       - {center: [26.676, 20.338], radius: 1.5}
     oracle: {waypoints: [[26.681, 42.631], [14.5, 25.5], [13.875, 21.625], [14.625, 19.375], [19.481, 9.639]], planned_length: 38.1968, driven_length: 37.7334, optimal_time: 12.5778, step_limit: 76, oracle_steps: 41, min_clearance: 3.4018, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2717, average_visibility: 6.8298, dispersion: 1.1039, characteristic_dimension: 10.3191, tortuosity: 1.1311, score: 0.2581}
+    metrics: {closest_obstacle: 3.2717, average_visibility: 6.8298, dispersion: 1.1039, characteristic_dimension: 10.3191, tortuosity: 1.1311, trap_depth: 0.0206, score: 0.2156}
   - name: cup-easy-011
     dim: 2
     family: cup
@@ -250,7 +250,7 @@ layouts:
       - {center: [20.895, 28.79], radius: 1.5}
       - {center: [19.607, 28.446], radius: 1.5}
     oracle: {waypoints: [[29.466, 12.176], [32.875, 28.375], [32.625, 30.125], [31.625, 33.125], [21.875, 41.875], [21.546, 41.896]], planned_length: 34.9141, driven_length: 34.0919, optimal_time: 11.364, step_limit: 69, oracle_steps: 37, min_clearance: 3.2531, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3125, average_visibility: 6.8192, dispersion: 1.1773, characteristic_dimension: 10.3182, tortuosity: 1.1352, score: 0.2594}
+    metrics: {closest_obstacle: 3.3125, average_visibility: 6.8192, dispersion: 1.1773, characteristic_dimension: 10.3182, tortuosity: 1.1352, trap_depth: 0.0028, score: 0.2163}
   - name: cup-easy-012
     dim: 2
     family: cup
@@ -271,7 +271,7 @@ layouts:
       - {center: [23.291, 16.87], radius: 1.5}
       - {center: [23.775, 15.628], radius: 1.5}
     oracle: {waypoints: [[39.888, 27.435], [21.375, 28.625], [17.75, 27.0], [10.625, 16.625], [10.57, 15.996]], planned_length: 35.7411, driven_length: 34.7758, optimal_time: 11.5919, step_limit: 70, oracle_steps: 37, min_clearance: 3.0638, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2223, average_visibility: 6.8161, dispersion: 1.125, characteristic_dimension: 10.2311, tortuosity: 1.1357, score: 0.2632}
+    metrics: {closest_obstacle: 3.2223, average_visibility: 6.8161, dispersion: 1.125, characteristic_dimension: 10.2311, tortuosity: 1.1357, trap_depth: 0.0206, score: 0.2198}
   - name: cup-easy-013
     dim: 2
     family: cup
@@ -292,7 +292,7 @@ layouts:
       - {center: [30.734, 20.749], radius: 1.5}
       - {center: [32.053, 20.549], radius: 1.5}
     oracle: {waypoints: [[31.958, 41.795], [37.375, 23.125], [37.125, 20.625], [36.375, 18.0], [26.9, 8.46]], planned_length: 38.1282, driven_length: 36.9744, optimal_time: 12.3248, step_limit: 74, oracle_steps: 39, min_clearance: 3.4935, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.356, average_visibility: 6.8346, dispersion: 1.0909, characteristic_dimension: 10.3629, tortuosity: 1.1308, score: 0.2538}
+    metrics: {closest_obstacle: 3.356, average_visibility: 6.8346, dispersion: 1.0909, characteristic_dimension: 10.3629, tortuosity: 1.1308, trap_depth: 2.3368, score: 0.2671}
   - name: cup-easy-014
     dim: 2
     family: cup
@@ -313,7 +313,7 @@ layouts:
       - {center: [19.901, 24.624], radius: 1.5}
       - {center: [19.027, 23.617], radius: 1.5}
     oracle: {waypoints: [[37.444, 13.898], [29.5, 31.75], [23.375, 35.625], [12.467, 35.581]], planned_length: 37.6957, driven_length: 36.0418, optimal_time: 12.0139, step_limit: 73, oracle_steps: 39, min_clearance: 3.2172, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0644, average_visibility: 6.8361, dispersion: 1.0921, characteristic_dimension: 10.1113, tortuosity: 1.1397, score: 0.2703}
+    metrics: {closest_obstacle: 3.0644, average_visibility: 6.8361, dispersion: 1.0921, characteristic_dimension: 10.1113, tortuosity: 1.1397, trap_depth: 2.5404, score: 0.2857}
   - name: cup-easy-015
     dim: 2
     family: cup
@@ -334,7 +334,7 @@ layouts:
       - {center: [27.252, 20.143], radius: 1.5}
       - {center: [28.264, 19.275], radius: 1.5}
     oracle: {waypoints: [[36.394, 36.343], [20.625, 30.125], [16.375, 24.125], [16.277, 12.888]], planned_length: 35.5408, driven_length: 34.2651, optimal_time: 11.4217, step_limit: 69, oracle_steps: 37, min_clearance: 3.1946, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0399, average_visibility: 6.8259, dispersion: 1.1667, characteristic_dimension: 10.0839, tortuosity: 1.1502, score: 0.2755}
+    metrics: {closest_obstacle: 3.0399, average_visibility: 6.8259, dispersion: 1.1667, characteristic_dimension: 10.0839, tortuosity: 1.1502, trap_depth: 2.5051, score: 0.2892}
   - name: cup-easy-016
     dim: 2
     family: cup
@@ -355,7 +355,7 @@ layouts:
       - {center: [26.981, 29.003], radius: 1.5}
       - {center: [25.66, 29.186], radius: 1.5}
     oracle: {waypoints: [[26.549, 7.796], [20.375, 26.625], [20.625, 29.25], [21.5, 32.0], [31.008, 39.979]], planned_length: 37.7505, driven_length: 36.7991, optimal_time: 12.2664, step_limit: 74, oracle_steps: 39, min_clearance: 3.4889, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.318, average_visibility: 6.8208, dispersion: 1.1373, characteristic_dimension: 10.3333, tortuosity: 1.1619, score: 0.262}
+    metrics: {closest_obstacle: 3.318, average_visibility: 6.8208, dispersion: 1.1373, characteristic_dimension: 10.3333, tortuosity: 1.1619, trap_depth: 2.5393, score: 0.2788}
   - name: cup-easy-017
     dim: 2
     family: cup
@@ -376,7 +376,7 @@ layouts:
       - {center: [23.253, 19.91], radius: 1.5}
       - {center: [24.481, 19.39], radius: 1.5}
     oracle: {waypoints: [[28.421, 38.361], [30.125, 20.0], [28.75, 16.75], [21.125, 10.375], [16.539, 10.301]], planned_length: 36.4943, driven_length: 35.4596, optimal_time: 11.8199, step_limit: 71, oracle_steps: 40, min_clearance: 3.1092, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2294, average_visibility: 6.8268, dispersion: 1.0884, characteristic_dimension: 10.2447, tortuosity: 1.1976, score: 0.2706}
+    metrics: {closest_obstacle: 3.2294, average_visibility: 6.8268, dispersion: 1.0884, characteristic_dimension: 10.2447, tortuosity: 1.1976, trap_depth: 0.0006, score: 0.2255}
   - name: cup-easy-018
     dim: 2
     family: cup
@@ -397,7 +397,7 @@ layouts:
       - {center: [23.523, 27.711], radius: 1.5}
       - {center: [23.808, 26.409], radius: 1.5}
     oracle: {waypoints: [[41.73, 33.395], [27.5, 22.125], [24.125, 21.375], [22.25, 21.625], [11.038, 26.684]], planned_length: 35.8017, driven_length: 34.8937, optimal_time: 11.6312, step_limit: 70, oracle_steps: 37, min_clearance: 3.1347, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2726, average_visibility: 6.8199, dispersion: 1.1724, characteristic_dimension: 10.2949, tortuosity: 1.1396, score: 0.2619}
+    metrics: {closest_obstacle: 3.2726, average_visibility: 6.8199, dispersion: 1.1724, characteristic_dimension: 10.2949, tortuosity: 1.1396, trap_depth: 0.0087, score: 0.2184}
   - name: cup-easy-019
     dim: 2
     family: cup
@@ -418,7 +418,7 @@ layouts:
       - {center: [20.956, 23.207], radius: 1.5}
       - {center: [20.43, 21.982], radius: 1.5}
     oracle: {waypoints: [[38.954, 19.435], [28.0, 32.875], [24.5, 34.25], [22.125, 34.125], [10.206, 31.782]], planned_length: 35.6243, driven_length: 34.3298, optimal_time: 11.4433, step_limit: 69, oracle_steps: 37, min_clearance: 3.0223, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.233, average_visibility: 6.8215, dispersion: 1.1667, characteristic_dimension: 10.249, tortuosity: 1.1386, score: 0.2638}
+    metrics: {closest_obstacle: 3.233, average_visibility: 6.8215, dispersion: 1.1667, characteristic_dimension: 10.249, tortuosity: 1.1386, trap_depth: 0.0, score: 0.2198}
   - name: cup-easy-020
     dim: 2
     family: cup
@@ -439,7 +439,7 @@ layouts:
       - {center: [20.126, 25.988], radius: 1.5}
       - {center: [19.096, 25.141], radius: 1.5}
     oracle: {waypoints: [[35.557, 12.828], [30.875, 31.25], [27.5, 34.75], [15.721, 36.971]], planned_length: 35.8564, driven_length: 34.8494, optimal_time: 11.6165, step_limit: 70, oracle_steps: 37, min_clearance: 3.3746, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2447, average_visibility: 6.814, dispersion: 1.1862, characteristic_dimension: 10.246, tortuosity: 1.1475, score: 0.2655}
+    metrics: {closest_obstacle: 3.2447, average_visibility: 6.814, dispersion: 1.1862, characteristic_dimension: 10.246, tortuosity: 1.1475, trap_depth: 2.554, score: 0.2821}
   - name: cup-easy-021
     dim: 2
     family: cup
@@ -460,7 +460,7 @@ layouts:
       - {center: [27.88, 21.908], radius: 1.5}
       - {center: [29.082, 21.331], radius: 1.5}
     oracle: {waypoints: [[34.402, 39.143], [34.875, 22.25], [33.125, 18.375], [21.875, 9.875], [20.302, 9.759]], planned_length: 36.8288, driven_length: 35.9758, optimal_time: 11.9919, step_limit: 72, oracle_steps: 39, min_clearance: 3.2029, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.296, average_visibility: 6.8321, dispersion: 1.0738, characteristic_dimension: 10.3276, tortuosity: 1.13, score: 0.2561}
+    metrics: {closest_obstacle: 3.296, average_visibility: 6.8321, dispersion: 1.0738, characteristic_dimension: 10.3276, tortuosity: 1.13, trap_depth: 0.053, score: 0.2147}
   - name: cup-easy-022
     dim: 2
     family: cup
@@ -481,7 +481,7 @@ layouts:
       - {center: [30.592, 29.503], radius: 1.5}
       - {center: [31.009, 30.77], radius: 1.5}
     oracle: {waypoints: [[8.992, 32.612], [24.25, 19.375], [27.5, 18.25], [30.0, 18.375], [40.567, 22.212]], planned_length: 37.384, driven_length: 36.8868, optimal_time: 12.2956, step_limit: 74, oracle_steps: 39, min_clearance: 3.4728, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3647, average_visibility: 6.8304, dispersion: 1.0993, characteristic_dimension: 10.3696, tortuosity: 1.1245, score: 0.2527}
+    metrics: {closest_obstacle: 3.3647, average_visibility: 6.8304, dispersion: 1.0993, characteristic_dimension: 10.3696, tortuosity: 1.1245, trap_depth: 0.0, score: 0.2106}
   - name: cup-easy-023
     dim: 2
     family: cup
@@ -502,7 +502,7 @@ layouts:
       - {center: [25.814, 31.629], radius: 1.5}
       - {center: [24.985, 32.674], radius: 1.5}
     oracle: {waypoints: [[12.497, 15.9], [31.0, 20.875], [33.75, 23.125], [38.125, 32.625], [38.124, 36.225]], planned_length: 36.7723, driven_length: 35.5586, optimal_time: 11.8529, step_limit: 72, oracle_steps: 38, min_clearance: 3.1964, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3186, average_visibility: 6.8337, dispersion: 1.0604, characteristic_dimension: 10.3254, tortuosity: 1.1242, score: 0.254}
+    metrics: {closest_obstacle: 3.3186, average_visibility: 6.8337, dispersion: 1.0604, characteristic_dimension: 10.3254, tortuosity: 1.1242, trap_depth: 2.382, score: 0.2684}
   - name: cup-easy-024
     dim: 2
     family: cup
@@ -523,7 +523,7 @@ layouts:
       - {center: [22.377, 28.494], radius: 1.5}
       - {center: [21.08, 28.802], radius: 1.5}
     oracle: {waypoints: [[19.324, 7.741], [15.625, 27.125], [16.625, 31.125], [18.0, 32.75], [26.912, 39.694]], planned_length: 37.2835, driven_length: 36.0593, optimal_time: 12.0198, step_limit: 73, oracle_steps: 38, min_clearance: 3.2654, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3553, average_visibility: 6.83, dispersion: 1.1126, characteristic_dimension: 10.415, tortuosity: 1.1353, score: 0.2542}
+    metrics: {closest_obstacle: 3.3553, average_visibility: 6.83, dispersion: 1.1126, characteristic_dimension: 10.415, tortuosity: 1.1353, trap_depth: 0.0978, score: 0.2142}
   - name: cup-easy-025
     dim: 2
     family: cup
@@ -544,7 +544,7 @@ layouts:
       - {center: [30.542, 26.729], radius: 1.5}
       - {center: [30.726, 28.05], radius: 1.5}
     oracle: {waypoints: [[10.876, 26.992], [27.75, 33.25], [30.625, 33.125], [33.25, 32.375], [41.009, 22.782]], planned_length: 35.9429, driven_length: 35.1612, optimal_time: 11.7204, step_limit: 71, oracle_steps: 38, min_clearance: 3.3229, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.183, average_visibility: 6.8028, dispersion: 1.2138, characteristic_dimension: 10.2024, tortuosity: 1.1813, score: 0.2745}
+    metrics: {closest_obstacle: 3.183, average_visibility: 6.8028, dispersion: 1.2138, characteristic_dimension: 10.2024, tortuosity: 1.1813, trap_depth: 2.4939, score: 0.2882}
   - name: cup-easy-026
     dim: 2
     family: cup
@@ -565,7 +565,7 @@ layouts:
       - {center: [23.856, 27.503], radius: 1.5}
       - {center: [22.86, 28.389], radius: 1.5}
     oracle: {waypoints: [[13.617, 13.496], [17.25, 29.5], [20.0, 32.5], [33.375, 36.125], [33.639, 36.004]], planned_length: 34.6288, driven_length: 33.9846, optimal_time: 11.3282, step_limit: 68, oracle_steps: 37, min_clearance: 3.0137, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.216, average_visibility: 6.807, dispersion: 1.2143, characteristic_dimension: 10.2446, tortuosity: 1.1495, score: 0.2678}
+    metrics: {closest_obstacle: 3.216, average_visibility: 6.807, dispersion: 1.2143, characteristic_dimension: 10.2446, tortuosity: 1.1495, trap_depth: 2.4756, score: 0.2821}
   - name: cup-easy-027
     dim: 2
     family: cup
@@ -586,7 +586,7 @@ layouts:
       - {center: [20.657, 25.24], radius: 1.5}
       - {center: [21.977, 25.052], radius: 1.5}
     oracle: {waypoints: [[21.982, 42.928], [27.25, 27.375], [26.75, 23.5], [25.25, 21.25], [17.682, 12.66]], planned_length: 34.4805, driven_length: 33.8261, optimal_time: 11.2754, step_limit: 68, oracle_steps: 36, min_clearance: 3.1114, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3326, average_visibility: 6.8144, dispersion: 1.1942, characteristic_dimension: 10.3461, tortuosity: 1.1278, score: 0.2576}
+    metrics: {closest_obstacle: 3.3326, average_visibility: 6.8144, dispersion: 1.1942, characteristic_dimension: 10.3461, tortuosity: 1.1278, trap_depth: 2.3273, score: 0.2701}
   - name: cup-easy-028
     dim: 2
     family: cup
@@ -607,7 +607,7 @@ layouts:
       - {center: [22.005, 25.733], radius: 1.5}
       - {center: [23.338, 25.785], radius: 1.5}
     oracle: {waypoints: [[19.959, 43.154], [28.125, 29.0], [28.125, 24.25], [21.147, 12.497]], planned_length: 34.7591, driven_length: 33.5372, optimal_time: 11.1791, step_limit: 68, oracle_steps: 36, min_clearance: 3.0926, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2874, average_visibility: 6.8151, dispersion: 1.1915, characteristic_dimension: 10.2881, tortuosity: 1.133, score: 0.261}
+    metrics: {closest_obstacle: 3.2874, average_visibility: 6.8151, dispersion: 1.1915, characteristic_dimension: 10.2881, tortuosity: 1.133, trap_depth: 2.2215, score: 0.2704}
   - name: cup-easy-029
     dim: 2
     family: cup
@@ -628,7 +628,7 @@ layouts:
       - {center: [19.977, 26.335], radius: 1.5}
       - {center: [20.218, 25.024], radius: 1.5}
     oracle: {waypoints: [[39.089, 33.727], [20.5, 38.25], [16.5, 37.375], [8.375, 28.375], [8.065, 28.029]], planned_length: 35.8155, driven_length: 34.5037, optimal_time: 11.5012, step_limit: 70, oracle_steps: 37, min_clearance: 3.2153, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1921, average_visibility: 6.8095, dispersion: 1.1724, characteristic_dimension: 10.1954, tortuosity: 1.1355, score: 0.2663}
+    metrics: {closest_obstacle: 3.1921, average_visibility: 6.8095, dispersion: 1.1724, characteristic_dimension: 10.1954, tortuosity: 1.1355, trap_depth: 2.3281, score: 0.2773}
   - name: cup-easy-030
     dim: 2
     family: cup
@@ -649,7 +649,7 @@ layouts:
       - {center: [17.031, 28.221], radius: 1.5}
       - {center: [15.713, 28.02], radius: 1.5}
     oracle: {waypoints: [[23.855, 9.761], [29.0, 27.375], [28.125, 31.5], [18.829, 42.74]], planned_length: 37.1529, driven_length: 35.8869, optimal_time: 11.9623, step_limit: 72, oracle_steps: 39, min_clearance: 3.2259, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3387, average_visibility: 6.8317, dispersion: 1.1067, characteristic_dimension: 10.3576, tortuosity: 1.1137, score: 0.2523}
+    metrics: {closest_obstacle: 3.3387, average_visibility: 6.8317, dispersion: 1.1067, characteristic_dimension: 10.3576, tortuosity: 1.1137, trap_depth: 2.1292, score: 0.2609}
   - name: cup-easy-031
     dim: 2
     family: cup
@@ -670,7 +670,7 @@ layouts:
       - {center: [27.323, 30.311], radius: 1.5}
       - {center: [26.088, 30.813], radius: 1.5}
     oracle: {waypoints: [[22.679, 11.118], [36.875, 23.125], [38.5, 27.125], [38.125, 29.75], [34.642, 40.517]], planned_length: 36.8783, driven_length: 35.9544, optimal_time: 11.9848, step_limit: 72, oracle_steps: 38, min_clearance: 3.1785, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3221, average_visibility: 6.8202, dispersion: 1.1007, characteristic_dimension: 10.3363, tortuosity: 1.1619, score: 0.2609}
+    metrics: {closest_obstacle: 3.3221, average_visibility: 6.8202, dispersion: 1.1007, characteristic_dimension: 10.3363, tortuosity: 1.1619, trap_depth: 0.0, score: 0.2174}
   - name: cup-easy-032
     dim: 2
     family: cup
@@ -691,7 +691,7 @@ layouts:
       - {center: [21.115, 18.951], radius: 1.5}
       - {center: [21.707, 17.756], radius: 1.5}
     oracle: {waypoints: [[38.95, 29.224], [26.5, 14.625], [22.375, 12.75], [19.75, 13.125], [11.066, 15.402]], planned_length: 35.3472, driven_length: 33.8433, optimal_time: 11.2811, step_limit: 68, oracle_steps: 36, min_clearance: 3.2892, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3348, average_visibility: 6.8146, dispersion: 1.1469, characteristic_dimension: 10.3361, tortuosity: 1.1358, score: 0.2578}
+    metrics: {closest_obstacle: 3.3348, average_visibility: 6.8146, dispersion: 1.1469, characteristic_dimension: 10.3361, tortuosity: 1.1358, trap_depth: 0.0, score: 0.2148}
   - name: cup-easy-033
     dim: 2
     family: cup
@@ -712,7 +712,7 @@ layouts:
       - {center: [31.065, 22.574], radius: 1.5}
       - {center: [32.086, 23.431], radius: 1.5}
     oracle: {waypoints: [[15.575, 36.044], [20.375, 17.25], [23.75, 13.75], [35.57, 12.217]], planned_length: 36.1784, driven_length: 35.3138, optimal_time: 11.7713, step_limit: 71, oracle_steps: 38, min_clearance: 3.2883, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2406, average_visibility: 6.8042, dispersion: 1.1918, characteristic_dimension: 10.2456, tortuosity: 1.1631, score: 0.2684}
+    metrics: {closest_obstacle: 3.2406, average_visibility: 6.8042, dispersion: 1.1918, characteristic_dimension: 10.2456, tortuosity: 1.1631, trap_depth: 2.6308, score: 0.2863}
   - name: cup-easy-034
     dim: 2
     family: cup
@@ -733,7 +733,7 @@ layouts:
       - {center: [33.255, 24.092], radius: 1.5}
       - {center: [34.559, 24.369], radius: 1.5}
     oracle: {waypoints: [[25.938, 41.152], [21.25, 24.375], [22.375, 20.25], [32.193, 11.692]], planned_length: 34.7196, driven_length: 34.142, optimal_time: 11.3807, step_limit: 69, oracle_steps: 38, min_clearance: 3.1087, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2177, average_visibility: 6.8041, dispersion: 1.2143, characteristic_dimension: 10.2262, tortuosity: 1.1528, score: 0.2686}
+    metrics: {closest_obstacle: 3.2177, average_visibility: 6.8041, dispersion: 1.2143, characteristic_dimension: 10.2262, tortuosity: 1.1528, trap_depth: 2.4393, score: 0.2819}
   - name: cup-easy-035
     dim: 2
     family: cup
@@ -754,7 +754,7 @@ layouts:
       - {center: [21.748, 24.678], radius: 1.5}
       - {center: [20.955, 23.606], radius: 1.5}
     oracle: {waypoints: [[38.45, 16.376], [31.25, 32.0], [26.625, 35.0], [14.051, 34.429]], planned_length: 35.3029, driven_length: 34.0919, optimal_time: 11.364, step_limit: 69, oracle_steps: 37, min_clearance: 3.3198, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1612, average_visibility: 6.8057, dispersion: 1.2028, characteristic_dimension: 10.2137, tortuosity: 1.1631, score: 0.2721}
+    metrics: {closest_obstacle: 3.1612, average_visibility: 6.8057, dispersion: 1.2028, characteristic_dimension: 10.2137, tortuosity: 1.1631, trap_depth: 2.6476, score: 0.2898}
   - name: cup-easy-036
     dim: 2
     family: cup
@@ -775,7 +775,7 @@ layouts:
       - {center: [26.143, 26.271], radius: 1.5}
       - {center: [25.263, 27.273], radius: 1.5}
     oracle: {waypoints: [[13.757, 13.577], [19.75, 29.0], [26.125, 33.375], [36.319, 33.39]], planned_length: 34.4723, driven_length: 33.3922, optimal_time: 11.1307, step_limit: 67, oracle_steps: 36, min_clearance: 3.1914, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.045, average_visibility: 6.8226, dispersion: 1.1799, characteristic_dimension: 10.097, tortuosity: 1.1481, score: 0.2751}
+    metrics: {closest_obstacle: 3.045, average_visibility: 6.8226, dispersion: 1.1799, characteristic_dimension: 10.097, tortuosity: 1.1481, trap_depth: 2.4068, score: 0.2866}
   - name: cup-easy-037
     dim: 2
     family: cup
@@ -796,7 +796,7 @@ layouts:
       - {center: [22.129, 23.653], radius: 1.5}
       - {center: [22.558, 22.39], radius: 1.5}
     oracle: {waypoints: [[41.288, 33.679], [21.625, 35.625], [19.625, 35.125], [17.0, 34.0], [9.875, 24.375], [9.761, 22.958]], planned_length: 38.0733, driven_length: 36.7607, optimal_time: 12.2536, step_limit: 74, oracle_steps: 39, min_clearance: 3.4332, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2981, average_visibility: 6.8358, dispersion: 1.039, characteristic_dimension: 10.3348, tortuosity: 1.1433, score: 0.257}
+    metrics: {closest_obstacle: 3.2981, average_visibility: 6.8358, dispersion: 1.039, characteristic_dimension: 10.3348, tortuosity: 1.1433, trap_depth: 0.0093, score: 0.2144}
   - name: cup-easy-038
     dim: 2
     family: cup
@@ -817,7 +817,7 @@ layouts:
       - {center: [28.305, 30.309], radius: 1.5}
       - {center: [28.303, 31.642], radius: 1.5}
     oracle: {waypoints: [[8.117, 26.704], [25.25, 18.75], [29.875, 18.875], [40.496, 26.758]], planned_length: 36.7428, driven_length: 36.1368, optimal_time: 12.0456, step_limit: 73, oracle_steps: 39, min_clearance: 3.3185, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2583, average_visibility: 6.8198, dispersion: 1.1081, characteristic_dimension: 10.2954, tortuosity: 1.1348, score: 0.26}
+    metrics: {closest_obstacle: 3.2583, average_visibility: 6.8198, dispersion: 1.1081, characteristic_dimension: 10.2954, tortuosity: 1.1348, trap_depth: 2.3754, score: 0.2732}
   - name: cup-easy-039
     dim: 2
     family: cup
@@ -838,7 +838,7 @@ layouts:
       - {center: [19.708, 24.832], radius: 1.5}
       - {center: [19.109, 23.641], radius: 1.5}
     oracle: {waypoints: [[37.947, 18.394], [19.625, 17.875], [16.125, 19.625], [11.125, 26.875], [11.102, 31.907]], planned_length: 36.0815, driven_length: 35.5173, optimal_time: 11.8391, step_limit: 72, oracle_steps: 40, min_clearance: 3.2361, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2366, average_visibility: 6.8252, dispersion: 1.1233, characteristic_dimension: 10.2953, tortuosity: 1.2005, score: 0.2707}
+    metrics: {closest_obstacle: 3.2366, average_visibility: 6.8252, dispersion: 1.1233, characteristic_dimension: 10.2953, tortuosity: 1.2005, trap_depth: 0.0476, score: 0.2267}
   - name: cup-easy-040
     dim: 2
     family: cup
@@ -859,7 +859,7 @@ layouts:
       - {center: [21.877, 25.3], radius: 1.5}
       - {center: [21.982, 23.971], radius: 1.5}
     oracle: {waypoints: [[39.54, 28.499], [25.125, 19.25], [20.75, 19.125], [8.382, 26.041]], planned_length: 35.6742, driven_length: 34.6411, optimal_time: 11.547, step_limit: 70, oracle_steps: 37, min_clearance: 3.0264, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2261, average_visibility: 6.8148, dispersion: 1.1667, characteristic_dimension: 10.2796, tortuosity: 1.1414, score: 0.2641}
+    metrics: {closest_obstacle: 3.2261, average_visibility: 6.8148, dispersion: 1.1667, characteristic_dimension: 10.2796, tortuosity: 1.1414, trap_depth: 2.4031, score: 0.2773}
   - name: cup-easy-041
     dim: 2
     family: cup
@@ -880,7 +880,7 @@ layouts:
       - {center: [29.417, 26.517], radius: 1.5}
       - {center: [29.02, 27.79], radius: 1.5}
     oracle: {waypoints: [[9.992, 18.525], [24.75, 31.625], [28.375, 32.75], [30.75, 32.5], [40.445, 28.011]], planned_length: 36.6009, driven_length: 35.2805, optimal_time: 11.7602, step_limit: 71, oracle_steps: 37, min_clearance: 3.4108, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3654, average_visibility: 6.819, dispersion: 1.1622, characteristic_dimension: 10.3852, tortuosity: 1.1475, score: 0.2578}
+    metrics: {closest_obstacle: 3.3654, average_visibility: 6.819, dispersion: 1.1622, characteristic_dimension: 10.3852, tortuosity: 1.1475, trap_depth: 0.0037, score: 0.2149}
   - name: cup-easy-042
     dim: 2
     family: cup
@@ -901,7 +901,7 @@ layouts:
       - {center: [28.085, 29.109], radius: 1.5}
       - {center: [27.73, 30.394], radius: 1.5}
     oracle: {waypoints: [[10.196, 22.426], [23.125, 34.125], [27.25, 35.375], [30.0, 34.875], [39.667, 30.57]], planned_length: 35.1239, driven_length: 34.1927, optimal_time: 11.3976, step_limit: 69, oracle_steps: 37, min_clearance: 3.3191, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3151, average_visibility: 6.8148, dispersion: 1.1972, characteristic_dimension: 10.3717, tortuosity: 1.1488, score: 0.2611}
+    metrics: {closest_obstacle: 3.3151, average_visibility: 6.8148, dispersion: 1.1972, characteristic_dimension: 10.3717, tortuosity: 1.1488, trap_depth: 0.0091, score: 0.2178}
   - name: cup-easy-043
     dim: 2
     family: cup
@@ -922,7 +922,7 @@ layouts:
       - {center: [29.786, 23.136], radius: 1.5}
       - {center: [30.182, 24.409], radius: 1.5}
     oracle: {waypoints: [[8.689, 27.195], [29.5, 29.875], [32.875, 28.625], [41.125, 19.125], [41.095, 17.115]], planned_length: 39.1744, driven_length: 37.6024, optimal_time: 12.5341, step_limit: 76, oracle_steps: 41, min_clearance: 3.1186, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1759, average_visibility: 6.8351, dispersion: 1.038, characteristic_dimension: 10.2044, tortuosity: 1.1543, score: 0.2655}
+    metrics: {closest_obstacle: 3.1759, average_visibility: 6.8351, dispersion: 1.038, characteristic_dimension: 10.2044, tortuosity: 1.1543, trap_depth: 0.015, score: 0.2216}
   - name: cup-easy-044
     dim: 2
     family: cup
@@ -943,7 +943,7 @@ layouts:
       - {center: [30.885, 34.242], radius: 1.5}
       - {center: [30.799, 35.573], radius: 1.5}
     oracle: {waypoints: [[10.819, 28.804], [28.625, 22.5], [33.0, 22.875], [43.965, 30.926]], planned_length: 36.8833, driven_length: 35.2681, optimal_time: 11.756, step_limit: 71, oracle_steps: 37, min_clearance: 3.4038, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3001, average_visibility: 6.8269, dispersion: 1.1812, characteristic_dimension: 10.3391, tortuosity: 1.1105, score: 0.2555}
+    metrics: {closest_obstacle: 3.3001, average_visibility: 6.8269, dispersion: 1.1812, characteristic_dimension: 10.3391, tortuosity: 1.1105, trap_depth: 2.4541, score: 0.2713}
   - name: cup-easy-045
     dim: 2
     family: cup
@@ -964,7 +964,7 @@ layouts:
       - {center: [29.286, 35.193], radius: 1.5}
       - {center: [29.375, 36.523], radius: 1.5}
     oracle: {waypoints: [[8.647, 33.607], [25.875, 23.75], [29.875, 23.625], [32.0, 24.625], [41.684, 31.393]], planned_length: 38.0137, driven_length: 37.0583, optimal_time: 12.3528, step_limit: 75, oracle_steps: 39, min_clearance: 3.1971, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2577, average_visibility: 6.8277, dispersion: 1.1169, characteristic_dimension: 10.2831, tortuosity: 1.1481, score: 0.2623}
+    metrics: {closest_obstacle: 3.2577, average_visibility: 6.8277, dispersion: 1.1169, characteristic_dimension: 10.2831, tortuosity: 1.1481, trap_depth: 2.4987, score: 0.2781}
   - name: cup-easy-046
     dim: 2
     family: cup
@@ -985,7 +985,7 @@ layouts:
       - {center: [18.096, 28.698], radius: 1.5}
       - {center: [16.773, 28.535], radius: 1.5}
     oracle: {waypoints: [[21.948, 9.937], [12.25, 25.0], [11.875, 29.625], [17.806, 43.584]], planned_length: 37.7219, driven_length: 37.0716, optimal_time: 12.3572, step_limit: 75, oracle_steps: 40, min_clearance: 3.2128, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2947, average_visibility: 6.8359, dispersion: 1.1184, characteristic_dimension: 10.3085, tortuosity: 1.1127, score: 0.2548}
+    metrics: {closest_obstacle: 3.2947, average_visibility: 6.8359, dispersion: 1.1184, characteristic_dimension: 10.3085, tortuosity: 1.1127, trap_depth: 0.3005, score: 0.2195}
   - name: cup-easy-047
     dim: 2
     family: cup
@@ -1006,7 +1006,7 @@ layouts:
       - {center: [28.005, 29.881], radius: 1.5}
       - {center: [27.49, 31.111], radius: 1.5}
     oracle: {waypoints: [[10.987, 20.021], [23.0, 34.625], [26.375, 36.0], [28.625, 36.0], [39.888, 32.133]], planned_length: 36.7127, driven_length: 36.2614, optimal_time: 12.0871, step_limit: 73, oracle_steps: 39, min_clearance: 3.1904, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2663, average_visibility: 6.8176, dispersion: 1.1486, characteristic_dimension: 10.286, tortuosity: 1.1716, score: 0.2665}
+    metrics: {closest_obstacle: 3.2663, average_visibility: 6.8176, dispersion: 1.1486, characteristic_dimension: 10.286, tortuosity: 1.1716, trap_depth: 0.0, score: 0.2221}
   - name: cup-easy-048
     dim: 2
     family: cup
@@ -1027,7 +1027,7 @@ layouts:
       - {center: [22.2, 22.415], radius: 1.5}
       - {center: [21.808, 21.14], radius: 1.5}
     oracle: {waypoints: [[40.532, 19.872], [28.625, 32.5], [24.375, 33.875], [22.125, 33.375], [9.614, 29.371]], planned_length: 37.2642, driven_length: 36.1893, optimal_time: 12.0631, step_limit: 73, oracle_steps: 39, min_clearance: 3.1166, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3103, average_visibility: 6.8267, dispersion: 1.0993, characteristic_dimension: 10.3126, tortuosity: 1.1521, score: 0.2601}
+    metrics: {closest_obstacle: 3.3103, average_visibility: 6.8267, dispersion: 1.0993, characteristic_dimension: 10.3126, tortuosity: 1.1521, trap_depth: 0.0017, score: 0.2168}
   - name: cup-easy-049
     dim: 2
     family: cup
@@ -1048,4 +1048,4 @@ layouts:
       - {center: [31.238, 27.045], radius: 1.5}
       - {center: [31.77, 28.268], radius: 1.5}
     oracle: {waypoints: [[12.779, 33.768], [31.375, 33.875], [34.625, 32.375], [40.625, 24.625], [40.576, 21.66]], planned_length: 34.9423, driven_length: 34.3098, optimal_time: 11.4366, step_limit: 69, oracle_steps: 38, min_clearance: 3.1813, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2718, average_visibility: 6.8233, dispersion: 1.1348, characteristic_dimension: 10.2989, tortuosity: 1.1525, score: 0.2627}
+    metrics: {closest_obstacle: 3.2718, average_visibility: 6.8233, dispersion: 1.1348, characteristic_dimension: 10.2989, tortuosity: 1.1525, trap_depth: 0.0363, score: 0.2198}

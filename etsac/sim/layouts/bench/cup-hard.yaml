@@ -37,7 +37,7 @@ layouts:
       - {center: [24.56, 34.279], radius: 1.5}
       - {center: [23.947, 35.537], radius: 1.5}
     oracle: {waypoints: [[10.036, 19.728], [15.75, 13.0], [18.375, 12.25], [20.875, 12.875], [33.5, 19.25], [38.125, 28.125], [38.119, 33.411]], planned_length: 43.571, driven_length: 43.0814, optimal_time: 14.3605, step_limit: 87, oracle_steps: 50, min_clearance: 3.1898, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2457, average_visibility: 6.5949, dispersion: 1.6136, characteristic_dimension: 10.2612, tortuosity: 1.3948, score: 0.313}
+    metrics: {closest_obstacle: 3.2457, average_visibility: 6.5949, dispersion: 1.6136, characteristic_dimension: 10.2612, tortuosity: 1.3948, trap_depth: 13.0101, score: 0.4275}
   - name: cup-hard-001
     dim: 2
     family: cup
@@ -76,7 +76,7 @@ layouts:
       - {center: [16.802, 16.442], radius: 1.5}
       - {center: [16.542, 15.066], radius: 1.5}
     oracle: {waypoints: [[38.115, 18.056], [36.375, 28.75], [34.25, 30.875], [19.375, 33.875], [17.75, 33.625], [15.75, 32.5], [7.123, 23.917]], planned_length: 45.1225, driven_length: 44.6852, optimal_time: 14.8951, step_limit: 90, oracle_steps: 52, min_clearance: 3.1674, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2766, average_visibility: 6.5906, dispersion: 1.6923, characteristic_dimension: 10.3141, tortuosity: 1.4306, score: 0.3166}
+    metrics: {closest_obstacle: 3.2766, average_visibility: 6.5906, dispersion: 1.6923, characteristic_dimension: 10.3141, tortuosity: 1.4306, trap_depth: 13.8328, score: 0.4305}
   - name: cup-hard-002
     dim: 2
     family: cup
@@ -115,7 +115,7 @@ layouts:
       - {center: [18.846, 23.625], radius: 1.5}
       - {center: [18.079, 22.454], radius: 1.5}
     oracle: {waypoints: [[37.846, 17.75], [31.25, 10.875], [28.25, 10.375], [25.5, 11.625], [15.0, 18.5], [11.125, 25.125], [11.04, 35.317]], planned_length: 46.0075, driven_length: 45.3225, optimal_time: 15.1075, step_limit: 91, oracle_steps: 52, min_clearance: 3.2947, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.155, average_visibility: 6.626, dispersion: 1.5591, characteristic_dimension: 10.1866, tortuosity: 1.4355, score: 0.3195}
+    metrics: {closest_obstacle: 3.155, average_visibility: 6.626, dispersion: 1.5591, characteristic_dimension: 10.1866, tortuosity: 1.4355, trap_depth: 13.8016, score: 0.4329}
   - name: cup-hard-003
     dim: 2
     family: cup
@@ -154,7 +154,7 @@ layouts:
       - {center: [19.273, 30.962], radius: 1.5}
       - {center: [18.111, 31.743], radius: 1.5}
     oracle: {waypoints: [[14.448, 11.881], [21.375, 8.25], [24.0, 8.375], [25.5, 9.125], [32.375, 17.375], [34.75, 24.125], [32.355, 38.52]], planned_length: 44.6136, driven_length: 43.7047, optimal_time: 14.5682, step_limit: 88, oracle_steps: 51, min_clearance: 3.2596, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1717, average_visibility: 6.6446, dispersion: 1.6333, characteristic_dimension: 10.1789, tortuosity: 1.3899, score: 0.3158}
+    metrics: {closest_obstacle: 3.1717, average_visibility: 6.6446, dispersion: 1.6333, characteristic_dimension: 10.1789, tortuosity: 1.3899, trap_depth: 13.6617, score: 0.4298}
   - name: cup-hard-004
     dim: 2
     family: cup
@@ -193,7 +193,7 @@ layouts:
       - {center: [26.369, 19.796], radius: 1.5}
       - {center: [27.405, 18.855], radius: 1.5}
     oracle: {waypoints: [[35.503, 36.94], [40.875, 30.125], [41.125, 28.0], [40.0, 25.25], [30.5, 14.875], [23.625, 12.375], [13.282, 12.481]], planned_length: 45.5149, driven_length: 44.6076, optimal_time: 14.8692, step_limit: 90, oracle_steps: 50, min_clearance: 3.2144, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.234, average_visibility: 6.6227, dispersion: 1.5761, characteristic_dimension: 10.2569, tortuosity: 1.3773, score: 0.31}
+    metrics: {closest_obstacle: 3.234, average_visibility: 6.6227, dispersion: 1.5761, characteristic_dimension: 10.2569, tortuosity: 1.3773, trap_depth: 13.9124, score: 0.425}
   - name: cup-hard-005
     dim: 2
     family: cup
@@ -232,7 +232,7 @@ layouts:
       - {center: [17.564, 20.519], radius: 1.5}
       - {center: [17.012, 19.233], radius: 1.5}
     oracle: {waypoints: [[38.657, 18.676], [39.375, 28.0], [38.375, 30.125], [36.0, 31.75], [23.625, 37.0], [21.0, 36.875], [9.634, 31.149]], planned_length: 43.3753, driven_length: 43.1345, optimal_time: 14.3782, step_limit: 87, oracle_steps: 50, min_clearance: 3.2877, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2981, average_visibility: 6.5871, dispersion: 1.68, characteristic_dimension: 10.308, tortuosity: 1.3731, score: 0.3099}
+    metrics: {closest_obstacle: 3.2981, average_visibility: 6.5871, dispersion: 1.68, characteristic_dimension: 10.308, tortuosity: 1.3731, trap_depth: 13.592, score: 0.4249}
   - name: cup-hard-006
     dim: 2
     family: cup
@@ -271,7 +271,7 @@ layouts:
       - {center: [21.845, 27.799], radius: 1.5}
       - {center: [20.463, 28.021], radius: 1.5}
     oracle: {waypoints: [[25.782, 9.586], [32.875, 8.0], [35.125, 8.875], [36.625, 10.5], [37.75, 15.625], [39.25, 26.5], [38.5, 28.5], [30.62, 39.728]], planned_length: 43.972, driven_length: 43.4832, optimal_time: 14.4944, step_limit: 87, oracle_steps: 52, min_clearance: 3.2692, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2058, average_visibility: 6.5844, dispersion: 1.6949, characteristic_dimension: 10.2539, tortuosity: 1.4404, score: 0.3215}
+    metrics: {closest_obstacle: 3.2058, average_visibility: 6.5844, dispersion: 1.6949, characteristic_dimension: 10.2539, tortuosity: 1.4404, trap_depth: 13.6049, score: 0.4346}
   - name: cup-hard-007
     dim: 2
     family: cup
@@ -310,7 +310,7 @@ layouts:
       - {center: [31.128, 26.421], radius: 1.5}
       - {center: [32.305, 27.179], radius: 1.5}
     oracle: {waypoints: [[15.832, 38.724], [9.125, 33.0], [8.5, 30.75], [9.25, 27.875], [17.25, 15.75], [27.375, 12.375], [32.765, 12.435]], planned_length: 44.7133, driven_length: 43.8363, optimal_time: 14.6121, step_limit: 88, oracle_steps: 52, min_clearance: 3.1665, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1899, average_visibility: 6.5955, dispersion: 1.6111, characteristic_dimension: 10.2006, tortuosity: 1.4299, score: 0.3196}
+    metrics: {closest_obstacle: 3.1899, average_visibility: 6.5955, dispersion: 1.6111, characteristic_dimension: 10.2006, tortuosity: 1.4299, trap_depth: 13.6745, score: 0.433}
   - name: cup-hard-008
     dim: 2
     family: cup
@@ -349,7 +349,7 @@ layouts:
       - {center: [25.185, 19.314], radius: 1.5}
       - {center: [26.012, 18.184], radius: 1.5}
     oracle: {waypoints: [[37.157, 34.023], [41.375, 27.0], [41.25, 24.25], [39.75, 22.0], [28.125, 13.625], [26.125, 13.125], [12.604, 16.054]], planned_length: 43.8731, driven_length: 42.9849, optimal_time: 14.3283, step_limit: 86, oracle_steps: 51, min_clearance: 3.2076, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2631, average_visibility: 6.5881, dispersion: 1.7401, characteristic_dimension: 10.301, tortuosity: 1.442, score: 0.3197}
+    metrics: {closest_obstacle: 3.2631, average_visibility: 6.5881, dispersion: 1.7401, characteristic_dimension: 10.301, tortuosity: 1.442, trap_depth: 13.7569, score: 0.4331}
   - name: cup-hard-009
     dim: 2
     family: cup
@@ -388,7 +388,7 @@ layouts:
       - {center: [30.388, 34.927], radius: 1.5}
       - {center: [30.455, 36.326], radius: 1.5}
     oracle: {waypoints: [[10.58, 31.125], [13.5, 40.0], [15.125, 41.375], [17.625, 42.0], [31.875, 41.125], [33.75, 40.125], [42.207, 29.622]], planned_length: 43.9351, driven_length: 43.5562, optimal_time: 14.5187, step_limit: 88, oracle_steps: 49, min_clearance: 3.1751, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.226, average_visibility: 6.5934, dispersion: 1.6723, characteristic_dimension: 10.2361, tortuosity: 1.3876, score: 0.315}
+    metrics: {closest_obstacle: 3.226, average_visibility: 6.5934, dispersion: 1.6723, characteristic_dimension: 10.2361, tortuosity: 1.3876, trap_depth: 13.9479, score: 0.4291}
   - name: cup-hard-010
     dim: 2
     family: cup
@@ -427,7 +427,7 @@ layouts:
       - {center: [23.518, 26.881], radius: 1.5}
       - {center: [23.568, 25.482], radius: 1.5}
     oracle: {waypoints: [[41.09, 33.457], [40.625, 42.0], [39.0, 44.0], [37.5, 44.75], [34.25, 44.875], [22.0, 44.375], [19.75, 43.25], [10.194, 32.351]], planned_length: 45.3328, driven_length: 44.9465, optimal_time: 14.9822, step_limit: 90, oracle_steps: 52, min_clearance: 3.2832, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1714, average_visibility: 6.495, dispersion: 2.623, characteristic_dimension: 8.563, tortuosity: 1.4663, score: 0.3817}
+    metrics: {closest_obstacle: 3.1714, average_visibility: 6.495, dispersion: 2.623, characteristic_dimension: 8.563, tortuosity: 1.4663, trap_depth: 13.9796, score: 0.4847}
   - name: cup-hard-011
     dim: 2
     family: cup
@@ -466,7 +466,7 @@ layouts:
       - {center: [23.748, 22.221], radius: 1.5}
       - {center: [23.735, 20.821], radius: 1.5}
     oracle: {waypoints: [[42.27, 27.221], [41.125, 18.25], [39.25, 16.375], [37.5, 15.75], [23.0, 15.875], [20.5, 17.0], [10.605, 27.517]], planned_length: 45.2359, driven_length: 44.6458, optimal_time: 14.8819, step_limit: 90, oracle_steps: 52, min_clearance: 3.1901, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1664, average_visibility: 6.5968, dispersion: 1.6813, characteristic_dimension: 10.1915, tortuosity: 1.4285, score: 0.3222}
+    metrics: {closest_obstacle: 3.1664, average_visibility: 6.5968, dispersion: 1.6813, characteristic_dimension: 10.1915, tortuosity: 1.4285, trap_depth: 13.9186, score: 0.4352}
   - name: cup-hard-012
     dim: 2
     family: cup
@@ -505,7 +505,7 @@ layouts:
       - {center: [20.716, 20.945], radius: 1.5}
       - {center: [20.12, 19.678], radius: 1.5}
     oracle: {waypoints: [[40.181, 17.844], [34.875, 10.125], [33.0, 9.25], [30.25, 9.375], [17.0, 15.75], [9.625, 26.375], [9.738, 32.175]], planned_length: 47.6274, driven_length: 47.4989, optimal_time: 15.833, step_limit: 95, oracle_steps: 55, min_clearance: 3.1465, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2415, average_visibility: 6.6335, dispersion: 1.5312, characteristic_dimension: 10.3018, tortuosity: 1.4155, score: 0.3114}
+    metrics: {closest_obstacle: 3.2415, average_visibility: 6.6335, dispersion: 1.5312, characteristic_dimension: 10.3018, tortuosity: 1.4155, trap_depth: 13.5515, score: 0.4261}
   - name: cup-hard-013
     dim: 2
     family: cup
@@ -544,7 +544,7 @@ layouts:
       - {center: [30.887, 23.924], radius: 1.5}
       - {center: [32.208, 24.389], radius: 1.5}
     oracle: {waypoints: [[19.005, 39.141], [12.0, 36.25], [10.5, 34.75], [9.625, 32.375], [9.875, 30.625], [14.625, 17.25], [24.875, 8.875], [29.676, 8.799]], planned_length: 46.2297, driven_length: 45.5105, optimal_time: 15.1702, step_limit: 92, oracle_steps: 55, min_clearance: 3.2732, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2001, average_visibility: 6.6224, dispersion: 1.5699, characteristic_dimension: 10.2174, tortuosity: 1.4373, score: 0.3178}
+    metrics: {closest_obstacle: 3.2001, average_visibility: 6.6224, dispersion: 1.5699, characteristic_dimension: 10.2174, tortuosity: 1.4373, trap_depth: 13.4147, score: 0.4315}
   - name: cup-hard-014
     dim: 2
     family: cup
@@ -583,7 +583,7 @@ layouts:
       - {center: [29.136, 18.528], radius: 1.5}
       - {center: [30.314, 17.773], radius: 1.5}
     oracle: {waypoints: [[34.856, 38.826], [25.0, 41.25], [23.0, 40.625], [17.125, 32.875], [13.5, 25.875], [13.75, 23.75], [17.002, 10.956]], planned_length: 45.1936, driven_length: 44.0514, optimal_time: 14.6838, step_limit: 89, oracle_steps: 51, min_clearance: 3.3608, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1531, average_visibility: 6.6096, dispersion: 1.6374, characteristic_dimension: 10.1826, tortuosity: 1.3654, score: 0.3149}
+    metrics: {closest_obstacle: 3.1531, average_visibility: 6.6096, dispersion: 1.6374, characteristic_dimension: 10.1826, tortuosity: 1.3654, trap_depth: 13.7982, score: 0.4291}
   - name: cup-hard-015
     dim: 2
     family: cup
@@ -622,7 +622,7 @@ layouts:
       - {center: [24.736, 19.602], radius: 1.5}
       - {center: [25.52, 18.442], radius: 1.5}
     oracle: {waypoints: [[38.271, 35.31], [41.375, 25.875], [41.0, 24.0], [40.125, 22.5], [33.125, 17.125], [26.375, 13.5], [24.125, 13.625], [11.44, 17.182]], planned_length: 45.4963, driven_length: 44.6355, optimal_time: 14.8785, step_limit: 90, oracle_steps: 51, min_clearance: 3.4229, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2584, average_visibility: 6.6265, dispersion: 1.6393, characteristic_dimension: 10.2762, tortuosity: 1.405, score: 0.3131}
+    metrics: {closest_obstacle: 3.2584, average_visibility: 6.6265, dispersion: 1.6393, characteristic_dimension: 10.2762, tortuosity: 1.405, trap_depth: 13.7805, score: 0.4276}
   - name: cup-hard-016
     dim: 2
     family: cup
@@ -661,7 +661,7 @@ layouts:
       - {center: [20.948, 31.897], radius: 1.5}
       - {center: [19.72, 32.57], radius: 1.5}
     oracle: {waypoints: [[15.975, 11.69], [9.125, 18.625], [8.5, 20.625], [8.875, 23.25], [16.0, 36.0], [23.125, 39.375], [31.174, 39.44]], planned_length: 45.0336, driven_length: 44.2671, optimal_time: 14.7557, step_limit: 89, oracle_steps: 50, min_clearance: 3.1921, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1935, average_visibility: 6.616, dispersion: 1.6154, characteristic_dimension: 10.1972, tortuosity: 1.4233, score: 0.3184}
+    metrics: {closest_obstacle: 3.1935, average_visibility: 6.616, dispersion: 1.6154, characteristic_dimension: 10.1972, tortuosity: 1.4233, trap_depth: 13.5645, score: 0.432}
   - name: cup-hard-017
     dim: 2
     family: cup
@@ -700,7 +700,7 @@ layouts:
       - {center: [24.179, 17.726], radius: 1.5}
       - {center: [24.957, 16.562], radius: 1.5}
     oracle: {waypoints: [[38.145, 32.52], [40.75, 23.375], [40.0, 21.125], [31.375, 14.625], [25.75, 11.625], [11.509, 14.706]], planned_length: 43.626, driven_length: 42.6279, optimal_time: 14.2093, step_limit: 86, oracle_steps: 50, min_clearance: 3.2336, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1578, average_visibility: 6.5788, dispersion: 1.6932, characteristic_dimension: 10.2076, tortuosity: 1.3614, score: 0.3161}
+    metrics: {closest_obstacle: 3.1578, average_visibility: 6.5788, dispersion: 1.6932, characteristic_dimension: 10.2076, tortuosity: 1.3614, trap_depth: 13.7217, score: 0.4301}
   - name: cup-hard-018
     dim: 2
     family: cup
@@ -739,7 +739,7 @@ layouts:
       - {center: [24.962, 17.061], radius: 1.5}
       - {center: [25.635, 15.833], radius: 1.5}
     oracle: {waypoints: [[38.991, 30.534], [42.0, 22.75], [41.625, 20.0], [39.375, 17.625], [27.0, 11.0], [24.875, 10.875], [10.47, 14.918]], planned_length: 45.5194, driven_length: 45.0571, optimal_time: 15.019, step_limit: 91, oracle_steps: 51, min_clearance: 3.2252, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2591, average_visibility: 6.6077, dispersion: 1.6304, characteristic_dimension: 10.2616, tortuosity: 1.3999, score: 0.3131}
+    metrics: {closest_obstacle: 3.2591, average_visibility: 6.6077, dispersion: 1.6304, characteristic_dimension: 10.2616, tortuosity: 1.3999, trap_depth: 13.6522, score: 0.4276}
   - name: cup-hard-019
     dim: 2
     family: cup
@@ -778,7 +778,7 @@ layouts:
       - {center: [30.004, 30.968], radius: 1.5}
       - {center: [30.407, 32.309], radius: 1.5}
     oracle: {waypoints: [[9.533, 30.415], [9.125, 21.25], [10.25, 19.25], [12.375, 17.875], [25.875, 13.875], [27.875, 14.125], [38.814, 21.629]], planned_length: 43.361, driven_length: 43.2299, optimal_time: 14.41, step_limit: 87, oracle_steps: 51, min_clearance: 3.2532, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2407, average_visibility: 6.582, dispersion: 1.7257, characteristic_dimension: 10.2428, tortuosity: 1.4184, score: 0.3191}
+    metrics: {closest_obstacle: 3.2407, average_visibility: 6.582, dispersion: 1.7257, characteristic_dimension: 10.2428, tortuosity: 1.4184, trap_depth: 13.5175, score: 0.4326}
   - name: cup-hard-020
     dim: 2
     family: cup
@@ -817,7 +817,7 @@ layouts:
       - {center: [33.175, 21.725], radius: 1.5}
       - {center: [34.508, 22.152], radius: 1.5}
     oracle: {waypoints: [[22.988, 39.436], [31.875, 39.375], [33.75, 38.375], [34.75, 37.25], [39.5, 22.625], [39.25, 20.5], [32.448, 9.901]], planned_length: 42.628, driven_length: 41.8231, optimal_time: 13.941, step_limit: 84, oracle_steps: 49, min_clearance: 3.1336, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3414, average_visibility: 6.5682, dispersion: 1.7442, characteristic_dimension: 10.3529, tortuosity: 1.3745, score: 0.3098}
+    metrics: {closest_obstacle: 3.3414, average_visibility: 6.5682, dispersion: 1.7442, characteristic_dimension: 10.3529, tortuosity: 1.3745, trap_depth: 13.527, score: 0.4248}
   - name: cup-hard-021
     dim: 2
     family: cup
@@ -856,7 +856,7 @@ layouts:
       - {center: [24.838, 31.633], radius: 1.5}
       - {center: [23.734, 32.494], radius: 1.5}
     oracle: {waypoints: [[15.704, 12.613], [10.75, 21.625], [11.125, 24.25], [20.125, 36.0], [23.875, 37.625], [35.136, 37.549]], planned_length: 43.0845, driven_length: 42.1321, optimal_time: 14.044, step_limit: 85, oracle_steps: 47, min_clearance: 3.1733, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1519, average_visibility: 6.5864, dispersion: 1.7241, characteristic_dimension: 10.1539, tortuosity: 1.3629, score: 0.318}
+    metrics: {closest_obstacle: 3.1519, average_visibility: 6.5864, dispersion: 1.7241, characteristic_dimension: 10.1539, tortuosity: 1.3629, trap_depth: 13.7847, score: 0.4317}
   - name: cup-hard-022
     dim: 2
     family: cup
@@ -895,7 +895,7 @@ layouts:
       - {center: [30.28, 28.989], radius: 1.5}
       - {center: [30.76, 30.304], radius: 1.5}
     oracle: {waypoints: [[10.848, 29.864], [8.75, 21.125], [9.625, 18.75], [12.125, 16.875], [24.875, 12.25], [27.5, 12.375], [40.068, 19.191]], planned_length: 45.1316, driven_length: 44.6086, optimal_time: 14.8695, step_limit: 90, oracle_steps: 50, min_clearance: 3.257, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2452, average_visibility: 6.5989, dispersion: 1.7033, characteristic_dimension: 10.2876, tortuosity: 1.4508, score: 0.3202}
+    metrics: {closest_obstacle: 3.2452, average_visibility: 6.5989, dispersion: 1.7033, characteristic_dimension: 10.2876, tortuosity: 1.4508, trap_depth: 13.5548, score: 0.4335}
   - name: cup-hard-023
     dim: 2
     family: cup
@@ -934,7 +934,7 @@ layouts:
       - {center: [29.717, 35.422], radius: 1.5}
       - {center: [29.979, 36.797], radius: 1.5}
     oracle: {waypoints: [[8.509, 32.619], [10.125, 23.125], [11.5, 21.5], [14.0, 20.5], [27.875, 18.0], [30.125, 18.875], [38.747, 26.857]], planned_length: 42.7139, driven_length: 41.6878, optimal_time: 13.8959, step_limit: 84, oracle_steps: 49, min_clearance: 3.1747, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2949, average_visibility: 6.5728, dispersion: 1.7674, characteristic_dimension: 10.3418, tortuosity: 1.3876, score: 0.3135}
+    metrics: {closest_obstacle: 3.2949, average_visibility: 6.5728, dispersion: 1.7674, characteristic_dimension: 10.3418, tortuosity: 1.3876, trap_depth: 13.8021, score: 0.4279}
   - name: cup-hard-024
     dim: 2
     family: cup
@@ -973,7 +973,7 @@ layouts:
       - {center: [30.632, 25.163], radius: 1.5}
       - {center: [31.133, 26.47], radius: 1.5}
     oracle: {waypoints: [[11.965, 26.219], [9.0, 18.625], [9.375, 16.0], [11.0, 14.0], [25.0, 8.5], [27.625, 8.625], [40.035, 15.447]], planned_length: 45.212, driven_length: 45.0545, optimal_time: 15.0182, step_limit: 91, oracle_steps: 52, min_clearance: 3.1573, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3405, average_visibility: 6.5871, dispersion: 1.7143, characteristic_dimension: 10.3473, tortuosity: 1.5038, score: 0.3211}
+    metrics: {closest_obstacle: 3.3405, average_visibility: 6.5871, dispersion: 1.7143, characteristic_dimension: 10.3473, tortuosity: 1.5038, trap_depth: 13.5826, score: 0.4343}
   - name: cup-hard-025
     dim: 2
     family: cup
@@ -1012,7 +1012,7 @@ layouts:
       - {center: [18.79, 26.546], radius: 1.5}
       - {center: [17.413, 26.799], radius: 1.5}
     oracle: {waypoints: [[20.786, 7.144], [12.25, 9.875], [10.625, 11.625], [10.0, 14.375], [12.875, 29.0], [18.875, 34.125], [26.78, 39.831]], planned_length: 46.7155, driven_length: 45.8367, optimal_time: 15.2789, step_limit: 92, oracle_steps: 53, min_clearance: 3.1955, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1225, average_visibility: 6.6174, dispersion: 1.5532, characteristic_dimension: 10.1357, tortuosity: 1.4057, score: 0.3187}
+    metrics: {closest_obstacle: 3.1225, average_visibility: 6.6174, dispersion: 1.5532, characteristic_dimension: 10.1357, tortuosity: 1.4057, trap_depth: 13.5451, score: 0.4323}
   - name: cup-hard-026
     dim: 2
     family: cup
@@ -1051,7 +1051,7 @@ layouts:
       - {center: [20.439, 30.648], radius: 1.5}
       - {center: [19.043, 30.743], radius: 1.5}
     oracle: {waypoints: [[23.38, 9.917], [14.875, 14.0], [13.875, 15.125], [13.25, 16.75], [13.875, 28.5], [14.25, 32.25], [15.375, 34.25], [25.599, 42.488]], planned_length: 43.6405, driven_length: 43.5625, optimal_time: 14.5208, step_limit: 88, oracle_steps: 48, min_clearance: 3.1633, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3242, average_visibility: 6.5957, dispersion: 1.6705, characteristic_dimension: 10.3287, tortuosity: 1.3368, score: 0.3041}
+    metrics: {closest_obstacle: 3.3242, average_visibility: 6.5957, dispersion: 1.6705, characteristic_dimension: 10.3287, tortuosity: 1.3368, trap_depth: 13.6185, score: 0.4201}
   - name: cup-hard-027
     dim: 2
     family: cup
@@ -1090,7 +1090,7 @@ layouts:
       - {center: [24.876, 30.682], radius: 1.5}
       - {center: [24.042, 31.806], radius: 1.5}
     oracle: {waypoints: [[11.731, 15.193], [8.625, 24.625], [9.375, 26.75], [19.75, 34.875], [23.25, 36.75], [25.5, 36.625], [37.931, 34.639]], planned_length: 44.1743, driven_length: 43.8761, optimal_time: 14.6254, step_limit: 88, oracle_steps: 52, min_clearance: 3.1753, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0519, average_visibility: 6.5868, dispersion: 1.6517, characteristic_dimension: 10.0641, tortuosity: 1.3539, score: 0.3205}
+    metrics: {closest_obstacle: 3.0519, average_visibility: 6.5868, dispersion: 1.6517, characteristic_dimension: 10.0641, tortuosity: 1.3539, trap_depth: 13.6878, score: 0.4338}
   - name: cup-hard-028
     dim: 2
     family: cup
@@ -1129,7 +1129,7 @@ layouts:
       - {center: [20.883, 15.045], radius: 1.5}
       - {center: [21.064, 13.657], radius: 1.5}
     oracle: {waypoints: [[38.966, 23.994], [36.125, 32.25], [34.0, 33.875], [31.125, 34.125], [17.25, 32.125], [15.625, 31.0], [7.954, 19.935]], planned_length: 43.7509, driven_length: 43.5149, optimal_time: 14.505, step_limit: 88, oracle_steps: 50, min_clearance: 3.1762, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2551, average_visibility: 6.5841, dispersion: 1.6836, characteristic_dimension: 10.2637, tortuosity: 1.3988, score: 0.3151}
+    metrics: {closest_obstacle: 3.2551, average_visibility: 6.5841, dispersion: 1.6836, characteristic_dimension: 10.2637, tortuosity: 1.3988, trap_depth: 13.6866, score: 0.4293}
   - name: cup-hard-029
     dim: 2
     family: cup
@@ -1168,7 +1168,7 @@ layouts:
       - {center: [21.049, 27.603], radius: 1.5}
       - {center: [19.718, 27.169], radius: 1.5}
     oracle: {waypoints: [[33.518, 10.802], [41.0, 16.0], [42.0, 18.375], [42.0, 20.125], [37.375, 34.0], [28.875, 40.875], [23.706, 40.86]], planned_length: 44.1642, driven_length: 43.7231, optimal_time: 14.5744, step_limit: 88, oracle_steps: 50, min_clearance: 3.2141, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1684, average_visibility: 6.6078, dispersion: 1.6292, characteristic_dimension: 10.1891, tortuosity: 1.3968, score: 0.3174}
+    metrics: {closest_obstacle: 3.1684, average_visibility: 6.6078, dispersion: 1.6292, characteristic_dimension: 10.1891, tortuosity: 1.3968, trap_depth: 13.1862, score: 0.4311}
   - name: cup-hard-030
     dim: 2
     family: cup
@@ -1207,7 +1207,7 @@ layouts:
       - {center: [29.913, 24.84], radius: 1.5}
       - {center: [31.175, 25.445], radius: 1.5}
     oracle: {waypoints: [[17.807, 39.415], [26.25, 42.125], [28.5, 41.25], [31.375, 36.625], [36.25, 25.625], [31.457, 10.944]], planned_length: 44.2026, driven_length: 43.0439, optimal_time: 14.348, step_limit: 87, oracle_steps: 51, min_clearance: 3.1709, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0077, average_visibility: 6.5715, dispersion: 1.6966, characteristic_dimension: 10.0184, tortuosity: 1.4, score: 0.3294}
+    metrics: {closest_obstacle: 3.0077, average_visibility: 6.5715, dispersion: 1.6966, characteristic_dimension: 10.0184, tortuosity: 1.4, trap_depth: 13.595, score: 0.4411}
   - name: cup-hard-031
     dim: 2
     family: cup
@@ -1246,7 +1246,7 @@ layouts:
       - {center: [28.023, 28.176], radius: 1.5}
       - {center: [26.625, 28.1], radius: 1.5}
     oracle: {waypoints: [[33.399, 9.552], [25.125, 10.625], [23.875, 11.5], [22.875, 12.75], [22.25, 15.625], [21.625, 27.875], [21.875, 29.75], [22.875, 31.5], [31.711, 40.766]], planned_length: 43.3888, driven_length: 43.2245, optimal_time: 14.4082, step_limit: 87, oracle_steps: 50, min_clearance: 3.3328, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2399, average_visibility: 6.5935, dispersion: 1.7371, characteristic_dimension: 10.2693, tortuosity: 1.388, score: 0.3155}
+    metrics: {closest_obstacle: 3.2399, average_visibility: 6.5935, dispersion: 1.7371, characteristic_dimension: 10.2693, tortuosity: 1.388, trap_depth: 13.8233, score: 0.4296}
   - name: cup-hard-032
     dim: 2
     family: cup
@@ -1285,7 +1285,7 @@ layouts:
       - {center: [27.918, 23.296], radius: 1.5}
       - {center: [29.226, 23.793], radius: 1.5}
     oracle: {waypoints: [[17.58, 38.902], [25.5, 40.875], [27.375, 40.125], [29.25, 37.875], [34.25, 24.125], [34.0, 22.25], [28.528, 10.079]], planned_length: 42.9773, driven_length: 42.035, optimal_time: 14.0117, step_limit: 85, oracle_steps: 49, min_clearance: 3.1145, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0693, average_visibility: 6.574, dispersion: 1.7225, characteristic_dimension: 10.1054, tortuosity: 1.3939, score: 0.3255}
+    metrics: {closest_obstacle: 3.0693, average_visibility: 6.574, dispersion: 1.7225, characteristic_dimension: 10.1054, tortuosity: 1.3939, trap_depth: 13.6517, score: 0.4379}
   - name: cup-hard-033
     dim: 2
     family: cup
@@ -1324,7 +1324,7 @@ layouts:
       - {center: [22.47, 31.672], radius: 1.5}
       - {center: [21.328, 32.482], radius: 1.5}
     oracle: {waypoints: [[15.192, 11.375], [25.625, 8.75], [28.25, 9.75], [34.75, 18.625], [37.625, 23.25], [37.5, 26.0], [34.412, 38.451]], planned_length: 45.5947, driven_length: 44.5371, optimal_time: 14.8457, step_limit: 90, oracle_steps: 51, min_clearance: 3.1409, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2414, average_visibility: 6.6014, dispersion: 1.6196, characteristic_dimension: 10.2855, tortuosity: 1.3732, score: 0.3104}
+    metrics: {closest_obstacle: 3.2414, average_visibility: 6.6014, dispersion: 1.6196, characteristic_dimension: 10.2855, tortuosity: 1.3732, trap_depth: 13.7736, score: 0.4254}
   - name: cup-hard-034
     dim: 2
     family: cup
@@ -1363,7 +1363,7 @@ layouts:
       - {center: [26.093, 18.875], radius: 1.5}
       - {center: [26.991, 17.801], radius: 1.5}
     oracle: {waypoints: [[36.112, 35.116], [30.25, 41.375], [27.625, 41.875], [25.5, 41.25], [14.375, 32.0], [12.125, 27.375], [12.191, 15.09]], planned_length: 45.3593, driven_length: 45.1784, optimal_time: 15.0595, step_limit: 91, oracle_steps: 52, min_clearance: 3.186, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2355, average_visibility: 6.6152, dispersion: 1.6393, characteristic_dimension: 10.2358, tortuosity: 1.454, score: 0.3198}
+    metrics: {closest_obstacle: 3.2355, average_visibility: 6.6152, dispersion: 1.6393, characteristic_dimension: 10.2358, tortuosity: 1.454, trap_depth: 14.0296, score: 0.4331}
   - name: cup-hard-035
     dim: 2
     family: cup
@@ -1402,7 +1402,7 @@ layouts:
       - {center: [27.756, 27.39], radius: 1.5}
       - {center: [27.948, 28.777], radius: 1.5}
     oracle: {waypoints: [[6.826, 23.753], [9.0, 13.875], [11.0, 12.125], [25.875, 9.875], [27.5, 10.125], [29.75, 11.5], [39.646, 19.209]], planned_length: 44.6414, driven_length: 44.2009, optimal_time: 14.7336, step_limit: 89, oracle_steps: 49, min_clearance: 3.1548, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1595, average_visibility: 6.5997, dispersion: 1.6889, characteristic_dimension: 10.2118, tortuosity: 1.3473, score: 0.3137}
+    metrics: {closest_obstacle: 3.1595, average_visibility: 6.5997, dispersion: 1.6889, characteristic_dimension: 10.2118, tortuosity: 1.3473, trap_depth: 13.4665, score: 0.4281}
   - name: cup-hard-036
     dim: 2
     family: cup
@@ -1441,7 +1441,7 @@ layouts:
       - {center: [29.583, 35.741], radius: 1.5}
       - {center: [29.678, 37.138], radius: 1.5}
     oracle: {waypoints: [[8.566, 32.774], [12.875, 41.25], [14.0, 42.25], [16.25, 43.0], [30.875, 42.0], [32.75, 41.125], [42.246, 30.48]], planned_length: 44.3786, driven_length: 44.2013, optimal_time: 14.7338, step_limit: 89, oracle_steps: 50, min_clearance: 3.1784, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3684, average_visibility: 6.6074, dispersion: 1.6313, characteristic_dimension: 10.3773, tortuosity: 1.3146, score: 0.2978}
+    metrics: {closest_obstacle: 3.3684, average_visibility: 6.6074, dispersion: 1.6313, characteristic_dimension: 10.3773, tortuosity: 1.3146, trap_depth: 13.7055, score: 0.4148}
   - name: cup-hard-037
     dim: 2
     family: cup
@@ -1480,7 +1480,7 @@ layouts:
       - {center: [25.402, 19.746], radius: 1.5}
       - {center: [26.103, 18.534], radius: 1.5}
     oracle: {waypoints: [[39.407, 34.472], [33.25, 41.25], [30.375, 42.25], [28.0, 41.625], [15.875, 34.5], [10.875, 27.875], [10.884, 17.99]], planned_length: 46.9053, driven_length: 46.5751, optimal_time: 15.525, step_limit: 94, oracle_steps: 54, min_clearance: 3.2549, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3149, average_visibility: 6.6489, dispersion: 1.4709, characteristic_dimension: 10.325, tortuosity: 1.4238, score: 0.3072}
+    metrics: {closest_obstacle: 3.3149, average_visibility: 6.6489, dispersion: 1.4709, characteristic_dimension: 10.325, tortuosity: 1.4238, trap_depth: 13.7005, score: 0.4226}
   - name: cup-hard-038
     dim: 2
     family: cup
@@ -1519,7 +1519,7 @@ layouts:
       - {center: [25.335, 19.29], radius: 1.5}
       - {center: [25.86, 17.992], radius: 1.5}
     oracle: {waypoints: [[40.583, 31.591], [36.25, 39.375], [34.5, 40.5], [32.875, 40.875], [31.125, 40.625], [18.0, 35.25], [12.375, 28.625], [12.397, 20.208]], planned_length: 45.7155, driven_length: 44.8938, optimal_time: 14.9646, step_limit: 90, oracle_steps: 52, min_clearance: 3.1961, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2634, average_visibility: 6.6238, dispersion: 1.5652, characteristic_dimension: 10.2756, tortuosity: 1.5039, score: 0.3205}
+    metrics: {closest_obstacle: 3.2634, average_visibility: 6.6238, dispersion: 1.5652, characteristic_dimension: 10.2756, tortuosity: 1.5039, trap_depth: 13.6529, score: 0.4337}
   - name: cup-hard-039
     dim: 2
     family: cup
@@ -1558,7 +1558,7 @@ layouts:
       - {center: [26.52, 21.368], radius: 1.5}
       - {center: [27.016, 20.059], radius: 1.5}
     oracle: {waypoints: [[40.927, 34.171], [38.125, 40.875], [36.25, 42.375], [33.0, 42.625], [19.375, 37.375], [12.625, 29.625], [12.593, 23.423]], planned_length: 44.0077, driven_length: 43.8231, optimal_time: 14.6077, step_limit: 88, oracle_steps: 53, min_clearance: 3.1911, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2599, average_visibility: 6.6002, dispersion: 1.6067, characteristic_dimension: 10.2711, tortuosity: 1.4522, score: 0.3177}
+    metrics: {closest_obstacle: 3.2599, average_visibility: 6.6002, dispersion: 1.6067, characteristic_dimension: 10.2711, tortuosity: 1.4522, trap_depth: 13.0666, score: 0.4314}
   - name: cup-hard-040
     dim: 2
     family: cup
@@ -1597,7 +1597,7 @@ layouts:
       - {center: [15.743, 28.444], radius: 1.5}
       - {center: [14.353, 28.274], radius: 1.5}
     oracle: {waypoints: [[23.234, 9.068], [13.25, 11.125], [11.375, 13.25], [9.375, 28.75], [10.5, 31.5], [19.441, 40.11]], planned_length: 44.04, driven_length: 43.8143, optimal_time: 14.6048, step_limit: 88, oracle_steps: 51, min_clearance: 3.1098, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1986, average_visibility: 6.5729, dispersion: 1.7191, characteristic_dimension: 10.2591, tortuosity: 1.4082, score: 0.3194}
+    metrics: {closest_obstacle: 3.1986, average_visibility: 6.5729, dispersion: 1.7191, characteristic_dimension: 10.2591, tortuosity: 1.4082, trap_depth: 13.9761, score: 0.4328}
   - name: cup-hard-041
     dim: 2
     family: cup
@@ -1636,7 +1636,7 @@ layouts:
       - {center: [19.096, 31.244], radius: 1.5}
       - {center: [17.912, 31.99], radius: 1.5}
     oracle: {waypoints: [[14.73, 12.619], [21.75, 8.625], [24.75, 8.875], [26.25, 9.875], [31.125, 17.25], [34.75, 23.875], [34.375, 26.5], [31.047, 38.506]], planned_length: 44.3927, driven_length: 43.695, optimal_time: 14.565, step_limit: 88, oracle_steps: 52, min_clearance: 3.266, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1931, average_visibility: 6.5861, dispersion: 1.7095, characteristic_dimension: 10.2165, tortuosity: 1.4507, score: 0.3239}
+    metrics: {closest_obstacle: 3.1931, average_visibility: 6.5861, dispersion: 1.7095, characteristic_dimension: 10.2165, tortuosity: 1.4507, trap_depth: 13.7279, score: 0.4366}
   - name: cup-hard-042
     dim: 2
     family: cup
@@ -1675,7 +1675,7 @@ layouts:
       - {center: [23.2, 33.344], radius: 1.5}
       - {center: [22.113, 34.227], radius: 1.5}
     oracle: {waypoints: [[14.782, 13.603], [24.875, 10.25], [27.125, 10.875], [28.75, 12.25], [37.375, 23.0], [38.0, 25.375], [34.633, 38.049]], planned_length: 44.4511, driven_length: 44.0751, optimal_time: 14.6917, step_limit: 89, oracle_steps: 50, min_clearance: 3.2206, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2743, average_visibility: 6.59, dispersion: 1.7095, characteristic_dimension: 10.2828, tortuosity: 1.4116, score: 0.3158}
+    metrics: {closest_obstacle: 3.2743, average_visibility: 6.59, dispersion: 1.7095, characteristic_dimension: 10.2828, tortuosity: 1.4116, trap_depth: 13.9752, score: 0.4299}
   - name: cup-hard-043
     dim: 2
     family: cup
@@ -1714,7 +1714,7 @@ layouts:
       - {center: [26.34, 21.226], radius: 1.5}
       - {center: [27.685, 20.838], radius: 1.5}
     oracle: {waypoints: [[24.818, 40.359], [16.875, 42.125], [14.5, 41.0], [13.125, 38.875], [9.25, 25.125], [9.625, 22.75], [16.377, 11.151]], planned_length: 43.4071, driven_length: 42.9008, optimal_time: 14.3003, step_limit: 86, oracle_steps: 50, min_clearance: 3.182, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.086, average_visibility: 6.5819, dispersion: 1.7257, characteristic_dimension: 10.1349, tortuosity: 1.4277, score: 0.3276}
+    metrics: {closest_obstacle: 3.086, average_visibility: 6.5819, dispersion: 1.7257, characteristic_dimension: 10.1349, tortuosity: 1.4277, trap_depth: 13.6898, score: 0.4397}
   - name: cup-hard-044
     dim: 2
     family: cup
@@ -1753,7 +1753,7 @@ layouts:
       - {center: [18.203, 22.111], radius: 1.5}
       - {center: [17.123, 21.22], radius: 1.5}
     oracle: {waypoints: [[35.171, 12.156], [40.875, 18.25], [41.125, 21.0], [40.375, 22.875], [31.5, 33.625], [25.875, 37.125], [14.48, 37.244]], planned_length: 45.0886, driven_length: 44.2874, optimal_time: 14.7625, step_limit: 89, oracle_steps: 51, min_clearance: 3.2289, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1797, average_visibility: 6.6256, dispersion: 1.5824, characteristic_dimension: 10.1837, tortuosity: 1.3865, score: 0.3143}
+    metrics: {closest_obstacle: 3.1797, average_visibility: 6.6256, dispersion: 1.5824, characteristic_dimension: 10.1837, tortuosity: 1.3865, trap_depth: 13.7419, score: 0.4286}
   - name: cup-hard-045
     dim: 2
     family: cup
@@ -1792,7 +1792,7 @@ layouts:
       - {center: [18.71, 22.397], radius: 1.5}
       - {center: [17.816, 21.32], radius: 1.5}
     oracle: {waypoints: [[37.713, 15.629], [41.75, 23.125], [41.375, 25.75], [40.375, 27.25], [27.875, 37.0], [12.603, 36.453]], planned_length: 44.103, driven_length: 43.6331, optimal_time: 14.5444, step_limit: 88, oracle_steps: 50, min_clearance: 2.9754, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.057, average_visibility: 6.5726, dispersion: 1.6629, characteristic_dimension: 10.0835, tortuosity: 1.352, score: 0.3204}
+    metrics: {closest_obstacle: 3.057, average_visibility: 6.5726, dispersion: 1.6629, characteristic_dimension: 10.0835, tortuosity: 1.352, trap_depth: 13.8046, score: 0.4337}
   - name: cup-hard-046
     dim: 2
     family: cup
@@ -1831,7 +1831,7 @@ layouts:
       - {center: [33.318, 17.679], radius: 1.5}
       - {center: [34.71, 17.529], radius: 1.5}
     oracle: {waypoints: [[28.555, 38.054], [19.75, 36.375], [17.875, 34.5], [17.125, 31.5], [15.875, 18.0], [17.0, 15.75], [25.255, 7.521]], planned_length: 42.4369, driven_length: 41.7652, optimal_time: 13.9217, step_limit: 84, oracle_steps: 48, min_clearance: 3.2004, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2964, average_visibility: 6.5684, dispersion: 1.7778, characteristic_dimension: 10.3188, tortuosity: 1.3818, score: 0.3136}
+    metrics: {closest_obstacle: 3.2964, average_visibility: 6.5684, dispersion: 1.7778, characteristic_dimension: 10.3188, tortuosity: 1.3818, trap_depth: 13.7371, score: 0.428}
   - name: cup-hard-047
     dim: 2
     family: cup
@@ -1870,7 +1870,7 @@ layouts:
       - {center: [27.029, 18.859], radius: 1.5}
       - {center: [28.255, 18.181], radius: 1.5}
     oracle: {waypoints: [[31.218, 38.942], [22.375, 41.375], [20.75, 41.125], [18.875, 40.0], [15.375, 34.375], [11.0, 25.625], [11.375, 23.0], [15.405, 10.333]], planned_length: 45.3544, driven_length: 45.0572, optimal_time: 15.0191, step_limit: 91, oracle_steps: 52, min_clearance: 3.3577, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2753, average_visibility: 6.6095, dispersion: 1.6284, characteristic_dimension: 10.2853, tortuosity: 1.3875, score: 0.3107}
+    metrics: {closest_obstacle: 3.2753, average_visibility: 6.6095, dispersion: 1.6284, characteristic_dimension: 10.2853, tortuosity: 1.3875, trap_depth: 13.6335, score: 0.4256}
   - name: cup-hard-048
     dim: 2
     family: cup
@@ -1909,7 +1909,7 @@ layouts:
       - {center: [24.788, 17.631], radius: 1.5}
       - {center: [26.164, 17.371], radius: 1.5}
     oracle: {waypoints: [[21.921, 39.743], [12.0, 36.875], [10.375, 35.125], [8.125, 24.25], [7.375, 20.125], [7.625, 18.5], [8.75, 16.5], [15.894, 7.813]], planned_length: 43.1994, driven_length: 42.3016, optimal_time: 14.1005, step_limit: 85, oracle_steps: 48, min_clearance: 3.1533, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2521, average_visibility: 6.5918, dispersion: 1.6667, characteristic_dimension: 10.2762, tortuosity: 1.3295, score: 0.3069}
+    metrics: {closest_obstacle: 3.2521, average_visibility: 6.5918, dispersion: 1.6667, characteristic_dimension: 10.2762, tortuosity: 1.3295, trap_depth: 13.5539, score: 0.4224}
   - name: cup-hard-049
     dim: 2
     family: cup
@@ -1948,4 +1948,4 @@ layouts:
       - {center: [33.395, 19.826], radius: 1.5}
       - {center: [34.792, 19.912], radius: 1.5}
     oracle: {waypoints: [[27.552, 40.457], [37.25, 36.75], [38.75, 34.5], [39.375, 26.5], [39.625, 18.625], [38.25, 16.25], [29.599, 7.293]], planned_length: 44.1868, driven_length: 43.4713, optimal_time: 14.4904, step_limit: 87, oracle_steps: 49, min_clearance: 3.185, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.272, average_visibility: 6.5947, dispersion: 1.6292, characteristic_dimension: 10.2749, tortuosity: 1.3298, score: 0.3052}
+    metrics: {closest_obstacle: 3.272, average_visibility: 6.5947, dispersion: 1.6292, characteristic_dimension: 10.2749, tortuosity: 1.3298, trap_depth: 13.8531, score: 0.421}

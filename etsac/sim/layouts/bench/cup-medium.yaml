@@ -29,7 +29,7 @@ layouts:
       - {center: [30.848, 24.446], radius: 1.5}
       - {center: [31.998, 25.41], radius: 1.5}
     oracle: {waypoints: [[14.642, 37.856], [28.875, 36.125], [33.25, 31.75], [37.0, 26.125], [36.253, 12.068]], planned_length: 41.3623, driven_length: 39.813, optimal_time: 13.271, step_limit: 80, oracle_steps: 44, min_clearance: 3.0677, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0589, average_visibility: 6.6864, dispersion: 1.4132, characteristic_dimension: 10.1185, tortuosity: 1.2293, score: 0.2955}
+    metrics: {closest_obstacle: 3.0589, average_visibility: 6.6864, dispersion: 1.4132, characteristic_dimension: 10.1185, tortuosity: 1.2293, trap_depth: 8.8913, score: 0.4129}
   - name: cup-medium-001
     dim: 2
     family: cup
@@ -60,7 +60,7 @@ layouts:
       - {center: [23.948, 18.11], radius: 1.5}
       - {center: [24.487, 16.711], radius: 1.5}
     oracle: {waypoints: [[40.988, 30.443], [28.25, 35.75], [25.625, 35.375], [17.25, 32.0], [9.625, 21.875], [9.525, 18.315]], planned_length: 41.7169, driven_length: 40.6991, optimal_time: 13.5664, step_limit: 82, oracle_steps: 47, min_clearance: 3.1006, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.295, average_visibility: 6.7098, dispersion: 1.3214, characteristic_dimension: 10.3195, tortuosity: 1.2372, score: 0.2813}
+    metrics: {closest_obstacle: 3.295, average_visibility: 6.7098, dispersion: 1.3214, characteristic_dimension: 10.3195, tortuosity: 1.2372, trap_depth: 8.3514, score: 0.4011}
   - name: cup-medium-002
     dim: 2
     family: cup
@@ -91,7 +91,7 @@ layouts:
       - {center: [31.159, 23.751], radius: 1.5}
       - {center: [32.658, 23.792], radius: 1.5}
     oracle: {waypoints: [[25.078, 43.694], [15.875, 33.5], [15.375, 31.375], [15.875, 22.0], [17.25, 19.75], [25.943, 11.7]], planned_length: 39.7897, driven_length: 38.4935, optimal_time: 12.8312, step_limit: 77, oracle_steps: 42, min_clearance: 3.0326, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2573, average_visibility: 6.6832, dispersion: 1.5155, characteristic_dimension: 10.2635, tortuosity: 1.2432, score: 0.2901}
+    metrics: {closest_obstacle: 3.2573, average_visibility: 6.6832, dispersion: 1.5155, characteristic_dimension: 10.2635, tortuosity: 1.2432, trap_depth: 8.7893, score: 0.4084}
   - name: cup-medium-003
     dim: 2
     family: cup
@@ -122,7 +122,7 @@ layouts:
       - {center: [31.835, 24.801], radius: 1.5}
       - {center: [33.12, 25.575], radius: 1.5}
     oracle: {waypoints: [[17.605, 39.061], [13.625, 26.375], [14.125, 24.25], [18.75, 16.5], [26.375, 10.875], [34.61, 10.814]], planned_length: 42.2144, driven_length: 41.2176, optimal_time: 13.7392, step_limit: 83, oracle_steps: 45, min_clearance: 3.1868, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2502, average_visibility: 6.7231, dispersion: 1.3176, characteristic_dimension: 10.2901, tortuosity: 1.2804, score: 0.2885}
+    metrics: {closest_obstacle: 3.2502, average_visibility: 6.7231, dispersion: 1.3176, characteristic_dimension: 10.2901, tortuosity: 1.2804, trap_depth: 8.7842, score: 0.407}
   - name: cup-medium-004
     dim: 2
     family: cup
@@ -153,7 +153,7 @@ layouts:
       - {center: [28.329, 25.308], radius: 1.5}
       - {center: [28.983, 26.658], radius: 1.5}
     oracle: {waypoints: [[10.026, 28.866], [12.125, 17.0], [14.875, 14.625], [23.25, 10.875], [38.845, 14.911]], planned_length: 40.9689, driven_length: 39.3785, optimal_time: 13.1262, step_limit: 79, oracle_steps: 44, min_clearance: 2.9899, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1691, average_visibility: 6.674, dispersion: 1.4667, characteristic_dimension: 10.1796, tortuosity: 1.2795, score: 0.2984}
+    metrics: {closest_obstacle: 3.1691, average_visibility: 6.674, dispersion: 1.4667, characteristic_dimension: 10.1796, tortuosity: 1.2795, trap_depth: 8.8336, score: 0.4154}
   - name: cup-medium-005
     dim: 2
     family: cup
@@ -184,7 +184,7 @@ layouts:
       - {center: [27.961, 30.557], radius: 1.5}
       - {center: [28.392, 31.994], radius: 1.5}
     oracle: {waypoints: [[8.394, 31.45], [13.5, 19.5], [15.5, 18.125], [24.625, 15.5], [26.875, 15.875], [38.779, 22.342]], planned_length: 40.7455, driven_length: 39.7635, optimal_time: 13.2545, step_limit: 80, oracle_steps: 45, min_clearance: 3.0873, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.275, average_visibility: 6.6865, dispersion: 1.4512, characteristic_dimension: 10.2773, tortuosity: 1.2845, score: 0.2927}
+    metrics: {closest_obstacle: 3.275, average_visibility: 6.6865, dispersion: 1.4512, characteristic_dimension: 10.2773, tortuosity: 1.2845, trap_depth: 8.6422, score: 0.4106}
   - name: cup-medium-006
     dim: 2
     family: cup
@@ -215,7 +215,7 @@ layouts:
       - {center: [18.414, 21.36], radius: 1.5}
       - {center: [17.693, 20.044], radius: 1.5}
     oracle: {waypoints: [[38.066, 15.736], [25.5, 11.25], [23.375, 11.375], [14.75, 16.0], [11.375, 21.375], [11.363, 30.361]], planned_length: 40.591, driven_length: 39.4027, optimal_time: 13.1342, step_limit: 79, oracle_steps: 44, min_clearance: 3.1743, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1429, average_visibility: 6.691, dispersion: 1.4878, characteristic_dimension: 10.1878, tortuosity: 1.3332, score: 0.3056}
+    metrics: {closest_obstacle: 3.1429, average_visibility: 6.691, dispersion: 1.4878, characteristic_dimension: 10.1878, tortuosity: 1.3332, trap_depth: 8.7884, score: 0.4213}
   - name: cup-medium-007
     dim: 2
     family: cup
@@ -246,7 +246,7 @@ layouts:
       - {center: [24.739, 34.192], radius: 1.5}
       - {center: [24.406, 35.655], radius: 1.5}
     oracle: {waypoints: [[8.273, 25.563], [17.5, 17.5], [19.125, 17.125], [21.875, 17.625], [29.125, 19.375], [31.125, 21.0], [39.269, 32.601]], planned_length: 40.9257, driven_length: 40.2342, optimal_time: 13.4114, step_limit: 81, oracle_steps: 44, min_clearance: 3.2158, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1843, average_visibility: 6.6934, dispersion: 1.4545, characteristic_dimension: 10.1924, tortuosity: 1.2876, score: 0.2978}
+    metrics: {closest_obstacle: 3.1843, average_visibility: 6.6934, dispersion: 1.4545, characteristic_dimension: 10.1924, tortuosity: 1.2876, trap_depth: 8.5744, score: 0.4148}
   - name: cup-medium-008
     dim: 2
     family: cup
@@ -277,7 +277,7 @@ layouts:
       - {center: [26.267, 28.778], radius: 1.5}
       - {center: [26.087, 30.268], radius: 1.5}
     oracle: {waypoints: [[8.699, 20.733], [17.375, 12.875], [19.125, 12.375], [21.875, 12.625], [29.25, 13.625], [31.25, 15.0], [39.14, 24.423]], planned_length: 38.4466, driven_length: 37.7464, optimal_time: 12.5821, step_limit: 76, oracle_steps: 43, min_clearance: 3.1698, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3348, average_visibility: 6.6758, dispersion: 1.5226, characteristic_dimension: 10.3408, tortuosity: 1.2538, score: 0.2876}
+    metrics: {closest_obstacle: 3.3348, average_visibility: 6.6758, dispersion: 1.5226, characteristic_dimension: 10.3408, tortuosity: 1.2538, trap_depth: 8.4804, score: 0.4064}
   - name: cup-medium-009
     dim: 2
     family: cup
@@ -308,7 +308,7 @@ layouts:
       - {center: [21.296, 26.837], radius: 1.5}
       - {center: [19.808, 26.653], radius: 1.5}
     oracle: {waypoints: [[29.379, 8.679], [37.375, 18.375], [37.625, 21.125], [36.375, 30.0], [35.625, 31.25], [25.499, 40.098]], planned_length: 39.1965, driven_length: 38.4768, optimal_time: 12.8256, step_limit: 77, oracle_steps: 44, min_clearance: 3.1155, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2592, average_visibility: 6.6817, dispersion: 1.4937, characteristic_dimension: 10.2755, tortuosity: 1.2381, score: 0.2886}
+    metrics: {closest_obstacle: 3.2592, average_visibility: 6.6817, dispersion: 1.4937, characteristic_dimension: 10.2755, tortuosity: 1.2381, trap_depth: 8.6443, score: 0.4072}
   - name: cup-medium-010
     dim: 2
     family: cup
@@ -339,7 +339,7 @@ layouts:
       - {center: [30.264, 26.696], radius: 1.5}
       - {center: [30.589, 28.16], radius: 1.5}
     oracle: {waypoints: [[10.194, 25.606], [16.75, 14.5], [18.75, 13.375], [27.875, 11.375], [29.75, 11.75], [42.074, 18.535]], planned_length: 40.5134, driven_length: 39.6854, optimal_time: 13.2285, step_limit: 80, oracle_steps: 43, min_clearance: 3.1691, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3231, average_visibility: 6.6967, dispersion: 1.439, characteristic_dimension: 10.3576, tortuosity: 1.2407, score: 0.2834}
+    metrics: {closest_obstacle: 3.3231, average_visibility: 6.6967, dispersion: 1.439, characteristic_dimension: 10.3576, tortuosity: 1.2407, trap_depth: 0.0396, score: 0.2371}
   - name: cup-medium-011
     dim: 2
     family: cup
@@ -370,7 +370,7 @@ layouts:
       - {center: [30.699, 26.135], radius: 1.5}
       - {center: [31.702, 27.25], radius: 1.5}
     oracle: {waypoints: [[12.719, 36.597], [27.25, 37.375], [29.5, 36.0], [36.625, 28.125], [36.83, 14.912]], planned_length: 41.0231, driven_length: 39.9135, optimal_time: 13.3045, step_limit: 80, oracle_steps: 44, min_clearance: 2.4139, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7379, average_visibility: 6.6583, dispersion: 1.3976, characteristic_dimension: 9.744, tortuosity: 1.2651, score: 0.319}
+    metrics: {closest_obstacle: 2.7379, average_visibility: 6.6583, dispersion: 1.3976, characteristic_dimension: 9.744, tortuosity: 1.2651, trap_depth: 8.9897, score: 0.4325}
   - name: cup-medium-012
     dim: 2
     family: cup
@@ -401,7 +401,7 @@ layouts:
       - {center: [28.062, 19.638], radius: 1.5}
       - {center: [29.329, 18.835], radius: 1.5}
     oracle: {waypoints: [[32.617, 37.452], [21.5, 36.625], [19.875, 35.5], [16.0, 29.625], [14.25, 26.125], [14.375, 23.875], [16.342, 11.766]], planned_length: 38.5963, driven_length: 37.8186, optimal_time: 12.6062, step_limit: 76, oracle_steps: 42, min_clearance: 3.2753, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2441, average_visibility: 6.6737, dispersion: 1.5385, characteristic_dimension: 10.2542, tortuosity: 1.2693, score: 0.2949}
+    metrics: {closest_obstacle: 3.2441, average_visibility: 6.6737, dispersion: 1.5385, characteristic_dimension: 10.2542, tortuosity: 1.2693, trap_depth: 8.7076, score: 0.4124}
   - name: cup-medium-013
     dim: 2
     family: cup
@@ -432,7 +432,7 @@ layouts:
       - {center: [21.016, 28.432], radius: 1.5}
       - {center: [19.638, 29.025], radius: 1.5}
     oracle: {waypoints: [[16.284, 9.589], [11.5, 21.125], [11.875, 23.75], [15.75, 32.25], [29.125, 40.625], [29.586, 40.517]], planned_length: 40.7361, driven_length: 39.5933, optimal_time: 13.1978, step_limit: 80, oracle_steps: 44, min_clearance: 3.0596, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2973, average_visibility: 6.6962, dispersion: 1.3902, characteristic_dimension: 10.3124, tortuosity: 1.21, score: 0.2798}
+    metrics: {closest_obstacle: 3.2973, average_visibility: 6.6962, dispersion: 1.3902, characteristic_dimension: 10.3124, tortuosity: 1.21, trap_depth: 8.1727, score: 0.3999}
   - name: cup-medium-014
     dim: 2
     family: cup
@@ -463,7 +463,7 @@ layouts:
       - {center: [29.871, 23.316], radius: 1.5}
       - {center: [31.141, 24.114], radius: 1.5}
     oracle: {waypoints: [[15.147, 39.118], [29.75, 35.0], [33.125, 30.375], [36.125, 24.625], [32.874, 10.871]], planned_length: 41.5166, driven_length: 40.6317, optimal_time: 13.5439, step_limit: 82, oracle_steps: 45, min_clearance: 2.9885, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1557, average_visibility: 6.6803, dispersion: 1.4167, characteristic_dimension: 10.1681, tortuosity: 1.2449, score: 0.2934}
+    metrics: {closest_obstacle: 3.1557, average_visibility: 6.6803, dispersion: 1.4167, characteristic_dimension: 10.1681, tortuosity: 1.2449, trap_depth: 8.8669, score: 0.4111}
   - name: cup-medium-015
     dim: 2
     family: cup
@@ -494,7 +494,7 @@ layouts:
       - {center: [21.043, 30.053], radius: 1.5}
       - {center: [19.808, 30.905], radius: 1.5}
     oracle: {waypoints: [[14.903, 13.154], [26.25, 12.625], [28.5, 13.75], [34.375, 22.25], [34.625, 24.875], [32.081, 38.057]], planned_length: 40.2698, driven_length: 39.5021, optimal_time: 13.1674, step_limit: 80, oracle_steps: 45, min_clearance: 3.1091, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3249, average_visibility: 6.6745, dispersion: 1.4847, characteristic_dimension: 10.3278, tortuosity: 1.3311, score: 0.2966}
+    metrics: {closest_obstacle: 3.3249, average_visibility: 6.6745, dispersion: 1.4847, characteristic_dimension: 10.3278, tortuosity: 1.3311, trap_depth: 8.8122, score: 0.4138}
   - name: cup-medium-016
     dim: 2
     family: cup
@@ -525,7 +525,7 @@ layouts:
       - {center: [31.146, 23.54], radius: 1.5}
       - {center: [32.608, 23.872], radius: 1.5}
     oracle: {waypoints: [[21.444, 42.329], [14.25, 30.125], [14.25, 27.875], [16.375, 19.0], [22.875, 13.375], [28.955, 9.337]], planned_length: 41.4371, driven_length: 39.9752, optimal_time: 13.3251, step_limit: 80, oracle_steps: 44, min_clearance: 3.0676, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1371, average_visibility: 6.7006, dispersion: 1.3653, characteristic_dimension: 10.1475, tortuosity: 1.2246, score: 0.2899}
+    metrics: {closest_obstacle: 3.1371, average_visibility: 6.7006, dispersion: 1.3653, characteristic_dimension: 10.1475, tortuosity: 1.2246, trap_depth: 8.3361, score: 0.4082}
   - name: cup-medium-017
     dim: 2
     family: cup
@@ -556,7 +556,7 @@ layouts:
       - {center: [21.189, 26.681], radius: 1.5}
       - {center: [20.928, 25.204], radius: 1.5}
     oracle: {waypoints: [[39.851, 26.752], [31.125, 19.375], [28.625, 18.75], [18.875, 20.625], [16.875, 22.25], [9.805, 32.053]], planned_length: 38.5955, driven_length: 37.5266, optimal_time: 12.5089, step_limit: 76, oracle_steps: 41, min_clearance: 3.0758, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.349, average_visibility: 6.6751, dispersion: 1.5256, characteristic_dimension: 10.3682, tortuosity: 1.265, score: 0.2881}
+    metrics: {closest_obstacle: 3.349, average_visibility: 6.6751, dispersion: 1.5256, characteristic_dimension: 10.3682, tortuosity: 1.265, trap_depth: 8.3321, score: 0.4068}
   - name: cup-medium-018
     dim: 2
     family: cup
@@ -587,7 +587,7 @@ layouts:
       - {center: [19.886, 21.231], radius: 1.5}
       - {center: [19.132, 19.934], radius: 1.5}
     oracle: {waypoints: [[38.275, 16.881], [36.625, 28.375], [31.375, 32.875], [26.0, 35.25], [10.627, 32.962]], planned_length: 39.9451, driven_length: 38.8358, optimal_time: 12.9453, step_limit: 78, oracle_steps: 43, min_clearance: 3.222, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0441, average_visibility: 6.6839, dispersion: 1.4783, characteristic_dimension: 10.0531, tortuosity: 1.2489, score: 0.3015}
+    metrics: {closest_obstacle: 3.0441, average_visibility: 6.6839, dispersion: 1.4783, characteristic_dimension: 10.0531, tortuosity: 1.2489, trap_depth: 8.7246, score: 0.4179}
   - name: cup-medium-019
     dim: 2
     family: cup
@@ -618,7 +618,7 @@ layouts:
       - {center: [18.581, 22.033], radius: 1.5}
       - {center: [17.826, 20.737], radius: 1.5}
     oracle: {waypoints: [[38.936, 15.945], [35.125, 29.625], [31.625, 32.375], [25.0, 36.0], [22.375, 35.875], [11.07, 32.206]], planned_length: 40.7174, driven_length: 39.293, optimal_time: 13.0977, step_limit: 79, oracle_steps: 44, min_clearance: 3.1389, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1919, average_visibility: 6.6843, dispersion: 1.4268, characteristic_dimension: 10.2169, tortuosity: 1.262, score: 0.2935}
+    metrics: {closest_obstacle: 3.1919, average_visibility: 6.6843, dispersion: 1.4268, characteristic_dimension: 10.2169, tortuosity: 1.262, trap_depth: 8.8459, score: 0.4112}
   - name: cup-medium-020
     dim: 2
     family: cup
@@ -649,7 +649,7 @@ layouts:
       - {center: [20.523, 25.53], radius: 1.5}
       - {center: [19.324, 24.629], radius: 1.5}
     oracle: {waypoints: [[35.845, 12.366], [22.5, 13.5], [20.25, 15.0], [14.625, 22.875], [14.375, 25.375], [16.763, 37.754]], planned_length: 40.8946, driven_length: 40.098, optimal_time: 13.366, step_limit: 81, oracle_steps: 45, min_clearance: 3.03, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3433, average_visibility: 6.6877, dispersion: 1.4667, characteristic_dimension: 10.3675, tortuosity: 1.2876, score: 0.2893}
+    metrics: {closest_obstacle: 3.3433, average_visibility: 6.6877, dispersion: 1.4667, characteristic_dimension: 10.3675, tortuosity: 1.2876, trap_depth: 8.863, score: 0.4077}
   - name: cup-medium-021
     dim: 2
     family: cup
@@ -680,7 +680,7 @@ layouts:
       - {center: [24.684, 18.946], radius: 1.5}
       - {center: [25.524, 17.703], radius: 1.5}
     oracle: {waypoints: [[37.855, 34.385], [25.875, 37.125], [23.875, 36.875], [15.75, 31.625], [11.375, 25.875], [11.441, 16.546]], planned_length: 40.5329, driven_length: 39.8909, optimal_time: 13.297, step_limit: 80, oracle_steps: 44, min_clearance: 3.166, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3388, average_visibility: 6.7151, dispersion: 1.4024, characteristic_dimension: 10.3728, tortuosity: 1.2717, score: 0.285}
+    metrics: {closest_obstacle: 3.3388, average_visibility: 6.7151, dispersion: 1.4024, characteristic_dimension: 10.3728, tortuosity: 1.2717, trap_depth: 8.4367, score: 0.4042}
   - name: cup-medium-022
     dim: 2
     family: cup
@@ -711,7 +711,7 @@ layouts:
       - {center: [21.533, 29.658], radius: 1.5}
       - {center: [20.046, 29.855], radius: 1.5}
     oracle: {waypoints: [[22.214, 10.485], [14.375, 20.0], [14.125, 23.125], [15.375, 31.75], [16.375, 33.25], [26.259, 41.109]], planned_length: 38.6087, driven_length: 37.3114, optimal_time: 12.4371, step_limit: 75, oracle_steps: 42, min_clearance: 3.1238, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2622, average_visibility: 6.6729, dispersion: 1.5128, characteristic_dimension: 10.2733, tortuosity: 1.2499, score: 0.2908}
+    metrics: {closest_obstacle: 3.2622, average_visibility: 6.6729, dispersion: 1.5128, characteristic_dimension: 10.2733, tortuosity: 1.2499, trap_depth: 8.4407, score: 0.409}
   - name: cup-medium-023
     dim: 2
     family: cup
@@ -742,7 +742,7 @@ layouts:
       - {center: [27.382, 34.938], radius: 1.5}
       - {center: [26.828, 36.332], radius: 1.5}
     oracle: {waypoints: [[9.534, 22.531], [23.25, 17.25], [25.5, 17.5], [33.875, 20.875], [40.375, 28.625], [40.264, 34.746]], planned_length: 42.2278, driven_length: 41.2976, optimal_time: 13.7659, step_limit: 83, oracle_steps: 46, min_clearance: 3.1061, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2709, average_visibility: 6.7186, dispersion: 1.2824, characteristic_dimension: 10.2843, tortuosity: 1.277, score: 0.2866}
+    metrics: {closest_obstacle: 3.2709, average_visibility: 6.7186, dispersion: 1.2824, characteristic_dimension: 10.2843, tortuosity: 1.277, trap_depth: 8.461, score: 0.4055}
   - name: cup-medium-024
     dim: 2
     family: cup
@@ -773,7 +773,7 @@ layouts:
       - {center: [30.591, 26.481], radius: 1.5}
       - {center: [31.498, 27.676], radius: 1.5}
     oracle: {waypoints: [[11.558, 34.394], [13.375, 20.75], [16.125, 18.0], [22.625, 13.375], [38.442, 14.004]], planned_length: 41.4606, driven_length: 39.8147, optimal_time: 13.2716, step_limit: 80, oracle_steps: 44, min_clearance: 3.0778, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.172, average_visibility: 6.6879, dispersion: 1.4132, characteristic_dimension: 10.177, tortuosity: 1.2288, score: 0.2902}
+    metrics: {closest_obstacle: 3.172, average_visibility: 6.6879, dispersion: 1.4132, characteristic_dimension: 10.177, tortuosity: 1.2288, trap_depth: 8.8058, score: 0.4085}
   - name: cup-medium-025
     dim: 2
     family: cup
@@ -804,7 +804,7 @@ layouts:
       - {center: [18.037, 23.253], radius: 1.5}
       - {center: [17.548, 21.834], radius: 1.5}
     oracle: {waypoints: [[39.133, 22.175], [32.5, 34.25], [29.75, 35.625], [21.625, 38.25], [19.125, 37.625], [8.883, 32.601]], planned_length: 39.3748, driven_length: 38.6379, optimal_time: 12.8793, step_limit: 78, oracle_steps: 43, min_clearance: 3.1059, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3192, average_visibility: 6.6821, dispersion: 1.4843, characteristic_dimension: 10.3426, tortuosity: 1.2306, score: 0.284}
+    metrics: {closest_obstacle: 3.3192, average_visibility: 6.6821, dispersion: 1.4843, characteristic_dimension: 10.3426, tortuosity: 1.2306, trap_depth: 0.2175, score: 0.2419}
   - name: cup-medium-026
     dim: 2
     family: cup
@@ -835,7 +835,7 @@ layouts:
       - {center: [20.394, 25.067], radius: 1.5}
       - {center: [19.361, 23.979], radius: 1.5}
     oracle: {waypoints: [[36.736, 14.587], [23.875, 13.625], [21.5, 15.0], [13.375, 24.125], [13.316, 36.813]], planned_length: 40.5474, driven_length: 39.0754, optimal_time: 13.0251, step_limit: 79, oracle_steps: 43, min_clearance: 2.5804, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8749, average_visibility: 6.6877, dispersion: 1.3902, characteristic_dimension: 9.8786, tortuosity: 1.2558, score: 0.3094}
+    metrics: {closest_obstacle: 2.8749, average_visibility: 6.6877, dispersion: 1.3902, characteristic_dimension: 9.8786, tortuosity: 1.2558, trap_depth: 8.7596, score: 0.4245}
   - name: cup-medium-027
     dim: 2
     family: cup
@@ -866,7 +866,7 @@ layouts:
       - {center: [24.148, 31.365], radius: 1.5}
       - {center: [24.023, 32.859], radius: 1.5}
     oracle: {waypoints: [[6.451, 24.902], [14.0, 16.25], [16.375, 15.25], [26.125, 16.0], [28.5, 17.25], [36.993, 27.464]], planned_length: 39.8057, driven_length: 38.7622, optimal_time: 12.9207, step_limit: 78, oracle_steps: 43, min_clearance: 3.1532, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3489, average_visibility: 6.6801, dispersion: 1.528, characteristic_dimension: 10.3583, tortuosity: 1.2987, score: 0.2923}
+    metrics: {closest_obstacle: 3.3489, average_visibility: 6.6801, dispersion: 1.528, characteristic_dimension: 10.3583, tortuosity: 1.2987, trap_depth: 8.7926, score: 0.4103}
   - name: cup-medium-028
     dim: 2
     family: cup
@@ -897,7 +897,7 @@ layouts:
       - {center: [20.529, 29.442], radius: 1.5}
       - {center: [19.103, 29.908], radius: 1.5}
     oracle: {waypoints: [[18.66, 9.356], [11.75, 21.125], [11.625, 22.625], [14.875, 32.625], [25.375, 41.375], [29.105, 41.311]], planned_length: 43.0662, driven_length: 41.6515, optimal_time: 13.8838, step_limit: 84, oracle_steps: 48, min_clearance: 3.1012, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2941, average_visibility: 6.7115, dispersion: 1.3103, characteristic_dimension: 10.3076, tortuosity: 1.281, score: 0.2868}
+    metrics: {closest_obstacle: 3.2941, average_visibility: 6.7115, dispersion: 1.3103, characteristic_dimension: 10.3076, tortuosity: 1.281, trap_depth: 8.7833, score: 0.4056}
   - name: cup-medium-029
     dim: 2
     family: cup
@@ -928,7 +928,7 @@ layouts:
       - {center: [27.878, 32.032], radius: 1.5}
       - {center: [28.172, 33.503], radius: 1.5}
     oracle: {waypoints: [[7.476, 30.787], [14.375, 19.75], [16.5, 18.5], [26.25, 16.75], [28.5, 17.5], [39.854, 24.316]], planned_length: 41.0015, driven_length: 39.7176, optimal_time: 13.2392, step_limit: 80, oracle_steps: 44, min_clearance: 3.0175, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3318, average_visibility: 6.6989, dispersion: 1.4096, characteristic_dimension: 10.3749, tortuosity: 1.2418, score: 0.2821}
+    metrics: {closest_obstacle: 3.3318, average_visibility: 6.6989, dispersion: 1.4096, characteristic_dimension: 10.3749, tortuosity: 1.2418, trap_depth: 0.3252, score: 0.2428}
   - name: cup-medium-030
     dim: 2
     family: cup
@@ -959,7 +959,7 @@ layouts:
       - {center: [23.146, 20.636], radius: 1.5}
       - {center: [23.007, 19.143], radius: 1.5}
     oracle: {waypoints: [[42.465, 24.623], [34.875, 34.5], [31.75, 35.375], [23.875, 36.125], [22.0, 35.625], [12.487, 27.421]], planned_length: 38.1148, driven_length: 37.1471, optimal_time: 12.3824, step_limit: 75, oracle_steps: 41, min_clearance: 3.2236, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2416, average_visibility: 6.6625, dispersion: 1.5714, characteristic_dimension: 10.2702, tortuosity: 1.2659, score: 0.2954}
+    metrics: {closest_obstacle: 3.2416, average_visibility: 6.6625, dispersion: 1.5714, characteristic_dimension: 10.2702, tortuosity: 1.2659, trap_depth: 8.5926, score: 0.4129}
   - name: cup-medium-031
     dim: 2
     family: cup
@@ -990,7 +990,7 @@ layouts:
       - {center: [25.243, 20.276], radius: 1.5}
       - {center: [26.189, 19.112], radius: 1.5}
     oracle: {waypoints: [[37.838, 35.246], [37.125, 22.5], [36.0, 20.625], [26.875, 14.125], [12.023, 14.271]], planned_length: 41.0086, driven_length: 40.4169, optimal_time: 13.4723, step_limit: 81, oracle_steps: 45, min_clearance: 2.6796, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.96, average_visibility: 6.6774, dispersion: 1.4096, characteristic_dimension: 10.0018, tortuosity: 1.2329, score: 0.3018}
+    metrics: {closest_obstacle: 2.96, average_visibility: 6.6774, dispersion: 1.4096, characteristic_dimension: 10.0018, tortuosity: 1.2329, trap_depth: 8.7958, score: 0.4182}
   - name: cup-medium-032
     dim: 2
     family: cup
@@ -1021,7 +1021,7 @@ layouts:
       - {center: [22.531, 27.934], radius: 1.5}
       - {center: [21.076, 27.571], radius: 1.5}
     oracle: {waypoints: [[31.997, 8.898], [19.375, 16.375], [18.125, 18.625], [16.0, 27.875], [17.0, 30.5], [23.935, 41.226]], planned_length: 42.317, driven_length: 41.2264, optimal_time: 13.7421, step_limit: 83, oracle_steps: 46, min_clearance: 3.0543, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3087, average_visibility: 6.702, dispersion: 1.4035, characteristic_dimension: 10.3465, tortuosity: 1.2701, score: 0.2868}
+    metrics: {closest_obstacle: 3.3087, average_visibility: 6.702, dispersion: 1.4035, characteristic_dimension: 10.3465, tortuosity: 1.2701, trap_depth: 0.2347, score: 0.2446}
   - name: cup-medium-033
     dim: 2
     family: cup
@@ -1052,7 +1052,7 @@ layouts:
       - {center: [31.082, 27.324], radius: 1.5}
       - {center: [32.1, 28.426], radius: 1.5}
     oracle: {waypoints: [[12.608, 36.86], [13.375, 23.25], [15.125, 21.0], [24.125, 14.125], [37.104, 14.236]], planned_length: 40.7869, driven_length: 40.1712, optimal_time: 13.3904, step_limit: 81, oracle_steps: 45, min_clearance: 2.4453, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7575, average_visibility: 6.675, dispersion: 1.3939, characteristic_dimension: 9.7854, tortuosity: 1.2232, score: 0.3115}
+    metrics: {closest_obstacle: 2.7575, average_visibility: 6.675, dispersion: 1.3939, characteristic_dimension: 9.7854, tortuosity: 1.2232, trap_depth: 8.6654, score: 0.4263}
   - name: cup-medium-034
     dim: 2
     family: cup
@@ -1083,7 +1083,7 @@ layouts:
       - {center: [29.697, 19.597], radius: 1.5}
       - {center: [31.146, 19.208], radius: 1.5}
     oracle: {waypoints: [[31.552, 40.725], [38.125, 28.0], [37.625, 24.0], [35.375, 16.5], [23.875, 8.125], [22.813, 8.161]], planned_length: 41.4727, driven_length: 40.0858, optimal_time: 13.3619, step_limit: 81, oracle_steps: 45, min_clearance: 3.1121, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1787, average_visibility: 6.6954, dispersion: 1.3413, characteristic_dimension: 10.2179, tortuosity: 1.2301, score: 0.2874}
+    metrics: {closest_obstacle: 3.1787, average_visibility: 6.6954, dispersion: 1.3413, characteristic_dimension: 10.2179, tortuosity: 1.2301, trap_depth: 8.3867, score: 0.4061}
   - name: cup-medium-035
     dim: 2
     family: cup
@@ -1114,7 +1114,7 @@ layouts:
       - {center: [28.579, 34.912], radius: 1.5}
       - {center: [28.648, 36.41], radius: 1.5}
     oracle: {waypoints: [[8.137, 30.763], [17.75, 20.375], [20.375, 19.75], [29.5, 19.625], [31.5, 20.75], [40.423, 29.266]], planned_length: 40.607, driven_length: 39.9098, optimal_time: 13.3033, step_limit: 80, oracle_steps: 43, min_clearance: 2.9888, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2272, average_visibility: 6.6827, dispersion: 1.4146, characteristic_dimension: 10.2311, tortuosity: 1.2564, score: 0.291}
+    metrics: {closest_obstacle: 3.2272, average_visibility: 6.6827, dispersion: 1.4146, characteristic_dimension: 10.2311, tortuosity: 1.2564, trap_depth: 8.9487, score: 0.4091}
   - name: cup-medium-036
     dim: 2
     family: cup
@@ -1145,7 +1145,7 @@ layouts:
       - {center: [29.714, 29.048], radius: 1.5}
       - {center: [30.096, 30.498], radius: 1.5}
     oracle: {waypoints: [[10.348, 29.16], [15.25, 18.0], [16.75, 16.625], [26.0, 14.0], [28.625, 14.125], [41.731, 20.894]], planned_length: 41.218, driven_length: 39.9304, optimal_time: 13.3101, step_limit: 80, oracle_steps: 45, min_clearance: 3.2084, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3397, average_visibility: 6.6934, dispersion: 1.4217, characteristic_dimension: 10.3431, tortuosity: 1.2701, score: 0.2864}
+    metrics: {closest_obstacle: 3.3397, average_visibility: 6.6934, dispersion: 1.4217, characteristic_dimension: 10.3431, tortuosity: 1.2701, trap_depth: 8.6666, score: 0.4054}
   - name: cup-medium-037
     dim: 2
     family: cup
@@ -1176,7 +1176,7 @@ layouts:
       - {center: [29.683, 26.701], radius: 1.5}
       - {center: [30.081, 28.147], radius: 1.5}
     oracle: {waypoints: [[9.638, 28.436], [21.625, 35.25], [24.375, 34.875], [32.375, 32.625], [34.125, 31.125], [39.662, 20.158]], planned_length: 39.4646, driven_length: 38.6558, optimal_time: 12.8853, step_limit: 78, oracle_steps: 44, min_clearance: 3.0627, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1936, average_visibility: 6.6744, dispersion: 1.5094, characteristic_dimension: 10.2227, tortuosity: 1.2672, score: 0.2963}
+    metrics: {closest_obstacle: 3.1936, average_visibility: 6.6744, dispersion: 1.5094, characteristic_dimension: 10.2227, tortuosity: 1.2672, trap_depth: 8.417, score: 0.4136}
   - name: cup-medium-038
     dim: 2
     family: cup
@@ -1207,7 +1207,7 @@ layouts:
       - {center: [14.803, 31.931], radius: 1.5}
       - {center: [13.321, 32.165], radius: 1.5}
     oracle: {waypoints: [[17.357, 10.448], [28.25, 19.875], [30.125, 29.5], [29.625, 32.625], [22.525, 43.103]], planned_length: 40.0334, driven_length: 38.5641, optimal_time: 12.8547, step_limit: 78, oracle_steps: 43, min_clearance: 3.0104, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2291, average_visibility: 6.6838, dispersion: 1.3951, characteristic_dimension: 10.2424, tortuosity: 1.2109, score: 0.2842}
+    metrics: {closest_obstacle: 3.2291, average_visibility: 6.6838, dispersion: 1.3951, characteristic_dimension: 10.2424, tortuosity: 1.2109, trap_depth: 0.3659, score: 0.2455}
   - name: cup-medium-039
     dim: 2
     family: cup
@@ -1238,7 +1238,7 @@ layouts:
       - {center: [16.776, 29.426], radius: 1.5}
       - {center: [15.307, 29.126], radius: 1.5}
     oracle: {waypoints: [[26.713, 10.309], [33.5, 22.375], [33.625, 24.375], [31.625, 33.625], [30.875, 34.75], [22.125, 42.125], [20.22, 42.095]], planned_length: 40.0123, driven_length: 38.3941, optimal_time: 12.798, step_limit: 77, oracle_steps: 42, min_clearance: 3.0813, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3591, average_visibility: 6.6993, dispersion: 1.3951, characteristic_dimension: 10.3864, tortuosity: 1.2333, score: 0.2794}
+    metrics: {closest_obstacle: 3.3591, average_visibility: 6.6993, dispersion: 1.3951, characteristic_dimension: 10.3864, tortuosity: 1.2333, trap_depth: 8.2193, score: 0.3995}
   - name: cup-medium-040
     dim: 2
     family: cup
@@ -1269,7 +1269,7 @@ layouts:
       - {center: [21.447, 25.037], radius: 1.5}
       - {center: [20.258, 24.123], radius: 1.5}
     oracle: {waypoints: [[35.534, 12.3], [23.25, 13.125], [22.0, 13.875], [15.875, 21.375], [15.768, 38.003]], planned_length: 40.081, driven_length: 38.7277, optimal_time: 12.9092, step_limit: 78, oracle_steps: 43, min_clearance: 3.1341, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9007, average_visibility: 6.6778, dispersion: 1.4691, characteristic_dimension: 9.9015, tortuosity: 1.2361, score: 0.3077}
+    metrics: {closest_obstacle: 2.9007, average_visibility: 6.6778, dispersion: 1.4691, characteristic_dimension: 9.9015, tortuosity: 1.2361, trap_depth: 8.7315, score: 0.4231}
   - name: cup-medium-041
     dim: 2
     family: cup
@@ -1300,7 +1300,7 @@ layouts:
       - {center: [19.167, 23.907], radius: 1.5}
       - {center: [18.141, 22.813], radius: 1.5}
     oracle: {waypoints: [[37.055, 13.652], [36.875, 27.875], [35.5, 29.875], [28.5, 36.125], [26.375, 36.625], [13.985, 35.286]], planned_length: 40.6805, driven_length: 39.7271, optimal_time: 13.2424, step_limit: 80, oracle_steps: 43, min_clearance: 3.0155, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2122, average_visibility: 6.6824, dispersion: 1.4512, characteristic_dimension: 10.2125, tortuosity: 1.2863, score: 0.2965}
+    metrics: {closest_obstacle: 3.2122, average_visibility: 6.6824, dispersion: 1.4512, characteristic_dimension: 10.2125, tortuosity: 1.2863, trap_depth: 9.0101, score: 0.4137}
   - name: cup-medium-042
     dim: 2
     family: cup
@@ -1331,7 +1331,7 @@ layouts:
       - {center: [21.714, 22.536], radius: 1.5}
       - {center: [21.27, 21.103], radius: 1.5}
     oracle: {waypoints: [[40.757, 20.559], [30.125, 13.875], [27.625, 13.875], [19.0, 16.625], [12.875, 23.625], [11.825, 29.525]], planned_length: 39.4054, driven_length: 38.7156, optimal_time: 12.9052, step_limit: 78, oracle_steps: 43, min_clearance: 3.1311, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1574, average_visibility: 6.6888, dispersion: 1.4591, characteristic_dimension: 10.1667, tortuosity: 1.301, score: 0.3011}
+    metrics: {closest_obstacle: 3.1574, average_visibility: 6.6888, dispersion: 1.4591, characteristic_dimension: 10.1667, tortuosity: 1.301, trap_depth: 8.5178, score: 0.4176}
   - name: cup-medium-043
     dim: 2
     family: cup
@@ -1362,7 +1362,7 @@ layouts:
       - {center: [21.58, 29.921], radius: 1.5}
       - {center: [20.102, 29.667], radius: 1.5}
     oracle: {waypoints: [[28.417, 12.069], [17.875, 18.25], [16.875, 19.75], [15.125, 30.25], [15.875, 32.375], [23.218, 42.384]], planned_length: 39.3352, driven_length: 38.5471, optimal_time: 12.849, step_limit: 78, oracle_steps: 42, min_clearance: 3.0545, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.315, average_visibility: 6.6675, dispersion: 1.522, characteristic_dimension: 10.3609, tortuosity: 1.2789, score: 0.2913}
+    metrics: {closest_obstacle: 3.315, average_visibility: 6.6675, dispersion: 1.522, characteristic_dimension: 10.3609, tortuosity: 1.2789, trap_depth: 8.6098, score: 0.4094}
   - name: cup-medium-044
     dim: 2
     family: cup
@@ -1393,7 +1393,7 @@ layouts:
       - {center: [18.003, 26.988], radius: 1.5}
       - {center: [16.664, 26.312], radius: 1.5}
     oracle: {waypoints: [[29.979, 11.644], [17.5, 15.0], [15.625, 17.25], [11.75, 25.375], [11.875, 27.75], [16.125, 39.103]], planned_length: 39.3537, driven_length: 38.7764, optimal_time: 12.9255, step_limit: 78, oracle_steps: 43, min_clearance: 3.0318, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2474, average_visibility: 6.6709, dispersion: 1.5346, characteristic_dimension: 10.2742, tortuosity: 1.2795, score: 0.2957}
+    metrics: {closest_obstacle: 3.2474, average_visibility: 6.6709, dispersion: 1.5346, characteristic_dimension: 10.2742, tortuosity: 1.2795, trap_depth: 8.8181, score: 0.4131}
   - name: cup-medium-045
     dim: 2
     family: cup
@@ -1424,7 +1424,7 @@ layouts:
       - {center: [20.842, 23.248], radius: 1.5}
       - {center: [20.662, 21.758], radius: 1.5}
     oracle: {waypoints: [[41.206, 24.049], [30.5, 16.125], [27.625, 15.875], [18.75, 17.125], [17.5, 17.875], [7.984, 28.054]], planned_length: 40.56, driven_length: 39.1936, optimal_time: 13.0645, step_limit: 79, oracle_steps: 44, min_clearance: 3.0379, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3241, average_visibility: 6.6982, dispersion: 1.4268, characteristic_dimension: 10.3377, tortuosity: 1.2121, score: 0.2795}
+    metrics: {closest_obstacle: 3.3241, average_visibility: 6.6982, dispersion: 1.4268, characteristic_dimension: 10.3377, tortuosity: 1.2121, trap_depth: 8.6247, score: 0.3996}
   - name: cup-medium-046
     dim: 2
     family: cup
@@ -1455,7 +1455,7 @@ layouts:
       - {center: [25.823, 19.002], radius: 1.5}
       - {center: [26.841, 17.9], radius: 1.5}
     oracle: {waypoints: [[36.791, 34.914], [37.625, 22.25], [36.5, 20.0], [28.375, 13.125], [13.616, 13.534]], planned_length: 40.615, driven_length: 39.3709, optimal_time: 13.1236, step_limit: 79, oracle_steps: 44, min_clearance: 2.8245, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1361, average_visibility: 6.6693, dispersion: 1.439, characteristic_dimension: 10.1469, tortuosity: 1.2881, score: 0.3007}
+    metrics: {closest_obstacle: 3.1361, average_visibility: 6.6693, dispersion: 1.439, characteristic_dimension: 10.1469, tortuosity: 1.2881, trap_depth: 8.9864, score: 0.4173}
   - name: cup-medium-047
     dim: 2
     family: cup
@@ -1486,7 +1486,7 @@ layouts:
       - {center: [19.313, 28.294], radius: 1.5}
       - {center: [17.813, 28.325], radius: 1.5}
     oracle: {waypoints: [[23.1, 9.599], [13.5, 17.5], [12.75, 19.25], [12.875, 29.125], [13.75, 31.25], [23.736, 40.415]], planned_length: 40.0653, driven_length: 39.3008, optimal_time: 13.1003, step_limit: 79, oracle_steps: 43, min_clearance: 3.1368, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3186, average_visibility: 6.675, dispersion: 1.4691, characteristic_dimension: 10.3368, tortuosity: 1.2999, score: 0.2926}
+    metrics: {closest_obstacle: 3.3186, average_visibility: 6.675, dispersion: 1.4691, characteristic_dimension: 10.3368, tortuosity: 1.2999, trap_depth: 8.9197, score: 0.4105}
   - name: cup-medium-048
     dim: 2
     family: cup
@@ -1517,7 +1517,7 @@ layouts:
       - {center: [21.187, 17.176], radius: 1.5}
       - {center: [20.818, 15.722], radius: 1.5}
     oracle: {waypoints: [[41.527, 16.019], [29.75, 8.875], [26.625, 9.125], [18.75, 11.125], [16.25, 13.625], [9.039, 24.257]], planned_length: 41.4166, driven_length: 40.2214, optimal_time: 13.4071, step_limit: 81, oracle_steps: 45, min_clearance: 3.09, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2145, average_visibility: 6.6989, dispersion: 1.4012, characteristic_dimension: 10.2179, tortuosity: 1.2357, score: 0.2882}
+    metrics: {closest_obstacle: 3.2145, average_visibility: 6.6989, dispersion: 1.4012, characteristic_dimension: 10.2179, tortuosity: 1.2357, trap_depth: 8.461, score: 0.4068}
   - name: cup-medium-049
     dim: 2
     family: cup
@@ -1548,4 +1548,4 @@ layouts:
       - {center: [17.786, 23.515], radius: 1.5}
       - {center: [16.588, 22.613], radius: 1.5}
     oracle: {waypoints: [[33.403, 12.299], [36.0, 23.875], [35.125, 26.25], [29.5, 33.625], [20.625, 37.875], [14.118, 37.919]], planned_length: 40.0174, driven_length: 38.7116, optimal_time: 12.9039, step_limit: 78, oracle_steps: 44, min_clearance: 3.1629, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2978, average_visibility: 6.7016, dispersion: 1.4074, characteristic_dimension: 10.3479, tortuosity: 1.2479, score: 0.2845}
+    metrics: {closest_obstacle: 3.2978, average_visibility: 6.7016, dispersion: 1.4074, characteristic_dimension: 10.3479, tortuosity: 1.2479, trap_depth: 8.5676, score: 0.4037}

@@ -20,7 +20,7 @@ layouts:
       - {center: [22.127, 24.942], radius: 1.5}
       - {center: [36.015, 21.649], radius: 2.5, velocity: [-0.397, -0.05]}
     oracle: {waypoints: [[29.774, 7.627], [35.25, 23.125], [34.875, 27.375], [33.75, 29.375], [25.992, 37.71]], planned_length: 34.385, driven_length: 32.9505, optimal_time: 10.9835, step_limit: 66, oracle_steps: 54, min_clearance: 2.0223, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.958, average_visibility: 6.6474, dispersion: 1.4101, characteristic_dimension: 9.015, tortuosity: 1.1341, score: 0.343}
+    metrics: {closest_obstacle: 1.958, average_visibility: 6.6474, dispersion: 1.4101, characteristic_dimension: 9.015, tortuosity: 1.1341, trap_depth: 2.2647, score: 0.3397}
   - name: cup_mover-easy-001
     dim: 2
     family: cup_mover
@@ -42,7 +42,7 @@ layouts:
       - {center: [31.064, 23.2], radius: 1.5}
       - {center: [31.677, 30.8], radius: 2.5, velocity: [-0.286, -0.28]}
     oracle: {waypoints: [[15.006, 35.296], [32.5, 28.75], [36.125, 23.875], [36.044, 13.821]], planned_length: 34.808, driven_length: 33.8822, optimal_time: 11.2941, step_limit: 68, oracle_steps: 56, min_clearance: 2.0245, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9545, average_visibility: 6.6301, dispersion: 1.461, characteristic_dimension: 8.9896, tortuosity: 1.1578, score: 0.3489}
+    metrics: {closest_obstacle: 1.9545, average_visibility: 6.6301, dispersion: 1.461, characteristic_dimension: 8.9896, tortuosity: 1.1578, trap_depth: 2.4584, score: 0.3493}
   - name: cup_mover-easy-002
     dim: 2
     family: cup_mover
@@ -64,7 +64,7 @@ layouts:
       - {center: [26.682, 32.011], radius: 1.5}
       - {center: [26.847, 16.891], radius: 2.5, velocity: [-0.136, 0.376]}
     oracle: {waypoints: [[10.932, 20.704], [28.375, 18.875], [32.25, 20.375], [41.143, 31.66]], planned_length: 36.0617, driven_length: 34.88, optimal_time: 11.6267, step_limit: 70, oracle_steps: 61, min_clearance: 2.073, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0341, average_visibility: 6.669, dispersion: 1.3014, characteristic_dimension: 9.0632, tortuosity: 1.1222, score: 0.3341}
+    metrics: {closest_obstacle: 2.0341, average_visibility: 6.669, dispersion: 1.3014, characteristic_dimension: 9.0632, tortuosity: 1.1222, trap_depth: 0.0012, score: 0.2784}
   - name: cup_mover-easy-003
     dim: 2
     family: cup_mover
@@ -86,7 +86,7 @@ layouts:
       - {center: [23.538, 20.529], radius: 1.5}
       - {center: [28.749, 24.853], radius: 2.5, velocity: [-0.396, 0.055]}
     oracle: {waypoints: [[23.214, 39.227], [28.875, 22.875], [28.375, 19.25], [27.625, 17.625], [18.983, 8.782]], planned_length: 35.1178, driven_length: 33.8025, optimal_time: 11.2675, step_limit: 68, oracle_steps: 51, min_clearance: 2.0323, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0059, average_visibility: 6.6569, dispersion: 1.3944, characteristic_dimension: 9.0191, tortuosity: 1.1425, score: 0.3418}
+    metrics: {closest_obstacle: 2.0059, average_visibility: 6.6569, dispersion: 1.3944, characteristic_dimension: 9.0191, tortuosity: 1.1425, trap_depth: 2.1695, score: 0.3365}
   - name: cup_mover-easy-004
     dim: 2
     family: cup_mover
@@ -108,7 +108,7 @@ layouts:
       - {center: [24.412, 21.918], radius: 1.5}
       - {center: [30.192, 19.762], radius: 2.5, velocity: [-0.106, 0.386]}
     oracle: {waypoints: [[41.345, 31.738], [23.5, 35.125], [20.0, 34.125], [11.625, 24.625], [11.581, 23.541]], planned_length: 35.5531, driven_length: 34.4281, optimal_time: 11.476, step_limit: 69, oracle_steps: 37, min_clearance: 3.2647, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.189, average_visibility: 6.8129, dispersion: 1.1667, characteristic_dimension: 10.1979, tortuosity: 1.1516, score: 0.2686}
+    metrics: {closest_obstacle: 3.189, average_visibility: 6.8129, dispersion: 1.1667, characteristic_dimension: 10.1979, tortuosity: 1.1516, trap_depth: 0.003, score: 0.2239}
   - name: cup_mover-easy-005
     dim: 2
     family: cup_mover
@@ -130,7 +130,7 @@ layouts:
       - {center: [24.945, 18.634], radius: 1.5}
       - {center: [28.519, 22.541], radius: 2.5, velocity: [-0.368, 0.158]}
     oracle: {waypoints: [[28.674, 39.153], [14.125, 26.25], [12.625, 22.375], [16.007, 9.636]], planned_length: 36.7818, driven_length: 35.6729, optimal_time: 11.891, step_limit: 72, oracle_steps: 38, min_clearance: 3.2581, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1522, average_visibility: 6.8126, dispersion: 1.1141, characteristic_dimension: 10.1796, tortuosity: 1.1451, score: 0.2679}
+    metrics: {closest_obstacle: 3.1522, average_visibility: 6.8126, dispersion: 1.1141, characteristic_dimension: 10.1796, tortuosity: 1.1451, trap_depth: 0.0, score: 0.2233}
   - name: cup_mover-easy-006
     dim: 2
     family: cup_mover
@@ -152,7 +152,7 @@ layouts:
       - {center: [24.726, 21.869], radius: 1.5}
       - {center: [21.378, 32.912], radius: 2.5, velocity: [0.27, -0.295]}
     oracle: {waypoints: [[37.08, 36.889], [30.25, 20.25], [22.375, 14.375], [12.54, 14.369]], planned_length: 37.6463, driven_length: 36.1233, optimal_time: 12.0411, step_limit: 73, oracle_steps: 40, min_clearance: 3.2588, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1008, average_visibility: 6.8488, dispersion: 1.0, characteristic_dimension: 10.1344, tortuosity: 1.1303, score: 0.2644}
+    metrics: {closest_obstacle: 3.1008, average_visibility: 6.8488, dispersion: 1.0, characteristic_dimension: 10.1344, tortuosity: 1.1303, trap_depth: 2.3868, score: 0.2772}
   - name: cup_mover-easy-007
     dim: 2
     family: cup_mover
@@ -174,7 +174,7 @@ layouts:
       - {center: [25.551, 30.964], radius: 1.5}
       - {center: [26.538, 17.214], radius: 2.5, velocity: [-0.171, 0.361]}
     oracle: {waypoints: [[9.827, 18.5], [28.75, 18.125], [32.0, 19.75], [39.875, 30.375], [39.946, 32.786]], planned_length: 38.1976, driven_length: 37.5395, optimal_time: 12.5132, step_limit: 76, oracle_steps: 57, min_clearance: 2.0194, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.961, average_visibility: 6.6813, dispersion: 1.2727, characteristic_dimension: 8.9653, tortuosity: 1.1459, score: 0.3412}
+    metrics: {closest_obstacle: 1.961, average_visibility: 6.6813, dispersion: 1.2727, characteristic_dimension: 8.9653, tortuosity: 1.1459, trap_depth: 0.0487, score: 0.2855}
   - name: cup_mover-easy-008
     dim: 2
     family: cup_mover
@@ -196,7 +196,7 @@ layouts:
       - {center: [18.096, 26.137], radius: 1.5}
       - {center: [19.393, 20.54], radius: 2.5, velocity: [0.295, 0.271]}
     oracle: {waypoints: [[34.74, 13.832], [16.5, 20.625], [13.25, 24.875], [13.67, 36.781]], planned_length: 36.7275, driven_length: 35.9384, optimal_time: 11.9795, step_limit: 72, oracle_steps: 44, min_clearance: 2.0319, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0181, average_visibility: 6.6458, dispersion: 1.4189, characteristic_dimension: 9.0485, tortuosity: 1.1789, score: 0.3471}
+    metrics: {closest_obstacle: 2.0181, average_visibility: 6.6458, dispersion: 1.4189, characteristic_dimension: 9.0485, tortuosity: 1.1789, trap_depth: 2.7051, score: 0.3537}
   - name: cup_mover-easy-009
     dim: 2
     family: cup_mover
@@ -218,7 +218,7 @@ layouts:
       - {center: [33.216, 22.537], radius: 1.5}
       - {center: [19.767, 22.93], radius: 2.5, velocity: [0.376, 0.138]}
     oracle: {waypoints: [[21.022, 40.866], [20.125, 20.625], [21.625, 16.875], [30.875, 9.875], [32.372, 9.92]], planned_length: 37.3975, driven_length: 36.2121, optimal_time: 12.0707, step_limit: 73, oracle_steps: 50, min_clearance: 2.0594, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0219, average_visibility: 6.6754, dispersion: 1.3245, characteristic_dimension: 9.0302, tortuosity: 1.1346, score: 0.3375}
+    metrics: {closest_obstacle: 2.0219, average_visibility: 6.6754, dispersion: 1.3245, characteristic_dimension: 9.0302, tortuosity: 1.1346, trap_depth: 0.0017, score: 0.2813}
   - name: cup_mover-easy-010
     dim: 2
     family: cup_mover
@@ -240,7 +240,7 @@ layouts:
       - {center: [16.746, 25.758], radius: 1.5}
       - {center: [31.617, 26.162], radius: 2.5, velocity: [-0.373, -0.145]}
     oracle: {waypoints: [[28.993, 9.346], [29.875, 27.625], [28.5, 31.25], [20.625, 38.125], [17.837, 38.115]], planned_length: 35.4191, driven_length: 33.8726, optimal_time: 11.2909, step_limit: 68, oracle_steps: 58, min_clearance: 2.0481, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9854, average_visibility: 6.6643, dispersion: 1.3147, characteristic_dimension: 8.9854, tortuosity: 1.1479, score: 0.3417}
+    metrics: {closest_obstacle: 1.9854, average_visibility: 6.6643, dispersion: 1.3147, characteristic_dimension: 8.9854, tortuosity: 1.1479, trap_depth: 0.018, score: 0.2852}
   - name: cup_mover-easy-011
     dim: 2
     family: cup_mover
@@ -262,7 +262,7 @@ layouts:
       - {center: [21.183, 23.346], radius: 1.5}
       - {center: [23.758, 17.179], radius: 2.5, velocity: [0.174, 0.36]}
     oracle: {waypoints: [[39.969, 17.724], [21.75, 17.625], [18.125, 19.375], [12.375, 27.875], [12.312, 31.075]], planned_length: 35.7074, driven_length: 35.2385, optimal_time: 11.7462, step_limit: 71, oracle_steps: 52, min_clearance: 2.0276, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9725, average_visibility: 6.658, dispersion: 1.375, characteristic_dimension: 9.0376, tortuosity: 1.1627, score: 0.3452}
+    metrics: {closest_obstacle: 1.9725, average_visibility: 6.658, dispersion: 1.375, characteristic_dimension: 9.0376, tortuosity: 1.1627, trap_depth: 0.0492, score: 0.2888}
   - name: cup_mover-easy-012
     dim: 2
     family: cup_mover
@@ -284,7 +284,7 @@ layouts:
       - {center: [20.02, 28.308], radius: 1.5}
       - {center: [30.715, 26.041], radius: 2.5, velocity: [-0.386, -0.105]}
     oracle: {waypoints: [[28.822, 8.873], [15.875, 24.5], [15.0, 28.625], [20.133, 40.75]], planned_length: 37.6771, driven_length: 36.6613, optimal_time: 12.2204, step_limit: 74, oracle_steps: 39, min_clearance: 3.2262, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2465, average_visibility: 6.8185, dispersion: 1.1184, characteristic_dimension: 10.2473, tortuosity: 1.1403, score: 0.2625}
+    metrics: {closest_obstacle: 3.2465, average_visibility: 6.8185, dispersion: 1.1184, characteristic_dimension: 10.2473, tortuosity: 1.1403, trap_depth: 0.0165, score: 0.2191}
   - name: cup_mover-easy-013
     dim: 2
     family: cup_mover
@@ -306,7 +306,7 @@ layouts:
       - {center: [20.157, 25.716], radius: 1.5}
       - {center: [31.214, 33.311], radius: 2.5, velocity: [-0.222, -0.333]}
     oracle: {waypoints: [[38.204, 17.463], [19.5, 20.125], [15.875, 23.125], [11.183, 35.436]], planned_length: 36.7727, driven_length: 35.3347, optimal_time: 11.7782, step_limit: 71, oracle_steps: 38, min_clearance: 3.1519, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2269, average_visibility: 6.8229, dispersion: 1.1275, characteristic_dimension: 10.2443, tortuosity: 1.1331, score: 0.2622}
+    metrics: {closest_obstacle: 3.2269, average_visibility: 6.8229, dispersion: 1.1275, characteristic_dimension: 10.2443, tortuosity: 1.1331, trap_depth: 2.2714, score: 0.2726}
   - name: cup_mover-easy-014
     dim: 2
     family: cup_mover
@@ -328,7 +328,7 @@ layouts:
       - {center: [28.636, 18.305], radius: 1.5}
       - {center: [32.808, 21.562], radius: 2.5, velocity: [-0.336, 0.217]}
     oracle: {waypoints: [[34.23, 36.984], [19.75, 28.125], [17.375, 24.75], [17.667, 11.352]], planned_length: 34.5031, driven_length: 33.4734, optimal_time: 11.1578, step_limit: 67, oracle_steps: 37, min_clearance: 3.2471, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9952, average_visibility: 6.8007, dispersion: 1.2143, characteristic_dimension: 9.9988, tortuosity: 1.1306, score: 0.2775}
+    metrics: {closest_obstacle: 2.9952, average_visibility: 6.8007, dispersion: 1.2143, characteristic_dimension: 9.9988, tortuosity: 1.1306, trap_depth: 0.1725, score: 0.2354}
   - name: cup_mover-easy-015
     dim: 2
     family: cup_mover
@@ -350,7 +350,7 @@ layouts:
       - {center: [18.6, 30.558], radius: 1.5}
       - {center: [30.337, 22.71], radius: 2.5, velocity: [-0.39, 0.09]}
     oracle: {waypoints: [[19.118, 8.955], [30.625, 25.0], [31.375, 29.25], [26.329, 40.112]], planned_length: 36.0372, driven_length: 35.399, optimal_time: 11.7997, step_limit: 71, oracle_steps: 53, min_clearance: 2.0605, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0333, average_visibility: 6.6538, dispersion: 1.3699, characteristic_dimension: 9.0547, tortuosity: 1.1268, score: 0.3372}
+    metrics: {closest_obstacle: 2.0333, average_visibility: 6.6538, dispersion: 1.3699, characteristic_dimension: 9.0547, tortuosity: 1.1268, trap_depth: 0.0168, score: 0.2814}
   - name: cup_mover-easy-016
     dim: 2
     family: cup_mover
@@ -372,7 +372,7 @@ layouts:
       - {center: [30.702, 17.856], radius: 1.5}
       - {center: [33.125, 22.354], radius: 2.5, velocity: [-0.384, 0.113]}
     oracle: {waypoints: [[31.523, 39.264], [19.125, 24.375], [18.0, 20.125], [18.75, 17.5], [22.401, 8.279]], planned_length: 36.419, driven_length: 35.6316, optimal_time: 11.8772, step_limit: 72, oracle_steps: 39, min_clearance: 3.4653, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3309, average_visibility: 6.8222, dispersion: 1.3333, characteristic_dimension: 10.3562, tortuosity: 1.1275, score: 0.2607}
+    metrics: {closest_obstacle: 3.3309, average_visibility: 6.8222, dispersion: 1.3333, characteristic_dimension: 10.3562, tortuosity: 1.1275, trap_depth: 0.0023, score: 0.2173}
   - name: cup_mover-easy-017
     dim: 2
     family: cup_mover
@@ -394,7 +394,7 @@ layouts:
       - {center: [35.336, 24.113], radius: 1.5}
       - {center: [23.985, 28.337], radius: 2.5, velocity: [0.399, 0.028]}
     oracle: {waypoints: [[30.712, 44.144], [40.0, 27.5], [40.375, 23.875], [39.875, 22.0], [32.848, 13.347]], planned_length: 35.7919, driven_length: 34.8726, optimal_time: 11.6242, step_limit: 70, oracle_steps: 37, min_clearance: 3.2572, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3556, average_visibility: 6.8101, dispersion: 1.2414, characteristic_dimension: 10.3781, tortuosity: 1.1594, score: 0.2623}
+    metrics: {closest_obstacle: 3.3556, average_visibility: 6.8101, dispersion: 1.2414, characteristic_dimension: 10.3781, tortuosity: 1.1594, trap_depth: 2.5518, score: 0.2794}
   - name: cup_mover-easy-018
     dim: 2
     family: cup_mover
@@ -416,7 +416,7 @@ layouts:
       - {center: [29.947, 25.422], radius: 1.5}
       - {center: [27.997, 30.826], radius: 2.5, velocity: [-0.261, -0.303]}
     oracle: {waypoints: [[13.094, 34.264], [19.125, 17.75], [24.625, 14.125], [36.665, 14.019]], planned_length: 36.2084, driven_length: 34.839, optimal_time: 11.613, step_limit: 70, oracle_steps: 39, min_clearance: 3.0641, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9275, average_visibility: 6.8109, dispersion: 1.137, characteristic_dimension: 9.9805, tortuosity: 1.1653, score: 0.2834}
+    metrics: {closest_obstacle: 2.9275, average_visibility: 6.8109, dispersion: 1.137, characteristic_dimension: 9.9805, tortuosity: 1.1653, trap_depth: 2.6668, score: 0.2996}
   - name: cup_mover-easy-019
     dim: 2
     family: cup_mover
@@ -438,7 +438,7 @@ layouts:
       - {center: [23.773, 19.74], radius: 1.5}
       - {center: [29.608, 23.048], radius: 2.5, velocity: [-0.379, 0.128]}
     oracle: {waypoints: [[26.345, 39.073], [12.875, 27.25], [11.375, 23.75], [11.375, 20.875], [16.734, 10.586]], planned_length: 36.2066, driven_length: 35.4951, optimal_time: 11.8317, step_limit: 71, oracle_steps: 38, min_clearance: 3.2522, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3182, average_visibility: 6.8054, dispersion: 1.1918, characteristic_dimension: 10.3185, tortuosity: 1.2043, score: 0.2701}
+    metrics: {closest_obstacle: 3.3182, average_visibility: 6.8054, dispersion: 1.1918, characteristic_dimension: 10.3185, tortuosity: 1.2043, trap_depth: 0.0035, score: 0.2252}
   - name: cup_mover-easy-020
     dim: 2
     family: cup_mover
@@ -460,7 +460,7 @@ layouts:
       - {center: [32.846, 19.844], radius: 1.5}
       - {center: [20.778, 23.223], radius: 2.5, velocity: [0.396, 0.055]}
     oracle: {waypoints: [[27.333, 39.698], [37.375, 23.25], [37.875, 19.625], [37.5, 18.0], [31.795, 7.434]], planned_length: 36.606, driven_length: 35.0997, optimal_time: 11.6999, step_limit: 71, oracle_steps: 37, min_clearance: 3.4226, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3422, average_visibility: 6.8314, dispersion: 1.1216, characteristic_dimension: 10.3849, tortuosity: 1.1239, score: 0.2536}
+    metrics: {closest_obstacle: 3.3422, average_visibility: 6.8314, dispersion: 1.1216, characteristic_dimension: 10.3849, tortuosity: 1.1239, trap_depth: 0.0956, score: 0.2136}
   - name: cup_mover-easy-021
     dim: 2
     family: cup_mover
@@ -482,7 +482,7 @@ layouts:
       - {center: [24.074, 18.854], radius: 1.5}
       - {center: [19.451, 33.717], radius: 2.5, velocity: [0.235, -0.324]}
     oracle: {waypoints: [[36.379, 33.927], [19.0, 31.125], [15.5, 28.5], [11.625, 17.875], [11.613, 15.924]], planned_length: 35.239, driven_length: 33.9981, optimal_time: 11.3327, step_limit: 68, oracle_steps: 62, min_clearance: 2.0475, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9994, average_visibility: 6.6555, dispersion: 1.3521, characteristic_dimension: 9.0105, tortuosity: 1.1509, score: 0.3424}
+    metrics: {closest_obstacle: 1.9994, average_visibility: 6.6555, dispersion: 1.3521, characteristic_dimension: 9.0105, tortuosity: 1.1509, trap_depth: 2.3209, score: 0.3406}
   - name: cup_mover-easy-022
     dim: 2
     family: cup_mover
@@ -504,7 +504,7 @@ layouts:
       - {center: [25.453, 26.583], radius: 1.5}
       - {center: [17.917, 30.338], radius: 2.5, velocity: [0.182, -0.356]}
     oracle: {waypoints: [[10.112, 15.126], [20.125, 29.25], [22.875, 30.875], [25.125, 31.625], [39.49, 30.147]], planned_length: 37.32, driven_length: 36.5796, optimal_time: 12.1932, step_limit: 74, oracle_steps: 64, min_clearance: 2.0261, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9706, average_visibility: 6.6834, dispersion: 1.245, characteristic_dimension: 8.9752, tortuosity: 1.1311, score: 0.3376}
+    metrics: {closest_obstacle: 1.9706, average_visibility: 6.6834, dispersion: 1.245, characteristic_dimension: 8.9752, tortuosity: 1.1311, trap_depth: 0.0, score: 0.2813}
   - name: cup_mover-easy-023
     dim: 2
     family: cup_mover
@@ -526,7 +526,7 @@ layouts:
       - {center: [31.344, 29.754], radius: 1.5}
       - {center: [28.45, 35.303], radius: 2.5, velocity: [-0.172, -0.361]}
     oracle: {waypoints: [[12.43, 33.475], [22.625, 19.75], [25.0, 18.375], [27.625, 17.5], [39.956, 20.354]], planned_length: 35.2655, driven_length: 34.5646, optimal_time: 11.5215, step_limit: 70, oracle_steps: 37, min_clearance: 3.2834, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3415, average_visibility: 6.8152, dispersion: 1.2028, characteristic_dimension: 10.3724, tortuosity: 1.1565, score: 0.2614}
+    metrics: {closest_obstacle: 3.3415, average_visibility: 6.8152, dispersion: 1.2028, characteristic_dimension: 10.3724, tortuosity: 1.1565, trap_depth: 0.0, score: 0.2178}
   - name: cup_mover-easy-024
     dim: 2
     family: cup_mover
@@ -548,7 +548,7 @@ layouts:
       - {center: [23.423, 20.794], radius: 1.5}
       - {center: [23.316, 33.438], radius: 2.5, velocity: [0.161, -0.366]}
     oracle: {waypoints: [[40.513, 31.281], [28.5, 17.75], [23.875, 15.75], [21.625, 16.125], [12.886, 19.11]], planned_length: 34.6489, driven_length: 33.5781, optimal_time: 11.1927, step_limit: 68, oracle_steps: 37, min_clearance: 3.4201, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3103, average_visibility: 6.8081, dispersion: 1.1857, characteristic_dimension: 10.3121, tortuosity: 1.1477, score: 0.2621}
+    metrics: {closest_obstacle: 3.3103, average_visibility: 6.8081, dispersion: 1.1857, characteristic_dimension: 10.3121, tortuosity: 1.1477, trap_depth: 0.0, score: 0.2184}
   - name: cup_mover-easy-025
     dim: 2
     family: cup_mover
@@ -570,7 +570,7 @@ layouts:
       - {center: [26.846, 19.022], radius: 1.5}
       - {center: [31.646, 21.37], radius: 2.5, velocity: [-0.291, 0.274]}
     oracle: {waypoints: [[35.18, 35.746], [19.75, 30.25], [13.875, 23.125], [13.971, 13.204]], planned_length: 35.5358, driven_length: 34.0289, optimal_time: 11.343, step_limit: 69, oracle_steps: 38, min_clearance: 3.2076, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1362, average_visibility: 6.8445, dispersion: 1.0694, characteristic_dimension: 10.1508, tortuosity: 1.1481, score: 0.2675}
+    metrics: {closest_obstacle: 3.1362, average_visibility: 6.8445, dispersion: 1.0694, characteristic_dimension: 10.1508, tortuosity: 1.1481, trap_depth: 2.3241, score: 0.2782}
   - name: cup_mover-easy-026
     dim: 2
     family: cup_mover
@@ -592,7 +592,7 @@ layouts:
       - {center: [18.032, 26.191], radius: 1.5}
       - {center: [30.855, 28.404], radius: 2.5, velocity: [-0.338, -0.214]}
     oracle: {waypoints: [[31.177, 12.063], [15.5, 21.0], [13.25, 24.625], [13.125, 27.25], [15.036, 37.511]], planned_length: 35.3774, driven_length: 34.7139, optimal_time: 11.5713, step_limit: 70, oracle_steps: 38, min_clearance: 3.1927, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3269, average_visibility: 6.807, dispersion: 1.2168, characteristic_dimension: 10.3535, tortuosity: 1.174, score: 0.2654}
+    metrics: {closest_obstacle: 3.3269, average_visibility: 6.807, dispersion: 1.2168, characteristic_dimension: 10.3535, tortuosity: 1.174, trap_depth: 2.6635, score: 0.2846}
   - name: cup_mover-easy-027
     dim: 2
     family: cup_mover
@@ -614,7 +614,7 @@ layouts:
       - {center: [19.847, 29.308], radius: 1.5}
       - {center: [28.798, 19.036], radius: 2.5, velocity: [-0.355, 0.184]}
     oracle: {waypoints: [[15.811, 10.075], [30.375, 21.375], [31.875, 24.75], [30.353, 38.126]], planned_length: 35.5893, driven_length: 34.4654, optimal_time: 11.4885, step_limit: 69, oracle_steps: 53, min_clearance: 2.0504, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9693, average_visibility: 6.6517, dispersion: 1.375, characteristic_dimension: 8.9778, tortuosity: 1.1264, score: 0.341}
+    metrics: {closest_obstacle: 1.9693, average_visibility: 6.6517, dispersion: 1.375, characteristic_dimension: 8.9778, tortuosity: 1.1264, trap_depth: 0.0, score: 0.2842}
   - name: cup_mover-easy-028
     dim: 2
     family: cup_mover
@@ -636,7 +636,7 @@ layouts:
       - {center: [19.896, 25.772], radius: 1.5}
       - {center: [32.152, 28.365], radius: 2.5, velocity: [-0.326, -0.232]}
     oracle: {waypoints: [[35.86, 11.191], [32.125, 30.875], [30.25, 33.625], [23.375, 38.875], [16.183, 38.809]], planned_length: 39.2062, driven_length: 38.2969, optimal_time: 12.7656, step_limit: 77, oracle_steps: 48, min_clearance: 2.0639, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0019, average_visibility: 6.7102, dispersion: 1.1899, characteristic_dimension: 9.0027, tortuosity: 1.1562, score: 0.3376}
+    metrics: {closest_obstacle: 2.0019, average_visibility: 6.7102, dispersion: 1.1899, characteristic_dimension: 9.0027, tortuosity: 1.1562, trap_depth: 2.5304, score: 0.3416}
   - name: cup_mover-easy-029
     dim: 2
     family: cup_mover
@@ -658,7 +658,7 @@ layouts:
       - {center: [27.477, 23.68], radius: 1.5}
       - {center: [15.074, 26.169], radius: 2.5, velocity: [0.391, 0.083]}
     oracle: {waypoints: [[18.973, 41.284], [14.25, 24.375], [15.125, 19.875], [15.875, 18.75], [25.343, 11.149]], planned_length: 35.6342, driven_length: 34.3266, optimal_time: 11.4422, step_limit: 69, oracle_steps: 47, min_clearance: 2.0165, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9519, average_visibility: 6.6522, dispersion: 1.4167, characteristic_dimension: 8.9568, tortuosity: 1.1569, score: 0.3477}
+    metrics: {closest_obstacle: 1.9519, average_visibility: 6.6522, dispersion: 1.4167, characteristic_dimension: 8.9568, tortuosity: 1.1569, trap_depth: 0.4331, score: 0.3001}
   - name: cup_mover-easy-030
     dim: 2
     family: cup_mover
@@ -680,7 +680,7 @@ layouts:
       - {center: [20.01, 27.157], radius: 1.5}
       - {center: [19.945, 20.979], radius: 2.5, velocity: [0.326, 0.232]}
     oracle: {waypoints: [[33.729, 12.635], [17.875, 21.75], [15.125, 25.875], [15.372, 38.486]], planned_length: 35.8585, driven_length: 34.5439, optimal_time: 11.5146, step_limit: 70, oracle_steps: 45, min_clearance: 2.0167, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9933, average_visibility: 6.6544, dispersion: 1.4069, characteristic_dimension: 9.0162, tortuosity: 1.131, score: 0.3409}
+    metrics: {closest_obstacle: 1.9933, average_visibility: 6.6544, dispersion: 1.4069, characteristic_dimension: 9.0162, tortuosity: 1.131, trap_depth: 2.4831, score: 0.3432}
   - name: cup_mover-easy-031
     dim: 2
     family: cup_mover
@@ -702,7 +702,7 @@ layouts:
       - {center: [24.613, 18.938], radius: 1.5}
       - {center: [11.215, 22.243], radius: 2.5, velocity: [0.397, 0.051]}
     oracle: {waypoints: [[18.536, 38.999], [29.125, 22.5], [29.625, 19.125], [29.375, 17.375], [22.715, 6.76]], planned_length: 37.3156, driven_length: 36.0137, optimal_time: 12.0046, step_limit: 73, oracle_steps: 38, min_clearance: 3.2728, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3659, average_visibility: 6.8263, dispersion: 1.1788, characteristic_dimension: 10.4131, tortuosity: 1.1479, score: 0.2576}
+    metrics: {closest_obstacle: 3.3659, average_visibility: 6.8263, dispersion: 1.1788, characteristic_dimension: 10.4131, tortuosity: 1.1479, trap_depth: 0.8836, score: 0.2357}
   - name: cup_mover-easy-032
     dim: 2
     family: cup_mover
@@ -724,7 +724,7 @@ layouts:
       - {center: [27.98, 26.455], radius: 1.5}
       - {center: [24.299, 13.829], radius: 2.5, velocity: [-0.042, 0.398]}
     oracle: {waypoints: [[8.724, 19.633], [26.625, 13.25], [30.75, 13.875], [41.352, 23.117]], planned_length: 37.2418, driven_length: 36.7277, optimal_time: 12.2426, step_limit: 74, oracle_steps: 51, min_clearance: 2.0119, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9973, average_visibility: 6.6675, dispersion: 1.32, characteristic_dimension: 9.0114, tortuosity: 1.135, score: 0.3389}
+    metrics: {closest_obstacle: 1.9973, average_visibility: 6.6675, dispersion: 1.32, characteristic_dimension: 9.0114, tortuosity: 1.135, trap_depth: 2.507, score: 0.3421}
   - name: cup_mover-easy-033
     dim: 2
     family: cup_mover
@@ -746,7 +746,7 @@ layouts:
       - {center: [27.626, 23.047], radius: 1.5}
       - {center: [27.985, 28.546], radius: 2.5, velocity: [-0.373, -0.144]}
     oracle: {waypoints: [[15.991, 39.147], [14.625, 20.625], [16.25, 17.0], [26.125, 10.625], [27.058, 10.512]], planned_length: 35.2387, driven_length: 33.7124, optimal_time: 11.2375, step_limit: 68, oracle_steps: 36, min_clearance: 3.1825, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2023, average_visibility: 6.8112, dispersion: 1.1408, characteristic_dimension: 10.2116, tortuosity: 1.1479, score: 0.2667}
+    metrics: {closest_obstacle: 3.2023, average_visibility: 6.8112, dispersion: 1.1408, characteristic_dimension: 10.2116, tortuosity: 1.1479, trap_depth: 0.0027, score: 0.2223}
   - name: cup_mover-easy-034
     dim: 2
     family: cup_mover
@@ -768,7 +768,7 @@ layouts:
       - {center: [22.465, 29.228], radius: 1.5}
       - {center: [31.862, 19.887], radius: 2.5, velocity: [-0.369, 0.154]}
     oracle: {waypoints: [[17.426, 9.503], [16.875, 28.75], [18.375, 32.125], [28.375, 39.875], [30.151, 39.987]], planned_length: 37.3793, driven_length: 36.2519, optimal_time: 12.084, step_limit: 73, oracle_steps: 39, min_clearance: 3.1722, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2792, average_visibility: 6.8336, dispersion: 1.0464, characteristic_dimension: 10.2835, tortuosity: 1.1316, score: 0.257}
+    metrics: {closest_obstacle: 3.2792, average_visibility: 6.8336, dispersion: 1.0464, characteristic_dimension: 10.2835, tortuosity: 1.1316, trap_depth: 0.0013, score: 0.2142}
   - name: cup_mover-easy-035
     dim: 2
     family: cup_mover
@@ -790,7 +790,7 @@ layouts:
       - {center: [28.059, 27.185], radius: 1.5}
       - {center: [26.837, 14.984], radius: 2.5, velocity: [-0.126, 0.38]}
     oracle: {waypoints: [[11.226, 18.656], [24.125, 31.125], [28.125, 32.25], [40.409, 28.333]], planned_length: 34.989, driven_length: 34.0373, optimal_time: 11.3458, step_limit: 69, oracle_steps: 36, min_clearance: 3.0426, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2009, average_visibility: 6.8078, dispersion: 1.1773, characteristic_dimension: 10.203, tortuosity: 1.138, score: 0.2664}
+    metrics: {closest_obstacle: 3.2009, average_visibility: 6.8078, dispersion: 1.1773, characteristic_dimension: 10.203, tortuosity: 1.138, trap_depth: 0.0, score: 0.222}
   - name: cup_mover-easy-036
     dim: 2
     family: cup_mover
@@ -812,7 +812,7 @@ layouts:
       - {center: [26.65, 30.104], radius: 1.5}
       - {center: [18.903, 32.816], radius: 2.5, velocity: [0.219, -0.335]}
     oracle: {waypoints: [[11.154, 16.782], [21.125, 32.25], [25.625, 35.0], [38.909, 34.928]], planned_length: 36.9612, driven_length: 36.1607, optimal_time: 12.0536, step_limit: 73, oracle_steps: 60, min_clearance: 2.028, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9707, average_visibility: 6.6707, dispersion: 1.2886, characteristic_dimension: 8.9709, tortuosity: 1.1146, score: 0.3365}
+    metrics: {closest_obstacle: 1.9707, average_visibility: 6.6707, dispersion: 1.2886, characteristic_dimension: 8.9709, tortuosity: 1.1146, trap_depth: 0.1365, score: 0.2837}
   - name: cup_mover-easy-037
     dim: 2
     family: cup_mover
@@ -834,7 +834,7 @@ layouts:
       - {center: [20.146, 23.003], radius: 1.5}
       - {center: [21.253, 16.837], radius: 2.5, velocity: [0.272, 0.294]}
     oracle: {waypoints: [[36.643, 13.916], [31.25, 30.25], [25.375, 34.875], [14.003, 34.863]], planned_length: 36.0503, driven_length: 34.866, optimal_time: 11.622, step_limit: 70, oracle_steps: 38, min_clearance: 3.1609, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0889, average_visibility: 6.8309, dispersion: 1.137, characteristic_dimension: 10.111, tortuosity: 1.1688, score: 0.2751}
+    metrics: {closest_obstacle: 3.0889, average_visibility: 6.8309, dispersion: 1.137, characteristic_dimension: 10.111, tortuosity: 1.1688, trap_depth: 2.5146, score: 0.2891}
   - name: cup_mover-easy-038
     dim: 2
     family: cup_mover
@@ -856,7 +856,7 @@ layouts:
       - {center: [20.437, 21.804], radius: 1.5}
       - {center: [31.792, 28.536], radius: 2.5, velocity: [-0.241, -0.319]}
     oracle: {waypoints: [[37.862, 14.103], [31.125, 29.625], [25.625, 33.875], [11.739, 33.845]], planned_length: 37.7577, driven_length: 36.7312, optimal_time: 12.2437, step_limit: 74, oracle_steps: 53, min_clearance: 2.0397, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0031, average_visibility: 6.6902, dispersion: 1.2941, characteristic_dimension: 9.0216, tortuosity: 1.1531, score: 0.34}
+    metrics: {closest_obstacle: 2.0031, average_visibility: 6.6902, dispersion: 1.2941, characteristic_dimension: 9.0216, tortuosity: 1.1531, trap_depth: 2.6181, score: 0.3457}
   - name: cup_mover-easy-039
     dim: 2
     family: cup_mover
@@ -878,7 +878,7 @@ layouts:
       - {center: [25.454, 30.121], radius: 1.5}
       - {center: [19.702, 29.481], radius: 2.5, velocity: [0.238, -0.321]}
     oracle: {waypoints: [[11.378, 14.494], [19.875, 32.0], [23.875, 34.875], [38.622, 34.718]], planned_length: 39.133, driven_length: 38.6112, optimal_time: 12.8704, step_limit: 78, oracle_steps: 46, min_clearance: 2.1024, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1109, average_visibility: 6.6824, dispersion: 1.3165, characteristic_dimension: 9.1698, tortuosity: 1.1533, score: 0.3342}
+    metrics: {closest_obstacle: 2.1109, average_visibility: 6.6824, dispersion: 1.3165, characteristic_dimension: 9.1698, tortuosity: 1.1533, trap_depth: 2.6547, score: 0.3417}
   - name: cup_mover-easy-040
     dim: 2
     family: cup_mover
@@ -900,7 +900,7 @@ layouts:
       - {center: [30.514, 23.878], radius: 1.5}
       - {center: [18.395, 21.009], radius: 2.5, velocity: [0.319, 0.241]}
     oracle: {waypoints: [[14.018, 37.813], [18.375, 18.5], [20.375, 15.75], [26.125, 11.875], [33.479, 11.978]], planned_length: 37.4873, driven_length: 36.2485, optimal_time: 12.0828, step_limit: 73, oracle_steps: 45, min_clearance: 2.0558, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0386, average_visibility: 6.695, dispersion: 1.3113, characteristic_dimension: 9.0402, tortuosity: 1.159, score: 0.3395}
+    metrics: {closest_obstacle: 2.0386, average_visibility: 6.695, dispersion: 1.3113, characteristic_dimension: 9.0402, tortuosity: 1.159, trap_depth: 2.441, score: 0.3411}
   - name: cup_mover-easy-041
     dim: 2
     family: cup_mover
@@ -922,7 +922,7 @@ layouts:
       - {center: [31.282, 27.214], radius: 1.5}
       - {center: [26.189, 33.7], radius: 2.5, velocity: [0.006, -0.4]}
     oracle: {waypoints: [[11.601, 23.917], [28.5, 32.125], [33.125, 31.875], [43.551, 24.373]], planned_length: 36.2632, driven_length: 35.6375, optimal_time: 11.8792, step_limit: 72, oracle_steps: 62, min_clearance: 2.0391, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9856, average_visibility: 6.661, dispersion: 1.3878, characteristic_dimension: 8.987, tortuosity: 1.1349, score: 0.3416}
+    metrics: {closest_obstacle: 1.9856, average_visibility: 6.661, dispersion: 1.3878, characteristic_dimension: 8.987, tortuosity: 1.1349, trap_depth: 2.3484, score: 0.3406}
   - name: cup_mover-easy-042
     dim: 2
     family: cup_mover
@@ -944,7 +944,7 @@ layouts:
       - {center: [19.618, 23.302], radius: 1.5}
       - {center: [25.191, 20.286], radius: 2.5, velocity: [-0.066, 0.395]}
     oracle: {waypoints: [[40.393, 29.764], [23.25, 18.875], [18.75, 18.375], [7.304, 24.243]], planned_length: 37.6991, driven_length: 36.0386, optimal_time: 12.0129, step_limit: 73, oracle_steps: 46, min_clearance: 2.0549, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.037, average_visibility: 6.6721, dispersion: 1.3289, characteristic_dimension: 9.0392, tortuosity: 1.1238, score: 0.3353}
+    metrics: {closest_obstacle: 2.037, average_visibility: 6.6721, dispersion: 1.3289, characteristic_dimension: 9.0392, tortuosity: 1.1238, trap_depth: 0.075, score: 0.2812}
   - name: cup_mover-easy-043
     dim: 2
     family: cup_mover
@@ -966,7 +966,7 @@ layouts:
       - {center: [24.418, 17.229], radius: 1.5}
       - {center: [25.209, 30.255], radius: 2.5, velocity: [0.131, -0.378]}
     oracle: {waypoints: [[41.121, 27.975], [22.875, 30.375], [19.25, 29.125], [12.875, 20.875], [12.762, 18.181]], planned_length: 35.3601, driven_length: 34.1687, optimal_time: 11.3896, step_limit: 69, oracle_steps: 50, min_clearance: 2.0197, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9978, average_visibility: 6.6493, dispersion: 1.4126, characteristic_dimension: 9.0079, tortuosity: 1.1786, score: 0.3483}
+    metrics: {closest_obstacle: 1.9978, average_visibility: 6.6493, dispersion: 1.4126, characteristic_dimension: 9.0079, tortuosity: 1.1786, trap_depth: 0.0144, score: 0.2906}
   - name: cup_mover-easy-044
     dim: 2
     family: cup_mover
@@ -988,7 +988,7 @@ layouts:
       - {center: [32.512, 27.941], radius: 1.5}
       - {center: [20.253, 20.324], radius: 2.5, velocity: [0.246, 0.316]}
     oracle: {waypoints: [[13.726, 36.125], [22.25, 19.5], [26.0, 16.875], [37.567, 17.58]], planned_length: 34.8488, driven_length: 33.7733, optimal_time: 11.2578, step_limit: 68, oracle_steps: 55, min_clearance: 2.0683, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9978, average_visibility: 6.6344, dispersion: 1.4468, characteristic_dimension: 9.0236, tortuosity: 1.1538, score: 0.3456}
+    metrics: {closest_obstacle: 1.9978, average_visibility: 6.6344, dispersion: 1.4468, characteristic_dimension: 9.0236, tortuosity: 1.1538, trap_depth: 2.5512, score: 0.3488}
   - name: cup_mover-easy-045
     dim: 2
     family: cup_mover
@@ -1010,7 +1010,7 @@ layouts:
       - {center: [21.623, 20.296], radius: 1.5}
       - {center: [27.155, 17.844], radius: 2.5, velocity: [-0.072, 0.393]}
     oracle: {waypoints: [[40.11, 26.496], [25.125, 15.875], [20.625, 15.375], [7.148, 20.462]], planned_length: 37.3, driven_length: 36.0683, optimal_time: 12.0228, step_limit: 73, oracle_steps: 47, min_clearance: 2.0123, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9872, average_visibility: 6.6771, dispersion: 1.3113, characteristic_dimension: 8.9873, tortuosity: 1.1131, score: 0.3358}
+    metrics: {closest_obstacle: 1.9872, average_visibility: 6.6771, dispersion: 1.3113, characteristic_dimension: 8.9873, tortuosity: 1.1131, trap_depth: 0.0178, score: 0.2802}
   - name: cup_mover-easy-046
     dim: 2
     family: cup_mover
@@ -1032,7 +1032,7 @@ layouts:
       - {center: [30.669, 27.405], radius: 1.5}
       - {center: [26.925, 31.931], radius: 2.5, velocity: [-0.129, -0.379]}
     oracle: {waypoints: [[9.134, 28.926], [23.5, 16.25], [28.125, 14.75], [41.188, 18.04]], planned_length: 37.492, driven_length: 36.0578, optimal_time: 12.0193, step_limit: 73, oracle_steps: 38, min_clearance: 3.382, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3238, average_visibility: 6.8357, dispersion: 1.0861, characteristic_dimension: 10.336, tortuosity: 1.1075, score: 0.2516}
+    metrics: {closest_obstacle: 3.3238, average_visibility: 6.8357, dispersion: 1.0861, characteristic_dimension: 10.336, tortuosity: 1.1075, trap_depth: 0.0, score: 0.2096}
   - name: cup_mover-easy-047
     dim: 2
     family: cup_mover
@@ -1054,7 +1054,7 @@ layouts:
       - {center: [23.565, 18.005], radius: 1.5}
       - {center: [19.759, 30.184], radius: 2.5, velocity: [0.259, -0.305]}
     oracle: {waypoints: [[36.627, 34.515], [29.25, 16.5], [25.75, 13.5], [22.375, 13.125], [12.798, 14.218]], planned_length: 37.1116, driven_length: 36.5679, optimal_time: 12.1893, step_limit: 74, oracle_steps: 40, min_clearance: 3.4567, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2197, average_visibility: 6.8095, dispersion: 1.16, characteristic_dimension: 10.2392, tortuosity: 1.1856, score: 0.2716}
+    metrics: {closest_obstacle: 3.2197, average_visibility: 6.8095, dispersion: 1.16, characteristic_dimension: 10.2392, tortuosity: 1.1856, trap_depth: 2.7563, score: 0.292}
   - name: cup_mover-easy-048
     dim: 2
     family: cup_mover
@@ -1076,7 +1076,7 @@ layouts:
       - {center: [27.656, 31.231], radius: 1.5}
       - {center: [25.576, 20.495], radius: 2.5, velocity: [-0.112, 0.384]}
     oracle: {waypoints: [[8.978, 22.655], [23.375, 35.125], [27.625, 36.25], [30.125, 35.625], [40.223, 31.756]], planned_length: 36.8338, driven_length: 35.3729, optimal_time: 11.791, step_limit: 71, oracle_steps: 37, min_clearance: 3.3332, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.36, average_visibility: 6.8268, dispersion: 1.1275, characteristic_dimension: 10.3925, tortuosity: 1.1318, score: 0.2544}
+    metrics: {closest_obstacle: 3.36, average_visibility: 6.8268, dispersion: 1.1275, characteristic_dimension: 10.3925, tortuosity: 1.1318, trap_depth: 0.0035, score: 0.2121}
   - name: cup_mover-easy-049
     dim: 2
     family: cup_mover
@@ -1098,4 +1098,4 @@ layouts:
       - {center: [18.335, 24.737], radius: 1.5}
       - {center: [31.517, 30.139], radius: 2.5, velocity: [-0.293, -0.272]}
     oracle: {waypoints: [[35.854, 12.797], [29.875, 31.25], [23.375, 36.875], [13.558, 36.844]], planned_length: 37.8105, driven_length: 36.1913, optimal_time: 12.0638, step_limit: 73, oracle_steps: 56, min_clearance: 2.0375, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9717, average_visibility: 6.691, dispersion: 1.268, characteristic_dimension: 9.0042, tortuosity: 1.153, score: 0.3407}
+    metrics: {closest_obstacle: 1.9717, average_visibility: 6.691, dispersion: 1.268, characteristic_dimension: 9.0042, tortuosity: 1.153, trap_depth: 2.4207, score: 0.3416}

@@ -38,7 +38,7 @@ layouts:
       - {center: [21.441, 30.767], radius: 1.5}
       - {center: [24.406, 9.405], radius: 2.5, velocity: [-0.579, 0.394]}
     oracle: {waypoints: [[16.431, 11.387], [9.625, 17.75], [9.125, 19.625], [9.375, 21.625], [17.625, 34.0], [21.375, 36.375], [33.373, 36.308]], planned_length: 44.5831, driven_length: 44.4829, optimal_time: 14.8276, step_limit: 89, oracle_steps: 52, min_clearance: 3.1213, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2343, average_visibility: 6.5848, dispersion: 1.9, characteristic_dimension: 10.2356, tortuosity: 1.4795, score: 0.3296}
+    metrics: {closest_obstacle: 3.2343, average_visibility: 6.5848, dispersion: 1.9, characteristic_dimension: 10.2356, tortuosity: 1.4795, trap_depth: 13.8981, score: 0.4413}
   - name: cup_mover-hard-001
     dim: 2
     family: cup_mover
@@ -78,7 +78,7 @@ layouts:
       - {center: [18.35, 32.468], radius: 1.5}
       - {center: [13.201, 17.252], radius: 2.5, velocity: [0.68, -0.165]}
     oracle: {waypoints: [[20.89, 9.614], [31.875, 12.5], [33.625, 14.875], [37.0, 29.375], [36.25, 31.75], [28.701, 41.92]], planned_length: 44.3517, driven_length: 43.5206, optimal_time: 14.5069, step_limit: 88, oracle_steps: 48, min_clearance: 3.1205, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1647, average_visibility: 6.599, dispersion: 1.6536, characteristic_dimension: 10.1941, tortuosity: 1.3344, score: 0.3116}
+    metrics: {closest_obstacle: 3.1647, average_visibility: 6.599, dispersion: 1.6536, characteristic_dimension: 10.1941, tortuosity: 1.3344, trap_depth: 13.7349, score: 0.4263}
   - name: cup_mover-hard-002
     dim: 2
     family: cup_mover
@@ -118,7 +118,7 @@ layouts:
       - {center: [19.922, 13.249], radius: 1.5}
       - {center: [35.941, 14.602], radius: 2.5, velocity: [0.009, 0.7]}
     oracle: {waypoints: [[38.001, 21.32], [37.875, 28.625], [36.5, 30.75], [34.125, 32.0], [19.0, 32.125], [16.5, 30.75], [6.752, 21.731]], planned_length: 43.78, driven_length: 43.0632, optimal_time: 14.3544, step_limit: 87, oracle_steps: 50, min_clearance: 3.1249, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2975, average_visibility: 6.558, dispersion: 1.9548, characteristic_dimension: 10.2978, tortuosity: 1.4009, score: 0.3207}
+    metrics: {closest_obstacle: 3.2975, average_visibility: 6.558, dispersion: 1.9548, characteristic_dimension: 10.2978, tortuosity: 1.4009, trap_depth: 13.6875, score: 0.4339}
   - name: cup_mover-hard-003
     dim: 2
     family: cup_mover
@@ -158,7 +158,7 @@ layouts:
       - {center: [32.5, 26.545], radius: 1.5}
       - {center: [22.81, 39.279], radius: 2.5, velocity: [-0.552, -0.43]}
     oracle: {waypoints: [[15.678, 37.155], [15.125, 39.625], [16.125, 41.5], [17.75, 43.0], [20.625, 44.875], [23.625, 45.25], [26.0, 44.375], [34.625, 33.875], [37.5, 26.875], [34.543, 12.958]], planned_length: 51.2377, driven_length: 49.9309, optimal_time: 16.6436, step_limit: 100, oracle_steps: 61, min_clearance: 2.7169, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.0314, average_visibility: 6.6693, dispersion: 2.0291, characteristic_dimension: 10.0674, tortuosity: 1.67, score: 0.3562}
+    metrics: {closest_obstacle: 3.0314, average_visibility: 6.6693, dispersion: 2.0291, characteristic_dimension: 10.0674, tortuosity: 1.67, trap_depth: 14.0254, score: 0.4635}
   - name: cup_mover-hard-004
     dim: 2
     family: cup_mover
@@ -198,7 +198,7 @@ layouts:
       - {center: [27.853, 23.786], radius: 1.5}
       - {center: [13.314, 7.131], radius: 2.5, velocity: [-0.064, 0.697]}
     oracle: {waypoints: [[9.506, 16.529], [10.375, 24.75], [12.25, 26.875], [14.375, 27.625], [28.625, 28.75], [31.25, 27.5], [40.853, 19.405]], planned_length: 43.1157, driven_length: 42.1981, optimal_time: 14.066, step_limit: 85, oracle_steps: 49, min_clearance: 3.2075, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2347, average_visibility: 6.5856, dispersion: 1.7586, characteristic_dimension: 10.2514, tortuosity: 1.3697, score: 0.3149}
+    metrics: {closest_obstacle: 3.2347, average_visibility: 6.5856, dispersion: 1.7586, characteristic_dimension: 10.2514, tortuosity: 1.3697, trap_depth: 13.5556, score: 0.4291}
   - name: cup_mover-hard-005
     dim: 2
     family: cup_mover
@@ -238,7 +238,7 @@ layouts:
       - {center: [16.932, 22.493], radius: 1.5}
       - {center: [27.012, 10.067], radius: 2.5, velocity: [0.545, 0.439]}
     oracle: {waypoints: [[35.059, 11.998], [40.625, 19.25], [40.875, 22.25], [39.75, 24.5], [30.125, 35.75], [14.268, 37.826]], planned_length: 45.4656, driven_length: 44.8653, optimal_time: 14.9551, step_limit: 90, oracle_steps: 52, min_clearance: 3.0465, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1496, average_visibility: 6.5822, dispersion: 1.8361, characteristic_dimension: 10.1603, tortuosity: 1.3712, score: 0.3218}
+    metrics: {closest_obstacle: 3.1496, average_visibility: 6.5822, dispersion: 1.8361, characteristic_dimension: 10.1603, tortuosity: 1.3712, trap_depth: 13.8199, score: 0.4348}
   - name: cup_mover-hard-006
     dim: 2
     family: cup_mover
@@ -278,7 +278,7 @@ layouts:
       - {center: [30.037, 19.502], radius: 1.5}
       - {center: [19.674, 38.403], radius: 2.5, velocity: [0.681, -0.161]}
     oracle: {waypoints: [[28.361, 39.435], [36.25, 36.0], [37.625, 34.25], [38.0, 31.5], [34.625, 17.5], [33.5, 15.875], [23.875, 9.875], [21.339, 9.818]], planned_length: 43.8615, driven_length: 43.5431, optimal_time: 14.5144, step_limit: 88, oracle_steps: 50, min_clearance: 3.1718, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3113, average_visibility: 6.5898, dispersion: 1.8192, characteristic_dimension: 10.3146, tortuosity: 1.441, score: 0.3196}
+    metrics: {closest_obstacle: 3.3113, average_visibility: 6.5898, dispersion: 1.8192, characteristic_dimension: 10.3146, tortuosity: 1.441, trap_depth: 13.5517, score: 0.433}
   - name: cup_mover-hard-007
     dim: 2
     family: cup_mover
@@ -318,7 +318,7 @@ layouts:
       - {center: [18.835, 29.699], radius: 1.5}
       - {center: [30.861, 10.2], radius: 2.5, velocity: [-0.679, 0.17]}
     oracle: {waypoints: [[20.901, 7.719], [31.0, 9.0], [32.5, 9.875], [33.5, 11.0], [37.375, 27.0], [36.5, 29.25], [28.721, 39.007]], planned_length: 44.7768, driven_length: 44.1336, optimal_time: 14.7112, step_limit: 89, oracle_steps: 76, min_clearance: 1.8807, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.3923, average_visibility: 6.5214, dispersion: 1.9448, characteristic_dimension: 9.4317, tortuosity: 1.3884, score: 0.3689}
+    metrics: {closest_obstacle: 2.3923, average_visibility: 6.5214, dispersion: 1.9448, characteristic_dimension: 9.4317, tortuosity: 1.3884, trap_depth: 13.5344, score: 0.474}
   - name: cup_mover-hard-008
     dim: 2
     family: cup_mover
@@ -358,7 +358,7 @@ layouts:
       - {center: [31.245, 31.228], radius: 1.5}
       - {center: [17.502, 39.817], radius: 2.5, velocity: [-0.272, -0.645]}
     oracle: {waypoints: [[10.643, 33.532], [7.375, 31.25], [5.75, 27.0], [5.875, 24.375], [7.125, 22.0], [9.5, 20.375], [14.5, 17.625], [25.0, 13.375], [28.125, 13.875], [40.399, 20.986]], planned_length: 51.1092, driven_length: 50.1344, optimal_time: 16.7115, step_limit: 101, oracle_steps: 60, min_clearance: 3.2228, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.2181, average_visibility: 6.6607, dispersion: 1.7087, characteristic_dimension: 10.2363, tortuosity: 1.5827, score: 0.332}
+    metrics: {closest_obstacle: 3.2181, average_visibility: 6.6607, dispersion: 1.7087, characteristic_dimension: 10.2363, tortuosity: 1.5827, trap_depth: 13.1457, score: 0.4433}
   - name: cup_mover-hard-009
     dim: 2
     family: cup_mover
@@ -398,7 +398,7 @@ layouts:
       - {center: [18.852, 12.239], radius: 1.5}
       - {center: [34.797, 13.626], radius: 2.5, velocity: [-0.042, 0.699]}
     oracle: {waypoints: [[39.568, 20.103], [36.0, 10.25], [34.25, 8.625], [31.625, 8.0], [17.625, 7.375], [15.25, 8.75], [5.786, 18.052]], planned_length: 45.594, driven_length: 44.5631, optimal_time: 14.8544, step_limit: 90, oracle_steps: 61, min_clearance: 2.0091, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0012, average_visibility: 6.5135, dispersion: 2.0217, characteristic_dimension: 9.0038, tortuosity: 1.3472, score: 0.3886}
+    metrics: {closest_obstacle: 2.0012, average_visibility: 6.5135, dispersion: 2.0217, characteristic_dimension: 9.0038, tortuosity: 1.3472, trap_depth: 13.8475, score: 0.4905}
   - name: cup_mover-hard-010
     dim: 2
     family: cup_mover
@@ -438,7 +438,7 @@ layouts:
       - {center: [21.648, 19.806], radius: 1.5}
       - {center: [37.69, 20.388], radius: 2.5, velocity: [-0.082, 0.695]}
     oracle: {waypoints: [[41.028, 28.049], [38.875, 18.75], [37.5, 17.25], [34.625, 16.25], [20.75, 14.875], [18.875, 15.625], [7.458, 24.105]], planned_length: 44.8079, driven_length: 43.5389, optimal_time: 14.513, step_limit: 88, oracle_steps: 70, min_clearance: 1.7127, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.8677, average_visibility: 6.5519, dispersion: 1.9116, characteristic_dimension: 8.8925, tortuosity: 1.3256, score: 0.3892}
+    metrics: {closest_obstacle: 1.8677, average_visibility: 6.5519, dispersion: 1.9116, characteristic_dimension: 8.8925, tortuosity: 1.3256, trap_depth: 13.4797, score: 0.491}
   - name: cup_mover-hard-011
     dim: 2
     family: cup_mover
@@ -478,7 +478,7 @@ layouts:
       - {center: [25.476, 31.469], radius: 1.5}
       - {center: [12.181, 22.418], radius: 2.5, velocity: [0.333, -0.616]}
     oracle: {waypoints: [[11.848, 14.889], [18.0, 8.75], [20.125, 8.0], [22.75, 8.375], [35.125, 15.125], [38.625, 20.625], [38.744, 29.436]], planned_length: 43.0234, driven_length: 42.3462, optimal_time: 14.1154, step_limit: 85, oracle_steps: 50, min_clearance: 3.2173, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1865, average_visibility: 6.5778, dispersion: 2.046, characteristic_dimension: 10.2348, tortuosity: 1.407, score: 0.3282}
+    metrics: {closest_obstacle: 3.1865, average_visibility: 6.5778, dispersion: 2.046, characteristic_dimension: 10.2348, tortuosity: 1.407, trap_depth: 13.0223, score: 0.4402}
   - name: cup_mover-hard-012
     dim: 2
     family: cup_mover
@@ -518,7 +518,7 @@ layouts:
       - {center: [26.339, 19.73], radius: 1.5}
       - {center: [40.724, 27.304], radius: 2.5, velocity: [-0.431, 0.552]}
     oracle: {waypoints: [[37.845, 36.059], [38.0, 40.0], [36.375, 42.625], [34.625, 44.25], [31.25, 45.125], [28.5, 44.375], [25.125, 42.875], [14.125, 34.25], [12.375, 30.375], [12.323, 16.143]], planned_length: 51.9119, driven_length: 50.8071, optimal_time: 16.9357, step_limit: 102, oracle_steps: 61, min_clearance: 3.3156, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.2159, average_visibility: 6.6499, dispersion: 1.8852, characteristic_dimension: 9.7383, tortuosity: 1.6036, score: 0.3475}
+    metrics: {closest_obstacle: 3.2159, average_visibility: 6.6499, dispersion: 1.8852, characteristic_dimension: 9.7383, tortuosity: 1.6036, trap_depth: 13.6065, score: 0.4562}
   - name: cup_mover-hard-013
     dim: 2
     family: cup_mover
@@ -558,7 +558,7 @@ layouts:
       - {center: [14.318, 29.871], radius: 1.5}
       - {center: [12.439, 13.966], radius: 2.5, velocity: [0.691, -0.113]}
     oracle: {waypoints: [[18.236, 7.639], [29.0, 10.75], [30.375, 12.25], [31.375, 16.375], [33.125, 28.0], [32.25, 30.5], [23.509, 39.925]], planned_length: 44.743, driven_length: 44.2929, optimal_time: 14.7643, step_limit: 89, oracle_steps: 51, min_clearance: 3.2823, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1982, average_visibility: 6.5888, dispersion: 1.9556, characteristic_dimension: 10.2209, tortuosity: 1.3677, score: 0.3214}
+    metrics: {closest_obstacle: 3.1982, average_visibility: 6.5888, dispersion: 1.9556, characteristic_dimension: 10.2209, tortuosity: 1.3677, trap_depth: 13.6706, score: 0.4345}
   - name: cup_mover-hard-014
     dim: 2
     family: cup_mover
@@ -598,7 +598,7 @@ layouts:
       - {center: [32.493, 24.638], radius: 1.5}
       - {center: [12.218, 32.794], radius: 2.5, velocity: [0.634, 0.298]}
     oracle: {waypoints: [[19.521, 39.297], [27.625, 41.375], [30.25, 40.25], [33.125, 35.125], [37.5, 25.125], [37.125, 22.75], [32.96, 10.673]], planned_length: 43.193, driven_length: 42.7064, optimal_time: 14.2355, step_limit: 86, oracle_steps: 49, min_clearance: 3.3021, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1501, average_visibility: 6.5788, dispersion: 1.7126, characteristic_dimension: 10.183, tortuosity: 1.3659, score: 0.3178}
+    metrics: {closest_obstacle: 3.1501, average_visibility: 6.5788, dispersion: 1.7126, characteristic_dimension: 10.183, tortuosity: 1.3659, trap_depth: 13.6846, score: 0.4315}
   - name: cup_mover-hard-015
     dim: 2
     family: cup_mover
@@ -638,7 +638,7 @@ layouts:
       - {center: [24.402, 18.921], radius: 1.5}
       - {center: [12.916, 36.791], radius: 2.5, velocity: [0.692, -0.102]}
     oracle: {waypoints: [[21.342, 39.778], [29.0, 36.0], [30.5, 34.5], [31.25, 32.5], [30.125, 23.5], [29.125, 17.25], [28.0, 15.375], [16.715, 8.444]], planned_length: 43.6262, driven_length: 43.2159, optimal_time: 14.4053, step_limit: 87, oracle_steps: 49, min_clearance: 3.1874, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3225, average_visibility: 6.5868, dispersion: 1.8409, characteristic_dimension: 10.3476, tortuosity: 1.3774, score: 0.3128}
+    metrics: {closest_obstacle: 3.3225, average_visibility: 6.5868, dispersion: 1.8409, characteristic_dimension: 10.3476, tortuosity: 1.3774, trap_depth: 13.7259, score: 0.4273}
   - name: cup_mover-hard-016
     dim: 2
     family: cup_mover
@@ -678,7 +678,7 @@ layouts:
       - {center: [30.393, 29.334], radius: 1.5}
       - {center: [9.176, 26.158], radius: 2.5, velocity: [0.384, 0.585]}
     oracle: {waypoints: [[11.329, 34.394], [16.75, 40.625], [19.125, 41.5], [21.375, 41.125], [33.75, 33.125], [37.375, 26.625], [37.271, 17.382]], planned_length: 44.493, driven_length: 44.1963, optimal_time: 14.7321, step_limit: 89, oracle_steps: 51, min_clearance: 3.2179, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2784, average_visibility: 6.6102, dispersion: 1.7654, characteristic_dimension: 10.3054, tortuosity: 1.4342, score: 0.3183}
+    metrics: {closest_obstacle: 3.2784, average_visibility: 6.6102, dispersion: 1.7654, characteristic_dimension: 10.3054, tortuosity: 1.4342, trap_depth: 13.5434, score: 0.4319}
   - name: cup_mover-hard-017
     dim: 2
     family: cup_mover
@@ -718,7 +718,7 @@ layouts:
       - {center: [14.741, 25.347], radius: 1.5}
       - {center: [13.954, 9.154], radius: 2.5, velocity: [0.695, 0.079]}
     oracle: {waypoints: [[22.892, 7.072], [26.875, 4.75], [30.75, 5.125], [33.5, 7.0], [34.75, 9.625], [35.125, 13.875], [34.875, 16.375], [33.375, 28.625], [32.375, 30.25], [22.125, 38.625], [19.295, 38.619]], planned_length: 51.8343, driven_length: 50.8752, optimal_time: 16.9584, step_limit: 102, oracle_steps: 63, min_clearance: 3.3581, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.3968, average_visibility: 6.6446, dispersion: 1.8373, characteristic_dimension: 10.4221, tortuosity: 1.6325, score: 0.3297}
+    metrics: {closest_obstacle: 3.3968, average_visibility: 6.6446, dispersion: 1.8373, characteristic_dimension: 10.4221, tortuosity: 1.6325, trap_depth: 13.7581, score: 0.4414}
   - name: cup_mover-hard-018
     dim: 2
     family: cup_mover
@@ -758,7 +758,7 @@ layouts:
       - {center: [16.856, 20.951], radius: 1.5}
       - {center: [30.317, 12.298], radius: 2.5, velocity: [0.368, 0.596]}
     oracle: {waypoints: [[39.057, 16.342], [40.125, 27.25], [39.5, 28.75], [32.875, 33.875], [25.375, 37.75], [22.625, 37.625], [10.86, 33.756]], planned_length: 44.5407, driven_length: 43.8869, optimal_time: 14.629, step_limit: 88, oracle_steps: 49, min_clearance: 3.4385, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2107, average_visibility: 6.6236, dispersion: 1.6778, characteristic_dimension: 10.23, tortuosity: 1.344, score: 0.3102}
+    metrics: {closest_obstacle: 3.2107, average_visibility: 6.6236, dispersion: 1.6778, characteristic_dimension: 10.23, tortuosity: 1.344, trap_depth: 13.6772, score: 0.4252}
   - name: cup_mover-hard-019
     dim: 2
     family: cup_mover
@@ -798,7 +798,7 @@ layouts:
       - {center: [26.316, 18.543], radius: 1.5}
       - {center: [23.841, 40.022], radius: 2.5, velocity: [0.569, -0.408]}
     oracle: {waypoints: [[33.906, 38.762], [38.75, 30.375], [38.875, 28.5], [38.125, 26.375], [30.0, 15.125], [23.625, 11.125], [14.133, 11.238]], planned_length: 44.7139, driven_length: 43.8023, optimal_time: 14.6008, step_limit: 88, oracle_steps: 49, min_clearance: 3.2592, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3376, average_visibility: 6.6403, dispersion: 1.5444, characteristic_dimension: 10.3662, tortuosity: 1.3194, score: 0.2965}
+    metrics: {closest_obstacle: 3.3376, average_visibility: 6.6403, dispersion: 1.5444, characteristic_dimension: 10.3662, tortuosity: 1.3194, trap_depth: 13.5761, score: 0.4138}
   - name: cup_mover-hard-020
     dim: 2
     family: cup_mover
@@ -838,7 +838,7 @@ layouts:
       - {center: [20.214, 30.54], radius: 1.5}
       - {center: [13.305, 15.996], radius: 2.5, velocity: [0.662, -0.227]}
     oracle: {waypoints: [[20.338, 9.308], [30.625, 8.875], [32.5, 9.875], [33.625, 11.25], [38.5, 25.625], [38.25, 27.5], [30.967, 40.241]], planned_length: 45.9441, driven_length: 45.7108, optimal_time: 15.2369, step_limit: 92, oracle_steps: 52, min_clearance: 3.1475, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2582, average_visibility: 6.6069, dispersion: 1.6324, characteristic_dimension: 10.2641, tortuosity: 1.4047, score: 0.3136}
+    metrics: {closest_obstacle: 3.2582, average_visibility: 6.6069, dispersion: 1.6324, characteristic_dimension: 10.2641, tortuosity: 1.4047, trap_depth: 13.5574, score: 0.428}
   - name: cup_mover-hard-021
     dim: 2
     family: cup_mover
@@ -878,7 +878,7 @@ layouts:
       - {center: [27.498, 31.285], radius: 1.5}
       - {center: [11.629, 33.335], radius: 2.5, velocity: [-0.082, -0.695]}
     oracle: {waypoints: [[6.995, 26.903], [5.375, 31.625], [6.125, 35.75], [8.0, 38.125], [10.5, 39.25], [13.25, 39.125], [29.5, 35.875], [31.0, 34.875], [39.745, 23.058]], planned_length: 50.7805, driven_length: 49.8889, optimal_time: 16.6296, step_limit: 100, oracle_steps: 58, min_clearance: 2.5296, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 2.8886, average_visibility: 6.6688, dispersion: 2.0293, characteristic_dimension: 8.8032, tortuosity: 1.54, score: 0.3743}
+    metrics: {closest_obstacle: 2.8886, average_visibility: 6.6688, dispersion: 2.0293, characteristic_dimension: 8.8032, tortuosity: 1.54, trap_depth: 13.7586, score: 0.4786}
   - name: cup_mover-hard-022
     dim: 2
     family: cup_mover
@@ -918,7 +918,7 @@ layouts:
       - {center: [27.137, 35.548], radius: 1.5}
       - {center: [10.96, 35.404], radius: 2.5, velocity: [0.11, -0.691]}
     oracle: {waypoints: [[8.258, 26.333], [9.875, 35.875], [11.25, 37.5], [13.875, 38.5], [27.125, 40.625], [29.25, 40.125], [40.976, 31.527]], planned_length: 44.7585, driven_length: 44.2388, optimal_time: 14.7463, step_limit: 89, oracle_steps: 74, min_clearance: 1.5937, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.6715, average_visibility: 6.5448, dispersion: 1.9337, characteristic_dimension: 8.7157, tortuosity: 1.3511, score: 0.4032}
+    metrics: {closest_obstacle: 1.6715, average_visibility: 6.5448, dispersion: 1.9337, characteristic_dimension: 8.7157, tortuosity: 1.3511, trap_depth: 13.6125, score: 0.5026}
   - name: cup_mover-hard-023
     dim: 2
     family: cup_mover
@@ -958,7 +958,7 @@ layouts:
       - {center: [22.465, 19.562], radius: 1.5}
       - {center: [34.665, 36.897], radius: 2.5, velocity: [0.168, -0.68]}
     oracle: {waypoints: [[41.153, 29.892], [39.625, 20.5], [38.25, 18.75], [35.375, 17.625], [22.125, 14.5], [19.5, 15.5], [8.945, 21.939]], planned_length: 43.6149, driven_length: 42.9344, optimal_time: 14.3115, step_limit: 86, oracle_steps: 48, min_clearance: 3.2001, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3111, average_visibility: 6.5956, dispersion: 1.7159, characteristic_dimension: 10.3116, tortuosity: 1.3147, score: 0.3035}
+    metrics: {closest_obstacle: 3.3111, average_visibility: 6.5956, dispersion: 1.7159, characteristic_dimension: 10.3116, tortuosity: 1.3147, trap_depth: 13.483, score: 0.4196}
   - name: cup_mover-hard-024
     dim: 2
     family: cup_mover
@@ -998,7 +998,7 @@ layouts:
       - {center: [22.347, 30.604], radius: 1.5}
       - {center: [24.306, 7.971], radius: 2.5, velocity: [-0.534, 0.453]}
     oracle: {waypoints: [[15.836, 13.178], [9.875, 17.75], [9.0, 19.875], [9.125, 22.125], [11.0, 25.0], [19.375, 34.625], [25.875, 36.625], [35.686, 36.601]], planned_length: 44.8667, driven_length: 43.8751, optimal_time: 14.625, step_limit: 88, oracle_steps: 52, min_clearance: 3.3318, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2172, average_visibility: 6.6015, dispersion: 1.7238, characteristic_dimension: 10.2325, tortuosity: 1.4613, score: 0.3237}
+    metrics: {closest_obstacle: 3.2172, average_visibility: 6.6015, dispersion: 1.7238, characteristic_dimension: 10.2325, tortuosity: 1.4613, trap_depth: 13.9313, score: 0.4364}
   - name: cup_mover-hard-025
     dim: 2
     family: cup_mover
@@ -1038,7 +1038,7 @@ layouts:
       - {center: [31.983, 25.984], radius: 1.5}
       - {center: [24.018, 40.298], radius: 2.5, velocity: [-0.525, -0.463]}
     oracle: {waypoints: [[13.554, 37.626], [23.375, 40.75], [26.0, 40.0], [35.625, 29.5], [36.875, 24.875], [35.57, 12.708]], planned_length: 44.3076, driven_length: 43.2953, optimal_time: 14.4318, step_limit: 87, oracle_steps: 75, min_clearance: 1.8612, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.3573, average_visibility: 6.5454, dispersion: 1.9106, characteristic_dimension: 9.3804, tortuosity: 1.3325, score: 0.3635}
+    metrics: {closest_obstacle: 2.3573, average_visibility: 6.5454, dispersion: 1.9106, characteristic_dimension: 9.3804, tortuosity: 1.3325, trap_depth: 13.9042, score: 0.4696}
   - name: cup_mover-hard-026
     dim: 2
     family: cup_mover
@@ -1078,7 +1078,7 @@ layouts:
       - {center: [20.054, 30.533], radius: 1.5}
       - {center: [8.768, 19.139], radius: 2.5, velocity: [0.53, -0.458]}
     oracle: {waypoints: [[13.456, 12.505], [9.375, 11.625], [7.125, 12.625], [3.625, 16.0], [2.75, 18.875], [3.125, 21.25], [4.125, 23.0], [20.875, 36.625], [34.259, 36.593]], planned_length: 53.9001, driven_length: 53.4227, optimal_time: 17.8076, step_limit: 107, oracle_steps: 65, min_clearance: 2.5986, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 2.7091, average_visibility: 6.5256, dispersion: 1.9908, characteristic_dimension: 9.7239, tortuosity: 1.6935, score: 0.379}
+    metrics: {closest_obstacle: 2.7091, average_visibility: 6.5256, dispersion: 1.9908, characteristic_dimension: 9.7239, tortuosity: 1.6935, trap_depth: 14.0088, score: 0.4825}
   - name: cup_mover-hard-027
     dim: 2
     family: cup_mover
@@ -1118,7 +1118,7 @@ layouts:
       - {center: [20.194, 18.913], radius: 1.5}
       - {center: [41.041, 27.438], radius: 2.5, velocity: [-0.268, -0.647]}
     oracle: {waypoints: [[40.225, 19.003], [43.0, 19.625], [44.25, 21.0], [46.5, 26.625], [46.375, 28.875], [45.125, 31.125], [42.875, 32.625], [25.875, 36.375], [24.125, 36.125], [11.144, 31.045]], planned_length: 51.408, driven_length: 51.1907, optimal_time: 17.0636, step_limit: 103, oracle_steps: 63, min_clearance: 2.684, buffer: 0.5, swept: true}
-    metrics: {closest_obstacle: 2.7855, average_visibility: 6.5589, dispersion: 2.0773, characteristic_dimension: 8.4701, tortuosity: 1.6333, score: 0.3959}
+    metrics: {closest_obstacle: 2.7855, average_visibility: 6.5589, dispersion: 2.0773, characteristic_dimension: 8.4701, tortuosity: 1.6333, trap_depth: 13.588, score: 0.4966}
   - name: cup_mover-hard-028
     dim: 2
     family: cup_mover
@@ -1158,7 +1158,7 @@ layouts:
       - {center: [28.508, 17.18], radius: 1.5}
       - {center: [29.7, 40.241], radius: 2.5, velocity: [0.458, -0.529]}
     oracle: {waypoints: [[36.793, 34.87], [40.375, 35.625], [42.5, 34.5], [44.5, 32.25], [45.5, 29.625], [45.125, 26.75], [42.25, 22.5], [31.125, 12.875], [29.375, 12.25], [12.931, 14.2]], planned_length: 53.0432, driven_length: 52.6634, optimal_time: 17.5545, step_limit: 106, oracle_steps: 63, min_clearance: 3.3515, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.2942, average_visibility: 6.6324, dispersion: 1.8692, characteristic_dimension: 10.1695, tortuosity: 1.6802, score: 0.3426}
+    metrics: {closest_obstacle: 3.2942, average_visibility: 6.6324, dispersion: 1.8692, characteristic_dimension: 10.1695, tortuosity: 1.6802, trap_depth: 13.8416, score: 0.4522}
   - name: cup_mover-hard-029
     dim: 2
     family: cup_mover
@@ -1198,7 +1198,7 @@ layouts:
       - {center: [15.401, 24.346], radius: 1.5}
       - {center: [24.522, 11.132], radius: 2.5, velocity: [0.541, 0.444]}
     oracle: {waypoints: [[34.44, 12.793], [39.5, 22.625], [39.25, 24.75], [37.0, 28.0], [29.25, 37.25], [25.125, 38.125], [13.75, 37.976]], planned_length: 44.8104, driven_length: 44.3285, optimal_time: 14.7762, step_limit: 89, oracle_steps: 50, min_clearance: 3.2679, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0588, average_visibility: 6.5965, dispersion: 1.6133, characteristic_dimension: 10.1137, tortuosity: 1.3749, score: 0.3204}
+    metrics: {closest_obstacle: 3.0588, average_visibility: 6.5965, dispersion: 1.6133, characteristic_dimension: 10.1137, tortuosity: 1.3749, trap_depth: 14.0069, score: 0.4336}
   - name: cup_mover-hard-030
     dim: 2
     family: cup_mover
@@ -1238,7 +1238,7 @@ layouts:
       - {center: [30.268, 24.076], radius: 1.5}
       - {center: [29.6, 40.454], radius: 2.5, velocity: [-0.677, -0.18]}
     oracle: {waypoints: [[19.48, 40.276], [16.25, 42.5], [13.375, 42.375], [10.75, 40.75], [9.375, 38.5], [8.375, 33.375], [8.625, 31.5], [12.375, 18.0], [22.125, 9.875], [27.592, 9.764]], planned_length: 51.8077, driven_length: 51.0298, optimal_time: 17.0099, step_limit: 103, oracle_steps: 62, min_clearance: 3.1678, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.1978, average_visibility: 6.6914, dispersion: 1.311, characteristic_dimension: 10.2107, tortuosity: 1.6409, score: 0.3269}
+    metrics: {closest_obstacle: 3.1978, average_visibility: 6.6914, dispersion: 1.311, characteristic_dimension: 10.2107, tortuosity: 1.6409, trap_depth: 13.7133, score: 0.4391}
   - name: cup_mover-hard-031
     dim: 2
     family: cup_mover
@@ -1278,7 +1278,7 @@ layouts:
       - {center: [15.808, 25.603], radius: 1.5}
       - {center: [35.913, 17.939], radius: 2.5, velocity: [-0.623, -0.32]}
     oracle: {waypoints: [[30.666, 10.063], [20.75, 9.125], [18.625, 10.125], [15.25, 15.625], [10.875, 24.75], [11.375, 28.0], [15.335, 39.931]], planned_length: 44.7406, driven_length: 43.5788, optimal_time: 14.5263, step_limit: 88, oracle_steps: 50, min_clearance: 3.3408, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.205, average_visibility: 6.6021, dispersion: 1.6556, characteristic_dimension: 10.2454, tortuosity: 1.3326, score: 0.3089}
+    metrics: {closest_obstacle: 3.205, average_visibility: 6.6021, dispersion: 1.6556, characteristic_dimension: 10.2454, tortuosity: 1.3326, trap_depth: 13.7823, score: 0.4241}
   - name: cup_mover-hard-032
     dim: 2
     family: cup_mover
@@ -1318,7 +1318,7 @@ layouts:
       - {center: [21.298, 27.212], radius: 1.5}
       - {center: [38.657, 12.439], radius: 2.5, velocity: [-0.698, -0.051]}
     oracle: {waypoints: [[30.271, 7.335], [39.5, 11.5], [40.625, 12.875], [41.25, 15.375], [40.125, 29.5], [39.25, 31.25], [27.842, 40.551]], planned_length: 45.3242, driven_length: 44.6678, optimal_time: 14.8893, step_limit: 90, oracle_steps: 76, min_clearance: 1.8786, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0717, average_visibility: 6.5566, dispersion: 1.8798, characteristic_dimension: 9.0726, tortuosity: 1.3609, score: 0.3815}
+    metrics: {closest_obstacle: 2.0717, average_visibility: 6.5566, dispersion: 1.8798, characteristic_dimension: 9.0726, tortuosity: 1.3609, trap_depth: 13.9007, score: 0.4846}
   - name: cup_mover-hard-033
     dim: 2
     family: cup_mover
@@ -1358,7 +1358,7 @@ layouts:
       - {center: [18.444, 23.567], radius: 1.5}
       - {center: [31.432, 13.825], radius: 2.5, velocity: [0.319, 0.623]}
     oracle: {waypoints: [[39.652, 19.669], [32.25, 13.125], [30.375, 12.625], [28.5, 12.875], [15.5, 19.5], [11.125, 26.125], [11.11, 34.282]], planned_length: 44.3991, driven_length: 43.034, optimal_time: 14.3447, step_limit: 87, oracle_steps: 74, min_clearance: 1.6964, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1435, average_visibility: 6.5627, dispersion: 1.8994, characteristic_dimension: 9.1568, tortuosity: 1.3846, score: 0.3802}
+    metrics: {closest_obstacle: 2.1435, average_visibility: 6.5627, dispersion: 1.8994, characteristic_dimension: 9.1568, tortuosity: 1.3846, trap_depth: 13.3124, score: 0.4835}
   - name: cup_mover-hard-034
     dim: 2
     family: cup_mover
@@ -1398,7 +1398,7 @@ layouts:
       - {center: [17.16, 24.176], radius: 1.5}
       - {center: [24.634, 9.91], radius: 2.5, velocity: [0.579, 0.394]}
     oracle: {waypoints: [[31.873, 12.806], [32.375, 9.25], [31.25, 7.375], [29.75, 6.125], [26.75, 4.25], [24.875, 3.875], [23.0, 4.125], [20.5, 5.5], [14.625, 16.125], [12.125, 23.875], [12.375, 25.75], [14.681, 38.097]], planned_length: 52.6615, driven_length: 51.8579, optimal_time: 17.286, step_limit: 104, oracle_steps: 63, min_clearance: 2.4166, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 2.7434, average_visibility: 6.6782, dispersion: 1.9057, characteristic_dimension: 9.786, tortuosity: 1.722, score: 0.3721}
+    metrics: {closest_obstacle: 2.7434, average_visibility: 6.6782, dispersion: 1.9057, characteristic_dimension: 9.786, tortuosity: 1.722, trap_depth: 13.6614, score: 0.4767}
   - name: cup_mover-hard-035
     dim: 2
     family: cup_mover
@@ -1438,7 +1438,7 @@ layouts:
       - {center: [25.773, 27.679], radius: 1.5}
       - {center: [25.07, 11.694], radius: 2.5, velocity: [0.7, -0.026]}
     oracle: {waypoints: [[32.091, 7.994], [41.875, 9.875], [44.0, 12.5], [44.375, 14.375], [44.625, 28.375], [43.5, 30.5], [33.255, 39.795]], planned_length: 45.4925, driven_length: 44.5755, optimal_time: 14.8585, step_limit: 90, oracle_steps: 52, min_clearance: 3.2124, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2121, average_visibility: 6.5026, dispersion: 2.7978, characteristic_dimension: 8.7369, tortuosity: 1.4296, score: 0.3777}
+    metrics: {closest_obstacle: 3.2121, average_visibility: 6.5026, dispersion: 2.7978, characteristic_dimension: 8.7369, tortuosity: 1.4296, trap_depth: 14.0612, score: 0.4814}
   - name: cup_mover-hard-036
     dim: 2
     family: cup_mover
@@ -1478,7 +1478,7 @@ layouts:
       - {center: [30.792, 30.399], radius: 1.5}
       - {center: [8.162, 28.238], radius: 2.5, velocity: [0.448, 0.538]}
     oracle: {waypoints: [[12.206, 36.293], [11.0, 39.5], [11.625, 41.625], [14.0, 44.5], [16.875, 45.75], [20.0, 45.375], [26.25, 40.75], [35.0, 33.125], [36.125, 25.375], [36.038, 16.43]], planned_length: 51.8108, driven_length: 50.5449, optimal_time: 16.8483, step_limit: 102, oracle_steps: 62, min_clearance: 3.2395, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.056, average_visibility: 6.6111, dispersion: 1.9139, characteristic_dimension: 9.7783, tortuosity: 1.67, score: 0.3594}
+    metrics: {closest_obstacle: 3.056, average_visibility: 6.6111, dispersion: 1.9139, characteristic_dimension: 9.7783, tortuosity: 1.67, trap_depth: 13.9266, score: 0.4661}
   - name: cup_mover-hard-037
     dim: 2
     family: cup_mover
@@ -1518,7 +1518,7 @@ layouts:
       - {center: [18.722, 32.779], radius: 1.5}
       - {center: [27.135, 10.221], radius: 2.5, velocity: [-0.619, 0.328]}
     oracle: {waypoints: [[17.06, 11.898], [15.125, 10.625], [13.375, 10.875], [10.5, 12.25], [8.75, 14.125], [7.875, 16.625], [7.625, 21.375], [7.875, 22.875], [14.5, 35.5], [19.375, 38.875], [31.353, 38.896]], planned_length: 50.9266, driven_length: 50.5372, optimal_time: 16.8457, step_limit: 102, oracle_steps: 63, min_clearance: 3.2023, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.1404, average_visibility: 6.6802, dispersion: 1.5122, characteristic_dimension: 10.194, tortuosity: 1.6671, score: 0.3365}
+    metrics: {closest_obstacle: 3.1404, average_visibility: 6.6802, dispersion: 1.5122, characteristic_dimension: 10.194, tortuosity: 1.6671, trap_depth: 13.6526, score: 0.4471}
   - name: cup_mover-hard-038
     dim: 2
     family: cup_mover
@@ -1558,7 +1558,7 @@ layouts:
       - {center: [27.446, 29.026], radius: 1.5}
       - {center: [11.062, 30.411], radius: 2.5, velocity: [0.103, -0.692]}
     oracle: {waypoints: [[7.645, 19.93], [10.5, 30.0], [11.75, 31.25], [14.625, 32.125], [28.0, 34.0], [30.125, 33.25], [39.809, 24.737]], planned_length: 43.893, driven_length: 42.5112, optimal_time: 14.1704, step_limit: 86, oracle_steps: 75, min_clearance: 1.9165, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.2465, average_visibility: 6.532, dispersion: 1.9887, characteristic_dimension: 9.2618, tortuosity: 1.3497, score: 0.3739}
+    metrics: {closest_obstacle: 2.2465, average_visibility: 6.532, dispersion: 1.9887, characteristic_dimension: 9.2618, tortuosity: 1.3497, trap_depth: 13.6217, score: 0.4783}
   - name: cup_mover-hard-039
     dim: 2
     family: cup_mover
@@ -1598,7 +1598,7 @@ layouts:
       - {center: [21.419, 33.124], radius: 1.5}
       - {center: [11.262, 20.722], radius: 2.5, velocity: [0.513, -0.476]}
     oracle: {waypoints: [[13.293, 12.731], [22.875, 9.0], [25.375, 9.75], [36.375, 21.75], [35.969, 37.201]], planned_length: 44.628, driven_length: 43.5046, optimal_time: 14.5015, step_limit: 88, oracle_steps: 51, min_clearance: 2.9943, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1376, average_visibility: 6.5595, dispersion: 1.8667, characteristic_dimension: 10.1417, tortuosity: 1.3377, score: 0.3203}
+    metrics: {closest_obstacle: 3.1376, average_visibility: 6.5595, dispersion: 1.8667, characteristic_dimension: 10.1417, tortuosity: 1.3377, trap_depth: 13.9338, score: 0.4336}
   - name: cup_mover-hard-040
     dim: 2
     family: cup_mover
@@ -1638,7 +1638,7 @@ layouts:
       - {center: [20.198, 33.503], radius: 1.5}
       - {center: [12.681, 19.365], radius: 2.5, velocity: [0.605, -0.353]}
     oracle: {waypoints: [[15.792, 12.334], [9.125, 20.125], [8.625, 21.875], [8.75, 23.375], [16.0, 36.25], [20.125, 39.125], [31.459, 39.202]], planned_length: 44.7177, driven_length: 44.0321, optimal_time: 14.6774, step_limit: 89, oracle_steps: 68, min_clearance: 2.0011, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0093, average_visibility: 6.5357, dispersion: 2.0, characteristic_dimension: 9.0171, tortuosity: 1.4378, score: 0.3962}
+    metrics: {closest_obstacle: 2.0093, average_visibility: 6.5357, dispersion: 2.0, characteristic_dimension: 9.0171, tortuosity: 1.4378, trap_depth: 13.4882, score: 0.4969}
   - name: cup_mover-hard-041
     dim: 2
     family: cup_mover
@@ -1678,7 +1678,7 @@ layouts:
       - {center: [32.431, 20.023], radius: 1.5}
       - {center: [22.953, 40.841], radius: 2.5, velocity: [0.653, -0.252]}
     oracle: {waypoints: [[33.199, 40.042], [40.5, 35.875], [41.625, 34.375], [42.125, 32.625], [41.875, 30.5], [36.625, 17.25], [25.875, 9.875], [21.514, 9.818]], planned_length: 45.8913, driven_length: 45.3631, optimal_time: 15.121, step_limit: 91, oracle_steps: 52, min_clearance: 3.2051, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1594, average_visibility: 6.618, dispersion: 1.6108, characteristic_dimension: 10.218, tortuosity: 1.4162, score: 0.3184}
+    metrics: {closest_obstacle: 3.1594, average_visibility: 6.618, dispersion: 1.6108, characteristic_dimension: 10.218, tortuosity: 1.4162, trap_depth: 13.4835, score: 0.432}
   - name: cup_mover-hard-042
     dim: 2
     family: cup_mover
@@ -1718,7 +1718,7 @@ layouts:
       - {center: [20.864, 29.885], radius: 1.5}
       - {center: [28.724, 10.423], radius: 2.5, velocity: [-0.664, 0.22]}
     oracle: {waypoints: [[21.648, 8.514], [32.25, 8.625], [34.625, 11.0], [39.25, 25.375], [38.625, 27.75], [31.539, 38.35]], planned_length: 44.2683, driven_length: 43.1515, optimal_time: 14.3838, step_limit: 87, oracle_steps: 67, min_clearance: 1.5376, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.6043, average_visibility: 6.5161, dispersion: 1.9665, characteristic_dimension: 8.6045, tortuosity: 1.4083, score: 0.4153}
+    metrics: {closest_obstacle: 1.6043, average_visibility: 6.5161, dispersion: 1.9665, characteristic_dimension: 8.6045, tortuosity: 1.4083, trap_depth: 13.5353, score: 0.5127}
   - name: cup_mover-hard-043
     dim: 2
     family: cup_mover
@@ -1758,7 +1758,7 @@ layouts:
       - {center: [23.333, 31.198], radius: 1.5}
       - {center: [13.711, 18.403], radius: 2.5, velocity: [0.573, -0.402]}
     oracle: {waypoints: [[16.549, 11.355], [11.0, 19.375], [10.875, 21.0], [12.0, 23.75], [20.0, 35.0], [30.125, 38.625], [35.678, 38.597]], planned_length: 44.4654, driven_length: 43.197, optimal_time: 14.399, step_limit: 87, oracle_steps: 69, min_clearance: 1.6398, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.844, average_visibility: 6.5453, dispersion: 1.8994, characteristic_dimension: 8.8876, tortuosity: 1.3358, score: 0.3912}
+    metrics: {closest_obstacle: 1.844, average_visibility: 6.5453, dispersion: 1.8994, characteristic_dimension: 8.8876, tortuosity: 1.3358, trap_depth: 13.4932, score: 0.4927}
   - name: cup_mover-hard-044
     dim: 2
     family: cup_mover
@@ -1798,7 +1798,7 @@ layouts:
       - {center: [24.577, 19.482], radius: 1.5}
       - {center: [40.701, 20.133], radius: 2.5, velocity: [-0.119, 0.69]}
     oracle: {waypoints: [[42.005, 29.044], [45.0, 27.25], [46.0, 24.75], [46.625, 19.125], [45.5, 16.5], [43.625, 14.875], [41.375, 14.125], [39.0, 14.375], [23.375, 14.625], [21.375, 15.625], [10.276, 23.568]], planned_length: 53.4518, driven_length: 52.3643, optimal_time: 17.4548, step_limit: 105, oracle_steps: 63, min_clearance: 3.3428, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.2915, average_visibility: 6.6049, dispersion: 2.0279, characteristic_dimension: 7.5735, tortuosity: 1.6601, score: 0.3932}
+    metrics: {closest_obstacle: 3.2915, average_visibility: 6.6049, dispersion: 2.0279, characteristic_dimension: 7.5735, tortuosity: 1.6601, trap_depth: 13.812, score: 0.4943}
   - name: cup_mover-hard-045
     dim: 2
     family: cup_mover
@@ -1838,7 +1838,7 @@ layouts:
       - {center: [29.374, 32.238], radius: 1.5}
       - {center: [11.029, 23.186], radius: 2.5, velocity: [0.149, 0.684]}
     oracle: {waypoints: [[8.148, 30.193], [12.875, 38.25], [14.0, 39.25], [16.375, 40.0], [31.25, 36.875], [33.625, 34.875], [40.758, 23.096]], planned_length: 45.4122, driven_length: 45.153, optimal_time: 15.051, step_limit: 91, oracle_steps: 50, min_clearance: 3.0695, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2564, average_visibility: 6.5906, dispersion: 1.8907, characteristic_dimension: 10.269, tortuosity: 1.3607, score: 0.316}
+    metrics: {closest_obstacle: 3.2564, average_visibility: 6.5906, dispersion: 1.8907, characteristic_dimension: 10.269, tortuosity: 1.3607, trap_depth: 13.6063, score: 0.43}
   - name: cup_mover-hard-046
     dim: 2
     family: cup_mover
@@ -1878,7 +1878,7 @@ layouts:
       - {center: [23.376, 18.697], radius: 1.5}
       - {center: [30.413, 40.055], radius: 2.5, velocity: [0.319, -0.623]}
     oracle: {waypoints: [[38.891, 33.84], [39.875, 23.75], [39.125, 21.875], [35.375, 19.25], [24.125, 13.75], [22.0, 13.875], [10.506, 19.303]], planned_length: 44.0971, driven_length: 43.1033, optimal_time: 14.3678, step_limit: 87, oracle_steps: 49, min_clearance: 3.2226, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1481, average_visibility: 6.5812, dispersion: 1.6517, characteristic_dimension: 10.1964, tortuosity: 1.3827, score: 0.3178}
+    metrics: {closest_obstacle: 3.1481, average_visibility: 6.5812, dispersion: 1.6517, characteristic_dimension: 10.1964, tortuosity: 1.3827, trap_depth: 13.6621, score: 0.4315}
   - name: cup_mover-hard-047
     dim: 2
     family: cup_mover
@@ -1918,7 +1918,7 @@ layouts:
       - {center: [24.233, 37.098], radius: 1.5}
       - {center: [9.71, 30.332], radius: 2.5, velocity: [0.262, -0.649]}
     oracle: {waypoints: [[9.651, 22.818], [13.625, 16.0], [14.75, 15.0], [17.125, 14.25], [19.375, 14.625], [32.5, 20.125], [38.875, 30.875], [38.765, 34.59]], planned_length: 44.614, driven_length: 44.1321, optimal_time: 14.7107, step_limit: 89, oracle_steps: 52, min_clearance: 3.2094, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1349, average_visibility: 6.5847, dispersion: 1.8778, characteristic_dimension: 10.1682, tortuosity: 1.4207, score: 0.3282}
+    metrics: {closest_obstacle: 3.1349, average_visibility: 6.5847, dispersion: 1.8778, characteristic_dimension: 10.1682, tortuosity: 1.4207, trap_depth: 13.2155, score: 0.4402}
   - name: cup_mover-hard-048
     dim: 2
     family: cup_mover
@@ -1958,7 +1958,7 @@ layouts:
       - {center: [32.046, 31.962], radius: 1.5}
       - {center: [11.812, 26.38], radius: 2.5, velocity: [0.295, 0.635]}
     oracle: {waypoints: [[9.635, 34.866], [18.5, 42.125], [21.125, 42.375], [35.0, 36.0], [40.125, 28.875], [40.132, 20.703]], planned_length: 46.3129, driven_length: 45.7121, optimal_time: 15.2374, step_limit: 92, oracle_steps: 52, min_clearance: 3.0746, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2396, average_visibility: 6.618, dispersion: 1.7433, characteristic_dimension: 10.2555, tortuosity: 1.3773, score: 0.3141}
+    metrics: {closest_obstacle: 3.2396, average_visibility: 6.618, dispersion: 1.7433, characteristic_dimension: 10.2555, tortuosity: 1.3773, trap_depth: 13.5879, score: 0.4284}
   - name: cup_mover-hard-049
     dim: 2
     family: cup_mover
@@ -1998,4 +1998,4 @@ layouts:
       - {center: [25.132, 20.545], radius: 1.5}
       - {center: [41.027, 24.49], radius: 2.5, velocity: [-0.31, 0.628]}
     oracle: {waypoints: [[39.8, 34.183], [40.875, 37.75], [39.25, 41.5], [38.0, 42.75], [35.375, 43.875], [29.0, 43.625], [15.75, 37.0], [9.875, 27.625], [9.871, 19.411]], planned_length: 52.9077, driven_length: 52.4363, optimal_time: 17.4788, step_limit: 105, oracle_steps: 64, min_clearance: 3.2001, buffer: 1.0, swept: true}
-    metrics: {closest_obstacle: 3.2707, average_visibility: 6.6858, dispersion: 1.662, characteristic_dimension: 9.647, tortuosity: 1.5852, score: 0.3391}
+    metrics: {closest_obstacle: 3.2707, average_visibility: 6.6858, dispersion: 1.662, characteristic_dimension: 9.647, tortuosity: 1.5852, trap_depth: 13.5948, score: 0.4493}

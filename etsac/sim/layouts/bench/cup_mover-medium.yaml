@@ -30,7 +30,7 @@ layouts:
       - {center: [28.193, 21.743], radius: 1.5}
       - {center: [33.0, 32.545], radius: 2.5, velocity: [-0.599, 0.026]}
     oracle: {waypoints: [[24.505, 43.228], [33.125, 31.75], [33.5, 29.0], [33.0, 20.25], [32.0, 18.5], [23.068, 10.119]], planned_length: 40.158, driven_length: 39.1797, optimal_time: 13.0599, step_limit: 79, oracle_steps: 53, min_clearance: 1.9894, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9675, average_visibility: 6.556, dispersion: 1.6296, characteristic_dimension: 9.0104, tortuosity: 1.2118, score: 0.3621}
+    metrics: {closest_obstacle: 1.9675, average_visibility: 6.556, dispersion: 1.6296, characteristic_dimension: 9.0104, tortuosity: 1.2118, trap_depth: 8.5422, score: 0.4684}
   - name: cup_mover-medium-001
     dim: 2
     family: cup_mover
@@ -62,7 +62,7 @@ layouts:
       - {center: [18.634, 26.342], radius: 1.5}
       - {center: [29.114, 21.684], radius: 2.5, velocity: [0.079, 0.595]}
     oracle: {waypoints: [[37.412, 29.636], [29.125, 21.0], [26.125, 20.25], [17.375, 21.5], [15.75, 22.25], [6.694, 33.695]], planned_length: 40.2843, driven_length: 39.3788, optimal_time: 13.1263, step_limit: 79, oracle_steps: 60, min_clearance: 2.1249, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1162, average_visibility: 6.5686, dispersion: 1.8037, characteristic_dimension: 9.176, tortuosity: 1.3001, score: 0.3689}
+    metrics: {closest_obstacle: 2.1162, average_visibility: 6.5686, dispersion: 1.8037, characteristic_dimension: 9.176, tortuosity: 1.3001, trap_depth: 8.8215, score: 0.4741}
   - name: cup_mover-medium-002
     dim: 2
     family: cup_mover
@@ -94,7 +94,7 @@ layouts:
       - {center: [30.588, 26.792], radius: 1.5}
       - {center: [25.201, 36.595], radius: 2.5, velocity: [-0.465, -0.38]}
     oracle: {waypoints: [[14.108, 38.042], [27.5, 37.625], [29.25, 36.375], [35.625, 27.375], [35.414, 11.958]], planned_length: 41.9966, driven_length: 40.8729, optimal_time: 13.6243, step_limit: 82, oracle_steps: 55, min_clearance: 2.1317, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0708, average_visibility: 6.5643, dispersion: 1.6686, characteristic_dimension: 9.147, tortuosity: 1.2469, score: 0.3613}
+    metrics: {closest_obstacle: 2.0708, average_visibility: 6.5643, dispersion: 1.6686, characteristic_dimension: 9.147, tortuosity: 1.2469, trap_depth: 8.8137, score: 0.4677}
   - name: cup_mover-medium-003
     dim: 2
     family: cup_mover
@@ -126,7 +126,7 @@ layouts:
       - {center: [18.138, 19.604], radius: 1.5}
       - {center: [35.281, 26.272], radius: 2.5, velocity: [-0.318, -0.509]}
     oracle: {waypoints: [[39.225, 14.98], [35.5, 28.25], [29.625, 32.875], [24.375, 34.875], [10.775, 32.769]], planned_length: 40.6401, driven_length: 40.0031, optimal_time: 13.3344, step_limit: 81, oracle_steps: 51, min_clearance: 2.0673, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0255, average_visibility: 6.5714, dispersion: 1.6098, characteristic_dimension: 9.0473, tortuosity: 1.2112, score: 0.3583}
+    metrics: {closest_obstacle: 2.0255, average_visibility: 6.5714, dispersion: 1.6098, characteristic_dimension: 9.0473, tortuosity: 1.2112, trap_depth: 8.7067, score: 0.4653}
   - name: cup_mover-medium-004
     dim: 2
     family: cup_mover
@@ -158,7 +158,7 @@ layouts:
       - {center: [26.698, 36.165], radius: 1.5}
       - {center: [15.422, 37.628], radius: 2.5, velocity: [0.076, -0.595]}
     oracle: {waypoints: [[8.235, 29.131], [15.5, 39.0], [18.125, 40.125], [27.375, 41.125], [30.0, 40.0], [41.617, 33.386]], planned_length: 40.6383, driven_length: 39.9328, optimal_time: 13.3109, step_limit: 80, oracle_steps: 54, min_clearance: 2.0681, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0327, average_visibility: 6.5786, dispersion: 1.6098, characteristic_dimension: 9.0457, tortuosity: 1.2076, score: 0.3574}
+    metrics: {closest_obstacle: 2.0327, average_visibility: 6.5786, dispersion: 1.6098, characteristic_dimension: 9.0457, tortuosity: 1.2076, trap_depth: 8.6024, score: 0.4645}
   - name: cup_mover-medium-005
     dim: 2
     family: cup_mover
@@ -190,7 +190,7 @@ layouts:
       - {center: [26.386, 34.327], radius: 1.5}
       - {center: [15.769, 31.152], radius: 2.5, velocity: [0.24, -0.55]}
     oracle: {waypoints: [[12.157, 20.558], [22.75, 15.25], [25.5, 15.375], [34.25, 19.375], [40.125, 29.625], [40.239, 32.825]], planned_length: 39.2386, driven_length: 38.6501, optimal_time: 12.8834, step_limit: 78, oracle_steps: 44, min_clearance: 3.0564, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1234, average_visibility: 6.6743, dispersion: 1.443, characteristic_dimension: 10.1483, tortuosity: 1.2805, score: 0.3002}
+    metrics: {closest_obstacle: 3.1234, average_visibility: 6.6743, dispersion: 1.443, characteristic_dimension: 10.1483, tortuosity: 1.2805, trap_depth: 8.212, score: 0.4168}
   - name: cup_mover-medium-006
     dim: 2
     family: cup_mover
@@ -222,7 +222,7 @@ layouts:
       - {center: [19.518, 25.326], radius: 1.5}
       - {center: [34.669, 17.081], radius: 2.5, velocity: [-0.589, -0.115]}
     oracle: {waypoints: [[29.316, 9.204], [37.0, 17.0], [37.75, 18.875], [37.625, 21.25], [35.875, 29.75], [32.5, 32.5], [23.484, 39.025]], planned_length: 39.5052, driven_length: 38.065, optimal_time: 12.6883, step_limit: 77, oracle_steps: 53, min_clearance: 2.0752, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0819, average_visibility: 6.5437, dispersion: 1.8625, characteristic_dimension: 9.0977, tortuosity: 1.3001, score: 0.3737}
+    metrics: {closest_obstacle: 2.0819, average_visibility: 6.5437, dispersion: 1.8625, characteristic_dimension: 9.0977, tortuosity: 1.3001, trap_depth: 8.6728, score: 0.4781}
   - name: cup_mover-medium-007
     dim: 2
     family: cup_mover
@@ -254,7 +254,7 @@ layouts:
       - {center: [20.638, 20.78], radius: 1.5}
       - {center: [35.137, 32.574], radius: 2.5, velocity: [-0.153, -0.58]}
     oracle: {waypoints: [[41.444, 21.156], [29.625, 13.875], [26.375, 14.125], [18.25, 16.375], [11.625, 24.125], [11.731, 29.016]], planned_length: 40.66, driven_length: 38.9525, optimal_time: 12.9842, step_limit: 78, oracle_steps: 44, min_clearance: 3.1368, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.178, average_visibility: 6.6923, dispersion: 1.4024, characteristic_dimension: 10.1888, tortuosity: 1.3229, score: 0.3009}
+    metrics: {closest_obstacle: 3.178, average_visibility: 6.6923, dispersion: 1.4024, characteristic_dimension: 10.1888, tortuosity: 1.3229, trap_depth: 8.5997, score: 0.4175}
   - name: cup_mover-medium-008
     dim: 2
     family: cup_mover
@@ -286,7 +286,7 @@ layouts:
       - {center: [31.062, 24.905], radius: 1.5}
       - {center: [12.416, 25.469], radius: 2.5, velocity: [0.495, 0.339]}
     oracle: {waypoints: [[14.388, 37.706], [11.625, 25.125], [11.75, 23.625], [13.375, 20.625], [18.0, 14.25], [24.125, 11.625], [32.251, 11.616]], planned_length: 40.4637, driven_length: 39.63, optimal_time: 13.21, step_limit: 80, oracle_steps: 53, min_clearance: 2.0783, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9963, average_visibility: 6.5688, dispersion: 1.6564, characteristic_dimension: 8.9986, tortuosity: 1.2797, score: 0.3703}
+    metrics: {closest_obstacle: 1.9963, average_visibility: 6.5688, dispersion: 1.6564, characteristic_dimension: 8.9986, tortuosity: 1.2797, trap_depth: 8.7003, score: 0.4753}
   - name: cup_mover-medium-009
     dim: 2
     family: cup_mover
@@ -318,7 +318,7 @@ layouts:
       - {center: [23.121, 31.076], radius: 1.5}
       - {center: [14.053, 24.489], radius: 2.5, velocity: [0.439, -0.409]}
     oracle: {waypoints: [[13.756, 13.941], [12.875, 26.75], [13.875, 28.5], [22.375, 36.125], [34.832, 36.583]], planned_length: 38.7391, driven_length: 37.3086, optimal_time: 12.4362, step_limit: 75, oracle_steps: 52, min_clearance: 2.151, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0713, average_visibility: 6.5117, dispersion: 1.7949, characteristic_dimension: 9.1166, tortuosity: 1.2524, score: 0.3671}
+    metrics: {closest_obstacle: 2.0713, average_visibility: 6.5117, dispersion: 1.7949, characteristic_dimension: 9.1166, tortuosity: 1.2524, trap_depth: 8.7317, score: 0.4726}
   - name: cup_mover-medium-010
     dim: 2
     family: cup_mover
@@ -350,7 +350,7 @@ layouts:
       - {center: [13.264, 28.89], radius: 1.5}
       - {center: [25.17, 16.983], radius: 2.5, velocity: [-0.598, 0.044]}
     oracle: {waypoints: [[17.096, 9.964], [8.125, 18.75], [7.625, 20.875], [8.375, 30.0], [9.5, 32.25], [19.348, 40.508]], planned_length: 39.2633, driven_length: 38.3753, optimal_time: 12.7918, step_limit: 77, oracle_steps: 44, min_clearance: 3.1895, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2304, average_visibility: 6.679, dispersion: 1.5094, characteristic_dimension: 10.2314, tortuosity: 1.282, score: 0.2965}
+    metrics: {closest_obstacle: 3.2304, average_visibility: 6.679, dispersion: 1.5094, characteristic_dimension: 10.2314, tortuosity: 1.282, trap_depth: 8.7814, score: 0.4137}
   - name: cup_mover-medium-011
     dim: 2
     family: cup_mover
@@ -382,7 +382,7 @@ layouts:
       - {center: [19.218, 21.403], radius: 1.5}
       - {center: [36.825, 26.856], radius: 2.5, velocity: [-0.354, -0.484]}
     oracle: {waypoints: [[38.254, 14.01], [25.375, 11.625], [23.5, 12.125], [15.125, 18.5], [11.625, 30.625], [11.515, 33.546]], planned_length: 41.1069, driven_length: 39.9487, optimal_time: 13.3162, step_limit: 80, oracle_steps: 45, min_clearance: 3.0015, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.238, average_visibility: 6.6953, dispersion: 1.3976, characteristic_dimension: 10.2587, tortuosity: 1.2413, score: 0.2874}
+    metrics: {closest_obstacle: 3.238, average_visibility: 6.6953, dispersion: 1.3976, characteristic_dimension: 10.2587, tortuosity: 1.2413, trap_depth: 8.5022, score: 0.4061}
   - name: cup_mover-medium-012
     dim: 2
     family: cup_mover
@@ -414,7 +414,7 @@ layouts:
       - {center: [29.762, 18.425], radius: 1.5}
       - {center: [22.492, 36.537], radius: 2.5, velocity: [0.498, -0.334]}
     oracle: {waypoints: [[34.489, 37.748], [22.25, 36.375], [20.375, 35.0], [15.125, 27.0], [14.875, 24.125], [17.111, 11.812]], planned_length: 39.61, driven_length: 38.1512, optimal_time: 12.7171, step_limit: 77, oracle_steps: 59, min_clearance: 2.0976, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0532, average_visibility: 6.5657, dispersion: 1.675, characteristic_dimension: 9.0537, tortuosity: 1.2687, score: 0.3665}
+    metrics: {closest_obstacle: 2.0532, average_visibility: 6.5657, dispersion: 1.675, characteristic_dimension: 9.0537, tortuosity: 1.2687, trap_depth: 8.7434, score: 0.4721}
   - name: cup_mover-medium-013
     dim: 2
     family: cup_mover
@@ -446,7 +446,7 @@ layouts:
       - {center: [18.23, 27.363], radius: 1.5}
       - {center: [15.374, 16.185], radius: 2.5, velocity: [0.599, 0.034]}
     oracle: {waypoints: [[25.4, 6.343], [14.5, 16.625], [13.75, 18.5], [13.375, 28.625], [14.75, 31.0], [23.549, 39.375]], planned_length: 42.0276, driven_length: 41.3763, optimal_time: 13.7921, step_limit: 83, oracle_steps: 54, min_clearance: 2.0698, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0156, average_visibility: 6.5663, dispersion: 1.6588, characteristic_dimension: 9.0617, tortuosity: 1.2703, score: 0.3675}
+    metrics: {closest_obstacle: 2.0156, average_visibility: 6.5663, dispersion: 1.6588, characteristic_dimension: 9.0617, tortuosity: 1.2703, trap_depth: 9.0005, score: 0.4729}
   - name: cup_mover-medium-014
     dim: 2
     family: cup_mover
@@ -478,7 +478,7 @@ layouts:
       - {center: [30.354, 29.056], radius: 1.5}
       - {center: [23.942, 38.232], radius: 2.5, velocity: [-0.419, -0.429]}
     oracle: {waypoints: [[13.14, 36.922], [11.375, 24.875], [12.5, 22.75], [21.875, 14.875], [35.713, 14.851]], planned_length: 40.6617, driven_length: 39.2164, optimal_time: 13.0721, step_limit: 79, oracle_steps: 46, min_clearance: 2.569, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8475, average_visibility: 6.6718, dispersion: 1.4756, characteristic_dimension: 9.8602, tortuosity: 1.288, score: 0.3173}
+    metrics: {closest_obstacle: 2.8475, average_visibility: 6.6718, dispersion: 1.4756, characteristic_dimension: 9.8602, tortuosity: 1.288, trap_depth: 8.9409, score: 0.431}
   - name: cup_mover-medium-015
     dim: 2
     family: cup_mover
@@ -510,7 +510,7 @@ layouts:
       - {center: [28.445, 18.833], radius: 1.5}
       - {center: [35.951, 27.202], radius: 2.5, velocity: [-0.52, 0.3]}
     oracle: {waypoints: [[31.569, 38.73], [19.75, 36.25], [18.0, 34.75], [13.25, 26.25], [13.125, 23.875], [15.31, 10.549]], planned_length: 40.0007, driven_length: 38.7185, optimal_time: 12.9062, step_limit: 78, oracle_steps: 42, min_clearance: 3.091, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3678, average_visibility: 6.6935, dispersion: 1.4444, characteristic_dimension: 10.3784, tortuosity: 1.2295, score: 0.2801}
+    metrics: {closest_obstacle: 3.3678, average_visibility: 6.6935, dispersion: 1.4444, characteristic_dimension: 10.3784, tortuosity: 1.2295, trap_depth: 8.7182, score: 0.4001}
   - name: cup_mover-medium-016
     dim: 2
     family: cup_mover
@@ -542,7 +542,7 @@ layouts:
       - {center: [25.912, 26.715], radius: 1.5}
       - {center: [36.797, 24.743], radius: 2.5, velocity: [0.043, 0.598]}
     oracle: {waypoints: [[43.874, 31.249], [36.75, 22.0], [35.0, 21.25], [30.5, 21.375], [24.625, 21.875], [22.25, 23.25], [13.449, 33.455]], planned_length: 40.1967, driven_length: 39.1115, optimal_time: 13.0372, step_limit: 79, oracle_steps: 55, min_clearance: 2.0442, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.008, average_visibility: 6.5544, dispersion: 1.963, characteristic_dimension: 9.0268, tortuosity: 1.3177, score: 0.382}
+    metrics: {closest_obstacle: 2.008, average_visibility: 6.5544, dispersion: 1.963, characteristic_dimension: 9.0268, tortuosity: 1.3177, trap_depth: 8.9368, score: 0.485}
   - name: cup_mover-medium-017
     dim: 2
     family: cup_mover
@@ -574,7 +574,7 @@ layouts:
       - {center: [26.418, 32.675], radius: 1.5}
       - {center: [15.944, 29.286], radius: 2.5, velocity: [0.207, -0.563]}
     oracle: {waypoints: [[10.85, 19.534], [22.0, 13.75], [24.625, 13.875], [33.75, 17.5], [40.875, 28.875], [40.855, 30.584]], planned_length: 40.1389, driven_length: 38.6451, optimal_time: 12.8817, step_limit: 78, oracle_steps: 42, min_clearance: 3.0054, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2771, average_visibility: 6.6866, dispersion: 1.3951, characteristic_dimension: 10.3175, tortuosity: 1.2553, score: 0.2868}
+    metrics: {closest_obstacle: 3.2771, average_visibility: 6.6866, dispersion: 1.3951, characteristic_dimension: 10.3175, tortuosity: 1.2553, trap_depth: 8.2329, score: 0.4057}
   - name: cup_mover-medium-018
     dim: 2
     family: cup_mover
@@ -606,7 +606,7 @@ layouts:
       - {center: [29.482, 20.173], radius: 1.5}
       - {center: [35.853, 29.202], radius: 2.5, velocity: [-0.521, 0.298]}
     oracle: {waypoints: [[33.62, 39.168], [21.25, 37.75], [19.375, 36.5], [16.875, 32.375], [14.125, 27.0], [17.254, 10.536]], planned_length: 42.3243, driven_length: 40.8764, optimal_time: 13.6255, step_limit: 82, oracle_steps: 45, min_clearance: 3.1258, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1895, average_visibility: 6.6943, dispersion: 1.4152, characteristic_dimension: 10.2497, tortuosity: 1.2834, score: 0.295}
+    metrics: {closest_obstacle: 3.1895, average_visibility: 6.6943, dispersion: 1.4152, characteristic_dimension: 10.2497, tortuosity: 1.2834, trap_depth: 8.6381, score: 0.4125}
   - name: cup_mover-medium-019
     dim: 2
     family: cup_mover
@@ -638,7 +638,7 @@ layouts:
       - {center: [27.341, 19.228], radius: 1.5}
       - {center: [37.682, 25.235], radius: 2.5, velocity: [-0.481, 0.359]}
     oracle: {waypoints: [[35.419, 37.972], [37.125, 25.375], [36.375, 23.0], [29.875, 14.875], [16.04, 12.011]], planned_length: 39.736, driven_length: 38.9725, optimal_time: 12.9908, step_limit: 78, oracle_steps: 58, min_clearance: 2.0724, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0285, average_visibility: 6.5496, dispersion: 1.6375, characteristic_dimension: 9.0288, tortuosity: 1.2266, score: 0.3619}
+    metrics: {closest_obstacle: 2.0285, average_visibility: 6.5496, dispersion: 1.6375, characteristic_dimension: 9.0288, tortuosity: 1.2266, trap_depth: 8.6541, score: 0.4683}
   - name: cup_mover-medium-020
     dim: 2
     family: cup_mover
@@ -670,7 +670,7 @@ layouts:
       - {center: [15.81, 24.9], radius: 1.5}
       - {center: [20.507, 14.835], radius: 2.5, velocity: [0.503, 0.326]}
     oracle: {waypoints: [[32.988, 11.517], [35.125, 25.75], [30.5, 33.5], [29.625, 34.75], [23.625, 38.875], [15.167, 38.999]], planned_length: 40.6836, driven_length: 39.8139, optimal_time: 13.2713, step_limit: 80, oracle_steps: 44, min_clearance: 2.9865, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.187, average_visibility: 6.7058, dispersion: 1.378, characteristic_dimension: 10.2257, tortuosity: 1.2421, score: 0.2891}
+    metrics: {closest_obstacle: 3.187, average_visibility: 6.7058, dispersion: 1.378, characteristic_dimension: 10.2257, tortuosity: 1.2421, trap_depth: 8.4692, score: 0.4076}
   - name: cup_mover-medium-021
     dim: 2
     family: cup_mover
@@ -702,7 +702,7 @@ layouts:
       - {center: [20.54, 33.047], radius: 1.5}
       - {center: [25.598, 15.612], radius: 2.5, velocity: [-0.482, 0.357]}
     oracle: {waypoints: [[14.835, 13.375], [27.5, 14.875], [30.125, 17.375], [34.875, 24.125], [35.125, 26.75], [33.397, 38.434]], planned_length: 39.0803, driven_length: 37.6872, optimal_time: 12.5624, step_limit: 76, oracle_steps: 51, min_clearance: 2.1014, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0656, average_visibility: 6.5482, dispersion: 1.7215, characteristic_dimension: 9.0873, tortuosity: 1.2532, score: 0.3651}
+    metrics: {closest_obstacle: 2.0656, average_visibility: 6.5482, dispersion: 1.7215, characteristic_dimension: 9.0873, tortuosity: 1.2532, trap_depth: 8.7007, score: 0.4709}
   - name: cup_mover-medium-022
     dim: 2
     family: cup_mover
@@ -734,7 +734,7 @@ layouts:
       - {center: [24.319, 18.267], radius: 1.5}
       - {center: [14.545, 31.255], radius: 2.5, velocity: [0.59, -0.109]}
     oracle: {waypoints: [[22.157, 38.605], [30.375, 28.125], [30.75, 25.625], [29.0, 16.5], [28.0, 14.875], [19.125, 8.375], [16.6, 8.473]], planned_length: 40.5728, driven_length: 39.5548, optimal_time: 13.1849, step_limit: 80, oracle_steps: 46, min_clearance: 3.1186, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.35, average_visibility: 6.6902, dispersion: 1.5854, characteristic_dimension: 10.3774, tortuosity: 1.3242, score: 0.296}
+    metrics: {closest_obstacle: 3.35, average_visibility: 6.6902, dispersion: 1.5854, characteristic_dimension: 10.3774, tortuosity: 1.3242, trap_depth: 8.6705, score: 0.4134}
   - name: cup_mover-medium-023
     dim: 2
     family: cup_mover
@@ -766,7 +766,7 @@ layouts:
       - {center: [25.767, 35.046], radius: 1.5}
       - {center: [20.58, 19.333], radius: 2.5, velocity: [-0.238, 0.551]}
     oracle: {waypoints: [[10.171, 21.645], [22.75, 15.875], [25.5, 16.375], [33.5, 20.0], [39.375, 28.125], [39.256, 34.231]], planned_length: 41.551, driven_length: 40.5504, optimal_time: 13.5168, step_limit: 82, oracle_steps: 49, min_clearance: 2.3834, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1784, average_visibility: 6.5813, dispersion: 1.6905, characteristic_dimension: 9.2267, tortuosity: 1.3111, score: 0.3638}
+    metrics: {closest_obstacle: 2.1784, average_visibility: 6.5813, dispersion: 1.6905, characteristic_dimension: 9.2267, tortuosity: 1.3111, trap_depth: 8.7132, score: 0.4698}
   - name: cup_mover-medium-024
     dim: 2
     family: cup_mover
@@ -798,7 +798,7 @@ layouts:
       - {center: [27.173, 17.651], radius: 1.5}
       - {center: [24.822, 35.755], radius: 2.5, velocity: [0.42, -0.428]}
     oracle: {waypoints: [[35.907, 36.413], [23.0, 36.625], [21.375, 35.75], [12.875, 26.125], [12.777, 13.722]], planned_length: 39.9987, driven_length: 38.8664, optimal_time: 12.9555, step_limit: 78, oracle_steps: 53, min_clearance: 2.0692, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0185, average_visibility: 6.5492, dispersion: 1.6522, characteristic_dimension: 9.0704, tortuosity: 1.2345, score: 0.3629}
+    metrics: {closest_obstacle: 2.0185, average_visibility: 6.5492, dispersion: 1.6522, characteristic_dimension: 9.0704, tortuosity: 1.2345, trap_depth: 8.6401, score: 0.4691}
   - name: cup_mover-medium-025
     dim: 2
     family: cup_mover
@@ -830,7 +830,7 @@ layouts:
       - {center: [20.227, 26.924], radius: 1.5}
       - {center: [23.779, 16.397], radius: 2.5, velocity: [0.536, 0.27]}
     oracle: {waypoints: [[34.054, 11.073], [21.0, 15.625], [19.25, 17.75], [15.25, 26.125], [15.625, 29.0], [19.798, 39.409]], planned_length: 39.9726, driven_length: 38.7394, optimal_time: 12.9131, step_limit: 78, oracle_steps: 46, min_clearance: 2.0527, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9552, average_visibility: 6.5394, dispersion: 1.7019, characteristic_dimension: 8.9763, tortuosity: 1.2602, score: 0.3718}
+    metrics: {closest_obstacle: 1.9552, average_visibility: 6.5394, dispersion: 1.7019, characteristic_dimension: 8.9763, tortuosity: 1.2602, trap_depth: 8.7151, score: 0.4765}
   - name: cup_mover-medium-026
     dim: 2
     family: cup_mover
@@ -862,7 +862,7 @@ layouts:
       - {center: [20.237, 25.958], radius: 1.5}
       - {center: [31.229, 25.465], radius: 2.5, velocity: [0.013, 0.6]}
     oracle: {waypoints: [[40.673, 32.677], [31.0, 42.125], [28.625, 42.875], [19.5, 42.875], [17.375, 41.875], [8.72, 33.373]], planned_length: 39.618, driven_length: 38.2757, optimal_time: 12.7586, step_limit: 77, oracle_steps: 43, min_clearance: 3.09, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3577, average_visibility: 6.6871, dispersion: 1.4625, characteristic_dimension: 10.3577, tortuosity: 1.2396, score: 0.2828}
+    metrics: {closest_obstacle: 3.3577, average_visibility: 6.6871, dispersion: 1.4625, characteristic_dimension: 10.3577, tortuosity: 1.2396, trap_depth: 8.5398, score: 0.4024}
   - name: cup_mover-medium-027
     dim: 2
     family: cup_mover
@@ -894,7 +894,7 @@ layouts:
       - {center: [20.316, 25.513], radius: 1.5}
       - {center: [35.066, 19.255], radius: 2.5, velocity: [-0.563, -0.209]}
     oracle: {waypoints: [[31.925, 9.636], [20.25, 13.875], [18.375, 16.375], [15.25, 25.375], [15.875, 27.875], [21.366, 38.082]], planned_length: 39.24, driven_length: 38.196, optimal_time: 12.732, step_limit: 77, oracle_steps: 43, min_clearance: 3.0284, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2629, average_visibility: 6.6681, dispersion: 1.7722, characteristic_dimension: 10.2971, tortuosity: 1.2932, score: 0.3024}
+    metrics: {closest_obstacle: 3.2629, average_visibility: 6.6681, dispersion: 1.7722, characteristic_dimension: 10.2971, tortuosity: 1.2932, trap_depth: 8.7662, score: 0.4186}
   - name: cup_mover-medium-028
     dim: 2
     family: cup_mover
@@ -926,7 +926,7 @@ layouts:
       - {center: [20.903, 11.826], radius: 1.5}
       - {center: [31.196, 27.058], radius: 2.5, velocity: [0.028, -0.599]}
     oracle: {waypoints: [[40.841, 19.169], [30.125, 28.875], [26.75, 29.125], [19.375, 28.75], [17.25, 27.75], [9.208, 17.674]], planned_length: 40.4673, driven_length: 38.9957, optimal_time: 12.9986, step_limit: 78, oracle_steps: 52, min_clearance: 2.0528, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0007, average_visibility: 6.5481, dispersion: 1.7055, characteristic_dimension: 9.0169, tortuosity: 1.2778, score: 0.3714}
+    metrics: {closest_obstacle: 2.0007, average_visibility: 6.5481, dispersion: 1.7055, characteristic_dimension: 9.0169, tortuosity: 1.2778, trap_depth: 8.9687, score: 0.4762}
   - name: cup_mover-medium-029
     dim: 2
     family: cup_mover
@@ -958,7 +958,7 @@ layouts:
       - {center: [18.886, 21.659], radius: 1.5}
       - {center: [27.66, 13.626], radius: 2.5, velocity: [0.206, 0.563]}
     oracle: {waypoints: [[40.548, 18.692], [26.875, 13.875], [24.875, 14.125], [16.25, 17.375], [9.125, 26.875], [9.058, 30.214]], planned_length: 40.9439, driven_length: 39.9976, optimal_time: 13.3325, step_limit: 80, oracle_steps: 56, min_clearance: 2.0718, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9969, average_visibility: 6.5805, dispersion: 1.503, characteristic_dimension: 9.0665, tortuosity: 1.2211, score: 0.3574}
+    metrics: {closest_obstacle: 1.9969, average_visibility: 6.5805, dispersion: 1.503, characteristic_dimension: 9.0665, tortuosity: 1.2211, trap_depth: 8.1749, score: 0.4645}
   - name: cup_mover-medium-030
     dim: 2
     family: cup_mover
@@ -990,7 +990,7 @@ layouts:
       - {center: [26.635, 29.168], radius: 1.5}
       - {center: [15.735, 27.07], radius: 2.5, velocity: [0.191, -0.569]}
     oracle: {waypoints: [[8.841, 17.082], [15.125, 29.75], [16.875, 31.125], [26.625, 34.25], [29.0, 33.625], [39.929, 27.517]], planned_length: 41.581, driven_length: 40.7539, optimal_time: 13.5846, step_limit: 82, oracle_steps: 48, min_clearance: 2.1132, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0022, average_visibility: 6.5605, dispersion: 1.6548, characteristic_dimension: 9.0023, tortuosity: 1.268, score: 0.3688}
+    metrics: {closest_obstacle: 2.0022, average_visibility: 6.5605, dispersion: 1.6548, characteristic_dimension: 9.0023, tortuosity: 1.268, trap_depth: 8.8102, score: 0.474}
   - name: cup_mover-medium-031
     dim: 2
     family: cup_mover
@@ -1022,7 +1022,7 @@ layouts:
       - {center: [28.297, 19.372], radius: 1.5}
       - {center: [34.099, 28.823], radius: 2.5, velocity: [-0.547, 0.247]}
     oracle: {waypoints: [[32.649, 40.378], [36.625, 27.125], [36.5, 25.625], [32.25, 16.25], [22.125, 9.625], [18.766, 9.581]], planned_length: 41.0943, driven_length: 39.7726, optimal_time: 13.2575, step_limit: 80, oracle_steps: 46, min_clearance: 2.2806, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1239, average_visibility: 6.5819, dispersion: 1.5904, characteristic_dimension: 9.1611, tortuosity: 1.2165, score: 0.3526}
+    metrics: {closest_obstacle: 2.1239, average_visibility: 6.5819, dispersion: 1.5904, characteristic_dimension: 9.1611, tortuosity: 1.2165, trap_depth: 7.9521, score: 0.4605}
   - name: cup_mover-medium-032
     dim: 2
     family: cup_mover
@@ -1054,7 +1054,7 @@ layouts:
       - {center: [26.517, 16.878], radius: 1.5}
       - {center: [37.289, 20.359], radius: 2.5, velocity: [-0.314, 0.511]}
     oracle: {waypoints: [[39.166, 32.488], [27.75, 36.25], [25.0, 35.875], [16.5, 30.5], [11.125, 17.375], [11.186, 15.299]], planned_length: 41.1121, driven_length: 39.6753, optimal_time: 13.2251, step_limit: 80, oracle_steps: 45, min_clearance: 3.0764, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2454, average_visibility: 6.6936, dispersion: 1.4096, characteristic_dimension: 10.2477, tortuosity: 1.252, score: 0.289}
+    metrics: {closest_obstacle: 3.2454, average_visibility: 6.6936, dispersion: 1.4096, characteristic_dimension: 10.2477, tortuosity: 1.252, trap_depth: 8.5024, score: 0.4075}
   - name: cup_mover-medium-033
     dim: 2
     family: cup_mover
@@ -1086,7 +1086,7 @@ layouts:
       - {center: [25.694, 20.292], radius: 1.5}
       - {center: [36.986, 24.271], radius: 2.5, velocity: [-0.407, 0.441]}
     oracle: {waypoints: [[36.232, 36.696], [36.375, 24.25], [35.0, 22.0], [27.125, 15.5], [14.043, 16.242]], planned_length: 38.3978, driven_length: 37.3359, optimal_time: 12.4453, step_limit: 75, oracle_steps: 60, min_clearance: 2.0818, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0544, average_visibility: 6.5254, dispersion: 1.7677, characteristic_dimension: 9.0872, tortuosity: 1.2724, score: 0.3697}
+    metrics: {closest_obstacle: 2.0544, average_visibility: 6.5254, dispersion: 1.7677, characteristic_dimension: 9.0872, tortuosity: 1.2724, trap_depth: 8.7895, score: 0.4748}
   - name: cup_mover-medium-034
     dim: 2
     family: cup_mover
@@ -1118,7 +1118,7 @@ layouts:
       - {center: [25.725, 26.178], radius: 1.5}
       - {center: [22.335, 15.283], radius: 2.5, velocity: [0.6, -0.019]}
     oracle: {waypoints: [[31.37, 7.302], [41.625, 15.0], [42.5, 17.625], [42.625, 26.875], [41.75, 28.75], [32.427, 39.818]], planned_length: 41.3811, driven_length: 40.3404, optimal_time: 13.4468, step_limit: 81, oracle_steps: 45, min_clearance: 3.0663, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2342, average_visibility: 6.6954, dispersion: 1.4371, characteristic_dimension: 10.2692, tortuosity: 1.272, score: 0.2922}
+    metrics: {closest_obstacle: 3.2342, average_visibility: 6.6954, dispersion: 1.4371, characteristic_dimension: 10.2692, tortuosity: 1.272, trap_depth: 8.8863, score: 0.4101}
   - name: cup_mover-medium-035
     dim: 2
     family: cup_mover
@@ -1150,7 +1150,7 @@ layouts:
       - {center: [27.4, 21.678], radius: 1.5}
       - {center: [37.722, 26.536], radius: 2.5, velocity: [-0.39, 0.456]}
     oracle: {waypoints: [[37.823, 36.586], [38.375, 25.875], [37.25, 23.5], [27.375, 16.375], [14.333, 16.473]], planned_length: 38.5726, driven_length: 37.773, optimal_time: 12.591, step_limit: 76, oracle_steps: 58, min_clearance: 2.0939, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0849, average_visibility: 6.5269, dispersion: 1.7821, characteristic_dimension: 9.1077, tortuosity: 1.2473, score: 0.3654}
+    metrics: {closest_obstacle: 2.0849, average_visibility: 6.5269, dispersion: 1.7821, characteristic_dimension: 9.1077, tortuosity: 1.2473, trap_depth: 8.6203, score: 0.4712}
   - name: cup_mover-medium-036
     dim: 2
     family: cup_mover
@@ -1182,7 +1182,7 @@ layouts:
       - {center: [11.921, 29.732], radius: 1.5}
       - {center: [12.685, 18.756], radius: 2.5, velocity: [0.599, 0.03]}
     oracle: {waypoints: [[19.236, 10.774], [28.625, 19.75], [29.375, 22.125], [28.625, 32.0], [27.5, 33.875], [17.61, 43.557]], planned_length: 41.4102, driven_length: 40.7853, optimal_time: 13.5951, step_limit: 82, oracle_steps: 45, min_clearance: 3.0348, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3338, average_visibility: 6.6961, dispersion: 1.509, characteristic_dimension: 10.3466, tortuosity: 1.2616, score: 0.2876}
+    metrics: {closest_obstacle: 3.3338, average_visibility: 6.6961, dispersion: 1.509, characteristic_dimension: 10.3466, tortuosity: 1.2616, trap_depth: 8.7371, score: 0.4064}
   - name: cup_mover-medium-037
     dim: 2
     family: cup_mover
@@ -1214,7 +1214,7 @@ layouts:
       - {center: [20.76, 16.705], radius: 1.5}
       - {center: [34.055, 29.511], radius: 2.5, velocity: [-0.099, -0.592]}
     oracle: {waypoints: [[41.321, 18.797], [30.25, 10.625], [26.875, 10.625], [18.75, 12.125], [17.125, 13.25], [11.375, 22.625], [11.434, 23.798]], planned_length: 39.5465, driven_length: 38.1523, optimal_time: 12.7174, step_limit: 77, oracle_steps: 42, min_clearance: 3.1903, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2604, average_visibility: 6.6692, dispersion: 1.5125, characteristic_dimension: 10.2612, tortuosity: 1.3051, score: 0.298}
+    metrics: {closest_obstacle: 3.2604, average_visibility: 6.6692, dispersion: 1.5125, characteristic_dimension: 10.2612, tortuosity: 1.3051, trap_depth: 8.5904, score: 0.415}
   - name: cup_mover-medium-038
     dim: 2
     family: cup_mover
@@ -1246,7 +1246,7 @@ layouts:
       - {center: [18.33, 25.666], radius: 1.5}
       - {center: [34.599, 30.276], radius: 2.5, velocity: [-0.332, -0.5]}
     oracle: {waypoints: [[37.799, 18.771], [24.375, 16.25], [22.125, 17.125], [14.875, 22.0], [12.125, 27.125], [12.23, 35.757]], planned_length: 39.2582, driven_length: 38.3112, optimal_time: 12.7704, step_limit: 77, oracle_steps: 42, min_clearance: 3.2205, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2782, average_visibility: 6.6935, dispersion: 1.5094, characteristic_dimension: 10.2975, tortuosity: 1.2789, score: 0.2928}
+    metrics: {closest_obstacle: 3.2782, average_visibility: 6.6935, dispersion: 1.5094, characteristic_dimension: 10.2975, tortuosity: 1.2789, trap_depth: 8.3879, score: 0.4106}
   - name: cup_mover-medium-039
     dim: 2
     family: cup_mover
@@ -1278,7 +1278,7 @@ layouts:
       - {center: [29.697, 28.149], radius: 1.5}
       - {center: [19.703, 32.902], radius: 2.5, velocity: [-0.197, -0.567]}
     oracle: {waypoints: [[10.953, 28.277], [20.5, 35.5], [22.625, 35.75], [32.375, 32.375], [33.0, 31.875], [33.375, 31.5], [39.375, 23.625], [39.349, 18.434]], planned_length: 40.8508, driven_length: 40.0913, optimal_time: 13.3638, step_limit: 81, oracle_steps: 57, min_clearance: 2.0599, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0451, average_visibility: 6.5683, dispersion: 1.8061, characteristic_dimension: 9.0615, tortuosity: 1.3593, score: 0.3803}
+    metrics: {closest_obstacle: 2.0451, average_visibility: 6.5683, dispersion: 1.8061, characteristic_dimension: 9.0615, tortuosity: 1.3593, trap_depth: 8.6733, score: 0.4836}
   - name: cup_mover-medium-040
     dim: 2
     family: cup_mover
@@ -1310,7 +1310,7 @@ layouts:
       - {center: [24.424, 31.659], radius: 1.5}
       - {center: [13.755, 28.505], radius: 2.5, velocity: [0.254, -0.543]}
     oracle: {waypoints: [[9.732, 18.282], [12.875, 30.875], [15.125, 32.875], [23.125, 36.5], [25.125, 36.625], [39.557, 32.237]], planned_length: 41.8609, driven_length: 41.0728, optimal_time: 13.6909, step_limit: 83, oracle_steps: 54, min_clearance: 2.1587, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.1075, average_visibility: 6.5782, dispersion: 1.7041, characteristic_dimension: 9.1081, tortuosity: 1.2713, score: 0.3642}
+    metrics: {closest_obstacle: 2.1075, average_visibility: 6.5782, dispersion: 1.7041, characteristic_dimension: 9.1081, tortuosity: 1.2713, trap_depth: 8.7564, score: 0.4702}
   - name: cup_mover-medium-041
     dim: 2
     family: cup_mover
@@ -1342,7 +1342,7 @@ layouts:
       - {center: [19.814, 15.605], radius: 1.5}
       - {center: [30.371, 12.466], radius: 2.5, velocity: [0.142, 0.583]}
     oracle: {waypoints: [[39.949, 17.424], [34.25, 28.625], [33.25, 29.5], [30.0, 30.625], [22.25, 32.25], [21.0, 32.0], [8.288, 25.132]], planned_length: 40.9774, driven_length: 40.3078, optimal_time: 13.4359, step_limit: 81, oracle_steps: 46, min_clearance: 3.1157, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2975, average_visibility: 6.6914, dispersion: 1.4303, characteristic_dimension: 10.3302, tortuosity: 1.2575, score: 0.2869}
+    metrics: {closest_obstacle: 3.2975, average_visibility: 6.6914, dispersion: 1.4303, characteristic_dimension: 10.3302, tortuosity: 1.2575, trap_depth: 0.7148, score: 0.2561}
   - name: cup_mover-medium-042
     dim: 2
     family: cup_mover
@@ -1374,7 +1374,7 @@ layouts:
       - {center: [24.298, 16.444], radius: 1.5}
       - {center: [35.324, 20.646], radius: 2.5, velocity: [-0.402, 0.445]}
     oracle: {waypoints: [[35.817, 34.375], [35.0, 20.25], [33.75, 18.25], [26.875, 12.125], [24.625, 11.375], [12.483, 13.301]], planned_length: 40.3803, driven_length: 39.4956, optimal_time: 13.1652, step_limit: 79, oracle_steps: 56, min_clearance: 2.0215, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9739, average_visibility: 6.5564, dispersion: 1.6933, characteristic_dimension: 8.9877, tortuosity: 1.2843, score: 0.3732}
+    metrics: {closest_obstacle: 1.9739, average_visibility: 6.5564, dispersion: 1.6933, characteristic_dimension: 8.9877, tortuosity: 1.2843, trap_depth: 8.9191, score: 0.4776}
   - name: cup_mover-medium-043
     dim: 2
     family: cup_mover
@@ -1406,7 +1406,7 @@ layouts:
       - {center: [18.427, 22.991], radius: 1.5}
       - {center: [23.88, 12.517], radius: 2.5, velocity: [0.395, 0.452]}
     oracle: {waypoints: [[36.791, 13.926], [23.125, 12.875], [20.5, 14.5], [15.0, 19.375], [12.625, 23.375], [12.589, 35.088]], planned_length: 40.5082, driven_length: 39.4667, optimal_time: 13.1556, step_limit: 79, oracle_steps: 58, min_clearance: 2.0403, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 1.9998, average_visibility: 6.5798, dispersion: 1.6585, characteristic_dimension: 9.0293, tortuosity: 1.26, score: 0.3669}
+    metrics: {closest_obstacle: 1.9998, average_visibility: 6.5798, dispersion: 1.6585, characteristic_dimension: 9.0293, tortuosity: 1.26, trap_depth: 8.8091, score: 0.4725}
   - name: cup_mover-medium-044
     dim: 2
     family: cup_mover
@@ -1438,7 +1438,7 @@ layouts:
       - {center: [23.746, 17.154], radius: 1.5}
       - {center: [34.407, 13.04], radius: 2.5, velocity: [0.056, 0.597]}
     oracle: {waypoints: [[43.301, 20.63], [34.5, 12.25], [32.75, 11.5], [29.375, 11.625], [22.25, 12.375], [20.0, 13.75], [11.68, 23.603]], planned_length: 40.1308, driven_length: 39.6234, optimal_time: 13.2078, step_limit: 80, oracle_steps: 55, min_clearance: 2.0869, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.077, average_visibility: 6.5686, dispersion: 1.6914, characteristic_dimension: 9.0773, tortuosity: 1.2635, score: 0.3648}
+    metrics: {closest_obstacle: 2.077, average_visibility: 6.5686, dispersion: 1.6914, characteristic_dimension: 9.0773, tortuosity: 1.2635, trap_depth: 8.7662, score: 0.4707}
   - name: cup_mover-medium-045
     dim: 2
     family: cup_mover
@@ -1470,7 +1470,7 @@ layouts:
       - {center: [15.759, 25.914], radius: 1.5}
       - {center: [32.168, 19.063], radius: 2.5, velocity: [-0.578, -0.161]}
     oracle: {waypoints: [[28.007, 8.901], [34.5, 20.875], [33.875, 24.25], [31.5, 31.875], [19.875, 40.625], [19.193, 40.569]], planned_length: 40.2742, driven_length: 39.2157, optimal_time: 13.0719, step_limit: 79, oracle_steps: 51, min_clearance: 2.19, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0506, average_visibility: 6.5535, dispersion: 1.6564, characteristic_dimension: 9.0552, tortuosity: 1.2252, score: 0.3608}
+    metrics: {closest_obstacle: 2.0506, average_visibility: 6.5535, dispersion: 1.6564, characteristic_dimension: 9.0552, tortuosity: 1.2252, trap_depth: 8.1807, score: 0.4673}
   - name: cup_mover-medium-046
     dim: 2
     family: cup_mover
@@ -1502,7 +1502,7 @@ layouts:
       - {center: [23.753, 32.809], radius: 1.5}
       - {center: [24.045, 15.344], radius: 2.5, velocity: [-0.386, 0.46]}
     oracle: {waypoints: [[13.479, 15.706], [25.875, 13.5], [27.875, 14.125], [36.125, 21.75], [37.855, 36.15]], planned_length: 40.4237, driven_length: 39.3616, optimal_time: 13.1205, step_limit: 79, oracle_steps: 53, min_clearance: 2.1697, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0863, average_visibility: 6.5401, dispersion: 1.7914, characteristic_dimension: 9.1281, tortuosity: 1.2706, score: 0.3678}
+    metrics: {closest_obstacle: 2.0863, average_visibility: 6.5401, dispersion: 1.7914, characteristic_dimension: 9.1281, tortuosity: 1.2706, trap_depth: 8.8805, score: 0.4732}
   - name: cup_mover-medium-047
     dim: 2
     family: cup_mover
@@ -1534,7 +1534,7 @@ layouts:
       - {center: [24.16, 34.328], radius: 1.5}
       - {center: [18.039, 17.385], radius: 2.5, velocity: [-0.183, 0.571]}
     oracle: {waypoints: [[9.679, 22.217], [18.875, 15.625], [21.5, 15.625], [30.25, 18.5], [32.375, 20.75], [39.15, 31.662]], planned_length: 39.0889, driven_length: 38.2816, optimal_time: 12.7605, step_limit: 77, oracle_steps: 57, min_clearance: 2.0782, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.053, average_visibility: 6.5545, dispersion: 1.8228, characteristic_dimension: 9.0559, tortuosity: 1.2631, score: 0.3697}
+    metrics: {closest_obstacle: 2.053, average_visibility: 6.5545, dispersion: 1.8228, characteristic_dimension: 9.0559, tortuosity: 1.2631, trap_depth: 8.32, score: 0.4748}
   - name: cup_mover-medium-048
     dim: 2
     family: cup_mover
@@ -1566,7 +1566,7 @@ layouts:
       - {center: [17.231, 23.81], radius: 1.5}
       - {center: [34.835, 23.794], radius: 2.5, velocity: [-0.469, -0.374]}
     oracle: {waypoints: [[35.894, 11.926], [36.5, 26.125], [35.25, 28.5], [29.125, 35.625], [15.125, 38.125], [14.98, 38.107]], planned_length: 40.6592, driven_length: 39.5942, optimal_time: 13.1981, step_limit: 80, oracle_steps: 47, min_clearance: 2.2474, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0718, average_visibility: 6.5546, dispersion: 1.6341, characteristic_dimension: 9.136, tortuosity: 1.2134, score: 0.3564}
+    metrics: {closest_obstacle: 2.0718, average_visibility: 6.5546, dispersion: 1.6341, characteristic_dimension: 9.136, tortuosity: 1.2134, trap_depth: 8.6399, score: 0.4637}
   - name: cup_mover-medium-049
     dim: 2
     family: cup_mover
@@ -1598,4 +1598,4 @@ layouts:
       - {center: [26.03, 18.285], radius: 1.5}
       - {center: [36.051, 24.549], radius: 2.5, velocity: [-0.482, 0.357]}
     oracle: {waypoints: [[34.18, 38.485], [35.625, 23.375], [33.75, 20.25], [29.5, 14.625], [23.375, 11.625], [14.184, 11.515]], planned_length: 41.8852, driven_length: 40.8844, optimal_time: 13.6281, step_limit: 82, oracle_steps: 57, min_clearance: 2.0596, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.0197, average_visibility: 6.5932, dispersion: 1.5266, characteristic_dimension: 9.0223, tortuosity: 1.2475, score: 0.3611}
+    metrics: {closest_obstacle: 2.0197, average_visibility: 6.5932, dispersion: 1.5266, characteristic_dimension: 9.0223, tortuosity: 1.2475, trap_depth: 8.594, score: 0.4676}

@@ -24,7 +24,7 @@ layouts:
       - {center: [47.921, 36.137], radius: 1.946}
       - {center: [22.227, 26.188], radius: 2.322}
     oracle: {waypoints: [[41.824, 21.401], [31.75, 10.625], [29.375, 9.75], [26.875, 10.125], [18.25, 14.5], [16.625, 16.25], [10.875, 23.75], [7.5, 31.375], [7.625, 33.625], [8.625, 35.625], [18.99, 43.372]], planned_length: 67.0887, driven_length: 67.0824, optimal_time: 22.3608, step_limit: 135, oracle_steps: 76, min_clearance: 3.1361, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.303, average_visibility: 6.7644, dispersion: 2.1407, characteristic_dimension: 10.3375, tortuosity: 2.1172, score: 0.3668}
+    metrics: {closest_obstacle: 3.303, average_visibility: 6.7644, dispersion: 2.1407, characteristic_dimension: 10.3375, tortuosity: 2.1172, trap_depth: 0.0069, score: 0.3058}
   - name: forest-hard-001
     dim: 2
     family: forest
@@ -53,7 +53,7 @@ layouts:
       - {center: [15.534, 13.771], radius: 1.196}
       - {center: [28.184, 27.918], radius: 1.065}
     oracle: {waypoints: [[43.099, 16.285], [38.25, 8.625], [37.0, 7.625], [34.125, 6.75], [32.25, 7.25], [29.75, 9.375], [26.125, 14.625], [26.375, 20.875], [22.5, 32.625], [16.976, 38.611]], planned_length: 52.0461, driven_length: 51.9231, optimal_time: 17.3077, step_limit: 104, oracle_steps: 60, min_clearance: 2.6181, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8591, average_visibility: 6.4592, dispersion: 4.7238, characteristic_dimension: 5.957, tortuosity: 1.5146, score: 0.4983}
+    metrics: {closest_obstacle: 2.8591, average_visibility: 6.4592, dispersion: 4.7238, characteristic_dimension: 5.957, tortuosity: 1.5146, trap_depth: 0.9383, score: 0.4376}
   - name: forest-hard-002
     dim: 2
     family: forest
@@ -79,7 +79,7 @@ layouts:
       - {center: [25.349, 14.224], radius: 2.108}
       - {center: [17.18, 16.54], radius: 1.133}
     oracle: {waypoints: [[37.792, 7.174], [41.125, 16.625], [40.875, 18.875], [39.75, 20.5], [33.125, 23.75], [26.75, 31.5], [26.375, 34.25], [26.625, 36.25], [29.375, 38.5], [34.485, 37.875]], planned_length: 45.1684, driven_length: 45.0433, optimal_time: 15.0144, step_limit: 91, oracle_steps: 55, min_clearance: 2.4387, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5249, average_visibility: 6.3331, dispersion: 5.5275, characteristic_dimension: 5.5684, tortuosity: 1.4628, score: 0.5365}
+    metrics: {closest_obstacle: 2.5249, average_visibility: 6.3331, dispersion: 5.5275, characteristic_dimension: 5.5684, tortuosity: 1.4628, trap_depth: 0.0051, score: 0.4472}
   - name: forest-hard-003
     dim: 2
     family: forest
@@ -105,7 +105,7 @@ layouts:
       - {center: [20.795, 26.802], radius: 1.655}
       - {center: [27.386, 10.512], radius: 1.027}
     oracle: {waypoints: [[6.996, 35.441], [7.625, 30.625], [15.75, 25.0], [16.375, 24.5], [19.0, 21.875], [17.875, 17.125], [17.5, 16.125], [17.25, 15.25], [21.118, 5.277]], planned_length: 36.808, driven_length: 35.1623, optimal_time: 11.7208, step_limit: 71, oracle_steps: 45, min_clearance: 2.542, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.537, average_visibility: 6.38, dispersion: 5.1946, characteristic_dimension: 5.4643, tortuosity: 1.1051, score: 0.4841}
+    metrics: {closest_obstacle: 2.537, average_visibility: 6.38, dispersion: 5.1946, characteristic_dimension: 5.4643, tortuosity: 1.1051, trap_depth: 0.0021, score: 0.4035}
   - name: forest-hard-004
     dim: 2
     family: forest
@@ -130,7 +130,7 @@ layouts:
       - {center: [34.468, 3.943], radius: 1.965}
       - {center: [37.579, 26.169], radius: 1.942}
     oracle: {waypoints: [[43.599, 18.227], [35.125, 12.875], [21.375, 10.125], [19.875, 7.625], [18.875, 4.375], [17.875, 3.375], [15.625, 2.75], [13.125, 3.375], [10.875, 6.0], [11.262, 12.991]], planned_length: 47.1461, driven_length: 46.3834, optimal_time: 15.4611, step_limit: 93, oracle_steps: 57, min_clearance: 2.3865, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5229, average_visibility: 6.2963, dispersion: 4.7684, characteristic_dimension: 5.7623, tortuosity: 1.4392, score: 0.5129}
+    metrics: {closest_obstacle: 2.5229, average_visibility: 6.2963, dispersion: 4.7684, characteristic_dimension: 5.7623, tortuosity: 1.4392, trap_depth: 0.006, score: 0.4276}
   - name: forest-hard-005
     dim: 2
     family: forest
@@ -156,7 +156,7 @@ layouts:
       - {center: [23.38, 12.07], radius: 1.619}
       - {center: [30.419, 21.86], radius: 1.68}
     oracle: {waypoints: [[7.232, 20.694], [24.25, 25.375], [28.25, 26.25], [36.875, 29.5], [37.52, 29.055]], planned_length: 31.7452, driven_length: 30.1355, optimal_time: 10.0452, step_limit: 61, oracle_steps: 31, min_clearance: 2.4597, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5211, average_visibility: 6.26, dispersion: 5.5625, characteristic_dimension: 6.0502, tortuosity: 1.0103, score: 0.4697}
+    metrics: {closest_obstacle: 2.5211, average_visibility: 6.26, dispersion: 5.5625, characteristic_dimension: 6.0502, tortuosity: 1.0103, trap_depth: 0.0049, score: 0.3915}
   - name: forest-hard-006
     dim: 2
     family: forest
@@ -183,7 +183,7 @@ layouts:
       - {center: [20.678, 19.707], radius: 1.226}
       - {center: [12.922, 2.752], radius: 1.204}
     oracle: {waypoints: [[8.244, 24.971], [10.25, 30.25], [12.0, 31.625], [14.875, 32.125], [23.5, 29.75], [33.5, 21.375], [36.5, 20.625], [38.625, 18.125], [38.669, 8.367]], planned_length: 48.9124, driven_length: 48.7795, optimal_time: 16.2598, step_limit: 98, oracle_steps: 59, min_clearance: 1.7106, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0757, average_visibility: 6.4431, dispersion: 3.9594, characteristic_dimension: 4.384, tortuosity: 1.4112, score: 0.5271}
+    metrics: {closest_obstacle: 2.0757, average_visibility: 6.4431, dispersion: 3.9594, characteristic_dimension: 4.384, tortuosity: 1.4112, trap_depth: 0.0881, score: 0.4413}
   - name: forest-hard-007
     dim: 2
     family: forest
@@ -211,7 +211,7 @@ layouts:
       - {center: [13.903, 19.004], radius: 1.223}
       - {center: [44.14, 20.286], radius: 1.362}
     oracle: {waypoints: [[37.662, 41.38], [35.125, 28.75], [30.125, 23.875], [24.375, 20.5], [22.25, 18.0], [22.125, 15.25], [23.839, 11.488]], planned_length: 36.7008, driven_length: 36.2974, optimal_time: 12.0991, step_limit: 73, oracle_steps: 41, min_clearance: 2.0067, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2134, average_visibility: 6.2105, dispersion: 4.8649, characteristic_dimension: 4.5283, tortuosity: 1.1144, score: 0.511}
+    metrics: {closest_obstacle: 2.2134, average_visibility: 6.2105, dispersion: 4.8649, characteristic_dimension: 4.5283, tortuosity: 1.1144, trap_depth: 0.1561, score: 0.4295}
   - name: forest-hard-008
     dim: 2
     family: forest
@@ -240,7 +240,7 @@ layouts:
       - {center: [30.67, 10.485], radius: 1.285}
       - {center: [4.973, 39.019], radius: 1.242}
     oracle: {waypoints: [[21.133, 43.213], [41.125, 38.625], [42.5, 37.625], [43.625, 36.125], [44.125, 33.25], [35.25, 9.0], [33.5, 6.625], [31.375, 5.75], [22.0, 6.625], [19.5, 7.75], [12.279, 12.465]], planned_length: 78.8575, driven_length: 79.2025, optimal_time: 26.4008, step_limit: 159, oracle_steps: 88, min_clearance: 3.2329, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2834, average_visibility: 6.7138, dispersion: 2.9401, characteristic_dimension: 9.2046, tortuosity: 2.4645, score: 0.4229}
+    metrics: {closest_obstacle: 3.2834, average_visibility: 6.7138, dispersion: 2.9401, characteristic_dimension: 9.2046, tortuosity: 2.4645, trap_depth: 0.0003, score: 0.3524}
   - name: forest-hard-009
     dim: 2
     family: forest
@@ -270,7 +270,7 @@ layouts:
       - {center: [37.14, 37.579], radius: 1.641}
       - {center: [33.776, 17.165], radius: 1.974}
     oracle: {waypoints: [[39.947, 17.054], [37.0, 13.25], [30.125, 10.625], [27.625, 7.375], [25.625, 6.875], [23.625, 7.125], [21.625, 8.25], [20.0, 10.625], [20.25, 15.125], [12.625, 25.375], [6.859, 26.247]], planned_length: 48.6345, driven_length: 47.7149, optimal_time: 15.905, step_limit: 96, oracle_steps: 62, min_clearance: 2.4085, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5032, average_visibility: 6.3766, dispersion: 4.8265, characteristic_dimension: 5.2529, tortuosity: 1.4162, score: 0.5198}
+    metrics: {closest_obstacle: 2.5032, average_visibility: 6.3766, dispersion: 4.8265, characteristic_dimension: 5.2529, tortuosity: 1.4162, trap_depth: 0.0, score: 0.4332}
   - name: forest-hard-010
     dim: 2
     family: forest
@@ -296,7 +296,7 @@ layouts:
       - {center: [22.721, 47.782], radius: 1.035}
       - {center: [36.355, 44.867], radius: 1.784}
     oracle: {waypoints: [[31.845, 16.994], [24.625, 30.625], [21.75, 33.25], [13.375, 43.875], [13.467, 44.614]], planned_length: 33.5918, driven_length: 31.8516, optimal_time: 10.6172, step_limit: 64, oracle_steps: 33, min_clearance: 1.6318, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0032, average_visibility: 6.2663, dispersion: 5.3382, characteristic_dimension: 4.2827, tortuosity: 1.0125, score: 0.5153}
+    metrics: {closest_obstacle: 2.0032, average_visibility: 6.2663, dispersion: 5.3382, characteristic_dimension: 4.2827, tortuosity: 1.0125, trap_depth: 0.1122, score: 0.4321}
   - name: forest-hard-011
     dim: 2
     family: forest
@@ -326,7 +326,7 @@ layouts:
       - {center: [25.068, 41.954], radius: 1.737}
       - {center: [23.91, 15.893], radius: 1.007}
     oracle: {waypoints: [[34.142, 44.958], [36.125, 38.25], [35.75, 34.5], [28.75, 27.125], [27.875, 24.5], [19.625, 17.375], [20.279, 12.43]], planned_length: 39.5877, driven_length: 38.7864, optimal_time: 12.9288, step_limit: 78, oracle_steps: 46, min_clearance: 2.2706, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6246, average_visibility: 6.3086, dispersion: 5.075, characteristic_dimension: 5.2981, tortuosity: 1.1196, score: 0.4853}
+    metrics: {closest_obstacle: 2.6246, average_visibility: 6.3086, dispersion: 5.075, characteristic_dimension: 5.2981, tortuosity: 1.1196, trap_depth: 0.0089, score: 0.4046}
   - name: forest-hard-012
     dim: 2
     family: forest
@@ -353,7 +353,7 @@ layouts:
       - {center: [29.675, 47.626], radius: 2.173}
       - {center: [14.038, 27.58], radius: 1.57}
     oracle: {waypoints: [[10.649, 19.749], [16.0, 10.875], [18.375, 10.0], [20.5, 10.375], [30.25, 15.0], [32.25, 17.625], [32.125, 21.75], [28.0, 24.875], [27.5, 26.5], [28.625, 29.875], [29.0, 30.875], [30.5, 31.875], [33.625, 32.125], [38.94, 30.002]], planned_length: 55.4316, driven_length: 55.038, optimal_time: 18.346, step_limit: 111, oracle_steps: 73, min_clearance: 2.8334, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8872, average_visibility: 6.4876, dispersion: 4.583, characteristic_dimension: 6.1488, tortuosity: 1.8421, score: 0.5129}
+    metrics: {closest_obstacle: 2.8872, average_visibility: 6.4876, dispersion: 4.583, characteristic_dimension: 6.1488, tortuosity: 1.8421, trap_depth: 0.0164, score: 0.4278}
   - name: forest-hard-013
     dim: 2
     family: forest
@@ -382,7 +382,7 @@ layouts:
       - {center: [9.84, 37.239], radius: 1.219}
       - {center: [10.191, 27.019], radius: 2.053}
     oracle: {waypoints: [[31.223, 5.577], [9.25, 4.375], [7.0, 5.5], [5.25, 8.0], [4.875, 9.625], [4.125, 19.125], [5.25, 38.375], [6.375, 40.5], [8.875, 41.875], [27.482, 41.168]], planned_length: 81.9312, driven_length: 81.5684, optimal_time: 27.1895, step_limit: 164, oracle_steps: 90, min_clearance: 3.3001, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2094, average_visibility: 6.4813, dispersion: 3.7508, characteristic_dimension: 7.6772, tortuosity: 2.2894, score: 0.474}
+    metrics: {closest_obstacle: 3.2094, average_visibility: 6.4813, dispersion: 3.7508, characteristic_dimension: 7.6772, tortuosity: 2.2894, trap_depth: 0.0001, score: 0.395}
   - name: forest-hard-014
     dim: 2
     family: forest
@@ -411,7 +411,7 @@ layouts:
       - {center: [32.105, 44.416], radius: 2.345}
       - {center: [10.958, 24.468], radius: 2.173}
     oracle: {waypoints: [[21.376, 10.591], [26.5, 13.5], [27.5, 15.75], [27.25, 17.25], [22.375, 23.875], [23.5, 27.875], [26.25, 30.0], [26.875, 34.0], [22.625, 43.5], [20.875, 45.0], [15.157, 44.498]], planned_length: 48.2317, driven_length: 47.9968, optimal_time: 15.9989, step_limit: 96, oracle_steps: 66, min_clearance: 1.9255, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0183, average_visibility: 6.0813, dispersion: 5.5361, characteristic_dimension: 4.5499, tortuosity: 1.3991, score: 0.5747}
+    metrics: {closest_obstacle: 2.0183, average_visibility: 6.0813, dispersion: 5.5361, characteristic_dimension: 4.5499, tortuosity: 1.3991, trap_depth: 0.0, score: 0.4789}
   - name: forest-hard-015
     dim: 2
     family: forest
@@ -439,7 +439,7 @@ layouts:
       - {center: [31.182, 19.291], radius: 1.071}
       - {center: [22.826, 32.639], radius: 2.191}
     oracle: {waypoints: [[38.539, 32.005], [25.625, 20.75], [17.625, 22.625], [14.5, 25.75], [13.25, 26.625], [9.75, 25.375], [8.375, 23.625], [8.125, 20.875], [8.75, 19.25], [13.238, 13.704]], planned_length: 48.8712, driven_length: 48.0178, optimal_time: 16.0059, step_limit: 97, oracle_steps: 61, min_clearance: 2.2646, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6187, average_visibility: 6.4461, dispersion: 5.2284, characteristic_dimension: 5.2662, tortuosity: 1.5651, score: 0.5369}
+    metrics: {closest_obstacle: 2.6187, average_visibility: 6.4461, dispersion: 5.2284, characteristic_dimension: 5.2662, tortuosity: 1.5651, trap_depth: 0.0, score: 0.4474}
   - name: forest-hard-016
     dim: 2
     family: forest
@@ -462,7 +462,7 @@ layouts:
       - {center: [20.773, 29.056], radius: 1.767}
       - {center: [2.781, 8.155], radius: 1.271}
     oracle: {waypoints: [[11.202, 40.68], [16.125, 37.5], [17.0, 35.25], [16.75, 33.75], [12.125, 21.125], [14.25, 16.5], [15.5, 14.5], [15.625, 11.75], [12.88, 6.597]], planned_length: 39.2808, driven_length: 37.9686, optimal_time: 12.6562, step_limit: 76, oracle_steps: 46, min_clearance: 2.6592, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9801, average_visibility: 6.4995, dispersion: 3.9748, characteristic_dimension: 6.7641, tortuosity: 1.1511, score: 0.4177}
+    metrics: {closest_obstacle: 2.9801, average_visibility: 6.4995, dispersion: 3.9748, characteristic_dimension: 6.7641, tortuosity: 1.1511, trap_depth: 0.003, score: 0.3481}
   - name: forest-hard-017
     dim: 2
     family: forest
@@ -489,7 +489,7 @@ layouts:
       - {center: [4.163, 34.861], radius: 1.37}
       - {center: [17.837, 27.326], radius: 1.31}
     oracle: {waypoints: [[10.507, 41.485], [20.25, 45.0], [22.375, 44.875], [24.25, 43.875], [25.25, 42.625], [25.875, 39.5], [22.125, 28.875], [22.375, 25.875], [25.25, 23.0], [26.0, 20.875], [24.25, 11.0], [21.361, 9.141]], planned_length: 53.4604, driven_length: 53.149, optimal_time: 17.7163, step_limit: 107, oracle_steps: 67, min_clearance: 2.4453, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5164, average_visibility: 6.3416, dispersion: 5.107, characteristic_dimension: 5.5909, tortuosity: 1.567, score: 0.5348}
+    metrics: {closest_obstacle: 2.5164, average_visibility: 6.3416, dispersion: 5.107, characteristic_dimension: 5.5909, tortuosity: 1.567, trap_depth: 0.0022, score: 0.4457}
   - name: forest-hard-018
     dim: 2
     family: forest
@@ -517,7 +517,7 @@ layouts:
       - {center: [30.585, 31.052], radius: 1.576}
       - {center: [34.975, 22.921], radius: 1.921}
     oracle: {waypoints: [[19.028, 16.536], [11.875, 22.75], [11.0, 25.375], [11.5, 27.5], [15.625, 30.625], [19.625, 33.375], [25.875, 32.625], [29.0, 35.375], [32.625, 40.875], [34.125, 42.0], [36.5, 41.875], [38.5, 40.875], [40.855, 37.648]], planned_length: 51.9834, driven_length: 51.3638, optimal_time: 17.1213, step_limit: 103, oracle_steps: 68, min_clearance: 2.2777, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.4089, dispersion: 4.6507, characteristic_dimension: 5.3813, tortuosity: 1.7119, score: 0.5366}
+    metrics: {closest_obstacle: 2.5024, average_visibility: 6.4089, dispersion: 4.6507, characteristic_dimension: 5.3813, tortuosity: 1.7119, trap_depth: 0.0033, score: 0.4472}
   - name: forest-hard-019
     dim: 2
     family: forest
@@ -541,7 +541,7 @@ layouts:
       - {center: [32.379, 32.931], radius: 1.158}
       - {center: [35.5, 3.358], radius: 1.193}
     oracle: {waypoints: [[7.444, 9.997], [18.125, 6.75], [20.375, 7.0], [22.25, 9.0], [24.625, 14.25], [30.75, 19.0], [31.5, 19.75], [34.25, 19.375], [41.338, 14.823]], planned_length: 41.9421, driven_length: 41.2994, optimal_time: 13.7665, step_limit: 83, oracle_steps: 49, min_clearance: 2.1819, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5345, average_visibility: 6.3532, dispersion: 5.3018, characteristic_dimension: 5.8811, tortuosity: 1.2251, score: 0.4978}
+    metrics: {closest_obstacle: 2.5345, average_visibility: 6.3532, dispersion: 5.3018, characteristic_dimension: 5.8811, tortuosity: 1.2251, trap_depth: 0.0359, score: 0.4157}
   - name: forest-hard-020
     dim: 2
     family: forest
@@ -570,7 +570,7 @@ layouts:
       - {center: [2.917, 30.224], radius: 1.326}
       - {center: [21.32, 43.143], radius: 1.333}
     oracle: {waypoints: [[19.171, 14.957], [24.875, 22.5], [30.0, 24.625], [30.375, 25.875], [31.0, 31.25], [33.25, 33.0], [36.375, 33.125], [40.875, 28.625], [44.0, 28.625], [45.75, 29.625], [46.875, 31.25], [47.375, 33.375], [47.0, 35.0], [42.0, 43.25], [38.375, 44.875], [31.0, 45.625], [25.71, 44.649]], planned_length: 71.4426, driven_length: 70.7912, optimal_time: 23.5971, step_limit: 142, oracle_steps: 91, min_clearance: 2.4649, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.3115, dispersion: 5.122, characteristic_dimension: 5.3715, tortuosity: 2.3498, score: 0.583}
+    metrics: {closest_obstacle: 2.5024, average_visibility: 6.3115, dispersion: 5.122, characteristic_dimension: 5.3715, tortuosity: 2.3498, trap_depth: 0.0087, score: 0.4861}
   - name: forest-hard-021
     dim: 2
     family: forest
@@ -597,7 +597,7 @@ layouts:
       - {center: [29.69, 22.091], radius: 1.069}
       - {center: [15.811, 3.181], radius: 1.182}
     oracle: {waypoints: [[12.706, 32.598], [16.75, 36.125], [18.625, 36.375], [20.0, 35.75], [22.25, 32.625], [21.125, 15.5], [21.5, 14.375], [26.125, 11.875], [29.75, 12.25], [36.186, 9.758]], planned_length: 46.7698, driven_length: 45.8403, optimal_time: 15.2801, step_limit: 92, oracle_steps: 61, min_clearance: 2.2566, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5428, average_visibility: 6.2919, dispersion: 5.3651, characteristic_dimension: 5.3, tortuosity: 1.4278, score: 0.5345}
+    metrics: {closest_obstacle: 2.5428, average_visibility: 6.2919, dispersion: 5.3651, characteristic_dimension: 5.3, tortuosity: 1.4278, trap_depth: 0.0, score: 0.4455}
   - name: forest-hard-022
     dim: 2
     family: forest
@@ -623,7 +623,7 @@ layouts:
       - {center: [16.928, 2.935], radius: 1.213}
       - {center: [28.191, 19.896], radius: 1.582}
     oracle: {waypoints: [[23.594, 39.003], [19.5, 37.125], [18.25, 35.75], [17.25, 32.875], [17.625, 30.5], [20.125, 28.125], [22.125, 26.625], [29.0, 28.75], [30.875, 29.75], [32.25, 29.875], [34.625, 29.125], [39.75, 26.25], [45.375, 17.5], [45.625, 14.125], [44.5, 11.75], [37.071, 6.373]], planned_length: 62.4126, driven_length: 61.7633, optimal_time: 20.5878, step_limit: 124, oracle_steps: 78, min_clearance: 2.5424, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.786, average_visibility: 6.4123, dispersion: 4.2869, characteristic_dimension: 5.6537, tortuosity: 1.7679, score: 0.5158}
+    metrics: {closest_obstacle: 2.786, average_visibility: 6.4123, dispersion: 4.2869, characteristic_dimension: 5.6537, tortuosity: 1.7679, trap_depth: 0.0235, score: 0.4304}
   - name: forest-hard-023
     dim: 2
     family: forest
@@ -651,7 +651,7 @@ layouts:
       - {center: [40.701, 19.725], radius: 1.117}
       - {center: [14.216, 14.108], radius: 1.444}
     oracle: {waypoints: [[7.527, 14.029], [12.25, 5.0], [14.875, 3.75], [16.5, 4.25], [20.25, 7.75], [23.125, 7.5], [26.5, 4.375], [28.375, 3.75], [31.0, 4.75], [32.875, 7.0], [31.375, 15.5], [32.125, 16.5], [38.75, 23.875], [39.0, 26.25], [37.41, 31.811]], planned_length: 63.0936, driven_length: 62.3902, optimal_time: 20.7967, step_limit: 125, oracle_steps: 87, min_clearance: 2.4013, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5259, average_visibility: 6.2801, dispersion: 4.3937, characteristic_dimension: 5.3132, tortuosity: 1.8144, score: 0.5408}
+    metrics: {closest_obstacle: 2.5259, average_visibility: 6.2801, dispersion: 4.3937, characteristic_dimension: 5.3132, tortuosity: 1.8144, trap_depth: 0.0069, score: 0.4508}
   - name: forest-hard-024
     dim: 2
     family: forest
@@ -680,7 +680,7 @@ layouts:
       - {center: [16.986, 18.248], radius: 1.145}
       - {center: [15.387, 39.235], radius: 1.157}
     oracle: {waypoints: [[33.201, 13.684], [25.25, 16.75], [20.375, 23.875], [19.625, 24.75], [14.625, 32.375], [11.25, 39.125], [11.125, 41.125], [14.375, 43.875], [16.03, 43.705]], planned_length: 42.8971, driven_length: 41.8137, optimal_time: 13.9379, step_limit: 84, oracle_steps: 51, min_clearance: 2.493, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5048, average_visibility: 6.4406, dispersion: 5.4566, characteristic_dimension: 5.7559, tortuosity: 1.2403, score: 0.5045}
+    metrics: {closest_obstacle: 2.5048, average_visibility: 6.4406, dispersion: 5.4566, characteristic_dimension: 5.7559, tortuosity: 1.2403, trap_depth: 0.1119, score: 0.4231}
   - name: forest-hard-025
     dim: 2
     family: forest
@@ -706,7 +706,7 @@ layouts:
       - {center: [27.574, 17.848], radius: 1.728}
       - {center: [29.832, 25.349], radius: 1.131}
     oracle: {waypoints: [[41.009, 15.75], [39.375, 22.125], [29.875, 29.875], [26.5, 29.625], [21.75, 31.625], [14.523, 30.856]], planned_length: 34.6472, driven_length: 33.2362, optimal_time: 11.0787, step_limit: 67, oracle_steps: 39, min_clearance: 1.9305, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0084, average_visibility: 6.1295, dispersion: 5.4429, characteristic_dimension: 4.4496, tortuosity: 1.1363, score: 0.5401}
+    metrics: {closest_obstacle: 2.0084, average_visibility: 6.1295, dispersion: 5.4429, characteristic_dimension: 4.4496, tortuosity: 1.1363, trap_depth: 0.1161, score: 0.4528}
   - name: forest-hard-026
     dim: 2
     family: forest
@@ -734,7 +734,7 @@ layouts:
       - {center: [23.38, 16.185], radius: 1.5}
       - {center: [8.896, 14.137], radius: 1.767}
     oracle: {waypoints: [[9.95, 34.025], [3.625, 14.875], [3.875, 12.5], [5.25, 10.25], [7.625, 9.0], [18.875, 8.875], [33.25, 14.75], [39.875, 24.375], [39.898, 26.008]], planned_length: 67.9741, driven_length: 67.1949, optimal_time: 22.3983, step_limit: 135, oracle_steps: 76, min_clearance: 2.4671, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.5507, dispersion: 3.6264, characteristic_dimension: 6.3173, tortuosity: 2.1925, score: 0.5155}
+    metrics: {closest_obstacle: 2.5038, average_visibility: 6.5507, dispersion: 3.6264, characteristic_dimension: 6.3173, tortuosity: 2.1925, trap_depth: 0.0166, score: 0.4299}
   - name: forest-hard-027
     dim: 2
     family: forest
@@ -762,7 +762,7 @@ layouts:
       - {center: [39.162, 34.097], radius: 1.44}
       - {center: [44.836, 23.032], radius: 1.252}
     oracle: {waypoints: [[26.691, 7.674], [21.375, 13.125], [20.75, 15.0], [21.0, 17.5], [22.5, 19.75], [28.375, 23.875], [32.875, 24.125], [33.375, 24.75], [35.125, 29.625], [36.375, 30.125], [41.25, 29.875], [41.875, 30.125], [43.375, 33.125], [43.875, 34.5], [43.875, 35.625], [42.5, 37.75], [40.5, 38.875], [34.554, 38.201]], planned_length: 56.1254, driven_length: 54.3988, optimal_time: 18.1329, step_limit: 109, oracle_steps: 80, min_clearance: 2.2154, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5541, average_visibility: 6.3271, dispersion: 5.1327, characteristic_dimension: 5.28, tortuosity: 1.7804, score: 0.5554}
+    metrics: {closest_obstacle: 2.5541, average_visibility: 6.3271, dispersion: 5.1327, characteristic_dimension: 5.28, tortuosity: 1.7804, trap_depth: 0.0, score: 0.4629}
   - name: forest-hard-028
     dim: 2
     family: forest
@@ -788,7 +788,7 @@ layouts:
       - {center: [16.969, 10.294], radius: 1.339}
       - {center: [5.813, 16.609], radius: 1.382}
     oracle: {waypoints: [[38.493, 31.181], [39.625, 24.5], [38.875, 22.625], [35.875, 20.875], [33.0, 21.0], [30.5, 18.25], [27.5, 11.0], [22.5, 9.625], [22.5, 9.5], [15.045, 5.403]], planned_length: 40.5264, driven_length: 39.3386, optimal_time: 13.1129, step_limit: 79, oracle_steps: 51, min_clearance: 1.8107, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0213, average_visibility: 6.275, dispersion: 5.2195, characteristic_dimension: 5.2878, tortuosity: 1.163, score: 0.5187}
+    metrics: {closest_obstacle: 2.0213, average_visibility: 6.275, dispersion: 5.2195, characteristic_dimension: 5.2878, tortuosity: 1.163, trap_depth: 0.0236, score: 0.4328}
   - name: forest-hard-029
     dim: 2
     family: forest
@@ -809,7 +809,7 @@ layouts:
       - {center: [17.024, 26.129], radius: 1.753}
       - {center: [36.545, 14.664], radius: 1.361}
     oracle: {waypoints: [[43.154, 9.208], [39.625, 23.0], [37.5, 24.875], [34.75, 25.125], [32.5, 24.0], [25.375, 14.875], [24.375, 12.25], [20.25, 8.75], [15.25, 9.125], [9.131, 5.452]], planned_length: 54.294, driven_length: 54.2784, optimal_time: 18.0928, step_limit: 109, oracle_steps: 67, min_clearance: 2.2434, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6652, average_visibility: 6.5595, dispersion: 4.0, characteristic_dimension: 5.366, tortuosity: 1.5862, score: 0.5011}
+    metrics: {closest_obstacle: 2.6652, average_visibility: 6.5595, dispersion: 4.0, characteristic_dimension: 5.366, tortuosity: 1.5862, trap_depth: 0.0005, score: 0.4176}
   - name: forest-hard-030
     dim: 2
     family: forest
@@ -837,7 +837,7 @@ layouts:
       - {center: [13.546, 25.24], radius: 1.305}
       - {center: [24.693, 4.604], radius: 2.341}
     oracle: {waypoints: [[31.452, 37.934], [22.75, 26.125], [14.5, 21.5], [8.887, 16.505]], planned_length: 31.6406, driven_length: 30.7963, optimal_time: 10.2654, step_limit: 62, oracle_steps: 32, min_clearance: 2.1564, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0931, average_visibility: 6.4002, dispersion: 5.125, characteristic_dimension: 4.7256, tortuosity: 1.0168, score: 0.4956}
+    metrics: {closest_obstacle: 2.0931, average_visibility: 6.4002, dispersion: 5.125, characteristic_dimension: 4.7256, tortuosity: 1.0168, trap_depth: 0.0, score: 0.413}
   - name: forest-hard-031
     dim: 2
     family: forest
@@ -865,7 +865,7 @@ layouts:
       - {center: [42.866, 12.827], radius: 1.81}
       - {center: [32.971, 33.491], radius: 1.279}
     oracle: {waypoints: [[12.133, 10.585], [6.625, 30.625], [6.75, 32.125], [7.625, 34.0], [8.75, 35.0], [18.75, 41.125], [28.625, 43.875], [31.0, 43.375], [32.75, 42.125], [40.625, 29.125], [40.536, 23.289]], planned_length: 73.4537, driven_length: 72.8142, optimal_time: 24.2714, step_limit: 146, oracle_steps: 81, min_clearance: 2.7139, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0057, average_visibility: 6.7748, dispersion: 2.6508, characteristic_dimension: 9.7153, tortuosity: 2.3607, score: 0.4111}
+    metrics: {closest_obstacle: 3.0057, average_visibility: 6.7748, dispersion: 2.6508, characteristic_dimension: 9.7153, tortuosity: 2.3607, trap_depth: 0.0, score: 0.3426}
   - name: forest-hard-032
     dim: 2
     family: forest
@@ -892,7 +892,7 @@ layouts:
       - {center: [27.033, 18.825], radius: 2.477}
       - {center: [9.407, 44.821], radius: 2.388}
     oracle: {waypoints: [[36.21, 40.071], [26.75, 36.0], [25.375, 34.5], [24.875, 30.875], [24.875, 30.25], [23.75, 30.0], [20.625, 29.125], [15.125, 21.375], [14.25, 20.25], [12.875, 19.75], [5.482, 21.484]], planned_length: 41.0008, driven_length: 39.2037, optimal_time: 13.0679, step_limit: 79, oracle_steps: 51, min_clearance: 2.34, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5083, average_visibility: 6.2844, dispersion: 4.7952, characteristic_dimension: 5.2114, tortuosity: 1.1417, score: 0.4883}
+    metrics: {closest_obstacle: 2.5083, average_visibility: 6.2844, dispersion: 4.7952, characteristic_dimension: 5.2114, tortuosity: 1.1417, trap_depth: 0.0, score: 0.4069}
   - name: forest-hard-033
     dim: 2
     family: forest
@@ -918,7 +918,7 @@ layouts:
       - {center: [21.056, 17.184], radius: 1.14}
       - {center: [13.092, 16.129], radius: 1.011}
     oracle: {waypoints: [[9.837, 22.772], [17.75, 27.5], [26.25, 30.125], [27.125, 30.5], [30.5, 29.25], [33.5, 21.5], [33.5, 19.375], [34.75, 18.25], [41.625, 10.875], [41.636, 10.016]], planned_length: 45.7236, driven_length: 43.8208, optimal_time: 14.6069, step_limit: 88, oracle_steps: 53, min_clearance: 2.2029, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.4148, dispersion: 4.9674, characteristic_dimension: 5.7602, tortuosity: 1.3345, score: 0.5044}
+    metrics: {closest_obstacle: 2.503, average_visibility: 6.4148, dispersion: 4.9674, characteristic_dimension: 5.7602, tortuosity: 1.3345, trap_depth: 0.0002, score: 0.4203}
   - name: forest-hard-034
     dim: 2
     family: forest
@@ -943,7 +943,7 @@ layouts:
       - {center: [22.277, 12.547], radius: 2.482}
       - {center: [32.141, 21.735], radius: 1.045}
     oracle: {waypoints: [[25.227, 43.517], [16.0, 37.5], [16.25, 36.375], [15.125, 30.25], [13.0, 28.125], [13.0, 26.375], [18.0, 17.375], [16.375, 11.5], [17.125, 9.5], [19.25, 7.375], [22.125, 6.5], [24.875, 7.125], [30.623, 11.121]], planned_length: 57.5089, driven_length: 56.8978, optimal_time: 18.9659, step_limit: 114, oracle_steps: 75, min_clearance: 2.5751, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.551, average_visibility: 6.439, dispersion: 3.7414, characteristic_dimension: 5.8495, tortuosity: 1.7511, score: 0.5053}
+    metrics: {closest_obstacle: 2.551, average_visibility: 6.439, dispersion: 3.7414, characteristic_dimension: 5.8495, tortuosity: 1.7511, trap_depth: 0.0, score: 0.4211}
   - name: forest-hard-035
     dim: 2
     family: forest
@@ -966,7 +966,7 @@ layouts:
       - {center: [14.568, 17.643], radius: 2.05}
       - {center: [14.638, 39.272], radius: 2.02}
     oracle: {waypoints: [[7.957, 12.14], [10.25, 20.75], [7.125, 28.5], [6.125, 30.75], [5.25, 39.25], [3.75, 41.375], [4.125, 43.875], [5.5, 45.75], [7.5, 46.75], [10.25, 46.625], [18.686, 43.82]], planned_length: 49.6068, driven_length: 49.0463, optimal_time: 16.3488, step_limit: 99, oracle_steps: 57, min_clearance: 2.355, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5249, average_visibility: 6.0088, dispersion: 5.44, characteristic_dimension: 5.3455, tortuosity: 1.4831, score: 0.5496}
+    metrics: {closest_obstacle: 2.5249, average_visibility: 6.0088, dispersion: 5.44, characteristic_dimension: 5.3455, tortuosity: 1.4831, trap_depth: 0.0, score: 0.458}
   - name: forest-hard-036
     dim: 2
     family: forest
@@ -993,7 +993,7 @@ layouts:
       - {center: [29.387, 15.504], radius: 1.195}
       - {center: [28.114, 30.664], radius: 1.65}
     oracle: {waypoints: [[25.105, 6.846], [37.75, 7.625], [40.0, 9.25], [46.375, 19.125], [46.125, 35.375], [44.5, 37.75], [40.625, 38.875], [34.625, 40.875], [32.625, 40.625], [25.562, 38.784]], planned_length: 66.0022, driven_length: 65.5077, optimal_time: 21.8359, step_limit: 132, oracle_steps: 74, min_clearance: 3.0977, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.128, average_visibility: 6.5071, dispersion: 3.0226, characteristic_dimension: 6.9388, tortuosity: 2.0664, score: 0.462}
+    metrics: {closest_obstacle: 3.128, average_visibility: 6.5071, dispersion: 3.0226, characteristic_dimension: 6.9388, tortuosity: 2.0664, trap_depth: 0.0, score: 0.385}
   - name: forest-hard-037
     dim: 2
     family: forest
@@ -1016,7 +1016,7 @@ layouts:
       - {center: [15.474, 38.316], radius: 1.464}
       - {center: [31.106, 25.535], radius: 1.379}
     oracle: {waypoints: [[10.41, 44.517], [10.75, 36.75], [12.25, 34.5], [16.0, 33.875], [21.375, 33.0], [24.0, 29.875], [26.25, 29.5], [33.125, 30.0], [35.875, 26.125], [37.5, 25.5], [40.125, 25.625], [42.5, 27.0], [43.875, 29.5], [43.875, 32.25], [41.98, 35.103]], planned_length: 53.8746, driven_length: 53.6965, optimal_time: 17.8988, step_limit: 108, oracle_steps: 73, min_clearance: 2.6737, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6647, average_visibility: 6.3948, dispersion: 4.8018, characteristic_dimension: 5.7293, tortuosity: 1.6354, score: 0.5231}
+    metrics: {closest_obstacle: 2.6647, average_visibility: 6.3948, dispersion: 4.8018, characteristic_dimension: 5.7293, tortuosity: 1.6354, trap_depth: 0.0019, score: 0.4359}
   - name: forest-hard-038
     dim: 2
     family: forest
@@ -1042,7 +1042,7 @@ layouts:
       - {center: [15.074, 2.269], radius: 1.928}
       - {center: [5.411, 15.278], radius: 1.138}
     oracle: {waypoints: [[31.077, 29.14], [25.875, 16.125], [20.625, 12.625], [9.875, 13.125], [6.073, 10.846]], planned_length: 35.5202, driven_length: 34.7353, optimal_time: 11.5784, step_limit: 70, oracle_steps: 40, min_clearance: 2.2571, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5826, average_visibility: 6.3479, dispersion: 5.2917, characteristic_dimension: 5.7015, tortuosity: 1.1465, score: 0.488}
+    metrics: {closest_obstacle: 2.5826, average_visibility: 6.3479, dispersion: 5.2917, characteristic_dimension: 5.7015, tortuosity: 1.1465, trap_depth: 0.0359, score: 0.4075}
   - name: forest-hard-039
     dim: 2
     family: forest
@@ -1071,7 +1071,7 @@ layouts:
       - {center: [24.228, 11.461], radius: 1.615}
       - {center: [23.898, 18.871], radius: 1.02}
     oracle: {waypoints: [[17.087, 38.206], [20.125, 25.875], [23.625, 22.5], [25.875, 22.375], [32.75, 19.0], [35.875, 12.875], [35.965, 8.23]], planned_length: 38.9961, driven_length: 38.1442, optimal_time: 12.7147, step_limit: 77, oracle_steps: 43, min_clearance: 2.0684, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0347, average_visibility: 6.4144, dispersion: 4.4076, characteristic_dimension: 4.4206, tortuosity: 1.1008, score: 0.5}
+    metrics: {closest_obstacle: 2.0347, average_visibility: 6.4144, dispersion: 4.4076, characteristic_dimension: 4.4206, tortuosity: 1.1008, trap_depth: 0.0, score: 0.4166}
   - name: forest-hard-040
     dim: 2
     family: forest
@@ -1100,7 +1100,7 @@ layouts:
       - {center: [25.942, 19.042], radius: 1.429}
       - {center: [17.237, 12.56], radius: 1.78}
     oracle: {waypoints: [[18.813, 44.521], [32.0, 44.875], [41.0, 42.125], [42.875, 40.0], [43.375, 38.125], [44.375, 21.0], [43.25, 18.75], [37.625, 12.0], [36.0, 10.75], [33.125, 10.125], [23.377, 11.31]], planned_length: 70.6453, driven_length: 70.6324, optimal_time: 23.5441, step_limit: 142, oracle_steps: 79, min_clearance: 3.1736, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2668, average_visibility: 6.6215, dispersion: 3.5563, characteristic_dimension: 8.4332, tortuosity: 2.1074, score: 0.4418}
+    metrics: {closest_obstacle: 3.2668, average_visibility: 6.6215, dispersion: 3.5563, characteristic_dimension: 8.4332, tortuosity: 2.1074, trap_depth: 0.0231, score: 0.3687}
   - name: forest-hard-041
     dim: 2
     family: forest
@@ -1127,7 +1127,7 @@ layouts:
       - {center: [43.329, 31.81], radius: 1.688}
       - {center: [38.85, 10.15], radius: 1.279}
     oracle: {waypoints: [[41.636, 40.085], [27.375, 43.125], [24.875, 42.25], [23.75, 40.5], [23.0, 37.0], [24.625, 21.0], [26.875, 18.75], [27.625, 16.375], [27.375, 15.5], [23.208, 9.194]], planned_length: 53.1133, driven_length: 53.025, optimal_time: 17.675, step_limit: 107, oracle_steps: 64, min_clearance: 2.1882, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5511, average_visibility: 6.5019, dispersion: 3.8692, characteristic_dimension: 5.3637, tortuosity: 1.4766, score: 0.4943}
+    metrics: {closest_obstacle: 2.5511, average_visibility: 6.5019, dispersion: 3.8692, characteristic_dimension: 5.3637, tortuosity: 1.4766, trap_depth: 0.0072, score: 0.4121}
   - name: forest-hard-042
     dim: 2
     family: forest
@@ -1157,7 +1157,7 @@ layouts:
       - {center: [24.483, 47.181], radius: 2.043}
       - {center: [34.571, 28.805], radius: 2.289}
     oracle: {waypoints: [[41.676, 34.593], [45.875, 14.625], [45.625, 12.375], [44.25, 10.125], [42.25, 9.0], [24.125, 2.75], [21.75, 3.125], [20.0, 4.125], [8.125, 18.125], [8.135, 23.489]], planned_length: 74.9144, driven_length: 74.8486, optimal_time: 24.9495, step_limit: 150, oracle_steps: 83, min_clearance: 3.3673, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2501, average_visibility: 6.5712, dispersion: 3.2425, characteristic_dimension: 6.293, tortuosity: 2.1203, score: 0.4755}
+    metrics: {closest_obstacle: 3.2501, average_visibility: 6.5712, dispersion: 3.2425, characteristic_dimension: 6.293, tortuosity: 2.1203, trap_depth: 0.0047, score: 0.3963}
   - name: forest-hard-043
     dim: 2
     family: forest
@@ -1180,7 +1180,7 @@ layouts:
       - {center: [45.384, 18.217], radius: 1.044}
       - {center: [20.566, 23.453], radius: 2.268}
     oracle: {waypoints: [[39.065, 8.61], [22.5, 13.625], [15.75, 20.25], [14.75, 23.125], [15.375, 26.0], [19.875, 39.25], [22.125, 41.375], [25.125, 41.625], [32.75, 41.875], [41.58, 40.54]], planned_length: 69.4096, driven_length: 68.6385, optimal_time: 22.8795, step_limit: 138, oracle_steps: 77, min_clearance: 3.1023, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2067, average_visibility: 6.7252, dispersion: 2.6523, characteristic_dimension: 10.2431, tortuosity: 2.1671, score: 0.3881}
+    metrics: {closest_obstacle: 3.2067, average_visibility: 6.7252, dispersion: 2.6523, characteristic_dimension: 10.2431, tortuosity: 2.1671, trap_depth: 2.0998, score: 0.3734}
   - name: forest-hard-044
     dim: 2
     family: forest
@@ -1209,7 +1209,7 @@ layouts:
       - {center: [24.073, 19.597], radius: 1.315}
       - {center: [35.143, 14.746], radius: 1.251}
     oracle: {waypoints: [[29.54, 35.758], [9.125, 37.875], [7.25, 37.0], [5.625, 34.875], [5.375, 32.125], [7.875, 21.625], [10.875, 19.375], [20.5, 16.0], [21.625, 14.375], [21.625, 9.625], [22.625, 8.0], [26.2, 5.609]], planned_length: 65.7085, driven_length: 64.9312, optimal_time: 21.6437, step_limit: 130, oracle_steps: 80, min_clearance: 2.2742, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5373, average_visibility: 6.6287, dispersion: 3.4697, characteristic_dimension: 5.1081, tortuosity: 2.1662, score: 0.529}
+    metrics: {closest_obstacle: 2.5373, average_visibility: 6.6287, dispersion: 3.4697, characteristic_dimension: 5.1081, tortuosity: 2.1662, trap_depth: 0.0014, score: 0.4408}
   - name: forest-hard-045
     dim: 2
     family: forest
@@ -1237,7 +1237,7 @@ layouts:
       - {center: [22.791, 30.459], radius: 1.368}
       - {center: [12.961, 13.092], radius: 1.382}
     oracle: {waypoints: [[26.899, 6.732], [26.75, 19.625], [29.375, 22.0], [31.25, 28.375], [33.5, 30.375], [33.875, 32.75], [33.125, 34.875], [32.25, 36.0], [30.0, 37.125], [28.625, 36.625], [17.5, 33.125], [13.5, 33.125], [6.443, 30.857]], planned_length: 59.2261, driven_length: 58.7435, optimal_time: 19.5812, step_limit: 118, oracle_steps: 72, min_clearance: 2.4175, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5302, average_visibility: 6.375, dispersion: 4.7647, characteristic_dimension: 5.549, tortuosity: 1.8725, score: 0.5464}
+    metrics: {closest_obstacle: 2.5302, average_visibility: 6.375, dispersion: 4.7647, characteristic_dimension: 5.549, tortuosity: 1.8725, trap_depth: 0.0, score: 0.4553}
   - name: forest-hard-046
     dim: 2
     family: forest
@@ -1263,7 +1263,7 @@ layouts:
       - {center: [29.27, 3.457], radius: 1.087}
       - {center: [21.227, 32.898], radius: 1.91}
     oracle: {waypoints: [[39.806, 8.84], [34.375, 17.625], [35.625, 22.75], [35.0, 23.5], [32.0, 26.375], [27.375, 25.375], [24.5, 21.75], [21.125, 20.625], [20.125, 20.25], [17.625, 21.5], [14.625, 26.625], [14.731, 27.991]], planned_length: 44.8227, driven_length: 43.4826, optimal_time: 14.4942, step_limit: 87, oracle_steps: 61, min_clearance: 2.4432, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7463, average_visibility: 6.4266, dispersion: 4.3094, characteristic_dimension: 5.5947, tortuosity: 1.4206, score: 0.4908}
+    metrics: {closest_obstacle: 2.7463, average_visibility: 6.4266, dispersion: 4.3094, characteristic_dimension: 5.5947, tortuosity: 1.4206, trap_depth: 0.0, score: 0.409}
   - name: forest-hard-047
     dim: 2
     family: forest
@@ -1287,7 +1287,7 @@ layouts:
       - {center: [38.279, 23.007], radius: 1.001}
       - {center: [24.116, 26.466], radius: 1.433}
     oracle: {waypoints: [[7.968, 31.581], [12.125, 20.625], [18.5, 12.875], [21.125, 12.0], [38.0, 10.875], [40.75, 12.0], [42.375, 14.0], [42.875, 16.125], [42.625, 24.25], [40.757, 35.583]], planned_length: 68.7786, driven_length: 68.2923, optimal_time: 22.7641, step_limit: 137, oracle_steps: 75, min_clearance: 2.8102, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5756, average_visibility: 6.7255, dispersion: 2.0722, characteristic_dimension: 9.5775, tortuosity: 2.0822, score: 0.4049}
+    metrics: {closest_obstacle: 2.5756, average_visibility: 6.7255, dispersion: 2.0722, characteristic_dimension: 9.5775, tortuosity: 2.0822, trap_depth: 0.002, score: 0.3375}
   - name: forest-hard-048
     dim: 2
     family: forest
@@ -1312,7 +1312,7 @@ layouts:
       - {center: [12.567, 5.744], radius: 1.068}
       - {center: [29.972, 11.791], radius: 1.041}
     oracle: {waypoints: [[18.33, 27.347], [26.875, 10.75], [31.875, 6.375], [41.726, 5.83]], planned_length: 35.1775, driven_length: 33.5492, optimal_time: 11.1831, step_limit: 68, oracle_steps: 36, min_clearance: 1.5919, buffer: 0.25, swept: false}
-    metrics: {closest_obstacle: 1.7838, average_visibility: 6.2134, dispersion: 4.8592, characteristic_dimension: 3.7896, tortuosity: 1.1067, score: 0.5386}
+    metrics: {closest_obstacle: 1.7838, average_visibility: 6.2134, dispersion: 4.8592, characteristic_dimension: 3.7896, tortuosity: 1.1067, trap_depth: 0.0081, score: 0.449}
   - name: forest-hard-049
     dim: 2
     family: forest
@@ -1336,4 +1336,4 @@ layouts:
       - {center: [46.753, 21.847], radius: 1.052}
       - {center: [42.937, 6.235], radius: 1.381}
     oracle: {waypoints: [[40.055, 35.691], [28.125, 38.625], [26.375, 38.375], [24.375, 37.25], [23.125, 35.375], [23.25, 33.75], [25.25, 29.25], [25.125, 27.875], [19.75, 23.875], [17.25, 23.375], [15.375, 21.5], [14.75, 18.875], [18.625, 9.625], [23.375, 6.125], [33.314, 6.222]], planned_length: 67.0045, driven_length: 66.7427, optimal_time: 22.2476, step_limit: 134, oracle_steps: 87, min_clearance: 2.7315, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5461, average_visibility: 6.5324, dispersion: 3.9185, characteristic_dimension: 5.7552, tortuosity: 2.2165, score: 0.533}
+    metrics: {closest_obstacle: 2.5461, average_visibility: 6.5324, dispersion: 3.9185, characteristic_dimension: 5.7552, tortuosity: 2.2165, trap_depth: 0.0202, score: 0.4446}

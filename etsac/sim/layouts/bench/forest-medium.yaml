@@ -21,7 +21,7 @@ layouts:
       - {center: [12.638, 39.734], radius: 1.175}
       - {center: [37.61, 17.566], radius: 1.846}
     oracle: {waypoints: [[33.063, 35.93], [23.5, 15.0], [23.375, 11.5], [22.0, 10.5], [18.625, 8.875], [17.125, 8.5], [15.0, 9.5], [6.74, 16.555]], planned_length: 46.717, driven_length: 45.1848, optimal_time: 15.0616, step_limit: 91, oracle_steps: 52, min_clearance: 2.1908, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5212, average_visibility: 6.515, dispersion: 3.6064, characteristic_dimension: 5.2675, tortuosity: 1.4293, score: 0.4857}
+    metrics: {closest_obstacle: 2.5212, average_visibility: 6.515, dispersion: 3.6064, characteristic_dimension: 5.2675, tortuosity: 1.4293, trap_depth: 0.0, score: 0.4048}
   - name: forest-medium-001
     dim: 2
     family: forest
@@ -41,7 +41,7 @@ layouts:
       - {center: [10.191, 33.323], radius: 1.408}
       - {center: [7.073, 17.63], radius: 1.636}
     oracle: {waypoints: [[14.285, 44.935], [14.875, 32.5], [8.5, 24.875], [9.125, 21.875], [12.0, 18.875], [11.75, 17.75], [10.625, 14.0], [6.579, 12.083]], planned_length: 39.1522, driven_length: 37.3143, optimal_time: 12.4381, step_limit: 75, oracle_steps: 50, min_clearance: 2.3754, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7148, average_visibility: 6.5002, dispersion: 4.0506, characteristic_dimension: 5.5914, tortuosity: 1.1603, score: 0.4519}
+    metrics: {closest_obstacle: 2.7148, average_visibility: 6.5002, dispersion: 4.0506, characteristic_dimension: 5.5914, tortuosity: 1.1603, trap_depth: 0.0022, score: 0.3766}
   - name: forest-medium-002
     dim: 2
     family: forest
@@ -64,7 +64,7 @@ layouts:
       - {center: [9.773, 18.557], radius: 1.75}
       - {center: [16.228, 31.199], radius: 1.03}
     oracle: {waypoints: [[10.583, 11.664], [24.25, 21.25], [27.5, 22.25], [30.25, 26.5], [32.987, 33.291]], planned_length: 32.4779, driven_length: 31.0519, optimal_time: 10.3506, step_limit: 63, oracle_steps: 34, min_clearance: 2.3095, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5823, average_visibility: 6.5384, dispersion: 4.3053, characteristic_dimension: 5.3024, tortuosity: 1.043, score: 0.4478}
+    metrics: {closest_obstacle: 2.5823, average_visibility: 6.5384, dispersion: 4.3053, characteristic_dimension: 5.3024, tortuosity: 1.043, trap_depth: 0.0095, score: 0.3734}
   - name: forest-medium-003
     dim: 2
     family: forest
@@ -83,7 +83,7 @@ layouts:
       - {center: [42.184, 35.758], radius: 1.432}
       - {center: [47.834, 41.205], radius: 1.066}
     oracle: {waypoints: [[29.96, 36.759], [44.125, 15.625], [44.15, 10.155]], planned_length: 30.912, driven_length: 29.4719, optimal_time: 9.824, step_limit: 59, oracle_steps: 31, min_clearance: 2.6561, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5305, average_visibility: 6.666, dispersion: 3.664, characteristic_dimension: 6.7432, tortuosity: 1.0252, score: 0.4005}
+    metrics: {closest_obstacle: 2.5305, average_visibility: 6.666, dispersion: 3.664, characteristic_dimension: 6.7432, tortuosity: 1.0252, trap_depth: 0.0, score: 0.3338}
   - name: forest-medium-004
     dim: 2
     family: forest
@@ -104,7 +104,7 @@ layouts:
       - {center: [37.098, 33.789], radius: 1.033}
       - {center: [11.563, 26.46], radius: 1.046}
     oracle: {waypoints: [[6.947, 16.906], [32.5, 18.0], [40.608, 15.72]], planned_length: 33.9989, driven_length: 32.5575, optimal_time: 10.8525, step_limit: 66, oracle_steps: 34, min_clearance: 2.2581, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5989, average_visibility: 6.6553, dispersion: 3.1679, characteristic_dimension: 5.8103, tortuosity: 1.0094, score: 0.3999}
+    metrics: {closest_obstacle: 2.5989, average_visibility: 6.6553, dispersion: 3.1679, characteristic_dimension: 5.8103, tortuosity: 1.0094, trap_depth: 0.0, score: 0.3332}
   - name: forest-medium-005
     dim: 2
     family: forest
@@ -123,7 +123,7 @@ layouts:
       - {center: [22.355, 43.075], radius: 1.153}
       - {center: [25.511, 26.004], radius: 1.188}
     oracle: {waypoints: [[43.075, 33.734], [36.75, 31.25], [34.875, 31.625], [23.25, 39.0], [19.375, 39.5], [10.434, 38.205]], planned_length: 35.4159, driven_length: 34.6625, optimal_time: 11.5542, step_limit: 70, oracle_steps: 38, min_clearance: 2.4422, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7744, average_visibility: 6.63, dispersion: 3.0769, characteristic_dimension: 5.7892, tortuosity: 1.075, score: 0.4044}
+    metrics: {closest_obstacle: 2.7744, average_visibility: 6.63, dispersion: 3.0769, characteristic_dimension: 5.7892, tortuosity: 1.075, trap_depth: 0.0026, score: 0.3371}
   - name: forest-medium-006
     dim: 2
     family: forest
@@ -145,7 +145,7 @@ layouts:
       - {center: [35.014, 29.869], radius: 1.254}
       - {center: [9.985, 20.731], radius: 1.026}
     oracle: {waypoints: [[37.148, 8.764], [21.375, 25.625], [21.267, 37.268]], planned_length: 34.732, driven_length: 32.8791, optimal_time: 10.9597, step_limit: 66, oracle_steps: 35, min_clearance: 2.6229, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5725, average_visibility: 6.7171, dispersion: 2.3, characteristic_dimension: 8.4869, tortuosity: 1.0644, score: 0.3389}
+    metrics: {closest_obstacle: 2.5725, average_visibility: 6.7171, dispersion: 2.3, characteristic_dimension: 8.4869, tortuosity: 1.0644, trap_depth: 0.0, score: 0.2824}
   - name: forest-medium-007
     dim: 2
     family: forest
@@ -166,7 +166,7 @@ layouts:
       - {center: [8.928, 17.942], radius: 1.664}
       - {center: [13.349, 4.169], radius: 1.029}
     oracle: {waypoints: [[38.301, 26.858], [29.875, 25.625], [18.375, 17.25], [7.875, 12.875], [6.45, 13.237]], planned_length: 35.5874, driven_length: 34.111, optimal_time: 11.3703, step_limit: 69, oracle_steps: 36, min_clearance: 2.4707, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5751, average_visibility: 6.4913, dispersion: 3.2917, characteristic_dimension: 6.0175, tortuosity: 1.0273, score: 0.4082}
+    metrics: {closest_obstacle: 2.5751, average_visibility: 6.4913, dispersion: 3.2917, characteristic_dimension: 6.0175, tortuosity: 1.0273, trap_depth: 0.0, score: 0.3402}
   - name: forest-medium-008
     dim: 2
     family: forest
@@ -189,7 +189,7 @@ layouts:
       - {center: [17.748, 41.716], radius: 1.193}
       - {center: [14.714, 33.73], radius: 1.764}
     oracle: {waypoints: [[28.912, 11.551], [19.125, 36.625], [15.25, 38.375], [10.36, 41.903]], planned_length: 37.198, driven_length: 35.9239, optimal_time: 11.9746, step_limit: 72, oracle_steps: 39, min_clearance: 2.7878, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6901, average_visibility: 6.6654, dispersion: 3.7333, characteristic_dimension: 5.5974, tortuosity: 1.0457, score: 0.4211}
+    metrics: {closest_obstacle: 2.6901, average_visibility: 6.6654, dispersion: 3.7333, characteristic_dimension: 5.5974, tortuosity: 1.0457, trap_depth: 0.0, score: 0.3509}
   - name: forest-medium-009
     dim: 2
     family: forest
@@ -208,7 +208,7 @@ layouts:
       - {center: [30.76, 34.296], radius: 1.127}
       - {center: [17.244, 44.091], radius: 1.508}
     oracle: {waypoints: [[21.991, 18.406], [28.75, 20.75], [41.625, 39.375], [41.52, 42.936]], planned_length: 33.3584, driven_length: 31.9555, optimal_time: 10.6518, step_limit: 64, oracle_steps: 35, min_clearance: 2.917, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.962, average_visibility: 6.6924, dispersion: 3.7481, characteristic_dimension: 8.1679, tortuosity: 1.0639, score: 0.3674}
+    metrics: {closest_obstacle: 2.962, average_visibility: 6.6924, dispersion: 3.7481, characteristic_dimension: 8.1679, tortuosity: 1.0639, trap_depth: 0.0454, score: 0.3072}
   - name: forest-medium-010
     dim: 2
     family: forest
@@ -228,7 +228,7 @@ layouts:
       - {center: [34.342, 33.339], radius: 1.348}
       - {center: [25.984, 18.933], radius: 1.452}
     oracle: {waypoints: [[10.797, 38.124], [18.875, 35.75], [21.125, 36.375], [28.125, 44.625], [30.625, 46.25], [33.25, 45.625], [41.444, 38.49]], planned_length: 38.1195, driven_length: 37.1946, optimal_time: 12.3982, step_limit: 75, oracle_steps: 44, min_clearance: 2.4131, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5005, average_visibility: 6.4215, dispersion: 3.6364, characteristic_dimension: 5.4724, tortuosity: 1.2437, score: 0.4653}
+    metrics: {closest_obstacle: 2.5005, average_visibility: 6.4215, dispersion: 3.6364, characteristic_dimension: 5.4724, tortuosity: 1.2437, trap_depth: 0.0, score: 0.3877}
   - name: forest-medium-011
     dim: 2
     family: forest
@@ -249,7 +249,7 @@ layouts:
       - {center: [42.373, 20.142], radius: 2.461}
       - {center: [9.941, 27.557], radius: 1.628}
     oracle: {waypoints: [[35.604, 9.381], [34.875, 18.0], [33.5, 20.125], [24.125, 25.375], [20.125, 26.625], [17.375, 30.125], [17.256, 36.082]], planned_length: 36.5258, driven_length: 36.3977, optimal_time: 12.1326, step_limit: 73, oracle_steps: 42, min_clearance: 2.491, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9276, average_visibility: 6.5801, dispersion: 3.3649, characteristic_dimension: 5.9309, tortuosity: 1.1274, score: 0.4135}
+    metrics: {closest_obstacle: 2.9276, average_visibility: 6.5801, dispersion: 3.3649, characteristic_dimension: 5.9309, tortuosity: 1.1274, trap_depth: 0.0598, score: 0.346}
   - name: forest-medium-012
     dim: 2
     family: forest
@@ -271,7 +271,7 @@ layouts:
       - {center: [24.121, 7.513], radius: 1.269}
       - {center: [32.743, 9.465], radius: 2.322}
     oracle: {waypoints: [[30.447, 39.311], [30.625, 32.0], [30.0, 30.75], [18.625, 21.0], [16.0, 19.625], [12.875, 15.625], [12.98, 12.071]], planned_length: 35.2873, driven_length: 34.1475, optimal_time: 11.3825, step_limit: 69, oracle_steps: 39, min_clearance: 2.3717, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6777, average_visibility: 6.4878, dispersion: 3.9021, characteristic_dimension: 5.4642, tortuosity: 1.0905, score: 0.4412}
+    metrics: {closest_obstacle: 2.6777, average_visibility: 6.4878, dispersion: 3.9021, characteristic_dimension: 5.4642, tortuosity: 1.0905, trap_depth: 0.0898, score: 0.3698}
   - name: forest-medium-013
     dim: 2
     family: forest
@@ -294,7 +294,7 @@ layouts:
       - {center: [34.75, 12.76], radius: 1.153}
       - {center: [7.669, 9.473], radius: 1.579}
     oracle: {waypoints: [[22.46, 39.501], [21.375, 30.625], [22.5, 29.75], [27.25, 25.625], [27.625, 22.75], [26.0, 19.375], [23.125, 17.125], [22.5, 14.625], [23.125, 12.25], [25.821, 9.277]], planned_length: 36.0005, driven_length: 35.303, optimal_time: 11.7677, step_limit: 71, oracle_steps: 47, min_clearance: 2.6523, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5147, average_visibility: 6.4721, dispersion: 3.863, characteristic_dimension: 5.7754, tortuosity: 1.1838, score: 0.4554}
+    metrics: {closest_obstacle: 2.5147, average_visibility: 6.4721, dispersion: 3.863, characteristic_dimension: 5.7754, tortuosity: 1.1838, trap_depth: 0.0007, score: 0.3795}
   - name: forest-medium-014
     dim: 2
     family: forest
@@ -317,7 +317,7 @@ layouts:
       - {center: [43.673, 15.511], radius: 1.018}
       - {center: [40.044, 22.152], radius: 1.793}
     oracle: {waypoints: [[39.55, 34.189], [35.375, 31.375], [30.75, 31.875], [29.75, 32.125], [23.875, 24.875], [24.25, 20.125], [23.5, 18.75], [21.125, 16.875], [19.25, 17.375], [11.125, 18.125], [8.022, 18.027]], planned_length: 42.6107, driven_length: 40.8513, optimal_time: 13.6171, step_limit: 82, oracle_steps: 54, min_clearance: 2.4097, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5091, average_visibility: 6.4168, dispersion: 4.0349, characteristic_dimension: 5.2869, tortuosity: 1.2027, score: 0.473}
+    metrics: {closest_obstacle: 2.5091, average_visibility: 6.4168, dispersion: 4.0349, characteristic_dimension: 5.2869, tortuosity: 1.2027, trap_depth: 0.0582, score: 0.3955}
   - name: forest-medium-015
     dim: 2
     family: forest
@@ -340,7 +340,7 @@ layouts:
       - {center: [20.957, 23.76], radius: 1.812}
       - {center: [37.628, 27.591], radius: 1.028}
     oracle: {waypoints: [[14.567, 31.383], [24.0, 28.125], [27.375, 22.625], [27.0, 19.75], [30.125, 13.125], [29.625, 9.375], [31.967, 5.028]], planned_length: 35.3781, driven_length: 34.7179, optimal_time: 11.5726, step_limit: 70, oracle_steps: 42, min_clearance: 2.2134, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5115, average_visibility: 6.409, dispersion: 4.4895, characteristic_dimension: 5.1542, tortuosity: 1.1202, score: 0.4746}
+    metrics: {closest_obstacle: 2.5115, average_visibility: 6.409, dispersion: 4.4895, characteristic_dimension: 5.1542, tortuosity: 1.1202, trap_depth: 0.0, score: 0.3955}
   - name: forest-medium-016
     dim: 2
     family: forest
@@ -362,7 +362,7 @@ layouts:
       - {center: [31.125, 4.178], radius: 1.865}
       - {center: [23.976, 21.619], radius: 2.351}
     oracle: {waypoints: [[25.703, 39.668], [25.375, 29.875], [24.375, 29.0], [19.125, 24.625], [18.5, 20.875], [18.375, 20.75], [19.125, 19.25], [21.0, 16.75], [21.375, 15.625], [20.875, 13.5], [18.875, 11.25], [12.19, 10.104]], planned_length: 39.9036, driven_length: 39.4922, optimal_time: 13.1641, step_limit: 79, oracle_steps: 51, min_clearance: 2.4686, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6533, average_visibility: 6.3663, dispersion: 4.1242, characteristic_dimension: 5.8254, tortuosity: 1.2276, score: 0.465}
+    metrics: {closest_obstacle: 2.6533, average_visibility: 6.3663, dispersion: 4.1242, characteristic_dimension: 5.8254, tortuosity: 1.2276, trap_depth: 0.0, score: 0.3875}
   - name: forest-medium-017
     dim: 2
     family: forest
@@ -383,7 +383,7 @@ layouts:
       - {center: [19.767, 23.411], radius: 1.761}
       - {center: [25.952, 28.587], radius: 1.27}
     oracle: {waypoints: [[33.874, 9.294], [39.25, 28.0], [37.875, 30.5], [32.67, 43.509]], planned_length: 36.328, driven_length: 35.3905, optimal_time: 11.7968, step_limit: 71, oracle_steps: 38, min_clearance: 2.3607, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.516, average_visibility: 6.522, dispersion: 3.8776, characteristic_dimension: 6.9815, tortuosity: 1.0611, score: 0.4128}
+    metrics: {closest_obstacle: 2.516, average_visibility: 6.522, dispersion: 3.8776, characteristic_dimension: 6.9815, tortuosity: 1.0611, trap_depth: 0.0022, score: 0.344}
   - name: forest-medium-018
     dim: 2
     family: forest
@@ -404,7 +404,7 @@ layouts:
       - {center: [32.854, 15.556], radius: 1.016}
       - {center: [19.92, 15.734], radius: 2.208}
     oracle: {waypoints: [[9.966, 44.42], [3.5, 29.375], [3.75, 27.25], [4.875, 26.375], [9.125, 23.25], [8.875, 19.625], [5.75, 15.375], [5.75, 13.125], [6.625, 11.125], [8.5, 9.375], [10.5, 8.75], [17.163, 10.063]], planned_length: 50.0089, driven_length: 49.3102, optimal_time: 16.4367, step_limit: 99, oracle_steps: 65, min_clearance: 2.5777, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5267, average_visibility: 6.4243, dispersion: 3.7426, characteristic_dimension: 5.476, tortuosity: 1.4246, score: 0.4873}
+    metrics: {closest_obstacle: 2.5267, average_visibility: 6.4243, dispersion: 3.7426, characteristic_dimension: 5.476, tortuosity: 1.4246, trap_depth: 0.0145, score: 0.4064}
   - name: forest-medium-019
     dim: 2
     family: forest
@@ -426,7 +426,7 @@ layouts:
       - {center: [19.237, 19.556], radius: 1.29}
       - {center: [23.397, 12.023], radius: 1.604}
     oracle: {waypoints: [[43.76, 8.028], [38.75, 8.875], [32.75, 17.5], [31.875, 20.25], [30.875, 21.375], [16.526, 27.532]], planned_length: 35.593, driven_length: 34.0526, optimal_time: 11.3509, step_limit: 69, oracle_steps: 39, min_clearance: 2.6687, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.5824, dispersion: 3.5556, characteristic_dimension: 6.3218, tortuosity: 1.0626, score: 0.4158}
+    metrics: {closest_obstacle: 2.5013, average_visibility: 6.5824, dispersion: 3.5556, characteristic_dimension: 6.3218, tortuosity: 1.0626, trap_depth: 0.0, score: 0.3465}
   - name: forest-medium-020
     dim: 2
     family: forest
@@ -445,7 +445,7 @@ layouts:
       - {center: [12.326, 25.973], radius: 1.135}
       - {center: [24.824, 40.536], radius: 1.084}
     oracle: {waypoints: [[40.817, 16.907], [34.25, 28.625], [28.375, 33.375], [13.73, 33.287]], planned_length: 35.633, driven_length: 33.801, optimal_time: 11.267, step_limit: 68, oracle_steps: 36, min_clearance: 2.751, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.825, average_visibility: 6.6565, dispersion: 3.4306, characteristic_dimension: 6.249, tortuosity: 1.1257, score: 0.4107}
+    metrics: {closest_obstacle: 2.825, average_visibility: 6.6565, dispersion: 3.4306, characteristic_dimension: 6.249, tortuosity: 1.1257, trap_depth: 0.0, score: 0.3422}
   - name: forest-medium-021
     dim: 2
     family: forest
@@ -466,7 +466,7 @@ layouts:
       - {center: [38.493, 29.842], radius: 1.805}
       - {center: [38.305, 11.304], radius: 1.405}
     oracle: {waypoints: [[9.815, 22.236], [21.875, 23.125], [34.0, 19.25], [41.25, 15.25], [43.25, 11.875], [42.885, 10.624]], planned_length: 38.3284, driven_length: 36.6849, optimal_time: 12.2283, step_limit: 74, oracle_steps: 39, min_clearance: 2.8043, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9814, average_visibility: 6.6166, dispersion: 3.5097, characteristic_dimension: 6.0399, tortuosity: 1.0936, score: 0.4067}
+    metrics: {closest_obstacle: 2.9814, average_visibility: 6.6166, dispersion: 3.5097, characteristic_dimension: 6.0399, tortuosity: 1.0936, trap_depth: 0.0041, score: 0.339}
   - name: forest-medium-022
     dim: 2
     family: forest
@@ -484,7 +484,7 @@ layouts:
       - {center: [30.728, 28.055], radius: 1.709}
       - {center: [22.819, 11.37], radius: 2.467}
     oracle: {waypoints: [[41.898, 6.554], [36.875, 14.375], [35.375, 37.125], [36.375, 39.625], [40.625, 42.375], [41.199, 42.45]], planned_length: 40.4281, driven_length: 39.3701, optimal_time: 13.1234, step_limit: 79, oracle_steps: 43, min_clearance: 2.3242, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5432, average_visibility: 6.4728, dispersion: 3.5828, characteristic_dimension: 5.3608, tortuosity: 1.126, score: 0.4462}
+    metrics: {closest_obstacle: 2.5432, average_visibility: 6.4728, dispersion: 3.5828, characteristic_dimension: 5.3608, tortuosity: 1.126, trap_depth: 0.0016, score: 0.3718}
   - name: forest-medium-023
     dim: 2
     family: forest
@@ -504,7 +504,7 @@ layouts:
       - {center: [29.265, 25.703], radius: 1.312}
       - {center: [15.637, 47.253], radius: 1.1}
     oracle: {waypoints: [[41.71, 30.527], [33.875, 38.375], [23.0, 37.375], [21.0, 38.125], [11.943, 44.722]], planned_length: 35.3513, driven_length: 33.7781, optimal_time: 11.2594, step_limit: 68, oracle_steps: 38, min_clearance: 2.6582, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7009, average_visibility: 6.6096, dispersion: 3.7343, characteristic_dimension: 7.569, tortuosity: 1.072, score: 0.3912}
+    metrics: {closest_obstacle: 2.7009, average_visibility: 6.6096, dispersion: 3.7343, characteristic_dimension: 7.569, tortuosity: 1.072, trap_depth: 0.0004, score: 0.326}
   - name: forest-medium-024
     dim: 2
     family: forest
@@ -524,7 +524,7 @@ layouts:
       - {center: [26.017, 10.319], radius: 1.602}
       - {center: [7.637, 22.208], radius: 2.364}
     oracle: {waypoints: [[21.909, 42.112], [20.875, 31.625], [21.5, 20.5], [16.242, 9.901]], planned_length: 33.5119, driven_length: 32.255, optimal_time: 10.7517, step_limit: 65, oracle_steps: 34, min_clearance: 2.5289, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5128, average_visibility: 6.5697, dispersion: 3.6618, characteristic_dimension: 7.5043, tortuosity: 1.0247, score: 0.3899}
+    metrics: {closest_obstacle: 2.5128, average_visibility: 6.5697, dispersion: 3.6618, characteristic_dimension: 7.5043, tortuosity: 1.0247, trap_depth: 0.0052, score: 0.3251}
   - name: forest-medium-025
     dim: 2
     family: forest
@@ -543,7 +543,7 @@ layouts:
       - {center: [29.579, 31.264], radius: 2.274}
       - {center: [16.039, 16.641], radius: 1.568}
     oracle: {waypoints: [[36.488, 31.219], [33.25, 26.75], [30.375, 25.5], [27.5, 25.875], [25.625, 27.0], [24.0, 32.125], [23.375, 33.5], [21.25, 35.0], [17.375, 35.0], [12.75, 39.5], [10.125, 39.625], [5.885, 38.626]], planned_length: 40.5396, driven_length: 40.1533, optimal_time: 13.3844, step_limit: 81, oracle_steps: 53, min_clearance: 2.2782, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6129, average_visibility: 6.4334, dispersion: 3.9024, characteristic_dimension: 5.3171, tortuosity: 1.2875, score: 0.4758}
+    metrics: {closest_obstacle: 2.6129, average_visibility: 6.4334, dispersion: 3.9024, characteristic_dimension: 5.3171, tortuosity: 1.2875, trap_depth: 0.0317, score: 0.3973}
   - name: forest-medium-026
     dim: 2
     family: forest
@@ -566,7 +566,7 @@ layouts:
       - {center: [6.125, 17.275], radius: 1.824}
       - {center: [16.834, 28.82], radius: 1.228}
     oracle: {waypoints: [[10.224, 30.531], [14.375, 24.875], [20.5, 25.375], [21.5, 25.375], [28.625, 15.875], [29.0, 14.25], [31.875, 11.5], [36.791, 10.097]], planned_length: 36.7946, driven_length: 35.4131, optimal_time: 11.8044, step_limit: 71, oracle_steps: 45, min_clearance: 2.4151, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.505, average_visibility: 6.5645, dispersion: 3.396, characteristic_dimension: 5.4363, tortuosity: 1.0978, score: 0.4343}
+    metrics: {closest_obstacle: 2.505, average_visibility: 6.5645, dispersion: 3.396, characteristic_dimension: 5.4363, tortuosity: 1.0978, trap_depth: 0.0, score: 0.3619}
   - name: forest-medium-027
     dim: 2
     family: forest
@@ -589,7 +589,7 @@ layouts:
       - {center: [13.688, 40.914], radius: 1.771}
       - {center: [39.787, 17.564], radius: 2.399}
     oracle: {waypoints: [[32.94, 32.463], [30.625, 28.25], [27.125, 26.125], [19.375, 26.875], [17.125, 25.875], [8.625, 20.625], [6.125, 16.75], [6.686, 9.999]], planned_length: 40.5265, driven_length: 39.3918, optimal_time: 13.1306, step_limit: 79, oracle_steps: 45, min_clearance: 2.4844, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9367, average_visibility: 6.5377, dispersion: 4.122, characteristic_dimension: 6.1696, tortuosity: 1.1729, score: 0.4359}
+    metrics: {closest_obstacle: 2.9367, average_visibility: 6.5377, dispersion: 4.122, characteristic_dimension: 6.1696, tortuosity: 1.1729, trap_depth: 0.0473, score: 0.3643}
   - name: forest-medium-028
     dim: 2
     family: forest
@@ -608,7 +608,7 @@ layouts:
       - {center: [32.857, 31.217], radius: 1.461}
       - {center: [18.625, 34.738], radius: 1.179}
     oracle: {waypoints: [[15.218, 26.968], [26.625, 35.625], [36.375, 35.0], [38.25, 36.25], [41.375, 42.625], [41.439, 43.612]], planned_length: 34.4323, driven_length: 32.8861, optimal_time: 10.962, step_limit: 66, oracle_steps: 38, min_clearance: 2.2996, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5409, average_visibility: 6.5097, dispersion: 3.8561, characteristic_dimension: 5.7402, tortuosity: 1.1087, score: 0.4423}
+    metrics: {closest_obstacle: 2.5409, average_visibility: 6.5097, dispersion: 3.8561, characteristic_dimension: 5.7402, tortuosity: 1.1087, trap_depth: 0.0, score: 0.3686}
   - name: forest-medium-029
     dim: 2
     family: forest
@@ -629,7 +629,7 @@ layouts:
       - {center: [14.483, 41.436], radius: 1.078}
       - {center: [19.274, 27.068], radius: 1.003}
     oracle: {waypoints: [[5.047, 20.317], [10.25, 21.125], [14.75, 27.625], [15.625, 29.75], [22.25, 37.75], [27.988, 43.252]], planned_length: 33.8058, driven_length: 32.0065, optimal_time: 10.6688, step_limit: 65, oracle_steps: 36, min_clearance: 2.8984, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9749, average_visibility: 6.7221, dispersion: 3.3869, characteristic_dimension: 9.7467, tortuosity: 1.0421, score: 0.3244}
+    metrics: {closest_obstacle: 2.9749, average_visibility: 6.7221, dispersion: 3.3869, characteristic_dimension: 9.7467, tortuosity: 1.0421, trap_depth: 0.0023, score: 0.2704}
   - name: forest-medium-030
     dim: 2
     family: forest
@@ -652,7 +652,7 @@ layouts:
       - {center: [38.113, 18.62], radius: 1.329}
       - {center: [30.491, 36.21], radius: 2.087}
     oracle: {waypoints: [[10.116, 36.197], [15.125, 19.5], [22.75, 14.25], [25.375, 14.5], [34.062, 11.427]], planned_length: 38.5411, driven_length: 36.8601, optimal_time: 12.2867, step_limit: 74, oracle_steps: 41, min_clearance: 2.5946, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7144, average_visibility: 6.6583, dispersion: 3.7949, characteristic_dimension: 6.1721, tortuosity: 1.1187, score: 0.424}
+    metrics: {closest_obstacle: 2.7144, average_visibility: 6.6583, dispersion: 3.7949, characteristic_dimension: 6.1721, tortuosity: 1.1187, trap_depth: 0.0, score: 0.3533}
   - name: forest-medium-031
     dim: 2
     family: forest
@@ -671,7 +671,7 @@ layouts:
       - {center: [27.04, 14.097], radius: 1.943}
       - {center: [18.585, 13.689], radius: 1.305}
     oracle: {waypoints: [[10.651, 8.018], [18.0, 9.75], [28.375, 9.625], [28.625, 9.75], [39.875, 15.875], [42.282, 16.581]], planned_length: 33.5233, driven_length: 32.345, optimal_time: 10.7817, step_limit: 65, oracle_steps: 34, min_clearance: 2.0907, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.4103, dispersion: 4.1029, characteristic_dimension: 5.1478, tortuosity: 1.023, score: 0.4484}
+    metrics: {closest_obstacle: 2.5038, average_visibility: 6.4103, dispersion: 4.1029, characteristic_dimension: 5.1478, tortuosity: 1.023, trap_depth: 0.0741, score: 0.3754}
   - name: forest-medium-032
     dim: 2
     family: forest
@@ -692,7 +692,7 @@ layouts:
       - {center: [3.86, 29.348], radius: 2.209}
       - {center: [12.705, 5.995], radius: 1.601}
     oracle: {waypoints: [[27.061, 30.894], [23.5, 20.25], [18.25, 13.75], [9.25, 9.75], [6.448, 5.321]], planned_length: 34.669, driven_length: 33.6143, optimal_time: 11.2048, step_limit: 68, oracle_steps: 36, min_clearance: 2.7109, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5151, average_visibility: 6.6191, dispersion: 3.8714, characteristic_dimension: 7.5963, tortuosity: 1.0555, score: 0.3977}
+    metrics: {closest_obstacle: 2.5151, average_visibility: 6.6191, dispersion: 3.8714, characteristic_dimension: 7.5963, tortuosity: 1.0555, trap_depth: 0.0, score: 0.3314}
   - name: forest-medium-033
     dim: 2
     family: forest
@@ -712,7 +712,7 @@ layouts:
       - {center: [17.834, 39.348], radius: 2.242}
       - {center: [20.659, 14.94], radius: 1.781}
     oracle: {waypoints: [[9.856, 10.889], [4.875, 16.5], [4.375, 18.625], [4.625, 20.5], [10.881, 42.654]], planned_length: 34.5979, driven_length: 33.3227, optimal_time: 11.1076, step_limit: 67, oracle_steps: 36, min_clearance: 2.7124, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.547, average_visibility: 6.4971, dispersion: 3.7429, characteristic_dimension: 6.4545, tortuosity: 1.0886, score: 0.4233}
+    metrics: {closest_obstacle: 2.547, average_visibility: 6.4971, dispersion: 3.7429, characteristic_dimension: 6.4545, tortuosity: 1.0886, trap_depth: 0.0044, score: 0.3529}
   - name: forest-medium-034
     dim: 2
     family: forest
@@ -734,7 +734,7 @@ layouts:
       - {center: [31.519, 23.085], radius: 2.037}
       - {center: [41.384, 15.158], radius: 2.189}
     oracle: {waypoints: [[7.965, 17.127], [20.25, 16.625], [33.5, 17.875], [35.75, 19.5], [41.211, 25.019]], planned_length: 36.1437, driven_length: 34.5294, optimal_time: 11.5098, step_limit: 70, oracle_steps: 36, min_clearance: 3.1817, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2409, average_visibility: 6.6906, dispersion: 2.8904, characteristic_dimension: 8.0243, tortuosity: 1.0578, score: 0.3374}
+    metrics: {closest_obstacle: 3.2409, average_visibility: 6.6906, dispersion: 2.8904, characteristic_dimension: 8.0243, tortuosity: 1.0578, trap_depth: 0.0046, score: 0.2812}
   - name: forest-medium-035
     dim: 2
     family: forest
@@ -754,7 +754,7 @@ layouts:
       - {center: [23.286, 43.242], radius: 1.753}
       - {center: [42.533, 8.612], radius: 1.937}
     oracle: {waypoints: [[10.389, 21.497], [34.0, 29.25], [36.0, 31.5], [39.0, 31.875], [41.75, 30.75], [43.203, 28.905]], planned_length: 36.2047, driven_length: 34.9702, optimal_time: 11.6567, step_limit: 70, oracle_steps: 39, min_clearance: 2.5614, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5764, average_visibility: 6.5549, dispersion: 2.6438, characteristic_dimension: 6.4563, tortuosity: 1.0762, score: 0.391}
+    metrics: {closest_obstacle: 2.5764, average_visibility: 6.5549, dispersion: 2.6438, characteristic_dimension: 6.4563, tortuosity: 1.0762, trap_depth: 0.0, score: 0.3258}
   - name: forest-medium-036
     dim: 2
     family: forest
@@ -775,7 +775,7 @@ layouts:
       - {center: [37.154, 42.048], radius: 1.971}
       - {center: [34.304, 19.556], radius: 1.216}
     oracle: {waypoints: [[28.834, 6.143], [28.75, 13.75], [18.125, 35.375], [18.351, 39.182]], planned_length: 35.5154, driven_length: 34.2146, optimal_time: 11.4049, step_limit: 69, oracle_steps: 37, min_clearance: 2.3677, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5089, average_visibility: 6.5832, dispersion: 3.3611, characteristic_dimension: 8.805, tortuosity: 1.0246, score: 0.3585}
+    metrics: {closest_obstacle: 2.5089, average_visibility: 6.5832, dispersion: 3.3611, characteristic_dimension: 8.805, tortuosity: 1.0246, trap_depth: 0.0597, score: 0.3002}
   - name: forest-medium-037
     dim: 2
     family: forest
@@ -795,7 +795,7 @@ layouts:
       - {center: [19.84, 20.967], radius: 1.784}
       - {center: [30.471, 20.192], radius: 1.196}
     oracle: {waypoints: [[36.347, 9.016], [33.75, 26.625], [33.375, 38.25], [35.148, 43.505]], planned_length: 34.9766, driven_length: 34.0118, optimal_time: 11.3373, step_limit: 69, oracle_steps: 35, min_clearance: 2.9744, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9872, average_visibility: 6.6514, dispersion: 3.5603, characteristic_dimension: 7.5727, tortuosity: 1.0135, score: 0.3644}
+    metrics: {closest_obstacle: 2.9872, average_visibility: 6.6514, dispersion: 3.5603, characteristic_dimension: 7.5727, tortuosity: 1.0135, trap_depth: 0.0, score: 0.3037}
   - name: forest-medium-038
     dim: 2
     family: forest
@@ -816,7 +816,7 @@ layouts:
       - {center: [22.223, 14.871], radius: 1.253}
       - {center: [32.39, 13.706], radius: 1.417}
     oracle: {waypoints: [[21.036, 36.293], [28.25, 34.375], [38.25, 23.5], [40.375, 22.625], [41.375, 21.375], [41.625, 18.625], [36.337, 8.046]], planned_length: 40.7257, driven_length: 39.3793, optimal_time: 13.1264, step_limit: 79, oracle_steps: 48, min_clearance: 2.3364, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5432, average_visibility: 6.6266, dispersion: 3.0488, characteristic_dimension: 5.5516, tortuosity: 1.2677, score: 0.4448}
+    metrics: {closest_obstacle: 2.5432, average_visibility: 6.6266, dispersion: 3.0488, characteristic_dimension: 5.5516, tortuosity: 1.2677, trap_depth: 0.1112, score: 0.3733}
   - name: forest-medium-039
     dim: 2
     family: forest
@@ -839,7 +839,7 @@ layouts:
       - {center: [20.946, 19.238], radius: 1.826}
       - {center: [17.787, 6.051], radius: 2.313}
     oracle: {waypoints: [[33.13, 10.221], [34.125, 15.125], [33.375, 17.125], [29.25, 19.625], [26.375, 19.875], [23.75, 23.0], [21.75, 29.875], [22.0, 33.75], [20.75, 35.875], [14.625, 39.375], [14.425, 39.273]], planned_length: 39.7179, driven_length: 39.0104, optimal_time: 13.0035, step_limit: 79, oracle_steps: 50, min_clearance: 2.5244, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7422, average_visibility: 6.4809, dispersion: 3.6625, characteristic_dimension: 5.5777, tortuosity: 1.1495, score: 0.4404}
+    metrics: {closest_obstacle: 2.7422, average_visibility: 6.4809, dispersion: 3.6625, characteristic_dimension: 5.5777, tortuosity: 1.1495, trap_depth: 0.0, score: 0.367}
   - name: forest-medium-040
     dim: 2
     family: forest
@@ -862,7 +862,7 @@ layouts:
       - {center: [5.229, 20.548], radius: 1.001}
       - {center: [27.937, 27.381], radius: 2.086}
     oracle: {waypoints: [[11.291, 8.816], [14.875, 14.875], [17.625, 16.125], [25.375, 14.625], [25.75, 15.375], [33.625, 23.5], [33.375, 28.125], [34.775, 32.759]], planned_length: 39.5805, driven_length: 38.0901, optimal_time: 12.6967, step_limit: 77, oracle_steps: 49, min_clearance: 2.6293, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5718, average_visibility: 6.5215, dispersion: 3.9375, characteristic_dimension: 6.5862, tortuosity: 1.1802, score: 0.4385}
+    metrics: {closest_obstacle: 2.5718, average_visibility: 6.5215, dispersion: 3.9375, characteristic_dimension: 6.5862, tortuosity: 1.1802, trap_depth: 0.01, score: 0.3656}
   - name: forest-medium-041
     dim: 2
     family: forest
@@ -884,7 +884,7 @@ layouts:
       - {center: [37.326, 28.553], radius: 1.343}
       - {center: [39.126, 36.402], radius: 1.136}
     oracle: {waypoints: [[11.639, 23.526], [19.875, 25.0], [28.125, 31.875], [31.25, 32.875], [36.75, 32.875], [40.5, 32.125], [43.894, 27.131]], planned_length: 37.7495, driven_length: 36.8853, optimal_time: 12.2951, step_limit: 74, oracle_steps: 41, min_clearance: 2.3303, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5893, average_visibility: 6.4996, dispersion: 3.9211, characteristic_dimension: 5.5032, tortuosity: 1.1631, score: 0.4552}
+    metrics: {closest_obstacle: 2.5893, average_visibility: 6.4996, dispersion: 3.9211, characteristic_dimension: 5.5032, tortuosity: 1.1631, trap_depth: 0.002, score: 0.3794}
   - name: forest-medium-042
     dim: 2
     family: forest
@@ -903,7 +903,7 @@ layouts:
       - {center: [33.067, 17.645], radius: 1.232}
       - {center: [23.123, 28.686], radius: 1.204}
     oracle: {waypoints: [[15.514, 12.765], [14.875, 24.375], [11.375, 27.0], [10.75, 29.625], [14.125, 39.75], [17.409, 43.597]], planned_length: 34.4317, driven_length: 33.3167, optimal_time: 11.1056, step_limit: 67, oracle_steps: 40, min_clearance: 2.6648, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6079, average_visibility: 6.504, dispersion: 3.6403, characteristic_dimension: 7.0155, tortuosity: 1.1146, score: 0.4125}
+    metrics: {closest_obstacle: 2.6079, average_visibility: 6.504, dispersion: 3.6403, characteristic_dimension: 7.0155, tortuosity: 1.1146, trap_depth: 0.0014, score: 0.3437}
   - name: forest-medium-043
     dim: 2
     family: forest
@@ -927,7 +927,7 @@ layouts:
       - {center: [35.829, 16.312], radius: 1.344}
       - {center: [32.225, 38.178], radius: 1.467}
     oracle: {waypoints: [[42.922, 20.527], [35.625, 21.25], [30.375, 28.875], [30.375, 32.5], [28.375, 35.125], [26.625, 36.125], [15.413, 35.334]], planned_length: 36.7709, driven_length: 36.0133, optimal_time: 12.0044, step_limit: 73, oracle_steps: 45, min_clearance: 2.8992, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0401, average_visibility: 6.5405, dispersion: 4.0134, characteristic_dimension: 6.7387, tortuosity: 1.177, score: 0.4196}
+    metrics: {closest_obstacle: 3.0401, average_visibility: 6.5405, dispersion: 4.0134, characteristic_dimension: 6.7387, tortuosity: 1.177, trap_depth: 0.0, score: 0.3496}
   - name: forest-medium-044
     dim: 2
     family: forest
@@ -949,7 +949,7 @@ layouts:
       - {center: [12.025, 45.525], radius: 2.19}
       - {center: [19.128, 40.069], radius: 1.317}
     oracle: {waypoints: [[34.258, 43.71], [29.5, 38.25], [25.25, 38.25], [23.25, 37.25], [22.25, 35.25], [22.75, 29.5], [23.375, 28.75], [22.25, 26.875], [11.625, 18.625], [8.602, 18.594]], planned_length: 41.374, driven_length: 40.9897, optimal_time: 13.6632, step_limit: 82, oracle_steps: 52, min_clearance: 2.4333, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5281, average_visibility: 6.4448, dispersion: 4.1078, characteristic_dimension: 5.3376, tortuosity: 1.1524, score: 0.4651}
+    metrics: {closest_obstacle: 2.5281, average_visibility: 6.4448, dispersion: 4.1078, characteristic_dimension: 5.3376, tortuosity: 1.1524, trap_depth: 0.0, score: 0.3876}
   - name: forest-medium-045
     dim: 2
     family: forest
@@ -970,7 +970,7 @@ layouts:
       - {center: [31.867, 26.549], radius: 2.041}
       - {center: [26.575, 12.995], radius: 2.382}
     oracle: {waypoints: [[40.153, 31.932], [31.375, 31.625], [26.25, 28.375], [16.875, 26.375], [15.125, 26.625], [5.739, 28.956]], planned_length: 35.8768, driven_length: 35.2518, optimal_time: 11.7506, step_limit: 71, oracle_steps: 38, min_clearance: 2.4194, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5109, average_visibility: 6.511, dispersion: 3.6, characteristic_dimension: 5.3618, tortuosity: 1.0386, score: 0.4317}
+    metrics: {closest_obstacle: 2.5109, average_visibility: 6.511, dispersion: 3.6, characteristic_dimension: 5.3618, tortuosity: 1.0386, trap_depth: 0.0, score: 0.3598}
   - name: forest-medium-046
     dim: 2
     family: forest
@@ -989,7 +989,7 @@ layouts:
       - {center: [34.016, 25.164], radius: 1.809}
       - {center: [26.253, 20.678], radius: 1.709}
     oracle: {waypoints: [[8.758, 32.427], [24.375, 39.875], [31.25, 39.375], [41.799, 41.028]], planned_length: 34.873, driven_length: 33.2431, optimal_time: 11.081, step_limit: 67, oracle_steps: 35, min_clearance: 2.4466, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5514, average_visibility: 6.5585, dispersion: 3.7305, characteristic_dimension: 7.7917, tortuosity: 1.0214, score: 0.3847}
+    metrics: {closest_obstacle: 2.5514, average_visibility: 6.5585, dispersion: 3.7305, characteristic_dimension: 7.7917, tortuosity: 1.0214, trap_depth: 0.0, score: 0.3206}
   - name: forest-medium-047
     dim: 2
     family: forest
@@ -1008,7 +1008,7 @@ layouts:
       - {center: [20.387, 31.277], radius: 1.875}
       - {center: [15.637, 10.284], radius: 1.776}
     oracle: {waypoints: [[34.903, 42.514], [38.75, 36.875], [38.625, 34.125], [34.985, 7.788]], planned_length: 36.1664, driven_length: 35.2097, optimal_time: 11.7366, step_limit: 71, oracle_steps: 39, min_clearance: 2.4742, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5194, average_visibility: 6.6887, dispersion: 3.0411, characteristic_dimension: 7.3211, tortuosity: 1.0415, score: 0.3772}
+    metrics: {closest_obstacle: 2.5194, average_visibility: 6.6887, dispersion: 3.0411, characteristic_dimension: 7.3211, tortuosity: 1.0415, trap_depth: 0.0001, score: 0.3144}
   - name: forest-medium-048
     dim: 2
     family: forest
@@ -1030,7 +1030,7 @@ layouts:
       - {center: [26.741, 10.185], radius: 1.243}
       - {center: [24.783, 0.868], radius: 1.154}
     oracle: {waypoints: [[36.952, 22.582], [20.375, 20.875], [14.75, 21.625], [5.543, 18.527]], planned_length: 32.0537, driven_length: 30.4838, optimal_time: 10.1613, step_limit: 61, oracle_steps: 32, min_clearance: 2.5101, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5017, average_visibility: 6.6128, dispersion: 3.1538, characteristic_dimension: 8.0627, tortuosity: 1.0121, score: 0.3638}
+    metrics: {closest_obstacle: 2.5017, average_visibility: 6.6128, dispersion: 3.1538, characteristic_dimension: 8.0627, tortuosity: 1.0121, trap_depth: 0.0, score: 0.3032}
   - name: forest-medium-049
     dim: 2
     family: forest
@@ -1050,4 +1050,4 @@ layouts:
       - {center: [30.643, 7.456], radius: 1.977}
       - {center: [18.881, 21.319], radius: 1.629}
     oracle: {waypoints: [[12.342, 24.087], [15.0, 19.25], [18.875, 15.75], [22.125, 11.375], [27.375, 11.375], [29.75, 12.875], [32.5, 12.625], [34.25, 11.625], [39.921, 5.569]], planned_length: 37.3235, driven_length: 36.2534, optimal_time: 12.0845, step_limit: 73, oracle_steps: 45, min_clearance: 2.2088, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.506, average_visibility: 6.403, dispersion: 4.4238, characteristic_dimension: 5.3938, tortuosity: 1.1236, score: 0.4695}
+    metrics: {closest_obstacle: 2.506, average_visibility: 6.403, dispersion: 4.4238, characteristic_dimension: 5.3938, tortuosity: 1.1236, trap_depth: 0.0659, score: 0.3929}

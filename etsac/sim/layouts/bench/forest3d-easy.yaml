@@ -20,7 +20,7 @@ layouts:
       - {center: [35.386, 25.276, 48.939], radius: 2.818}
       - {center: [28.956, 3.623, 42.966], radius: 1.954}
     oracle: {waypoints: [[17.744, 6.946, 31.042], [36.25, 19.25, 33.25], [42.822, 25.735, 33.86]], planned_length: 31.5854, driven_length: 30.3819, optimal_time: 10.1273, step_limit: 61, oracle_steps: 31, min_clearance: 2.5251, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5312, average_visibility: 6.9227, dispersion: 0.8646, characteristic_dimension: 9.9565, tortuosity: 1.0039, score: 0.2606}
+    metrics: {closest_obstacle: 2.5312, average_visibility: 6.9227, dispersion: 0.8646, characteristic_dimension: 9.9565, tortuosity: 1.0039, trap_depth: 0.0, score: 0.2172}
   - name: forest3d-easy-001
     dim: 3
     family: forest3d
@@ -42,7 +42,7 @@ layouts:
       - {center: [28.857, 13.031, 46.711], radius: 1.818}
       - {center: [29.712, 19.375, 39.191], radius: 1.646}
     oracle: {waypoints: [[41.762, 15.511, 36.954], [28.25, 25.75, 38.75], [17.75, 25.75, 38.75], [11.598, 30.14, 38.586]], planned_length: 35.1076, driven_length: 33.8163, optimal_time: 11.2721, step_limit: 68, oracle_steps: 37, min_clearance: 2.7102, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6504, average_visibility: 6.8656, dispersion: 1.2254, characteristic_dimension: 9.1801, tortuosity: 1.046, score: 0.2891}
+    metrics: {closest_obstacle: 2.6504, average_visibility: 6.8656, dispersion: 1.2254, characteristic_dimension: 9.1801, tortuosity: 1.046, trap_depth: 0.0379, score: 0.2418}
   - name: forest3d-easy-002
     dim: 3
     family: forest3d
@@ -62,7 +62,7 @@ layouts:
       - {center: [19.199, 30.108, 10.29], radius: 2.413}
       - {center: [14.703, 24.848, 35.753], radius: 2.383}
     oracle: {waypoints: [[43.673, 33.659, 31.221], [9.309, 32.809, 23.815]], planned_length: 35.1633, driven_length: 34.2315, optimal_time: 11.4105, step_limit: 69, oracle_steps: 35, min_clearance: 3.6451, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5439, average_visibility: 6.968, dispersion: 0.3803, characteristic_dimension: 10.7699, tortuosity: 1.0, score: 0.1948}
+    metrics: {closest_obstacle: 3.5439, average_visibility: 6.968, dispersion: 0.3803, characteristic_dimension: 10.7699, tortuosity: 1.0, trap_depth: 0.0, score: 0.1624}
   - name: forest3d-easy-003
     dim: 3
     family: forest3d
@@ -83,7 +83,7 @@ layouts:
       - {center: [15.398, 35.9, 48.872], radius: 1.759}
       - {center: [19.027, 16.953, 47.785], radius: 1.504}
     oracle: {waypoints: [[19.297, 43.145, 32.516], [19.75, 33.25, 33.25], [18.732, 11.294, 32.616]], planned_length: 31.9213, driven_length: 30.3713, optimal_time: 10.1238, step_limit: 61, oracle_steps: 31, min_clearance: 2.5317, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5178, average_visibility: 6.9806, dispersion: 0.2016, characteristic_dimension: 9.5456, tortuosity: 1.002, score: 0.25}
+    metrics: {closest_obstacle: 2.5178, average_visibility: 6.9806, dispersion: 0.2016, characteristic_dimension: 9.5456, tortuosity: 1.002, trap_depth: 0.0, score: 0.2083}
   - name: forest3d-easy-004
     dim: 3
     family: forest3d
@@ -102,7 +102,7 @@ layouts:
       - {center: [15.345, 22.676, 43.582], radius: 2.716}
       - {center: [26.132, 45.047, 38.652], radius: 2.484}
     oracle: {waypoints: [[37.892, 29.374, 37.581], [9.744, 18.906, 38.378]], planned_length: 30.042, driven_length: 28.3837, optimal_time: 9.4612, step_limit: 57, oracle_steps: 29, min_clearance: 2.9184, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8881, average_visibility: 6.9349, dispersion: 0.4262, characteristic_dimension: 9.9282, tortuosity: 1.0, score: 0.2361}
+    metrics: {closest_obstacle: 2.8881, average_visibility: 6.9349, dispersion: 0.4262, characteristic_dimension: 9.9282, tortuosity: 1.0, trap_depth: 0.0, score: 0.1967}
   - name: forest3d-easy-005
     dim: 3
     family: forest3d
@@ -123,7 +123,7 @@ layouts:
       - {center: [42.336, 24.99, 43.376], radius: 2.079}
       - {center: [31.873, 20.895, 33.329], radius: 2.31}
     oracle: {waypoints: [[21.431, 32.033, 28.648], [34.25, 22.25, 29.25], [35.25, 21.25, 29.75], [44.292, 12.352, 35.713]], planned_length: 31.6543, driven_length: 30.2494, optimal_time: 10.0831, step_limit: 61, oracle_steps: 32, min_clearance: 2.3771, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5158, average_visibility: 6.9396, dispersion: 0.5625, characteristic_dimension: 9.6317, tortuosity: 1.0217, score: 0.2625}
+    metrics: {closest_obstacle: 2.5158, average_visibility: 6.9396, dispersion: 0.5625, characteristic_dimension: 9.6317, tortuosity: 1.0217, trap_depth: 0.0, score: 0.2188}
   - name: forest3d-easy-006
     dim: 3
     family: forest3d
@@ -143,7 +143,7 @@ layouts:
       - {center: [37.226, 25.377, 28.608], radius: 2.917}
       - {center: [39.244, 9.841, 12.453], radius: 2.701}
     oracle: {waypoints: [[39.724, 27.944, 14.462], [19.75, 16.75, 16.25], [18.25, 15.25, 16.25], [14.243, 11.423, 17.746]], planned_length: 30.8272, driven_length: 29.8458, optimal_time: 9.9486, step_limit: 60, oracle_steps: 31, min_clearance: 2.5106, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5015, average_visibility: 6.9169, dispersion: 0.7253, characteristic_dimension: 9.997, tortuosity: 1.0092, score: 0.2587}
+    metrics: {closest_obstacle: 2.5015, average_visibility: 6.9169, dispersion: 0.7253, characteristic_dimension: 9.997, tortuosity: 1.0092, trap_depth: 0.0, score: 0.2156}
   - name: forest3d-easy-007
     dim: 3
     family: forest3d
@@ -164,7 +164,7 @@ layouts:
       - {center: [10.269, 33.374, 22.331], radius: 2.3}
       - {center: [30.084, 29.73, 33.183], radius: 2.864}
     oracle: {waypoints: [[23.15, 36.126, 24.052], [12.413, 6.732, 27.712]], planned_length: 31.5069, driven_length: 30.4112, optimal_time: 10.1371, step_limit: 61, oracle_steps: 31, min_clearance: 2.5702, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5087, average_visibility: 6.9437, dispersion: 0.4688, characteristic_dimension: 9.6773, tortuosity: 1.0, score: 0.2552}
+    metrics: {closest_obstacle: 2.5087, average_visibility: 6.9437, dispersion: 0.4688, characteristic_dimension: 9.6773, tortuosity: 1.0, trap_depth: 0.0, score: 0.2127}
   - name: forest3d-easy-008
     dim: 3
     family: forest3d
@@ -185,7 +185,7 @@ layouts:
       - {center: [35.092, 39.841, 17.636], radius: 1.764}
       - {center: [37.877, 38.541, 0.302], radius: 2.494}
     oracle: {waypoints: [[43.843, 23.379, 12.634], [21.665, 44.293, 14.749]], planned_length: 30.557, driven_length: 29.4875, optimal_time: 9.8292, step_limit: 59, oracle_steps: 30, min_clearance: 5.1931, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.2373, average_visibility: 6.9941, dispersion: 0.3118, characteristic_dimension: 12.707, tortuosity: 1.0, score: 0.0956}
+    metrics: {closest_obstacle: 5.2373, average_visibility: 6.9941, dispersion: 0.3118, characteristic_dimension: 12.707, tortuosity: 1.0, trap_depth: 0.0, score: 0.0796}
   - name: forest3d-easy-009
     dim: 3
     family: forest3d
@@ -205,7 +205,7 @@ layouts:
       - {center: [34.096, 31.368, 23.662], radius: 1.626}
       - {center: [23.14, 15.007, 20.056], radius: 1.678}
     oracle: {waypoints: [[17.006, 12.249, 16.519], [39.152, 38.785, 6.699]], planned_length: 35.931, driven_length: 34.8505, optimal_time: 11.6168, step_limit: 70, oracle_steps: 36, min_clearance: 3.7519, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.8082, average_visibility: 6.9794, dispersion: 0.492, characteristic_dimension: 11.3346, tortuosity: 1.0, score: 0.1774}
+    metrics: {closest_obstacle: 3.8082, average_visibility: 6.9794, dispersion: 0.492, characteristic_dimension: 11.3346, tortuosity: 1.0, trap_depth: 0.0, score: 0.1478}
   - name: forest3d-easy-010
     dim: 3
     family: forest3d
@@ -224,7 +224,7 @@ layouts:
       - {center: [36.509, 43.301, 14.88], radius: 1.58}
       - {center: [31.319, 16.687, 16.691], radius: 2.886}
     oracle: {waypoints: [[22.444, 14.864, 5.117], [36.75, 35.75, 13.25], [41.936, 43.823, 13.157]], planned_length: 36.1857, driven_length: 35.0312, optimal_time: 11.6771, step_limit: 71, oracle_steps: 37, min_clearance: 2.5091, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5809, average_visibility: 6.9372, dispersion: 0.8174, characteristic_dimension: 9.7934, tortuosity: 1.0102, score: 0.2614}
+    metrics: {closest_obstacle: 2.5809, average_visibility: 6.9372, dispersion: 0.8174, characteristic_dimension: 9.7934, tortuosity: 1.0102, trap_depth: 0.0, score: 0.2178}
   - name: forest3d-easy-011
     dim: 3
     family: forest3d
@@ -246,7 +246,7 @@ layouts:
       - {center: [32.216, 10.771, 3.21], radius: 2.428}
       - {center: [33.624, 21.225, 28.498], radius: 2.878}
     oracle: {waypoints: [[9.837, 32.273, 11.563], [15.25, 26.75, 17.25], [30.25, 22.25, 17.25], [37.291, 17.109, 17.164]], planned_length: 33.9783, driven_length: 33.5016, optimal_time: 11.1672, step_limit: 68, oracle_steps: 42, min_clearance: 2.4165, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6386, average_visibility: 6.8295, dispersion: 1.0122, characteristic_dimension: 9.678, tortuosity: 1.0665, score: 0.2798}
+    metrics: {closest_obstacle: 2.6386, average_visibility: 6.8295, dispersion: 1.0122, characteristic_dimension: 9.678, tortuosity: 1.0665, trap_depth: 0.0, score: 0.2332}
   - name: forest3d-easy-012
     dim: 3
     family: forest3d
@@ -267,7 +267,7 @@ layouts:
       - {center: [7.839, 28.077, 22.228], radius: 2.555}
       - {center: [24.647, 31.144, 44.611], radius: 1.903}
     oracle: {waypoints: [[34.24, 30.678, 41.376], [18.75, 21.25, 37.25], [7.609, 10.32, 29.43]], planned_length: 36.0539, driven_length: 34.6805, optimal_time: 11.5602, step_limit: 70, oracle_steps: 36, min_clearance: 2.4152, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.547, average_visibility: 6.9321, dispersion: 0.4658, characteristic_dimension: 9.9882, tortuosity: 1.0131, score: 0.251}
+    metrics: {closest_obstacle: 2.547, average_visibility: 6.9321, dispersion: 0.4658, characteristic_dimension: 9.9882, tortuosity: 1.0131, trap_depth: 0.0, score: 0.2092}
   - name: forest3d-easy-013
     dim: 3
     family: forest3d
@@ -289,7 +289,7 @@ layouts:
       - {center: [18.451, 30.485, 21.09], radius: 1.887}
       - {center: [23.084, 26.088, 34.188], radius: 2.135}
     oracle: {waypoints: [[12.638, 26.721, 22.656], [37.25, 23.75, 16.75], [44.456, 23.712, 16.941]], planned_length: 32.6931, driven_length: 31.78, optimal_time: 10.5933, step_limit: 64, oracle_steps: 33, min_clearance: 2.4873, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5096, average_visibility: 6.8518, dispersion: 0.9848, characteristic_dimension: 9.5519, tortuosity: 1.007, score: 0.2744}
+    metrics: {closest_obstacle: 2.5096, average_visibility: 6.8518, dispersion: 0.9848, characteristic_dimension: 9.5519, tortuosity: 1.007, trap_depth: 0.0, score: 0.2287}
   - name: forest3d-easy-014
     dim: 3
     family: forest3d
@@ -310,7 +310,7 @@ layouts:
       - {center: [16.579, 33.733, 20.318], radius: 2.842}
       - {center: [30.704, 33.886, 32.231], radius: 2.928}
     oracle: {waypoints: [[37.082, 22.213, 33.439], [15.25, 17.25, 26.25], [6.104, 17.085, 26.366]], planned_length: 32.6631, driven_length: 31.1064, optimal_time: 10.3688, step_limit: 63, oracle_steps: 33, min_clearance: 2.7513, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5356, average_visibility: 6.9286, dispersion: 0.5808, characteristic_dimension: 9.5715, tortuosity: 1.0148, score: 0.2623}
+    metrics: {closest_obstacle: 2.5356, average_visibility: 6.9286, dispersion: 0.5808, characteristic_dimension: 9.5715, tortuosity: 1.0148, trap_depth: 0.0, score: 0.2186}
   - name: forest3d-easy-015
     dim: 3
     family: forest3d
@@ -331,7 +331,7 @@ layouts:
       - {center: [39.701, 20.566, 28.806], radius: 2.683}
       - {center: [38.508, 46.801, 14.125], radius: 1.746}
     oracle: {waypoints: [[8.745, 32.4, 20.71], [33.75, 38.75, 25.25], [41.438, 38.719, 25.452]], planned_length: 33.8858, driven_length: 32.9928, optimal_time: 10.9976, step_limit: 66, oracle_steps: 34, min_clearance: 2.7797, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5757, average_visibility: 6.9188, dispersion: 0.4818, characteristic_dimension: 9.716, tortuosity: 1.0075, score: 0.2546}
+    metrics: {closest_obstacle: 2.5757, average_visibility: 6.9188, dispersion: 0.4818, characteristic_dimension: 9.716, tortuosity: 1.0075, trap_depth: 0.0, score: 0.2122}
   - name: forest3d-easy-016
     dim: 3
     family: forest3d
@@ -351,7 +351,7 @@ layouts:
       - {center: [15.122, 32.497, 31.446], radius: 2.73}
       - {center: [29.553, 40.776, 34.379], radius: 2.658}
     oracle: {waypoints: [[28.892, 10.891, 29.944], [25.886, 43.001, 20.764]], planned_length: 33.5315, driven_length: 31.8819, optimal_time: 10.6273, step_limit: 64, oracle_steps: 33, min_clearance: 5.1653, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.2976, average_visibility: 6.9876, dispersion: 0.5392, characteristic_dimension: 12.1574, tortuosity: 1.0, score: 0.1092}
+    metrics: {closest_obstacle: 5.2976, average_visibility: 6.9876, dispersion: 0.5392, characteristic_dimension: 12.1574, tortuosity: 1.0, trap_depth: 0.0, score: 0.091}
   - name: forest3d-easy-017
     dim: 3
     family: forest3d
@@ -372,7 +372,7 @@ layouts:
       - {center: [14.761, 14.753, 14.195], radius: 1.89}
       - {center: [28.316, 10.362, 35.883], radius: 2.233}
     oracle: {waypoints: [[39.647, 17.196, 35.422], [7.093, 12.939, 27.732]], planned_length: 33.7197, driven_length: 32.1073, optimal_time: 10.7024, step_limit: 65, oracle_steps: 33, min_clearance: 2.4623, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6046, average_visibility: 6.9139, dispersion: 0.5049, characteristic_dimension: 9.6489, tortuosity: 1.0, score: 0.254}
+    metrics: {closest_obstacle: 2.6046, average_visibility: 6.9139, dispersion: 0.5049, characteristic_dimension: 9.6489, tortuosity: 1.0, trap_depth: 0.0, score: 0.2117}
   - name: forest3d-easy-018
     dim: 3
     family: forest3d
@@ -394,7 +394,7 @@ layouts:
       - {center: [12.778, 16.058, 22.325], radius: 2.26}
       - {center: [21.597, 28.309, 6.982], radius: 2.907}
     oracle: {waypoints: [[27.783, 11.303, 23.884], [16.043, 44.748, 18.704]], planned_length: 35.8222, driven_length: 34.4148, optimal_time: 11.4716, step_limit: 69, oracle_steps: 35, min_clearance: 2.771, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8424, average_visibility: 6.9463, dispersion: 0.4506, characteristic_dimension: 9.8585, tortuosity: 1.0, score: 0.2393}
+    metrics: {closest_obstacle: 2.8424, average_visibility: 6.9463, dispersion: 0.4506, characteristic_dimension: 9.8585, tortuosity: 1.0, trap_depth: 0.0, score: 0.1994}
   - name: forest3d-easy-019
     dim: 3
     family: forest3d
@@ -416,7 +416,7 @@ layouts:
       - {center: [26.526, 38.88, 13.432], radius: 1.819}
       - {center: [33.401, 42.697, 19.744], radius: 1.712}
     oracle: {waypoints: [[6.133, 29.796, 10.713], [39.47, 29.208, 20.026]], planned_length: 34.6184, driven_length: 32.8584, optimal_time: 10.9528, step_limit: 66, oracle_steps: 34, min_clearance: 4.8768, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4443, average_visibility: 6.9866, dispersion: 0.3714, characteristic_dimension: 11.624, tortuosity: 1.0, score: 0.1458}
+    metrics: {closest_obstacle: 4.4443, average_visibility: 6.9866, dispersion: 0.3714, characteristic_dimension: 11.624, tortuosity: 1.0, trap_depth: 0.0, score: 0.1215}
   - name: forest3d-easy-020
     dim: 3
     family: forest3d
@@ -436,7 +436,7 @@ layouts:
       - {center: [40.388, 10.315, 47.426], radius: 2.973}
       - {center: [21.098, 4.051, 35.998], radius: 2.517}
     oracle: {waypoints: [[43.742, 19.912, 40.614], [24.25, 13.25, 35.75], [10.986, 13.462, 35.764]], planned_length: 34.4312, driven_length: 33.3165, optimal_time: 11.1055, step_limit: 67, oracle_steps: 35, min_clearance: 2.7199, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.9288, dispersion: 0.5324, characteristic_dimension: 9.5104, tortuosity: 1.0206, score: 0.2645}
+    metrics: {closest_obstacle: 2.5029, average_visibility: 6.9288, dispersion: 0.5324, characteristic_dimension: 9.5104, tortuosity: 1.0206, trap_depth: 0.0, score: 0.2205}
   - name: forest3d-easy-021
     dim: 3
     family: forest3d
@@ -455,7 +455,7 @@ layouts:
       - {center: [25.595, 42.897, 45.052], radius: 2.851}
       - {center: [19.107, 38.806, 31.68], radius: 1.867}
     oracle: {waypoints: [[35.612, 44.364, 38.947], [22.75, 27.75, 42.75], [22.733, 17.346, 42.674]], planned_length: 31.7565, driven_length: 30.4493, optimal_time: 10.1498, step_limit: 61, oracle_steps: 33, min_clearance: 2.4684, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5166, average_visibility: 6.9358, dispersion: 0.6615, characteristic_dimension: 9.9141, tortuosity: 1.0529, score: 0.2657}
+    metrics: {closest_obstacle: 2.5166, average_visibility: 6.9358, dispersion: 0.6615, characteristic_dimension: 9.9141, tortuosity: 1.0529, trap_depth: 0.0, score: 0.2214}
   - name: forest3d-easy-022
     dim: 3
     family: forest3d
@@ -475,7 +475,7 @@ layouts:
       - {center: [31.563, 39.262, 32.427], radius: 2.028}
       - {center: [9.436, 36.09, 17.978], radius: 2.137}
     oracle: {waypoints: [[39.146, 30.01, 30.642], [7.42, 40.103, 35.996]], planned_length: 33.7205, driven_length: 32.2743, optimal_time: 10.7581, step_limit: 65, oracle_steps: 33, min_clearance: 4.3245, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0674, average_visibility: 6.9675, dispersion: 0.4657, characteristic_dimension: 11.1426, tortuosity: 1.0, score: 0.1712}
+    metrics: {closest_obstacle: 4.0674, average_visibility: 6.9675, dispersion: 0.4657, characteristic_dimension: 11.1426, tortuosity: 1.0, trap_depth: 0.0, score: 0.1426}
   - name: forest3d-easy-023
     dim: 3
     family: forest3d
@@ -495,7 +495,7 @@ layouts:
       - {center: [20.707, 33.157, 46.583], radius: 2.297}
       - {center: [24.569, 33.287, 23.391], radius: 1.882}
     oracle: {waypoints: [[10.583, 9.629, 41.236], [16.564, 40.123, 33.689]], planned_length: 31.9783, driven_length: 31.0972, optimal_time: 10.3657, step_limit: 63, oracle_steps: 32, min_clearance: 2.963, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8883, average_visibility: 6.9846, dispersion: 0.1292, characteristic_dimension: 10.083, tortuosity: 1.0, score: 0.2244}
+    metrics: {closest_obstacle: 2.8883, average_visibility: 6.9846, dispersion: 0.1292, characteristic_dimension: 10.083, tortuosity: 1.0, trap_depth: 0.0, score: 0.187}
   - name: forest3d-easy-024
     dim: 3
     family: forest3d
@@ -516,7 +516,7 @@ layouts:
       - {center: [36.504, 22.159, 28.982], radius: 1.649}
       - {center: [18.146, 17.59, 23.183], radius: 2.81}
     oracle: {waypoints: [[12.866, 19.382, 36.468], [17.75, 16.75, 34.75], [44.471, 16.985, 34.849]], planned_length: 32.5302, driven_length: 31.5243, optimal_time: 10.5081, step_limit: 64, oracle_steps: 34, min_clearance: 2.2437, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6275, average_visibility: 6.9495, dispersion: 0.5455, characteristic_dimension: 9.8927, tortuosity: 1.025, score: 0.2536}
+    metrics: {closest_obstacle: 2.6275, average_visibility: 6.9495, dispersion: 0.5455, characteristic_dimension: 9.8927, tortuosity: 1.025, trap_depth: 0.0, score: 0.2114}
   - name: forest3d-easy-025
     dim: 3
     family: forest3d
@@ -538,7 +538,7 @@ layouts:
       - {center: [14.794, 17.197, 40.394], radius: 2.629}
       - {center: [28.664, 19.194, 16.126], radius: 2.764}
     oracle: {waypoints: [[38.487, 15.31, 26.556], [33.75, 18.75, 30.25], [10.815, 31.71, 35.425]], planned_length: 33.7692, driven_length: 32.4767, optimal_time: 10.8256, step_limit: 65, oracle_steps: 38, min_clearance: 2.4104, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5424, average_visibility: 6.9471, dispersion: 0.4964, characteristic_dimension: 9.651, tortuosity: 1.0121, score: 0.2575}
+    metrics: {closest_obstacle: 2.5424, average_visibility: 6.9471, dispersion: 0.4964, characteristic_dimension: 9.651, tortuosity: 1.0121, trap_depth: 0.0, score: 0.2146}
   - name: forest3d-easy-026
     dim: 3
     family: forest3d
@@ -559,7 +559,7 @@ layouts:
       - {center: [13.284, 21.927, 36.964], radius: 1.642}
       - {center: [7.557, 17.824, 19.468], radius: 2.917}
     oracle: {waypoints: [[10.189, 31.923, 28.324], [31.25, 10.75, 18.25], [33.034, 7.431, 18.148]], planned_length: 35.2869, driven_length: 33.7835, optimal_time: 11.2612, step_limit: 68, oracle_steps: 36, min_clearance: 2.8295, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5853, average_visibility: 6.9579, dispersion: 0.317, characteristic_dimension: 9.5956, tortuosity: 1.0081, score: 0.2513}
+    metrics: {closest_obstacle: 2.5853, average_visibility: 6.9579, dispersion: 0.317, characteristic_dimension: 9.5956, tortuosity: 1.0081, trap_depth: 0.0, score: 0.2095}
   - name: forest3d-easy-027
     dim: 3
     family: forest3d
@@ -581,7 +581,7 @@ layouts:
       - {center: [23.778, 2.871, 25.937], radius: 2.686}
       - {center: [15.21, 14.098, 24.892], radius: 2.031}
     oracle: {waypoints: [[15.557, 36.563, 27.086], [36.25, 8.75, 24.25], [36.087, 8.466, 24.107]], planned_length: 35.1396, driven_length: 33.4411, optimal_time: 11.147, step_limit: 67, oracle_steps: 34, min_clearance: 2.7054, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6576, average_visibility: 6.9313, dispersion: 0.6901, characteristic_dimension: 9.7235, tortuosity: 1.0061, score: 0.2561}
+    metrics: {closest_obstacle: 2.6576, average_visibility: 6.9313, dispersion: 0.6901, characteristic_dimension: 9.7235, tortuosity: 1.0061, trap_depth: 0.0, score: 0.2134}
   - name: forest3d-easy-028
     dim: 3
     family: forest3d
@@ -603,7 +603,7 @@ layouts:
       - {center: [9.957, 6.056, 15.042], radius: 2.588}
       - {center: [7.477, 10.507, 33.247], radius: 1.776}
     oracle: {waypoints: [[36.027, 8.086, 17.134], [5.125, 25.363, 23.192]], planned_length: 35.9183, driven_length: 35.0459, optimal_time: 11.682, step_limit: 71, oracle_steps: 36, min_clearance: 4.2844, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2831, average_visibility: 6.9759, dispersion: 0.308, characteristic_dimension: 11.3475, tortuosity: 1.0, score: 0.1554}
+    metrics: {closest_obstacle: 4.2831, average_visibility: 6.9759, dispersion: 0.308, characteristic_dimension: 11.3475, tortuosity: 1.0, trap_depth: 0.0, score: 0.1295}
   - name: forest3d-easy-029
     dim: 3
     family: forest3d
@@ -623,7 +623,7 @@ layouts:
       - {center: [36.523, 2.049, 45.818], radius: 2.131}
       - {center: [22.591, 22.561, 44.676], radius: 2.904}
     oracle: {waypoints: [[6.826, 7.413, 30.927], [37.597, 14.455, 34.94]], planned_length: 31.8206, driven_length: 30.3726, optimal_time: 10.1242, step_limit: 61, oracle_steps: 31, min_clearance: 2.5667, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7714, average_visibility: 6.9457, dispersion: 0.3359, characteristic_dimension: 9.7741, tortuosity: 1.0, score: 0.2405}
+    metrics: {closest_obstacle: 2.7714, average_visibility: 6.9457, dispersion: 0.3359, characteristic_dimension: 9.7741, tortuosity: 1.0, trap_depth: 0.0, score: 0.2005}
   - name: forest3d-easy-030
     dim: 3
     family: forest3d
@@ -643,7 +643,7 @@ layouts:
       - {center: [27.686, 20.286, 18.382], radius: 2.084}
       - {center: [41.417, 7.172, 15.898], radius: 2.266}
     oracle: {waypoints: [[43.506, 41.103, 16.78], [41.75, 24.25, 14.75], [36.86, 6.572, 9.967]], planned_length: 36.0206, driven_length: 35.1447, optimal_time: 11.7149, step_limit: 71, oracle_steps: 36, min_clearance: 2.9487, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7615, average_visibility: 6.9069, dispersion: 0.9269, characteristic_dimension: 9.2371, tortuosity: 1.0056, score: 0.2677}
+    metrics: {closest_obstacle: 2.7615, average_visibility: 6.9069, dispersion: 0.9269, characteristic_dimension: 9.2371, tortuosity: 1.0056, trap_depth: 0.0, score: 0.2231}
   - name: forest3d-easy-031
     dim: 3
     family: forest3d
@@ -661,7 +661,7 @@ layouts:
       - {center: [33.651, 36.461, 15.985], radius: 1.765}
       - {center: [14.666, 31.237, 15.089], radius: 2.779}
     oracle: {waypoints: [[44.013, 38.56, 6.441], [22.25, 21.75, 6.25], [19.752, 18.518, 6.235]], planned_length: 31.5847, driven_length: 30.2365, optimal_time: 10.0788, step_limit: 61, oracle_steps: 31, min_clearance: 2.557, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5326, average_visibility: 6.873, dispersion: 2.3438, characteristic_dimension: 9.1273, tortuosity: 1.0037, score: 0.314}
+    metrics: {closest_obstacle: 2.5326, average_visibility: 6.873, dispersion: 2.3438, characteristic_dimension: 9.1273, tortuosity: 1.0037, trap_depth: 0.0, score: 0.2617}
   - name: forest3d-easy-032
     dim: 3
     family: forest3d
@@ -682,7 +682,7 @@ layouts:
       - {center: [16.312, 24.45, 9.946], radius: 2.152}
       - {center: [30.332, 37.574, 9.979], radius: 1.735}
     oracle: {waypoints: [[13.972, 10.222, 21.598], [32.456, 37.545, 27.922]], planned_length: 33.5887, driven_length: 32.1378, optimal_time: 10.7126, step_limit: 65, oracle_steps: 33, min_clearance: 4.5532, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.8097, average_visibility: 6.981, dispersion: 0.5441, characteristic_dimension: 11.8971, tortuosity: 1.0, score: 0.132}
+    metrics: {closest_obstacle: 4.8097, average_visibility: 6.981, dispersion: 0.5441, characteristic_dimension: 11.8971, tortuosity: 1.0, trap_depth: 0.0, score: 0.11}
   - name: forest3d-easy-033
     dim: 3
     family: forest3d
@@ -704,7 +704,7 @@ layouts:
       - {center: [3.478, 4.313, 18.676], radius: 2.074}
       - {center: [24.474, 29.718, 18.239], radius: 2.238}
     oracle: {waypoints: [[37.478, 9.884, 16.631], [5.336, 16.528, 25.737]], planned_length: 34.0613, driven_length: 32.9285, optimal_time: 10.9762, step_limit: 66, oracle_steps: 34, min_clearance: 3.2915, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2152, average_visibility: 6.979, dispersion: 0.2415, characteristic_dimension: 10.4388, tortuosity: 1.0, score: 0.209}
+    metrics: {closest_obstacle: 3.2152, average_visibility: 6.979, dispersion: 0.2415, characteristic_dimension: 10.4388, tortuosity: 1.0, trap_depth: 0.0, score: 0.1742}
   - name: forest3d-easy-034
     dim: 3
     family: forest3d
@@ -724,7 +724,7 @@ layouts:
       - {center: [14.386, 19.655, 19.113], radius: 1.742}
       - {center: [8.047, 30.959, 33.769], radius: 1.606}
     oracle: {waypoints: [[12.045, 5.697, 22.333], [8.905, 38.596, 22.695]], planned_length: 33.0505, driven_length: 31.4939, optimal_time: 10.498, step_limit: 63, oracle_steps: 32, min_clearance: 3.2307, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2305, average_visibility: 6.9891, dispersion: 0.1841, characteristic_dimension: 10.2483, tortuosity: 1.0, score: 0.2102}
+    metrics: {closest_obstacle: 3.2305, average_visibility: 6.9891, dispersion: 0.1841, characteristic_dimension: 10.2483, tortuosity: 1.0, trap_depth: 0.0, score: 0.1752}
   - name: forest3d-easy-035
     dim: 3
     family: forest3d
@@ -744,7 +744,7 @@ layouts:
       - {center: [26.787, 15.877, 37.869], radius: 2.659}
       - {center: [19.055, 26.035, 24.214], radius: 1.658}
     oracle: {waypoints: [[27.223, 11.945, 30.015], [13.25, 34.75, 37.75], [13.447, 40.564, 37.812]], planned_length: 33.6591, driven_length: 32.6535, optimal_time: 10.8845, step_limit: 66, oracle_steps: 35, min_clearance: 2.5101, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5661, average_visibility: 6.9285, dispersion: 0.5049, characteristic_dimension: 9.6052, tortuosity: 1.0292, score: 0.2615}
+    metrics: {closest_obstacle: 2.5661, average_visibility: 6.9285, dispersion: 0.5049, characteristic_dimension: 9.6052, tortuosity: 1.0292, trap_depth: 0.0, score: 0.2179}
   - name: forest3d-easy-036
     dim: 3
     family: forest3d
@@ -766,7 +766,7 @@ layouts:
       - {center: [23.723, 32.348, 42.297], radius: 2.736}
       - {center: [26.908, 13.899, 37.011], radius: 2.098}
     oracle: {waypoints: [[39.484, 39.173, 35.06], [19.787, 16.014, 28.431]], planned_length: 31.1168, driven_length: 29.203, optimal_time: 9.7343, step_limit: 59, oracle_steps: 30, min_clearance: 3.5792, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.6207, average_visibility: 6.9732, dispersion: 0.4444, characteristic_dimension: 10.7957, tortuosity: 1.0, score: 0.193}
+    metrics: {closest_obstacle: 3.6207, average_visibility: 6.9732, dispersion: 0.4444, characteristic_dimension: 10.7957, tortuosity: 1.0, trap_depth: 0.0, score: 0.1608}
   - name: forest3d-easy-037
     dim: 3
     family: forest3d
@@ -787,7 +787,7 @@ layouts:
       - {center: [24.71, 29.266, 31.399], radius: 2.505}
       - {center: [30.793, 10.408, 49.145], radius: 1.805}
     oracle: {waypoints: [[42.756, 15.781, 26.545], [14.449, 8.954, 34.106]], planned_length: 30.0843, driven_length: 28.9885, optimal_time: 9.6628, step_limit: 58, oracle_steps: 30, min_clearance: 2.8695, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7753, average_visibility: 6.9516, dispersion: 0.5574, characteristic_dimension: 9.7951, tortuosity: 1.0, score: 0.2454}
+    metrics: {closest_obstacle: 2.7753, average_visibility: 6.9516, dispersion: 0.5574, characteristic_dimension: 9.7951, tortuosity: 1.0, trap_depth: 0.0, score: 0.2045}
   - name: forest3d-easy-038
     dim: 3
     family: forest3d
@@ -806,7 +806,7 @@ layouts:
       - {center: [36.459, 27.486, 14.797], radius: 1.752}
       - {center: [28.528, 4.051, 22.959], radius: 2.304}
     oracle: {waypoints: [[33.894, 33.279, 30.562], [41.25, 7.75, 25.75], [43.62, 5.248, 23.442]], planned_length: 31.1477, driven_length: 29.8542, optimal_time: 9.9514, step_limit: 60, oracle_steps: 32, min_clearance: 2.8096, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7309, average_visibility: 6.897, dispersion: 0.8783, characteristic_dimension: 7.1927, tortuosity: 1.0208, score: 0.308}
+    metrics: {closest_obstacle: 2.7309, average_visibility: 6.897, dispersion: 0.8783, characteristic_dimension: 7.1927, tortuosity: 1.0208, trap_depth: 0.0, score: 0.2567}
   - name: forest3d-easy-039
     dim: 3
     family: forest3d
@@ -826,7 +826,7 @@ layouts:
       - {center: [10.993, 31.784, 46.397], radius: 1.743}
       - {center: [23.315, 34.189, 36.478], radius: 1.98}
     oracle: {waypoints: [[17.501, 38.079, 31.612], [14.25, 28.75, 41.25], [14.352, 9.485, 41.154]], planned_length: 33.0673, driven_length: 32.46, optimal_time: 10.82, step_limit: 65, oracle_steps: 42, min_clearance: 2.7743, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6841, average_visibility: 6.9125, dispersion: 0.9353, characteristic_dimension: 10.0966, tortuosity: 1.091, score: 0.2705}
+    metrics: {closest_obstacle: 2.6841, average_visibility: 6.9125, dispersion: 0.9353, characteristic_dimension: 10.0966, tortuosity: 1.091, trap_depth: 0.0, score: 0.2254}
   - name: forest3d-easy-040
     dim: 3
     family: forest3d
@@ -848,7 +848,7 @@ layouts:
       - {center: [35.607, 30.252, 10.873], radius: 1.935}
       - {center: [11.741, 36.153, 19.606], radius: 2.385}
     oracle: {waypoints: [[13.958, 19.843, 20.048], [38.215, 42.813, 14.993]], planned_length: 33.7872, driven_length: 32.1937, optimal_time: 10.7312, step_limit: 65, oracle_steps: 33, min_clearance: 5.2672, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.2686, average_visibility: 6.9979, dispersion: 0.1071, characteristic_dimension: 12.7887, tortuosity: 1.0, score: 0.0877}
+    metrics: {closest_obstacle: 5.2686, average_visibility: 6.9979, dispersion: 0.1071, characteristic_dimension: 12.7887, tortuosity: 1.0, trap_depth: 0.0, score: 0.0731}
   - name: forest3d-easy-041
     dim: 3
     family: forest3d
@@ -867,7 +867,7 @@ layouts:
       - {center: [19.174, 28.558, 28.622], radius: 2.95}
       - {center: [19.346, 45.076, 25.524], radius: 2.132}
     oracle: {waypoints: [[10.503, 35.537, 36.729], [39.823, 42.499, 41.528]], planned_length: 30.515, driven_length: 29.423, optimal_time: 9.8077, step_limit: 59, oracle_steps: 30, min_clearance: 3.136, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0663, average_visibility: 6.9621, dispersion: 0.3817, characteristic_dimension: 10.1255, tortuosity: 1.0, score: 0.2241}
+    metrics: {closest_obstacle: 3.0663, average_visibility: 6.9621, dispersion: 0.3817, characteristic_dimension: 10.1255, tortuosity: 1.0, trap_depth: 0.0, score: 0.1868}
   - name: forest3d-easy-042
     dim: 3
     family: forest3d
@@ -887,7 +887,7 @@ layouts:
       - {center: [12.953, 24.934, 24.263], radius: 2.694}
       - {center: [28.219, 29.934, 10.099], radius: 2.033}
     oracle: {waypoints: [[15.86, 37.88, 7.046], [26.75, 26.75, 14.25], [38.367, 14.544, 14.265]], planned_length: 34.0077, driven_length: 32.5936, optimal_time: 10.8645, step_limit: 66, oracle_steps: 36, min_clearance: 2.7699, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5788, average_visibility: 6.9543, dispersion: 0.5749, characteristic_dimension: 9.8249, tortuosity: 1.0239, score: 0.257}
+    metrics: {closest_obstacle: 2.5788, average_visibility: 6.9543, dispersion: 0.5749, characteristic_dimension: 9.8249, tortuosity: 1.0239, trap_depth: 0.0, score: 0.2142}
   - name: forest3d-easy-043
     dim: 3
     family: forest3d
@@ -908,7 +908,7 @@ layouts:
       - {center: [44.912, 5.516, 30.344], radius: 1.586}
       - {center: [36.411, 15.313, 12.928], radius: 1.593}
     oracle: {waypoints: [[13.528, 7.908, 29.098], [28.25, 18.75, 32.75], [43.067, 18.781, 32.722]], planned_length: 33.4617, driven_length: 31.9757, optimal_time: 10.6586, step_limit: 64, oracle_steps: 35, min_clearance: 2.4922, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.612, average_visibility: 6.919, dispersion: 0.563, characteristic_dimension: 9.6609, tortuosity: 1.0561, score: 0.2655}
+    metrics: {closest_obstacle: 2.612, average_visibility: 6.919, dispersion: 0.563, characteristic_dimension: 9.6609, tortuosity: 1.0561, trap_depth: 0.0, score: 0.2212}
   - name: forest3d-easy-044
     dim: 3
     family: forest3d
@@ -929,7 +929,7 @@ layouts:
       - {center: [35.613, 25.211, 7.865], radius: 2.563}
       - {center: [30.504, 19.101, 19.666], radius: 2.561}
     oracle: {waypoints: [[7.751, 12.67, 12.853], [33.506, 35.582, 11.164]], planned_length: 34.5128, driven_length: 33.4927, optimal_time: 11.1642, step_limit: 67, oracle_steps: 34, min_clearance: 4.4344, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.5114, average_visibility: 6.98, dispersion: 0.3524, characteristic_dimension: 11.6854, tortuosity: 1.0, score: 0.142}
+    metrics: {closest_obstacle: 4.5114, average_visibility: 6.98, dispersion: 0.3524, characteristic_dimension: 11.6854, tortuosity: 1.0, trap_depth: 0.0, score: 0.1183}
   - name: forest3d-easy-045
     dim: 3
     family: forest3d
@@ -951,7 +951,7 @@ layouts:
       - {center: [35.716, 16.85, 38.722], radius: 2.904}
       - {center: [6.992, 24.32, 27.382], radius: 1.903}
     oracle: {waypoints: [[38.518, 28.653, 29.717], [32.75, 29.75, 35.25], [10.75, 29.75, 35.25], [6.442, 28.007, 36.867]], planned_length: 34.9882, driven_length: 34.255, optimal_time: 11.4183, step_limit: 69, oracle_steps: 45, min_clearance: 2.2907, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5392, average_visibility: 6.9116, dispersion: 0.591, characteristic_dimension: 9.7727, tortuosity: 1.0645, score: 0.2685}
+    metrics: {closest_obstacle: 2.5392, average_visibility: 6.9116, dispersion: 0.591, characteristic_dimension: 9.7727, tortuosity: 1.0645, trap_depth: 0.0, score: 0.2237}
   - name: forest3d-easy-046
     dim: 3
     family: forest3d
@@ -969,7 +969,7 @@ layouts:
       - {center: [23.873, 11.93, 17.591], radius: 1.838}
       - {center: [31.144, 34.405, 21.496], radius: 1.981}
     oracle: {waypoints: [[5.863, 31.214, 5.026], [39.846, 21.917, 11.886]], planned_length: 35.8934, driven_length: 34.9863, optimal_time: 11.6621, step_limit: 70, oracle_steps: 36, min_clearance: 3.292, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.4735, average_visibility: 6.9162, dispersion: 0.9701, characteristic_dimension: 10.5864, tortuosity: 1.0, score: 0.217}
+    metrics: {closest_obstacle: 3.4735, average_visibility: 6.9162, dispersion: 0.9701, characteristic_dimension: 10.5864, tortuosity: 1.0, trap_depth: 0.0, score: 0.1808}
   - name: forest3d-easy-047
     dim: 3
     family: forest3d
@@ -990,7 +990,7 @@ layouts:
       - {center: [30.792, 28.892, 16.857], radius: 2.282}
       - {center: [18.222, 27.859, 11.352], radius: 2.878}
     oracle: {waypoints: [[42.9, 5.15, 24.69], [34.25, 21.25, 20.25], [34.25, 30.25, 20.25], [30.428, 37.393, 20.08]], planned_length: 35.9112, driven_length: 35.292, optimal_time: 11.764, step_limit: 71, oracle_steps: 38, min_clearance: 2.5874, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.511, average_visibility: 6.8955, dispersion: 0.8184, characteristic_dimension: 9.5629, tortuosity: 1.0296, score: 0.2731}
+    metrics: {closest_obstacle: 2.511, average_visibility: 6.8955, dispersion: 0.8184, characteristic_dimension: 9.5629, tortuosity: 1.0296, trap_depth: 0.0, score: 0.2276}
   - name: forest3d-easy-048
     dim: 3
     family: forest3d
@@ -1011,7 +1011,7 @@ layouts:
       - {center: [22.745, 21.947, 15.495], radius: 2.184}
       - {center: [40.879, 36.837, 21.216], radius: 1.552}
     oracle: {waypoints: [[35.918, 9.436, 25.917], [35.25, 30.25, 22.75], [35.211, 41.93, 22.852]], planned_length: 32.7447, driven_length: 31.2638, optimal_time: 10.4213, step_limit: 63, oracle_steps: 32, min_clearance: 2.4394, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.9512, dispersion: 0.404, characteristic_dimension: 9.5592, tortuosity: 1.003, score: 0.2564}
+    metrics: {closest_obstacle: 2.5024, average_visibility: 6.9512, dispersion: 0.404, characteristic_dimension: 9.5592, tortuosity: 1.003, trap_depth: 0.0, score: 0.2137}
   - name: forest3d-easy-049
     dim: 3
     family: forest3d
@@ -1033,4 +1033,4 @@ layouts:
       - {center: [18.468, 32.93, 1.07], radius: 1.512}
       - {center: [29.388, 41.824, 21.425], radius: 2.701}
     oracle: {waypoints: [[23.433, 43.823, 9.895], [38.28, 13.062, 19.142]], planned_length: 35.3861, driven_length: 33.9305, optimal_time: 11.3102, step_limit: 68, oracle_steps: 35, min_clearance: 2.8835, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6975, average_visibility: 6.9605, dispersion: 0.289, characteristic_dimension: 9.7147, tortuosity: 1.0, score: 0.2427}
+    metrics: {closest_obstacle: 2.6975, average_visibility: 6.9605, dispersion: 0.289, characteristic_dimension: 9.7147, tortuosity: 1.0, trap_depth: 0.0, score: 0.2023}

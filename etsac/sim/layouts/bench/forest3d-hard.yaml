@@ -41,7 +41,7 @@ layouts:
       - {center: [20.01, 19.702, 33.676], radius: 1.956}
       - {center: [33.575, 35.439, 46.837], radius: 2.113}
     oracle: {waypoints: [[15.245, 29.429, 32.793], [20.75, 24.25, 37.75], [27.25, 23.75, 38.25], [38.75, 20.25, 41.75], [40.75, 20.25, 41.75], [43.878, 20.703, 42.283]], planned_length: 33.3023, driven_length: 31.9876, optimal_time: 10.6625, step_limit: 64, oracle_steps: 40, min_clearance: 1.976, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5069, average_visibility: 6.7092, dispersion: 2.3704, characteristic_dimension: 7.3478, tortuosity: 1.0605, score: 0.3633}
+    metrics: {closest_obstacle: 2.5069, average_visibility: 6.7092, dispersion: 2.3704, characteristic_dimension: 7.3478, tortuosity: 1.0605, trap_depth: 0.0, score: 0.3028}
   - name: forest3d-hard-001
     dim: 3
     family: forest3d
@@ -86,7 +86,7 @@ layouts:
       - {center: [26.931, 37.447, 0.77], radius: 1.884}
       - {center: [1.247, 35.903, 28.448], radius: 1.644}
     oracle: {waypoints: [[5.089, 19.527, 23.549], [17.25, 31.25, 21.25], [23.25, 37.25, 21.25], [24.75, 38.75, 20.25], [29.25, 43.25, 15.75], [30.641, 43.054, 14.538]], planned_length: 37.5272, driven_length: 36.2816, optimal_time: 12.0939, step_limit: 73, oracle_steps: 41, min_clearance: 2.5493, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5122, average_visibility: 6.7607, dispersion: 2.1228, characteristic_dimension: 6.3793, tortuosity: 1.0458, score: 0.3704}
+    metrics: {closest_obstacle: 2.5122, average_visibility: 6.7607, dispersion: 2.1228, characteristic_dimension: 6.3793, tortuosity: 1.0458, trap_depth: 0.0, score: 0.3087}
   - name: forest3d-hard-002
     dim: 3
     family: forest3d
@@ -130,7 +130,7 @@ layouts:
       - {center: [5.856, 13.543, 35.769], radius: 1.565}
       - {center: [8.525, 7.166, 21.171], radius: 1.571}
     oracle: {waypoints: [[5.844, 24.077, 33.883], [18.25, 19.25, 33.75], [20.75, 16.75, 34.75], [22.25, 15.25, 34.25], [30.25, 10.25, 31.25], [31.25, 9.75, 31.25], [32.75, 9.75, 31.25], [35.57, 9.013, 32.108]], planned_length: 34.7222, driven_length: 33.2765, optimal_time: 11.0922, step_limit: 67, oracle_steps: 39, min_clearance: 2.0606, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.7191, dispersion: 2.0571, characteristic_dimension: 6.6332, tortuosity: 1.0405, score: 0.3646}
+    metrics: {closest_obstacle: 2.5044, average_visibility: 6.7191, dispersion: 2.0571, characteristic_dimension: 6.6332, tortuosity: 1.0405, trap_depth: 0.0, score: 0.3039}
   - name: forest3d-hard-003
     dim: 3
     family: forest3d
@@ -173,7 +173,7 @@ layouts:
       - {center: [35.417, 34.756, 41.359], radius: 2.133}
       - {center: [30.211, 34.798, 34.636], radius: 2.102}
     oracle: {waypoints: [[10.951, 43.872, 27.788], [17.25, 37.25, 31.25], [24.75, 31.75, 31.25], [31.25, 31.25, 31.25], [34.75, 27.75, 34.75], [35.387, 26.739, 36.221]], planned_length: 33.5502, driven_length: 32.753, optimal_time: 10.9177, step_limit: 66, oracle_steps: 41, min_clearance: 2.2333, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.7638, dispersion: 1.5882, characteristic_dimension: 6.732, tortuosity: 1.0818, score: 0.3573}
+    metrics: {closest_obstacle: 2.5029, average_visibility: 6.7638, dispersion: 1.5882, characteristic_dimension: 6.732, tortuosity: 1.0818, trap_depth: 0.0, score: 0.2977}
   - name: forest3d-hard-004
     dim: 3
     family: forest3d
@@ -216,7 +216,7 @@ layouts:
       - {center: [26.797, 16.921, 30.915], radius: 1.886}
       - {center: [22.694, 24.586, 20.921], radius: 1.562}
     oracle: {waypoints: [[25.737, 10.025, 32.483], [29.25, 13.75, 28.75], [31.25, 16.25, 28.75], [31.25, 18.75, 28.75], [33.25, 20.75, 28.75], [40.75, 28.25, 23.75], [42.764, 37.406, 23.616]], planned_length: 35.9684, driven_length: 34.8354, optimal_time: 11.6118, step_limit: 70, oracle_steps: 51, min_clearance: 1.7579, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5079, average_visibility: 6.7574, dispersion: 1.9816, characteristic_dimension: 5.8466, tortuosity: 1.0756, score: 0.3821}
+    metrics: {closest_obstacle: 2.5079, average_visibility: 6.7574, dispersion: 1.9816, characteristic_dimension: 5.8466, tortuosity: 1.0756, trap_depth: 0.0, score: 0.3184}
   - name: forest3d-hard-005
     dim: 3
     family: forest3d
@@ -259,7 +259,7 @@ layouts:
       - {center: [17.568, 17.224, 18.994], radius: 1.514}
       - {center: [24.986, 11.641, 10.95], radius: 1.875}
     oracle: {waypoints: [[33.059, 14.085, 24.126], [20.75, 26.75, 23.25], [10.953, 36.883, 18.223]], planned_length: 32.6471, driven_length: 30.9716, optimal_time: 10.3239, step_limit: 62, oracle_steps: 32, min_clearance: 2.6449, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5873, average_visibility: 6.7501, dispersion: 2.202, characteristic_dimension: 5.9654, tortuosity: 1.0108, score: 0.3709}
+    metrics: {closest_obstacle: 2.5873, average_visibility: 6.7501, dispersion: 2.202, characteristic_dimension: 5.9654, tortuosity: 1.0108, trap_depth: 0.0, score: 0.3091}
   - name: forest3d-hard-006
     dim: 3
     family: forest3d
@@ -300,7 +300,7 @@ layouts:
       - {center: [17.642, 45.861, 25.7], radius: 2.15}
       - {center: [32.222, 44.936, 25.616], radius: 1.981}
     oracle: {waypoints: [[40.531, 26.279, 20.956], [33.25, 27.25, 20.75], [31.75, 28.75, 20.75], [21.25, 37.75, 29.25], [12.182, 38.287, 29.551]], planned_length: 34.7912, driven_length: 34.173, optimal_time: 11.391, step_limit: 69, oracle_steps: 41, min_clearance: 2.1887, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5242, average_visibility: 6.8369, dispersion: 1.6312, characteristic_dimension: 6.112, tortuosity: 1.0884, score: 0.3679}
+    metrics: {closest_obstacle: 2.5242, average_visibility: 6.8369, dispersion: 1.6312, characteristic_dimension: 6.112, tortuosity: 1.0884, trap_depth: 0.0, score: 0.3066}
   - name: forest3d-hard-007
     dim: 3
     family: forest3d
@@ -337,7 +337,7 @@ layouts:
       - {center: [28.792, 19.183, 26.286], radius: 2.21}
       - {center: [34.215, 32.353, 45.627], radius: 1.603}
     oracle: {waypoints: [[24.275, 35.155, 36.095], [25.25, 29.25, 35.75], [25.25, 27.75, 35.75], [27.25, 18.75, 40.75], [27.327, 5.492, 43.534]], planned_length: 31.5303, driven_length: 30.8793, optimal_time: 10.2931, step_limit: 62, oracle_steps: 35, min_clearance: 1.9158, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5048, average_visibility: 6.7288, dispersion: 2.0781, characteristic_dimension: 6.1555, tortuosity: 1.0259, score: 0.3708}
+    metrics: {closest_obstacle: 2.5048, average_visibility: 6.7288, dispersion: 2.0781, characteristic_dimension: 6.1555, tortuosity: 1.0259, trap_depth: 0.0, score: 0.309}
   - name: forest3d-hard-008
     dim: 3
     family: forest3d
@@ -378,7 +378,7 @@ layouts:
       - {center: [33.953, 4.737, 5.756], radius: 1.774}
       - {center: [32.771, 18.422, 6.683], radius: 2.805}
     oracle: {waypoints: [[10.453, 9.527, 17.556], [22.25, 8.75, 18.75], [33.75, 8.75, 18.75], [36.25, 10.25, 18.75], [44.484, 16.154, 18.618]], planned_length: 36.431, driven_length: 35.4247, optimal_time: 11.8082, step_limit: 71, oracle_steps: 37, min_clearance: 2.4264, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5058, average_visibility: 6.8013, dispersion: 1.5964, characteristic_dimension: 5.4049, tortuosity: 1.0503, score: 0.3749}
+    metrics: {closest_obstacle: 2.5058, average_visibility: 6.8013, dispersion: 1.5964, characteristic_dimension: 5.4049, tortuosity: 1.0503, trap_depth: 0.0, score: 0.3124}
   - name: forest3d-hard-009
     dim: 3
     family: forest3d
@@ -418,7 +418,7 @@ layouts:
       - {center: [16.441, 18.933, 14.241], radius: 1.626}
       - {center: [40.247, 21.93, 0.676], radius: 1.779}
     oracle: {waypoints: [[13.168, 12.485, 10.24], [17.25, 17.75, 10.25], [28.75, 28.75, 10.25], [35.75, 29.25, 10.25], [37.75, 31.25, 10.75], [40.791, 34.022, 10.02]], planned_length: 36.6451, driven_length: 35.1714, optimal_time: 11.7238, step_limit: 71, oracle_steps: 40, min_clearance: 2.4352, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5094, average_visibility: 6.6931, dispersion: 2.1847, characteristic_dimension: 9.0343, tortuosity: 1.0462, score: 0.3258}
+    metrics: {closest_obstacle: 2.5094, average_visibility: 6.6931, dispersion: 2.1847, characteristic_dimension: 9.0343, tortuosity: 1.0462, trap_depth: 0.0, score: 0.2715}
   - name: forest3d-hard-010
     dim: 3
     family: forest3d
@@ -460,7 +460,7 @@ layouts:
       - {center: [21.633, 22.59, 21.712], radius: 1.912}
       - {center: [8.04, 30.812, 26.344], radius: 2.708}
     oracle: {waypoints: [[28.574, 36.044, 30.885], [23.75, 30.75, 30.25], [22.25, 29.25, 30.25], [17.75, 24.75, 34.75], [5.809, 14.166, 32.879]], planned_length: 33.1716, driven_length: 31.8259, optimal_time: 10.6086, step_limit: 64, oracle_steps: 41, min_clearance: 2.0678, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5072, average_visibility: 6.785, dispersion: 1.6119, characteristic_dimension: 9.0266, tortuosity: 1.0485, score: 0.3095}
+    metrics: {closest_obstacle: 2.5072, average_visibility: 6.785, dispersion: 1.6119, characteristic_dimension: 9.0266, tortuosity: 1.0485, trap_depth: 0.0, score: 0.2579}
   - name: forest3d-hard-011
     dim: 3
     family: forest3d
@@ -502,7 +502,7 @@ layouts:
       - {center: [19.907, 31.258, 29.972], radius: 2.122}
       - {center: [34.381, 40.313, 38.18], radius: 1.691}
     oracle: {waypoints: [[8.68, 39.176, 41.539], [16.75, 35.75, 40.25], [27.75, 28.75, 33.25], [36.691, 28.507, 33.181]], planned_length: 32.6046, driven_length: 31.7408, optimal_time: 10.5803, step_limit: 64, oracle_steps: 35, min_clearance: 2.5649, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5456, average_visibility: 6.8041, dispersion: 2.0202, characteristic_dimension: 9.5841, tortuosity: 1.0478, score: 0.3075}
+    metrics: {closest_obstacle: 2.5456, average_visibility: 6.8041, dispersion: 2.0202, characteristic_dimension: 9.5841, tortuosity: 1.0478, trap_depth: 0.0, score: 0.2562}
   - name: forest3d-hard-012
     dim: 3
     family: forest3d
@@ -544,7 +544,7 @@ layouts:
       - {center: [28.738, 21.393, 10.628], radius: 1.97}
       - {center: [25.376, 14.593, 17.184], radius: 2.633}
     oracle: {waypoints: [[11.43, 20.986, 18.485], [22.25, 31.75, 14.75], [27.25, 39.75, 14.25], [28.25, 40.75, 14.25], [30.75, 42.75, 11.75], [31.841, 42.992, 11.321]], planned_length: 31.8331, driven_length: 30.5838, optimal_time: 10.1946, step_limit: 62, oracle_steps: 35, min_clearance: 2.2312, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.8103, dispersion: 1.6848, characteristic_dimension: 5.8465, tortuosity: 1.0316, score: 0.3654}
+    metrics: {closest_obstacle: 2.5043, average_visibility: 6.8103, dispersion: 1.6848, characteristic_dimension: 5.8465, tortuosity: 1.0316, trap_depth: 0.0, score: 0.3045}
   - name: forest3d-hard-013
     dim: 3
     family: forest3d
@@ -586,7 +586,7 @@ layouts:
       - {center: [10.711, 30.694, 28.509], radius: 1.747}
       - {center: [19.294, 17.615, 34.759], radius: 1.879}
     oracle: {waypoints: [[38.733, 17.234, 34.482], [35.75, 21.25, 33.75], [34.25, 22.75, 33.75], [29.75, 27.25, 37.25], [29.25, 27.25, 37.25], [28.75, 27.75, 37.25], [27.75, 28.75, 37.25], [16.75, 34.75, 40.25], [12.15, 36.743, 40.213]], planned_length: 34.9589, driven_length: 33.5132, optimal_time: 11.1711, step_limit: 68, oracle_steps: 41, min_clearance: 2.1447, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5015, average_visibility: 6.7837, dispersion: 1.9669, characteristic_dimension: 7.5454, tortuosity: 1.0445, score: 0.3448}
+    metrics: {closest_obstacle: 2.5015, average_visibility: 6.7837, dispersion: 1.9669, characteristic_dimension: 7.5454, tortuosity: 1.0445, trap_depth: 0.0, score: 0.2873}
   - name: forest3d-hard-014
     dim: 3
     family: forest3d
@@ -628,7 +628,7 @@ layouts:
       - {center: [24.334, 32.25, 35.803], radius: 2.124}
       - {center: [21.495, 36.081, 41.769], radius: 1.54}
     oracle: {waypoints: [[40.659, 44.127, 35.878], [25.75, 32.75, 29.75], [24.75, 32.25, 29.25], [22.75, 32.25, 27.25], [21.25, 30.75, 25.75], [16.175, 25.621, 25.523]], planned_length: 33.6001, driven_length: 32.859, optimal_time: 10.953, step_limit: 66, oracle_steps: 41, min_clearance: 2.1852, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5031, average_visibility: 6.7494, dispersion: 2.0637, characteristic_dimension: 6.9851, tortuosity: 1.0373, score: 0.357}
+    metrics: {closest_obstacle: 2.5031, average_visibility: 6.7494, dispersion: 2.0637, characteristic_dimension: 6.9851, tortuosity: 1.0373, trap_depth: 0.0, score: 0.2975}
   - name: forest3d-hard-015
     dim: 3
     family: forest3d
@@ -671,7 +671,7 @@ layouts:
       - {center: [14.393, 35.825, 30.087], radius: 1.612}
       - {center: [17.646, 36.235, 36.29], radius: 1.621}
     oracle: {waypoints: [[31.829, 10.235, 17.75], [27.25, 14.75, 19.25], [19.25, 20.75, 24.75], [14.25, 25.75, 29.25], [13.25, 29.75, 29.25], [10.25, 32.75, 29.25], [7.971, 32.784, 29.322]], planned_length: 37.0436, driven_length: 35.9467, optimal_time: 11.9822, step_limit: 72, oracle_steps: 42, min_clearance: 2.5769, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5026, average_visibility: 6.7256, dispersion: 2.1644, characteristic_dimension: 6.4254, tortuosity: 1.0642, score: 0.3753}
+    metrics: {closest_obstacle: 2.5026, average_visibility: 6.7256, dispersion: 2.1644, characteristic_dimension: 6.4254, tortuosity: 1.0642, trap_depth: 0.0, score: 0.3127}
   - name: forest3d-hard-016
     dim: 3
     family: forest3d
@@ -710,7 +710,7 @@ layouts:
       - {center: [6.383, 34.322, 26.188], radius: 2.221}
       - {center: [14.875, 33.324, 0.947], radius: 2.26}
     oracle: {waypoints: [[33.837, 31.687, 22.554], [27.75, 33.25, 22.75], [25.25, 33.25, 22.75], [17.25, 28.25, 21.75], [12.75, 23.75, 17.25], [6.597, 23.27, 13.146]], planned_length: 33.4802, driven_length: 32.9274, optimal_time: 10.9758, step_limit: 66, oracle_steps: 39, min_clearance: 2.1342, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5214, average_visibility: 6.7021, dispersion: 2.2815, characteristic_dimension: 7.5742, tortuosity: 1.1152, score: 0.3659}
+    metrics: {closest_obstacle: 2.5214, average_visibility: 6.7021, dispersion: 2.2815, characteristic_dimension: 7.5742, tortuosity: 1.1152, trap_depth: 0.0, score: 0.3049}
   - name: forest3d-hard-017
     dim: 3
     family: forest3d
@@ -752,7 +752,7 @@ layouts:
       - {center: [27.647, 12.894, 27.547], radius: 2.289}
       - {center: [17.912, 24.997, 31.456], radius: 1.625}
     oracle: {waypoints: [[10.596, 25.044, 40.988], [37.996, 6.196, 29.153]], planned_length: 35.2998, driven_length: 34.366, optimal_time: 11.4553, step_limit: 69, oracle_steps: 36, min_clearance: 2.9096, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1144, average_visibility: 6.8747, dispersion: 1.4406, characteristic_dimension: 10.2951, tortuosity: 1.0, score: 0.2482}
+    metrics: {closest_obstacle: 3.1144, average_visibility: 6.8747, dispersion: 1.4406, characteristic_dimension: 10.2951, tortuosity: 1.0, trap_depth: 0.0, score: 0.2069}
   - name: forest3d-hard-018
     dim: 3
     family: forest3d
@@ -795,7 +795,7 @@ layouts:
       - {center: [45.751, 17.357, 46.137], radius: 1.577}
       - {center: [37.095, 13.15, 27.89], radius: 1.907}
     oracle: {waypoints: [[38.792, 32.182, 41.017], [27.25, 20.75, 39.75], [22.75, 17.75, 38.25], [20.75, 15.75, 38.25], [16.75, 10.25, 32.75], [16.985, 6.838, 29.465]], planned_length: 38.2241, driven_length: 37.148, optimal_time: 12.3827, step_limit: 75, oracle_steps: 41, min_clearance: 2.3001, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5294, average_visibility: 6.7865, dispersion: 1.5108, characteristic_dimension: 9.2359, tortuosity: 1.0806, score: 0.308}
+    metrics: {closest_obstacle: 2.5294, average_visibility: 6.7865, dispersion: 1.5108, characteristic_dimension: 9.2359, tortuosity: 1.0806, trap_depth: 0.0, score: 0.2566}
   - name: forest3d-hard-019
     dim: 3
     family: forest3d
@@ -837,7 +837,7 @@ layouts:
       - {center: [11.235, 26.906, 9.095], radius: 2.2}
       - {center: [15.026, 13.511, 2.406], radius: 2.143}
     oracle: {waypoints: [[18.601, 10.006, 15.181], [23.25, 17.75, 11.75], [25.75, 29.75, 11.25], [26.25, 32.75, 8.25], [26.25, 36.25, 7.75], [26.481, 41.332, 8.898]], planned_length: 34.9526, driven_length: 34.1638, optimal_time: 11.3879, step_limit: 69, oracle_steps: 47, min_clearance: 1.7104, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5095, average_visibility: 6.7776, dispersion: 1.7872, characteristic_dimension: 8.6109, tortuosity: 1.0622, score: 0.324}
+    metrics: {closest_obstacle: 2.5095, average_visibility: 6.7776, dispersion: 1.7872, characteristic_dimension: 8.6109, tortuosity: 1.0622, trap_depth: 0.0, score: 0.27}
   - name: forest3d-hard-020
     dim: 3
     family: forest3d
@@ -880,7 +880,7 @@ layouts:
       - {center: [34.975, 13.7, 18.877], radius: 1.923}
       - {center: [23.729, 21.166, 19.878], radius: 1.965}
     oracle: {waypoints: [[9.322, 16.676, 27.571], [17.75, 15.25, 26.75], [21.75, 11.25, 26.75], [24.25, 11.25, 26.75], [28.75, 8.25, 24.25], [29.75, 7.25, 23.25], [34.25, 7.25, 19.25], [38.348, 7.293, 17.613]], planned_length: 34.8681, driven_length: 34.2108, optimal_time: 11.4036, step_limit: 69, oracle_steps: 43, min_clearance: 1.698, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5147, average_visibility: 6.6949, dispersion: 2.5154, characteristic_dimension: 7.7757, tortuosity: 1.0866, score: 0.3638}
+    metrics: {closest_obstacle: 2.5147, average_visibility: 6.6949, dispersion: 2.5154, characteristic_dimension: 7.7757, tortuosity: 1.0866, trap_depth: 0.0, score: 0.3032}
   - name: forest3d-hard-021
     dim: 3
     family: forest3d
@@ -924,7 +924,7 @@ layouts:
       - {center: [8.583, 28.04, 11.075], radius: 2.059}
       - {center: [24.354, 31.566, 22.186], radius: 1.597}
     oracle: {waypoints: [[20.958, 39.264, 19.341], [21.25, 26.75, 18.25], [21.25, 23.25, 18.25], [25.333, 10.436, 27.539]], planned_length: 32.4097, driven_length: 31.4636, optimal_time: 10.4879, step_limit: 63, oracle_steps: 35, min_clearance: 2.3848, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5068, average_visibility: 6.9078, dispersion: 1.0636, characteristic_dimension: 8.7525, tortuosity: 1.07, score: 0.3011}
+    metrics: {closest_obstacle: 2.5068, average_visibility: 6.9078, dispersion: 1.0636, characteristic_dimension: 8.7525, tortuosity: 1.07, trap_depth: 0.0, score: 0.2509}
   - name: forest3d-hard-022
     dim: 3
     family: forest3d
@@ -966,7 +966,7 @@ layouts:
       - {center: [30.902, 4.081, 16.268], radius: 1.529}
       - {center: [29.528, 15.543, 20.751], radius: 1.652}
     oracle: {waypoints: [[27.489, 40.241, 14.9], [38.25, 23.25, 13.75], [38.25, 14.75, 13.75], [40.25, 12.25, 13.75], [43.75, 9.75, 10.25], [44.056, 9.856, 9.768]], planned_length: 37.9724, driven_length: 37.6371, optimal_time: 12.5457, step_limit: 76, oracle_steps: 44, min_clearance: 2.5892, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.8079, dispersion: 2.0436, characteristic_dimension: 9.2436, tortuosity: 1.0853, score: 0.3223}
+    metrics: {closest_obstacle: 2.5029, average_visibility: 6.8079, dispersion: 2.0436, characteristic_dimension: 9.2436, tortuosity: 1.0853, trap_depth: 0.0, score: 0.2686}
   - name: forest3d-hard-023
     dim: 3
     family: forest3d
@@ -1008,7 +1008,7 @@ layouts:
       - {center: [38.618, 23.64, 28.958], radius: 2.198}
       - {center: [32.943, 23.966, 23.132], radius: 1.626}
     oracle: {waypoints: [[44.629, 27.45, 13.744], [32.25, 29.75, 16.25], [13.293, 40.775, 17.755]], planned_length: 34.8193, driven_length: 33.589, optimal_time: 11.1963, step_limit: 68, oracle_steps: 35, min_clearance: 2.3119, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5233, average_visibility: 6.7571, dispersion: 1.9102, characteristic_dimension: 6.8556, tortuosity: 1.0155, score: 0.3504}
+    metrics: {closest_obstacle: 2.5233, average_visibility: 6.7571, dispersion: 1.9102, characteristic_dimension: 6.8556, tortuosity: 1.0155, trap_depth: 0.0, score: 0.292}
   - name: forest3d-hard-024
     dim: 3
     family: forest3d
@@ -1048,7 +1048,7 @@ layouts:
       - {center: [30.205, 11.464, 23.725], radius: 1.952}
       - {center: [41.801, 12.052, 30.626], radius: 2.341}
     oracle: {waypoints: [[10.983, 7.06, 34.398], [25.25, 21.75, 34.25], [28.25, 21.75, 34.25], [38.028, 24.613, 34.276]], planned_length: 33.667, driven_length: 32.1392, optimal_time: 10.7131, step_limit: 65, oracle_steps: 35, min_clearance: 2.4377, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5296, average_visibility: 6.8563, dispersion: 1.1275, characteristic_dimension: 9.6149, tortuosity: 1.0442, score: 0.283}
+    metrics: {closest_obstacle: 2.5296, average_visibility: 6.8563, dispersion: 1.1275, characteristic_dimension: 9.6149, tortuosity: 1.0442, trap_depth: 0.0, score: 0.2359}
   - name: forest3d-hard-025
     dim: 3
     family: forest3d
@@ -1088,7 +1088,7 @@ layouts:
       - {center: [18.889, 11.322, 28.511], radius: 1.845}
       - {center: [30.645, 31.258, 32.809], radius: 2.296}
     oracle: {waypoints: [[6.104, 13.569, 36.033], [20.25, 36.75, 30.25], [20.059, 41.443, 30.245]], planned_length: 32.4622, driven_length: 30.9519, optimal_time: 10.3173, step_limit: 62, oracle_steps: 33, min_clearance: 2.6002, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.555, average_visibility: 6.8165, dispersion: 2.1985, characteristic_dimension: 7.5378, tortuosity: 1.0239, score: 0.344}
+    metrics: {closest_obstacle: 2.555, average_visibility: 6.8165, dispersion: 2.1985, characteristic_dimension: 7.5378, tortuosity: 1.0239, trap_depth: 0.0, score: 0.2867}
   - name: forest3d-hard-026
     dim: 3
     family: forest3d
@@ -1130,7 +1130,7 @@ layouts:
       - {center: [22.522, 17.981, 19.615], radius: 2.226}
       - {center: [38.22, 25.238, 16.894], radius: 1.553}
     oracle: {waypoints: [[36.363, 39.157, 11.543], [31.75, 34.25, 8.25], [29.75, 32.25, 8.25], [12.25, 19.75, 12.25], [9.635, 19.614, 12.389]], planned_length: 34.8221, driven_length: 33.4986, optimal_time: 11.1662, step_limit: 67, oracle_steps: 40, min_clearance: 2.277, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5313, average_visibility: 6.8375, dispersion: 1.5272, characteristic_dimension: 9.5677, tortuosity: 1.0513, score: 0.2957}
+    metrics: {closest_obstacle: 2.5313, average_visibility: 6.8375, dispersion: 1.5272, characteristic_dimension: 9.5677, tortuosity: 1.0513, trap_depth: 0.0, score: 0.2464}
   - name: forest3d-hard-027
     dim: 3
     family: forest3d
@@ -1170,7 +1170,7 @@ layouts:
       - {center: [24.76, 12.56, 32.392], radius: 2.724}
       - {center: [17.62, 37.576, 44.049], radius: 2.219}
     oracle: {waypoints: [[7.965, 21.769, 34.599], [21.75, 27.75, 42.25], [30.75, 27.75, 42.75], [36.085, 27.831, 43.753]], planned_length: 31.3052, driven_length: 30.967, optimal_time: 10.3223, step_limit: 62, oracle_steps: 35, min_clearance: 2.2355, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5348, average_visibility: 6.7814, dispersion: 1.9423, characteristic_dimension: 7.3179, tortuosity: 1.037, score: 0.3458}
+    metrics: {closest_obstacle: 2.5348, average_visibility: 6.7814, dispersion: 1.9423, characteristic_dimension: 7.3179, tortuosity: 1.037, trap_depth: 0.0, score: 0.2882}
   - name: forest3d-hard-028
     dim: 3
     family: forest3d
@@ -1203,7 +1203,7 @@ layouts:
       - {center: [19.377, 31.798, 17.759], radius: 1.726}
       - {center: [18.198, 23.672, 32.119], radius: 1.618}
     oracle: {waypoints: [[8.002, 42.706, 15.365], [7.75, 19.75, 21.75], [7.706, 10.822, 26.862]], planned_length: 34.1168, driven_length: 32.4425, optimal_time: 10.8142, step_limit: 65, oracle_steps: 34, min_clearance: 2.6476, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6432, average_visibility: 6.7852, dispersion: 1.628, characteristic_dimension: 6.4783, tortuosity: 1.0065, score: 0.3433}
+    metrics: {closest_obstacle: 2.6432, average_visibility: 6.7852, dispersion: 1.628, characteristic_dimension: 6.4783, tortuosity: 1.0065, trap_depth: 0.0, score: 0.2861}
   - name: forest3d-hard-029
     dim: 3
     family: forest3d
@@ -1248,7 +1248,7 @@ layouts:
       - {center: [29.245, 24.129, 27.198], radius: 1.833}
       - {center: [45.17, 13.225, 22.865], radius: 1.686}
     oracle: {waypoints: [[34.357, 6.929, 17.381], [31.25, 12.25, 15.75], [31.25, 17.25, 16.25], [31.75, 19.25, 15.75], [31.99, 41.297, 9.284]], planned_length: 36.497, driven_length: 35.6017, optimal_time: 11.8672, step_limit: 72, oracle_steps: 39, min_clearance: 1.9906, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5237, average_visibility: 6.8124, dispersion: 1.5556, characteristic_dimension: 7.4721, tortuosity: 1.0313, score: 0.3318}
+    metrics: {closest_obstacle: 2.5237, average_visibility: 6.8124, dispersion: 1.5556, characteristic_dimension: 7.4721, tortuosity: 1.0313, trap_depth: 0.0, score: 0.2765}
   - name: forest3d-hard-030
     dim: 3
     family: forest3d
@@ -1293,7 +1293,7 @@ layouts:
       - {center: [14.459, 32.881, 36.592], radius: 2.627}
       - {center: [31.786, 35.526, 18.666], radius: 2.463}
     oracle: {waypoints: [[10.593, 44.039, 17.322], [12.25, 31.25, 17.25], [17.25, 13.75, 17.25], [20.75, 10.25, 17.75], [21.613, 10.224, 17.884]], planned_length: 36.945, driven_length: 35.3804, optimal_time: 11.7935, step_limit: 71, oracle_steps: 37, min_clearance: 2.7142, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5298, average_visibility: 6.7859, dispersion: 1.8837, characteristic_dimension: 9.6984, tortuosity: 1.0387, score: 0.3014}
+    metrics: {closest_obstacle: 2.5298, average_visibility: 6.7859, dispersion: 1.8837, characteristic_dimension: 9.6984, tortuosity: 1.0387, trap_depth: 0.0376, score: 0.2521}
   - name: forest3d-hard-031
     dim: 3
     family: forest3d
@@ -1330,7 +1330,7 @@ layouts:
       - {center: [36.058, 18.765, 35.446], radius: 2.342}
       - {center: [20.964, 11.948, 38.121], radius: 1.603}
     oracle: {waypoints: [[26.355, 6.302, 43.142], [25.75, 13.75, 43.75], [27.75, 19.25, 43.75], [28.25, 21.25, 42.25], [24.147, 41.136, 38.224]], planned_length: 36.5992, driven_length: 35.3059, optimal_time: 11.7686, step_limit: 71, oracle_steps: 41, min_clearance: 2.3399, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5053, average_visibility: 6.7697, dispersion: 2.5, characteristic_dimension: 8.7023, tortuosity: 1.0383, score: 0.3362}
+    metrics: {closest_obstacle: 2.5053, average_visibility: 6.7697, dispersion: 2.5, characteristic_dimension: 8.7023, tortuosity: 1.0383, trap_depth: 0.0, score: 0.2802}
   - name: forest3d-hard-032
     dim: 3
     family: forest3d
@@ -1370,7 +1370,7 @@ layouts:
       - {center: [15.202, 19.573, 33.887], radius: 1.661}
       - {center: [29.219, 14.785, 30.445], radius: 1.939}
     oracle: {waypoints: [[29.327, 8.231, 29.448], [29.25, 13.75, 25.75], [29.25, 16.75, 26.25], [29.25, 20.25, 28.75], [29.75, 22.25, 29.25], [29.75, 24.25, 29.25], [29.25, 33.25, 29.25], [26.818, 42.494, 29.0]], planned_length: 36.6834, driven_length: 35.8427, optimal_time: 11.9476, step_limit: 72, oracle_steps: 51, min_clearance: 1.93, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5022, average_visibility: 6.7953, dispersion: 1.8153, characteristic_dimension: 6.5526, tortuosity: 1.0677, score: 0.3629}
+    metrics: {closest_obstacle: 2.5022, average_visibility: 6.7953, dispersion: 1.8153, characteristic_dimension: 6.5526, tortuosity: 1.0677, trap_depth: 0.0, score: 0.3024}
   - name: forest3d-hard-033
     dim: 3
     family: forest3d
@@ -1411,7 +1411,7 @@ layouts:
       - {center: [32.248, 24.278, 15.611], radius: 2.858}
       - {center: [28.492, 35.338, 40.882], radius: 2.624}
     oracle: {waypoints: [[38.321, 38.004, 26.831], [6.75, 35.75, 33.75], [6.224, 35.632, 33.693]], planned_length: 32.9409, driven_length: 31.2072, optimal_time: 10.4024, step_limit: 63, oracle_steps: 32, min_clearance: 2.5991, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5054, average_visibility: 6.8411, dispersion: 1.4687, characteristic_dimension: 9.2824, tortuosity: 1.001, score: 0.2907}
+    metrics: {closest_obstacle: 2.5054, average_visibility: 6.8411, dispersion: 1.4687, characteristic_dimension: 9.2824, tortuosity: 1.001, trap_depth: 0.0, score: 0.2422}
   - name: forest3d-hard-034
     dim: 3
     family: forest3d
@@ -1459,7 +1459,7 @@ layouts:
       - {center: [25.819, 10.18, 29.932], radius: 2.084}
       - {center: [28.298, 43.811, 28.122], radius: 2.004}
     oracle: {waypoints: [[7.778, 17.066, 27.758], [36.374, 37.552, 24.949]], planned_length: 35.2888, driven_length: 34.3772, optimal_time: 11.4591, step_limit: 69, oracle_steps: 35, min_clearance: 2.9836, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.8875, average_visibility: 6.9176, dispersion: 0.8904, characteristic_dimension: 8.1055, tortuosity: 1.0, score: 0.2813}
+    metrics: {closest_obstacle: 2.8875, average_visibility: 6.9176, dispersion: 0.8904, characteristic_dimension: 8.1055, tortuosity: 1.0, trap_depth: 0.0, score: 0.2344}
   - name: forest3d-hard-035
     dim: 3
     family: forest3d
@@ -1501,7 +1501,7 @@ layouts:
       - {center: [37.264, 33.881, 33.236], radius: 1.653}
       - {center: [26.204, 19.239, 2.783], radius: 2.804}
     oracle: {waypoints: [[40.324, 44.27, 21.864], [35.25, 17.25, 18.25], [34.631, 10.222, 18.15]], planned_length: 34.7847, driven_length: 33.1504, optimal_time: 11.0501, step_limit: 67, oracle_steps: 34, min_clearance: 2.5998, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5097, average_visibility: 6.8081, dispersion: 1.5508, characteristic_dimension: 9.5484, tortuosity: 1.0019, score: 0.2888}
+    metrics: {closest_obstacle: 2.5097, average_visibility: 6.8081, dispersion: 1.5508, characteristic_dimension: 9.5484, tortuosity: 1.0019, trap_depth: 0.0, score: 0.2407}
   - name: forest3d-hard-036
     dim: 3
     family: forest3d
@@ -1544,7 +1544,7 @@ layouts:
       - {center: [11.499, 15.432, 6.242], radius: 2.83}
       - {center: [4.084, 26.553, 6.334], radius: 2.078}
     oracle: {waypoints: [[12.436, 6.192, 16.755], [14.25, 21.25, 20.75], [14.25, 27.25, 20.75], [14.305, 38.447, 26.38]], planned_length: 34.2171, driven_length: 33.3448, optimal_time: 11.1149, step_limit: 67, oracle_steps: 37, min_clearance: 1.972, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.8028, dispersion: 1.4976, characteristic_dimension: 8.1091, tortuosity: 1.015, score: 0.3167}
+    metrics: {closest_obstacle: 2.5019, average_visibility: 6.8028, dispersion: 1.4976, characteristic_dimension: 8.1091, tortuosity: 1.015, trap_depth: 0.018, score: 0.2643}
   - name: forest3d-hard-037
     dim: 3
     family: forest3d
@@ -1587,7 +1587,7 @@ layouts:
       - {center: [12.71, 7.454, 25.866], radius: 2.101}
       - {center: [37.132, 15.458, 17.074], radius: 2.569}
     oracle: {waypoints: [[42.439, 9.903, 25.247], [35.25, 9.75, 24.75], [21.25, 9.75, 26.25], [19.75, 9.75, 26.75], [17.75, 9.75, 26.75], [13.75, 12.25, 26.25], [10.25, 11.75, 26.25], [7.82, 10.964, 26.332]], planned_length: 35.7033, driven_length: 34.6776, optimal_time: 11.5592, step_limit: 70, oracle_steps: 39, min_clearance: 2.3945, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5141, average_visibility: 6.7465, dispersion: 1.8148, characteristic_dimension: 8.3503, tortuosity: 1.0303, score: 0.3243}
+    metrics: {closest_obstacle: 2.5141, average_visibility: 6.7465, dispersion: 1.8148, characteristic_dimension: 8.3503, tortuosity: 1.0303, trap_depth: 0.0, score: 0.2703}
   - name: forest3d-hard-038
     dim: 3
     family: forest3d
@@ -1632,7 +1632,7 @@ layouts:
       - {center: [24.673, 23.08, 46.945], radius: 2.05}
       - {center: [10.092, 28.339, 38.711], radius: 1.888}
     oracle: {waypoints: [[33.923, 14.844, 34.952], [23.75, 24.75, 34.25], [13.75, 38.25, 29.75], [13.974, 38.657, 29.593]], planned_length: 32.0995, driven_length: 30.6393, optimal_time: 10.2131, step_limit: 62, oracle_steps: 32, min_clearance: 2.5388, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5613, average_visibility: 6.8435, dispersion: 1.5231, characteristic_dimension: 8.0738, tortuosity: 1.0183, score: 0.3153}
+    metrics: {closest_obstacle: 2.5613, average_visibility: 6.8435, dispersion: 1.5231, characteristic_dimension: 8.0738, tortuosity: 1.0183, trap_depth: 0.0, score: 0.2627}
   - name: forest3d-hard-039
     dim: 3
     family: forest3d
@@ -1670,7 +1670,7 @@ layouts:
       - {center: [29.585, 25.845, 25.178], radius: 1.657}
       - {center: [30.879, 24.761, 43.015], radius: 2.333}
     oracle: {waypoints: [[42.674, 10.131, 33.785], [40.75, 18.25, 34.25], [40.75, 20.75, 36.25], [37.75, 23.75, 39.25], [36.25, 31.75, 39.75], [35.381, 39.694, 43.429]], planned_length: 33.7068, driven_length: 33.5538, optimal_time: 11.1846, step_limit: 68, oracle_steps: 43, min_clearance: 2.1456, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5124, average_visibility: 6.7979, dispersion: 1.902, characteristic_dimension: 7.4023, tortuosity: 1.0553, score: 0.347}
+    metrics: {closest_obstacle: 2.5124, average_visibility: 6.7979, dispersion: 1.902, characteristic_dimension: 7.4023, tortuosity: 1.0553, trap_depth: 0.0, score: 0.2891}
   - name: forest3d-hard-040
     dim: 3
     family: forest3d
@@ -1717,7 +1717,7 @@ layouts:
       - {center: [23.613, 19.48, 23.621], radius: 2.786}
       - {center: [10.199, 20.33, 23.526], radius: 2.112}
     oracle: {waypoints: [[12.859, 40.889, 18.93], [15.75, 22.75, 16.75], [26.25, 12.25, 13.25], [27.669, 9.273, 11.954]], planned_length: 37.2964, driven_length: 36.2378, optimal_time: 12.0793, step_limit: 73, oracle_steps: 39, min_clearance: 2.4456, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5156, average_visibility: 6.9111, dispersion: 1.2759, characteristic_dimension: 9.6007, tortuosity: 1.0476, score: 0.2866}
+    metrics: {closest_obstacle: 2.5156, average_visibility: 6.9111, dispersion: 1.2759, characteristic_dimension: 9.6007, tortuosity: 1.0476, trap_depth: 0.0, score: 0.2388}
   - name: forest3d-hard-041
     dim: 3
     family: forest3d
@@ -1763,7 +1763,7 @@ layouts:
       - {center: [19.699, 12.907, 19.323], radius: 2.191}
       - {center: [46.739, 19.379, 33.629], radius: 1.839}
     oracle: {waypoints: [[17.175, 11.269, 37.643], [33.75, 28.25, 29.75], [37.75, 32.25, 29.75], [40.948, 34.247, 28.327]], planned_length: 34.6944, driven_length: 33.0919, optimal_time: 11.0306, step_limit: 67, oracle_steps: 36, min_clearance: 2.2103, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5063, average_visibility: 6.8262, dispersion: 1.3286, characteristic_dimension: 7.5884, tortuosity: 1.01, score: 0.3201}
+    metrics: {closest_obstacle: 2.5063, average_visibility: 6.8262, dispersion: 1.3286, characteristic_dimension: 7.5884, tortuosity: 1.01, trap_depth: 0.0, score: 0.2668}
   - name: forest3d-hard-042
     dim: 3
     family: forest3d
@@ -1808,7 +1808,7 @@ layouts:
       - {center: [39.866, 32.095, 24.064], radius: 2.494}
       - {center: [8.692, 34.084, 15.295], radius: 2.582}
     oracle: {waypoints: [[10.949, 14.305, 18.44], [13.25, 18.25, 20.75], [25.75, 35.25, 29.25], [29.807, 40.324, 29.836]], planned_length: 34.3895, driven_length: 33.4528, optimal_time: 11.1509, step_limit: 67, oracle_steps: 37, min_clearance: 2.4976, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5069, average_visibility: 6.7918, dispersion: 1.9664, characteristic_dimension: 9.0635, tortuosity: 1.0086, score: 0.31}
+    metrics: {closest_obstacle: 2.5069, average_visibility: 6.7918, dispersion: 1.9664, characteristic_dimension: 9.0635, tortuosity: 1.0086, trap_depth: 0.0, score: 0.2583}
   - name: forest3d-hard-043
     dim: 3
     family: forest3d
@@ -1852,7 +1852,7 @@ layouts:
       - {center: [41.822, 29.781, 22.279], radius: 2.435}
       - {center: [30.537, 12.276, 30.355], radius: 2.388}
     oracle: {waypoints: [[18.006, 16.752, 26.254], [26.25, 24.25, 26.25], [29.75, 30.25, 29.25], [37.557, 43.723, 33.205]], planned_length: 34.776, driven_length: 33.8753, optimal_time: 11.2918, step_limit: 68, oracle_steps: 36, min_clearance: 2.4199, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5072, average_visibility: 6.7536, dispersion: 2.0615, characteristic_dimension: 9.5814, tortuosity: 1.0219, score: 0.3066}
+    metrics: {closest_obstacle: 2.5072, average_visibility: 6.7536, dispersion: 2.0615, characteristic_dimension: 9.5814, tortuosity: 1.0219, trap_depth: 0.0, score: 0.2555}
   - name: forest3d-hard-044
     dim: 3
     family: forest3d
@@ -1884,7 +1884,7 @@ layouts:
       - {center: [18.57, 23.757, 28.103], radius: 1.849}
       - {center: [8.258, 10.384, 49.435], radius: 2.457}
     oracle: {waypoints: [[6.015, 37.168, 37.382], [3.25, 31.25, 37.25], [3.25, 28.25, 37.25], [5.25, 20.75, 38.75], [5.25, 13.25, 39.25], [5.25, 11.75, 40.75], [7.605, 7.111, 42.457]], planned_length: 32.5525, driven_length: 31.3784, optimal_time: 10.4595, step_limit: 63, oracle_steps: 36, min_clearance: 2.2834, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.512, average_visibility: 6.4846, dispersion: 2.803, characteristic_dimension: 5.3128, tortuosity: 1.0665, score: 0.4184}
+    metrics: {closest_obstacle: 2.512, average_visibility: 6.4846, dispersion: 2.803, characteristic_dimension: 5.3128, tortuosity: 1.0665, trap_depth: 0.0, score: 0.3487}
   - name: forest3d-hard-045
     dim: 3
     family: forest3d
@@ -1923,7 +1923,7 @@ layouts:
       - {center: [21.764, 5.843, 3.419], radius: 1.825}
       - {center: [24.356, 25.791, 13.635], radius: 1.511}
     oracle: {waypoints: [[41.896, 19.698, 7.088], [31.75, 25.75, 7.25], [19.25, 25.75, 7.25], [18.25, 25.25, 7.25], [17.75, 25.25, 7.25], [17.25, 24.75, 7.75], [16.75, 24.25, 8.25], [14.25, 24.25, 10.75], [11.75, 24.75, 11.25], [8.363, 25.759, 10.635]], planned_length: 37.3859, driven_length: 36.5194, optimal_time: 12.1731, step_limit: 74, oracle_steps: 48, min_clearance: 2.1107, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4926, average_visibility: 6.6972, dispersion: 2.3885, characteristic_dimension: 6.1028, tortuosity: 1.0912, score: 0.3926}
+    metrics: {closest_obstacle: 2.4926, average_visibility: 6.6972, dispersion: 2.3885, characteristic_dimension: 6.1028, tortuosity: 1.0912, trap_depth: 0.0, score: 0.3271}
   - name: forest3d-hard-046
     dim: 3
     family: forest3d
@@ -1968,7 +1968,7 @@ layouts:
       - {center: [34.297, 21.953, 33.135], radius: 1.576}
       - {center: [37.883, 25.631, 49.871], radius: 2.532}
     oracle: {waypoints: [[25.881, 38.683, 32.61], [31.25, 26.75, 34.75], [38.75, 19.25, 40.25], [43.692, 10.941, 40.12]], planned_length: 34.8753, driven_length: 34.1845, optimal_time: 11.3948, step_limit: 69, oracle_steps: 38, min_clearance: 2.1052, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5057, average_visibility: 6.7169, dispersion: 2.1891, characteristic_dimension: 8.3469, tortuosity: 1.0314, score: 0.3351}
+    metrics: {closest_obstacle: 2.5057, average_visibility: 6.7169, dispersion: 2.1891, characteristic_dimension: 8.3469, tortuosity: 1.0314, trap_depth: 0.0, score: 0.2793}
   - name: forest3d-hard-047
     dim: 3
     family: forest3d
@@ -2008,7 +2008,7 @@ layouts:
       - {center: [38.223, 14.075, 22.068], radius: 2.385}
       - {center: [42.419, 39.716, 45.416], radius: 2.029}
     oracle: {waypoints: [[31.006, 41.858, 35.68], [35.75, 26.25, 35.75], [35.75, 21.75, 35.75], [37.75, 19.75, 37.75], [43.75, 13.75, 38.25], [43.688, 10.308, 38.016]], planned_length: 36.2278, driven_length: 34.4531, optimal_time: 11.4844, step_limit: 69, oracle_steps: 43, min_clearance: 1.9695, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5184, average_visibility: 6.6796, dispersion: 2.2831, characteristic_dimension: 9.5356, tortuosity: 1.0629, score: 0.3222}
+    metrics: {closest_obstacle: 2.5184, average_visibility: 6.6796, dispersion: 2.2831, characteristic_dimension: 9.5356, tortuosity: 1.0629, trap_depth: 0.0, score: 0.2685}
   - name: forest3d-hard-048
     dim: 3
     family: forest3d
@@ -2051,7 +2051,7 @@ layouts:
       - {center: [42.052, 31.358, 41.682], radius: 1.927}
       - {center: [13.102, 21.748, 18.502], radius: 1.858}
     oracle: {waypoints: [[38.891, 19.521, 28.428], [28.75, 31.75, 28.25], [28.25, 32.25, 28.25], [17.25, 38.25, 31.25], [10.211, 38.23, 31.106]], planned_length: 36.5194, driven_length: 35.7337, optimal_time: 11.9112, step_limit: 72, oracle_steps: 38, min_clearance: 2.3416, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5077, average_visibility: 6.78, dispersion: 1.8018, characteristic_dimension: 9.5469, tortuosity: 1.0632, score: 0.3075}
+    metrics: {closest_obstacle: 2.5077, average_visibility: 6.78, dispersion: 1.8018, characteristic_dimension: 9.5469, tortuosity: 1.0632, trap_depth: 0.0, score: 0.2563}
   - name: forest3d-hard-049
     dim: 3
     family: forest3d
@@ -2089,4 +2089,4 @@ layouts:
       - {center: [15.764, 33.847, 23.475], radius: 1.571}
       - {center: [25.611, 38.012, 25.734], radius: 1.726}
     oracle: {waypoints: [[9.579, 36.666, 22.603], [15.25, 37.75, 22.25], [17.25, 37.75, 22.25], [19.25, 37.25, 22.75], [21.25, 37.75, 22.75], [26.25, 42.25, 19.25], [31.75, 42.75, 18.75], [32.75, 43.75, 18.25], [33.25, 44.25, 17.75], [33.75, 44.75, 17.25], [34.75, 45.25, 16.75], [36.75, 45.25, 14.75], [39.712, 42.193, 11.914]], planned_length: 37.4955, driven_length: 36.787, optimal_time: 12.2623, step_limit: 74, oracle_steps: 49, min_clearance: 1.9616, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4908, average_visibility: 6.5895, dispersion: 2.8256, characteristic_dimension: 6.0832, tortuosity: 1.1556, score: 0.4172}
+    metrics: {closest_obstacle: 2.4908, average_visibility: 6.5895, dispersion: 2.8256, characteristic_dimension: 6.0832, tortuosity: 1.1556, trap_depth: 0.0, score: 0.3477}

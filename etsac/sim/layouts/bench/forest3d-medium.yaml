@@ -26,7 +26,7 @@ layouts:
       - {center: [32.596, 14.419, 24.318], radius: 2.059}
       - {center: [30.995, 23.881, 21.641], radius: 1.881}
     oracle: {waypoints: [[17.225, 29.076, 11.27], [36.75, 15.25, 13.75], [43.25, 8.75, 12.25], [43.313, 8.317, 12.21]], planned_length: 33.8061, driven_length: 32.6447, optimal_time: 10.8816, step_limit: 66, oracle_steps: 34, min_clearance: 2.609, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5032, average_visibility: 6.9096, dispersion: 1.1338, characteristic_dimension: 7.6379, tortuosity: 1.0136, score: 0.3128}
+    metrics: {closest_obstacle: 2.5032, average_visibility: 6.9096, dispersion: 1.1338, characteristic_dimension: 7.6379, tortuosity: 1.0136, trap_depth: 0.0, score: 0.2607}
   - name: forest3d-medium-001
     dim: 3
     family: forest3d
@@ -53,7 +53,7 @@ layouts:
       - {center: [29.51, 45.247, 37.307], radius: 2.711}
       - {center: [24.432, 30.431, 43.03], radius: 1.799}
     oracle: {waypoints: [[36.244, 11.953, 30.634], [38.25, 34.25, 38.25], [41.506, 44.427, 41.709]], planned_length: 34.8782, driven_length: 33.4196, optimal_time: 11.1399, step_limit: 67, oracle_steps: 35, min_clearance: 2.4734, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6075, average_visibility: 6.8376, dispersion: 1.234, characteristic_dimension: 9.3765, tortuosity: 1.0048, score: 0.2802}
+    metrics: {closest_obstacle: 2.6075, average_visibility: 6.8376, dispersion: 1.234, characteristic_dimension: 9.3765, tortuosity: 1.0048, trap_depth: 0.0, score: 0.2335}
   - name: forest3d-medium-002
     dim: 3
     family: forest3d
@@ -79,7 +79,7 @@ layouts:
       - {center: [32.698, 40.637, 15.488], radius: 2.479}
       - {center: [45.05, 25.892, 10.771], radius: 1.807}
     oracle: {waypoints: [[44.545, 40.418, 18.595], [43.25, 29.75, 17.75], [42.25, 28.25, 17.75], [33.75, 14.75, 9.25], [33.967, 10.367, 9.146]], planned_length: 35.0481, driven_length: 33.7513, optimal_time: 11.2504, step_limit: 68, oracle_steps: 38, min_clearance: 2.4793, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5274, average_visibility: 6.8552, dispersion: 1.6244, characteristic_dimension: 8.6328, tortuosity: 1.0547, score: 0.3153}
+    metrics: {closest_obstacle: 2.5274, average_visibility: 6.8552, dispersion: 1.6244, characteristic_dimension: 8.6328, tortuosity: 1.0547, trap_depth: 0.0, score: 0.2628}
   - name: forest3d-medium-003
     dim: 3
     family: forest3d
@@ -111,7 +111,7 @@ layouts:
       - {center: [36.408, 21.852, 28.357], radius: 2.024}
       - {center: [14.169, 26.612, 10.745], radius: 1.644}
     oracle: {waypoints: [[15.242, 34.18, 17.718], [17.25, 25.25, 19.25], [28.975, 5.219, 26.967]], planned_length: 33.7398, driven_length: 32.9674, optimal_time: 10.9891, step_limit: 66, oracle_steps: 34, min_clearance: 2.9334, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6195, average_visibility: 6.9479, dispersion: 0.5196, characteristic_dimension: 9.7756, tortuosity: 1.0114, score: 0.2528}
+    metrics: {closest_obstacle: 2.6195, average_visibility: 6.9479, dispersion: 0.5196, characteristic_dimension: 9.7756, tortuosity: 1.0114, trap_depth: 0.0, score: 0.2107}
   - name: forest3d-medium-004
     dim: 3
     family: forest3d
@@ -139,7 +139,7 @@ layouts:
       - {center: [31.487, 26.226, 34.818], radius: 1.901}
       - {center: [25.878, 34.155, 32.732], radius: 1.949}
     oracle: {waypoints: [[32.984, 22.358, 40.775], [23.25, 25.25, 38.25], [14.75, 31.75, 36.75], [5.104, 40.52, 36.18]], planned_length: 34.3181, driven_length: 33.5292, optimal_time: 11.1764, step_limit: 68, oracle_steps: 35, min_clearance: 2.459, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5008, average_visibility: 6.8546, dispersion: 1.3621, characteristic_dimension: 6.7347, tortuosity: 1.0217, score: 0.3382}
+    metrics: {closest_obstacle: 2.5008, average_visibility: 6.8546, dispersion: 1.3621, characteristic_dimension: 6.7347, tortuosity: 1.0217, trap_depth: 0.0, score: 0.2818}
   - name: forest3d-medium-005
     dim: 3
     family: forest3d
@@ -168,7 +168,7 @@ layouts:
       - {center: [16.344, 33.5, 31.612], radius: 1.511}
       - {center: [13.247, 41.549, 31.918], radius: 2.308}
     oracle: {waypoints: [[5.924, 36.868, 26.706], [22.75, 42.25, 27.75], [36.25, 42.25, 27.75], [39.25, 43.75, 26.75], [40.451, 44.325, 26.024]], planned_length: 36.2132, driven_length: 34.9805, optimal_time: 11.6602, step_limit: 70, oracle_steps: 37, min_clearance: 2.5245, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5134, average_visibility: 6.846, dispersion: 1.2237, characteristic_dimension: 6.7781, tortuosity: 1.025, score: 0.3343}
+    metrics: {closest_obstacle: 2.5134, average_visibility: 6.846, dispersion: 1.2237, characteristic_dimension: 6.7781, tortuosity: 1.025, trap_depth: 0.0, score: 0.2786}
   - name: forest3d-medium-006
     dim: 3
     family: forest3d
@@ -198,7 +198,7 @@ layouts:
       - {center: [15.695, 22.504, 36.782], radius: 2.267}
       - {center: [10.691, 40.986, 42.029], radius: 2.391}
     oracle: {waypoints: [[6.701, 30.1, 34.01], [27.75, 38.75, 28.75], [37.22, 39.319, 28.281]], planned_length: 32.8557, driven_length: 31.695, optimal_time: 10.565, step_limit: 64, oracle_steps: 33, min_clearance: 2.2554, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.9349, dispersion: 0.6216, characteristic_dimension: 8.5459, tortuosity: 1.0143, score: 0.283}
+    metrics: {closest_obstacle: 2.5013, average_visibility: 6.9349, dispersion: 0.6216, characteristic_dimension: 8.5459, tortuosity: 1.0143, trap_depth: 0.0, score: 0.2358}
   - name: forest3d-medium-007
     dim: 3
     family: forest3d
@@ -229,7 +229,7 @@ layouts:
       - {center: [25.818, 22.589, 38.515], radius: 2.243}
       - {center: [41.17, 34.177, 30.761], radius: 1.761}
     oracle: {waypoints: [[41.928, 22.725, 31.018], [18.75, 38.25, 24.25], [12.552, 38.304, 24.145]], planned_length: 34.9054, driven_length: 33.7171, optimal_time: 11.239, step_limit: 68, oracle_steps: 36, min_clearance: 2.6154, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5181, average_visibility: 6.9078, dispersion: 0.7518, characteristic_dimension: 9.5812, tortuosity: 1.028, score: 0.2702}
+    metrics: {closest_obstacle: 2.5181, average_visibility: 6.9078, dispersion: 0.7518, characteristic_dimension: 9.5812, tortuosity: 1.028, trap_depth: 0.0, score: 0.2252}
   - name: forest3d-medium-008
     dim: 3
     family: forest3d
@@ -260,7 +260,7 @@ layouts:
       - {center: [27.261, 37.539, 1.026], radius: 1.969}
       - {center: [25.828, 17.046, 1.438], radius: 1.848}
     oracle: {waypoints: [[40.067, 13.568, 9.849], [26.75, 27.25, 16.75], [18.25, 31.75, 16.75], [14.275, 34.512, 16.819]], planned_length: 34.7604, driven_length: 33.5483, optimal_time: 11.1828, step_limit: 68, oracle_steps: 36, min_clearance: 2.6705, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5296, average_visibility: 6.8721, dispersion: 0.7896, characteristic_dimension: 9.6972, tortuosity: 1.0239, score: 0.2689}
+    metrics: {closest_obstacle: 2.5296, average_visibility: 6.8721, dispersion: 0.7896, characteristic_dimension: 9.6972, tortuosity: 1.0239, trap_depth: 0.0, score: 0.2241}
   - name: forest3d-medium-009
     dim: 3
     family: forest3d
@@ -291,7 +291,7 @@ layouts:
       - {center: [35.344, 49.49, 26.312], radius: 1.962}
       - {center: [23.627, 18.25, 41.418], radius: 1.644}
     oracle: {waypoints: [[11.821, 25.062, 33.723], [44.927, 35.572, 27.92]], planned_length: 35.2157, driven_length: 33.4059, optimal_time: 11.1353, step_limit: 67, oracle_steps: 34, min_clearance: 5.0664, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0801, average_visibility: 6.9706, dispersion: 0.7042, characteristic_dimension: 12.073, tortuosity: 1.0, score: 0.1233}
+    metrics: {closest_obstacle: 5.0801, average_visibility: 6.9706, dispersion: 0.7042, characteristic_dimension: 12.073, tortuosity: 1.0, trap_depth: 0.0, score: 0.1027}
   - name: forest3d-medium-010
     dim: 3
     family: forest3d
@@ -322,7 +322,7 @@ layouts:
       - {center: [27.37, 27.086, 25.141], radius: 2.525}
       - {center: [42.241, 28.946, 20.327], radius: 2.973}
     oracle: {waypoints: [[40.938, 33.245, 7.807], [18.25, 23.75, 15.75], [14.75, 23.75, 15.75], [10.993, 21.41, 17.753]], planned_length: 34.2038, driven_length: 32.4001, optimal_time: 10.8, step_limit: 65, oracle_steps: 36, min_clearance: 2.2547, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6159, average_visibility: 6.8914, dispersion: 1.0193, characteristic_dimension: 9.6722, tortuosity: 1.0149, score: 0.2696}
+    metrics: {closest_obstacle: 2.6159, average_visibility: 6.8914, dispersion: 1.0193, characteristic_dimension: 9.6722, tortuosity: 1.0149, trap_depth: 0.0, score: 0.2247}
   - name: forest3d-medium-011
     dim: 3
     family: forest3d
@@ -348,7 +348,7 @@ layouts:
       - {center: [37.899, 14.092, 8.716], radius: 1.892}
       - {center: [18.569, 32.406, 16.534], radius: 2.123}
     oracle: {waypoints: [[8.823, 18.242, 13.221], [29.75, 27.75, 8.75], [35.872, 31.239, 5.049]], planned_length: 31.3757, driven_length: 30.6422, optimal_time: 10.2141, step_limit: 62, oracle_steps: 32, min_clearance: 2.7285, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7009, average_visibility: 6.8731, dispersion: 1.2546, characteristic_dimension: 9.8197, tortuosity: 1.0088, score: 0.2691}
+    metrics: {closest_obstacle: 2.7009, average_visibility: 6.8731, dispersion: 1.2546, characteristic_dimension: 9.8197, tortuosity: 1.0088, trap_depth: 0.0, score: 0.2242}
   - name: forest3d-medium-012
     dim: 3
     family: forest3d
@@ -376,7 +376,7 @@ layouts:
       - {center: [31.708, 32.912, 30.391], radius: 1.558}
       - {center: [15.997, 10.125, 25.65], radius: 2.85}
     oracle: {waypoints: [[36.811, 9.567, 27.367], [25.75, 20.75, 29.75], [13.067, 29.766, 33.752]], planned_length: 31.9761, driven_length: 30.846, optimal_time: 10.282, step_limit: 62, oracle_steps: 32, min_clearance: 2.4476, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6625, average_visibility: 6.9416, dispersion: 0.4393, characteristic_dimension: 9.787, tortuosity: 1.0049, score: 0.248}
+    metrics: {closest_obstacle: 2.6625, average_visibility: 6.9416, dispersion: 0.4393, characteristic_dimension: 9.787, tortuosity: 1.0049, trap_depth: 0.0, score: 0.2066}
   - name: forest3d-medium-013
     dim: 3
     family: forest3d
@@ -406,7 +406,7 @@ layouts:
       - {center: [43.252, 10.583, 13.245], radius: 1.863}
       - {center: [46.669, 16.767, 17.454], radius: 1.795}
     oracle: {waypoints: [[23.488, 36.638, 20.532], [32.75, 27.25, 23.25], [41.542, 8.006, 23.294]], planned_length: 34.6224, driven_length: 33.7044, optimal_time: 11.2348, step_limit: 68, oracle_steps: 35, min_clearance: 2.224, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.518, average_visibility: 6.8758, dispersion: 1.1571, characteristic_dimension: 9.7061, tortuosity: 1.0195, score: 0.2773}
+    metrics: {closest_obstacle: 2.518, average_visibility: 6.8758, dispersion: 1.1571, characteristic_dimension: 9.7061, tortuosity: 1.0195, trap_depth: 0.0, score: 0.2311}
   - name: forest3d-medium-014
     dim: 3
     family: forest3d
@@ -435,7 +435,7 @@ layouts:
       - {center: [29.201, 36.308, 23.251], radius: 1.965}
       - {center: [35.464, 31.231, 14.786], radius: 1.568}
     oracle: {waypoints: [[27.95, 42.589, 24.773], [29.25, 37.75, 27.75], [29.25, 29.75, 27.75], [33.229, 12.325, 32.377]], planned_length: 32.291, driven_length: 30.7706, optimal_time: 10.2569, step_limit: 62, oracle_steps: 38, min_clearance: 2.0282, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5348, average_visibility: 6.8537, dispersion: 0.9873, characteristic_dimension: 9.5357, tortuosity: 1.0203, score: 0.2764}
+    metrics: {closest_obstacle: 2.5348, average_visibility: 6.8537, dispersion: 0.9873, characteristic_dimension: 9.5357, tortuosity: 1.0203, trap_depth: 0.0269, score: 0.231}
   - name: forest3d-medium-015
     dim: 3
     family: forest3d
@@ -467,7 +467,7 @@ layouts:
       - {center: [10.072, 12.164, 20.745], radius: 2.147}
       - {center: [35.088, 17.643, 17.594], radius: 2.601}
     oracle: {waypoints: [[6.713, 16.196, 23.99], [12.25, 15.75, 23.75], [24.25, 9.25, 17.25], [37.352, 9.225, 17.162]], planned_length: 33.7787, driven_length: 33.0806, optimal_time: 11.0269, step_limit: 67, oracle_steps: 37, min_clearance: 2.0227, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.547, average_visibility: 6.8489, dispersion: 1.3187, characteristic_dimension: 8.4322, tortuosity: 1.0505, score: 0.3101}
+    metrics: {closest_obstacle: 2.547, average_visibility: 6.8489, dispersion: 1.3187, characteristic_dimension: 8.4322, tortuosity: 1.0505, trap_depth: 0.0, score: 0.2584}
   - name: forest3d-medium-016
     dim: 3
     family: forest3d
@@ -499,7 +499,7 @@ layouts:
       - {center: [32.295, 28.012, 31.62], radius: 1.524}
       - {center: [16.954, 15.941, 7.536], radius: 1.813}
     oracle: {waypoints: [[7.144, 20.123, 20.308], [29.75, 19.75, 21.75], [37.687, 19.95, 23.758]], planned_length: 30.8445, driven_length: 29.2162, optimal_time: 9.7387, step_limit: 59, oracle_steps: 30, min_clearance: 2.5699, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5883, average_visibility: 6.8287, dispersion: 1.488, characteristic_dimension: 9.5947, tortuosity: 1.0035, score: 0.2833}
+    metrics: {closest_obstacle: 2.5883, average_visibility: 6.8287, dispersion: 1.488, characteristic_dimension: 9.5947, tortuosity: 1.0035, trap_depth: 0.0, score: 0.2361}
   - name: forest3d-medium-017
     dim: 3
     family: forest3d
@@ -531,7 +531,7 @@ layouts:
       - {center: [27.84, 36.513, 14.936], radius: 1.622}
       - {center: [9.215, 28.419, 18.663], radius: 2.007}
     oracle: {waypoints: [[14.397, 14.689, 21.511], [26.75, 41.75, 17.75], [26.95, 44.605, 17.883]], planned_length: 32.8491, driven_length: 31.5135, optimal_time: 10.5045, step_limit: 64, oracle_steps: 33, min_clearance: 2.605, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5243, average_visibility: 6.9177, dispersion: 0.9223, characteristic_dimension: 9.7367, tortuosity: 1.0062, score: 0.2669}
+    metrics: {closest_obstacle: 2.5243, average_visibility: 6.9177, dispersion: 0.9223, characteristic_dimension: 9.7367, tortuosity: 1.0062, trap_depth: 0.0, score: 0.2224}
   - name: forest3d-medium-018
     dim: 3
     family: forest3d
@@ -557,7 +557,7 @@ layouts:
       - {center: [34.267, 29.94, 4.89], radius: 1.685}
       - {center: [32.731, 38.077, 20.028], radius: 1.684}
     oracle: {waypoints: [[32.052, 44.634, 11.488], [32.25, 19.75, 9.75], [32.25, 16.75, 9.25], [32.687, 12.096, 6.183]], planned_length: 33.5776, driven_length: 32.751, optimal_time: 10.917, step_limit: 66, oracle_steps: 35, min_clearance: 2.5634, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5009, average_visibility: 6.8253, dispersion: 1.1912, characteristic_dimension: 9.5131, tortuosity: 1.0183, score: 0.2836}
+    metrics: {closest_obstacle: 2.5009, average_visibility: 6.8253, dispersion: 1.1912, characteristic_dimension: 9.5131, tortuosity: 1.0183, trap_depth: 0.0, score: 0.2363}
   - name: forest3d-medium-019
     dim: 3
     family: forest3d
@@ -588,7 +588,7 @@ layouts:
       - {center: [26.759, 22.312, 41.207], radius: 2.154}
       - {center: [20.076, 42.666, 29.191], radius: 1.745}
     oracle: {waypoints: [[6.344, 44.349, 34.374], [28.75, 22.75, 31.25], [33.807, 22.652, 31.171]], planned_length: 36.3364, driven_length: 35.3867, optimal_time: 11.7956, step_limit: 71, oracle_steps: 38, min_clearance: 2.5631, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6157, average_visibility: 6.9139, dispersion: 0.9841, characteristic_dimension: 9.6607, tortuosity: 1.0339, score: 0.2719}
+    metrics: {closest_obstacle: 2.6157, average_visibility: 6.9139, dispersion: 0.9841, characteristic_dimension: 9.6607, tortuosity: 1.0339, trap_depth: 0.0, score: 0.2266}
   - name: forest3d-medium-020
     dim: 3
     family: forest3d
@@ -617,7 +617,7 @@ layouts:
       - {center: [14.263, 32.793, 20.561], radius: 1.967}
       - {center: [29.114, 39.763, 38.359], radius: 2.833}
     oracle: {waypoints: [[36.483, 19.903, 28.889], [31.75, 24.25, 29.75], [12.158, 39.624, 38.889]], planned_length: 33.0116, driven_length: 31.197, optimal_time: 10.399, step_limit: 63, oracle_steps: 32, min_clearance: 2.7581, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5759, average_visibility: 6.8961, dispersion: 0.8109, characteristic_dimension: 8.8455, tortuosity: 1.0042, score: 0.2787}
+    metrics: {closest_obstacle: 2.5759, average_visibility: 6.8961, dispersion: 0.8109, characteristic_dimension: 8.8455, tortuosity: 1.0042, trap_depth: 0.0, score: 0.2322}
   - name: forest3d-medium-021
     dim: 3
     family: forest3d
@@ -649,7 +649,7 @@ layouts:
       - {center: [22.765, 24.188, 24.557], radius: 2.189}
       - {center: [24.227, 37.076, 22.312], radius: 2.355}
     oracle: {waypoints: [[14.774, 28.937, 9.062], [35.25, 12.75, 15.25], [41.131, 7.608, 15.353]], planned_length: 34.6375, driven_length: 32.8977, optimal_time: 10.9659, step_limit: 66, oracle_steps: 34, min_clearance: 2.4972, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5523, average_visibility: 6.907, dispersion: 0.8762, characteristic_dimension: 9.6071, tortuosity: 1.0044, score: 0.267}
+    metrics: {closest_obstacle: 2.5523, average_visibility: 6.907, dispersion: 0.8762, characteristic_dimension: 9.6071, tortuosity: 1.0044, trap_depth: 0.0, score: 0.2225}
   - name: forest3d-medium-022
     dim: 3
     family: forest3d
@@ -680,7 +680,7 @@ layouts:
       - {center: [42.112, 34.779, 27.998], radius: 1.984}
       - {center: [21.204, 39.018, 34.588], radius: 1.619}
     oracle: {waypoints: [[43.713, 25.351, 36.512], [27.75, 30.75, 34.25], [22.25, 34.75, 34.25], [10.704, 35.545, 34.082]], planned_length: 35.3777, driven_length: 34.49, optimal_time: 11.4967, step_limit: 69, oracle_steps: 37, min_clearance: 2.2055, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5778, average_visibility: 6.8487, dispersion: 1.4592, characteristic_dimension: 5.9402, tortuosity: 1.0215, score: 0.3524}
+    metrics: {closest_obstacle: 2.5778, average_visibility: 6.8487, dispersion: 1.4592, characteristic_dimension: 5.9402, tortuosity: 1.0215, trap_depth: 0.0, score: 0.2936}
   - name: forest3d-medium-023
     dim: 3
     family: forest3d
@@ -710,7 +710,7 @@ layouts:
       - {center: [17.019, 18.051, 10.746], radius: 2.067}
       - {center: [21.905, 38.955, 26.163], radius: 2.146}
     oracle: {waypoints: [[9.673, 28.53, 22.986], [27.75, 14.25, 23.25], [36.654, 14.011, 23.299]], planned_length: 31.9457, driven_length: 30.1475, optimal_time: 10.0492, step_limit: 61, oracle_steps: 32, min_clearance: 2.5223, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.59, average_visibility: 6.95, dispersion: 0.6253, characteristic_dimension: 9.8875, tortuosity: 1.0426, score: 0.2604}
+    metrics: {closest_obstacle: 2.59, average_visibility: 6.95, dispersion: 0.6253, characteristic_dimension: 9.8875, tortuosity: 1.0426, trap_depth: 0.0, score: 0.217}
   - name: forest3d-medium-024
     dim: 3
     family: forest3d
@@ -741,7 +741,7 @@ layouts:
       - {center: [28.112, 37.02, 11.17], radius: 2.351}
       - {center: [39.202, 31.409, 23.054], radius: 2.992}
     oracle: {waypoints: [[20.84, 38.411, 18.224], [25.25, 28.25, 18.25], [30.75, 20.25, 18.25], [36.593, 12.121, 18.41]], planned_length: 30.7973, driven_length: 29.1083, optimal_time: 9.7028, step_limit: 59, oracle_steps: 30, min_clearance: 2.4466, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5501, average_visibility: 6.8594, dispersion: 1.4187, characteristic_dimension: 9.7472, tortuosity: 1.0048, score: 0.2796}
+    metrics: {closest_obstacle: 2.5501, average_visibility: 6.8594, dispersion: 1.4187, characteristic_dimension: 9.7472, tortuosity: 1.0048, trap_depth: 0.0, score: 0.233}
   - name: forest3d-medium-025
     dim: 3
     family: forest3d
@@ -770,7 +770,7 @@ layouts:
       - {center: [45.434, 30.992, 7.384], radius: 1.938}
       - {center: [36.048, 32.724, 1.237], radius: 1.568}
     oracle: {waypoints: [[40.992, 40.357, 5.907], [38.25, 34.25, 6.75], [27.25, 20.75, 13.25], [23.012, 13.962, 13.46]], planned_length: 33.3399, driven_length: 32.3261, optimal_time: 10.7754, step_limit: 65, oracle_steps: 34, min_clearance: 2.4184, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5805, average_visibility: 6.8526, dispersion: 1.7037, characteristic_dimension: 9.7591, tortuosity: 1.0159, score: 0.2878}
+    metrics: {closest_obstacle: 2.5805, average_visibility: 6.8526, dispersion: 1.7037, characteristic_dimension: 9.7591, tortuosity: 1.0159, trap_depth: 0.0, score: 0.2398}
   - name: forest3d-medium-026
     dim: 3
     family: forest3d
@@ -798,7 +798,7 @@ layouts:
       - {center: [29.71, 16.291, 23.095], radius: 1.723}
       - {center: [22.042, 19.911, 28.576], radius: 2.646}
     oracle: {waypoints: [[32.676, 43.509, 42.499], [32.75, 30.75, 36.75], [32.75, 20.25, 36.75], [30.98, 8.006, 36.894]], planned_length: 36.8667, driven_length: 36.2145, optimal_time: 12.0715, step_limit: 73, oracle_steps: 40, min_clearance: 2.2987, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5845, average_visibility: 6.8317, dispersion: 1.6555, characteristic_dimension: 8.3205, tortuosity: 1.0246, score: 0.3148}
+    metrics: {closest_obstacle: 2.5845, average_visibility: 6.8317, dispersion: 1.6555, characteristic_dimension: 8.3205, tortuosity: 1.0246, trap_depth: 0.0, score: 0.2623}
   - name: forest3d-medium-027
     dim: 3
     family: forest3d
@@ -828,7 +828,7 @@ layouts:
       - {center: [49.616, 20.694, 9.172], radius: 2.739}
       - {center: [32.617, 36.199, 8.688], radius: 2.739}
     oracle: {waypoints: [[14.482, 28.602, 15.189], [39.75, 6.25, 11.75], [42.579, 6.387, 11.683]], planned_length: 36.7434, driven_length: 35.1707, optimal_time: 11.7236, step_limit: 71, oracle_steps: 38, min_clearance: 2.6458, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6851, average_visibility: 6.9237, dispersion: 1.1306, characteristic_dimension: 8.5968, tortuosity: 1.021, score: 0.2897}
+    metrics: {closest_obstacle: 2.6851, average_visibility: 6.9237, dispersion: 1.1306, characteristic_dimension: 8.5968, tortuosity: 1.021, trap_depth: 0.0, score: 0.2414}
   - name: forest3d-medium-028
     dim: 3
     family: forest3d
@@ -856,7 +856,7 @@ layouts:
       - {center: [31.324, 35.539, 24.858], radius: 1.761}
       - {center: [35.493, 30.295, 7.401], radius: 1.783}
     oracle: {waypoints: [[8.865, 24.641, 7.493], [34.75, 34.25, 9.25], [40.335, 33.907, 9.483]], planned_length: 33.2672, driven_length: 31.9663, optimal_time: 10.6554, step_limit: 64, oracle_steps: 33, min_clearance: 2.5678, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.552, average_visibility: 6.9384, dispersion: 0.8938, characteristic_dimension: 9.5655, tortuosity: 1.0122, score: 0.2689}
+    metrics: {closest_obstacle: 2.552, average_visibility: 6.9384, dispersion: 0.8938, characteristic_dimension: 9.5655, tortuosity: 1.0122, trap_depth: 0.0, score: 0.2241}
   - name: forest3d-medium-029
     dim: 3
     family: forest3d
@@ -887,7 +887,7 @@ layouts:
       - {center: [42.446, 26.042, 8.659], radius: 2.771}
       - {center: [33.671, 30.65, 25.344], radius: 1.981}
     oracle: {waypoints: [[40.394, 22.17, 25.649], [36.25, 26.25, 23.25], [32.25, 30.25, 19.75], [19.25, 43.75, 19.75], [16.835, 43.542, 19.941]], planned_length: 34.116, driven_length: 32.9168, optimal_time: 10.9723, step_limit: 66, oracle_steps: 41, min_clearance: 2.242, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.537, average_visibility: 6.8772, dispersion: 1.1449, characteristic_dimension: 8.3987, tortuosity: 1.0557, score: 0.3068}
+    metrics: {closest_obstacle: 2.537, average_visibility: 6.8772, dispersion: 1.1449, characteristic_dimension: 8.3987, tortuosity: 1.0557, trap_depth: 0.0, score: 0.2557}
   - name: forest3d-medium-030
     dim: 3
     family: forest3d
@@ -916,7 +916,7 @@ layouts:
       - {center: [18.881, 41.625, 29.983], radius: 1.734}
       - {center: [15.164, 14.337, 30.468], radius: 2.111}
     oracle: {waypoints: [[24.545, 9.12, 38.281], [23.25, 31.25, 40.25], [23.277, 41.484, 43.876]], planned_length: 33.1125, driven_length: 31.7904, optimal_time: 10.5968, step_limit: 64, oracle_steps: 33, min_clearance: 2.6841, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7515, average_visibility: 6.876, dispersion: 1.0448, characteristic_dimension: 9.8071, tortuosity: 1.0074, score: 0.2619}
+    metrics: {closest_obstacle: 2.7515, average_visibility: 6.876, dispersion: 1.0448, characteristic_dimension: 9.8071, tortuosity: 1.0074, trap_depth: 0.0, score: 0.2182}
   - name: forest3d-medium-031
     dim: 3
     family: forest3d
@@ -946,7 +946,7 @@ layouts:
       - {center: [41.03, 22.864, 34.548], radius: 1.763}
       - {center: [28.734, 35.145, 3.6], radius: 2.338}
     oracle: {waypoints: [[42.895, 41.643, 16.469], [35.75, 30.25, 23.25], [35.75, 15.25, 23.25], [34.75, 13.25, 23.75], [32.558, 9.674, 25.688]], planned_length: 36.9727, driven_length: 36.2907, optimal_time: 12.0969, step_limit: 73, oracle_steps: 42, min_clearance: 2.5798, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5424, average_visibility: 6.8225, dispersion: 1.2215, characteristic_dimension: 9.5433, tortuosity: 1.0612, score: 0.2903}
+    metrics: {closest_obstacle: 2.5424, average_visibility: 6.8225, dispersion: 1.2215, characteristic_dimension: 9.5433, tortuosity: 1.0612, trap_depth: 0.0, score: 0.2419}
   - name: forest3d-medium-032
     dim: 3
     family: forest3d
@@ -976,7 +976,7 @@ layouts:
       - {center: [44.661, 24.804, 7.467], radius: 2.965}
       - {center: [40.242, 9.263, 13.172], radius: 1.991}
     oracle: {waypoints: [[14.13, 26.888, 16.548], [38.25, 13.25, 18.75], [41.25, 13.75, 18.75], [44.908, 14.94, 18.929]], planned_length: 34.6883, driven_length: 33.7412, optimal_time: 11.2471, step_limit: 68, oracle_steps: 36, min_clearance: 2.494, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5315, average_visibility: 6.8619, dispersion: 1.2238, characteristic_dimension: 9.618, tortuosity: 1.0479, score: 0.2859}
+    metrics: {closest_obstacle: 2.5315, average_visibility: 6.8619, dispersion: 1.2238, characteristic_dimension: 9.618, tortuosity: 1.0479, trap_depth: 0.0, score: 0.2382}
   - name: forest3d-medium-033
     dim: 3
     family: forest3d
@@ -1005,7 +1005,7 @@ layouts:
       - {center: [36.722, 31.428, 29.587], radius: 2.882}
       - {center: [16.208, 49.869, 11.683], radius: 1.766}
     oracle: {waypoints: [[8.195, 43.822, 23.944], [28.25, 36.25, 23.75], [35.75, 36.25, 21.25], [40.391, 36.387, 19.508]], planned_length: 34.3025, driven_length: 32.6796, optimal_time: 10.8932, step_limit: 66, oracle_steps: 34, min_clearance: 2.6133, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5086, average_visibility: 6.8722, dispersion: 0.9448, characteristic_dimension: 9.5894, tortuosity: 1.0289, score: 0.2764}
+    metrics: {closest_obstacle: 2.5086, average_visibility: 6.8722, dispersion: 0.9448, characteristic_dimension: 9.5894, tortuosity: 1.0289, trap_depth: 0.0, score: 0.2303}
   - name: forest3d-medium-034
     dim: 3
     family: forest3d
@@ -1035,7 +1035,7 @@ layouts:
       - {center: [15.887, 17.777, 35.376], radius: 1.78}
       - {center: [35.43, 20.906, 31.312], radius: 1.687}
     oracle: {waypoints: [[24.331, 6.263, 38.469], [36.75, 22.75, 35.25], [41.75, 27.75, 30.25], [42.75, 32.25, 28.75], [42.611, 35.235, 28.683]], planned_length: 37.3875, driven_length: 36.4359, optimal_time: 12.1453, step_limit: 73, oracle_steps: 41, min_clearance: 2.2112, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5451, average_visibility: 6.7879, dispersion: 1.8234, characteristic_dimension: 6.6128, tortuosity: 1.0494, score: 0.3574}
+    metrics: {closest_obstacle: 2.5451, average_visibility: 6.7879, dispersion: 1.8234, characteristic_dimension: 6.6128, tortuosity: 1.0494, trap_depth: 0.0, score: 0.2978}
   - name: forest3d-medium-035
     dim: 3
     family: forest3d
@@ -1063,7 +1063,7 @@ layouts:
       - {center: [22.111, 23.849, 26.381], radius: 2.463}
       - {center: [13.771, 27.428, 35.648], radius: 2.315}
     oracle: {waypoints: [[43.846, 35.051, 40.269], [34.75, 41.25, 31.75], [27.75, 41.25, 31.75], [19.75, 41.25, 30.25], [13.433, 41.087, 30.433]], planned_length: 35.3801, driven_length: 35.2227, optimal_time: 11.7409, step_limit: 71, oracle_steps: 44, min_clearance: 1.9803, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5325, average_visibility: 6.8825, dispersion: 0.9883, characteristic_dimension: 9.6414, tortuosity: 1.0877, score: 0.2859}
+    metrics: {closest_obstacle: 2.5325, average_visibility: 6.8825, dispersion: 0.9883, characteristic_dimension: 9.6414, tortuosity: 1.0877, trap_depth: 0.0, score: 0.2382}
   - name: forest3d-medium-036
     dim: 3
     family: forest3d
@@ -1085,7 +1085,7 @@ layouts:
       - {center: [35.874, 43.658, 6.331], radius: 2.894}
       - {center: [39.558, 32.193, 9.688], radius: 1.564}
     oracle: {waypoints: [[43.789, 43.193, 9.234], [33.25, 41.75, 12.75], [11.921, 41.852, 12.94]], planned_length: 32.5334, driven_length: 31.5686, optimal_time: 10.5229, step_limit: 64, oracle_steps: 34, min_clearance: 2.2114, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5254, average_visibility: 6.8278, dispersion: 1.2879, characteristic_dimension: 9.6737, tortuosity: 1.0132, score: 0.2811}
+    metrics: {closest_obstacle: 2.5254, average_visibility: 6.8278, dispersion: 1.2879, characteristic_dimension: 9.6737, tortuosity: 1.0132, trap_depth: 0.0, score: 0.2342}
   - name: forest3d-medium-037
     dim: 3
     family: forest3d
@@ -1116,7 +1116,7 @@ layouts:
       - {center: [13.094, 1.396, 19.025], radius: 2.672}
       - {center: [16.57, 4.123, 45.789], radius: 2.598}
     oracle: {waypoints: [[36.737, 24.553, 24.97], [32.25, 20.25, 26.25], [20.75, 10.75, 33.25], [5.96, 10.818, 33.12]], planned_length: 37.6152, driven_length: 37.1153, optimal_time: 12.3718, step_limit: 75, oracle_steps: 41, min_clearance: 2.9283, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6239, average_visibility: 6.8781, dispersion: 1.2895, characteristic_dimension: 9.3247, tortuosity: 1.0848, score: 0.2955}
+    metrics: {closest_obstacle: 2.6239, average_visibility: 6.8781, dispersion: 1.2895, characteristic_dimension: 9.3247, tortuosity: 1.0848, trap_depth: 0.0, score: 0.2462}
   - name: forest3d-medium-038
     dim: 3
     family: forest3d
@@ -1146,7 +1146,7 @@ layouts:
       - {center: [46.321, 31.725, 33.779], radius: 1.726}
       - {center: [48.752, 28.283, 14.309], radius: 2.789}
     oracle: {waypoints: [[33.965, 41.445, 22.239], [34.011, 8.991, 27.793]], planned_length: 32.9258, driven_length: 31.2856, optimal_time: 10.4285, step_limit: 63, oracle_steps: 32, min_clearance: 3.843, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9071, average_visibility: 6.9635, dispersion: 0.5764, characteristic_dimension: 11.1218, tortuosity: 1.0, score: 0.1803}
+    metrics: {closest_obstacle: 3.9071, average_visibility: 6.9635, dispersion: 0.5764, characteristic_dimension: 11.1218, tortuosity: 1.0, trap_depth: 0.0, score: 0.1502}
   - name: forest3d-medium-039
     dim: 3
     family: forest3d
@@ -1177,7 +1177,7 @@ layouts:
       - {center: [30.601, 15.81, 23.531], radius: 2.174}
       - {center: [21.959, 17.682, 12.39], radius: 2.915}
     oracle: {waypoints: [[13.917, 39.395, 19.666], [18.75, 32.25, 18.75], [34.859, 10.357, 18.752]], planned_length: 35.8555, driven_length: 34.3011, optimal_time: 11.4337, step_limit: 69, oracle_steps: 35, min_clearance: 2.3322, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5415, average_visibility: 6.8702, dispersion: 1.246, characteristic_dimension: 9.1434, tortuosity: 1.0012, score: 0.2855}
+    metrics: {closest_obstacle: 2.5415, average_visibility: 6.8702, dispersion: 1.246, characteristic_dimension: 9.1434, tortuosity: 1.0012, trap_depth: 0.0, score: 0.2379}
   - name: forest3d-medium-040
     dim: 3
     family: forest3d
@@ -1206,7 +1206,7 @@ layouts:
       - {center: [11.905, 19.77, 29.71], radius: 2.119}
       - {center: [34.1, 30.547, 12.956], radius: 2.088}
     oracle: {waypoints: [[22.529, 39.77, 7.389], [19.75, 33.25, 8.75], [8.75, 17.75, 17.75], [8.539, 13.111, 17.792]], planned_length: 32.8908, driven_length: 32.2354, optimal_time: 10.7451, step_limit: 65, oracle_steps: 35, min_clearance: 2.5847, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6041, average_visibility: 6.8866, dispersion: 0.8371, characteristic_dimension: 9.6528, tortuosity: 1.0326, score: 0.2694}
+    metrics: {closest_obstacle: 2.6041, average_visibility: 6.8866, dispersion: 0.8371, characteristic_dimension: 9.6528, tortuosity: 1.0326, trap_depth: 0.0, score: 0.2245}
   - name: forest3d-medium-041
     dim: 3
     family: forest3d
@@ -1235,7 +1235,7 @@ layouts:
       - {center: [28.178, 12.112, 19.257], radius: 1.886}
       - {center: [39.26, 13.34, 24.164], radius: 2.499}
     oracle: {waypoints: [[13.275, 27.886, 35.895], [34.75, 8.25, 33.75], [40.95, 8.213, 33.759]], planned_length: 35.378, driven_length: 34.368, optimal_time: 11.456, step_limit: 69, oracle_steps: 37, min_clearance: 2.4765, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5635, average_visibility: 6.9615, dispersion: 0.3776, characteristic_dimension: 9.8311, tortuosity: 1.0399, score: 0.2553}
+    metrics: {closest_obstacle: 2.5635, average_visibility: 6.9615, dispersion: 0.3776, characteristic_dimension: 9.8311, tortuosity: 1.0399, trap_depth: 0.0, score: 0.2128}
   - name: forest3d-medium-042
     dim: 3
     family: forest3d
@@ -1267,7 +1267,7 @@ layouts:
       - {center: [8.569, 28.515, 28.11], radius: 1.955}
       - {center: [20.878, 24.32, 19.144], radius: 2.255}
     oracle: {waypoints: [[31.41, 41.648, 30.91], [22.75, 36.75, 30.75], [7.25, 22.25, 30.75], [5.456, 22.16, 30.727]], planned_length: 32.9718, driven_length: 31.3296, optimal_time: 10.4432, step_limit: 63, oracle_steps: 33, min_clearance: 2.4587, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5694, average_visibility: 6.8163, dispersion: 1.3283, characteristic_dimension: 9.7234, tortuosity: 1.0159, score: 0.2804}
+    metrics: {closest_obstacle: 2.5694, average_visibility: 6.8163, dispersion: 1.3283, characteristic_dimension: 9.7234, tortuosity: 1.0159, trap_depth: 0.0, score: 0.2337}
   - name: forest3d-medium-043
     dim: 3
     family: forest3d
@@ -1298,7 +1298,7 @@ layouts:
       - {center: [24.649, 26.869, 20.463], radius: 2.04}
       - {center: [6.314, 26.237, 25.221], radius: 1.952}
     oracle: {waypoints: [[12.579, 42.796, 30.641], [12.75, 29.25, 25.75], [12.785, 8.286, 25.659]], planned_length: 35.3672, driven_length: 34.4134, optimal_time: 11.4711, step_limit: 69, oracle_steps: 37, min_clearance: 2.6764, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5139, average_visibility: 6.9176, dispersion: 0.8298, characteristic_dimension: 9.6682, tortuosity: 1.0143, score: 0.2678}
+    metrics: {closest_obstacle: 2.5139, average_visibility: 6.9176, dispersion: 0.8298, characteristic_dimension: 9.6682, tortuosity: 1.0143, trap_depth: 0.0, score: 0.2232}
   - name: forest3d-medium-044
     dim: 3
     family: forest3d
@@ -1329,7 +1329,7 @@ layouts:
       - {center: [34.929, 25.503, 21.114], radius: 1.704}
       - {center: [21.798, 46.583, 18.69], radius: 1.68}
     oracle: {waypoints: [[34.845, 43.326, 16.153], [22.25, 31.75, 25.25], [11.609, 24.207, 25.985]], planned_length: 32.4391, driven_length: 31.1552, optimal_time: 10.3851, step_limit: 63, oracle_steps: 35, min_clearance: 2.4986, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5212, average_visibility: 6.9134, dispersion: 0.7939, characteristic_dimension: 9.5745, tortuosity: 1.0247, score: 0.2705}
+    metrics: {closest_obstacle: 2.5212, average_visibility: 6.9134, dispersion: 0.7939, characteristic_dimension: 9.5745, tortuosity: 1.0247, trap_depth: 0.0, score: 0.2254}
   - name: forest3d-medium-045
     dim: 3
     family: forest3d
@@ -1356,7 +1356,7 @@ layouts:
       - {center: [37.267, 26.887, 28.648], radius: 1.64}
       - {center: [35.24, 43.288, 49.735], radius: 2.135}
     oracle: {waypoints: [[11.154, 26.671, 39.451], [26.75, 26.25, 39.25], [27.75, 27.25, 39.25], [28.25, 27.75, 39.25], [40.659, 40.558, 39.36]], planned_length: 35.558, driven_length: 33.7866, optimal_time: 11.2622, step_limit: 68, oracle_steps: 38, min_clearance: 2.3521, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4997, average_visibility: 6.91, dispersion: 0.8426, characteristic_dimension: 6.8779, tortuosity: 1.0904, score: 0.3334}
+    metrics: {closest_obstacle: 2.4997, average_visibility: 6.91, dispersion: 0.8426, characteristic_dimension: 6.8779, tortuosity: 1.0904, trap_depth: 0.0, score: 0.2778}
   - name: forest3d-medium-046
     dim: 3
     family: forest3d
@@ -1380,7 +1380,7 @@ layouts:
       - {center: [12.852, 7.993, 2.257], radius: 2.234}
       - {center: [3.829, 22.641, 10.983], radius: 2.28}
     oracle: {waypoints: [[6.786, 38.981, 5.692], [24.546, 13.922, 6.843]], planned_length: 30.7359, driven_length: 29.4154, optimal_time: 9.8051, step_limit: 59, oracle_steps: 30, min_clearance: 3.1413, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9683, average_visibility: 6.8414, dispersion: 2.7527, characteristic_dimension: 10.1962, tortuosity: 1.0, score: 0.2891}
+    metrics: {closest_obstacle: 2.9683, average_visibility: 6.8414, dispersion: 2.7527, characteristic_dimension: 10.1962, tortuosity: 1.0, trap_depth: 0.0, score: 0.2409}
   - name: forest3d-medium-047
     dim: 3
     family: forest3d
@@ -1409,7 +1409,7 @@ layouts:
       - {center: [9.263, 17.262, 2.638], radius: 2.693}
       - {center: [18.434, 18.009, 13.686], radius: 1.595}
     oracle: {waypoints: [[39.492, 27.713, 14.179], [32.25, 27.75, 13.75], [11.25, 27.75, 7.25], [9.25, 28.75, 7.25], [6.588, 30.503, 7.422]], planned_length: 34.6658, driven_length: 33.2201, optimal_time: 11.0734, step_limit: 67, oracle_steps: 35, min_clearance: 2.5824, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5007, average_visibility: 6.9105, dispersion: 0.8619, characteristic_dimension: 9.5861, tortuosity: 1.0285, score: 0.2735}
+    metrics: {closest_obstacle: 2.5007, average_visibility: 6.9105, dispersion: 0.8619, characteristic_dimension: 9.5861, tortuosity: 1.0285, trap_depth: 0.0, score: 0.2279}
   - name: forest3d-medium-048
     dim: 3
     family: forest3d
@@ -1437,7 +1437,7 @@ layouts:
       - {center: [36.762, 8.718, 9.133], radius: 1.617}
       - {center: [28.79, 7.751, 3.809], radius: 2.209}
     oracle: {waypoints: [[35.913, 26.155, 14.534], [34.25, 21.25, 13.25], [22.75, 13.25, 13.25], [12.25, 13.25, 13.25], [8.875, 12.608, 13.159]], planned_length: 33.2817, driven_length: 32.3314, optimal_time: 10.7771, step_limit: 65, oracle_steps: 36, min_clearance: 2.324, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5027, average_visibility: 6.8265, dispersion: 1.3481, characteristic_dimension: 9.8158, tortuosity: 1.0994, score: 0.2964}
+    metrics: {closest_obstacle: 2.5027, average_visibility: 6.8265, dispersion: 1.3481, characteristic_dimension: 9.8158, tortuosity: 1.0994, trap_depth: 0.0, score: 0.247}
   - name: forest3d-medium-049
     dim: 3
     family: forest3d
@@ -1464,4 +1464,4 @@ layouts:
       - {center: [28.383, 25.267, 8.782], radius: 2.015}
       - {center: [15.976, 17.964, 29.418], radius: 2.063}
     oracle: {waypoints: [[34.79, 20.236, 21.27], [25.75, 14.25, 21.25], [19.75, 7.75, 21.25], [17.75, 5.75, 19.75], [7.993, 5.489, 18.641]], planned_length: 32.713, driven_length: 31.2999, optimal_time: 10.4333, step_limit: 63, oracle_steps: 36, min_clearance: 2.6934, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5198, average_visibility: 6.8213, dispersion: 1.4899, characteristic_dimension: 8.6262, tortuosity: 1.0656, score: 0.3153}
+    metrics: {closest_obstacle: 2.5198, average_visibility: 6.8213, dispersion: 1.4899, characteristic_dimension: 8.6262, tortuosity: 1.0656, trap_depth: 0.0, score: 0.2627}

@@ -34,7 +34,7 @@ layouts:
       - {center: [16.716, 46.55], radius: 3.0}
       - {center: [17.024, 49.534], radius: 3.0}
     oracle: {waypoints: [[38.475, 21.776], [6.11, 25.122]], planned_length: 32.5375, driven_length: 31.4966, optimal_time: 10.4989, step_limit: 63, oracle_steps: 32, min_clearance: 4.3196, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4051, average_visibility: 6.7569, dispersion: 3.1364, characteristic_dimension: 9.1228, tortuosity: 1.0, score: 0.2684}
+    metrics: {closest_obstacle: 4.4051, average_visibility: 6.7569, dispersion: 3.1364, characteristic_dimension: 9.1228, tortuosity: 1.0, trap_depth: 0.0, score: 0.2237}
   - name: offset_walls-easy-001
     dim: 2
     family: offset_walls
@@ -70,7 +70,7 @@ layouts:
       - {center: [49.732, 20.069], radius: 3.0}
       - {center: [2.093, 14.194], radius: 3.0}
     oracle: {waypoints: [[5.586, 39.489], [9.791, 5.39]], planned_length: 34.3573, driven_length: 32.4954, optimal_time: 10.8318, step_limit: 65, oracle_steps: 33, min_clearance: 3.573, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5627, average_visibility: 6.7111, dispersion: 3.1367, characteristic_dimension: 9.1786, tortuosity: 1.0, score: 0.2993}
+    metrics: {closest_obstacle: 3.5627, average_visibility: 6.7111, dispersion: 3.1367, characteristic_dimension: 9.1786, tortuosity: 1.0, trap_depth: 0.0, score: 0.2494}
   - name: offset_walls-easy-002
     dim: 2
     family: offset_walls
@@ -110,7 +110,7 @@ layouts:
       - {center: [3.635, 7.066], radius: 3.0}
       - {center: [1.02, 5.595], radius: 3.0}
     oracle: {waypoints: [[12.044, 37.586], [27.658, 9.83]], planned_length: 31.8464, driven_length: 30.4756, optimal_time: 10.1585, step_limit: 61, oracle_steps: 31, min_clearance: 4.3585, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2931, average_visibility: 6.7507, dispersion: 3.1318, characteristic_dimension: 9.1665, tortuosity: 1.0, score: 0.2717}
+    metrics: {closest_obstacle: 4.2931, average_visibility: 6.7507, dispersion: 3.1318, characteristic_dimension: 9.1665, tortuosity: 1.0, trap_depth: 0.0, score: 0.2264}
   - name: offset_walls-easy-003
     dim: 2
     family: offset_walls
@@ -148,7 +148,7 @@ layouts:
       - {center: [44.729, 22.579], radius: 3.0}
       - {center: [47.51, 21.454], radius: 3.0}
     oracle: {waypoints: [[12.071, 8.661], [23.919, 37.934]], planned_length: 31.5798, driven_length: 30.4962, optimal_time: 10.1654, step_limit: 61, oracle_steps: 31, min_clearance: 4.0891, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0503, average_visibility: 6.7442, dispersion: 3.0938, characteristic_dimension: 9.001, tortuosity: 1.0, score: 0.2828}
+    metrics: {closest_obstacle: 4.0503, average_visibility: 6.7442, dispersion: 3.0938, characteristic_dimension: 9.001, tortuosity: 1.0, trap_depth: 0.0, score: 0.2357}
   - name: offset_walls-easy-004
     dim: 2
     family: offset_walls
@@ -188,7 +188,7 @@ layouts:
       - {center: [21.854, 4.456], radius: 3.0}
       - {center: [20.492, 1.783], radius: 3.0}
     oracle: {waypoints: [[7.806, 32.724], [36.908, 17.889]], planned_length: 32.665, driven_length: 31.3933, optimal_time: 10.4644, step_limit: 63, oracle_steps: 32, min_clearance: 3.8512, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.8051, average_visibility: 6.74, dispersion: 3.0909, characteristic_dimension: 9.0708, tortuosity: 1.0, score: 0.2905}
+    metrics: {closest_obstacle: 3.8051, average_visibility: 6.74, dispersion: 3.0909, characteristic_dimension: 9.0708, tortuosity: 1.0, trap_depth: 0.0, score: 0.2421}
   - name: offset_walls-easy-005
     dim: 2
     family: offset_walls
@@ -224,7 +224,7 @@ layouts:
       - {center: [4.775, 14.001], radius: 3.0}
       - {center: [1.778, 13.865], radius: 3.0}
     oracle: {waypoints: [[24.266, 35.822], [25.655, 5.333]], planned_length: 30.5206, driven_length: 29.2576, optimal_time: 9.7525, step_limit: 59, oracle_steps: 30, min_clearance: 3.3812, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5365, average_visibility: 6.6962, dispersion: 3.2419, characteristic_dimension: 9.0229, tortuosity: 1.0, score: 0.3062}
+    metrics: {closest_obstacle: 3.5365, average_visibility: 6.6962, dispersion: 3.2419, characteristic_dimension: 9.0229, tortuosity: 1.0, trap_depth: 0.0, score: 0.2551}
   - name: offset_walls-easy-006
     dim: 2
     family: offset_walls
@@ -260,7 +260,7 @@ layouts:
       - {center: [0.593, 22.641], radius: 3.0}
       - {center: [47.789, 31.393], radius: 3.0}
     oracle: {waypoints: [[44.862, 7.879], [39.381, 37.432]], planned_length: 30.057, driven_length: 28.3826, optimal_time: 9.4609, step_limit: 57, oracle_steps: 29, min_clearance: 3.4106, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.6335, average_visibility: 6.6879, dispersion: 3.3934, characteristic_dimension: 9.4089, tortuosity: 1.0, score: 0.2996}
+    metrics: {closest_obstacle: 3.6335, average_visibility: 6.6879, dispersion: 3.3934, characteristic_dimension: 9.4089, tortuosity: 1.0, trap_depth: 0.0, score: 0.2497}
   - name: offset_walls-easy-007
     dim: 2
     family: offset_walls
@@ -299,7 +299,7 @@ layouts:
       - {center: [24.995, 44.902], radius: 3.0}
       - {center: [26.275, 47.616], radius: 3.0}
     oracle: {waypoints: [[38.124, 13.079], [8.763, 26.922]], planned_length: 32.4607, driven_length: 31.3258, optimal_time: 10.4419, step_limit: 63, oracle_steps: 32, min_clearance: 3.6039, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.8147, average_visibility: 6.7389, dispersion: 3.0382, characteristic_dimension: 9.0273, tortuosity: 1.0, score: 0.2897}
+    metrics: {closest_obstacle: 3.8147, average_visibility: 6.7389, dispersion: 3.0382, characteristic_dimension: 9.0273, tortuosity: 1.0, trap_depth: 0.0, score: 0.2414}
   - name: offset_walls-easy-008
     dim: 2
     family: offset_walls
@@ -337,7 +337,7 @@ layouts:
       - {center: [4.828, 35.159], radius: 3.0}
       - {center: [2.342, 36.838], radius: 3.0}
     oracle: {waypoints: [[39.626, 40.129], [21.344, 13.065]], planned_length: 32.6602, driven_length: 31.331, optimal_time: 10.4437, step_limit: 63, oracle_steps: 32, min_clearance: 3.6673, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9474, average_visibility: 6.75, dispersion: 3.0909, characteristic_dimension: 9.4468, tortuosity: 1.0, score: 0.2782}
+    metrics: {closest_obstacle: 3.9474, average_visibility: 6.75, dispersion: 3.0909, characteristic_dimension: 9.4468, tortuosity: 1.0, trap_depth: 0.0, score: 0.2318}
   - name: offset_walls-easy-009
     dim: 2
     family: offset_walls
@@ -377,7 +377,7 @@ layouts:
       - {center: [46.923, 11.385], radius: 3.0}
       - {center: [48.731, 8.992], radius: 3.0}
     oracle: {waypoints: [[15.854, 11.224], [44.489, 32.858]], planned_length: 35.8886, driven_length: 34.4959, optimal_time: 11.4986, step_limit: 69, oracle_steps: 35, min_clearance: 3.6265, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5999, average_visibility: 6.7505, dispersion: 2.8966, characteristic_dimension: 9.2255, tortuosity: 1.0, score: 0.29}
+    metrics: {closest_obstacle: 3.5999, average_visibility: 6.7505, dispersion: 2.8966, characteristic_dimension: 9.2255, tortuosity: 1.0, trap_depth: 0.0, score: 0.2417}
   - name: offset_walls-easy-010
     dim: 2
     family: offset_walls
@@ -412,7 +412,7 @@ layouts:
       - {center: [44.575, 35.993], radius: 3.0}
       - {center: [47.528, 36.52], radius: 3.0}
     oracle: {waypoints: [[23.601, 7.293], [17.351, 42.337]], planned_length: 35.597, driven_length: 34.4961, optimal_time: 11.4987, step_limit: 69, oracle_steps: 35, min_clearance: 4.3475, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3137, average_visibility: 6.775, dispersion: 2.8472, characteristic_dimension: 9.3763, tortuosity: 1.0, score: 0.2594}
+    metrics: {closest_obstacle: 4.3137, average_visibility: 6.775, dispersion: 2.8472, characteristic_dimension: 9.3763, tortuosity: 1.0, trap_depth: 0.0, score: 0.2161}
   - name: offset_walls-easy-011
     dim: 2
     family: offset_walls
@@ -449,7 +449,7 @@ layouts:
       - {center: [26.75, 45.162], radius: 3.0}
       - {center: [27.755, 47.989], radius: 3.0}
     oracle: {waypoints: [[43.011, 18.131], [12.23, 29.078]], planned_length: 32.6697, driven_length: 31.1914, optimal_time: 10.3971, step_limit: 63, oracle_steps: 32, min_clearance: 4.0271, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9802, average_visibility: 6.7483, dispersion: 3.1212, characteristic_dimension: 9.03, tortuosity: 1.0, score: 0.2854}
+    metrics: {closest_obstacle: 3.9802, average_visibility: 6.7483, dispersion: 3.1212, characteristic_dimension: 9.03, tortuosity: 1.0, trap_depth: 0.0, score: 0.2378}
   - name: offset_walls-easy-012
     dim: 2
     family: offset_walls
@@ -486,7 +486,7 @@ layouts:
       - {center: [25.257, 47.13], radius: 3.0}
       - {center: [27.484, 49.141], radius: 3.0}
     oracle: {waypoints: [[29.626, 21.338], [9.494, 43.633]], planned_length: 30.0394, driven_length: 28.4953, optimal_time: 9.4984, step_limit: 57, oracle_steps: 29, min_clearance: 3.9559, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9565, average_visibility: 6.7247, dispersion: 3.4262, characteristic_dimension: 9.0297, tortuosity: 1.0, score: 0.2946}
+    metrics: {closest_obstacle: 3.9565, average_visibility: 6.7247, dispersion: 3.4262, characteristic_dimension: 9.0297, tortuosity: 1.0, trap_depth: 0.0, score: 0.2455}
   - name: offset_walls-easy-013
     dim: 2
     family: offset_walls
@@ -523,7 +523,7 @@ layouts:
       - {center: [3.352, 27.587], radius: 3.0}
       - {center: [0.489, 28.483], radius: 3.0}
     oracle: {waypoints: [[29.193, 42.78], [19.992, 13.393]], planned_length: 30.7937, driven_length: 29.4481, optimal_time: 9.816, step_limit: 59, oracle_steps: 30, min_clearance: 3.9489, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.8794, average_visibility: 6.7288, dispersion: 3.264, characteristic_dimension: 9.0932, tortuosity: 1.0, score: 0.292}
+    metrics: {closest_obstacle: 3.8794, average_visibility: 6.7288, dispersion: 3.264, characteristic_dimension: 9.0932, tortuosity: 1.0, trap_depth: 0.0, score: 0.2434}
   - name: offset_walls-easy-014
     dim: 2
     family: offset_walls
@@ -559,7 +559,7 @@ layouts:
       - {center: [28.734, 5.381], radius: 3.0}
       - {center: [28.245, 2.422], radius: 3.0}
     oracle: {waypoints: [[10.716, 37.923], [43.566, 32.492]], planned_length: 33.2959, driven_length: 32.2649, optimal_time: 10.755, step_limit: 65, oracle_steps: 33, min_clearance: 3.5321, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.833, average_visibility: 6.7499, dispersion: 3.0667, characteristic_dimension: 9.3209, tortuosity: 1.0, score: 0.2841}
+    metrics: {closest_obstacle: 3.833, average_visibility: 6.7499, dispersion: 3.0667, characteristic_dimension: 9.3209, tortuosity: 1.0, trap_depth: 0.0, score: 0.2367}
   - name: offset_walls-easy-015
     dim: 2
     family: offset_walls
@@ -595,7 +595,7 @@ layouts:
       - {center: [46.859, 39.463], radius: 3.0}
       - {center: [49.826, 39.911], radius: 3.0}
     oracle: {waypoints: [[24.688, 10.538], [19.488, 44.967]], planned_length: 34.8195, driven_length: 33.4954, optimal_time: 11.1651, step_limit: 67, oracle_steps: 34, min_clearance: 3.7645, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.7574, average_visibility: 6.7482, dispersion: 2.9929, characteristic_dimension: 9.2653, tortuosity: 1.0, score: 0.286}
+    metrics: {closest_obstacle: 3.7574, average_visibility: 6.7482, dispersion: 2.9929, characteristic_dimension: 9.2653, tortuosity: 1.0, trap_depth: 0.0, score: 0.2383}
   - name: offset_walls-easy-016
     dim: 2
     family: offset_walls
@@ -631,7 +631,7 @@ layouts:
       - {center: [46.748, 34.326], radius: 3.0}
       - {center: [49.748, 34.282], radius: 3.0}
     oracle: {waypoints: [[35.727, 8.432], [36.254, 44.053]], planned_length: 35.6249, driven_length: 34.2888, optimal_time: 11.4296, step_limit: 69, oracle_steps: 35, min_clearance: 4.2072, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3629, average_visibility: 6.7792, dispersion: 2.9722, characteristic_dimension: 9.0049, tortuosity: 1.0, score: 0.2673}
+    metrics: {closest_obstacle: 4.3629, average_visibility: 6.7792, dispersion: 2.9722, characteristic_dimension: 9.0049, tortuosity: 1.0, trap_depth: 0.0, score: 0.2228}
   - name: offset_walls-easy-017
     dim: 2
     family: offset_walls
@@ -667,7 +667,7 @@ layouts:
       - {center: [3.462, 11.686], radius: 3.0}
       - {center: [0.532, 11.039], radius: 3.0}
     oracle: {waypoints: [[23.372, 40.694], [30.836, 6.893]], planned_length: 34.6153, driven_length: 33.4965, optimal_time: 11.1655, step_limit: 67, oracle_steps: 34, min_clearance: 4.3466, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3025, average_visibility: 6.7684, dispersion: 2.9429, characteristic_dimension: 9.371, tortuosity: 1.0, score: 0.2624}
+    metrics: {closest_obstacle: 4.3025, average_visibility: 6.7684, dispersion: 2.9429, characteristic_dimension: 9.371, tortuosity: 1.0, trap_depth: 0.0, score: 0.2187}
   - name: offset_walls-easy-018
     dim: 2
     family: offset_walls
@@ -703,7 +703,7 @@ layouts:
       - {center: [44.971, 34.242], radius: 3.0}
       - {center: [47.969, 34.134], radius: 3.0}
     oracle: {waypoints: [[5.663, 12.664], [6.768, 43.21]], planned_length: 30.566, driven_length: 29.4808, optimal_time: 9.8269, step_limit: 59, oracle_steps: 30, min_clearance: 3.0621, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9556, average_visibility: 6.6184, dispersion: 3.2903, characteristic_dimension: 9.0147, tortuosity: 1.0, score: 0.3309}
+    metrics: {closest_obstacle: 2.9556, average_visibility: 6.6184, dispersion: 3.2903, characteristic_dimension: 9.0147, tortuosity: 1.0, trap_depth: 0.0, score: 0.2757}
   - name: offset_walls-easy-019
     dim: 2
     family: offset_walls
@@ -738,7 +738,7 @@ layouts:
       - {center: [18.307, 44.454], radius: 3.0}
       - {center: [18.603, 47.439], radius: 3.0}
     oracle: {waypoints: [[40.603, 19.782], [5.62, 23.251]], planned_length: 35.1546, driven_length: 34.0657, optimal_time: 11.3552, step_limit: 69, oracle_steps: 35, min_clearance: 4.3703, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3515, average_visibility: 6.7722, dispersion: 2.9296, characteristic_dimension: 9.1132, tortuosity: 1.0, score: 0.2649}
+    metrics: {closest_obstacle: 4.3515, average_visibility: 6.7722, dispersion: 2.9296, characteristic_dimension: 9.1132, tortuosity: 1.0, trap_depth: 0.0, score: 0.2208}
   - name: offset_walls-easy-020
     dim: 2
     family: offset_walls
@@ -774,7 +774,7 @@ layouts:
       - {center: [5.145, 16.608], radius: 3.0}
       - {center: [2.155, 16.36], radius: 3.0}
     oracle: {waypoints: [[25.33, 39.412], [27.85, 9.048]], planned_length: 30.4684, driven_length: 28.4964, optimal_time: 9.4988, step_limit: 57, oracle_steps: 29, min_clearance: 3.9611, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0019, average_visibility: 6.7326, dispersion: 3.2846, characteristic_dimension: 9.0779, tortuosity: 1.0, score: 0.2883}
+    metrics: {closest_obstacle: 4.0019, average_visibility: 6.7326, dispersion: 3.2846, characteristic_dimension: 9.0779, tortuosity: 1.0, trap_depth: 0.0, score: 0.2402}
   - name: offset_walls-easy-021
     dim: 2
     family: offset_walls
@@ -809,7 +809,7 @@ layouts:
       - {center: [32.609, 4.088], radius: 3.0}
       - {center: [32.925, 1.105], radius: 3.0}
     oracle: {waypoints: [[6.188, 8.705], [39.123, 12.194]], planned_length: 33.1193, driven_length: 31.4004, optimal_time: 10.4668, step_limit: 63, oracle_steps: 32, min_clearance: 4.4016, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.375, average_visibility: 6.7606, dispersion: 3.0746, characteristic_dimension: 9.1297, tortuosity: 1.0, score: 0.2677}
+    metrics: {closest_obstacle: 4.375, average_visibility: 6.7606, dispersion: 3.0746, characteristic_dimension: 9.1297, tortuosity: 1.0, trap_depth: 0.0, score: 0.2231}
   - name: offset_walls-easy-022
     dim: 2
     family: offset_walls
@@ -845,7 +845,7 @@ layouts:
       - {center: [26.178, 45.196], radius: 3.0}
       - {center: [26.784, 48.135], radius: 3.0}
     oracle: {waypoints: [[44.469, 9.225], [13.583, 15.593]], planned_length: 31.5356, driven_length: 30.4939, optimal_time: 10.1646, step_limit: 61, oracle_steps: 31, min_clearance: 4.323, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4629, average_visibility: 6.7416, dispersion: 3.3125, characteristic_dimension: 9.4378, tortuosity: 1.0, score: 0.2654}
+    metrics: {closest_obstacle: 4.4629, average_visibility: 6.7416, dispersion: 3.3125, characteristic_dimension: 9.4378, tortuosity: 1.0, trap_depth: 0.0, score: 0.2212}
   - name: offset_walls-easy-023
     dim: 2
     family: offset_walls
@@ -884,7 +884,7 @@ layouts:
       - {center: [3.285, 26.859], radius: 3.0}
       - {center: [0.924, 28.709], radius: 3.0}
     oracle: {waypoints: [[34.38, 30.168], [14.935, 5.358]], planned_length: 31.5221, driven_length: 30.3501, optimal_time: 10.1167, step_limit: 61, oracle_steps: 31, min_clearance: 4.372, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4322, average_visibility: 6.7415, dispersion: 3.3281, characteristic_dimension: 9.1705, tortuosity: 1.0, score: 0.2718}
+    metrics: {closest_obstacle: 4.4322, average_visibility: 6.7415, dispersion: 3.3281, characteristic_dimension: 9.1705, tortuosity: 1.0, trap_depth: 0.0, score: 0.2265}
   - name: offset_walls-easy-024
     dim: 2
     family: offset_walls
@@ -921,7 +921,7 @@ layouts:
       - {center: [26.04, 3.911], radius: 3.0}
       - {center: [25.115, 1.057], radius: 3.0}
     oracle: {waypoints: [[6.387, 18.08], [38.392, 7.71]], planned_length: 33.6431, driven_length: 32.3284, optimal_time: 10.7761, step_limit: 65, oracle_steps: 33, min_clearance: 4.1404, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4215, average_visibility: 6.767, dispersion: 3.0294, characteristic_dimension: 9.0736, tortuosity: 1.0, score: 0.2657}
+    metrics: {closest_obstacle: 4.4215, average_visibility: 6.767, dispersion: 3.0294, characteristic_dimension: 9.0736, tortuosity: 1.0, trap_depth: 0.0, score: 0.2214}
   - name: offset_walls-easy-025
     dim: 2
     family: offset_walls
@@ -959,7 +959,7 @@ layouts:
       - {center: [45.355, 26.352], radius: 3.0}
       - {center: [48.104, 25.152], radius: 3.0}
     oracle: {waypoints: [[23.711, 12.069], [36.443, 41.221]], planned_length: 31.8111, driven_length: 30.3907, optimal_time: 10.1302, step_limit: 61, oracle_steps: 31, min_clearance: 3.723, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.8831, average_visibility: 6.7365, dispersion: 3.0853, characteristic_dimension: 9.0053, tortuosity: 1.0, score: 0.2888}
+    metrics: {closest_obstacle: 3.8831, average_visibility: 6.7365, dispersion: 3.0853, characteristic_dimension: 9.0053, tortuosity: 1.0, trap_depth: 0.0, score: 0.2407}
   - name: offset_walls-easy-026
     dim: 2
     family: offset_walls
@@ -999,7 +999,7 @@ layouts:
       - {center: [29.842, 47.093], radius: 3.0}
       - {center: [31.8, 49.366], radius: 3.0}
     oracle: {waypoints: [[36.401, 15.135], [10.552, 37.389]], planned_length: 34.1088, driven_length: 32.3742, optimal_time: 10.7914, step_limit: 65, oracle_steps: 33, min_clearance: 4.0766, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0604, average_visibility: 6.7626, dispersion: 2.9855, characteristic_dimension: 9.063, tortuosity: 1.0, score: 0.2781}
+    metrics: {closest_obstacle: 4.0604, average_visibility: 6.7626, dispersion: 2.9855, characteristic_dimension: 9.063, tortuosity: 1.0, trap_depth: 0.0, score: 0.2317}
   - name: offset_walls-easy-027
     dim: 2
     family: offset_walls
@@ -1038,7 +1038,7 @@ layouts:
       - {center: [24.752, 46.359], radius: 3.0}
       - {center: [26.132, 49.022], radius: 3.0}
     oracle: {waypoints: [[43.575, 29.073], [13.811, 44.495]], planned_length: 33.5221, driven_length: 32.343, optimal_time: 10.781, step_limit: 65, oracle_steps: 33, min_clearance: 3.7559, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.6873, average_visibility: 6.7311, dispersion: 3.1912, characteristic_dimension: 9.084, tortuosity: 1.0, score: 0.2973}
+    metrics: {closest_obstacle: 3.6873, average_visibility: 6.7311, dispersion: 3.1912, characteristic_dimension: 9.084, tortuosity: 1.0, trap_depth: 0.0, score: 0.2478}
   - name: offset_walls-easy-028
     dim: 2
     family: offset_walls
@@ -1075,7 +1075,7 @@ layouts:
       - {center: [11.423, 45.781], radius: 3.0}
       - {center: [10.654, 48.681], radius: 3.0}
     oracle: {waypoints: [[42.569, 28.246], [8.825, 19.298]], planned_length: 34.9102, driven_length: 33.2562, optimal_time: 11.0854, step_limit: 67, oracle_steps: 34, min_clearance: 3.926, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9334, average_visibility: 6.7638, dispersion: 2.8936, characteristic_dimension: 9.2085, tortuosity: 1.0, score: 0.2777}
+    metrics: {closest_obstacle: 3.9334, average_visibility: 6.7638, dispersion: 2.8936, characteristic_dimension: 9.2085, tortuosity: 1.0, trap_depth: 0.0, score: 0.2314}
   - name: offset_walls-easy-029
     dim: 2
     family: offset_walls
@@ -1113,7 +1113,7 @@ layouts:
       - {center: [23.969, 46.915], radius: 3.0}
       - {center: [25.127, 49.682], radius: 3.0}
     oracle: {waypoints: [[43.58, 30.659], [14.314, 42.899]], planned_length: 31.7225, driven_length: 30.4017, optimal_time: 10.1339, step_limit: 61, oracle_steps: 31, min_clearance: 4.1775, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4312, average_visibility: 6.7539, dispersion: 3.3438, characteristic_dimension: 9.0051, tortuosity: 1.0, score: 0.2749}
+    metrics: {closest_obstacle: 4.4312, average_visibility: 6.7539, dispersion: 3.3438, characteristic_dimension: 9.0051, tortuosity: 1.0, trap_depth: 0.0, score: 0.229}
   - name: offset_walls-easy-030
     dim: 2
     family: offset_walls
@@ -1149,7 +1149,7 @@ layouts:
       - {center: [40.096, 46.081], radius: 3.0}
       - {center: [41.781, 48.563], radius: 3.0}
     oracle: {waypoints: [[39.687, 5.828], [12.326, 24.401]], planned_length: 33.0693, driven_length: 32.1893, optimal_time: 10.7298, step_limit: 65, oracle_steps: 33, min_clearance: 3.6769, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5343, average_visibility: 6.7285, dispersion: 3.1343, characteristic_dimension: 9.4371, tortuosity: 1.0, score: 0.2951}
+    metrics: {closest_obstacle: 3.5343, average_visibility: 6.7285, dispersion: 3.1343, characteristic_dimension: 9.4371, tortuosity: 1.0, trap_depth: 0.0, score: 0.2459}
   - name: offset_walls-easy-031
     dim: 2
     family: offset_walls
@@ -1187,7 +1187,7 @@ layouts:
       - {center: [47.336, 10.024], radius: 3.0}
       - {center: [48.923, 7.477], radius: 3.0}
     oracle: {waypoints: [[11.144, 17.329], [41.408, 36.186]], planned_length: 35.658, driven_length: 34.4648, optimal_time: 11.4883, step_limit: 69, oracle_steps: 35, min_clearance: 4.347, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3398, average_visibility: 6.7754, dispersion: 2.8472, characteristic_dimension: 9.3277, tortuosity: 1.0, score: 0.2593}
+    metrics: {closest_obstacle: 4.3398, average_visibility: 6.7754, dispersion: 2.8472, characteristic_dimension: 9.3277, tortuosity: 1.0, trap_depth: 0.0, score: 0.2161}
   - name: offset_walls-easy-032
     dim: 2
     family: offset_walls
@@ -1223,7 +1223,7 @@ layouts:
       - {center: [45.292, 27.23], radius: 3.0}
       - {center: [48.209, 26.527], radius: 3.0}
     oracle: {waypoints: [[12.507, 13.724], [19.594, 43.132]], planned_length: 30.2499, driven_length: 28.4966, optimal_time: 9.4989, step_limit: 57, oracle_steps: 29, min_clearance: 4.2834, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2912, average_visibility: 6.7362, dispersion: 3.2951, characteristic_dimension: 9.2928, tortuosity: 1.0, score: 0.274}
+    metrics: {closest_obstacle: 4.2912, average_visibility: 6.7362, dispersion: 3.2951, characteristic_dimension: 9.2928, tortuosity: 1.0, trap_depth: 0.0, score: 0.2283}
   - name: offset_walls-easy-033
     dim: 2
     family: offset_walls
@@ -1259,7 +1259,7 @@ layouts:
       - {center: [4.315, 14.405], radius: 3.0}
       - {center: [1.445, 13.533], radius: 3.0}
     oracle: {waypoints: [[22.837, 44.537], [32.831, 11.621]], planned_length: 34.3998, driven_length: 33.0592, optimal_time: 11.0197, step_limit: 67, oracle_steps: 34, min_clearance: 3.6154, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.523, average_visibility: 6.7328, dispersion: 2.9209, characteristic_dimension: 9.1122, tortuosity: 1.0, score: 0.296}
+    metrics: {closest_obstacle: 3.523, average_visibility: 6.7328, dispersion: 2.9209, characteristic_dimension: 9.1122, tortuosity: 1.0, trap_depth: 0.0, score: 0.2466}
   - name: offset_walls-easy-034
     dim: 2
     family: offset_walls
@@ -1295,7 +1295,7 @@ layouts:
       - {center: [34.736, 4.563], radius: 3.0}
       - {center: [35.683, 1.717], radius: 3.0}
     oracle: {waypoints: [[5.478, 18.93], [35.787, 29.008]], planned_length: 31.9406, driven_length: 30.496, optimal_time: 10.1653, step_limit: 61, oracle_steps: 31, min_clearance: 4.1617, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.1355, average_visibility: 6.7431, dispersion: 3.2713, characteristic_dimension: 9.0587, tortuosity: 1.0, score: 0.2831}
+    metrics: {closest_obstacle: 4.1355, average_visibility: 6.7431, dispersion: 3.2713, characteristic_dimension: 9.0587, tortuosity: 1.0, trap_depth: 0.0, score: 0.2359}
   - name: offset_walls-easy-035
     dim: 2
     family: offset_walls
@@ -1335,7 +1335,7 @@ layouts:
       - {center: [43.814, 4.191], radius: 3.0}
       - {center: [45.135, 1.497], radius: 3.0}
     oracle: {waypoints: [[12.089, 8.018], [43.668, 23.502]], planned_length: 35.1708, driven_length: 33.3241, optimal_time: 11.108, step_limit: 67, oracle_steps: 34, min_clearance: 3.5099, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.597, average_visibility: 6.745, dispersion: 2.831, characteristic_dimension: 9.0476, tortuosity: 1.0, score: 0.2918}
+    metrics: {closest_obstacle: 3.597, average_visibility: 6.745, dispersion: 2.831, characteristic_dimension: 9.0476, tortuosity: 1.0, trap_depth: 0.0, score: 0.2432}
   - name: offset_walls-easy-036
     dim: 2
     family: offset_walls
@@ -1371,7 +1371,7 @@ layouts:
       - {center: [46.817, 27.087], radius: 3.0}
       - {center: [49.799, 26.759], radius: 3.0}
     oracle: {waypoints: [[10.445, 7.639], [13.917, 39.167]], planned_length: 31.7186, driven_length: 30.4339, optimal_time: 10.1446, step_limit: 61, oracle_steps: 31, min_clearance: 4.1412, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0246, average_visibility: 6.7433, dispersion: 3.2188, characteristic_dimension: 9.1436, tortuosity: 1.0, score: 0.2843}
+    metrics: {closest_obstacle: 4.0246, average_visibility: 6.7433, dispersion: 3.2188, characteristic_dimension: 9.1436, tortuosity: 1.0, trap_depth: 0.0, score: 0.2369}
   - name: offset_walls-easy-037
     dim: 2
     family: offset_walls
@@ -1408,7 +1408,7 @@ layouts:
       - {center: [46.269, 33.276], radius: 3.0}
       - {center: [49.156, 34.093], radius: 3.0}
     oracle: {waypoints: [[25.563, 5.099], [17.284, 34.339]], planned_length: 30.3895, driven_length: 29.3239, optimal_time: 9.7746, step_limit: 59, oracle_steps: 30, min_clearance: 3.6516, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5996, average_visibility: 6.7018, dispersion: 3.3333, characteristic_dimension: 9.1618, tortuosity: 1.0, score: 0.3035}
+    metrics: {closest_obstacle: 3.5996, average_visibility: 6.7018, dispersion: 3.3333, characteristic_dimension: 9.1618, tortuosity: 1.0, trap_depth: 0.0, score: 0.2529}
   - name: offset_walls-easy-038
     dim: 2
     family: offset_walls
@@ -1443,7 +1443,7 @@ layouts:
       - {center: [32.96, 47.867], radius: 3.0}
       - {center: [35.57, 49.345], radius: 3.0}
     oracle: {waypoints: [[26.333, 14.707], [9.861, 43.794]], planned_length: 33.4272, driven_length: 32.4145, optimal_time: 10.8048, step_limit: 65, oracle_steps: 33, min_clearance: 3.9031, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.1075, average_visibility: 6.7573, dispersion: 3.0815, characteristic_dimension: 9.1761, tortuosity: 1.0, score: 0.2769}
+    metrics: {closest_obstacle: 4.1075, average_visibility: 6.7573, dispersion: 3.0815, characteristic_dimension: 9.1761, tortuosity: 1.0, trap_depth: 0.0, score: 0.2307}
   - name: offset_walls-easy-039
     dim: 2
     family: offset_walls
@@ -1481,7 +1481,7 @@ layouts:
       - {center: [23.347, 4.368], radius: 3.0}
       - {center: [22.359, 1.535], radius: 3.0}
     oracle: {waypoints: [[11.38, 42.708], [43.098, 31.656]], planned_length: 33.5884, driven_length: 32.489, optimal_time: 10.8297, step_limit: 65, oracle_steps: 33, min_clearance: 3.5879, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.7325, average_visibility: 6.7421, dispersion: 2.9412, characteristic_dimension: 9.0377, tortuosity: 1.0, score: 0.2899}
+    metrics: {closest_obstacle: 3.7325, average_visibility: 6.7421, dispersion: 2.9412, characteristic_dimension: 9.0377, tortuosity: 1.0, trap_depth: 0.0, score: 0.2416}
   - name: offset_walls-easy-040
     dim: 2
     family: offset_walls
@@ -1521,7 +1521,7 @@ layouts:
       - {center: [8.336, 44.852], radius: 3.0}
       - {center: [6.844, 47.454], radius: 3.0}
     oracle: {waypoints: [[43.656, 32.395], [14.619, 15.744]], planned_length: 33.4724, driven_length: 32.4734, optimal_time: 10.8245, step_limit: 65, oracle_steps: 33, min_clearance: 4.4351, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3765, average_visibility: 6.7618, dispersion: 3.0519, characteristic_dimension: 9.1926, tortuosity: 1.0, score: 0.2659}
+    metrics: {closest_obstacle: 4.3765, average_visibility: 6.7618, dispersion: 3.0519, characteristic_dimension: 9.1926, tortuosity: 1.0, trap_depth: 0.0, score: 0.2216}
   - name: offset_walls-easy-041
     dim: 2
     family: offset_walls
@@ -1559,7 +1559,7 @@ layouts:
       - {center: [46.103, 14.019], radius: 3.0}
       - {center: [48.567, 12.308], radius: 3.0}
     oracle: {waypoints: [[12.846, 6.104], [31.489, 32.943]], planned_length: 32.6786, driven_length: 31.3536, optimal_time: 10.4512, step_limit: 63, oracle_steps: 32, min_clearance: 4.2293, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2015, average_visibility: 6.7526, dispersion: 3.1364, characteristic_dimension: 9.385, tortuosity: 1.0, score: 0.2712}
+    metrics: {closest_obstacle: 4.2015, average_visibility: 6.7526, dispersion: 3.1364, characteristic_dimension: 9.385, tortuosity: 1.0, trap_depth: 0.0, score: 0.226}
   - name: offset_walls-easy-042
     dim: 2
     family: offset_walls
@@ -1595,7 +1595,7 @@ layouts:
       - {center: [14.384, 44.422], radius: 3.0}
       - {center: [13.72, 47.347], radius: 3.0}
     oracle: {waypoints: [[41.777, 36.422], [8.523, 28.866]], planned_length: 34.1016, driven_length: 32.4158, optimal_time: 10.8053, step_limit: 65, oracle_steps: 33, min_clearance: 4.2012, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.1291, average_visibility: 6.7635, dispersion: 2.9275, characteristic_dimension: 9.3436, tortuosity: 1.0, score: 0.269}
+    metrics: {closest_obstacle: 4.1291, average_visibility: 6.7635, dispersion: 2.9275, characteristic_dimension: 9.3436, tortuosity: 1.0, trap_depth: 0.0, score: 0.2242}
   - name: offset_walls-easy-043
     dim: 2
     family: offset_walls
@@ -1632,7 +1632,7 @@ layouts:
       - {center: [1.318, 43.429], radius: 3.0}
       - {center: [0.273, 46.241], radius: 3.0}
     oracle: {waypoints: [[35.398, 19.639], [5.303, 8.449]], planned_length: 32.108, driven_length: 30.4715, optimal_time: 10.1572, step_limit: 61, oracle_steps: 31, min_clearance: 4.0022, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.1757, average_visibility: 6.7454, dispersion: 3.2769, characteristic_dimension: 9.0155, tortuosity: 1.0, score: 0.2825}
+    metrics: {closest_obstacle: 4.1757, average_visibility: 6.7454, dispersion: 3.2769, characteristic_dimension: 9.0155, tortuosity: 1.0, trap_depth: 0.0, score: 0.2354}
   - name: offset_walls-easy-044
     dim: 2
     family: offset_walls
@@ -1668,7 +1668,7 @@ layouts:
       - {center: [16.689, 45.569], radius: 3.0}
       - {center: [16.122, 48.515], radius: 3.0}
     oracle: {waypoints: [[40.506, 39.877], [8.876, 33.793]], planned_length: 32.2098, driven_length: 31.1928, optimal_time: 10.3976, step_limit: 63, oracle_steps: 32, min_clearance: 3.7963, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0882, average_visibility: 6.7488, dispersion: 3.1077, characteristic_dimension: 9.441, tortuosity: 1.0, score: 0.2736}
+    metrics: {closest_obstacle: 4.0882, average_visibility: 6.7488, dispersion: 3.1077, characteristic_dimension: 9.441, tortuosity: 1.0, trap_depth: 0.0, score: 0.228}
   - name: offset_walls-easy-045
     dim: 2
     family: offset_walls
@@ -1708,7 +1708,7 @@ layouts:
       - {center: [42.992, 2.921], radius: 3.0}
       - {center: [44.332, 0.237], radius: 3.0}
     oracle: {waypoints: [[8.212, 18.421], [36.458, 32.526]], planned_length: 31.5719, driven_length: 30.4581, optimal_time: 10.1527, step_limit: 61, oracle_steps: 31, min_clearance: 3.3884, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5944, average_visibility: 6.7178, dispersion: 3.0938, characteristic_dimension: 9.0575, tortuosity: 1.0, score: 0.2991}
+    metrics: {closest_obstacle: 3.5944, average_visibility: 6.7178, dispersion: 3.0938, characteristic_dimension: 9.0575, tortuosity: 1.0, trap_depth: 0.0, score: 0.2493}
   - name: offset_walls-easy-046
     dim: 2
     family: offset_walls
@@ -1746,7 +1746,7 @@ layouts:
       - {center: [4.585, 33.653], radius: 3.0}
       - {center: [2.028, 35.223], radius: 3.0}
     oracle: {waypoints: [[41.1, 37.359], [23.66, 8.949]], planned_length: 33.3359, driven_length: 31.4482, optimal_time: 10.4827, step_limit: 63, oracle_steps: 32, min_clearance: 3.8947, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.8197, average_visibility: 6.7495, dispersion: 3.0222, characteristic_dimension: 9.2956, tortuosity: 1.0, score: 0.2839}
+    metrics: {closest_obstacle: 3.8197, average_visibility: 6.7495, dispersion: 3.0222, characteristic_dimension: 9.2956, tortuosity: 1.0, trap_depth: 0.0, score: 0.2366}
   - name: offset_walls-easy-047
     dim: 2
     family: offset_walls
@@ -1784,7 +1784,7 @@ layouts:
       - {center: [40.308, 5.342], radius: 3.0}
       - {center: [41.558, 2.614], radius: 3.0}
     oracle: {waypoints: [[8.687, 11.788], [41.391, 26.773]], planned_length: 35.9736, driven_length: 34.3553, optimal_time: 11.4518, step_limit: 69, oracle_steps: 35, min_clearance: 4.0313, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0331, average_visibility: 6.774, dispersion: 2.8138, characteristic_dimension: 9.0165, tortuosity: 1.0, score: 0.2753}
+    metrics: {closest_obstacle: 4.0331, average_visibility: 6.774, dispersion: 2.8138, characteristic_dimension: 9.0165, tortuosity: 1.0, trap_depth: 0.0, score: 0.2294}
   - name: offset_walls-easy-048
     dim: 2
     family: offset_walls
@@ -1820,7 +1820,7 @@ layouts:
       - {center: [27.994, 3.463], radius: 3.0}
       - {center: [27.713, 0.477], radius: 3.0}
     oracle: {waypoints: [[6.363, 24.654], [40.103, 21.483]], planned_length: 33.8887, driven_length: 33.0732, optimal_time: 11.0244, step_limit: 67, oracle_steps: 34, min_clearance: 4.1618, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.074, average_visibility: 6.761, dispersion: 3.0657, characteristic_dimension: 9.1043, tortuosity: 1.0, score: 0.2789}
+    metrics: {closest_obstacle: 4.074, average_visibility: 6.761, dispersion: 3.0657, characteristic_dimension: 9.1043, tortuosity: 1.0, trap_depth: 0.0, score: 0.2324}
   - name: offset_walls-easy-049
     dim: 2
     family: offset_walls
@@ -1855,4 +1855,4 @@ layouts:
       - {center: [21.669, 46.529], radius: 3.0}
       - {center: [22.142, 49.491], radius: 3.0}
     oracle: {waypoints: [[40.21, 20.433], [8.657, 25.465]], planned_length: 31.9517, driven_length: 30.3983, optimal_time: 10.1328, step_limit: 61, oracle_steps: 31, min_clearance: 3.9495, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.15, average_visibility: 6.749, dispersion: 3.1628, characteristic_dimension: 9.3019, tortuosity: 1.0, score: 0.2753}
+    metrics: {closest_obstacle: 4.15, average_visibility: 6.749, dispersion: 3.1628, characteristic_dimension: 9.3019, tortuosity: 1.0, trap_depth: 0.0, score: 0.2294}

@@ -36,7 +36,7 @@ layouts:
       - {center: [37.277, 5.079], radius: 3.0}
       - {center: [37.821, 2.129], radius: 3.0}
     oracle: {waypoints: [[11.355, 20.045], [19.75, 11.125], [21.625, 10.625], [25.25, 11.25], [27.0, 11.625], [28.125, 14.0], [27.375, 31.5], [26.625, 33.375], [28.0, 35.75], [29.375, 36.375], [33.25, 37.125], [35.375, 36.875], [38.0, 33.75], [44.388, 26.136]], planned_length: 66.1826, driven_length: 65.3825, optimal_time: 21.7942, step_limit: 131, oracle_steps: 82, min_clearance: 1.8982, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0002, average_visibility: 5.8519, dispersion: 3.594, characteristic_dimension: 4.6365, tortuosity: 1.9703, score: 0.5732}
+    metrics: {closest_obstacle: 2.0002, average_visibility: 5.8519, dispersion: 3.594, characteristic_dimension: 4.6365, tortuosity: 1.9703, trap_depth: 0.6999, score: 0.4943}
   - name: offset_walls-hard-001
     dim: 2
     family: offset_walls
@@ -76,7 +76,7 @@ layouts:
       - {center: [11.036, 4.011], radius: 3.0}
       - {center: [9.587, 1.384], radius: 3.0}
     oracle: {waypoints: [[5.3, 36.211], [4.125, 25.375], [5.0, 23.625], [8.75, 21.5], [12.375, 21.375], [18.5, 29.875], [22.125, 36.5], [24.0, 38.125], [26.875, 39.0], [30.5, 37.0], [33.375, 33.625], [33.367, 20.724]], planned_length: 65.7833, driven_length: 66.0467, optimal_time: 22.0156, step_limit: 133, oracle_steps: 81, min_clearance: 1.8902, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1869, average_visibility: 5.7374, dispersion: 3.9849, characteristic_dimension: 4.549, tortuosity: 2.0521, score: 0.5851}
+    metrics: {closest_obstacle: 2.1869, average_visibility: 5.7374, dispersion: 3.9849, characteristic_dimension: 4.549, tortuosity: 2.0521, trap_depth: 1.1017, score: 0.5138}
   - name: offset_walls-hard-002
     dim: 2
     family: offset_walls
@@ -114,7 +114,7 @@ layouts:
       - {center: [18.745, 45.785], radius: 3.0}
       - {center: [18.663, 48.784], radius: 3.0}
     oracle: {waypoints: [[39.901, 20.538], [36.25, 30.0], [34.25, 31.875], [32.75, 31.875], [29.0, 31.75], [27.75, 31.5], [25.125, 26.625], [25.375, 11.0], [24.5, 9.25], [22.75, 7.625], [19.0, 7.5], [16.75, 7.5], [14.375, 9.875], [7.195, 19.646]], planned_length: 66.405, driven_length: 65.5338, optimal_time: 21.8446, step_limit: 132, oracle_steps: 81, min_clearance: 2.0737, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2042, average_visibility: 5.8396, dispersion: 3.5056, characteristic_dimension: 4.5031, tortuosity: 2.0296, score: 0.5693}
+    metrics: {closest_obstacle: 2.2042, average_visibility: 5.8396, dispersion: 3.5056, characteristic_dimension: 4.5031, tortuosity: 2.0296, trap_depth: 1.0892, score: 0.5004}
   - name: offset_walls-hard-003
     dim: 2
     family: offset_walls
@@ -154,7 +154,7 @@ layouts:
       - {center: [46.36, 28.168], radius: 3.0}
       - {center: [49.351, 28.4], radius: 3.0}
     oracle: {waypoints: [[15.107, 5.253], [25.0, 9.25], [26.5, 10.75], [27.0, 12.5], [26.625, 16.375], [26.25, 18.0], [22.125, 20.25], [8.75, 19.625], [6.625, 20.75], [5.5, 22.0], [5.375, 23.625], [5.0, 27.25], [5.5, 28.75], [12.741, 35.643]], planned_length: 59.1991, driven_length: 58.6198, optimal_time: 19.5399, step_limit: 118, oracle_steps: 72, min_clearance: 1.8592, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.246, average_visibility: 5.7895, dispersion: 3.8739, characteristic_dimension: 4.5236, tortuosity: 1.9421, score: 0.5736}
+    metrics: {closest_obstacle: 2.246, average_visibility: 5.7895, dispersion: 3.8739, characteristic_dimension: 4.5236, tortuosity: 1.9421, trap_depth: 1.1078, score: 0.5044}
   - name: offset_walls-hard-004
     dim: 2
     family: offset_walls
@@ -195,7 +195,7 @@ layouts:
       - {center: [45.502, 21.239], radius: 3.0}
       - {center: [48.301, 20.159], radius: 3.0}
     oracle: {waypoints: [[12.378, 10.706], [25.25, 11.5], [26.75, 12.5], [27.25, 13.5], [28.75, 17.375], [28.625, 19.25], [27.25, 21.375], [18.875, 25.125], [11.75, 27.875], [9.75, 29.75], [8.75, 32.25], [9.125, 33.375], [10.625, 37.125], [15.375, 40.875], [24.055, 40.946]], planned_length: 66.5871, driven_length: 66.932, optimal_time: 22.3107, step_limit: 134, oracle_steps: 80, min_clearance: 1.8463, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2157, average_visibility: 5.8662, dispersion: 3.5522, characteristic_dimension: 4.5037, tortuosity: 2.0541, score: 0.5705}
+    metrics: {closest_obstacle: 2.2157, average_visibility: 5.8662, dispersion: 3.5522, characteristic_dimension: 4.5037, tortuosity: 2.0541, trap_depth: 1.37, score: 0.508}
   - name: offset_walls-hard-005
     dim: 2
     family: offset_walls
@@ -235,7 +235,7 @@ layouts:
       - {center: [41.484, 4.634], radius: 3.0}
       - {center: [42.42, 1.783], radius: 3.0}
     oracle: {waypoints: [[12.568, 29.195], [12.0, 39.125], [13.25, 41.75], [14.875, 42.5], [19.0, 43.875], [21.0, 43.125], [24.75, 36.75], [25.875, 32.875], [28.375, 25.75], [30.375, 23.75], [32.875, 23.125], [37.0, 24.5], [42.625, 30.875], [42.556, 39.04]], planned_length: 66.5302, driven_length: 66.2678, optimal_time: 22.0893, step_limit: 133, oracle_steps: 83, min_clearance: 1.9421, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2168, average_visibility: 5.8493, dispersion: 3.4627, characteristic_dimension: 4.5248, tortuosity: 2.1079, score: 0.5708}
+    metrics: {closest_obstacle: 2.2168, average_visibility: 5.8493, dispersion: 3.4627, characteristic_dimension: 4.5248, tortuosity: 2.1079, trap_depth: 1.0517, score: 0.5007}
   - name: offset_walls-hard-006
     dim: 2
     family: offset_walls
@@ -276,7 +276,7 @@ layouts:
       - {center: [46.408, 10.754], radius: 3.0}
       - {center: [48.941, 9.147], radius: 3.0}
     oracle: {waypoints: [[5.725, 7.971], [2.75, 20.625], [3.75, 22.125], [6.5, 25.875], [12.875, 25.125], [23.25, 18.625], [26.5, 18.625], [28.125, 19.75], [30.5, 23.5], [30.625, 26.125], [29.5, 28.25], [23.428, 35.89]], planned_length: 62.5707, driven_length: 62.1437, optimal_time: 20.7146, step_limit: 125, oracle_steps: 76, min_clearance: 1.9809, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.177, average_visibility: 5.6981, dispersion: 3.873, characteristic_dimension: 4.6244, tortuosity: 1.8927, score: 0.5742}
+    metrics: {closest_obstacle: 2.177, average_visibility: 5.6981, dispersion: 3.873, characteristic_dimension: 4.6244, tortuosity: 1.8927, trap_depth: 0.3778, score: 0.4875}
   - name: offset_walls-hard-007
     dim: 2
     family: offset_walls
@@ -315,7 +315,7 @@ layouts:
       - {center: [11.025, 46.301], radius: 3.0}
       - {center: [10.748, 49.288], radius: 3.0}
     oracle: {waypoints: [[38.242, 10.634], [28.875, 21.0], [27.0, 21.125], [23.25, 20.75], [21.875, 20.25], [19.875, 16.125], [20.125, 8.75], [19.0, 6.625], [17.75, 5.5], [16.125, 5.375], [12.25, 5.0], [5.435, 7.591]], planned_length: 49.9456, driven_length: 49.4888, optimal_time: 16.4963, step_limit: 99, oracle_steps: 61, min_clearance: 1.9696, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2078, average_visibility: 5.9099, dispersion: 3.8408, characteristic_dimension: 4.5346, tortuosity: 1.5159, score: 0.5416}
+    metrics: {closest_obstacle: 2.2078, average_visibility: 5.9099, dispersion: 3.8408, characteristic_dimension: 4.5346, tortuosity: 1.5159, trap_depth: 1.0546, score: 0.4764}
   - name: offset_walls-hard-008
     dim: 2
     family: offset_walls
@@ -356,7 +356,7 @@ layouts:
       - {center: [4.173, 0.053], radius: 3.0}
       - {center: [20.347, 50.0], radius: 3.0}
     oracle: {waypoints: [[36.532, 31.272], [29.0, 22.625], [27.0, 21.875], [25.5, 22.25], [21.75, 23.5], [20.0, 25.875], [21.75, 34.875], [23.125, 39.375], [22.875, 41.75], [22.0, 43.5], [20.875, 44.375], [16.875, 45.625], [15.25, 45.75], [6.591, 40.967]], planned_length: 57.4091, driven_length: 56.971, optimal_time: 18.9903, step_limit: 114, oracle_steps: 70, min_clearance: 1.9095, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2117, average_visibility: 5.8024, dispersion: 3.8182, characteristic_dimension: 4.5248, tortuosity: 1.8242, score: 0.5664}
+    metrics: {closest_obstacle: 2.2117, average_visibility: 5.8024, dispersion: 3.8182, characteristic_dimension: 4.5248, tortuosity: 1.8242, trap_depth: 1.0305, score: 0.4966}
   - name: offset_walls-hard-009
     dim: 2
     family: offset_walls
@@ -398,7 +398,7 @@ layouts:
       - {center: [3.564, 32.14], radius: 3.0}
       - {center: [0.864, 33.45], radius: 3.0}
     oracle: {waypoints: [[34.168, 40.669], [41.125, 32.625], [41.75, 30.625], [40.25, 27.0], [39.0, 24.75], [35.625, 23.75], [18.875, 31.0], [15.75, 30.375], [14.375, 28.75], [12.75, 25.25], [12.625, 23.25], [20.146, 11.761]], planned_length: 65.9094, driven_length: 65.4125, optimal_time: 21.8042, step_limit: 131, oracle_steps: 79, min_clearance: 1.9895, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2061, average_visibility: 5.8255, dispersion: 3.5472, characteristic_dimension: 4.5145, tortuosity: 2.0514, score: 0.5715}
+    metrics: {closest_obstacle: 2.2061, average_visibility: 5.8255, dispersion: 3.5472, characteristic_dimension: 4.5145, tortuosity: 2.0514, trap_depth: 0.9606, score: 0.4991}
   - name: offset_walls-hard-010
     dim: 2
     family: offset_walls
@@ -437,7 +437,7 @@ layouts:
       - {center: [5.184, 17.183], radius: 3.0}
       - {center: [2.191, 17.391], radius: 3.0}
     oracle: {waypoints: [[20.817, 38.47], [9.625, 33.25], [8.5, 32.0], [8.375, 29.875], [8.0, 26.125], [8.875, 24.75], [13.875, 22.625], [28.25, 21.375], [30.25, 20.125], [31.5, 18.5], [31.5, 16.5], [31.125, 12.375], [23.875, 6.375], [18.58, 6.367]], planned_length: 66.6768, driven_length: 65.9899, optimal_time: 21.9966, step_limit: 132, oracle_steps: 82, min_clearance: 2.0044, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2241, average_visibility: 5.8722, dispersion: 3.791, characteristic_dimension: 4.5199, tortuosity: 2.0719, score: 0.5765}
+    metrics: {closest_obstacle: 2.2241, average_visibility: 5.8722, dispersion: 3.791, characteristic_dimension: 4.5199, tortuosity: 2.0719, trap_depth: 1.2668, score: 0.5106}
   - name: offset_walls-hard-011
     dim: 2
     family: offset_walls
@@ -478,7 +478,7 @@ layouts:
       - {center: [25.483, 2.985], radius: 3.0}
       - {center: [24.536, 0.139], radius: 3.0}
     oracle: {waypoints: [[9.883, 30.268], [13.125, 16.625], [15.5, 15.0], [19.5, 13.625], [21.75, 14.625], [25.25, 21.125], [28.875, 31.75], [30.5, 33.5], [32.875, 34.5], [34.5, 34.0], [38.0, 32.75], [43.125, 25.875], [43.24, 19.169]], planned_length: 67.8651, driven_length: 67.3653, optimal_time: 22.4551, step_limit: 135, oracle_steps: 80, min_clearance: 1.8068, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2351, average_visibility: 5.9153, dispersion: 3.5531, characteristic_dimension: 4.521, tortuosity: 1.9305, score: 0.5618}
+    metrics: {closest_obstacle: 2.2351, average_visibility: 5.9153, dispersion: 3.5531, characteristic_dimension: 4.521, tortuosity: 1.9305, trap_depth: 1.3734, score: 0.5009}
   - name: offset_walls-hard-012
     dim: 2
     family: offset_walls
@@ -519,7 +519,7 @@ layouts:
       - {center: [16.215, 2.821], radius: 3.0}
       - {center: [15.011, 0.073], radius: 3.0}
     oracle: {waypoints: [[7.241, 37.908], [8.625, 26.125], [9.875, 24.375], [13.875, 22.625], [16.375, 22.625], [18.75, 24.25], [25.875, 39.5], [27.25, 40.75], [29.875, 41.75], [31.125, 41.375], [35.125, 39.625], [38.375, 33.375], [38.259, 24.325]], planned_length: 67.0243, driven_length: 66.4371, optimal_time: 22.1457, step_limit: 133, oracle_steps: 78, min_clearance: 1.7977, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2016, average_visibility: 5.8898, dispersion: 3.4519, characteristic_dimension: 4.5016, tortuosity: 1.9794, score: 0.5642}
+    metrics: {closest_obstacle: 2.2016, average_visibility: 5.8898, dispersion: 3.4519, characteristic_dimension: 4.5016, tortuosity: 1.9794, trap_depth: 0.904, score: 0.4917}
   - name: offset_walls-hard-013
     dim: 2
     family: offset_walls
@@ -559,7 +559,7 @@ layouts:
       - {center: [32.319, 3.541], radius: 3.0}
       - {center: [32.194, 0.543], radius: 3.0}
     oracle: {waypoints: [[8.964, 41.29], [17.625, 30.0], [19.0, 29.375], [23.25, 29.25], [25.25, 29.75], [27.75, 35.0], [28.125, 41.5], [29.75, 44.0], [31.375, 44.875], [35.625, 44.625], [37.5, 44.25], [44.53, 39.804]], planned_length: 53.6936, driven_length: 53.3757, optimal_time: 17.7919, step_limit: 107, oracle_steps: 64, min_clearance: 1.9464, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2131, average_visibility: 5.9581, dispersion: 3.5278, characteristic_dimension: 4.5092, tortuosity: 1.5084, score: 0.532}
+    metrics: {closest_obstacle: 2.2131, average_visibility: 5.9581, dispersion: 3.5278, characteristic_dimension: 4.5092, tortuosity: 1.5084, trap_depth: 1.077, score: 0.469}
   - name: offset_walls-hard-014
     dim: 2
     family: offset_walls
@@ -598,7 +598,7 @@ layouts:
       - {center: [22.775, 46.744], radius: 3.0}
       - {center: [23.032, 49.733], radius: 3.0}
     oracle: {waypoints: [[41.229, 19.695], [36.625, 9.125], [34.5, 7.375], [30.375, 7.625], [28.5, 7.875], [26.0, 11.75], [26.875, 29.0], [25.75, 31.125], [24.5, 32.25], [20.75, 32.625], [19.0, 32.75], [17.0, 31.75], [10.402, 22.347]], planned_length: 65.5221, driven_length: 64.976, optimal_time: 21.6587, step_limit: 130, oracle_steps: 79, min_clearance: 2.0123, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2015, average_visibility: 5.8021, dispersion: 3.6288, characteristic_dimension: 4.5318, tortuosity: 2.1177, score: 0.5771}
+    metrics: {closest_obstacle: 2.2015, average_visibility: 5.8021, dispersion: 3.6288, characteristic_dimension: 4.5318, tortuosity: 2.1177, trap_depth: 1.471, score: 0.516}
   - name: offset_walls-hard-015
     dim: 2
     family: offset_walls
@@ -642,7 +642,7 @@ layouts:
       - {center: [47.381, 47.425], radius: 3.0}
       - {center: [49.441, 49.606], radius: 3.0}
     oracle: {waypoints: [[40.615, 10.386], [30.75, 5.0], [28.5, 4.875], [27.0, 5.875], [23.5, 9.125], [24.375, 14.25], [35.0, 25.75], [35.875, 28.125], [35.625, 30.625], [34.375, 31.875], [31.5, 34.5], [29.375, 34.875], [17.606, 32.117]], planned_length: 65.8782, driven_length: 66.0168, optimal_time: 22.0056, step_limit: 133, oracle_steps: 81, min_clearance: 2.0723, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2159, average_visibility: 5.7886, dispersion: 3.7132, characteristic_dimension: 4.5033, tortuosity: 2.0815, score: 0.578}
+    metrics: {closest_obstacle: 2.2159, average_visibility: 5.7886, dispersion: 3.7132, characteristic_dimension: 4.5033, tortuosity: 2.0815, trap_depth: 1.5729, score: 0.5191}
   - name: offset_walls-hard-016
     dim: 2
     family: offset_walls
@@ -681,7 +681,7 @@ layouts:
       - {center: [4.004, 12.972], radius: 3.0}
       - {center: [1.048, 12.456], radius: 3.0}
     oracle: {waypoints: [[22.823, 40.265], [35.5, 34.5], [36.25, 33.0], [37.0, 29.25], [37.125, 27.75], [35.75, 25.625], [29.375, 23.375], [27.875, 23.25], [18.0, 21.375], [15.875, 20.0], [14.625, 17.875], [15.25, 14.0], [15.75, 11.75], [21.125, 9.125], [28.249, 9.144]], planned_length: 66.1131, driven_length: 65.9411, optimal_time: 21.9804, step_limit: 132, oracle_steps: 81, min_clearance: 1.9026, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.232, average_visibility: 5.8201, dispersion: 3.5714, characteristic_dimension: 4.624, tortuosity: 2.0928, score: 0.5713}
+    metrics: {closest_obstacle: 2.232, average_visibility: 5.8201, dispersion: 3.5714, characteristic_dimension: 4.624, tortuosity: 2.0928, trap_depth: 0.7928, score: 0.4949}
   - name: offset_walls-hard-017
     dim: 2
     family: offset_walls
@@ -722,7 +722,7 @@ layouts:
       - {center: [21.558, 2.859], radius: 3.0}
       - {center: [20.643, 0.002], radius: 3.0}
     oracle: {waypoints: [[7.946, 43.106], [13.375, 28.625], [14.625, 27.625], [18.875, 26.375], [20.875, 26.625], [24.25, 30.875], [28.375, 43.25], [30.75, 45.375], [32.625, 45.75], [35.875, 44.75], [37.875, 44.125], [41.125, 36.875], [41.156, 32.471]], planned_length: 64.9271, driven_length: 64.7968, optimal_time: 21.5989, step_limit: 130, oracle_steps: 78, min_clearance: 1.8185, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2169, average_visibility: 5.8729, dispersion: 3.341, characteristic_dimension: 4.5276, tortuosity: 1.8619, score: 0.5545}
+    metrics: {closest_obstacle: 2.2169, average_visibility: 5.8729, dispersion: 3.341, characteristic_dimension: 4.5276, tortuosity: 1.8619, trap_depth: 1.019, score: 0.4863}
   - name: offset_walls-hard-018
     dim: 2
     family: offset_walls
@@ -761,7 +761,7 @@ layouts:
       - {center: [1.578, 41.411], radius: 3.0}
       - {center: [50.0, 31.137], radius: 3.0}
     oracle: {waypoints: [[34.29, 10.461], [24.5, 20.0], [24.0, 22.25], [25.0, 26.75], [27.625, 28.875], [40.625, 27.375], [43.0, 28.25], [44.375, 29.75], [45.25, 33.75], [45.375, 35.375], [41.009, 42.124]], planned_length: 55.3754, driven_length: 55.1086, optimal_time: 18.3695, step_limit: 111, oracle_steps: 67, min_clearance: 1.759, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1987, average_visibility: 5.8593, dispersion: 3.713, characteristic_dimension: 4.6379, tortuosity: 1.7108, score: 0.5533}
+    metrics: {closest_obstacle: 2.1987, average_visibility: 5.8593, dispersion: 3.713, characteristic_dimension: 4.6379, tortuosity: 1.7108, trap_depth: 1.0083, score: 0.4851}
   - name: offset_walls-hard-019
     dim: 2
     family: offset_walls
@@ -801,7 +801,7 @@ layouts:
       - {center: [7.411, 2.519], radius: 3.0}
       - {center: [21.403, 50.0], radius: 3.0}
     oracle: {waypoints: [[40.202, 28.228], [28.75, 19.25], [26.625, 19.25], [22.75, 20.5], [21.0, 22.375], [21.5, 29.125], [24.5, 40.375], [23.625, 43.0], [22.125, 44.375], [17.875, 45.625], [15.875, 45.375], [6.82, 38.065]], planned_length: 64.6096, driven_length: 63.9688, optimal_time: 21.3229, step_limit: 128, oracle_steps: 77, min_clearance: 1.8129, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1934, average_visibility: 5.8563, dispersion: 3.4769, characteristic_dimension: 4.5463, tortuosity: 1.8565, score: 0.5585}
+    metrics: {closest_obstacle: 2.1934, average_visibility: 5.8563, dispersion: 3.4769, characteristic_dimension: 4.5463, tortuosity: 1.8565, trap_depth: 1.0364, score: 0.4901}
   - name: offset_walls-hard-020
     dim: 2
     family: offset_walls
@@ -845,7 +845,7 @@ layouts:
       - {center: [46.769, 41.063], radius: 3.0}
       - {center: [49.409, 42.489], radius: 3.0}
     oracle: {waypoints: [[39.766, 11.004], [26.75, 12.0], [25.375, 12.875], [24.625, 14.125], [22.875, 17.5], [23.125, 19.875], [26.25, 22.875], [39.25, 30.5], [40.625, 32.875], [41.0, 34.5], [39.125, 37.875], [38.125, 39.75], [36.25, 40.5], [34.375, 40.625], [24.776, 38.75]], planned_length: 65.8114, driven_length: 65.0564, optimal_time: 21.6855, step_limit: 131, oracle_steps: 79, min_clearance: 1.8486, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2309, average_visibility: 5.8177, dispersion: 3.6075, characteristic_dimension: 4.5436, tortuosity: 2.0868, score: 0.5735}
+    metrics: {closest_obstacle: 2.2309, average_visibility: 5.8177, dispersion: 3.6075, characteristic_dimension: 4.5436, tortuosity: 2.0868, trap_depth: 1.2478, score: 0.5076}
   - name: offset_walls-hard-021
     dim: 2
     family: offset_walls
@@ -888,7 +888,7 @@ layouts:
       - {center: [2.775, 8.755], radius: 3.0}
       - {center: [0.265, 7.113], radius: 3.0}
     oracle: {waypoints: [[13.172, 39.08], [23.125, 42.875], [25.125, 42.75], [27.0, 41.5], [29.5, 37.75], [29.5, 34.875], [14.25, 23.0], [13.25, 20.875], [13.0, 19.125], [14.125, 17.375], [18.125, 13.125], [30.128, 13.173]], planned_length: 65.6556, driven_length: 65.4492, optimal_time: 21.8164, step_limit: 131, oracle_steps: 81, min_clearance: 1.867, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0276, average_visibility: 5.8084, dispersion: 3.5833, characteristic_dimension: 4.6444, tortuosity: 2.1205, score: 0.5802}
+    metrics: {closest_obstacle: 2.0276, average_visibility: 5.8084, dispersion: 3.5833, characteristic_dimension: 4.6444, tortuosity: 2.1205, trap_depth: 1.6182, score: 0.5221}
   - name: offset_walls-hard-022
     dim: 2
     family: offset_walls
@@ -930,7 +930,7 @@ layouts:
       - {center: [46.362, 3.542], radius: 3.0}
       - {center: [47.562, 0.793], radius: 3.0}
     oracle: {waypoints: [[14.696, 18.768], [16.5, 31.0], [17.5, 32.625], [19.0, 33.375], [22.75, 34.875], [24.875, 34.375], [26.25, 33.375], [30.25, 26.0], [30.875, 24.0], [33.625, 18.0], [35.5, 16.25], [37.5, 15.5], [39.125, 15.875], [42.5, 17.375], [44.25, 19.5], [43.864, 31.5]], planned_length: 65.7778, driven_length: 66.1587, optimal_time: 22.0529, step_limit: 133, oracle_steps: 79, min_clearance: 1.9086, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.21, average_visibility: 5.7852, dispersion: 4.0, characteristic_dimension: 4.5026, tortuosity: 2.0668, score: 0.5848}
+    metrics: {closest_obstacle: 2.21, average_visibility: 5.7852, dispersion: 4.0, characteristic_dimension: 4.5026, tortuosity: 2.0668, trap_depth: 1.196, score: 0.5158}
   - name: offset_walls-hard-023
     dim: 2
     family: offset_walls
@@ -970,7 +970,7 @@ layouts:
       - {center: [38.628, 3.631], radius: 3.0}
       - {center: [39.665, 0.815], radius: 3.0}
     oracle: {waypoints: [[8.848, 17.702], [11.625, 30.375], [12.5, 31.5], [14.0, 32.125], [18.0, 33.625], [20.0, 32.875], [23.875, 26.75], [27.625, 16.25], [29.25, 14.375], [31.625, 13.25], [32.375, 13.25], [36.25, 14.75], [37.75, 15.5], [41.625, 27.375], [41.699, 29.794]], planned_length: 67.4321, driven_length: 67.1562, optimal_time: 22.3854, step_limit: 135, oracle_steps: 82, min_clearance: 1.9299, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2296, average_visibility: 5.8872, dispersion: 3.4096, characteristic_dimension: 4.507, tortuosity: 1.9263, score: 0.5593}
+    metrics: {closest_obstacle: 2.2296, average_visibility: 5.8872, dispersion: 3.4096, characteristic_dimension: 4.507, tortuosity: 1.9263, trap_depth: 1.1149, score: 0.4926}
   - name: offset_walls-hard-024
     dim: 2
     family: offset_walls
@@ -1013,7 +1013,7 @@ layouts:
       - {center: [29.158, 47.316], radius: 3.0}
       - {center: [31.178, 49.533], radius: 3.0}
     oracle: {waypoints: [[38.6, 20.185], [38.875, 34.875], [38.0, 36.25], [34.25, 39.625], [29.875, 38.875], [18.125, 26.625], [15.375, 25.75], [13.625, 26.0], [10.375, 28.875], [9.125, 30.625], [9.375, 33.875], [12.42, 44.041]], planned_length: 67.7957, driven_length: 67.7863, optimal_time: 22.5954, step_limit: 136, oracle_steps: 81, min_clearance: 1.9007, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2366, average_visibility: 5.8918, dispersion: 3.4579, characteristic_dimension: 4.5088, tortuosity: 1.9141, score: 0.5594}
+    metrics: {closest_obstacle: 2.2366, average_visibility: 5.8918, dispersion: 3.4579, characteristic_dimension: 4.5088, tortuosity: 1.9141, trap_depth: 1.0538, score: 0.4913}
   - name: offset_walls-hard-025
     dim: 2
     family: offset_walls
@@ -1055,7 +1055,7 @@ layouts:
       - {center: [4.599, 32.784], radius: 3.0}
       - {center: [1.873, 34.036], radius: 3.0}
     oracle: {waypoints: [[30.785, 43.337], [39.0, 36.0], [40.0, 33.75], [40.125, 32.75], [38.375, 29.0], [36.5, 26.875], [29.125, 28.0], [18.25, 33.0], [16.25, 33.125], [13.5, 32.125], [12.625, 30.5], [10.875, 26.625], [11.75, 24.0], [17.165, 13.68]], planned_length: 66.3352, driven_length: 65.6664, optimal_time: 21.8888, step_limit: 132, oracle_steps: 80, min_clearance: 2.0699, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1277, average_visibility: 5.8376, dispersion: 3.5581, characteristic_dimension: 4.5068, tortuosity: 2.0326, score: 0.5735}
+    metrics: {closest_obstacle: 2.1277, average_visibility: 5.8376, dispersion: 3.5581, characteristic_dimension: 4.5068, tortuosity: 2.0326, trap_depth: 1.2695, score: 0.5082}
   - name: offset_walls-hard-026
     dim: 2
     family: offset_walls
@@ -1095,7 +1095,7 @@ layouts:
       - {center: [46.232, 38.42], radius: 3.0}
       - {center: [49.214, 38.742], radius: 3.0}
     oracle: {waypoints: [[15.985, 13.893], [25.375, 19.625], [26.375, 21.375], [26.125, 24.0], [25.75, 27.25], [21.875, 29.625], [9.5, 28.625], [7.0, 29.625], [5.5, 31.25], [5.125, 35.0], [5.0, 36.75], [5.5, 38.0], [12.755, 43.827]], planned_length: 56.9644, driven_length: 56.5536, optimal_time: 18.8512, step_limit: 114, oracle_steps: 71, min_clearance: 1.94, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.245, average_visibility: 5.785, dispersion: 3.8603, characteristic_dimension: 4.5476, tortuosity: 1.892, score: 0.5703}
+    metrics: {closest_obstacle: 2.245, average_visibility: 5.785, dispersion: 3.8603, characteristic_dimension: 4.5476, tortuosity: 1.892, trap_depth: 0.8068, score: 0.4944}
   - name: offset_walls-hard-027
     dim: 2
     family: offset_walls
@@ -1135,7 +1135,7 @@ layouts:
       - {center: [43.338, 5.431], radius: 3.0}
       - {center: [44.194, 2.556], radius: 3.0}
     oracle: {waypoints: [[10.794, 27.023], [23.25, 19.25], [25.0, 19.5], [29.0, 20.75], [30.75, 23.25], [30.0, 29.25], [27.125, 40.75], [27.875, 43.0], [29.375, 44.375], [33.625, 45.625], [35.625, 45.375], [37.5, 44.0], [43.484, 36.749]], planned_length: 64.1718, driven_length: 64.102, optimal_time: 21.3673, step_limit: 129, oracle_steps: 75, min_clearance: 1.8644, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1988, average_visibility: 5.842, dispersion: 3.5581, characteristic_dimension: 4.5434, tortuosity: 1.8815, score: 0.5623}
+    metrics: {closest_obstacle: 2.1988, average_visibility: 5.842, dispersion: 3.5581, characteristic_dimension: 4.5434, tortuosity: 1.8815, trap_depth: 0.811, score: 0.4879}
   - name: offset_walls-hard-028
     dim: 2
     family: offset_walls
@@ -1177,7 +1177,7 @@ layouts:
       - {center: [35.841, 47.423], radius: 3.0}
       - {center: [38.277, 49.173], radius: 3.0}
     oracle: {waypoints: [[30.997, 16.007], [18.125, 14.125], [16.5, 14.5], [15.375, 15.5], [12.75, 19.125], [12.625, 21.75], [27.25, 34.25], [28.125, 35.75], [28.5, 38.375], [26.125, 41.625], [25.0, 43.25], [23.25, 43.75], [20.5, 43.5], [12.551, 41.68]], planned_length: 65.6504, driven_length: 64.9142, optimal_time: 21.6381, step_limit: 130, oracle_steps: 80, min_clearance: 1.9081, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0023, average_visibility: 5.8211, dispersion: 3.8333, characteristic_dimension: 4.6079, tortuosity: 2.0767, score: 0.5857}
+    metrics: {closest_obstacle: 2.0023, average_visibility: 5.8211, dispersion: 3.8333, characteristic_dimension: 4.6079, tortuosity: 2.0767, trap_depth: 1.8008, score: 0.531}
   - name: offset_walls-hard-029
     dim: 2
     family: offset_walls
@@ -1220,7 +1220,7 @@ layouts:
       - {center: [21.666, 3.871], radius: 3.0}
       - {center: [19.495, 1.801], radius: 3.0}
     oracle: {waypoints: [[14.866, 30.52], [12.875, 16.75], [13.625, 15.625], [17.125, 11.875], [21.625, 12.375], [33.75, 23.5], [36.125, 24.375], [38.625, 24.125], [41.375, 21.25], [42.75, 19.75], [42.625, 16.625], [39.065, 5.141]], planned_length: 67.5854, driven_length: 66.7402, optimal_time: 22.2467, step_limit: 134, oracle_steps: 82, min_clearance: 2.0651, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.23, average_visibility: 5.8805, dispersion: 3.4779, characteristic_dimension: 4.5015, tortuosity: 1.9273, score: 0.5613}
+    metrics: {closest_obstacle: 2.23, average_visibility: 5.8805, dispersion: 3.4779, characteristic_dimension: 4.5015, tortuosity: 1.9273, trap_depth: 1.0125, score: 0.4919}
   - name: offset_walls-hard-030
     dim: 2
     family: offset_walls
@@ -1259,7 +1259,7 @@ layouts:
       - {center: [3.55, 21.111], radius: 3.0}
       - {center: [0.554, 21.25], radius: 3.0}
     oracle: {waypoints: [[44.049, 42.324], [32.5, 35.75], [31.75, 34.0], [31.625, 30.375], [31.625, 28.625], [33.125, 26.875], [38.625, 25.375], [42.125, 24.875], [44.0, 23.5], [44.875, 21.875], [44.625, 17.625], [42.491, 8.847]], planned_length: 49.5731, driven_length: 49.1138, optimal_time: 16.3713, step_limit: 99, oracle_steps: 60, min_clearance: 1.9256, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1886, average_visibility: 5.9494, dispersion: 3.75, characteristic_dimension: 4.5092, tortuosity: 1.4792, score: 0.5361}
+    metrics: {closest_obstacle: 2.1886, average_visibility: 5.9494, dispersion: 3.75, characteristic_dimension: 4.5092, tortuosity: 1.4792, trap_depth: 1.1006, score: 0.4729}
   - name: offset_walls-hard-031
     dim: 2
     family: offset_walls
@@ -1300,7 +1300,7 @@ layouts:
       - {center: [45.359, 20.425], radius: 3.0}
       - {center: [48.138, 19.296], radius: 3.0}
     oracle: {waypoints: [[14.295, 7.736], [7.25, 19.0], [7.375, 20.625], [9.0, 24.5], [11.0, 26.25], [17.625, 25.25], [28.875, 20.75], [31.75, 20.875], [33.875, 22.0], [35.375, 25.625], [35.875, 27.25], [35.625, 29.0], [33.625, 31.5], [26.039, 36.638]], planned_length: 65.6286, driven_length: 65.2412, optimal_time: 21.7471, step_limit: 131, oracle_steps: 79, min_clearance: 1.885, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2145, average_visibility: 5.8003, dispersion: 3.553, characteristic_dimension: 4.5015, tortuosity: 2.1037, score: 0.5748}
+    metrics: {closest_obstacle: 2.2145, average_visibility: 5.8003, dispersion: 3.553, characteristic_dimension: 4.5015, tortuosity: 2.1037, trap_depth: 0.8218, score: 0.4985}
   - name: offset_walls-hard-032
     dim: 2
     family: offset_walls
@@ -1346,7 +1346,7 @@ layouts:
       - {center: [46.749, 47.048], radius: 3.0}
       - {center: [49.211, 48.764], radius: 3.0}
     oracle: {waypoints: [[32.155, 9.961], [20.0, 9.125], [18.625, 10.0], [15.75, 14.125], [16.125, 16.75], [31.0, 29.75], [31.75, 31.375], [31.625, 33.25], [29.25, 36.75], [27.5, 38.25], [12.906, 37.58]], planned_length: 66.0612, driven_length: 65.291, optimal_time: 21.7637, step_limit: 131, oracle_steps: 79, min_clearance: 1.9106, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0027, average_visibility: 5.8543, dispersion: 3.5263, characteristic_dimension: 4.6276, tortuosity: 1.9623, score: 0.5711}
+    metrics: {closest_obstacle: 2.0027, average_visibility: 5.8543, dispersion: 3.5263, characteristic_dimension: 4.6276, tortuosity: 1.9623, trap_depth: 0.9383, score: 0.4983}
   - name: offset_walls-hard-033
     dim: 2
     family: offset_walls
@@ -1392,7 +1392,7 @@ layouts:
       - {center: [2.709, 1.902], radius: 3.0}
       - {center: [0.283, 0.138], radius: 3.0}
     oracle: {waypoints: [[19.714, 38.834], [13.125, 30.625], [12.625, 27.875], [13.5, 26.5], [16.875, 22.625], [22.5, 23.625], [34.25, 32.125], [36.375, 32.625], [38.375, 32.375], [39.75, 31.25], [42.0, 28.125], [42.625, 25.75], [38.195, 13.416]], planned_length: 65.6924, driven_length: 64.9152, optimal_time: 21.6384, step_limit: 130, oracle_steps: 81, min_clearance: 1.9789, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1512, average_visibility: 5.8008, dispersion: 3.5682, characteristic_dimension: 4.6, tortuosity: 2.0904, score: 0.575}
+    metrics: {closest_obstacle: 2.1512, average_visibility: 5.8008, dispersion: 3.5682, characteristic_dimension: 4.6, tortuosity: 2.0904, trap_depth: 1.3544, score: 0.5114}
   - name: offset_walls-hard-034
     dim: 2
     family: offset_walls
@@ -1432,7 +1432,7 @@ layouts:
       - {center: [45.949, 33.891], radius: 3.0}
       - {center: [48.914, 34.351], radius: 3.0}
     oracle: {waypoints: [[19.667, 8.53], [29.0, 14.5], [30.0, 16.375], [29.875, 17.75], [29.125, 21.75], [27.375, 23.625], [23.75, 24.375], [10.0, 22.375], [7.0, 23.375], [5.625, 25.0], [5.0, 28.5], [4.75, 30.5], [6.0, 32.5], [14.675, 40.674]], planned_length: 63.9554, driven_length: 63.7133, optimal_time: 21.2378, step_limit: 128, oracle_steps: 75, min_clearance: 1.8528, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2244, average_visibility: 5.826, dispersion: 3.6265, characteristic_dimension: 4.5964, tortuosity: 1.9661, score: 0.5671}
+    metrics: {closest_obstacle: 2.2244, average_visibility: 5.826, dispersion: 3.6265, characteristic_dimension: 4.5964, tortuosity: 1.9661, trap_depth: 0.7137, score: 0.4896}
   - name: offset_walls-hard-035
     dim: 2
     family: offset_walls
@@ -1474,7 +1474,7 @@ layouts:
       - {center: [9.283, 2.894], radius: 3.0}
       - {center: [6.656, 1.445], radius: 3.0}
     oracle: {waypoints: [[25.154, 34.694], [18.125, 27.0], [17.625, 24.875], [18.0, 23.875], [19.875, 20.5], [21.5, 18.875], [28.875, 20.375], [39.375, 26.125], [42.25, 26.125], [43.875, 25.375], [44.75, 24.0], [46.625, 20.5], [46.625, 18.75], [40.62, 6.652]], planned_length: 64.8501, driven_length: 64.8564, optimal_time: 21.6188, step_limit: 130, oracle_steps: 80, min_clearance: 1.9897, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1021, average_visibility: 5.7383, dispersion: 3.7548, characteristic_dimension: 4.5516, tortuosity: 2.025, score: 0.581}
+    metrics: {closest_obstacle: 2.1021, average_visibility: 5.7383, dispersion: 3.7548, characteristic_dimension: 4.5516, tortuosity: 2.025, trap_depth: 1.061, score: 0.5095}
   - name: offset_walls-hard-036
     dim: 2
     family: offset_walls
@@ -1516,7 +1516,7 @@ layouts:
       - {center: [9.899, 45.088], radius: 3.0}
       - {center: [8.213, 47.57], radius: 3.0}
     oracle: {waypoints: [[40.453, 37.824], [42.625, 26.125], [41.875, 24.125], [37.875, 21.5], [34.0, 21.625], [24.5, 34.25], [23.25, 35.875], [21.125, 37.125], [18.75, 37.5], [15.375, 35.25], [13.75, 34.125], [13.125, 31.875], [13.375, 29.875], [15.05, 20.568]], planned_length: 65.2563, driven_length: 64.7097, optimal_time: 21.5699, step_limit: 130, oracle_steps: 79, min_clearance: 1.9488, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2241, average_visibility: 5.7959, dispersion: 3.6882, characteristic_dimension: 4.6466, tortuosity: 2.1249, score: 0.5762}
+    metrics: {closest_obstacle: 2.2241, average_visibility: 5.7959, dispersion: 3.6882, characteristic_dimension: 4.6466, tortuosity: 2.1249, trap_depth: 1.2541, score: 0.51}
   - name: offset_walls-hard-037
     dim: 2
     family: offset_walls
@@ -1558,7 +1558,7 @@ layouts:
       - {center: [44.822, 42.718], radius: 3.0}
       - {center: [47.539, 43.992], radius: 3.0}
     oracle: {waypoints: [[20.248, 7.41], [28.375, 16.75], [28.75, 18.5], [28.375, 19.875], [26.625, 23.5], [24.375, 25.0], [18.125, 23.625], [10.5, 20.25], [7.875, 20.375], [5.875, 21.5], [5.125, 23.0], [3.5, 26.5], [5.553, 38.768]], planned_length: 59.9604, driven_length: 59.6213, optimal_time: 19.8738, step_limit: 120, oracle_steps: 73, min_clearance: 1.8436, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1908, average_visibility: 5.7842, dispersion: 3.8257, characteristic_dimension: 4.5093, tortuosity: 1.7314, score: 0.5623}
+    metrics: {closest_obstacle: 2.1908, average_visibility: 5.7842, dispersion: 3.8257, characteristic_dimension: 4.5093, tortuosity: 1.7314, trap_depth: 1.1132, score: 0.4951}
   - name: offset_walls-hard-038
     dim: 2
     family: offset_walls
@@ -1599,7 +1599,7 @@ layouts:
       - {center: [48.295, 9.19], radius: 3.0}
       - {center: [49.733, 6.557], radius: 3.0}
     oracle: {waypoints: [[12.836, 26.703], [24.125, 20.625], [26.125, 21.0], [29.5, 23.0], [30.875, 24.75], [29.375, 31.5], [25.125, 39.75], [25.25, 42.375], [26.5, 44.25], [29.875, 46.125], [31.75, 46.75], [43.891, 43.664]], planned_length: 60.4455, driven_length: 59.8822, optimal_time: 19.9607, step_limit: 120, oracle_steps: 72, min_clearance: 1.8842, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2051, average_visibility: 5.7889, dispersion: 3.8354, characteristic_dimension: 4.5469, tortuosity: 1.7082, score: 0.5596}
+    metrics: {closest_obstacle: 2.2051, average_visibility: 5.7889, dispersion: 3.8354, characteristic_dimension: 4.5469, tortuosity: 1.7082, trap_depth: 0.8956, score: 0.4877}
   - name: offset_walls-hard-039
     dim: 2
     family: offset_walls
@@ -1638,7 +1638,7 @@ layouts:
       - {center: [32.322, 3.398], radius: 3.0}
       - {center: [32.294, 0.398], radius: 3.0}
     oracle: {waypoints: [[9.757, 29.894], [16.125, 40.5], [17.25, 41.5], [19.25, 41.75], [23.25, 41.75], [24.5, 41.125], [26.75, 36.625], [26.625, 21.625], [27.625, 19.375], [29.0, 18.0], [30.75, 17.625], [34.75, 17.625], [36.0, 18.0], [44.125, 28.375], [44.145, 29.574]], planned_length: 67.1994, driven_length: 66.6885, optimal_time: 22.2295, step_limit: 134, oracle_steps: 81, min_clearance: 1.9245, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2272, average_visibility: 5.8777, dispersion: 3.5333, characteristic_dimension: 4.4998, tortuosity: 1.9541, score: 0.5643}
+    metrics: {closest_obstacle: 2.2272, average_visibility: 5.8777, dispersion: 3.5333, characteristic_dimension: 4.4998, tortuosity: 1.9541, trap_depth: 1.2037, score: 0.4989}
   - name: offset_walls-hard-040
     dim: 2
     family: offset_walls
@@ -1679,7 +1679,7 @@ layouts:
       - {center: [46.759, 20.156], radius: 3.0}
       - {center: [49.533, 19.013], radius: 3.0}
     oracle: {waypoints: [[21.961, 7.863], [14.625, 15.5], [14.125, 17.5], [14.75, 19.25], [16.375, 22.875], [18.875, 24.125], [26.5, 22.0], [35.875, 18.25], [38.75, 18.375], [40.75, 19.375], [41.25, 20.5], [42.75, 24.125], [42.875, 25.625], [34.684, 38.754]], planned_length: 66.5376, driven_length: 66.2435, optimal_time: 22.0812, step_limit: 133, oracle_steps: 81, min_clearance: 1.9224, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2184, average_visibility: 5.8424, dispersion: 3.4851, characteristic_dimension: 4.5018, tortuosity: 1.9916, score: 0.5664}
+    metrics: {closest_obstacle: 2.2184, average_visibility: 5.8424, dispersion: 3.4851, characteristic_dimension: 4.5018, tortuosity: 1.9916, trap_depth: 0.8991, score: 0.4934}
   - name: offset_walls-hard-041
     dim: 2
     family: offset_walls
@@ -1721,7 +1721,7 @@ layouts:
       - {center: [3.208, 4.602], radius: 3.0}
       - {center: [0.465, 3.388], radius: 3.0}
     oracle: {waypoints: [[28.914, 41.568], [42.25, 39.125], [43.5, 37.75], [45.25, 33.875], [45.125, 31.625], [43.0, 28.875], [28.375, 22.125], [26.625, 20.0], [26.125, 18.0], [27.625, 14.25], [28.375, 12.875], [30.625, 11.5], [42.074, 11.817]], planned_length: 66.0142, driven_length: 65.8525, optimal_time: 21.9508, step_limit: 132, oracle_steps: 79, min_clearance: 1.8968, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2265, average_visibility: 5.8107, dispersion: 3.4135, characteristic_dimension: 4.5029, tortuosity: 2.0292, score: 0.567}
+    metrics: {closest_obstacle: 2.2265, average_visibility: 5.8107, dispersion: 3.4135, characteristic_dimension: 4.5029, tortuosity: 2.0292, trap_depth: 1.3159, score: 0.5038}
   - name: offset_walls-hard-042
     dim: 2
     family: offset_walls
@@ -1763,7 +1763,7 @@ layouts:
       - {center: [4.71, 16.059], radius: 3.0}
       - {center: [1.973, 14.829], radius: 3.0}
     oracle: {waypoints: [[11.261, 43.796], [4.0, 33.625], [3.625, 31.75], [5.375, 28.0], [6.875, 26.0], [9.375, 25.375], [14.375, 26.875], [25.25, 31.75], [27.125, 31.875], [30.0, 30.875], [30.875, 29.25], [32.375, 26.0], [32.375, 24.25], [25.485, 12.145]], planned_length: 66.7887, driven_length: 66.2558, optimal_time: 22.0853, step_limit: 133, oracle_steps: 78, min_clearance: 1.9191, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2132, average_visibility: 5.8243, dispersion: 3.5836, characteristic_dimension: 4.5032, tortuosity: 1.9247, score: 0.566}
+    metrics: {closest_obstacle: 2.2132, average_visibility: 5.8243, dispersion: 3.5836, characteristic_dimension: 4.5032, tortuosity: 1.9247, trap_depth: 0.8842, score: 0.4927}
   - name: offset_walls-hard-043
     dim: 2
     family: offset_walls
@@ -1804,7 +1804,7 @@ layouts:
       - {center: [13.756, 44.861], radius: 3.0}
       - {center: [12.834, 47.716], radius: 3.0}
     oracle: {waypoints: [[40.734, 38.767], [29.75, 45.75], [27.75, 45.5], [24.0, 44.25], [22.25, 42.0], [23.375, 34.375], [26.25, 25.125], [25.625, 22.25], [24.25, 20.625], [20.75, 19.5], [18.5, 19.125], [16.375, 20.25], [7.303, 27.967]], planned_length: 64.5715, driven_length: 64.193, optimal_time: 21.3977, step_limit: 129, oracle_steps: 77, min_clearance: 1.8437, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2157, average_visibility: 5.8665, dispersion: 3.5, characteristic_dimension: 4.5263, tortuosity: 1.838, score: 0.5573}
+    metrics: {closest_obstacle: 2.2157, average_visibility: 5.8665, dispersion: 3.5, characteristic_dimension: 4.5263, tortuosity: 1.838, trap_depth: 0.4785, score: 0.4758}
   - name: offset_walls-hard-044
     dim: 2
     family: offset_walls
@@ -1846,7 +1846,7 @@ layouts:
       - {center: [47.49, 23.277], radius: 3.0}
       - {center: [49.909, 21.504], radius: 3.0}
     oracle: {waypoints: [[18.58, 14.033], [15.0, 28.125], [16.0, 29.75], [18.75, 33.375], [23.125, 33.375], [37.25, 23.75], [39.875, 23.5], [41.875, 24.5], [44.25, 27.75], [45.125, 29.375], [44.625, 31.75], [38.837, 41.664]], planned_length: 67.1162, driven_length: 66.5, optimal_time: 22.1667, step_limit: 134, oracle_steps: 80, min_clearance: 1.8952, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1992, average_visibility: 5.8431, dispersion: 3.6667, characteristic_dimension: 4.5949, tortuosity: 1.959, score: 0.5682}
+    metrics: {closest_obstacle: 2.1992, average_visibility: 5.8431, dispersion: 3.6667, characteristic_dimension: 4.5949, tortuosity: 1.959, trap_depth: 1.097, score: 0.4996}
   - name: offset_walls-hard-045
     dim: 2
     family: offset_walls
@@ -1886,7 +1886,7 @@ layouts:
       - {center: [31.769, 3.744], radius: 3.0}
       - {center: [31.463, 0.759], radius: 3.0}
     oracle: {waypoints: [[11.128, 43.189], [18.375, 30.75], [19.75, 29.75], [23.75, 29.375], [25.375, 29.25], [26.75, 30.125], [29.0, 35.0], [29.75, 41.5], [30.875, 43.5], [32.0, 44.5], [33.75, 45.0], [37.625, 44.625], [39.5, 44.0], [44.419, 39.768]], planned_length: 53.2641, driven_length: 52.8698, optimal_time: 17.6233, step_limit: 106, oracle_steps: 66, min_clearance: 1.9032, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2322, average_visibility: 5.9125, dispersion: 3.6093, characteristic_dimension: 4.5426, tortuosity: 1.5916, score: 0.541}
+    metrics: {closest_obstacle: 2.2322, average_visibility: 5.9125, dispersion: 3.6093, characteristic_dimension: 4.5426, tortuosity: 1.5916, trap_depth: 1.2729, score: 0.4811}
   - name: offset_walls-hard-046
     dim: 2
     family: offset_walls
@@ -1925,7 +1925,7 @@ layouts:
       - {center: [3.72, 21.762], radius: 3.0}
       - {center: [0.734, 22.053], radius: 3.0}
     oracle: {waypoints: [[37.961, 39.281], [27.125, 36.375], [25.375, 34.625], [25.125, 32.625], [24.75, 28.75], [26.25, 26.75], [33.125, 24.875], [35.25, 24.625], [41.75, 23.875], [43.75, 22.625], [45.0, 20.875], [44.875, 18.75], [44.5, 15.0], [42.5, 13.0], [34.966, 8.613]], planned_length: 59.8644, driven_length: 59.1698, optimal_time: 19.7233, step_limit: 119, oracle_steps: 73, min_clearance: 2.0213, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2498, average_visibility: 5.8037, dispersion: 3.7095, characteristic_dimension: 4.5406, tortuosity: 1.9428, score: 0.5687}
+    metrics: {closest_obstacle: 2.2498, average_visibility: 5.8037, dispersion: 3.7095, characteristic_dimension: 4.5406, tortuosity: 1.9428, trap_depth: 1.3169, score: 0.5053}
   - name: offset_walls-hard-047
     dim: 2
     family: offset_walls
@@ -1968,7 +1968,7 @@ layouts:
       - {center: [29.068, 46.099], radius: 3.0}
       - {center: [31.134, 48.274], radius: 3.0}
     oracle: {waypoints: [[30.488, 13.68], [16.375, 10.125], [14.75, 11.125], [11.25, 14.375], [12.0, 19.25], [23.125, 31.5], [23.75, 34.375], [22.875, 36.5], [20.0, 39.125], [19.0, 40.0], [17.25, 40.125], [5.066, 37.826]], planned_length: 67.3338, driven_length: 66.5281, optimal_time: 22.176, step_limit: 134, oracle_steps: 81, min_clearance: 1.8685, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2328, average_visibility: 5.8763, dispersion: 3.4834, characteristic_dimension: 4.5029, tortuosity: 1.9205, score: 0.5611}
+    metrics: {closest_obstacle: 2.2328, average_visibility: 5.8763, dispersion: 3.4834, characteristic_dimension: 4.5029, tortuosity: 1.9205, trap_depth: 1.4225, score: 0.5014}
   - name: offset_walls-hard-048
     dim: 2
     family: offset_walls
@@ -2007,7 +2007,7 @@ layouts:
       - {center: [23.083, 1.295], radius: 3.0}
       - {center: [14.249, 50.0], radius: 3.0}
     oracle: {waypoints: [[37.429, 38.922], [35.0, 27.75], [32.875, 26.125], [28.75, 25.5], [27.625, 25.375], [25.875, 26.5], [23.75, 31.125], [21.625, 42.125], [20.0, 44.25], [18.625, 45.125], [16.375, 45.125], [12.25, 44.25], [6.625, 36.375], [6.647, 33.339]], planned_length: 61.2711, driven_length: 61.1074, optimal_time: 20.3691, step_limit: 123, oracle_steps: 77, min_clearance: 1.8825, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2106, average_visibility: 5.8175, dispersion: 3.6356, characteristic_dimension: 4.631, tortuosity: 1.9585, score: 0.5671}
+    metrics: {closest_obstacle: 2.2106, average_visibility: 5.8175, dispersion: 3.6356, characteristic_dimension: 4.631, tortuosity: 1.9585, trap_depth: 1.0546, score: 0.4977}
   - name: offset_walls-hard-049
     dim: 2
     family: offset_walls
@@ -2046,4 +2046,4 @@ layouts:
       - {center: [41.002, 4.088], radius: 3.0}
       - {center: [41.477, 1.126], radius: 3.0}
     oracle: {waypoints: [[13.808, 32.112], [21.875, 22.0], [24.0, 21.5], [27.875, 22.125], [29.0, 22.375], [30.875, 25.125], [29.375, 40.625], [30.5, 43.25], [31.5, 44.25], [33.125, 44.625], [36.25, 45.125], [38.25, 44.875], [43.625, 38.375], [43.715, 36.913]], planned_length: 60.1143, driven_length: 59.5147, optimal_time: 19.8382, step_limit: 120, oracle_steps: 73, min_clearance: 1.7663, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2276, average_visibility: 5.7927, dispersion: 3.8017, characteristic_dimension: 4.6024, tortuosity: 1.9846, score: 0.5732}
+    metrics: {closest_obstacle: 2.2276, average_visibility: 5.7927, dispersion: 3.8017, characteristic_dimension: 4.6024, tortuosity: 1.9846, trap_depth: 1.1258, score: 0.5044}

@@ -37,7 +37,7 @@ layouts:
       - {center: [18.782, 45.017], radius: 3.0}
       - {center: [17.644, 47.793], radius: 3.0}
     oracle: {waypoints: [[43.895, 43.874], [36.5, 45.75], [34.75, 45.25], [31.125, 43.625], [28.875, 40.125], [29.625, 32.25], [28.625, 30.125], [27.125, 29.25], [23.375, 27.75], [21.625, 27.625], [13.469, 31.406]], planned_length: 44.3615, driven_length: 44.0091, optimal_time: 14.6697, step_limit: 89, oracle_steps: 53, min_clearance: 2.4754, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7345, average_visibility: 6.1365, dispersion: 3.9665, characteristic_dimension: 5.5023, tortuosity: 1.3491, score: 0.4852}
+    metrics: {closest_obstacle: 2.7345, average_visibility: 6.1365, dispersion: 3.9665, characteristic_dimension: 5.5023, tortuosity: 1.3491, trap_depth: 0.2421, score: 0.4101}
   - name: offset_walls-medium-001
     dim: 2
     family: offset_walls
@@ -75,7 +75,7 @@ layouts:
       - {center: [44.562, 28.372], radius: 3.0}
       - {center: [47.535, 28.77], radius: 3.0}
     oracle: {waypoints: [[31.743, 5.168], [36.625, 9.625], [37.0, 11.5], [36.375, 15.875], [35.75, 17.375], [31.0, 20.0], [25.25, 19.625], [22.5, 21.0], [21.5, 22.25], [20.875, 26.25], [20.625, 28.25], [22.0, 30.5], [27.542, 36.527]], planned_length: 47.3204, driven_length: 47.232, optimal_time: 15.744, step_limit: 95, oracle_steps: 60, min_clearance: 2.4639, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7349, average_visibility: 6.1617, dispersion: 3.8429, characteristic_dimension: 5.5969, tortuosity: 1.4956, score: 0.4942}
+    metrics: {closest_obstacle: 2.7349, average_visibility: 6.1617, dispersion: 3.8429, characteristic_dimension: 5.5969, tortuosity: 1.4956, trap_depth: 0.0765, score: 0.4136}
   - name: offset_walls-medium-002
     dim: 2
     family: offset_walls
@@ -117,7 +117,7 @@ layouts:
       - {center: [27.179, 45.918], radius: 3.0}
       - {center: [28.812, 48.435], radius: 3.0}
     oracle: {waypoints: [[38.914, 22.363], [37.75, 30.5], [36.25, 32.0], [32.5, 34.375], [27.125, 33.625], [22.75, 28.0], [19.75, 26.875], [17.5, 27.5], [14.5, 29.375], [10.625, 34.625], [10.671, 40.688]], planned_length: 48.9984, driven_length: 48.2106, optimal_time: 16.0702, step_limit: 97, oracle_steps: 60, min_clearance: 2.4845, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.743, average_visibility: 6.2306, dispersion: 3.5939, characteristic_dimension: 5.6842, tortuosity: 1.4554, score: 0.4804}
+    metrics: {closest_obstacle: 2.743, average_visibility: 6.2306, dispersion: 3.5939, characteristic_dimension: 5.6842, tortuosity: 1.4554, trap_depth: 0.0894, score: 0.4025}
   - name: offset_walls-medium-003
     dim: 2
     family: offset_walls
@@ -156,7 +156,7 @@ layouts:
       - {center: [3.918, 29.377], radius: 3.0}
       - {center: [1.008, 30.105], radius: 3.0}
     oracle: {waypoints: [[43.134, 40.79], [37.25, 40.375], [35.125, 39.0], [34.625, 37.875], [33.625, 33.875], [33.625, 32.0], [34.625, 30.25], [40.625, 26.875], [42.375, 26.125], [43.75, 25.0], [45.125, 22.375], [44.125, 18.25], [43.75, 16.5], [37.375, 11.375], [35.805, 11.474]], planned_length: 46.9893, driven_length: 46.3772, optimal_time: 15.4591, step_limit: 93, oracle_steps: 60, min_clearance: 2.4983, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6976, average_visibility: 6.1383, dispersion: 3.7566, characteristic_dimension: 5.6212, tortuosity: 1.555, score: 0.4987}
+    metrics: {closest_obstacle: 2.6976, average_visibility: 6.1383, dispersion: 3.7566, characteristic_dimension: 5.6212, tortuosity: 1.555, trap_depth: 0.1988, score: 0.4203}
   - name: offset_walls-medium-004
     dim: 2
     family: offset_walls
@@ -196,7 +196,7 @@ layouts:
       - {center: [38.195, 4.704], radius: 3.0}
       - {center: [39.371, 1.945], radius: 3.0}
     oracle: {waypoints: [[10.319, 7.421], [15.375, 16.375], [19.625, 18.25], [23.25, 18.125], [29.5, 10.25], [32.5, 8.875], [34.75, 9.5], [38.125, 10.875], [41.625, 15.875], [41.501, 20.712]], planned_length: 48.8305, driven_length: 48.3499, optimal_time: 16.1166, step_limit: 97, oracle_steps: 59, min_clearance: 2.5597, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7206, average_visibility: 6.2264, dispersion: 3.5533, characteristic_dimension: 5.5008, tortuosity: 1.4406, score: 0.4822}
+    metrics: {closest_obstacle: 2.7206, average_visibility: 6.2264, dispersion: 3.5533, characteristic_dimension: 5.5008, tortuosity: 1.4406, trap_depth: 0.0036, score: 0.402}
   - name: offset_walls-medium-005
     dim: 2
     family: offset_walls
@@ -236,7 +236,7 @@ layouts:
       - {center: [3.166, 40.19], radius: 3.0}
       - {center: [0.769, 41.994], radius: 3.0}
     oracle: {waypoints: [[42.905, 39.463], [33.125, 38.625], [30.375, 35.125], [29.125, 33.375], [30.25, 27.875], [34.75, 24.25], [36.0, 21.375], [36.0, 19.375], [34.75, 17.75], [28.875, 11.875], [22.094, 11.812]], planned_length: 50.0848, driven_length: 48.7775, optimal_time: 16.2592, step_limit: 98, oracle_steps: 61, min_clearance: 2.6655, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.524, average_visibility: 6.2438, dispersion: 3.5743, characteristic_dimension: 5.6085, tortuosity: 1.4472, score: 0.4881}
+    metrics: {closest_obstacle: 2.524, average_visibility: 6.2438, dispersion: 3.5743, characteristic_dimension: 5.6085, tortuosity: 1.4472, trap_depth: 0.3721, score: 0.4156}
   - name: offset_walls-medium-006
     dim: 2
     family: offset_walls
@@ -278,7 +278,7 @@ layouts:
       - {center: [7.39, 47.424], radius: 3.0}
       - {center: [5.743, 49.932], radius: 3.0}
     oracle: {waypoints: [[36.574, 44.062], [29.0, 45.875], [26.5, 44.75], [22.75, 41.75], [24.375, 33.125], [25.375, 30.75], [24.875, 27.25], [23.5, 26.0], [19.875, 23.625], [18.75, 23.375], [7.97, 25.269]], planned_length: 48.5105, driven_length: 47.8418, optimal_time: 15.9473, step_limit: 96, oracle_steps: 59, min_clearance: 2.5791, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5375, average_visibility: 6.1385, dispersion: 3.7755, characteristic_dimension: 5.6989, tortuosity: 1.4174, score: 0.4911}
+    metrics: {closest_obstacle: 2.5375, average_visibility: 6.1385, dispersion: 3.7755, characteristic_dimension: 5.6989, tortuosity: 1.4174, trap_depth: 0.2635, score: 0.4155}
   - name: offset_walls-medium-007
     dim: 2
     family: offset_walls
@@ -318,7 +318,7 @@ layouts:
       - {center: [1.512, 43.706], radius: 3.0}
       - {center: [0.256, 46.43], radius: 3.0}
     oracle: {waypoints: [[36.201, 27.092], [25.75, 30.875], [21.75, 29.125], [19.875, 28.0], [19.25, 26.0], [20.375, 14.75], [19.25, 12.5], [17.5, 11.625], [13.75, 10.125], [11.75, 10.375], [5.431, 12.905]], planned_length: 48.402, driven_length: 47.9171, optimal_time: 15.9724, step_limit: 96, oracle_steps: 57, min_clearance: 2.4585, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7217, average_visibility: 6.2033, dispersion: 3.6718, characteristic_dimension: 5.5081, tortuosity: 1.4285, score: 0.4845}
+    metrics: {closest_obstacle: 2.7217, average_visibility: 6.2033, dispersion: 3.6718, characteristic_dimension: 5.5081, tortuosity: 1.4285, trap_depth: 0.2981, score: 0.4109}
   - name: offset_walls-medium-008
     dim: 2
     family: offset_walls
@@ -359,7 +359,7 @@ layouts:
       - {center: [45.639, 45.215], radius: 3.0}
       - {center: [48.38, 46.436], radius: 3.0}
     oracle: {waypoints: [[21.653, 8.131], [12.625, 12.125], [10.75, 16.0], [10.75, 20.625], [18.875, 27.5], [19.75, 30.25], [18.125, 33.875], [16.75, 36.25], [12.625, 37.25], [8.973, 36.595]], planned_length: 47.0027, driven_length: 46.239, optimal_time: 15.413, step_limit: 93, oracle_steps: 58, min_clearance: 2.6292, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6714, average_visibility: 6.1543, dispersion: 3.6421, characteristic_dimension: 5.5036, tortuosity: 1.5084, score: 0.4945}
+    metrics: {closest_obstacle: 2.6714, average_visibility: 6.1543, dispersion: 3.6421, characteristic_dimension: 5.5036, tortuosity: 1.5084, trap_depth: 0.0005, score: 0.4121}
   - name: offset_walls-medium-009
     dim: 2
     family: offset_walls
@@ -399,7 +399,7 @@ layouts:
       - {center: [8.875, 46.184], radius: 3.0}
       - {center: [7.93, 49.031], radius: 3.0}
     oracle: {waypoints: [[41.175, 20.653], [33.625, 25.0], [32.625, 24.875], [28.125, 23.375], [25.75, 19.875], [26.625, 10.875], [25.625, 8.375], [24.0, 7.25], [19.875, 5.875], [18.0, 5.875], [9.471, 10.136]], planned_length: 48.1616, driven_length: 47.7554, optimal_time: 15.9185, step_limit: 96, oracle_steps: 58, min_clearance: 2.5011, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7064, average_visibility: 6.1867, dispersion: 3.6289, characteristic_dimension: 5.5296, tortuosity: 1.4418, score: 0.4854}
+    metrics: {closest_obstacle: 2.7064, average_visibility: 6.1867, dispersion: 3.6289, characteristic_dimension: 5.5296, tortuosity: 1.4418, trap_depth: 0.1776, score: 0.4087}
   - name: offset_walls-medium-010
     dim: 2
     family: offset_walls
@@ -437,7 +437,7 @@ layouts:
       - {center: [3.229, 14.284], radius: 3.0}
       - {center: [0.229, 14.247], radius: 3.0}
     oracle: {waypoints: [[21.087, 39.108], [28.75, 31.25], [28.75, 29.25], [28.875, 25.75], [28.0, 23.75], [22.0, 20.875], [18.5, 20.625], [16.0, 19.0], [15.0, 17.25], [15.0, 12.75], [15.125, 11.125], [19.875, 7.375], [21.486, 6.126]], planned_length: 48.0407, driven_length: 47.6163, optimal_time: 15.8721, step_limit: 96, oracle_steps: 60, min_clearance: 2.4675, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7264, average_visibility: 6.182, dispersion: 3.6082, characteristic_dimension: 5.5016, tortuosity: 1.4565, score: 0.4862}
+    metrics: {closest_obstacle: 2.7264, average_visibility: 6.182, dispersion: 3.6082, characteristic_dimension: 5.5016, tortuosity: 1.4565, trap_depth: 0.3808, score: 0.4142}
   - name: offset_walls-medium-011
     dim: 2
     family: offset_walls
@@ -480,7 +480,7 @@ layouts:
       - {center: [3.221, 30.853], radius: 3.0}
       - {center: [1.199, 33.069], radius: 3.0}
     oracle: {waypoints: [[32.188, 35.708], [30.75, 25.25], [27.5, 22.25], [25.875, 21.0], [19.75, 22.5], [16.5, 25.625], [13.5, 26.625], [11.25, 26.25], [10.0, 25.125], [7.0, 22.375], [6.5, 19.875], [7.904, 13.539]], planned_length: 48.0781, driven_length: 47.9349, optimal_time: 15.9783, step_limit: 96, oracle_steps: 59, min_clearance: 2.4857, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6969, average_visibility: 6.1802, dispersion: 3.8041, characteristic_dimension: 5.5113, tortuosity: 1.4622, score: 0.4926}
+    metrics: {closest_obstacle: 2.6969, average_visibility: 6.1802, dispersion: 3.8041, characteristic_dimension: 5.5113, tortuosity: 1.4622, trap_depth: 0.3472, score: 0.4187}
   - name: offset_walls-medium-012
     dim: 2
     family: offset_walls
@@ -519,7 +519,7 @@ layouts:
       - {center: [18.548, 49.344], radius: 3.0}
       - {center: [29.289, 0.0], radius: 3.0}
     oracle: {waypoints: [[6.076, 5.463], [8.75, 12.25], [10.375, 13.125], [14.5, 14.0], [16.0, 14.125], [19.625, 10.75], [23.5, 5.625], [25.625, 5.125], [29.625, 5.875], [31.125, 6.25], [36.528, 12.092]], planned_length: 41.9967, driven_length: 41.0435, optimal_time: 13.6812, step_limit: 83, oracle_steps: 52, min_clearance: 2.3407, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7111, average_visibility: 6.1646, dispersion: 4.0592, characteristic_dimension: 5.6775, tortuosity: 1.3476, score: 0.4842}
+    metrics: {closest_obstacle: 2.7111, average_visibility: 6.1646, dispersion: 4.0592, characteristic_dimension: 5.6775, tortuosity: 1.3476, trap_depth: 0.0513, score: 0.4047}
   - name: offset_walls-medium-013
     dim: 2
     family: offset_walls
@@ -563,7 +563,7 @@ layouts:
       - {center: [2.536, 2.307], radius: 3.0}
       - {center: [0.118, 0.53], radius: 3.0}
     oracle: {waypoints: [[12.628, 39.06], [22.875, 38.125], [23.75, 37.25], [26.375, 33.625], [25.75, 27.375], [20.625, 23.0], [19.75, 19.875], [20.5, 18.0], [22.75, 15.0], [26.875, 12.125], [32.401, 12.152]], planned_length: 48.591, driven_length: 48.0579, optimal_time: 16.0193, step_limit: 97, oracle_steps: 60, min_clearance: 2.5543, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7121, average_visibility: 6.2112, dispersion: 3.6735, characteristic_dimension: 5.6274, tortuosity: 1.4552, score: 0.4851}
+    metrics: {closest_obstacle: 2.7121, average_visibility: 6.2112, dispersion: 3.6735, characteristic_dimension: 5.6274, tortuosity: 1.4552, trap_depth: 0.4285, score: 0.4144}
   - name: offset_walls-medium-014
     dim: 2
     family: offset_walls
@@ -601,7 +601,7 @@ layouts:
       - {center: [40.439, 45.564], radius: 3.0}
       - {center: [42.132, 48.04], radius: 3.0}
     oracle: {waypoints: [[42.352, 7.278], [33.125, 5.0], [30.875, 6.375], [27.375, 9.375], [29.125, 17.5], [30.0, 19.25], [30.25, 22.0], [29.625, 24.125], [28.25, 25.25], [24.375, 27.75], [14.555, 26.286]], planned_length: 48.3115, driven_length: 47.93, optimal_time: 15.9767, step_limit: 96, oracle_steps: 60, min_clearance: 2.4628, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5537, average_visibility: 6.1731, dispersion: 3.9179, characteristic_dimension: 5.6915, tortuosity: 1.4347, score: 0.4949}
+    metrics: {closest_obstacle: 2.5537, average_visibility: 6.1731, dispersion: 3.9179, characteristic_dimension: 5.6915, tortuosity: 1.4347, trap_depth: 0.4727, score: 0.4237}
   - name: offset_walls-medium-015
     dim: 2
     family: offset_walls
@@ -639,7 +639,7 @@ layouts:
       - {center: [2.57, 27.104], radius: 3.0}
       - {center: [0.671, 29.427], radius: 3.0}
     oracle: {waypoints: [[35.563, 26.588], [33.625, 15.375], [30.375, 12.75], [28.375, 11.375], [22.0, 13.625], [19.0, 16.75], [15.875, 17.75], [14.0, 17.375], [11.0, 15.0], [9.125, 12.625], [9.422, 5.22]], planned_length: 48.5328, driven_length: 47.9917, optimal_time: 15.9972, step_limit: 96, oracle_steps: 59, min_clearance: 2.4084, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7188, average_visibility: 6.1966, dispersion: 3.6735, characteristic_dimension: 5.5558, tortuosity: 1.4375, score: 0.4849}
+    metrics: {closest_obstacle: 2.7188, average_visibility: 6.1966, dispersion: 3.6735, characteristic_dimension: 5.5558, tortuosity: 1.4375, trap_depth: 0.3836, score: 0.4132}
   - name: offset_walls-medium-016
     dim: 2
     family: offset_walls
@@ -682,7 +682,7 @@ layouts:
       - {center: [1.728, 41.767], radius: 3.0}
       - {center: [0.029, 44.239], radius: 3.0}
     oracle: {waypoints: [[36.827, 27.179], [31.625, 30.625], [29.25, 30.625], [25.75, 28.25], [24.0, 26.5], [25.375, 18.75], [26.375, 17.25], [26.875, 13.75], [26.0, 11.5], [22.125, 8.75], [19.5, 8.125], [10.833, 9.311]], planned_length: 47.1407, driven_length: 46.9031, optimal_time: 15.6344, step_limit: 94, oracle_steps: 60, min_clearance: 2.4934, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6502, average_visibility: 6.1705, dispersion: 3.6737, characteristic_dimension: 5.6855, tortuosity: 1.4945, score: 0.4911}
+    metrics: {closest_obstacle: 2.6502, average_visibility: 6.1705, dispersion: 3.6737, characteristic_dimension: 5.6855, tortuosity: 1.4945, trap_depth: 0.375, score: 0.4182}
   - name: offset_walls-medium-017
     dim: 2
     family: offset_walls
@@ -721,7 +721,7 @@ layouts:
       - {center: [15.797, 2.943], radius: 3.0}
       - {center: [13.245, 1.366], radius: 3.0}
     oracle: {waypoints: [[25.239, 35.239], [23.0, 27.0], [24.0, 25.375], [25.75, 22.5], [27.5, 21.125], [36.5, 23.25], [39.25, 23.625], [41.875, 22.875], [44.125, 19.375], [45.25, 17.5], [43.211, 6.17]], planned_length: 48.6496, driven_length: 47.5347, optimal_time: 15.8449, step_limit: 96, oracle_steps: 58, min_clearance: 2.6399, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5514, average_visibility: 6.1614, dispersion: 4.0306, characteristic_dimension: 5.6424, tortuosity: 1.4235, score: 0.4979}
+    metrics: {closest_obstacle: 2.5514, average_visibility: 6.1614, dispersion: 4.0306, characteristic_dimension: 5.6424, tortuosity: 1.4235, trap_depth: 0.2926, score: 0.4219}
   - name: offset_walls-medium-018
     dim: 2
     family: offset_walls
@@ -761,7 +761,7 @@ layouts:
       - {center: [21.014, 46.231], radius: 3.0}
       - {center: [22.199, 48.987], radius: 3.0}
     oracle: {waypoints: [[37.844, 22.895], [27.375, 18.75], [25.625, 19.375], [21.75, 21.125], [20.25, 24.125], [21.625, 34.375], [20.625, 36.625], [19.25, 37.5], [15.125, 39.25], [13.0, 39.0], [6.109, 36.544]], planned_length: 49.0938, driven_length: 48.1056, optimal_time: 16.0352, step_limit: 97, oracle_steps: 57, min_clearance: 2.4859, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.675, average_visibility: 6.2205, dispersion: 3.5657, characteristic_dimension: 5.5017, tortuosity: 1.4211, score: 0.4825}
+    metrics: {closest_obstacle: 2.675, average_visibility: 6.2205, dispersion: 3.5657, characteristic_dimension: 5.5017, tortuosity: 1.4211, trap_depth: 0.4288, score: 0.4123}
   - name: offset_walls-medium-019
     dim: 2
     family: offset_walls
@@ -801,7 +801,7 @@ layouts:
       - {center: [37.218, 3.527], radius: 3.0}
       - {center: [38.209, 0.696], radius: 3.0}
     oracle: {waypoints: [[6.185, 24.991], [8.375, 32.75], [12.5, 34.875], [16.125, 35.375], [23.75, 26.0], [26.125, 25.0], [26.875, 25.0], [31.0, 26.5], [32.875, 27.75], [36.257, 35.524]], planned_length: 46.8934, driven_length: 46.2359, optimal_time: 15.412, step_limit: 93, oracle_steps: 59, min_clearance: 2.5165, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.583, average_visibility: 6.1592, dispersion: 3.8519, characteristic_dimension: 5.5162, tortuosity: 1.4717, score: 0.4993}
+    metrics: {closest_obstacle: 2.583, average_visibility: 6.1592, dispersion: 3.8519, characteristic_dimension: 5.5162, tortuosity: 1.4717, trap_depth: 0.0004, score: 0.4161}
   - name: offset_walls-medium-020
     dim: 2
     family: offset_walls
@@ -843,7 +843,7 @@ layouts:
       - {center: [47.089, 41.572], radius: 3.0}
       - {center: [49.684, 43.076], radius: 3.0}
     oracle: {waypoints: [[36.203, 8.751], [39.25, 17.75], [37.25, 21.125], [35.125, 23.625], [26.75, 22.25], [24.375, 21.5], [21.625, 21.875], [19.875, 23.25], [17.75, 26.875], [17.25, 28.875], [18.474, 39.357]], planned_length: 49.5005, driven_length: 48.7994, optimal_time: 16.2665, step_limit: 98, oracle_steps: 62, min_clearance: 2.4402, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5355, average_visibility: 6.2322, dispersion: 3.52, characteristic_dimension: 5.5943, tortuosity: 1.3995, score: 0.4822}
+    metrics: {closest_obstacle: 2.5355, average_visibility: 6.2322, dispersion: 3.52, characteristic_dimension: 5.5943, tortuosity: 1.3995, trap_depth: 0.1818, score: 0.4062}
   - name: offset_walls-medium-021
     dim: 2
     family: offset_walls
@@ -879,7 +879,7 @@ layouts:
       - {center: [44.54, 29.807], radius: 3.0}
       - {center: [47.538, 29.705], radius: 3.0}
     oracle: {waypoints: [[25.028, 10.527], [23.625, 17.5], [25.875, 21.75], [32.625, 27.0], [32.75, 28.75], [32.875, 32.5], [32.5, 34.0], [26.045, 40.581]], planned_length: 36.7439, driven_length: 36.0055, optimal_time: 12.0018, step_limit: 73, oracle_steps: 43, min_clearance: 2.6613, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7492, average_visibility: 6.3541, dispersion: 3.1351, characteristic_dimension: 5.508, tortuosity: 1.2219, score: 0.4421}
+    metrics: {closest_obstacle: 2.7492, average_visibility: 6.3541, dispersion: 3.1351, characteristic_dimension: 5.508, tortuosity: 1.2219, trap_depth: 0.1832, score: 0.3728}
   - name: offset_walls-medium-022
     dim: 2
     family: offset_walls
@@ -918,7 +918,7 @@ layouts:
       - {center: [45.041, 34.63], radius: 3.0}
       - {center: [47.885, 35.586], radius: 3.0}
     oracle: {waypoints: [[33.928, 7.835], [26.5, 10.25], [24.875, 13.875], [24.25, 17.625], [33.75, 25.25], [34.875, 28.0], [33.625, 31.75], [32.875, 33.875], [23.307, 39.425]], planned_length: 48.0053, driven_length: 47.7695, optimal_time: 15.9232, step_limit: 96, oracle_steps: 62, min_clearance: 2.6023, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.531, average_visibility: 6.1885, dispersion: 3.5876, characteristic_dimension: 5.5251, tortuosity: 1.4404, score: 0.4906}
+    metrics: {closest_obstacle: 2.531, average_visibility: 6.1885, dispersion: 3.5876, characteristic_dimension: 5.5251, tortuosity: 1.4404, trap_depth: 0.0198, score: 0.4093}
   - name: offset_walls-medium-023
     dim: 2
     family: offset_walls
@@ -958,7 +958,7 @@ layouts:
       - {center: [25.168, 4.585], radius: 3.0}
       - {center: [24.256, 1.726], radius: 3.0}
     oracle: {waypoints: [[6.811, 18.028], [8.875, 11.25], [13.0, 9.25], [16.875, 8.875], [22.875, 17.25], [24.0, 18.375], [26.375, 19.5], [27.5, 19.25], [31.5, 18.0], [33.875, 15.75], [37.353, 8.281]], planned_length: 46.9379, driven_length: 46.7942, optimal_time: 15.5981, step_limit: 94, oracle_steps: 60, min_clearance: 2.665, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.605, average_visibility: 6.167, dispersion: 3.7143, characteristic_dimension: 5.5367, tortuosity: 1.4641, score: 0.4937}
+    metrics: {closest_obstacle: 2.605, average_visibility: 6.167, dispersion: 3.7143, characteristic_dimension: 5.5367, tortuosity: 1.4641, trap_depth: 0.0109, score: 0.4117}
   - name: offset_walls-medium-024
     dim: 2
     family: offset_walls
@@ -997,7 +997,7 @@ layouts:
       - {center: [36.713, 4.53], radius: 3.0}
       - {center: [37.477, 1.628], radius: 3.0}
     oracle: {waypoints: [[8.014, 29.122], [10.5, 36.25], [12.125, 37.125], [15.875, 38.125], [17.5, 38.25], [20.0, 36.75], [24.75, 28.25], [27.625, 26.75], [29.0, 27.0], [33.25, 28.125], [37.375, 33.625], [37.494, 36.881]], planned_length: 46.728, driven_length: 46.5041, optimal_time: 15.5014, step_limit: 94, oracle_steps: 60, min_clearance: 2.5358, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6961, average_visibility: 6.161, dispersion: 3.7553, characteristic_dimension: 5.5992, tortuosity: 1.5329, score: 0.4966}
+    metrics: {closest_obstacle: 2.6961, average_visibility: 6.161, dispersion: 3.7553, characteristic_dimension: 5.5992, tortuosity: 1.5329, trap_depth: 0.0024, score: 0.4139}
   - name: offset_walls-medium-025
     dim: 2
     family: offset_walls
@@ -1037,7 +1037,7 @@ layouts:
       - {center: [4.366, 13.726], radius: 3.0}
       - {center: [1.532, 12.742], radius: 3.0}
     oracle: {waypoints: [[23.822, 43.994], [31.5, 41.0], [33.0, 37.125], [33.375, 33.5], [24.125, 26.25], [23.0, 23.625], [24.125, 20.125], [24.875, 18.0], [33.125, 11.375], [35.169, 11.309]], planned_length: 49.2049, driven_length: 48.2548, optimal_time: 16.0849, step_limit: 97, oracle_steps: 60, min_clearance: 2.6819, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6858, average_visibility: 6.2255, dispersion: 3.5657, characteristic_dimension: 5.5202, tortuosity: 1.4222, score: 0.4817}
+    metrics: {closest_obstacle: 2.6858, average_visibility: 6.2255, dispersion: 3.5657, characteristic_dimension: 5.5202, tortuosity: 1.4222, trap_depth: 0.0024, score: 0.4015}
   - name: offset_walls-medium-026
     dim: 2
     family: offset_walls
@@ -1074,7 +1074,7 @@ layouts:
       - {center: [20.816, 2.791], radius: 3.0}
       - {center: [18.284, 1.182], radius: 3.0}
     oracle: {waypoints: [[24.977, 33.87], [22.625, 24.125], [23.25, 22.75], [25.125, 19.75], [26.875, 18.0], [35.875, 19.875], [37.625, 20.5], [40.125, 20.375], [42.0, 19.25], [44.25, 15.875], [45.125, 14.375], [44.625, 11.75], [41.438, 7.97]], planned_length: 46.6983, driven_length: 45.7908, optimal_time: 15.2636, step_limit: 92, oracle_steps: 58, min_clearance: 2.362, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5075, average_visibility: 6.1235, dispersion: 3.8617, characteristic_dimension: 5.6674, tortuosity: 1.5217, score: 0.505}
+    metrics: {closest_obstacle: 2.5075, average_visibility: 6.1235, dispersion: 3.8617, characteristic_dimension: 5.6674, tortuosity: 1.5217, trap_depth: 0.1278, score: 0.4239}
   - name: offset_walls-medium-027
     dim: 2
     family: offset_walls
@@ -1112,7 +1112,7 @@ layouts:
       - {center: [46.556, 30.743], radius: 3.0}
       - {center: [49.547, 30.985], radius: 3.0}
     oracle: {waypoints: [[37.514, 6.988], [44.125, 13.875], [43.875, 18.125], [43.625, 20.125], [38.375, 23.5], [33.375, 23.375], [30.75, 24.5], [29.125, 26.25], [28.75, 30.25], [28.625, 32.375], [34.775, 40.788]], planned_length: 48.8737, driven_length: 48.4393, optimal_time: 16.1464, step_limit: 97, oracle_steps: 61, min_clearance: 2.5313, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7158, average_visibility: 6.1901, dispersion: 3.6142, characteristic_dimension: 5.5354, tortuosity: 1.4412, score: 0.4844}
+    metrics: {closest_obstacle: 2.7158, average_visibility: 6.1901, dispersion: 3.6142, characteristic_dimension: 5.5354, tortuosity: 1.4412, trap_depth: 0.0752, score: 0.4055}
   - name: offset_walls-medium-028
     dim: 2
     family: offset_walls
@@ -1149,7 +1149,7 @@ layouts:
       - {center: [21.409, 45.771], radius: 3.0}
       - {center: [21.55, 48.768], radius: 3.0}
     oracle: {waypoints: [[40.269, 13.27], [35.25, 9.875], [31.875, 9.875], [29.25, 11.25], [26.25, 18.25], [25.375, 20.0], [23.375, 21.875], [21.25, 22.0], [18.0, 22.125], [16.25, 21.625], [10.014, 14.693]], planned_length: 41.2368, driven_length: 41.2915, optimal_time: 13.7638, step_limit: 83, oracle_steps: 49, min_clearance: 2.5671, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7399, average_visibility: 6.2872, dispersion: 3.5542, characteristic_dimension: 5.5124, tortuosity: 1.3615, score: 0.4716}
+    metrics: {closest_obstacle: 2.7399, average_visibility: 6.2872, dispersion: 3.5542, characteristic_dimension: 5.5124, tortuosity: 1.3615, trap_depth: 0.0017, score: 0.393}
   - name: offset_walls-medium-029
     dim: 2
     family: offset_walls
@@ -1190,7 +1190,7 @@ layouts:
       - {center: [45.013, 3.353], radius: 3.0}
       - {center: [46.852, 0.982], radius: 3.0}
     oracle: {waypoints: [[16.093, 7.574], [13.75, 12.875], [14.125, 15.5], [15.625, 16.875], [19.25, 19.75], [25.25, 18.125], [29.25, 13.875], [32.125, 13.0], [34.25, 13.625], [37.5, 16.25], [40.125, 21.125], [40.228, 26.29]], planned_length: 47.2621, driven_length: 47.2507, optimal_time: 15.7502, step_limit: 95, oracle_steps: 60, min_clearance: 2.366, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7106, average_visibility: 6.1821, dispersion: 3.7382, characteristic_dimension: 5.5851, tortuosity: 1.5475, score: 0.4966}
+    metrics: {closest_obstacle: 2.7106, average_visibility: 6.1821, dispersion: 3.7382, characteristic_dimension: 5.5851, tortuosity: 1.5475, trap_depth: 1.2075, score: 0.4425}
   - name: offset_walls-medium-030
     dim: 2
     family: offset_walls
@@ -1230,7 +1230,7 @@ layouts:
       - {center: [40.147, 5.044], radius: 3.0}
       - {center: [41.726, 2.493], radius: 3.0}
     oracle: {waypoints: [[6.48, 11.964], [17.625, 9.625], [19.125, 10.5], [22.5, 12.625], [23.625, 14.5], [22.0, 22.0], [21.125, 24.25], [21.375, 27.625], [22.5, 29.125], [25.375, 30.875], [27.375, 32.0], [35.046, 29.645]], planned_length: 48.3314, driven_length: 47.7855, optimal_time: 15.9285, step_limit: 96, oracle_steps: 58, min_clearance: 2.5163, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7165, average_visibility: 6.2087, dispersion: 3.641, characteristic_dimension: 5.6456, tortuosity: 1.4386, score: 0.4823}
+    metrics: {closest_obstacle: 2.7165, average_visibility: 6.2087, dispersion: 3.641, characteristic_dimension: 5.6456, tortuosity: 1.4386, trap_depth: 0.2232, score: 0.4072}
   - name: offset_walls-medium-031
     dim: 2
     family: offset_walls
@@ -1271,7 +1271,7 @@ layouts:
       - {center: [20.352, 47.075], radius: 3.0}
       - {center: [21.554, 49.824], radius: 3.0}
     oracle: {waypoints: [[36.423, 26.439], [27.875, 22.375], [24.125, 23.875], [22.0, 24.75], [20.75, 27.5], [22.125, 37.875], [21.0, 40.375], [19.5, 41.125], [15.875, 42.75], [14.25, 42.875], [6.412, 39.565]], planned_length: 47.8175, driven_length: 47.0519, optimal_time: 15.684, step_limit: 95, oracle_steps: 59, min_clearance: 2.5859, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7183, average_visibility: 6.1842, dispersion: 3.6891, characteristic_dimension: 5.5026, tortuosity: 1.4598, score: 0.4887}
+    metrics: {closest_obstacle: 2.7183, average_visibility: 6.1842, dispersion: 3.6891, characteristic_dimension: 5.5026, tortuosity: 1.4598, trap_depth: 0.1517, score: 0.4109}
   - name: offset_walls-medium-032
     dim: 2
     family: offset_walls
@@ -1310,7 +1310,7 @@ layouts:
       - {center: [1.094, 11.623], radius: 3.0}
       - {center: [21.448, 47.789], radius: 3.0}
     oracle: {waypoints: [[38.387, 24.245], [25.75, 22.75], [22.25, 24.625], [20.625, 25.875], [21.5, 39.5], [21.375, 41.125], [20.0, 42.0], [16.125, 44.125], [13.5, 43.875], [7.698, 41.517]], planned_length: 48.9777, driven_length: 48.3526, optimal_time: 16.1175, step_limit: 97, oracle_steps: 62, min_clearance: 2.4711, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5112, average_visibility: 6.2079, dispersion: 3.6041, characteristic_dimension: 5.5773, tortuosity: 1.3908, score: 0.4853}
+    metrics: {closest_obstacle: 2.5112, average_visibility: 6.2079, dispersion: 3.6041, characteristic_dimension: 5.5773, tortuosity: 1.3908, trap_depth: 0.1768, score: 0.4086}
   - name: offset_walls-medium-033
     dim: 2
     family: offset_walls
@@ -1352,7 +1352,7 @@ layouts:
       - {center: [5.215, 45.889], radius: 3.0}
       - {center: [3.296, 48.194], radius: 3.0}
     oracle: {waypoints: [[44.262, 32.846], [37.75, 35.25], [35.5, 35.0], [32.375, 32.375], [30.75, 30.5], [32.25, 23.375], [34.25, 20.75], [34.75, 18.5], [34.375, 16.0], [33.125, 14.875], [29.5, 11.75], [20.021, 12.658]], planned_length: 47.1721, driven_length: 46.5705, optimal_time: 15.5235, step_limit: 94, oracle_steps: 60, min_clearance: 2.4811, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7191, average_visibility: 6.1541, dispersion: 3.7684, characteristic_dimension: 5.5442, tortuosity: 1.4953, score: 0.494}
+    metrics: {closest_obstacle: 2.7191, average_visibility: 6.1541, dispersion: 3.7684, characteristic_dimension: 5.5442, tortuosity: 1.4953, trap_depth: 0.2749, score: 0.4182}
   - name: offset_walls-medium-034
     dim: 2
     family: offset_walls
@@ -1394,7 +1394,7 @@ layouts:
       - {center: [29.55, 45.45], radius: 3.0}
       - {center: [31.112, 48.012], radius: 3.0}
     oracle: {waypoints: [[34.072, 11.921], [34.625, 19.125], [33.5, 21.125], [29.375, 23.625], [23.875, 22.875], [19.5, 17.25], [16.75, 16.0], [14.75, 16.125], [11.25, 18.25], [8.375, 22.125], [8.348, 27.609]], planned_length: 46.4487, driven_length: 46.3299, optimal_time: 15.4433, step_limit: 93, oracle_steps: 59, min_clearance: 2.3768, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7196, average_visibility: 6.145, dispersion: 3.7433, characteristic_dimension: 5.6312, tortuosity: 1.5416, score: 0.4961}
+    metrics: {closest_obstacle: 2.7196, average_visibility: 6.145, dispersion: 3.7433, characteristic_dimension: 5.6312, tortuosity: 1.5416, trap_depth: 0.3922, score: 0.4227}
   - name: offset_walls-medium-035
     dim: 2
     family: offset_walls
@@ -1438,7 +1438,7 @@ layouts:
       - {center: [30.261, 45.582], radius: 3.0}
       - {center: [31.877, 48.11], radius: 3.0}
     oracle: {waypoints: [[41.866, 16.759], [30.375, 15.0], [27.125, 17.0], [24.75, 19.25], [26.625, 28.0], [27.25, 29.625], [27.125, 32.5], [26.375, 34.125], [23.25, 36.125], [21.375, 37.25], [19.125, 37.125], [13.601, 34.824]], planned_length: 48.204, driven_length: 47.0006, optimal_time: 15.6669, step_limit: 95, oracle_steps: 57, min_clearance: 2.4676, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5177, average_visibility: 6.2067, dispersion: 3.5773, characteristic_dimension: 5.6702, tortuosity: 1.437, score: 0.4874}
+    metrics: {closest_obstacle: 2.5177, average_visibility: 6.2067, dispersion: 3.5773, characteristic_dimension: 5.6702, tortuosity: 1.437, trap_depth: 0.2038, score: 0.411}
   - name: offset_walls-medium-036
     dim: 2
     family: offset_walls
@@ -1479,7 +1479,7 @@ layouts:
       - {center: [46.977, 24.466], radius: 3.0}
       - {center: [49.465, 22.788], radius: 3.0}
     oracle: {waypoints: [[23.66, 13.123], [21.25, 21.625], [22.25, 23.125], [25.375, 27.125], [33.125, 26.0], [35.625, 24.625], [39.25, 24.625], [40.875, 25.75], [43.25, 29.25], [44.0, 31.375], [41.162, 39.075]], planned_length: 46.6911, driven_length: 45.9136, optimal_time: 15.3045, step_limit: 92, oracle_steps: 61, min_clearance: 2.5092, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6101, average_visibility: 6.1465, dispersion: 3.8936, characteristic_dimension: 5.7065, tortuosity: 1.4916, score: 0.4981}
+    metrics: {closest_obstacle: 2.6101, average_visibility: 6.1465, dispersion: 3.8936, characteristic_dimension: 5.7065, tortuosity: 1.4916, trap_depth: 0.292, score: 0.422}
   - name: offset_walls-medium-037
     dim: 2
     family: offset_walls
@@ -1522,7 +1522,7 @@ layouts:
       - {center: [46.052, 15.983], radius: 3.0}
       - {center: [48.396, 14.11], radius: 3.0}
     oracle: {waypoints: [[15.301, 8.554], [15.875, 19.375], [18.25, 22.5], [20.0, 24.125], [28.0, 22.125], [28.75, 21.5], [31.25, 20.5], [34.125, 20.625], [35.375, 21.5], [35.75, 22.0], [36.0, 22.25], [38.25, 25.125], [38.875, 27.25], [37.694, 36.569]], planned_length: 49.7059, driven_length: 49.5953, optimal_time: 16.5318, step_limit: 100, oracle_steps: 60, min_clearance: 2.4751, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5307, average_visibility: 6.2392, dispersion: 3.46, characteristic_dimension: 5.5666, tortuosity: 1.3859, score: 0.4798}
+    metrics: {closest_obstacle: 2.5307, average_visibility: 6.2392, dispersion: 3.46, characteristic_dimension: 5.5666, tortuosity: 1.3859, trap_depth: 0.262, score: 0.4061}
   - name: offset_walls-medium-038
     dim: 2
     family: offset_walls
@@ -1565,7 +1565,7 @@ layouts:
       - {center: [45.826, 20.488], radius: 3.0}
       - {center: [48.197, 18.649], radius: 3.0}
     oracle: {waypoints: [[10.491, 17.075], [20.5, 18.75], [21.75, 20.0], [24.625, 23.75], [23.125, 29.875], [18.875, 33.75], [18.0, 36.625], [18.375, 38.5], [20.75, 41.625], [24.625, 43.875], [31.328, 43.93]], planned_length: 48.7251, driven_length: 48.3948, optimal_time: 16.1316, step_limit: 97, oracle_steps: 59, min_clearance: 2.4131, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7328, average_visibility: 6.1976, dispersion: 3.9898, characteristic_dimension: 5.5847, tortuosity: 1.4335, score: 0.4913}
+    metrics: {closest_obstacle: 2.7328, average_visibility: 6.1976, dispersion: 3.9898, characteristic_dimension: 5.5847, tortuosity: 1.4335, trap_depth: 0.408, score: 0.4192}
   - name: offset_walls-medium-039
     dim: 2
     family: offset_walls
@@ -1605,7 +1605,7 @@ layouts:
       - {center: [29.442, 45.895], radius: 3.0}
       - {center: [30.527, 48.691], radius: 3.0}
     oracle: {waypoints: [[44.284, 22.484], [37.0, 18.75], [35.25, 19.25], [31.625, 20.625], [29.625, 23.375], [30.625, 33.375], [29.625, 36.0], [27.75, 37.125], [23.5, 38.875], [21.125, 38.125], [13.15, 34.567]], planned_length: 48.1477, driven_length: 47.9307, optimal_time: 15.9769, step_limit: 96, oracle_steps: 59, min_clearance: 2.5405, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7448, average_visibility: 6.1962, dispersion: 3.6289, characteristic_dimension: 5.5025, tortuosity: 1.4417, score: 0.4842}
+    metrics: {closest_obstacle: 2.7448, average_visibility: 6.1962, dispersion: 3.6289, characteristic_dimension: 5.5025, tortuosity: 1.4417, trap_depth: 0.17, score: 0.4075}
   - name: offset_walls-medium-040
     dim: 2
     family: offset_walls
@@ -1647,7 +1647,7 @@ layouts:
       - {center: [38.234, 46.246], radius: 3.0}
       - {center: [40.295, 48.426], radius: 3.0}
     oracle: {waypoints: [[35.556, 10.104], [35.375, 18.875], [34.125, 20.125], [30.75, 23.375], [23.75, 21.5], [21.0, 18.875], [18.5, 18.0], [16.125, 18.125], [14.875, 19.125], [11.5, 22.25], [11.125, 24.75], [12.387, 32.018]], planned_length: 47.4066, driven_length: 46.7531, optimal_time: 15.5844, step_limit: 94, oracle_steps: 59, min_clearance: 2.5519, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7126, average_visibility: 6.1618, dispersion: 3.6859, characteristic_dimension: 5.5049, tortuosity: 1.4865, score: 0.4919}
+    metrics: {closest_obstacle: 2.7126, average_visibility: 6.1618, dispersion: 3.6859, characteristic_dimension: 5.5049, tortuosity: 1.4865, trap_depth: 0.217, score: 0.4151}
   - name: offset_walls-medium-041
     dim: 2
     family: offset_walls
@@ -1690,7 +1690,7 @@ layouts:
       - {center: [4.201, 35.038], radius: 3.0}
       - {center: [1.931, 36.999], radius: 3.0}
     oracle: {waypoints: [[44.653, 29.419], [45.875, 21.0], [44.875, 19.75], [41.375, 16.125], [33.75, 18.0], [31.75, 19.625], [29.5, 20.25], [26.5, 19.875], [24.0, 17.0], [22.5, 15.25], [22.375, 12.625], [24.687, 6.315]], planned_length: 46.3976, driven_length: 45.8934, optimal_time: 15.2978, step_limit: 92, oracle_steps: 59, min_clearance: 2.616, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6161, average_visibility: 6.0323, dispersion: 3.9786, characteristic_dimension: 5.5306, tortuosity: 1.5194, score: 0.5089}
+    metrics: {closest_obstacle: 2.6161, average_visibility: 6.0323, dispersion: 3.9786, characteristic_dimension: 5.5306, tortuosity: 1.5194, trap_depth: 0.162, score: 0.4279}
   - name: offset_walls-medium-042
     dim: 2
     family: offset_walls
@@ -1730,7 +1730,7 @@ layouts:
       - {center: [35.983, 3.98], radius: 3.0}
       - {center: [36.894, 1.122], radius: 3.0}
     oracle: {waypoints: [[5.175, 21.804], [14.25, 16.875], [16.0, 17.25], [19.75, 18.5], [22.125, 21.875], [21.375, 30.875], [22.5, 33.5], [23.625, 34.375], [28.0, 35.75], [29.875, 35.875], [32.5, 34.25], [34.531, 31.161]], planned_length: 46.7583, driven_length: 46.4275, optimal_time: 15.4758, step_limit: 93, oracle_steps: 57, min_clearance: 2.543, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7021, average_visibility: 6.1494, dispersion: 3.7672, characteristic_dimension: 5.5379, tortuosity: 1.5176, score: 0.4968}
+    metrics: {closest_obstacle: 2.7021, average_visibility: 6.1494, dispersion: 3.7672, characteristic_dimension: 5.5379, tortuosity: 1.5176, trap_depth: 0.2705, score: 0.4205}
   - name: offset_walls-medium-043
     dim: 2
     family: offset_walls
@@ -1768,7 +1768,7 @@ layouts:
       - {center: [16.183, 44.382], radius: 3.0}
       - {center: [15.531, 47.311], radius: 3.0}
     oracle: {waypoints: [[44.155, 21.69], [37.5, 26.625], [35.25, 26.375], [31.25, 25.5], [28.375, 21.125], [29.125, 14.125], [28.125, 11.5], [26.25, 10.0], [21.75, 9.0], [19.375, 9.5], [13.358, 14.843]], planned_length: 47.2126, driven_length: 47.1849, optimal_time: 15.7283, step_limit: 95, oracle_steps: 58, min_clearance: 2.3885, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7118, average_visibility: 6.1618, dispersion: 3.8105, characteristic_dimension: 5.6654, tortuosity: 1.4965, score: 0.493}
+    metrics: {closest_obstacle: 2.7118, average_visibility: 6.1618, dispersion: 3.8105, characteristic_dimension: 5.6654, tortuosity: 1.4965, trap_depth: 0.1522, score: 0.4145}
   - name: offset_walls-medium-044
     dim: 2
     family: offset_walls
@@ -1809,7 +1809,7 @@ layouts:
       - {center: [45.337, 40.492], radius: 3.0}
       - {center: [48.049, 41.774], radius: 3.0}
     oracle: {waypoints: [[38.715, 10.523], [29.5, 14.25], [27.5, 18.0], [27.25, 22.75], [35.0, 29.5], [36.0, 32.375], [35.375, 34.125], [33.625, 37.875], [25.125, 42.625], [23.589, 42.519]], planned_length: 49.5414, driven_length: 48.8955, optimal_time: 16.2985, step_limit: 98, oracle_steps: 61, min_clearance: 2.5093, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.609, average_visibility: 6.2391, dispersion: 3.44, characteristic_dimension: 5.513, tortuosity: 1.3998, score: 0.4788}
+    metrics: {closest_obstacle: 2.609, average_visibility: 6.2391, dispersion: 3.44, characteristic_dimension: 5.513, tortuosity: 1.3998, trap_depth: 0.1444, score: 0.4025}
   - name: offset_walls-medium-045
     dim: 2
     family: offset_walls
@@ -1851,7 +1851,7 @@ layouts:
       - {center: [45.56, 4.207], radius: 3.0}
       - {center: [47.632, 2.038], radius: 3.0}
     oracle: {waypoints: [[9.123, 10.136], [18.0, 8.375], [19.25, 9.125], [23.0, 12.75], [21.75, 19.75], [19.125, 22.75], [18.25, 25.875], [19.0, 28.25], [23.125, 32.25], [31.719, 31.715]], planned_length: 46.9128, driven_length: 45.9697, optimal_time: 15.3232, step_limit: 92, oracle_steps: 59, min_clearance: 2.4107, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7415, average_visibility: 6.1374, dispersion: 3.672, characteristic_dimension: 5.5029, tortuosity: 1.5015, score: 0.4926}
+    metrics: {closest_obstacle: 2.7415, average_visibility: 6.1374, dispersion: 3.672, characteristic_dimension: 5.5029, tortuosity: 1.5015, trap_depth: 0.4222, score: 0.4205}
   - name: offset_walls-medium-046
     dim: 2
     family: offset_walls
@@ -1888,7 +1888,7 @@ layouts:
       - {center: [27.092, 1.325], radius: 3.0}
       - {center: [1.659, 21.559], radius: 3.0}
     oracle: {waypoints: [[25.416, 30.06], [27.625, 23.375], [26.875, 21.5], [24.0, 18.0], [22.125, 17.0], [15.75, 18.5], [13.75, 20.125], [10.625, 21.0], [8.0, 20.25], [6.875, 18.875], [4.25, 15.5], [4.375, 12.625], [6.65, 6.473]], planned_length: 46.3048, driven_length: 45.4717, optimal_time: 15.1572, step_limit: 91, oracle_steps: 57, min_clearance: 2.488, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7338, average_visibility: 6.0531, dispersion: 4.0642, characteristic_dimension: 5.5682, tortuosity: 1.5362, score: 0.5069}
+    metrics: {closest_obstacle: 2.7338, average_visibility: 6.0531, dispersion: 4.0642, characteristic_dimension: 5.5682, tortuosity: 1.5362, trap_depth: 0.3857, score: 0.4316}
   - name: offset_walls-medium-047
     dim: 2
     family: offset_walls
@@ -1932,7 +1932,7 @@ layouts:
       - {center: [46.627, 46.627], radius: 3.0}
       - {center: [49.17, 48.219], radius: 3.0}
     oracle: {waypoints: [[36.149, 11.533], [26.0, 14.125], [23.375, 18.25], [23.625, 24.125], [29.625, 29.0], [30.625, 31.75], [30.0, 34.125], [27.375, 38.25], [22.125, 38.875], [19.049, 38.84]], planned_length: 47.61, driven_length: 46.7548, optimal_time: 15.5849, step_limit: 94, oracle_steps: 58, min_clearance: 2.3827, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7409, average_visibility: 6.1684, dispersion: 3.6458, characteristic_dimension: 5.653, tortuosity: 1.4777, score: 0.4862}
+    metrics: {closest_obstacle: 2.7409, average_visibility: 6.1684, dispersion: 3.6458, characteristic_dimension: 5.653, tortuosity: 1.4777, trap_depth: 0.1984, score: 0.4099}
   - name: offset_walls-medium-048
     dim: 2
     family: offset_walls
@@ -1973,7 +1973,7 @@ layouts:
       - {center: [2.892, 40.455], radius: 3.0}
       - {center: [0.522, 42.293], radius: 3.0}
     oracle: {waypoints: [[36.564, 39.962], [40.125, 35.75], [40.625, 33.375], [40.5, 32.25], [37.625, 28.625], [35.5, 27.0], [27.75, 29.375], [26.25, 30.25], [23.625, 30.75], [21.375, 30.25], [18.75, 27.0], [17.25, 24.125], [17.736, 15.692]], planned_length: 47.0632, driven_length: 46.8972, optimal_time: 15.6324, step_limit: 94, oracle_steps: 61, min_clearance: 2.6451, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6523, average_visibility: 6.1807, dispersion: 3.6947, characteristic_dimension: 5.5861, tortuosity: 1.5322, score: 0.4963}
+    metrics: {closest_obstacle: 2.6523, average_visibility: 6.1807, dispersion: 3.6947, characteristic_dimension: 5.5861, tortuosity: 1.5322, trap_depth: 1.2841, score: 0.4442}
   - name: offset_walls-medium-049
     dim: 2
     family: offset_walls
@@ -2011,4 +2011,4 @@ layouts:
       - {center: [32.313, 4.932], radius: 3.0}
       - {center: [32.058, 1.943], radius: 3.0}
     oracle: {waypoints: [[9.059, 17.179], [16.125, 10.125], [20.25, 9.75], [22.375, 9.625], [24.0, 10.625], [26.75, 16.625], [27.375, 19.5], [29.0, 21.75], [31.125, 22.875], [32.75, 22.75], [36.875, 22.375], [42.625, 15.625], [42.553, 14.314]], planned_length: 48.8372, driven_length: 47.655, optimal_time: 15.885, step_limit: 96, oracle_steps: 58, min_clearance: 2.405, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.7162, average_visibility: 6.2162, dispersion: 3.6041, characteristic_dimension: 5.5392, tortuosity: 1.4528, score: 0.4844}
+    metrics: {closest_obstacle: 2.7162, average_visibility: 6.2162, dispersion: 3.6041, characteristic_dimension: 5.5392, tortuosity: 1.4528, trap_depth: 0.0081, score: 0.4039}

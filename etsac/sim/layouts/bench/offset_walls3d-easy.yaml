@@ -72,7 +72,7 @@ layouts:
       - {center: [7.402, 20.475, 0.245], radius: 3.7}
       - {center: [0.712, 22.277, 1.656], radius: 3.7}
     oracle: {waypoints: [[15.903, 41.279, 13.994], [7.012, 8.129, 14.162]], planned_length: 34.322, driven_length: 32.4861, optimal_time: 10.8287, step_limit: 65, oracle_steps: 33, min_clearance: 3.2425, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.371, average_visibility: 6.751, dispersion: 1.7746, characteristic_dimension: 10.4952, tortuosity: 1.0, score: 0.2472}
+    metrics: {closest_obstacle: 3.371, average_visibility: 6.751, dispersion: 1.7746, characteristic_dimension: 10.4952, tortuosity: 1.0, trap_depth: 0.0, score: 0.206}
   - name: offset_walls3d-easy-001
     dim: 3
     family: offset_walls3d
@@ -166,7 +166,7 @@ layouts:
       - {center: [21.435, 8.498, 16.651], radius: 3.7}
       - {center: [20.891, 9.232, 11.735], radius: 3.7}
     oracle: {waypoints: [[22.079, 31.839, 30.233], [40.362, 8.627, 24.745]], planned_length: 30.053, driven_length: 28.2408, optimal_time: 9.4136, step_limit: 57, oracle_steps: 29, min_clearance: 3.3916, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3707, average_visibility: 6.8354, dispersion: 2.2514, characteristic_dimension: 10.6237, tortuosity: 1.0, score: 0.2543}
+    metrics: {closest_obstacle: 3.3707, average_visibility: 6.8354, dispersion: 2.2514, characteristic_dimension: 10.6237, tortuosity: 1.0, trap_depth: 0.0, score: 0.212}
   - name: offset_walls3d-easy-002
     dim: 3
     family: offset_walls3d
@@ -256,7 +256,7 @@ layouts:
       - {center: [44.972, 22.363, 36.774], radius: 3.7}
       - {center: [47.128, 22.974, 41.244], radius: 3.7}
     oracle: {waypoints: [[27.018, 44.86, 31.175], [27.25, 34.75, 30.75], [27.25, 22.25, 35.75], [27.187, 9.206, 35.962]], planned_length: 36.6304, driven_length: 35.5126, optimal_time: 11.8375, step_limit: 72, oracle_steps: 39, min_clearance: 2.5052, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.609, average_visibility: 6.7428, dispersion: 1.9685, characteristic_dimension: 9.0563, tortuosity: 1.0182, score: 0.3097}
+    metrics: {closest_obstacle: 2.609, average_visibility: 6.7428, dispersion: 1.9685, characteristic_dimension: 9.0563, tortuosity: 1.0182, trap_depth: 0.0, score: 0.2581}
   - name: offset_walls3d-easy-003
     dim: 3
     family: offset_walls3d
@@ -332,7 +332,7 @@ layouts:
       - {center: [8.047, 25.721, 31.965], radius: 3.7}
       - {center: [11.263, 25.755, 35.794], radius: 3.7}
     oracle: {waypoints: [[18.118, 8.635, 10.597], [9.6, 41.571, 17.459]], planned_length: 34.7048, driven_length: 33.0641, optimal_time: 11.0214, step_limit: 67, oracle_steps: 34, min_clearance: 3.2222, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3712, average_visibility: 6.7278, dispersion: 1.7048, characteristic_dimension: 10.4284, tortuosity: 1.0, score: 0.2473}
+    metrics: {closest_obstacle: 3.3712, average_visibility: 6.7278, dispersion: 1.7048, characteristic_dimension: 10.4284, tortuosity: 1.0, trap_depth: 0.0, score: 0.2061}
   - name: offset_walls3d-easy-004
     dim: 3
     family: offset_walls3d
@@ -419,7 +419,7 @@ layouts:
       - {center: [21.381, 18.386, 5.408], radius: 3.7}
       - {center: [26.103, 19.443, 4.149], radius: 3.7}
     oracle: {waypoints: [[11.019, 39.76, 24.207], [17.706, 6.909, 21.71]], planned_length: 33.6175, driven_length: 32.4861, optimal_time: 10.8287, step_limit: 65, oracle_steps: 33, min_clearance: 3.2884, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3707, average_visibility: 6.8605, dispersion: 1.2843, characteristic_dimension: 10.4603, tortuosity: 1.0, score: 0.2324}
+    metrics: {closest_obstacle: 3.3707, average_visibility: 6.8605, dispersion: 1.2843, characteristic_dimension: 10.4603, tortuosity: 1.0, trap_depth: 0.0, score: 0.1937}
   - name: offset_walls3d-easy-005
     dim: 3
     family: offset_walls3d
@@ -486,7 +486,7 @@ layouts:
       - {center: [45.749, 17.465, 28.32], radius: 3.7}
       - {center: [49.763, 18.584, 31.085], radius: 3.7}
     oracle: {waypoints: [[30.851, 38.9, 41.281], [32.75, 27.25, 40.75], [40.75, 13.25, 40.75], [40.601, 5.506, 40.635]], planned_length: 35.6865, driven_length: 34.1932, optimal_time: 11.3977, step_limit: 69, oracle_steps: 36, min_clearance: 2.5917, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5636, average_visibility: 6.7406, dispersion: 1.9444, characteristic_dimension: 9.4771, tortuosity: 1.0256, score: 0.3046}
+    metrics: {closest_obstacle: 2.5636, average_visibility: 6.7406, dispersion: 1.9444, characteristic_dimension: 9.4771, tortuosity: 1.0256, trap_depth: 0.0, score: 0.2538}
   - name: offset_walls3d-easy-006
     dim: 3
     family: offset_walls3d
@@ -569,7 +569,7 @@ layouts:
       - {center: [38.458, 27.559, 47.033], radius: 3.7}
       - {center: [35.573, 23.756, 48.52], radius: 3.7}
     oracle: {waypoints: [[11.478, 31.852, 39.282], [36.498, 10.862, 34.15]], planned_length: 33.0593, driven_length: 32.1052, optimal_time: 10.7017, step_limit: 65, oracle_steps: 33, min_clearance: 3.1968, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3708, average_visibility: 6.82, dispersion: 1.8905, characteristic_dimension: 10.4984, tortuosity: 1.0, score: 0.248}
+    metrics: {closest_obstacle: 3.3708, average_visibility: 6.82, dispersion: 1.8905, characteristic_dimension: 10.4984, tortuosity: 1.0, trap_depth: 0.0, score: 0.2067}
   - name: offset_walls3d-easy-007
     dim: 3
     family: offset_walls3d
@@ -658,7 +658,7 @@ layouts:
       - {center: [3.54, 21.908, 27.216], radius: 3.7}
       - {center: [2.674, 22.755, 22.365], radius: 3.7}
     oracle: {waypoints: [[28.94, 32.541, 34.848], [25.75, 24.75, 32.75], [13.75, 10.25, 32.75], [13.977, 5.945, 32.872]], planned_length: 31.8105, driven_length: 30.6782, optimal_time: 10.2261, step_limit: 62, oracle_steps: 34, min_clearance: 2.4033, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.517, average_visibility: 6.6777, dispersion: 2.1499, characteristic_dimension: 9.0504, tortuosity: 1.0402, score: 0.3237}
+    metrics: {closest_obstacle: 2.517, average_visibility: 6.6777, dispersion: 2.1499, characteristic_dimension: 9.0504, tortuosity: 1.0402, trap_depth: 0.0, score: 0.2698}
   - name: offset_walls3d-easy-008
     dim: 3
     family: offset_walls3d
@@ -741,7 +741,7 @@ layouts:
       - {center: [1.121, 14.907, 30.512], radius: 3.7}
       - {center: [0.282, 16.358, 25.801], radius: 3.7}
     oracle: {waypoints: [[9.701, 41.215, 31.779], [10.25, 32.75, 27.25], [17.25, 16.75, 20.25], [17.483, 8.605, 20.35]], planned_length: 36.5799, driven_length: 35.3575, optimal_time: 11.7858, step_limit: 71, oracle_steps: 40, min_clearance: 2.5868, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5949, average_visibility: 6.695, dispersion: 1.8919, characteristic_dimension: 8.9656, tortuosity: 1.0327, score: 0.3141}
+    metrics: {closest_obstacle: 2.5949, average_visibility: 6.695, dispersion: 1.8919, characteristic_dimension: 8.9656, tortuosity: 1.0327, trap_depth: 0.0, score: 0.2617}
   - name: offset_walls3d-easy-009
     dim: 3
     family: offset_walls3d
@@ -824,7 +824,7 @@ layouts:
       - {center: [34.36, 24.521, 35.214], radius: 3.7}
       - {center: [38.222, 26.611, 37.605], radius: 3.7}
     oracle: {waypoints: [[44.317, 7.528, 13.06], [25.675, 34.632, 19.494]], planned_length: 33.5194, driven_length: 32.2928, optimal_time: 10.7643, step_limit: 65, oracle_steps: 33, min_clearance: 3.2012, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.371, average_visibility: 6.7763, dispersion: 1.8382, characteristic_dimension: 10.3794, tortuosity: 1.0, score: 0.2501}
+    metrics: {closest_obstacle: 3.371, average_visibility: 6.7763, dispersion: 1.8382, characteristic_dimension: 10.3794, tortuosity: 1.0, trap_depth: 0.0, score: 0.2085}
   - name: offset_walls3d-easy-010
     dim: 3
     family: offset_walls3d
@@ -918,7 +918,7 @@ layouts:
       - {center: [40.859, 37.811, 15.335], radius: 3.7}
       - {center: [43.37, 41.071, 18.176], radius: 3.7}
     oracle: {waypoints: [[13.856, 33.427, 26.631], [21.25, 25.75, 23.25], [32.75, 21.75, 19.75], [34.25, 21.75, 19.75], [41.449, 18.24, 19.668]], planned_length: 33.3605, driven_length: 32.546, optimal_time: 10.8487, step_limit: 66, oracle_steps: 35, min_clearance: 2.4761, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5177, average_visibility: 6.6023, dispersion: 2.1926, characteristic_dimension: 8.2863, tortuosity: 1.0342, score: 0.3397}
+    metrics: {closest_obstacle: 2.5177, average_visibility: 6.6023, dispersion: 2.1926, characteristic_dimension: 8.2863, tortuosity: 1.0342, trap_depth: 0.0, score: 0.2831}
   - name: offset_walls3d-easy-011
     dim: 3
     family: offset_walls3d
@@ -1012,7 +1012,7 @@ layouts:
       - {center: [19.846, 38.597, 12.769], radius: 3.7}
       - {center: [20.4, 37.807, 7.863], radius: 3.7}
     oracle: {waypoints: [[42.335, 28.789, 27.078], [34.75, 26.75, 25.25], [23.75, 26.75, 25.75], [21.25, 26.75, 26.25], [18.75, 26.25, 26.25], [12.628, 24.314, 24.444]], planned_length: 30.8446, driven_length: 29.9411, optimal_time: 9.9804, step_limit: 60, oracle_steps: 33, min_clearance: 2.1272, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5083, average_visibility: 6.6675, dispersion: 1.4613, characteristic_dimension: 9.2621, tortuosity: 1.0228, score: 0.3}
+    metrics: {closest_obstacle: 2.5083, average_visibility: 6.6675, dispersion: 1.4613, characteristic_dimension: 9.2621, tortuosity: 1.0228, trap_depth: 0.0, score: 0.25}
   - name: offset_walls3d-easy-012
     dim: 3
     family: offset_walls3d
@@ -1099,7 +1099,7 @@ layouts:
       - {center: [36.284, 18.49, 24.118], radius: 3.7}
       - {center: [40.948, 19.731, 25.423], radius: 3.7}
     oracle: {waypoints: [[17.7, 37.253, 34.38], [25.495, 5.481, 36.731]], planned_length: 32.7986, driven_length: 31.3929, optimal_time: 10.4643, step_limit: 63, oracle_steps: 32, min_clearance: 3.2557, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3706, average_visibility: 6.8443, dispersion: 1.4035, characteristic_dimension: 10.4709, tortuosity: 1.0, score: 0.2357}
+    metrics: {closest_obstacle: 3.3706, average_visibility: 6.8443, dispersion: 1.4035, characteristic_dimension: 10.4709, tortuosity: 1.0, trap_depth: 0.0, score: 0.1964}
   - name: offset_walls3d-easy-013
     dim: 3
     family: offset_walls3d
@@ -1179,7 +1179,7 @@ layouts:
       - {center: [13.742, 29.825, 0.556], radius: 3.7}
       - {center: [8.763, 29.505, 0.23], radius: 3.7}
     oracle: {waypoints: [[24.332, 8.984, 12.656], [22.25, 17.25, 10.75], [21.75, 30.75, 12.25], [21.75, 32.75, 12.25], [22.431, 40.753, 10.511]], planned_length: 32.545, driven_length: 31.2752, optimal_time: 10.4251, step_limit: 63, oracle_steps: 34, min_clearance: 2.2065, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.535, average_visibility: 6.6524, dispersion: 1.7071, characteristic_dimension: 8.6122, tortuosity: 1.0203, score: 0.3169}
+    metrics: {closest_obstacle: 2.535, average_visibility: 6.6524, dispersion: 1.7071, characteristic_dimension: 8.6122, tortuosity: 1.0203, trap_depth: 0.0, score: 0.2641}
   - name: offset_walls3d-easy-014
     dim: 3
     family: offset_walls3d
@@ -1267,7 +1267,7 @@ layouts:
       - {center: [40.928, 20.711, 31.784], radius: 3.7}
       - {center: [44.425, 21.316, 35.306], radius: 3.7}
     oracle: {waypoints: [[21.456, 40.072, 33.597], [21.25, 33.75, 36.25], [21.25, 21.25, 36.25], [21.25, 19.25, 35.75], [24.168, 9.649, 36.128]], planned_length: 31.4625, driven_length: 29.7077, optimal_time: 9.9026, step_limit: 60, oracle_steps: 34, min_clearance: 2.0912, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5047, average_visibility: 6.5742, dispersion: 2.0735, characteristic_dimension: 8.5792, tortuosity: 1.0266, score: 0.3312}
+    metrics: {closest_obstacle: 2.5047, average_visibility: 6.5742, dispersion: 2.0735, characteristic_dimension: 8.5792, tortuosity: 1.0266, trap_depth: 0.0, score: 0.276}
   - name: offset_walls3d-easy-015
     dim: 3
     family: offset_walls3d
@@ -1342,7 +1342,7 @@ layouts:
       - {center: [25.962, 29.196, 15.569], radius: 3.7}
       - {center: [21.218, 28.428, 16.95], radius: 3.7}
     oracle: {waypoints: [[44.379, 13.891, 34.112], [43.25, 24.25, 30.75], [36.25, 36.75, 23.75], [36.378, 44.407, 23.605]], planned_length: 34.5539, driven_length: 33.6698, optimal_time: 11.2233, step_limit: 68, oracle_steps: 37, min_clearance: 2.4933, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5471, average_visibility: 6.6584, dispersion: 2.381, characteristic_dimension: 8.6015, tortuosity: 1.0392, score: 0.3369}
+    metrics: {closest_obstacle: 2.5471, average_visibility: 6.6584, dispersion: 2.381, characteristic_dimension: 8.6015, tortuosity: 1.0392, trap_depth: 0.0, score: 0.2808}
   - name: offset_walls3d-easy-016
     dim: 3
     family: offset_walls3d
@@ -1422,7 +1422,7 @@ layouts:
       - {center: [15.332, 18.702, 26.359], radius: 3.7}
       - {center: [10.435, 19.479, 25.711], radius: 3.7}
     oracle: {waypoints: [[30.962, 41.278, 12.484], [25.796, 9.043, 12.876]], planned_length: 32.6487, driven_length: 31.4968, optimal_time: 10.4989, step_limit: 63, oracle_steps: 32, min_clearance: 3.3243, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3704, average_visibility: 6.8805, dispersion: 1.697, characteristic_dimension: 10.4396, tortuosity: 1.0, score: 0.2426}
+    metrics: {closest_obstacle: 3.3704, average_visibility: 6.8805, dispersion: 1.697, characteristic_dimension: 10.4396, tortuosity: 1.0, trap_depth: 0.0, score: 0.2021}
   - name: offset_walls3d-easy-017
     dim: 3
     family: offset_walls3d
@@ -1516,7 +1516,7 @@ layouts:
       - {center: [10.051, 25.365, 17.092], radius: 3.7}
       - {center: [9.516, 27.595, 12.649], radius: 3.7}
     oracle: {waypoints: [[36.742, 32.391, 28.661], [32.75, 23.75, 26.25], [21.75, 12.75, 18.25], [18.678, 7.339, 18.26]], planned_length: 33.5342, driven_length: 32.0158, optimal_time: 10.6719, step_limit: 65, oracle_steps: 35, min_clearance: 2.7775, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5592, average_visibility: 6.7331, dispersion: 1.8922, characteristic_dimension: 9.6068, tortuosity: 1.029, score: 0.3019}
+    metrics: {closest_obstacle: 2.5592, average_visibility: 6.7331, dispersion: 1.8922, characteristic_dimension: 9.6068, tortuosity: 1.029, trap_depth: 0.0, score: 0.2516}
   - name: offset_walls3d-easy-018
     dim: 3
     family: offset_walls3d
@@ -1579,7 +1579,7 @@ layouts:
       - {center: [25.823, 48.213, 39.715], radius: 3.7}
       - {center: [24.602, 47.868, 46.671], radius: 3.7}
     oracle: {waypoints: [[7.448, 28.281, 39.096], [16.75, 34.75, 44.75], [29.75, 41.25, 44.75], [35.703, 41.173, 44.694]], planned_length: 33.1509, driven_length: 31.7911, optimal_time: 10.597, step_limit: 64, oracle_steps: 37, min_clearance: 2.4112, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.561, average_visibility: 6.5723, dispersion: 2.6567, characteristic_dimension: 8.0864, tortuosity: 1.0505, score: 0.3572}
+    metrics: {closest_obstacle: 2.561, average_visibility: 6.5723, dispersion: 2.6567, characteristic_dimension: 8.0864, tortuosity: 1.0505, trap_depth: 0.0, score: 0.2977}
   - name: offset_walls3d-easy-019
     dim: 3
     family: offset_walls3d
@@ -1668,7 +1668,7 @@ layouts:
       - {center: [32.041, 14.713, 18.681], radius: 3.7}
       - {center: [36.74, 15.015, 16.998], radius: 3.7}
     oracle: {waypoints: [[24.14, 39.943, 30.854], [24.75, 30.25, 31.75], [28.75, 15.25, 38.25], [28.858, 7.269, 38.165]], planned_length: 34.5656, driven_length: 33.983, optimal_time: 11.3277, step_limit: 68, oracle_steps: 36, min_clearance: 2.6646, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5246, average_visibility: 6.7566, dispersion: 1.7524, characteristic_dimension: 9.551, tortuosity: 1.0223, score: 0.2988}
+    metrics: {closest_obstacle: 2.5246, average_visibility: 6.7566, dispersion: 1.7524, characteristic_dimension: 9.551, tortuosity: 1.0223, trap_depth: 0.0, score: 0.249}
   - name: offset_walls3d-easy-020
     dim: 3
     family: offset_walls3d
@@ -1760,7 +1760,7 @@ layouts:
       - {center: [25.917, 22.791, 11.1], radius: 3.7}
       - {center: [24.799, 27.309, 9.274], radius: 3.7}
     oracle: {waypoints: [[7.219, 16.229, 33.698], [16.25, 19.75, 29.75], [30.75, 19.75, 29.75], [41.452, 21.479, 25.727]], planned_length: 36.5294, driven_length: 35.5124, optimal_time: 11.8375, step_limit: 72, oracle_steps: 40, min_clearance: 2.4326, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5124, average_visibility: 6.6796, dispersion: 1.8333, characteristic_dimension: 9.0005, tortuosity: 1.0279, score: 0.3145}
+    metrics: {closest_obstacle: 2.5124, average_visibility: 6.6796, dispersion: 1.8333, characteristic_dimension: 9.0005, tortuosity: 1.0279, trap_depth: 0.0, score: 0.2621}
   - name: offset_walls3d-easy-021
     dim: 3
     family: offset_walls3d
@@ -1827,7 +1827,7 @@ layouts:
       - {center: [19.817, 21.891, 23.756], radius: 3.7}
       - {center: [16.438, 18.429, 25.02], radius: 3.7}
     oracle: {waypoints: [[7.694, 43.176, 10.079], [29.741, 19.892, 5.263]], planned_length: 32.4254, driven_length: 31.4114, optimal_time: 10.4705, step_limit: 63, oracle_steps: 32, min_clearance: 3.1632, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.371, average_visibility: 6.7999, dispersion: 2.1476, characteristic_dimension: 10.6414, tortuosity: 1.0, score: 0.2524}
+    metrics: {closest_obstacle: 3.371, average_visibility: 6.7999, dispersion: 2.1476, characteristic_dimension: 10.6414, tortuosity: 1.0, trap_depth: 0.0, score: 0.2104}
   - name: offset_walls3d-easy-022
     dim: 3
     family: offset_walls3d
@@ -1914,7 +1914,7 @@ layouts:
       - {center: [42.299, 6.589, 8.574], radius: 3.7}
       - {center: [45.875, 4.36, 11.266], radius: 3.7}
     oracle: {waypoints: [[39.936, 36.57, 17.956], [22.846, 5.5, 14.936]], planned_length: 35.5884, driven_length: 34.2745, optimal_time: 11.4248, step_limit: 69, oracle_steps: 35, min_clearance: 3.3022, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3705, average_visibility: 6.767, dispersion: 1.7546, characteristic_dimension: 10.4888, tortuosity: 1.0, score: 0.2463}
+    metrics: {closest_obstacle: 3.3705, average_visibility: 6.767, dispersion: 1.7546, characteristic_dimension: 10.4888, tortuosity: 1.0, trap_depth: 0.0, score: 0.2053}
   - name: offset_walls3d-easy-023
     dim: 3
     family: offset_walls3d
@@ -2002,7 +2002,7 @@ layouts:
       - {center: [24.939, 47.605, 27.196], radius: 3.7}
       - {center: [23.738, 49.232, 31.769], radius: 3.7}
     oracle: {waypoints: [[13.046, 20.892, 33.573], [22.75, 30.25, 34.25], [33.75, 35.75, 32.25], [39.811, 41.817, 33.162]], planned_length: 34.5822, driven_length: 33.877, optimal_time: 11.2923, step_limit: 68, oracle_steps: 36, min_clearance: 2.5019, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5037, average_visibility: 6.7369, dispersion: 1.8048, characteristic_dimension: 9.6695, tortuosity: 1.0178, score: 0.2984}
+    metrics: {closest_obstacle: 2.5037, average_visibility: 6.7369, dispersion: 1.8048, characteristic_dimension: 9.6695, tortuosity: 1.0178, trap_depth: 0.0, score: 0.2486}
   - name: offset_walls3d-easy-024
     dim: 3
     family: offset_walls3d
@@ -2076,7 +2076,7 @@ layouts:
       - {center: [31.928, 44.753, 3.92], radius: 3.7}
       - {center: [30.315, 49.332, 5.115], radius: 3.7}
     oracle: {waypoints: [[11.978, 25.884, 7.459], [21.75, 27.25, 8.75], [37.25, 35.75, 12.75], [44.456, 35.942, 12.748]], planned_length: 35.2842, driven_length: 33.7447, optimal_time: 11.2482, step_limit: 68, oracle_steps: 36, min_clearance: 2.4358, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5377, average_visibility: 6.7541, dispersion: 1.7436, characteristic_dimension: 9.7486, tortuosity: 1.0254, score: 0.2951}
+    metrics: {closest_obstacle: 2.5377, average_visibility: 6.7541, dispersion: 1.7436, characteristic_dimension: 9.7486, tortuosity: 1.0254, trap_depth: 0.0, score: 0.246}
   - name: offset_walls3d-easy-025
     dim: 3
     family: offset_walls3d
@@ -2164,7 +2164,7 @@ layouts:
       - {center: [38.929, 14.273, 6.295], radius: 3.7}
       - {center: [37.772, 14.738, 1.453], radius: 3.7}
     oracle: {waypoints: [[13.299, 12.566, 17.415], [40.956, 32.517, 12.726]], planned_length: 34.4229, driven_length: 33.3904, optimal_time: 11.1301, step_limit: 67, oracle_steps: 34, min_clearance: 3.2833, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3717, average_visibility: 6.8619, dispersion: 1.9329, characteristic_dimension: 10.5694, tortuosity: 1.0, score: 0.2466}
+    metrics: {closest_obstacle: 3.3717, average_visibility: 6.8619, dispersion: 1.9329, characteristic_dimension: 10.5694, tortuosity: 1.0, trap_depth: 0.0, score: 0.2055}
   - name: offset_walls3d-easy-026
     dim: 3
     family: offset_walls3d
@@ -2249,7 +2249,7 @@ layouts:
       - {center: [7.351, 13.381, 8.256], radius: 3.7}
       - {center: [7.984, 15.217, 3.649], radius: 3.7}
     oracle: {waypoints: [[17.273, 36.651, 18.888], [18.25, 27.25, 16.75], [24.25, 12.75, 7.75], [24.072, 5.741, 7.51]], planned_length: 34.7958, driven_length: 34.0836, optimal_time: 11.3612, step_limit: 69, oracle_steps: 37, min_clearance: 2.7493, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5496, average_visibility: 6.7397, dispersion: 1.7021, characteristic_dimension: 9.6584, tortuosity: 1.0346, score: 0.2974}
+    metrics: {closest_obstacle: 2.5496, average_visibility: 6.7397, dispersion: 1.7021, characteristic_dimension: 9.6584, tortuosity: 1.0346, trap_depth: 0.0, score: 0.2479}
   - name: offset_walls3d-easy-027
     dim: 3
     family: offset_walls3d
@@ -2337,7 +2337,7 @@ layouts:
       - {center: [42.612, 19.662, 10.197], radius: 3.7}
       - {center: [47.33, 19.053, 11.734], radius: 3.7}
     oracle: {waypoints: [[37.021, 43.097, 20.376], [34.75, 36.25, 20.25], [34.75, 21.75, 23.75], [32.039, 13.47, 23.929]], planned_length: 30.8457, driven_length: 29.3399, optimal_time: 9.78, step_limit: 59, oracle_steps: 31, min_clearance: 2.5326, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5088, average_visibility: 6.7022, dispersion: 1.6853, characteristic_dimension: 9.1372, tortuosity: 1.0196, score: 0.3062}
+    metrics: {closest_obstacle: 2.5088, average_visibility: 6.7022, dispersion: 1.6853, characteristic_dimension: 9.1372, tortuosity: 1.0196, trap_depth: 0.0, score: 0.2552}
   - name: offset_walls3d-easy-028
     dim: 3
     family: offset_walls3d
@@ -2428,7 +2428,7 @@ layouts:
       - {center: [18.905, 19.131, 41.116], radius: 3.7}
       - {center: [14.799, 18.561, 43.912], radius: 3.7}
     oracle: {waypoints: [[14.635, 37.801, 20.775], [14.75, 30.25, 21.75], [21.25, 17.25, 24.25], [21.285, 7.429, 24.34]], planned_length: 32.1839, driven_length: 30.9674, optimal_time: 10.3225, step_limit: 62, oracle_steps: 33, min_clearance: 2.3209, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5207, average_visibility: 6.6568, dispersion: 2.0974, characteristic_dimension: 8.8804, tortuosity: 1.0284, score: 0.3237}
+    metrics: {closest_obstacle: 2.5207, average_visibility: 6.6568, dispersion: 2.0974, characteristic_dimension: 8.8804, tortuosity: 1.0284, trap_depth: 0.0, score: 0.2698}
   - name: offset_walls3d-easy-029
     dim: 3
     family: offset_walls3d
@@ -2519,7 +2519,7 @@ layouts:
       - {center: [41.039, 4.397, 23.061], radius: 3.7}
       - {center: [43.664, 2.482, 26.861], radius: 3.7}
     oracle: {waypoints: [[42.988, 33.085, 23.011], [37.25, 27.75, 25.75], [24.25, 16.25, 25.75], [22.82, 11.008, 25.819]], planned_length: 31.0905, driven_length: 30.1051, optimal_time: 10.035, step_limit: 61, oracle_steps: 34, min_clearance: 2.2411, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5078, average_visibility: 6.6125, dispersion: 2.3968, characteristic_dimension: 8.7699, tortuosity: 1.0352, score: 0.3362}
+    metrics: {closest_obstacle: 2.5078, average_visibility: 6.6125, dispersion: 2.3968, characteristic_dimension: 8.7699, tortuosity: 1.0352, trap_depth: 0.0, score: 0.2802}
   - name: offset_walls3d-easy-030
     dim: 3
     family: offset_walls3d
@@ -2613,7 +2613,7 @@ layouts:
       - {center: [16.277, 13.466, 23.765], radius: 3.7}
       - {center: [15.807, 12.06, 18.99], radius: 3.7}
     oracle: {waypoints: [[26.708, 42.778, 24.582], [31.25, 29.25, 29.75], [31.25, 18.25, 29.75], [33.774, 9.774, 33.6]], planned_length: 35.8226, driven_length: 34.6877, optimal_time: 11.5626, step_limit: 70, oracle_steps: 39, min_clearance: 2.5224, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5263, average_visibility: 6.734, dispersion: 1.5448, characteristic_dimension: 9.6117, tortuosity: 1.0254, score: 0.2936}
+    metrics: {closest_obstacle: 2.5263, average_visibility: 6.734, dispersion: 1.5448, characteristic_dimension: 9.6117, tortuosity: 1.0254, trap_depth: 0.0, score: 0.2447}
   - name: offset_walls3d-easy-031
     dim: 3
     family: offset_walls3d
@@ -2695,7 +2695,7 @@ layouts:
       - {center: [43.11, 14.891, 42.728], radius: 3.7}
       - {center: [46.531, 13.91, 39.216], radius: 3.7}
     oracle: {waypoints: [[16.645, 7.611, 33.224], [25.75, 18.75, 40.25], [25.75, 24.25, 40.25], [27.25, 26.25, 40.25], [28.25, 27.25, 40.25], [34.182, 33.457, 43.078]], planned_length: 34.4645, driven_length: 33.6554, optimal_time: 11.2185, step_limit: 68, oracle_steps: 41, min_clearance: 2.3885, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.6743, dispersion: 2.0048, characteristic_dimension: 9.6754, tortuosity: 1.0523, score: 0.3116}
+    metrics: {closest_obstacle: 2.5019, average_visibility: 6.6743, dispersion: 2.0048, characteristic_dimension: 9.6754, tortuosity: 1.0523, trap_depth: 0.0, score: 0.2596}
   - name: offset_walls3d-easy-032
     dim: 3
     family: offset_walls3d
@@ -2782,7 +2782,7 @@ layouts:
       - {center: [19.708, 42.791, 41.276], radius: 3.7}
       - {center: [22.294, 47.051, 41.681], radius: 3.7}
     oracle: {waypoints: [[37.741, 27.349, 26.862], [31.75, 33.25, 25.75], [29.25, 35.25, 25.75], [18.25, 36.75, 26.75], [15.75, 39.25, 26.75], [11.223, 43.562, 25.597]], planned_length: 32.7236, driven_length: 31.8205, optimal_time: 10.6068, step_limit: 64, oracle_steps: 35, min_clearance: 2.2574, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5093, average_visibility: 6.6567, dispersion: 1.9798, characteristic_dimension: 9.0336, tortuosity: 1.052, score: 0.3228}
+    metrics: {closest_obstacle: 2.5093, average_visibility: 6.6567, dispersion: 1.9798, characteristic_dimension: 9.0336, tortuosity: 1.052, trap_depth: 0.0, score: 0.269}
   - name: offset_walls3d-easy-033
     dim: 3
     family: offset_walls3d
@@ -2873,7 +2873,7 @@ layouts:
       - {center: [25.139, 36.895, 38.164], radius: 3.7}
       - {center: [25.788, 35.879, 43.017], radius: 3.7}
     oracle: {waypoints: [[25.419, 11.948, 22.598], [27.75, 20.75, 23.25], [29.75, 22.75, 23.25], [39.75, 32.75, 26.75], [42.369, 41.916, 26.608]], planned_length: 36.0598, driven_length: 35.2573, optimal_time: 11.7524, step_limit: 71, oracle_steps: 39, min_clearance: 2.339, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.519, average_visibility: 6.7253, dispersion: 1.4886, characteristic_dimension: 9.5994, tortuosity: 1.0403, score: 0.2958}
+    metrics: {closest_obstacle: 2.519, average_visibility: 6.7253, dispersion: 1.4886, characteristic_dimension: 9.5994, tortuosity: 1.0403, trap_depth: 0.0, score: 0.2465}
   - name: offset_walls3d-easy-034
     dim: 3
     family: offset_walls3d
@@ -2957,7 +2957,7 @@ layouts:
       - {center: [31.738, 27.838, 27.304], radius: 3.7}
       - {center: [33.717, 29.456, 31.601], radius: 3.7}
     oracle: {waypoints: [[5.21, 17.433, 31.804], [11.75, 12.75, 26.75], [26.75, 12.75, 26.25], [33.106, 8.73, 22.233]], planned_length: 33.0342, driven_length: 32.0237, optimal_time: 10.6746, step_limit: 65, oracle_steps: 40, min_clearance: 2.4722, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5274, average_visibility: 6.5878, dispersion: 2.3682, characteristic_dimension: 8.7207, tortuosity: 1.0743, score: 0.3434}
+    metrics: {closest_obstacle: 2.5274, average_visibility: 6.5878, dispersion: 2.3682, characteristic_dimension: 8.7207, tortuosity: 1.0743, trap_depth: 0.0, score: 0.2862}
   - name: offset_walls3d-easy-035
     dim: 3
     family: offset_walls3d
@@ -3044,7 +3044,7 @@ layouts:
       - {center: [5.038, 28.127, 18.555], radius: 3.7}
       - {center: [0.455, 27.616, 20.488], radius: 3.7}
     oracle: {waypoints: [[18.395, 5.744, 31.376], [17.25, 15.75, 32.25], [17.25, 18.25, 32.25], [13.75, 29.25, 29.75], [14.265, 38.079, 30.129]], planned_length: 33.2723, driven_length: 32.673, optimal_time: 10.891, step_limit: 66, oracle_steps: 35, min_clearance: 2.5251, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5164, average_visibility: 6.7288, dispersion: 2.0494, characteristic_dimension: 8.7354, tortuosity: 1.0199, score: 0.3217}
+    metrics: {closest_obstacle: 2.5164, average_visibility: 6.7288, dispersion: 2.0494, characteristic_dimension: 8.7354, tortuosity: 1.0199, trap_depth: 0.0, score: 0.268}
   - name: offset_walls3d-easy-036
     dim: 3
     family: offset_walls3d
@@ -3128,7 +3128,7 @@ layouts:
       - {center: [23.508, 28.532, 32.382], radius: 3.7}
       - {center: [27.297, 25.849, 34.238], radius: 3.7}
     oracle: {waypoints: [[5.54, 11.579, 17.613], [25.017, 36.385, 13.719]], planned_length: 31.7782, driven_length: 30.0554, optimal_time: 10.0185, step_limit: 61, oracle_steps: 31, min_clearance: 3.0198, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3711, average_visibility: 6.7852, dispersion: 2.1499, characteristic_dimension: 10.426, tortuosity: 1.0, score: 0.2568}
+    metrics: {closest_obstacle: 3.3711, average_visibility: 6.7852, dispersion: 2.1499, characteristic_dimension: 10.426, tortuosity: 1.0, trap_depth: 0.0, score: 0.214}
   - name: offset_walls3d-easy-037
     dim: 3
     family: offset_walls3d
@@ -3221,7 +3221,7 @@ layouts:
       - {center: [31.514, 8.869, 22.183], radius: 3.7}
       - {center: [32.48, 7.364, 26.852], radius: 3.7}
     oracle: {waypoints: [[31.934, 38.842, 21.052], [28.25, 29.75, 19.75], [26.75, 28.25, 19.75], [18.25, 19.75, 16.25], [10.912, 10.407, 16.235]], planned_length: 36.4175, driven_length: 34.8909, optimal_time: 11.6303, step_limit: 70, oracle_steps: 37, min_clearance: 2.5038, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.53, average_visibility: 6.7227, dispersion: 1.8095, characteristic_dimension: 8.9631, tortuosity: 1.0204, score: 0.3113}
+    metrics: {closest_obstacle: 2.53, average_visibility: 6.7227, dispersion: 1.8095, characteristic_dimension: 8.9631, tortuosity: 1.0204, trap_depth: 0.0, score: 0.2594}
   - name: offset_walls3d-easy-038
     dim: 3
     family: offset_walls3d
@@ -3297,7 +3297,7 @@ layouts:
       - {center: [1.321, 24.557, 11.518], radius: 3.7}
       - {center: [2.183, 23.752, 0.4], radius: 3.7}
     oracle: {waypoints: [[22.151, 8.454, 14.299], [13.75, 21.25, 11.25], [13.75, 28.75, 11.25], [12.25, 31.25, 11.25], [8.05, 35.913, 11.218]], planned_length: 32.2992, driven_length: 31.7628, optimal_time: 10.5876, step_limit: 64, oracle_steps: 35, min_clearance: 2.3352, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5981, average_visibility: 6.6891, dispersion: 2.0407, characteristic_dimension: 8.8442, tortuosity: 1.0412, score: 0.3216}
+    metrics: {closest_obstacle: 2.5981, average_visibility: 6.6891, dispersion: 2.0407, characteristic_dimension: 8.8442, tortuosity: 1.0412, trap_depth: 0.0, score: 0.268}
   - name: offset_walls3d-easy-039
     dim: 3
     family: offset_walls3d
@@ -3391,7 +3391,7 @@ layouts:
       - {center: [35.178, 27.265, 14.585], radius: 3.7}
       - {center: [35.685, 27.116, 9.613], radius: 3.7}
     oracle: {waypoints: [[12.908, 6.005, 23.013], [22.148, 40.297, 22.922]], planned_length: 35.5152, driven_length: 34.3701, optimal_time: 11.4567, step_limit: 69, oracle_steps: 35, min_clearance: 3.3483, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3714, average_visibility: 6.8827, dispersion: 1.6759, characteristic_dimension: 10.4547, tortuosity: 1.0, score: 0.2417}
+    metrics: {closest_obstacle: 3.3714, average_visibility: 6.8827, dispersion: 1.6759, characteristic_dimension: 10.4547, tortuosity: 1.0, trap_depth: 0.0, score: 0.2014}
   - name: offset_walls3d-easy-040
     dim: 3
     family: offset_walls3d
@@ -3469,7 +3469,7 @@ layouts:
       - {center: [13.846, 9.492, 43.986], radius: 3.7}
       - {center: [12.759, 8.871, 48.827], radius: 3.7}
     oracle: {waypoints: [[18.882, 37.874, 38.43], [21.75, 28.75, 37.75], [34.25, 12.75, 37.75], [34.126, 6.806, 37.868]], planned_length: 35.8387, driven_length: 35.2245, optimal_time: 11.7415, step_limit: 71, oracle_steps: 38, min_clearance: 2.418, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5128, average_visibility: 6.7319, dispersion: 1.8069, characteristic_dimension: 9.1539, tortuosity: 1.0355, score: 0.311}
+    metrics: {closest_obstacle: 2.5128, average_visibility: 6.7319, dispersion: 1.8069, characteristic_dimension: 9.1539, tortuosity: 1.0355, trap_depth: 0.0, score: 0.2591}
   - name: offset_walls3d-easy-041
     dim: 3
     family: offset_walls3d
@@ -3550,7 +3550,7 @@ layouts:
       - {center: [17.766, 30.104, 19.341], radius: 3.7}
       - {center: [15.193, 28.266, 23.214], radius: 3.7}
     oracle: {waypoints: [[41.593, 16.052, 15.594], [41.25, 23.75, 16.25], [31.75, 35.75, 22.75], [31.774, 44.736, 22.681]], planned_length: 33.3481, driven_length: 32.5171, optimal_time: 10.839, step_limit: 66, oracle_steps: 37, min_clearance: 2.3351, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5842, average_visibility: 6.5959, dispersion: 2.1333, characteristic_dimension: 8.5569, tortuosity: 1.0711, score: 0.3377}
+    metrics: {closest_obstacle: 2.5842, average_visibility: 6.5959, dispersion: 2.1333, characteristic_dimension: 8.5569, tortuosity: 1.0711, trap_depth: 0.0, score: 0.2814}
   - name: offset_walls3d-easy-042
     dim: 3
     family: offset_walls3d
@@ -3641,7 +3641,7 @@ layouts:
       - {center: [19.427, 30.702, 6.184], radius: 3.7}
       - {center: [20.732, 28.477, 1.901], radius: 3.7}
     oracle: {waypoints: [[44.173, 44.156, 18.407], [35.75, 36.25, 18.25], [27.25, 27.25, 24.25], [25.25, 25.25, 24.25], [21.962, 21.907, 23.198]], planned_length: 32.944, driven_length: 31.8404, optimal_time: 10.6135, step_limit: 64, oracle_steps: 36, min_clearance: 2.6672, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5455, average_visibility: 6.641, dispersion: 2.2957, characteristic_dimension: 9.6783, tortuosity: 1.0359, score: 0.3151}
+    metrics: {closest_obstacle: 2.5455, average_visibility: 6.641, dispersion: 2.2957, characteristic_dimension: 9.6783, tortuosity: 1.0359, trap_depth: 0.0, score: 0.2626}
   - name: offset_walls3d-easy-043
     dim: 3
     family: offset_walls3d
@@ -3733,7 +3733,7 @@ layouts:
       - {center: [18.576, 19.334, 38.491], radius: 3.7}
       - {center: [17.641, 23.007, 41.752], radius: 3.7}
     oracle: {waypoints: [[43.956, 27.314, 21.444], [32.75, 22.75, 20.75], [22.25, 22.75, 20.75], [19.75, 22.75, 19.75], [17.25, 22.25, 19.75], [10.767, 19.843, 20.348]], planned_length: 34.803, driven_length: 33.1022, optimal_time: 11.0341, step_limit: 67, oracle_steps: 36, min_clearance: 2.1927, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5147, average_visibility: 6.7066, dispersion: 1.9953, characteristic_dimension: 8.948, tortuosity: 1.0225, score: 0.3176}
+    metrics: {closest_obstacle: 2.5147, average_visibility: 6.7066, dispersion: 1.9953, characteristic_dimension: 8.948, tortuosity: 1.0225, trap_depth: 0.0, score: 0.2647}
   - name: offset_walls3d-easy-044
     dim: 3
     family: offset_walls3d
@@ -3825,7 +3825,7 @@ layouts:
       - {center: [16.765, 36.91, 8.082], radius: 3.7}
       - {center: [18.565, 37.036, 3.419], radius: 3.7}
     oracle: {waypoints: [[39.233, 39.719, 22.187], [33.25, 33.75, 21.25], [23.25, 23.75, 13.25], [17.832, 19.36, 13.379]], planned_length: 31.7257, driven_length: 30.6269, optimal_time: 10.209, step_limit: 62, oracle_steps: 34, min_clearance: 2.7468, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5035, average_visibility: 6.7327, dispersion: 2.0365, characteristic_dimension: 9.2682, tortuosity: 1.0293, score: 0.3138}
+    metrics: {closest_obstacle: 2.5035, average_visibility: 6.7327, dispersion: 2.0365, characteristic_dimension: 9.2682, tortuosity: 1.0293, trap_depth: 0.0, score: 0.2615}
   - name: offset_walls3d-easy-045
     dim: 3
     family: offset_walls3d
@@ -3913,7 +3913,7 @@ layouts:
       - {center: [38.312, 26.449, 44.394], radius: 3.7}
       - {center: [35.42, 24.821, 48.133], radius: 3.7}
     oracle: {waypoints: [[17.185, 43.019, 35.272], [26.25, 31.25, 34.25], [26.25, 21.75, 34.25], [32.225, 13.732, 34.146]], planned_length: 34.3905, driven_length: 33.7444, optimal_time: 11.2481, step_limit: 68, oracle_steps: 37, min_clearance: 2.3679, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5364, average_visibility: 6.7133, dispersion: 1.8177, characteristic_dimension: 9.7493, tortuosity: 1.044, score: 0.3017}
+    metrics: {closest_obstacle: 2.5364, average_visibility: 6.7133, dispersion: 1.8177, characteristic_dimension: 9.7493, tortuosity: 1.044, trap_depth: 0.0, score: 0.2514}
   - name: offset_walls3d-easy-046
     dim: 3
     family: offset_walls3d
@@ -4005,7 +4005,7 @@ layouts:
       - {center: [10.274, 12.829, 20.751], radius: 3.7}
       - {center: [10.485, 13.28, 15.776], radius: 3.7}
     oracle: {waypoints: [[19.645, 36.343, 33.33], [26.491, 6.301, 30.895]], planned_length: 30.9082, driven_length: 29.4195, optimal_time: 9.8065, step_limit: 59, oracle_steps: 30, min_clearance: 3.2753, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3711, average_visibility: 6.9194, dispersion: 1.808, characteristic_dimension: 10.4631, tortuosity: 1.0, score: 0.2438}
+    metrics: {closest_obstacle: 3.3711, average_visibility: 6.9194, dispersion: 1.808, characteristic_dimension: 10.4631, tortuosity: 1.0, trap_depth: 0.0, score: 0.2031}
   - name: offset_walls3d-easy-047
     dim: 3
     family: offset_walls3d
@@ -4096,7 +4096,7 @@ layouts:
       - {center: [9.659, 25.977, 21.382], radius: 3.7}
       - {center: [7.206, 23.779, 25.143], radius: 3.7}
     oracle: {waypoints: [[38.271, 21.562, 24.172], [32.25, 27.25, 22.75], [30.75, 28.75, 22.75], [24.25, 38.75, 23.75], [18.25, 44.75, 23.75], [16.659, 44.654, 23.568]], planned_length: 32.5836, driven_length: 30.8071, optimal_time: 10.269, step_limit: 62, oracle_steps: 33, min_clearance: 2.5578, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5026, average_visibility: 6.6846, dispersion: 2.1869, characteristic_dimension: 9.8104, tortuosity: 1.03, score: 0.3092}
+    metrics: {closest_obstacle: 2.5026, average_visibility: 6.6846, dispersion: 2.1869, characteristic_dimension: 9.8104, tortuosity: 1.03, trap_depth: 0.0, score: 0.2577}
   - name: offset_walls3d-easy-048
     dim: 3
     family: offset_walls3d
@@ -4188,7 +4188,7 @@ layouts:
       - {center: [40.217, 30.221, 30.312], radius: 3.7}
       - {center: [41.757, 31.086, 34.99], radius: 3.7}
     oracle: {waypoints: [[12.029, 33.589, 28.279], [35.95, 9.763, 24.813]], planned_length: 33.9397, driven_length: 32.2609, optimal_time: 10.7536, step_limit: 65, oracle_steps: 33, min_clearance: 3.044, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3708, average_visibility: 6.9181, dispersion: 1.3431, characteristic_dimension: 11.239, tortuosity: 1.0, score: 0.2181}
+    metrics: {closest_obstacle: 3.3708, average_visibility: 6.9181, dispersion: 1.3431, characteristic_dimension: 11.239, tortuosity: 1.0, trap_depth: 0.0, score: 0.1817}
   - name: offset_walls3d-easy-049
     dim: 3
     family: offset_walls3d
@@ -4274,4 +4274,4 @@ layouts:
       - {center: [28.128, 5.515, 32.849], radius: 3.7}
       - {center: [26.327, 0.926, 33.682], radius: 3.7}
     oracle: {waypoints: [[7.269, 22.076, 18.964], [36.917, 9.832, 15.621]], planned_length: 32.2505, driven_length: 30.3715, optimal_time: 10.1238, step_limit: 61, oracle_steps: 31, min_clearance: 3.1372, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3709, average_visibility: 6.877, dispersion: 1.5471, characteristic_dimension: 10.48, tortuosity: 1.0, score: 0.2382}
+    metrics: {closest_obstacle: 3.3709, average_visibility: 6.877, dispersion: 1.5471, characteristic_dimension: 10.48, tortuosity: 1.0, trap_depth: 0.0, score: 0.1985}

@@ -79,7 +79,7 @@ layouts:
       - {center: [28.382, 21.018, 48.893], radius: 3.7}
       - {center: [26.372, 16.44, 48.938], radius: 3.7}
     oracle: {waypoints: [[10.386, 39.762, 41.355], [9.25, 20.25, 41.75], [10.25, 17.75, 41.75], [12.25, 15.75, 41.75], [24.25, 10.75, 40.75], [27.25, 10.75, 40.75], [29.25, 12.25, 40.75], [30.25, 13.25, 40.75], [42.094, 25.809, 37.587]], planned_length: 62.573, driven_length: 61.8086, optimal_time: 20.6029, step_limit: 124, oracle_steps: 69, min_clearance: 2.5119, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5031, average_visibility: 6.7251, dispersion: 1.0899, characteristic_dimension: 9.5639, tortuosity: 1.7957, score: 0.3679}
+    metrics: {closest_obstacle: 2.5031, average_visibility: 6.7251, dispersion: 1.0899, characteristic_dimension: 9.5639, tortuosity: 1.7957, trap_depth: 0.0103, score: 0.3068}
   - name: offset_walls3d-hard-001
     dim: 3
     family: offset_walls3d
@@ -173,7 +173,7 @@ layouts:
       - {center: [12.446, 28.513, 32.251], radius: 3.7}
       - {center: [9.909, 32.523, 33.828], radius: 3.7}
     oracle: {waypoints: [[37.168, 36.708, 19.491], [40.75, 20.75, 12.25], [40.75, 19.25, 10.75], [40.25, 17.75, 9.75], [37.75, 15.25, 7.25], [26.25, 9.25, 6.25], [23.75, 9.25, 6.25], [21.25, 10.75, 6.75], [20.25, 11.75, 7.25], [10.547, 22.183, 13.592]], planned_length: 61.7717, driven_length: 61.6911, optimal_time: 20.5637, step_limit: 124, oracle_steps: 71, min_clearance: 2.344, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5042, average_visibility: 6.6168, dispersion: 1.8153, characteristic_dimension: 9.5803, tortuosity: 1.9995, score: 0.4001}
+    metrics: {closest_obstacle: 2.5042, average_visibility: 6.6168, dispersion: 1.8153, characteristic_dimension: 9.5803, tortuosity: 1.9995, trap_depth: 0.1414, score: 0.3368}
   - name: offset_walls3d-hard-002
     dim: 3
     family: offset_walls3d
@@ -267,7 +267,7 @@ layouts:
       - {center: [40.022, 42.245, 21.687], radius: 3.7}
       - {center: [42.797, 45.938, 23.6], radius: 3.7}
     oracle: {waypoints: [[15.464, 39.821, 35.844], [10.25, 22.75, 30.25], [10.25, 20.25, 29.75], [11.25, 18.75, 28.75], [13.25, 16.75, 28.25], [22.25, 9.75, 28.25], [24.25, 9.25, 28.25], [27.25, 9.25, 28.25], [44.97, 21.387, 28.636]], planned_length: 64.1337, driven_length: 63.7607, optimal_time: 21.2536, step_limit: 128, oracle_steps: 72, min_clearance: 2.6068, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5177, average_visibility: 6.7513, dispersion: 1.1809, characteristic_dimension: 9.5329, tortuosity: 1.8051, score: 0.37}
+    metrics: {closest_obstacle: 2.5177, average_visibility: 6.7513, dispersion: 1.1809, characteristic_dimension: 9.5329, tortuosity: 1.8051, trap_depth: 0.0241, score: 0.3089}
   - name: offset_walls3d-hard-003
     dim: 3
     family: offset_walls3d
@@ -345,7 +345,7 @@ layouts:
       - {center: [41.235, 33.703, 44.916], radius: 3.7}
       - {center: [45.378, 33.481, 47.706], radius: 3.7}
     oracle: {waypoints: [[36.104, 7.185, 32.511], [25.75, 20.25, 44.25], [25.25, 23.25, 45.25], [25.75, 26.75, 44.75], [27.25, 37.25, 42.25], [27.25, 38.75, 40.75], [28.75, 40.25, 39.25], [30.25, 40.75, 37.75], [43.006, 40.364, 24.896]], planned_length: 63.0704, driven_length: 62.9918, optimal_time: 20.9973, step_limit: 126, oracle_steps: 73, min_clearance: 2.4082, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5199, average_visibility: 6.6471, dispersion: 1.6798, characteristic_dimension: 7.569, tortuosity: 1.8158, score: 0.4218}
+    metrics: {closest_obstacle: 2.5199, average_visibility: 6.6471, dispersion: 1.6798, characteristic_dimension: 7.569, tortuosity: 1.8158, trap_depth: 0.0758, score: 0.3533}
   - name: offset_walls3d-hard-004
     dim: 3
     family: offset_walls3d
@@ -419,7 +419,7 @@ layouts:
       - {center: [30.777, 21.32, 25.637], radius: 3.7}
       - {center: [30.167, 16.811, 27.71], radius: 3.7}
     oracle: {waypoints: [[10.087, 26.233, 6.113], [13.75, 10.75, 15.75], [16.75, 7.75, 18.25], [31.25, 6.25, 18.75], [34.25, 7.25, 18.75], [44.25, 18.25, 8.75], [44.153, 22.868, 8.822]], planned_length: 63.8101, driven_length: 63.8699, optimal_time: 21.29, step_limit: 128, oracle_steps: 77, min_clearance: 2.4226, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5021, average_visibility: 6.6696, dispersion: 1.6498, characteristic_dimension: 8.9034, tortuosity: 1.8583, score: 0.3993}
+    metrics: {closest_obstacle: 2.5021, average_visibility: 6.6696, dispersion: 1.6498, characteristic_dimension: 8.9034, tortuosity: 1.8583, trap_depth: 0.0473, score: 0.3339}
   - name: offset_walls3d-hard-005
     dim: 3
     family: offset_walls3d
@@ -515,7 +515,7 @@ layouts:
       - {center: [19.111, 15.224, 7.71], radius: 3.7}
       - {center: [20.8, 17.336, 3.505], radius: 3.7}
     oracle: {waypoints: [[17.839, 35.474, 29.261], [5.75, 24.25, 17.75], [5.75, 21.75, 15.25], [7.75, 18.75, 13.25], [12.25, 8.75, 11.25], [14.25, 7.25, 11.25], [16.75, 6.75, 11.25], [32.5, 6.901, 20.796]], planned_length: 62.3879, driven_length: 62.4184, optimal_time: 20.8061, step_limit: 125, oracle_steps: 74, min_clearance: 2.423, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5122, average_visibility: 6.6497, dispersion: 2.1461, characteristic_dimension: 8.9924, tortuosity: 1.8785, score: 0.4114}
+    metrics: {closest_obstacle: 2.5122, average_visibility: 6.6497, dispersion: 2.1461, characteristic_dimension: 8.9924, tortuosity: 1.8785, trap_depth: 0.7164, score: 0.3599}
   - name: offset_walls3d-hard-006
     dim: 3
     family: offset_walls3d
@@ -612,7 +612,7 @@ layouts:
       - {center: [35.114, 17.404, 31.71], radius: 3.7}
       - {center: [35.917, 16.272, 36.513], radius: 3.7}
     oracle: {waypoints: [[43.16, 44.247, 26.285], [47.25, 29.25, 15.25], [47.25, 27.25, 14.25], [46.75, 25.25, 14.25], [45.25, 23.75, 13.25], [34.25, 15.75, 13.25], [31.25, 15.75, 13.75], [29.25, 15.75, 15.25], [25.75, 18.75, 18.75], [18.046, 26.343, 26.26]], planned_length: 63.8052, driven_length: 63.8249, optimal_time: 21.275, step_limit: 128, oracle_steps: 75, min_clearance: 2.7011, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.4899, dispersion: 2.0493, characteristic_dimension: 5.5719, tortuosity: 2.0687, score: 0.4858}
+    metrics: {closest_obstacle: 2.5043, average_visibility: 6.4899, dispersion: 2.0493, characteristic_dimension: 5.5719, tortuosity: 2.0687, trap_depth: 0.1009, score: 0.4073}
   - name: offset_walls3d-hard-007
     dim: 3
     family: offset_walls3d
@@ -679,7 +679,7 @@ layouts:
       - {center: [25.359, 34.911, 7.61], radius: 3.7}
       - {center: [27.277, 36.088, 3.145], radius: 3.7}
     oracle: {waypoints: [[24.155, 7.2, 5.384], [33.75, 20.75, 14.75], [33.75, 22.75, 16.25], [33.75, 25.25, 16.75], [26.75, 36.25, 16.75], [25.25, 37.75, 16.75], [23.75, 38.75, 15.75], [21.75, 38.75, 15.75], [19.75, 38.75, 13.75], [7.121, 34.62, 5.298]], planned_length: 61.9095, driven_length: 61.4906, optimal_time: 20.4969, step_limit: 123, oracle_steps: 72, min_clearance: 2.2684, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5122, average_visibility: 6.6383, dispersion: 1.66, characteristic_dimension: 9.5581, tortuosity: 1.9179, score: 0.3915}
+    metrics: {closest_obstacle: 2.5122, average_visibility: 6.6383, dispersion: 1.66, characteristic_dimension: 9.5581, tortuosity: 1.9179, trap_depth: 5.0135, score: 0.4456}
   - name: offset_walls3d-hard-008
     dim: 3
     family: offset_walls3d
@@ -770,7 +770,7 @@ layouts:
       - {center: [20.115, 19.985, 11.095], radius: 3.7}
       - {center: [24.56, 21.26, 9.192], radius: 3.7}
     oracle: {waypoints: [[7.334, 43.098, 23.012], [27.25, 42.75, 20.25], [28.25, 41.75, 19.75], [30.75, 39.25, 19.25], [33.75, 27.25, 18.75], [33.75, 23.75, 18.75], [32.25, 21.25, 20.75], [20.25, 10.632, 31.421]], planned_length: 63.8466, driven_length: 62.8661, optimal_time: 20.9554, step_limit: 126, oracle_steps: 71, min_clearance: 2.4674, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.516, average_visibility: 6.6976, dispersion: 1.4475, characteristic_dimension: 9.5289, tortuosity: 1.7766, score: 0.3766}
+    metrics: {closest_obstacle: 2.516, average_visibility: 6.6976, dispersion: 1.4475, characteristic_dimension: 9.5289, tortuosity: 1.7766, trap_depth: 0.649, score: 0.3293}
   - name: offset_walls3d-hard-009
     dim: 3
     family: offset_walls3d
@@ -852,7 +852,7 @@ layouts:
       - {center: [22.502, 19.691, 22.334], radius: 3.7}
       - {center: [24.302, 21.358, 17.976], radius: 3.7}
     oracle: {waypoints: [[25.725, 40.439, 43.075], [12.75, 31.75, 31.75], [11.25, 29.75, 30.25], [11.25, 26.75, 29.25], [14.75, 15.25, 26.25], [16.75, 12.75, 26.25], [18.75, 11.25, 27.25], [20.75, 10.75, 28.75], [34.717, 10.527, 35.348]], planned_length: 61.6496, driven_length: 61.4286, optimal_time: 20.4762, step_limit: 123, oracle_steps: 71, min_clearance: 2.4522, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5055, average_visibility: 6.6543, dispersion: 1.3952, characteristic_dimension: 9.5864, tortuosity: 1.916, score: 0.3841}
+    metrics: {closest_obstacle: 2.5055, average_visibility: 6.6543, dispersion: 1.3952, characteristic_dimension: 9.5864, tortuosity: 1.916, trap_depth: 0.5864, score: 0.334}
   - name: offset_walls3d-hard-010
     dim: 3
     family: offset_walls3d
@@ -949,7 +949,7 @@ layouts:
       - {center: [34.55, 22.903, 8.895], radius: 3.7}
       - {center: [38.357, 26.004, 9.838], radius: 3.7}
     oracle: {waypoints: [[12.688, 28.659, 25.202], [29.75, 36.75, 25.25], [33.25, 36.75, 25.25], [43.25, 25.75, 22.75], [43.75, 22.75, 22.25], [43.75, 20.75, 22.25], [40.75, 17.25, 19.75], [32.975, 5.416, 19.761]], planned_length: 61.944, driven_length: 60.6698, optimal_time: 20.2233, step_limit: 122, oracle_steps: 73, min_clearance: 2.4977, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5025, average_visibility: 6.6415, dispersion: 1.7189, characteristic_dimension: 9.0708, tortuosity: 1.9773, score: 0.4052}
+    metrics: {closest_obstacle: 2.5025, average_visibility: 6.6415, dispersion: 1.7189, characteristic_dimension: 9.0708, tortuosity: 1.9773, trap_depth: 0.2446, score: 0.3435}
   - name: offset_walls3d-hard-011
     dim: 3
     family: offset_walls3d
@@ -1044,7 +1044,7 @@ layouts:
       - {center: [19.954, 7.984, 7.275], radius: 3.7}
       - {center: [21.254, 3.627, 9.355], radius: 3.7}
     oracle: {waypoints: [[40.357, 21.201, 22.208], [28.25, 33.75, 11.75], [24.75, 34.75, 10.75], [21.75, 34.25, 10.75], [10.75, 31.25, 10.75], [8.25, 28.75, 11.25], [7.75, 26.25, 11.75], [8.48, 10.816, 20.388]], planned_length: 62.4216, driven_length: 62.39, optimal_time: 20.7967, step_limit: 125, oracle_steps: 71, min_clearance: 2.4152, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5551, average_visibility: 6.704, dispersion: 1.4555, characteristic_dimension: 9.5925, tortuosity: 1.8592, score: 0.379}
+    metrics: {closest_obstacle: 2.5551, average_visibility: 6.704, dispersion: 1.4555, characteristic_dimension: 9.5925, tortuosity: 1.8592, trap_depth: 0.0122, score: 0.3162}
   - name: offset_walls3d-hard-012
     dim: 3
     family: offset_walls3d
@@ -1141,7 +1141,7 @@ layouts:
       - {center: [41.618, 31.552, 19.504], radius: 3.7}
       - {center: [43.425, 30.666, 24.082], radius: 3.7}
     oracle: {waypoints: [[15.862, 44.688, 21.287], [36.25, 47.25, 21.75], [39.25, 46.25, 20.75], [41.25, 43.75, 18.75], [44.25, 35.25, 11.25], [44.25, 32.25, 10.25], [43.75, 30.25, 10.25], [30.076, 16.839, 10.288]], planned_length: 63.7479, driven_length: 63.8854, optimal_time: 21.2951, step_limit: 128, oracle_steps: 72, min_clearance: 2.5492, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5175, average_visibility: 6.452, dispersion: 2.2656, characteristic_dimension: 5.7441, tortuosity: 1.9233, score: 0.4814}
+    metrics: {closest_obstacle: 2.5175, average_visibility: 6.452, dispersion: 2.2656, characteristic_dimension: 5.7441, tortuosity: 1.9233, trap_depth: 0.3237, score: 0.4089}
   - name: offset_walls3d-hard-013
     dim: 3
     family: offset_walls3d
@@ -1240,7 +1240,7 @@ layouts:
       - {center: [39.803, 42.854, 30.199], radius: 3.7}
       - {center: [41.689, 46.512, 27.36], radius: 3.7}
     oracle: {waypoints: [[43.731, 18.215, 18.673], [32.75, 6.75, 29.25], [30.25, 6.75, 31.75], [28.25, 8.75, 33.75], [20.25, 16.25, 37.75], [18.75, 18.25, 37.75], [18.75, 21.75, 37.75], [19.998, 36.927, 27.016]], planned_length: 62.3795, driven_length: 62.1894, optimal_time: 20.7298, step_limit: 125, oracle_steps: 74, min_clearance: 2.3839, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5041, average_visibility: 6.6948, dispersion: 1.6999, characteristic_dimension: 9.5169, tortuosity: 1.9896, score: 0.3957}
+    metrics: {closest_obstacle: 2.5041, average_visibility: 6.6948, dispersion: 1.6999, characteristic_dimension: 9.5169, tortuosity: 1.9896, trap_depth: 0.3799, score: 0.3388}
   - name: offset_walls3d-hard-014
     dim: 3
     family: offset_walls3d
@@ -1325,7 +1325,7 @@ layouts:
       - {center: [11.919, 36.849, 8.43], radius: 3.7}
       - {center: [11.503, 36.151, 3.496], radius: 3.7}
     oracle: {waypoints: [[38.104, 35.228, 11.517], [42.75, 17.75, 11.25], [42.25, 13.75, 11.75], [39.25, 11.25, 13.75], [29.25, 5.75, 14.25], [25.75, 5.75, 14.25], [23.25, 7.25, 15.25], [9.102, 18.373, 16.35]], planned_length: 62.5727, driven_length: 61.9871, optimal_time: 20.6624, step_limit: 124, oracle_steps: 73, min_clearance: 2.4969, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5173, average_visibility: 6.6935, dispersion: 1.4153, characteristic_dimension: 8.4595, tortuosity: 1.8463, score: 0.3996}
+    metrics: {closest_obstacle: 2.5173, average_visibility: 6.6935, dispersion: 1.4153, characteristic_dimension: 8.4595, tortuosity: 1.8463, trap_depth: 0.6904, score: 0.3494}
   - name: offset_walls3d-hard-015
     dim: 3
     family: offset_walls3d
@@ -1409,7 +1409,7 @@ layouts:
       - {center: [13.689, 19.136, 46.462], radius: 3.7}
       - {center: [16.873, 21.284, 49.664], radius: 3.7}
     oracle: {waypoints: [[40.906, 17.34, 36.217], [24.25, 12.75, 28.25], [21.75, 12.75, 27.75], [20.25, 12.75, 27.75], [18.25, 14.75, 27.75], [9.75, 23.25, 30.75], [8.75, 25.75, 32.75], [9.75, 28.25, 34.75], [19.268, 37.856, 43.975]], planned_length: 61.3707, driven_length: 61.4937, optimal_time: 20.4979, step_limit: 123, oracle_steps: 69, min_clearance: 2.5304, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5242, average_visibility: 6.5782, dispersion: 1.83, characteristic_dimension: 9.5849, tortuosity: 1.9919, score: 0.4004}
+    metrics: {closest_obstacle: 2.5242, average_visibility: 6.5782, dispersion: 1.83, characteristic_dimension: 9.5849, tortuosity: 1.9919, trap_depth: 0.3708, score: 0.3425}
   - name: offset_walls3d-hard-016
     dim: 3
     family: offset_walls3d
@@ -1474,7 +1474,7 @@ layouts:
       - {center: [26.368, 47.252, 8.6], radius: 3.7}
       - {center: [26.663, 48.704, 13.376], radius: 3.7}
     oracle: {waypoints: [[5.345, 42.527, 16.571], [12.25, 24.75, 18.25], [13.75, 23.25, 18.75], [16.25, 22.25, 18.75], [29.25, 22.75, 18.25], [32.25, 24.75, 17.75], [39.75, 35.75, 13.75], [39.806, 44.75, 13.765]], planned_length: 63.5776, driven_length: 63.8138, optimal_time: 21.2713, step_limit: 128, oracle_steps: 72, min_clearance: 2.5732, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5168, average_visibility: 6.7152, dispersion: 1.2109, characteristic_dimension: 9.63, tortuosity: 1.835, score: 0.3719}
+    metrics: {closest_obstacle: 2.5168, average_visibility: 6.7152, dispersion: 1.2109, characteristic_dimension: 9.63, tortuosity: 1.835, trap_depth: 0.027, score: 0.3106}
   - name: offset_walls3d-hard-017
     dim: 3
     family: offset_walls3d
@@ -1566,7 +1566,7 @@ layouts:
       - {center: [35.549, 21.681, 42.193], radius: 3.7}
       - {center: [39.697, 22.738, 44.776], radius: 3.7}
     oracle: {waypoints: [[40.998, 6.727, 20.208], [25.75, 6.75, 10.75], [24.25, 8.25, 9.25], [22.25, 9.75, 9.25], [21.25, 12.25, 9.25], [16.25, 22.75, 12.75], [16.25, 24.25, 13.75], [16.25, 25.75, 15.25], [27.25, 36.75, 26.25], [28.972, 36.521, 27.333]], planned_length: 62.9025, driven_length: 62.227, optimal_time: 20.7423, step_limit: 125, oracle_steps: 74, min_clearance: 2.3935, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.514, average_visibility: 6.7069, dispersion: 1.7734, characteristic_dimension: 9.5567, tortuosity: 1.9113, score: 0.392}
+    metrics: {closest_obstacle: 2.514, average_visibility: 6.7069, dispersion: 1.7734, characteristic_dimension: 9.5567, tortuosity: 1.9113, trap_depth: 0.0015, score: 0.3267}
   - name: offset_walls3d-hard-018
     dim: 3
     family: offset_walls3d
@@ -1663,7 +1663,7 @@ layouts:
       - {center: [31.22, 14.387, 14.984], radius: 3.7}
       - {center: [32.611, 9.774, 13.646], radius: 3.7}
     oracle: {waypoints: [[44.684, 22.641, 37.907], [35.75, 38.75, 38.75], [33.25, 40.75, 38.75], [29.25, 40.75, 38.25], [18.25, 38.25, 34.25], [15.25, 35.75, 31.25], [15.271, 16.601, 28.143]], planned_length: 61.9651, driven_length: 61.8571, optimal_time: 20.619, step_limit: 124, oracle_steps: 70, min_clearance: 2.4067, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5042, average_visibility: 6.6392, dispersion: 1.5315, characteristic_dimension: 9.5209, tortuosity: 1.9625, score: 0.3916}
+    metrics: {closest_obstacle: 2.5042, average_visibility: 6.6392, dispersion: 1.5315, characteristic_dimension: 9.5209, tortuosity: 1.9625, trap_depth: 0.0209, score: 0.3268}
   - name: offset_walls3d-hard-019
     dim: 3
     family: offset_walls3d
@@ -1763,7 +1763,7 @@ layouts:
       - {center: [30.712, 28.944, 42.418], radius: 3.7}
       - {center: [33.742, 32.897, 41.979], radius: 3.7}
     oracle: {waypoints: [[40.625, 6.799, 25.325], [46.25, 25.75, 27.75], [46.25, 28.25, 27.75], [43.75, 31.25, 27.75], [34.25, 38.25, 29.25], [32.25, 39.25, 29.75], [28.25, 38.25, 29.75], [15.059, 26.881, 29.732]], planned_length: 62.0455, driven_length: 61.6607, optimal_time: 20.5536, step_limit: 124, oracle_steps: 69, min_clearance: 2.3648, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.6527, dispersion: 1.6507, characteristic_dimension: 6.6163, tortuosity: 1.8912, score: 0.4433}
+    metrics: {closest_obstacle: 2.5013, average_visibility: 6.6527, dispersion: 1.6507, characteristic_dimension: 6.6163, tortuosity: 1.8912, trap_depth: 0.4564, score: 0.3803}
   - name: offset_walls3d-hard-020
     dim: 3
     family: offset_walls3d
@@ -1850,7 +1850,7 @@ layouts:
       - {center: [6.603, 26.04, 25.443], radius: 3.7}
       - {center: [6.93, 24.463, 30.177], radius: 3.7}
     oracle: {waypoints: [[14.156, 7.162, 8.069], [31.25, 4.75, 8.75], [33.75, 4.75, 8.75], [35.75, 6.75, 9.25], [37.25, 8.25, 10.75], [40.75, 19.75, 13.75], [40.25, 22.25, 13.75], [38.75, 24.25, 15.25], [24.069, 36.638, 17.207]], planned_length: 62.4103, driven_length: 61.8309, optimal_time: 20.6103, step_limit: 124, oracle_steps: 74, min_clearance: 2.3103, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5015, average_visibility: 6.6071, dispersion: 1.6653, characteristic_dimension: 7.3998, tortuosity: 1.9255, score: 0.4326}
+    metrics: {closest_obstacle: 2.5015, average_visibility: 6.6071, dispersion: 1.6653, characteristic_dimension: 7.3998, tortuosity: 1.9255, trap_depth: 0.7401, score: 0.3781}
   - name: offset_walls3d-hard-021
     dim: 3
     family: offset_walls3d
@@ -1947,7 +1947,7 @@ layouts:
       - {center: [43.695, 16.604, 47.571], radius: 3.7}
       - {center: [46.112, 12.263, 48.129], radius: 3.7}
     oracle: {waypoints: [[18.851, 13.036, 37.817], [14.25, 29.25, 37.25], [13.75, 32.25, 36.75], [15.75, 34.75, 35.75], [17.25, 36.25, 34.25], [26.25, 40.25, 28.25], [28.25, 40.25, 27.25], [30.25, 40.25, 27.25], [32.25, 38.75, 27.25], [44.961, 26.462, 29.167]], planned_length: 61.9498, driven_length: 61.6985, optimal_time: 20.5662, step_limit: 124, oracle_steps: 70, min_clearance: 2.4264, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5005, average_visibility: 6.6685, dispersion: 1.5127, characteristic_dimension: 9.6132, tortuosity: 2.024, score: 0.3919}
+    metrics: {closest_obstacle: 2.5005, average_visibility: 6.6685, dispersion: 1.5127, characteristic_dimension: 9.6132, tortuosity: 2.024, trap_depth: 0.5675, score: 0.3401}
   - name: offset_walls3d-hard-022
     dim: 3
     family: offset_walls3d
@@ -2047,7 +2047,7 @@ layouts:
       - {center: [12.192, 12.103, 10.904], radius: 3.7}
       - {center: [10.087, 7.961, 12.752], radius: 3.7}
     oracle: {waypoints: [[40.968, 13.634, 20.063], [40.75, 32.25, 11.25], [39.75, 35.25, 11.25], [37.25, 37.25, 11.25], [26.25, 42.25, 11.25], [23.25, 42.25, 11.25], [21.25, 40.75, 12.75], [9.69, 30.229, 21.623]], planned_length: 62.934, driven_length: 62.5561, optimal_time: 20.852, step_limit: 126, oracle_steps: 71, min_clearance: 2.3171, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.532, average_visibility: 6.6991, dispersion: 1.2385, characteristic_dimension: 9.6259, tortuosity: 1.7757, score: 0.3689}
+    metrics: {closest_obstacle: 2.532, average_visibility: 6.6991, dispersion: 1.2385, characteristic_dimension: 9.6259, tortuosity: 1.7757, trap_depth: 0.0688, score: 0.3091}
   - name: offset_walls3d-hard-023
     dim: 3
     family: offset_walls3d
@@ -2132,7 +2132,7 @@ layouts:
       - {center: [35.586, 47.121, 22.55], radius: 3.7}
       - {center: [35.196, 49.055, 27.145], radius: 3.7}
     oracle: {waypoints: [[10.769, 41.114, 28.41], [9.75, 22.75, 32.75], [11.25, 20.75, 34.25], [13.25, 19.25, 35.25], [25.25, 16.25, 37.75], [28.25, 16.25, 37.75], [31.25, 18.75, 36.75], [43.261, 32.34, 34.867]], planned_length: 62.3905, driven_length: 61.5708, optimal_time: 20.5236, step_limit: 124, oracle_steps: 71, min_clearance: 2.504, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5127, average_visibility: 6.6745, dispersion: 1.4343, characteristic_dimension: 9.5351, tortuosity: 1.8206, score: 0.3797}
+    metrics: {closest_obstacle: 2.5127, average_visibility: 6.6745, dispersion: 1.4343, characteristic_dimension: 9.5351, tortuosity: 1.8206, trap_depth: 0.1425, score: 0.3198}
   - name: offset_walls3d-hard-024
     dim: 3
     family: offset_walls3d
@@ -2215,7 +2215,7 @@ layouts:
       - {center: [26.833, 17.605, 47.274], radius: 3.7}
       - {center: [22.367, 16.283, 49.092], radius: 3.7}
     oracle: {waypoints: [[12.64, 42.41, 44.196], [27.75, 41.75, 29.25], [30.25, 39.25, 26.75], [31.75, 25.75, 21.75], [31.25, 23.25, 21.75], [29.25, 21.25, 21.75], [17.568, 9.136, 32.098]], planned_length: 65.2015, driven_length: 64.5236, optimal_time: 21.5079, step_limit: 130, oracle_steps: 76, min_clearance: 2.3707, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5248, average_visibility: 6.7169, dispersion: 1.3613, characteristic_dimension: 9.6152, tortuosity: 1.824, score: 0.3749}
+    metrics: {closest_obstacle: 2.5248, average_visibility: 6.7169, dispersion: 1.3613, characteristic_dimension: 9.6152, tortuosity: 1.824, trap_depth: 0.6873, score: 0.3288}
   - name: offset_walls3d-hard-025
     dim: 3
     family: offset_walls3d
@@ -2303,7 +2303,7 @@ layouts:
       - {center: [20.285, 43.731, 34.169], radius: 3.7}
       - {center: [20.109, 48.328, 32.211], radius: 3.7}
     oracle: {waypoints: [[42.009, 38.376, 19.649], [36.25, 24.75, 6.25], [33.75, 23.25, 4.25], [31.25, 23.25, 3.75], [18.25, 23.25, 3.75], [15.75, 23.25, 5.75], [7.75, 31.25, 13.75], [7.218, 37.535, 20.797]], planned_length: 65.5597, driven_length: 64.8709, optimal_time: 21.6236, step_limit: 130, oracle_steps: 77, min_clearance: 2.4114, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5083, average_visibility: 6.5591, dispersion: 1.7626, characteristic_dimension: 6.4456, tortuosity: 1.8828, score: 0.4511}
+    metrics: {closest_obstacle: 2.5083, average_visibility: 6.5591, dispersion: 1.7626, characteristic_dimension: 6.4456, tortuosity: 1.8828, trap_depth: 0.0658, score: 0.3775}
   - name: offset_walls3d-hard-026
     dim: 3
     family: offset_walls3d
@@ -2387,7 +2387,7 @@ layouts:
       - {center: [17.295, 30.905, 7.33], radius: 3.7}
       - {center: [14.17, 30.834, 3.428], radius: 3.7}
     oracle: {waypoints: [[9.25, 12.153, 26.925], [22.25, 14.25, 13.75], [24.75, 16.75, 11.25], [26.75, 30.75, 9.75], [26.75, 33.25, 9.75], [25.25, 35.75, 11.25], [13.387, 44.592, 23.024]], planned_length: 61.8664, driven_length: 61.1522, optimal_time: 20.3841, step_limit: 123, oracle_steps: 72, min_clearance: 2.3006, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5019, average_visibility: 6.6454, dispersion: 1.5663, characteristic_dimension: 9.5522, tortuosity: 1.8785, score: 0.3873}
+    metrics: {closest_obstacle: 2.5019, average_visibility: 6.6454, dispersion: 1.5663, characteristic_dimension: 9.5522, tortuosity: 1.8785, trap_depth: 0.3876, score: 0.3319}
   - name: offset_walls3d-hard-027
     dim: 3
     family: offset_walls3d
@@ -2468,7 +2468,7 @@ layouts:
       - {center: [25.868, 19.107, 31.641], radius: 3.7}
       - {center: [26.413, 16.725, 27.279], radius: 3.7}
     oracle: {waypoints: [[6.708, 41.107, 28.698], [7.25, 27.25, 42.75], [8.75, 25.25, 44.75], [10.25, 23.75, 45.25], [12.75, 22.75, 45.25], [24.75, 19.75, 45.25], [27.75, 20.75, 45.25], [29.75, 22.75, 44.25], [38.178, 34.914, 36.011]], planned_length: 63.2851, driven_length: 63.0191, optimal_time: 21.0064, step_limit: 127, oracle_steps: 74, min_clearance: 2.2789, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5045, average_visibility: 6.5841, dispersion: 2.0784, characteristic_dimension: 7.9263, tortuosity: 1.9238, score: 0.4338}
+    metrics: {closest_obstacle: 2.5045, average_visibility: 6.5841, dispersion: 2.0784, characteristic_dimension: 7.9263, tortuosity: 1.9238, trap_depth: 0.0007, score: 0.3615}
   - name: offset_walls3d-hard-028
     dim: 3
     family: offset_walls3d
@@ -2550,7 +2550,7 @@ layouts:
       - {center: [36.222, 13.43, 24.728], radius: 3.7}
       - {center: [41.203, 13.86, 24.701], radius: 3.7}
     oracle: {waypoints: [[24.199, 37.068, 34.414], [6.75, 30.75, 38.25], [4.75, 28.75, 39.25], [4.25, 27.25, 39.75], [4.25, 26.75, 39.75], [4.25, 26.25, 39.75], [4.75, 13.25, 40.25], [6.25, 11.25, 41.75], [10.75, 7.25, 41.75], [26.828, 7.021, 41.501]], planned_length: 62.6453, driven_length: 62.4681, optimal_time: 20.8227, step_limit: 125, oracle_steps: 73, min_clearance: 2.5452, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4986, average_visibility: 6.6168, dispersion: 1.6772, characteristic_dimension: 7.0258, tortuosity: 2.0219, score: 0.4445}
+    metrics: {closest_obstacle: 2.4986, average_visibility: 6.6168, dispersion: 1.6772, characteristic_dimension: 7.0258, tortuosity: 2.0219, trap_depth: 0.1704, score: 0.3744}
   - name: offset_walls3d-hard-029
     dim: 3
     family: offset_walls3d
@@ -2638,7 +2638,7 @@ layouts:
       - {center: [10.365, 38.103, 44.603], radius: 3.7}
       - {center: [13.762, 37.288, 48.181], radius: 3.7}
     oracle: {waypoints: [[7.061, 13.676, 35.187], [23.25, 13.75, 45.25], [25.25, 15.25, 46.25], [27.25, 17.25, 46.25], [32.25, 29.25, 43.75], [33.25, 30.75, 42.25], [32.75, 32.75, 40.25], [21.021, 42.935, 28.601]], planned_length: 62.4551, driven_length: 62.2714, optimal_time: 20.7571, step_limit: 125, oracle_steps: 73, min_clearance: 2.08, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5011, average_visibility: 6.562, dispersion: 1.9628, characteristic_dimension: 6.6778, tortuosity: 1.8879, score: 0.4524}
+    metrics: {closest_obstacle: 2.5011, average_visibility: 6.562, dispersion: 1.9628, characteristic_dimension: 6.6778, tortuosity: 1.8879, trap_depth: 0.2728, score: 0.3835}
   - name: offset_walls3d-hard-030
     dim: 3
     family: offset_walls3d
@@ -2722,7 +2722,7 @@ layouts:
       - {center: [20.768, 29.86, 22.876], radius: 3.7}
       - {center: [22.424, 33.58, 19.974], radius: 3.7}
     oracle: {waypoints: [[35.927, 7.467, 20.054], [37.75, 19.25, 8.25], [37.75, 20.25, 7.25], [37.25, 21.75, 6.25], [35.25, 23.75, 4.25], [21.75, 28.25, 2.75], [18.75, 28.25, 3.25], [16.25, 26.25, 5.25], [5.395, 16.914, 14.739]], planned_length: 61.8289, driven_length: 61.6608, optimal_time: 20.5536, step_limit: 124, oracle_steps: 72, min_clearance: 2.2986, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5011, average_visibility: 6.4138, dispersion: 2.091, characteristic_dimension: 5.7519, tortuosity: 1.9084, score: 0.4778}
+    metrics: {closest_obstacle: 2.5011, average_visibility: 6.4138, dispersion: 2.091, characteristic_dimension: 5.7519, tortuosity: 1.9084, trap_depth: 0.1276, score: 0.4012}
   - name: offset_walls3d-hard-031
     dim: 3
     family: offset_walls3d
@@ -2818,7 +2818,7 @@ layouts:
       - {center: [35.343, 14.64, 31.422], radius: 3.7}
       - {center: [33.245, 14.229, 35.942], radius: 3.7}
     oracle: {waypoints: [[38.492, 41.661, 24.279], [22.25, 47.25, 18.75], [19.25, 47.25, 18.75], [16.25, 44.75, 16.25], [10.25, 34.25, 12.75], [10.25, 30.25, 12.75], [21.212, 12.37, 13.596]], planned_length: 63.261, driven_length: 62.029, optimal_time: 20.6763, step_limit: 125, oracle_steps: 70, min_clearance: 2.4004, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5055, average_visibility: 6.5682, dispersion: 1.7386, characteristic_dimension: 5.517, tortuosity: 1.7747, score: 0.4608}
+    metrics: {closest_obstacle: 2.5055, average_visibility: 6.5682, dispersion: 1.7386, characteristic_dimension: 5.517, tortuosity: 1.7747, trap_depth: 0.4128, score: 0.3938}
   - name: offset_walls3d-hard-032
     dim: 3
     family: offset_walls3d
@@ -2881,7 +2881,7 @@ layouts:
       - {center: [34.667, 24.856, 2.04], radius: 3.7}
       - {center: [32.95, 29.401, 0.857], radius: 3.7}
     oracle: {waypoints: [[10.408, 34.474, 10.802], [19.75, 20.25, 12.25], [21.75, 18.25, 12.25], [24.75, 17.75, 12.25], [28.25, 18.25, 11.75], [37.75, 21.25, 9.75], [39.75, 23.25, 9.75], [40.75, 25.75, 9.25], [40.653, 44.822, 6.649]], planned_length: 61.4965, driven_length: 60.6351, optimal_time: 20.2117, step_limit: 122, oracle_steps: 68, min_clearance: 2.485, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5113, average_visibility: 6.6774, dispersion: 1.3792, characteristic_dimension: 9.5557, tortuosity: 1.9078, score: 0.3829}
+    metrics: {closest_obstacle: 2.5113, average_visibility: 6.6774, dispersion: 1.3792, characteristic_dimension: 9.5557, tortuosity: 1.9078, trap_depth: 0.0986, score: 0.3214}
   - name: offset_walls3d-hard-033
     dim: 3
     family: offset_walls3d
@@ -2979,7 +2979,7 @@ layouts:
       - {center: [8.091, 6.624, 37.945], radius: 3.7}
       - {center: [8.455, 4.985, 42.655], radius: 3.7}
     oracle: {waypoints: [[34.509, 6.118, 25.108], [41.75, 22.75, 32.25], [41.75, 25.25, 33.25], [40.25, 27.25, 34.75], [31.75, 36.25, 34.75], [28.25, 37.75, 34.75], [24.25, 36.75, 34.75], [8.674, 28.057, 34.741]], planned_length: 63.2513, driven_length: 63.0091, optimal_time: 21.003, step_limit: 127, oracle_steps: 72, min_clearance: 2.5191, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5026, average_visibility: 6.7218, dispersion: 1.1451, characteristic_dimension: 9.5203, tortuosity: 1.7951, score: 0.3702}
+    metrics: {closest_obstacle: 2.5026, average_visibility: 6.7218, dispersion: 1.1451, characteristic_dimension: 9.5203, tortuosity: 1.7951, trap_depth: 0.6145, score: 0.3231}
   - name: offset_walls3d-hard-034
     dim: 3
     family: offset_walls3d
@@ -3074,7 +3074,7 @@ layouts:
       - {center: [25.766, 19.709, 2.251], radius: 3.7}
       - {center: [28.691, 23.509, 0.835], radius: 3.7}
     oracle: {waypoints: [[12.129, 30.665, 21.139], [25.75, 42.25, 16.25], [30.25, 42.25, 16.25], [40.25, 33.75, 14.25], [42.25, 31.75, 14.25], [42.75, 28.25, 14.25], [36.741, 9.743, 15.832]], planned_length: 62.1999, driven_length: 61.2446, optimal_time: 20.4149, step_limit: 123, oracle_steps: 69, min_clearance: 2.399, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5003, average_visibility: 6.6837, dispersion: 1.3333, characteristic_dimension: 9.5361, tortuosity: 1.9, score: 0.3819}
+    metrics: {closest_obstacle: 2.5003, average_visibility: 6.6837, dispersion: 1.3333, characteristic_dimension: 9.5361, tortuosity: 1.9, trap_depth: 0.3747, score: 0.3272}
   - name: offset_walls3d-hard-035
     dim: 3
     family: offset_walls3d
@@ -3172,7 +3172,7 @@ layouts:
       - {center: [25.095, 3.756, 9.55], radius: 3.7}
       - {center: [28.031, 0.015, 11.095], radius: 3.7}
     oracle: {waypoints: [[35.656, 29.305, 18.984], [19.25, 38.25, 11.25], [15.75, 38.25, 11.25], [5.75, 30.75, 11.75], [3.75, 28.75, 12.25], [2.75, 26.75, 13.25], [2.75, 24.25, 14.25], [9.822, 10.019, 21.373]], planned_length: 61.6624, driven_length: 61.2382, optimal_time: 20.4127, step_limit: 123, oracle_steps: 68, min_clearance: 2.59, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5024, average_visibility: 6.5486, dispersion: 1.8011, characteristic_dimension: 5.6144, tortuosity: 1.9074, score: 0.4691}
+    metrics: {closest_obstacle: 2.5024, average_visibility: 6.5486, dispersion: 1.8011, characteristic_dimension: 5.6144, tortuosity: 1.9074, trap_depth: 0.1221, score: 0.3938}
   - name: offset_walls3d-hard-036
     dim: 3
     family: offset_walls3d
@@ -3251,7 +3251,7 @@ layouts:
       - {center: [20.276, 24.937, 23.761], radius: 3.7}
       - {center: [18.974, 28.415, 20.414], radius: 3.7}
     oracle: {waypoints: [[42.456, 11.015, 15.605], [34.75, 21.75, 5.25], [33.75, 22.75, 4.25], [33.25, 23.25, 4.25], [32.75, 23.75, 4.25], [31.75, 24.75, 4.25], [28.75, 25.25, 4.25], [15.75, 22.75, 6.25], [13.75, 20.75, 6.75], [9.75, 15.75, 11.75], [9.595, 5.24, 22.389]], planned_length: 63.7306, driven_length: 63.21, optimal_time: 21.07, step_limit: 127, oracle_steps: 75, min_clearance: 2.615, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5005, average_visibility: 6.6275, dispersion: 1.9193, characteristic_dimension: 7.8498, tortuosity: 1.8718, score: 0.4272}
+    metrics: {closest_obstacle: 2.5005, average_visibility: 6.6275, dispersion: 1.9193, characteristic_dimension: 7.8498, tortuosity: 1.8718, trap_depth: 0.0555, score: 0.3573}
   - name: offset_walls3d-hard-037
     dim: 3
     family: offset_walls3d
@@ -3341,7 +3341,7 @@ layouts:
       - {center: [30.163, 38.501, 45.482], radius: 3.7}
       - {center: [32.458, 42.244, 43.089], radius: 3.7}
     oracle: {waypoints: [[33.295, 13.928, 30.942], [35.75, 30.75, 22.25], [35.75, 33.75, 22.25], [34.25, 35.75, 22.25], [26.25, 43.75, 26.75], [25.25, 44.75, 27.75], [22.75, 45.25, 28.75], [20.75, 44.75, 30.75], [10.893, 34.031, 40.904]], planned_length: 61.8649, driven_length: 61.4591, optimal_time: 20.4864, step_limit: 123, oracle_steps: 70, min_clearance: 2.399, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5034, average_visibility: 6.6564, dispersion: 1.7751, characteristic_dimension: 7.9257, tortuosity: 1.9513, score: 0.4256}
+    metrics: {closest_obstacle: 2.5034, average_visibility: 6.6564, dispersion: 1.7751, characteristic_dimension: 7.9257, tortuosity: 1.9513, trap_depth: 0.0783, score: 0.3566}
   - name: offset_walls3d-hard-038
     dim: 3
     family: offset_walls3d
@@ -3436,7 +3436,7 @@ layouts:
       - {center: [34.319, 18.976, 41.023], radius: 3.7}
       - {center: [31.757, 16.668, 44.643], radius: 3.7}
     oracle: {waypoints: [[17.306, 29.66, 21.983], [29.25, 35.25, 10.75], [30.75, 35.25, 9.25], [33.75, 35.25, 8.75], [35.25, 34.25, 8.75], [35.75, 33.75, 8.75], [36.25, 33.25, 8.75], [44.25, 25.25, 8.75], [46.25, 23.25, 10.75], [46.25, 21.25, 11.75], [46.25, 19.75, 13.25], [40.86, 7.194, 24.329]], planned_length: 62.4291, driven_length: 61.9011, optimal_time: 20.6337, step_limit: 124, oracle_steps: 75, min_clearance: 2.4561, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4932, average_visibility: 6.6026, dispersion: 1.992, characteristic_dimension: 6.3436, tortuosity: 1.913, score: 0.4597}
+    metrics: {closest_obstacle: 2.4932, average_visibility: 6.6026, dispersion: 1.992, characteristic_dimension: 6.3436, tortuosity: 1.913, trap_depth: 0.6907, score: 0.3995}
   - name: offset_walls3d-hard-039
     dim: 3
     family: offset_walls3d
@@ -3495,7 +3495,7 @@ layouts:
       - {center: [1.421, 30.957, 24.724], radius: 3.7}
       - {center: [4.55, 31.496, 28.587], radius: 3.7}
     oracle: {waypoints: [[5.907, 5.2, 11.739], [18.25, 13.25, 23.75], [19.75, 14.75, 24.25], [21.25, 16.75, 24.25], [21.25, 19.75, 24.25], [21.25, 30.75, 23.25], [21.25, 33.25, 20.75], [15.25, 38.75, 14.75], [7.339, 39.508, 5.797]], planned_length: 63.3546, driven_length: 63.0206, optimal_time: 21.0069, step_limit: 127, oracle_steps: 76, min_clearance: 2.5749, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5055, average_visibility: 6.6916, dispersion: 1.4614, characteristic_dimension: 9.5409, tortuosity: 1.818, score: 0.3798}
+    metrics: {closest_obstacle: 2.5055, average_visibility: 6.6916, dispersion: 1.4614, characteristic_dimension: 9.5409, tortuosity: 1.818, trap_depth: 0.2178, score: 0.3217}
   - name: offset_walls3d-hard-040
     dim: 3
     family: offset_walls3d
@@ -3572,7 +3572,7 @@ layouts:
       - {center: [25.409, 19.941, 1.579], radius: 3.7}
       - {center: [29.9, 18.529, 3.262], radius: 3.7}
     oracle: {waypoints: [[16.139, 42.333, 15.391], [30.25, 32.25, 23.25], [31.75, 28.75, 23.25], [31.75, 25.75, 23.25], [28.75, 14.75, 20.75], [27.25, 13.25, 20.75], [25.75, 11.75, 19.25], [23.25, 11.75, 18.75], [8.556, 12.574, 10.659]], planned_length: 61.5847, driven_length: 60.6465, optimal_time: 20.2155, step_limit: 122, oracle_steps: 70, min_clearance: 2.4256, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5107, average_visibility: 6.6534, dispersion: 1.422, characteristic_dimension: 9.541, tortuosity: 1.982, score: 0.3889}
+    metrics: {closest_obstacle: 2.5107, average_visibility: 6.6534, dispersion: 1.422, characteristic_dimension: 9.541, tortuosity: 1.982, trap_depth: 0.7332, score: 0.3415}
   - name: offset_walls3d-hard-041
     dim: 3
     family: offset_walls3d
@@ -3668,7 +3668,7 @@ layouts:
       - {center: [36.886, 1.519, 32.609], radius: 3.7}
       - {center: [37.928, 0.446, 37.381], radius: 3.7}
     oracle: {waypoints: [[40.717, 28.567, 27.375], [24.25, 38.75, 30.25], [20.75, 38.75, 30.25], [18.75, 37.25, 30.25], [9.75, 28.75, 30.75], [9.25, 26.25, 30.75], [9.25, 23.25, 30.75], [15.508, 5.357, 27.66]], planned_length: 62.7185, driven_length: 61.7727, optimal_time: 20.5909, step_limit: 124, oracle_steps: 70, min_clearance: 2.4691, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5221, average_visibility: 6.7194, dispersion: 1.3545, characteristic_dimension: 9.5924, tortuosity: 1.8302, score: 0.3756}
+    metrics: {closest_obstacle: 2.5221, average_visibility: 6.7194, dispersion: 1.3545, characteristic_dimension: 9.5924, tortuosity: 1.8302, trap_depth: 0.2337, score: 0.3185}
   - name: offset_walls3d-hard-042
     dim: 3
     family: offset_walls3d
@@ -3752,7 +3752,7 @@ layouts:
       - {center: [39.092, 30.3, 21.058], radius: 3.7}
       - {center: [43.117, 33.262, 20.895], radius: 3.7}
     oracle: {waypoints: [[19.304, 41.291, 38.894], [8.25, 25.75, 36.25], [7.75, 21.75, 35.75], [15.75, 10.75, 34.75], [17.25, 9.25, 34.25], [20.25, 8.75, 33.75], [40.355, 12.454, 34.706]], planned_length: 62.6812, driven_length: 62.4183, optimal_time: 20.8061, step_limit: 125, oracle_steps: 69, min_clearance: 2.6264, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5084, average_visibility: 6.7151, dispersion: 1.1746, characteristic_dimension: 9.5322, tortuosity: 1.7437, score: 0.3674}
+    metrics: {closest_obstacle: 2.5084, average_visibility: 6.7151, dispersion: 1.1746, characteristic_dimension: 9.5322, tortuosity: 1.7437, trap_depth: 0.7539, score: 0.3241}
   - name: offset_walls3d-hard-043
     dim: 3
     family: offset_walls3d
@@ -3844,7 +3844,7 @@ layouts:
       - {center: [4.118, 35.551, 19.732], radius: 3.7}
       - {center: [1.924, 37.939, 23.538], radius: 3.7}
     oracle: {waypoints: [[9.423, 9.727, 32.423], [23.25, 8.25, 16.75], [24.75, 8.75, 15.25], [26.75, 11.25, 13.25], [30.25, 22.25, 9.25], [30.25, 25.25, 9.25], [30.25, 27.75, 11.25], [22.518, 40.269, 20.81]], planned_length: 62.8725, driven_length: 62.6526, optimal_time: 20.8842, step_limit: 126, oracle_steps: 76, min_clearance: 2.4532, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5195, average_visibility: 6.6979, dispersion: 1.17, characteristic_dimension: 9.5718, tortuosity: 1.7861, score: 0.3693}
+    metrics: {closest_obstacle: 2.5195, average_visibility: 6.6979, dispersion: 1.17, characteristic_dimension: 9.5718, tortuosity: 1.7861, trap_depth: 0.3476, score: 0.3161}
   - name: offset_walls3d-hard-044
     dim: 3
     family: offset_walls3d
@@ -3923,7 +3923,7 @@ layouts:
       - {center: [27.112, 33.294, 45.957], radius: 3.7}
       - {center: [26.151, 28.46, 46.802], radius: 3.7}
     oracle: {waypoints: [[7.581, 44.448, 28.389], [9.75, 25.75, 29.75], [11.25, 23.75, 29.75], [12.75, 22.25, 29.75], [24.75, 19.25, 29.75], [28.25, 19.25, 29.75], [30.25, 20.75, 29.75], [38.75, 29.75, 29.75], [38.822, 38.52, 29.992]], planned_length: 63.0162, driven_length: 63.0207, optimal_time: 21.0069, step_limit: 127, oracle_steps: 71, min_clearance: 2.5802, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5011, average_visibility: 6.7341, dispersion: 1.1391, characteristic_dimension: 9.5836, tortuosity: 1.9792, score: 0.3789}
+    metrics: {closest_obstacle: 2.5011, average_visibility: 6.7341, dispersion: 1.1391, characteristic_dimension: 9.5836, tortuosity: 1.9792, trap_depth: 0.0003, score: 0.3158}
   - name: offset_walls3d-hard-045
     dim: 3
     family: offset_walls3d
@@ -4016,7 +4016,7 @@ layouts:
       - {center: [24.332, 10.272, 16.921], radius: 3.7}
       - {center: [27.498, 6.983, 14.88], radius: 3.7}
     oracle: {waypoints: [[37.503, 28.272, 32.845], [24.75, 36.25, 41.75], [22.25, 36.25, 43.75], [20.25, 36.25, 43.75], [18.75, 34.75, 44.25], [9.75, 25.75, 45.25], [9.25, 22.25, 45.25], [9.25, 20.75, 44.25], [9.25, 19.25, 42.75], [15.385, 5.261, 35.622]], planned_length: 61.9452, driven_length: 61.03, optimal_time: 20.3433, step_limit: 123, oracle_steps: 75, min_clearance: 2.4799, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5054, average_visibility: 6.6003, dispersion: 1.9465, characteristic_dimension: 8.0292, tortuosity: 1.9335, score: 0.4286}
+    metrics: {closest_obstacle: 2.5054, average_visibility: 6.6003, dispersion: 1.9465, characteristic_dimension: 8.0292, tortuosity: 1.9335, trap_depth: 0.3107, score: 0.3646}
   - name: offset_walls3d-hard-046
     dim: 3
     family: offset_walls3d
@@ -4111,7 +4111,7 @@ layouts:
       - {center: [33.206, 31.603, 37.83], radius: 3.7}
       - {center: [37.477, 31.124, 40.386], radius: 3.7}
     oracle: {waypoints: [[32.756, 12.948, 15.516], [19.25, 21.25, 6.25], [18.25, 22.25, 5.25], [16.25, 24.75, 4.75], [16.25, 29.25, 4.75], [16.75, 39.25, 5.75], [16.75, 40.75, 6.75], [19.25, 43.75, 9.75], [32.349, 43.891, 22.002]], planned_length: 62.5612, driven_length: 62.2445, optimal_time: 20.7482, step_limit: 125, oracle_steps: 71, min_clearance: 2.4171, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5009, average_visibility: 6.559, dispersion: 2.3122, characteristic_dimension: 8.0894, tortuosity: 1.9787, score: 0.4404}
+    metrics: {closest_obstacle: 2.5009, average_visibility: 6.559, dispersion: 2.3122, characteristic_dimension: 8.0894, tortuosity: 1.9787, trap_depth: 0.5381, score: 0.3798}
   - name: offset_walls3d-hard-047
     dim: 3
     family: offset_walls3d
@@ -4203,7 +4203,7 @@ layouts:
       - {center: [5.209, 28.87, 24.009], radius: 3.7}
       - {center: [0.419, 28.7, 25.432], radius: 3.7}
     oracle: {waypoints: [[20.957, 8.885, 39.481], [36.75, 16.25, 31.25], [38.75, 18.75, 29.25], [39.25, 21.75, 29.25], [39.25, 34.75, 29.25], [37.75, 36.75, 29.75], [37.25, 37.25, 29.75], [28.75, 44.25, 33.25], [17.823, 44.035, 33.149]], planned_length: 64.8288, driven_length: 63.6781, optimal_time: 21.226, step_limit: 128, oracle_steps: 73, min_clearance: 2.454, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5132, average_visibility: 6.7214, dispersion: 1.2618, characteristic_dimension: 9.5769, tortuosity: 1.8082, score: 0.3725}
+    metrics: {closest_obstacle: 2.5132, average_visibility: 6.7214, dispersion: 1.2618, characteristic_dimension: 9.5769, tortuosity: 1.8082, trap_depth: 0.9757, score: 0.3336}
   - name: offset_walls3d-hard-048
     dim: 3
     family: offset_walls3d
@@ -4285,7 +4285,7 @@ layouts:
       - {center: [16.995, 46.514, 29.1], radius: 3.7}
       - {center: [13.87, 49.948, 30.955], radius: 3.7}
     oracle: {waypoints: [[14.055, 21.641, 43.239], [28.75, 13.75, 34.25], [30.75, 13.75, 32.75], [32.75, 14.75, 31.75], [37.25, 19.25, 29.75], [42.75, 24.75, 29.25], [43.25, 28.25, 29.25], [42.25, 31.75, 30.25], [35.41, 44.289, 37.291]], planned_length: 61.5971, driven_length: 60.8825, optimal_time: 20.2942, step_limit: 122, oracle_steps: 69, min_clearance: 2.5398, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5022, average_visibility: 6.6835, dispersion: 1.6425, characteristic_dimension: 9.5187, tortuosity: 1.9437, score: 0.3922}
+    metrics: {closest_obstacle: 2.5022, average_visibility: 6.6835, dispersion: 1.6425, characteristic_dimension: 9.5187, tortuosity: 1.9437, trap_depth: 0.2257, score: 0.3322}
   - name: offset_walls3d-hard-049
     dim: 3
     family: offset_walls3d
@@ -4360,4 +4360,4 @@ layouts:
       - {center: [26.789, 34.823, 20.289], radius: 3.7}
       - {center: [30.218, 36.86, 17.274], radius: 3.7}
     oracle: {waypoints: [[17.413, 9.094, 8.83], [30.25, 17.75, 22.25], [30.75, 18.75, 23.25], [30.75, 20.25, 24.75], [28.75, 22.25, 26.75], [22.25, 30.25, 32.25], [21.25, 32.25, 32.25], [19.75, 34.25, 31.75], [9.75, 41.25, 21.75], [6.361, 41.491, 18.14]], planned_length: 64.7807, driven_length: 64.8073, optimal_time: 21.6024, step_limit: 130, oracle_steps: 77, min_clearance: 2.5431, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5126, average_visibility: 6.7139, dispersion: 1.3129, characteristic_dimension: 9.5463, tortuosity: 1.8262, score: 0.3756}
+    metrics: {closest_obstacle: 2.5126, average_visibility: 6.7139, dispersion: 1.3129, characteristic_dimension: 9.5463, tortuosity: 1.8262, trap_depth: 0.5498, score: 0.3261}

@@ -89,7 +89,7 @@ layouts:
       - {center: [39.149, 29.06, 28.089], radius: 3.7}
       - {center: [42.156, 25.118, 28.739], radius: 3.7}
     oracle: {waypoints: [[11.588, 19.528, 20.866], [21.25, 29.25, 14.25], [29.75, 29.75, 14.25], [31.25, 31.25, 14.25], [37.419, 37.387, 9.67]], planned_length: 35.6892, driven_length: 34.7663, optimal_time: 11.5888, step_limit: 70, oracle_steps: 43, min_clearance: 2.4917, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5298, average_visibility: 6.4881, dispersion: 2.6528, characteristic_dimension: 8.2244, tortuosity: 1.0705, score: 0.3617}
+    metrics: {closest_obstacle: 2.5298, average_visibility: 6.4881, dispersion: 2.6528, characteristic_dimension: 8.2244, tortuosity: 1.0705, trap_depth: 0.0, score: 0.3014}
   - name: offset_walls3d-medium-001
     dim: 3
     family: offset_walls3d
@@ -161,7 +161,7 @@ layouts:
       - {center: [33.358, 25.551, 27.363], radius: 3.7}
       - {center: [34.26, 26.61, 32.166], radius: 3.7}
     oracle: {waypoints: [[9.455, 10.367, 24.786], [19.75, 8.75, 24.75], [30.25, 9.25, 18.75], [44.624, 7.839, 18.742]], planned_length: 36.9681, driven_length: 35.9914, optimal_time: 11.9971, step_limit: 72, oracle_steps: 41, min_clearance: 2.4584, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5111, average_visibility: 6.5645, dispersion: 2.1432, characteristic_dimension: 8.2894, tortuosity: 1.0334, score: 0.3395}
+    metrics: {closest_obstacle: 2.5111, average_visibility: 6.5645, dispersion: 2.1432, characteristic_dimension: 8.2894, tortuosity: 1.0334, trap_depth: 0.0641, score: 0.2845}
   - name: offset_walls3d-medium-002
     dim: 3
     family: offset_walls3d
@@ -257,7 +257,7 @@ layouts:
       - {center: [18.385, 15.252, 11.061], radius: 3.7}
       - {center: [18.098, 16.834, 6.327], radius: 3.7}
     oracle: {waypoints: [[17.705, 39.32, 29.708], [27.75, 32.25, 26.75], [28.75, 29.25, 25.75], [27.25, 19.75, 22.75], [29.25, 16.75, 21.25], [36.516, 13.099, 19.806]], planned_length: 38.1901, driven_length: 37.5298, optimal_time: 12.5099, step_limit: 76, oracle_steps: 43, min_clearance: 2.5565, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5151, average_visibility: 6.5182, dispersion: 2.645, characteristic_dimension: 7.1514, tortuosity: 1.1314, score: 0.3907}
+    metrics: {closest_obstacle: 2.5151, average_visibility: 6.5182, dispersion: 2.645, characteristic_dimension: 7.1514, tortuosity: 1.1314, trap_depth: 0.0, score: 0.3256}
   - name: offset_walls3d-medium-003
     dim: 3
     family: offset_walls3d
@@ -322,7 +322,7 @@ layouts:
       - {center: [7.069, 28.392, 27.685], radius: 3.7}
       - {center: [2.444, 30.289, 27.747], radius: 3.7}
     oracle: {waypoints: [[8.789, 5.723, 43.38], [14.25, 12.25, 43.75], [14.75, 15.75, 43.75], [15.25, 25.25, 41.25], [21.609, 37.02, 42.036]], planned_length: 35.291, driven_length: 34.2385, optimal_time: 11.4128, step_limit: 69, oracle_steps: 38, min_clearance: 2.313, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5083, average_visibility: 6.4218, dispersion: 2.9324, characteristic_dimension: 7.7585, tortuosity: 1.0426, score: 0.3748}
+    metrics: {closest_obstacle: 2.5083, average_visibility: 6.4218, dispersion: 2.9324, characteristic_dimension: 7.7585, tortuosity: 1.0426, trap_depth: 0.033, score: 0.3131}
   - name: offset_walls3d-medium-004
     dim: 3
     family: offset_walls3d
@@ -414,7 +414,7 @@ layouts:
       - {center: [43.37, 21.349, 10.873], radius: 3.7}
       - {center: [47.382, 23.921, 12.386], radius: 3.7}
     oracle: {waypoints: [[24.068, 32.493, 26.596], [29.25, 22.75, 29.25], [32.75, 18.75, 25.25], [35.75, 17.75, 21.25], [37.25, 16.25, 19.75], [38.75, 14.25, 19.75], [43.189, 5.4, 21.937]], planned_length: 38.3387, driven_length: 38.2732, optimal_time: 12.7577, step_limit: 77, oracle_steps: 51, min_clearance: 2.0197, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5137, average_visibility: 6.4549, dispersion: 2.6753, characteristic_dimension: 8.3613, tortuosity: 1.1449, score: 0.3734}
+    metrics: {closest_obstacle: 2.5137, average_visibility: 6.4549, dispersion: 2.6753, characteristic_dimension: 8.3613, tortuosity: 1.1449, trap_depth: 0.0, score: 0.3112}
   - name: offset_walls3d-medium-005
     dim: 3
     family: offset_walls3d
@@ -496,7 +496,7 @@ layouts:
       - {center: [5.691, 34.905, 34.671], radius: 3.7}
       - {center: [4.034, 35.548, 29.998], radius: 3.7}
     oracle: {waypoints: [[33.888, 40.465, 36.135], [30.25, 30.75, 36.25], [28.75, 29.25, 36.25], [23.75, 27.75, 37.75], [18.25, 27.75, 39.75], [15.25, 25.25, 40.75], [10.59, 14.031, 40.763]], planned_length: 39.959, driven_length: 38.9195, optimal_time: 12.9732, step_limit: 78, oracle_steps: 44, min_clearance: 2.2077, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5231, average_visibility: 6.5565, dispersion: 2.4224, characteristic_dimension: 8.3992, tortuosity: 1.1244, score: 0.36}
+    metrics: {closest_obstacle: 2.5231, average_visibility: 6.5565, dispersion: 2.4224, characteristic_dimension: 8.3992, tortuosity: 1.1244, trap_depth: 0.0803, score: 0.3019}
   - name: offset_walls3d-medium-006
     dim: 3
     family: offset_walls3d
@@ -576,7 +576,7 @@ layouts:
       - {center: [15.069, 31.786, 24.075], radius: 3.7}
       - {center: [11.545, 35.322, 24.343], radius: 3.7}
     oracle: {waypoints: [[8.893, 10.232, 40.667], [17.75, 13.25, 39.75], [19.75, 16.25, 38.75], [19.75, 26.25, 38.75], [21.25, 28.25, 38.75], [31.75, 34.25, 37.25], [32.499, 34.028, 37.13]], planned_length: 38.62, driven_length: 37.9553, optimal_time: 12.6518, step_limit: 76, oracle_steps: 44, min_clearance: 2.4366, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5175, average_visibility: 6.5715, dispersion: 2.3761, characteristic_dimension: 8.4432, tortuosity: 1.1458, score: 0.3611}
+    metrics: {closest_obstacle: 2.5175, average_visibility: 6.5715, dispersion: 2.3761, characteristic_dimension: 8.4432, tortuosity: 1.1458, trap_depth: 0.0, score: 0.3009}
   - name: offset_walls3d-medium-007
     dim: 3
     family: offset_walls3d
@@ -659,7 +659,7 @@ layouts:
       - {center: [37.586, 35.4, 15.501], radius: 3.7}
       - {center: [39.525, 38.207, 11.845], radius: 3.7}
     oracle: {waypoints: [[41.912, 8.189, 10.584], [33.25, 13.25, 11.75], [27.25, 23.25, 12.75], [17.88, 28.868, 13.711]], planned_length: 32.7717, driven_length: 31.9227, optimal_time: 10.6409, step_limit: 64, oracle_steps: 34, min_clearance: 2.3763, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.509, average_visibility: 6.4382, dispersion: 2.401, characteristic_dimension: 7.6589, tortuosity: 1.0287, score: 0.3603}
+    metrics: {closest_obstacle: 2.509, average_visibility: 6.4382, dispersion: 2.401, characteristic_dimension: 7.6589, tortuosity: 1.0287, trap_depth: 0.0, score: 0.3002}
   - name: offset_walls3d-medium-008
     dim: 3
     family: offset_walls3d
@@ -745,7 +745,7 @@ layouts:
       - {center: [24.496, 29.681, 17.557], radius: 3.7}
       - {center: [20.314, 27.315, 16.175], radius: 3.7}
     oracle: {waypoints: [[38.488, 14.986, 36.563], [32.25, 22.25, 36.25], [30.75, 31.25, 34.75], [30.25, 33.75, 33.75], [24.191, 41.841, 33.837]], planned_length: 31.6738, driven_length: 30.4811, optimal_time: 10.1604, step_limit: 61, oracle_steps: 33, min_clearance: 2.4484, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5136, average_visibility: 6.3912, dispersion: 2.4375, characteristic_dimension: 8.6089, tortuosity: 1.0369, score: 0.3466}
+    metrics: {closest_obstacle: 2.5136, average_visibility: 6.3912, dispersion: 2.4375, characteristic_dimension: 8.6089, tortuosity: 1.0369, trap_depth: 0.1171, score: 0.2916}
   - name: offset_walls3d-medium-009
     dim: 3
     family: offset_walls3d
@@ -841,7 +841,7 @@ layouts:
       - {center: [31.518, 22.194, 42.422], radius: 3.7}
       - {center: [28.869, 19.711, 45.859], radius: 3.7}
     oracle: {waypoints: [[12.894, 36.429, 23.809], [19.25, 26.25, 21.25], [21.75, 24.25, 22.25], [30.25, 22.75, 27.25], [32.25, 20.75, 27.75], [38.109, 11.305, 25.088]], planned_length: 39.9006, driven_length: 40.0711, optimal_time: 13.357, step_limit: 81, oracle_steps: 47, min_clearance: 2.5719, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5057, average_visibility: 6.424, dispersion: 2.7371, characteristic_dimension: 6.9094, tortuosity: 1.1202, score: 0.3987}
+    metrics: {closest_obstacle: 2.5057, average_visibility: 6.424, dispersion: 2.7371, characteristic_dimension: 6.9094, tortuosity: 1.1202, trap_depth: 0.134, score: 0.3354}
   - name: offset_walls3d-medium-010
     dim: 3
     family: offset_walls3d
@@ -937,7 +937,7 @@ layouts:
       - {center: [34.254, 22.35, 10.688], radius: 3.7}
       - {center: [38.705, 20.138, 10.145], radius: 3.7}
     oracle: {waypoints: [[36.062, 43.829, 30.091], [32.75, 34.25, 27.25], [32.75, 32.75, 27.25], [25.25, 25.75, 27.75], [23.75, 24.25, 27.75], [19.998, 12.873, 24.501]], planned_length: 36.8312, driven_length: 35.7944, optimal_time: 11.9315, step_limit: 72, oracle_steps: 40, min_clearance: 2.4855, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5067, average_visibility: 6.4841, dispersion: 2.3043, characteristic_dimension: 8.5887, tortuosity: 1.0428, score: 0.3423}
+    metrics: {closest_obstacle: 2.5067, average_visibility: 6.4841, dispersion: 2.3043, characteristic_dimension: 8.5887, tortuosity: 1.0428, trap_depth: 0.0, score: 0.2853}
   - name: offset_walls3d-medium-011
     dim: 3
     family: offset_walls3d
@@ -1026,7 +1026,7 @@ layouts:
       - {center: [12.846, 39.565, 6.587], radius: 3.7}
       - {center: [8.538, 41.619, 5.096], radius: 3.7}
     oracle: {waypoints: [[7.399, 16.101, 23.535], [8.25, 27.75, 22.75], [10.25, 29.75, 22.75], [20.25, 34.25, 25.25], [21.25, 38.25, 24.75], [20.899, 44.756, 24.01]], planned_length: 36.4927, driven_length: 35.8471, optimal_time: 11.949, step_limit: 72, oracle_steps: 44, min_clearance: 2.444, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5167, average_visibility: 6.5333, dispersion: 2.4263, characteristic_dimension: 8.5334, tortuosity: 1.1519, score: 0.3628}
+    metrics: {closest_obstacle: 2.5167, average_visibility: 6.5333, dispersion: 2.4263, characteristic_dimension: 8.5334, tortuosity: 1.1519, trap_depth: 0.0, score: 0.3023}
   - name: offset_walls3d-medium-012
     dim: 3
     family: offset_walls3d
@@ -1103,7 +1103,7 @@ layouts:
       - {center: [12.958, 35.761, 45.045], radius: 3.7}
       - {center: [12.01, 39.234, 48.515], radius: 3.7}
     oracle: {waypoints: [[41.732, 38.784, 35.473], [28.75, 39.75, 33.75], [17.25, 39.75, 24.75], [7.482, 39.97, 24.928]], planned_length: 37.5066, driven_length: 36.4526, optimal_time: 12.1509, step_limit: 73, oracle_steps: 42, min_clearance: 2.5569, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5362, average_visibility: 6.6776, dispersion: 1.8289, characteristic_dimension: 8.6481, tortuosity: 1.046, score: 0.3234}
+    metrics: {closest_obstacle: 2.5362, average_visibility: 6.6776, dispersion: 1.8289, characteristic_dimension: 8.6481, tortuosity: 1.046, trap_depth: 0.2192, score: 0.2747}
   - name: offset_walls3d-medium-013
     dim: 3
     family: offset_walls3d
@@ -1170,7 +1170,7 @@ layouts:
       - {center: [39.776, 14.303, 2.427], radius: 3.7}
       - {center: [44.43, 12.555, 2.961], radius: 3.7}
     oracle: {waypoints: [[38.603, 41.339, 7.511], [32.25, 29.75, 5.75], [32.25, 22.25, 5.75], [31.75, 19.75, 7.25], [30.75, 16.75, 7.75], [26.562, 8.777, 5.872]], planned_length: 36.1922, driven_length: 35.0351, optimal_time: 11.6784, step_limit: 71, oracle_steps: 41, min_clearance: 1.8507, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5022, average_visibility: 6.4322, dispersion: 2.6941, characteristic_dimension: 8.281, tortuosity: 1.0413, score: 0.3591}
+    metrics: {closest_obstacle: 2.5022, average_visibility: 6.4322, dispersion: 2.6941, characteristic_dimension: 8.281, tortuosity: 1.0413, trap_depth: 0.0, score: 0.2992}
   - name: offset_walls3d-medium-014
     dim: 3
     family: offset_walls3d
@@ -1249,7 +1249,7 @@ layouts:
       - {center: [42.681, 33.715, 12.883], radius: 3.7}
       - {center: [39.153, 35.069, 9.608], radius: 3.7}
     oracle: {waypoints: [[34.654, 12.02, 27.83], [39.75, 19.25, 31.75], [39.25, 26.75, 31.25], [36.75, 29.75, 28.25], [36.75, 33.25, 27.75], [42.229, 41.656, 31.923]], planned_length: 36.5355, driven_length: 35.846, optimal_time: 11.9487, step_limit: 72, oracle_steps: 50, min_clearance: 2.0528, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5347, average_visibility: 6.4698, dispersion: 2.3378, characteristic_dimension: 7.8456, tortuosity: 1.1839, score: 0.3789}
+    metrics: {closest_obstacle: 2.5347, average_visibility: 6.4698, dispersion: 2.3378, characteristic_dimension: 7.8456, tortuosity: 1.1839, trap_depth: 0.015, score: 0.3161}
   - name: offset_walls3d-medium-015
     dim: 3
     family: offset_walls3d
@@ -1329,7 +1329,7 @@ layouts:
       - {center: [33.016, 18.886, 48.169], radius: 3.7}
       - {center: [36.864, 15.702, 48.41], radius: 3.7}
     oracle: {waypoints: [[11.127, 7.39, 38.316], [18.75, 14.75, 39.25], [20.75, 16.75, 38.75], [24.25, 25.25, 36.25], [34.058, 35.028, 37.337]], planned_length: 36.9279, driven_length: 36.0711, optimal_time: 12.0237, step_limit: 73, oracle_steps: 39, min_clearance: 2.4113, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5227, average_visibility: 6.4942, dispersion: 2.0671, characteristic_dimension: 8.0995, tortuosity: 1.0279, score: 0.3417}
+    metrics: {closest_obstacle: 2.5227, average_visibility: 6.4942, dispersion: 2.0671, characteristic_dimension: 8.0995, tortuosity: 1.0279, trap_depth: 0.0, score: 0.2847}
   - name: offset_walls3d-medium-016
     dim: 3
     family: offset_walls3d
@@ -1402,7 +1402,7 @@ layouts:
       - {center: [20.911, 38.016, 35.911], radius: 3.7}
       - {center: [16.99, 38.767, 38.921], radius: 3.7}
     oracle: {waypoints: [[28.355, 8.194, 36.435], [32.75, 20.75, 37.25], [35.25, 24.25, 39.75], [36.75, 29.75, 43.75], [40.165, 40.985, 43.64]], planned_length: 37.0101, driven_length: 36.1432, optimal_time: 12.0477, step_limit: 73, oracle_steps: 42, min_clearance: 2.3592, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5029, average_visibility: 6.4829, dispersion: 2.7422, characteristic_dimension: 7.9331, tortuosity: 1.0399, score: 0.3648}
+    metrics: {closest_obstacle: 2.5029, average_visibility: 6.4829, dispersion: 2.7422, characteristic_dimension: 7.9331, tortuosity: 1.0399, trap_depth: 0.0, score: 0.304}
   - name: offset_walls3d-medium-017
     dim: 3
     family: offset_walls3d
@@ -1473,7 +1473,7 @@ layouts:
       - {center: [36.581, 21.972, 5.629], radius: 3.7}
       - {center: [35.282, 21.752, 0.806], radius: 3.7}
     oracle: {waypoints: [[8.229, 17.973, 13.45], [17.75, 27.75, 9.25], [24.25, 31.25, 9.25], [27.75, 32.25, 9.25], [28.75, 33.25, 9.25], [35.155, 40.025, 5.193]], planned_length: 36.8831, driven_length: 35.9966, optimal_time: 11.9989, step_limit: 72, oracle_steps: 40, min_clearance: 2.3876, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5075, average_visibility: 6.4977, dispersion: 2.3311, characteristic_dimension: 8.429, tortuosity: 1.0311, score: 0.3433}
+    metrics: {closest_obstacle: 2.5075, average_visibility: 6.4977, dispersion: 2.3311, characteristic_dimension: 8.429, tortuosity: 1.0311, trap_depth: 0.0, score: 0.2861}
   - name: offset_walls3d-medium-018
     dim: 3
     family: offset_walls3d
@@ -1567,7 +1567,7 @@ layouts:
       - {center: [30.939, 10.59, 18.122], radius: 3.7}
       - {center: [34.77, 8.246, 20.32], radius: 3.7}
     oracle: {waypoints: [[32.99, 39.384, 22.504], [22.25, 28.75, 26.25], [21.75, 21.75, 26.25], [20.25, 19.75, 26.25], [15.267, 15.797, 28.246]], planned_length: 31.7554, driven_length: 30.928, optimal_time: 10.3093, step_limit: 62, oracle_steps: 36, min_clearance: 2.3479, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5136, average_visibility: 6.4609, dispersion: 2.5065, characteristic_dimension: 8.5257, tortuosity: 1.0565, score: 0.3514}
+    metrics: {closest_obstacle: 2.5136, average_visibility: 6.4609, dispersion: 2.5065, characteristic_dimension: 8.5257, tortuosity: 1.0565, trap_depth: 0.0, score: 0.2929}
   - name: offset_walls3d-medium-019
     dim: 3
     family: offset_walls3d
@@ -1643,7 +1643,7 @@ layouts:
       - {center: [18.02, 31.129, 20.36], radius: 3.7}
       - {center: [17.374, 29.916, 25.167], radius: 3.7}
     oracle: {waypoints: [[35.203, 10.736, 7.124], [34.25, 22.75, 7.25], [34.25, 29.75, 12.25], [35.25, 32.25, 13.75], [35.25, 34.25, 14.25], [33.789, 42.301, 14.9]], planned_length: 34.0067, driven_length: 33.7246, optimal_time: 11.2415, step_limit: 68, oracle_steps: 39, min_clearance: 2.2556, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5028, average_visibility: 6.4134, dispersion: 2.4541, characteristic_dimension: 8.0968, tortuosity: 1.0451, score: 0.3576}
+    metrics: {closest_obstacle: 2.5028, average_visibility: 6.4134, dispersion: 2.4541, characteristic_dimension: 8.0968, tortuosity: 1.0451, trap_depth: 0.0, score: 0.298}
   - name: offset_walls3d-medium-020
     dim: 3
     family: offset_walls3d
@@ -1736,7 +1736,7 @@ layouts:
       - {center: [22.474, 28.159, 34.551], radius: 3.7}
       - {center: [22.216, 26.712, 39.33], radius: 3.7}
     oracle: {waypoints: [[20.372, 6.778, 17.499], [25.25, 13.75, 17.75], [29.75, 18.25, 22.25], [32.25, 18.25, 22.75], [34.25, 19.75, 24.75], [41.75, 27.75, 25.25], [41.503, 29.066, 25.389]], planned_length: 34.3815, driven_length: 32.6322, optimal_time: 10.8774, step_limit: 66, oracle_steps: 42, min_clearance: 2.4992, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5079, average_visibility: 6.3984, dispersion: 2.6619, characteristic_dimension: 7.8822, tortuosity: 1.0842, score: 0.3739}
+    metrics: {closest_obstacle: 2.5079, average_visibility: 6.3984, dispersion: 2.6619, characteristic_dimension: 7.8822, tortuosity: 1.0842, trap_depth: 0.0, score: 0.3115}
   - name: offset_walls3d-medium-021
     dim: 3
     family: offset_walls3d
@@ -1814,7 +1814,7 @@ layouts:
       - {center: [23.141, 44.299, 23.731], radius: 3.7}
       - {center: [22.905, 49.291, 23.907], radius: 3.7}
     oracle: {waypoints: [[5.407, 32.77, 42.863], [15.25, 32.25, 42.25], [18.25, 32.25, 40.75], [26.25, 35.25, 35.75], [38.388, 34.592, 35.418]], planned_length: 35.2897, driven_length: 34.6976, optimal_time: 11.5659, step_limit: 70, oracle_steps: 39, min_clearance: 2.2947, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5091, average_visibility: 6.4719, dispersion: 2.2704, characteristic_dimension: 7.8079, tortuosity: 1.0422, score: 0.3558}
+    metrics: {closest_obstacle: 2.5091, average_visibility: 6.4719, dispersion: 2.2704, characteristic_dimension: 7.8079, tortuosity: 1.0422, trap_depth: 0.0, score: 0.2965}
   - name: offset_walls3d-medium-022
     dim: 3
     family: offset_walls3d
@@ -1896,7 +1896,7 @@ layouts:
       - {center: [20.843, 21.972, 21.301], radius: 3.7}
       - {center: [16.226, 20.066, 21.071], radius: 3.7}
     oracle: {waypoints: [[36.862, 7.39, 37.937], [36.25, 15.75, 36.75], [34.75, 17.75, 36.75], [26.75, 25.75, 37.75], [25.175, 35.928, 36.102]], planned_length: 32.754, driven_length: 31.5806, optimal_time: 10.5269, step_limit: 64, oracle_steps: 35, min_clearance: 2.379, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5069, average_visibility: 6.3998, dispersion: 2.6917, characteristic_dimension: 7.7946, tortuosity: 1.0602, score: 0.372}
+    metrics: {closest_obstacle: 2.5069, average_visibility: 6.3998, dispersion: 2.6917, characteristic_dimension: 7.7946, tortuosity: 1.0602, trap_depth: 0.0, score: 0.31}
   - name: offset_walls3d-medium-023
     dim: 3
     family: offset_walls3d
@@ -1963,7 +1963,7 @@ layouts:
       - {center: [35.329, 33.467, 1.53], radius: 3.7}
       - {center: [34.378, 38.247, 0.412], radius: 3.7}
     oracle: {waypoints: [[6.666, 34.026, 5.943], [18.25, 38.25, 8.75], [20.25, 39.25, 10.25], [27.25, 39.25, 15.25], [28.75, 39.75, 16.25], [37.312, 42.79, 17.343]], planned_length: 34.9625, driven_length: 33.9622, optimal_time: 11.3207, step_limit: 68, oracle_steps: 38, min_clearance: 2.4706, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5041, average_visibility: 6.4824, dispersion: 2.5343, characteristic_dimension: 8.1491, tortuosity: 1.0328, score: 0.3544}
+    metrics: {closest_obstacle: 2.5041, average_visibility: 6.4824, dispersion: 2.5343, characteristic_dimension: 8.1491, tortuosity: 1.0328, trap_depth: 0.0, score: 0.2953}
   - name: offset_walls3d-medium-024
     dim: 3
     family: offset_walls3d
@@ -2026,7 +2026,7 @@ layouts:
       - {center: [18.826, 31.711, 21.373], radius: 3.7}
       - {center: [20.114, 26.939, 20.621], radius: 3.7}
     oracle: {waypoints: [[37.76, 44.288, 40.497], [27.25, 40.25, 37.75], [19.25, 40.25, 37.75], [16.25, 39.75, 39.25], [13.25, 39.25, 39.25], [5.268, 36.171, 36.342]], planned_length: 35.0578, driven_length: 34.0107, optimal_time: 11.3369, step_limit: 69, oracle_steps: 40, min_clearance: 1.9456, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5326, average_visibility: 6.43, dispersion: 2.5493, characteristic_dimension: 8.1841, tortuosity: 1.0388, score: 0.3557}
+    metrics: {closest_obstacle: 2.5326, average_visibility: 6.43, dispersion: 2.5493, characteristic_dimension: 8.1841, tortuosity: 1.0388, trap_depth: 0.0, score: 0.2964}
   - name: offset_walls3d-medium-025
     dim: 3
     family: offset_walls3d
@@ -2115,7 +2115,7 @@ layouts:
       - {center: [9.477, 32.324, 42.541], radius: 3.7}
       - {center: [11.711, 30.332, 46.546], radius: 3.7}
     oracle: {waypoints: [[10.217, 11.951, 19.513], [10.25, 23.25, 24.75], [11.25, 25.25, 25.75], [15.75, 29.75, 25.75], [19.75, 32.25, 24.25], [21.25, 34.75, 24.75], [20.687, 43.868, 29.545]], planned_length: 39.4923, driven_length: 39.2633, optimal_time: 13.0878, step_limit: 79, oracle_steps: 48, min_clearance: 1.9903, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5045, average_visibility: 6.5029, dispersion: 2.1635, characteristic_dimension: 8.6021, tortuosity: 1.1265, score: 0.3524}
+    metrics: {closest_obstacle: 2.5045, average_visibility: 6.5029, dispersion: 2.1635, characteristic_dimension: 8.6021, tortuosity: 1.1265, trap_depth: 0.1752, score: 0.2978}
   - name: offset_walls3d-medium-026
     dim: 3
     family: offset_walls3d
@@ -2176,7 +2176,7 @@ layouts:
       - {center: [49.582, 16.639, 28.682], radius: 3.7}
       - {center: [48.237, 13.997, 17.902], radius: 3.7}
     oracle: {waypoints: [[44.114, 38.368, 33.315], [45.75, 31.25, 35.75], [45.75, 28.75, 35.75], [42.25, 19.75, 37.75], [42.25, 17.75, 38.25], [43.93, 7.713, 40.85]], planned_length: 32.6254, driven_length: 31.8093, optimal_time: 10.6031, step_limit: 64, oracle_steps: 35, min_clearance: 2.6872, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.501, average_visibility: 6.3249, dispersion: 3.3131, characteristic_dimension: 7.0848, tortuosity: 1.0335, score: 0.3979}
+    metrics: {closest_obstacle: 2.501, average_visibility: 6.3249, dispersion: 3.3131, characteristic_dimension: 7.0848, tortuosity: 1.0335, trap_depth: 0.0, score: 0.3316}
   - name: offset_walls3d-medium-027
     dim: 3
     family: offset_walls3d
@@ -2252,7 +2252,7 @@ layouts:
       - {center: [30.783, 21.328, 27.425], radius: 3.7}
       - {center: [26.697, 20.593, 30.211], radius: 3.7}
     oracle: {waypoints: [[26.189, 41.709, 8.122], [28.25, 30.25, 10.75], [31.25, 21.25, 7.75], [31.25, 18.75, 7.75], [33.498, 8.719, 10.133]], planned_length: 34.9381, driven_length: 34.3772, optimal_time: 11.4591, step_limit: 69, oracle_steps: 40, min_clearance: 2.3597, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5094, average_visibility: 6.4859, dispersion: 2.5768, characteristic_dimension: 8.1862, tortuosity: 1.0322, score: 0.3543}
+    metrics: {closest_obstacle: 2.5094, average_visibility: 6.4859, dispersion: 2.5768, characteristic_dimension: 8.1862, tortuosity: 1.0322, trap_depth: 0.0, score: 0.2953}
   - name: offset_walls3d-medium-028
     dim: 3
     family: offset_walls3d
@@ -2346,7 +2346,7 @@ layouts:
       - {center: [28.402, 6.915, 6.722], radius: 3.7}
       - {center: [30.713, 8.751, 2.687], radius: 3.7}
     oracle: {waypoints: [[14.788, 25.506, 19.772], [21.25, 23.25, 21.25], [22.75, 21.75, 21.25], [28.25, 13.25, 23.25], [35.75, 7.75, 25.25], [38.425, 7.579, 25.154]], planned_length: 31.6388, driven_length: 30.3828, optimal_time: 10.1276, step_limit: 61, oracle_steps: 34, min_clearance: 2.6544, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5188, average_visibility: 6.4126, dispersion: 2.625, characteristic_dimension: 7.7287, tortuosity: 1.0494, score: 0.3688}
+    metrics: {closest_obstacle: 2.5188, average_visibility: 6.4126, dispersion: 2.625, characteristic_dimension: 7.7287, tortuosity: 1.0494, trap_depth: 0.0, score: 0.3073}
   - name: offset_walls3d-medium-029
     dim: 3
     family: offset_walls3d
@@ -2439,7 +2439,7 @@ layouts:
       - {center: [11.172, 33.113, 34.649], radius: 3.7}
       - {center: [8.186, 37.08, 35.234], radius: 3.7}
     oracle: {waypoints: [[36.122, 40.838, 24.108], [27.75, 36.25, 23.25], [26.75, 35.25, 22.75], [19.75, 28.25, 16.25], [9.386, 21.889, 16.163]], planned_length: 35.0886, driven_length: 34.0015, optimal_time: 11.3338, step_limit: 69, oracle_steps: 39, min_clearance: 2.6004, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5297, average_visibility: 6.5418, dispersion: 2.3521, characteristic_dimension: 8.2726, tortuosity: 1.0406, score: 0.3464}
+    metrics: {closest_obstacle: 2.5297, average_visibility: 6.5418, dispersion: 2.3521, characteristic_dimension: 8.2726, tortuosity: 1.0406, trap_depth: 0.0, score: 0.2887}
   - name: offset_walls3d-medium-030
     dim: 3
     family: offset_walls3d
@@ -2524,7 +2524,7 @@ layouts:
       - {center: [43.711, 9.793, 41.753], radius: 3.7}
       - {center: [42.525, 11.638, 46.247], radius: 3.7}
     oracle: {waypoints: [[43.134, 34.897, 31.297], [36.75, 25.75, 31.75], [32.25, 16.75, 37.75], [26.056, 7.506, 38.033]], planned_length: 34.01, driven_length: 33.1232, optimal_time: 11.0411, step_limit: 67, oracle_steps: 38, min_clearance: 2.455, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5036, average_visibility: 6.4604, dispersion: 2.5266, characteristic_dimension: 8.3032, tortuosity: 1.0314, score: 0.3518}
+    metrics: {closest_obstacle: 2.5036, average_visibility: 6.4604, dispersion: 2.5266, characteristic_dimension: 8.3032, tortuosity: 1.0314, trap_depth: 0.0, score: 0.2931}
   - name: offset_walls3d-medium-031
     dim: 3
     family: offset_walls3d
@@ -2595,7 +2595,7 @@ layouts:
       - {center: [33.427, 13.79, 41.098], radius: 3.7}
       - {center: [32.471, 14.576, 45.943], radius: 3.7}
     oracle: {waypoints: [[23.303, 41.432, 39.777], [21.75, 28.75, 42.75], [18.75, 20.75, 41.75], [17.25, 18.25, 41.25], [16.75, 16.25, 41.25], [15.999, 7.624, 43.82]], planned_length: 35.772, driven_length: 34.4257, optimal_time: 11.4752, step_limit: 69, oracle_steps: 38, min_clearance: 2.4108, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5034, average_visibility: 6.4765, dispersion: 2.0966, characteristic_dimension: 8.5946, tortuosity: 1.0272, score: 0.3345}
+    metrics: {closest_obstacle: 2.5034, average_visibility: 6.4765, dispersion: 2.0966, characteristic_dimension: 8.5946, tortuosity: 1.0272, trap_depth: 0.0438, score: 0.2798}
   - name: offset_walls3d-medium-032
     dim: 3
     family: offset_walls3d
@@ -2680,7 +2680,7 @@ layouts:
       - {center: [13.824, 4.594, 7.725], radius: 3.7}
       - {center: [13.862, 6.435, 3.077], radius: 3.7}
     oracle: {waypoints: [[9.816, 28.79, 17.275], [17.25, 21.75, 17.25], [23.75, 14.25, 9.75], [30.81, 8.166, 9.278]], planned_length: 32.0101, driven_length: 31.5654, optimal_time: 10.5218, step_limit: 64, oracle_steps: 38, min_clearance: 2.6025, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5152, average_visibility: 6.3822, dispersion: 2.7436, characteristic_dimension: 7.8089, tortuosity: 1.0496, score: 0.3713}
+    metrics: {closest_obstacle: 2.5152, average_visibility: 6.3822, dispersion: 2.7436, characteristic_dimension: 7.8089, tortuosity: 1.0496, trap_depth: 0.0, score: 0.3095}
   - name: offset_walls3d-medium-033
     dim: 3
     family: offset_walls3d
@@ -2772,7 +2772,7 @@ layouts:
       - {center: [35.824, 4.562, 33.772], radius: 3.7}
       - {center: [36.889, 0.33, 31.331], radius: 3.7}
     oracle: {waypoints: [[9.207, 11.712, 30.249], [18.75, 13.25, 29.25], [29.75, 22.75, 23.75], [38.215, 22.75, 23.767]], planned_length: 33.7229, driven_length: 32.279, optimal_time: 10.7597, step_limit: 65, oracle_steps: 36, min_clearance: 2.416, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5651, average_visibility: 6.4909, dispersion: 2.3284, characteristic_dimension: 8.158, tortuosity: 1.0636, score: 0.3522}
+    metrics: {closest_obstacle: 2.5651, average_visibility: 6.4909, dispersion: 2.3284, characteristic_dimension: 8.158, tortuosity: 1.0636, trap_depth: 0.0, score: 0.2935}
   - name: offset_walls3d-medium-034
     dim: 3
     family: offset_walls3d
@@ -2845,7 +2845,7 @@ layouts:
       - {center: [31.579, 34.129, 27.31], radius: 3.7}
       - {center: [34.72, 35.963, 30.74], radius: 3.7}
     oracle: {waypoints: [[40.733, 7.141, 18.781], [38.25, 17.25, 12.75], [37.75, 26.25, 12.75], [36.75, 28.25, 12.75], [36.25, 30.25, 12.25], [35.291, 36.523, 8.052]], planned_length: 33.0104, driven_length: 33.0993, optimal_time: 11.0331, step_limit: 67, oracle_steps: 41, min_clearance: 2.6586, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5226, average_visibility: 6.4536, dispersion: 2.4527, characteristic_dimension: 7.9537, tortuosity: 1.0397, score: 0.3573}
+    metrics: {closest_obstacle: 2.5226, average_visibility: 6.4536, dispersion: 2.4527, characteristic_dimension: 7.9537, tortuosity: 1.0397, trap_depth: 0.1572, score: 0.3015}
   - name: offset_walls3d-medium-035
     dim: 3
     family: offset_walls3d
@@ -2933,7 +2933,7 @@ layouts:
       - {center: [29.849, 28.635, 14.837], radius: 3.7}
       - {center: [27.641, 32.067, 11.948], radius: 3.7}
     oracle: {waypoints: [[12.555, 21.92, 37.379], [21.25, 26.75, 33.25], [23.25, 26.75, 33.25], [33.25, 30.75, 34.25], [43.181, 35.393, 29.981]], planned_length: 35.3507, driven_length: 34.7502, optimal_time: 11.5834, step_limit: 70, oracle_steps: 41, min_clearance: 2.564, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5372, average_visibility: 6.5651, dispersion: 2.1305, characteristic_dimension: 8.3118, tortuosity: 1.0316, score: 0.3375}
+    metrics: {closest_obstacle: 2.5372, average_visibility: 6.5651, dispersion: 2.1305, characteristic_dimension: 8.3118, tortuosity: 1.0316, trap_depth: 0.0575, score: 0.2826}
   - name: offset_walls3d-medium-036
     dim: 3
     family: offset_walls3d
@@ -2981,7 +2981,7 @@ layouts:
       - {center: [19.412, 47.161, 6.626], radius: 3.7}
       - {center: [19.635, 47.857, 1.68], radius: 3.7}
     oracle: {waypoints: [[42.244, 44.015, 7.214], [30.25, 44.25, 8.25], [20.25, 41.25, 4.25], [7.674, 41.253, 5.265]], planned_length: 35.8382, driven_length: 35.4373, optimal_time: 11.8124, step_limit: 71, oracle_steps: 40, min_clearance: 2.5818, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.2957, dispersion: 3.2506, characteristic_dimension: 7.2077, tortuosity: 1.0318, score: 0.3946}
+    metrics: {closest_obstacle: 2.5013, average_visibility: 6.2957, dispersion: 3.2506, characteristic_dimension: 7.2077, tortuosity: 1.0318, trap_depth: 0.0, score: 0.3289}
   - name: offset_walls3d-medium-037
     dim: 3
     family: offset_walls3d
@@ -3065,7 +3065,7 @@ layouts:
       - {center: [9.72, 7.782, 41.62], radius: 3.7}
       - {center: [9.063, 9.286, 46.343], radius: 3.7}
     oracle: {waypoints: [[38.248, 7.92, 40.248], [27.25, 12.75, 38.75], [25.75, 14.25, 37.75], [17.75, 22.25, 30.75], [8.214, 24.141, 30.908]], planned_length: 37.4772, driven_length: 36.5984, optimal_time: 12.1995, step_limit: 74, oracle_steps: 41, min_clearance: 2.5143, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5014, average_visibility: 6.5689, dispersion: 2.2119, characteristic_dimension: 8.665, tortuosity: 1.059, score: 0.3393}
+    metrics: {closest_obstacle: 2.5014, average_visibility: 6.5689, dispersion: 2.2119, characteristic_dimension: 8.665, tortuosity: 1.059, trap_depth: 0.0, score: 0.2828}
   - name: offset_walls3d-medium-038
     dim: 3
     family: offset_walls3d
@@ -3159,7 +3159,7 @@ layouts:
       - {center: [14.472, 20.1, 32.2], radius: 3.7}
       - {center: [14.213, 21.288, 37.05], radius: 3.7}
     oracle: {waypoints: [[40.754, 24.047, 22.328], [31.25, 25.75, 20.25], [29.75, 26.25, 20.25], [21.75, 32.75, 20.25], [19.75, 33.75, 19.75], [12.606, 34.181, 18.34]], planned_length: 31.3512, driven_length: 30.5433, optimal_time: 10.1811, step_limit: 62, oracle_steps: 33, min_clearance: 2.3604, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5118, average_visibility: 6.4206, dispersion: 2.5722, characteristic_dimension: 8.2611, tortuosity: 1.0388, score: 0.3559}
+    metrics: {closest_obstacle: 2.5118, average_visibility: 6.4206, dispersion: 2.5722, characteristic_dimension: 8.2611, tortuosity: 1.0388, trap_depth: 0.0, score: 0.2966}
   - name: offset_walls3d-medium-039
     dim: 3
     family: offset_walls3d
@@ -3243,7 +3243,7 @@ layouts:
       - {center: [30.732, 19.371, 0.41], radius: 3.7}
       - {center: [30.369, 24.354, 0.202], radius: 3.7}
     oracle: {waypoints: [[7.197, 33.348, 15.744], [17.75, 35.25, 16.75], [24.75, 35.25, 16.75], [25.75, 34.25, 15.75], [27.25, 33.75, 14.25], [31.75, 33.75, 13.25], [42.545, 35.859, 14.237]], planned_length: 37.3347, driven_length: 36.534, optimal_time: 12.178, step_limit: 74, oracle_steps: 45, min_clearance: 1.9881, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5292, average_visibility: 6.4901, dispersion: 2.1898, characteristic_dimension: 7.9112, tortuosity: 1.0526, score: 0.3526}
+    metrics: {closest_obstacle: 2.5292, average_visibility: 6.4901, dispersion: 2.1898, characteristic_dimension: 7.9112, tortuosity: 1.0526, trap_depth: 0.0, score: 0.2938}
   - name: offset_walls3d-medium-040
     dim: 3
     family: offset_walls3d
@@ -3321,7 +3321,7 @@ layouts:
       - {center: [26.529, 4.993, 35.38], radius: 3.7}
       - {center: [30.073, 3.937, 38.744], radius: 3.7}
     oracle: {waypoints: [[23.323, 34.874, 33.274], [17.25, 24.75, 38.25], [12.25, 15.75, 37.25], [10.75, 13.75, 37.25], [6.34, 5.154, 41.839]], planned_length: 36.3514, driven_length: 35.5085, optimal_time: 11.8362, step_limit: 72, oracle_steps: 42, min_clearance: 2.7102, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5713, average_visibility: 6.5693, dispersion: 2.2313, characteristic_dimension: 8.4166, tortuosity: 1.0302, score: 0.3365}
+    metrics: {closest_obstacle: 2.5713, average_visibility: 6.5693, dispersion: 2.2313, characteristic_dimension: 8.4166, tortuosity: 1.0302, trap_depth: 0.0, score: 0.2804}
   - name: offset_walls3d-medium-041
     dim: 3
     family: offset_walls3d
@@ -3413,7 +3413,7 @@ layouts:
       - {center: [15.197, 27.401, 26.593], radius: 3.7}
       - {center: [13.515, 28.525, 22.02], radius: 3.7}
     oracle: {waypoints: [[44.049, 23.735, 26.011], [33.75, 19.75, 27.25], [26.75, 12.25, 30.75], [21.75, 8.25, 32.25], [16.938, 8.072, 32.133]], planned_length: 33.3453, driven_length: 31.8504, optimal_time: 10.6168, step_limit: 64, oracle_steps: 35, min_clearance: 2.5932, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5182, average_visibility: 6.4361, dispersion: 2.6025, characteristic_dimension: 7.6065, tortuosity: 1.0452, score: 0.369}
+    metrics: {closest_obstacle: 2.5182, average_visibility: 6.4361, dispersion: 2.6025, characteristic_dimension: 7.6065, tortuosity: 1.0452, trap_depth: 0.0, score: 0.3075}
   - name: offset_walls3d-medium-042
     dim: 3
     family: offset_walls3d
@@ -3504,7 +3504,7 @@ layouts:
       - {center: [45.654, 29.831, 44.489], radius: 3.7}
       - {center: [49.509, 26.757, 43.66], radius: 3.7}
     oracle: {waypoints: [[20.142, 15.469, 39.435], [25.25, 25.25, 34.75], [34.25, 32.75, 33.25], [37.757, 40.231, 29.516]], planned_length: 32.8657, driven_length: 31.9977, optimal_time: 10.6659, step_limit: 64, oracle_steps: 36, min_clearance: 2.6159, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5225, average_visibility: 6.3819, dispersion: 2.4762, characteristic_dimension: 8.4259, tortuosity: 1.0281, score: 0.3492}
+    metrics: {closest_obstacle: 2.5225, average_visibility: 6.3819, dispersion: 2.4762, characteristic_dimension: 8.4259, tortuosity: 1.0281, trap_depth: 0.0, score: 0.291}
   - name: offset_walls3d-medium-043
     dim: 3
     family: offset_walls3d
@@ -3590,7 +3590,7 @@ layouts:
       - {center: [46.547, 22.092, 40.877], radius: 3.7}
       - {center: [49.295, 22.274, 36.704], radius: 3.7}
     oracle: {waypoints: [[30.423, 5.91, 23.564], [33.75, 18.25, 24.75], [40.75, 26.75, 31.75], [40.536, 37.024, 31.578]], planned_length: 36.1612, driven_length: 35.0489, optimal_time: 11.683, step_limit: 71, oracle_steps: 41, min_clearance: 2.411, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.578, dispersion: 2.4338, characteristic_dimension: 8.4359, tortuosity: 1.0736, score: 0.3512}
+    metrics: {closest_obstacle: 2.5043, average_visibility: 6.578, dispersion: 2.4338, characteristic_dimension: 8.4359, tortuosity: 1.0736, trap_depth: 0.0, score: 0.2927}
   - name: offset_walls3d-medium-044
     dim: 3
     family: offset_walls3d
@@ -3663,7 +3663,7 @@ layouts:
       - {center: [35.38, 19.318, 22.292], radius: 3.7}
       - {center: [35.944, 20.681, 27.07], radius: 3.7}
     oracle: {waypoints: [[30.935, 43.683, 5.402], [26.75, 32.75, 10.75], [20.25, 24.25, 10.75], [18.25, 22.25, 12.25], [17.03, 15.615, 15.05]], planned_length: 34.0766, driven_length: 33.4703, optimal_time: 11.1568, step_limit: 67, oracle_steps: 41, min_clearance: 2.4852, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5065, average_visibility: 6.4666, dispersion: 2.7681, characteristic_dimension: 7.9815, tortuosity: 1.0397, score: 0.3649}
+    metrics: {closest_obstacle: 2.5065, average_visibility: 6.4666, dispersion: 2.7681, characteristic_dimension: 7.9815, tortuosity: 1.0397, trap_depth: 0.0, score: 0.3041}
   - name: offset_walls3d-medium-045
     dim: 3
     family: offset_walls3d
@@ -3748,7 +3748,7 @@ layouts:
       - {center: [7.829, 15.415, 23.862], radius: 3.7}
       - {center: [4.562, 11.744, 24.781], radius: 3.7}
     oracle: {waypoints: [[31.722, 11.175, 37.455], [24.25, 15.75, 36.25], [19.75, 21.25, 36.25], [17.75, 25.25, 37.75], [15.75, 27.25, 37.75], [6.454, 33.385, 36.349]], planned_length: 34.7213, driven_length: 33.3509, optimal_time: 11.117, step_limit: 67, oracle_steps: 37, min_clearance: 1.8283, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5351, average_visibility: 6.3917, dispersion: 2.8571, characteristic_dimension: 8.1987, tortuosity: 1.0315, score: 0.3628}
+    metrics: {closest_obstacle: 2.5351, average_visibility: 6.3917, dispersion: 2.8571, characteristic_dimension: 8.1987, tortuosity: 1.0315, trap_depth: 0.0, score: 0.3023}
   - name: offset_walls3d-medium-046
     dim: 3
     family: offset_walls3d
@@ -3817,7 +3817,7 @@ layouts:
       - {center: [38.611, 43.423, 41.118], radius: 3.7}
       - {center: [38.659, 42.888, 46.089], radius: 3.7}
     oracle: {waypoints: [[10.726, 44.647, 41.516], [21.25, 38.75, 42.25], [28.25, 31.25, 38.75], [29.75, 29.25, 38.75], [38.482, 25.287, 39.164]], planned_length: 35.0238, driven_length: 34.0641, optimal_time: 11.3547, step_limit: 69, oracle_steps: 38, min_clearance: 2.6779, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5016, average_visibility: 6.4414, dispersion: 2.2911, characteristic_dimension: 8.2822, tortuosity: 1.0325, score: 0.3471}
+    metrics: {closest_obstacle: 2.5016, average_visibility: 6.4414, dispersion: 2.2911, characteristic_dimension: 8.2822, tortuosity: 1.0325, trap_depth: 0.0, score: 0.2892}
   - name: offset_walls3d-medium-047
     dim: 3
     family: offset_walls3d
@@ -3900,7 +3900,7 @@ layouts:
       - {center: [32.701, 8.41, 9.597], radius: 3.7}
       - {center: [34.599, 7.181, 5.138], radius: 3.7}
     oracle: {waypoints: [[5.599, 18.415, 6.518], [12.75, 23.25, 13.75], [20.75, 23.25, 13.75], [24.25, 23.25, 10.25], [27.25, 23.25, 9.75], [29.75, 24.75, 11.25], [37.89, 28.357, 17.518]], planned_length: 41.4195, driven_length: 40.8624, optimal_time: 13.6208, step_limit: 82, oracle_steps: 60, min_clearance: 2.1155, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.5453, dispersion: 2.6307, characteristic_dimension: 8.3684, tortuosity: 1.1657, score: 0.3731}
+    metrics: {closest_obstacle: 2.5044, average_visibility: 6.5453, dispersion: 2.6307, characteristic_dimension: 8.3684, tortuosity: 1.1657, trap_depth: 0.0267, score: 0.3115}
   - name: offset_walls3d-medium-048
     dim: 3
     family: offset_walls3d
@@ -3970,7 +3970,7 @@ layouts:
       - {center: [33.025, 31.509, 23.649], radius: 3.7}
       - {center: [32.286, 33.82, 19.277], radius: 3.7}
     oracle: {waypoints: [[7.813, 30.751, 38.946], [18.25, 36.75, 38.75], [30.25, 37.25, 40.25], [40.94, 43.381, 40.028]], planned_length: 36.4689, driven_length: 35.7106, optimal_time: 11.9035, step_limit: 72, oracle_steps: 38, min_clearance: 2.6906, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.613, average_visibility: 6.5068, dispersion: 2.2177, characteristic_dimension: 8.0896, tortuosity: 1.0282, score: 0.342}
+    metrics: {closest_obstacle: 2.613, average_visibility: 6.5068, dispersion: 2.2177, characteristic_dimension: 8.0896, tortuosity: 1.0282, trap_depth: 0.0206, score: 0.2855}
   - name: offset_walls3d-medium-049
     dim: 3
     family: offset_walls3d
@@ -4065,4 +4065,4 @@ layouts:
       - {center: [12.883, 43.851, 30.718], radius: 3.7}
       - {center: [12.088, 47.947, 27.963], radius: 3.7}
     oracle: {waypoints: [[38.02, 33.619, 26.4], [30.25, 29.25, 24.25], [19.75, 29.75, 24.25], [19.25, 30.25, 23.75], [17.75, 30.25, 23.75], [7.122, 24.944, 22.421]], planned_length: 34.0006, driven_length: 32.0077, optimal_time: 10.6692, step_limit: 65, oracle_steps: 36, min_clearance: 2.4648, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.4945, average_visibility: 6.4762, dispersion: 2.599, characteristic_dimension: 8.4875, tortuosity: 1.0514, score: 0.3538}
+    metrics: {closest_obstacle: 2.4945, average_visibility: 6.4762, dispersion: 2.599, characteristic_dimension: 8.4875, tortuosity: 1.0514, trap_depth: 0.0642, score: 0.2963}

@@ -17,7 +17,7 @@ layouts:
       - {center: [25.958, 22.862], radius: 1.5}
       - {center: [27.452, 23.002], radius: 1.5}
     oracle: {waypoints: [[24.794, 42.444], [32.5, 23.375], [32.25, 21.5], [31.25, 19.75], [19.142, 9.165]], planned_length: 40.5568, driven_length: 40.0081, optimal_time: 13.336, step_limit: 81, oracle_steps: 44, min_clearance: 3.4119, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3213, average_visibility: 6.8667, dispersion: 0.9878, characteristic_dimension: 10.3225, tortuosity: 1.2015, score: 0.2627}
+    metrics: {closest_obstacle: 3.3213, average_visibility: 6.8667, dispersion: 0.9878, characteristic_dimension: 10.3225, tortuosity: 1.2015, trap_depth: 1.5734, score: 0.2564}
   - name: v_pocket-easy-001
     dim: 2
     family: v_pocket
@@ -36,7 +36,7 @@ layouts:
       - {center: [27.596, 19.727], radius: 1.5}
       - {center: [28.939, 20.394], radius: 1.5}
     oracle: {waypoints: [[18.523, 39.92], [12.5, 17.875], [13.375, 15.375], [23.375, 6.875], [25.212, 6.807]], planned_length: 40.4643, driven_length: 39.2778, optimal_time: 13.0926, step_limit: 79, oracle_steps: 44, min_clearance: 3.5179, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2971, average_visibility: 6.8683, dispersion: 1.1043, characteristic_dimension: 10.3088, tortuosity: 1.1978, score: 0.2662}
+    metrics: {closest_obstacle: 3.2971, average_visibility: 6.8683, dispersion: 1.1043, characteristic_dimension: 10.3088, tortuosity: 1.1978, trap_depth: 1.7498, score: 0.2635}
   - name: v_pocket-easy-002
     dim: 2
     family: v_pocket
@@ -55,7 +55,7 @@ layouts:
       - {center: [27.231, 21.937], radius: 1.5}
       - {center: [28.724, 22.084], radius: 1.5}
     oracle: {waypoints: [[27.508, 42.643], [33.75, 22.125], [33.125, 19.625], [28.375, 15.875], [22.367, 11.46]], planned_length: 37.531, driven_length: 36.5176, optimal_time: 12.1725, step_limit: 74, oracle_steps: 41, min_clearance: 3.4279, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1583, average_visibility: 6.8413, dispersion: 1.1316, characteristic_dimension: 10.179, tortuosity: 1.1875, score: 0.2736}
+    metrics: {closest_obstacle: 3.1583, average_visibility: 6.8413, dispersion: 1.1316, characteristic_dimension: 10.179, tortuosity: 1.1875, trap_depth: 2.1232, score: 0.2785}
   - name: v_pocket-easy-003
     dim: 2
     family: v_pocket
@@ -74,7 +74,7 @@ layouts:
       - {center: [30.546, 22.61], radius: 1.5}
       - {center: [31.875, 23.306], radius: 1.5}
     oracle: {waypoints: [[22.462, 39.141], [36.125, 26.0], [36.875, 23.875], [36.75, 22.125], [29.477, 7.843]], planned_length: 38.992, driven_length: 37.9312, optimal_time: 12.6437, step_limit: 76, oracle_steps: 41, min_clearance: 3.3229, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3816, average_visibility: 6.8597, dispersion: 1.0446, characteristic_dimension: 10.3906, tortuosity: 1.2157, score: 0.2628}
+    metrics: {closest_obstacle: 3.3816, average_visibility: 6.8597, dispersion: 1.0446, characteristic_dimension: 10.3906, tortuosity: 1.2157, trap_depth: 1.3087, score: 0.2502}
   - name: v_pocket-easy-004
     dim: 2
     family: v_pocket
@@ -93,7 +93,7 @@ layouts:
       - {center: [25.515, 20.627], radius: 1.5}
       - {center: [26.858, 19.958], radius: 1.5}
     oracle: {waypoints: [[34.755, 38.638], [15.5, 31.875], [13.125, 27.875], [13.041, 14.087]], planned_length: 38.8484, driven_length: 37.7307, optimal_time: 12.5769, step_limit: 76, oracle_steps: 42, min_clearance: 3.1882, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9638, average_visibility: 6.8603, dispersion: 1.0064, characteristic_dimension: 9.9951, tortuosity: 1.1853, score: 0.28}
+    metrics: {closest_obstacle: 2.9638, average_visibility: 6.8603, dispersion: 1.0064, characteristic_dimension: 9.9951, tortuosity: 1.1853, trap_depth: 2.5965, score: 0.2952}
   - name: v_pocket-easy-005
     dim: 2
     family: v_pocket
@@ -112,7 +112,7 @@ layouts:
       - {center: [26.673, 30.051], radius: 1.5}
       - {center: [25.908, 31.341], radius: 1.5}
     oracle: {waypoints: [[9.206, 19.345], [28.875, 15.125], [30.5, 15.375], [32.75, 16.75], [41.529, 28.414]], planned_length: 38.9962, driven_length: 37.6073, optimal_time: 12.5358, step_limit: 76, oracle_steps: 40, min_clearance: 3.4344, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3628, average_visibility: 6.8761, dispersion: 1.0191, characteristic_dimension: 10.404, tortuosity: 1.1616, score: 0.2545}
+    metrics: {closest_obstacle: 3.3628, average_visibility: 6.8761, dispersion: 1.0191, characteristic_dimension: 10.404, tortuosity: 1.1616, trap_depth: 0.7143, score: 0.2291}
   - name: v_pocket-easy-006
     dim: 2
     family: v_pocket
@@ -131,7 +131,7 @@ layouts:
       - {center: [24.395, 21.365], radius: 1.5}
       - {center: [25.772, 20.771], radius: 1.5}
     oracle: {waypoints: [[33.096, 37.509], [30.375, 18.75], [28.75, 16.75], [18.125, 12.125], [13.027, 12.112]], planned_length: 38.2183, driven_length: 37.0001, optimal_time: 12.3334, step_limit: 75, oracle_steps: 40, min_clearance: 3.2264, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3469, average_visibility: 6.878, dispersion: 1.0, characteristic_dimension: 10.3679, tortuosity: 1.1807, score: 0.258}
+    metrics: {closest_obstacle: 3.3469, average_visibility: 6.878, dispersion: 1.0, characteristic_dimension: 10.3679, tortuosity: 1.1807, trap_depth: 2.313, score: 0.27}
   - name: v_pocket-easy-007
     dim: 2
     family: v_pocket
@@ -150,7 +150,7 @@ layouts:
       - {center: [25.551, 31.431], radius: 1.5}
       - {center: [24.361, 32.344], radius: 1.5}
     oracle: {waypoints: [[14.514, 16.418], [33.0, 18.375], [34.75, 19.375], [39.375, 26.625], [39.417, 35.523]], planned_length: 38.1026, driven_length: 37.0563, optimal_time: 12.3521, step_limit: 75, oracle_steps: 42, min_clearance: 3.3951, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.34, average_visibility: 6.8857, dispersion: 0.961, characteristic_dimension: 10.3934, tortuosity: 1.2139, score: 0.2612}
+    metrics: {closest_obstacle: 3.34, average_visibility: 6.8857, dispersion: 0.961, characteristic_dimension: 10.3934, tortuosity: 1.2139, trap_depth: 2.4619, score: 0.2763}
   - name: v_pocket-easy-008
     dim: 2
     family: v_pocket
@@ -169,7 +169,7 @@ layouts:
       - {center: [31.696, 38.271], radius: 1.5}
       - {center: [31.226, 39.696], radius: 1.5}
     oracle: {waypoints: [[12.136, 34.163], [29.75, 44.5], [32.125, 44.625], [34.5, 43.5], [43.72, 35.957]], planned_length: 37.3418, driven_length: 36.0378, optimal_time: 12.0126, step_limit: 73, oracle_steps: 39, min_clearance: 3.4522, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3396, average_visibility: 6.8241, dispersion: 1.6159, characteristic_dimension: 8.804, tortuosity: 1.1804, score: 0.3036}
+    metrics: {closest_obstacle: 3.3396, average_visibility: 6.8241, dispersion: 1.6159, characteristic_dimension: 8.804, tortuosity: 1.1804, trap_depth: 1.9298, score: 0.2989}
   - name: v_pocket-easy-009
     dim: 2
     family: v_pocket
@@ -188,7 +188,7 @@ layouts:
       - {center: [26.049, 26.89], radius: 1.5}
       - {center: [25.045, 28.004], radius: 1.5}
     oracle: {waypoints: [[9.706, 14.961], [21.875, 31.875], [23.875, 32.875], [27.0, 32.625], [39.385, 30.094]], planned_length: 38.8487, driven_length: 38.3419, optimal_time: 12.7806, step_limit: 77, oracle_steps: 42, min_clearance: 3.4735, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2623, average_visibility: 6.867, dispersion: 1.0318, characteristic_dimension: 10.2731, tortuosity: 1.1661, score: 0.2618}
+    metrics: {closest_obstacle: 3.2623, average_visibility: 6.867, dispersion: 1.0318, characteristic_dimension: 10.2731, tortuosity: 1.1661, trap_depth: 0.2064, score: 0.2231}
   - name: v_pocket-easy-010
     dim: 2
     family: v_pocket
@@ -207,7 +207,7 @@ layouts:
       - {center: [33.897, 27.584], radius: 1.5}
       - {center: [34.929, 28.672], radius: 1.5}
     oracle: {waypoints: [[21.176, 40.284], [20.125, 21.625], [20.75, 20.0], [28.125, 13.875], [37.307, 13.974]], planned_length: 39.1989, driven_length: 38.5596, optimal_time: 12.8532, step_limit: 78, oracle_steps: 44, min_clearance: 3.298, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2564, average_visibility: 6.8853, dispersion: 0.8987, characteristic_dimension: 10.27, tortuosity: 1.2702, score: 0.2722}
+    metrics: {closest_obstacle: 3.2564, average_visibility: 6.8853, dispersion: 0.8987, characteristic_dimension: 10.27, tortuosity: 1.2702, trap_depth: 2.4541, score: 0.2853}
   - name: v_pocket-easy-011
     dim: 2
     family: v_pocket
@@ -226,7 +226,7 @@ layouts:
       - {center: [21.578, 20.782], radius: 1.5}
       - {center: [22.962, 21.362], radius: 1.5}
     oracle: {waypoints: [[15.714, 37.752], [27.625, 23.25], [27.875, 20.375], [19.942, 6.522]], planned_length: 37.616, driven_length: 36.8391, optimal_time: 12.2797, step_limit: 74, oracle_steps: 40, min_clearance: 3.1807, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2544, average_visibility: 6.8518, dispersion: 1.1316, characteristic_dimension: 10.2837, tortuosity: 1.1936, score: 0.2687}
+    metrics: {closest_obstacle: 3.2544, average_visibility: 6.8518, dispersion: 1.1316, characteristic_dimension: 10.2837, tortuosity: 1.1936, trap_depth: 1.4834, score: 0.2593}
   - name: v_pocket-easy-012
     dim: 2
     family: v_pocket
@@ -245,7 +245,7 @@ layouts:
       - {center: [20.411, 32.311], radius: 1.5}
       - {center: [19.023, 31.743], radius: 1.5}
     oracle: {waypoints: [[27.194, 13.067], [14.375, 29.875], [14.125, 32.75], [15.125, 34.875], [23.36, 43.233]], planned_length: 38.1062, driven_length: 37.1956, optimal_time: 12.3985, step_limit: 75, oracle_steps: 41, min_clearance: 3.4781, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2928, average_visibility: 6.8267, dispersion: 1.2468, characteristic_dimension: 10.3051, tortuosity: 1.2531, score: 0.2785}
+    metrics: {closest_obstacle: 3.2928, average_visibility: 6.8267, dispersion: 1.2468, characteristic_dimension: 10.3051, tortuosity: 1.2531, trap_depth: 2.6003, score: 0.294}
   - name: v_pocket-easy-013
     dim: 2
     family: v_pocket
@@ -264,7 +264,7 @@ layouts:
       - {center: [24.56, 19.407], radius: 1.5}
       - {center: [25.754, 18.5], radius: 1.5}
     oracle: {waypoints: [[38.587, 34.579], [29.875, 15.625], [27.375, 13.75], [12.58, 14.43]], planned_length: 38.7959, driven_length: 37.5205, optimal_time: 12.5068, step_limit: 76, oracle_steps: 41, min_clearance: 3.396, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1707, average_visibility: 6.8529, dispersion: 1.0573, characteristic_dimension: 10.1752, tortuosity: 1.1792, score: 0.2698}
+    metrics: {closest_obstacle: 3.1707, average_visibility: 6.8529, dispersion: 1.0573, characteristic_dimension: 10.1752, tortuosity: 1.1792, trap_depth: 2.4484, score: 0.2831}
   - name: v_pocket-easy-014
     dim: 2
     family: v_pocket
@@ -283,7 +283,7 @@ layouts:
       - {center: [28.257, 26.556], radius: 1.5}
       - {center: [28.313, 28.055], radius: 1.5}
     oracle: {waypoints: [[8.026, 27.567], [22.375, 12.625], [24.375, 12.0], [26.875, 12.375], [38.875, 18.056]], planned_length: 38.6163, driven_length: 38.1236, optimal_time: 12.7079, step_limit: 77, oracle_steps: 42, min_clearance: 3.4607, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3368, average_visibility: 6.8584, dispersion: 1.0385, characteristic_dimension: 10.3368, tortuosity: 1.1962, score: 0.2626}
+    metrics: {closest_obstacle: 3.3368, average_visibility: 6.8584, dispersion: 1.0385, characteristic_dimension: 10.3368, tortuosity: 1.1962, trap_depth: 0.3892, score: 0.2281}
   - name: v_pocket-easy-015
     dim: 2
     family: v_pocket
@@ -302,7 +302,7 @@ layouts:
       - {center: [30.992, 38.038], radius: 1.5}
       - {center: [30.442, 39.434], radius: 1.5}
     oracle: {waypoints: [[12.378, 32.063], [29.0, 44.25], [31.25, 44.375], [33.75, 43.25], [43.892, 35.647]], planned_length: 38.2813, driven_length: 37.1678, optimal_time: 12.3893, step_limit: 75, oracle_steps: 41, min_clearance: 3.3251, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2367, average_visibility: 6.8303, dispersion: 1.5613, characteristic_dimension: 9.0676, tortuosity: 1.207, score: 0.3047}
+    metrics: {closest_obstacle: 3.2367, average_visibility: 6.8303, dispersion: 1.5613, characteristic_dimension: 9.0676, tortuosity: 1.207, trap_depth: 1.9134, score: 0.2995}
   - name: v_pocket-easy-016
     dim: 2
     family: v_pocket
@@ -321,7 +321,7 @@ layouts:
       - {center: [27.197, 38.028], radius: 1.5}
       - {center: [26.641, 39.421], radius: 1.5}
     oracle: {waypoints: [[8.93, 30.885], [27.0, 23.0], [29.5, 23.125], [31.75, 24.5], [40.949, 34.692]], planned_length: 38.5849, driven_length: 37.464, optimal_time: 12.488, step_limit: 75, oracle_steps: 41, min_clearance: 3.4682, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3548, average_visibility: 6.8634, dispersion: 1.0256, characteristic_dimension: 10.3627, tortuosity: 1.1966, score: 0.2611}
+    metrics: {closest_obstacle: 3.3548, average_visibility: 6.8634, dispersion: 1.0256, characteristic_dimension: 10.3627, tortuosity: 1.1966, trap_depth: 2.2006, score: 0.27}
   - name: v_pocket-easy-017
     dim: 2
     family: v_pocket
@@ -340,7 +340,7 @@ layouts:
       - {center: [15.215, 26.737], radius: 1.5}
       - {center: [13.759, 26.376], radius: 1.5}
     oracle: {waypoints: [[19.626, 7.012], [30.25, 25.125], [30.125, 27.75], [29.0, 29.625], [20.227, 38.643]], planned_length: 38.3947, driven_length: 37.2664, optimal_time: 12.4221, step_limit: 75, oracle_steps: 42, min_clearance: 3.3805, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2501, average_visibility: 6.85, dispersion: 1.0968, characteristic_dimension: 10.2835, tortuosity: 1.2136, score: 0.2708}
+    metrics: {closest_obstacle: 3.2501, average_visibility: 6.85, dispersion: 1.0968, characteristic_dimension: 10.2835, tortuosity: 1.2136, trap_depth: 2.6691, score: 0.2892}
   - name: v_pocket-easy-018
     dim: 2
     family: v_pocket
@@ -359,7 +359,7 @@ layouts:
       - {center: [21.928, 25.507], radius: 1.5}
       - {center: [21.772, 24.015], radius: 1.5}
     oracle: {waypoints: [[41.62, 22.832], [28.875, 38.875], [26.875, 39.75], [24.875, 39.75], [10.113, 34.918]], planned_length: 40.2051, driven_length: 38.826, optimal_time: 12.942, step_limit: 78, oracle_steps: 42, min_clearance: 3.3618, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3228, average_visibility: 6.8698, dispersion: 0.9877, characteristic_dimension: 10.3456, tortuosity: 1.1914, score: 0.2607}
+    metrics: {closest_obstacle: 3.3228, average_visibility: 6.8698, dispersion: 0.9877, characteristic_dimension: 10.3456, tortuosity: 1.1914, trap_depth: 0.0054, score: 0.2174}
   - name: v_pocket-easy-019
     dim: 2
     family: v_pocket
@@ -378,7 +378,7 @@ layouts:
       - {center: [28.32, 31.277], radius: 1.5}
       - {center: [28.543, 32.76], radius: 1.5}
     oracle: {waypoints: [[9.303, 33.89], [20.75, 18.25], [22.75, 17.25], [25.5, 17.375], [39.126, 20.89]], planned_length: 38.4425, driven_length: 37.6331, optimal_time: 12.5444, step_limit: 76, oracle_steps: 40, min_clearance: 3.2394, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3273, average_visibility: 6.8672, dispersion: 1.0323, characteristic_dimension: 10.3352, tortuosity: 1.1816, score: 0.2605}
+    metrics: {closest_obstacle: 3.3273, average_visibility: 6.8672, dispersion: 1.0323, characteristic_dimension: 10.3352, tortuosity: 1.1816, trap_depth: 0.0019, score: 0.2172}
   - name: v_pocket-easy-020
     dim: 2
     family: v_pocket
@@ -397,7 +397,7 @@ layouts:
       - {center: [23.011, 21.625], radius: 1.5}
       - {center: [23.562, 20.23], radius: 1.5}
     oracle: {waypoints: [[41.624, 27.956], [25.25, 15.5], [22.875, 15.25], [20.5, 16.25], [10.506, 24.382]], planned_length: 38.4228, driven_length: 37.949, optimal_time: 12.6497, step_limit: 76, oracle_steps: 41, min_clearance: 3.2856, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2874, average_visibility: 6.8479, dispersion: 1.1355, characteristic_dimension: 10.3206, tortuosity: 1.2267, score: 0.2716}
+    metrics: {closest_obstacle: 3.2874, average_visibility: 6.8479, dispersion: 1.1355, characteristic_dimension: 10.3206, tortuosity: 1.2267, trap_depth: 2.5013, score: 0.2859}
   - name: v_pocket-easy-021
     dim: 2
     family: v_pocket
@@ -416,7 +416,7 @@ layouts:
       - {center: [23.014, 32.58], radius: 1.5}
       - {center: [21.577, 33.01], radius: 1.5}
     oracle: {waypoints: [[15.921, 14.43], [16.875, 34.75], [18.25, 36.75], [26.625, 40.125], [31.715, 40.044]], planned_length: 36.8896, driven_length: 35.8162, optimal_time: 11.9387, step_limit: 72, oracle_steps: 40, min_clearance: 3.2926, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2126, average_visibility: 6.8517, dispersion: 1.0738, characteristic_dimension: 10.2126, tortuosity: 1.2259, score: 0.2745}
+    metrics: {closest_obstacle: 3.2126, average_visibility: 6.8517, dispersion: 1.0738, characteristic_dimension: 10.2126, tortuosity: 1.2259, trap_depth: 2.551, score: 0.2895}
   - name: v_pocket-easy-022
     dim: 2
     family: v_pocket
@@ -435,7 +435,7 @@ layouts:
       - {center: [28.969, 19.548], radius: 1.5}
       - {center: [30.398, 19.09], radius: 1.5}
     oracle: {waypoints: [[35.566, 38.153], [35.25, 17.875], [34.25, 15.875], [28.625, 11.875], [18.719, 11.977]], planned_length: 39.3253, driven_length: 38.8764, optimal_time: 12.9588, step_limit: 78, oracle_steps: 43, min_clearance: 3.4745, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3535, average_visibility: 6.8853, dispersion: 1.0189, characteristic_dimension: 10.3727, tortuosity: 1.2633, score: 0.269}
+    metrics: {closest_obstacle: 3.3535, average_visibility: 6.8853, dispersion: 1.0189, characteristic_dimension: 10.3727, tortuosity: 1.2633, trap_depth: 1.8799, score: 0.2689}
   - name: v_pocket-easy-023
     dim: 2
     family: v_pocket
@@ -454,7 +454,7 @@ layouts:
       - {center: [26.946, 26.875], radius: 1.5}
       - {center: [26.136, 28.137], radius: 1.5}
     oracle: {waypoints: [[8.849, 16.324], [23.25, 32.25], [25.75, 33.125], [29.0, 32.25], [39.476, 26.104]], planned_length: 39.6317, driven_length: 38.2672, optimal_time: 12.7557, step_limit: 77, oracle_steps: 41, min_clearance: 3.5054, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2176, average_visibility: 6.8483, dispersion: 1.0875, characteristic_dimension: 10.2439, tortuosity: 1.2327, score: 0.2751}
+    metrics: {closest_obstacle: 3.2176, average_visibility: 6.8483, dispersion: 1.0875, characteristic_dimension: 10.2439, tortuosity: 1.2327, trap_depth: 0.7878, score: 0.248}
   - name: v_pocket-easy-024
     dim: 2
     family: v_pocket
@@ -473,7 +473,7 @@ layouts:
       - {center: [29.919, 26.221], radius: 1.5}
       - {center: [30.629, 27.543], radius: 1.5}
     oracle: {waypoints: [[12.211, 35.632], [18.375, 16.5], [21.0, 14.375], [34.154, 14.989]], planned_length: 36.6461, driven_length: 35.6342, optimal_time: 11.8781, step_limit: 72, oracle_steps: 39, min_clearance: 3.3392, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1414, average_visibility: 6.8253, dispersion: 1.1486, characteristic_dimension: 10.1457, tortuosity: 1.2164, score: 0.2797}
+    metrics: {closest_obstacle: 3.1414, average_visibility: 6.8253, dispersion: 1.1486, characteristic_dimension: 10.1457, tortuosity: 1.2164, trap_depth: 2.3883, score: 0.2899}
   - name: v_pocket-easy-025
     dim: 2
     family: v_pocket
@@ -492,7 +492,7 @@ layouts:
       - {center: [16.402, 29.697], radius: 1.5}
       - {center: [15.121, 28.917], radius: 1.5}
     oracle: {waypoints: [[25.836, 11.723], [10.875, 26.25], [10.125, 28.625], [11.0, 31.75], [17.326, 40.771]], planned_length: 37.6072, driven_length: 36.7264, optimal_time: 12.2421, step_limit: 74, oracle_steps: 41, min_clearance: 3.5151, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2327, average_visibility: 6.8296, dispersion: 1.1974, characteristic_dimension: 10.2561, tortuosity: 1.2424, score: 0.2789}
+    metrics: {closest_obstacle: 3.2327, average_visibility: 6.8296, dispersion: 1.1974, characteristic_dimension: 10.2561, tortuosity: 1.2424, trap_depth: 1.3368, score: 0.2642}
   - name: v_pocket-easy-026
     dim: 2
     family: v_pocket
@@ -511,7 +511,7 @@ layouts:
       - {center: [20.77, 25.181], radius: 1.5}
       - {center: [21.139, 23.727], radius: 1.5}
     oracle: {waypoints: [[41.137, 29.943], [22.125, 40.25], [19.875, 40.125], [17.875, 39.0], [8.977, 30.367]], planned_length: 38.572, driven_length: 37.9959, optimal_time: 12.6653, step_limit: 76, oracle_steps: 41, min_clearance: 3.3407, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2339, average_visibility: 6.8515, dispersion: 1.0769, characteristic_dimension: 10.2516, tortuosity: 1.1993, score: 0.2695}
+    metrics: {closest_obstacle: 3.2339, average_visibility: 6.8515, dispersion: 1.0769, characteristic_dimension: 10.2516, tortuosity: 1.1993, trap_depth: 2.2914, score: 0.2791}
   - name: v_pocket-easy-027
     dim: 2
     family: v_pocket
@@ -530,7 +530,7 @@ layouts:
       - {center: [17.27, 24.704], radius: 1.5}
       - {center: [16.304, 23.556], radius: 1.5}
     oracle: {waypoints: [[33.255, 10.738], [30.375, 32.25], [28.75, 34.25], [19.125, 38.125], [14.184, 38.073]], planned_length: 39.5979, driven_length: 38.1903, optimal_time: 12.7301, step_limit: 77, oracle_steps: 41, min_clearance: 3.2783, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2992, average_visibility: 6.8744, dispersion: 0.975, characteristic_dimension: 10.331, tortuosity: 1.188, score: 0.2609}
+    metrics: {closest_obstacle: 3.2992, average_visibility: 6.8744, dispersion: 0.975, characteristic_dimension: 10.331, tortuosity: 1.188, trap_depth: 2.5559, score: 0.2783}
   - name: v_pocket-easy-028
     dim: 2
     family: v_pocket
@@ -549,7 +549,7 @@ layouts:
       - {center: [25.388, 31.529], radius: 1.5}
       - {center: [24.024, 32.153], radius: 1.5}
     oracle: {waypoints: [[17.313, 14.119], [36.0, 20.75], [37.625, 22.875], [37.875, 25.75], [36.903, 37.824]], planned_length: 37.5026, driven_length: 36.7379, optimal_time: 12.246, step_limit: 74, oracle_steps: 41, min_clearance: 3.35, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3051, average_visibility: 6.8479, dispersion: 1.1053, characteristic_dimension: 10.3123, tortuosity: 1.2195, score: 0.2694}
+    metrics: {closest_obstacle: 3.3051, average_visibility: 6.8479, dispersion: 1.1053, characteristic_dimension: 10.3123, tortuosity: 1.2195, trap_depth: 2.6584, score: 0.2878}
   - name: v_pocket-easy-029
     dim: 2
     family: v_pocket
@@ -568,7 +568,7 @@ layouts:
       - {center: [23.574, 21.645], radius: 1.5}
       - {center: [24.764, 20.732], radius: 1.5}
     oracle: {waypoints: [[36.305, 36.999], [16.375, 34.75], [14.125, 33.5], [11.875, 28.625], [11.934, 18.281]], planned_length: 38.3438, driven_length: 37.2922, optimal_time: 12.4307, step_limit: 75, oracle_steps: 40, min_clearance: 3.3896, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2478, average_visibility: 6.8593, dispersion: 1.1484, characteristic_dimension: 10.254, tortuosity: 1.2478, score: 0.277}
+    metrics: {closest_obstacle: 3.2478, average_visibility: 6.8593, dispersion: 1.1484, characteristic_dimension: 10.254, tortuosity: 1.2478, trap_depth: 2.9496, score: 0.3011}
   - name: v_pocket-easy-030
     dim: 2
     family: v_pocket
@@ -587,7 +587,7 @@ layouts:
       - {center: [29.176, 21.288], radius: 1.5}
       - {center: [30.536, 21.92], radius: 1.5}
     oracle: {waypoints: [[22.689, 40.749], [35.125, 24.0], [35.5, 21.25], [34.875, 19.375], [28.269, 8.835]], planned_length: 38.052, driven_length: 37.0731, optimal_time: 12.3577, step_limit: 75, oracle_steps: 40, min_clearance: 3.5731, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3286, average_visibility: 6.8646, dispersion: 1.0779, characteristic_dimension: 10.364, tortuosity: 1.1745, score: 0.2601}
+    metrics: {closest_obstacle: 3.3286, average_visibility: 6.8646, dispersion: 1.0779, characteristic_dimension: 10.364, tortuosity: 1.1745, trap_depth: 1.2065, score: 0.2455}
   - name: v_pocket-easy-031
     dim: 2
     family: v_pocket
@@ -606,7 +606,7 @@ layouts:
       - {center: [28.855, 25.379], radius: 1.5}
       - {center: [29.616, 26.671], radius: 1.5}
     oracle: {waypoints: [[12.95, 37.496], [32.375, 30.875], [36.125, 25.625], [36.008, 14.03]], planned_length: 38.5697, driven_length: 37.1632, optimal_time: 12.3877, step_limit: 75, oracle_steps: 40, min_clearance: 3.4087, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1889, average_visibility: 6.8922, dispersion: 0.9231, characteristic_dimension: 10.2353, tortuosity: 1.1724, score: 0.2626}
+    metrics: {closest_obstacle: 3.1889, average_visibility: 6.8922, dispersion: 0.9231, characteristic_dimension: 10.2353, tortuosity: 1.1724, trap_depth: 1.9988, score: 0.2664}
   - name: v_pocket-easy-032
     dim: 2
     family: v_pocket
@@ -625,7 +625,7 @@ layouts:
       - {center: [14.865, 25.049], radius: 1.5}
       - {center: [13.444, 24.57], radius: 1.5}
     oracle: {waypoints: [[19.088, 6.04], [8.5, 23.625], [8.625, 26.0], [10.0, 28.25], [17.151, 36.385]], planned_length: 36.3729, driven_length: 35.2667, optimal_time: 11.7556, step_limit: 71, oracle_steps: 38, min_clearance: 3.1875, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.224, average_visibility: 6.8414, dispersion: 1.2381, characteristic_dimension: 10.2618, tortuosity: 1.1962, score: 0.2736}
+    metrics: {closest_obstacle: 3.224, average_visibility: 6.8414, dispersion: 1.2381, characteristic_dimension: 10.2618, tortuosity: 1.1962, trap_depth: 1.8472, score: 0.272}
   - name: v_pocket-easy-033
     dim: 2
     family: v_pocket
@@ -644,7 +644,7 @@ layouts:
       - {center: [24.914, 29.996], radius: 1.5}
       - {center: [24.561, 31.454], radius: 1.5}
     oracle: {waypoints: [[5.901, 25.998], [23.125, 15.0], [24.625, 14.875], [27.125, 15.75], [38.756, 25.209]], planned_length: 39.5815, driven_length: 38.4556, optimal_time: 12.8185, step_limit: 77, oracle_steps: 42, min_clearance: 3.2987, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.226, average_visibility: 6.8594, dispersion: 1.125, characteristic_dimension: 10.2757, tortuosity: 1.2044, score: 0.271}
+    metrics: {closest_obstacle: 3.226, average_visibility: 6.8594, dispersion: 1.125, characteristic_dimension: 10.2757, tortuosity: 1.2044, trap_depth: 2.455, score: 0.2843}
   - name: v_pocket-easy-034
     dim: 2
     family: v_pocket
@@ -663,7 +663,7 @@ layouts:
       - {center: [28.521, 31.183], radius: 1.5}
       - {center: [27.021, 31.202], radius: 1.5}
     oracle: {waypoints: [[26.853, 10.107], [42.625, 25.75], [43.125, 28.875], [35.888, 42.177]], planned_length: 40.5219, driven_length: 39.7605, optimal_time: 13.2535, step_limit: 80, oracle_steps: 43, min_clearance: 3.3899, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.236, average_visibility: 6.8482, dispersion: 1.0854, characteristic_dimension: 10.2559, tortuosity: 1.2162, score: 0.272}
+    metrics: {closest_obstacle: 3.236, average_visibility: 6.8482, dispersion: 1.0854, characteristic_dimension: 10.2559, tortuosity: 1.2162, trap_depth: 0.9673, score: 0.2497}
   - name: v_pocket-easy-035
     dim: 2
     family: v_pocket
@@ -682,7 +682,7 @@ layouts:
       - {center: [28.554, 29.963], radius: 1.5}
       - {center: [27.619, 31.137], radius: 1.5}
     oracle: {waypoints: [[10.717, 18.824], [24.75, 35.25], [27.25, 36.125], [40.819, 31.933]], planned_length: 38.4546, driven_length: 37.3029, optimal_time: 12.4343, step_limit: 75, oracle_steps: 40, min_clearance: 3.3477, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1581, average_visibility: 6.8506, dispersion: 1.0194, characteristic_dimension: 10.1736, tortuosity: 1.1712, score: 0.2683}
+    metrics: {closest_obstacle: 3.1581, average_visibility: 6.8506, dispersion: 1.0194, characteristic_dimension: 10.1736, tortuosity: 1.1712, trap_depth: 0.001, score: 0.2236}
   - name: v_pocket-easy-036
     dim: 2
     family: v_pocket
@@ -701,7 +701,7 @@ layouts:
       - {center: [12.255, 24.944], radius: 1.5}
       - {center: [10.83, 24.476], radius: 1.5}
     oracle: {waypoints: [[17.015, 7.737], [6.125, 22.75], [5.875, 25.25], [7.0, 27.75], [15.328, 38.345]], planned_length: 37.277, driven_length: 36.5889, optimal_time: 12.1963, step_limit: 74, oracle_steps: 41, min_clearance: 3.2738, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3221, average_visibility: 6.8388, dispersion: 1.4702, characteristic_dimension: 9.3331, tortuosity: 1.216, score: 0.2955}
+    metrics: {closest_obstacle: 3.3221, average_visibility: 6.8388, dispersion: 1.4702, characteristic_dimension: 9.3331, tortuosity: 1.216, trap_depth: 2.2796, score: 0.3005}
   - name: v_pocket-easy-037
     dim: 2
     family: v_pocket
@@ -720,7 +720,7 @@ layouts:
       - {center: [23.488, 28.084], radius: 1.5}
       - {center: [22.345, 29.056], radius: 1.5}
     oracle: {waypoints: [[10.251, 14.554], [18.375, 32.125], [20.25, 33.625], [22.625, 34.125], [36.961, 32.993]], planned_length: 38.567, driven_length: 37.6782, optimal_time: 12.5594, step_limit: 76, oracle_steps: 40, min_clearance: 3.3039, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3778, average_visibility: 6.8678, dispersion: 1.0256, characteristic_dimension: 10.3955, tortuosity: 1.1883, score: 0.2584}
+    metrics: {closest_obstacle: 3.3778, average_visibility: 6.8678, dispersion: 1.0256, characteristic_dimension: 10.3955, tortuosity: 1.1883, trap_depth: 2.4754, score: 0.2742}
   - name: v_pocket-easy-038
     dim: 2
     family: v_pocket
@@ -739,7 +739,7 @@ layouts:
       - {center: [25.609, 32.386], radius: 1.5}
       - {center: [24.503, 33.399], radius: 1.5}
     oracle: {waypoints: [[11.792, 19.02], [20.75, 36.75], [22.75, 38.125], [25.0, 38.375], [39.56, 36.694]], planned_length: 39.2121, driven_length: 37.975, optimal_time: 12.6583, step_limit: 76, oracle_steps: 42, min_clearance: 3.4212, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3616, average_visibility: 6.868, dispersion: 1.0253, characteristic_dimension: 10.3726, tortuosity: 1.1913, score: 0.2598}
+    metrics: {closest_obstacle: 3.3616, average_visibility: 6.868, dispersion: 1.0253, characteristic_dimension: 10.3726, tortuosity: 1.1913, trap_depth: 2.6318, score: 0.2791}
   - name: v_pocket-easy-039
     dim: 2
     family: v_pocket
@@ -758,7 +758,7 @@ layouts:
       - {center: [32.353, 23.951], radius: 1.5}
       - {center: [33.542, 24.865], radius: 1.5}
     oracle: {waypoints: [[20.655, 40.743], [17.875, 19.75], [18.75, 17.5], [29.625, 9.625], [33.616, 9.535]], planned_length: 41.0093, driven_length: 40.0384, optimal_time: 13.3461, step_limit: 81, oracle_steps: 45, min_clearance: 3.4826, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2629, average_visibility: 6.8785, dispersion: 0.9398, characteristic_dimension: 10.3048, tortuosity: 1.2136, score: 0.2652}
+    metrics: {closest_obstacle: 3.2629, average_visibility: 6.8785, dispersion: 0.9398, characteristic_dimension: 10.3048, tortuosity: 1.2136, trap_depth: 0.0277, score: 0.2217}
   - name: v_pocket-easy-040
     dim: 2
     family: v_pocket
@@ -777,7 +777,7 @@ layouts:
       - {center: [25.29, 23.536], radius: 1.5}
       - {center: [26.597, 24.272], radius: 1.5}
     oracle: {waypoints: [[16.235, 40.702], [31.125, 26.5], [31.625, 24.375], [31.375, 22.75], [24.608, 8.016]], planned_length: 40.6177, driven_length: 40.1031, optimal_time: 13.3677, step_limit: 81, oracle_steps: 44, min_clearance: 3.3141, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2385, average_visibility: 6.8675, dispersion: 0.9634, characteristic_dimension: 10.2385, tortuosity: 1.2038, score: 0.2669}
+    metrics: {closest_obstacle: 3.2385, average_visibility: 6.8675, dispersion: 0.9634, characteristic_dimension: 10.2385, tortuosity: 1.2038, trap_depth: 0.8252, score: 0.2421}
   - name: v_pocket-easy-041
     dim: 2
     family: v_pocket
@@ -796,7 +796,7 @@ layouts:
       - {center: [17.429, 23.107], radius: 1.5}
       - {center: [16.466, 21.957], radius: 1.5}
     oracle: {waypoints: [[31.875, 11.841], [30.625, 30.5], [29.625, 32.0], [22.125, 37.375], [13.988, 37.298]], planned_length: 37.8681, driven_length: 37.3138, optimal_time: 12.4379, step_limit: 75, oracle_steps: 42, min_clearance: 3.2031, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2905, average_visibility: 6.8872, dispersion: 0.9412, characteristic_dimension: 10.2978, tortuosity: 1.2171, score: 0.2646}
+    metrics: {closest_obstacle: 3.2905, average_visibility: 6.8872, dispersion: 0.9412, characteristic_dimension: 10.2978, tortuosity: 1.2171, trap_depth: 2.3526, score: 0.2765}
   - name: v_pocket-easy-042
     dim: 2
     family: v_pocket
@@ -815,7 +815,7 @@ layouts:
       - {center: [26.312, 25.142], radius: 1.5}
       - {center: [25.703, 26.513], radius: 1.5}
     oracle: {waypoints: [[9.03, 17.117], [27.375, 10.0], [29.875, 10.625], [31.875, 12.625], [39.213, 21.876]], planned_length: 36.8905, driven_length: 35.6278, optimal_time: 11.8759, step_limit: 72, oracle_steps: 39, min_clearance: 3.2065, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2684, average_visibility: 6.8472, dispersion: 1.1275, characteristic_dimension: 10.27, tortuosity: 1.2073, score: 0.2704}
+    metrics: {closest_obstacle: 3.2684, average_visibility: 6.8472, dispersion: 1.1275, characteristic_dimension: 10.27, tortuosity: 1.2073, trap_depth: 2.0785, score: 0.2748}
   - name: v_pocket-easy-043
     dim: 2
     family: v_pocket
@@ -834,7 +834,7 @@ layouts:
       - {center: [23.622, 18.477], radius: 1.5}
       - {center: [23.823, 16.991], radius: 1.5}
     oracle: {waypoints: [[42.994, 21.127], [27.25, 33.125], [24.125, 33.375], [11.781, 25.126]], planned_length: 37.7761, driven_length: 37.1135, optimal_time: 12.3712, step_limit: 75, oracle_steps: 40, min_clearance: 3.3135, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2143, average_visibility: 6.8447, dispersion: 1.1242, characteristic_dimension: 10.2773, tortuosity: 1.2005, score: 0.2713}
+    metrics: {closest_obstacle: 3.2143, average_visibility: 6.8447, dispersion: 1.1242, characteristic_dimension: 10.2773, tortuosity: 1.2005, trap_depth: 1.7854, score: 0.2686}
   - name: v_pocket-easy-044
     dim: 2
     family: v_pocket
@@ -853,7 +853,7 @@ layouts:
       - {center: [24.119, 19.313], radius: 1.5}
       - {center: [24.971, 18.078], radius: 1.5}
     oracle: {waypoints: [[39.238, 30.213], [20.625, 34.0], [18.25, 33.125], [9.375, 20.375], [9.474, 19.598]], planned_length: 37.8434, driven_length: 36.9062, optimal_time: 12.3021, step_limit: 74, oracle_steps: 41, min_clearance: 3.265, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1811, average_visibility: 6.8562, dispersion: 1.0588, characteristic_dimension: 10.2324, tortuosity: 1.1976, score: 0.2709}
+    metrics: {closest_obstacle: 3.1811, average_visibility: 6.8562, dispersion: 1.0588, characteristic_dimension: 10.2324, tortuosity: 1.1976, trap_depth: 0.1916, score: 0.2304}
   - name: v_pocket-easy-045
     dim: 2
     family: v_pocket
@@ -872,7 +872,7 @@ layouts:
       - {center: [25.37, 17.396], radius: 1.5}
       - {center: [26.766, 16.845], radius: 1.5}
     oracle: {waypoints: [[31.799, 34.824], [14.625, 27.875], [13.25, 26.5], [12.5, 24.5], [13.911, 10.687]], planned_length: 36.492, driven_length: 35.3844, optimal_time: 11.7948, step_limit: 71, oracle_steps: 39, min_clearance: 3.3384, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3522, average_visibility: 6.8442, dispersion: 1.1293, characteristic_dimension: 10.3684, tortuosity: 1.2147, score: 0.2667}
+    metrics: {closest_obstacle: 3.3522, average_visibility: 6.8442, dispersion: 1.1293, characteristic_dimension: 10.3684, tortuosity: 1.2147, trap_depth: 2.4258, score: 0.28}
   - name: v_pocket-easy-046
     dim: 2
     family: v_pocket
@@ -891,7 +891,7 @@ layouts:
       - {center: [25.298, 29.537], radius: 1.5}
       - {center: [24.396, 30.735], radius: 1.5}
     oracle: {waypoints: [[10.174, 20.317], [20.625, 34.0], [22.0, 35.125], [24.375, 35.75], [39.042, 31.955]], planned_length: 36.6001, driven_length: 35.9065, optimal_time: 11.9688, step_limit: 72, oracle_steps: 39, min_clearance: 3.3486, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3503, average_visibility: 6.8611, dispersion: 1.0541, characteristic_dimension: 10.3833, tortuosity: 1.1759, score: 0.2587}
+    metrics: {closest_obstacle: 3.3503, average_visibility: 6.8611, dispersion: 1.0541, characteristic_dimension: 10.3833, tortuosity: 1.1759, trap_depth: 0.0079, score: 0.2158}
   - name: v_pocket-easy-047
     dim: 2
     family: v_pocket
@@ -910,7 +910,7 @@ layouts:
       - {center: [22.23, 30.369], radius: 1.5}
       - {center: [20.89, 31.043], radius: 1.5}
     oracle: {waypoints: [[13.205, 13.577], [32.25, 19.125], [34.625, 23.125], [34.596, 37.593]], planned_length: 38.9566, driven_length: 38.0847, optimal_time: 12.6949, step_limit: 77, oracle_steps: 43, min_clearance: 3.1272, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9745, average_visibility: 6.8548, dispersion: 1.0318, characteristic_dimension: 10.0044, tortuosity: 1.2113, score: 0.2839}
+    metrics: {closest_obstacle: 2.9745, average_visibility: 6.8548, dispersion: 1.0318, characteristic_dimension: 10.0044, tortuosity: 1.2113, trap_depth: 2.7782, score: 0.3027}
   - name: v_pocket-easy-048
     dim: 2
     family: v_pocket
@@ -929,7 +929,7 @@ layouts:
       - {center: [18.666, 26.309], radius: 1.5}
       - {center: [17.538, 25.321], radius: 1.5}
     oracle: {waypoints: [[30.734, 9.515], [13.375, 22.5], [12.5, 25.125], [13.125, 27.75], [16.94, 37.527]], planned_length: 37.6385, driven_length: 36.8145, optimal_time: 12.2715, step_limit: 74, oracle_steps: 40, min_clearance: 3.4138, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2534, average_visibility: 6.8418, dispersion: 1.1711, characteristic_dimension: 10.2875, tortuosity: 1.2054, score: 0.2716}
+    metrics: {closest_obstacle: 3.2534, average_visibility: 6.8418, dispersion: 1.1711, characteristic_dimension: 10.2875, tortuosity: 1.2054, trap_depth: 0.2321, score: 0.2319}
   - name: v_pocket-easy-049
     dim: 2
     family: v_pocket
@@ -948,4 +948,4 @@ layouts:
       - {center: [23.499, 17.679], radius: 1.5}
       - {center: [24.996, 17.764], radius: 1.5}
     oracle: {waypoints: [[23.519, 39.5], [9.0, 22.0], [8.625, 20.375], [8.875, 18.625], [16.745, 6.944]], planned_length: 40.2591, driven_length: 39.1203, optimal_time: 13.0401, step_limit: 79, oracle_steps: 42, min_clearance: 3.2872, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2746, average_visibility: 6.8472, dispersion: 1.1043, characteristic_dimension: 10.2883, tortuosity: 1.2107, score: 0.2697}
+    metrics: {closest_obstacle: 3.2746, average_visibility: 6.8472, dispersion: 1.1043, characteristic_dimension: 10.2883, tortuosity: 1.2107, trap_depth: 1.793, score: 0.2675}

@@ -29,7 +29,7 @@ layouts:
       - {center: [25.339, 12.977], radius: 1.5}
       - {center: [25.159, 11.488], radius: 1.5}
     oracle: {waypoints: [[34.372, 8.642], [41.5, 12.625], [42.625, 14.125], [43.125, 15.875], [42.875, 18.0], [41.75, 19.875], [23.166, 38.447]], planned_length: 42.4599, driven_length: 41.5187, optimal_time: 13.8396, step_limit: 84, oracle_steps: 47, min_clearance: 3.6372, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.4091, average_visibility: 6.6416, dispersion: 1.8129, characteristic_dimension: 10.3792, tortuosity: 1.3335, score: 0.302}
+    metrics: {closest_obstacle: 3.4091, average_visibility: 6.6416, dispersion: 1.8129, characteristic_dimension: 10.3792, tortuosity: 1.3335, trap_depth: 10.4376, score: 0.4183}
   - name: v_pocket-hard-001
     dim: 2
     family: v_pocket
@@ -60,7 +60,7 @@ layouts:
       - {center: [22.982, 15.45], radius: 1.5}
       - {center: [22.532, 14.019], radius: 1.5}
     oracle: {waypoints: [[31.98, 7.606], [40.25, 13.5], [41.125, 15.625], [40.625, 18.75], [26.495, 38.586]], planned_length: 39.9724, driven_length: 39.3912, optimal_time: 13.1304, step_limit: 79, oracle_steps: 45, min_clearance: 3.4686, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2557, average_visibility: 6.607, dispersion: 1.764, characteristic_dimension: 10.3036, tortuosity: 1.2705, score: 0.3013}
+    metrics: {closest_obstacle: 3.2557, average_visibility: 6.607, dispersion: 1.764, characteristic_dimension: 10.3036, tortuosity: 1.2705, trap_depth: 10.3213, score: 0.4177}
   - name: v_pocket-hard-002
     dim: 2
     family: v_pocket
@@ -91,7 +91,7 @@ layouts:
       - {center: [38.735, 26.513], radius: 1.5}
       - {center: [40.142, 27.03], radius: 1.5}
     oracle: {waypoints: [[38.31, 36.866], [31.0, 41.25], [28.375, 41.125], [26.0, 39.5], [17.125, 22.125], [17.07, 13.546]], planned_length: 42.1191, driven_length: 41.3651, optimal_time: 13.7884, step_limit: 83, oracle_steps: 47, min_clearance: 3.6163, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2607, average_visibility: 6.7681, dispersion: 1.4824, characteristic_dimension: 10.297, tortuosity: 1.3353, score: 0.2972}
+    metrics: {closest_obstacle: 3.2607, average_visibility: 6.7681, dispersion: 1.4824, characteristic_dimension: 10.297, tortuosity: 1.3353, trap_depth: 10.2968, score: 0.4143}
   - name: v_pocket-hard-003
     dim: 2
     family: v_pocket
@@ -122,7 +122,7 @@ layouts:
       - {center: [13.519, 21.416], radius: 1.5}
       - {center: [12.47, 20.344], radius: 1.5}
     oracle: {waypoints: [[15.954, 11.53], [8.5, 17.25], [7.5, 19.625], [7.625, 21.625], [9.0, 24.0], [24.838, 40.87]], planned_length: 39.8605, driven_length: 38.6487, optimal_time: 12.8829, step_limit: 78, oracle_steps: 45, min_clearance: 3.4649, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3358, average_visibility: 6.5813, dispersion: 1.8261, characteristic_dimension: 10.3597, tortuosity: 1.3003, score: 0.3032}
+    metrics: {closest_obstacle: 3.3358, average_visibility: 6.5813, dispersion: 1.8261, characteristic_dimension: 10.3597, tortuosity: 1.3003, trap_depth: 10.3949, score: 0.4194}
   - name: v_pocket-hard-004
     dim: 2
     family: v_pocket
@@ -153,7 +153,7 @@ layouts:
       - {center: [21.151, 20.875], radius: 1.5}
       - {center: [20.286, 19.65], radius: 1.5}
     oracle: {waypoints: [[25.22, 11.631], [17.125, 15.75], [15.875, 17.25], [15.25, 19.875], [16.0, 22.25], [29.275, 41.552]], planned_length: 39.6506, driven_length: 39.1671, optimal_time: 13.0557, step_limit: 79, oracle_steps: 45, min_clearance: 3.3771, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3484, average_visibility: 6.5748, dispersion: 1.8375, characteristic_dimension: 10.3874, tortuosity: 1.3132, score: 0.3043}
+    metrics: {closest_obstacle: 3.3484, average_visibility: 6.5748, dispersion: 1.8375, characteristic_dimension: 10.3874, tortuosity: 1.3132, trap_depth: 10.3538, score: 0.4202}
   - name: v_pocket-hard-005
     dim: 2
     family: v_pocket
@@ -184,7 +184,7 @@ layouts:
       - {center: [17.961, 18.429], radius: 1.5}
       - {center: [16.883, 17.387], radius: 1.5}
     oracle: {waypoints: [[21.076, 8.544], [12.875, 14.375], [12.0, 16.25], [12.125, 19.0], [13.125, 20.75], [31.587, 39.997]], planned_length: 43.5702, driven_length: 42.4161, optimal_time: 14.1387, step_limit: 85, oracle_steps: 47, min_clearance: 3.5715, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2779, average_visibility: 6.6335, dispersion: 1.6818, characteristic_dimension: 10.3283, tortuosity: 1.3138, score: 0.3024}
+    metrics: {closest_obstacle: 3.2779, average_visibility: 6.6335, dispersion: 1.6818, characteristic_dimension: 10.3283, tortuosity: 1.3138, trap_depth: 10.5561, score: 0.4187}
   - name: v_pocket-hard-006
     dim: 2
     family: v_pocket
@@ -215,7 +215,7 @@ layouts:
       - {center: [34.619, 32.315], radius: 1.5}
       - {center: [35.867, 33.146], radius: 1.5}
     oracle: {waypoints: [[33.156, 40.606], [39.5, 36.625], [40.625, 34.75], [40.625, 31.5], [39.25, 29.375], [18.292, 13.611]], planned_length: 41.6821, driven_length: 41.3363, optimal_time: 13.7788, step_limit: 83, oracle_steps: 48, min_clearance: 3.5756, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2582, average_visibility: 6.6439, dispersion: 1.75, characteristic_dimension: 10.2588, tortuosity: 1.3526, score: 0.3101}
+    metrics: {closest_obstacle: 3.2582, average_visibility: 6.6439, dispersion: 1.75, characteristic_dimension: 10.2588, tortuosity: 1.3526, trap_depth: 10.3781, score: 0.4251}
   - name: v_pocket-hard-007
     dim: 2
     family: v_pocket
@@ -246,7 +246,7 @@ layouts:
       - {center: [21.743, 28.87], radius: 1.5}
       - {center: [22.35, 30.242], radius: 1.5}
     oracle: {waypoints: [[16.331, 36.663], [25.0, 34.5], [26.875, 32.375], [27.375, 30.375], [27.125, 28.75], [18.237, 6.676]], planned_length: 39.2706, driven_length: 38.3454, optimal_time: 12.7818, step_limit: 77, oracle_steps: 45, min_clearance: 3.4646, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2733, average_visibility: 6.5804, dispersion: 1.8868, characteristic_dimension: 10.3108, tortuosity: 1.3069, score: 0.3087}
+    metrics: {closest_obstacle: 3.2733, average_visibility: 6.5804, dispersion: 1.8868, characteristic_dimension: 10.3108, tortuosity: 1.3069, trap_depth: 10.525, score: 0.4239}
   - name: v_pocket-hard-008
     dim: 2
     family: v_pocket
@@ -277,7 +277,7 @@ layouts:
       - {center: [25.687, 16.734], radius: 1.5}
       - {center: [26.02, 15.272], radius: 1.5}
     oracle: {waypoints: [[36.419, 12.611], [25.0, 10.375], [23.0, 11.25], [14.625, 22.875], [14.598, 38.328]], planned_length: 43.5996, driven_length: 42.6862, optimal_time: 14.2287, step_limit: 86, oracle_steps: 49, min_clearance: 3.2163, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1098, average_visibility: 6.8469, dispersion: 1.1705, characteristic_dimension: 10.1714, tortuosity: 1.2927, score: 0.29}
+    metrics: {closest_obstacle: 3.1098, average_visibility: 6.8469, dispersion: 1.1705, characteristic_dimension: 10.1714, tortuosity: 1.2927, trap_depth: 10.3616, score: 0.4083}
   - name: v_pocket-hard-009
     dim: 2
     family: v_pocket
@@ -308,7 +308,7 @@ layouts:
       - {center: [23.402, 13.373], radius: 1.5}
       - {center: [22.902, 11.959], radius: 1.5}
     oracle: {waypoints: [[30.59, 6.355], [20.875, 7.375], [19.0, 8.75], [18.0, 10.875], [18.125, 13.5], [26.13, 38.031]], planned_length: 42.8741, driven_length: 41.8537, optimal_time: 13.9512, step_limit: 84, oracle_steps: 47, min_clearance: 3.4485, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2706, average_visibility: 6.6056, dispersion: 2.0231, characteristic_dimension: 10.2912, tortuosity: 1.3403, score: 0.3157}
+    metrics: {closest_obstacle: 3.2706, average_visibility: 6.6056, dispersion: 2.0231, characteristic_dimension: 10.2912, tortuosity: 1.3403, trap_depth: 10.5729, score: 0.4297}
   - name: v_pocket-hard-010
     dim: 2
     family: v_pocket
@@ -339,7 +339,7 @@ layouts:
       - {center: [29.34, 22.553], radius: 1.5}
       - {center: [30.606, 21.749], radius: 1.5}
     oracle: {waypoints: [[36.914, 29.455], [36.375, 37.625], [34.375, 39.875], [32.125, 40.625], [29.75, 40.125], [6.549, 32.057]], planned_length: 40.5607, driven_length: 39.3518, optimal_time: 13.1173, step_limit: 79, oracle_steps: 46, min_clearance: 3.4476, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2128, average_visibility: 6.6191, dispersion: 1.8293, characteristic_dimension: 10.2196, tortuosity: 1.3309, score: 0.3128}
+    metrics: {closest_obstacle: 3.2128, average_visibility: 6.6191, dispersion: 1.8293, characteristic_dimension: 10.2196, tortuosity: 1.3309, trap_depth: 10.341, score: 0.4273}
   - name: v_pocket-hard-011
     dim: 2
     family: v_pocket
@@ -370,7 +370,7 @@ layouts:
       - {center: [25.533, 32.935], radius: 1.5}
       - {center: [24.995, 34.335], radius: 1.5}
     oracle: {waypoints: [[16.406, 34.206], [23.5, 39.125], [26.5, 39.125], [28.0, 38.375], [38.875, 25.875], [38.905, 14.309]], planned_length: 41.4442, driven_length: 40.659, optimal_time: 13.553, step_limit: 82, oracle_steps: 47, min_clearance: 3.6496, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2894, average_visibility: 6.8256, dispersion: 1.2216, characteristic_dimension: 10.2939, tortuosity: 1.3799, score: 0.2929}
+    metrics: {closest_obstacle: 3.2894, average_visibility: 6.8256, dispersion: 1.2216, characteristic_dimension: 10.2939, tortuosity: 1.3799, trap_depth: 10.3692, score: 0.4107}
   - name: v_pocket-hard-012
     dim: 2
     family: v_pocket
@@ -401,7 +401,7 @@ layouts:
       - {center: [16.638, 27.224], radius: 1.5}
       - {center: [15.167, 27.518], radius: 1.5}
     oracle: {waypoints: [[10.12, 20.106], [10.625, 29.625], [11.75, 31.25], [14.375, 32.5], [42.15, 29.418]], planned_length: 42.3617, driven_length: 41.9755, optimal_time: 13.9918, step_limit: 84, oracle_steps: 48, min_clearance: 3.4861, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1476, average_visibility: 6.6621, dispersion: 1.6725, characteristic_dimension: 10.1519, tortuosity: 1.27, score: 0.304}
+    metrics: {closest_obstacle: 3.1476, average_visibility: 6.6621, dispersion: 1.6725, characteristic_dimension: 10.1519, tortuosity: 1.27, trap_depth: 10.1885, score: 0.42}
   - name: v_pocket-hard-013
     dim: 2
     family: v_pocket
@@ -432,7 +432,7 @@ layouts:
       - {center: [30.926, 8.181], radius: 1.5}
       - {center: [32.176, 7.352], radius: 1.5}
     oracle: {waypoints: [[40.895, 14.117], [37.75, 24.0], [36.5, 25.25], [33.375, 26.125], [8.212, 17.589]], planned_length: 41.9557, driven_length: 40.7013, optimal_time: 13.5671, step_limit: 82, oracle_steps: 45, min_clearance: 3.3416, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2419, average_visibility: 6.6054, dispersion: 1.6686, characteristic_dimension: 10.268, tortuosity: 1.2765, score: 0.3008}
+    metrics: {closest_obstacle: 3.2419, average_visibility: 6.6054, dispersion: 1.6686, characteristic_dimension: 10.268, tortuosity: 1.2765, trap_depth: 10.5473, score: 0.4174}
   - name: v_pocket-hard-014
     dim: 2
     family: v_pocket
@@ -463,7 +463,7 @@ layouts:
       - {center: [29.406, 22.219], radius: 1.5}
       - {center: [28.64, 20.929], radius: 1.5}
     oracle: {waypoints: [[34.018, 12.139], [25.0, 17.5], [23.75, 19.875], [23.875, 22.5], [35.822, 44.395]], planned_length: 40.7454, driven_length: 40.1335, optimal_time: 13.3778, step_limit: 81, oracle_steps: 46, min_clearance: 3.4223, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3089, average_visibility: 6.6038, dispersion: 1.8171, characteristic_dimension: 10.3364, tortuosity: 1.2612, score: 0.299}
+    metrics: {closest_obstacle: 3.3089, average_visibility: 6.6038, dispersion: 1.8171, characteristic_dimension: 10.3364, tortuosity: 1.2612, trap_depth: 10.4878, score: 0.4158}
   - name: v_pocket-hard-015
     dim: 2
     family: v_pocket
@@ -494,7 +494,7 @@ layouts:
       - {center: [13.346, 22.92], radius: 1.5}
       - {center: [12.005, 22.248], radius: 1.5}
     oracle: {waypoints: [[14.516, 12.176], [22.625, 9.125], [24.375, 9.25], [27.0, 10.75], [32.625, 25.125], [32.724, 37.37]], planned_length: 41.1235, driven_length: 40.4992, optimal_time: 13.4997, step_limit: 81, oracle_steps: 47, min_clearance: 3.5124, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2421, average_visibility: 6.7512, dispersion: 1.7349, characteristic_dimension: 10.2434, tortuosity: 1.3229, score: 0.3043}
+    metrics: {closest_obstacle: 3.2421, average_visibility: 6.7512, dispersion: 1.7349, characteristic_dimension: 10.2434, tortuosity: 1.3229, trap_depth: 10.2861, score: 0.4202}
   - name: v_pocket-hard-016
     dim: 2
     family: v_pocket
@@ -525,7 +525,7 @@ layouts:
       - {center: [18.06, 38.646], radius: 1.5}
       - {center: [16.86, 39.547], radius: 1.5}
     oracle: {waypoints: [[8.906, 34.383], [13.125, 42.875], [15.125, 44.25], [16.875, 44.625], [18.875, 44.125], [39.161, 29.369]], planned_length: 40.8457, driven_length: 39.8281, optimal_time: 13.276, step_limit: 80, oracle_steps: 46, min_clearance: 3.2291, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.326, average_visibility: 6.5397, dispersion: 2.1939, characteristic_dimension: 8.9531, tortuosity: 1.3319, score: 0.3432}
+    metrics: {closest_obstacle: 3.326, average_visibility: 6.5397, dispersion: 2.1939, characteristic_dimension: 8.9531, tortuosity: 1.3319, trap_depth: 10.7412, score: 0.4527}
   - name: v_pocket-hard-017
     dim: 2
     family: v_pocket
@@ -556,7 +556,7 @@ layouts:
       - {center: [21.322, 18.016], radius: 1.5}
       - {center: [20.57, 16.719], radius: 1.5}
     oracle: {waypoints: [[25.952, 9.293], [17.5, 12.75], [16.125, 14.375], [15.625, 17.5], [27.454, 42.316]], planned_length: 41.9162, driven_length: 40.7822, optimal_time: 13.5941, step_limit: 82, oracle_steps: 46, min_clearance: 3.4858, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2606, average_visibility: 6.6411, dispersion: 1.6805, characteristic_dimension: 10.303, tortuosity: 1.268, score: 0.2977}
+    metrics: {closest_obstacle: 3.2606, average_visibility: 6.6411, dispersion: 1.6805, characteristic_dimension: 10.303, tortuosity: 1.268, trap_depth: 10.2982, score: 0.4148}
   - name: v_pocket-hard-018
     dim: 2
     family: v_pocket
@@ -587,7 +587,7 @@ layouts:
       - {center: [31.25, 28.806], radius: 1.5}
       - {center: [32.193, 29.972], radius: 1.5}
     oracle: {waypoints: [[27.64, 40.188], [36.375, 32.75], [37.25, 30.125], [36.625, 27.625], [20.987, 7.29]], planned_length: 42.4694, driven_length: 41.2691, optimal_time: 13.7564, step_limit: 83, oracle_steps: 46, min_clearance: 3.3612, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3273, average_visibility: 6.6113, dispersion: 1.6491, characteristic_dimension: 10.3414, tortuosity: 1.2653, score: 0.2943}
+    metrics: {closest_obstacle: 3.3273, average_visibility: 6.6113, dispersion: 1.6491, characteristic_dimension: 10.3414, tortuosity: 1.2653, trap_depth: 10.5761, score: 0.412}
   - name: v_pocket-hard-019
     dim: 2
     family: v_pocket
@@ -618,7 +618,7 @@ layouts:
       - {center: [31.147, 18.687], radius: 1.5}
       - {center: [32.112, 17.538], radius: 1.5}
     oracle: {waypoints: [[40.217, 21.865], [42.375, 31.0], [41.5, 33.25], [39.25, 35.0], [37.625, 35.375], [12.312, 33.42]], planned_length: 41.7071, driven_length: 41.1839, optimal_time: 13.728, step_limit: 83, oracle_steps: 47, min_clearance: 3.3555, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1786, average_visibility: 6.5739, dispersion: 1.7857, characteristic_dimension: 10.2217, tortuosity: 1.3809, score: 0.3196}
+    metrics: {closest_obstacle: 3.1786, average_visibility: 6.5739, dispersion: 1.7857, characteristic_dimension: 10.2217, tortuosity: 1.3809, trap_depth: 10.7648, score: 0.433}
   - name: v_pocket-hard-020
     dim: 2
     family: v_pocket
@@ -649,7 +649,7 @@ layouts:
       - {center: [16.733, 32.998], radius: 1.5}
       - {center: [15.316, 33.49], radius: 1.5}
     oracle: {waypoints: [[8.079, 25.806], [11.125, 36.25], [12.875, 37.875], [15.125, 38.5], [17.875, 37.875], [40.683, 30.603]], planned_length: 42.3618, driven_length: 41.2392, optimal_time: 13.7464, step_limit: 83, oracle_steps: 47, min_clearance: 3.4348, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2966, average_visibility: 6.6041, dispersion: 1.6959, characteristic_dimension: 10.3165, tortuosity: 1.2854, score: 0.2998}
+    metrics: {closest_obstacle: 3.2966, average_visibility: 6.6041, dispersion: 1.6959, characteristic_dimension: 10.3165, tortuosity: 1.2854, trap_depth: 10.6895, score: 0.4165}
   - name: v_pocket-hard-021
     dim: 2
     family: v_pocket
@@ -680,7 +680,7 @@ layouts:
       - {center: [20.788, 34.757], radius: 1.5}
       - {center: [20.114, 36.097], radius: 1.5}
     oracle: {waypoints: [[11.022, 34.738], [18.625, 40.875], [21.625, 40.875], [24.0, 39.25], [36.908, 16.051]], planned_length: 42.1968, driven_length: 41.6607, optimal_time: 13.8869, step_limit: 84, oracle_steps: 47, min_clearance: 3.4599, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1536, average_visibility: 6.6105, dispersion: 1.7294, characteristic_dimension: 10.1745, tortuosity: 1.3217, score: 0.3125}
+    metrics: {closest_obstacle: 3.1536, average_visibility: 6.6105, dispersion: 1.7294, characteristic_dimension: 10.1745, tortuosity: 1.3217, trap_depth: 10.4533, score: 0.4271}
   - name: v_pocket-hard-022
     dim: 2
     family: v_pocket
@@ -711,7 +711,7 @@ layouts:
       - {center: [12.857, 30.003], radius: 1.5}
       - {center: [11.55, 30.74], radius: 1.5}
     oracle: {waypoints: [[5.877, 24.045], [7.125, 33.125], [9.125, 35.125], [11.375, 35.75], [13.5, 35.375], [36.29, 23.028]], planned_length: 42.4066, driven_length: 41.4658, optimal_time: 13.8219, step_limit: 83, oracle_steps: 47, min_clearance: 3.3453, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2092, average_visibility: 6.5757, dispersion: 2.152, characteristic_dimension: 10.0502, tortuosity: 1.3936, score: 0.3321}
+    metrics: {closest_obstacle: 3.2092, average_visibility: 6.5757, dispersion: 2.152, characteristic_dimension: 10.0502, tortuosity: 1.3936, trap_depth: 10.7028, score: 0.4434}
   - name: v_pocket-hard-023
     dim: 2
     family: v_pocket
@@ -742,7 +742,7 @@ layouts:
       - {center: [18.353, 20.717], radius: 1.5}
       - {center: [17.218, 19.736], radius: 1.5}
     oracle: {waypoints: [[20.648, 10.495], [12.875, 17.25], [12.25, 19.125], [12.625, 21.75], [13.875, 23.5], [32.108, 39.303]], planned_length: 41.205, driven_length: 40.5012, optimal_time: 13.5004, step_limit: 82, oracle_steps: 47, min_clearance: 3.3351, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2261, average_visibility: 6.5713, dispersion: 1.7108, characteristic_dimension: 10.2374, tortuosity: 1.329, score: 0.3102}
+    metrics: {closest_obstacle: 3.2261, average_visibility: 6.5713, dispersion: 1.7108, characteristic_dimension: 10.2374, tortuosity: 1.329, trap_depth: 10.7677, score: 0.4251}
   - name: v_pocket-hard-024
     dim: 2
     family: v_pocket
@@ -773,7 +773,7 @@ layouts:
       - {center: [30.122, 16.04], radius: 1.5}
       - {center: [31.054, 14.865], radius: 1.5}
     oracle: {waypoints: [[39.897, 19.447], [41.625, 28.5], [40.625, 30.625], [36.625, 32.625], [10.492, 32.582]], planned_length: 42.1701, driven_length: 41.4487, optimal_time: 13.8162, step_limit: 83, oracle_steps: 48, min_clearance: 3.2927, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0381, average_visibility: 6.6477, dispersion: 1.7412, characteristic_dimension: 10.0476, tortuosity: 1.3094, score: 0.3168}
+    metrics: {closest_obstacle: 3.0381, average_visibility: 6.6477, dispersion: 1.7412, characteristic_dimension: 10.0476, tortuosity: 1.3094, trap_depth: 10.4904, score: 0.4307}
   - name: v_pocket-hard-025
     dim: 2
     family: v_pocket
@@ -804,7 +804,7 @@ layouts:
       - {center: [35.672, 21.978], radius: 1.5}
       - {center: [37.161, 22.16], radius: 1.5}
     oracle: {waypoints: [[39.804, 33.453], [30.25, 38.5], [27.875, 38.375], [25.875, 37.25], [11.875, 18.125], [11.897, 14.281]], planned_length: 43.0238, driven_length: 42.7225, optimal_time: 14.2408, step_limit: 86, oracle_steps: 49, min_clearance: 3.496, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2894, average_visibility: 6.7415, dispersion: 1.4828, characteristic_dimension: 10.3034, tortuosity: 1.2707, score: 0.2892}
+    metrics: {closest_obstacle: 3.2894, average_visibility: 6.7415, dispersion: 1.4828, characteristic_dimension: 10.3034, tortuosity: 1.2707, trap_depth: 10.3587, score: 0.4077}
   - name: v_pocket-hard-026
     dim: 2
     family: v_pocket
@@ -835,7 +835,7 @@ layouts:
       - {center: [18.562, 35.823], radius: 1.5}
       - {center: [17.168, 36.378], radius: 1.5}
     oracle: {waypoints: [[9.608, 28.911], [13.25, 39.5], [15.25, 41.0], [16.875, 41.375], [41.9, 32.173]], planned_length: 42.0287, driven_length: 40.9726, optimal_time: 13.6575, step_limit: 82, oracle_steps: 47, min_clearance: 3.0643, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0891, average_visibility: 6.5433, dispersion: 1.6824, characteristic_dimension: 10.0936, tortuosity: 1.2949, score: 0.3139}
+    metrics: {closest_obstacle: 3.0891, average_visibility: 6.5433, dispersion: 1.6824, characteristic_dimension: 10.0936, tortuosity: 1.2949, trap_depth: 10.6137, score: 0.4282}
   - name: v_pocket-hard-027
     dim: 2
     family: v_pocket
@@ -866,7 +866,7 @@ layouts:
       - {center: [27.399, 19.995], radius: 1.5}
       - {center: [28.167, 18.706], radius: 1.5}
     oracle: {waypoints: [[37.632, 19.378], [29.5, 13.875], [26.875, 13.875], [24.5, 15.25], [10.534, 36.138]], planned_length: 40.3151, driven_length: 39.2282, optimal_time: 13.0761, step_limit: 79, oracle_steps: 44, min_clearance: 3.5273, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2481, average_visibility: 6.6305, dispersion: 1.7423, characteristic_dimension: 10.313, tortuosity: 1.2653, score: 0.2995}
+    metrics: {closest_obstacle: 3.2481, average_visibility: 6.6305, dispersion: 1.7423, characteristic_dimension: 10.313, tortuosity: 1.2653, trap_depth: 10.3137, score: 0.4163}
   - name: v_pocket-hard-028
     dim: 2
     family: v_pocket
@@ -897,7 +897,7 @@ layouts:
       - {center: [25.368, 13.809], radius: 1.5}
       - {center: [25.889, 12.402], radius: 1.5}
     oracle: {waypoints: [[36.037, 14.001], [40.125, 21.75], [39.875, 24.5], [38.125, 26.75], [12.751, 35.099]], planned_length: 41.0853, driven_length: 40.8934, optimal_time: 13.6311, step_limit: 82, oracle_steps: 46, min_clearance: 3.385, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2926, average_visibility: 6.6083, dispersion: 1.7349, characteristic_dimension: 10.3046, tortuosity: 1.3075, score: 0.3036}
+    metrics: {closest_obstacle: 3.2926, average_visibility: 6.6083, dispersion: 1.7349, characteristic_dimension: 10.3046, tortuosity: 1.3075, trap_depth: 10.3919, score: 0.4197}
   - name: v_pocket-hard-029
     dim: 2
     family: v_pocket
@@ -928,7 +928,7 @@ layouts:
       - {center: [19.113, 26.703], radius: 1.5}
       - {center: [17.838, 27.494], radius: 1.5}
     oracle: {waypoints: [[9.284, 21.877], [14.25, 31.0], [16.75, 32.375], [19.75, 32.125], [42.076, 19.408]], planned_length: 41.9444, driven_length: 40.9371, optimal_time: 13.6457, step_limit: 82, oracle_steps: 47, min_clearance: 3.4736, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2738, average_visibility: 6.6239, dispersion: 1.6805, characteristic_dimension: 10.2853, tortuosity: 1.2755, score: 0.299}
+    metrics: {closest_obstacle: 3.2738, average_visibility: 6.6239, dispersion: 1.6805, characteristic_dimension: 10.2853, tortuosity: 1.2755, trap_depth: 10.512, score: 0.4158}
   - name: v_pocket-hard-030
     dim: 2
     family: v_pocket
@@ -959,7 +959,7 @@ layouts:
       - {center: [9.51, 19.986], radius: 1.5}
       - {center: [8.586, 18.805], radius: 1.5}
     oracle: {waypoints: [[14.002, 11.728], [5.25, 15.0], [3.875, 17.125], [3.625, 19.5], [4.5, 21.75], [19.749, 42.615]], planned_length: 42.5203, driven_length: 41.6412, optimal_time: 13.8804, step_limit: 84, oracle_steps: 47, min_clearance: 3.521, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2332, average_visibility: 6.4889, dispersion: 2.3256, characteristic_dimension: 7.0902, tortuosity: 1.3534, score: 0.3876}
+    metrics: {closest_obstacle: 3.2332, average_visibility: 6.4889, dispersion: 2.3256, characteristic_dimension: 7.0902, tortuosity: 1.3534, trap_depth: 10.7122, score: 0.4896}
   - name: v_pocket-hard-031
     dim: 2
     family: v_pocket
@@ -990,7 +990,7 @@ layouts:
       - {center: [26.635, 16.791], radius: 1.5}
       - {center: [25.845, 15.516], radius: 1.5}
     oracle: {waypoints: [[30.87, 8.549], [22.5, 11.75], [21.125, 13.75], [20.875, 16.125], [22.0, 18.75], [33.149, 39.024]], planned_length: 39.7696, driven_length: 39.1954, optimal_time: 13.0651, step_limit: 79, oracle_steps: 46, min_clearance: 3.5243, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2125, average_visibility: 6.6047, dispersion: 1.7764, characteristic_dimension: 10.2149, tortuosity: 1.3014, score: 0.3086}
+    metrics: {closest_obstacle: 3.2125, average_visibility: 6.6047, dispersion: 1.7764, characteristic_dimension: 10.2149, tortuosity: 1.3014, trap_depth: 10.1818, score: 0.4238}
   - name: v_pocket-hard-032
     dim: 2
     family: v_pocket
@@ -1021,7 +1021,7 @@ layouts:
       - {center: [26.042, 16.984], radius: 1.5}
       - {center: [25.418, 15.62], radius: 1.5}
     oracle: {waypoints: [[32.313, 9.733], [23.125, 11.125], [20.875, 13.5], [20.375, 15.625], [20.875, 17.75], [30.723, 41.176]], planned_length: 42.3423, driven_length: 41.2867, optimal_time: 13.7622, step_limit: 83, oracle_steps: 48, min_clearance: 3.503, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2561, average_visibility: 6.6058, dispersion: 1.7544, characteristic_dimension: 10.2588, tortuosity: 1.3449, score: 0.3106}
+    metrics: {closest_obstacle: 3.2561, average_visibility: 6.6058, dispersion: 1.7544, characteristic_dimension: 10.2588, tortuosity: 1.3449, trap_depth: 10.4571, score: 0.4255}
   - name: v_pocket-hard-033
     dim: 2
     family: v_pocket
@@ -1052,7 +1052,7 @@ layouts:
       - {center: [18.093, 14.557], radius: 1.5}
       - {center: [17.878, 13.072], radius: 1.5}
     oracle: {waypoints: [[25.609, 8.554], [16.125, 8.375], [14.375, 9.5], [13.75, 10.25], [12.875, 12.375], [13.125, 15.125], [15.487, 37.551]], planned_length: 40.1519, driven_length: 39.779, optimal_time: 13.2597, step_limit: 80, oracle_steps: 45, min_clearance: 3.4175, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1639, average_visibility: 6.5964, dispersion: 1.7654, characteristic_dimension: 10.1639, tortuosity: 1.3073, score: 0.3119}
+    metrics: {closest_obstacle: 3.1639, average_visibility: 6.5964, dispersion: 1.7654, characteristic_dimension: 10.1639, tortuosity: 1.3073, trap_depth: 10.3413, score: 0.4266}
   - name: v_pocket-hard-034
     dim: 2
     family: v_pocket
@@ -1083,7 +1083,7 @@ layouts:
       - {center: [25.456, 34.21], radius: 1.5}
       - {center: [25.375, 35.707], radius: 1.5}
     oracle: {waypoints: [[15.969, 38.49], [26.375, 40.625], [28.0, 40.0], [32.375, 34.375], [32.281, 10.901]], planned_length: 42.9641, driven_length: 41.654, optimal_time: 13.8847, step_limit: 84, oracle_steps: 48, min_clearance: 3.3706, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1175, average_visibility: 6.7612, dispersion: 1.7341, characteristic_dimension: 10.1752, tortuosity: 1.3405, score: 0.3117}
+    metrics: {closest_obstacle: 3.1175, average_visibility: 6.7612, dispersion: 1.7341, characteristic_dimension: 10.1752, tortuosity: 1.3405, trap_depth: 10.8293, score: 0.4264}
   - name: v_pocket-hard-035
     dim: 2
     family: v_pocket
@@ -1114,7 +1114,7 @@ layouts:
       - {center: [15.974, 26.376], radius: 1.5}
       - {center: [14.474, 26.358], radius: 1.5}
     oracle: {waypoints: [[10.596, 16.741], [9.625, 27.625], [11.0, 30.0], [18.125, 32.875], [40.567, 32.784]], planned_length: 43.7969, driven_length: 42.632, optimal_time: 14.2107, step_limit: 86, oracle_steps: 49, min_clearance: 3.4389, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1785, average_visibility: 6.7517, dispersion: 1.6158, characteristic_dimension: 10.1793, tortuosity: 1.2883, score: 0.3007}
+    metrics: {closest_obstacle: 3.1785, average_visibility: 6.7517, dispersion: 1.6158, characteristic_dimension: 10.1793, tortuosity: 1.2883, trap_depth: 10.6776, score: 0.4172}
   - name: v_pocket-hard-036
     dim: 2
     family: v_pocket
@@ -1145,7 +1145,7 @@ layouts:
       - {center: [25.744, 15.559], radius: 1.5}
       - {center: [26.308, 14.169], radius: 1.5}
     oracle: {waypoints: [[37.428, 13.251], [27.25, 9.25], [24.875, 9.375], [22.875, 10.5], [12.375, 24.875], [12.383, 34.573]], planned_length: 43.1086, driven_length: 42.052, optimal_time: 14.0173, step_limit: 85, oracle_steps: 47, min_clearance: 3.5459, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3633, average_visibility: 6.8116, dispersion: 1.3793, characteristic_dimension: 10.3673, tortuosity: 1.3106, score: 0.2856}
+    metrics: {closest_obstacle: 3.3633, average_visibility: 6.8116, dispersion: 1.3793, characteristic_dimension: 10.3673, tortuosity: 1.3106, trap_depth: 10.5203, score: 0.4046}
   - name: v_pocket-hard-037
     dim: 2
     family: v_pocket
@@ -1176,7 +1176,7 @@ layouts:
       - {center: [37.318, 31.675], radius: 1.5}
       - {center: [38.353, 32.761], radius: 1.5}
     oracle: {waypoints: [[34.403, 41.907], [42.375, 35.75], [43.25, 33.875], [43.125, 31.25], [42.25, 29.625], [25.435, 10.917]], planned_length: 41.7697, driven_length: 41.4772, optimal_time: 13.8257, step_limit: 83, oracle_steps: 46, min_clearance: 3.4676, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3241, average_visibility: 6.6069, dispersion: 1.9053, characteristic_dimension: 10.1491, tortuosity: 1.2947, score: 0.3081}
+    metrics: {closest_obstacle: 3.3241, average_visibility: 6.6069, dispersion: 1.9053, characteristic_dimension: 10.1491, tortuosity: 1.2947, trap_depth: 10.5168, score: 0.4234}
   - name: v_pocket-hard-038
     dim: 2
     family: v_pocket
@@ -1207,7 +1207,7 @@ layouts:
       - {center: [13.389, 35.4], radius: 1.5}
       - {center: [12.029, 36.032], radius: 1.5}
     oracle: {waypoints: [[5.755, 28.868], [7.75, 38.625], [9.5, 40.375], [11.875, 41.125], [13.75, 40.75], [38.852, 30.359]], planned_length: 44.0042, driven_length: 43.1134, optimal_time: 14.3711, step_limit: 87, oracle_steps: 50, min_clearance: 3.5218, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2122, average_visibility: 6.6282, dispersion: 1.9663, characteristic_dimension: 10.2722, tortuosity: 1.3282, score: 0.3147}
+    metrics: {closest_obstacle: 3.2122, average_visibility: 6.6282, dispersion: 1.9663, characteristic_dimension: 10.2722, tortuosity: 1.3282, trap_depth: 10.6237, score: 0.4289}
   - name: v_pocket-hard-039
     dim: 2
     family: v_pocket
@@ -1238,7 +1238,7 @@ layouts:
       - {center: [9.499, 23.265], radius: 1.5}
       - {center: [8.551, 22.102], radius: 1.5}
     oracle: {waypoints: [[14.779, 13.235], [24.5, 14.875], [26.625, 17.125], [27.125, 18.875], [26.875, 20.875], [20.978, 43.16]], planned_length: 39.8408, driven_length: 38.4903, optimal_time: 12.8301, step_limit: 77, oracle_steps: 45, min_clearance: 3.3821, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2533, average_visibility: 6.5769, dispersion: 1.8634, characteristic_dimension: 10.2732, tortuosity: 1.3037, score: 0.3093}
+    metrics: {closest_obstacle: 3.2533, average_visibility: 6.5769, dispersion: 1.8634, characteristic_dimension: 10.2732, tortuosity: 1.3037, trap_depth: 10.4698, score: 0.4244}
   - name: v_pocket-hard-040
     dim: 2
     family: v_pocket
@@ -1269,7 +1269,7 @@ layouts:
       - {center: [26.223, 34.274], radius: 1.5}
       - {center: [25.791, 35.711], radius: 1.5}
     oracle: {waypoints: [[14.665, 36.397], [10.875, 25.75], [11.625, 23.375], [22.375, 13.875], [36.524, 13.955]], planned_length: 42.2874, driven_length: 41.5763, optimal_time: 13.8588, step_limit: 84, oracle_steps: 49, min_clearance: 3.2983, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1048, average_visibility: 6.8339, dispersion: 1.4503, characteristic_dimension: 10.1077, tortuosity: 1.3498, score: 0.3052}
+    metrics: {closest_obstacle: 3.1048, average_visibility: 6.8339, dispersion: 1.4503, characteristic_dimension: 10.1077, tortuosity: 1.3498, trap_depth: 10.5947, score: 0.421}
   - name: v_pocket-hard-041
     dim: 2
     family: v_pocket
@@ -1300,7 +1300,7 @@ layouts:
       - {center: [37.517, 36.311], radius: 1.5}
       - {center: [37.987, 37.735], radius: 1.5}
     oracle: {waypoints: [[30.818, 42.814], [40.25, 42.25], [42.0, 40.75], [43.0, 38.125], [42.375, 35.125], [36.105, 10.373]], planned_length: 43.161, driven_length: 42.2897, optimal_time: 14.0966, step_limit: 85, oracle_steps: 50, min_clearance: 3.4692, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1421, average_visibility: 6.6481, dispersion: 1.6437, characteristic_dimension: 10.1481, tortuosity: 1.3131, score: 0.3092}
+    metrics: {closest_obstacle: 3.1421, average_visibility: 6.6481, dispersion: 1.6437, characteristic_dimension: 10.1481, tortuosity: 1.3131, trap_depth: 10.4569, score: 0.4243}
   - name: v_pocket-hard-042
     dim: 2
     family: v_pocket
@@ -1331,7 +1331,7 @@ layouts:
       - {center: [29.539, 32.751], radius: 1.5}
       - {center: [30.373, 33.998], radius: 1.5}
     oracle: {waypoints: [[25.112, 42.184], [34.0, 37.5], [35.25, 35.125], [35.125, 32.375], [21.811, 12.16]], planned_length: 39.689, driven_length: 39.2826, optimal_time: 13.0942, step_limit: 79, oracle_steps: 44, min_clearance: 3.1348, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2891, average_visibility: 6.5357, dispersion: 1.85, characteristic_dimension: 10.3049, tortuosity: 1.314, score: 0.3094}
+    metrics: {closest_obstacle: 3.2891, average_visibility: 6.5357, dispersion: 1.85, characteristic_dimension: 10.3049, tortuosity: 1.314, trap_depth: 10.4104, score: 0.4245}
   - name: v_pocket-hard-043
     dim: 2
     family: v_pocket
@@ -1362,7 +1362,7 @@ layouts:
       - {center: [36.144, 14.777], radius: 1.5}
       - {center: [37.62, 14.514], radius: 1.5}
     oracle: {waypoints: [[41.333, 23.464], [37.0, 31.375], [35.0, 32.5], [32.375, 32.625], [30.5, 31.75], [9.806, 13.6]], planned_length: 43.5374, driven_length: 42.3788, optimal_time: 14.1263, step_limit: 85, oracle_steps: 48, min_clearance: 3.6623, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3331, average_visibility: 6.6545, dispersion: 1.6818, characteristic_dimension: 10.3383, tortuosity: 1.318, score: 0.3001}
+    metrics: {closest_obstacle: 3.3331, average_visibility: 6.6545, dispersion: 1.6818, characteristic_dimension: 10.3383, tortuosity: 1.318, trap_depth: 10.6788, score: 0.4167}
   - name: v_pocket-hard-044
     dim: 2
     family: v_pocket
@@ -1393,7 +1393,7 @@ layouts:
       - {center: [23.19, 19.546], radius: 1.5}
       - {center: [22.232, 18.392], radius: 1.5}
     oracle: {waypoints: [[26.93, 9.758], [18.125, 15.5], [17.25, 17.875], [17.625, 20.375], [33.988, 42.437]], planned_length: 43.0386, driven_length: 41.9177, optimal_time: 13.9726, step_limit: 84, oracle_steps: 49, min_clearance: 3.4455, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1662, average_visibility: 6.6374, dispersion: 1.6207, characteristic_dimension: 10.2241, tortuosity: 1.2873, score: 0.3036}
+    metrics: {closest_obstacle: 3.1662, average_visibility: 6.6374, dispersion: 1.6207, characteristic_dimension: 10.2241, tortuosity: 1.2873, trap_depth: 10.5621, score: 0.4197}
   - name: v_pocket-hard-045
     dim: 2
     family: v_pocket
@@ -1424,7 +1424,7 @@ layouts:
       - {center: [21.552, 28.771], radius: 1.5}
       - {center: [20.63, 29.954], radius: 1.5}
     oracle: {waypoints: [[11.928, 27.633], [18.25, 34.375], [20.875, 35.0], [23.0, 34.375], [39.625, 16.625], [39.507, 15.008]], planned_length: 40.0969, driven_length: 38.8816, optimal_time: 12.9605, step_limit: 78, oracle_steps: 45, min_clearance: 3.5511, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2525, average_visibility: 6.6293, dispersion: 1.7407, characteristic_dimension: 10.2541, tortuosity: 1.322, score: 0.3072}
+    metrics: {closest_obstacle: 3.2525, average_visibility: 6.6293, dispersion: 1.7407, characteristic_dimension: 10.2541, tortuosity: 1.322, trap_depth: 10.5372, score: 0.4227}
   - name: v_pocket-hard-046
     dim: 2
     family: v_pocket
@@ -1455,7 +1455,7 @@ layouts:
       - {center: [14.387, 27.831], radius: 1.5}
       - {center: [12.925, 28.165], radius: 1.5}
     oracle: {waypoints: [[8.371, 18.433], [12.625, 11.5], [14.0, 10.375], [16.375, 9.75], [18.875, 10.375], [41.096, 26.984]], planned_length: 42.6857, driven_length: 42.2307, optimal_time: 14.0769, step_limit: 85, oracle_steps: 48, min_clearance: 3.7233, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3519, average_visibility: 6.6899, dispersion: 1.6395, characteristic_dimension: 10.3911, tortuosity: 1.262, score: 0.2896}
+    metrics: {closest_obstacle: 3.3519, average_visibility: 6.6899, dispersion: 1.6395, characteristic_dimension: 10.3911, tortuosity: 1.262, trap_depth: 10.3239, score: 0.408}
   - name: v_pocket-hard-047
     dim: 2
     family: v_pocket
@@ -1486,7 +1486,7 @@ layouts:
       - {center: [19.38, 26.943], radius: 1.5}
       - {center: [18.185, 27.849], radius: 1.5}
     oracle: {waypoints: [[10.453, 21.722], [11.375, 11.875], [13.75, 9.625], [16.125, 9.125], [41.311, 16.448]], planned_length: 41.8177, driven_length: 40.9754, optimal_time: 13.6585, step_limit: 82, oracle_steps: 47, min_clearance: 3.3704, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1729, average_visibility: 6.5926, dispersion: 1.7633, characteristic_dimension: 10.1868, tortuosity: 1.3358, score: 0.3145}
+    metrics: {closest_obstacle: 3.1729, average_visibility: 6.5926, dispersion: 1.7633, characteristic_dimension: 10.1868, tortuosity: 1.3358, trap_depth: 10.7862, score: 0.4287}
   - name: v_pocket-hard-048
     dim: 2
     family: v_pocket
@@ -1517,7 +1517,7 @@ layouts:
       - {center: [20.63, 15.937], radius: 1.5}
       - {center: [20.72, 14.439], radius: 1.5}
     oracle: {waypoints: [[31.006, 12.871], [37.125, 19.375], [37.625, 21.375], [37.375, 23.125], [35.75, 25.5], [14.594, 40.241]], planned_length: 41.4221, driven_length: 40.271, optimal_time: 13.4237, step_limit: 81, oracle_steps: 46, min_clearance: 3.6201, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2961, average_visibility: 6.6488, dispersion: 1.7126, characteristic_dimension: 10.2997, tortuosity: 1.298, score: 0.3007}
+    metrics: {closest_obstacle: 3.2961, average_visibility: 6.6488, dispersion: 1.7126, characteristic_dimension: 10.2997, tortuosity: 1.298, trap_depth: 10.3119, score: 0.4173}
   - name: v_pocket-hard-049
     dim: 2
     family: v_pocket
@@ -1548,4 +1548,4 @@ layouts:
       - {center: [15.416, 22.738], radius: 1.5}
       - {center: [13.917, 22.697], radius: 1.5}
     oracle: {waypoints: [[13.399, 13.487], [16.875, 7.25], [18.375, 6.125], [21.375, 5.625], [23.375, 6.375], [39.875, 25.125], [39.954, 28.229]], planned_length: 42.2738, driven_length: 42.1203, optimal_time: 14.0401, step_limit: 85, oracle_steps: 51, min_clearance: 3.5726, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2734, average_visibility: 6.6776, dispersion: 1.9649, characteristic_dimension: 9.0909, tortuosity: 1.3918, score: 0.3394}
+    metrics: {closest_obstacle: 3.2734, average_visibility: 6.6776, dispersion: 1.9649, characteristic_dimension: 9.0909, tortuosity: 1.3918, trap_depth: 10.5514, score: 0.4495}

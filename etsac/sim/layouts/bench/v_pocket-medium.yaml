@@ -25,7 +25,7 @@ layouts:
       - {center: [34.052, 24.928], radius: 1.5}
       - {center: [35.304, 25.496], radius: 1.5}
     oracle: {waypoints: [[34.371, 40.601], [19.75, 35.75], [18.125, 34.0], [17.625, 30.75], [20.239, 11.121]], planned_length: 40.8834, driven_length: 40.1642, optimal_time: 13.3881, step_limit: 81, oracle_steps: 45, min_clearance: 3.06, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2402, average_visibility: 6.7382, dispersion: 1.4182, characteristic_dimension: 10.2787, tortuosity: 1.2506, score: 0.2874}
+    metrics: {closest_obstacle: 3.2402, average_visibility: 6.7382, dispersion: 1.4182, characteristic_dimension: 10.2787, tortuosity: 1.2506, trap_depth: 7.8062, score: 0.4062}
   - name: v_pocket-medium-001
     dim: 2
     family: v_pocket
@@ -52,7 +52,7 @@ layouts:
       - {center: [22.482, 31.554], radius: 1.5}
       - {center: [21.743, 32.713], radius: 1.5}
     oracle: {waypoints: [[8.648, 30.046], [20.25, 37.5], [22.75, 37.625], [24.875, 36.625], [38.788, 20.565]], planned_length: 39.8902, driven_length: 39.3595, optimal_time: 13.1198, step_limit: 79, oracle_steps: 44, min_clearance: 3.1352, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3344, average_visibility: 6.7409, dispersion: 1.5031, characteristic_dimension: 10.3598, tortuosity: 1.2625, score: 0.286}
+    metrics: {closest_obstacle: 3.3344, average_visibility: 6.7409, dispersion: 1.5031, characteristic_dimension: 10.3598, tortuosity: 1.2625, trap_depth: 7.8463, score: 0.405}
   - name: v_pocket-medium-002
     dim: 2
     family: v_pocket
@@ -79,7 +79,7 @@ layouts:
       - {center: [27.364, 25.185], radius: 1.5}
       - {center: [28.413, 24.296], radius: 1.5}
     oracle: {waypoints: [[40.893, 31.942], [31.25, 42.625], [28.625, 43.5], [26.125, 42.875], [8.631, 32.098]], planned_length: 40.2825, driven_length: 39.1887, optimal_time: 13.0629, step_limit: 79, oracle_steps: 43, min_clearance: 3.1262, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3488, average_visibility: 6.7492, dispersion: 1.6196, characteristic_dimension: 10.0661, tortuosity: 1.2486, score: 0.2918}
+    metrics: {closest_obstacle: 3.3488, average_visibility: 6.7492, dispersion: 1.6196, characteristic_dimension: 10.0661, tortuosity: 1.2486, trap_depth: 8.0334, score: 0.4098}
   - name: v_pocket-medium-003
     dim: 2
     family: v_pocket
@@ -106,7 +106,7 @@ layouts:
       - {center: [29.008, 12.76], radius: 1.5}
       - {center: [29.758, 11.608], radius: 1.5}
     oracle: {waypoints: [[41.77, 13.915], [31.0, 6.75], [29.25, 6.625], [27.25, 7.25], [23.75, 11.625], [12.018, 22.976]], planned_length: 38.7126, driven_length: 38.0707, optimal_time: 12.6902, step_limit: 77, oracle_steps: 44, min_clearance: 3.1288, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1821, average_visibility: 6.7084, dispersion: 1.6667, characteristic_dimension: 10.109, tortuosity: 1.2447, score: 0.2989}
+    metrics: {closest_obstacle: 3.1821, average_visibility: 6.7084, dispersion: 1.6667, characteristic_dimension: 10.109, tortuosity: 1.2447, trap_depth: 7.4596, score: 0.4157}
   - name: v_pocket-medium-004
     dim: 2
     family: v_pocket
@@ -133,7 +133,7 @@ layouts:
       - {center: [20.906, 20.437], radius: 1.5}
       - {center: [20.756, 19.07], radius: 1.5}
     oracle: {waypoints: [[32.849, 11.835], [18.375, 14.625], [16.0, 17.5], [14.312, 39.59]], planned_length: 40.624, driven_length: 39.8695, optimal_time: 13.2898, step_limit: 80, oracle_steps: 45, min_clearance: 3.0688, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1668, average_visibility: 6.762, dispersion: 1.4024, characteristic_dimension: 10.1843, tortuosity: 1.2172, score: 0.2863}
+    metrics: {closest_obstacle: 3.1668, average_visibility: 6.762, dispersion: 1.4024, characteristic_dimension: 10.1843, tortuosity: 1.2172, trap_depth: 7.7136, score: 0.4053}
   - name: v_pocket-medium-005
     dim: 2
     family: v_pocket
@@ -160,7 +160,7 @@ layouts:
       - {center: [20.706, 18.42], radius: 1.5}
       - {center: [20.574, 17.051], radius: 1.5}
     oracle: {waypoints: [[32.003, 11.241], [18.75, 12.375], [16.5, 14.125], [13.625, 26.125], [13.576, 38.077]], planned_length: 40.4436, driven_length: 39.3825, optimal_time: 13.1275, step_limit: 79, oracle_steps: 45, min_clearance: 3.2112, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1442, average_visibility: 6.806, dispersion: 1.3252, characteristic_dimension: 10.1848, tortuosity: 1.2424, score: 0.2873}
+    metrics: {closest_obstacle: 3.1442, average_visibility: 6.806, dispersion: 1.3252, characteristic_dimension: 10.1848, tortuosity: 1.2424, trap_depth: 7.709, score: 0.4061}
   - name: v_pocket-medium-006
     dim: 2
     family: v_pocket
@@ -187,7 +187,7 @@ layouts:
       - {center: [31.913, 28.512], radius: 1.5}
       - {center: [33.106, 29.195], radius: 1.5}
     oracle: {waypoints: [[28.841, 41.555], [17.25, 38.375], [15.75, 37.0], [14.75, 34.125], [18.359, 13.083]], planned_length: 38.4474, driven_length: 37.7223, optimal_time: 12.5741, step_limit: 76, oracle_steps: 43, min_clearance: 3.2927, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3182, average_visibility: 6.7534, dispersion: 1.5484, characteristic_dimension: 10.3245, tortuosity: 1.2672, score: 0.2886}
+    metrics: {closest_obstacle: 3.3182, average_visibility: 6.7534, dispersion: 1.5484, characteristic_dimension: 10.3245, tortuosity: 1.2672, trap_depth: 7.6796, score: 0.4072}
   - name: v_pocket-medium-007
     dim: 2
     family: v_pocket
@@ -214,7 +214,7 @@ layouts:
       - {center: [15.391, 22.787], radius: 1.5}
       - {center: [14.899, 21.503], radius: 1.5}
     oracle: {waypoints: [[25.719, 11.275], [11.5, 17.75], [10.125, 20.0], [10.125, 23.0], [15.157, 41.873]], planned_length: 40.7931, driven_length: 39.4361, optimal_time: 13.1454, step_limit: 79, oracle_steps: 43, min_clearance: 3.0927, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2753, average_visibility: 6.7278, dispersion: 1.4303, characteristic_dimension: 10.2783, tortuosity: 1.2602, score: 0.2879}
+    metrics: {closest_obstacle: 3.2753, average_visibility: 6.7278, dispersion: 1.4303, characteristic_dimension: 10.2783, tortuosity: 1.2602, trap_depth: 8.1122, score: 0.4066}
   - name: v_pocket-medium-008
     dim: 2
     family: v_pocket
@@ -241,7 +241,7 @@ layouts:
       - {center: [23.81, 19.043], radius: 1.5}
       - {center: [24.223, 17.732], radius: 1.5}
     oracle: {waypoints: [[40.043, 17.204], [36.125, 32.25], [32.125, 34.875], [12.357, 34.861]], planned_length: 40.1002, driven_length: 38.5098, optimal_time: 12.8366, step_limit: 78, oracle_steps: 42, min_clearance: 3.0827, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0278, average_visibility: 6.7612, dispersion: 1.4074, characteristic_dimension: 10.0863, tortuosity: 1.2212, score: 0.2938}
+    metrics: {closest_obstacle: 3.0278, average_visibility: 6.7612, dispersion: 1.4074, characteristic_dimension: 10.0863, tortuosity: 1.2212, trap_depth: 7.8091, score: 0.4115}
   - name: v_pocket-medium-009
     dim: 2
     family: v_pocket
@@ -268,7 +268,7 @@ layouts:
       - {center: [19.21, 30.596], radius: 1.5}
       - {center: [17.97, 31.19], radius: 1.5}
     oracle: {waypoints: [[7.432, 20.794], [20.25, 12.625], [23.5, 12.875], [25.5, 14.5], [39.553, 29.065]], planned_length: 41.2756, driven_length: 39.9222, optimal_time: 13.3074, step_limit: 80, oracle_steps: 44, min_clearance: 3.0269, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.261, average_visibility: 6.7522, dispersion: 1.3892, characteristic_dimension: 10.2727, tortuosity: 1.2444, score: 0.2848}
+    metrics: {closest_obstacle: 3.261, average_visibility: 6.7522, dispersion: 1.3892, characteristic_dimension: 10.2727, tortuosity: 1.2444, trap_depth: 7.7681, score: 0.404}
   - name: v_pocket-medium-010
     dim: 2
     family: v_pocket
@@ -295,7 +295,7 @@ layouts:
       - {center: [32.798, 23.34], radius: 1.5}
       - {center: [34.134, 23.668], radius: 1.5}
     oracle: {waypoints: [[37.228, 37.729], [39.125, 23.25], [38.375, 21.0], [27.125, 12.375], [18.751, 12.46]], planned_length: 39.5247, driven_length: 38.5583, optimal_time: 12.8528, step_limit: 78, oracle_steps: 43, min_clearance: 3.17, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1983, average_visibility: 6.8395, dispersion: 1.1125, characteristic_dimension: 10.2289, tortuosity: 1.2626, score: 0.2808}
+    metrics: {closest_obstacle: 3.1983, average_visibility: 6.8395, dispersion: 1.1125, characteristic_dimension: 10.2289, tortuosity: 1.2626, trap_depth: 7.63, score: 0.4007}
   - name: v_pocket-medium-011
     dim: 2
     family: v_pocket
@@ -322,7 +322,7 @@ layouts:
       - {center: [31.375, 16.329], radius: 1.5}
       - {center: [32.626, 15.758], radius: 1.5}
     oracle: {waypoints: [[41.798, 26.048], [30.5, 34.125], [28.5, 34.375], [26.0, 33.5], [10.492, 17.391]], planned_length: 40.9131, driven_length: 40.4015, optimal_time: 13.4672, step_limit: 81, oracle_steps: 46, min_clearance: 3.1553, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3099, average_visibility: 6.7538, dispersion: 1.4182, characteristic_dimension: 10.3324, tortuosity: 1.2596, score: 0.2846}
+    metrics: {closest_obstacle: 3.3099, average_visibility: 6.7538, dispersion: 1.4182, characteristic_dimension: 10.3324, tortuosity: 1.2596, trap_depth: 7.9049, score: 0.4038}
   - name: v_pocket-medium-012
     dim: 2
     family: v_pocket
@@ -349,7 +349,7 @@ layouts:
       - {center: [22.468, 35.138], radius: 1.5}
       - {center: [21.691, 36.273], radius: 1.5}
     oracle: {waypoints: [[7.776, 33.147], [20.375, 41.125], [23.0, 41.125], [24.75, 40.25], [39.771, 24.201]], planned_length: 41.4759, driven_length: 40.4806, optimal_time: 13.4935, step_limit: 81, oracle_steps: 44, min_clearance: 3.1792, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3037, average_visibility: 6.7568, dispersion: 1.3892, characteristic_dimension: 10.352, tortuosity: 1.2484, score: 0.2822}
+    metrics: {closest_obstacle: 3.3037, average_visibility: 6.7568, dispersion: 1.3892, characteristic_dimension: 10.352, tortuosity: 1.2484, trap_depth: 7.7412, score: 0.4018}
   - name: v_pocket-medium-013
     dim: 2
     family: v_pocket
@@ -376,7 +376,7 @@ layouts:
       - {center: [29.528, 16.584], radius: 1.5}
       - {center: [30.818, 16.11], radius: 1.5}
     oracle: {waypoints: [[41.787, 26.161], [34.75, 13.0], [32.5, 11.375], [30.375, 11.125], [10.634, 14.928]], planned_length: 39.9433, driven_length: 38.8012, optimal_time: 12.9337, step_limit: 78, oracle_steps: 42, min_clearance: 3.1862, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3238, average_visibility: 6.7621, dispersion: 1.4534, characteristic_dimension: 10.3666, tortuosity: 1.2062, score: 0.2771}
+    metrics: {closest_obstacle: 3.3238, average_visibility: 6.7621, dispersion: 1.4534, characteristic_dimension: 10.3666, tortuosity: 1.2062, trap_depth: 7.3809, score: 0.3975}
   - name: v_pocket-medium-014
     dim: 2
     family: v_pocket
@@ -403,7 +403,7 @@ layouts:
       - {center: [20.301, 29.201], radius: 1.5}
       - {center: [18.936, 29.039], radius: 1.5}
     oracle: {waypoints: [[16.3, 14.125], [30.875, 14.625], [33.375, 16.5], [37.875, 32.375], [37.955, 37.145]], planned_length: 38.9797, driven_length: 37.9743, optimal_time: 12.6581, step_limit: 76, oracle_steps: 42, min_clearance: 3.0418, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2601, average_visibility: 6.7634, dispersion: 1.3885, characteristic_dimension: 10.2803, tortuosity: 1.2334, score: 0.2829}
+    metrics: {closest_obstacle: 3.2601, average_visibility: 6.7634, dispersion: 1.3885, characteristic_dimension: 10.2803, tortuosity: 1.2334, trap_depth: 7.6868, score: 0.4025}
   - name: v_pocket-medium-015
     dim: 2
     family: v_pocket
@@ -430,7 +430,7 @@ layouts:
       - {center: [37.473, 28.281], radius: 1.5}
       - {center: [38.595, 29.077], radius: 1.5}
     oracle: {waypoints: [[35.461, 40.486], [43.375, 30.625], [43.375, 27.5], [42.25, 25.625], [27.76, 11.075]], planned_length: 38.49, driven_length: 37.6096, optimal_time: 12.5365, step_limit: 76, oracle_steps: 41, min_clearance: 3.2642, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1981, average_visibility: 6.7468, dispersion: 1.7419, characteristic_dimension: 9.906, tortuosity: 1.266, score: 0.3055}
+    metrics: {closest_obstacle: 3.1981, average_visibility: 6.7468, dispersion: 1.7419, characteristic_dimension: 9.906, tortuosity: 1.266, trap_depth: 7.6028, score: 0.4212}
   - name: v_pocket-medium-016
     dim: 2
     family: v_pocket
@@ -457,7 +457,7 @@ layouts:
       - {center: [30.89, 30.959], radius: 1.5}
       - {center: [31.745, 32.037], radius: 1.5}
     oracle: {waypoints: [[25.846, 43.793], [36.125, 34.5], [36.75, 32.125], [36.375, 30.125], [26.672, 13.791]], planned_length: 37.3464, driven_length: 36.0204, optimal_time: 12.0068, step_limit: 73, oracle_steps: 40, min_clearance: 3.0868, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2648, average_visibility: 6.7192, dispersion: 1.6291, characteristic_dimension: 10.2687, tortuosity: 1.2443, score: 0.2917}
+    metrics: {closest_obstacle: 3.2648, average_visibility: 6.7192, dispersion: 1.6291, characteristic_dimension: 10.2687, tortuosity: 1.2443, trap_depth: 7.4547, score: 0.4097}
   - name: v_pocket-medium-017
     dim: 2
     family: v_pocket
@@ -484,7 +484,7 @@ layouts:
       - {center: [39.021, 30.724], radius: 1.5}
       - {center: [39.93, 31.756], radius: 1.5}
     oracle: {waypoints: [[32.063, 42.883], [22.125, 35.5], [21.125, 34.0], [20.875, 31.125], [31.283, 10.262]], planned_length: 40.384, driven_length: 39.7077, optimal_time: 13.2359, step_limit: 80, oracle_steps: 45, min_clearance: 3.2993, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3156, average_visibility: 6.7721, dispersion: 1.3742, characteristic_dimension: 10.328, tortuosity: 1.2376, score: 0.28}
+    metrics: {closest_obstacle: 3.3156, average_visibility: 6.7721, dispersion: 1.3742, characteristic_dimension: 10.328, tortuosity: 1.2376, trap_depth: 7.5129, score: 0.4}
   - name: v_pocket-medium-018
     dim: 2
     family: v_pocket
@@ -511,7 +511,7 @@ layouts:
       - {center: [18.313, 27.886], radius: 1.5}
       - {center: [16.947, 28.043], radius: 1.5}
     oracle: {waypoints: [[10.971, 16.19], [12.375, 30.125], [14.375, 32.375], [28.125, 34.625], [38.94, 34.661]], planned_length: 41.7639, driven_length: 41.2258, optimal_time: 13.7419, step_limit: 83, oracle_steps: 47, min_clearance: 3.1068, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1906, average_visibility: 6.7926, dispersion: 1.3491, characteristic_dimension: 10.233, tortuosity: 1.246, score: 0.2862}
+    metrics: {closest_obstacle: 3.1906, average_visibility: 6.7926, dispersion: 1.3491, characteristic_dimension: 10.233, tortuosity: 1.246, trap_depth: 7.7896, score: 0.4051}
   - name: v_pocket-medium-019
     dim: 2
     family: v_pocket
@@ -538,7 +538,7 @@ layouts:
       - {center: [15.363, 23.38], radius: 1.5}
       - {center: [14.948, 22.069], radius: 1.5}
     oracle: {waypoints: [[25.715, 12.277], [12.0, 18.0], [10.375, 20.0], [9.875, 22.375], [13.674, 41.465]], planned_length: 39.3295, driven_length: 38.0961, optimal_time: 12.6987, step_limit: 77, oracle_steps: 41, min_clearance: 3.1885, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3539, average_visibility: 6.7307, dispersion: 1.4843, characteristic_dimension: 10.3765, tortuosity: 1.2456, score: 0.2827}
+    metrics: {closest_obstacle: 3.3539, average_visibility: 6.7307, dispersion: 1.4843, characteristic_dimension: 10.3765, tortuosity: 1.2456, trap_depth: 7.836, score: 0.4023}
   - name: v_pocket-medium-020
     dim: 2
     family: v_pocket
@@ -565,7 +565,7 @@ layouts:
       - {center: [21.153, 35.871], radius: 1.5}
       - {center: [19.945, 36.527], radius: 1.5}
     oracle: {waypoints: [[8.711, 26.489], [21.25, 17.875], [24.25, 17.875], [25.75, 18.625], [39.332, 32.704]], planned_length: 39.4522, driven_length: 38.8755, optimal_time: 12.9585, step_limit: 78, oracle_steps: 42, min_clearance: 3.1287, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.294, average_visibility: 6.7056, dispersion: 1.5597, characteristic_dimension: 10.294, tortuosity: 1.2627, score: 0.2912}
+    metrics: {closest_obstacle: 3.294, average_visibility: 6.7056, dispersion: 1.5597, characteristic_dimension: 10.294, tortuosity: 1.2627, trap_depth: 7.914, score: 0.4093}
   - name: v_pocket-medium-021
     dim: 2
     family: v_pocket
@@ -592,7 +592,7 @@ layouts:
       - {center: [21.84, 18.893], radius: 1.5}
       - {center: [21.657, 17.53], radius: 1.5}
     oracle: {waypoints: [[36.374, 10.162], [38.625, 25.125], [38.375, 26.625], [36.75, 29.0], [18.352, 38.605]], planned_length: 40.2841, driven_length: 39.0864, optimal_time: 13.0288, step_limit: 79, oracle_steps: 42, min_clearance: 3.2698, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3013, average_visibility: 6.7674, dispersion: 1.3865, characteristic_dimension: 10.3595, tortuosity: 1.1964, score: 0.2748}
+    metrics: {closest_obstacle: 3.3013, average_visibility: 6.7674, dispersion: 1.3865, characteristic_dimension: 10.3595, tortuosity: 1.1964, trap_depth: 7.4547, score: 0.3957}
   - name: v_pocket-medium-022
     dim: 2
     family: v_pocket
@@ -619,7 +619,7 @@ layouts:
       - {center: [19.015, 27.476], radius: 1.5}
       - {center: [17.644, 27.578], radius: 1.5}
     oracle: {waypoints: [[12.507, 14.132], [26.5, 11.125], [28.625, 11.875], [38.375, 23.375], [38.431, 32.785]], planned_length: 41.053, driven_length: 40.017, optimal_time: 13.339, step_limit: 81, oracle_steps: 45, min_clearance: 3.0968, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2376, average_visibility: 6.852, dispersion: 1.0482, characteristic_dimension: 10.2948, tortuosity: 1.2854, score: 0.279}
+    metrics: {closest_obstacle: 3.2376, average_visibility: 6.852, dispersion: 1.0482, characteristic_dimension: 10.2948, tortuosity: 1.2854, trap_depth: 7.5335, score: 0.3992}
   - name: v_pocket-medium-023
     dim: 2
     family: v_pocket
@@ -646,7 +646,7 @@ layouts:
       - {center: [25.754, 15.692], radius: 1.5}
       - {center: [26.291, 14.426], radius: 1.5}
     oracle: {waypoints: [[40.668, 14.545], [27.25, 9.5], [24.875, 9.625], [22.875, 10.75], [13.375, 23.625], [13.252, 28.528]], planned_length: 39.9131, driven_length: 39.4614, optimal_time: 13.1538, step_limit: 79, oracle_steps: 45, min_clearance: 3.2353, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3695, average_visibility: 6.794, dispersion: 1.3292, characteristic_dimension: 10.3763, tortuosity: 1.2969, score: 0.2828}
+    metrics: {closest_obstacle: 3.3695, average_visibility: 6.794, dispersion: 1.3292, characteristic_dimension: 10.3763, tortuosity: 1.2969, trap_depth: 7.8339, score: 0.4023}
   - name: v_pocket-medium-024
     dim: 2
     family: v_pocket
@@ -673,7 +673,7 @@ layouts:
       - {center: [33.203, 23.568], radius: 1.5}
       - {center: [34.491, 23.085], radius: 1.5}
     oracle: {waypoints: [[41.807, 32.999], [31.5, 41.125], [29.0, 41.375], [26.5, 40.25], [12.825, 22.759]], planned_length: 40.5812, driven_length: 39.2061, optimal_time: 13.0687, step_limit: 79, oracle_steps: 45, min_clearance: 3.1928, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2618, average_visibility: 6.7302, dispersion: 1.5244, characteristic_dimension: 10.2835, tortuosity: 1.3202, score: 0.2978}
+    metrics: {closest_obstacle: 3.2618, average_visibility: 6.7302, dispersion: 1.5244, characteristic_dimension: 10.2835, tortuosity: 1.3202, trap_depth: 7.7367, score: 0.4149}
   - name: v_pocket-medium-025
     dim: 2
     family: v_pocket
@@ -700,7 +700,7 @@ layouts:
       - {center: [30.922, 24.457], radius: 1.5}
       - {center: [32.282, 24.254], radius: 1.5}
     oracle: {waypoints: [[39.509, 35.44], [36.625, 21.75], [31.875, 18.375], [11.659, 18.364]], planned_length: 40.0334, driven_length: 38.7814, optimal_time: 12.9271, step_limit: 78, oracle_steps: 42, min_clearance: 3.232, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0574, average_visibility: 6.8181, dispersion: 1.4198, characteristic_dimension: 10.1037, tortuosity: 1.2255, score: 0.2917}
+    metrics: {closest_obstacle: 3.0574, average_visibility: 6.8181, dispersion: 1.4198, characteristic_dimension: 10.1037, tortuosity: 1.2255, trap_depth: 7.6801, score: 0.4097}
   - name: v_pocket-medium-026
     dim: 2
     family: v_pocket
@@ -727,7 +727,7 @@ layouts:
       - {center: [19.348, 19.512], radius: 1.5}
       - {center: [18.376, 18.54], radius: 1.5}
     oracle: {waypoints: [[23.101, 6.913], [13.875, 16.25], [13.375, 18.125], [13.625, 20.125], [25.734, 36.971]], planned_length: 37.8288, driven_length: 36.7042, optimal_time: 12.2347, step_limit: 74, oracle_steps: 41, min_clearance: 3.2255, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2839, average_visibility: 6.7207, dispersion: 1.5556, characteristic_dimension: 10.3164, tortuosity: 1.2537, score: 0.2895}
+    metrics: {closest_obstacle: 3.2839, average_visibility: 6.7207, dispersion: 1.5556, characteristic_dimension: 10.3164, tortuosity: 1.2537, trap_depth: 7.4203, score: 0.4079}
   - name: v_pocket-medium-027
     dim: 2
     family: v_pocket
@@ -754,7 +754,7 @@ layouts:
       - {center: [32.564, 22.124], radius: 1.5}
       - {center: [33.915, 22.381], radius: 1.5}
     oracle: {waypoints: [[34.586, 36.509], [21.5, 36.125], [19.25, 34.75], [14.875, 23.875], [14.801, 12.273]], planned_length: 39.0528, driven_length: 38.557, optimal_time: 12.8523, step_limit: 78, oracle_steps: 44, min_clearance: 3.1929, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2223, average_visibility: 6.8269, dispersion: 1.3544, characteristic_dimension: 10.2232, tortuosity: 1.2482, score: 0.2846}
+    metrics: {closest_obstacle: 3.2223, average_visibility: 6.8269, dispersion: 1.3544, characteristic_dimension: 10.2232, tortuosity: 1.2482, trap_depth: 7.5, score: 0.4039}
   - name: v_pocket-medium-028
     dim: 2
     family: v_pocket
@@ -781,7 +781,7 @@ layouts:
       - {center: [30.364, 29.79], radius: 1.5}
       - {center: [30.741, 31.112], radius: 1.5}
     oracle: {waypoints: [[18.407, 39.349], [12.75, 25.625], [13.375, 23.0], [29.125, 8.625], [32.088, 8.746]], planned_length: 41.8318, driven_length: 40.3848, optimal_time: 13.4616, step_limit: 81, oracle_steps: 47, min_clearance: 3.066, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2337, average_visibility: 6.8067, dispersion: 1.2544, characteristic_dimension: 10.2378, tortuosity: 1.2479, score: 0.282}
+    metrics: {closest_obstacle: 3.2337, average_visibility: 6.8067, dispersion: 1.2544, characteristic_dimension: 10.2378, tortuosity: 1.2479, trap_depth: 7.6646, score: 0.4016}
   - name: v_pocket-medium-029
     dim: 2
     family: v_pocket
@@ -808,7 +808,7 @@ layouts:
       - {center: [34.121, 24.144], radius: 1.5}
       - {center: [35.174, 25.028], radius: 1.5}
     oracle: {waypoints: [[31.236, 39.465], [39.875, 26.75], [40.125, 24.25], [39.0, 21.75], [25.499, 6.787]], planned_length: 40.7797, driven_length: 39.7448, optimal_time: 13.2483, step_limit: 80, oracle_steps: 44, min_clearance: 3.1054, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3346, average_visibility: 6.7547, dispersion: 1.4424, characteristic_dimension: 10.3362, tortuosity: 1.2291, score: 0.2803}
+    metrics: {closest_obstacle: 3.3346, average_visibility: 6.7547, dispersion: 1.4424, characteristic_dimension: 10.3362, tortuosity: 1.2291, trap_depth: 7.863, score: 0.4002}
   - name: v_pocket-medium-030
     dim: 2
     family: v_pocket
@@ -835,7 +835,7 @@ layouts:
       - {center: [25.343, 29.473], radius: 1.5}
       - {center: [26.337, 30.424], radius: 1.5}
     oracle: {waypoints: [[20.376, 43.388], [30.625, 33.0], [31.375, 30.875], [31.25, 29.375], [30.0, 27.0], [16.887, 11.667]], planned_length: 41.2109, driven_length: 40.1963, optimal_time: 13.3988, step_limit: 81, oracle_steps: 45, min_clearance: 3.1169, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3362, average_visibility: 6.7243, dispersion: 1.4578, characteristic_dimension: 10.3523, tortuosity: 1.2914, score: 0.289}
+    metrics: {closest_obstacle: 3.3362, average_visibility: 6.7243, dispersion: 1.4578, characteristic_dimension: 10.3523, tortuosity: 1.2914, trap_depth: 7.9596, score: 0.4075}
   - name: v_pocket-medium-031
     dim: 2
     family: v_pocket
@@ -862,7 +862,7 @@ layouts:
       - {center: [16.097, 23.057], radius: 1.5}
       - {center: [15.105, 22.104], radius: 1.5}
     oracle: {waypoints: [[19.611, 9.012], [10.625, 19.875], [10.125, 22.625], [11.0, 25.0], [23.005, 40.67]], planned_length: 39.1642, driven_length: 37.9869, optimal_time: 12.6623, step_limit: 76, oracle_steps: 41, min_clearance: 3.3214, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3065, average_visibility: 6.7511, dispersion: 1.481, characteristic_dimension: 10.3565, tortuosity: 1.2301, score: 0.2821}
+    metrics: {closest_obstacle: 3.3065, average_visibility: 6.7511, dispersion: 1.481, characteristic_dimension: 10.3565, tortuosity: 1.2301, trap_depth: 7.6001, score: 0.4017}
   - name: v_pocket-medium-032
     dim: 2
     family: v_pocket
@@ -889,7 +889,7 @@ layouts:
       - {center: [26.407, 32.388], radius: 1.5}
       - {center: [26.173, 33.743], radius: 1.5}
     oracle: {waypoints: [[13.895, 36.62], [27.375, 38.625], [29.75, 37.25], [38.875, 19.875], [38.758, 15.595]], planned_length: 40.2796, driven_length: 38.6957, optimal_time: 12.8986, step_limit: 78, oracle_steps: 43, min_clearance: 3.1101, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1522, average_visibility: 6.8094, dispersion: 1.2515, characteristic_dimension: 10.1867, tortuosity: 1.2371, score: 0.2843}
+    metrics: {closest_obstacle: 3.1522, average_visibility: 6.8094, dispersion: 1.2515, characteristic_dimension: 10.1867, tortuosity: 1.2371, trap_depth: 7.4465, score: 0.4036}
   - name: v_pocket-medium-033
     dim: 2
     family: v_pocket
@@ -916,7 +916,7 @@ layouts:
       - {center: [29.885, 27.947], radius: 1.5}
       - {center: [30.088, 29.306], radius: 1.5}
     oracle: {waypoints: [[17.698, 38.012], [32.625, 33.625], [35.0, 30.375], [34.9, 9.942]], planned_length: 40.0169, driven_length: 38.7524, optimal_time: 12.9175, step_limit: 78, oracle_steps: 44, min_clearance: 3.1281, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0977, average_visibility: 6.7395, dispersion: 1.358, characteristic_dimension: 10.1362, tortuosity: 1.2155, score: 0.289}
+    metrics: {closest_obstacle: 3.0977, average_visibility: 6.7395, dispersion: 1.358, characteristic_dimension: 10.1362, tortuosity: 1.2155, trap_depth: 7.5981, score: 0.4075}
   - name: v_pocket-medium-034
     dim: 2
     family: v_pocket
@@ -943,7 +943,7 @@ layouts:
       - {center: [29.395, 27.703], radius: 1.5}
       - {center: [30.547, 26.953], radius: 1.5}
     oracle: {waypoints: [[40.01, 34.379], [34.0, 23.25], [31.375, 22.0], [29.625, 22.0], [9.012, 30.594]], planned_length: 39.6383, driven_length: 39.2277, optimal_time: 13.0759, step_limit: 79, oracle_steps: 43, min_clearance: 3.2596, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2982, average_visibility: 6.7538, dispersion: 1.4625, characteristic_dimension: 10.3155, tortuosity: 1.2693, score: 0.2876}
+    metrics: {closest_obstacle: 3.2982, average_visibility: 6.7538, dispersion: 1.4625, characteristic_dimension: 10.3155, tortuosity: 1.2693, trap_depth: 7.6361, score: 0.4064}
   - name: v_pocket-medium-035
     dim: 2
     family: v_pocket
@@ -970,7 +970,7 @@ layouts:
       - {center: [21.111, 25.111], radius: 1.5}
       - {center: [20.084, 24.196], radius: 1.5}
     oracle: {waypoints: [[25.261, 10.412], [15.625, 21.875], [15.125, 24.875], [16.125, 27.25], [29.765, 41.411]], planned_length: 40.2551, driven_length: 39.6799, optimal_time: 13.2266, step_limit: 80, oracle_steps: 45, min_clearance: 3.1866, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2813, average_visibility: 6.6977, dispersion: 1.546, characteristic_dimension: 10.3267, tortuosity: 1.2851, score: 0.2937}
+    metrics: {closest_obstacle: 3.2813, average_visibility: 6.6977, dispersion: 1.546, characteristic_dimension: 10.3267, tortuosity: 1.2851, trap_depth: 8.2288, score: 0.4114}
   - name: v_pocket-medium-036
     dim: 2
     family: v_pocket
@@ -997,7 +997,7 @@ layouts:
       - {center: [23.235, 25.126], radius: 1.5}
       - {center: [22.302, 26.135], radius: 1.5}
     oracle: {waypoints: [[10.381, 19.177], [17.25, 8.25], [19.25, 7.25], [21.0, 7.125], [41.368, 15.234]], planned_length: 38.8201, driven_length: 37.5685, optimal_time: 12.5228, step_limit: 76, oracle_steps: 41, min_clearance: 3.2748, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3093, average_visibility: 6.748, dispersion: 1.4777, characteristic_dimension: 10.3101, tortuosity: 1.2428, score: 0.2845}
+    metrics: {closest_obstacle: 3.3093, average_visibility: 6.748, dispersion: 1.4777, characteristic_dimension: 10.3101, tortuosity: 1.2428, trap_depth: 7.7082, score: 0.4038}
   - name: v_pocket-medium-037
     dim: 2
     family: v_pocket
@@ -1024,7 +1024,7 @@ layouts:
       - {center: [26.661, 17.085], radius: 1.5}
       - {center: [27.231, 15.834], radius: 1.5}
     oracle: {waypoints: [[40.363, 16.422], [27.875, 10.875], [24.875, 11.375], [22.625, 13.875], [12.944, 29.517]], planned_length: 38.4648, driven_length: 36.9929, optimal_time: 12.331, step_limit: 74, oracle_steps: 41, min_clearance: 3.1214, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2343, average_visibility: 6.7165, dispersion: 1.5226, characteristic_dimension: 10.2391, tortuosity: 1.2659, score: 0.2935}
+    metrics: {closest_obstacle: 3.2343, average_visibility: 6.7165, dispersion: 1.5226, characteristic_dimension: 10.2391, tortuosity: 1.2659, trap_depth: 7.8516, score: 0.4112}
   - name: v_pocket-medium-038
     dim: 2
     family: v_pocket
@@ -1051,7 +1051,7 @@ layouts:
       - {center: [26.636, 30.49], radius: 1.5}
       - {center: [26.524, 31.86], radius: 1.5}
     oracle: {waypoints: [[13.367, 36.519], [27.625, 36.75], [30.0, 35.5], [36.375, 23.375], [36.482, 13.141]], planned_length: 40.8771, driven_length: 40.5655, optimal_time: 13.5218, step_limit: 82, oracle_steps: 45, min_clearance: 3.141, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2717, average_visibility: 6.8427, dispersion: 1.0909, characteristic_dimension: 10.2873, tortuosity: 1.2434, score: 0.274}
+    metrics: {closest_obstacle: 3.2717, average_visibility: 6.8427, dispersion: 1.0909, characteristic_dimension: 10.2873, tortuosity: 1.2434, trap_depth: 7.7074, score: 0.395}
   - name: v_pocket-medium-039
     dim: 2
     family: v_pocket
@@ -1078,7 +1078,7 @@ layouts:
       - {center: [24.168, 29.183], radius: 1.5}
       - {center: [24.571, 30.497], radius: 1.5}
     oracle: {waypoints: [[14.903, 37.425], [27.0, 34.875], [28.75, 33.25], [29.625, 30.875], [29.375, 29.0], [26.611, 9.778]], planned_length: 38.5933, driven_length: 37.6222, optimal_time: 12.5407, step_limit: 76, oracle_steps: 41, min_clearance: 3.3505, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2853, average_visibility: 6.7378, dispersion: 1.5769, characteristic_dimension: 10.3427, tortuosity: 1.2854, score: 0.2929}
+    metrics: {closest_obstacle: 3.2853, average_visibility: 6.7378, dispersion: 1.5769, characteristic_dimension: 10.3427, tortuosity: 1.2854, trap_depth: 7.7114, score: 0.4107}
   - name: v_pocket-medium-040
     dim: 2
     family: v_pocket
@@ -1105,7 +1105,7 @@ layouts:
       - {center: [19.652, 29.959], radius: 1.5}
       - {center: [18.286, 29.807], radius: 1.5}
     oracle: {waypoints: [[15.695, 15.997], [29.5, 15.125], [31.625, 16.125], [36.875, 24.125], [36.758, 38.092]], planned_length: 39.7174, driven_length: 38.5119, optimal_time: 12.8373, step_limit: 78, oracle_steps: 44, min_clearance: 3.1456, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2481, average_visibility: 6.8457, dispersion: 1.5, characteristic_dimension: 10.3102, tortuosity: 1.3011, score: 0.2917}
+    metrics: {closest_obstacle: 3.2481, average_visibility: 6.8457, dispersion: 1.5, characteristic_dimension: 10.3102, tortuosity: 1.3011, trap_depth: 7.9019, score: 0.4098}
   - name: v_pocket-medium-041
     dim: 2
     family: v_pocket
@@ -1132,7 +1132,7 @@ layouts:
       - {center: [20.635, 18.37], radius: 1.5}
       - {center: [20.513, 17.001], radius: 1.5}
     oracle: {waypoints: [[33.554, 13.097], [37.125, 24.625], [36.875, 26.625], [35.25, 29.0], [18.125, 37.625], [16.379, 37.722]], planned_length: 37.8848, driven_length: 36.4962, optimal_time: 12.1654, step_limit: 73, oracle_steps: 42, min_clearance: 3.422, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2975, average_visibility: 6.757, dispersion: 1.5294, characteristic_dimension: 10.3565, tortuosity: 1.2619, score: 0.2876}
+    metrics: {closest_obstacle: 3.2975, average_visibility: 6.757, dispersion: 1.5294, characteristic_dimension: 10.3565, tortuosity: 1.2619, trap_depth: 7.7178, score: 0.4063}
   - name: v_pocket-medium-042
     dim: 2
     family: v_pocket
@@ -1159,7 +1159,7 @@ layouts:
       - {center: [28.32, 32.179], radius: 1.5}
       - {center: [28.728, 33.492], radius: 1.5}
     oracle: {waypoints: [[16.502, 41.101], [10.75, 28.875], [10.875, 26.625], [11.875, 24.75], [29.391, 10.359]], planned_length: 40.5596, driven_length: 39.4896, optimal_time: 13.1632, step_limit: 79, oracle_steps: 43, min_clearance: 3.1629, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3287, average_visibility: 6.7848, dispersion: 1.3171, characteristic_dimension: 10.336, tortuosity: 1.2167, score: 0.2748}
+    metrics: {closest_obstacle: 3.3287, average_visibility: 6.7848, dispersion: 1.3171, characteristic_dimension: 10.336, tortuosity: 1.2167, trap_depth: 7.5573, score: 0.3957}
   - name: v_pocket-medium-043
     dim: 2
     family: v_pocket
@@ -1186,7 +1186,7 @@ layouts:
       - {center: [21.617, 25.902], radius: 1.5}
       - {center: [20.511, 25.084], radius: 1.5}
     oracle: {waypoints: [[25.839, 11.92], [37.25, 17.75], [38.875, 19.75], [39.125, 23.0], [32.895, 41.295]], planned_length: 37.9773, driven_length: 37.3369, optimal_time: 12.4456, step_limit: 75, oracle_steps: 41, min_clearance: 3.2965, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2567, average_visibility: 6.7272, dispersion: 1.5425, characteristic_dimension: 10.2676, tortuosity: 1.2571, score: 0.2912}
+    metrics: {closest_obstacle: 3.2567, average_visibility: 6.7272, dispersion: 1.5425, characteristic_dimension: 10.2676, tortuosity: 1.2571, trap_depth: 7.6445, score: 0.4094}
   - name: v_pocket-medium-044
     dim: 2
     family: v_pocket
@@ -1213,7 +1213,7 @@ layouts:
       - {center: [29.525, 23.687], radius: 1.5}
       - {center: [30.85, 24.054], radius: 1.5}
     oracle: {waypoints: [[31.521, 38.472], [17.125, 36.625], [13.875, 32.625], [13.775, 12.671]], planned_length: 39.6221, driven_length: 37.9778, optimal_time: 12.6593, step_limit: 76, oracle_steps: 44, min_clearance: 3.0659, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9835, average_visibility: 6.7454, dispersion: 1.4625, characteristic_dimension: 9.9992, tortuosity: 1.2653, score: 0.3046}
+    metrics: {closest_obstacle: 2.9835, average_visibility: 6.7454, dispersion: 1.4625, characteristic_dimension: 9.9992, tortuosity: 1.2653, trap_depth: 7.9102, score: 0.4205}
   - name: v_pocket-medium-045
     dim: 2
     family: v_pocket
@@ -1240,7 +1240,7 @@ layouts:
       - {center: [15.851, 27.674], radius: 1.5}
       - {center: [14.606, 27.09], radius: 1.5}
     oracle: {waypoints: [[16.299, 10.802], [30.25, 17.0], [31.875, 18.75], [32.375, 22.0], [30.213, 40.786]], planned_length: 39.8522, driven_length: 38.4283, optimal_time: 12.8094, step_limit: 77, oracle_steps: 41, min_clearance: 3.2996, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2543, average_visibility: 6.7561, dispersion: 1.441, characteristic_dimension: 10.2943, tortuosity: 1.2056, score: 0.2807}
+    metrics: {closest_obstacle: 3.2543, average_visibility: 6.7561, dispersion: 1.441, characteristic_dimension: 10.2943, tortuosity: 1.2056, trap_depth: 7.5749, score: 0.4006}
   - name: v_pocket-medium-046
     dim: 2
     family: v_pocket
@@ -1267,7 +1267,7 @@ layouts:
       - {center: [30.779, 24.495], radius: 1.5}
       - {center: [32.071, 24.026], radius: 1.5}
     oracle: {waypoints: [[40.499, 34.845], [28.125, 42.25], [25.875, 42.125], [24.125, 41.25], [9.625, 25.125], [9.603, 23.587]], planned_length: 41.8543, driven_length: 40.6143, optimal_time: 13.5381, step_limit: 82, oracle_steps: 45, min_clearance: 3.033, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1971, average_visibility: 6.7841, dispersion: 1.3491, characteristic_dimension: 10.2336, tortuosity: 1.2728, score: 0.2895}
+    metrics: {closest_obstacle: 3.1971, average_visibility: 6.7841, dispersion: 1.3491, characteristic_dimension: 10.2336, tortuosity: 1.2728, trap_depth: 7.9914, score: 0.4079}
   - name: v_pocket-medium-047
     dim: 2
     family: v_pocket
@@ -1294,7 +1294,7 @@ layouts:
       - {center: [27.743, 31.264], radius: 1.5}
       - {center: [27.414, 32.599], radius: 1.5}
     oracle: {waypoints: [[12.341, 35.585], [27.625, 37.625], [29.25, 37.25], [31.0, 36.125], [38.875, 22.625], [38.996, 16.12]], planned_length: 41.3028, driven_length: 40.8705, optimal_time: 13.6235, step_limit: 82, oracle_steps: 46, min_clearance: 3.2111, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3742, average_visibility: 6.8212, dispersion: 1.1976, characteristic_dimension: 10.4057, tortuosity: 1.2514, score: 0.2724}
+    metrics: {closest_obstacle: 3.3742, average_visibility: 6.8212, dispersion: 1.1976, characteristic_dimension: 10.4057, tortuosity: 1.2514, trap_depth: 7.7342, score: 0.3937}
   - name: v_pocket-medium-048
     dim: 2
     family: v_pocket
@@ -1321,7 +1321,7 @@ layouts:
       - {center: [28.132, 33.577], radius: 1.5}
       - {center: [27.998, 34.945], radius: 1.5}
     oracle: {waypoints: [[14.658, 36.492], [13.125, 24.25], [13.875, 22.125], [23.125, 14.375], [37.16, 14.446]], planned_length: 40.6938, driven_length: 40.1158, optimal_time: 13.3719, step_limit: 81, oracle_steps: 45, min_clearance: 3.3228, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2994, average_visibility: 6.8745, dispersion: 0.939, characteristic_dimension: 10.3124, tortuosity: 1.2918, score: 0.2739}
+    metrics: {closest_obstacle: 3.2994, average_visibility: 6.8745, dispersion: 0.939, characteristic_dimension: 10.3124, tortuosity: 1.2918, trap_depth: 7.5105, score: 0.3949}
   - name: v_pocket-medium-049
     dim: 2
     family: v_pocket
@@ -1348,4 +1348,4 @@ layouts:
       - {center: [32.587, 21.51], radius: 1.5}
       - {center: [33.961, 21.473], radius: 1.5}
     oracle: {waypoints: [[38.751, 35.006], [24.875, 37.625], [22.625, 36.875], [18.125, 31.375], [12.651, 14.287]], planned_length: 41.5424, driven_length: 40.5913, optimal_time: 13.5304, step_limit: 82, oracle_steps: 46, min_clearance: 3.2398, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.2095, average_visibility: 6.8305, dispersion: 1.369, characteristic_dimension: 10.225, tortuosity: 1.2466, score: 0.2851}
+    metrics: {closest_obstacle: 3.2095, average_visibility: 6.8305, dispersion: 1.369, characteristic_dimension: 10.225, tortuosity: 1.2466, trap_depth: 7.9154, score: 0.4043}

@@ -26,7 +26,7 @@ layouts:
       - {center: [44.519, 3.578], radius: 3.0}
       - {center: [46.686, 1.504], radius: 3.0}
     oracle: {waypoints: [[18.716, 5.859], [32.125, 20.375], [42.998, 31.228]], planned_length: 35.1241, driven_length: 33.2956, optimal_time: 11.0985, step_limit: 67, oracle_steps: 34, min_clearance: 2.6853, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5049, average_visibility: 6.8173, dispersion: 1.0141, characteristic_dimension: 9.5061, tortuosity: 1.0002, score: 0.2758}
+    metrics: {closest_obstacle: 2.5049, average_visibility: 6.8173, dispersion: 1.0141, characteristic_dimension: 9.5061, tortuosity: 1.0002, trap_depth: 0.0, score: 0.2298}
   - name: wall_gap-easy-001
     dim: 2
     family: wall_gap
@@ -50,7 +50,7 @@ layouts:
       - {center: [5.049, 39.859], radius: 3.0}
       - {center: [2.437, 41.334], radius: 3.0}
     oracle: {waypoints: [[37.336, 39.98], [19.995, 9.257]], planned_length: 35.2791, driven_length: 34.2803, optimal_time: 11.4268, step_limit: 69, oracle_steps: 35, min_clearance: 3.1272, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.9424, average_visibility: 6.8539, dispersion: 0.8811, characteristic_dimension: 9.9643, tortuosity: 1.0, score: 0.2471}
+    metrics: {closest_obstacle: 2.9424, average_visibility: 6.8539, dispersion: 0.8811, characteristic_dimension: 9.9643, tortuosity: 1.0, trap_depth: 0.0, score: 0.2059}
   - name: wall_gap-easy-002
     dim: 2
     family: wall_gap
@@ -73,7 +73,7 @@ layouts:
       - {center: [46.635, 28.449], radius: 3.0}
       - {center: [49.63, 28.273], radius: 3.0}
     oracle: {waypoints: [[36.451, 9.648], [38.41, 43.096]], planned_length: 33.5053, driven_length: 32.4946, optimal_time: 10.8315, step_limit: 65, oracle_steps: 33, min_clearance: 3.0139, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0672, average_visibility: 6.8564, dispersion: 0.9853, characteristic_dimension: 10.0503, tortuosity: 1.0, score: 0.2436}
+    metrics: {closest_obstacle: 3.0672, average_visibility: 6.8564, dispersion: 0.9853, characteristic_dimension: 10.0503, tortuosity: 1.0, trap_depth: 0.0, score: 0.203}
   - name: wall_gap-easy-003
     dim: 2
     family: wall_gap
@@ -96,7 +96,7 @@ layouts:
       - {center: [32.414, 3.966], radius: 3.0}
       - {center: [32.936, 1.012], radius: 3.0}
     oracle: {waypoints: [[8.365, 31.697], [41.021, 37.468]], planned_length: 33.162, driven_length: 32.3071, optimal_time: 10.769, step_limit: 65, oracle_steps: 33, min_clearance: 4.4616, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4933, average_visibility: 6.9184, dispersion: 1.3881, characteristic_dimension: 10.442, tortuosity: 1.0, score: 0.1929}
+    metrics: {closest_obstacle: 4.4933, average_visibility: 6.9184, dispersion: 1.3881, characteristic_dimension: 10.442, tortuosity: 1.0, trap_depth: 0.0, score: 0.1607}
   - name: wall_gap-easy-004
     dim: 2
     family: wall_gap
@@ -119,7 +119,7 @@ layouts:
       - {center: [24.247, 0.863], radius: 3.0}
       - {center: [29.189, 49.613], radius: 3.0}
     oracle: {waypoints: [[43.372, 40.099], [9.41, 43.542]], planned_length: 34.1361, driven_length: 33.0972, optimal_time: 11.0324, step_limit: 67, oracle_steps: 34, min_clearance: 4.8087, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9654, average_visibility: 6.9224, dispersion: 1.7101, characteristic_dimension: 10.1439, tortuosity: 1.0, score: 0.1891}
+    metrics: {closest_obstacle: 4.9654, average_visibility: 6.9224, dispersion: 1.7101, characteristic_dimension: 10.1439, tortuosity: 1.0, trap_depth: 0.0, score: 0.1576}
   - name: wall_gap-easy-005
     dim: 2
     family: wall_gap
@@ -143,7 +143,7 @@ layouts:
       - {center: [7.32, 3.146], radius: 3.0}
       - {center: [6.104, 0.403], radius: 3.0}
     oracle: {waypoints: [[5.865, 37.625], [36.199, 24.171]], planned_length: 33.1838, driven_length: 32.2765, optimal_time: 10.7588, step_limit: 65, oracle_steps: 33, min_clearance: 4.1294, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9284, average_visibility: 6.8987, dispersion: 1.4478, characteristic_dimension: 10.0119, tortuosity: 1.0, score: 0.2233}
+    metrics: {closest_obstacle: 3.9284, average_visibility: 6.8987, dispersion: 1.4478, characteristic_dimension: 10.0119, tortuosity: 1.0, trap_depth: 0.0, score: 0.1861}
   - name: wall_gap-easy-006
     dim: 2
     family: wall_gap
@@ -171,7 +171,7 @@ layouts:
       - {center: [3.426, 4.27], radius: 3.0}
       - {center: [1.203, 2.256], radius: 3.0}
     oracle: {waypoints: [[21.013, 39.096], [43.045, 14.787]], planned_length: 32.8076, driven_length: 31.1146, optimal_time: 10.3715, step_limit: 63, oracle_steps: 32, min_clearance: 3.6249, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.4186, average_visibility: 6.875, dispersion: 1.1429, characteristic_dimension: 10.0352, tortuosity: 1.0, score: 0.2345}
+    metrics: {closest_obstacle: 3.4186, average_visibility: 6.875, dispersion: 1.1429, characteristic_dimension: 10.0352, tortuosity: 1.0, trap_depth: 0.0, score: 0.1954}
   - name: wall_gap-easy-007
     dim: 2
     family: wall_gap
@@ -193,7 +193,7 @@ layouts:
       - {center: [4.766, 21.807], radius: 3.0}
       - {center: [1.794, 21.4], radius: 3.0}
     oracle: {waypoints: [[39.987, 44.657], [44.79, 9.655]], planned_length: 35.33, driven_length: 34.1803, optimal_time: 11.3934, step_limit: 69, oracle_steps: 35, min_clearance: 4.924, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0001, average_visibility: 6.914, dispersion: 1.5105, characteristic_dimension: 12.0493, tortuosity: 1.0, score: 0.1484}
+    metrics: {closest_obstacle: 5.0001, average_visibility: 6.914, dispersion: 1.5105, characteristic_dimension: 12.0493, tortuosity: 1.0, trap_depth: 0.0, score: 0.1237}
   - name: wall_gap-easy-008
     dim: 2
     family: wall_gap
@@ -220,7 +220,7 @@ layouts:
       - {center: [4.091, 4.065], radius: 3.0}
       - {center: [1.784, 2.147], radius: 3.0}
     oracle: {waypoints: [[12.931, 31.437], [33.698, 6.467]], planned_length: 32.4772, driven_length: 31.3499, optimal_time: 10.45, step_limit: 63, oracle_steps: 32, min_clearance: 3.1081, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3006, average_visibility: 6.8672, dispersion: 1.1145, characteristic_dimension: 10.116, tortuosity: 1.0, score: 0.2368}
+    metrics: {closest_obstacle: 3.3006, average_visibility: 6.8672, dispersion: 1.1145, characteristic_dimension: 10.116, tortuosity: 1.0, trap_depth: 0.0, score: 0.1973}
   - name: wall_gap-easy-009
     dim: 2
     family: wall_gap
@@ -243,7 +243,7 @@ layouts:
       - {center: [4.519, 17.767], radius: 3.0}
       - {center: [1.616, 17.012], radius: 3.0}
     oracle: {waypoints: [[25.644, 41.842], [34.253, 8.71]], planned_length: 34.2322, driven_length: 32.4954, optimal_time: 10.8318, step_limit: 65, oracle_steps: 33, min_clearance: 4.4919, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.499, average_visibility: 6.9214, dispersion: 1.3333, characteristic_dimension: 10.2694, tortuosity: 1.0, score: 0.1944}
+    metrics: {closest_obstacle: 4.499, average_visibility: 6.9214, dispersion: 1.3333, characteristic_dimension: 10.2694, tortuosity: 1.0, trap_depth: 0.0, score: 0.162}
   - name: wall_gap-easy-010
     dim: 2
     family: wall_gap
@@ -268,7 +268,7 @@ layouts:
       - {center: [15.648, 4.987], radius: 3.0}
       - {center: [14.128, 2.401], radius: 3.0}
     oracle: {waypoints: [[15.973, 32.728], [43.641, 16.469]], planned_length: 32.0916, driven_length: 30.464, optimal_time: 10.1547, step_limit: 61, oracle_steps: 31, min_clearance: 3.1097, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.082, average_visibility: 6.8497, dispersion: 1.0462, characteristic_dimension: 10.1125, tortuosity: 1.0, score: 0.2436}
+    metrics: {closest_obstacle: 3.082, average_visibility: 6.8497, dispersion: 1.0462, characteristic_dimension: 10.1125, tortuosity: 1.0, trap_depth: 0.0, score: 0.203}
   - name: wall_gap-easy-011
     dim: 2
     family: wall_gap
@@ -290,7 +290,7 @@ layouts:
       - {center: [25.082, 4.695], radius: 3.0}
       - {center: [23.428, 2.193], radius: 3.0}
     oracle: {waypoints: [[16.335, 23.063], [43.622, 5.033]], planned_length: 32.7057, driven_length: 31.4316, optimal_time: 10.4772, step_limit: 63, oracle_steps: 32, min_clearance: 4.6293, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.5034, average_visibility: 6.9012, dispersion: 1.6818, characteristic_dimension: 10.5379, tortuosity: 1.0, score: 0.1986}
+    metrics: {closest_obstacle: 4.5034, average_visibility: 6.9012, dispersion: 1.6818, characteristic_dimension: 10.5379, tortuosity: 1.0, trap_depth: 0.0, score: 0.1655}
   - name: wall_gap-easy-012
     dim: 2
     family: wall_gap
@@ -314,7 +314,7 @@ layouts:
       - {center: [13.791, 46.554], radius: 3.0}
       - {center: [12.673, 49.338], radius: 3.0}
     oracle: {waypoints: [[44.918, 21.973], [13.18, 9.225]], planned_length: 34.2025, driven_length: 32.496, optimal_time: 10.832, step_limit: 65, oracle_steps: 33, min_clearance: 2.613, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5892, average_visibility: 6.8173, dispersion: 1.0435, characteristic_dimension: 9.5895, tortuosity: 1.0, score: 0.2719}
+    metrics: {closest_obstacle: 2.5892, average_visibility: 6.8173, dispersion: 1.0435, characteristic_dimension: 9.5895, tortuosity: 1.0, trap_depth: 0.035, score: 0.2274}
   - name: wall_gap-easy-013
     dim: 2
     family: wall_gap
@@ -336,7 +336,7 @@ layouts:
       - {center: [26.779, 5.958], radius: 3.0}
       - {center: [26.764, 2.958], radius: 3.0}
     oracle: {waypoints: [[10.466, 21.421], [44.834, 21.259]], planned_length: 34.3684, driven_length: 33.0805, optimal_time: 11.0268, step_limit: 67, oracle_steps: 34, min_clearance: 3.5265, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.386, average_visibility: 6.8711, dispersion: 1.1511, characteristic_dimension: 10.0011, tortuosity: 1.0, score: 0.2366}
+    metrics: {closest_obstacle: 3.386, average_visibility: 6.8711, dispersion: 1.1511, characteristic_dimension: 10.0011, tortuosity: 1.0, trap_depth: 0.0, score: 0.1972}
   - name: wall_gap-easy-014
     dim: 2
     family: wall_gap
@@ -358,7 +358,7 @@ layouts:
       - {center: [5.502, 28.314], radius: 3.0}
       - {center: [2.53, 28.729], radius: 3.0}
     oracle: {waypoints: [[28.628, 40.877], [23.742, 5.915]], planned_length: 35.3018, driven_length: 34.2503, optimal_time: 11.4168, step_limit: 69, oracle_steps: 35, min_clearance: 4.0287, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.835, average_visibility: 6.9035, dispersion: 1.2448, characteristic_dimension: 10.2717, tortuosity: 1.0, score: 0.2168}
+    metrics: {closest_obstacle: 3.835, average_visibility: 6.9035, dispersion: 1.2448, characteristic_dimension: 10.2717, tortuosity: 1.0, trap_depth: 0.0, score: 0.1806}
   - name: wall_gap-easy-015
     dim: 2
     family: wall_gap
@@ -385,7 +385,7 @@ layouts:
       - {center: [42.247, 3.512], radius: 3.0}
       - {center: [44.384, 1.406], radius: 3.0}
     oracle: {waypoints: [[5.464, 15.699], [21.125, 31.125], [28.132, 38.705]], planned_length: 32.305, driven_length: 31.384, optimal_time: 10.4613, step_limit: 63, oracle_steps: 32, min_clearance: 2.3476, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5017, average_visibility: 6.799, dispersion: 1.1145, characteristic_dimension: 9.5019, tortuosity: 1.0002, score: 0.279}
+    metrics: {closest_obstacle: 2.5017, average_visibility: 6.799, dispersion: 1.1145, characteristic_dimension: 9.5019, tortuosity: 1.0002, trap_depth: 0.0, score: 0.2325}
   - name: wall_gap-easy-016
     dim: 2
     family: wall_gap
@@ -411,7 +411,7 @@ layouts:
       - {center: [41.673, 46.446], radius: 3.0}
       - {center: [43.855, 48.506], radius: 3.0}
     oracle: {waypoints: [[38.595, 18.597], [13.946, 44.702]], planned_length: 35.9033, driven_length: 34.3759, optimal_time: 11.4586, step_limit: 69, oracle_steps: 35, min_clearance: 3.7128, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.6424, average_visibility: 6.889, dispersion: 1.2966, characteristic_dimension: 10.0145, tortuosity: 1.0, score: 0.2301}
+    metrics: {closest_obstacle: 3.6424, average_visibility: 6.889, dispersion: 1.2966, characteristic_dimension: 10.0145, tortuosity: 1.0, trap_depth: 0.0, score: 0.1918}
   - name: wall_gap-easy-017
     dim: 2
     family: wall_gap
@@ -438,7 +438,7 @@ layouts:
       - {center: [3.493, 4.929], radius: 3.0}
       - {center: [1.204, 2.989], radius: 3.0}
     oracle: {waypoints: [[14.939, 38.106], [34.675, 14.818]], planned_length: 30.5261, driven_length: 29.4333, optimal_time: 9.8111, step_limit: 59, oracle_steps: 30, min_clearance: 3.0639, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1828, average_visibility: 6.8515, dispersion: 1.129, characteristic_dimension: 10.0932, tortuosity: 1.0, score: 0.2423}
+    metrics: {closest_obstacle: 3.1828, average_visibility: 6.8515, dispersion: 1.129, characteristic_dimension: 10.0932, tortuosity: 1.0, trap_depth: 0.0, score: 0.2019}
   - name: wall_gap-easy-018
     dim: 2
     family: wall_gap
@@ -460,7 +460,7 @@ layouts:
       - {center: [45.227, 26.602], radius: 3.0}
       - {center: [48.189, 27.08], radius: 3.0}
     oracle: {waypoints: [[28.446, 5.827], [23.013, 39.49]], planned_length: 34.0986, driven_length: 32.4969, optimal_time: 10.8323, step_limit: 65, oracle_steps: 33, min_clearance: 4.9467, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.8769, average_visibility: 6.9213, dispersion: 1.4493, characteristic_dimension: 10.3687, tortuosity: 1.0, score: 0.1817}
+    metrics: {closest_obstacle: 4.8769, average_visibility: 6.9213, dispersion: 1.4493, characteristic_dimension: 10.3687, tortuosity: 1.0, trap_depth: 0.0, score: 0.1514}
   - name: wall_gap-easy-019
     dim: 2
     family: wall_gap
@@ -483,7 +483,7 @@ layouts:
       - {center: [26.747, 46.084], radius: 3.0}
       - {center: [27.053, 49.068], radius: 3.0}
     oracle: {waypoints: [[44.899, 24.716], [9.875, 28.305]], planned_length: 35.2074, driven_length: 33.4044, optimal_time: 11.1348, step_limit: 67, oracle_steps: 34, min_clearance: 4.4346, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4068, average_visibility: 6.9144, dispersion: 1.3662, characteristic_dimension: 10.1448, tortuosity: 1.0, score: 0.201}
+    metrics: {closest_obstacle: 4.4068, average_visibility: 6.9144, dispersion: 1.3662, characteristic_dimension: 10.1448, tortuosity: 1.0, trap_depth: 0.0, score: 0.1675}
   - name: wall_gap-easy-020
     dim: 2
     family: wall_gap
@@ -506,7 +506,7 @@ layouts:
       - {center: [3.247, 32.103], radius: 3.0}
       - {center: [0.249, 32.186], radius: 3.0}
     oracle: {waypoints: [[41.671, 44.111], [39.875, 29.5], [40.782, 12.032]], planned_length: 32.2125, driven_length: 30.3232, optimal_time: 10.1077, step_limit: 61, oracle_steps: 31, min_clearance: 3.1306, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1365, average_visibility: 6.8449, dispersion: 1.1692, characteristic_dimension: 10.0131, tortuosity: 1.0038, score: 0.2474}
+    metrics: {closest_obstacle: 3.1365, average_visibility: 6.8449, dispersion: 1.1692, characteristic_dimension: 10.0131, tortuosity: 1.0038, trap_depth: 0.0, score: 0.2062}
   - name: wall_gap-easy-021
     dim: 2
     family: wall_gap
@@ -531,7 +531,7 @@ layouts:
       - {center: [31.321, 46.19], radius: 3.0}
       - {center: [32.728, 48.84], radius: 3.0}
     oracle: {waypoints: [[34.576, 12.498], [5.703, 27.828]], planned_length: 32.6904, driven_length: 31.3274, optimal_time: 10.4425, step_limit: 63, oracle_steps: 32, min_clearance: 4.18, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2311, average_visibility: 6.9079, dispersion: 1.4697, characteristic_dimension: 10.1238, tortuosity: 1.0, score: 0.2105}
+    metrics: {closest_obstacle: 4.2311, average_visibility: 6.9079, dispersion: 1.4697, characteristic_dimension: 10.1238, tortuosity: 1.0, trap_depth: 0.0, score: 0.1754}
   - name: wall_gap-easy-022
     dim: 2
     family: wall_gap
@@ -557,7 +557,7 @@ layouts:
       - {center: [46.394, 47.178], radius: 3.0}
       - {center: [48.1, 49.646], radius: 3.0}
     oracle: {waypoints: [[42.158, 11.806], [13.875, 31.375], [13.71, 31.471]], planned_length: 34.5838, driven_length: 33.3943, optimal_time: 11.1314, step_limit: 67, oracle_steps: 34, min_clearance: 2.3331, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5014, average_visibility: 6.813, dispersion: 0.9571, characteristic_dimension: 9.5424, tortuosity: 1.0, score: 0.2739}
+    metrics: {closest_obstacle: 2.5014, average_visibility: 6.813, dispersion: 0.9571, characteristic_dimension: 9.5424, tortuosity: 1.0, trap_depth: 0.0, score: 0.2283}
   - name: wall_gap-easy-023
     dim: 2
     family: wall_gap
@@ -580,7 +580,7 @@ layouts:
       - {center: [25.857, 46.366], radius: 3.0}
       - {center: [26.049, 49.359], radius: 3.0}
     oracle: {waypoints: [[43.733, 21.437], [9.196, 23.657]], planned_length: 34.6083, driven_length: 33.459, optimal_time: 11.153, step_limit: 67, oracle_steps: 34, min_clearance: 4.2939, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2699, average_visibility: 6.9166, dispersion: 1.3429, characteristic_dimension: 10.0567, tortuosity: 1.0, score: 0.2069}
+    metrics: {closest_obstacle: 4.2699, average_visibility: 6.9166, dispersion: 1.3429, characteristic_dimension: 10.0567, tortuosity: 1.0, trap_depth: 0.0, score: 0.1724}
   - name: wall_gap-easy-024
     dim: 2
     family: wall_gap
@@ -606,7 +606,7 @@ layouts:
       - {center: [46.288, 13.841], radius: 3.0}
       - {center: [48.789, 12.183], radius: 3.0}
     oracle: {waypoints: [[20.9, 12.027], [37.682, 37.334]], planned_length: 30.3658, driven_length: 29.3179, optimal_time: 9.7726, step_limit: 59, oracle_steps: 30, min_clearance: 4.9608, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.8442, average_visibility: 6.9144, dispersion: 1.5447, characteristic_dimension: 10.5493, tortuosity: 1.0, score: 0.1822}
+    metrics: {closest_obstacle: 4.8442, average_visibility: 6.9144, dispersion: 1.5447, characteristic_dimension: 10.5493, tortuosity: 1.0, trap_depth: 0.0, score: 0.1518}
   - name: wall_gap-easy-025
     dim: 2
     family: wall_gap
@@ -631,7 +631,7 @@ layouts:
       - {center: [3.283, 39.097], radius: 3.0}
       - {center: [0.633, 40.504], radius: 3.0}
     oracle: {waypoints: [[31.206, 44.782], [15.522, 15.249]], planned_length: 33.4393, driven_length: 31.4833, optimal_time: 10.4944, step_limit: 63, oracle_steps: 32, min_clearance: 4.0879, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.9949, average_visibility: 6.898, dispersion: 1.4519, characteristic_dimension: 10.1241, tortuosity: 1.0, score: 0.219}
+    metrics: {closest_obstacle: 3.9949, average_visibility: 6.898, dispersion: 1.4519, characteristic_dimension: 10.1241, tortuosity: 1.0, trap_depth: 0.0, score: 0.1825}
   - name: wall_gap-easy-026
     dim: 2
     family: wall_gap
@@ -653,7 +653,7 @@ layouts:
       - {center: [4.047, 24.434], radius: 3.0}
       - {center: [1.048, 24.492], radius: 3.0}
     oracle: {waypoints: [[35.9, 38.428], [35.312, 7.702]], planned_length: 30.7316, driven_length: 29.496, optimal_time: 9.832, step_limit: 59, oracle_steps: 30, min_clearance: 4.566, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.5798, average_visibility: 6.9145, dispersion: 1.4677, characteristic_dimension: 10.0094, tortuosity: 1.0, score: 0.1997}
+    metrics: {closest_obstacle: 4.5798, average_visibility: 6.9145, dispersion: 1.4677, characteristic_dimension: 10.0094, tortuosity: 1.0, trap_depth: 0.0, score: 0.1664}
   - name: wall_gap-easy-027
     dim: 2
     family: wall_gap
@@ -680,7 +680,7 @@ layouts:
       - {center: [6.506, 2.8], radius: 3.0}
       - {center: [4.61, 0.475], radius: 3.0}
     oracle: {waypoints: [[6.534, 32.532], [33.596, 10.464]], planned_length: 34.9192, driven_length: 33.4957, optimal_time: 11.1652, step_limit: 67, oracle_steps: 34, min_clearance: 4.9129, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9399, average_visibility: 6.9267, dispersion: 1.3617, characteristic_dimension: 10.1418, tortuosity: 1.0, score: 0.1812}
+    metrics: {closest_obstacle: 4.9399, average_visibility: 6.9267, dispersion: 1.3617, characteristic_dimension: 10.1418, tortuosity: 1.0, trap_depth: 0.0, score: 0.151}
   - name: wall_gap-easy-028
     dim: 2
     family: wall_gap
@@ -706,7 +706,7 @@ layouts:
       - {center: [45.23, 14.281], radius: 3.0}
       - {center: [47.676, 12.544], radius: 3.0}
     oracle: {waypoints: [[23.984, 7.226], [41.701, 32.181]], planned_length: 30.6046, driven_length: 29.4966, optimal_time: 9.8322, step_limit: 59, oracle_steps: 30, min_clearance: 4.1742, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2413, average_visibility: 6.9066, dispersion: 1.4194, characteristic_dimension: 10.4049, tortuosity: 1.0, score: 0.2038}
+    metrics: {closest_obstacle: 4.2413, average_visibility: 6.9066, dispersion: 1.4194, characteristic_dimension: 10.4049, tortuosity: 1.0, trap_depth: 0.0, score: 0.1699}
   - name: wall_gap-easy-029
     dim: 2
     family: wall_gap
@@ -729,7 +729,7 @@ layouts:
       - {center: [21.788, 47.153], radius: 3.0}
       - {center: [19.977, 49.545], radius: 3.0}
     oracle: {waypoints: [[42.145, 43.341], [15.588, 23.226]], planned_length: 33.315, driven_length: 32.3367, optimal_time: 10.7789, step_limit: 65, oracle_steps: 33, min_clearance: 3.1708, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.3302, average_visibility: 6.8738, dispersion: 1.1852, characteristic_dimension: 10.2637, tortuosity: 1.0, score: 0.2346}
+    metrics: {closest_obstacle: 3.3302, average_visibility: 6.8738, dispersion: 1.1852, characteristic_dimension: 10.2637, tortuosity: 1.0, trap_depth: 0.0, score: 0.1955}
   - name: wall_gap-easy-030
     dim: 2
     family: wall_gap
@@ -752,7 +752,7 @@ layouts:
       - {center: [28.245, 3.055], radius: 3.0}
       - {center: [28.616, 0.078], radius: 3.0}
     oracle: {waypoints: [[10.62, 33.404], [42.783, 37.409]], planned_length: 32.4114, driven_length: 31.4616, optimal_time: 10.4872, step_limit: 63, oracle_steps: 32, min_clearance: 4.7282, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.7052, average_visibility: 6.9197, dispersion: 1.4198, characteristic_dimension: 10.2137, tortuosity: 1.0, score: 0.1901}
+    metrics: {closest_obstacle: 4.7052, average_visibility: 6.9197, dispersion: 1.4198, characteristic_dimension: 10.2137, tortuosity: 1.0, trap_depth: 0.0, score: 0.1584}
   - name: wall_gap-easy-031
     dim: 2
     family: wall_gap
@@ -774,7 +774,7 @@ layouts:
       - {center: [4.066, 22.481], radius: 3.0}
       - {center: [1.066, 22.507], radius: 3.0}
     oracle: {waypoints: [[13.378, 37.503], [13.11, 6.077]], planned_length: 31.4271, driven_length: 29.4966, optimal_time: 9.8322, step_limit: 59, oracle_steps: 30, min_clearance: 3.2208, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.1845, average_visibility: 6.8525, dispersion: 1.1654, characteristic_dimension: 10.0048, tortuosity: 1.0, score: 0.2447}
+    metrics: {closest_obstacle: 3.1845, average_visibility: 6.8525, dispersion: 1.1654, characteristic_dimension: 10.0048, tortuosity: 1.0, trap_depth: 0.0, score: 0.2039}
   - name: wall_gap-easy-032
     dim: 2
     family: wall_gap
@@ -796,7 +796,7 @@ layouts:
       - {center: [5.102, 26.539], radius: 3.0}
       - {center: [2.125, 26.909], radius: 3.0}
     oracle: {waypoints: [[35.94, 42.094], [31.611, 7.251]], planned_length: 35.1109, driven_length: 33.4043, optimal_time: 11.1348, step_limit: 67, oracle_steps: 34, min_clearance: 4.6455, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.6849, average_visibility: 6.9257, dispersion: 1.3099, characteristic_dimension: 10.2159, tortuosity: 1.0, score: 0.1879}
+    metrics: {closest_obstacle: 4.6849, average_visibility: 6.9257, dispersion: 1.3099, characteristic_dimension: 10.2159, tortuosity: 1.0, trap_depth: 0.0, score: 0.1565}
   - name: wall_gap-easy-033
     dim: 2
     family: wall_gap
@@ -819,7 +819,7 @@ layouts:
       - {center: [46.68, 30.13], radius: 3.0}
       - {center: [49.616, 30.745], radius: 3.0}
     oracle: {waypoints: [[20.5, 9.353], [13.72, 41.727]], planned_length: 33.0763, driven_length: 31.4968, optimal_time: 10.4989, step_limit: 63, oracle_steps: 32, min_clearance: 4.0731, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.117, average_visibility: 6.9102, dispersion: 1.209, characteristic_dimension: 10.5125, tortuosity: 1.0, score: 0.201}
+    metrics: {closest_obstacle: 4.117, average_visibility: 6.9102, dispersion: 1.209, characteristic_dimension: 10.5125, tortuosity: 1.0, trap_depth: 0.0, score: 0.1675}
   - name: wall_gap-easy-034
     dim: 2
     family: wall_gap
@@ -844,7 +844,7 @@ layouts:
       - {center: [40.164, 45.571], radius: 3.0}
       - {center: [41.837, 48.061], radius: 3.0}
     oracle: {waypoints: [[37.547, 6.289], [7.721, 26.336]], planned_length: 35.9371, driven_length: 34.4966, optimal_time: 11.4989, step_limit: 69, oracle_steps: 35, min_clearance: 4.0918, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0624, average_visibility: 6.9147, dispersion: 1.2138, characteristic_dimension: 10.5561, tortuosity: 1.0, score: 0.2022}
+    metrics: {closest_obstacle: 4.0624, average_visibility: 6.9147, dispersion: 1.2138, characteristic_dimension: 10.5561, tortuosity: 1.0, trap_depth: 0.0, score: 0.1685}
   - name: wall_gap-easy-035
     dim: 2
     family: wall_gap
@@ -869,7 +869,7 @@ layouts:
       - {center: [46.902, 10.23], radius: 3.0}
       - {center: [49.495, 8.721], radius: 3.0}
     oracle: {waypoints: [[25.136, 7.837], [40.682, 34.556]], planned_length: 30.9125, driven_length: 30.0664, optimal_time: 10.0221, step_limit: 61, oracle_steps: 31, min_clearance: 4.2068, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.3896, average_visibility: 6.9112, dispersion: 1.424, characteristic_dimension: 10.2509, tortuosity: 1.0, score: 0.2012}
+    metrics: {closest_obstacle: 4.3896, average_visibility: 6.9112, dispersion: 1.424, characteristic_dimension: 10.2509, tortuosity: 1.0, trap_depth: 0.0, score: 0.1677}
   - name: wall_gap-easy-036
     dim: 2
     family: wall_gap
@@ -897,7 +897,7 @@ layouts:
       - {center: [41.847, 46.967], radius: 3.0}
       - {center: [43.866, 49.186], radius: 3.0}
     oracle: {waypoints: [[30.506, 6.272], [6.432, 28.175]], planned_length: 32.5469, driven_length: 31.1558, optimal_time: 10.3853, step_limit: 63, oracle_steps: 32, min_clearance: 4.7557, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.7341, average_visibility: 6.9201, dispersion: 1.4848, characteristic_dimension: 10.0332, tortuosity: 1.0, score: 0.1939}
+    metrics: {closest_obstacle: 4.7341, average_visibility: 6.9201, dispersion: 1.4848, characteristic_dimension: 10.0332, tortuosity: 1.0, trap_depth: 0.0, score: 0.1616}
   - name: wall_gap-easy-037
     dim: 2
     family: wall_gap
@@ -920,7 +920,7 @@ layouts:
       - {center: [3.805, 23.14], radius: 3.0}
       - {center: [0.893, 22.419], radius: 3.0}
     oracle: {waypoints: [[5.128, 39.395], [13.375, 8.875], [13.393, 5.992]], planned_length: 34.4977, driven_length: 33.1453, optimal_time: 11.0484, step_limit: 67, oracle_steps: 34, min_clearance: 2.7098, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5184, average_visibility: 6.7865, dispersion: 1.4388, characteristic_dimension: 9.5386, tortuosity: 1.0025, score: 0.2867}
+    metrics: {closest_obstacle: 2.5184, average_visibility: 6.7865, dispersion: 1.4388, characteristic_dimension: 9.5386, tortuosity: 1.0025, trap_depth: 0.0, score: 0.2389}
   - name: wall_gap-easy-038
     dim: 2
     family: wall_gap
@@ -943,7 +943,7 @@ layouts:
       - {center: [46.161, 30.201], radius: 3.0}
       - {center: [49.145, 30.512], radius: 3.0}
     oracle: {waypoints: [[30.323, 10.732], [26.958, 42.995]], planned_length: 32.438, driven_length: 30.496, optimal_time: 10.1653, step_limit: 61, oracle_steps: 31, min_clearance: 4.1827, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.2276, average_visibility: 6.9115, dispersion: 1.3588, characteristic_dimension: 10.1496, tortuosity: 1.0, score: 0.2073}
+    metrics: {closest_obstacle: 4.2276, average_visibility: 6.9115, dispersion: 1.3588, characteristic_dimension: 10.1496, tortuosity: 1.0, trap_depth: 0.0, score: 0.1728}
   - name: wall_gap-easy-039
     dim: 2
     family: wall_gap
@@ -965,7 +965,7 @@ layouts:
       - {center: [44.854, 26.466], radius: 3.0}
       - {center: [47.852, 26.561], radius: 3.0}
     oracle: {waypoints: [[39.998, 9.143], [39.125, 32.375], [39.012, 40.268]], planned_length: 31.1422, driven_length: 29.4878, optimal_time: 9.8293, step_limit: 59, oracle_steps: 30, min_clearance: 2.3936, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5034, average_visibility: 6.7982, dispersion: 1.0159, characteristic_dimension: 9.505, tortuosity: 1.0001, score: 0.2764}
+    metrics: {closest_obstacle: 2.5034, average_visibility: 6.7982, dispersion: 1.0159, characteristic_dimension: 9.505, tortuosity: 1.0001, trap_depth: 0.0, score: 0.2303}
   - name: wall_gap-easy-040
     dim: 2
     family: wall_gap
@@ -987,7 +987,7 @@ layouts:
       - {center: [5.185, 25.729], radius: 3.0}
       - {center: [2.229, 25.216], radius: 3.0}
     oracle: {waypoints: [[15.017, 42.724], [20.209, 12.767]], planned_length: 30.4036, driven_length: 29.1012, optimal_time: 9.7004, step_limit: 59, oracle_steps: 30, min_clearance: 3.3641, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.5908, average_visibility: 6.8787, dispersion: 1.3008, characteristic_dimension: 10.4301, tortuosity: 1.0, score: 0.2249}
+    metrics: {closest_obstacle: 3.5908, average_visibility: 6.8787, dispersion: 1.3008, characteristic_dimension: 10.4301, tortuosity: 1.0, trap_depth: 0.0, score: 0.1874}
   - name: wall_gap-easy-041
     dim: 2
     family: wall_gap
@@ -1013,7 +1013,7 @@ layouts:
       - {center: [45.944, 2.724], radius: 3.0}
       - {center: [47.671, 0.27], radius: 3.0}
     oracle: {waypoints: [[17.793, 11.986], [42.682, 29.5]], planned_length: 30.4336, driven_length: 29.1172, optimal_time: 9.7057, step_limit: 59, oracle_steps: 30, min_clearance: 2.81, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.776, average_visibility: 6.8136, dispersion: 1.0569, characteristic_dimension: 9.8176, tortuosity: 1.0, score: 0.2614}
+    metrics: {closest_obstacle: 2.776, average_visibility: 6.8136, dispersion: 1.0569, characteristic_dimension: 9.8176, tortuosity: 1.0, trap_depth: 0.0, score: 0.2178}
   - name: wall_gap-easy-042
     dim: 2
     family: wall_gap
@@ -1035,7 +1035,7 @@ layouts:
       - {center: [4.456, 23.774], radius: 3.0}
       - {center: [1.467, 24.035], radius: 3.0}
     oracle: {waypoints: [[16.886, 38.832], [14.119, 7.038]], planned_length: 31.9142, driven_length: 30.4632, optimal_time: 10.1544, step_limit: 61, oracle_steps: 31, min_clearance: 4.7815, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9228, average_visibility: 6.9206, dispersion: 1.4264, characteristic_dimension: 10.1063, tortuosity: 1.0, score: 0.1843}
+    metrics: {closest_obstacle: 4.9228, average_visibility: 6.9206, dispersion: 1.4264, characteristic_dimension: 10.1063, tortuosity: 1.0, trap_depth: 0.0, score: 0.1535}
   - name: wall_gap-easy-043
     dim: 2
     family: wall_gap
@@ -1060,7 +1060,7 @@ layouts:
       - {center: [37.828, 47.083], radius: 3.0}
       - {center: [39.988, 49.165], radius: 3.0}
     oracle: {waypoints: [[36.589, 18.809], [12.181, 44.131]], planned_length: 35.1704, driven_length: 34.2639, optimal_time: 11.4213, step_limit: 69, oracle_steps: 35, min_clearance: 4.5211, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4866, average_visibility: 6.9203, dispersion: 1.3944, characteristic_dimension: 10.0058, tortuosity: 1.0, score: 0.2012}
+    metrics: {closest_obstacle: 4.4866, average_visibility: 6.9203, dispersion: 1.3944, characteristic_dimension: 10.0058, tortuosity: 1.0, trap_depth: 0.0, score: 0.1676}
   - name: wall_gap-easy-044
     dim: 2
     family: wall_gap
@@ -1083,7 +1083,7 @@ layouts:
       - {center: [3.45, 27.384], radius: 3.0}
       - {center: [0.48, 27.806], radius: 3.0}
     oracle: {waypoints: [[19.938, 39.66], [15.694, 9.792]], planned_length: 30.168, driven_length: 28.3348, optimal_time: 9.4449, step_limit: 57, oracle_steps: 29, min_clearance: 4.5684, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4027, average_visibility: 6.9093, dispersion: 1.4754, characteristic_dimension: 10.2804, tortuosity: 1.0, score: 0.2016}
+    metrics: {closest_obstacle: 4.4027, average_visibility: 6.9093, dispersion: 1.4754, characteristic_dimension: 10.2804, tortuosity: 1.0, trap_depth: 0.0, score: 0.168}
   - name: wall_gap-easy-045
     dim: 2
     family: wall_gap
@@ -1108,7 +1108,7 @@ layouts:
       - {center: [3.559, 39.771], radius: 3.0}
       - {center: [1.537, 41.987], radius: 3.0}
     oracle: {waypoints: [[31.629, 32.763], [5.306, 8.737]], planned_length: 35.6391, driven_length: 34.4958, optimal_time: 11.4986, step_limit: 69, oracle_steps: 35, min_clearance: 3.0738, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.0992, average_visibility: 6.8588, dispersion: 1.0833, characteristic_dimension: 10.0309, tortuosity: 1.0, score: 0.2451}
+    metrics: {closest_obstacle: 3.0992, average_visibility: 6.8588, dispersion: 1.0833, characteristic_dimension: 10.0309, tortuosity: 1.0, trap_depth: 0.0, score: 0.2043}
   - name: wall_gap-easy-046
     dim: 2
     family: wall_gap
@@ -1133,7 +1133,7 @@ layouts:
       - {center: [3.025, 42.427], radius: 3.0}
       - {center: [0.458, 43.98], radius: 3.0}
     oracle: {waypoints: [[41.076, 38.113], [24.661, 10.98]], planned_length: 31.712, driven_length: 30.1335, optimal_time: 10.0445, step_limit: 61, oracle_steps: 31, min_clearance: 4.9566, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.79, average_visibility: 6.918, dispersion: 1.4844, characteristic_dimension: 10.3251, tortuosity: 1.0, score: 0.1866}
+    metrics: {closest_obstacle: 4.79, average_visibility: 6.918, dispersion: 1.4844, characteristic_dimension: 10.3251, tortuosity: 1.0, trap_depth: 0.0, score: 0.1555}
   - name: wall_gap-easy-047
     dim: 2
     family: wall_gap
@@ -1157,7 +1157,7 @@ layouts:
       - {center: [45.434, 23.453], radius: 3.0}
       - {center: [48.208, 24.596], radius: 3.0}
     oracle: {waypoints: [[44.71, 7.38], [32.561, 36.864]], planned_length: 31.8889, driven_length: 30.2778, optimal_time: 10.0926, step_limit: 61, oracle_steps: 31, min_clearance: 3.986, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 3.7938, average_visibility: 6.8748, dispersion: 1.6899, characteristic_dimension: 10.0045, tortuosity: 1.0, score: 0.2351}
+    metrics: {closest_obstacle: 3.7938, average_visibility: 6.8748, dispersion: 1.6899, characteristic_dimension: 10.0045, tortuosity: 1.0, trap_depth: 0.0, score: 0.1959}
   - name: wall_gap-easy-048
     dim: 2
     family: wall_gap
@@ -1180,7 +1180,7 @@ layouts:
       - {center: [45.132, 22.903], radius: 3.0}
       - {center: [48.074, 23.491], radius: 3.0}
     oracle: {waypoints: [[27.218, 5.452], [20.844, 37.343]], planned_length: 32.5217, driven_length: 31.4102, optimal_time: 10.4701, step_limit: 63, oracle_steps: 32, min_clearance: 4.0649, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.0135, average_visibility: 6.9003, dispersion: 1.3333, characteristic_dimension: 10.5629, tortuosity: 1.0, score: 0.2073}
+    metrics: {closest_obstacle: 4.0135, average_visibility: 6.9003, dispersion: 1.3333, characteristic_dimension: 10.5629, tortuosity: 1.0, trap_depth: 0.0, score: 0.1727}
   - name: wall_gap-easy-049
     dim: 2
     family: wall_gap
@@ -1203,4 +1203,4 @@ layouts:
       - {center: [3.672, 27.377], radius: 3.0}
       - {center: [0.787, 28.201], radius: 3.0}
     oracle: {waypoints: [[20.241, 43.523], [10.813, 10.489]], planned_length: 34.3531, driven_length: 33.2959, optimal_time: 11.0986, step_limit: 67, oracle_steps: 34, min_clearance: 4.4075, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.4984, average_visibility: 6.9214, dispersion: 1.3237, characteristic_dimension: 10.1808, tortuosity: 1.0, score: 0.1957}
+    metrics: {closest_obstacle: 4.4984, average_visibility: 6.9214, dispersion: 1.3237, characteristic_dimension: 10.1808, tortuosity: 1.0, trap_depth: 0.0, score: 0.1631}

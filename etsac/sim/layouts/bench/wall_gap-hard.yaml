@@ -22,7 +22,7 @@ layouts:
       - {center: [45.155, 24.848], radius: 3.0}
       - {center: [48.122, 25.29], radius: 3.0}
     oracle: {waypoints: [[33.434, 6.248], [9.375, 14.875], [7.75, 16.25], [7.25, 19.75], [6.875, 22.125], [8.25, 24.25], [28.469, 39.599]], planned_length: 61.5437, driven_length: 60.515, optimal_time: 20.1717, step_limit: 122, oracle_steps: 69, min_clearance: 2.0847, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2455, average_visibility: 6.6373, dispersion: 1.5565, characteristic_dimension: 4.5881, tortuosity: 1.8252, score: 0.4837}
+    metrics: {closest_obstacle: 2.2455, average_visibility: 6.6373, dispersion: 1.5565, characteristic_dimension: 4.5881, tortuosity: 1.8252, trap_depth: 8.2215, score: 0.5698}
   - name: wall_gap-hard-001
     dim: 2
     family: wall_gap
@@ -47,7 +47,7 @@ layouts:
       - {center: [19.176, 3.445], radius: 3.0}
       - {center: [18.543, 0.512], radius: 3.0}
     oracle: {waypoints: [[10.175, 39.093], [26.0, 44.125], [30.25, 43.25], [44.531, 31.675]], planned_length: 39.3277, driven_length: 38.4403, optimal_time: 12.8134, step_limit: 77, oracle_steps: 41, min_clearance: 1.8812, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2224, average_visibility: 6.5782, dispersion: 1.9371, characteristic_dimension: 4.6366, tortuosity: 1.1189, score: 0.4257}
+    metrics: {closest_obstacle: 2.2224, average_visibility: 6.5782, dispersion: 1.9371, characteristic_dimension: 4.6366, tortuosity: 1.1189, trap_depth: 0.0008, score: 0.3548}
   - name: wall_gap-hard-002
     dim: 2
     family: wall_gap
@@ -73,7 +73,7 @@ layouts:
       - {center: [45.295, 36.74], radius: 3.0}
       - {center: [47.943, 38.151], radius: 3.0}
     oracle: {waypoints: [[42.643, 15.401], [10.875, 12.375], [9.625, 12.5], [7.625, 13.375], [5.625, 17.125], [5.0, 18.25], [5.125, 20.125], [6.5, 22.5], [26.933, 44.877]], planned_length: 75.8139, driven_length: 75.5561, optimal_time: 25.1854, step_limit: 152, oracle_steps: 82, min_clearance: 2.0729, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2348, average_visibility: 6.6497, dispersion: 1.5016, characteristic_dimension: 4.5401, tortuosity: 2.2698, score: 0.5047}
+    metrics: {closest_obstacle: 2.2348, average_visibility: 6.6497, dispersion: 1.5016, characteristic_dimension: 4.5401, tortuosity: 2.2698, trap_depth: 15.0356, score: 0.5873}
   - name: wall_gap-hard-003
     dim: 2
     family: wall_gap
@@ -98,7 +98,7 @@ layouts:
       - {center: [34.704, 5.12], radius: 3.0}
       - {center: [35.62, 2.264], radius: 3.0}
     oracle: {waypoints: [[9.867, 23.681], [19.25, 43.5], [21.25, 44.125], [24.875, 45.25], [27.25, 44.25], [43.554, 34.482]], planned_length: 49.402, driven_length: 48.087, optimal_time: 16.029, step_limit: 97, oracle_steps: 53, min_clearance: 2.1732, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2418, average_visibility: 6.5856, dispersion: 1.6683, characteristic_dimension: 4.5275, tortuosity: 1.3965, score: 0.4556}
+    metrics: {closest_obstacle: 2.2418, average_visibility: 6.5856, dispersion: 1.6683, characteristic_dimension: 4.5275, tortuosity: 1.3965, trap_depth: 2.2005, score: 0.432}
   - name: wall_gap-hard-004
     dim: 2
     family: wall_gap
@@ -123,7 +123,7 @@ layouts:
       - {center: [25.798, 4.126], radius: 3.0}
       - {center: [26.569, 1.226], radius: 3.0}
     oracle: {waypoints: [[5.424, 10.443], [11.75, 38.25], [13.0, 40.25], [15.125, 40.875], [18.75, 41.875], [20.5, 41.125], [40.213, 19.683]], planned_length: 67.882, driven_length: 66.5364, optimal_time: 22.1788, step_limit: 134, oracle_steps: 74, min_clearance: 2.0806, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2342, average_visibility: 6.6532, dispersion: 1.5604, characteristic_dimension: 4.5714, tortuosity: 1.8859, score: 0.4876}
+    metrics: {closest_obstacle: 2.2342, average_visibility: 6.6532, dispersion: 1.5604, characteristic_dimension: 4.5714, tortuosity: 1.8859, trap_depth: 9.701, score: 0.573}
   - name: wall_gap-hard-005
     dim: 2
     family: wall_gap
@@ -149,7 +149,7 @@ layouts:
       - {center: [34.317, 4.063], radius: 3.0}
       - {center: [35.65, 1.375], radius: 3.0}
     oracle: {waypoints: [[11.779, 14.423], [11.125, 40.375], [12.125, 42.375], [15.75, 44.25], [18.25, 44.875], [20.5, 43.875], [43.017, 29.915]], planned_length: 63.81, driven_length: 62.4798, optimal_time: 20.8266, step_limit: 125, oracle_steps: 70, min_clearance: 2.0168, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2305, average_visibility: 6.6291, dispersion: 1.4864, characteristic_dimension: 4.5209, tortuosity: 1.83, score: 0.4843}
+    metrics: {closest_obstacle: 2.2305, average_visibility: 6.6291, dispersion: 1.4864, characteristic_dimension: 4.5209, tortuosity: 1.83, trap_depth: 8.3594, score: 0.5702}
   - name: wall_gap-hard-006
     dim: 2
     family: wall_gap
@@ -177,7 +177,7 @@ layouts:
       - {center: [15.184, 45.817], radius: 3.0}
       - {center: [13.365, 48.202], radius: 3.0}
     oracle: {waypoints: [[44.067, 30.989], [48.5, 9.625], [47.75, 7.5], [46.625, 6.5], [43.25, 4.0], [40.75, 4.25], [18.66, 11.616]], planned_length: 55.576, driven_length: 55.1833, optimal_time: 18.3944, step_limit: 111, oracle_steps: 61, min_clearance: 1.794, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1866, average_visibility: 6.0697, dispersion: 2.5982, characteristic_dimension: 4.5301, tortuosity: 1.7394, score: 0.5238}
+    metrics: {closest_obstacle: 2.1866, average_visibility: 6.0697, dispersion: 2.5982, characteristic_dimension: 4.5301, tortuosity: 1.7394, trap_depth: 6.0632, score: 0.5808}
   - name: wall_gap-hard-007
     dim: 2
     family: wall_gap
@@ -206,7 +206,7 @@ layouts:
       - {center: [6.365, 2.37], radius: 3.0}
       - {center: [4.204, 0.289], radius: 3.0}
     oracle: {waypoints: [[10.201, 30.053], [40.25, 41.625], [42.875, 41.25], [45.375, 38.625], [46.75, 37.125], [46.875, 34.75], [45.75, 32.0], [32.043, 7.366]], planned_length: 74.0519, driven_length: 73.4289, optimal_time: 24.4763, step_limit: 147, oracle_steps: 80, min_clearance: 1.9861, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2478, average_visibility: 6.5431, dispersion: 1.6443, characteristic_dimension: 4.5051, tortuosity: 2.3514, score: 0.5145}
+    metrics: {closest_obstacle: 2.2478, average_visibility: 6.5431, dispersion: 1.6443, characteristic_dimension: 4.5051, tortuosity: 2.3514, trap_depth: 15.6629, score: 0.5955}
   - name: wall_gap-hard-008
     dim: 2
     family: wall_gap
@@ -234,7 +234,7 @@ layouts:
       - {center: [46.393, 12.91], radius: 3.0}
       - {center: [48.701, 10.993], radius: 3.0}
     oracle: {waypoints: [[16.717, 19.127], [6.0, 40.0], [5.75, 42.625], [6.875, 44.0], [9.375, 47.0], [11.875, 47.75], [38.121, 44.902]], planned_length: 60.7922, driven_length: 59.6469, optimal_time: 19.8823, step_limit: 120, oracle_steps: 66, min_clearance: 2.1262, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2382, average_visibility: 6.1861, dispersion: 2.5061, characteristic_dimension: 4.535, tortuosity: 1.8145, score: 0.5209}
+    metrics: {closest_obstacle: 2.2382, average_visibility: 6.1861, dispersion: 2.5061, characteristic_dimension: 4.535, tortuosity: 1.8145, trap_depth: 7.535, score: 0.6008}
   - name: wall_gap-hard-009
     dim: 2
     family: wall_gap
@@ -258,7 +258,7 @@ layouts:
       - {center: [2.42, 22.414], radius: 3.0}
       - {center: [48.36, 29.603], radius: 3.0}
     oracle: {waypoints: [[21.831, 6.043], [42.875, 24.5], [43.5, 26.25], [42.875, 30.625], [42.25, 32.25], [30.625, 38.375], [16.78, 38.314]], planned_length: 62.995, driven_length: 62.6557, optimal_time: 20.8852, step_limit: 126, oracle_steps: 69, min_clearance: 1.8894, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2138, average_visibility: 6.6669, dispersion: 1.3913, characteristic_dimension: 4.5991, tortuosity: 1.9286, score: 0.4856}
+    metrics: {closest_obstacle: 2.2138, average_visibility: 6.6669, dispersion: 1.3913, characteristic_dimension: 4.5991, tortuosity: 1.9286, trap_depth: 10.0533, score: 0.5713}
   - name: wall_gap-hard-010
     dim: 2
     family: wall_gap
@@ -282,7 +282,7 @@ layouts:
       - {center: [21.85, 5.935], radius: 3.0}
       - {center: [21.805, 2.936], radius: 3.0}
     oracle: {waypoints: [[5.151, 36.671], [20.875, 44.25], [25.375, 44.125], [36.927, 36.19]], planned_length: 35.9717, driven_length: 34.8425, optimal_time: 11.6142, step_limit: 70, oracle_steps: 37, min_clearance: 1.8362, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2235, average_visibility: 6.5223, dispersion: 2.1103, characteristic_dimension: 4.5003, tortuosity: 1.1319, score: 0.4361}
+    metrics: {closest_obstacle: 2.2235, average_visibility: 6.5223, dispersion: 2.1103, characteristic_dimension: 4.5003, tortuosity: 1.1319, trap_depth: 0.2609, score: 0.3697}
   - name: wall_gap-hard-011
     dim: 2
     family: wall_gap
@@ -307,7 +307,7 @@ layouts:
       - {center: [30.095, 2.272], radius: 3.0}
       - {center: [13.005, 48.728], radius: 3.0}
     oracle: {waypoints: [[38.279, 34.376], [17.875, 44.75], [15.875, 44.25], [12.25, 42.875], [5.375, 31.125], [5.493, 22.315]], planned_length: 51.2527, driven_length: 50.04, optimal_time: 16.68, step_limit: 101, oracle_steps: 57, min_clearance: 2.0652, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2054, average_visibility: 6.5723, dispersion: 2.0193, characteristic_dimension: 4.5062, tortuosity: 1.4671, score: 0.4733}
+    metrics: {closest_obstacle: 2.2054, average_visibility: 6.5723, dispersion: 2.0193, characteristic_dimension: 4.5062, tortuosity: 1.4671, trap_depth: 2.9491, score: 0.4647}
   - name: wall_gap-hard-012
     dim: 2
     family: wall_gap
@@ -332,7 +332,7 @@ layouts:
       - {center: [46.644, 26.228], radius: 3.0}
       - {center: [49.633, 25.977], radius: 3.0}
     oracle: {waypoints: [[29.505, 8.637], [6.25, 25.25], [5.25, 26.875], [5.625, 31.125], [5.75, 32.625], [11.375, 37.125], [32.469, 43.963]], planned_length: 65.6374, driven_length: 64.1928, optimal_time: 21.3976, step_limit: 129, oracle_steps: 72, min_clearance: 1.9605, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2095, average_visibility: 6.6685, dispersion: 1.4394, characteristic_dimension: 4.5315, tortuosity: 1.8515, score: 0.4838}
+    metrics: {closest_obstacle: 2.2095, average_visibility: 6.6685, dispersion: 1.4394, characteristic_dimension: 4.5315, tortuosity: 1.8515, trap_depth: 9.8255, score: 0.5698}
   - name: wall_gap-hard-013
     dim: 2
     family: wall_gap
@@ -361,7 +361,7 @@ layouts:
       - {center: [45.53, 8.171], radius: 3.0}
       - {center: [47.771, 6.177], radius: 3.0}
     oracle: {waypoints: [[14.674, 13.01], [3.75, 39.0], [3.75, 41.25], [4.875, 42.625], [7.5, 45.5], [9.125, 46.125], [11.25, 45.875], [37.474, 38.639]], planned_length: 67.1968, driven_length: 66.6379, optimal_time: 22.2126, step_limit: 134, oracle_steps: 73, min_clearance: 2.0426, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2411, average_visibility: 6.4897, dispersion: 1.9407, characteristic_dimension: 4.5137, tortuosity: 1.9589, score: 0.5065}
+    metrics: {closest_obstacle: 2.2411, average_visibility: 6.4897, dispersion: 1.9407, characteristic_dimension: 4.5137, tortuosity: 1.9589, trap_depth: 10.7199, score: 0.5888}
   - name: wall_gap-hard-014
     dim: 2
     family: wall_gap
@@ -385,7 +385,7 @@ layouts:
       - {center: [3.825, 18.923], radius: 3.0}
       - {center: [0.83, 18.741], radius: 3.0}
     oracle: {waypoints: [[17.886, 35.789], [40.0, 26.0], [41.25, 25.0], [41.875, 23.5], [42.125, 19.25], [41.875, 17.75], [27.375, 5.625], [19.721, 5.529]], planned_length: 59.7436, driven_length: 58.4271, optimal_time: 19.4757, step_limit: 117, oracle_steps: 67, min_clearance: 1.9597, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2472, average_visibility: 6.6045, dispersion: 1.8167, characteristic_dimension: 4.5164, tortuosity: 1.9707, score: 0.5005}
+    metrics: {closest_obstacle: 2.2472, average_visibility: 6.6045, dispersion: 1.8167, characteristic_dimension: 4.5164, tortuosity: 1.9707, trap_depth: 8.7792, score: 0.5837}
   - name: wall_gap-hard-015
     dim: 2
     family: wall_gap
@@ -415,7 +415,7 @@ layouts:
       - {center: [46.565, 47.477], radius: 3.0}
       - {center: [48.501, 49.769], radius: 3.0}
     oracle: {waypoints: [[36.917, 9.973], [45.75, 38.75], [45.5, 41.375], [43.875, 42.875], [41.0, 45.25], [38.75, 45.375], [36.5, 44.5], [13.968, 29.363]], planned_length: 70.4916, driven_length: 69.3594, optimal_time: 23.1198, step_limit: 139, oracle_steps: 77, min_clearance: 2.0975, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2379, average_visibility: 6.5345, dispersion: 1.894, characteristic_dimension: 4.5322, tortuosity: 2.3463, score: 0.5207}
+    metrics: {closest_obstacle: 2.2379, average_visibility: 6.5345, dispersion: 1.894, characteristic_dimension: 4.5322, tortuosity: 2.3463, trap_depth: 14.7016, score: 0.6006}
   - name: wall_gap-hard-016
     dim: 2
     family: wall_gap
@@ -441,7 +441,7 @@ layouts:
       - {center: [49.454, 30.017], radius: 3.0}
       - {center: [0.281, 11.623], radius: 3.0}
     oracle: {waypoints: [[31.776, 43.621], [5.75, 19.5], [4.25, 16.625], [4.25, 15.875], [5.75, 12.0], [6.5, 10.5], [8.5, 9.5], [11.125, 9.375], [43.937, 11.111]], planned_length: 83.0318, driven_length: 82.2231, optimal_time: 27.4077, step_limit: 165, oracle_steps: 91, min_clearance: 2.1458, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2377, average_visibility: 6.6658, dispersion: 1.3593, characteristic_dimension: 4.5066, tortuosity: 2.3922, score: 0.5057}
+    metrics: {closest_obstacle: 2.2377, average_visibility: 6.6658, dispersion: 1.3593, characteristic_dimension: 4.5066, tortuosity: 2.3922, trap_depth: 17.5175, score: 0.5881}
   - name: wall_gap-hard-017
     dim: 2
     family: wall_gap
@@ -466,7 +466,7 @@ layouts:
       - {center: [3.689, 28.788], radius: 3.0}
       - {center: [0.703, 29.074], radius: 3.0}
     oracle: {waypoints: [[38.042, 43.086], [45.0, 27.0], [44.625, 23.375], [44.25, 21.625], [34.673, 7.875]], planned_length: 39.717, driven_length: 38.1858, optimal_time: 12.7286, step_limit: 77, oracle_steps: 40, min_clearance: 1.8291, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2241, average_visibility: 6.575, dispersion: 1.8625, characteristic_dimension: 4.538, tortuosity: 1.1228, score: 0.4263}
+    metrics: {closest_obstacle: 2.2241, average_visibility: 6.575, dispersion: 1.8625, characteristic_dimension: 4.538, tortuosity: 1.1228, trap_depth: 0.3574, score: 0.3638}
   - name: wall_gap-hard-018
     dim: 2
     family: wall_gap
@@ -491,7 +491,7 @@ layouts:
       - {center: [44.393, 10.985], radius: 3.0}
       - {center: [47.198, 9.923], radius: 3.0}
     oracle: {waypoints: [[12.223, 7.952], [4.75, 22.75], [6.125, 26.5], [6.875, 28.375], [23.069, 36.607]], planned_length: 40.7577, driven_length: 39.8413, optimal_time: 13.2804, step_limit: 80, oracle_steps: 46, min_clearance: 2.0962, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2276, average_visibility: 6.5047, dispersion: 1.9758, characteristic_dimension: 4.5039, tortuosity: 1.3303, score: 0.4594}
+    metrics: {closest_obstacle: 2.2276, average_visibility: 6.5047, dispersion: 1.9758, characteristic_dimension: 4.5039, tortuosity: 1.3303, trap_depth: 1.1712, score: 0.4107}
   - name: wall_gap-hard-019
     dim: 2
     family: wall_gap
@@ -515,7 +515,7 @@ layouts:
       - {center: [3.918, 27.546], radius: 3.0}
       - {center: [0.938, 27.201], radius: 3.0}
     oracle: {waypoints: [[14.425, 44.28], [40.0, 36.375], [41.625, 34.375], [42.125, 29.75], [41.625, 27.875], [25.375, 14.125], [17.919, 14.076]], planned_length: 64.6811, driven_length: 63.7269, optimal_time: 21.2423, step_limit: 128, oracle_steps: 73, min_clearance: 1.9299, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2251, average_visibility: 6.6417, dispersion: 1.5769, characteristic_dimension: 4.5557, tortuosity: 2.1273, score: 0.501}
+    metrics: {closest_obstacle: 2.2251, average_visibility: 6.6417, dispersion: 1.5769, characteristic_dimension: 4.5557, tortuosity: 2.1273, trap_depth: 10.5746, score: 0.5842}
   - name: wall_gap-hard-020
     dim: 2
     family: wall_gap
@@ -539,7 +539,7 @@ layouts:
       - {center: [2.177, 22.641], radius: 3.0}
       - {center: [48.673, 23.219], radius: 3.0}
     oracle: {waypoints: [[18.442, 5.391], [41.75, 18.25], [43.375, 20.375], [43.375, 25.5], [42.5, 27.25], [20.375, 41.125], [17.997, 41.238]], planned_length: 64.8729, driven_length: 64.0878, optimal_time: 21.3626, step_limit: 129, oracle_steps: 72, min_clearance: 2.0664, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2015, average_visibility: 6.6552, dispersion: 1.4483, characteristic_dimension: 4.5047, tortuosity: 1.8096, score: 0.4827}
+    metrics: {closest_obstacle: 2.2015, average_visibility: 6.6552, dispersion: 1.4483, characteristic_dimension: 4.5047, tortuosity: 1.8096, trap_depth: 8.8708, score: 0.5689}
   - name: wall_gap-hard-021
     dim: 2
     family: wall_gap
@@ -565,7 +565,7 @@ layouts:
       - {center: [42.712, 0.138], radius: 3.0}
       - {center: [0.079, 30.776], radius: 3.0}
     oracle: {waypoints: [[25.376, 36.599], [5.875, 29.75], [3.5, 26.5], [2.5, 24.625], [5.098, 8.382]], planned_length: 43.2685, driven_length: 42.2941, optimal_time: 14.098, step_limit: 85, oracle_steps: 46, min_clearance: 1.955, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2155, average_visibility: 6.2432, dispersion: 2.3314, characteristic_dimension: 4.611, tortuosity: 1.2452, score: 0.464}
+    metrics: {closest_obstacle: 2.2155, average_visibility: 6.2432, dispersion: 2.3314, characteristic_dimension: 4.611, tortuosity: 1.2452, trap_depth: 1.6436, score: 0.4258}
   - name: wall_gap-hard-022
     dim: 2
     family: wall_gap
@@ -592,7 +592,7 @@ layouts:
       - {center: [2.687, 37.128], radius: 3.0}
       - {center: [0.058, 38.573], radius: 3.0}
     oracle: {waypoints: [[43.192, 35.981], [45.25, 16.5], [43.375, 13.0], [34.375, 5.625], [26.539, 5.692]], planned_length: 43.032, driven_length: 41.7211, optimal_time: 13.907, step_limit: 84, oracle_steps: 47, min_clearance: 1.8891, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2378, average_visibility: 6.4887, dispersion: 2.8966, characteristic_dimension: 4.5534, tortuosity: 1.245, score: 0.4713}
+    metrics: {closest_obstacle: 2.2378, average_visibility: 6.4887, dispersion: 2.8966, characteristic_dimension: 4.5534, tortuosity: 1.245, trap_depth: 0.8928, score: 0.414}
   - name: wall_gap-hard-023
     dim: 2
     family: wall_gap
@@ -616,7 +616,7 @@ layouts:
       - {center: [33.164, 45.401], radius: 3.0}
       - {center: [33.719, 48.349], radius: 3.0}
     oracle: {waypoints: [[44.122, 21.23], [30.25, 7.875], [28.375, 7.375], [24.125, 8.125], [22.25, 9.375], [14.365, 26.828]], planned_length: 46.917, driven_length: 46.3342, optimal_time: 15.4447, step_limit: 93, oracle_steps: 52, min_clearance: 1.8715, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2196, average_visibility: 6.5639, dispersion: 1.873, characteristic_dimension: 4.6428, tortuosity: 1.5495, score: 0.4742}
+    metrics: {closest_obstacle: 2.2196, average_visibility: 6.5639, dispersion: 1.873, characteristic_dimension: 4.6428, tortuosity: 1.5495, trap_depth: 3.391, score: 0.4759}
   - name: wall_gap-hard-024
     dim: 2
     family: wall_gap
@@ -641,7 +641,7 @@ layouts:
       - {center: [2.491, 30.825], radius: 3.0}
       - {center: [47.377, 9.956], radius: 3.0}
     oracle: {waypoints: [[11.751, 9.202], [39.625, 8.625], [41.625, 9.875], [43.125, 13.25], [43.625, 14.5], [43.625, 16.125], [26.441, 40.801]], planned_length: 66.9729, driven_length: 65.5402, optimal_time: 21.8467, step_limit: 132, oracle_steps: 73, min_clearance: 1.9077, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2241, average_visibility: 6.638, dispersion: 1.4572, characteristic_dimension: 4.5079, tortuosity: 1.9219, score: 0.489}
+    metrics: {closest_obstacle: 2.2241, average_visibility: 6.638, dispersion: 1.4572, characteristic_dimension: 4.5079, tortuosity: 1.9219, trap_depth: 9.4674, score: 0.5741}
   - name: wall_gap-hard-025
     dim: 2
     family: wall_gap
@@ -666,7 +666,7 @@ layouts:
       - {center: [19.033, 4.739], radius: 3.0}
       - {center: [18.053, 1.904], radius: 3.0}
     oracle: {waypoints: [[11.776, 24.948], [26.75, 43.25], [29.0, 44.5], [31.0, 44.25], [34.875, 42.875], [42.875, 32.375], [42.842, 14.203]], planned_length: 63.7207, driven_length: 63.059, optimal_time: 21.0197, step_limit: 127, oracle_steps: 71, min_clearance: 2.0412, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2396, average_visibility: 6.6585, dispersion: 1.4141, characteristic_dimension: 4.5179, tortuosity: 1.9385, score: 0.4874}
+    metrics: {closest_obstacle: 2.2396, average_visibility: 6.6585, dispersion: 1.4141, characteristic_dimension: 4.5179, tortuosity: 1.9385, trap_depth: 7.7242, score: 0.5729}
   - name: wall_gap-hard-026
     dim: 2
     family: wall_gap
@@ -695,7 +695,7 @@ layouts:
       - {center: [1.049, 7.608], radius: 3.0}
       - {center: [47.134, 48.332], radius: 3.0}
     oracle: {waypoints: [[40.777, 21.627], [45.375, 41.375], [45.0, 42.75], [43.875, 44.125], [41.5, 46.75], [39.0, 47.375], [20.266, 44.838]], planned_length: 48.4999, driven_length: 47.2204, optimal_time: 15.7401, step_limit: 95, oracle_steps: 52, min_clearance: 1.963, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2399, average_visibility: 6.1477, dispersion: 2.8513, characteristic_dimension: 4.5153, tortuosity: 1.5658, score: 0.5134}
+    metrics: {closest_obstacle: 2.2399, average_visibility: 6.1477, dispersion: 2.8513, characteristic_dimension: 4.5153, tortuosity: 1.5658, trap_depth: 4.3539, score: 0.5315}
   - name: wall_gap-hard-027
     dim: 2
     family: wall_gap
@@ -720,7 +720,7 @@ layouts:
       - {center: [19.495, 0.288], radius: 3.0}
       - {center: [20.238, 49.782], radius: 3.0}
     oracle: {waypoints: [[38.169, 35.795], [22.0, 44.5], [18.0, 44.625], [16.0, 43.75], [6.275, 36.274]], planned_length: 36.8148, driven_length: 36.0821, optimal_time: 12.0274, step_limit: 73, oracle_steps: 39, min_clearance: 1.7911, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2255, average_visibility: 6.5253, dispersion: 2.0268, characteristic_dimension: 4.5011, tortuosity: 1.1542, score: 0.4373}
+    metrics: {closest_obstacle: 2.2255, average_visibility: 6.5253, dispersion: 2.0268, characteristic_dimension: 4.5011, tortuosity: 1.1542, trap_depth: 0.5085, score: 0.3765}
   - name: wall_gap-hard-028
     dim: 2
     family: wall_gap
@@ -745,7 +745,7 @@ layouts:
       - {center: [34.417, 3.055], radius: 3.0}
       - {center: [35.143, 0.144], radius: 3.0}
     oracle: {waypoints: [[12.408, 23.445], [28.5, 8.25], [30.625, 7.5], [34.5, 8.5], [35.875, 8.875], [42.375, 17.375], [42.291, 30.899]], planned_length: 54.0377, driven_length: 53.2105, optimal_time: 17.7368, step_limit: 107, oracle_steps: 60, min_clearance: 1.9494, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2494, average_visibility: 6.6449, dispersion: 1.4954, characteristic_dimension: 4.5921, tortuosity: 1.7545, score: 0.4773}
+    metrics: {closest_obstacle: 2.2494, average_visibility: 6.6449, dispersion: 1.4954, characteristic_dimension: 4.5921, tortuosity: 1.7545, trap_depth: 5.774, score: 0.5353}
   - name: wall_gap-hard-029
     dim: 2
     family: wall_gap
@@ -769,7 +769,7 @@ layouts:
       - {center: [5.441, 31.19], radius: 3.0}
       - {center: [2.494, 31.751], radius: 3.0}
     oracle: {waypoints: [[34.271, 44.145], [43.5, 26.875], [42.75, 22.75], [42.5, 21.125], [28.625, 10.375], [27.847, 10.422]], planned_length: 43.7496, driven_length: 42.4321, optimal_time: 14.144, step_limit: 85, oracle_steps: 48, min_clearance: 2.0995, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2189, average_visibility: 6.592, dispersion: 1.7955, characteristic_dimension: 4.6462, tortuosity: 1.2744, score: 0.4435}
+    metrics: {closest_obstacle: 2.2189, average_visibility: 6.592, dispersion: 1.7955, characteristic_dimension: 4.6462, tortuosity: 1.2744, trap_depth: 1.4182, score: 0.4034}
   - name: wall_gap-hard-030
     dim: 2
     family: wall_gap
@@ -793,7 +793,7 @@ layouts:
       - {center: [22.864, 5.378], radius: 3.0}
       - {center: [22.434, 2.409], radius: 3.0}
     oracle: {waypoints: [[7.193, 34.788], [25.875, 43.625], [29.625, 43.125], [31.375, 42.75], [41.375, 30.625], [41.46, 29.82]], planned_length: 42.7658, driven_length: 41.666, optimal_time: 13.8887, step_limit: 84, oracle_steps: 46, min_clearance: 1.8743, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1891, average_visibility: 6.5963, dispersion: 1.7225, characteristic_dimension: 4.585, tortuosity: 1.2351, score: 0.4388}
+    metrics: {closest_obstacle: 2.1891, average_visibility: 6.5963, dispersion: 1.7225, characteristic_dimension: 4.585, tortuosity: 1.2351, trap_depth: 1.2275, score: 0.3949}
   - name: wall_gap-hard-031
     dim: 2
     family: wall_gap
@@ -817,7 +817,7 @@ layouts:
       - {center: [28.928, 2.081], radius: 3.0}
       - {center: [29.352, 48.579], radius: 3.0}
     oracle: {waypoints: [[42.27, 34.213], [32.375, 43.25], [30.75, 43.375], [27.0, 43.375], [10.772, 34.499]], planned_length: 37.2773, driven_length: 35.9389, optimal_time: 11.9796, step_limit: 72, oracle_steps: 39, min_clearance: 2.0231, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2041, average_visibility: 6.5358, dispersion: 1.9603, characteristic_dimension: 4.5026, tortuosity: 1.1834, score: 0.4403}
+    metrics: {closest_obstacle: 2.2041, average_visibility: 6.5358, dispersion: 1.9603, characteristic_dimension: 4.5026, tortuosity: 1.1834, trap_depth: 0.4583, score: 0.3779}
   - name: wall_gap-hard-032
     dim: 2
     family: wall_gap
@@ -842,7 +842,7 @@ layouts:
       - {center: [46.954, 21.468], radius: 3.0}
       - {center: [49.914, 20.975], radius: 3.0}
     oracle: {waypoints: [[5.871, 11.104], [38.875, 17.625], [40.5, 18.625], [41.375, 19.75], [42.0, 23.5], [42.25, 25.25], [41.25, 27.0], [17.875, 43.125], [11.188, 43.027]], planned_length: 79.6454, driven_length: 79.2557, optimal_time: 26.4186, step_limit: 159, oracle_steps: 88, min_clearance: 1.9622, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2218, average_visibility: 6.6852, dispersion: 1.475, characteristic_dimension: 4.6145, tortuosity: 2.461, score: 0.509}
+    metrics: {closest_obstacle: 2.2218, average_visibility: 6.6852, dispersion: 1.475, characteristic_dimension: 4.6145, tortuosity: 2.461, trap_depth: 16.9988, score: 0.5908}
   - name: wall_gap-hard-033
     dim: 2
     family: wall_gap
@@ -867,7 +867,7 @@ layouts:
       - {center: [46.779, 27.625], radius: 3.0}
       - {center: [49.768, 27.879], radius: 3.0}
     oracle: {waypoints: [[19.66, 7.258], [6.0, 21.25], [5.75, 23.0], [5.5, 26.75], [6.125, 28.25], [16.699, 42.188]], planned_length: 44.2005, driven_length: 43.6248, optimal_time: 14.5416, step_limit: 88, oracle_steps: 48, min_clearance: 2.0091, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2478, average_visibility: 6.5919, dispersion: 1.6854, characteristic_dimension: 4.529, tortuosity: 1.2609, score: 0.4402}
+    metrics: {closest_obstacle: 2.2478, average_visibility: 6.5919, dispersion: 1.6854, characteristic_dimension: 4.529, tortuosity: 1.2609, trap_depth: 1.4337, score: 0.401}
   - name: wall_gap-hard-034
     dim: 2
     family: wall_gap
@@ -892,7 +892,7 @@ layouts:
       - {center: [32.881, 2.083], radius: 3.0}
       - {center: [15.831, 48.554], radius: 3.0}
     oracle: {waypoints: [[39.135, 21.456], [23.875, 42.75], [22.5, 43.875], [20.25, 44.625], [16.625, 43.25], [14.875, 42.625], [10.875, 33.625], [10.818, 11.067]], planned_length: 68.4879, driven_length: 67.9214, optimal_time: 22.6405, step_limit: 136, oracle_steps: 76, min_clearance: 2.0291, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2416, average_visibility: 6.6405, dispersion: 1.44, characteristic_dimension: 4.5099, tortuosity: 2.2706, score: 0.5038}
+    metrics: {closest_obstacle: 2.2416, average_visibility: 6.6405, dispersion: 1.44, characteristic_dimension: 4.5099, tortuosity: 2.2706, trap_depth: 11.1481, score: 0.5865}
   - name: wall_gap-hard-035
     dim: 2
     family: wall_gap
@@ -918,7 +918,7 @@ layouts:
       - {center: [1.39, 18.527], radius: 3.0}
       - {center: [47.787, 43.094], radius: 3.0}
     oracle: {waypoints: [[22.66, 10.316], [43.875, 35.5], [44.5, 37.875], [44.0, 39.125], [42.0, 42.75], [40.5, 43.875], [37.625, 44.125], [8.141, 37.737]], planned_length: 75.8001, driven_length: 75.3375, optimal_time: 25.1125, step_limit: 151, oracle_steps: 82, min_clearance: 2.0216, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2332, average_visibility: 6.6278, dispersion: 1.7246, characteristic_dimension: 4.5371, tortuosity: 2.443, score: 0.5173}
+    metrics: {closest_obstacle: 2.2332, average_visibility: 6.6278, dispersion: 1.7246, characteristic_dimension: 4.5371, tortuosity: 2.443, trap_depth: 16.3266, score: 0.5977}
   - name: wall_gap-hard-036
     dim: 2
     family: wall_gap
@@ -947,7 +947,7 @@ layouts:
       - {center: [49.257, 49.663], radius: 3.0}
       - {center: [11.97, 0.755], radius: 3.0}
     oracle: {waypoints: [[11.976, 32.446], [12.625, 7.25], [13.5, 6.25], [16.75, 3.75], [18.875, 3.125], [39.861, 11.186]], planned_length: 55.3294, driven_length: 54.3647, optimal_time: 18.1216, step_limit: 109, oracle_steps: 61, min_clearance: 2.1261, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2116, average_visibility: 6.4961, dispersion: 1.8296, characteristic_dimension: 4.5721, tortuosity: 1.5779, score: 0.4789}
+    metrics: {closest_obstacle: 2.2116, average_visibility: 6.4961, dispersion: 1.8296, characteristic_dimension: 4.5721, tortuosity: 1.5779, trap_depth: 6.0889, score: 0.5441}
   - name: wall_gap-hard-037
     dim: 2
     family: wall_gap
@@ -972,7 +972,7 @@ layouts:
       - {center: [31.598, 46.955], radius: 3.0}
       - {center: [32.276, 49.877], radius: 3.0}
     oracle: {waypoints: [[41.771, 8.288], [34.625, 39.375], [33.375, 41.125], [29.25, 42.125], [27.5, 42.5], [25.0, 41.0], [9.875, 15.875], [9.888, 15.683]], planned_length: 72.5168, driven_length: 71.5957, optimal_time: 23.8652, step_limit: 144, oracle_steps: 80, min_clearance: 2.083, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2473, average_visibility: 6.6461, dispersion: 1.4452, characteristic_dimension: 4.6113, tortuosity: 2.2156, score: 0.4995}
+    metrics: {closest_obstacle: 2.2473, average_visibility: 6.6461, dispersion: 1.4452, characteristic_dimension: 4.6113, tortuosity: 2.2156, trap_depth: 13.9921, score: 0.5829}
   - name: wall_gap-hard-038
     dim: 2
     family: wall_gap
@@ -997,7 +997,7 @@ layouts:
       - {center: [49.5, 26.979], radius: 3.0}
       - {center: [0.02, 28.394], radius: 3.0}
     oracle: {waypoints: [[7.171, 42.495], [5.25, 26.5], [6.273, 11.086]], planned_length: 31.5579, driven_length: 30.2335, optimal_time: 10.0778, step_limit: 61, oracle_steps: 31, min_clearance: 2.1838, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0374, average_visibility: 6.4491, dispersion: 3.0312, characteristic_dimension: 4.5036, tortuosity: 1.0043, score: 0.4455}
+    metrics: {closest_obstacle: 2.0374, average_visibility: 6.4491, dispersion: 3.0312, characteristic_dimension: 4.5036, tortuosity: 1.0043, trap_depth: 0.0, score: 0.3713}
   - name: wall_gap-hard-039
     dim: 2
     family: wall_gap
@@ -1022,7 +1022,7 @@ layouts:
       - {center: [1.504, 16.001], radius: 3.0}
       - {center: [38.003, 49.439], radius: 3.0}
     oracle: {waypoints: [[33.587, 21.4], [36.125, 43.625], [35.125, 44.75], [32.75, 47.375], [31.375, 48.25], [28.625, 48.125], [13.11, 43.752]], planned_length: 47.9167, driven_length: 47.3725, optimal_time: 15.7908, step_limit: 95, oracle_steps: 53, min_clearance: 2.2046, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2214, average_visibility: 6.1283, dispersion: 2.4663, characteristic_dimension: 4.5099, tortuosity: 1.5807, score: 0.5064}
+    metrics: {closest_obstacle: 2.2214, average_visibility: 6.1283, dispersion: 2.4663, characteristic_dimension: 4.5099, tortuosity: 1.5807, trap_depth: 4.7582, score: 0.5353}
   - name: wall_gap-hard-040
     dim: 2
     family: wall_gap
@@ -1047,7 +1047,7 @@ layouts:
       - {center: [2.834, 36.649], radius: 3.0}
       - {center: [49.926, 21.4], radius: 3.0}
     oracle: {waypoints: [[32.028, 13.162], [43.75, 20.0], [44.5, 21.625], [45.875, 25.75], [41.961, 43.839]], planned_length: 38.2161, driven_length: 37.1208, optimal_time: 12.3736, step_limit: 75, oracle_steps: 42, min_clearance: 1.9485, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2201, average_visibility: 6.454, dispersion: 2.4935, characteristic_dimension: 4.5271, tortuosity: 1.1852, score: 0.4552}
+    metrics: {closest_obstacle: 2.2201, average_visibility: 6.454, dispersion: 2.4935, characteristic_dimension: 4.5271, tortuosity: 1.1852, trap_depth: 0.0031, score: 0.3794}
   - name: wall_gap-hard-041
     dim: 2
     family: wall_gap
@@ -1072,7 +1072,7 @@ layouts:
       - {center: [9.125, 5.586], radius: 3.0}
       - {center: [8.098, 2.767], radius: 3.0}
     oracle: {waypoints: [[6.58, 38.432], [20.375, 45.375], [24.5, 43.875], [26.0, 43.25], [36.806, 27.427]], planned_length: 40.6188, driven_length: 39.3255, optimal_time: 13.1085, step_limit: 79, oracle_steps: 43, min_clearance: 2.0809, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2376, average_visibility: 6.5199, dispersion: 1.9878, characteristic_dimension: 4.508, tortuosity: 1.2627, score: 0.4508}
+    metrics: {closest_obstacle: 2.2376, average_visibility: 6.5199, dispersion: 1.9878, characteristic_dimension: 4.508, tortuosity: 1.2627, trap_depth: 0.8965, score: 0.397}
   - name: wall_gap-hard-042
     dim: 2
     family: wall_gap
@@ -1097,7 +1097,7 @@ layouts:
       - {center: [4.0, 21.067], radius: 3.0}
       - {center: [1.083, 21.77], radius: 3.0}
     oracle: {waypoints: [[14.178, 36.814], [40.0, 17.875], [41.375, 16.25], [41.75, 14.625], [41.375, 12.875], [40.5, 9.25], [34.875, 6.125], [6.773, 6.089]], planned_length: 75.8748, driven_length: 74.7367, optimal_time: 24.9122, step_limit: 150, oracle_steps: 83, min_clearance: 1.9374, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2464, average_visibility: 6.6532, dispersion: 2.177, characteristic_dimension: 4.5996, tortuosity: 2.4007, score: 0.5248}
+    metrics: {closest_obstacle: 2.2464, average_visibility: 6.6532, dispersion: 2.177, characteristic_dimension: 4.5996, tortuosity: 2.4007, trap_depth: 16.1253, score: 0.604}
   - name: wall_gap-hard-043
     dim: 2
     family: wall_gap
@@ -1122,7 +1122,7 @@ layouts:
       - {center: [0.367, 30.893], radius: 3.0}
       - {center: [49.694, 26.763], radius: 3.0}
     oracle: {waypoints: [[20.996, 8.487], [43.25, 23.125], [44.25, 24.5], [44.625, 28.5], [44.625, 30.375], [43.5, 31.875], [26.875, 44.125], [23.985, 44.183]], planned_length: 59.6457, driven_length: 59.0847, optimal_time: 19.6949, step_limit: 119, oracle_steps: 65, min_clearance: 1.9053, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2099, average_visibility: 6.6358, dispersion: 1.5833, characteristic_dimension: 4.531, tortuosity: 1.6651, score: 0.4762}
+    metrics: {closest_obstacle: 2.2099, average_visibility: 6.6358, dispersion: 1.5833, characteristic_dimension: 4.531, tortuosity: 1.6651, trap_depth: 7.2805, score: 0.5635}
   - name: wall_gap-hard-044
     dim: 2
     family: wall_gap
@@ -1147,7 +1147,7 @@ layouts:
       - {center: [4.061, 15.429], radius: 3.0}
       - {center: [1.178, 14.597], radius: 3.0}
     oracle: {waypoints: [[15.671, 39.608], [42.25, 30.25], [43.25, 28.5], [44.375, 24.375], [43.75, 22.25], [39.625, 19.125], [25.24, 6.449]], planned_length: 61.0327, driven_length: 60.2622, optimal_time: 20.0874, step_limit: 121, oracle_steps: 67, min_clearance: 1.9714, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2484, average_visibility: 6.605, dispersion: 1.5854, characteristic_dimension: 4.5507, tortuosity: 1.7684, score: 0.4824}
+    metrics: {closest_obstacle: 2.2484, average_visibility: 6.605, dispersion: 1.5854, characteristic_dimension: 4.5507, tortuosity: 1.7684, trap_depth: 8.2151, score: 0.5687}
   - name: wall_gap-hard-045
     dim: 2
     family: wall_gap
@@ -1173,7 +1173,7 @@ layouts:
       - {center: [48.125, 46.541], radius: 3.0}
       - {center: [1.256, 22.887], radius: 3.0}
     oracle: {waypoints: [[8.058, 44.88], [4.625, 28.125], [5.125, 26.875], [7.0, 23.25], [21.125, 14.375], [23.475, 14.333]], planned_length: 41.5627, driven_length: 40.8515, optimal_time: 13.6172, step_limit: 82, oracle_steps: 45, min_clearance: 1.9903, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2318, average_visibility: 6.5153, dispersion: 2.2976, characteristic_dimension: 4.5263, tortuosity: 1.2147, score: 0.4523}
+    metrics: {closest_obstacle: 2.2318, average_visibility: 6.5153, dispersion: 2.2976, characteristic_dimension: 4.5263, tortuosity: 1.2147, trap_depth: 0.5735, score: 0.3906}
   - name: wall_gap-hard-046
     dim: 2
     family: wall_gap
@@ -1198,7 +1198,7 @@ layouts:
       - {center: [3.339, 26.927], radius: 3.0}
       - {center: [0.361, 26.562], radius: 3.0}
     oracle: {waypoints: [[35.0, 44.308], [44.0, 34.25], [44.5, 30.25], [44.625, 29.0], [38.857, 12.889]], planned_length: 35.8966, driven_length: 35.0349, optimal_time: 11.6783, step_limit: 71, oracle_steps: 38, min_clearance: 1.8782, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2464, average_visibility: 6.5182, dispersion: 2.1793, characteristic_dimension: 4.5641, tortuosity: 1.134, score: 0.4363}
+    metrics: {closest_obstacle: 2.2464, average_visibility: 6.5182, dispersion: 2.1793, characteristic_dimension: 4.5641, tortuosity: 1.134, trap_depth: 0.0349, score: 0.3644}
   - name: wall_gap-hard-047
     dim: 2
     family: wall_gap
@@ -1223,7 +1223,7 @@ layouts:
       - {center: [29.455, 3.491], radius: 3.0}
       - {center: [29.606, 0.494], radius: 3.0}
     oracle: {waypoints: [[8.642, 42.834], [29.25, 44.75], [40.653, 44.454]], planned_length: 32.1037, driven_length: 30.3753, optimal_time: 10.1251, step_limit: 61, oracle_steps: 31, min_clearance: 2.191, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1332, average_visibility: 6.4451, dispersion: 2.9385, characteristic_dimension: 4.5132, tortuosity: 1.0016, score: 0.4391}
+    metrics: {closest_obstacle: 2.1332, average_visibility: 6.4451, dispersion: 2.9385, characteristic_dimension: 4.5132, tortuosity: 1.0016, trap_depth: 0.0, score: 0.3659}
   - name: wall_gap-hard-048
     dim: 2
     family: wall_gap
@@ -1248,7 +1248,7 @@ layouts:
       - {center: [3.172, 23.026], radius: 3.0}
       - {center: [0.179, 23.222], radius: 3.0}
     oracle: {waypoints: [[20.73, 41.183], [43.625, 24.625], [44.5, 23.0], [44.125, 18.375], [43.75, 16.875], [32.125, 6.875], [18.482, 6.751]], planned_length: 65.2649, driven_length: 64.1786, optimal_time: 21.3929, step_limit: 129, oracle_steps: 72, min_clearance: 1.9455, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1989, average_visibility: 6.6837, dispersion: 1.673, characteristic_dimension: 4.5212, tortuosity: 1.8914, score: 0.492}
+    metrics: {closest_obstacle: 2.1989, average_visibility: 6.6837, dispersion: 1.673, characteristic_dimension: 4.5212, tortuosity: 1.8914, trap_depth: 9.6494, score: 0.5767}
   - name: wall_gap-hard-049
     dim: 2
     family: wall_gap
@@ -1276,4 +1276,4 @@ layouts:
       - {center: [1.83, 9.018], radius: 3.0}
       - {center: [44.848, 48.663], radius: 3.0}
     oracle: {waypoints: [[27.506, 13.568], [43.0, 40.25], [42.75, 43.25], [41.625, 44.375], [39.25, 47.0], [37.375, 47.625], [34.875, 47.125], [6.883, 35.946]], planned_length: 73.6634, driven_length: 73.3629, optimal_time: 24.4543, step_limit: 147, oracle_steps: 81, min_clearance: 2.0487, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2334, average_visibility: 6.4712, dispersion: 1.8176, characteristic_dimension: 4.507, tortuosity: 2.4206, score: 0.5239}
+    metrics: {closest_obstacle: 2.2334, average_visibility: 6.4712, dispersion: 1.8176, characteristic_dimension: 4.507, tortuosity: 2.4206, trap_depth: 14.7211, score: 0.6032}

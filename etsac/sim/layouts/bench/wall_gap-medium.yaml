@@ -24,7 +24,7 @@ layouts:
       - {center: [3.129, 18.93], radius: 3.0}
       - {center: [0.452, 17.576], radius: 3.0}
     oracle: {waypoints: [[10.759, 40.586], [30.125, 36.375], [31.5, 34.75], [33.25, 31.375], [32.875, 29.0], [26.664, 9.136]], planned_length: 48.9657, driven_length: 48.2158, optimal_time: 16.0719, step_limit: 97, oracle_steps: 54, min_clearance: 2.2058, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4694, average_visibility: 6.6328, dispersion: 1.6041, characteristic_dimension: 5.0263, tortuosity: 1.3894, score: 0.4346}
+    metrics: {closest_obstacle: 2.4694, average_visibility: 6.6328, dispersion: 1.6041, characteristic_dimension: 5.0263, tortuosity: 1.3894, trap_depth: 2.6788, score: 0.4259}
   - name: wall_gap-medium-001
     dim: 2
     family: wall_gap
@@ -49,7 +49,7 @@ layouts:
       - {center: [22.635, 45.793], radius: 3.0}
       - {center: [21.625, 48.619], radius: 3.0}
     oracle: {waypoints: [[41.223, 41.413], [34.75, 22.75], [34.0, 21.75], [29.875, 20.25], [27.625, 20.375], [9.61, 30.117]], planned_length: 48.1268, driven_length: 47.1932, optimal_time: 15.7311, step_limit: 95, oracle_steps: 53, min_clearance: 2.2937, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4812, average_visibility: 6.6217, dispersion: 1.6495, characteristic_dimension: 5.0133, tortuosity: 1.4336, score: 0.4403}
+    metrics: {closest_obstacle: 2.4812, average_visibility: 6.6217, dispersion: 1.6495, characteristic_dimension: 5.0133, tortuosity: 1.4336, trap_depth: 2.5607, score: 0.4278}
   - name: wall_gap-medium-002
     dim: 2
     family: wall_gap
@@ -75,7 +75,7 @@ layouts:
       - {center: [21.476, 2.941], radius: 3.0}
       - {center: [20.356, 0.158], radius: 3.0}
     oracle: {waypoints: [[12.904, 29.448], [32.125, 36.75], [33.875, 36.25], [37.75, 34.0], [42.763, 17.427]], planned_length: 44.1767, driven_length: 43.1045, optimal_time: 14.3682, step_limit: 87, oracle_steps: 49, min_clearance: 2.4066, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.3394, average_visibility: 6.5892, dispersion: 1.7416, characteristic_dimension: 5.0047, tortuosity: 1.3725, score: 0.4426}
+    metrics: {closest_obstacle: 2.3394, average_visibility: 6.5892, dispersion: 1.7416, characteristic_dimension: 5.0047, tortuosity: 1.3725, trap_depth: 1.6872, score: 0.409}
   - name: wall_gap-medium-003
     dim: 2
     family: wall_gap
@@ -101,7 +101,7 @@ layouts:
       - {center: [23.941, 4.14], radius: 3.0}
       - {center: [22.508, 1.504], radius: 3.0}
     oracle: {waypoints: [[13.185, 23.5], [27.0, 8.75], [40.992, 8.386]], planned_length: 34.2061, driven_length: 33.1811, optimal_time: 11.0604, step_limit: 67, oracle_steps: 36, min_clearance: 2.1279, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0571, average_visibility: 6.5421, dispersion: 1.942, characteristic_dimension: 5.0523, tortuosity: 1.0808, score: 0.419}
+    metrics: {closest_obstacle: 2.0571, average_visibility: 6.5421, dispersion: 1.942, characteristic_dimension: 5.0523, tortuosity: 1.0808, trap_depth: 0.0, score: 0.3492}
   - name: wall_gap-medium-004
     dim: 2
     family: wall_gap
@@ -125,7 +125,7 @@ layouts:
       - {center: [44.271, 21.709], radius: 3.0}
       - {center: [47.27, 21.669], radius: 3.0}
     oracle: {waypoints: [[30.425, 7.195], [18.375, 18.5], [17.75, 20.5], [17.75, 24.375], [19.0, 26.25], [30.848, 38.778]], planned_length: 41.9899, driven_length: 40.6305, optimal_time: 13.5435, step_limit: 82, oracle_steps: 46, min_clearance: 2.1126, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.477, average_visibility: 6.5894, dispersion: 1.7633, characteristic_dimension: 5.0021, tortuosity: 1.3294, score: 0.4334}
+    metrics: {closest_obstacle: 2.477, average_visibility: 6.5894, dispersion: 1.7633, characteristic_dimension: 5.0021, tortuosity: 1.3294, trap_depth: 1.6732, score: 0.401}
   - name: wall_gap-medium-005
     dim: 2
     family: wall_gap
@@ -153,7 +153,7 @@ layouts:
       - {center: [46.615, 10.459], radius: 3.0}
       - {center: [49.045, 8.701], radius: 3.0}
     oracle: {waypoints: [[20.298, 11.777], [35.75, 15.125], [40.625, 21.125], [40.633, 39.888]], planned_length: 42.3044, driven_length: 40.6475, optimal_time: 13.5492, step_limit: 82, oracle_steps: 45, min_clearance: 2.0973, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.3837, average_visibility: 6.6386, dispersion: 1.7544, characteristic_dimension: 5.1195, tortuosity: 1.2193, score: 0.4195}
+    metrics: {closest_obstacle: 2.3837, average_visibility: 6.6386, dispersion: 1.7544, characteristic_dimension: 5.1195, tortuosity: 1.2193, trap_depth: 1.0134, score: 0.3737}
   - name: wall_gap-medium-006
     dim: 2
     family: wall_gap
@@ -178,7 +178,7 @@ layouts:
       - {center: [45.588, 33.544], radius: 3.0}
       - {center: [48.326, 34.769], radius: 3.0}
     oracle: {waypoints: [[33.994, 14.133], [18.25, 17.125], [16.625, 18.625], [15.0, 22.25], [15.125, 24.0], [21.351, 42.397]], planned_length: 43.3862, driven_length: 42.5894, optimal_time: 14.1965, step_limit: 86, oracle_steps: 49, min_clearance: 2.0825, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4694, average_visibility: 6.577, dispersion: 1.8171, characteristic_dimension: 5.0058, tortuosity: 1.4012, score: 0.4431}
+    metrics: {closest_obstacle: 2.4694, average_visibility: 6.577, dispersion: 1.8171, characteristic_dimension: 5.0058, tortuosity: 1.4012, trap_depth: 1.8947, score: 0.4143}
   - name: wall_gap-medium-007
     dim: 2
     family: wall_gap
@@ -203,7 +203,7 @@ layouts:
       - {center: [46.062, 38.579], radius: 3.0}
       - {center: [48.911, 39.519], radius: 3.0}
     oracle: {waypoints: [[19.293, 11.182], [32.625, 30.0], [33.0, 32.0], [31.875, 35.125], [31.5, 36.375], [24.875, 40.875], [9.496, 40.861]], planned_length: 53.1111, driven_length: 52.2582, optimal_time: 17.4194, step_limit: 105, oracle_steps: 59, min_clearance: 2.182, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4749, average_visibility: 6.6616, dispersion: 1.5047, characteristic_dimension: 5.0272, tortuosity: 1.6993, score: 0.4573}
+    metrics: {closest_obstacle: 2.4749, average_visibility: 6.6616, dispersion: 1.5047, characteristic_dimension: 5.0272, tortuosity: 1.6993, trap_depth: 5.5222, score: 0.5125}
   - name: wall_gap-medium-008
     dim: 2
     family: wall_gap
@@ -229,7 +229,7 @@ layouts:
       - {center: [5.163, 2.802], radius: 3.0}
       - {center: [3.892, 0.084], radius: 3.0}
     oracle: {waypoints: [[5.311, 37.77], [9.625, 20.75], [10.625, 19.625], [14.25, 17.875], [16.625, 17.875], [35.273, 23.756]], planned_length: 45.0171, driven_length: 44.4115, optimal_time: 14.8038, step_limit: 89, oracle_steps: 50, min_clearance: 2.2331, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4734, average_visibility: 6.5899, dispersion: 2.033, characteristic_dimension: 5.013, tortuosity: 1.361, score: 0.4436}
+    metrics: {closest_obstacle: 2.4734, average_visibility: 6.5899, dispersion: 2.033, characteristic_dimension: 5.013, tortuosity: 1.361, trap_depth: 1.8204, score: 0.413}
   - name: wall_gap-medium-009
     dim: 2
     family: wall_gap
@@ -255,7 +255,7 @@ layouts:
       - {center: [31.867, 3.198], radius: 3.0}
       - {center: [33.111, 0.468], radius: 3.0}
     oracle: {waypoints: [[8.337, 21.371], [22.375, 15.5], [24.25, 15.625], [28.0, 17.375], [36.625, 32.875], [36.656, 34.264]], planned_length: 40.3611, driven_length: 39.4443, optimal_time: 13.1481, step_limit: 79, oracle_steps: 45, min_clearance: 2.0347, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4838, average_visibility: 6.5785, dispersion: 1.8282, characteristic_dimension: 5.0064, tortuosity: 1.2971, score: 0.4313}
+    metrics: {closest_obstacle: 2.4838, average_visibility: 6.5785, dispersion: 1.8282, characteristic_dimension: 5.0064, tortuosity: 1.2971, trap_depth: 1.0611, score: 0.3847}
   - name: wall_gap-medium-010
     dim: 2
     family: wall_gap
@@ -280,7 +280,7 @@ layouts:
       - {center: [3.951, 35.043], radius: 3.0}
       - {center: [1.173, 36.174], radius: 3.0}
     oracle: {waypoints: [[38.253, 37.992], [40.375, 22.25], [38.875, 18.75], [25.875, 7.125], [25.674, 7.075]], planned_length: 37.339, driven_length: 36.43, optimal_time: 12.1433, step_limit: 73, oracle_steps: 40, min_clearance: 2.0794, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4743, average_visibility: 6.5966, dispersion: 1.8411, characteristic_dimension: 5.003, tortuosity: 1.1187, score: 0.4069}
+    metrics: {closest_obstacle: 2.4743, average_visibility: 6.5966, dispersion: 1.8411, characteristic_dimension: 5.003, tortuosity: 1.1187, trap_depth: 0.1851, score: 0.3435}
   - name: wall_gap-medium-011
     dim: 2
     family: wall_gap
@@ -304,7 +304,7 @@ layouts:
       - {center: [24.722, 4.34], radius: 3.0}
       - {center: [24.828, 1.342], radius: 3.0}
     oracle: {waypoints: [[7.087, 12.828], [19.875, 29.75], [21.375, 30.75], [24.625, 30.875], [26.125, 30.875], [27.75, 30.0], [40.051, 13.992]], planned_length: 49.7997, driven_length: 48.7815, optimal_time: 16.2605, step_limit: 98, oracle_steps: 54, min_clearance: 2.184, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4809, average_visibility: 6.6179, dispersion: 1.6418, characteristic_dimension: 5.0059, tortuosity: 1.5098, score: 0.4474}
+    metrics: {closest_obstacle: 2.4809, average_visibility: 6.6179, dispersion: 1.6418, characteristic_dimension: 5.0059, tortuosity: 1.5098, trap_depth: 4.1738, score: 0.4722}
   - name: wall_gap-medium-012
     dim: 2
     family: wall_gap
@@ -331,7 +331,7 @@ layouts:
       - {center: [9.316, 46.096], radius: 3.0}
       - {center: [7.087, 48.103], radius: 3.0}
     oracle: {waypoints: [[42.934, 40.366], [22.125, 38.375], [19.5, 35.75], [18.5, 34.625], [18.125, 32.625], [20.115, 15.027]], planned_length: 45.8666, driven_length: 45.4333, optimal_time: 15.1444, step_limit: 91, oracle_steps: 50, min_clearance: 2.3665, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4561, average_visibility: 6.6188, dispersion: 1.6757, characteristic_dimension: 5.0139, tortuosity: 1.3451, score: 0.4327}
+    metrics: {closest_obstacle: 2.4561, average_visibility: 6.6188, dispersion: 1.6757, characteristic_dimension: 5.0139, tortuosity: 1.3451, trap_depth: 2.5378, score: 0.421}
   - name: wall_gap-medium-013
     dim: 2
     family: wall_gap
@@ -357,7 +357,7 @@ layouts:
       - {center: [44.763, 8.085], radius: 3.0}
       - {center: [47.408, 6.67], radius: 3.0}
     oracle: {waypoints: [[11.259, 10.208], [29.5, 12.0], [30.875, 13.125], [32.625, 16.125], [33.125, 17.75], [26.972, 39.57]], planned_length: 47.9496, driven_length: 46.692, optimal_time: 15.564, step_limit: 94, oracle_steps: 52, min_clearance: 2.277, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4514, average_visibility: 6.6062, dispersion: 1.6891, characteristic_dimension: 5.0447, tortuosity: 1.4398, score: 0.4428}
+    metrics: {closest_obstacle: 2.4514, average_visibility: 6.6062, dispersion: 1.6891, characteristic_dimension: 5.0447, tortuosity: 1.4398, trap_depth: 2.817, score: 0.4361}
   - name: wall_gap-medium-014
     dim: 2
     family: wall_gap
@@ -384,7 +384,7 @@ layouts:
       - {center: [40.856, 2.871], radius: 3.0}
       - {center: [43.059, 0.834], radius: 3.0}
     oracle: {waypoints: [[13.718, 7.727], [12.875, 24.0], [13.75, 25.875], [22.125, 33.625], [37.63, 33.589]], planned_length: 45.2796, driven_length: 43.9611, optimal_time: 14.6537, step_limit: 88, oracle_steps: 48, min_clearance: 2.1071, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.386, average_visibility: 6.6686, dispersion: 1.541, characteristic_dimension: 5.0069, tortuosity: 1.2855, score: 0.4237}
+    metrics: {closest_obstacle: 2.386, average_visibility: 6.6686, dispersion: 1.541, characteristic_dimension: 5.0069, tortuosity: 1.2855, trap_depth: 1.3989, score: 0.3864}
   - name: wall_gap-medium-015
     dim: 2
     family: wall_gap
@@ -414,7 +414,7 @@ layouts:
       - {center: [47.084, 42.437], radius: 3.0}
       - {center: [49.321, 44.436], radius: 3.0}
     oracle: {waypoints: [[37.888, 9.755], [38.0, 30.625], [35.625, 33.5], [32.125, 35.375], [14.895, 35.489]], planned_length: 45.8004, driven_length: 45.032, optimal_time: 15.0107, step_limit: 91, oracle_steps: 50, min_clearance: 2.3514, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.459, average_visibility: 6.6293, dispersion: 1.6324, characteristic_dimension: 5.0141, tortuosity: 1.3272, score: 0.4292}
+    metrics: {closest_obstacle: 2.459, average_visibility: 6.6293, dispersion: 1.6324, characteristic_dimension: 5.0141, tortuosity: 1.3272, trap_depth: 2.5364, score: 0.4181}
   - name: wall_gap-medium-016
     dim: 2
     family: wall_gap
@@ -439,7 +439,7 @@ layouts:
       - {center: [46.289, 35.511], radius: 3.0}
       - {center: [48.284, 37.751], radius: 3.0}
     oracle: {waypoints: [[44.268, 12.135], [28.875, 11.75], [27.5, 12.75], [21.375, 20.375], [21.44, 32.463]], planned_length: 38.9666, driven_length: 37.9692, optimal_time: 12.6564, step_limit: 76, oracle_steps: 44, min_clearance: 2.4815, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2352, average_visibility: 6.6006, dispersion: 1.8981, characteristic_dimension: 5.0155, tortuosity: 1.2748, score: 0.4386}
+    metrics: {closest_obstacle: 2.2352, average_visibility: 6.6006, dispersion: 1.8981, characteristic_dimension: 5.0155, tortuosity: 1.2748, trap_depth: 1.1138, score: 0.392}
   - name: wall_gap-medium-017
     dim: 2
     family: wall_gap
@@ -465,7 +465,7 @@ layouts:
       - {center: [10.824, 2.187], radius: 3.0}
       - {center: [8.549, 0.231], radius: 3.0}
     oracle: {waypoints: [[18.452, 33.44], [36.25, 27.0], [41.125, 20.875], [41.168, 7.008]], planned_length: 40.6226, driven_length: 38.9171, optimal_time: 12.9724, step_limit: 78, oracle_steps: 42, min_clearance: 2.2692, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.3673, average_visibility: 6.6492, dispersion: 1.7561, characteristic_dimension: 5.0261, tortuosity: 1.1656, score: 0.414}
+    metrics: {closest_obstacle: 2.3673, average_visibility: 6.6492, dispersion: 1.7561, characteristic_dimension: 5.0261, tortuosity: 1.1656, trap_depth: 0.7933, score: 0.3639}
   - name: wall_gap-medium-018
     dim: 2
     family: wall_gap
@@ -489,7 +489,7 @@ layouts:
       - {center: [46.344, 24.514], radius: 3.0}
       - {center: [49.34, 24.653], radius: 3.0}
     oracle: {waypoints: [[33.594, 7.091], [37.875, 22.375], [37.75, 26.25], [32.169, 37.816]], planned_length: 32.5914, driven_length: 31.7981, optimal_time: 10.5994, step_limit: 64, oracle_steps: 33, min_clearance: 2.1808, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4665, average_visibility: 6.5722, dispersion: 2.0606, characteristic_dimension: 5.0104, tortuosity: 1.0596, score: 0.4033}
+    metrics: {closest_obstacle: 2.4665, average_visibility: 6.5722, dispersion: 2.0606, characteristic_dimension: 5.0104, tortuosity: 1.0596, trap_depth: 0.2532, score: 0.3421}
   - name: wall_gap-medium-019
     dim: 2
     family: wall_gap
@@ -513,7 +513,7 @@ layouts:
       - {center: [44.744, 7.894], radius: 3.0}
       - {center: [47.612, 7.015], radius: 3.0}
     oracle: {waypoints: [[7.146, 6.087], [7.625, 18.125], [16.339, 36.084]], planned_length: 32.009, driven_length: 31.0448, optimal_time: 10.3483, step_limit: 63, oracle_steps: 32, min_clearance: 2.3582, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2549, average_visibility: 6.579, dispersion: 2.1077, characteristic_dimension: 5.0429, tortuosity: 1.0202, score: 0.4041}
+    metrics: {closest_obstacle: 2.2549, average_visibility: 6.579, dispersion: 2.1077, characteristic_dimension: 5.0429, tortuosity: 1.0202, trap_depth: 0.1371, score: 0.34}
   - name: wall_gap-medium-020
     dim: 2
     family: wall_gap
@@ -538,7 +538,7 @@ layouts:
       - {center: [3.589, 20.976], radius: 3.0}
       - {center: [0.717, 20.107], radius: 3.0}
     oracle: {waypoints: [[16.027, 38.74], [30.5, 32.5], [31.375, 30.875], [32.5, 27.25], [32.25, 26.0], [24.752, 9.896]], planned_length: 40.4408, driven_length: 39.5609, optimal_time: 13.187, step_limit: 80, oracle_steps: 45, min_clearance: 2.2425, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4724, average_visibility: 6.5656, dispersion: 1.8773, characteristic_dimension: 5.0472, tortuosity: 1.342, score: 0.4377}
+    metrics: {closest_obstacle: 2.4724, average_visibility: 6.5656, dispersion: 1.8773, characteristic_dimension: 5.0472, tortuosity: 1.342, trap_depth: 1.1058, score: 0.3911}
   - name: wall_gap-medium-021
     dim: 2
     family: wall_gap
@@ -563,7 +563,7 @@ layouts:
       - {center: [37.107, 45.242], radius: 3.0}
       - {center: [38.069, 48.084], radius: 3.0}
     oracle: {waypoints: [[42.909, 6.596], [35.875, 29.375], [34.75, 30.75], [31.0, 32.0], [29.25, 32.125], [27.125, 31.125], [11.047, 17.38]], planned_length: 54.8252, driven_length: 53.7175, optimal_time: 17.9058, step_limit: 108, oracle_steps: 60, min_clearance: 2.1935, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4946, average_visibility: 6.639, dispersion: 1.5747, characteristic_dimension: 5.0245, tortuosity: 1.6299, score: 0.454}
+    metrics: {closest_obstacle: 2.4946, average_visibility: 6.639, dispersion: 1.5747, characteristic_dimension: 5.0245, tortuosity: 1.6299, trap_depth: 4.9379, score: 0.4959}
   - name: wall_gap-medium-022
     dim: 2
     family: wall_gap
@@ -587,7 +587,7 @@ layouts:
       - {center: [28.449, 4.581], radius: 3.0}
       - {center: [28.923, 1.619], radius: 3.0}
     oracle: {waypoints: [[9.583, 21.098], [24.875, 15.625], [29.125, 16.375], [42.457, 26.354]], planned_length: 37.2106, driven_length: 36.0225, optimal_time: 12.0075, step_limit: 73, oracle_steps: 39, min_clearance: 2.1082, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4978, average_visibility: 6.6044, dispersion: 1.88, characteristic_dimension: 5.1197, tortuosity: 1.1177, score: 0.4045}
+    metrics: {closest_obstacle: 2.4978, average_visibility: 6.6044, dispersion: 1.88, characteristic_dimension: 5.1197, tortuosity: 1.1177, trap_depth: 0.0478, score: 0.3383}
   - name: wall_gap-medium-023
     dim: 2
     family: wall_gap
@@ -612,7 +612,7 @@ layouts:
       - {center: [45.039, 20.74], radius: 3.0}
       - {center: [47.909, 19.866], radius: 3.0}
     oracle: {waypoints: [[30.716, 7.497], [41.0, 25.125], [40.558, 39.837]], planned_length: 35.1271, driven_length: 33.496, optimal_time: 11.1653, step_limit: 67, oracle_steps: 35, min_clearance: 1.8394, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.0055, average_visibility: 6.6023, dispersion: 1.9155, characteristic_dimension: 5.0468, tortuosity: 1.0391, score: 0.4112}
+    metrics: {closest_obstacle: 2.0055, average_visibility: 6.6023, dispersion: 1.9155, characteristic_dimension: 5.0468, tortuosity: 1.0391, trap_depth: 0.0, score: 0.3427}
   - name: wall_gap-medium-024
     dim: 2
     family: wall_gap
@@ -638,7 +638,7 @@ layouts:
       - {center: [45.899, 7.989], radius: 3.0}
       - {center: [48.555, 6.595], radius: 3.0}
     oracle: {waypoints: [[9.909, 5.992], [10.875, 24.0], [12.625, 27.375], [23.375, 36.625], [25.978, 36.605]], planned_length: 38.6205, driven_length: 37.4921, optimal_time: 12.4974, step_limit: 75, oracle_steps: 41, min_clearance: 2.0959, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4633, average_visibility: 6.6321, dispersion: 1.8205, characteristic_dimension: 5.0384, tortuosity: 1.117, score: 0.4049}
+    metrics: {closest_obstacle: 2.4633, average_visibility: 6.6321, dispersion: 1.8205, characteristic_dimension: 5.0384, tortuosity: 1.117, trap_depth: 0.0708, score: 0.3391}
   - name: wall_gap-medium-025
     dim: 2
     family: wall_gap
@@ -662,7 +662,7 @@ layouts:
       - {center: [5.662, 27.481], radius: 3.0}
       - {center: [2.757, 28.227], radius: 3.0}
     oracle: {waypoints: [[18.16, 42.022], [28.875, 24.625], [28.125, 20.625], [27.75, 19.125], [14.625, 8.875], [9.62, 8.779]], planned_length: 47.707, driven_length: 47.0645, optimal_time: 15.6882, step_limit: 95, oracle_steps: 54, min_clearance: 2.4934, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.3821, average_visibility: 6.6473, dispersion: 1.5833, characteristic_dimension: 5.0944, tortuosity: 1.39, score: 0.4356}
+    metrics: {closest_obstacle: 2.3821, average_visibility: 6.6473, dispersion: 1.5833, characteristic_dimension: 5.0944, tortuosity: 1.39, trap_depth: 1.8365, score: 0.4067}
   - name: wall_gap-medium-026
     dim: 2
     family: wall_gap
@@ -692,7 +692,7 @@ layouts:
       - {center: [42.335, 47.284], radius: 3.0}
       - {center: [44.319, 49.535], radius: 3.0}
     oracle: {waypoints: [[31.278, 13.371], [14.125, 9.75], [12.25, 10.5], [6.375, 16.875], [6.34, 35.353]], planned_length: 46.6978, driven_length: 45.5239, optimal_time: 15.1746, step_limit: 92, oracle_steps: 51, min_clearance: 2.3281, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2782, average_visibility: 6.6243, dispersion: 2.5, characteristic_dimension: 5.0197, tortuosity: 1.4047, score: 0.4658}
+    metrics: {closest_obstacle: 2.2782, average_visibility: 6.6243, dispersion: 2.5, characteristic_dimension: 5.0197, tortuosity: 1.4047, trap_depth: 2.2936, score: 0.4428}
   - name: wall_gap-medium-027
     dim: 2
     family: wall_gap
@@ -719,7 +719,7 @@ layouts:
       - {center: [18.082, 46.292], radius: 3.0}
       - {center: [16.504, 48.843], radius: 3.0}
     oracle: {waypoints: [[43.027, 39.877], [25.5, 37.375], [22.375, 35.375], [12.536, 21.013]], planned_length: 38.8239, driven_length: 37.5329, optimal_time: 12.511, step_limit: 76, oracle_steps: 39, min_clearance: 2.1157, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4888, average_visibility: 6.6345, dispersion: 1.7707, characteristic_dimension: 5.1255, tortuosity: 1.0828, score: 0.3954}
+    metrics: {closest_obstacle: 2.4888, average_visibility: 6.6345, dispersion: 1.7707, characteristic_dimension: 5.1255, tortuosity: 1.0828, trap_depth: 0.1305, score: 0.3326}
   - name: wall_gap-medium-028
     dim: 2
     family: wall_gap
@@ -744,7 +744,7 @@ layouts:
       - {center: [25.326, 46.481], radius: 3.0}
       - {center: [24.689, 49.412], radius: 3.0}
     oracle: {waypoints: [[43.177, 41.46], [27.625, 41.375], [9.249, 34.088]], planned_length: 35.3203, driven_length: 34.028, optimal_time: 11.3427, step_limit: 69, oracle_steps: 35, min_clearance: 2.3102, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2602, average_visibility: 6.6287, dispersion: 1.8042, characteristic_dimension: 5.1538, tortuosity: 1.0173, score: 0.3923}
+    metrics: {closest_obstacle: 2.2602, average_visibility: 6.6287, dispersion: 1.8042, characteristic_dimension: 5.1538, tortuosity: 1.0173, trap_depth: 0.0061, score: 0.3271}
   - name: wall_gap-medium-029
     dim: 2
     family: wall_gap
@@ -772,7 +772,7 @@ layouts:
       - {center: [38.709, 2.99], radius: 3.0}
       - {center: [40.758, 0.798], radius: 3.0}
     oracle: {waypoints: [[6.097, 12.111], [10.75, 29.5], [17.125, 35.125], [30.801, 35.21]], planned_length: 40.1789, driven_length: 38.5838, optimal_time: 12.8613, step_limit: 78, oracle_steps: 42, min_clearance: 2.2483, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.3908, average_visibility: 6.6421, dispersion: 1.963, characteristic_dimension: 5.0093, tortuosity: 1.188, score: 0.422}
+    metrics: {closest_obstacle: 2.3908, average_visibility: 6.6421, dispersion: 1.963, characteristic_dimension: 5.0093, tortuosity: 1.188, trap_depth: 0.93, score: 0.3738}
   - name: wall_gap-medium-030
     dim: 2
     family: wall_gap
@@ -796,7 +796,7 @@ layouts:
       - {center: [26.16, 44.106], radius: 3.0}
       - {center: [25.859, 47.091], radius: 3.0}
     oracle: {waypoints: [[44.854, 20.107], [31.25, 12.0], [27.375, 11.5], [14.771, 17.069]], planned_length: 33.523, driven_length: 32.0587, optimal_time: 10.6862, step_limit: 65, oracle_steps: 34, min_clearance: 2.092, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4917, average_visibility: 6.5517, dispersion: 2.1765, characteristic_dimension: 5.0473, tortuosity: 1.1087, score: 0.4135}
+    metrics: {closest_obstacle: 2.4917, average_visibility: 6.5517, dispersion: 2.1765, characteristic_dimension: 5.0473, tortuosity: 1.1087, trap_depth: 0.0382, score: 0.3455}
   - name: wall_gap-medium-031
     dim: 2
     family: wall_gap
@@ -825,7 +825,7 @@ layouts:
       - {center: [8.953, 47.509], radius: 3.0}
       - {center: [7.031, 49.813], radius: 3.0}
     oracle: {waypoints: [[38.343, 34.919], [39.875, 16.625], [39.0, 14.625], [36.25, 12.375], [34.125, 11.5], [14.592, 15.108]], planned_length: 46.2558, driven_length: 45.806, optimal_time: 15.2687, step_limit: 92, oracle_steps: 52, min_clearance: 2.1288, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4796, average_visibility: 6.5924, dispersion: 1.7754, characteristic_dimension: 5.0396, tortuosity: 1.4956, score: 0.4496}
+    metrics: {closest_obstacle: 2.4796, average_visibility: 6.5924, dispersion: 1.7754, characteristic_dimension: 5.0396, tortuosity: 1.4956, trap_depth: 3.4415, score: 0.4566}
   - name: wall_gap-medium-032
     dim: 2
     family: wall_gap
@@ -849,7 +849,7 @@ layouts:
       - {center: [32.171, 4.62], radius: 3.0}
       - {center: [32.371, 1.627], radius: 3.0}
     oracle: {waypoints: [[11.727, 20.012], [30.0, 13.0], [34.125, 13.25], [44.626, 22.209]], planned_length: 37.5082, driven_length: 36.2582, optimal_time: 12.0861, step_limit: 73, oracle_steps: 40, min_clearance: 2.0206, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4964, average_visibility: 6.5845, dispersion: 2.0, characteristic_dimension: 5.0216, tortuosity: 1.1376, score: 0.4131}
+    metrics: {closest_obstacle: 2.4964, average_visibility: 6.5845, dispersion: 2.0, characteristic_dimension: 5.0216, tortuosity: 1.1376, trap_depth: 0.3243, score: 0.3519}
   - name: wall_gap-medium-033
     dim: 2
     family: wall_gap
@@ -875,7 +875,7 @@ layouts:
       - {center: [2.72, 31.275], radius: 3.0}
       - {center: [0.031, 32.607], radius: 3.0}
     oracle: {waypoints: [[29.119, 37.453], [35.625, 18.625], [35.375, 17.25], [33.75, 14.0], [23.875, 5.625], [13.398, 5.717]], planned_length: 48.3772, driven_length: 47.526, optimal_time: 15.842, step_limit: 96, oracle_steps: 52, min_clearance: 2.1954, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4807, average_visibility: 6.6257, dispersion: 2.0, characteristic_dimension: 5.0221, tortuosity: 1.366, score: 0.4418}
+    metrics: {closest_obstacle: 2.4807, average_visibility: 6.6257, dispersion: 2.0, characteristic_dimension: 5.0221, tortuosity: 1.366, trap_depth: 2.0298, score: 0.4165}
   - name: wall_gap-medium-034
     dim: 2
     family: wall_gap
@@ -903,7 +903,7 @@ layouts:
       - {center: [3.75, 41.836], radius: 3.0}
       - {center: [1.672, 44.0], radius: 3.0}
     oracle: {waypoints: [[32.003, 36.915], [30.125, 18.0], [29.0, 16.875], [26.5, 14.5], [24.125, 14.125], [9.654, 15.458]], planned_length: 40.984, driven_length: 40.0235, optimal_time: 13.3412, step_limit: 81, oracle_steps: 44, min_clearance: 2.3176, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4888, average_visibility: 6.5761, dispersion: 1.8424, characteristic_dimension: 5.0022, tortuosity: 1.3228, score: 0.4346}
+    metrics: {closest_obstacle: 2.4888, average_visibility: 6.5761, dispersion: 1.8424, characteristic_dimension: 5.0022, tortuosity: 1.3228, trap_depth: 1.9706, score: 0.4091}
   - name: wall_gap-medium-035
     dim: 2
     family: wall_gap
@@ -929,7 +929,7 @@ layouts:
       - {center: [46.876, 14.463], radius: 3.0}
       - {center: [49.575, 13.153], radius: 3.0}
     oracle: {waypoints: [[15.893, 13.653], [13.875, 27.375], [14.125, 28.25], [15.625, 31.375], [26.625, 41.375], [29.324, 41.336]], planned_length: 35.8113, driven_length: 34.6122, optimal_time: 11.5374, step_limit: 70, oracle_steps: 40, min_clearance: 2.0714, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4922, average_visibility: 6.5871, dispersion: 1.931, characteristic_dimension: 5.0156, tortuosity: 1.1639, score: 0.4155}
+    metrics: {closest_obstacle: 2.4922, average_visibility: 6.5871, dispersion: 1.931, characteristic_dimension: 5.0156, tortuosity: 1.1639, trap_depth: 0.1499, score: 0.3498}
   - name: wall_gap-medium-036
     dim: 2
     family: wall_gap
@@ -953,7 +953,7 @@ layouts:
       - {center: [25.159, 45.475], radius: 3.0}
       - {center: [24.822, 48.456], radius: 3.0}
     oracle: {waypoints: [[43.892, 22.257], [29.375, 34.125], [27.875, 34.25], [25.0, 33.875], [23.25, 33.25], [13.625, 19.375], [13.607, 18.829]], planned_length: 42.4465, driven_length: 41.3921, optimal_time: 13.7974, step_limit: 83, oracle_steps: 47, min_clearance: 2.2491, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4842, average_visibility: 6.5705, dispersion: 1.9064, characteristic_dimension: 5.0593, tortuosity: 1.3927, score: 0.4431}
+    metrics: {closest_obstacle: 2.4842, average_visibility: 6.5705, dispersion: 1.9064, characteristic_dimension: 5.0593, tortuosity: 1.3927, trap_depth: 2.274, score: 0.4234}
   - name: wall_gap-medium-037
     dim: 2
     family: wall_gap
@@ -977,7 +977,7 @@ layouts:
       - {center: [45.752, 26.715], radius: 3.0}
       - {center: [48.733, 26.373], radius: 3.0}
     oracle: {waypoints: [[12.052, 12.127], [10.625, 32.0], [15.631, 43.261]], planned_length: 32.2477, driven_length: 30.8776, optimal_time: 10.2925, step_limit: 62, oracle_steps: 32, min_clearance: 2.2623, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1775, average_visibility: 6.577, dispersion: 2.0462, characteristic_dimension: 5.0622, tortuosity: 1.029, score: 0.4067}
+    metrics: {closest_obstacle: 2.1775, average_visibility: 6.577, dispersion: 2.0462, characteristic_dimension: 5.0622, tortuosity: 1.029, trap_depth: 0.0287, score: 0.3396}
   - name: wall_gap-medium-038
     dim: 2
     family: wall_gap
@@ -1004,7 +1004,7 @@ layouts:
       - {center: [46.699, 35.738], radius: 3.0}
       - {center: [49.229, 37.349], radius: 3.0}
     oracle: {waypoints: [[42.58, 14.157], [40.375, 29.875], [38.375, 32.875], [25.014, 41.736]], planned_length: 35.5097, driven_length: 34.5525, optimal_time: 11.5175, step_limit: 70, oracle_steps: 36, min_clearance: 2.1495, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4835, average_visibility: 6.5965, dispersion: 1.9444, characteristic_dimension: 5.1453, tortuosity: 1.086, score: 0.4012}
+    metrics: {closest_obstacle: 2.4835, average_visibility: 6.5965, dispersion: 1.9444, characteristic_dimension: 5.1453, tortuosity: 1.086, trap_depth: 0.1135, score: 0.337}
   - name: wall_gap-medium-039
     dim: 2
     family: wall_gap
@@ -1028,7 +1028,7 @@ layouts:
       - {center: [45.704, 29.175], radius: 3.0}
       - {center: [48.698, 29.378], radius: 3.0}
     oracle: {waypoints: [[7.166, 8.603], [26.75, 23.125], [27.75, 24.25], [28.375, 26.375], [28.125, 30.125], [27.25, 31.625], [16.875, 39.625], [5.066, 39.543]], planned_length: 58.5063, driven_length: 58.4095, optimal_time: 19.4698, step_limit: 117, oracle_steps: 64, min_clearance: 2.0464, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4782, average_visibility: 6.6742, dispersion: 1.4746, characteristic_dimension: 5.0243, tortuosity: 1.8866, score: 0.4678}
+    metrics: {closest_obstacle: 2.4782, average_visibility: 6.6742, dispersion: 1.4746, characteristic_dimension: 5.0243, tortuosity: 1.8866, trap_depth: 8.3389, score: 0.5565}
   - name: wall_gap-medium-040
     dim: 2
     family: wall_gap
@@ -1052,7 +1052,7 @@ layouts:
       - {center: [45.687, 30.149], radius: 3.0}
       - {center: [47.961, 32.106], radius: 3.0}
     oracle: {waypoints: [[43.531, 8.086], [40.75, 22.875], [39.75, 24.0], [28.125, 33.125], [22.044, 33.064]], planned_length: 37.4133, driven_length: 36.542, optimal_time: 12.1807, step_limit: 74, oracle_steps: 40, min_clearance: 2.3352, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.2325, average_visibility: 6.6131, dispersion: 1.9868, characteristic_dimension: 5.0305, tortuosity: 1.1355, score: 0.421}
+    metrics: {closest_obstacle: 2.2325, average_visibility: 6.6131, dispersion: 1.9868, characteristic_dimension: 5.0305, tortuosity: 1.1355, trap_depth: 0.4107, score: 0.3606}
   - name: wall_gap-medium-041
     dim: 2
     family: wall_gap
@@ -1076,7 +1076,7 @@ layouts:
       - {center: [44.078, 27.761], radius: 3.0}
       - {center: [47.045, 27.318], radius: 3.0}
     oracle: {waypoints: [[18.734, 12.827], [11.625, 30.25], [11.75, 30.875], [11.75, 31.125], [12.125, 34.0], [12.5, 35.25], [23.125, 43.875], [23.361, 43.818]], planned_length: 37.8371, driven_length: 37.0369, optimal_time: 12.3456, step_limit: 75, oracle_steps: 40, min_clearance: 2.107, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4973, average_visibility: 6.5798, dispersion: 2.0131, characteristic_dimension: 5.104, tortuosity: 1.2075, score: 0.4222}
+    metrics: {closest_obstacle: 2.4973, average_visibility: 6.5798, dispersion: 2.0131, characteristic_dimension: 5.104, tortuosity: 1.2075, trap_depth: 0.4789, score: 0.3632}
   - name: wall_gap-medium-042
     dim: 2
     family: wall_gap
@@ -1100,7 +1100,7 @@ layouts:
       - {center: [18.014, 45.246], radius: 3.0}
       - {center: [17.224, 48.14], radius: 3.0}
     oracle: {waypoints: [[40.786, 31.232], [29.625, 15.25], [28.5, 14.375], [24.75, 13.375], [22.875, 13.625], [8.115, 22.317]], planned_length: 43.8204, driven_length: 43.2626, optimal_time: 14.4209, step_limit: 87, oracle_steps: 47, min_clearance: 2.0736, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4694, average_visibility: 6.6181, dispersion: 1.7288, characteristic_dimension: 5.0746, tortuosity: 1.294, score: 0.4266}
+    metrics: {closest_obstacle: 2.4694, average_visibility: 6.6181, dispersion: 1.7288, characteristic_dimension: 5.0746, tortuosity: 1.294, trap_depth: 1.2038, score: 0.3842}
   - name: wall_gap-medium-043
     dim: 2
     family: wall_gap
@@ -1126,7 +1126,7 @@ layouts:
       - {center: [46.444, 39.884], radius: 3.0}
       - {center: [49.182, 41.109], radius: 3.0}
     oracle: {waypoints: [[30.134, 16.321], [34.25, 31.75], [32.625, 35.25], [23.125, 43.875], [17.812, 43.876]], planned_length: 37.9717, driven_length: 36.6978, optimal_time: 12.2326, step_limit: 74, oracle_steps: 41, min_clearance: 2.2576, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4872, average_visibility: 6.5721, dispersion: 2.2092, characteristic_dimension: 5.0053, tortuosity: 1.258, score: 0.4361}
+    metrics: {closest_obstacle: 2.4872, average_visibility: 6.5721, dispersion: 2.2092, characteristic_dimension: 5.0053, tortuosity: 1.258, trap_depth: 0.5699, score: 0.377}
   - name: wall_gap-medium-044
     dim: 2
     family: wall_gap
@@ -1155,7 +1155,7 @@ layouts:
       - {center: [45.574, 45.428], radius: 3.0}
       - {center: [47.794, 47.445], radius: 3.0}
     oracle: {waypoints: [[34.95, 11.986], [14.75, 13.5], [13.625, 14.5], [11.25, 17.0], [10.625, 18.875], [11.125, 21.5], [13.795, 35.272]], planned_length: 43.8872, driven_length: 42.7788, optimal_time: 14.2596, step_limit: 86, oracle_steps: 47, min_clearance: 2.3008, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4747, average_visibility: 6.5865, dispersion: 1.7853, characteristic_dimension: 5.0096, tortuosity: 1.395, score: 0.4411}
+    metrics: {closest_obstacle: 2.4747, average_visibility: 6.5865, dispersion: 1.7853, characteristic_dimension: 5.0096, tortuosity: 1.395, trap_depth: 2.7642, score: 0.4334}
   - name: wall_gap-medium-045
     dim: 2
     family: wall_gap
@@ -1183,7 +1183,7 @@ layouts:
       - {center: [2.806, 13.157], radius: 3.0}
       - {center: [0.33, 11.464], radius: 3.0}
     oracle: {waypoints: [[11.632, 40.844], [10.875, 22.0], [11.625, 20.625], [19.125, 13.375], [30.42, 13.378]], planned_length: 42.1518, driven_length: 41.1668, optimal_time: 13.7223, step_limit: 83, oracle_steps: 47, min_clearance: 2.3632, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.1546, average_visibility: 6.6563, dispersion: 1.6706, characteristic_dimension: 5.169, tortuosity: 1.2667, score: 0.4305}
+    metrics: {closest_obstacle: 2.1546, average_visibility: 6.6563, dispersion: 1.6706, characteristic_dimension: 5.169, tortuosity: 1.2667, trap_depth: 1.3578, score: 0.391}
   - name: wall_gap-medium-046
     dim: 2
     family: wall_gap
@@ -1208,7 +1208,7 @@ layouts:
       - {center: [5.223, 3.743], radius: 3.0}
       - {center: [2.526, 2.429], radius: 3.0}
     oracle: {waypoints: [[25.931, 33.292], [20.0, 15.0], [20.125, 13.0], [21.875, 9.5], [28.375, 5.875], [39.303, 5.861]], planned_length: 43.517, driven_length: 43.1371, optimal_time: 14.379, step_limit: 87, oracle_steps: 47, min_clearance: 1.9928, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4702, average_visibility: 6.5736, dispersion: 2.3977, characteristic_dimension: 5.0204, tortuosity: 1.426, score: 0.4599}
+    metrics: {closest_obstacle: 2.4702, average_visibility: 6.5736, dispersion: 2.3977, characteristic_dimension: 5.0204, tortuosity: 1.426, trap_depth: 2.1798, score: 0.4351}
   - name: wall_gap-medium-047
     dim: 2
     family: wall_gap
@@ -1232,7 +1232,7 @@ layouts:
       - {center: [4.48, 24.333], radius: 3.0}
       - {center: [1.482, 24.24], radius: 3.0}
     oracle: {waypoints: [[26.129, 41.576], [33.875, 27.375], [34.0, 23.25], [27.21, 6.95]], planned_length: 37.9608, driven_length: 37.2485, optimal_time: 12.4162, step_limit: 75, oracle_steps: 40, min_clearance: 2.1131, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4734, average_visibility: 6.6164, dispersion: 1.817, characteristic_dimension: 5.0053, tortuosity: 1.0958, score: 0.402}
+    metrics: {closest_obstacle: 2.4734, average_visibility: 6.6164, dispersion: 1.817, characteristic_dimension: 5.0053, tortuosity: 1.0958, trap_depth: 0.3757, score: 0.344}
   - name: wall_gap-medium-048
     dim: 2
     family: wall_gap
@@ -1256,7 +1256,7 @@ layouts:
       - {center: [47.974, 33.413], radius: 3.0}
       - {center: [1.416, 26.984], radius: 3.0}
     oracle: {waypoints: [[7.033, 41.544], [6.75, 28.75], [11.49, 9.271]], planned_length: 32.8445, driven_length: 31.2465, optimal_time: 10.4155, step_limit: 63, oracle_steps: 32, min_clearance: 2.3558, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.344, average_visibility: 6.6038, dispersion: 2.4361, characteristic_dimension: 5.0919, tortuosity: 1.0081, score: 0.4051}
+    metrics: {closest_obstacle: 2.344, average_visibility: 6.6038, dispersion: 2.4361, characteristic_dimension: 5.0919, tortuosity: 1.0081, trap_depth: 0.013, score: 0.3379}
   - name: wall_gap-medium-049
     dim: 2
     family: wall_gap
@@ -1280,4 +1280,4 @@ layouts:
       - {center: [31.347, 44.23], radius: 3.0}
       - {center: [32.083, 47.138], radius: 3.0}
     oracle: {waypoints: [[38.03, 12.806], [24.75, 9.25], [23.375, 9.625], [20.125, 10.5], [8.465, 20.296]], planned_length: 33.7676, driven_length: 32.2977, optimal_time: 10.7659, step_limit: 65, oracle_steps: 35, min_clearance: 2.1317, buffer: 0.5, swept: false}
-    metrics: {closest_obstacle: 2.4925, average_visibility: 6.5749, dispersion: 2.073, characteristic_dimension: 5.0992, tortuosity: 1.1072, score: 0.4091}
+    metrics: {closest_obstacle: 2.4925, average_visibility: 6.5749, dispersion: 2.073, characteristic_dimension: 5.0992, tortuosity: 1.1072, trap_depth: 0.0191, score: 0.3413}

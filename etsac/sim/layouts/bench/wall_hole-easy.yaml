@@ -70,7 +70,7 @@ layouts:
       - {center: [45.769, 30.589, 32.313], radius: 3.0}
       - {center: [49.543, 31.893, 32.555], radius: 3.0}
     oracle: {waypoints: [[31.959, 37.762, 10.677], [40.988, 9.71, 21.048]], planned_length: 31.2409, driven_length: 29.4434, optimal_time: 9.8145, step_limit: 59, oracle_steps: 31, min_clearance: 2.8022, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6578, average_visibility: 6.9021, dispersion: 1.2487, characteristic_dimension: 9.0541, tortuosity: 1.0, score: 0.2818}
+    metrics: {closest_obstacle: 2.6578, average_visibility: 6.9021, dispersion: 1.2487, characteristic_dimension: 9.0541, tortuosity: 1.0, trap_depth: 0.0, score: 0.2349}
   - name: wall_hole-easy-001
     dim: 3
     family: wall_hole
@@ -149,7 +149,7 @@ layouts:
       - {center: [28.889, 24.843, 47.167], radius: 3.0}
       - {center: [26.166, 22.466, 48.88], radius: 3.0}
     oracle: {waypoints: [[20.423, 40.58, 27.533], [42.144, 15.759, 27.602]], planned_length: 32.9832, driven_length: 31.3013, optimal_time: 10.4338, step_limit: 63, oracle_steps: 32, min_clearance: 2.696, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.657, average_visibility: 6.9135, dispersion: 0.802, characteristic_dimension: 9.7486, tortuosity: 1.0, score: 0.2577}
+    metrics: {closest_obstacle: 2.657, average_visibility: 6.9135, dispersion: 0.802, characteristic_dimension: 9.7486, tortuosity: 1.0, trap_depth: 0.0, score: 0.2148}
   - name: wall_hole-easy-002
     dim: 3
     family: wall_hole
@@ -231,7 +231,7 @@ layouts:
       - {center: [31.285, 23.816, 44.167], radius: 3.0}
       - {center: [34.084, 22.443, 46.674], radius: 3.0}
     oracle: {waypoints: [[19.882, 6.972, 28.522], [40.828, 34.456, 20.195]], planned_length: 35.545, driven_length: 34.0687, optimal_time: 11.3562, step_limit: 69, oracle_steps: 35, min_clearance: 2.8964, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6575, average_visibility: 6.9163, dispersion: 0.9444, characteristic_dimension: 8.8249, tortuosity: 1.0, score: 0.278}
+    metrics: {closest_obstacle: 2.6575, average_visibility: 6.9163, dispersion: 0.9444, characteristic_dimension: 8.8249, tortuosity: 1.0, trap_depth: 0.0, score: 0.2317}
   - name: wall_hole-easy-003
     dim: 3
     family: wall_hole
@@ -313,7 +313,7 @@ layouts:
       - {center: [15.974, 43.032, 7.846], radius: 3.0}
       - {center: [15.048, 46.775, 8.911], radius: 3.0}
     oracle: {waypoints: [[7.061, 24.111, 21.521], [38.733, 32.911, 18.135]], planned_length: 33.0457, driven_length: 31.4684, optimal_time: 10.4895, step_limit: 63, oracle_steps: 32, min_clearance: 2.5732, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6574, average_visibility: 6.8731, dispersion: 0.9801, characteristic_dimension: 8.9794, tortuosity: 1.0, score: 0.2773}
+    metrics: {closest_obstacle: 2.6574, average_visibility: 6.8731, dispersion: 0.9801, characteristic_dimension: 8.9794, tortuosity: 1.0, trap_depth: 0.0, score: 0.2311}
   - name: wall_hole-easy-004
     dim: 3
     family: wall_hole
@@ -394,7 +394,7 @@ layouts:
       - {center: [32.574, 47.116, 13.295], radius: 3.0}
       - {center: [34.391, 49.557, 15.891], radius: 3.0}
     oracle: {waypoints: [[14.01, 36.948, 23.523], [43.653, 24.185, 14.776]], planned_length: 33.4382, driven_length: 31.9026, optimal_time: 10.6342, step_limit: 64, oracle_steps: 33, min_clearance: 2.4103, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6566, average_visibility: 6.8199, dispersion: 1.1556, characteristic_dimension: 9.2414, tortuosity: 1.0, score: 0.2785}
+    metrics: {closest_obstacle: 2.6566, average_visibility: 6.8199, dispersion: 1.1556, characteristic_dimension: 9.2414, tortuosity: 1.0, trap_depth: 0.0, score: 0.2321}
   - name: wall_hole-easy-005
     dim: 3
     family: wall_hole
@@ -467,7 +467,7 @@ layouts:
       - {center: [29.398, 42.373, 5.217], radius: 3.0}
       - {center: [29.84, 42.354, 1.242], radius: 3.0}
     oracle: {waypoints: [[41.64, 21.334, 14.729], [7.836, 32.312, 10.918]], planned_length: 35.7456, driven_length: 34.0617, optimal_time: 11.3539, step_limit: 69, oracle_steps: 35, min_clearance: 4.9087, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0, average_visibility: 6.9278, dispersion: 1.2222, characteristic_dimension: 10.1042, tortuosity: 1.0, score: 0.1762}
+    metrics: {closest_obstacle: 5.0, average_visibility: 6.9278, dispersion: 1.2222, characteristic_dimension: 10.1042, tortuosity: 1.0, trap_depth: 0.0, score: 0.1468}
   - name: wall_hole-easy-006
     dim: 3
     family: wall_hole
@@ -539,7 +539,7 @@ layouts:
       - {center: [30.627, 38.582, 45.895], radius: 3.0}
       - {center: [29.765, 37.584, 49.672], radius: 3.0}
     oracle: {waypoints: [[12.058, 29.668, 35.066], [44.901, 19.417, 39.852]], planned_length: 34.7369, driven_length: 33.2612, optimal_time: 11.0871, step_limit: 67, oracle_steps: 34, min_clearance: 4.7966, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0, average_visibility: 6.9436, dispersion: 1.0952, characteristic_dimension: 11.0451, tortuosity: 1.0, score: 0.1554}
+    metrics: {closest_obstacle: 5.0, average_visibility: 6.9436, dispersion: 1.0952, characteristic_dimension: 11.0451, tortuosity: 1.0, trap_depth: 0.0, score: 0.1295}
   - name: wall_hole-easy-007
     dim: 3
     family: wall_hole
@@ -615,7 +615,7 @@ layouts:
       - {center: [29.298, 33.414, 45.199], radius: 3.0}
       - {center: [29.842, 37.181, 43.969], radius: 3.0}
     oracle: {waypoints: [[37.425, 14.38, 29.517], [6.192, 22.141, 39.492]], planned_length: 33.6932, driven_length: 32.6977, optimal_time: 10.8992, step_limit: 66, oracle_steps: 34, min_clearance: 4.7561, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0005, average_visibility: 6.9464, dispersion: 1.0588, characteristic_dimension: 10.35, tortuosity: 1.0, score: 0.1671}
+    metrics: {closest_obstacle: 5.0005, average_visibility: 6.9464, dispersion: 1.0588, characteristic_dimension: 10.35, tortuosity: 1.0, trap_depth: 0.0, score: 0.1392}
   - name: wall_hole-easy-008
     dim: 3
     family: wall_hole
@@ -698,7 +698,7 @@ layouts:
       - {center: [12.696, 20.766, 40.256], radius: 3.0}
       - {center: [13.72, 19.747, 43.986], radius: 3.0}
     oracle: {waypoints: [[25.654, 10.485, 21.02], [24.362, 44.112, 30.559]], planned_length: 34.9777, driven_length: 33.8662, optimal_time: 11.2887, step_limit: 68, oracle_steps: 35, min_clearance: 2.4132, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6572, average_visibility: 6.8807, dispersion: 1.0591, characteristic_dimension: 9.0104, tortuosity: 1.0, score: 0.2785}
+    metrics: {closest_obstacle: 2.6572, average_visibility: 6.8807, dispersion: 1.0591, characteristic_dimension: 9.0104, tortuosity: 1.0, trap_depth: 0.0, score: 0.2321}
   - name: wall_hole-easy-009
     dim: 3
     family: wall_hole
@@ -751,7 +751,7 @@ layouts:
       - {center: [16.104, 30.441, 14.407], radius: 3.0}
       - {center: [14.779, 33.763, 12.616], radius: 3.0}
     oracle: {waypoints: [[38.985, 20.515, 5.865], [6.919, 7.301, 5.085]], planned_length: 34.6907, driven_length: 33.4795, optimal_time: 11.1598, step_limit: 67, oracle_steps: 34, min_clearance: 2.5533, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6568, average_visibility: 6.7104, dispersion: 2.1238, characteristic_dimension: 8.9006, tortuosity: 1.0, score: 0.312}
+    metrics: {closest_obstacle: 2.6568, average_visibility: 6.7104, dispersion: 2.1238, characteristic_dimension: 8.9006, tortuosity: 1.0, trap_depth: 0.0, score: 0.26}
   - name: wall_hole-easy-010
     dim: 3
     family: wall_hole
@@ -825,7 +825,7 @@ layouts:
       - {center: [16.712, 34.041, 15.08], radius: 3.0}
       - {center: [14.558, 31.268, 13.164], radius: 3.0}
     oracle: {waypoints: [[35.159, 26.639, 30.102], [7.363, 41.993, 39.145]], planned_length: 33.0172, driven_length: 31.8543, optimal_time: 10.6181, step_limit: 64, oracle_steps: 33, min_clearance: 2.6046, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6573, average_visibility: 6.8406, dispersion: 1.0448, characteristic_dimension: 9.3381, tortuosity: 1.0, score: 0.2733}
+    metrics: {closest_obstacle: 2.6573, average_visibility: 6.8406, dispersion: 1.0448, characteristic_dimension: 9.3381, tortuosity: 1.0, trap_depth: 0.0, score: 0.2278}
   - name: wall_hole-easy-011
     dim: 3
     family: wall_hole
@@ -899,7 +899,7 @@ layouts:
       - {center: [12.387, 44.652, 7.262], radius: 3.0}
       - {center: [11.417, 45.342, 3.444], radius: 3.0}
     oracle: {waypoints: [[37.743, 38.093, 12.203], [9.836, 21.355, 16.268]], planned_length: 32.7946, driven_length: 31.1596, optimal_time: 10.3865, step_limit: 63, oracle_steps: 32, min_clearance: 2.6357, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6564, average_visibility: 6.863, dispersion: 1.0977, characteristic_dimension: 8.9706, tortuosity: 1.0, score: 0.2807}
+    metrics: {closest_obstacle: 2.6564, average_visibility: 6.863, dispersion: 1.0977, characteristic_dimension: 8.9706, tortuosity: 1.0, trap_depth: 0.0, score: 0.234}
   - name: wall_hole-easy-012
     dim: 3
     family: wall_hole
@@ -978,7 +978,7 @@ layouts:
       - {center: [26.062, 42.857, 26.711], radius: 3.0}
       - {center: [25.341, 45.942, 29.153], radius: 3.0}
     oracle: {waypoints: [[9.81, 21.757, 28.906], [41.853, 25.053, 34.212]], planned_length: 32.6461, driven_length: 31.3602, optimal_time: 10.4534, step_limit: 63, oracle_steps: 32, min_clearance: 4.7905, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9999, average_visibility: 6.9578, dispersion: 0.6364, characteristic_dimension: 10.2059, tortuosity: 1.0, score: 0.1588}
+    metrics: {closest_obstacle: 4.9999, average_visibility: 6.9578, dispersion: 0.6364, characteristic_dimension: 10.2059, tortuosity: 1.0, trap_depth: 0.0, score: 0.1324}
   - name: wall_hole-easy-013
     dim: 3
     family: wall_hole
@@ -1060,7 +1060,7 @@ layouts:
       - {center: [9.399, 18.183, 9.525], radius: 3.0}
       - {center: [8.561, 18.682, 5.646], radius: 3.0}
     oracle: {waypoints: [[16.743, 38.821, 22.968], [32.528, 13.823, 16.34]], planned_length: 30.2985, driven_length: 28.9617, optimal_time: 9.6539, step_limit: 58, oracle_steps: 30, min_clearance: 4.812, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9997, average_visibility: 6.9341, dispersion: 1.3442, characteristic_dimension: 10.7253, tortuosity: 1.0, score: 0.1678}
+    metrics: {closest_obstacle: 4.9997, average_visibility: 6.9341, dispersion: 1.3442, characteristic_dimension: 10.7253, tortuosity: 1.0, trap_depth: 0.0, score: 0.1398}
   - name: wall_hole-easy-014
     dim: 3
     family: wall_hole
@@ -1129,7 +1129,7 @@ layouts:
       - {center: [24.461, 3.404, 26.518], radius: 3.0}
       - {center: [22.982, 0.277, 24.509], radius: 3.0}
     oracle: {waypoints: [[11.226, 21.769, 15.644], [43.239, 7.73, 13.924]], planned_length: 34.9983, driven_length: 33.22, optimal_time: 11.0733, step_limit: 67, oracle_steps: 34, min_clearance: 2.599, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6571, average_visibility: 6.836, dispersion: 1.0827, characteristic_dimension: 8.826, tortuosity: 1.0, score: 0.2837}
+    metrics: {closest_obstacle: 2.6571, average_visibility: 6.836, dispersion: 1.0827, characteristic_dimension: 8.826, tortuosity: 1.0, trap_depth: 0.0, score: 0.2365}
   - name: wall_hole-easy-015
     dim: 3
     family: wall_hole
@@ -1201,7 +1201,7 @@ layouts:
       - {center: [9.723, 11.014, 36.009], radius: 3.0}
       - {center: [8.36, 9.336, 32.643], radius: 3.0}
     oracle: {waypoints: [[15.29, 36.024, 35.548], [37.201, 8.467, 40.416]], planned_length: 35.5412, driven_length: 34.4309, optimal_time: 11.477, step_limit: 69, oracle_steps: 35, min_clearance: 4.7998, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0007, average_visibility: 6.9667, dispersion: 1.0, characteristic_dimension: 12.3581, tortuosity: 1.0, score: 0.1285}
+    metrics: {closest_obstacle: 5.0007, average_visibility: 6.9667, dispersion: 1.0, characteristic_dimension: 12.3581, tortuosity: 1.0, trap_depth: 0.0, score: 0.1071}
   - name: wall_hole-easy-016
     dim: 3
     family: wall_hole
@@ -1275,7 +1275,7 @@ layouts:
       - {center: [18.093, 36.25, 16.996], radius: 3.0}
       - {center: [15.836, 37.883, 19.866], radius: 3.0}
     oracle: {waypoints: [[28.375, 13.952, 21.041], [44.076, 42.037, 17.415]], planned_length: 32.3796, driven_length: 30.4435, optimal_time: 10.1478, step_limit: 61, oracle_steps: 31, min_clearance: 2.5758, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6573, average_visibility: 6.8101, dispersion: 1.2163, characteristic_dimension: 8.9803, tortuosity: 1.0, score: 0.285}
+    metrics: {closest_obstacle: 2.6573, average_visibility: 6.8101, dispersion: 1.2163, characteristic_dimension: 8.9803, tortuosity: 1.0, trap_depth: 0.0, score: 0.2375}
   - name: wall_hole-easy-017
     dim: 3
     family: wall_hole
@@ -1356,7 +1356,7 @@ layouts:
       - {center: [28.285, 19.016, 8.494], radius: 3.0}
       - {center: [29.442, 18.762, 4.673], radius: 3.0}
     oracle: {waypoints: [[20.502, 41.272, 17.225], [44.979, 25.922, 25.652]], planned_length: 30.0959, driven_length: 28.8385, optimal_time: 9.6128, step_limit: 58, oracle_steps: 30, min_clearance: 2.938, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6569, average_visibility: 6.9018, dispersion: 1.1475, characteristic_dimension: 10.2249, tortuosity: 1.0, score: 0.2581}
+    metrics: {closest_obstacle: 2.6569, average_visibility: 6.9018, dispersion: 1.1475, characteristic_dimension: 10.2249, tortuosity: 1.0, trap_depth: 0.0, score: 0.2151}
   - name: wall_hole-easy-018
     dim: 3
     family: wall_hole
@@ -1436,7 +1436,7 @@ layouts:
       - {center: [31.765, 38.2, 37.868], radius: 3.0}
       - {center: [33.155, 41.262, 35.702], radius: 3.0}
     oracle: {waypoints: [[34.613, 15.184, 29.319], [7.297, 30.233, 33.068]], planned_length: 31.4116, driven_length: 30.206, optimal_time: 10.0687, step_limit: 61, oracle_steps: 31, min_clearance: 4.7701, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9583, dispersion: 1.1286, characteristic_dimension: 12.309, tortuosity: 1.0, score: 0.1329}
+    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9583, dispersion: 1.1286, characteristic_dimension: 12.309, tortuosity: 1.0, trap_depth: 0.0, score: 0.1107}
   - name: wall_hole-easy-019
     dim: 3
     family: wall_hole
@@ -1517,7 +1517,7 @@ layouts:
       - {center: [35.028, 25.121, 39.71], radius: 3.0}
       - {center: [33.607, 27.311, 42.74], radius: 3.0}
     oracle: {waypoints: [[37.993, 37.143, 16.569], [16.879, 10.513, 25.914]], planned_length: 35.2461, driven_length: 33.9134, optimal_time: 11.3045, step_limit: 68, oracle_steps: 35, min_clearance: 4.7504, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9991, average_visibility: 6.9716, dispersion: 0.9859, characteristic_dimension: 11.9471, tortuosity: 1.0, score: 0.1355}
+    metrics: {closest_obstacle: 4.9991, average_visibility: 6.9716, dispersion: 0.9859, characteristic_dimension: 11.9471, tortuosity: 1.0, trap_depth: 0.0, score: 0.113}
   - name: wall_hole-easy-020
     dim: 3
     family: wall_hole
@@ -1599,7 +1599,7 @@ layouts:
       - {center: [35.958, 35.67, 14.492], radius: 3.0}
       - {center: [39.506, 37.494, 14.777], radius: 3.0}
     oracle: {waypoints: [[19.067, 39.318, 33.099], [34.163, 11.271, 24.575]], planned_length: 32.9724, driven_length: 31.9159, optimal_time: 10.6386, step_limit: 64, oracle_steps: 33, min_clearance: 4.7458, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0002, average_visibility: 6.936, dispersion: 1.208, characteristic_dimension: 10.1649, tortuosity: 1.0, score: 0.1745}
+    metrics: {closest_obstacle: 5.0002, average_visibility: 6.936, dispersion: 1.208, characteristic_dimension: 10.1649, tortuosity: 1.0, trap_depth: 0.0, score: 0.1454}
   - name: wall_hole-easy-021
     dim: 3
     family: wall_hole
@@ -1677,7 +1677,7 @@ layouts:
       - {center: [9.598, 13.182, 23.879], radius: 3.0}
       - {center: [7.376, 11.418, 21.059], radius: 3.0}
     oracle: {waypoints: [[18.994, 37.411, 18.344], [34.037, 9.756, 23.789]], planned_length: 31.949, driven_length: 31.0887, optimal_time: 10.3629, step_limit: 63, oracle_steps: 32, min_clearance: 2.7047, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6565, average_visibility: 6.8952, dispersion: 0.9871, characteristic_dimension: 9.6736, tortuosity: 1.0, score: 0.2643}
+    metrics: {closest_obstacle: 2.6565, average_visibility: 6.8952, dispersion: 0.9871, characteristic_dimension: 9.6736, tortuosity: 1.0, trap_depth: 0.0, score: 0.2202}
   - name: wall_hole-easy-022
     dim: 3
     family: wall_hole
@@ -1740,7 +1740,7 @@ layouts:
       - {center: [33.963, 21.324, 26.665], radius: 3.0}
       - {center: [36.097, 17.942, 26.666], radius: 3.0}
     oracle: {waypoints: [[9.295, 19.948, 16.645], [36.316, 36.997, 6.671]], planned_length: 33.4706, driven_length: 31.7055, optimal_time: 10.5685, step_limit: 64, oracle_steps: 33, min_clearance: 2.4632, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6574, average_visibility: 6.8695, dispersion: 1.2889, characteristic_dimension: 9.7351, tortuosity: 1.0, score: 0.2714}
+    metrics: {closest_obstacle: 2.6574, average_visibility: 6.8695, dispersion: 1.2889, characteristic_dimension: 9.7351, tortuosity: 1.0, trap_depth: 0.0, score: 0.2262}
   - name: wall_hole-easy-023
     dim: 3
     family: wall_hole
@@ -1789,7 +1789,7 @@ layouts:
       - {center: [22.728, 16.236, 22.495], radius: 3.0}
       - {center: [22.392, 14.181, 19.081], radius: 3.0}
     oracle: {waypoints: [[40.508, 9.394, 38.923], [10.001, 7.989, 42.768]], planned_length: 30.7804, driven_length: 29.4056, optimal_time: 9.8019, step_limit: 59, oracle_steps: 30, min_clearance: 2.4774, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.658, average_visibility: 6.8086, dispersion: 0.928, characteristic_dimension: 8.969, tortuosity: 1.0, score: 0.278}
+    metrics: {closest_obstacle: 2.658, average_visibility: 6.8086, dispersion: 0.928, characteristic_dimension: 8.969, tortuosity: 1.0, trap_depth: 0.0, score: 0.2317}
   - name: wall_hole-easy-024
     dim: 3
     family: wall_hole
@@ -1841,7 +1841,7 @@ layouts:
       - {center: [18.847, 29.625, 48.63], radius: 3.0}
       - {center: [15.473, 29.886, 46.497], radius: 3.0}
     oracle: {waypoints: [[37.139, 44.401, 44.008], [38.08, 14.542, 38.864]], planned_length: 30.3135, driven_length: 28.9909, optimal_time: 9.6636, step_limit: 58, oracle_steps: 30, min_clearance: 2.7925, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.657, average_visibility: 6.874, dispersion: 1.2575, characteristic_dimension: 9.1258, tortuosity: 1.0, score: 0.2816}
+    metrics: {closest_obstacle: 2.657, average_visibility: 6.874, dispersion: 1.2575, characteristic_dimension: 9.1258, tortuosity: 1.0, trap_depth: 0.0, score: 0.2347}
   - name: wall_hole-easy-025
     dim: 3
     family: wall_hole
@@ -1919,7 +1919,7 @@ layouts:
       - {center: [31.412, 5.161, 43.782], radius: 3.0}
       - {center: [30.956, 4.299, 47.661], radius: 3.0}
     oracle: {waypoints: [[40.625, 29.62, 37.925], [9.419, 13.525, 30.681]], planned_length: 35.8516, driven_length: 34.2687, optimal_time: 11.4229, step_limit: 69, oracle_steps: 35, min_clearance: 2.4793, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6579, average_visibility: 6.8799, dispersion: 1.0069, characteristic_dimension: 9.2001, tortuosity: 1.0, score: 0.2738}
+    metrics: {closest_obstacle: 2.6579, average_visibility: 6.8799, dispersion: 1.0069, characteristic_dimension: 9.2001, tortuosity: 1.0, trap_depth: 0.0, score: 0.2281}
   - name: wall_hole-easy-026
     dim: 3
     family: wall_hole
@@ -1998,7 +1998,7 @@ layouts:
       - {center: [28.13, 30.999, 49.296], radius: 3.0}
       - {center: [26.534, 27.37, 49.824], radius: 3.0}
     oracle: {waypoints: [[9.26, 37.612, 37.735], [36.786, 24.455, 30.468]], planned_length: 31.3623, driven_length: 30.0961, optimal_time: 10.032, step_limit: 61, oracle_steps: 31, min_clearance: 2.393, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6569, average_visibility: 6.9025, dispersion: 1.0919, characteristic_dimension: 8.889, tortuosity: 1.0, score: 0.2809}
+    metrics: {closest_obstacle: 2.6569, average_visibility: 6.9025, dispersion: 1.0919, characteristic_dimension: 8.889, tortuosity: 1.0, trap_depth: 0.0, score: 0.2341}
   - name: wall_hole-easy-027
     dim: 3
     family: wall_hole
@@ -2074,7 +2074,7 @@ layouts:
       - {center: [37.603, 32.184, 25.931], radius: 3.0}
       - {center: [40.003, 34.645, 27.975], radius: 3.0}
     oracle: {waypoints: [[18.544, 22.153, 36.91], [43.324, 6.25, 26.953]], planned_length: 31.0821, driven_length: 29.5547, optimal_time: 9.8516, step_limit: 60, oracle_steps: 31, min_clearance: 4.7161, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0003, average_visibility: 6.9674, dispersion: 1.1164, characteristic_dimension: 10.3424, tortuosity: 1.0, score: 0.1681}
+    metrics: {closest_obstacle: 5.0003, average_visibility: 6.9674, dispersion: 1.1164, characteristic_dimension: 10.3424, tortuosity: 1.0, trap_depth: 0.0, score: 0.1401}
   - name: wall_hole-easy-028
     dim: 3
     family: wall_hole
@@ -2142,7 +2142,7 @@ layouts:
       - {center: [21.05, 2.515, 1.893], radius: 3.0}
       - {center: [21.593, 6.06, 0.121], radius: 3.0}
     oracle: {waypoints: [[5.197, 21.76, 8.442], [40.444, 18.886, 13.49]], planned_length: 35.7224, driven_length: 34.2723, optimal_time: 11.4241, step_limit: 69, oracle_steps: 35, min_clearance: 4.7718, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9993, average_visibility: 6.9547, dispersion: 0.9769, characteristic_dimension: 10.3335, tortuosity: 1.0, score: 0.1651}
+    metrics: {closest_obstacle: 4.9993, average_visibility: 6.9547, dispersion: 0.9769, characteristic_dimension: 10.3335, tortuosity: 1.0, trap_depth: 0.0, score: 0.1376}
   - name: wall_hole-easy-029
     dim: 3
     family: wall_hole
@@ -2224,7 +2224,7 @@ layouts:
       - {center: [20.524, 41.396, 22.905], radius: 3.0}
       - {center: [20.022, 42.386, 19.062], radius: 3.0}
     oracle: {waypoints: [[43.817, 40.272, 32.062], [23.614, 16.302, 28.526]], planned_length: 31.5472, driven_length: 30.458, optimal_time: 10.1527, step_limit: 61, oracle_steps: 31, min_clearance: 4.8526, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9998, average_visibility: 6.9512, dispersion: 1.2656, characteristic_dimension: 10.5203, tortuosity: 1.0, score: 0.169}
+    metrics: {closest_obstacle: 4.9998, average_visibility: 6.9512, dispersion: 1.2656, characteristic_dimension: 10.5203, tortuosity: 1.0, trap_depth: 0.0, score: 0.1409}
   - name: wall_hole-easy-030
     dim: 3
     family: wall_hole
@@ -2304,7 +2304,7 @@ layouts:
       - {center: [32.28, 43.619, 29.08], radius: 3.0}
       - {center: [33.556, 45.518, 25.799], radius: 3.0}
     oracle: {waypoints: [[25.335, 19.646, 27.128], [7.113, 43.918, 34.099]], planned_length: 31.1411, driven_length: 30.1268, optimal_time: 10.0423, step_limit: 61, oracle_steps: 31, min_clearance: 4.8242, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0003, average_visibility: 6.9612, dispersion: 1.1799, characteristic_dimension: 12.3555, tortuosity: 1.0, score: 0.1332}
+    metrics: {closest_obstacle: 5.0003, average_visibility: 6.9612, dispersion: 1.1799, characteristic_dimension: 12.3555, tortuosity: 1.0, trap_depth: 0.0, score: 0.111}
   - name: wall_hole-easy-031
     dim: 3
     family: wall_hole
@@ -2370,7 +2370,7 @@ layouts:
       - {center: [24.981, 33.537, 46.598], radius: 3.0}
       - {center: [23.438, 36.162, 49.192], radius: 3.0}
     oracle: {waypoints: [[43.445, 43.934, 34.722], [11.319, 34.746, 24.916]], planned_length: 34.8232, driven_length: 33.781, optimal_time: 11.2603, step_limit: 68, oracle_steps: 35, min_clearance: 4.786, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9691, dispersion: 0.8747, characteristic_dimension: 10.0024, tortuosity: 1.0, score: 0.1682}
+    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9691, dispersion: 0.8747, characteristic_dimension: 10.0024, tortuosity: 1.0, trap_depth: 0.0, score: 0.1401}
   - name: wall_hole-easy-032
     dim: 3
     family: wall_hole
@@ -2441,7 +2441,7 @@ layouts:
       - {center: [47.623, 16.105, 11.544], radius: 3.0}
       - {center: [49.81, 15.531, 8.245], radius: 3.0}
     oracle: {waypoints: [[25.614, 5.74, 13.307], [30.837, 36.723, 11.377]], planned_length: 31.4794, driven_length: 30.1301, optimal_time: 10.0434, step_limit: 61, oracle_steps: 31, min_clearance: 4.9208, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9515, dispersion: 0.7717, characteristic_dimension: 10.902, tortuosity: 1.0, score: 0.1497}
+    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9515, dispersion: 0.7717, characteristic_dimension: 10.902, tortuosity: 1.0, trap_depth: 0.0, score: 0.1248}
   - name: wall_hole-easy-033
     dim: 3
     family: wall_hole
@@ -2523,7 +2523,7 @@ layouts:
       - {center: [24.639, 35.666, 39.637], radius: 3.0}
       - {center: [27.091, 35.614, 42.797], radius: 3.0}
     oracle: {waypoints: [[21.616, 12.602, 26.412], [35.192, 44.116, 16.397]], planned_length: 35.7455, driven_length: 34.7858, optimal_time: 11.5953, step_limit: 70, oracle_steps: 36, min_clearance: 4.8106, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9676, dispersion: 0.7963, characteristic_dimension: 10.2203, tortuosity: 1.0, score: 0.1623}
+    metrics: {closest_obstacle: 4.9996, average_visibility: 6.9676, dispersion: 0.7963, characteristic_dimension: 10.2203, tortuosity: 1.0, trap_depth: 0.0, score: 0.1352}
   - name: wall_hole-easy-034
     dim: 3
     family: wall_hole
@@ -2587,7 +2587,7 @@ layouts:
       - {center: [18.877, 23.442, 39.557], radius: 3.0}
       - {center: [18.094, 19.766, 38.187], radius: 3.0}
     oracle: {waypoints: [[5.177, 44.043, 27.152], [38.555, 35.897, 29.919]], planned_length: 34.4689, driven_length: 33.4775, optimal_time: 11.1592, step_limit: 67, oracle_steps: 34, min_clearance: 2.665, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6571, average_visibility: 6.9094, dispersion: 1.1079, characteristic_dimension: 9.7493, tortuosity: 1.0, score: 0.2655}
+    metrics: {closest_obstacle: 2.6571, average_visibility: 6.9094, dispersion: 1.1079, characteristic_dimension: 9.7493, tortuosity: 1.0, trap_depth: 0.0, score: 0.2212}
   - name: wall_hole-easy-035
     dim: 3
     family: wall_hole
@@ -2656,7 +2656,7 @@ layouts:
       - {center: [43.384, 27.454, 43.997], radius: 3.0}
       - {center: [42.29, 26.092, 47.595], radius: 3.0}
     oracle: {waypoints: [[24.979, 40.585, 43.367], [31.959, 9.913, 33.88]], planned_length: 32.8557, driven_length: 31.7597, optimal_time: 10.5866, step_limit: 64, oracle_steps: 33, min_clearance: 4.7905, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0, average_visibility: 6.9561, dispersion: 1.1429, characteristic_dimension: 10.2201, tortuosity: 1.0, score: 0.1713}
+    metrics: {closest_obstacle: 5.0, average_visibility: 6.9561, dispersion: 1.1429, characteristic_dimension: 10.2201, tortuosity: 1.0, trap_depth: 0.0, score: 0.1427}
   - name: wall_hole-easy-036
     dim: 3
     family: wall_hole
@@ -2714,7 +2714,7 @@ layouts:
       - {center: [18.114, 16.477, 29.451], radius: 3.0}
       - {center: [16.852, 12.754, 30.194], radius: 3.0}
     oracle: {waypoints: [[42.172, 23.68, 41.787], [8.312, 35.571, 43.861]], planned_length: 35.9471, driven_length: 34.4777, optimal_time: 11.4926, step_limit: 69, oracle_steps: 35, min_clearance: 4.9673, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0, average_visibility: 6.9426, dispersion: 1.3011, characteristic_dimension: 10.582, tortuosity: 1.0, score: 0.169}
+    metrics: {closest_obstacle: 5.0, average_visibility: 6.9426, dispersion: 1.3011, characteristic_dimension: 10.582, tortuosity: 1.0, trap_depth: 0.0, score: 0.1409}
   - name: wall_hole-easy-037
     dim: 3
     family: wall_hole
@@ -2767,7 +2767,7 @@ layouts:
       - {center: [19.095, 27.976, 27.61], radius: 3.0}
       - {center: [18.339, 24.053, 27.406], radius: 3.0}
     oracle: {waypoints: [[5.173, 43.7, 12.183], [36.729, 37.608, 12.297]], planned_length: 32.1389, driven_length: 30.4966, optimal_time: 10.1655, step_limit: 61, oracle_steps: 31, min_clearance: 4.9281, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9995, average_visibility: 6.9248, dispersion: 1.3436, characteristic_dimension: 10.5737, tortuosity: 1.0, score: 0.1708}
+    metrics: {closest_obstacle: 4.9995, average_visibility: 6.9248, dispersion: 1.3436, characteristic_dimension: 10.5737, tortuosity: 1.0, trap_depth: 0.0, score: 0.1423}
   - name: wall_hole-easy-038
     dim: 3
     family: wall_hole
@@ -2840,7 +2840,7 @@ layouts:
       - {center: [43.045, 9.263, 31.666], radius: 3.0}
       - {center: [44.92, 6.596, 33.982], radius: 3.0}
     oracle: {waypoints: [[38.837, 32.484, 41.09], [15.124, 8.051, 32.151]], planned_length: 35.202, driven_length: 33.9494, optimal_time: 11.3165, step_limit: 68, oracle_steps: 35, min_clearance: 4.7465, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9995, average_visibility: 6.9742, dispersion: 0.9906, characteristic_dimension: 11.7836, tortuosity: 1.0, score: 0.1385}
+    metrics: {closest_obstacle: 4.9995, average_visibility: 6.9742, dispersion: 0.9906, characteristic_dimension: 11.7836, tortuosity: 1.0, trap_depth: 0.0, score: 0.1155}
   - name: wall_hole-easy-039
     dim: 3
     family: wall_hole
@@ -2922,7 +2922,7 @@ layouts:
       - {center: [25.888, 13.423, 43.574], radius: 3.0}
       - {center: [26.234, 14.493, 47.412], radius: 3.0}
     oracle: {waypoints: [[38.704, 26.931, 26.149], [5.814, 24.069, 29.912]], planned_length: 33.2281, driven_length: 31.366, optimal_time: 10.4553, step_limit: 63, oracle_steps: 32, min_clearance: 4.8011, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9376, dispersion: 0.9303, characteristic_dimension: 10.3139, tortuosity: 1.0, score: 0.1648}
+    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9376, dispersion: 0.9303, characteristic_dimension: 10.3139, tortuosity: 1.0, trap_depth: 0.0, score: 0.1373}
   - name: wall_hole-easy-040
     dim: 3
     family: wall_hole
@@ -3001,7 +3001,7 @@ layouts:
       - {center: [26.631, 39.776, 42.623], radius: 3.0}
       - {center: [25.321, 43.274, 41.191], radius: 3.0}
     oracle: {waypoints: [[42.473, 25.926, 27.83], [10.788, 18.386, 38.399]], planned_length: 34.2417, driven_length: 32.6896, optimal_time: 10.8965, step_limit: 66, oracle_steps: 34, min_clearance: 4.7949, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0001, average_visibility: 6.963, dispersion: 1.0531, characteristic_dimension: 10.6105, tortuosity: 1.0, score: 0.1617}
+    metrics: {closest_obstacle: 5.0001, average_visibility: 6.963, dispersion: 1.0531, characteristic_dimension: 10.6105, tortuosity: 1.0, trap_depth: 0.0, score: 0.1348}
   - name: wall_hole-easy-041
     dim: 3
     family: wall_hole
@@ -3066,7 +3066,7 @@ layouts:
       - {center: [17.889, 31.593, 29.723], radius: 3.0}
       - {center: [17.472, 28.358, 32.038], radius: 3.0}
     oracle: {waypoints: [[5.579, 31.459, 6.587], [39.713, 32.363, 13.997]], planned_length: 34.9407, driven_length: 33.2146, optimal_time: 11.0715, step_limit: 67, oracle_steps: 34, min_clearance: 4.7512, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9993, average_visibility: 6.9522, dispersion: 0.7423, characteristic_dimension: 10.5568, tortuosity: 1.0, score: 0.1553}
+    metrics: {closest_obstacle: 4.9993, average_visibility: 6.9522, dispersion: 0.7423, characteristic_dimension: 10.5568, tortuosity: 1.0, trap_depth: 0.0, score: 0.1294}
   - name: wall_hole-easy-042
     dim: 3
     family: wall_hole
@@ -3134,7 +3134,7 @@ layouts:
       - {center: [28.998, 3.494, 47.083], radius: 3.0}
       - {center: [28.194, 1.074, 44.001], radius: 3.0}
     oracle: {waypoints: [[10.423, 14.584, 38.029], [39.676, 13.158, 31.519]], planned_length: 30.0025, driven_length: 29.1368, optimal_time: 9.7123, step_limit: 59, oracle_steps: 30, min_clearance: 4.7338, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 4.9999, average_visibility: 6.9518, dispersion: 0.6995, characteristic_dimension: 10.4076, tortuosity: 1.0, score: 0.1569}
+    metrics: {closest_obstacle: 4.9999, average_visibility: 6.9518, dispersion: 0.6995, characteristic_dimension: 10.4076, tortuosity: 1.0, trap_depth: 0.0, score: 0.1308}
   - name: wall_hole-easy-043
     dim: 3
     family: wall_hole
@@ -3216,7 +3216,7 @@ layouts:
       - {center: [23.439, 15.603, 7.003], radius: 3.0}
       - {center: [26.304, 13.044, 5.887], radius: 3.0}
     oracle: {waypoints: [[30.993, 35.558, 23.66], [9.834, 10.317, 27.216]], planned_length: 33.1279, driven_length: 31.4006, optimal_time: 10.4669, step_limit: 63, oracle_steps: 32, min_clearance: 2.6703, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6566, average_visibility: 6.9173, dispersion: 1.194, characteristic_dimension: 9.5443, tortuosity: 1.0, score: 0.2712}
+    metrics: {closest_obstacle: 2.6566, average_visibility: 6.9173, dispersion: 1.194, characteristic_dimension: 9.5443, tortuosity: 1.0, trap_depth: 0.0, score: 0.226}
   - name: wall_hole-easy-044
     dim: 3
     family: wall_hole
@@ -3285,7 +3285,7 @@ layouts:
       - {center: [13.809, 9.408, 19.517], radius: 3.0}
       - {center: [13.839, 7.986, 23.256], radius: 3.0}
     oracle: {waypoints: [[35.468, 11.13, 7.155], [17.378, 34.484, 16.189]], planned_length: 30.8913, driven_length: 29.7185, optimal_time: 9.9062, step_limit: 60, oracle_steps: 31, min_clearance: 2.7768, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6573, average_visibility: 6.9026, dispersion: 1.2427, characteristic_dimension: 9.8661, tortuosity: 1.0, score: 0.2669}
+    metrics: {closest_obstacle: 2.6573, average_visibility: 6.9026, dispersion: 1.2427, characteristic_dimension: 9.8661, tortuosity: 1.0, trap_depth: 0.0, score: 0.2224}
   - name: wall_hole-easy-045
     dim: 3
     family: wall_hole
@@ -3367,7 +3367,7 @@ layouts:
       - {center: [20.038, 42.601, 15.083], radius: 3.0}
       - {center: [19.038, 45.904, 17.106], radius: 3.0}
     oracle: {waypoints: [[7.228, 21.126, 20.083], [41.091, 27.99, 25.606]], planned_length: 34.9903, driven_length: 33.4187, optimal_time: 11.1396, step_limit: 67, oracle_steps: 34, min_clearance: 4.7962, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0001, average_visibility: 6.9527, dispersion: 0.6998, characteristic_dimension: 10.4068, tortuosity: 1.0, score: 0.1569}
+    metrics: {closest_obstacle: 5.0001, average_visibility: 6.9527, dispersion: 0.6998, characteristic_dimension: 10.4068, tortuosity: 1.0, trap_depth: 0.0, score: 0.1308}
   - name: wall_hole-easy-046
     dim: 3
     family: wall_hole
@@ -3436,7 +3436,7 @@ layouts:
       - {center: [20.696, 24.962, 19.465], radius: 3.0}
       - {center: [18.562, 28.168, 18.386], radius: 3.0}
     oracle: {waypoints: [[10.253, 8.877, 36.795], [37.822, 28.103, 39.401]], planned_length: 33.7117, driven_length: 32.4844, optimal_time: 10.8281, step_limit: 65, oracle_steps: 33, min_clearance: 4.8985, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9534, dispersion: 1.0882, characteristic_dimension: 10.9851, tortuosity: 1.0, score: 0.1561}
+    metrics: {closest_obstacle: 5.0002, average_visibility: 6.9534, dispersion: 1.0882, characteristic_dimension: 10.9851, tortuosity: 1.0, trap_depth: 0.0, score: 0.1301}
   - name: wall_hole-easy-047
     dim: 3
     family: wall_hole
@@ -3518,7 +3518,7 @@ layouts:
       - {center: [6.083, 44.594, 29.058], radius: 3.0}
       - {center: [4.68, 46.242, 32.422], radius: 3.0}
     oracle: {waypoints: [[8.244, 17.845, 28.798], [32.498, 43.509, 26.341]], planned_length: 35.3968, driven_length: 34.201, optimal_time: 11.4003, step_limit: 69, oracle_steps: 35, min_clearance: 2.6726, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6568, average_visibility: 6.8344, dispersion: 1.1049, characteristic_dimension: 8.8853, tortuosity: 1.0, score: 0.2833}
+    metrics: {closest_obstacle: 2.6568, average_visibility: 6.8344, dispersion: 1.1049, characteristic_dimension: 8.8853, tortuosity: 1.0, trap_depth: 0.0, score: 0.2361}
   - name: wall_hole-easy-048
     dim: 3
     family: wall_hole
@@ -3599,7 +3599,7 @@ layouts:
       - {center: [46.948, 9.617, 27.446], radius: 3.0}
       - {center: [49.386, 7.481, 25.103], radius: 3.0}
     oracle: {waypoints: [[21.847, 6.614, 24.548], [39.524, 32.936, 18.949]], planned_length: 32.1974, driven_length: 31.0875, optimal_time: 10.3625, step_limit: 63, oracle_steps: 32, min_clearance: 2.4501, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6568, average_visibility: 6.8187, dispersion: 1.2, characteristic_dimension: 9.3457, tortuosity: 1.0, score: 0.2777}
+    metrics: {closest_obstacle: 2.6568, average_visibility: 6.8187, dispersion: 1.2, characteristic_dimension: 9.3457, tortuosity: 1.0, trap_depth: 0.0, score: 0.2314}
   - name: wall_hole-easy-049
     dim: 3
     family: wall_hole
@@ -3657,4 +3657,4 @@ layouts:
       - {center: [31.446, 47.917, 45.213], radius: 3.0}
       - {center: [30.007, 47.664, 48.937], radius: 3.0}
     oracle: {waypoints: [[13.408, 42.688, 33.589], [42.437, 32.151, 44.093]], planned_length: 32.6197, driven_length: 31.5631, optimal_time: 10.521, step_limit: 64, oracle_steps: 33, min_clearance: 2.848, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6573, average_visibility: 6.9232, dispersion: 1.0, characteristic_dimension: 9.6977, tortuosity: 1.0, score: 0.2633}
+    metrics: {closest_obstacle: 2.6573, average_visibility: 6.9232, dispersion: 1.0, characteristic_dimension: 9.6977, tortuosity: 1.0, trap_depth: 0.0, score: 0.2194}

@@ -82,7 +82,7 @@ layouts:
       - {center: [28.657, 32.722, 17.36], radius: 3.0}
       - {center: [28.159, 32.116, 13.438], radius: 3.0}
     oracle: {waypoints: [[26.291, 13.555, 32.857], [10.75, 17.25, 29.25], [8.75, 19.75, 28.75], [8.25, 22.25, 30.25], [8.222, 37.55, 31.446]], planned_length: 37.9215, driven_length: 37.1677, optimal_time: 12.3892, step_limit: 75, oracle_steps: 44, min_clearance: 2.5156, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5305, average_visibility: 6.6675, dispersion: 1.4597, characteristic_dimension: 6.981, tortuosity: 1.2611, score: 0.3775}
+    metrics: {closest_obstacle: 2.5305, average_visibility: 6.6675, dispersion: 1.4597, characteristic_dimension: 6.981, tortuosity: 1.2611, trap_depth: 0.9813, score: 0.338}
   - name: wall_hole-hard-001
     dim: 3
     family: wall_hole
@@ -168,7 +168,7 @@ layouts:
       - {center: [35.042, 46.936, 32.489], radius: 3.0}
       - {center: [35.413, 46.948, 36.472], radius: 3.0}
     oracle: {waypoints: [[12.56, 43.651, 22.539], [16.25, 29.25, 20.25], [18.75, 26.25, 20.25], [37.502, 23.459, 20.283]], planned_length: 37.9051, driven_length: 36.9318, optimal_time: 12.3106, step_limit: 74, oracle_steps: 40, min_clearance: 2.529, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.523, average_visibility: 6.6944, dispersion: 1.5076, characteristic_dimension: 6.629, tortuosity: 1.1783, score: 0.3735}
+    metrics: {closest_obstacle: 2.523, average_visibility: 6.6944, dispersion: 1.5076, characteristic_dimension: 6.629, tortuosity: 1.1783, trap_depth: 0.3319, score: 0.3192}
   - name: wall_hole-hard-002
     dim: 3
     family: wall_hole
@@ -238,7 +238,7 @@ layouts:
       - {center: [17.982, 43.099, 5.474], radius: 3.0}
       - {center: [17.753, 46.989, 4.571], radius: 3.0}
     oracle: {waypoints: [[9.143, 39.39, 27.191], [19.75, 42.75, 16.75], [21.25, 42.75, 15.25], [24.25, 42.75, 15.25], [40.952, 38.595, 15.69]], planned_length: 37.5962, driven_length: 36.6289, optimal_time: 12.2096, step_limit: 74, oracle_steps: 45, min_clearance: 2.7465, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5225, average_visibility: 6.7031, dispersion: 1.1447, characteristic_dimension: 6.7237, tortuosity: 1.1112, score: 0.3522}
+    metrics: {closest_obstacle: 2.5225, average_visibility: 6.7031, dispersion: 1.1447, characteristic_dimension: 6.7237, tortuosity: 1.1112, trap_depth: 0.0176, score: 0.2939}
   - name: wall_hole-hard-003
     dim: 3
     family: wall_hole
@@ -323,7 +323,7 @@ layouts:
       - {center: [34.099, 19.398, 28.541], radius: 3.0}
       - {center: [35.802, 17.48, 25.471], radius: 3.0}
     oracle: {waypoints: [[8.193, 19.263, 29.89], [12.25, 33.75, 20.75], [14.25, 35.75, 20.25], [15.75, 37.25, 20.75], [29.14, 44.921, 25.483]], planned_length: 38.7961, driven_length: 37.8624, optimal_time: 12.6208, step_limit: 76, oracle_steps: 44, min_clearance: 2.7694, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5199, average_visibility: 6.6944, dispersion: 1.6008, characteristic_dimension: 7.4266, tortuosity: 1.1611, score: 0.3589}
+    metrics: {closest_obstacle: 2.5199, average_visibility: 6.6944, dispersion: 1.6008, characteristic_dimension: 7.4266, tortuosity: 1.1611, trap_depth: 0.8207, score: 0.3186}
   - name: wall_hole-hard-004
     dim: 3
     family: wall_hole
@@ -403,7 +403,7 @@ layouts:
       - {center: [40.072, 37.822, 44.818], radius: 3.0}
       - {center: [37.537, 36.172, 47.435], radius: 3.0}
     oracle: {waypoints: [[19.814, 38.504, 31.74], [37.25, 32.75, 31.25], [38.75, 31.25, 31.25], [42.75, 27.25, 35.25], [42.682, 15.951, 39.674]], planned_length: 39.5514, driven_length: 38.9392, optimal_time: 12.9797, step_limit: 78, oracle_steps: 46, min_clearance: 2.543, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5285, average_visibility: 6.694, dispersion: 1.3708, characteristic_dimension: 6.9942, tortuosity: 1.1955, score: 0.3657}
+    metrics: {closest_obstacle: 2.5285, average_visibility: 6.694, dispersion: 1.3708, characteristic_dimension: 6.9942, tortuosity: 1.1955, trap_depth: 0.6538, score: 0.3203}
   - name: wall_hole-hard-005
     dim: 3
     family: wall_hole
@@ -467,7 +467,7 @@ layouts:
       - {center: [49.331, 19.308, 45.637], radius: 3.0}
       - {center: [49.247, 20.441, 49.472], radius: 3.0}
     oracle: {waypoints: [[43.045, 35.539, 36.533], [20.25, 31.75, 36.75], [17.75, 28.75, 36.75], [17.75, 24.75, 36.75], [19.25, 22.75, 38.25], [32.774, 7.279, 44.655]], planned_length: 55.4532, driven_length: 54.9132, optimal_time: 18.3044, step_limit: 110, oracle_steps: 64, min_clearance: 2.6089, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5378, average_visibility: 6.8141, dispersion: 0.8879, characteristic_dimension: 9.5759, tortuosity: 1.7804, score: 0.3579}
+    metrics: {closest_obstacle: 2.5378, average_visibility: 6.8141, dispersion: 0.8879, characteristic_dimension: 9.5759, tortuosity: 1.7804, trap_depth: 0.5128, score: 0.3104}
   - name: wall_hole-hard-006
     dim: 3
     family: wall_hole
@@ -553,7 +553,7 @@ layouts:
       - {center: [25.935, 29.184, 7.25], radius: 3.0}
       - {center: [23.268, 29.533, 4.29], radius: 3.0}
     oracle: {waypoints: [[26.83, 6.353, 19.963], [26.25, 23.75, 15.75], [25.75, 26.25, 15.75], [23.75, 31.75, 21.25], [18.577, 36.908, 31.007]], planned_length: 40.6786, driven_length: 40.2298, optimal_time: 13.4099, step_limit: 81, oracle_steps: 46, min_clearance: 2.6321, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5082, average_visibility: 6.7315, dispersion: 1.252, characteristic_dimension: 6.9908, tortuosity: 1.2135, score: 0.3649}
+    metrics: {closest_obstacle: 2.5082, average_visibility: 6.7315, dispersion: 1.252, characteristic_dimension: 6.9908, tortuosity: 1.2135, trap_depth: 0.4216, score: 0.3142}
   - name: wall_hole-hard-007
     dim: 3
     family: wall_hole
@@ -621,7 +621,7 @@ layouts:
       - {center: [11.24, 20.107, 44.502], radius: 3.0}
       - {center: [10.552, 18.978, 48.277], radius: 3.0}
     oracle: {waypoints: [[33.293, 8.772, 36.654], [19.25, 20.25, 43.75], [17.75, 22.25, 44.25], [17.75, 26.25, 44.75], [22.919, 40.844, 44.356]], planned_length: 41.5437, driven_length: 41.0337, optimal_time: 13.6779, step_limit: 83, oracle_steps: 45, min_clearance: 2.5688, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5006, average_visibility: 6.6489, dispersion: 1.7024, characteristic_dimension: 6.7227, tortuosity: 1.2015, score: 0.3821}
+    metrics: {closest_obstacle: 2.5006, average_visibility: 6.6489, dispersion: 1.7024, characteristic_dimension: 6.7227, tortuosity: 1.2015, trap_depth: 0.043, score: 0.3194}
   - name: wall_hole-hard-008
     dim: 3
     family: wall_hole
@@ -682,7 +682,7 @@ layouts:
       - {center: [24.157, 29.742, 30.279], radius: 3.0}
       - {center: [23.877, 30.009, 26.298], radius: 3.0}
     oracle: {waypoints: [[43.566, 17.108, 40.126], [29.75, 12.25, 31.25], [26.75, 11.75, 31.75], [10.693, 8.98, 41.894]], planned_length: 39.401, driven_length: 38.7197, optimal_time: 12.9066, step_limit: 78, oracle_steps: 46, min_clearance: 2.8704, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5392, average_visibility: 6.6673, dispersion: 1.3082, characteristic_dimension: 6.8016, tortuosity: 1.162, score: 0.3632}
+    metrics: {closest_obstacle: 2.5392, average_visibility: 6.6673, dispersion: 1.3082, characteristic_dimension: 6.8016, tortuosity: 1.162, trap_depth: 0.0436, score: 0.3037}
   - name: wall_hole-hard-009
     dim: 3
     family: wall_hole
@@ -747,7 +747,7 @@ layouts:
       - {center: [3.927, 30.025, 31.025], radius: 3.0}
       - {center: [3.766, 30.443, 27.05], radius: 3.0}
     oracle: {waypoints: [[22.811, 41.223, 43.515], [11.25, 29.25, 44.25], [10.75, 25.75, 44.25], [16.82, 7.094, 40.171]], planned_length: 40.2336, driven_length: 39.211, optimal_time: 13.0703, step_limit: 79, oracle_steps: 42, min_clearance: 2.4482, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6333, average_visibility: 6.696, dispersion: 1.823, characteristic_dimension: 6.7724, tortuosity: 1.1557, score: 0.3714}
+    metrics: {closest_obstacle: 2.6333, average_visibility: 6.696, dispersion: 1.823, characteristic_dimension: 6.7724, tortuosity: 1.1557, trap_depth: 0.1417, score: 0.3129}
   - name: wall_hole-hard-010
     dim: 3
     family: wall_hole
@@ -831,7 +831,7 @@ layouts:
       - {center: [17.616, 7.231, 26.487], radius: 3.0}
       - {center: [16.55, 6.111, 22.799], radius: 3.0}
     oracle: {waypoints: [[13.436, 34.103, 32.544], [33.75, 32.75, 27.25], [35.75, 31.75, 26.75], [37.75, 29.75, 27.25], [42.079, 13.507, 30.522]], planned_length: 43.3251, driven_length: 42.7753, optimal_time: 14.2584, step_limit: 86, oracle_steps: 47, min_clearance: 2.342, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5276, average_visibility: 6.7475, dispersion: 1.3448, characteristic_dimension: 5.4952, tortuosity: 1.2261, score: 0.395}
+    metrics: {closest_obstacle: 2.5276, average_visibility: 6.7475, dispersion: 1.3448, characteristic_dimension: 5.4952, tortuosity: 1.2261, trap_depth: 0.9214, score: 0.3511}
   - name: wall_hole-hard-011
     dim: 3
     family: wall_hole
@@ -915,7 +915,7 @@ layouts:
       - {center: [22.977, 7.638, 9.685], radius: 3.0}
       - {center: [21.709, 9.153, 6.207], radius: 3.0}
     oracle: {waypoints: [[6.137, 6.079, 28.949], [22.75, 6.25, 33.25], [24.75, 6.75, 33.25], [26.25, 8.25, 33.25], [31.75, 14.25, 27.25], [31.872, 23.236, 27.039]], planned_length: 40.4456, driven_length: 40.1539, optimal_time: 13.3846, step_limit: 81, oracle_steps: 49, min_clearance: 2.5626, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.518, average_visibility: 6.644, dispersion: 1.9673, characteristic_dimension: 7.0509, tortuosity: 1.3052, score: 0.3954}
+    metrics: {closest_obstacle: 2.518, average_visibility: 6.644, dispersion: 1.9673, characteristic_dimension: 7.0509, tortuosity: 1.3052, trap_depth: 0.7291, score: 0.3469}
   - name: wall_hole-hard-012
     dim: 3
     family: wall_hole
@@ -1002,7 +1002,7 @@ layouts:
       - {center: [34.374, 19.452, 39.807], radius: 3.0}
       - {center: [34.123, 19.963, 43.766], radius: 3.0}
     oracle: {waypoints: [[31.428, 40.049, 24.836], [30.75, 22.75, 25.25], [28.75, 20.25, 25.75], [11.18, 11.708, 27.215]], planned_length: 40.1488, driven_length: 38.6502, optimal_time: 12.8834, step_limit: 78, oracle_steps: 41, min_clearance: 2.4235, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.519, average_visibility: 6.6744, dispersion: 1.2757, characteristic_dimension: 6.7289, tortuosity: 1.15, score: 0.3624}
+    metrics: {closest_obstacle: 2.519, average_visibility: 6.6744, dispersion: 1.2757, characteristic_dimension: 6.7289, tortuosity: 1.15, trap_depth: 0.833, score: 0.3219}
   - name: wall_hole-hard-013
     dim: 3
     family: wall_hole
@@ -1075,7 +1075,7 @@ layouts:
       - {center: [33.703, 35.317, 4.295], radius: 3.0}
       - {center: [33.602, 34.393, 0.404], radius: 3.0}
     oracle: {waypoints: [[35.075, 13.139, 13.64], [19.75, 19.25, 7.25], [18.75, 20.25, 6.75], [16.75, 22.25, 6.75], [9.568, 37.794, 8.447]], planned_length: 39.228, driven_length: 37.8652, optimal_time: 12.6217, step_limit: 76, oracle_steps: 41, min_clearance: 2.6751, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5139, average_visibility: 6.6951, dispersion: 1.3924, characteristic_dimension: 6.8547, tortuosity: 1.0941, score: 0.3538}
+    metrics: {closest_obstacle: 2.5139, average_visibility: 6.6951, dispersion: 1.3924, characteristic_dimension: 6.8547, tortuosity: 1.0941, trap_depth: 0.6646, score: 0.3106}
   - name: wall_hole-hard-014
     dim: 3
     family: wall_hole
@@ -1160,7 +1160,7 @@ layouts:
       - {center: [19.717, 25.811, 46.143], radius: 3.0}
       - {center: [17.541, 23.097, 48.117], radius: 3.0}
     oracle: {waypoints: [[7.803, 32.077, 25.407], [15.25, 13.75, 11.75], [16.25, 12.75, 11.25], [18.25, 10.75, 11.25], [20.25, 8.75, 13.25], [37.587, 13.098, 32.148]], planned_length: 57.8428, driven_length: 57.3447, optimal_time: 19.1149, step_limit: 115, oracle_steps: 69, min_clearance: 2.4861, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5001, average_visibility: 6.8263, dispersion: 0.8498, characteristic_dimension: 9.5817, tortuosity: 1.6088, score: 0.3459}
+    metrics: {closest_obstacle: 2.5001, average_visibility: 6.8263, dispersion: 0.8498, characteristic_dimension: 9.5817, tortuosity: 1.6088, trap_depth: 0.8243, score: 0.3078}
   - name: wall_hole-hard-015
     dim: 3
     family: wall_hole
@@ -1235,7 +1235,7 @@ layouts:
       - {center: [44.436, 27.86, 24.433], radius: 3.0}
       - {center: [47.321, 27.108, 27.1], radius: 3.0}
     oracle: {waypoints: [[32.89, 40.043, 40.359], [28.25, 27.75, 28.25], [28.25, 25.25, 27.25], [33.851, 7.585, 30.165]], planned_length: 39.3204, driven_length: 38.7271, optimal_time: 12.909, step_limit: 78, oracle_steps: 47, min_clearance: 2.6152, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5055, average_visibility: 6.6782, dispersion: 1.2746, characteristic_dimension: 6.7459, tortuosity: 1.1553, score: 0.3633}
+    metrics: {closest_obstacle: 2.5055, average_visibility: 6.6782, dispersion: 1.2746, characteristic_dimension: 6.7459, tortuosity: 1.1553, trap_depth: 0.0065, score: 0.3029}
   - name: wall_hole-hard-016
     dim: 3
     family: wall_hole
@@ -1304,7 +1304,7 @@ layouts:
       - {center: [46.221, 24.092, 3.924], radius: 3.0}
       - {center: [49.762, 22.232, 3.976], radius: 3.0}
     oracle: {waypoints: [[44.998, 39.325, 16.765], [42.25, 29.25, 7.75], [40.75, 27.25, 6.25], [38.75, 24.75, 6.75], [30.966, 12.559, 14.621]], planned_length: 36.4188, driven_length: 36.2646, optimal_time: 12.0882, step_limit: 73, oracle_steps: 45, min_clearance: 2.9606, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5414, average_visibility: 6.6777, dispersion: 1.7914, characteristic_dimension: 7.6688, tortuosity: 1.2021, score: 0.3649}
+    metrics: {closest_obstacle: 2.5414, average_visibility: 6.6777, dispersion: 1.7914, characteristic_dimension: 7.6688, tortuosity: 1.2021, trap_depth: 0.9363, score: 0.3263}
   - name: wall_hole-hard-017
     dim: 3
     family: wall_hole
@@ -1372,7 +1372,7 @@ layouts:
       - {center: [19.582, 31.675, 16.697], radius: 3.0}
       - {center: [19.604, 34.195, 13.591], radius: 3.0}
     oracle: {waypoints: [[6.375, 37.785, 37.018], [18.75, 35.75, 28.75], [21.25, 35.25, 28.25], [23.25, 35.25, 28.75], [37.457, 35.007, 34.985]], planned_length: 35.1979, driven_length: 34.3636, optimal_time: 11.4545, step_limit: 69, oracle_steps: 41, min_clearance: 3.0845, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5274, average_visibility: 6.7048, dispersion: 1.3991, characteristic_dimension: 6.798, tortuosity: 1.1255, score: 0.3593}
+    metrics: {closest_obstacle: 2.5274, average_visibility: 6.7048, dispersion: 1.3991, characteristic_dimension: 6.798, tortuosity: 1.1255, trap_depth: 0.3929, score: 0.3088}
   - name: wall_hole-hard-018
     dim: 3
     family: wall_hole
@@ -1449,7 +1449,7 @@ layouts:
       - {center: [18.68, 31.236, 43.698], radius: 3.0}
       - {center: [16.54, 30.994, 47.069], radius: 3.0}
     oracle: {waypoints: [[8.093, 39.92, 23.363], [22.25, 32.75, 9.75], [23.75, 31.25, 8.25], [25.75, 28.25, 8.25], [25.75, 25.75, 9.25], [25.75, 24.25, 10.75], [17.931, 10.505, 27.496]], planned_length: 54.9579, driven_length: 54.5545, optimal_time: 18.1848, step_limit: 110, oracle_steps: 65, min_clearance: 2.7167, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7939, dispersion: 0.8929, characteristic_dimension: 9.6552, tortuosity: 1.7564, score: 0.3568}
+    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7939, dispersion: 0.8929, characteristic_dimension: 9.6552, tortuosity: 1.7564, trap_depth: 0.1193, score: 0.3002}
   - name: wall_hole-hard-019
     dim: 3
     family: wall_hole
@@ -1515,7 +1515,7 @@ layouts:
       - {center: [31.107, 29.873, 5.901], radius: 3.0}
       - {center: [29.93, 30.258, 2.098], radius: 3.0}
     oracle: {waypoints: [[18.98, 9.07, 7.549], [12.25, 24.25, 16.75], [12.25, 26.75, 17.25], [13.456, 42.176, 12.61]], planned_length: 37.6871, driven_length: 37.0091, optimal_time: 12.3364, step_limit: 75, oracle_steps: 43, min_clearance: 2.7, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5124, average_visibility: 6.6791, dispersion: 1.3553, characteristic_dimension: 6.8306, tortuosity: 1.1103, score: 0.3565}
+    metrics: {closest_obstacle: 2.5124, average_visibility: 6.6791, dispersion: 1.3553, characteristic_dimension: 6.8306, tortuosity: 1.1103, trap_depth: 0.0428, score: 0.2981}
   - name: wall_hole-hard-020
     dim: 3
     family: wall_hole
@@ -1591,7 +1591,7 @@ layouts:
       - {center: [25.914, 27.207, 0.615], radius: 3.0}
       - {center: [22.211, 25.694, 0.591], radius: 3.0}
     oracle: {waypoints: [[44.456, 13.338, 13.435], [30.25, 23.75, 21.75], [29.25, 25.75, 21.75], [29.25, 26.75, 21.75], [32.713, 42.005, 18.895]], planned_length: 38.6147, driven_length: 38.2541, optimal_time: 12.7514, step_limit: 77, oracle_steps: 44, min_clearance: 2.703, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5168, average_visibility: 6.7217, dispersion: 1.5256, characteristic_dimension: 6.7637, tortuosity: 1.2276, score: 0.3778}
+    metrics: {closest_obstacle: 2.5168, average_visibility: 6.7217, dispersion: 1.5256, characteristic_dimension: 6.7637, tortuosity: 1.2276, trap_depth: 0.8595, score: 0.3353}
   - name: wall_hole-hard-021
     dim: 3
     family: wall_hole
@@ -1662,7 +1662,7 @@ layouts:
       - {center: [25.2, 15.315, 20.382], radius: 3.0}
       - {center: [27.004, 17.582, 17.624], radius: 3.0}
     oracle: {waypoints: [[11.179, 26.07, 37.455], [18.25, 13.75, 39.75], [19.25, 12.75, 39.75], [21.75, 11.25, 41.25], [37.913, 11.282, 42.795]], planned_length: 35.3188, driven_length: 34.1963, optimal_time: 11.3988, step_limit: 69, oracle_steps: 38, min_clearance: 2.2589, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5164, average_visibility: 6.6692, dispersion: 1.3846, characteristic_dimension: 6.8784, tortuosity: 1.1388, score: 0.361}
+    metrics: {closest_obstacle: 2.5164, average_visibility: 6.6692, dispersion: 1.3846, characteristic_dimension: 6.8784, tortuosity: 1.1388, trap_depth: 0.4537, score: 0.3116}
   - name: wall_hole-hard-022
     dim: 3
     family: wall_hole
@@ -1739,7 +1739,7 @@ layouts:
       - {center: [10.344, 22.041, 11.755], radius: 3.0}
       - {center: [7.037, 20.422, 10.194], radius: 3.0}
     oracle: {waypoints: [[22.032, 7.967, 32.34], [21.75, 27.25, 28.75], [20.25, 28.75, 28.25], [18.75, 30.25, 28.25], [7.802, 39.144, 30.152]], planned_length: 38.1502, driven_length: 37.1209, optimal_time: 12.3736, step_limit: 75, oracle_steps: 40, min_clearance: 2.6215, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7104, dispersion: 1.1299, characteristic_dimension: 6.7965, tortuosity: 1.1109, score: 0.351}
+    metrics: {closest_obstacle: 2.5038, average_visibility: 6.7104, dispersion: 1.1299, characteristic_dimension: 6.7965, tortuosity: 1.1109, trap_depth: 0.2085, score: 0.2974}
   - name: wall_hole-hard-023
     dim: 3
     family: wall_hole
@@ -1825,7 +1825,7 @@ layouts:
       - {center: [14.758, 28.748, 38.321], radius: 3.0}
       - {center: [14.706, 27.886, 42.227], radius: 3.0}
     oracle: {waypoints: [[28.538, 11.894, 22.497], [21.25, 28.75, 28.75], [21.75, 31.75, 28.75], [32.631, 43.628, 29.553]], planned_length: 38.5693, driven_length: 38.0364, optimal_time: 12.6788, step_limit: 77, oracle_steps: 42, min_clearance: 2.4855, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5812, average_visibility: 6.6738, dispersion: 1.3889, characteristic_dimension: 6.9284, tortuosity: 1.1771, score: 0.3634}
+    metrics: {closest_obstacle: 2.5812, average_visibility: 6.6738, dispersion: 1.3889, characteristic_dimension: 6.9284, tortuosity: 1.1771, trap_depth: 0.0275, score: 0.3035}
   - name: wall_hole-hard-024
     dim: 3
     family: wall_hole
@@ -1910,7 +1910,7 @@ layouts:
       - {center: [12.939, 20.218, 40.331], radius: 3.0}
       - {center: [13.219, 16.989, 42.676], radius: 3.0}
     oracle: {waypoints: [[5.419, 17.405, 16.889], [15.75, 29.75, 16.75], [18.25, 30.25, 17.25], [19.75, 30.25, 17.75], [35.3, 27.108, 26.672]], planned_length: 38.4783, driven_length: 37.5567, optimal_time: 12.5189, step_limit: 76, oracle_steps: 41, min_clearance: 2.3464, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5133, average_visibility: 6.681, dispersion: 1.4237, characteristic_dimension: 6.8834, tortuosity: 1.1694, score: 0.3662}
+    metrics: {closest_obstacle: 2.5133, average_visibility: 6.681, dispersion: 1.4237, characteristic_dimension: 6.8834, tortuosity: 1.1694, trap_depth: 0.2491, score: 0.3111}
   - name: wall_hole-hard-025
     dim: 3
     family: wall_hole
@@ -1995,7 +1995,7 @@ layouts:
       - {center: [30.215, 20.856, 9.78], radius: 3.0}
       - {center: [31.242, 22.684, 6.374], radius: 3.0}
     oracle: {waypoints: [[6.764, 28.264, 20.78], [25.75, 28.25, 15.75], [28.25, 28.25, 16.25], [35.75, 28.75, 24.25], [37.75, 30.75, 28.25], [37.25, 30.75, 28.75], [37.75, 30.75, 29.25], [37.25, 30.75, 29.75], [37.75, 30.75, 30.25], [37.25, 30.75, 30.75], [37.764, 30.613, 31.385]], planned_length: 42.4306, driven_length: 40.9151, optimal_time: 13.6384, step_limit: 82, oracle_steps: 53, min_clearance: 2.8018, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5159, average_visibility: 6.7197, dispersion: 1.0994, characteristic_dimension: 6.8937, tortuosity: 1.2917, score: 0.3729}
+    metrics: {closest_obstacle: 2.5159, average_visibility: 6.7197, dispersion: 1.0994, characteristic_dimension: 6.8937, tortuosity: 1.2917, trap_depth: 0.0872, score: 0.3128}
   - name: wall_hole-hard-026
     dim: 3
     family: wall_hole
@@ -2082,7 +2082,7 @@ layouts:
       - {center: [43.001, 20.385, 8.751], radius: 3.0}
       - {center: [46.569, 18.617, 9.127], radius: 3.0}
     oracle: {waypoints: [[40.303, 44.536, 20.252], [41.25, 25.25, 21.25], [39.75, 23.25, 22.75], [28.75, 14.25, 26.25], [24.676, 14.245, 26.153]], planned_length: 40.9629, driven_length: 40.0508, optimal_time: 13.3503, step_limit: 81, oracle_steps: 46, min_clearance: 2.5202, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5108, average_visibility: 6.6852, dispersion: 1.2889, characteristic_dimension: 6.8541, tortuosity: 1.1842, score: 0.3655}
+    metrics: {closest_obstacle: 2.5108, average_visibility: 6.6852, dispersion: 1.2889, characteristic_dimension: 6.8541, tortuosity: 1.1842, trap_depth: 0.8122, score: 0.3239}
   - name: wall_hole-hard-027
     dim: 3
     family: wall_hole
@@ -2160,7 +2160,7 @@ layouts:
       - {center: [37.706, 14.973, 48.201], radius: 3.0}
       - {center: [33.99, 14.943, 49.682], radius: 3.0}
     oracle: {waypoints: [[26.458, 36.382, 42.024], [26.25, 18.75, 46.25], [25.75, 15.75, 45.75], [23.75, 6.75, 34.75], [22.75, 6.25, 33.25], [23.095, 6.384, 32.979]], planned_length: 37.897, driven_length: 37.0114, optimal_time: 12.3371, step_limit: 75, oracle_steps: 44, min_clearance: 2.7818, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5121, average_visibility: 6.5651, dispersion: 1.8344, characteristic_dimension: 6.4479, tortuosity: 1.2026, score: 0.3925}
+    metrics: {closest_obstacle: 2.5121, average_visibility: 6.5651, dispersion: 1.8344, characteristic_dimension: 6.4479, tortuosity: 1.2026, trap_depth: 0.0973, score: 0.3294}
   - name: wall_hole-hard-028
     dim: 3
     family: wall_hole
@@ -2232,7 +2232,7 @@ layouts:
       - {center: [3.994, 24.919, 33.99], radius: 3.0}
       - {center: [1.495, 25.75, 30.979], radius: 3.0}
     oracle: {waypoints: [[12.853, 43.743, 21.201], [17.25, 30.75, 11.25], [17.25, 27.25, 10.25], [9.846, 9.855, 14.35]], planned_length: 39.9309, driven_length: 39.5419, optimal_time: 13.1806, step_limit: 80, oracle_steps: 46, min_clearance: 2.8061, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5013, average_visibility: 6.697, dispersion: 1.3168, characteristic_dimension: 6.669, tortuosity: 1.1506, score: 0.3646}
+    metrics: {closest_obstacle: 2.5013, average_visibility: 6.697, dispersion: 1.3168, characteristic_dimension: 6.669, tortuosity: 1.1506, trap_depth: 0.0065, score: 0.304}
   - name: wall_hole-hard-029
     dim: 3
     family: wall_hole
@@ -2311,7 +2311,7 @@ layouts:
       - {center: [38.876, 32.622, 3.557], radius: 3.0}
       - {center: [35.624, 32.431, 1.237], radius: 3.0}
     oracle: {waypoints: [[35.266, 8.761, 10.582], [22.75, 23.25, 19.75], [22.75, 26.75, 19.75], [26.412, 41.914, 20.261]], planned_length: 40.3364, driven_length: 38.9927, optimal_time: 12.9976, step_limit: 78, oracle_steps: 44, min_clearance: 2.5997, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5498, average_visibility: 6.7308, dispersion: 1.2393, characteristic_dimension: 5.7093, tortuosity: 1.1313, score: 0.3745}
+    metrics: {closest_obstacle: 2.5498, average_visibility: 6.7308, dispersion: 1.2393, characteristic_dimension: 5.7093, tortuosity: 1.1313, trap_depth: 0.0202, score: 0.3125}
   - name: wall_hole-hard-030
     dim: 3
     family: wall_hole
@@ -2390,7 +2390,7 @@ layouts:
       - {center: [21.297, 34.854, 33.26], radius: 3.0}
       - {center: [17.682, 35.745, 34.72], radius: 3.0}
     oracle: {waypoints: [[28.013, 44.234, 11.296], [21.75, 31.75, 6.25], [20.75, 30.25, 6.25], [20.25, 28.25, 6.75], [20.25, 25.75, 8.75], [23.069, 13.145, 18.021]], planned_length: 37.8754, driven_length: 36.9494, optimal_time: 12.3165, step_limit: 74, oracle_steps: 42, min_clearance: 2.5573, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5155, average_visibility: 6.6828, dispersion: 1.4858, characteristic_dimension: 6.6983, tortuosity: 1.1766, score: 0.3721}
+    metrics: {closest_obstacle: 2.5155, average_visibility: 6.6828, dispersion: 1.4858, characteristic_dimension: 6.6983, tortuosity: 1.1766, trap_depth: 0.2345, score: 0.3156}
   - name: wall_hole-hard-031
     dim: 3
     family: wall_hole
@@ -2474,7 +2474,7 @@ layouts:
       - {center: [33.485, 15.267, 12.577], radius: 3.0}
       - {center: [34.201, 13.832, 8.912], radius: 3.0}
     oracle: {waypoints: [[9.097, 14.542, 21.195], [10.25, 29.75, 14.25], [11.25, 31.75, 13.25], [13.25, 33.75, 13.25], [28.917, 41.527, 14.504]], planned_length: 39.5723, driven_length: 38.8513, optimal_time: 12.9504, step_limit: 78, oracle_steps: 43, min_clearance: 2.7222, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5993, average_visibility: 6.6968, dispersion: 1.325, characteristic_dimension: 6.9681, tortuosity: 1.159, score: 0.3571}
+    metrics: {closest_obstacle: 2.5993, average_visibility: 6.6968, dispersion: 1.325, characteristic_dimension: 6.9681, tortuosity: 1.159, trap_depth: 0.877, score: 0.3185}
   - name: wall_hole-hard-032
     dim: 3
     family: wall_hole
@@ -2560,7 +2560,7 @@ layouts:
       - {center: [32.718, 26.007, 12.714], radius: 3.0}
       - {center: [32.678, 24.686, 8.939], radius: 3.0}
     oracle: {waypoints: [[36.217, 9.007, 31.342], [38.25, 31.25, 26.25], [37.75, 33.25, 25.75], [36.25, 34.75, 24.25], [32.75, 35.75, 24.25], [7.549, 28.693, 24.756]], planned_length: 57.4436, driven_length: 56.6866, optimal_time: 18.8955, step_limit: 114, oracle_steps: 63, min_clearance: 2.6708, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5176, average_visibility: 6.8246, dispersion: 0.6984, characteristic_dimension: 9.5567, tortuosity: 1.623, score: 0.343}
+    metrics: {closest_obstacle: 2.5176, average_visibility: 6.8246, dispersion: 0.6984, characteristic_dimension: 9.5567, tortuosity: 1.623, trap_depth: 0.5318, score: 0.2985}
   - name: wall_hole-hard-033
     dim: 3
     family: wall_hole
@@ -2624,7 +2624,7 @@ layouts:
       - {center: [27.411, 18.472, 34.888], radius: 3.0}
       - {center: [28.794, 15.62, 37.328], radius: 3.0}
     oracle: {waypoints: [[36.515, 42.956, 38.671], [19.25, 44.75, 36.25], [17.25, 44.75, 36.25], [15.25, 43.25, 37.25], [7.25, 32.75, 41.25], [7.264, 31.126, 41.427]], planned_length: 37.6454, driven_length: 36.4859, optimal_time: 12.162, step_limit: 73, oracle_steps: 41, min_clearance: 2.437, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5176, average_visibility: 6.6674, dispersion: 2.0219, characteristic_dimension: 6.7755, tortuosity: 1.1886, score: 0.3861}
+    metrics: {closest_obstacle: 2.5176, average_visibility: 6.6674, dispersion: 2.0219, characteristic_dimension: 6.7755, tortuosity: 1.1886, trap_depth: 0.2665, score: 0.3281}
   - name: wall_hole-hard-034
     dim: 3
     family: wall_hole
@@ -2710,7 +2710,7 @@ layouts:
       - {center: [6.142, 19.056, 20.389], radius: 3.0}
       - {center: [4.461, 17.669, 17.035], radius: 3.0}
     oracle: {waypoints: [[19.498, 40.369, 19.193], [27.25, 30.75, 30.75], [27.75, 27.25, 31.25], [30.747, 9.794, 26.195]], planned_length: 38.9063, driven_length: 38.7074, optimal_time: 12.9025, step_limit: 78, oracle_steps: 47, min_clearance: 2.8883, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.6762, dispersion: 1.3461, characteristic_dimension: 6.9236, tortuosity: 1.1676, score: 0.3637}
+    metrics: {closest_obstacle: 2.5044, average_visibility: 6.6762, dispersion: 1.3461, characteristic_dimension: 6.9236, tortuosity: 1.1676, trap_depth: 0.0351, score: 0.304}
   - name: wall_hole-hard-035
     dim: 3
     family: wall_hole
@@ -2795,7 +2795,7 @@ layouts:
       - {center: [36.33, 18.321, 43.015], radius: 3.0}
       - {center: [39.955, 19.094, 44.518], radius: 3.0}
     oracle: {waypoints: [[35.47, 6.67, 19.149], [36.75, 25.25, 20.75], [35.75, 26.75, 21.75], [27.75, 34.75, 29.25], [25.064, 35.996, 29.172]], planned_length: 37.2901, driven_length: 36.7648, optimal_time: 12.2549, step_limit: 74, oracle_steps: 44, min_clearance: 2.5378, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5014, average_visibility: 6.7127, dispersion: 1.2671, characteristic_dimension: 6.7549, tortuosity: 1.1407, score: 0.3599}
+    metrics: {closest_obstacle: 2.5014, average_visibility: 6.7127, dispersion: 1.2671, characteristic_dimension: 6.7549, tortuosity: 1.1407, trap_depth: 0.0937, score: 0.3021}
   - name: wall_hole-hard-036
     dim: 3
     family: wall_hole
@@ -2853,7 +2853,7 @@ layouts:
       - {center: [27.255, 46.164, 17.322], radius: 3.0}
       - {center: [27.197, 49.849, 18.878], radius: 3.0}
     oracle: {waypoints: [[8.294, 44.6, 30.602], [24.25, 40.75, 26.25], [27.25, 40.75, 26.75], [40.689, 42.753, 36.178]], planned_length: 36.5605, driven_length: 36.2242, optimal_time: 12.0747, step_limit: 73, oracle_steps: 40, min_clearance: 2.6771, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.503, average_visibility: 6.6929, dispersion: 1.4189, characteristic_dimension: 6.6157, tortuosity: 1.1105, score: 0.3619}
+    metrics: {closest_obstacle: 2.503, average_visibility: 6.6929, dispersion: 1.4189, characteristic_dimension: 6.6157, tortuosity: 1.1105, trap_depth: 0.3205, score: 0.3092}
   - name: wall_hole-hard-037
     dim: 3
     family: wall_hole
@@ -2916,7 +2916,7 @@ layouts:
       - {center: [32.231, 19.48, 27.221], radius: 3.0}
       - {center: [28.988, 19.742, 29.549], radius: 3.0}
     oracle: {waypoints: [[35.671, 37.816, 9.329], [43.75, 22.25, 6.25], [43.75, 19.25, 6.25], [41.25, 16.25, 5.75], [30.427, 6.686, 5.522]], planned_length: 39.188, driven_length: 38.2736, optimal_time: 12.7579, step_limit: 77, oracle_steps: 43, min_clearance: 2.5398, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5156, average_visibility: 6.6284, dispersion: 1.827, characteristic_dimension: 6.9592, tortuosity: 1.2324, score: 0.3851}
+    metrics: {closest_obstacle: 2.5156, average_visibility: 6.6284, dispersion: 1.827, characteristic_dimension: 6.9592, tortuosity: 1.2324, trap_depth: 1.1367, score: 0.348}
   - name: wall_hole-hard-038
     dim: 3
     family: wall_hole
@@ -2998,7 +2998,7 @@ layouts:
       - {center: [16.837, 19.763, 27.948], radius: 3.0}
       - {center: [14.532, 19.623, 31.214], radius: 3.0}
     oracle: {waypoints: [[41.874, 13.615, 30.658], [43.25, 30.75, 29.75], [42.75, 32.75, 29.75], [41.75, 33.75, 29.25], [32.25, 43.25, 21.75], [27.667, 43.339, 21.905]], planned_length: 40.7488, driven_length: 39.668, optimal_time: 13.2227, step_limit: 80, oracle_steps: 47, min_clearance: 2.3225, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5015, average_visibility: 6.6996, dispersion: 1.5488, characteristic_dimension: 6.8835, tortuosity: 1.1954, score: 0.373}
+    metrics: {closest_obstacle: 2.5015, average_visibility: 6.6996, dispersion: 1.5488, characteristic_dimension: 6.8835, tortuosity: 1.1954, trap_depth: 0.2221, score: 0.3161}
   - name: wall_hole-hard-039
     dim: 3
     family: wall_hole
@@ -3078,7 +3078,7 @@ layouts:
       - {center: [45.587, 25.727, 30.039], radius: 3.0}
       - {center: [49.291, 26.299, 28.64], radius: 3.0}
     oracle: {waypoints: [[34.135, 9.117, 15.795], [29.25, 23.25, 24.75], [29.25, 26.25, 25.25], [30.504, 43.615, 20.302]], planned_length: 38.5708, driven_length: 38.0909, optimal_time: 12.697, step_limit: 77, oracle_steps: 44, min_clearance: 2.967, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6638, average_visibility: 6.7318, dispersion: 1.2009, characteristic_dimension: 6.8075, tortuosity: 1.1026, score: 0.3448}
+    metrics: {closest_obstacle: 2.6638, average_visibility: 6.7318, dispersion: 1.2009, characteristic_dimension: 6.8075, tortuosity: 1.1026, trap_depth: 0.0091, score: 0.2875}
   - name: wall_hole-hard-040
     dim: 3
     family: wall_hole
@@ -3160,7 +3160,7 @@ layouts:
       - {center: [5.11, 33.363, 11.819], radius: 3.0}
       - {center: [2.549, 34.27, 14.754], radius: 3.0}
     oracle: {waypoints: [[12.902, 12.271, 19.684], [22.75, 24.75, 27.25], [24.25, 26.25, 27.25], [24.25, 29.25, 27.25], [23.198, 40.957, 19.805]], planned_length: 36.6404, driven_length: 35.85, optimal_time: 11.95, step_limit: 72, oracle_steps: 42, min_clearance: 2.6475, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5307, average_visibility: 6.6713, dispersion: 1.4595, characteristic_dimension: 6.8323, tortuosity: 1.2022, score: 0.3724}
+    metrics: {closest_obstacle: 2.5307, average_visibility: 6.6713, dispersion: 1.4595, characteristic_dimension: 6.8323, tortuosity: 1.2022, trap_depth: 0.7739, score: 0.3287}
   - name: wall_hole-hard-041
     dim: 3
     family: wall_hole
@@ -3227,7 +3227,7 @@ layouts:
       - {center: [46.24, 34.001, 14.233], radius: 3.0}
       - {center: [43.876, 34.513, 11.047], radius: 3.0}
     oracle: {waypoints: [[42.11, 13.349, 29.043], [30.75, 26.25, 28.75], [30.25, 28.75, 28.75], [30.75, 31.75, 28.75], [38.933, 44.725, 36.445]], planned_length: 39.9448, driven_length: 39.4983, optimal_time: 13.1661, step_limit: 79, oracle_steps: 43, min_clearance: 2.5218, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5238, average_visibility: 6.7521, dispersion: 1.4658, characteristic_dimension: 6.8817, tortuosity: 1.2331, score: 0.3737}
+    metrics: {closest_obstacle: 2.5238, average_visibility: 6.7521, dispersion: 1.4658, characteristic_dimension: 6.8817, tortuosity: 1.2331, trap_depth: 0.2703, score: 0.3179}
   - name: wall_hole-hard-042
     dim: 3
     family: wall_hole
@@ -3312,7 +3312,7 @@ layouts:
       - {center: [4.971, 37.829, 37.81], radius: 3.0}
       - {center: [1.676, 38.381, 35.609], radius: 3.0}
     oracle: {waypoints: [[24.742, 44.649, 24.464], [27.75, 25.25, 24.75], [26.75, 23.25, 26.25], [17.75, 14.75, 34.75], [12.745, 14.902, 34.965]], planned_length: 42.3541, driven_length: 41.7887, optimal_time: 13.9296, step_limit: 84, oracle_steps: 51, min_clearance: 2.558, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5003, average_visibility: 6.6999, dispersion: 1.2554, characteristic_dimension: 6.8062, tortuosity: 1.2549, score: 0.375}
+    metrics: {closest_obstacle: 2.5003, average_visibility: 6.6999, dispersion: 1.2554, characteristic_dimension: 6.8062, tortuosity: 1.2549, trap_depth: 0.1349, score: 0.3157}
   - name: wall_hole-hard-043
     dim: 3
     family: wall_hole
@@ -3399,7 +3399,7 @@ layouts:
       - {center: [21.514, 26.515, 2.908], radius: 3.0}
       - {center: [19.526, 29.567, 1.253], radius: 3.0}
     oracle: {waypoints: [[11.576, 16.067, 24.586], [22.25, 28.25, 29.75], [23.75, 29.75, 29.75], [25.75, 30.75, 29.25], [41.387, 32.881, 19.78]], planned_length: 39.8182, driven_length: 39.3852, optimal_time: 13.1284, step_limit: 79, oracle_steps: 43, min_clearance: 2.694, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5563, average_visibility: 6.6949, dispersion: 1.3251, characteristic_dimension: 6.8834, tortuosity: 1.1521, score: 0.3592}
+    metrics: {closest_obstacle: 2.5563, average_visibility: 6.6949, dispersion: 1.3251, characteristic_dimension: 6.8834, tortuosity: 1.1521, trap_depth: 0.3912, score: 0.3087}
   - name: wall_hole-hard-044
     dim: 3
     family: wall_hole
@@ -3486,7 +3486,7 @@ layouts:
       - {center: [30.609, 24.008, 5.88], radius: 3.0}
       - {center: [32.048, 20.788, 3.993], radius: 3.0}
     oracle: {waypoints: [[42.34, 32.252, 26.198], [27.25, 33.75, 31.75], [24.25, 32.25, 31.75], [12.514, 19.648, 24.964]], planned_length: 38.012, driven_length: 36.8806, optimal_time: 12.2935, step_limit: 74, oracle_steps: 41, min_clearance: 2.7256, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.532, average_visibility: 6.6585, dispersion: 1.29, characteristic_dimension: 6.75, tortuosity: 1.1731, score: 0.3658}
+    metrics: {closest_obstacle: 2.532, average_visibility: 6.6585, dispersion: 1.29, characteristic_dimension: 6.75, tortuosity: 1.1731, trap_depth: 0.3319, score: 0.3127}
   - name: wall_hole-hard-045
     dim: 3
     family: wall_hole
@@ -3556,7 +3556,7 @@ layouts:
       - {center: [18.262, 37.83, 1.189], radius: 3.0}
       - {center: [14.897, 39.829, 2.013], radius: 3.0}
     oracle: {waypoints: [[21.419, 15.772, 9.335], [25.75, 29.25, 20.25], [26.75, 31.25, 20.75], [28.25, 32.75, 20.75], [38.08, 42.949, 11.446]], planned_length: 39.236, driven_length: 39.1093, optimal_time: 13.0364, step_limit: 79, oracle_steps: 48, min_clearance: 2.7364, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5222, average_visibility: 6.6745, dispersion: 1.27, characteristic_dimension: 6.8013, tortuosity: 1.2281, score: 0.3719}
+    metrics: {closest_obstacle: 2.5222, average_visibility: 6.6745, dispersion: 1.27, characteristic_dimension: 6.8013, tortuosity: 1.2281, trap_depth: 1.3781, score: 0.3427}
   - name: wall_hole-hard-046
     dim: 3
     family: wall_hole
@@ -3643,7 +3643,7 @@ layouts:
       - {center: [44.04, 33.123, 19.306], radius: 3.0}
       - {center: [46.987, 33.461, 21.989], radius: 3.0}
     oracle: {waypoints: [[20.526, 43.765, 25.903], [17.25, 27.75, 17.75], [17.25, 25.25, 17.75], [18.75, 23.25, 17.75], [30.253, 9.707, 19.507]], planned_length: 41.1225, driven_length: 40.2109, optimal_time: 13.4036, step_limit: 81, oracle_steps: 45, min_clearance: 2.5992, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5071, average_visibility: 6.703, dispersion: 1.257, characteristic_dimension: 6.8576, tortuosity: 1.1425, score: 0.3581}
+    metrics: {closest_obstacle: 2.5071, average_visibility: 6.703, dispersion: 1.257, characteristic_dimension: 6.8576, tortuosity: 1.1425, trap_depth: 0.1357, score: 0.3016}
   - name: wall_hole-hard-047
     dim: 3
     family: wall_hole
@@ -3720,7 +3720,7 @@ layouts:
       - {center: [35.207, 4.788, 43.862], radius: 3.0}
       - {center: [36.787, 2.001, 41.466], radius: 3.0}
     oracle: {waypoints: [[12.026, 8.071, 38.115], [22.75, 20.25, 45.75], [24.75, 21.75, 45.75], [40.667, 28.262, 33.513]], planned_length: 41.5408, driven_length: 41.2101, optimal_time: 13.7367, step_limit: 83, oracle_steps: 48, min_clearance: 2.7195, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5528, average_visibility: 6.6905, dispersion: 1.631, characteristic_dimension: 7.035, tortuosity: 1.1753, score: 0.3678}
+    metrics: {closest_obstacle: 2.5528, average_visibility: 6.6905, dispersion: 1.631, characteristic_dimension: 7.035, tortuosity: 1.1753, trap_depth: 0.1967, score: 0.3112}
   - name: wall_hole-hard-048
     dim: 3
     family: wall_hole
@@ -3791,7 +3791,7 @@ layouts:
       - {center: [18.481, 15.955, 31.902], radius: 3.0}
       - {center: [16.065, 14.198, 34.562], radius: 3.0}
     oracle: {waypoints: [[42.111, 6.546, 29.095], [33.25, 15.25, 41.25], [32.75, 18.25, 42.25], [32.75, 20.75, 42.25], [33.125, 35.641, 40.161]], planned_length: 38.1218, driven_length: 37.4459, optimal_time: 12.482, step_limit: 75, oracle_steps: 45, min_clearance: 2.9137, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5549, average_visibility: 6.6856, dispersion: 1.3377, characteristic_dimension: 6.8023, tortuosity: 1.1766, score: 0.365}
+    metrics: {closest_obstacle: 2.5549, average_visibility: 6.6856, dispersion: 1.3377, characteristic_dimension: 6.8023, tortuosity: 1.1766, trap_depth: 0.0, score: 0.3041}
   - name: wall_hole-hard-049
     dim: 3
     family: wall_hole
@@ -3859,4 +3859,4 @@ layouts:
       - {center: [37.599, 18.927, 48.891], radius: 3.0}
       - {center: [41.324, 17.49, 49.126], radius: 3.0}
     oracle: {waypoints: [[20.405, 6.945, 43.965], [6.75, 23.75, 38.25], [5.75, 26.25, 37.25], [6.25, 28.75, 37.25], [9.25, 32.25, 36.25], [33.182, 38.787, 36.115]], planned_length: 57.3427, driven_length: 56.2284, optimal_time: 18.7428, step_limit: 113, oracle_steps: 63, min_clearance: 2.8531, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5269, average_visibility: 6.8352, dispersion: 0.9062, characteristic_dimension: 8.7203, tortuosity: 1.6292, score: 0.3633}
+    metrics: {closest_obstacle: 2.5269, average_visibility: 6.8352, dispersion: 0.9062, characteristic_dimension: 8.7203, tortuosity: 1.6292, trap_depth: 0.0, score: 0.3027}

@@ -62,7 +62,7 @@ layouts:
       - {center: [23.424, 24.698, 25.913], radius: 3.0}
       - {center: [24.781, 24.209, 29.644], radius: 3.0}
     oracle: {waypoints: [[22.93, 5.238, 10.679], [30.25, 19.25, 7.25], [41.785, 31.909, 7.31]], planned_length: 33.3027, driven_length: 32.5308, optimal_time: 10.8436, step_limit: 66, oracle_steps: 34, min_clearance: 2.2393, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5292, average_visibility: 6.7669, dispersion: 1.1753, characteristic_dimension: 9.5067, tortuosity: 1.0142, score: 0.2831}
+    metrics: {closest_obstacle: 2.5292, average_visibility: 6.7669, dispersion: 1.1753, characteristic_dimension: 9.5067, tortuosity: 1.0142, trap_depth: 0.0, score: 0.2359}
   - name: wall_hole-medium-001
     dim: 3
     family: wall_hole
@@ -147,7 +147,7 @@ layouts:
       - {center: [33.711, 20.976, 9.405], radius: 3.0}
       - {center: [36.291, 18.189, 8.151], radius: 3.0}
     oracle: {waypoints: [[41.57, 38.006, 25.989], [30.25, 27.25, 30.75], [18.328, 14.293, 30.877]], planned_length: 33.9326, driven_length: 33.3301, optimal_time: 11.11, step_limit: 67, oracle_steps: 35, min_clearance: 2.7299, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5403, average_visibility: 6.7554, dispersion: 1.2701, characteristic_dimension: 6.6724, tortuosity: 1.0111, score: 0.3363}
+    metrics: {closest_obstacle: 2.5403, average_visibility: 6.7554, dispersion: 1.2701, characteristic_dimension: 6.6724, tortuosity: 1.0111, trap_depth: 0.0, score: 0.2803}
   - name: wall_hole-medium-002
     dim: 3
     family: wall_hole
@@ -232,7 +232,7 @@ layouts:
       - {center: [43.811, 22.273, 22.188], radius: 3.0}
       - {center: [46.972, 23.207, 24.454], radius: 3.0}
     oracle: {waypoints: [[23.721, 35.774, 23.468], [29.25, 22.75, 24.25], [29.25, 20.25, 25.75], [25.645, 6.431, 32.877]], planned_length: 33.0471, driven_length: 31.8192, optimal_time: 10.6064, step_limit: 64, oracle_steps: 34, min_clearance: 2.4791, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5082, average_visibility: 6.6803, dispersion: 1.5473, characteristic_dimension: 7.0273, tortuosity: 1.0704, score: 0.3511}
+    metrics: {closest_obstacle: 2.5082, average_visibility: 6.6803, dispersion: 1.5473, characteristic_dimension: 7.0273, tortuosity: 1.0704, trap_depth: 0.5623, score: 0.306}
   - name: wall_hole-medium-003
     dim: 3
     family: wall_hole
@@ -294,7 +294,7 @@ layouts:
       - {center: [42.47, 17.457, 2.073], radius: 3.0}
       - {center: [46.436, 16.94, 2.158], radius: 3.0}
     oracle: {waypoints: [[40.539, 34.988, 10.575], [40.75, 22.25, 18.75], [39.75, 19.75, 19.25], [36.495, 5.034, 17.075]], planned_length: 33.1035, driven_length: 32.3313, optimal_time: 10.7771, step_limit: 65, oracle_steps: 38, min_clearance: 2.9541, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.561, average_visibility: 6.6355, dispersion: 1.5025, characteristic_dimension: 6.7106, tortuosity: 1.0707, score: 0.3551}
+    metrics: {closest_obstacle: 2.561, average_visibility: 6.6355, dispersion: 1.5025, characteristic_dimension: 6.7106, tortuosity: 1.0707, trap_depth: 0.0, score: 0.2959}
   - name: wall_hole-medium-004
     dim: 3
     family: wall_hole
@@ -377,7 +377,7 @@ layouts:
       - {center: [17.509, 26.511, 4.731], radius: 3.0}
       - {center: [20.249, 25.562, 1.976], radius: 3.0}
     oracle: {waypoints: [[27.383, 42.405, 20.688], [27.75, 26.75, 19.25], [27.75, 24.25, 19.25], [17.998, 8.648, 22.987]], planned_length: 36.9999, driven_length: 36.2938, optimal_time: 12.0979, step_limit: 73, oracle_steps: 38, min_clearance: 2.6739, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5003, average_visibility: 6.7917, dispersion: 1.2036, characteristic_dimension: 7.2826, tortuosity: 1.0537, score: 0.332}
+    metrics: {closest_obstacle: 2.5003, average_visibility: 6.7917, dispersion: 1.2036, characteristic_dimension: 7.2826, tortuosity: 1.0537, trap_depth: 0.0001, score: 0.2767}
   - name: wall_hole-medium-005
     dim: 3
     family: wall_hole
@@ -458,7 +458,7 @@ layouts:
       - {center: [36.958, 20.832, 16.786], radius: 3.0}
       - {center: [38.477, 19.796, 13.234], radius: 3.0}
     oracle: {waypoints: [[18.193, 5.211, 26.826], [11.75, 21.25, 21.25], [16.972, 39.568, 16.284]], planned_length: 37.8464, driven_length: 36.3307, optimal_time: 12.1102, step_limit: 73, oracle_steps: 39, min_clearance: 2.6099, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5956, average_visibility: 6.7801, dispersion: 1.1721, characteristic_dimension: 6.9971, tortuosity: 1.0525, score: 0.333}
+    metrics: {closest_obstacle: 2.5956, average_visibility: 6.7801, dispersion: 1.1721, characteristic_dimension: 6.9971, tortuosity: 1.0525, trap_depth: 0.1008, score: 0.2799}
   - name: wall_hole-medium-006
     dim: 3
     family: wall_hole
@@ -537,7 +537,7 @@ layouts:
       - {center: [38.053, 20.244, 29.62], radius: 3.0}
       - {center: [39.738, 16.717, 28.768], radius: 3.0}
     oracle: {waypoints: [[16.47, 26.442, 17.605], [32.25, 32.25, 17.75], [44.77, 40.468, 15.542]], planned_length: 31.9536, driven_length: 30.5115, optimal_time: 10.1705, step_limit: 62, oracle_steps: 32, min_clearance: 2.3698, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5875, average_visibility: 6.7335, dispersion: 1.2558, characteristic_dimension: 7.9005, tortuosity: 1.0095, score: 0.3123}
+    metrics: {closest_obstacle: 2.5875, average_visibility: 6.7335, dispersion: 1.2558, characteristic_dimension: 7.9005, tortuosity: 1.0095, trap_depth: 0.0, score: 0.2602}
   - name: wall_hole-medium-007
     dim: 3
     family: wall_hole
@@ -605,7 +605,7 @@ layouts:
       - {center: [31.0, 30.822, 15.168], radius: 3.0}
       - {center: [32.201, 32.847, 18.403], radius: 3.0}
     oracle: {waypoints: [[10.099, 18.216, 15.975], [20.75, 9.75, 19.25], [22.25, 9.25, 19.25], [24.75, 7.75, 17.75], [38.818, 5.483, 13.285]], planned_length: 33.7869, driven_length: 33.0218, optimal_time: 11.0073, step_limit: 67, oracle_steps: 38, min_clearance: 2.6619, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5044, average_visibility: 6.762, dispersion: 1.5377, characteristic_dimension: 7.1426, tortuosity: 1.0716, score: 0.3468}
+    metrics: {closest_obstacle: 2.5044, average_visibility: 6.762, dispersion: 1.5377, characteristic_dimension: 7.1426, tortuosity: 1.0716, trap_depth: 0.0323, score: 0.2897}
   - name: wall_hole-medium-008
     dim: 3
     family: wall_hole
@@ -689,7 +689,7 @@ layouts:
       - {center: [23.513, 26.976, 43.773], radius: 3.0}
       - {center: [24.501, 23.816, 46.018], radius: 3.0}
     oracle: {waypoints: [[7.632, 22.761, 23.446], [23.75, 28.75, 21.75], [39.785, 33.322, 24.159]], planned_length: 34.1253, driven_length: 33.2174, optimal_time: 11.0725, step_limit: 67, oracle_steps: 34, min_clearance: 2.668, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5347, average_visibility: 6.7676, dispersion: 1.2271, characteristic_dimension: 7.6787, tortuosity: 1.0081, score: 0.3162}
+    metrics: {closest_obstacle: 2.5347, average_visibility: 6.7676, dispersion: 1.2271, characteristic_dimension: 7.6787, tortuosity: 1.0081, trap_depth: 0.0663, score: 0.2651}
   - name: wall_hole-medium-009
     dim: 3
     family: wall_hole
@@ -770,7 +770,7 @@ layouts:
       - {center: [23.666, 41.624, 15.695], radius: 3.0}
       - {center: [21.703, 44.929, 14.589], radius: 3.0}
     oracle: {waypoints: [[9.906, 23.222, 28.523], [19.25, 36.25, 36.25], [35.25, 42.75, 38.75], [36.926, 42.764, 38.955]], planned_length: 36.9358, driven_length: 35.8798, optimal_time: 11.9599, step_limit: 72, oracle_steps: 40, min_clearance: 2.3698, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5074, average_visibility: 6.8204, dispersion: 1.1588, characteristic_dimension: 8.9157, tortuosity: 1.0571, score: 0.3007}
+    metrics: {closest_obstacle: 2.5074, average_visibility: 6.8204, dispersion: 1.1588, characteristic_dimension: 8.9157, tortuosity: 1.0571, trap_depth: 0.3968, score: 0.26}
   - name: wall_hole-medium-010
     dim: 3
     family: wall_hole
@@ -854,7 +854,7 @@ layouts:
       - {center: [42.51, 22.909, 4.077], radius: 3.0}
       - {center: [46.483, 22.482, 3.902], radius: 3.0}
     oracle: {waypoints: [[33.44, 44.977, 18.557], [26.25, 26.25, 18.25], [26.25, 23.25, 18.75], [29.862, 10.294, 22.064]], planned_length: 36.9559, driven_length: 35.7279, optimal_time: 11.9093, step_limit: 72, oracle_steps: 37, min_clearance: 2.5409, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5228, average_visibility: 6.7984, dispersion: 1.1678, characteristic_dimension: 7.0268, tortuosity: 1.0546, score: 0.3349}
+    metrics: {closest_obstacle: 2.5228, average_visibility: 6.7984, dispersion: 1.1678, characteristic_dimension: 7.0268, tortuosity: 1.0546, trap_depth: 0.0032, score: 0.2792}
   - name: wall_hole-medium-011
     dim: 3
     family: wall_hole
@@ -936,7 +936,7 @@ layouts:
       - {center: [20.214, 27.582, 5.834], radius: 3.0}
       - {center: [21.441, 24.152, 4.182], radius: 3.0}
     oracle: {waypoints: [[34.489, 37.488, 24.932], [17.25, 37.25, 25.75], [5.846, 26.853, 25.725]], planned_length: 32.6921, driven_length: 31.0082, optimal_time: 10.3361, step_limit: 63, oracle_steps: 33, min_clearance: 2.6537, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5138, average_visibility: 6.8226, dispersion: 1.0859, characteristic_dimension: 7.1258, tortuosity: 1.0696, score: 0.3334}
+    metrics: {closest_obstacle: 2.5138, average_visibility: 6.8226, dispersion: 1.0859, characteristic_dimension: 7.1258, tortuosity: 1.0696, trap_depth: 0.1663, score: 0.2818}
   - name: wall_hole-medium-012
     dim: 3
     family: wall_hole
@@ -998,7 +998,7 @@ layouts:
       - {center: [6.167, 27.933, 48.337], radius: 3.0}
       - {center: [0.894, 29.946, 47.956], radius: 3.0}
     oracle: {waypoints: [[5.246, 8.649, 43.167], [7.75, 19.75, 33.75], [8.75, 22.25, 32.75], [16.047, 35.053, 33.201]], planned_length: 32.3866, driven_length: 32.3608, optimal_time: 10.7869, step_limit: 65, oracle_steps: 39, min_clearance: 2.9959, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5568, average_visibility: 6.6946, dispersion: 1.8728, characteristic_dimension: 7.003, tortuosity: 1.0718, score: 0.3577}
+    metrics: {closest_obstacle: 2.5568, average_visibility: 6.6946, dispersion: 1.8728, characteristic_dimension: 7.003, tortuosity: 1.0718, trap_depth: 0.065, score: 0.2997}
   - name: wall_hole-medium-013
     dim: 3
     family: wall_hole
@@ -1067,7 +1067,7 @@ layouts:
       - {center: [7.754, 23.981, 0.917], radius: 3.0}
       - {center: [11.022, 26.132, 0.084], radius: 3.0}
     oracle: {waypoints: [[7.182, 43.691, 11.14], [14.25, 28.75, 10.25], [25.181, 16.223, 10.843]], planned_length: 33.1886, driven_length: 32.1851, optimal_time: 10.7284, step_limit: 65, oracle_steps: 33, min_clearance: 2.6311, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.7357, dispersion: 1.2488, characteristic_dimension: 7.2404, tortuosity: 1.0106, score: 0.3272}
+    metrics: {closest_obstacle: 2.5043, average_visibility: 6.7357, dispersion: 1.2488, characteristic_dimension: 7.2404, tortuosity: 1.0106, trap_depth: 0.0, score: 0.2727}
   - name: wall_hole-medium-014
     dim: 3
     family: wall_hole
@@ -1113,7 +1113,7 @@ layouts:
       - {center: [3.555, 31.041, 23.357], radius: 3.0}
       - {center: [0.038, 30.806, 21.466], radius: 3.0}
     oracle: {waypoints: [[5.107, 43.972, 44.246], [2.75, 29.75, 47.25], [3.75, 26.25, 46.75], [8.603, 12.627, 41.648]], planned_length: 33.7351, driven_length: 32.8053, optimal_time: 10.9351, step_limit: 66, oracle_steps: 35, min_clearance: 2.6581, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5121, average_visibility: 6.2066, dispersion: 2.4755, characteristic_dimension: 5.6258, tortuosity: 1.066, score: 0.4124}
+    metrics: {closest_obstacle: 2.5121, average_visibility: 6.2066, dispersion: 2.4755, characteristic_dimension: 5.6258, tortuosity: 1.066, trap_depth: 0.1006, score: 0.3461}
   - name: wall_hole-medium-015
     dim: 3
     family: wall_hole
@@ -1196,7 +1196,7 @@ layouts:
       - {center: [22.725, 19.15, 43.55], radius: 3.0}
       - {center: [20.81, 19.827, 46.997], radius: 3.0}
     oracle: {waypoints: [[28.97, 40.808, 33.481], [19.75, 30.25, 24.25], [17.25, 27.75, 23.75], [6.22, 17.088, 25.5]], planned_length: 35.7946, driven_length: 34.7972, optimal_time: 11.5991, step_limit: 70, oracle_steps: 40, min_clearance: 2.9683, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5539, average_visibility: 6.7623, dispersion: 1.3471, characteristic_dimension: 8.1345, tortuosity: 1.0583, score: 0.3198}
+    metrics: {closest_obstacle: 2.5539, average_visibility: 6.7623, dispersion: 1.3471, characteristic_dimension: 8.1345, tortuosity: 1.0583, trap_depth: 0.0, score: 0.2665}
   - name: wall_hole-medium-016
     dim: 3
     family: wall_hole
@@ -1269,7 +1269,7 @@ layouts:
       - {center: [27.694, 37.289, 34.043], radius: 3.0}
       - {center: [28.372, 39.662, 37.191], radius: 3.0}
     oracle: {waypoints: [[9.081, 17.845, 37.459], [26.25, 15.25, 33.25], [27.75, 15.25, 33.25], [44.324, 16.776, 30.68]], planned_length: 36.2082, driven_length: 35.5654, optimal_time: 11.8551, step_limit: 72, oracle_steps: 37, min_clearance: 2.4063, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5067, average_visibility: 6.7975, dispersion: 1.0959, characteristic_dimension: 8.1394, tortuosity: 1.0084, score: 0.3048}
+    metrics: {closest_obstacle: 2.5067, average_visibility: 6.7975, dispersion: 1.0959, characteristic_dimension: 8.1394, tortuosity: 1.0084, trap_depth: 0.0, score: 0.254}
   - name: wall_hole-medium-017
     dim: 3
     family: wall_hole
@@ -1336,7 +1336,7 @@ layouts:
       - {center: [33.937, 36.119, 48.659], radius: 3.0}
       - {center: [31.15, 33.34, 49.372], radius: 3.0}
     oracle: {waypoints: [[9.342, 36.407, 43.402], [21.25, 24.25, 36.25], [31.032, 12.774, 36.085]], planned_length: 33.5395, driven_length: 32.143, optimal_time: 10.7143, step_limit: 65, oracle_steps: 35, min_clearance: 2.6915, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5176, average_visibility: 6.8425, dispersion: 1.4412, characteristic_dimension: 9.8686, tortuosity: 1.0194, score: 0.2824}
+    metrics: {closest_obstacle: 2.5176, average_visibility: 6.8425, dispersion: 1.4412, characteristic_dimension: 9.8686, tortuosity: 1.0194, trap_depth: 0.0, score: 0.2354}
   - name: wall_hole-medium-018
     dim: 3
     family: wall_hole
@@ -1391,7 +1391,7 @@ layouts:
       - {center: [21.445, 26.724, 20.104], radius: 3.0}
       - {center: [20.425, 30.539, 19.465], radius: 3.0}
     oracle: {waypoints: [[42.819, 17.613, 6.709], [23.25, 33.75, 5.25], [19.25, 33.75, 5.25], [14.75, 29.75, 5.75], [8.222, 8.204, 5.747]], planned_length: 57.961, driven_length: 56.9015, optimal_time: 18.9672, step_limit: 114, oracle_steps: 63, min_clearance: 2.6508, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5033, average_visibility: 6.759, dispersion: 1.9256, characteristic_dimension: 9.5198, tortuosity: 1.616, score: 0.3762}
+    metrics: {closest_obstacle: 2.5033, average_visibility: 6.759, dispersion: 1.9256, characteristic_dimension: 9.5198, tortuosity: 1.616, trap_depth: 0.0356, score: 0.3144}
   - name: wall_hole-medium-019
     dim: 3
     family: wall_hole
@@ -1471,7 +1471,7 @@ layouts:
       - {center: [22.371, 46.029, 43.905], radius: 3.0}
       - {center: [20.59, 49.437, 42.805], radius: 3.0}
     oracle: {waypoints: [[42.17, 42.423, 29.772], [30.75, 30.75, 30.25], [27.75, 28.25, 31.75], [13.448, 28.019, 31.638]], planned_length: 34.8248, driven_length: 33.7318, optimal_time: 11.2439, step_limit: 68, oracle_steps: 37, min_clearance: 2.3812, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5063, average_visibility: 6.734, dispersion: 1.4184, characteristic_dimension: 6.7248, tortuosity: 1.082, score: 0.3539}
+    metrics: {closest_obstacle: 2.5063, average_visibility: 6.734, dispersion: 1.4184, characteristic_dimension: 6.7248, tortuosity: 1.082, trap_depth: 0.0, score: 0.2949}
   - name: wall_hole-medium-020
     dim: 3
     family: wall_hole
@@ -1550,7 +1550,7 @@ layouts:
       - {center: [7.389, 26.513, 3.296], radius: 3.0}
       - {center: [9.755, 29.137, 1.42], radius: 3.0}
     oracle: {waypoints: [[5.417, 36.309, 23.043], [17.25, 27.25, 22.75], [23.25, 21.25, 16.75], [23.293, 13.212, 13.269]], planned_length: 34.0572, driven_length: 33.3598, optimal_time: 11.1199, step_limit: 67, oracle_steps: 38, min_clearance: 2.4374, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5285, average_visibility: 6.7134, dispersion: 1.3382, characteristic_dimension: 6.8776, tortuosity: 1.1058, score: 0.3529}
+    metrics: {closest_obstacle: 2.5285, average_visibility: 6.7134, dispersion: 1.3382, characteristic_dimension: 6.8776, tortuosity: 1.1058, trap_depth: 0.2814, score: 0.3008}
   - name: wall_hole-medium-021
     dim: 3
     family: wall_hole
@@ -1619,7 +1619,7 @@ layouts:
       - {center: [34.676, 10.975, 25.723], radius: 3.0}
       - {center: [37.073, 7.783, 25.471], radius: 3.0}
     oracle: {waypoints: [[11.299, 9.32, 14.778], [21.25, 19.25, 5.75], [23.75, 21.75, 5.75], [38.216, 30.179, 6.61]], planned_length: 37.0074, driven_length: 36.3274, optimal_time: 12.1091, step_limit: 73, oracle_steps: 42, min_clearance: 2.9931, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.572, average_visibility: 6.7855, dispersion: 1.7911, characteristic_dimension: 8.7116, tortuosity: 1.0568, score: 0.3188}
+    metrics: {closest_obstacle: 2.572, average_visibility: 6.7855, dispersion: 1.7911, characteristic_dimension: 8.7116, tortuosity: 1.0568, trap_depth: 0.0, score: 0.2657}
   - name: wall_hole-medium-022
     dim: 3
     family: wall_hole
@@ -1698,7 +1698,7 @@ layouts:
       - {center: [1.778, 22.344, 36.018], radius: 3.0}
       - {center: [0.238, 21.75, 32.375], radius: 3.0}
     oracle: {waypoints: [[6.73, 44.497, 30.308], [17.25, 31.75, 33.75], [18.25, 30.25, 33.75], [21.985, 15.065, 28.659]], planned_length: 35.1303, driven_length: 33.7641, optimal_time: 11.2547, step_limit: 68, oracle_steps: 36, min_clearance: 2.7894, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5478, average_visibility: 6.7927, dispersion: 1.4742, characteristic_dimension: 7.4082, tortuosity: 1.0584, score: 0.3356}
+    metrics: {closest_obstacle: 2.5478, average_visibility: 6.7927, dispersion: 1.4742, characteristic_dimension: 7.4082, tortuosity: 1.0584, trap_depth: 0.422, score: 0.2897}
   - name: wall_hole-medium-023
     dim: 3
     family: wall_hole
@@ -1763,7 +1763,7 @@ layouts:
       - {center: [24.099, 39.45, 15.543], radius: 3.0}
       - {center: [24.134, 40.74, 19.329], radius: 3.0}
     oracle: {waypoints: [[5.329, 23.0, 8.641], [20.75, 14.75, 9.75], [24.75, 15.75, 9.75], [35.605, 18.557, 9.878]], planned_length: 32.8602, driven_length: 31.4791, optimal_time: 10.493, step_limit: 63, oracle_steps: 34, min_clearance: 2.3732, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5043, average_visibility: 6.7413, dispersion: 1.3233, characteristic_dimension: 6.8623, tortuosity: 1.073, score: 0.3473}
+    metrics: {closest_obstacle: 2.5043, average_visibility: 6.7413, dispersion: 1.3233, characteristic_dimension: 6.8623, tortuosity: 1.073, trap_depth: 0.0, score: 0.2894}
   - name: wall_hole-medium-024
     dim: 3
     family: wall_hole
@@ -1843,7 +1843,7 @@ layouts:
       - {center: [34.677, 33.868, 33.618], radius: 3.0}
       - {center: [35.106, 36.682, 30.807], radius: 3.0}
     oracle: {waypoints: [[41.441, 9.091, 26.924], [25.75, 23.25, 36.25], [9.778, 23.214, 36.227]], planned_length: 39.0731, driven_length: 38.2508, optimal_time: 12.7503, step_limit: 77, oracle_steps: 43, min_clearance: 2.4976, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6107, average_visibility: 6.7248, dispersion: 1.2911, characteristic_dimension: 6.7807, tortuosity: 1.0885, score: 0.3473}
+    metrics: {closest_obstacle: 2.6107, average_visibility: 6.7248, dispersion: 1.2911, characteristic_dimension: 6.7807, tortuosity: 1.0885, trap_depth: 0.0, score: 0.2894}
   - name: wall_hole-medium-025
     dim: 3
     family: wall_hole
@@ -1907,7 +1907,7 @@ layouts:
       - {center: [18.782, 25.621, 22.453], radius: 3.0}
       - {center: [21.369, 24.888, 19.491], radius: 3.0}
     oracle: {waypoints: [[27.224, 38.853, 42.762], [16.75, 25.75, 42.75], [16.25, 22.75, 41.75], [16.974, 8.266, 41.374]], planned_length: 34.4833, driven_length: 33.5612, optimal_time: 11.1871, step_limit: 68, oracle_steps: 36, min_clearance: 2.454, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5693, average_visibility: 6.7754, dispersion: 1.1127, characteristic_dimension: 9.6217, tortuosity: 1.068, score: 0.2877}
+    metrics: {closest_obstacle: 2.5693, average_visibility: 6.7754, dispersion: 1.1127, characteristic_dimension: 9.6217, tortuosity: 1.068, trap_depth: 0.0, score: 0.2397}
   - name: wall_hole-medium-026
     dim: 3
     family: wall_hole
@@ -1973,7 +1973,7 @@ layouts:
       - {center: [32.159, 29.659, 19.161], radius: 3.0}
       - {center: [35.041, 30.794, 16.63], radius: 3.0}
     oracle: {waypoints: [[29.901, 42.334, 41.242], [31.75, 28.25, 33.75], [31.75, 26.25, 33.75], [38.661, 8.67, 36.117]], planned_length: 37.0969, driven_length: 36.044, optimal_time: 12.0147, step_limit: 73, oracle_steps: 41, min_clearance: 2.9218, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5882, average_visibility: 6.7933, dispersion: 1.2978, characteristic_dimension: 6.661, tortuosity: 1.0551, score: 0.3427}
+    metrics: {closest_obstacle: 2.5882, average_visibility: 6.7933, dispersion: 1.2978, characteristic_dimension: 6.661, tortuosity: 1.0551, trap_depth: 0.0, score: 0.2855}
   - name: wall_hole-medium-027
     dim: 3
     family: wall_hole
@@ -2056,7 +2056,7 @@ layouts:
       - {center: [13.998, 21.415, 39.841], radius: 3.0}
       - {center: [10.961, 19.396, 41.483], radius: 3.0}
     oracle: {waypoints: [[9.402, 39.38, 24.207], [10.75, 28.25, 17.75], [11.75, 26.25, 16.75], [23.014, 12.786, 16.684]], planned_length: 32.9418, driven_length: 32.3353, optimal_time: 10.7784, step_limit: 65, oracle_steps: 37, min_clearance: 2.7518, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5145, average_visibility: 6.6466, dispersion: 1.4837, characteristic_dimension: 6.8285, tortuosity: 1.0693, score: 0.3536}
+    metrics: {closest_obstacle: 2.5145, average_visibility: 6.6466, dispersion: 1.4837, characteristic_dimension: 6.8285, tortuosity: 1.0693, trap_depth: 0.0, score: 0.2947}
   - name: wall_hole-medium-028
     dim: 3
     family: wall_hole
@@ -2140,7 +2140,7 @@ layouts:
       - {center: [27.542, 43.936, 16.424], radius: 3.0}
       - {center: [28.729, 47.245, 18.334], radius: 3.0}
     oracle: {waypoints: [[9.138, 28.184, 30.023], [24.75, 26.25, 18.25], [27.75, 26.25, 18.25], [42.364, 22.929, 18.472]], planned_length: 37.6371, driven_length: 36.353, optimal_time: 12.1177, step_limit: 73, oracle_steps: 43, min_clearance: 2.5762, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5511, average_visibility: 6.7649, dispersion: 1.057, characteristic_dimension: 7.7246, tortuosity: 1.0582, score: 0.32}
+    metrics: {closest_obstacle: 2.5511, average_visibility: 6.7649, dispersion: 1.057, characteristic_dimension: 7.7246, tortuosity: 1.0582, trap_depth: 0.0, score: 0.2667}
   - name: wall_hole-medium-029
     dim: 3
     family: wall_hole
@@ -2224,7 +2224,7 @@ layouts:
       - {center: [11.531, 25.137, 44.524], radius: 3.0}
       - {center: [11.835, 25.854, 48.447], radius: 3.0}
     oracle: {waypoints: [[30.532, 10.882, 33.422], [30.75, 27.25, 34.25], [29.25, 30.25, 34.25], [22.483, 39.433, 28.83]], planned_length: 32.3737, driven_length: 31.192, optimal_time: 10.3973, step_limit: 63, oracle_steps: 34, min_clearance: 2.5314, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5491, average_visibility: 6.8151, dispersion: 1.3028, characteristic_dimension: 8.9437, tortuosity: 1.0785, score: 0.3062}
+    metrics: {closest_obstacle: 2.5491, average_visibility: 6.8151, dispersion: 1.3028, characteristic_dimension: 8.9437, tortuosity: 1.0785, trap_depth: 0.0748, score: 0.2569}
   - name: wall_hole-medium-030
     dim: 3
     family: wall_hole
@@ -2305,7 +2305,7 @@ layouts:
       - {center: [36.813, 32.428, 37.862], radius: 3.0}
       - {center: [37.414, 33.854, 41.551], radius: 3.0}
     oracle: {waypoints: [[12.401, 28.375, 30.392], [24.75, 16.75, 26.75], [37.912, 5.602, 35.037]], planned_length: 36.4826, driven_length: 35.3024, optimal_time: 11.7675, step_limit: 71, oracle_steps: 39, min_clearance: 2.8086, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5781, average_visibility: 6.751, dispersion: 1.3515, characteristic_dimension: 7.4062, tortuosity: 1.0571, score: 0.3324}
+    metrics: {closest_obstacle: 2.5781, average_visibility: 6.751, dispersion: 1.3515, characteristic_dimension: 7.4062, tortuosity: 1.0571, trap_depth: 0.3379, score: 0.285}
   - name: wall_hole-medium-031
     dim: 3
     family: wall_hole
@@ -2373,7 +2373,7 @@ layouts:
       - {center: [34.72, 23.377, 26.745], radius: 3.0}
       - {center: [33.332, 23.2, 30.492], radius: 3.0}
     oracle: {waypoints: [[24.074, 42.7, 10.9], [22.25, 24.25, 13.75], [23.705, 7.19, 9.087]], planned_length: 36.5033, driven_length: 35.2997, optimal_time: 11.7666, step_limit: 71, oracle_steps: 37, min_clearance: 2.7411, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5061, average_visibility: 6.8247, dispersion: 1.0405, characteristic_dimension: 8.9753, tortuosity: 1.0266, score: 0.291}
+    metrics: {closest_obstacle: 2.5061, average_visibility: 6.8247, dispersion: 1.0405, characteristic_dimension: 8.9753, tortuosity: 1.0266, trap_depth: 0.0449, score: 0.2435}
   - name: wall_hole-medium-032
     dim: 3
     family: wall_hole
@@ -2431,7 +2431,7 @@ layouts:
       - {center: [4.295, 13.654, 35.289], radius: 3.0}
       - {center: [1.949, 15.056, 32.368], radius: 3.0}
     oracle: {waypoints: [[9.688, 34.152, 18.893], [12.25, 20.25, 17.25], [12.25, 17.75, 16.25], [5.34, 5.169, 8.465]], planned_length: 33.2528, driven_length: 31.9504, optimal_time: 10.6501, step_limit: 64, oracle_steps: 34, min_clearance: 2.3023, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.502, average_visibility: 6.7116, dispersion: 1.6938, characteristic_dimension: 6.7798, tortuosity: 1.069, score: 0.3583}
+    metrics: {closest_obstacle: 2.502, average_visibility: 6.7116, dispersion: 1.6938, characteristic_dimension: 6.7798, tortuosity: 1.069, trap_depth: 0.1946, score: 0.3032}
   - name: wall_hole-medium-033
     dim: 3
     family: wall_hole
@@ -2512,7 +2512,7 @@ layouts:
       - {center: [31.718, 46.691, 16.904], radius: 3.0}
       - {center: [32.958, 48.494, 13.555], radius: 3.0}
     oracle: {waypoints: [[30.959, 20.825, 17.028], [16.75, 28.75, 13.75], [15.25, 30.25, 13.75], [7.499, 41.387, 19.414]], planned_length: 33.4214, driven_length: 32.3484, optimal_time: 10.7828, step_limit: 65, oracle_steps: 35, min_clearance: 2.8571, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5692, average_visibility: 6.7309, dispersion: 1.3877, characteristic_dimension: 7.2523, tortuosity: 1.0682, score: 0.339}
+    metrics: {closest_obstacle: 2.5692, average_visibility: 6.7309, dispersion: 1.3877, characteristic_dimension: 7.2523, tortuosity: 1.0682, trap_depth: 0.308, score: 0.2898}
   - name: wall_hole-medium-034
     dim: 3
     family: wall_hole
@@ -2566,7 +2566,7 @@ layouts:
       - {center: [29.789, 28.098, 3.331], radius: 3.0}
       - {center: [26.249, 27.266, 1.664], radius: 3.0}
     oracle: {waypoints: [[10.898, 10.692, 13.743], [4.75, 25.75, 8.75], [5.899, 43.965, 7.753]], planned_length: 35.2923, driven_length: 33.9808, optimal_time: 11.3269, step_limit: 68, oracle_steps: 36, min_clearance: 2.4434, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5538, average_visibility: 6.7142, dispersion: 1.9068, characteristic_dimension: 7.658, tortuosity: 1.0327, score: 0.3392}
+    metrics: {closest_obstacle: 2.5538, average_visibility: 6.7142, dispersion: 1.9068, characteristic_dimension: 7.658, tortuosity: 1.0327, trap_depth: 0.0, score: 0.2826}
   - name: wall_hole-medium-035
     dim: 3
     family: wall_hole
@@ -2650,7 +2650,7 @@ layouts:
       - {center: [31.117, 20.965, 34.99], radius: 3.0}
       - {center: [34.538, 18.893, 35.066], radius: 3.0}
     oracle: {waypoints: [[10.139, 9.147, 25.359], [15.75, 20.75, 14.75], [15.75, 23.25, 14.75], [25.645, 34.345, 14.615]], planned_length: 34.0602, driven_length: 32.8252, optimal_time: 10.9417, step_limit: 66, oracle_steps: 42, min_clearance: 2.7681, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5637, average_visibility: 6.7594, dispersion: 1.2802, characteristic_dimension: 6.7845, tortuosity: 1.0821, score: 0.3466}
+    metrics: {closest_obstacle: 2.5637, average_visibility: 6.7594, dispersion: 1.2802, characteristic_dimension: 6.7845, tortuosity: 1.0821, trap_depth: 0.0, score: 0.2888}
   - name: wall_hole-medium-036
     dim: 3
     family: wall_hole
@@ -2727,7 +2727,7 @@ layouts:
       - {center: [7.719, 1.581, 36.223], radius: 3.0}
       - {center: [5.781, 0.549, 32.879], radius: 3.0}
     oracle: {waypoints: [[6.779, 24.306, 39.324], [24.25, 7.25, 30.75], [30.396, 7.229, 30.905]], planned_length: 32.0257, driven_length: 30.7896, optimal_time: 10.2632, step_limit: 62, oracle_steps: 35, min_clearance: 2.6285, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5635, average_visibility: 6.7666, dispersion: 1.2923, characteristic_dimension: 7.1709, tortuosity: 1.0557, score: 0.335}
+    metrics: {closest_obstacle: 2.5635, average_visibility: 6.7666, dispersion: 1.2923, characteristic_dimension: 7.1709, tortuosity: 1.0557, trap_depth: 0.0, score: 0.2792}
   - name: wall_hole-medium-037
     dim: 3
     family: wall_hole
@@ -2805,7 +2805,7 @@ layouts:
       - {center: [23.568, 20.896, 35.594], radius: 3.0}
       - {center: [21.643, 21.825, 38.975], radius: 3.0}
     oracle: {waypoints: [[24.653, 39.632, 16.87], [17.25, 23.75, 19.25], [10.463, 10.011, 16.931]], planned_length: 33.1819, driven_length: 31.6684, optimal_time: 10.5561, step_limit: 64, oracle_steps: 33, min_clearance: 2.7169, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.6807, average_visibility: 6.7718, dispersion: 1.3582, characteristic_dimension: 7.5481, tortuosity: 1.0103, score: 0.3169}
+    metrics: {closest_obstacle: 2.6807, average_visibility: 6.7718, dispersion: 1.3582, characteristic_dimension: 7.5481, tortuosity: 1.0103, trap_depth: 0.0, score: 0.2641}
   - name: wall_hole-medium-038
     dim: 3
     family: wall_hole
@@ -2887,7 +2887,7 @@ layouts:
       - {center: [10.732, 22.521, 31.194], radius: 3.0}
       - {center: [8.469, 19.231, 30.967], radius: 3.0}
     oracle: {waypoints: [[5.544, 41.892, 13.649], [18.25, 30.75, 10.75], [20.25, 29.75, 10.75], [34.512, 21.625, 18.519]], planned_length: 37.542, driven_length: 36.3551, optimal_time: 12.1184, step_limit: 73, oracle_steps: 39, min_clearance: 2.7231, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5407, average_visibility: 6.7148, dispersion: 1.3947, characteristic_dimension: 6.755, tortuosity: 1.052, score: 0.3468}
+    metrics: {closest_obstacle: 2.5407, average_visibility: 6.7148, dispersion: 1.3947, characteristic_dimension: 6.755, tortuosity: 1.052, trap_depth: 0.692, score: 0.3055}
   - name: wall_hole-medium-039
     dim: 3
     family: wall_hole
@@ -2963,7 +2963,7 @@ layouts:
       - {center: [35.14, 12.788, 4.815], radius: 3.0}
       - {center: [35.48, 13.257, 0.857], radius: 3.0}
     oracle: {waypoints: [[10.355, 8.834, 10.302], [22.75, 20.25, 18.25], [24.75, 22.25, 18.25], [32.849, 34.103, 15.226]], planned_length: 36.1307, driven_length: 34.9591, optimal_time: 11.653, step_limit: 70, oracle_steps: 39, min_clearance: 2.8383, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5746, average_visibility: 6.726, dispersion: 1.2237, characteristic_dimension: 6.6893, tortuosity: 1.0569, score: 0.343}
+    metrics: {closest_obstacle: 2.5746, average_visibility: 6.726, dispersion: 1.2237, characteristic_dimension: 6.6893, tortuosity: 1.0569, trap_depth: 0.0, score: 0.2859}
   - name: wall_hole-medium-040
     dim: 3
     family: wall_hole
@@ -3031,7 +3031,7 @@ layouts:
       - {center: [31.218, 30.727, 7.433], radius: 3.0}
       - {center: [30.501, 30.507, 3.504], radius: 3.0}
     oracle: {waypoints: [[29.834, 5.803, 9.083], [20.25, 21.75, 8.75], [18.75, 23.25, 8.75], [8.93, 34.648, 11.276]], planned_length: 35.9851, driven_length: 35.1, optimal_time: 11.7, step_limit: 71, oracle_steps: 36, min_clearance: 2.5555, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5048, average_visibility: 6.7558, dispersion: 1.2092, characteristic_dimension: 6.9838, tortuosity: 1.0083, score: 0.3299}
+    metrics: {closest_obstacle: 2.5048, average_visibility: 6.7558, dispersion: 1.2092, characteristic_dimension: 6.9838, tortuosity: 1.0083, trap_depth: 0.0, score: 0.2749}
   - name: wall_hole-medium-041
     dim: 3
     family: wall_hole
@@ -3115,7 +3115,7 @@ layouts:
       - {center: [22.288, 5.122, 12.0], radius: 3.0}
       - {center: [21.087, 1.308, 12.076], radius: 3.0}
     oracle: {waypoints: [[37.766, 13.199, 30.592], [23.25, 17.75, 23.25], [5.097, 23.352, 23.666]], planned_length: 35.894, driven_length: 35.3294, optimal_time: 11.7765, step_limit: 71, oracle_steps: 39, min_clearance: 2.6778, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5196, average_visibility: 6.8324, dispersion: 1.3609, characteristic_dimension: 9.2499, tortuosity: 1.0284, score: 0.2936}
+    metrics: {closest_obstacle: 2.5196, average_visibility: 6.8324, dispersion: 1.3609, characteristic_dimension: 9.2499, tortuosity: 1.0284, trap_depth: 0.0, score: 0.2447}
   - name: wall_hole-medium-042
     dim: 3
     family: wall_hole
@@ -3196,7 +3196,7 @@ layouts:
       - {center: [26.7, 44.624, 23.46], radius: 3.0}
       - {center: [28.02, 47.328, 26.095], radius: 3.0}
     oracle: {waypoints: [[7.787, 34.506, 31.172], [22.75, 34.25, 32.25], [36.165, 22.779, 28.997]], planned_length: 32.9519, driven_length: 31.3054, optimal_time: 10.4351, step_limit: 63, oracle_steps: 35, min_clearance: 2.5419, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5445, average_visibility: 6.8087, dispersion: 1.213, characteristic_dimension: 7.24, tortuosity: 1.0705, score: 0.3339}
+    metrics: {closest_obstacle: 2.5445, average_visibility: 6.8087, dispersion: 1.213, characteristic_dimension: 7.24, tortuosity: 1.0705, trap_depth: 0.0, score: 0.2782}
   - name: wall_hole-medium-043
     dim: 3
     family: wall_hole
@@ -3270,7 +3270,7 @@ layouts:
       - {center: [22.698, 19.741, 45.832], radius: 3.0}
       - {center: [24.28, 20.514, 49.423], radius: 3.0}
     oracle: {waypoints: [[38.949, 27.343, 32.579], [26.75, 37.25, 35.75], [10.536, 40.362, 42.293]], planned_length: 33.791, driven_length: 32.4032, optimal_time: 10.8011, step_limit: 65, oracle_steps: 34, min_clearance: 2.4676, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5697, average_visibility: 6.8172, dispersion: 1.3528, characteristic_dimension: 8.8961, tortuosity: 1.0325, score: 0.2992}
+    metrics: {closest_obstacle: 2.5697, average_visibility: 6.8172, dispersion: 1.3528, characteristic_dimension: 8.8961, tortuosity: 1.0325, trap_depth: 0.0, score: 0.2494}
   - name: wall_hole-medium-044
     dim: 3
     family: wall_hole
@@ -3354,7 +3354,7 @@ layouts:
       - {center: [40.984, 30.84, 4.607], radius: 3.0}
       - {center: [44.07, 33.376, 4.392], radius: 3.0}
     oracle: {waypoints: [[21.981, 36.303, 19.558], [34.25, 29.75, 22.75], [41.75, 21.25, 22.75], [41.899, 12.344, 22.929]], planned_length: 34.5157, driven_length: 32.8399, optimal_time: 10.9466, step_limit: 66, oracle_steps: 36, min_clearance: 2.4284, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5345, average_visibility: 6.7522, dispersion: 1.1333, characteristic_dimension: 7.5786, tortuosity: 1.1014, score: 0.333}
+    metrics: {closest_obstacle: 2.5345, average_visibility: 6.7522, dispersion: 1.1333, characteristic_dimension: 7.5786, tortuosity: 1.1014, trap_depth: 0.2621, score: 0.2837}
   - name: wall_hole-medium-045
     dim: 3
     family: wall_hole
@@ -3425,7 +3425,7 @@ layouts:
       - {center: [19.246, 23.275, 4.223], radius: 3.0}
       - {center: [20.757, 21.352, 1.058], radius: 3.0}
     oracle: {waypoints: [[40.039, 36.501, 6.114], [33.25, 21.25, 14.25], [29.75, 17.75, 17.75], [26.624, 7.077, 17.592]], planned_length: 35.7556, driven_length: 34.1353, optimal_time: 11.3784, step_limit: 69, oracle_steps: 40, min_clearance: 2.6778, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5037, average_visibility: 6.7812, dispersion: 1.2966, characteristic_dimension: 7.2481, tortuosity: 1.042, score: 0.333}
+    metrics: {closest_obstacle: 2.5037, average_visibility: 6.7812, dispersion: 1.2966, characteristic_dimension: 7.2481, tortuosity: 1.042, trap_depth: 0.0, score: 0.2775}
   - name: wall_hole-medium-046
     dim: 3
     family: wall_hole
@@ -3491,7 +3491,7 @@ layouts:
       - {center: [21.074, 19.672, 21.315], radius: 3.0}
       - {center: [19.174, 16.555, 19.679], radius: 3.0}
     oracle: {waypoints: [[14.746, 43.448, 12.709], [28.75, 34.25, 9.75], [42.092, 27.818, 10.72]], planned_length: 31.857, driven_length: 31.0886, optimal_time: 10.3629, step_limit: 63, oracle_steps: 32, min_clearance: 2.7672, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5344, average_visibility: 6.7732, dispersion: 1.1835, characteristic_dimension: 9.369, tortuosity: 1.0094, score: 0.2845}
+    metrics: {closest_obstacle: 2.5344, average_visibility: 6.7732, dispersion: 1.1835, characteristic_dimension: 9.369, tortuosity: 1.0094, trap_depth: 0.0, score: 0.2371}
   - name: wall_hole-medium-047
     dim: 3
     family: wall_hole
@@ -3559,7 +3559,7 @@ layouts:
       - {center: [17.46, 20.381, 17.272], radius: 3.0}
       - {center: [14.686, 20.932, 14.443], radius: 3.0}
     oracle: {waypoints: [[10.189, 7.398, 38.841], [21.25, 21.75, 34.75], [21.101, 41.422, 34.771]], planned_length: 38.2484, driven_length: 36.9025, optimal_time: 12.3008, step_limit: 74, oracle_steps: 40, min_clearance: 2.6465, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5431, average_visibility: 6.7651, dispersion: 1.2554, characteristic_dimension: 7.0959, tortuosity: 1.0636, score: 0.3376}
+    metrics: {closest_obstacle: 2.5431, average_visibility: 6.7651, dispersion: 1.2554, characteristic_dimension: 7.0959, tortuosity: 1.0636, trap_depth: 0.0, score: 0.2814}
   - name: wall_hole-medium-048
     dim: 3
     family: wall_hole
@@ -3627,7 +3627,7 @@ layouts:
       - {center: [19.244, 2.136, 27.222], radius: 3.0}
       - {center: [17.28, 0.842, 30.457], radius: 3.0}
     oracle: {waypoints: [[36.117, 5.678, 43.825], [20.25, 10.75, 36.25], [9.879, 20.84, 33.957]], planned_length: 32.9494, driven_length: 31.7399, optimal_time: 10.58, step_limit: 64, oracle_steps: 35, min_clearance: 2.5314, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5973, average_visibility: 6.7869, dispersion: 1.6792, characteristic_dimension: 9.0, tortuosity: 1.0339, score: 0.3056}
+    metrics: {closest_obstacle: 2.5973, average_visibility: 6.7869, dispersion: 1.6792, characteristic_dimension: 9.0, tortuosity: 1.0339, trap_depth: 0.0, score: 0.2547}
   - name: wall_hole-medium-049
     dim: 3
     family: wall_hole
@@ -3702,4 +3702,4 @@ layouts:
       - {center: [27.627, 44.515, 41.477], radius: 3.0}
       - {center: [27.942, 42.617, 44.984], radius: 3.0}
     oracle: {waypoints: [[6.605, 40.602, 27.566], [20.75, 40.75, 20.25], [22.75, 40.75, 20.25], [39.066, 32.107, 20.044]], planned_length: 36.3907, driven_length: 35.3886, optimal_time: 11.7962, step_limit: 71, oracle_steps: 40, min_clearance: 2.6343, buffer: 1.0, swept: false}
-    metrics: {closest_obstacle: 2.5484, average_visibility: 6.7497, dispersion: 1.2381, characteristic_dimension: 7.6448, tortuosity: 1.0583, score: 0.3265}
+    metrics: {closest_obstacle: 2.5484, average_visibility: 6.7497, dispersion: 1.2381, characteristic_dimension: 7.6448, tortuosity: 1.0583, trap_depth: 0.2018, score: 0.2769}
