@@ -112,6 +112,16 @@ def test_remeasuring_a_split_reproduces_its_metrics_and_refuses_a_changed_record
         remeasure_split("cup_mover", "hard", path)
 
 
+def test_make_splits_metrics_only_rewrites_a_shipped_split_as_it_is(tmp_path, capsys):
+    from etsac.sim.layouts.make_splits import main as make_splits
+
+    assert make_splits(["--family", "head_on", "--tier", "easy", "--metrics-only", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "head_on-easy.yaml").read_text() == split_path("head_on", "easy").read_text()
+    with pytest.raises(SystemExit):
+        make_splits(["--family", "head_on", "--metrics-only", "--size", "3"])
+    assert "--metrics-only keeps the shipped splits' layouts: leave out --size." in capsys.readouterr().err
+
+
 def test_split_text_reads_back(tmp_path):
     layouts = load_layouts(split_path("wall_gap", "easy"))[:4]
     path = tmp_path / "split.yaml"
