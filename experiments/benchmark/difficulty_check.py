@@ -8,12 +8,13 @@ and tier, the layouts' mean score against APF's success (docs/benchmark.md, "Dif
 
 APF runs in-process through ``etsac.evaluation.evaluate_policy`` (as ``python -m etsac.evaluate
 policy=apf scenario=<s> layouts=bench:<s>``), one episode per layout; ``--evaluation`` reads such a
-run's episodes.csv instead. Printed: a table per scenario (cell: mean score / APF's success),
-Spearman's rho over the cells of each scenario and of the 2D scenarios' cells together (ranks with
-ties averaged, ``rank_correlation.py``), and whether APF's success falls from easy to hard in every
-family. ``--candidates`` adds rho for the score with each candidate sixth term in place of the trap
-depth. ``--draws N`` replaces the splits by N layouts per cell from the training generator (stream
-seeds 0..N-1, each checked by the oracle, which gives its step limit and metrics).
+run's episodes.csv instead (of any policy: the success is then that policy's). Printed: a table per
+scenario (cell: mean score / APF's success), Spearman's rho over the cells of each scenario and of
+the 2D scenarios' cells together (ranks with ties averaged, ``rank_correlation.py``), and whether
+APF's success falls from easy to hard in every family. ``--candidates`` adds rho for the score with
+each candidate sixth term in place of the trap depth. ``--draws N`` replaces the splits by N layouts
+per cell from the training generator (stream seeds 0..N-1, each checked by the oracle, which gives
+its step limit and metrics).
 """
 
 from __future__ import annotations
@@ -103,17 +104,18 @@ def drawn_layouts(family: str, tier: str, count: int) -> list:
     return kept
 
 
-def apf_successes(layouts: list, scenario: str) -> dict[str, bool]:
+def apf_successes(layouts: list, scenario: str) -> dict[str, list[bool]]:
     """APF's success per layout name, one episode each, in ``scenario`` (``etsac.evaluate``'s path)."""
     source = baseline_source("apf", scenario_config(scenario))
     run = evaluate_policy(
         source, None, episodes=0, layouts_path=Path(f"bench-{scenario}"), layouts=layouts, log=lambda line: None
     )
-    return {e["name"]: e["metrics"]["outcome"] == Outcome.success for e in run.episodes}
+    return {e["name"]: [e["metrics"]["outcome"] == Outcome.success] for e in run.episodes}
 
 
-def read_evaluation(folder: Path) -> tuple[str, list, dict[str, bool]]:
-    """(scenario, layouts, success per layout name) of an ``etsac.evaluate`` output on ``bench:`` splits."""
+def read_evaluation(folder: Path) -> tuple[str, str, list, dict[str, list[bool]]]:
+    """(scenario, policy, layouts, successes per layout name: one per episode) of an ``etsac.evaluate``
+    output on ``bench:`` splits."""
     summary = json.loads((folder / "summary.json").read_text())
     named = Path(str(summary.get("layouts") or "")).name
     if not named.startswith("bench-"):
@@ -121,22 +123,25 @@ def read_evaluation(folder: Path) -> tuple[str, list, dict[str, bool]]:
     spec = named[len("bench-") :].replace("-", "/")
     with open(folder / "episodes.csv", newline="") as handle:
         rows = [r for r in csv.DictReader(handle) if r["set"] == "layout"]
-    success = {r["name"]: r["outcome"] == Outcome.success.name for r in rows}
-    return summary["scenario"], split_layouts(spec), success
+    success: dict[str, list[bool]] = {}
+    for r in rows:
+        success.setdefault(r["name"], []).append(r["outcome"] == Outcome.success.name)
+    return summary["scenario"], summary.get("policy", "the policy"), split_layouts(spec), success
 
 
-def cell_table(layouts, success, scenario: str, with_candidates: bool):
-    """Per (family, tier): [mean score, APF's success share, {candidate: mean score}] of the layouts run."""
+def cell_table(layouts, success: dict[str, list[bool]], with_candidates: bool) -> dict:
+    """Per (family, tier): (mean score, success share over its episodes, {candidate: mean score}) of the
+    layouts that ran (each layout's score counts once per episode)."""
     cells = {}
     for lay in layouts:
         if lay.name not in success:
             continue
-        cfg = split_scenario(lay.family, lay.tier)
+        runs = success[lay.name]
         entry = cells.setdefault((lay.family, lay.tier), {"score": [], "success": [], "candidates": []})
-        entry["score"].append(lay.metrics["score"])
-        entry["success"].append(float(success[lay.name]))
+        entry["score"] += [lay.metrics["score"]] * len(runs)
+        entry["success"] += [float(r) for r in runs]
         if with_candidates:
-            entry["candidates"].append(candidate_scores(lay, cfg))
+            entry["candidates"] += [candidate_scores(lay, split_scenario(lay.family, lay.tier))] * len(runs)
     out = {}
     for cell, entry in cells.items():
         candidates = (
@@ -146,10 +151,10 @@ def cell_table(layouts, success, scenario: str, with_candidates: bool):
     return out
 
 
-def print_scenario(scenario: str, cells: dict) -> None:
+def print_scenario(scenario: str, policy: str, cells: dict) -> None:
     families = [f for f in bench_families(*SCENARIOS[scenario]) if any((f, t) in cells for t in TIERS)]
-    print(f"\n{scenario}: mean score / APF's success per cell, {sum(1 for _ in cells)} cells")
-    print("\n| family | easy | medium | hard | APF falls from easy to hard |")
+    print(f"\n{scenario}: mean score / {policy}'s success per cell, {len(cells)} cells")
+    print(f"\n| family | easy | medium | hard | {policy} falls from easy to hard |")
     print("|---|---|---|---|---|")
     falls_everywhere = True
     for family in families:
@@ -161,19 +166,19 @@ def print_scenario(scenario: str, cells: dict) -> None:
     rho = spearman([c[0] for c in cells.values()], [c[1] for c in cells.values()])
     where = "every family" if falls_everywhere else "not every family"
     print(
-        f"\n{scenario}: Spearman rho (mean score, APF's success) = {rho:+.3f} over {len(cells)} cells; "
-        f"APF's success falls from easy to hard in {where}."
+        f"\n{scenario}: Spearman rho (mean score, {policy}'s success) = {rho:+.3f} over {len(cells)} cells; "
+        f"{policy}'s success falls from easy to hard in {where}."
     )
 
 
-def print_correlations(by_scenario: dict, with_candidates: bool) -> None:
+def print_correlations(by_scenario: dict, policy: str, with_candidates: bool) -> None:
     groups = dict(by_scenario)
     two_d = [s for s in by_scenario if SCENARIOS[s][0] == 2]
     if len(two_d) > 1:
         groups["2D together"] = [c for s in two_d for c in by_scenario[s].values()]
     groups = {k: (list(v.values()) if isinstance(v, dict) else v) for k, v in groups.items()}
     labels = list(CANDIDATES) if with_candidates else ["the score"]
-    print("\nSpearman rho over the cells (mean score against APF's success; cells in brackets):\n")
+    print(f"\nSpearman rho over the cells (mean score against {policy}'s success; cells in brackets):\n")
     print("| score | " + " | ".join(f"{g} ({len(c)})" for g, c in groups.items()) + " |")
     print("|---|" + "---|" * len(groups))
     for label in labels:
@@ -201,21 +206,24 @@ def main() -> None:
         parser.error("--evaluation reads its scenario and layouts from the folder: leave out --scenario and --draws.")
     if args.draws < 0:
         parser.error(f"--draws must be positive, got {args.draws}.")
-    by_scenario = {}
+    by_scenario, policies = {}, set()
     if args.evaluation:
         for folder in args.evaluation:
-            scenario, layouts, success = read_evaluation(folder)
-            by_scenario[scenario] = cell_table(layouts, success, scenario, args.candidates)
+            scenario, policy, layouts, success = read_evaluation(folder)
+            by_scenario[scenario] = cell_table(layouts, success, args.candidates)
+            policies.add(policy)
     for scenario in [] if args.evaluation else args.scenario or DEFAULT_SCENARIOS:
         chosen = [(f, t) for f, t in parse_spec(scenario) if not args.family or f in args.family]
         if args.draws:
             layouts = [lay for f, t in chosen for lay in drawn_layouts(f, t, args.draws)]
         else:
             layouts = [lay for lay in split_layouts(scenario) if (lay.family, lay.tier) in chosen]
-        by_scenario[scenario] = cell_table(layouts, apf_successes(layouts, scenario), scenario, args.candidates)
+        by_scenario[scenario] = cell_table(layouts, apf_successes(layouts, scenario), args.candidates)
+        policies.add("APF")
+    policy = " / ".join(sorted(policies))
     for scenario, cells in by_scenario.items():
-        print_scenario(scenario, cells)
-    print_correlations(by_scenario, args.candidates)
+        print_scenario(scenario, policy, cells)
+    print_correlations(by_scenario, policy, args.candidates)
 
 
 if __name__ == "__main__":
