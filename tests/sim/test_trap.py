@@ -1,6 +1,6 @@
 """The trap depth (etsac.sim.planning.trap) on hand-built layouts: an open field, a round obstacle, a
 plate whose climb is known in closed form (2D and 3D), a cup facing the start, a wall with its gap on
-the line and off it; and the grid search's own cases."""
+the line and off it; the grid search's own cases; and the oracle's record holding and scoring it."""
 
 from __future__ import annotations
 
@@ -102,3 +102,21 @@ def test_the_grid_search_by_hand():
     walled[0, 4] = math.inf  # blocked: the dead end cannot reach the target
     assert trap_depth_on_grid(walled, (0, 0), (0, 6), reach=0.5) == math.inf
     assert trap_depth_on_grid(walled, (0, 4), (0, 6), reach=0.5) == 0.0  # a blocked start: no descent
+
+
+def test_the_oracle_record_holds_the_trap_depth_and_scores_it():
+    from etsac.sim import scenario_config
+    from etsac.sim.planning import difficulty_score, oracle_check
+
+    cfg = scenario_config("static2d")
+    low, high = 19.0, 31.0
+    cup = layout(row(30.0, low, high) + column(low, 22.0, 28.5) + column(high, 22.0, 28.5))
+    (check,) = oracle_check([cup], cfg)
+    assert check.passed
+    metrics = check.record.metrics
+    assert metrics.trap_depth == pytest.approx(trap_depth(cup, cfg.area_max, CLEARANCE))
+    assert metrics.trap_depth > cfg.sensing.rho_max  # deeper than the sonar range: the term is 1
+    barn_only = {k: 1.0 for k in ("closest_obstacle", "average_visibility", "dispersion",
+                                  "characteristic_dimension", "tortuosity")}  # fmt: skip
+    barn = difficulty_score(metrics.to_dict(), CLEARANCE, cfg.sensing.rho_max, barn_only)
+    assert metrics.score == pytest.approx((5 * barn + 1.0) / 6, abs=1e-4)  # to_dict rounds to 4 decimals
