@@ -11,6 +11,12 @@ movers sweep, so on a layout that needs either it can do worse than the oracle's
 With ``first_episodes_only`` it plans only each vehicle's first episode, the one ``etsac.evaluate``
 records (``policy=oracle`` does so): the later episodes a batch steps through until its last
 vehicle finishes drive straight at their targets, unplanned and unrecorded.
+
+On a layout that stores the oracle's record (the benchmark's frozen splits: its ``oracle`` field,
+``etsac.sim.planning.OracleRecord``), the first episode follows the stored waypoints instead of
+planning again (``first_layouts``, from the rollout): the path that passed ``oracle_check``, with
+the buffer it chose and, where movers needed it, round their sweeps; and no A* at evaluation time.
+Layouts without it (user files, random episodes, every later episode) are planned as above.
 Settings: ``OracleConfig`` (docs/environment.md, "The oracle").
 """
 
@@ -50,12 +56,23 @@ def scene_layout(env: AUVEnv, vehicle: int) -> Layout:
     )
 
 
+def stored_waypoints(layout: Layout) -> np.ndarray | None:
+    """The oracle's path (W, d) m that ``layout`` stores (its ``oracle`` field's ``waypoints``, from
+    the start to the target centre), or ``None`` when it stores none."""
+    record = layout.oracle or {}
+    points = record.get("waypoints")
+    if not points:
+        return None
+    return np.asarray(points, dtype=np.float64).reshape(-1, layout.dim)
+
+
 class OraclePolicy:
     """The planner and follower of ``etsac.sim.planning`` on ``env``'s true map, as a policy.
 
     ``waypoints``: each vehicle's planned path (W_i, d) m; ``planned`` (N,) bool: whether A* found
-    it (else the straight line); ``first_episodes_only``: plan only each vehicle's first episode
-    (module docstring). Actions (N, A) in [-1, 1].
+    it or a stored one was followed (else the straight line); ``stored`` (N,) bool: whether the
+    vehicle's first episode followed its layout's stored path; ``first_episodes_only``: plan only each vehicle's
+    first episode (module docstring). Actions (N, A) in [-1, 1].
     """
 
     needs = frozenset({"pose", "velocity"})
@@ -67,14 +84,24 @@ class OraclePolicy:
         self.started = torch.zeros(env.num_envs, dtype=torch.bool)
         self.waypoints: list[np.ndarray] | None = None
         self.planned = torch.zeros(env.num_envs, dtype=torch.bool)
+        self.stored = torch.zeros(env.num_envs, dtype=torch.bool)
+        self.stored_paths: list[np.ndarray | None] = [None] * env.num_envs
         self.controller: PursuitController | None = None
+
+    def first_layouts(self, layouts: list[Layout]) -> None:
+        """The N layouts of the vehicles' first episodes (``etsac.evaluation.policy_protocol``): keep
+        the waypoints (W, d) m of those that store the oracle's record (``oracle.waypoints``)."""
+        self.stored_paths = [stored_waypoints(lay) for lay in layouts]
 
     def plan(self, vehicle: int) -> np.ndarray:
         """Vehicle ``vehicle``'s path (W, d) m for the episode it starts now (with
         ``first_episodes_only``, after its first episode: the straight line to the target)."""
-        layout = scene_layout(self.env, vehicle)
         again = bool(self.started[vehicle])
         self.started[vehicle] = True
+        if not again and self.stored_paths[vehicle] is not None:  # the split's own path
+            self.planned[vehicle] = self.stored[vehicle] = True
+            return self.stored_paths[vehicle]
+        layout = scene_layout(self.env, vehicle)
         if again and self.first_episodes_only:
             self.planned[vehicle] = False
             return np.array([layout.start_position, layout.target_center], dtype=np.float64)

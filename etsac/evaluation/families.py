@@ -3,6 +3,8 @@ which ``<family>/<tier>`` cell, and the table ``etsac.evaluate`` prints of them.
 
 from __future__ import annotations
 
+import math
+
 import torch
 
 from etsac.sim.layouts.families.draw import family_of
@@ -37,16 +39,27 @@ def random_family_cells(scenario, first_seed: int, count: int) -> dict[str, torc
 
 def family_table(results: list[dict]) -> str:
     """One line per ``{"set": "family", "name", "metrics"}`` result: success / collision / timeout
-    rates, the unsafe steps' share and the mean time to goal of the successes."""
-    header = f"{'family/tier':24s} {'episodes':>8s} {'success':>8s} {'collision':>9s} {'timeout':>8s} {'unsafe':>7s}"
+    rates, the unsafe steps' share (all episodes), and against the oracle's records: the BARN score
+    (all episodes), the path over the oracle's and the unsafe steps' share of the successes."""
+    header = (
+        f"{'family/tier':24s} {'episodes':>8s} {'success':>8s} {'collision':>9s} {'timeout':>8s} {'unsafe':>7s}"
+        f" {'score':>6s} {'path/oracle':>11s} {'unsafe|success':>14s}"
+    )
     lines = ["== per family and tier", header]
     for r in results:
         m = r["metrics"]
         lines.append(
             f"{r['name']:24s} {m['episodes']:8d} {100 * m['success_rate']:7.1f}% {100 * m['collision_rate']:8.1f}% "
             f"{100 * m['timeout_rate']:7.1f}% {100 * m['unsafe_step_fraction_mean']:6.1f}%"
+            f" {_number(m.get('barn_score_mean'), '{:6.3f}', 6)} {_number(m.get('oracle_path_ratio_mean'), '{:11.2f}', 11)}"
+            f" {_number(m.get('unsafe_step_fraction_success_mean'), '{:13.1%}', 14)}"
         )
     return "\n".join(lines)
+
+
+def _number(value, fmt: str, width: int) -> str:
+    """``value`` in ``fmt``, or ``-`` right-aligned in ``width`` where it is missing or not finite."""
+    return fmt.format(value) if isinstance(value, (int, float)) and math.isfinite(value) else "-".rjust(width)
 
 
 def label_rows(rows: list[dict], cells: dict[str, torch.Tensor]) -> None:

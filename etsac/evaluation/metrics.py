@@ -127,6 +127,37 @@ def episode_metrics(
     }
 
 
+def barn_score(success: torch.Tensor, time: torch.Tensor, optimal_time: torch.Tensor) -> torch.Tensor:
+    """BARN's time-normalised score of each episode: 1[success] * OT / clip(T, 2 OT, 8 OT).
+
+    Args:
+        success: (M,) bool. time: (M,) the episode's time T, s. optimal_time: (M,) the oracle's OT =
+            its driven path length / v_max, s; nan where the layout stores no oracle record.
+
+    Returns:
+        (M,) in [0, 0.5]: 0.5 for a success within 2 OT, OT / T up to 8 OT, 0.125 beyond, 0 for a
+        failure; nan where OT is nan.
+    """
+    ot = optimal_time.to(torch.float64)
+    clipped = torch.minimum(torch.maximum(time.to(torch.float64), 2 * ot), 8 * ot)
+    score = torch.where(success, ot / clipped, torch.zeros_like(ot))
+    return torch.where(torch.isnan(ot), ot, score)
+
+
+def benchmark_metrics(
+    per_episode: dict[str, torch.Tensor], optimal_time: torch.Tensor, oracle_length: torch.Tensor
+) -> dict[str, torch.Tensor]:
+    """The per-episode metrics against the oracle's record of each episode's layout (the benchmark's
+    splits): ``barn_score`` (``barn_score``) and ``oracle_path_ratio`` = path length / the oracle's
+    driven length. ``per_episode``: ``episode_metrics``' output for M episodes; ``optimal_time`` (s) and
+    ``oracle_length`` (m): (M,), nan where a layout stores no record (both results are nan there)."""
+    success = per_episode["outcome"] == int(Outcome.success)
+    return {
+        "barn_score": barn_score(success, per_episode["time"], optimal_time),
+        "oracle_path_ratio": per_episode["path_length"].to(torch.float64) / oracle_length.to(torch.float64),
+    }
+
+
 # ----------------------------------------------------------------------------- summaries
 def wilson_interval(successes: int, trials: int, confidence: float = 0.95) -> tuple[float, float]:
     """Wilson score interval for a binomial proportion k / n.
@@ -192,8 +223,10 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     step), with ``safe_share_of_successes`` = safe successes / successes. Means over all episodes: return (with min,
     max and the population standard deviation), length, energy, the E_d / E_r step fractions.
     ``min_clearance_mean`` / ``_min`` over
-    episodes with at least one obstacle. ``path_ratio_mean`` and ``time_to_goal_mean`` (s) over
-    successful episodes only (nan when there is none).
+    episodes with at least one obstacle. ``path_ratio_mean``, ``time_to_goal_mean`` (s) and
+    ``unsafe_step_fraction_success_mean`` over successful episodes only (nan when there is none).
+    Against the oracle (``benchmark_metrics``' keys in ``per_episode``; nan without them):
+    ``barn_score_mean`` over all episodes, ``oracle_path_ratio_mean`` over the successes.
     """
     outcome = per_episode["outcome"]
     n = int(outcome.numel())
@@ -238,4 +271,8 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     summary["path_ratio_max"] = _max(per_episode["path_ratio"][success])
     summary["time_to_goal_mean"] = _mean(per_episode["time"][success])
     summary["time_to_goal_max"] = _max(per_episode["time"][success])
+    summary["unsafe_step_fraction_success_mean"] = _mean(per_episode["unsafe_step_fraction"][success])
+    nothing = torch.full_like(outcome, math.nan, dtype=torch.float64)  # without the oracle's records
+    summary["barn_score_mean"] = _mean(per_episode.get("barn_score", nothing))
+    summary["oracle_path_ratio_mean"] = _mean(per_episode.get("oracle_path_ratio", nothing)[success])
     return summary

@@ -20,7 +20,8 @@ from etsac.evaluation.argument_rules import check_count, check_distance, check_s
 from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.families import family_cells, family_table, label_rows, random_family_cells
 from etsac.evaluation.metadata import evaluation_metadata
-from etsac.evaluation.metrics import episode_metrics, summarize
+from etsac.evaluation.metrics import benchmark_metrics, episode_metrics, summarize
+from etsac.evaluation.oracle_reference import oracle_reference
 from etsac.evaluation.report import episode_rows, format_table, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, iter_episodes
 from etsac.evaluation.sources import PolicySource
@@ -100,6 +101,7 @@ def evaluate_policy(
     if episodes:
         batches = iter_episodes(scenario, source.factory, episodes, seed, None, batch, device)
         per = summarize_batches(batches, scenario, safe_distance)
+        per |= benchmark_metrics(per, *oracle_reference([None] * episodes))  # no oracle record: nan
         results.append({"set": "random_layouts", "name": scenario.name, "metrics": summarize(per)})
         rows += episode_rows("random_layouts", [f"seed-{seed + j}" for j in range(episodes)], per)
         if scenario.layout.families:  # the benchmark's families: per family and tier too
@@ -113,6 +115,7 @@ def evaluate_policy(
         count = suite_episodes
         batches = iter_episodes(scenario, source.factory, count, seed, layouts, batch, device)
         per = summarize_batches(batches, scenario, safe_distance)
+        per |= benchmark_metrics(per, *oracle_reference([layouts[j % len(layouts)] for j in range(count)]))
         names = [layouts[j % len(layouts)].name for j in range(count)]
         for lay in layouts:
             mine = torch.tensor([n == lay.name for n in names])

@@ -1,5 +1,5 @@
-"""What a rollout offers a policy beyond the state: readings it declares it needs, and where each
-vehicle's episode starts.
+"""What a rollout offers a policy beyond the state: readings it declares it needs, where each
+vehicle's episode starts, and the explicit layouts the first episodes run.
 
 The plain policy is any callable ``policy(state) -> action``: states (N, S) to normalised actions
 (N, A) in [-1, 1]. A policy may also have, both optional:
@@ -15,17 +15,22 @@ The plain policy is any callable ``policy(state) -> action``: states (N, S) to n
   next call is that episode's first action). The rollout calls it with every vehicle before the
   first action, and after each step in which some vehicle finished and was auto-reset, with those
   vehicles: a planner keeps memory within an episode and clears it there.
+- ``first_layouts(layouts)``: ``layouts`` the ``Layout`` each vehicle's first episode runs (a list of
+  N), when the rollout runs explicit layouts (a suite, a frozen split); called once, before the first
+  ``reset``, and not at all on random episodes. What a layout file stores with a layout is then at
+  hand: the oracle (``etsac.baselines.OraclePolicy``) follows a split's stored path instead of
+  planning it again. A policy that must see only the sonar has no use for it.
 
-A policy without either is called as before; ``state`` stays the only input the learner's policies read.
+A policy without any of them is called as before; ``state`` stays the only input the learner's policies read.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Sequence
 
 import torch
 
-from etsac.sim import AUVEnv
+from etsac.sim import AUVEnv, Layout
 
 READINGS = ("beams", "pose", "velocity")
 """The readings a policy may declare in ``needs``."""
@@ -71,6 +76,13 @@ def act(policy: Callable, env: AUVEnv, state: torch.Tensor, needs: Collection[st
     if not needs:
         return policy(state)
     return policy(state, readings(env, state, needs))
+
+
+def tell_layouts(policy: Callable, layouts: Sequence[Layout]) -> None:
+    """Give ``policy`` (if it has ``first_layouts``) the N layouts its vehicles' first episodes run."""
+    first_layouts = getattr(policy, "first_layouts", None)
+    if callable(first_layouts):
+        first_layouts(list(layouts))
 
 
 def start_episodes(policy: Callable, episode_start: torch.Tensor) -> None:

@@ -63,6 +63,8 @@ EPISODE_COLUMNS = (
     "path_ratio",
     "time",
     "energy",
+    "barn_score",
+    "oracle_path_ratio",
 )
 
 
@@ -134,7 +136,10 @@ def episode_rows(
     set_name: str, names: list[str], per_episode: dict[str, torch.Tensor], first_index: int = 0
 ) -> list[dict]:
     """Per-episode entries for ``write_results`` from ``episode_metrics`` output."""
-    columns = {k: per_episode[k].tolist() for k in EPISODE_COLUMNS + ("outcome",)}
+    count = len(names)  # a column the metrics lack (no oracle record: the benchmark's) is empty
+    columns = {
+        k: per_episode[k].tolist() if k in per_episode else [math.nan] * count for k in EPISODE_COLUMNS + ("outcome",)
+    }
     return [
         {"set": set_name, "name": names[i], "episode": first_index + i, "metrics": {k: columns[k][i] for k in columns}}
         for i in range(len(names))
@@ -191,4 +196,10 @@ def format_table(results: list[dict]) -> str:
             f"   energy           {_num(m['energy_mean'], '{:.2f}')};  return mean {_num(m['return_mean'])}"
             f" [min {_num(m['return_min'])}, max {_num(m['return_max'])}]"
         )
+        if math.isfinite(m.get("barn_score_mean", math.nan)):  # layouts with the oracle's records
+            lines.append(
+                f"   against oracle   BARN score {m['barn_score_mean']:.3f}; on successes path / oracle's "
+                f"{_num(m['oracle_path_ratio_mean'], '{:.2f}')}, unsafe steps "
+                f"{_num(100 * m['unsafe_step_fraction_success_mean'], '{:.1f}%')}"
+            )
     return "\n".join(lines)

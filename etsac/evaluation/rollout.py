@@ -2,8 +2,8 @@
 
 A *policy* here is any callable from states (N, state_dim) to normalised actions (N, action_dim)
 in [-1, 1] on the environment's device: ``etsac.load_policy(...)``, ``RandomPolicy``,
-``APFPolicy``; one that ``needs`` readings beside the state (the sonar's beams) or keeps memory
-within an episode (``reset``) follows ``etsac.evaluation.policy_protocol``. The rollout only steps
+``APFPolicy``; one that ``needs`` readings beside the state (the sonar's beams), keeps memory
+within an episode (``reset``) or reads what explicit layouts store (``first_layouts``) follows ``etsac.evaluation.policy_protocol``. The rollout only steps
 and records; the metrics live in ``etsac.evaluation.metrics``.
 
 Evaluation seeds: vehicle i of an evaluation batch draws its random layout from the simulator's
@@ -18,7 +18,7 @@ from collections.abc import Callable, Iterator, Sequence
 import torch
 
 from etsac.evaluation.episodes import Episodes
-from etsac.evaluation.policy_protocol import act, policy_needs, prepare, start_episodes
+from etsac.evaluation.policy_protocol import act, policy_needs, prepare, start_episodes, tell_layouts
 from etsac.sim import AUVEnv, Layout, make_env
 from etsac.sim.config.scenario import ScenarioConfig
 from etsac.sim.task.obstacle_motion import move_obstacles
@@ -81,6 +81,8 @@ def rollout(
     needs = policy_needs(policy)
     prepare(env, needs)
     state = env.reset(layouts=layouts)
+    if layouts is not None:  # one per vehicle (a single layout stands for all, as in env.reset)
+        tell_layouts(policy, list(layouts) * n if len(layouts) == 1 else layouts)
     start_episodes(policy, torch.ones(n, dtype=torch.bool, device=env.device))
     scene = env.scene
     area = torch.tensor(cfg.area_max, dtype=env.dtype, device=env.device)
