@@ -51,7 +51,8 @@ def family_table(results: list[dict]) -> str:
         lines.append(
             f"{r['name']:24s} {m['episodes']:8d} {100 * m['success_rate']:7.1f}% {100 * m['collision_rate']:8.1f}% "
             f"{100 * m['timeout_rate']:7.1f}% {100 * m['unsafe_step_fraction_mean']:6.1f}%"
-            f" {_number(m.get('barn_score_mean'), '{:6.3f}', 6)} {_number(m.get('oracle_path_ratio_mean'), '{:11.2f}', 11)}"
+            f" {_number(m.get('barn_score_mean'), '{:6.3f}', 6)}"
+            f" {_number(m.get('oracle_path_ratio_mean'), '{:11.2f}', 11)}"
             f" {_number(m.get('unsafe_step_fraction_success_mean'), '{:13.1%}', 14)}"
         )
     return "\n".join(lines)
