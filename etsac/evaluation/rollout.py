@@ -4,7 +4,8 @@ A *policy* here is any callable from states (N, state_dim) to normalised actions
 in [-1, 1] on the environment's device: ``etsac.load_policy(...)``, ``RandomPolicy``,
 ``APFPolicy``; one that ``needs`` readings beside the state (the sonar's beams), keeps memory
 within an episode (``reset``) or reads what explicit layouts store (``first_layouts``) follows
-``etsac.evaluation.policy_protocol``. The rollout only steps and records; the metrics live in ``etsac.evaluation.metrics``.
+``etsac.evaluation.policy_protocol``. The rollout only steps and records; the metrics live in
+``etsac.evaluation.metrics``.
 
 Evaluation seeds: vehicle i of an evaluation batch draws its random layout from the simulator's
 stream of seed ``EVAL_SEED_OFFSET + seed + i``, episode 0. Training uses seeds below 2**32, whose
