@@ -48,8 +48,20 @@ from pathlib import Path
 
 import torch
 import yaml
-from leaderboard import END, START, Result, Row, SectionError, cell_table, relative, replace_section
-from leaderboard import success_figure, success_table, values, whole_table
+from leaderboard import (
+    END,
+    START,
+    Result,
+    Row,
+    SectionError,
+    cell_table,
+    relative,
+    replace_section,
+    success_figure,
+    success_table,
+    values,
+    whole_table,
+)
 
 from etsac import run_directory as files
 from etsac.atomic import atomic_savefig, atomic_write_text
@@ -394,7 +406,8 @@ def main(argv: list[str]) -> int:
     unknown = sorted(set(args.families or []) - known)
     if unknown:
         raise Problem(
-            f"--families {' '.join(unknown)}: not in the splits of {', '.join(args.scenarios)} ({', '.join(sorted(known))})."
+            f"--families {' '.join(unknown)}: not in the splits of {', '.join(args.scenarios)}; "
+            f"choose among {', '.join(sorted(known))}."
         )
     entries = learned_entries(args.run, args.scenarios)
 

@@ -86,10 +86,14 @@ def spread(numbers: list[float], scale: float, fmt: str, unit: str, iqm: dict | 
     if not math.isfinite(stat["mean"]):
         return "-"
     text = fmt.format(scale * stat["mean"]) + unit
+
+    def show(value: float) -> str:
+        return fmt.format(scale * value)
+
     if stat["n"] > 1:
-        text += f" [{fmt.format(scale * stat['min'])}, {fmt.format(scale * stat['max'])}]"
+        text += f" [{show(stat['min'])}, {show(stat['max'])}]"
     if iqm and math.isfinite(iqm.get("iqm", math.nan)):
-        text += f"; IQM {fmt.format(scale * iqm['iqm'])} [{fmt.format(scale * iqm['low'])}, {fmt.format(scale * iqm['high'])}]"
+        text += f"; IQM {show(iqm['iqm'])} [{show(iqm['low'])}, {show(iqm['high'])}]"
     return text
 
 
