@@ -38,7 +38,6 @@ import datetime
 import hashlib
 import io
 import json
-import os
 import re
 import shlex
 import sys
@@ -355,17 +354,17 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
     return "\n".join(parts)
 
 
-def section(args, argv: list[str], bodies: list[str], gifs: list[dict], doc: Path, load: float) -> str:
+def section(argv: list[str], bodies: list[str], gifs: list[dict], doc: Path) -> str:
     today = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
     command = "python experiments/reproduce/benchmark.py" + (" " + shlex.join(argv) if argv else "")
     lines = [
         prose(
-            f"Written by `{command}` ({today}; load average {load:.1f} on the machine's {os.cpu_count()} cores at the "
-            "start). Each method runs every layout of the split once, at the layout's own step limit, as its command "
-            "says; the BARN score is 1[success] · OT / clip(T, 2 OT, 8 OT) with OT the oracle's driven length / v_max "
-            "(at most 0.5), path / oracle the path length over the oracle's driven length, both from the split's "
-            "stored oracle record; path / oracle and the unsafe steps' share (E_r = 1) are over successful episodes, "
-            "the rest over all. `oracle` drives the split's stored path on the true map: a reference, not a competitor."
+            f"Written by `{command}` ({today}). Each method runs every layout of the split once, at the "
+            "layout's own step limit, as its command says. The BARN score is 1[success] · OT / clip(T, 2 OT, "
+            "8 OT), OT the oracle's driven length / v_max (at most 0.5); path / oracle is the path length over "
+            "the oracle's driven length, both from the split's stored oracle record. Path / oracle and the "
+            "unsafe steps' share (E_r = 1) are over successful episodes, the rest over all. `oracle` drives the "
+            "split's stored path on the true map: a reference, not a competitor."
         ),
         "",
         *bodies,
@@ -393,7 +392,6 @@ def section(args, argv: list[str], bodies: list[str], gifs: list[dict], doc: Pat
 
 def main(argv: list[str]) -> int:
     args = arguments(argv)
-    load = os.getloadavg()[0]
     torch.set_num_threads(1)
     doc, figures, out = Path(args.doc), Path(args.figures), Path(args.out)
     if not 1 <= args.episodes_per_cell <= SPLIT_SIZE:
@@ -438,7 +436,7 @@ def main(argv: list[str]) -> int:
                 gifs.append(draw_gif(*best, scenario, family, layouts, figures, folder))
                 drawn.add(family)
                 print(f"{scenario} {family}: GIF of {best[0].label} ({gifs[-1]['layout']}, {gifs[-1]['outcome']})")
-    body = section(args, argv, bodies, gifs, doc, load)
+    body = section(argv, bodies, gifs, doc)
     atomic_write_text(doc, replace_section(doc.read_text(), body))
     print(f"wrote the leaderboard section of {doc} ({START.split()[1]} ... {END.split()[1]})")
     return 0

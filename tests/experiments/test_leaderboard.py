@@ -1,0 +1,143 @@
+"""experiments/reproduce/benchmark.py on a tiny subset: it writes its section between the page's two
+markers and nothing else, caches each method's evaluation (a rerun evaluates nothing again, one more
+``--run`` only that run), reads a learned row's command back from its recorded overrides, and refuses
+mistakes in one sentence before any work; the section's rules on hand-made pages."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tests.evaluation.test_aggregate import fake_run
+
+from .scripts import run_script
+
+ROOT = Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "experiments" / "reproduce" / "benchmark.py"
+sys.path.insert(0, str(SCRIPT.parent))
+from leaderboard import END, START, SectionError, replace_section  # noqa: E402
+
+PAGE = "# A page\n\nSomeone's prose.\n\n## Leaderboard\n\n{start}\nold table\n{end}\n\n## After\n\nMore prose.\n"
+
+
+def tiny(tmp_path: Path, *extra: str, methods=("apf", "oracle")) -> list[str]:
+    return [
+        "--scenarios", "static2d", "--families", "cup", "--episodes-per-cell", "1", "--methods", *methods,
+        "--doc", str(tmp_path / "page.md"), "--figures", str(tmp_path / "figures"), "--out", str(tmp_path / "cache"),
+        *extra,
+    ]  # fmt: skip
+
+
+def page(tmp_path: Path) -> Path:
+    path = tmp_path / "page.md"
+    path.write_text(PAGE.format(start=START, end=END))
+    return path
+
+
+def split(text: str) -> tuple[str, str, str]:
+    before, rest = text.split(START + "\n")
+    inside, after = rest.split(END)
+    return before, inside, after
+
+
+def test_the_section_between_the_markers_and_a_cached_rerun(tmp_path):
+    doc = page(tmp_path)
+    done = run_script(SCRIPT, *tiny(tmp_path, "--no-gifs"))
+    assert done.returncode == 0, done.stderr
+    before, inside, after = split(doc.read_text())
+    old_before, _, old_after = split(PAGE.format(start=START, end=END))
+    assert (before, after) == (old_before, old_after)  # nothing outside the markers changed
+    assert "old table" not in inside and "### static2d" in inside
+    assert "| `apf` | " in inside and "| `oracle` | 100 / 100 / 100 | 100.0 |" in inside
+    assert "`python -m etsac.evaluate policy=apf scenario=static2d layouts=bench:static2d`" in inside
+    assert "| `cup/hard` |" in inside and "leaderboard-static2d.png" in inside
+    assert (tmp_path / "figures" / "leaderboard-static2d.png").stat().st_size > 1000
+    assert "static2d apf: 3 episodes" in done.stdout
+    first = doc.read_text()
+    again = run_script(SCRIPT, *tiny(tmp_path, "--no-gifs"))
+    assert again.returncode == 0, again.stderr
+    assert "static2d apf: cached" in again.stdout and "static2d oracle: cached" in again.stdout
+    assert "episodes," not in again.stdout  # nothing evaluated again
+    assert doc.read_text() == first
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--run", "nolabel"], "must be LABEL=PATH"),
+        (["--run", "apf=/nowhere"], "must be new"),
+        (["--run", "mine=/nowhere"], "no such directory"),
+        (["--episodes-per-cell", "0"], "--episodes-per-cell must be between 1 and 50"),
+        (["--families", "convoy"], "--families convoy: not in the splits of static2d"),
+    ],
+)
+def test_mistakes_are_one_sentence_before_any_work(tmp_path, extra, message):
+    page(tmp_path)
+    done = run_script(SCRIPT, *tiny(tmp_path, *extra))
+    assert done.returncode == 2 and message in done.stderr and done.stderr.count("\n") == 1
+    assert not (tmp_path / "cache").exists()
+
+
+def test_a_run_of_another_scenario_is_refused(tmp_path):
+    page(tmp_path)
+    fake_run(tmp_path / "run3d", "static3d", 0, ["scenario=static3d"])
+    done = run_script(SCRIPT, *tiny(tmp_path, "--run", f"mine={tmp_path / 'run3d'}"))
+    assert done.returncode == 2 and "was trained on static3d, which is not among --scenarios" in done.stderr
+
+
+def test_section_rules():
+    text = PAGE.format(start=START, end=END)
+    assert replace_section(text, "new\n") == text.replace("old table", "new")
+    bare = "# A page\n\nProse.\n"
+    appended = replace_section(bare, "body")
+    assert appended.startswith(bare) and appended.endswith(f"## Leaderboard\n\n{START}\nbody\n{END}\n")
+    with pytest.raises(SectionError, match="once"):
+        replace_section(text + START + "\n", "x")
+    with pytest.raises(SectionError, match="once"):
+        replace_section(f"{END}\n{START}\n", "x")
+
+
+def fake_study(path: Path, seeds: list[int]) -> None:
+    overrides = ["scenario=static2d", f"seeds=[{','.join(map(str, seeds))}]", "total_steps=300"]
+    for seed in seeds:
+        fake_run(path / f"seed{seed}", "static2d", seed, [o for o in overrides if not o.startswith("seeds=")])
+    (path / "study.yaml").write_text(
+        yaml.safe_dump({"format": "etsac-study-v1", "seeds": seeds, "learners": [f"seed{s}" for s in seeds]})
+    )
+    (path / ".hydra").mkdir()
+    (path / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
+
+
+@pytest.mark.slow
+def test_learned_rows_across_seeds_one_more_run_and_the_gifs(tmp_path):
+    """A study of three seeds is one row, its command its recorded overrides; a second ``--run`` later
+    evaluates only that run; with GIFs the best entry is drawn (a subprocess: the one smoke run)."""
+    doc = page(tmp_path)
+    fake_study(tmp_path / "study", [0, 1, 2])
+    first = run_script(SCRIPT, *tiny(tmp_path, "--no-gifs", "--run", f"paper={tmp_path / 'study'}"))
+    assert first.returncode == 0, first.stderr
+    inside = split(doc.read_text())[1]
+    assert "| `paper` (3 seeds) |" in inside
+    assert "`python -m etsac.train scenario=static2d 'seeds=[0,1,2]' total_steps=300`" in inside
+    row = next(line for line in inside.splitlines() if line.startswith("| `paper` | "))
+    assert row.count("[") >= 6  # mean [min, max] across seeds in every metric with a value
+    fake_run(tmp_path / "single", "static2d", 7, ["scenario=static2d", "seed=7"])
+    done = subprocess.run(
+        [sys.executable, str(SCRIPT), *tiny(tmp_path, "--run", f"paper={tmp_path / 'study'}",
+                                            "--run", f"one={tmp_path / 'single'}")],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    evaluated = [line for line in done.stdout.splitlines() if "episodes," in line]
+    assert evaluated == [line for line in evaluated if line.startswith("static2d one:")] and evaluated
+    inside = split(doc.read_text())[1]
+    assert "`python -m etsac.train scenario=static2d seed=7`" in inside
+    assert "### The best entry per family" in inside and "python -m etsac.plot trajectory" in inside
+    gif = tmp_path / "figures" / "leaderboard-cup.gif"
+    assert gif.stat().st_size > 1000 and "figures/leaderboard-cup.gif" in inside
+    shutil.rmtree(tmp_path / "cache")
