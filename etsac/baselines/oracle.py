@@ -137,5 +137,6 @@ class OraclePolicy:
             scene.obstacle_velocity.double(),
             scene.obstacle_radius.double(),
             list(self.env.episode_state.moving_slots),
+            moving=scene.obstacle_moving & scene.obstacle_active,  # a vehicle slows for its own movers only
         )
         return action.to(state.dtype)

@@ -58,3 +58,15 @@ def test_a_layout_without_a_stored_path_is_planned():
     assert stored_waypoints(plain) is None
     assert policy.stored.tolist() == [False, True]
     assert (episodes.outcome == int(Outcome.success)).all()
+
+
+def test_a_static_layout_beside_movers_drives_as_alone():
+    """A vehicle slows for its own movers only: a static corridor's obstacles that share slots with
+    another vehicle's movers do not stop it (batched = one by one)."""
+    static = next(lay for lay in split_layouts("dynamic2d/corridor/hard") if lay.name == "corridor-hard-003")
+    moving = split_layouts("dynamic2d/convoy/hard")[0]  # movers in its first 36 slots
+    _, together = roll("dynamic2d", [moving, static], stored=True)
+    for i, layout in enumerate([moving, static]):
+        _, alone = roll("dynamic2d", [layout], stored=True)
+        assert int(together.length[i]) == int(alone.length[0]) and int(together.outcome[i]) == int(alone.outcome[0])
+        assert Outcome(int(alone.outcome[0])) == Outcome.success

@@ -114,13 +114,16 @@ class PursuitController:
         self.horizon_steps = max(1, math.ceil(self.oracle.horizon / cfg.integration.control_period - 1e-9))
         self.required = cfg.sensing.rho_c + self.oracle.margin
 
-    def act(self, eta, nu, centre, velocity, radius, moving_slots: list[int], running=None):
+    def act(self, eta, nu, centre, velocity, radius, moving_slots: list[int], running=None, moving=None):
         """Normalised actions for the next control period.
 
         Args:
             eta, nu: (N, 5|3) poses and body velocities. centre, velocity: (N, K, d) the obstacles
                 now, m and m/s; radius: (N, K) m. moving_slots: the slots that hold a mover in some
                 vehicle. running: (N,) bool, the vehicles whose progress advances (default all).
+            moving: (N, K) bool, the slots that hold a mover in each vehicle (default: every one of
+                ``moving_slots`` in every vehicle); a vehicle does not slow for a static obstacle (or an
+                empty slot) that another vehicle's mover shares a slot with.
 
         Returns:
             ``(action, slowed)``: (N, action_dim) in [-1, 1], and (N,) bool where a mover made the
@@ -176,6 +179,7 @@ class PursuitController:
                 period,
                 self.horizon_steps,
                 self.required + oracle.mover_buffer,
+                moving,
             )
         # Slow before a bend: the angle between the path's direction here and corner_preview m ahead.
         ahead = paths.point_at(torch.stack((progress + 0.5, progress + oracle.corner_preview), dim=1))
@@ -239,9 +243,11 @@ def _mover_factor(
     period,
     horizon_steps,
     keep,
+    moving=None,
 ):
     """(N,) speed factor: the largest of ``fractions`` (C,) whose predicted least clearance to the
-    moving slots over ``horizon_steps`` periods is at least ``keep`` m, else the safest one."""
+    moving slots over ``horizon_steps`` periods is at least ``keep`` m, else the safest one; with
+    ``moving`` (N, K) bool, only the slots that hold a mover in that vehicle count."""
     slots = torch.tensor(moving_slots, dtype=torch.int64, device=position.device)
     c, vel, rad = centre[:, slots].clone(), velocity[:, slots].clone(), radius[:, slots]
     future = []
@@ -255,6 +261,8 @@ def _mover_factor(
     along = paths.point_at(ahead.reshape(n, -1)).reshape(n, count, horizon_steps, -1)
     predicted = position[:, None, None] + (along - here[:, None, None])  # (N, C, H, d)
     gap = torch.linalg.vector_norm(predicted[:, :, :, None] - future[:, None], dim=-1) - rad[:, None, None]
+    if moving is not None:  # (N, C, H, Km): a slot without a mover in this vehicle is never close
+        gap = torch.where(moving[:, None, None, slots], gap, torch.full_like(gap, math.inf))
     least = gap.amin(dim=(2, 3))  # (N, C)
     safe = least >= keep
     first_safe = torch.argmax(safe.to(torch.int8), dim=1)
