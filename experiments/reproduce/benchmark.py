@@ -189,11 +189,12 @@ def learned_entries(specs: list[str], scenarios: list[str]) -> list[dict]:
 
 # ----------------------------------------------------------------------------- evaluations
 def subset(scenario: str, families: list[str] | None, per_cell: int) -> list:
-    """The layouts of ``bench:<scenario>`` kept: the named families only, the first ``per_cell`` of each cell."""
+    """The layouts of ``bench:<scenario>`` kept: the named families only (only their files are read),
+    the first ``per_cell`` of each cell."""
+    held = list(dict.fromkeys(f for f, _ in parse_spec(scenario)))
+    specs = [f"{scenario}/{f}" for f in held if not families or f in families]
     kept, counts = [], {}
-    for layout in split_layouts(scenario):
-        if families and layout.family not in families:
-            continue
+    for layout in (lay for spec in specs for lay in split_layouts(spec)):
         cell = (layout.family, layout.tier)
         counts[cell] = counts.get(cell, 0) + 1
         if counts[cell] <= per_cell:
