@@ -20,7 +20,8 @@ from .scripts import run_script
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "experiments" / "reproduce" / "benchmark.py"
 sys.path.insert(0, str(SCRIPT.parent))
-from leaderboard import END, START, SectionError, replace_section  # noqa: E402
+from benchmark import best_entry, learned_entries  # noqa: E402
+from leaderboard import END, START, Result, Row, SectionError, replace_section, success_table, whole_table  # noqa: E402
 
 PAGE = "# A page\n\nSomeone's prose.\n\n## Leaderboard\n\n{start}\nold table\n{end}\n\n## After\n\nMore prose.\n"
 
@@ -141,3 +142,37 @@ def test_learned_rows_across_seeds_one_more_run_and_the_gifs(tmp_path):
     gif = tmp_path / "figures" / "leaderboard-cup.gif"
     assert gif.stat().st_size > 1000 and "figures/leaderboard-cup.gif" in inside
     shutil.rmtree(tmp_path / "cache")
+
+
+def result(name: str, success: float, score: float) -> Result:
+    metrics = {"success_rate": success, "barn_score_mean": score, "collision_rate": 0.0, "timeout_rate": 1 - success}
+    return Result(name, {"cup/easy": metrics, "cup/medium": metrics, "cup/hard": metrics}, metrics)
+
+
+def test_learned_rows_are_the_mean_over_seeds_with_their_range():
+    cells = ["cup/easy", "cup/medium", "cup/hard"]
+    learned = Row(
+        "mine", True, "python -m etsac.train", [result(f"seed{i}", s, s / 2) for i, s in enumerate((0.2, 0.4, 0.9))]
+    )
+    apf = Row("apf", False, "python -m etsac.evaluate policy=apf", [result("apf", 0.3, 0.1)])
+    table = success_table([apf, learned], cells)
+    assert "| `mine` (3 seeds) | 50 / 50 / 50 | 50.0 |" in table and "| `apf` | 30 / 30 / 30 | 30.0 |" in table
+    whole = whole_table([apf, learned], reps=200)
+    mine = next(line for line in whole.splitlines() if line.startswith("| `mine` |"))
+    assert "50.0% [20.0, 90.0]" in mine and "0.250 [0.100, 0.450]" in mine
+    oracle = Row("oracle", False, "", [result("oracle", 1.0, 0.5)])
+    best, seed = best_entry([apf, learned, oracle], "cup")  # the oracle is a reference, never the best
+    assert best is learned and learned.results[seed].name == "seed2"
+
+
+def test_a_folder_of_runs_is_one_row_and_its_command_a_multirun(tmp_path):
+    for seed in (0, 1):
+        fake_run(
+            tmp_path / "multirun" / str(seed),
+            "static2d",
+            seed,
+            ["scenario=static2d", "total_steps=300", f"seed={seed}"],
+        )
+    (entry,) = learned_entries([f"mine={tmp_path / 'multirun'}"], ["static2d"])
+    assert [r.name for r in entry["runs"]] == ["0", "1"] and entry["scenario"] == "static2d"
+    assert entry["command"] == "python -m etsac.train -m scenario=static2d total_steps=300 seed=0,1"
