@@ -38,6 +38,7 @@ import datetime
 import hashlib
 import io
 import json
+import os
 import re
 import shlex
 import sys
@@ -303,7 +304,8 @@ def draw_gif(row: Row, seed: int, scenario: str, family: str, layouts: list, fig
     gif = figures / f"leaderboard-{family}.gif"
     source = row.source.splitlines()[seed] if row.learned else row.source
     argv = ["trajectory", *source.split(), f"layouts=bench:{scenario}/{family}/hard", f"layout={layout.name}"]
-    shown = "python -m etsac.plot " + " ".join(argv + [f"out={family}.png", f"gif={relative(gif, ROOT)}"])
+    where = Path(os.path.relpath(gif.resolve(), ROOT)).as_posix()  # as run from the repository's root
+    shown = "python -m etsac.plot " + " ".join(argv + [f"out={family}.png", f"gif={where}"])
     printed = io.StringIO()
     with contextlib.redirect_stdout(printed):
         code = plot_main(argv + [f"out={cache / f'gif-{family}.png'}", f"gif={gif}"])

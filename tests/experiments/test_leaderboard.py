@@ -5,6 +5,7 @@ mistakes in one sentence before any work; the section's rules on hand-made pages
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -139,6 +140,8 @@ def test_learned_rows_across_seeds_one_more_run_and_the_gifs(tmp_path):
     inside = split(doc.read_text())[1]
     assert "`python -m etsac.train scenario=static2d seed=7`" in inside
     assert "### The best entry per family" in inside and "python -m etsac.plot trajectory" in inside
+    from_root = Path(os.path.relpath((tmp_path / "figures" / "leaderboard-cup.gif").resolve(), ROOT)).as_posix()
+    assert f"gif={from_root} " in inside or f"gif={from_root}`" in inside  # the command as run from the root
     gif = tmp_path / "figures" / "leaderboard-cup.gif"
     assert gif.stat().st_size > 1000 and "figures/leaderboard-cup.gif" in inside
     shutil.rmtree(tmp_path / "cache")
