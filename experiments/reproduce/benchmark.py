@@ -344,6 +344,7 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
         "",
         whole_table(rows),
         "",
+        *learned_notes(rows, scenario),
         "<details><summary>Every cell: success/collision/timeout (%) · BARN score · path / oracle · unsafe steps "
         "of the successes</summary>",
         "",
@@ -355,6 +356,23 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
         "",
     ]
     return "\n".join(parts)
+
+
+def learned_notes(rows: list[Row], scenario: str) -> list[str]:
+    """A line per learned row: how each of its seeds was evaluated, and which runs they are."""
+    lines = []
+    for row in rows:
+        if row.learned:
+            runs = ", ".join(f"`{line.split()[0][len('run=') :]}`" for line in row.source.splitlines())
+            which = row.source.splitlines()[0].split()[1]
+            lines += [
+                prose(
+                    f"`{row.label}`: each seed evaluated as `python -m etsac.evaluate run=<its run> {which} "
+                    f"layouts=bench:{scenario}`; its runs {runs}."
+                ),
+                "",
+            ]
+    return lines
 
 
 def section(argv: list[str], bodies: list[str], gifs: list[dict], doc: Path) -> str:

@@ -128,6 +128,9 @@ def test_learned_rows_across_seeds_one_more_run_and_the_gifs(tmp_path):
     assert "`python -m etsac.train scenario=static2d 'seeds=[0,1,2]' total_steps=300`" in inside
     row = next(line for line in inside.splitlines() if line.startswith("| `paper` | "))
     assert row.count("[") >= 6  # mean [min, max] across seeds in every metric with a value
+    assert "`paper`: each seed evaluated as `python -m etsac.evaluate run=<its run> which=latest" in " ".join(
+        inside.split()
+    )
     fake_run(tmp_path / "single", "static2d", 7, ["scenario=static2d", "seed=7"])
     done = subprocess.run(
         [sys.executable, str(SCRIPT), *tiny(tmp_path, "--run", f"paper={tmp_path / 'study'}",
