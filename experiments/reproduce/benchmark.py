@@ -144,7 +144,7 @@ def training_command(path: Path, runs: list[Path]) -> str:
     return "; ".join("python -m etsac.train " + shlex.join(o) for o in per_run)
 
 
-def learned_entries(specs: list[str], scenarios: list[str]) -> list[dict]:
+def learned_entries(specs: list[str], scenarios: list[str], which: str = files.DEFAULT_WHICH) -> list[dict]:
     """Each ``--run LABEL=PATH`` checked (label, path, runs, their scenario), before any work."""
     entries, labels = [], set(BASELINES)
     for spec in specs:
@@ -174,8 +174,8 @@ def learned_entries(specs: list[str], scenarios: list[str]) -> list[dict]:
                 f"({', '.join(scenarios)}); add it."
             )
         for run in runs:
-            if not files.checkpoint_of(run, "latest").is_file() and not files.checkpoint_of(run, "best").is_file():
-                raise Problem(f"--run {label}: run '{run}' has no checkpoint yet.")
+            if not files.checkpoint_of(run, which).is_file():
+                raise Problem(f"--run {label}: run '{run}' has no checkpoints/{which}.pt (--which {which}).")
         entries.append(
             {
                 "label": label,
@@ -428,7 +428,7 @@ def main(argv: list[str]) -> int:
             f"--families {' '.join(unknown)}: not in the splits of {', '.join(args.scenarios)}; "
             f"choose among {', '.join(sorted(known))}."
         )
-    entries = learned_entries(args.run, args.scenarios)
+    entries = learned_entries(args.run, args.scenarios, args.which)
 
     bodies, gifs, drawn = [], [], set()
     for scenario in args.scenarios:

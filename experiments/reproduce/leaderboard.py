@@ -58,7 +58,7 @@ def values(row: Row, cell: str | None, key: str) -> list[float]:
     for result in row.results:
         metrics = result.whole if cell is None else result.cells.get(cell, {})
         value = metrics.get(key)
-        out.append(float(value) if isinstance(value, (int, float)) and value is not None else math.nan)
+        out.append(float(value) if isinstance(value, (int, float)) else math.nan)  # null in JSON: nan
     return out
 
 
@@ -176,12 +176,11 @@ def success_figure(rows: list[Row], cells: list[str], title: str):
         per_seed = [family_mean(row, f, "success_rate") for f in families]
         heights = [100 * mean(s) for s in per_seed]
         x = [j - 0.4 + width * (i + 0.5) for j in range(len(families))]
-        bars = ax.bar(x, [h if math.isfinite(h) else 0.0 for h in heights], width, label=row.label)
-        if row.learned and len(row.results) > 1:
+        ax.bar(x, [h if math.isfinite(h) else 0.0 for h in heights], width, label=row.label)
+        if row.learned and len(row.results) > 1:  # the seeds' range
             low = [100 * across_seeds(s)["min"] for s in per_seed]
             high = [100 * across_seeds(s)["max"] for s in per_seed]
             ax.vlines(x, low, high, color="black", lw=1)
-        del bars
     ax.set_xticks(range(len(families)))
     ax.set_xticklabels(families, fontsize=8, rotation=20)
     ax.set_ylabel("success (%), tiers pooled")

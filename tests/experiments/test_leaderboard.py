@@ -85,11 +85,14 @@ def test_mistakes_are_one_sentence_before_any_work(tmp_path, extra, message):
     assert not (tmp_path / "cache").exists()
 
 
-def test_a_run_of_another_scenario_is_refused(tmp_path):
+def test_a_run_of_another_scenario_or_without_the_checkpoint_is_refused(tmp_path):
     page(tmp_path)
     fake_run(tmp_path / "run3d", "static3d", 0, ["scenario=static3d"])
     done = run_script(SCRIPT, *tiny(tmp_path, "--run", f"mine={tmp_path / 'run3d'}"))
     assert done.returncode == 2 and "was trained on static3d, which is not among --scenarios" in done.stderr
+    fake_run(tmp_path / "run2d", "static2d", 0, ["scenario=static2d"])
+    done = run_script(SCRIPT, *tiny(tmp_path, "--which", "best", "--run", f"mine={tmp_path / 'run2d'}"))
+    assert done.returncode == 2 and "has no checkpoints/best.pt (--which best)" in done.stderr
 
 
 def test_section_rules():
