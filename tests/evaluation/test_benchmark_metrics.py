@@ -102,3 +102,16 @@ def test_evaluate_writes_the_score_per_episode_and_per_cell(tmp_path, capsys):
     ratios = [float(r["oracle_path_ratio"]) for r in rows if r["outcome"] == "success"]
     assert cell["metrics"]["oracle_path_ratio_mean"] == pytest.approx(sum(ratios) / len(ratios))
     assert 0.9 < cell["metrics"]["oracle_path_ratio_mean"] < 1.1  # the oracle drives its own path
+
+
+def test_random_episodes_leave_the_oracle_columns_empty(tmp_path, capsys):
+    out = tmp_path / "random"
+    argv = ["policy=random", "scenario=static2d", "episodes=3", "scenario.max_steps=20", f"out={out}"]
+    assert run_cli(main, argv) == 0
+    assert "BARN score" not in capsys.readouterr().out  # no oracle record: no line about it
+    with open(out / "episodes.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [(r["barn_score"], r["oracle_path_ratio"]) for r in rows] == [("", "")] * 3
+    metrics = json.loads((out / "summary.json").read_text())["results"][0]["metrics"]
+    assert metrics["barn_score_mean"] is None and metrics["oracle_path_ratio_mean"] is None
+    assert "unsafe_step_fraction_success_mean" in metrics
