@@ -121,3 +121,28 @@ def test_an_unknown_need_is_refused_in_one_sentence_before_anything_runs():
     with pytest.raises(ValueError, match=r"policy Greedy needs map, which no rollout offers; a policy may need"):
         rollout(env, Greedy())
     assert env.scene is None
+
+
+class LayoutRecorder(StepCounter):
+    """A StepCounter that records what ``first_layouts`` gives and when, relative to the resets."""
+
+    def __init__(self, n: int):
+        super().__init__(n)
+        self.given: list[tuple[int, list[str]]] = []
+
+    def first_layouts(self, layouts) -> None:
+        self.given.append((self.starts, [lay.name for lay in layouts]))
+
+
+def test_first_layouts_once_before_the_first_reset_and_never_on_random_episodes():
+    cfg = scenario_config("static2d", max_steps=30)
+    layouts = _layouts()
+    policy = LayoutRecorder(len(layouts))
+    rollout(evaluation_env(cfg, len(layouts)), policy, layouts)
+    assert policy.given == [(0, [lay.name for lay in layouts])] and policy.starts > 1
+    one = LayoutRecorder(2)  # one layout for every vehicle, as env.reset takes it
+    rollout(evaluation_env(cfg, 2), one, layouts[:1])
+    assert one.given == [(0, [layouts[0].name] * 2)]
+    random = LayoutRecorder(2)
+    rollout(evaluation_env(cfg, 2), random)
+    assert random.given == []
