@@ -331,7 +331,7 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
     families = sorted({c.split("/")[0] for c in cells}, key=[c.split("/")[0] for c in cells].index)
     parts = [
         f"### {scenario} (`layouts=bench:{scenario}`: {plural(len(families), 'family')} x 3 tiers x "
-        f"{plural(per_cell, 'layout')} = {plural(episodes, 'episode')})",
+        f"{plural(per_cell, 'layout')} = {episodes:,} episode{'s' if episodes != 1 else ''})",
         "",
         prose("Success per family and tier (easy / medium / hard, %; learned rows: the mean over seeds):"),
         "",

@@ -93,7 +93,7 @@ def spread(numbers: list[float], scale: float, fmt: str, unit: str, iqm: dict | 
     if stat["n"] > 1:
         text += f" [{show(stat['min'])}, {show(stat['max'])}]"
     if iqm and math.isfinite(iqm.get("iqm", math.nan)):
-        text += f"; IQM {show(iqm['iqm'])} [{show(iqm['low'])}, {show(iqm['high'])}]"
+        text += f"; IQM {show(iqm['iqm'])}{unit} [{show(iqm['low'])}, {show(iqm['high'])}]"
     return text
 
 

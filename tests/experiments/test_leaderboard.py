@@ -185,3 +185,12 @@ def test_a_folder_of_runs_is_one_row_and_its_command_a_multirun(tmp_path):
     (entry,) = learned_entries([f"mine={tmp_path / 'multirun'}"], ["static2d"])
     assert [r.name for r in entry["runs"]] == ["0", "1"] and entry["scenario"] == "static2d"
     assert entry["command"] == "python -m etsac.train -m scenario=static2d total_steps=300 seed=0,1"
+
+
+def test_from_three_seeds_rliable_adds_the_iqm_interval():
+    pytest.importorskip("rliable")
+    learned = Row("mine", True, "cmd", [result(f"seed{i}", s, s / 2) for i, s in enumerate((0.2, 0.4, 0.9, 0.5))])
+    mine = whole_table([learned], reps=200).splitlines()[-1]
+    assert "50.0% [20.0, 90.0]; IQM 45.0% [" in mine  # the IQM of 4 seeds: the mean of the middle two
+    two = Row("two", True, "cmd", [result(f"seed{i}", s, s / 2) for i, s in enumerate((0.2, 0.4))])
+    assert "IQM" not in whole_table([two], reps=200)  # fewer than three seeds: no interval
