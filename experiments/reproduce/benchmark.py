@@ -1,5 +1,6 @@
-"""The benchmark's leaderboard: every baseline, and learned runs, on the frozen test splits, written
-into docs/benchmark.md between its two leaderboard markers (the rest of the page is left as it is).
+"""The benchmark's leaderboard: the baselines and learned runs on the frozen test splits, in docs/benchmark.md.
+
+Written between the page's two leaderboard markers; the rest of the page is left as it is.
 
     python experiments/reproduce/benchmark.py                                # the baselines, all four scenarios
     python experiments/reproduce/benchmark.py --run bench-sac=outputs/<date>/<time>-<microseconds>
