@@ -226,7 +226,8 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     episodes with at least one obstacle. ``path_ratio_mean``, ``time_to_goal_mean`` (s) and
     ``unsafe_step_fraction_success_mean`` over successful episodes only (nan when there is none).
     Against the oracle (``benchmark_metrics``' keys in ``per_episode``; nan without them):
-    ``barn_score_mean`` over all episodes, ``oracle_path_ratio_mean`` over the successes.
+    ``barn_score_mean`` over all episodes, ``oracle_path_ratio_mean`` over the successes; the layouts'
+    stored difficulty score (``difficulty`` in ``per_episode``) as ``difficulty_mean``.
     """
     outcome = per_episode["outcome"]
     n = int(outcome.numel())
@@ -275,4 +276,5 @@ def summarize(per_episode: dict[str, torch.Tensor], confidence: float = 0.95) ->
     nothing = torch.full_like(outcome, math.nan, dtype=torch.float64)  # without the oracle's records
     summary["barn_score_mean"] = _mean(per_episode.get("barn_score", nothing))
     summary["oracle_path_ratio_mean"] = _mean(per_episode.get("oracle_path_ratio", nothing)[success])
+    summary["difficulty_mean"] = _mean(per_episode.get("difficulty", nothing))  # the layouts' stored score
     return summary

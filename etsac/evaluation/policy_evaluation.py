@@ -21,7 +21,7 @@ from etsac.evaluation.evaluation_size import check_size
 from etsac.evaluation.families import family_cells, family_table, label_rows, random_family_cells
 from etsac.evaluation.metadata import evaluation_metadata
 from etsac.evaluation.metrics import benchmark_metrics, episode_metrics, summarize
-from etsac.evaluation.oracle_reference import oracle_reference
+from etsac.evaluation.oracle_reference import layout_difficulty, oracle_reference
 from etsac.evaluation.report import episode_rows, format_table, write_results
 from etsac.evaluation.rollout import EVAL_SEED_OFFSET, iter_episodes
 from etsac.evaluation.sources import PolicySource
@@ -115,7 +115,8 @@ def evaluate_policy(
         count = suite_episodes
         batches = iter_episodes(scenario, source.factory, count, seed, layouts, batch, device)
         per = summarize_batches(batches, scenario, safe_distance)
-        per |= benchmark_metrics(per, *oracle_reference([layouts[j % len(layouts)] for j in range(count)]))
+        episode_layouts = [layouts[j % len(layouts)] for j in range(count)]
+        per |= benchmark_metrics(per, *oracle_reference(episode_layouts)) | layout_difficulty(episode_layouts)
         names = [layouts[j % len(layouts)].name for j in range(count)]
         for lay in layouts:
             mine = torch.tensor([n == lay.name for n in names])

@@ -65,6 +65,8 @@ EPISODE_COLUMNS = (
     "energy",
     "barn_score",
     "oracle_path_ratio",
+    "difficulty",
+    "trap_depth",
 )
 
 

@@ -102,6 +102,14 @@ def test_evaluate_writes_the_score_per_episode_and_per_cell(tmp_path, capsys):
     ratios = [float(r["oracle_path_ratio"]) for r in rows if r["outcome"] == "success"]
     assert cell["metrics"]["oracle_path_ratio_mean"] == pytest.approx(sum(ratios) / len(ratios))
     assert 0.9 < cell["metrics"]["oracle_path_ratio_mean"] < 1.1  # the oracle drives its own path
+    # each episode's stored difficulty, and the cell's mean of it
+    from etsac.sim.layouts.families.splits import split_layouts
+
+    stored = {lay.name: lay.metrics for lay in split_layouts("static2d/corridor/easy")}
+    for r in rows:
+        assert float(r["difficulty"]) == pytest.approx(stored[r["name"]]["score"])
+        assert float(r["trap_depth"]) == pytest.approx(stored[r["name"]]["trap_depth"])
+    assert cell["metrics"]["difficulty_mean"] == pytest.approx(sum(float(r["difficulty"]) for r in rows) / len(rows))
 
 
 def test_random_episodes_leave_the_oracle_columns_empty(tmp_path, capsys):
@@ -111,7 +119,7 @@ def test_random_episodes_leave_the_oracle_columns_empty(tmp_path, capsys):
     assert "BARN score" not in capsys.readouterr().out  # no oracle record: no line about it
     with open(out / "episodes.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    assert [(r["barn_score"], r["oracle_path_ratio"]) for r in rows] == [("", "")] * 3
+    assert [(r["barn_score"], r["oracle_path_ratio"], r["difficulty"]) for r in rows] == [("", "", "")] * 3
     metrics = json.loads((out / "summary.json").read_text())["results"][0]["metrics"]
     assert metrics["barn_score_mean"] is None and metrics["oracle_path_ratio_mean"] is None
     assert "unsafe_step_fraction_success_mean" in metrics

@@ -334,7 +334,6 @@ def state_bounds(cfg) -> tuple[tuple[float, ...], tuple[float, ...]]:
     # Every sin and cos: [-1, 1]; a beam's range over rho_max (sensing.state) [0, 1], clamped there with
     # sensor errors too; a past observation's entry (sensing.history) those of its own, a past action [-1, 1].
     bounds = [
-        (0.0, 1.0) if base_name(name).startswith("beam_") else rules.get(base_name(name), (-1.0, 1.0))
-        for name in names
+        (0.0, 1.0) if base_name(name).startswith("beam_") else rules.get(base_name(name), (-1.0, 1.0)) for name in names
     ]
     return tuple(b[0] for b in bounds), tuple(b[1] for b in bounds)
