@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+from enum import Enum
 from pathlib import Path
 
 import yaml
@@ -47,7 +48,8 @@ def test_the_config_table_lists_every_preset():
 def test_the_reward_section_documents_every_setting_and_term():
     section = (ROOT / "docs/environment.md").read_text().split("## Reward (Eq. (26)-(32))", 1)[1].split("\n## ", 1)[0]
     for field in dataclasses.fields(RewardConfig):
-        assert f"`{field.name}` ({field.default:g}" in section.replace("−", "-").replace("+1", "1"), field.name
+        default = field.default.value if isinstance(field.default, Enum) else f"{field.default:g}"
+        assert f"`{field.name}` ({default}" in section.replace("−", "-").replace("+1", "1"), field.name
     for term in REWARD_TERMS:
         assert f"| {term} |" in section, term
 
