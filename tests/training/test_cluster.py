@@ -36,7 +36,7 @@ def _wait_for_checkpoint(read, process, timeout=240) -> int:
     )
 
 
-@pytest.mark.parametrize("study", [False, True])
+@pytest.mark.parametrize("study", [pytest.param(False, marks=pytest.mark.slow), True])  # a study: the wider case
 def test_sigusr2_writes_a_checkpoint_and_the_requeued_job_continues_with_resume_auto(tmp_path, study):
     run_dir = tmp_path / "job"
     base = TINY + (["seeds=[0,1]"] if study else []) + ["resume=auto", f"hydra.run.dir={run_dir}"]

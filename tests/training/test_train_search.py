@@ -17,6 +17,7 @@ def test_objective_is_the_final_selection_success_else_the_last_evaluation():
     assert objective({"success_rate": 0.3}) == 0.3  # select_episodes=0
 
 
+@pytest.mark.slow  # a search of a few tiny trials through Hydra's Optuna sweeper (about 10 s)
 def test_optuna_search_over_the_fast_space_maximises_what_main_returns(tmp_path):
     pytest.importorskip("hydra_plugins.hydra_optuna_sweeper")
     sweep = tmp_path / "sweep"
