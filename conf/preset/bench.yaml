@@ -4,7 +4,9 @@
 # the nearest boundary point and the second obstacle in the state, an averaged actor, [256, 256]
 # networks; conf/preset/fast.yaml) with the sonar's beam ranges in the state beside the paper's
 # obstacle block (scenario.sensing.state=both: 32 beams all round in 2D, a 7 x 7 grid ahead in 3D),
-# and a budget of 60 min (2D) / 120 min (3D) of wall clock. What it reaches: docs/results.md,
+# a fifth of fast's progress reward (0.02 per metre: on the families' 30-35 m missions fast's 0.1 pays
+# more for rushing into a wall than the -1 of the collision costs), and a budget of 45 min (2D) /
+# 120 min (3D) of wall clock. What it reaches: docs/results.md,
 # "The benchmark: state and reward"; the leaderboard: docs/benchmark.md. NOT THE PAPER'S.
 #   python -m etsac.train scenario=dynamic2d task=bench preset=bench "seeds=[0,1,2]"
 defaults:
@@ -12,7 +14,9 @@ defaults:
   - _self_
 
 preset: bench
-max_minutes: ${by_dim:${scenario.dim},60,120}
+max_minutes: ${by_dim:${scenario.dim},45,120}
 scenario:
+  reward:
+    progress_weight: 0.02
   sensing:
     state: both
