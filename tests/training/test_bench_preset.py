@@ -1,0 +1,35 @@
+"""``preset=bench`` on ``task=bench``: the composed settings (preset=fast's, the beam ranges in the state,
+its own budget) and a tiny run on the families whose policy takes the state with the beams."""
+
+from __future__ import annotations
+
+import torch
+
+import etsac
+from etsac.sim import make_env
+from etsac.sim.config.scenario import StateChoice
+from etsac.training.single_run import SingleRun
+
+from .conftest import tiny_config
+
+
+def test_the_preset_is_fast_with_the_beams_in_the_state():
+    bench = tiny_config("scenario=dynamic2d", "task=bench", "preset=bench", "agent.learning_starts=64")
+    fast = tiny_config("scenario=dynamic2d", "task=bench", "preset=fast", "agent.learning_starts=64")
+    assert bench.scenario.sensing.state == StateChoice.both and fast.scenario.sensing.state == StateChoice.paper
+    assert bench.max_minutes == 45 and fast.max_minutes == 15
+    assert bench.agent == fast.agent and bench.num_envs == fast.num_envs == 16
+    assert bench.scenario.reward == fast.scenario.reward  # fast's reward, its progress term included
+    assert bench.scenario.layout.families == ["bench"]
+    assert bench.scenario.state_dim == 17 + 32 + 3 + 3  # Eq. (24), 32 beams, the boundary, the second obstacle
+
+
+def test_a_tiny_run_trains_on_the_families_and_its_policy_reads_the_beams(tmp_path):
+    cfg = tiny_config("scenario=static2d", "task=bench", "preset=bench", "num_envs=4", "agent.learning_starts=64")
+    run = SingleRun(cfg, tmp_path)
+    run.train()
+    policy = etsac.load_policy(tmp_path)
+    env = make_env(cfg.scenario, 3, seed=9)
+    action = policy(env.reset())
+    assert action.shape == (3, 2) and bool(torch.isfinite(action).all())
+    assert [n for n in env.state_names if n.startswith("beam_")] == [f"beam_{k:02d}" for k in range(32)]
