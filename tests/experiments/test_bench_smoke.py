@@ -86,6 +86,7 @@ def test_env_steps_split_parts_add_up_to_at_most_the_step():
         assert advance + resets <= 1.5 * step  # the parts are means, the step a median: near, not equal
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_env_ops_counts_a_steps_calls_by_part_and_the_disturbances_add_some():
     out = run(
         "env_ops.py", "--scenarios", "static2d", "--disturbances", "none", "harsh", "--num-envs", "16", "--steps", "2"
@@ -143,6 +144,7 @@ def test_env_ops_takes_sensing_fields_and_refuses_unknown_ones():
     assert bad.returncode != 0 and "scenario.sensing has no field 'no_such_field'" in bad.stderr
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_updates_times_every_switch_at_each_batch_size():
     out = run("updates.py", "--rounds", "1", "--updates", "1", "--batch-sizes", "16", "32")
     for variant in ("reference", "fused critic", "fused adam", "fused both"):
@@ -164,6 +166,7 @@ def test_update_floor_replays_the_update_and_its_matrix_products():
         assert sum(line.startswith(row) for line in rows) == 2, row
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 @pytest.mark.skipif(importlib.util.find_spec("stable_baselines3") is None, reason="needs stable-baselines3")
 def test_sb3_updates_compares_both_libraries():
     out = run("sb3_updates.py", "--rounds", "1", "--updates", "1")
@@ -176,6 +179,7 @@ def test_update_floor_with_sb3_reports_both_ratios():
     assert out.count("Stable-Baselines3 update") == 2 and out.count("matrix products alone / SB3") == 2
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
     out = run(
         "time_to_success.py",
@@ -216,6 +220,7 @@ def test_time_to_success_trains_evaluates_and_tabulates(tmp_path):
         assert final[which]["episodes"] == 3 and 0.0 <= final[which]["success_rate"] <= 1.0
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_learning_speed_reports_a_training_run_that_failed(tmp_path):
     script = BENCH / "learning_speed.py"
     result = subprocess.run(
@@ -249,6 +254,7 @@ def test_compiled_loss_checks_the_gradients_and_times_both_paths(flags):
     assert re.search(r"^2d b64: eager [\d.]+ ms, compiled [\d.]+ ms \(compiled / eager [\d.]+;", out, flags=re.M)
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_evaluation_cost_prints_a_time_per_scenario():
     out = run("evaluation_cost.py", "--scenarios", "static2d", "--episodes", "2", "--repeats", "1")
     assert re.search(r"^static2d\s+2\s+[\d.]+\s+[\d.]+$", out, re.MULTILINE), out

@@ -13,6 +13,7 @@ import pytest
 SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose" / "task.py"
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_two_rows_add_up(tmp_path):
     out = tmp_path / "diag.csv"
     done = subprocess.run(

@@ -96,6 +96,7 @@ def test_sightings_count_the_steps_the_entered_obstacle_was_the_one_in_the_state
     assert sightings_before(detected, [2] * 6, 0) == (0, 0)
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_smoke_run_outcomes_add_up(run_dir):
     result = subprocess.run(
         [sys.executable, str(SCRIPT), str(run_dir), "--episodes", "16", "--safe-distance", "2", "--detour"],

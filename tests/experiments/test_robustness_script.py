@@ -8,11 +8,14 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from .scripts import run_script
 
 SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "reproduce" / "robustness.py"
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_apf_over_two_axes_writes_tables_and_the_figure(tmp_path):
     out = tmp_path / "rob"
     done = subprocess.run(

@@ -92,6 +92,7 @@ def test_learner_k_of_a_study_is_the_single_run_of_seed_k(tmp_path, seeds, extra
         assert torch.equal(a["env"]["tensors"]["episode"], b["env"]["tensors"]["episode"])
 
 
+@pytest.mark.slow  # by hand under experiments/ or a long case: the slow tier
 def test_a_study_resumed_after_sigkill_equals_the_uninterrupted_study(tmp_path):
     """The killed study needs a process of its own; the uninterrupted one and the resume run the
     command in this process."""
