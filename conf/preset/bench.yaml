@@ -6,7 +6,7 @@
 # obstacle block (scenario.sensing.state=both: 32 beams all round in 2D, a 7 x 7 grid ahead in 3D),
 # and a budget of 45 min (2D) / 120 min (3D) of wall clock. Its reward is fast's (the progress
 # reward of 0.1 per metre included: with a fifth of it the policies did not learn to reach the
-# target in 20-30 min, docs/results.md). What it reaches: docs/results.md,
+# target in 20 min, docs/results.md). What it reaches: docs/results.md,
 # "The benchmark: state and reward"; the leaderboard: docs/benchmark.md. NOT THE PAPER'S.
 #   python -m etsac.train scenario=dynamic2d task=bench preset=bench "seeds=[0,1,2]"
 defaults:
