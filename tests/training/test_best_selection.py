@@ -46,6 +46,7 @@ def test_best_checkpoint_is_the_best_selection_by_success_then_return(tmp_path):
     assert (best["selection"]["success_rate"], best["selection"]["return_mean"]) == pytest.approx(best_so_far)
 
 
+@pytest.mark.slow  # a run with and without selections (8 s); selection's own tests stay in the default tier
 def test_selection_does_not_change_training(tmp_path):
     """The selection draws nothing from the training generators: same losses with and without it."""
     losses = []

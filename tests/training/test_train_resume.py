@@ -38,7 +38,9 @@ def read_csv(path):
         return list(csv.DictReader(handle))
 
 
-@pytest.mark.parametrize("disturbance", ["none", "randomised"])
+@pytest.mark.parametrize(
+    "disturbance", ["none", pytest.param("randomised", marks=pytest.mark.slow)]
+)  # the disturbances: slow tier
 def test_resumed_run_reproduces_the_uninterrupted_losses_exactly(tmp_path, disturbance):
     """1,000 steps in one go vs 500 + resume to 1,000 with the buffer saved (4 vehicles,
     moving obstacles, episodes cut mid-way); also under randomised disturbances (their per-vehicle
