@@ -40,6 +40,7 @@ import hashlib
 import io
 import json
 import os
+import pickle
 import re
 import shlex
 import sys
@@ -359,12 +360,28 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
     return "\n".join(parts)
 
 
+def training_extent(run: Path) -> str:
+    """How far ``run`` trained, from its ``checkpoints/latest.pt``: "C = 350,000 of 1,000,000 steps in 34 min"
+    (the wall time of all its processes), or "" where that checkpoint is unreadable."""
+    try:
+        checkpoint = torch.load(files.checkpoint_of(run, "latest"), map_location="cpu", weights_only=False)
+        step, total = int(checkpoint["counters"]["step"]), int(checkpoint["config"]["total_steps"])
+    except (OSError, KeyError, TypeError, ValueError, RuntimeError, pickle.UnpicklingError):
+        return ""
+    elapsed = checkpoint.get("workspace", {}).get("elapsed")
+    minutes = f" in {elapsed / 60.0:.0f} min" if isinstance(elapsed, (int, float)) else ""
+    return f"C = {step:,} of {total:,} steps{minutes}"
+
+
 def learned_notes(rows: list[Row], scenario: str) -> list[str]:
-    """A line per learned row: how each of its seeds was evaluated, and which runs they are."""
+    """A line per learned row: how each of its seeds was evaluated, which runs they are and how far each
+    trained."""
     lines = []
     for row in rows:
         if row.learned:
-            runs = ", ".join(f"`{line.split()[0][len('run=') :]}`" for line in row.source.splitlines())
+            paths = [line.split()[0][len("run=") :] for line in row.source.splitlines()]
+            extents = [training_extent(Path(path)) for path in paths]
+            runs = ", ".join(f"`{path}`" + (f" ({extent})" if extent else "") for path, extent in zip(paths, extents))
             which = row.source.splitlines()[0].split()[1]
             lines += [
                 prose(

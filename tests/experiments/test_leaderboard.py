@@ -21,7 +21,7 @@ from .scripts import run_script
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "experiments" / "reproduce" / "benchmark.py"
 sys.path.insert(0, str(SCRIPT.parent))
-from benchmark import best_entry, learned_entries  # noqa: E402
+from benchmark import best_entry, learned_entries, training_extent  # noqa: E402
 from leaderboard import END, START, Result, Row, SectionError, replace_section, success_table, whole_table  # noqa: E402
 
 PAGE = "# A page\n\nSomeone's prose.\n\n## Leaderboard\n\n{start}\nold table\n{end}\n\n## After\n\nMore prose.\n"
@@ -185,6 +185,26 @@ def test_a_folder_of_runs_is_one_row_and_its_command_a_multirun(tmp_path):
     (entry,) = learned_entries([f"mine={tmp_path / 'multirun'}"], ["static2d"])
     assert [r.name for r in entry["runs"]] == ["0", "1"] and entry["scenario"] == "static2d"
     assert entry["command"] == "python -m etsac.train -m scenario=static2d total_steps=300 seed=0,1"
+
+
+def test_a_learned_rows_note_says_how_far_each_run_trained(tmp_path):
+    """C of C_max and the wall time of all its processes, from checkpoints/latest.pt; nothing if unreadable."""
+    import torch
+
+    fake_run(tmp_path / "run", "static2d", 0, ["scenario=static2d"])
+    latest = tmp_path / "run" / "checkpoints" / "latest.pt"
+    checkpoint = torch.load(latest, weights_only=False)
+    step = checkpoint["counters"]["step"]
+    checkpoint["config"]["total_steps"] = 4 * step
+    checkpoint.setdefault("workspace", {})["elapsed"] = 2043.1
+    torch.save(checkpoint, latest)
+    assert training_extent(tmp_path / "run") == f"C = {step:,} of {4 * step:,} steps in 34 min"
+    del checkpoint["workspace"]["elapsed"]
+    torch.save(checkpoint, latest)
+    assert training_extent(tmp_path / "run") == f"C = {step:,} of {4 * step:,} steps"
+    latest.write_bytes(b"torn")
+    assert training_extent(tmp_path / "run") == ""
+    assert training_extent(tmp_path / "nowhere") == ""
 
 
 def test_from_three_seeds_rliable_adds_the_iqm_interval():
