@@ -10,16 +10,18 @@ benchmark's families with the bench preset,
 ``--parallel`` studies at a time, one torch thread each, then evaluates every learner on the frozen
 test split (``python -m etsac.evaluate run=<learner> layouts=bench:<s>``, the layouts' own step limits)
 and writes ``<out>/ablations.md`` and ``<out>/ablations.json``: per scenario a row per cell with the
-whole split's success, collision, timeout, BARN score and share of unsafe steps over the successes,
-and the success per tier, each the mean over the seeds with [min, max].
+whole split's success, collision, timeout, out of area, BARN score and share of unsafe steps over the
+successes, and the success per tier, each the mean over the seeds with [min, max], beside C (the
+transitions each learner's checkpoint was trained on, the seeds' mean).
 
     python experiments/reproduce/ablations.py --scenarios static2d dynamic2d --parallel 2 --out runs/ablations
     python experiments/reproduce/ablations.py --scenarios dynamic2d --states beams --rewards paper -- total_steps=350000
 
 Arguments after ``--`` go to every ``etsac.train`` run (e.g. ``total_steps`` or ``max_minutes``). A
 rerun continues what is left: a study is started with ``resume=auto``, so one that finished trains
-nothing and one stopped part-way continues from its checkpoint; a learner whose evaluation is newer
-than its checkpoint is not evaluated again (``--fresh`` evaluates every learner again).
+nothing and one stopped part-way continues from its checkpoint; a cell is evaluated once its
+training exits 0 (its ``total_steps`` or ``max_minutes`` reached), and a learner whose evaluation is
+newer than its checkpoint is not evaluated again (``--fresh`` evaluates every learner again).
 """
 
 from __future__ import annotations
@@ -145,6 +147,7 @@ def split_metrics(summary: dict) -> dict[str, float]:
     results = summary["results"]
     whole = next(r["metrics"] for r in results if r["set"] == "suite")
     out = {key: math.nan if whole.get(key) is None else float(whole[key]) for key, *_ in METRICS}  # None: no success
+    out["transitions"] = float(summary.get("counters", {}).get("step", math.nan))  # C of the checkpoint evaluated
     for tier in TIERS:
         cells = [r["metrics"] for r in results if r["set"] == "family" and r["name"].endswith(f"/{tier}")]
         episodes = sum(c["episodes"] for c in cells)
@@ -171,13 +174,15 @@ def table(scenario: str, rows: dict, args) -> list[str]:
     lines = [
         f"### {scenario} (`layouts=bench:{scenario}{args.layouts}`)",
         "",
-        "| state | obstacle reward | seeds | " + " | ".join(columns) + " |",
-        "|---|---|---|" + "---|" * len(columns),
+        "| state | obstacle reward | seeds | C | " + " | ".join(columns) + " |",
+        "|---|---|---|---|" + "---|" * len(columns),
     ]
     for (state, reward), per_seed in rows.items():
         entries = [spread([m[key] for m in per_seed], scale, unit) for key, _, scale, unit in METRICS]
         entries += [spread([m[f"success_{tier}"] for m in per_seed], 100.0, "%") for tier in TIERS]
-        lines.append(f"| `{state}` | `{reward}` | {len(per_seed)} | " + " | ".join(entries) + " |")
+        steps = [m["transitions"] for m in per_seed if math.isfinite(m["transitions"])]
+        transitions = f"{sum(steps) / len(steps):,.0f}" if steps else "-"
+        lines.append(f"| `{state}` | `{reward}` | {len(per_seed)} | {transitions} | " + " | ".join(entries) + " |")
     lines.append("")
     return lines
 
@@ -191,8 +196,9 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.out)
     jobs = cells(args)
     with ThreadPoolExecutor(max_workers=args.parallel) as pool:
-        for cell, code in zip(jobs, pool.map(lambda c: train(c, args), jobs)):
-            print(f"{'/'.join(cell)}: training exit {code}", flush=True)
+        codes = dict(zip(jobs, pool.map(lambda c: train(c, args), jobs)))
+    for cell, code in codes.items():
+        print(f"{'/'.join(cell)}: training exit {code}", flush=True)
 
     record, lines = {}, ["# Ablations: the state × the obstacle reward on the benchmark", ""]
     template = " ".join(o if "<" in o else shlex.quote(o) for o in train_overrides(PLACEHOLDERS, args))
@@ -204,11 +210,13 @@ def main(argv: list[str] | None = None) -> int:
         rows = {}
         for cell in (c for c in jobs if c[0] == scenario):
             learners = [study_dir(out, cell) / files.learner_folder(k) for k in args.seeds]
-            summaries = [evaluate(learner, scenario, args) for learner in learners if files.finished(learner)]
+            trained = codes[cell] == 0  # the study trained all it will under these settings (C_max or budget)
+            ready = [learner for learner in learners if trained and files.checkpoint_of(learner, "latest").is_file()]
+            summaries = [evaluate(learner, scenario, args) for learner in ready]
             rows[cell[1:]] = [split_metrics(s) for s in summaries if s is not None]
-            unfinished = len(learners) - len(rows[cell[1:]])
-            if unfinished:
-                print(f"{'/'.join(cell)}: {unfinished} learner(s) unfinished or not evaluated", flush=True)
+            missing = len(learners) - len(rows[cell[1:]])
+            if missing:
+                print(f"{'/'.join(cell)}: {missing} learner(s) not trained to the end or not evaluated", flush=True)
         record[scenario] = {f"{state}-{reward}": per_seed for (state, reward), per_seed in rows.items()}
         lines += table(scenario, rows, args)
     atomic_write_text(out / "ablations.json", json.dumps(record, indent=1) + "\n")

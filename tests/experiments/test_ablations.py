@@ -47,7 +47,8 @@ def test_the_split_metrics_and_each_tier_pooled_over_its_families():
     summary = {"results": [{"set": "suite", "name": "bench", "metrics": whole}, *families, {"set": "layout"}]}
     metrics = split_metrics(summary)
     assert metrics["success_rate"] == 0.5 and metrics["collision_rate"] == 0.25
-    assert math.isnan(metrics["unsafe_step_fraction_success_mean"])
+    assert math.isnan(metrics["unsafe_step_fraction_success_mean"]) and math.isnan(metrics["transitions"])
+    assert split_metrics(summary | {"counters": {"step": 350_000}})["transitions"] == 350_000
     assert metrics["success_easy"] == pytest.approx(0.5) and metrics["success_hard"] == 0.0
     assert math.isnan(metrics["success_medium"])  # no family has a medium cell here
 
@@ -82,7 +83,7 @@ def test_a_tiny_grid_is_trained_evaluated_and_a_rerun_does_neither_again(tmp_pat
     first = run_script(SCRIPT, *argv)
     assert first.returncode == 0, first.stderr
     page = (out / "ablations.md").read_text()
-    assert "| `beams` | `clearance` | 2 |" in page and "| `beams` | `paper` | 2 |" in page
+    assert "| `beams` | `clearance` | 2 | 320 |" in page and "| `beams` | `paper` | 2 | 320 |" in page  # C
     assert "layouts=bench:<scenario>/cup/easy" in page and "'seeds=[0,1]'" in page
     summaries = sorted(out.glob("static2d/*/seed*/evaluation/split-static2d-cup-easy/summary.json"))
     assert len(summaries) == 4
