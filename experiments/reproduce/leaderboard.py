@@ -163,6 +163,18 @@ def cell_table(rows: list[Row], cells: list[str]) -> str:
     return "\n".join(lines)
 
 
+def method_colors(count: int) -> list[tuple]:
+    """A colour per method, all distinct: matplotlib's ten-colour cycle (tab10) up to ten methods, tab20
+    (its pairs, dark then light) up to twenty, then evenly spaced hues."""
+    from matplotlib import colormaps
+
+    if count <= 10:
+        return [colormaps["tab10"](i) for i in range(count)]
+    if count <= 20:
+        return [colormaps["tab20"](i) for i in range(count)]
+    return [colormaps["hsv"](i / count) for i in range(count)]
+
+
 def success_figure(rows: list[Row], cells: list[str], title: str):
     """Success per family (tiers pooled): a bar group per family, a bar per method (learned: the mean
     over seeds with a [min, max] line)."""
@@ -172,11 +184,12 @@ def success_figure(rows: list[Row], cells: list[str], title: str):
     fig = Figure(figsize=(2.0 + 0.9 * len(families) * max(1.0, len(rows) / 5), 3.8), layout="constrained")
     ax = fig.subplots()
     width = 0.8 / max(1, len(rows))
+    colors = method_colors(len(rows))
     for i, row in enumerate(rows):
         per_seed = [family_mean(row, f, "success_rate") for f in families]
         heights = [100 * mean(s) for s in per_seed]
         x = [j - 0.4 + width * (i + 0.5) for j in range(len(families))]
-        ax.bar(x, [h if math.isfinite(h) else 0.0 for h in heights], width, label=row.label)
+        ax.bar(x, [h if math.isfinite(h) else 0.0 for h in heights], width, label=row.label, color=colors[i])
         if row.learned and len(row.results) > 1:  # the seeds' range
             low = [100 * across_seeds(s)["min"] for s in per_seed]
             high = [100 * across_seeds(s)["max"] for s in per_seed]

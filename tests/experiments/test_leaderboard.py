@@ -22,7 +22,17 @@ ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "experiments" / "reproduce" / "benchmark.py"
 sys.path.insert(0, str(SCRIPT.parent))
 from benchmark import best_entry, learned_entries, training_extent  # noqa: E402
-from leaderboard import END, START, Result, Row, SectionError, replace_section, success_table, whole_table  # noqa: E402
+from leaderboard import (  # noqa: E402,E501
+    END,
+    START,
+    Result,
+    Row,
+    SectionError,
+    method_colors,
+    replace_section,
+    success_table,
+    whole_table,
+)
 
 PAGE = "# A page\n\nSomeone's prose.\n\n## Leaderboard\n\n{start}\nold table\n{end}\n\n## After\n\nMore prose.\n"
 
@@ -185,6 +195,12 @@ def test_a_folder_of_runs_is_one_row_and_its_command_a_multirun(tmp_path):
     (entry,) = learned_entries([f"mine={tmp_path / 'multirun'}"], ["static2d"])
     assert [r.name for r in entry["runs"]] == ["0", "1"] and entry["scenario"] == "static2d"
     assert entry["command"] == "python -m etsac.train -m scenario=static2d total_steps=300 seed=0,1"
+
+
+@pytest.mark.parametrize("count", [1, 5, 10, 11, 12, 20, 23])
+def test_every_method_of_the_figure_has_a_colour_of_its_own(count):
+    colors = method_colors(count)
+    assert len(colors) == count and len(set(colors)) == count
 
 
 def test_a_learned_rows_note_says_how_far_each_run_trained(tmp_path):
