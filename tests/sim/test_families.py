@@ -235,6 +235,28 @@ def test_random_draws_after_auto_resets_are_the_episodes_layouts():
         assert torch.equal(getattr(env.scene, key), getattr(expected, key)), key
 
 
+def test_with_movers_every_slot_moves_and_the_motion_is_that_of_the_movers_slots_alone():
+    """On the families the step moves every slot once a mover is seen (one tuple for the compiled step,
+    whatever the families' movers' slots), and that is the motion of their slots alone."""
+    cfg = family_scenario("cup_mover", "hard", max_steps=40, disturbance={"obstacles": {"turn_rate_std": 0.2}})
+    env = AUVEnv(cfg, 3, seed=5)
+    env.reset()
+    assert env.episode_state.moving_slots == list(range(cfg.obstacle_slots))
+    movers = env.scene.obstacle_moving.any(dim=0).nonzero()[:, 0].tolist()
+    assert 0 < len(movers) < cfg.obstacle_slots
+    s = env.episode_state
+    action = torch.tensor([[0.5, 0.2]] * 3)
+    results = []
+    for slots in (tuple(s.moving_slots), tuple(movers)):
+        scene = type(s.scene)(**{f: getattr(s.scene, f).clone() for f in s.scene.__dataclass_fields__})
+        eta, nu, obs = env.advance_vehicles(
+            s.eta.clone(), s.nu.clone(), action, scene, slots, s.step_count + 1, s.episode, None, s.rho_target
+        )
+        results.append((eta, nu, obs.state, scene.obstacle_center, scene.obstacle_velocity))
+    for every, alone in zip(*results):
+        assert torch.equal(every, alone)
+
+
 def test_a_3d_wall_steps_the_same_batched_and_one_by_one():
     cfg = family_scenario("wall_hole", "hard", max_steps=30)
     assert cfg.obstacle_slots == FAMILIES["wall_hole"].slots > 40
