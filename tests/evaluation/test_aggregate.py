@@ -125,6 +125,7 @@ def test_sweep_errors_are_one_sentence(tmp_path, capsys, argv, message):
     assert message in err and err.count("\n") == 1
 
 
+@pytest.mark.slow  # the default tier under 5 min on a slower host
 def test_unfinished_runs_are_skipped_unless_asked_for(sweep, capsys):
     checkpoint = torch.load(sweep / "0" / "checkpoints" / "latest.pt", weights_only=False)
     checkpoint["config"]["total_steps"] = 10**6  # still training
@@ -195,6 +196,7 @@ def test_the_aggregate_figure_says_what_it_shows():
     assert bar.get_height() == pytest.approx(80.0)  # the bar is the mean of the seeds' 90% and 70%
 
 
+@pytest.mark.slow  # the default tier under 5 min on a slower host
 def test_baselines_beside_the_trained_runs_on_the_same_episodes(sweep, capsys):
     assert run_cli(main, [f"sweep={sweep}", "episodes=6", "baselines=apf"]) == 0
     out = capsys.readouterr().out

@@ -297,6 +297,7 @@ def test_layout_file_errors(tmp_path, capsys):
     assert code == 2 and "does not exist" in err
 
 
+@pytest.mark.slow  # the default tier under 5 min on a slower host
 def test_real_process_exit_status_and_help(tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "etsac.evaluate", "run=/no/such/run"],

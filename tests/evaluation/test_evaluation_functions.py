@@ -58,6 +58,7 @@ def test_one_metadata_builder_for_a_run_and_a_grid():
     assert "arguments" not in evaluation_metadata(source, "cmd", 0, {})
 
 
+@pytest.mark.slow  # the default tier under 5 min on a slower host
 def test_a_grid_from_python(tmp_path):
     plan = grid_plan(apf, {"scenario.sensing.rho_max": "4,6"}, dict(SHORT))
     assert [s.scenario.sensing.rho_max for s in plan.sources] == [4.0, 6.0]

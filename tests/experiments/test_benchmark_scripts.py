@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -16,6 +18,7 @@ def run(script: str, *args: str) -> str:
     return result.stdout
 
 
+@pytest.mark.slow  # the default tier under 5 min on a slower host
 def test_env_steps_and_env_ops_on_a_3d_wall():
     out = run(
         "experiments/bench/env_steps.py", "--scenarios", "static3d", "--sizes", "2", "--steps", "2", "--repeats", "1",

@@ -68,6 +68,7 @@ def test_cuda_without_a_device_and_a_file_as_run_directory_are_refused_up_front(
     assert listing(tmp_path) == {"a-file": b"mine"}
 
 
+@pytest.mark.slow  # the default tier under 5 min on a slower host
 def test_a_refused_run_and_a_refused_sweep_leave_no_folder(tmp_path):
     done = run_train(["agent.gamma=1.5"], tmp_path)
     assert done.returncode == 1 and done.stderr.strip() == "etsac.train: agent: gamma must be in (0, 1], got 1.5."
