@@ -253,9 +253,9 @@ class AUVEnv:
             assign_rows(s.scene, ids, scene)
         moving_slots = scene.obstacle_moving.any(dim=0).nonzero()[:, 0].tolist()
         if moving_slots and self.cfg.layout.families:
-            # The families put their movers in ever other slots: a growing union would recompile the
-            # compiled step per new union (and fall back to eager past dynamo's limit). Every slot at
-            # once is the same motion (a static obstacle never moves, turning columns are per slot).
+            # The families put their movers in other slots from family to family: a growing union would
+            # recompile the compiled step at each new slot (eager past dynamo's limit). Moving every slot
+            # is the same motion (a static obstacle never moves; each slot has its own turning column).
             moving_slots = list(range(scene.obstacle_moving.shape[1]))
         s.moving_slots = sorted(set(s.moving_slots) | set(moving_slots))
         s.eta[ids] = scene.start_eta

@@ -29,12 +29,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import shlex
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+
+from leaderboard import spread
+from paper import etsac, run
 
 from etsac import run_directory as files
 from etsac.atomic import atomic_write_text
@@ -43,13 +44,14 @@ from etsac.sim.layouts.families.family import TIERS
 SCENARIOS = ("static2d", "dynamic2d", "static3d", "dynamic3d")
 STATES = ("paper", "beams", "both")
 REWARDS = ("paper", "clearance")
-METRICS = (  # (summary key, column, scale, unit)
-    ("success_rate", "success", 100.0, "%"),
-    ("collision_rate", "collision", 100.0, "%"),
-    ("timeout_rate", "timeout", 100.0, "%"),
-    ("out_of_area_rate", "out of area", 100.0, "%"),
-    ("barn_score_mean", "BARN score", 1.0, ""),
-    ("unsafe_step_fraction_success_mean", "unsafe steps (successes)", 100.0, "%"),
+PERCENT = (100.0, "{:.1f}", "%")  # (scale, format, unit) of a rate in the table
+METRICS = (  # (summary key, column, (scale, format, unit))
+    ("success_rate", "success", PERCENT),
+    ("collision_rate", "collision", PERCENT),
+    ("timeout_rate", "timeout", PERCENT),
+    ("out_of_area_rate", "out of area", PERCENT),
+    ("barn_score_mean", "BARN score", (1.0, "{:.3f}", "")),
+    ("unsafe_step_fraction_success_mean", "unsafe steps (successes)", PERCENT),
 )
 
 
@@ -112,21 +114,10 @@ def train_overrides(cell: tuple[str, str, str], args) -> list[str]:
     ]
 
 
-def run(command: list[str], log: Path) -> int:
-    """``command`` with one torch thread, its output in ``log``; its exit code."""
-    env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
-    log.parent.mkdir(parents=True, exist_ok=True)
-    with log.open("w") as f:
-        return subprocess.run(command, stdout=f, stderr=subprocess.STDOUT, env=env).returncode
-
-
-def etsac(module: str, *arguments: str) -> list[str]:
-    return [sys.executable, "-m", f"etsac.{module}", *arguments]
-
-
 def train(cell: tuple[str, str, str], args) -> int:
     folder = study_dir(Path(args.out), cell)
     command = etsac("train", *train_overrides(cell, args), "progress=false", "resume=auto", f"hydra.run.dir={folder}")
+    folder.parent.mkdir(parents=True, exist_ok=True)
     return run(command, folder.parent / f"train-{folder.name}.log")
 
 
@@ -138,6 +129,7 @@ def evaluate(learner: Path, scenario: str, args) -> dict | None:
     stale = not summary.is_file() or summary.stat().st_mtime < checkpoint.stat().st_mtime
     if args.fresh or stale:
         layouts = f"layouts=bench:{scenario}{args.layouts}"
+        target.parent.mkdir(parents=True, exist_ok=True)
         run(etsac("evaluate", f"run={learner}", "which=latest", layouts, f"out={target}"), target.with_suffix(".log"))
     return json.loads(summary.read_text()) if summary.is_file() else None
 
@@ -156,19 +148,6 @@ def split_metrics(summary: dict) -> dict[str, float]:
     return out
 
 
-def spread(values: list[float], scale: float, unit: str) -> str:
-    """``mean [min, max]`` over the seeds with a value (``mean`` alone for one; ``-`` for none: e.g. the
-    unsafe share of a seed without a success)."""
-    values = [v * scale for v in values if math.isfinite(v)]
-    if not values:
-        return "-"
-    digits = 3 if scale == 1.0 else 1
-    mean = f"{sum(values) / len(values):.{digits}f}{unit}"
-    if len(values) == 1:
-        return mean
-    return f"{mean} [{min(values):.{digits}f}, {max(values):.{digits}f}]"
-
-
 def table(scenario: str, rows: dict, args) -> list[str]:
     columns = [name for _, name, *_ in METRICS] + [f"success {tier}" for tier in TIERS]
     lines = [
@@ -178,8 +157,8 @@ def table(scenario: str, rows: dict, args) -> list[str]:
         "|---|---|---|---|" + "---|" * len(columns),
     ]
     for (state, reward), per_seed in rows.items():
-        entries = [spread([m[key] for m in per_seed], scale, unit) for key, _, scale, unit in METRICS]
-        entries += [spread([m[f"success_{tier}"] for m in per_seed], 100.0, "%") for tier in TIERS]
+        entries = [spread([m[key] for m in per_seed], *shown, None) for key, _, shown in METRICS]
+        entries += [spread([m[f"success_{tier}"] for m in per_seed], *PERCENT, None) for tier in TIERS]
         steps = [m["transitions"] for m in per_seed if math.isfinite(m["transitions"])]
         transitions = f"{sum(steps) / len(steps):,.0f}" if steps else "-"
         lines.append(f"| `{state}` | `{reward}` | {len(per_seed)} | {transitions} | " + " | ".join(entries) + " |")

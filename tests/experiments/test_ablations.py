@@ -15,7 +15,8 @@ from .scripts import run_script
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "experiments" / "reproduce" / "ablations.py"
 sys.path.insert(0, str(SCRIPT.parent))
-from ablations import arguments, cells, split_metrics, spread, study_dir, train_overrides  # noqa: E402
+from ablations import PERCENT, arguments, cells, split_metrics, study_dir, train_overrides  # noqa: E402
+from leaderboard import spread  # noqa: E402
 
 TINY = [
     "agent.buffer_capacity=256", "agent.batch_size=16", "agent.actor_hidden=[32,32]", "agent.critic_hidden=[32,32]",
@@ -54,9 +55,10 @@ def test_the_split_metrics_and_each_tier_pooled_over_its_families():
 
 
 def test_the_spread_is_the_mean_with_min_and_max_over_the_seeds_with_a_value():
-    assert spread([0.4, 0.5, 0.6], 100.0, "%") == "50.0% [40.0, 60.0]"
-    assert spread([0.25, math.nan], 1.0, "") == "0.250"
-    assert spread([math.nan], 100.0, "%") == "-"
+    """The table's entries, through the leaderboard's ``spread``: a rate and the BARN score."""
+    assert spread([0.4, 0.5, 0.6], *PERCENT, None) == "50.0% [40.0, 60.0]"
+    assert spread([0.25, math.nan], 1.0, "{:.3f}", "", None) == "0.250"
+    assert spread([math.nan], *PERCENT, None) == "-"
 
 
 @pytest.mark.parametrize(
