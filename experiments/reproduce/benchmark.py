@@ -50,6 +50,7 @@ from pathlib import Path
 
 import torch
 import yaml
+from goal import goal_table
 from leaderboard import (
     END,
     START,
@@ -347,6 +348,7 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
         whole_table(rows),
         "",
         *learned_notes(rows, scenario),
+        *goal_section(rows, cells, SCENARIOS[scenario][0]),
         "<details><summary>Every cell: success/collision/timeout (%) · BARN score · path / oracle · unsafe steps "
         "of the successes</summary>",
         "",
@@ -358,6 +360,32 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
         "",
     ]
     return "\n".join(parts)
+
+
+def goal_section(rows: list[Row], cells: list[str], dim: int) -> list[str]:
+    """The learned rows against the goal, cell by cell (``goal.py``); nothing without a learned row."""
+    table = goal_table(rows, cells, dim)
+    if not table:
+        return []
+    floor = "85% on every 3D cell" if dim == 3 else "80% on every hard cell"
+    counts = [line for line in table if line.startswith("- ")]
+    cells_table = [line for line in table if not line.startswith("- ")]
+    return [
+        prose(
+            "The goal of a learned entry, cell by cell (`experiments/reproduce/goal.py`): success at least "
+            f"min(the best sonar-only planner's + 25 points, 95%) and {floor}; over its successes, a share of "
+            "steps in an unsafe area no larger than that planner's:"
+        ),
+        "",
+        *counts,
+        "",
+        "<details><summary>The goal per cell: the best planner's success · unsafe share, the bar, and each "
+        "learned row's success · unsafe share (✓ both met, ✗ what it misses)</summary>",
+        *cells_table,
+        "",
+        "</details>",
+        "",
+    ]
 
 
 def training_extent(run: Path) -> str:

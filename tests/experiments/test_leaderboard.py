@@ -21,7 +21,7 @@ from .scripts import run_script
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "experiments" / "reproduce" / "benchmark.py"
 sys.path.insert(0, str(SCRIPT.parent))
-from benchmark import best_entry, learned_entries, training_extent  # noqa: E402
+from benchmark import best_entry, learned_entries, scenario_section, training_extent  # noqa: E402
 from leaderboard import (  # noqa: E402,E501
     END,
     START,
@@ -155,6 +155,7 @@ def test_learned_rows_across_seeds_one_more_run_and_the_gifs(tmp_path):
     assert evaluated == [line for line in evaluated if line.startswith("static2d one:")] and evaluated
     inside = split(doc.read_text())[1]
     assert "`python -m etsac.train scenario=static2d seed=7`" in inside
+    assert "- `paper`: **" in inside and "- `one`: **" in inside  # the goal, cell by cell
     assert "### The best entry per family" in inside and "python -m etsac.plot trajectory" in inside
     from_root = Path(os.path.relpath((tmp_path / "figures" / "leaderboard-cup.gif").resolve(), ROOT)).as_posix()
     assert f"gif={from_root} " in inside or f"gif={from_root}`" in inside  # the command as run from the root
@@ -182,6 +183,16 @@ def test_learned_rows_are_the_mean_over_seeds_with_their_range():
     oracle = Row("oracle", False, "", [result("oracle", 1.0, 0.5)])
     best, seed = best_entry([apf, learned, oracle], "cup")  # the oracle is a reference, never the best
     assert best is learned and learned.results[seed].name == "seed2"
+
+
+def test_a_scenario_with_a_learned_row_says_how_many_cells_meet_the_goal(tmp_path):
+    cells = ["cup/easy", "cup/medium", "cup/hard"]
+    apf = Row("apf", False, "python -m etsac.evaluate policy=apf", [result("apf", 0.3, 0.1)])
+    learned = Row("mine", True, "python -m etsac.train", [result("seed0", 0.9, 0.5)], source="run=x which=latest")
+    text = scenario_section("static2d", [apf, learned], cells, tmp_path / "f.png", tmp_path / "page.md", 1)
+    assert "- `mine`: **3 of 3** cells meet the goal" in text  # 90% >= 55% (easy, medium) and 80% (hard)
+    assert "| `cup/hard` | `apf`: 30 · - | 80 | 90 · - ✓ |" in text
+    assert "meet the goal" not in scenario_section("static2d", [apf], cells, tmp_path / "f.png", tmp_path / "p.md", 1)
 
 
 def test_a_folder_of_runs_is_one_row_and_its_command_a_multirun(tmp_path):
