@@ -18,11 +18,13 @@ groups of three seeds.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
 import math
 import os
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -130,8 +132,8 @@ def iqm_intervals(groups: dict[str, list[float]], reps: int = 2000, seed: int = 
     """
     try:
         import numpy as np
-        from rliable import library as rly
-        from rliable import metrics as rly_metrics
+
+        rly, rly_metrics = _import_rliable()
     except ImportError:
         return None
     out = {}
@@ -151,6 +153,18 @@ def iqm_intervals(groups: dict[str, list[float]], reps: int = 2000, seed: int = 
             "high": float(interval[label][1, 0]),
         }
     return out
+
+
+def _import_rliable():
+    """rliable's ``library`` and ``metrics``, imported with ``sys.stderr`` the process's own.
+
+    rliable imports ``absl.logging``, whose handler keeps the ``sys.stderr`` of that moment and closes
+    it at the next ``logging.shutdown`` (as Hydra's ``dictConfig`` calls) unless it is the
+    ``sys.stderr`` of then: imported under a redirection (a test's capture, ``redirect_stderr``), a
+    later run in the same process would close the redirection's file."""
+    with contextlib.redirect_stderr(sys.__stderr__ or sys.stderr):
+        from rliable import library, metrics
+    return library, metrics
 
 
 def pooled_counts(runs: list[RunRecord], key: str) -> dict:

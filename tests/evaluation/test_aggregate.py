@@ -7,6 +7,8 @@ from __future__ import annotations
 import csv
 import json
 import math
+import subprocess
+import sys
 
 import pytest
 import torch
@@ -232,3 +234,20 @@ def test_baselines_beside_the_trained_runs_on_the_same_episodes(sweep, capsys):
 def read_rows(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def test_rliable_is_imported_so_that_a_later_logging_config_closes_no_redirected_stream():
+    """absl (rliable imports it) closes, at the next ``logging.shutdown``, the stderr it saw at import: a
+    redirection then (a test's capture) must not be it. A fresh process: the import happens once."""
+    pytest.importorskip("rliable")
+    code = (
+        "import contextlib, io, logging.config\n"
+        "from etsac.evaluation.aggregate import iqm_intervals\n"
+        "redirected = io.StringIO()\n"
+        "with contextlib.redirect_stderr(redirected):\n"
+        "    assert iqm_intervals({'a': [0.1, 0.2, 0.3]}, reps=10) is not None\n"
+        "logging.config.dictConfig({'version': 1})  # as Hydra configures a job's logging\n"
+        "print('closed' if redirected.closed else 'open')\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0 and done.stdout.strip() == "open", done.stderr
