@@ -364,12 +364,10 @@ def scenario_section(scenario: str, rows: list[Row], cells: list[str], figure: P
 
 def goal_section(rows: list[Row], cells: list[str], dim: int) -> list[str]:
     """The learned rows against the goal, cell by cell (``goal.py``); nothing without a learned row."""
-    table = goal_table(rows, cells, dim)
-    if not table:
+    counts, table = goal_table(rows, cells, dim)
+    if not counts:
         return []
     floor = "85% on every 3D cell" if dim == 3 else "80% on every hard cell"
-    counts = [line for line in table if line.startswith("- ")]
-    cells_table = [line for line in table if not line.startswith("- ")]
     return [
         prose(
             "The goal of a learned entry, cell by cell (`experiments/reproduce/goal.py`): success at least "
@@ -381,7 +379,8 @@ def goal_section(rows: list[Row], cells: list[str], dim: int) -> list[str]:
         "",
         "<details><summary>The goal per cell: the best planner's success · unsafe share, the bar, and each "
         "learned row's success · unsafe share (✓ both met, ✗ what it misses)</summary>",
-        *cells_table,
+        "",
+        *table,
         "",
         "</details>",
         "",

@@ -113,32 +113,31 @@ def entry_mark(goal: CellGoal) -> str:
     return f"{percent(goal.success)} · {unsafe} {verdict}"
 
 
-def goal_table(rows: list[Row], cells: list[str], dim: int) -> list[str]:
-    """The goal's lines for a scenario's learned rows: a count per entry, then a table of every cell
-    (its best planner, the bar, each entry's success · unsafe share and verdict). Empty without a
-    learned row or a planner row."""
+def goal_table(rows: list[Row], cells: list[str], dim: int) -> tuple[list[str], list[str]]:
+    """The goal for a scenario's learned rows: a line per entry counting the cells it meets, and a
+    table of every cell (its best planner, the bar, each entry's success · unsafe share and verdict).
+    Both empty without a learned row or a planner row."""
     entries = [row for row in rows if row.learned]
     per_entry = {row.label: cell_goals(rows, row, cells, dim) for row in entries}
     if not entries or not any(per_entry.values()):
-        return []
-    lines = []
+        return [], []
+    counts = []
     for row in entries:
         goals = per_entry[row.label]
         met = sum(g.met for g in goals)
         by_success = sum(g.success_met for g in goals)
         by_unsafe = sum(g.unsafe_met for g in goals)
-        lines.append(
+        counts.append(
             f"- `{row.label}`: **{met} of {len(goals)}** cells meet the goal ({by_success} by success, "
             f"{by_unsafe} by the unsafe share)."
         )
     header = ["cell", "best planner: success · unsafe", "bar"] + [f"`{row.label}`" for row in entries]
-    lines += ["", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for index, cell in enumerate(g.cell for g in next(iter(per_entry.values()))):
-        first = per_entry[entries[0].label][index]
+    table = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for index, first in enumerate(per_entry[entries[0].label]):  # the cells' bar is the same for every entry
         planner_unsafe = f"{percent(first.planner_unsafe)}%" if math.isfinite(first.planner_unsafe) else "-"
-        entries_text = [entry_mark(per_entry[row.label][index]) for row in entries]
-        lines.append(
-            f"| `{cell}` | `{first.planner}`: {percent(first.planner_success)} · {planner_unsafe} | "
-            f"{percent(first.bar)} | " + " | ".join(entries_text) + " |"
+        marks = [entry_mark(per_entry[row.label][index]) for row in entries]
+        table.append(
+            f"| `{first.cell}` | `{first.planner}`: {percent(first.planner_success)} · {planner_unsafe} | "
+            f"{percent(first.bar)} | " + " | ".join(marks) + " |"
         )
-    return lines
+    return counts, table

@@ -94,10 +94,11 @@ def test_the_table_counts_the_cells_met_and_marks_what_each_misses():
         row("mine", {"cup/easy": (0.7, 0.1), "cup/hard": (0.9, 0.6)}, learned=True, seeds=3),
         row("other", {"cup/easy": (0.2, 0.3), "cup/hard": (0.0, NAN)}, learned=True),
     ]
-    lines = goal_table(rows, cells, dim=2)
+    counts, table = goal_table(rows, cells, dim=2)
+    lines = counts + table
     assert "- `mine`: **1 of 2** cells meet the goal (2 by success, 1 by the unsafe share)." in lines
     assert "- `other`: **0 of 2** cells meet the goal (0 by success, 1 by the unsafe share)." in lines
     assert "| `cup/easy` | `apf`: 40 · 20% | 65 | 70 · 10% ✓ | 20 · 30% ✗ success+unsafe |" in lines
     assert "| `cup/hard` | `apf`: 10 · 50% | 80 | 90 · 60% ✗ unsafe | 0 · - ✗ success |" in lines
-    assert goal_table(rows[:1], cells, dim=2) == []  # no learned row
-    assert goal_table(rows[1:], cells, dim=2) == []  # no planner row
+    assert goal_table(rows[:1], cells, dim=2) == ([], [])  # no learned row
+    assert goal_table(rows[1:], cells, dim=2) == ([], [])  # no planner row
