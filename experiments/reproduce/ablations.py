@@ -118,7 +118,7 @@ def train(cell: tuple[str, str, str], args) -> int:
     folder = study_dir(Path(args.out), cell)
     command = etsac("train", *train_overrides(cell, args), "progress=false", "resume=auto", f"hydra.run.dir={folder}")
     folder.parent.mkdir(parents=True, exist_ok=True)
-    return run(command, folder.parent / f"train-{folder.name}.log")
+    return run(command, folder.parent / f"train-{folder.name}.log", append=True)  # a rerun keeps the first log
 
 
 def evaluate(learner: Path, scenario: str, args) -> dict | None:

@@ -46,9 +46,10 @@ PAPER_RETURNS = {
 SCENARIOS = tuple(PAPER_RETURNS)
 
 
-def run(command: list[str], log: Path) -> int:
+def run(command: list[str], log: Path, append: bool = False) -> int:
+    """``command`` on one thread, its output into ``log`` (``append``: after what the log holds)."""
     env = dict(os.environ, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
-    with log.open("w") as f:
+    with log.open("a" if append else "w") as f:
         return subprocess.run(command, stdout=f, stderr=subprocess.STDOUT, env=env).returncode
 
 

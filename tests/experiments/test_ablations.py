@@ -90,7 +90,10 @@ def test_a_tiny_grid_is_trained_evaluated_and_a_rerun_does_neither_again(tmp_pat
     summaries = sorted(out.glob("static2d/*/seed*/evaluation/split-static2d-cup-easy/summary.json"))
     assert len(summaries) == 4
     written = [s.stat().st_mtime_ns for s in summaries]
+    log = out / "static2d" / "train-beams-clearance.log"
+    trained = log.read_text()
     again = run_script(SCRIPT, *argv)
     assert again.returncode == 0, again.stderr
     assert [s.stat().st_mtime_ns for s in summaries] == written  # nothing evaluated again
     assert "training exit 0" in again.stdout and (out / "ablations.md").read_text() == page
+    assert log.read_text().startswith(trained) and "nothing left to train" in log.read_text()[len(trained) :]
