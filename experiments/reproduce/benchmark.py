@@ -12,7 +12,8 @@ the split's layouts in this process, as ``python -m etsac.evaluate <method> layo
 would (``etsac.evaluation.policy_evaluation.evaluate_policy``, its summary and episodes written into
 ``--out``): the baselines ``random``, ``apf``, ``dwa``, ``bug`` (2D only) and ``oracle``, and each
 ``--run LABEL=PATH``: a run directory (one seed), a study directory (every learner a seed) or a folder
-of runs (each run a seed), on the scenarios its runs were trained on. A learned row's command is its
+of runs (each run a seed), on the scenario its runs were trained on (a label names one row per
+scenario: ``--run bench=<2D study> --run bench=<3D study>`` is one row in each). A learned row's command is its
 training command, read back from the run's recorded Hydra overrides (``.hydra/overrides.yaml``).
 
 Results are cached per scenario, layout subset and method in ``--out`` (default ``outputs/benchmark``):
@@ -95,7 +96,7 @@ def arguments(argv: list[str]) -> argparse.Namespace:
         action="append",
         default=[],
         metavar="LABEL=PATH",
-        help="a learned row: a run directory, a study directory or a folder of runs (repeatable)",
+        help="a learned row: a run, a study or a folder of runs (repeatable; a label is one row per scenario)",
     )
     parser.add_argument("--families", nargs="+", help="only these families (default: every family of each split)")
     parser.add_argument(
@@ -149,19 +150,18 @@ def training_command(path: Path, runs: list[Path]) -> str:
 
 def learned_entries(specs: list[str], scenarios: list[str], which: str = files.DEFAULT_WHICH) -> list[dict]:
     """Each ``--run LABEL=PATH`` checked (label, path, runs, their scenario), before any work."""
-    entries, labels = [], set(BASELINES)
+    entries, taken = [], set()  # (label, scenario): a label names one row per scenario
     for spec in specs:
         label, sep, where = spec.partition("=")
         if not sep or not label or not where:
             raise Problem(
                 f"--run {spec!r} must be LABEL=PATH, e.g. --run bench-sac=outputs/2026-12-24/10-00-00-000000."
             )
-        if not LABEL.match(label) or label in labels:
+        if not LABEL.match(label) or label in BASELINES:
             raise Problem(
-                f"--run label {label!r} must be new (not {', '.join(sorted(labels))}) and made of letters, digits, "
-                "'_', '.', '+' or '-'."
+                f"--run label {label!r} must be new (not {', '.join(sorted(BASELINES))}) and made of letters, "
+                "digits, '_', '.', '+' or '-'."
             )
-        labels.add(label)
         path = Path(where)
         if not path.is_dir():
             raise Problem(f"--run {label}={where}: no such directory.")
@@ -176,6 +176,9 @@ def learned_entries(specs: list[str], scenarios: list[str], which: str = files.D
                 f"--run {label}={where} was trained on {trained[0]}, which is not among --scenarios "
                 f"({', '.join(scenarios)}); add it."
             )
+        if (label, trained[0]) in taken:
+            raise Problem(f"--run label {label!r} names two rows of {trained[0]}; give each its own label.")
+        taken.add((label, trained[0]))
         for run in runs:
             if not files.checkpoint_of(run, which).is_file():
                 raise Problem(f"--run {label}: run '{run}' has no checkpoints/{which}.pt (--which {which}).")

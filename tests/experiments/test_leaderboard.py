@@ -105,6 +105,18 @@ def test_a_run_of_another_scenario_or_without_the_checkpoint_is_refused(tmp_path
     assert done.returncode == 2 and "has no checkpoints/best.pt (--which best)" in done.stderr
 
 
+def test_a_label_names_one_row_per_scenario(tmp_path):
+    page(tmp_path)
+    fake_run(tmp_path / "a", "static2d", 0, ["scenario=static2d"])
+    fake_run(tmp_path / "b", "static2d", 1, ["scenario=static2d"])
+    fake_run(tmp_path / "c", "static3d", 0, ["scenario=static3d"])
+    twice = ["--run", f"mine={tmp_path / 'a'}", "--run", f"mine={tmp_path / 'b'}"]
+    done = run_script(SCRIPT, *tiny(tmp_path, *twice))
+    assert done.returncode == 2 and "--run label 'mine' names two rows of static2d" in done.stderr
+    entries = learned_entries([f"mine={tmp_path / 'a'}", f"mine={tmp_path / 'c'}"], ["static2d", "static3d"])
+    assert [(e["label"], e["scenario"]) for e in entries] == [("mine", "static2d"), ("mine", "static3d")]
+
+
 def test_section_rules():
     text = PAGE.format(start=START, end=END)
     assert replace_section(text, "new\n") == text.replace("old table", "new")
