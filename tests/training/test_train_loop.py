@@ -174,7 +174,10 @@ def test_cpu_device_threads_through_env_buffer_and_agent(tmp_path):
 def test_the_wall_clock_budget_stops_the_run_with_a_final_evaluation_and_checkpoint(tmp_path, monkeypatch):
     import etsac.training.counters as counters_module
 
-    clock = iter(range(0, 10_000_000, 30))  # every call of the monotonic clock: 30 s later
+    # Every call of the monotonic clock: 30 s later, from the real clock's reading (the run's start
+    # time may have been read before the patch; a fake clock from 0 would run for the machine's uptime).
+    start = int(counters_module.time.monotonic())
+    clock = iter(range(start, start + 10_000_000, 30))
     monkeypatch.setattr(counters_module.time, "monotonic", lambda: float(next(clock)))
     cfg = tiny_config("total_steps=100000", "max_minutes=1", "eval_every=50", "log_every=50", "checkpoint_every=100000")
     run = SingleRun(cfg, tmp_path)
