@@ -9,7 +9,9 @@
    with the d of Eq. (3) when ``disturbance`` has them;
 4. count the step; compute geometry, E_d / E_r, the terminal flags A, the state s' (Eq. (24))
    and the reward r (Eq. (32)) at the new positions (with ``disturbance.sensors`` the state is
-   built from the sensed view, ``etsac.sim.sensing.sensor_errors``; the reward and A keep the truth);
+   built from the sensed view, ``etsac.sim.sensing.sensor_errors``; the reward and A keep the truth;
+   with ``reward.progress_distance=path`` r_p measures progress along each episode's free-path field,
+   ``etsac.sim.task.path_distance``);
    with ``sensing.beams`` also the sonar's beam readings (``etsac.sim.sensing.beam_sensor``);
    with ``sensing.history`` s' is stacked behind the previous observations and actions
    (``etsac.sim.sensing.history``);
@@ -27,7 +29,7 @@ import torch
 
 from etsac.sim import rng
 from etsac.sim.config.memory_layout import assign_rows, index_tensor
-from etsac.sim.config.scenario import EventFlags, ScenarioConfig, StateChoice
+from etsac.sim.config.scenario import EventFlags, ProgressDistance, ScenarioConfig, StateChoice
 from etsac.sim.disturbances.process import DisturbanceProcess
 from etsac.sim.episode_state import (
     EpisodeState,
@@ -50,6 +52,7 @@ from etsac.sim.sensing.history import first_stacked_state, pushed_state
 from etsac.sim.sensing.state_names import scenario_state_names
 from etsac.sim.task.actions import check_action
 from etsac.sim.task.obstacle_motion import move_obstacles, turn
+from etsac.sim.task.path_distance import path_distance_at, path_distance_field
 from etsac.sim.task.reward import REWARD_TERMS
 from etsac.sim.task.terminal import Outcome
 
@@ -135,6 +138,9 @@ class AUVEnv:
         self._beams: torch.Tensor | None = None
         if cfg.sensing.beams.enabled or cfg.sensing.state != StateChoice.paper:
             self.enable_beams()
+        # Beyond the paper: the free-path distance field of every vehicle's episode, for r_p.
+        self._path_field: torch.Tensor | None = None  # (N, n_x, n_y(, n_z)) m
+        self._path_on = cfg.reward.progress_distance == ProgressDistance.path and cfg.reward.progress_weight != 0
         self._next = NextEpisodes(
             cfg,
             self._keys,
@@ -142,6 +148,7 @@ class AUVEnv:
             dtype,
             batch=max(1, num_envs // 8),
             episode_draws=self.disturbances.episode_draws,
+            layout_fields=self._layout_fields,
         )
 
     # The running episodes' fields, read-only (``episode_state`` holds them).
@@ -170,6 +177,25 @@ class AUVEnv:
         """The beam readings (N, K) of every vehicle's current state."""
         s = self.episode_state
         return self.beam_sensor.read(s.eta, s.scene, s.episode, s.step_count, self.disturbances.sensor_magnitudes)
+
+    def _layout_fields(self, scene: Scene) -> dict:
+        """What the prefetched layouts of ``scene`` carry besides their draws: ``path_field`` (M, ...)
+        with ``reward.progress_distance=path``, computed for the whole batch at once."""
+        return {"path_field": self._path_fields(scene)} if self._path_on else {}
+
+    def _path_fields(self, scene: Scene) -> torch.Tensor:
+        """The free-path distance fields (M, n_x, n_y(, n_z)) of ``scene``'s M layouts, m: blocked
+        within the collision radius rho_c of a static obstacle (``etsac.sim.task.path_distance``)."""
+        return path_distance_field(
+            scene.target_center,
+            scene.target_radius,
+            scene.obstacle_center,
+            scene.obstacle_radius,
+            scene.obstacle_active & ~scene.obstacle_moving,
+            self.cfg.area_max,
+            self.cfg.reward.path_resolution,
+            self.cfg.sensing.rho_c,
+        )
 
     # ------------------------------------------------------------------ reset
     def reset(self, layouts: Sequence[Layout] | None = None, env_ids=None) -> torch.Tensor:
@@ -272,7 +298,16 @@ class AUVEnv:
                 self.cfg.sensing.rho_max,
             )
         s.episode_return[ids] = 0.0
-        s.rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
+        if self._path_on:  # r_p along the free path: this episode's field, and the start's distance on it
+            field = (draws or {}).get("path_field")
+            if field is None:  # explicit layouts, or the first reset
+                field = self._path_fields(scene)
+            if self._path_field is None:
+                self._path_field = field.new_zeros(self.num_envs, *field.shape[1:])
+            self._path_field[ids] = field
+            s.rho_target[ids] = path_distance_at(field, scene.start_eta[:, : self.dim], self.cfg.reward.path_resolution)
+        else:
+            s.rho_target[ids] = torch.linalg.vector_norm(scene.target_center - scene.start_eta[:, : self.dim], dim=-1)
         if draws is None:
             draws = self.disturbances.episode_draws(ids, s.episode[ids])
         self.disturbances.start_episodes(ids, s.episode, draws)  # current, forces, faults, sensor errors
@@ -341,6 +376,7 @@ class AUVEnv:
             s.rho_target,
             known,
             previous,
+            self._path_field,
         )
         s.rho_target = obs.rho_target
         if known is not None:
@@ -374,15 +410,29 @@ class AUVEnv:
         return s.state, reward, terminated, truncated, info
 
     def advance_vehicles(
-        self, eta, nu, action, scene, moving_slots, step_count, episode, latched, rho_target, known=None, previous=None
+        self,
+        eta,
+        nu,
+        action,
+        scene,
+        moving_slots,
+        step_count,
+        episode,
+        latched,
+        rho_target,
+        known=None,
+        previous=None,
+        path_field=None,
     ) -> tuple[torch.Tensor, torch.Tensor, Observation]:
         """Move the obstacles (in place, slots ``moving_slots`` only), integrate Eq. (1)-(3) over
         the control period and observe (``advance``: compiled if asked).
 
         eta, nu: (N, 5|3) poses (m, rad) and body velocities (m/s, rad/s); action: (N, action_dim) in
         [-1, 1]; step_count, episode: (N,) int64; latched: (N, 2) or ``None``; rho_target: (N,) the
-        target-centre distance before the step, m; known: (N, K) bool or ``None``; previous: (N, S) the
-        stacked state before the step with ``sensing.history``, else ``None``. Returns the new eta, nu and
+        distance to the target before the step that r_p measures, m; known: (N, K) bool or ``None``;
+        previous: (N, S) the stacked state before the step with ``sensing.history``, else ``None``;
+        path_field: (N, n_x, n_y(, n_z)) the free-path distance fields with
+        ``reward.progress_distance=path``, else ``None``. Returns the new eta, nu and
         the ``Observation`` (its state row-major, stacked with ``sensing.history``; its ``tau``
         (N, action_dim) in N and N*m)."""
         disturbance, dt, d = self.cfg.disturbance, self.cfg.integration.control_period, self.disturbances
@@ -416,6 +466,9 @@ class AUVEnv:
         beams = None
         if self.beam_sensor is not None:  # the sonar's beams, beside the state (and in it: sensing.state)
             beams = self.beam_sensor.read(eta, scene, episode, step_count, d.sensor_magnitudes)
+        path_distance = None
+        if path_field is not None:
+            path_distance = path_distance_at(path_field, eta[:, : self.dim], self.cfg.reward.path_resolution)
         obs = observe(
             self.cfg,
             eta,
@@ -428,6 +481,7 @@ class AUVEnv:
             sensor_error=error,
             known=known,
             beams=beams,
+            path_distance=path_distance,
         )
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
@@ -498,4 +552,6 @@ class AUVEnv:
         self.disturbances.load(saved.get("conditions"), self.episode, placed)
         if self.beam_sensor is not None:  # a function of the loaded state: read again
             self._beams = self._read_beams()
+        if self._path_on:  # a function of the loaded layouts: computed again
+            self._path_field = self._path_fields(self.scene)
         return self.state

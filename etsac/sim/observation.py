@@ -36,7 +36,8 @@ class Observation(NamedTuple):
         outcome: (M,) int64 ``Outcome`` codes.
         flags_a: (M, 2) the terminal flags A.
         components: dict of (M,) reward terms (``reward_components``), or ``None`` without an action.
-        rho_target: (M,) distance to the target centre, m (for the optional r_p).
+        rho_target: (M,) the distance to the target that the optional r_p measures progress along, m:
+            to its centre, or along the free path with ``reward.progress_distance=path``.
         known: (M, K) bool, the static obstacles known after this step with ``sensing.obstacle_memory``,
             else ``None``.
         tau: (M, action_dim) the force and torques that acted in the step (set by the environment's
@@ -70,6 +71,7 @@ def observe(
     sensor_error: dict | None = None,
     known: torch.Tensor | None = None,
     beams: torch.Tensor | None = None,
+    path_distance: torch.Tensor | None = None,
 ) -> Observation:
     """Compose geometry, flags, terminal states, state and reward for M vehicles (pure function).
 
@@ -86,6 +88,9 @@ def observe(
             (``sensing.obstacle_memory``; ``None`` at a first state: nothing known yet).
             beams: (M, K) the beam readings at ``eta``, m (``etsac.sim.sensing.beam_sensor``; sensed
             with ``disturbance.sensors``), needed with ``sensing.state`` = ``beams`` or ``both``.
+            path_distance: (M,) the distance to the target along the free path at ``eta``, m
+            (``etsac.sim.task.path_distance``), with ``reward.progress_distance=path``: r_p then
+            measures progress along it (``previous_rho_target`` is then that distance before the step).
 
     Returns:
         an ``Observation``; ``known`` is set with ``sensing.obstacle_memory`` only.
@@ -177,9 +182,10 @@ def observe(
         obstacle_block=sensing.state != StateChoice.beams,
         beam_ranges=None if sensing.state == StateChoice.paper else beams / sensing.rho_max,
     )
+    rho_progress = target.rho if path_distance is None else path_distance  # what r_p measures along
     components = None
     if action is not None:
-        progress = None if previous_rho_target is None else previous_rho_target - target.rho
+        progress = None if previous_rho_target is None else previous_rho_target - rho_progress
         components = reward_components(
             e_r,
             rho_bar_o,
@@ -200,6 +206,6 @@ def observe(
         outcome=outcome,
         flags_a=flags_a,
         components=components,
-        rho_target=target.rho,
+        rho_target=rho_progress,
         known=recalled if memory else None,
     )

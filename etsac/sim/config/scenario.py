@@ -50,6 +50,13 @@ class ObstacleTerm(Enum):
     clearance = "clearance"  # not in the paper: a plain cost on the clearance inside the unsafe area
 
 
+class ProgressDistance(Enum):
+    """What the progress term r_p measures progress along (``reward.progress_distance``)."""
+
+    straight = "straight"  # the straight line to the target centre (default)
+    path = "path"  # the shortest way round the static obstacles (etsac.sim.task.path_distance)
+
+
 class Placement(Enum):
     """Where random obstacles are drawn."""
 
@@ -145,6 +152,11 @@ class RewardConfig:
     # Not in the paper (0 keeps Eq. (32) exact): r_p = progress_weight * (rho_b before - rho_b after),
     # a reward per metre of progress towards the target centre, added to r.
     progress_weight: float
+    # Not in the paper: what r_p's metres are measured along, ``straight`` (the line to the target centre)
+    # or ``path`` (the shortest free way round the static obstacles, on a grid of cells of side
+    # path_resolution m, computed once per episode -- etsac.sim.task.path_distance).
+    progress_distance: ProgressDistance
+    path_resolution: float
     # Not in the paper (``paper`` keeps Eq. (27)-(28)): ``clearance`` replaces r_o by a plain shaping on
     # the nearest surface's clearance, without E_d, E_r or the bearing: -zeta_clearance * clip((rho_c +
     # rho_s - clearance) / rho_s, 0, 1), 0 outside the unsafe area, zeta_clearance at the collision radius.
@@ -249,6 +261,7 @@ class ScenarioConfig:
             (self.sensing, "event_flags", EventFlags),
             (self.sensing, "state", StateChoice),
             (self.reward, "obstacle_term", ObstacleTerm),
+            (self.reward, "progress_distance", ProgressDistance),
             (self.layout, "placement", Placement),
         ):
             value = getattr(section, name)
@@ -260,6 +273,15 @@ class ScenarioConfig:
         need(
             self.reward.zeta_clearance >= 0,
             f"reward.zeta_clearance is a cost and must be non-negative, got {self.reward.zeta_clearance}.",
+        )
+        need(
+            self.reward.path_resolution > 0,
+            f"reward.path_resolution is a cell side in m and must be positive, got {self.reward.path_resolution}.",
+        )
+        need(
+            self.reward.progress_distance == ProgressDistance.straight or self.reward.progress_weight != 0,
+            "reward.progress_distance=path measures the progress term, which reward.progress_weight=0 turns off; "
+            "set a progress_weight (preset=fast and preset=bench use 0.1) or leave progress_distance=straight.",
         )
         need(self.target_radius > 0, f"target_radius must be positive, got {self.target_radius}.")
         self.vehicle.validate()

@@ -8,7 +8,8 @@ used (or at once when a vehicle needs an entry that is not ready). Layouts depen
 vehicle's seed and episode index (``etsac.sim.rng``), so drawing them early changes nothing: the
 results are identical to drawing each one when it is needed. The same holds for everything else
 drawn once per episode (``episode_draws``: the disturbance conditions and the sensor error
-magnitudes, when they are on), which the queue draws in the same batches.
+magnitudes, when they are on), which the queue draws in the same batches, and for what is computed
+from each layout once (``layout_fields``: the free-path distance field of ``reward.progress_distance=path``).
 """
 
 from __future__ import annotations
@@ -32,14 +33,24 @@ class NextEpisodes:
         episode_draws: ``g(ids, episode) -> dict`` of what else episode ``episode`` (M,) of
             vehicles ``ids`` draws at its start: each value an (M, ...) tensor or a dataclass of
             them (``None``: nothing).
+        layout_fields: ``h(scene) -> dict`` of (M, ...) tensors computed from the M layouts of
+            ``scene`` once, handed out with ``episode_draws`` (``None``: nothing).
     """
 
     def __init__(
-        self, cfg: ScenarioConfig, keys: torch.Tensor, first_observation, dtype, batch: int, episode_draws=None
+        self,
+        cfg: ScenarioConfig,
+        keys: torch.Tensor,
+        first_observation,
+        dtype,
+        batch: int,
+        episode_draws=None,
+        layout_fields=None,
     ):
         self.cfg, self.keys, self.dtype = cfg, keys, dtype
         self.first_observation = first_observation
         self.episode_draws = episode_draws or (lambda ids, episode: {})
+        self.layout_fields = layout_fields or (lambda scene: {})
         self.batch = max(1, batch)
         self.for_episode = torch.full_like(keys, -1)  # episode index each entry was drawn for
         self.scene: Scene | None = None
@@ -73,7 +84,7 @@ class NextEpisodes:
         ids = stale.nonzero()[:, 0]
         wanted = episode[ids] + 1
         scene = sample_scenes(self.cfg, self.keys[ids], wanted, self.dtype)
-        draws = self.episode_draws(ids, wanted)
+        draws = {**self.episode_draws(ids, wanted), **self.layout_fields(scene)}
         state, flags = self.first_observation(ids, scene, wanted, draws)
         if self.scene is None:  # first use: allocate with the layout of a full draw
             full = torch.arange(self.keys.shape[0], device=self.keys.device)
