@@ -56,6 +56,10 @@ from etsac.sim.task.path_distance import path_distance_at, path_distance_field
 from etsac.sim.task.reward import REWARD_TERMS
 from etsac.sim.task.terminal import Outcome
 
+# The free-path progress of one step is clipped to this many times the metres moved: the field grows
+# by at most the octile bound (1.08 in 2D, 1.13 in 3D) per metre in free water, and inside an obstacle,
+# where a colliding vehicle ends, it may hold the far side's distance (etsac.sim.task.path_distance).
+PATH_STEP_BOUND = 1.15
 TURNING_COMPILE_OPTIONS = {"realize_opcount_threshold": 8}  # inductor: store pointwise chains longer than this
 
 
@@ -184,8 +188,10 @@ class AUVEnv:
         return {"path_field": self._path_fields(scene)} if self._path_on else {}
 
     def _path_fields(self, scene: Scene) -> torch.Tensor:
-        """The free-path distance fields (M, n_x, n_y(, n_z)) of ``scene``'s M layouts, m: blocked
-        within the collision radius rho_c of a static obstacle (``etsac.sim.task.path_distance``)."""
+        """The free-path distance fields (M, n_x, n_y(, n_z)) of ``scene``'s M layouts, m
+        (``etsac.sim.task.path_distance``): a cell is blocked when its centre lies within rho_c - h / 2
+        of a static obstacle (h the cell side), so that a gap the vehicle passes (wider than 2 rho_c)
+        keeps a row of free cells, whatever the grid's alignment."""
         return path_distance_field(
             scene.target_center,
             scene.target_radius,
@@ -194,7 +200,7 @@ class AUVEnv:
             scene.obstacle_active & ~scene.obstacle_moving,
             self.cfg.area_max,
             self.cfg.reward.path_resolution,
-            self.cfg.sensing.rho_c,
+            max(0.0, self.cfg.sensing.rho_c - self.cfg.reward.path_resolution / 2),
         )
 
     # ------------------------------------------------------------------ reset
@@ -461,14 +467,17 @@ class AUVEnv:
         if d.conditions is not None and (disturbance.current_on or disturbance.force_on):
             current, current_field, force = d.water(step_count, normals)
         water = {"current": current, "current_field": current_field, "force": force}
+        before = eta[:, : self.dim]
         eta, nu = integrate(eta, nu, tau, self.cfg.vehicle, self.cfg.integration, self._nu_max, **water)
         error = d.sensor_error(None, episode, step_count)  # imperfect sonar and navigation, or None
         beams = None
         if self.beam_sensor is not None:  # the sonar's beams, beside the state (and in it: sensing.state)
             beams = self.beam_sensor.read(eta, scene, episode, step_count, d.sensor_magnitudes)
         path_distance = None
-        if path_field is not None:
+        if path_field is not None:  # r_p along the free path; a step gains at most its metres (x the moves' bound)
             path_distance = path_distance_at(path_field, eta[:, : self.dim], self.cfg.reward.path_resolution)
+            moved = PATH_STEP_BOUND * torch.linalg.vector_norm(eta[:, : self.dim] - before, dim=-1)
+            path_distance = torch.minimum(torch.maximum(path_distance, rho_target - moved), rho_target + moved)
         obs = observe(
             self.cfg,
             eta,

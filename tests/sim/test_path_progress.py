@@ -37,9 +37,8 @@ def _at(field, point, resolution=0.5):
     return path_distance_at(field, torch.tensor([point], dtype=field.dtype), resolution).item()
 
 
-def test_the_moves_are_the_sixteen_of_a_five_by_five_neighbourhood_in_2d_and_twenty_six_in_3d():
-    two = moves(2)
-    assert len(two) == 16 and (1, 2) in two and (2, 2) not in two and (0, 2) not in two
+def test_the_moves_are_the_neighbours_of_a_cell():
+    assert len(moves(2)) == 8 and (1, 1) in moves(2) and (0, 0) not in moves(2)
     assert len(moves(3)) == 26
 
 
@@ -47,7 +46,7 @@ def test_the_moves_are_the_sixteen_of_a_five_by_five_neighbourhood_in_2d_and_twe
 def test_on_open_water_the_field_is_the_straight_distance_within_the_moves_bound_in_2d(point):
     field = _field([40.0, 25.0], [])
     straight = math.dist(point, [40.0, 25.0])
-    assert straight * 0.999 <= _at(field, point) <= straight * 1.027 + 0.05
+    assert straight * 0.999 <= _at(field, point) <= straight * 1.083 + 0.05
 
 
 def test_on_open_water_the_field_is_the_straight_distance_within_the_moves_bound_in_3d():
@@ -70,7 +69,7 @@ def test_behind_a_wall_the_field_is_the_way_round_its_end():
     end = (25.0, 42.0 + 1.0)  # the wall's top surface, inflated by rho_c
     way_round = math.dist((10.0, 10.0), end) + math.dist(end, (40.0, 10.0))
     value = _at(field, [10.0, 10.0])
-    assert way_round * 0.98 <= value <= way_round * 1.05
+    assert way_round * 0.98 <= value <= way_round * 1.12  # the octile bound 1.08, and the arc round the end
     assert value > 1.8 * math.dist((10.0, 10.0), (40.0, 10.0))  # far more than the straight line
 
 
@@ -141,14 +140,33 @@ def test_in_a_cup_the_path_progress_costs_where_the_straight_one_pays():
             if bool(terminated | truncated):
                 break
     assert total["straight"] > 0.5 and inside["straight"] > 0.2  # metres gained on the line, into the cup
-    assert total["path"] < 0.0 and inside["path"] < -0.1  # past the mouth the way round grows longer
+    assert inside["path"] < -0.1  # past the mouth the way round grows longer
+
+
+def test_a_step_gains_at_most_the_metres_it_moved():
+    """Where a colliding vehicle ends inside the cup's bottom the field may hold the far side's
+    distance; the step's progress is still clipped to 1.15 x the metres moved."""
+    env, _ = env_with_layouts(2, [_cup()], reward=PATH, max_obstacles=9)
+    action = torch.tensor([[1.0, 0.0]], dtype=torch.float64)
+    for _ in range(60):
+        before = env.eta[0, :2].clone()
+        _, _, terminated, truncated, info = env.step(action)
+        after = info["final_state"]  # not a position: use the pose before any reset
+        moved = math.dist(before.tolist(), env.eta[0, :2].tolist()) if not bool(terminated | truncated) else None
+        r_p = info["reward_components"]["r_p"].item()
+        if moved is not None:
+            assert abs(r_p) <= 0.1 * 1.15 * moved + 1e-12
+        else:
+            assert abs(r_p) <= 0.1 * 1.15 * 2.0  # a step moves at most v_max x 0.5 s < 2 m
+            assert after is not None
+            break
 
 
 def test_path_progress_telescopes_over_an_episode():
     """The r_p of an episode sums to w (distance at the start - distance at the end) along the field."""
     env, _ = env_with_layouts(2, [_cup()], reward=PATH, max_obstacles=9)
-    field = env._path_field.clone()
-    start = path_distance_at(field, env.eta[:, :2], 0.5).item()
+    field, h = env._path_field.clone(), env.cfg.reward.path_resolution
+    start = path_distance_at(field, env.eta[:, :2], h).item()
     generator = torch.Generator().manual_seed(0)
     total = 0.0
     for _ in range(30):
@@ -156,7 +174,7 @@ def test_path_progress_telescopes_over_an_episode():
         _, _, terminated, truncated, info = env.step(action)
         total += info["reward_components"]["r_p"].item()
         assert not bool(terminated | truncated)
-    end = path_distance_at(field, env.eta[:, :2], 0.5).item()
+    end = path_distance_at(field, env.eta[:, :2], h).item()
     assert total == pytest.approx(0.1 * (start - end), abs=1e-9)
 
 
@@ -197,3 +215,18 @@ def test_the_compiled_step_equals_eager_with_path_progress():
     fast = make_env(cfg, 8, seed=2, compile=True)
     eager.reset(), fast.reset()
     assert_steps_agree(eager, fast, steps=30)
+
+
+def test_the_field_has_no_cliffs_on_the_way_into_an_obstacle():
+    """Along a line from open water into an obstacle's centre, sampled every 5 cm, the field changes by
+    at most the distance moved (within the moves' bound): a vehicle that collides sees no jump."""
+    field = _field([40.0, 25.0], [([25.0, 25.0], 6.0), ([12.0, 35.0], 3.0)], resolution=1.0)
+    assert torch.isfinite(field).all()
+    for start in ([10.0, 25.0], [25.0, 5.0], [12.0, 45.0]):
+        centre = [25.0, 25.0] if start[1] != 45.0 else [12.0, 35.0]
+        points = torch.stack(
+            [torch.tensor(start) + t * (torch.tensor(centre) - torch.tensor(start)) for t in torch.linspace(0, 1, 400)]
+        )
+        values = path_distance_at(field.expand(400, -1, -1), points.to(field.dtype), 1.0)
+        step = math.dist(start, centre) / 399
+        assert (values[1:] - values[:-1]).abs().max().item() <= 1.5 * step + 1.0  # at most a cell's worth

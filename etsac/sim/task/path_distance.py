@@ -11,12 +11,14 @@ progress the same way (geodesic distance to the goal; Savva et al. 2019).
 The field is computed once per episode on a grid of cells of side h over the mission area (cell
 centres at (i + 0.5) h, as ``etsac.sim.planning.occupancy``): a cell is free when its centre lies at
 least ``inflation`` from every static obstacle's surface; moving obstacles are left out (they move).
-Distances run over moves of Euclidean length between free cells, from the cells inside the target
-sphere, seeded with their straight distance to its centre: in 2D the 16 moves of a 5 x 5 neighbourhood
-(knight's moves included), on open water at most 2.7% above the straight line; in 3D the 26 moves
-of a 3 x 3 x 3 one, at most 13% above it. A blocked
-cell takes the value of its best free neighbour plus the move (so that interpolating next to a
-surface stays finite) but passes nothing on. Cells cut off from the target keep the layout's largest
+Distances run over the moves to the 8 (2D) or 26 (3D) neighbouring cells, of their Euclidean length,
+from the cells inside the target sphere, seeded with their straight distance to its centre: on open
+water the field is the octile distance, at most 8% (2D) or 13% (3D) above the straight line. A blocked
+cell passes nothing on to a free one: one within reach of free cells takes the least of their
+distances plus the move, from its own side of the obstacle (a live vehicle's interpolation corners
+are such cells or free ones); one deeper in takes its neighbours' plus the move, which may come from
+the far side (where a colliding vehicle ends: the environment clips a step's progress to the metres
+it moved, ``etsac.sim.environment.PATH_STEP_BOUND``). Cells cut off from the target keep the layout's largest
 finite value plus the area's diagonal: no progress is paid there.
 """
 
@@ -34,16 +36,10 @@ CHECK_EVERY = 8  # relaxation sweeps between two convergence checks
 
 
 def moves(dim: int) -> list[tuple[int, ...]]:
-    """The neighbour moves (cell offsets) of the relaxation: in 2D the 16 of a 5 x 5 neighbourhood
-    that are not a multiple of a shorter one, in 3D the 26 of a 3 x 3 x 3 one."""
-    if dim == 3:
-        return [o for o in itertools.product((-1, 0, 1), repeat=3) if any(o)]
-    return [o for o in itertools.product(range(-2, 3), repeat=2) if math.gcd(*o) == 1]
-
-
-def grid_shape(area_max: tuple[float, ...], resolution: float) -> tuple[int, ...]:
-    """The field's (n_x, n_y(, n_z)): ceil(max / h) cells per axis."""
-    return tuple(math.ceil(m / resolution - 1e-9) for m in area_max)
+    """The neighbour moves (cell offsets) of the relaxation: the 8 (2D) or 26 (3D) of a 3 x 3 (x 3)
+    neighbourhood. Longer moves (a knight's) would be closer to the straight line on open water, but
+    they reach across an obstacle two cells thick."""
+    return [o for o in itertools.product((-1, 0, 1), repeat=dim) if any(o)]
 
 
 def path_distance_field(
@@ -70,7 +66,6 @@ def path_distance_field(
     """
     m, dim = target_center.shape
     dtype, device = target_center.dtype, target_center.device
-    shape = grid_shape(area_max, resolution)
     with torch.no_grad():
         clearance = clearance_field(obstacle_center.to(dtype), obstacle_radius.to(dtype), static, area_max, resolution)
         free = clearance >= inflation  # (M, *shape); +inf without obstacles
@@ -81,27 +76,40 @@ def path_distance_field(
             m, *(1,) * dim
         )
         field = torch.where(inside, straight, torch.full_like(straight, math.inf))
-        by_length: dict[float, list[tuple[int, ...]]] = {}  # the moves, grouped by their length
-        for offset in moves(dim):
-            by_length.setdefault(resolution * math.sqrt(sum(o * o for o in offset)), []).append(offset)
-        reach = 2 if dim == 2 else 1
-        pad = (reach, reach) * dim
-        for sweep in range(math.prod(shape) + 1):
-            source = F.pad(torch.where(free, field, math.inf), pad, value=math.inf)  # only free cells pass on
-            best = field
-            for length, offsets in by_length.items():
-                nearest = None
-                for offset in offsets:
-                    window = source[(slice(None), *(slice(reach + o, reach + o + n) for o, n in zip(offset, shape)))]
-                    nearest = window if nearest is None else torch.minimum(nearest, window)
-                best = torch.minimum(best, nearest + length)
-            if sweep % CHECK_EVERY == CHECK_EVERY - 1 and torch.equal(best, field):
-                break
-            field = best
+        field = _relaxed(field, free, None, resolution)  # the free cells, and the blocked ones beside them
+        field = _relaxed(field, None, ~free & ~torch.isfinite(field), resolution)  # then the blocked cells deeper in
         finite = torch.isfinite(field)
         largest = torch.where(finite, field, 0.0).flatten(1).amax(dim=1).view(m, *(1,) * dim)
         diagonal = math.sqrt(sum(a * a for a in area_max))
         return torch.where(finite, field, largest + diagonal)
+
+
+def _relaxed(field: torch.Tensor, sources, updated, resolution: float) -> torch.Tensor:
+    """``field`` (M, *shape) relaxed to convergence over ``moves``: a cell takes the least of its value
+    and a neighbour's plus the move's length, where the neighbour is a source (``sources`` a mask,
+    ``None``: every cell) and the cell may change (``updated`` a mask, ``None``: every cell)."""
+    shape, dim = field.shape[1:], field.dim() - 1
+    by_length: dict[float, list[tuple[int, ...]]] = {}  # the moves, grouped by their length
+    for offset in moves(dim):
+        by_length.setdefault(resolution * math.sqrt(sum(o * o for o in offset)), []).append(offset)
+    reach = max(max(o) for o in moves(dim))
+    pad = (reach, reach) * dim
+    for sweep in range(math.prod(shape) + 1):
+        source = field if sources is None else torch.where(sources, field, math.inf)
+        source = F.pad(source, pad, value=math.inf)
+        best = field
+        for length, offsets in by_length.items():
+            nearest = None
+            for offset in offsets:
+                window = source[(slice(None), *(slice(reach + o, reach + o + n) for o, n in zip(offset, shape)))]
+                nearest = window if nearest is None else torch.minimum(nearest, window)
+            best = torch.minimum(best, nearest + length)
+        if updated is not None:
+            best = torch.where(updated, best, field)
+        if sweep % CHECK_EVERY == CHECK_EVERY - 1 and torch.equal(best, field):
+            break
+        field = best
+    return field
 
 
 def path_distance_at(field: torch.Tensor, position: torch.Tensor, resolution: float) -> torch.Tensor:
