@@ -7,7 +7,7 @@ import torch
 
 import etsac
 from etsac.sim import make_env
-from etsac.sim.config.scenario import StateChoice
+from etsac.sim.config.scenario import ProgressDistance, StateChoice
 from etsac.training.single_run import SingleRun
 
 from .conftest import tiny_config
@@ -33,3 +33,21 @@ def test_a_tiny_run_trains_on_the_families_and_its_policy_reads_the_beams(tmp_pa
     action = policy(env.reset())
     assert action.shape == (3, 2) and bool(torch.isfinite(action).all())
     assert [n for n in env.state_names if n.startswith("beam_")] == [f"beam_{k:02d}" for k in range(32)]
+
+
+def test_the_best_entry_preset_is_bench_with_the_progress_along_the_free_path():
+    bench = tiny_config("scenario=dynamic2d", "task=bench", "preset=bench", "agent.learning_starts=64")
+    best = tiny_config("scenario=dynamic2d", "task=bench", "preset=bench_path", "agent.learning_starts=64")
+    assert best.preset == "bench_path" and best.scenario.reward.progress_distance == ProgressDistance.path
+    assert bench.scenario.reward.progress_distance == ProgressDistance.straight
+    best.scenario.reward.progress_distance = ProgressDistance.straight
+    best.preset = bench.preset
+    assert best == bench  # nothing else differs
+
+
+def test_a_tiny_run_of_the_best_entry_preset_trains(tmp_path):
+    cfg = tiny_config("scenario=static2d", "task=bench", "preset=bench_path", "num_envs=4", "agent.learning_starts=64")
+    SingleRun(cfg, tmp_path).train()
+    policy = etsac.load_policy(tmp_path)
+    action = policy(make_env(cfg.scenario, 2, seed=3).reset())
+    assert action.shape == (2, 2) and bool(torch.isfinite(action).all())
