@@ -3,7 +3,7 @@ name: dynamic2d
 dim: 2
 max_steps: 100
 # The reward r of Eq. (32): the weights of Eq. (27)-(30) and the terminal rewards r_f of Eq. (31)
-# (Table 2; the same in every scenario file). etsac/sim/config/scenario.py:RewardConfig takes its
+# (Table 2; the same in every scenario file, path_resolution aside: 1 m in 2D, 2 m in 3D). etsac/sim/config/scenario.py:RewardConfig takes its
 # Python defaults from static2d.yaml's block.
 reward:
   zeta_os: 0.02  # Eq. (27)-(28): the weight of r_o while an obstacle is detected

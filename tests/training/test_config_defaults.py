@@ -14,7 +14,7 @@ import etsac.train
 from etsac.agent import SACConfig
 from etsac.configuration import compose
 from etsac.sim import SCENARIOS
-from etsac.sim.config.scenario import ObstacleTerm, RewardConfig
+from etsac.sim.config.scenario import ObstacleTerm, ProgressDistance, RewardConfig
 from etsac.training.config import train_config
 
 # Table 2 of the paper: the weights of Eq. (27)-(30) and the terminal rewards of Eq. (31).
@@ -22,7 +22,13 @@ PAPER_REWARD = dict(
     zeta_os=0.02, zeta_ou=0.01, zeta_b=0.01, zeta_e=0.01, r_running=0.001, r_timeout=-1.0, r_failure=-1.0, r_success=1.0
 )
 # The reward's settings beyond the paper, at the values that keep Eq. (27)-(32) exact.
-BEYOND_THE_PAPER = dict(progress_weight=0.0, obstacle_term=ObstacleTerm.paper, zeta_clearance=0.1)
+BEYOND_THE_PAPER = dict(
+    progress_weight=0.0,
+    progress_distance=ProgressDistance.straight,
+    obstacle_term=ObstacleTerm.paper,
+    zeta_clearance=0.1,
+)
+PATH_RESOLUTION = {2: 1.0, 3: 2.0}  # m, the free-path field's cells (unused at progress_weight 0)
 # Table 2's per-dimension values of the learner: B, b_s, H0 in 3D (the 2D ones are SACConfig()'s).
 PAPER_3D_AGENT = dict(buffer_capacity=100_000, batch_size=128, target_entropy=-3.0)
 
@@ -44,8 +50,14 @@ def test_every_learner_and_reward_field_is_written_in_the_yaml():
 @pytest.mark.parametrize("scenario", SCENARIOS)
 def test_the_composed_config_carries_the_paper_reward_and_the_python_defaults(scenario):
     cfg = train_config(compose("config", [f"scenario={scenario}"]))
-    assert dataclasses.asdict(cfg.scenario.reward) == {**PAPER_REWARD, **BEYOND_THE_PAPER}
-    assert cfg.scenario.reward == RewardConfig()  # the Python defaults cannot drift from the files
+    resolution = PATH_RESOLUTION[cfg.scenario.dim]
+    assert dataclasses.asdict(cfg.scenario.reward) == {
+        **PAPER_REWARD,
+        **BEYOND_THE_PAPER,
+        "path_resolution": resolution,
+    }
+    # the Python defaults (the 2D ones) cannot drift from the files
+    assert cfg.scenario.reward == dataclasses.replace(RewardConfig(), path_resolution=resolution)
     expected_agent = SACConfig() if cfg.scenario.dim == 2 else dataclasses.replace(SACConfig(), **PAPER_3D_AGENT)
     assert cfg.agent == expected_agent
 
@@ -54,7 +66,13 @@ def test_cfg_job_shows_every_learner_and_reward_value(monkeypatch, capsys):
     monkeypatch.setattr(sys, "argv", ["etsac.train", "--cfg", "job", "scenario=dynamic2d"])
     etsac.train.main()
     shown = OmegaConf.to_container(OmegaConf.create(capsys.readouterr().out), resolve=False)
-    assert shown["scenario"]["reward"] == {**PAPER_REWARD, **BEYOND_THE_PAPER, "obstacle_term": "paper"}
+    assert shown["scenario"]["reward"] == {
+        **PAPER_REWARD,
+        **BEYOND_THE_PAPER,
+        "obstacle_term": "paper",
+        "progress_distance": "straight",
+        "path_resolution": 1.0,
+    }
     assert list(shown["agent"]) == field_names(SACConfig)
     assert shown["agent"]["actor_lr"] == 3e-4 and shown["agent"]["actor_average"] == 0.0
 
