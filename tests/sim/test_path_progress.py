@@ -75,8 +75,9 @@ def test_behind_a_wall_the_field_is_the_way_round_its_end():
 
 def test_a_region_cut_off_from_the_target_gets_no_progress():
     """A vehicle inside a closed ring: every cell there holds the same value, so moving pays nothing."""
-    ring = [([10.0 + 6 * math.cos(a), 25.0 + 6 * math.sin(a)], 1.5) for a in torch.linspace(0, 2 * math.pi, 25)[:-1]]
-    field = _field([40.0, 25.0], [(c, r) for c, r in ((list(map(float, c)), r) for c, r in ring)])
+    angles = [2 * math.pi * k / 24 for k in range(24)]
+    ring = [([10.0 + 6 * math.cos(a), 25.0 + 6 * math.sin(a)], 1.5) for a in angles]
+    field = _field([40.0, 25.0], ring)
     inside = [_at(field, p) for p in ([10.0, 25.0], [11.0, 26.0], [9.0, 23.5])]
     assert inside[0] == inside[1] == inside[2]
     assert math.isfinite(inside[0]) and inside[0] > 50.0
@@ -145,21 +146,19 @@ def test_in_a_cup_the_path_progress_costs_where_the_straight_one_pays():
 
 def test_a_step_gains_at_most_the_metres_it_moved():
     """Where a colliding vehicle ends inside the cup's bottom the field may hold the far side's
-    distance; the step's progress is still clipped to 1.15 x the metres moved."""
+    distance; every step's progress, the colliding one's included, is clipped to 1.15 x the metres moved."""
     env, _ = env_with_layouts(2, [_cup()], reward=PATH, max_obstacles=9)
     action = torch.tensor([[1.0, 0.0]], dtype=torch.float64)
     for _ in range(60):
-        before = env.eta[0, :2].clone()
+        before = env.eta[0, :2].tolist()
         _, _, terminated, truncated, info = env.step(action)
-        after = info["final_state"]  # not a position: use the pose before any reset
-        moved = math.dist(before.tolist(), env.eta[0, :2].tolist()) if not bool(terminated | truncated) else None
         r_p = info["reward_components"]["r_p"].item()
-        if moved is not None:
-            assert abs(r_p) <= 0.1 * 1.15 * moved + 1e-12
-        else:
-            assert abs(r_p) <= 0.1 * 1.15 * 2.0  # a step moves at most v_max x 0.5 s < 2 m
-            assert after is not None
+        if bool(terminated | truncated):  # the auto-reset moved the vehicle: a step moves < 2 m
+            assert abs(r_p) <= 0.1 * 1.15 * 2.0
             break
+        assert abs(r_p) <= 0.1 * 1.15 * math.dist(before, env.eta[0, :2].tolist()) + 1e-12
+    else:
+        raise AssertionError("full surge at the cup's bottom should end in a collision")
 
 
 def test_path_progress_telescopes_over_an_episode():
