@@ -144,7 +144,7 @@ class AUVEnv:
             self.enable_beams()
         # Beyond the paper: the free-path distance field of every vehicle's episode, for r_p.
         self._path_field: torch.Tensor | None = None  # (N, n_x, n_y(, n_z)) m
-        self._path_on = cfg.reward.progress_distance == ProgressDistance.path  # validate: with a progress_weight
+        self._path_on = cfg.reward.progress_distance == ProgressDistance.path  # validate() asks a progress_weight
         self._next = NextEpisodes(
             cfg,
             self._keys,

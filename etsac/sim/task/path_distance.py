@@ -92,8 +92,7 @@ def _relaxed(field: torch.Tensor, sources, updated, resolution: float) -> torch.
     by_length: dict[float, list[tuple[int, ...]]] = {}  # the moves, grouped by their length
     for offset in moves(dim):
         by_length.setdefault(resolution * math.sqrt(sum(o * o for o in offset)), []).append(offset)
-    reach = max(max(o) for o in moves(dim))
-    pad = (reach, reach) * dim
+    pad = (1, 1) * dim  # the moves reach one cell
     for sweep in range(math.prod(shape) + 1):
         source = field if sources is None else torch.where(sources, field, math.inf)
         source = F.pad(source, pad, value=math.inf)
@@ -101,7 +100,7 @@ def _relaxed(field: torch.Tensor, sources, updated, resolution: float) -> torch.
         for length, offsets in by_length.items():
             nearest = None
             for offset in offsets:
-                window = source[(slice(None), *(slice(reach + o, reach + o + n) for o, n in zip(offset, shape)))]
+                window = source[(slice(None), *(slice(1 + o, 1 + o + n) for o, n in zip(offset, shape)))]
                 nearest = window if nearest is None else torch.minimum(nearest, window)
             best = torch.minimum(best, nearest + length)
         if updated is not None:
