@@ -115,6 +115,34 @@ def learner_dirs(study: str | Path) -> list[Path]:
     return [study / folder for folder in record["learners"]]
 
 
+def init_checkpoints(init_from: str | Path, seeds: list[int] | None) -> list[Path]:
+    """The checkpoints ``init_from=`` starts a new run's learners from, one per seed of ``seeds`` (one
+    for a single run, ``seeds=None``): a study's own learner of each seed (``<study>/seed<s>``'s
+    ``latest.pt``: a study fine-tuned seed by seed), else ``checkpoint_of(init_from)`` for every learner.
+
+    Existence is not checked; raises ``ValueError`` with one sentence when ``init_from`` names a study
+    and the new run is no study, or a study of a seed it has no learner of.
+    """
+    source = Path(init_from)
+    if not is_study(source):
+        return [checkpoint_of(source)] * (len(seeds) if seeds else 1)
+    record = yaml.safe_load((source / STUDY_FILE).read_text())
+    own = [int(seed) for seed in record["seeds"]]
+    if not seeds:
+        example = source / learner_folder(own[0])
+        raise ValueError(
+            f"init_from={init_from} is a study: start a study from it with seeds among its own ({own}), each "
+            f"learner from the learner of its seed, or name one learner, e.g. init_from={example}."
+        )
+    missing = [seed for seed in seeds if seed not in own]
+    if missing:
+        raise ValueError(
+            f"init_from={init_from} holds no learner of seed {missing[0]}: a study started from a study takes "
+            f"each learner from the learner of its seed, so give seeds among {own}."
+        )
+    return [checkpoint_of(source / learner_folder(seed)) for seed in seeds]
+
+
 def study_learners(folder: str | Path) -> list[Path] | None:
     """The learners' run directories of the study at ``folder`` that exist, in its seeds' order;
     ``None`` when ``folder`` is no study directory (no ``study.yaml``), ``[]`` when its record is unreadable."""

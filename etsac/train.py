@@ -337,11 +337,18 @@ def check_overrides(argv: list[str]) -> str | None:
     if run_dirs and not resume and holds_run(Path(run_dirs[-1])):  # before Hydra writes its files into it
         return f"etsac.train: {already_holds_run(Path(run_dirs[-1]))}"
     init_from = cfg.get("init_from")
-    if init_from and not files.checkpoint_of(init_from).is_file():  # the same, for the networks a new run starts from
-        return (
-            f"etsac.train: init_from={init_from}: no checkpoint at {files.checkpoint_of(init_from)}; give a checkpoint "
-            f"file or a run directory written by etsac.train."
-        )
+    if init_from:  # the same, for the networks a new run (each learner of a study) starts from
+        seeds = cfg.get("seeds")
+        try:
+            sources = files.init_checkpoints(init_from, list(seeds) if seeds is not None else None)
+        except ValueError as err:
+            return f"etsac.train: {err}"
+        for source in sources:
+            if not source.is_file():
+                return (
+                    f"etsac.train: init_from={init_from}: no checkpoint at {source}; give a checkpoint "
+                    f"file, a run directory or a study written by etsac.train."
+                )
     return None
 
 

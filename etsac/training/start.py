@@ -30,10 +30,10 @@ def start(cfg: TrainConfig, run_dir: Path, overrides: Sequence[str] = ()) -> Sin
     """A new run of ``cfg`` in ``run_dir`` (a study when ``cfg.seeds`` is set), from ``init_from``'s
     networks when it names a checkpoint. ``overrides``: the command line's (a study's learners record them)."""
     torch.set_num_threads(cfg.torch_threads)
-    initial_agent = initial_agent_of(cfg)
+    initial_agents = initial_agents_of(cfg)
     if cfg.seeds is not None:
-        return Study(cfg, Path(run_dir), initial_agent=initial_agent, overrides=overrides)
-    return SingleRun(cfg, Path(run_dir), initial_agent=initial_agent)
+        return Study(cfg, Path(run_dir), initial_agents=initial_agents, overrides=overrides)
+    return SingleRun(cfg, Path(run_dir), initial_agent=initial_agents[0] if initial_agents else None)
 
 
 def resume(run_dir: Path, composed: TrainConfig, overrides: Sequence[str]) -> SingleRun | Study:
@@ -68,18 +68,24 @@ def resume(run_dir: Path, composed: TrainConfig, overrides: Sequence[str]) -> Si
     return SingleRun(cfg, run_dir, checkpoint)
 
 
-def initial_agent_of(cfg: TrainConfig) -> dict | None:
-    """The agent ``state_dict`` that ``init_from`` names (a checkpoint file, or a run directory's
-    ``checkpoints/latest.pt``), or ``None``; raises ``CheckpointError`` when it cannot be read."""
+def initial_agents_of(cfg: TrainConfig) -> list[dict] | None:
+    """The agent ``state_dict`` each learner starts from (one for a single run; ``files.init_checkpoints``:
+    a study's own learner of each seed, else the one checkpoint or run directory ``init_from`` names),
+    or ``None`` without ``init_from``; raises ``CheckpointError`` when one cannot be read."""
     if not cfg.init_from:
         return None
-    source = files.checkpoint_of(cfg.init_from)
     try:
-        agent = read_checkpoint(source, require=("agent",))["agent"]
-    except CheckpointError as err:
-        raise CheckpointError(f"init_from={cfg.init_from}: {err}") from None
-    log.info("starting from the networks and temperature of %s", source)
-    return agent
+        sources = files.init_checkpoints(cfg.init_from, cfg.seeds)
+    except ValueError as err:
+        raise CheckpointError(str(err)) from None
+    agents = {}
+    for source in dict.fromkeys(sources):
+        try:
+            agents[source] = read_checkpoint(source, require=("agent",))["agent"]
+        except CheckpointError as err:
+            raise CheckpointError(f"init_from={cfg.init_from}: {err}") from None
+        log.info("starting from the networks and temperature of %s", source)
+    return [agents[source] for source in sources]
 
 
 class ResumeError(ValueError):

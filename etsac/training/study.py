@@ -59,7 +59,7 @@ class Study:
         cfg: the validated config, ``cfg.seeds`` set. run_dir: the study directory.
         checkpoints: for ``resume=``, the learners' checkpoints (``read_study_checkpoint``'s
             ``learners``), in the order of ``cfg.seeds``.
-        initial_agent: for ``init_from=``, the agent every learner starts from.
+        initial_agents: for ``init_from=``, the agent each learner starts from, in the order of ``cfg.seeds``.
         overrides: the command-line overrides (each learner's ``.hydra/overrides.yaml`` gets them,
             with ``seed=<its seed>`` for ``seeds=``, so that ``etsac.evaluate sweep=`` groups them).
     """
@@ -69,7 +69,7 @@ class Study:
         cfg: TrainConfig,
         run_dir: Path,
         checkpoints: Sequence[dict] | None = None,
-        initial_agent: dict | None = None,
+        initial_agents: Sequence[dict] | None = None,
         overrides: Sequence[str] = (),
     ):
         self.cfg, self.run_dir, self.device = cfg, Path(run_dir), torch.device(cfg.device)
@@ -79,9 +79,9 @@ class Study:
         # Algorithm 1, lines 2-3, per learner (seeded as its single run), then line 1: the S
         # learners' vehicles in one environment, learner k's on the streams seeds[k] + i.
         self.agent = StackedSAC(scenario.state_dim, scenario.action_dim, cfg.agent, self.seeds, device=self.device)
-        if initial_agent is not None and checkpoints is None:
+        if initial_agents is not None and checkpoints is None:
             try:
-                self.agent.load_learner_states([initial_agent] * learners, networks_only=True)
+                self.agent.load_learner_states(list(initial_agents), networks_only=True)
             except ValueError as err:
                 raise ckpt.CheckpointError(f"init_from={cfg.init_from} cannot start this run: {err}.") from None
         vehicle_seeds = [seed + i for seed in self.seeds for i in range(n)]

@@ -188,3 +188,39 @@ def test_a_learner_directory_is_a_run_for_every_command(tiny_study, tmp_path, ca
     assert read_checkpoint(study / "seed4" / "checkpoints" / "latest.pt")["counters"]["step"] == 400
     tuned = train_here(TINY + [f"init_from={study}/seed5", f"hydra.run.dir={tmp_path}/tuned"], tmp_path)
     assert tuned.returncode == 0, tuned.stderr
+
+
+def test_a_study_started_from_a_study_takes_each_learner_from_the_learner_of_its_seed(tiny_study, tmp_path):
+    from etsac.training.start import start
+
+    cfg = tiny_config("scenario=static2d", "seeds=[5,4]", f"init_from={tiny_study}", "scenario.reward.zeta_ou=0.1")
+    tuned = start(cfg, tmp_path / "tuned")
+    assert isinstance(tuned, Study) and tuned.counters.step == 0  # a new study: C = 0, empty buffers
+    for k, seed in enumerate((5, 4)):
+        saved = read_checkpoint(tiny_study / f"seed{seed}" / "checkpoints" / "latest.pt")["agent"]
+        mine = tuned.agent.learner_state_dict(k)
+        for name in ("actor", "critic", "critic_target"):
+            assert all(torch.equal(mine[name][key], saved[name][key]) for key in saved[name]), (seed, name)
+        assert torch.equal(mine["log_alpha"], saved["log_alpha"]), seed
+    first, second = (tuned.agent.learner_state_dict(k)["actor"] for k in (0, 1))
+    assert any(not torch.equal(first[key], second[key]) for key in first)  # two learners, two sources
+
+
+def test_a_study_source_is_refused_for_a_single_run_or_a_seed_it_lacks(tiny_study, tmp_path):
+    single = train_here(
+        [*TINY, "scenario=static2d", f"init_from={tiny_study}", f"hydra.run.dir={tmp_path}/a"], tmp_path
+    )
+    assert single.returncode == 1
+    assert single.stderr.strip().splitlines() == [
+        f"etsac.train: init_from={tiny_study} is a study: start a study from it with seeds among its own ([4, 5]), "
+        f"each learner from the learner of its seed, or name one learner, e.g. init_from={tiny_study}/seed4."
+    ]
+    lacking = train_here(
+        [*TINY, "scenario=static2d", "seeds=[4,6]", f"init_from={tiny_study}", f"hydra.run.dir={tmp_path}/b"], tmp_path
+    )
+    assert lacking.returncode == 1
+    assert lacking.stderr.strip().splitlines() == [
+        f"etsac.train: init_from={tiny_study} holds no learner of seed 6: a study started from a study takes "
+        "each learner from the learner of its seed, so give seeds among [4, 5]."
+    ]
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()

@@ -76,7 +76,7 @@ def test_the_command_starts_from_a_run_directory_and_refuses_a_missing_one(tiny_
     assert refused.returncode == 1
     assert refused.stderr.strip().splitlines() == [
         f"etsac.train: init_from={missing}: no checkpoint at {missing}; give a checkpoint "
-        "file or a run directory written by etsac.train."
+        "file, a run directory or a study written by etsac.train."
     ]
     assert not (tmp_path / "other").exists()
 
