@@ -25,7 +25,7 @@ log_every: 1000
 checkpoint_every: 10000
 save_buffer: false
 resume: null
-init_from: null  # a checkpoint (or run directory) whose networks and temperature start this new run (fine-tuning)
+init_from: null  # a checkpoint, run directory or study (seed by seed) whose networks and temperature start this new run (fine-tuning)
 torch_threads: 1
 compile_env: true  # torch.compile the simulator step (same maths, tested equal; compiles once, 5-70 s, pays from N = 1 on)
 tensorboard: true

@@ -72,7 +72,7 @@ class TrainConfig:
     resume: str | None = (
         None  # a run directory to continue from its checkpoints/latest.pt; "auto": this job's own, if it holds a run
     )
-    init_from: str | None = None  # a checkpoint file, run directory or study (seed by seed): its networks start this run
+    init_from: str | None = None  # a checkpoint, run directory or study (seed by seed): its networks start this run
     torch_threads: int = 1  # torch intra-op threads of this job
     compile_env: bool = (
         True  # the simulator's step through torch.compile (same maths, tested equal; pays from N = 1 on)
