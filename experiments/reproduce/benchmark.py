@@ -82,6 +82,7 @@ ROOT = Path(__file__).resolve().parents[2]
 BASELINES = ("random", "apf", "dwa", "bug", "oracle")
 REFERENCE = "oracle"  # a reference for path length and time, not a competitor: never the "best entry"
 LABEL = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
+RESUME_HYDRA = ".hydra_resume"  # where a resume= puts its Hydra files (conf/config.yaml, hydra.output_subdir)
 
 
 class Problem(Exception):
@@ -134,12 +135,21 @@ def recorded_overrides(folder: Path) -> list[str] | None:
     return [o for o in (yaml.safe_load(path.read_text()) or []) if not o.lstrip("+~").startswith("hydra.")]
 
 
+def resumed_overrides(folder: Path) -> list[list[str]]:
+    """The overrides of each ``resume=`` that continued the run or study at ``folder`` (its Hydra files in
+    ``.hydra_resume/<date_time>/``), oldest first, ``resume=`` and ``hydra.*`` left out."""
+    found = sorted((folder / RESUME_HYDRA).glob(f"*/{files.OVERRIDES}"))
+    kept = [yaml.safe_load(path.read_text()) or [] for path in found]
+    return [[o for o in overrides if not o.lstrip("+~").startswith(("hydra.", "resume="))] for overrides in kept]
+
+
 def training_command(path: Path, runs: list[Path]) -> str:
-    """The command that trained ``runs``: the study's or run's own overrides; for a folder of runs,
-    their shared overrides with ``-m ... seed=<s1>,<s2>``."""
+    """The command that trained ``runs``: the study's or run's own overrides, then each ``resume=`` of it;
+    for a folder of runs, their shared overrides with ``-m ... seed=<s1>,<s2>``."""
     own = recorded_overrides(path)
     if own is not None and (files.is_run(path) or files.study_learners(path) is not None):
-        return "python -m etsac.train " + shlex.join(own)
+        resumes = [shlex.join([f"resume={path}", *more]) for more in resumed_overrides(path)]
+        return "; ".join("python -m etsac.train " + command for command in [shlex.join(own), *resumes])
     per_run = [recorded_overrides(r) or [] for r in runs]
     seeds = [o.split("=", 1)[1] for overrides in per_run for o in overrides if o.startswith("seed=")]
     rest = [[o for o in overrides if not o.startswith("seed=")] for overrides in per_run]

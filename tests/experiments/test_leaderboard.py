@@ -220,6 +220,20 @@ def test_a_folder_of_runs_is_one_row_and_its_command_a_multirun(tmp_path):
     assert entry["command"] == "python -m etsac.train -m scenario=static2d total_steps=300 seed=0,1"
 
 
+def test_a_resumed_study_s_command_is_its_start_then_each_resume(tmp_path):
+    study = tmp_path / "study"
+    fake_study(study, [0, 1])
+    for stamp, more in (("2026-01-02_00-00-00", ["max_minutes=90"]), ("2026-01-01_00-00-00", ["total_steps=600"])):
+        resume = study / ".hydra_resume" / stamp
+        resume.mkdir(parents=True)
+        (resume / "overrides.yaml").write_text(yaml.safe_dump([f"resume=/elsewhere/{study.name}", *more, "hydra.x=1"]))
+    (entry,) = learned_entries([f"mine={study}"], ["static2d"])
+    assert entry["command"] == (
+        "python -m etsac.train scenario=static2d 'seeds=[0,1]' total_steps=300; "
+        f"python -m etsac.train resume={study} total_steps=600; python -m etsac.train resume={study} max_minutes=90"
+    )
+
+
 @pytest.mark.parametrize("count", [1, 5, 10, 11, 12, 20, 23])
 def test_every_method_of_the_figure_has_a_colour_of_its_own(count):
     colors = method_colors(count)

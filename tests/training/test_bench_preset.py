@@ -35,13 +35,18 @@ def test_a_tiny_run_trains_on_the_families_and_its_policy_reads_the_beams(tmp_pa
     assert [n for n in env.state_names if n.startswith("beam_")] == [f"beam_{k:02d}" for k in range(32)]
 
 
-def test_the_best_entry_preset_is_bench_with_the_progress_along_the_free_path():
+def test_the_best_entry_preset_is_bench_with_the_progress_along_the_free_path_and_twice_its_2d_budget():
     bench = tiny_config("scenario=dynamic2d", "task=bench", "preset=bench", "agent.learning_starts=64")
     best = tiny_config("scenario=dynamic2d", "task=bench", "preset=bench_path", "agent.learning_starts=64")
     assert best.preset == "bench_path" and best.scenario.reward.progress_distance == ProgressDistance.path
     assert bench.scenario.reward.progress_distance == ProgressDistance.straight
+    assert best.max_minutes == 90 and bench.max_minutes == 45
+    assert (
+        tiny_config("scenario=static3d", "task=bench", "preset=bench_path", "agent.learning_starts=64").max_minutes
+        == 120
+    )
     best.scenario.reward.progress_distance = ProgressDistance.straight
-    best.preset = bench.preset
+    best.preset, best.max_minutes = bench.preset, bench.max_minutes
     assert best == bench  # nothing else differs
 
 
