@@ -127,20 +127,22 @@ def trained_scenario(run: Path) -> str:
     return str(yaml.safe_load((run / files.CONFIG).read_text())["scenario"]["name"])
 
 
+def overrides_in(path: Path, dropped: tuple[str, ...] = ("hydra.",)) -> list[str]:
+    """The overrides of a Hydra ``overrides.yaml`` at ``path``, those starting with ``dropped`` left out."""
+    return [o for o in (yaml.safe_load(path.read_text()) or []) if not o.lstrip("+~").startswith(dropped)]
+
+
 def recorded_overrides(folder: Path) -> list[str] | None:
     """The Hydra overrides a run (or study) was started with, ``hydra.*`` left out; ``None`` unrecorded."""
     path = folder / files.HYDRA / files.OVERRIDES
-    if not path.is_file():
-        return None
-    return [o for o in (yaml.safe_load(path.read_text()) or []) if not o.lstrip("+~").startswith("hydra.")]
+    return overrides_in(path) if path.is_file() else None
 
 
 def resumed_overrides(folder: Path) -> list[list[str]]:
     """The overrides of each ``resume=`` that continued the run or study at ``folder`` (its Hydra files in
     ``.hydra_resume/<date_time>/``), oldest first, ``resume=`` and ``hydra.*`` left out."""
     found = sorted((folder / RESUME_HYDRA).glob(f"*/{files.OVERRIDES}"))
-    kept = [yaml.safe_load(path.read_text()) or [] for path in found]
-    return [[o for o in overrides if not o.lstrip("+~").startswith(("hydra.", "resume="))] for overrides in kept]
+    return [overrides_in(path, ("hydra.", "resume=")) for path in found]
 
 
 def training_command(path: Path, runs: list[Path]) -> str:
