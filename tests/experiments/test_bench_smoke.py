@@ -289,3 +289,19 @@ def test_compile_cost_times_a_cold_and_a_warm_first_step():
 def test_compile_cost_refuses_an_unknown_scenario():
     done = run_script(BENCH / "compile_cost.py", "--scenarios", "nope")
     assert done.returncode == 2 and "invalid choice: 'nope'" in done.stderr
+
+
+def test_path_grid_compares_each_cell_side_with_the_first():
+    out = run_here(
+        "path_grid.py", "--scenarios", "static2d", "--resolutions", "1", "2", "--layouts", "4", "--repeats", "1"
+    )
+    rows = [
+        [cell.strip() for cell in line.strip("|").split("|")]
+        for line in out.splitlines()
+        if line.startswith("| static2d")
+    ]
+    assert [row[1] for row in rows] == ["1", "2"]
+    assert rows[0][4] == "1.000 / 1.000 / 1.000" and rows[0][5] == "0"  # the first grid against itself
+    assert all(float(row[2]) > 0 and int(row[3]) == 0 for row in rows)  # every sampled layout is solvable
+    least, largest = (float(v) for v in rows[1][4].split(" / ")[1:])
+    assert 0.8 < least <= largest < 1.2  # a coarser grid bends the same ways
