@@ -59,3 +59,14 @@ def compiled_env():
         return envs[scenario]
 
     return get
+
+
+@pytest.fixture(scope="session", autouse=True)
+def sb3_log_folder(tmp_path_factory):
+    """SB3's ``learn`` makes a log folder under the system's temporary folder unless ``SB3_LOGDIR``
+    names one: the session's own here (inherited by the commands the tests start), so that a test
+    run leaves nothing behind."""
+    patch = pytest.MonkeyPatch()
+    patch.setenv("SB3_LOGDIR", str(tmp_path_factory.mktemp("sb3-logs")))
+    yield
+    patch.undo()

@@ -21,7 +21,6 @@ import torch
 
 from etsac import checkpoint as ckpt
 from etsac import run_directory as files
-from etsac.plotting.trajectory import figure_image, trajectory_figure
 from etsac.training.config import TrainConfig, config_to_dict, config_yaml
 from etsac.training.counters import Counters
 from etsac.training.diverged import all_finite, diverged
@@ -118,6 +117,8 @@ class LearnerRecord:
         }
         self.logger.log_eval(counters.step, row, {**summary, "learning_started": float(learning)})
         if figure_due:
+            from etsac.plotting.trajectory import figure_image, trajectory_figure  # matplotlib: only when drawn
+
             figure = trajectory_figure(episodes, cfg.scenario, index=0, title_prefix=f"C = {counters.step:,}, ")
             self.logger.log_image("eval/trajectory", figure_image(figure, dpi=60), counters.step)
         self.last_eval = summary

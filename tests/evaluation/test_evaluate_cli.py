@@ -16,7 +16,7 @@ from etsac.baselines import APFGains
 from etsac.command_line import run_cli
 from etsac.evaluate import main
 
-FAST = ["scenario.max_steps=120"]  # short episodes keep the tests quick
+FAST = ["scenario.max_steps=120", "scenario.integration.physics_dt=0.5"]  # short episodes, one RK4 step a period
 
 
 def evaluate(argv, capsys):

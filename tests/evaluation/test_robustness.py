@@ -22,7 +22,7 @@ from etsac.sim import scenario_config
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 APF = ["policy=apf", "scenario=static2d", "batch=4", "episodes=8"]
-FAST = "scenario.max_steps=120"  # short episodes keep the tests quick
+FAST = ("scenario.max_steps=120", "scenario.integration.physics_dt=0.5")  # short episodes, one RK4 step a period
 
 
 def evaluate(argv, capsys):
@@ -51,7 +51,7 @@ def plain_metrics(argv, out, capsys):
 
 def test_one_key_grid_matches_plain_evaluations(tmp_path, capsys):
     out = tmp_path / "grid"
-    code, stdout, err = evaluate([*APF, FAST, "grid.scenario.sensing.rho_max=4.5,7", f"out={out}"], capsys)
+    code, stdout, err = evaluate([*APF, *FAST, "grid.scenario.sensing.rho_max=4.5,7", f"out={out}"], capsys)
     assert code == 0, err
     assert "[2/2] sensing.rho_max=7" in stdout
     table = read_csv(out / "robustness.csv")
@@ -73,9 +73,9 @@ def test_one_key_grid_matches_plain_evaluations(tmp_path, capsys):
     document = json.loads((out / "robustness.json").read_text())
     assert document["format"] == "etsac-robustness-v1" and document["policy"] == "apf" and document["episodes"] == 8
     assert document["arguments"]["grid"] == {"scenario.sensing.rho_max": "4.5,7"}
-    assert document["arguments"]["scenario"] == {"max_steps": 120}
+    assert document["arguments"]["scenario"] == {"max_steps": 120, "integration": {"physics_dt": 0.5}}
     for value, entry in zip(("4.5", "7"), document["rows"]):
-        plain = plain_metrics([*APF, FAST, f"scenario.sensing.rho_max={value}"], tmp_path / f"plain{value}", capsys)
+        plain = plain_metrics([*APF, *FAST, f"scenario.sensing.rho_max={value}"], tmp_path / f"plain{value}", capsys)
         assert entry["overrides"] == {"sensing": {"rho_max": float(value)}}
         for key in (
             "success_rate",
@@ -175,10 +175,10 @@ def test_a_range_is_a_declared_pair_not_any_two_numbers():
 def test_default_folder_names_the_grid_and_never_overwrites(tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     for argv in (
-        [FAST, "grid.scenario.sensing.rho_max=5,7"],
-        [FAST, "grid.scenario.sensing.rho_max=5,7"],
-        [FAST, "grid.scenario.sensing.rho_max=4,7"],
-        [FAST],
+        [*FAST, "grid.scenario.sensing.rho_max=5,7"],
+        [*FAST, "grid.scenario.sensing.rho_max=5,7"],
+        [*FAST, "grid.scenario.sensing.rho_max=4,7"],
+        [*FAST],
     ):
         assert evaluate([*APF[:3], "episodes=2", *argv], capsys)[0] == 0  # APF without its episodes=
     names = sorted(p.name for p in (tmp_path / "outputs" / "evaluation" / "apf-static2d").iterdir())
@@ -269,7 +269,7 @@ def two_tables(tmp_path_factory):
                     f"policy={policy}",
                     "scenario=static2d",
                     "episodes=4",
-                    FAST,
+                    *FAST,
                     "grid.scenario.sensing.rho_max=4,7",
                     f"out={root / policy}",
                 ],
@@ -283,7 +283,7 @@ def two_tables(tmp_path_factory):
                 "policy=apf",
                 "scenario=static2d",
                 "episodes=4",
-                FAST,
+                *FAST,
                 "grid.scenario.sensing.rho_max=4,7",
                 "grid.scenario.layout.num_static=1,6",
                 f"out={root / 'two'}",

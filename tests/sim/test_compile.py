@@ -1,7 +1,8 @@
 """The torch.compile fast path of the step (the default, ``compile_env: true``) gives the eager path's
-results (same maths): every scenario on a few steps in the default tier, through the session's
-shared compiled environments (tests/conftest.py: compiled_env); longer runs and the optional blocks
-in the slow tier (each is one more compile)."""
+results (same maths): a few steps of the default scenario (static2d) in the default tier and of the
+others in the slow tier, through the session's shared compiled environments (tests/conftest.py:
+compiled_env); longer runs and the optional blocks in the slow tier too. Each scenario is one more
+compile, on a cold inductor cache (a fresh CI machine) 20 to 40 s of CPU."""
 
 from __future__ import annotations
 
@@ -47,7 +48,9 @@ def assert_steps_agree(eager, fast, steps: int, seed: int = 0):
         torch.testing.assert_close(fast.eta, eager.eta, rtol=1e-4, atol=5e-5)
 
 
-@pytest.mark.parametrize("scenario", SCENARIOS)
+@pytest.mark.parametrize(
+    "scenario", [pytest.param(name, marks=[] if name == "static2d" else [pytest.mark.slow]) for name in SCENARIOS]
+)
 def test_the_default_compiled_step_equals_eager_in_every_scenario(compiled_env, scenario):
     """The scenario's default config as users run it; a partial reset between the steps (resets are
     eager, the compiled step must take the rows they rewrote)."""

@@ -221,6 +221,7 @@ def test_a_state_of_another_history_is_refused_in_one_sentence():
 
 
 # -------------------------------------------------------------------------------- compiled = eager
+@pytest.mark.slow  # a compile of its own (tests/sim/test_compile.py holds the default tier's)
 def test_the_compiled_step_with_history_equals_eager():
     """One integrator step per control period keeps the compile short (the stacking is what is new)."""
     integration = {"physics_dt": 0.5}

@@ -14,8 +14,17 @@ from etsac.sim import make_env, scenario_config
 from etsac.sim.sensing.state_vector import state_bounds
 
 
-@pytest.mark.parametrize("name", ["static2d", "dynamic2d", "static3d", "dynamic3d"])
-@pytest.mark.parametrize("extended", [False, True])
+@pytest.mark.parametrize(
+    "name, extended",
+    [
+        *((name, extended) for name in ("static2d", "dynamic2d") for extended in (False, True)),
+        # in 3D the default tier keeps the extended state, which holds the paper's blocks as well
+        pytest.param("static3d", False, marks=pytest.mark.slow),
+        pytest.param("dynamic3d", False, marks=pytest.mark.slow),
+        ("static3d", True),
+        ("dynamic3d", True),
+    ],
+)
 def test_every_emitted_state_lies_within_the_bounds(name, extended):
     sensing = {
         "sense_boundary": extended,

@@ -3,8 +3,9 @@
 Tiny overrides keep every run to seconds on two cores: a 256-transition buffer, small networks,
 50-step episodes and two of them per evaluation (so evaluations are short), no selection
 evaluation (``select_episodes=0``; the tests of best.pt set their own), a log/eval/checkpoint
-schedule in hundreds, and the eager simulator step (the default compiled one is tested equal to
-it in tests/sim/test_compile.py).
+schedule in hundreds, no trajectory figure (the command's smoke test draws them), and the eager
+simulator step with one RK4 step per control period (the default compiled step of five is tested
+equal to the eager one in tests/sim/test_compile.py, the integrators in tests/sim/).
 
 ``python -m etsac.train`` is run two ways: ``run_train`` in a subprocess (for what needs a
 process of its own: signals, launchers, one smoke run per command) and ``train_here`` in this
@@ -44,10 +45,11 @@ TINY = [
     "checkpoint_every=100",
     "total_steps=300",
     "progress=false",
-    "figure_every=2",
+    "figure_every=0",  # no trajectory figure (tests/training/test_train_cli.py draws them)
     "eval_episodes=2",
     "select_episodes=0",
     "compile_env=false",  # the eager step: no compile time per test (test_compiled_run_* compiles)
+    "scenario.integration.physics_dt=0.5",  # one RK4 step per control period (default five): the app, not the physics
 ]
 
 
@@ -190,14 +192,13 @@ class Sweep:
 @pytest.fixture(scope="session")
 def tiny_sweep(tmp_path_factory) -> Sweep:
     """``python -m etsac.train -m`` over two scenarios and two seeds (the basic launcher: four jobs
-    one after another), in a subprocess: the multirun's smoke test, read by several tests."""
+    one after another), in this process as ``__main__`` runs it: the multirun's smoke test, read by
+    several tests (the other launchers run in processes of their own, tests/training/test_train_launchers.py)."""
 
     def make(root: Path) -> Path:
         args = ["-m", *TINY, "total_steps=100", "agent.learning_starts=50", "eval_every=50"]
         sweep = root / "sweep"
-        done = run_train(
-            [*args, "scenario=static2d,dynamic2d", "seed=0,1", f"hydra.sweep.dir={sweep}"], root, timeout=300
-        )
+        done = train_here([*args, "scenario=static2d,dynamic2d", "seed=0,1", f"hydra.sweep.dir={sweep}"], root)
         assert done.returncode == 0, done.stderr
         (root / "stderr.txt").write_text(done.stderr)
         return sweep

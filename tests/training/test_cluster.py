@@ -71,6 +71,7 @@ def test_sigusr2_writes_a_checkpoint_and_the_requeued_job_continues_with_resume_
     assert "holds a run; continuing it" in requeued.stdout + requeued.stderr
 
 
+@pytest.mark.slow  # a command of its own; the requeue above keeps the default tier's signal path
 def test_the_signal_is_handed_on_to_the_handler_that_was_there_before(tmp_path):
     """submitit installs its own SIGUSR2 handler (checkpoint and requeue); etsac's runs it once the
     checkpoint is written."""

@@ -19,7 +19,7 @@ from etsac.training import fits
 from etsac.training.config import ConfigError
 from etsac.training.made_folders import only_hydra_files, outermost_new, remove_made
 
-from .conftest import TINY, run_train, tiny_config, train_env
+from .conftest import TINY, run_train, tiny_config, train_env, train_here
 
 OLD_STUDY = Path(__file__).parent / "data" / "study-41ceac3.pt"  # a finished study at C = 80 of total_steps=80
 
@@ -102,7 +102,7 @@ def test_a_refused_resume_and_a_resume_with_nothing_left_leave_the_run_as_it_was
     study = old_study(tmp_path)
     before = listing(tmp_path)
     # refused inside Hydra (the checkpoint's config decides): the resume's Hydra files and log go again
-    done = run_train([f"resume={study}", "agent.gamma=0.5"], tmp_path)
+    done = train_here([f"resume={study}", "agent.gamma=0.5"], tmp_path)
     assert done.returncode == 1
     assert done.stderr.strip() == (
         f"etsac.train: agent.gamma cannot be changed when resuming {study} (it would change what is learnt); only "
@@ -112,7 +112,7 @@ def test_a_refused_resume_and_a_resume_with_nothing_left_leave_the_run_as_it_was
     )
     assert listing(tmp_path) == before
     # its budget is spent: said in one sentence, exit 0, nothing written (not 16 more steps)
-    done = run_train([f"resume={study}"], tmp_path)
+    done = train_here([f"resume={study}"], tmp_path)
     assert done.returncode == 0, done.stderr
     assert done.stderr.strip() == (
         f"etsac.train: {study} has nothing left to train: it reached total_steps=80 at C = 80; nothing was "

@@ -111,7 +111,7 @@ def test_safe_preset_refuses_a_noisy_sonar_with_a_message_naming_the_fields():
         train_config(compose_config(["scenario=static2d", "preset=safe", "disturbance=sonar"]))
 
 
-@pytest.mark.parametrize("scenario", ["dynamic2d", "static3d"])
+@pytest.mark.parametrize("scenario", ["dynamic2d", pytest.param("static3d", marks=pytest.mark.slow)])
 def test_train_command_runs_with_the_safe_preset(scenario, tmp_path):
     done = train_here(
         TINY + [f"scenario={scenario}", "preset=safe", "total_steps=200", "agent.learning_starts=100"], tmp_path

@@ -59,8 +59,12 @@ def assert_close_rows(a, b, tol=1e-4):
     "seeds, extra",
     [
         ([0, 3], ()),
-        pytest.param([2], (), marks=pytest.mark.slow),  # the default tier keeps the two cases below
-        ([1, 0], ("num_envs=2", "agent.updates_per_step=2", "agent.actor_average=0.01", "agent.fused_critic=false")),
+        pytest.param([2], (), marks=pytest.mark.slow),  # the default tier keeps the case above
+        pytest.param(
+            [1, 0],
+            ("num_envs=2", "agent.updates_per_step=2", "agent.actor_average=0.01", "agent.fused_critic=false"),
+            marks=pytest.mark.slow,
+        ),
         pytest.param([0, 1], ("preset=fast", "agent.learning_starts=100", "max_minutes=0"), marks=pytest.mark.slow),
         pytest.param([0, 1], ("preset=safe",), marks=pytest.mark.slow),
     ],

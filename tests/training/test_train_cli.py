@@ -17,7 +17,16 @@ from .conftest import TINY, copy_of, only_run_dir, run_train
 
 def test_single_run_writes_everything_into_its_run_directory(tmp_path):
     done = run_train(
-        TINY + ["preset=fast", "num_envs=8", "agent.learning_starts=64", "total_steps=400", "torch_threads=1"], tmp_path
+        TINY
+        + [
+            "preset=fast",
+            "num_envs=8",
+            "agent.learning_starts=64",
+            "total_steps=400",
+            "torch_threads=1",
+            "figure_every=2",
+        ],
+        tmp_path,
     )
     assert done.returncode == 0, done.stderr
     run_dir = only_run_dir(tmp_path)
