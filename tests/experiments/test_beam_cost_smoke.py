@@ -3,16 +3,16 @@ and on side by side and prints one row per scenario and size with their ratio.""
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
+
+from .scripts import run_script
 
 SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "bench" / "beam_cost.py"
 
 
 def test_beam_cost_prints_off_on_and_their_ratio():
     args = ["--scenarios", "static2d", "--sizes", "1", "4", "--steps", "2", "--repeats", "1"]
-    result = subprocess.run([sys.executable, str(SCRIPT), *args], capture_output=True, text=True, timeout=300)
+    result = run_script(SCRIPT, *args)
     assert result.returncode == 0, result.stderr
     rows = [line.split() for line in result.stdout.splitlines() if line.startswith("static2d")]
     assert [row[3] for row in rows] == ["1", "4"] and all(row[2] == "32" for row in rows)

@@ -153,7 +153,7 @@ def test_updates_times_every_switch_at_each_batch_size():
 
 
 def test_update_floor_replays_the_update_and_its_matrix_products():
-    out = run("update_floor.py", "--rounds", "1", "--updates", "1")
+    out = run_here("update_floor.py", "--rounds", "1", "--updates", "1")
     assert out.count("44 matrix products") == 2  # 2D and 3D: the same 44 products per update
     # By hand, multiply-adds per sample: twin critic C = 2 (in*320 + 320*320 + 320*160 + 160*80 + 80),
     # actor P = S*320 + 320*320 + 320*160 + 160*2A; an update is 3P + 5C (forwards, weight and input

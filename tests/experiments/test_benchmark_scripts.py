@@ -3,17 +3,18 @@ experiments/benchmark/ (the families' table, their pictures, the step limits aga
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+
+from .scripts import run_script
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def run(script: str, *args: str) -> str:
-    result = subprocess.run([sys.executable, str(ROOT / script), *args], capture_output=True, text=True, timeout=300)
+    """``python <script> <args>`` run in this process (tests/experiments/scripts.py): its stdout."""
+    result = run_script(ROOT / script, *args)
     assert result.returncode == 0, result.stderr
     return result.stdout
 

@@ -4,8 +4,6 @@ whose per-collision lines match the collision counts."""
 from __future__ import annotations
 
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 from .scripts import run_script
@@ -14,12 +12,7 @@ SCRIPT = Path(__file__).resolve().parents[2] / "experiments" / "diagnose" / "col
 
 
 def test_every_collision_gets_a_line_and_the_outcomes_add_up(run_dir):
-    result = subprocess.run(
-        [sys.executable, str(SCRIPT), str(run_dir), "--which", "latest", "--episodes", "64"],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    result = run_script(SCRIPT, str(run_dir), "--which", "latest", "--episodes", "64")
     assert result.returncode == 0, result.stderr
     out = result.stdout
     counts = {name: int(n) for name, n in re.findall(r"(\w+) (\d+)", out.split("outcomes:")[1].splitlines()[0])}

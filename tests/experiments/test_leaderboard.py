@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import os
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -157,11 +156,9 @@ def test_learned_rows_across_seeds_one_more_run_and_the_gifs(tmp_path):
         inside.split()
     )
     fake_run(tmp_path / "single", "static2d", 7, ["scenario=static2d", "seed=7"])
-    done = subprocess.run(
-        [sys.executable, str(SCRIPT), *tiny(tmp_path, "--run", f"paper={tmp_path / 'study'}",
-                                            "--run", f"one={tmp_path / 'single'}")],
-        capture_output=True, text=True, timeout=600,
-    )  # fmt: skip
+    done = run_script(
+        SCRIPT, *tiny(tmp_path, "--run", f"paper={tmp_path / 'study'}", "--run", f"one={tmp_path / 'single'}")
+    )
     assert done.returncode == 0, done.stderr
     evaluated = [line for line in done.stdout.splitlines() if "episodes," in line]
     assert evaluated == [line for line in evaluated if line.startswith("static2d one:")] and evaluated
