@@ -52,18 +52,24 @@ def time_pair(scenario: str, n: int, steps: int, repeats: int, compile: bool) ->
     return [statistics.median(b) for b in blocks]
 
 
-def field_ms(scenario: str, m: int, repeats: int) -> float:
-    """Median milliseconds per layout of one ``path_distance_field`` call for M prefetched layouts."""
-    cfg = bench_scenario(scenario, "path")
+def timed_fields(cfg, episodes: torch.Tensor, repeats: int):
+    """The layouts of ``episodes`` (M,) int64 sampled for ``cfg`` (vehicles 0 .. M-1 of seed 0), their
+    free-path fields computed at once, and the median milliseconds per layout of that call over
+    ``repeats``: ``(scene, field, ms)``."""
     env = make_env(cfg, 1, seed=0)
-    keys = stream_keys(vehicle_seeds(0, None, m, torch.device("cpu")))
-    scene = sample_scenes(cfg, keys, torch.ones(m, dtype=torch.int64))
+    keys = stream_keys(vehicle_seeds(0, None, len(episodes), torch.device("cpu")))
+    scene = sample_scenes(cfg, keys, episodes)
     times = []
     for _ in range(repeats):
         start = time.perf_counter()
-        env._path_fields(scene)
-        times.append((time.perf_counter() - start) / m * 1000)
-    return statistics.median(times)
+        field = env._path_fields(scene)
+        times.append((time.perf_counter() - start) / len(episodes) * 1000)
+    return scene, field, statistics.median(times)
+
+
+def field_ms(scenario: str, m: int, repeats: int) -> float:
+    """Median milliseconds per layout of one ``path_distance_field`` call for M prefetched layouts."""
+    return timed_fields(bench_scenario(scenario, "path"), torch.ones(m, dtype=torch.int64), repeats)[2]
 
 
 def main() -> None:

@@ -16,14 +16,11 @@ from __future__ import annotations
 import argparse
 import math
 import platform
-import statistics
-import time
 
 import torch
+from path_cost import timed_fields  # experiments/bench/, the script's own folder
 
-from etsac.sim import make_env, scenario_config
-from etsac.sim.layouts.random_layouts import sample_scenes
-from etsac.sim.rng import stream_keys, vehicle_seeds
+from etsac.sim import scenario_config
 from etsac.sim.task.path_distance import path_distance_at
 
 
@@ -34,15 +31,8 @@ def start_distances(scenario: str, resolution: float, layouts: int, repeats: int
         scenario, reward={"progress_weight": 0.1, "progress_distance": "path", "path_resolution": resolution}
     )
     cfg.layout.families = ["bench"]
-    env = make_env(cfg, 1, seed=0)
-    keys = stream_keys(vehicle_seeds(0, None, layouts, torch.device("cpu")))
-    scene = sample_scenes(cfg, keys, torch.arange(layouts, dtype=torch.int64))
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        field = env._path_fields(scene)
-        times.append((time.perf_counter() - start) / layouts * 1000)
-    return path_distance_at(field, scene.start_eta[:, : cfg.dim], resolution), statistics.median(times)
+    scene, field, ms = timed_fields(cfg, torch.arange(layouts, dtype=torch.int64), repeats)
+    return path_distance_at(field, scene.start_eta[:, : cfg.dim], resolution), ms
 
 
 def main() -> None:

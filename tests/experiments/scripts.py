@@ -3,9 +3,9 @@
 A subprocess costs a fresh interpreter and torch's import (3-5 s each on two busy cores): the
 default tier runs the scripts here, as ``__main__`` through runpy, with the script's own folder first
 on ``sys.path`` (its sibling imports) and ``sys.argv`` set, its output captured, and its exit status
-read from ``SystemExit`` as the interpreter would; one script (experiments/bench/env_steps.py, in
-tests/experiments/test_bench_smoke.py) keeps a smoke run in a fresh interpreter, and the slow tier
-runs the rest of them so.
+read from ``SystemExit`` as the interpreter would. One script (experiments/bench/env_steps.py, in
+tests/experiments/test_bench_smoke.py) keeps a smoke run in a fresh interpreter in the default tier;
+several of the slow tier's smoke runs start one too.
 """
 
 from __future__ import annotations

@@ -48,7 +48,7 @@ TINY = [
     "figure_every=0",  # no trajectory figure (tests/training/test_train_cli.py draws them)
     "eval_episodes=2",
     "select_episodes=0",
-    "compile_env=false",  # the eager step: no compile time per test (test_compiled_run_* compiles)
+    "compile_env=false",  # the eager step: no compile time per test (tests/training/test_default_path.py compiles)
     "scenario.integration.physics_dt=0.5",  # one RK4 step per control period (default five): the app, not the physics
 ]
 
