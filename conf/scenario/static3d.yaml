@@ -17,6 +17,7 @@ reward:
   progress_weight: 0.0  # not in the paper (0 keeps Eq. (32) exact): r_p per metre of progress towards the target
   progress_distance: straight  # not in the paper: path measures r_p's metres along the shortest way round the static obstacles
   path_resolution: 2.0  # m, the cell side of that way's grid (progress_distance=path)
+  progress_credit: change  # not in the paper: record pays only metres beyond the episode's best distance so far
   # not in the paper (paper keeps Eq. (27)-(28)): r_o from the clearance alone, without the event trigger
   obstacle_term: paper  # clearance: r_o = -zeta_clearance * clip((rho_c + rho_s - clearance) / rho_s, 0, 1)
   zeta_clearance: 0.1  # the clearance term's cost of a step at the collision radius (obstacle_term=clearance)

@@ -475,6 +475,8 @@ class AUVEnv:
             beams = self.beam_sensor.read(eta, scene, episode, step_count, d.sensor_magnitudes)
         path_distance = None
         if path_field is not None:  # r_p along the free path; a step gains at most its metres (x the moves' bound)
+            # (with reward.progress_credit=record, rho_target is the episode's least distance so far: the
+            # clip then bounds the gain below it, and a distance clipped above it pays nothing either way)
             path_distance = path_distance_at(path_field, eta[:, : self.dim], self.cfg.reward.path_resolution)
             moved = PATH_STEP_BOUND * torch.linalg.vector_norm(eta[:, : self.dim] - before, dim=-1)
             path_distance = torch.minimum(torch.maximum(path_distance, rho_target - moved), rho_target + moved)

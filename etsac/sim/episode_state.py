@@ -26,7 +26,8 @@ class EpisodeState:
         latched: (N, 2) the event flags so far, with ``sensing.event_flags = latched``.
         known: (N, K) bool, the static obstacle slots detected in the episode (``sensing.obstacle_memory``).
         episode_return: (N,) the return of the episode so far.
-        rho_target: (N,) the distance to the target centre after the last step, m (for r_p).
+        rho_target: (N,) the distance to the target that r_p measures after the last step, m (with
+            ``reward.progress_credit=record`` the least one of the episode so far).
         state: (N, S) the current state s, ``None`` before the first reset; with ``sensing.history`` the
             stacked state, which holds the history the next state is built from (``etsac.sim.sensing.history``).
         scene: the obstacles and targets, ``None`` before the first reset.

@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 import torch
 
-from etsac.sim.config.scenario import ScenarioConfig, StateChoice
+from etsac.sim.config.scenario import ProgressCredit, ScenarioConfig, StateChoice
 from etsac.sim.layouts.scene import Scene
 from etsac.sim.sensing.geometry import Attitude, nearest_obstacle, nearest_wall, relative_geometry
 from etsac.sim.sensing.sensor_errors import SensedPose, SensedView, sensed_view
@@ -37,7 +37,8 @@ class Observation(NamedTuple):
         flags_a: (M, 2) the terminal flags A.
         components: dict of (M,) reward terms (``reward_components``), or ``None`` without an action.
         rho_target: (M,) the distance to the target that the optional r_p measures progress along, m:
-            to its centre, or along the free path with ``reward.progress_distance=path``.
+            to its centre, or along the free path with ``reward.progress_distance=path``; with
+            ``reward.progress_credit=record`` the least such distance of the episode so far.
         known: (M, K) bool, the static obstacles known after this step with ``sensing.obstacle_memory``,
             else ``None``.
         tau: (M, action_dim) the force and torques that acted in the step (set by the environment's
@@ -80,7 +81,8 @@ def observe(
         step_count: (M,) steps taken. action: (M, action_dim) normalised action of this step
             (``None`` at a reset: no reward). latched: (M, 2) flags so far in latched mode, else
             ``None``. initial: a first state (A = [0, 0], no reward). previous_rho_target: (M,)
-            distance to the target centre before this step, m (for the optional r_p).
+            distance to the target centre before this step, m (for the optional r_p; with
+            ``reward.progress_credit=record`` the least distance of the episode before this step).
             sensor_error: this step's sensor errors (``etsac.sim.sensing.sensor_errors.errors``) when
             ``disturbance.sensors`` is on: the state is then the sensed view, while the reward,
             the terminal flags and every other output keep the true geometry.
@@ -184,8 +186,11 @@ def observe(
     )
     rho_progress = target.rho if path_distance is None else path_distance  # what r_p measures along
     components = None
+    record = cfg.reward.progress_credit == ProgressCredit.record and previous_rho_target is not None
     if action is not None:
         progress = None if previous_rho_target is None else previous_rho_target - rho_progress
+        if record:  # only the metres below the episode's best distance so far; a metre lost costs nothing
+            progress = progress.clamp(min=0.0)
         components = reward_components(
             e_r,
             rho_bar_o,
@@ -206,6 +211,6 @@ def observe(
         outcome=outcome,
         flags_a=flags_a,
         components=components,
-        rho_target=rho_progress,
+        rho_target=torch.minimum(previous_rho_target, rho_progress) if record else rho_progress,
         known=recalled if memory else None,
     )

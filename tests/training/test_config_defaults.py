@@ -14,7 +14,7 @@ import etsac.train
 from etsac.agent import SACConfig
 from etsac.configuration import compose
 from etsac.sim import SCENARIOS
-from etsac.sim.config.scenario import ObstacleTerm, ProgressDistance, RewardConfig
+from etsac.sim.config.scenario import ObstacleTerm, ProgressCredit, ProgressDistance, RewardConfig
 from etsac.training.config import train_config
 
 # Table 2 of the paper: the weights of Eq. (27)-(30) and the terminal rewards of Eq. (31).
@@ -25,6 +25,7 @@ PAPER_REWARD = dict(
 BEYOND_THE_PAPER = dict(
     progress_weight=0.0,
     progress_distance=ProgressDistance.straight,
+    progress_credit=ProgressCredit.change,
     obstacle_term=ObstacleTerm.paper,
     zeta_clearance=0.1,
 )
@@ -71,6 +72,7 @@ def test_cfg_job_shows_every_learner_and_reward_value(monkeypatch, capsys):
         **BEYOND_THE_PAPER,
         "obstacle_term": "paper",
         "progress_distance": "straight",
+        "progress_credit": "change",
         "path_resolution": 1.0,
     }
     assert list(shown["agent"]) == field_names(SACConfig)

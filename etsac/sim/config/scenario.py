@@ -57,6 +57,13 @@ class ProgressDistance(Enum):
     path = "path"  # the shortest way round the static obstacles (etsac.sim.task.path_distance)
 
 
+class ProgressCredit(Enum):
+    """Which metres the progress term r_p pays for (``reward.progress_credit``)."""
+
+    change = "change"  # every metre gained is paid and every metre lost charged (default: telescopes)
+    record = "record"  # only metres beyond the episode's best distance so far; a metre lost costs nothing
+
+
 class Placement(Enum):
     """Where random obstacles are drawn."""
 
@@ -157,6 +164,10 @@ class RewardConfig:
     # path_resolution m, computed once per episode -- etsac.sim.task.path_distance).
     progress_distance: ProgressDistance
     path_resolution: float
+    # Not in the paper: ``change`` pays every metre gained and charges every metre lost (a potential-based
+    # shaping), ``record`` pays only the metres by which the distance falls below the episode's best so
+    # far, so that a detour away from the target costs nothing but time and no loop pays twice.
+    progress_credit: ProgressCredit
     # Not in the paper (``paper`` keeps Eq. (27)-(28)): ``clearance`` replaces r_o by a plain shaping on
     # the nearest surface's clearance, without E_d, E_r or the bearing: -zeta_clearance * clip((rho_c +
     # rho_s - clearance) / rho_s, 0, 1), 0 outside the unsafe area, zeta_clearance at the collision radius.
@@ -262,6 +273,7 @@ class ScenarioConfig:
             (self.sensing, "state", StateChoice),
             (self.reward, "obstacle_term", ObstacleTerm),
             (self.reward, "progress_distance", ProgressDistance),
+            (self.reward, "progress_credit", ProgressCredit),
             (self.layout, "placement", Placement),
         ):
             value = getattr(section, name)
@@ -282,6 +294,11 @@ class ScenarioConfig:
             self.reward.progress_distance == ProgressDistance.straight or self.reward.progress_weight != 0,
             "reward.progress_distance=path measures the progress term, which reward.progress_weight=0 turns off; "
             "set a progress_weight (preset=fast and preset=bench use 0.1) or leave progress_distance=straight.",
+        )
+        need(
+            self.reward.progress_credit == ProgressCredit.change or self.reward.progress_weight != 0,
+            "reward.progress_credit=record changes the progress term, which reward.progress_weight=0 turns off; "
+            "set a progress_weight (preset=fast and preset=bench use 0.1) or leave progress_credit=change.",
         )
         need(self.target_radius > 0, f"target_radius must be positive, got {self.target_radius}.")
         self.vehicle.validate()
