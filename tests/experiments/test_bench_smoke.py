@@ -305,3 +305,19 @@ def test_path_grid_compares_each_cell_side_with_the_first():
     assert all(float(row[2]) > 0 and int(row[3]) == 0 for row in rows)  # every sampled layout is solvable
     least, largest = (float(v) for v in rows[1][4].split(" / ")[1:])
     assert 0.8 < least <= largest < 1.2  # a coarser grid bends the same ways
+
+
+def test_path_cost_times_both_progress_distances_and_the_field():
+    out = run_here("path_cost.py", "--scenarios", "dynamic2d", "--steps", "3", "--repeats", "1")
+    steps = [
+        [c.strip() for c in line.strip("|").split("|")]
+        for line in out.splitlines()
+        if line.startswith("| dynamic2d, eager")
+    ]
+    assert len(steps) == 1 and steps[0][1] == "16"
+    straight, path, ratio = (float(v) for v in steps[0][2:])
+    assert straight > 0 and path > 0 and ratio == pytest.approx(path / straight, rel=0.05, abs=0.02)
+    fields = [
+        [c.strip() for c in line.strip("|").split("|")] for line in out.splitlines() if line.startswith("| dynamic2d |")
+    ]
+    assert [row[1] for row in fields] == ["1", "16", "128"] and all(float(row[2]) > 0 for row in fields)
