@@ -177,10 +177,11 @@ def test_path_progress_telescopes_over_an_episode():
     assert total == pytest.approx(0.1 * (start - end), abs=1e-9)
 
 
-def test_random_episodes_with_path_progress_resume_exactly():
-    """The field is not saved: a loaded environment computes it again and steps on identically."""
-    cfg = scenario_config("dynamic2d", reward=PATH)
-    cfg.layout.families = ["cup", "forest"]
+def assert_random_episodes_resume_exactly(reward: dict, families: list[str]) -> None:
+    """Six random steps of dynamic2d on ``families`` with ``reward``, saved and loaded: the loaded
+    environment's next six rewards equal the first's, bit for bit."""
+    cfg = scenario_config("dynamic2d", reward=reward)
+    cfg.layout.families = families
     first = make_env(cfg, 4, seed=5, dtype=torch.float64)
     first.reset()
     generator = torch.Generator().manual_seed(1)
@@ -193,6 +194,11 @@ def test_random_episodes_with_path_progress_resume_exactly():
         _, reward_a, _, _, _ = first.step(action)
         _, reward_b, _, _, _ = second.step(action)
         assert torch.equal(reward_a, reward_b)
+
+
+def test_random_episodes_with_path_progress_resume_exactly():
+    """The field is not saved: a loaded environment computes it again and steps on identically."""
+    assert_random_episodes_resume_exactly(PATH, ["cup", "forest"])
 
 
 def test_path_progress_is_refused_without_a_progress_weight():

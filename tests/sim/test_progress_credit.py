@@ -14,6 +14,7 @@ from etsac.sim import make_env, scenario_config
 from etsac.sim.task.path_distance import path_distance_at
 
 from .conftest import env_with_layouts, layout
+from .test_path_progress import assert_random_episodes_resume_exactly
 
 W = 0.1
 RECORD = {"progress_weight": W, "progress_credit": "record"}
@@ -98,20 +99,8 @@ def test_a_new_episode_starts_its_record_from_its_own_start():
 
 
 def test_random_episodes_with_record_progress_resume_exactly():
-    cfg = scenario_config("dynamic2d", reward={**RECORD, "progress_distance": "path"})
-    cfg.layout.families = ["cup", "wall_gap"]
-    first = make_env(cfg, 4, seed=5, dtype=torch.float64)
-    first.reset()
-    generator = torch.Generator().manual_seed(1)
-    actions = [torch.rand(4, 2, generator=generator, dtype=torch.float64) * 2 - 1 for _ in range(12)]
-    for action in actions[:6]:
-        first.step(action)
-    second = make_env(cfg, 4, seed=5, dtype=torch.float64)
-    second.load_state_dict(first.state_dict())
-    for action in actions[6:]:
-        _, reward_a, _, _, _ = first.step(action)
-        _, reward_b, _, _, _ = second.step(action)
-        assert torch.equal(reward_a, reward_b)
+    """The least distance so far is saved with the episode state: a loaded environment pays the same."""
+    assert_random_episodes_resume_exactly({**RECORD, "progress_distance": "path"}, ["cup", "wall_gap"])
 
 
 def test_record_progress_is_refused_without_a_progress_weight_or_misspelt():
