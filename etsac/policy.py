@@ -114,8 +114,9 @@ class Policy:
         x = torch.as_tensor(state)
         single = x.dim() == 1
         if x.shape[-1] != self.state_dim or x.dim() not in (1, 2):
-            k = self.scenario.sensing.history
+            k, traces = self.scenario.sensing.history, len(self.scenario.sensing.trace)
             stacked = f" (with sensing.history={k}: the observation, its {k} previous ones and actions)" if k else ""
+            stacked += f" (with sensing.trace: the observation's {traces} trace(s) after it)" if traces else ""
             raise ValueError(
                 f"state must have shape (N, {self.state_dim}) or ({self.state_dim},){stacked}, got {tuple(x.shape)}."
             )

@@ -27,6 +27,7 @@ from etsac.configuration import ConfigError  # importing it registers by_dim, wh
 from etsac.sim import SCENARIOS, AUVEnv, scenario_config
 from etsac.sim.config.scenario import ScenarioConfig, StateChoice
 from etsac.sim.disturbances.config import DisturbanceConfig
+from etsac.sim.sensing.state_names import scenario_state_names
 
 POLICIES = ("sac", "random", "apf", "dwa", "bug", "oracle", "sb3")
 PLANNERS = ("dwa", "bug")
@@ -158,10 +159,17 @@ def policy_source(
             raise UsageError(
                 f"scenario overrides change dim to {scenario.dim}; the policy was trained in {trained.dim}D."
             )
-        if scenario.state_dim != trained.state_dim:  # a sensing block or sensing.history added or dropped
+        if scenario.state_dim != trained.state_dim:  # a sensing block, sensing.history or a trace added or dropped
             raise UsageError(
                 f"scenario overrides change the state to {scenario.state_dim} entries but the policy takes "
-                f"{trained.state_dim}; keep the sensing options it was trained with (sensing.history included)."
+                f"{trained.state_dim}; keep the sensing options it was trained with (sensing.history and "
+                "sensing.trace included)."
+            )
+        if scenario_state_names(scenario) != scenario_state_names(trained):  # as long, other entries (a decay)
+            changed = next(a for a, b in zip(scenario_state_names(scenario), scenario_state_names(trained)) if a != b)
+            raise UsageError(
+                f"scenario overrides change the state's entries ({changed!r} is not the policy's); keep the "
+                "sensing options it was trained with (sensing.history and sensing.trace included)."
             )
         run_dir = Path(run) if run else files.run_of_checkpoint(checkpoint)
         return PolicySource(

@@ -13,8 +13,8 @@
    with ``reward.progress_distance=path`` r_p measures progress along each episode's free-path field,
    ``etsac.sim.task.path_distance``);
    with ``sensing.beams`` also the sonar's beam readings (``etsac.sim.sensing.beam_sensor``);
-   with ``sensing.history`` s' is stacked behind the previous observations and actions
-   (``etsac.sim.sensing.history``);
+   with ``sensing.history`` s' is stacked behind the previous observations and actions, with
+   ``sensing.trace`` followed by its exponential traces (``etsac.sim.sensing.history``);
 5. keep the final state of every vehicle that finished, before its reset (``info["final_state"]``);
 6. auto-reset the finished vehicles to fresh random layouts and return their first states.
 
@@ -75,7 +75,8 @@ class AUVEnv:
     Attributes:
         num_envs: N. state_dim: 26 (3D) or 17 (2D), +5 / +3 for each of ``sensing.sense_boundary`` and
             ``sensing.second_obstacle``, +3 / +2 for ``sensing.obstacle_velocity``; with ``sensing.history``
-            = k that observation k + 1 times, then k actions (``etsac.sim.sensing.history``). action_dim: 3 or 2.
+            = k that observation k + 1 times, then k actions, then one trace of it per ``sensing.trace``
+            decay (``etsac.sim.sensing.history``). action_dim: 3 or 2.
         episode_state: the running episodes (``EpisodeState``); ``eta``, ``nu``, ``step_count``,
             ``episode``, ``state`` and ``scene`` read its fields.
         disturbances: the disturbance process (``DisturbanceProcess``); ``conditions`` reads its own.
@@ -322,9 +323,11 @@ class AUVEnv:
             s.latched[ids] = flags
         if s.state is None:
             s.state = torch.zeros(self.num_envs, self.state_dim, dtype=self.dtype, device=self.device)
-        history = self.cfg.sensing.history
-        if history:  # sensing.history: the first observation repeated, zero actions (nothing of the last episode)
-            state = first_stacked_state(state, self.action_dim, history, self.cfg.sensing.history_actions)
+        sensing = self.cfg.sensing
+        if sensing.history or sensing.trace:  # the first observation repeated, zero actions: nothing of the last one
+            state = first_stacked_state(
+                state, self.action_dim, sensing.history, sensing.history_actions, tuple(sensing.trace)
+            )
         s.state[ids] = state
         if self.beam_sensor is not None:  # the new episodes' first readings
             magnitudes = self.disturbances.sensor_magnitudes
@@ -369,7 +372,7 @@ class AUVEnv:
         s.step_count += 1
         latched = s.latched if cfg.sensing.event_flags == EventFlags.latched else None
         known = s.known if cfg.sensing.obstacle_memory else None
-        previous = s.state if cfg.sensing.history else None  # the stacked state holds the history
+        previous = s.state if cfg.sensing.history or cfg.sensing.trace else None  # the stacked state holds the memory
         s.eta, s.nu, obs = self.advance(
             s.eta,
             s.nu,
@@ -436,7 +439,7 @@ class AUVEnv:
         eta, nu: (N, 5|3) poses (m, rad) and body velocities (m/s, rad/s); action: (N, action_dim) in
         [-1, 1]; step_count, episode: (N,) int64; latched: (N, 2) or ``None``; rho_target: (N,) the
         distance to the target before the step that r_p measures, m; known: (N, K) bool or ``None``;
-        previous: (N, S) the stacked state before the step with ``sensing.history``, else ``None``;
+        previous: (N, S) the stacked state before the step with ``sensing.history`` or ``sensing.trace``, else ``None``;
         path_field: (N, n_x, n_y(, n_z)) the free-path distance fields with
         ``reward.progress_distance=path``, else ``None``. Returns the new eta, nu and
         the ``Observation`` (its state row-major, stacked with ``sensing.history``; its ``tau``
@@ -497,8 +500,11 @@ class AUVEnv:
         # The state is assembled column-major; hand it out row-major. Inside the compiled
         # function the transpose is fused into the kernel that writes the state.
         state = obs.state.contiguous()
-        if previous is not None:  # sensing.history: o_{t+1}, then the k previous observations and actions
-            state = pushed_state(state, previous, action, self.cfg.sensing.history, self.cfg.sensing.history_actions)
+        if previous is not None:  # o_{t+1}, the k previous observations and actions, the traces moved to o_{t+1}
+            sensing = self.cfg.sensing
+            state = pushed_state(
+                state, previous, action, sensing.history, sensing.history_actions, tuple(sensing.trace)
+            )
         return eta, nu, obs._replace(state=state, tau=tau, beams=beams)
 
     # ------------------------------------------------------------- save / load
@@ -557,7 +563,7 @@ class AUVEnv:
         if width != self.state_dim:
             raise ValueError(
                 f"the saved environment's state has {width} entries but this one's has {self.state_dim}; "
-                "load it into an environment of the same sensing options (sensing.history included)."
+                "load it into an environment of the same sensing options (sensing.history and sensing.trace included)."
             )
         load_into(self.episode_state, saved, placed, self.cfg.max_steps)
         self.disturbances.load(saved.get("conditions"), self.episode, placed)

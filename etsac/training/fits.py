@@ -52,8 +52,10 @@ def memory_problem(cfg: TrainConfig) -> str | None:
     if buffers + simulator <= free:
         return None
     learners = len(cfg.seeds or [cfg.seed])
-    history = cfg.scenario.sensing.history  # the stacked state's length grows with it
-    state = f", scenario.sensing.history ({history}: {cfg.scenario.state_dim:,} state entries)" if history else ""
+    sensing = cfg.scenario.sensing  # the stacked state's length grows with the history and the traces
+    memory = [f"scenario.sensing.history ({sensing.history}"] if sensing.history else []
+    memory += [f"scenario.sensing.trace ({len(sensing.trace)} trace(s)"] if sensing.trace else []
+    state = f", {'), '.join(memory)}: {cfg.scenario.state_dim:,} state entries)" if memory else ""
     return (
         f"the run needs about {gib(buffers + simulator)} on {cfg.device} ({gib(buffers)} for {learners} replay "
         f"buffer(s) of agent.buffer_capacity={cfg.agent.buffer_capacity:,}, {gib(simulator)} for num_envs="

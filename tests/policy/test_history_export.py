@@ -1,6 +1,6 @@
-"""Exported policies of a state with memory (``sensing.history``): the ONNX and TorchScript files take
-the stacked state the environment gives (N, S) and say its names; the ONNX part is skipped without
-onnxruntime (``pip install 'etsac[onnx]'``)."""
+"""Exported policies of a state with memory (``sensing.history``, ``sensing.trace``): the ONNX and
+TorchScript files take the stacked state the environment gives (N, S) and say its names; the ONNX part
+is skipped without onnxruntime (``pip install 'etsac[onnx]'``)."""
 
 from __future__ import annotations
 
@@ -72,3 +72,19 @@ def test_onnx_of_a_history_state_equals_the_policy(tmp_path):
     states = stacked_states(policy)
     (actions,) = session.run(["action"], {"state": states.numpy()})
     assert np.abs(actions - policy(states).numpy()).max() <= 1e-5
+
+
+def test_torchscript_of_a_traced_state_equals_the_policy_and_a_bare_observation_is_refused(tmp_path):
+    cfg = scenario_config("dynamic3d", sensing={"history": 1, "trace": [0.95]})
+    policy = policy_of(cfg)
+    module = torch.jit.load(str(etsac.policy.export_torchscript(policy, tmp_path / "policy.ts")))
+    states = stacked_states(policy)
+    assert states.shape[-1] == cfg.state_dim == 3 * 26 + 3
+    assert torch.allclose(module(states), policy(states), atol=1e-6)
+    with pytest.raises(
+        ValueError,
+        match=r"^state must have shape \(N, 81\) or \(81,\) \(with sensing\.history=1: the observation, its 1 "
+        r"previous ones and actions\) \(with sensing\.trace: the observation's 1 trace\(s\) after it\), "
+        r"got \(4, 26\)\.$",
+    ):
+        policy(torch.zeros(4, 26))

@@ -1,6 +1,6 @@
-"""A tiny training run with memory in the state (``scenario.sensing.history=2``): it trains, resumes
-mid-episode from its checkpoint, and its policy takes the stacked state in ``etsac.evaluate`` and in
-the exported TorchScript file."""
+"""Tiny training runs with memory in the state (``scenario.sensing.history=2``, and traces with
+``scenario.sensing.trace``): each trains, resumes mid-episode from its checkpoint, and its policy takes
+the stacked state in ``etsac.evaluate`` and in the exported TorchScript file."""
 
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ def test_a_tiny_run_with_history_trains_resumes_evaluates_and_exports(tmp_path, 
     assert run_cli(evaluate_main, [f"run={run}", "episodes=2", "scenario.sensing.history=1"]) == 2
     assert capsys.readouterr().err.strip() == (
         f"error: scenario overrides change the state to 36 entries but the policy takes {STACKED}; keep the "
-        "sensing options it was trained with (sensing.history included)."
+        "sensing options it was trained with (sensing.history and sensing.trace included)."
     )
     summary = json.loads(next((run / "evaluation").glob("latest-2ep-*/summary.json")).read_text())
     assert summary["random_episodes"] == 2 and summary["scenario"] == "static2d"
@@ -68,4 +68,52 @@ def test_a_history_too_long_for_memory_is_refused_naming_it(monkeypatch):
         "the run needs about 0.4 GiB on cpu (0.4 GiB for 1 replay buffer(s) of agent.buffer_capacity=1,000,000, "
         "0.0 GiB for num_envs=1 vehicle(s) x 6 obstacle slot(s)) but 0.2 GiB is free; lower "
         "agent.buffer_capacity, scenario.sensing.history (2: 55 state entries), num_envs or the number of obstacles."
+    )
+
+
+TRACE = ["scenario=static2d", "scenario.sensing.trace=[0.9,0.99]"]
+TRACED = 3 * 17  # o_t, its traces with decays 0.9 and 0.99
+
+
+def test_a_tiny_run_with_traces_trains_resumes_evaluates_and_exports(tmp_path, capsys):
+    run = tmp_path / "run"
+    done = train_here([*TINY, *TRACE, "total_steps=130", "agent.learning_starts=100", f"hydra.run.dir={run}"], tmp_path)
+    assert done.returncode == 0, done.stderr
+    checkpoint = torch.load(run / "checkpoints" / "latest.pt", weights_only=False)
+    assert checkpoint["config"]["scenario"]["sensing"]["trace"] == [0.9, 0.99]
+    assert checkpoint["env"]["tensors"]["state"].shape == (1, TRACED)  # mid-episode: the traces are saved
+    resumed = train_here([f"resume={run}", "total_steps=160"], tmp_path)
+    assert resumed.returncode == 0, resumed.stderr
+    policy = load_policy(run)
+    assert policy.state_dim == TRACED and policy.scenario.sensing.trace == [0.9, 0.99]
+    capsys.readouterr()
+    assert run_cli(evaluate_main, [f"run={run}", "episodes=2", "scenario.max_steps=30"]) == 0
+    capsys.readouterr()
+    assert run_cli(evaluate_main, [f"run={run}", "episodes=2", "scenario.sensing.trace=[0.5,0.99]"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "error: scenario overrides change the state's entries ('v_x~0.5' is not the policy's); keep the sensing "
+        "options it was trained with (sensing.history and sensing.trace included)."
+    )
+    exported = export_torchscript(run, tmp_path / "policy.ts")
+    extra = {"metadata.json": ""}
+    module = torch.jit.load(str(exported), _extra_files=extra)
+    assert json.loads(extra["metadata.json"])["state_names"][17:19] == ["v_x~0.9", "v_y~0.9"]
+    env = make_env(policy.scenario, 3, seed=9)
+    states = env.reset()
+    for _ in range(4):
+        states, *_ = env.step(policy(states))
+    assert torch.allclose(module(states), policy(states), atol=1e-6)
+
+
+def test_traces_too_long_for_memory_are_refused_naming_them(monkeypatch):
+    from etsac.training import fits
+
+    from .conftest import tiny_config
+
+    memory = (*TRACE, "scenario.sensing.history=1")
+    cfg = tiny_config(*memory, "agent.buffer_capacity=1000000", "agent.learning_starts=100")
+    monkeypatch.setattr(fits, "free_memory", lambda device: 2**28)
+    assert fits.memory_problem(cfg).endswith(
+        "lower agent.buffer_capacity, scenario.sensing.history (1), scenario.sensing.trace (2 trace(s): 70 state "
+        "entries), num_envs or the number of obstacles."
     )

@@ -138,6 +138,11 @@ class SensingConfig:
     # (history_actions is ignored at k = 0; k <= max_steps) -- see etsac.sim.sensing.history.
     history: int = 0
     history_actions: bool = True
+    # Not in the paper (empty keeps Eq. (24) exact): memory of the whole episode, one exponential trace of
+    # the observations per decay lambda in (0, 1), m = lambda m + (1 - lambda) o_t from the episode's first
+    # observation on, appended after the history (a trace of x, y: where the vehicle has been) -- see
+    # etsac.sim.sensing.history.
+    trace: list[float] = field(default_factory=list)
 
 
 @dataclass
@@ -340,6 +345,14 @@ class ScenarioConfig:
         need(
             isinstance(s.history_actions, bool),
             f"sensing.history_actions must be true or false, got {s.history_actions!r}.",
+        )
+        decays = list(s.trace) if isinstance(s.trace, (list, tuple)) else None
+        need(
+            decays is not None
+            and all(not isinstance(d, bool) and isinstance(d, (int, float)) and 0 < d < 1 for d in decays)
+            and len(set(decays)) == len(decays),
+            f"sensing.trace must be a list of distinct decays between 0 and 1 (for example [0.9,0.99]; [] is off), "
+            f"got {s.trace!r}.",
         )
         try:
             s.beams.validate(self.dim)

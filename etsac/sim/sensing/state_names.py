@@ -105,8 +105,8 @@ def state_names(
 
 def scenario_state_names(cfg) -> tuple[str, ...]:
     """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks), stacked with
-    ``sensing.history`` (``etsac.sim.sensing.history.history_names``)."""
+    ``sensing.history`` and ``sensing.trace`` (``etsac.sim.sensing.history.history_names``)."""
     s = cfg.sensing
     state = getattr(s.state, "value", s.state)  # a StateChoice, or its string before validation
     names = state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity, state, s.beams.num_beams)
-    return history_names(names, cfg.action_dim, s.history, s.history_actions)
+    return history_names(names, cfg.action_dim, s.history, s.history_actions, tuple(s.trace))
