@@ -6,6 +6,7 @@ Written between the page's two leaderboard markers; the rest of the page is left
     python experiments/reproduce/benchmark.py --run bench-sac=outputs/<date>/<time>-<microseconds>
     python experiments/reproduce/benchmark.py --run paper=<study dir> --run safe=<study dir>   # seeds of a study
     python experiments/reproduce/benchmark.py --scenarios static2d --families cup --episodes-per-cell 2 --no-gifs
+    python experiments/reproduce/benchmark.py --scenarios dynamic2d --run mine=<study dir> --keep   # one more row
 
 For each scenario of ``--scenarios`` (its split set ``bench:<scenario>``), every method is evaluated on
 the split's layouts in this process, as ``python -m etsac.evaluate <method> layouts=bench:<scenario>``
@@ -21,6 +22,10 @@ Results are cached per scenario, layout subset and method in ``--out`` (default 
 ``benchmark.json`` naming the policy and the layouts; a rerun with one more ``--run`` evaluates only
 that one. ``--fresh`` evaluates everything again (needed after a baseline's code or gains changed:
 the cache knows the layouts and the policy's path, not the code).
+
+Every run records the rows of each scenario's section beside its figure (``row_records.py``:
+``<figures>/leaderboard-<scenario>.json``); with ``--keep`` the recorded rows this command does not
+evaluate, and the sections of the scenarios it does not name, stay on the page as recorded.
 
 Written: the section (tables per scenario, ``leaderboard.py``), a figure per scenario
 (``<figures>/leaderboard-<scenario>.png``: success per family, a bar group per method) and, unless
@@ -66,6 +71,7 @@ from leaderboard import (
     values,
     whole_table,
 )
+from row_records import kept_gifs, merged_rows, read_records, records_path, write_records
 
 from etsac import run_directory as files
 from etsac.atomic import atomic_savefig, atomic_write_text
@@ -111,6 +117,12 @@ def arguments(argv: list[str]) -> argparse.Namespace:
     parser.add_argument("--doc", default=str(ROOT / "docs" / "benchmark.md"), help="the page whose section is written")
     parser.add_argument("--figures", default=str(ROOT / "docs" / "figures" / "benchmark"), help="figures' folder")
     parser.add_argument("--batch", type=int, default=1000, help="vehicles stepped together")
+    parser.add_argument(
+        "--keep",
+        action="store_true",
+        help="keep the rows recorded beside the figures that this command does not evaluate, and the sections "
+        "of the scenarios it does not name (row_records.py)",
+    )
     return parser.parse_args(argv)
 
 
@@ -415,27 +427,27 @@ def training_extent(run: Path) -> str:
     return f"C = {step:,} of {total:,} steps{minutes}"
 
 
+def learned_note(row: Row, scenario: str) -> str:
+    """How each seed of a learned row was evaluated, which runs they are and how far each trained (a
+    kept row: its recorded note and the day of its evaluation)."""
+    if row.kept:
+        return f"{row.note} Kept from the evaluation of {row.kept} (`--keep`)."
+    paths = [line.split()[0][len("run=") :] for line in row.source.splitlines()]
+    extents = [training_extent(Path(path)) for path in paths]
+    runs = ", ".join(f"`{path}`" + (f" ({extent})" if extent else "") for path, extent in zip(paths, extents))
+    which = row.source.splitlines()[0].split()[1]
+    return (
+        f"`{row.label}`: each seed evaluated as `python -m etsac.evaluate run=<its run> {which} "
+        f"layouts=bench:{scenario}`; its runs {runs}."
+    )
+
+
 def learned_notes(rows: list[Row], scenario: str) -> list[str]:
-    """A line per learned row: how each of its seeds was evaluated, which runs they are and how far each
-    trained."""
-    lines = []
-    for row in rows:
-        if row.learned:
-            paths = [line.split()[0][len("run=") :] for line in row.source.splitlines()]
-            extents = [training_extent(Path(path)) for path in paths]
-            runs = ", ".join(f"`{path}`" + (f" ({extent})" if extent else "") for path, extent in zip(paths, extents))
-            which = row.source.splitlines()[0].split()[1]
-            lines += [
-                prose(
-                    f"`{row.label}`: each seed evaluated as `python -m etsac.evaluate run=<its run> {which} "
-                    f"layouts=bench:{scenario}`; its runs {runs}."
-                ),
-                "",
-            ]
-    return lines
+    """A paragraph per learned row (``learned_note``)."""
+    return [line for row in rows if row.learned for line in (prose(learned_note(row, scenario)), "")]
 
 
-def section(argv: list[str], bodies: list[str], gifs: list[dict], doc: Path) -> str:
+def section(argv: list[str], bodies: list[str], gifs: list[dict], doc: Path, kept: dict | None = None) -> str:
     today = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
     command = "python experiments/reproduce/benchmark.py" + (" " + shlex.join(argv) if argv else "")
     lines = [
@@ -446,6 +458,14 @@ def section(argv: list[str], bodies: list[str], gifs: list[dict], doc: Path) -> 
             "the oracle's driven length, both from the split's stored oracle record. Path / oracle and the "
             "unsafe steps' share (E_r = 1) are over successful episodes, the rest over all. `oracle` drives the "
             "split's stored path on the true map: a reference, not a competitor."
+            + (
+                " Kept (`--keep`) from earlier runs of this script, as their records beside the figures hold them "
+                "(`leaderboard-<scenario>.json`): "
+                + ", ".join(f"`{label}` ({day})" for label, day in kept.items())
+                + "; each kept row's command is in its table."
+                if kept
+                else ""
+            )
         ),
         "",
         *bodies,
@@ -471,6 +491,32 @@ def section(argv: list[str], bodies: list[str], gifs: list[dict], doc: Path) -> 
     return "\n".join(lines)
 
 
+def kept_records(args, figures: Path) -> dict[str, dict]:
+    """With ``--keep``, the records of every scenario that has them (``row_records.py``); those of a
+    scenario this command evaluates must be of its layout subset. Without ``--keep``, none."""
+    if not args.keep:
+        return {}
+    records = {}
+    for scenario in SCENARIOS:
+        path = records_path(figures, scenario)
+        try:
+            recorded = read_records(path)
+        except (ValueError, KeyError) as err:
+            raise Problem(f"--keep: {err}") from None
+        if recorded is None:
+            continue
+        if scenario in args.scenarios:
+            here = f"{scenario}-{digest(subset(scenario, args.families, args.episodes_per_cell))}"
+            if recorded["layouts"] != here:
+                raise Problem(
+                    f"--keep: the rows recorded in {path} were evaluated on other layouts ({recorded['layouts']}, "
+                    f"this command's {here}); give the --families and --episodes-per-cell they were written with, "
+                    "or drop --keep."
+                )
+        records[scenario] = recorded
+    return records
+
+
 def main(argv: list[str]) -> int:
     args = arguments(argv)
     torch.set_num_threads(1)
@@ -489,35 +535,53 @@ def main(argv: list[str]) -> int:
             f"choose among {', '.join(sorted(known))}."
         )
     entries = learned_entries(args.run, args.scenarios, args.which)
+    records = kept_records(args, figures)  # with --keep: scenario -> its records (checked before any work)
 
-    bodies, gifs, drawn = [], [], set()
-    for scenario in args.scenarios:
-        layouts = subset(scenario, args.families, args.episodes_per_cell)
-        if not layouts:
-            continue
-        folder = out / f"{scenario}-{digest(layouts)}"
-        rows = [
-            baseline_row(kind, scenario, layouts, folder, args)
-            for kind in args.methods
-            if not (kind == "bug" and SCENARIOS[scenario][0] == 3)
-        ]
-        rows += [learned_row(e, scenario, layouts, folder, args) for e in entries if e["scenario"] == scenario]
-        cells = list(dict.fromkeys(f"{lay.family}/{lay.tier}" for lay in layouts))
-        figure = figures / f"leaderboard-{scenario}.png"
-        title = f"bench:{scenario}, {args.episodes_per_cell} layouts per family and tier"
-        atomic_savefig(success_figure(rows, cells, title), figure, dpi=110)
-        bodies.append(scenario_section(scenario, rows, cells, figure, doc, args.episodes_per_cell))
-        if args.no_gifs:
-            continue
-        for family in dict.fromkeys(c.split("/")[0] for c in cells):
-            if family in drawn:
+    bodies, gifs, drawn, kept_labels = [], [], set(), {}
+    for scenario in [s for s in SCENARIOS if s in args.scenarios or s in records]:
+        recorded = records.get(scenario)
+        if scenario in args.scenarios:
+            layouts = subset(scenario, args.families, args.episodes_per_cell)
+            if not layouts:
                 continue
-            best = best_entry(rows, family)
-            if best is not None:
-                gifs.append(draw_gif(*best, scenario, family, layouts, figures, folder))
+            folder = out / f"{scenario}-{digest(layouts)}"
+            rows = [
+                baseline_row(kind, scenario, layouts, folder, args)
+                for kind in args.methods
+                if not (kind == "bug" and SCENARIOS[scenario][0] == 3)
+            ]
+            rows += [learned_row(e, scenario, layouts, folder, args) for e in entries if e["scenario"] == scenario]
+            rows = merged_rows(rows, recorded)
+            cells = list(dict.fromkeys(f"{lay.family}/{lay.tier}" for lay in layouts))
+            part = {"scenario": scenario, "layouts": folder.name, "cells": cells, "per_cell": args.episodes_per_cell}
+        else:  # a scenario this command does not name: its recorded section, as it was
+            part = {key: recorded[key] for key in ("scenario", "layouts", "cells", "per_cell")}
+            rows = merged_rows([], recorded)
+            layouts, folder, cells = [], out / recorded["layouts"], recorded["cells"]  # no GIF is drawn here
+        figure = figures / f"leaderboard-{scenario}.png"
+        title = f"bench:{scenario}, {part['per_cell']} layouts per family and tier"
+        atomic_savefig(success_figure(rows, cells, title), figure, dpi=110)
+        bodies.append(scenario_section(scenario, rows, cells, figure, doc, part["per_cell"]))
+        own = []  # this scenario's GIF entries
+        if not args.no_gifs:
+            kept = kept_gifs(recorded, rows, figures)
+            for family in dict.fromkeys(c.split("/")[0] for c in cells):
+                best = best_entry(rows, family) if family not in drawn else None
+                if best is None:
+                    continue
+                if not best[0].kept:  # evaluated now: drawn now
+                    own.append(draw_gif(*best, scenario, family, layouts, figures, folder))
+                    print(f"{scenario} {family}: GIF of {best[0].label} ({own[-1]['layout']}, {own[-1]['outcome']})")
+                elif kept.get(family, {}).get("row") is best[0]:  # a kept row's recorded GIF, while it is the best
+                    own.append(kept[family])
+                else:
+                    continue
                 drawn.add(family)
-                print(f"{scenario} {family}: GIF of {best[0].label} ({gifs[-1]['layout']}, {gifs[-1]['outcome']})")
-    body = section(argv, bodies, gifs, doc)
+        gifs += own
+        kept_labels.update({row.label: row.kept for row in rows if row.kept})
+        notes = {row.label: learned_note(row, scenario) for row in rows if row.learned and not row.kept}
+        write_records(records_path(figures, scenario), part, rows, notes, own)
+    body = section(argv, bodies, gifs, doc, kept_labels)
     atomic_write_text(doc, replace_section(doc.read_text(), body))
     print(f"wrote the leaderboard section of {doc} ({START.split()[1]} ... {END.split()[1]})")
     return 0

@@ -50,6 +50,8 @@ class Row:
     command: str
     results: list[Result]
     source: str = ""  # what to draw a GIF of: policy=<kind> or run=<learner> (per result for learned rows)
+    note: str = ""  # a kept row's recorded note on its runs (row_records.py)
+    kept: str = ""  # the day a kept row was evaluated ("": evaluated by this run)
 
 
 def values(row: Row, cell: str | None, key: str) -> list[float]:

@@ -5,6 +5,7 @@ mistakes in one sentence before any work; the section's rules on hand-made pages
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import sys
@@ -264,3 +265,60 @@ def test_from_three_seeds_rliable_adds_the_iqm_interval():
     assert "50.0% [20.0, 90.0]; IQM 45.0% [" in mine  # the IQM of 4 seeds: the mean of the middle two
     two = Row("two", True, "cmd", [result(f"seed{i}", s, s / 2) for i, s in enumerate((0.2, 0.4))])
     assert "IQM" not in whole_table([two], reps=200)  # fewer than three seeds: no interval
+
+
+def test_keep_adds_rows_beside_the_recorded_ones_without_their_runs(tmp_path):
+    """Every run records its rows beside the figure; ``--keep`` keeps the recorded rows it does not
+    evaluate (a learned row whose runs are gone included) with their numbers and note, and refuses
+    records of other layouts before any work. In-process: the baselines' evaluations are cached."""
+    from benchmark import Problem, main
+
+    doc = page(tmp_path)
+    records = tmp_path / "figures" / "leaderboard-static2d.json"
+    assert main(tiny(tmp_path, "--no-gifs")) == 0
+    written = json.loads(records.read_text())
+    assert [r["label"] for r in written["rows"]] == ["apf", "oracle"] and written["cells"] == [
+        "cup/easy",
+        "cup/medium",
+        "cup/hard",
+    ]
+    oracle_line = next(line for line in split(doc.read_text())[1].splitlines() if line.startswith("| `oracle` | 100"))
+    gone = {
+        **written["rows"][0],
+        **{"label": "gone", "learned": True, "command": "python -m etsac.train scenario=static2d"},
+        **{"source": "run=/nowhere/seed0 which=latest", "note": "`gone`: its runs `/nowhere/seed0`."},
+        "written": "2026-01-01",
+    }
+    written["rows"].append(gone)
+    records.write_text(json.dumps(written))
+    assert main(tiny(tmp_path, "--no-gifs", "--keep", methods=("apf",))) == 0
+    inside = split(doc.read_text())[1]
+    assert oracle_line in inside and "| `gone` | " in inside  # kept as they were: numbers and rows
+    flat = " ".join(inside.split())
+    assert "`gone`: its runs `/nowhere/seed0`. Kept from the evaluation of 2026-01-01 (`--keep`)." in flat
+    assert "Kept (`--keep`) from earlier runs of this script" in flat and "`gone` (2026-01-01)" in flat
+    again = json.loads(records.read_text())
+    assert [r["label"] for r in again["rows"]] == ["apf", "oracle", "gone"] and again["rows"][2] == gone
+    cache = sorted(p.name for p in (tmp_path / "cache").iterdir())
+    with pytest.raises(Problem, match=r"^--keep: the rows recorded in .*leaderboard-static2d\.json were evaluated on "):
+        main(tiny(tmp_path, "--no-gifs", "--keep", "--episodes-per-cell", "2"))
+    assert sorted(p.name for p in (tmp_path / "cache").iterdir()) == cache  # nothing evaluated
+    assert main(tiny(tmp_path, "--no-gifs", methods=("apf",))) == 0  # without --keep: this command's rows alone
+    inside = split(doc.read_text())[1]
+    assert "| `gone` |" not in inside and "| `oracle` |" not in inside
+    assert [r["label"] for r in json.loads(records.read_text())["rows"]] == ["apf"]
+
+
+def test_a_recorded_gif_stays_while_its_row_is_the_family_s_best(tmp_path):
+    from leaderboard import Row
+    from row_records import kept_gifs, recorded_row, row_record
+
+    kept = recorded_row({**row_record(Row("mine", True, "c", [result("s0", 0.9, 0.5)]), "n"), "written": "2026-01-01"})
+    (tmp_path / "leaderboard-cup.gif").write_bytes(b"GIF")
+    records = {"gifs": [{"family": "cup", "row": "mine", "seed": "s0", "layout": "cup-hard-000", "outcome": "success",
+                         "gif": "leaderboard-cup.gif", "command": "python -m etsac.plot ..."},
+                        {"family": "bay", "row": "mine", "gif": "leaderboard-bay.gif"}]}  # fmt: skip
+    gifs = kept_gifs(records, [kept], tmp_path)
+    assert list(gifs) == ["cup"] and gifs["cup"]["row"] is kept  # the bay's file is gone
+    assert gifs["cup"]["gif"] == tmp_path / "leaderboard-cup.gif" and kept.kept == "2026-01-01"
+    assert kept_gifs(records, [Row("mine", True, "c", [])], tmp_path) == {}  # evaluated now: drawn again
