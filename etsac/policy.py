@@ -115,8 +115,9 @@ class Policy:
         single = x.dim() == 1
         if x.shape[-1] != self.state_dim or x.dim() not in (1, 2):
             k, traces = self.scenario.sensing.history, len(self.scenario.sensing.trace)
-            stacked = f" (with sensing.history={k}: the observation, its {k} previous ones and actions)" if k else ""
-            stacked += f" (with sensing.trace: the observation's {traces} trace(s) after it)" if traces else ""
+            parts = [f"with sensing.history={k}: the observation, its {k} previous ones and actions"] if k else []
+            parts += [f"with sensing.trace: {traces} trace(s) of the observation after them"] if traces else []
+            stacked = f" ({'; '.join(parts)})" if parts else ""
             raise ValueError(
                 f"state must have shape (N, {self.state_dim}) or ({self.state_dim},){stacked}, got {tuple(x.shape)}."
             )

@@ -84,7 +84,7 @@ def test_torchscript_of_a_traced_state_equals_the_policy_and_a_bare_observation_
     with pytest.raises(
         ValueError,
         match=r"^state must have shape \(N, 81\) or \(81,\) \(with sensing\.history=1: the observation, its 1 "
-        r"previous ones and actions\) \(with sensing\.trace: the observation's 1 trace\(s\) after it\), "
+        r"previous ones and actions; with sensing\.trace: 1 trace\(s\) of the observation after them\), "
         r"got \(4, 26\)\.$",
     ):
         policy(torch.zeros(4, 26))
