@@ -322,3 +322,26 @@ def test_a_recorded_gif_stays_while_its_row_is_the_family_s_best(tmp_path):
     assert list(gifs) == ["cup"] and gifs["cup"]["row"] is kept  # the bay's file is gone
     assert gifs["cup"]["gif"] == tmp_path / "leaderboard-cup.gif" and kept.kept == "2026-01-01"
     assert kept_gifs(records, [Row("mine", True, "c", [])], tmp_path) == {}  # evaluated now: drawn again
+
+
+@pytest.mark.slow  # draws a GIF
+def test_keep_keeps_a_family_s_recorded_gif_while_its_kept_row_is_the_best(tmp_path):
+    from benchmark import main
+
+    doc = page(tmp_path)
+    records = tmp_path / "figures" / "leaderboard-static2d.json"
+    assert main(tiny(tmp_path)) == 0  # apf's GIF of the cup (the oracle is never the best)
+    written = json.loads(records.read_text())
+    assert [(g["family"], g["row"]) for g in written["gifs"]] == [("cup", "apf")]
+    oracle = next(r for r in written["rows"] if r["label"] == "oracle")
+    best = {**oracle, "label": "best", "learned": True, "source": "run=/nowhere which=latest", "note": "n."}
+    written["rows"].append(best)  # the best entry now, its runs gone
+    records.write_text(json.dumps(written))
+    assert main(tiny(tmp_path, "--keep")) == 0
+    assert "### The best entry per family" not in doc.read_text()  # no GIF of a kept row is drawn
+    assert json.loads(records.read_text())["gifs"] == []
+    written["gifs"] = [{**written["gifs"][0], "row": "best"}]  # as if drawn when it was evaluated
+    records.write_text(json.dumps(written))
+    assert main(tiny(tmp_path, "--keep")) == 0
+    inside = split(doc.read_text())[1]
+    assert "`cup`: `best (apf)` on `cup-hard-000`" in inside and "leaderboard-cup.gif" in inside
