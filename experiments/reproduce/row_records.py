@@ -2,11 +2,11 @@
 from, written beside its figure (``<figures>/leaderboard-<scenario>.json``), so that a later
 ``benchmark.py --keep`` can add or rerun rows without the runs of the others.
 
-A record holds, per row, its label, kind, command, note and the summary metrics of each seed (per cell
-and over the split), not the episodes: a kept row's numbers are as they were written, and no GIF is
-drawn of it (its runs may be gone); a GIF recorded for a family is kept while its row stays the
-family's best entry. The record names the split's layout subset; ``--keep`` refuses the records of
-another subset.
+A record holds, per row, its label, kind, command, note and the metrics the section shows of each
+seed (``RECORDED``, per cell and over the split), not the episodes: a kept row's numbers are as they
+were written, and no GIF is drawn of it (its runs may be gone); a GIF recorded for a family is kept
+while its row stays the family's best entry. The record names the split's layout subset; ``--keep``
+refuses the records of another subset.
 """
 
 from __future__ import annotations
@@ -15,11 +15,12 @@ import datetime
 import json
 from pathlib import Path
 
-from leaderboard import Result, Row
+from leaderboard import WHOLE_METRICS, Result, Row
 
 from etsac.atomic import atomic_write_text
 
 VERSION = 1
+RECORDED = ("episodes", *(key for key, *_ in WHOLE_METRICS))  # the metrics the section shows, per cell and split
 
 
 def records_path(figures: Path, scenario: str) -> Path:
@@ -30,8 +31,20 @@ def today() -> str:
     return datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
 
 
+def metrics_record(metrics: dict) -> dict:
+    """The section's metrics of one cell or split (``RECORDED``), floats to 6 decimals."""
+    return {key: round(v, 6) if isinstance(v, float) else v for key, v in metrics.items() if key in RECORDED}
+
+
 def row_record(row: Row, note: str) -> dict:
-    results = [{"name": r.name, "cells": r.cells, "whole": r.whole} for r in row.results]
+    results = [
+        {
+            "name": r.name,
+            "cells": {cell: metrics_record(m) for cell, m in r.cells.items()},
+            "whole": metrics_record(r.whole),
+        }
+        for r in row.results
+    ]
     return {"label": row.label, "learned": row.learned, "command": row.command, "source": row.source,
             "note": note, "written": row.kept or today(), "results": results}  # fmt: skip
 
@@ -63,7 +76,7 @@ def write_records(path: Path, section: dict, rows: list[Row], notes: dict, gifs:
     as the section lists them), atomically."""
     entries = [row_record(row, row.note if row.kept else notes.get(row.label, "")) for row in rows]
     record = {"version": VERSION, **section, "rows": entries, "gifs": [gif_record(g) for g in gifs]}
-    atomic_write_text(path, json.dumps(record, indent=1) + "\n")
+    atomic_write_text(path, json.dumps(record, separators=(",", ":")) + "\n")
 
 
 def merged_rows(evaluated: list[Row], records: dict | None) -> list[Row]:
