@@ -31,6 +31,7 @@ def _base() -> ScenarioConfig:
             "force": {"amplitude": [1.0, 1.0, 1.0], "noise_std": [0.1, 0.1, 0.1]},
             "actuator": {"effectiveness": [1.0, 0.9]},
         },
+        sensing={"trace": [0.9, 0.99]},
     )
 
 
