@@ -95,6 +95,7 @@ def test_one_key_grid_matches_plain_evaluations(tmp_path, capsys):
             assert low is None or low <= value_ <= high, metric
 
 
+@pytest.mark.slow  # beside the default tier: kept under its 5 minutes
 def test_two_key_grid_is_the_cartesian_product_and_each_point_applies(tmp_path, capsys):
     out = tmp_path / "grid2"
     slots = "scenario.max_obstacles=6"  # a fixed override beside the grid: room for 0 to 6 obstacles
@@ -172,6 +173,7 @@ def test_a_range_is_a_declared_pair_not_any_two_numbers():
     ]
 
 
+@pytest.mark.slow  # beside the default tier: kept under its 5 minutes
 def test_default_folder_names_the_grid_and_never_overwrites(tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     for argv in (

@@ -32,6 +32,7 @@ def run_here(script: str, *args: str) -> str:
     return result.stdout
 
 
+@pytest.mark.slow  # beside the default tier: kept under its 5 minutes
 def test_env_steps_prints_a_rate_per_scenario_and_size():
     out = run(
         "env_steps.py", "--scenarios", "static2d", "dynamic3d", "--sizes", "1", "8", "--steps", "2", "--repeats", "1"
@@ -307,6 +308,7 @@ def test_path_grid_compares_each_cell_side_with_the_first():
     assert 0.8 < least <= largest < 1.2  # a coarser grid bends the same ways
 
 
+@pytest.mark.slow  # beside the default tier: kept under its 5 minutes
 def test_path_cost_times_both_progress_distances_and_the_field():
     out = run_here("path_cost.py", "--scenarios", "dynamic2d", "--steps", "3", "--repeats", "1")
     steps = [

@@ -267,6 +267,7 @@ def test_from_three_seeds_rliable_adds_the_iqm_interval():
     assert "IQM" not in whole_table([two], reps=200)  # fewer than three seeds: no interval
 
 
+@pytest.mark.slow  # beside the default tier: kept under its 5 minutes
 def test_keep_adds_rows_beside_the_recorded_ones_without_their_runs(tmp_path):
     """Every run records its rows beside the figure; ``--keep`` keeps the recorded rows it does not
     evaluate (a learned row whose runs are gone included) with their numbers and note, and refuses

@@ -82,6 +82,7 @@ def test_negative_select_episodes_is_refused_with_the_fix():
         tiny_config("select_episodes=-1")
 
 
+@pytest.mark.slow  # beside the default tier: kept under its 5 minutes
 def test_select_metric_safe_success_ranks_by_safe_successes_then_return(tmp_path):
     cfg = tiny_config("select_episodes=12", "total_steps=500", "select_metric=safe_success")
     SingleRun(cfg, tmp_path).train()

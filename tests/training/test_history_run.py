@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 import torch
 
 from etsac.command_line import run_cli
@@ -75,6 +76,7 @@ TRACE = ["scenario=static2d", "scenario.sensing.trace=[0.9,0.99]"]
 TRACED = 3 * 17  # o_t, its traces with decays 0.9 and 0.99
 
 
+@pytest.mark.slow  # beside the default tier: kept under its 5 minutes
 def test_a_tiny_run_with_traces_trains_resumes_evaluates_and_exports(tmp_path, capsys):
     run = tmp_path / "run"
     done = train_here([*TINY, *TRACE, "total_steps=130", "agent.learning_starts=100", f"hydra.run.dir={run}"], tmp_path)
