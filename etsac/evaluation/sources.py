@@ -165,8 +165,9 @@ def policy_source(
                 f"{trained.state_dim}; keep the sensing options it was trained with (sensing.history and "
                 "sensing.trace included)."
             )
-        if scenario_state_names(scenario) != scenario_state_names(trained):  # as long, other entries (a decay)
-            changed = next(a for a, b in zip(scenario_state_names(scenario), scenario_state_names(trained)) if a != b)
+        names, trained_names = scenario_state_names(scenario), scenario_state_names(trained)
+        if names != trained_names:  # as long, other entries (another decay)
+            changed = next(a for a, b in zip(names, trained_names) if a != b)
             raise UsageError(
                 f"scenario overrides change the state's entries ({changed!r} is not the policy's); keep the "
                 "sensing options it was trained with (sensing.history and sensing.trace included)."

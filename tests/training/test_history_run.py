@@ -44,16 +44,21 @@ def test_a_tiny_run_with_history_trains_resumes_evaluates_and_exports(tmp_path, 
     )
     summary = json.loads(next((run / "evaluation").glob("latest-2ep-*/summary.json")).read_text())
     assert summary["random_episodes"] == 2 and summary["scenario"] == "static2d"
+    metadata = assert_the_export_acts_as_the_policy(run, policy, tmp_path)
+    assert metadata["state_dim"] == STACKED and metadata["state_names"][17:19] == ["v_x@-1", "v_y@-1"]
+
+
+def assert_the_export_acts_as_the_policy(run, policy, tmp_path) -> dict:
+    """The run's TorchScript file gives the policy's actions on the states of a few steps; its metadata."""
     exported = export_torchscript(run, tmp_path / "policy.ts")
     extra = {"metadata.json": ""}
     module = torch.jit.load(str(exported), _extra_files=extra)
-    metadata = json.loads(extra["metadata.json"])
-    assert metadata["state_dim"] == STACKED and metadata["state_names"][17:19] == ["v_x@-1", "v_y@-1"]
     env = make_env(policy.scenario, 3, seed=9)
     states = env.reset()
     for _ in range(4):
         states, *_ = env.step(policy(states))
     assert torch.allclose(module(states), policy(states), atol=1e-6)
+    return json.loads(extra["metadata.json"])
 
 
 def test_a_history_too_long_for_memory_is_refused_naming_it(monkeypatch):
@@ -96,15 +101,8 @@ def test_a_tiny_run_with_traces_trains_resumes_evaluates_and_exports(tmp_path, c
         "error: scenario overrides change the state's entries ('v_x~0.5' is not the policy's); keep the sensing "
         "options it was trained with (sensing.history and sensing.trace included)."
     )
-    exported = export_torchscript(run, tmp_path / "policy.ts")
-    extra = {"metadata.json": ""}
-    module = torch.jit.load(str(exported), _extra_files=extra)
-    assert json.loads(extra["metadata.json"])["state_names"][17:19] == ["v_x~0.9", "v_y~0.9"]
-    env = make_env(policy.scenario, 3, seed=9)
-    states = env.reset()
-    for _ in range(4):
-        states, *_ = env.step(policy(states))
-    assert torch.allclose(module(states), policy(states), atol=1e-6)
+    metadata = assert_the_export_acts_as_the_policy(run, policy, tmp_path)
+    assert metadata["state_names"][17:19] == ["v_x~0.9", "v_y~0.9"]
 
 
 def test_traces_too_long_for_memory_are_refused_naming_them(monkeypatch):
