@@ -114,9 +114,11 @@ class Policy:
         x = torch.as_tensor(state)
         single = x.dim() == 1
         if x.shape[-1] != self.state_dim or x.dim() not in (1, 2):
-            k, traces = self.scenario.sensing.history, len(self.scenario.sensing.trace)
+            sensing = self.scenario.sensing
+            k, traces = sensing.history, len(sensing.trace)
+            of = f"its entries {', '.join(sensing.trace_of)}" if sensing.trace_of else "the observation"
             parts = [f"with sensing.history={k}: the observation, its {k} previous ones and actions"] if k else []
-            parts += [f"with sensing.trace: {traces} trace(s) of the observation after them"] if traces else []
+            parts += [f"with sensing.trace: {traces} trace(s) of {of} after them"] if traces else []
             stacked = f" ({'; '.join(parts)})" if parts else ""
             raise ValueError(
                 f"state must have shape (N, {self.state_dim}) or ({self.state_dim},){stacked}, got {tuple(x.shape)}."

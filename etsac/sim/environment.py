@@ -49,7 +49,7 @@ from etsac.sim.physics.integrators import integrate, velocity_limits
 from etsac.sim.sensing.beam_sensor import BeamSensor
 from etsac.sim.sensing.geometry import detected_static_slots
 from etsac.sim.sensing.history import first_stacked_state, pushed_state
-from etsac.sim.sensing.state_names import scenario_state_names
+from etsac.sim.sensing.state_names import scenario_state_names, scenario_trace_columns
 from etsac.sim.task.actions import check_action
 from etsac.sim.task.obstacle_motion import move_obstacles, turn
 from etsac.sim.task.path_distance import path_distance_at, path_distance_field
@@ -75,8 +75,9 @@ class AUVEnv:
     Attributes:
         num_envs: N. state_dim: 26 (3D) or 17 (2D), +5 / +3 for each of ``sensing.sense_boundary`` and
             ``sensing.second_obstacle``, +3 / +2 for ``sensing.obstacle_velocity``; with ``sensing.history``
-            = k that observation k + 1 times, then k actions, then one trace of it per ``sensing.trace``
-            decay (``etsac.sim.sensing.history``). action_dim: 3 or 2.
+            = k that observation k + 1 times, then k actions, then one trace of it (of its
+            ``sensing.trace_of`` entries) per ``sensing.trace`` decay (``etsac.sim.sensing.history``).
+            action_dim: 3 or 2.
         episode_state: the running episodes (``EpisodeState``); ``eta``, ``nu``, ``step_count``,
             ``episode``, ``state`` and ``scene`` read its fields.
         disturbances: the disturbance process (``DisturbanceProcess``); ``conditions`` reads its own.
@@ -115,6 +116,7 @@ class AUVEnv:
         self.state_dim = cfg.state_dim
         self.action_dim = cfg.action_dim
         self.state_names = scenario_state_names(cfg)
+        self._traced = scenario_trace_columns(cfg)  # the observation's entries a trace holds (None: all)
         self.slots = cfg.obstacle_slots
         tau_max = cfg.vehicle.tau_max
         tau = tau_max if self.dim == 3 else (tau_max[0], tau_max[2])  # 2D: tau_u, tau_r
@@ -326,7 +328,7 @@ class AUVEnv:
         sensing = self.cfg.sensing
         if sensing.history or sensing.trace:  # the first observation repeated, zero actions: nothing of the last one
             state = first_stacked_state(
-                state, self.action_dim, sensing.history, sensing.history_actions, tuple(sensing.trace)
+                state, self.action_dim, sensing.history, sensing.history_actions, tuple(sensing.trace), self._traced
             )
         s.state[ids] = state
         if self.beam_sensor is not None:  # the new episodes' first readings
@@ -503,7 +505,7 @@ class AUVEnv:
         if previous is not None:  # o_{t+1}, the k previous observations and actions, the traces moved to o_{t+1}
             sensing = self.cfg.sensing
             state = pushed_state(
-                state, previous, action, sensing.history, sensing.history_actions, tuple(sensing.trace)
+                state, previous, action, sensing.history, sensing.history_actions, tuple(sensing.trace), self._traced
             )
         return eta, nu, obs._replace(state=state, tau=tau, beams=beams)
 

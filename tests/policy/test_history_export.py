@@ -88,3 +88,18 @@ def test_torchscript_of_a_traced_state_equals_the_policy_and_a_bare_observation_
         r"got \(4, 26\)\.$",
     ):
         policy(torch.zeros(4, 26))
+
+
+def test_torchscript_of_a_state_tracing_the_pose_alone_equals_the_policy_and_names_the_traced_entries(tmp_path):
+    cfg = scenario_config("static2d", sensing={"trace": [0.9, 0.99], "trace_of": ["x", "y"]})
+    policy = policy_of(cfg)
+    module = torch.jit.load(str(etsac.policy.export_torchscript(policy, tmp_path / "policy.ts")))
+    states = stacked_states(policy)
+    assert states.shape[-1] == cfg.state_dim == 17 + 2 * 2
+    assert torch.allclose(module(states), policy(states), atol=1e-6)
+    with pytest.raises(
+        ValueError,
+        match=r"^state must have shape \(N, 21\) or \(21,\) \(with sensing\.trace: 2 trace\(s\) of its entries "
+        r"x, y after them\), got \(17,\)\.$",
+    ):
+        policy(torch.zeros(17))

@@ -2,7 +2,7 @@
 tensors, their place and names after the history, their bounds, a one-by-one reference of the
 recursion m = lambda m + (1 - lambda) o across auto-resets and partial resets (a new episode's
 traces start at its own first observation), batched = one-by-one, resume mid-episode, compiled =
-eager, and the configuration's refusals."""
+eager, a trace of some entries alone (``sensing.trace_of``), and the configuration's refusals."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from etsac.sim import make_env, scenario_config
-from etsac.sim.sensing.history import base_name, first_stacked_state, history_names, pushed_state
+from etsac.sim.sensing.history import base_name, first_stacked_state, history_names, pushed_state, traced_columns
 from etsac.sim.sensing.state_names import state_names
 from etsac.sim.sensing.state_vector import state_bounds
 
@@ -34,6 +34,21 @@ def test_the_traces_follow_the_history_and_move_towards_each_new_observation():
     assert without.tolist() == [[10.0, 20.0, 1.0, 2.0, 9.0, 14.0]]  # history_actions = false
     first = first_stacked_state(torch.tensor([[1.0, 2.0]]), 1, 1, decays=(0.5, 0.75))
     assert first.tolist() == [[1.0, 2.0, 1.0, 2.0, 0.0, 1.0, 2.0, 1.0, 2.0]]  # each trace at o_0
+
+
+def test_a_trace_of_some_entries_holds_those_entries_alone_in_the_observation_order():
+    """O = 3, k = 0, the trace of entries 0 and 2 (scattered) and of entries 1 and 2 (one block)."""
+    observation, action = torch.tensor([[10.0, 20.0, 30.0]]), torch.tensor([[7.0]])
+    previous = torch.tensor([[1.0, 2.0, 3.0, 8.0, 4.0]])  # o_{t-1}, m = [8, 4] of entries 0 and 2
+    scattered = pushed_state(observation, previous, action, 0, decays=(0.5,), columns=(0, 2))
+    assert scattered.tolist() == [[10.0, 20.0, 30.0, 9.0, 17.0]]  # 0.5 [8, 4] + 0.5 [10, 30]
+    block = pushed_state(observation, previous, action, 0, decays=(0.5,), columns=(1, 2))
+    assert block.tolist() == [[10.0, 20.0, 30.0, 14.0, 17.0]]  # 0.5 [8, 4] + 0.5 [20, 30]
+    first = first_stacked_state(torch.tensor([[1.0, 2.0, 3.0]]), 1, 1, decays=(0.5, 0.75), columns=(0, 2))
+    assert first.tolist() == [[1.0, 2.0, 3.0, 1.0, 2.0, 3.0, 0.0, 1.0, 3.0, 1.0, 3.0]]
+    assert traced_columns(("x", "y", "psi"), ("psi", "x")) == (0, 2)  # the observation's order
+    assert traced_columns(("x", "y"), ()) is None  # every entry
+    assert history_names(("x", "y", "psi"), 1, 0, True, (0.5,), (0, 2)) == ("x", "y", "psi", "x~0.5", "psi~0.5")
 
 
 def test_the_names_mark_each_trace_by_its_decay_and_keep_their_entry_as_base_name():
@@ -62,18 +77,34 @@ def test_the_layout_and_bounds_with_history_and_traces(scenario):
         assert (low[position], high[position]) == (plain_low[index], plain_high[index])
 
 
+def test_a_trace_of_the_pose_names_and_bounds_its_two_entries_alone():
+    plain = scenario_config("static2d")
+    cfg = scenario_config("static2d", sensing={"trace": list(DECAYS), "trace_of": ["y", "x"]})
+    names = make_env(cfg, 1).state_names
+    assert names[17:] == ("x~0.9", "y~0.9", "x~0.99", "y~0.99") and cfg.state_dim == 21
+    low, high = state_bounds(cfg)
+    plain_low, plain_high = state_bounds(plain)
+    assert tuple(low[17:]) == (plain_low[3], plain_low[4]) * 2
+    assert tuple(high[17:]) == (plain_high[3], plain_high[4]) * 2
+
+
 # ------------------------------------------------------------------ the recursion across auto-resets
-def test_the_traces_follow_a_one_by_one_reference_across_auto_resets_and_partial_resets():
+@pytest.mark.parametrize("trace_of", [[], ["x", "y"], ["cos_psi", "v_x", "y"]])
+def test_the_traces_follow_a_one_by_one_reference_across_auto_resets_and_partial_resets(trace_of):
     """Each vehicle's traces are its observations (those of the memoryless environment: a trace changes
-    no dynamics) averaged by hand; a finished or reset vehicle's traces start again at its new first
-    observation, while the others' go on. Every state, final ones included, lies within the bounds."""
+    no dynamics) averaged by hand, of every entry or of the ``trace_of`` entries alone (in the
+    observation's order, one block or scattered); a finished or reset vehicle's traces start again at
+    its new first observation, while the others' go on. Every state, final ones included, lies within
+    the bounds."""
     n, o = 4, 17
     plain = make_env("dynamic2d", n, seed=5, max_steps=6)
-    env = make_env("dynamic2d", n, seed=5, max_steps=6, sensing={"trace": list(DECAYS)})
+    env = make_env("dynamic2d", n, seed=5, max_steps=6, sensing={"trace": list(DECAYS), "trace_of": trace_of})
+    columns = [i for i, name in enumerate(plain.state_names) if name in trace_of] if trace_of else list(range(o))
+    assert env.state_dim == o + len(DECAYS) * len(columns)
     low, high = (torch.tensor(b) for b in state_bounds(env.cfg))
     generator = torch.Generator().manual_seed(1)
     current = plain.reset().clone()
-    traces = [current.clone() for _ in DECAYS]
+    traces = [current[:, columns].clone() for _ in DECAYS]
 
     def expected(observations, averages) -> torch.Tensor:
         return torch.cat([observations, *averages], dim=-1)
@@ -84,22 +115,24 @@ def test_the_traces_follow_a_one_by_one_reference_across_auto_resets_and_partial
         if t == 2:  # vehicle 1 starts over mid-episode
             current[1] = plain.reset(env_ids=[1])[1]
             for trace in traces:
-                trace[1] = current[1]
+                trace[1] = current[1, columns]
             torch.testing.assert_close(env.reset(env_ids=[1]), expected(current, traces), rtol=0, atol=1e-6)
         action = torch.rand(n, 2, generator=generator) * 2 - 1
         state_p, _, term_p, trunc_p, info_p = plain.step(action)
         state, _, terminated, truncated, info = env.step(action)
         assert torch.equal(terminated, term_p) and torch.equal(truncated, trunc_p)
-        final = [decay * trace + (1 - decay) * info_p["final_state"] for decay, trace in zip(DECAYS, traces)]
-        torch.testing.assert_close(info["final_state"], expected(info_p["final_state"], final), rtol=0, atol=1e-6)
+        final_p = info_p["final_state"]
+        final = [decay * trace + (1 - decay) * final_p[:, columns] for decay, trace in zip(DECAYS, traces)]
+        torch.testing.assert_close(info["final_state"], expected(final_p, final), rtol=0, atol=1e-6)
         current = state_p.clone()
-        traces = [decay * trace + (1 - decay) * current for decay, trace in zip(DECAYS, traces)]
+        traces = [decay * trace + (1 - decay) * current[:, columns] for decay, trace in zip(DECAYS, traces)]
         for i in torch.nonzero(terminated | truncated).flatten().tolist():
             for trace in traces:  # nothing of the finished episode
-                trace[i] = current[i]
+                trace[i] = current[i, columns]
             restarts += 1
         torch.testing.assert_close(state, expected(current, traces), rtol=0, atol=1e-6)
-        assert not torch.equal(state[:, o : 2 * o], state[:, :o]) or t == 0  # the traces lag the observation
+        lagging = not torch.equal(state[:, o : o + len(columns)], state[:, columns])
+        assert lagging or t == 0  # the traces lag the observation
         for emitted in (state, info["final_state"]):
             assert bool(((emitted >= low - 1e-5) & (emitted <= high + 1e-5)).all())
     assert restarts >= 2 * n - 1
@@ -138,7 +171,7 @@ def test_a_state_dict_round_trip_resumes_the_traces_exactly_and_another_trace_is
 @pytest.mark.slow  # a compile of its own (tests/sim/test_compile.py holds the default tier's)
 def test_the_compiled_step_with_traces_equals_eager():
     integration = {"physics_dt": 0.5}
-    sensing = {"history": 1, "trace": list(DECAYS)}
+    sensing = {"history": 1, "trace": list(DECAYS), "trace_of": ["v_x", "y", "cos_psi"]}  # scattered columns
     fast = make_env("static2d", 4, seed=3, max_steps=5, integration=integration, sensing=sensing, compile=True)
     fast.reset()
     assert fast.advance is not fast.advance_vehicles
@@ -160,3 +193,17 @@ def test_a_trace_that_is_not_a_list_of_distinct_decays_in_0_1_is_refused_in_one_
     ):
         cfg.validate()
     assert scenario_config("static2d", sensing={"trace": []}).state_dim == 17  # off: Eq. (24) exact
+
+
+@pytest.mark.parametrize(
+    ("sensing", "message"),
+    [
+        ({"trace_of": ["x"]}, r"sensing\.trace_of names the entries a trace holds, but sensing\.trace is \[\] "),
+        ({"trace": [0.9], "trace_of": ["z"]}, r"sensing\.trace_of names 'z', not an entry of this observation; name "),
+        ({"trace": [0.9], "trace_of": ["x", "x"]}, r"sensing\.trace_of must be a list of distinct entry names "),
+        ({"trace": [0.9], "state": "beams", "trace_of": ["rho_o"]}, r"sensing\.trace_of names 'rho_o', not an entry"),
+    ],
+)
+def test_a_trace_of_entries_the_observation_lacks_or_without_a_trace_is_refused_in_one_sentence(sensing, message):
+    with pytest.raises(ValueError, match=rf"^scenario 'static2d': {message}.+\.$"):
+        scenario_config("static2d", sensing=sensing)

@@ -20,7 +20,7 @@ from etsac.finite import non_finite
 from etsac.sim.config.beams import BeamConfig
 from etsac.sim.disturbances.config import DisturbanceConfig
 from etsac.sim.physics.params import VehicleParams
-from etsac.sim.sensing.state_names import scenario_state_names
+from etsac.sim.sensing.state_names import scenario_state_names, scenario_trace_columns
 
 
 class Integrator(Enum):
@@ -143,6 +143,9 @@ class SensingConfig:
     # observation on, appended after the history (a trace of x, y: where the vehicle has been) -- see
     # etsac.sim.sensing.history.
     trace: list[float] = field(default_factory=list)
+    # Not in the paper: the observation's entries each trace holds, by name (for example [x, y], where the
+    # vehicle has been: 2 entries a trace in place of the whole observation); [] traces them all.
+    trace_of: list[str] = field(default_factory=list)
 
 
 @dataclass
@@ -354,8 +357,23 @@ class ScenarioConfig:
             f"sensing.trace must be a list of distinct decays between 0 and 1 (for example [0.9,0.99]; [] is off), "
             f"got {s.trace!r}.",
         )
+        traced = list(s.trace_of) if isinstance(s.trace_of, (list, tuple)) else None
+        need(
+            traced is not None and all(isinstance(name, str) for name in traced) and len(set(traced)) == len(traced),
+            f"sensing.trace_of must be a list of distinct entry names of the observation (for example [x,y]; [] "
+            f"traces them all), got {s.trace_of!r}.",
+        )
+        need(
+            not traced or bool(decays),
+            "sensing.trace_of names the entries a trace holds, but sensing.trace is [] (no trace); give "
+            "sensing.trace its decays (for example [0.95,0.99]) or leave trace_of at [].",
+        )
         try:
             s.beams.validate(self.dim)
+        except ValueError as err:
+            need(False, str(err))
+        try:
+            scenario_trace_columns(self)  # every name an entry of this scenario's observation
         except ValueError as err:
             need(False, str(err))
         lay = self.layout

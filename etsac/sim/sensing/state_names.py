@@ -7,7 +7,7 @@ exported policies read one record of the layout. docs/environment.md, "State lay
 
 from __future__ import annotations
 
-from etsac.sim.sensing.history import history_names
+from etsac.sim.sensing.history import history_names, traced_columns
 
 STATE_NAMES_3D = (
     "v_x",
@@ -103,10 +103,23 @@ def state_names(
     return names
 
 
-def scenario_state_names(cfg) -> tuple[str, ...]:
-    """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks), stacked with
-    ``sensing.history`` and ``sensing.trace`` (``etsac.sim.sensing.history.history_names``)."""
+def scenario_observation_names(cfg) -> tuple[str, ...]:
+    """``state_names`` of a ``ScenarioConfig`` (its dim and optional sensing blocks): one observation,
+    before ``sensing.history`` and ``sensing.trace`` stack it."""
     s = cfg.sensing
     state = getattr(s.state, "value", s.state)  # a StateChoice, or its string before validation
-    names = state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity, state, s.beams.num_beams)
-    return history_names(names, cfg.action_dim, s.history, s.history_actions, tuple(s.trace))
+    return state_names(cfg.dim, s.sense_boundary, s.second_obstacle, s.obstacle_velocity, state, s.beams.num_beams)
+
+
+def scenario_trace_columns(cfg) -> tuple[int, ...] | None:
+    """The observation's entries a trace holds (``sensing.trace_of``; ``None``: all of them)."""
+    return traced_columns(scenario_observation_names(cfg), tuple(cfg.sensing.trace_of))
+
+
+def scenario_state_names(cfg) -> tuple[str, ...]:
+    """``scenario_observation_names`` stacked with ``sensing.history`` and ``sensing.trace``
+    (``etsac.sim.sensing.history.history_names``)."""
+    s = cfg.sensing
+    names = scenario_observation_names(cfg)
+    columns = traced_columns(names, tuple(s.trace_of))
+    return history_names(names, cfg.action_dim, s.history, s.history_actions, tuple(s.trace), columns)
