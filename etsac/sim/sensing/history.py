@@ -47,10 +47,11 @@ def traced_columns(names: tuple[str, ...], traced: tuple[str, ...] = ()) -> tupl
 
 
 def _traced(observation: torch.Tensor, columns: tuple[int, ...] | None) -> torch.Tensor:
-    """The traced entries (M, T) of ``observation`` (M, O): a slice where ``columns`` run in one block."""
+    """The traced entries (M, T) of ``observation`` (M, O): a slice where ``columns`` (ascending,
+    distinct: ``traced_columns``) run in one block."""
     if columns is None:
         return observation
-    if columns == tuple(range(columns[0], columns[-1] + 1)):
+    if columns[-1] - columns[0] + 1 == len(columns):
         return observation[:, columns[0] : columns[-1] + 1]
     return observation[:, list(columns)]
 
